@@ -11,12 +11,13 @@ are guarded selects with series forms, so nothing divides by a value near zero:
 
 * exp(B) = cos α + sa B + h g B I + h sa I, sa = sin α / α, g = (sa - cos α)/α²  (eq. 103,
   108); series for α² < 1e-2; a vanishing bivector (α = 0) gives 1 + B (eq. 101).
-* log(M) for a normalized motor (eq. 106-114, 107): α = atan(s/a) with s² = x(⟨M⟩₂) and
-  a = ⟨M⟩₀ — the seed's eq. (110), computed as atan2(s, a), less π when a < 0, so it
-  returns the logarithm of whichever of ±M has ⟨M⟩₀ ≥ 0 (exp(log M) = ±M) and gives
-  α = π/2 at ⟨M⟩₀ = 0 without dividing by it; log M = k ⟨M⟩₂ + p f ⟨M⟩₂ I with k = α/s,
-  f = (a k - 1)/s², p = ⟨M⟩₄; series in s² near pure translations, where log M = ⟨M⟩₂
-  (eq. 107).
+* log(M) for a normalized motor (eq. 106-114, 107): a = ⟨M⟩₀ = cos α and s² = x = 1 - a²
+  (eq. 108 with the Study condition), α = acos a — the seed's eq. (110) atan(s/a) — less π
+  when a < 0, so it returns the logarithm of whichever of ±M has ⟨M⟩₀ ≥ 0
+  (exp(log M) = ±M) and gives α = π/2 at ⟨M⟩₀ = 0 without dividing by it;
+  log M = k ⟨M⟩₂ + p f ⟨M⟩₂ I with k = α/s, f = (a k - 1)/s², p = ⟨M⟩₄; series in s² for
+  s² < 1e-2 (near pure translations, where log M = ⟨M⟩₂, eq. 107, and near α = π for -M),
+  so acos is only used where its condition number 1/s is at most 10.
 * sqrt(M) for a normalized motor, eq. (90): (1 + M)(1 - ⟨M⟩₄ I/(2(1 + ⟨M⟩₀)))/√(2(1 + ⟨M⟩₀));
   in 2D this is eq. (92); 1 + ⟨M⟩ is computed as s²/(1 - ⟨M⟩) when ⟨M⟩ < 0, so it keeps
   its precision near ⟨M⟩ = -1.  M = -1 itself is excluded, as in the seed.
@@ -138,7 +139,11 @@ def _motor_parts(m: MV, name: str) -> tuple[P.Poly, MV, P.Poly]:
 
 
 def log(m: MV) -> MV:
-    """Logarithm of a normalized motor (eq. 109-114; eq. 107 for translations)."""
+    """Logarithm of a normalized motor (eq. 108-114; eq. 107 for translations).
+
+    For a normalized motor eq. (108) gives ⟨M⟩₀ = cos α and x = sin² α = 1 - ⟨M⟩₀² (the
+    Study condition), so α = acos⟨M⟩₀ and 1/sin α = sqrt(1/x) (one division, one square
+    root); α - π when ⟨M⟩₀ < 0 is eq. (110)'s atan(s/a), the logarithm of -M."""
     a, w, p = _motor_parts(m, "log")
     ctx = m.ctx
     if not w.terms:
@@ -146,17 +151,18 @@ def log(m: MV) -> MV:
     x, _ = _invariants(w)
     if not x:                                # no Euclidean bivectors (d = 1): eq. (107),
         return w.scale(a)                    # log(±(1 + B)) = ±B with a = ±1
-    s = S.sqrt_of(ctx, x)
-    # eq. (110): α = atan(s/a), i.e. atan2(s, a) moved by -π when a < 0 (the log of -M)
-    alpha = ctx.define("atan2", s, a, hint="a")
+    study = P.add(P.const(1), P.mul(a, a), -1)       # under the strategy that reduces
+    if ctx.strategy.reduce and _size(study) < _size(ctx.vars[P.variables(x).pop()].args[0]):
+        x = ctx.define("poly", study, hint="x")
+    alpha = ctx.define("acos", a, hint="a")
     alpha = ctx.define("select<", a, {}, P.add(alpha, P.const(PI), -1), alpha, hint="a")
-    r = ctx.define("recip", s, hint="r")
+    r2 = ctx.define("recip", x, hint="r")
+    r = S.sqrt_of(ctx, r2)
     k = _select_below(ctx, x, SERIES_EPS,
                       P.mul(a, _series(x, K_SERIES)),
                       ctx.define("poly", P.mul(alpha, r), hint="k"), "k")
     out = w.scale(k)
     if p:
-        r2 = ctx.define("poly", P.mul(r, r), hint="r")
         f = _select_below(ctx, x, SERIES_EPS,
                           _series(x, F_SERIES),
                           ctx.define("poly", P.mul(P.add(P.mul(a, k), P.const(-1)), r2),
@@ -164,6 +170,11 @@ def log(m: MV) -> MV:
         pf = ctx.define("poly", P.mul(p, f), hint="pf")
         out = out + S.gp(w, _pseudo(m)).scale(pf)
     return out
+
+
+def _size(p: P.Poly) -> int:
+    """Total degree summed over the terms (a cost proxy for choosing between equal forms)."""
+    return sum(sum(P.exponents(mono, mono.bit_length() // P.BITS + 1)) for mono in p)
 
 
 def sqrt(m: MV) -> MV:

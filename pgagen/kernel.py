@@ -8,7 +8,7 @@ keeps the cheapest program.  ``naive`` is the direct expansion (no rewriting, no
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from pgagen import program as prog_mod
 from pgagen.algebra import Blade
@@ -25,6 +25,10 @@ STRATEGIES = [
     Strategy(reduce=True),
     Strategy(commutator=True, materialize=True, reduce=True),
 ]
+
+#: (horner, factor) shapings of prog_mod.build tried for every strategy
+SHAPINGS = [(False, False), (True, False), ("canonical", False), (True, True),
+            ("canonical", True)]
 
 NAME_RE = re.compile(r"[a-z_][a-z0-9_]*\Z")
 
@@ -129,19 +133,21 @@ def compile_kernel(spec: KernelSpec) -> Kernel:
     for strat in _strategies(base, heavy):
         d = base if strat == base.ctx.strategy else derive(base.tree, spec.dim, spec.inputs,
                                                     spec.assumptions, strat, spec.profile)
-        for horner in (False, True, "canonical"):
+        for horner, factor in SHAPINGS:
             res = _reduce_outputs(d, horner) if strat.reduce else d.result
             cand_blades = output_blades(res)
             if not cand_blades:
                 continue
             # the output blade list is that of the exact result; a strategy may only drop
             # blades that are zero under the assumptions
-            prog = prog_mod.build(d.ctx, res, blades, horner=horner)
+            prog = prog_mod.build(d.ctx, res, blades, horner=horner, factor=factor)
             ops = prog.ops()
             key = cost(ops)
             if best is None or key < best[0]:
                 best = (key, d, prog, ops, strat)
     _, d, prog, ops, strat = best
+    if prog.ctx is not d.ctx:                   # kernel extraction added variables
+        d = replace(d, ctx=prog.ctx)
     alg = d.ctx.alg
     masks = {b.mask for b in blades}
     kind = smallest_kind(alg, masks)

@@ -20,7 +20,7 @@ that only the special case needs).
 from __future__ import annotations
 
 from collections import Counter
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from fractions import Fraction
 
 from pgagen import poly as P
@@ -188,23 +188,28 @@ def _horner(terms: list[tuple[int, Fraction]], canonical: bool = False) -> tuple
 # -- building the program ---------------------------------------------------------------------
 
 def build(ctx: Context, result: MV, out_blades: list, horner: bool = True,
-          cse: bool = True) -> Program:
+          cse: bool = True, factor: bool = False) -> Program:
     """Straight-line program computing ``result`` on the named blades ``out_blades``."""
     named = {b.name: P.scale(result.terms.get(b.mask, {}), b.sign) for b in out_blades}
-    return build_named(ctx, named, horner, cse)
+    return build_named(ctx, named, horner, cse, factor)
 
 
 def build_named(ctx: Context, named: dict[str, P.Poly], horner: bool = True,
-                cse: bool = True) -> Program:
-    """Straight-line program computing the polynomials ``named`` (output name -> poly)."""
+                cse: bool = True, factor: bool = False) -> Program:
+    """Straight-line program computing the polynomials ``named`` (output name -> poly);
+    ``factor`` first extracts kernels shared across them (:mod:`pgagen.factor`)."""
     named = dict(named)
-    flipped = _flip_negated_outputs(ctx, named)
+    poly_args = {i: var.args[0] for i, var in enumerate(ctx.vars) if var.op == "poly"}
+    if factor:
+        ctx, named, poly_args = _factor(ctx, named, poly_args)
+    flipped = _flip_negated_outputs(ctx, named, poly_args)
     defs: dict[int, tuple] = {}
     for i, var in enumerate(ctx.vars):
         if var.op is None:
             continue
+        var_args = (poly_args[i],) if i in poly_args else var.args
         args = [_signed(shape(P.scale(a, -1) if i in flipped else a, horner))
-                for a in var.args]
+                for a in var_args]
         if var.op == "poly":
             defs[i] = args[0]
         elif var.op == "recip":
@@ -233,12 +238,44 @@ def build_named(ctx: Context, named: dict[str, P.Poly], horner: bool = True,
     return prog
 
 
-def _flip_negated_outputs(ctx: Context, named: dict[str, P.Poly]) -> set[int]:
+def _factor(ctx: Context, named: dict[str, P.Poly], poly_args: dict[int, P.Poly]):
+    """Kernel extraction over the outputs and the polynomial definitions together; the
+    kernels become new 'poly' variables of a copy of ``ctx``.  Returns (that copy, outputs,
+    definitions), memoized on ``ctx`` (shapings of one derivation share the extraction)."""
+    from pgagen.factor import extract_kernels
+
+    memo_key = ("factor", tuple((k, tuple(sorted(p.items()))) for k, p in named.items()),
+                tuple((i, tuple(sorted(p.items()))) for i, p in poly_args.items()))
+    if memo_key in ctx.memo:
+        ctx, named, new_args = ctx.memo[memo_key]
+        return ctx, dict(named), dict(new_args)     # the caller changes them in place
+    parent, ctx = ctx, replace(ctx, vars=list(ctx.vars))
+    pool = {("out", k): p for k, p in named.items()}
+    pool.update({("def", i): p for i, p in poly_args.items()})
+
+    def define(kernel: P.Poly) -> int:
+        return ctx.new_var(f"k{len(ctx.vars)}", op="poly", args=(kernel,))
+
+    out = extract_kernels(pool, define)
+    new_args = dict(poly_args)
+    for key, p in out.items():
+        if key[0] == "out":
+            named[key[1]] = p
+        elif key[0] == "def":
+            new_args[key[1]] = p
+        else:
+            new_args[key[1]] = p
+    parent.memo[memo_key] = ctx, dict(named), dict(new_args)
+    return ctx, named, new_args
+
+
+def _flip_negated_outputs(ctx: Context, named: dict[str, P.Poly],
+                          poly_args: dict[int, P.Poly]) -> set[int]:
     """Outputs equal to -v for a sub-kernel variable v used nowhere else: define v with the
     opposite sign instead (in place in ``named``), which saves the negation."""
     uses: Counter = Counter()
-    for var in ctx.vars:
-        for a in var.args:
+    for i, var in enumerate(ctx.vars):
+        for a in ((poly_args[i],) if i in poly_args else var.args):
             uses.update(P.variables(a))
     for p in named.values():
         uses.update(P.variables(p))

@@ -411,22 +411,23 @@ def vnorm(a: MV) -> MV:
 
 
 def _normalize_gp(a: MV) -> MV:
-    """A/‖A‖; for 3D even elements with AÃ = α + βI the exact A (AÃ)^(-1/2)
-    = A (1 - βI/(2α))/sqrt(α), so that the result satisfies the Study condition."""
+    """A/‖A‖; for 3D even elements with AÃ = α + βI the exact A (AÃ)^(-1/2): since I² = 0,
+    (α + βI)^(-1/2) = (1 - εI)/sqrt(α) with ε = β/(2α), so the result s (A - ε A I) with
+    s = sqrt(1/α) satisfies the Study condition (one division, one square root)."""
     ctx = a.ctx
     norm2 = reduced(gp(a, reverse(a)))
     pss = a.alg.pseudoscalar
     alpha = norm2.terms.get(0, {})
     if not alpha:
         raise DeriveError("cannot normalize an element whose norm is identically zero")
-    inv_len = _scalar_inverse(ctx, sqrt_of(ctx, alpha), "norm")
     if set(norm2.terms) <= {0}:
-        out = a.scale(inv_len)
+        out = a.scale(_scalar_inverse(ctx, sqrt_of(ctx, alpha), "norm"))
     elif set(norm2.terms) <= {0, pss}:
-        beta = norm2.terms[pss]                     # 1/(α sqrt α) = (1/sqrt α)³
-        cube = ctx.define("poly", P.mul(P.mul(inv_len, inv_len), inv_len), hint="n")
-        corr = MV(ctx, {0: inv_len, pss: P.scale(P.mul(beta, cube), Fraction(-1, 2))})
-        out = gp(a, corr)
+        inv_norm2 = _scalar_inverse(ctx, alpha, "norm")
+        eps = ctx.define("poly", P.mul(P.scale(norm2.terms[pss], Fraction(1, 2)), inv_norm2),
+                         hint="n")
+        corrected = a - gp(a, MV(ctx, {pss: P.const(1)})).scale(eps)
+        out = corrected.scale(sqrt_of(ctx, inv_norm2))
     else:
         raise DeriveError("normalize: A Ã is not of the form α + βI for this element")
     # an even element with A Ã = 1 is a motor in d ≤ 3; other elements need not be versors

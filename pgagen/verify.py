@@ -1967,7 +1967,7 @@ def _batch_results(ks: list[_Kernel], v: str, rows: dict) -> list[VerifyRow]:
             elif not _batch_sym(k, v, _BATCH_KEYS[v]):
                 msg = f"incomplete {v} batch symbols in the manifest (need " \
                       f"{', '.join(_BATCH_KEYS[v])})"
-            elif base is not None and not base.ok and math.isnan(base.max_abs):
+            elif base is not None and not base.ok and math.isnan(base.max_abs_err):
                 msg = base.message
             else:
                 msg = "not run (internal error)"

@@ -91,10 +91,15 @@ def test_count_rows_structure(result):
                                                   "add": 2 * single["add"]}
     assert {by_id[i]["dim"] for i in ("motor_unit_point_2d", "motor_unit_point_4d")} == {2, 4}
     # the anchors this generator reaches (README): they must not regress silently
-    for i in ("motor_unit_point", "motor_point", "motor_direction", "motor_motor",
-              "rotor_rotor", "join_unit_points", "gp_full", "nested_sandwich",
-              "motor_unit_point_batch"):
+    for i in ("motor_unit_point", "motor_point", "motor_direction", "motor_plane",
+              "motor_line", "motor_motor", "rotor_rotor", "join_unit_points",
+              "line_through_point", "gp_full", "nested_sandwich", "exp_bivector",
+              "log_motor", "sqrt_motor", "motor_unit_point_batch",
+              "motor_unit_point_2d_batch", "motor_unit_point_4d_batch"):
         assert by_id[i]["status"] in ("met", "beaten"), i
+    # normalize: 21 mul as published, 10 add (the least an exact normalization needs, README)
+    norm = by_id["normalize_motor"]["optimized"]
+    assert (norm["mul"], norm["add"], norm["div"], norm["sqrt"]) == (21, 10, 1, 1)
 
 
 def test_count_rows_agree_with_pgagen_count(result, capsys):

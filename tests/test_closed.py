@@ -132,6 +132,32 @@ def test_log_of_pure_translation_is_its_bivector():
     assert got["e23"] == 0.0
 
 
+def test_log_counts_meet_published():
+    # DESIGN.md §6: 14 mul 5 add 1 div 1 acos 1 sqrt (general path; selects apart)
+    ops = kernel("log(M)", 3, [("M", "motor")], [("M", "normalized")]).ops
+    calls = {k: v for k, v in ops.items() if k not in ("mul", "add", "neg", "div", "sqrt",
+                                                        "select")}
+    assert (ops["mul"], ops["add"], ops["div"], ops["sqrt"]) == (14, 5, 1, 1)
+    assert calls == {"acos": 1}
+
+
+def test_normalize_is_exact_and_costs_21_mul():
+    """normalize(M) of a motor off the Study condition: M M̃ = 1 exactly, M' ∝ M's rotor
+    part, against the reference; 21 mul 10 add 1 div 1 sqrt (README: 10 adds is the least)."""
+    R = reference.algebra(3)
+    k = kernel("normalize(M)", 3, [("M", "motor")], [])
+    assert (k.ops["mul"], k.ops["add"], k.ops["div"], k.ops["sqrt"]) == (21, 10, 1, 1)
+    rng = np.random.default_rng(3)
+    for _ in range(10):
+        M = R.from_named(dict(zip(MOTOR3, rng.normal(size=8))))
+        got = run(k, {"M": named(R, M, MOTOR3)})
+        Mn = R.from_named({n: got.get(n, 0.0) for n in MOTOR3})
+        assert np.allclose(R.to_named(R.gp(Mn, R.reverse(Mn)), MOTOR3),
+                           [1, 0, 0, 0, 0, 0, 0, 0], atol=1e-12)
+        check(k, {"M": named(R, M, MOTOR3)}, MOTOR3, R.to_named(R.normalize(M), MOTOR3),
+              atol=1e-10)
+
+
 def test_log_needs_a_normalized_motor():
     with pytest.raises(ExprError, match="normalized"):
         kernel("log(M)", 3, [("M", "motor")])

@@ -578,3 +578,18 @@ def test_generated_is_up_to_date(tmp_path, lib):
     assert sorted(built) == sorted(committed)
     stale = [f for f in built if built[f] != committed[f]]
     assert stale == [], f"regenerate with `pgagen build generated/{lib}.toml`: {stale}"
+
+
+def test_glsl_prints_acos_through_the_accurate_two_argument_atan():
+    """Mesa approximates GLSL's acos to ~1e-4 rad (the log kernels then miss the float
+    tolerance); the printer writes acos x as atan(sqrt((1 - x)(1 + x)), x), C/Rust/Python
+    keep their libm acos."""
+    node = ("f", "acos", (("v", 0),))
+    ref = (lambda i: "a", lambda k: f"t{k}", lambda i: f"d{i}")
+    assert PRINTERS["glsl"]("float", *ref).expr(node) == \
+        "atan(sqrt((1.0 - (a)) * (1.0 + (a))), (a))"
+    assert PRINTERS["c"]("double", *ref).expr(node) == "acos(a)"
+    assert PRINTERS["c"]("float", *ref).expr(node) == "acosf(a)"
+    assert PRINTERS["python"]("double", *ref).expr(node) == "_np.arccos(a)"
+    x = np.linspace(-0.999, 0.999, 101)
+    assert np.allclose(np.arctan2(np.sqrt((1 - x) * (1 + x)), x), np.arccos(x), atol=1e-15)

@@ -112,13 +112,13 @@ pga2d_line pga2d_line_parallel_through_point(pga2d_line l, pga2d_point P)
     return pga2d_line(_d11, _d12, _d13);
 }
 // point_projected_on_line = inverse(l) * (l | P)
-// ops: 15 mul, 5 add, 1 div
+// ops: 14 mul, 4 add, 1 neg, 1 div
 pga2d_point pga2d_point_projected_on_line(pga2d_line l, pga2d_point P)
 {
-    float _t0 = l.e2 * l.e2;
-    float _t1 = l.e1 * l.e1 + _t0;
-    float _d6 = 1.0 / _t1;
-    return pga2d_point(_d6 * (l.e1 * (l.e1 * P.e01 - l.e2 * P.e20) - l.e0 * l.e2 * P.e12), _d6 * (_t0 * P.e20 - l.e1 * (l.e2 * P.e01 + l.e0 * P.e12)), P.e12 * (_d6 * _t1));
+    float _t0 = l.e1 * l.e1 + l.e2 * l.e2;
+    float _d6 = 1.0 / _t0;
+    float _d7 = l.e1 * P.e01 - l.e2 * P.e20;
+    return pga2d_point(_d6 * (l.e1 * _d7 - l.e0 * l.e2 * P.e12), -(_d6 * (l.e0 * l.e1 * P.e12 + l.e2 * _d7)), P.e12 * (_d6 * _t0));
 }
 // distance_points = norm(P & Q)  [assuming P:unit, Q:unit]
 // ops: 6 mul, 5 add, 1 sqrt
@@ -144,7 +144,7 @@ pga2d_motor pga2d_exp_bivector(pga2d_bivector B)
     return pga2d_motor(_d5, B.e01 * _d8, B.e20 * _d8, B.e12 * _d8);
 }
 // log_motor = log(M)  [assuming M:normalized]
-// ops: 5 mul, 1 div, 1 sqrt, 1 atan2, 2 select
+// ops: 5 mul, 1 div, 1 sqrt, 1 acos, 2 select
 pga2d_point pga2d_log_motor(pga2d_motor M)
 {
     float _d4 = M.e12 * M.e12;
@@ -153,11 +153,11 @@ pga2d_point pga2d_log_motor(pga2d_motor M)
     float _t2 = _t1 * _d4;
     float _t3 = _t2 * _d4;
     float _t4 = _t3 * _d4;
-    float _d5 = sqrt(_d4);
-    float _d6 = atan(_d5, M.s);
-    float _d7 = (M.s < 0.0 ? _d6 - 3.141592653589793 : _d6);
-    float _d8 = 1.0 / _d5;
-    float _d9 = _d7 * _d8;
+    float _d5 = atan(sqrt((1.0 - (M.s)) * (1.0 + (M.s))), (M.s));
+    float _d6 = (M.s < 0.0 ? _d5 - 3.141592653589793 : _d5);
+    float _d7 = 1.0 / _d4;
+    float _d8 = sqrt(_d7);
+    float _d9 = _d6 * _d8;
     float _d10 = (_d4 < 0.01 ? M.s + 0.6666666666666666 * _t0 + 0.5333333333333333 * _t1 + 0.45714285714285713 * _t2 + 0.40634920634920635 * _t3 + 0.3694083694083694 * _t4 + 0.340992340992341 * (_t4 * _d4) : _d9);
     return pga2d_point(M.e01 * _d10, M.e20 * _d10, M.e12 * _d10);
 }
@@ -173,7 +173,7 @@ pga2d_motor pga2d_sqrt_motor(pga2d_motor M)
     return pga2d_motor(_d6 * _d8, M.e01 * _d8, M.e20 * _d8, M.e12 * _d8);
 }
 // interpolate_motor = pow(M, t)  [assuming M:normalized]
-// ops: 15 mul, 2 div, 2 sqrt, 1 atan2, 1 cos, 3 select, 1 sin
+// ops: 15 mul, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 pga2d_motor pga2d_interpolate_motor(pga2d_motor M, pga2d_scalar t)
 {
     float _t0 = M.e12 * M.e12;
@@ -183,11 +183,11 @@ pga2d_motor pga2d_interpolate_motor(pga2d_motor M, pga2d_scalar t)
     float _t3 = _t2 * _d5;
     float _t4 = _t3 * _d5;
     float _t5 = _t4 * _d5;
-    float _d6 = sqrt(_d5);
-    float _d7 = atan(_d6, M.s);
-    float _d8 = (M.s < 0.0 ? _d7 - 3.141592653589793 : _d7);
-    float _d9 = 1.0 / _d6;
-    float _d10 = _d8 * _d9;
+    float _d6 = atan(sqrt((1.0 - (M.s)) * (1.0 + (M.s))), (M.s));
+    float _d7 = (M.s < 0.0 ? _d6 - 3.141592653589793 : _d6);
+    float _d8 = 1.0 / _d5;
+    float _d9 = sqrt(_d8);
+    float _d10 = _d7 * _d9;
     float _d11 = (_d5 < 0.01 ? M.s + 0.6666666666666666 * _t1 + 0.5333333333333333 * _t2 + 0.45714285714285713 * _t3 + 0.40634920634920635 * _t4 + 0.3694083694083694 * _t5 + 0.340992340992341 * (_t5 * _d5) : _d10);
     float _d12 = _t0 * t.s * t.s * _d11 * _d11;
     float _d13 = sqrt(_d12);
@@ -202,7 +202,7 @@ pga2d_motor pga2d_interpolate_motor(pga2d_motor M, pga2d_scalar t)
     return pga2d_motor(_d14, M.e01 * t.s * _d11 * _d17, M.e20 * t.s * _d11 * _d17, M.e12 * t.s * _d11 * _d17);
 }
 // log_of_exp = log(exp(B))
-// ops: 10 mul, 2 div, 2 sqrt, 1 atan2, 1 cos, 3 select, 1 sin
+// ops: 10 mul, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 pga2d_point pga2d_log_of_exp(pga2d_bivector B)
 {
     float _t0 = B.e12 * B.e12;
@@ -222,16 +222,16 @@ pga2d_point pga2d_log_of_exp(pga2d_bivector B)
     float _t7 = _t6 * _d9;
     float _t8 = _t7 * _d9;
     float _t9 = _t8 * _d9;
-    float _d10 = sqrt(_d9);
-    float _d11 = atan(_d10, _d5);
-    float _d12 = (_d5 < 0.0 ? _d11 - 3.141592653589793 : _d11);
-    float _d13 = 1.0 / _d10;
-    float _d14 = _d12 * _d13;
+    float _d10 = atan(sqrt((1.0 - (_d5)) * (1.0 + (_d5))), (_d5));
+    float _d11 = (_d5 < 0.0 ? _d10 - 3.141592653589793 : _d10);
+    float _d12 = 1.0 / _d9;
+    float _d13 = sqrt(_d12);
+    float _d14 = _d11 * _d13;
     float _d15 = (_d9 < 0.01 ? _d5 + 0.6666666666666666 * _t5 + 0.5333333333333333 * _t6 + 0.45714285714285713 * _t7 + 0.40634920634920635 * _t8 + 0.3694083694083694 * _t9 + 0.340992340992341 * (_t9 * _d9) : _d14);
     return pga2d_point(B.e01 * _d8 * _d15, B.e20 * _d8 * _d15, B.e12 * _d8 * _d15);
 }
 // exp_of_log = exp(log(M))  [assuming M:normalized]
-// ops: 10 mul, 2 div, 2 sqrt, 1 atan2, 1 cos, 3 select, 1 sin
+// ops: 10 mul, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 pga2d_motor pga2d_exp_of_log(pga2d_motor M)
 {
     float _t0 = M.e12 * M.e12;
@@ -241,11 +241,11 @@ pga2d_motor pga2d_exp_of_log(pga2d_motor M)
     float _t3 = _t2 * _d4;
     float _t4 = _t3 * _d4;
     float _t5 = _t4 * _d4;
-    float _d5 = sqrt(_d4);
-    float _d6 = atan(_d5, M.s);
-    float _d7 = (M.s < 0.0 ? _d6 - 3.141592653589793 : _d6);
-    float _d8 = 1.0 / _d5;
-    float _d9 = _d7 * _d8;
+    float _d5 = atan(sqrt((1.0 - (M.s)) * (1.0 + (M.s))), (M.s));
+    float _d6 = (M.s < 0.0 ? _d5 - 3.141592653589793 : _d5);
+    float _d7 = 1.0 / _d4;
+    float _d8 = sqrt(_d7);
+    float _d9 = _d6 * _d8;
     float _d10 = (_d4 < 0.01 ? M.s + 0.6666666666666666 * _t1 + 0.5333333333333333 * _t2 + 0.45714285714285713 * _t3 + 0.40634920634920635 * _t4 + 0.3694083694083694 * _t5 + 0.340992340992341 * (_t5 * _d4) : _d9);
     float _d11 = _t0 * _d10 * _d10;
     float _d12 = sqrt(_d11);
@@ -1040,16 +1040,12 @@ pga2d_motor pga2d_lc_motor_motor(pga2d_motor a, pga2d_motor b)
     return pga2d_motor(a.s * b.s - a.e12 * b.e12, a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 // motor_on_line = V >> X  [assuming V:normalized]
-// ops: 14 mul, 8 add, 1 neg
+// ops: 11 mul, 6 add
 pga2d_line pga2d_motor_on_line(pga2d_motor V, pga2d_line X)
 {
-    float _d7 = V.e01 * X.e1 - V.e20 * X.e2;
-    float _d8 = V.e12 * X.e2;
-    float _d9 = -(V.e12 * X.e1);
-    float _d10 = 2.0 * (V.s * _d7 + V.e01 * _d8 - V.e20 * _d9) + X.e0;
-    float _d11 = 2.0 * (V.s * _d8 + V.e12 * _d9) + X.e1;
-    float _d12 = 2.0 * (V.s * _d9 - V.e12 * _d8) + X.e2;
-    return pga2d_line(_d10, _d11, _d12);
+    float _d7 = V.s * X.e1 + V.e12 * X.e2;
+    float _d8 = V.e12 * X.e1 - V.s * X.e2;
+    return pga2d_line(2.0 * (V.e01 * _d7 + V.e20 * _d8) + X.e0, X.e1 - 2.0 * (V.e12 * _d8), X.e2 - 2.0 * (V.e12 * _d7));
 }
 // motor_on_point = V >> X  [assuming V:normalized]
 // ops: 10 mul, 6 add

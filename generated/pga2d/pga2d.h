@@ -170,16 +170,16 @@ static inline pga2d_line pga2d_line_parallel_through_point(pga2d_line l, pga2d_p
     return r;
 }
 /* point_projected_on_line = inverse(l) * (l | P)
- * ops: 15 mul, 5 add, 1 div */
+ * ops: 14 mul, 4 add, 1 neg, 1 div */
 static inline pga2d_point pga2d_point_projected_on_line(pga2d_line l, pga2d_point P)
 {
-    const double _t0 = l.e2 * l.e2;
-    const double _t1 = l.e1 * l.e1 + _t0;
-    const double _d6 = 1.0 / _t1;
+    const double _t0 = l.e1 * l.e1 + l.e2 * l.e2;
+    const double _d6 = 1.0 / _t0;
+    const double _d7 = l.e1 * P.e01 - l.e2 * P.e20;
     pga2d_point r;
-    r.e01 = _d6 * (l.e1 * (l.e1 * P.e01 - l.e2 * P.e20) - l.e0 * l.e2 * P.e12);
-    r.e20 = _d6 * (_t0 * P.e20 - l.e1 * (l.e2 * P.e01 + l.e0 * P.e12));
-    r.e12 = P.e12 * (_d6 * _t1);
+    r.e01 = _d6 * (l.e1 * _d7 - l.e0 * l.e2 * P.e12);
+    r.e20 = -(_d6 * (l.e0 * l.e1 * P.e12 + l.e2 * _d7));
+    r.e12 = P.e12 * (_d6 * _t0);
     return r;
 }
 /* distance_points = norm(P & Q)  [assuming P:unit, Q:unit]
@@ -213,7 +213,7 @@ static inline pga2d_motor pga2d_exp_bivector(pga2d_bivector B)
     return r;
 }
 /* log_motor = log(M)  [assuming M:normalized]
- * ops: 5 mul, 1 div, 1 sqrt, 1 atan2, 2 select */
+ * ops: 5 mul, 1 div, 1 sqrt, 1 acos, 2 select */
 static inline pga2d_point pga2d_log_motor(pga2d_motor M)
 {
     const double _d4 = M.e12 * M.e12;
@@ -222,11 +222,11 @@ static inline pga2d_point pga2d_log_motor(pga2d_motor M)
     const double _t2 = _t1 * _d4;
     const double _t3 = _t2 * _d4;
     const double _t4 = _t3 * _d4;
-    const double _d5 = sqrt(_d4);
-    const double _d6 = atan2(_d5, M.s);
-    const double _d7 = (M.s < 0.0 ? _d6 - 3.141592653589793 : _d6);
-    const double _d8 = 1.0 / _d5;
-    const double _d9 = _d7 * _d8;
+    const double _d5 = acos(M.s);
+    const double _d6 = (M.s < 0.0 ? _d5 - 3.141592653589793 : _d5);
+    const double _d7 = 1.0 / _d4;
+    const double _d8 = sqrt(_d7);
+    const double _d9 = _d6 * _d8;
     const double _d10 = (_d4 < 0.01 ? M.s + 0.6666666666666666 * _t0 + 0.5333333333333333 * _t1 + 0.45714285714285713 * _t2 + 0.40634920634920635 * _t3 + 0.3694083694083694 * _t4 + 0.340992340992341 * (_t4 * _d4) : _d9);
     pga2d_point r;
     r.e01 = M.e01 * _d10;
@@ -251,7 +251,7 @@ static inline pga2d_motor pga2d_sqrt_motor(pga2d_motor M)
     return r;
 }
 /* interpolate_motor = pow(M, t)  [assuming M:normalized]
- * ops: 15 mul, 2 div, 2 sqrt, 1 atan2, 1 cos, 3 select, 1 sin */
+ * ops: 15 mul, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin */
 static inline pga2d_motor pga2d_interpolate_motor(pga2d_motor M, pga2d_scalar t)
 {
     const double _t0 = M.e12 * M.e12;
@@ -261,11 +261,11 @@ static inline pga2d_motor pga2d_interpolate_motor(pga2d_motor M, pga2d_scalar t)
     const double _t3 = _t2 * _d5;
     const double _t4 = _t3 * _d5;
     const double _t5 = _t4 * _d5;
-    const double _d6 = sqrt(_d5);
-    const double _d7 = atan2(_d6, M.s);
-    const double _d8 = (M.s < 0.0 ? _d7 - 3.141592653589793 : _d7);
-    const double _d9 = 1.0 / _d6;
-    const double _d10 = _d8 * _d9;
+    const double _d6 = acos(M.s);
+    const double _d7 = (M.s < 0.0 ? _d6 - 3.141592653589793 : _d6);
+    const double _d8 = 1.0 / _d5;
+    const double _d9 = sqrt(_d8);
+    const double _d10 = _d7 * _d9;
     const double _d11 = (_d5 < 0.01 ? M.s + 0.6666666666666666 * _t1 + 0.5333333333333333 * _t2 + 0.45714285714285713 * _t3 + 0.40634920634920635 * _t4 + 0.3694083694083694 * _t5 + 0.340992340992341 * (_t5 * _d5) : _d10);
     const double _d12 = _t0 * t.s * t.s * _d11 * _d11;
     const double _d13 = sqrt(_d12);
@@ -285,7 +285,7 @@ static inline pga2d_motor pga2d_interpolate_motor(pga2d_motor M, pga2d_scalar t)
     return r;
 }
 /* log_of_exp = log(exp(B))
- * ops: 10 mul, 2 div, 2 sqrt, 1 atan2, 1 cos, 3 select, 1 sin */
+ * ops: 10 mul, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin */
 static inline pga2d_point pga2d_log_of_exp(pga2d_bivector B)
 {
     const double _t0 = B.e12 * B.e12;
@@ -305,11 +305,11 @@ static inline pga2d_point pga2d_log_of_exp(pga2d_bivector B)
     const double _t7 = _t6 * _d9;
     const double _t8 = _t7 * _d9;
     const double _t9 = _t8 * _d9;
-    const double _d10 = sqrt(_d9);
-    const double _d11 = atan2(_d10, _d5);
-    const double _d12 = (_d5 < 0.0 ? _d11 - 3.141592653589793 : _d11);
-    const double _d13 = 1.0 / _d10;
-    const double _d14 = _d12 * _d13;
+    const double _d10 = acos(_d5);
+    const double _d11 = (_d5 < 0.0 ? _d10 - 3.141592653589793 : _d10);
+    const double _d12 = 1.0 / _d9;
+    const double _d13 = sqrt(_d12);
+    const double _d14 = _d11 * _d13;
     const double _d15 = (_d9 < 0.01 ? _d5 + 0.6666666666666666 * _t5 + 0.5333333333333333 * _t6 + 0.45714285714285713 * _t7 + 0.40634920634920635 * _t8 + 0.3694083694083694 * _t9 + 0.340992340992341 * (_t9 * _d9) : _d14);
     pga2d_point r;
     r.e01 = B.e01 * _d8 * _d15;
@@ -318,7 +318,7 @@ static inline pga2d_point pga2d_log_of_exp(pga2d_bivector B)
     return r;
 }
 /* exp_of_log = exp(log(M))  [assuming M:normalized]
- * ops: 10 mul, 2 div, 2 sqrt, 1 atan2, 1 cos, 3 select, 1 sin */
+ * ops: 10 mul, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin */
 static inline pga2d_motor pga2d_exp_of_log(pga2d_motor M)
 {
     const double _t0 = M.e12 * M.e12;
@@ -328,11 +328,11 @@ static inline pga2d_motor pga2d_exp_of_log(pga2d_motor M)
     const double _t3 = _t2 * _d4;
     const double _t4 = _t3 * _d4;
     const double _t5 = _t4 * _d4;
-    const double _d5 = sqrt(_d4);
-    const double _d6 = atan2(_d5, M.s);
-    const double _d7 = (M.s < 0.0 ? _d6 - 3.141592653589793 : _d6);
-    const double _d8 = 1.0 / _d5;
-    const double _d9 = _d7 * _d8;
+    const double _d5 = acos(M.s);
+    const double _d6 = (M.s < 0.0 ? _d5 - 3.141592653589793 : _d5);
+    const double _d7 = 1.0 / _d4;
+    const double _d8 = sqrt(_d7);
+    const double _d9 = _d6 * _d8;
     const double _d10 = (_d4 < 0.01 ? M.s + 0.6666666666666666 * _t1 + 0.5333333333333333 * _t2 + 0.45714285714285713 * _t3 + 0.40634920634920635 * _t4 + 0.3694083694083694 * _t5 + 0.340992340992341 * (_t5 * _d4) : _d9);
     const double _d11 = _t0 * _d10 * _d10;
     const double _d12 = sqrt(_d11);
@@ -1631,19 +1631,15 @@ static inline pga2d_motor pga2d_lc_motor_motor(pga2d_motor a, pga2d_motor b)
     return r;
 }
 /* motor_on_line = V >> X  [assuming V:normalized]
- * ops: 14 mul, 8 add, 1 neg */
+ * ops: 11 mul, 6 add */
 static inline pga2d_line pga2d_motor_on_line(pga2d_motor V, pga2d_line X)
 {
-    const double _d7 = V.e01 * X.e1 - V.e20 * X.e2;
-    const double _d8 = V.e12 * X.e2;
-    const double _d9 = -(V.e12 * X.e1);
-    const double _d10 = 2.0 * (V.s * _d7 + V.e01 * _d8 - V.e20 * _d9) + X.e0;
-    const double _d11 = 2.0 * (V.s * _d8 + V.e12 * _d9) + X.e1;
-    const double _d12 = 2.0 * (V.s * _d9 - V.e12 * _d8) + X.e2;
+    const double _d7 = V.s * X.e1 + V.e12 * X.e2;
+    const double _d8 = V.e12 * X.e1 - V.s * X.e2;
     pga2d_line r;
-    r.e0 = _d10;
-    r.e1 = _d11;
-    r.e2 = _d12;
+    r.e0 = 2.0 * (V.e01 * _d7 + V.e20 * _d8) + X.e0;
+    r.e1 = X.e1 - 2.0 * (V.e12 * _d8);
+    r.e2 = X.e2 - 2.0 * (V.e12 * _d7);
     return r;
 }
 /* motor_on_point = V >> X  [assuming V:normalized]

@@ -136,15 +136,15 @@ def line_parallel_through_point(l, P):
 def point_projected_on_line(l, P):
     """point_projected_on_line = inverse(l) * (l | P)
 
-    ops: 15 mul, 5 add, 1 div
+    ops: 14 mul, 4 add, 1 neg, 1 div
     """
     l = _ieee(l)
     P = _ieee(P)
     with _np.errstate(divide='ignore', invalid='ignore'):
-        _t0 = l[2] * l[2]
-        _t1 = l[1] * l[1] + _t0
-        _d6 = 1.0 / _t1
-        return _out(_d6 * (l[1] * (l[1] * P[0] - l[2] * P[1]) - l[0] * l[2] * P[2]), _d6 * (_t0 * P[1] - l[1] * (l[2] * P[0] + l[0] * P[2])), P[2] * (_d6 * _t1))
+        _t0 = l[1] * l[1] + l[2] * l[2]
+        _d6 = 1.0 / _t0
+        _d7 = l[1] * P[0] - l[2] * P[1]
+        return _out(_d6 * (l[1] * _d7 - l[0] * l[2] * P[2]), -(_d6 * (l[0] * l[1] * P[2] + l[2] * _d7)), P[2] * (_d6 * _t0))
 
 
 def distance_points(P, Q):
@@ -179,7 +179,7 @@ def exp_bivector(B):
 def log_motor(M):
     """log_motor = log(M)  [assuming M:normalized]
 
-    ops: 5 mul, 1 div, 1 sqrt, 1 atan2, 2 select
+    ops: 5 mul, 1 div, 1 sqrt, 1 acos, 2 select
     """
     M = _ieee(M)
     with _np.errstate(divide='ignore', invalid='ignore'):
@@ -189,11 +189,11 @@ def log_motor(M):
         _t2 = _t1 * _d4
         _t3 = _t2 * _d4
         _t4 = _t3 * _d4
-        _d5 = _np.sqrt(_d4)
-        _d6 = _np.arctan2(_d5, M[0])
-        _d7 = _np.where(M[0] < 0.0, _d6 - 3.141592653589793, _d6)
-        _d8 = 1.0 / _d5
-        _d9 = _d7 * _d8
+        _d5 = _np.arccos(M[0])
+        _d6 = _np.where(M[0] < 0.0, _d5 - 3.141592653589793, _d5)
+        _d7 = 1.0 / _d4
+        _d8 = _np.sqrt(_d7)
+        _d9 = _d6 * _d8
         _d10 = _np.where(_d4 < 0.01, M[0] + 0.6666666666666666 * _t0 + 0.5333333333333333 * _t1 + 0.45714285714285713 * _t2 + 0.40634920634920635 * _t3 + 0.3694083694083694 * _t4 + 0.340992340992341 * (_t4 * _d4), _d9)
         return _out(M[1] * _d10, M[2] * _d10, M[3] * _d10)
 
@@ -216,7 +216,7 @@ def sqrt_motor(M):
 def interpolate_motor(M, t):
     """interpolate_motor = pow(M, t)  [assuming M:normalized]
 
-    ops: 15 mul, 2 div, 2 sqrt, 1 atan2, 1 cos, 3 select, 1 sin
+    ops: 15 mul, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
     """
     M = _ieee(M)
     t = _ieee(t)
@@ -228,11 +228,11 @@ def interpolate_motor(M, t):
         _t3 = _t2 * _d5
         _t4 = _t3 * _d5
         _t5 = _t4 * _d5
-        _d6 = _np.sqrt(_d5)
-        _d7 = _np.arctan2(_d6, M[0])
-        _d8 = _np.where(M[0] < 0.0, _d7 - 3.141592653589793, _d7)
-        _d9 = 1.0 / _d6
-        _d10 = _d8 * _d9
+        _d6 = _np.arccos(M[0])
+        _d7 = _np.where(M[0] < 0.0, _d6 - 3.141592653589793, _d6)
+        _d8 = 1.0 / _d5
+        _d9 = _np.sqrt(_d8)
+        _d10 = _d7 * _d9
         _d11 = _np.where(_d5 < 0.01, M[0] + 0.6666666666666666 * _t1 + 0.5333333333333333 * _t2 + 0.45714285714285713 * _t3 + 0.40634920634920635 * _t4 + 0.3694083694083694 * _t5 + 0.340992340992341 * (_t5 * _d5), _d10)
         _d12 = _t0 * t[0] * t[0] * _d11 * _d11
         _d13 = _np.sqrt(_d12)
@@ -250,7 +250,7 @@ def interpolate_motor(M, t):
 def log_of_exp(B):
     """log_of_exp = log(exp(B))
 
-    ops: 10 mul, 2 div, 2 sqrt, 1 atan2, 1 cos, 3 select, 1 sin
+    ops: 10 mul, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
     """
     B = _ieee(B)
     with _np.errstate(divide='ignore', invalid='ignore'):
@@ -271,11 +271,11 @@ def log_of_exp(B):
         _t7 = _t6 * _d9
         _t8 = _t7 * _d9
         _t9 = _t8 * _d9
-        _d10 = _np.sqrt(_d9)
-        _d11 = _np.arctan2(_d10, _d5)
-        _d12 = _np.where(_d5 < 0.0, _d11 - 3.141592653589793, _d11)
-        _d13 = 1.0 / _d10
-        _d14 = _d12 * _d13
+        _d10 = _np.arccos(_d5)
+        _d11 = _np.where(_d5 < 0.0, _d10 - 3.141592653589793, _d10)
+        _d12 = 1.0 / _d9
+        _d13 = _np.sqrt(_d12)
+        _d14 = _d11 * _d13
         _d15 = _np.where(_d9 < 0.01, _d5 + 0.6666666666666666 * _t5 + 0.5333333333333333 * _t6 + 0.45714285714285713 * _t7 + 0.40634920634920635 * _t8 + 0.3694083694083694 * _t9 + 0.340992340992341 * (_t9 * _d9), _d14)
         return _out(B[0] * _d8 * _d15, B[1] * _d8 * _d15, B[2] * _d8 * _d15)
 
@@ -283,7 +283,7 @@ def log_of_exp(B):
 def exp_of_log(M):
     """exp_of_log = exp(log(M))  [assuming M:normalized]
 
-    ops: 10 mul, 2 div, 2 sqrt, 1 atan2, 1 cos, 3 select, 1 sin
+    ops: 10 mul, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
     """
     M = _ieee(M)
     with _np.errstate(divide='ignore', invalid='ignore'):
@@ -294,11 +294,11 @@ def exp_of_log(M):
         _t3 = _t2 * _d4
         _t4 = _t3 * _d4
         _t5 = _t4 * _d4
-        _d5 = _np.sqrt(_d4)
-        _d6 = _np.arctan2(_d5, M[0])
-        _d7 = _np.where(M[0] < 0.0, _d6 - 3.141592653589793, _d6)
-        _d8 = 1.0 / _d5
-        _d9 = _d7 * _d8
+        _d5 = _np.arccos(M[0])
+        _d6 = _np.where(M[0] < 0.0, _d5 - 3.141592653589793, _d5)
+        _d7 = 1.0 / _d4
+        _d8 = _np.sqrt(_d7)
+        _d9 = _d6 * _d8
         _d10 = _np.where(_d4 < 0.01, M[0] + 0.6666666666666666 * _t1 + 0.5333333333333333 * _t2 + 0.45714285714285713 * _t3 + 0.40634920634920635 * _t4 + 0.3694083694083694 * _t5 + 0.340992340992341 * (_t5 * _d4), _d9)
         _d11 = _t0 * _d10 * _d10
         _d12 = _np.sqrt(_d11)
@@ -1356,15 +1356,11 @@ def lc_motor_motor(a, b):
 def motor_on_line(V, X):
     """motor_on_line = V >> X  [assuming V:normalized]
 
-    ops: 14 mul, 8 add, 1 neg
+    ops: 11 mul, 6 add
     """
-    _d7 = V[1] * X[1] - V[2] * X[2]
-    _d8 = V[3] * X[2]
-    _d9 = -(V[3] * X[1])
-    _d10 = 2.0 * (V[0] * _d7 + V[1] * _d8 - V[2] * _d9) + X[0]
-    _d11 = 2.0 * (V[0] * _d8 + V[3] * _d9) + X[1]
-    _d12 = 2.0 * (V[0] * _d9 - V[3] * _d8) + X[2]
-    return _out(_d10, _d11, _d12)
+    _d7 = V[0] * X[1] + V[3] * X[2]
+    _d8 = V[3] * X[1] - V[0] * X[2]
+    return _out(2.0 * (V[1] * _d7 + V[2] * _d8) + X[0], X[1] - 2.0 * (V[3] * _d8), X[2] - 2.0 * (V[3] * _d7))
 
 
 def motor_on_point(V, X):

@@ -188,13 +188,13 @@ pub fn line_parallel_through_point(l: Line, P: Point) -> Line {
     Line { e0: _d11, e1: _d12, e2: _d13 }
 }
 /// point_projected_on_line = inverse(l) * (l | P)
-/// ops: 15 mul, 5 add, 1 div
+/// ops: 14 mul, 4 add, 1 neg, 1 div
 #[inline]
 pub fn point_projected_on_line(l: Line, P: Point) -> Point {
-    let _t0 = l.e2 * l.e2;
-    let _t1 = l.e1 * l.e1 + _t0;
-    let _d6 = 1.0_f64 / _t1;
-    Point { e01: _d6 * (l.e1 * (l.e1 * P.e01 - l.e2 * P.e20) - l.e0 * l.e2 * P.e12), e20: _d6 * (_t0 * P.e20 - l.e1 * (l.e2 * P.e01 + l.e0 * P.e12)), e12: P.e12 * (_d6 * _t1) }
+    let _t0 = l.e1 * l.e1 + l.e2 * l.e2;
+    let _d6 = 1.0_f64 / _t0;
+    let _d7 = l.e1 * P.e01 - l.e2 * P.e20;
+    Point { e01: _d6 * (l.e1 * _d7 - l.e0 * l.e2 * P.e12), e20: -(_d6 * (l.e0 * l.e1 * P.e12 + l.e2 * _d7)), e12: P.e12 * (_d6 * _t0) }
 }
 /// distance_points = norm(P & Q)  [assuming P:unit, Q:unit]
 /// ops: 6 mul, 5 add, 1 sqrt
@@ -220,7 +220,7 @@ pub fn exp_bivector(B: Bivector) -> Motor {
     Motor { s: _d5, e01: B.e01 * _d8, e20: B.e20 * _d8, e12: B.e12 * _d8 }
 }
 /// log_motor = log(M)  [assuming M:normalized]
-/// ops: 5 mul, 1 div, 1 sqrt, 1 atan2, 2 select
+/// ops: 5 mul, 1 div, 1 sqrt, 1 acos, 2 select
 #[inline]
 pub fn log_motor(M: Motor) -> Point {
     let _d4 = M.e12 * M.e12;
@@ -229,11 +229,11 @@ pub fn log_motor(M: Motor) -> Point {
     let _t2 = _t1 * _d4;
     let _t3 = _t2 * _d4;
     let _t4 = _t3 * _d4;
-    let _d5 = (_d4).sqrt();
-    let _d6 = (_d5).atan2(M.s);
-    let _d7 = (if M.s < 0.0_f64 { _d6 - 3.141592653589793_f64 } else { _d6 });
-    let _d8 = 1.0_f64 / _d5;
-    let _d9 = _d7 * _d8;
+    let _d5 = (M.s).acos();
+    let _d6 = (if M.s < 0.0_f64 { _d5 - 3.141592653589793_f64 } else { _d5 });
+    let _d7 = 1.0_f64 / _d4;
+    let _d8 = (_d7).sqrt();
+    let _d9 = _d6 * _d8;
     let _d10 = (if _d4 < 0.01_f64 { M.s + 0.6666666666666666_f64 * _t0 + 0.5333333333333333_f64 * _t1 + 0.45714285714285713_f64 * _t2 + 0.40634920634920635_f64 * _t3 + 0.3694083694083694_f64 * _t4 + 0.340992340992341_f64 * (_t4 * _d4) } else { _d9 });
     Point { e01: M.e01 * _d10, e20: M.e20 * _d10, e12: M.e12 * _d10 }
 }
@@ -249,7 +249,7 @@ pub fn sqrt_motor(M: Motor) -> Motor {
     Motor { s: _d6 * _d8, e01: M.e01 * _d8, e20: M.e20 * _d8, e12: M.e12 * _d8 }
 }
 /// interpolate_motor = pow(M, t)  [assuming M:normalized]
-/// ops: 15 mul, 2 div, 2 sqrt, 1 atan2, 1 cos, 3 select, 1 sin
+/// ops: 15 mul, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 #[inline]
 pub fn interpolate_motor(M: Motor, t: Scalar) -> Motor {
     let _t0 = M.e12 * M.e12;
@@ -259,11 +259,11 @@ pub fn interpolate_motor(M: Motor, t: Scalar) -> Motor {
     let _t3 = _t2 * _d5;
     let _t4 = _t3 * _d5;
     let _t5 = _t4 * _d5;
-    let _d6 = (_d5).sqrt();
-    let _d7 = (_d6).atan2(M.s);
-    let _d8 = (if M.s < 0.0_f64 { _d7 - 3.141592653589793_f64 } else { _d7 });
-    let _d9 = 1.0_f64 / _d6;
-    let _d10 = _d8 * _d9;
+    let _d6 = (M.s).acos();
+    let _d7 = (if M.s < 0.0_f64 { _d6 - 3.141592653589793_f64 } else { _d6 });
+    let _d8 = 1.0_f64 / _d5;
+    let _d9 = (_d8).sqrt();
+    let _d10 = _d7 * _d9;
     let _d11 = (if _d5 < 0.01_f64 { M.s + 0.6666666666666666_f64 * _t1 + 0.5333333333333333_f64 * _t2 + 0.45714285714285713_f64 * _t3 + 0.40634920634920635_f64 * _t4 + 0.3694083694083694_f64 * _t5 + 0.340992340992341_f64 * (_t5 * _d5) } else { _d10 });
     let _d12 = _t0 * t.s * t.s * _d11 * _d11;
     let _d13 = (_d12).sqrt();
@@ -278,7 +278,7 @@ pub fn interpolate_motor(M: Motor, t: Scalar) -> Motor {
     Motor { s: _d14, e01: M.e01 * t.s * _d11 * _d17, e20: M.e20 * t.s * _d11 * _d17, e12: M.e12 * t.s * _d11 * _d17 }
 }
 /// log_of_exp = log(exp(B))
-/// ops: 10 mul, 2 div, 2 sqrt, 1 atan2, 1 cos, 3 select, 1 sin
+/// ops: 10 mul, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 #[inline]
 pub fn log_of_exp(B: Bivector) -> Point {
     let _t0 = B.e12 * B.e12;
@@ -298,16 +298,16 @@ pub fn log_of_exp(B: Bivector) -> Point {
     let _t7 = _t6 * _d9;
     let _t8 = _t7 * _d9;
     let _t9 = _t8 * _d9;
-    let _d10 = (_d9).sqrt();
-    let _d11 = (_d10).atan2(_d5);
-    let _d12 = (if _d5 < 0.0_f64 { _d11 - 3.141592653589793_f64 } else { _d11 });
-    let _d13 = 1.0_f64 / _d10;
-    let _d14 = _d12 * _d13;
+    let _d10 = (_d5).acos();
+    let _d11 = (if _d5 < 0.0_f64 { _d10 - 3.141592653589793_f64 } else { _d10 });
+    let _d12 = 1.0_f64 / _d9;
+    let _d13 = (_d12).sqrt();
+    let _d14 = _d11 * _d13;
     let _d15 = (if _d9 < 0.01_f64 { _d5 + 0.6666666666666666_f64 * _t5 + 0.5333333333333333_f64 * _t6 + 0.45714285714285713_f64 * _t7 + 0.40634920634920635_f64 * _t8 + 0.3694083694083694_f64 * _t9 + 0.340992340992341_f64 * (_t9 * _d9) } else { _d14 });
     Point { e01: B.e01 * _d8 * _d15, e20: B.e20 * _d8 * _d15, e12: B.e12 * _d8 * _d15 }
 }
 /// exp_of_log = exp(log(M))  [assuming M:normalized]
-/// ops: 10 mul, 2 div, 2 sqrt, 1 atan2, 1 cos, 3 select, 1 sin
+/// ops: 10 mul, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 #[inline]
 pub fn exp_of_log(M: Motor) -> Motor {
     let _t0 = M.e12 * M.e12;
@@ -317,11 +317,11 @@ pub fn exp_of_log(M: Motor) -> Motor {
     let _t3 = _t2 * _d4;
     let _t4 = _t3 * _d4;
     let _t5 = _t4 * _d4;
-    let _d5 = (_d4).sqrt();
-    let _d6 = (_d5).atan2(M.s);
-    let _d7 = (if M.s < 0.0_f64 { _d6 - 3.141592653589793_f64 } else { _d6 });
-    let _d8 = 1.0_f64 / _d5;
-    let _d9 = _d7 * _d8;
+    let _d5 = (M.s).acos();
+    let _d6 = (if M.s < 0.0_f64 { _d5 - 3.141592653589793_f64 } else { _d5 });
+    let _d7 = 1.0_f64 / _d4;
+    let _d8 = (_d7).sqrt();
+    let _d9 = _d6 * _d8;
     let _d10 = (if _d4 < 0.01_f64 { M.s + 0.6666666666666666_f64 * _t1 + 0.5333333333333333_f64 * _t2 + 0.45714285714285713_f64 * _t3 + 0.40634920634920635_f64 * _t4 + 0.3694083694083694_f64 * _t5 + 0.340992340992341_f64 * (_t5 * _d4) } else { _d9 });
     let _d11 = _t0 * _d10 * _d10;
     let _d12 = (_d11).sqrt();
@@ -1116,16 +1116,12 @@ pub fn lc_motor_motor(a: Motor, b: Motor) -> Motor {
     Motor { s: a.s * b.s - a.e12 * b.e12, e01: a.s * b.e01, e20: a.s * b.e20, e12: a.s * b.e12 }
 }
 /// motor_on_line = V >> X  [assuming V:normalized]
-/// ops: 14 mul, 8 add, 1 neg
+/// ops: 11 mul, 6 add
 #[inline]
 pub fn motor_on_line(V: Motor, X: Line) -> Line {
-    let _d7 = V.e01 * X.e1 - V.e20 * X.e2;
-    let _d8 = V.e12 * X.e2;
-    let _d9 = -(V.e12 * X.e1);
-    let _d10 = 2.0_f64 * (V.s * _d7 + V.e01 * _d8 - V.e20 * _d9) + X.e0;
-    let _d11 = 2.0_f64 * (V.s * _d8 + V.e12 * _d9) + X.e1;
-    let _d12 = 2.0_f64 * (V.s * _d9 - V.e12 * _d8) + X.e2;
-    Line { e0: _d10, e1: _d11, e2: _d12 }
+    let _d7 = V.s * X.e1 + V.e12 * X.e2;
+    let _d8 = V.e12 * X.e1 - V.s * X.e2;
+    Line { e0: 2.0_f64 * (V.e01 * _d7 + V.e20 * _d8) + X.e0, e1: X.e1 - 2.0_f64 * (V.e12 * _d8), e2: X.e2 - 2.0_f64 * (V.e12 * _d7) }
 }
 /// motor_on_point = V >> X  [assuming V:normalized]
 /// ops: 10 mul, 6 add

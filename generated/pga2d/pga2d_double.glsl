@@ -103,13 +103,13 @@ pga2d_line pga2d_line_parallel_through_point(pga2d_line l, pga2d_point P)
     return pga2d_line(_d11, _d12, _d13);
 }
 // point_projected_on_line = inverse(l) * (l | P)
-// ops: 15 mul, 5 add, 1 div
+// ops: 14 mul, 4 add, 1 neg, 1 div
 pga2d_point pga2d_point_projected_on_line(pga2d_line l, pga2d_point P)
 {
-    double _t0 = l.e2 * l.e2;
-    double _t1 = l.e1 * l.e1 + _t0;
-    double _d6 = 1.0lf / _t1;
-    return pga2d_point(_d6 * (l.e1 * (l.e1 * P.e01 - l.e2 * P.e20) - l.e0 * l.e2 * P.e12), _d6 * (_t0 * P.e20 - l.e1 * (l.e2 * P.e01 + l.e0 * P.e12)), P.e12 * (_d6 * _t1));
+    double _t0 = l.e1 * l.e1 + l.e2 * l.e2;
+    double _d6 = 1.0lf / _t0;
+    double _d7 = l.e1 * P.e01 - l.e2 * P.e20;
+    return pga2d_point(_d6 * (l.e1 * _d7 - l.e0 * l.e2 * P.e12), -(_d6 * (l.e0 * l.e1 * P.e12 + l.e2 * _d7)), P.e12 * (_d6 * _t0));
 }
 // distance_points = norm(P & Q)  [assuming P:unit, Q:unit]
 // ops: 6 mul, 5 add, 1 sqrt
@@ -910,16 +910,12 @@ pga2d_motor pga2d_lc_motor_motor(pga2d_motor a, pga2d_motor b)
     return pga2d_motor(a.s * b.s - a.e12 * b.e12, a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 // motor_on_line = V >> X  [assuming V:normalized]
-// ops: 14 mul, 8 add, 1 neg
+// ops: 11 mul, 6 add
 pga2d_line pga2d_motor_on_line(pga2d_motor V, pga2d_line X)
 {
-    double _d7 = V.e01 * X.e1 - V.e20 * X.e2;
-    double _d8 = V.e12 * X.e2;
-    double _d9 = -(V.e12 * X.e1);
-    double _d10 = 2.0lf * (V.s * _d7 + V.e01 * _d8 - V.e20 * _d9) + X.e0;
-    double _d11 = 2.0lf * (V.s * _d8 + V.e12 * _d9) + X.e1;
-    double _d12 = 2.0lf * (V.s * _d9 - V.e12 * _d8) + X.e2;
-    return pga2d_line(_d10, _d11, _d12);
+    double _d7 = V.s * X.e1 + V.e12 * X.e2;
+    double _d8 = V.e12 * X.e1 - V.s * X.e2;
+    return pga2d_line(2.0lf * (V.e01 * _d7 + V.e20 * _d8) + X.e0, X.e1 - 2.0lf * (V.e12 * _d8), X.e2 - 2.0lf * (V.e12 * _d7));
 }
 // motor_on_point = V >> X  [assuming V:normalized]
 // ops: 10 mul, 6 add

@@ -166,45 +166,32 @@ pga3d_point pga3d_point_repositioned(pga3d_point X, pga3d_point P)
     return pga3d_point(_t0 * P.e123 * _d8, _t0 * P.e032 * _d8, _t0 * P.e013 * _d8, _t0 * P.e021 * _d8);
 }
 // plane_projected_on_line = (p | L) / L
-// ops: 74 mul, 39 add, 1 neg, 1 div
+// ops: 34 mul, 15 add, 2 neg, 1 div
 pga3d_flector pga3d_plane_projected_on_line(pga3d_plane p, pga3d_line L)
 {
-    float _t0 = L.e12 * L.e12;
-    float _d14 = 1.0 / (L.e23 * L.e23 + L.e31 * L.e31 + _t0);
-    float _d10 = p.e2 * L.e23 - p.e1 * L.e31;
-    float _d11 = p.e1 * L.e12 - p.e3 * L.e23;
-    float _d13 = p.e3 * L.e31 - p.e2 * L.e12;
-    float _t2 = L.e31 * L.e02;
-    float _t3 = L.e12 * L.e03;
-    float _t6 = _d13 * (_t2 + _t3);
-    float _t7 = L.e02 * _d10;
-    float _t8 = L.e03 * _d11;
-    float _d20 = _d14 * (L.e03 * _d10 + L.e02 * _d11 + L.e01 * _d13 - 2.0 * (_d14 * (L.e23 * (L.e01 * (L.e12 * _d10 + L.e31 * _d11 + L.e23 * _d13) + _t6) + L.e31 * (L.e12 * (_t7 + _t8) + _t2 * _d11) + _t0 * L.e03 * _d10)));
-    float _d17 = _d14 * (L.e12 * _d11 - L.e31 * _d10);
-    float _d15 = _d14 * (L.e23 * _d10 - L.e12 * _d13);
-    float _d21 = _d14 * (L.e31 * _d13 - L.e23 * _d11);
-    float _t1 = L.e23 * L.e01;
-    float _t4 = _t1 + _t2 + _t3;
-    float _t5 = _d10 * _t4;
-    float _d12 = -(p.e1 * L.e01 + p.e2 * L.e02 + p.e3 * L.e03);
-    float _d18 = _d14 * (2.0 * (_d14 * (L.e31 * (L.e12 * L.e02 * _d11 - _t5) + L.e12 * (_d11 * (_t1 + _t3)))) + _t7 + L.e23 * _d12 - _t8);
-    float _d16 = _d14 * (2.0 * (_d14 * (L.e23 * (_t5 - L.e12 * L.e01 * _d13) - L.e12 * _t6)) + L.e31 * _d12 + L.e03 * _d13 - L.e01 * _d10);
-    float _d22 = _d14 * (2.0 * (_d14 * (L.e23 * (L.e31 * L.e01 * _d13 - _d11 * _t4) + L.e31 * _t6)) + L.e01 * _d11 + L.e12 * _d12 - L.e02 * _d13);
-    return pga3d_flector(_d20, _d17, _d15, _d21, 0.0, _d18, _d16, _d22);
+    float _d10 = 1.0 / (L.e23 * L.e23 + L.e31 * L.e31 + L.e12 * L.e12);
+    float _d12 = p.e2 * L.e23 - p.e1 * L.e31;
+    float _d14 = p.e3 * L.e31 - p.e2 * L.e12;
+    float _d13 = p.e3 * L.e23 - p.e1 * L.e12;
+    float _d15 = L.e31 * _d12 + L.e12 * _d13;
+    float _t0 = _d10 * _d15;
+    float _d16 = L.e23 * _d12 - L.e12 * _d14;
+    float _t1 = _d10 * _d16;
+    float _d17 = L.e23 * _d13 + L.e31 * _d14;
+    float _t2 = _d10 * _d17;
+    float _d11 = L.e23 * L.e01 + L.e31 * L.e02 + L.e12 * L.e03;
+    return pga3d_flector(_d10 * (L.e03 * _d12 + L.e01 * _d14 - L.e02 * _d13), -_t0, _t1, _t2, 0.0, -(_d10 * (_d11 * (p.e1 + 2.0 * _t0))), _d10 * (_d11 * (2.0 * _t1 - p.e2)), _d10 * (_d11 * (2.0 * _t2 - p.e3)));
 }
 // point_projected_on_line = inverse(L) * (L | P)
-// ops: 38 mul, 21 add, 1 div
+// ops: 31 mul, 13 add, 1 div
 pga3d_flector pga3d_point_projected_on_line(pga3d_line L, pga3d_point P)
 {
-    float _t0 = L.e31 * L.e31;
-    float _t1 = L.e12 * L.e12;
-    float _t2 = L.e23 * L.e23 + _t0 + _t1;
-    float _d10 = 1.0 / _t2;
-    float _t3 = L.e23 * L.e01;
-    float _t4 = L.e31 * L.e02;
-    float _t5 = L.e12 * L.e03;
-    float _t6 = L.e23 * P.e032 + L.e31 * P.e013 + L.e12 * P.e021;
-    return pga3d_flector(P.e123 * (_d10 * (_t3 + _t4 + _t5 - 2.0 * (_d10 * (L.e23 * (L.e23 * (_t3 + _t4 + _t5) + L.e01 * (_t0 + _t1)) + L.e31 * (L.e31 * (_t4 + _t5) + _t1 * L.e02) + _t1 * L.e12 * L.e03)))), 0.0, 0.0, 0.0, P.e123 * (_d10 * _t2), _d10 * (L.e23 * _t6 + P.e123 * (L.e31 * L.e03 - L.e12 * L.e02)), _d10 * (L.e31 * _t6 + P.e123 * (L.e12 * L.e01 - L.e23 * L.e03)), _d10 * (L.e12 * _t6 + P.e123 * (L.e23 * L.e02 - L.e31 * L.e01)));
+    float _t0 = L.e23 * L.e23 + L.e31 * L.e31 + L.e12 * L.e12;
+    float _d10 = 1.0 / _t0;
+    float _d13 = _t0;
+    float _d11 = 1.0 - 2.0 * (_d10 * _d13);
+    float _d12 = L.e23 * P.e032 + L.e31 * P.e013 + L.e12 * P.e021;
+    return pga3d_flector(P.e123 * (_d10 * (_d11 * (L.e23 * L.e01 + L.e31 * L.e02 + L.e12 * L.e03))), 0.0, 0.0, 0.0, P.e123 * _d10 * _d13, _d10 * (P.e123 * (L.e31 * L.e03 - L.e12 * L.e02) + L.e23 * _d12), _d10 * (P.e123 * (L.e12 * L.e01 - L.e23 * L.e03) + L.e31 * _d12), _d10 * (P.e123 * (L.e23 * L.e02 - L.e31 * L.e01) + L.e12 * _d12));
 }
 // point_projected_on_plane = inverse(p) * (p | P)
 // ops: 18 mul, 14 add, 1 div
@@ -304,30 +291,29 @@ pga3d_motor pga3d_exp_bivector(pga3d_bivector B)
     return pga3d_motor(_d9, B.e23 * _d12, B.e31 * _d12, B.e12 * _d12, B.e01 * _d12 - B.e23 * _d15, B.e02 * _d12 - B.e31 * _d15, B.e03 * _d12 - B.e12 * _d15, _d7 * _d12);
 }
 // log_motor = log(M)  [assuming M:normalized]
-// ops: 17 mul, 6 add, 1 div, 1 sqrt, 1 atan2, 3 select
+// ops: 14 mul, 5 add, 1 div, 1 sqrt, 1 acos, 3 select
 pga3d_line pga3d_log_motor(pga3d_motor M)
 {
-    float _d8 = M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12;
-    float _t0 = M.s * _d8;
-    float _t1 = _t0 * _d8;
-    float _t2 = _t1 * _d8;
-    float _t3 = _t2 * _d8;
-    float _t4 = _t3 * _d8;
-    float _d10 = sqrt(_d8);
-    float _d11 = atan(_d10, M.s);
+    float _d10 = 1.0 - M.s * M.s;
+    float _t0 = M.s * _d10;
+    float _t1 = _t0 * _d10;
+    float _t2 = _t1 * _d10;
+    float _t3 = _t2 * _d10;
+    float _t4 = _t3 * _d10;
+    float _d11 = atan(sqrt((1.0 - (M.s)) * (1.0 + (M.s))), (M.s));
     float _d12 = (M.s < 0.0 ? _d11 - 3.141592653589793 : _d11);
     float _d13 = 1.0 / _d10;
-    float _d14 = _d12 * _d13;
-    float _d15 = (_d8 < 0.01 ? M.s + 0.6666666666666666 * _t0 + 0.5333333333333333 * _t1 + 0.45714285714285713 * _t2 + 0.40634920634920635 * _t3 + 0.3694083694083694 * _t4 + 0.340992340992341 * (_t4 * _d8) : _d14);
-    float _t5 = _d8 * _d8;
-    float _t6 = _t5 * _d8;
-    float _t7 = _t6 * _d8;
-    float _t8 = _t7 * _d8;
-    float _d16 = _d13 * _d13;
-    float _d17 = M.s * _d15 * _d16 - _d16;
-    float _d18 = (_d8 < 0.01 ? -(0.3333333333333333 + 0.13333333333333333 * _d8 + 0.0761904761904762 * _t5 + 0.050793650793650794 * _t6 + 0.03694083694083694 * _t7 + 0.028416028416028416 * _t8 + 0.022732822732822733 * (_t8 * _d8)) : _d17);
+    float _d14 = sqrt(_d13);
+    float _d15 = _d12 * _d14;
+    float _d16 = (_d10 < 0.01 ? M.s + 0.6666666666666666 * _t0 + 0.5333333333333333 * _t1 + 0.45714285714285713 * _t2 + 0.40634920634920635 * _t3 + 0.3694083694083694 * _t4 + 0.340992340992341 * (_t4 * _d10) : _d15);
+    float _t5 = _d10 * _d10;
+    float _t6 = _t5 * _d10;
+    float _t7 = _t6 * _d10;
+    float _t8 = _t7 * _d10;
+    float _d17 = M.s * _d13 * _d16 - _d13;
+    float _d18 = (_d10 < 0.01 ? -(0.3333333333333333 + 0.13333333333333333 * _d10 + 0.0761904761904762 * _t5 + 0.050793650793650794 * _t6 + 0.03694083694083694 * _t7 + 0.028416028416028416 * _t8 + 0.022732822732822733 * (_t8 * _d10)) : _d17);
     float _d19 = M.e0123 * _d18;
-    return pga3d_line(M.e23 * _d15, M.e31 * _d15, M.e12 * _d15, M.e01 * _d15 - M.e23 * _d19, M.e02 * _d15 - M.e31 * _d19, M.e03 * _d15 - M.e12 * _d19);
+    return pga3d_line(M.e23 * _d16, M.e31 * _d16, M.e12 * _d16, M.e01 * _d16 - M.e23 * _d19, M.e02 * _d16 - M.e31 * _d19, M.e03 * _d16 - M.e12 * _d19);
 }
 // sqrt_motor = sqrt(M)  [assuming M:normalized]
 // ops: 18 mul, 5 add, 1 div, 1 sqrt, 1 select
@@ -342,36 +328,35 @@ pga3d_motor pga3d_sqrt_motor(pga3d_motor M)
     return pga3d_motor(_d11 * _d13, M.e23 * _d13, M.e31 * _d13, M.e12 * _d13, M.e01 * _d13 + M.e23 * M.e0123 * _d14, M.e02 * _d13 + M.e31 * M.e0123 * _d14, M.e03 * _d13 + M.e12 * M.e0123 * _d14, M.e0123 * (_d13 - _d11 * _d14));
 }
 // interpolate_motor = pow(M, t)  [assuming M:normalized]
-// ops: 45 mul, 11 add, 3 div, 2 sqrt, 1 atan2, 1 cos, 5 select, 1 sin
+// ops: 44 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 5 select, 1 sin
 pga3d_motor pga3d_interpolate_motor(pga3d_motor M, pga3d_scalar t)
 {
     float _t0 = M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12;
     float _d9 = _t0;
-    float _d11 = sqrt(_d9);
-    float _d12 = atan(_d11, M.s);
-    float _d13 = (M.s < 0.0 ? _d12 - 3.141592653589793 : _d12);
-    float _d14 = 1.0 / _d11;
-    float _d15 = _d13 * _d14;
+    float _d11 = atan(sqrt((1.0 - (M.s)) * (1.0 + (M.s))), (M.s));
+    float _d12 = (M.s < 0.0 ? _d11 - 3.141592653589793 : _d11);
+    float _d13 = 1.0 / _d9;
+    float _d14 = sqrt(_d13);
+    float _d15 = _d12 * _d14;
     float _d16 = (_d9 < 0.01 ? M.s * (_d9 * (_d9 * (_d9 * (_d9 * (_d9 * (0.3694083694083694 + 0.340992340992341 * _d9) + 0.40634920634920635) + 0.45714285714285713) + 0.5333333333333333) + 0.6666666666666666) + 1.0) : _d15);
-    float _d21 = t.s * (t.s * (_d16 * (_d16 * _t0)));
-    float _d23 = sqrt(_d21);
-    float _d24 = cos(_d23);
-    float _d25 = sin(_d23);
-    float _d26 = _d25 / _d23;
-    float _d27 = (_d21 < 0.01 ? _d21 * (_d21 * (_d21 * (_d21 * (_d21 * (1.6059043836821613e-10 * _d21 - 2.505210838544172e-08) + 2.7557319223985893e-06) - 0.0001984126984126984) + 0.008333333333333333) - 0.16666666666666666) + 1.0 : _d26);
-    float _d17 = _d14 * _d14;
-    float _d18 = _d17 * (M.s * _d16 - 1.0);
-    float _d19 = (_d9 < 0.01 ? -(_d9 * (_d9 * (_d9 * (_d9 * (_d9 * (0.028416028416028416 + 0.022732822732822733 * _d9) + 0.03694083694083694) + 0.050793650793650794) + 0.0761904761904762) + 0.13333333333333333) + 0.3333333333333333) : _d18);
-    float _d20 = M.e0123 * _d19;
-    float _d22 = t.s * (t.s * (_d16 * (_d16 * (M.e23 * M.e01 + M.e31 * M.e02 + M.e12 * M.e03) - _d20 * _t0)));
-    float _d28 = (_d27 - _d24) / _d21;
-    float _d29 = (_d21 < 0.01 ? _d21 * (_d21 * (_d21 * (_d21 * (_d21 * (1.0706029224547743e-11 * _d21 - 1.9270852604185937e-09) + 2.505210838544172e-07) - 2.2045855379188714e-05) + 0.0011904761904761906) - 0.03333333333333333) + 0.3333333333333333 : _d28);
-    float _d30 = _d22 * _d29;
-    float _t1 = _d20 * _d27 + _d16 * _d30;
-    return pga3d_motor(_d24, M.e23 * t.s * _d16 * _d27, M.e31 * t.s * _d16 * _d27, M.e12 * t.s * _d16 * _d27, t.s * (M.e01 * _d16 * _d27 - M.e23 * _t1), t.s * (M.e02 * _d16 * _d27 - M.e31 * _t1), t.s * (M.e03 * _d16 * _d27 - M.e12 * _t1), _d22 * _d27);
+    float _d20 = t.s * (t.s * (_d16 * (_d16 * _t0)));
+    float _d22 = sqrt(_d20);
+    float _d23 = cos(_d22);
+    float _d24 = sin(_d22);
+    float _d25 = _d24 / _d22;
+    float _d26 = (_d20 < 0.01 ? _d20 * (_d20 * (_d20 * (_d20 * (_d20 * (1.6059043836821613e-10 * _d20 - 2.505210838544172e-08) + 2.7557319223985893e-06) - 0.0001984126984126984) + 0.008333333333333333) - 0.16666666666666666) + 1.0 : _d25);
+    float _d17 = _d13 * (M.s * _d16 - 1.0);
+    float _d18 = (_d9 < 0.01 ? -(_d9 * (_d9 * (_d9 * (_d9 * (_d9 * (0.028416028416028416 + 0.022732822732822733 * _d9) + 0.03694083694083694) + 0.050793650793650794) + 0.0761904761904762) + 0.13333333333333333) + 0.3333333333333333) : _d17);
+    float _d19 = M.e0123 * _d18;
+    float _d21 = t.s * (t.s * (_d16 * (_d16 * (M.e23 * M.e01 + M.e31 * M.e02 + M.e12 * M.e03) - _d19 * _t0)));
+    float _d27 = (_d26 - _d23) / _d20;
+    float _d28 = (_d20 < 0.01 ? _d20 * (_d20 * (_d20 * (_d20 * (_d20 * (1.0706029224547743e-11 * _d20 - 1.9270852604185937e-09) + 2.505210838544172e-07) - 2.2045855379188714e-05) + 0.0011904761904761906) - 0.03333333333333333) + 0.3333333333333333 : _d27);
+    float _d29 = _d21 * _d28;
+    float _t1 = _d19 * _d26 + _d16 * _d29;
+    return pga3d_motor(_d23, M.e23 * t.s * _d16 * _d26, M.e31 * t.s * _d16 * _d26, M.e12 * t.s * _d16 * _d26, t.s * (M.e01 * _d16 * _d26 - M.e23 * _t1), t.s * (M.e02 * _d16 * _d26 - M.e31 * _t1), t.s * (M.e03 * _d16 * _d26 - M.e12 * _t1), _d21 * _d26);
 }
 // log_of_exp = log(exp(B))
-// ops: 32 mul, 10 add, 3 div, 2 sqrt, 1 atan2, 1 cos, 5 select, 1 sin
+// ops: 31 mul, 10 add, 3 div, 2 sqrt, 1 acos, 1 cos, 5 select, 1 sin
 pga3d_line pga3d_log_of_exp(pga3d_bivector B)
 {
     float _t0 = B.e23 * B.e23 + B.e31 * B.e31 + B.e12 * B.e12;
@@ -382,54 +367,52 @@ pga3d_line pga3d_log_of_exp(pga3d_bivector B)
     float _d12 = (_d6 < 0.01 ? _d6 * (_d6 * (_d6 * (_d6 * (_d6 * (1.6059043836821613e-10 * _d6 - 2.505210838544172e-08) + 2.7557319223985893e-06) - 0.0001984126984126984) + 0.008333333333333333) - 0.16666666666666666) + 1.0 : _d11);
     float _d16 = _d12 * (_d12 * _t0);
     float _d9 = cos(_d8);
-    float _d18 = sqrt(_d16);
-    float _d19 = atan(_d18, _d9);
-    float _d20 = (_d9 < 0.0 ? _d19 - 3.141592653589793 : _d19);
-    float _d21 = 1.0 / _d18;
-    float _d22 = _d20 * _d21;
+    float _d18 = atan(sqrt((1.0 - (_d9)) * (1.0 + (_d9))), (_d9));
+    float _d19 = (_d9 < 0.0 ? _d18 - 3.141592653589793 : _d18);
+    float _d20 = 1.0 / _d16;
+    float _d21 = sqrt(_d20);
+    float _d22 = _d19 * _d21;
     float _d23 = (_d16 < 0.01 ? _d9 * (_d16 * (_d16 * (_d16 * (_d16 * (_d16 * (0.3694083694083694 + 0.340992340992341 * _d16) + 0.40634920634920635) + 0.45714285714285713) + 0.5333333333333333) + 0.6666666666666666) + 1.0) : _d22);
     float _d7 = B.e23 * B.e01 + B.e31 * B.e02 + B.e12 * B.e03;
     float _d13 = (_d12 - _d9) / _d6;
     float _d14 = (_d6 < 0.01 ? _d6 * (_d6 * (_d6 * (_d6 * (_d6 * (1.0706029224547743e-11 * _d6 - 1.9270852604185937e-09) + 2.505210838544172e-07) - 2.2045855379188714e-05) + 0.0011904761904761906) - 0.03333333333333333) + 0.3333333333333333 : _d13);
     float _d15 = _d7 * _d14;
-    float _d24 = _d21 * _d21;
-    float _d25 = _d24 * (_d9 * _d23 - 1.0);
-    float _d26 = (_d16 < 0.01 ? -(_d16 * (_d16 * (_d16 * (_d16 * (_d16 * (0.028416028416028416 + 0.022732822732822733 * _d16) + 0.03694083694083694) + 0.050793650793650794) + 0.0761904761904762) + 0.13333333333333333) + 0.3333333333333333) : _d25);
-    float _d27 = _d7 * _d12 * _d26;
-    float _t1 = _d15 * _d23 + _d12 * _d27;
+    float _d24 = _d20 * (_d9 * _d23 - 1.0);
+    float _d25 = (_d16 < 0.01 ? -(_d16 * (_d16 * (_d16 * (_d16 * (_d16 * (0.028416028416028416 + 0.022732822732822733 * _d16) + 0.03694083694083694) + 0.050793650793650794) + 0.0761904761904762) + 0.13333333333333333) + 0.3333333333333333) : _d24);
+    float _d26 = _d7 * _d12 * _d25;
+    float _t1 = _d15 * _d23 + _d12 * _d26;
     return pga3d_line(B.e23 * _d12 * _d23, B.e31 * _d12 * _d23, B.e12 * _d12 * _d23, B.e01 * _d12 * _d23 - B.e23 * _t1, B.e02 * _d12 * _d23 - B.e31 * _t1, B.e03 * _d12 * _d23 - B.e12 * _t1);
 }
 // exp_of_log = exp(log(M))  [assuming M:normalized]
-// ops: 35 mul, 11 add, 3 div, 2 sqrt, 1 atan2, 1 cos, 5 select, 1 sin
+// ops: 34 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 5 select, 1 sin
 pga3d_motor pga3d_exp_of_log(pga3d_motor M)
 {
     float _t0 = M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12;
     float _d8 = _t0;
-    float _d10 = sqrt(_d8);
-    float _d11 = atan(_d10, M.s);
-    float _d12 = (M.s < 0.0 ? _d11 - 3.141592653589793 : _d11);
-    float _d13 = 1.0 / _d10;
-    float _d14 = _d12 * _d13;
+    float _d10 = atan(sqrt((1.0 - (M.s)) * (1.0 + (M.s))), (M.s));
+    float _d11 = (M.s < 0.0 ? _d10 - 3.141592653589793 : _d10);
+    float _d12 = 1.0 / _d8;
+    float _d13 = sqrt(_d12);
+    float _d14 = _d11 * _d13;
     float _d15 = (_d8 < 0.01 ? M.s * (_d8 * (_d8 * (_d8 * (_d8 * (_d8 * (0.3694083694083694 + 0.340992340992341 * _d8) + 0.40634920634920635) + 0.45714285714285713) + 0.5333333333333333) + 0.6666666666666666) + 1.0) : _d14);
-    float _d20 = _d15 * (_d15 * _t0);
-    float _d22 = sqrt(_d20);
-    float _d23 = cos(_d22);
-    float _d24 = sin(_d22);
-    float _d25 = _d24 / _d22;
-    float _d26 = (_d20 < 0.01 ? _d20 * (_d20 * (_d20 * (_d20 * (_d20 * (1.6059043836821613e-10 * _d20 - 2.505210838544172e-08) + 2.7557319223985893e-06) - 0.0001984126984126984) + 0.008333333333333333) - 0.16666666666666666) + 1.0 : _d25);
-    float _d16 = _d13 * _d13;
-    float _d17 = _d16 * (M.s * _d15 - 1.0);
-    float _d18 = (_d8 < 0.01 ? -(_d8 * (_d8 * (_d8 * (_d8 * (_d8 * (0.028416028416028416 + 0.022732822732822733 * _d8) + 0.03694083694083694) + 0.050793650793650794) + 0.0761904761904762) + 0.13333333333333333) + 0.3333333333333333) : _d17);
-    float _d19 = M.e0123 * _d18;
-    float _d21 = _d15 * (_d15 * (M.e23 * M.e01 + M.e31 * M.e02 + M.e12 * M.e03) - _d19 * _t0);
-    float _d27 = (_d26 - _d23) / _d20;
-    float _d28 = (_d20 < 0.01 ? _d20 * (_d20 * (_d20 * (_d20 * (_d20 * (1.0706029224547743e-11 * _d20 - 1.9270852604185937e-09) + 2.505210838544172e-07) - 2.2045855379188714e-05) + 0.0011904761904761906) - 0.03333333333333333) + 0.3333333333333333 : _d27);
-    float _d29 = _d21 * _d28;
-    float _t1 = _d19 * _d26 + _d15 * _d29;
-    return pga3d_motor(_d23, M.e23 * _d15 * _d26, M.e31 * _d15 * _d26, M.e12 * _d15 * _d26, M.e01 * _d15 * _d26 - M.e23 * _t1, M.e02 * _d15 * _d26 - M.e31 * _t1, M.e03 * _d15 * _d26 - M.e12 * _t1, _d21 * _d26);
+    float _d19 = _d15 * (_d15 * _t0);
+    float _d21 = sqrt(_d19);
+    float _d22 = cos(_d21);
+    float _d23 = sin(_d21);
+    float _d24 = _d23 / _d21;
+    float _d25 = (_d19 < 0.01 ? _d19 * (_d19 * (_d19 * (_d19 * (_d19 * (1.6059043836821613e-10 * _d19 - 2.505210838544172e-08) + 2.7557319223985893e-06) - 0.0001984126984126984) + 0.008333333333333333) - 0.16666666666666666) + 1.0 : _d24);
+    float _d16 = _d12 * (M.s * _d15 - 1.0);
+    float _d17 = (_d8 < 0.01 ? -(_d8 * (_d8 * (_d8 * (_d8 * (_d8 * (0.028416028416028416 + 0.022732822732822733 * _d8) + 0.03694083694083694) + 0.050793650793650794) + 0.0761904761904762) + 0.13333333333333333) + 0.3333333333333333) : _d16);
+    float _d18 = M.e0123 * _d17;
+    float _d20 = _d15 * (_d15 * (M.e23 * M.e01 + M.e31 * M.e02 + M.e12 * M.e03) - _d18 * _t0);
+    float _d26 = (_d25 - _d22) / _d19;
+    float _d27 = (_d19 < 0.01 ? _d19 * (_d19 * (_d19 * (_d19 * (_d19 * (1.0706029224547743e-11 * _d19 - 1.9270852604185937e-09) + 2.505210838544172e-07) - 2.2045855379188714e-05) + 0.0011904761904761906) - 0.03333333333333333) + 0.3333333333333333 : _d26);
+    float _d28 = _d20 * _d27;
+    float _t1 = _d18 * _d25 + _d15 * _d28;
+    return pga3d_motor(_d22, M.e23 * _d15 * _d25, M.e31 * _d15 * _d25, M.e12 * _d15 * _d25, M.e01 * _d15 * _d25 - M.e23 * _t1, M.e02 * _d15 * _d25 - M.e31 * _t1, M.e03 * _d15 * _d25 - M.e12 * _t1, _d20 * _d25);
 }
 // sqrt_squared = sqrt(M) * sqrt(M)  [assuming M:normalized]
-// ops: 45 mul, 13 add, 1 div, 1 sqrt, 1 select
+// ops: 45 mul, 10 add, 1 neg, 1 div, 1 sqrt, 1 select
 pga3d_motor pga3d_sqrt_squared(pga3d_motor M)
 {
     float _t0 = M.e23 * M.e23;
@@ -440,10 +423,11 @@ pga3d_motor pga3d_sqrt_squared(pga3d_motor M)
     float _d11 = (M.s < 0.0 ? _d10 : 1.0 + M.s);
     float _d12 = sqrt(2.0 * _d11);
     float _d13 = 1.0 / _d12;
-    float _t3 = _d11 * _d11;
-    float _d14 = _d13 * _d13 * _d13;
-    float _t4 = M.e0123 * (4.0 * (_d11 * _d14) - 2.0 * _d13);
-    return pga3d_motor(_d13 * (_d13 * (_t3 - _t0 - _t1 - _t2)), 2.0 * (M.e23 * _d11 * _d13 * _d13), 2.0 * (M.e31 * _d11 * _d13 * _d13), 2.0 * (M.e12 * _d11 * _d13 * _d13), _d13 * (M.e23 * _t4 + 2.0 * (M.e01 * _d11 * _d13)), _d13 * (M.e31 * _t4 + 2.0 * (M.e02 * _d11 * _d13)), _d13 * (M.e12 * _t4 + 2.0 * (M.e03 * _d11 * _d13)), 2.0 * (M.e0123 * (_d13 * (_d14 * (_t0 + _t1 + _t2 - _t3) + _d13 * (M.s + _d11)))));
+    float _t3 = _d13 * _d13;
+    float _d15 = _t0 + _t1 + _t2 - _d11 * _d11;
+    float _d14 = _t3 * _d13;
+    float _d16 = _d13 - 2.0 * (_d11 * _d14);
+    return pga3d_motor(-(_t3 * _d15), 2.0 * (M.e23 * _d11 * _d13 * _d13), 2.0 * (M.e31 * _d11 * _d13 * _d13), 2.0 * (M.e12 * _d11 * _d13 * _d13), 2.0 * (_d13 * (M.e01 * _d11 * _d13 - M.e23 * M.e0123 * _d16)), 2.0 * (_d13 * (M.e02 * _d11 * _d13 - M.e31 * M.e0123 * _d16)), 2.0 * (_d13 * (M.e03 * _d11 * _d13 - M.e12 * M.e0123 * _d16)), 2.0 * (M.e0123 * (_d13 * (_d13 * (M.s + _d11) + _d14 * _d15))));
 }
 // split_euclidean_line = split(B, 0)
 // ops: 9 mul, 7 add, 4 neg, 1 div, 3 select
@@ -470,7 +454,7 @@ pga3d_translator pga3d_split_vanishing_line(pga3d_bivector B)
     return pga3d_translator(0.0, _d9, _d10, _d11);
 }
 // motor_from_points = normalize(1 + (A2 & B2 & C2)/(A2 & B2 & (normalize(1 + (A2 & B2)/(A2 & (normalize(1 + A2/A) >> B))) >> (normalize(1 + A2/A) >> C)))) * normalize(1 + (A2 & B2)/(A2 & (normalize(1 + A2/A) >> B))) * normalize(1 + A2/A)  [assuming A:unit, B:unit, C:unit, A2:unit, B2:unit, C2:unit]
-// ops: 271 mul, 221 add, 6 neg, 4 div, 2 sqrt
+// ops: 231 mul, 168 add, 13 neg, 4 div, 2 sqrt
 pga3d_motor pga3d_motor_from_points(pga3d_point A, pga3d_point B, pga3d_point C, pga3d_point A2, pga3d_point B2, pga3d_point C2)
 {
     float _d18 = A.e032 - A2.e032;
@@ -482,131 +466,90 @@ pga3d_motor pga3d_motor_from_points(pga3d_point A, pga3d_point B, pga3d_point C,
     float _d20 = A.e021 - A2.e021;
     float _d23 = _d20 - B.e021;
     float _d26 = -(A2.e021 + _d23);
-    float _t0 = _d26 * _d26;
-    float _d36 = 1.0 / (_d24 * _d24 + _d25 * _d25 + _t0);
-    float _d30 = B2.e032 - A2.e032;
-    float _d31 = A2.e013 - B2.e013;
-    float _d32 = B2.e021 - A2.e021;
-    float _t1 = _d24 * _d30 + _d25 * _d31 + _d26 * _d32;
-    float _d37 = _d36 * _t1;
-    float _t10 = 2.0 + _d37;
-    float _d39 = _d36 * (_d24 * _d31 - _d25 * _d30);
-    float _d41 = -(_d36 * (_d24 * _d32 - _d26 * _d30));
-    float _d43 = _d36 * (_d25 * _d32 - _d26 * _d31);
-    float _d45 = sqrt(_d37 * _t10 + 1.0 + _d39 * _d39 + _d41 * _d41 + _d43 * _d43);
-    float _d46 = 1.0 / _d45;
-    float _t11 = 1.0 + _d37;
-    float _d48 = _d46 * _t11;
-    float _d50 = _d39 * _d46;
-    float _d56 = _d18 - C.e032;
-    float _d33 = A2.e032 * B2.e013 - A2.e013 * B2.e032;
-    float _d35 = A2.e013 * B2.e021 - A2.e021 * B2.e013;
+    float _d36 = 1.0 / (_d24 * _d24 + _d25 * _d25 + _d26 * _d26);
+    float _d104 = A2.e032 - B2.e032;
+    float _d30 = -_d104;
+    float _d105 = A2.e013 - B2.e013;
+    float _d31 = _d105;
+    float _d106 = A2.e021 - B2.e021;
+    float _d32 = -_d106;
+    float _d97 = _d24 * _d30 + _d25 * _d31 + _d26 * _d32;
+    float _d37 = _d36 * _d97;
+    float _d101 = _d25 * _d30 - _d24 * _d31;
+    float _d39 = -(_d36 * _d101);
+    float _d102 = _d26 * _d30 - _d24 * _d32;
+    float _d41 = _d36 * _d102;
+    float _d103 = _d26 * _d31 - _d25 * _d32;
+    float _d43 = -(_d36 * _d103);
+    float _d45 = 1.0 / (_d37 * (2.0 + _d37) + 1.0 + _d39 * _d39 + _d41 * _d41 + _d43 * _d43);
+    float _d47 = sqrt(_d45);
+    float _d107 = 1.0 + _d37;
+    float _d48 = _d47 * _d107;
+    float _d98 = A2.e013 * B2.e032 - A2.e032 * B2.e013;
+    float _d28 = A2.e032 * _d23 - A2.e021 * _d21;
+    float _d99 = A2.e021 * B2.e032 - A2.e032 * B2.e021;
+    float _d34 = _d99;
     float _d27 = A2.e013 * _d21 + A2.e032 * _d22;
     float _d29 = -(A2.e021 * _d22 + A2.e013 * _d23);
-    float _t7 = _d24 * _d29;
-    float _d28 = A2.e032 * _d23 - A2.e021 * _d21;
-    float _t2 = _d25 * _d28;
-    float _t3 = _d26 * _d27;
-    float _t8 = _t7 - _t2 + _t3;
-    float _t9 = _d32 * _t8;
-    float _t4 = _d30 * (_t2 - _t3);
-    float _d42 = _d36 * (_d24 * _d33 - _d26 * _d35 - _d27 * _d30 + _d29 * _d32 + 2.0 * (_d36 * (_d24 * (_d26 * _d29 * _d30 - _t9) - _d26 * _t4)));
-    float _d47 = _d46 * _d46 * _d46;
-    float _d34 = A2.e021 * B2.e032 - A2.e032 * B2.e021;
-    float _t5 = _d27 * _d31;
-    float _t6 = _d28 * _d32;
-    float _d38 = -(_d36 * (_d24 * _d35 - _d25 * _d34 + _d26 * _d33 + _d27 * _d32 - _d28 * _d31 + _d29 * _d30 - 2.0 * (_d36 * (_t0 * _d27 * _d32 + _d24 * (_d29 * _t1 - _t4) - _d25 * (_t2 * _d31 - _d26 * (_t5 - _t6))))));
-    float _d40 = -(_d36 * (_d24 * _d34 + _d25 * _d35 - _d28 * _d30 - _d29 * _d31 - 2.0 * (_d36 * (_d24 * (_d25 * _d29 * _d30 - _d31 * _t8) - _d25 * _t4))));
-    float _t12 = _d39 * _d40;
-    float _t13 = _d41 * _d42;
-    float _d44 = _d36 * (_d25 * _d33 + _d26 * _d34 - _t5 - _t6 - 2.0 * (_d36 * (_d25 * (_d26 * _d28 * _d31 + _t9) - _d26 * (_d31 * (_t7 + _t3)))));
-    float _t14 = _d43 * _d44;
-    float _t15 = _d47 * (_d38 * _t11 - _t12 + _t13 - _t14);
-    float _d53 = _d42 * _d46 - _d41 * _t15;
-    float _d54 = _d43 * _d46;
+    float _d92 = _d26 * _d27 + _d24 * _d29 - _d25 * _d28;
+    float _t0 = _d36 * _d92;
+    float _d33 = -_d98;
+    float _d100 = A2.e021 * B2.e013 - A2.e013 * B2.e021;
+    float _d35 = -_d100;
+    float _d38 = _d36 * (_d28 * _d31 + _d25 * _d34 + 2.0 * (_t0 * _d97) - _d29 * _d30 - _d27 * _d32 - _d26 * _d33 - _d24 * _d35);
+    float _d42 = _d36 * (_d29 * _d32 + _d24 * _d33 + 2.0 * (_t0 * _d102) - _d27 * _d30 - _d26 * _d35);
+    float _d40 = _d36 * (_d28 * _d30 + _d29 * _d31 + 2.0 * (_t0 * _d101) - _d24 * _d34 - _d25 * _d35);
+    float _d44 = _d36 * (_d25 * _d33 + _d26 * _d34 + 2.0 * (_t0 * _d103) - _d27 * _d31 - _d28 * _d32);
+    float _d46 = _d45 * (_d41 * _d42 + _d38 * _d107 - _d39 * _d40 - _d43 * _d44);
+    float _d49 = _d47 * (_d38 - _d46 * _d107);
+    float _d52 = _d41 * _d47;
+    float _d50 = _d39 * _d47;
+    float _d55 = _d47 * (_d44 + _d43 * _d46);
     float _d58 = _d20 - C.e021;
-    float _d60 = _d50 * _d56 - _d53 - _d54 * _d58;
-    float _d49 = _d38 * _d46 - _d47 * (_d37 * (_d38 * _t10 - _t12 + _t13 - _t14) - _t12 + _t13 - _t14 + _d38);
-    float _d52 = _d41 * _d46;
-    float _d55 = _d43 * _t15 + _d44 * _d46;
     float _d57 = C.e013 - _d19;
     float _d59 = _d55 + _d52 * _d58 - _d50 * _d57;
-    float _d51 = _d39 * _t15 + _d40 * _d46;
+    float _d56 = _d18 - C.e032;
+    float _d53 = _d47 * (_d42 - _d41 * _d46);
+    float _d54 = _d43 * _d47;
+    float _d60 = _d50 * _d56 - _d53 - _d54 * _d58;
+    float _d51 = _d47 * (_d40 + _d39 * _d46);
     float _d61 = _d51 + _d54 * _d57 - _d52 * _d56;
-    float _d63 = 2.0 * (_d48 * _d60 + _d49 * _d52 + _d50 * _d59 - _d54 * _d61) + _d57;
-    float _t16 = B2.e013 - _d63;
-    float _d62 = 2.0 * (_d48 * _d59 + _d49 * _d54 - _d50 * _d60 + _d52 * _d61) + _d56;
-    float _t17 = B2.e013 * _d62;
-    float _t18 = B2.e032 * _d63;
-    float _t19 = B2.e032 + _d62;
-    float _d65 = A2.e032 * _t16 + _t17 + _t18 - A2.e013 * _t19;
-    float _d64 = 2.0 * (_d48 * _d61 + _d49 * _d50 - _d52 * _d59 + _d54 * _d60) + _d58;
-    float _t20 = B2.e032 * _d64;
-    float _t21 = B2.e021 + _d64;
-    float _t22 = B2.e021 * _d62;
-    float _d66 = A2.e021 * _t19 + _t20 - A2.e032 * _t21 - _t22;
-    float _t23 = B2.e021 * _d63;
-    float _t24 = B2.e013 * _d64;
-    float _d67 = A2.e013 * _t21 - A2.e021 * _t16 - _t23 - _t24;
+    float _d63 = 2.0 * (_d49 * _d52 + _d50 * _d59 + _d48 * _d60 - _d54 * _d61) + _d57;
+    float _d62 = 2.0 * (_d49 * _d54 + _d48 * _d59 + _d52 * _d61 - _d50 * _d60) + _d56;
+    float _d65 = -(_d98 + _d63 * _d104 + _d62 * _d105);
+    float _d64 = 2.0 * (_d49 * _d50 + _d54 * _d60 + _d48 * _d61 - _d52 * _d59) + _d58;
+    float _d66 = _d99 + _d62 * _d106 - _d64 * _d104;
+    float _d67 = _d64 * _d105 + _d63 * _d106 - _d100;
     float _d73 = 1.0 / (_d65 * _d65 + _d66 * _d66 + _d67 * _d67);
-    float _t25 = B2.e013 - C2.e013;
-    float _t26 = B2.e032 * C2.e013;
-    float _t27 = B2.e032 - C2.e032;
-    float _t28 = B2.e013 * C2.e032;
-    float _d69 = A2.e032 * _t25 + _t26 - A2.e013 * _t27 - _t28;
-    float _t29 = B2.e021 * C2.e032;
-    float _t30 = B2.e021 - C2.e021;
-    float _t31 = B2.e032 * C2.e021;
-    float _d70 = A2.e021 * _t27 + _t29 - A2.e032 * _t30 - _t31;
-    float _t32 = B2.e013 * C2.e021;
-    float _t33 = B2.e021 * C2.e013;
-    float _d71 = A2.e013 * _t30 + _t32 - A2.e021 * _t25 - _t33;
+    float _d69 = C2.e032 * _d105 - _d98 - C2.e013 * _d104;
+    float _d70 = _d99 + C2.e021 * _d104 - C2.e032 * _d106;
+    float _d71 = C2.e013 * _d106 - _d100 - C2.e021 * _d105;
     float _d74 = _d73 * (_d65 * _d69 + _d66 * _d70 + _d67 * _d71);
     float _d75 = _d73 * (_d65 * _d70 - _d66 * _d69);
     float _d76 = _d73 * (_d65 * _d71 - _d67 * _d69);
     float _d78 = _d73 * (_d66 * _d71 - _d67 * _d70);
-    float _d81 = sqrt(_d74 * (2.0 + _d74) + 1.0 + _d75 * _d75 + _d76 * _d76 + _d78 * _d78);
-    float _d82 = 1.0 / _d81;
-    float _d84 = _d82 * (1.0 + _d74);
-    float _t39 = _d48 * _d84;
-    float _d86 = _d75 * _d82;
-    float _t40 = _d54 * _d86;
-    float _d88 = _d76 * _d82;
-    float _t41 = _d52 * _d88;
-    float _d91 = _d78 * _d82;
-    float _t42 = _d50 * _d91;
-    float _t43 = _d54 * _d84;
-    float _t44 = _d48 * _d86;
-    float _t45 = _d50 * _d88;
-    float _t46 = _d52 * _d91;
-    float _t47 = _d50 * _d86;
-    float _t48 = _d52 * _d84;
-    float _t49 = _d48 * _d88;
-    float _t50 = _d54 * _d91;
-    float _t51 = _d50 * _d84;
-    float _t52 = _d52 * _d86;
-    float _t53 = _d48 * _d91;
-    float _t54 = _d54 * _d88;
-    float _t55 = _t39 - _t42 - _t41 - _t40;
-    float _t56 = _t53 + _t51 + _t52 - _t54;
-    float _t57 = _t49 - _t47 + _t48 + _t50;
-    float _d72 = A2.e013 * (_t31 - _t29) - A2.e032 * (_t32 - _t33) - A2.e021 * (_t26 - _t28);
-    float _d68 = A2.e032 * (_t24 + _t23) - A2.e013 * (_t20 - _t22) - A2.e021 * (_t18 + _t17);
+    float _d81 = 1.0 / (_d74 * (2.0 + _d74) + 1.0 + _d75 * _d75 + _d76 * _d76 + _d78 * _d78);
+    float _d83 = sqrt(_d81);
+    float _d108 = 1.0 + _d74;
+    float _d84 = _d83 * _d108;
+    float _d85 = _d75 * _d83;
+    float _d86 = _d76 * _d83;
+    float _d88 = _d78 * _d83;
+    float _d93 = _d48 * _d84 - _d54 * _d85 - _d52 * _d86 - _d50 * _d88;
+    float _d96 = _d54 * _d84 + _d48 * _d85 + _d50 * _d86 - _d52 * _d88;
+    float _d95 = _d52 * _d84 + _d48 * _d86 + _d54 * _d88 - _d50 * _d85;
+    float _d94 = _d50 * _d84 + _d52 * _d85 + _d48 * _d88 - _d54 * _d86;
+    float _d72 = C2.e021 * _d98 + C2.e032 * _d100 - C2.e013 * _d99;
+    float _d68 = -(_d64 * _d98 + _d63 * _d99 + _d62 * _d100);
     float _d80 = _d73 * (_d67 * _d72 - _d68 * _d71);
-    float _d83 = _d82 * _d82 * _d82;
-    float _t34 = _d75 * _d80;
     float _d79 = _d73 * (_d66 * _d72 - _d68 * _d70);
-    float _t35 = _d76 * _d79;
     float _d77 = _d73 * (_d65 * _d72 - _d68 * _d69);
-    float _t36 = _d77 * _d78;
-    float _t37 = _t34 - _t35 + _t36;
-    float _t38 = _d83 * _t37;
-    float _d87 = _d80 * _d82 - _d75 * _t38;
-    float _d85 = _d83 * (_d74 * _t37 + _t34 - _t35 + _t36);
-    float _d89 = _d76 * _t38 + _d79 * _d82;
-    float _d90 = _d77 * _d82 - _d78 * _t38;
-    float _t58 = _t44 + _t45 - _t46 + _t43;
-    return pga3d_motor(_t39 - _t40 - _t41 - _t42, _t43 + _t44 + _t45 - _t46, _t47 - _t48 - _t49 - _t50, _t51 + _t52 + _t53 - _t54, 0.5 * (_d18 * _t55 + _d19 * _t56 + _d20 * _t57) + _d55 * _d84 + _d48 * _d87 + _d51 * _d88 + _d53 * _d91 - _d54 * _d85 - _d49 * _d86 - _d50 * _d89 - _d52 * _d90, _d53 * _d84 + _d52 * _d85 + _d51 * _d86 + _d50 * _d87 + _d49 * _d88 + _d48 * _d89 - 0.5 * (_d18 * _t56 - _d19 * _t55 - _d20 * _t58) - _d54 * _d90 - _d55 * _d91, _d51 * _d84 + _d52 * _d87 + _d54 * _d89 + _d48 * _d90 - 0.5 * (_d18 * _t57 + _d19 * _t58 - _d20 * _t55) - _d50 * _d85 - _d53 * _d86 - _d55 * _d88 - _d49 * _d91, 0.5 * (_d18 * _t58 - _d19 * _t57 + _d20 * _t56) + _d49 * _d84 + _d48 * _d85 + _d55 * _d86 + _d54 * _d87 + _d50 * _d90 + _d51 * _d91 - _d53 * _d88 - _d52 * _d89);
+    float _d82 = _d81 * (_d76 * _d79 - _d77 * _d78 - _d75 * _d80);
+    float _d90 = _d83 * (_d80 + _d75 * _d82);
+    float _d87 = _d83 * (_d77 + _d78 * _d82);
+    float _d89 = _d83 * (_d79 - _d76 * _d82);
+    float _d91 = -(_d82 * _d83 * _d108);
+    return pga3d_motor(_d93, _d96, -_d95, _d94, 0.5 * (_d18 * _d93 + _d19 * _d94 + _d20 * _d95) + _d55 * _d84 + _d51 * _d86 + _d53 * _d88 + _d48 * _d90 - _d49 * _d85 - _d52 * _d87 - _d50 * _d89 - _d54 * _d91, 0.5 * (_d19 * _d93 + _d20 * _d96 - _d18 * _d94) + _d53 * _d84 + _d51 * _d85 + _d49 * _d86 + _d48 * _d89 + _d50 * _d90 + _d52 * _d91 - _d54 * _d87 - _d55 * _d88, 0.5 * (_d20 * _d93 - _d18 * _d95 - _d19 * _d96) + _d51 * _d84 + _d48 * _d87 + _d54 * _d89 + _d52 * _d90 - _d53 * _d85 - _d55 * _d86 - _d49 * _d88 - _d50 * _d91, 0.5 * (_d20 * _d94 + _d18 * _d96 - _d19 * _d95) + _d49 * _d84 + _d55 * _d85 + _d50 * _d87 + _d51 * _d88 + _d54 * _d90 + _d48 * _d91 - _d53 * _d86 - _d52 * _d89);
 }
 // gp_plane_plane = gp(a, b)
 // ops: 15 mul, 8 add
@@ -1593,21 +1536,13 @@ pga3d_motor pga3d_lc_motor_motor(pga3d_motor a, pga3d_motor b)
     return pga3d_motor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01 - a.e23 * b.e0123, a.s * b.e02 - a.e31 * b.e0123, a.s * b.e03 - a.e12 * b.e0123, a.s * b.e0123);
 }
 // motor_on_plane = V >> X  [assuming V:normalized]
-// ops: 32 mul, 21 add, 1 neg
+// ops: 26 mul, 18 add
 pga3d_plane pga3d_motor_on_plane(pga3d_motor V, pga3d_plane X)
 {
-    float _d12 = V.e01 * X.e1 + V.e02 * X.e2 + V.e03 * X.e3;
-    float _d13 = V.e12 * X.e2 - V.e31 * X.e3;
-    float _d14 = V.e23 * X.e3 - V.e12 * X.e1;
-    float _d15 = V.e31 * X.e1 - V.e23 * X.e2;
-    float _d16 = V.e0123 * X.e1;
-    float _d18 = V.e0123 * X.e3;
-    float _d17 = -(V.e0123 * X.e2);
-    float _d19 = 2.0 * (V.s * _d12 + V.e01 * _d13 + V.e02 * _d14 + V.e03 * _d15 + V.e23 * _d16 + V.e12 * _d18 - V.e31 * _d17) + X.e0;
-    float _d20 = 2.0 * (V.s * _d13 + V.e12 * _d14 - V.e31 * _d15) + X.e1;
-    float _d21 = 2.0 * (V.s * _d14 + V.e23 * _d15 - V.e12 * _d13) + X.e2;
-    float _d22 = 2.0 * (V.e31 * _d13 + V.s * _d15 - V.e23 * _d14) + X.e3;
-    return pga3d_plane(_d19, _d20, _d21, _d22);
+    float _d12 = V.s * X.e1 + V.e12 * X.e2 - V.e31 * X.e3;
+    float _d14 = V.e31 * X.e1 + V.s * X.e3 - V.e23 * X.e2;
+    float _d13 = V.e12 * X.e1 - V.s * X.e2 - V.e23 * X.e3;
+    return pga3d_plane(2.0 * (V.e0123 * (V.e23 * X.e1 + V.e31 * X.e2 + V.e12 * X.e3) + V.e01 * _d12 + V.e03 * _d14 - V.e02 * _d13) + X.e0, X.e1 - 2.0 * (V.e12 * _d13 + V.e31 * _d14), 2.0 * (V.e23 * _d14 - V.e12 * _d12) + X.e2, 2.0 * (V.e31 * _d12 + V.e23 * _d13) + X.e3);
 }
 // motor_on_line = V >> X  [assuming V:normalized]
 // ops: 51 mul, 39 add
@@ -1929,14 +1864,13 @@ pga3d_plane pga3d_normalize_plane(pga3d_plane X)
     return pga3d_plane(X.e0 * _d5, X.e1 * _d5, X.e2 * _d5, X.e3 * _d5);
 }
 // normalize_line = normalize(X)
-// ops: 18 mul, 7 add, 1 div, 1 sqrt
+// ops: 16 mul, 7 add, 1 neg, 1 div, 1 sqrt
 pga3d_line pga3d_normalize_line(pga3d_line X)
 {
-    float _d6 = sqrt(X.e23 * X.e23 + X.e31 * X.e31 + X.e12 * X.e12);
-    float _d7 = 1.0 / _d6;
-    float _d8 = _d7 * _d7 * _d7;
-    float _t0 = _d8 * (X.e23 * X.e01 + X.e31 * X.e02 + X.e12 * X.e03);
-    return pga3d_line(X.e23 * _d7, X.e31 * _d7, X.e12 * _d7, X.e01 * _d7 - X.e23 * _t0, X.e02 * _d7 - X.e31 * _t0, X.e03 * _d7 - X.e12 * _t0);
+    float _d6 = 1.0 / (X.e23 * X.e23 + X.e31 * X.e31 + X.e12 * X.e12);
+    float _d8 = sqrt(_d6);
+    float _d7 = -(_d6 * (X.e23 * X.e01 + X.e31 * X.e02 + X.e12 * X.e03));
+    return pga3d_line(X.e23 * _d8, X.e31 * _d8, X.e12 * _d8, _d8 * (X.e01 + X.e23 * _d7), _d8 * (X.e02 + X.e31 * _d7), _d8 * (X.e03 + X.e12 * _d7));
 }
 // normalize_point = normalize(X)
 // ops: 5 mul, 1 div, 1 sqrt
@@ -1947,14 +1881,13 @@ pga3d_point pga3d_normalize_point(pga3d_point X)
     return pga3d_point(X.e123 * _d5, X.e032 * _d5, X.e013 * _d5, X.e021 * _d5);
 }
 // normalize_motor = normalize(X)
-// ops: 23 mul, 10 add, 1 div, 1 sqrt
+// ops: 21 mul, 10 add, 1 div, 1 sqrt
 pga3d_motor pga3d_normalize_motor(pga3d_motor X)
 {
-    float _d8 = sqrt(X.s * X.s + X.e23 * X.e23 + X.e31 * X.e31 + X.e12 * X.e12);
-    float _d9 = 1.0 / _d8;
-    float _d10 = _d9 * _d9 * _d9;
-    float _t0 = _d10 * (X.s * X.e0123 - X.e23 * X.e01 - X.e31 * X.e02 - X.e12 * X.e03);
-    return pga3d_motor(X.s * _d9, X.e23 * _d9, X.e31 * _d9, X.e12 * _d9, X.e23 * _t0 + X.e01 * _d9, X.e31 * _t0 + X.e02 * _d9, X.e12 * _t0 + X.e03 * _d9, X.e0123 * _d9 - X.s * _t0);
+    float _d8 = 1.0 / (X.s * X.s + X.e23 * X.e23 + X.e31 * X.e31 + X.e12 * X.e12);
+    float _d10 = sqrt(_d8);
+    float _d9 = _d8 * (X.s * X.e0123 - X.e23 * X.e01 - X.e31 * X.e02 - X.e12 * X.e03);
+    return pga3d_motor(X.s * _d10, X.e23 * _d10, X.e31 * _d10, X.e12 * _d10, _d10 * (X.e01 + X.e23 * _d9), _d10 * (X.e02 + X.e31 * _d9), _d10 * (X.e03 + X.e12 * _d9), _d10 * (X.e0123 - X.s * _d9));
 }
 // normalize_rotor = normalize(X)
 // ops: 8 mul, 3 add, 1 div, 1 sqrt

@@ -274,62 +274,49 @@ static inline pga3d_point pga3d_point_repositioned(pga3d_point X, pga3d_point P)
     return r;
 }
 /* plane_projected_on_line = (p | L) / L
- * ops: 74 mul, 39 add, 1 neg, 1 div */
+ * ops: 34 mul, 15 add, 2 neg, 1 div */
 static inline pga3d_flector pga3d_plane_projected_on_line(pga3d_plane p, pga3d_line L)
 {
-    const double _t0 = L.e12 * L.e12;
-    const double _d14 = 1.0 / (L.e23 * L.e23 + L.e31 * L.e31 + _t0);
-    const double _d10 = p.e2 * L.e23 - p.e1 * L.e31;
-    const double _d11 = p.e1 * L.e12 - p.e3 * L.e23;
-    const double _d13 = p.e3 * L.e31 - p.e2 * L.e12;
-    const double _t2 = L.e31 * L.e02;
-    const double _t3 = L.e12 * L.e03;
-    const double _t6 = _d13 * (_t2 + _t3);
-    const double _t7 = L.e02 * _d10;
-    const double _t8 = L.e03 * _d11;
-    const double _d20 = _d14 * (L.e03 * _d10 + L.e02 * _d11 + L.e01 * _d13 - 2.0 * (_d14 * (L.e23 * (L.e01 * (L.e12 * _d10 + L.e31 * _d11 + L.e23 * _d13) + _t6) + L.e31 * (L.e12 * (_t7 + _t8) + _t2 * _d11) + _t0 * L.e03 * _d10)));
-    const double _d17 = _d14 * (L.e12 * _d11 - L.e31 * _d10);
-    const double _d15 = _d14 * (L.e23 * _d10 - L.e12 * _d13);
-    const double _d21 = _d14 * (L.e31 * _d13 - L.e23 * _d11);
-    const double _t1 = L.e23 * L.e01;
-    const double _t4 = _t1 + _t2 + _t3;
-    const double _t5 = _d10 * _t4;
-    const double _d12 = -(p.e1 * L.e01 + p.e2 * L.e02 + p.e3 * L.e03);
-    const double _d18 = _d14 * (2.0 * (_d14 * (L.e31 * (L.e12 * L.e02 * _d11 - _t5) + L.e12 * (_d11 * (_t1 + _t3)))) + _t7 + L.e23 * _d12 - _t8);
-    const double _d16 = _d14 * (2.0 * (_d14 * (L.e23 * (_t5 - L.e12 * L.e01 * _d13) - L.e12 * _t6)) + L.e31 * _d12 + L.e03 * _d13 - L.e01 * _d10);
-    const double _d22 = _d14 * (2.0 * (_d14 * (L.e23 * (L.e31 * L.e01 * _d13 - _d11 * _t4) + L.e31 * _t6)) + L.e01 * _d11 + L.e12 * _d12 - L.e02 * _d13);
+    const double _d10 = 1.0 / (L.e23 * L.e23 + L.e31 * L.e31 + L.e12 * L.e12);
+    const double _d12 = p.e2 * L.e23 - p.e1 * L.e31;
+    const double _d14 = p.e3 * L.e31 - p.e2 * L.e12;
+    const double _d13 = p.e3 * L.e23 - p.e1 * L.e12;
+    const double _d15 = L.e31 * _d12 + L.e12 * _d13;
+    const double _t0 = _d10 * _d15;
+    const double _d16 = L.e23 * _d12 - L.e12 * _d14;
+    const double _t1 = _d10 * _d16;
+    const double _d17 = L.e23 * _d13 + L.e31 * _d14;
+    const double _t2 = _d10 * _d17;
+    const double _d11 = L.e23 * L.e01 + L.e31 * L.e02 + L.e12 * L.e03;
     pga3d_flector r;
-    r.e0 = _d20;
-    r.e1 = _d17;
-    r.e2 = _d15;
-    r.e3 = _d21;
+    r.e0 = _d10 * (L.e03 * _d12 + L.e01 * _d14 - L.e02 * _d13);
+    r.e1 = -_t0;
+    r.e2 = _t1;
+    r.e3 = _t2;
     r.e123 = 0.0;
-    r.e032 = _d18;
-    r.e013 = _d16;
-    r.e021 = _d22;
+    r.e032 = -(_d10 * (_d11 * (p.e1 + 2.0 * _t0)));
+    r.e013 = _d10 * (_d11 * (2.0 * _t1 - p.e2));
+    r.e021 = _d10 * (_d11 * (2.0 * _t2 - p.e3));
     return r;
 }
 /* point_projected_on_line = inverse(L) * (L | P)
- * ops: 38 mul, 21 add, 1 div */
+ * ops: 31 mul, 13 add, 1 div */
 static inline pga3d_flector pga3d_point_projected_on_line(pga3d_line L, pga3d_point P)
 {
-    const double _t0 = L.e31 * L.e31;
-    const double _t1 = L.e12 * L.e12;
-    const double _t2 = L.e23 * L.e23 + _t0 + _t1;
-    const double _d10 = 1.0 / _t2;
-    const double _t3 = L.e23 * L.e01;
-    const double _t4 = L.e31 * L.e02;
-    const double _t5 = L.e12 * L.e03;
-    const double _t6 = L.e23 * P.e032 + L.e31 * P.e013 + L.e12 * P.e021;
+    const double _t0 = L.e23 * L.e23 + L.e31 * L.e31 + L.e12 * L.e12;
+    const double _d10 = 1.0 / _t0;
+    const double _d13 = _t0;
+    const double _d11 = 1.0 - 2.0 * (_d10 * _d13);
+    const double _d12 = L.e23 * P.e032 + L.e31 * P.e013 + L.e12 * P.e021;
     pga3d_flector r;
-    r.e0 = P.e123 * (_d10 * (_t3 + _t4 + _t5 - 2.0 * (_d10 * (L.e23 * (L.e23 * (_t3 + _t4 + _t5) + L.e01 * (_t0 + _t1)) + L.e31 * (L.e31 * (_t4 + _t5) + _t1 * L.e02) + _t1 * L.e12 * L.e03))));
+    r.e0 = P.e123 * (_d10 * (_d11 * (L.e23 * L.e01 + L.e31 * L.e02 + L.e12 * L.e03)));
     r.e1 = 0.0;
     r.e2 = 0.0;
     r.e3 = 0.0;
-    r.e123 = P.e123 * (_d10 * _t2);
-    r.e032 = _d10 * (L.e23 * _t6 + P.e123 * (L.e31 * L.e03 - L.e12 * L.e02));
-    r.e013 = _d10 * (L.e31 * _t6 + P.e123 * (L.e12 * L.e01 - L.e23 * L.e03));
-    r.e021 = _d10 * (L.e12 * _t6 + P.e123 * (L.e23 * L.e02 - L.e31 * L.e01));
+    r.e123 = P.e123 * _d10 * _d13;
+    r.e032 = _d10 * (P.e123 * (L.e31 * L.e03 - L.e12 * L.e02) + L.e23 * _d12);
+    r.e013 = _d10 * (P.e123 * (L.e12 * L.e01 - L.e23 * L.e03) + L.e31 * _d12);
+    r.e021 = _d10 * (P.e123 * (L.e23 * L.e02 - L.e31 * L.e01) + L.e12 * _d12);
     return r;
 }
 /* point_projected_on_plane = inverse(p) * (p | P)
@@ -484,36 +471,35 @@ static inline pga3d_motor pga3d_exp_bivector(pga3d_bivector B)
     return r;
 }
 /* log_motor = log(M)  [assuming M:normalized]
- * ops: 17 mul, 6 add, 1 div, 1 sqrt, 1 atan2, 3 select */
+ * ops: 14 mul, 5 add, 1 div, 1 sqrt, 1 acos, 3 select */
 static inline pga3d_line pga3d_log_motor(pga3d_motor M)
 {
-    const double _d8 = M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12;
-    const double _t0 = M.s * _d8;
-    const double _t1 = _t0 * _d8;
-    const double _t2 = _t1 * _d8;
-    const double _t3 = _t2 * _d8;
-    const double _t4 = _t3 * _d8;
-    const double _d10 = sqrt(_d8);
-    const double _d11 = atan2(_d10, M.s);
+    const double _d10 = 1.0 - M.s * M.s;
+    const double _t0 = M.s * _d10;
+    const double _t1 = _t0 * _d10;
+    const double _t2 = _t1 * _d10;
+    const double _t3 = _t2 * _d10;
+    const double _t4 = _t3 * _d10;
+    const double _d11 = acos(M.s);
     const double _d12 = (M.s < 0.0 ? _d11 - 3.141592653589793 : _d11);
     const double _d13 = 1.0 / _d10;
-    const double _d14 = _d12 * _d13;
-    const double _d15 = (_d8 < 0.01 ? M.s + 0.6666666666666666 * _t0 + 0.5333333333333333 * _t1 + 0.45714285714285713 * _t2 + 0.40634920634920635 * _t3 + 0.3694083694083694 * _t4 + 0.340992340992341 * (_t4 * _d8) : _d14);
-    const double _t5 = _d8 * _d8;
-    const double _t6 = _t5 * _d8;
-    const double _t7 = _t6 * _d8;
-    const double _t8 = _t7 * _d8;
-    const double _d16 = _d13 * _d13;
-    const double _d17 = M.s * _d15 * _d16 - _d16;
-    const double _d18 = (_d8 < 0.01 ? -(0.3333333333333333 + 0.13333333333333333 * _d8 + 0.0761904761904762 * _t5 + 0.050793650793650794 * _t6 + 0.03694083694083694 * _t7 + 0.028416028416028416 * _t8 + 0.022732822732822733 * (_t8 * _d8)) : _d17);
+    const double _d14 = sqrt(_d13);
+    const double _d15 = _d12 * _d14;
+    const double _d16 = (_d10 < 0.01 ? M.s + 0.6666666666666666 * _t0 + 0.5333333333333333 * _t1 + 0.45714285714285713 * _t2 + 0.40634920634920635 * _t3 + 0.3694083694083694 * _t4 + 0.340992340992341 * (_t4 * _d10) : _d15);
+    const double _t5 = _d10 * _d10;
+    const double _t6 = _t5 * _d10;
+    const double _t7 = _t6 * _d10;
+    const double _t8 = _t7 * _d10;
+    const double _d17 = M.s * _d13 * _d16 - _d13;
+    const double _d18 = (_d10 < 0.01 ? -(0.3333333333333333 + 0.13333333333333333 * _d10 + 0.0761904761904762 * _t5 + 0.050793650793650794 * _t6 + 0.03694083694083694 * _t7 + 0.028416028416028416 * _t8 + 0.022732822732822733 * (_t8 * _d10)) : _d17);
     const double _d19 = M.e0123 * _d18;
     pga3d_line r;
-    r.e23 = M.e23 * _d15;
-    r.e31 = M.e31 * _d15;
-    r.e12 = M.e12 * _d15;
-    r.e01 = M.e01 * _d15 - M.e23 * _d19;
-    r.e02 = M.e02 * _d15 - M.e31 * _d19;
-    r.e03 = M.e03 * _d15 - M.e12 * _d19;
+    r.e23 = M.e23 * _d16;
+    r.e31 = M.e31 * _d16;
+    r.e12 = M.e12 * _d16;
+    r.e01 = M.e01 * _d16 - M.e23 * _d19;
+    r.e02 = M.e02 * _d16 - M.e31 * _d19;
+    r.e03 = M.e03 * _d16 - M.e12 * _d19;
     return r;
 }
 /* sqrt_motor = sqrt(M)  [assuming M:normalized]
@@ -538,45 +524,44 @@ static inline pga3d_motor pga3d_sqrt_motor(pga3d_motor M)
     return r;
 }
 /* interpolate_motor = pow(M, t)  [assuming M:normalized]
- * ops: 45 mul, 11 add, 3 div, 2 sqrt, 1 atan2, 1 cos, 5 select, 1 sin */
+ * ops: 44 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 5 select, 1 sin */
 static inline pga3d_motor pga3d_interpolate_motor(pga3d_motor M, pga3d_scalar t)
 {
     const double _t0 = M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12;
     const double _d9 = _t0;
-    const double _d11 = sqrt(_d9);
-    const double _d12 = atan2(_d11, M.s);
-    const double _d13 = (M.s < 0.0 ? _d12 - 3.141592653589793 : _d12);
-    const double _d14 = 1.0 / _d11;
-    const double _d15 = _d13 * _d14;
+    const double _d11 = acos(M.s);
+    const double _d12 = (M.s < 0.0 ? _d11 - 3.141592653589793 : _d11);
+    const double _d13 = 1.0 / _d9;
+    const double _d14 = sqrt(_d13);
+    const double _d15 = _d12 * _d14;
     const double _d16 = (_d9 < 0.01 ? M.s * (_d9 * (_d9 * (_d9 * (_d9 * (_d9 * (0.3694083694083694 + 0.340992340992341 * _d9) + 0.40634920634920635) + 0.45714285714285713) + 0.5333333333333333) + 0.6666666666666666) + 1.0) : _d15);
-    const double _d21 = t.s * (t.s * (_d16 * (_d16 * _t0)));
-    const double _d23 = sqrt(_d21);
-    const double _d24 = cos(_d23);
-    const double _d25 = sin(_d23);
-    const double _d26 = _d25 / _d23;
-    const double _d27 = (_d21 < 0.01 ? _d21 * (_d21 * (_d21 * (_d21 * (_d21 * (1.6059043836821613e-10 * _d21 - 2.505210838544172e-08) + 2.7557319223985893e-06) - 0.0001984126984126984) + 0.008333333333333333) - 0.16666666666666666) + 1.0 : _d26);
-    const double _d17 = _d14 * _d14;
-    const double _d18 = _d17 * (M.s * _d16 - 1.0);
-    const double _d19 = (_d9 < 0.01 ? -(_d9 * (_d9 * (_d9 * (_d9 * (_d9 * (0.028416028416028416 + 0.022732822732822733 * _d9) + 0.03694083694083694) + 0.050793650793650794) + 0.0761904761904762) + 0.13333333333333333) + 0.3333333333333333) : _d18);
-    const double _d20 = M.e0123 * _d19;
-    const double _d22 = t.s * (t.s * (_d16 * (_d16 * (M.e23 * M.e01 + M.e31 * M.e02 + M.e12 * M.e03) - _d20 * _t0)));
-    const double _d28 = (_d27 - _d24) / _d21;
-    const double _d29 = (_d21 < 0.01 ? _d21 * (_d21 * (_d21 * (_d21 * (_d21 * (1.0706029224547743e-11 * _d21 - 1.9270852604185937e-09) + 2.505210838544172e-07) - 2.2045855379188714e-05) + 0.0011904761904761906) - 0.03333333333333333) + 0.3333333333333333 : _d28);
-    const double _d30 = _d22 * _d29;
-    const double _t1 = _d20 * _d27 + _d16 * _d30;
+    const double _d20 = t.s * (t.s * (_d16 * (_d16 * _t0)));
+    const double _d22 = sqrt(_d20);
+    const double _d23 = cos(_d22);
+    const double _d24 = sin(_d22);
+    const double _d25 = _d24 / _d22;
+    const double _d26 = (_d20 < 0.01 ? _d20 * (_d20 * (_d20 * (_d20 * (_d20 * (1.6059043836821613e-10 * _d20 - 2.505210838544172e-08) + 2.7557319223985893e-06) - 0.0001984126984126984) + 0.008333333333333333) - 0.16666666666666666) + 1.0 : _d25);
+    const double _d17 = _d13 * (M.s * _d16 - 1.0);
+    const double _d18 = (_d9 < 0.01 ? -(_d9 * (_d9 * (_d9 * (_d9 * (_d9 * (0.028416028416028416 + 0.022732822732822733 * _d9) + 0.03694083694083694) + 0.050793650793650794) + 0.0761904761904762) + 0.13333333333333333) + 0.3333333333333333) : _d17);
+    const double _d19 = M.e0123 * _d18;
+    const double _d21 = t.s * (t.s * (_d16 * (_d16 * (M.e23 * M.e01 + M.e31 * M.e02 + M.e12 * M.e03) - _d19 * _t0)));
+    const double _d27 = (_d26 - _d23) / _d20;
+    const double _d28 = (_d20 < 0.01 ? _d20 * (_d20 * (_d20 * (_d20 * (_d20 * (1.0706029224547743e-11 * _d20 - 1.9270852604185937e-09) + 2.505210838544172e-07) - 2.2045855379188714e-05) + 0.0011904761904761906) - 0.03333333333333333) + 0.3333333333333333 : _d27);
+    const double _d29 = _d21 * _d28;
+    const double _t1 = _d19 * _d26 + _d16 * _d29;
     pga3d_motor r;
-    r.s = _d24;
-    r.e23 = M.e23 * t.s * _d16 * _d27;
-    r.e31 = M.e31 * t.s * _d16 * _d27;
-    r.e12 = M.e12 * t.s * _d16 * _d27;
-    r.e01 = t.s * (M.e01 * _d16 * _d27 - M.e23 * _t1);
-    r.e02 = t.s * (M.e02 * _d16 * _d27 - M.e31 * _t1);
-    r.e03 = t.s * (M.e03 * _d16 * _d27 - M.e12 * _t1);
-    r.e0123 = _d22 * _d27;
+    r.s = _d23;
+    r.e23 = M.e23 * t.s * _d16 * _d26;
+    r.e31 = M.e31 * t.s * _d16 * _d26;
+    r.e12 = M.e12 * t.s * _d16 * _d26;
+    r.e01 = t.s * (M.e01 * _d16 * _d26 - M.e23 * _t1);
+    r.e02 = t.s * (M.e02 * _d16 * _d26 - M.e31 * _t1);
+    r.e03 = t.s * (M.e03 * _d16 * _d26 - M.e12 * _t1);
+    r.e0123 = _d21 * _d26;
     return r;
 }
 /* log_of_exp = log(exp(B))
- * ops: 32 mul, 10 add, 3 div, 2 sqrt, 1 atan2, 1 cos, 5 select, 1 sin */
+ * ops: 31 mul, 10 add, 3 div, 2 sqrt, 1 acos, 1 cos, 5 select, 1 sin */
 static inline pga3d_line pga3d_log_of_exp(pga3d_bivector B)
 {
     const double _t0 = B.e23 * B.e23 + B.e31 * B.e31 + B.e12 * B.e12;
@@ -587,21 +572,20 @@ static inline pga3d_line pga3d_log_of_exp(pga3d_bivector B)
     const double _d12 = (_d6 < 0.01 ? _d6 * (_d6 * (_d6 * (_d6 * (_d6 * (1.6059043836821613e-10 * _d6 - 2.505210838544172e-08) + 2.7557319223985893e-06) - 0.0001984126984126984) + 0.008333333333333333) - 0.16666666666666666) + 1.0 : _d11);
     const double _d16 = _d12 * (_d12 * _t0);
     const double _d9 = cos(_d8);
-    const double _d18 = sqrt(_d16);
-    const double _d19 = atan2(_d18, _d9);
-    const double _d20 = (_d9 < 0.0 ? _d19 - 3.141592653589793 : _d19);
-    const double _d21 = 1.0 / _d18;
-    const double _d22 = _d20 * _d21;
+    const double _d18 = acos(_d9);
+    const double _d19 = (_d9 < 0.0 ? _d18 - 3.141592653589793 : _d18);
+    const double _d20 = 1.0 / _d16;
+    const double _d21 = sqrt(_d20);
+    const double _d22 = _d19 * _d21;
     const double _d23 = (_d16 < 0.01 ? _d9 * (_d16 * (_d16 * (_d16 * (_d16 * (_d16 * (0.3694083694083694 + 0.340992340992341 * _d16) + 0.40634920634920635) + 0.45714285714285713) + 0.5333333333333333) + 0.6666666666666666) + 1.0) : _d22);
     const double _d7 = B.e23 * B.e01 + B.e31 * B.e02 + B.e12 * B.e03;
     const double _d13 = (_d12 - _d9) / _d6;
     const double _d14 = (_d6 < 0.01 ? _d6 * (_d6 * (_d6 * (_d6 * (_d6 * (1.0706029224547743e-11 * _d6 - 1.9270852604185937e-09) + 2.505210838544172e-07) - 2.2045855379188714e-05) + 0.0011904761904761906) - 0.03333333333333333) + 0.3333333333333333 : _d13);
     const double _d15 = _d7 * _d14;
-    const double _d24 = _d21 * _d21;
-    const double _d25 = _d24 * (_d9 * _d23 - 1.0);
-    const double _d26 = (_d16 < 0.01 ? -(_d16 * (_d16 * (_d16 * (_d16 * (_d16 * (0.028416028416028416 + 0.022732822732822733 * _d16) + 0.03694083694083694) + 0.050793650793650794) + 0.0761904761904762) + 0.13333333333333333) + 0.3333333333333333) : _d25);
-    const double _d27 = _d7 * _d12 * _d26;
-    const double _t1 = _d15 * _d23 + _d12 * _d27;
+    const double _d24 = _d20 * (_d9 * _d23 - 1.0);
+    const double _d25 = (_d16 < 0.01 ? -(_d16 * (_d16 * (_d16 * (_d16 * (_d16 * (0.028416028416028416 + 0.022732822732822733 * _d16) + 0.03694083694083694) + 0.050793650793650794) + 0.0761904761904762) + 0.13333333333333333) + 0.3333333333333333) : _d24);
+    const double _d26 = _d7 * _d12 * _d25;
+    const double _t1 = _d15 * _d23 + _d12 * _d26;
     pga3d_line r;
     r.e23 = B.e23 * _d12 * _d23;
     r.e31 = B.e31 * _d12 * _d23;
@@ -612,45 +596,44 @@ static inline pga3d_line pga3d_log_of_exp(pga3d_bivector B)
     return r;
 }
 /* exp_of_log = exp(log(M))  [assuming M:normalized]
- * ops: 35 mul, 11 add, 3 div, 2 sqrt, 1 atan2, 1 cos, 5 select, 1 sin */
+ * ops: 34 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 5 select, 1 sin */
 static inline pga3d_motor pga3d_exp_of_log(pga3d_motor M)
 {
     const double _t0 = M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12;
     const double _d8 = _t0;
-    const double _d10 = sqrt(_d8);
-    const double _d11 = atan2(_d10, M.s);
-    const double _d12 = (M.s < 0.0 ? _d11 - 3.141592653589793 : _d11);
-    const double _d13 = 1.0 / _d10;
-    const double _d14 = _d12 * _d13;
+    const double _d10 = acos(M.s);
+    const double _d11 = (M.s < 0.0 ? _d10 - 3.141592653589793 : _d10);
+    const double _d12 = 1.0 / _d8;
+    const double _d13 = sqrt(_d12);
+    const double _d14 = _d11 * _d13;
     const double _d15 = (_d8 < 0.01 ? M.s * (_d8 * (_d8 * (_d8 * (_d8 * (_d8 * (0.3694083694083694 + 0.340992340992341 * _d8) + 0.40634920634920635) + 0.45714285714285713) + 0.5333333333333333) + 0.6666666666666666) + 1.0) : _d14);
-    const double _d20 = _d15 * (_d15 * _t0);
-    const double _d22 = sqrt(_d20);
-    const double _d23 = cos(_d22);
-    const double _d24 = sin(_d22);
-    const double _d25 = _d24 / _d22;
-    const double _d26 = (_d20 < 0.01 ? _d20 * (_d20 * (_d20 * (_d20 * (_d20 * (1.6059043836821613e-10 * _d20 - 2.505210838544172e-08) + 2.7557319223985893e-06) - 0.0001984126984126984) + 0.008333333333333333) - 0.16666666666666666) + 1.0 : _d25);
-    const double _d16 = _d13 * _d13;
-    const double _d17 = _d16 * (M.s * _d15 - 1.0);
-    const double _d18 = (_d8 < 0.01 ? -(_d8 * (_d8 * (_d8 * (_d8 * (_d8 * (0.028416028416028416 + 0.022732822732822733 * _d8) + 0.03694083694083694) + 0.050793650793650794) + 0.0761904761904762) + 0.13333333333333333) + 0.3333333333333333) : _d17);
-    const double _d19 = M.e0123 * _d18;
-    const double _d21 = _d15 * (_d15 * (M.e23 * M.e01 + M.e31 * M.e02 + M.e12 * M.e03) - _d19 * _t0);
-    const double _d27 = (_d26 - _d23) / _d20;
-    const double _d28 = (_d20 < 0.01 ? _d20 * (_d20 * (_d20 * (_d20 * (_d20 * (1.0706029224547743e-11 * _d20 - 1.9270852604185937e-09) + 2.505210838544172e-07) - 2.2045855379188714e-05) + 0.0011904761904761906) - 0.03333333333333333) + 0.3333333333333333 : _d27);
-    const double _d29 = _d21 * _d28;
-    const double _t1 = _d19 * _d26 + _d15 * _d29;
+    const double _d19 = _d15 * (_d15 * _t0);
+    const double _d21 = sqrt(_d19);
+    const double _d22 = cos(_d21);
+    const double _d23 = sin(_d21);
+    const double _d24 = _d23 / _d21;
+    const double _d25 = (_d19 < 0.01 ? _d19 * (_d19 * (_d19 * (_d19 * (_d19 * (1.6059043836821613e-10 * _d19 - 2.505210838544172e-08) + 2.7557319223985893e-06) - 0.0001984126984126984) + 0.008333333333333333) - 0.16666666666666666) + 1.0 : _d24);
+    const double _d16 = _d12 * (M.s * _d15 - 1.0);
+    const double _d17 = (_d8 < 0.01 ? -(_d8 * (_d8 * (_d8 * (_d8 * (_d8 * (0.028416028416028416 + 0.022732822732822733 * _d8) + 0.03694083694083694) + 0.050793650793650794) + 0.0761904761904762) + 0.13333333333333333) + 0.3333333333333333) : _d16);
+    const double _d18 = M.e0123 * _d17;
+    const double _d20 = _d15 * (_d15 * (M.e23 * M.e01 + M.e31 * M.e02 + M.e12 * M.e03) - _d18 * _t0);
+    const double _d26 = (_d25 - _d22) / _d19;
+    const double _d27 = (_d19 < 0.01 ? _d19 * (_d19 * (_d19 * (_d19 * (_d19 * (1.0706029224547743e-11 * _d19 - 1.9270852604185937e-09) + 2.505210838544172e-07) - 2.2045855379188714e-05) + 0.0011904761904761906) - 0.03333333333333333) + 0.3333333333333333 : _d26);
+    const double _d28 = _d20 * _d27;
+    const double _t1 = _d18 * _d25 + _d15 * _d28;
     pga3d_motor r;
-    r.s = _d23;
-    r.e23 = M.e23 * _d15 * _d26;
-    r.e31 = M.e31 * _d15 * _d26;
-    r.e12 = M.e12 * _d15 * _d26;
-    r.e01 = M.e01 * _d15 * _d26 - M.e23 * _t1;
-    r.e02 = M.e02 * _d15 * _d26 - M.e31 * _t1;
-    r.e03 = M.e03 * _d15 * _d26 - M.e12 * _t1;
-    r.e0123 = _d21 * _d26;
+    r.s = _d22;
+    r.e23 = M.e23 * _d15 * _d25;
+    r.e31 = M.e31 * _d15 * _d25;
+    r.e12 = M.e12 * _d15 * _d25;
+    r.e01 = M.e01 * _d15 * _d25 - M.e23 * _t1;
+    r.e02 = M.e02 * _d15 * _d25 - M.e31 * _t1;
+    r.e03 = M.e03 * _d15 * _d25 - M.e12 * _t1;
+    r.e0123 = _d20 * _d25;
     return r;
 }
 /* sqrt_squared = sqrt(M) * sqrt(M)  [assuming M:normalized]
- * ops: 45 mul, 13 add, 1 div, 1 sqrt, 1 select */
+ * ops: 45 mul, 10 add, 1 neg, 1 div, 1 sqrt, 1 select */
 static inline pga3d_motor pga3d_sqrt_squared(pga3d_motor M)
 {
     const double _t0 = M.e23 * M.e23;
@@ -661,18 +644,19 @@ static inline pga3d_motor pga3d_sqrt_squared(pga3d_motor M)
     const double _d11 = (M.s < 0.0 ? _d10 : 1.0 + M.s);
     const double _d12 = sqrt(2.0 * _d11);
     const double _d13 = 1.0 / _d12;
-    const double _t3 = _d11 * _d11;
-    const double _d14 = _d13 * _d13 * _d13;
-    const double _t4 = M.e0123 * (4.0 * (_d11 * _d14) - 2.0 * _d13);
+    const double _t3 = _d13 * _d13;
+    const double _d15 = _t0 + _t1 + _t2 - _d11 * _d11;
+    const double _d14 = _t3 * _d13;
+    const double _d16 = _d13 - 2.0 * (_d11 * _d14);
     pga3d_motor r;
-    r.s = _d13 * (_d13 * (_t3 - _t0 - _t1 - _t2));
+    r.s = -(_t3 * _d15);
     r.e23 = 2.0 * (M.e23 * _d11 * _d13 * _d13);
     r.e31 = 2.0 * (M.e31 * _d11 * _d13 * _d13);
     r.e12 = 2.0 * (M.e12 * _d11 * _d13 * _d13);
-    r.e01 = _d13 * (M.e23 * _t4 + 2.0 * (M.e01 * _d11 * _d13));
-    r.e02 = _d13 * (M.e31 * _t4 + 2.0 * (M.e02 * _d11 * _d13));
-    r.e03 = _d13 * (M.e12 * _t4 + 2.0 * (M.e03 * _d11 * _d13));
-    r.e0123 = 2.0 * (M.e0123 * (_d13 * (_d14 * (_t0 + _t1 + _t2 - _t3) + _d13 * (M.s + _d11))));
+    r.e01 = 2.0 * (_d13 * (M.e01 * _d11 * _d13 - M.e23 * M.e0123 * _d16));
+    r.e02 = 2.0 * (_d13 * (M.e02 * _d11 * _d13 - M.e31 * M.e0123 * _d16));
+    r.e03 = 2.0 * (_d13 * (M.e03 * _d11 * _d13 - M.e12 * M.e0123 * _d16));
+    r.e0123 = 2.0 * (M.e0123 * (_d13 * (_d13 * (M.s + _d11) + _d14 * _d15)));
     return r;
 }
 /* split_euclidean_line = split(B, 0)
@@ -712,7 +696,7 @@ static inline pga3d_translator pga3d_split_vanishing_line(pga3d_bivector B)
     return r;
 }
 /* motor_from_points = normalize(1 + (A2 & B2 & C2)/(A2 & B2 & (normalize(1 + (A2 & B2)/(A2 & (normalize(1 + A2/A) >> B))) >> (normalize(1 + A2/A) >> C)))) * normalize(1 + (A2 & B2)/(A2 & (normalize(1 + A2/A) >> B))) * normalize(1 + A2/A)  [assuming A:unit, B:unit, C:unit, A2:unit, B2:unit, C2:unit]
- * ops: 271 mul, 221 add, 6 neg, 4 div, 2 sqrt */
+ * ops: 231 mul, 168 add, 13 neg, 4 div, 2 sqrt */
 static inline pga3d_motor pga3d_motor_from_points(pga3d_point A, pga3d_point B, pga3d_point C, pga3d_point A2, pga3d_point B2, pga3d_point C2)
 {
     const double _d18 = A.e032 - A2.e032;
@@ -724,139 +708,98 @@ static inline pga3d_motor pga3d_motor_from_points(pga3d_point A, pga3d_point B, 
     const double _d20 = A.e021 - A2.e021;
     const double _d23 = _d20 - B.e021;
     const double _d26 = -(A2.e021 + _d23);
-    const double _t0 = _d26 * _d26;
-    const double _d36 = 1.0 / (_d24 * _d24 + _d25 * _d25 + _t0);
-    const double _d30 = B2.e032 - A2.e032;
-    const double _d31 = A2.e013 - B2.e013;
-    const double _d32 = B2.e021 - A2.e021;
-    const double _t1 = _d24 * _d30 + _d25 * _d31 + _d26 * _d32;
-    const double _d37 = _d36 * _t1;
-    const double _t10 = 2.0 + _d37;
-    const double _d39 = _d36 * (_d24 * _d31 - _d25 * _d30);
-    const double _d41 = -(_d36 * (_d24 * _d32 - _d26 * _d30));
-    const double _d43 = _d36 * (_d25 * _d32 - _d26 * _d31);
-    const double _d45 = sqrt(_d37 * _t10 + 1.0 + _d39 * _d39 + _d41 * _d41 + _d43 * _d43);
-    const double _d46 = 1.0 / _d45;
-    const double _t11 = 1.0 + _d37;
-    const double _d48 = _d46 * _t11;
-    const double _d50 = _d39 * _d46;
-    const double _d56 = _d18 - C.e032;
-    const double _d33 = A2.e032 * B2.e013 - A2.e013 * B2.e032;
-    const double _d35 = A2.e013 * B2.e021 - A2.e021 * B2.e013;
+    const double _d36 = 1.0 / (_d24 * _d24 + _d25 * _d25 + _d26 * _d26);
+    const double _d104 = A2.e032 - B2.e032;
+    const double _d30 = -_d104;
+    const double _d105 = A2.e013 - B2.e013;
+    const double _d31 = _d105;
+    const double _d106 = A2.e021 - B2.e021;
+    const double _d32 = -_d106;
+    const double _d97 = _d24 * _d30 + _d25 * _d31 + _d26 * _d32;
+    const double _d37 = _d36 * _d97;
+    const double _d101 = _d25 * _d30 - _d24 * _d31;
+    const double _d39 = -(_d36 * _d101);
+    const double _d102 = _d26 * _d30 - _d24 * _d32;
+    const double _d41 = _d36 * _d102;
+    const double _d103 = _d26 * _d31 - _d25 * _d32;
+    const double _d43 = -(_d36 * _d103);
+    const double _d45 = 1.0 / (_d37 * (2.0 + _d37) + 1.0 + _d39 * _d39 + _d41 * _d41 + _d43 * _d43);
+    const double _d47 = sqrt(_d45);
+    const double _d107 = 1.0 + _d37;
+    const double _d48 = _d47 * _d107;
+    const double _d98 = A2.e013 * B2.e032 - A2.e032 * B2.e013;
+    const double _d28 = A2.e032 * _d23 - A2.e021 * _d21;
+    const double _d99 = A2.e021 * B2.e032 - A2.e032 * B2.e021;
+    const double _d34 = _d99;
     const double _d27 = A2.e013 * _d21 + A2.e032 * _d22;
     const double _d29 = -(A2.e021 * _d22 + A2.e013 * _d23);
-    const double _t7 = _d24 * _d29;
-    const double _d28 = A2.e032 * _d23 - A2.e021 * _d21;
-    const double _t2 = _d25 * _d28;
-    const double _t3 = _d26 * _d27;
-    const double _t8 = _t7 - _t2 + _t3;
-    const double _t9 = _d32 * _t8;
-    const double _t4 = _d30 * (_t2 - _t3);
-    const double _d42 = _d36 * (_d24 * _d33 - _d26 * _d35 - _d27 * _d30 + _d29 * _d32 + 2.0 * (_d36 * (_d24 * (_d26 * _d29 * _d30 - _t9) - _d26 * _t4)));
-    const double _d47 = _d46 * _d46 * _d46;
-    const double _d34 = A2.e021 * B2.e032 - A2.e032 * B2.e021;
-    const double _t5 = _d27 * _d31;
-    const double _t6 = _d28 * _d32;
-    const double _d38 = -(_d36 * (_d24 * _d35 - _d25 * _d34 + _d26 * _d33 + _d27 * _d32 - _d28 * _d31 + _d29 * _d30 - 2.0 * (_d36 * (_t0 * _d27 * _d32 + _d24 * (_d29 * _t1 - _t4) - _d25 * (_t2 * _d31 - _d26 * (_t5 - _t6))))));
-    const double _d40 = -(_d36 * (_d24 * _d34 + _d25 * _d35 - _d28 * _d30 - _d29 * _d31 - 2.0 * (_d36 * (_d24 * (_d25 * _d29 * _d30 - _d31 * _t8) - _d25 * _t4))));
-    const double _t12 = _d39 * _d40;
-    const double _t13 = _d41 * _d42;
-    const double _d44 = _d36 * (_d25 * _d33 + _d26 * _d34 - _t5 - _t6 - 2.0 * (_d36 * (_d25 * (_d26 * _d28 * _d31 + _t9) - _d26 * (_d31 * (_t7 + _t3)))));
-    const double _t14 = _d43 * _d44;
-    const double _t15 = _d47 * (_d38 * _t11 - _t12 + _t13 - _t14);
-    const double _d53 = _d42 * _d46 - _d41 * _t15;
-    const double _d54 = _d43 * _d46;
+    const double _d92 = _d26 * _d27 + _d24 * _d29 - _d25 * _d28;
+    const double _t0 = _d36 * _d92;
+    const double _d33 = -_d98;
+    const double _d100 = A2.e021 * B2.e013 - A2.e013 * B2.e021;
+    const double _d35 = -_d100;
+    const double _d38 = _d36 * (_d28 * _d31 + _d25 * _d34 + 2.0 * (_t0 * _d97) - _d29 * _d30 - _d27 * _d32 - _d26 * _d33 - _d24 * _d35);
+    const double _d42 = _d36 * (_d29 * _d32 + _d24 * _d33 + 2.0 * (_t0 * _d102) - _d27 * _d30 - _d26 * _d35);
+    const double _d40 = _d36 * (_d28 * _d30 + _d29 * _d31 + 2.0 * (_t0 * _d101) - _d24 * _d34 - _d25 * _d35);
+    const double _d44 = _d36 * (_d25 * _d33 + _d26 * _d34 + 2.0 * (_t0 * _d103) - _d27 * _d31 - _d28 * _d32);
+    const double _d46 = _d45 * (_d41 * _d42 + _d38 * _d107 - _d39 * _d40 - _d43 * _d44);
+    const double _d49 = _d47 * (_d38 - _d46 * _d107);
+    const double _d52 = _d41 * _d47;
+    const double _d50 = _d39 * _d47;
+    const double _d55 = _d47 * (_d44 + _d43 * _d46);
     const double _d58 = _d20 - C.e021;
-    const double _d60 = _d50 * _d56 - _d53 - _d54 * _d58;
-    const double _d49 = _d38 * _d46 - _d47 * (_d37 * (_d38 * _t10 - _t12 + _t13 - _t14) - _t12 + _t13 - _t14 + _d38);
-    const double _d52 = _d41 * _d46;
-    const double _d55 = _d43 * _t15 + _d44 * _d46;
     const double _d57 = C.e013 - _d19;
     const double _d59 = _d55 + _d52 * _d58 - _d50 * _d57;
-    const double _d51 = _d39 * _t15 + _d40 * _d46;
+    const double _d56 = _d18 - C.e032;
+    const double _d53 = _d47 * (_d42 - _d41 * _d46);
+    const double _d54 = _d43 * _d47;
+    const double _d60 = _d50 * _d56 - _d53 - _d54 * _d58;
+    const double _d51 = _d47 * (_d40 + _d39 * _d46);
     const double _d61 = _d51 + _d54 * _d57 - _d52 * _d56;
-    const double _d63 = 2.0 * (_d48 * _d60 + _d49 * _d52 + _d50 * _d59 - _d54 * _d61) + _d57;
-    const double _t16 = B2.e013 - _d63;
-    const double _d62 = 2.0 * (_d48 * _d59 + _d49 * _d54 - _d50 * _d60 + _d52 * _d61) + _d56;
-    const double _t17 = B2.e013 * _d62;
-    const double _t18 = B2.e032 * _d63;
-    const double _t19 = B2.e032 + _d62;
-    const double _d65 = A2.e032 * _t16 + _t17 + _t18 - A2.e013 * _t19;
-    const double _d64 = 2.0 * (_d48 * _d61 + _d49 * _d50 - _d52 * _d59 + _d54 * _d60) + _d58;
-    const double _t20 = B2.e032 * _d64;
-    const double _t21 = B2.e021 + _d64;
-    const double _t22 = B2.e021 * _d62;
-    const double _d66 = A2.e021 * _t19 + _t20 - A2.e032 * _t21 - _t22;
-    const double _t23 = B2.e021 * _d63;
-    const double _t24 = B2.e013 * _d64;
-    const double _d67 = A2.e013 * _t21 - A2.e021 * _t16 - _t23 - _t24;
+    const double _d63 = 2.0 * (_d49 * _d52 + _d50 * _d59 + _d48 * _d60 - _d54 * _d61) + _d57;
+    const double _d62 = 2.0 * (_d49 * _d54 + _d48 * _d59 + _d52 * _d61 - _d50 * _d60) + _d56;
+    const double _d65 = -(_d98 + _d63 * _d104 + _d62 * _d105);
+    const double _d64 = 2.0 * (_d49 * _d50 + _d54 * _d60 + _d48 * _d61 - _d52 * _d59) + _d58;
+    const double _d66 = _d99 + _d62 * _d106 - _d64 * _d104;
+    const double _d67 = _d64 * _d105 + _d63 * _d106 - _d100;
     const double _d73 = 1.0 / (_d65 * _d65 + _d66 * _d66 + _d67 * _d67);
-    const double _t25 = B2.e013 - C2.e013;
-    const double _t26 = B2.e032 * C2.e013;
-    const double _t27 = B2.e032 - C2.e032;
-    const double _t28 = B2.e013 * C2.e032;
-    const double _d69 = A2.e032 * _t25 + _t26 - A2.e013 * _t27 - _t28;
-    const double _t29 = B2.e021 * C2.e032;
-    const double _t30 = B2.e021 - C2.e021;
-    const double _t31 = B2.e032 * C2.e021;
-    const double _d70 = A2.e021 * _t27 + _t29 - A2.e032 * _t30 - _t31;
-    const double _t32 = B2.e013 * C2.e021;
-    const double _t33 = B2.e021 * C2.e013;
-    const double _d71 = A2.e013 * _t30 + _t32 - A2.e021 * _t25 - _t33;
+    const double _d69 = C2.e032 * _d105 - _d98 - C2.e013 * _d104;
+    const double _d70 = _d99 + C2.e021 * _d104 - C2.e032 * _d106;
+    const double _d71 = C2.e013 * _d106 - _d100 - C2.e021 * _d105;
     const double _d74 = _d73 * (_d65 * _d69 + _d66 * _d70 + _d67 * _d71);
     const double _d75 = _d73 * (_d65 * _d70 - _d66 * _d69);
     const double _d76 = _d73 * (_d65 * _d71 - _d67 * _d69);
     const double _d78 = _d73 * (_d66 * _d71 - _d67 * _d70);
-    const double _d81 = sqrt(_d74 * (2.0 + _d74) + 1.0 + _d75 * _d75 + _d76 * _d76 + _d78 * _d78);
-    const double _d82 = 1.0 / _d81;
-    const double _d84 = _d82 * (1.0 + _d74);
-    const double _t39 = _d48 * _d84;
-    const double _d86 = _d75 * _d82;
-    const double _t40 = _d54 * _d86;
-    const double _d88 = _d76 * _d82;
-    const double _t41 = _d52 * _d88;
-    const double _d91 = _d78 * _d82;
-    const double _t42 = _d50 * _d91;
-    const double _t43 = _d54 * _d84;
-    const double _t44 = _d48 * _d86;
-    const double _t45 = _d50 * _d88;
-    const double _t46 = _d52 * _d91;
-    const double _t47 = _d50 * _d86;
-    const double _t48 = _d52 * _d84;
-    const double _t49 = _d48 * _d88;
-    const double _t50 = _d54 * _d91;
-    const double _t51 = _d50 * _d84;
-    const double _t52 = _d52 * _d86;
-    const double _t53 = _d48 * _d91;
-    const double _t54 = _d54 * _d88;
-    const double _t55 = _t39 - _t42 - _t41 - _t40;
-    const double _t56 = _t53 + _t51 + _t52 - _t54;
-    const double _t57 = _t49 - _t47 + _t48 + _t50;
-    const double _d72 = A2.e013 * (_t31 - _t29) - A2.e032 * (_t32 - _t33) - A2.e021 * (_t26 - _t28);
-    const double _d68 = A2.e032 * (_t24 + _t23) - A2.e013 * (_t20 - _t22) - A2.e021 * (_t18 + _t17);
+    const double _d81 = 1.0 / (_d74 * (2.0 + _d74) + 1.0 + _d75 * _d75 + _d76 * _d76 + _d78 * _d78);
+    const double _d83 = sqrt(_d81);
+    const double _d108 = 1.0 + _d74;
+    const double _d84 = _d83 * _d108;
+    const double _d85 = _d75 * _d83;
+    const double _d86 = _d76 * _d83;
+    const double _d88 = _d78 * _d83;
+    const double _d93 = _d48 * _d84 - _d54 * _d85 - _d52 * _d86 - _d50 * _d88;
+    const double _d96 = _d54 * _d84 + _d48 * _d85 + _d50 * _d86 - _d52 * _d88;
+    const double _d95 = _d52 * _d84 + _d48 * _d86 + _d54 * _d88 - _d50 * _d85;
+    const double _d94 = _d50 * _d84 + _d52 * _d85 + _d48 * _d88 - _d54 * _d86;
+    const double _d72 = C2.e021 * _d98 + C2.e032 * _d100 - C2.e013 * _d99;
+    const double _d68 = -(_d64 * _d98 + _d63 * _d99 + _d62 * _d100);
     const double _d80 = _d73 * (_d67 * _d72 - _d68 * _d71);
-    const double _d83 = _d82 * _d82 * _d82;
-    const double _t34 = _d75 * _d80;
     const double _d79 = _d73 * (_d66 * _d72 - _d68 * _d70);
-    const double _t35 = _d76 * _d79;
     const double _d77 = _d73 * (_d65 * _d72 - _d68 * _d69);
-    const double _t36 = _d77 * _d78;
-    const double _t37 = _t34 - _t35 + _t36;
-    const double _t38 = _d83 * _t37;
-    const double _d87 = _d80 * _d82 - _d75 * _t38;
-    const double _d85 = _d83 * (_d74 * _t37 + _t34 - _t35 + _t36);
-    const double _d89 = _d76 * _t38 + _d79 * _d82;
-    const double _d90 = _d77 * _d82 - _d78 * _t38;
-    const double _t58 = _t44 + _t45 - _t46 + _t43;
+    const double _d82 = _d81 * (_d76 * _d79 - _d77 * _d78 - _d75 * _d80);
+    const double _d90 = _d83 * (_d80 + _d75 * _d82);
+    const double _d87 = _d83 * (_d77 + _d78 * _d82);
+    const double _d89 = _d83 * (_d79 - _d76 * _d82);
+    const double _d91 = -(_d82 * _d83 * _d108);
     pga3d_motor r;
-    r.s = _t39 - _t40 - _t41 - _t42;
-    r.e23 = _t43 + _t44 + _t45 - _t46;
-    r.e31 = _t47 - _t48 - _t49 - _t50;
-    r.e12 = _t51 + _t52 + _t53 - _t54;
-    r.e01 = 0.5 * (_d18 * _t55 + _d19 * _t56 + _d20 * _t57) + _d55 * _d84 + _d48 * _d87 + _d51 * _d88 + _d53 * _d91 - _d54 * _d85 - _d49 * _d86 - _d50 * _d89 - _d52 * _d90;
-    r.e02 = _d53 * _d84 + _d52 * _d85 + _d51 * _d86 + _d50 * _d87 + _d49 * _d88 + _d48 * _d89 - 0.5 * (_d18 * _t56 - _d19 * _t55 - _d20 * _t58) - _d54 * _d90 - _d55 * _d91;
-    r.e03 = _d51 * _d84 + _d52 * _d87 + _d54 * _d89 + _d48 * _d90 - 0.5 * (_d18 * _t57 + _d19 * _t58 - _d20 * _t55) - _d50 * _d85 - _d53 * _d86 - _d55 * _d88 - _d49 * _d91;
-    r.e0123 = 0.5 * (_d18 * _t58 - _d19 * _t57 + _d20 * _t56) + _d49 * _d84 + _d48 * _d85 + _d55 * _d86 + _d54 * _d87 + _d50 * _d90 + _d51 * _d91 - _d53 * _d88 - _d52 * _d89;
+    r.s = _d93;
+    r.e23 = _d96;
+    r.e31 = -_d95;
+    r.e12 = _d94;
+    r.e01 = 0.5 * (_d18 * _d93 + _d19 * _d94 + _d20 * _d95) + _d55 * _d84 + _d51 * _d86 + _d53 * _d88 + _d48 * _d90 - _d49 * _d85 - _d52 * _d87 - _d50 * _d89 - _d54 * _d91;
+    r.e02 = 0.5 * (_d19 * _d93 + _d20 * _d96 - _d18 * _d94) + _d53 * _d84 + _d51 * _d85 + _d49 * _d86 + _d48 * _d89 + _d50 * _d90 + _d52 * _d91 - _d54 * _d87 - _d55 * _d88;
+    r.e03 = 0.5 * (_d20 * _d93 - _d18 * _d95 - _d19 * _d96) + _d51 * _d84 + _d48 * _d87 + _d54 * _d89 + _d52 * _d90 - _d53 * _d85 - _d55 * _d86 - _d49 * _d88 - _d50 * _d91;
+    r.e0123 = 0.5 * (_d20 * _d94 + _d18 * _d96 - _d19 * _d95) + _d49 * _d84 + _d55 * _d85 + _d50 * _d87 + _d51 * _d88 + _d54 * _d90 + _d48 * _d91 - _d53 * _d86 - _d52 * _d89;
     return r;
 }
 /* gp_plane_plane = gp(a, b)
@@ -2907,25 +2850,17 @@ static inline pga3d_motor pga3d_lc_motor_motor(pga3d_motor a, pga3d_motor b)
     return r;
 }
 /* motor_on_plane = V >> X  [assuming V:normalized]
- * ops: 32 mul, 21 add, 1 neg */
+ * ops: 26 mul, 18 add */
 static inline pga3d_plane pga3d_motor_on_plane(pga3d_motor V, pga3d_plane X)
 {
-    const double _d12 = V.e01 * X.e1 + V.e02 * X.e2 + V.e03 * X.e3;
-    const double _d13 = V.e12 * X.e2 - V.e31 * X.e3;
-    const double _d14 = V.e23 * X.e3 - V.e12 * X.e1;
-    const double _d15 = V.e31 * X.e1 - V.e23 * X.e2;
-    const double _d16 = V.e0123 * X.e1;
-    const double _d18 = V.e0123 * X.e3;
-    const double _d17 = -(V.e0123 * X.e2);
-    const double _d19 = 2.0 * (V.s * _d12 + V.e01 * _d13 + V.e02 * _d14 + V.e03 * _d15 + V.e23 * _d16 + V.e12 * _d18 - V.e31 * _d17) + X.e0;
-    const double _d20 = 2.0 * (V.s * _d13 + V.e12 * _d14 - V.e31 * _d15) + X.e1;
-    const double _d21 = 2.0 * (V.s * _d14 + V.e23 * _d15 - V.e12 * _d13) + X.e2;
-    const double _d22 = 2.0 * (V.e31 * _d13 + V.s * _d15 - V.e23 * _d14) + X.e3;
+    const double _d12 = V.s * X.e1 + V.e12 * X.e2 - V.e31 * X.e3;
+    const double _d14 = V.e31 * X.e1 + V.s * X.e3 - V.e23 * X.e2;
+    const double _d13 = V.e12 * X.e1 - V.s * X.e2 - V.e23 * X.e3;
     pga3d_plane r;
-    r.e0 = _d19;
-    r.e1 = _d20;
-    r.e2 = _d21;
-    r.e3 = _d22;
+    r.e0 = 2.0 * (V.e0123 * (V.e23 * X.e1 + V.e31 * X.e2 + V.e12 * X.e3) + V.e01 * _d12 + V.e03 * _d14 - V.e02 * _d13) + X.e0;
+    r.e1 = X.e1 - 2.0 * (V.e12 * _d13 + V.e31 * _d14);
+    r.e2 = 2.0 * (V.e23 * _d14 - V.e12 * _d12) + X.e2;
+    r.e3 = 2.0 * (V.e31 * _d12 + V.e23 * _d13) + X.e3;
     return r;
 }
 /* motor_on_line = V >> X  [assuming V:normalized]
@@ -3421,20 +3356,19 @@ static inline pga3d_plane pga3d_normalize_plane(pga3d_plane X)
     return r;
 }
 /* normalize_line = normalize(X)
- * ops: 18 mul, 7 add, 1 div, 1 sqrt */
+ * ops: 16 mul, 7 add, 1 neg, 1 div, 1 sqrt */
 static inline pga3d_line pga3d_normalize_line(pga3d_line X)
 {
-    const double _d6 = sqrt(X.e23 * X.e23 + X.e31 * X.e31 + X.e12 * X.e12);
-    const double _d7 = 1.0 / _d6;
-    const double _d8 = _d7 * _d7 * _d7;
-    const double _t0 = _d8 * (X.e23 * X.e01 + X.e31 * X.e02 + X.e12 * X.e03);
+    const double _d6 = 1.0 / (X.e23 * X.e23 + X.e31 * X.e31 + X.e12 * X.e12);
+    const double _d8 = sqrt(_d6);
+    const double _d7 = -(_d6 * (X.e23 * X.e01 + X.e31 * X.e02 + X.e12 * X.e03));
     pga3d_line r;
-    r.e23 = X.e23 * _d7;
-    r.e31 = X.e31 * _d7;
-    r.e12 = X.e12 * _d7;
-    r.e01 = X.e01 * _d7 - X.e23 * _t0;
-    r.e02 = X.e02 * _d7 - X.e31 * _t0;
-    r.e03 = X.e03 * _d7 - X.e12 * _t0;
+    r.e23 = X.e23 * _d8;
+    r.e31 = X.e31 * _d8;
+    r.e12 = X.e12 * _d8;
+    r.e01 = _d8 * (X.e01 + X.e23 * _d7);
+    r.e02 = _d8 * (X.e02 + X.e31 * _d7);
+    r.e03 = _d8 * (X.e03 + X.e12 * _d7);
     return r;
 }
 /* normalize_point = normalize(X)
@@ -3451,22 +3385,21 @@ static inline pga3d_point pga3d_normalize_point(pga3d_point X)
     return r;
 }
 /* normalize_motor = normalize(X)
- * ops: 23 mul, 10 add, 1 div, 1 sqrt */
+ * ops: 21 mul, 10 add, 1 div, 1 sqrt */
 static inline pga3d_motor pga3d_normalize_motor(pga3d_motor X)
 {
-    const double _d8 = sqrt(X.s * X.s + X.e23 * X.e23 + X.e31 * X.e31 + X.e12 * X.e12);
-    const double _d9 = 1.0 / _d8;
-    const double _d10 = _d9 * _d9 * _d9;
-    const double _t0 = _d10 * (X.s * X.e0123 - X.e23 * X.e01 - X.e31 * X.e02 - X.e12 * X.e03);
+    const double _d8 = 1.0 / (X.s * X.s + X.e23 * X.e23 + X.e31 * X.e31 + X.e12 * X.e12);
+    const double _d10 = sqrt(_d8);
+    const double _d9 = _d8 * (X.s * X.e0123 - X.e23 * X.e01 - X.e31 * X.e02 - X.e12 * X.e03);
     pga3d_motor r;
-    r.s = X.s * _d9;
-    r.e23 = X.e23 * _d9;
-    r.e31 = X.e31 * _d9;
-    r.e12 = X.e12 * _d9;
-    r.e01 = X.e23 * _t0 + X.e01 * _d9;
-    r.e02 = X.e31 * _t0 + X.e02 * _d9;
-    r.e03 = X.e12 * _t0 + X.e03 * _d9;
-    r.e0123 = X.e0123 * _d9 - X.s * _t0;
+    r.s = X.s * _d10;
+    r.e23 = X.e23 * _d10;
+    r.e31 = X.e31 * _d10;
+    r.e12 = X.e12 * _d10;
+    r.e01 = _d10 * (X.e01 + X.e23 * _d9);
+    r.e02 = _d10 * (X.e02 + X.e31 * _d9);
+    r.e03 = _d10 * (X.e03 + X.e12 * _d9);
+    r.e0123 = _d10 * (X.e0123 - X.s * _d9);
     return r;
 }
 /* normalize_rotor = normalize(X)

@@ -157,45 +157,32 @@ pga3d_point pga3d_point_repositioned(pga3d_point X, pga3d_point P)
     return pga3d_point(_t0 * P.e123 * _d8, _t0 * P.e032 * _d8, _t0 * P.e013 * _d8, _t0 * P.e021 * _d8);
 }
 // plane_projected_on_line = (p | L) / L
-// ops: 74 mul, 39 add, 1 neg, 1 div
+// ops: 34 mul, 15 add, 2 neg, 1 div
 pga3d_flector pga3d_plane_projected_on_line(pga3d_plane p, pga3d_line L)
 {
-    double _t0 = L.e12 * L.e12;
-    double _d14 = 1.0lf / (L.e23 * L.e23 + L.e31 * L.e31 + _t0);
-    double _d10 = p.e2 * L.e23 - p.e1 * L.e31;
-    double _d11 = p.e1 * L.e12 - p.e3 * L.e23;
-    double _d13 = p.e3 * L.e31 - p.e2 * L.e12;
-    double _t2 = L.e31 * L.e02;
-    double _t3 = L.e12 * L.e03;
-    double _t6 = _d13 * (_t2 + _t3);
-    double _t7 = L.e02 * _d10;
-    double _t8 = L.e03 * _d11;
-    double _d20 = _d14 * (L.e03 * _d10 + L.e02 * _d11 + L.e01 * _d13 - 2.0lf * (_d14 * (L.e23 * (L.e01 * (L.e12 * _d10 + L.e31 * _d11 + L.e23 * _d13) + _t6) + L.e31 * (L.e12 * (_t7 + _t8) + _t2 * _d11) + _t0 * L.e03 * _d10)));
-    double _d17 = _d14 * (L.e12 * _d11 - L.e31 * _d10);
-    double _d15 = _d14 * (L.e23 * _d10 - L.e12 * _d13);
-    double _d21 = _d14 * (L.e31 * _d13 - L.e23 * _d11);
-    double _t1 = L.e23 * L.e01;
-    double _t4 = _t1 + _t2 + _t3;
-    double _t5 = _d10 * _t4;
-    double _d12 = -(p.e1 * L.e01 + p.e2 * L.e02 + p.e3 * L.e03);
-    double _d18 = _d14 * (2.0lf * (_d14 * (L.e31 * (L.e12 * L.e02 * _d11 - _t5) + L.e12 * (_d11 * (_t1 + _t3)))) + _t7 + L.e23 * _d12 - _t8);
-    double _d16 = _d14 * (2.0lf * (_d14 * (L.e23 * (_t5 - L.e12 * L.e01 * _d13) - L.e12 * _t6)) + L.e31 * _d12 + L.e03 * _d13 - L.e01 * _d10);
-    double _d22 = _d14 * (2.0lf * (_d14 * (L.e23 * (L.e31 * L.e01 * _d13 - _d11 * _t4) + L.e31 * _t6)) + L.e01 * _d11 + L.e12 * _d12 - L.e02 * _d13);
-    return pga3d_flector(_d20, _d17, _d15, _d21, 0.0lf, _d18, _d16, _d22);
+    double _d10 = 1.0lf / (L.e23 * L.e23 + L.e31 * L.e31 + L.e12 * L.e12);
+    double _d12 = p.e2 * L.e23 - p.e1 * L.e31;
+    double _d14 = p.e3 * L.e31 - p.e2 * L.e12;
+    double _d13 = p.e3 * L.e23 - p.e1 * L.e12;
+    double _d15 = L.e31 * _d12 + L.e12 * _d13;
+    double _t0 = _d10 * _d15;
+    double _d16 = L.e23 * _d12 - L.e12 * _d14;
+    double _t1 = _d10 * _d16;
+    double _d17 = L.e23 * _d13 + L.e31 * _d14;
+    double _t2 = _d10 * _d17;
+    double _d11 = L.e23 * L.e01 + L.e31 * L.e02 + L.e12 * L.e03;
+    return pga3d_flector(_d10 * (L.e03 * _d12 + L.e01 * _d14 - L.e02 * _d13), -_t0, _t1, _t2, 0.0lf, -(_d10 * (_d11 * (p.e1 + 2.0lf * _t0))), _d10 * (_d11 * (2.0lf * _t1 - p.e2)), _d10 * (_d11 * (2.0lf * _t2 - p.e3)));
 }
 // point_projected_on_line = inverse(L) * (L | P)
-// ops: 38 mul, 21 add, 1 div
+// ops: 31 mul, 13 add, 1 div
 pga3d_flector pga3d_point_projected_on_line(pga3d_line L, pga3d_point P)
 {
-    double _t0 = L.e31 * L.e31;
-    double _t1 = L.e12 * L.e12;
-    double _t2 = L.e23 * L.e23 + _t0 + _t1;
-    double _d10 = 1.0lf / _t2;
-    double _t3 = L.e23 * L.e01;
-    double _t4 = L.e31 * L.e02;
-    double _t5 = L.e12 * L.e03;
-    double _t6 = L.e23 * P.e032 + L.e31 * P.e013 + L.e12 * P.e021;
-    return pga3d_flector(P.e123 * (_d10 * (_t3 + _t4 + _t5 - 2.0lf * (_d10 * (L.e23 * (L.e23 * (_t3 + _t4 + _t5) + L.e01 * (_t0 + _t1)) + L.e31 * (L.e31 * (_t4 + _t5) + _t1 * L.e02) + _t1 * L.e12 * L.e03)))), 0.0lf, 0.0lf, 0.0lf, P.e123 * (_d10 * _t2), _d10 * (L.e23 * _t6 + P.e123 * (L.e31 * L.e03 - L.e12 * L.e02)), _d10 * (L.e31 * _t6 + P.e123 * (L.e12 * L.e01 - L.e23 * L.e03)), _d10 * (L.e12 * _t6 + P.e123 * (L.e23 * L.e02 - L.e31 * L.e01)));
+    double _t0 = L.e23 * L.e23 + L.e31 * L.e31 + L.e12 * L.e12;
+    double _d10 = 1.0lf / _t0;
+    double _d13 = _t0;
+    double _d11 = 1.0lf - 2.0lf * (_d10 * _d13);
+    double _d12 = L.e23 * P.e032 + L.e31 * P.e013 + L.e12 * P.e021;
+    return pga3d_flector(P.e123 * (_d10 * (_d11 * (L.e23 * L.e01 + L.e31 * L.e02 + L.e12 * L.e03))), 0.0lf, 0.0lf, 0.0lf, P.e123 * _d10 * _d13, _d10 * (P.e123 * (L.e31 * L.e03 - L.e12 * L.e02) + L.e23 * _d12), _d10 * (P.e123 * (L.e12 * L.e01 - L.e23 * L.e03) + L.e31 * _d12), _d10 * (P.e123 * (L.e23 * L.e02 - L.e31 * L.e01) + L.e12 * _d12));
 }
 // point_projected_on_plane = inverse(p) * (p | P)
 // ops: 18 mul, 14 add, 1 div
@@ -286,7 +273,7 @@ pga3d_motor pga3d_sqrt_motor(pga3d_motor M)
     return pga3d_motor(_d11 * _d13, M.e23 * _d13, M.e31 * _d13, M.e12 * _d13, M.e01 * _d13 + M.e23 * M.e0123 * _d14, M.e02 * _d13 + M.e31 * M.e0123 * _d14, M.e03 * _d13 + M.e12 * M.e0123 * _d14, M.e0123 * (_d13 - _d11 * _d14));
 }
 // sqrt_squared = sqrt(M) * sqrt(M)  [assuming M:normalized]
-// ops: 45 mul, 13 add, 1 div, 1 sqrt, 1 select
+// ops: 45 mul, 10 add, 1 neg, 1 div, 1 sqrt, 1 select
 pga3d_motor pga3d_sqrt_squared(pga3d_motor M)
 {
     double _t0 = M.e23 * M.e23;
@@ -297,10 +284,11 @@ pga3d_motor pga3d_sqrt_squared(pga3d_motor M)
     double _d11 = (M.s < 0.0lf ? _d10 : 1.0lf + M.s);
     double _d12 = sqrt(2.0lf * _d11);
     double _d13 = 1.0lf / _d12;
-    double _t3 = _d11 * _d11;
-    double _d14 = _d13 * _d13 * _d13;
-    double _t4 = M.e0123 * (4.0lf * (_d11 * _d14) - 2.0lf * _d13);
-    return pga3d_motor(_d13 * (_d13 * (_t3 - _t0 - _t1 - _t2)), 2.0lf * (M.e23 * _d11 * _d13 * _d13), 2.0lf * (M.e31 * _d11 * _d13 * _d13), 2.0lf * (M.e12 * _d11 * _d13 * _d13), _d13 * (M.e23 * _t4 + 2.0lf * (M.e01 * _d11 * _d13)), _d13 * (M.e31 * _t4 + 2.0lf * (M.e02 * _d11 * _d13)), _d13 * (M.e12 * _t4 + 2.0lf * (M.e03 * _d11 * _d13)), 2.0lf * (M.e0123 * (_d13 * (_d14 * (_t0 + _t1 + _t2 - _t3) + _d13 * (M.s + _d11)))));
+    double _t3 = _d13 * _d13;
+    double _d15 = _t0 + _t1 + _t2 - _d11 * _d11;
+    double _d14 = _t3 * _d13;
+    double _d16 = _d13 - 2.0lf * (_d11 * _d14);
+    return pga3d_motor(-(_t3 * _d15), 2.0lf * (M.e23 * _d11 * _d13 * _d13), 2.0lf * (M.e31 * _d11 * _d13 * _d13), 2.0lf * (M.e12 * _d11 * _d13 * _d13), 2.0lf * (_d13 * (M.e01 * _d11 * _d13 - M.e23 * M.e0123 * _d16)), 2.0lf * (_d13 * (M.e02 * _d11 * _d13 - M.e31 * M.e0123 * _d16)), 2.0lf * (_d13 * (M.e03 * _d11 * _d13 - M.e12 * M.e0123 * _d16)), 2.0lf * (M.e0123 * (_d13 * (_d13 * (M.s + _d11) + _d14 * _d15))));
 }
 // split_euclidean_line = split(B, 0)
 // ops: 9 mul, 7 add, 4 neg, 1 div, 3 select
@@ -327,7 +315,7 @@ pga3d_translator pga3d_split_vanishing_line(pga3d_bivector B)
     return pga3d_translator(0.0lf, _d9, _d10, _d11);
 }
 // motor_from_points = normalize(1 + (A2 & B2 & C2)/(A2 & B2 & (normalize(1 + (A2 & B2)/(A2 & (normalize(1 + A2/A) >> B))) >> (normalize(1 + A2/A) >> C)))) * normalize(1 + (A2 & B2)/(A2 & (normalize(1 + A2/A) >> B))) * normalize(1 + A2/A)  [assuming A:unit, B:unit, C:unit, A2:unit, B2:unit, C2:unit]
-// ops: 271 mul, 221 add, 6 neg, 4 div, 2 sqrt
+// ops: 231 mul, 168 add, 13 neg, 4 div, 2 sqrt
 pga3d_motor pga3d_motor_from_points(pga3d_point A, pga3d_point B, pga3d_point C, pga3d_point A2, pga3d_point B2, pga3d_point C2)
 {
     double _d18 = A.e032 - A2.e032;
@@ -339,131 +327,90 @@ pga3d_motor pga3d_motor_from_points(pga3d_point A, pga3d_point B, pga3d_point C,
     double _d20 = A.e021 - A2.e021;
     double _d23 = _d20 - B.e021;
     double _d26 = -(A2.e021 + _d23);
-    double _t0 = _d26 * _d26;
-    double _d36 = 1.0lf / (_d24 * _d24 + _d25 * _d25 + _t0);
-    double _d30 = B2.e032 - A2.e032;
-    double _d31 = A2.e013 - B2.e013;
-    double _d32 = B2.e021 - A2.e021;
-    double _t1 = _d24 * _d30 + _d25 * _d31 + _d26 * _d32;
-    double _d37 = _d36 * _t1;
-    double _t10 = 2.0lf + _d37;
-    double _d39 = _d36 * (_d24 * _d31 - _d25 * _d30);
-    double _d41 = -(_d36 * (_d24 * _d32 - _d26 * _d30));
-    double _d43 = _d36 * (_d25 * _d32 - _d26 * _d31);
-    double _d45 = sqrt(_d37 * _t10 + 1.0lf + _d39 * _d39 + _d41 * _d41 + _d43 * _d43);
-    double _d46 = 1.0lf / _d45;
-    double _t11 = 1.0lf + _d37;
-    double _d48 = _d46 * _t11;
-    double _d50 = _d39 * _d46;
-    double _d56 = _d18 - C.e032;
-    double _d33 = A2.e032 * B2.e013 - A2.e013 * B2.e032;
-    double _d35 = A2.e013 * B2.e021 - A2.e021 * B2.e013;
+    double _d36 = 1.0lf / (_d24 * _d24 + _d25 * _d25 + _d26 * _d26);
+    double _d104 = A2.e032 - B2.e032;
+    double _d30 = -_d104;
+    double _d105 = A2.e013 - B2.e013;
+    double _d31 = _d105;
+    double _d106 = A2.e021 - B2.e021;
+    double _d32 = -_d106;
+    double _d97 = _d24 * _d30 + _d25 * _d31 + _d26 * _d32;
+    double _d37 = _d36 * _d97;
+    double _d101 = _d25 * _d30 - _d24 * _d31;
+    double _d39 = -(_d36 * _d101);
+    double _d102 = _d26 * _d30 - _d24 * _d32;
+    double _d41 = _d36 * _d102;
+    double _d103 = _d26 * _d31 - _d25 * _d32;
+    double _d43 = -(_d36 * _d103);
+    double _d45 = 1.0lf / (_d37 * (2.0lf + _d37) + 1.0lf + _d39 * _d39 + _d41 * _d41 + _d43 * _d43);
+    double _d47 = sqrt(_d45);
+    double _d107 = 1.0lf + _d37;
+    double _d48 = _d47 * _d107;
+    double _d98 = A2.e013 * B2.e032 - A2.e032 * B2.e013;
+    double _d28 = A2.e032 * _d23 - A2.e021 * _d21;
+    double _d99 = A2.e021 * B2.e032 - A2.e032 * B2.e021;
+    double _d34 = _d99;
     double _d27 = A2.e013 * _d21 + A2.e032 * _d22;
     double _d29 = -(A2.e021 * _d22 + A2.e013 * _d23);
-    double _t7 = _d24 * _d29;
-    double _d28 = A2.e032 * _d23 - A2.e021 * _d21;
-    double _t2 = _d25 * _d28;
-    double _t3 = _d26 * _d27;
-    double _t8 = _t7 - _t2 + _t3;
-    double _t9 = _d32 * _t8;
-    double _t4 = _d30 * (_t2 - _t3);
-    double _d42 = _d36 * (_d24 * _d33 - _d26 * _d35 - _d27 * _d30 + _d29 * _d32 + 2.0lf * (_d36 * (_d24 * (_d26 * _d29 * _d30 - _t9) - _d26 * _t4)));
-    double _d47 = _d46 * _d46 * _d46;
-    double _d34 = A2.e021 * B2.e032 - A2.e032 * B2.e021;
-    double _t5 = _d27 * _d31;
-    double _t6 = _d28 * _d32;
-    double _d38 = -(_d36 * (_d24 * _d35 - _d25 * _d34 + _d26 * _d33 + _d27 * _d32 - _d28 * _d31 + _d29 * _d30 - 2.0lf * (_d36 * (_t0 * _d27 * _d32 + _d24 * (_d29 * _t1 - _t4) - _d25 * (_t2 * _d31 - _d26 * (_t5 - _t6))))));
-    double _d40 = -(_d36 * (_d24 * _d34 + _d25 * _d35 - _d28 * _d30 - _d29 * _d31 - 2.0lf * (_d36 * (_d24 * (_d25 * _d29 * _d30 - _d31 * _t8) - _d25 * _t4))));
-    double _t12 = _d39 * _d40;
-    double _t13 = _d41 * _d42;
-    double _d44 = _d36 * (_d25 * _d33 + _d26 * _d34 - _t5 - _t6 - 2.0lf * (_d36 * (_d25 * (_d26 * _d28 * _d31 + _t9) - _d26 * (_d31 * (_t7 + _t3)))));
-    double _t14 = _d43 * _d44;
-    double _t15 = _d47 * (_d38 * _t11 - _t12 + _t13 - _t14);
-    double _d53 = _d42 * _d46 - _d41 * _t15;
-    double _d54 = _d43 * _d46;
+    double _d92 = _d26 * _d27 + _d24 * _d29 - _d25 * _d28;
+    double _t0 = _d36 * _d92;
+    double _d33 = -_d98;
+    double _d100 = A2.e021 * B2.e013 - A2.e013 * B2.e021;
+    double _d35 = -_d100;
+    double _d38 = _d36 * (_d28 * _d31 + _d25 * _d34 + 2.0lf * (_t0 * _d97) - _d29 * _d30 - _d27 * _d32 - _d26 * _d33 - _d24 * _d35);
+    double _d42 = _d36 * (_d29 * _d32 + _d24 * _d33 + 2.0lf * (_t0 * _d102) - _d27 * _d30 - _d26 * _d35);
+    double _d40 = _d36 * (_d28 * _d30 + _d29 * _d31 + 2.0lf * (_t0 * _d101) - _d24 * _d34 - _d25 * _d35);
+    double _d44 = _d36 * (_d25 * _d33 + _d26 * _d34 + 2.0lf * (_t0 * _d103) - _d27 * _d31 - _d28 * _d32);
+    double _d46 = _d45 * (_d41 * _d42 + _d38 * _d107 - _d39 * _d40 - _d43 * _d44);
+    double _d49 = _d47 * (_d38 - _d46 * _d107);
+    double _d52 = _d41 * _d47;
+    double _d50 = _d39 * _d47;
+    double _d55 = _d47 * (_d44 + _d43 * _d46);
     double _d58 = _d20 - C.e021;
-    double _d60 = _d50 * _d56 - _d53 - _d54 * _d58;
-    double _d49 = _d38 * _d46 - _d47 * (_d37 * (_d38 * _t10 - _t12 + _t13 - _t14) - _t12 + _t13 - _t14 + _d38);
-    double _d52 = _d41 * _d46;
-    double _d55 = _d43 * _t15 + _d44 * _d46;
     double _d57 = C.e013 - _d19;
     double _d59 = _d55 + _d52 * _d58 - _d50 * _d57;
-    double _d51 = _d39 * _t15 + _d40 * _d46;
+    double _d56 = _d18 - C.e032;
+    double _d53 = _d47 * (_d42 - _d41 * _d46);
+    double _d54 = _d43 * _d47;
+    double _d60 = _d50 * _d56 - _d53 - _d54 * _d58;
+    double _d51 = _d47 * (_d40 + _d39 * _d46);
     double _d61 = _d51 + _d54 * _d57 - _d52 * _d56;
-    double _d63 = 2.0lf * (_d48 * _d60 + _d49 * _d52 + _d50 * _d59 - _d54 * _d61) + _d57;
-    double _t16 = B2.e013 - _d63;
-    double _d62 = 2.0lf * (_d48 * _d59 + _d49 * _d54 - _d50 * _d60 + _d52 * _d61) + _d56;
-    double _t17 = B2.e013 * _d62;
-    double _t18 = B2.e032 * _d63;
-    double _t19 = B2.e032 + _d62;
-    double _d65 = A2.e032 * _t16 + _t17 + _t18 - A2.e013 * _t19;
-    double _d64 = 2.0lf * (_d48 * _d61 + _d49 * _d50 - _d52 * _d59 + _d54 * _d60) + _d58;
-    double _t20 = B2.e032 * _d64;
-    double _t21 = B2.e021 + _d64;
-    double _t22 = B2.e021 * _d62;
-    double _d66 = A2.e021 * _t19 + _t20 - A2.e032 * _t21 - _t22;
-    double _t23 = B2.e021 * _d63;
-    double _t24 = B2.e013 * _d64;
-    double _d67 = A2.e013 * _t21 - A2.e021 * _t16 - _t23 - _t24;
+    double _d63 = 2.0lf * (_d49 * _d52 + _d50 * _d59 + _d48 * _d60 - _d54 * _d61) + _d57;
+    double _d62 = 2.0lf * (_d49 * _d54 + _d48 * _d59 + _d52 * _d61 - _d50 * _d60) + _d56;
+    double _d65 = -(_d98 + _d63 * _d104 + _d62 * _d105);
+    double _d64 = 2.0lf * (_d49 * _d50 + _d54 * _d60 + _d48 * _d61 - _d52 * _d59) + _d58;
+    double _d66 = _d99 + _d62 * _d106 - _d64 * _d104;
+    double _d67 = _d64 * _d105 + _d63 * _d106 - _d100;
     double _d73 = 1.0lf / (_d65 * _d65 + _d66 * _d66 + _d67 * _d67);
-    double _t25 = B2.e013 - C2.e013;
-    double _t26 = B2.e032 * C2.e013;
-    double _t27 = B2.e032 - C2.e032;
-    double _t28 = B2.e013 * C2.e032;
-    double _d69 = A2.e032 * _t25 + _t26 - A2.e013 * _t27 - _t28;
-    double _t29 = B2.e021 * C2.e032;
-    double _t30 = B2.e021 - C2.e021;
-    double _t31 = B2.e032 * C2.e021;
-    double _d70 = A2.e021 * _t27 + _t29 - A2.e032 * _t30 - _t31;
-    double _t32 = B2.e013 * C2.e021;
-    double _t33 = B2.e021 * C2.e013;
-    double _d71 = A2.e013 * _t30 + _t32 - A2.e021 * _t25 - _t33;
+    double _d69 = C2.e032 * _d105 - _d98 - C2.e013 * _d104;
+    double _d70 = _d99 + C2.e021 * _d104 - C2.e032 * _d106;
+    double _d71 = C2.e013 * _d106 - _d100 - C2.e021 * _d105;
     double _d74 = _d73 * (_d65 * _d69 + _d66 * _d70 + _d67 * _d71);
     double _d75 = _d73 * (_d65 * _d70 - _d66 * _d69);
     double _d76 = _d73 * (_d65 * _d71 - _d67 * _d69);
     double _d78 = _d73 * (_d66 * _d71 - _d67 * _d70);
-    double _d81 = sqrt(_d74 * (2.0lf + _d74) + 1.0lf + _d75 * _d75 + _d76 * _d76 + _d78 * _d78);
-    double _d82 = 1.0lf / _d81;
-    double _d84 = _d82 * (1.0lf + _d74);
-    double _t39 = _d48 * _d84;
-    double _d86 = _d75 * _d82;
-    double _t40 = _d54 * _d86;
-    double _d88 = _d76 * _d82;
-    double _t41 = _d52 * _d88;
-    double _d91 = _d78 * _d82;
-    double _t42 = _d50 * _d91;
-    double _t43 = _d54 * _d84;
-    double _t44 = _d48 * _d86;
-    double _t45 = _d50 * _d88;
-    double _t46 = _d52 * _d91;
-    double _t47 = _d50 * _d86;
-    double _t48 = _d52 * _d84;
-    double _t49 = _d48 * _d88;
-    double _t50 = _d54 * _d91;
-    double _t51 = _d50 * _d84;
-    double _t52 = _d52 * _d86;
-    double _t53 = _d48 * _d91;
-    double _t54 = _d54 * _d88;
-    double _t55 = _t39 - _t42 - _t41 - _t40;
-    double _t56 = _t53 + _t51 + _t52 - _t54;
-    double _t57 = _t49 - _t47 + _t48 + _t50;
-    double _d72 = A2.e013 * (_t31 - _t29) - A2.e032 * (_t32 - _t33) - A2.e021 * (_t26 - _t28);
-    double _d68 = A2.e032 * (_t24 + _t23) - A2.e013 * (_t20 - _t22) - A2.e021 * (_t18 + _t17);
+    double _d81 = 1.0lf / (_d74 * (2.0lf + _d74) + 1.0lf + _d75 * _d75 + _d76 * _d76 + _d78 * _d78);
+    double _d83 = sqrt(_d81);
+    double _d108 = 1.0lf + _d74;
+    double _d84 = _d83 * _d108;
+    double _d85 = _d75 * _d83;
+    double _d86 = _d76 * _d83;
+    double _d88 = _d78 * _d83;
+    double _d93 = _d48 * _d84 - _d54 * _d85 - _d52 * _d86 - _d50 * _d88;
+    double _d96 = _d54 * _d84 + _d48 * _d85 + _d50 * _d86 - _d52 * _d88;
+    double _d95 = _d52 * _d84 + _d48 * _d86 + _d54 * _d88 - _d50 * _d85;
+    double _d94 = _d50 * _d84 + _d52 * _d85 + _d48 * _d88 - _d54 * _d86;
+    double _d72 = C2.e021 * _d98 + C2.e032 * _d100 - C2.e013 * _d99;
+    double _d68 = -(_d64 * _d98 + _d63 * _d99 + _d62 * _d100);
     double _d80 = _d73 * (_d67 * _d72 - _d68 * _d71);
-    double _d83 = _d82 * _d82 * _d82;
-    double _t34 = _d75 * _d80;
     double _d79 = _d73 * (_d66 * _d72 - _d68 * _d70);
-    double _t35 = _d76 * _d79;
     double _d77 = _d73 * (_d65 * _d72 - _d68 * _d69);
-    double _t36 = _d77 * _d78;
-    double _t37 = _t34 - _t35 + _t36;
-    double _t38 = _d83 * _t37;
-    double _d87 = _d80 * _d82 - _d75 * _t38;
-    double _d85 = _d83 * (_d74 * _t37 + _t34 - _t35 + _t36);
-    double _d89 = _d76 * _t38 + _d79 * _d82;
-    double _d90 = _d77 * _d82 - _d78 * _t38;
-    double _t58 = _t44 + _t45 - _t46 + _t43;
-    return pga3d_motor(_t39 - _t40 - _t41 - _t42, _t43 + _t44 + _t45 - _t46, _t47 - _t48 - _t49 - _t50, _t51 + _t52 + _t53 - _t54, 0.5lf * (_d18 * _t55 + _d19 * _t56 + _d20 * _t57) + _d55 * _d84 + _d48 * _d87 + _d51 * _d88 + _d53 * _d91 - _d54 * _d85 - _d49 * _d86 - _d50 * _d89 - _d52 * _d90, _d53 * _d84 + _d52 * _d85 + _d51 * _d86 + _d50 * _d87 + _d49 * _d88 + _d48 * _d89 - 0.5lf * (_d18 * _t56 - _d19 * _t55 - _d20 * _t58) - _d54 * _d90 - _d55 * _d91, _d51 * _d84 + _d52 * _d87 + _d54 * _d89 + _d48 * _d90 - 0.5lf * (_d18 * _t57 + _d19 * _t58 - _d20 * _t55) - _d50 * _d85 - _d53 * _d86 - _d55 * _d88 - _d49 * _d91, 0.5lf * (_d18 * _t58 - _d19 * _t57 + _d20 * _t56) + _d49 * _d84 + _d48 * _d85 + _d55 * _d86 + _d54 * _d87 + _d50 * _d90 + _d51 * _d91 - _d53 * _d88 - _d52 * _d89);
+    double _d82 = _d81 * (_d76 * _d79 - _d77 * _d78 - _d75 * _d80);
+    double _d90 = _d83 * (_d80 + _d75 * _d82);
+    double _d87 = _d83 * (_d77 + _d78 * _d82);
+    double _d89 = _d83 * (_d79 - _d76 * _d82);
+    double _d91 = -(_d82 * _d83 * _d108);
+    return pga3d_motor(_d93, _d96, -_d95, _d94, 0.5lf * (_d18 * _d93 + _d19 * _d94 + _d20 * _d95) + _d55 * _d84 + _d51 * _d86 + _d53 * _d88 + _d48 * _d90 - _d49 * _d85 - _d52 * _d87 - _d50 * _d89 - _d54 * _d91, 0.5lf * (_d19 * _d93 + _d20 * _d96 - _d18 * _d94) + _d53 * _d84 + _d51 * _d85 + _d49 * _d86 + _d48 * _d89 + _d50 * _d90 + _d52 * _d91 - _d54 * _d87 - _d55 * _d88, 0.5lf * (_d20 * _d93 - _d18 * _d95 - _d19 * _d96) + _d51 * _d84 + _d48 * _d87 + _d54 * _d89 + _d52 * _d90 - _d53 * _d85 - _d55 * _d86 - _d49 * _d88 - _d50 * _d91, 0.5lf * (_d20 * _d94 + _d18 * _d96 - _d19 * _d95) + _d49 * _d84 + _d55 * _d85 + _d50 * _d87 + _d51 * _d88 + _d54 * _d90 + _d48 * _d91 - _d53 * _d86 - _d52 * _d89);
 }
 // gp_plane_plane = gp(a, b)
 // ops: 15 mul, 8 add
@@ -1450,21 +1397,13 @@ pga3d_motor pga3d_lc_motor_motor(pga3d_motor a, pga3d_motor b)
     return pga3d_motor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01 - a.e23 * b.e0123, a.s * b.e02 - a.e31 * b.e0123, a.s * b.e03 - a.e12 * b.e0123, a.s * b.e0123);
 }
 // motor_on_plane = V >> X  [assuming V:normalized]
-// ops: 32 mul, 21 add, 1 neg
+// ops: 26 mul, 18 add
 pga3d_plane pga3d_motor_on_plane(pga3d_motor V, pga3d_plane X)
 {
-    double _d12 = V.e01 * X.e1 + V.e02 * X.e2 + V.e03 * X.e3;
-    double _d13 = V.e12 * X.e2 - V.e31 * X.e3;
-    double _d14 = V.e23 * X.e3 - V.e12 * X.e1;
-    double _d15 = V.e31 * X.e1 - V.e23 * X.e2;
-    double _d16 = V.e0123 * X.e1;
-    double _d18 = V.e0123 * X.e3;
-    double _d17 = -(V.e0123 * X.e2);
-    double _d19 = 2.0lf * (V.s * _d12 + V.e01 * _d13 + V.e02 * _d14 + V.e03 * _d15 + V.e23 * _d16 + V.e12 * _d18 - V.e31 * _d17) + X.e0;
-    double _d20 = 2.0lf * (V.s * _d13 + V.e12 * _d14 - V.e31 * _d15) + X.e1;
-    double _d21 = 2.0lf * (V.s * _d14 + V.e23 * _d15 - V.e12 * _d13) + X.e2;
-    double _d22 = 2.0lf * (V.e31 * _d13 + V.s * _d15 - V.e23 * _d14) + X.e3;
-    return pga3d_plane(_d19, _d20, _d21, _d22);
+    double _d12 = V.s * X.e1 + V.e12 * X.e2 - V.e31 * X.e3;
+    double _d14 = V.e31 * X.e1 + V.s * X.e3 - V.e23 * X.e2;
+    double _d13 = V.e12 * X.e1 - V.s * X.e2 - V.e23 * X.e3;
+    return pga3d_plane(2.0lf * (V.e0123 * (V.e23 * X.e1 + V.e31 * X.e2 + V.e12 * X.e3) + V.e01 * _d12 + V.e03 * _d14 - V.e02 * _d13) + X.e0, X.e1 - 2.0lf * (V.e12 * _d13 + V.e31 * _d14), 2.0lf * (V.e23 * _d14 - V.e12 * _d12) + X.e2, 2.0lf * (V.e31 * _d12 + V.e23 * _d13) + X.e3);
 }
 // motor_on_line = V >> X  [assuming V:normalized]
 // ops: 51 mul, 39 add
@@ -1786,14 +1725,13 @@ pga3d_plane pga3d_normalize_plane(pga3d_plane X)
     return pga3d_plane(X.e0 * _d5, X.e1 * _d5, X.e2 * _d5, X.e3 * _d5);
 }
 // normalize_line = normalize(X)
-// ops: 18 mul, 7 add, 1 div, 1 sqrt
+// ops: 16 mul, 7 add, 1 neg, 1 div, 1 sqrt
 pga3d_line pga3d_normalize_line(pga3d_line X)
 {
-    double _d6 = sqrt(X.e23 * X.e23 + X.e31 * X.e31 + X.e12 * X.e12);
-    double _d7 = 1.0lf / _d6;
-    double _d8 = _d7 * _d7 * _d7;
-    double _t0 = _d8 * (X.e23 * X.e01 + X.e31 * X.e02 + X.e12 * X.e03);
-    return pga3d_line(X.e23 * _d7, X.e31 * _d7, X.e12 * _d7, X.e01 * _d7 - X.e23 * _t0, X.e02 * _d7 - X.e31 * _t0, X.e03 * _d7 - X.e12 * _t0);
+    double _d6 = 1.0lf / (X.e23 * X.e23 + X.e31 * X.e31 + X.e12 * X.e12);
+    double _d8 = sqrt(_d6);
+    double _d7 = -(_d6 * (X.e23 * X.e01 + X.e31 * X.e02 + X.e12 * X.e03));
+    return pga3d_line(X.e23 * _d8, X.e31 * _d8, X.e12 * _d8, _d8 * (X.e01 + X.e23 * _d7), _d8 * (X.e02 + X.e31 * _d7), _d8 * (X.e03 + X.e12 * _d7));
 }
 // normalize_point = normalize(X)
 // ops: 5 mul, 1 div, 1 sqrt
@@ -1804,14 +1742,13 @@ pga3d_point pga3d_normalize_point(pga3d_point X)
     return pga3d_point(X.e123 * _d5, X.e032 * _d5, X.e013 * _d5, X.e021 * _d5);
 }
 // normalize_motor = normalize(X)
-// ops: 23 mul, 10 add, 1 div, 1 sqrt
+// ops: 21 mul, 10 add, 1 div, 1 sqrt
 pga3d_motor pga3d_normalize_motor(pga3d_motor X)
 {
-    double _d8 = sqrt(X.s * X.s + X.e23 * X.e23 + X.e31 * X.e31 + X.e12 * X.e12);
-    double _d9 = 1.0lf / _d8;
-    double _d10 = _d9 * _d9 * _d9;
-    double _t0 = _d10 * (X.s * X.e0123 - X.e23 * X.e01 - X.e31 * X.e02 - X.e12 * X.e03);
-    return pga3d_motor(X.s * _d9, X.e23 * _d9, X.e31 * _d9, X.e12 * _d9, X.e23 * _t0 + X.e01 * _d9, X.e31 * _t0 + X.e02 * _d9, X.e12 * _t0 + X.e03 * _d9, X.e0123 * _d9 - X.s * _t0);
+    double _d8 = 1.0lf / (X.s * X.s + X.e23 * X.e23 + X.e31 * X.e31 + X.e12 * X.e12);
+    double _d10 = sqrt(_d8);
+    double _d9 = _d8 * (X.s * X.e0123 - X.e23 * X.e01 - X.e31 * X.e02 - X.e12 * X.e03);
+    return pga3d_motor(X.s * _d10, X.e23 * _d10, X.e31 * _d10, X.e12 * _d10, _d10 * (X.e01 + X.e23 * _d9), _d10 * (X.e02 + X.e31 * _d9), _d10 * (X.e03 + X.e12 * _d9), _d10 * (X.e0123 - X.s * _d9));
 }
 // normalize_rotor = normalize(X)
 // ops: 8 mul, 3 add, 1 div, 1 sqrt

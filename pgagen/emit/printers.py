@@ -134,6 +134,11 @@ class GLSLPrinter(Printer):
     def call(self, name, args):
         if name == "atan2":
             return f"atan({args[0]}, {args[1]})"
+        if name == "acos":
+            # GLSL leaves acos's precision open and Mesa approximates it to ~1e-4 rad; the
+            # two-argument atan is accurate: acos x = atan(sqrt((1 - x)(1 + x)), x)
+            x, one = f"({args[0]})", self.literal(1)
+            return f"atan(sqrt(({one} - {x}) * ({one} + {x})), {x})"
         return f"{name}({', '.join(args)})"
 
 

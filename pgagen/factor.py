@@ -1,0 +1,248 @@
+"""Optimize: algebraic factorization by kernel extraction across polynomials.
+
+A *kernel* of a polynomial p is a quotient p / c by a monomial c (the co-kernel) that no
+monomial divides any more (Brayton and McMullen's algebraic division, as used for
+multi-output polynomial optimization).  A kernel that occurs, up to a constant factor, in
+several outputs (or several times in one) is computed once as a new defined variable k,
+and each occurrence ``r · c · K`` becomes the single term ``r · c · k``.
+
+This is what finds sharing that neither common subexpressions nor Horner's rule see, for
+example in a normalized motor on a plane, whose reduced outputs (modulo the Study ideal)
+share v = ⟨R n⟩₁ between the rotated normal, n + 2 q × v, and the offset,
+δ + 2 (t · v + g q · n) (seed eq. 80 for the sandwich, 26/18 in DESIGN.md §6).
+
+The extraction is greedy: every round scores each candidate kernel by the operations a flat
+evaluation saves and takes the best, until nothing saves anything.  It is a heuristic, and
+the caller keeps it only when the final program is cheaper.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+from functools import lru_cache
+
+from pgagen import poly as P
+
+#: pools of polynomials with more terms than this are left alone (the search is quadratic)
+MAX_TERMS = 600
+MAX_ROUNDS = 200
+
+
+@lru_cache(maxsize=1 << 16)
+def _exps(m: int) -> dict[int, int]:
+    out, i = {}, 0
+    while m:
+        e = m & P.MASK
+        if e:
+            out[i] = e
+        m >>= P.BITS
+        i += 1
+    return out
+
+
+@lru_cache(maxsize=1 << 16)
+def _degree(m: int) -> int:
+    return sum(_exps(m).values())
+
+
+@lru_cache(maxsize=1 << 16)
+def _support(m: int) -> int:
+    """Bit i set when variable i occurs in monomial m."""
+    out = 0
+    for i in _exps(m):
+        out |= 1 << i
+    return out
+
+
+def _poly_support(p: P.Poly) -> int:
+    out = 0
+    for m in p:
+        out |= _support(m)
+    return out
+
+
+_HIGH: list[int] = [0]
+
+
+def _divides(a: int, b: int) -> bool:
+    """Monomial a divides monomial b: with the top bit of every exponent field set in b,
+    subtracting a borrows from that bit exactly where a's exponent is larger."""
+    if a.bit_length() > b.bit_length():
+        return False
+    n = b.bit_length() // P.BITS + 1
+    while len(_HIGH) <= n:
+        _HIGH.append(_HIGH[-1] | 1 << (P.BITS * len(_HIGH) - 1))
+    high = _HIGH[n]
+    return ((b | high) - a) & high == high
+
+
+def _gcd(ms: list[int]) -> int:
+    g = ms[0]
+    for m in ms[1:]:
+        out, shift, a, b = 0, 0, g, m
+        while a and b:
+            out |= min(a & P.MASK, b & P.MASK) << shift
+            a >>= P.BITS
+            b >>= P.BITS
+            shift += P.BITS
+        g = out
+    return g
+
+
+def _canonical(q: P.Poly) -> tuple[tuple, Fraction, int] | None:
+    """(kernel key, scale, common monomial): q = scale · monomial · kernel, the kernel
+    cube-free with coefficient 1 on its smallest monomial."""
+    if len(q) < 2:
+        return None
+    g = _gcd(list(q))
+    first = min(q)
+    r = Fraction(q[first])
+    key = tuple(sorted((m - g, P.normalize_coef(Fraction(c) / r)) for m, c in q.items()))
+    return key, r, g
+
+
+def _term_cost(m: int, c) -> int:
+    """Multiplications of one flat term c · m (a ±1 coefficient is free)."""
+    deg = _degree(m)
+    return deg - 1 + (abs(c) != 1) if deg else 0
+
+
+def _quotients(p: P.Poly, depth: int = 2):
+    """Cube-free quotients of p by single variables, and of those again (``depth``)."""
+    counts: dict[int, int] = {}
+    for m in p:
+        for i in _exps(m):
+            counts[i] = counts.get(i, 0) + 1
+    for i, n in counts.items():
+        if n < 2:
+            continue
+        step = 1 << (P.BITS * i)
+        q = {m - step: c for m, c in p.items() if (m >> (P.BITS * i)) & P.MASK}
+        yield q
+        if depth > 1:
+            yield from _quotients(q, depth - 1)
+
+
+def _occurrences(kernel: P.Poly, first: int, p: P.Poly):
+    """Disjoint occurrences (co-kernel monomial, scale) of r · c · kernel inside p."""
+    out = []
+    taken: set[int] = set()
+    k0 = kernel[first]
+    rest = [(km, kc) for km, kc in kernel.items() if km != first]
+    need = _support(first)
+    for m in sorted(p):
+        if m in taken or _support(m) & need != need or not _divides(first, m):
+            continue
+        cm = m - first
+        c = p[m]
+        # p[km + cm] / kc == c / k0 for every kernel term, without dividing
+        if all((t := km + cm) not in taken and p.get(t, 0) * k0 == c * kc for km, kc in rest):
+            out.append((cm, Fraction(c) / Fraction(k0)))
+            taken.add(m)
+            taken.update(km + cm for km, _ in rest)
+    return out
+
+
+def extract_kernels(polys: dict, define) -> dict:
+    """Rewrite ``polys`` (key -> polynomial) with shared kernels factored out.
+
+    ``define(kernel_poly) -> variable index`` introduces each kernel as a new variable; the
+    kernels themselves join the pool, so kernels of kernels are found too.  Returns the new
+    pool: the input keys plus ``('kernel', var)`` for every variable introduced.
+    """
+    pool = {k: dict(p) for k, p in polys.items() if p}
+    if sum(len(p) for p in pool.values()) > MAX_TERMS:
+        return dict(polys)
+    for _ in range(MAX_ROUNDS):
+        best = _best_kernel(pool)
+        if best is None:
+            break
+        kernel, occs = best
+        var = define(kernel)
+        step = 1 << (P.BITS * var)
+        for key, cm, r in occs:
+            p = pool[key]
+            for km in kernel:
+                del p[km + cm]
+            p[cm + step] = P.normalize_coef(r)
+        pool[("kernel", var)] = kernel
+    _inline_single_uses(pool)
+    return {**{k: pool.get(k, {}) for k in polys}, **{k: v for k, v in pool.items()
+                                                      if k not in polys}}
+
+
+def _inline_single_uses(pool: dict) -> None:
+    """A kernel that a later one absorbed may be left with one use: put it back there."""
+    while True:
+        uses: dict[int, int] = {k[1]: 0 for k in pool if k[0] == "kernel"}
+        for p in pool.values():
+            for m in p:
+                for i, e in _exps(m).items():
+                    if i in uses:
+                        uses[i] += e
+        single = [i for i, n in uses.items() if n == 1]
+        if not single:
+            return
+        i = single[0]
+        kernel = pool.pop(("kernel", i))
+        nvars = max(max((m.bit_length() for p in pool.values() for m in p), default=0)
+                    // P.BITS + 1, i + 1)
+        for key, p in pool.items():
+            if any((m >> (P.BITS * i)) & P.MASK for m in p):
+                pool[key] = P.substitute(p, {i: kernel}, nvars)
+
+
+def _best_kernel(pool: dict):
+    seen: dict[tuple, int] = {}
+    for p in pool.values():
+        for q in _quotients(p):
+            can = _canonical(q)
+            if can is not None:
+                seen[can[0]] = seen.get(can[0], 0) + 1
+    candidates = dict.fromkeys(k for k, n in seen.items() if n > 1)
+    _add_intersections(list(seen), candidates)
+    best, best_gain = None, 0
+    supports = {pkey: _poly_support(p) for pkey, p in pool.items()}
+    for key in candidates:
+        kernel = dict(key)
+        first = min(kernel)
+        need = _poly_support(kernel)
+        cost_k = sum(_term_cost(m, c) for m, c in kernel.items()) + len(kernel) - 1
+        occs, gain = [], -cost_k
+        for pkey, p in pool.items():
+            if len(p) < len(kernel) or supports[pkey] & need != need:
+                continue
+            for cm, r in _occurrences(kernel, first, p):
+                flat = sum(_term_cost(km + cm, r * Fraction(c)) for km, c in kernel.items())
+                after = _degree(cm) + (abs(r) != 1)
+                gain += flat + len(kernel) - after - 1
+                occs.append((pkey, cm, r))
+        if len(occs) >= 2 and gain > best_gain:
+            best, best_gain = (kernel, occs), gain
+    return best
+
+
+def _add_intersections(keys: list[tuple], candidates: dict) -> None:
+    """Common parts (up to a constant factor) of pairs of quotients, into ``candidates``."""
+    by_mono: dict[int, list[int]] = {}
+    for idx, key in enumerate(keys):
+        for m, _ in key:
+            by_mono.setdefault(m, []).append(idx)
+    pairs: set[tuple[int, int]] = set()
+    for idxs in by_mono.values():
+        if len(idxs) > 40:
+            continue
+        for a in range(len(idxs)):
+            for b in range(a + 1, len(idxs)):
+                pairs.add((idxs[a], idxs[b]))
+    for a, b in pairs:
+        ka, kb = dict(keys[a]), dict(keys[b])
+        ratios: dict[Fraction, list[int]] = {}
+        for m, c in ka.items():
+            if m in kb:
+                ratios.setdefault(Fraction(kb[m]) / Fraction(c), []).append(m)
+        for ms in ratios.values():
+            if 2 <= len(ms) < min(len(ka), len(kb)) + 1:
+                can = _canonical({m: ka[m] for m in ms})
+                if can is not None:
+                    candidates.setdefault(can[0], None)
