@@ -174,7 +174,7 @@ def log(m: MV) -> MV:
 
 def _size(p: P.Poly) -> int:
     """Total degree summed over the terms (a cost proxy for choosing between equal forms)."""
-    return sum(sum(P.exponents(mono, mono.bit_length() // P.BITS + 1)) for mono in p)
+    return sum(P.degree(mono) for mono in p)
 
 
 def sqrt(m: MV) -> MV:

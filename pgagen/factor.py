@@ -9,7 +9,7 @@ and each occurrence ``r · c · K`` becomes the single term ``r · c · k``.
 This is what finds sharing that neither common subexpressions nor Horner's rule see, for
 example in a normalized motor on a plane, whose reduced outputs (modulo the Study ideal)
 share v = ⟨R n⟩₁ between the rotated normal, n + 2 q × v, and the offset,
-δ + 2 (t · v + g q · n) (seed eq. 80 for the sandwich, 26/18 in DESIGN.md §6).
+δ + 2 (t · v + g q · n) (the sandwich of seed eq. 77; 26/18 in DESIGN.md §6).
 
 The extraction is greedy: every round scores each candidate kernel by the operations a flat
 evaluation saves and takes the best, until nothing saves anything.  It is a heuristic, and
@@ -19,7 +19,6 @@ the caller keeps it only when the final program is cheaper.
 from __future__ import annotations
 
 from fractions import Fraction
-from functools import lru_cache
 
 from pgagen import poly as P
 
@@ -28,73 +27,12 @@ MAX_TERMS = 600
 MAX_ROUNDS = 200
 
 
-@lru_cache(maxsize=1 << 16)
-def _exps(m: int) -> dict[int, int]:
-    out, i = {}, 0
-    while m:
-        e = m & P.MASK
-        if e:
-            out[i] = e
-        m >>= P.BITS
-        i += 1
-    return out
-
-
-@lru_cache(maxsize=1 << 16)
-def _degree(m: int) -> int:
-    return sum(_exps(m).values())
-
-
-@lru_cache(maxsize=1 << 16)
-def _support(m: int) -> int:
-    """Bit i set when variable i occurs in monomial m."""
-    out = 0
-    for i in _exps(m):
-        out |= 1 << i
-    return out
-
-
-def _poly_support(p: P.Poly) -> int:
-    out = 0
-    for m in p:
-        out |= _support(m)
-    return out
-
-
-_HIGH: list[int] = [0]
-
-
-def _divides(a: int, b: int) -> bool:
-    """Monomial a divides monomial b: with the top bit of every exponent field set in b,
-    subtracting a borrows from that bit exactly where a's exponent is larger."""
-    if a.bit_length() > b.bit_length():
-        return False
-    n = b.bit_length() // P.BITS + 1
-    while len(_HIGH) <= n:
-        _HIGH.append(_HIGH[-1] | 1 << (P.BITS * len(_HIGH) - 1))
-    high = _HIGH[n]
-    return ((b | high) - a) & high == high
-
-
-def _gcd(ms: list[int]) -> int:
-    g = ms[0]
-    for m in ms[1:]:
-        out, shift, a, b = 0, 0, g, m
-        while a and b:
-            out |= min(a & P.MASK, b & P.MASK) << shift
-            a >>= P.BITS
-            b >>= P.BITS
-            shift += P.BITS
-        g = out
-    return g
-
-
 def _canonical(q: P.Poly) -> tuple[tuple, Fraction, int] | None:
     """(kernel key, scale, common monomial): q = scale · monomial · kernel, the kernel
     cube-free with coefficient 1 on its smallest monomial."""
     if len(q) < 2:
         return None
-    g = _gcd(list(q))
+    g = P.monomial_gcd(list(q))
     first = min(q)
     r = Fraction(q[first])
     key = tuple(sorted((m - g, P.normalize_coef(Fraction(c) / r)) for m, c in q.items()))
@@ -103,7 +41,7 @@ def _canonical(q: P.Poly) -> tuple[tuple, Fraction, int] | None:
 
 def _term_cost(m: int, c) -> int:
     """Multiplications of one flat term c · m (a ±1 coefficient is free)."""
-    deg = _degree(m)
+    deg = P.degree(m)
     return deg - 1 + (abs(c) != 1) if deg else 0
 
 
@@ -111,7 +49,7 @@ def _quotients(p: P.Poly, depth: int = 2):
     """Cube-free quotients of p by single variables, and of those again (``depth``)."""
     counts: dict[int, int] = {}
     for m in p:
-        for i in _exps(m):
+        for i in P.monomial_exponents(m):
             counts[i] = counts.get(i, 0) + 1
     for i, n in counts.items():
         if n < 2:
@@ -129,9 +67,9 @@ def _occurrences(kernel: P.Poly, first: int, p: P.Poly):
     taken: set[int] = set()
     k0 = kernel[first]
     rest = [(km, kc) for km, kc in kernel.items() if km != first]
-    need = _support(first)
+    need = P.support(first)
     for m in sorted(p):
-        if m in taken or _support(m) & need != need or not _divides(first, m):
+        if m in taken or P.support(m) & need != need or not P.divides(first, m):
             continue
         cm = m - first
         c = p[m]
@@ -177,7 +115,7 @@ def _inline_single_uses(pool: dict) -> None:
         uses: dict[int, int] = {k[1]: 0 for k in pool if k[0] == "kernel"}
         for p in pool.values():
             for m in p:
-                for i, e in _exps(m).items():
+                for i, e in P.monomial_exponents(m).items():
                     if i in uses:
                         uses[i] += e
         single = [i for i, n in uses.items() if n == 1]
@@ -202,11 +140,11 @@ def _best_kernel(pool: dict):
     candidates = dict.fromkeys(k for k, n in seen.items() if n > 1)
     _add_intersections(list(seen), candidates)
     best, best_gain = None, 0
-    supports = {pkey: _poly_support(p) for pkey, p in pool.items()}
+    supports = {pkey: P.poly_support(p) for pkey, p in pool.items()}
     for key in candidates:
         kernel = dict(key)
         first = min(kernel)
-        need = _poly_support(kernel)
+        need = P.poly_support(kernel)
         cost_k = sum(_term_cost(m, c) for m, c in kernel.items()) + len(kernel) - 1
         occs, gain = [], -cost_k
         for pkey, p in pool.items():
@@ -214,7 +152,7 @@ def _best_kernel(pool: dict):
                 continue
             for cm, r in _occurrences(kernel, first, p):
                 flat = sum(_term_cost(km + cm, r * Fraction(c)) for km, c in kernel.items())
-                after = _degree(cm) + (abs(r) != 1)
+                after = P.degree(cm) + (abs(r) != 1)
                 gain += flat + len(kernel) - after - 1
                 occs.append((pkey, cm, r))
         if len(occs) >= 2 and gain > best_gain:

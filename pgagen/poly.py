@@ -10,6 +10,7 @@ objects only at the boundary (Gröbner reduction, printing).
 from __future__ import annotations
 
 from fractions import Fraction
+from functools import lru_cache
 from typing import Iterable
 
 BITS = 16
@@ -77,6 +78,74 @@ def single_var(m: int) -> int | None:
     return i if m == 1 else None
 
 
+# -- monomials ----------------------------------------------------------------------------
+
+@lru_cache(maxsize=1 << 16)
+def monomial_exponents(m: int) -> dict[int, int]:
+    """{variable: exponent} of monomial m (cached; do not modify the result)."""
+    out, i = {}, 0
+    while m:
+        e = m & MASK
+        if e:
+            out[i] = e
+        m >>= BITS
+        i += 1
+    return out
+
+
+@lru_cache(maxsize=1 << 16)
+def degree(m: int) -> int:
+    """Total degree of monomial m."""
+    return sum(monomial_exponents(m).values())
+
+
+@lru_cache(maxsize=1 << 16)
+def support(m: int) -> int:
+    """Bit i set when variable i occurs in monomial m."""
+    out = 0
+    for i in monomial_exponents(m):
+        out |= 1 << i
+    return out
+
+
+def poly_support(p: Poly) -> int:
+    """Bit i set when variable i occurs in polynomial p."""
+    out = 0
+    for m in p:
+        out |= support(m)
+    return out
+
+
+_HIGH: list[int] = [0]
+
+
+def divides(a: int, b: int) -> bool:
+    """Monomial a divides monomial b: with the top bit of every exponent field set in b,
+    subtracting a borrows from that bit exactly where a's exponent is larger."""
+    if a.bit_length() > b.bit_length():
+        return False
+    n = b.bit_length() // BITS + 1
+    while len(_HIGH) <= n:
+        _HIGH.append(_HIGH[-1] | 1 << (BITS * len(_HIGH) - 1))
+    high = _HIGH[n]
+    return ((b | high) - a) & high == high
+
+
+def monomial_gcd(ms: list[int]) -> int:
+    """Greatest common divisor of monomials (minimum exponent per variable)."""
+    g = ms[0]
+    for m in ms[1:]:
+        out, shift, a, b = 0, 0, g, m
+        while a and b:
+            out |= min(a & MASK, b & MASK) << shift
+            a >>= BITS
+            b >>= BITS
+            shift += BITS
+        g = out
+    return g
+
+
+
 def is_const(p: Poly) -> bool:
     return not p or (len(p) == 1 and 0 in p)
 
@@ -92,12 +161,7 @@ def exponents(m: int, nvars: int) -> tuple[int, ...]:
 def variables(p: Poly) -> set[int]:
     out: set[int] = set()
     for m in p:
-        i = 0
-        while m:
-            if m & MASK:
-                out.add(i)
-            m >>= BITS
-            i += 1
+        out.update(monomial_exponents(m))
     return out
 
 

@@ -77,13 +77,8 @@ def _subnodes(node: tuple):
 # -- shaping polynomials into nodes ---------------------------------------------------------
 
 def _monomial_vars(m: int) -> list[int]:
-    out, i = [], 0
-    while m:
-        e = m & P.MASK
-        out.extend([i] * e)
-        m >>= P.BITS
-        i += 1
-    return out
+    """The variables of monomial m, each repeated by its exponent."""
+    return [i for i, e in P.monomial_exponents(m).items() for _ in range(e)]
 
 
 def _frac(c) -> Fraction:

@@ -56,6 +56,17 @@ def _expand(pool: dict, defs: _Defs) -> dict:
             if k[0] != "kernel"}
 
 
+@settings(max_examples=300, deadline=None)
+@given(st.lists(st.tuples(st.integers(0, 3), st.integers(0, 3)), min_size=1, max_size=40))
+def test_monomial_divides_and_gcd(pairs):
+    """poly.divides (borrow trick on packed exponents) and monomial_gcd against exponents."""
+    a = P.from_exponents([x for x, _ in pairs])
+    b = P.from_exponents([y for _, y in pairs])
+    assert P.divides(a, b) == all(x <= y for x, y in pairs)
+    assert P.monomial_gcd([a, b]) == P.from_exponents([min(x, y) for x, y in pairs])
+    assert P.degree(a) == sum(x for x, _ in pairs)
+
+
 def test_shared_kernel_is_extracted_once():
     # x (a + b + c) in p, -2 y (a + b + c) in q, z (a + b + c) + d in r
     p = _poly({"x*a": 1, "x*b": 1, "x*c": 1, "e": 1})
