@@ -135,6 +135,10 @@ ROWS: tuple[Row, ...] = (
     Row("motor_unit_point_4d_batch", "4D batch: normalized motor on unit points", "M >> P", 4,
         *MOTOR_UNIT_POINT, _mo(16, 16), "≤ 16/16 per point (4×5 affine)", batch=True,
         source="issue 5"),
+    Row("motor_line_2d", "2D normalized motor on line", "M >> p", 2, ("M:motor", "p:vector"),
+        ("M:normalized",), source="issue 5"),
+    Row("motor_hyperplane_4d", "4D normalized motor on hyperplane", "M >> p", 4,
+        ("M:motor", "p:vector"), ("M:normalized",), source="issue 5"),
 )
 
 

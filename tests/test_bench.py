@@ -38,7 +38,8 @@ ANCHORS = {
     "motor_unit_point_2d_batch": {"mul": 4, "add": 4},
     "motor_unit_point_4d_batch": {"mul": 16, "add": 16},
 }
-OTHER = {"nested_sandwich", "motor_unit_point_2d", "motor_unit_point_4d"}
+OTHER = {"nested_sandwich", "motor_unit_point_2d", "motor_unit_point_4d", "motor_line_2d",
+         "motor_hyperplane_4d"}
 ROW_KEYS = {"id", "kernel", "expr", "dim", "inputs", "assume", "batch", "count_args", "naive",
             "optimized", "setup", "per_element", "target", "target_text", "source", "status"}
 NOT_COMPARED = {"mul", "add", "neg", "div", "sqrt", "select"}
