@@ -27,16 +27,15 @@ MAX_TERMS = 600
 MAX_ROUNDS = 200
 
 
-def _canonical(q: P.Poly) -> tuple[tuple, Fraction, int] | None:
-    """(kernel key, scale, common monomial): q = scale · monomial · kernel, the kernel
-    cube-free with coefficient 1 on its smallest monomial."""
+def _canonical(q: P.Poly) -> tuple | None:
+    """The kernel of q as a hashable key: q = r · c · kernel with c the monomial gcd (so the
+    kernel is cube-free) and r the coefficient of q's smallest monomial (so the kernel's is
+    1); None when q has fewer than two terms."""
     if len(q) < 2:
         return None
     g = P.monomial_gcd(list(q))
-    first = min(q)
-    r = Fraction(q[first])
-    key = tuple(sorted((m - g, P.normalize_coef(Fraction(c) / r)) for m, c in q.items()))
-    return key, r, g
+    r = Fraction(q[min(q)])
+    return tuple(sorted((m - g, P.normalize_coef(Fraction(c) / r)) for m, c in q.items()))
 
 
 def _term_cost(m: int, c) -> int:
@@ -131,12 +130,14 @@ def _inline_single_uses(pool: dict) -> None:
 
 
 def _best_kernel(pool: dict):
+    """The candidate kernel (quotients seen twice, and common parts of quotients) with the
+    largest positive saving over flat evaluation, with its disjoint occurrences; or None."""
     seen: dict[tuple, int] = {}
     for p in pool.values():
         for q in _quotients(p):
-            can = _canonical(q)
-            if can is not None:
-                seen[can[0]] = seen.get(can[0], 0) + 1
+            key = _canonical(q)
+            if key is not None:
+                seen[key] = seen.get(key, 0) + 1
     candidates = dict.fromkeys(k for k, n in seen.items() if n > 1)
     _add_intersections(list(seen), candidates)
     best, best_gain = None, 0
@@ -181,6 +182,6 @@ def _add_intersections(keys: list[tuple], candidates: dict) -> None:
                 ratios.setdefault(Fraction(kb[m]) / Fraction(c), []).append(m)
         for ms in ratios.values():
             if 2 <= len(ms) < min(len(ka), len(kb)) + 1:
-                can = _canonical({m: ka[m] for m in ms})
-                if can is not None:
-                    candidates.setdefault(can[0], None)
+                key = _canonical({m: ka[m] for m in ms})
+                if key is not None:
+                    candidates.setdefault(key, None)
