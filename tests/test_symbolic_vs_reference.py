@@ -75,8 +75,9 @@ def normalized_vector(d, rng, n=N):
 
 
 def compare(expr, d, kinds, assumptions=(), strategy=None, inputs=None, seed=None, n=N,
-            rtol=1e-8):
-    """Derive, build the program for every blade, evaluate, compare with the reference."""
+            rtol=1e-8, factor=False):
+    """Derive, build the program for every blade (``factor``: with kernel extraction),
+    evaluate, compare with the reference."""
     dv = derive(expr, d, kinds, list(assumptions), strategy)
     alg = dv.ctx.alg
     if inputs is None:
@@ -85,7 +86,7 @@ def compare(expr, d, kinds, assumptions=(), strategy=None, inputs=None, seed=Non
     prog_inputs = {nm: {b: v for b, v in vals.items() if b in dv.ctx.inputs[nm].blades}
                    for nm, vals in inputs.items()}
     out = alg.storage_order
-    prog = program.build(dv.ctx, dv.result, out)
+    prog = program.build(dv.ctx, dv.result, out, factor=factor)
     got = program.evaluate(prog, prog_inputs)
     names = [b.name for b in out]
     got = np.stack([np.broadcast_to(np.asarray(got[nm], dtype=float), (n,)) for nm in names])
@@ -373,6 +374,20 @@ def test_normalized_motors(expr, d, si):
         compare(expr, d, kinds, a, STRATEGIES[si], inputs=inputs)
 
 
+@pytest.mark.parametrize("d", [2, 3])
+@pytest.mark.parametrize("expr", list(MOTOR_EXPRS))
+def test_normalized_motors_with_kernel_extraction(expr, d):
+    """The same expressions built through pgagen.factor's kernel extraction."""
+    kinds = MOTOR_EXPRS[expr]
+    rng = rng_for("motor-factor", expr, d)
+    motors = [n for n, k in kinds if k == "motor"]
+    a = [(m, "normalized") for m in motors]
+    inputs = random_inputs(d, kinds, a, rng)
+    for m in motors:
+        inputs[m] = normalized_motor(d, rng)
+    compare(expr, d, kinds, a, STRATEGIES[1], inputs=inputs, factor=True)
+
+
 @pytest.mark.parametrize("si", range(3), ids=STRAT_IDS)
 def test_normalized_motor_on_unit_point_4d(si):
     kinds = [("M", "motor"), ("P", "point")]
@@ -524,6 +539,7 @@ def test_random_expression_trees(seed, d):
     expr = _tree(rng, 3, ["A", "B", "C"], d, top=True)
     used = [(n, k) for n, k in kinds if n in expr]
     compare(expr, d, used, seed=seed)
+    compare(expr, d, used, seed=seed, factor=True)
 
 
 @settings(max_examples=15, deadline=None, derandomize=True)
