@@ -144,10 +144,6 @@ class Algebra:
 
         return get_profile(self.profile)
 
-    def is_degenerate_blade(self, mask: int) -> bool:
-        """The blade contains the degenerate basis vector (e0 in the seed)."""
-        return bool(mask >> self.degenerate & 1)
-
     # -- names ---------------------------------------------------------------------------
     def blade(self, name: str) -> Blade:
         try:

@@ -191,7 +191,7 @@ def cmd_derive(args) -> int:
     from pgagen.kernel import compile_kernel
 
     k = compile_kernel(_spec(args))
-    ctx = k.ctx
+    ctx = k.program.ctx                 # the program's variables (with extracted kernels)
 
     def ref(i):
         v = ctx.vars[i]
@@ -216,10 +216,6 @@ def cmd_derive(args) -> int:
         else:
             print(f"{key} = {pr.expr(outs[key])}")
     return 0
-
-
-def _ops_line(ops: dict) -> str:
-    return "  ".join(f"{k} {v}" for k, v in ops.items())
 
 
 def cmd_count(args) -> int:

@@ -86,11 +86,15 @@ def _pseudo(a: MV) -> MV:
     return MV(a.ctx, {a.alg.pseudoscalar: P.const(1)})
 
 
-def _invariants(b: MV) -> tuple[P.Poly, P.Poly]:
-    """(x, h): x = -⟨BB⟩₀, h = ⟨BB⟩_I / 2 as materialized variables."""
+def _invariants(b: MV, x_form: P.Poly | None = None) -> tuple[P.Poly, P.Poly]:
+    """(x, h): x = -⟨BB⟩₀, h = ⟨BB⟩_I / 2 as materialized variables; ``x_form`` is an equal
+    form of x (under the assumptions) used instead when it is smaller."""
     ctx = b.ctx
     bb = S.gp(b, b)
-    x = ctx.define("poly", P.scale(bb.terms.get(0, {}), -1), hint="x")
+    x = P.scale(bb.terms.get(0, {}), -1)
+    if x and x_form is not None and _size(x_form) < _size(x):
+        x = x_form
+    x = ctx.define("poly", x, hint="x")
     q = _quadvector(b.alg)
     h = ctx.define("poly", P.scale(bb.terms.get(q, {}), Q(1, 2)), hint="h") if q else {}
     return x, h
@@ -148,12 +152,11 @@ def log(m: MV) -> MV:
     ctx = m.ctx
     if not w.terms:
         return MV(ctx)
-    x, _ = _invariants(w)
+    # x = 1 - a² by the Study condition, under the strategy that reduces with it
+    study = P.add(P.const(1), P.mul(a, a), -1) if ctx.strategy.reduce else None
+    x, _ = _invariants(w, study)
     if not x:                                # no Euclidean bivectors (d = 1): eq. (107),
         return w.scale(a)                    # log(±(1 + B)) = ±B with a = ±1
-    study = P.add(P.const(1), P.mul(a, a), -1)       # under the strategy that reduces
-    if ctx.strategy.reduce and _size(study) < _size(ctx.vars[P.variables(x).pop()].args[0]):
-        x = ctx.define("poly", study, hint="x")
     alpha = ctx.define("acos", a, hint="a")
     alpha = ctx.define("select<", a, {}, P.add(alpha, P.const(PI), -1), alpha, hint="a")
     r2 = ctx.define("recip", x, hint="r")

@@ -8,7 +8,7 @@ keeps the cheapest program.  ``naive`` is the direct expansion (no rewriting, no
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 from pgagen import program as prog_mod
 from pgagen.algebra import Blade
@@ -133,8 +133,11 @@ def compile_kernel(spec: KernelSpec) -> Kernel:
     for strat in _strategies(base, heavy):
         d = base if strat == base.ctx.strategy else derive(base.tree, spec.dim, spec.inputs,
                                                     spec.assumptions, strat, spec.profile)
+        reduced: dict = {}                        # per horner mode (shared by factor on/off)
         for horner, factor in SHAPINGS:
-            res = _reduce_outputs(d, horner) if strat.reduce else d.result
+            if horner not in reduced:
+                reduced[horner] = _reduce_outputs(d, horner) if strat.reduce else d.result
+            res = reduced[horner]
             cand_blades = output_blades(res)
             if not cand_blades:
                 continue
@@ -146,8 +149,6 @@ def compile_kernel(spec: KernelSpec) -> Kernel:
             if best is None or key < best[0]:
                 best = (key, d, prog, ops, strat)
     _, d, prog, ops, strat = best
-    if prog.ctx is not d.ctx:                   # kernel extraction added variables
-        d = replace(d, ctx=prog.ctx)
     alg = d.ctx.alg
     masks = {b.mask for b in blades}
     kind = smallest_kind(alg, masks)

@@ -256,9 +256,7 @@ def _factor(ctx: Context, named: dict[str, P.Poly], poly_args: dict[int, P.Poly]
     for key, p in out.items():
         if key[0] == "out":
             named[key[1]] = p
-        elif key[0] == "def":
-            new_args[key[1]] = p
-        else:
+        else:                                       # ("def", i) or a new ("kernel", i)
             new_args[key[1]] = p
     parent.memo[memo_key] = ctx, dict(named), dict(new_args)
     return ctx, named, new_args

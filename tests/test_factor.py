@@ -134,7 +134,7 @@ def test_motor_on_plane_reaches_26_18_and_is_right():
                       [("M", "normalized")])
     k = compile_kernel(spec)
     assert (k.ops["mul"], k.ops["add"], k.ops["neg"]) == (26, 18, 0)
-    assert any(v.name.startswith("k") and v.op == "poly" for v in k.ctx.vars)  # extracted
+    assert any(v.name.startswith("k") and v.op == "poly" for v in k.program.ctx.vars)  # extracted
     # the program (with its extracted kernels) against the independent reference
     rng = np.random.default_rng(7)
     n = 50

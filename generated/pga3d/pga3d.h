@@ -474,32 +474,32 @@ static inline pga3d_motor pga3d_exp_bivector(pga3d_bivector B)
  * ops: 14 mul, 5 add, 1 div, 1 sqrt, 1 acos, 3 select */
 static inline pga3d_line pga3d_log_motor(pga3d_motor M)
 {
-    const double _d10 = 1.0 - M.s * M.s;
-    const double _t0 = M.s * _d10;
-    const double _t1 = _t0 * _d10;
-    const double _t2 = _t1 * _d10;
-    const double _t3 = _t2 * _d10;
-    const double _t4 = _t3 * _d10;
-    const double _d11 = acos(M.s);
-    const double _d12 = (M.s < 0.0 ? _d11 - 3.141592653589793 : _d11);
-    const double _d13 = 1.0 / _d10;
-    const double _d14 = sqrt(_d13);
-    const double _d15 = _d12 * _d14;
-    const double _d16 = (_d10 < 0.01 ? M.s + 0.6666666666666666 * _t0 + 0.5333333333333333 * _t1 + 0.45714285714285713 * _t2 + 0.40634920634920635 * _t3 + 0.3694083694083694 * _t4 + 0.340992340992341 * (_t4 * _d10) : _d15);
-    const double _t5 = _d10 * _d10;
-    const double _t6 = _t5 * _d10;
-    const double _t7 = _t6 * _d10;
-    const double _t8 = _t7 * _d10;
-    const double _d17 = M.s * _d13 * _d16 - _d13;
-    const double _d18 = (_d10 < 0.01 ? -(0.3333333333333333 + 0.13333333333333333 * _d10 + 0.0761904761904762 * _t5 + 0.050793650793650794 * _t6 + 0.03694083694083694 * _t7 + 0.028416028416028416 * _t8 + 0.022732822732822733 * (_t8 * _d10)) : _d17);
-    const double _d19 = M.e0123 * _d18;
+    const double _d8 = 1.0 - M.s * M.s;
+    const double _t0 = M.s * _d8;
+    const double _t1 = _t0 * _d8;
+    const double _t2 = _t1 * _d8;
+    const double _t3 = _t2 * _d8;
+    const double _t4 = _t3 * _d8;
+    const double _d10 = acos(M.s);
+    const double _d11 = (M.s < 0.0 ? _d10 - 3.141592653589793 : _d10);
+    const double _d12 = 1.0 / _d8;
+    const double _d13 = sqrt(_d12);
+    const double _d14 = _d11 * _d13;
+    const double _d15 = (_d8 < 0.01 ? M.s + 0.6666666666666666 * _t0 + 0.5333333333333333 * _t1 + 0.45714285714285713 * _t2 + 0.40634920634920635 * _t3 + 0.3694083694083694 * _t4 + 0.340992340992341 * (_t4 * _d8) : _d14);
+    const double _t5 = _d8 * _d8;
+    const double _t6 = _t5 * _d8;
+    const double _t7 = _t6 * _d8;
+    const double _t8 = _t7 * _d8;
+    const double _d16 = M.s * _d12 * _d15 - _d12;
+    const double _d17 = (_d8 < 0.01 ? -(0.3333333333333333 + 0.13333333333333333 * _d8 + 0.0761904761904762 * _t5 + 0.050793650793650794 * _t6 + 0.03694083694083694 * _t7 + 0.028416028416028416 * _t8 + 0.022732822732822733 * (_t8 * _d8)) : _d16);
+    const double _d18 = M.e0123 * _d17;
     pga3d_line r;
-    r.e23 = M.e23 * _d16;
-    r.e31 = M.e31 * _d16;
-    r.e12 = M.e12 * _d16;
-    r.e01 = M.e01 * _d16 - M.e23 * _d19;
-    r.e02 = M.e02 * _d16 - M.e31 * _d19;
-    r.e03 = M.e03 * _d16 - M.e12 * _d19;
+    r.e23 = M.e23 * _d15;
+    r.e31 = M.e31 * _d15;
+    r.e12 = M.e12 * _d15;
+    r.e01 = M.e01 * _d15 - M.e23 * _d18;
+    r.e02 = M.e02 * _d15 - M.e31 * _d18;
+    r.e03 = M.e03 * _d15 - M.e12 * _d18;
     return r;
 }
 /* sqrt_motor = sqrt(M)  [assuming M:normalized]

@@ -294,26 +294,26 @@ pga3d_motor pga3d_exp_bivector(pga3d_bivector B)
 // ops: 14 mul, 5 add, 1 div, 1 sqrt, 1 acos, 3 select
 pga3d_line pga3d_log_motor(pga3d_motor M)
 {
-    float _d10 = 1.0 - M.s * M.s;
-    float _t0 = M.s * _d10;
-    float _t1 = _t0 * _d10;
-    float _t2 = _t1 * _d10;
-    float _t3 = _t2 * _d10;
-    float _t4 = _t3 * _d10;
-    float _d11 = atan(sqrt((1.0 - (M.s)) * (1.0 + (M.s))), (M.s));
-    float _d12 = (M.s < 0.0 ? _d11 - 3.141592653589793 : _d11);
-    float _d13 = 1.0 / _d10;
-    float _d14 = sqrt(_d13);
-    float _d15 = _d12 * _d14;
-    float _d16 = (_d10 < 0.01 ? M.s + 0.6666666666666666 * _t0 + 0.5333333333333333 * _t1 + 0.45714285714285713 * _t2 + 0.40634920634920635 * _t3 + 0.3694083694083694 * _t4 + 0.340992340992341 * (_t4 * _d10) : _d15);
-    float _t5 = _d10 * _d10;
-    float _t6 = _t5 * _d10;
-    float _t7 = _t6 * _d10;
-    float _t8 = _t7 * _d10;
-    float _d17 = M.s * _d13 * _d16 - _d13;
-    float _d18 = (_d10 < 0.01 ? -(0.3333333333333333 + 0.13333333333333333 * _d10 + 0.0761904761904762 * _t5 + 0.050793650793650794 * _t6 + 0.03694083694083694 * _t7 + 0.028416028416028416 * _t8 + 0.022732822732822733 * (_t8 * _d10)) : _d17);
-    float _d19 = M.e0123 * _d18;
-    return pga3d_line(M.e23 * _d16, M.e31 * _d16, M.e12 * _d16, M.e01 * _d16 - M.e23 * _d19, M.e02 * _d16 - M.e31 * _d19, M.e03 * _d16 - M.e12 * _d19);
+    float _d8 = 1.0 - M.s * M.s;
+    float _t0 = M.s * _d8;
+    float _t1 = _t0 * _d8;
+    float _t2 = _t1 * _d8;
+    float _t3 = _t2 * _d8;
+    float _t4 = _t3 * _d8;
+    float _d10 = atan(sqrt((1.0 - (M.s)) * (1.0 + (M.s))), (M.s));
+    float _d11 = (M.s < 0.0 ? _d10 - 3.141592653589793 : _d10);
+    float _d12 = 1.0 / _d8;
+    float _d13 = sqrt(_d12);
+    float _d14 = _d11 * _d13;
+    float _d15 = (_d8 < 0.01 ? M.s + 0.6666666666666666 * _t0 + 0.5333333333333333 * _t1 + 0.45714285714285713 * _t2 + 0.40634920634920635 * _t3 + 0.3694083694083694 * _t4 + 0.340992340992341 * (_t4 * _d8) : _d14);
+    float _t5 = _d8 * _d8;
+    float _t6 = _t5 * _d8;
+    float _t7 = _t6 * _d8;
+    float _t8 = _t7 * _d8;
+    float _d16 = M.s * _d12 * _d15 - _d12;
+    float _d17 = (_d8 < 0.01 ? -(0.3333333333333333 + 0.13333333333333333 * _d8 + 0.0761904761904762 * _t5 + 0.050793650793650794 * _t6 + 0.03694083694083694 * _t7 + 0.028416028416028416 * _t8 + 0.022732822732822733 * (_t8 * _d8)) : _d16);
+    float _d18 = M.e0123 * _d17;
+    return pga3d_line(M.e23 * _d15, M.e31 * _d15, M.e12 * _d15, M.e01 * _d15 - M.e23 * _d18, M.e02 * _d15 - M.e31 * _d18, M.e03 * _d15 - M.e12 * _d18);
 }
 // sqrt_motor = sqrt(M)  [assuming M:normalized]
 // ops: 18 mul, 5 add, 1 div, 1 sqrt, 1 select

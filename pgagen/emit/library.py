@@ -71,7 +71,7 @@ def _body(kernel: Kernel, lang: str, scalar: str, tname, py_index, prefix: str) 
     ctx = kernel.ctx
 
     def var_ref(i: int) -> str:
-        v = ctx.vars[i]
+        v = prog.ctx.vars[i]            # the program's variables (with extracted kernels)
         if v.input is not None:
             if lang == "python":
                 return f"{v.input}[{py_index[v.input][v.blade]}]"
