@@ -25,10 +25,10 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from pgagen import program  # noqa: E402
-from pgagen.derive import derive  # noqa: E402
-from pgagen.kinds import kind_blades  # noqa: E402
-from pgagen.symbolic import Strategy  # noqa: E402
+from pgagen.optimize import program as program  # noqa: E402
+from pgagen.derive.evaluate import derive  # noqa: E402
+from pgagen.core.kinds import kind_blades  # noqa: E402
+from pgagen.symbolic.multivector import Strategy  # noqa: E402
 
 
 def timed(fn, reps: int) -> tuple[float, float, object]:

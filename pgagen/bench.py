@@ -43,7 +43,7 @@ import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
-from pgagen.program import format_ops
+from pgagen.optimize.program import format_ops
 
 DEFAULT_POINTS = 1_000_000
 DEFAULT_REPS = 15
@@ -165,8 +165,8 @@ def status(got: dict, target: dict | None) -> str:
 
 
 def _spec(row: Row):
-    from pgagen.derive import parse_assumptions, parse_inputs
-    from pgagen.kernel import KernelSpec
+    from pgagen.derive.evaluate import parse_assumptions, parse_inputs
+    from pgagen.optimize.kernel import KernelSpec
 
     return KernelSpec(row.name, row.expr, row.dim, parse_inputs(list(row.inputs)),
                       parse_assumptions(list(row.assume)))
@@ -174,8 +174,8 @@ def _spec(row: Row):
 
 def count_rows(rows=ROWS) -> tuple[list[dict], dict]:
     """(json rows, {row id: compiled kernel or batch kernel}) — the numbers of `pgagen count`."""
-    from pgagen.batch import batch_counts, compile_batch
-    from pgagen.kernel import compile_kernel
+    from pgagen.optimize.batch import batch_counts, compile_batch
+    from pgagen.optimize.kernel import compile_kernel
 
     compiled: dict[str, object] = {}
     singles: dict[tuple, object] = {}
@@ -399,7 +399,7 @@ def _motor() -> tuple[list[float], object, object]:
     """A fixed normalized motor exp(B) (reference evaluator) and the reference algebra."""
     import numpy as np
 
-    from pgagen.reference import RefAlgebra
+    from pgagen.reference.evaluator import RefAlgebra
 
     ref = RefAlgebra(3)
     B = ref.from_named({"e23": 0.31, "e31": -0.52, "e12": 0.77,

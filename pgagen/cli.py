@@ -11,7 +11,7 @@ import json
 import sys
 import time
 
-from pgagen.profiles import DEFAULT_PROFILE, PROFILES
+from pgagen.core.profiles import DEFAULT_PROFILE, PROFILES
 
 PRODUCTS = ("gp", "wedge", "join", "lc", "rc", "cp", "hodge")
 #: kept here so that --help does not import the conventions module
@@ -48,7 +48,7 @@ def _batch_option(p: argparse.ArgumentParser) -> None:
 
 
 def _batch_of(args):
-    from pgagen.batch import compile_batch
+    from pgagen.optimize.batch import compile_batch
 
     element = [x for x in args.batch.split(",") if x] or None
     return compile_batch(_spec(args, getattr(args, "name", "kernel")), element)
@@ -111,7 +111,7 @@ def main(argv: list[str] | None = None) -> int:
     except BrokenPipeError:
         return 0
     except (ValueError, OSError, RuntimeError, KeyError) as err:
-        from pgagen.expr import ExprError
+        from pgagen.frontend.expr import ExprError
 
         msg = str(err).splitlines()[0] if str(err) else type(err).__name__
         if isinstance(err, ExprError) and err.pos:
@@ -126,7 +126,7 @@ def _cell(alg, mv) -> str:
     if not mv.terms:
         return "0"
     (mask, p), = mv.terms.items()
-    from pgagen import poly as P
+    from pgagen.core import poly as P
 
     c = P.const_value(p) * alg.by_mask[mask].sign
     name = alg.by_mask[mask].name
@@ -137,9 +137,9 @@ def _cell(alg, mv) -> str:
 
 def product_table(dim: int, product: str, profile: str = DEFAULT_PROFILE) -> dict:
     """{"basis", "product", "rows"} with cells written as in seed Figure 1."""
-    from pgagen import symbolic as S
-    from pgagen import poly as P
-    from pgagen.algebra import algebra
+    from pgagen.symbolic import multivector as S
+    from pgagen.core import poly as P
+    from pgagen.core.algebra import algebra
 
     alg = algebra(dim, profile)
     ctx = S.Context(alg)
@@ -179,8 +179,8 @@ def cmd_table(args) -> int:
 # -- derive / count / gen ------------------------------------------------------------------
 
 def _spec(args, name: str = "kernel"):
-    from pgagen.derive import parse_assumptions, parse_inputs
-    from pgagen.kernel import KernelSpec
+    from pgagen.derive.evaluate import parse_assumptions, parse_inputs
+    from pgagen.optimize.kernel import KernelSpec
 
     return KernelSpec(name, args.expr, args.dim, parse_inputs(args.inputs),
                       parse_assumptions(args.assume), args.profile)
@@ -188,7 +188,7 @@ def _spec(args, name: str = "kernel"):
 
 def cmd_derive(args) -> int:
     from pgagen.emit.printers import PythonPrinter
-    from pgagen.kernel import compile_kernel
+    from pgagen.optimize.kernel import compile_kernel
 
     k = compile_kernel(_spec(args))
     ctx = k.program.ctx                 # the program's variables (with extracted kernels)
@@ -219,10 +219,10 @@ def cmd_derive(args) -> int:
 
 
 def cmd_count(args) -> int:
-    from pgagen.kernel import compile_kernel
+    from pgagen.optimize.kernel import compile_kernel
 
     if args.batch is not None:
-        from pgagen.batch import batch_counts
+        from pgagen.optimize.batch import batch_counts
 
         table = batch_counts(_batch_of(args))
     else:
@@ -240,7 +240,7 @@ def cmd_count(args) -> int:
 
 def cmd_gen(args) -> int:
     from pgagen.emit.library import render_library, write_atomically
-    from pgagen.kernel import compile_kernel
+    from pgagen.optimize.kernel import compile_kernel
 
     langs = [x.strip() for x in args.lang.split(",") if x.strip()]
     batches = [_batch_of(args)] if args.batch is not None else []
@@ -253,7 +253,7 @@ def cmd_gen(args) -> int:
 
 
 def cmd_build(args) -> int:
-    from pgagen.spec import build_library
+    from pgagen.frontend.spec import build_library
 
     t0 = time.time()
     out, n = build_library(args.spec, args.out, progress=None if args.quiet else sys.stdout)
@@ -263,7 +263,7 @@ def cmd_build(args) -> int:
 
 
 def cmd_conventions(args) -> int:
-    from pgagen import conventions as C
+    from pgagen.conventions import checks as C
 
     dims = C.parse_dims(args.dims)
     if args.compare:
@@ -289,7 +289,7 @@ def cmd_conventions(args) -> int:
 
 
 def cmd_verify(args) -> int:
-    from pgagen.verify import main_verify
+    from pgagen.verify.verifier import main_verify
 
     return main_verify(args)
 

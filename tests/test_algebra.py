@@ -1,4 +1,4 @@
-"""The algebra R(d,0,1) through the SYMBOLIC engine (pgagen.symbolic / pgagen.derive),
+"""The algebra R(d,0,1) through the SYMBOLIC engine (pgagen.symbolic.multivector / pgagen.derive.evaluate),
 checked value by value against the seed (Dorst & De Keninck, "A Guided Tour to PGA", v2.0):
 
 * Figure 1 (the 3D Cayley table) cell by cell, from /work/shared/data;
@@ -10,7 +10,7 @@ checked value by value against the seed (Dorst & De Keninck, "A Guided Tour to P
 * the drills of seed §12.1;
 * the bivector split example eq. (72)-(74).
 
-Everything is exact: coefficients are polynomials with rational coefficients (pgagen.poly),
+Everything is exact: coefficients are polynomials with rational coefficients (pgagen.core.poly),
 compared as sympy expressions or as polynomial dictionaries, never as floats.
 """
 
@@ -23,10 +23,10 @@ from pathlib import Path
 import pytest
 import sympy
 
-from pgagen import poly as P
-from pgagen import symbolic as S
-from pgagen.algebra import algebra, popcount
-from pgagen.derive import derive
+from pgagen.core import poly as P
+from pgagen.symbolic import multivector as S
+from pgagen.core.algebra import algebra, popcount
+from pgagen.derive.evaluate import derive
 
 from conftest import SEED_DATA as DATA  # noqa: E402
 

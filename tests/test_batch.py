@@ -18,9 +18,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pgagen import reference
-from pgagen.batch import BatchError, batch_counts, compile_batch, evaluate_batch
-from pgagen.kernel import KernelSpec
+from pgagen.reference import evaluator as reference
+from pgagen.optimize.batch import BatchError, batch_counts, compile_batch, evaluate_batch
+from pgagen.optimize.kernel import KernelSpec
 
 ROOT = Path(__file__).resolve().parent.parent
 LIB3 = ROOT / "generated" / "pga3d"
@@ -67,8 +67,8 @@ def test_batch_equals_single_in_other_dimensions(d):
                       [("M", "normalized")])
     bk = compile_batch(spec)
     R = reference.algebra(d)
-    from pgagen.algebra import algebra
-    from pgagen.kinds import kind_blades
+    from pgagen.core.algebra import algebra
+    from pgagen.core.kinds import kind_blades
 
     alg = algebra(d)
     biv = [b.name for b in kind_blades(alg, "bivector")]

@@ -10,10 +10,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from pgagen import program, reference
-from pgagen.expr import ExprError
-from pgagen.kernel import KernelSpec, compile_kernel
-from pgagen.kinds import kind_blades
+from pgagen.optimize import program as program
+from pgagen.reference import evaluator as reference
+from pgagen.frontend.expr import ExprError
+from pgagen.optimize.kernel import KernelSpec, compile_kernel
+from pgagen.core.kinds import kind_blades
 
 BIV3 = ["e23", "e31", "e12", "e01", "e02", "e03"]
 MOTOR3 = ["1", "e23", "e31", "e12", "e01", "e02", "e03", "e0123"]
@@ -222,7 +223,7 @@ def test_split_of_vanishing_bivector_is_all_vanishing():
 @pytest.mark.parametrize("d", [1, 2])
 def test_low_dimensions_match_reference(d):
     R = reference.algebra(d)
-    from pgagen.algebra import algebra
+    from pgagen.core.algebra import algebra
 
     alg = algebra(d)
     biv = [b.name for b in kind_blades(alg, "bivector")]
@@ -249,7 +250,7 @@ def test_higher_dimensions_are_a_clear_error():
 # -- the motor from three exact point correspondences (seed §6.8, eq. 93-95) -----------------
 
 def test_motor_from_three_points_recovers_random_rigid_motions():
-    from pgagen.spec import load_spec
+    from pgagen.frontend.spec import load_spec
     from pathlib import Path
 
     _, specs = load_spec(Path(__file__).resolve().parent.parent / "generated" / "pga3d.toml")

@@ -7,7 +7,7 @@ import json
 
 import pytest
 
-from pgagen import conventions as C
+from pgagen.conventions import checks as C
 from pgagen.cli import main
 
 

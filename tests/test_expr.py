@@ -1,4 +1,4 @@
-"""The expression language parser (pgagen.expr, DESIGN.md §4): precedence, aliases, and every
+"""The expression language parser (pgagen.frontend.expr, DESIGN.md §4): precedence, aliases, and every
 class of error with its (1-based) column."""
 
 from __future__ import annotations
@@ -7,8 +7,8 @@ from fractions import Fraction
 
 import pytest
 
-from pgagen.derive import derive
-from pgagen.expr import Call, ExprError, Name, Number, names, parse, to_text
+from pgagen.derive.evaluate import derive
+from pgagen.frontend.expr import Call, ExprError, Name, Number, names, parse, to_text
 
 
 def C(f, *args):

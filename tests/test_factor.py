@@ -1,4 +1,4 @@
-"""Kernel extraction (pgagen.factor): rewrites are exact, shared kernels are found, and the
+"""Kernel extraction (pgagen.optimize.factor): rewrites are exact, shared kernels are found, and the
 motor-on-plane sandwich reaches the hand-optimized 26/18 through it (issue 5)."""
 
 from __future__ import annotations
@@ -7,11 +7,11 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from pgagen import poly as P
-from pgagen import program as prog_mod
-from pgagen.factor import extract_kernels
-from pgagen.kernel import KernelSpec, compile_kernel
-from pgagen import reference
+from pgagen.core import poly as P
+from pgagen.optimize import program as prog_mod
+from pgagen.optimize.factor import extract_kernels
+from pgagen.optimize.kernel import KernelSpec, compile_kernel
+from pgagen.reference import evaluator as reference
 
 from test_symbolic_vs_reference import normalized_motor
 

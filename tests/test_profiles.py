@@ -35,12 +35,12 @@ from fractions import Fraction
 import numpy as np
 import pytest
 
-from pgagen import poly as P
-from pgagen import reference
+from pgagen.core import poly as P
+from pgagen.reference import evaluator as reference
 from pgagen.cli import main
-from pgagen.derive import derive
-from pgagen.kinds import kind_blades, weight_blade
-from pgagen.profiles import PROFILES, get_profile
+from pgagen.derive.evaluate import derive
+from pgagen.core.kinds import kind_blades, weight_blade
+from pgagen.core.profiles import PROFILES, get_profile
 
 ALL = list(PROFILES)
 
@@ -91,7 +91,7 @@ def test_lexicographic_names_are_the_seed_elements_with_other_signs():
     for s_name, l_name in (("e31", "e13"), ("e032", "e023"), ("e021", "e012")):
         s, l_ = seed.blade(s_name), lex.blade(l_name)
         assert s.mask == l_.mask and s.sign == -l_.sign
-    from pgagen.expr import ExprError
+    from pgagen.frontend.expr import ExprError
 
     with pytest.raises(ExprError, match="e31"):                 # not a name here
         const("e31", 3, "lexicographic")
@@ -202,7 +202,7 @@ def test_lengyel_motor_and_norms():
     ins = [("Q", "motor"), ("X", "point")]
     r = 1 / math.sqrt(2)
     dv = derive("Q >> X", 3, ins, [], None, "lengyel")
-    from pgagen import program
+    from pgagen.optimize import program as program
 
     alg = dv.ctx.alg
     prog = program.build(dv.ctx, dv.result, alg.storage_order)
@@ -255,7 +255,7 @@ def test_table_in_a_profile():
 @pytest.mark.parametrize("profile", ALL)
 @pytest.mark.parametrize("d", [2, 3])
 def test_reference_agrees_with_engine(profile, d):
-    from pgagen import program
+    from pgagen.optimize import program as program
 
     rng = np.random.default_rng([d, ALL.index(profile)])
     cases = [("A & B", [("A", "multivector"), ("B", "multivector")]),

@@ -1,4 +1,4 @@
-"""Tests of the independent numeric reference evaluator (pgagen.reference) against the seed."""
+"""Tests of the independent numeric reference evaluator (pgagen.reference.evaluator) against the seed."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pgagen.reference import RefAlgebra, algebra, evaluate, evaluate_named, max_outside
+from pgagen.reference.evaluator import RefAlgebra, algebra, evaluate, evaluate_named, max_outside
 
 from conftest import SEED_DATA as DATA  # noqa: E402
 

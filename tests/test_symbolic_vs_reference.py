@@ -1,10 +1,10 @@
 """Symbolic engine vs the independent numeric reference, operation by operation, d = 1..5.
 
 For each operation of the expression language (DESIGN.md §4) an expression is derived
-symbolically (pgagen.derive) for inputs of (seeded) random kinds, turned into the
+symbolically (pgagen.derive.evaluate) for inputs of (seeded) random kinds, turned into the
 straight-line program for *every* blade of the algebra (alg.storage_order, so blades the
 result should not touch are checked to be zero as well), evaluated with numpy on random inputs
-and compared with pgagen.reference.evaluate_named, which shares no product code with the
+and compared with pgagen.reference.evaluator.evaluate_named, which shares no product code with the
 engine.  Assumptions (M:normalized motors sampled as exp of a random bivector, P:unit points,
 p:normalized planes) and every Strategy variant are compared the same way.
 """
@@ -17,12 +17,13 @@ import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
 
-from pgagen import poly as P
-from pgagen import program, reference
-from pgagen.derive import derive
-from pgagen.expr import ExprError
-from pgagen.kinds import kind_blades, kind_names, weight_blade
-from pgagen.symbolic import Strategy
+from pgagen.core import poly as P
+from pgagen.optimize import program as program
+from pgagen.reference import evaluator as reference
+from pgagen.derive.evaluate import derive
+from pgagen.frontend.expr import ExprError
+from pgagen.core.kinds import kind_blades, kind_names, weight_blade
+from pgagen.symbolic.multivector import Strategy
 
 DIMS = [1, 2, 3, 4, 5]
 STRATEGIES = [Strategy(), Strategy(commutator=True, materialize=True), Strategy(materialize=True)]
@@ -43,7 +44,7 @@ def valid(kinds: list[str], d: int) -> list[str]:
 
 def random_inputs(d, kinds, assumptions, rng, n=N):
     """{name: {blade: array}}; a unit point's weight blade is 1 (the reference needs it)."""
-    from pgagen.algebra import algebra
+    from pgagen.core.algebra import algebra
 
     alg = algebra(d)
     unit = {nm for nm, a in assumptions if a == "unit"}
@@ -61,7 +62,7 @@ def normalized_motor(d, rng, n=N, scale=0.7):
     ra = reference.algebra(d)
     B = scale * ra.random(rng, (n,), grades=[2])
     M = ra.exp(B)
-    from pgagen.algebra import algebra
+    from pgagen.core.algebra import algebra
 
     names = [b.name for b in kind_blades(algebra(d), "even")]
     rows = ra.to_named(M, names)
@@ -377,7 +378,7 @@ def test_normalized_motors(expr, d, si):
 @pytest.mark.parametrize("d", [2, 3])
 @pytest.mark.parametrize("expr", list(MOTOR_EXPRS))
 def test_normalized_motors_with_kernel_extraction(expr, d):
-    """The same expressions built through pgagen.factor's kernel extraction."""
+    """The same expressions built through pgagen.optimize.factor's kernel extraction."""
     kinds = MOTOR_EXPRS[expr]
     rng = rng_for("motor-factor", expr, d)
     motors = [n for n, k in kinds if k == "motor"]
@@ -448,7 +449,7 @@ def test_normalized_flectors(d, si):
 
 
 def ra_alg(d):
-    from pgagen.algebra import algebra
+    from pgagen.core.algebra import algebra
 
     return algebra(d)
 

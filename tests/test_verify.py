@@ -25,10 +25,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-reference = pytest.importorskip("pgagen.reference", reason="pgagen/reference.py not present")
+reference = pytest.importorskip("pgagen.reference.evaluator", reason="pgagen/reference.py not present")
 
-from pgagen import verify  # noqa: E402
-from pgagen.verify import main_verify, sample_inputs, verify_dir  # noqa: E402
+from pgagen.verify import verifier as verify  # noqa: E402
+from pgagen.verify.verifier import main_verify, sample_inputs, verify_dir  # noqa: E402
 
 FIXTURE = Path(__file__).parent / "fixtures" / "verify_pga2d"
 KERNELS = ["wedge_vector_vector", "join_point_point", "gp_vector_vector", "sandwich_motor_point"]

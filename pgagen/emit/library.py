@@ -19,8 +19,8 @@ import jinja2
 
 from pgagen import __version__
 from pgagen.emit.printers import PRINTERS
-from pgagen.kernel import Kernel
-from pgagen.program import format_ops
+from pgagen.optimize.kernel import Kernel
+from pgagen.optimize.program import format_ops
 
 LANGS = ("c", "rust", "glsl", "python")
 SCALARS = ("float", "double")
@@ -135,8 +135,8 @@ def _batch_parts(bk) -> tuple[Kernel, Kernel]:
     """The setup and apply functions of a batch kernel, as kernels the templates can print."""
     from dataclasses import replace
 
-    from pgagen.algebra import Blade
-    from pgagen.derive import Derivation
+    from pgagen.core.algebra import Blade
+    from pgagen.derive.evaluate import Derivation
 
     k = bk.kernel
     sctx = replace(bk.setup_ctx, inputs={n: bk.setup_ctx.inputs[n] for n in bk.setup_inputs})
@@ -347,7 +347,7 @@ def _compute_shader(bk, prefix: str, library: str) -> str:
 def manifest(kernels, krows, alg, prefix, scalar, file_names, langs, batches=()) -> dict:
     rust_scalar = "f32" if scalar == "float" else "f64"
     kinds: dict[str, list[str]] = {}
-    from pgagen.kinds import kind_blades, kind_names
+    from pgagen.core.kinds import kind_blades, kind_names
 
     for kname in kind_names(alg.d):
         kinds[kname] = [b.name for b in kind_blades(alg, kname)]
@@ -362,7 +362,7 @@ def manifest(kernels, krows, alg, prefix, scalar, file_names, langs, batches=())
     if alg.rules.kinds == "points":
         # complement kinds (Lengyel): the verifier's sampler needs the degenerate vector,
         # which blades are ideal (no e(d+1)) and the grade of motor generators
-        from pgagen.profiles import to_plane_mask
+        from pgagen.core.profiles import to_plane_mask
 
         out["algebra"]["degenerate"] = alg.degenerate
         out["algebra"]["ideal_blades"] = [b.name for b in alg.storage_order

@@ -1,4 +1,4 @@
-"""One printer per language for program nodes (see :mod:`pgagen.program`).
+"""One printer per language for program nodes (see :mod:`pgagen.optimize.program`).
 
 Each printer keeps the program's exact shape (so operation counts hold in every language):
 parentheses wherever the tree needs them, float literals with the right suffix, never an

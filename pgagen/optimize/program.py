@@ -23,8 +23,8 @@ from collections import Counter
 from dataclasses import dataclass, field, replace
 from fractions import Fraction
 
-from pgagen import poly as P
-from pgagen.symbolic import Context, MV
+from pgagen.core import poly as P
+from pgagen.symbolic.multivector import Context, MV
 
 CALLS = {"sqrt": "sqrt", "sin": "sin", "cos": "cos", "acos": "acos", "atan2": "atan2",
          "atan": "atan", "abs": "abs"}
@@ -192,7 +192,7 @@ def build(ctx: Context, result: MV, out_blades: list, horner: bool = True,
 def build_named(ctx: Context, named: dict[str, P.Poly], horner: bool = True,
                 cse: bool = True, factor: bool = False) -> Program:
     """Straight-line program computing the polynomials ``named`` (output name -> poly);
-    ``factor`` first extracts kernels shared across them (:mod:`pgagen.factor`)."""
+    ``factor`` first extracts kernels shared across them (:mod:`pgagen.optimize.factor`)."""
     named = dict(named)
     poly_args = {i: var.args[0] for i, var in enumerate(ctx.vars) if var.op == "poly"}
     if factor:
@@ -237,7 +237,7 @@ def _factor(ctx: Context, named: dict[str, P.Poly], poly_args: dict[int, P.Poly]
     """Kernel extraction over the outputs and the polynomial definitions together; the
     kernels become new 'poly' variables of a copy of ``ctx``.  Returns (that copy, outputs,
     definitions), memoized on ``ctx`` (shapings of one derivation share the extraction)."""
-    from pgagen.factor import extract_kernels
+    from pgagen.optimize.factor import extract_kernels
 
     memo_key = ("factor", tuple((k, tuple(sorted(p.items()))) for k, p in named.items()),
                 tuple((i, tuple(sorted(p.items()))) for i, p in poly_args.items()))

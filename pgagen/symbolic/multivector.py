@@ -1,11 +1,11 @@
 """Sparse symbolic multivectors and every product / unary operation (DESIGN.md §2, §4).
 
-A :class:`MV` maps canonical blade masks (see :mod:`pgagen.algebra`) to polynomials
-(:mod:`pgagen.poly`) in the variables of a :class:`Context`.  Variables are either input
+A :class:`MV` maps canonical blade masks (see :mod:`pgagen.core.algebra`) to polynomials
+(:mod:`pgagen.core.poly`) in the variables of a :class:`Context`.  Variables are either input
 coefficients or *defined* quantities: a non-polynomial step (a square root, a reciprocal, a
 sine ...) or a materialized intermediate result introduces a new variable with its
 definition, so coefficients stay polynomial and derivation stays fast.  The definitions become
-the first statements of the straight-line program (:mod:`pgagen.program`).
+the first statements of the straight-line program (:mod:`pgagen.optimize.program`).
 """
 
 from __future__ import annotations
@@ -13,9 +13,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from fractions import Fraction
 
-from pgagen import poly as P
-from pgagen.algebra import Algebra, popcount
-from pgagen.kinds import kind_blades, weight_blade, canonical_kind
+from pgagen.core import poly as P
+from pgagen.core.algebra import Algebra, popcount
+from pgagen.core.kinds import kind_blades, weight_blade, canonical_kind
 
 
 class DeriveError(ValueError):
@@ -44,7 +44,7 @@ class Input:
 
 @dataclass
 class Strategy:
-    """Switches of the simplifier; see :mod:`pgagen.simplify`."""
+    """Switches of the simplifier; see :mod:`pgagen.simplify.sandwich`."""
 
     commutator: bool | str = False   # V X Ṽ = X + (VX - XV) Ṽ for normalized V; "right":
                                      # X + V (XṼ - ṼX)
@@ -99,7 +99,7 @@ class Context:
 
     def reduce(self, p: P.Poly) -> P.Poly:
         """Normal form modulo the normalization ideal (identity when nothing is normalized)."""
-        from pgagen.simplify import reduce_poly
+        from pgagen.simplify.sandwich import reduce_poly
 
         return reduce_poly(self, p)
 
@@ -240,7 +240,7 @@ def _signed_complement(a: MV, blade_map) -> MV:
 
 
 def _reversal_blade(alg: Algebra, m: int) -> tuple[int, int]:
-    from pgagen.profiles import named_complement_sign
+    from pgagen.core.profiles import named_complement_sign
 
     return named_complement_sign(alg, m), alg.pseudoscalar ^ m
 

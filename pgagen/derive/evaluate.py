@@ -2,7 +2,7 @@
 
 ``derive(text, dim, inputs, assumptions, strategy)`` parses the expression, creates one
 symbol per input coefficient (a ``unit`` point's weight is the constant 1), and walks the tree
-calling :mod:`pgagen.symbolic`; sandwiches and divisions go through :mod:`pgagen.simplify`,
+calling :mod:`pgagen.symbolic.multivector`; sandwiches and divisions go through :mod:`pgagen.simplify.sandwich`,
 which applies the repeated-factor rewrites the strategy allows.
 """
 
@@ -10,11 +10,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from pgagen import poly as P
-from pgagen import symbolic as S
-from pgagen.algebra import Algebra, algebra
-from pgagen.expr import Call, ExprError, Name, Node, Number, names, parse, to_text
-from pgagen.kinds import kind_names
+from pgagen.core import poly as P
+from pgagen.symbolic import multivector as S
+from pgagen.core.algebra import Algebra, algebra
+from pgagen.frontend.expr import Call, ExprError, Name, Node, Number, names, parse, to_text
+from pgagen.core.kinds import kind_names
 
 ASSUMPTIONS = ("normalized", "unit")
 
@@ -97,7 +97,7 @@ def evaluate(node: Node, env: dict[str, S.MV], ctx: S.Context) -> S.MV:
             return ctx.memo[key]
         out = _evaluate(node, env, ctx)
         if ctx.strategy.materialize and node.func in SUBKERNELS:
-            from pgagen.simplify import materialize
+            from pgagen.simplify.sandwich import materialize
 
             out = materialize(out, hint="m")      # a sub-kernel: its coefficients are variables
         ctx.memo[key] = out
@@ -106,7 +106,8 @@ def evaluate(node: Node, env: dict[str, S.MV], ctx: S.Context) -> S.MV:
 
 
 def _evaluate(node: Node, env: dict[str, S.MV], ctx: S.Context) -> S.MV:
-    from pgagen import simplify, closed
+    from pgagen.simplify import sandwich as simplify
+    from pgagen.derive import closed as closed
 
     if isinstance(node, Name):
         if node.id in env:

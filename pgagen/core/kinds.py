@@ -6,7 +6,7 @@ so a point is e123, e032, e013, e021 and a motor 1, e23, e31, e12, e01, e02, e03
 The predicates below are written for the plane-based picture (bit 0 = e0).  In a profile whose
 points are vectors (Lengyel's, ``Profile.kinds == "points"``) every geometric kind is the
 complement of its plane-based kind (point = grade 1, plane = grade d, rotor = 𝟙 + e4j …,
-see :func:`pgagen.profiles.to_plane_mask`); ``multivector``, ``scalar``, ``pseudoscalar``,
+see :func:`pgagen.core.profiles.to_plane_mask`); ``multivector``, ``scalar``, ``pseudoscalar``,
 ``bivector`` and ``grade<k>`` stay literal.
 """
 
@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import re
 
-from pgagen.algebra import Algebra, Blade
+from pgagen.core.algebra import Algebra, Blade
 
 #: kind -> the kind it is an alias of
 ALIASES = {"motor": "even", "flector": "odd", "hyperplane": "vector"}
@@ -83,7 +83,7 @@ def mask_predicate(alg: Algebra, kind: str):
     if pred is None or alg.rules.kinds != "points" or kind in LITERAL_KINDS \
             or re.fullmatch(r"grade\d+", kind):
         return pred
-    from pgagen.profiles import to_plane_mask
+    from pgagen.core.profiles import to_plane_mask
 
     return lambda m: pred(to_plane_mask(alg, m))
 

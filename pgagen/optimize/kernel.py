@@ -1,7 +1,7 @@
 """A kernel: one expression with typed inputs, compiled to its cheapest verified program.
 
 ``compile_kernel`` derives the expression under several simplifier strategies
-(:class:`pgagen.symbolic.Strategy`), shapes each result both flat and in Horner form, and
+(:class:`pgagen.symbolic.multivector.Strategy`), shapes each result both flat and in Horner form, and
 keeps the cheapest program.  ``naive`` is the direct expansion (no rewriting, no CSE).
 """
 
@@ -10,12 +10,12 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
-from pgagen import program as prog_mod
-from pgagen.algebra import Blade
-from pgagen.derive import SUBKERNELS, Derivation, derive
-from pgagen.expr import Call, parse
-from pgagen.kinds import kind_blades, smallest_kind
-from pgagen.symbolic import MV, Strategy
+from pgagen.optimize import program as prog_mod
+from pgagen.core.algebra import Blade
+from pgagen.derive.evaluate import SUBKERNELS, Derivation, derive
+from pgagen.frontend.expr import Call, parse
+from pgagen.core.kinds import kind_blades, smallest_kind
+from pgagen.symbolic.multivector import MV, Strategy
 
 STRATEGIES = [
     Strategy(),

@@ -6,7 +6,7 @@ emitted language (and GLSL variant) the verifier
 1. draws random inputs that honour the kernel's kinds and assumptions
    (:func:`sample_inputs`), including hard cases (see below);
 2. evaluates the kernel's expression on them with the reference evaluator
-   :func:`pgagen.reference.evaluate_named` (numpy, shares no code with the derivation),
+   :func:`pgagen.reference.evaluator.evaluate_named` (numpy, shares no code with the derivation),
    asking for *every* basis blade, so a kernel that drops a nonzero blade fails too;
 3. runs the emitted code on the same inputs:
 
@@ -366,7 +366,7 @@ def divided_inputs(expr: str, names: list[str]) -> set[str]:
 # reference evaluator access
 # ---------------------------------------------------------------------------------------
 def _load_reference():
-    from pgagen import reference  # noqa: PLC0415  (written separately; import lazily)
+    from pgagen.reference import evaluator as reference  # noqa: PLC0415  (written separately; import lazily)
 
     return reference
 
@@ -708,7 +708,7 @@ def _prepare(kernels: list[_Kernel], alg: AlgebraInfo, samples: int, seed: int,
         ref = _load_reference()
     except Exception as exc:  # noqa: BLE001
         for k in kernels:
-            k.ref_error = f"reference evaluator pgagen.reference unavailable: {exc}"
+            k.ref_error = f"reference evaluator pgagen.reference.evaluator unavailable: {exc}"
         return
     for k in kernels:
         rng = np.random.default_rng([seed, zlib.crc32(k.name.encode())])

@@ -1,6 +1,6 @@
 """`pgagen conventions`: sign-convention identities across dimensions and profiles.
 
-For every dimension d and profile (:mod:`pgagen.profiles`) the checks below compute, with the
+For every dimension d and profile (:mod:`pgagen.core.profiles`) the checks below compute, with the
 symbolic engine on exact integer blades (and with the independent reference evaluator for the
 numeric ones), the identities of the seed (Dorst & De Keninck 2022) and report their signs:
 
@@ -42,10 +42,10 @@ from itertools import combinations
 
 import numpy as np
 
-from pgagen import poly as P
-from pgagen import symbolic as S
-from pgagen.algebra import indices, popcount
-from pgagen.profiles import PROFILES, get_profile
+from pgagen.core import poly as P
+from pgagen.symbolic import multivector as S
+from pgagen.core.algebra import indices, popcount
+from pgagen.core.profiles import PROFILES, get_profile
 
 CHECKS = ("double_dual", "join_balanced", "join_swap", "points_swap", "point_formula",
           "common_factor", "pseudoscalar", "reflection", "rotation", "engine_reference")
@@ -350,7 +350,7 @@ def check_point_formula(eng: _Eng, rng) -> dict:
     """The translator T = 1 − e0 p/2 moves the origin I_d to (1 − e0 p) I_d (eq. 83, 137);
     reports the point's coefficients on the profile's blades.  Lengyel: the translator is
     the kind-map image of the seed's, the origin e(d+1), the point p + e(d+1)."""
-    from pgagen import simplify
+    from pgagen.simplify import sandwich as simplify
 
     d = eng.d
     p = [int(v) for v in rng.integers(-5, 6, d)]
@@ -438,7 +438,7 @@ def check_pseudoscalar(eng: _Eng, rng) -> dict:
 
 
 def _ref(eng: _Eng):
-    from pgagen import reference
+    from pgagen.reference import evaluator as reference
 
     return reference.algebra(eng.d, 0, eng.profile.name)
 
@@ -473,7 +473,7 @@ def check_reflection(eng: _Eng, rng) -> dict:
     """reflect(V, X) against the seed's V X̂ V⁻¹ (eq. 76-77; Table 2 in 3D) for a hyperplane
     and a point reflector V and X of every grade (exact, through the kind map to the seed),
     and the mirrored position of a point reflected in x1 = 0 (reference evaluator)."""
-    from pgagen import simplify
+    from pgagen.simplify import sandwich as simplify
 
     d, n = eng.d, eng.n
     seed = _Eng("dorst-dekeninck-2022", d)
@@ -560,7 +560,7 @@ def check_engine_reference(eng: _Eng, rng) -> dict:
             theirs = _from_ref(ra, eng, ra.join(a, _to_ref(ra, eng, B)))
             if _num_rel(mine, theirs) not in ("+", "0"):
                 bad.append(f"join/{g},{h}")
-    from pgagen import simplify
+    from pgagen.simplify import sandwich as simplify
 
     V = eng.random_blade(1 if not eng.is_point_vector() else n - 1, rng)
     for g in range(n + 1):
@@ -685,8 +685,8 @@ def _kind_signs(e1: _Eng, e2: _Eng, to2) -> dict[str, int]:
 def compare(p1: str, p2: str, d: int, seed: int = 0) -> dict:
     """Sign tables of p2's operations relative to p1's (after mapping the operands with the
     kind map Φ), where they differ, and the coefficient map per kind."""
-    from pgagen import simplify
-    from pgagen.kinds import kind_blades, kind_names
+    from pgagen.simplify import sandwich as simplify
+    from pgagen.core.kinds import kind_blades, kind_names
 
     e1, e2 = _Eng(p1, d), _Eng(p2, d)
     phi = _kind_map(e1, e2)

@@ -1,8 +1,8 @@
 """Independent numeric reference evaluator for PGA R(d,0,1) (numpy only).
 
 This module is what the verifier and the tests trust, so it shares **no** product code with
-the symbolic engine (it never imports ``pgagen.algebra``, ``pgagen.symbolic`` or
-``pgagen.kinds``); it only uses the expression tree of :mod:`pgagen.expr`.
+the symbolic engine (it never imports ``pgagen.core.algebra``, ``pgagen.symbolic.multivector`` or
+``pgagen.core.kinds``); it only uses the expression tree of :mod:`pgagen.frontend.expr`.
 
 Conventions (DESIGN.md §2, seed = Dorst & De Keninck, "A Guided Tour to PGA"):
 
@@ -26,7 +26,7 @@ from typing import Mapping, Sequence, Union
 
 import numpy as np
 
-from pgagen import expr as _expr
+from pgagen.frontend import expr as _expr
 
 ArrayLike = Union[float, int, np.ndarray]
 NamedValues = Mapping[str, ArrayLike]
@@ -637,7 +637,7 @@ def _logm(A: np.ndarray) -> np.ndarray:
 # --------------------------------------------------------------------------------------------
 
 # --------------------------------------------------------------------------------------------
-# Sign-convention profiles, restated from their published sources (no pgagen.profiles import)
+# Sign-convention profiles, restated from their published sources (no pgagen.core.profiles import)
 # --------------------------------------------------------------------------------------------
 
 #: name -> (first digit of blade names, degenerate vector "first"/"last", dual, join operand
@@ -851,7 +851,7 @@ def evaluate(node_or_text: "_expr.Node | str", d: int,
              values: Mapping[str, "NamedValues | np.ndarray"],
              degenerate: int = 0,
              profile: str | None = None) -> "np.ndarray | tuple[np.ndarray, np.ndarray]":
-    """Evaluate an expression (text or pgagen.expr tree) numerically.
+    """Evaluate an expression (text or pgagen.frontend.expr tree) numerically.
 
     ``values`` maps each input name either to ``{blade_name: float|array}`` (self-describing
     names, e.g. ``{"e123": 1, "e032": x}``) or to an array on the internal basis of

@@ -34,10 +34,10 @@ from __future__ import annotations
 import math
 from fractions import Fraction as Q
 
-from pgagen import poly as P
-from pgagen import symbolic as S
-from pgagen.simplify import unit_versor
-from pgagen.symbolic import MV
+from pgagen.core import poly as P
+from pgagen.symbolic import multivector as S
+from pgagen.simplify.sandwich import unit_versor
+from pgagen.symbolic.multivector import MV
 
 SERIES_EPS = Q(1, 100)     # α² (or s²) below which the series forms are used
 # series to x^6: truncation error below 1e-14 at x = 1e-2; above it the general forms lose

@@ -16,7 +16,7 @@ Blade names (profile ``dorst-dekeninck-2022``, the seed):
 Grade order (``Algebra.grade_order``) sorts by grade, then by the ascending index tuple; in 3D
 that is exactly the order of Figure 1.
 
-Other profiles (:mod:`pgagen.profiles`) pass their own names, storage order, the bit of the
+Other profiles (:mod:`pgagen.core.profiles`) pass their own names, storage order, the bit of the
 degenerate basis vector (``degenerate``, default 0 = e0; Lengyel's profile uses the last one,
 e4 in 3D) and the digit of the first basis vector in names (``index_base``, default 0;
 Lengyel's names start at e1).  Bit i is always the i-th basis vector, named by digit
@@ -139,8 +139,8 @@ class Algebra:
 
     @cached_property
     def rules(self):
-        """The sign-convention profile (:class:`pgagen.profiles.Profile`) of this algebra."""
-        from pgagen.profiles import get_profile
+        """The sign-convention profile (:class:`pgagen.core.profiles.Profile`) of this algebra."""
+        from pgagen.core.profiles import get_profile
 
         return get_profile(self.profile)
 
@@ -197,7 +197,7 @@ def _gp_table(n: int, degenerate: int = 0) -> list[list[tuple[int, int]]]:
 
 @lru_cache(maxsize=None)
 def algebra(d: int, profile: str = "dorst-dekeninck-2022") -> Algebra:
-    """The algebra of dimension d in a named profile (see pgagen.profiles)."""
-    from pgagen.profiles import get_profile
+    """The algebra of dimension d in a named profile (see pgagen.core.profiles)."""
+    from pgagen.core.profiles import get_profile
 
     return get_profile(profile).algebra(d)

@@ -48,10 +48,10 @@ try:
 except ModuleNotFoundError:  # Python 3.10
     import tomli as tomllib  # type: ignore
 
-from pgagen.derive import parse_assumptions, parse_inputs
-from pgagen.kernel import KernelSpec, compile_kernel
-from pgagen.expr import parse
-from pgagen.kinds import kind_names
+from pgagen.derive.evaluate import parse_assumptions, parse_inputs
+from pgagen.optimize.kernel import KernelSpec, compile_kernel
+from pgagen.frontend.expr import parse
+from pgagen.core.kinds import kind_names
 
 LIB_KEYS = {"name", "dim", "profile", "scalar", "langs", "out"}
 
@@ -178,7 +178,7 @@ def build_library(path: str | os.PathLike, out: str | None = None, progress=sys.
     lib, specs = load_spec(path)
     kernels, skipped = compile_all(specs, progress)
     langs = lib.get("langs", ["c", "rust", "glsl", "python"])
-    from pgagen.batch import compile_batch
+    from pgagen.optimize.batch import compile_batch
 
     batches = [compile_batch(k.spec, lib["_batch"][k.spec.name], kernel=k)
                for k in kernels if k.spec.name in lib.get("_batch", {})]

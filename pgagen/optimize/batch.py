@@ -16,11 +16,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from pgagen import poly as P
-from pgagen import program as prog_mod
-from pgagen.derive import derive
-from pgagen.kernel import Kernel, KernelSpec, compile_kernel, _poly_cost
-from pgagen.symbolic import Context, Input, Strategy
+from pgagen.core import poly as P
+from pgagen.optimize import program as prog_mod
+from pgagen.derive.evaluate import derive
+from pgagen.optimize.kernel import Kernel, KernelSpec, compile_kernel, _poly_cost
+from pgagen.symbolic.multivector import Context, Input, Strategy
 
 
 class BatchError(ValueError):
@@ -117,7 +117,7 @@ def compile_batch(spec: KernelSpec, element: list[str] | None = None,
                 terms.append((em, ("field", coefs[key], 1)))
         apply_terms[b.name] = terms
     fields = [f"c{k}" for k in range(len(field_polys))]
-    from pgagen.kernel import cost
+    from pgagen.optimize.kernel import cost
 
     setup = min((prog_mod.build_named(ctx, dict(zip(fields, field_polys)), horner=h)
                  for h in (False, True, "canonical")), key=lambda pr: cost(pr.ops()))

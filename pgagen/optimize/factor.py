@@ -20,7 +20,7 @@ from __future__ import annotations
 
 from fractions import Fraction
 
-from pgagen import poly as P
+from pgagen.core import poly as P
 
 #: pools of polynomials with more terms than this are left alone (the search is quadratic)
 MAX_TERMS = 600

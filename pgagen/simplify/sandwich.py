@@ -1,6 +1,6 @@
 """Simplify: repeated-factor sandwiches and normalization assumptions (DESIGN.md §1, §2).
 
-Three general mechanisms, switched by :class:`pgagen.symbolic.Strategy`:
+Three general mechanisms, switched by :class:`pgagen.symbolic.multivector.Strategy`:
 
 * **commutator rewrite** — for a versor with V Ṽ = 1 (normalized, or of a kind that is
   always unit once reduced), V X Ṽ = X + (VX − XV) Ṽ = X + 2 (V×X) Ṽ (eq. 64, 76-77).  The
@@ -21,9 +21,9 @@ from functools import lru_cache
 
 import sympy
 
-from pgagen import poly as P
-from pgagen import symbolic as S
-from pgagen.expr import ExprError, Node
+from pgagen.core import poly as P
+from pgagen.symbolic import multivector as S
+from pgagen.frontend.expr import ExprError, Node
 
 
 def materialize(mv: S.MV, hint: str = "t") -> S.MV:

@@ -2,8 +2,8 @@
 join, sandwich sign rule, projections and what a "point" is.
 
 A :class:`Profile` is the one definition of a convention; the symbolic engine
-(:mod:`pgagen.symbolic`, :mod:`pgagen.simplify`, :mod:`pgagen.kinds`) dispatches on the fields
-of ``ctx.alg.rules``.  The reference evaluator (:mod:`pgagen.reference`) restates the same
+(:mod:`pgagen.symbolic.multivector`, :mod:`pgagen.simplify.sandwich`, :mod:`pgagen.core.kinds`) dispatches on the fields
+of ``ctx.alg.rules``.  The reference evaluator (:mod:`pgagen.reference.evaluator`) restates the same
 published rules with its own code, so ``pgagen verify`` checks emitted kernels against them.
 
 Profiles (``pgagen conventions --compare P Q`` prints how two of them differ):
@@ -58,7 +58,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from functools import lru_cache
 
-from pgagen.algebra import SEED_NAMES, SEED_STORAGE, Algebra, ascending_name, indices
+from pgagen.core.algebra import SEED_NAMES, SEED_STORAGE, Algebra, ascending_name, indices
 
 DEFAULT_PROFILE = "dorst-dekeninck-2022"
 

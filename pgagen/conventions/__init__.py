@@ -1,0 +1,1 @@
+"""Identity checks across dimensions and profiles, profile comparison."""

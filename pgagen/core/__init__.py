@@ -1,0 +1,1 @@
+"""Stage 0: the algebra, polynomials, profiles and the kind registry."""

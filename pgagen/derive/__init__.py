@@ -1,0 +1,1 @@
+"""Stage 2-3 (derive): evaluation of a parsed expression, closed forms."""

@@ -1,0 +1,1 @@
+"""Stage 1 (parse): the expression parser and the spec schema."""

@@ -1,0 +1,1 @@
+"""Stage 4 (optimize): straight-line programs, shaping, factoring, CSE, op counts."""

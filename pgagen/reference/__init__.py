@@ -1,0 +1,1 @@
+"""The independent numeric reference evaluator (numpy; shares no product code)."""

@@ -1,0 +1,1 @@
+"""Stage 3 (simplify): sandwich rewrites and the normalization ideal."""

@@ -1,0 +1,1 @@
+"""Stage 2 (derive, values): symbolic multivectors and their products."""

@@ -1,0 +1,1 @@
+"""Stage 6 (verify): compile and run emitted kernels against the reference."""
