@@ -43,7 +43,7 @@ import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
-from pgagen.optimize.program import format_ops
+from pgagen.optimize.cost import format_ops
 
 DEFAULT_POINTS = 1_000_000
 DEFAULT_REPS = 15

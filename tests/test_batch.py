@@ -99,10 +99,16 @@ def test_not_separable_is_a_clear_error():
 def test_python_batch():
     mod = _module(LIB3 / "pga3d.py")
     m, xyz, want = _case()
-    got = mod.motor_on_unit_point_batch(tuple(m), tuple(xyz))
+    M, P = mod.Motor(*m), mod.Point(np.ones(N), *xyz)
+    got = mod.motor_on_unit_point_batch(M, P)
+    assert isinstance(got, mod.Point)
     assert np.allclose(np.array(got), want, atol=1e-9)
-    coefs = mod.motor_on_unit_point_setup(tuple(m))
-    one = mod.motor_on_unit_point_apply(coefs, tuple(xyz[:, 0]))
+    # out=: the caller's buffers are filled in place and returned
+    out = mod.Point(*(np.full(N, np.nan) for _ in range(4)))
+    assert mod.motor_on_unit_point_batch(M, P, out=out) is out
+    assert np.allclose(np.array(out), want, atol=1e-9)
+    coefs = mod.motor_on_unit_point_setup(M)
+    one = mod.motor_on_unit_point_apply(coefs, mod.Point(1.0, *xyz[:, 0]))
     assert np.allclose(one, want[:, 0], atol=1e-9)
 
 
@@ -163,7 +169,7 @@ def test_glsl_compute_batch():
         pytest.skip(f"no OpenGL 4.3 context: {err}")
     mod = _module(LIB3 / "pga3d.py")
     m, xyz, want = _case()
-    coefs = mod.motor_on_unit_point_setup(tuple(m))
+    coefs = mod.motor_on_unit_point_setup(mod.Motor(*m))
     shader = ctx.compute_shader((LIB3 / "pga3d_motor_on_unit_point_batch.comp").read_text())
     for k, c in enumerate(coefs):
         shader[f"S.c{k}"].value = float(c)

@@ -20,6 +20,7 @@ import pytest
 
 from pgagen.cli import main
 from pgagen.emit.printers import PRINTERS
+from pgagen.optimize.ir import Call, Const, Div, Mul, Neg, Scale, Sum, Var
 
 ROOT = Path(__file__).resolve().parents[1]
 GENERATED = ROOT / "generated"
@@ -81,12 +82,39 @@ class Gen:
             return self.dir / (sym["python"]["module"] + ".py")
         raise KeyError(lang)
 
-    def module(self):
+    def python(self):
         path = self.path("python")
         spec = importlib.util.spec_from_file_location(f"_gen_{self.name}_{self.scalar}", path)
         mod = importlib.util.module_from_spec(spec)
         spec.loader.exec_module(mod)
-        return getattr(mod, self.kernel["symbols"]["python"]["function"])
+        return mod
+
+    def module(self):
+        return getattr(self.python(), self.kernel["symbols"]["python"]["function"])
+
+    def args(self, *values):
+        """Python arguments from {blade: value} dicts (missing fields 0) or numbers (for
+        scalar inputs): the module's NamedTuple per input kind (the one ABI)."""
+        mod = self.python()
+        out = []
+        for inp, v, t in zip(self.kernel["inputs"], values,
+                             self.kernel["symbols"]["python"]["input_types"]):
+            if inp["kind"] == "scalar":
+                out.append(v)
+            else:
+                out.append(getattr(mod, t)(*(v.get(b, 0.0) for b in inp["fields"])))
+        return out
+
+    def result(self, res) -> dict:
+        """{blade: value} of a Python result (a NamedTuple, or a number for a scalar)."""
+        fields = self.kernel["output"]["fields"]
+        if self.kernel["output"]["kind"] == "scalar":
+            return {fields[0]: res}
+        assert len(res) == len(fields)
+        return dict(zip(fields, res))
+
+    def call(self, *values) -> dict:
+        return self.result(self.module()(*self.args(*values)))
 
 
 @pytest.fixture(scope="module")
@@ -147,9 +175,8 @@ def test_c_kernel_runs_and_matches_python(generated, tmp_path):
     _run(["gcc", "-std=c99", "-Wall", "-Werror", "-I", str(g.dir), str(src), "-o", str(exe),
           "-lm"])
     got = [float(x) for x in _run([str(exe)]).stdout.split()]
-    py = g.module()(pv, qv)
-    expect = dict(zip(g.kernel["output"]["blades"], py))
-    assert got == pytest.approx([expect.get(b, 0.0) for b in g.kernel["output"]["fields"]],
+    expect = g.call(dict(zip(p_fields, pv)), dict(zip(p_fields, qv)))
+    assert got == pytest.approx([expect[b] for b in g.kernel["output"]["fields"]],
                                 rel=1e-14, abs=1e-14)
 
 
@@ -192,7 +219,8 @@ def test_glsl_validates(generated, name, scalar):
 # -- Python -------------------------------------------------------------------------------
 
 def _inputs(g: Gen, shapes, rng):
-    return [[rng.uniform(-2, 2, size=shape) for _ in inp["blades"]]
+    return [rng.uniform(-2, 2, size=shape) if inp["kind"] == "scalar" else
+            {b: rng.uniform(-2, 2, size=shape) for b in inp["fields"]}
             for inp, shape in zip(g.kernel["inputs"], shapes)]
 
 
@@ -203,58 +231,70 @@ def test_python_broadcasts(generated, name):
     rng = np.random.default_rng(7)
     n_in = len(g.kernel["inputs"])
     shapes = [(4, 1), (3,)][:n_in] if n_in == 2 else [(2, 5)]
-    args = _inputs(g, shapes, rng)
-    res = fn(*args)
+    args = g.args(*_inputs(g, shapes, rng))
+    res = g.result(fn(*args))
     shape = np.broadcast_shapes(*shapes)
-    assert isinstance(res, tuple) and len(res) == len(g.kernel["output"]["blades"])
-    for r in res:
+    assert len(res) == len(g.kernel["output"]["fields"])
+    for r in res.values():
         assert isinstance(r, np.ndarray) and r.shape == shape
     # elementwise: each entry equals the call on plain floats
     for idx in [(0, 0), (3, 2), (1, 1)] if len(shape) == 2 else []:
         idx = tuple(min(i, s - 1) for i, s in zip(idx, shape))
-        scalar_args = [[float(np.broadcast_to(c, shape)[idx]) for c in a] for a in args]
-        one = fn(*scalar_args)
-        assert all(isinstance(v, float) for v in one)
-        assert [r[idx] for r in res] == pytest.approx(list(one), rel=1e-12, abs=1e-12)
+
+        def pick(a):
+            if isinstance(a, tuple):
+                return type(a)(*(pick(f) for f in a))
+            return float(np.broadcast_to(a, shape)[idx])
+
+        one = g.result(fn(*[pick(a) for a in args]))
+        assert all(isinstance(v, float) for v in one.values())
+        assert [r[idx] for r in res.values()] == pytest.approx(list(one.values()), rel=1e-12,
+                                                               abs=1e-12)
+
+
+def test_python_keeps_float32(generated):
+    """float32 arrays in, float32 arrays out (the dtype is kept)."""
+    g = generated["motor_unit_point", "double"]
+    rng = np.random.default_rng(3)
+    vals = [{b: rng.uniform(-1, 1, 5).astype(np.float32) for b in inp["fields"]}
+            for inp in g.kernel["inputs"]]
+    res = g.result(g.module()(*g.args(*vals)))
+    assert all(v.dtype == np.float32 for v in res.values())
 
 
 def test_python_constant_output_broadcasts(generated):
     """A unit point's weight is the constant 1, yet comes back with the broadcast shape."""
     g = generated["motor_unit_point", "double"]
-    out_blades = g.kernel["output"]["blades"]
-    assert "e123" in out_blades
     rng = np.random.default_rng(1)
-    res = g.module()(*_inputs(g, [(4, 1), (3,)], rng))
-    w = res[out_blades.index("e123")]
+    res = g.result(g.module()(*g.args(*_inputs(g, [(4, 1), (3,)], rng))))
+    w = res["e123"]
     assert isinstance(w, np.ndarray) and w.shape == (4, 3)
     assert np.all(w == 1.0)
 
 
 def test_python_motor_translates_unit_point(generated):
-    """The translator 1 - e0 t/2 (eq. 82) moves a unit point by t."""
+    """The translator 1 - e0 t/2 (eq. 82) moves a unit point by t; the point's weight field
+    is ignored on input (a unit point) and 1 on output."""
     g = generated["motor_unit_point", "double"]
-    fn = g.module()
-    m_blades = g.kernel["inputs"][0]["blades"]
-    p_blades = g.kernel["inputs"][1]["blades"]
-    assert p_blades == ["e032", "e013", "e021"]
+    assert g.kernel["inputs"][1]["blades"] == ["e032", "e013", "e021"]
+    assert g.kernel["inputs"][1]["fields"] == ["e123", "e032", "e013", "e021"]
     t = {"e01": 0.3, "e02": -1.1, "e03": 2.5}
-    M = [1.0 if b == "1" else -t[b] / 2 if b in t else 0.0 for b in m_blades]
-    P = [0.25, 0.5, -0.75]
-    got = dict(zip(g.kernel["output"]["blades"], fn(M, P)))
+    M = {"1": 1.0, **{b: -v / 2 for b, v in t.items()}}
+    P = {"e123": 7.0, "e032": 0.25, "e013": 0.5, "e021": -0.75}
+    got = g.call(M, P)
     assert got["e123"] == 1.0
     assert got["e032"] == pytest.approx(0.25 + 0.3)
     assert got["e013"] == pytest.approx(0.5 - 1.1)
     assert got["e021"] == pytest.approx(-0.75 + 2.5)
     # the identity motor leaves the point alone
-    ident = [1.0 if b == "1" else 0.0 for b in m_blades]
-    got = dict(zip(g.kernel["output"]["blades"], fn(ident, P)))
-    assert [got[b] for b in p_blades] == pytest.approx(P)
+    got = g.call({"1": 1.0}, P)
+    assert [got[b] for b in ("e032", "e013", "e021")] == pytest.approx([0.25, 0.5, -0.75])
 
 
 def test_python_join_is_line_from_p_to_q(generated):
     g = generated["join_points", "double"]
     (x1, y1, z1), (x2, y2, z2) = (0.5, -1.0, 2.0), (1.5, 0.25, -3.0)
-    got = dict(zip(g.kernel["output"]["blades"], g.module()([x1, y1, z1], [x2, y2, z2])))
+    got = g.call({"e032": x1, "e013": y1, "e021": z1}, {"e032": x2, "e013": y2, "e021": z2})
     expect = {"e23": x2 - x1, "e31": y2 - y1, "e12": z2 - z1,
               "e01": y1 * z2 - z1 * y2, "e02": z1 * x2 - x1 * z2, "e03": x1 * y2 - y1 * x2}
     assert set(got) == set(expect)
@@ -263,22 +303,23 @@ def test_python_join_is_line_from_p_to_q(generated):
 
 
 def test_python_line_norm(generated):
+    """A scalar result is a plain number."""
     g = generated["line_norm", "double"]
-    blades = g.kernel["inputs"][0]["blades"]
     vals = {"e23": 1.0, "e31": 2.0, "e12": -2.0, "e01": 5.0, "e02": 6.0, "e03": 7.0}
-    res = g.module()([vals[b] for b in blades])
-    assert g.kernel["output"]["blades"] == ["1"]
-    assert res == pytest.approx((3.0,))
+    res = g.module()(*g.args(vals))
+    assert g.kernel["output"]["kind"] == "scalar"
+    assert isinstance(res, float) and res == pytest.approx(3.0)
     assert g.kernel["ops"]["sqrt"] == 1
 
 
 def test_python_rotor_from_line_angle(generated):
+    """A scalar input is a plain number."""
     g = generated["rotor_line_angle", "double"]
-    L = [0.6, 0.0, 0.8, 0.1, 0.2, 0.3]
+    L = dict(zip(["e23", "e31", "e12", "e01", "e02", "e03"], [0.6, 0.0, 0.8, 0.1, 0.2, 0.3]))
     phi = 1.1
-    got = dict(zip(g.kernel["output"]["blades"], g.module()(L, [phi])))
+    got = g.call(L, phi)
     assert got["1"] == pytest.approx(math.cos(phi / 2))
-    for b, v in zip(g.kernel["inputs"][0]["blades"], L):
+    for b, v in L.items():
         assert got.get(b, 0.0) == pytest.approx(-math.sin(phi / 2) * v)
     assert g.kernel["ops"]["sin"] == 1 and g.kernel["ops"]["cos"] == 1
 
@@ -304,14 +345,14 @@ def test_python_gp2d_matches_cayley_table(generated):
             s, c = _parse_cell(t["rows"][i][j])
             if s:
                 expect[c] += s * A[blades.index(a)] * B[blades.index(b)]
-    got = dict(zip(g.kernel["output"]["blades"], g.module()(list(A), list(B))))
+    got = g.call(dict(zip(blades, A)), dict(zip(blades, B)))
     for k, v in expect.items():
         assert got.get(k, 0.0) == pytest.approx(v, abs=1e-12)
     # e1 * e2 = e12, e12 * e12 = -1
-    unit = lambda n: [1.0 if b == n else 0.0 for b in blades]  # noqa: E731
-    r = dict(zip(g.kernel["output"]["blades"], g.module()(unit("e1"), unit("e2"))))
+    unit = lambda n: {n: 1.0}  # noqa: E731
+    r = g.call(unit("e1"), unit("e2"))
     assert {k: v for k, v in r.items() if v} == {"e12": 1.0}
-    r = dict(zip(g.kernel["output"]["blades"], g.module()(unit("e12"), unit("e12"))))
+    r = g.call(unit("e12"), unit("e12"))
     assert {k: v for k, v in r.items() if v} == {"1": -1.0}
 
 
@@ -425,26 +466,26 @@ def _printer(lang, scalar):
 
 ALL_PRINTERS = [("c", "float"), ("c", "double"), ("rust", "float"), ("rust", "double"),
                 ("glsl", "float"), ("glsl", "double"), ("python", "double")]
-V = [("v", 0), ("v", 1), ("v", 2)]
+V = [Var(0), Var(1), Var(2)]
 
 
 def _sum(*terms):
-    return ("+", tuple(terms))
+    return Sum(tuple(terms))
 
 
 @pytest.mark.parametrize("lang,scalar", ALL_PRINTERS)
 def test_printer_keeps_parentheses(lang, scalar):
     p = _printer(lang, scalar)
     a, b, c = V
-    assert p.expr(("*", a, _sum((1, b), (1, c)))) == "a * (b + c)"
-    assert p.expr(("*", _sum((1, a), (1, b)), c)) == "(a + b) * c"
-    assert p.expr(("*", a, ("*", b, c))) == "a * (b * c)"
-    assert p.expr(("*", ("*", a, b), c)) == "a * b * c"
-    assert p.expr(("/", a, ("*", b, c))) == "a / (b * c)"
+    assert p.expr(Mul(a, _sum((1, b), (1, c)))) == "a * (b + c)"
+    assert p.expr(Mul(_sum((1, a), (1, b)), c)) == "(a + b) * c"
+    assert p.expr(Mul(a, Mul(b, c))) == "a * (b * c)"
+    assert p.expr(Mul(Mul(a, b), c)) == "a * b * c"
+    assert p.expr(Div(a, Mul(b, c))) == "a / (b * c)"
     assert p.expr(_sum((1, a), (-1, _sum((1, b), (1, c))))) == "a - (b + c)"
     assert p.expr(_sum((1, a), (-1, b), (1, c))) == "a - b + c"
-    assert p.expr(("-", _sum((1, a), (1, b)))) == "-(a + b)"
-    assert p.expr(("-", ("*", a, b))) == "-(a * b)"
+    assert p.expr(Neg(_sum((1, a), (1, b)))) == "-(a + b)"
+    assert p.expr(Neg(Mul(a, b))) == "-(a * b)"
 
 
 @pytest.mark.parametrize("lang,scalar", ALL_PRINTERS)
@@ -452,8 +493,8 @@ def test_printer_never_prints_double_minus(lang, scalar):
     """'--x' is a decrement in C and GLSL."""
     p = _printer(lang, scalar)
     a, b, _ = V
-    for node in [("-", ("-", a)), ("-", ("c", Fraction(-1, 2))),
-                 _sum((-1, ("-", a)), (1, b)), _sum((-1, ("c", Fraction(-3))), (1, b))]:
+    for node in [Neg(Neg(a)), Neg(Const(Fraction(-1, 2))),
+                 _sum((-1, Neg(a)), (1, b)), _sum((-1, Const(Fraction(-3))), (1, b))]:
         text = p.expr(node)
         assert "--" not in text, text
         assert text.startswith("-(") or text.startswith("-")
@@ -468,8 +509,8 @@ def test_printer_literals(lang, scalar, half, two):
     p = _printer(lang, scalar)
     assert p.literal(Fraction(1, 2)) == half
     assert p.literal(Fraction(2)) == two
-    assert p.expr(("k", Fraction(1, 2), ("v", 0))) == f"{half} * a"
-    assert p.expr(("c", Fraction(-2))) == f"-{two}"
+    assert p.expr(Scale(Fraction(1, 2), Var(0))) == f"{half} * a"
+    assert p.expr(Const(Fraction(-2))) == f"-{two}"
 
 
 @pytest.mark.parametrize("lang,scalar,text", [
@@ -478,7 +519,7 @@ def test_printer_literals(lang, scalar, half, two):
     ("python", "double", "_np.sqrt(a + b)")])
 def test_printer_calls(lang, scalar, text):
     p = _printer(lang, scalar)
-    assert p.expr(("f", "sqrt", (_sum((1, ("v", 0)), (1, ("v", 1))),))) == text
+    assert p.expr(Call("sqrt", (_sum((1, Var(0)), (1, Var(1))),))) == text
 
 
 # -- manifest -----------------------------------------------------------------------------
@@ -516,7 +557,8 @@ def test_manifest_schema(generated):
     assert sym["c"]["header"] == "pga3d.h" and (g.dir / sym["c"]["header"]).is_file()
     assert sym["rust"]["file"] == "pga3d.rs" and (g.dir / sym["rust"]["file"]).is_file()
     assert (g.dir / sym["glsl"]["file"]).is_file()
-    assert sym["python"] == {"module": "pga3d", "function": "motor_unit_point"}
+    assert sym["python"] == {"module": "pga3d", "function": "motor_unit_point",
+                             "input_types": ["Motor", "Point"], "output_type": "Point"}
     assert sym["c"]["function"] == "pga3d_motor_unit_point"
     header = (g.dir / "pga3d.h").read_text()
     for t in sym["c"]["input_types"] + [sym["c"]["output_type"]]:
@@ -584,7 +626,7 @@ def test_glsl_prints_acos_through_the_accurate_two_argument_atan():
     """Mesa approximates GLSL's acos to ~1e-4 rad (the log kernels then miss the float
     tolerance); the printer writes acos x as atan(sqrt((1 - x)(1 + x)), x), C/Rust/Python
     keep their libm acos."""
-    node = ("f", "acos", (("v", 0),))
+    node = Call("acos", (Var(0),))
     ref = (lambda i: "a", lambda k: f"t{k}", lambda i: f"d{i}")
     assert PRINTERS["glsl"]("float", *ref).expr(node) == \
         "atan(sqrt((1.0 - (a)) * (1.0 + (a))), (a))"

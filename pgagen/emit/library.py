@@ -1,9 +1,12 @@
-"""Emit: kernels -> C, Rust, GLSL and Python sources and manifest.json (DESIGN.md §7).
+"""Emit: kernels -> C (+ C++ operators), Rust, GLSL and Python sources and manifest.json.
 
-The sources are rendered from the jinja2 templates in the top-level ``templates/`` folder;
-the printers of :mod:`pgagen.emit.printers` turn each program statement into source text.
-Everything is written to a temporary folder first and moved into place at the end, so a
-failure leaves no half-written output.  Output is deterministic (sorted, no timestamps).
+The sources are rendered from the jinja2 templates of ``templates/`` (DESIGN.md §7); the
+printers of :mod:`pgagen.emit.printers` print each program, :mod:`pgagen.emit.abi` names the
+types (one ABI in every language).  This module builds the template context: one row per
+kernel (``_kernel_row``), one per batch loop (``_loop_row``, kept separate so that batch
+entry points stay local to it), the types and their conversions.  Everything is written to a
+temporary folder first and moved into place at the end, so a failure leaves no half-written
+output.  Output is deterministic (sorted, no timestamps).
 """
 
 from __future__ import annotations
@@ -11,130 +14,220 @@ from __future__ import annotations
 import json
 import os
 import shutil
+import subprocess
 import tempfile
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import jinja2
 
 from pgagen import __version__
+from pgagen.emit.abi import ABI, build_abi, camel, field_name
 from pgagen.emit.printers import PRINTERS
+from pgagen.frontend.expr import Call, parse
+from pgagen.optimize.cost import format_ops, ops_text
+from pgagen.optimize.ir import Let
 from pgagen.optimize.kernel import Kernel
-from pgagen.optimize.program import format_ops
 
 LANGS = ("c", "rust", "glsl", "python")
 SCALARS = ("float", "double")
 DOUBLE_GLSL_CALLS = {"sqrt", "abs"}
 
+#: operation -> where the seed defines it (DESIGN.md §4 and the seed's equation numbers)
+SEED_REFS = {
+    "gp": "geometric product, eq. (27)", "wedge": "meet, eq. (5)",
+    "join": "join, eq. (37)-(38)", "lc": "left contraction, eq. (52)",
+    "sandwich": "sandwich, eq. (76)-(77)", "reflect": "reflection, eq. (76)-(77)",
+    "div": "division by a versor, eq. (59)", "inverse": "inverse, eq. (59)",
+    "proj": "projection, eq. (59), (61), Table 2", "rej": "rejection, eq. (62), Table 2",
+    "exp": "exp, eq. (103), (108)", "log": "log, eq. (109)-(114)", "sqrt": "sqrt, eq. (90)",
+    "pow": "M^t = exp(t log M), eq. (103), (109)", "split": "bivector split, eq. (71)",
+    "norm": "norm, eq. (66)-(69)", "vnorm": "vanishing norm, eq. (66)-(69)",
+    "normalize": "normalization, eq. (66)-(69)", "hodge": "Hodge dual, eq. (130)",
+}
+
 
 def template_dir() -> Path:
+    """The templates folder (top level of the source tree, or installed package data)."""
     here = Path(__file__).resolve().parent.parent.parent / "templates"
     if not here.is_dir():
         raise RuntimeError(f"templates folder not found at {here}")
     return here
 
 
-def field_name(blade: str) -> str:
-    return "s" if blade == "1" else blade
-
-
-def camel(name: str) -> str:
-    return "".join(part[:1].upper() + part[1:] for part in name.split("_") if part)
-
-
-@dataclass
-class StructType:
-    key: str              # kind name, or kernel name + '_out'
-    fields: list[str]     # blade names
-    doc: str
-
-
-def _types(kernels: list[Kernel]) -> dict[str, StructType]:
-    types: dict[str, StructType] = {}
-    for k in kernels:
-        for inp in k.ctx.inputs.values():
-            types.setdefault(inp.kind, StructType(inp.kind, inp.fields,
-                                                  f"{inp.kind}: {', '.join(inp.fields)}"))
-        key = k.out_kind or f"{k.spec.name}_out"
-        fields = [b.name for b in k.out_fields]
-        types.setdefault(key, StructType(key, fields, f"{key}: {', '.join(fields)}"))
-    return dict(sorted(types.items()))
-
-
-def _ops_text(ops: dict[str, int]) -> str:
-    return ", ".join(f"{v} {k}" for k, v in ops.items() if v)
-
-
-def _body(kernel: Kernel, lang: str, scalar: str, tname, py_index, prefix: str) -> tuple[list[str], bool]:
-    """Statements of the kernel's program in one language; returns (lines, uses_math)."""
-    prog = kernel.program
-    ctx = kernel.ctx
-
-    def var_ref(i: int) -> str:
-        v = prog.ctx.vars[i]            # the program's variables (with extracted kernels)
-        if v.input is not None:
-            if lang == "python":
-                return f"{v.input}[{py_index[v.input][v.blade]}]"
-            return f"{v.input}.{field_name(v.blade)}"
-        return f"_d{i}"
-
-    printer = PRINTERS[lang](scalar, var_ref, lambda k: f"_t{k}", lambda i: f"_d{i}")
-    decl = {"c": f"const {scalar} ", "rust": "let ", "glsl": f"{tname} ", "python": ""}[lang]
-    end = "" if lang == "python" else ";"
-    lines: list[str] = []
-    defs = dict(prog.defs)
-    outputs = dict(prog.outputs)
-    out_exprs: dict[str, str] = {}
-    for kind, key in prog.schedule:
-        if kind == "temp":
-            lines.append(f"{decl}_t{key} = {printer.expr(prog.temps[key])}{end}")
-        elif kind == "def":
-            lines.append(f"{decl}_d{key} = {printer.expr(defs[key])}{end}")
-        else:
-            out_exprs[key] = printer.expr(outputs[key])
-    zero = printer.literal(0)
-    uses = prog.used_inputs()
-    if lang == "c":
-        for name in ctx.inputs:
-            if name not in uses:
-                lines.insert(0, f"(void){name};")
-        ctype = kernel_out_c(kernel, prefix)
-        lines.append(f"{ctype} r;")
-        for b in kernel.out_fields:
-            lines.append(f"r.{field_name(b.name)} = {out_exprs.get(b.name, zero)};")
-        lines.append("return r;")
-    elif lang == "rust":
-        for name in ctx.inputs:
-            if name not in uses:
-                lines.insert(0, f"let _ = {name};")
-        fields = ", ".join(f"{field_name(b.name)}: {out_exprs.get(b.name, zero)}"
-                           for b in kernel.out_fields)
-        lines.append(f"{camel(kernel_out_key(kernel))} {{ {fields} }}")
-    elif lang == "glsl":
-        args = ", ".join(out_exprs.get(b.name, zero) for b in kernel.out_fields)
-        lines.append(f"return {kernel_out_c(kernel, prefix)}({args});")
-    else:
-        lines.append(f"return _out({', '.join(out_exprs[b.name] for b in kernel.out_blades)})")
-        if prog.divides():
-            # IEEE semantics (inf/nan, not ZeroDivisionError) as in C, Rust and GLSL
-            lines = [f"{name} = _ieee({name})" for name in ctx.inputs] + \
-                ["with _np.errstate(divide='ignore', invalid='ignore'):"] + \
-                ["    " + line for line in lines]
-    return lines, not prog.uses_only(set())
-
-
 def kernel_out_key(kernel: Kernel) -> str:
     return kernel.out_kind or f"{kernel.spec.name}_out"
 
 
-def kernel_out_c(kernel: Kernel, prefix: str) -> str:
-    return f"{prefix}_{kernel_out_key(kernel)}"
+def _seed_refs(expr: str) -> str:
+    funcs: list[str] = []
 
+    def walk(node):
+        if isinstance(node, Call):
+            if node.func in SEED_REFS and node.func not in funcs:
+                funcs.append(node.func)
+            for a in node.args:
+                walk(a)
+
+    try:
+        walk(parse(expr))
+    except ValueError:
+        return ""
+    return "; ".join(SEED_REFS[f] for f in funcs)
+
+
+def _strategy_text(k: Kernel) -> str:
+    s = k.strategy
+    parts = []
+    if s.commutator:
+        parts.append("commutator form of the sandwich" + (" (right)" if s.commutator ==
+                                                          "right" else ""))
+    if s.materialize:
+        parts.append("sub-kernels materialized")
+    if s.reduce:
+        parts.append("reduced modulo the normalization ideal")
+    parts.append("shared subexpressions")
+    if k.program.branches():
+        parts.append("special cases in branches")
+    return ", ".join(parts)
+
+
+def _doc_lines(k: Kernel) -> list[str]:
+    """The kernel comment: expression, strategy, seed reference, counts (per path)."""
+    ass = (f"  [assuming {', '.join(f'{n}:{w}' for n, w in k.spec.assumptions)}]"
+           if k.spec.assumptions else "")
+    lines = [f"{k.spec.name} = {k.spec.expr}{ass}"]
+    refs = _seed_refs(k.spec.expr)
+    if refs:
+        lines.append(f"seed: {refs}")
+    lines.append(f"strategy: {_strategy_text(k)}")
+    lines.append(f"ops: {ops_text(k.ops) or 'none'}" + (" (general path)"
+                                                         if k.program.branches() else ""))
+    for p in k.program.paths():
+        lines.append(f"ops when {p['when']}: {ops_text(p['ops'])}")
+    return lines
+
+
+# -- one kernel ----------------------------------------------------------------------------
+
+@dataclass
+class _Names:
+    """Source names of a kernel's inputs in one language (Rust parameters are snake_case)."""
+    params: dict[str, str]
+
+    @classmethod
+    def rust(cls, inputs) -> "_Names":
+        lower = [i.name.lower() for i in inputs]
+        return cls({i.name: (f"cap_{i.name.lower()}" if lower.count(i.name.lower()) > 1
+                             and i.name != i.name.lower() else i.name.lower()) for i in inputs})
+
+    @classmethod
+    def same(cls, inputs) -> "_Names":
+        return cls({i.name: i.name for i in inputs})
+
+
+def _printer(k: Kernel, lang: str, scalar: str, names: _Names):
+    prog = k.program
+
+    def var_ref(i: int) -> str:
+        v = prog.ctx.vars[i]            # the program's variables (with extracted kernels)
+        if v.input is not None:
+            name = names.params[v.input]
+            if k.ctx.inputs[v.input].kind == "scalar":
+                return name
+            return f"{name}.{field_name(v.blade)}"
+        return f"_d{i}"
+
+    return PRINTERS[lang](scalar, var_ref, lambda t: f"_t{t}")
+
+
+def _body(k: Kernel, lang: str, scalar: str, abi: ABI, names: _Names) -> list[str]:
+    """Statements of the kernel's program in one language, ending with the result."""
+    printer = _printer(k, lang, scalar, names)
+    lines, outs = printer.program(_inline_last(k.program))
+    zero = printer.literal(0)
+    uses = k.program.used_inputs()
+    unused = [names.params[n] for n in k.ctx.inputs if n not in uses]
+    values = [outs.get(b.name, zero) for b in k.out_fields]
+    scalar_out = k.out_kind == "scalar"
+    if lang == "c":
+        lines = [f"(void){n};" for n in unused] + lines
+        if scalar_out:
+            return lines + [f"return {values[0]};"]
+        ctype = abi.c(kernel_out_key(k))
+        return lines + [f"{ctype} r;"] + [f"r.{field_name(b.name)} = {v};"
+                                          for b, v in zip(k.out_fields, values)] + ["return r;"]
+    if lang == "glsl":
+        if scalar_out:
+            return lines + [f"return {values[0]};"]
+        return lines + [f"return {abi.glsl(kernel_out_key(k), scalar)}({', '.join(values)});"]
+    if lang == "rust":
+        lines = [f"let _ = {n};" for n in unused] + lines
+        if scalar_out:
+            return lines + [values[0]]
+        fields = ", ".join(f if v == f else f"{f}: {v}"
+                           for f, v in ((field_name(b.name), v)
+                                        for b, v in zip(k.out_fields, values)))
+        return lines + [f"{abi.rust(kernel_out_key(k))} {{ {fields} }}"]
+    # python
+    if scalar_out:
+        lines.append(f"return _scalar({values[0]})")
+    else:
+        lines.append(f"return _make({abi.python(kernel_out_key(k))}, {', '.join(values)})")
+    if k.program.divides():
+        # IEEE semantics (inf/nan, not ZeroDivisionError) as in C, Rust and GLSL
+        lines = [f"{n} = _ieee({n})" for n in k.ctx.inputs] + \
+            ["with _np.errstate(divide='ignore', invalid='ignore'):"] + \
+            ["    " + line for line in lines]
+    return lines
+
+
+def _inline_last(prog) -> list:
+    """The body with a last statement used only by the single output folded into it (so
+    no language returns a value it has just bound)."""
+    body = list(prog.body)
+    outs = [st for st in body if isinstance(st, Let) and isinstance(st.target, str)]
+    rest = [st for st in body if st not in outs]
+    if len(outs) != 1 or not rest or not isinstance(rest[-1], Let):
+        return body
+    last, out = rest[-1], outs[0]
+    refs = sum(1 for node in prog.nodes() for sub in node.walk() if sub == last.target)
+    if out.expr != last.target or refs != 1:
+        return body
+    return rest[:-1] + [Let(out.target, last.expr)]
+
+
+def _kernel_row(k: Kernel, abi: ABI, scalar: str) -> dict:
+    """Template context of one kernel in every language."""
+    inputs = list(k.ctx.inputs.values())
+    rnames, same = _Names.rust(inputs), _Names.same(inputs)
+    out = kernel_out_key(k)
+    calls = {n.name for n in k.program.subnodes() if type(n).__name__ == "Call"}
+    row = {"doc_lines": _doc_lines(k), "name": k.spec.name,
+           "c_name": f"{abi.prefix}_{k.spec.name}", "c_out": abi.c(out),
+           "c_params": ", ".join(f"{abi.c(i.kind)} {i.name}" for i in inputs) or "void",
+           "glsl_out": abi.glsl(out, "float"), "glsl_double_out": abi.glsl(out, "double"),
+           "glsl_params": ", ".join(f"{abi.glsl(i.kind, 'float')} {i.name}" for i in inputs),
+           "glsl_double_params": ", ".join(f"{abi.glsl(i.kind, 'double')} {i.name}"
+                                           for i in inputs),
+           "rust_name": k.spec.name, "rust_out": abi.rust(out),
+           "rust_params": ", ".join(f"{rnames.params[i.name]}: {abi.rust(i.kind)}"
+                                    for i in inputs),
+           "py_name": k.spec.name, "py_params": ", ".join(i.name for i in inputs),
+           "double_ok": k.program.uses_only(DOUBLE_GLSL_CALLS), "glsl": True,
+           "c_math": bool(calls), "rust_std": bool(calls)}
+    row["c_body"] = _body(k, "c", scalar, abi, same)
+    row["rust_body"] = _body(k, "rust", scalar, abi, rnames)
+    row["glsl_body"] = _body(k, "glsl", "float", abi, same)
+    row["glsl_double_body"] = _body(k, "glsl", "double", abi, same)
+    row["py_body"] = _body(k, "python", "double", abi, same)
+    return row
+
+
+# -- batch forms (setup once, apply per element) ----------------------------------------------
 
 def _batch_parts(bk) -> tuple[Kernel, Kernel]:
     """The setup and apply functions of a batch kernel, as kernels the templates can print."""
-    from dataclasses import replace
-
     from pgagen.core.algebra import Blade
     from pgagen.derive.evaluate import Derivation
 
@@ -143,7 +236,7 @@ def _batch_parts(bk) -> tuple[Kernel, Kernel]:
     fields = [Blade(f, -1 - i, 1) for i, f in enumerate(bk.fields)]
     setup = Kernel(replace(k.spec, name=f"{k.spec.name}_setup",
                            expr=f"setup of {k.spec.expr}"),
-                   Derivation(sctx, None, None), bk.setup, fields, f"{k.spec.name}_coefs",
+                   Derivation(sctx, None, None), bk.setup, fields, _setup_key(bk),
                    fields, bk.setup_ops, bk.setup_ops, k.strategy)
     apply = Kernel(replace(k.spec, name=f"{k.spec.name}_apply",
                            expr=f"per-element part of {k.spec.expr}"),
@@ -152,56 +245,68 @@ def _batch_parts(bk) -> tuple[Kernel, Kernel]:
     return setup, apply
 
 
-def _loop_row(bk, prefix: str) -> dict:
+def _setup_key(bk) -> str:
+    return f"{bk.name}_coefs"
+
+
+def _loop_row(bk, abi: ABI) -> dict:
     """The array loop of a batch kernel: setup once, apply per element (C, Rust, Python).
 
-    C:    void <prefix>_<k>_batch(<setup inputs>, const <elem> *X, <out> *out, size_t n)
-    Rust: pub fn <k>_batch(<setup inputs>, X: &[Elem], out: &mut [Out])
-    Python: <k>_batch(<setup inputs>, X) with X's coefficients as arrays.
+    C:    void <prefix>_<k>_batch(<setup inputs>, const <elem> *restrict X,
+                                  <out> *restrict out, size_t n)
+    Rust: pub fn <k>_batch(<setup inputs>, x: &[Elem], out: &mut [Out]) (panics on unequal
+          lengths)
+    Python: <k>_batch(<setup inputs>, X, out=None) with X's fields numpy arrays; ``out``
+          (a NamedTuple of arrays) is filled in place when given.
     Arrays are plain arrays of the element / output structs (array of structs)."""
     k = bk.kernel
-    name = k.spec.name
+    name, prefix = k.spec.name, abi.prefix
     sins = [bk.setup_ctx.inputs[n] for n in bk.setup_inputs]
     eins = [bk.setup_ctx.inputs[n] for n in bk.element]
-    out_c, out_r = kernel_out_c(k, prefix), camel(kernel_out_key(k))
+    rn = _Names.rust(sins + eins).params
+    out_c, out_r = abi.c(kernel_out_key(k)), abi.rust(kernel_out_key(k))
     sargs = ", ".join(i.name for i in sins)
-    c_params = ", ".join([f"{prefix}_{i.kind} {i.name}" for i in sins]
-                         + [f"const {prefix}_{i.kind} *{i.name}" for i in eins]
-                         + [f"{out_c} *out", "size_t n"])
-    c_body = [f"const {prefix}_{name}_coefs S = {prefix}_{name}_setup({sargs});",
+    restrict = f"{prefix.upper()}_RESTRICT"
+    c_params = ", ".join([f"{abi.c(i.kind)} {i.name}" for i in sins]
+                         + [f"const {abi.c(i.kind)} *{restrict} {i.name}" for i in eins]
+                         + [f"{out_c} *{restrict} out", "size_t n"])
+    c_body = [f"const {prefix}_{_setup_key(bk)} coefs = {prefix}_{name}_setup({sargs});",
               "size_t i;",
               "for (i = 0; i < n; ++i) {",
-              f"    out[i] = {prefix}_{name}_apply(S, "
+              f"    out[i] = {prefix}_{name}_apply(coefs, "
               f"{', '.join(f'{i.name}[i]' for i in eins)});", "}"]
-    r_params = ", ".join([f"{i.name}: {camel(i.kind)}" for i in sins]
-                         + [f"{i.name}: &[{camel(i.kind)}]" for i in eins]
+    r_params = ", ".join([f"{rn[i.name]}: {abi.rust(i.kind)}" for i in sins]
+                         + [f"{rn[i.name]}: &[{abi.rust(i.kind)}]" for i in eins]
                          + [f"out: &mut [{out_r}]"])
-    zipped = "out.iter_mut()" + "".join(f".zip({i.name}.iter())" for i in eins)
+    checks = [f'assert_eq!({rn[i.name]}.len(), out.len(), "{name}_batch: {rn[i.name]} and '
+              f'out differ in length");' for i in eins]
+    zipped = "out.iter_mut()" + "".join(f".zip({rn[i.name]}.iter())" for i in eins)
     pattern = "o"
     for i in eins:
-        pattern = f"({pattern}, {i.name.lower()}_i)"
-    r_body = [f"let S = {name}_setup({sargs});",
-              f"for {pattern} in {zipped} {{",
-              f"    *o = {name}_apply(S, {', '.join(f'*{i.name.lower()}_i' for i in eins)});",
-              "}"]
-    py_body = [f"S = {name}_setup({sargs})",
-               f"return {name}_apply(S, {', '.join(i.name for i in eins)})"]
-    return {"doc": f"{name}_batch: {name} over arrays of {', '.join(i.name for i in eins)} "
-                   f"(setup once, then {_ops_text(bk.apply_ops)} per element)",
-            "ops_text": f"setup {_ops_text(bk.setup_ops)}; per element "
-                        f"{_ops_text(bk.apply_ops)}",
+        pattern = f"({pattern}, {rn[i.name]}_i)"
+    r_body = checks + [f"let coefs = {name}_setup({', '.join(rn[i.name] for i in sins)});",
+                       f"for {pattern} in {zipped} {{",
+                       f"    *o = {name}_apply(coefs, "
+                       f"{', '.join(f'*{rn[i.name]}_i' for i in eins)});", "}"]
+    py_body = [f"r = {name}_apply({name}_setup({sargs}), {', '.join(i.name for i in eins)})",
+               "if out is None:", "    return r",
+               "for dst, src in zip(out, r):", "    dst[...] = src", "return out"]
+    return {"doc_lines": [f"{name}_batch: {name} over arrays of "
+                          f"{', '.join(i.name for i in eins)}",
+                          f"setup once ({ops_text(bk.setup_ops)}), then "
+                          f"{ops_text(bk.apply_ops)} per element"],
+            "name": f"{name}_batch",
             "c_name": f"{prefix}_{name}_batch", "rust_name": f"{name}_batch",
-            "py_name": f"{name}_batch", "c_out": "void", "rust_out": "()",
+            "py_name": f"{name}_batch", "c_out": "void", "rust_out": None,
             "c_params": c_params, "rust_params": r_params,
-            "py_params": ", ".join(i.name for i in sins + eins),
+            "py_params": ", ".join([i.name for i in sins + eins] + ["out=None"]),
             "c_body": c_body, "rust_body": r_body, "py_body": py_body, "c_math": False,
-            "glsl": False, "double_ok": False, "inline": True}
+            "rust_std": False, "glsl": False, "double_ok": False}
 
 
-def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar: str,
-                   command: str, batches: list | None = None) -> dict[str, str]:
-    """File name -> text for every requested language plus manifest.json."""
-    batches = batches or []
+# -- the library -------------------------------------------------------------------------------
+
+def _check(kernels: list[Kernel], langs: list[str], scalar: str) -> None:
     if not kernels:
         raise ValueError("no kernels to emit")
     for lang in langs:
@@ -213,99 +318,181 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
     dup = {n for n in names if names.count(n) > 1}
     if dup:
         raise ValueError(f"duplicate kernel name(s): {', '.join(sorted(dup))}")
-    dims = {k.spec.dim for k in kernels}
-    profiles = {k.spec.profile for k in kernels}
-    if len(dims) != 1 or len(profiles) != 1:
+    if len({k.spec.dim for k in kernels}) != 1 or len({k.spec.profile for k in kernels}) != 1:
         raise ValueError("all kernels of one library must share dimension and profile")
-    dim, profile = dims.pop(), profiles.pop()
+
+
+def library_abi(kernels: list[Kernel], prefix: str, scalar: str) -> ABI:
+    """The ABI of these kernels (their inputs' and outputs' kinds)."""
+    used = []
+    for k in kernels:
+        for i in k.ctx.inputs.values():
+            used.append((i.kind, i.fields, i.kind))
+        used.append((k.out_kind, [b.name for b in k.out_fields], kernel_out_key(k)))
+    return build_abi(kernels[0].ctx.alg, prefix, scalar, used)
+
+
+def _type_rows(abi: ABI, scalar: str) -> list[dict]:
+    rows = []
+    for t in abi.types.values():
+        rows.append({"key": t.key, "c_name": f"{abi.prefix}_{t.key}", "rust_name": camel(t.key),
+                     "py_name": camel(t.key), "fields": t.fields, "blades": t.blades,
+                     "doc": f"{t.key}: {', '.join(t.blades)}"
+                            + (f" (also {', '.join(t.aliases)})" if t.aliases else ""),
+                     "c_aliases": [f"{abi.prefix}_{a}" for a in t.aliases],
+                     "rust_aliases": [camel(a) for a in t.aliases],
+                     "py_aliases": [camel(a) for a in t.aliases]})
+    return rows
+
+
+def _conversion_rows(abi: ABI) -> list[dict]:
+    rows = []
+    for a, b in abi.conversions():
+        rows.append({"name": f"{a.key}_to_{b.key}", "c_name": f"{abi.prefix}_{a.key}_to_{b.key}",
+                     "from_c": f"{abi.prefix}_{a.key}", "to_c": f"{abi.prefix}_{b.key}",
+                     "from_rust": camel(a.key), "to_rust": camel(b.key),
+                     "from_py": camel(a.key), "to_py": camel(b.key),
+                     "fields": [(f, f in a.fields) for f in b.fields]})
+    return rows
+
+
+def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar: str,
+                   command: str, batches: list | None = None) -> dict[str, str]:
+    """File name -> text for every requested language plus manifest.json."""
+    batches = batches or []
+    _check(kernels, langs, scalar)
+    dim, profile = kernels[0].spec.dim, kernels[0].spec.profile
     alg = kernels[0].ctx.alg
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(template_dir())),
                              trim_blocks=True, lstrip_blocks=True, keep_trailing_newline=True,
                              undefined=jinja2.StrictUndefined, autoescape=False)
     parts = [part for bk in batches for part in _batch_parts(bk)]
-    types = _types(kernels + parts)
-    type_rows = [{"c_name": f"{prefix}_{t.key}", "rust_name": camel(t.key), "doc": t.doc,
-                  "fields": [field_name(f) for f in t.fields]} for t in types.values()]
-    common = {"title": f"{prefix}: PGA kernels for R({dim},0,1)", "version": __version__,
-              "command": command, "dim": dim, "profile": profile, "types": type_rows}
-    files: dict[str, str] = {}
+    abi = library_abi(kernels + parts, prefix, scalar)
     rust_scalar = "f32" if scalar == "float" else "f64"
-    krows = []
-    for k in kernels + parts:
-        inputs = list(k.ctx.inputs.values())
-        py_index = {i.name: {b: n for n, b in enumerate(i.blades)} for i in inputs}
-        row = {"doc": f"{k.spec.name} = {k.spec.expr}" + (
-                   f"  [assuming {', '.join(f'{n}:{w}' for n, w in k.spec.assumptions)}]"
-                   if k.spec.assumptions else ""),
-               "ops_text": _ops_text(k.ops),
-               "c_name": f"{prefix}_{k.spec.name}", "rust_name": k.spec.name,
-               "py_name": k.spec.name, "c_out": kernel_out_c(k, prefix),
-               "rust_out": camel(kernel_out_key(k)),
-               "c_params": ", ".join(f"{prefix}_{i.kind} {i.name}" for i in inputs),
-               "glsl_params": ", ".join(f"{prefix}_{i.kind} {i.name}" for i in inputs),
-               "rust_params": ", ".join(f"{i.name}: {camel(i.kind)}" for i in inputs),
-               "py_params": ", ".join(i.name for i in inputs),
-               "double_ok": k.program.uses_only(DOUBLE_GLSL_CALLS), "glsl": True}
-        row["c_body"], row["c_math"] = _body(k, "c", scalar, scalar, py_index, prefix)
-        row["rust_body"], _ = _body(k, "rust", scalar, scalar, py_index, prefix)
-        row["glsl_body"], _ = _body(k, "glsl", "float", "float", py_index, prefix)
-        row["glsl_double_body"], _ = _body(k, "glsl", "double", "double", py_index, prefix)
-        row["py_body"], _ = _body(k, "python", "double", "double", py_index, prefix)
-        krows.append(row)
-    loops = [_loop_row(bk, prefix) for bk in batches]
-    file_names = {}
+    krows = [_kernel_row(k, abi, scalar) for k in kernels + parts]
+    loops = [_loop_row(bk, abi) for bk in batches]
+    common = {"title": f"{prefix}: PGA kernels for R({dim},0,1)", "version": __version__,
+              "command": command, "dim": dim, "profile": profile, "prefix": prefix,
+              "types": _type_rows(abi, scalar), "conversions": _conversion_rows(abi),
+              "scalar": scalar, "rust_scalar": rust_scalar}
+    files: dict[str, str] = {}
+    file_names: dict = {}
     if "c" in langs:
         file_names["c"] = f"{prefix}.h"
         files[file_names["c"]] = env.get_template("c/header.h.j2").render(
-            **common, scalar=scalar, guard=f"{prefix.upper()}_H",
+            **common, guard=f"{prefix.upper()}_H",
             needs_math=any(r["c_math"] for r in krows), needs_size=bool(loops),
             kernels=krows + loops)
+        file_names["cpp"] = f"{prefix}.hpp"
+        files[file_names["cpp"]] = env.get_template("cpp/header.hpp.j2").render(
+            **common, guard=f"{prefix.upper()}_HPP", header=file_names["c"],
+            operators=_operator_rows(kernels, abi))
     if "rust" in langs:
         file_names["rust"] = f"{prefix}.rs"
-        files[file_names["rust"]] = env.get_template("rust/lib.rs.j2").render(
-            **common, rust_scalar=rust_scalar, kernels=krows + loops)
+        files[file_names["rust"]] = rustfmt(env.get_template("rust/lib.rs.j2").render(
+            **common, kernels=krows + loops, no_std=not any(r["rust_std"] for r in krows),
+            operators=_operator_rows(kernels, abi)))
     if "glsl" in langs:
-        tpl = env.get_template("glsl/lib.glsl.j2")
-        file_names["glsl"] = f"{prefix}.glsl"
-        files[file_names["glsl"]] = tpl.render(**common, glsl_scalar="float",
-                                               target="#version 430", kernels=krows)
-        drows = [dict(r, glsl_body=r["glsl_double_body"]) for r in krows if r["double_ok"]]
-        file_names["glsl_double"] = f"{prefix}_double.glsl" if drows else None
-        if drows:
-            files[f"{prefix}_double.glsl"] = tpl.render(**common, glsl_scalar="double",
-                                                        target="#version 430", kernels=drows)
-        file_names["glsl_es"] = f"{prefix}_es.glsl"
-        files[file_names["glsl_es"]] = tpl.render(
-            **common, glsl_scalar="float",
-            target="#version 310 es, with precision highp float", kernels=krows)
-        for bk in batches:
-            comp = f"{prefix}_{bk.name}_batch.comp"
-            files[comp] = _compute_shader(bk, prefix, files[file_names["glsl"]])
-            file_names.setdefault("glsl_batch", {})[bk.name] = comp
+        _render_glsl(env, common, krows, batches, abi, prefix, files, file_names)
     if "python" in langs:
         file_names["python"] = f"{prefix}.py"
         files[file_names["python"]] = env.get_template("python/module.py.j2").render(
             **common, kernels=krows + loops)
     files["KERNELS.md"] = kernel_table(kernels, prefix, dim, batches)
     files["manifest.json"] = json.dumps(
-        manifest(kernels, krows, alg, prefix, scalar, file_names, langs, batches),
-        indent=1) + "\n"
+        manifest(kernels, krows, alg, abi, file_names, langs, batches), indent=1) + "\n"
     return files
+
+
+def rustfmt(text: str) -> str:
+    """Rust source in rustfmt's layout (edition 2021) when rustfmt is on PATH; unchanged
+    otherwise (the source is valid either way)."""
+    exe = shutil.which("rustfmt")
+    if exe is None:
+        return text
+    done = subprocess.run([exe, "--edition", "2021", "--emit", "stdout", "--quiet"],
+                          input=text, capture_output=True, text=True, check=False)
+    return done.stdout if done.returncode == 0 and done.stdout else text
+
+
+def _render_glsl(env, common, krows, batches, abi, prefix, files, file_names) -> None:
+    tpl = env.get_template("glsl/lib.glsl.j2")
+    file_names["glsl"] = f"{prefix}.glsl"
+    files[file_names["glsl"]] = tpl.render(**common, glsl_scalar="float", es=False,
+                                           target="#version 430", kernels=krows)
+    drows = [dict(r, glsl_body=r["glsl_double_body"], glsl_out=r["glsl_double_out"],
+                  glsl_params=r["glsl_double_params"]) for r in krows if r["double_ok"]]
+    file_names["glsl_double"] = f"{prefix}_double.glsl" if drows else None
+    if drows:
+        files[f"{prefix}_double.glsl"] = tpl.render(**common, glsl_scalar="double", es=False,
+                                                    target="#version 430", kernels=drows)
+    file_names["glsl_es"] = f"{prefix}_es.glsl"
+    files[file_names["glsl_es"]] = tpl.render(**common, glsl_scalar="float", es=True,
+                                              target="#version 310 es", kernels=krows)
+    for bk in batches:
+        comp = f"{prefix}_{bk.name}_batch.comp"
+        files[comp] = _compute_shader(bk, abi, files[file_names["glsl"]])
+        file_names.setdefault("glsl_batch", {})[bk.name] = comp
+
+
+#: binary operators of the C++ and Rust types: (C++ operator, Rust trait, method, op name)
+OPERATORS = [("*", "Mul", "mul", "gp"), ("^", "BitXor", "bitxor", "wedge"),
+             ("&", "BitAnd", "bitand", "join"), ("|", "BitOr", "bitor", "lc")]
+
+
+def _operator_rows(kernels: list[Kernel], abi: ABI) -> list[dict]:
+    """Operators over kernels whose expression is exactly one binary product of its two
+    inputs (``A * B`` …) or a sandwich ``M >> X`` (C++ ``M(X)``); the first kernel per
+    operand types wins."""
+    rows, seen = [], set()
+    ops = {"gp": "*", "wedge": "^", "join": "&", "lc": "|", "sandwich": "()"}
+    traits = {o[3]: o for o in OPERATORS}
+    for k in kernels:
+        try:
+            tree = parse(k.spec.expr)
+        except ValueError:
+            continue
+        ins = list(k.ctx.inputs.values())
+        if not (isinstance(tree, Call) and tree.func in ops and len(ins) == 2
+                and [getattr(a, "name", None) for a in tree.args] == [i.name for i in ins]):
+            continue
+        if any(i.kind == "scalar" for i in ins) or k.spec.assumptions and tree.func != "sandwich":
+            continue
+        key = (tree.func, abi.c(ins[0].kind), abi.c(ins[1].kind))
+        if key in seen:
+            continue
+        seen.add(key)
+        trait = traits.get(tree.func)
+        rows.append({"op": ops[tree.func], "kernel_c": f"{abi.prefix}_{k.spec.name}",
+                     "kernel_rust": k.spec.name, "a_c": key[1], "b_c": key[2],
+                     "a_rust": abi.rust(ins[0].kind), "b_rust": abi.rust(ins[1].kind),
+                     "out_c": abi.c(kernel_out_key(k)), "out_rust": abi.rust(kernel_out_key(k)),
+                     "trait": trait[1] if trait else None, "method": trait[2] if trait else None})
+    return rows
 
 
 def kernel_table(kernels: list[Kernel], prefix: str, dim: int, batches=()) -> str:
     """Markdown table of the library's kernels with naive and optimized operation counts."""
     lines = [f"# {prefix}: kernels of R({dim},0,1) and their operation counts", "",
              "mul/add/neg/div/sqrt and other calls as counted by `pgagen count` "
-             "(DESIGN.md §6); naive = direct expansion without rewriting or CSE.", "",
+             "(DESIGN.md §6): the general path as executed (each `select` is one comparison "
+             "of a branch); special paths are listed below the table. naive = direct "
+             "expansion without rewriting or CSE.", "",
              "| kernel | expression | inputs | assumptions | output | naive | optimized |",
              "|---|---|---|---|---|---|---|"]
+    special = []
     for k in kernels:
         ins = ", ".join(f"{n}:{kd}" for n, kd in k.spec.inputs)
         ass = ", ".join(f"{n}:{w}" for n, w in k.spec.assumptions) or "-"
         expr = k.spec.expr.replace("|", "\\|")
         lines.append(f"| `{k.spec.name}` | `{expr}` | {ins} | {ass} | "
-                     f"{k.out_kind or 'custom'} | {format_ops(k.naive_ops)} | {format_ops(k.ops)} |")
+                     f"{k.out_kind or 'custom'} | {format_ops(k.naive_ops)} | "
+                     f"{format_ops(k.ops)} |")
+        special += [f"| `{k.spec.name}` | `{p['when']}` | {format_ops(p['ops'])} |"
+                    for p in k.program.paths()]
+    if special:
+        lines += ["", "Special paths (the branch taken when the comparison holds):", "",
+                  "| kernel | when | ops |", "|---|---|---|"] + special
     if batches:
         lines += ["", "Batch forms (setup once per versor, then per element):", "",
                   "| kernel | setup | per element |", "|---|---|---|"]
@@ -315,27 +502,27 @@ def kernel_table(kernels: list[Kernel], prefix: str, dim: int, batches=()) -> st
     return "\n".join(lines) + "\n"
 
 
-def _compute_shader(bk, prefix: str, library: str) -> str:
+def _compute_shader(bk, abi: ABI, library: str) -> str:
     """A #version 430 compute shader applying a batch kernel to an SSBO of elements.
 
     Layout: binding 0 holds the elements' struct fields as consecutive floats (element i at
     i * stride), binding 1 receives the outputs the same way; the uniform ``S`` holds the
     setup struct (computed on the host with <k>_setup), ``n`` the element count."""
-    k = bk.kernel
+    k, prefix = bk.kernel, abi.prefix
     eins = [bk.setup_ctx.inputs[n] for n in bk.element]
     lines = ["#version 430", library, "layout(local_size_x = 64) in;",
              "layout(std430, binding = 0) readonly buffer PgaIn { float pga_in[]; };",
              "layout(std430, binding = 1) writeonly buffer PgaOut { float pga_out[]; };",
-             f"uniform {prefix}_{bk.name}_coefs S;", "uniform uint n;", "void main()", "{",
+             f"uniform {prefix}_{_setup_key(bk)} S;", "uniform uint n;", "void main()", "{",
              "    uint i = gl_GlobalInvocationID.x;", "    if (i >= n) return;"]
     stride = sum(len(i.fields) for i in eins)
     col = 0
     for i in eins:
-        lines.append(f"    {prefix}_{i.kind} {i.name};")
+        lines.append(f"    {abi.glsl(i.kind, 'float')} {i.name};")
         for f in i.fields:
             lines.append(f"    {i.name}.{field_name(f)} = pga_in[i * {stride}u + {col}u];")
             col += 1
-    lines.append(f"    {kernel_out_c(k, prefix)} r = {prefix}_{bk.name}_apply(S, "
+    lines.append(f"    {abi.glsl(kernel_out_key(k), 'float')} r = {prefix}_{bk.name}_apply(S, "
                  f"{', '.join(i.name for i in eins)});")
     width = len(k.out_fields)
     for q, b in enumerate(k.out_fields):
@@ -344,21 +531,62 @@ def _compute_shader(bk, prefix: str, library: str) -> str:
     return "\n".join(lines) + "\n"
 
 
-def manifest(kernels, krows, alg, prefix, scalar, file_names, langs, batches=()) -> dict:
-    rust_scalar = "f32" if scalar == "float" else "f64"
-    kinds: dict[str, list[str]] = {}
+def _symbols(k: Kernel, row: dict, abi: ABI, file_names: dict, langs) -> dict:
+    inputs = list(k.ctx.inputs.values())
+    out = kernel_out_key(k)
+    sym = {}
+    if "c" in langs:
+        sym["c"] = {"header": file_names["c"], "function": row["c_name"],
+                    "input_types": [abi.c(i.kind) for i in inputs],
+                    "output_type": row["c_out"], "scalar": abi.scalar}
+    if "rust" in langs:
+        sym["rust"] = {"file": file_names["rust"], "function": row["rust_name"],
+                       "input_types": [abi.rust(i.kind) for i in inputs],
+                       "output_type": row["rust_out"], "scalar": abi.rust("scalar")}
+    if "glsl" in langs:
+        sym["glsl"] = {"file": file_names["glsl"], "function": row["c_name"],
+                       "input_types": [abi.glsl(i.kind, "float") for i in inputs],
+                       "output_type": abi.glsl(out, "float"),
+                       "file_double": file_names["glsl_double"] if row["double_ok"]
+                       else None, "file_es": file_names["glsl_es"]}
+    if "python" in langs:
+        sym["python"] = {"module": Path(file_names["python"]).stem, "function": row["py_name"],
+                         "input_types": [abi.python(i.kind) for i in inputs],
+                         "output_type": abi.python(out)}
+    return sym
+
+
+def _abi_entry(abi: ABI) -> dict:
+    """The manifest's description of the ABI (README "One ABI")."""
+    return {"scalar_kind": "scalar is a plain number: C/GLSL scalar type, Rust f32/f64, "
+                           "Python float or numpy array",
+            "struct_fields": "one field per blade of the kind, in the kind's blade order; "
+                             "field 's' is the scalar blade '1'",
+            "python": "a NamedTuple per type; fields are floats or numpy arrays (broadcast, "
+                      "dtype kept)",
+            "unit_point": "a unit point keeps its weight field: ignored on input, 1 on output",
+            "types": {t.key: {"fields": t.fields, "blades": t.blades, "aliases": t.aliases,
+                              "c": f"{abi.prefix}_{t.key}", "rust": camel(t.key),
+                              "glsl": f"{abi.prefix}_{t.key}", "python": camel(t.key)}
+                      for t in abi.types.values()},
+            "kind_types": dict(sorted(abi.kind_key.items())),
+            "conversions": [f"{abi.prefix}_{a.key}_to_{b.key}" for a, b in abi.conversions()]}
+
+
+def manifest(kernels, krows, alg, abi: ABI, file_names, langs, batches=()) -> dict:
+    """The manifest (DESIGN.md §7): algebra, kinds, ABI, and per kernel its inputs, output,
+    counts (general path and special ``paths``) and symbols per language."""
     from pgagen.core.kinds import kind_blades, kind_names
 
-    for kname in kind_names(alg.d):
-        kinds[kname] = [b.name for b in kind_blades(alg, kname)]
+    kinds = {k: [b.name for b in kind_blades(alg, k)] for k in kind_names(alg.d)}
     for alias in ("motor", "flector"):
         kinds[alias] = [b.name for b in kind_blades(alg, alias)]
     kinds = dict(sorted(kinds.items()))
     out = {"algebra": {"dim": alg.d, "signature": [alg.d, 0, 1], "profile": alg.profile,
                        "basis": [b.name for b in alg.storage_order],
                        "field_names": [field_name(b.name) for b in alg.storage_order]},
-           "generator": f"pgagen {__version__}", "prefix": prefix, "scalar": scalar,
-           "files": file_names, "kinds": kinds, "kernels": []}
+           "generator": f"pgagen {__version__}", "prefix": abi.prefix, "scalar": abi.scalar,
+           "files": file_names, "kinds": kinds, "abi": _abi_entry(abi), "kernels": []}
     if alg.rules.kinds == "points":
         # complement kinds (Lengyel): the verifier's sampler needs the degenerate vector,
         # which blades are ideal (no e(d+1)) and the grade of motor generators
@@ -370,23 +598,6 @@ def manifest(kernels, krows, alg, prefix, scalar, file_names, langs, batches=())
         out["algebra"]["motor_generator_grade"] = alg.n - 2
     for k, row in zip(kernels, krows):
         inputs = list(k.ctx.inputs.values())
-        sym = {}
-        if "c" in langs:
-            sym["c"] = {"header": file_names["c"], "function": row["c_name"],
-                        "input_types": [f"{prefix}_{i.kind}" for i in inputs],
-                        "output_type": row["c_out"], "scalar": scalar}
-        if "rust" in langs:
-            sym["rust"] = {"file": file_names["rust"], "function": row["rust_name"],
-                           "input_types": [camel(i.kind) for i in inputs],
-                           "output_type": row["rust_out"], "scalar": rust_scalar}
-        if "glsl" in langs:
-            sym["glsl"] = {"file": file_names["glsl"], "function": row["c_name"],
-                           "input_types": [f"{prefix}_{i.kind}" for i in inputs],
-                           "output_type": row["c_out"],
-                           "file_double": file_names["glsl_double"] if row["double_ok"]
-                           else None, "file_es": file_names["glsl_es"]}
-        if "python" in langs:
-            sym["python"] = {"module": prefix, "function": row["py_name"]}
         ass: dict[str, list[str]] = {}
         for n, w in k.spec.assumptions:
             ass.setdefault(n, []).append(w)
@@ -396,24 +607,26 @@ def manifest(kernels, krows, alg, prefix, scalar, file_names, langs, batches=())
                         "fields": i.fields} for i in inputs],
             "output": {"blades": [b.name for b in k.out_blades], "kind": k.out_kind,
                        "fields": [b.name for b in k.out_fields]},
-            "assumptions": ass, "ops": k.ops, "naive_ops": k.naive_ops,
-            "double_ok": row["double_ok"], "symbols": sym})
+            "assumptions": ass, "ops": k.ops, "paths": k.program.paths(),
+            "naive_ops": k.naive_ops, "double_ok": row["double_ok"],
+            "symbols": _symbols(k, row, abi, file_names, langs)})
     if batches:
-        out["batch"] = [_batch_entry(bk, prefix, file_names, langs) for bk in batches]
+        out["batch"] = [_batch_entry(bk, abi, file_names, langs) for bk in batches]
     return out
 
 
-def _batch_entry(bk, prefix: str, file_names: dict, langs) -> dict:
+def _batch_entry(bk, abi: ABI, file_names: dict, langs) -> dict:
     """Manifest entry of a batch kernel: which inputs are per element, the setup struct,
     counts and the symbols (setup, apply and the array loop) per language."""
-    name = bk.name
+    name, prefix = bk.name, abi.prefix
     sym = {}
     if "c" in langs:
         sym["c"] = {"setup": f"{prefix}_{name}_setup", "apply": f"{prefix}_{name}_apply",
-                    "batch": f"{prefix}_{name}_batch", "setup_type": f"{prefix}_{name}_coefs"}
+                    "batch": f"{prefix}_{name}_batch",
+                    "setup_type": f"{prefix}_{_setup_key(bk)}"}
     if "rust" in langs:
         sym["rust"] = {"setup": f"{name}_setup", "apply": f"{name}_apply",
-                       "batch": f"{name}_batch", "setup_type": camel(f"{name}_coefs")}
+                       "batch": f"{name}_batch", "setup_type": camel(_setup_key(bk))}
     if "glsl" in langs:
         sym["glsl"] = {"file": file_names["glsl_batch"][name], "setup_uniform": "S",
                        "count_uniform": "n", "in_binding": 0, "out_binding": 1}
@@ -436,7 +649,9 @@ def write_atomically(files: dict[str, str], out_dir: str | os.PathLike) -> Path:
         raise OSError(f"cannot write to {parent}: {err.strerror}") from None
     try:
         for name, text in sorted(files.items()):
-            (tmp / name).write_text(text, encoding="utf-8")
+            path = tmp / name
+            path.parent.mkdir(parents=True, exist_ok=True)
+            path.write_text(text, encoding="utf-8")
         old = None
         if out.exists():
             if not out.is_dir():

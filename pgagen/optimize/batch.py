@@ -19,7 +19,8 @@ from dataclasses import dataclass
 from pgagen.core import poly as P
 from pgagen.optimize import program as prog_mod
 from pgagen.derive.evaluate import derive
-from pgagen.optimize.kernel import Kernel, KernelSpec, compile_kernel, _poly_cost
+from pgagen.optimize.cost import MODEL
+from pgagen.optimize.kernel import Kernel, KernelSpec, compile_kernel
 from pgagen.symbolic.multivector import Context, Input, Strategy
 
 
@@ -98,7 +99,7 @@ def compile_batch(spec: KernelSpec, element: list[str] | None = None,
         terms = []
         for em, cp in sorted(groups.items()):
             red = ctx.reduce(cp)
-            if _poly_cost(red, True) < _poly_cost(cp, True):
+            if prog_mod.poly_key(red, True) < prog_mod.poly_key(cp, True):
                 cp = red
             if not cp:
                 continue
@@ -117,10 +118,8 @@ def compile_batch(spec: KernelSpec, element: list[str] | None = None,
                 terms.append((em, ("field", coefs[key], 1)))
         apply_terms[b.name] = terms
     fields = [f"c{k}" for k in range(len(field_polys))]
-    from pgagen.optimize.kernel import cost
-
     setup = min((prog_mod.build_named(ctx, dict(zip(fields, field_polys)), horner=h)
-                 for h in (False, True, "canonical")), key=lambda pr: cost(pr.ops()))
+                 for h in (False, True, "canonical")), key=lambda pr: MODEL.key(pr.ops()))
     # the apply program: its own context with the element coefficients and the setup fields
     actx = Context(ctx.alg)
     remap: dict[int, int] = {}

@@ -21,6 +21,7 @@ from __future__ import annotations
 from fractions import Fraction
 
 from pgagen.core import poly as P
+from pgagen.optimize.cost import MODEL
 
 #: pools of polynomials with more terms than this are left alone (the search is quadratic)
 MAX_TERMS = 600
@@ -36,12 +37,6 @@ def _canonical(q: P.Poly) -> tuple | None:
     g = P.monomial_gcd(list(q))
     r = Fraction(q[min(q)])
     return tuple(sorted((m - g, P.normalize_coef(Fraction(c) / r)) for m, c in q.items()))
-
-
-def _term_cost(m: int, c) -> int:
-    """Multiplications of one flat term c · m (a ±1 coefficient is free)."""
-    deg = P.degree(m)
-    return deg - 1 + (abs(c) != 1) if deg else 0
 
 
 def _quotients(p: P.Poly, depth: int = 2):
@@ -146,13 +141,13 @@ def _best_kernel(pool: dict):
         kernel = dict(key)
         first = min(kernel)
         need = P.poly_support(kernel)
-        cost_k = sum(_term_cost(m, c) for m, c in kernel.items()) + len(kernel) - 1
+        cost_k = sum(MODEL.term(m, c) for m, c in kernel.items()) + len(kernel) - 1
         occs, gain = [], -cost_k
         for pkey, p in pool.items():
             if len(p) < len(kernel) or supports[pkey] & need != need:
                 continue
             for cm, r in _occurrences(kernel, first, p):
-                flat = sum(_term_cost(km + cm, r * Fraction(c)) for km, c in kernel.items())
+                flat = sum(MODEL.term(km + cm, r * Fraction(c)) for km, c in kernel.items())
                 after = P.degree(cm) + (abs(r) != 1)
                 gain += flat + len(kernel) - after - 1
                 occs.append((pkey, cm, r))

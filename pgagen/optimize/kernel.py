@@ -11,6 +11,7 @@ import re
 from dataclasses import dataclass, field
 
 from pgagen.optimize import program as prog_mod
+from pgagen.optimize.cost import MODEL
 from pgagen.core.algebra import Blade
 from pgagen.derive.evaluate import SUBKERNELS, Derivation, derive
 from pgagen.frontend.expr import Call, parse
@@ -60,12 +61,6 @@ class Kernel:
         return self.derivation.ctx
 
 
-def cost(ops: dict[str, int]) -> tuple:
-    calls = sum(v for k, v in ops.items() if k not in ("mul", "add", "neg", "div", "sqrt"))
-    return (ops["mul"] + ops["add"] + ops["neg"] + 8 * ops["div"] + 8 * ops["sqrt"]
-            + 16 * calls, ops["mul"], ops["add"])
-
-
 def output_blades(result: MV) -> list[Blade]:
     alg = result.alg
     return [b for b in alg.storage_order if b.mask in result.terms]
@@ -79,14 +74,8 @@ def _reduce_outputs(d: Derivation, horner: bool) -> MV:
     out = {}
     for m, p in res.terms.items():
         r = d.reduced_terms[m]
-        out[m] = r if _poly_cost(r, horner) < _poly_cost(p, horner) else p
+        out[m] = r if prog_mod.poly_key(r, horner) < prog_mod.poly_key(p, horner) else p
     return MV(ctx, out)
-
-
-def _poly_cost(p, horner: bool) -> tuple:
-    acc = prog_mod.Counter()
-    prog_mod.node_ops(prog_mod._signed(prog_mod.shape(p, horner)), acc)
-    return (acc["mul"] + acc["add"] + acc["neg"], acc["mul"])
 
 
 REWRITABLE = {"sandwich", "reflect", "div", "inverse", "proj", "rej"}
@@ -145,7 +134,7 @@ def compile_kernel(spec: KernelSpec) -> Kernel:
             # blades that are zero under the assumptions
             prog = prog_mod.build(d.ctx, res, blades, horner=horner, factor=factor)
             ops = prog.ops()
-            key = cost(ops)
+            key = MODEL.key(ops)
             if best is None or key < best[0]:
                 best = (key, d, prog, ops, strat)
     _, d, prog, ops, strat = best

@@ -1,77 +1,91 @@
-"""Optimize: a straight-line program, common-subexpression elimination, operation counting.
+"""Optimize: a program of typed statements, common-subexpression elimination, branches.
 
-Polynomials from the derivation are shaped into expression nodes (flat sums of monomials,
-or a greedy multivariate Horner form that factors out shared variables and integer
-constants), common subexpressions across all statements become temporaries, and one counter
-(DESIGN.md §6) counts the result.  Every language prints this same program, so counts agree
-across languages.
-
-Nodes are tuples (hashable, so equal subtrees are shared):
-
-``('v', i)`` variable i · ``('c', q)`` rational constant · ``('*', a, b)`` product ·
-``('k', q, a)`` constant q times a · ``('+', ((sign, node), ...))`` signed sum ·
-``('-', a)`` negation · ``('/', a, b)`` division · ``('f', name, (args...))`` call ·
-``('t', k)`` temporary k · ``('?', op, lhs, rhs, then, else)`` select: ``then`` if
-``lhs op rhs`` else ``else`` (a guard for a special case such as a series near zero; the
-counter counts the comparison and the general ``else`` branch, and leaves out statements
-that only the special case needs).
+Polynomials from the derivation are shaped into expression nodes of :mod:`pgagen.optimize.ir`
+(flat sums of monomials, or a greedy multivariate Horner form that factors out shared
+variables and integer constants), common subexpressions across all statements become
+temporaries, and :func:`structure` turns the guarded special cases (selects) into real
+``If`` statements: each statement goes into the innermost block that all its uses share, and
+selects with the same comparison share one ``If``.  So the general path executes exactly the
+statements it needs, and :mod:`pgagen.optimize.cost` counts those (DESIGN.md §6).  Every
+language prints this same program, so counts agree across languages.
 """
 
 from __future__ import annotations
 
+import heapq
 from collections import Counter
 from dataclasses import dataclass, field, replace
 from fractions import Fraction
 
 from pgagen.core import poly as P
+from pgagen.optimize import cost, ir
+from pgagen.optimize.ir import ONE, ZERO, Call, Const, Div, If, Let, Mul, Neg, Scale, \
+    Select, Sum, Temp, Var
 from pgagen.symbolic.multivector import Context, MV
-
-CALLS = {"sqrt": "sqrt", "sin": "sin", "cos": "cos", "acos": "acos", "atan2": "atan2",
-         "atan": "atan", "abs": "abs"}
-
-ONE = ("c", Fraction(1))
-ZERO = ("c", Fraction(0))
 
 
 @dataclass
 class Program:
-    """Statements ``temps[k] = node`` in order, then ``outputs`` (blade name, node)."""
+    """Statements ``temps[k] = node``, definitions ``defs`` (variable index, node) and
+    ``outputs`` (blade name, node); ``schedule`` orders them (dependencies first) and
+    ``body`` is the structured program (``Let``/``If`` statements) that the printers emit."""
 
     ctx: Context
-    temps: list[tuple] = field(default_factory=list)
-    outputs: list[tuple[str, tuple]] = field(default_factory=list)
-    defs: list[tuple[int, tuple]] = field(default_factory=list)
+    temps: list[ir.Node] = field(default_factory=list)
+    outputs: list[tuple[str, ir.Node]] = field(default_factory=list)
+    defs: list[tuple[int, ir.Node]] = field(default_factory=list)
     schedule: list[tuple] = field(default_factory=list)
+    body: list = field(default_factory=list)
 
     def ops(self) -> dict[str, int]:
+        """The operations of the general path (:func:`count_ops`)."""
         return count_ops(self)
+
+    def paths(self) -> list[dict]:
+        """The special paths: per If, its comparison and the ops when it is taken."""
+        ifs = [st for st in self.body if isinstance(st, If)]
+        return [{"when": describe_condition(self, st.cond), "ops": ops}
+                for st, ops in zip(ifs, cost.path_ops(self.body))]
 
     def uses_only(self, allowed: set[str]) -> bool:
         """True when every call is in ``allowed`` (e.g. {'sqrt'} for GLSL double)."""
-        return {n[1] for n in self.subnodes() if n[0] == "f"} <= allowed
+        return {n.name for n in self.subnodes() if isinstance(n, Call)} <= allowed
 
     def divides(self) -> bool:
-        """True when the program divides or selects (needs IEEE float semantics)."""
-        return any(n[0] in ("/", "?") for n in self.subnodes())
+        """True when the program divides or branches (needs IEEE float semantics)."""
+        return any(isinstance(n, (Div, Select)) for n in self.subnodes())
 
-    def nodes(self) -> list[tuple]:
+    def branches(self) -> bool:
+        """True when the structured program has an If statement."""
+        return any(isinstance(st, If) for st in self.body)
+
+    def nodes(self) -> list[ir.Node]:
         return [*self.temps, *(n for _, n in self.defs), *(n for _, n in self.outputs)]
 
     def subnodes(self):
         """Every node of every statement (with repeats)."""
         for node in self.nodes():
-            yield from _subnodes(node)
+            yield from node.walk()
 
     def used_inputs(self) -> set[str]:
         """Names of the inputs whose coefficients the program reads."""
-        vs = {n[1] for n in self.subnodes() if n[0] == "v"}
+        vs = {n.index for n in self.subnodes() if isinstance(n, Var)}
         return {self.ctx.vars[i].input for i in vs if self.ctx.vars[i].input is not None}
 
 
-def _subnodes(node: tuple):
-    yield node
-    for ch in _children(node):
-        yield from _subnodes(ch)
+def describe_condition(prog: Program, cond: ir.Compare) -> str:
+    """A comparison in neutral source form: '_d6 < 0.01', 'M.s < 0.0'."""
+    def name(node):
+        if isinstance(node, Var):
+            v = prog.ctx.vars[node.index]
+            return f"{v.input}.{'s' if v.blade == '1' else v.blade}" if v.input else \
+                f"_d{node.index}"
+        if isinstance(node, Temp):
+            return f"_t{node.index}"
+        if isinstance(node, Const):
+            return repr(float(node.value))
+        return "(expr)"
+    return f"{name(cond.lhs)} {cond.op} {name(cond.rhs)}"
 
 
 # -- shaping polynomials into nodes ---------------------------------------------------------
@@ -85,44 +99,44 @@ def _frac(c) -> Fraction:
     return c if isinstance(c, Fraction) else Fraction(c)
 
 
-def _product(vs: list[int]) -> tuple:
-    node = ("v", vs[0])
+def _product(vs: list[int]) -> ir.Node:
+    node: ir.Node = Var(vs[0])
     for v in vs[1:]:
-        node = ("*", node, ("v", v))
+        node = Mul(node, Var(v))
     return node
 
 
-def _monomial(m: int, c: Fraction) -> tuple[int, tuple]:
+def _monomial(m: int, c: Fraction) -> tuple[int, ir.Node]:
     """(sign, node) for c * monomial m."""
     sign = -1 if c < 0 else 1
     c = abs(c)
     vs = _monomial_vars(m)
     if not vs:
-        return sign, ("c", c)
+        return sign, Const(c)
     node = _product(vs)
     if c != 1:
-        node = ("k", c, node)
+        node = Scale(c, node)
     return sign, node
 
 
-def _sum(items: list[tuple[int, tuple]]) -> tuple[int, tuple]:
+def _sum(items: list[tuple[int, ir.Node]]) -> tuple[int, ir.Node]:
     """Signed sum node; an all-negative sum is returned as -(sum of positives)."""
-    flat: list[tuple[int, tuple]] = []
+    flat: list[tuple[int, ir.Node]] = []
     for s, n in items:
-        if n[0] == "+":
-            flat.extend((s * s2, n2) for s2, n2 in n[1])
+        if isinstance(n, Sum):
+            flat.extend((s * s2, n2) for s2, n2 in n.terms)
         else:
             flat.append((s, n))
     if len(flat) == 1:
         return flat[0]
     if all(s < 0 for s, _ in flat):
-        return -1, ("+", tuple((1, n) for _, n in flat))
+        return -1, Sum(tuple((1, n) for _, n in flat))
     # a positive term first, so no negation is needed
     flat.sort(key=lambda t: t[0] < 0)
-    return 1, ("+", tuple(flat))
+    return 1, Sum(tuple(flat))
 
 
-def shape(p: P.Poly, horner: bool) -> tuple[int, tuple]:
+def shape(p: P.Poly, horner: bool) -> tuple[int, ir.Node]:
     """(sign, node) of a polynomial; horner=True factors shared variables and constants."""
     terms = [(m, _frac(c)) for m, c in p.items()]
     if not terms:
@@ -133,20 +147,20 @@ def shape(p: P.Poly, horner: bool) -> tuple[int, tuple]:
     return _horner(terms, canonical=horner == "canonical")
 
 
-def _canonical(sign: int, node: tuple) -> tuple[int, tuple]:
+def _canonical(sign: int, node: ir.Node) -> tuple[int, ir.Node]:
     """A sum inside a product, with its overall sign pulled out so that a sum and its
     negation become the same node (and CSE shares them): terms in a fixed order, the first
     one positive."""
-    if node[0] != "+":
+    if not isinstance(node, Sum):
         return sign, node
-    terms = sorted(node[1], key=lambda t: repr(t[1]))
+    terms = sorted(node.terms, key=lambda t: repr(t[1]))
     if terms[0][0] < 0:
         terms = [(-s, t) for s, t in terms]
         sign = -sign
-    return sign, ("+", tuple(terms))
+    return sign, Sum(tuple(terms))
 
 
-def _horner(terms: list[tuple[int, Fraction]], canonical: bool = False) -> tuple[int, tuple]:
+def _horner(terms: list[tuple[int, Fraction]], canonical: bool = False) -> tuple[int, ir.Node]:
     if len(terms) == 1:
         return _monomial(*terms[0])
     counts: Counter[int] = Counter()
@@ -164,9 +178,9 @@ def _horner(terms: list[tuple[int, Fraction]], canonical: bool = False) -> tuple
         s, node = _horner(inner, canonical)
         if canonical:
             s, node = _canonical(s, node)
-        prod = ("v", var) if node == ONE else ("*", ("v", var), node)
-        if node[0] == "k":                      # keep constants outermost: k*(v*x)
-            prod = ("k", node[1], ("*", ("v", var), node[2]))
+        prod: ir.Node = Var(var) if node == ONE else Mul(Var(var), node)
+        if isinstance(node, Scale):             # keep constants outermost: k*(v*x)
+            prod = Scale(node.q, Mul(Var(var), node.a))
         head = (s, prod)
     else:
         inner = [(m, c / const) for m, c in terms if abs(c) == const]
@@ -174,62 +188,66 @@ def _horner(terms: list[tuple[int, Fraction]], canonical: bool = False) -> tuple
         s, node = _horner(inner, canonical)
         if canonical:
             s, node = _canonical(s, node)
-        head = (s, ("k", const, node))
+        head = (s, Scale(const, node))
     if not rest:
         return head
     return _sum([head, _horner(rest, canonical)])
+
+
+def poly_key(p: P.Poly, horner: bool) -> tuple:
+    """The cost model's key of one polynomial shaped on its own."""
+    return cost.MODEL.expr_key(cost.expr_ops(signed(shape(p, horner))))
 
 
 # -- building the program ---------------------------------------------------------------------
 
 def build(ctx: Context, result: MV, out_blades: list, horner: bool = True,
           cse: bool = True, factor: bool = False) -> Program:
-    """Straight-line program computing ``result`` on the named blades ``out_blades``."""
+    """Program computing ``result`` on the named blades ``out_blades``."""
     named = {b.name: P.scale(result.terms.get(b.mask, {}), b.sign) for b in out_blades}
     return build_named(ctx, named, horner, cse, factor)
 
 
 def build_named(ctx: Context, named: dict[str, P.Poly], horner: bool = True,
                 cse: bool = True, factor: bool = False) -> Program:
-    """Straight-line program computing the polynomials ``named`` (output name -> poly);
-    ``factor`` first extracts kernels shared across them (:mod:`pgagen.optimize.factor`)."""
+    """Program computing the polynomials ``named`` (output name -> poly); ``factor`` first
+    extracts kernels shared across them (:mod:`pgagen.optimize.factor`)."""
     named = dict(named)
     poly_args = {i: var.args[0] for i, var in enumerate(ctx.vars) if var.op == "poly"}
     if factor:
         ctx, named, poly_args = _factor(ctx, named, poly_args)
     flipped = _flip_negated_outputs(ctx, named, poly_args)
-    defs: dict[int, tuple] = {}
+    defs: dict[int, ir.Node] = {}
     for i, var in enumerate(ctx.vars):
         if var.op is None:
             continue
         var_args = (poly_args[i],) if i in poly_args else var.args
-        args = [_signed(shape(P.scale(a, -1) if i in flipped else a, horner))
+        args = [signed(shape(P.scale(a, -1) if i in flipped else a, horner))
                 for a in var_args]
         if var.op == "poly":
             defs[i] = args[0]
         elif var.op == "recip":
-            defs[i] = ("/", ONE, args[0])
+            defs[i] = Div(ONE, args[0])
         elif var.op == "div":
-            defs[i] = ("/", args[0], args[1])
+            defs[i] = Div(args[0], args[1])
         elif var.op.startswith("select"):
-            defs[i] = ("?", var.op[len("select"):], *args)
+            defs[i] = Select(var.op[len("select"):], *args)
         else:
-            defs[i] = ("f", var.op, tuple(args))
-    outputs = [(name, _signed(shape(p, horner))) for name, p in named.items()]
+            defs[i] = Call(var.op, tuple(args))
+    outputs = [(name, signed(shape(p, horner))) for name, p in named.items()]
     prog = Program(ctx)
-    order = [i for i in defs]
-    roots = [("def", i, defs[i]) for i in order] + [("out", name, n) for name, n in outputs]
+    roots = [("def", i, n) for i, n in defs.items()] + [("out", name, n) for name, n in outputs]
     live = _live_defs(roots)
     roots = [r for r in roots if r[0] == "out" or r[1] in live]
+    temps: list[ir.Node] = []
     if cse:
         roots, temps = _cse(roots)
-    else:
-        temps = []
     # program order: temps are numbered in first-use order by _cse, defs keep their place
     prog.temps = temps
     prog.defs = [(r[1], r[2]) for r in roots if r[0] == "def"]
     prog.outputs = [(r[1], r[2]) for r in roots if r[0] == "out"]
     prog.schedule = _schedule(prog)
+    prog.body = structure(prog)
     return prog
 
 
@@ -284,135 +302,81 @@ def _flip_negated_outputs(ctx: Context, named: dict[str, P.Poly],
     return flipped
 
 
-def _signed(sn: tuple[int, tuple]) -> tuple:
+def signed(sn: tuple[int, ir.Node]) -> ir.Node:
+    """The node of a (sign, node) pair, negated when the sign is negative."""
     s, node = sn
     if s > 0:
         return node
-    if node[0] == "c":
-        return ("c", -node[1])
-    return ("-", node)
+    if isinstance(node, Const):
+        return Const(-node.value)
+    return Neg(node)
 
 
-def _vars_in(node: tuple, out: set[int]) -> None:
-    out.update(n[1] for n in _subnodes(node) if n[0] == "v")
+def _vars_in(node: ir.Node) -> set[int]:
+    return {n.index for n in node.walk() if isinstance(n, Var)}
 
 
 def _live_defs(roots: list[tuple]) -> set[int]:
     defs = {r[1]: r[2] for r in roots if r[0] == "def"}
     live: set[int] = set()
-    stack = []
-    for r in roots:
-        if r[0] == "out":
-            vs: set[int] = set()
-            _vars_in(r[2], vs)
-            stack.extend(vs)
+    stack = [v for r in roots if r[0] == "out" for v in _vars_in(r[2])]
     while stack:
         v = stack.pop()
         if v in defs and v not in live:
             live.add(v)
-            vs = set()
-            _vars_in(defs[v], vs)
-            stack.extend(vs)
+            stack.extend(_vars_in(defs[v]))
     return live
 
 
-def _children(node: tuple) -> list[tuple]:
-    tag = node[0]
-    if tag in ("*", "/"):
-        return [node[1], node[2]]
-    if tag in ("k",):
-        return [node[2]]
-    if tag == "-":
-        return [node[1]]
-    if tag == "+":
-        return [t for _, t in node[1]]
-    if tag == "f":
-        return list(node[2])
-    if tag == "?":
-        return [node[2], node[3], node[4], node[5]]
-    return []
-
-
-def _cse(roots: list[tuple]) -> tuple[list[tuple], list[tuple]]:
-    """Replace every compound subtree used more than once by a temporary ('t', k)."""
+def _cse(roots: list[tuple]) -> tuple[list[tuple], list[ir.Node]]:
+    """Replace every compound subtree used more than once by a temporary."""
     uses: Counter = Counter()
 
-    def count(node: tuple) -> None:
-        if node[0] in ("v", "c"):
+    def count(node: ir.Node) -> None:
+        if isinstance(node, (Var, Const)):
             return
         uses[node] += 1
         if uses[node] == 1:
-            for ch in _children(node):
+            for ch in node.children():
                 count(ch)
 
     for r in roots:
         count(r[2])
         # a root itself is a statement: one use of its top node is free
-    shared = {n for n, k in uses.items() if k > 1 and n[0] != "-"}
-    temps: list[tuple] = []
-    index: dict[tuple, int] = {}
+    shared = {n for n, k in uses.items() if k > 1 and not isinstance(n, (Neg, Select))}
+    temps: list[ir.Node] = []
+    index: dict[ir.Node, int] = {}
 
-    def rewrite(node: tuple) -> tuple:
-        if node[0] in ("v", "c"):
+    def rewrite(node: ir.Node) -> ir.Node:
+        if isinstance(node, (Var, Const)):
             return node
         if node in index:
-            return ("t", index[node])
-        new = _rebuild(node, [rewrite(ch) for ch in _children(node)])
+            return Temp(index[node])
+        new = node.rebuild([rewrite(ch) for ch in node.children()])
         if node in shared:
             index[node] = len(temps)
             temps.append(new)
-            return ("t", index[node])
+            return Temp(index[node])
         return new
 
-    out = []
-    for r in roots:
-        top = r[2]
-        node = rewrite(top)
-        out.append((r[0], r[1], node))
-    return out, temps
-
-
-def _rebuild(node: tuple, ch: list[tuple]) -> tuple:
-    tag = node[0]
-    if tag in ("*", "/"):
-        return (tag, ch[0], ch[1])
-    if tag == "k":
-        return ("k", node[1], ch[0])
-    if tag == "-":
-        return ("-", ch[0])
-    if tag == "+":
-        return ("+", tuple((s, c) for (s, _), c in zip(node[1], ch)))
-    if tag == "f":
-        return ("f", node[1], tuple(ch))
-    if tag == "?":
-        return ("?", node[1], *ch)
-    return node
+    return [(r[0], r[1], rewrite(r[2])) for r in roots], temps
 
 
 def _schedule(prog: Program) -> list[tuple]:
     """Statement order: ('temp', k) / ('def', i) / ('out', name) with dependencies first."""
     defs = dict(prog.defs)
-    done_t: set[int] = set()
-    done_d: set[int] = set()
+    done: set[tuple] = set()
     order: list[tuple] = []
 
-    def need(node: tuple) -> None:
-        tag = node[0]
-        if tag == "t":
-            k = node[1]
-            if k not in done_t:
-                need(prog.temps[k])
-                done_t.add(k)
-                order.append(("temp", k))
+    def need(node: ir.Node) -> None:
+        key = _ref_key(node, defs)
+        if key is not None:
+            if key not in done:
+                need(prog.temps[key[1]] if key[0] == "temp" else defs[key[1]])
+                done.add(key)
+                order.append(key)
             return
-        if tag == "v":
-            i = node[1]
-            if i in defs and i not in done_d:
-                need(defs[i])
-                done_d.add(i)
-                order.append(("def", i))
-            return
-        for ch in _children(node):
+        for ch in node.children():
             need(ch)
 
     for name, node in prog.outputs:
@@ -421,90 +385,168 @@ def _schedule(prog: Program) -> list[tuple]:
     return order
 
 
-# -- the one operation counter (DESIGN.md §6) --------------------------------------------------
-
-def node_ops(node: tuple, acc: Counter) -> None:
-    tag = node[0]
-    if tag == "*":
-        acc["mul"] += 1
-    elif tag == "k":
-        acc["mul"] += 1
-    elif tag == "/":
-        acc["div"] += 1
-    elif tag == "-":
-        acc["neg"] += 1
-    elif tag == "+":
-        terms = node[1]
-        acc["add"] += len(terms) - 1
-        if terms and terms[0][0] < 0:
-            acc["neg"] += 1
-    elif tag == "f":
-        acc[CALLS.get(node[1], node[1])] += 1
-    elif tag == "?":
-        # a guarded special case: count the comparison and the general (else) branch
-        acc["select"] += 1
-        for ch in (node[2], node[3], node[5]):
-            if ch[0] != "t":
-                node_ops(ch, acc)
-        return
-    for ch in _children(node):
-        if ch[0] not in ("t",):
-            node_ops(ch, acc)
+def _ref_key(node: ir.Node, defs: dict) -> tuple | None:
+    """('temp', k) or ('def', i) when node refers to a statement, else None."""
+    if isinstance(node, Temp):
+        return ("temp", node.index)
+    if isinstance(node, Var) and node.index in defs:
+        return ("def", node.index)
+    return None
 
 
-def _general_path(prog: Program) -> set[tuple]:
-    """The statements ('temp', k) / ('def', i) that the general path needs: those reached
-    from the outputs without entering the special-case (``then``) branch of a select."""
-    defs = dict(prog.defs)
-    seen: set[tuple] = set()
+# -- structuring: selects become If statements ------------------------------------------------
 
-    def walk(node: tuple) -> None:
-        tag = node[0]
-        if tag == "t" and ("temp", node[1]) not in seen:
-            seen.add(("temp", node[1]))
-            walk(prog.temps[node[1]])
-        elif tag == "v" and node[1] in defs and ("def", node[1]) not in seen:
-            seen.add(("def", node[1]))
-            walk(defs[node[1]])
-        elif tag == "?":
-            for ch in (node[2], node[3], node[5]):
-                walk(ch)
+def _statement_list(prog: Program) -> list[tuple[tuple, object, ir.Node]]:
+    """(key, target, expr) in schedule order."""
+    defs, outs = dict(prog.defs), dict(prog.outputs)
+    items = []
+    for key in prog.schedule:
+        if key[0] == "temp":
+            items.append((key, Temp(key[1]), prog.temps[key[1]]))
+        elif key[0] == "def":
+            items.append((key, Var(key[1]), defs[key[1]]))
         else:
-            for ch in _children(node):
-                walk(ch)
+            items.append((key, key[1], outs[key[1]]))
+    return items
 
-    for _, node in prog.outputs:
-        walk(node)
-    return seen
 
+def structure(prog: Program) -> list:
+    """The program as statements: every select becomes a branch of an If (one If per
+    distinct comparison where the order allows it), every other statement lives in the
+    innermost block all its uses share: the top level, or one branch of one If."""
+    items = _statement_list(prog)
+    defs = dict(prog.defs)
+    pos = {key: n for n, (key, _, _) in enumerate(items)}
+
+    def deps(node: ir.Node) -> set[int]:
+        out = set()
+        for sub in node.walk():
+            key = _ref_key(sub, defs)
+            if key is not None:
+                out.add(pos[key])
+        return out
+
+    conds: dict[tuple, int] = {}
+    group: dict[int, int] = {}              # item -> group of its select
+    for n, (_, _, expr) in enumerate(items):
+        if isinstance(expr, Select):
+            group[n] = conds.setdefault((expr.op, expr.lhs, expr.rhs), len(conds))
+    while True:
+        body = _place(items, group, deps)
+        if body is not None:
+            return _fold_copies(body, Counter(
+                sub for _, _, expr in items for sub in expr.walk()
+                if isinstance(sub, (Var, Temp))))
+        # an order conflict: give every select its own If and place again (singleton
+        # groups cannot conflict: a select's branches come before its users)
+        if len(set(group.values())) == len(group):
+            raise RuntimeError("cannot order the branches of the program")
+        group = {n: i for i, n in enumerate(sorted(group))}
+
+
+def _place(items, group: dict[int, int], deps) -> list | None:
+    """Statements placed into blocks for the grouping ``group``; None on an order cycle."""
+    n_items = len(items)
+    home: dict[int, object] = {}            # item -> "top" | (group, branch)
+    uses: dict[int, list] = {n: [] for n in range(n_items)}
+    for n in reversed(range(n_items)):
+        key, _, expr = items[n]
+        if n in group:
+            g = group[n]
+            home[n] = "top"
+            for d in deps(expr.lhs) | deps(expr.rhs):
+                uses[d].append("top")
+            for d in deps(expr.then):
+                uses[d].append((g, "then"))
+            for d in deps(expr.other):
+                uses[d].append((g, "other"))
+            continue
+        locs = set(uses[n]) if key[0] != "out" else {"top"}
+        home[n] = locs.pop() if len(locs) == 1 else "top"
+        for d in deps(expr):
+            uses[d].append(home[n])
+    # top-level entries: plain statements at the top, and one per group
+    entry = {n: (("g", group[n]) if n in group else
+                 ("g", home[n][0]) if home[n] != "top" else ("s", n)) for n in range(n_items)}
+    members: dict[object, list[int]] = {}
+    for n in range(n_items):
+        members.setdefault(entry[n], []).append(n)
+    after: dict[object, set] = {e: set() for e in members}
+    for n, (_, _, expr) in enumerate(items):
+        for d in deps(expr):
+            if entry[d] != entry[n]:
+                after[entry[n]].add(entry[d])
+    order = _topological(members, after)
+    if order is None:
+        return None
+    body: list = []
+    for e in order:
+        if e[0] == "s":
+            _, target, expr = items[e[1]]
+            body.append(Let(target, expr))
+            continue
+        ns = members[e]
+        sel = [n for n in ns if n in group]
+        first = items[sel[0]][2]
+        st = If(ir.Compare(first.op, first.lhs, first.rhs),
+                results=[items[n][1] for n in sel])
+        for n in ns:
+            _, target, expr = items[n]
+            if n in group:
+                st.then.append(Let(target, expr.then))
+                st.other.append(Let(target, expr.other))
+            else:
+                (st.then if home[n][1] == "then" else st.other).append(Let(target, expr))
+        body.append(st)
+    return body
+
+
+def _fold_copies(block: list, refs: Counter) -> list:
+    """In each branch, ``s = e; r = s`` with s used only there becomes ``r = e`` (a branch's
+    result defined by a statement of its own)."""
+    for st in block:
+        if not isinstance(st, If):
+            continue
+        for branch in (st.then, st.other):
+            for k, x in enumerate(branch):
+                src = x.expr
+                if isinstance(x, Let) and isinstance(src, (Var, Temp)) and refs[src] == 1:
+                    j = next((j for j, y in enumerate(branch[:k]) if isinstance(y, Let)
+                              and y.target == src), None)
+                    if j is not None:
+                        branch[k] = Let(x.target, branch[j].expr)
+                        branch[j] = None
+            branch[:] = [x for x in branch if x is not None]
+    return block
+
+
+def _topological(members: dict, after: dict) -> list | None:
+    """Entries in dependency order, ties by first schedule position; None on a cycle."""
+    first = {e: min(ns) for e, ns in members.items()}
+    waiting = {e: len(a) for e, a in after.items()}
+    users: dict = {e: [] for e in members}
+    for e, a in after.items():
+        for d in a:
+            users[d].append(e)
+    ready = [(first[e], e) for e, k in waiting.items() if k == 0]
+    heapq.heapify(ready)
+    order = []
+    while ready:
+        _, e = heapq.heappop(ready)
+        order.append(e)
+        for u in users[e]:
+            waiting[u] -= 1
+            if waiting[u] == 0:
+                heapq.heappush(ready, (first[u], u))
+    return order if len(order) == len(members) else None
+
+
+# -- counting -----------------------------------------------------------------------------------
 
 def count_ops(prog: Program) -> dict[str, int]:
-    """The operations of the general path (DESIGN.md §6): statements needed only by the
-    guarded special case of a select (a series near zero, ...) are not counted."""
-    acc: Counter = Counter()
-    defs = dict(prog.defs)
-    general = _general_path(prog)
-    for kind, key in prog.schedule:
-        if kind == "temp":
-            if ("temp", key) in general:
-                node_ops(prog.temps[key], acc)
-        elif kind == "def":
-            if ("def", key) in general:
-                node_ops(defs[key], acc)
-        else:
-            node_ops(dict(prog.outputs)[key], acc)
-    out = {k: acc.get(k, 0) for k in ("mul", "add", "neg", "div", "sqrt")}
-    for k, v in sorted(acc.items()):
-        if k not in out:
-            out[k] = v
-    return out
-
-
-def format_ops(ops: dict[str, int]) -> str:
-    """'21/18' (mul/add), other nonzero keys after it: '17/8 (2 div, 1 sqrt, 1 cos)'."""
-    main = f"{ops.get('mul', 0)}/{ops.get('add', 0)}"
-    extra = [f"{v} {k}" for k, v in ops.items() if k not in ("mul", "add") and v]
-    return main + (f" ({', '.join(extra)})" if extra else "")
+    """The operations of the general path as executed (DESIGN.md §6): the top-level
+    statements, each If's comparison and its general (``other``) block."""
+    return cost.ordered(cost.block_ops(prog.body))
 
 
 def naive_ops(ctx: Context, result: MV, out_blades: list) -> dict[str, int]:
@@ -514,60 +556,85 @@ def naive_ops(ctx: Context, result: MV, out_blades: list) -> dict[str, int]:
 
 # -- numeric evaluation (tests, candidate checks) -----------------------------------------------
 
-_COMPARE = {"<": lambda a, b: a < b, ">": lambda a, b: a > b}
-
 _NUMERIC_CALLS = {"sqrt": "sqrt", "sin": "sin", "cos": "cos", "acos": "arccos",
                   "atan2": "arctan2", "atan": "arctan", "abs": "abs"}
 
 
+class _Eval(ir.Visitor):
+    """numpy evaluation of expressions over an environment of statement values."""
+
+    def __init__(self, env: dict):
+        import numpy as np
+
+        self.np, self.env = np, env
+
+    def visit_Var(self, node):
+        return self.env[("v", node.index)]
+
+    def visit_Temp(self, node):
+        return self.env[("t", node.index)]
+
+    def visit_Const(self, node):
+        return float(node.value)
+
+    def visit_Mul(self, node):
+        return self.visit(node.a) * self.visit(node.b)
+
+    def visit_Scale(self, node):
+        return float(node.q) * self.visit(node.a)
+
+    def visit_Div(self, node):
+        return self.visit(node.a) / self.visit(node.b)
+
+    def visit_Neg(self, node):
+        return -self.visit(node.a)
+
+    def visit_Sum(self, node):
+        total = 0.0
+        for s, t in node.terms:
+            total = total + self.visit(t) if s > 0 else total - self.visit(t)
+        return total
+
+    def visit_Call(self, node):
+        return getattr(self.np, _NUMERIC_CALLS[node.name])(*[self.visit(a) for a in node.args])
+
+    def compare(self, cond: ir.Compare):
+        lhs, rhs = self.visit(cond.lhs), self.visit(cond.rhs)
+        return lhs < rhs if cond.op == "<" else lhs > rhs
+
+
+def _env_key(target) -> tuple:
+    if isinstance(target, Temp):
+        return ("t", target.index)
+    if isinstance(target, Var):
+        return ("v", target.index)
+    return ("o", target)
+
+
+def _run(block: list, env: dict) -> None:
+    ev = _Eval(env)
+    for st in block:
+        if isinstance(st, Let):
+            env[_env_key(st.target)] = ev.visit(st.expr)
+            continue
+        cond = ev.compare(st.cond)
+        then_env, other_env = dict(env), dict(env)
+        _run(st.then, then_env)
+        _run(st.other, other_env)
+        for t in st.results:
+            k = _env_key(t)
+            env[k] = ev.np.where(cond, then_env[k], other_env[k])
+
+
 def evaluate(prog: Program, inputs: dict[str, dict[str, object]]) -> dict[str, object]:
-    """Run the program with numpy: inputs[name][blade] -> value; returns {blade: value}."""
+    """Run the program with numpy (both branches of each If, then selected elementwise):
+    inputs[name][blade] -> value; returns {output blade: value}."""
     import numpy as np
 
-    ctx = prog.ctx
-    env: dict[int, object] = {}
-    for i, var in enumerate(ctx.vars):
+    env: dict = {}
+    for i, var in enumerate(prog.ctx.vars):
         if var.input is not None and var.input in inputs:
-            env[i] = np.asarray(inputs[var.input][var.blade], dtype=float)
-    temps: dict[int, object] = {}
-    defs = dict(prog.defs)
-
-    def ev(node: tuple):
-        tag = node[0]
-        if tag == "v":
-            return env[node[1]]
-        if tag == "c":
-            return float(node[1])
-        if tag == "t":
-            return temps[node[1]]
-        if tag == "*":
-            return ev(node[1]) * ev(node[2])
-        if tag == "k":
-            return float(node[1]) * ev(node[2])
-        if tag == "/":
-            return ev(node[1]) / ev(node[2])
-        if tag == "-":
-            return -ev(node[1])
-        if tag == "+":
-            total = 0.0
-            for s, t in node[1]:
-                total = total + ev(t) if s > 0 else total - ev(t)
-            return total
-        if tag == "f":
-            return getattr(np, _NUMERIC_CALLS[node[1]])(*[ev(a) for a in node[2]])
-        if tag == "?":
-            cond = _COMPARE[node[1]](ev(node[2]), ev(node[3]))
-            return np.where(cond, ev(node[4]), ev(node[5]))
-        raise ValueError(node)
-
-    out = {}
-    outputs = dict(prog.outputs)
+            env[("v", i)] = np.asarray(inputs[var.input][var.blade], dtype=float)
     with np.errstate(all="ignore"):
-        for kind, key in prog.schedule:
-            if kind == "temp":
-                temps[key] = ev(prog.temps[key])
-            elif kind == "def":
-                env[key] = ev(defs[key])
-            else:
-                out[key] = ev(outputs[key])
-    return out
+        _run(prog.body, env)
+    return {name: env[("o", name)] for name, _ in prog.outputs}

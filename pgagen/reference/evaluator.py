@@ -536,12 +536,28 @@ class RefAlgebra:
         xs = np.where(par < 0, self.involute(x), x)
         return self.gp(self.gp(v, xs), self.inverse(v))
 
+    def _grade_above(self, x: np.ndarray, a: np.ndarray) -> bool:
+        """True when every grade present in x exceeds every grade present in a."""
+        def present(v):
+            v = np.asarray(v, dtype=float)
+            nz = np.any(v.reshape(self.N, -1) != 0, axis=1)
+            return self.grades[nz]
+        gx, ga = present(x), present(a)
+        return bool(gx.size and ga.size and gx.min() > ga.max())
+
     def proj(self, x: ArrayLike, a: ArrayLike) -> np.ndarray:
-        """Projection (X·A)/A with · the left contraction (Table 2)."""
+        """Projection (X·A)/A with · the left contraction (eq. 59, 61); where grade X >
+        grade A that contraction vanishes and Table 2 uses A⁻¹(A·X) (section 5.4)."""
+        x, a = self._align(x, a)
+        if self._grade_above(x, a):
+            return self.gp(self.inverse(a), self.lc(a, x))
         return self.div(self.lc(x, a), a)
 
     def rej(self, x: ArrayLike, a: ArrayLike) -> np.ndarray:
-        """Rejection (X∧A)/A (Table 2)."""
+        """Rejection (X∧A)/A; A⁻¹(A∧X) where grade X > grade A (Table 2)."""
+        x, a = self._align(x, a)
+        if self._grade_above(x, a):
+            return self.gp(self.inverse(a), self.wedge(a, x))
         return self.div(self.wedge(x, a), a)
 
     def reflect(self, p: ArrayLike, x: ArrayLike) -> np.ndarray:

@@ -642,6 +642,10 @@ class _Kernel:
     batch: "_Batch | None" = None
 
     @property
+    def out_kind(self) -> str | None:
+        return (self.raw.get("output") or {}).get("kind")
+
+    @property
     def in_stride(self) -> int:
         return sum(len(i.fields) for i in self.inputs)
 
@@ -920,6 +924,37 @@ def _attributed_rows(rows: dict, usable: list[_Kernel], lang: str, attributed, p
 # ---------------------------------------------------------------------------------------
 # C
 # ---------------------------------------------------------------------------------------
+def _plain(kind: str | None) -> bool:
+    """A scalar is a plain number in every language (issue 13's ABI), not a struct."""
+    return kind == "scalar"
+
+
+def _member(kind: str | None, alg: AlgebraInfo, blade: str) -> str:
+    """'.field' of a struct kind, '' for a plain scalar."""
+    return "" if _plain(kind) else f".{alg.field(blade)}"
+
+
+def _py_args(mod, k: "_Kernel", which, vals: dict) -> list:
+    """Python arguments: a plain value for a scalar, else the module's NamedTuple of the
+    input's fields (types from the manifest's Python symbols)."""
+    types = (k.raw.get("symbols", {}).get("python") or {}).get("input_types") or []
+    out = []
+    for a in which:
+        inp = k.inputs[a]
+        if _plain(inp.kind):
+            out.append(vals[inp.name][inp.fields[0]])
+        elif a < len(types) and hasattr(mod, types[a]):
+            out.append(getattr(mod, types[a])(*(vals[inp.name][b] for b in inp.fields)))
+        else:
+            out.append(tuple(vals[inp.name][b] for b in inp.fields))
+    return out
+
+
+def _py_fields(res, kind: str | None) -> tuple:
+    """A Python result as a tuple of field values."""
+    return (res,) if _plain(kind) else tuple(res)
+
+
 def _c_source(kernels: list[_Kernel], alg: AlgebraInfo, headers: list[str], ctype: str) -> str:
     lines = ["#include <stddef.h>"]
     lines += [f'#include "{h}"' for h in headers]
@@ -933,17 +968,14 @@ def _c_source(kernels: list[_Kernel], alg: AlgebraInfo, headers: list[str], ctyp
         lines.append(f"void pgv_layout_{ki}(size_t *o);")
         lines.append(f"void pgv_layout_{ki}(size_t *o) {{")
         pos = 0
-        for t, inp in zip(types, k.inputs):
+        for t, fields, plain in [(t, i.fields, _plain(i.kind)) for t, i in zip(types, k.inputs)] \
+                + [(otype, k.out_fields, _plain(k.out_kind))]:
             lines.append(f"    o[{pos}] = sizeof({t});")
             pos += 1
-            for b in inp.fields:
-                lines.append(f"    o[{pos}] = offsetof({t}, {alg.field(b)});")
+            for b in fields:
+                lines.append(f"    o[{pos}] = 0;" if plain else
+                             f"    o[{pos}] = offsetof({t}, {alg.field(b)});")
                 pos += 1
-        lines.append(f"    o[{pos}] = sizeof({otype});")
-        pos += 1
-        for b in k.out_fields:
-            lines.append(f"    o[{pos}] = offsetof({otype}, {alg.field(b)});")
-            pos += 1
         lines.append("}")
         lines.append(f"void pgv_kernel_{ki}(const {ctype} *in, {ctype} *out, size_t n);")
         lines.append(f"void pgv_kernel_{ki}(const {ctype} *in, {ctype} *out, size_t n) {{")
@@ -956,14 +988,14 @@ def _c_source(kernels: list[_Kernel], alg: AlgebraInfo, headers: list[str], ctyp
         for a, (t, inp) in enumerate(zip(types, k.inputs)):
             lines.append(f"        {t} a{a};")
             for b in inp.fields:
-                lines.append(f"        a{a}.{alg.field(b)} = p[{col}];")
+                lines.append(f"        a{a}{_member(inp.kind, alg, b)} = p[{col}];")
                 col += 1
         if not k.inputs:
             lines.append("        (void)p;")
         args = ", ".join(f"a{a}" for a in range(len(k.inputs)))
         lines.append(f"        r = {fn}({args});")
         for j, b in enumerate(k.out_fields):
-            lines.append(f"        q[{j}] = r.{alg.field(b)};")
+            lines.append(f"        q[{j}] = r{_member(k.out_kind, alg, b)};")
         lines.append("    }")
         lines.append("}")
         lines.append("")
@@ -1224,18 +1256,21 @@ def _rust_source(kernels: list[_Kernel], alg: AlgebraInfo, path: Path, rtype: st
              "mod kernels;", ""]
     for k in kernels:
         sym = k.raw["symbols"]["rust"]
-        types = [f"kernels::{t}" for t in sym["input_types"]]
-        otype = f"kernels::{sym['output_type']}"
+        types = [t if _plain(i.kind) else f"kernels::{t}"
+                 for t, i in zip(sym["input_types"], k.inputs)]
+        otype = sym["output_type"] if _plain(k.out_kind) else f"kernels::{sym['output_type']}"
         ki = k.index
         lines.append("#[no_mangle]")
         lines.append(f"pub unsafe extern \"C\" fn pgv_layout_{ki}(o: *mut usize) {{")
         lines.append(f"    let o = core::slice::from_raw_parts_mut(o, {_layout_len(k)});")
         pos = 0
-        for t, inp in list(zip(types, [i.fields for i in k.inputs])) + [(otype, k.out_fields)]:
+        for t, fields, plain in [(t, i.fields, _plain(i.kind)) for t, i in zip(types, k.inputs)] \
+                + [(otype, k.out_fields, _plain(k.out_kind))]:
             lines.append(f"    o[{pos}] = core::mem::size_of::<{t}>();")
             pos += 1
-            for b in inp:
-                lines.append(f"    o[{pos}] = core::mem::offset_of!({t}, {alg.field(b)});")
+            for b in fields:
+                lines.append(f"    o[{pos}] = 0;" if plain else
+                             f"    o[{pos}] = core::mem::offset_of!({t}, {alg.field(b)});")
                 pos += 1
         lines.append("}")
         stride = max(k.in_stride, 1)
@@ -1253,12 +1288,15 @@ def _rust_source(kernels: list[_Kernel], alg: AlgebraInfo, path: Path, rtype: st
             for b in inp.fields:
                 parts.append(f"{alg.field(b)}: *p.add({col})")
                 col += 1
-            lines.append(f"        let a{a} = {t} {{ {', '.join(parts)} }};")
+            if _plain(inp.kind):
+                lines.append(f"        let a{a}: {t} = *p.add({col - 1});")
+            else:
+                lines.append(f"        let a{a} = {t} {{ {', '.join(parts)} }};")
         args = ", ".join(f"a{a}" for a in range(len(k.inputs)))
         lines.append(f"        let r: {otype} = kernels::{sym['function']}({args});")
         lines.append(f"        let q = out.add(i * {nout});")
         for j, b in enumerate(k.out_fields):
-            lines.append(f"        *q.add({j}) = r.{alg.field(b)};")
+            lines.append(f"        *q.add({j}) = r{_member(k.out_kind, alg, b)};")
         lines.append("    }")
         lines.append("}")
         lines.append("")
@@ -1382,19 +1420,19 @@ def _glsl_harness(kernels: list[_Kernel], alg: AlgebraInfo, scalar: str) -> str:
     lines += [f"    pgv_y[{q}] = pgv_nan;" for q in range(ostride)]
     for y, k in enumerate(kernels):
         sym = k.raw["symbols"]["glsl"]
-        types = list(sym["input_types"])
-        otype = sym["output_type"]
+        types = [scalar if _plain(i.kind) else t for t, i in zip(sym["input_types"], k.inputs)]
+        otype = scalar if _plain(k.out_kind) else sym["output_type"]
         lines.append(f"    if (pgv_k == {y}) {{  // {k.name}")
         col = 0
         for a, (t, inp) in enumerate(zip(types, k.inputs)):
             lines.append(f"        {t} pgv_a{a};")
             for b in inp.fields:
-                lines.append(f"        pgv_a{a}.{alg.field(b)} = pgv_x[{col}];")
+                lines.append(f"        pgv_a{a}{_member(inp.kind, alg, b)} = pgv_x[{col}];")
                 col += 1
         args = ", ".join(f"pgv_a{a}" for a in range(len(k.inputs)))
         lines.append(f"        {otype} pgv_r = {sym['function']}({args});")
         for q, b in enumerate(k.out_fields):
-            lines.append(f"        pgv_y[{q}] = pgv_r.{alg.field(b)};")
+            lines.append(f"        pgv_y[{q}] = pgv_r{_member(k.out_kind, alg, b)};")
         lines.append("    }")
     lines.append(f"    int pgv_o = (pgv_k * pgv_n + pgv_i) * {ostride};")
     lines += [f"    pgv_out[pgv_o + {q}] = pgv_y[{q}];" for q in range(ostride)]
@@ -1589,8 +1627,7 @@ def _python_setup_source(folder: Path, manifest: dict):
         fn = getattr(state["mod"], sym.get("setup", ""), None)
         if fn is None:
             raise ValueError(f"{rel} has no setup function {sym.get('setup')!r}")
-        args = [tuple(vals[k.inputs[a].name][b] for b in k.inputs[a].blades)
-                for a in k.batch.setup]
+        args = _py_args(state["mod"], k, k.batch.setup, vals)
         with np.errstate(all="ignore"):
             res = tuple(fn(*args))
         return np.stack([np.broadcast_to(np.asarray(r, dtype=np.float64), (k.n,))
@@ -1719,7 +1756,7 @@ def _harness_python(folder: Path, manifest: dict, kernels: list[_Kernel],
             if fn is None:
                 rows.append(_fail(k, lang, f"{rel} has no function {sym['function']}"))
                 continue
-            rows.append(_python_kernel(k, fn, alg))
+            rows.append(_python_kernel(k, fn, alg, mod))
             bsym = _batch_sym(k, lang, _BATCH_KEYS[lang])
             if bsym:
                 bfn = getattr(mod, bsym["batch"], None)
@@ -1732,7 +1769,7 @@ def _harness_python(folder: Path, manifest: dict, kernels: list[_Kernel],
                 def batch_call(*args, _fn=bfn, _order=order):
                     return _fn(*[args[a] for a in _order])
 
-                rows.append(_batch_row(_python_kernel(k, batch_call, alg), k))
+                rows.append(_batch_row(_python_kernel(k, batch_call, alg, mod), k))
     finally:
         sys.modules.pop(modname, None)
     return rows
@@ -1746,22 +1783,22 @@ def _import_python(path: Path, modname: str):
     return mod
 
 
-def _python_kernel(k: _Kernel, fn, alg: AlgebraInfo) -> VerifyRow:
+def _python_kernel(k: _Kernel, fn, alg: AlgebraInfo, mod=None) -> VerifyRow:
     lang = "python"
-    nb = len(k.out_blades)
+    nb = len(k.out_fields)
 
     def call(args, m):
         with np.errstate(all="ignore"), warnings.catch_warnings():
             warnings.simplefilter("ignore")
             res = fn(*args)
-        res = tuple(res)
+        res = _py_fields(res, k.out_kind)
         if len(res) != nb:
-            raise ValueError(f"returned {len(res)} values, output.blades has {nb}")
+            raise ValueError(f"returned {len(res)} values, output.fields has {nb}")
         return np.stack([np.broadcast_to(np.asarray(r, dtype=np.float64), (m,)) for r in res]) \
             if nb else np.zeros((0, m))
 
     try:
-        args = [tuple(k.values[i.name][b] for b in i.blades) for i in k.inputs]
+        args = _py_args(mod, k, range(len(k.inputs)), k.values)
         got = call(args, k.n)
     except Exception as exc:  # noqa: BLE001
         return _fail(k, lang, f"call with numpy arrays failed: {type(exc).__name__}: {exc}")
@@ -1769,14 +1806,15 @@ def _python_kernel(k: _Kernel, fn, alg: AlgebraInfo) -> VerifyRow:
     sc = np.zeros((nb, m))
     for j in range(m):
         try:
-            args = [tuple(float(k.values[i.name][b][j]) for b in i.blades) for i in k.inputs]
-            sc[:, j] = call(args, 1)[:, 0]
+            vals = {i.name: {b: float(k.values[i.name][b][j]) for b in i.fields}
+                    for i in k.inputs}
+            sc[:, j] = call(_py_args(mod, k, range(len(k.inputs)), vals), 1)[:, 0]
         except Exception as exc:  # noqa: BLE001
             return _fail(k, lang, f"call with floats failed: {type(exc).__name__}: {exc}")
     got_all = np.concatenate([got, sc], axis=1)
     index = np.concatenate([np.arange(k.n), np.arange(m)])
     labels = k.labels + [f"{lab}, float call" for lab in k.labels[:m]]
-    return _compare(k, lang, "double", got_all, k.out_blades, alg, labels=labels,
+    return _compare(k, lang, "double", got_all, k.out_fields, alg, labels=labels,
                     sample_index=index)
 
 

@@ -1,0 +1,111 @@
+"""Emit: the one ABI of an emitted library — which type each kind is in every language.
+
+A kind is its ordered blades (storage order, DESIGN.md §5).  Kinds with the same blades in a
+dimension are ONE type (3D ``line`` = ``bivector`` = ``grade2``), named after the first kind
+of :data:`TYPE_NAMES` that has those blades; the other kind names are aliases of it.  So
+``exp(log(M))`` and every other chain compose without casts.  A ``scalar`` is a plain number
+(C ``double``/``float``, Rust ``f64``/``f32``, GLSL ``float``, Python float or array); every
+other kind is a struct (C, GLSL), a ``#[repr(C)]`` struct (Rust) or a ``NamedTuple`` (Python)
+with one field per blade, in order (``s`` for the scalar blade).  A unit point keeps its
+weight field: ignored on input, 1 on output.  Smaller kinds convert for free to larger ones
+whose blades contain theirs (rotor → motor): ``<prefix>_<a>_to_<b>`` / ``From``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from pgagen.core.algebra import Algebra
+from pgagen.core.kinds import BASE_KINDS, kind_blades, kind_names
+
+#: the kind that names a type, first match wins
+TYPE_NAMES = ["point", "direction", "line", "plane", "motor", "rotor", "translator",
+              "flector", "multivector", "pseudoscalar", "bivector", "vector", "hyperplane",
+              "even", "odd"]
+
+
+def field_name(blade: str) -> str:
+    """The struct field of a blade: 's' for the scalar blade '1', else the blade name."""
+    return "s" if blade == "1" else blade
+
+
+def camel(name: str) -> str:
+    """snake_case -> CamelCase (Rust and Python type names)."""
+    return "".join(part[:1].upper() + part[1:] for part in name.split("_") if part)
+
+
+@dataclass
+class TypeDef:
+    """One struct type of the library."""
+    key: str                    # the naming kind (or '<kernel>_out' for a custom output)
+    blades: list[str]
+    aliases: list[str] = field(default_factory=list)   # other kinds with these blades
+
+    @property
+    def fields(self) -> list[str]:
+        return [field_name(b) for b in self.blades]
+
+
+@dataclass
+class ABI:
+    """The types of one library, with their names in each language."""
+    prefix: str
+    scalar: str                                  # 'double' or 'float'
+    types: dict[tuple, TypeDef] = field(default_factory=dict)   # blades -> type
+    kind_key: dict[str, str] = field(default_factory=dict)       # kind -> type key
+
+    # -- names ---------------------------------------------------------------------------
+    def c(self, kind: str) -> str:
+        """C/GLSL type of a kind (the scalar type for 'scalar')."""
+        return self.scalar if kind == "scalar" else f"{self.prefix}_{self.kind_key[kind]}"
+
+    def glsl(self, kind: str, scalar: str) -> str:
+        return scalar if kind == "scalar" else f"{self.prefix}_{self.kind_key[kind]}"
+
+    def rust(self, kind: str) -> str:
+        if kind == "scalar":
+            return "f32" if self.scalar == "float" else "f64"
+        return camel(self.kind_key[kind])
+
+    def python(self, kind: str) -> str:
+        return "float" if kind == "scalar" else camel(self.kind_key[kind])
+
+    def is_scalar(self, kind: str) -> bool:
+        return kind == "scalar"
+
+    def conversions(self) -> list[tuple[TypeDef, TypeDef]]:
+        """(smaller, larger) type pairs where the larger's blades contain the smaller's."""
+        ts = sorted(self.types.values(), key=lambda t: t.key)
+        return [(a, b) for a in ts for b in ts
+                if a is not b and set(a.blades) < set(b.blades) and not b.key.endswith("_out")
+                and not a.key.endswith("_out")]
+
+
+def build_abi(alg: Algebra, prefix: str, scalar: str,
+              used: list[tuple[str | None, list[str], str]]) -> ABI:
+    """The ABI of a library whose kernels use ``used``: (kind or None, blades, custom key)
+    for every input and output."""
+    abi = ABI(prefix, scalar)
+    by_blades: dict[tuple, list[str]] = {}
+    for k in BASE_KINDS + [n for n in kind_names(alg.d) if n.startswith("grade")]:
+        if k == "scalar" or k not in kind_names(alg.d):
+            continue
+        by_blades.setdefault(tuple(b.name for b in kind_blades(alg, k)), []).append(k)
+    for kind, blades, custom in used:
+        if kind == "scalar":
+            continue
+        key = tuple(blades)
+        names = by_blades.get(key, [])
+        if key not in abi.types:
+            if kind is None or kind not in names:
+                abi.types[key] = TypeDef(custom, list(blades))
+            else:
+                ranked = [n for n in TYPE_NAMES if n in names] or names
+                abi.types[key] = TypeDef(ranked[0], list(blades),
+                                         [n for n in names if n != ranked[0]
+                                          and not n.startswith("grade")])
+        abi.kind_key[kind or custom] = abi.types[key].key
+        for n in names:
+            abi.kind_key.setdefault(n, abi.types[key].key)
+    abi.types = dict(sorted(abi.types.items(), key=lambda kv: kv[1].key))
+    return abi
