@@ -204,17 +204,11 @@ def cmd_derive(args) -> int:
         def literal(self, q):
             return str(q) if q.denominator == 1 else f"({q})"
 
-    pr = Plain("double", ref, lambda t: f"t{t}", lambda i: f"d{i}")
-    defs, outs = dict(k.program.defs), dict(k.program.outputs)
+    pr = Plain("double", ref, lambda t: f"t{t}")
     print(f"# {args.expr} in R({args.dim},0,1) [{args.profile}]; "
           f"output {k.out_kind or 'custom'}: {', '.join(b.name for b in k.out_blades)}")
-    for kind, key in k.program.schedule:
-        if kind == "temp":
-            print(f"t{key} = {pr.expr(k.program.temps[key])}")
-        elif kind == "def":
-            print(f"d{key} = {pr.expr(defs[key])}")
-        else:
-            print(f"{key} = {pr.expr(outs[key])}")
+    for line in pr.outline(k.program.body):
+        print(line)
     return 0
 
 

@@ -138,6 +138,20 @@ class Printer(ir.Visitor):
                 lines.extend(self.statement(st, set()))
         return lines, outputs
 
+    def outline(self, body: list) -> list[str]:
+        """A language-neutral listing of a body (``pgagen derive``): ``x = e`` lines and
+        ``if a < b:`` / ``else:`` blocks."""
+        lines = []
+        for st in body:
+            if isinstance(st, ir.Let):
+                lines.append(f"{self.target(st.target)} = {self.expr(st.expr)}")
+                continue
+            lines.append(f"if {self.condition(st.cond)}:")
+            lines += [INDENT + line for line in self.outline(st.then)]
+            lines.append("else:")
+            lines += [INDENT + line for line in self.outline(st.other)]
+        return lines
+
     def statement(self, st, results: set) -> list[str]:
         """Lines of one statement; ``results`` are the targets declared by an enclosing If."""
         if isinstance(st, ir.Let):
