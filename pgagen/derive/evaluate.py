@@ -137,7 +137,7 @@ def _evaluate(node: Node, env: dict[str, S.MV], ctx: S.Context) -> S.MV:
         if f == "proj" and ctx.alg.rules.projection == "klein":
             return _klein_proj(args[0], args[1])
         if f in ("proj", "rej"):
-            return _project(f, args[0], args[1], node.args[1])
+            return _project(f, args[0], args[1], node.args[1], simplify.divide)
         if f in ("sqrt", "cos", "sin") and args[0].is_scalar():
             return S.MV(ctx, {0: S.scalar_function(ctx, f, args[0].scalar_part())})
         if f in closed.FUNCTIONS:
@@ -151,15 +151,15 @@ def _evaluate(node: Node, env: dict[str, S.MV], ctx: S.Context) -> S.MV:
 _NOT_IN_ANTI = {"div", "inverse", "proj", "rej", "exp", "log", "sqrt", "pow", "split"}
 
 
-def _project(f: str, x: S.MV, a: S.MV, a_node) -> S.MV:
+def _project(f: str, x: S.MV, a: S.MV, a_node, divide) -> S.MV:
     """proj(X, A) = (X·A)/A and rej(X, A) = (X∧A)/A (eq. 59, 61), except where grade X >
     grade A: the left contraction X·A vanishes there and the seed's Table 2 uses
     A⁻¹(A·X) and A⁻¹(A∧X) (section 5.4: a point onto a plane gives its foot point)."""
     product = S.lc if f == "proj" else S.wedge
     gx, ga = x.grades(), a.grades()
     if gx and ga and min(gx) > max(ga):
-        return S.gp(simplify.divide(S.MV.scalar(x.ctx, 1), a, a_node), product(a, x))
-    return simplify.divide(product(x, a), a, a_node)
+        return S.gp(divide(S.MV.scalar(x.ctx, 1), a, a_node), product(a, x))
+    return divide(product(x, a), a, a_node)
 
 
 def _klein_proj(x: S.MV, a: S.MV) -> S.MV:

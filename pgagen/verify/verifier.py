@@ -934,25 +934,31 @@ def _member(kind: str | None, alg: AlgebraInfo, blade: str) -> str:
     return "" if _plain(kind) else f".{alg.field(blade)}"
 
 
+def _py_typed(k: "_Kernel") -> bool:
+    """True when the manifest gives Python types (the one ABI: NamedTuples of all fields,
+    plain scalars); else the module takes and returns tuples in ``blades`` order."""
+    return "input_types" in (k.raw.get("symbols", {}).get("python") or {})
+
+
 def _py_args(mod, k: "_Kernel", which, vals: dict) -> list:
     """Python arguments: a plain value for a scalar, else the module's NamedTuple of the
     input's fields (types from the manifest's Python symbols)."""
-    types = (k.raw.get("symbols", {}).get("python") or {}).get("input_types") or []
+    if not _py_typed(k):
+        return [tuple(vals[k.inputs[a].name][b] for b in k.inputs[a].blades) for a in which]
+    types = k.raw["symbols"]["python"]["input_types"]
     out = []
     for a in which:
         inp = k.inputs[a]
         if _plain(inp.kind):
             out.append(vals[inp.name][inp.fields[0]])
-        elif a < len(types) and hasattr(mod, types[a]):
-            out.append(getattr(mod, types[a])(*(vals[inp.name][b] for b in inp.fields)))
         else:
-            out.append(tuple(vals[inp.name][b] for b in inp.fields))
+            out.append(getattr(mod, types[a])(*(vals[inp.name][b] for b in inp.fields)))
     return out
 
 
-def _py_fields(res, kind: str | None) -> tuple:
+def _py_fields(res, k: "_Kernel") -> tuple:
     """A Python result as a tuple of field values."""
-    return (res,) if _plain(kind) else tuple(res)
+    return (res,) if _py_typed(k) and _plain(k.out_kind) else tuple(res)
 
 
 def _c_source(kernels: list[_Kernel], alg: AlgebraInfo, headers: list[str], ctype: str) -> str:
@@ -1785,15 +1791,16 @@ def _import_python(path: Path, modname: str):
 
 def _python_kernel(k: _Kernel, fn, alg: AlgebraInfo, mod=None) -> VerifyRow:
     lang = "python"
-    nb = len(k.out_fields)
+    outs = k.out_fields if _py_typed(k) else k.out_blades
+    nb = len(outs)
 
     def call(args, m):
         with np.errstate(all="ignore"), warnings.catch_warnings():
             warnings.simplefilter("ignore")
             res = fn(*args)
-        res = _py_fields(res, k.out_kind)
+        res = _py_fields(res, k)
         if len(res) != nb:
-            raise ValueError(f"returned {len(res)} values, output.fields has {nb}")
+            raise ValueError(f"returned {len(res)} values, the output has {nb}")
         return np.stack([np.broadcast_to(np.asarray(r, dtype=np.float64), (m,)) for r in res]) \
             if nb else np.zeros((0, m))
 
@@ -1814,7 +1821,7 @@ def _python_kernel(k: _Kernel, fn, alg: AlgebraInfo, mod=None) -> VerifyRow:
     got_all = np.concatenate([got, sc], axis=1)
     index = np.concatenate([np.arange(k.n), np.arange(m)])
     labels = k.labels + [f"{lab}, float call" for lab in k.labels[:m]]
-    return _compare(k, lang, "double", got_all, k.out_fields, alg, labels=labels,
+    return _compare(k, lang, "double", got_all, outs, alg, labels=labels,
                     sample_index=index)
 
 
