@@ -11,19 +11,15 @@ Three general mechanisms, switched by :class:`pgagen.symbolic.multivector.Strate
   of their parts instead of the expansion of one big polynomial.
 * **reduction** modulo the normalization ideal: every normalized input V contributes the
   coefficients of V Ṽ − 1 (for motors: unit norm and the Study condition); polynomials are
-  reduced to their normal form on a Gröbner basis (sympy, grevlex).
+  reduced to their normal form on a cached Gröbner basis (:mod:`pgagen.simplify.ideal`).
 """
 
 from __future__ import annotations
 
-from fractions import Fraction
-from functools import lru_cache
-
-import sympy
-
 from pgagen.core import poly as P
 from pgagen.symbolic import multivector as S
 from pgagen.frontend.expr import ExprError, Node
+from pgagen.simplify.ideal import ideal_generators, reduce_poly  # noqa: F401 (callers' name)
 
 
 def materialize(mv: S.MV, hint: str = "t") -> S.MV:
@@ -107,89 +103,3 @@ def divide(a: S.MV, b: S.MV, node: Node | None = None) -> S.MV:
         raise ExprError(str(err), node.pos) from None
     return S.gp(a, inv)
 
-
-# -- the normalization ideal ------------------------------------------------------------------
-
-def ideal_generators(ctx: S.Context) -> list[P.Poly]:
-    gens = []
-    for name in sorted(ctx.normalized):
-        inp = ctx.inputs[name]
-        mv = S.MV(ctx)
-        for i, var in enumerate(ctx.vars):
-            if var.input == name:
-                b = ctx.alg.blade(var.blade)
-                mv.terms[b.mask] = P.scale(P.var(i), b.sign)
-        if inp.kind == "point" and "unit" in inp.assumptions:
-            continue
-        mv = S.to_versor_domain(mv)          # Lengyel: Q ⟇ Q̰ = 𝟙  <=>  rc Q (rc Q)~ = 1
-        n2 = S.gp(mv, S.reverse(mv))
-        for m, p in n2.terms.items():
-            q = P.add(p, P.const(-1)) if m == 0 else p
-            if q:
-                gens.append(q)
-    return gens
-
-
-def _to_sympy(p: P.Poly, gens: tuple) -> sympy.Poly:
-    n = len(gens)
-    return sympy.Poly.from_dict({P.exponents(m, n): sympy.Rational(c.numerator, c.denominator)
-                                 if isinstance(c, Fraction) else c for m, c in p.items()},
-                                gens, domain="QQ")
-
-
-def _from_sympy(sp: sympy.Poly) -> P.Poly:
-    out = {}
-    for exps, c in sp.terms():
-        if c == 0:
-            continue
-        out[P.from_exponents(exps)] = P.normalize_coef(Fraction(int(c.p), int(c.q)))
-    return out
-
-
-def reduce_poly(ctx: S.Context, p: P.Poly) -> P.Poly:
-    """Normal form of p modulo the normalization ideal of ctx's normalized inputs."""
-    if not ctx.normalized or P.is_const(p):
-        return p
-    key = tuple(sorted(ctx.normalized))
-    if ctx._ideal is None or ctx._ideal[0] != key:
-        gens = ideal_generators(ctx)
-        ivars = sorted(set().union(*(P.variables(g) for g in gens))) if gens else []
-        basis = None
-        if gens:
-            syms = tuple(sympy.Symbol(f"v{i}") for i in ivars)
-            G = sympy.groebner([_to_sympy(_compact(g, ivars), syms).as_expr() for g in gens],
-                               *syms, order="grevlex")
-            basis = list(G.exprs)
-        ctx._ideal = (key, ivars, basis)
-    _, ivars, basis = ctx._ideal
-    if not basis or not (P.variables(p) & set(ivars)):
-        return p
-    others = sorted(P.variables(p) - set(ivars))
-    order = list(ivars) + others
-    syms = tuple(sympy.Symbol(f"v{i}") for i in order)
-    f = _to_sympy(_compact(p, order), syms)
-    G = [sympy.Poly(g, *syms, domain="QQ") for g in basis]
-    _, r = sympy.reduced(f, G, *syms, order="grevlex", polys=True)
-    return _expand(_from_sympy(r), order)
-
-
-def _compact(p: P.Poly, order: list[int]) -> P.Poly:
-    """Renumber variables order[k] -> k."""
-    n = max(order) + 1 if order else 0
-    out = {}
-    for m, c in p.items():
-        e = P.exponents(m, n)
-        out[P.from_exponents([e[v] for v in order])] = c
-    return out
-
-
-def _expand(p: P.Poly, order: list[int]) -> P.Poly:
-    """Inverse of _compact."""
-    out = {}
-    for m, c in p.items():
-        e = P.exponents(m, len(order))
-        code = 0
-        for k, v in enumerate(order):
-            code |= e[k] << (P.BITS * v)
-        out[code] = c
-    return out
