@@ -2,9 +2,9 @@
 
     python bench/bench_verify.py [--libs pga3d pga2d] [--samples N] [--warm-cache]
 
-Runs :func:`pgagen.verify.verifier.verify_dir` once per library in all emitted languages (C, Rust,
+Runs :func:`pgagen.verify.driver.verify_dir` once per library in all emitted languages (C, Rust,
 GLSL float/double/ES, Python) and prints, per phase, the seconds it took (see
-``pgagen.verify.verifier.PHASES``):
+``pgagen.verify.toolchain.PHASES``):
 
 * sampling, reference - drawing the inputs, evaluating the reference (main thread);
 * gcc, rustc, glslangValidator - the toolchain commands, summed over their calls; they run
@@ -51,7 +51,7 @@ def main(argv=None) -> int:
     if not args.warm_cache:
         os.environ["MESA_SHADER_CACHE_DISABLE"] = "true"  # before Mesa is loaded
 
-    from pgagen.verify import verifier as verify  # noqa: PLC0415
+    from pgagen.verify import driver as verify, toolchain  # noqa: PLC0415
 
     samples = args.samples or verify.DEFAULT_SAMPLES
     cols: dict[str, dict] = {}
@@ -66,7 +66,7 @@ def main(argv=None) -> int:
         kernels = len({r.kernel for r in report.rows})
         cols[lib] = {"timings": timings, "report": report, "kernels": kernels}
 
-    phases = list(verify.PHASES) + ["total", "cpu (this process)", "cpu (children)"]
+    phases = list(toolchain.PHASES) + ["total", "cpu (this process)", "cpu (children)"]
     head = ["phase"] + [f"{lib} [s]" for lib in cols]
     body = []
     for ph in phases:

@@ -289,7 +289,7 @@ def cmd_conventions(args) -> int:
 
 
 def cmd_verify(args) -> int:
-    from pgagen.verify.verifier import main_verify
+    from pgagen.verify.cli import main_verify
 
     return main_verify(args)
 

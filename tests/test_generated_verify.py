@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from pgagen.verify.verifier import verify_dir
+from pgagen.verify.driver import verify_dir
 
 GENERATED = Path(__file__).resolve().parent.parent / "generated"
 LIBS = sorted(p.parent.name for p in GENERATED.glob("*/manifest.json"))

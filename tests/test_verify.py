@@ -1,4 +1,4 @@
-"""Tests of `pgagen verify` (pgagen/verify.py) on the hand-written 2D fixture
+"""Tests of `pgagen verify` (pgagen/verify/) on the hand-written 2D fixture
 tests/fixtures/verify_pga2d/ (C, Rust, GLSL float/double/ES, Python).
 
 The fixture's formulas are worked out by hand (2D PGA, blades 1, e0, e1, e2, e01, e20, e12,
@@ -27,8 +27,9 @@ import pytest
 
 reference = pytest.importorskip("pgagen.reference.evaluator", reason="pgagen/reference.py not present")
 
-from pgagen.verify import verifier as verify  # noqa: E402
-from pgagen.verify.verifier import main_verify, sample_inputs, verify_dir  # noqa: E402
+from pgagen.verify import model, run_c, run_glsl, toolchain  # noqa: E402
+from pgagen.verify import main_verify, sample_inputs, verify_dir  # noqa: E402
+from pgagen.verify.sampling import divided_inputs  # noqa: E402
 
 FIXTURE = Path(__file__).parent / "fixtures" / "verify_pga2d"
 KERNELS = ["wedge_vector_vector", "join_point_point", "gp_vector_vector", "sandwich_motor_point"]
@@ -140,10 +141,10 @@ def test_sample_inputs_honours_assumptions():
 
 
 def test_divided_inputs():
-    assert verify.divided_inputs("M >> P", ["M", "P"]) == {"M"}
-    assert verify.divided_inputs("(L | P) / P", ["L", "P"]) == {"P"}
-    assert verify.divided_inputs("proj(X, A) + normalize(B)", ["X", "A", "B"]) == {"A", "B"}
-    assert verify.divided_inputs("a ^ b", ["a", "b"]) == set()
+    assert divided_inputs("M >> P", ["M", "P"]) == {"M"}
+    assert divided_inputs("(L | P) / P", ["L", "P"]) == {"P"}
+    assert divided_inputs("proj(X, A) + normalize(B)", ["X", "A", "B"]) == {"A", "B"}
+    assert divided_inputs("a ^ b", ["a", "b"]) == set()
 
 
 # ---------------------------------------------------------------------------------------
@@ -302,7 +303,7 @@ def test_float_scalar_c_and_rust(tmp_path):
                                        ("glsl", "glslangValidator")])
 def test_missing_toolchain_is_a_failure(monkeypatch, lang, tool):
     real = shutil.which
-    monkeypatch.setattr(verify.shutil, "which", lambda name: None if name == tool else real(name))
+    monkeypatch.setattr(run_c.shutil, "which", lambda name: None if name == tool else real(name))
     report = verify_dir(FIXTURE, langs=[lang], samples=4, out=None)
     assert report.failed == len(report.rows) > 0
     assert all(tool in r.message for r in report.rows)
@@ -346,30 +347,30 @@ def test_all_samples_skipped_is_a_failure(monkeypatch):
 # ---------------------------------------------------------------------------------------
 def _fixture_kernels():
     man = _manifest()
-    alg = verify.AlgebraInfo.from_manifest(man["algebra"])
+    alg = model.AlgebraInfo.from_manifest(man["algebra"])
     ks = []
     for i, raw in enumerate(man["kernels"]):
-        blades, fields, _ = verify._output_of(raw)
-        ks.append(verify._Kernel(i, raw["name"], raw["expr"], raw, verify._inputs_of(raw),
+        blades, fields, _ = model.output_of(raw)
+        ks.append(model.Kernel(i, raw["name"], raw["expr"], raw, model.inputs_of(raw),
                                  blades, fields))
     return ks, alg
 
 
 def test_glsl_harness_is_flat():
     """Mesa llvmpipe ignores conditions nested deeper than 80 and compiles SSBO accesses
-    superlinearly (see the module docstring): the harness selects each kernel with a
+    superlinearly (see NOTES.md): the harness selects each kernel with a
     top-level if and reads/writes the buffers once, whatever the number of kernels."""
     ks, alg = _fixture_kernels()
     many = ks * 30  # 120 kernels, more than llvmpipe's nesting limit
-    src = verify._glsl_harness(many, alg, "float")
-    stride, ostride = verify._glsl_layout(many)
+    src = run_glsl.glsl_harness(many, alg, "float")
+    stride, ostride = run_glsl.glsl_layout(many)
     assert (stride, ostride) == (7, 8)  # motor + point in; multivector out
     assert "switch" not in src and "else" not in src
     body = src[src.index("void main()"):]
     assert [ln for ln in body.splitlines() if ln.startswith("    if (pgv_k ==")] == \
         [f"    if (pgv_k == {y}) {{  // {k.name}" for y, k in enumerate(many)]
     assert body.count("pgv_in[") == stride and body.count("pgv_out[") == ostride
-    assert verify._glsl_harness(ks, alg, "float").count("pgv_in[") == src.count("pgv_in[")
+    assert run_glsl.glsl_harness(ks, alg, "float").count("pgv_in[") == src.count("pgv_in[")
 
 
 class _CountingContext:
@@ -391,13 +392,13 @@ class _CountingContext:
 
 def _count_shaders(monkeypatch, refuse=None) -> list:
     calls: list[str] = []
-    real = verify._GL.get
+    real = run_glsl.GLContext.get
 
     def get(self):
         ctx = real(self)
         return None if ctx is None else _CountingContext(ctx, calls, refuse)
 
-    monkeypatch.setattr(verify._GL, "get", get)
+    monkeypatch.setattr(run_glsl.GLContext, "get", get)
     return calls
 
 
@@ -461,7 +462,7 @@ def test_timings_per_phase():
     expected = {"sampling", "reference", "python run", "total"}
     if HAVE["c"]:
         expected |= {"gcc", "c run"}
-    assert expected <= set(timings) <= set(verify.PHASES) | {"total"}
+    assert expected <= set(timings) <= set(toolchain.PHASES) | {"total"}
     assert all(t >= 0 for t in timings.values())
     assert timings["total"] >= timings["sampling"] + timings["reference"]
 

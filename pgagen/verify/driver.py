@@ -1,0 +1,303 @@
+"""Verify stage: :func:`verify_dir`, which plans the (language, variant) runs of a folder,
+starts the toolchains, samples, runs and collects the report.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures
+import json
+import math
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+
+from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, DEFAULT_SAMPLES, GLSL_VARIANTS, Kernel,
+                                 LANGS, VerifyError, VerifyReport, VerifyRow, attach_batches,
+                                 batch_sym, fail_row, inputs_of, output_of, precision,
+                                 variant_precision)
+from pgagen.verify.native import run_native
+from pgagen.verify.run_c import c_setup_fields, start_c
+from pgagen.verify.run_glsl import GLContext, run_glsl, run_glsl_batch, start_glsl
+from pgagen.verify.run_python import python_setup_source, run_python
+from pgagen.verify.run_rust import start_rust
+from pgagen.verify.sampling import prepare
+from pgagen.verify.toolchain import Built, Clock, TOOL_WORKERS
+
+
+#: the order in which the builds are started (longest first) and the runs are done
+#: (in-process runs first, while gcc and rustc are still busy)
+_START_ORDER = ("rust", "c", "glsl", "glsl_double", "glsl_es", "python")
+
+
+_RUN_ORDER = ("glsl", "glsl_double", "glsl_es", "python", "c", "rust")
+
+
+def parse_langs(langs) -> list[str] | None:
+    """The ``--lang`` selection as a list (comma lists split, duplicates dropped); None: all."""
+    if langs is None:
+        return None
+    if isinstance(langs, str):
+        langs = [langs]
+    out = []
+    for item in langs:
+        for x in str(item).split(","):
+            x = x.strip().lower()
+            if not x:
+                continue
+            if x not in LANGS and x not in GLSL_VARIANTS:
+                raise VerifyError(f"unknown language {x!r} (choose from {', '.join(LANGS)})")
+            out.append(x)
+    return list(dict.fromkeys(out))
+
+
+def load_manifest(path) -> tuple[Path, dict]:
+    """(folder, manifest) of a folder or its manifest.json; VerifyError if unusable."""
+    folder = Path(path)
+    if folder.is_file() and folder.name == "manifest.json":
+        folder = folder.parent
+    mpath = folder / "manifest.json"
+    if not mpath.is_file():
+        raise VerifyError(f"{mpath} not found")
+    try:
+        manifest = json.loads(mpath.read_text())
+    except (OSError, json.JSONDecodeError) as exc:
+        raise VerifyError(f"cannot read {mpath}: {exc}") from None
+    for key in ("algebra", "kernels"):
+        if key not in manifest:
+            raise VerifyError(f"{mpath} has no {key!r}")
+    manifest.setdefault("files", {})
+    return folder, manifest
+
+
+def verify_dir(path, langs=None, samples: int = DEFAULT_SAMPLES, seed: int = 0,
+               out=sys.stdout, timings: dict | None = None) -> VerifyReport:
+    """Verify every kernel of the folder ``path`` (holding manifest.json) in every emitted
+    language (or those in ``langs``: c, rust, glsl, python; glsl = all its variants).
+
+    Prints the report to ``out`` (None: print nothing) and returns it.  Raises
+    :class:`VerifyError` if the folder or manifest is unusable.  A dict passed as
+    ``timings`` receives the seconds spent per phase (see :data:`PHASES`) and ``"total"``.
+
+    The toolchains (gcc, rustc, glslangValidator) run in worker threads, started before
+    the samples are drawn, while this thread samples, evaluates the reference, runs the
+    GLSL harnesses under moderngl and calls the Python module; C and Rust are run last."""
+    t_start = time.perf_counter()
+    folder, manifest = load_manifest(path)
+    selected = parse_langs(langs)
+    alg = AlgebraInfo.from_manifest(manifest["algebra"])
+    if samples < 1:
+        raise VerifyError("samples must be at least 1")
+    kernels = _kernels_of(manifest)
+    batch_rows = attach_batches(manifest, kernels)
+    variants, missing_rows = _plan(manifest.get("files") or {}, selected, kernels)
+    clock = Clock()
+    results = _run_all(Run(folder, manifest, alg, kernels, clock), variants, samples, seed)
+    report = VerifyReport()
+    for _, v in variants:
+        report.rows.extend(results.get(v, []))
+    report.rows.extend(results.get("glsl_batch", []))
+    report.rows.extend(missing_rows)
+    report.rows.extend(batch_rows)
+    _order_rows(report, kernels)
+    if out is not None:
+        print(report.format(), file=out)
+    if timings is not None:
+        timings.update(clock.phases)
+        timings["total"] = time.perf_counter() - t_start
+    return report
+
+
+@dataclass
+class Run:
+    """What every stage of one verify run shares: the folder, its manifest, the kernels."""
+
+    folder: Path
+    manifest: dict
+    alg: AlgebraInfo
+    kernels: list[Kernel]
+    clock: Clock
+
+
+def _kernels_of(manifest: dict) -> list[Kernel]:
+    kinds = manifest.get("kinds")
+    kernels = []
+    for i, raw in enumerate(manifest["kernels"]):
+        if "name" not in raw or "expr" not in raw:
+            raise VerifyError(f"kernel #{i} needs 'name' and 'expr'")
+        blades, fields, _ = output_of(raw)
+        kernels.append(Kernel(i, raw["name"], raw["expr"], raw, inputs_of(raw, kinds),
+                              blades, fields))
+    return kernels
+
+
+def _plan(files: dict, selected: list[str] | None, kernels: list[Kernel]):
+    """The wanted (language group, variant) runs, and rows for requested but absent ones."""
+    emitted = [x for x in LANGS if files.get(x) or (x == "glsl" and any(
+        files.get(v) for v in GLSL_VARIANTS))]
+    want_langs = emitted if selected is None else selected
+    variants: list[tuple[str, str]] = []  # (lang group, variant)
+    missing_rows: list[VerifyRow] = []
+    for lang in want_langs:
+        group = "glsl" if lang in GLSL_VARIANTS else lang
+        vs = [v for v in GLSL_VARIANTS if files.get(v)] if lang == "glsl" else [lang]
+        if lang == "glsl" and not vs:
+            vs = ["glsl"]
+        for v in vs:
+            if not files.get(v):
+                for k in kernels:
+                    missing_rows.append(fail_row(k, v, f"{v} requested but not in manifest files"))
+            elif (group, v) not in variants:
+                variants.append((group, v))
+    return variants, missing_rows
+
+
+def _run_all(run: Run, variants: list[tuple[str, str]], samples: int,
+             seed: int) -> dict[str, list[VerifyRow]]:
+    """Start every toolchain, sample and evaluate the reference meanwhile, then run each
+    variant (in-process ones first, while the compilers finish); rows per variant."""
+    manifest, kernels, clock = run.manifest, run.kernels, run.clock
+    precisions = {variant_precision(v, manifest) for _, v in variants}
+    glsl_batch = any(g == "glsl" for g, _ in variants) and any(
+        batch_sym(k, "glsl", BATCH_KEYS["glsl"]) for k in kernels)
+    if glsl_batch:
+        precisions.add("float")
+    per_variant = {v: [k for k in kernels if v != "glsl_double" or k.raw.get("double_ok", True)]
+                   for _, v in variants}
+    gl = GLContext()
+    results: dict[str, list[VerifyRow]] = {}
+    builts: dict[str, Built] = {}
+    try:
+        with tempfile.TemporaryDirectory(prefix="pgagen-verify-") as tmpname, \
+                concurrent.futures.ThreadPoolExecutor(max_workers=TOOL_WORKERS) as pool:
+            tmp = Path(tmpname)
+            # 1. every toolchain starts now, in the worker threads
+            starts = {v: _start(pool, v, run, per_variant[v], tmp)
+                      for v in sorted(per_variant, key=_START_ORDER.index)}
+            # 2. meanwhile, here: samples and the reference (shared by all languages)
+            prepare(kernels, run.alg, samples, seed, precisions, manifest.get("kinds"), clock)
+            # 3. the runs: in-process ones first, while the compilers finish
+            for v in sorted(per_variant, key=_RUN_ORDER.index):
+                ks = per_variant[v]
+                rows = _run_variant(v, run, ks, starts, builts, gl)
+                results[v] = [fail_row(k, v, k.ref_error) if k.ref_error else
+                              rows.get(k.name) or fail_row(k, v, "not run (internal error)")
+                              for k in ks]
+                if v in ("c", "rust", "python"):
+                    results[v] += batch_results(ks, v, rows)
+            if glsl_batch:
+                results["glsl_batch"] = glsl_batch_results(run.folder, manifest, kernels,
+                                                           run.alg, gl, clock, builts)
+            pool.shutdown(wait=True, cancel_futures=True)
+    finally:
+        gl.release()
+    return results
+
+
+def _start(pool, v: str, run: Run, ks: list[Kernel], tmp: Path) -> Callable[[], Built] | None:
+    """Start variant v's builds in ``pool`` (None for Python, which needs no build)."""
+    if v == "c":
+        return start_c(pool, run.folder, run.manifest, ks, run.alg, tmp, run.clock)
+    if v == "rust":
+        return start_rust(pool, run.folder, run.manifest, ks, run.alg, tmp, run.clock)
+    if v in GLSL_VARIANTS:
+        return start_glsl(pool, v, run.folder, run.manifest, ks, run.alg, run.clock)
+    return None
+
+
+def _run_variant(v: str, run: Run, ks: list[Kernel], starts: dict, builts: dict,
+                 gl: GLContext) -> dict[str, VerifyRow]:
+    """Rows by kernel name of variant v on its sampled kernels (waits for its build)."""
+    runnable = [k for k in ks if k.ref_error is None]
+    if not runnable:
+        return {}
+    try:
+        if v == "python":
+            with run.clock("python run"):
+                return {r.kernel: r for r in run_python(run.folder, run.manifest, runnable,
+                                                        run.alg)}
+        built = builts[v] = starts[v]()
+        rows = dict(built.rows)
+        if v in GLSL_VARIANTS:
+            rows.update(run_glsl(v, built, runnable, run.alg, gl, run.clock))
+        else:
+            rows.update(run_native(v, "C" if v == "c" else "Rust", precision(run.manifest),
+                                   built, runnable, run.alg, run.clock))
+        return rows
+    except subprocess.TimeoutExpired as exc:
+        return {k.name: fail_row(k, v, f"timed out: {exc.cmd[0]}") for k in runnable}
+
+
+def _order_rows(report: VerifyReport, kernels: list[Kernel]) -> None:
+    """Sort the rows by kernel (batch forms after their kernel), then language."""
+    order = {k.name: k.index for k in kernels}
+    order.update({f"{k.name}_batch": k.index + 0.5 for k in kernels if k.batch})
+    lang_order = {v: i for i, v in enumerate(("c", "rust", "glsl", "glsl_double", "glsl_es",
+                                              "python"))}
+    report.rows.sort(key=lambda r: (order.get(r.kernel, 0), lang_order.get(r.lang, 99)))
+    if not report.rows:
+        report.rows.append(VerifyRow("-", "-", math.nan, math.nan, False,
+                                     "nothing to verify (no kernels or no languages)"))
+
+
+def batch_results(ks: list[Kernel], v: str, rows: dict) -> list[VerifyRow]:
+    """The ``<kernel>_batch`` rows of language v (C, Rust, Python) for the kernels ks."""
+    out = []
+    for k in ks:
+        if not k.batch or k.batch.sym(v) is None:
+            continue
+        bname = f"{k.name}_batch"
+        row = rows.get(bname)
+        if row is None:
+            base = rows.get(k.name)
+            if k.ref_error:
+                msg = k.ref_error
+            elif not batch_sym(k, v, BATCH_KEYS[v]):
+                msg = f"incomplete {v} batch symbols in the manifest (need " \
+                      f"{', '.join(BATCH_KEYS[v])})"
+            elif base is not None and not base.ok and math.isnan(base.max_abs_err):
+                msg = base.message
+            else:
+                msg = "not run (internal error)"
+            row = VerifyRow(bname, v, math.nan, math.nan, False, msg)
+        out.append(row)
+    return out
+
+
+def glsl_batch_results(folder: Path, manifest: dict, kernels: list[Kernel],
+                       alg: AlgebraInfo, gl: "GLContext", clock: Clock, builts: dict):
+    """The GLSL ``<kernel>_batch`` rows; the uniform setup struct comes from the Python
+    module's <k>_setup, else from the C library's (built by the C check)."""
+    source = python_setup_source(folder, manifest)
+    why = ("GLSL batch needs the setup struct for its uniform from the Python module or the "
+           "C library: the folder has no Python module")
+    if source is None:
+        c = builts.get("c")
+        files = manifest.get("files") or {}
+        if c is not None and c.good:
+            good = {id(k) for k in c.good}
+            dtype = np.float32 if precision(manifest) == "float" else np.float64
+
+            def source(k, vals, _lib=c.artefact):
+                if id(k) not in good or not batch_sym(k, "c", BATCH_KEYS["c"]):
+                    raise ValueError("the C wrapper has no setup for this kernel "
+                                     "(C build failed or no C batch symbols)")
+                return c_setup_fields(_lib, k, dtype, vals)
+        elif files.get("c"):
+            why += " and the C library was not built (C not verified or its build failed)"
+        else:
+            why += " and no C header"
+    rows = run_glsl_batch(folder, kernels, alg, gl, source, why, clock)
+    out = []
+    for k in kernels:
+        if batch_sym(k, "glsl", BATCH_KEYS["glsl"]) or (k.batch and k.batch.sym("glsl")):
+            bname = f"{k.name}_batch"
+            out.append(rows.get(bname) or VerifyRow(
+                bname, "glsl", math.nan, math.nan, False,
+                k.ref_error or "incomplete glsl batch symbols in the manifest (need file)"))
+    return out

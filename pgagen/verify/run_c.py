@@ -1,0 +1,174 @@
+"""Verify stage, C runner: the header alone under strict gcc flags, a ctypes wrapper library
+(kernels, struct layouts, batch forms).
+"""
+
+from __future__ import annotations
+
+import ctypes
+import itertools
+import shutil
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+
+from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, Kernel, batch_sym, fail_row, input_cols,
+                                 precision)
+from pgagen.verify.native import start_wrapper
+from pgagen.verify.toolchain import Built, Clock, done, run_tool, usable_kernels
+
+
+C_STRICT_FLAGS = ["-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Werror"]
+
+
+def _c_source(kernels: list[Kernel], alg: AlgebraInfo, headers: list[str], ctype: str) -> str:
+    lines = ["#include <stddef.h>"]
+    lines += [f'#include "{h}"' for h in headers]
+    lines.append("")
+    for k in kernels:
+        sym = k.raw["symbols"]["c"]
+        types = list(sym["input_types"])
+        fn = sym["function"]
+        otype = sym["output_type"]
+        ki = k.index
+        lines.append(f"void pgv_layout_{ki}(size_t *o);")
+        lines.append(f"void pgv_layout_{ki}(size_t *o) {{")
+        pos = 0
+        for t, inp in zip(types, k.inputs):
+            lines.append(f"    o[{pos}] = sizeof({t});")
+            pos += 1
+            for b in inp.fields:
+                lines.append(f"    o[{pos}] = offsetof({t}, {alg.field(b)});")
+                pos += 1
+        lines.append(f"    o[{pos}] = sizeof({otype});")
+        pos += 1
+        for b in k.out_fields:
+            lines.append(f"    o[{pos}] = offsetof({otype}, {alg.field(b)});")
+            pos += 1
+        lines.append("}")
+        lines.append(f"void pgv_kernel_{ki}(const {ctype} *in, {ctype} *out, size_t n);")
+        lines.append(f"void pgv_kernel_{ki}(const {ctype} *in, {ctype} *out, size_t n) {{")
+        lines.append("    size_t i;")
+        lines.append("    for (i = 0; i < n; ++i) {")
+        lines.append(f"        const {ctype} *p = in + i * {max(k.in_stride, 1)};")
+        lines.append(f"        {ctype} *q = out + i * {len(k.out_fields)};")
+        lines.append(f"        {otype} r;")
+        col = 0
+        for a, (t, inp) in enumerate(zip(types, k.inputs)):
+            lines.append(f"        {t} a{a};")
+            for b in inp.fields:
+                lines.append(f"        a{a}.{alg.field(b)} = p[{col}];")
+                col += 1
+        if not k.inputs:
+            lines.append("        (void)p;")
+        args = ", ".join(f"a{a}" for a in range(len(k.inputs)))
+        lines.append(f"        r = {fn}({args});")
+        for j, b in enumerate(k.out_fields):
+            lines.append(f"        q[{j}] = r.{alg.field(b)};")
+        lines.append("    }")
+        lines.append("}")
+        lines.append("")
+        if batch_sym(k, "c", BATCH_KEYS["c"]):
+            lines += _c_batch_source(k, alg, types, otype, ctype)
+    return "\n".join(lines) + "\n"
+
+
+def _c_batch_source(k: Kernel, alg: AlgebraInfo, types: list[str], otype: str,
+                    ctype: str) -> list[str]:
+    """pgv_batch_<i>: per sample i, <k>_batch(setup of sample i, all n elements) into tmp,
+    keeping output i; pgv_setup_<i>: the setup struct's fields per sample."""
+    sym, bt, ki = k.batch.sym("c"), k.batch, k.index
+    cols = input_cols(k)
+    stride, nout = max(k.in_stride, 1), len(k.out_fields)
+    fields = list(bt.raw.get("setup_fields") or [])
+
+    def setup_args(indent: str) -> list[str]:
+        out = [f"{indent}const {ctype} *p = in + i * {stride};"]
+        for a in bt.setup:
+            out.append(f"{indent}{types[a]} a{a};")
+            for j, b in enumerate(k.inputs[a].fields):
+                out.append(f"{indent}a{a}.{alg.field(b)} = p[{cols[a] + j}];")
+        return out
+
+    sargs = [f"a{a}" for a in bt.setup]
+    eargs, off = [], 0
+    for a in bt.element:
+        eargs.append(f"(const {types[a]} *)(el + n * {off})")
+        off += len(k.inputs[a].fields)
+    lines = [f"void pgv_batch_{ki}(const {ctype} *in, const {ctype} *el, {ctype} *tmp, "
+             f"{ctype} *out, size_t n);",
+             f"void pgv_batch_{ki}(const {ctype} *in, const {ctype} *el, {ctype} *tmp, "
+             f"{ctype} *out, size_t n) {{",
+             "    size_t i, j;",
+             "    for (i = 0; i < n; ++i) {"]
+    lines += setup_args("        ")
+    lines.append(f"        {sym['batch']}({', '.join(sargs + eargs)}, ({otype} *)tmp, n);")
+    lines.append(f"        for (j = 0; j < {nout}; ++j) out[i * {nout} + j] = "
+                 f"tmp[i * {nout} + j];")
+    lines += ["    }", "}",
+              f"void pgv_setup_{ki}(const {ctype} *in, {ctype} *out, size_t n);",
+              f"void pgv_setup_{ki}(const {ctype} *in, {ctype} *out, size_t n) {{",
+              "    size_t i;", "    for (i = 0; i < n; ++i) {"]
+    lines += setup_args("        ")
+    lines.append(f"        {sym['setup_type']} s = {sym['setup']}({', '.join(sargs)});")
+    lines += [f"        out[i * {max(len(fields), 1)} + {j}] = s.{f};"
+              for j, f in enumerate(fields)]
+    if not fields:
+        lines.append("        (void)s;")
+    lines += ["    }", "}", ""]
+    return lines
+
+
+def start_c(pool, folder: Path, manifest: dict, kernels: list[Kernel], alg: AlgebraInfo,
+            tmp: Path, clock: Clock) -> Callable[[], Built]:
+    """Start the C builds (the header alone, the wrapper library) in ``pool``; returns the
+    function that waits for them."""
+    lang = "c"
+    ctype = "float" if precision(manifest) == "float" else "double"
+    gcc = shutil.which("gcc")
+    if gcc is None:
+        return done(Built({k.name: fail_row(k, lang, "toolchain missing: gcc not found")
+                             for k in kernels}, []))
+    rows, usable = usable_kernels(kernels, "c", "C", lang)
+    headers = list(dict.fromkeys(
+        [manifest["files"]["c"]] + [k.raw["symbols"]["c"].get("header") or manifest["files"]["c"]
+                                    for k in usable]))
+    for h in headers:
+        if not (folder / h).is_file():
+            msg = f"C header {h} missing"
+            return done(Built({k.name: rows.get(k.name) or fail_row(k, lang, msg)
+                                 for k in kernels}, []))
+    # 1. the header alone, strict flags
+    check = tmp / "c_check.c"
+    check.write_text("".join(f'#include "{h}"\n' for h in headers)
+                     + "int pgv_dummy(void);\nint pgv_dummy(void) { return 0; }\n")
+    header_job = pool.submit(run_tool, [gcc, *C_STRICT_FLAGS, "-fsyntax-only", "-I", str(folder),
+                                    str(check)], clock=clock)
+    # 2. the wrapper, one shared library (at the same time)
+    counter = itertools.count()
+    lib = tmp / "libpgv_c.so"
+
+    def command(ks: list[Kernel], syntax_only: bool) -> list[str]:
+        src = tmp / f"c_wrap_{next(counter)}.c"
+        src.write_text(_c_source(ks, alg, headers, ctype))
+        cmd = [gcc, *C_STRICT_FLAGS, "-O1", "-I", str(folder), str(src)]
+        return cmd + (["-fsyntax-only"] if syntax_only
+                      else ["-shared", "-fPIC", "-o", str(lib), "-lm"])
+
+    return start_wrapper(pool, lang, kernels, rows, usable, header_job,
+                          "header fails gcc " + " ".join(C_STRICT_FLAGS) + ": ", command, tmp,
+                          lib, clock)
+
+
+def c_setup_fields(lib_path, k: Kernel, dtype, rounded: dict) -> np.ndarray:
+    """(fields, n) setup struct fields from the C wrapper's pgv_setup_<i>."""
+    fn = getattr(ctypes.CDLL(str(lib_path)), f"pgv_setup_{k.index}")
+    fn.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_size_t]
+    fn.restype = None
+    cols = [rounded[i.name][b] for i in k.inputs for b in i.fields]
+    inp = np.ascontiguousarray(np.stack(cols, axis=1) if cols else np.zeros((k.n, 1)),
+                               dtype=dtype)
+    nf = len(k.batch.raw.get("setup_fields") or [])
+    out = np.full((k.n, max(nf, 1)), np.nan, dtype=dtype)
+    fn(inp.ctypes.data, out.ctypes.data, k.n)
+    return out[:, :nf].T.astype(np.float64)

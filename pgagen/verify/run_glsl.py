@@ -1,0 +1,331 @@
+"""Verify stage, GLSL runner: glslangValidator on each variant alone and in the harness, then
+ONE compute shader and ONE dispatch per variant under moderngl (see NOTES.md for why the
+harness is flat); batch ``.comp`` shaders.
+"""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+
+from pgagen.verify.compare import compare
+from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, Kernel, VerifyRow, batch_row, batch_sym,
+                                 fail_row)
+from pgagen.verify.toolchain import (Built, Clock, attributed_rows, build_attributed, done,
+                                     first_lines, run_tool, usable_kernels)
+
+
+_GLSL_VERSION = {"glsl": "#version 430\n", "glsl_double": "#version 430\n",
+                 "glsl_es": "#version 310 es\nprecision highp float;\nprecision highp int;\n"}
+
+
+def glsl_layout(kernels: list[Kernel]) -> tuple[int, int]:
+    """(input stride, output stride) of the harness buffers: the largest over the kernels."""
+    return (max([k.in_stride for k in kernels] + [1]),
+            max([len(k.out_fields) for k in kernels] + [1]))
+
+
+def glsl_harness(kernels: list[Kernel], alg: AlgebraInfo, scalar: str) -> str:
+    """The compute shader main() that runs every kernel in ``kernels`` in one dispatch.
+
+    Invocation (x, y) evaluates kernel ``kernels[y]`` on its sample x.  Both buffers hold,
+    per kernel, ``pgv_n`` rows of a fixed stride (the largest input / output of the kernels).
+    The inputs are read and the outputs written once, outside the kernels; each kernel is a
+    top-level ``if (pgv_k == y)`` (no else, no switch), so the nesting depth stays 1 however
+    many kernels the shader holds (see NOTES.md: Mesa llvmpipe)."""
+    stride, ostride = glsl_layout(kernels)
+    lines = ["", "// ---- pgagen verify harness ----",
+             "layout(local_size_x = 64) in;",
+             f"layout(std430, binding = 0) readonly buffer PgvIn {{ {scalar} pgv_in[]; }};",
+             f"layout(std430, binding = 1) writeonly buffer PgvOut {{ {scalar} pgv_out[]; }};",
+             "uniform int pgv_n;",
+             "void main() {",
+             "    int pgv_i = int(gl_GlobalInvocationID.x);",
+             "    int pgv_k = int(gl_GlobalInvocationID.y);",
+             "    if (pgv_i >= pgv_n) return;",
+             f"    int pgv_b = (pgv_k * pgv_n + pgv_i) * {stride};",
+             f"    {scalar} pgv_x[{stride}];"]
+    lines += [f"    pgv_x[{c}] = pgv_in[pgv_b + {c}];" for c in range(stride)]
+    lines.append(f"    {scalar} pgv_nan = {scalar}(uintBitsToFloat(0x7fc00000u));")
+    lines.append(f"    {scalar} pgv_y[{ostride}];")
+    lines += [f"    pgv_y[{q}] = pgv_nan;" for q in range(ostride)]
+    for y, k in enumerate(kernels):
+        sym = k.raw["symbols"]["glsl"]
+        types = list(sym["input_types"])
+        otype = sym["output_type"]
+        lines.append(f"    if (pgv_k == {y}) {{  // {k.name}")
+        col = 0
+        for a, (t, inp) in enumerate(zip(types, k.inputs)):
+            lines.append(f"        {t} pgv_a{a};")
+            for b in inp.fields:
+                lines.append(f"        pgv_a{a}.{alg.field(b)} = pgv_x[{col}];")
+                col += 1
+        args = ", ".join(f"pgv_a{a}" for a in range(len(k.inputs)))
+        lines.append(f"        {otype} pgv_r = {sym['function']}({args});")
+        for q, b in enumerate(k.out_fields):
+            lines.append(f"        pgv_y[{q}] = pgv_r.{alg.field(b)};")
+        lines.append("    }")
+    lines.append(f"    int pgv_o = (pgv_k * pgv_n + pgv_i) * {ostride};")
+    lines += [f"    pgv_out[pgv_o + {q}] = pgv_y[{q}];" for q in range(ostride)]
+    lines.append("}")
+    return "\n".join(lines) + "\n"
+
+
+def _glslang(validator: str, source: str, clock: Clock | None = None) -> str | None:
+    r = run_tool([validator, "--stdin", "-S", "comp"], stdin=source, clock=clock)
+    if r.returncode == 0:
+        return None
+    return first_lines(r.stdout + "\n" + r.stderr)
+
+
+class GLContext:
+    """One moderngl standalone EGL context per verify run (created on first use)."""
+
+    def __init__(self):
+        self.ctx = None
+        self.error: str | None = None
+        self.tried = False
+
+    def get(self):
+        """The context (created on the first call), or None with ``error`` set."""
+        if not self.tried:
+            self.tried = True
+            try:
+                import moderngl  # noqa: PLC0415
+            except ImportError as exc:
+                self.error = f"toolchain missing: moderngl not installed ({exc})"
+                return None
+            try:
+                self.ctx = moderngl.create_context(standalone=True, backend="egl", require=430)
+            except Exception as exc:  # noqa: BLE001
+                self.error = (f"toolchain missing: no OpenGL 4.3 context from moderngl EGL "
+                              f"({type(exc).__name__}: {exc})")
+        return self.ctx
+
+    def release(self):
+        """Release the context if one was created."""
+        if self.ctx is not None:
+            try:
+                self.ctx.release()
+            except Exception:  # noqa: BLE001
+                pass
+            self.ctx = None
+
+
+def start_glsl(pool, variant: str, folder: Path, manifest: dict, kernels: list[Kernel],
+               alg: AlgebraInfo, clock: Clock) -> Callable[[], Built]:
+    """Start glslangValidator on the library alone and on library + harness (all kernels)
+    in ``pool``; returns the function that waits for them."""
+    scalar = "double" if variant == "glsl_double" else "float"
+    rel = manifest["files"][variant]
+    path = folder / rel
+    if not path.is_file():
+        return done(Built({k.name: fail_row(k, variant, f"GLSL file {rel} missing")
+                             for k in kernels}, []))
+    library = path.read_text()
+    rows, usable = usable_kernels(kernels, "glsl", "GLSL", variant)
+    if library.lstrip().startswith("#version"):
+        msg = f"{rel} has a #version line"
+        return done(Built({k.name: rows.get(k.name) or fail_row(k, variant, msg)
+                             for k in kernels}, []))
+    validator = shutil.which("glslangValidator")
+    header = _GLSL_VERSION[variant]
+    if validator is None:
+        return done(Built(rows, usable, library,
+                            ["toolchain missing: glslangValidator not found"]))
+    lib_job = pool.submit(_glslang, validator, header + library, clock)
+
+    def build(ks: list[Kernel], _syntax_only: bool) -> str | None:
+        return _glslang(validator, header + library + glsl_harness(ks, alg, scalar), clock)
+
+    def harness_job():
+        err = build(usable, False)
+        if err is not None and lib_job.result():
+            return None  # the library's own error is reported; no attribution needed
+        return build_attributed(usable, build, err)
+
+    harness = pool.submit(harness_job)
+
+    def finish() -> Built:
+        err = lib_job.result()
+        if err:
+            msg = f"library fails glslangValidator ({header.splitlines()[0]}): {err}"
+            return Built({k.name: rows.get(k.name) or fail_row(k, variant, msg) for k in kernels},
+                          [])
+        good = attributed_rows(rows, usable, variant, harness.result(),
+                                "harness fails glslangValidator: ")
+        return Built(rows, good, library)
+
+    return finish
+
+
+def run_glsl(variant: str, built: Built, runnable: list[Kernel], alg: AlgebraInfo,
+             gl: "GLContext", clock: Clock) -> dict:
+    """Run the validated harness (every kernel that passed glslangValidator, in one compute
+    shader and one dispatch) under moderngl; compare the runnable kernels."""
+    rows: dict[str, VerifyRow] = {}
+    todo = {id(k) for k in runnable}
+    if not any(id(k) in todo for k in built.good):
+        return rows
+    notes = built.notes
+    scalar = prec = "double" if variant == "glsl_double" else "float"
+    with clock("GL context"):
+        ctx = gl.get()
+    if ctx is None:
+        for k in built.good:
+            rows[k.name] = fail_row(k, variant, "; ".join(notes + [gl.error or "no GL context"]))
+        return rows
+    prefix = "#version 430\n" + ("precision highp float;\n" if variant == "glsl_es" else "")
+    dtype = np.float64 if scalar == "double" else np.float32
+    got, errors = _gl_dispatch(ctx, prefix + built.artefact, built.good, alg, scalar, dtype,
+                               clock)
+    for k in built.good:
+        if id(k) not in todo:
+            continue
+        if k.name in errors:
+            rows[k.name] = fail_row(k, variant, "; ".join(notes + [errors[k.name]]))
+            continue
+        row = compare(k, variant, prec, got[k.name], k.out_fields, alg)
+        if notes:
+            row = row._replace(ok=False, message="; ".join(notes) + "; " + row.message)
+        rows[k.name] = row
+    return rows
+
+
+def _gl_dispatch(ctx, prefix: str, kernels: list[Kernel], alg: AlgebraInfo, scalar: str,
+                 dtype, clock: Clock) -> tuple[dict, dict]:
+    """Compile one compute shader holding ``kernels`` and run it once.  If the driver
+    rejects it, the two halves are tried, down to single kernels, to name the culprits.
+
+    Returns ({kernel name: (fields, n) outputs}, {kernel name: error})."""
+    try:
+        with clock("GL compile"):
+            shader = ctx.compute_shader(prefix + glsl_harness(kernels, alg, scalar))
+    except Exception as exc:  # noqa: BLE001
+        if len(kernels) == 1:
+            return {}, {kernels[0].name: f"moderngl compile failed: {first_lines(str(exc))}"}
+        half = len(kernels) // 2
+        got, errors = _gl_dispatch(ctx, prefix, kernels[:half], alg, scalar, dtype, clock)
+        got2, errors2 = _gl_dispatch(ctx, prefix, kernels[half:], alg, scalar, dtype, clock)
+        return {**got, **got2}, {**errors, **errors2}
+    try:
+        with clock("GL run"):
+            return _run_compute(ctx, shader, kernels, dtype), {}
+    except Exception as exc:  # noqa: BLE001
+        return {}, {k.name: f"GL run failed: {exc}" for k in kernels}
+    finally:
+        shader.release()
+
+
+def _run_compute(ctx, shader, kernels: list[Kernel], dtype) -> dict:
+    """One dispatch of the harness: x = sample, y = kernel."""
+    stride, ostride = glsl_layout(kernels)
+    n = max([k.n for k in kernels] + [1])
+    inp = np.zeros((len(kernels), n, stride), dtype=dtype)
+    for y, k in enumerate(kernels):
+        if k.n and k.in_stride:
+            inp[y, :k.n, :k.in_stride] = k.packed_inputs()
+    out = np.full((len(kernels), n, ostride), np.nan, dtype=dtype)
+    bin_ = ctx.buffer(inp.tobytes())
+    bout = ctx.buffer(out.tobytes())
+    try:
+        bin_.bind_to_storage_buffer(0)
+        bout.bind_to_storage_buffer(1)
+        shader["pgv_n"].value = n
+        shader.run(group_x=(n + 63) // 64, group_y=len(kernels))
+        ctx.finish()
+        res = np.frombuffer(bout.read(), dtype=dtype).reshape(len(kernels), n, ostride)
+    finally:
+        bin_.release()
+        bout.release()
+    return {k.name: res[y, :k.n, :len(k.out_fields)].T.astype(np.float64)
+            for y, k in enumerate(kernels)}
+
+
+def run_glsl_batch(folder: Path, kernels: list[Kernel], alg: AlgebraInfo, gl: "GLContext",
+                   setup_source, why_no_setup: str, clock: Clock) -> dict:
+    """Run each batch compute shader (.comp) under moderngl: per sample i, the uniform
+    setup struct from sample i's setup inputs (rounded to float) and all n elements in the
+    SSBO; output i is compared (float tolerance)."""
+    lang = "glsl"
+    rows: dict[str, VerifyRow] = {}
+    for k in kernels:
+        sym = batch_sym(k, lang, BATCH_KEYS[lang])
+        if not sym or k.ref_error:
+            continue
+        bname = f"{k.name}_batch"
+        path = folder / sym["file"]
+        if not path.is_file():
+            rows[bname] = batch_row(fail_row(k, lang, f"GLSL batch file {sym['file']} missing"), k)
+            continue
+        if setup_source is None:
+            rows[bname] = batch_row(fail_row(k, lang, why_no_setup), k)
+            continue
+        with clock("GL context"):
+            ctx = gl.get()
+        if ctx is None:
+            rows[bname] = batch_row(fail_row(k, lang, gl.error or "no GL context"), k)
+            continue
+        rounded = {nm: {b: v.astype(np.float32).astype(np.float64) for b, v in d.items()}
+                   for nm, d in k.values.items()}
+        try:
+            setup = setup_source(k, rounded)
+        except Exception as exc:  # noqa: BLE001
+            rows[bname] = batch_row(fail_row(k, lang, f"setup for the uniform failed: "
+                                                    f"{type(exc).__name__}: {exc}"), k)
+            continue
+        fields = list(k.batch.raw.get("setup_fields") or [])
+        uni, count = sym.get("setup_uniform", "S"), sym.get("count_uniform", "n")
+        try:
+            with clock("GL compile"):
+                shader = ctx.compute_shader(path.read_text())
+        except Exception as exc:  # noqa: BLE001
+            rows[bname] = batch_row(fail_row(k, lang, f"moderngl compile of {sym['file']} "
+                                                    f"failed: {first_lines(str(exc))}"), k)
+            continue
+        try:
+            with clock("GL run"):
+                got = _run_batch_compute(ctx, shader, k, setup, fields, uni, count, sym)
+            rows[bname] = batch_row(compare(k, lang, "float", got, k.out_fields, alg), k)
+        except Exception as exc:  # noqa: BLE001
+            rows[bname] = batch_row(fail_row(k, lang, f"GL run failed: {type(exc).__name__}: "
+                                                    f"{exc}"), k)
+        finally:
+            shader.release()
+    return rows
+
+
+def _run_batch_compute(ctx, shader, k: Kernel, setup: np.ndarray, fields: list[str],
+                       uni: str, count: str, sym: dict) -> np.ndarray:
+    n = k.n
+    cols = [k.values[k.inputs[a].name][b] for a in k.batch.element for b in k.inputs[a].fields]
+    elems = np.ascontiguousarray(np.stack(cols, axis=1), dtype=np.float32)
+    width = max(len(k.out_fields), 1)
+    members = {}
+    for f in fields:
+        try:
+            members[f] = shader[f"{uni}.{f}"]
+        except KeyError:
+            pass  # optimized out by the driver: unused
+    bin_ = ctx.buffer(elems.tobytes())
+    bout = ctx.buffer(np.full((n, width), np.nan, dtype=np.float32).tobytes())
+    got = np.full((len(k.out_fields), n), np.nan)
+    try:
+        bin_.bind_to_storage_buffer(int(sym.get("in_binding", 0)))
+        bout.bind_to_storage_buffer(int(sym.get("out_binding", 1)))
+        shader[count].value = n
+        groups = (n + 63) // 64
+        for i in range(n):
+            for j, f in enumerate(fields):
+                if f in members:
+                    members[f].value = float(setup[j, i])
+            shader.run(group_x=groups)
+            res = np.frombuffer(bout.read(), dtype=np.float32).reshape(n, width)
+            got[:, i] = res[i, :len(k.out_fields)]
+    finally:
+        bin_.release()
+        bout.release()
+    return got

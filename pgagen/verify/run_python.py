@@ -1,0 +1,143 @@
+"""Verify stage, Python runner: import the emitted module by path and call it with numpy
+arrays and with plain floats.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import itertools
+import sys
+import warnings
+from pathlib import Path
+
+import numpy as np
+
+from pgagen.verify.compare import compare
+from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, Kernel, VerifyRow, batch_row, batch_sym,
+                                 fail_row)
+
+
+#: how many samples the Python module is also called on with plain floats
+PYTHON_SCALAR_CALLS = 3
+
+
+def python_setup_source(folder: Path, manifest: dict):
+    """setup(k, rounded values) -> (fields, n) via the Python module's <k>_setup, or None."""
+    rel = (manifest.get("files") or {}).get("python")
+    if not rel or not (folder / rel).is_file():
+        return None
+    state: dict = {}
+
+    def setup(k: Kernel, vals: dict) -> np.ndarray:
+        if "mod" not in state:
+            modname = f"_pgagen_verify_{next(_py_counter)}_{Path(rel).stem}"
+            try:
+                state["mod"] = import_python(folder / rel, modname)
+            finally:
+                sys.modules.pop(modname, None)
+        sym = k.batch.sym("python") or {}
+        fn = getattr(state["mod"], sym.get("setup", ""), None)
+        if fn is None:
+            raise ValueError(f"{rel} has no setup function {sym.get('setup')!r}")
+        args = [tuple(vals[k.inputs[a].name][b] for b in k.inputs[a].blades)
+                for a in k.batch.setup]
+        with np.errstate(all="ignore"):
+            res = tuple(fn(*args))
+        return np.stack([np.broadcast_to(np.asarray(r, dtype=np.float64), (k.n,))
+                         for r in res]) if res else np.zeros((0, k.n))
+
+    return setup
+
+
+_py_counter = itertools.count()
+
+
+def run_python(folder: Path, manifest: dict, kernels: list[Kernel],
+               alg: AlgebraInfo) -> list[VerifyRow]:
+    """Import the emitted Python module and check every kernel (and batch form) in it."""
+    lang = "python"
+    rel = manifest["files"]["python"]
+    path = folder / rel
+    if not path.is_file():
+        return [fail_row(k, lang, f"Python module {rel} missing") for k in kernels]
+    modname = f"_pgagen_verify_{next(_py_counter)}_{Path(rel).stem}"
+    try:
+        mod = import_python(path, modname)
+    except Exception as exc:  # noqa: BLE001
+        sys.modules.pop(modname, None)
+        return [fail_row(k, lang, f"cannot import {rel}: {type(exc).__name__}: {exc}")
+                for k in kernels]
+    rows = []
+    try:
+        for k in kernels:
+            sym = k.raw.get("symbols", {}).get("python")
+            if not sym or "function" not in sym:
+                rows.append(fail_row(k, lang, "no Python symbol in the manifest"))
+                continue
+            if sym.get("module") and sym["module"] != Path(rel).stem:
+                rows.append(fail_row(k, lang, f"module {sym['module']} is not {rel}"))
+                continue
+            fn = getattr(mod, sym["function"], None)
+            if fn is None:
+                rows.append(fail_row(k, lang, f"{rel} has no function {sym['function']}"))
+                continue
+            rows.append(_python_kernel(k, fn, alg))
+            bsym = batch_sym(k, lang, BATCH_KEYS[lang])
+            if bsym:
+                bfn = getattr(mod, bsym["batch"], None)
+                if bfn is None:
+                    rows.append(batch_row(fail_row(k, lang, f"{rel} has no function "
+                                                          f"{bsym['batch']}"), k))
+                    continue
+                order = k.batch.setup + k.batch.element
+
+                def batch_call(*args, _fn=bfn, _order=order):
+                    return _fn(*[args[a] for a in _order])
+
+                rows.append(batch_row(_python_kernel(k, batch_call, alg), k))
+    finally:
+        sys.modules.pop(modname, None)
+    return rows
+
+
+def import_python(path: Path, modname: str):
+    """Import the module at ``path`` under ``modname`` (registered in sys.modules)."""
+    spec = importlib.util.spec_from_file_location(modname, path)
+    mod = importlib.util.module_from_spec(spec)
+    sys.modules[modname] = mod
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def _python_kernel(k: Kernel, fn, alg: AlgebraInfo) -> VerifyRow:
+    lang = "python"
+    nb = len(k.out_blades)
+
+    def call(args, m):
+        with np.errstate(all="ignore"), warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            res = fn(*args)
+        res = tuple(res)
+        if len(res) != nb:
+            raise ValueError(f"returned {len(res)} values, output.blades has {nb}")
+        return np.stack([np.broadcast_to(np.asarray(r, dtype=np.float64), (m,)) for r in res]) \
+            if nb else np.zeros((0, m))
+
+    try:
+        args = [tuple(k.values[i.name][b] for b in i.blades) for i in k.inputs]
+        got = call(args, k.n)
+    except Exception as exc:  # noqa: BLE001
+        return fail_row(k, lang, f"call with numpy arrays failed: {type(exc).__name__}: {exc}")
+    m = min(PYTHON_SCALAR_CALLS, k.n)
+    sc = np.zeros((nb, m))
+    for j in range(m):
+        try:
+            args = [tuple(float(k.values[i.name][b][j]) for b in i.blades) for i in k.inputs]
+            sc[:, j] = call(args, 1)[:, 0]
+        except Exception as exc:  # noqa: BLE001
+            return fail_row(k, lang, f"call with floats failed: {type(exc).__name__}: {exc}")
+    got_all = np.concatenate([got, sc], axis=1)
+    index = np.concatenate([np.arange(k.n), np.arange(m)])
+    labels = k.labels + [f"{lab}, float call" for lab in k.labels[:m]]
+    return compare(k, lang, "double", got_all, k.out_blades, alg, labels=labels,
+                    sample_index=index)

@@ -1,0 +1,145 @@
+"""Verify stage, Rust runner: the file alone as a crate (``rustc --crate-type rlib``), a cdylib
+wrapper crate that includes it (kernels, ``offset_of!`` layouts, batch forms).
+"""
+
+from __future__ import annotations
+
+import itertools
+import shutil
+from pathlib import Path
+from typing import Callable
+
+from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, Kernel, batch_sym, fail_row, input_cols,
+                                 precision)
+from pgagen.verify.native import layout_len, start_wrapper
+from pgagen.verify.toolchain import Built, Clock, done, run_tool, usable_kernels
+
+
+def _rust_str(s: str) -> str:
+    return '"' + s.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def _rust_source(kernels: list[Kernel], alg: AlgebraInfo, path: Path, rtype: str) -> str:
+    lines = ["#![allow(non_snake_case, non_camel_case_types, unused, dead_code, "
+             "unused_attributes, clippy::all)]",
+             f"#[path = {_rust_str(str(path))}]",
+             "mod kernels;", ""]
+    for k in kernels:
+        sym = k.raw["symbols"]["rust"]
+        types = [f"kernels::{t}" for t in sym["input_types"]]
+        otype = f"kernels::{sym['output_type']}"
+        ki = k.index
+        lines.append("#[no_mangle]")
+        lines.append(f"pub unsafe extern \"C\" fn pgv_layout_{ki}(o: *mut usize) {{")
+        lines.append(f"    let o = core::slice::from_raw_parts_mut(o, {layout_len(k)});")
+        pos = 0
+        for t, inp in list(zip(types, [i.fields for i in k.inputs])) + [(otype, k.out_fields)]:
+            lines.append(f"    o[{pos}] = core::mem::size_of::<{t}>();")
+            pos += 1
+            for b in inp:
+                lines.append(f"    o[{pos}] = core::mem::offset_of!({t}, {alg.field(b)});")
+                pos += 1
+        lines.append("}")
+        stride = max(k.in_stride, 1)
+        nout = len(k.out_fields)
+        lines.append("#[no_mangle]")
+        lines.append(f"pub unsafe extern \"C\" fn pgv_kernel_{ki}(inp: *const {rtype}, "
+                     f"out: *mut {rtype}, n: usize) {{")
+        lines.append("    for i in 0..n {")
+        # raw pointers, not bounds-checked slices: a third less rustc time; the buffers
+        # are (n, stride) and (n, max(nout, 1)) arrays allocated by call_ctypes
+        lines.append(f"        let p = inp.add(i * {stride});")
+        col = 0
+        for a, (t, inp) in enumerate(zip(types, k.inputs)):
+            parts = []
+            for b in inp.fields:
+                parts.append(f"{alg.field(b)}: *p.add({col})")
+                col += 1
+            lines.append(f"        let a{a} = {t} {{ {', '.join(parts)} }};")
+        args = ", ".join(f"a{a}" for a in range(len(k.inputs)))
+        lines.append(f"        let r: {otype} = kernels::{sym['function']}({args});")
+        lines.append(f"        let q = out.add(i * {nout});")
+        for j, b in enumerate(k.out_fields):
+            lines.append(f"        *q.add({j}) = r.{alg.field(b)};")
+        lines.append("    }")
+        lines.append("}")
+        lines.append("")
+        if batch_sym(k, "rust", BATCH_KEYS["rust"]):
+            lines += _rust_batch_source(k, alg, types, otype, rtype)
+    return "\n".join(lines) + "\n"
+
+
+def _rust_batch_source(k: Kernel, alg: AlgebraInfo, types: list[str], otype: str,
+                       rtype: str) -> list[str]:
+    """pgv_batch_<i>: as the C one, through <k>_batch(setup..., &[Elem], &mut [Out])."""
+    sym, bt, ki = k.batch.sym("rust"), k.batch, k.index
+    cols = input_cols(k)
+    stride, nout = max(k.in_stride, 1), len(k.out_fields)
+    lines = ["#[no_mangle]",
+             f"pub unsafe extern \"C\" fn pgv_batch_{ki}(inp: *const {rtype}, el: *const "
+             f"{rtype}, tmp: *mut {rtype}, out: *mut {rtype}, n: usize) {{"]
+    eargs, off = [], 0
+    for a in bt.element:
+        lines.append(f"    let e{a}: &[{types[a]}] = core::slice::from_raw_parts("
+                     f"el.add(n * {off}) as *const {types[a]}, n);")
+        eargs.append(f"e{a}")
+        off += len(k.inputs[a].fields)
+    lines.append(f"    let t: &mut [{otype}] = core::slice::from_raw_parts_mut("
+                 f"tmp as *mut {otype}, n);")
+    lines.append("    for i in 0..n {")
+    lines.append(f"        let p = inp.add(i * {stride});")
+    for a in bt.setup:
+        parts = [f"{alg.field(b)}: *p.add({cols[a] + j})"
+                 for j, b in enumerate(k.inputs[a].fields)]
+        lines.append(f"        let a{a} = {types[a]} {{ {', '.join(parts)} }};")
+    args = [f"a{a}" for a in bt.setup] + eargs + ["&mut t[..]"]
+    lines.append(f"        kernels::{sym['batch']}({', '.join(args)});")
+    lines.append(f"        let q = out.add(i * {nout});")
+    for j, b in enumerate(k.out_fields):
+        lines.append(f"        *q.add({j}) = t[i].{alg.field(b)};")
+    lines += ["    }", "}", ""]
+    return lines
+
+
+def start_rust(pool, folder: Path, manifest: dict, kernels: list[Kernel], alg: AlgebraInfo,
+               tmp: Path, clock: Clock) -> Callable[[], Built]:
+    """Start the Rust builds (the file as a crate, the wrapper cdylib) in ``pool``; returns
+    the function that waits for them."""
+    lang = "rust"
+    rtype = "f32" if precision(manifest) == "float" else "f64"
+    rustc = shutil.which("rustc")
+    if rustc is None:
+        return done(Built({k.name: fail_row(k, lang, "toolchain missing: rustc not found")
+                             for k in kernels}, []))
+    path = (folder / manifest["files"]["rust"]).resolve()
+    if not path.is_file():
+        return done(Built({k.name: fail_row(k, lang, f"Rust file {manifest['files']['rust']} "
+                                                    f"missing") for k in kernels}, []))
+
+    def other_file(k, sym):
+        if sym.get("file") and (folder / sym["file"]).resolve() != path:
+            return f"Rust symbol file {sym['file']} is not files.rust"
+        return None
+
+    rows, usable = usable_kernels(kernels, "rust", "Rust", lang, other_file)
+    # 1. the file on its own as a crate
+    check_job = pool.submit(run_tool, [rustc, "--crate-type", "rlib", "--edition", "2021",
+                                   "--crate-name", "pgv_check", "-o",
+                                   str(tmp / "libpgv_check.rlib"), str(path)], clock=clock)
+    # 2. the wrapper cdylib (at the same time)
+    counter = itertools.count()
+    lib = tmp / "libpgv_rust.so"
+
+    def command(ks: list[Kernel], check_only: bool) -> list[str]:
+        i = next(counter)
+        src = tmp / f"rust_wrap_{i}.rs"
+        src.write_text(_rust_source(ks, alg, path, rtype))
+        if check_only:
+            return [rustc, "--crate-type", "rlib", "--edition", "2021", "--crate-name",
+                    f"pgv_w{i}", "--emit=metadata", "-o", str(tmp / f"pgv_w{i}.rmeta"), str(src)]
+        return [rustc, "--crate-type", "cdylib", "--edition", "2021", "-C", "opt-level=1",
+                "--crate-name", "pgv_rust", "-o", str(lib), str(src)]
+
+    return start_wrapper(pool, lang, kernels, rows, usable, check_job,
+                          "does not compile as a crate (rustc --crate-type rlib): ", command,
+                          tmp, lib, clock)
