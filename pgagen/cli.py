@@ -1,4 +1,5 @@
-"""The command line (DESIGN.md §8): table, derive, count, gen, build, verify, conventions.
+"""The command line (DESIGN.md §8): table, derive, count, gen, build, verify, conventions,
+serve.
 
 Every error ends with one line on stderr (``pgagen: error: ...``), exit status 2, and no
 file written.
@@ -47,11 +48,9 @@ def _batch_option(p: argparse.ArgumentParser) -> None:
                         "(comma-separated) are the per-element inputs (default: the last)")
 
 
-def _batch_of(args):
-    from pgagen.optimize.batch import compile_batch
-
-    element = [x for x in args.batch.split(",") if x] or None
-    return compile_batch(_spec(args, getattr(args, "name", "kernel")), element)
+def _batch_names(args) -> list[str] | None:
+    """--batch NAMES as a list (empty: the default per-element input), None without it."""
+    return None if args.batch is None else [x for x in args.batch.split(",") if x]
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -98,6 +97,19 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--points", type=int, default=1_000_000,
                    help="points per timing run (0: op counts only)")
     p.add_argument("--reps", type=int, default=15, help="timed runs per method (best kept)")
+    p = sub.add_parser("serve", help="the HTTP API and the playground (needs pgagen[serve])")
+    p.add_argument("--host", default="127.0.0.1")
+    p.add_argument("--port", type=int, default=8000)
+    p.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
+    p.add_argument("--timeout", type=float, default=20.0, help="seconds per request (20)")
+    p.add_argument("--memory-mb", type=int, default=2048, help="memory per worker, 0: none")
+    p.add_argument("--queue", type=int, default=64, help="waiting requests before 503")
+    p.add_argument("--max-body-kb", type=int, default=256, help="request body limit")
+    p.add_argument("--cache-mb", type=int, default=64, help="in-memory cache size")
+    p.add_argument("--cache-dir", default=None, help="also cache on disk in this folder")
+    p.add_argument("--cache-disk-mb", type=int, default=512, help="disk cache size")
+    p.add_argument("--log-level", default="warning",
+                   choices=("critical", "error", "warning", "info", "debug"))
     return ap
 
 
@@ -111,13 +123,17 @@ def main(argv: list[str] | None = None) -> int:
     except BrokenPipeError:
         return 0
     except (ValueError, OSError, RuntimeError, KeyError) as err:
-        from pgagen.frontend.expr import ExprError
-
-        msg = str(err).splitlines()[0] if str(err) else type(err).__name__
-        if isinstance(err, ExprError) and err.pos:
-            msg = f"{err.message} (at column {err.pos})"
-        print(f"pgagen: error: {msg}", file=sys.stderr)
+        print(f"pgagen: error: {error_message(err)}", file=sys.stderr)
         return 2
+
+
+def error_message(err: BaseException) -> str:
+    """The one-line message of an error (an ExprError names its column)."""
+    from pgagen.frontend.expr import ExprError
+
+    if isinstance(err, ExprError) and err.pos:
+        return f"{err.message} (at column {err.pos})"
+    return str(err).splitlines()[0] if str(err) else type(err).__name__
 
 
 # -- table -------------------------------------------------------------------------------------
@@ -178,20 +194,48 @@ def cmd_table(args) -> int:
 
 # -- derive / count / gen ------------------------------------------------------------------
 
-def _spec(args, name: str = "kernel"):
+def kernel_spec(expr: str, dim: int, inputs: list[str], assume: list[str],
+                profile: str = DEFAULT_PROFILE, name: str = "kernel"):
+    """The KernelSpec of ``EXPR --dim D --in ... --assume ... --profile P``."""
     from pgagen.derive.evaluate import parse_assumptions, parse_inputs
     from pgagen.optimize.kernel import KernelSpec
 
-    return KernelSpec(name, args.expr, args.dim, parse_inputs(args.inputs),
-                      parse_assumptions(args.assume), args.profile)
+    return KernelSpec(name, expr, dim, parse_inputs(inputs), parse_assumptions(assume), profile)
 
 
-def cmd_derive(args) -> int:
-    from pgagen.emit.printers import PythonPrinter
+def _spec(args, name: str = "kernel"):
+    return kernel_spec(args.expr, args.dim, args.inputs, args.assume, args.profile, name)
+
+
+def compile_request(spec, batch: list[str] | None = None):
+    """(kernel, batches): the compiled kernel and, with ``batch`` (per-element input names,
+    [] for the default), its setup/apply split as the one-element list ``render_library``
+    takes."""
     from pgagen.optimize.kernel import compile_kernel
 
-    k = compile_kernel(_spec(args))
+    if batch is None:
+        return compile_kernel(spec), []
+    from pgagen.optimize.batch import compile_batch
+
+    bk = compile_batch(spec, batch or None)
+    return bk.kernel, [bk]
+
+
+def count_table(kernel, batches=()) -> dict:
+    """What ``pgagen count --format json`` prints (with a batch split: setup, per_element)."""
+    if batches:
+        from pgagen.optimize.batch import batch_counts
+
+        return batch_counts(batches[0])
+    return {"naive": kernel.naive_ops, "optimized": kernel.ops}
+
+
+def derive_lines(k) -> list[str]:
+    """What ``pgagen derive`` prints: a header, then the program one assignment a line."""
+    from pgagen.emit.printers import PythonPrinter
+
     ctx = k.program.ctx                 # the program's variables (with extracted kernels)
+    spec = k.spec
 
     def ref(i):
         v = ctx.vars[i]
@@ -206,28 +250,35 @@ def cmd_derive(args) -> int:
 
     pr = Plain("double", ref, lambda t: f"t{t}", lambda i: f"d{i}")
     defs, outs = dict(k.program.defs), dict(k.program.outputs)
-    print(f"# {args.expr} in R({args.dim},0,1) [{args.profile}]; "
-          f"output {k.out_kind or 'custom'}: {', '.join(b.name for b in k.out_blades)}")
+    lines = [f"# {spec.expr} in R({spec.dim},0,1) [{spec.profile}]; "
+             f"output {k.out_kind or 'custom'}: {', '.join(b.name for b in k.out_blades)}"]
     for kind, key in k.program.schedule:
         if kind == "temp":
-            print(f"t{key} = {pr.expr(k.program.temps[key])}")
+            lines.append(f"t{key} = {pr.expr(k.program.temps[key])}")
         elif kind == "def":
-            print(f"d{key} = {pr.expr(defs[key])}")
+            lines.append(f"d{key} = {pr.expr(defs[key])}")
         else:
-            print(f"{key} = {pr.expr(outs[key])}")
+            lines.append(f"{key} = {pr.expr(outs[key])}")
+    return lines
+
+
+def gen_files(kernel, batches, langs: list[str], scalar: str = "double",
+              prefix: str | None = None) -> dict[str, str]:
+    """File name -> text, exactly what ``pgagen gen`` writes."""
+    from pgagen.emit.library import render_library
+
+    return render_library([kernel], prefix or f"pga{kernel.spec.dim}d", langs, scalar, "gen",
+                          batches)
+
+
+def cmd_derive(args) -> int:
+    k, _ = compile_request(_spec(args))
+    print("\n".join(derive_lines(k)))
     return 0
 
 
 def cmd_count(args) -> int:
-    from pgagen.optimize.kernel import compile_kernel
-
-    if args.batch is not None:
-        from pgagen.optimize.batch import batch_counts
-
-        table = batch_counts(_batch_of(args))
-    else:
-        k = compile_kernel(_spec(args))
-        table = {"naive": k.naive_ops, "optimized": k.ops}
+    table = count_table(*compile_request(_spec(args), _batch_names(args)))
     if args.format == "json":
         print(json.dumps(table))
         return 0
@@ -239,14 +290,11 @@ def cmd_count(args) -> int:
 
 
 def cmd_gen(args) -> int:
-    from pgagen.emit.library import render_library, write_atomically
-    from pgagen.optimize.kernel import compile_kernel
+    from pgagen.emit.library import write_atomically
 
     langs = [x.strip() for x in args.lang.split(",") if x.strip()]
-    batches = [_batch_of(args)] if args.batch is not None else []
-    k = batches[0].kernel if batches else compile_kernel(_spec(args, args.name))
-    prefix = args.prefix or f"pga{args.dim}d"
-    files = render_library([k], prefix, langs, args.scalar, "gen", batches)
+    k, batches = compile_request(_spec(args, args.name), _batch_names(args))
+    files = gen_files(k, batches, langs, args.scalar, args.prefix)
     out = write_atomically(files, args.out)
     print(f"wrote {', '.join(sorted(files))} to {out}")
     return 0
@@ -300,6 +348,12 @@ def cmd_bench(args) -> int:
     return main_bench(args)
 
 
-COMMANDS = {"table": cmd_table, "derive": cmd_derive, "count": cmd_count, "gen": cmd_gen,
+def cmd_serve(args) -> int:
+    from pgagen.serve import main_serve
+
+    return main_serve(args)
+
+
+COMMANDS = {"serve": cmd_serve, "table": cmd_table, "derive": cmd_derive, "count": cmd_count, "gen": cmd_gen,
             "build": cmd_build, "verify": cmd_verify, "bench": cmd_bench,
             "conventions": cmd_conventions}

@@ -62,11 +62,17 @@ class SpecError(ValueError):
 
 def load_spec(path: str | os.PathLike) -> tuple[dict, list[tuple[KernelSpec, bool]]]:
     """(library table, [(kernel spec, required)]) — required=False for generated ones."""
-    p = Path(path)
     try:
-        data = tomllib.loads(p.read_text(encoding="utf-8"))
+        text = Path(path).read_text(encoding="utf-8")
     except FileNotFoundError:
         raise SpecError(f"spec file not found: {path}") from None
+    return parse_spec(text, path)
+
+
+def parse_spec(text: str | dict, path: str | os.PathLike = "spec.toml"):
+    """load_spec of TOML text (or of its tables as a dict); ``path`` only names it."""
+    try:
+        data = text if isinstance(text, dict) else tomllib.loads(text)
     except tomllib.TOMLDecodeError as err:
         raise SpecError(f"{path}: {err}") from None
     lib = data.get("library")
@@ -172,20 +178,27 @@ def _progress(stream, i: int, n: int, name: str) -> None:
         stream.write(f"[{i}/{n}] compiled\n")
 
 
-def build_library(path: str | os.PathLike, out: str | None = None, progress=sys.stderr):
-    from pgagen.emit.library import render_library, write_atomically
-
-    lib, specs = load_spec(path)
-    kernels, skipped = compile_all(specs, progress)
-    langs = lib.get("langs", ["c", "rust", "glsl", "python"])
+def library_files(lib: dict, specs, command: str, progress=None, jobs: int | None = None):
+    """(file name -> text, skipped kernel names): what ``pgagen build`` writes for a spec."""
+    from pgagen.emit.library import render_library
     from pgagen.optimize.batch import compile_batch
 
+    kernels, skipped = compile_all(specs, progress, jobs)
+    langs = lib.get("langs", ["c", "rust", "glsl", "python"])
     batches = [compile_batch(k.spec, lib["_batch"][k.spec.name], kernel=k)
                for k in kernels if k.spec.name in lib.get("_batch", {})]
     files = render_library(kernels, lib["name"], langs, lib.get("scalar", "double"),
-                           f"build {Path(path).name}", batches)
+                           command, batches)
+    return files, skipped
+
+
+def build_library(path: str | os.PathLike, out: str | None = None, progress=sys.stderr):
+    from pgagen.emit.library import write_atomically
+
+    lib, specs = load_spec(path)
+    files, skipped = library_files(lib, specs, f"build {Path(path).name}", progress)
     target = Path(out) if out else Path(path).resolve().parent / lib.get("out", lib["name"])
     if progress is not None and skipped:
         progress.write(f"skipped {len(skipped)} identically-zero kernels: "
                        f"{', '.join(skipped)}\n")
-    return write_atomically(files, target), len(kernels)
+    return write_atomically(files, target), len(specs) - len(skipped)

@@ -1,0 +1,32 @@
+"""``pgagen serve``: the HTTP API and the playground (DESIGN.md §9).
+
+Needs the ``serve`` extra (``pip install -e '.[serve]'``: fastapi, uvicorn, pygments); the
+command line imports this package only for ``pgagen serve``.
+"""
+
+from __future__ import annotations
+
+import sys
+
+
+def main_serve(args) -> int:
+    """Run the app on uvicorn with the options of ``pgagen serve``."""
+    try:
+        import uvicorn
+
+        from pgagen.serve.app import ServeConfig, create_app
+    except ImportError as err:
+        raise RuntimeError(f"pgagen serve needs the serve extra ({err.name} is missing): "
+                           "pip install 'pgagen[serve]'") from None
+    if args.workers < 1 or args.timeout <= 0 or args.queue < 0:
+        raise ValueError("--workers and --timeout must be positive, --queue at least 0")
+    cfg = ServeConfig(workers=args.workers, timeout=args.timeout,
+                      memory_mb=args.memory_mb or None, max_queue=args.queue,
+                      max_body_kb=args.max_body_kb, cache_mb=args.cache_mb,
+                      cache_dir=args.cache_dir, cache_disk_mb=args.cache_disk_mb)
+    app = create_app(cfg)
+    print(f"pgagen serve: http://{args.host}:{args.port}/ ({cfg.workers} workers, "
+          f"{cfg.timeout:g} s budget)", file=sys.stderr, flush=True)
+    uvicorn.run(app, host=args.host, port=args.port, log_level=args.log_level,
+                access_log=args.log_level in ("info", "debug"))
+    return 0

@@ -1,0 +1,345 @@
+"""The ASGI app (FastAPI): the /v1 API, the playground page and its assets (DESIGN.md §9).
+
+Requests are validated here, looked up in the cache, and otherwise run by the worker pool;
+identical requests in flight share one job.  The app process itself never derives anything.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import threading
+import time
+from contextlib import asynccontextmanager
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Literal
+
+from fastapi import FastAPI, Query, Request
+from fastapi.exceptions import RequestValidationError
+from fastapi.responses import HTMLResponse, JSONResponse, Response
+from fastapi.staticfiles import StaticFiles
+from pydantic import BaseModel, ConfigDict, Field
+from starlette.exceptions import HTTPException as StarletteHTTPException
+
+from pgagen import __version__
+from pgagen.core.profiles import DEFAULT_PROFILE, PROFILES
+from pgagen.serve.cache import Cache, cache_key, engine_id
+from pgagen.serve.jobs import Reply, error_reply
+from pgagen.serve.pool import QueueFull, WorkerPool
+
+STATIC = Path(__file__).resolve().parent / "static"
+LANGS = ("c", "rust", "glsl", "python")      # fallback; the emitter's own list wins
+MAX_EXPR = 4000
+
+
+@dataclass
+class ServeConfig:
+    workers: int = 2
+    timeout: float = 20.0            # seconds of work per request
+    memory_mb: int | None = 2048     # RLIMIT_AS of each worker
+    max_queue: int = 64              # waiting jobs before 503
+    max_body_kb: int = 256           # request body limit (413 beyond)
+    cache_mb: int = 64
+    cache_dir: str | None = None
+    cache_disk_mb: int = 512
+    warm: bool = True
+
+
+def emitter_langs() -> tuple[str, ...]:
+    try:
+        from pgagen.emit.library import LANGS as langs
+        return tuple(langs)
+    except ImportError:
+        return LANGS
+
+
+# -- request models (field names mirror the CLI flags) ---------------------------------------
+
+class KernelRequest(BaseModel):
+    """One expression with typed inputs: what ``pgagen count/derive`` take."""
+    model_config = ConfigDict(extra="forbid", json_schema_extra={"examples": [{
+        "expr": "M >> P", "dim": 3, "inputs": ["M:motor", "P:point"],
+        "assumptions": ["M:normalized", "P:unit"]}]})
+    expr: str = Field(max_length=MAX_EXPR, description="expression, e.g. 'M >> P'")
+    dim: int = Field(description="Euclidean dimension d of R(d,0,1)")
+    inputs: list[str] = Field(default=[], max_length=64, description="NAME:KIND (--in)")
+    assumptions: list[str] = Field(default=[], max_length=64,
+                                   description="NAME:normalized|unit (--assume)")
+    profile: str = Field(default=DEFAULT_PROFILE, description="sign-convention profile")
+    batch: bool | list[str] | None = Field(
+        default=None, description="setup/apply split (--batch): true, or per-element inputs")
+    timeout: float | None = Field(default=None, gt=0,
+                                  description="seconds (capped by the server's budget)")
+
+
+class GenRequest(KernelRequest):
+    """What ``pgagen gen`` takes, plus server-side verification and highlighting."""
+    model_config = ConfigDict(extra="forbid", json_schema_extra={"examples": [{
+        "expr": "M >> P", "dim": 3, "inputs": ["M:motor", "P:point"],
+        "assumptions": ["M:normalized", "P:unit"], "langs": ["c", "python"], "verify": True}]})
+    langs: list[str] = Field(default_factory=lambda: list(emitter_langs()), max_length=16)
+    scalar: Literal["float", "double"] = "double"
+    name: str = Field(default="kernel", max_length=64, description="kernel name (--name)")
+    prefix: str | None = Field(default=None, max_length=64, description="--prefix")
+    verify: bool = Field(default=False, description="run `pgagen verify` on these files")
+    samples: int = Field(default=64, ge=1, le=1024, description="verification samples")
+    highlight: bool = Field(default=False, description="add Pygments HTML of each file")
+
+
+class BuildRequest(BaseModel):
+    """A spec as TOML text or as its tables (the JSON form of the same TOML)."""
+    model_config = ConfigDict(extra="forbid")
+    spec: str | dict[str, Any]
+    filename: str = Field(default="spec.toml", max_length=64,
+                          description="the spec's file name, as `pgagen build NAME` shows it")
+    timeout: float | None = Field(default=None, gt=0)
+
+
+def canonical(model: BaseModel) -> dict:
+    """The request with every default filled in, without the budget (not part of the key)."""
+    return model.model_dump(exclude={"timeout"})
+
+
+# -- the body limit and server timing (plain ASGI, outermost) ---------------------------------
+
+class _TooLarge(Exception):
+    pass
+
+
+class Guard:
+    """413 for a request body over ``max_bytes`` (declared or streamed); a ``Server-Timing``
+    header with the time the app spent on the request."""
+
+    def __init__(self, app, max_bytes: int):
+        self.app, self.max_bytes = app, max_bytes
+
+    async def __call__(self, scope, receive, send):
+        if scope["type"] != "http":
+            return await self.app(scope, receive, send)
+        t0 = time.perf_counter()
+        started = False
+        for k, v in scope.get("headers", []):
+            if k == b"content-length" and v.isdigit() and int(v) > self.max_bytes:
+                return await self._too_large(send)
+        seen = 0
+
+        async def limited_receive():
+            nonlocal seen
+            msg = await receive()
+            if msg["type"] == "http.request":
+                seen += len(msg.get("body", b""))
+                if seen > self.max_bytes:
+                    raise _TooLarge
+            return msg
+
+        async def timed_send(msg):
+            nonlocal started
+            if msg["type"] == "http.response.start":
+                started = True
+                ms = (time.perf_counter() - t0) * 1000
+                msg = dict(msg, headers=list(msg.get("headers", [])) + [
+                    (b"server-timing", f"app;dur={ms:.3f}".encode())])
+            await send(msg)
+
+        try:
+            await self.app(scope, limited_receive, timed_send)
+        except _TooLarge:
+            if not started:
+                await self._too_large(send)
+
+    async def _too_large(self, send):
+        r = error_reply(413, "too_large", f"request body over {self.max_bytes // 1024} KiB")
+        await send({"type": "http.response.start", "status": 413,
+                    "headers": [(b"content-type", r.content_type.encode()),
+                                (b"content-length", str(len(r.body)).encode())]})
+        await send({"type": "http.response.body", "body": r.body})
+
+
+# -- the app ----------------------------------------------------------------------------------
+
+class Service:
+    """The pool, the cache and the jobs in flight (keyed like the cache)."""
+
+    def __init__(self, cfg: ServeConfig):
+        self.cfg = cfg
+        self.pool = WorkerPool(cfg.workers, cfg.timeout, cfg.memory_mb, cfg.max_queue,
+                               cfg.warm)
+        self.cache = Cache(cfg.cache_mb << 20, cfg.cache_dir, cfg.cache_disk_mb << 20)
+        self.inflight: dict[str, Any] = {}
+        self.lock = threading.RLock()
+
+    async def run(self, op: str, req: dict, timeout: float | None) -> Response:
+        key = cache_key(op, req)
+        hit = self.cache.get(key)
+        if hit is not None:
+            return _response(hit, "hit")
+        with self.lock:
+            fut = self.inflight.get(key)
+            state = "shared" if fut is not None else "miss"
+            if fut is None:
+                try:
+                    fut = self.pool.submit(op, req, timeout)
+                except QueueFull as err:
+                    return _response(error_reply(503, "busy", str(err)), "miss",
+                                     {"Retry-After": "1"})
+                self.inflight[key] = fut
+                fut.add_done_callback(lambda f: self._done(key, f))
+        reply = await asyncio.shield(asyncio.wrap_future(fut))
+        return _response(reply, state)
+
+    def _done(self, key: str, fut) -> None:
+        with self.lock:
+            self.inflight.pop(key, None)
+        if fut.cancelled() or fut.exception() is not None:
+            return
+        reply = fut.result()
+        if reply.status in (200, 400):       # deterministic: cache; budgets and 5xx: not
+            self.cache.put(key, reply)
+
+
+def _response(r: Reply, cache_state: str, extra: dict | None = None) -> Response:
+    headers = {**r.headers, "X-Cache": cache_state, **(extra or {})}
+    return Response(content=r.body, status_code=r.status, media_type=r.content_type,
+                    headers=headers)
+
+
+def _error(status: int, code: str, message: str) -> JSONResponse:
+    return JSONResponse({"error": {"code": code, "message": message, "column": None}},
+                        status_code=status)
+
+
+def create_app(cfg: ServeConfig | None = None) -> FastAPI:
+    cfg = cfg or ServeConfig()
+    svc = Service(cfg)
+
+    @asynccontextmanager
+    async def lifespan(app):
+        await asyncio.get_running_loop().run_in_executor(None, svc.pool.start)
+        try:
+            yield
+        finally:
+            await asyncio.get_running_loop().run_in_executor(None, svc.pool.close)
+
+    app = FastAPI(title="pgagen", version=__version__, lifespan=lifespan,
+                  openapi_url="/v1/openapi.json", docs_url=None, redoc_url=None,
+                  description="Derive, count, emit and verify PGA kernels (DESIGN.md §9). "
+                              "Errors are {\"error\": {\"code\", \"message\", \"column\"}}.")
+    app.state.service = svc
+    app.add_middleware(Guard, max_bytes=cfg.max_body_kb * 1024)
+
+    @app.exception_handler(RequestValidationError)
+    async def _invalid(request, exc: RequestValidationError):
+        errs = exc.errors()
+        first = errs[0] if errs else {"loc": (), "msg": "invalid request"}
+        where = ".".join(str(x) for x in first.get("loc", ()) if x != "body")
+        return _error(400, "invalid_request", f"{where}: {first['msg']}" if where
+                      else first["msg"])
+
+    @app.exception_handler(StarletteHTTPException)
+    async def _http(request, exc: StarletteHTTPException):
+        code = {404: "not_found", 405: "method_not_allowed"}.get(exc.status_code, "http")
+        return _error(exc.status_code, code, str(exc.detail))
+
+    @app.post("/v1/count", tags=["kernels"])
+    async def count(body: KernelRequest):
+        """Operation counts, naive vs optimized (with ``batch``: setup and per element), as
+        ``pgagen count --format json`` prints them."""
+        return await svc.run("count", canonical(body), body.timeout)
+
+    @app.post("/v1/derive", tags=["kernels"])
+    async def derive(body: KernelRequest):
+        """The derived program (what ``pgagen derive`` prints, one line each), the counts and
+        the output kind."""
+        return await svc.run("derive", canonical(body), body.timeout)
+
+    @app.post("/v1/gen", tags=["kernels"])
+    async def gen(body: GenRequest):
+        """The sources ``pgagen gen`` writes (file name -> text), the manifest, counts and
+        program; with ``verify`` the verifier's report on exactly these files."""
+        return await svc.run("gen", canonical(body), body.timeout)
+
+    @app.post("/v1/build", tags=["kernels"], response_class=Response, openapi_extra={
+        "requestBody": {"content": {
+            "application/json": {"schema": BuildRequest.model_json_schema()},
+            "application/toml": {"schema": {"type": "string"}}}, "required": True},
+        "responses": {"200": {"content": {"application/zip": {}},
+                              "description": "the library's files (zip)"}}})
+    async def build(request: Request, filename: str = Query("spec.toml", max_length=64)):
+        """A spec (JSON ``{"spec": TOML text or tables, "filename"}``, or the TOML itself as
+        ``application/toml``) -> a zip of the files ``pgagen build`` writes (same bytes)."""
+        raw = await request.body()
+        if request.headers.get("content-type", "").split(";")[0].strip() == "application/json":
+            try:
+                body = BuildRequest.model_validate_json(raw)
+            except ValueError as err:
+                msg = str(err).splitlines()
+                return _error(400, "invalid_request", msg[-1].strip() if msg else "bad JSON")
+        else:
+            try:
+                body = BuildRequest(spec=raw.decode("utf-8"), filename=filename)
+            except (UnicodeDecodeError, ValueError):
+                return _error(400, "invalid_request", "the spec is not UTF-8 text")
+        return await svc.run("build", canonical(body), body.timeout)
+
+    @app.get("/v1/table", tags=["algebra"])
+    async def table(dim: int, product: str = "gp", profile: str = DEFAULT_PROFILE):
+        """``pgagen table --format json``: basis in grade order and product cells."""
+        return await svc.run("table", {"dim": dim, "product": product, "profile": profile},
+                             None)
+
+    @app.get("/v1/conventions", tags=["algebra"])
+    async def conventions(dims: str = "1-6", profile: list[str] = Query(default=[]),
+                          check: list[str] = Query(default=[])):
+        """``pgagen conventions --format json``: identity checks per profile and dimension."""
+        return await svc.run("conventions", {"dims": dims, "profiles": profile,
+                                             "checks": check}, None)
+
+    @app.get("/v1/conventions/compare", tags=["algebra"])
+    async def compare(to: str, from_: str = Query(DEFAULT_PROFILE, alias="from"),
+                      dims: str = "3"):
+        """``pgagen conventions --compare FROM TO --format json``: sign differences of
+        ``to`` relative to ``from`` and the coefficient map per kind."""
+        return await svc.run("compare", {"from": from_, "to": to, "dims": dims}, None)
+
+    @app.get("/v1/health", tags=["service"])
+    async def health():
+        pool = svc.pool.status()
+        ok = pool["alive"] > 0
+        return JSONResponse({"status": "ok" if ok else "starting", "pool": pool,
+                             "cache": svc.cache.status()}, status_code=200 if ok else 503)
+
+    @app.get("/v1/version", tags=["service"])
+    async def version():
+        return {"pgagen": __version__, "engine": engine_id(), "api": "v1"}
+
+    @app.get("/v1/options", tags=["service"])
+    async def options():
+        """What the playground offers: profiles, kinds per dimension, languages, limits."""
+        return _options(cfg)
+
+    @app.get("/", response_class=HTMLResponse, include_in_schema=False)
+    async def index():
+        return HTMLResponse((STATIC / "index.html").read_text(encoding="utf-8"))
+
+    @app.get("/static/pygments.css", include_in_schema=False)
+    async def pygments_css():
+        from pgagen.serve.highlight import stylesheet
+
+        return Response(stylesheet(), media_type="text/css")
+
+    app.mount("/static", StaticFiles(directory=STATIC), name="static")
+    return app
+
+
+def _options(cfg: ServeConfig) -> dict:
+    from pgagen.cli import PRODUCTS, _CONVENTION_CHECKS
+    from pgagen.core.kinds import kind_names
+    from pgagen.core.algebra import MAX_DIM
+
+    dims = list(range(1, MAX_DIM))
+    return {"version": __version__, "profiles": list(PROFILES), "default_profile":
+            DEFAULT_PROFILE, "dims": dims, "kinds": {str(d): kind_names(d) for d in dims},
+            "assumptions": ["normalized", "unit"], "langs": list(emitter_langs()),
+            "products": list(PRODUCTS), "checks": list(_CONVENTION_CHECKS),
+            "limits": {"timeout_s": cfg.timeout, "memory_mb": cfg.memory_mb,
+                       "max_body_kb": cfg.max_body_kb, "max_expr": MAX_EXPR}}

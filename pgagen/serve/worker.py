@@ -1,0 +1,65 @@
+"""A worker process of ``pgagen serve`` (started by :mod:`pgagen.serve.pool`).
+
+``python -m pgagen.serve.worker MEMORY_MB WARM``: reads (op, request) messages on stdin and
+writes (Reply, still_alive) messages on stdout (multiprocessing connection framing); its own
+prints go to stderr.  Exits when stdin closes, or after running out of memory.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+from multiprocessing.connection import Connection
+
+
+def _limit_memory(memory_mb: int) -> None:
+    if memory_mb > 0:
+        import resource
+
+        limit = memory_mb << 20
+        resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+
+
+def _warm_up() -> None:
+    """Import the engine and fill its caches, so the first request is as fast as the rest."""
+    from pgagen.core.profiles import DEFAULT_PROFILE
+    from pgagen.serve.jobs import execute
+
+    execute("gen", {"expr": "M >> P", "dim": 3, "inputs": ["M:motor", "P:point"],
+                    "assumptions": ["M:normalized", "P:unit"], "profile": DEFAULT_PROFILE,
+                    "batch": None, "name": "kernel", "langs": ["c", "rust", "glsl", "python"],
+                    "scalar": "double", "prefix": None, "highlight": True})
+
+
+def main(argv: list[str]) -> int:
+    memory_mb, warm = int(argv[0]), argv[1] == "1"
+    jobs_in = Connection(os.dup(0), writable=False)
+    replies = Connection(os.dup(1), readable=False)
+    os.dup2(2, 1)                                 # stray prints must not reach the pipe
+    _limit_memory(memory_mb)
+    from pgagen.serve.jobs import error_reply, execute
+
+    if warm:
+        try:
+            _warm_up()
+        except Exception:                         # a broken engine shows on the first job
+            pass
+    replies.send("ready")
+    while True:
+        try:
+            op, req = jobs_in.recv()
+        except (EOFError, OSError):
+            return 0
+        try:
+            replies.send((execute(op, req), True))
+        except MemoryError:
+            replies.send((error_reply(422, "budget", "the request ran past the memory budget "
+                                                     f"of {memory_mb} MiB"), False))
+            return 1                              # a fresh process replaces this one
+        except Exception as err:                  # an engine bug: say so, keep serving
+            text = str(err).splitlines()[0] if str(err) else ""
+            replies.send((error_reply(500, "internal", f"{type(err).__name__}: {text}"), True))
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
