@@ -92,11 +92,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("dir", metavar="DIR")
     p.add_argument("--lang", default=None)
     p.add_argument("--samples", type=int, default=64)
-    p = sub.add_parser("bench", help="op counts vs published targets; C timings vs 3x4 affine")
-    p.add_argument("--format", default="text", choices=("text", "json"))
-    p.add_argument("--points", type=int, default=1_000_000,
-                   help="points per timing run (0: op counts only)")
-    p.add_argument("--reps", type=int, default=15, help="timed runs per method (best kept)")
+    p = sub.add_parser("bench", help="C/Rust/Python timings vs the SoA affine loop; op counts")
+    from pgagen.bench import add_arguments as bench_arguments
+
+    bench_arguments(p)
     p = sub.add_parser("serve", help="the HTTP API and the playground (needs pgagen[serve])")
     p.add_argument("--host", default="127.0.0.1")
     p.add_argument("--port", type=int, default=8000)

@@ -1,6 +1,9 @@
-"""`pgagen bench` (issue 5): structure of its json, and its counts = those of `pgagen count`.
+"""`pgagen bench` (issues 5, 14): structure of its json, the rows' agreement and ratios, and
+its counts = those of `pgagen count`.
 
-No timing is asserted: only that the three C loops ran, gave positive times and agreed.
+No timing is asserted (speed targets live in bench/, not in tests): only that every row ran
+in every language, gave positive finite times, agreed with the other forms of the same work,
+and that each ratio is its time over the C float SoA affine loop of the same run.
 """
 
 from __future__ import annotations
@@ -13,10 +16,15 @@ import sys
 
 import pytest
 
-from pgagen.bench import STATUSES, format_text
+from pgagen.bench import load
 from pgagen.cli import main
 
-POINTS = 20000
+STATUSES = load("counts").STATUSES
+format_text = load("harness").format_text
+ROWS = {"affine_soa", "points_batch", "points_single", "motor_per_point", "motor_motor",
+        "motor_motor_chain", "lines_batch", "lines_single", "planes_batch"}
+PY_ROWS = {"points_batch", "motor_per_point", "motor_motor", "lines_batch", "planes_batch"}
+TIMING_KEYS = {"row", "lang", "scalar", "n", "ns", "ratio", "spread"}
 
 #: the published anchors (DESIGN.md §6, issue 5), typed here a second time
 ANCHORS = {
@@ -49,8 +57,9 @@ NOT_COMPARED = {"mul", "add", "neg", "div", "sqrt", "select"}
 def result() -> dict:
     if shutil.which("gcc") is None:
         pytest.skip("gcc not installed")
-    done = subprocess.run([sys.executable, "-m", "pgagen", "bench", "--points", str(POINTS),
-                           "--format", "json"], capture_output=True, text=True, timeout=300)
+    done = subprocess.run([sys.executable, "-m", "pgagen", "bench", "--quick", "--reps", "1",
+                           "--no-generation", "--format", "json"],
+                          capture_output=True, text=True, timeout=600)
     assert done.returncode == 0, done.stderr
     return json.loads(done.stdout)
 
@@ -62,7 +71,7 @@ def _value(ops, key):
 
 
 def test_count_rows_structure(result):
-    assert set(result) == {"counts", "timings"}
+    assert {"rows", "counts", "machine"} <= set(result)
     rows = result["counts"]
     ids = [r["id"] for r in rows]
     assert len(ids) == len(set(ids))
@@ -125,38 +134,53 @@ def test_count_rows_agree_with_pgagen_count(result, capsys):
             assert "per_element" not in counted
 
 
-def test_timings_structure(result):
-    t = result["timings"]
-    assert t["points"] == POINTS and t["reps"] >= 1
-    assert t["builds"][0] == "-O2 -std=c99"
-    assert all(b.startswith("-O2 -std=c99") for b in t["builds"])
-    assert t["kernel"]["per_element"]["mul"] == 9 and t["kernel"]["per_element"]["add"] == 9
-    assert len(t["motor"]) == 8
-    assert abs(sum(x * x for x in t["motor"][:4]) - 1) < 1e-12      # a normalized motor
-    res = t["results"]
-    assert sorted((r["build"], r["scalar"]) for r in res) == sorted(
-        (b, s) for b in t["builds"] for s in ("float", "double"))
-    for r in res:
-        assert r["points"] == POINTS
-        ns = r["ns_per_point"]
-        assert set(ns) == {"single", "batch", "affine"}
-        assert all(v > 0 and math.isfinite(v) for v in ns.values())
-        for k in ("single", "batch"):
-            assert r["ratio_to_affine"][k] == pytest.approx(ns[k] / ns["affine"])
-            assert r["max_diff"][k] <= r["tolerance"]
-        # equal work: the same points came out of all three loops
-        c = r["checksum"]
-        assert c["single"] == pytest.approx(c["affine"], rel=1e-4)
-        assert c["batch"] == pytest.approx(c["affine"], rel=1e-4)
-        assert len(r["samples"]) == 3 and r["reference_error"] <= r["tolerance"]
-        assert r["agree"]
-    assert t["agree"]
+def test_timing_rows(result):
+    rows = result["rows"]
+    langs = {r["lang"] for r in rows}
+    assert {"c", "numpy", "python"} <= langs
+    if shutil.which("rustc"):
+        assert "rust" in langs
+    for lang in langs - {"numpy", "python"}:
+        for scalar in ("float", "double"):
+            got = {r["row"] for r in rows if r["lang"] == lang and r["scalar"] == scalar}
+            assert got >= ROWS, (lang, scalar, ROWS - got)
+    for scalar in ("float", "double"):
+        assert {r["row"] for r in rows if r["lang"] == "python"
+                and r["scalar"] == scalar} >= PY_ROWS
+        assert any(r["lang"] == "numpy" and r["row"] == "points_batch"
+                   and r["scalar"] == scalar for r in rows)
+    ref = [r for r in rows if r["row"] == "affine_soa" and r["lang"] == "c"
+           and r["scalar"] == "float" and r["flags"] == "native"]
+    assert len(ref) == 1 and ref[0]["ratio"] == 1.0
+    for r in rows:
+        assert TIMING_KEYS <= set(r), r
+        assert r["row"] in ROWS and r["n"] == 4096            # --quick: N = 4096 only
+        assert r["ns"] > 0 and math.isfinite(r["ns"]) and r["spread"] >= 0
+        assert r["ratio"] == pytest.approx(r["ns"] / ref[0]["ns"])
+
+
+def test_rows_of_the_same_work_agree(result):
+    """The C and Rust rows' sampled outputs: every form of the one-motor-on-points work gives
+    the same numbers (the harness also refuses a mismatch)."""
+    for lang in {r["lang"] for r in result["rows"]} & {"c", "rust"}:
+        for scalar, tol in (("float", 1e-4), ("double", 1e-10)):
+            pts = [r["check"] for r in result["rows"] if r["lang"] == lang
+                   and r["scalar"] == scalar and r["row"] in ("affine_soa", "points_batch",
+                                                              "points_single")]
+            assert len(pts) >= 3
+            assert max(pts) - min(pts) <= tol * max(1.0, abs(pts[0]))
 
 
 def test_text_format(result):
     text = format_text(result)
     assert "| kernel | naive | optimized | published target | status |" in text
     assert "| normalized motor on unit point | " in text
-    assert "single / affine" in text and "`-O2 -std=c99`" in text
+    assert "| row | lang | flags | scalar | N | form | ns | ratio | spread | target |" in text
+    assert "| affine_soa | c | native | float | 4096 | hand-soa |" in text
     for r in result["counts"]:
         assert f"| {r['kernel']} |" in text
+
+
+def test_bad_options_exit_2(capsys):
+    assert main(["bench", "--lang", "cobol"]) == 2
+    assert "unknown language" in capsys.readouterr().err

@@ -1,0 +1,114 @@
+"""Generation speed (issue 14, item 4), part of `pgagen bench`.
+
+* ``fresh``: wall time of ``pgagen gen`` of the normalized motor on a unit point (3D, four
+  languages) in a fresh process, beside ``python -c "import sympy, numpy, jinja2"``; best of
+  interleaved runs (target: within 1.3×);
+* ``warm_ms``: ``compile_kernel`` of the motor on a unit point and on a line, in this warm
+  process (disk and memory caches warm), best of 5 (targets 50 ms and 150 ms);
+* ``build_s``: ``pgagen build generated/pga3d.toml`` into a temporary folder (target ≤ 5 s on
+  the idle machine; not in --quick);
+* ``by_dim``: a fresh ``pgagen count`` of the normalized motor on a unit point per dimension,
+  with its counts (targets: ≤ 10 s for d = 5, within the default budget for d ≤ 8).
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+MP = ("M >> P", ["--in", "M:motor", "--in", "P:point", "--assume", "M:normalized",
+                 "--assume", "P:unit"])
+
+
+def _wall(cmd: list[str], timeout: int = 900) -> tuple[float, subprocess.CompletedProcess]:
+    t = time.perf_counter()
+    done = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+    return time.perf_counter() - t, done
+
+
+def fresh(reps: int = 3) -> dict:
+    bare, gen = [], []
+    with tempfile.TemporaryDirectory(prefix="pgagen-gen-") as tmp:
+        for i in range(reps):
+            bare.append(_wall([sys.executable, "-c", "import sympy, numpy, jinja2"])[0])
+            t, done = _wall([sys.executable, "-m", "pgagen", "gen", MP[0], "--dim", "3", *MP[1],
+                             "--out", str(Path(tmp) / f"o{i}")])
+            if done.returncode != 0:
+                raise RuntimeError(f"bench: pgagen gen failed: {done.stderr.strip()}")
+            gen.append(t)
+    return {"bare_import_s": round(min(bare), 3), "gen_s": round(min(gen), 3),
+            "ratio": round(min(gen) / min(bare), 2), "target": 1.3}
+
+
+def warm(reps: int = 5) -> dict:
+    from pgagen.optimize.kernel import KernelSpec, compile_kernel
+
+    specs = {"motor_on_unit_point": (KernelSpec("k", "M >> P", 3, [("M", "motor"), ("P", "point")],
+                                                [("M", "normalized"), ("P", "unit")]), 50),
+             "motor_on_line": (KernelSpec("k", "M >> L", 3, [("M", "motor"), ("L", "line")],
+                                          [("M", "normalized")]), 150)}
+    out = {}
+    for name, (spec, target) in specs.items():
+        compile_kernel(spec)                                       # warm-up
+        ts = []
+        for _ in range(reps):
+            t = time.perf_counter()
+            compile_kernel(spec)
+            ts.append(time.perf_counter() - t)
+        out[name] = {"ms": round(min(ts) * 1e3, 1), "target_ms": target}
+    return out
+
+
+def build() -> dict:
+    with tempfile.TemporaryDirectory(prefix="pgagen-build-") as tmp:
+        t, done = _wall([sys.executable, "-m", "pgagen", "build",
+                         str(ROOT / "generated" / "pga3d.toml"), "--out", str(Path(tmp) / "o"),
+                         "--quiet"])
+    if done.returncode != 0:
+        raise RuntimeError(f"bench: pgagen build failed: {done.stderr.strip()}")
+    return {"seconds": round(t, 2), "target": 5.0}
+
+
+def by_dim(dims: list[int]) -> list[dict]:
+    out = []
+    for d in dims:
+        t, done = _wall([sys.executable, "-m", "pgagen", "count", MP[0], "--dim", str(d),
+                         *MP[1], "--format", "json"])
+        row = {"dim": d, "seconds": round(t, 2), "ok": done.returncode == 0}
+        if done.returncode == 0:
+            row["optimized"] = json.loads(done.stdout)["optimized"]
+        out.append(row)
+    return out
+
+
+def run(quick: bool) -> dict:
+    res = {"fresh": fresh(), "warm_ms": warm()}
+    if not quick:
+        res["build"] = build()
+    res["by_dim"] = by_dim([2, 3, 4, 5] if quick else [2, 3, 4, 5, 6, 7, 8])
+    return res
+
+
+def format_text(g: dict) -> str:
+    f = g["fresh"]
+    lines = ["Generation speed:", "",
+             f"- fresh `pgagen gen` (3D motor on unit point, 4 languages): {f['gen_s']:.2f} s vs "
+             f"`import sympy, numpy, jinja2` {f['bare_import_s']:.2f} s = {f['ratio']:.2f}× "
+             f"(target ≤ {f['target']}×)"]
+    for name, w in g["warm_ms"].items():
+        lines.append(f"- warm compile_kernel {name}: {w['ms']:.1f} ms (target ≤ {w['target_ms']} ms)")
+    if "build" in g:
+        lines.append(f"- `pgagen build generated/pga3d.toml`: {g['build']['seconds']:.2f} s "
+                     f"(target ≤ {g['build']['target']} s idle)")
+    lines += ["", "| d | fresh `pgagen count` M >> P (normalized, unit), s | mul/add |",
+              "|---|---|---|"]
+    for r in g["by_dim"]:
+        ops = r.get("optimized")
+        lines.append(f"| {r['dim']} | {r['seconds']:.2f} | "
+                     + (f"{ops['mul']}/{ops['add']} |" if ops else "failed |"))
+    return "\n".join(lines)

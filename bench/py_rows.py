@@ -1,0 +1,106 @@
+"""The Python rows of `pgagen bench`: the generated module's kernels on numpy arrays
+(``lang: python``) beside numpy's own ``A @ X + t`` into preallocated arrays (``lang: numpy``).
+
+Inputs are arrays of fields (one numpy array per coefficient, the module's calling
+convention); a kernel's batch form, where the module has one, is used for points_batch.
+Times: best of REPS interleaved samples of time.perf_counter, ns per element.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import statistics
+import time
+from pathlib import Path
+
+import numpy as np
+
+PREFIXES = {"float": ("pga3df", np.float32), "double": ("pga3dd", np.float64)}
+
+
+def _module(tmp: Path, prefix: str):
+    spec = importlib.util.spec_from_file_location(f"_bench_{prefix}", tmp / f"{prefix}.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def _motors(rng, n: int, dtype) -> np.ndarray:
+    """n normalized motors (rotor times translator), shape (8, n), order s e23 e31 e12 e01
+    e02 e03 e0123."""
+    axis = rng.standard_normal((3, n))
+    axis /= np.linalg.norm(axis, axis=0)
+    phi = rng.uniform(-0.3, 0.3, n)
+    c, s = np.cos(phi / 2), np.sin(phi / 2)
+    r = np.stack([c, *(s * axis)])                                  # s, e23, e31, e12
+    t = rng.uniform(-0.5, 0.5, (3, n))                              # e01, e02, e03
+    # (c + B)(1 + T e0): the e0i part is c t + B × t-ish; compute with the generic product
+    m = np.zeros((8, n))
+    m[:4] = r
+    # product rotor * translator (1 + t1 e01 + t2 e02 + t3 e03) in the seed's basis
+    b1, b2, b3 = r[1], r[2], r[3]
+    t1, t2, t3 = t
+    m[4] = c * t1 + b2 * t3 * -1 + b3 * t2
+    m[5] = c * t2 + b1 * t3 - b3 * t1
+    m[6] = c * t3 - b1 * t2 + b2 * t1
+    m[7] = b1 * t1 + b2 * t2 + b3 * t3
+    return m.astype(dtype)
+
+
+def run(tmp: Path, ns: list[int], reps: int) -> list[dict]:
+    rows = []
+    for n in ns:
+        cases = []
+        for scalar, (prefix, dtype) in PREFIXES.items():
+            mod = _module(tmp, prefix)
+            rng = np.random.default_rng(7)
+            M1 = _motors(rng, 1, dtype)[:, 0]
+            Ms, Ma, Mb = (_motors(rng, n, dtype) for _ in range(3))
+            X = rng.uniform(-1, 1, (3, n)).astype(dtype)
+            L = rng.uniform(-1, 1, (6, n)).astype(dtype)
+            Q = rng.uniform(-1, 1, (4, n)).astype(dtype)
+            pt = (np.ones(n, dtype), X[0], X[1], X[2])
+            m1 = tuple(dtype(v) for v in M1)
+            # the numpy reference: R, t from the kernel on the origin and e_j
+            o = np.array(mod.motor_on_unit_point(m1, (1.0, 0.0, 0.0, 0.0))[1:], dtype=dtype)
+            R = np.stack([np.array(mod.motor_on_unit_point(m1, (1.0, *np.eye(3)[j]))[1:])
+                          - o for j in range(3)], axis=1).astype(dtype)
+            t = o.reshape(3, 1)
+            out = np.empty_like(X)
+
+            def numpy_affine(R=R, X=X, t=t, out=out):
+                np.matmul(R, X, out=out)
+                out += t
+
+            batch = getattr(mod, "motor_on_unit_point_batch", None)
+            cases += [
+                ("points_batch", "numpy", scalar, "matmul", numpy_affine),
+                ("points_batch", "python", scalar, "fields",
+                 (lambda mod=mod, m1=m1, pt=pt: mod.motor_on_unit_point(m1, pt))
+                 if batch is None else (lambda b=batch, m1=m1, pt=pt: b(m1, pt))),
+                ("motor_per_point", "python", scalar, "fields",
+                 lambda mod=mod, Ms=Ms, pt=pt: mod.motor_on_unit_point(tuple(Ms), pt)),
+                ("motor_motor", "python", scalar, "fields",
+                 lambda mod=mod, Ma=Ma, Mb=Mb: mod.gp_motor_motor(tuple(Ma), tuple(Mb))),
+                ("lines_batch", "python", scalar, "fields",
+                 lambda mod=mod, m1=m1, L=L: mod.motor_on_line(m1, tuple(L))),
+                ("planes_batch", "python", scalar, "fields",
+                 lambda mod=mod, m1=m1, Q=Q: mod.motor_on_plane(m1, tuple(Q))),
+            ]
+        inner = max(1, (1 << 18) // n)
+        samples = [[] for _ in cases]
+        for r in range(reps + 1):
+            for k, case in enumerate(cases):
+                fn = case[4]
+                t0 = time.perf_counter()
+                for _ in range(inner):
+                    fn()
+                dt = (time.perf_counter() - t0) * 1e9 / (inner * n)
+                if r:
+                    samples[k].append(dt)
+        for (row, lang, scalar, form, _), s in zip(cases, samples):
+            best = min(s)
+            rows.append({"row": row, "lang": lang, "scalar": scalar, "n": n, "form": form,
+                         "flags": "", "ns": best,
+                         "spread": statistics.median(s) / best - 1.0})
+    return rows

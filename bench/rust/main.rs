@@ -1,0 +1,161 @@
+//! pgagen bench: the Rust rows (driven by bench/harness.py, which writes pga3df.rs and
+//! pga3dd.rs beside this file).  `bench N REPS` prints one JSON object per row and line,
+//! like the C program: every row of both scalar types is warmed up, then timed REPS times
+//! interleaved; each sample repeats the row until 2^20 elements were processed.
+#![allow(non_snake_case)]
+#[path = "pga3df.rs"]
+mod pga3df;
+#[path = "pga3dd.rs"]
+mod pga3dd;
+
+use std::hint::black_box;
+use std::time::Instant;
+
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (self.0 >> 11) as f64 * (2.0 / 9007199254740992.0) - 1.0
+    }
+}
+
+type Row = (&'static str, &'static str, &'static str, Box<dyn FnMut() -> f64>);
+
+macro_rules! rows {
+    ($m:ident, $t:ty, $scalar:expr, $n:expr, $out:expr) => {{
+        use $m::*;
+        let n: usize = $n;
+        let mut rng = Rng(12345);
+        let mut motor = |rng: &mut Rng| -> Motor {
+            let (ax, ay, az) = (rng.next(), rng.next(), rng.next());
+            let an = (ax * ax + ay * ay + az * az).sqrt() + 1e-9;
+            let phi = rng.next() * 0.3;
+            let (c, s) = ((phi / 2.0).cos(), (phi / 2.0).sin());
+            let r = Motor { s: c as $t, e23: (s * ax / an) as $t, e31: (s * ay / an) as $t,
+                            e12: (s * az / an) as $t, ..Default::default() };
+            let t = Motor { s: 1.0, e01: (rng.next() / 2.0) as $t, e02: (rng.next() / 2.0) as $t,
+                            e03: (rng.next() / 2.0) as $t, ..Default::default() };
+            gp_motor_motor(r, t)
+        };
+        let m0 = motor(&mut rng);
+        let mut ms = Vec::with_capacity(n);
+        let mut ma = Vec::with_capacity(n);
+        let mut mb = Vec::with_capacity(n);
+        let mut pts = Vec::with_capacity(n);
+        let mut lines = Vec::with_capacity(n);
+        let mut planes = Vec::with_capacity(n);
+        for _ in 0..n {
+            ms.push(motor(&mut rng));
+            ma.push(motor(&mut rng));
+            mb.push(motor(&mut rng));
+            pts.push(Point { e123: 1.0, e032: rng.next() as $t, e013: rng.next() as $t,
+                             e021: rng.next() as $t });
+            lines.push(Line { e23: rng.next() as $t, e31: rng.next() as $t, e12: rng.next() as $t,
+                              e01: rng.next() as $t, e02: rng.next() as $t, e03: rng.next() as $t });
+            planes.push(Plane { e0: rng.next() as $t, e1: rng.next() as $t, e2: rng.next() as $t,
+                                e3: rng.next() as $t });
+        }
+        let base = Point { e123: 1.0, ..Default::default() };
+        let o = motor_on_unit_point(m0, base);
+        let mut a = [0.0 as $t; 12];
+        a[3] = o.e032; a[7] = o.e013; a[11] = o.e021;
+        for k in 0..3 {
+            let c = Point { e123: 1.0, e032: (k == 0) as i32 as $t, e013: (k == 1) as i32 as $t,
+                            e021: (k == 2) as i32 as $t };
+            let q = motor_on_unit_point(m0, c);
+            a[k] = q.e032 - a[3]; a[4 + k] = q.e013 - a[7]; a[8 + k] = q.e021 - a[11];
+        }
+        let xs: Vec<$t> = pts.iter().map(|p| p.e032).collect();
+        let ys: Vec<$t> = pts.iter().map(|p| p.e013).collect();
+        let zs: Vec<$t> = pts.iter().map(|p| p.e021).collect();
+        let (mut ox, mut oy, mut oz) = (vec![0.0 as $t; n], vec![0.0 as $t; n], vec![0.0 as $t; n]);
+        let rows: &mut Vec<Row> = $out;
+        rows.push(("affine_soa", "hand-soa", $scalar, Box::new(move || {
+            for ((((x, y), z), (o1, o2)), o3) in xs.iter().zip(&ys).zip(&zs)
+                .zip(ox.iter_mut().zip(oy.iter_mut())).zip(oz.iter_mut()) {
+                *o1 = a[0] * x + a[1] * y + a[2] * z + a[3];
+                *o2 = a[4] * x + a[5] * y + a[6] * z + a[7];
+                *o3 = a[8] * x + a[9] * y + a[10] * z + a[11];
+            }
+            black_box(&ox); black_box(&oy); black_box(&oz);
+            (ox[n / 2] + oz[n - 1]) as f64
+        })));
+        let (p1, mut po1) = (pts.clone(), vec![Point::default(); n]);
+        rows.push(("points_batch", "aos", $scalar, Box::new(move || {
+            motor_on_unit_point_batch(m0, &p1, &mut po1);
+            black_box(&po1);
+            (po1[n / 2].e032 + po1[n - 1].e021) as f64
+        })));
+        let (p2, mut po2) = (pts.clone(), vec![Point::default(); n]);
+        rows.push(("points_single", "aos", $scalar, Box::new(move || {
+            for (o, p) in po2.iter_mut().zip(&p2) { *o = motor_on_unit_point(m0, *p); }
+            black_box(&po2);
+            (po2[n / 2].e032 + po2[n - 1].e021) as f64
+        })));
+        let (p3, ms3, mut po3) = (pts.clone(), ms.clone(), vec![Point::default(); n]);
+        rows.push(("motor_per_point", "aos", $scalar, Box::new(move || {
+            for ((o, p), m) in po3.iter_mut().zip(&p3).zip(&ms3) { *o = motor_on_unit_point(*m, *p); }
+            black_box(&po3);
+            (po3[n / 2].e032 + po3[n - 1].e021) as f64
+        })));
+        let (a4, b4, mut mo4) = (ma.clone(), mb.clone(), vec![Motor::default(); n]);
+        rows.push(("motor_motor", "aos", $scalar, Box::new(move || {
+            for ((o, x), y) in mo4.iter_mut().zip(&a4).zip(&b4) { *o = gp_motor_motor(*x, *y); }
+            black_box(&mo4);
+            (mo4[n / 2].s + mo4[n - 1].e0123) as f64
+        })));
+        let a5 = ma.clone();
+        rows.push(("motor_motor_chain", "scalar", $scalar, Box::new(move || {
+            let mut m = m0;
+            for x in &a5 { m = gp_motor_motor(m, *x); }
+            black_box(m);
+            (m.s + m.e0123) as f64
+        })));
+        for name in ["lines_batch", "lines_single"] {
+            let (l6, mut lo6) = (lines.clone(), vec![Line::default(); n]);
+            rows.push((name, if name == "lines_batch" { "aos-loop" } else { "aos" }, $scalar,
+                       Box::new(move || {
+                for (o, l) in lo6.iter_mut().zip(&l6) { *o = motor_on_line(m0, *l); }
+                black_box(&lo6);
+                (lo6[n / 2].e01 + lo6[n - 1].e12) as f64
+            })));
+        }
+        let (q7, mut qo7) = (planes.clone(), vec![Plane::default(); n]);
+        rows.push(("planes_batch", "aos-loop", $scalar, Box::new(move || {
+            for (o, q) in qo7.iter_mut().zip(&q7) { *o = motor_on_plane(m0, *q); }
+            black_box(&qo7);
+            (qo7[n / 2].e0 + qo7[n - 1].e3) as f64
+        })));
+    }};
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    if args.len() != 3 {
+        eprintln!("usage: bench N REPS");
+        std::process::exit(2);
+    }
+    let n: usize = args[1].parse().expect("N");
+    let reps: usize = args[2].parse().expect("REPS");
+    let inner = if n >= 1 << 20 { 1 } else { ((1 << 20) + n - 1) / n };
+    let mut rows: Vec<Row> = Vec::new();
+    rows!(pga3df, f32, "float", n, &mut rows);
+    rows!(pga3dd, f64, "double", n, &mut rows);
+    let mut ns = vec![vec![0.0f64; reps]; rows.len()];
+    let mut sink = 0.0f64;
+    for r in 0..=reps {
+        for (k, row) in rows.iter_mut().enumerate() {
+            let t0 = Instant::now();
+            for _ in 0..inner { sink += (row.3)(); }
+            let t = t0.elapsed().as_nanos() as f64 / (inner * n) as f64;
+            if r > 0 { ns[k][r - 1] = t; }
+        }
+    }
+    for (k, row) in rows.iter_mut().enumerate() {
+        let check = (row.3)();
+        let list: Vec<String> = ns[k].iter().map(|t| format!("{:.6}", t)).collect();
+        println!("{{\"row\": \"{}\", \"form\": \"{}\", \"scalar\": \"{}\", \"n\": {}, \"check\": {:e}, \"ns\": [{}]}}",
+                 row.0, row.1, row.2, n, check, list.join(", "));
+    }
+    black_box(sink);
+}
