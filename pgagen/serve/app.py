@@ -102,10 +102,6 @@ def canonical(model: BaseModel) -> dict:
 
 # -- the body limit and server timing (plain ASGI, outermost) ---------------------------------
 
-class _TooLarge(Exception):
-    pass
-
-
 class Guard:
     """413 for a request body over ``max_bytes`` (declared or streamed); a ``Server-Timing``
     header with the time the app spent on the request."""
@@ -122,18 +118,24 @@ class Guard:
             if k == b"content-length" and v.isdigit() and int(v) > self.max_bytes:
                 return await self._too_large(send)
         seen = 0
+        refused = False
 
         async def limited_receive():
-            nonlocal seen
+            nonlocal seen, refused, started
             msg = await receive()
             if msg["type"] == "http.request":
                 seen += len(msg.get("body", b""))
-                if seen > self.max_bytes:
-                    raise _TooLarge
+                if seen > self.max_bytes:     # answer 413 now; the app sees a disconnect
+                    if not started:
+                        started = refused = True
+                        await self._too_large(send)
+                    return {"type": "http.disconnect"}
             return msg
 
         async def timed_send(msg):
             nonlocal started
+            if refused:
+                return
             if msg["type"] == "http.response.start":
                 started = True
                 ms = (time.perf_counter() - t0) * 1000
@@ -141,11 +143,7 @@ class Guard:
                     (b"server-timing", f"app;dur={ms:.3f}".encode())])
             await send(msg)
 
-        try:
-            await self.app(scope, limited_receive, timed_send)
-        except _TooLarge:
-            if not started:
-                await self._too_large(send)
+        await self.app(scope, limited_receive, timed_send)
 
     async def _too_large(self, send):
         r = error_reply(413, "too_large", f"request body over {self.max_bytes // 1024} KiB")

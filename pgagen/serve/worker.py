@@ -8,7 +8,10 @@ prints go to stderr.  Exits when stdin closes, or after running out of memory.
 from __future__ import annotations
 
 import os
+import pickle
 import sys
+import threading
+import time
 from multiprocessing.connection import Connection
 
 
@@ -31,8 +34,21 @@ def _warm_up() -> None:
                     "scalar": "double", "prefix": None, "highlight": True})
 
 
+def _exit_with_parent() -> None:
+    """A worker whose server died (even mid-job, even by SIGKILL) exits too."""
+    parent = os.getppid()
+
+    def watch():
+        while os.getppid() == parent:
+            time.sleep(1.0)
+        os._exit(1)
+
+    threading.Thread(target=watch, daemon=True).start()
+
+
 def main(argv: list[str]) -> int:
     memory_mb, warm = int(argv[0]), argv[1] == "1"
+    _exit_with_parent()
     jobs_in = Connection(os.dup(0), writable=False)
     replies = Connection(os.dup(1), readable=False)
     os.dup2(2, 1)                                 # stray prints must not reach the pipe
@@ -44,6 +60,9 @@ def main(argv: list[str]) -> int:
             _warm_up()
         except Exception:                         # a broken engine shows on the first job
             pass
+    # made now: when memory runs out there is none left to build or pickle it
+    out_of_memory = pickle.dumps((error_reply(422, "budget", "the request ran past the memory "
+                                                             f"budget of {memory_mb} MiB"), False))
     replies.send("ready")
     while True:
         try:
@@ -51,14 +70,16 @@ def main(argv: list[str]) -> int:
         except (EOFError, OSError):
             return 0
         try:
-            replies.send((execute(op, req), True))
+            reply = execute(op, req)
         except MemoryError:
-            replies.send((error_reply(422, "budget", "the request ran past the memory budget "
-                                                     f"of {memory_mb} MiB"), False))
-            return 1                              # a fresh process replaces this one
+            reply = None                          # leave the handler: its frames are freed
         except Exception as err:                  # an engine bug: say so, keep serving
             text = str(err).splitlines()[0] if str(err) else ""
-            replies.send((error_reply(500, "internal", f"{type(err).__name__}: {text}"), True))
+            reply = error_reply(500, "internal", f"{type(err).__name__}: {text}")
+        if reply is None:
+            replies.send_bytes(out_of_memory)
+            return 1                              # a fresh process replaces this one
+        replies.send((reply, True))
 
 
 if __name__ == "__main__":
