@@ -30,6 +30,8 @@ from pgagen.serve.pool import QueueFull, WorkerPool
 STATIC = Path(__file__).resolve().parent / "static"
 LANGS = ("c", "rust", "glsl", "python")      # fallback; the emitter's own list wins
 MAX_EXPR = 4000
+#: queued behind interactive requests (counts, derives, emits, tables)
+SLOW_OPS = {"build", "conventions"}
 
 
 @dataclass
@@ -175,8 +177,9 @@ class Service:
             fut = self.inflight.get(key)
             state = "shared" if fut is not None else "miss"
             if fut is None:
+                slow = op in SLOW_OPS or req.get("verify")
                 try:
-                    fut = self.pool.submit(op, req, timeout)
+                    fut = self.pool.submit(op, req, timeout, priority=1 if slow else 0)
                 except QueueFull as err:
                     return _response(error_reply(503, "busy", str(err)), "miss",
                                      {"Retry-After": "1"})

@@ -11,6 +11,7 @@ A full queue raises :class:`QueueFull` at once (the app answers 503).
 
 from __future__ import annotations
 
+import itertools
 import os
 import queue
 import signal
@@ -85,7 +86,7 @@ class _Slot:
 
     def _run(self) -> None:
         while True:
-            job = self.pool.queue.get()
+            _, _, job = self.pool.queue.get()
             if job is None:
                 self.kill()
                 return
@@ -136,7 +137,8 @@ class WorkerPool:
                  max_queue: int = 64, warm: bool = True):
         self.timeout, self.memory_mb, self.max_queue, self.warm = (timeout, memory_mb,
                                                                    max_queue, warm)
-        self.queue: queue.Queue = queue.Queue()
+        self.queue: queue.PriorityQueue = queue.PriorityQueue()   # (priority, order, job)
+        self._order = itertools.count()
         self.restarts = 0
         self.slots = [_Slot(self, i) for i in range(max(1, workers))]
         self.closed = False
@@ -152,14 +154,17 @@ class WorkerPool:
         for s in self.slots:
             s.thread.start()
 
-    def submit(self, op: str, req: dict, timeout: float | None = None) -> Future:
+    def submit(self, op: str, req: dict, timeout: float | None = None,
+               priority: int = 0) -> Future:
+        """Queue a job; lower ``priority`` first (interactive requests before verification
+        and builds), first come first served within one priority."""
         if self.closed:
             raise QueueFull("the server is shutting down")
         if self.queue.qsize() >= self.max_queue:
             raise QueueFull(f"the queue is full ({self.max_queue} requests wait)")
         t = self.timeout if timeout is None else min(float(timeout), self.timeout)
         job = _Job(op, req, t)
-        self.queue.put(job)
+        self.queue.put((priority, next(self._order), job))
         return job.future
 
     def status(self) -> dict:
@@ -173,7 +178,7 @@ class WorkerPool:
     def close(self) -> None:
         self.closed = True
         for _ in self.slots:
-            self.queue.put(None)
+            self.queue.put((1 << 30, next(self._order), None))
         for s in self.slots:
             if s.thread.is_alive():
                 s.thread.join(10)

@@ -5,6 +5,7 @@
 
 const $ = (id) => document.getElementById(id);
 const DEBOUNCE_MS = 120;
+const VERIFY_DELAY_MS = 400;
 const LANG_LABEL = { c: "C", cpp: "C++", rust: "Rust", glsl: "GLSL", python: "Python" };
 const GUESS = { M: "motor", V: "motor", R: "rotor", T: "translator", P: "point", Q: "point",
                 X: "point", L: "line", D: "direction", B: "bivector", F: "flector",
@@ -237,6 +238,8 @@ function render(d, req) {
 }
 
 async function verify(req, seq) {
+  await new Promise((ok) => setTimeout(ok, VERIFY_DELAY_MS));
+  if (seq !== state.seq) return;                 // typing went on: verify the newer one
   let res;
   try { res = await api("/v1/gen", { ...req, verify: true }); } catch (e) { return; }
   if (seq !== state.seq) return;
