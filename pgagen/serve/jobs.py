@@ -113,7 +113,7 @@ def primary_files(files: dict[str, str]) -> dict[str, str]:
 def _verify(files: dict[str, str], samples: int) -> dict:
     """Run the verifier on exactly these generated files (in a private temporary folder)."""
     from pgagen.emit.library import write_atomically
-    from pgagen.verify.verifier import verify_dir
+    from pgagen.verify.driver import verify_dir
 
     tmp = tempfile.mkdtemp(prefix="pgagen-serve-")
     try:
