@@ -188,8 +188,9 @@ def time_uncached(base: str, n: int = 20) -> dict:
 
 
 def time_page(base: str, rounds: int = 2) -> dict:
-    """Type distinct 3D sandwiches into the playground (headless Chromium); the page's own
-    clock gives last keystroke -> results rendered."""
+    """Type distinct 3D sandwiches of normalized versors (motor, rotor, translator on point,
+    line, plane, direction) into the playground (headless Chromium); the page's own clock
+    gives last keystroke -> results rendered, split into debounce, request, render."""
     from selenium import webdriver
     from selenium.webdriver.common.by import By
     from selenium.webdriver.support.ui import WebDriverWait
@@ -202,8 +203,12 @@ def time_page(base: str, rounds: int = 2) -> dict:
     drv = webdriver.Chrome(service=webdriver.ChromeService("/usr/bin/chromedriver"),
                            options=opts)
     times = []
+    parts: dict[str, list[float]] = {"debounce": [], "request": [], "render": []}
     try:
-        drv.get(base + "/?expr=a%20%5E%20b&dim=3&in=a:plane&in=b:plane")   # not one typed
+        # start on another kernel; the versors typed below are declared normalized
+        drv.get(base + "/?expr=a%20%5E%20b&dim=3&in=a:plane&in=b:plane&in=M:motor&in=R:rotor"
+                       "&in=T:translator&assume=M:normalized&assume=R:normalized"
+                       "&assume=T:normalized")
         WebDriverWait(drv, 60).until(lambda d: d.find_element(By.TAG_NAME, "body")
                                      .get_attribute("data-state") == "ok")
         box = drv.find_element(By.ID, "expr")
@@ -219,9 +224,13 @@ def time_page(base: str, rounds: int = 2) -> dict:
                     "return window.pgagenTimes.render > window.pgagenTimes.input"))
                 t = drv.execute_script("return window.pgagenTimes")
                 times.append(t["render"] - t["input"])
+                parts["debounce"].append(t["sent"] - t["input"])
+                parts["request"].append(t["received"] - t["sent"])
+                parts["render"].append(t["render"] - t["received"])
     finally:
         drv.quit()
-    return {"keystroke_to_render": summary(times), "debounce_ms": 120}
+    return {"keystroke_to_render": summary(times), "debounce_ms": 120,
+            "parts": {k: summary(v) for k, v in parts.items()}}
 
 
 def format_text(res: dict) -> str:
@@ -245,6 +254,8 @@ def format_text(res: dict) -> str:
     if res.get("page"):
         lines.append("playground (headless Chromium): last keystroke -> results rendered")
         lines.append(row("3D sandwiches, uncached", res["page"]["keystroke_to_render"]))
+        for k, v in res["page"]["parts"].items():
+            lines.append(row(f"  of which {k}", v))
     return "\n".join(lines)
 
 

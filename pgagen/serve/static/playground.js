@@ -11,7 +11,7 @@ const GUESS = { M: "motor", V: "motor", R: "rotor", T: "translator", P: "point",
                 X: "point", L: "line", D: "direction", B: "bivector", F: "flector",
                 E: "plane", p: "plane", s: "scalar", a: "plane", b: "plane" };
 const state = { options: null, inputs: new Map(), seq: 0, timer: null, abort: null,
-                lastKey: "", times: { input: 0, render: 0, seq: 0 } };
+                lastKey: "", times: { input: 0, sent: 0, received: 0, render: 0, seq: 0 } };
 window.pgagenTimes = state.times;          // read by bench/bench_serve.py
 
 function el(tag, attrs = {}, ...kids) {
@@ -173,8 +173,10 @@ async function update() {
   $("status").textContent = "deriving…";
   $("status").className = "muted";
   let res;
+  state.times.sent = performance.now();
   try {
     res = await api("/v1/gen", { ...req, highlight: true }, state.abort.signal);
+    state.times.received = performance.now();
   } catch (e) {
     if (e.name === "AbortError") return;
     res = { ok: false, status: 0, data: { error: { message: String(e) } } };
