@@ -91,6 +91,9 @@ class Profile:
     kinds: str = "planes"
     #: how every other d is named: "ascending" (e0, e1, …, e01, …)
     default_names: str = "ascending"
+    #: log(M): "positive" returns the log of whichever of ±M has ⟨M⟩₀ ≥ 0 (the seed's motion
+    #: logarithm, exp(log M) = ±M); "principal": exp(log M) = M (Klein's documented promise)
+    log: str = "positive"
 
     def algebra(self, d: int) -> Algebra:
         return _algebra(self.name, d)
@@ -159,7 +162,7 @@ PROFILES: dict[str, Profile] = {
         "projections without division",
         names={k: v for k, v in SEED_NAMES.items()},
         storage={3: _KLEIN_STORAGE_3D},
-        dual="reversal", sandwich="reverse", projection="klein",
+        dual="reversal", sandwich="reverse", projection="klein", log="principal",
     ),
     "ganja": Profile(
         "ganja",

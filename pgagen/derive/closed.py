@@ -157,19 +157,26 @@ def log(m: MV) -> MV:
     x, _ = _invariants(w, study)
     if not x:                                # no Euclidean bivectors (d = 1): eq. (107),
         return w.scale(a)                    # log(±(1 + B)) = ±B with a = ±1
+    principal = ctx.alg.rules.log == "principal"
     alpha = ctx.define("acos", a, hint="a")
-    alpha = ctx.define("select<", a, {}, P.add(alpha, P.const(PI), -1), alpha, hint="a")
+    if not principal:
+        alpha = ctx.define("select<", a, {}, P.add(alpha, P.const(PI), -1), alpha, hint="a")
     r2 = ctx.define("recip", x, hint="r")
     r = S.sqrt_of(ctx, r2)
-    k = _select_below(ctx, x, SERIES_EPS,
-                      P.mul(a, _series(x, K_SERIES)),
-                      ctx.define("poly", P.mul(alpha, r), hint="k"), "k")
+
+    def near_zero(series: P.Poly, general: P.Poly, hint: str) -> P.Poly:
+        """The series for x < SERIES_EPS, else the general form; the principal log takes
+        the series only where ⟨M⟩₀ > 0 (near ⟨M⟩₀ = -1 it is the log of -M)."""
+        small = _select_below(ctx, x, SERIES_EPS, series, general, hint)
+        return ctx.define("select<", a, {}, general, small, hint=hint) if principal else small
+
+    k = near_zero(P.mul(a, _series(x, K_SERIES)),
+                  ctx.define("poly", P.mul(alpha, r), hint="k"), "k")
     out = w.scale(k)
     if p:
-        f = _select_below(ctx, x, SERIES_EPS,
-                          _series(x, F_SERIES),
-                          ctx.define("poly", P.mul(P.add(P.mul(a, k), P.const(-1)), r2),
-                                     hint="f"), "f")
+        f = near_zero(_series(x, F_SERIES),
+                      ctx.define("poly", P.mul(P.add(P.mul(a, k), P.const(-1)), r2),
+                                 hint="f"), "f")
         pf = ctx.define("poly", P.mul(p, f), hint="pf")
         out = out + S.gp(w, _pseudo(m)).scale(pf)
     return out

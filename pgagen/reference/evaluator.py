@@ -503,8 +503,13 @@ class RefAlgebra:
         even = np.all(np.abs(a[(self.grades % 2 == 1)]) == 0) if a.size else True
         if even:
             a = self.normalize(a)
-            a = a * np.where(a[0] < 0, -1.0, 1.0)
+            if self.log_branch == "positive":
+                a = a * np.where(a[0] < 0, -1.0, 1.0)
         return self._from_matrix(_logm(self.left_matrix(a)))
+
+    #: log of an even element: "positive" = of ±A with ⟨A⟩₀ ≥ 0 (the seed's motion log);
+    #: "principal" = the principal log, exp(log A) = A (Klein's motor.hpp promise)
+    log_branch = "positive"
 
     def pow(self, a: ArrayLike, t: ArrayLike) -> np.ndarray:
         """M^t = exp(t log M); ``t`` a real number (or scalar multivector)."""
@@ -691,6 +696,8 @@ class ProfiledRefAlgebra(RefAlgebra):
             raise ValueError(f"reference: unknown profile {profile!r}") from None
         self.profile = profile
         self.index_base = base
+        if profile == "klein":
+            self.log_branch = "principal"
         super().__init__(d, 0 if deg == "first" else d)
         self._dual, self._order, self._sw, self._proj = dual, order, sandwich, proj
         # orientation of the pseudoscalar the complement is taken against
