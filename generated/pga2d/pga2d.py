@@ -116,6 +116,87 @@ class Translator(NamedTuple):
     e20: Any
 
 
+
+def direction_to_motor(a):
+    """Direction -> Motor: the same coefficients, the other blades zero (0 ops)."""
+    return Motor(0.0, a.e01, a.e20, 0.0)
+
+
+def direction_to_multivector(a):
+    """Direction -> Multivector: the same coefficients, the other blades zero (0 ops)."""
+    return Multivector(0.0, 0.0, 0.0, 0.0, a.e01, a.e20, 0.0, 0.0)
+
+
+def direction_to_point(a):
+    """Direction -> Point: the same coefficients, the other blades zero (0 ops)."""
+    return Point(a.e01, a.e20, 0.0)
+
+
+def direction_to_translator(a):
+    """Direction -> Translator: the same coefficients, the other blades zero (0 ops)."""
+    return Translator(0.0, a.e01, a.e20)
+
+
+def flector_to_multivector(a):
+    """Flector -> Multivector: the same coefficients, the other blades zero (0 ops)."""
+    return Multivector(0.0, a.e0, a.e1, a.e2, 0.0, 0.0, 0.0, a.e012)
+
+
+def line_to_flector(a):
+    """Line -> Flector: the same coefficients, the other blades zero (0 ops)."""
+    return Flector(a.e0, a.e1, a.e2, 0.0)
+
+
+def line_to_multivector(a):
+    """Line -> Multivector: the same coefficients, the other blades zero (0 ops)."""
+    return Multivector(0.0, a.e0, a.e1, a.e2, 0.0, 0.0, 0.0, 0.0)
+
+
+def motor_to_multivector(a):
+    """Motor -> Multivector: the same coefficients, the other blades zero (0 ops)."""
+    return Multivector(a.s, 0.0, 0.0, 0.0, a.e01, a.e20, a.e12, 0.0)
+
+
+def point_to_motor(a):
+    """Point -> Motor: the same coefficients, the other blades zero (0 ops)."""
+    return Motor(0.0, a.e01, a.e20, a.e12)
+
+
+def point_to_multivector(a):
+    """Point -> Multivector: the same coefficients, the other blades zero (0 ops)."""
+    return Multivector(0.0, 0.0, 0.0, 0.0, a.e01, a.e20, a.e12, 0.0)
+
+
+def pseudoscalar_to_flector(a):
+    """Pseudoscalar -> Flector: the same coefficients, the other blades zero (0 ops)."""
+    return Flector(0.0, 0.0, 0.0, a.e012)
+
+
+def pseudoscalar_to_multivector(a):
+    """Pseudoscalar -> Multivector: the same coefficients, the other blades zero (0 ops)."""
+    return Multivector(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e012)
+
+
+def rotor_to_motor(a):
+    """Rotor -> Motor: the same coefficients, the other blades zero (0 ops)."""
+    return Motor(a.s, 0.0, 0.0, a.e12)
+
+
+def rotor_to_multivector(a):
+    """Rotor -> Multivector: the same coefficients, the other blades zero (0 ops)."""
+    return Multivector(a.s, 0.0, 0.0, 0.0, 0.0, 0.0, a.e12, 0.0)
+
+
+def translator_to_motor(a):
+    """Translator -> Motor: the same coefficients, the other blades zero (0 ops)."""
+    return Motor(a.s, a.e01, a.e20, 0.0)
+
+
+def translator_to_multivector(a):
+    """Translator -> Multivector: the same coefficients, the other blades zero (0 ops)."""
+    return Multivector(a.s, 0.0, 0.0, 0.0, a.e01, a.e20, 0.0, 0.0)
+
+
 def _make(cls, *values):
     """A NamedTuple of the values, broadcast to one shape when any is an array."""
     arrays = [v for v in values if _np.ndim(v)]

@@ -157,6 +157,92 @@ class Translator(NamedTuple):
     e03: Any
 
 
+
+def direction_to_flector(a):
+    """Direction -> Flector: the same coefficients, the other blades zero (0 ops)."""
+    return Flector(0.0, 0.0, 0.0, 0.0, 0.0, a.e032, a.e013, a.e021)
+
+
+def direction_to_multivector(a):
+    """Direction -> Multivector: the same coefficients, the other blades zero (0 ops)."""
+    return Multivector(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e032, a.e013, a.e021)
+
+
+def direction_to_point(a):
+    """Direction -> Point: the same coefficients, the other blades zero (0 ops)."""
+    return Point(0.0, a.e032, a.e013, a.e021)
+
+
+def flector_to_multivector(a):
+    """Flector -> Multivector: the same coefficients, the other blades zero (0 ops)."""
+    return Multivector(a.e0, a.e1, a.e2, a.e3, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e123, a.e032, a.e013, a.e021)
+
+
+def line_to_motor(a):
+    """Line -> Motor: the same coefficients, the other blades zero (0 ops)."""
+    return Motor(0.0, a.e23, a.e31, a.e12, a.e01, a.e02, a.e03, 0.0)
+
+
+def line_to_multivector(a):
+    """Line -> Multivector: the same coefficients, the other blades zero (0 ops)."""
+    return Multivector(0.0, 0.0, 0.0, 0.0, 0.0, a.e23, a.e31, a.e12, a.e01, a.e02, a.e03, 0.0, 0.0, 0.0, 0.0, 0.0)
+
+
+def motor_to_multivector(a):
+    """Motor -> Multivector: the same coefficients, the other blades zero (0 ops)."""
+    return Multivector(0.0, 0.0, 0.0, 0.0, a.s, a.e23, a.e31, a.e12, a.e01, a.e02, a.e03, a.e0123, 0.0, 0.0, 0.0, 0.0)
+
+
+def plane_to_flector(a):
+    """Plane -> Flector: the same coefficients, the other blades zero (0 ops)."""
+    return Flector(a.e0, a.e1, a.e2, a.e3, 0.0, 0.0, 0.0, 0.0)
+
+
+def plane_to_multivector(a):
+    """Plane -> Multivector: the same coefficients, the other blades zero (0 ops)."""
+    return Multivector(a.e0, a.e1, a.e2, a.e3, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+
+
+def point_to_flector(a):
+    """Point -> Flector: the same coefficients, the other blades zero (0 ops)."""
+    return Flector(0.0, 0.0, 0.0, 0.0, a.e123, a.e032, a.e013, a.e021)
+
+
+def point_to_multivector(a):
+    """Point -> Multivector: the same coefficients, the other blades zero (0 ops)."""
+    return Multivector(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e123, a.e032, a.e013, a.e021)
+
+
+def pseudoscalar_to_motor(a):
+    """Pseudoscalar -> Motor: the same coefficients, the other blades zero (0 ops)."""
+    return Motor(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e0123)
+
+
+def pseudoscalar_to_multivector(a):
+    """Pseudoscalar -> Multivector: the same coefficients, the other blades zero (0 ops)."""
+    return Multivector(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e0123, 0.0, 0.0, 0.0, 0.0)
+
+
+def rotor_to_motor(a):
+    """Rotor -> Motor: the same coefficients, the other blades zero (0 ops)."""
+    return Motor(a.s, a.e23, a.e31, a.e12, 0.0, 0.0, 0.0, 0.0)
+
+
+def rotor_to_multivector(a):
+    """Rotor -> Multivector: the same coefficients, the other blades zero (0 ops)."""
+    return Multivector(0.0, 0.0, 0.0, 0.0, a.s, a.e23, a.e31, a.e12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+
+
+def translator_to_motor(a):
+    """Translator -> Motor: the same coefficients, the other blades zero (0 ops)."""
+    return Motor(a.s, 0.0, 0.0, 0.0, a.e01, a.e02, a.e03, 0.0)
+
+
+def translator_to_multivector(a):
+    """Translator -> Multivector: the same coefficients, the other blades zero (0 ops)."""
+    return Multivector(0.0, 0.0, 0.0, 0.0, a.s, 0.0, 0.0, 0.0, a.e01, a.e02, a.e03, 0.0, 0.0, 0.0, 0.0, 0.0)
+
+
 def _make(cls, *values):
     """A NamedTuple of the values, broadcast to one shape when any is an array."""
     arrays = [v for v in values if _np.ndim(v)]

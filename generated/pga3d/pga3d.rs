@@ -518,6 +518,2430 @@ impl From<Translator> for Multivector {
     }
 }
 
+impl core::ops::Neg for Direction {
+    type Output = Self;
+    /// -x: every coefficient negated (one neg per field)
+    #[inline]
+    fn neg(self) -> Self {
+        Self {
+            e032: -self.e032,
+            e013: -self.e013,
+            e021: -self.e021,
+        }
+    }
+}
+
+impl Direction {
+    /// The reverse x~: grades 2 and 3 change sign (one neg per such field)
+    #[inline]
+    #[must_use]
+    pub fn reverse(self) -> Self {
+        Self {
+            e032: -self.e032,
+            e013: -self.e013,
+            e021: -self.e021,
+        }
+    }
+}
+
+impl core::ops::Neg for Flector {
+    type Output = Self;
+    /// -x: every coefficient negated (one neg per field)
+    #[inline]
+    fn neg(self) -> Self {
+        Self {
+            e0: -self.e0,
+            e1: -self.e1,
+            e2: -self.e2,
+            e3: -self.e3,
+            e123: -self.e123,
+            e032: -self.e032,
+            e013: -self.e013,
+            e021: -self.e021,
+        }
+    }
+}
+
+impl Flector {
+    /// The reverse x~: grades 2 and 3 change sign (one neg per such field)
+    #[inline]
+    #[must_use]
+    pub fn reverse(self) -> Self {
+        Self {
+            e0: self.e0,
+            e1: self.e1,
+            e2: self.e2,
+            e3: self.e3,
+            e123: -self.e123,
+            e032: -self.e032,
+            e013: -self.e013,
+            e021: -self.e021,
+        }
+    }
+}
+
+impl core::ops::Neg for Line {
+    type Output = Self;
+    /// -x: every coefficient negated (one neg per field)
+    #[inline]
+    fn neg(self) -> Self {
+        Self {
+            e23: -self.e23,
+            e31: -self.e31,
+            e12: -self.e12,
+            e01: -self.e01,
+            e02: -self.e02,
+            e03: -self.e03,
+        }
+    }
+}
+
+impl Line {
+    /// The reverse x~: grades 2 and 3 change sign (one neg per such field)
+    #[inline]
+    #[must_use]
+    pub fn reverse(self) -> Self {
+        Self {
+            e23: -self.e23,
+            e31: -self.e31,
+            e12: -self.e12,
+            e01: -self.e01,
+            e02: -self.e02,
+            e03: -self.e03,
+        }
+    }
+}
+
+impl core::ops::Neg for Motor {
+    type Output = Self;
+    /// -x: every coefficient negated (one neg per field)
+    #[inline]
+    fn neg(self) -> Self {
+        Self {
+            s: -self.s,
+            e23: -self.e23,
+            e31: -self.e31,
+            e12: -self.e12,
+            e01: -self.e01,
+            e02: -self.e02,
+            e03: -self.e03,
+            e0123: -self.e0123,
+        }
+    }
+}
+
+impl Motor {
+    /// The reverse x~: grades 2 and 3 change sign (one neg per such field)
+    #[inline]
+    #[must_use]
+    pub fn reverse(self) -> Self {
+        Self {
+            s: self.s,
+            e23: -self.e23,
+            e31: -self.e31,
+            e12: -self.e12,
+            e01: -self.e01,
+            e02: -self.e02,
+            e03: -self.e03,
+            e0123: self.e0123,
+        }
+    }
+}
+
+impl core::ops::Neg for Multivector {
+    type Output = Self;
+    /// -x: every coefficient negated (one neg per field)
+    #[inline]
+    fn neg(self) -> Self {
+        Self {
+            e0: -self.e0,
+            e1: -self.e1,
+            e2: -self.e2,
+            e3: -self.e3,
+            s: -self.s,
+            e23: -self.e23,
+            e31: -self.e31,
+            e12: -self.e12,
+            e01: -self.e01,
+            e02: -self.e02,
+            e03: -self.e03,
+            e0123: -self.e0123,
+            e123: -self.e123,
+            e032: -self.e032,
+            e013: -self.e013,
+            e021: -self.e021,
+        }
+    }
+}
+
+impl Multivector {
+    /// The reverse x~: grades 2 and 3 change sign (one neg per such field)
+    #[inline]
+    #[must_use]
+    pub fn reverse(self) -> Self {
+        Self {
+            e0: self.e0,
+            e1: self.e1,
+            e2: self.e2,
+            e3: self.e3,
+            s: self.s,
+            e23: -self.e23,
+            e31: -self.e31,
+            e12: -self.e12,
+            e01: -self.e01,
+            e02: -self.e02,
+            e03: -self.e03,
+            e0123: self.e0123,
+            e123: -self.e123,
+            e032: -self.e032,
+            e013: -self.e013,
+            e021: -self.e021,
+        }
+    }
+}
+
+impl core::ops::Neg for Plane {
+    type Output = Self;
+    /// -x: every coefficient negated (one neg per field)
+    #[inline]
+    fn neg(self) -> Self {
+        Self {
+            e0: -self.e0,
+            e1: -self.e1,
+            e2: -self.e2,
+            e3: -self.e3,
+        }
+    }
+}
+
+impl Plane {
+    /// The reverse x~: grades 2 and 3 change sign (one neg per such field)
+    #[inline]
+    #[must_use]
+    pub fn reverse(self) -> Self {
+        Self {
+            e0: self.e0,
+            e1: self.e1,
+            e2: self.e2,
+            e3: self.e3,
+        }
+    }
+}
+
+impl core::ops::Neg for Point {
+    type Output = Self;
+    /// -x: every coefficient negated (one neg per field)
+    #[inline]
+    fn neg(self) -> Self {
+        Self {
+            e123: -self.e123,
+            e032: -self.e032,
+            e013: -self.e013,
+            e021: -self.e021,
+        }
+    }
+}
+
+impl Point {
+    /// The reverse x~: grades 2 and 3 change sign (one neg per such field)
+    #[inline]
+    #[must_use]
+    pub fn reverse(self) -> Self {
+        Self {
+            e123: -self.e123,
+            e032: -self.e032,
+            e013: -self.e013,
+            e021: -self.e021,
+        }
+    }
+}
+
+impl core::ops::Neg for Pseudoscalar {
+    type Output = Self;
+    /// -x: every coefficient negated (one neg per field)
+    #[inline]
+    fn neg(self) -> Self {
+        Self { e0123: -self.e0123 }
+    }
+}
+
+impl Pseudoscalar {
+    /// The reverse x~: grades 2 and 3 change sign (one neg per such field)
+    #[inline]
+    #[must_use]
+    pub fn reverse(self) -> Self {
+        Self { e0123: self.e0123 }
+    }
+}
+
+impl core::ops::Neg for Rotor {
+    type Output = Self;
+    /// -x: every coefficient negated (one neg per field)
+    #[inline]
+    fn neg(self) -> Self {
+        Self {
+            s: -self.s,
+            e23: -self.e23,
+            e31: -self.e31,
+            e12: -self.e12,
+        }
+    }
+}
+
+impl Rotor {
+    /// The reverse x~: grades 2 and 3 change sign (one neg per such field)
+    #[inline]
+    #[must_use]
+    pub fn reverse(self) -> Self {
+        Self {
+            s: self.s,
+            e23: -self.e23,
+            e31: -self.e31,
+            e12: -self.e12,
+        }
+    }
+}
+
+impl core::ops::Neg for Translator {
+    type Output = Self;
+    /// -x: every coefficient negated (one neg per field)
+    #[inline]
+    fn neg(self) -> Self {
+        Self {
+            s: -self.s,
+            e01: -self.e01,
+            e02: -self.e02,
+            e03: -self.e03,
+        }
+    }
+}
+
+impl Translator {
+    /// The reverse x~: grades 2 and 3 change sign (one neg per such field)
+    #[inline]
+    #[must_use]
+    pub fn reverse(self) -> Self {
+        Self {
+            s: self.s,
+            e01: -self.e01,
+            e02: -self.e02,
+            e03: -self.e03,
+        }
+    }
+}
+
+impl Direction {
+    /// [`direction_from_coords`]
+    #[inline]
+    #[must_use]
+    pub fn from_coords(x: f64, y: f64, z: f64) -> Direction {
+        direction_from_coords(x, y, z)
+    }
+}
+
+impl Line {
+    /// [`line_parallel_through_point`]
+    #[inline]
+    #[must_use]
+    pub fn parallel_through_point(self, p: Point) -> Line {
+        line_parallel_through_point(self, p)
+    }
+    /// [`line_from_points`]
+    #[inline]
+    #[must_use]
+    pub fn from_points(p: Point, q: Point) -> Line {
+        line_from_points(p, q)
+    }
+    /// [`line_from_point_direction`]
+    #[inline]
+    #[must_use]
+    pub fn from_point_direction(p: Point, v: Direction) -> Line {
+        line_from_point_direction(p, v)
+    }
+    /// [`exp_bivector`]
+    #[inline]
+    #[must_use]
+    pub fn exp(self) -> Motor {
+        exp_bivector(self)
+    }
+    /// [`norm_line`]
+    #[inline]
+    #[must_use]
+    pub fn norm(self) -> f64 {
+        norm_line(self)
+    }
+    /// [`vnorm_line`]
+    #[inline]
+    #[must_use]
+    pub fn vnorm(self) -> f64 {
+        vnorm_line(self)
+    }
+    /// [`hodge_line`]
+    #[inline]
+    #[must_use]
+    pub fn hodge(self) -> Line {
+        hodge_line(self)
+    }
+    /// [`normalize_line`]
+    #[inline]
+    #[must_use]
+    pub fn normalize(self) -> Line {
+        normalize_line(self)
+    }
+}
+
+impl Motor {
+    /// [`motor_on_unit_point`]
+    #[inline]
+    #[must_use]
+    pub fn on_unit_point(self, p: Point) -> Point {
+        motor_on_unit_point(self, p)
+    }
+    /// [`motor_after_motor`]
+    #[inline]
+    #[must_use]
+    pub fn after_motor(self, b: Motor, p: Point) -> Point {
+        motor_after_motor(self, b, p)
+    }
+    /// [`log_motor`]
+    #[inline]
+    #[must_use]
+    pub fn log(self) -> Line {
+        log_motor(self)
+    }
+    /// [`sqrt_motor`]
+    #[inline]
+    #[must_use]
+    pub fn sqrt(self) -> Motor {
+        sqrt_motor(self)
+    }
+    /// [`motor_from_points`]
+    #[inline]
+    #[must_use]
+    pub fn from_points(a: Point, b: Point, c: Point, a2: Point, b2: Point, c2: Point) -> Motor {
+        motor_from_points(a, b, c, a2, b2, c2)
+    }
+    /// [`motor_on_plane`]
+    #[inline]
+    #[must_use]
+    pub fn on_plane(self, x: Plane) -> Plane {
+        motor_on_plane(self, x)
+    }
+    /// [`motor_on_line`]
+    #[inline]
+    #[must_use]
+    pub fn on_line(self, x: Line) -> Line {
+        motor_on_line(self, x)
+    }
+    /// [`motor_on_point`]
+    #[inline]
+    #[must_use]
+    pub fn on_point(self, x: Point) -> Point {
+        motor_on_point(self, x)
+    }
+    /// [`motor_on_direction`]
+    #[inline]
+    #[must_use]
+    pub fn on_direction(self, x: Direction) -> Direction {
+        motor_on_direction(self, x)
+    }
+    /// [`norm_motor`]
+    #[inline]
+    #[must_use]
+    pub fn norm(self) -> f64 {
+        norm_motor(self)
+    }
+    /// [`vnorm_motor`]
+    #[inline]
+    #[must_use]
+    pub fn vnorm(self) -> f64 {
+        vnorm_motor(self)
+    }
+    /// [`hodge_motor`]
+    #[inline]
+    #[must_use]
+    pub fn hodge(self) -> Motor {
+        hodge_motor(self)
+    }
+    /// [`normalize_motor`]
+    #[inline]
+    #[must_use]
+    pub fn normalize(self) -> Motor {
+        normalize_motor(self)
+    }
+}
+
+impl Plane {
+    /// [`plane_from_normal_distance`]
+    #[inline]
+    #[must_use]
+    pub fn from_normal_distance(nx: f64, ny: f64, nz: f64, delta: f64) -> Plane {
+        plane_from_normal_distance(nx, ny, nz, delta)
+    }
+    /// [`plane_perp_plane_through_line`]
+    #[inline]
+    #[must_use]
+    pub fn perp_plane_through_line(self, l: Line) -> Plane {
+        plane_perp_plane_through_line(self, l)
+    }
+    /// [`plane_parallel_through_point`]
+    #[inline]
+    #[must_use]
+    pub fn parallel_through_point(self, cap_p: Point) -> Plane {
+        plane_parallel_through_point(self, cap_p)
+    }
+    /// [`plane_projected_on_line`]
+    #[inline]
+    #[must_use]
+    pub fn projected_on_line(self, l: Line) -> Flector {
+        plane_projected_on_line(self, l)
+    }
+    /// [`plane_from_points`]
+    #[inline]
+    #[must_use]
+    pub fn from_points(p: Point, q: Point, r: Point) -> Plane {
+        plane_from_points(p, q, r)
+    }
+    /// [`plane_on_plane`]
+    #[inline]
+    #[must_use]
+    pub fn on_plane(self, x: Plane) -> Plane {
+        plane_on_plane(self, x)
+    }
+    /// [`plane_on_line`]
+    #[inline]
+    #[must_use]
+    pub fn on_line(self, x: Line) -> Line {
+        plane_on_line(self, x)
+    }
+    /// [`plane_on_point`]
+    #[inline]
+    #[must_use]
+    pub fn on_point(self, x: Point) -> Point {
+        plane_on_point(self, x)
+    }
+    /// [`plane_on_direction`]
+    #[inline]
+    #[must_use]
+    pub fn on_direction(self, x: Direction) -> Direction {
+        plane_on_direction(self, x)
+    }
+    /// [`norm_plane`]
+    #[inline]
+    #[must_use]
+    pub fn norm(self) -> f64 {
+        norm_plane(self)
+    }
+    /// [`vnorm_plane`]
+    #[inline]
+    #[must_use]
+    pub fn vnorm(self) -> f64 {
+        vnorm_plane(self)
+    }
+    /// [`hodge_plane`]
+    #[inline]
+    #[must_use]
+    pub fn hodge(self) -> Point {
+        hodge_plane(self)
+    }
+    /// [`normalize_plane`]
+    #[inline]
+    #[must_use]
+    pub fn normalize(self) -> Plane {
+        normalize_plane(self)
+    }
+}
+
+impl Point {
+    /// [`point_from_coords`]
+    #[inline]
+    #[must_use]
+    pub fn from_coords(x: f64, y: f64, z: f64) -> Point {
+        point_from_coords(x, y, z)
+    }
+    /// [`point_repositioned`]
+    #[inline]
+    #[must_use]
+    pub fn repositioned(self, p: Point) -> Point {
+        point_repositioned(self, p)
+    }
+    /// [`point_reflected_in_point`]
+    #[inline]
+    #[must_use]
+    pub fn reflected_in_point(self, p: Point) -> Point {
+        point_reflected_in_point(self, p)
+    }
+    /// [`point_on_plane`]
+    #[inline]
+    #[must_use]
+    pub fn on_plane(self, x: Plane) -> Plane {
+        point_on_plane(self, x)
+    }
+    /// [`point_on_line`]
+    #[inline]
+    #[must_use]
+    pub fn on_line(self, x: Line) -> Line {
+        point_on_line(self, x)
+    }
+    /// [`point_on_point`]
+    #[inline]
+    #[must_use]
+    pub fn on_point(self, x: Point) -> Point {
+        point_on_point(self, x)
+    }
+    /// [`point_on_direction`]
+    #[inline]
+    #[must_use]
+    pub fn on_direction(self, x: Direction) -> Direction {
+        point_on_direction(self, x)
+    }
+    /// [`norm_point`]
+    #[inline]
+    #[must_use]
+    pub fn norm(self) -> f64 {
+        norm_point(self)
+    }
+    /// [`vnorm_point`]
+    #[inline]
+    #[must_use]
+    pub fn vnorm(self) -> f64 {
+        vnorm_point(self)
+    }
+    /// [`hodge_point`]
+    #[inline]
+    #[must_use]
+    pub fn hodge(self) -> Plane {
+        hodge_point(self)
+    }
+    /// [`normalize_point`]
+    #[inline]
+    #[must_use]
+    pub fn normalize(self) -> Point {
+        normalize_point(self)
+    }
+}
+
+impl Rotor {
+    /// [`rotor_on_plane`]
+    #[inline]
+    #[must_use]
+    pub fn on_plane(self, x: Plane) -> Plane {
+        rotor_on_plane(self, x)
+    }
+    /// [`rotor_on_line`]
+    #[inline]
+    #[must_use]
+    pub fn on_line(self, x: Line) -> Line {
+        rotor_on_line(self, x)
+    }
+    /// [`rotor_on_point`]
+    #[inline]
+    #[must_use]
+    pub fn on_point(self, x: Point) -> Point {
+        rotor_on_point(self, x)
+    }
+    /// [`rotor_on_direction`]
+    #[inline]
+    #[must_use]
+    pub fn on_direction(self, x: Direction) -> Direction {
+        rotor_on_direction(self, x)
+    }
+    /// [`norm_rotor`]
+    #[inline]
+    #[must_use]
+    pub fn norm(self) -> f64 {
+        norm_rotor(self)
+    }
+    /// [`hodge_rotor`]
+    #[inline]
+    #[must_use]
+    pub fn hodge(self) -> Motor {
+        hodge_rotor(self)
+    }
+    /// [`normalize_rotor`]
+    #[inline]
+    #[must_use]
+    pub fn normalize(self) -> Rotor {
+        normalize_rotor(self)
+    }
+}
+
+impl Translator {
+    /// [`translator_from_vector`]
+    #[inline]
+    #[must_use]
+    pub fn from_vector(x: f64, y: f64, z: f64) -> Translator {
+        translator_from_vector(x, y, z)
+    }
+    /// [`translator_on_plane`]
+    #[inline]
+    #[must_use]
+    pub fn on_plane(self, x: Plane) -> Plane {
+        translator_on_plane(self, x)
+    }
+    /// [`translator_on_line`]
+    #[inline]
+    #[must_use]
+    pub fn on_line(self, x: Line) -> Line {
+        translator_on_line(self, x)
+    }
+    /// [`translator_on_point`]
+    #[inline]
+    #[must_use]
+    pub fn on_point(self, x: Point) -> Point {
+        translator_on_point(self, x)
+    }
+    /// [`translator_on_direction`]
+    #[inline]
+    #[must_use]
+    pub fn on_direction(self, x: Direction) -> Direction {
+        translator_on_direction(self, x)
+    }
+    /// [`norm_translator`]
+    #[inline]
+    #[must_use]
+    pub fn norm(self) -> f64 {
+        norm_translator(self)
+    }
+    /// [`vnorm_translator`]
+    #[inline]
+    #[must_use]
+    pub fn vnorm(self) -> f64 {
+        vnorm_translator(self)
+    }
+    /// [`hodge_translator`]
+    #[inline]
+    #[must_use]
+    pub fn hodge(self) -> Motor {
+        hodge_translator(self)
+    }
+    /// [`normalize_translator`]
+    #[inline]
+    #[must_use]
+    pub fn normalize(self) -> Translator {
+        normalize_translator(self)
+    }
+}
+
+impl core::ops::Not for Plane {
+    type Output = Point;
+    /// !x: the Hodge dual, [`hodge_plane`]
+    #[inline]
+    fn not(self) -> Point {
+        hodge_plane(self)
+    }
+}
+
+impl core::ops::Not for Line {
+    type Output = Line;
+    /// !x: the Hodge dual, [`hodge_line`]
+    #[inline]
+    fn not(self) -> Line {
+        hodge_line(self)
+    }
+}
+
+impl core::ops::Not for Point {
+    type Output = Plane;
+    /// !x: the Hodge dual, [`hodge_point`]
+    #[inline]
+    fn not(self) -> Plane {
+        hodge_point(self)
+    }
+}
+
+impl core::ops::Not for Motor {
+    type Output = Motor;
+    /// !x: the Hodge dual, [`hodge_motor`]
+    #[inline]
+    fn not(self) -> Motor {
+        hodge_motor(self)
+    }
+}
+
+impl core::ops::Not for Rotor {
+    type Output = Motor;
+    /// !x: the Hodge dual, [`hodge_rotor`]
+    #[inline]
+    fn not(self) -> Motor {
+        hodge_rotor(self)
+    }
+}
+
+impl core::ops::Not for Translator {
+    type Output = Motor;
+    /// !x: the Hodge dual, [`hodge_translator`]
+    #[inline]
+    fn not(self) -> Motor {
+        hodge_translator(self)
+    }
+}
+
+impl core::ops::Shr<Point> for Motor {
+    type Output = Point;
+    /// [`motor_on_unit_point`]
+    #[inline]
+    fn shr(self, rhs: Point) -> Point {
+        motor_on_unit_point(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Multivector> for Multivector {
+    type Output = Multivector;
+    /// [`gp_multivector_multivector`]
+    #[inline]
+    fn mul(self, rhs: Multivector) -> Multivector {
+        gp_multivector_multivector(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Line> for Plane {
+    type Output = Plane;
+    /// [`plane_perp_plane_through_line`]
+    #[inline]
+    fn bitor(self, rhs: Line) -> Plane {
+        plane_perp_plane_through_line(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Line> for Plane {
+    type Output = Point;
+    /// [`meet_plane_line`]
+    #[inline]
+    fn bitxor(self, rhs: Line) -> Point {
+        meet_plane_line(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Point> for Plane {
+    type Output = Line;
+    /// [`line_perp_plane_through_point`]
+    #[inline]
+    fn bitor(self, rhs: Point) -> Line {
+        line_perp_plane_through_point(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Point> for Plane {
+    type Output = Pseudoscalar;
+    /// [`distance_point_plane`]
+    #[inline]
+    fn bitxor(self, rhs: Point) -> Pseudoscalar {
+        distance_point_plane(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Point> for Line {
+    type Output = Plane;
+    /// [`plane_perp_line_through_point`]
+    #[inline]
+    fn bitor(self, rhs: Point) -> Plane {
+        plane_perp_line_through_point(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Point> for Point {
+    type Output = Line;
+    /// [`line_from_points`]
+    #[inline]
+    fn bitand(self, rhs: Point) -> Line {
+        line_from_points(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Direction> for Point {
+    type Output = Line;
+    /// [`line_from_point_direction`]
+    #[inline]
+    fn bitand(self, rhs: Direction) -> Line {
+        line_from_point_direction(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Line> for Line {
+    type Output = Pseudoscalar;
+    /// [`chirality_lines`]
+    #[inline]
+    fn bitxor(self, rhs: Line) -> Pseudoscalar {
+        chirality_lines(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Plane> for Plane {
+    type Output = Motor;
+    /// [`gp_plane_plane`]
+    #[inline]
+    fn mul(self, rhs: Plane) -> Motor {
+        gp_plane_plane(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Line> for Plane {
+    type Output = Flector;
+    /// [`gp_plane_line`]
+    #[inline]
+    fn mul(self, rhs: Line) -> Flector {
+        gp_plane_line(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Point> for Plane {
+    type Output = Motor;
+    /// [`gp_plane_point`]
+    #[inline]
+    fn mul(self, rhs: Point) -> Motor {
+        gp_plane_point(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Direction> for Plane {
+    type Output = Motor;
+    /// [`gp_plane_direction`]
+    #[inline]
+    fn mul(self, rhs: Direction) -> Motor {
+        gp_plane_direction(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Rotor> for Plane {
+    type Output = Flector;
+    /// [`gp_plane_rotor`]
+    #[inline]
+    fn mul(self, rhs: Rotor) -> Flector {
+        gp_plane_rotor(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Translator> for Plane {
+    type Output = Flector;
+    /// [`gp_plane_translator`]
+    #[inline]
+    fn mul(self, rhs: Translator) -> Flector {
+        gp_plane_translator(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Motor> for Plane {
+    type Output = Flector;
+    /// [`gp_plane_motor`]
+    #[inline]
+    fn mul(self, rhs: Motor) -> Flector {
+        gp_plane_motor(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Plane> for Line {
+    type Output = Flector;
+    /// [`gp_line_plane`]
+    #[inline]
+    fn mul(self, rhs: Plane) -> Flector {
+        gp_line_plane(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Line> for Line {
+    type Output = Motor;
+    /// [`gp_line_line`]
+    #[inline]
+    fn mul(self, rhs: Line) -> Motor {
+        gp_line_line(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Point> for Line {
+    type Output = Flector;
+    /// [`gp_line_point`]
+    #[inline]
+    fn mul(self, rhs: Point) -> Flector {
+        gp_line_point(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Direction> for Line {
+    type Output = Flector;
+    /// [`gp_line_direction`]
+    #[inline]
+    fn mul(self, rhs: Direction) -> Flector {
+        gp_line_direction(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Rotor> for Line {
+    type Output = Motor;
+    /// [`gp_line_rotor`]
+    #[inline]
+    fn mul(self, rhs: Rotor) -> Motor {
+        gp_line_rotor(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Translator> for Line {
+    type Output = Motor;
+    /// [`gp_line_translator`]
+    #[inline]
+    fn mul(self, rhs: Translator) -> Motor {
+        gp_line_translator(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Motor> for Line {
+    type Output = Motor;
+    /// [`gp_line_motor`]
+    #[inline]
+    fn mul(self, rhs: Motor) -> Motor {
+        gp_line_motor(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Plane> for Point {
+    type Output = Motor;
+    /// [`gp_point_plane`]
+    #[inline]
+    fn mul(self, rhs: Plane) -> Motor {
+        gp_point_plane(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Line> for Point {
+    type Output = Flector;
+    /// [`gp_point_line`]
+    #[inline]
+    fn mul(self, rhs: Line) -> Flector {
+        gp_point_line(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Point> for Point {
+    type Output = Translator;
+    /// [`gp_point_point`]
+    #[inline]
+    fn mul(self, rhs: Point) -> Translator {
+        gp_point_point(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Direction> for Point {
+    type Output = Translator;
+    /// [`gp_point_direction`]
+    #[inline]
+    fn mul(self, rhs: Direction) -> Translator {
+        gp_point_direction(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Rotor> for Point {
+    type Output = Flector;
+    /// [`gp_point_rotor`]
+    #[inline]
+    fn mul(self, rhs: Rotor) -> Flector {
+        gp_point_rotor(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Translator> for Point {
+    type Output = Point;
+    /// [`gp_point_translator`]
+    #[inline]
+    fn mul(self, rhs: Translator) -> Point {
+        gp_point_translator(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Motor> for Point {
+    type Output = Flector;
+    /// [`gp_point_motor`]
+    #[inline]
+    fn mul(self, rhs: Motor) -> Flector {
+        gp_point_motor(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Plane> for Direction {
+    type Output = Motor;
+    /// [`gp_direction_plane`]
+    #[inline]
+    fn mul(self, rhs: Plane) -> Motor {
+        gp_direction_plane(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Line> for Direction {
+    type Output = Flector;
+    /// [`gp_direction_line`]
+    #[inline]
+    fn mul(self, rhs: Line) -> Flector {
+        gp_direction_line(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Point> for Direction {
+    type Output = Translator;
+    /// [`gp_direction_point`]
+    #[inline]
+    fn mul(self, rhs: Point) -> Translator {
+        gp_direction_point(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Rotor> for Direction {
+    type Output = Flector;
+    /// [`gp_direction_rotor`]
+    #[inline]
+    fn mul(self, rhs: Rotor) -> Flector {
+        gp_direction_rotor(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Translator> for Direction {
+    type Output = Direction;
+    /// [`gp_direction_translator`]
+    #[inline]
+    fn mul(self, rhs: Translator) -> Direction {
+        gp_direction_translator(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Motor> for Direction {
+    type Output = Flector;
+    /// [`gp_direction_motor`]
+    #[inline]
+    fn mul(self, rhs: Motor) -> Flector {
+        gp_direction_motor(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Plane> for Rotor {
+    type Output = Flector;
+    /// [`gp_rotor_plane`]
+    #[inline]
+    fn mul(self, rhs: Plane) -> Flector {
+        gp_rotor_plane(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Line> for Rotor {
+    type Output = Motor;
+    /// [`gp_rotor_line`]
+    #[inline]
+    fn mul(self, rhs: Line) -> Motor {
+        gp_rotor_line(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Point> for Rotor {
+    type Output = Flector;
+    /// [`gp_rotor_point`]
+    #[inline]
+    fn mul(self, rhs: Point) -> Flector {
+        gp_rotor_point(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Direction> for Rotor {
+    type Output = Flector;
+    /// [`gp_rotor_direction`]
+    #[inline]
+    fn mul(self, rhs: Direction) -> Flector {
+        gp_rotor_direction(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Rotor> for Rotor {
+    type Output = Rotor;
+    /// [`gp_rotor_rotor`]
+    #[inline]
+    fn mul(self, rhs: Rotor) -> Rotor {
+        gp_rotor_rotor(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Translator> for Rotor {
+    type Output = Motor;
+    /// [`gp_rotor_translator`]
+    #[inline]
+    fn mul(self, rhs: Translator) -> Motor {
+        gp_rotor_translator(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Motor> for Rotor {
+    type Output = Motor;
+    /// [`gp_rotor_motor`]
+    #[inline]
+    fn mul(self, rhs: Motor) -> Motor {
+        gp_rotor_motor(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Plane> for Translator {
+    type Output = Flector;
+    /// [`gp_translator_plane`]
+    #[inline]
+    fn mul(self, rhs: Plane) -> Flector {
+        gp_translator_plane(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Line> for Translator {
+    type Output = Motor;
+    /// [`gp_translator_line`]
+    #[inline]
+    fn mul(self, rhs: Line) -> Motor {
+        gp_translator_line(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Point> for Translator {
+    type Output = Point;
+    /// [`gp_translator_point`]
+    #[inline]
+    fn mul(self, rhs: Point) -> Point {
+        gp_translator_point(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Direction> for Translator {
+    type Output = Direction;
+    /// [`gp_translator_direction`]
+    #[inline]
+    fn mul(self, rhs: Direction) -> Direction {
+        gp_translator_direction(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Rotor> for Translator {
+    type Output = Motor;
+    /// [`gp_translator_rotor`]
+    #[inline]
+    fn mul(self, rhs: Rotor) -> Motor {
+        gp_translator_rotor(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Translator> for Translator {
+    type Output = Translator;
+    /// [`gp_translator_translator`]
+    #[inline]
+    fn mul(self, rhs: Translator) -> Translator {
+        gp_translator_translator(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Motor> for Translator {
+    type Output = Motor;
+    /// [`gp_translator_motor`]
+    #[inline]
+    fn mul(self, rhs: Motor) -> Motor {
+        gp_translator_motor(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Plane> for Motor {
+    type Output = Flector;
+    /// [`gp_motor_plane`]
+    #[inline]
+    fn mul(self, rhs: Plane) -> Flector {
+        gp_motor_plane(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Line> for Motor {
+    type Output = Motor;
+    /// [`gp_motor_line`]
+    #[inline]
+    fn mul(self, rhs: Line) -> Motor {
+        gp_motor_line(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Point> for Motor {
+    type Output = Flector;
+    /// [`gp_motor_point`]
+    #[inline]
+    fn mul(self, rhs: Point) -> Flector {
+        gp_motor_point(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Direction> for Motor {
+    type Output = Flector;
+    /// [`gp_motor_direction`]
+    #[inline]
+    fn mul(self, rhs: Direction) -> Flector {
+        gp_motor_direction(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Rotor> for Motor {
+    type Output = Motor;
+    /// [`gp_motor_rotor`]
+    #[inline]
+    fn mul(self, rhs: Rotor) -> Motor {
+        gp_motor_rotor(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Translator> for Motor {
+    type Output = Motor;
+    /// [`gp_motor_translator`]
+    #[inline]
+    fn mul(self, rhs: Translator) -> Motor {
+        gp_motor_translator(self, rhs)
+    }
+}
+
+impl core::ops::Mul<Motor> for Motor {
+    type Output = Motor;
+    /// [`gp_motor_motor`]
+    #[inline]
+    fn mul(self, rhs: Motor) -> Motor {
+        gp_motor_motor(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Plane> for Plane {
+    type Output = Line;
+    /// [`wedge_plane_plane`]
+    #[inline]
+    fn bitxor(self, rhs: Plane) -> Line {
+        wedge_plane_plane(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Direction> for Plane {
+    type Output = Pseudoscalar;
+    /// [`wedge_plane_direction`]
+    #[inline]
+    fn bitxor(self, rhs: Direction) -> Pseudoscalar {
+        wedge_plane_direction(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Rotor> for Plane {
+    type Output = Flector;
+    /// [`wedge_plane_rotor`]
+    #[inline]
+    fn bitxor(self, rhs: Rotor) -> Flector {
+        wedge_plane_rotor(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Translator> for Plane {
+    type Output = Flector;
+    /// [`wedge_plane_translator`]
+    #[inline]
+    fn bitxor(self, rhs: Translator) -> Flector {
+        wedge_plane_translator(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Motor> for Plane {
+    type Output = Flector;
+    /// [`wedge_plane_motor`]
+    #[inline]
+    fn bitxor(self, rhs: Motor) -> Flector {
+        wedge_plane_motor(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Plane> for Line {
+    type Output = Point;
+    /// [`wedge_line_plane`]
+    #[inline]
+    fn bitxor(self, rhs: Plane) -> Point {
+        wedge_line_plane(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Rotor> for Line {
+    type Output = Motor;
+    /// [`wedge_line_rotor`]
+    #[inline]
+    fn bitxor(self, rhs: Rotor) -> Motor {
+        wedge_line_rotor(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Translator> for Line {
+    type Output = Motor;
+    /// [`wedge_line_translator`]
+    #[inline]
+    fn bitxor(self, rhs: Translator) -> Motor {
+        wedge_line_translator(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Motor> for Line {
+    type Output = Motor;
+    /// [`wedge_line_motor`]
+    #[inline]
+    fn bitxor(self, rhs: Motor) -> Motor {
+        wedge_line_motor(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Plane> for Point {
+    type Output = Pseudoscalar;
+    /// [`wedge_point_plane`]
+    #[inline]
+    fn bitxor(self, rhs: Plane) -> Pseudoscalar {
+        wedge_point_plane(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Rotor> for Point {
+    type Output = Point;
+    /// [`wedge_point_rotor`]
+    #[inline]
+    fn bitxor(self, rhs: Rotor) -> Point {
+        wedge_point_rotor(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Translator> for Point {
+    type Output = Point;
+    /// [`wedge_point_translator`]
+    #[inline]
+    fn bitxor(self, rhs: Translator) -> Point {
+        wedge_point_translator(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Motor> for Point {
+    type Output = Point;
+    /// [`wedge_point_motor`]
+    #[inline]
+    fn bitxor(self, rhs: Motor) -> Point {
+        wedge_point_motor(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Plane> for Direction {
+    type Output = Pseudoscalar;
+    /// [`wedge_direction_plane`]
+    #[inline]
+    fn bitxor(self, rhs: Plane) -> Pseudoscalar {
+        wedge_direction_plane(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Rotor> for Direction {
+    type Output = Direction;
+    /// [`wedge_direction_rotor`]
+    #[inline]
+    fn bitxor(self, rhs: Rotor) -> Direction {
+        wedge_direction_rotor(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Translator> for Direction {
+    type Output = Direction;
+    /// [`wedge_direction_translator`]
+    #[inline]
+    fn bitxor(self, rhs: Translator) -> Direction {
+        wedge_direction_translator(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Motor> for Direction {
+    type Output = Direction;
+    /// [`wedge_direction_motor`]
+    #[inline]
+    fn bitxor(self, rhs: Motor) -> Direction {
+        wedge_direction_motor(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Plane> for Rotor {
+    type Output = Flector;
+    /// [`wedge_rotor_plane`]
+    #[inline]
+    fn bitxor(self, rhs: Plane) -> Flector {
+        wedge_rotor_plane(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Line> for Rotor {
+    type Output = Motor;
+    /// [`wedge_rotor_line`]
+    #[inline]
+    fn bitxor(self, rhs: Line) -> Motor {
+        wedge_rotor_line(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Point> for Rotor {
+    type Output = Point;
+    /// [`wedge_rotor_point`]
+    #[inline]
+    fn bitxor(self, rhs: Point) -> Point {
+        wedge_rotor_point(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Direction> for Rotor {
+    type Output = Direction;
+    /// [`wedge_rotor_direction`]
+    #[inline]
+    fn bitxor(self, rhs: Direction) -> Direction {
+        wedge_rotor_direction(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Rotor> for Rotor {
+    type Output = Rotor;
+    /// [`wedge_rotor_rotor`]
+    #[inline]
+    fn bitxor(self, rhs: Rotor) -> Rotor {
+        wedge_rotor_rotor(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Translator> for Rotor {
+    type Output = Motor;
+    /// [`wedge_rotor_translator`]
+    #[inline]
+    fn bitxor(self, rhs: Translator) -> Motor {
+        wedge_rotor_translator(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Motor> for Rotor {
+    type Output = Motor;
+    /// [`wedge_rotor_motor`]
+    #[inline]
+    fn bitxor(self, rhs: Motor) -> Motor {
+        wedge_rotor_motor(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Plane> for Translator {
+    type Output = Flector;
+    /// [`wedge_translator_plane`]
+    #[inline]
+    fn bitxor(self, rhs: Plane) -> Flector {
+        wedge_translator_plane(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Line> for Translator {
+    type Output = Motor;
+    /// [`wedge_translator_line`]
+    #[inline]
+    fn bitxor(self, rhs: Line) -> Motor {
+        wedge_translator_line(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Point> for Translator {
+    type Output = Point;
+    /// [`wedge_translator_point`]
+    #[inline]
+    fn bitxor(self, rhs: Point) -> Point {
+        wedge_translator_point(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Direction> for Translator {
+    type Output = Direction;
+    /// [`wedge_translator_direction`]
+    #[inline]
+    fn bitxor(self, rhs: Direction) -> Direction {
+        wedge_translator_direction(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Rotor> for Translator {
+    type Output = Motor;
+    /// [`wedge_translator_rotor`]
+    #[inline]
+    fn bitxor(self, rhs: Rotor) -> Motor {
+        wedge_translator_rotor(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Translator> for Translator {
+    type Output = Translator;
+    /// [`wedge_translator_translator`]
+    #[inline]
+    fn bitxor(self, rhs: Translator) -> Translator {
+        wedge_translator_translator(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Motor> for Translator {
+    type Output = Motor;
+    /// [`wedge_translator_motor`]
+    #[inline]
+    fn bitxor(self, rhs: Motor) -> Motor {
+        wedge_translator_motor(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Plane> for Motor {
+    type Output = Flector;
+    /// [`wedge_motor_plane`]
+    #[inline]
+    fn bitxor(self, rhs: Plane) -> Flector {
+        wedge_motor_plane(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Line> for Motor {
+    type Output = Motor;
+    /// [`wedge_motor_line`]
+    #[inline]
+    fn bitxor(self, rhs: Line) -> Motor {
+        wedge_motor_line(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Point> for Motor {
+    type Output = Point;
+    /// [`wedge_motor_point`]
+    #[inline]
+    fn bitxor(self, rhs: Point) -> Point {
+        wedge_motor_point(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Direction> for Motor {
+    type Output = Direction;
+    /// [`wedge_motor_direction`]
+    #[inline]
+    fn bitxor(self, rhs: Direction) -> Direction {
+        wedge_motor_direction(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Rotor> for Motor {
+    type Output = Motor;
+    /// [`wedge_motor_rotor`]
+    #[inline]
+    fn bitxor(self, rhs: Rotor) -> Motor {
+        wedge_motor_rotor(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Translator> for Motor {
+    type Output = Motor;
+    /// [`wedge_motor_translator`]
+    #[inline]
+    fn bitxor(self, rhs: Translator) -> Motor {
+        wedge_motor_translator(self, rhs)
+    }
+}
+
+impl core::ops::BitXor<Motor> for Motor {
+    type Output = Motor;
+    /// [`wedge_motor_motor`]
+    #[inline]
+    fn bitxor(self, rhs: Motor) -> Motor {
+        wedge_motor_motor(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Point> for Plane {
+    type Output = f64;
+    /// [`join_plane_point`]
+    #[inline]
+    fn bitand(self, rhs: Point) -> f64 {
+        join_plane_point(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Direction> for Plane {
+    type Output = f64;
+    /// [`join_plane_direction`]
+    #[inline]
+    fn bitand(self, rhs: Direction) -> f64 {
+        join_plane_direction(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Motor> for Plane {
+    type Output = Plane;
+    /// [`join_plane_motor`]
+    #[inline]
+    fn bitand(self, rhs: Motor) -> Plane {
+        join_plane_motor(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Line> for Line {
+    type Output = f64;
+    /// [`join_line_line`]
+    #[inline]
+    fn bitand(self, rhs: Line) -> f64 {
+        join_line_line(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Point> for Line {
+    type Output = Plane;
+    /// [`join_line_point`]
+    #[inline]
+    fn bitand(self, rhs: Point) -> Plane {
+        join_line_point(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Direction> for Line {
+    type Output = Plane;
+    /// [`join_line_direction`]
+    #[inline]
+    fn bitand(self, rhs: Direction) -> Plane {
+        join_line_direction(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Rotor> for Line {
+    type Output = f64;
+    /// [`join_line_rotor`]
+    #[inline]
+    fn bitand(self, rhs: Rotor) -> f64 {
+        join_line_rotor(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Translator> for Line {
+    type Output = f64;
+    /// [`join_line_translator`]
+    #[inline]
+    fn bitand(self, rhs: Translator) -> f64 {
+        join_line_translator(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Motor> for Line {
+    type Output = Motor;
+    /// [`join_line_motor`]
+    #[inline]
+    fn bitand(self, rhs: Motor) -> Motor {
+        join_line_motor(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Plane> for Point {
+    type Output = f64;
+    /// [`join_point_plane`]
+    #[inline]
+    fn bitand(self, rhs: Plane) -> f64 {
+        join_point_plane(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Line> for Point {
+    type Output = Plane;
+    /// [`join_point_line`]
+    #[inline]
+    fn bitand(self, rhs: Line) -> Plane {
+        join_point_line(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Rotor> for Point {
+    type Output = Plane;
+    /// [`join_point_rotor`]
+    #[inline]
+    fn bitand(self, rhs: Rotor) -> Plane {
+        join_point_rotor(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Translator> for Point {
+    type Output = Plane;
+    /// [`join_point_translator`]
+    #[inline]
+    fn bitand(self, rhs: Translator) -> Plane {
+        join_point_translator(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Motor> for Point {
+    type Output = Flector;
+    /// [`join_point_motor`]
+    #[inline]
+    fn bitand(self, rhs: Motor) -> Flector {
+        join_point_motor(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Plane> for Direction {
+    type Output = f64;
+    /// [`join_direction_plane`]
+    #[inline]
+    fn bitand(self, rhs: Plane) -> f64 {
+        join_direction_plane(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Line> for Direction {
+    type Output = Plane;
+    /// [`join_direction_line`]
+    #[inline]
+    fn bitand(self, rhs: Line) -> Plane {
+        join_direction_line(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Point> for Direction {
+    type Output = Line;
+    /// [`join_direction_point`]
+    #[inline]
+    fn bitand(self, rhs: Point) -> Line {
+        join_direction_point(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Direction> for Direction {
+    type Output = Translator;
+    /// [`join_direction_direction`]
+    #[inline]
+    fn bitand(self, rhs: Direction) -> Translator {
+        join_direction_direction(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Rotor> for Direction {
+    type Output = Plane;
+    /// [`join_direction_rotor`]
+    #[inline]
+    fn bitand(self, rhs: Rotor) -> Plane {
+        join_direction_rotor(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Translator> for Direction {
+    type Output = Plane;
+    /// [`join_direction_translator`]
+    #[inline]
+    fn bitand(self, rhs: Translator) -> Plane {
+        join_direction_translator(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Motor> for Direction {
+    type Output = Flector;
+    /// [`join_direction_motor`]
+    #[inline]
+    fn bitand(self, rhs: Motor) -> Flector {
+        join_direction_motor(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Line> for Rotor {
+    type Output = f64;
+    /// [`join_rotor_line`]
+    #[inline]
+    fn bitand(self, rhs: Line) -> f64 {
+        join_rotor_line(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Point> for Rotor {
+    type Output = Plane;
+    /// [`join_rotor_point`]
+    #[inline]
+    fn bitand(self, rhs: Point) -> Plane {
+        join_rotor_point(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Direction> for Rotor {
+    type Output = Plane;
+    /// [`join_rotor_direction`]
+    #[inline]
+    fn bitand(self, rhs: Direction) -> Plane {
+        join_rotor_direction(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Translator> for Rotor {
+    type Output = f64;
+    /// [`join_rotor_translator`]
+    #[inline]
+    fn bitand(self, rhs: Translator) -> f64 {
+        join_rotor_translator(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Motor> for Rotor {
+    type Output = Rotor;
+    /// [`join_rotor_motor`]
+    #[inline]
+    fn bitand(self, rhs: Motor) -> Rotor {
+        join_rotor_motor(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Line> for Translator {
+    type Output = f64;
+    /// [`join_translator_line`]
+    #[inline]
+    fn bitand(self, rhs: Line) -> f64 {
+        join_translator_line(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Point> for Translator {
+    type Output = Plane;
+    /// [`join_translator_point`]
+    #[inline]
+    fn bitand(self, rhs: Point) -> Plane {
+        join_translator_point(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Direction> for Translator {
+    type Output = Plane;
+    /// [`join_translator_direction`]
+    #[inline]
+    fn bitand(self, rhs: Direction) -> Plane {
+        join_translator_direction(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Rotor> for Translator {
+    type Output = f64;
+    /// [`join_translator_rotor`]
+    #[inline]
+    fn bitand(self, rhs: Rotor) -> f64 {
+        join_translator_rotor(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Motor> for Translator {
+    type Output = Translator;
+    /// [`join_translator_motor`]
+    #[inline]
+    fn bitand(self, rhs: Motor) -> Translator {
+        join_translator_motor(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Plane> for Motor {
+    type Output = Plane;
+    /// [`join_motor_plane`]
+    #[inline]
+    fn bitand(self, rhs: Plane) -> Plane {
+        join_motor_plane(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Line> for Motor {
+    type Output = Motor;
+    /// [`join_motor_line`]
+    #[inline]
+    fn bitand(self, rhs: Line) -> Motor {
+        join_motor_line(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Point> for Motor {
+    type Output = Flector;
+    /// [`join_motor_point`]
+    #[inline]
+    fn bitand(self, rhs: Point) -> Flector {
+        join_motor_point(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Direction> for Motor {
+    type Output = Flector;
+    /// [`join_motor_direction`]
+    #[inline]
+    fn bitand(self, rhs: Direction) -> Flector {
+        join_motor_direction(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Rotor> for Motor {
+    type Output = Rotor;
+    /// [`join_motor_rotor`]
+    #[inline]
+    fn bitand(self, rhs: Rotor) -> Rotor {
+        join_motor_rotor(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Translator> for Motor {
+    type Output = Translator;
+    /// [`join_motor_translator`]
+    #[inline]
+    fn bitand(self, rhs: Translator) -> Translator {
+        join_motor_translator(self, rhs)
+    }
+}
+
+impl core::ops::BitAnd<Motor> for Motor {
+    type Output = Motor;
+    /// [`join_motor_motor`]
+    #[inline]
+    fn bitand(self, rhs: Motor) -> Motor {
+        join_motor_motor(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Plane> for Plane {
+    type Output = f64;
+    /// [`lc_plane_plane`]
+    #[inline]
+    fn bitor(self, rhs: Plane) -> f64 {
+        lc_plane_plane(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Direction> for Plane {
+    type Output = Translator;
+    /// [`lc_plane_direction`]
+    #[inline]
+    fn bitor(self, rhs: Direction) -> Translator {
+        lc_plane_direction(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Rotor> for Plane {
+    type Output = Plane;
+    /// [`lc_plane_rotor`]
+    #[inline]
+    fn bitor(self, rhs: Rotor) -> Plane {
+        lc_plane_rotor(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Translator> for Plane {
+    type Output = Plane;
+    /// [`lc_plane_translator`]
+    #[inline]
+    fn bitor(self, rhs: Translator) -> Plane {
+        lc_plane_translator(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Motor> for Plane {
+    type Output = Flector;
+    /// [`lc_plane_motor`]
+    #[inline]
+    fn bitor(self, rhs: Motor) -> Flector {
+        lc_plane_motor(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Line> for Line {
+    type Output = f64;
+    /// [`lc_line_line`]
+    #[inline]
+    fn bitor(self, rhs: Line) -> f64 {
+        lc_line_line(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Direction> for Line {
+    type Output = Plane;
+    /// [`lc_line_direction`]
+    #[inline]
+    fn bitor(self, rhs: Direction) -> Plane {
+        lc_line_direction(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Rotor> for Line {
+    type Output = f64;
+    /// [`lc_line_rotor`]
+    #[inline]
+    fn bitor(self, rhs: Rotor) -> f64 {
+        lc_line_rotor(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Motor> for Line {
+    type Output = Translator;
+    /// [`lc_line_motor`]
+    #[inline]
+    fn bitor(self, rhs: Motor) -> Translator {
+        lc_line_motor(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Point> for Point {
+    type Output = f64;
+    /// [`lc_point_point`]
+    #[inline]
+    fn bitor(self, rhs: Point) -> f64 {
+        lc_point_point(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Motor> for Point {
+    type Output = Plane;
+    /// [`lc_point_motor`]
+    #[inline]
+    fn bitor(self, rhs: Motor) -> Plane {
+        lc_point_motor(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Plane> for Rotor {
+    type Output = Plane;
+    /// [`lc_rotor_plane`]
+    #[inline]
+    fn bitor(self, rhs: Plane) -> Plane {
+        lc_rotor_plane(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Line> for Rotor {
+    type Output = Motor;
+    /// [`lc_rotor_line`]
+    #[inline]
+    fn bitor(self, rhs: Line) -> Motor {
+        lc_rotor_line(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Point> for Rotor {
+    type Output = Flector;
+    /// [`lc_rotor_point`]
+    #[inline]
+    fn bitor(self, rhs: Point) -> Flector {
+        lc_rotor_point(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Direction> for Rotor {
+    type Output = Flector;
+    /// [`lc_rotor_direction`]
+    #[inline]
+    fn bitor(self, rhs: Direction) -> Flector {
+        lc_rotor_direction(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Rotor> for Rotor {
+    type Output = Rotor;
+    /// [`lc_rotor_rotor`]
+    #[inline]
+    fn bitor(self, rhs: Rotor) -> Rotor {
+        lc_rotor_rotor(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Translator> for Rotor {
+    type Output = Translator;
+    /// [`lc_rotor_translator`]
+    #[inline]
+    fn bitor(self, rhs: Translator) -> Translator {
+        lc_rotor_translator(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Motor> for Rotor {
+    type Output = Motor;
+    /// [`lc_rotor_motor`]
+    #[inline]
+    fn bitor(self, rhs: Motor) -> Motor {
+        lc_rotor_motor(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Plane> for Translator {
+    type Output = Plane;
+    /// [`lc_translator_plane`]
+    #[inline]
+    fn bitor(self, rhs: Plane) -> Plane {
+        lc_translator_plane(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Line> for Translator {
+    type Output = Line;
+    /// [`lc_translator_line`]
+    #[inline]
+    fn bitor(self, rhs: Line) -> Line {
+        lc_translator_line(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Point> for Translator {
+    type Output = Point;
+    /// [`lc_translator_point`]
+    #[inline]
+    fn bitor(self, rhs: Point) -> Point {
+        lc_translator_point(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Direction> for Translator {
+    type Output = Direction;
+    /// [`lc_translator_direction`]
+    #[inline]
+    fn bitor(self, rhs: Direction) -> Direction {
+        lc_translator_direction(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Rotor> for Translator {
+    type Output = Rotor;
+    /// [`lc_translator_rotor`]
+    #[inline]
+    fn bitor(self, rhs: Rotor) -> Rotor {
+        lc_translator_rotor(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Translator> for Translator {
+    type Output = Translator;
+    /// [`lc_translator_translator`]
+    #[inline]
+    fn bitor(self, rhs: Translator) -> Translator {
+        lc_translator_translator(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Motor> for Translator {
+    type Output = Motor;
+    /// [`lc_translator_motor`]
+    #[inline]
+    fn bitor(self, rhs: Motor) -> Motor {
+        lc_translator_motor(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Plane> for Motor {
+    type Output = Plane;
+    /// [`lc_motor_plane`]
+    #[inline]
+    fn bitor(self, rhs: Plane) -> Plane {
+        lc_motor_plane(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Line> for Motor {
+    type Output = Motor;
+    /// [`lc_motor_line`]
+    #[inline]
+    fn bitor(self, rhs: Line) -> Motor {
+        lc_motor_line(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Point> for Motor {
+    type Output = Flector;
+    /// [`lc_motor_point`]
+    #[inline]
+    fn bitor(self, rhs: Point) -> Flector {
+        lc_motor_point(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Direction> for Motor {
+    type Output = Flector;
+    /// [`lc_motor_direction`]
+    #[inline]
+    fn bitor(self, rhs: Direction) -> Flector {
+        lc_motor_direction(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Rotor> for Motor {
+    type Output = Rotor;
+    /// [`lc_motor_rotor`]
+    #[inline]
+    fn bitor(self, rhs: Rotor) -> Rotor {
+        lc_motor_rotor(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Translator> for Motor {
+    type Output = Translator;
+    /// [`lc_motor_translator`]
+    #[inline]
+    fn bitor(self, rhs: Translator) -> Translator {
+        lc_motor_translator(self, rhs)
+    }
+}
+
+impl core::ops::BitOr<Motor> for Motor {
+    type Output = Motor;
+    /// [`lc_motor_motor`]
+    #[inline]
+    fn bitor(self, rhs: Motor) -> Motor {
+        lc_motor_motor(self, rhs)
+    }
+}
+
+impl core::ops::Shr<Plane> for Motor {
+    type Output = Plane;
+    /// [`motor_on_plane`]
+    #[inline]
+    fn shr(self, rhs: Plane) -> Plane {
+        motor_on_plane(self, rhs)
+    }
+}
+
+impl core::ops::Shr<Line> for Motor {
+    type Output = Line;
+    /// [`motor_on_line`]
+    #[inline]
+    fn shr(self, rhs: Line) -> Line {
+        motor_on_line(self, rhs)
+    }
+}
+
+impl core::ops::Shr<Direction> for Motor {
+    type Output = Direction;
+    /// [`motor_on_direction`]
+    #[inline]
+    fn shr(self, rhs: Direction) -> Direction {
+        motor_on_direction(self, rhs)
+    }
+}
+
+impl core::ops::Shr<Plane> for Rotor {
+    type Output = Plane;
+    /// [`rotor_on_plane`]
+    #[inline]
+    fn shr(self, rhs: Plane) -> Plane {
+        rotor_on_plane(self, rhs)
+    }
+}
+
+impl core::ops::Shr<Line> for Rotor {
+    type Output = Line;
+    /// [`rotor_on_line`]
+    #[inline]
+    fn shr(self, rhs: Line) -> Line {
+        rotor_on_line(self, rhs)
+    }
+}
+
+impl core::ops::Shr<Point> for Rotor {
+    type Output = Point;
+    /// [`rotor_on_point`]
+    #[inline]
+    fn shr(self, rhs: Point) -> Point {
+        rotor_on_point(self, rhs)
+    }
+}
+
+impl core::ops::Shr<Direction> for Rotor {
+    type Output = Direction;
+    /// [`rotor_on_direction`]
+    #[inline]
+    fn shr(self, rhs: Direction) -> Direction {
+        rotor_on_direction(self, rhs)
+    }
+}
+
+impl core::ops::Shr<Plane> for Translator {
+    type Output = Plane;
+    /// [`translator_on_plane`]
+    #[inline]
+    fn shr(self, rhs: Plane) -> Plane {
+        translator_on_plane(self, rhs)
+    }
+}
+
+impl core::ops::Shr<Line> for Translator {
+    type Output = Line;
+    /// [`translator_on_line`]
+    #[inline]
+    fn shr(self, rhs: Line) -> Line {
+        translator_on_line(self, rhs)
+    }
+}
+
+impl core::ops::Shr<Point> for Translator {
+    type Output = Point;
+    /// [`translator_on_point`]
+    #[inline]
+    fn shr(self, rhs: Point) -> Point {
+        translator_on_point(self, rhs)
+    }
+}
+
+impl core::ops::Shr<Direction> for Translator {
+    type Output = Direction;
+    /// [`translator_on_direction`]
+    #[inline]
+    fn shr(self, rhs: Direction) -> Direction {
+        translator_on_direction(self, rhs)
+    }
+}
+
+impl core::ops::Shr<Plane> for Plane {
+    type Output = Plane;
+    /// [`plane_on_plane`]
+    #[inline]
+    fn shr(self, rhs: Plane) -> Plane {
+        plane_on_plane(self, rhs)
+    }
+}
+
+impl core::ops::Shr<Line> for Plane {
+    type Output = Line;
+    /// [`plane_on_line`]
+    #[inline]
+    fn shr(self, rhs: Line) -> Line {
+        plane_on_line(self, rhs)
+    }
+}
+
+impl core::ops::Shr<Point> for Plane {
+    type Output = Point;
+    /// [`plane_on_point`]
+    #[inline]
+    fn shr(self, rhs: Point) -> Point {
+        plane_on_point(self, rhs)
+    }
+}
+
+impl core::ops::Shr<Direction> for Plane {
+    type Output = Direction;
+    /// [`plane_on_direction`]
+    #[inline]
+    fn shr(self, rhs: Direction) -> Direction {
+        plane_on_direction(self, rhs)
+    }
+}
+
+impl core::ops::Shr<Plane> for Point {
+    type Output = Plane;
+    /// [`point_on_plane`]
+    #[inline]
+    fn shr(self, rhs: Plane) -> Plane {
+        point_on_plane(self, rhs)
+    }
+}
+
+impl core::ops::Shr<Line> for Point {
+    type Output = Line;
+    /// [`point_on_line`]
+    #[inline]
+    fn shr(self, rhs: Line) -> Line {
+        point_on_line(self, rhs)
+    }
+}
+
+impl core::ops::Shr<Point> for Point {
+    type Output = Point;
+    /// [`point_on_point`]
+    #[inline]
+    fn shr(self, rhs: Point) -> Point {
+        point_on_point(self, rhs)
+    }
+}
+
+impl core::ops::Shr<Direction> for Point {
+    type Output = Direction;
+    /// [`point_on_direction`]
+    #[inline]
+    fn shr(self, rhs: Direction) -> Direction {
+        point_on_direction(self, rhs)
+    }
+}
+
 /// point_from_coords = e123 + x*e032 + y*e013 + z*e021
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions

@@ -337,12 +337,19 @@ def _type_rows(abi: ABI, scalar: str) -> list[dict]:
     for t in abi.types.values():
         rows.append({"key": t.key, "c_name": f"{abi.prefix}_{t.key}", "rust_name": camel(t.key),
                      "py_name": camel(t.key), "fields": t.fields, "blades": t.blades,
+                     "reverse": [(f, _grade(b) % 4 in (2, 3)) for f, b in zip(t.fields, t.blades)],
+                     "geometric": not t.key.endswith(("_coefs", "_out")),
                      "doc": f"{t.key}: {', '.join(t.blades)}"
                             + (f" (also {', '.join(t.aliases)})" if t.aliases else ""),
                      "c_aliases": [f"{abi.prefix}_{a}" for a in t.aliases],
                      "rust_aliases": [camel(a) for a in t.aliases],
                      "py_aliases": [camel(a) for a in t.aliases]})
     return rows
+
+
+def _grade(blade: str) -> int:
+    """Grade of a blade name ('1' is grade 0; e0123 is grade 4)."""
+    return 0 if blade == "1" else len(blade) - 1
 
 
 def _conversion_rows(abi: ABI) -> list[dict]:
@@ -386,12 +393,13 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
         file_names["cpp"] = f"{prefix}.hpp"
         files[file_names["cpp"]] = env.get_template("cpp/header.hpp.j2").render(
             **common, guard=f"{prefix.upper()}_HPP", header=file_names["c"],
-            operators=_operator_rows(kernels, abi))
+            operators=_operator_rows(kernels, abi), duals=_unary_rows(kernels, abi, "hodge"))
     if "rust" in langs:
         file_names["rust"] = f"{prefix}.rs"
         files[file_names["rust"]] = rustfmt(env.get_template("rust/lib.rs.j2").render(
             **common, kernels=krows + loops, no_std=not any(r["rust_std"] for r in krows),
-            operators=_operator_rows(kernels, abi)))
+            operators=_operator_rows(kernels, abi), methods=_method_rows(kernels, abi),
+            duals=_unary_rows(kernels, abi, "hodge")))
     if "glsl" in langs:
         _render_glsl(env, common, krows, batches, abi, prefix, files, file_names)
     if "python" in langs:
@@ -454,7 +462,7 @@ def _operator_rows(kernels: list[Kernel], abi: ABI) -> list[dict]:
             continue
         ins = list(k.ctx.inputs.values())
         if not (isinstance(tree, Call) and tree.func in ops and len(ins) == 2
-                and [getattr(a, "name", None) for a in tree.args] == [i.name for i in ins]):
+                and [getattr(a, "id", None) for a in tree.args] == [i.name for i in ins]):
             continue
         if any(i.kind == "scalar" for i in ins) or k.spec.assumptions and tree.func != "sandwich":
             continue
@@ -468,6 +476,55 @@ def _operator_rows(kernels: list[Kernel], abi: ABI) -> list[dict]:
                      "a_rust": abi.rust(ins[0].kind), "b_rust": abi.rust(ins[1].kind),
                      "out_c": abi.c(kernel_out_key(k)), "out_rust": abi.rust(kernel_out_key(k)),
                      "trait": trait[1] if trait else None, "method": trait[2] if trait else None})
+    return rows
+
+
+def _method_rows(kernels: list[Kernel], abi: ABI) -> list[dict]:
+    """Rust impl blocks: per type, constructors ``<type>_from_<x>`` -> ``Type::from_<x>``,
+    unary kernels ``<op>_<kind>`` -> ``value.op()``, and kernels named after their first
+    input's kind ``<kind>_<rest>`` -> ``value.rest(...)``; the first name per type wins."""
+    by_type: dict[str, dict] = {}
+    for k in kernels:
+        ins = list(k.ctx.inputs.values())
+        rn = _Names.rust(ins).params
+        out_key = kernel_out_key(k)
+        name = k.spec.name
+        row = None
+        if out_key != "scalar" and name.startswith(f"{out_key}_from_"):
+            row = {"type": abi.rust(out_key), "name": name[len(out_key) + 1:], "self": False,
+                   "params": ", ".join(f"{rn[i.name]}: {abi.rust(i.kind)}" for i in ins),
+                   "args": ", ".join(rn[i.name] for i in ins)}
+        elif ins and ins[0].kind != "scalar" and name.startswith(f"{ins[0].kind}_") \
+                or len(ins) == 1 and ins[0].kind != "scalar" and name.endswith(f"_{ins[0].kind}"):
+            first = ins[0]
+            method = name[len(first.kind) + 1:] if name.startswith(f"{first.kind}_") \
+                else name[:-len(first.kind) - 1]
+            row = {"type": abi.rust(first.kind), "name": method, "self": True,
+                   "params": ", ".join(f"{rn[i.name]}: {abi.rust(i.kind)}" for i in ins[1:]),
+                   "args": ", ".join(["self"] + [rn[i.name] for i in ins[1:]])}
+        if row is None or not row["name"]:
+            continue
+        row.update(kernel=name, out=abi.rust(out_key))
+        block = by_type.setdefault(row["type"], {"type": row["type"], "fns": {}})
+        block["fns"].setdefault(row["name"], row)
+    return [dict(b, fns=list(b["fns"].values())) for _, b in sorted(by_type.items())]
+
+
+def _unary_rows(kernels: list[Kernel], abi: ABI, op: str) -> list[dict]:
+    """Kernels ``<op>(X)`` of one input (the first per input type): Rust Not / C++ ! for the
+    Hodge dual."""
+    rows, seen = [], set()
+    for k in kernels:
+        ins = list(k.ctx.inputs.values())
+        if len(ins) != 1 or ins[0].kind == "scalar" or k.spec.expr.replace(" ", "") != \
+                f"{op}({ins[0].name})":
+            continue
+        if abi.c(ins[0].kind) in seen:
+            continue
+        seen.add(abi.c(ins[0].kind))
+        rows.append({"kernel_c": f"{abi.prefix}_{k.spec.name}", "kernel_rust": k.spec.name,
+                     "a_c": abi.c(ins[0].kind), "a_rust": abi.rust(ins[0].kind),
+                     "out_c": abi.c(kernel_out_key(k)), "out_rust": abi.rust(kernel_out_key(k))})
     return rows
 
 
