@@ -23,6 +23,7 @@ import jinja2
 
 from pgagen import __version__
 from pgagen.emit.abi import ABI, build_abi, camel, field_name
+from pgagen.emit.packages import check_packages, package_files
 from pgagen.emit.printers import PRINTERS
 from pgagen.frontend.expr import Call, parse
 from pgagen.optimize.cost import format_ops, ops_text
@@ -245,6 +246,16 @@ def _batch_parts(bk) -> tuple[Kernel, Kernel]:
     return setup, apply
 
 
+def _batch_package_row(bk, abi: ABI) -> dict:
+    """What the Rust package's length test calls: <k>_batch(default setup inputs, ...)."""
+    sins = [bk.setup_ctx.inputs[n] for n in bk.setup_inputs]
+    eins = [bk.setup_ctx.inputs[n] for n in bk.element]
+    return {"name": bk.name, "element_type": abi.rust(eins[0].kind),
+            "out_type": abi.rust(kernel_out_key(bk.kernel)),
+            "setup_args": "".join(f"{abi.prefix}::{abi.rust(i.kind)}::default(), "
+                                  if i.kind != "scalar" else "0.0, " for i in sins)}
+
+
 def _setup_key(bk) -> str:
     return f"{bk.name}_coefs"
 
@@ -364,10 +375,13 @@ def _conversion_rows(abi: ABI) -> list[dict]:
 
 
 def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar: str,
-                   command: str, batches: list | None = None) -> dict[str, str]:
-    """File name -> text for every requested language plus manifest.json."""
+                   command: str, batches: list | None = None, packages=(),
+                   version: str | None = None) -> dict[str, str]:
+    """File name -> text for every requested language plus manifest.json, and the
+    ``packages`` (rust, cmake, python: :mod:`pgagen.emit.packages`) at ``version``."""
     batches = batches or []
     _check(kernels, langs, scalar)
+    packages = check_packages(list(packages), langs)
     dim, profile = kernels[0].spec.dim, kernels[0].spec.profile
     alg = kernels[0].ctx.alg
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(template_dir())),
@@ -406,6 +420,11 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
         file_names["python"] = f"{prefix}.py"
         files[file_names["python"]] = env.get_template("python/module.py.j2").render(
             **common, kernels=krows + loops)
+    pkg = package_files(env, common, packages, file_names,
+                        [_batch_package_row(bk, abi) for bk in batches], version or __version__)
+    files.update(pkg)
+    if pkg:
+        file_names["packages"] = sorted(pkg)
     files["KERNELS.md"] = kernel_table(kernels, prefix, dim, batches)
     files["manifest.json"] = json.dumps(
         manifest(kernels, krows, alg, abi, file_names, langs, batches), indent=1) + "\n"

@@ -10,6 +10,9 @@ by generator tables::
     scalar = "double"         # float | double (C and Rust)
     langs = ["c", "rust", "glsl", "python"]
     out = "pga3d"             # output folder, relative to the spec file
+    packages = ["rust", "cmake", "python"]   # optional: Cargo.toml (+ tests/abi.rs),
+                              # CMakeLists.txt (INTERFACE target), pyproject.toml
+    version = "0.1.0"         # optional: the packages' version (default: pgagen's)
 
     [[kernel]]                # one kernel
     name = "motor_point"
@@ -53,7 +56,7 @@ from pgagen.optimize.kernel import KernelSpec, compile_kernel
 from pgagen.frontend.expr import parse
 from pgagen.core.kinds import kind_names
 
-LIB_KEYS = {"name", "dim", "profile", "scalar", "langs", "out"}
+LIB_KEYS = {"name", "dim", "profile", "scalar", "langs", "out", "packages", "version"}
 
 
 class SpecError(ValueError):
@@ -81,6 +84,10 @@ def parse_spec(text: str | dict, path: str | os.PathLike = "spec.toml"):
     unknown = set(lib) - LIB_KEYS
     if unknown:
         raise SpecError(f"{path}: unknown [library] key(s): {', '.join(sorted(unknown))}")
+    packages = lib.get("packages", [])
+    if not isinstance(packages, list) or not all(isinstance(p, str) for p in packages):
+        raise SpecError(f"{path}: [library] packages must be a list of names "
+                        "(rust, cmake, python)")
     extra = set(data) - {"library", "kernel", "products", "sandwiches", "unary"}
     if extra:
         raise SpecError(f"{path}: unknown table(s): {', '.join(sorted(extra))}")
@@ -188,7 +195,7 @@ def library_files(lib: dict, specs, command: str, progress=None, jobs: int | Non
     batches = [compile_batch(k.spec, lib["_batch"][k.spec.name], kernel=k)
                for k in kernels if k.spec.name in lib.get("_batch", {})]
     files = render_library(kernels, lib["name"], langs, lib.get("scalar", "double"),
-                           command, batches)
+                           command, batches, lib.get("packages", ()), lib.get("version"))
     return files, skipped
 
 
