@@ -1,0 +1,103 @@
+"""The README's quick start (issue 13, item 7): each program block is compiled and run
+exactly as printed, against generated/pga3d, and they agree with each other and with the
+reference evaluator."""
+
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from pgagen.reference import evaluator as reference
+
+ROOT = Path(__file__).resolve().parents[1]
+LIB = ROOT / "generated" / "pga3d"
+
+
+def _blocks() -> dict[str, str]:
+    text = (ROOT / "README.md").read_text()
+    found = re.findall(r"<!-- quickstart: (\w+) -->\n```\w+\n(.*?)\n```", text, re.S)
+    return dict(found)
+
+
+def _run(cmd, **kw) -> subprocess.CompletedProcess:
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=600, **kw)
+    assert r.returncode == 0, f"{cmd}:\n{r.stdout[-2000:]}\n{r.stderr[-2000:]}"
+    return r
+
+
+def _expected() -> list[str]:
+    """The moved point and log(exp(B)) by the reference evaluator."""
+    motor = ["1", "e23", "e31", "e12", "e01", "e02", "e03", "e0123"]
+    B = {"e12": np.array(0.4), "e01": np.array(-0.5)}
+    M = dict(zip(motor, reference.evaluate_named("exp(B)", 3, {"B": B}, motor)))
+    P = {"e123": 1.0, "e032": 1.0, "e013": 2.0, "e021": 3.0}
+    Q = reference.evaluate_named("M >> P", 3, {"M": M, "P": P}, ["e123", "e032", "e013", "e021"])
+    Q = np.asarray(Q, float).ravel()
+    return [" ".join(f"{v:.6f}" for v in Q[1:] / Q[0]), "0.400000 -0.500000"]
+
+
+def test_readme_has_the_four_programs():
+    blocks = _blocks()
+    assert set(blocks) == {"c", "rust", "glsl", "python"}
+    for lang, code in blocks.items():
+        assert len(code.splitlines()) <= 22, lang          # a short program
+
+
+@pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc not installed")
+def test_quickstart_c(tmp_path):
+    src = tmp_path / "quickstart.c"
+    src.write_text(_blocks()["c"] + "\n")
+    exe = tmp_path / "quickstart"
+    _run(["gcc", "-std=c99", "-O2", "-Wall", "-Wextra", "-Werror", "-I", str(LIB), str(src),
+          "-o", str(exe), "-lm"])
+    assert _run([str(exe)]).stdout.splitlines() == _expected()
+
+
+@pytest.mark.skipif(shutil.which("cargo") is None, reason="cargo not installed")
+def test_quickstart_rust(tmp_path):
+    lib = tmp_path / "generated" / "pga3d"
+    shutil.copytree(LIB, lib)
+    app = tmp_path / "app"
+    (app / "src").mkdir(parents=True)
+    (app / "Cargo.toml").write_text('[package]\nname = "app"\nversion = "0.1.0"\n'
+                                    'edition = "2021"\n\n[dependencies]\n'
+                                    f'pga3d = {{ path = "{lib}" }}\n')
+    (app / "src" / "main.rs").write_text(_blocks()["rust"] + "\n")
+    out = _run(["cargo", "run", "--offline", "--quiet"], cwd=app).stdout
+    assert out.splitlines() == _expected()
+
+
+def test_quickstart_python(tmp_path):
+    src = tmp_path / "quickstart.py"
+    src.write_text(_blocks()["python"] + "\n")
+    out = _run([sys.executable, str(src)], env={"PYTHONPATH": str(LIB)}, cwd=tmp_path).stdout
+    assert out.splitlines() == _expected()
+
+
+@pytest.mark.skipif(shutil.which("glslangValidator") is None, reason="no glslangValidator")
+def test_quickstart_glsl(tmp_path):
+    shader = "#version 430\n" + (LIB / "pga3d.glsl").read_text() + _blocks()["glsl"] + "\n"
+    src = tmp_path / "shader.comp"
+    src.write_text(shader)
+    _run(["glslangValidator", str(src)])
+    moderngl = pytest.importorskip("moderngl")
+    try:
+        ctx = moderngl.create_context(standalone=True, backend="egl", require=430)
+    except Exception as err:  # noqa: BLE001
+        pytest.skip(f"no OpenGL 4.3 context: {err}")
+    prog = ctx.compute_shader(shader)
+    pts = np.array([[1.0, 2.0, 3.0, 0.0]], dtype=np.float32)
+    buf = ctx.buffer(pts.tobytes())
+    buf.bind_to_storage_buffer(0)
+    prog["n"].value = 1
+    prog.run(group_x=1)
+    ctx.finish()
+    got = np.frombuffer(buf.read(), dtype=np.float32)[:3]
+    want = [float(v) for v in _expected()[0].split()]
+    assert np.allclose(got, want, atol=1e-5)
