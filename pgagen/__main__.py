@@ -1,3 +1,5 @@
+"""``python -m pgagen``: the command line (:mod:`pgagen.cli`)."""
+
 from pgagen.cli import main
 
 raise SystemExit(main())

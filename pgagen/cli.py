@@ -11,9 +11,10 @@ import json
 import sys
 import time
 
+from pgagen.core import ops
 from pgagen.core.profiles import DEFAULT_PROFILE, PROFILES
 
-PRODUCTS = ("gp", "wedge", "join", "lc", "rc", "cp", "hodge")
+PRODUCTS = ops.table_products()
 #: kept here so that --help does not import the conventions module
 _CONVENTION_CHECKS = ("double_dual", "join_balanced", "join_swap", "points_swap",
                       "point_formula", "common_factor", "pseudoscalar", "reflection",
@@ -139,7 +140,7 @@ def product_table(dim: int, product: str, profile: str = DEFAULT_PROFILE) -> dic
     """{"basis", "product", "rows"} with cells written as in seed Figure 1."""
     from pgagen.symbolic import multivector as S
     from pgagen.core import poly as P
-    from pgagen.core.algebra import algebra
+    from pgagen.core.profiles import algebra
 
     alg = algebra(dim, profile)
     ctx = S.Context(alg)
@@ -151,8 +152,7 @@ def product_table(dim: int, product: str, profile: str = DEFAULT_PROFILE) -> dic
     if product == "hodge":
         rows = [[_cell(alg, S.hodge(blade_mv(b)))] for b in basis]
     else:
-        op = {"gp": S.gp, "wedge": S.wedge, "join": S.join, "lc": S.lc, "rc": S.rc,
-              "cp": S.cp}[product]
+        op = getattr(S, ops.BY_NAME[product].symbolic)
         rows = [[_cell(alg, op(blade_mv(a), blade_mv(b))) for b in basis] for a in basis]
     return {"basis": [b.name for b in basis], "product": product, "rows": rows}
 
@@ -263,7 +263,7 @@ def cmd_build(args) -> int:
 
 
 def cmd_conventions(args) -> int:
-    from pgagen.conventions import checks as C
+    from pgagen import conventions as C
 
     dims = C.parse_dims(args.dims)
     if args.compare:

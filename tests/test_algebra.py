@@ -25,7 +25,8 @@ import sympy
 
 from pgagen.core import poly as P
 from pgagen.symbolic import multivector as S
-from pgagen.core.algebra import algebra, popcount
+from pgagen.core.algebra import popcount
+from pgagen.core.profiles import algebra
 from pgagen.derive.evaluate import derive
 
 from conftest import SEED_DATA as DATA  # noqa: E402

@@ -67,7 +67,7 @@ def test_batch_equals_single_in_other_dimensions(d):
                       [("M", "normalized")])
     bk = compile_batch(spec)
     R = reference.algebra(d)
-    from pgagen.core.algebra import algebra
+    from pgagen.core.profiles import algebra
     from pgagen.core.kinds import kind_blades
 
     alg = algebra(d)

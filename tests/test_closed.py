@@ -223,7 +223,7 @@ def test_split_of_vanishing_bivector_is_all_vanishing():
 @pytest.mark.parametrize("d", [1, 2])
 def test_low_dimensions_match_reference(d):
     R = reference.algebra(d)
-    from pgagen.core.algebra import algebra
+    from pgagen.core.profiles import algebra
 
     alg = algebra(d)
     biv = [b.name for b in kind_blades(alg, "bivector")]

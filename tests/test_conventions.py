@@ -7,7 +7,8 @@ import json
 
 import pytest
 
-from pgagen.conventions import checks as C
+from pgagen import conventions as C
+from pgagen.conventions.engine import result
 from pgagen.cli import main
 
 
@@ -103,8 +104,8 @@ def test_cli_exit_codes(capsys, monkeypatch):
     assert "ganja relative to klein" in capsys.readouterr().out
     assert main(["conventions", "--compare", "klein", "nope", "--dims", "3"]) == 2
     capsys.readouterr()
-    monkeypatch.setitem(C._FUNCS, "pseudoscalar",
-                        lambda eng, rng: C._result("fail", "forced"))
+    monkeypatch.setitem(C.CHECK_FUNCTIONS, "pseudoscalar",
+                        lambda eng, rng: result("fail", "forced"))
     assert main(["conventions", "--dims", "2", "--profile", "klein",
                  "--check", "pseudoscalar"]) == 1
     assert "forced" in capsys.readouterr().out

@@ -44,7 +44,7 @@ def valid(kinds: list[str], d: int) -> list[str]:
 
 def random_inputs(d, kinds, assumptions, rng, n=N):
     """{name: {blade: array}}; a unit point's weight blade is 1 (the reference needs it)."""
-    from pgagen.core.algebra import algebra
+    from pgagen.core.profiles import algebra
 
     alg = algebra(d)
     unit = {nm for nm, a in assumptions if a == "unit"}
@@ -62,7 +62,7 @@ def normalized_motor(d, rng, n=N, scale=0.7):
     ra = reference.algebra(d)
     B = scale * ra.random(rng, (n,), grades=[2])
     M = ra.exp(B)
-    from pgagen.core.algebra import algebra
+    from pgagen.core.profiles import algebra
 
     names = [b.name for b in kind_blades(algebra(d), "even")]
     rows = ra.to_named(M, names)
@@ -449,7 +449,7 @@ def test_normalized_flectors(d, si):
 
 
 def ra_alg(d):
-    from pgagen.core.algebra import algebra
+    from pgagen.core.profiles import algebra
 
     return algebra(d)
 

@@ -1,4 +1,5 @@
-"""The algebra R(d,0,1): basis blades, metric and product signs (seed §2, Table 1, eq. 4-5).
+"""Core stage: the algebra R(d,0,1): basis blades, metric and product signs (seed §2,
+Table 1, eq. 4-5).
 
 Internally a basis blade is a bitmask over the basis vectors e0..ed (bit i = e_i), standing
 for the *canonical* blade e_{i1} e_{i2} ... with ascending indices.  e0 squares to 0 and every
@@ -32,6 +33,7 @@ MAX_DIM = 9
 
 
 def popcount(x: int) -> int:
+    """Number of set bits of x: the grade of a canonical blade mask."""
     return bin(x).count("1")
 
 
@@ -76,6 +78,7 @@ def parse_blade_name(name: str, index_base: int = 0) -> tuple[int, int]:
 
 
 def ascending_name(mask: int, index_base: int = 0) -> str:
+    """The ascending-index name of a canonical blade (``"1"`` for the scalar)."""
     return "1" if mask == 0 else "e" + "".join(str(i + index_base) for i in indices(mask))
 
 
@@ -102,6 +105,7 @@ class Blade:
 
     @property
     def grade(self) -> int:
+        """The blade's grade."""
         return popcount(self.mask)
 
 
@@ -110,7 +114,7 @@ class Algebra:
 
     def __init__(self, d: int, names: list[str] | None = None,
                  storage: list[str] | None = None, profile: str = "dorst-dekeninck-2022",
-                 degenerate: int = 0, index_base: int = 0):
+                 degenerate: int = 0, index_base: int = 0, rules=None):
         if not 1 <= d <= MAX_DIM - 1:
             raise ValueError(f"dimension must be between 1 and {MAX_DIM - 1}, got {d}")
         if not 0 <= degenerate <= d:
@@ -136,22 +140,20 @@ class Algebra:
         #: orientation of the named pseudoscalar (e.g. Lengyel's 2D antiscalar e321 = -e123);
         #: the Hodge dual is taken relative to it
         self.pseudoscalar_sign = self.by_mask[self.pseudoscalar].sign
-
-    @cached_property
-    def rules(self):
-        """The sign-convention profile (:class:`pgagen.core.profiles.Profile`) of this algebra."""
-        from pgagen.core.profiles import get_profile
-
-        return get_profile(self.profile)
+        #: the sign-convention profile (:class:`pgagen.core.profiles.Profile`) this algebra
+        #: was built for (profiles build every algebra: :func:`pgagen.core.profiles.algebra`)
+        self.rules = rules
 
     # -- names ---------------------------------------------------------------------------
     def blade(self, name: str) -> Blade:
+        """The named blade; ValueError if this algebra has no blade of that name."""
         try:
             return self.by_name[name]
         except KeyError:
             raise ValueError(f"no blade named {name!r} in {self}") from None
 
     def name(self, mask: int) -> str:
+        """The name of the canonical blade ``mask``."""
         return self.by_mask[mask].name
 
     def __repr__(self) -> str:
@@ -164,6 +166,7 @@ class Algebra:
 
     @cached_property
     def gp_table(self) -> list[list[tuple[int, int]]]:
+        """The geometric product table of canonical blades, ``[a][b] -> (sign or 0, mask)``."""
         return _gp_table(self.n, self.degenerate)
 
     # -- Hodge dual on canonical blades (eq. 125, Table 4) ---------------------------------
@@ -193,11 +196,3 @@ def _gp_table(n: int, degenerate: int = 0) -> list[list[tuple[int, int]]]:
                 row.append((reorder_sign(a, b), a ^ b))
         table.append(row)
     return table
-
-
-@lru_cache(maxsize=None)
-def algebra(d: int, profile: str = "dorst-dekeninck-2022") -> Algebra:
-    """The algebra of dimension d in a named profile (see pgagen.core.profiles)."""
-    from pgagen.core.profiles import get_profile
-
-    return get_profile(profile).algebra(d)

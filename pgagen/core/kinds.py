@@ -1,90 +1,150 @@
-"""Element kinds per dimension (DESIGN.md §5): each kind is an ordered list of named blades.
+"""Core stage: THE kind registry (DESIGN.md §5): every element kind, its aliases, its blades
+in each dimension, whether it is a versor and how the verifier samples it.
 
-The order is the algebra's storage order filtered to the kind's blades (in 3D: seed Table 5,
-so a point is e123, e032, e013, e021 and a motor 1, e23, e31, e12, e01, e02, e03, e0123).
+A kind is an ordered list of named blades: the algebra's storage order filtered to the kind's
+blades (in 3D: seed Table 5, so a point is e123, e032, e013, e021 and a motor 1, e23, e31,
+e12, e01, e02, e03, e0123).  Parsing (:func:`check_kind`), the symbolic engine
+(:func:`kind_blades`), emission (:func:`manifest_kinds`, :func:`smallest_kind`) and the
+verifier's sampler (:func:`sampling_rule`) all read this one table.
 
-The predicates below are written for the plane-based picture (bit 0 = e0).  In a profile whose
+The blade predicates are written for the plane-based picture (bit 0 = e0).  In a profile whose
 points are vectors (Lengyel's, ``Profile.kinds == "points"``) every geometric kind is the
 complement of its plane-based kind (point = grade 1, plane = grade d, rotor = 𝟙 + e4j …,
-see :func:`pgagen.core.profiles.to_plane_mask`); ``multivector``, ``scalar``, ``pseudoscalar``,
-``bivector`` and ``grade<k>`` stay literal.
+see :func:`pgagen.core.profiles.to_plane_mask`); literal kinds (``multivector``,
+``scalar``, ``pseudoscalar``, ``bivector``, ``grade<k>``) keep their algebraic meaning.
 """
 
 from __future__ import annotations
 
 import re
+from dataclasses import dataclass
+from typing import Callable
 
-from pgagen.core.algebra import Algebra, Blade
+from pgagen.core.algebra import Algebra, Blade, popcount
+from pgagen.core.profiles import to_plane_mask
+
+#: a predicate on canonical blade masks
+MaskPredicate = Callable[[int], bool]
+
+#: the verifier's sampling rules (see :mod:`pgagen.verify.sampling`): "general" (normal
+#: coefficients), "blade" (a blade-like kind: also sampled ideal, normalized by its
+#: Euclidean norm), "line" (a meet of d-1 vectors), "point" (weight 1 when normalized),
+#: "scalar", "motor" / "rotor" / "translator" (exp of a bivector when normalized),
+#: "flector" (a unit plane times a motor)
+SAMPLING_RULES = ("general", "blade", "line", "point", "scalar", "motor", "rotor",
+                  "translator", "flector")
+
+
+@dataclass(frozen=True)
+class Kind:
+    """One element kind.
+
+    ``blades(d)`` is the predicate on plane-based canonical masks of its blades in dimension
+    d (None where the kind does not exist in d); ``versor``: it may be a sandwiching operator
+    and so be "normalized"; ``sampling(d)``: the verifier's rule (:data:`SAMPLING_RULES`);
+    ``literal``: the same blades in every profile (not complemented in Lengyel's)."""
+
+    name: str
+    blades: Callable[[int], MaskPredicate | None]
+    aliases: tuple[str, ...] = ()
+    versor: bool = False
+    sampling: Callable[[int], str] = lambda d: "general"
+    literal: bool = False
+
+
+def _grade_rule(k: int, d: int) -> str:
+    """The sampling rule of the blades of grade k in dimension d: the rule of the geometric
+    kind with those blades (grade d-1 = a line in d >= 3, so ``grade2`` and ``bivector`` in
+    3D sample like ``line``)."""
+    if k == 0:
+        return "scalar"
+    if k == d:
+        return "point"
+    if k == d - 1 and d >= 3:
+        return "line"
+    return "blade"
+
+
+def _grade(k: int) -> Callable[[int], MaskPredicate]:
+    return lambda d: (lambda m: popcount(m) == k)
+
+
+def _const(rule: str) -> Callable[[int], str]:
+    return lambda d: rule
+
+
+#: THE kind registry, in the order kinds are listed (names first, then its aliases)
+KINDS: tuple[Kind, ...] = (
+    Kind("multivector", lambda d: (lambda m: True), literal=True),
+    Kind("even", lambda d: (lambda m: popcount(m) % 2 == 0), ("motor",), True, _const("motor")),
+    Kind("odd", lambda d: (lambda m: popcount(m) % 2 == 1), ("flector",), True,
+         _const("flector")),
+    Kind("scalar", lambda d: (lambda m: m == 0), (), True, _const("scalar"), literal=True),
+    Kind("pseudoscalar", lambda d: (lambda m: popcount(m) == d + 1), literal=True),
+    Kind("vector", _grade(1), ("hyperplane",), True, _const("blade")),
+    Kind("plane", lambda d: (lambda m: popcount(m) == 1) if d == 3 else None, (), True,
+         _const("blade")),
+    Kind("point", lambda d: (lambda m: popcount(m) == d), (), True, _const("point")),
+    Kind("line", lambda d: (lambda m: popcount(m) == d - 1) if d >= 2 else None, (), True,
+         lambda d: _grade_rule(d - 1, d)),
+    Kind("bivector", _grade(2), sampling=lambda d: _grade_rule(2, d), literal=True),
+    Kind("rotor", lambda d: (lambda m: m == 0 or (popcount(m) == 2 and not m & 1)), (), True,
+         _const("rotor")),
+    Kind("translator", lambda d: (lambda m: m == 0 or (popcount(m) == 2 and bool(m & 1))),
+         (), True, _const("translator")),
+    Kind("direction", lambda d: (lambda m: popcount(m) == d and bool(m & 1)),
+         sampling=_const("blade")),
+)
+
+_BY_NAME: dict[str, Kind] = {n: k for k in KINDS for n in (k.name,) + k.aliases}
+_GRADE = re.compile(r"grade(\d+)")
 
 #: kind -> the kind it is an alias of
-ALIASES = {"motor": "even", "flector": "odd", "hyperplane": "vector"}
+ALIASES = {a: k.name for k in KINDS for a in k.aliases}
 
-#: kinds that are versors (may be sandwiching operators) and so may be "normalized"
-VERSOR_KINDS = {"even", "motor", "odd", "flector", "rotor", "translator", "vector", "plane",
-                "point", "line", "scalar"}
 
-BASE_KINDS = ["multivector", "even", "motor", "odd", "flector", "scalar", "pseudoscalar",
-              "vector", "hyperplane", "plane", "point", "line", "bivector", "rotor",
-              "translator", "direction"]
+def lookup(name: str, d: int) -> Kind | None:
+    """The registry entry of a kind name (an alias or ``grade<k>`` with k <= d+1 included),
+    None if the name is no kind in dimension d."""
+    kind = _BY_NAME.get(name)
+    if kind is None:
+        match = _GRADE.fullmatch(name)
+        if not match or int(match.group(1)) > d + 1:
+            return None
+        k = int(match.group(1))
+        kind = Kind(name, _grade(k), sampling=lambda d, k=k: _grade_rule(k, d), literal=True)
+    return kind if kind.blades(d) is not None else None
 
 
 def kind_names(d: int) -> list[str]:
-    """Every kind name valid in dimension d (grade<k> included)."""
-    out = [k for k in BASE_KINDS if _predicate(k, d) is not None]
+    """Every kind name valid in dimension d (aliases and grade<k> included)."""
+    out = [n for k in KINDS for n in (k.name,) + k.aliases if k.blades(d) is not None]
     return out + [f"grade{k}" for k in range(d + 2)]
 
 
-def _predicate(kind: str, d: int):
-    kind = ALIASES.get(kind, kind)
-    if kind == "multivector":
-        return lambda m: True
-    if kind == "even":
-        return lambda m: _grade(m) % 2 == 0
-    if kind == "odd":
-        return lambda m: _grade(m) % 2 == 1
-    if kind == "scalar":
-        return lambda m: m == 0
-    if kind == "pseudoscalar":
-        return lambda m: _grade(m) == d + 1
-    if kind == "vector":
-        return lambda m: _grade(m) == 1
-    if kind == "plane":
-        return (lambda m: _grade(m) == 1) if d == 3 else None
-    if kind == "point":
-        return lambda m: _grade(m) == d
-    if kind == "line":
-        return (lambda m: _grade(m) == d - 1) if d >= 2 else None
-    if kind == "bivector":
-        return lambda m: _grade(m) == 2
-    if kind == "rotor":
-        return lambda m: m == 0 or (_grade(m) == 2 and not m & 1)
-    if kind == "translator":
-        return lambda m: m == 0 or (_grade(m) == 2 and m & 1)
-    if kind == "direction":
-        return lambda m: _grade(m) == d and m & 1
-    match = re.fullmatch(r"grade(\d+)", kind)
-    if match and int(match.group(1)) <= d + 1:
-        k = int(match.group(1))
-        return lambda m: _grade(m) == k
-    return None
+def check_kind(name: str, d: int, what: str = "") -> Kind:
+    """The registry entry of ``name``; ValueError ``unknown kind 'x'{what} in dD (known: …)``
+    if there is none (``what`` e.g. `` for input P``)."""
+    kind = lookup(name, d)
+    if kind is None:
+        raise ValueError(f"unknown kind '{name}'{what} in {d}D (known: "
+                         f"{', '.join(kind_names(d))})")
+    return kind
 
 
-def _grade(mask: int) -> int:
-    return bin(mask).count("1")
+def canonical_kind(kind: str) -> str:
+    """The registry name of a kind (``motor`` -> ``even``); other names unchanged."""
+    return ALIASES.get(kind, kind)
 
 
-#: kinds that keep their literal (algebraic) meaning in every profile
-LITERAL_KINDS = {"multivector", "scalar", "pseudoscalar", "bivector"}
-
-
-def mask_predicate(alg: Algebra, kind: str):
+def mask_predicate(alg: Algebra, kind: str) -> MaskPredicate | None:
     """Predicate on the canonical masks of ``alg`` for a kind (None if unknown)."""
-    pred = _predicate(kind, alg.d)
-    if pred is None or alg.rules.kinds != "points" or kind in LITERAL_KINDS \
-            or re.fullmatch(r"grade\d+", kind):
+    entry = lookup(kind, alg.d)
+    if entry is None:
+        return None
+    pred = entry.blades(alg.d)
+    if alg.rules.kinds != "points" or entry.literal:
         return pred
-    from pgagen.core.profiles import to_plane_mask
-
     return lambda m: pred(to_plane_mask(alg, m))
 
 
@@ -92,9 +152,21 @@ def kind_blades(alg: Algebra, kind: str) -> list[Blade]:
     """The ordered blades of a kind; ValueError naming the valid kinds if unknown."""
     pred = mask_predicate(alg, kind)
     if pred is None:
-        raise ValueError(f"unknown kind '{kind}' in {alg.d}D (known: "
-                         f"{', '.join(kind_names(alg.d))})")
+        check_kind(kind, alg.d)
     return [b for b in alg.storage_order if pred(b.mask)]
+
+
+def manifest_kinds(alg: Algebra) -> dict[str, list[str]]:
+    """The manifest's ``kinds`` object: every kind name of ``alg``'s dimension -> its blade
+    names in storage order, sorted by kind name (DESIGN.md §7)."""
+    return dict(sorted((k, [b.name for b in kind_blades(alg, k)]) for k in kind_names(alg.d)))
+
+
+def sampling_rule(name: str, d: int) -> str:
+    """The verifier's sampling rule (:data:`SAMPLING_RULES`) of a kind name in dimension d;
+    "general" for names that are no kind (a manifest may carry others)."""
+    kind = lookup(name, d)
+    return kind.sampling(d) if kind is not None else "general"
 
 
 def weight_blade(alg: Algebra) -> Blade:
@@ -105,12 +177,8 @@ def weight_blade(alg: Algebra) -> Blade:
     return alg.by_mask[alg.pseudoscalar & ~1]
 
 
-def canonical_kind(kind: str) -> str:
-    return ALIASES.get(kind, kind)
-
-
 def smallest_kind(alg: Algebra, masks: set[int], prefer: list[str] | None = None) -> str | None:
-    """The kind with the fewest blades that covers ``masks`` (ties: order of BASE_KINDS)."""
+    """The kind with the fewest blades that covers ``masks`` (ties: the order of ``prefer``)."""
     best: tuple[int, int, str] | None = None
     order = prefer or ["scalar", "pseudoscalar", "point", "direction", "line", "plane", "vector",
                        "rotor", "translator", "bivector", "motor", "flector", "multivector"]

@@ -1,4 +1,5 @@
-"""Sparse multivariate polynomials with packed-integer monomials (fast derivation).
+"""Core stage: sparse multivariate polynomials with packed-integer monomials (fast
+derivation).
 
 A polynomial is a ``dict`` mapping a monomial code to a rational coefficient (int or
 Fraction).  Variable ``i`` with exponent ``k`` contributes ``k << (BITS * i)`` to the code, so
@@ -21,10 +22,12 @@ Coef = int | Fraction
 
 
 def const(c: Coef) -> Poly:
+    """The constant polynomial c (the empty dict for 0)."""
     return {0: c} if c else {}
 
 
 def var(i: int) -> Poly:
+    """The polynomial of variable i."""
     return {1 << (BITS * i): 1}
 
 
@@ -39,12 +42,14 @@ def add_into(acc: Poly, p: Poly, scale: Coef = 1) -> None:
 
 
 def add(p: Poly, q: Poly, scale: Coef = 1) -> Poly:
+    """p + scale * q."""
     out = dict(p)
     add_into(out, q, scale)
     return out
 
 
 def scale(p: Poly, c: Coef) -> Poly:
+    """c * p."""
     if not c:
         return {}
     return {m: v * c for m, v in p.items()}
@@ -64,6 +69,7 @@ def mul_into(acc: Poly, p: Poly, q: Poly, sign: Coef = 1) -> None:
 
 
 def mul(p: Poly, q: Poly) -> Poly:
+    """p * q."""
     out: Poly = {}
     mul_into(out, p, q)
     return out
@@ -147,18 +153,22 @@ def monomial_gcd(ms: list[int]) -> int:
 
 
 def is_const(p: Poly) -> bool:
+    """Whether p is a constant (0 included)."""
     return not p or (len(p) == 1 and 0 in p)
 
 
 def const_value(p: Poly) -> Coef:
+    """The constant term of p."""
     return p.get(0, 0)
 
 
 def exponents(m: int, nvars: int) -> tuple[int, ...]:
+    """The exponents of the first ``nvars`` variables in monomial code m."""
     return tuple((m >> (BITS * i)) & MASK for i in range(nvars))
 
 
 def variables(p: Poly) -> set[int]:
+    """The indices of the variables p contains."""
     out: set[int] = set()
     for m in p:
         out.update(monomial_exponents(m))
@@ -166,6 +176,7 @@ def variables(p: Poly) -> set[int]:
 
 
 def from_exponents(exps: Iterable[int]) -> int:
+    """The monomial code of an exponent tuple."""
     code = 0
     for i, e in enumerate(exps):
         code |= e << (BITS * i)

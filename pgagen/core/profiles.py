@@ -1,5 +1,6 @@
-"""Sign-convention profiles (DESIGN.md §3): blade names and orientations, storage order, dual,
-join, sandwich sign rule, projections and what a "point" is.
+"""Core stage: sign-convention profiles (DESIGN.md §3): blade names and orientations,
+storage order, dual, join, sandwich sign rule, projections and what a "point" is; and the
+algebra of each profile (:func:`algebra`: no other module builds one).
 
 A :class:`Profile` is the one definition of a convention; the symbolic engine
 (:mod:`pgagen.symbolic.multivector`, :mod:`pgagen.simplify.sandwich`, :mod:`pgagen.core.kinds`) dispatches on the fields
@@ -93,12 +94,15 @@ class Profile:
     default_names: str = "ascending"
 
     def algebra(self, d: int) -> Algebra:
+        """The (cached) algebra of this profile in dimension d."""
         return _algebra(self.name, d)
 
     def degenerate_bit(self, d: int) -> int:
+        """The bit of the degenerate basis vector in dimension d."""
         return 0 if self.degenerate == "first" else d
 
     def names_for(self, d: int) -> list[str]:
+        """The blade names in dimension d (the profile's, else its generated ascending names)."""
         if d in self.names:
             return list(self.names[d])
         return [ascending_name(m, self.index_base) for m in range(1 << (d + 1))]
@@ -117,7 +121,8 @@ class Profile:
 def _algebra(profile_name: str, d: int) -> Algebra:
     profile = get_profile(profile_name)
     return Algebra(d, profile.names_for(d), profile.storage_for(d), profile=profile.name,
-                   degenerate=profile.degenerate_bit(d), index_base=profile.index_base)
+                   degenerate=profile.degenerate_bit(d), index_base=profile.index_base,
+                   rules=profile)
 
 
 _SEED_SOURCE = ("L. Dorst, S. De Keninck, A Guided Tour to the Plane-Based Geometric Algebra "
@@ -189,7 +194,13 @@ PROFILES: dict[str, Profile] = {
 }
 
 
+def algebra(d: int, profile: str = DEFAULT_PROFILE) -> Algebra:
+    """The algebra of dimension d in a named profile (cached: one object per pair)."""
+    return get_profile(profile).algebra(d)
+
+
 def get_profile(name: str) -> Profile:
+    """The profile of that name; ValueError naming the known ones."""
     try:
         return PROFILES[name]
     except KeyError:

@@ -1,4 +1,5 @@
-"""Closed-form exp, log, sqrt, pow and bivector split for d ≤ 3 (seed §5.6, §6.6, §7).
+"""Derive stage: closed-form exp, log, sqrt, pow and bivector split for d ≤ 3 (seed §5.6,
+§6.6, §7).
 
 All formulas are written with the algebra's own products (so no sign is typed by hand) in
 terms of a bivector's two invariants
@@ -190,7 +191,7 @@ def sqrt(m: MV) -> MV:
     if x:
         q = ctx.define("select<", a, {}, ctx.define("div", x, P.add(P.const(1), a, -1),
                                                     hint="q"), q, hint="q")
-    n = S._scalar_inverse(ctx, S.sqrt_of(ctx, P.scale(q, 2)), "1 + ⟨M⟩")
+    n = S.scalar_inverse(ctx, S.sqrt_of(ctx, P.scale(q, 2)), "1 + ⟨M⟩")
     one_plus = m + MV.scalar(ctx, 1)
     one_plus.terms[0] = q
     out = one_plus.scale(n)
@@ -230,5 +231,3 @@ def split(b: MV, k: MV | None = None) -> MV:
     van = MV(ctx, vanishing)
     return van if P.const_value(k.scalar_part()) == 1 else b - van
 
-
-FUNCTIONS = {"exp": exp, "log": log, "sqrt": sqrt, "split": split, "pow": pow_}

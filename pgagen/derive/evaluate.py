@@ -10,21 +10,25 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from pgagen.core import ops
 from pgagen.core import poly as P
-from pgagen.symbolic import multivector as S
-from pgagen.core.algebra import Algebra, algebra
+from pgagen.core.kinds import check_kind
+from pgagen.core.profiles import algebra
+from pgagen.derive import closed
 from pgagen.frontend.expr import Call, ExprError, Name, Node, Number, names, parse, to_text
-from pgagen.core.kinds import kind_names
+from pgagen.simplify import sandwich as simplify
+from pgagen.symbolic import multivector as S
 
 ASSUMPTIONS = ("normalized", "unit")
 
-#: results evaluated as sub-kernels under Strategy(materialize=True)
-SUBKERNELS = {"sandwich", "reflect", "div", "inverse", "proj", "rej", "normalize", "exp",
-              "log", "sqrt", "pow", "split"}
+#: results evaluated as sub-kernels under Strategy(materialize=True) (the registry's flag)
+SUBKERNELS = ops.names_where(subkernel=True)
 
 
 @dataclass
 class Derivation:
+    """A derived expression: its context, its symbolic result and its tree."""
+
     ctx: S.Context
     result: S.MV
     tree: Node
@@ -45,6 +49,7 @@ def parse_inputs(specs: list[str]) -> list[tuple[str, str]]:
 
 
 def parse_assumptions(specs: list[str]) -> list[tuple[str, str]]:
+    """'M:normalized' strings -> [(name, what)], ValueError with a one-line message if bad."""
     out = []
     for s in specs:
         name, sep, what = s.partition(":")
@@ -57,18 +62,18 @@ def parse_assumptions(specs: list[str]) -> list[tuple[str, str]]:
 def derive(text: str | Node, dim: int, inputs: list[tuple[str, str]],
            assumptions: list[tuple[str, str]] = (), strategy: S.Strategy | None = None,
            profile: str = "dorst-dekeninck-2022") -> Derivation:
+    """Derive an expression symbolically in dimension ``dim`` (DESIGN.md §4): inputs typed by
+    kind, assumptions applied, ExprError with the column on failure."""
     tree = parse(text) if isinstance(text, str) else text
     alg = algebra(dim, profile)
-    ctx = S.Context(alg, strategy=strategy or S.Strategy())
+    ctx = S.Context(alg, strategy=strategy or S.Strategy(), reducer=simplify.reduce_poly)
     declared = dict(inputs)
     for name, what in assumptions:
         if name not in declared:
             raise ValueError(f"assumption on undeclared input '{name}'")
     env: dict[str, S.MV] = {}
     for name, kind in inputs:
-        if kind not in kind_names(dim) and kind not in ("motor", "flector", "hyperplane"):
-            raise ValueError(f"unknown kind '{kind}' for input {name} in {dim}D "
-                             f"(known: {', '.join(kind_names(dim))})")
+        check_kind(kind, dim, f" for input {name}")
         ass = [w for n, w in assumptions if n == name]
         env[name] = ctx.add_input(name, kind, ass)
     for n in names(tree):
@@ -97,18 +102,14 @@ def evaluate(node: Node, env: dict[str, S.MV], ctx: S.Context) -> S.MV:
             return ctx.memo[key]
         out = _evaluate(node, env, ctx)
         if ctx.strategy.materialize and node.func in SUBKERNELS:
-            from pgagen.simplify.sandwich import materialize
-
-            out = materialize(out, hint="m")      # a sub-kernel: its coefficients are variables
+            # a sub-kernel: its coefficients are variables
+            out = simplify.materialize(out, hint="m")
         ctx.memo[key] = out
         return out
     return _evaluate(node, env, ctx)
 
 
 def _evaluate(node: Node, env: dict[str, S.MV], ctx: S.Context) -> S.MV:
-    from pgagen.simplify import sandwich as simplify
-    from pgagen.derive import closed as closed
-
     if isinstance(node, Name):
         if node.id in env:
             return env[node.id]
@@ -120,37 +121,50 @@ def _evaluate(node: Node, env: dict[str, S.MV], ctx: S.Context) -> S.MV:
     if f == "grade":
         return S.grade(evaluate(node.args[0], env, ctx), int(node.args[1].value))
     args = [evaluate(a, env, ctx) for a in node.args]
-    if ctx.alg.rules.anti and f in _NOT_IN_ANTI and not (f == "sqrt" and args[0].is_scalar()):
+    if ctx.alg.rules.anti and not ops.BY_NAME[f].anti \
+            and not (f == "sqrt" and args[0].is_scalar()):
         raise ExprError(f"'{f}' is not available in profile {ctx.alg.profile} (Lengyel's "
                         f"antiproduct forms of it are not implemented)", node.pos)
     try:
-        if f in _BINARY:
-            return _BINARY[f](*args)
-        if f in _UNARY:
-            return _UNARY[f](*args)
-        if f == "div":
-            return simplify.divide(args[0], args[1], node.args[1])
-        if f == "inverse":
-            return simplify.divide(S.MV.scalar(ctx, 1), args[0], node.args[0])
-        if f in ("sandwich", "reflect"):
-            return simplify.sandwich(args[0], args[1])
-        if f == "proj" and ctx.alg.rules.projection == "klein":
-            return _klein_proj(args[0], args[1])
-        if f == "proj":
-            return simplify.divide(S.lc(args[0], args[1]), args[1], node.args[1])
-        if f == "rej":
-            return simplify.divide(S.wedge(args[0], args[1]), args[1], node.args[1])
-        if f in ("sqrt", "cos", "sin") and args[0].is_scalar():
-            return S.MV(ctx, {0: S.scalar_function(ctx, f, args[0].scalar_part())})
-        if f in closed.FUNCTIONS:
-            return closed.FUNCTIONS[f](*args)
+        out = _apply(ops.BY_NAME[f], node, args, ctx)
     except S.DeriveError as err:
         raise ExprError(str(err), node.pos) from None
+    if out is not None:
+        return out
     raise ExprError(f"function '{f}' is not supported", node.pos)
 
 
-#: operations the antiproduct profile (Lengyel) does not define here
-_NOT_IN_ANTI = {"div", "inverse", "proj", "rej", "exp", "log", "sqrt", "pow", "split"}
+def _apply(op: ops.Op, node: Call, args: list[S.MV], ctx: S.Context) -> S.MV | None:
+    """The registry entry's derive rule on the evaluated arguments (None: not defined on
+    these arguments, e.g. cos of a non-scalar)."""
+    rule = op.derive
+    if rule == "direct":
+        return _symbolic(op.symbolic)(*args)
+    if rule == "divide":
+        return simplify.divide(args[0], args[1], node.args[1])
+    if rule == "inverse":
+        return simplify.divide(S.MV.scalar(ctx, 1), args[0], node.args[0])
+    if rule == "sandwich":
+        return simplify.sandwich(args[0], args[1])
+    if rule == "proj" and ctx.alg.rules.projection == "klein":
+        return _klein_proj(args[0], args[1])
+    if rule == "proj":
+        return simplify.divide(S.lc(args[0], args[1]), args[1], node.args[1])
+    if rule == "rej":
+        return simplify.divide(S.wedge(args[0], args[1]), args[1], node.args[1])
+    if rule in ("scalar", "closed_or_scalar") and args[0].is_scalar():
+        return S.MV(ctx, {0: S.scalar_function(ctx, op.name, args[0].scalar_part())})
+    if rule in ("closed", "closed_or_scalar"):
+        return getattr(closed, op.symbolic)(*args)
+    return None
+
+
+def _symbolic(hook: str):
+    """The symbolic stage's function named by a registry hook (``MV.__add__``: a method)."""
+    obj = S
+    for part in hook.split("."):
+        obj = getattr(obj, part)
+    return obj
 
 
 def _klein_proj(x: S.MV, a: S.MV) -> S.MV:
@@ -162,11 +176,3 @@ def _klein_proj(x: S.MV, a: S.MV) -> S.MV:
         raise S.DeriveError("Klein's proj(X, A) needs X and A of single, different grades")
     inner = S.sym_inner(x, a)
     return S.sym_inner(inner, a) if min(gx) < min(ga) else S.wedge(inner, a)
-
-
-_BINARY = {"gp": S.gp, "wedge": S.wedge, "join": S.join, "lc": S.lc, "rc": S.rc,
-           "antigp": S.antigp,
-           "sp": S.sp, "cp": S.cp, "add": lambda a, b: a + b, "sub": lambda a, b: a - b}
-_UNARY = {"neg": lambda a: -a, "reverse": S.reverse, "involute": S.involute,
-          "conjugate": S.conjugate, "hodge": S.hodge, "unhodge": S.unhodge, "norm": S.norm,
-          "vnorm": S.vnorm, "normalize": S.normalize}

@@ -1,0 +1,1 @@
+"""Emit stage: printers per language, library -> template context, manifest, files."""

@@ -1,4 +1,5 @@
-"""The expression language (DESIGN.md §4), parsed with ``ast`` against a whitelist; never eval.
+"""Frontend stage: the expression language (DESIGN.md §4), parsed with ``ast`` against the
+operation registry's whitelist (:mod:`pgagen.core.ops`); never eval.
 
 The parser turns text such as ``M >> P`` or ``(L | P) / P`` into a small tree of
 :class:`Name`, :class:`Number` and :class:`Call` nodes.  Every operator becomes a
@@ -29,6 +30,8 @@ import ast
 from dataclasses import dataclass
 from fractions import Fraction
 
+from pgagen.core import ops
+
 
 class ExprError(ValueError):
     """A bad expression; ``pos`` is the 1-based column where the problem starts."""
@@ -41,18 +44,24 @@ class ExprError(ValueError):
 
 @dataclass(frozen=True)
 class Name:
+    """An input name or a basis blade literal."""
+
     id: str
     pos: int = 0
 
 
 @dataclass(frozen=True)
 class Number:
+    """A numeric literal (exact)."""
+
     value: Fraction
     pos: int = 0
 
 
 @dataclass(frozen=True)
 class Call:
+    """An operation of the registry on its arguments (every operator becomes one)."""
+
     func: str
     args: tuple["Node", ...]
     pos: int = 0
@@ -60,28 +69,18 @@ class Call:
 
 Node = Name | Number | Call
 
-#: function name -> (min args, max args); aliases map onto canonical names below.
-FUNCTIONS: dict[str, tuple[int, int]] = {
-    "gp": (2, 2), "wedge": (2, 2), "join": (2, 2), "lc": (2, 2), "rc": (2, 2),
-    "sp": (2, 2), "cp": (2, 2), "div": (2, 2), "sandwich": (2, 2),
-    "add": (2, 2), "sub": (2, 2), "neg": (1, 1),
-    "reverse": (1, 1), "involute": (1, 1), "conjugate": (1, 1),
-    "hodge": (1, 1), "unhodge": (1, 1), "inverse": (1, 1),
-    "norm": (1, 1), "vnorm": (1, 1), "normalize": (1, 1),
-    "grade": (2, 2), "exp": (1, 1), "log": (1, 1), "sqrt": (1, 1),
-    "proj": (2, 2), "rej": (2, 2), "reflect": (2, 2),
-    "split": (1, 2), "pow": (2, 2), "cos": (1, 1), "sin": (1, 1),
-    "antigp": (2, 2),
-}
-#: bulk_norm / weight_norm / antiwedge: Lengyel's names (profile ``lengyel``), valid everywhere
-ALIASES = {"meet": "wedge", "dot": "lc", "bulk_norm": "vnorm", "weight_norm": "norm",
-           "antiwedge": "join"}
+#: function name -> (min args, max args), from the operation registry (pgagen.core.ops)
+FUNCTIONS: dict[str, tuple[int, int]] = {op.name: op.arity for op in ops.OPS}
+#: alias -> canonical name (bulk_norm / weight_norm / antiwedge: Lengyel's names, valid
+#: in every profile)
+ALIASES = dict(ops.ALIASES)
 
-_BINOPS = {
-    ast.Mult: "gp", ast.BitXor: "wedge", ast.BitAnd: "join", ast.BitOr: "lc",
-    ast.Div: "div", ast.RShift: "sandwich", ast.Add: "add", ast.Sub: "sub",
-}
-_UNARY = {ast.Invert: "reverse", ast.USub: "neg"}
+#: the Python syntax of each operator symbol of the registry
+_AST_BINARY = {"*": ast.Mult, "^": ast.BitXor, "&": ast.BitAnd, "|": ast.BitOr, "/": ast.Div,
+               ">>": ast.RShift, "+": ast.Add, "-": ast.Sub}
+_AST_UNARY = {"~": ast.Invert, "-": ast.USub}
+_BINOPS = {_AST_BINARY[sym]: name for sym, name in ops.operators(2).items()}
+_UNARY = {_AST_UNARY[sym]: name for sym, name in ops.operators(1).items()}
 
 
 def parse(text: str) -> Node:

@@ -51,7 +51,7 @@ except ModuleNotFoundError:  # Python 3.10
 from pgagen.derive.evaluate import parse_assumptions, parse_inputs
 from pgagen.optimize.kernel import KernelSpec, compile_kernel
 from pgagen.frontend.expr import parse
-from pgagen.core.kinds import kind_names
+from pgagen.core.kinds import check_kind
 
 LIB_KEYS = {"name", "dim", "profile", "scalar", "langs", "out"}
 
@@ -85,10 +85,7 @@ def load_spec(path: str | os.PathLike) -> tuple[dict, list[tuple[KernelSpec, boo
         try:
             inputs = parse_inputs(ins)
             for _, kind in inputs:      # fail before any compile progress is printed
-                if kind not in kind_names(dim) and kind not in ("motor", "flector",
-                                                                "hyperplane"):
-                    raise ValueError(f"unknown kind '{kind}' in {dim}D (known: "
-                                     f"{', '.join(kind_names(dim))})")
+                check_kind(kind, dim)
             parse(expr)
             specs.append((KernelSpec(name, expr, dim, inputs,
                                      parse_assumptions(assume), profile), required))

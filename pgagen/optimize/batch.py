@@ -1,4 +1,5 @@
-"""Batch form: a kernel split into a per-versor setup and a per-element apply (issue 5).
+"""Optimize stage, batch form: a kernel split into a per-versor setup and a per-element
+apply (issue 5).
 
 A kernel's outputs are polynomials in the coefficients of its *element* inputs (by default
 the last input, e.g. the points P of ``M >> P``) whose coefficients depend only on the other
@@ -19,16 +20,20 @@ from dataclasses import dataclass
 from pgagen.core import poly as P
 from pgagen.optimize import program as prog_mod
 from pgagen.derive.evaluate import derive
-from pgagen.optimize.kernel import Kernel, KernelSpec, compile_kernel, _poly_cost
+from pgagen.optimize.kernel import Kernel, KernelSpec, _poly_cost, compile_kernel, cost
 from pgagen.symbolic.multivector import Context, Input, Strategy
 
 
 class BatchError(ValueError):
+    """A batch form that cannot be made (bad element inputs, ...)."""
+
     pass
 
 
 @dataclass
 class BatchKernel:
+    """A kernel split into a per-versor setup and a per-element apply (README "Batch forms")."""
+
     kernel: Kernel                 # the single-call form
     element: list[str]             # per-element input names
     setup_inputs: list[str]        # per-versor input names
@@ -40,14 +45,17 @@ class BatchKernel:
 
     @property
     def name(self) -> str:
+        """The kernel's name."""
         return self.kernel.spec.name
 
     @property
     def setup_ops(self) -> dict[str, int]:
+        """The op count of the setup program."""
         return self.setup.ops()
 
     @property
     def apply_ops(self) -> dict[str, int]:
+        """The op count of the apply program (per element)."""
         return self.apply.ops()
 
 
@@ -66,6 +74,8 @@ def _depends(ctx: Context, i: int, element_vars: set[int], memo: dict[int, bool]
 
 def compile_batch(spec: KernelSpec, element: list[str] | None = None,
                   kernel: Kernel | None = None) -> BatchKernel:
+    """Split a kernel into a setup on the per-versor inputs and an apply on the
+    ``element`` inputs (default: the last input); BatchError if it is not separable."""
     kernel = kernel or compile_kernel(spec)
     names = [n for n, _ in spec.inputs]
     element = element or names[-1:]
@@ -83,7 +93,19 @@ def compile_batch(spec: KernelSpec, element: list[str] | None = None,
         if v.op is not None and _depends(ctx, i, element_vars, memo):
             raise BatchError(f"kernel '{spec.name}' is not separable: a {v.op} depends on "
                              f"the per-element input(s) {', '.join(element)}")
-    # split every output polynomial into Σ coefficient(setup vars) · monomial(element vars)
+    field_polys, apply_terms = _split_outputs(kernel, d, element_vars)
+    fields = [f"c{k}" for k in range(len(field_polys))]
+    setup = min((prog_mod.build_named(ctx, dict(zip(fields, field_polys)), horner=h)
+                 for h in (False, True, "canonical")), key=lambda pr: cost(pr.ops()))
+    actx, apply = _apply_program(spec, ctx, element, element_vars, fields, apply_terms)
+    return BatchKernel(kernel, element, setup_inputs, fields, setup, apply, ctx, actx)
+
+
+def _split_outputs(kernel: Kernel, d, element_vars: set[int]):
+    """Every output polynomial as Σ coefficient(setup vars) · monomial(element vars): the
+    distinct coefficient polynomials (the setup fields) and, per output blade, its terms
+    (element monomial, ("const", c) or ("field", index, sign))."""
+    ctx = d.ctx
     emask = 0
     for i in element_vars:
         emask |= P.MASK << (P.BITS * i)
@@ -116,13 +138,14 @@ def compile_batch(spec: KernelSpec, element: list[str] | None = None,
                 field_polys.append(cp)
                 terms.append((em, ("field", coefs[key], 1)))
         apply_terms[b.name] = terms
-    fields = [f"c{k}" for k in range(len(field_polys))]
-    from pgagen.optimize.kernel import cost
+    return field_polys, apply_terms
 
-    setup = min((prog_mod.build_named(ctx, dict(zip(fields, field_polys)), horner=h)
-                 for h in (False, True, "canonical")), key=lambda pr: cost(pr.ops()))
-    # the apply program: its own context with the element coefficients and the setup fields
-    actx = Context(ctx.alg)
+
+def _apply_program(spec: KernelSpec, ctx: Context, element: list[str], element_vars: set[int],
+                   fields: list[str], apply_terms: dict):
+    """The apply program: its own context with the element coefficients and the setup
+    fields (input "S"); returns (that context, the program)."""
+    actx = Context(ctx.alg, reducer=ctx.reducer)
     remap: dict[int, int] = {}
     for name in element:
         inp = ctx.inputs[name]
@@ -147,11 +170,11 @@ def compile_batch(spec: KernelSpec, element: list[str] | None = None,
                 _, k, sign = what
                 P.add_into(out, {mono + (1 << (P.BITS * field_vars[k])): sign})
         named[bname] = out
-    apply = prog_mod.build_named(actx, named)
-    return BatchKernel(kernel, element, setup_inputs, fields, setup, apply, ctx, actx)
+    return actx, prog_mod.build_named(actx, named)
 
 
 def batch_counts(bk: BatchKernel) -> dict:
+    """{"naive", "optimized", "setup", "per_element"} op counts."""
     return {"naive": bk.kernel.naive_ops, "optimized": bk.kernel.ops,
             "setup": bk.setup_ops, "per_element": bk.apply_ops}
 

@@ -1,4 +1,5 @@
-"""A kernel: one expression with typed inputs, compiled to its cheapest verified program.
+"""Optimize stage: a kernel, one expression with typed inputs, compiled to its cheapest
+verified program.
 
 ``compile_kernel`` derives the expression under several simplifier strategies
 (:class:`pgagen.symbolic.multivector.Strategy`), shapes each result both flat and in Horner form, and
@@ -10,9 +11,10 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
+from pgagen.core import ops
 from pgagen.optimize import program as prog_mod
 from pgagen.core.algebra import Blade
-from pgagen.derive.evaluate import SUBKERNELS, Derivation, derive
+from pgagen.derive.evaluate import Derivation, derive
 from pgagen.frontend.expr import Call, parse
 from pgagen.core.kinds import kind_blades, smallest_kind
 from pgagen.symbolic.multivector import MV, Strategy
@@ -35,6 +37,8 @@ NAME_RE = re.compile(r"[a-z_][a-z0-9_]*\Z")
 
 @dataclass
 class KernelSpec:
+    """What to compile: a named expression with typed inputs and assumptions."""
+
     name: str
     expr: str
     dim: int
@@ -45,6 +49,8 @@ class KernelSpec:
 
 @dataclass
 class Kernel:
+    """A compiled kernel: the chosen program, its output blades and kind, its counts."""
+
     spec: KernelSpec
     derivation: Derivation
     program: prog_mod.Program
@@ -57,16 +63,19 @@ class Kernel:
 
     @property
     def ctx(self):
+        """The derivation's context."""
         return self.derivation.ctx
 
 
 def cost(ops: dict[str, int]) -> tuple:
+    """The search's cost of an op count (weights 1/8/16, see the README), then mul, then add."""
     calls = sum(v for k, v in ops.items() if k not in ("mul", "add", "neg", "div", "sqrt"))
     return (ops["mul"] + ops["add"] + ops["neg"] + 8 * ops["div"] + 8 * ops["sqrt"]
             + 16 * calls, ops["mul"], ops["add"])
 
 
 def output_blades(result: MV) -> list[Blade]:
+    """The blades the result can be nonzero on, in storage order."""
     alg = result.alg
     return [b for b in alg.storage_order if b.mask in result.terms]
 
@@ -89,13 +98,16 @@ def _poly_cost(p, horner: bool) -> tuple:
     return (acc["mul"] + acc["add"] + acc["neg"], acc["mul"])
 
 
-REWRITABLE = {"sandwich", "reflect", "div", "inverse", "proj", "rej"}
+#: operations whose simplifier rewrites the kernel search tries (the registry's flag)
+REWRITABLE = ops.names_where(rewrite=True)
 
 
 #: expressions with more sandwiches / divisions / closed forms than this are not expanded
 #: into one polynomial (it can blow up): every strategy evaluates them as sub-kernels, and
 #: "naive" is then the direct evaluation of each operation in its own step
 MAX_EXPANDED = 3
+#: the operations counted by MAX_EXPANDED: the registry's sub-kernels
+_HEAVY = ops.names_where(subkernel=True)
 
 
 def _funcs(n):
@@ -106,7 +118,7 @@ def _funcs(n):
 
 
 def _heavy(tree) -> bool:
-    return sum(f in SUBKERNELS for f in _funcs(tree)) > MAX_EXPANDED
+    return sum(f in _HEAVY for f in _funcs(tree)) > MAX_EXPANDED
 
 
 def _strategies(base: Derivation, heavy: bool) -> list[Strategy]:
@@ -119,6 +131,8 @@ def _strategies(base: Derivation, heavy: bool) -> list[Strategy]:
 
 
 def compile_kernel(spec: KernelSpec) -> Kernel:
+    """Derive under every applicable strategy and keep the cheapest program (README "How kernels
+    are made lean")."""
     if not NAME_RE.match(spec.name):
         raise ValueError(f"bad kernel name '{spec.name}': use lower-case letters, digits, _")
     tree = parse(spec.expr)

@@ -111,6 +111,8 @@ def divide(a: S.MV, b: S.MV, node: Node | None = None) -> S.MV:
 # -- the normalization ideal ------------------------------------------------------------------
 
 def ideal_generators(ctx: S.Context) -> list[P.Poly]:
+    """The generators of the normalization ideal: the non-scalar coefficients of V Ṽ − 1 for
+    each normalized input V."""
     gens = []
     for name in sorted(ctx.normalized):
         inp = ctx.inputs[name]
@@ -151,7 +153,7 @@ def reduce_poly(ctx: S.Context, p: P.Poly) -> P.Poly:
     if not ctx.normalized or P.is_const(p):
         return p
     key = tuple(sorted(ctx.normalized))
-    if ctx._ideal is None or ctx._ideal[0] != key:
+    if ctx.ideal is None or ctx.ideal[0] != key:
         gens = ideal_generators(ctx)
         ivars = sorted(set().union(*(P.variables(g) for g in gens))) if gens else []
         basis = None
@@ -160,8 +162,8 @@ def reduce_poly(ctx: S.Context, p: P.Poly) -> P.Poly:
             G = sympy.groebner([_to_sympy(_compact(g, ivars), syms).as_expr() for g in gens],
                                *syms, order="grevlex")
             basis = list(G.exprs)
-        ctx._ideal = (key, ivars, basis)
-    _, ivars, basis = ctx._ideal
+        ctx.ideal = (key, ivars, basis)
+    _, ivars, basis = ctx.ideal
     if not basis or not (P.variables(p) & set(ivars)):
         return p
     others = sorted(P.variables(p) - set(ivars))

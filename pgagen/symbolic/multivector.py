@@ -1,4 +1,5 @@
-"""Sparse symbolic multivectors and every product / unary operation (DESIGN.md §2, §4).
+"""Symbolic stage: sparse symbolic multivectors and every product / unary operation
+(DESIGN.md §2, §4).
 
 A :class:`MV` maps canonical blade masks (see :mod:`pgagen.core.algebra`) to polynomials
 (:mod:`pgagen.core.poly`) in the variables of a :class:`Context`.  Variables are either input
@@ -12,10 +13,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from fractions import Fraction
+from typing import Callable
 
 from pgagen.core import poly as P
 from pgagen.core.algebra import Algebra, popcount
 from pgagen.core.kinds import kind_blades, weight_blade, canonical_kind
+from pgagen.core.profiles import named_complement_sign
 
 
 class DeriveError(ValueError):
@@ -35,6 +38,8 @@ class Var:
 
 @dataclass
 class Input:
+    """A kernel input as the derivation sees it (DESIGN.md §7's ``inputs`` entry)."""
+
     name: str
     kind: str
     fields: list[str]                # the kind's blades (struct fields), in order
@@ -52,17 +57,29 @@ class Strategy:
     reduce: bool = False             # reduce modulo the normalization ideal
 
 
+#: a normal form modulo the normalization ideal of a context's normalized inputs
+Reducer = Callable[["Context", P.Poly], P.Poly]
+
+
 @dataclass
 class Context:
+    """The variables, inputs and switches of one derivation.
+
+    ``reducer`` is the normal form modulo the normalization ideal (the simplify stage's
+    :func:`pgagen.simplify.sandwich.reduce_poly`, passed in by whoever builds the context,
+    so that this stage does not import the ones above it); ``ideal`` is its cache."""
+
     alg: Algebra
     vars: list[Var] = field(default_factory=list)
     inputs: dict[str, Input] = field(default_factory=dict)
     strategy: Strategy = field(default_factory=Strategy)
     normalized: set[str] = field(default_factory=set)
     memo: dict = field(default_factory=dict)
-    _ideal: object = None
+    reducer: Reducer | None = None
+    ideal: object = None
 
     def new_var(self, name: str, **kw) -> int:
+        """Append a variable; its index."""
         self.vars.append(Var(name, **kw))
         return len(self.vars) - 1
 
@@ -76,6 +93,8 @@ class Context:
         return P.var(i)
 
     def add_input(self, name: str, kind: str, assumptions: list[str]) -> "MV":
+        """The symbolic value of an input of a kind (a unit point's weight is the constant 1);
+        records the input."""
         fields = kind_blades(self.alg, kind)
         mv = MV(self)
         read: list[str] = []
@@ -99,9 +118,12 @@ class Context:
 
     def reduce(self, p: P.Poly) -> P.Poly:
         """Normal form modulo the normalization ideal (identity when nothing is normalized)."""
-        from pgagen.simplify.sandwich import reduce_poly
-
-        return reduce_poly(self, p)
+        if self.reducer is None:
+            if self.normalized:
+                raise RuntimeError("a context with normalized inputs needs a reducer "
+                                   "(pgagen.simplify.sandwich.reduce_poly)")
+            return p
+        return self.reducer(self, p)
 
 
 class MV:
@@ -117,25 +139,32 @@ class MV:
 
     @property
     def alg(self) -> Algebra:
+        """The algebra of the context."""
         return self.ctx.alg
 
     @classmethod
     def scalar(cls, ctx: Context, c) -> "MV":
+        """The scalar c."""
         return cls(ctx, {0: P.const(P.normalize_coef(c))})
 
     def grades(self) -> set[int]:
+        """The grades of the nonzero terms."""
         return {popcount(m) for m in self.terms}
 
     def is_scalar(self) -> bool:
+        """Whether only the scalar part can be nonzero."""
         return set(self.terms) <= {0}
 
     def scalar_part(self) -> P.Poly:
+        """The grade-0 coefficient."""
         return self.terms.get(0, {})
 
     def copy(self) -> "MV":
+        """A copy with the same terms (not the unit flag)."""
         return MV(self.ctx, dict(self.terms))
 
     def map_signs(self, sign_of) -> "MV":
+        """The element with the term of each mask m negated where ``sign_of(m) < 0``."""
         return MV(self.ctx, {m: (p if sign_of(m) > 0 else P.scale(p, -1))
                              for m, p in self.terms.items()})
 
@@ -153,6 +182,7 @@ class MV:
         return self + (-other)
 
     def scale(self, p: P.Poly) -> "MV":
+        """Every coefficient times the polynomial p."""
         return MV(self.ctx, {m: P.mul(q, p) for m, q in self.terms.items()})
 
 
@@ -210,24 +240,29 @@ def cp(a: MV, b: MV) -> MV:
 # -- unary sign maps -------------------------------------------------------------------------
 
 def reverse(a: MV) -> MV:
+    """The reverse ã (sign (−1)^(k(k−1)/2) on grade k)."""
     out = a.map_signs(lambda m: -1 if (popcount(m) // 2) % 2 else 1)
     out.unit = a.unit and not a.alg.rules.anti
     return out
 
 
 def involute(a: MV) -> MV:
+    """The grade involution (sign (−1)^k on grade k)."""
     return a.map_signs(lambda m: -1 if popcount(m) % 2 else 1)
 
 
 def conjugate(a: MV) -> MV:
+    """The Clifford conjugate (reverse of the involution)."""
     return a.map_signs(lambda m: -1 if ((popcount(m) + 1) // 2) % 2 else 1)
 
 
 def grade(a: MV, k: int) -> MV:
+    """The grade-k part."""
     return MV(a.ctx, {m: p for m, p in a.terms.items() if popcount(m) == k})
 
 
 def grade_select(a: MV, grades: set[int]) -> MV:
+    """The part of the given grades."""
     return MV(a.ctx, {m: p for m, p in a.terms.items() if popcount(m) in grades})
 
 
@@ -240,8 +275,6 @@ def _signed_complement(a: MV, blade_map) -> MV:
 
 
 def _reversal_blade(alg: Algebra, m: int) -> tuple[int, int]:
-    from pgagen.core.profiles import named_complement_sign
-
     return named_complement_sign(alg, m), alg.pseudoscalar ^ m
 
 
@@ -289,6 +322,7 @@ def to_versor_domain(a: MV) -> MV:
 
 
 def from_versor_domain(a: MV) -> MV:
+    """The inverse of :func:`to_versor_domain`."""
     if not a.alg.rules.anti:
         return a
     return _signed_complement(a, a.alg.unhodge_blade)
@@ -307,11 +341,14 @@ def antigp(a: MV, b: MV) -> MV:
 # -- inverse, norms ------------------------------------------------------------------------
 
 def reduced(mv: MV) -> MV:
+    """Every coefficient in normal form modulo the normalization ideal."""
     ctx = mv.ctx
     return MV(ctx, {m: ctx.reduce(p) for m, p in mv.terms.items()})
 
 
-def _scalar_inverse(ctx: Context, p: P.Poly, what: str) -> P.Poly:
+def scalar_inverse(ctx: Context, p: P.Poly, what: str) -> P.Poly:
+    """1/p: a constant folded, else a new ``recip`` variable; DeriveError naming ``what``
+    if p is identically zero."""
     if not p:
         raise DeriveError(f"{what} has no inverse (its norm is identically zero)")
     if P.is_const(p):
@@ -332,10 +369,10 @@ def inverse(a: MV, what: str = "divisor") -> MV:
     norm2 = reduced(gp(a, rev))
     pss = a.alg.pseudoscalar
     if norm2.is_scalar():
-        return rev.scale(_scalar_inverse(ctx, norm2.scalar_part(), what))
+        return rev.scale(scalar_inverse(ctx, norm2.scalar_part(), what))
     if set(norm2.terms) <= {0, pss} and 0 in norm2.terms:
         alpha, beta = norm2.terms[0], norm2.terms.get(pss, {})
-        r = _scalar_inverse(ctx, alpha, what)
+        r = scalar_inverse(ctx, alpha, what)
         corr = MV(ctx, {0: r, pss: P.scale(P.mul(beta, P.mul(r, r)), -1)})
         return gp(rev, corr)
     n = a.alg.n
@@ -344,7 +381,7 @@ def inverse(a: MV, what: str = "divisor") -> MV:
         den = reduced(gp(a, num))
         if not den.is_scalar():
             raise DeriveError(f"internal: Hitzer–Sangwine denominator not scalar for {what}")
-        return num.scale(_scalar_inverse(ctx, den.scalar_part(), what))
+        return num.scale(scalar_inverse(ctx, den.scalar_part(), what))
     raise DeriveError(f"no closed-form inverse of a general element of this kind in "
                       f"{a.alg.d}D: {what}")
 
@@ -373,6 +410,7 @@ def norm_squared(a: MV) -> P.Poly:
 
 
 def sqrt_of(ctx: Context, p: P.Poly) -> P.Poly:
+    """√p: an exact rational root folded, else a new ``sqrt`` variable."""
     if P.is_const(p):
         v = Fraction(P.const_value(p))
         for r in (v.numerator, v.denominator):
@@ -421,9 +459,9 @@ def _normalize_gp(a: MV) -> MV:
     if not alpha:
         raise DeriveError("cannot normalize an element whose norm is identically zero")
     if set(norm2.terms) <= {0}:
-        out = a.scale(_scalar_inverse(ctx, sqrt_of(ctx, alpha), "norm"))
+        out = a.scale(scalar_inverse(ctx, sqrt_of(ctx, alpha), "norm"))
     elif set(norm2.terms) <= {0, pss}:
-        inv_norm2 = _scalar_inverse(ctx, alpha, "norm")
+        inv_norm2 = scalar_inverse(ctx, alpha, "norm")
         eps = ctx.define("poly", P.mul(P.scale(norm2.terms[pss], Fraction(1, 2)), inv_norm2),
                          hint="n")
         corrected = a - gp(a, MV(ctx, {pss: P.const(1)})).scale(eps)
@@ -449,6 +487,7 @@ def div(a: MV, b: MV) -> MV:
 
 
 def parity(v: MV, what: str = "versor") -> int:
+    """0 for an even versor, 1 for an odd one; DeriveError if v is zero or mixed."""
     g = v.grades()
     if not g:
         raise DeriveError(f"{what} is zero")

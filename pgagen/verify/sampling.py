@@ -4,57 +4,45 @@ name), hard cases, and the reference evaluator's results on them.
 
 from __future__ import annotations
 
-import ast
 import inspect
 import warnings
 import zlib
 
 import numpy as np
 
+from pgagen.core import ops
+from pgagen.core.kinds import canonical_kind, sampling_rule
+from pgagen.frontend.expr import Call, ExprError, Node, parse
+from pgagen.frontend.expr import names as expr_names
 from pgagen.reference import evaluator as REFERENCE
 from pgagen.verify.model import (AlgebraInfo, IDEAL_BLADES, Input, Kernel, LARGE, TINY,
                                  blade_grade, inputs_of, is_ideal)
 from pgagen.verify.toolchain import Clock
 
 
-_DIVIDE_ALL = {"inverse", "normalize", "log", "sqrt"}
-
-
-_DIVIDE_FIRST = {"sandwich", "reflect"}
-
-
-_DIVIDE_SECOND = {"div", "proj", "rej"}
-
-
 def divided_inputs(expr: str, names: list[str]) -> set[str]:
-    """Inputs the expression divides by (inverse, sandwich versor, normalize, ...).
+    """Inputs the expression divides by (the operation registry's ``divides``: inverse,
+    sandwich versor, normalize, ...).
 
-    Zero and ideal samples are not drawn for them.  An expression that Python's ``ast``
-    cannot read counts as dividing by every input (conservative)."""
+    Zero and ideal samples are not drawn for them.  An expression that does not parse
+    counts as dividing by every input (conservative)."""
     try:
-        tree = ast.parse(expr.strip(), mode="eval")
-    except SyntaxError:
+        tree = parse(expr)
+    except ExprError:
         return set(names)
-
-    def names_in(node: ast.AST) -> set[str]:
-        return {n.id for n in ast.walk(node) if isinstance(n, ast.Name)}
-
     out: set[str] = set()
-    for node in ast.walk(tree):
-        if isinstance(node, ast.BinOp):
-            if isinstance(node.op, ast.Div):
-                out |= names_in(node.right)
-            elif isinstance(node.op, ast.RShift):
-                out |= names_in(node.left)
-        elif isinstance(node, ast.Call) and isinstance(node.func, ast.Name):
-            fn, args = node.func.id, node.args
-            if fn in _DIVIDE_ALL:
-                for a in args:
-                    out |= names_in(a)
-            elif fn in _DIVIDE_FIRST and args:
-                out |= names_in(args[0])
-            elif fn in _DIVIDE_SECOND and len(args) > 1:
-                out |= names_in(args[1])
+
+    def walk(node: Node) -> None:
+        if not isinstance(node, Call):
+            return
+        how, args = ops.BY_NAME[node.func].divides, node.args
+        divided = {"all": args, "first": args[:1], "second": args[1:2]}.get(how, ())
+        for a in divided:
+            out.update(expr_names(a))
+        for a in args:
+            walk(a)
+
+    walk(tree)
     return out & set(names)
 
 
@@ -96,18 +84,25 @@ def reference_eval(ref, expr: str, alg: AlgebraInfo, inputs: dict, out_blades: l
     return np.array(np.broadcast_to(res, (len(out_blades), n)))
 
 
-_VERSOR_EVEN = {"motor", "even"}
 
 
-_BLADE_KINDS = {"point", "vector", "plane", "hyperplane", "line", "bivector", "direction"}
+#: rules whose kinds are blades (sampled ideal too, where they have ideal and other fields)
+_BLADE_RULES = {"blade", "line", "point", "scalar"}
+#: rules of the versors sampled as exp of a bivector when normalized
+_EXP_RULES = {"motor", "rotor", "translator"}
+
+
+def _rule(inp: Input, d: int) -> str:
+    """The kind registry's sampling rule of an input (``general`` without a kind)."""
+    return sampling_rule(inp.kind or "multivector", d)
 
 
 def _hard_modes(inp: Input, divided: set[str], d: int) -> list[str]:
-    kind = inp.kind or ""
+    rule = _rule(inp, d)
     if "normalized" in inp.assumptions:
-        if kind in _VERSOR_EVEN:
+        if rule == "motor":
             return ["zero", "ideal"]  # identity motor, pure translation
-        if kind in ("rotor", "translator"):
+        if rule in _EXP_RULES:
             return ["zero"]  # identity
         return []
     if "unit" in inp.assumptions:
@@ -115,7 +110,7 @@ def _hard_modes(inp: Input, divided: set[str], d: int) -> list[str]:
     if inp.name in divided:
         return []
     modes = ["zero"]
-    blade_like = kind in _BLADE_KINDS or kind.startswith("grade")
+    blade_like = rule in _BLADE_RULES
     if blade_like and any(is_ideal(b) for b in inp.fields) \
             and any(not is_ideal(b) for b in inp.fields):
         modes.append("ideal")
@@ -129,17 +124,18 @@ def _case_plan(kernel: dict, inputs: list[Input], alg: AlgebraInfo, n: int):
     for inp in inputs:
         for mode in _hard_modes(inp, divided, alg.dim):
             label = {"zero": "zero", "ideal": "ideal"}[mode]
-            versor = inp.kind in _VERSOR_EVEN or inp.kind in ("rotor", "translator")
+            rule = _rule(inp, alg.dim)
+            versor = rule in _EXP_RULES
             if mode == "zero" and versor and "normalized" in inp.assumptions:
                 label = "identity"
-            if mode == "ideal" and inp.kind in _VERSOR_EVEN and "normalized" in inp.assumptions:
+            if mode == "ideal" and rule == "motor" and "normalized" in inp.assumptions:
                 label = "translation"
             hard.append((f"{label} {inp.name}", {inp.name: mode}))
     if inputs:
         # scalar inputs are parameters (angles, exponents, coordinates): they are scaled
         # only in kernels whose inputs are all scalars, so that exp(t log M) is not
         # judged at t ~ 1e3, where the problem itself is ill-conditioned
-        scaled = [i for i in inputs if i.kind != "scalar"] or inputs
+        scaled = [i for i in inputs if _rule(i, alg.dim) != "scalar"] or inputs
         hard.append(("large", {i.name: "large" for i in scaled}))
         hard.append(("tiny", {i.name: "tiny" for i in scaled}))
     plan = hard[:n]
@@ -184,13 +180,72 @@ def _scale_ideal(vals: dict, mode: str) -> None:
             vals[b] = vals[b] * f
 
 
+def _sample_normalized(inp: Input, alg: AlgebraInfo, mode: str, m: int, rng, ref) -> dict:
+    """m samples of a normalized (or unit) input by its kind's sampling rule: versors as
+    exp of a random bivector (rotor: Euclidean, translator: ideal), flectors a unit plane
+    times such a motor, points of weight 1, scalars ±1, lines meets of d-1 vectors, other
+    blades divided by their Euclidean norm."""
+    kind = inp.kind or "multivector"
+    rule = _rule(inp, alg.dim)
+    fields = inp.fields
+    d = alg.dim
+    if rule in _EXP_RULES:
+        biv = alg.blades_of_grade(alg.generator_grade)
+        if rule == "rotor":
+            biv = [b for b in biv if not is_ideal(b)]
+        elif rule == "translator":
+            biv = [b for b in biv if is_ideal(b)]
+        B = {b: rng.standard_normal(m) for b in biv}
+        if mode == "zero":
+            B = {b: np.zeros(m) for b in biv}
+        elif mode == "ideal":
+            B = {b: (v if is_ideal(b) else np.zeros(m)) for b, v in B.items()}
+        elif mode == "tiny":
+            B = {b: v * TINY for b, v in B.items()}
+        else:
+            _scale_ideal(B, mode)
+        out = reference_eval(ref, "exp(B)", alg, {"B": B}, fields, m)
+        return {b: out[i] for i, b in enumerate(fields)}
+    if rule == "flector":
+        vec = alg.blades_of_grade(1)
+        p = _normal(rng, vec, m)
+        nrm = _euclid_norm(p, vec)
+        p = {b: v / nrm for b, v in p.items()}
+        B = {b: rng.standard_normal(m) for b in alg.blades_of_grade(2)}
+        _scale_ideal(p, mode)
+        _scale_ideal(B, mode)
+        out = reference_eval(ref, "p * exp(B)", alg, {"p": p, "B": B}, fields, m)
+        return {b: out[i] for i, b in enumerate(fields)}
+    if rule == "point" and (canonical_kind(kind) == "point" or any(
+            blade_grade(b) == d and not is_ideal(b) for b in fields)):
+        vals = _normal(rng, fields, m, euclid_floor=False)
+        _scale_ideal(vals, mode)
+        for b in fields:
+            if not is_ideal(b):
+                vals[b] = np.ones(m)
+        return vals
+    if rule == "scalar":
+        v = _normal(rng, fields, m, euclid_floor=False)
+        return {b: np.where(x < 0, -1.0, 1.0) for b, x in v.items()}
+    if rule == "line":
+        vec = alg.blades_of_grade(1)
+        names = [f"v{i}" for i in range(d - 1)]
+        vs = {nm: _normal(rng, vec, m) for nm in names}
+        out = reference_eval(ref, " ^ ".join(names), alg, vs, fields, m)
+        vals = {b: out[i] for i, b in enumerate(fields)}
+    else:
+        vals = _normal(rng, fields, m)
+    nrm = _euclid_norm(vals, fields)
+    vals = {b: v / nrm for b, v in vals.items()}
+    _scale_ideal(vals, mode)
+    return vals
+
+
 def _sample_one(inp: Input, alg: AlgebraInfo, mode: str, m: int, rng, ref,
                 divided: bool = False) -> dict:
     """m samples of one input (full struct fields) in one mode.  A general input the
     expression divides by keeps its Euclidean part away from 0 (well conditioned)."""
-    kind = inp.kind or "multivector"
     fields = inp.fields
-    d = alg.dim
     zeros = {b: np.zeros(m) for b in fields}
 
     if "unit" in inp.assumptions:
@@ -203,56 +258,7 @@ def _sample_one(inp: Input, alg: AlgebraInfo, mode: str, m: int, rng, ref,
             return vals
 
     if "normalized" in inp.assumptions or "unit" in inp.assumptions:
-        if kind in _VERSOR_EVEN or kind in ("rotor", "translator"):
-            biv = alg.blades_of_grade(alg.generator_grade)
-            if kind == "rotor":
-                biv = [b for b in biv if not is_ideal(b)]
-            elif kind == "translator":
-                biv = [b for b in biv if is_ideal(b)]
-            B = {b: rng.standard_normal(m) for b in biv}
-            if mode == "zero":
-                B = {b: np.zeros(m) for b in biv}
-            elif mode == "ideal":
-                B = {b: (v if is_ideal(b) else np.zeros(m)) for b, v in B.items()}
-            elif mode == "tiny":
-                B = {b: v * TINY for b, v in B.items()}
-            else:
-                _scale_ideal(B, mode)
-            out = reference_eval(ref, "exp(B)", alg, {"B": B}, fields, m)
-            return {b: out[i] for i, b in enumerate(fields)}
-        if kind in ("odd", "flector"):
-            vec = alg.blades_of_grade(1)
-            p = _normal(rng, vec, m)
-            nrm = _euclid_norm(p, vec)
-            p = {b: v / nrm for b, v in p.items()}
-            B = {b: rng.standard_normal(m) for b in alg.blades_of_grade(2)}
-            _scale_ideal(p, mode)
-            _scale_ideal(B, mode)
-            out = reference_eval(ref, "p * exp(B)", alg, {"p": p, "B": B}, fields, m)
-            return {b: out[i] for i, b in enumerate(fields)}
-        if kind == "point" or kind.startswith("grade") and int(kind[5:] or -1) == d \
-                and any(blade_grade(b) == d and not is_ideal(b) for b in fields):
-            vals = _normal(rng, fields, m, euclid_floor=False)
-            _scale_ideal(vals, mode)
-            for b in fields:
-                if not is_ideal(b):
-                    vals[b] = np.ones(m)
-            return vals
-        if kind == "scalar":
-            v = _normal(rng, fields, m, euclid_floor=False)
-            return {b: np.where(x < 0, -1.0, 1.0) for b, x in v.items()}
-        if kind == "line" and d >= 3:
-            vec = alg.blades_of_grade(1)
-            names = [f"v{i}" for i in range(d - 1)]
-            vs = {nm: _normal(rng, vec, m) for nm in names}
-            out = reference_eval(ref, " ^ ".join(names), alg, vs, fields, m)
-            vals = {b: out[i] for i, b in enumerate(fields)}
-        else:
-            vals = _normal(rng, fields, m)
-        nrm = _euclid_norm(vals, fields)
-        vals = {b: v / nrm for b, v in vals.items()}
-        _scale_ideal(vals, mode)
-        return vals
+        return _sample_normalized(inp, alg, mode, m, rng, ref)
 
     # general element
     if mode == "zero":
