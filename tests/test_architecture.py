@@ -25,6 +25,8 @@ PENDING_IMPORTS = {
     # SAFETY: spec parsing only; building libraries moves to pgagen/build.py
     ("frontend.spec", "derive.evaluate"), ("frontend.spec", "optimize.kernel"),
     ("frontend.spec", "emit.library"), ("frontend.spec", "optimize.batch"),
+    # SERVE / SAFETY: the service calls the engine through build.py, not the CLI
+    ("serve.app", "cli"), ("serve.jobs", "cli"),
 }
 PENDING_LOCAL = {
     "emit.library",      # OUTPUTS: library -> template context
@@ -34,16 +36,21 @@ PENDING_LOCAL = {
 PENDING_PRIVATE = {
     ("optimize.kernel", "_signed"),      # OUTPUTS: THE op counter and CostModel
     ("optimize.batch", "_poly_cost"),    # OUTPUTS: THE op counter and CostModel
+    ("serve.app", "_CONVENTION_CHECKS"),  # SERVE / SAFETY: the check names from conventions
 }
 #: modules whose owners add their docstrings with their own rework (issue 12)
 PENDING_DOCS = {
     "cli", "frontend.spec",                             # SAFETY
     "bench",                                            # PERF
     "optimize.program", "emit.printers", "emit.library",  # OUTPUTS
+    "core.cache", "simplify.ideal",                     # PERF
+    "serve.app", "serve.cache", "serve.jobs", "serve.launch", "serve.pool",
+    "serve.worker",                                     # SERVE
 }
 PENDING_LONG = {
     ("emit.library", "render_library"),  # OUTPUTS
     ("frontend.spec", "load_spec"),      # SAFETY
+    ("serve.app", "create_app"),         # SERVE
 }
 MAX_MODULE_LINES = 600
 MAX_FUNCTION_LINES = 60

@@ -66,7 +66,7 @@ class Context:
     """The variables, inputs and switches of one derivation.
 
     ``reducer`` is the normal form modulo the normalization ideal (the simplify stage's
-    :func:`pgagen.simplify.sandwich.reduce_poly`, passed in by whoever builds the context,
+    :func:`pgagen.simplify.ideal.reduce_poly`, passed in by whoever builds the context,
     so that this stage does not import the ones above it); ``ideal`` is its cache."""
 
     alg: Algebra
@@ -121,7 +121,7 @@ class Context:
         if self.reducer is None:
             if self.normalized:
                 raise RuntimeError("a context with normalized inputs needs a reducer "
-                                   "(pgagen.simplify.sandwich.reduce_poly)")
+                                   "(pgagen.simplify.ideal.reduce_poly)")
             return p
         return self.reducer(self, p)
 
