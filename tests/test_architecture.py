@@ -31,6 +31,7 @@ PENDING_IMPORTS = {
 PENDING_LOCAL = {
     "emit.library",      # OUTPUTS: library -> template context
     "optimize.program",  # OUTPUTS: the typed program IR
+    "optimize.batch",    # OUTPUTS: the cost model (optimize/cost.py) removes its lazy import
     "frontend.spec",     # SAFETY: see PENDING_IMPORTS
 }
 PENDING_PRIVATE = {

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 from pgagen.core import poly as P
 from pgagen.optimize import program as prog_mod
 from pgagen.derive.evaluate import derive
-from pgagen.optimize.kernel import Kernel, KernelSpec, _poly_cost, compile_kernel, cost
+from pgagen.optimize.kernel import Kernel, KernelSpec, compile_kernel, _poly_cost
 from pgagen.symbolic.multivector import Context, Input, Strategy
 
 
@@ -74,8 +74,12 @@ def _depends(ctx: Context, i: int, element_vars: set[int], memo: dict[int, bool]
 
 def compile_batch(spec: KernelSpec, element: list[str] | None = None,
                   kernel: Kernel | None = None) -> BatchKernel:
-    """Split a kernel into a setup on the per-versor inputs and an apply on the
-    ``element`` inputs (default: the last input); BatchError if it is not separable."""
+    """Split a kernel into a setup on the per-versor inputs and an apply on the ``element``
+    inputs (default: the last input); BatchError if it is not separable.
+
+    Long: one pass from the derivation to both programs (separability, the split of every
+    output into setup fields times element monomials, the apply context); the typed-IR and
+    cost-model rework (issue 12, OUTPUTS) changes its middle."""
     kernel = kernel or compile_kernel(spec)
     names = [n for n, _ in spec.inputs]
     element = element or names[-1:]
@@ -93,19 +97,7 @@ def compile_batch(spec: KernelSpec, element: list[str] | None = None,
         if v.op is not None and _depends(ctx, i, element_vars, memo):
             raise BatchError(f"kernel '{spec.name}' is not separable: a {v.op} depends on "
                              f"the per-element input(s) {', '.join(element)}")
-    field_polys, apply_terms = _split_outputs(kernel, d, element_vars)
-    fields = [f"c{k}" for k in range(len(field_polys))]
-    setup = min((prog_mod.build_named(ctx, dict(zip(fields, field_polys)), horner=h)
-                 for h in (False, True, "canonical")), key=lambda pr: cost(pr.ops()))
-    actx, apply = _apply_program(spec, ctx, element, element_vars, fields, apply_terms)
-    return BatchKernel(kernel, element, setup_inputs, fields, setup, apply, ctx, actx)
-
-
-def _split_outputs(kernel: Kernel, d, element_vars: set[int]):
-    """Every output polynomial as Σ coefficient(setup vars) · monomial(element vars): the
-    distinct coefficient polynomials (the setup fields) and, per output blade, its terms
-    (element monomial, ("const", c) or ("field", index, sign))."""
-    ctx = d.ctx
+    # split every output polynomial into Σ coefficient(setup vars) · monomial(element vars)
     emask = 0
     for i in element_vars:
         emask |= P.MASK << (P.BITS * i)
@@ -138,13 +130,12 @@ def _split_outputs(kernel: Kernel, d, element_vars: set[int]):
                 field_polys.append(cp)
                 terms.append((em, ("field", coefs[key], 1)))
         apply_terms[b.name] = terms
-    return field_polys, apply_terms
+    fields = [f"c{k}" for k in range(len(field_polys))]
+    from pgagen.optimize.kernel import cost
 
-
-def _apply_program(spec: KernelSpec, ctx: Context, element: list[str], element_vars: set[int],
-                   fields: list[str], apply_terms: dict):
-    """The apply program: its own context with the element coefficients and the setup
-    fields (input "S"); returns (that context, the program)."""
+    setup = min((prog_mod.build_named(ctx, dict(zip(fields, field_polys)), horner=h)
+                 for h in (False, True, "canonical")), key=lambda pr: cost(pr.ops()))
+    # the apply program: its own context with the element coefficients and the setup fields
     actx = Context(ctx.alg, reducer=ctx.reducer)
     remap: dict[int, int] = {}
     for name in element:
@@ -170,7 +161,8 @@ def _apply_program(spec: KernelSpec, ctx: Context, element: list[str], element_v
                 _, k, sign = what
                 P.add_into(out, {mono + (1 << (P.BITS * field_vars[k])): sign})
         named[bname] = out
-    return actx, prog_mod.build_named(actx, named)
+    apply = prog_mod.build_named(actx, named)
+    return BatchKernel(kernel, element, setup_inputs, fields, setup, apply, ctx, actx)
 
 
 def batch_counts(bk: BatchKernel) -> dict:

@@ -53,7 +53,12 @@ def _c_source(kernels: list[Kernel], alg: AlgebraInfo, headers: list[str], ctype
         lines.append(f"        const {ctype} *p = in + i * {max(k.in_stride, 1)};")
         lines.append(f"        {ctype} *q = out + i * {len(k.out_fields)};")
         lines.append(f"        {otype} r;")
-        lines += struct_reads(k, alg, types, "a", "p", "        ")
+        col = 0
+        for a, (t, inp) in enumerate(zip(types, k.inputs)):
+            lines.append(f"        {t} a{a};")
+            for b in inp.fields:
+                lines.append(f"        a{a}.{alg.field(b)} = p[{col}];")
+                col += 1
         if not k.inputs:
             lines.append("        (void)p;")
         args = ", ".join(f"a{a}" for a in range(len(k.inputs)))
@@ -66,19 +71,6 @@ def _c_source(kernels: list[Kernel], alg: AlgebraInfo, headers: list[str], ctype
         if batch_sym(k, "c", BATCH_KEYS["c"]):
             lines += _c_batch_source(k, alg, types, otype, ctype)
     return "\n".join(lines) + "\n"
-
-
-def struct_reads(k: Kernel, alg: AlgebraInfo, types: list[str], var: str, src: str,
-                 indent: str) -> list[str]:
-    """C-like statements (C and GLSL) declaring one struct ``<var><a>`` per input and filling
-    its fields from consecutive elements of the array ``src``."""
-    lines, col = [], 0
-    for a, (t, inp) in enumerate(zip(types, k.inputs)):
-        lines.append(f"{indent}{t} {var}{a};")
-        for b in inp.fields:
-            lines.append(f"{indent}{var}{a}.{alg.field(b)} = {src}[{col}];")
-            col += 1
-    return lines
 
 
 def _c_batch_source(k: Kernel, alg: AlgebraInfo, types: list[str], otype: str,

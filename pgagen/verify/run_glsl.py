@@ -14,7 +14,6 @@ import numpy as np
 from pgagen.verify.compare import compare
 from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, Kernel, VerifyRow, batch_row, batch_sym,
                                  fail_row)
-from pgagen.verify.run_c import struct_reads
 from pgagen.verify.toolchain import (Built, Clock, attributed_rows, build_attributed, done,
                                      first_lines, run_tool, usable_kernels)
 
@@ -58,7 +57,12 @@ def glsl_harness(kernels: list[Kernel], alg: AlgebraInfo, scalar: str) -> str:
         types = list(sym["input_types"])
         otype = sym["output_type"]
         lines.append(f"    if (pgv_k == {y}) {{  // {k.name}")
-        lines += struct_reads(k, alg, types, "pgv_a", "pgv_x", "        ")
+        col = 0
+        for a, (t, inp) in enumerate(zip(types, k.inputs)):
+            lines.append(f"        {t} pgv_a{a};")
+            for b in inp.fields:
+                lines.append(f"        pgv_a{a}.{alg.field(b)} = pgv_x[{col}];")
+                col += 1
         args = ", ".join(f"pgv_a{a}" for a in range(len(k.inputs)))
         lines.append(f"        {otype} pgv_r = {sym['function']}({args});")
         for q, b in enumerate(k.out_fields):

@@ -11,7 +11,7 @@ import zlib
 import numpy as np
 
 from pgagen.core import ops
-from pgagen.core.kinds import canonical_kind, sampling_rule
+from pgagen.core.kinds import lookup, sampling_rule
 from pgagen.frontend.expr import Call, ExprError, Node, parse
 from pgagen.frontend.expr import names as expr_names
 from pgagen.reference import evaluator as REFERENCE
@@ -216,7 +216,8 @@ def _sample_normalized(inp: Input, alg: AlgebraInfo, mode: str, m: int, rng, ref
         _scale_ideal(B, mode)
         out = reference_eval(ref, "p * exp(B)", alg, {"p": p, "B": B}, fields, m)
         return {b: out[i] for i, b in enumerate(fields)}
-    if rule == "point" and (canonical_kind(kind) == "point" or any(
+    # the geometric point, or a literal grade-d kind that has a Euclidean grade-d blade
+    if rule == "point" and (not lookup(kind, d).literal or any(
             blade_grade(b) == d and not is_ideal(b) for b in fields)):
         vals = _normal(rng, fields, m, euclid_floor=False)
         _scale_ideal(vals, mode)
