@@ -12,7 +12,9 @@ import pytest
 PKG = Path(__file__).resolve().parents[1] / "pgagen"
 
 #: the stages, lowest first; a module may import its own stage and the ones before it
-STAGES = ["core", "frontend", "symbolic", "simplify", "derive", "optimize", "emit",
+#: ("budget": SAFETY's pgagen/budget.py, the derivation's time and size limits; it belongs
+#: in core/ once it lands)
+STAGES = ["core", "budget", "frontend", "symbolic", "simplify", "derive", "optimize", "emit",
           "reference", "verify", "conventions", "build", "serve", "bench", "cli", "__main__"]
 #: the independent checkers import only these stages (no product or derivation code)
 INDEPENDENT = {"reference": {"core", "frontend", "reference"},
@@ -27,12 +29,16 @@ PENDING_IMPORTS = {
     ("frontend.spec", "emit.library"), ("frontend.spec", "optimize.batch"),
     # SERVE / SAFETY: the service calls the engine through build.py, not the CLI
     ("serve.app", "cli"), ("serve.jobs", "cli"),
+    # SAFETY: the identifier rule (emit/names.py) is needed by optimize: it belongs below it
+    ("optimize.kernel", "emit.names"),
 }
 PENDING_LOCAL = {
     "emit.library",      # OUTPUTS: library -> template context
     "optimize.program",  # OUTPUTS: the typed program IR
     "optimize.batch",    # OUTPUTS: the cost model (optimize/cost.py) removes its lazy import
     "frontend.spec",     # SAFETY: see PENDING_IMPORTS
+    "emit.names",        # SAFETY: imports the parser's tables inside a function
+    "emit.batch_forms",  # PERF: imports emit.library inside functions
 }
 PENDING_PRIVATE = {
     ("optimize.kernel", "_signed"),      # OUTPUTS: THE op counter and CostModel
@@ -44,7 +50,9 @@ PENDING_DOCS = {
     "cli", "frontend.spec",                             # SAFETY
     "bench",                                            # PERF
     "optimize.program", "emit.printers", "emit.library",  # OUTPUTS
-    "core.cache", "simplify.ideal",                     # PERF
+    "core.cache", "simplify.ideal", "emit.batch_forms",  # PERF
+    "optimize.ir", "optimize.cost", "emit.abi",          # OUTPUTS
+    "budget", "build", "emit.names", "emit.writer", "verify.manifest",  # SAFETY
     "serve.app", "serve.cache", "serve.jobs", "serve.launch", "serve.pool",
     "serve.worker",                                     # SERVE
 }
@@ -52,6 +60,7 @@ PENDING_LONG = {
     ("emit.library", "render_library"),  # OUTPUTS
     ("frontend.spec", "load_spec"),      # SAFETY
     ("serve.app", "create_app"),         # SERVE
+    ("frontend.spec", "parse_spec"),     # SAFETY
 }
 MAX_MODULE_LINES = 600
 MAX_FUNCTION_LINES = 60

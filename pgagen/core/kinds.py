@@ -101,6 +101,8 @@ _GRADE = re.compile(r"grade(\d+)")
 
 #: kind -> the kind it is an alias of
 ALIASES = {a: k.name for k in KINDS for a in k.aliases}
+#: every kind name of the registry (aliases included, grade<k> not), in registry order
+BASE_KINDS = [n for k in KINDS for n in (k.name,) + k.aliases]
 
 
 def lookup(name: str, d: int) -> Kind | None:
@@ -118,8 +120,8 @@ def lookup(name: str, d: int) -> Kind | None:
 
 def kind_names(d: int) -> list[str]:
     """Every kind name valid in dimension d (aliases and grade<k> included)."""
-    out = [n for k in KINDS for n in (k.name,) + k.aliases if k.blades(d) is not None]
-    return out + [f"grade{k}" for k in range(d + 2)]
+    return [n for n in BASE_KINDS if lookup(n, d) is not None] + \
+        [f"grade{k}" for k in range(d + 2)]
 
 
 def check_kind(name: str, d: int, what: str = "") -> Kind:
