@@ -132,3 +132,23 @@ def test_every_registry_hook_exists():
         if op.reference:
             assert callable(getattr(RefAlgebra, op.reference)), op.name
     assert ops.table_products() == ("gp", "wedge", "join", "lc", "rc", "cp", "hodge")
+
+
+def test_verify_divides_by_follows_the_registry():
+    """The verifier draws no zero or ideal samples for the inputs an operation divides by:
+    its ``divides`` flag (all / first / second argument)."""
+    from pgagen.verify.sampling import divided_inputs
+
+    seen = set()
+    for op in ops.OPS:
+        lo, hi = op.arity
+        if op.name == "grade":
+            continue
+        args = ["A", "B"][:max(lo, 1)] if hi >= 2 and lo >= 2 else ["A"]
+        want = {"all": set(args), "first": {"A"}, "second": set(args[1:2]), "": set()}
+        got = divided_inputs(f"{op.name}({', '.join(args)})", ["A", "B"])
+        assert got == want[op.divides], op.name
+        seen.add(op.divides)
+    assert seen == {"all", "first", "second", ""}
+    # nested: the divisor of an inner division is divided by, whatever the outer operation
+    assert divided_inputs("(A ^ (B / C)) >> D", ["A", "B", "C", "D"]) == {"A", "B", "C"}
