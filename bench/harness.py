@@ -113,8 +113,7 @@ def c_rows(tmp: Path, ns: list[int], reps: int, flag_sets: list[str], cc: str) -
     rows = []
     for name in flag_sets:
         exe = tmp / f"bench_c_{name}"
-        defs = ["-DHAVE_SOA"] if (HERE / "c" / "rows_soa.h").exists() else []
-        _run([cc, *C_FLAGS[name], *defs, "-I", str(tmp), "-I", str(HERE / "c"), "-o", str(exe),
+        _run([cc, *C_FLAGS[name], "-I", str(tmp), "-I", str(HERE / "c"), "-o", str(exe),
               str(HERE / "c" / "bench.c"), "-lm"], f"{cc} ({name})")
         for n in ns:
             rows += _parse_rows(_run([str(exe), str(n), str(reps)], f"C bench ({name})"),

@@ -14,6 +14,8 @@
 #include <time.h>
 #include "pga3df.h"
 #include "pga3dd.h"
+#include "pga3df_soa.h"
+#include "pga3dd_soa.h"
 
 typedef struct { const char *row, *form; double (*run)(void); } row_t;
 

@@ -169,9 +169,7 @@ __attribute__((noinline)) static double V(planes_single)(void)
     return (double)d->qo[d->n / 2].e0 + d->qo[d->n - 1].e3;
 }
 
-#ifdef HAVE_SOA
 #include "rows_soa.h"
-#endif
 
 static const row_t V(ROWS)[] = {
     {"affine_soa", "hand-soa", V(affine_soa)},
@@ -183,9 +181,7 @@ static const row_t V(ROWS)[] = {
     {"lines_batch", "aos-loop", V(lines_single)},
     {"lines_single", "aos", V(lines_single)},
     {"planes_batch", "aos-loop", V(planes_single)},
-#ifdef HAVE_SOA
     SOA_ROWS
-#endif
 };
 
 #undef F

@@ -290,6 +290,12 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
     files["manifest.json"] = json.dumps(
         manifest(kernels, krows, alg, prefix, scalar, file_names, langs, batches),
         indent=1) + "\n"
+    if "c" in langs:                                  # SoA entry points (emit/batch_forms)
+        from pgagen.emit import batch_forms
+
+        soa, entries = batch_forms.render_forms(env, common, kernels, prefix, scalar,
+                                                file_names["c"], batches)
+        batch_forms.add_to_manifest(files, soa, entries)
     return files
 
 

@@ -22,7 +22,7 @@ from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, DEFAULT_SAMPLES, GLSL_
                                  batch_sym, fail_row, inputs_of, output_of, precision,
                                  variant_precision)
 from pgagen.verify.native import run_native
-from pgagen.verify.run_c import c_setup_fields, start_c
+from pgagen.verify.run_c import attach_soa, c_setup_fields, start_c
 from pgagen.verify.run_glsl import GLContext, run_glsl, run_glsl_batch, start_glsl
 from pgagen.verify.run_python import python_setup_source, run_python
 from pgagen.verify.run_rust import start_rust
@@ -94,7 +94,7 @@ def verify_dir(path, langs=None, samples: int = DEFAULT_SAMPLES, seed: int = 0,
     if samples < 1:
         raise VerifyError("samples must be at least 1")
     kernels = _kernels_of(manifest)
-    batch_rows = attach_batches(manifest, kernels)
+    batch_rows = attach_batches(manifest, kernels) + attach_soa(manifest, kernels)
     variants, missing_rows = _plan(manifest.get("files") or {}, selected, kernels)
     clock = Clock()
     results = _run_all(Run(folder, manifest, alg, kernels, clock), variants, samples, seed)
@@ -190,6 +190,10 @@ def _run_all(run: Run, variants: list[tuple[str, str]], samples: int,
                               for k in ks]
                 if v in ("c", "rust", "python"):
                     results[v] += batch_results(ks, v, rows)
+                if v == "c":                              # the SoA forms (run_c.attach_soa)
+                    results[v] += [rows.get(f"{k.name}_{f}") or fail_row(
+                        k, v, k.ref_error or "not run (build failed)")._replace(
+                            kernel=f"{k.name}_{f}") for k in ks for f in k.soa]
             if glsl_batch:
                 results["glsl_batch"] = glsl_batch_results(run.folder, manifest, kernels,
                                                            run.alg, gl, clock, builts)
@@ -237,6 +241,7 @@ def _order_rows(report: VerifyReport, kernels: list[Kernel]) -> None:
     """Sort the rows by kernel (batch forms after their kernel), then language."""
     order = {k.name: k.index for k in kernels}
     order.update({f"{k.name}_batch": k.index + 0.5 for k in kernels if k.batch})
+    order.update({f"{k.name}_{f}": k.index + 0.6 for k in kernels for f in k.soa})
     lang_order = {v: i for i, v in enumerate(("c", "rust", "glsl", "glsl_double", "glsl_es",
                                               "python"))}
     report.rows.sort(key=lambda r: (order.get(r.kernel, 0), lang_order.get(r.lang, 99)))

@@ -235,6 +235,7 @@ class Kernel:
     valid: dict = field(default_factory=dict)      # precision -> bool (n,)
     ref_error: str | None = None
     batch: "Batch | None" = None
+    soa: dict = field(default_factory=dict)        # form -> manifest "soa" form entry
 
     @property
     def in_stride(self) -> int:

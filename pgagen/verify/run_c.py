@@ -6,14 +6,15 @@ from __future__ import annotations
 
 import ctypes
 import itertools
+import math
 import shutil
 from pathlib import Path
 from typing import Callable
 
 import numpy as np
 
-from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, Kernel, batch_sym, fail_row, input_cols,
-                                 precision)
+from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, Kernel, VerifyRow, batch_sym, fail_row,
+                                 input_cols, precision)
 from pgagen.verify.native import start_wrapper
 from pgagen.verify.toolchain import Built, Clock, done, run_tool, usable_kernels
 
@@ -22,7 +23,7 @@ C_STRICT_FLAGS = ["-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Werror"]
 
 
 def _c_source(kernels: list[Kernel], alg: AlgebraInfo, headers: list[str], ctype: str) -> str:
-    lines = ["#include <stddef.h>"]
+    lines = ["#include <stddef.h>", "#include <stdlib.h>"]
     lines += [f'#include "{h}"' for h in headers]
     lines.append("")
     for k in kernels:
@@ -70,7 +71,71 @@ def _c_source(kernels: list[Kernel], alg: AlgebraInfo, headers: list[str], ctype
         lines.append("")
         if batch_sym(k, "c", BATCH_KEYS["c"]):
             lines += _c_batch_source(k, alg, types, otype, ctype)
+        for form, entry in k.soa.items():
+            lines += _c_soa_source(k, alg, form, entry, ctype)
     return "\n".join(lines) + "\n"
+
+
+def attach_soa(manifest: dict, kernels: list[Kernel]) -> list[VerifyRow]:
+    """Attach the manifest's "soa" entries (structure-of-arrays forms, emit/batch_forms) to
+    their kernels; rows for entries naming no kernel."""
+    by_name = {k.name: k for k in kernels}
+    bad = []
+    for entry in manifest.get("soa") or []:
+        k = by_name.get(entry.get("name"))
+        if k is None:
+            bad.append(VerifyRow(f"{entry.get('name')}_soa", "c", math.nan, math.nan, False,
+                                 f"soa entry: no kernel named {entry.get('name')!r}"))
+            continue
+        k.soa = dict(entry.get("forms") or {})
+    return bad
+
+
+def _c_soa_source(k: Kernel, alg: AlgebraInfo, form: str, entry: dict, ctype: str) -> list[str]:
+    """pgv_<form>_<i>(in, out, n), the signature of pgv_kernel_<i>: the samples transposed into
+    one array per field, <k>_soa on all n (or, for <k>_batch_soa, per sample i the versor of
+    sample i on all n elements, keeping output i), constant outputs from the manifest."""
+    ki, stride, nout = k.index, max(k.in_stride, 1), len(k.out_fields)
+    cols = {}
+    for a, inp in enumerate(k.inputs):
+        for j, b in enumerate(inp.fields):
+            cols[f"{inp.name}.{b}"] = sum(len(x.fields) for x in k.inputs[:a]) + j
+    streams, outs = list(entry["inputs"]), list(entry["outputs"])
+    consts = dict(c.split(" = ") for c in entry.get("constants") or [])
+    nbuf = len(streams) + len(outs)
+    lines = [f"void pgv_{form}_{ki}(const {ctype} *in, {ctype} *out, size_t n);",
+             f"void pgv_{form}_{ki}(const {ctype} *in, {ctype} *out, size_t n) {{",
+             f"    {ctype} *buf = malloc(sizeof *buf * n * {max(nbuf, 1)} + 1);",
+             "    size_t i;",
+             "    if (!buf) return;",
+             "    for (i = 0; i < n; ++i) {"]
+    for s_i, name in enumerate(streams):
+        lines.append(f"        buf[{s_i} * n + i] = in[i * {stride} + {cols[name]}];")
+    lines.append("    }")
+    ptrs = [f"buf + {s_i} * n" for s_i in range(len(streams))]
+    optrs = [f"buf + {len(streams) + o} * n" for o in range(len(outs))]
+    if form == "batch_soa":
+        (vname,) = entry["by_value"]
+        a = [i.name for i in k.inputs].index(vname)
+        types = list(k.raw["symbols"]["c"]["input_types"])
+        lines += ["    for (i = 0; i < n; ++i) {",
+                  f"        {types[a]} v;"]
+        for b in k.inputs[a].fields:
+            lines.append(f"        v.{alg.field(b)} = in[i * {stride} + {cols[f'{vname}.{b}']}];")
+        lines.append(f"        {entry['c']}({', '.join(['v', 'n'] + ptrs + optrs)});")
+        for o, b in enumerate(outs):
+            lines.append(f"        out[i * {nout} + {k.out_fields.index(b)}] = "
+                         f"buf[{len(streams) + o} * n + i];")
+    else:
+        lines.append(f"    {entry['c']}({', '.join(['n'] + ptrs + optrs)});")
+        lines.append("    for (i = 0; i < n; ++i) {")
+        for o, b in enumerate(outs):
+            lines.append(f"        out[i * {nout} + {k.out_fields.index(b)}] = "
+                         f"buf[{len(streams) + o} * n + i];")
+    for b, c in consts.items():
+        lines.append(f"        out[i * {nout} + {k.out_fields.index(b)}] = ({ctype})({c});")
+    lines += ["    }", "    free(buf);", "}", ""]
+    return lines
 
 
 def _c_batch_source(k: Kernel, alg: AlgebraInfo, types: list[str], otype: str,
@@ -132,7 +197,8 @@ def start_c(pool, folder: Path, manifest: dict, kernels: list[Kernel], alg: Alge
     rows, usable = usable_kernels(kernels, "c", "C", lang)
     headers = list(dict.fromkeys(
         [manifest["files"]["c"]] + [k.raw["symbols"]["c"].get("header") or manifest["files"]["c"]
-                                    for k in usable]))
+                                    for k in usable]
+        + ([manifest["files"]["c_soa"]] if manifest["files"].get("c_soa") else [])))
     for h in headers:
         if not (folder / h).is_file():
             msg = f"C header {h} missing"

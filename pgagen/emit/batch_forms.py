@@ -1,0 +1,149 @@
+"""Emit: structure-of-arrays entry points beside the library (issue 14, item 1).
+
+For every sandwich kernel ``V >> X`` (V a normalized versor) and every geometric product of
+two versors, a C header ``<prefix>_soa.h`` (including ``<prefix>.h``) gets
+
+* ``<k>_soa(n, one pointer per input field, one per output field)``: the kernel on n
+  independent elements (motor per point, motor ∘ motor pairs);
+* ``<k>_batch_soa(V, n, fields of X, fields of the result)`` for sandwiches: one versor on n
+  elements (V by value, so its products are loop-invariant and hoisted out of the loop).
+
+Each loop body calls the library's own ``static inline`` kernel on structs assembled from the
+arrays, so it is the same verified program; gcc/clang scalar-replace the structs, and the
+loop over fields vectorizes without shuffles.  Pointers exist only for fields the kernel reads
+(no weight stream for a unit point) and outputs that are not constant (a unit point's weight
+1 is not stored).  The manifest lists the forms under ``"soa"`` (one entry per kernel, the
+C symbols and the streams), and ``pgagen verify`` checks them like the kernels.
+"""
+
+from __future__ import annotations
+
+import json
+
+from pgagen.frontend.expr import Call, parse
+from pgagen.optimize.kernel import Kernel
+from pgagen.optimize.program import format_ops
+
+VERSORS = {"motor", "rotor", "translator"}
+
+
+def form_kind(k: Kernel) -> str | None:
+    """"batch" for a sandwich V >> X of a versor (both forms), "soa" for a product of two
+    versors (elementwise only), None for the other kernels."""
+    inputs = list(k.ctx.inputs.values())
+    if len(inputs) != 2 or not k.out_kind:
+        return None
+    try:
+        tree = parse(k.spec.expr)
+    except ValueError:
+        return None
+    if not isinstance(tree, Call):
+        return None
+    a, b = inputs
+    if tree.func == "sandwich" and a.kind in VERSORS and "normalized" in a.assumptions:
+        return "batch"
+    if tree.func == "gp" and a.kind in VERSORS and b.kind in VERSORS:
+        return "soa"
+    return None
+
+
+def _streams(k: Kernel) -> tuple[list[tuple[str, str]], list[str], list[str]]:
+    """([(input, blade read)], [output blades stored], ['e123 = 1', ...] constants)."""
+    ins = [(i.name, b) for i in k.ctx.inputs.values() for b in i.blades]
+    outputs = dict(k.program.outputs)
+    stored, consts = [], []
+    for b in k.out_fields:
+        node = outputs.get(b.name)
+        if node is not None and node[0] == "c":
+            consts.append(f"{b.name} = {node[1]}")
+        elif node is None:
+            consts.append(f"{b.name} = 0")
+        else:
+            stored.append(b.name)
+    return ins, stored, consts
+
+
+def _form(k: Kernel, prefix: str, scalar: str, batch: bool, restrict: str, out_c: str,
+          split=None) -> dict:
+    from pgagen.emit.library import field_name
+
+    inputs = list(k.ctx.inputs.values())
+    ins, stored, consts = _streams(k)
+    by_value = inputs[0].name if batch else None
+    params, loads = [], []
+    if batch:
+        params.append(f"{prefix}_{inputs[0].kind} {by_value}")
+    params.append("size_t n")
+    for inp in inputs:
+        if inp.name == by_value:
+            continue
+        loads.append(f"{prefix}_{inp.kind} {inp.name}_;")
+        for b in inp.fields:
+            f = field_name(b)
+            if b in inp.blades:
+                params.append(f"const {scalar} *{restrict} {inp.name}_{f}")
+                loads.append(f"{inp.name}_.{f} = {inp.name}_{f}[i];")
+            else:
+                loads.append(f"{inp.name}_.{f} = 1;   /* not read (unit) */")
+    params += [f"{scalar} *{restrict} r_{field_name(b)}" for b in stored]
+    args = ", ".join(i.name if i.name == by_value else f"{i.name}_" for i in inputs)
+    call, pre, ops = f"{prefix}_{k.spec.name}({args})", [], k.ops
+    if batch and split is not None:             # setup once, the per-element part per element
+        pre = [f"const {prefix}_{split.name}_coefs S = {prefix}_{split.name}_setup({by_value});"]
+        call = f"{prefix}_{split.name}_apply(S, {inputs[1].name}_)"
+        ops = split.apply_ops
+    suffix = "batch_soa" if batch else "soa"
+    what = (f"{by_value} on n elements" if batch else "n independent elements")
+    return {"name": k.spec.name, "form": suffix, "c_name": f"{prefix}_{k.spec.name}_{suffix}",
+            "doc": f"{k.spec.name}_{suffix}: {k.spec.expr} over arrays of fields, {what}",
+            "ops_text": format_ops(ops), "ops": ops, "constants": ", ".join(consts),
+            "c_params": ", ".join(params), "c_loads": loads, "c_out": out_c,
+            "c_pre": pre, "c_call": call,
+            "c_stores": [f"r_{field_name(b)}[i] = r.{field_name(b)};" for b in stored],
+            "streams": {"inputs": [f"{n}.{b}" for n, b in ins if n != by_value],
+                        "by_value": [by_value] if by_value else [],
+                        "outputs": stored, "constants": consts}}
+
+
+def render_forms(env, common: dict, kernels: list[Kernel], prefix: str, scalar: str,
+                 header: str, batches=()) -> tuple[dict[str, str], list[dict]]:
+    """({file: text}, manifest "soa" entries) for the kernels that have SoA forms; a kernel
+    with a batch split (``batches``) uses its setup/apply parts in the batch form."""
+    splits = {bk.name: bk for bk in batches if len(bk.element) == 1}
+    from pgagen.emit.library import kernel_out_c
+
+    restrict = f"{prefix.upper()}_RESTRICT"
+    forms, entries = [], []
+    for k in kernels:
+        kind = form_kind(k)
+        if kind is None:
+            continue
+        out_c = kernel_out_c(k, prefix)
+        mine = [_form(k, prefix, scalar, False, restrict, out_c)]
+        if kind == "batch":
+            split = splits.get(k.spec.name)
+            if split is not None and split.element != [list(k.ctx.inputs)[1]]:
+                split = None
+            mine.append(_form(k, prefix, scalar, True, restrict, out_c, split))
+        forms += mine
+        entries.append({"name": k.spec.name,
+                        "forms": {f["form"]: {"c": f["c_name"], "per_element_ops": f["ops"],
+                                              **f["streams"]} for f in mine}})
+    if not forms:
+        return {}, []
+    name = f"{prefix}_soa.h"
+    text = env.get_template("c/soa.h.j2").render(
+        **common, scalar=scalar, guard=f"{prefix.upper()}_SOA_H", header=header,
+        restrict=restrict, forms=forms)
+    return {name: text}, entries
+
+
+def add_to_manifest(files: dict[str, str], soa_files: dict[str, str], entries: list[dict]) -> None:
+    """Record the SoA header and entries in manifest.json (same formatting)."""
+    if not entries:
+        return
+    data = json.loads(files["manifest.json"])
+    data["files"]["c_soa"] = next(iter(soa_files))
+    data["soa"] = entries
+    files.update(soa_files)
+    files["manifest.json"] = json.dumps(data, indent=1) + "\n"

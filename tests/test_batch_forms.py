@@ -1,0 +1,75 @@
+"""Structure-of-arrays entry points (emit/batch_forms.py, issue 14): which kernels get them,
+their streams, and `pgagen verify` checking them against the reference (and failing on a
+broken one)."""
+
+from __future__ import annotations
+
+import json
+import shutil
+
+import pytest
+
+from pgagen.cli import main
+from pgagen.verify.driver import verify_dir
+
+pytestmark = pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc not installed")
+
+
+def _gen(tmp_path, expr, ins, assume=(), scalar="double"):
+    out = tmp_path / "lib"
+    args = ["gen", expr, "--dim", "3", "--lang", "c", "--scalar", scalar, "--out", str(out),
+            "--name", "k"]
+    for x in ins:
+        args += ["--in", x]
+    for x in assume:
+        args += ["--assume", x]
+    assert main(args) == 0
+    return out
+
+
+def _rows(report):
+    return {r.kernel: r for r in report.rows}
+
+
+@pytest.mark.parametrize("scalar", ["float", "double"])
+def test_sandwich_forms_verify(tmp_path, scalar):
+    out = _gen(tmp_path, "M >> P", ["M:motor", "P:point"], ["M:normalized", "P:unit"], scalar)
+    man = json.loads((out / "manifest.json").read_text())
+    (entry,) = man["soa"]
+    assert man["files"]["c_soa"] == "pga3d_soa.h" and (out / "pga3d_soa.h").is_file()
+    soa, batch = entry["forms"]["soa"], entry["forms"]["batch_soa"]
+    # no weight stream for the unit point, no store of the constant weight 1
+    assert soa["inputs"] == ["M.1", "M.e23", "M.e31", "M.e12", "M.e01", "M.e02", "M.e03",
+                             "M.e0123", "P.e032", "P.e013", "P.e021"]
+    assert batch["inputs"] == ["P.e032", "P.e013", "P.e021"] and batch["by_value"] == ["M"]
+    assert soa["outputs"] == ["e032", "e013", "e021"] and soa["constants"] == ["e123 = 1"]
+    assert soa["per_element_ops"] == {"mul": 21, "add": 18, "neg": 0, "div": 0, "sqrt": 0}
+    rows = _rows(verify_dir(str(out), langs="c", out=None))
+    assert rows["k_soa"].ok and rows["k_batch_soa"].ok and rows["k"].ok
+
+
+def test_product_of_versors_has_the_elementwise_form_only(tmp_path):
+    out = _gen(tmp_path, "A * B", ["A:motor", "B:motor"])
+    text = (out / "pga3d_soa.h").read_text()
+    assert "pga3d_k_soa(size_t n" in text and "pga3d_k_batch_soa" not in text
+    assert "restrict" in text
+    assert _rows(verify_dir(str(out), langs="c", out=None))["k_soa"].ok
+
+
+def test_other_kernels_get_no_soa_header(tmp_path):
+    out = _gen(tmp_path, "P & Q", ["P:point", "Q:point"])
+    man = json.loads((out / "manifest.json").read_text())
+    assert "soa" not in man and "c_soa" not in man["files"]
+    assert not (out / "pga3d_soa.h").exists()
+
+
+def test_verify_fails_on_a_broken_form(tmp_path):
+    out = _gen(tmp_path, "M >> L", ["M:motor", "L:line"], ["M:normalized"])
+    h = out / "pga3d_soa.h"
+    text = h.read_text()
+    broken = text.replace("r_e01[i] = r.e01;", "r_e01[i] = r.e02;", 1)
+    assert broken != text
+    h.write_text(broken)
+    rows = _rows(verify_dir(str(out), langs="c", out=None))
+    assert rows["k"].ok
+    assert not rows["k_soa"].ok and rows["k_batch_soa"].ok
