@@ -59,11 +59,11 @@ def run(tmp: Path, ns: list[int], reps: int) -> list[dict]:
             X = rng.uniform(-1, 1, (3, n)).astype(dtype)
             L = rng.uniform(-1, 1, (6, n)).astype(dtype)
             Q = rng.uniform(-1, 1, (4, n)).astype(dtype)
-            pt = (np.ones(n, dtype), X[0], X[1], X[2])
+            pt = tuple(X)                     # a unit point: the 3 blades it reads
             m1 = tuple(dtype(v) for v in M1)
             # the numpy reference: R, t from the kernel on the origin and e_j
-            o = np.array(mod.motor_on_unit_point(m1, (1.0, 0.0, 0.0, 0.0))[1:], dtype=dtype)
-            R = np.stack([np.array(mod.motor_on_unit_point(m1, (1.0, *np.eye(3)[j]))[1:])
+            o = np.array(mod.motor_on_unit_point(m1, (0.0, 0.0, 0.0))[1:], dtype=dtype)
+            R = np.stack([np.array(mod.motor_on_unit_point(m1, tuple(np.eye(3)[j])))[1:]
                           - o for j in range(3)], axis=1).astype(dtype)
             t = o.reshape(3, 1)
             out = np.empty_like(X)
@@ -72,12 +72,17 @@ def run(tmp: Path, ns: list[int], reps: int) -> list[dict]:
                 np.matmul(R, X, out=out)
                 out += t
 
-            batch = getattr(mod, "motor_on_unit_point_batch", None)
+            soa = getattr(mod, "motor_on_unit_point_batch_soa", None)
+            dest = np.empty_like(X)
             cases += [
                 ("points_batch", "numpy", scalar, "matmul", numpy_affine),
                 ("points_batch", "python", scalar, "fields",
-                 (lambda mod=mod, m1=m1, pt=pt: mod.motor_on_unit_point(m1, pt))
-                 if batch is None else (lambda b=batch, m1=m1, pt=pt: b(m1, pt))),
+                 lambda mod=mod, m1=m1, X=X: mod.motor_on_unit_point(m1, tuple(X))),
+            ]
+            if soa is not None:
+                cases.append(("points_batch", "python", scalar, "soa-matmul",
+                              lambda f=soa, m1=m1, X=X, d=dest: f(m1, X, out=d)))
+            cases += [
                 ("motor_per_point", "python", scalar, "fields",
                  lambda mod=mod, Ms=Ms, pt=pt: mod.motor_on_unit_point(tuple(Ms), pt)),
                 ("motor_motor", "python", scalar, "fields",

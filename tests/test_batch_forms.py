@@ -73,3 +73,32 @@ def test_verify_fails_on_a_broken_form(tmp_path):
     rows = _rows(verify_dir(str(out), langs="c", out=None))
     assert rows["k"].ok
     assert not rows["k_soa"].ok and rows["k_batch_soa"].ok
+
+
+def test_python_batch_form_keeps_dtype_and_writes_out(tmp_path):
+    import importlib.util
+
+    import numpy as np
+
+    out = tmp_path / "lib"
+    assert main(["gen", "M >> P", "--dim", "3", "--lang", "python", "--out", str(out),
+                 "--name", "k", "--in", "M:motor", "--in", "P:point", "--assume",
+                 "M:normalized", "--assume", "P:unit", "--batch"]) == 0
+    spec = importlib.util.spec_from_file_location("_soa_py", out / "pga3d.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    from pgagen.reference.evaluator import RefAlgebra
+
+    rng = np.random.default_rng(1)
+    ref = RefAlgebra(3)
+    names = ["1", "e23", "e31", "e12", "e01", "e02", "e03", "e0123"]
+    motor = ref.to_named(ref.exp(ref.random(rng, grades=[2]) * 0.4), names)   # normalized
+    X = rng.standard_normal((3, 50)).astype(np.float32)
+    dest = np.empty_like(X)
+    got = mod.k_batch_soa(tuple(motor), X, out=dest)
+    assert got is dest and got.dtype == np.float32
+    want = mod.k(tuple(motor), tuple(X.astype(np.float64)))     # a unit point: 3 blades read
+    for j in range(3):
+        np.testing.assert_allclose(got[j], want[j + 1], rtol=1e-5, atol=1e-5)
+    rows = _rows(verify_dir(str(out), langs="python", out=None))
+    assert rows["k_batch_soa"].ok and rows["k_batch"].ok

@@ -2485,3 +2485,24 @@ def motor_on_unit_point_batch(M, P):
     """
     S = motor_on_unit_point_setup(M)
     return motor_on_unit_point_apply(S, P)
+
+
+def motor_on_unit_point_batch_soa(M, P, out=None):
+    """motor_on_unit_point_batch_soa: M >> P for one M on the n elements of P (fields as rows)
+
+    P: array (3, n) of the fields e032, e013, e021 (any float dtype; kept);
+    out: optional preallocated array (3, n) of that dtype for e032, e013, e021
+    (written and returned); not stored: e123 = 1.
+    The per-element part is affine, so the batch is one matrix product A @ X + t.
+    ops per element: 9/9
+    """
+    S = motor_on_unit_point_setup(M)
+    X = _np.asarray(P)
+    dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
+    A = _np.array([[S[1], S[2], S[3]], [S[5], S[6], S[7]], [S[9], S[10], S[11]]], dtype=dt)
+    t = _np.array([[S[0]], [S[4]], [S[8]]], dtype=dt)
+    if out is None:
+        out = _np.empty((len(A), len(X.T)), dtype=dt)
+    _np.matmul(A, X.astype(dt, copy=False), out=out)
+    out += t
+    return out

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import json
 
+from pgagen.core import poly as P
 from pgagen.frontend.expr import Call, parse
 from pgagen.optimize.kernel import Kernel
 from pgagen.optimize.program import format_ops
@@ -105,10 +106,67 @@ def _form(k: Kernel, prefix: str, scalar: str, batch: bool, restrict: str, out_c
                         "outputs": stored, "constants": consts}}
 
 
+def _coef(c) -> str:
+    return repr(float(c))
+
+
+def python_form(split) -> dict | None:
+    """The Python batch form of a batch split whose per-element part is affine in the one
+    element input: ``<k>_batch_soa(V, X, out=None)`` = A @ X + t, A and t from the setup
+    fields (None when the per-element part is not affine)."""
+    k = split.kernel
+    if split.apply_polys is None or len(split.element) != 1:
+        return None
+    (ename,) = split.element
+    ctx = split.apply_ctx
+    einp = ctx.inputs[ename]
+    cols = {i: einp.blades.index(v.blade) for i, v in enumerate(ctx.vars) if v.input == ename}
+    fields = {i: int(v.blade[1:]) for i, v in enumerate(ctx.vars) if v.input == "S"}
+    _, stored, consts = _streams(k)
+    A = [[[] for _ in einp.blades] for _ in stored]
+    t: list[list[str]] = [[] for _ in stored]
+    for j, b in enumerate(stored):
+        for m, c in split.apply_polys.get(b, {}).items():
+            ex = P.monomial_exponents(m)
+            es = [i for i in ex if i in cols]
+            fs = [i for i in ex if i in fields]
+            if len(es) > 1 or len(fs) > 1 or any(e != 1 for e in ex.values()):
+                return None
+            term = f"S[{fields[fs[0]]}]" if fs else ""
+            if c != 1 or not term:
+                term = f"{_coef(c)} * {term}" if term else _coef(c)
+            (A[j][cols[es[0]]] if es else t[j]).append(term)
+    join = (lambda ts: " + ".join(ts) if ts else "0.0")
+    sinputs = split.setup_inputs
+    return {"name": f"{k.spec.name}_batch_soa", "params": ", ".join(sinputs + [ename]),
+            "doc": f"{k.spec.name}_batch_soa: {k.spec.expr} for one "
+                   f"{', '.join(sinputs)} on the n elements of {ename} (fields as rows)",
+            "x": ename, "nin": len(einp.blades), "in_fields": ", ".join(einp.blades),
+            "nout": len(stored), "out_fields": ", ".join(stored),
+            "constants": ", ".join(consts), "ops_text": format_ops(split.apply_ops),
+            "setup": f"{k.spec.name}_setup", "setup_args": ", ".join(sinputs),
+            "A": [[join(e) for e in row] for row in A], "t": [join(e) for e in t]}
+
+
+def render_python(env, kernels: list[Kernel], batches, entries: list[dict]) -> str:
+    """The Python batch forms (appended to the module) and their manifest symbols."""
+    forms = []
+    for bk in batches:
+        f = python_form(bk)
+        if f is None:
+            continue
+        forms.append(f)
+        for e in entries:
+            if e["name"] == bk.name and "batch_soa" in e["forms"]:
+                e["forms"]["batch_soa"]["python"] = f["name"]
+    return env.get_template("python/batch_soa.py.j2").render(forms=forms) if forms else ""
+
+
 def render_forms(env, common: dict, kernels: list[Kernel], prefix: str, scalar: str,
-                 header: str, batches=()) -> tuple[dict[str, str], list[dict]]:
+                 header: str | None, batches=()) -> tuple[dict[str, str], list[dict]]:
     """({file: text}, manifest "soa" entries) for the kernels that have SoA forms; a kernel
-    with a batch split (``batches``) uses its setup/apply parts in the batch form."""
+    with a batch split (``batches``) uses its setup/apply parts in the batch form.  Without
+    a C header (no C requested) only the entries, without C symbols."""
     splits = {bk.name: bk for bk in batches if len(bk.element) == 1}
     from pgagen.emit.library import kernel_out_c
 
@@ -129,6 +187,11 @@ def render_forms(env, common: dict, kernels: list[Kernel], prefix: str, scalar: 
         entries.append({"name": k.spec.name,
                         "forms": {f["form"]: {"c": f["c_name"], "per_element_ops": f["ops"],
                                               **f["streams"]} for f in mine}})
+    if header is None:                          # no C: the entries without C symbols
+        for e in entries:
+            for f in e["forms"].values():
+                del f["c"]
+        return {}, entries
     if not forms:
         return {}, []
     name = f"{prefix}_soa.h"
@@ -140,10 +203,14 @@ def render_forms(env, common: dict, kernels: list[Kernel], prefix: str, scalar: 
 
 def add_to_manifest(files: dict[str, str], soa_files: dict[str, str], entries: list[dict]) -> None:
     """Record the SoA header and entries in manifest.json (same formatting)."""
+    for e in entries:                           # only forms some language emitted
+        e["forms"] = {n: f for n, f in e["forms"].items() if {"c", "python"} & set(f)}
+    entries = [e for e in entries if e["forms"]]
     if not entries:
         return
     data = json.loads(files["manifest.json"])
-    data["files"]["c_soa"] = next(iter(soa_files))
+    if soa_files:
+        data["files"]["c_soa"] = next(iter(soa_files))
     data["soa"] = entries
     files.update(soa_files)
     files["manifest.json"] = json.dumps(data, indent=1) + "\n"

@@ -290,11 +290,14 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
     files["manifest.json"] = json.dumps(
         manifest(kernels, krows, alg, prefix, scalar, file_names, langs, batches),
         indent=1) + "\n"
-    if "c" in langs:                                  # SoA entry points (emit/batch_forms)
+    if "c" in langs or "python" in langs:             # SoA entry points (emit/batch_forms)
         from pgagen.emit import batch_forms
 
         soa, entries = batch_forms.render_forms(env, common, kernels, prefix, scalar,
-                                                file_names["c"], batches)
+                                                file_names.get("c"), batches)
+        if "python" in langs:
+            files[file_names["python"]] += batch_forms.render_python(env, kernels, batches,
+                                                                     entries)
         batch_forms.add_to_manifest(files, soa, entries)
     return files
 

@@ -37,6 +37,7 @@ class BatchKernel:
     apply: prog_mod.Program        # inputs: the setup struct "S" and the element inputs
     setup_ctx: Context
     apply_ctx: Context
+    apply_polys: dict = None       # output blade -> polynomial over apply_ctx's variables
 
     @property
     def name(self) -> str:
@@ -148,7 +149,7 @@ def compile_batch(spec: KernelSpec, element: list[str] | None = None,
                 P.add_into(out, {mono + (1 << (P.BITS * field_vars[k])): sign})
         named[bname] = out
     apply = prog_mod.build_named(actx, named)
-    return BatchKernel(kernel, element, setup_inputs, fields, setup, apply, ctx, actx)
+    return BatchKernel(kernel, element, setup_inputs, fields, setup, apply, ctx, actx, named)
 
 
 def batch_counts(bk: BatchKernel) -> dict:

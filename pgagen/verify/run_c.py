@@ -72,7 +72,8 @@ def _c_source(kernels: list[Kernel], alg: AlgebraInfo, headers: list[str], ctype
         if batch_sym(k, "c", BATCH_KEYS["c"]):
             lines += _c_batch_source(k, alg, types, otype, ctype)
         for form, entry in k.soa.items():
-            lines += _c_soa_source(k, alg, form, entry, ctype)
+            if "c" in entry:
+                lines += _c_soa_source(k, alg, form, entry, ctype)
     return "\n".join(lines) + "\n"
 
 

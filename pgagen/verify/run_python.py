@@ -95,9 +95,37 @@ def run_python(folder: Path, manifest: dict, kernels: list[Kernel],
                     return _fn(*[args[a] for a in _order])
 
                 rows.append(batch_row(_python_kernel(k, batch_call, alg), k))
+            form = (k.soa.get("batch_soa") or {})
+            if form.get("python"):                    # A @ X + t (emit/batch_forms.py)
+                sfn = getattr(mod, form["python"], None)
+                name = f"{k.name}_batch_soa"
+                rows.append(_python_kernel(k, _soa_adapter(k, sfn, form), alg)._replace(
+                    kernel=name) if sfn else fail_row(k, lang, f"{rel} has no function "
+                                                      f"{form['python']}")._replace(kernel=name))
     finally:
         sys.modules.pop(modname, None)
     return rows
+
+
+def _soa_adapter(k: Kernel, fn, form: dict):
+    """The batch form fn(V, X (fields, n)) called like the kernel: per sample its own versor
+    on its own element; outputs in output.blades order, constants from the manifest."""
+    consts = {c.split(" = ")[0]: float(c.split(" = ")[1]) for c in form.get("constants") or []}
+    outs = list(form["outputs"])
+
+    def call(v, x):
+        n = np.broadcast(*[np.asarray(c) for c in (*v, *x)]).size
+        cols = []
+        for i in range(n):
+            vi = tuple(float(np.broadcast_to(c, (n,))[i]) for c in v)
+            xi = np.array([[float(np.broadcast_to(c, (n,))[i])] for c in x])
+            cols.append(np.asarray(fn(vi, xi))[:, 0])
+        got = np.stack(cols, axis=1) if cols else np.zeros((len(outs), 0))
+        by = {b: got[j] for j, b in enumerate(outs)}
+        res = tuple(by[b] if b in by else np.full(n, consts.get(b, 0.0)) for b in k.out_blades)
+        return res if np.ndim(v[0]) else tuple(float(r[0]) for r in res)
+
+    return call
 
 
 def import_python(path: Path, modname: str):
