@@ -436,3 +436,14 @@ def test_queue_bound():
         assert waiting.result(60).status == 200
     finally:
         pool.close()
+
+
+def test_readme_has_a_curl_example_for_every_endpoint(client):
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    curls = [line for line in readme.splitlines() if line.strip().startswith("curl ")]
+    paths = {r.path for r in client.app.routes if getattr(r, "path", "").startswith("/v1/")}
+    assert len(paths) >= 11
+    for path in paths:
+        assert any(f"$B{path}" in c and (f"$B{path}/" not in c) for c in curls) or any(
+            f"$B{path}?" in c for c in curls), f"no curl example for {path}"
+    assert (ROOT / "docs" / "playground.png").stat().st_size > 50_000
