@@ -447,3 +447,24 @@ def test_readme_has_a_curl_example_for_every_endpoint(client):
         assert any(f"$B{path}" in c and (f"$B{path}/" not in c) for c in curls) or any(
             f"$B{path}?" in c for c in curls), f"no curl example for {path}"
     assert (ROOT / "docs" / "playground.png").stat().st_size > 50_000
+
+
+def test_cli_serve_is_lazy_and_checks_its_options(capsys):
+    import subprocess
+    import sys
+
+    code = ("import sys, pgagen.cli as c; c.build_parser().parse_args(['serve']); "
+            "print(sorted(m for m in ('fastapi', 'uvicorn', 'pygments') if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"                 # the CLI does not pay for the service
+    assert main(["serve", "--workers", "0"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == ["pgagen: error: --workers and --timeout must be positive, --queue at least 0"]
+
+
+def test_every_emitted_language_gets_a_panel(client):
+    body = client.post("/v1/gen", json=MP).json()
+    suffixes = {".h": "c", ".hpp": "cpp", ".rs": "rust", ".glsl": "glsl", ".py": "python"}
+    want = {lang for name in body["files"] for s, lang in suffixes.items() if name.endswith(s)}
+    assert set(body["primary"]) == want and {"c", "rust", "glsl", "python"} <= want
+    assert body["primary"]["glsl"] == "pga3d.glsl"      # the 430 one, not the ES variant
