@@ -468,3 +468,13 @@ def test_every_emitted_language_gets_a_panel(client):
     want = {lang for name in body["files"] for s, lang in suffixes.items() if name.endswith(s)}
     assert set(body["primary"]) == want and {"c", "rust", "glsl", "python"} <= want
     assert body["primary"]["glsl"] == "pga3d.glsl"      # the 430 one, not the ES variant
+
+
+def test_output_names_never_leave_their_folder(client):
+    r = client.post("/v1/gen", json={**MP, "prefix": "../../tmp/evil", "verify": True})
+    assert r.status_code == 400
+    assert "refusing output file name '../../tmp/evil.h'" in r.json()["error"]["message"]
+    assert not Path("/tmp/evil.h").exists()
+    spec = SMALL_SPEC.replace('name = "mini"', 'name = "../up"')
+    r = client.post("/v1/build", json={"spec": spec, "filename": "mini.toml"})
+    assert r.status_code == 400 and "refusing output file name" in r.json()["error"]["message"]

@@ -22,6 +22,8 @@ import zipfile
 from typing import Any, Callable, NamedTuple
 
 JSON = "application/json"
+#: a file or spec name the service accepts: no folders, no hidden files
+SAFE_NAME = re.compile(r"[A-Za-z0-9_.-]{1,96}\Z")
 ZIP = "application/zip"
 
 
@@ -125,13 +127,24 @@ def _verify(files: dict[str, str], samples: int) -> dict:
         shutil.rmtree(tmp, ignore_errors=True)
 
 
+def _plain_names(files: dict[str, str]) -> dict[str, str]:
+    """The files, refused (ValueError) unless every name is a plain file name: they are
+    written to a temporary folder (verify) or unpacked by clients (zip)."""
+    for name in files:
+        if not SAFE_NAME.match(name) or name.startswith("."):
+            raise ValueError(f"refusing output file name '{name}': use a plain identifier "
+                             "as library name or prefix")
+    return files
+
+
 def op_gen(req: dict) -> Reply:
     """``pgagen gen`` without writing: the files, the manifest, counts and program; optionally
     verified (server-side, these files only) and highlighted (Pygments HTML)."""
     from pgagen.cli import count_table, derive_lines, gen_files
 
     k, batches = _compile(req, req["name"])
-    files = gen_files(k, batches, list(req["langs"]), req["scalar"], req.get("prefix"))
+    files = _plain_names(gen_files(k, batches, list(req["langs"]), req["scalar"],
+                                   req.get("prefix")))
     body = {"counts": count_table(k, batches), "program": derive_lines(k),
             "output": _output(k), "files": files, "primary": primary_files(files),
             "manifest": json.loads(files["manifest.json"]), "verify": None}
@@ -147,7 +160,6 @@ def op_gen(req: dict) -> Reply:
 
 # -- build ------------------------------------------------------------------------------------
 
-SAFE_NAME = re.compile(r"[A-Za-z0-9_.-]{1,64}\Z")
 ZIP_TIME = (1980, 1, 1, 0, 0, 0)
 
 
@@ -174,6 +186,7 @@ def op_build(req: dict) -> Reply:
     try:
         lib, specs = parse_spec(req["spec"], filename)
         files, skipped = library_files(lib, specs, f"build {filename}", jobs=1)
+        _plain_names(files)
     except (TypeError, AttributeError) as err:   # a JSON spec with values of the wrong type
         raise SpecError(f"{filename}: malformed spec ({err})") from None
     stem = str(lib["name"]) if SAFE_NAME.match(str(lib["name"])) else "library"
