@@ -13,6 +13,7 @@ import os
 import shutil
 import tempfile
 from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
 
 import jinja2
@@ -25,6 +26,15 @@ from pgagen.optimize.program import format_ops
 LANGS = ("c", "rust", "glsl", "python")
 SCALARS = ("float", "double")
 DOUBLE_GLSL_CALLS = {"sqrt", "abs"}
+
+
+@lru_cache(maxsize=1)
+def _environment() -> jinja2.Environment:
+    """One environment per process: it keeps the compiled templates (50 ms each render
+    otherwise; it still reloads a template whose file changed)."""
+    return jinja2.Environment(loader=jinja2.FileSystemLoader(str(template_dir())),
+                              trim_blocks=True, lstrip_blocks=True, keep_trailing_newline=True,
+                              undefined=jinja2.StrictUndefined, autoescape=False)
 
 
 def template_dir() -> Path:
@@ -219,9 +229,7 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
         raise ValueError("all kernels of one library must share dimension and profile")
     dim, profile = dims.pop(), profiles.pop()
     alg = kernels[0].ctx.alg
-    env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(template_dir())),
-                             trim_blocks=True, lstrip_blocks=True, keep_trailing_newline=True,
-                             undefined=jinja2.StrictUndefined, autoescape=False)
+    env = _environment()
     parts = [part for bk in batches for part in _batch_parts(bk)]
     types = _types(kernels + parts)
     type_rows = [{"c_name": f"{prefix}_{t.key}", "rust_name": camel(t.key), "doc": t.doc,

@@ -139,7 +139,8 @@ def _plain_names(files: dict[str, str]) -> dict[str, str]:
 
 def op_gen(req: dict) -> Reply:
     """``pgagen gen`` without writing: the files, the manifest, counts and program; optionally
-    verified (server-side, these files only) and highlighted (Pygments HTML)."""
+    verified (server-side, these files only) and its main file per language highlighted
+    (Pygments HTML)."""
     from pgagen.cli import count_table, derive_lines, gen_files
 
     k, batches = _compile(req, req["name"])
@@ -153,8 +154,7 @@ def op_gen(req: dict) -> Reply:
     if req.get("highlight"):
         from pgagen.serve.highlight import highlight
 
-        body["highlighted"] = {n: highlight(n, t) for n, t in files.items()
-                               if n != "manifest.json"}
+        body["highlighted"] = {n: highlight(n, files[n]) for n in body["primary"].values()}
     return json_reply(body)
 
 
