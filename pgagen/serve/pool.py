@@ -120,8 +120,10 @@ class _Slot:
             self.pool.restarts += 1
             return error_reply(422, "budget", f"the request ran past the time budget of "
                                               f"{job.timeout:g} s")
-        except (EOFError, OSError):
+        except (EOFError, OSError, AttributeError):
             self.kill()                           # died: killed for memory, or crashed
+            if self.pool.closed:
+                return error_reply(503, "unavailable", "the server is shutting down")
             self.pool.restarts += 1
             return error_reply(422, "budget", "the request stopped its worker (memory "
                                               f"budget {self.pool.memory_mb} MiB)")
@@ -179,7 +181,8 @@ class WorkerPool:
         self.closed = True
         for _ in self.slots:
             self.queue.put((1 << 30, next(self._order), None))
+        for s in self.slots:                      # a busy worker's job answers at once
+            s.kill()
         for s in self.slots:
             if s.thread.is_alive():
                 s.thread.join(10)
-            s.kill()
