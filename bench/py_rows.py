@@ -73,12 +73,17 @@ def run(tmp: Path, ns: list[int], reps: int) -> list[dict]:
                 np.matmul(R, X, out=out)
                 out += t
 
-            batch = getattr(mod, "motor_on_unit_point_batch", None)
+            soa = getattr(mod, "motor_on_unit_point_batch_soa", None)
+            dest = np.empty_like(X)
             cases += [
                 ("points_batch", "numpy", scalar, "matmul", numpy_affine),
                 ("points_batch", "python", scalar, "fields",
-                 (lambda mod=mod, m1=m1, pt=pt: mod.motor_on_unit_point(m1, pt))
-                 if batch is None else (lambda b=batch, m1=m1, pt=pt: b(m1, pt))),
+                 lambda mod=mod, m1=m1, pt=pt: mod.motor_on_unit_point(m1, pt)),
+            ]
+            if soa is not None:
+                cases.append(("points_batch", "python", scalar, "soa-matmul",
+                              lambda f=soa, m1=m1, X=X, d=dest: f(m1, X, out=d)))
+            cases += [
                 ("motor_per_point", "python", scalar, "fields",
                  lambda mod=mod, Ms=Ms, pt=pt: mod.motor_on_unit_point(mod.Motor(*Ms), pt)),
                 ("motor_motor", "python", scalar, "fields",

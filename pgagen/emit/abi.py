@@ -43,6 +43,7 @@ class TypeDef:
 
     @property
     def fields(self) -> list[str]:
+        """The struct fields (blade '1' is 's')."""
         return [field_name(b) for b in self.blades]
 
 
@@ -60,17 +61,21 @@ class ABI:
         return self.scalar if kind == "scalar" else f"{self.prefix}_{self.kind_key[kind]}"
 
     def glsl(self, kind: str, scalar: str) -> str:
+        """GLSL type of a kind for the given scalar type (float or double)."""
         return scalar if kind == "scalar" else f"{self.prefix}_{self.kind_key[kind]}"
 
     def rust(self, kind: str) -> str:
+        """Rust type of a kind (f32/f64 for a scalar)."""
         if kind == "scalar":
             return "f32" if self.scalar == "float" else "f64"
         return camel(self.kind_key[kind])
 
     def python(self, kind: str) -> str:
+        """Python type of a kind ('float' for a scalar)."""
         return "float" if kind == "scalar" else camel(self.kind_key[kind])
 
     def is_scalar(self, kind: str) -> bool:
+        """True for the scalar kind (a plain number in every language)."""
         return kind == "scalar"
 
     def conversions(self) -> list[tuple[TypeDef, TypeDef]]:
@@ -109,3 +114,26 @@ def build_abi(alg: Algebra, prefix: str, scalar: str,
             abi.kind_key.setdefault(n, abi.types[key].key)
     abi.types = dict(sorted(abi.types.items(), key=lambda kv: kv[1].key))
     return abi
+
+
+@dataclass
+class ParamNames:
+    """Source names of a kernel's inputs in one language (Rust parameters are snake_case)."""
+    params: dict[str, str]
+
+    @classmethod
+    def rust(cls, inputs) -> "ParamNames":
+        """snake_case: lower-case names; 'cap_p' for P beside a p."""
+        lower = [i.name.lower() for i in inputs]
+        return cls({i.name: (f"cap_{i.name.lower()}" if lower.count(i.name.lower()) > 1
+                             and i.name != i.name.lower() else i.name.lower()) for i in inputs})
+
+    @classmethod
+    def same(cls, inputs) -> "ParamNames":
+        """The spec's input names unchanged (C, GLSL, Python)."""
+        return cls({i.name: i.name for i in inputs})
+
+
+def kernel_out_key(kernel) -> str:
+    """The type key of a kernel's result: its kind, or '<kernel>_out' for none."""
+    return kernel.out_kind or f"{kernel.spec.name}_out"

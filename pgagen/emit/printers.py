@@ -54,6 +54,7 @@ class Printer(ir.Visitor):
         return name in self.reserved
 
     def literal(self, q: Fraction) -> str:
+        """A float literal of this language for the rational q."""
         return float_literal(q) + self.float_suffix
 
     def call(self, name: str, args: list[str]) -> str:
@@ -72,6 +73,7 @@ class Printer(ir.Visitor):
 
     # -- expressions -----------------------------------------------------------------------
     def expr(self, node: ir.Node) -> str:
+        """Source text of an expression."""
         return self.visit(node)[0]
 
     def _wrap(self, node: ir.Node, need: int) -> str:
@@ -84,29 +86,37 @@ class Printer(ir.Visitor):
         return f"-({text})" if text.startswith("-") else f"-{text}"
 
     def visit_Var(self, node):
+        """An input coefficient or a definition."""
         return self.var_ref(node.index), _ATOM
 
     def visit_Temp(self, node):
+        """A temporary."""
         return self.temp_name(node.index), _ATOM
 
     def visit_Const(self, node):
+        """A literal (negative: unary minus on the literal)."""
         if node.value < 0:
             return "-" + self.literal(-node.value), _UNARY
         return self.literal(node.value), _ATOM
 
     def visit_Mul(self, node):
+        """a * b."""
         return f"{self._wrap(node.a, _PROD)} * {self._wrap(node.b, _UNARY)}", _PROD
 
     def visit_Scale(self, node):
+        """q * a."""
         return f"{self.literal(node.q)} * {self._wrap(node.a, _UNARY)}", _PROD
 
     def visit_Div(self, node):
+        """a / b."""
         return f"{self._wrap(node.a, _PROD)} / {self._wrap(node.b, _UNARY)}", _PROD
 
     def visit_Neg(self, node):
+        """-a."""
         return self._neg(node.a), _UNARY
 
     def visit_Sum(self, node):
+        """A signed sum, left to right."""
         parts = []
         for i, (s, t) in enumerate(node.terms):
             text = self._wrap(t, _SUM + 1 if s < 0 or i else _SUM)
@@ -117,12 +127,15 @@ class Printer(ir.Visitor):
         return " ".join(parts), _SUM
 
     def visit_Call(self, node):
+        """A call of a known function."""
         return self.call(node.name, [self.expr(a) for a in node.args]), _ATOM
 
     def visit_Select(self, node):
+        """Refused: selects are printed as if statements."""
         raise ValueError("a select is printed as an if statement (structure the program)")
 
     def condition(self, cond: ir.Compare) -> str:
+        """Source text of a comparison."""
         return f"{self._wrap(cond.lhs, _SUM)} {cond.op} {self._wrap(cond.rhs, _SUM)}"
 
     # -- statements ------------------------------------------------------------------------
@@ -160,12 +173,15 @@ class Printer(ir.Visitor):
         return self.if_statement(st)
 
     def block(self, stmts: list, results: set) -> list[str]:
+        """The lines of a block, indented one level."""
         return [INDENT + line for st in stmts for line in self.statement(st, results)]
 
     def let(self, name: str, value: str, assign: bool) -> str:
+        """One assignment (a declaration unless ``assign``)."""
         raise NotImplementedError
 
     def if_statement(self, st: ir.If) -> list[str]:
+        """An If as this language's if/else."""
         raise NotImplementedError
 
 
@@ -185,16 +201,20 @@ class CPrinter(Printer):
         self.float_suffix = "f" if scalar == "float" else ""
 
     def call(self, name, args):
+        """A call of a known function (the language's spelling)."""
         fn = super().call(name, args)
         return fn.replace("(", "f(", 1) if self.scalar == "float" else fn
 
     def let(self, name, value, assign):
+        """One assignment (a declaration unless ``assign``)."""
         return f"{name} = {value};" if assign else f"const {self.scalar} {name} = {value};"
 
     def declare(self, names: list[str]) -> str:
+        """Declarations of the If's results before it."""
         return f"{self.scalar} {', '.join(names)};"
 
     def if_statement(self, st):
+        """An If as this language's if/else."""
         names = [self.target(t) for t in st.results]
         res = set(names)
         return ([self.declare(names), f"if ({self.condition(st.cond)}) {{"]
@@ -217,6 +237,7 @@ class GLSLPrinter(CPrinter):
         self.float_suffix = "lf" if scalar == "double" else ""
 
     def call(self, name, args):
+        """A call of a known function (the language's spelling)."""
         if name == "acos":
             # GLSL leaves acos's precision open and Mesa approximates it to ~1e-4 rad; the
             # two-argument atan is accurate: acos x = atan(sqrt((1 - x)(1 + x)), x)
@@ -225,9 +246,11 @@ class GLSLPrinter(CPrinter):
         return Printer.call(self, name, args)
 
     def let(self, name, value, assign):
+        """One assignment (a declaration unless ``assign``)."""
         return f"{name} = {value};" if assign else f"{self.scalar} {name} = {value};"
 
     def declare(self, names):
+        """Declarations of the If's results before it."""
         return " ".join(f"{self.scalar} {n};" for n in names)
 
 
@@ -253,6 +276,7 @@ class RustPrinter(Printer):
               "LOG2_10": math.log2(10), "LOG10_2": math.log10(2)}
 
     def literal(self, q):
+        """A float literal of this language for the rational q."""
         ty = "f32" if self.scalar == "float" else "f64"
         for name, value in self.CONSTS.items():
             if float(q) == value:
@@ -267,9 +291,11 @@ class RustPrinter(Printer):
         return f"{recv}.{self.functions[node.name]}({rest})", _ATOM
 
     def let(self, name, value, assign):
+        """One assignment (a declaration unless ``assign``)."""
         return f"let {name} = {value};"
 
     def if_statement(self, st):
+        """An If as this language's if/else."""
         names = [self.target(t) for t in st.results]
         pattern = names[0] if len(names) == 1 else f"({', '.join(names)})"
         lines = [f"let {pattern} = if {self.condition(st.cond)} {{"]
@@ -310,6 +336,7 @@ class PythonPrinter(Printer):
         self._branches = 0
 
     def let(self, name, value, assign):
+        """One assignment (a declaration unless ``assign``)."""
         return f"{name} = {value}"
 
     def _free(self, stmts: list) -> list[str]:
@@ -330,6 +357,7 @@ class PythonPrinter(Printer):
         return free
 
     def if_statement(self, st):
+        """An If as this language's if/else."""
         k = self._branches
         self._branches += 1
         names = [self.target(t) for t in st.results]

@@ -1,4 +1,5 @@
-"""Batch form: a kernel split into a per-versor setup and a per-element apply (issue 5).
+"""Optimize stage, batch form: a kernel split into a per-versor setup and a per-element
+apply (issue 5).
 
 A kernel's outputs are polynomials in the coefficients of its *element* inputs (by default
 the last input, e.g. the points P of ``M >> P``) whose coefficients depend only on the other
@@ -25,11 +26,15 @@ from pgagen.symbolic.multivector import Context, Input, Strategy
 
 
 class BatchError(ValueError):
+    """A batch form that cannot be made (bad element inputs, ...)."""
+
     pass
 
 
 @dataclass
 class BatchKernel:
+    """A kernel split into a per-versor setup and a per-element apply (README "Batch forms")."""
+
     kernel: Kernel                 # the single-call form
     element: list[str]             # per-element input names
     setup_inputs: list[str]        # per-versor input names
@@ -38,17 +43,21 @@ class BatchKernel:
     apply: prog_mod.Program        # inputs: the setup struct "S" and the element inputs
     setup_ctx: Context
     apply_ctx: Context
+    apply_polys: dict = None       # output blade -> polynomial over apply_ctx's variables
 
     @property
     def name(self) -> str:
+        """The kernel's name."""
         return self.kernel.spec.name
 
     @property
     def setup_ops(self) -> dict[str, int]:
+        """The op count of the setup program."""
         return self.setup.ops()
 
     @property
     def apply_ops(self) -> dict[str, int]:
+        """The op count of the apply program (per element)."""
         return self.apply.ops()
 
 
@@ -67,6 +76,12 @@ def _depends(ctx: Context, i: int, element_vars: set[int], memo: dict[int, bool]
 
 def compile_batch(spec: KernelSpec, element: list[str] | None = None,
                   kernel: Kernel | None = None) -> BatchKernel:
+    """Split a kernel into a setup on the per-versor inputs and an apply on the ``element``
+    inputs (default: the last input); BatchError if it is not separable.
+
+    Long: one pass from the derivation to both programs (separability, the split of every
+    output into setup fields times element monomials, the apply context); the typed-IR and
+    cost-model rework (issue 12, OUTPUTS) changes its middle."""
     kernel = kernel or compile_kernel(spec)
     names = [n for n, _ in spec.inputs]
     element = element or names[-1:]
@@ -121,7 +136,7 @@ def compile_batch(spec: KernelSpec, element: list[str] | None = None,
     setup = min((prog_mod.build_named(ctx, dict(zip(fields, field_polys)), horner=h)
                  for h in (False, True, "canonical")), key=lambda pr: MODEL.key(pr.ops()))
     # the apply program: its own context with the element coefficients and the setup fields
-    actx = Context(ctx.alg)
+    actx = Context(ctx.alg, reducer=ctx.reducer)
     remap: dict[int, int] = {}
     for name in element:
         inp = ctx.inputs[name]
@@ -147,10 +162,11 @@ def compile_batch(spec: KernelSpec, element: list[str] | None = None,
                 P.add_into(out, {mono + (1 << (P.BITS * field_vars[k])): sign})
         named[bname] = out
     apply = prog_mod.build_named(actx, named)
-    return BatchKernel(kernel, element, setup_inputs, fields, setup, apply, ctx, actx)
+    return BatchKernel(kernel, element, setup_inputs, fields, setup, apply, ctx, actx, named)
 
 
 def batch_counts(bk: BatchKernel) -> dict:
+    """{"naive", "optimized", "setup", "per_element"} op counts."""
     return {"naive": bk.kernel.naive_ops, "optimized": bk.kernel.ops,
             "setup": bk.setup_ops, "per_element": bk.apply_ops}
 

@@ -24,9 +24,11 @@ class Node:
     __slots__ = ()
 
     def children(self) -> tuple["Node", ...]:
+        """The child nodes, in order."""
         return ()
 
     def rebuild(self, children: list["Node"]) -> "Node":
+        """This node with the given children."""
         return self
 
     def walk(self) -> Iterator["Node"]:
@@ -78,9 +80,11 @@ class Mul(Node):
     b: Node
 
     def children(self):
+        """The child nodes, in order."""
         return (self.a, self.b)
 
     def rebuild(self, ch):
+        """This node with the given children."""
         return Mul(ch[0], ch[1])
 
 
@@ -91,9 +95,11 @@ class Scale(Node):
     a: Node
 
     def children(self):
+        """The child nodes, in order."""
         return (self.a,)
 
     def rebuild(self, ch):
+        """This node with the given children."""
         return Scale(self.q, ch[0])
 
 
@@ -104,9 +110,11 @@ class Div(Node):
     b: Node
 
     def children(self):
+        """The child nodes, in order."""
         return (self.a, self.b)
 
     def rebuild(self, ch):
+        """This node with the given children."""
         return Div(ch[0], ch[1])
 
 
@@ -116,9 +124,11 @@ class Neg(Node):
     a: Node
 
     def children(self):
+        """The child nodes, in order."""
         return (self.a,)
 
     def rebuild(self, ch):
+        """This node with the given children."""
         return Neg(ch[0])
 
 
@@ -128,9 +138,11 @@ class Sum(Node):
     terms: tuple[tuple[int, Node], ...]
 
     def children(self):
+        """The child nodes, in order."""
         return tuple(t for _, t in self.terms)
 
     def rebuild(self, ch):
+        """This node with the given children."""
         return Sum(tuple((s, c) for (s, _), c in zip(self.terms, ch)))
 
 
@@ -141,9 +153,11 @@ class Call(Node):
     args: tuple[Node, ...]
 
     def children(self):
+        """The child nodes, in order."""
         return self.args
 
     def rebuild(self, ch):
+        """This node with the given children."""
         return Call(self.name, tuple(ch))
 
 
@@ -159,9 +173,11 @@ class Select(Node):
     other: Node
 
     def children(self):
+        """The child nodes, in order."""
         return (self.lhs, self.rhs, self.then, self.other)
 
     def rebuild(self, ch):
+        """This node with the given children."""
         return Select(self.op, *ch)
 
 
@@ -211,4 +227,5 @@ class Visitor:
     """Dispatch on the node class: ``visit(node)`` calls ``visit_<ClassName>(node)``."""
 
     def visit(self, node: Node):
+        """Call visit_<ClassName>(node)."""
         return getattr(self, "visit_" + type(node).__name__)(node)
