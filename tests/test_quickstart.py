@@ -76,7 +76,8 @@ def test_quickstart_rust(tmp_path):
 def test_quickstart_python(tmp_path):
     src = tmp_path / "quickstart.py"
     src.write_text(_blocks()["python"] + "\n")
-    out = _run([sys.executable, str(src)], env={"PYTHONPATH": str(LIB)}, cwd=tmp_path).stdout
+    out = _run([sys.executable, str(src)], cwd=tmp_path,
+               env={"PYTHONPATH": str(LIB), "PYTHONDONTWRITEBYTECODE": "1"}).stdout
     assert out.splitlines() == _expected()
 
 

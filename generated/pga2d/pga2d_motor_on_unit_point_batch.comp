@@ -356,6 +356,7 @@ pga2d_motor pga2d_exp_bivector(pga2d_point B)
 // ops: 5 mul, 1 div, 1 sqrt, 1 acos, 2 select (general path)
 // ops when M.s < 0.0: 5 mul, 1 add, 1 div, 1 sqrt, 1 acos, 2 select
 // ops when _d4 < 0.01: 16 mul, 6 add, 1 acos, 2 select
+// GLSL: acos x is computed as atan(sqrt((1 - x) * (1 + x)), x), i.e. 1 mul, 2 add, 1 sqrt and 1 atan in place of each acos counted above
 pga2d_point pga2d_log_motor(pga2d_motor M)
 {
     float _d4 = M.e12 * M.e12;
@@ -408,6 +409,7 @@ pga2d_motor pga2d_sqrt_motor(pga2d_motor M)
 // ops when M.s < 0.0: 15 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 // ops when _d5 < 0.01: 26 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 // ops when _d12 < 0.01: 26 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+// GLSL: acos x is computed as atan(sqrt((1 - x) * (1 + x)), x), i.e. 1 mul, 2 add, 1 sqrt and 1 atan in place of each acos counted above
 pga2d_motor pga2d_interpolate_motor(pga2d_motor M, float t)
 {
     float _t0 = M.e12 * M.e12;
@@ -456,6 +458,7 @@ pga2d_motor pga2d_interpolate_motor(pga2d_motor M, float t)
 // ops when _d3 < 0.01: 21 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
 // ops when _d5 < 0.0: 10 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 // ops when _d9 < 0.01: 21 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+// GLSL: acos x is computed as atan(sqrt((1 - x) * (1 + x)), x), i.e. 1 mul, 2 add, 1 sqrt and 1 atan in place of each acos counted above
 pga2d_point pga2d_log_of_exp(pga2d_point B)
 {
     float _t0 = B.e12 * B.e12;
@@ -504,6 +507,7 @@ pga2d_point pga2d_log_of_exp(pga2d_point B)
 // ops when M.s < 0.0: 10 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 // ops when _d4 < 0.01: 21 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 // ops when _d11 < 0.01: 21 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+// GLSL: acos x is computed as atan(sqrt((1 - x) * (1 + x)), x), i.e. 1 mul, 2 add, 1 sqrt and 1 atan in place of each acos counted above
 pga2d_motor pga2d_exp_of_log(pga2d_motor M)
 {
     float _t0 = M.e12 * M.e12;

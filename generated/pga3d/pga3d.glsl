@@ -588,6 +588,7 @@ pga3d_motor pga3d_exp_bivector(pga3d_line B)
 // ops: 14 mul, 5 add, 1 div, 1 sqrt, 1 acos, 2 select (general path)
 // ops when M.s < 0.0: 14 mul, 6 add, 1 div, 1 sqrt, 1 acos, 2 select
 // ops when _d8 < 0.01: 34 mul, 16 add, 1 neg, 1 acos, 2 select
+// GLSL: acos x is computed as atan(sqrt((1 - x) * (1 + x)), x), i.e. 1 mul, 2 add, 1 sqrt and 1 atan in place of each acos counted above
 pga3d_line pga3d_log_motor(pga3d_motor M)
 {
     float _d8 = 1.0 - M.s * M.s;
@@ -648,6 +649,7 @@ pga3d_motor pga3d_sqrt_motor(pga3d_motor M)
 // ops when M.s < 0.0: 44 mul, 12 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 // ops when _d9 < 0.01: 54 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 // ops when _d20 < 0.01: 56 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+// GLSL: acos x is computed as atan(sqrt((1 - x) * (1 + x)), x), i.e. 1 mul, 2 add, 1 sqrt and 1 atan in place of each acos counted above
 pga3d_motor pga3d_interpolate_motor(pga3d_motor M, float t)
 {
     float _t0 = M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12;
@@ -695,6 +697,7 @@ pga3d_motor pga3d_interpolate_motor(pga3d_motor M, float t)
 // ops when _d6 < 0.01: 43 mul, 21 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
 // ops when _d9 < 0.0: 31 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 // ops when _d16 < 0.01: 41 mul, 21 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+// GLSL: acos x is computed as atan(sqrt((1 - x) * (1 + x)), x), i.e. 1 mul, 2 add, 1 sqrt and 1 atan in place of each acos counted above
 pga3d_line pga3d_log_of_exp(pga3d_line B)
 {
     float _t0 = B.e23 * B.e23 + B.e31 * B.e31 + B.e12 * B.e12;
@@ -742,6 +745,7 @@ pga3d_line pga3d_log_of_exp(pga3d_line B)
 // ops when M.s < 0.0: 34 mul, 12 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 // ops when _d8 < 0.01: 44 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 // ops when _d19 < 0.01: 46 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+// GLSL: acos x is computed as atan(sqrt((1 - x) * (1 + x)), x), i.e. 1 mul, 2 add, 1 sqrt and 1 atan in place of each acos counted above
 pga3d_motor pga3d_exp_of_log(pga3d_motor M)
 {
     float _t0 = M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12;

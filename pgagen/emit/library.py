@@ -211,6 +211,9 @@ def _kernel_row(k: Kernel, abi: ABI, scalar: str) -> dict:
            "py_name": k.spec.name, "py_params": ", ".join(i.name for i in inputs),
            "double_ok": k.program.uses_only(DOUBLE_GLSL_CALLS), "glsl": True,
            "c_math": bool(calls), "rust_std": bool(calls)}
+    row["glsl_doc_lines"] = row["doc_lines"] + (
+        ["GLSL: acos x is computed as atan(sqrt((1 - x) * (1 + x)), x), i.e. 1 mul, 2 add, "
+         "1 sqrt and 1 atan in place of each acos counted above"] if "acos" in calls else [])
     row["c_body"] = _body(k, "c", scalar, abi, same)
     row["rust_body"] = _body(k, "rust", scalar, abi, rnames)
     row["glsl_body"] = _body(k, "glsl", "float", abi, same)
