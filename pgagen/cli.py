@@ -1,16 +1,20 @@
 """The command line (DESIGN.md §8): table, derive, count, gen, build, verify, conventions.
 
 Every error ends with one line on stderr (``pgagen: error: ...``), exit status 2, and no
-file written.
+file written; Ctrl-C ends with one line and exit status 130.  Commands that derive run
+under the budgets of :mod:`pgagen.budget` (``--timeout``, ``--max-terms``); commands that
+write follow the ownership rule of :mod:`pgagen.emit.writer` (``--force``).
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 import time
 
+from pgagen import budget
 from pgagen.core.profiles import DEFAULT_PROFILE, PROFILES
 
 PRODUCTS = ("gp", "wedge", "join", "lc", "rc", "cp", "hodge")
@@ -29,6 +33,36 @@ class _Parser(argparse.ArgumentParser):
         raise UsageError(message)
 
 
+def _dim(text: str) -> int:
+    """--dim: an integer 1..8, checked before anything is allocated."""
+    try:
+        return budget.check_dim(int(text))
+    except ValueError as err:
+        raise argparse.ArgumentTypeError(str(err) if text.strip().lstrip("+-").isdigit()
+                                         else f"must be an integer 1..8, got '{text}'")
+
+
+def _positive(kind):
+    def parse(text: str):
+        try:
+            v = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected a positive number, got '{text}'")
+        if not v > 0 or v != v or v == float("inf"):
+            raise argparse.ArgumentTypeError(f"expected a positive number, got '{text}'")
+        return v
+    return parse
+
+
+def _budget_options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--timeout", type=_positive(float), default=budget.DEFAULT_TIMEOUT,
+                   metavar="SECONDS", help="time budget of the command (default "
+                   f"{budget.DEFAULT_TIMEOUT:g} s)")
+    p.add_argument("--max-terms", type=_positive(int), default=budget.DEFAULT_MAX_TERMS,
+                   metavar="N", help="expression-size budget: monomials in one symbolic "
+                   f"product (default {budget.DEFAULT_MAX_TERMS})")
+
+
 def _common(p: argparse.ArgumentParser, expr: bool = True) -> None:
     if expr:
         p.add_argument("expr", help="expression, e.g. 'M >> P' (see README)")
@@ -36,9 +70,11 @@ def _common(p: argparse.ArgumentParser, expr: bool = True) -> None:
                        help="a typed input, e.g. M:motor (repeat)")
         p.add_argument("--assume", action="append", default=[],
                        metavar="NAME:normalized|unit", help="an assumption (repeat)")
-    p.add_argument("--dim", type=int, required=True, help="Euclidean dimension d of R(d,0,1)")
+    p.add_argument("--dim", type=_dim, required=True,
+                   help="Euclidean dimension d of R(d,0,1), 1..8")
     p.add_argument("--profile", default=DEFAULT_PROFILE, choices=sorted(PROFILES),
                    help="sign-convention profile")
+    _budget_options(p)
 
 
 def _batch_option(p: argparse.ArgumentParser) -> None:
@@ -52,6 +88,12 @@ def _batch_of(args):
 
     element = [x for x in args.batch.split(",") if x] or None
     return compile_batch(_spec(args, getattr(args, "name", "kernel")), element)
+
+
+def _force_option(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--force", action="store_true",
+                   help="write into a folder that holds other files too (only pgagen's own "
+                        "recorded files are ever replaced or removed)")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -75,10 +117,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", required=True, metavar="DIR")
     p.add_argument("--name", default="kernel", help="kernel (function) name")
     p.add_argument("--prefix", default=None, help="C/GLSL prefix and file stem (pga<d>d)")
+    _force_option(p)
     p = sub.add_parser("build", help="build a kernel library from a TOML spec")
     p.add_argument("spec", metavar="SPEC.toml")
     p.add_argument("--out", default=None, metavar="DIR", help="output folder (default: spec's)")
     p.add_argument("--quiet", action="store_true")
+    _budget_options(p)
+    _force_option(p)
     p = sub.add_parser("conventions",
                        help="sign-convention identities across dimensions and profiles")
     p.add_argument("--dims", default="1-6", help="dimensions, e.g. 1-8 or 2,3 (default 1-6)")
@@ -101,23 +146,51 @@ def build_parser() -> argparse.ArgumentParser:
     return ap
 
 
+def _error(msg: str, status: int = 2) -> int:
+    print(f"pgagen: error: {msg}", file=sys.stderr)
+    return status
+
+
 def main(argv: list[str] | None = None) -> int:
+    """Run one command; every failure is one line on stderr (PGAGEN_DEBUG=1: traceback)."""
     try:
         args = build_parser().parse_args(argv)
-        return COMMANDS[args.command](args)
+        seconds = getattr(args, "timeout", None)
+        with budget.time_budget(seconds), budget.size_budget(getattr(args, "max_terms", None)):
+            if args.command in ("derive", "count", "gen"):      # build shows its own progress
+                with budget.heartbeat(f"{args.command} still running"):
+                    return COMMANDS[args.command](args)
+            return COMMANDS[args.command](args)
     except UsageError as err:
-        print(f"pgagen: error: {err}", file=sys.stderr)
-        return 2
+        return _error(str(err))
     except BrokenPipeError:
         return 0
-    except (ValueError, OSError, RuntimeError, KeyError) as err:
+    except KeyboardInterrupt:
+        return _error("interrupted; nothing was written", 130)
+    except budget.BudgetExceeded as err:
+        return _error(str(err))
+    except (ValueError, OSError, RuntimeError, KeyError, ArithmeticError, RecursionError,
+            MemoryError) as err:
         from pgagen.frontend.expr import ExprError
 
+        if os.environ.get("PGAGEN_DEBUG"):
+            raise
         msg = str(err).splitlines()[0] if str(err) else type(err).__name__
         if isinstance(err, ExprError) and err.pos:
             msg = f"{err.message} (at column {err.pos})"
-        print(f"pgagen: error: {msg}", file=sys.stderr)
-        return 2
+        elif isinstance(err, (ArithmeticError, RecursionError, MemoryError)):
+            msg = f"{_ARITH.get(type(err), type(err).__name__)}: {msg}"
+        return _error(msg)
+    except Exception as err:  # noqa: BLE001 - the promise is one line, never a traceback
+        if os.environ.get("PGAGEN_DEBUG"):
+            raise
+        return _error(f"internal error ({type(err).__name__}: {err}); rerun with "
+                      "PGAGEN_DEBUG=1 for the traceback")
+
+
+_ARITH = {OverflowError: "number out of range", ZeroDivisionError: "division by zero",
+          RecursionError: "expression nested too deeply", MemoryError: "out of memory"}
+
 
 
 # -- table -------------------------------------------------------------------------------------
@@ -179,11 +252,9 @@ def cmd_table(args) -> int:
 # -- derive / count / gen ------------------------------------------------------------------
 
 def _spec(args, name: str = "kernel"):
-    from pgagen.derive.evaluate import parse_assumptions, parse_inputs
-    from pgagen.optimize.kernel import KernelSpec
+    from pgagen.frontend.spec import kernel_spec
 
-    return KernelSpec(name, args.expr, args.dim, parse_inputs(args.inputs),
-                      parse_assumptions(args.assume), args.profile)
+    return kernel_spec(name, args.expr, args.dim, args.inputs, args.assume, args.profile)
 
 
 def cmd_derive(args) -> int:
@@ -239,24 +310,44 @@ def cmd_count(args) -> int:
 
 
 def cmd_gen(args) -> int:
-    from pgagen.emit.library import render_library, write_atomically
+    from pgagen.build import emit
+    from pgagen.emit import names
+    from pgagen.emit.library import LANGS
+    from pgagen.emit.writer import check_out_dir
     from pgagen.optimize.kernel import compile_kernel
 
+    # cheap checks first: languages, names, the output folder; then derive
     langs = [x.strip() for x in args.lang.split(",") if x.strip()]
+    for lang in langs:
+        if lang not in LANGS:
+            raise UsageError(f"unknown language '{lang}' (known: {', '.join(LANGS)})")
+    prefix = names.check_prefix(args.prefix or f"pga{args.dim}d", "--prefix")
+    names.check_identifier(args.name, "--name")
+    out = check_out_dir(args.out)
+    spec = _spec(args, args.name)
     batches = [_batch_of(args)] if args.batch is not None else []
-    k = batches[0].kernel if batches else compile_kernel(_spec(args, args.name))
-    prefix = args.prefix or f"pga{args.dim}d"
-    files = render_library([k], prefix, langs, args.scalar, "gen", batches)
-    out = write_atomically(files, args.out)
-    print(f"wrote {', '.join(sorted(files))} to {out}")
+    k = batches[0].kernel if batches else compile_kernel(spec)
+    written = emit([k], batches, prefix, langs, args.scalar, "gen", out, args.force)
+    files = sorted(p.name for p in written.iterdir()
+                   if p.name in _recorded(written))
+    print(f"wrote {', '.join(files)} to {written}")
+    for lang, sym in names.renamed(args.name).items():
+        print(f"note: kernel '{args.name}' is '{sym}' in {lang} (a reserved word there)")
     return 0
 
 
+def _recorded(folder) -> set[str]:
+    from pgagen.emit.writer import owned_files
+
+    return owned_files(folder) or set()
+
+
 def cmd_build(args) -> int:
-    from pgagen.frontend.spec import build_library
+    from pgagen.build import build_library
 
     t0 = time.time()
-    out, n = build_library(args.spec, args.out, progress=None if args.quiet else sys.stdout)
+    out, n = build_library(args.spec, args.out, progress=None if args.quiet else sys.stdout,
+                           force=args.force)
     if not args.quiet:
         print(f"built {n} kernels into {out} in {time.time() - t0:.1f} s")
     return 0

@@ -1,10 +1,11 @@
-"""Shared test settings: where the seed's transcribed tables live."""
+"""Shared test settings: the seed's transcribed tables live in the repository (tests/data/).
+
+Figure 1 (the 3D Cayley table) and Table 4 (the 3D Hodge duals) of Dorst & De Keninck (2022)
+are facts from the paper, transcribed as JSON; the tests read nothing outside the checkout.
+"""
 
 from __future__ import annotations
 
 from pathlib import Path
 
-#: ../shared/data beside the checkout (as laid out for sessions and CI)
-SEED_DATA = Path(__file__).resolve().parents[2] / "shared" / "data"
-if not SEED_DATA.is_dir():
-    SEED_DATA = Path("/work/shared/data")
+SEED_DATA = Path(__file__).resolve().parent / "data"

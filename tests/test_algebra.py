@@ -1,7 +1,7 @@
 """The algebra R(d,0,1) through the SYMBOLIC engine (pgagen.symbolic.multivector / pgagen.derive.evaluate),
 checked value by value against the seed (Dorst & De Keninck, "A Guided Tour to PGA", v2.0):
 
-* Figure 1 (the 3D Cayley table) cell by cell, from /work/shared/data;
+* Figure 1 (the 3D Cayley table) cell by cell, from tests/data (transcribed from the seed);
 * Table 4 (the 3D Hodge dual) entry by entry;
 * the double dual eq. (131) and the undual eq. (132) for d = 1..8;
 * the point formula eq. (137) for d = 1..8, and its named coefficients in 2D and 3D;

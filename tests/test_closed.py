@@ -253,7 +253,7 @@ def test_motor_from_three_points_recovers_random_rigid_motions():
     from pgagen.frontend.spec import load_spec
     from pathlib import Path
 
-    _, specs = load_spec(Path(__file__).resolve().parent.parent / "generated" / "pga3d.toml")
+    specs = load_spec(Path(__file__).resolve().parent.parent / "generated" / "pga3d.toml").kernels
     spec = next(s for s, _ in specs if s.name == "motor_from_points")
     k = compile_kernel(spec)
     R = reference.algebra(3)

@@ -2,23 +2,22 @@
 
 The sources are rendered from the jinja2 templates in the top-level ``templates/`` folder;
 the printers of :mod:`pgagen.emit.printers` turn each program statement into source text.
-Everything is written to a temporary folder first and moved into place at the end, so a
-failure leaves no half-written output.  Output is deterministic (sorted, no timestamps).
+Writing (owned folders, atomic replacement) is :mod:`pgagen.emit.writer`, the names
+policy :mod:`pgagen.emit.names`.  Output is deterministic (sorted, no timestamps).
 """
 
 from __future__ import annotations
 
 import json
-import os
-import shutil
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
 import jinja2
 
 from pgagen import __version__
+from pgagen.emit.names import symbol
 from pgagen.emit.printers import PRINTERS
+from pgagen.emit.writer import write_atomically  # noqa: F401  (re-export)
 from pgagen.optimize.kernel import Kernel
 from pgagen.optimize.program import format_ops
 
@@ -28,10 +27,13 @@ DOUBLE_GLSL_CALLS = {"sqrt", "abs"}
 
 
 def template_dir() -> Path:
-    here = Path(__file__).resolve().parent.parent.parent / "templates"
-    if not here.is_dir():
-        raise RuntimeError(f"templates folder not found at {here}")
-    return here
+    """The jinja2 templates: package data ``pgagen.templates`` in an installed wheel, the
+    top-level ``templates/`` of a checkout (editable install)."""
+    pkg = Path(__file__).resolve().parent.parent
+    for here in (pkg / "templates", pkg.parent / "templates"):
+        if here.is_dir():
+            return here
+    raise RuntimeError(f"templates folder not found at {pkg / 'templates'}")
 
 
 def field_name(blade: str) -> str:
@@ -238,8 +240,8 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
                    f"  [assuming {', '.join(f'{n}:{w}' for n, w in k.spec.assumptions)}]"
                    if k.spec.assumptions else ""),
                "ops_text": _ops_text(k.ops),
-               "c_name": f"{prefix}_{k.spec.name}", "rust_name": k.spec.name,
-               "py_name": k.spec.name, "c_out": kernel_out_c(k, prefix),
+               "c_name": f"{prefix}_{k.spec.name}", "rust_name": symbol("rust", k.spec.name),
+               "py_name": symbol("python", k.spec.name), "c_out": kernel_out_c(k, prefix),
                "rust_out": camel(kernel_out_key(k)),
                "c_params": ", ".join(f"{prefix}_{i.kind} {i.name}" for i in inputs),
                "glsl_params": ", ".join(f"{prefix}_{i.kind} {i.name}" for i in inputs),
@@ -423,31 +425,3 @@ def _batch_entry(bk, prefix: str, file_names: dict, langs) -> dict:
     return {"name": name, "element_inputs": bk.element, "setup_inputs": bk.setup_inputs,
             "setup_fields": bk.fields, "setup_ops": bk.setup_ops,
             "per_element_ops": bk.apply_ops, "symbols": sym}
-
-
-def write_atomically(files: dict[str, str], out_dir: str | os.PathLike) -> Path:
-    """Write files into a fresh temporary folder beside out_dir, then move it into place."""
-    out = Path(out_dir).resolve()
-    parent = out.parent
-    try:
-        parent.mkdir(parents=True, exist_ok=True)
-        tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", dir=parent))
-    except OSError as err:
-        raise OSError(f"cannot write to {parent}: {err.strerror}") from None
-    try:
-        for name, text in sorted(files.items()):
-            (tmp / name).write_text(text, encoding="utf-8")
-        old = None
-        if out.exists():
-            if not out.is_dir():
-                raise OSError(f"{out} exists and is not a folder")
-            old = Path(tempfile.mkdtemp(prefix=f".{out.name}.old.", dir=parent))
-            os.rmdir(old)
-            os.replace(out, old)
-        os.replace(tmp, out)
-        if old is not None:
-            shutil.rmtree(old, ignore_errors=True)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
-    return out

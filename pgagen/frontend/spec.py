@@ -1,15 +1,19 @@
-"""Kernel-library spec files for ``pgagen build`` (TOML, read with tomllib).
+"""The spec schema of ``pgagen build``: TOML -> a typed, validated :class:`LibrarySpec`.
+
+Parsing only (no derivation; :mod:`pgagen.build` compiles and writes).  Every field is
+checked for its type, required and unknown keys are reported with the file name and the
+key, and names follow :mod:`pgagen.emit.names`; any failure is one :class:`SpecError` line.
 
 A spec has one ``[library]`` table and any number of kernels, listed one by one or produced
 by generator tables::
 
     [library]
-    name = "pga3d"            # file stem and C/GLSL prefix
-    dim = 3
+    name = "pga3d"            # identifier: file stem and C/GLSL prefix
+    dim = 3                   # integer 1..8
     profile = "dorst-dekeninck-2022"   # optional
     scalar = "double"         # float | double (C and Rust)
     langs = ["c", "rust", "glsl", "python"]
-    out = "pga3d"             # output folder, relative to the spec file
+    out = "pga3d"             # output folder, relative, inside the spec's folder
 
     [[kernel]]                # one kernel
     name = "motor_point"
@@ -39,153 +43,315 @@ skipped and reported; a listed ``[[kernel]]`` that is zero is an error.
 from __future__ import annotations
 
 import os
-import sys
-from concurrent.futures import ProcessPoolExecutor
-from pathlib import Path
+from dataclasses import dataclass, field
+from functools import lru_cache
+from pathlib import Path, PurePosixPath, PureWindowsPath
 
 try:
     import tomllib
 except ModuleNotFoundError:  # Python 3.10
     import tomli as tomllib  # type: ignore
 
-from pgagen.derive.evaluate import parse_assumptions, parse_inputs
-from pgagen.optimize.kernel import KernelSpec, compile_kernel
-from pgagen.frontend.expr import parse
-from pgagen.core.kinds import kind_names
+from pgagen.budget import check_dim
+from pgagen.core.profiles import DEFAULT_PROFILE, PROFILES
+from pgagen.emit import names as N
+from pgagen.optimize.kernel import KernelSpec
 
-LIB_KEYS = {"name", "dim", "profile", "scalar", "langs", "out"}
+LANGS = ("c", "rust", "glsl", "python")
+SCALARS = ("float", "double")
+ASSUMPTIONS = ("normalized", "unit")
+BINARY_OPS = ("gp", "wedge", "meet", "join", "lc", "dot", "rc", "sp", "cp", "antigp",
+              "antiwedge")
+UNARY_OPS = ("reverse", "involute", "conjugate", "hodge", "unhodge", "inverse", "norm",
+             "vnorm", "normalize", "exp", "log", "sqrt", "bulk_norm", "weight_norm")
+#: table -> {key: (type description, required)}
+SCHEMA: dict[str, dict[str, tuple[str, bool]]] = {
+    "library": {"name": ("identifier", True), "dim": ("integer 1..8", True),
+                "profile": ("profile name", False), "scalar": ("float | double", False),
+                "langs": ("list of languages", False), "out": ("relative folder", False)},
+    "kernel": {"name": ("identifier", True), "expr": ("expression string", True),
+               "in": ("list of NAME:KIND strings", True),
+               "assume": ("list of NAME:normalized|unit strings", False),
+               "batch": ("true or a list of input names", False)},
+    "products": {"ops": ("list of binary operations", True), "kinds": ("list of kinds", True),
+                 "assume": ("list of normalized|unit", False)},
+    "sandwiches": {"versors": ("list of kinds", True), "kinds": ("list of kinds", True)},
+    "unary": {"ops": ("list of unary operations", True), "kinds": ("list of kinds", True)},
+}
 
 
 class SpecError(ValueError):
     pass
 
 
-def load_spec(path: str | os.PathLike) -> tuple[dict, list[tuple[KernelSpec, bool]]]:
-    """(library table, [(kernel spec, required)]) — required=False for generated ones."""
-    p = Path(path)
+@dataclass
+class LibrarySpec:
+    """A validated spec: library settings and its kernels (required=False: generated)."""
+    path: Path
+    name: str
+    dim: int
+    profile: str = DEFAULT_PROFILE
+    scalar: str = "double"
+    langs: list[str] = field(default_factory=lambda: list(LANGS))
+    out: str | None = None                  # as written in the spec (relative)
+    kernels: list[tuple[KernelSpec, bool]] = field(default_factory=list)
+    batch: dict[str, list[str] | None] = field(default_factory=dict)
+
+    def out_dir(self) -> Path:
+        """The spec's output folder: ``out`` (default: the library name) resolved inside
+        the spec's folder; SpecError if it would leave it."""
+        return resolve_spec_out(self.path, self.out if self.out is not None else self.name)
+
+
+def resolve_spec_out(spec_path: Path, out: str) -> Path:
+    """A spec's ``out``: a relative folder strictly inside the spec's folder."""
+    where = f"{spec_path}: [library] key 'out'"
+    if not out.strip():
+        raise SpecError(f"{where}: is empty; name a folder inside the spec's folder")
+    if out.startswith("~"):
+        raise SpecError(f"{where}: '{out}' starts with '~', which is not expanded; use a "
+                        "folder relative to the spec")
+    parts = PurePosixPath(out).parts
+    if PurePosixPath(out).is_absolute() or PureWindowsPath(out).is_absolute() or \
+            ".." in parts or "\\" in out:
+        raise SpecError(f"{where}: '{out}' must be a relative folder inside the spec's "
+                        "folder (no absolute path, no '..'); use --out to write elsewhere")
+    base = spec_path.resolve().parent
+    target = (base / out).resolve()
+    if target == base or base not in target.parents:
+        raise SpecError(f"{where}: '{out}' does not name a folder inside the spec's folder")
+    return target
+
+
+def _where(path, table: str, i: int | None, name: object = None) -> str:
+    if i is None:
+        return f"{path}: [{table}]"
+    label = f" ('{name}')" if isinstance(name, str) else ""
+    return f"{path}: [[{table}]] #{i + 1}{label}"
+
+
+def _check_keys(where: str, table: str, data: dict) -> None:
+    known = SCHEMA[table]
+    for key in data:
+        if key not in known:
+            raise SpecError(f"{where}: unknown key '{key}' (known: {', '.join(known)})")
+    for key, (_, required) in known.items():
+        if required and key not in data:
+            raise SpecError(f"{where}: missing key '{key}'")
+
+
+def _str(where: str, key: str, value: object, choices=None) -> str:
+    if not isinstance(value, str):
+        raise SpecError(f"{where}: key '{key}' must be a string, got {_typename(value)}")
+    if choices is not None and value not in choices:
+        raise SpecError(f"{where}: key '{key}': unknown value '{value}' (known: "
+                        f"{', '.join(choices)})")
+    return value
+
+
+def _str_list(where: str, key: str, value: object, choices=None,
+              nonempty: bool = True) -> list[str]:
+    if not isinstance(value, list):
+        raise SpecError(f"{where}: key '{key}' must be a list of strings, got "
+                        f"{_typename(value)}" + (f" (write [{value!r}])"
+                                                 if isinstance(value, str) else ""))
+    if nonempty and not value:
+        raise SpecError(f"{where}: key '{key}' is an empty list")
+    for x in value:
+        _str(where, key, x, choices)
+    dup = sorted({x for x in value if value.count(x) > 1})
+    if dup:
+        raise SpecError(f"{where}: key '{key}' lists {', '.join(dup)} twice")
+    return list(value)
+
+
+def _typename(value: object) -> str:
+    return {bool: "a boolean", int: "an integer", float: "a number", str: "a string",
+            list: "a list", dict: "a table"}.get(type(value), type(value).__name__)
+
+
+def _read(path: Path) -> dict:
     try:
-        data = tomllib.loads(p.read_text(encoding="utf-8"))
+        text = path.read_text(encoding="utf-8")
     except FileNotFoundError:
         raise SpecError(f"spec file not found: {path}") from None
+    except (OSError, UnicodeDecodeError) as err:
+        raise SpecError(f"cannot read spec file {path}: {err}") from None
+    try:
+        return tomllib.loads(text)
     except tomllib.TOMLDecodeError as err:
         raise SpecError(f"{path}: {err}") from None
+
+
+def load_spec(path: str | os.PathLike) -> LibrarySpec:
+    """Read and validate a spec file (no derivation)."""
+    p = Path(path)
+    data = _read(p)
+    for key in data:
+        if key not in SCHEMA:
+            raise SpecError(f"{p}: unknown table '{key}' (known: {', '.join(SCHEMA)})")
     lib = data.get("library")
-    if not isinstance(lib, dict) or "name" not in lib or "dim" not in lib:
-        raise SpecError(f"{path}: needs a [library] table with name and dim")
-    unknown = set(lib) - LIB_KEYS
-    if unknown:
-        raise SpecError(f"{path}: unknown [library] key(s): {', '.join(sorted(unknown))}")
-    extra = set(data) - {"library", "kernel", "products", "sandwiches", "unary"}
-    if extra:
-        raise SpecError(f"{path}: unknown table(s): {', '.join(sorted(extra))}")
-    dim, profile = int(lib["dim"]), lib.get("profile", "dorst-dekeninck-2022")
-    specs: list[tuple[KernelSpec, bool]] = []
-
-    def add(name, expr, ins, assume, required):
-        try:
-            inputs = parse_inputs(ins)
-            for _, kind in inputs:      # fail before any compile progress is printed
-                if kind not in kind_names(dim) and kind not in ("motor", "flector",
-                                                                "hyperplane"):
-                    raise ValueError(f"unknown kind '{kind}' in {dim}D (known: "
-                                     f"{', '.join(kind_names(dim))})")
-            parse(expr)
-            specs.append((KernelSpec(name, expr, dim, inputs,
-                                     parse_assumptions(assume), profile), required))
-        except ValueError as err:
-            raise SpecError(f"{path}: kernel '{name}': {err}") from None
-
-    for k in data.get("kernel", []):
-        missing = {"name", "expr", "in"} - set(k)
-        if missing:
-            raise SpecError(f"{path}: a [[kernel]] lacks {', '.join(sorted(missing))}")
-        add(k["name"], k["expr"], k["in"], k.get("assume", []), True)
-        if k.get("batch"):
+    if not isinstance(lib, dict):
+        raise SpecError(f"{p}: needs a [library] table with name and dim")
+    where = _where(p, "library", None)
+    _check_keys(where, "library", lib)
+    try:
+        dim = check_dim(lib["dim"], "key 'dim'")
+        name = N.check_prefix(lib["name"], "key 'name'")
+    except ValueError as err:
+        raise SpecError(f"{where}: {err}") from None
+    spec = LibrarySpec(p, name, dim)
+    if "profile" in lib:
+        spec.profile = _str(where, "profile", lib["profile"], sorted(PROFILES))
+    if "scalar" in lib:
+        spec.scalar = _str(where, "scalar", lib["scalar"], SCALARS)
+    if "langs" in lib:
+        spec.langs = _str_list(where, "langs", lib["langs"], LANGS)
+    if "out" in lib:
+        spec.out = _str(where, "out", lib["out"])
+    spec.out_dir()                      # refuse a bad ``out`` before any work
+    for table in ("kernel", "products", "sandwiches", "unary"):
+        rows = data.get(table, [])
+        if not isinstance(rows, list) or not all(isinstance(r, dict) for r in rows):
+            raise SpecError(f"{p}: '{table}' must be an array of tables: write "
+                            f"[[{table}]]")
+    ctx = _Kinds(spec)
+    for i, k in enumerate(data.get("kernel", [])):
+        where = _where(p, "kernel", i, k.get("name"))
+        _check_keys(where, "kernel", k)
+        kname = _str(where, "name", k["name"])
+        expr = _str(where, "expr", k["expr"])
+        ins = _str_list(where, "in", k["in"])
+        assume = _str_list(where, "assume", k.get("assume", []), nonempty=False)
+        ctx.add(where, kname, expr, ins, assume, True)
+        if "batch" in k:
             b = k["batch"]
-            if not (b is True or (isinstance(b, list) and all(isinstance(x, str) for x in b))):
-                raise SpecError(f"{path}: kernel '{k['name']}': batch must be true or a list "
-                                "of per-element input names")
-            lib.setdefault("_batch", {})[k["name"]] = None if b is True else b
-    for g in data.get("products", []):
-        for op in g["ops"]:
-            for ka in g["kinds"]:
-                for kb in g["kinds"]:
-                    ass = [f"{n}:{w}" for w in g.get("assume", []) for n, kk in
-                           (("a", ka), ("b", kb)) if w != "unit" or kk == "point"]
-                    add(f"{op}_{ka}_{kb}", f"{op}(a, b)", [f"a:{ka}", f"b:{kb}"], ass, False)
-    for g in data.get("sandwiches", []):
-        for v in g["versors"]:
-            for x in g["kinds"]:
-                add(f"{v}_on_{x}", "V >> X", [f"V:{v}", f"X:{x}"], ["V:normalized"], False)
-    for g in data.get("unary", []):
-        for op in g["ops"]:
-            for kd in g["kinds"]:
-                add(f"{op}_{kd}", f"{op}(X)", [f"X:{kd}"], [], False)
-    names = [s.name for s, _ in specs]
+            if b is True:
+                spec.batch[kname] = None
+            elif b is not False:
+                elems = _str_list(where, "batch", b)
+                declared = [x.partition(":")[0] for x in ins]
+                for e in elems:
+                    if e not in declared:
+                        raise SpecError(f"{where}: key 'batch' names '{e}', which is not "
+                                        "an input")
+                spec.batch[kname] = elems
+    for i, g in enumerate(data.get("products", [])):
+        where = _where(p, "products", i)
+        _check_keys(where, "products", g)
+        ops = _str_list(where, "ops", g["ops"], BINARY_OPS)
+        kinds = _str_list(where, "kinds", g["kinds"])
+        assume = _str_list(where, "assume", g.get("assume", []), ASSUMPTIONS, False)
+        for op in ops:
+            for ka in kinds:
+                for kb in kinds:
+                    ass = [f"{n}:{w}" for w in assume for n, kk in (("a", ka), ("b", kb))
+                           if w != "unit" or kk == "point"]
+                    ctx.add(where, f"{op}_{ka}_{kb}", f"{op}(a, b)", [f"a:{ka}", f"b:{kb}"],
+                            ass, False)
+    for i, g in enumerate(data.get("sandwiches", [])):
+        where = _where(p, "sandwiches", i)
+        _check_keys(where, "sandwiches", g)
+        for v in _str_list(where, "versors", g["versors"]):
+            for x in _str_list(where, "kinds", g["kinds"]):
+                ctx.add(where, f"{v}_on_{x}", "V >> X", [f"V:{v}", f"X:{x}"],
+                        ["V:normalized"], False)
+    for i, g in enumerate(data.get("unary", [])):
+        where = _where(p, "unary", i)
+        _check_keys(where, "unary", g)
+        for op in _str_list(where, "ops", g["ops"], UNARY_OPS):
+            for kd in _str_list(where, "kinds", g["kinds"]):
+                ctx.add(where, f"{op}_{kd}", f"{op}(X)", [f"X:{kd}"], [], False)
+    names = [s.name for s, _ in spec.kernels]
     dup = sorted({n for n in names if names.count(n) > 1})
     if dup:
-        raise SpecError(f"{path}: duplicate kernel name(s): {', '.join(dup)}")
-    return lib, specs
-
-
-def _compile(item: tuple[KernelSpec, bool]):
-    spec, required = item
+        raise SpecError(f"{p}: duplicate kernel name(s): {', '.join(dup)}")
     try:
-        return compile_kernel(spec), None
-    except ValueError as err:
-        return None, str(err).splitlines()[0]
+        N.library_names(name, [N.KernelNames(s.name, tuple(n for n, _ in s.inputs),
+                                             tuple(kd for _, kd in s.inputs), None,
+                                             _batch_split(s, spec.batch))
+                               for s, _ in spec.kernels])
+    except N.NameError_ as err:
+        raise SpecError(f"{p}: {err}") from None
+    return spec
 
 
-def compile_all(specs: list[tuple[KernelSpec, bool]], progress=None, jobs: int | None = None):
-    """Compile kernels (in parallel on the machine's cores); order is the spec's order."""
-    jobs = jobs or min(len(specs), os.cpu_count() or 1)
-    kernels, skipped = [], []
-    results = []
-    if jobs > 1 and len(specs) > 4:
-        with ProcessPoolExecutor(jobs) as pool:
-            for i, r in enumerate(pool.map(_compile, specs, chunksize=1)):
-                results.append(r)
-                _progress(progress, i + 1, len(specs), specs[i][0].name)
-    else:
-        for i, s in enumerate(specs):
-            results.append(_compile(s))
-            _progress(progress, i + 1, len(specs), s[0].name)
-    if progress is not None and getattr(progress, "isatty", lambda: False)():
-        progress.write("\n")
-    for (spec, required), (kernel, err) in zip(specs, results):
-        if kernel is not None:
-            kernels.append(kernel)
-        elif required or "identically zero" not in err:
-            raise SpecError(f"kernel '{spec.name}': {err}")
-        else:
-            skipped.append(spec.name)
-    return kernels, skipped
+def _batch_split(s: KernelSpec, batch: dict):
+    if s.name not in batch:
+        return None
+    elems = batch[s.name] or [s.inputs[-1][0]]
+    return (tuple(n for n, _ in s.inputs if n not in elems), tuple(elems))
 
 
-def _progress(stream, i: int, n: int, name: str) -> None:
-    if stream is None:
-        return
-    if getattr(stream, "isatty", lambda: False)():
-        stream.write(f"\r[{i}/{n}] {name[:60]:60s}")
-        stream.flush()
-    elif i == n or i % 50 == 0:
-        stream.write(f"[{i}/{n}] compiled\n")
+class _Kinds:
+    """Adds one kernel of the spec, checked (see :func:`kernel_spec`)."""
+
+    def __init__(self, spec: LibrarySpec):
+        self.spec = spec
+
+    def add(self, where: str, name: str, expr: str, ins: list[str], assume: list[str],
+            required: bool) -> None:
+        spec = self.spec
+        try:
+            k = kernel_spec(name, expr, spec.dim, ins, assume, spec.profile)
+        except ValueError as err:
+            raise SpecError(f"{where}: kernel '{name}': {err}") from None
+        spec.kernels.append((k, required))
 
 
-def build_library(path: str | os.PathLike, out: str | None = None, progress=sys.stderr):
-    from pgagen.emit.library import render_library, write_atomically
+@lru_cache(maxsize=None)
+def _vocabulary(dim: int, profile: str) -> tuple[frozenset[str], frozenset[str]]:
+    from pgagen.core.algebra import algebra
+    from pgagen.core.kinds import kind_names
 
-    lib, specs = load_spec(path)
-    kernels, skipped = compile_all(specs, progress)
-    langs = lib.get("langs", ["c", "rust", "glsl", "python"])
-    from pgagen.optimize.batch import compile_batch
+    kinds = frozenset(kind_names(dim)) | {"motor", "flector", "hyperplane"}
+    return kinds, frozenset(algebra(dim, profile).by_name)
 
-    batches = [compile_batch(k.spec, lib["_batch"][k.spec.name], kernel=k)
-               for k in kernels if k.spec.name in lib.get("_batch", {})]
-    files = render_library(kernels, lib["name"], langs, lib.get("scalar", "double"),
-                           f"build {Path(path).name}", batches)
-    target = Path(out) if out else Path(path).resolve().parent / lib.get("out", lib["name"])
-    if progress is not None and skipped:
-        progress.write(f"skipped {len(skipped)} identically-zero kernels: "
-                       f"{', '.join(skipped)}\n")
-    return write_atomically(files, target), len(kernels)
+
+def kernel_spec(name: str, expr: str, dim: int, ins: list[str], assume: list[str],
+                profile: str = DEFAULT_PROFILE) -> KernelSpec:
+    """One kernel request, checked cheaply before any derivation: dimension, profile,
+    names (identifier policy), kinds, assumptions and the expression's syntax."""
+    from pgagen.frontend.expr import parse
+
+    check_dim(dim)
+    if profile not in PROFILES:
+        raise ValueError(f"unknown profile '{profile}' (known: {', '.join(PROFILES)})")
+    N.check_identifier(name, "kernel name")
+    kinds, blades = _vocabulary(dim, profile)
+    inputs = parse_inputs(ins, kinds, blades, dim)
+    assumptions = parse_assumptions(assume, [n for n, _ in inputs])
+    if not isinstance(expr, str):
+        raise ValueError(f"expression must be a string, got {_typename(expr)}")
+    parse(expr)
+    return KernelSpec(name, expr, dim, inputs, assumptions, profile)
+
+
+def parse_inputs(specs: list[str], kinds: set[str], blades: set[str],
+                 dim: int) -> list[tuple[str, str]]:
+    """'M:motor' strings -> [(name, kind)]; names by the identifier policy, kinds known."""
+    out: list[tuple[str, str]] = []
+    for s in specs:
+        name, sep, kind = s.partition(":")
+        if not sep or not kind:
+            raise ValueError(f"bad input '{s}': expected NAME:KIND, e.g. M:motor")
+        N.check_input(name, blades, kinds)
+        if kind not in kinds:
+            raise ValueError(f"unknown kind '{kind}' in {dim}D (known: "
+                             f"{', '.join(sorted(kinds))})")
+        if name in (n for n, _ in out):
+            raise ValueError(f"input '{name}' is declared twice")
+        out.append((name, kind))
+    return out
+
+
+def parse_assumptions(specs: list[str], declared: list[str]) -> list[tuple[str, str]]:
+    out = []
+    for s in specs:
+        name, sep, what = s.partition(":")
+        if not sep or what not in ASSUMPTIONS:
+            raise ValueError(f"bad assumption '{s}': expected NAME:normalized or NAME:unit")
+        if name not in declared:
+            raise ValueError(f"assumption on undeclared input '{name}'")
+        out.append((name, what))
+    return out

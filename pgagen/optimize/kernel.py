@@ -7,9 +7,9 @@ keeps the cheapest program.  ``naive`` is the direct expansion (no rewriting, no
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass, field
 
+from pgagen import budget
 from pgagen.optimize import program as prog_mod
 from pgagen.core.algebra import Blade
 from pgagen.derive.evaluate import SUBKERNELS, Derivation, derive
@@ -29,9 +29,6 @@ STRATEGIES = [
 #: (horner, factor) shapings of prog_mod.build tried for every strategy
 SHAPINGS = [(False, False), (True, False), ("canonical", False), (True, True),
             ("canonical", True)]
-
-NAME_RE = re.compile(r"[a-z_][a-z0-9_]*\Z")
-
 
 @dataclass
 class KernelSpec:
@@ -119,12 +116,21 @@ def _strategies(base: Derivation, heavy: bool) -> list[Strategy]:
 
 
 def compile_kernel(spec: KernelSpec) -> Kernel:
-    if not NAME_RE.match(spec.name):
-        raise ValueError(f"bad kernel name '{spec.name}': use lower-case letters, digits, _")
+    from pgagen.emit.names import check_identifier
+
+    check_identifier(spec.name, "kernel name")      # the one identifier rule
     tree = parse(spec.expr)
-    heavy = _heavy(tree)
-    base = derive(tree, spec.dim, spec.inputs, spec.assumptions,
-                  Strategy(materialize=heavy), spec.profile)
+    heavy, base = _heavy(tree), None
+    if not heavy:
+        try:    # an expansion that grows too large is derived with sub-kernels instead
+            with budget.expansion_limit():
+                base = derive(tree, spec.dim, spec.inputs, spec.assumptions, Strategy(),
+                              spec.profile)
+        except budget.ExpansionTooLarge:
+            heavy = True
+    if base is None:
+        base = derive(tree, spec.dim, spec.inputs, spec.assumptions,
+                      Strategy(materialize=True), spec.profile)
     if not base.result.terms:
         raise ValueError(f"kernel '{spec.name}': '{spec.expr}' is identically zero")
     blades = output_blades(base.result)

@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 
 from pgagen.core import poly as P
+from pgagen.budget import check_size, check_work
 from pgagen.core.algebra import Algebra, popcount
 from pgagen.core.kinds import kind_blades, weight_blade, canonical_kind
 
@@ -160,6 +161,7 @@ class MV:
 
 def _product(a: MV, b: MV, keep) -> MV:
     """Σ over blade pairs (ma, mb) with keep(ma, mb) of the geometric product of the pair."""
+    check_work(a.terms, b.terms)        # the expression-size budget (pgagen.budget)
     table = a.alg.gp_table
     out: dict[int, P.Poly] = {}
     for ma, pa in a.terms.items():
@@ -171,6 +173,7 @@ def _product(a: MV, b: MV, keep) -> MV:
                 if acc is None:
                     acc = out[m] = {}
                 P.mul_into(acc, pa, pb, sign)
+    check_size(out)                     # the expression-size budget (pgagen.budget)
     return MV(a.ctx, out)
 
 
@@ -323,7 +326,8 @@ def inverse(a: MV, what: str = "divisor") -> MV:
     """Exact inverse A⁻¹ with A A⁻¹ = 1 (DESIGN.md §2).
 
     Ã/(AÃ) when AÃ is a scalar (blades, versors; eq. 78); for AÃ = α + βI (3D even
-    elements) (α - βI)/α²; otherwise Hitzer–Sangwine's conjugate formulas for n ≤ 5.
+    elements) (α - βI)/α²; for AÃ = α + Q, Q of grade n - 1 (4D even and odd elements)
+    Ã(α - Q)/(α² - Q²); otherwise Hitzer–Sangwine's conjugate formulas for n ≤ 5.
     """
     ctx = a.ctx
     if not a.terms:
@@ -338,6 +342,15 @@ def inverse(a: MV, what: str = "divisor") -> MV:
         r = _scalar_inverse(ctx, alpha, what)
         corr = MV(ctx, {0: r, pss: P.scale(P.mul(beta, P.mul(r, r)), -1)})
         return gp(rev, corr)
+    if 0 in norm2.terms and all(popcount(m) == a.alg.n - 1 for m in norm2.terms if m):
+        # AÃ = α + Q with Q an (n-1)-vector, always a blade, so Q² is a scalar and
+        # (AÃ)⁻¹ = (α - Q)/(α² - Q²): every even (and odd) element in 4D
+        q = MV(ctx, {m: p for m, p in norm2.terms.items() if m})
+        q2 = reduced(gp(q, q))
+        if q2.is_scalar():
+            den = P.add(P.mul(norm2.terms[0], norm2.terms[0]), q2.scalar_part(), -1)
+            return gp(rev, MV(ctx, {0: norm2.terms[0]}) - q).scale(
+                _scalar_inverse(ctx, den, what))
     n = a.alg.n
     if n <= 5:
         num = _hitzer_sangwine(a)

@@ -1809,8 +1809,13 @@ def load_manifest(path) -> tuple[Path, dict]:
         raise VerifyError(f"{mpath} not found")
     try:
         manifest = json.loads(mpath.read_text())
-    except (OSError, json.JSONDecodeError) as exc:
+    except (OSError, json.JSONDecodeError, UnicodeDecodeError) as exc:
         raise VerifyError(f"cannot read {mpath}: {exc}") from None
+    from pgagen.verify.manifest import ManifestError, check_manifest
+    try:                # shapes, types, and no path out of the folder (before running code)
+        check_manifest(manifest, folder)
+    except ManifestError as exc:
+        raise VerifyError(f"{mpath}: {exc}") from None
     for key in ("algebra", "kernels"):
         if key not in manifest:
             raise VerifyError(f"{mpath} has no {key!r}")

@@ -1,0 +1,128 @@
+"""Build: spec -> kernels -> emitted library (``pgagen build``, ``pgagen gen``).
+
+The order is cheap checks first: the spec schema and the identifier policy
+(:mod:`pgagen.frontend.spec`, :mod:`pgagen.emit.names`) and the output folder
+(:func:`pgagen.emit.writer.check_out_dir`) before any derivation; then the kernels are
+compiled (in parallel on the machine's cores) under the budgets of :mod:`pgagen.budget`;
+every generated name is checked for collisions; only then is anything rendered and written
+(:func:`pgagen.emit.writer.write_library`: owned folders, atomic replacement).
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import sys
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+from pgagen import budget
+from pgagen.frontend.spec import LibrarySpec, SpecError, load_spec
+from pgagen.optimize.kernel import KernelSpec, compile_kernel
+
+
+def _init_worker(seconds: float | None, max_terms: int) -> None:
+    """Pool worker: Ctrl-C is the parent's business; the budgets travel along."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    budget.STATE.max_terms = max_terms
+    if seconds:
+        budget.STATE.deadline = budget.time.monotonic() + seconds
+        budget.STATE.timeout = seconds
+
+        def on_alarm(signum, frame):
+            raise budget.BudgetExceeded(budget.timeout_message(seconds))
+
+        signal.signal(signal.SIGALRM, on_alarm)
+        signal.setitimer(signal.ITIMER_REAL, seconds)
+
+
+def _compile(item: tuple[KernelSpec, bool]):
+    spec, required = item
+    try:
+        return compile_kernel(spec), None
+    except ValueError as err:
+        return None, str(err).splitlines()[0]
+    except budget.BudgetExceeded as err:        # crosses the process boundary as a value
+        return None, "\0" + str(err)
+
+
+def compile_all(specs: list[tuple[KernelSpec, bool]], progress=None, jobs: int | None = None):
+    """Compile kernels (in parallel on the machine's cores); order is the spec's order.
+    Returns (kernels, names of skipped identically-zero kernels)."""
+    jobs = jobs or min(len(specs), os.cpu_count() or 1)
+    results = []
+    if jobs > 1 and len(specs) > 4:
+        pool = ProcessPoolExecutor(jobs, initializer=_init_worker,
+                                   initargs=(budget.remaining(), budget.STATE.max_terms))
+        try:
+            for i, r in enumerate(pool.map(_compile, specs, chunksize=1)):
+                results.append(r)
+                _progress(progress, i + 1, len(specs), specs[i][0].name)
+        except BaseException:
+            # budget, Ctrl-C or an error: stop the workers now, not after their kernels
+            for proc in list(getattr(pool, "_processes", {}).values()):
+                proc.terminate()
+            pool.shutdown(wait=False, cancel_futures=True)
+            raise
+        pool.shutdown()
+    else:
+        for i, s in enumerate(specs):
+            results.append(_compile(s))
+            _progress(progress, i + 1, len(specs), s[0].name)
+    if progress is not None and getattr(progress, "isatty", lambda: False)():
+        progress.write("\n")
+    kernels, skipped = [], []
+    for (spec, required), (kernel, err) in zip(specs, results):
+        if kernel is not None:
+            kernels.append(kernel)
+        elif err.startswith("\0"):
+            raise budget.BudgetExceeded(f"kernel '{spec.name}': {err[1:]}")
+        elif required or "identically zero" not in err:
+            raise SpecError(f"kernel '{spec.name}': {err}")
+        else:
+            skipped.append(spec.name)
+    return kernels, skipped
+
+
+def _progress(stream, i: int, n: int, name: str) -> None:
+    if stream is None:
+        return
+    if getattr(stream, "isatty", lambda: False)():
+        stream.write(f"\r[{i}/{n}] {name[:60]:60s}")
+        stream.flush()
+    elif i == n or i % 50 == 0:
+        stream.write(f"[{i}/{n}] compiled\n")
+
+
+def emit(kernels, batches, prefix: str, langs: list[str], scalar: str, command: str,
+         out: Path, force: bool = False) -> Path:
+    """Collision check of every generated name, render, write (owned folder)."""
+    from pgagen.emit import names
+    from pgagen.emit.library import render_library
+    from pgagen.emit.writer import write_library
+
+    names.check_kernels(prefix, kernels, batches)
+    files = render_library(kernels, prefix, langs, scalar, command, batches)
+    return write_library(files, out, force)
+
+
+def build_library(path: str | os.PathLike, out: str | None = None, progress=sys.stderr,
+                  force: bool = False) -> tuple[Path, int]:
+    """``pgagen build``: returns (output folder, number of kernels).  ``out`` (the command
+    line's --out) may point anywhere the writer allows; a spec's own ``out`` stays inside
+    the spec's folder."""
+    from pgagen.emit.writer import check_out_dir
+    from pgagen.optimize.batch import compile_batch
+
+    spec: LibrarySpec = load_spec(path)
+    target = check_out_dir(out if out is not None else spec.out_dir(),
+                           Path(path).resolve().parent)
+    kernels, skipped = compile_all(spec.kernels, progress)
+    batches = [compile_batch(k.spec, spec.batch[k.spec.name], kernel=k)
+               for k in kernels if k.spec.name in spec.batch]
+    written = emit(kernels, batches, spec.name, spec.langs, spec.scalar,
+                   f"build {Path(path).name}", target, force)
+    if progress is not None and skipped:
+        progress.write(f"skipped {len(skipped)} identically-zero kernels: "
+                       f"{', '.join(skipped)}\n")
+    return written, len(kernels)
