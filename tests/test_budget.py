@@ -64,8 +64,8 @@ def test_timeout_stops_a_blow_up_within_its_limit(tmp_path):
 
 
 def test_size_budget_stops_a_blow_up(tmp_path):
-    r, _ = pgagen("count", "A / B", "--dim", "4", "--in", "A:multivector", "--in",
-                  "B:multivector", cwd=tmp_path)
+    r, _ = pgagen("count", " * ".join(["A", "B"] * 4), "--dim", "6", "--in",
+                  "A:multivector", "--in", "B:multivector", "--timeout", "600", cwd=tmp_path)
     msg = one_line(r)
     assert "expression-size budget" in msg and "--max-terms" in msg
     r, _ = pgagen("count", "A * B * A", "--dim", "3", "--in", "A:multivector", "--in",
@@ -155,3 +155,21 @@ def test_general_4d_motor_sandwich_matches_the_reference():
         want = alg.to_named(alg.sandwich(M, P), [b.name for b in k.out_blades])
         got = _run_python(k, [m, p])
         assert np.allclose(got, want, rtol=1e-9, atol=1e-9 * max(1, np.max(np.abs(want))))
+
+
+def test_division_of_general_4d_multivectors_is_exact():
+    """(A / B) B = A for random 4D multivectors (Hitzer–Sangwine with sub-kernels), checked
+    with the reference evaluator's geometric product."""
+    from pgagen.reference import evaluator as R
+
+    k = compile_kernel(KernelSpec("kernel", "A / B", 4, [("A", "multivector"),
+                                                          ("B", "multivector")]))
+    alg = R.algebra(4)
+    rng = np.random.default_rng(8)
+    fa, fb = k.ctx.inputs["A"].fields, k.ctx.inputs["B"].fields
+    out = [b.name for b in k.out_blades]
+    for _ in range(3):
+        a, b = rng.normal(size=len(fa)), rng.normal(size=len(fb))
+        q = alg.from_named(dict(zip(out, _run_python(k, [a, b]))))
+        back = alg.to_named(alg.gp(q, alg.from_named(dict(zip(fb, b)))), fa)
+        assert np.allclose(back, a, rtol=1e-8, atol=1e-8)

@@ -354,6 +354,10 @@ def inverse(a: MV, what: str = "divisor") -> MV:
     n = a.alg.n
     if n <= 5:
         num = _hitzer_sangwine(a)
+        if ctx.strategy.materialize and n == 5:
+            # the factors are sub-kernels (variables), so A N cannot cancel symbolically to
+            # a scalar; Hitzer & Sangwine prove it is one: keep its scalar part
+            return num.scale(_scalar_inverse(ctx, sp(a, num).scalar_part(), what))
         den = reduced(gp(a, num))
         if not den.is_scalar():
             raise DeriveError(f"internal: Hitzer–Sangwine denominator not scalar for {what}")
@@ -376,8 +380,14 @@ def _hitzer_sangwine(a: MV) -> MV:
     if n == 4:
         c = conjugate(a)
         return gp(c, _negate_grades(gp(a, c), {3, 4}))
-    c = gp(gp(conjugate(a), involute(a)), reverse(a))
-    return gp(c, _negate_grades(gp(a, c), {1, 4}))
+    sub = _sub_kernel if a.ctx.strategy.materialize else (lambda x: x)
+    c = sub(gp(sub(gp(conjugate(a), involute(a))), reverse(a)))
+    return sub(gp(c, _negate_grades(sub(gp(a, c)), {1, 4})))
+
+
+def _sub_kernel(mv: MV) -> MV:
+    """mv with each coefficient a defined variable (a sub-kernel of the program)."""
+    return MV(mv.ctx, {m: mv.ctx.define("poly", p, hint="h") for m, p in mv.terms.items()})
 
 
 def norm_squared(a: MV) -> P.Poly:
