@@ -94,16 +94,36 @@ def _progress(stream, i: int, n: int, name: str) -> None:
         stream.write(f"[{i}/{n}] compiled\n")
 
 
-def emit(kernels, batches, prefix: str, langs: list[str], scalar: str, command: str,
-         out: Path, force: bool = False) -> Path:
-    """Collision check of every generated name, render, write (owned folder)."""
+def library_text(kernels, batches, prefix: str, langs: list[str], scalar: str,
+                 command: str) -> dict[str, str]:
+    """File name -> text of a library (manifest ``files.all`` included), after the
+    collision check of every generated name."""
     from pgagen.emit import names
     from pgagen.emit.library import render_library
-    from pgagen.emit.writer import write_library
+    from pgagen.emit.writer import record_files
 
     names.check_kernels(prefix, kernels, batches)
-    files = render_library(kernels, prefix, langs, scalar, command, batches)
-    return write_library(files, out, force)
+    return record_files(render_library(kernels, prefix, langs, scalar, command, batches))
+
+
+def emit(kernels, batches, prefix: str, langs: list[str], scalar: str, command: str,
+         out: Path, force: bool = False) -> Path:
+    """Check names, render, write into an owned folder."""
+    from pgagen.emit.writer import write_library
+
+    return write_library(library_text(kernels, batches, prefix, langs, scalar, command),
+                         out, force)
+
+
+def library_files(spec: LibrarySpec, command: str, progress=None, jobs: int | None = None):
+    """(file name -> text, skipped kernel names): what ``pgagen build`` writes for a spec."""
+    from pgagen.optimize.batch import compile_batch
+
+    kernels, skipped = compile_all(spec.kernels, progress, jobs)
+    batches = [compile_batch(k.spec, spec.batch[k.spec.name], kernel=k)
+               for k in kernels if k.spec.name in spec.batch]
+    return library_text(kernels, batches, spec.name, spec.langs, spec.scalar,
+                        command), skipped
 
 
 def build_library(path: str | os.PathLike, out: str | None = None, progress=sys.stderr,
@@ -111,18 +131,14 @@ def build_library(path: str | os.PathLike, out: str | None = None, progress=sys.
     """``pgagen build``: returns (output folder, number of kernels).  ``out`` (the command
     line's --out) may point anywhere the writer allows; a spec's own ``out`` stays inside
     the spec's folder."""
-    from pgagen.emit.writer import check_out_dir
-    from pgagen.optimize.batch import compile_batch
+    from pgagen.emit.writer import check_out_dir, write_library
 
     spec: LibrarySpec = load_spec(path)
     target = check_out_dir(out if out is not None else spec.out_dir(),
                            Path(path).resolve().parent)
-    kernels, skipped = compile_all(spec.kernels, progress)
-    batches = [compile_batch(k.spec, spec.batch[k.spec.name], kernel=k)
-               for k in kernels if k.spec.name in spec.batch]
-    written = emit(kernels, batches, spec.name, spec.langs, spec.scalar,
-                   f"build {Path(path).name}", target, force)
+    files, skipped = library_files(spec, f"build {Path(path).name}", progress)
+    written = write_library(files, target, force)
     if progress is not None and skipped:
         progress.write(f"skipped {len(skipped)} identically-zero kernels: "
                        f"{', '.join(skipped)}\n")
-    return written, len(kernels)
+    return written, len(spec.kernels) - len(skipped)

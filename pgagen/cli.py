@@ -1,4 +1,5 @@
-"""The command line (DESIGN.md §8): table, derive, count, gen, build, verify, conventions.
+"""The command line (DESIGN.md §8): table, derive, count, gen, build, verify, conventions,
+serve.
 
 Every error ends with one line on stderr (``pgagen: error: ...``), exit status 2, and no
 file written; Ctrl-C ends with one line and exit status 130.  Commands that derive run
@@ -15,6 +16,7 @@ import sys
 import time
 
 from pgagen import budget
+
 from pgagen.core.profiles import DEFAULT_PROFILE, PROFILES
 
 PRODUCTS = ("gp", "wedge", "join", "lc", "rc", "cp", "hodge")
@@ -63,6 +65,12 @@ def _budget_options(p: argparse.ArgumentParser) -> None:
                    f"product (default {budget.DEFAULT_MAX_TERMS})")
 
 
+def _force_option(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--force", action="store_true",
+                   help="write into a folder that holds other files too (only pgagen's own "
+                        "recorded files are ever replaced or removed)")
+
+
 def _common(p: argparse.ArgumentParser, expr: bool = True) -> None:
     if expr:
         p.add_argument("expr", help="expression, e.g. 'M >> P' (see README)")
@@ -83,17 +91,9 @@ def _batch_option(p: argparse.ArgumentParser) -> None:
                         "(comma-separated) are the per-element inputs (default: the last)")
 
 
-def _batch_of(args):
-    from pgagen.optimize.batch import compile_batch
-
-    element = [x for x in args.batch.split(",") if x] or None
-    return compile_batch(_spec(args, getattr(args, "name", "kernel")), element)
-
-
-def _force_option(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--force", action="store_true",
-                   help="write into a folder that holds other files too (only pgagen's own "
-                        "recorded files are ever replaced or removed)")
+def _batch_names(args) -> list[str] | None:
+    """--batch NAMES as a list (empty: the default per-element input), None without it."""
+    return None if args.batch is None else [x for x in args.batch.split(",") if x]
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -138,12 +138,28 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("dir", metavar="DIR")
     p.add_argument("--lang", default=None)
     p.add_argument("--samples", type=int, default=64)
-    p = sub.add_parser("bench", help="op counts vs published targets; C timings vs 3x4 affine")
-    p.add_argument("--format", default="text", choices=("text", "json"))
-    p.add_argument("--points", type=int, default=1_000_000,
-                   help="points per timing run (0: op counts only)")
-    p.add_argument("--reps", type=int, default=15, help="timed runs per method (best kept)")
+    p = sub.add_parser("bench", help="C/Rust/Python timings vs the SoA affine loop; op counts")
+    from pgagen.bench import add_arguments as bench_arguments
+
+    bench_arguments(p)
+    p = sub.add_parser("serve", help="the HTTP API and the playground (needs pgagen[serve])")
+    p.add_argument("--host", default="127.0.0.1")
+    p.add_argument("--port", type=int, default=8000)
+    p.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
+    p.add_argument("--timeout", type=float, default=20.0, help="seconds per request (20)")
+    p.add_argument("--memory-mb", type=int, default=2048, help="memory per worker, 0: none")
+    p.add_argument("--queue", type=int, default=64, help="waiting requests before 503")
+    p.add_argument("--max-body-kb", type=int, default=256, help="request body limit")
+    p.add_argument("--cache-mb", type=int, default=64, help="in-memory cache size")
+    p.add_argument("--cache-dir", default=None, help="also cache on disk in this folder")
+    p.add_argument("--cache-disk-mb", type=int, default=512, help="disk cache size")
+    p.add_argument("--log-level", default="warning",
+                   choices=("critical", "error", "warning", "info", "debug"))
     return ap
+
+
+#: commands that derive: they run under --timeout / --max-terms (pgagen.budget)
+DERIVING = ("table", "derive", "count", "gen", "build")
 
 
 def _error(msg: str, status: int = 2) -> int:
@@ -155,12 +171,13 @@ def main(argv: list[str] | None = None) -> int:
     """Run one command; every failure is one line on stderr (PGAGEN_DEBUG=1: traceback)."""
     try:
         args = build_parser().parse_args(argv)
-        seconds = getattr(args, "timeout", None)
-        with budget.time_budget(seconds), budget.size_budget(getattr(args, "max_terms", None)):
-            if args.command in ("derive", "count", "gen"):      # build shows its own progress
-                with budget.heartbeat(f"{args.command} still running"):
-                    return COMMANDS[args.command](args)
+        if args.command not in DERIVING:
             return COMMANDS[args.command](args)
+        with budget.time_budget(args.timeout), budget.size_budget(args.max_terms):
+            if args.command == "build":                 # build shows its own progress
+                return COMMANDS[args.command](args)
+            with budget.heartbeat(f"{args.command} still running"):
+                return COMMANDS[args.command](args)
     except UsageError as err:
         return _error(str(err))
     except BrokenPipeError:
@@ -171,16 +188,9 @@ def main(argv: list[str] | None = None) -> int:
         return _error(str(err))
     except (ValueError, OSError, RuntimeError, KeyError, ArithmeticError, RecursionError,
             MemoryError) as err:
-        from pgagen.frontend.expr import ExprError
-
         if os.environ.get("PGAGEN_DEBUG"):
             raise
-        msg = str(err).splitlines()[0] if str(err) else type(err).__name__
-        if isinstance(err, ExprError) and err.pos:
-            msg = f"{err.message} (at column {err.pos})"
-        elif isinstance(err, (ArithmeticError, RecursionError, MemoryError)):
-            msg = f"{_ARITH.get(type(err), type(err).__name__)}: {msg}"
-        return _error(msg)
+        return _error(error_message(err))
     except Exception as err:  # noqa: BLE001 - the promise is one line, never a traceback
         if os.environ.get("PGAGEN_DEBUG"):
             raise
@@ -191,6 +201,18 @@ def main(argv: list[str] | None = None) -> int:
 _ARITH = {OverflowError: "number out of range", ZeroDivisionError: "division by zero",
           RecursionError: "expression nested too deeply", MemoryError: "out of memory"}
 
+
+def error_message(err: BaseException) -> str:
+    """The one-line message of an error (an ExprError names its column)."""
+    from pgagen.frontend.expr import ExprError
+
+    if isinstance(err, ExprError) and err.pos:
+        return f"{err.message} (at column {err.pos})"
+    msg = str(err).splitlines()[0] if str(err) else type(err).__name__
+    for kind, what in _ARITH.items():
+        if isinstance(err, kind):
+            return f"{what}: {msg}"
+    return msg
 
 
 # -- table -------------------------------------------------------------------------------------
@@ -251,18 +273,48 @@ def cmd_table(args) -> int:
 
 # -- derive / count / gen ------------------------------------------------------------------
 
+def kernel_spec(expr: str, dim: int, inputs: list[str], assume: list[str],
+                profile: str = DEFAULT_PROFILE, name: str = "kernel"):
+    """The KernelSpec of ``EXPR --dim D --in ... --assume ... --profile P``, checked
+    cheaply first (dimension, names, kinds, syntax: :func:`pgagen.frontend.spec.kernel_spec`)."""
+    from pgagen.frontend.spec import kernel_spec as checked
+
+    return checked(name, expr, dim, inputs, assume, profile)
+
+
 def _spec(args, name: str = "kernel"):
-    from pgagen.frontend.spec import kernel_spec
-
-    return kernel_spec(name, args.expr, args.dim, args.inputs, args.assume, args.profile)
+    return kernel_spec(args.expr, args.dim, args.inputs, args.assume, args.profile, name)
 
 
-def cmd_derive(args) -> int:
-    from pgagen.emit.printers import PythonPrinter
+def compile_request(spec, batch: list[str] | None = None):
+    """(kernel, batches): the compiled kernel and, with ``batch`` (per-element input names,
+    [] for the default), its setup/apply split as the one-element list ``render_library``
+    takes."""
     from pgagen.optimize.kernel import compile_kernel
 
-    k = compile_kernel(_spec(args))
+    if batch is None:
+        return compile_kernel(spec), []
+    from pgagen.optimize.batch import compile_batch
+
+    bk = compile_batch(spec, batch or None)
+    return bk.kernel, [bk]
+
+
+def count_table(kernel, batches=()) -> dict:
+    """What ``pgagen count --format json`` prints (with a batch split: setup, per_element)."""
+    if batches:
+        from pgagen.optimize.batch import batch_counts
+
+        return batch_counts(batches[0])
+    return {"naive": kernel.naive_ops, "optimized": kernel.ops}
+
+
+def derive_lines(k) -> list[str]:
+    """What ``pgagen derive`` prints: a header, then the program one assignment a line."""
+    from pgagen.emit.printers import PythonPrinter
+
     ctx = k.program.ctx                 # the program's variables (with extracted kernels)
+    spec = k.spec
 
     def ref(i):
         v = ctx.vars[i]
@@ -277,28 +329,41 @@ def cmd_derive(args) -> int:
 
     pr = Plain("double", ref, lambda t: f"t{t}", lambda i: f"d{i}")
     defs, outs = dict(k.program.defs), dict(k.program.outputs)
-    print(f"# {args.expr} in R({args.dim},0,1) [{args.profile}]; "
-          f"output {k.out_kind or 'custom'}: {', '.join(b.name for b in k.out_blades)}")
+    lines = [f"# {spec.expr} in R({spec.dim},0,1) [{spec.profile}]; "
+             f"output {k.out_kind or 'custom'}: {', '.join(b.name for b in k.out_blades)}"]
     for kind, key in k.program.schedule:
         if kind == "temp":
-            print(f"t{key} = {pr.expr(k.program.temps[key])}")
+            lines.append(f"t{key} = {pr.expr(k.program.temps[key])}")
         elif kind == "def":
-            print(f"d{key} = {pr.expr(defs[key])}")
+            lines.append(f"d{key} = {pr.expr(defs[key])}")
         else:
-            print(f"{key} = {pr.expr(outs[key])}")
+            lines.append(f"{key} = {pr.expr(outs[key])}")
+    return lines
+
+
+def gen_files(kernel, batches, langs: list[str], scalar: str = "double",
+              prefix: str | None = None) -> dict[str, str]:
+    """File name -> text, exactly what ``pgagen gen`` writes (names checked first)."""
+    from pgagen.build import library_text
+
+    return library_text([kernel], batches, _prefix(prefix, kernel.spec.dim), langs, scalar,
+                        "gen")
+
+
+def _prefix(prefix: str | None, dim: int) -> str:
+    from pgagen.emit import names
+
+    return names.check_prefix(prefix or f"pga{dim}d", "--prefix")
+
+
+def cmd_derive(args) -> int:
+    k, _ = compile_request(_spec(args))
+    print("\n".join(derive_lines(k)))
     return 0
 
 
 def cmd_count(args) -> int:
-    from pgagen.optimize.kernel import compile_kernel
-
-    if args.batch is not None:
-        from pgagen.optimize.batch import batch_counts
-
-        table = batch_counts(_batch_of(args))
-    else:
-        k = compile_kernel(_spec(args))
-        table = {"naive": k.naive_ops, "optimized": k.ops}
+    table = count_table(*compile_request(_spec(args), _batch_names(args)))
     if args.format == "json":
         print(json.dumps(table))
         return 0
@@ -310,36 +375,24 @@ def cmd_count(args) -> int:
 
 
 def cmd_gen(args) -> int:
-    from pgagen.build import emit
     from pgagen.emit import names
     from pgagen.emit.library import LANGS
-    from pgagen.emit.writer import check_out_dir
-    from pgagen.optimize.kernel import compile_kernel
+    from pgagen.emit.writer import check_out_dir, write_library
 
     # cheap checks first: languages, names, the output folder; then derive
     langs = [x.strip() for x in args.lang.split(",") if x.strip()]
     for lang in langs:
         if lang not in LANGS:
             raise UsageError(f"unknown language '{lang}' (known: {', '.join(LANGS)})")
-    prefix = names.check_prefix(args.prefix or f"pga{args.dim}d", "--prefix")
-    names.check_identifier(args.name, "--name")
+    _prefix(args.prefix, args.dim)
     out = check_out_dir(args.out)
-    spec = _spec(args, args.name)
-    batches = [_batch_of(args)] if args.batch is not None else []
-    k = batches[0].kernel if batches else compile_kernel(spec)
-    written = emit([k], batches, prefix, langs, args.scalar, "gen", out, args.force)
-    files = sorted(p.name for p in written.iterdir()
-                   if p.name in _recorded(written))
-    print(f"wrote {', '.join(files)} to {written}")
+    k, batches = compile_request(_spec(args, args.name), _batch_names(args))
+    files = gen_files(k, batches, langs, args.scalar, args.prefix)
+    written = write_library(files, out, args.force)
+    print(f"wrote {', '.join(sorted(files))} to {written}")
     for lang, sym in names.renamed(args.name).items():
         print(f"note: kernel '{args.name}' is '{sym}' in {lang} (a reserved word there)")
     return 0
-
-
-def _recorded(folder) -> set[str]:
-    from pgagen.emit.writer import owned_files
-
-    return owned_files(folder) or set()
 
 
 def cmd_build(args) -> int:
@@ -380,7 +433,7 @@ def cmd_conventions(args) -> int:
 
 
 def cmd_verify(args) -> int:
-    from pgagen.verify.verifier import main_verify
+    from pgagen.verify.cli import main_verify
 
     return main_verify(args)
 
@@ -391,6 +444,12 @@ def cmd_bench(args) -> int:
     return main_bench(args)
 
 
-COMMANDS = {"table": cmd_table, "derive": cmd_derive, "count": cmd_count, "gen": cmd_gen,
+def cmd_serve(args) -> int:
+    from pgagen.serve import main_serve
+
+    return main_serve(args)
+
+
+COMMANDS = {"serve": cmd_serve, "table": cmd_table, "derive": cmd_derive, "count": cmd_count, "gen": cmd_gen,
             "build": cmd_build, "verify": cmd_verify, "bench": cmd_bench,
             "conventions": cmd_conventions}

@@ -185,8 +185,22 @@ def _read(path: Path) -> dict:
 
 def load_spec(path: str | os.PathLike) -> LibrarySpec:
     """Read and validate a spec file (no derivation)."""
+    return parse_spec(_read(Path(path)), path)
+
+
+def parse_spec(text: str | dict, path: str | os.PathLike = "spec.toml") -> LibrarySpec:
+    """Validate a spec given as TOML text or as its tables (a dict); ``path`` names it in
+    messages and anchors its ``out``."""
     p = Path(path)
-    data = _read(p)
+    if isinstance(text, str):
+        try:
+            data = tomllib.loads(text)
+        except tomllib.TOMLDecodeError as err:
+            raise SpecError(f"{p}: {err}") from None
+    elif isinstance(text, dict):
+        data = text
+    else:
+        raise SpecError(f"{p}: a spec is TOML text or a table, got {_typename(text)}")
     for key in data:
         if key not in SCHEMA:
             raise SpecError(f"{p}: unknown table '{key}' (known: {', '.join(SCHEMA)})")
