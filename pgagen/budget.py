@@ -5,8 +5,9 @@
   handler raises :class:`BudgetExceeded`, which derives from ``BaseException`` so that no
   ``except Exception`` inside the engine or sympy can swallow it.  A parallel build also
   hands each worker the remaining time, and the main process stops its workers on expiry.
-* **Size** — no product of the symbolic engine may hold more than ``--max-terms`` monomials
-  (default :data:`DEFAULT_MAX_TERMS`), checked after every product
+* **Size** — under :func:`size_budget` (the CLI: ``--max-terms``, default
+  :data:`DEFAULT_MAX_TERMS`; library calls have no size limit unless they set one) no
+  product of the symbolic engine may hold more than that many monomials, checked after every product
   (:func:`check_size`), and none may take more than :data:`WORK_FACTOR` times as many
   monomial multiplications (:func:`check_work`, checked before it starts).  A lower, internal *expansion* limit (:func:`expansion_limit`) lets
   ``compile_kernel`` notice an expression that expands badly (e.g. ``M >> M >> M >> M`` of
@@ -45,7 +46,7 @@ class ExpansionTooLarge(Exception):
 
 
 class _State(threading.local):
-    max_terms: int = DEFAULT_MAX_TERMS
+    max_terms: int | None = None        # no size limit unless a command sets one
     expansion: int | None = None
     timeout: float | None = None
     deadline: float | None = None
@@ -60,9 +61,9 @@ def _size(terms: dict) -> int:
 
 def check_size(terms: dict) -> None:
     """Called after each symbolic product with its result's {blade: polynomial} terms."""
-    limit = STATE.expansion
-    if limit is None or limit > STATE.max_terms:
-        limit = STATE.max_terms
+    limit = _limit()
+    if limit is None:
+        return
     n = _size(terms)
     if n > limit:
         if STATE.expansion is not None and limit == STATE.expansion:
@@ -72,12 +73,19 @@ def check_size(terms: dict) -> None:
                              "or raise the limit with --max-terms N")
 
 
+def _limit() -> int | None:
+    """The tighter of the expansion probe's and the size budget's limits (None: none)."""
+    limits = [x for x in (STATE.expansion, STATE.max_terms) if x is not None]
+    return min(limits) if limits else None
+
+
 def check_work(a_terms: dict, b_terms: dict) -> None:
     """Called before each symbolic product: its work (monomial pairs) may not exceed
     :data:`WORK_FACTOR` times the size limit, so a blow-up stops before, not after, it."""
+    limit = _limit()
+    if limit is None:
+        return
     work = _size(a_terms) * _size(b_terms)
-    limit = STATE.max_terms if STATE.expansion is None else min(STATE.expansion,
-                                                                 STATE.max_terms)
     if work > WORK_FACTOR * limit:
         if STATE.expansion is not None and limit == STATE.expansion:
             raise ExpansionTooLarge(work)
@@ -98,9 +106,10 @@ def expansion_limit(n: int | None = EXPANSION_TERMS):
 
 
 @contextmanager
-def size_budget(max_terms: int | None):
+def size_budget(max_terms: int | None = DEFAULT_MAX_TERMS):
+    """At most max_terms monomials per product (None: no limit) while the block runs."""
     old = STATE.max_terms
-    STATE.max_terms = max_terms or DEFAULT_MAX_TERMS
+    STATE.max_terms = max_terms
     try:
         yield
     finally:
@@ -148,6 +157,19 @@ def time_budget(seconds: float | None):
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGALRM, old_handler)
         STATE.deadline, STATE.timeout = old_deadline, old_timeout
+
+
+def arm_worker(seconds: float | None, max_terms: int | None) -> None:
+    """In a pool worker process: the parent's remaining time and size budgets, for good."""
+    STATE.max_terms = max_terms
+    if seconds:
+        STATE.deadline, STATE.timeout = time.monotonic() + seconds, seconds
+
+        def on_alarm(signum, frame):
+            raise BudgetExceeded(timeout_message(seconds))
+
+        signal.signal(signal.SIGALRM, on_alarm)
+        signal.setitimer(signal.ITIMER_REAL, seconds)
 
 
 def check_dim(dim: object, where: str = "--dim") -> int:

@@ -24,16 +24,7 @@ from pgagen.optimize.kernel import KernelSpec, compile_kernel
 def _init_worker(seconds: float | None, max_terms: int) -> None:
     """Pool worker: Ctrl-C is the parent's business; the budgets travel along."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    budget.STATE.max_terms = max_terms
-    if seconds:
-        budget.STATE.deadline = budget.time.monotonic() + seconds
-        budget.STATE.timeout = seconds
-
-        def on_alarm(signum, frame):
-            raise budget.BudgetExceeded(budget.timeout_message(seconds))
-
-        signal.signal(signal.SIGALRM, on_alarm)
-        signal.setitimer(signal.ITIMER_REAL, seconds)
+    budget.arm_worker(seconds, max_terms)
 
 
 def _compile(item: tuple[KernelSpec, bool]):

@@ -35,15 +35,6 @@ class _Parser(argparse.ArgumentParser):
         raise UsageError(message)
 
 
-def _dim(text: str) -> int:
-    """--dim: an integer 1..8, checked before anything is allocated."""
-    try:
-        return budget.check_dim(int(text))
-    except ValueError as err:
-        raise argparse.ArgumentTypeError(str(err) if text.strip().lstrip("+-").isdigit()
-                                         else f"must be an integer 1..8, got '{text}'")
-
-
 def _positive(kind):
     def parse(text: str):
         try:
@@ -78,7 +69,7 @@ def _common(p: argparse.ArgumentParser, expr: bool = True) -> None:
                        help="a typed input, e.g. M:motor (repeat)")
         p.add_argument("--assume", action="append", default=[],
                        metavar="NAME:normalized|unit", help="an assumption (repeat)")
-    p.add_argument("--dim", type=_dim, required=True,
+    p.add_argument("--dim", type=int, required=True,    # 1..8: checked before any work
                    help="Euclidean dimension d of R(d,0,1), 1..8")
     p.add_argument("--profile", default=DEFAULT_PROFILE, choices=sorted(PROFILES),
                    help="sign-convention profile")
@@ -236,6 +227,7 @@ def product_table(dim: int, product: str, profile: str = DEFAULT_PROFILE) -> dic
     from pgagen.core import poly as P
     from pgagen.core.algebra import algebra
 
+    budget.check_dim(dim)               # before the algebra is built
     alg = algebra(dim, profile)
     ctx = S.Context(alg)
     basis = alg.grade_order

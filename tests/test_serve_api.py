@@ -260,11 +260,11 @@ def test_build_standard_2d_library_matches_generated(client):
 
 
 @pytest.mark.parametrize("body, fragment", [
-    ({"spec": "[library]\nname = 'x'\n", "filename": "x.toml"}, "needs a [library] table"),
+    ({"spec": "[library]\nname = 'x'\n", "filename": "x.toml"}, "missing key 'dim'"),
     ({"spec": "[library\n", "filename": "x.toml"}, "x.toml"),
     ({"spec": SMALL_SPEC, "filename": "../../etc/passwd"}, "bad spec file name"),
     ({"spec": {"library": {"name": "x", "dim": 3}, "kernel": [{"name": "k"}]}},
-     "lacks expr, in"),
+     "missing key 'expr'"),
 ])
 def test_build_errors(client, body, fragment):
     r = client.post("/v1/build", json=body)

@@ -222,8 +222,7 @@ def parse_spec(text: str | dict, path: str | os.PathLike = "spec.toml") -> Libra
     if "langs" in lib:
         spec.langs = _str_list(where, "langs", lib["langs"], LANGS)
     if "out" in lib:
-        spec.out = _str(where, "out", lib["out"])
-    spec.out_dir()                      # refuse a bad ``out`` before any work
+        spec.out = _str(where, "out", lib["out"])   # confined where it is used: out_dir()
     for table in ("kernel", "products", "sandwiches", "unary"):
         rows = data.get(table, [])
         if not isinstance(rows, list) or not all(isinstance(r, dict) for r in rows):
