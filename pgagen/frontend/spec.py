@@ -53,6 +53,8 @@ except ModuleNotFoundError:  # Python 3.10
     import tomli as tomllib  # type: ignore
 
 from pgagen.budget import check_dim
+from pgagen.core.kinds import check_kind
+from pgagen.core.ops import OPS
 from pgagen.core.profiles import DEFAULT_PROFILE, PROFILES
 from pgagen.emit import names as N
 from pgagen.optimize.kernel import KernelSpec
@@ -60,10 +62,11 @@ from pgagen.optimize.kernel import KernelSpec
 LANGS = ("c", "rust", "glsl", "python")
 SCALARS = ("float", "double")
 ASSUMPTIONS = ("normalized", "unit")
-BINARY_OPS = ("gp", "wedge", "meet", "join", "lc", "dot", "rc", "sp", "cp", "antigp",
-              "antiwedge")
-UNARY_OPS = ("reverse", "involute", "conjugate", "hodge", "unhodge", "inverse", "norm",
-             "vnorm", "normalize", "exp", "log", "sqrt", "bulk_norm", "weight_norm")
+#: the operations a [[products]] / [[unary]] table may name (the registry, aliases included)
+BINARY_OPS = tuple(n for op in OPS if op.arity[0] <= 2 <= op.arity[1] and op.name != "grade"
+                   for n in (op.name,) + op.aliases)
+UNARY_OPS = tuple(n for op in OPS if op.arity[0] <= 1 <= op.arity[1]
+                  for n in (op.name,) + op.aliases)
 #: table -> {key: (type description, required)}
 SCHEMA: dict[str, dict[str, tuple[str, bool]]] = {
     "library": {"name": ("identifier", True), "dim": ("integer 1..8", True),
@@ -314,10 +317,11 @@ class _Kinds:
 
 @lru_cache(maxsize=None)
 def _vocabulary(dim: int, profile: str) -> tuple[frozenset[str], frozenset[str]]:
-    from pgagen.core.algebra import algebra
-    from pgagen.core.kinds import kind_names
+    from pgagen.core.profiles import algebra
+    from pgagen.core.kinds import BASE_KINDS, kind_names, lookup
 
-    kinds = frozenset(kind_names(dim)) | {"motor", "flector", "hyperplane"}
+    kinds = frozenset(n for n in BASE_KINDS if lookup(n, dim) is not None) | \
+        frozenset(kind_names(dim))
     return kinds, frozenset(algebra(dim, profile).by_name)
 
 
@@ -349,9 +353,7 @@ def parse_inputs(specs: list[str], kinds: set[str], blades: set[str],
         if not sep or not kind:
             raise ValueError(f"bad input '{s}': expected NAME:KIND, e.g. M:motor")
         N.check_input(name, blades, kinds)
-        if kind not in kinds:
-            raise ValueError(f"unknown kind '{kind}' in {dim}D (known: "
-                             f"{', '.join(sorted(kinds))})")
+        check_kind(kind, dim)               # the kind registry's message
         if name in (n for n, _ in out):
             raise ValueError(f"input '{name}' is declared twice")
         out.append((name, kind))
