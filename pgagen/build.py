@@ -1,7 +1,7 @@
 """Build: spec -> kernels -> emitted library (``pgagen build``, ``pgagen gen``).
 
 The order is cheap checks first: the spec schema and the identifier policy
-(:mod:`pgagen.frontend.spec`, :mod:`pgagen.emit.names`) and the output folder
+(:mod:`pgagen.frontend.spec`, :mod:`pgagen.frontend.names`) and the output folder
 (:func:`pgagen.emit.writer.check_out_dir`) before any derivation; then the kernels are
 compiled (in parallel on the machine's cores) under the budgets of :mod:`pgagen.budget`;
 every generated name is checked for collisions; only then is anything rendered and written
@@ -89,7 +89,7 @@ def library_text(kernels, batches, prefix: str, langs: list[str], scalar: str,
                  command: str) -> dict[str, str]:
     """File name -> text of a library (manifest ``files.all`` included), after the
     collision check of every generated name."""
-    from pgagen.emit import names
+    from pgagen.frontend import names
     from pgagen.emit.library import render_library
     from pgagen.emit.writer import record_files
 

@@ -342,7 +342,7 @@ def gen_files(kernel, batches, langs: list[str], scalar: str = "double",
 
 
 def _prefix(prefix: str | None, dim: int) -> str:
-    from pgagen.emit import names
+    from pgagen.frontend import names
 
     return names.check_prefix(prefix or f"pga{dim}d", "--prefix")
 
@@ -366,7 +366,7 @@ def cmd_count(args) -> int:
 
 
 def cmd_gen(args) -> int:
-    from pgagen.emit import names
+    from pgagen.frontend import names
     from pgagen.emit.library import LANGS
     from pgagen.emit.writer import check_out_dir, write_library
 

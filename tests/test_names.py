@@ -1,4 +1,4 @@
-"""The identifier policy (pgagen.emit.names): every reserved word of C/C++, Rust, GLSL and
+"""The identifier policy (pgagen.frontend.names): every reserved word of C/C++, Rust, GLSL and
 Python as a kernel name is renamed and the library compiles in every language (gcc -std=c99,
 g++, rustc --crate-type rlib, glslangValidator, Python import and call), or is refused with
 one line; reserved input names, library names and generated-name collisions are refused."""
@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from pgagen.build import compile_all, emit
-from pgagen.emit import names as N
+from pgagen.frontend import names as N
 from pgagen.frontend.spec import kernel_spec
 
 ALL_RESERVED = sorted(set().union(*N.RESERVED.values()) | N.GENERATOR)

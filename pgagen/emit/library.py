@@ -3,7 +3,7 @@
 The sources are rendered from the jinja2 templates in the top-level ``templates/`` folder;
 the printers of :mod:`pgagen.emit.printers` turn each program statement into source text.
 Writing (owned folders, atomic replacement) is :mod:`pgagen.emit.writer`, the names
-policy :mod:`pgagen.emit.names`.  Output is deterministic (sorted, no timestamps).
+policy :mod:`pgagen.frontend.names`.  Output is deterministic (sorted, no timestamps).
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ from pathlib import Path
 import jinja2
 
 from pgagen import __version__
-from pgagen.emit.names import symbol
+from pgagen.frontend.names import symbol
 from pgagen.emit.printers import PRINTERS
 from pgagen.emit.writer import write_atomically  # noqa: F401  (re-export)
 from pgagen.optimize.kernel import Kernel

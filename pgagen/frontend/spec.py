@@ -2,7 +2,7 @@
 
 Parsing only (no derivation; :mod:`pgagen.build` compiles and writes).  Every field is
 checked for its type, required and unknown keys are reported with the file name and the
-key, and names follow :mod:`pgagen.emit.names`; any failure is one :class:`SpecError` line.
+key, and names follow :mod:`pgagen.frontend.names`; any failure is one :class:`SpecError` line.
 
 A spec has one ``[library]`` table and any number of kernels, listed one by one or produced
 by generator tables::
@@ -53,11 +53,11 @@ except ModuleNotFoundError:  # Python 3.10
     import tomli as tomllib  # type: ignore
 
 from pgagen.budget import check_dim
-from pgagen.core.kinds import check_kind
+from pgagen.core.kinds import BASE_KINDS, check_kind, kind_names, lookup
 from pgagen.core.ops import OPS
-from pgagen.core.profiles import DEFAULT_PROFILE, PROFILES
-from pgagen.emit import names as N
-from pgagen.optimize.kernel import KernelSpec
+from pgagen.core.profiles import DEFAULT_PROFILE, PROFILES, algebra
+from pgagen.frontend import names as N
+from pgagen.frontend.expr import parse
 
 LANGS = ("c", "rust", "glsl", "python")
 SCALARS = ("float", "double")
@@ -84,7 +84,19 @@ SCHEMA: dict[str, dict[str, tuple[str, bool]]] = {
 
 
 class SpecError(ValueError):
-    pass
+    """A spec that does not follow the schema (one line: file, table, key)."""
+
+
+@dataclass
+class KernelSpec:
+    """What to compile: a named expression with typed inputs and assumptions."""
+
+    name: str
+    expr: str
+    dim: int
+    inputs: list[tuple[str, str]]
+    assumptions: list[tuple[str, str]] = field(default_factory=list)
+    profile: str = DEFAULT_PROFILE
 
 
 @dataclass
@@ -317,9 +329,6 @@ class _Kinds:
 
 @lru_cache(maxsize=None)
 def _vocabulary(dim: int, profile: str) -> tuple[frozenset[str], frozenset[str]]:
-    from pgagen.core.profiles import algebra
-    from pgagen.core.kinds import BASE_KINDS, kind_names, lookup
-
     kinds = frozenset(n for n in BASE_KINDS if lookup(n, dim) is not None) | \
         frozenset(kind_names(dim))
     return kinds, frozenset(algebra(dim, profile).by_name)
@@ -329,8 +338,6 @@ def kernel_spec(name: str, expr: str, dim: int, ins: list[str], assume: list[str
                 profile: str = DEFAULT_PROFILE) -> KernelSpec:
     """One kernel request, checked cheaply before any derivation: dimension, profile,
     names (identifier policy), kinds, assumptions and the expression's syntax."""
-    from pgagen.frontend.expr import parse
-
     check_dim(dim)
     if profile not in PROFILES:
         raise ValueError(f"unknown profile '{profile}' (known: {', '.join(PROFILES)})")

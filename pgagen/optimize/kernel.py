@@ -8,7 +8,7 @@ keeps the cheapest program.  ``naive`` is the direct expansion (no rewriting, no
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 from pgagen import budget
 from pgagen.core import ops
@@ -16,6 +16,8 @@ from pgagen.optimize import program as prog_mod
 from pgagen.core.algebra import Blade
 from pgagen.derive.evaluate import Derivation, derive
 from pgagen.frontend.expr import Call, parse
+from pgagen.frontend.names import check_identifier
+from pgagen.frontend.spec import KernelSpec  # noqa: F401  (the request; defined there)
 from pgagen.core.kinds import kind_blades, smallest_kind
 from pgagen.symbolic.multivector import MV, Strategy
 
@@ -31,18 +33,6 @@ STRATEGIES = [
 #: (horner, factor) shapings of prog_mod.build tried for every strategy
 SHAPINGS = [(False, False), (True, False), ("canonical", False), (True, True),
             ("canonical", True)]
-
-@dataclass
-class KernelSpec:
-    """What to compile: a named expression with typed inputs and assumptions."""
-
-    name: str
-    expr: str
-    dim: int
-    inputs: list[tuple[str, str]]
-    assumptions: list[tuple[str, str]] = field(default_factory=list)
-    profile: str = "dorst-dekeninck-2022"
-
 
 @dataclass
 class Kernel:
@@ -130,8 +120,6 @@ def _strategies(base: Derivation, heavy: bool) -> list[Strategy]:
 def compile_kernel(spec: KernelSpec) -> Kernel:
     """Derive under every applicable strategy and keep the cheapest program (README "How kernels
     are made lean")."""
-    from pgagen.emit.names import check_identifier
-
     check_identifier(spec.name, "kernel name")      # the one identifier rule
     tree = parse(spec.expr)
     heavy, base = _heavy(tree), None

@@ -387,14 +387,14 @@ def inverse(a: MV, what: str = "divisor") -> MV:
         if q2.is_scalar():
             den = P.add(P.mul(norm2.terms[0], norm2.terms[0]), q2.scalar_part(), -1)
             return gp(rev, MV(ctx, {0: norm2.terms[0]}) - q).scale(
-                _scalar_inverse(ctx, den, what))
+                scalar_inverse(ctx, den, what))
     n = a.alg.n
     if n <= 5:
         num = _hitzer_sangwine(a)
         if ctx.strategy.materialize and n == 5:
             # the factors are sub-kernels (variables), so A N cannot cancel symbolically to
             # a scalar; Hitzer & Sangwine prove it is one: keep its scalar part
-            return num.scale(_scalar_inverse(ctx, sp(a, num).scalar_part(), what))
+            return num.scale(scalar_inverse(ctx, sp(a, num).scalar_part(), what))
         den = reduced(gp(a, num))
         if not den.is_scalar():
             raise DeriveError(f"internal: Hitzer–Sangwine denominator not scalar for {what}")

@@ -88,14 +88,7 @@ def _symbols(folder: Path, sym: object, where: str) -> None:
             _str_list(s["input_types"], f"{w}.input_types")
 
 
-def check_manifest(manifest: object, folder: str | Path) -> None:
-    """Raise ManifestError unless manifest (parsed JSON) is safe and well-shaped to verify."""
-    folder = Path(folder)
-    _type(manifest, dict, "the manifest", "a JSON object")
-    for key in ("algebra", "kernels"):
-        if key not in manifest:
-            raise ManifestError(f"has no {key!r}")
-    alg = manifest["algebra"]
+def _algebra(alg: object) -> None:
     _type(alg, dict, "algebra", "a table")
     if "dim" not in alg:
         raise ManifestError("algebra has no 'dim'")
@@ -107,6 +100,64 @@ def check_manifest(manifest: object, folder: str | Path) -> None:
             _str_list(alg[key], f"algebra.{key}")
     if "profile" in alg:
         _type(alg["profile"], str, "algebra.profile", "a profile name")
+
+
+def _kernel(folder: Path, k: object, where: str) -> None:
+    _type(k, dict, where, "a table")
+    for key in ("name", "expr"):
+        if key not in k:
+            raise ManifestError(f"{where} needs {key!r}")
+        _type(k[key], str, f"{where}.{key}", "a string")
+    _type(k.get("inputs", []), list, f"{where}.inputs", "a list")
+    for j, inp in enumerate(k.get("inputs", [])):
+        w = f"{where}.inputs[{j}]"
+        _type(inp, dict, w, "a table")
+        if "name" not in inp or "blades" not in inp:
+            raise ManifestError(f"{w} needs 'name' and 'blades'")
+        _type(inp["name"], str, f"{w}.name", "a string")
+        _str_list(inp["blades"], f"{w}.blades")
+        if inp.get("fields") is not None:
+            _str_list(inp["fields"], f"{w}.fields")
+        if inp.get("kind") is not None:
+            _type(inp["kind"], str, f"{w}.kind", "a string")
+    out = k.get("output")
+    if out is not None:
+        _type(out, dict, f"{where}.output", "a table")
+        _str_list(out.get("blades", []), f"{where}.output.blades")
+        if out.get("fields") is not None:
+            _str_list(out["fields"], f"{where}.output.fields")
+    ass = k.get("assumptions")
+    if ass is not None:
+        _type(ass, dict, f"{where}.assumptions", "a table")
+        for n, v in ass.items():
+            if not isinstance(v, str):
+                _str_list(v, f"{where}.assumptions.{n}")
+    for key in ("ops", "naive_ops"):
+        if k.get(key) is not None:
+            _type(k[key], dict, f"{where}.{key}", "a table of counts")
+    if k.get("symbols") is not None:
+        _symbols(folder, k["symbols"], f"{where}.symbols")
+
+
+def _batch(folder: Path, batch: object) -> None:
+    _type(batch, list, "batch", "a list")
+    for i, b in enumerate(batch):
+        _type(b, dict, f"batch[{i}]", "a table")
+        for key in ("setup_inputs", "element_inputs"):
+            if b.get(key) is not None:
+                _str_list(b[key], f"batch[{i}].{key}")
+        if b.get("symbols") is not None:
+            _symbols(folder, b["symbols"], f"batch[{i}].symbols")
+
+
+def check_manifest(manifest: object, folder: str | Path) -> None:
+    """Raise ManifestError unless manifest (parsed JSON) is safe and well-shaped to verify."""
+    folder = Path(folder)
+    _type(manifest, dict, "the manifest", "a JSON object")
+    for key in ("algebra", "kernels"):
+        if key not in manifest:
+            raise ManifestError(f"has no {key!r}")
+    _algebra(manifest["algebra"])
     if manifest.get("files") is not None:
         _files(folder, manifest["files"])
     kinds = manifest.get("kinds")
@@ -116,48 +167,6 @@ def check_manifest(manifest: object, folder: str | Path) -> None:
             _str_list(v, f"kinds.{k}")
     _type(manifest["kernels"], list, "kernels", "a list")
     for i, k in enumerate(manifest["kernels"]):
-        where = f"kernels[{i}]"
-        _type(k, dict, where, "a table")
-        for key in ("name", "expr"):
-            if key not in k:
-                raise ManifestError(f"{where} needs {key!r}")
-            _type(k[key], str, f"{where}.{key}", "a string")
-        _type(k.get("inputs", []), list, f"{where}.inputs", "a list")
-        for j, inp in enumerate(k.get("inputs", [])):
-            w = f"{where}.inputs[{j}]"
-            _type(inp, dict, w, "a table")
-            if "name" not in inp or "blades" not in inp:
-                raise ManifestError(f"{w} needs 'name' and 'blades'")
-            _type(inp["name"], str, f"{w}.name", "a string")
-            _str_list(inp["blades"], f"{w}.blades")
-            if inp.get("fields") is not None:
-                _str_list(inp["fields"], f"{w}.fields")
-            if inp.get("kind") is not None:
-                _type(inp["kind"], str, f"{w}.kind", "a string")
-        out = k.get("output")
-        if out is not None:
-            _type(out, dict, f"{where}.output", "a table")
-            _str_list(out.get("blades", []), f"{where}.output.blades")
-            if out.get("fields") is not None:
-                _str_list(out["fields"], f"{where}.output.fields")
-        ass = k.get("assumptions")
-        if ass is not None:
-            _type(ass, dict, f"{where}.assumptions", "a table")
-            for n, v in ass.items():
-                if not isinstance(v, str):
-                    _str_list(v, f"{where}.assumptions.{n}")
-        for key in ("ops", "naive_ops"):
-            if k.get(key) is not None:
-                _type(k[key], dict, f"{where}.{key}", "a table of counts")
-        if k.get("symbols") is not None:
-            _symbols(folder, k["symbols"], f"{where}.symbols")
-    batch = manifest.get("batch")
-    if batch is not None:
-        _type(batch, list, "batch", "a list")
-        for i, b in enumerate(batch):
-            _type(b, dict, f"batch[{i}]", "a table")
-            for key in ("setup_inputs", "element_inputs"):
-                if b.get(key) is not None:
-                    _str_list(b[key], f"batch[{i}].{key}")
-            if b.get("symbols") is not None:
-                _symbols(folder, b["symbols"], f"batch[{i}].symbols")
+        _kernel(folder, k, f"kernels[{i}]")
+    if manifest.get("batch") is not None:
+        _batch(folder, manifest["batch"])

@@ -1,4 +1,5 @@
-"""The identifier policy: one rule for every name that reaches emitted code (DESIGN.md §8).
+"""The frontend's identifier policy: one rule for every name that reaches emitted code
+(DESIGN.md §8).
 
 **The rule.**  A library name (prefix), kernel name or input name matches
 ``[A-Za-z][A-Za-z0-9]*(_[A-Za-z0-9]+)*`` and has at most 63 characters: an ASCII letter,
@@ -32,6 +33,8 @@ from __future__ import annotations
 import re
 import sys
 from dataclasses import dataclass
+
+from pgagen.frontend.expr import ALIASES, FUNCTIONS
 
 IDENT_RE = re.compile(r"[A-Za-z][A-Za-z0-9]*(?:_[A-Za-z0-9]+)*\Z")
 MAX_LEN = 63
@@ -193,8 +196,6 @@ def renamed(name: str) -> dict[str, str]:
 def check_input(name: object, blades: set[str] = frozenset(),
                 kinds: set[str] = frozenset()) -> str:
     """An input name: the rule, not reserved anywhere, not a blade, kind or function."""
-    from pgagen.frontend.expr import ALIASES, FUNCTIONS
-
     check_identifier(name, "input name")
     langs = _reserved_in(name)
     why = [f"reserved in {', '.join(_LANG_NAMES[x] for x in langs)}"] if langs else []
