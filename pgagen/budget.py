@@ -97,6 +97,7 @@ def check_work(a_terms: dict, b_terms: dict) -> None:
 
 @contextmanager
 def expansion_limit(n: int | None = EXPANSION_TERMS):
+    """While the block runs, a product over n monomials raises ExpansionTooLarge."""
     old = STATE.expansion
     STATE.expansion = n
     try:
@@ -117,6 +118,7 @@ def size_budget(max_terms: int | None = DEFAULT_MAX_TERMS):
 
 
 def timeout_message(seconds: float) -> str:
+    """The one-line error of a spent time budget."""
     return (f"time budget of {seconds:g} s exceeded; raise it with --timeout SECONDS "
             "(or simplify the expression, or declare assumptions such as M:normalized)")
 

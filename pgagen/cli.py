@@ -1,5 +1,5 @@
-"""The command line (DESIGN.md §8): table, derive, count, gen, build, verify, conventions,
-serve.
+"""The cli stage, the command line (DESIGN.md §8): table, derive, count, gen, build, verify,
+conventions, serve.
 
 Every error ends with one line on stderr (``pgagen: error: ...``), exit status 2, and no
 file written; Ctrl-C ends with one line and exit status 130.  Commands that derive run
@@ -27,7 +27,7 @@ _CONVENTION_CHECKS = ("double_dual", "join_balanced", "join_swap", "points_swap"
 
 
 class UsageError(Exception):
-    pass
+    """A bad command line (argparse's message, one line)."""
 
 
 class _Parser(argparse.ArgumentParser):
@@ -88,6 +88,7 @@ def _batch_names(args) -> list[str] | None:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of every subcommand (DESIGN.md §8)."""
     ap = _Parser(prog="pgagen", description="Derive, simplify, emit and verify PGA kernels.")
     sub = ap.add_subparsers(dest="command", required=True, parser_class=_Parser)
     p = sub.add_parser("table", help="Cayley / product / Hodge table of basis blades")
@@ -131,7 +132,6 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--samples", type=int, default=64)
     p = sub.add_parser("bench", help="C/Rust/Python timings vs the SoA affine loop; op counts")
     from pgagen.bench import add_arguments as bench_arguments
-
     bench_arguments(p)
     p = sub.add_parser("serve", help="the HTTP API and the playground (needs pgagen[serve])")
     p.add_argument("--host", default="127.0.0.1")
@@ -244,6 +244,7 @@ def product_table(dim: int, product: str, profile: str = DEFAULT_PROFILE) -> dic
 
 
 def cmd_table(args) -> int:
+    """``pgagen table``: a product or Hodge table of the basis blades."""
     t = product_table(args.dim, args.product, args.profile)
     if args.format == "json":
         print(json.dumps(t))
@@ -348,12 +349,14 @@ def _prefix(prefix: str | None, dim: int) -> str:
 
 
 def cmd_derive(args) -> int:
+    """``pgagen derive``: the kernel's program, one assignment a line."""
     k, _ = compile_request(_spec(args))
     print("\n".join(derive_lines(k)))
     return 0
 
 
 def cmd_count(args) -> int:
+    """``pgagen count``: naive and optimized operation counts."""
     table = count_table(*compile_request(_spec(args), _batch_names(args)))
     if args.format == "json":
         print(json.dumps(table))
@@ -366,6 +369,7 @@ def cmd_count(args) -> int:
 
 
 def cmd_gen(args) -> int:
+    """``pgagen gen``: one kernel in every language, into an owned folder."""
     from pgagen.frontend import names
     from pgagen.emit.library import LANGS
     from pgagen.emit.writer import check_out_dir, write_library
@@ -387,6 +391,7 @@ def cmd_gen(args) -> int:
 
 
 def cmd_build(args) -> int:
+    """``pgagen build``: a library from a spec file (:mod:`pgagen.build`)."""
     from pgagen.build import build_library
 
     t0 = time.time()
@@ -398,6 +403,7 @@ def cmd_build(args) -> int:
 
 
 def cmd_conventions(args) -> int:
+    """``pgagen conventions``: sign-convention checks or a comparison of two profiles."""
     from pgagen import conventions as C
 
     dims = C.parse_dims(args.dims)
@@ -424,18 +430,21 @@ def cmd_conventions(args) -> int:
 
 
 def cmd_verify(args) -> int:
+    """``pgagen verify``: compile and run a folder's kernels against the reference."""
     from pgagen.verify.cli import main_verify
 
     return main_verify(args)
 
 
 def cmd_bench(args) -> int:
+    """``pgagen bench``: the benchmark tables."""
     from pgagen.bench import main_bench
 
     return main_bench(args)
 
 
 def cmd_serve(args) -> int:
+    """``pgagen serve``: the HTTP API and the playground."""
     from pgagen.serve import main_serve
 
     return main_serve(args)

@@ -24,20 +24,13 @@ INDEPENDENT = {"reference": {"core", "frontend", "reference"},
 LAZY_OK = {"cli", "bench", "build", "serve", "__main__"}
 #: not yet in line, each with the engineer whose change removes it (issue 12)
 PENDING_IMPORTS = {
-    # SAFETY: spec parsing only; building libraries moves to pgagen/build.py
-    ("frontend.spec", "derive.evaluate"), ("frontend.spec", "optimize.kernel"),
-    ("frontend.spec", "emit.library"), ("frontend.spec", "optimize.batch"),
     # SERVE / SAFETY: the service calls the engine through build.py, not the CLI
     ("serve.app", "cli"), ("serve.jobs", "cli"),
-    # SAFETY: the identifier rule (emit/names.py) is needed by optimize: it belongs below it
-    ("optimize.kernel", "emit.names"),
 }
 PENDING_LOCAL = {
     "emit.library",      # OUTPUTS: library -> template context
     "optimize.program",  # OUTPUTS: the typed program IR
     "optimize.batch",    # OUTPUTS: the cost model (optimize/cost.py) removes its lazy import
-    "frontend.spec",     # SAFETY: see PENDING_IMPORTS
-    "emit.names",        # SAFETY: imports the parser's tables inside a function
     "emit.batch_forms",  # PERF: imports emit.library inside functions
 }
 PENDING_PRIVATE = {
@@ -47,18 +40,15 @@ PENDING_PRIVATE = {
 }
 #: modules whose owners add their docstrings with their own rework (issue 12)
 PENDING_DOCS = {
-    "cli", "frontend.spec",                             # SAFETY
     "bench",                                            # PERF
     "optimize.program", "emit.printers", "emit.library",  # OUTPUTS
     "core.cache", "simplify.ideal", "emit.batch_forms",  # PERF
     "optimize.ir", "optimize.cost", "emit.abi",          # OUTPUTS
-    "budget", "build", "emit.names", "emit.writer", "verify.manifest",  # SAFETY
     "serve.app", "serve.cache", "serve.jobs", "serve.launch", "serve.pool",
     "serve.worker",                                     # SERVE
 }
 PENDING_LONG = {
     ("emit.library", "render_library"),  # OUTPUTS
-    ("frontend.spec", "load_spec"),      # SAFETY
     ("serve.app", "create_app"),         # SERVE
     ("frontend.spec", "parse_spec"),     # SAFETY
 }

@@ -1,4 +1,4 @@
-"""The spec schema of ``pgagen build``: TOML -> a typed, validated :class:`LibrarySpec`.
+"""The frontend's spec schema for ``pgagen build``: TOML -> a validated :class:`LibrarySpec`.
 
 Parsing only (no derivation; :mod:`pgagen.build` compiles and writes).  Every field is
 checked for its type, required and unknown keys are reported with the file name and the
@@ -368,6 +368,7 @@ def parse_inputs(specs: list[str], kinds: set[str], blades: set[str],
 
 
 def parse_assumptions(specs: list[str], declared: list[str]) -> list[tuple[str, str]]:
+    """'M:normalized' strings -> [(name, assumption)] on declared inputs."""
     out = []
     for s in specs:
         name, sep, what = s.partition(":")

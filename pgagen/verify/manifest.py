@@ -18,7 +18,7 @@ _MODULE_RE = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
 
 
 class ManifestError(ValueError):
-    pass
+    """A manifest verify will not run (one line naming the key)."""
 
 
 def _type(value: object, want: type | tuple, where: str, what: str) -> None:
