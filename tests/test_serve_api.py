@@ -326,11 +326,13 @@ def test_health_version_options_openapi(client):
     assert client.get("/docs").status_code == 404     # FastAPI's CDN page is off
 
 
-def test_page_and_assets_need_no_network(client):
-    page = client.get("/")
+@pytest.mark.parametrize("path, script", [("/", "/static/playground.js"),
+                                          ("/v1/docs", "/static/api.js")])
+def test_pages_and_assets_need_no_network(client, path, script):
+    page = client.get(path)
     assert page.status_code == 200 and "text/html" in page.headers["content-type"]
     assets = re.findall(r'(?:src|href)="([^"]+)"', page.text)
-    assert "/static/playground.js" in assets and "/static/playground.css" in assets
+    assert script in assets and "/static/playground.css" in assets
     for text in [page.text] + [client.get(a).text for a in assets if a.startswith("/static")]:
         assert not re.search(r"(https?:)?//[a-z0-9.-]+\.[a-z]{2,}/", text), "external URL"
     css = client.get("/static/pygments.css")

@@ -168,3 +168,13 @@ def test_fits_laptop_and_phone_widths(server, driver, tmp_path, width, height):
         assert driver.save_screenshot(str(tmp_path / f"playground-{width}.png"))
     finally:
         driver.set_window_size(1400, 1000)
+
+
+def test_api_reference_page(server, driver):
+    driver.get(server + "/v1/docs")
+    wait_for(driver, lambda d: state(d) == "ok", "the API reference")
+    heads = [e.text for e in driver.find_elements(By.CSS_SELECTOR, "section.endpoint h2")]
+    for h in ("POST /v1/count", "POST /v1/gen", "POST /v1/build", "GET /v1/table",
+              "GET /v1/conventions/compare", "GET /v1/health"):
+        assert h in heads
+    assert "timeout" in text(driver, 'section[id="post-/v1/gen"]')

@@ -58,7 +58,7 @@ def emitter_langs() -> tuple[str, ...]:
 # -- request models (field names mirror the CLI flags) ---------------------------------------
 
 class KernelRequest(BaseModel):
-    """One expression with typed inputs: what ``pgagen count/derive`` take."""
+    """One expression with typed inputs: what `pgagen count/derive` take."""
     model_config = ConfigDict(extra="forbid", json_schema_extra={"examples": [{
         "expr": "M >> P", "dim": 3, "inputs": ["M:motor", "P:point"],
         "assumptions": ["M:normalized", "P:unit"]}]})
@@ -75,7 +75,7 @@ class KernelRequest(BaseModel):
 
 
 class GenRequest(KernelRequest):
-    """What ``pgagen gen`` takes, plus server-side verification and highlighting."""
+    """What `pgagen gen` takes, plus server-side verification and highlighting."""
     model_config = ConfigDict(extra="forbid", json_schema_extra={"examples": [{
         "expr": "M >> P", "dim": 3, "inputs": ["M:motor", "P:point"],
         "assumptions": ["M:normalized", "P:unit"], "langs": ["c", "python"], "verify": True}]})
@@ -105,7 +105,7 @@ def canonical(model: BaseModel) -> dict:
 # -- the body limit and server timing (plain ASGI, outermost) ---------------------------------
 
 class Guard:
-    """413 for a request body over ``max_bytes`` (declared or streamed); a ``Server-Timing``
+    """413 for a request body over `max_bytes` (declared or streamed); a `Server-Timing`
     header with the time the app spent on the request."""
 
     def __init__(self, app, max_bytes: int):
@@ -243,20 +243,20 @@ def create_app(cfg: ServeConfig | None = None) -> FastAPI:
 
     @app.post("/v1/count", tags=["kernels"])
     async def count(body: KernelRequest):
-        """Operation counts, naive vs optimized (with ``batch``: setup and per element), as
-        ``pgagen count --format json`` prints them."""
+        """Operation counts, naive vs optimized (with `batch`: setup and per element), as
+        `pgagen count --format json` prints them."""
         return await svc.run("count", canonical(body), body.timeout)
 
     @app.post("/v1/derive", tags=["kernels"])
     async def derive(body: KernelRequest):
-        """The derived program (what ``pgagen derive`` prints, one line each), the counts and
+        """The derived program (what `pgagen derive` prints, one line each), the counts and
         the output kind."""
         return await svc.run("derive", canonical(body), body.timeout)
 
     @app.post("/v1/gen", tags=["kernels"])
     async def gen(body: GenRequest):
-        """The sources ``pgagen gen`` writes (file name -> text), the manifest, counts and
-        program; with ``verify`` the verifier's report on exactly these files."""
+        """The sources `pgagen gen` writes (file name -> text), the manifest, counts and
+        program; with `verify` the verifier's report on exactly these files."""
         return await svc.run("gen", canonical(body), body.timeout)
 
     @app.post("/v1/build", tags=["kernels"], response_class=Response, openapi_extra={
@@ -266,8 +266,8 @@ def create_app(cfg: ServeConfig | None = None) -> FastAPI:
         "responses": {"200": {"content": {"application/zip": {}},
                               "description": "the library's files (zip)"}}})
     async def build(request: Request, filename: str = Query("spec.toml", max_length=64)):
-        """A spec (JSON ``{"spec": TOML text or tables, "filename"}``, or the TOML itself as
-        ``application/toml``) -> a zip of the files ``pgagen build`` writes (same bytes)."""
+        """A spec (JSON `{"spec": TOML text or tables, "filename"}`, or the TOML itself as
+        `application/toml`) -> a zip of the files `pgagen build` writes (same bytes)."""
         raw = await request.body()
         if request.headers.get("content-type", "").split(";")[0].strip() == "application/json":
             try:
@@ -284,22 +284,22 @@ def create_app(cfg: ServeConfig | None = None) -> FastAPI:
 
     @app.get("/v1/table", tags=["algebra"])
     async def table(dim: int, product: str = "gp", profile: str = DEFAULT_PROFILE):
-        """``pgagen table --format json``: basis in grade order and product cells."""
+        """`pgagen table --format json`: basis in grade order and product cells."""
         return await svc.run("table", {"dim": dim, "product": product, "profile": profile},
                              None)
 
     @app.get("/v1/conventions", tags=["algebra"])
     async def conventions(dims: str = "1-6", profile: list[str] = Query(default=[]),
                           check: list[str] = Query(default=[])):
-        """``pgagen conventions --format json``: identity checks per profile and dimension."""
+        """`pgagen conventions --format json`: identity checks per profile and dimension."""
         return await svc.run("conventions", {"dims": dims, "profiles": profile,
                                              "checks": check}, None)
 
     @app.get("/v1/conventions/compare", tags=["algebra"])
     async def compare(to: str, from_: str = Query(DEFAULT_PROFILE, alias="from"),
                       dims: str = "3"):
-        """``pgagen conventions --compare FROM TO --format json``: sign differences of
-        ``to`` relative to ``from`` and the coefficient map per kind."""
+        """`pgagen conventions --compare FROM TO --format json`: sign differences of
+        `to` relative to `from` and the coefficient map per kind."""
         return await svc.run("compare", {"from": from_, "to": to, "dims": dims}, None)
 
     @app.get("/v1/health", tags=["service"])
@@ -321,6 +321,11 @@ def create_app(cfg: ServeConfig | None = None) -> FastAPI:
     @app.get("/", response_class=HTMLResponse, include_in_schema=False)
     async def index():
         return HTMLResponse((STATIC / "index.html").read_text(encoding="utf-8"))
+
+    @app.get("/v1/docs", response_class=HTMLResponse, include_in_schema=False)
+    async def docs():
+        """The API reference, rendered from the OpenAPI schema by a script of the package."""
+        return HTMLResponse((STATIC / "api.html").read_text(encoding="utf-8"))
 
     @app.get("/static/pygments.css", include_in_schema=False)
     async def pygments_css():
