@@ -259,6 +259,19 @@ def test_build_standard_2d_library_matches_generated(client):
     assert _unzip(r.content) == committed
 
 
+def test_build_malformed_json():
+    app = create_app(ServeConfig(workers=1, warm=False))
+    with TestClient(app) as c:
+        r = c.post("/v1/build", json={"filename": "x.toml"})
+        assert r.status_code == 400
+        assert r.json()["error"]["message"] == "spec: Field required"
+        r = c.post("/v1/build", content=b"{", headers={"content-type": "application/json"})
+        assert r.status_code == 400 and r.json()["error"]["code"] == "invalid_request"
+        r = c.post("/v1/build", content=b"\xff\xfe", headers={"content-type":
+                                                               "application/toml"})
+        assert r.json()["error"]["message"] == "the spec is not UTF-8 text"
+
+
 @pytest.mark.parametrize("body, fragment", [
     ({"spec": "[library]\nname = 'x'\n", "filename": "x.toml"}, "needs a [library] table"),
     ({"spec": "[library\n", "filename": "x.toml"}, "x.toml"),

@@ -18,7 +18,7 @@ from fastapi import FastAPI, Query, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import HTMLResponse, JSONResponse, Response
 from fastapi.staticfiles import StaticFiles
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from pgagen import __version__
@@ -204,6 +204,13 @@ def _response(r: Reply, cache_state: str, extra: dict | None = None) -> Response
                     headers=headers)
 
 
+def _first_error(errors: list) -> str:
+    """'field: what is wrong' of the first validation error, on one line."""
+    first = errors[0] if errors else {"loc": (), "msg": "invalid request"}
+    where = ".".join(str(x) for x in first.get("loc", ()) if x != "body")
+    return f"{where}: {first['msg']}" if where else first["msg"]
+
+
 def _error(status: int, code: str, message: str) -> JSONResponse:
     return JSONResponse({"error": {"code": code, "message": message, "column": None}},
                         status_code=status)
@@ -230,11 +237,7 @@ def create_app(cfg: ServeConfig | None = None) -> FastAPI:
 
     @app.exception_handler(RequestValidationError)
     async def _invalid(request, exc: RequestValidationError):
-        errs = exc.errors()
-        first = errs[0] if errs else {"loc": (), "msg": "invalid request"}
-        where = ".".join(str(x) for x in first.get("loc", ()) if x != "body")
-        return _error(400, "invalid_request", f"{where}: {first['msg']}" if where
-                      else first["msg"])
+        return _error(400, "invalid_request", _first_error(exc.errors()))
 
     @app.exception_handler(StarletteHTTPException)
     async def _http(request, exc: StarletteHTTPException):
@@ -272,9 +275,8 @@ def create_app(cfg: ServeConfig | None = None) -> FastAPI:
         if request.headers.get("content-type", "").split(";")[0].strip() == "application/json":
             try:
                 body = BuildRequest.model_validate_json(raw)
-            except ValueError as err:
-                msg = str(err).splitlines()
-                return _error(400, "invalid_request", msg[-1].strip() if msg else "bad JSON")
+            except ValidationError as err:
+                return _error(400, "invalid_request", _first_error(err.errors()))
         else:
             try:
                 body = BuildRequest(spec=raw.decode("utf-8"), filename=filename)
