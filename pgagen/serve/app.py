@@ -219,6 +219,8 @@ def _error(status: int, code: str, message: str) -> JSONResponse:
 def create_app(cfg: ServeConfig | None = None) -> FastAPI:
     cfg = cfg or ServeConfig()
     svc = Service(cfg)
+    engine_id()                        # imports and digests now, not in the first request
+    opts = _options(cfg)
 
     @asynccontextmanager
     async def lifespan(app):
@@ -318,7 +320,7 @@ def create_app(cfg: ServeConfig | None = None) -> FastAPI:
     @app.get("/v1/options", tags=["service"])
     async def options():
         """What the playground offers: profiles, kinds per dimension, languages, limits."""
-        return _options(cfg)
+        return opts
 
     @app.get("/", response_class=HTMLResponse, include_in_schema=False)
     async def index():
@@ -340,7 +342,7 @@ def create_app(cfg: ServeConfig | None = None) -> FastAPI:
 
 
 def _options(cfg: ServeConfig) -> dict:
-    from pgagen.cli import PRODUCTS, _CONVENTION_CHECKS
+    from pgagen.cli import PRODUCTS
     from pgagen.core.kinds import kind_names
     from pgagen.core.algebra import MAX_DIM
 
@@ -348,6 +350,6 @@ def _options(cfg: ServeConfig) -> dict:
     return {"version": __version__, "profiles": list(PROFILES), "default_profile":
             DEFAULT_PROFILE, "dims": dims, "kinds": {str(d): kind_names(d) for d in dims},
             "assumptions": ["normalized", "unit"], "langs": list(emitter_langs()),
-            "products": list(PRODUCTS), "checks": list(_CONVENTION_CHECKS),
+            "products": list(PRODUCTS),
             "limits": {"timeout_s": cfg.timeout, "memory_mb": cfg.memory_mb,
                        "max_body_kb": cfg.max_body_kb, "max_expr": MAX_EXPR}}
