@@ -13,6 +13,7 @@ import zipfile
 from pathlib import Path
 
 import pytest
+from hypothesis import HealthCheck, given, settings, strategies as st
 
 pytest.importorskip("fastapi", reason="the serve extra is not installed: pip install -e '.[test]'")
 pytest.importorskip("httpx", reason="httpx (FastAPI's TestClient) is not installed")
@@ -493,3 +494,16 @@ def test_output_names_never_leave_their_folder(client):
     spec = SMALL_SPEC.replace('name = "mini"', 'name = "../up"')
     r = client.post("/v1/build", json={"spec": spec, "filename": "mini.toml"})
     assert r.status_code == 400 and "refusing output file name" in r.json()["error"]["message"]
+
+
+@settings(max_examples=60, deadline=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.text(alphabet="MP()~-+*^&|/>. 0123456789ex_,", max_size=24))
+def test_any_expression_text_answers_cleanly(client, expr):
+    """Whatever the text, the reply is a result or a one-line error with a valid column."""
+    r = client.post("/v1/count", json={**MP, "expr": expr, "timeout": 10})
+    assert r.status_code in (200, 400, 422), r.text
+    if r.status_code != 200:
+        err = r.json()["error"]
+        assert set(err) == {"code", "message", "column"} and "\n" not in err["message"]
+        assert err["column"] is None or 1 <= err["column"] <= max(1, len(expr) + 1)
