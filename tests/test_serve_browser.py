@@ -139,6 +139,20 @@ def test_shareable_url_opens_with_its_results(server, driver):
     assert langs == {"c", "python"}
     assert "per_element" in text(driver, "#ops-table")  # batch=1: setup / per element rows
     assert "pga3d_kernel_batch" in text(driver, 'article.panel[data-lang="c"] pre')
+    # batch=NAMES: the per-element inputs, kept in the shareable URL
+    driver.get(server + "/?expr=M%20%3E%3E%20P&dim=3&in=M:motor&in=P:point"
+                        "&assume=M:normalized&assume=P:unit&batch=P")
+    wait_for(driver, lambda d: state(d) == "ok" and "per_element" in text(d, "#ops-table"),
+             "the batch split with named per-element inputs")
+    assert driver.execute_script("return location.search").endswith("&batch=P")
+    driver.get(server + "/?expr=M%20%3E%3E%20P&dim=3&in=M:motor&in=P:point"
+                        "&profile=lexicographic&lang=rust&scalar=float")
+    wait_for(driver, lambda d: state(d) == "ok" and d.find_elements(
+        By.CSS_SELECTOR, 'article.panel[data-lang="rust"]'), "the lexicographic Rust kernel")
+    rust = text(driver, 'article.panel[data-lang="rust"] pre')
+    assert "profile lexicographic" in rust and "f32" in rust and "e023" in rust
+    assert Select(driver.find_element(By.ID, "profile")).first_selected_option.text \
+        == "lexicographic"
 
 
 def test_conventions_view(server, driver):

@@ -10,7 +10,7 @@ const LANG_LABEL = { c: "C", cpp: "C++", rust: "Rust", glsl: "GLSL", python: "Py
 const GUESS = { M: "motor", V: "motor", R: "rotor", T: "translator", P: "point", Q: "point",
                 X: "point", L: "line", D: "direction", B: "bivector", F: "flector",
                 E: "plane", p: "plane", s: "scalar", a: "plane", b: "plane" };
-const state = { options: null, inputs: new Map(), seq: 0, timer: null, abort: null,
+const state = { options: null, inputs: new Map(), batchNames: [], seq: 0, timer: null, abort: null,
                 lastKey: "", times: { input: 0, sent: 0, received: 0, render: 0, seq: 0 } };
 window.pgagenTimes = state.times;          // read by bench/bench_serve.py
 
@@ -93,7 +93,8 @@ function request() {
     inputs: names.map((n) => `${n}:${state.inputs.get(n).kind}`),
     assumptions: names.filter((n) => state.inputs.get(n).assume)
                       .map((n) => `${n}:${state.inputs.get(n).assume}`),
-    langs, scalar: $("scalar").value, batch: $("batch").checked ? true : null,
+    langs, scalar: $("scalar").value,
+    batch: !$("batch").checked ? null : (state.batchNames.length ? state.batchNames : true),
   };
 }
 
@@ -106,7 +107,7 @@ function shareURL(req) {
   if (req.profile !== state.options.default_profile) q.set("profile", req.profile);
   if (req.langs.join(",") !== state.options.langs.join(",")) q.set("lang", req.langs.join(","));
   if (req.scalar !== "double") q.set("scalar", req.scalar);
-  if (req.batch) q.set("batch", "1");
+  if (req.batch) q.set("batch", req.batch === true ? "1" : req.batch.join(","));
   return `/?${q.toString().replace(/\+/g, "%20")}`;
 }
 
@@ -119,7 +120,10 @@ function fromURL() {
   if (q.get("profile") && state.options.profiles.includes(q.get("profile")))
     $("profile").value = q.get("profile");
   if (q.get("scalar") === "float") $("scalar").value = "float";
-  $("batch").checked = ["1", "true", "yes"].includes((q.get("batch") || "").toLowerCase());
+  const batch = (q.get("batch") || "").trim();     // 1 / true, or the per-element inputs
+  $("batch").checked = batch !== "" && !["0", "false", "no"].includes(batch.toLowerCase());
+  state.batchNames = ["1", "true", "yes"].includes(batch.toLowerCase()) ? []
+    : batch.split(",").map((x) => x.trim()).filter((x) => /^[A-Za-z_]\w*$/.test(x));
   const langs = q.getAll("lang").flatMap((x) => x.split(",")).filter(Boolean);
   for (const box of document.querySelectorAll("#lang-boxes input"))
     box.checked = !langs.length || langs.includes(box.value);
