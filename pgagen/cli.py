@@ -100,6 +100,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--host", default="127.0.0.1")
     p.add_argument("--port", type=int, default=8000)
     p.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
+    p.add_argument("--max-workers", type=int, default=None,
+                   help="with spares while all are busy with long jobs (default workers + 1)")
     p.add_argument("--timeout", type=float, default=20.0, help="seconds per request (20)")
     p.add_argument("--memory-mb", type=int, default=2048, help="memory per worker, 0: none")
     p.add_argument("--queue", type=int, default=64, help="waiting requests before 503")

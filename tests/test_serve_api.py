@@ -412,10 +412,10 @@ def test_blowup_returns_422_and_others_go_on(tmp_path):
         h = c.get("/v1/health").json()["pool"]
         assert h["restarts"] >= 1
         for _ in range(200):                           # the replacement comes up
-            if c.get("/v1/health").json()["pool"]["alive"] == 2:
+            if c.get("/v1/health").json()["pool"]["alive"] >= 2:
                 break
             time.sleep(0.2)
-        assert c.get("/v1/health").json()["pool"]["alive"] == 2
+        assert c.get("/v1/health").json()["pool"]["alive"] >= 2
         assert c.post("/v1/count", json=MP).json()["optimized"]["mul"] == 21
 
 
@@ -507,3 +507,21 @@ def test_any_expression_text_answers_cleanly(client, expr):
         err = r.json()["error"]
         assert set(err) == {"code", "message", "column"} and "\n" not in err["message"]
         assert err["column"] is None or 1 <= err["column"] <= max(1, len(expr) + 1)
+
+
+def test_spare_worker_serves_while_every_worker_runs_a_blowup():
+    # the blow-up runs its 10 s (3 GiB last longer), long after the spare has served
+    pool = WorkerPool(workers=1, timeout=10, memory_mb=3072, max_workers=2, warm=False)
+    pool.start()
+    try:
+        req = {**BLOWUP, "assumptions": [], "profile": "dorst-dekeninck-2022", "batch": None}
+        blowup = pool.submit("count", req)
+        time.sleep(0.5)
+        cheap = pool.submit("count", {**MP, "profile": "dorst-dekeninck-2022", "batch": None})
+        r = cheap.result(120)
+        assert r.status == 200 and json.loads(r.body)["optimized"]["mul"] == 21
+        assert not blowup.done()                       # served beside it, not after it
+        assert pool.status()["spares_started"] == 1 and pool.status()["max_workers"] == 2
+        assert blowup.result(120).status == 422
+    finally:
+        pool.close()

@@ -96,7 +96,8 @@ def test_bounded_mixed_load_with_a_blowup(server):
 
 
 def test_full_queue_answers_503(tmp_path):
-    proc, base = launch.start("--workers", "1", "--queue", "1", "--timeout", "4")
+    proc, base = launch.start("--workers", "1", "--max-workers", "1", "--queue", "1",
+                              "--timeout", "4")
     try:
         out = {}
 

@@ -37,6 +37,7 @@ SLOW_OPS = {"build", "conventions"}
 @dataclass
 class ServeConfig:
     workers: int = 2
+    max_workers: int | None = None   # with spares for long jobs (default workers + 1)
     timeout: float = 20.0            # seconds of work per request
     memory_mb: int | None = 2048     # RLIMIT_AS of each worker
     max_queue: int = 64              # waiting jobs before 503
@@ -163,7 +164,7 @@ class Service:
     def __init__(self, cfg: ServeConfig):
         self.cfg = cfg
         self.pool = WorkerPool(cfg.workers, cfg.timeout, cfg.memory_mb, cfg.max_queue,
-                               cfg.warm)
+                               cfg.warm, cfg.max_workers)
         self.cache = Cache(cfg.cache_mb << 20, cfg.cache_dir, cfg.cache_disk_mb << 20)
         self.inflight: dict[str, Any] = {}
         self.lock = threading.RLock()

@@ -6,7 +6,10 @@ derivation) before it takes work.  One thread per worker
 feeds it jobs from a bounded queue and waits for the answer at most the time budget: a
 worker that runs over is killed with its whole process group (compilers started by
 ``verify`` included) and replaced, and its job answers 422; the other workers go on.
-A full queue raises :class:`QueueFull` at once (the app answers 503).
+A full queue raises :class:`QueueFull` at once (the app answers 503).  While every worker
+has been busy with one job for a second and more jobs wait, up to ``max_workers`` spare
+workers start (and retire when idle), so even as many blow-ups as workers leave the short
+requests a way through.
 """
 
 from __future__ import annotations
@@ -27,6 +30,10 @@ from pgagen.serve.jobs import Reply, error_reply
 
 #: how long a fresh worker may take to import the engine and warm up
 START_TIMEOUT = 120.0
+#: a spare worker starts when every worker has run one job this long and jobs wait ...
+SPARE_AFTER = 1.0
+#: ... and stops after this long without work
+SPARE_IDLE = 30.0
 
 
 class QueueFull(Exception):
@@ -44,8 +51,8 @@ class _Job:
 class _Slot:
     """One worker process and the thread that feeds it."""
 
-    def __init__(self, pool: "WorkerPool", index: int):
-        self.pool, self.index = pool, index
+    def __init__(self, pool: "WorkerPool", index: int, spare: bool = False):
+        self.pool, self.index, self.spare = pool, index, spare
         self.proc: subprocess.Popen | None = None
         self.conn: Connection | None = None      # replies from the worker
         self.send: Connection | None = None      # jobs to the worker
@@ -86,7 +93,11 @@ class _Slot:
 
     def _run(self) -> None:
         while True:
-            _, _, job = self.pool.queue.get()
+            try:
+                _, _, job = self.pool.queue.get(timeout=SPARE_IDLE if self.spare else None)
+            except queue.Empty:                   # an idle spare retires
+                self.pool.retire(self)
+                return
             if job is None:
                 self.kill()
                 return
@@ -136,13 +147,17 @@ class WorkerPool:
     ``max_queue`` jobs already wait."""
 
     def __init__(self, workers: int = 2, timeout: float = 20.0, memory_mb: int | None = 2048,
-                 max_queue: int = 64, warm: bool = True):
+                 max_queue: int = 64, warm: bool = True, max_workers: int | None = None):
         self.timeout, self.memory_mb, self.max_queue, self.warm = (timeout, memory_mb,
                                                                    max_queue, warm)
         self.queue: queue.PriorityQueue = queue.PriorityQueue()   # (priority, order, job)
         self._order = itertools.count()
         self.restarts = 0
         self.slots = [_Slot(self, i) for i in range(max(1, workers))]
+        self.max_workers = max(len(self.slots), max_workers if max_workers is not None
+                               else len(self.slots) + 1)
+        self.lock = threading.Lock()
+        self.spares_started = 0
         self.closed = False
 
     def start(self, wait: bool = True) -> None:
@@ -155,6 +170,41 @@ class WorkerPool:
                 t.join()
         for s in self.slots:
             s.thread.start()
+        if self.max_workers > len(self.slots):
+            threading.Thread(target=self._watch, name="pgagen-pool-watch", daemon=True).start()
+
+    def _watch(self) -> None:
+        """Add a spare worker while every worker has been busy for SPARE_AFTER seconds and
+        jobs wait (so long jobs, blow-ups included, do not hold up the short ones); spares
+        retire after SPARE_IDLE idle seconds."""
+        while not self.closed:
+            time.sleep(0.1)
+            now = time.monotonic()
+            with self.lock:
+                slots = list(self.slots)
+            stuck = all(s.busy_since is not None and now - s.busy_since > SPARE_AFTER
+                        for s in slots)
+            if not (stuck and self.queue.qsize() and len(slots) < self.max_workers):
+                continue
+            spare = _Slot(self, len(slots), spare=True)
+            try:
+                spare.start_process()
+            except Exception:
+                spare.kill()
+                continue
+            with self.lock:
+                if self.closed:
+                    spare.kill()
+                    return
+                self.slots.append(spare)
+                self.spares_started += 1
+            spare.thread.start()
+
+    def retire(self, slot: _Slot) -> None:
+        with self.lock:
+            if slot in self.slots:
+                self.slots.remove(slot)
+        slot.kill()
 
     def submit(self, op: str, req: dict, timeout: float | None = None,
                priority: int = 0) -> Future:
@@ -170,19 +220,25 @@ class WorkerPool:
         return job.future
 
     def status(self) -> dict:
-        return {"workers": len(self.slots),
-                "alive": sum(1 for s in self.slots if s.alive()),
-                "busy": sum(1 for s in self.slots if s.busy_since is not None),
+        with self.lock:
+            slots = list(self.slots)
+        return {"workers": sum(1 for s in slots if not s.spare),
+                "spares": sum(1 for s in slots if s.spare), "max_workers": self.max_workers,
+                "spares_started": self.spares_started,
+                "alive": sum(1 for s in slots if s.alive()),
+                "busy": sum(1 for s in slots if s.busy_since is not None),
                 "queued": self.queue.qsize(), "max_queue": self.max_queue,
                 "restarts": self.restarts, "timeout_s": self.timeout,
                 "memory_mb": self.memory_mb}
 
     def close(self) -> None:
-        self.closed = True
-        for _ in self.slots:
+        with self.lock:
+            self.closed = True
+            slots = list(self.slots)
+        for _ in slots:
             self.queue.put((1 << 30, next(self._order), None))
-        for s in self.slots:                      # a busy worker's job answers at once
+        for s in slots:                           # a busy worker's job answers at once
             s.kill()
-        for s in self.slots:
+        for s in slots:
             if s.thread.is_alive():
                 s.thread.join(10)
