@@ -211,7 +211,7 @@ def op_table(req: dict) -> Reply:
 
 def op_conventions(req: dict) -> Reply:
     """``pgagen conventions --format json``."""
-    from pgagen.conventions import checks as C
+    from pgagen import conventions as C
     from pgagen.core.profiles import PROFILES
 
     checks = req.get("checks") or list(C.CHECKS)
@@ -224,7 +224,7 @@ def op_conventions(req: dict) -> Reply:
 
 def op_compare(req: dict) -> Reply:
     """``pgagen conventions --compare P1 P2 --format json`` (one entry per dimension)."""
-    from pgagen.conventions import checks as C
+    from pgagen import conventions as C
     from pgagen.core.profiles import get_profile
 
     get_profile(req["from"])
