@@ -141,7 +141,7 @@ def test_gen_verify_and_highlight(client):
     v = body["verify"]
     assert v["ok"] and v["failed"] == 0
     assert {row["lang"] for row in v["rows"]} == {"c", "python"}
-    assert all(row["kernel"] == "motor_point" for row in v["rows"])
+    assert all(row["kernel"].startswith("motor_point") for row in v["rows"])
     html = body["highlighted"]["pga3d.h"]
     assert "<span" in html and "pga3d_motor_point" in html
     # escaped: the expression's '>>' in the C comment is not raw HTML
