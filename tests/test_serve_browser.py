@@ -106,6 +106,16 @@ def test_typing_a_kernel_shows_counts_code_and_verification(server, driver, tmp_
     search = driver.execute_script("return location.search")
     assert search.startswith("?expr=M%20%3E%3E%20P&dim=3&in=M%3Amotor&in=P%3Apoint")
     assert "assume=M%3Anormalized" in search and "assume=P%3Aunit" in search
+    # "Download the library": the page's one-kernel spec through /v1/build (same engine);
+    # the anchor's click is caught to see the file it would save
+    driver.execute_script("""window.__saved = [];
+        HTMLAnchorElement.prototype.click = function () {
+          fetch(this.href).then((r) => r.blob())
+            .then((b) => window.__saved.push([this.download, b.size])); };""")
+    driver.find_element(By.ID, "download-zip").click()
+    saved = wait_for(driver, lambda d: d.execute_script("return window.__saved")[:1],
+                     "the library zip")
+    assert saved[0][0] == "pga3d.zip" and saved[0][1] > 1000
     shot = tmp_path / "playground.png"
     assert driver.save_screenshot(str(shot))
     assert shot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and shot.stat().st_size > 20_000

@@ -239,8 +239,29 @@ function render(d, req) {
                       copy, dl),
                    el("pre", { class: "hl" }, code)));
   }
+  const zip = el("button", { type: "button", id: "download-zip",
+                              text: "Download the library (.zip)" });
+  zip.addEventListener("click", () => downloadZip(req, zip));
+  grid.append(el("div", { class: "row" }, zip,
+                 el("span", { class: "muted", text: "what `pgagen build` writes for this kernel" })));
   $("verify").textContent = "";
   $("verify").append(el("div", { class: "box muted", text: "verifying against the reference…" }));
+}
+
+async function downloadZip(req, button) {
+  // the request as a one-kernel spec (its tables as JSON), built by /v1/build
+  const kernel = { name: "kernel", expr: req.expr, in: req.inputs, assume: req.assumptions };
+  if (req.batch) kernel.batch = req.batch;
+  const spec = { library: { name: `pga${req.dim}d`, dim: req.dim, profile: req.profile,
+                            scalar: req.scalar, langs: req.langs }, kernel: [kernel] };
+  button.disabled = true;
+  try {
+    const r = await fetch("/v1/build", { method: "POST", headers: { "Content-Type": "application/json" },
+                                         body: JSON.stringify({ spec, filename: "playground.toml" }) });
+    if (!r.ok) { button.textContent = `build failed (HTTP ${r.status})`; return; }
+    const a = el("a", { href: URL.createObjectURL(await r.blob()), download: `pga${req.dim}d.zip` });
+    document.body.append(a); a.click(); a.remove();
+  } finally { button.disabled = false; }
 }
 
 async function verify(req, seq) {
