@@ -13,6 +13,7 @@ import zipfile
 from pathlib import Path
 
 import pytest
+from hypothesis import HealthCheck, given, settings, strategies as st
 
 pytest.importorskip("fastapi", reason="the serve extra is not installed: pip install -e '.[test]'")
 pytest.importorskip("httpx", reason="httpx (FastAPI's TestClient) is not installed")
@@ -140,7 +141,7 @@ def test_gen_verify_and_highlight(client):
     v = body["verify"]
     assert v["ok"] and v["failed"] == 0
     assert {row["lang"] for row in v["rows"]} == {"c", "python"}
-    assert all(row["kernel"] == "motor_point" for row in v["rows"])
+    assert all(row["kernel"].startswith("motor_point") for row in v["rows"])
     html = body["highlighted"]["pga3d.h"]
     assert "<span" in html and "pga3d_motor_point" in html
     # escaped: the expression's '>>' in the C comment is not raw HTML
@@ -259,6 +260,19 @@ def test_build_standard_2d_library_matches_generated(client):
     assert _unzip(r.content) == committed
 
 
+def test_build_malformed_json():
+    app = create_app(ServeConfig(workers=1, warm=False))
+    with TestClient(app) as c:
+        r = c.post("/v1/build", json={"filename": "x.toml"})
+        assert r.status_code == 400
+        assert r.json()["error"]["message"] == "spec: Field required"
+        r = c.post("/v1/build", content=b"{", headers={"content-type": "application/json"})
+        assert r.status_code == 400 and r.json()["error"]["code"] == "invalid_request"
+        r = c.post("/v1/build", content=b"\xff\xfe", headers={"content-type":
+                                                               "application/toml"})
+        assert r.json()["error"]["message"] == "the spec is not UTF-8 text"
+
+
 @pytest.mark.parametrize("body, fragment", [
     ({"spec": "[library]\nname = 'x'\n", "filename": "x.toml"}, "missing key 'dim'"),
     ({"spec": "[library\n", "filename": "x.toml"}, "x.toml"),
@@ -326,11 +340,13 @@ def test_health_version_options_openapi(client):
     assert client.get("/docs").status_code == 404     # FastAPI's CDN page is off
 
 
-def test_page_and_assets_need_no_network(client):
-    page = client.get("/")
+@pytest.mark.parametrize("path, script", [("/", "/static/playground.js"),
+                                          ("/v1/docs", "/static/api.js")])
+def test_pages_and_assets_need_no_network(client, path, script):
+    page = client.get(path)
     assert page.status_code == 200 and "text/html" in page.headers["content-type"]
     assets = re.findall(r'(?:src|href)="([^"]+)"', page.text)
-    assert "/static/playground.js" in assets and "/static/playground.css" in assets
+    assert script in assets and "/static/playground.css" in assets
     for text in [page.text] + [client.get(a).text for a in assets if a.startswith("/static")]:
         assert not re.search(r"(https?:)?//[a-z0-9.-]+\.[a-z]{2,}/", text), "external URL"
     css = client.get("/static/pygments.css")
@@ -396,10 +412,10 @@ def test_blowup_returns_422_and_others_go_on(tmp_path):
         h = c.get("/v1/health").json()["pool"]
         assert h["restarts"] >= 1
         for _ in range(200):                           # the replacement comes up
-            if c.get("/v1/health").json()["pool"]["alive"] == 2:
+            if c.get("/v1/health").json()["pool"]["alive"] >= 2:
                 break
             time.sleep(0.2)
-        assert c.get("/v1/health").json()["pool"]["alive"] == 2
+        assert c.get("/v1/health").json()["pool"]["alive"] >= 2
         assert c.post("/v1/count", json=MP).json()["optimized"]["mul"] == 21
 
 
@@ -478,3 +494,34 @@ def test_output_names_never_leave_their_folder(client):
     spec = SMALL_SPEC.replace('name = "mini"', 'name = "../up"')
     r = client.post("/v1/build", json={"spec": spec, "filename": "mini.toml"})
     assert r.status_code == 400 and "refusing output file name" in r.json()["error"]["message"]
+
+
+@settings(max_examples=60, deadline=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.text(alphabet="MP()~-+*^&|/>. 0123456789ex_,", max_size=24))
+def test_any_expression_text_answers_cleanly(client, expr):
+    """Whatever the text, the reply is a result or a one-line error with a valid column."""
+    r = client.post("/v1/count", json={**MP, "expr": expr, "timeout": 10})
+    assert r.status_code in (200, 400, 422), r.text
+    if r.status_code != 200:
+        err = r.json()["error"]
+        assert set(err) == {"code", "message", "column"} and "\n" not in err["message"]
+        assert err["column"] is None or 1 <= err["column"] <= max(1, len(expr) + 1)
+
+
+def test_spare_worker_serves_while_every_worker_runs_a_blowup():
+    # the blow-up runs its 10 s (3 GiB last longer), long after the spare has served
+    pool = WorkerPool(workers=1, timeout=10, memory_mb=3072, max_workers=2, warm=False)
+    pool.start()
+    try:
+        req = {**BLOWUP, "assumptions": [], "profile": "dorst-dekeninck-2022", "batch": None}
+        blowup = pool.submit("count", req)
+        time.sleep(0.5)
+        cheap = pool.submit("count", {**MP, "profile": "dorst-dekeninck-2022", "batch": None})
+        r = cheap.result(120)
+        assert r.status == 200 and json.loads(r.body)["optimized"]["mul"] == 21
+        assert not blowup.done()                       # served beside it, not after it
+        assert pool.status()["spares_started"] == 1 and pool.status()["max_workers"] == 2
+        assert blowup.result(120).status == 422
+    finally:
+        pool.close()
