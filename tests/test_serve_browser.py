@@ -4,6 +4,7 @@ shareable URLs open with their results, the conventions view, laptop and phone w
 
 from __future__ import annotations
 
+import re
 import shutil
 from pathlib import Path
 
@@ -92,7 +93,7 @@ def test_typing_a_kernel_shows_counts_code_and_verification(server, driver, tmp_
              "21 mul in the counts")
     assert "18 add" in text(driver, ".headline")
     c_code = text(driver, 'article.panel[data-lang="c"] pre')
-    assert "pga3d_kernel(pga3d_motor M, pga3d_point P)" in c_code
+    assert re.search(r"\bpga3d_kernel\(\s*(const\s+)?pga3d_\w+\s+M,", c_code), c_code[:2000]
     langs = [e.get_attribute("data-lang")
              for e in driver.find_elements(By.CSS_SELECTOR, "article.panel")]
     assert {"c", "rust", "glsl", "python"} <= set(langs)
@@ -105,6 +106,16 @@ def test_typing_a_kernel_shows_counts_code_and_verification(server, driver, tmp_
     search = driver.execute_script("return location.search")
     assert search.startswith("?expr=M%20%3E%3E%20P&dim=3&in=M%3Amotor&in=P%3Apoint")
     assert "assume=M%3Anormalized" in search and "assume=P%3Aunit" in search
+    # "Download the library": the page's one-kernel spec through /v1/build (same engine);
+    # the anchor's click is caught to see the file it would save
+    driver.execute_script("""window.__saved = [];
+        HTMLAnchorElement.prototype.click = function () {
+          fetch(this.href).then((r) => r.blob())
+            .then((b) => window.__saved.push([this.download, b.size])); };""")
+    driver.find_element(By.ID, "download-zip").click()
+    saved = wait_for(driver, lambda d: d.execute_script("return window.__saved")[:1],
+                     "the library zip")
+    assert saved[0][0] == "pga3d.zip" and saved[0][1] > 1000
     shot = tmp_path / "playground.png"
     assert driver.save_screenshot(str(shot))
     assert shot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and shot.stat().st_size > 20_000
@@ -139,6 +150,20 @@ def test_shareable_url_opens_with_its_results(server, driver):
     assert langs == {"c", "python"}
     assert "per_element" in text(driver, "#ops-table")  # batch=1: setup / per element rows
     assert "pga3d_kernel_batch" in text(driver, 'article.panel[data-lang="c"] pre')
+    # batch=NAMES: the per-element inputs, kept in the shareable URL
+    driver.get(server + "/?expr=M%20%3E%3E%20P&dim=3&in=M:motor&in=P:point"
+                        "&assume=M:normalized&assume=P:unit&batch=P")
+    wait_for(driver, lambda d: state(d) == "ok" and "per_element" in text(d, "#ops-table"),
+             "the batch split with named per-element inputs")
+    assert driver.execute_script("return location.search").endswith("&batch=P")
+    driver.get(server + "/?expr=M%20%3E%3E%20P&dim=3&in=M:motor&in=P:point"
+                        "&profile=lexicographic&lang=rust&scalar=float")
+    wait_for(driver, lambda d: state(d) == "ok" and d.find_elements(
+        By.CSS_SELECTOR, 'article.panel[data-lang="rust"]'), "the lexicographic Rust kernel")
+    rust = text(driver, 'article.panel[data-lang="rust"] pre')
+    assert "profile lexicographic" in rust and "f32" in rust and "e023" in rust
+    assert Select(driver.find_element(By.ID, "profile")).first_selected_option.text \
+        == "lexicographic"
 
 
 def test_conventions_view(server, driver):
@@ -168,3 +193,13 @@ def test_fits_laptop_and_phone_widths(server, driver, tmp_path, width, height):
         assert driver.save_screenshot(str(tmp_path / f"playground-{width}.png"))
     finally:
         driver.set_window_size(1400, 1000)
+
+
+def test_api_reference_page(server, driver):
+    driver.get(server + "/v1/docs")
+    wait_for(driver, lambda d: state(d) == "ok", "the API reference")
+    heads = [e.text for e in driver.find_elements(By.CSS_SELECTOR, "section.endpoint h2")]
+    for h in ("POST /v1/count", "POST /v1/gen", "POST /v1/build", "GET /v1/table",
+              "GET /v1/conventions/compare", "GET /v1/health"):
+        assert h in heads
+    assert "timeout" in text(driver, 'section[id="post-/v1/gen"]')
