@@ -120,6 +120,69 @@ macro_rules! rows {
                 (lo6[n / 2].e01 + lo6[n - 1].e12) as f64
             })));
         }
+        // structure of arrays: pgagen's <k>_soa / <k>_batch_soa
+        let fld = |v: &Vec<Motor>, f: fn(&Motor) -> $t| -> Vec<$t> { v.iter().map(f).collect() };
+        let mfields = |v: &Vec<Motor>| -> Vec<Vec<$t>> {
+            vec![fld(v, |m| m.s), fld(v, |m| m.e23), fld(v, |m| m.e31), fld(v, |m| m.e12),
+                 fld(v, |m| m.e01), fld(v, |m| m.e02), fld(v, |m| m.e03), fld(v, |m| m.e0123)]
+        };
+        let (x8, y8, z8) = (pts.iter().map(|p| p.e032).collect::<Vec<$t>>(),
+                            pts.iter().map(|p| p.e013).collect::<Vec<$t>>(),
+                            pts.iter().map(|p| p.e021).collect::<Vec<$t>>());
+        let (mut a8, mut b8, mut c8) = (vec![0.0 as $t; n], vec![0.0 as $t; n], vec![0.0 as $t; n]);
+        rows.push(("points_batch", "soa", $scalar, Box::new(move || {
+            motor_on_unit_point_batch_soa(m0, &x8, &y8, &z8, &mut a8, &mut b8, &mut c8);
+            black_box(&a8);
+            (a8[n / 2] + c8[n - 1]) as f64
+        })));
+        let m9 = mfields(&ms);
+        let (x9, y9, z9) = (pts.iter().map(|p| p.e032).collect::<Vec<$t>>(),
+                            pts.iter().map(|p| p.e013).collect::<Vec<$t>>(),
+                            pts.iter().map(|p| p.e021).collect::<Vec<$t>>());
+        let (mut a9, mut b9, mut c9) = (vec![0.0 as $t; n], vec![0.0 as $t; n], vec![0.0 as $t; n]);
+        rows.push(("motor_per_point", "soa", $scalar, Box::new(move || {
+            let m = &m9;
+            motor_on_unit_point_soa(&m[0], &m[1], &m[2], &m[3], &m[4], &m[5], &m[6], &m[7],
+                                    &x9, &y9, &z9, &mut a9, &mut b9, &mut c9);
+            black_box(&a9);
+            (a9[n / 2] + c9[n - 1]) as f64
+        })));
+        let (fa, fb) = (mfields(&ma), mfields(&mb));
+        let mut fo: Vec<Vec<$t>> = (0..8).map(|_| vec![0.0 as $t; n]).collect();
+        rows.push(("motor_motor", "soa", $scalar, Box::new(move || {
+            let (a, b) = (&fa, &fb);
+            if let [o0, o1, o2, o3, o4, o5, o6, o7] = &mut fo[..] {
+                gp_motor_motor_soa(&a[0], &a[1], &a[2], &a[3], &a[4], &a[5], &a[6], &a[7],
+                                   &b[0], &b[1], &b[2], &b[3], &b[4], &b[5], &b[6], &b[7],
+                                   o0, o1, o2, o3, o4, o5, o6, o7);
+            }
+            black_box(&fo);
+            (fo[0][n / 2] + fo[7][n - 1]) as f64
+        })));
+        let lf: Vec<Vec<$t>> = vec![lines.iter().map(|l| l.e23).collect(), lines.iter().map(|l| l.e31).collect(),
+                                    lines.iter().map(|l| l.e12).collect(), lines.iter().map(|l| l.e01).collect(),
+                                    lines.iter().map(|l| l.e02).collect(), lines.iter().map(|l| l.e03).collect()];
+        let mut lo: Vec<Vec<$t>> = (0..6).map(|_| vec![0.0 as $t; n]).collect();
+        rows.push(("lines_batch", "soa", $scalar, Box::new(move || {
+            let l = &lf;
+            if let [o0, o1, o2, o3, o4, o5] = &mut lo[..] {
+                motor_on_line_batch_soa(m0, &l[0], &l[1], &l[2], &l[3], &l[4], &l[5],
+                                        o0, o1, o2, o3, o4, o5);
+            }
+            black_box(&lo);
+            (lo[3][n / 2] + lo[2][n - 1]) as f64
+        })));
+        let qf: Vec<Vec<$t>> = vec![planes.iter().map(|q| q.e0).collect(), planes.iter().map(|q| q.e1).collect(),
+                                    planes.iter().map(|q| q.e2).collect(), planes.iter().map(|q| q.e3).collect()];
+        let mut qo: Vec<Vec<$t>> = (0..4).map(|_| vec![0.0 as $t; n]).collect();
+        rows.push(("planes_batch", "soa", $scalar, Box::new(move || {
+            let q = &qf;
+            if let [o0, o1, o2, o3] = &mut qo[..] {
+                motor_on_plane_batch_soa(m0, &q[0], &q[1], &q[2], &q[3], o0, o1, o2, o3);
+            }
+            black_box(&qo);
+            (qo[0][n / 2] + qo[3][n - 1]) as f64
+        })));
         let (q7, mut qo7) = (planes.clone(), vec![Plane::default(); n]);
         rows.push(("planes_batch", "aos-loop", $scalar, Box::new(move || {
             for (o, q) in qo7.iter_mut().zip(&q7) { *o = motor_on_plane(m0, *q); }

@@ -1379,3 +1379,651 @@ pub fn motor_on_unit_point_batch(M: Motor, P: &[Point], out: &mut [Point]) -> ()
         *o = motor_on_unit_point_apply(S, *p_i);
     }
 }
+/// motor_on_unit_point_soa: M >> P over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/6;
+/// not stored: e12 = 1.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn motor_on_unit_point_soa(M_s: &[f64], M_e01: &[f64], M_e20: &[f64], M_e12: &[f64], P_e01: &[f64], P_e20: &[f64], r_e01: &mut [f64], r_e20: &mut [f64]) {
+    let n = r_e01.len();
+    let M_s = &M_s[..n];
+    let M_e01 = &M_e01[..n];
+    let M_e20 = &M_e20[..n];
+    let M_e12 = &M_e12[..n];
+    let P_e01 = &P_e01[..n];
+    let P_e20 = &P_e20[..n];
+    let r_e20 = &mut r_e20[..n];
+    for i in usize::MIN..n {
+        let M_ = Motor { s: M_s[i], e01: M_e01[i], e20: M_e20[i], e12: M_e12[i] };
+        let P_ = Point { e01: P_e01[i], e20: P_e20[i], e12: 1.0_f64 };
+        let r = motor_on_unit_point(M_, P_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+    }
+}
+/// motor_on_unit_point_batch_soa: M >> P over arrays of fields, M on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 4/4;
+/// not stored: e12 = 1.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn motor_on_unit_point_batch_soa(M: Motor, P_e01: &[f64], P_e20: &[f64], r_e01: &mut [f64], r_e20: &mut [f64]) {
+    let n = r_e01.len();
+    let P_e01 = &P_e01[..n];
+    let P_e20 = &P_e20[..n];
+    let r_e20 = &mut r_e20[..n];
+    let S = motor_on_unit_point_setup(M);
+    for i in usize::MIN..n {
+        let P_ = Point { e01: P_e01[i], e20: P_e20[i], e12: 1.0_f64 };
+        let r = motor_on_unit_point_apply(S, P_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+    }
+}
+/// gp_rotor_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 4/2.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn gp_rotor_rotor_soa(a_s: &[f64], a_e12: &[f64], b_s: &[f64], b_e12: &[f64], r_s: &mut [f64], r_e12: &mut [f64]) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e12 = &a_e12[..n];
+    let b_s = &b_s[..n];
+    let b_e12 = &b_e12[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let a_ = Rotor { s: a_s[i], e12: a_e12[i] };
+        let b_ = Rotor { s: b_s[i], e12: b_e12[i] };
+        let r = gp_rotor_rotor(a_, b_);
+        r_s[i] = r.s;
+        r_e12[i] = r.e12;
+    }
+}
+/// gp_rotor_translator_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 6/2.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn gp_rotor_translator_soa(a_s: &[f64], a_e12: &[f64], b_s: &[f64], b_e01: &[f64], b_e20: &[f64], r_s: &mut [f64], r_e01: &mut [f64], r_e20: &mut [f64], r_e12: &mut [f64]) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e12 = &a_e12[..n];
+    let b_s = &b_s[..n];
+    let b_e01 = &b_e01[..n];
+    let b_e20 = &b_e20[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let a_ = Rotor { s: a_s[i], e12: a_e12[i] };
+        let b_ = Translator { s: b_s[i], e01: b_e01[i], e20: b_e20[i] };
+        let r = gp_rotor_translator(a_, b_);
+        r_s[i] = r.s;
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// gp_rotor_motor_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn gp_rotor_motor_soa(a_s: &[f64], a_e12: &[f64], b_s: &[f64], b_e01: &[f64], b_e20: &[f64], b_e12: &[f64], r_s: &mut [f64], r_e01: &mut [f64], r_e20: &mut [f64], r_e12: &mut [f64]) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e12 = &a_e12[..n];
+    let b_s = &b_s[..n];
+    let b_e01 = &b_e01[..n];
+    let b_e20 = &b_e20[..n];
+    let b_e12 = &b_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let a_ = Rotor { s: a_s[i], e12: a_e12[i] };
+        let b_ = Motor { s: b_s[i], e01: b_e01[i], e20: b_e20[i], e12: b_e12[i] };
+        let r = gp_rotor_motor(a_, b_);
+        r_s[i] = r.s;
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// gp_translator_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 6/2.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn gp_translator_rotor_soa(a_s: &[f64], a_e01: &[f64], a_e20: &[f64], b_s: &[f64], b_e12: &[f64], r_s: &mut [f64], r_e01: &mut [f64], r_e20: &mut [f64], r_e12: &mut [f64]) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e01 = &a_e01[..n];
+    let a_e20 = &a_e20[..n];
+    let b_s = &b_s[..n];
+    let b_e12 = &b_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let a_ = Translator { s: a_s[i], e01: a_e01[i], e20: a_e20[i] };
+        let b_ = Rotor { s: b_s[i], e12: b_e12[i] };
+        let r = gp_translator_rotor(a_, b_);
+        r_s[i] = r.s;
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// gp_translator_translator_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 5/2.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn gp_translator_translator_soa(a_s: &[f64], a_e01: &[f64], a_e20: &[f64], b_s: &[f64], b_e01: &[f64], b_e20: &[f64], r_s: &mut [f64], r_e01: &mut [f64], r_e20: &mut [f64]) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e01 = &a_e01[..n];
+    let a_e20 = &a_e20[..n];
+    let b_s = &b_s[..n];
+    let b_e01 = &b_e01[..n];
+    let b_e20 = &b_e20[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e20 = &mut r_e20[..n];
+    for i in usize::MIN..n {
+        let a_ = Translator { s: a_s[i], e01: a_e01[i], e20: a_e20[i] };
+        let b_ = Translator { s: b_s[i], e01: b_e01[i], e20: b_e20[i] };
+        let r = gp_translator_translator(a_, b_);
+        r_s[i] = r.s;
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+    }
+}
+/// gp_translator_motor_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn gp_translator_motor_soa(a_s: &[f64], a_e01: &[f64], a_e20: &[f64], b_s: &[f64], b_e01: &[f64], b_e20: &[f64], b_e12: &[f64], r_s: &mut [f64], r_e01: &mut [f64], r_e20: &mut [f64], r_e12: &mut [f64]) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e01 = &a_e01[..n];
+    let a_e20 = &a_e20[..n];
+    let b_s = &b_s[..n];
+    let b_e01 = &b_e01[..n];
+    let b_e20 = &b_e20[..n];
+    let b_e12 = &b_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let a_ = Translator { s: a_s[i], e01: a_e01[i], e20: a_e20[i] };
+        let b_ = Motor { s: b_s[i], e01: b_e01[i], e20: b_e20[i], e12: b_e12[i] };
+        let r = gp_translator_motor(a_, b_);
+        r_s[i] = r.s;
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// gp_motor_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn gp_motor_rotor_soa(a_s: &[f64], a_e01: &[f64], a_e20: &[f64], a_e12: &[f64], b_s: &[f64], b_e12: &[f64], r_s: &mut [f64], r_e01: &mut [f64], r_e20: &mut [f64], r_e12: &mut [f64]) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e01 = &a_e01[..n];
+    let a_e20 = &a_e20[..n];
+    let a_e12 = &a_e12[..n];
+    let b_s = &b_s[..n];
+    let b_e12 = &b_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let a_ = Motor { s: a_s[i], e01: a_e01[i], e20: a_e20[i], e12: a_e12[i] };
+        let b_ = Rotor { s: b_s[i], e12: b_e12[i] };
+        let r = gp_motor_rotor(a_, b_);
+        r_s[i] = r.s;
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// gp_motor_translator_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn gp_motor_translator_soa(a_s: &[f64], a_e01: &[f64], a_e20: &[f64], a_e12: &[f64], b_s: &[f64], b_e01: &[f64], b_e20: &[f64], r_s: &mut [f64], r_e01: &mut [f64], r_e20: &mut [f64], r_e12: &mut [f64]) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e01 = &a_e01[..n];
+    let a_e20 = &a_e20[..n];
+    let a_e12 = &a_e12[..n];
+    let b_s = &b_s[..n];
+    let b_e01 = &b_e01[..n];
+    let b_e20 = &b_e20[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let a_ = Motor { s: a_s[i], e01: a_e01[i], e20: a_e20[i], e12: a_e12[i] };
+        let b_ = Translator { s: b_s[i], e01: b_e01[i], e20: b_e20[i] };
+        let r = gp_motor_translator(a_, b_);
+        r_s[i] = r.s;
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// gp_motor_motor_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 12/8.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn gp_motor_motor_soa(a_s: &[f64], a_e01: &[f64], a_e20: &[f64], a_e12: &[f64], b_s: &[f64], b_e01: &[f64], b_e20: &[f64], b_e12: &[f64], r_s: &mut [f64], r_e01: &mut [f64], r_e20: &mut [f64], r_e12: &mut [f64]) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e01 = &a_e01[..n];
+    let a_e20 = &a_e20[..n];
+    let a_e12 = &a_e12[..n];
+    let b_s = &b_s[..n];
+    let b_e01 = &b_e01[..n];
+    let b_e20 = &b_e20[..n];
+    let b_e12 = &b_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let a_ = Motor { s: a_s[i], e01: a_e01[i], e20: a_e20[i], e12: a_e12[i] };
+        let b_ = Motor { s: b_s[i], e01: b_e01[i], e20: b_e20[i], e12: b_e12[i] };
+        let r = gp_motor_motor(a_, b_);
+        r_s[i] = r.s;
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// motor_on_line_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 11/6.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn motor_on_line_soa(V_s: &[f64], V_e01: &[f64], V_e20: &[f64], V_e12: &[f64], X_e0: &[f64], X_e1: &[f64], X_e2: &[f64], r_e0: &mut [f64], r_e1: &mut [f64], r_e2: &mut [f64]) {
+    let n = r_e0.len();
+    let V_s = &V_s[..n];
+    let V_e01 = &V_e01[..n];
+    let V_e20 = &V_e20[..n];
+    let V_e12 = &V_e12[..n];
+    let X_e0 = &X_e0[..n];
+    let X_e1 = &X_e1[..n];
+    let X_e2 = &X_e2[..n];
+    let r_e1 = &mut r_e1[..n];
+    let r_e2 = &mut r_e2[..n];
+    for i in usize::MIN..n {
+        let V_ = Motor { s: V_s[i], e01: V_e01[i], e20: V_e20[i], e12: V_e12[i] };
+        let X_ = Line { e0: X_e0[i], e1: X_e1[i], e2: X_e2[i] };
+        let r = motor_on_line(V_, X_);
+        r_e0[i] = r.e0;
+        r_e1[i] = r.e1;
+        r_e2[i] = r.e2;
+    }
+}
+/// motor_on_line_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 11/6.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn motor_on_line_batch_soa(V: Motor, X_e0: &[f64], X_e1: &[f64], X_e2: &[f64], r_e0: &mut [f64], r_e1: &mut [f64], r_e2: &mut [f64]) {
+    let n = r_e0.len();
+    let X_e0 = &X_e0[..n];
+    let X_e1 = &X_e1[..n];
+    let X_e2 = &X_e2[..n];
+    let r_e1 = &mut r_e1[..n];
+    let r_e2 = &mut r_e2[..n];
+    for i in usize::MIN..n {
+        let X_ = Line { e0: X_e0[i], e1: X_e1[i], e2: X_e2[i] };
+        let r = motor_on_line(V, X_);
+        r_e0[i] = r.e0;
+        r_e1[i] = r.e1;
+        r_e2[i] = r.e2;
+    }
+}
+/// motor_on_point_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 10/6.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn motor_on_point_soa(V_s: &[f64], V_e01: &[f64], V_e20: &[f64], V_e12: &[f64], X_e01: &[f64], X_e20: &[f64], X_e12: &[f64], r_e01: &mut [f64], r_e20: &mut [f64], r_e12: &mut [f64]) {
+    let n = r_e01.len();
+    let V_s = &V_s[..n];
+    let V_e01 = &V_e01[..n];
+    let V_e20 = &V_e20[..n];
+    let V_e12 = &V_e12[..n];
+    let X_e01 = &X_e01[..n];
+    let X_e20 = &X_e20[..n];
+    let X_e12 = &X_e12[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let V_ = Motor { s: V_s[i], e01: V_e01[i], e20: V_e20[i], e12: V_e12[i] };
+        let X_ = Point { e01: X_e01[i], e20: X_e20[i], e12: X_e12[i] };
+        let r = motor_on_point(V_, X_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// motor_on_point_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 10/6.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn motor_on_point_batch_soa(V: Motor, X_e01: &[f64], X_e20: &[f64], X_e12: &[f64], r_e01: &mut [f64], r_e20: &mut [f64], r_e12: &mut [f64]) {
+    let n = r_e01.len();
+    let X_e01 = &X_e01[..n];
+    let X_e20 = &X_e20[..n];
+    let X_e12 = &X_e12[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let X_ = Point { e01: X_e01[i], e20: X_e20[i], e12: X_e12[i] };
+        let r = motor_on_point(V, X_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// motor_on_direction_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn motor_on_direction_soa(V_s: &[f64], V_e01: &[f64], V_e20: &[f64], V_e12: &[f64], X_e01: &[f64], X_e20: &[f64], r_e01: &mut [f64], r_e20: &mut [f64]) {
+    let n = r_e01.len();
+    let V_s = &V_s[..n];
+    let V_e01 = &V_e01[..n];
+    let V_e20 = &V_e20[..n];
+    let V_e12 = &V_e12[..n];
+    let X_e01 = &X_e01[..n];
+    let X_e20 = &X_e20[..n];
+    let r_e20 = &mut r_e20[..n];
+    for i in usize::MIN..n {
+        let V_ = Motor { s: V_s[i], e01: V_e01[i], e20: V_e20[i], e12: V_e12[i] };
+        let X_ = Direction { e01: X_e01[i], e20: X_e20[i] };
+        let r = motor_on_direction(V_, X_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+    }
+}
+/// motor_on_direction_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn motor_on_direction_batch_soa(V: Motor, X_e01: &[f64], X_e20: &[f64], r_e01: &mut [f64], r_e20: &mut [f64]) {
+    let n = r_e01.len();
+    let X_e01 = &X_e01[..n];
+    let X_e20 = &X_e20[..n];
+    let r_e20 = &mut r_e20[..n];
+    for i in usize::MIN..n {
+        let X_ = Direction { e01: X_e01[i], e20: X_e20[i] };
+        let r = motor_on_direction(V, X_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+    }
+}
+/// rotor_on_line_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn rotor_on_line_soa(V_s: &[f64], V_e12: &[f64], X_e0: &[f64], X_e1: &[f64], X_e2: &[f64], r_e0: &mut [f64], r_e1: &mut [f64], r_e2: &mut [f64]) {
+    let n = r_e0.len();
+    let V_s = &V_s[..n];
+    let V_e12 = &V_e12[..n];
+    let X_e0 = &X_e0[..n];
+    let X_e1 = &X_e1[..n];
+    let X_e2 = &X_e2[..n];
+    let r_e1 = &mut r_e1[..n];
+    let r_e2 = &mut r_e2[..n];
+    for i in usize::MIN..n {
+        let V_ = Rotor { s: V_s[i], e12: V_e12[i] };
+        let X_ = Line { e0: X_e0[i], e1: X_e1[i], e2: X_e2[i] };
+        let r = rotor_on_line(V_, X_);
+        r_e0[i] = r.e0;
+        r_e1[i] = r.e1;
+        r_e2[i] = r.e2;
+    }
+}
+/// rotor_on_line_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn rotor_on_line_batch_soa(V: Rotor, X_e0: &[f64], X_e1: &[f64], X_e2: &[f64], r_e0: &mut [f64], r_e1: &mut [f64], r_e2: &mut [f64]) {
+    let n = r_e0.len();
+    let X_e0 = &X_e0[..n];
+    let X_e1 = &X_e1[..n];
+    let X_e2 = &X_e2[..n];
+    let r_e1 = &mut r_e1[..n];
+    let r_e2 = &mut r_e2[..n];
+    for i in usize::MIN..n {
+        let X_ = Line { e0: X_e0[i], e1: X_e1[i], e2: X_e2[i] };
+        let r = rotor_on_line(V, X_);
+        r_e0[i] = r.e0;
+        r_e1[i] = r.e1;
+        r_e2[i] = r.e2;
+    }
+}
+/// rotor_on_point_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn rotor_on_point_soa(V_s: &[f64], V_e12: &[f64], X_e01: &[f64], X_e20: &[f64], X_e12: &[f64], r_e01: &mut [f64], r_e20: &mut [f64], r_e12: &mut [f64]) {
+    let n = r_e01.len();
+    let V_s = &V_s[..n];
+    let V_e12 = &V_e12[..n];
+    let X_e01 = &X_e01[..n];
+    let X_e20 = &X_e20[..n];
+    let X_e12 = &X_e12[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let V_ = Rotor { s: V_s[i], e12: V_e12[i] };
+        let X_ = Point { e01: X_e01[i], e20: X_e20[i], e12: X_e12[i] };
+        let r = rotor_on_point(V_, X_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// rotor_on_point_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn rotor_on_point_batch_soa(V: Rotor, X_e01: &[f64], X_e20: &[f64], X_e12: &[f64], r_e01: &mut [f64], r_e20: &mut [f64], r_e12: &mut [f64]) {
+    let n = r_e01.len();
+    let X_e01 = &X_e01[..n];
+    let X_e20 = &X_e20[..n];
+    let X_e12 = &X_e12[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let X_ = Point { e01: X_e01[i], e20: X_e20[i], e12: X_e12[i] };
+        let r = rotor_on_point(V, X_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// rotor_on_direction_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn rotor_on_direction_soa(V_s: &[f64], V_e12: &[f64], X_e01: &[f64], X_e20: &[f64], r_e01: &mut [f64], r_e20: &mut [f64]) {
+    let n = r_e01.len();
+    let V_s = &V_s[..n];
+    let V_e12 = &V_e12[..n];
+    let X_e01 = &X_e01[..n];
+    let X_e20 = &X_e20[..n];
+    let r_e20 = &mut r_e20[..n];
+    for i in usize::MIN..n {
+        let V_ = Rotor { s: V_s[i], e12: V_e12[i] };
+        let X_ = Direction { e01: X_e01[i], e20: X_e20[i] };
+        let r = rotor_on_direction(V_, X_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+    }
+}
+/// rotor_on_direction_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn rotor_on_direction_batch_soa(V: Rotor, X_e01: &[f64], X_e20: &[f64], r_e01: &mut [f64], r_e20: &mut [f64]) {
+    let n = r_e01.len();
+    let X_e01 = &X_e01[..n];
+    let X_e20 = &X_e20[..n];
+    let r_e20 = &mut r_e20[..n];
+    for i in usize::MIN..n {
+        let X_ = Direction { e01: X_e01[i], e20: X_e20[i] };
+        let r = rotor_on_direction(V, X_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+    }
+}
+/// translator_on_line_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 4/2.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn translator_on_line_soa(V_s: &[f64], V_e01: &[f64], V_e20: &[f64], X_e0: &[f64], X_e1: &[f64], X_e2: &[f64], r_e0: &mut [f64], r_e1: &mut [f64], r_e2: &mut [f64]) {
+    let n = r_e0.len();
+    let V_s = &V_s[..n];
+    let V_e01 = &V_e01[..n];
+    let V_e20 = &V_e20[..n];
+    let X_e0 = &X_e0[..n];
+    let X_e1 = &X_e1[..n];
+    let X_e2 = &X_e2[..n];
+    let r_e1 = &mut r_e1[..n];
+    let r_e2 = &mut r_e2[..n];
+    for i in usize::MIN..n {
+        let V_ = Translator { s: V_s[i], e01: V_e01[i], e20: V_e20[i] };
+        let X_ = Line { e0: X_e0[i], e1: X_e1[i], e2: X_e2[i] };
+        let r = translator_on_line(V_, X_);
+        r_e0[i] = r.e0;
+        r_e1[i] = r.e1;
+        r_e2[i] = r.e2;
+    }
+}
+/// translator_on_line_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 4/2.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn translator_on_line_batch_soa(V: Translator, X_e0: &[f64], X_e1: &[f64], X_e2: &[f64], r_e0: &mut [f64], r_e1: &mut [f64], r_e2: &mut [f64]) {
+    let n = r_e0.len();
+    let X_e0 = &X_e0[..n];
+    let X_e1 = &X_e1[..n];
+    let X_e2 = &X_e2[..n];
+    let r_e1 = &mut r_e1[..n];
+    let r_e2 = &mut r_e2[..n];
+    for i in usize::MIN..n {
+        let X_ = Line { e0: X_e0[i], e1: X_e1[i], e2: X_e2[i] };
+        let r = translator_on_line(V, X_);
+        r_e0[i] = r.e0;
+        r_e1[i] = r.e1;
+        r_e2[i] = r.e2;
+    }
+}
+/// translator_on_point_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 6/2.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn translator_on_point_soa(V_s: &[f64], V_e01: &[f64], V_e20: &[f64], X_e01: &[f64], X_e20: &[f64], X_e12: &[f64], r_e01: &mut [f64], r_e20: &mut [f64], r_e12: &mut [f64]) {
+    let n = r_e01.len();
+    let V_s = &V_s[..n];
+    let V_e01 = &V_e01[..n];
+    let V_e20 = &V_e20[..n];
+    let X_e01 = &X_e01[..n];
+    let X_e20 = &X_e20[..n];
+    let X_e12 = &X_e12[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let V_ = Translator { s: V_s[i], e01: V_e01[i], e20: V_e20[i] };
+        let X_ = Point { e01: X_e01[i], e20: X_e20[i], e12: X_e12[i] };
+        let r = translator_on_point(V_, X_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// translator_on_point_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 6/2.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn translator_on_point_batch_soa(V: Translator, X_e01: &[f64], X_e20: &[f64], X_e12: &[f64], r_e01: &mut [f64], r_e20: &mut [f64], r_e12: &mut [f64]) {
+    let n = r_e01.len();
+    let X_e01 = &X_e01[..n];
+    let X_e20 = &X_e20[..n];
+    let X_e12 = &X_e12[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let X_ = Point { e01: X_e01[i], e20: X_e20[i], e12: X_e12[i] };
+        let r = translator_on_point(V, X_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// translator_on_direction_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 0/0.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn translator_on_direction_soa(V_s: &[f64], V_e01: &[f64], V_e20: &[f64], X_e01: &[f64], X_e20: &[f64], r_e01: &mut [f64], r_e20: &mut [f64]) {
+    let n = r_e01.len();
+    let V_s = &V_s[..n];
+    let V_e01 = &V_e01[..n];
+    let V_e20 = &V_e20[..n];
+    let X_e01 = &X_e01[..n];
+    let X_e20 = &X_e20[..n];
+    let r_e20 = &mut r_e20[..n];
+    for i in usize::MIN..n {
+        let V_ = Translator { s: V_s[i], e01: V_e01[i], e20: V_e20[i] };
+        let X_ = Direction { e01: X_e01[i], e20: X_e20[i] };
+        let r = translator_on_direction(V_, X_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+    }
+}
+/// translator_on_direction_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 0/0.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn translator_on_direction_batch_soa(V: Translator, X_e01: &[f64], X_e20: &[f64], r_e01: &mut [f64], r_e20: &mut [f64]) {
+    let n = r_e01.len();
+    let X_e01 = &X_e01[..n];
+    let X_e20 = &X_e20[..n];
+    let r_e20 = &mut r_e20[..n];
+    for i in usize::MIN..n {
+        let X_ = Direction { e01: X_e01[i], e20: X_e20[i] };
+        let r = translator_on_direction(V, X_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+    }
+}

@@ -2055,3 +2055,1033 @@ pub fn motor_on_unit_point_batch(M: Motor, P: &[Point], out: &mut [Point]) -> ()
         *o = motor_on_unit_point_apply(S, *p_i);
     }
 }
+/// motor_on_unit_point_soa: M >> P over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 21/18;
+/// not stored: e123 = 1.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn motor_on_unit_point_soa(M_s: &[f64], M_e23: &[f64], M_e31: &[f64], M_e12: &[f64], M_e01: &[f64], M_e02: &[f64], M_e03: &[f64], M_e0123: &[f64], P_e032: &[f64], P_e013: &[f64], P_e021: &[f64], r_e032: &mut [f64], r_e013: &mut [f64], r_e021: &mut [f64]) {
+    let n = r_e032.len();
+    let M_s = &M_s[..n];
+    let M_e23 = &M_e23[..n];
+    let M_e31 = &M_e31[..n];
+    let M_e12 = &M_e12[..n];
+    let M_e01 = &M_e01[..n];
+    let M_e02 = &M_e02[..n];
+    let M_e03 = &M_e03[..n];
+    let M_e0123 = &M_e0123[..n];
+    let P_e032 = &P_e032[..n];
+    let P_e013 = &P_e013[..n];
+    let P_e021 = &P_e021[..n];
+    let r_e013 = &mut r_e013[..n];
+    let r_e021 = &mut r_e021[..n];
+    for i in usize::MIN..n {
+        let M_ = Motor { s: M_s[i], e23: M_e23[i], e31: M_e31[i], e12: M_e12[i], e01: M_e01[i], e02: M_e02[i], e03: M_e03[i], e0123: M_e0123[i] };
+        let P_ = Point { e123: 1.0_f64, e032: P_e032[i], e013: P_e013[i], e021: P_e021[i] };
+        let r = motor_on_unit_point(M_, P_);
+        r_e032[i] = r.e032;
+        r_e013[i] = r.e013;
+        r_e021[i] = r.e021;
+    }
+}
+/// motor_on_unit_point_batch_soa: M >> P over arrays of fields, M on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 9/9;
+/// not stored: e123 = 1.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn motor_on_unit_point_batch_soa(M: Motor, P_e032: &[f64], P_e013: &[f64], P_e021: &[f64], r_e032: &mut [f64], r_e013: &mut [f64], r_e021: &mut [f64]) {
+    let n = r_e032.len();
+    let P_e032 = &P_e032[..n];
+    let P_e013 = &P_e013[..n];
+    let P_e021 = &P_e021[..n];
+    let r_e013 = &mut r_e013[..n];
+    let r_e021 = &mut r_e021[..n];
+    let S = motor_on_unit_point_setup(M);
+    for i in usize::MIN..n {
+        let P_ = Point { e123: 1.0_f64, e032: P_e032[i], e013: P_e013[i], e021: P_e021[i] };
+        let r = motor_on_unit_point_apply(S, P_);
+        r_e032[i] = r.e032;
+        r_e013[i] = r.e013;
+        r_e021[i] = r.e021;
+    }
+}
+/// gp_rotor_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 16/12.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn gp_rotor_rotor_soa(a_s: &[f64], a_e23: &[f64], a_e31: &[f64], a_e12: &[f64], b_s: &[f64], b_e23: &[f64], b_e31: &[f64], b_e12: &[f64], r_s: &mut [f64], r_e23: &mut [f64], r_e31: &mut [f64], r_e12: &mut [f64]) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e23 = &a_e23[..n];
+    let a_e31 = &a_e31[..n];
+    let a_e12 = &a_e12[..n];
+    let b_s = &b_s[..n];
+    let b_e23 = &b_e23[..n];
+    let b_e31 = &b_e31[..n];
+    let b_e12 = &b_e12[..n];
+    let r_e23 = &mut r_e23[..n];
+    let r_e31 = &mut r_e31[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let a_ = Rotor { s: a_s[i], e23: a_e23[i], e31: a_e31[i], e12: a_e12[i] };
+        let b_ = Rotor { s: b_s[i], e23: b_e23[i], e31: b_e31[i], e12: b_e12[i] };
+        let r = gp_rotor_rotor(a_, b_);
+        r_s[i] = r.s;
+        r_e23[i] = r.e23;
+        r_e31[i] = r.e31;
+        r_e12[i] = r.e12;
+    }
+}
+/// gp_rotor_translator_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 16/8.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn gp_rotor_translator_soa(a_s: &[f64], a_e23: &[f64], a_e31: &[f64], a_e12: &[f64], b_s: &[f64], b_e01: &[f64], b_e02: &[f64], b_e03: &[f64], r_s: &mut [f64], r_e23: &mut [f64], r_e31: &mut [f64], r_e12: &mut [f64], r_e01: &mut [f64], r_e02: &mut [f64], r_e03: &mut [f64], r_e0123: &mut [f64]) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e23 = &a_e23[..n];
+    let a_e31 = &a_e31[..n];
+    let a_e12 = &a_e12[..n];
+    let b_s = &b_s[..n];
+    let b_e01 = &b_e01[..n];
+    let b_e02 = &b_e02[..n];
+    let b_e03 = &b_e03[..n];
+    let r_e23 = &mut r_e23[..n];
+    let r_e31 = &mut r_e31[..n];
+    let r_e12 = &mut r_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e02 = &mut r_e02[..n];
+    let r_e03 = &mut r_e03[..n];
+    let r_e0123 = &mut r_e0123[..n];
+    for i in usize::MIN..n {
+        let a_ = Rotor { s: a_s[i], e23: a_e23[i], e31: a_e31[i], e12: a_e12[i] };
+        let b_ = Translator { s: b_s[i], e01: b_e01[i], e02: b_e02[i], e03: b_e03[i] };
+        let r = gp_rotor_translator(a_, b_);
+        r_s[i] = r.s;
+        r_e23[i] = r.e23;
+        r_e31[i] = r.e31;
+        r_e12[i] = r.e12;
+        r_e01[i] = r.e01;
+        r_e02[i] = r.e02;
+        r_e03[i] = r.e03;
+        r_e0123[i] = r.e0123;
+    }
+}
+/// gp_rotor_motor_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 32/24.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn gp_rotor_motor_soa(a_s: &[f64], a_e23: &[f64], a_e31: &[f64], a_e12: &[f64], b_s: &[f64], b_e23: &[f64], b_e31: &[f64], b_e12: &[f64], b_e01: &[f64], b_e02: &[f64], b_e03: &[f64], b_e0123: &[f64], r_s: &mut [f64], r_e23: &mut [f64], r_e31: &mut [f64], r_e12: &mut [f64], r_e01: &mut [f64], r_e02: &mut [f64], r_e03: &mut [f64], r_e0123: &mut [f64]) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e23 = &a_e23[..n];
+    let a_e31 = &a_e31[..n];
+    let a_e12 = &a_e12[..n];
+    let b_s = &b_s[..n];
+    let b_e23 = &b_e23[..n];
+    let b_e31 = &b_e31[..n];
+    let b_e12 = &b_e12[..n];
+    let b_e01 = &b_e01[..n];
+    let b_e02 = &b_e02[..n];
+    let b_e03 = &b_e03[..n];
+    let b_e0123 = &b_e0123[..n];
+    let r_e23 = &mut r_e23[..n];
+    let r_e31 = &mut r_e31[..n];
+    let r_e12 = &mut r_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e02 = &mut r_e02[..n];
+    let r_e03 = &mut r_e03[..n];
+    let r_e0123 = &mut r_e0123[..n];
+    for i in usize::MIN..n {
+        let a_ = Rotor { s: a_s[i], e23: a_e23[i], e31: a_e31[i], e12: a_e12[i] };
+        let b_ = Motor { s: b_s[i], e23: b_e23[i], e31: b_e31[i], e12: b_e12[i], e01: b_e01[i], e02: b_e02[i], e03: b_e03[i], e0123: b_e0123[i] };
+        let r = gp_rotor_motor(a_, b_);
+        r_s[i] = r.s;
+        r_e23[i] = r.e23;
+        r_e31[i] = r.e31;
+        r_e12[i] = r.e12;
+        r_e01[i] = r.e01;
+        r_e02[i] = r.e02;
+        r_e03[i] = r.e03;
+        r_e0123[i] = r.e0123;
+    }
+}
+/// gp_translator_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 16/8.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn gp_translator_rotor_soa(a_s: &[f64], a_e01: &[f64], a_e02: &[f64], a_e03: &[f64], b_s: &[f64], b_e23: &[f64], b_e31: &[f64], b_e12: &[f64], r_s: &mut [f64], r_e23: &mut [f64], r_e31: &mut [f64], r_e12: &mut [f64], r_e01: &mut [f64], r_e02: &mut [f64], r_e03: &mut [f64], r_e0123: &mut [f64]) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e01 = &a_e01[..n];
+    let a_e02 = &a_e02[..n];
+    let a_e03 = &a_e03[..n];
+    let b_s = &b_s[..n];
+    let b_e23 = &b_e23[..n];
+    let b_e31 = &b_e31[..n];
+    let b_e12 = &b_e12[..n];
+    let r_e23 = &mut r_e23[..n];
+    let r_e31 = &mut r_e31[..n];
+    let r_e12 = &mut r_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e02 = &mut r_e02[..n];
+    let r_e03 = &mut r_e03[..n];
+    let r_e0123 = &mut r_e0123[..n];
+    for i in usize::MIN..n {
+        let a_ = Translator { s: a_s[i], e01: a_e01[i], e02: a_e02[i], e03: a_e03[i] };
+        let b_ = Rotor { s: b_s[i], e23: b_e23[i], e31: b_e31[i], e12: b_e12[i] };
+        let r = gp_translator_rotor(a_, b_);
+        r_s[i] = r.s;
+        r_e23[i] = r.e23;
+        r_e31[i] = r.e31;
+        r_e12[i] = r.e12;
+        r_e01[i] = r.e01;
+        r_e02[i] = r.e02;
+        r_e03[i] = r.e03;
+        r_e0123[i] = r.e0123;
+    }
+}
+/// gp_translator_translator_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 7/3.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn gp_translator_translator_soa(a_s: &[f64], a_e01: &[f64], a_e02: &[f64], a_e03: &[f64], b_s: &[f64], b_e01: &[f64], b_e02: &[f64], b_e03: &[f64], r_s: &mut [f64], r_e01: &mut [f64], r_e02: &mut [f64], r_e03: &mut [f64]) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e01 = &a_e01[..n];
+    let a_e02 = &a_e02[..n];
+    let a_e03 = &a_e03[..n];
+    let b_s = &b_s[..n];
+    let b_e01 = &b_e01[..n];
+    let b_e02 = &b_e02[..n];
+    let b_e03 = &b_e03[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e02 = &mut r_e02[..n];
+    let r_e03 = &mut r_e03[..n];
+    for i in usize::MIN..n {
+        let a_ = Translator { s: a_s[i], e01: a_e01[i], e02: a_e02[i], e03: a_e03[i] };
+        let b_ = Translator { s: b_s[i], e01: b_e01[i], e02: b_e02[i], e03: b_e03[i] };
+        let r = gp_translator_translator(a_, b_);
+        r_s[i] = r.s;
+        r_e01[i] = r.e01;
+        r_e02[i] = r.e02;
+        r_e03[i] = r.e03;
+    }
+}
+/// gp_translator_motor_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 20/12.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn gp_translator_motor_soa(a_s: &[f64], a_e01: &[f64], a_e02: &[f64], a_e03: &[f64], b_s: &[f64], b_e23: &[f64], b_e31: &[f64], b_e12: &[f64], b_e01: &[f64], b_e02: &[f64], b_e03: &[f64], b_e0123: &[f64], r_s: &mut [f64], r_e23: &mut [f64], r_e31: &mut [f64], r_e12: &mut [f64], r_e01: &mut [f64], r_e02: &mut [f64], r_e03: &mut [f64], r_e0123: &mut [f64]) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e01 = &a_e01[..n];
+    let a_e02 = &a_e02[..n];
+    let a_e03 = &a_e03[..n];
+    let b_s = &b_s[..n];
+    let b_e23 = &b_e23[..n];
+    let b_e31 = &b_e31[..n];
+    let b_e12 = &b_e12[..n];
+    let b_e01 = &b_e01[..n];
+    let b_e02 = &b_e02[..n];
+    let b_e03 = &b_e03[..n];
+    let b_e0123 = &b_e0123[..n];
+    let r_e23 = &mut r_e23[..n];
+    let r_e31 = &mut r_e31[..n];
+    let r_e12 = &mut r_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e02 = &mut r_e02[..n];
+    let r_e03 = &mut r_e03[..n];
+    let r_e0123 = &mut r_e0123[..n];
+    for i in usize::MIN..n {
+        let a_ = Translator { s: a_s[i], e01: a_e01[i], e02: a_e02[i], e03: a_e03[i] };
+        let b_ = Motor { s: b_s[i], e23: b_e23[i], e31: b_e31[i], e12: b_e12[i], e01: b_e01[i], e02: b_e02[i], e03: b_e03[i], e0123: b_e0123[i] };
+        let r = gp_translator_motor(a_, b_);
+        r_s[i] = r.s;
+        r_e23[i] = r.e23;
+        r_e31[i] = r.e31;
+        r_e12[i] = r.e12;
+        r_e01[i] = r.e01;
+        r_e02[i] = r.e02;
+        r_e03[i] = r.e03;
+        r_e0123[i] = r.e0123;
+    }
+}
+/// gp_motor_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 32/24.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn gp_motor_rotor_soa(a_s: &[f64], a_e23: &[f64], a_e31: &[f64], a_e12: &[f64], a_e01: &[f64], a_e02: &[f64], a_e03: &[f64], a_e0123: &[f64], b_s: &[f64], b_e23: &[f64], b_e31: &[f64], b_e12: &[f64], r_s: &mut [f64], r_e23: &mut [f64], r_e31: &mut [f64], r_e12: &mut [f64], r_e01: &mut [f64], r_e02: &mut [f64], r_e03: &mut [f64], r_e0123: &mut [f64]) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e23 = &a_e23[..n];
+    let a_e31 = &a_e31[..n];
+    let a_e12 = &a_e12[..n];
+    let a_e01 = &a_e01[..n];
+    let a_e02 = &a_e02[..n];
+    let a_e03 = &a_e03[..n];
+    let a_e0123 = &a_e0123[..n];
+    let b_s = &b_s[..n];
+    let b_e23 = &b_e23[..n];
+    let b_e31 = &b_e31[..n];
+    let b_e12 = &b_e12[..n];
+    let r_e23 = &mut r_e23[..n];
+    let r_e31 = &mut r_e31[..n];
+    let r_e12 = &mut r_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e02 = &mut r_e02[..n];
+    let r_e03 = &mut r_e03[..n];
+    let r_e0123 = &mut r_e0123[..n];
+    for i in usize::MIN..n {
+        let a_ = Motor { s: a_s[i], e23: a_e23[i], e31: a_e31[i], e12: a_e12[i], e01: a_e01[i], e02: a_e02[i], e03: a_e03[i], e0123: a_e0123[i] };
+        let b_ = Rotor { s: b_s[i], e23: b_e23[i], e31: b_e31[i], e12: b_e12[i] };
+        let r = gp_motor_rotor(a_, b_);
+        r_s[i] = r.s;
+        r_e23[i] = r.e23;
+        r_e31[i] = r.e31;
+        r_e12[i] = r.e12;
+        r_e01[i] = r.e01;
+        r_e02[i] = r.e02;
+        r_e03[i] = r.e03;
+        r_e0123[i] = r.e0123;
+    }
+}
+/// gp_motor_translator_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 20/12.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn gp_motor_translator_soa(a_s: &[f64], a_e23: &[f64], a_e31: &[f64], a_e12: &[f64], a_e01: &[f64], a_e02: &[f64], a_e03: &[f64], a_e0123: &[f64], b_s: &[f64], b_e01: &[f64], b_e02: &[f64], b_e03: &[f64], r_s: &mut [f64], r_e23: &mut [f64], r_e31: &mut [f64], r_e12: &mut [f64], r_e01: &mut [f64], r_e02: &mut [f64], r_e03: &mut [f64], r_e0123: &mut [f64]) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e23 = &a_e23[..n];
+    let a_e31 = &a_e31[..n];
+    let a_e12 = &a_e12[..n];
+    let a_e01 = &a_e01[..n];
+    let a_e02 = &a_e02[..n];
+    let a_e03 = &a_e03[..n];
+    let a_e0123 = &a_e0123[..n];
+    let b_s = &b_s[..n];
+    let b_e01 = &b_e01[..n];
+    let b_e02 = &b_e02[..n];
+    let b_e03 = &b_e03[..n];
+    let r_e23 = &mut r_e23[..n];
+    let r_e31 = &mut r_e31[..n];
+    let r_e12 = &mut r_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e02 = &mut r_e02[..n];
+    let r_e03 = &mut r_e03[..n];
+    let r_e0123 = &mut r_e0123[..n];
+    for i in usize::MIN..n {
+        let a_ = Motor { s: a_s[i], e23: a_e23[i], e31: a_e31[i], e12: a_e12[i], e01: a_e01[i], e02: a_e02[i], e03: a_e03[i], e0123: a_e0123[i] };
+        let b_ = Translator { s: b_s[i], e01: b_e01[i], e02: b_e02[i], e03: b_e03[i] };
+        let r = gp_motor_translator(a_, b_);
+        r_s[i] = r.s;
+        r_e23[i] = r.e23;
+        r_e31[i] = r.e31;
+        r_e12[i] = r.e12;
+        r_e01[i] = r.e01;
+        r_e02[i] = r.e02;
+        r_e03[i] = r.e03;
+        r_e0123[i] = r.e0123;
+    }
+}
+/// gp_motor_motor_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 48/40.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn gp_motor_motor_soa(a_s: &[f64], a_e23: &[f64], a_e31: &[f64], a_e12: &[f64], a_e01: &[f64], a_e02: &[f64], a_e03: &[f64], a_e0123: &[f64], b_s: &[f64], b_e23: &[f64], b_e31: &[f64], b_e12: &[f64], b_e01: &[f64], b_e02: &[f64], b_e03: &[f64], b_e0123: &[f64], r_s: &mut [f64], r_e23: &mut [f64], r_e31: &mut [f64], r_e12: &mut [f64], r_e01: &mut [f64], r_e02: &mut [f64], r_e03: &mut [f64], r_e0123: &mut [f64]) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e23 = &a_e23[..n];
+    let a_e31 = &a_e31[..n];
+    let a_e12 = &a_e12[..n];
+    let a_e01 = &a_e01[..n];
+    let a_e02 = &a_e02[..n];
+    let a_e03 = &a_e03[..n];
+    let a_e0123 = &a_e0123[..n];
+    let b_s = &b_s[..n];
+    let b_e23 = &b_e23[..n];
+    let b_e31 = &b_e31[..n];
+    let b_e12 = &b_e12[..n];
+    let b_e01 = &b_e01[..n];
+    let b_e02 = &b_e02[..n];
+    let b_e03 = &b_e03[..n];
+    let b_e0123 = &b_e0123[..n];
+    let r_e23 = &mut r_e23[..n];
+    let r_e31 = &mut r_e31[..n];
+    let r_e12 = &mut r_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e02 = &mut r_e02[..n];
+    let r_e03 = &mut r_e03[..n];
+    let r_e0123 = &mut r_e0123[..n];
+    for i in usize::MIN..n {
+        let a_ = Motor { s: a_s[i], e23: a_e23[i], e31: a_e31[i], e12: a_e12[i], e01: a_e01[i], e02: a_e02[i], e03: a_e03[i], e0123: a_e0123[i] };
+        let b_ = Motor { s: b_s[i], e23: b_e23[i], e31: b_e31[i], e12: b_e12[i], e01: b_e01[i], e02: b_e02[i], e03: b_e03[i], e0123: b_e0123[i] };
+        let r = gp_motor_motor(a_, b_);
+        r_s[i] = r.s;
+        r_e23[i] = r.e23;
+        r_e31[i] = r.e31;
+        r_e12[i] = r.e12;
+        r_e01[i] = r.e01;
+        r_e02[i] = r.e02;
+        r_e03[i] = r.e03;
+        r_e0123[i] = r.e0123;
+    }
+}
+/// motor_on_plane_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 26/18.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn motor_on_plane_soa(V_s: &[f64], V_e23: &[f64], V_e31: &[f64], V_e12: &[f64], V_e01: &[f64], V_e02: &[f64], V_e03: &[f64], V_e0123: &[f64], X_e0: &[f64], X_e1: &[f64], X_e2: &[f64], X_e3: &[f64], r_e0: &mut [f64], r_e1: &mut [f64], r_e2: &mut [f64], r_e3: &mut [f64]) {
+    let n = r_e0.len();
+    let V_s = &V_s[..n];
+    let V_e23 = &V_e23[..n];
+    let V_e31 = &V_e31[..n];
+    let V_e12 = &V_e12[..n];
+    let V_e01 = &V_e01[..n];
+    let V_e02 = &V_e02[..n];
+    let V_e03 = &V_e03[..n];
+    let V_e0123 = &V_e0123[..n];
+    let X_e0 = &X_e0[..n];
+    let X_e1 = &X_e1[..n];
+    let X_e2 = &X_e2[..n];
+    let X_e3 = &X_e3[..n];
+    let r_e1 = &mut r_e1[..n];
+    let r_e2 = &mut r_e2[..n];
+    let r_e3 = &mut r_e3[..n];
+    for i in usize::MIN..n {
+        let V_ = Motor { s: V_s[i], e23: V_e23[i], e31: V_e31[i], e12: V_e12[i], e01: V_e01[i], e02: V_e02[i], e03: V_e03[i], e0123: V_e0123[i] };
+        let X_ = Plane { e0: X_e0[i], e1: X_e1[i], e2: X_e2[i], e3: X_e3[i] };
+        let r = motor_on_plane(V_, X_);
+        r_e0[i] = r.e0;
+        r_e1[i] = r.e1;
+        r_e2[i] = r.e2;
+        r_e3[i] = r.e3;
+    }
+}
+/// motor_on_plane_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 26/18.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn motor_on_plane_batch_soa(V: Motor, X_e0: &[f64], X_e1: &[f64], X_e2: &[f64], X_e3: &[f64], r_e0: &mut [f64], r_e1: &mut [f64], r_e2: &mut [f64], r_e3: &mut [f64]) {
+    let n = r_e0.len();
+    let X_e0 = &X_e0[..n];
+    let X_e1 = &X_e1[..n];
+    let X_e2 = &X_e2[..n];
+    let X_e3 = &X_e3[..n];
+    let r_e1 = &mut r_e1[..n];
+    let r_e2 = &mut r_e2[..n];
+    let r_e3 = &mut r_e3[..n];
+    for i in usize::MIN..n {
+        let X_ = Plane { e0: X_e0[i], e1: X_e1[i], e2: X_e2[i], e3: X_e3[i] };
+        let r = motor_on_plane(V, X_);
+        r_e0[i] = r.e0;
+        r_e1[i] = r.e1;
+        r_e2[i] = r.e2;
+        r_e3[i] = r.e3;
+    }
+}
+/// motor_on_line_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 51/39.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn motor_on_line_soa(V_s: &[f64], V_e23: &[f64], V_e31: &[f64], V_e12: &[f64], V_e01: &[f64], V_e02: &[f64], V_e03: &[f64], V_e0123: &[f64], X_e23: &[f64], X_e31: &[f64], X_e12: &[f64], X_e01: &[f64], X_e02: &[f64], X_e03: &[f64], r_e23: &mut [f64], r_e31: &mut [f64], r_e12: &mut [f64], r_e01: &mut [f64], r_e02: &mut [f64], r_e03: &mut [f64]) {
+    let n = r_e23.len();
+    let V_s = &V_s[..n];
+    let V_e23 = &V_e23[..n];
+    let V_e31 = &V_e31[..n];
+    let V_e12 = &V_e12[..n];
+    let V_e01 = &V_e01[..n];
+    let V_e02 = &V_e02[..n];
+    let V_e03 = &V_e03[..n];
+    let V_e0123 = &V_e0123[..n];
+    let X_e23 = &X_e23[..n];
+    let X_e31 = &X_e31[..n];
+    let X_e12 = &X_e12[..n];
+    let X_e01 = &X_e01[..n];
+    let X_e02 = &X_e02[..n];
+    let X_e03 = &X_e03[..n];
+    let r_e31 = &mut r_e31[..n];
+    let r_e12 = &mut r_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e02 = &mut r_e02[..n];
+    let r_e03 = &mut r_e03[..n];
+    for i in usize::MIN..n {
+        let V_ = Motor { s: V_s[i], e23: V_e23[i], e31: V_e31[i], e12: V_e12[i], e01: V_e01[i], e02: V_e02[i], e03: V_e03[i], e0123: V_e0123[i] };
+        let X_ = Line { e23: X_e23[i], e31: X_e31[i], e12: X_e12[i], e01: X_e01[i], e02: X_e02[i], e03: X_e03[i] };
+        let r = motor_on_line(V_, X_);
+        r_e23[i] = r.e23;
+        r_e31[i] = r.e31;
+        r_e12[i] = r.e12;
+        r_e01[i] = r.e01;
+        r_e02[i] = r.e02;
+        r_e03[i] = r.e03;
+    }
+}
+/// motor_on_line_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 51/39.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn motor_on_line_batch_soa(V: Motor, X_e23: &[f64], X_e31: &[f64], X_e12: &[f64], X_e01: &[f64], X_e02: &[f64], X_e03: &[f64], r_e23: &mut [f64], r_e31: &mut [f64], r_e12: &mut [f64], r_e01: &mut [f64], r_e02: &mut [f64], r_e03: &mut [f64]) {
+    let n = r_e23.len();
+    let X_e23 = &X_e23[..n];
+    let X_e31 = &X_e31[..n];
+    let X_e12 = &X_e12[..n];
+    let X_e01 = &X_e01[..n];
+    let X_e02 = &X_e02[..n];
+    let X_e03 = &X_e03[..n];
+    let r_e31 = &mut r_e31[..n];
+    let r_e12 = &mut r_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e02 = &mut r_e02[..n];
+    let r_e03 = &mut r_e03[..n];
+    for i in usize::MIN..n {
+        let X_ = Line { e23: X_e23[i], e31: X_e31[i], e12: X_e12[i], e01: X_e01[i], e02: X_e02[i], e03: X_e03[i] };
+        let r = motor_on_line(V, X_);
+        r_e23[i] = r.e23;
+        r_e31[i] = r.e31;
+        r_e12[i] = r.e12;
+        r_e01[i] = r.e01;
+        r_e02[i] = r.e02;
+        r_e03[i] = r.e03;
+    }
+}
+/// motor_on_point_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 25/18.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn motor_on_point_soa(V_s: &[f64], V_e23: &[f64], V_e31: &[f64], V_e12: &[f64], V_e01: &[f64], V_e02: &[f64], V_e03: &[f64], V_e0123: &[f64], X_e123: &[f64], X_e032: &[f64], X_e013: &[f64], X_e021: &[f64], r_e123: &mut [f64], r_e032: &mut [f64], r_e013: &mut [f64], r_e021: &mut [f64]) {
+    let n = r_e123.len();
+    let V_s = &V_s[..n];
+    let V_e23 = &V_e23[..n];
+    let V_e31 = &V_e31[..n];
+    let V_e12 = &V_e12[..n];
+    let V_e01 = &V_e01[..n];
+    let V_e02 = &V_e02[..n];
+    let V_e03 = &V_e03[..n];
+    let V_e0123 = &V_e0123[..n];
+    let X_e123 = &X_e123[..n];
+    let X_e032 = &X_e032[..n];
+    let X_e013 = &X_e013[..n];
+    let X_e021 = &X_e021[..n];
+    let r_e032 = &mut r_e032[..n];
+    let r_e013 = &mut r_e013[..n];
+    let r_e021 = &mut r_e021[..n];
+    for i in usize::MIN..n {
+        let V_ = Motor { s: V_s[i], e23: V_e23[i], e31: V_e31[i], e12: V_e12[i], e01: V_e01[i], e02: V_e02[i], e03: V_e03[i], e0123: V_e0123[i] };
+        let X_ = Point { e123: X_e123[i], e032: X_e032[i], e013: X_e013[i], e021: X_e021[i] };
+        let r = motor_on_point(V_, X_);
+        r_e123[i] = r.e123;
+        r_e032[i] = r.e032;
+        r_e013[i] = r.e013;
+        r_e021[i] = r.e021;
+    }
+}
+/// motor_on_point_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 25/18.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn motor_on_point_batch_soa(V: Motor, X_e123: &[f64], X_e032: &[f64], X_e013: &[f64], X_e021: &[f64], r_e123: &mut [f64], r_e032: &mut [f64], r_e013: &mut [f64], r_e021: &mut [f64]) {
+    let n = r_e123.len();
+    let X_e123 = &X_e123[..n];
+    let X_e032 = &X_e032[..n];
+    let X_e013 = &X_e013[..n];
+    let X_e021 = &X_e021[..n];
+    let r_e032 = &mut r_e032[..n];
+    let r_e013 = &mut r_e013[..n];
+    let r_e021 = &mut r_e021[..n];
+    for i in usize::MIN..n {
+        let X_ = Point { e123: X_e123[i], e032: X_e032[i], e013: X_e013[i], e021: X_e021[i] };
+        let r = motor_on_point(V, X_);
+        r_e123[i] = r.e123;
+        r_e032[i] = r.e032;
+        r_e013[i] = r.e013;
+        r_e021[i] = r.e021;
+    }
+}
+/// motor_on_direction_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 18/12.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn motor_on_direction_soa(V_s: &[f64], V_e23: &[f64], V_e31: &[f64], V_e12: &[f64], V_e01: &[f64], V_e02: &[f64], V_e03: &[f64], V_e0123: &[f64], X_e032: &[f64], X_e013: &[f64], X_e021: &[f64], r_e032: &mut [f64], r_e013: &mut [f64], r_e021: &mut [f64]) {
+    let n = r_e032.len();
+    let V_s = &V_s[..n];
+    let V_e23 = &V_e23[..n];
+    let V_e31 = &V_e31[..n];
+    let V_e12 = &V_e12[..n];
+    let V_e01 = &V_e01[..n];
+    let V_e02 = &V_e02[..n];
+    let V_e03 = &V_e03[..n];
+    let V_e0123 = &V_e0123[..n];
+    let X_e032 = &X_e032[..n];
+    let X_e013 = &X_e013[..n];
+    let X_e021 = &X_e021[..n];
+    let r_e013 = &mut r_e013[..n];
+    let r_e021 = &mut r_e021[..n];
+    for i in usize::MIN..n {
+        let V_ = Motor { s: V_s[i], e23: V_e23[i], e31: V_e31[i], e12: V_e12[i], e01: V_e01[i], e02: V_e02[i], e03: V_e03[i], e0123: V_e0123[i] };
+        let X_ = Direction { e032: X_e032[i], e013: X_e013[i], e021: X_e021[i] };
+        let r = motor_on_direction(V_, X_);
+        r_e032[i] = r.e032;
+        r_e013[i] = r.e013;
+        r_e021[i] = r.e021;
+    }
+}
+/// motor_on_direction_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 18/12.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn motor_on_direction_batch_soa(V: Motor, X_e032: &[f64], X_e013: &[f64], X_e021: &[f64], r_e032: &mut [f64], r_e013: &mut [f64], r_e021: &mut [f64]) {
+    let n = r_e032.len();
+    let X_e032 = &X_e032[..n];
+    let X_e013 = &X_e013[..n];
+    let X_e021 = &X_e021[..n];
+    let r_e013 = &mut r_e013[..n];
+    let r_e021 = &mut r_e021[..n];
+    for i in usize::MIN..n {
+        let X_ = Direction { e032: X_e032[i], e013: X_e013[i], e021: X_e021[i] };
+        let r = motor_on_direction(V, X_);
+        r_e032[i] = r.e032;
+        r_e013[i] = r.e013;
+        r_e021[i] = r.e021;
+    }
+}
+/// rotor_on_plane_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 18/12.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn rotor_on_plane_soa(V_s: &[f64], V_e23: &[f64], V_e31: &[f64], V_e12: &[f64], X_e0: &[f64], X_e1: &[f64], X_e2: &[f64], X_e3: &[f64], r_e0: &mut [f64], r_e1: &mut [f64], r_e2: &mut [f64], r_e3: &mut [f64]) {
+    let n = r_e0.len();
+    let V_s = &V_s[..n];
+    let V_e23 = &V_e23[..n];
+    let V_e31 = &V_e31[..n];
+    let V_e12 = &V_e12[..n];
+    let X_e0 = &X_e0[..n];
+    let X_e1 = &X_e1[..n];
+    let X_e2 = &X_e2[..n];
+    let X_e3 = &X_e3[..n];
+    let r_e1 = &mut r_e1[..n];
+    let r_e2 = &mut r_e2[..n];
+    let r_e3 = &mut r_e3[..n];
+    for i in usize::MIN..n {
+        let V_ = Rotor { s: V_s[i], e23: V_e23[i], e31: V_e31[i], e12: V_e12[i] };
+        let X_ = Plane { e0: X_e0[i], e1: X_e1[i], e2: X_e2[i], e3: X_e3[i] };
+        let r = rotor_on_plane(V_, X_);
+        r_e0[i] = r.e0;
+        r_e1[i] = r.e1;
+        r_e2[i] = r.e2;
+        r_e3[i] = r.e3;
+    }
+}
+/// rotor_on_plane_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 18/12.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn rotor_on_plane_batch_soa(V: Rotor, X_e0: &[f64], X_e1: &[f64], X_e2: &[f64], X_e3: &[f64], r_e0: &mut [f64], r_e1: &mut [f64], r_e2: &mut [f64], r_e3: &mut [f64]) {
+    let n = r_e0.len();
+    let X_e0 = &X_e0[..n];
+    let X_e1 = &X_e1[..n];
+    let X_e2 = &X_e2[..n];
+    let X_e3 = &X_e3[..n];
+    let r_e1 = &mut r_e1[..n];
+    let r_e2 = &mut r_e2[..n];
+    let r_e3 = &mut r_e3[..n];
+    for i in usize::MIN..n {
+        let X_ = Plane { e0: X_e0[i], e1: X_e1[i], e2: X_e2[i], e3: X_e3[i] };
+        let r = rotor_on_plane(V, X_);
+        r_e0[i] = r.e0;
+        r_e1[i] = r.e1;
+        r_e2[i] = r.e2;
+        r_e3[i] = r.e3;
+    }
+}
+/// rotor_on_line_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 36/24.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn rotor_on_line_soa(V_s: &[f64], V_e23: &[f64], V_e31: &[f64], V_e12: &[f64], X_e23: &[f64], X_e31: &[f64], X_e12: &[f64], X_e01: &[f64], X_e02: &[f64], X_e03: &[f64], r_e23: &mut [f64], r_e31: &mut [f64], r_e12: &mut [f64], r_e01: &mut [f64], r_e02: &mut [f64], r_e03: &mut [f64]) {
+    let n = r_e23.len();
+    let V_s = &V_s[..n];
+    let V_e23 = &V_e23[..n];
+    let V_e31 = &V_e31[..n];
+    let V_e12 = &V_e12[..n];
+    let X_e23 = &X_e23[..n];
+    let X_e31 = &X_e31[..n];
+    let X_e12 = &X_e12[..n];
+    let X_e01 = &X_e01[..n];
+    let X_e02 = &X_e02[..n];
+    let X_e03 = &X_e03[..n];
+    let r_e31 = &mut r_e31[..n];
+    let r_e12 = &mut r_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e02 = &mut r_e02[..n];
+    let r_e03 = &mut r_e03[..n];
+    for i in usize::MIN..n {
+        let V_ = Rotor { s: V_s[i], e23: V_e23[i], e31: V_e31[i], e12: V_e12[i] };
+        let X_ = Line { e23: X_e23[i], e31: X_e31[i], e12: X_e12[i], e01: X_e01[i], e02: X_e02[i], e03: X_e03[i] };
+        let r = rotor_on_line(V_, X_);
+        r_e23[i] = r.e23;
+        r_e31[i] = r.e31;
+        r_e12[i] = r.e12;
+        r_e01[i] = r.e01;
+        r_e02[i] = r.e02;
+        r_e03[i] = r.e03;
+    }
+}
+/// rotor_on_line_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 36/24.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn rotor_on_line_batch_soa(V: Rotor, X_e23: &[f64], X_e31: &[f64], X_e12: &[f64], X_e01: &[f64], X_e02: &[f64], X_e03: &[f64], r_e23: &mut [f64], r_e31: &mut [f64], r_e12: &mut [f64], r_e01: &mut [f64], r_e02: &mut [f64], r_e03: &mut [f64]) {
+    let n = r_e23.len();
+    let X_e23 = &X_e23[..n];
+    let X_e31 = &X_e31[..n];
+    let X_e12 = &X_e12[..n];
+    let X_e01 = &X_e01[..n];
+    let X_e02 = &X_e02[..n];
+    let X_e03 = &X_e03[..n];
+    let r_e31 = &mut r_e31[..n];
+    let r_e12 = &mut r_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e02 = &mut r_e02[..n];
+    let r_e03 = &mut r_e03[..n];
+    for i in usize::MIN..n {
+        let X_ = Line { e23: X_e23[i], e31: X_e31[i], e12: X_e12[i], e01: X_e01[i], e02: X_e02[i], e03: X_e03[i] };
+        let r = rotor_on_line(V, X_);
+        r_e23[i] = r.e23;
+        r_e31[i] = r.e31;
+        r_e12[i] = r.e12;
+        r_e01[i] = r.e01;
+        r_e02[i] = r.e02;
+        r_e03[i] = r.e03;
+    }
+}
+/// rotor_on_point_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 18/12.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn rotor_on_point_soa(V_s: &[f64], V_e23: &[f64], V_e31: &[f64], V_e12: &[f64], X_e123: &[f64], X_e032: &[f64], X_e013: &[f64], X_e021: &[f64], r_e123: &mut [f64], r_e032: &mut [f64], r_e013: &mut [f64], r_e021: &mut [f64]) {
+    let n = r_e123.len();
+    let V_s = &V_s[..n];
+    let V_e23 = &V_e23[..n];
+    let V_e31 = &V_e31[..n];
+    let V_e12 = &V_e12[..n];
+    let X_e123 = &X_e123[..n];
+    let X_e032 = &X_e032[..n];
+    let X_e013 = &X_e013[..n];
+    let X_e021 = &X_e021[..n];
+    let r_e032 = &mut r_e032[..n];
+    let r_e013 = &mut r_e013[..n];
+    let r_e021 = &mut r_e021[..n];
+    for i in usize::MIN..n {
+        let V_ = Rotor { s: V_s[i], e23: V_e23[i], e31: V_e31[i], e12: V_e12[i] };
+        let X_ = Point { e123: X_e123[i], e032: X_e032[i], e013: X_e013[i], e021: X_e021[i] };
+        let r = rotor_on_point(V_, X_);
+        r_e123[i] = r.e123;
+        r_e032[i] = r.e032;
+        r_e013[i] = r.e013;
+        r_e021[i] = r.e021;
+    }
+}
+/// rotor_on_point_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 18/12.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn rotor_on_point_batch_soa(V: Rotor, X_e123: &[f64], X_e032: &[f64], X_e013: &[f64], X_e021: &[f64], r_e123: &mut [f64], r_e032: &mut [f64], r_e013: &mut [f64], r_e021: &mut [f64]) {
+    let n = r_e123.len();
+    let X_e123 = &X_e123[..n];
+    let X_e032 = &X_e032[..n];
+    let X_e013 = &X_e013[..n];
+    let X_e021 = &X_e021[..n];
+    let r_e032 = &mut r_e032[..n];
+    let r_e013 = &mut r_e013[..n];
+    let r_e021 = &mut r_e021[..n];
+    for i in usize::MIN..n {
+        let X_ = Point { e123: X_e123[i], e032: X_e032[i], e013: X_e013[i], e021: X_e021[i] };
+        let r = rotor_on_point(V, X_);
+        r_e123[i] = r.e123;
+        r_e032[i] = r.e032;
+        r_e013[i] = r.e013;
+        r_e021[i] = r.e021;
+    }
+}
+/// rotor_on_direction_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 18/12.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn rotor_on_direction_soa(V_s: &[f64], V_e23: &[f64], V_e31: &[f64], V_e12: &[f64], X_e032: &[f64], X_e013: &[f64], X_e021: &[f64], r_e032: &mut [f64], r_e013: &mut [f64], r_e021: &mut [f64]) {
+    let n = r_e032.len();
+    let V_s = &V_s[..n];
+    let V_e23 = &V_e23[..n];
+    let V_e31 = &V_e31[..n];
+    let V_e12 = &V_e12[..n];
+    let X_e032 = &X_e032[..n];
+    let X_e013 = &X_e013[..n];
+    let X_e021 = &X_e021[..n];
+    let r_e013 = &mut r_e013[..n];
+    let r_e021 = &mut r_e021[..n];
+    for i in usize::MIN..n {
+        let V_ = Rotor { s: V_s[i], e23: V_e23[i], e31: V_e31[i], e12: V_e12[i] };
+        let X_ = Direction { e032: X_e032[i], e013: X_e013[i], e021: X_e021[i] };
+        let r = rotor_on_direction(V_, X_);
+        r_e032[i] = r.e032;
+        r_e013[i] = r.e013;
+        r_e021[i] = r.e021;
+    }
+}
+/// rotor_on_direction_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 18/12.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn rotor_on_direction_batch_soa(V: Rotor, X_e032: &[f64], X_e013: &[f64], X_e021: &[f64], r_e032: &mut [f64], r_e013: &mut [f64], r_e021: &mut [f64]) {
+    let n = r_e032.len();
+    let X_e032 = &X_e032[..n];
+    let X_e013 = &X_e013[..n];
+    let X_e021 = &X_e021[..n];
+    let r_e013 = &mut r_e013[..n];
+    let r_e021 = &mut r_e021[..n];
+    for i in usize::MIN..n {
+        let X_ = Direction { e032: X_e032[i], e013: X_e013[i], e021: X_e021[i] };
+        let r = rotor_on_direction(V, X_);
+        r_e032[i] = r.e032;
+        r_e013[i] = r.e013;
+        r_e021[i] = r.e021;
+    }
+}
+/// translator_on_plane_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 5/3.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn translator_on_plane_soa(V_s: &[f64], V_e01: &[f64], V_e02: &[f64], V_e03: &[f64], X_e0: &[f64], X_e1: &[f64], X_e2: &[f64], X_e3: &[f64], r_e0: &mut [f64], r_e1: &mut [f64], r_e2: &mut [f64], r_e3: &mut [f64]) {
+    let n = r_e0.len();
+    let V_s = &V_s[..n];
+    let V_e01 = &V_e01[..n];
+    let V_e02 = &V_e02[..n];
+    let V_e03 = &V_e03[..n];
+    let X_e0 = &X_e0[..n];
+    let X_e1 = &X_e1[..n];
+    let X_e2 = &X_e2[..n];
+    let X_e3 = &X_e3[..n];
+    let r_e1 = &mut r_e1[..n];
+    let r_e2 = &mut r_e2[..n];
+    let r_e3 = &mut r_e3[..n];
+    for i in usize::MIN..n {
+        let V_ = Translator { s: V_s[i], e01: V_e01[i], e02: V_e02[i], e03: V_e03[i] };
+        let X_ = Plane { e0: X_e0[i], e1: X_e1[i], e2: X_e2[i], e3: X_e3[i] };
+        let r = translator_on_plane(V_, X_);
+        r_e0[i] = r.e0;
+        r_e1[i] = r.e1;
+        r_e2[i] = r.e2;
+        r_e3[i] = r.e3;
+    }
+}
+/// translator_on_plane_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 5/3.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn translator_on_plane_batch_soa(V: Translator, X_e0: &[f64], X_e1: &[f64], X_e2: &[f64], X_e3: &[f64], r_e0: &mut [f64], r_e1: &mut [f64], r_e2: &mut [f64], r_e3: &mut [f64]) {
+    let n = r_e0.len();
+    let X_e0 = &X_e0[..n];
+    let X_e1 = &X_e1[..n];
+    let X_e2 = &X_e2[..n];
+    let X_e3 = &X_e3[..n];
+    let r_e1 = &mut r_e1[..n];
+    let r_e2 = &mut r_e2[..n];
+    let r_e3 = &mut r_e3[..n];
+    for i in usize::MIN..n {
+        let X_ = Plane { e0: X_e0[i], e1: X_e1[i], e2: X_e2[i], e3: X_e3[i] };
+        let r = translator_on_plane(V, X_);
+        r_e0[i] = r.e0;
+        r_e1[i] = r.e1;
+        r_e2[i] = r.e2;
+        r_e3[i] = r.e3;
+    }
+}
+/// translator_on_line_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 12/6.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn translator_on_line_soa(V_s: &[f64], V_e01: &[f64], V_e02: &[f64], V_e03: &[f64], X_e23: &[f64], X_e31: &[f64], X_e12: &[f64], X_e01: &[f64], X_e02: &[f64], X_e03: &[f64], r_e23: &mut [f64], r_e31: &mut [f64], r_e12: &mut [f64], r_e01: &mut [f64], r_e02: &mut [f64], r_e03: &mut [f64]) {
+    let n = r_e23.len();
+    let V_s = &V_s[..n];
+    let V_e01 = &V_e01[..n];
+    let V_e02 = &V_e02[..n];
+    let V_e03 = &V_e03[..n];
+    let X_e23 = &X_e23[..n];
+    let X_e31 = &X_e31[..n];
+    let X_e12 = &X_e12[..n];
+    let X_e01 = &X_e01[..n];
+    let X_e02 = &X_e02[..n];
+    let X_e03 = &X_e03[..n];
+    let r_e31 = &mut r_e31[..n];
+    let r_e12 = &mut r_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e02 = &mut r_e02[..n];
+    let r_e03 = &mut r_e03[..n];
+    for i in usize::MIN..n {
+        let V_ = Translator { s: V_s[i], e01: V_e01[i], e02: V_e02[i], e03: V_e03[i] };
+        let X_ = Line { e23: X_e23[i], e31: X_e31[i], e12: X_e12[i], e01: X_e01[i], e02: X_e02[i], e03: X_e03[i] };
+        let r = translator_on_line(V_, X_);
+        r_e23[i] = r.e23;
+        r_e31[i] = r.e31;
+        r_e12[i] = r.e12;
+        r_e01[i] = r.e01;
+        r_e02[i] = r.e02;
+        r_e03[i] = r.e03;
+    }
+}
+/// translator_on_line_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 12/6.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn translator_on_line_batch_soa(V: Translator, X_e23: &[f64], X_e31: &[f64], X_e12: &[f64], X_e01: &[f64], X_e02: &[f64], X_e03: &[f64], r_e23: &mut [f64], r_e31: &mut [f64], r_e12: &mut [f64], r_e01: &mut [f64], r_e02: &mut [f64], r_e03: &mut [f64]) {
+    let n = r_e23.len();
+    let X_e23 = &X_e23[..n];
+    let X_e31 = &X_e31[..n];
+    let X_e12 = &X_e12[..n];
+    let X_e01 = &X_e01[..n];
+    let X_e02 = &X_e02[..n];
+    let X_e03 = &X_e03[..n];
+    let r_e31 = &mut r_e31[..n];
+    let r_e12 = &mut r_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e02 = &mut r_e02[..n];
+    let r_e03 = &mut r_e03[..n];
+    for i in usize::MIN..n {
+        let X_ = Line { e23: X_e23[i], e31: X_e31[i], e12: X_e12[i], e01: X_e01[i], e02: X_e02[i], e03: X_e03[i] };
+        let r = translator_on_line(V, X_);
+        r_e23[i] = r.e23;
+        r_e31[i] = r.e31;
+        r_e12[i] = r.e12;
+        r_e01[i] = r.e01;
+        r_e02[i] = r.e02;
+        r_e03[i] = r.e03;
+    }
+}
+/// translator_on_point_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 9/3.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn translator_on_point_soa(V_s: &[f64], V_e01: &[f64], V_e02: &[f64], V_e03: &[f64], X_e123: &[f64], X_e032: &[f64], X_e013: &[f64], X_e021: &[f64], r_e123: &mut [f64], r_e032: &mut [f64], r_e013: &mut [f64], r_e021: &mut [f64]) {
+    let n = r_e123.len();
+    let V_s = &V_s[..n];
+    let V_e01 = &V_e01[..n];
+    let V_e02 = &V_e02[..n];
+    let V_e03 = &V_e03[..n];
+    let X_e123 = &X_e123[..n];
+    let X_e032 = &X_e032[..n];
+    let X_e013 = &X_e013[..n];
+    let X_e021 = &X_e021[..n];
+    let r_e032 = &mut r_e032[..n];
+    let r_e013 = &mut r_e013[..n];
+    let r_e021 = &mut r_e021[..n];
+    for i in usize::MIN..n {
+        let V_ = Translator { s: V_s[i], e01: V_e01[i], e02: V_e02[i], e03: V_e03[i] };
+        let X_ = Point { e123: X_e123[i], e032: X_e032[i], e013: X_e013[i], e021: X_e021[i] };
+        let r = translator_on_point(V_, X_);
+        r_e123[i] = r.e123;
+        r_e032[i] = r.e032;
+        r_e013[i] = r.e013;
+        r_e021[i] = r.e021;
+    }
+}
+/// translator_on_point_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 9/3.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn translator_on_point_batch_soa(V: Translator, X_e123: &[f64], X_e032: &[f64], X_e013: &[f64], X_e021: &[f64], r_e123: &mut [f64], r_e032: &mut [f64], r_e013: &mut [f64], r_e021: &mut [f64]) {
+    let n = r_e123.len();
+    let X_e123 = &X_e123[..n];
+    let X_e032 = &X_e032[..n];
+    let X_e013 = &X_e013[..n];
+    let X_e021 = &X_e021[..n];
+    let r_e032 = &mut r_e032[..n];
+    let r_e013 = &mut r_e013[..n];
+    let r_e021 = &mut r_e021[..n];
+    for i in usize::MIN..n {
+        let X_ = Point { e123: X_e123[i], e032: X_e032[i], e013: X_e013[i], e021: X_e021[i] };
+        let r = translator_on_point(V, X_);
+        r_e123[i] = r.e123;
+        r_e032[i] = r.e032;
+        r_e013[i] = r.e013;
+        r_e021[i] = r.e021;
+    }
+}
+/// translator_on_direction_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 0/0.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn translator_on_direction_soa(V_s: &[f64], V_e01: &[f64], V_e02: &[f64], V_e03: &[f64], X_e032: &[f64], X_e013: &[f64], X_e021: &[f64], r_e032: &mut [f64], r_e013: &mut [f64], r_e021: &mut [f64]) {
+    let n = r_e032.len();
+    let V_s = &V_s[..n];
+    let V_e01 = &V_e01[..n];
+    let V_e02 = &V_e02[..n];
+    let V_e03 = &V_e03[..n];
+    let X_e032 = &X_e032[..n];
+    let X_e013 = &X_e013[..n];
+    let X_e021 = &X_e021[..n];
+    let r_e013 = &mut r_e013[..n];
+    let r_e021 = &mut r_e021[..n];
+    for i in usize::MIN..n {
+        let V_ = Translator { s: V_s[i], e01: V_e01[i], e02: V_e02[i], e03: V_e03[i] };
+        let X_ = Direction { e032: X_e032[i], e013: X_e013[i], e021: X_e021[i] };
+        let r = translator_on_direction(V_, X_);
+        r_e032[i] = r.e032;
+        r_e013[i] = r.e013;
+        r_e021[i] = r.e021;
+    }
+}
+/// translator_on_direction_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 0/0.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn translator_on_direction_batch_soa(V: Translator, X_e032: &[f64], X_e013: &[f64], X_e021: &[f64], r_e032: &mut [f64], r_e013: &mut [f64], r_e021: &mut [f64]) {
+    let n = r_e032.len();
+    let X_e032 = &X_e032[..n];
+    let X_e013 = &X_e013[..n];
+    let X_e021 = &X_e021[..n];
+    let r_e013 = &mut r_e013[..n];
+    let r_e021 = &mut r_e021[..n];
+    for i in usize::MIN..n {
+        let X_ = Direction { e032: X_e032[i], e013: X_e013[i], e021: X_e021[i] };
+        let r = translator_on_direction(V, X_);
+        r_e032[i] = r.e032;
+        r_e013[i] = r.e013;
+        r_e021[i] = r.e021;
+    }
+}

@@ -64,12 +64,48 @@ def _streams(k: Kernel) -> tuple[list[tuple[str, str]], list[str], list[str]]:
     return ins, stored, consts
 
 
+def _rust(k: Kernel, inputs, by_value, stored: list[str], rt: str, split, suffix: str) -> dict:
+    """The Rust lines of a form: slices re-sliced to n (no bounds checks in the loop)."""
+    from pgagen.emit.library import camel, field_name
+
+    params, pre, loads, slices = [], [], [], []
+    if by_value:
+        params.append(f"{by_value}: {camel(inputs[0].kind)}")
+    for inp in inputs:
+        if inp.name == by_value:
+            continue
+        parts = []
+        for b in inp.fields:
+            f = field_name(b)
+            if b in inp.blades:
+                params.append(f"{inp.name}_{f}: &[{rt}]")
+                slices.append((f"{inp.name}_{f}", False))
+                parts.append(f"{f}: {inp.name}_{f}[i]")
+            else:
+                parts.append(f"{f}: 1.0_{rt}")
+        loads.append(f"let {inp.name}_ = {camel(inp.kind)} {{ {', '.join(parts)} }};")
+    outs = [f"r_{field_name(b)}" for b in stored]
+    params += [f"{o}: &mut [{rt}]" for o in outs]
+    slices += [(o, True) for o in outs[1:]]
+    for name, mut in slices:
+        pre.append(f"let {name} = &{'mut ' if mut else ''}{name}[..n];")
+    args = ", ".join(i.name if i.name == by_value else f"{i.name}_" for i in inputs)
+    call = f"{k.spec.name}({args})"
+    if by_value and split is not None:
+        pre.append(f"let S = {split.name}_setup({by_value});")
+        call = f"{split.name}_apply(S, {inputs[1].name}_)"
+    return {"rust_name": f"{k.spec.name}_{suffix}", "rust_params": ", ".join(params),
+            "rust_first": outs[0], "rust_pre": pre, "rust_loads": loads, "rust_call": call,
+            "rust_stores": [f"{o}[i] = r.{field_name(b)};" for o, b in zip(outs, stored)]}
+
+
 def _form(k: Kernel, prefix: str, scalar: str, batch: bool, restrict: str, out_c: str,
           split=None) -> dict:
     from pgagen.emit.library import field_name
 
     inputs = list(k.ctx.inputs.values())
     ins, stored, consts = _streams(k)
+    rust_scalar = "f32" if scalar == "float" else "f64"
     by_value = inputs[0].name if batch else None
     params, loads = [], []
     if batch:
@@ -95,7 +131,9 @@ def _form(k: Kernel, prefix: str, scalar: str, batch: bool, restrict: str, out_c
         ops = split.apply_ops
     suffix = "batch_soa" if batch else "soa"
     what = (f"{by_value} on n elements" if batch else "n independent elements")
-    return {"name": k.spec.name, "form": suffix, "c_name": f"{prefix}_{k.spec.name}_{suffix}",
+    rust = _rust(k, inputs, by_value, stored, rust_scalar, split, suffix)
+    return {**rust, "name": k.spec.name, "form": suffix,
+            "c_name": f"{prefix}_{k.spec.name}_{suffix}",
             "doc": f"{k.spec.name}_{suffix}: {k.spec.expr} over arrays of fields, {what}",
             "ops_text": format_ops(ops), "ops": ops, "constants": ", ".join(consts),
             "c_params": ", ".join(params), "c_loads": loads, "c_out": out_c,
@@ -163,8 +201,8 @@ def render_python(env, kernels: list[Kernel], batches, entries: list[dict]) -> s
 
 
 def render_forms(env, common: dict, kernels: list[Kernel], prefix: str, scalar: str,
-                 header: str | None, batches=()) -> tuple[dict[str, str], list[dict]]:
-    """({file: text}, manifest "soa" entries) for the kernels that have SoA forms; a kernel
+                 header: str | None, batches=()) -> tuple[dict[str, str], list[dict], list]:
+    """({file: text}, manifest "soa" entries, form rows) for the kernels with SoA forms; a kernel
     with a batch split (``batches``) uses its setup/apply parts in the batch form.  Without
     a C header (no C requested) only the entries, without C symbols."""
     splits = {bk.name: bk for bk in batches if len(bk.element) == 1}
@@ -191,20 +229,29 @@ def render_forms(env, common: dict, kernels: list[Kernel], prefix: str, scalar: 
         for e in entries:
             for f in e["forms"].values():
                 del f["c"]
-        return {}, entries
+        return {}, entries, forms
     if not forms:
-        return {}, []
+        return {}, [], []
     name = f"{prefix}_soa.h"
     text = env.get_template("c/soa.h.j2").render(
         **common, scalar=scalar, guard=f"{prefix.upper()}_SOA_H", header=header,
         restrict=restrict, forms=forms)
-    return {name: text}, entries
+    return {name: text}, entries, forms
+
+
+def render_rust(env, forms: list[dict], entries: list[dict]) -> str:
+    """The Rust forms (appended to the Rust file); their names go into the entries."""
+    for e in entries:
+        for fname, f in e["forms"].items():
+            f["rust"] = f"{e['name']}_{fname}"
+    return env.get_template("rust/batch_soa.rs.j2").render(forms=forms) if forms else ""
 
 
 def add_to_manifest(files: dict[str, str], soa_files: dict[str, str], entries: list[dict]) -> None:
     """Record the SoA header and entries in manifest.json (same formatting)."""
     for e in entries:                           # only forms some language emitted
-        e["forms"] = {n: f for n, f in e["forms"].items() if {"c", "python"} & set(f)}
+        e["forms"] = {n: f for n, f in e["forms"].items()
+                      if {"c", "rust", "python"} & set(f)}
     entries = [e for e in entries if e["forms"]]
     if not entries:
         return

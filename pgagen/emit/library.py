@@ -290,11 +290,13 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
     files["manifest.json"] = json.dumps(
         manifest(kernels, krows, alg, prefix, scalar, file_names, langs, batches),
         indent=1) + "\n"
-    if "c" in langs or "python" in langs:             # SoA entry points (emit/batch_forms)
+    if {"c", "rust", "python"} & set(langs):          # SoA entry points (emit/batch_forms)
         from pgagen.emit import batch_forms
 
-        soa, entries = batch_forms.render_forms(env, common, kernels, prefix, scalar,
-                                                file_names.get("c"), batches)
+        soa, entries, forms = batch_forms.render_forms(env, common, kernels, prefix, scalar,
+                                                       file_names.get("c"), batches)
+        if "rust" in langs:
+            files[file_names["rust"]] += batch_forms.render_rust(env, forms, entries)
         if "python" in langs:
             files[file_names["python"]] += batch_forms.render_python(env, kernels, batches,
                                                                      entries)

@@ -190,7 +190,7 @@ def _run_all(run: Run, variants: list[tuple[str, str]], samples: int,
                               for k in ks]
                 if v in ("c", "rust", "python"):
                     results[v] += batch_results(ks, v, rows)
-                if v in ("c", "python"):                  # the SoA forms (run_c.attach_soa)
+                if v in ("c", "rust", "python"):          # the SoA forms (run_c.attach_soa)
                     results[v] += [rows.get(f"{k.name}_{f}") or fail_row(
                         k, v, k.ref_error or "not run (build failed)")._replace(
                             kernel=f"{k.name}_{f}") for k in ks for f, e in k.soa.items()

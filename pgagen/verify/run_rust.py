@@ -66,7 +66,55 @@ def _rust_source(kernels: list[Kernel], alg: AlgebraInfo, path: Path, rtype: str
         lines.append("")
         if batch_sym(k, "rust", BATCH_KEYS["rust"]):
             lines += _rust_batch_source(k, alg, types, otype, rtype)
+        for form, entry in k.soa.items():
+            if "rust" in entry:
+                lines += _rust_soa_source(k, alg, form, entry, types, rtype)
     return "\n".join(lines) + "\n"
+
+
+def _rust_soa_source(k: Kernel, alg: AlgebraInfo, form: str, entry: dict, types: list[str],
+                     rtype: str) -> list[str]:
+    """pgv_<form>_<i>(in, out, n) as run_c's: the samples as one slice per field, then
+    <k>_soa on all n, or per sample i <k>_batch_soa with sample i's versor (output i kept)."""
+    ki, stride, nout = k.index, max(k.in_stride, 1), len(k.out_fields)
+    cols = {f"{i.name}.{b}": sum(len(x.fields) for x in k.inputs[:a]) + j
+            for a, i in enumerate(k.inputs) for j, b in enumerate(i.fields)}
+    streams, outs = list(entry["inputs"]), list(entry["outputs"])
+    consts = dict(c.split(" = ") for c in entry.get("constants") or [])
+    ns = len(streams)
+    lines = ["#[no_mangle]",
+             f"pub unsafe extern \"C\" fn pgv_{form}_{ki}(inp: *const {rtype}, "
+             f"out: *mut {rtype}, n: usize) {{",
+             f"    let mut buf = vec![0.0 as {rtype}; n * {ns + len(outs)}];",
+             "    for i in 0..n {"]
+    lines += [f"        buf[{s} * n + i] = *inp.add(i * {stride} + {cols[name]});"
+              for s, name in enumerate(streams)]
+    lines.append("    }")
+    per_sample = form == "batch_soa"
+    if per_sample:
+        (vname,) = entry["by_value"]
+        a = [i.name for i in k.inputs].index(vname)
+        parts = ", ".join(f"{alg.field(b)}: *inp.add(i * {stride} + {cols[f'{vname}.{b}']})"
+                          for b in k.inputs[a].fields)
+        lines += ["    for i in 0..n {", f"        let v = {types[a]} {{ {parts} }};"]
+    ind = "        " if per_sample else "    "
+    lines += [f"{ind}{{", f"{ind}    let (ins, outs) = buf.split_at_mut({ns} * n);",
+              f"{ind}    let mut it = outs.chunks_mut(n);"]
+    args = (["v"] if per_sample else []) + [f"&ins[{s} * n..{s + 1} * n]" for s in range(ns)]
+    for o in range(len(outs)):
+        lines.append(f"{ind}    let o{o} = it.next().unwrap();")
+        args.append(f"o{o}")
+    lines += [f"{ind}    kernels::{entry['rust']}({', '.join(args)});", f"{ind}}}"]
+    if not per_sample:
+        lines.append("    for i in 0..n {")
+    for o, b in enumerate(outs):
+        lines.append(f"        *out.add(i * {nout} + {k.out_fields.index(b)}) = "
+                     f"buf[{ns + o} * n + i];")
+    for b, c in consts.items():
+        lines.append(f"        *out.add(i * {nout} + {k.out_fields.index(b)}) = "
+                     f"{float(c)!r} as {rtype};")
+    lines += ["    }", "}", ""]
+    return lines
 
 
 def _rust_batch_source(k: Kernel, alg: AlgebraInfo, types: list[str], otype: str,
