@@ -108,7 +108,7 @@ def reduce_poly(ctx: S.Context, p: P.Poly) -> P.Poly:
     if not ctx.normalized or P.is_const(p):
         return p
     key = tuple(sorted(ctx.normalized))
-    if ctx._ideal is None or ctx._ideal[0] != key:
+    if ctx.ideal is None or ctx.ideal[0] != key:
         gens = ideal_generators(ctx)
         ivars = sorted(set().union(*(P.variables(g) for g in gens))) if gens else []
         if len(ivars) > GROEBNER_MAX_VARS:             # the generators (see there)
@@ -120,8 +120,8 @@ def reduce_poly(ctx: S.Context, p: P.Poly) -> P.Poly:
         for g in polys:
             lm = max(g, key=lambda m: _grevlex(P.exponents(m, max(ivars) + 1)))
             basis.append((lm, g[lm], g))
-        ctx._ideal = (key, ivars, basis)
-    _, ivars, basis = ctx._ideal
+        ctx.ideal = (key, ivars, basis)
+    _, ivars, basis = ctx.ideal
     if not basis or not (P.variables(p) & set(ivars)):
         return p
     order = list(ivars) + sorted(P.variables(p) - set(ivars))
