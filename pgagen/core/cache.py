@@ -1,4 +1,4 @@
-"""A small on-disk cache for derived values that are expensive and never change (Gröbner
+"""Core: a small on-disk cache for derived values that are expensive and never change (Gröbner
 bases of normalization ideals).
 
 Entries live in ``$PGAGEN_CACHE_DIR`` (default ``$XDG_CACHE_HOME/pgagen``, else

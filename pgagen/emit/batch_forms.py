@@ -21,6 +21,7 @@ from __future__ import annotations
 import json
 
 from pgagen.core import poly as P
+from pgagen.emit.library import camel, field_name, kernel_out_c
 from pgagen.frontend.expr import Call, parse
 from pgagen.optimize.kernel import Kernel
 from pgagen.optimize.program import format_ops
@@ -66,8 +67,6 @@ def _streams(k: Kernel) -> tuple[list[tuple[str, str]], list[str], list[str]]:
 
 def _rust(k: Kernel, inputs, by_value, stored: list[str], rt: str, split, suffix: str) -> dict:
     """The Rust lines of a form: slices re-sliced to n (no bounds checks in the loop)."""
-    from pgagen.emit.library import camel, field_name
-
     params, pre, loads, slices = [], [], [], []
     if by_value:
         params.append(f"{by_value}: {camel(inputs[0].kind)}")
@@ -101,8 +100,6 @@ def _rust(k: Kernel, inputs, by_value, stored: list[str], rt: str, split, suffix
 
 def _form(k: Kernel, prefix: str, scalar: str, batch: bool, restrict: str, out_c: str,
           split=None) -> dict:
-    from pgagen.emit.library import field_name
-
     inputs = list(k.ctx.inputs.values())
     ins, stored, consts = _streams(k)
     rust_scalar = "f32" if scalar == "float" else "f64"
@@ -206,8 +203,6 @@ def render_forms(env, common: dict, kernels: list[Kernel], prefix: str, scalar: 
     with a batch split (``batches``) uses its setup/apply parts in the batch form.  Without
     a C header (no C requested) only the entries, without C symbols."""
     splits = {bk.name: bk for bk in batches if len(bk.element) == 1}
-    from pgagen.emit.library import kernel_out_c
-
     restrict = f"{prefix.upper()}_RESTRICT"
     forms, entries = [], []
     for k in kernels:
