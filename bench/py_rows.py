@@ -82,6 +82,13 @@ def run(tmp: Path, ns: list[int], reps: int) -> list[dict]:
             if soa is not None:
                 cases.append(("points_batch", "python", scalar, "soa-matmul",
                               lambda f=soa, m1=m1, X=X, d=dest: f(m1, X, out=d)))
+            for row, fname, data in (("lines_batch", "motor_on_line_batch_soa", L),
+                                     ("planes_batch", "motor_on_plane_batch_soa", Q)):
+                f = getattr(mod, fname, None)
+                if f is not None:
+                    cases.append((row, "python", scalar, "soa-matmul",
+                                  lambda f=f, m1=m1, X=data, d=np.empty_like(data):
+                                  f(m1, X, out=d)))
             cases += [
                 ("motor_per_point", "python", scalar, "fields",
                  lambda mod=mod, Ms=Ms, pt=pt: mod.motor_on_unit_point(tuple(Ms), pt)),

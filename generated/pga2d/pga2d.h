@@ -17,6 +17,12 @@ typedef struct { double e0; double e1; double e2; double e012; } pga2d_flector;
 typedef struct { double e0; double e1; double e2; } pga2d_line;
 /* motor: 1, e01, e20, e12 */
 typedef struct { double s; double e01; double e20; double e12; } pga2d_motor;
+/* motor_on_direction_coefs: c0, c1 */
+typedef struct { double c0; double c1; } pga2d_motor_on_direction_coefs;
+/* motor_on_line_coefs: c0, c1, c2, c3 */
+typedef struct { double c0; double c1; double c2; double c3; } pga2d_motor_on_line_coefs;
+/* motor_on_point_coefs: c0, c1, c2, c3 */
+typedef struct { double c0; double c1; double c2; double c3; } pga2d_motor_on_point_coefs;
 /* motor_on_unit_point_coefs: c0, c1, c2, c3 */
 typedef struct { double c0; double c1; double c2; double c3; } pga2d_motor_on_unit_point_coefs;
 /* multivector: 1, e0, e1, e2, e01, e20, e12, e012 */
@@ -2010,6 +2016,66 @@ static inline pga2d_point pga2d_motor_on_unit_point_apply(pga2d_motor_on_unit_po
     r.e12 = 1.0;
     return r;
 }
+/* motor_on_line_setup = setup of V >> X  [assuming V:normalized]
+ * ops: 10 mul, 3 add */
+static inline pga2d_motor_on_line_coefs pga2d_motor_on_line_setup(pga2d_motor V)
+{
+    pga2d_motor_on_line_coefs r;
+    r.c0 = 2.0 * (V.s * V.e01 + V.e20 * V.e12);
+    r.c1 = 2.0 * (V.e01 * V.e12 - V.s * V.e20);
+    r.c2 = V.s * V.s - V.e12 * V.e12;
+    r.c3 = 2.0 * (V.s * V.e12);
+    return r;
+}
+/* motor_on_line_apply = per-element part of V >> X  [assuming V:normalized]
+ * ops: 6 mul, 4 add */
+static inline pga2d_line pga2d_motor_on_line_apply(pga2d_motor_on_line_coefs S, pga2d_line X)
+{
+    pga2d_line r;
+    r.e0 = X.e0 + X.e1 * S.c0 + X.e2 * S.c1;
+    r.e1 = X.e1 * S.c2 + X.e2 * S.c3;
+    r.e2 = X.e2 * S.c2 - X.e1 * S.c3;
+    return r;
+}
+/* motor_on_point_setup = setup of V >> X  [assuming V:normalized]
+ * ops: 10 mul, 3 add, 1 neg */
+static inline pga2d_motor_on_point_coefs pga2d_motor_on_point_setup(pga2d_motor V)
+{
+    pga2d_motor_on_point_coefs r;
+    r.c0 = V.s * V.s - V.e12 * V.e12;
+    r.c1 = -(2.0 * (V.s * V.e12));
+    r.c2 = 2.0 * (V.s * V.e20 + V.e01 * V.e12);
+    r.c3 = 2.0 * (V.e20 * V.e12 - V.s * V.e01);
+    return r;
+}
+/* motor_on_point_apply = per-element part of V >> X  [assuming V:normalized]
+ * ops: 6 mul, 4 add */
+static inline pga2d_point pga2d_motor_on_point_apply(pga2d_motor_on_point_coefs S, pga2d_point X)
+{
+    pga2d_point r;
+    r.e01 = X.e01 * S.c0 + X.e20 * S.c1 + X.e12 * S.c2;
+    r.e20 = X.e20 * S.c0 + X.e12 * S.c3 - X.e01 * S.c1;
+    r.e12 = X.e12;
+    return r;
+}
+/* motor_on_direction_setup = setup of V >> X  [assuming V:normalized]
+ * ops: 4 mul, 1 add, 1 neg */
+static inline pga2d_motor_on_direction_coefs pga2d_motor_on_direction_setup(pga2d_motor V)
+{
+    pga2d_motor_on_direction_coefs r;
+    r.c0 = V.s * V.s - V.e12 * V.e12;
+    r.c1 = -(2.0 * (V.s * V.e12));
+    return r;
+}
+/* motor_on_direction_apply = per-element part of V >> X  [assuming V:normalized]
+ * ops: 4 mul, 2 add */
+static inline pga2d_direction pga2d_motor_on_direction_apply(pga2d_motor_on_direction_coefs S, pga2d_direction X)
+{
+    pga2d_direction r;
+    r.e01 = X.e01 * S.c0 + X.e20 * S.c1;
+    r.e20 = X.e20 * S.c0 - X.e01 * S.c1;
+    return r;
+}
 /* motor_on_unit_point_batch: motor_on_unit_point over arrays of P (setup once, then 4 mul, 4 add per element)
  * ops: setup 10 mul, 3 add, 1 neg; per element 4 mul, 4 add */
 static inline void pga2d_motor_on_unit_point_batch(pga2d_motor M, const pga2d_point *P, pga2d_point *out, size_t n)
@@ -2018,6 +2084,36 @@ static inline void pga2d_motor_on_unit_point_batch(pga2d_motor M, const pga2d_po
     size_t i;
     for (i = 0; i < n; ++i) {
         out[i] = pga2d_motor_on_unit_point_apply(S, P[i]);
+    }
+}
+/* motor_on_line_batch: motor_on_line over arrays of X (setup once, then 6 mul, 4 add per element)
+ * ops: setup 10 mul, 3 add; per element 6 mul, 4 add */
+static inline void pga2d_motor_on_line_batch(pga2d_motor V, const pga2d_line *X, pga2d_line *out, size_t n)
+{
+    const pga2d_motor_on_line_coefs S = pga2d_motor_on_line_setup(V);
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        out[i] = pga2d_motor_on_line_apply(S, X[i]);
+    }
+}
+/* motor_on_point_batch: motor_on_point over arrays of X (setup once, then 6 mul, 4 add per element)
+ * ops: setup 10 mul, 3 add, 1 neg; per element 6 mul, 4 add */
+static inline void pga2d_motor_on_point_batch(pga2d_motor V, const pga2d_point *X, pga2d_point *out, size_t n)
+{
+    const pga2d_motor_on_point_coefs S = pga2d_motor_on_point_setup(V);
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        out[i] = pga2d_motor_on_point_apply(S, X[i]);
+    }
+}
+/* motor_on_direction_batch: motor_on_direction over arrays of X (setup once, then 4 mul, 2 add per element)
+ * ops: setup 4 mul, 1 add, 1 neg; per element 4 mul, 2 add */
+static inline void pga2d_motor_on_direction_batch(pga2d_motor V, const pga2d_direction *X, pga2d_direction *out, size_t n)
+{
+    const pga2d_motor_on_direction_coefs S = pga2d_motor_on_direction_setup(V);
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        out[i] = pga2d_motor_on_direction_apply(S, X[i]);
     }
 }
 #endif /* PGA2D_H */

@@ -1688,6 +1688,54 @@ def motor_on_unit_point_apply(S, P):
     return _out(S[0] + P[0] * S[1] + P[1] * S[2], P[1] * S[1] + S[3] - P[0] * S[2], 1.0)
 
 
+def motor_on_line_setup(V):
+    """motor_on_line_setup = setup of V >> X  [assuming V:normalized]
+
+    ops: 10 mul, 3 add
+    """
+    return _out(2.0 * (V[0] * V[1] + V[2] * V[3]), 2.0 * (V[1] * V[3] - V[0] * V[2]), V[0] * V[0] - V[3] * V[3], 2.0 * (V[0] * V[3]))
+
+
+def motor_on_line_apply(S, X):
+    """motor_on_line_apply = per-element part of V >> X  [assuming V:normalized]
+
+    ops: 6 mul, 4 add
+    """
+    return _out(X[0] + X[1] * S[0] + X[2] * S[1], X[1] * S[2] + X[2] * S[3], X[2] * S[2] - X[1] * S[3])
+
+
+def motor_on_point_setup(V):
+    """motor_on_point_setup = setup of V >> X  [assuming V:normalized]
+
+    ops: 10 mul, 3 add, 1 neg
+    """
+    return _out(V[0] * V[0] - V[3] * V[3], -(2.0 * (V[0] * V[3])), 2.0 * (V[0] * V[2] + V[1] * V[3]), 2.0 * (V[2] * V[3] - V[0] * V[1]))
+
+
+def motor_on_point_apply(S, X):
+    """motor_on_point_apply = per-element part of V >> X  [assuming V:normalized]
+
+    ops: 6 mul, 4 add
+    """
+    return _out(X[0] * S[0] + X[1] * S[1] + X[2] * S[2], X[1] * S[0] + X[2] * S[3] - X[0] * S[1], X[2])
+
+
+def motor_on_direction_setup(V):
+    """motor_on_direction_setup = setup of V >> X  [assuming V:normalized]
+
+    ops: 4 mul, 1 add, 1 neg
+    """
+    return _out(V[0] * V[0] - V[3] * V[3], -(2.0 * (V[0] * V[3])))
+
+
+def motor_on_direction_apply(S, X):
+    """motor_on_direction_apply = per-element part of V >> X  [assuming V:normalized]
+
+    ops: 4 mul, 2 add
+    """
+    return _out(X[0] * S[0] + X[1] * S[1], X[1] * S[0] - X[0] * S[1])
+
+
 def motor_on_unit_point_batch(M, P):
     """motor_on_unit_point_batch: motor_on_unit_point over arrays of P (setup once, then 4 mul, 4 add per element)
 
@@ -1695,6 +1743,33 @@ def motor_on_unit_point_batch(M, P):
     """
     S = motor_on_unit_point_setup(M)
     return motor_on_unit_point_apply(S, P)
+
+
+def motor_on_line_batch(V, X):
+    """motor_on_line_batch: motor_on_line over arrays of X (setup once, then 6 mul, 4 add per element)
+
+    ops: setup 10 mul, 3 add; per element 6 mul, 4 add
+    """
+    S = motor_on_line_setup(V)
+    return motor_on_line_apply(S, X)
+
+
+def motor_on_point_batch(V, X):
+    """motor_on_point_batch: motor_on_point over arrays of X (setup once, then 6 mul, 4 add per element)
+
+    ops: setup 10 mul, 3 add, 1 neg; per element 6 mul, 4 add
+    """
+    S = motor_on_point_setup(V)
+    return motor_on_point_apply(S, X)
+
+
+def motor_on_direction_batch(V, X):
+    """motor_on_direction_batch: motor_on_direction over arrays of X (setup once, then 4 mul, 2 add per element)
+
+    ops: setup 4 mul, 1 add, 1 neg; per element 4 mul, 2 add
+    """
+    S = motor_on_direction_setup(V)
+    return motor_on_direction_apply(S, X)
 
 
 def motor_on_unit_point_batch_soa(M, P, out=None):
@@ -1711,6 +1786,69 @@ def motor_on_unit_point_batch_soa(M, P, out=None):
     dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
     A = _np.array([[S[1], S[2]], [-1.0 * S[2], S[1]]], dtype=dt)
     t = _np.array([[S[0]], [S[3]]], dtype=dt)
+    if out is None:
+        out = _np.empty((len(A), len(X.T)), dtype=dt)
+    _np.matmul(A, X.astype(dt, copy=False), out=out)
+    out += t
+    return out
+
+
+def motor_on_line_batch_soa(V, X, out=None):
+    """motor_on_line_batch_soa: V >> X for one V on the n elements of X (fields as rows)
+
+    X: array (3, n) of the fields e0, e1, e2 (any float dtype; kept);
+    out: optional preallocated array (3, n) of that dtype for e0, e1, e2
+    (written and returned).
+    The per-element part is affine, so the batch is one matrix product A @ X + t.
+    ops per element: 6/4
+    """
+    S = motor_on_line_setup(V)
+    X = _np.asarray(X)
+    dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
+    A = _np.array([[1.0, S[0], S[1]], [0.0, S[2], S[3]], [0.0, -1.0 * S[3], S[2]]], dtype=dt)
+    t = _np.array([[0.0], [0.0], [0.0]], dtype=dt)
+    if out is None:
+        out = _np.empty((len(A), len(X.T)), dtype=dt)
+    _np.matmul(A, X.astype(dt, copy=False), out=out)
+    out += t
+    return out
+
+
+def motor_on_point_batch_soa(V, X, out=None):
+    """motor_on_point_batch_soa: V >> X for one V on the n elements of X (fields as rows)
+
+    X: array (3, n) of the fields e01, e20, e12 (any float dtype; kept);
+    out: optional preallocated array (3, n) of that dtype for e01, e20, e12
+    (written and returned).
+    The per-element part is affine, so the batch is one matrix product A @ X + t.
+    ops per element: 6/4
+    """
+    S = motor_on_point_setup(V)
+    X = _np.asarray(X)
+    dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
+    A = _np.array([[S[0], S[1], S[2]], [-1.0 * S[1], S[0], S[3]], [0.0, 0.0, 1.0]], dtype=dt)
+    t = _np.array([[0.0], [0.0], [0.0]], dtype=dt)
+    if out is None:
+        out = _np.empty((len(A), len(X.T)), dtype=dt)
+    _np.matmul(A, X.astype(dt, copy=False), out=out)
+    out += t
+    return out
+
+
+def motor_on_direction_batch_soa(V, X, out=None):
+    """motor_on_direction_batch_soa: V >> X for one V on the n elements of X (fields as rows)
+
+    X: array (2, n) of the fields e01, e20 (any float dtype; kept);
+    out: optional preallocated array (2, n) of that dtype for e01, e20
+    (written and returned).
+    The per-element part is affine, so the batch is one matrix product A @ X + t.
+    ops per element: 4/2
+    """
+    S = motor_on_direction_setup(V)
+    X = _np.asarray(X)
+    dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
+    A = _np.array([[S[0], S[1]], [-1.0 * S[1], S[0]]], dtype=dt)
+    t = _np.array([[0.0], [0.0]], dtype=dt)
     if out is None:
         out = _np.empty((len(A), len(X.T)), dtype=dt)
     _np.matmul(A, X.astype(dt, copy=False), out=out)

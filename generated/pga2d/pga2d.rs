@@ -45,6 +45,31 @@ pub struct Motor {
     pub e20: f64,
     pub e12: f64,
 }
+/// motor_on_direction_coefs: c0, c1
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MotorOnDirectionCoefs {
+    pub c0: f64,
+    pub c1: f64,
+}
+/// motor_on_line_coefs: c0, c1, c2, c3
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MotorOnLineCoefs {
+    pub c0: f64,
+    pub c1: f64,
+    pub c2: f64,
+    pub c3: f64,
+}
+/// motor_on_point_coefs: c0, c1, c2, c3
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MotorOnPointCoefs {
+    pub c0: f64,
+    pub c1: f64,
+    pub c2: f64,
+    pub c3: f64,
+}
 /// motor_on_unit_point_coefs: c0, c1, c2, c3
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -1370,6 +1395,42 @@ pub fn motor_on_unit_point_setup(M: Motor) -> MotorOnUnitPointCoefs {
 pub fn motor_on_unit_point_apply(S: MotorOnUnitPointCoefs, P: Point) -> Point {
     Point { e01: S.c0 + P.e01 * S.c1 + P.e20 * S.c2, e20: P.e20 * S.c1 + S.c3 - P.e01 * S.c2, e12: 1.0_f64 }
 }
+/// motor_on_line_setup = setup of V >> X  [assuming V:normalized]
+/// ops: 10 mul, 3 add
+#[inline]
+pub fn motor_on_line_setup(V: Motor) -> MotorOnLineCoefs {
+    MotorOnLineCoefs { c0: 2.0_f64 * (V.s * V.e01 + V.e20 * V.e12), c1: 2.0_f64 * (V.e01 * V.e12 - V.s * V.e20), c2: V.s * V.s - V.e12 * V.e12, c3: 2.0_f64 * (V.s * V.e12) }
+}
+/// motor_on_line_apply = per-element part of V >> X  [assuming V:normalized]
+/// ops: 6 mul, 4 add
+#[inline]
+pub fn motor_on_line_apply(S: MotorOnLineCoefs, X: Line) -> Line {
+    Line { e0: X.e0 + X.e1 * S.c0 + X.e2 * S.c1, e1: X.e1 * S.c2 + X.e2 * S.c3, e2: X.e2 * S.c2 - X.e1 * S.c3 }
+}
+/// motor_on_point_setup = setup of V >> X  [assuming V:normalized]
+/// ops: 10 mul, 3 add, 1 neg
+#[inline]
+pub fn motor_on_point_setup(V: Motor) -> MotorOnPointCoefs {
+    MotorOnPointCoefs { c0: V.s * V.s - V.e12 * V.e12, c1: -(2.0_f64 * (V.s * V.e12)), c2: 2.0_f64 * (V.s * V.e20 + V.e01 * V.e12), c3: 2.0_f64 * (V.e20 * V.e12 - V.s * V.e01) }
+}
+/// motor_on_point_apply = per-element part of V >> X  [assuming V:normalized]
+/// ops: 6 mul, 4 add
+#[inline]
+pub fn motor_on_point_apply(S: MotorOnPointCoefs, X: Point) -> Point {
+    Point { e01: X.e01 * S.c0 + X.e20 * S.c1 + X.e12 * S.c2, e20: X.e20 * S.c0 + X.e12 * S.c3 - X.e01 * S.c1, e12: X.e12 }
+}
+/// motor_on_direction_setup = setup of V >> X  [assuming V:normalized]
+/// ops: 4 mul, 1 add, 1 neg
+#[inline]
+pub fn motor_on_direction_setup(V: Motor) -> MotorOnDirectionCoefs {
+    MotorOnDirectionCoefs { c0: V.s * V.s - V.e12 * V.e12, c1: -(2.0_f64 * (V.s * V.e12)) }
+}
+/// motor_on_direction_apply = per-element part of V >> X  [assuming V:normalized]
+/// ops: 4 mul, 2 add
+#[inline]
+pub fn motor_on_direction_apply(S: MotorOnDirectionCoefs, X: Direction) -> Direction {
+    Direction { e01: X.e01 * S.c0 + X.e20 * S.c1, e20: X.e20 * S.c0 - X.e01 * S.c1 }
+}
 /// motor_on_unit_point_batch: motor_on_unit_point over arrays of P (setup once, then 4 mul, 4 add per element)
 /// ops: setup 10 mul, 3 add, 1 neg; per element 4 mul, 4 add
 #[inline]
@@ -1377,6 +1438,33 @@ pub fn motor_on_unit_point_batch(M: Motor, P: &[Point], out: &mut [Point]) -> ()
     let S = motor_on_unit_point_setup(M);
     for (o, p_i) in out.iter_mut().zip(P.iter()) {
         *o = motor_on_unit_point_apply(S, *p_i);
+    }
+}
+/// motor_on_line_batch: motor_on_line over arrays of X (setup once, then 6 mul, 4 add per element)
+/// ops: setup 10 mul, 3 add; per element 6 mul, 4 add
+#[inline]
+pub fn motor_on_line_batch(V: Motor, X: &[Line], out: &mut [Line]) -> () {
+    let S = motor_on_line_setup(V);
+    for (o, x_i) in out.iter_mut().zip(X.iter()) {
+        *o = motor_on_line_apply(S, *x_i);
+    }
+}
+/// motor_on_point_batch: motor_on_point over arrays of X (setup once, then 6 mul, 4 add per element)
+/// ops: setup 10 mul, 3 add, 1 neg; per element 6 mul, 4 add
+#[inline]
+pub fn motor_on_point_batch(V: Motor, X: &[Point], out: &mut [Point]) -> () {
+    let S = motor_on_point_setup(V);
+    for (o, x_i) in out.iter_mut().zip(X.iter()) {
+        *o = motor_on_point_apply(S, *x_i);
+    }
+}
+/// motor_on_direction_batch: motor_on_direction over arrays of X (setup once, then 4 mul, 2 add per element)
+/// ops: setup 4 mul, 1 add, 1 neg; per element 4 mul, 2 add
+#[inline]
+pub fn motor_on_direction_batch(V: Motor, X: &[Direction], out: &mut [Direction]) -> () {
+    let S = motor_on_direction_setup(V);
+    for (o, x_i) in out.iter_mut().zip(X.iter()) {
+        *o = motor_on_direction_apply(S, *x_i);
     }
 }
 /// motor_on_unit_point_soa: M >> P over arrays of fields, n independent elements
@@ -1677,7 +1765,7 @@ pub fn motor_on_line_soa(V_s: &[f64], V_e01: &[f64], V_e20: &[f64], V_e12: &[f64
 /// motor_on_line_batch_soa: V >> X over arrays of fields, V on n elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
-/// slice must be at least that long). ops per element: 11/6.
+/// slice must be at least that long). ops per element: 6/4.
 #[allow(non_snake_case, clippy::too_many_arguments)]
 pub fn motor_on_line_batch_soa(V: Motor, X_e0: &[f64], X_e1: &[f64], X_e2: &[f64], r_e0: &mut [f64], r_e1: &mut [f64], r_e2: &mut [f64]) {
     let n = r_e0.len();
@@ -1686,9 +1774,10 @@ pub fn motor_on_line_batch_soa(V: Motor, X_e0: &[f64], X_e1: &[f64], X_e2: &[f64
     let X_e2 = &X_e2[..n];
     let r_e1 = &mut r_e1[..n];
     let r_e2 = &mut r_e2[..n];
+    let S = motor_on_line_setup(V);
     for i in usize::MIN..n {
         let X_ = Line { e0: X_e0[i], e1: X_e1[i], e2: X_e2[i] };
-        let r = motor_on_line(V, X_);
+        let r = motor_on_line_apply(S, X_);
         r_e0[i] = r.e0;
         r_e1[i] = r.e1;
         r_e2[i] = r.e2;
@@ -1722,7 +1811,7 @@ pub fn motor_on_point_soa(V_s: &[f64], V_e01: &[f64], V_e20: &[f64], V_e12: &[f6
 /// motor_on_point_batch_soa: V >> X over arrays of fields, V on n elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
-/// slice must be at least that long). ops per element: 10/6.
+/// slice must be at least that long). ops per element: 6/4.
 #[allow(non_snake_case, clippy::too_many_arguments)]
 pub fn motor_on_point_batch_soa(V: Motor, X_e01: &[f64], X_e20: &[f64], X_e12: &[f64], r_e01: &mut [f64], r_e20: &mut [f64], r_e12: &mut [f64]) {
     let n = r_e01.len();
@@ -1731,9 +1820,10 @@ pub fn motor_on_point_batch_soa(V: Motor, X_e01: &[f64], X_e20: &[f64], X_e12: &
     let X_e12 = &X_e12[..n];
     let r_e20 = &mut r_e20[..n];
     let r_e12 = &mut r_e12[..n];
+    let S = motor_on_point_setup(V);
     for i in usize::MIN..n {
         let X_ = Point { e01: X_e01[i], e20: X_e20[i], e12: X_e12[i] };
-        let r = motor_on_point(V, X_);
+        let r = motor_on_point_apply(S, X_);
         r_e01[i] = r.e01;
         r_e20[i] = r.e20;
         r_e12[i] = r.e12;
@@ -1764,16 +1854,17 @@ pub fn motor_on_direction_soa(V_s: &[f64], V_e01: &[f64], V_e20: &[f64], V_e12: 
 /// motor_on_direction_batch_soa: V >> X over arrays of fields, V on n elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
-/// slice must be at least that long). ops per element: 8/4.
+/// slice must be at least that long). ops per element: 4/2.
 #[allow(non_snake_case, clippy::too_many_arguments)]
 pub fn motor_on_direction_batch_soa(V: Motor, X_e01: &[f64], X_e20: &[f64], r_e01: &mut [f64], r_e20: &mut [f64]) {
     let n = r_e01.len();
     let X_e01 = &X_e01[..n];
     let X_e20 = &X_e20[..n];
     let r_e20 = &mut r_e20[..n];
+    let S = motor_on_direction_setup(V);
     for i in usize::MIN..n {
         let X_ = Direction { e01: X_e01[i], e20: X_e20[i] };
-        let r = motor_on_direction(V, X_);
+        let r = motor_on_direction_apply(S, X_);
         r_e01[i] = r.e01;
         r_e20[i] = r.e20;
     }

@@ -13,6 +13,12 @@ struct pga2d_flector { float e0; float e1; float e2; float e012; };
 struct pga2d_line { float e0; float e1; float e2; };
 // motor: 1, e01, e20, e12
 struct pga2d_motor { float s; float e01; float e20; float e12; };
+// motor_on_direction_coefs: c0, c1
+struct pga2d_motor_on_direction_coefs { float c0; float c1; };
+// motor_on_line_coefs: c0, c1, c2, c3
+struct pga2d_motor_on_line_coefs { float c0; float c1; float c2; float c3; };
+// motor_on_point_coefs: c0, c1, c2, c3
+struct pga2d_motor_on_point_coefs { float c0; float c1; float c2; float c3; };
 // motor_on_unit_point_coefs: c0, c1, c2, c3
 struct pga2d_motor_on_unit_point_coefs { float c0; float c1; float c2; float c3; };
 // multivector: 1, e0, e1, e2, e01, e20, e12, e012
@@ -1292,6 +1298,42 @@ pga2d_motor_on_unit_point_coefs pga2d_motor_on_unit_point_setup(pga2d_motor M)
 pga2d_point pga2d_motor_on_unit_point_apply(pga2d_motor_on_unit_point_coefs S, pga2d_point P)
 {
     return pga2d_point(S.c0 + P.e01 * S.c1 + P.e20 * S.c2, P.e20 * S.c1 + S.c3 - P.e01 * S.c2, 1.0);
+}
+// motor_on_line_setup = setup of V >> X  [assuming V:normalized]
+// ops: 10 mul, 3 add
+pga2d_motor_on_line_coefs pga2d_motor_on_line_setup(pga2d_motor V)
+{
+    return pga2d_motor_on_line_coefs(2.0 * (V.s * V.e01 + V.e20 * V.e12), 2.0 * (V.e01 * V.e12 - V.s * V.e20), V.s * V.s - V.e12 * V.e12, 2.0 * (V.s * V.e12));
+}
+// motor_on_line_apply = per-element part of V >> X  [assuming V:normalized]
+// ops: 6 mul, 4 add
+pga2d_line pga2d_motor_on_line_apply(pga2d_motor_on_line_coefs S, pga2d_line X)
+{
+    return pga2d_line(X.e0 + X.e1 * S.c0 + X.e2 * S.c1, X.e1 * S.c2 + X.e2 * S.c3, X.e2 * S.c2 - X.e1 * S.c3);
+}
+// motor_on_point_setup = setup of V >> X  [assuming V:normalized]
+// ops: 10 mul, 3 add, 1 neg
+pga2d_motor_on_point_coefs pga2d_motor_on_point_setup(pga2d_motor V)
+{
+    return pga2d_motor_on_point_coefs(V.s * V.s - V.e12 * V.e12, -(2.0 * (V.s * V.e12)), 2.0 * (V.s * V.e20 + V.e01 * V.e12), 2.0 * (V.e20 * V.e12 - V.s * V.e01));
+}
+// motor_on_point_apply = per-element part of V >> X  [assuming V:normalized]
+// ops: 6 mul, 4 add
+pga2d_point pga2d_motor_on_point_apply(pga2d_motor_on_point_coefs S, pga2d_point X)
+{
+    return pga2d_point(X.e01 * S.c0 + X.e20 * S.c1 + X.e12 * S.c2, X.e20 * S.c0 + X.e12 * S.c3 - X.e01 * S.c1, X.e12);
+}
+// motor_on_direction_setup = setup of V >> X  [assuming V:normalized]
+// ops: 4 mul, 1 add, 1 neg
+pga2d_motor_on_direction_coefs pga2d_motor_on_direction_setup(pga2d_motor V)
+{
+    return pga2d_motor_on_direction_coefs(V.s * V.s - V.e12 * V.e12, -(2.0 * (V.s * V.e12)));
+}
+// motor_on_direction_apply = per-element part of V >> X  [assuming V:normalized]
+// ops: 4 mul, 2 add
+pga2d_direction pga2d_motor_on_direction_apply(pga2d_motor_on_direction_coefs S, pga2d_direction X)
+{
+    return pga2d_direction(X.e01 * S.c0 + X.e20 * S.c1, X.e20 * S.c0 - X.e01 * S.c1);
 }
 
 layout(local_size_x = 64) in;

@@ -280,16 +280,17 @@ static inline void pga2d_motor_on_line_soa(size_t n, const double *PGA2D_RESTRIC
 }
 
 /* motor_on_line_batch_soa: V >> X over arrays of fields, V on n elements
- * ops per element: 11/6 */
+ * ops per element: 6/4 */
 static inline void pga2d_motor_on_line_batch_soa(pga2d_motor V, size_t n, const double *PGA2D_RESTRICT X_e0, const double *PGA2D_RESTRICT X_e1, const double *PGA2D_RESTRICT X_e2, double *PGA2D_RESTRICT r_e0, double *PGA2D_RESTRICT r_e1, double *PGA2D_RESTRICT r_e2)
 {
+    const pga2d_motor_on_line_coefs S = pga2d_motor_on_line_setup(V);
     size_t i;
     for (i = 0; i < n; ++i) {
         pga2d_line X_;
         X_.e0 = X_e0[i];
         X_.e1 = X_e1[i];
         X_.e2 = X_e2[i];
-        const pga2d_line r = pga2d_motor_on_line(V, X_);
+        const pga2d_line r = pga2d_motor_on_line_apply(S, X_);
         r_e0[i] = r.e0;
         r_e1[i] = r.e1;
         r_e2[i] = r.e2;
@@ -319,16 +320,17 @@ static inline void pga2d_motor_on_point_soa(size_t n, const double *PGA2D_RESTRI
 }
 
 /* motor_on_point_batch_soa: V >> X over arrays of fields, V on n elements
- * ops per element: 10/6 */
+ * ops per element: 6/4 */
 static inline void pga2d_motor_on_point_batch_soa(pga2d_motor V, size_t n, const double *PGA2D_RESTRICT X_e01, const double *PGA2D_RESTRICT X_e20, const double *PGA2D_RESTRICT X_e12, double *PGA2D_RESTRICT r_e01, double *PGA2D_RESTRICT r_e20, double *PGA2D_RESTRICT r_e12)
 {
+    const pga2d_motor_on_point_coefs S = pga2d_motor_on_point_setup(V);
     size_t i;
     for (i = 0; i < n; ++i) {
         pga2d_point X_;
         X_.e01 = X_e01[i];
         X_.e20 = X_e20[i];
         X_.e12 = X_e12[i];
-        const pga2d_point r = pga2d_motor_on_point(V, X_);
+        const pga2d_point r = pga2d_motor_on_point_apply(S, X_);
         r_e01[i] = r.e01;
         r_e20[i] = r.e20;
         r_e12[i] = r.e12;
@@ -356,15 +358,16 @@ static inline void pga2d_motor_on_direction_soa(size_t n, const double *PGA2D_RE
 }
 
 /* motor_on_direction_batch_soa: V >> X over arrays of fields, V on n elements
- * ops per element: 8/4 */
+ * ops per element: 4/2 */
 static inline void pga2d_motor_on_direction_batch_soa(pga2d_motor V, size_t n, const double *PGA2D_RESTRICT X_e01, const double *PGA2D_RESTRICT X_e20, double *PGA2D_RESTRICT r_e01, double *PGA2D_RESTRICT r_e20)
 {
+    const pga2d_motor_on_direction_coefs S = pga2d_motor_on_direction_setup(V);
     size_t i;
     for (i = 0; i < n; ++i) {
         pga2d_direction X_;
         X_.e01 = X_e01[i];
         X_.e20 = X_e20[i];
-        const pga2d_direction r = pga2d_motor_on_direction(V, X_);
+        const pga2d_direction r = pga2d_motor_on_direction_apply(S, X_);
         r_e01[i] = r.e01;
         r_e20[i] = r.e20;
     }

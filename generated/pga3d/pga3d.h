@@ -17,6 +17,14 @@ typedef struct { double e0; double e1; double e2; double e3; double e123; double
 typedef struct { double e23; double e31; double e12; double e01; double e02; double e03; } pga3d_line;
 /* motor: 1, e23, e31, e12, e01, e02, e03, e0123 */
 typedef struct { double s; double e23; double e31; double e12; double e01; double e02; double e03; double e0123; } pga3d_motor;
+/* motor_on_direction_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8 */
+typedef struct { double c0; double c1; double c2; double c3; double c4; double c5; double c6; double c7; double c8; } pga3d_motor_on_direction_coefs;
+/* motor_on_line_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11, c12, c13, c14, c15, c16, c17 */
+typedef struct { double c0; double c1; double c2; double c3; double c4; double c5; double c6; double c7; double c8; double c9; double c10; double c11; double c12; double c13; double c14; double c15; double c16; double c17; } pga3d_motor_on_line_coefs;
+/* motor_on_plane_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11 */
+typedef struct { double c0; double c1; double c2; double c3; double c4; double c5; double c6; double c7; double c8; double c9; double c10; double c11; } pga3d_motor_on_plane_coefs;
+/* motor_on_point_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11 */
+typedef struct { double c0; double c1; double c2; double c3; double c4; double c5; double c6; double c7; double c8; double c9; double c10; double c11; } pga3d_motor_on_point_coefs;
 /* motor_on_unit_point_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11 */
 typedef struct { double c0; double c1; double c2; double c3; double c4; double c5; double c6; double c7; double c8; double c9; double c10; double c11; } pga3d_motor_on_unit_point_coefs;
 /* multivector: e0, e1, e2, e3, 1, e23, e31, e12, e01, e02, e03, e0123, e123, e032, e013, e021 */
@@ -3467,6 +3475,181 @@ static inline pga3d_point pga3d_motor_on_unit_point_apply(pga3d_motor_on_unit_po
     r.e021 = S.c8 + P.e032 * S.c9 + P.e013 * S.c10 + P.e021 * S.c11;
     return r;
 }
+/* motor_on_plane_setup = setup of V >> X  [assuming V:normalized]
+ * ops: 33 mul, 21 add */
+static inline pga3d_motor_on_plane_coefs pga3d_motor_on_plane_setup(pga3d_motor V)
+{
+    const double _t0 = V.e31 * V.e31;
+    const double _t1 = V.e12 * V.e12;
+    const double _t2 = V.e23 * V.e31;
+    const double _t3 = V.s * V.e12;
+    const double _t4 = V.e23 * V.e12;
+    const double _t5 = V.s * V.e31;
+    const double _t6 = V.e23 * V.e23;
+    const double _t7 = V.s * V.e23;
+    const double _t8 = V.e31 * V.e12;
+    pga3d_motor_on_plane_coefs r;
+    r.c0 = 2.0 * (V.s * V.e01 + V.e31 * V.e03 + V.e23 * V.e0123 - V.e12 * V.e02);
+    r.c1 = 2.0 * (V.e12 * V.e01 + V.s * V.e02 + V.e31 * V.e0123 - V.e23 * V.e03);
+    r.c2 = 2.0 * (V.e23 * V.e02 + V.s * V.e03 + V.e12 * V.e0123 - V.e31 * V.e01);
+    r.c3 = 1.0 - 2.0 * (_t0 + _t1);
+    r.c4 = 2.0 * (_t2 + _t3);
+    r.c5 = 2.0 * (_t4 - _t5);
+    r.c6 = 2.0 * (_t2 - _t3);
+    r.c7 = 1.0 - 2.0 * (_t6 + _t1);
+    r.c8 = 2.0 * (_t7 + _t8);
+    r.c9 = 2.0 * (_t5 + _t4);
+    r.c10 = 2.0 * (_t8 - _t7);
+    r.c11 = 1.0 - 2.0 * (_t6 + _t0);
+    return r;
+}
+/* motor_on_plane_apply = per-element part of V >> X  [assuming V:normalized]
+ * ops: 12 mul, 9 add */
+static inline pga3d_plane pga3d_motor_on_plane_apply(pga3d_motor_on_plane_coefs S, pga3d_plane X)
+{
+    pga3d_plane r;
+    r.e0 = X.e0 + X.e1 * S.c0 + X.e2 * S.c1 + X.e3 * S.c2;
+    r.e1 = X.e1 * S.c3 + X.e2 * S.c4 + X.e3 * S.c5;
+    r.e2 = X.e1 * S.c6 + X.e2 * S.c7 + X.e3 * S.c8;
+    r.e3 = X.e1 * S.c9 + X.e2 * S.c10 + X.e3 * S.c11;
+    return r;
+}
+/* motor_on_line_setup = setup of V >> X  [assuming V:normalized]
+ * ops: 42 mul, 33 add, 1 neg */
+static inline pga3d_motor_on_line_coefs pga3d_motor_on_line_setup(pga3d_motor V)
+{
+    const double _t0 = V.e31 * V.e31;
+    const double _t1 = V.e12 * V.e12;
+    const double _t2 = V.e23 * V.e31;
+    const double _t3 = V.s * V.e12;
+    const double _t4 = V.e23 * V.e12;
+    const double _t5 = V.s * V.e31;
+    const double _t6 = V.e23 * V.e23;
+    const double _t7 = V.s * V.e23;
+    const double _t8 = V.e31 * V.e12;
+    const double _t9 = V.e31 * V.e02;
+    const double _t10 = V.e12 * V.e03;
+    const double _t11 = V.e31 * V.e01;
+    const double _t12 = V.e23 * V.e02;
+    const double _t13 = V.s * V.e03;
+    const double _t14 = V.e12 * V.e0123;
+    const double _t15 = V.e12 * V.e01;
+    const double _t16 = V.e23 * V.e03;
+    const double _t17 = V.e31 * V.e0123;
+    const double _t18 = V.s * V.e02;
+    const double _t19 = V.s * V.e0123;
+    const double _t20 = V.s * V.e01;
+    const double _t21 = V.e12 * V.e02;
+    const double _t22 = V.e31 * V.e03;
+    const double _t23 = V.e23 * V.e0123;
+    pga3d_motor_on_line_coefs r;
+    r.c0 = 1.0 - 2.0 * (_t0 + _t1);
+    r.c1 = 2.0 * (_t2 + _t3);
+    r.c2 = 2.0 * (_t4 - _t5);
+    r.c3 = 2.0 * (_t2 - _t3);
+    r.c4 = 1.0 - 2.0 * (_t6 + _t1);
+    r.c5 = 2.0 * (_t7 + _t8);
+    r.c6 = 2.0 * (_t5 + _t4);
+    r.c7 = 2.0 * (_t8 - _t7);
+    r.c8 = 1.0 - 2.0 * (_t6 + _t0);
+    r.c9 = -(4.0 * (_t9 + _t10));
+    r.c10 = 2.0 * (_t11 + _t12 + _t13 - _t14);
+    r.c11 = 2.0 * (_t15 + _t16 + _t17 - _t18);
+    r.c12 = 2.0 * (_t11 + _t12 + _t14 - _t13);
+    r.c13 = 4.0 * (_t9 - _t19);
+    r.c14 = 2.0 * (_t20 + _t21 + _t22 - _t23);
+    r.c15 = 2.0 * (_t15 + _t18 + _t16 - _t17);
+    r.c16 = 2.0 * (_t21 + _t22 + _t23 - _t20);
+    r.c17 = 4.0 * (_t10 - _t19);
+    return r;
+}
+/* motor_on_line_apply = per-element part of V >> X  [assuming V:normalized]
+ * ops: 27 mul, 21 add */
+static inline pga3d_line pga3d_motor_on_line_apply(pga3d_motor_on_line_coefs S, pga3d_line X)
+{
+    pga3d_line r;
+    r.e23 = X.e23 * S.c0 + X.e31 * S.c1 + X.e12 * S.c2;
+    r.e31 = X.e23 * S.c3 + X.e31 * S.c4 + X.e12 * S.c5;
+    r.e12 = X.e23 * S.c6 + X.e31 * S.c7 + X.e12 * S.c8;
+    r.e01 = X.e01 * S.c0 + X.e02 * S.c1 + X.e03 * S.c2 + X.e23 * S.c9 + X.e31 * S.c10 + X.e12 * S.c11;
+    r.e02 = X.e01 * S.c3 + X.e02 * S.c4 + X.e03 * S.c5 + X.e23 * S.c12 + X.e31 * S.c13 + X.e12 * S.c14;
+    r.e03 = X.e01 * S.c6 + X.e02 * S.c7 + X.e03 * S.c8 + X.e23 * S.c15 + X.e31 * S.c16 + X.e12 * S.c17;
+    return r;
+}
+/* motor_on_point_setup = setup of V >> X  [assuming V:normalized]
+ * ops: 33 mul, 21 add */
+static inline pga3d_motor_on_point_coefs pga3d_motor_on_point_setup(pga3d_motor V)
+{
+    const double _t0 = V.e31 * V.e31;
+    const double _t1 = V.e12 * V.e12;
+    const double _t2 = V.e23 * V.e31;
+    const double _t3 = V.s * V.e12;
+    const double _t4 = V.e23 * V.e12;
+    const double _t5 = V.s * V.e31;
+    const double _t6 = V.e23 * V.e23;
+    const double _t7 = V.s * V.e23;
+    const double _t8 = V.e31 * V.e12;
+    pga3d_motor_on_point_coefs r;
+    r.c0 = 2.0 * (V.e31 * V.e03 - V.s * V.e01 - V.e12 * V.e02 - V.e23 * V.e0123);
+    r.c1 = 1.0 - 2.0 * (_t0 + _t1);
+    r.c2 = 2.0 * (_t2 + _t3);
+    r.c3 = 2.0 * (_t4 - _t5);
+    r.c4 = 2.0 * (V.e12 * V.e01 - V.s * V.e02 - V.e23 * V.e03 - V.e31 * V.e0123);
+    r.c5 = 2.0 * (_t2 - _t3);
+    r.c6 = 1.0 - 2.0 * (_t6 + _t1);
+    r.c7 = 2.0 * (_t7 + _t8);
+    r.c8 = 2.0 * (V.e23 * V.e02 - V.e31 * V.e01 - V.s * V.e03 - V.e12 * V.e0123);
+    r.c9 = 2.0 * (_t5 + _t4);
+    r.c10 = 2.0 * (_t8 - _t7);
+    r.c11 = 1.0 - 2.0 * (_t6 + _t0);
+    return r;
+}
+/* motor_on_point_apply = per-element part of V >> X  [assuming V:normalized]
+ * ops: 12 mul, 9 add */
+static inline pga3d_point pga3d_motor_on_point_apply(pga3d_motor_on_point_coefs S, pga3d_point X)
+{
+    pga3d_point r;
+    r.e123 = X.e123;
+    r.e032 = X.e123 * S.c0 + X.e032 * S.c1 + X.e013 * S.c2 + X.e021 * S.c3;
+    r.e013 = X.e123 * S.c4 + X.e032 * S.c5 + X.e013 * S.c6 + X.e021 * S.c7;
+    r.e021 = X.e123 * S.c8 + X.e032 * S.c9 + X.e013 * S.c10 + X.e021 * S.c11;
+    return r;
+}
+/* motor_on_direction_setup = setup of V >> X  [assuming V:normalized]
+ * ops: 18 mul, 12 add */
+static inline pga3d_motor_on_direction_coefs pga3d_motor_on_direction_setup(pga3d_motor V)
+{
+    const double _t0 = 2.0 * (V.e31 * V.e31);
+    const double _t1 = 2.0 * (V.e12 * V.e12);
+    const double _t2 = 2.0 * (V.e23 * V.e31);
+    const double _t3 = 2.0 * (V.s * V.e12);
+    const double _t4 = 2.0 * (V.e23 * V.e12);
+    const double _t5 = 2.0 * (V.s * V.e31);
+    const double _t6 = 2.0 * (V.e23 * V.e23);
+    const double _t7 = 2.0 * (V.s * V.e23);
+    const double _t8 = 2.0 * (V.e31 * V.e12);
+    pga3d_motor_on_direction_coefs r;
+    r.c0 = 1.0 - _t0 - _t1;
+    r.c1 = _t2 + _t3;
+    r.c2 = _t4 - _t5;
+    r.c3 = _t2 - _t3;
+    r.c4 = 1.0 - _t6 - _t1;
+    r.c5 = _t7 + _t8;
+    r.c6 = _t5 + _t4;
+    r.c7 = _t8 - _t7;
+    r.c8 = 1.0 - _t6 - _t0;
+    return r;
+}
+/* motor_on_direction_apply = per-element part of V >> X  [assuming V:normalized]
+ * ops: 9 mul, 6 add */
+static inline pga3d_direction pga3d_motor_on_direction_apply(pga3d_motor_on_direction_coefs S, pga3d_direction X)
+{
+    pga3d_direction r;
+    r.e032 = X.e032 * S.c0 + X.e013 * S.c1 + X.e021 * S.c2;
+    r.e013 = X.e032 * S.c3 + X.e013 * S.c4 + X.e021 * S.c5;
+    r.e021 = X.e032 * S.c6 + X.e013 * S.c7 + X.e021 * S.c8;
+    return r;
+}
 /* motor_on_unit_point_batch: motor_on_unit_point over arrays of P (setup once, then 9 mul, 9 add per element)
  * ops: setup 33 mul, 21 add; per element 9 mul, 9 add */
 static inline void pga3d_motor_on_unit_point_batch(pga3d_motor M, const pga3d_point *P, pga3d_point *out, size_t n)
@@ -3475,6 +3658,46 @@ static inline void pga3d_motor_on_unit_point_batch(pga3d_motor M, const pga3d_po
     size_t i;
     for (i = 0; i < n; ++i) {
         out[i] = pga3d_motor_on_unit_point_apply(S, P[i]);
+    }
+}
+/* motor_on_plane_batch: motor_on_plane over arrays of X (setup once, then 12 mul, 9 add per element)
+ * ops: setup 33 mul, 21 add; per element 12 mul, 9 add */
+static inline void pga3d_motor_on_plane_batch(pga3d_motor V, const pga3d_plane *X, pga3d_plane *out, size_t n)
+{
+    const pga3d_motor_on_plane_coefs S = pga3d_motor_on_plane_setup(V);
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        out[i] = pga3d_motor_on_plane_apply(S, X[i]);
+    }
+}
+/* motor_on_line_batch: motor_on_line over arrays of X (setup once, then 27 mul, 21 add per element)
+ * ops: setup 42 mul, 33 add, 1 neg; per element 27 mul, 21 add */
+static inline void pga3d_motor_on_line_batch(pga3d_motor V, const pga3d_line *X, pga3d_line *out, size_t n)
+{
+    const pga3d_motor_on_line_coefs S = pga3d_motor_on_line_setup(V);
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        out[i] = pga3d_motor_on_line_apply(S, X[i]);
+    }
+}
+/* motor_on_point_batch: motor_on_point over arrays of X (setup once, then 12 mul, 9 add per element)
+ * ops: setup 33 mul, 21 add; per element 12 mul, 9 add */
+static inline void pga3d_motor_on_point_batch(pga3d_motor V, const pga3d_point *X, pga3d_point *out, size_t n)
+{
+    const pga3d_motor_on_point_coefs S = pga3d_motor_on_point_setup(V);
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        out[i] = pga3d_motor_on_point_apply(S, X[i]);
+    }
+}
+/* motor_on_direction_batch: motor_on_direction over arrays of X (setup once, then 9 mul, 6 add per element)
+ * ops: setup 18 mul, 12 add; per element 9 mul, 6 add */
+static inline void pga3d_motor_on_direction_batch(pga3d_motor V, const pga3d_direction *X, pga3d_direction *out, size_t n)
+{
+    const pga3d_motor_on_direction_coefs S = pga3d_motor_on_direction_setup(V);
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        out[i] = pga3d_motor_on_direction_apply(S, X[i]);
     }
 }
 #endif /* PGA3D_H */

@@ -2478,6 +2478,121 @@ def motor_on_unit_point_apply(S, P):
     return _out(1.0, S[0] + P[0] * S[1] + P[1] * S[2] + P[2] * S[3], S[4] + P[0] * S[5] + P[1] * S[6] + P[2] * S[7], S[8] + P[0] * S[9] + P[1] * S[10] + P[2] * S[11])
 
 
+def motor_on_plane_setup(V):
+    """motor_on_plane_setup = setup of V >> X  [assuming V:normalized]
+
+    ops: 33 mul, 21 add
+    """
+    _t0 = V[2] * V[2]
+    _t1 = V[3] * V[3]
+    _t2 = V[1] * V[2]
+    _t3 = V[0] * V[3]
+    _t4 = V[1] * V[3]
+    _t5 = V[0] * V[2]
+    _t6 = V[1] * V[1]
+    _t7 = V[0] * V[1]
+    _t8 = V[2] * V[3]
+    return _out(2.0 * (V[0] * V[4] + V[2] * V[6] + V[1] * V[7] - V[3] * V[5]), 2.0 * (V[3] * V[4] + V[0] * V[5] + V[2] * V[7] - V[1] * V[6]), 2.0 * (V[1] * V[5] + V[0] * V[6] + V[3] * V[7] - V[2] * V[4]), 1.0 - 2.0 * (_t0 + _t1), 2.0 * (_t2 + _t3), 2.0 * (_t4 - _t5), 2.0 * (_t2 - _t3), 1.0 - 2.0 * (_t6 + _t1), 2.0 * (_t7 + _t8), 2.0 * (_t5 + _t4), 2.0 * (_t8 - _t7), 1.0 - 2.0 * (_t6 + _t0))
+
+
+def motor_on_plane_apply(S, X):
+    """motor_on_plane_apply = per-element part of V >> X  [assuming V:normalized]
+
+    ops: 12 mul, 9 add
+    """
+    return _out(X[0] + X[1] * S[0] + X[2] * S[1] + X[3] * S[2], X[1] * S[3] + X[2] * S[4] + X[3] * S[5], X[1] * S[6] + X[2] * S[7] + X[3] * S[8], X[1] * S[9] + X[2] * S[10] + X[3] * S[11])
+
+
+def motor_on_line_setup(V):
+    """motor_on_line_setup = setup of V >> X  [assuming V:normalized]
+
+    ops: 42 mul, 33 add, 1 neg
+    """
+    _t0 = V[2] * V[2]
+    _t1 = V[3] * V[3]
+    _t2 = V[1] * V[2]
+    _t3 = V[0] * V[3]
+    _t4 = V[1] * V[3]
+    _t5 = V[0] * V[2]
+    _t6 = V[1] * V[1]
+    _t7 = V[0] * V[1]
+    _t8 = V[2] * V[3]
+    _t9 = V[2] * V[5]
+    _t10 = V[3] * V[6]
+    _t11 = V[2] * V[4]
+    _t12 = V[1] * V[5]
+    _t13 = V[0] * V[6]
+    _t14 = V[3] * V[7]
+    _t15 = V[3] * V[4]
+    _t16 = V[1] * V[6]
+    _t17 = V[2] * V[7]
+    _t18 = V[0] * V[5]
+    _t19 = V[0] * V[7]
+    _t20 = V[0] * V[4]
+    _t21 = V[3] * V[5]
+    _t22 = V[2] * V[6]
+    _t23 = V[1] * V[7]
+    return _out(1.0 - 2.0 * (_t0 + _t1), 2.0 * (_t2 + _t3), 2.0 * (_t4 - _t5), 2.0 * (_t2 - _t3), 1.0 - 2.0 * (_t6 + _t1), 2.0 * (_t7 + _t8), 2.0 * (_t5 + _t4), 2.0 * (_t8 - _t7), 1.0 - 2.0 * (_t6 + _t0), -(4.0 * (_t9 + _t10)), 2.0 * (_t11 + _t12 + _t13 - _t14), 2.0 * (_t15 + _t16 + _t17 - _t18), 2.0 * (_t11 + _t12 + _t14 - _t13), 4.0 * (_t9 - _t19), 2.0 * (_t20 + _t21 + _t22 - _t23), 2.0 * (_t15 + _t18 + _t16 - _t17), 2.0 * (_t21 + _t22 + _t23 - _t20), 4.0 * (_t10 - _t19))
+
+
+def motor_on_line_apply(S, X):
+    """motor_on_line_apply = per-element part of V >> X  [assuming V:normalized]
+
+    ops: 27 mul, 21 add
+    """
+    return _out(X[0] * S[0] + X[1] * S[1] + X[2] * S[2], X[0] * S[3] + X[1] * S[4] + X[2] * S[5], X[0] * S[6] + X[1] * S[7] + X[2] * S[8], X[3] * S[0] + X[4] * S[1] + X[5] * S[2] + X[0] * S[9] + X[1] * S[10] + X[2] * S[11], X[3] * S[3] + X[4] * S[4] + X[5] * S[5] + X[0] * S[12] + X[1] * S[13] + X[2] * S[14], X[3] * S[6] + X[4] * S[7] + X[5] * S[8] + X[0] * S[15] + X[1] * S[16] + X[2] * S[17])
+
+
+def motor_on_point_setup(V):
+    """motor_on_point_setup = setup of V >> X  [assuming V:normalized]
+
+    ops: 33 mul, 21 add
+    """
+    _t0 = V[2] * V[2]
+    _t1 = V[3] * V[3]
+    _t2 = V[1] * V[2]
+    _t3 = V[0] * V[3]
+    _t4 = V[1] * V[3]
+    _t5 = V[0] * V[2]
+    _t6 = V[1] * V[1]
+    _t7 = V[0] * V[1]
+    _t8 = V[2] * V[3]
+    return _out(2.0 * (V[2] * V[6] - V[0] * V[4] - V[3] * V[5] - V[1] * V[7]), 1.0 - 2.0 * (_t0 + _t1), 2.0 * (_t2 + _t3), 2.0 * (_t4 - _t5), 2.0 * (V[3] * V[4] - V[0] * V[5] - V[1] * V[6] - V[2] * V[7]), 2.0 * (_t2 - _t3), 1.0 - 2.0 * (_t6 + _t1), 2.0 * (_t7 + _t8), 2.0 * (V[1] * V[5] - V[2] * V[4] - V[0] * V[6] - V[3] * V[7]), 2.0 * (_t5 + _t4), 2.0 * (_t8 - _t7), 1.0 - 2.0 * (_t6 + _t0))
+
+
+def motor_on_point_apply(S, X):
+    """motor_on_point_apply = per-element part of V >> X  [assuming V:normalized]
+
+    ops: 12 mul, 9 add
+    """
+    return _out(X[0], X[0] * S[0] + X[1] * S[1] + X[2] * S[2] + X[3] * S[3], X[0] * S[4] + X[1] * S[5] + X[2] * S[6] + X[3] * S[7], X[0] * S[8] + X[1] * S[9] + X[2] * S[10] + X[3] * S[11])
+
+
+def motor_on_direction_setup(V):
+    """motor_on_direction_setup = setup of V >> X  [assuming V:normalized]
+
+    ops: 18 mul, 12 add
+    """
+    _t0 = 2.0 * (V[2] * V[2])
+    _t1 = 2.0 * (V[3] * V[3])
+    _t2 = 2.0 * (V[1] * V[2])
+    _t3 = 2.0 * (V[0] * V[3])
+    _t4 = 2.0 * (V[1] * V[3])
+    _t5 = 2.0 * (V[0] * V[2])
+    _t6 = 2.0 * (V[1] * V[1])
+    _t7 = 2.0 * (V[0] * V[1])
+    _t8 = 2.0 * (V[2] * V[3])
+    return _out(1.0 - _t0 - _t1, _t2 + _t3, _t4 - _t5, _t2 - _t3, 1.0 - _t6 - _t1, _t7 + _t8, _t5 + _t4, _t8 - _t7, 1.0 - _t6 - _t0)
+
+
+def motor_on_direction_apply(S, X):
+    """motor_on_direction_apply = per-element part of V >> X  [assuming V:normalized]
+
+    ops: 9 mul, 6 add
+    """
+    return _out(X[0] * S[0] + X[1] * S[1] + X[2] * S[2], X[0] * S[3] + X[1] * S[4] + X[2] * S[5], X[0] * S[6] + X[1] * S[7] + X[2] * S[8])
+
+
 def motor_on_unit_point_batch(M, P):
     """motor_on_unit_point_batch: motor_on_unit_point over arrays of P (setup once, then 9 mul, 9 add per element)
 
@@ -2485,6 +2600,42 @@ def motor_on_unit_point_batch(M, P):
     """
     S = motor_on_unit_point_setup(M)
     return motor_on_unit_point_apply(S, P)
+
+
+def motor_on_plane_batch(V, X):
+    """motor_on_plane_batch: motor_on_plane over arrays of X (setup once, then 12 mul, 9 add per element)
+
+    ops: setup 33 mul, 21 add; per element 12 mul, 9 add
+    """
+    S = motor_on_plane_setup(V)
+    return motor_on_plane_apply(S, X)
+
+
+def motor_on_line_batch(V, X):
+    """motor_on_line_batch: motor_on_line over arrays of X (setup once, then 27 mul, 21 add per element)
+
+    ops: setup 42 mul, 33 add, 1 neg; per element 27 mul, 21 add
+    """
+    S = motor_on_line_setup(V)
+    return motor_on_line_apply(S, X)
+
+
+def motor_on_point_batch(V, X):
+    """motor_on_point_batch: motor_on_point over arrays of X (setup once, then 12 mul, 9 add per element)
+
+    ops: setup 33 mul, 21 add; per element 12 mul, 9 add
+    """
+    S = motor_on_point_setup(V)
+    return motor_on_point_apply(S, X)
+
+
+def motor_on_direction_batch(V, X):
+    """motor_on_direction_batch: motor_on_direction over arrays of X (setup once, then 9 mul, 6 add per element)
+
+    ops: setup 18 mul, 12 add; per element 9 mul, 6 add
+    """
+    S = motor_on_direction_setup(V)
+    return motor_on_direction_apply(S, X)
 
 
 def motor_on_unit_point_batch_soa(M, P, out=None):
@@ -2501,6 +2652,90 @@ def motor_on_unit_point_batch_soa(M, P, out=None):
     dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
     A = _np.array([[S[1], S[2], S[3]], [S[5], S[6], S[7]], [S[9], S[10], S[11]]], dtype=dt)
     t = _np.array([[S[0]], [S[4]], [S[8]]], dtype=dt)
+    if out is None:
+        out = _np.empty((len(A), len(X.T)), dtype=dt)
+    _np.matmul(A, X.astype(dt, copy=False), out=out)
+    out += t
+    return out
+
+
+def motor_on_plane_batch_soa(V, X, out=None):
+    """motor_on_plane_batch_soa: V >> X for one V on the n elements of X (fields as rows)
+
+    X: array (4, n) of the fields e0, e1, e2, e3 (any float dtype; kept);
+    out: optional preallocated array (4, n) of that dtype for e0, e1, e2, e3
+    (written and returned).
+    The per-element part is affine, so the batch is one matrix product A @ X + t.
+    ops per element: 12/9
+    """
+    S = motor_on_plane_setup(V)
+    X = _np.asarray(X)
+    dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
+    A = _np.array([[1.0, S[0], S[1], S[2]], [0.0, S[3], S[4], S[5]], [0.0, S[6], S[7], S[8]], [0.0, S[9], S[10], S[11]]], dtype=dt)
+    t = _np.array([[0.0], [0.0], [0.0], [0.0]], dtype=dt)
+    if out is None:
+        out = _np.empty((len(A), len(X.T)), dtype=dt)
+    _np.matmul(A, X.astype(dt, copy=False), out=out)
+    out += t
+    return out
+
+
+def motor_on_line_batch_soa(V, X, out=None):
+    """motor_on_line_batch_soa: V >> X for one V on the n elements of X (fields as rows)
+
+    X: array (6, n) of the fields e23, e31, e12, e01, e02, e03 (any float dtype; kept);
+    out: optional preallocated array (6, n) of that dtype for e23, e31, e12, e01, e02, e03
+    (written and returned).
+    The per-element part is affine, so the batch is one matrix product A @ X + t.
+    ops per element: 27/21
+    """
+    S = motor_on_line_setup(V)
+    X = _np.asarray(X)
+    dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
+    A = _np.array([[S[0], S[1], S[2], 0.0, 0.0, 0.0], [S[3], S[4], S[5], 0.0, 0.0, 0.0], [S[6], S[7], S[8], 0.0, 0.0, 0.0], [S[9], S[10], S[11], S[0], S[1], S[2]], [S[12], S[13], S[14], S[3], S[4], S[5]], [S[15], S[16], S[17], S[6], S[7], S[8]]], dtype=dt)
+    t = _np.array([[0.0], [0.0], [0.0], [0.0], [0.0], [0.0]], dtype=dt)
+    if out is None:
+        out = _np.empty((len(A), len(X.T)), dtype=dt)
+    _np.matmul(A, X.astype(dt, copy=False), out=out)
+    out += t
+    return out
+
+
+def motor_on_point_batch_soa(V, X, out=None):
+    """motor_on_point_batch_soa: V >> X for one V on the n elements of X (fields as rows)
+
+    X: array (4, n) of the fields e123, e032, e013, e021 (any float dtype; kept);
+    out: optional preallocated array (4, n) of that dtype for e123, e032, e013, e021
+    (written and returned).
+    The per-element part is affine, so the batch is one matrix product A @ X + t.
+    ops per element: 12/9
+    """
+    S = motor_on_point_setup(V)
+    X = _np.asarray(X)
+    dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
+    A = _np.array([[1.0, 0.0, 0.0, 0.0], [S[0], S[1], S[2], S[3]], [S[4], S[5], S[6], S[7]], [S[8], S[9], S[10], S[11]]], dtype=dt)
+    t = _np.array([[0.0], [0.0], [0.0], [0.0]], dtype=dt)
+    if out is None:
+        out = _np.empty((len(A), len(X.T)), dtype=dt)
+    _np.matmul(A, X.astype(dt, copy=False), out=out)
+    out += t
+    return out
+
+
+def motor_on_direction_batch_soa(V, X, out=None):
+    """motor_on_direction_batch_soa: V >> X for one V on the n elements of X (fields as rows)
+
+    X: array (3, n) of the fields e032, e013, e021 (any float dtype; kept);
+    out: optional preallocated array (3, n) of that dtype for e032, e013, e021
+    (written and returned).
+    The per-element part is affine, so the batch is one matrix product A @ X + t.
+    ops per element: 9/6
+    """
+    S = motor_on_direction_setup(V)
+    X = _np.asarray(X)
+    dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
+    A = _np.array([[S[0], S[1], S[2]], [S[3], S[4], S[5]], [S[6], S[7], S[8]]], dtype=dt)
+    t = _np.array([[0.0], [0.0], [0.0]], dtype=dt)
     if out is None:
         out = _np.empty((len(A), len(X.T)), dtype=dt)
     _np.matmul(A, X.astype(dt, copy=False), out=out)

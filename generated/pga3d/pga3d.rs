@@ -60,6 +60,77 @@ pub struct Motor {
     pub e03: f64,
     pub e0123: f64,
 }
+/// motor_on_direction_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MotorOnDirectionCoefs {
+    pub c0: f64,
+    pub c1: f64,
+    pub c2: f64,
+    pub c3: f64,
+    pub c4: f64,
+    pub c5: f64,
+    pub c6: f64,
+    pub c7: f64,
+    pub c8: f64,
+}
+/// motor_on_line_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11, c12, c13, c14, c15, c16, c17
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MotorOnLineCoefs {
+    pub c0: f64,
+    pub c1: f64,
+    pub c2: f64,
+    pub c3: f64,
+    pub c4: f64,
+    pub c5: f64,
+    pub c6: f64,
+    pub c7: f64,
+    pub c8: f64,
+    pub c9: f64,
+    pub c10: f64,
+    pub c11: f64,
+    pub c12: f64,
+    pub c13: f64,
+    pub c14: f64,
+    pub c15: f64,
+    pub c16: f64,
+    pub c17: f64,
+}
+/// motor_on_plane_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MotorOnPlaneCoefs {
+    pub c0: f64,
+    pub c1: f64,
+    pub c2: f64,
+    pub c3: f64,
+    pub c4: f64,
+    pub c5: f64,
+    pub c6: f64,
+    pub c7: f64,
+    pub c8: f64,
+    pub c9: f64,
+    pub c10: f64,
+    pub c11: f64,
+}
+/// motor_on_point_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MotorOnPointCoefs {
+    pub c0: f64,
+    pub c1: f64,
+    pub c2: f64,
+    pub c3: f64,
+    pub c4: f64,
+    pub c5: f64,
+    pub c6: f64,
+    pub c7: f64,
+    pub c8: f64,
+    pub c9: f64,
+    pub c10: f64,
+    pub c11: f64,
+}
 /// motor_on_unit_point_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -2046,6 +2117,105 @@ pub fn motor_on_unit_point_setup(M: Motor) -> MotorOnUnitPointCoefs {
 pub fn motor_on_unit_point_apply(S: MotorOnUnitPointCoefs, P: Point) -> Point {
     Point { e123: 1.0_f64, e032: S.c0 + P.e032 * S.c1 + P.e013 * S.c2 + P.e021 * S.c3, e013: S.c4 + P.e032 * S.c5 + P.e013 * S.c6 + P.e021 * S.c7, e021: S.c8 + P.e032 * S.c9 + P.e013 * S.c10 + P.e021 * S.c11 }
 }
+/// motor_on_plane_setup = setup of V >> X  [assuming V:normalized]
+/// ops: 33 mul, 21 add
+#[inline]
+pub fn motor_on_plane_setup(V: Motor) -> MotorOnPlaneCoefs {
+    let _t0 = V.e31 * V.e31;
+    let _t1 = V.e12 * V.e12;
+    let _t2 = V.e23 * V.e31;
+    let _t3 = V.s * V.e12;
+    let _t4 = V.e23 * V.e12;
+    let _t5 = V.s * V.e31;
+    let _t6 = V.e23 * V.e23;
+    let _t7 = V.s * V.e23;
+    let _t8 = V.e31 * V.e12;
+    MotorOnPlaneCoefs { c0: 2.0_f64 * (V.s * V.e01 + V.e31 * V.e03 + V.e23 * V.e0123 - V.e12 * V.e02), c1: 2.0_f64 * (V.e12 * V.e01 + V.s * V.e02 + V.e31 * V.e0123 - V.e23 * V.e03), c2: 2.0_f64 * (V.e23 * V.e02 + V.s * V.e03 + V.e12 * V.e0123 - V.e31 * V.e01), c3: 1.0_f64 - 2.0_f64 * (_t0 + _t1), c4: 2.0_f64 * (_t2 + _t3), c5: 2.0_f64 * (_t4 - _t5), c6: 2.0_f64 * (_t2 - _t3), c7: 1.0_f64 - 2.0_f64 * (_t6 + _t1), c8: 2.0_f64 * (_t7 + _t8), c9: 2.0_f64 * (_t5 + _t4), c10: 2.0_f64 * (_t8 - _t7), c11: 1.0_f64 - 2.0_f64 * (_t6 + _t0) }
+}
+/// motor_on_plane_apply = per-element part of V >> X  [assuming V:normalized]
+/// ops: 12 mul, 9 add
+#[inline]
+pub fn motor_on_plane_apply(S: MotorOnPlaneCoefs, X: Plane) -> Plane {
+    Plane { e0: X.e0 + X.e1 * S.c0 + X.e2 * S.c1 + X.e3 * S.c2, e1: X.e1 * S.c3 + X.e2 * S.c4 + X.e3 * S.c5, e2: X.e1 * S.c6 + X.e2 * S.c7 + X.e3 * S.c8, e3: X.e1 * S.c9 + X.e2 * S.c10 + X.e3 * S.c11 }
+}
+/// motor_on_line_setup = setup of V >> X  [assuming V:normalized]
+/// ops: 42 mul, 33 add, 1 neg
+#[inline]
+pub fn motor_on_line_setup(V: Motor) -> MotorOnLineCoefs {
+    let _t0 = V.e31 * V.e31;
+    let _t1 = V.e12 * V.e12;
+    let _t2 = V.e23 * V.e31;
+    let _t3 = V.s * V.e12;
+    let _t4 = V.e23 * V.e12;
+    let _t5 = V.s * V.e31;
+    let _t6 = V.e23 * V.e23;
+    let _t7 = V.s * V.e23;
+    let _t8 = V.e31 * V.e12;
+    let _t9 = V.e31 * V.e02;
+    let _t10 = V.e12 * V.e03;
+    let _t11 = V.e31 * V.e01;
+    let _t12 = V.e23 * V.e02;
+    let _t13 = V.s * V.e03;
+    let _t14 = V.e12 * V.e0123;
+    let _t15 = V.e12 * V.e01;
+    let _t16 = V.e23 * V.e03;
+    let _t17 = V.e31 * V.e0123;
+    let _t18 = V.s * V.e02;
+    let _t19 = V.s * V.e0123;
+    let _t20 = V.s * V.e01;
+    let _t21 = V.e12 * V.e02;
+    let _t22 = V.e31 * V.e03;
+    let _t23 = V.e23 * V.e0123;
+    MotorOnLineCoefs { c0: 1.0_f64 - 2.0_f64 * (_t0 + _t1), c1: 2.0_f64 * (_t2 + _t3), c2: 2.0_f64 * (_t4 - _t5), c3: 2.0_f64 * (_t2 - _t3), c4: 1.0_f64 - 2.0_f64 * (_t6 + _t1), c5: 2.0_f64 * (_t7 + _t8), c6: 2.0_f64 * (_t5 + _t4), c7: 2.0_f64 * (_t8 - _t7), c8: 1.0_f64 - 2.0_f64 * (_t6 + _t0), c9: -(4.0_f64 * (_t9 + _t10)), c10: 2.0_f64 * (_t11 + _t12 + _t13 - _t14), c11: 2.0_f64 * (_t15 + _t16 + _t17 - _t18), c12: 2.0_f64 * (_t11 + _t12 + _t14 - _t13), c13: 4.0_f64 * (_t9 - _t19), c14: 2.0_f64 * (_t20 + _t21 + _t22 - _t23), c15: 2.0_f64 * (_t15 + _t18 + _t16 - _t17), c16: 2.0_f64 * (_t21 + _t22 + _t23 - _t20), c17: 4.0_f64 * (_t10 - _t19) }
+}
+/// motor_on_line_apply = per-element part of V >> X  [assuming V:normalized]
+/// ops: 27 mul, 21 add
+#[inline]
+pub fn motor_on_line_apply(S: MotorOnLineCoefs, X: Line) -> Line {
+    Line { e23: X.e23 * S.c0 + X.e31 * S.c1 + X.e12 * S.c2, e31: X.e23 * S.c3 + X.e31 * S.c4 + X.e12 * S.c5, e12: X.e23 * S.c6 + X.e31 * S.c7 + X.e12 * S.c8, e01: X.e01 * S.c0 + X.e02 * S.c1 + X.e03 * S.c2 + X.e23 * S.c9 + X.e31 * S.c10 + X.e12 * S.c11, e02: X.e01 * S.c3 + X.e02 * S.c4 + X.e03 * S.c5 + X.e23 * S.c12 + X.e31 * S.c13 + X.e12 * S.c14, e03: X.e01 * S.c6 + X.e02 * S.c7 + X.e03 * S.c8 + X.e23 * S.c15 + X.e31 * S.c16 + X.e12 * S.c17 }
+}
+/// motor_on_point_setup = setup of V >> X  [assuming V:normalized]
+/// ops: 33 mul, 21 add
+#[inline]
+pub fn motor_on_point_setup(V: Motor) -> MotorOnPointCoefs {
+    let _t0 = V.e31 * V.e31;
+    let _t1 = V.e12 * V.e12;
+    let _t2 = V.e23 * V.e31;
+    let _t3 = V.s * V.e12;
+    let _t4 = V.e23 * V.e12;
+    let _t5 = V.s * V.e31;
+    let _t6 = V.e23 * V.e23;
+    let _t7 = V.s * V.e23;
+    let _t8 = V.e31 * V.e12;
+    MotorOnPointCoefs { c0: 2.0_f64 * (V.e31 * V.e03 - V.s * V.e01 - V.e12 * V.e02 - V.e23 * V.e0123), c1: 1.0_f64 - 2.0_f64 * (_t0 + _t1), c2: 2.0_f64 * (_t2 + _t3), c3: 2.0_f64 * (_t4 - _t5), c4: 2.0_f64 * (V.e12 * V.e01 - V.s * V.e02 - V.e23 * V.e03 - V.e31 * V.e0123), c5: 2.0_f64 * (_t2 - _t3), c6: 1.0_f64 - 2.0_f64 * (_t6 + _t1), c7: 2.0_f64 * (_t7 + _t8), c8: 2.0_f64 * (V.e23 * V.e02 - V.e31 * V.e01 - V.s * V.e03 - V.e12 * V.e0123), c9: 2.0_f64 * (_t5 + _t4), c10: 2.0_f64 * (_t8 - _t7), c11: 1.0_f64 - 2.0_f64 * (_t6 + _t0) }
+}
+/// motor_on_point_apply = per-element part of V >> X  [assuming V:normalized]
+/// ops: 12 mul, 9 add
+#[inline]
+pub fn motor_on_point_apply(S: MotorOnPointCoefs, X: Point) -> Point {
+    Point { e123: X.e123, e032: X.e123 * S.c0 + X.e032 * S.c1 + X.e013 * S.c2 + X.e021 * S.c3, e013: X.e123 * S.c4 + X.e032 * S.c5 + X.e013 * S.c6 + X.e021 * S.c7, e021: X.e123 * S.c8 + X.e032 * S.c9 + X.e013 * S.c10 + X.e021 * S.c11 }
+}
+/// motor_on_direction_setup = setup of V >> X  [assuming V:normalized]
+/// ops: 18 mul, 12 add
+#[inline]
+pub fn motor_on_direction_setup(V: Motor) -> MotorOnDirectionCoefs {
+    let _t0 = 2.0_f64 * (V.e31 * V.e31);
+    let _t1 = 2.0_f64 * (V.e12 * V.e12);
+    let _t2 = 2.0_f64 * (V.e23 * V.e31);
+    let _t3 = 2.0_f64 * (V.s * V.e12);
+    let _t4 = 2.0_f64 * (V.e23 * V.e12);
+    let _t5 = 2.0_f64 * (V.s * V.e31);
+    let _t6 = 2.0_f64 * (V.e23 * V.e23);
+    let _t7 = 2.0_f64 * (V.s * V.e23);
+    let _t8 = 2.0_f64 * (V.e31 * V.e12);
+    MotorOnDirectionCoefs { c0: 1.0_f64 - _t0 - _t1, c1: _t2 + _t3, c2: _t4 - _t5, c3: _t2 - _t3, c4: 1.0_f64 - _t6 - _t1, c5: _t7 + _t8, c6: _t5 + _t4, c7: _t8 - _t7, c8: 1.0_f64 - _t6 - _t0 }
+}
+/// motor_on_direction_apply = per-element part of V >> X  [assuming V:normalized]
+/// ops: 9 mul, 6 add
+#[inline]
+pub fn motor_on_direction_apply(S: MotorOnDirectionCoefs, X: Direction) -> Direction {
+    Direction { e032: X.e032 * S.c0 + X.e013 * S.c1 + X.e021 * S.c2, e013: X.e032 * S.c3 + X.e013 * S.c4 + X.e021 * S.c5, e021: X.e032 * S.c6 + X.e013 * S.c7 + X.e021 * S.c8 }
+}
 /// motor_on_unit_point_batch: motor_on_unit_point over arrays of P (setup once, then 9 mul, 9 add per element)
 /// ops: setup 33 mul, 21 add; per element 9 mul, 9 add
 #[inline]
@@ -2053,6 +2223,42 @@ pub fn motor_on_unit_point_batch(M: Motor, P: &[Point], out: &mut [Point]) -> ()
     let S = motor_on_unit_point_setup(M);
     for (o, p_i) in out.iter_mut().zip(P.iter()) {
         *o = motor_on_unit_point_apply(S, *p_i);
+    }
+}
+/// motor_on_plane_batch: motor_on_plane over arrays of X (setup once, then 12 mul, 9 add per element)
+/// ops: setup 33 mul, 21 add; per element 12 mul, 9 add
+#[inline]
+pub fn motor_on_plane_batch(V: Motor, X: &[Plane], out: &mut [Plane]) -> () {
+    let S = motor_on_plane_setup(V);
+    for (o, x_i) in out.iter_mut().zip(X.iter()) {
+        *o = motor_on_plane_apply(S, *x_i);
+    }
+}
+/// motor_on_line_batch: motor_on_line over arrays of X (setup once, then 27 mul, 21 add per element)
+/// ops: setup 42 mul, 33 add, 1 neg; per element 27 mul, 21 add
+#[inline]
+pub fn motor_on_line_batch(V: Motor, X: &[Line], out: &mut [Line]) -> () {
+    let S = motor_on_line_setup(V);
+    for (o, x_i) in out.iter_mut().zip(X.iter()) {
+        *o = motor_on_line_apply(S, *x_i);
+    }
+}
+/// motor_on_point_batch: motor_on_point over arrays of X (setup once, then 12 mul, 9 add per element)
+/// ops: setup 33 mul, 21 add; per element 12 mul, 9 add
+#[inline]
+pub fn motor_on_point_batch(V: Motor, X: &[Point], out: &mut [Point]) -> () {
+    let S = motor_on_point_setup(V);
+    for (o, x_i) in out.iter_mut().zip(X.iter()) {
+        *o = motor_on_point_apply(S, *x_i);
+    }
+}
+/// motor_on_direction_batch: motor_on_direction over arrays of X (setup once, then 9 mul, 6 add per element)
+/// ops: setup 18 mul, 12 add; per element 9 mul, 6 add
+#[inline]
+pub fn motor_on_direction_batch(V: Motor, X: &[Direction], out: &mut [Direction]) -> () {
+    let S = motor_on_direction_setup(V);
+    for (o, x_i) in out.iter_mut().zip(X.iter()) {
+        *o = motor_on_direction_apply(S, *x_i);
     }
 }
 /// motor_on_unit_point_soa: M >> P over arrays of fields, n independent elements
@@ -2474,7 +2680,7 @@ pub fn motor_on_plane_soa(V_s: &[f64], V_e23: &[f64], V_e31: &[f64], V_e12: &[f6
 /// motor_on_plane_batch_soa: V >> X over arrays of fields, V on n elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
-/// slice must be at least that long). ops per element: 26/18.
+/// slice must be at least that long). ops per element: 12/9.
 #[allow(non_snake_case, clippy::too_many_arguments)]
 pub fn motor_on_plane_batch_soa(V: Motor, X_e0: &[f64], X_e1: &[f64], X_e2: &[f64], X_e3: &[f64], r_e0: &mut [f64], r_e1: &mut [f64], r_e2: &mut [f64], r_e3: &mut [f64]) {
     let n = r_e0.len();
@@ -2485,9 +2691,10 @@ pub fn motor_on_plane_batch_soa(V: Motor, X_e0: &[f64], X_e1: &[f64], X_e2: &[f6
     let r_e1 = &mut r_e1[..n];
     let r_e2 = &mut r_e2[..n];
     let r_e3 = &mut r_e3[..n];
+    let S = motor_on_plane_setup(V);
     for i in usize::MIN..n {
         let X_ = Plane { e0: X_e0[i], e1: X_e1[i], e2: X_e2[i], e3: X_e3[i] };
-        let r = motor_on_plane(V, X_);
+        let r = motor_on_plane_apply(S, X_);
         r_e0[i] = r.e0;
         r_e1[i] = r.e1;
         r_e2[i] = r.e2;
@@ -2535,7 +2742,7 @@ pub fn motor_on_line_soa(V_s: &[f64], V_e23: &[f64], V_e31: &[f64], V_e12: &[f64
 /// motor_on_line_batch_soa: V >> X over arrays of fields, V on n elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
-/// slice must be at least that long). ops per element: 51/39.
+/// slice must be at least that long). ops per element: 27/21.
 #[allow(non_snake_case, clippy::too_many_arguments)]
 pub fn motor_on_line_batch_soa(V: Motor, X_e23: &[f64], X_e31: &[f64], X_e12: &[f64], X_e01: &[f64], X_e02: &[f64], X_e03: &[f64], r_e23: &mut [f64], r_e31: &mut [f64], r_e12: &mut [f64], r_e01: &mut [f64], r_e02: &mut [f64], r_e03: &mut [f64]) {
     let n = r_e23.len();
@@ -2550,9 +2757,10 @@ pub fn motor_on_line_batch_soa(V: Motor, X_e23: &[f64], X_e31: &[f64], X_e12: &[
     let r_e01 = &mut r_e01[..n];
     let r_e02 = &mut r_e02[..n];
     let r_e03 = &mut r_e03[..n];
+    let S = motor_on_line_setup(V);
     for i in usize::MIN..n {
         let X_ = Line { e23: X_e23[i], e31: X_e31[i], e12: X_e12[i], e01: X_e01[i], e02: X_e02[i], e03: X_e03[i] };
-        let r = motor_on_line(V, X_);
+        let r = motor_on_line_apply(S, X_);
         r_e23[i] = r.e23;
         r_e31[i] = r.e31;
         r_e12[i] = r.e12;
@@ -2596,7 +2804,7 @@ pub fn motor_on_point_soa(V_s: &[f64], V_e23: &[f64], V_e31: &[f64], V_e12: &[f6
 /// motor_on_point_batch_soa: V >> X over arrays of fields, V on n elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
-/// slice must be at least that long). ops per element: 25/18.
+/// slice must be at least that long). ops per element: 12/9.
 #[allow(non_snake_case, clippy::too_many_arguments)]
 pub fn motor_on_point_batch_soa(V: Motor, X_e123: &[f64], X_e032: &[f64], X_e013: &[f64], X_e021: &[f64], r_e123: &mut [f64], r_e032: &mut [f64], r_e013: &mut [f64], r_e021: &mut [f64]) {
     let n = r_e123.len();
@@ -2607,9 +2815,10 @@ pub fn motor_on_point_batch_soa(V: Motor, X_e123: &[f64], X_e032: &[f64], X_e013
     let r_e032 = &mut r_e032[..n];
     let r_e013 = &mut r_e013[..n];
     let r_e021 = &mut r_e021[..n];
+    let S = motor_on_point_setup(V);
     for i in usize::MIN..n {
         let X_ = Point { e123: X_e123[i], e032: X_e032[i], e013: X_e013[i], e021: X_e021[i] };
-        let r = motor_on_point(V, X_);
+        let r = motor_on_point_apply(S, X_);
         r_e123[i] = r.e123;
         r_e032[i] = r.e032;
         r_e013[i] = r.e013;
@@ -2648,7 +2857,7 @@ pub fn motor_on_direction_soa(V_s: &[f64], V_e23: &[f64], V_e31: &[f64], V_e12: 
 /// motor_on_direction_batch_soa: V >> X over arrays of fields, V on n elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
-/// slice must be at least that long). ops per element: 18/12.
+/// slice must be at least that long). ops per element: 9/6.
 #[allow(non_snake_case, clippy::too_many_arguments)]
 pub fn motor_on_direction_batch_soa(V: Motor, X_e032: &[f64], X_e013: &[f64], X_e021: &[f64], r_e032: &mut [f64], r_e013: &mut [f64], r_e021: &mut [f64]) {
     let n = r_e032.len();
@@ -2657,9 +2866,10 @@ pub fn motor_on_direction_batch_soa(V: Motor, X_e032: &[f64], X_e013: &[f64], X_
     let X_e021 = &X_e021[..n];
     let r_e013 = &mut r_e013[..n];
     let r_e021 = &mut r_e021[..n];
+    let S = motor_on_direction_setup(V);
     for i in usize::MIN..n {
         let X_ = Direction { e032: X_e032[i], e013: X_e013[i], e021: X_e021[i] };
-        let r = motor_on_direction(V, X_);
+        let r = motor_on_direction_apply(S, X_);
         r_e032[i] = r.e032;
         r_e013[i] = r.e013;
         r_e021[i] = r.e021;

@@ -13,6 +13,14 @@ struct pga3d_flector { float e0; float e1; float e2; float e3; float e123; float
 struct pga3d_line { float e23; float e31; float e12; float e01; float e02; float e03; };
 // motor: 1, e23, e31, e12, e01, e02, e03, e0123
 struct pga3d_motor { float s; float e23; float e31; float e12; float e01; float e02; float e03; float e0123; };
+// motor_on_direction_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8
+struct pga3d_motor_on_direction_coefs { float c0; float c1; float c2; float c3; float c4; float c5; float c6; float c7; float c8; };
+// motor_on_line_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11, c12, c13, c14, c15, c16, c17
+struct pga3d_motor_on_line_coefs { float c0; float c1; float c2; float c3; float c4; float c5; float c6; float c7; float c8; float c9; float c10; float c11; float c12; float c13; float c14; float c15; float c16; float c17; };
+// motor_on_plane_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11
+struct pga3d_motor_on_plane_coefs { float c0; float c1; float c2; float c3; float c4; float c5; float c6; float c7; float c8; float c9; float c10; float c11; };
+// motor_on_point_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11
+struct pga3d_motor_on_point_coefs { float c0; float c1; float c2; float c3; float c4; float c5; float c6; float c7; float c8; float c9; float c10; float c11; };
 // motor_on_unit_point_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11
 struct pga3d_motor_on_unit_point_coefs { float c0; float c1; float c2; float c3; float c4; float c5; float c6; float c7; float c8; float c9; float c10; float c11; };
 // multivector: e0, e1, e2, e3, 1, e23, e31, e12, e01, e02, e03, e0123, e123, e032, e013, e021
@@ -1926,6 +1934,105 @@ pga3d_motor_on_unit_point_coefs pga3d_motor_on_unit_point_setup(pga3d_motor M)
 pga3d_point pga3d_motor_on_unit_point_apply(pga3d_motor_on_unit_point_coefs S, pga3d_point P)
 {
     return pga3d_point(1.0, S.c0 + P.e032 * S.c1 + P.e013 * S.c2 + P.e021 * S.c3, S.c4 + P.e032 * S.c5 + P.e013 * S.c6 + P.e021 * S.c7, S.c8 + P.e032 * S.c9 + P.e013 * S.c10 + P.e021 * S.c11);
+}
+// motor_on_plane_setup = setup of V >> X  [assuming V:normalized]
+// ops: 33 mul, 21 add
+pga3d_motor_on_plane_coefs pga3d_motor_on_plane_setup(pga3d_motor V)
+{
+    float _t0 = V.e31 * V.e31;
+    float _t1 = V.e12 * V.e12;
+    float _t2 = V.e23 * V.e31;
+    float _t3 = V.s * V.e12;
+    float _t4 = V.e23 * V.e12;
+    float _t5 = V.s * V.e31;
+    float _t6 = V.e23 * V.e23;
+    float _t7 = V.s * V.e23;
+    float _t8 = V.e31 * V.e12;
+    return pga3d_motor_on_plane_coefs(2.0 * (V.s * V.e01 + V.e31 * V.e03 + V.e23 * V.e0123 - V.e12 * V.e02), 2.0 * (V.e12 * V.e01 + V.s * V.e02 + V.e31 * V.e0123 - V.e23 * V.e03), 2.0 * (V.e23 * V.e02 + V.s * V.e03 + V.e12 * V.e0123 - V.e31 * V.e01), 1.0 - 2.0 * (_t0 + _t1), 2.0 * (_t2 + _t3), 2.0 * (_t4 - _t5), 2.0 * (_t2 - _t3), 1.0 - 2.0 * (_t6 + _t1), 2.0 * (_t7 + _t8), 2.0 * (_t5 + _t4), 2.0 * (_t8 - _t7), 1.0 - 2.0 * (_t6 + _t0));
+}
+// motor_on_plane_apply = per-element part of V >> X  [assuming V:normalized]
+// ops: 12 mul, 9 add
+pga3d_plane pga3d_motor_on_plane_apply(pga3d_motor_on_plane_coefs S, pga3d_plane X)
+{
+    return pga3d_plane(X.e0 + X.e1 * S.c0 + X.e2 * S.c1 + X.e3 * S.c2, X.e1 * S.c3 + X.e2 * S.c4 + X.e3 * S.c5, X.e1 * S.c6 + X.e2 * S.c7 + X.e3 * S.c8, X.e1 * S.c9 + X.e2 * S.c10 + X.e3 * S.c11);
+}
+// motor_on_line_setup = setup of V >> X  [assuming V:normalized]
+// ops: 42 mul, 33 add, 1 neg
+pga3d_motor_on_line_coefs pga3d_motor_on_line_setup(pga3d_motor V)
+{
+    float _t0 = V.e31 * V.e31;
+    float _t1 = V.e12 * V.e12;
+    float _t2 = V.e23 * V.e31;
+    float _t3 = V.s * V.e12;
+    float _t4 = V.e23 * V.e12;
+    float _t5 = V.s * V.e31;
+    float _t6 = V.e23 * V.e23;
+    float _t7 = V.s * V.e23;
+    float _t8 = V.e31 * V.e12;
+    float _t9 = V.e31 * V.e02;
+    float _t10 = V.e12 * V.e03;
+    float _t11 = V.e31 * V.e01;
+    float _t12 = V.e23 * V.e02;
+    float _t13 = V.s * V.e03;
+    float _t14 = V.e12 * V.e0123;
+    float _t15 = V.e12 * V.e01;
+    float _t16 = V.e23 * V.e03;
+    float _t17 = V.e31 * V.e0123;
+    float _t18 = V.s * V.e02;
+    float _t19 = V.s * V.e0123;
+    float _t20 = V.s * V.e01;
+    float _t21 = V.e12 * V.e02;
+    float _t22 = V.e31 * V.e03;
+    float _t23 = V.e23 * V.e0123;
+    return pga3d_motor_on_line_coefs(1.0 - 2.0 * (_t0 + _t1), 2.0 * (_t2 + _t3), 2.0 * (_t4 - _t5), 2.0 * (_t2 - _t3), 1.0 - 2.0 * (_t6 + _t1), 2.0 * (_t7 + _t8), 2.0 * (_t5 + _t4), 2.0 * (_t8 - _t7), 1.0 - 2.0 * (_t6 + _t0), -(4.0 * (_t9 + _t10)), 2.0 * (_t11 + _t12 + _t13 - _t14), 2.0 * (_t15 + _t16 + _t17 - _t18), 2.0 * (_t11 + _t12 + _t14 - _t13), 4.0 * (_t9 - _t19), 2.0 * (_t20 + _t21 + _t22 - _t23), 2.0 * (_t15 + _t18 + _t16 - _t17), 2.0 * (_t21 + _t22 + _t23 - _t20), 4.0 * (_t10 - _t19));
+}
+// motor_on_line_apply = per-element part of V >> X  [assuming V:normalized]
+// ops: 27 mul, 21 add
+pga3d_line pga3d_motor_on_line_apply(pga3d_motor_on_line_coefs S, pga3d_line X)
+{
+    return pga3d_line(X.e23 * S.c0 + X.e31 * S.c1 + X.e12 * S.c2, X.e23 * S.c3 + X.e31 * S.c4 + X.e12 * S.c5, X.e23 * S.c6 + X.e31 * S.c7 + X.e12 * S.c8, X.e01 * S.c0 + X.e02 * S.c1 + X.e03 * S.c2 + X.e23 * S.c9 + X.e31 * S.c10 + X.e12 * S.c11, X.e01 * S.c3 + X.e02 * S.c4 + X.e03 * S.c5 + X.e23 * S.c12 + X.e31 * S.c13 + X.e12 * S.c14, X.e01 * S.c6 + X.e02 * S.c7 + X.e03 * S.c8 + X.e23 * S.c15 + X.e31 * S.c16 + X.e12 * S.c17);
+}
+// motor_on_point_setup = setup of V >> X  [assuming V:normalized]
+// ops: 33 mul, 21 add
+pga3d_motor_on_point_coefs pga3d_motor_on_point_setup(pga3d_motor V)
+{
+    float _t0 = V.e31 * V.e31;
+    float _t1 = V.e12 * V.e12;
+    float _t2 = V.e23 * V.e31;
+    float _t3 = V.s * V.e12;
+    float _t4 = V.e23 * V.e12;
+    float _t5 = V.s * V.e31;
+    float _t6 = V.e23 * V.e23;
+    float _t7 = V.s * V.e23;
+    float _t8 = V.e31 * V.e12;
+    return pga3d_motor_on_point_coefs(2.0 * (V.e31 * V.e03 - V.s * V.e01 - V.e12 * V.e02 - V.e23 * V.e0123), 1.0 - 2.0 * (_t0 + _t1), 2.0 * (_t2 + _t3), 2.0 * (_t4 - _t5), 2.0 * (V.e12 * V.e01 - V.s * V.e02 - V.e23 * V.e03 - V.e31 * V.e0123), 2.0 * (_t2 - _t3), 1.0 - 2.0 * (_t6 + _t1), 2.0 * (_t7 + _t8), 2.0 * (V.e23 * V.e02 - V.e31 * V.e01 - V.s * V.e03 - V.e12 * V.e0123), 2.0 * (_t5 + _t4), 2.0 * (_t8 - _t7), 1.0 - 2.0 * (_t6 + _t0));
+}
+// motor_on_point_apply = per-element part of V >> X  [assuming V:normalized]
+// ops: 12 mul, 9 add
+pga3d_point pga3d_motor_on_point_apply(pga3d_motor_on_point_coefs S, pga3d_point X)
+{
+    return pga3d_point(X.e123, X.e123 * S.c0 + X.e032 * S.c1 + X.e013 * S.c2 + X.e021 * S.c3, X.e123 * S.c4 + X.e032 * S.c5 + X.e013 * S.c6 + X.e021 * S.c7, X.e123 * S.c8 + X.e032 * S.c9 + X.e013 * S.c10 + X.e021 * S.c11);
+}
+// motor_on_direction_setup = setup of V >> X  [assuming V:normalized]
+// ops: 18 mul, 12 add
+pga3d_motor_on_direction_coefs pga3d_motor_on_direction_setup(pga3d_motor V)
+{
+    float _t0 = 2.0 * (V.e31 * V.e31);
+    float _t1 = 2.0 * (V.e12 * V.e12);
+    float _t2 = 2.0 * (V.e23 * V.e31);
+    float _t3 = 2.0 * (V.s * V.e12);
+    float _t4 = 2.0 * (V.e23 * V.e12);
+    float _t5 = 2.0 * (V.s * V.e31);
+    float _t6 = 2.0 * (V.e23 * V.e23);
+    float _t7 = 2.0 * (V.s * V.e23);
+    float _t8 = 2.0 * (V.e31 * V.e12);
+    return pga3d_motor_on_direction_coefs(1.0 - _t0 - _t1, _t2 + _t3, _t4 - _t5, _t2 - _t3, 1.0 - _t6 - _t1, _t7 + _t8, _t5 + _t4, _t8 - _t7, 1.0 - _t6 - _t0);
+}
+// motor_on_direction_apply = per-element part of V >> X  [assuming V:normalized]
+// ops: 9 mul, 6 add
+pga3d_direction pga3d_motor_on_direction_apply(pga3d_motor_on_direction_coefs S, pga3d_direction X)
+{
+    return pga3d_direction(X.e032 * S.c0 + X.e013 * S.c1 + X.e021 * S.c2, X.e032 * S.c3 + X.e013 * S.c4 + X.e021 * S.c5, X.e032 * S.c6 + X.e013 * S.c7 + X.e021 * S.c8);
 }
 
 layout(local_size_x = 64) in;

@@ -367,9 +367,10 @@ static inline void pga3d_motor_on_plane_soa(size_t n, const double *PGA3D_RESTRI
 }
 
 /* motor_on_plane_batch_soa: V >> X over arrays of fields, V on n elements
- * ops per element: 26/18 */
+ * ops per element: 12/9 */
 static inline void pga3d_motor_on_plane_batch_soa(pga3d_motor V, size_t n, const double *PGA3D_RESTRICT X_e0, const double *PGA3D_RESTRICT X_e1, const double *PGA3D_RESTRICT X_e2, const double *PGA3D_RESTRICT X_e3, double *PGA3D_RESTRICT r_e0, double *PGA3D_RESTRICT r_e1, double *PGA3D_RESTRICT r_e2, double *PGA3D_RESTRICT r_e3)
 {
+    const pga3d_motor_on_plane_coefs S = pga3d_motor_on_plane_setup(V);
     size_t i;
     for (i = 0; i < n; ++i) {
         pga3d_plane X_;
@@ -377,7 +378,7 @@ static inline void pga3d_motor_on_plane_batch_soa(pga3d_motor V, size_t n, const
         X_.e1 = X_e1[i];
         X_.e2 = X_e2[i];
         X_.e3 = X_e3[i];
-        const pga3d_plane r = pga3d_motor_on_plane(V, X_);
+        const pga3d_plane r = pga3d_motor_on_plane_apply(S, X_);
         r_e0[i] = r.e0;
         r_e1[i] = r.e1;
         r_e2[i] = r.e2;
@@ -418,9 +419,10 @@ static inline void pga3d_motor_on_line_soa(size_t n, const double *PGA3D_RESTRIC
 }
 
 /* motor_on_line_batch_soa: V >> X over arrays of fields, V on n elements
- * ops per element: 51/39 */
+ * ops per element: 27/21 */
 static inline void pga3d_motor_on_line_batch_soa(pga3d_motor V, size_t n, const double *PGA3D_RESTRICT X_e23, const double *PGA3D_RESTRICT X_e31, const double *PGA3D_RESTRICT X_e12, const double *PGA3D_RESTRICT X_e01, const double *PGA3D_RESTRICT X_e02, const double *PGA3D_RESTRICT X_e03, double *PGA3D_RESTRICT r_e23, double *PGA3D_RESTRICT r_e31, double *PGA3D_RESTRICT r_e12, double *PGA3D_RESTRICT r_e01, double *PGA3D_RESTRICT r_e02, double *PGA3D_RESTRICT r_e03)
 {
+    const pga3d_motor_on_line_coefs S = pga3d_motor_on_line_setup(V);
     size_t i;
     for (i = 0; i < n; ++i) {
         pga3d_line X_;
@@ -430,7 +432,7 @@ static inline void pga3d_motor_on_line_batch_soa(pga3d_motor V, size_t n, const 
         X_.e01 = X_e01[i];
         X_.e02 = X_e02[i];
         X_.e03 = X_e03[i];
-        const pga3d_line r = pga3d_motor_on_line(V, X_);
+        const pga3d_line r = pga3d_motor_on_line_apply(S, X_);
         r_e23[i] = r.e23;
         r_e31[i] = r.e31;
         r_e12[i] = r.e12;
@@ -469,9 +471,10 @@ static inline void pga3d_motor_on_point_soa(size_t n, const double *PGA3D_RESTRI
 }
 
 /* motor_on_point_batch_soa: V >> X over arrays of fields, V on n elements
- * ops per element: 25/18 */
+ * ops per element: 12/9 */
 static inline void pga3d_motor_on_point_batch_soa(pga3d_motor V, size_t n, const double *PGA3D_RESTRICT X_e123, const double *PGA3D_RESTRICT X_e032, const double *PGA3D_RESTRICT X_e013, const double *PGA3D_RESTRICT X_e021, double *PGA3D_RESTRICT r_e123, double *PGA3D_RESTRICT r_e032, double *PGA3D_RESTRICT r_e013, double *PGA3D_RESTRICT r_e021)
 {
+    const pga3d_motor_on_point_coefs S = pga3d_motor_on_point_setup(V);
     size_t i;
     for (i = 0; i < n; ++i) {
         pga3d_point X_;
@@ -479,7 +482,7 @@ static inline void pga3d_motor_on_point_batch_soa(pga3d_motor V, size_t n, const
         X_.e032 = X_e032[i];
         X_.e013 = X_e013[i];
         X_.e021 = X_e021[i];
-        const pga3d_point r = pga3d_motor_on_point(V, X_);
+        const pga3d_point r = pga3d_motor_on_point_apply(S, X_);
         r_e123[i] = r.e123;
         r_e032[i] = r.e032;
         r_e013[i] = r.e013;
@@ -514,16 +517,17 @@ static inline void pga3d_motor_on_direction_soa(size_t n, const double *PGA3D_RE
 }
 
 /* motor_on_direction_batch_soa: V >> X over arrays of fields, V on n elements
- * ops per element: 18/12 */
+ * ops per element: 9/6 */
 static inline void pga3d_motor_on_direction_batch_soa(pga3d_motor V, size_t n, const double *PGA3D_RESTRICT X_e032, const double *PGA3D_RESTRICT X_e013, const double *PGA3D_RESTRICT X_e021, double *PGA3D_RESTRICT r_e032, double *PGA3D_RESTRICT r_e013, double *PGA3D_RESTRICT r_e021)
 {
+    const pga3d_motor_on_direction_coefs S = pga3d_motor_on_direction_setup(V);
     size_t i;
     for (i = 0; i < n; ++i) {
         pga3d_direction X_;
         X_.e032 = X_e032[i];
         X_.e013 = X_e013[i];
         X_.e021 = X_e021[i];
-        const pga3d_direction r = pga3d_motor_on_direction(V, X_);
+        const pga3d_direction r = pga3d_motor_on_direction_apply(S, X_);
         r_e032[i] = r.e032;
         r_e013[i] = r.e013;
         r_e021[i] = r.e021;

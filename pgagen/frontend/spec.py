@@ -27,6 +27,7 @@ by generator tables::
     [[sandwiches]]            # <versor>_on_<kind> = "V >> X", V normalized
     versors = ["motor", "rotor"]
     kinds = ["plane", "line", "point", "direction"]
+    batch = true              # optional: batch forms of each (per element: X)
 
     [[unary]]                 # <op>_<kind> = "op(X)"
     ops = ["norm", "vnorm", "hodge", "normalize"]
@@ -120,6 +121,8 @@ def parse_spec(text: str | dict, path: str | os.PathLike = "spec.toml"):
         for v in g["versors"]:
             for x in g["kinds"]:
                 add(f"{v}_on_{x}", "V >> X", [f"V:{v}", f"X:{x}"], ["V:normalized"], False)
+                if g.get("batch") is True:      # + setup/apply/batch forms, element X
+                    lib.setdefault("_batch", {})[f"{v}_on_{x}"] = None
     for g in data.get("unary", []):
         for op in g["ops"]:
             for kd in g["kinds"]:
