@@ -130,6 +130,19 @@ def _strategies(base: Derivation, heavy: bool) -> list[Strategy]:
             and (reducible or not s.reduce) and (s.materialize or not heavy)]
 
 
+def _poly_key(p) -> tuple:
+    return tuple(sorted(p.items()))
+
+
+def _signature(d: Derivation, res: MV) -> tuple:
+    """What a program is built from, names aside: the defined variables (op, arguments) and
+    the result's coefficients.  Two candidates with one signature give one program up to
+    variable names, so one cost: the first is kept, later ones need no build."""
+    defs = tuple((v.input, v.blade, v.op, tuple(_poly_key(a) for a in v.args))
+                 for v in d.ctx.vars)
+    return defs, tuple(sorted((m, _poly_key(p)) for m, p in res.terms.items()))
+
+
 def compile_kernel(spec: KernelSpec) -> Kernel:
     """Derive under every applicable strategy and keep the cheapest program (README "How kernels
     are made lean")."""
@@ -144,6 +157,7 @@ def compile_kernel(spec: KernelSpec) -> Kernel:
     blades = output_blades(base.result)
     naive = prog_mod.naive_ops(base.ctx, base.result, blades)
     best = None
+    seen: set = set()                             # candidates already built (same cost)
     for strat in _strategies(base, heavy):
         d = base if strat == base.ctx.strategy else derive(base.tree, spec.dim, spec.inputs,
                                                     spec.assumptions, strat, spec.profile)
@@ -155,6 +169,10 @@ def compile_kernel(spec: KernelSpec) -> Kernel:
             cand_blades = output_blades(res)
             if not cand_blades:
                 continue
+            sig = (_signature(d, res), horner, factor)
+            if sig in seen:                       # an earlier strategy gave this program
+                continue
+            seen.add(sig)
             # the output blade list is that of the exact result; a strategy may only drop
             # blades that are zero under the assumptions
             prog = prog_mod.build(d.ctx, res, blades, horner=horner, factor=factor)
