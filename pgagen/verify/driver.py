@@ -21,6 +21,7 @@ from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, DEFAULT_SAMPLES, GLSL_
                                  LANGS, VerifyError, VerifyReport, VerifyRow, attach_batches,
                                  batch_sym, fail_row, inputs_of, output_of, precision,
                                  variant_precision)
+from pgagen.verify.manifest import ManifestError, check_manifest
 from pgagen.verify.native import run_native
 from pgagen.verify.run_c import attach_soa, c_setup_fields, start_c
 from pgagen.verify.run_glsl import GLContext, run_glsl, run_glsl_batch, start_glsl
@@ -66,8 +67,12 @@ def load_manifest(path) -> tuple[Path, dict]:
         raise VerifyError(f"{mpath} not found")
     try:
         manifest = json.loads(mpath.read_text())
-    except (OSError, json.JSONDecodeError) as exc:
+    except (OSError, json.JSONDecodeError, UnicodeDecodeError) as exc:
         raise VerifyError(f"cannot read {mpath}: {exc}") from None
+    try:                # shapes, types, and no path out of the folder (before running code)
+        check_manifest(manifest, folder)
+    except ManifestError as exc:
+        raise VerifyError(f"{mpath}: {exc}") from None
     for key in ("algebra", "kernels"):
         if key not in manifest:
             raise VerifyError(f"{mpath} has no {key!r}")
