@@ -102,3 +102,15 @@ def test_python_batch_form_keeps_dtype_and_writes_out(tmp_path):
         np.testing.assert_allclose(got[j], want[j + 1], rtol=1e-5, atol=1e-5)
     rows = _rows(verify_dir(str(out), langs="python", out=None))
     assert rows["k_batch_soa"].ok and rows["k_batch"].ok
+
+
+def test_sandwiches_batch_key():
+    from pgagen.frontend.spec import SpecError, parse_spec
+
+    text = ('[library]\nname = "lib"\ndim = 3\n[[sandwiches]]\nversors = ["motor"]\n'
+            'kinds = ["line", "plane"]\n')
+    assert parse_spec(text + "batch = true\n").batch == {"motor_on_line": None,
+                                                          "motor_on_plane": None}
+    assert parse_spec(text).batch == {}
+    with pytest.raises(SpecError, match="batch"):
+        parse_spec(text + 'batch = "yes"\n')
