@@ -31,6 +31,7 @@ by generator tables::
     [[sandwiches]]            # <versor>_on_<kind> = "V >> X", V normalized
     versors = ["motor", "rotor"]
     kinds = ["plane", "line", "point", "direction"]
+    batch = true              # optional: batch forms of each (per element: X)
 
     [[unary]]                 # <op>_<kind> = "op(X)"
     ops = ["norm", "vnorm", "hodge", "normalize"]
@@ -78,7 +79,8 @@ SCHEMA: dict[str, dict[str, tuple[str, bool]]] = {
                "batch": ("true or a list of input names", False)},
     "products": {"ops": ("list of binary operations", True), "kinds": ("list of kinds", True),
                  "assume": ("list of normalized|unit", False)},
-    "sandwiches": {"versors": ("list of kinds", True), "kinds": ("list of kinds", True)},
+    "sandwiches": {"versors": ("list of kinds", True), "kinds": ("list of kinds", True),
+                   "batch": ("true (batch forms of each, per element: X)", False)},
     "unary": {"ops": ("list of unary operations", True), "kinds": ("list of kinds", True)},
 }
 
@@ -280,10 +282,14 @@ def parse_spec(text: str | dict, path: str | os.PathLike = "spec.toml") -> Libra
     for i, g in enumerate(data.get("sandwiches", [])):
         where = _where(p, "sandwiches", i)
         _check_keys(where, "sandwiches", g)
+        if g.get("batch", False) not in (True, False):
+            raise SpecError(f"{where}: key 'batch' must be true or false")
         for v in _str_list(where, "versors", g["versors"]):
             for x in _str_list(where, "kinds", g["kinds"]):
                 ctx.add(where, f"{v}_on_{x}", "V >> X", [f"V:{v}", f"X:{x}"],
                         ["V:normalized"], False)
+                if g.get("batch"):
+                    spec.batch[f"{v}_on_{x}"] = None
     for i, g in enumerate(data.get("unary", [])):
         where = _where(p, "unary", i)
         _check_keys(where, "unary", g)
