@@ -1,17 +1,21 @@
-"""The command line (DESIGN.md §8): table, derive, count, gen, build, verify, conventions,
-serve.
+"""The cli stage, the command line (DESIGN.md §8): table, derive, count, gen, build, verify,
+conventions, serve.
 
 Every error ends with one line on stderr (``pgagen: error: ...``), exit status 2, and no
-file written.
+file written; Ctrl-C ends with one line and exit status 130.  Commands that derive run
+under the budgets of :mod:`pgagen.budget` (``--timeout``, ``--max-terms``); commands that
+write follow the ownership rule of :mod:`pgagen.emit.writer` (``--force``).
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 import time
 
+from pgagen import budget
 from pgagen.core import ops
 from pgagen.core.profiles import DEFAULT_PROFILE, PROFILES
 
@@ -23,12 +27,39 @@ _CONVENTION_CHECKS = ("double_dual", "join_balanced", "join_swap", "points_swap"
 
 
 class UsageError(Exception):
-    pass
+    """A bad command line (argparse's message, one line)."""
 
 
 class _Parser(argparse.ArgumentParser):
     def error(self, message):  # one line, exit 2
         raise UsageError(message)
+
+
+def _positive(kind):
+    def parse(text: str):
+        try:
+            v = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected a positive number, got '{text}'")
+        if not v > 0 or v != v or v == float("inf"):
+            raise argparse.ArgumentTypeError(f"expected a positive number, got '{text}'")
+        return v
+    return parse
+
+
+def _budget_options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--timeout", type=_positive(float), default=budget.DEFAULT_TIMEOUT,
+                   metavar="SECONDS", help="time budget of the command (default "
+                   f"{budget.DEFAULT_TIMEOUT:g} s)")
+    p.add_argument("--max-terms", type=_positive(int), default=budget.DEFAULT_MAX_TERMS,
+                   metavar="N", help="expression-size budget: monomials in one symbolic "
+                   f"product (default {budget.DEFAULT_MAX_TERMS})")
+
+
+def _force_option(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--force", action="store_true",
+                   help="write into a folder that holds other files too (only pgagen's own "
+                        "recorded files are ever replaced or removed)")
 
 
 def _common(p: argparse.ArgumentParser, expr: bool = True) -> None:
@@ -38,9 +69,11 @@ def _common(p: argparse.ArgumentParser, expr: bool = True) -> None:
                        help="a typed input, e.g. M:motor (repeat)")
         p.add_argument("--assume", action="append", default=[],
                        metavar="NAME:normalized|unit", help="an assumption (repeat)")
-    p.add_argument("--dim", type=int, required=True, help="Euclidean dimension d of R(d,0,1)")
+    p.add_argument("--dim", type=int, required=True,    # 1..8: checked before any work
+                   help="Euclidean dimension d of R(d,0,1), 1..8")
     p.add_argument("--profile", default=DEFAULT_PROFILE, choices=sorted(PROFILES),
                    help="sign-convention profile")
+    _budget_options(p)
 
 
 def _batch_option(p: argparse.ArgumentParser) -> None:
@@ -55,6 +88,7 @@ def _batch_names(args) -> list[str] | None:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of every subcommand (DESIGN.md §8)."""
     ap = _Parser(prog="pgagen", description="Derive, simplify, emit and verify PGA kernels.")
     sub = ap.add_subparsers(dest="command", required=True, parser_class=_Parser)
     p = sub.add_parser("table", help="Cayley / product / Hodge table of basis blades")
@@ -75,10 +109,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", required=True, metavar="DIR")
     p.add_argument("--name", default="kernel", help="kernel (function) name")
     p.add_argument("--prefix", default=None, help="C/GLSL prefix and file stem (pga<d>d)")
+    _force_option(p)
     p = sub.add_parser("build", help="build a kernel library from a TOML spec")
     p.add_argument("spec", metavar="SPEC.toml")
     p.add_argument("--out", default=None, metavar="DIR", help="output folder (default: spec's)")
     p.add_argument("--quiet", action="store_true")
+    _budget_options(p)
+    _force_option(p)
     p = sub.add_parser("conventions",
                        help="sign-convention identities across dimensions and profiles")
     p.add_argument("--dims", default="1-6", help="dimensions, e.g. 1-8 or 2,3 (default 1-6)")
@@ -95,12 +132,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--samples", type=int, default=64)
     p = sub.add_parser("bench", help="C/Rust/Python timings vs the SoA affine loop; op counts")
     from pgagen.bench import add_arguments as bench_arguments
-
     bench_arguments(p)
     p = sub.add_parser("serve", help="the HTTP API and the playground (needs pgagen[serve])")
     p.add_argument("--host", default="127.0.0.1")
     p.add_argument("--port", type=int, default=8000)
     p.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
+    p.add_argument("--max-workers", type=int, default=None,
+                   help="with spares while all are busy with long jobs (default workers + 1)")
     p.add_argument("--timeout", type=float, default=20.0, help="seconds per request (20)")
     p.add_argument("--memory-mb", type=int, default=2048, help="memory per worker, 0: none")
     p.add_argument("--queue", type=int, default=64, help="waiting requests before 503")
@@ -113,18 +151,48 @@ def build_parser() -> argparse.ArgumentParser:
     return ap
 
 
+#: commands that derive: they run under --timeout / --max-terms (pgagen.budget)
+DERIVING = ("table", "derive", "count", "gen", "build")
+
+
+def _error(msg: str, status: int = 2) -> int:
+    print(f"pgagen: error: {msg}", file=sys.stderr)
+    return status
+
+
 def main(argv: list[str] | None = None) -> int:
+    """Run one command; every failure is one line on stderr (PGAGEN_DEBUG=1: traceback)."""
     try:
         args = build_parser().parse_args(argv)
-        return COMMANDS[args.command](args)
+        if args.command not in DERIVING:
+            return COMMANDS[args.command](args)
+        with budget.time_budget(args.timeout), budget.size_budget(args.max_terms):
+            if args.command == "build":                 # build shows its own progress
+                return COMMANDS[args.command](args)
+            with budget.heartbeat(f"{args.command} still running"):
+                return COMMANDS[args.command](args)
     except UsageError as err:
-        print(f"pgagen: error: {err}", file=sys.stderr)
-        return 2
+        return _error(str(err))
     except BrokenPipeError:
         return 0
-    except (ValueError, OSError, RuntimeError, KeyError) as err:
-        print(f"pgagen: error: {error_message(err)}", file=sys.stderr)
-        return 2
+    except KeyboardInterrupt:
+        return _error("interrupted; nothing was written", 130)
+    except budget.BudgetExceeded as err:
+        return _error(str(err))
+    except (ValueError, OSError, RuntimeError, KeyError, ArithmeticError, RecursionError,
+            MemoryError) as err:
+        if os.environ.get("PGAGEN_DEBUG"):
+            raise
+        return _error(error_message(err))
+    except Exception as err:  # noqa: BLE001 - the promise is one line, never a traceback
+        if os.environ.get("PGAGEN_DEBUG"):
+            raise
+        return _error(f"internal error ({type(err).__name__}: {err}); rerun with "
+                      "PGAGEN_DEBUG=1 for the traceback")
+
+
+_ARITH = {OverflowError: "number out of range", ZeroDivisionError: "division by zero",
+          RecursionError: "expression nested too deeply", MemoryError: "out of memory"}
 
 
 def error_message(err: BaseException) -> str:
@@ -133,7 +201,11 @@ def error_message(err: BaseException) -> str:
 
     if isinstance(err, ExprError) and err.pos:
         return f"{err.message} (at column {err.pos})"
-    return str(err).splitlines()[0] if str(err) else type(err).__name__
+    msg = str(err).splitlines()[0] if str(err) else type(err).__name__
+    for kind, what in _ARITH.items():
+        if isinstance(err, kind):
+            return f"{what}: {msg}"
+    return msg
 
 
 # -- table -------------------------------------------------------------------------------------
@@ -157,6 +229,7 @@ def product_table(dim: int, product: str, profile: str = DEFAULT_PROFILE) -> dic
     from pgagen.core import poly as P
     from pgagen.core.profiles import algebra
 
+    budget.check_dim(dim)               # before the algebra is built
     alg = algebra(dim, profile)
     ctx = S.Context(alg)
     basis = alg.grade_order
@@ -173,6 +246,7 @@ def product_table(dim: int, product: str, profile: str = DEFAULT_PROFILE) -> dic
 
 
 def cmd_table(args) -> int:
+    """``pgagen table``: a product or Hodge table of the basis blades."""
     t = product_table(args.dim, args.product, args.profile)
     if args.format == "json":
         print(json.dumps(t))
@@ -195,11 +269,11 @@ def cmd_table(args) -> int:
 
 def kernel_spec(expr: str, dim: int, inputs: list[str], assume: list[str],
                 profile: str = DEFAULT_PROFILE, name: str = "kernel"):
-    """The KernelSpec of ``EXPR --dim D --in ... --assume ... --profile P``."""
-    from pgagen.derive.evaluate import parse_assumptions, parse_inputs
-    from pgagen.optimize.kernel import KernelSpec
+    """The KernelSpec of ``EXPR --dim D --in ... --assume ... --profile P``, checked
+    cheaply first (dimension, names, kinds, syntax: :func:`pgagen.frontend.spec.kernel_spec`)."""
+    from pgagen.frontend.spec import kernel_spec as checked
 
-    return KernelSpec(name, expr, dim, parse_inputs(inputs), parse_assumptions(assume), profile)
+    return checked(name, expr, dim, inputs, assume, profile)
 
 
 def _spec(args, name: str = "kernel"):
@@ -255,20 +329,28 @@ def derive_lines(k) -> list[str]:
 
 def gen_files(kernel, batches, langs: list[str], scalar: str = "double",
               prefix: str | None = None) -> dict[str, str]:
-    """File name -> text, exactly what ``pgagen gen`` writes."""
-    from pgagen.emit.library import render_library
+    """File name -> text, exactly what ``pgagen gen`` writes (names checked first)."""
+    from pgagen.build import library_text
 
-    return render_library([kernel], prefix or f"pga{kernel.spec.dim}d", langs, scalar, "gen",
-                          batches)
+    return library_text([kernel], batches, _prefix(prefix, kernel.spec.dim), langs, scalar,
+                        "gen")
+
+
+def _prefix(prefix: str | None, dim: int) -> str:
+    from pgagen.frontend import names
+
+    return names.check_prefix(prefix or f"pga{dim}d", "--prefix")
 
 
 def cmd_derive(args) -> int:
+    """``pgagen derive``: the kernel's program, one assignment a line."""
     k, _ = compile_request(_spec(args))
     print("\n".join(derive_lines(k)))
     return 0
 
 
 def cmd_count(args) -> int:
+    """``pgagen count``: naive and optimized operation counts."""
     table = count_table(*compile_request(_spec(args), _batch_names(args)))
     if args.format == "json":
         print(json.dumps(table))
@@ -281,27 +363,41 @@ def cmd_count(args) -> int:
 
 
 def cmd_gen(args) -> int:
-    from pgagen.emit.library import write_atomically
+    """``pgagen gen``: one kernel in every language, into an owned folder."""
+    from pgagen.frontend import names
+    from pgagen.emit.library import LANGS
+    from pgagen.emit.writer import check_out_dir, write_library
 
+    # cheap checks first: languages, names, the output folder; then derive
     langs = [x.strip() for x in args.lang.split(",") if x.strip()]
+    for lang in langs:
+        if lang not in LANGS:
+            raise UsageError(f"unknown language '{lang}' (known: {', '.join(LANGS)})")
+    _prefix(args.prefix, args.dim)
+    out = check_out_dir(args.out)
     k, batches = compile_request(_spec(args, args.name), _batch_names(args))
     files = gen_files(k, batches, langs, args.scalar, args.prefix)
-    out = write_atomically(files, args.out)
-    print(f"wrote {', '.join(sorted(files))} to {out}")
+    written = write_library(files, out, args.force)
+    print(f"wrote {', '.join(sorted(files))} to {written}")
+    for lang, sym in names.renamed(args.name).items():
+        print(f"note: kernel '{args.name}' is '{sym}' in {lang} (a reserved word there)")
     return 0
 
 
 def cmd_build(args) -> int:
-    from pgagen.frontend.spec import build_library
+    """``pgagen build``: a library from a spec file (:mod:`pgagen.build`)."""
+    from pgagen.build import build_library
 
     t0 = time.time()
-    out, n = build_library(args.spec, args.out, progress=None if args.quiet else sys.stdout)
+    out, n = build_library(args.spec, args.out, progress=None if args.quiet else sys.stdout,
+                           force=args.force)
     if not args.quiet:
         print(f"built {n} kernels into {out} in {time.time() - t0:.1f} s")
     return 0
 
 
 def cmd_conventions(args) -> int:
+    """``pgagen conventions``: sign-convention checks or a comparison of two profiles."""
     from pgagen import conventions as C
 
     dims = C.parse_dims(args.dims)
@@ -328,18 +424,21 @@ def cmd_conventions(args) -> int:
 
 
 def cmd_verify(args) -> int:
+    """``pgagen verify``: compile and run a folder's kernels against the reference."""
     from pgagen.verify.cli import main_verify
 
     return main_verify(args)
 
 
 def cmd_bench(args) -> int:
+    """``pgagen bench``: the benchmark tables."""
     from pgagen.bench import main_bench
 
     return main_bench(args)
 
 
 def cmd_serve(args) -> int:
+    """``pgagen serve``: the HTTP API and the playground."""
     from pgagen.serve import main_serve
 
     return main_serve(args)

@@ -35,7 +35,7 @@ def test_cargo_builds_and_tests_the_crate(lib_copy):
     _run(["cargo", "build", "--offline", "--quiet"], cwd=lib_copy)
     out = _run(["cargo", "test", "--offline", "--quiet"], cwd=lib_copy)
     assert "test result: ok" in out.stdout
-    assert "batch_checks_lengths" in (lib_copy / "tests" / "abi.rs").read_text()
+    assert "batch_checks_lengths" in (lib_copy / "pga3d_abi_test.rs").read_text()
 
 
 CMAKE_CONSUMER = """cmake_minimum_required(VERSION 3.14)
@@ -119,10 +119,12 @@ def test_pip_installs_the_python_package(lib_copy, tmp_path):
 
 def test_packages_key_is_checked():
     base = '[library]\nname = "x"\ndim = 3\n'
-    with pytest.raises(SpecError, match="packages must be a list"):
+    with pytest.raises(SpecError, match="'packages' must be a list"):
         parse_spec(base + 'packages = "rust"\n')
-    lib, _ = parse_spec(base + 'packages = ["rust", "cmake"]\nversion = "1.2.3"\n')
-    assert lib["packages"] == ["rust", "cmake"] and lib["version"] == "1.2.3"
+    with pytest.raises(SpecError, match="packages"):
+        parse_spec(base + 'packages = ["conda"]\n')
+    spec = parse_spec(base + 'packages = ["rust", "cmake"]\nversion = "1.2.3"\n')
+    assert spec.packages == ["rust", "cmake"] and spec.version == "1.2.3"
 
 
 def test_unknown_or_unbacked_package_is_a_one_line_error(tmp_path):

@@ -62,6 +62,13 @@ class Motor(NamedTuple):
 Even = Motor
 
 
+class MotorOnDirectionCoefs(NamedTuple):
+    """motor_on_direction_coefs: c0, c1"""
+
+    c0: Any
+    c1: Any
+
+
 class MotorOnUnitPointCoefs(NamedTuple):
     """motor_on_unit_point_coefs: c0, c1, c2, c3"""
 
@@ -155,6 +162,11 @@ def line_to_multivector(a):
 def motor_to_multivector(a):
     """Motor -> Multivector: the same coefficients, the other blades zero (0 ops)."""
     return Multivector(a.s, 0.0, 0.0, 0.0, a.e01, a.e20, a.e12, 0.0)
+
+
+def motor_on_direction_coefs_to_motor_on_unit_point_coefs(a):
+    """MotorOnDirectionCoefs -> MotorOnUnitPointCoefs: the same coefficients, the other blades zero (0 ops)."""
+    return MotorOnUnitPointCoefs(a.c0, a.c1, 0.0, 0.0)
 
 
 def point_to_motor(a):
@@ -2356,12 +2368,105 @@ def motor_on_unit_point_apply(S, P):
     return _make(Point, S.c0 + P.e01 * S.c1 + P.e20 * S.c2, P.e20 * S.c1 + S.c3 - P.e01 * S.c2, 1.0)
 
 
+def motor_on_line_setup(V):
+    """motor_on_line_setup = setup of V >> X  [assuming V:normalized]
+
+    strategy: reduced modulo the normalization ideal, shared subexpressions
+    ops: 10 mul, 3 add
+    """
+    return _make(MotorOnUnitPointCoefs, 2.0 * (V.s * V.e01 + V.e20 * V.e12), 2.0 * (V.e01 * V.e12 - V.s * V.e20), V.s * V.s - V.e12 * V.e12, 2.0 * (V.s * V.e12))
+
+
+def motor_on_line_apply(S, X):
+    """motor_on_line_apply = per-element part of V >> X  [assuming V:normalized]
+
+    strategy: reduced modulo the normalization ideal, shared subexpressions
+    ops: 6 mul, 4 add
+    """
+    return _make(Line, X.e0 + X.e1 * S.c0 + X.e2 * S.c1, X.e1 * S.c2 + X.e2 * S.c3, X.e2 * S.c2 - X.e1 * S.c3)
+
+
+def motor_on_point_setup(V):
+    """motor_on_point_setup = setup of V >> X  [assuming V:normalized]
+
+    strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
+    ops: 10 mul, 3 add, 1 neg
+    """
+    return _make(MotorOnUnitPointCoefs, V.s * V.s - V.e12 * V.e12, -(2.0 * (V.s * V.e12)), 2.0 * (V.s * V.e20 + V.e01 * V.e12), 2.0 * (V.e20 * V.e12 - V.s * V.e01))
+
+
+def motor_on_point_apply(S, X):
+    """motor_on_point_apply = per-element part of V >> X  [assuming V:normalized]
+
+    strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
+    ops: 6 mul, 4 add
+    """
+    return _make(Point, X.e01 * S.c0 + X.e20 * S.c1 + X.e12 * S.c2, X.e20 * S.c0 + X.e12 * S.c3 - X.e01 * S.c1, X.e12)
+
+
+def motor_on_direction_setup(V):
+    """motor_on_direction_setup = setup of V >> X  [assuming V:normalized]
+
+    strategy: reduced modulo the normalization ideal, shared subexpressions
+    ops: 4 mul, 1 add, 1 neg
+    """
+    return _make(MotorOnDirectionCoefs, V.s * V.s - V.e12 * V.e12, -(2.0 * (V.s * V.e12)))
+
+
+def motor_on_direction_apply(S, X):
+    """motor_on_direction_apply = per-element part of V >> X  [assuming V:normalized]
+
+    strategy: reduced modulo the normalization ideal, shared subexpressions
+    ops: 4 mul, 2 add
+    """
+    return _make(Direction, X.e01 * S.c0 + X.e20 * S.c1, X.e20 * S.c0 - X.e01 * S.c1)
+
+
 def motor_on_unit_point_batch(M, P, out=None):
     """motor_on_unit_point_batch: motor_on_unit_point over arrays of P
 
     setup once (10 mul, 3 add, 1 neg), then 4 mul, 4 add per element
     """
     r = motor_on_unit_point_apply(motor_on_unit_point_setup(M), P)
+    if out is None:
+        return r
+    for dst, src in zip(out, r):
+        dst[...] = src
+    return out
+
+
+def motor_on_line_batch(V, X, out=None):
+    """motor_on_line_batch: motor_on_line over arrays of X
+
+    setup once (10 mul, 3 add), then 6 mul, 4 add per element
+    """
+    r = motor_on_line_apply(motor_on_line_setup(V), X)
+    if out is None:
+        return r
+    for dst, src in zip(out, r):
+        dst[...] = src
+    return out
+
+
+def motor_on_point_batch(V, X, out=None):
+    """motor_on_point_batch: motor_on_point over arrays of X
+
+    setup once (10 mul, 3 add, 1 neg), then 6 mul, 4 add per element
+    """
+    r = motor_on_point_apply(motor_on_point_setup(V), X)
+    if out is None:
+        return r
+    for dst, src in zip(out, r):
+        dst[...] = src
+    return out
+
+
+def motor_on_direction_batch(V, X, out=None):
+    """motor_on_direction_batch: motor_on_direction over arrays of X
+
+    setup once (4 mul, 1 add, 1 neg), then 4 mul, 2 add per element
+    """
+    r = motor_on_direction_apply(motor_on_direction_setup(V), X)
     if out is None:
         return r
     for dst, src in zip(out, r):
@@ -2383,6 +2488,69 @@ def motor_on_unit_point_batch_soa(M, P, out=None):
     dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
     A = _np.array([[S[1], S[2]], [-1.0 * S[2], S[1]]], dtype=dt)
     t = _np.array([[S[0]], [S[3]]], dtype=dt)
+    if out is None:
+        out = _np.empty((len(A), len(X.T)), dtype=dt)
+    _np.matmul(A, X.astype(dt, copy=False), out=out)
+    out += t
+    return out
+
+
+def motor_on_line_batch_soa(V, X, out=None):
+    """motor_on_line_batch_soa: V >> X for one V on the n elements of X (fields as rows)
+
+    X: array (3, n) of the fields e0, e1, e2 (any float dtype; kept);
+    out: optional preallocated array (3, n) of that dtype for e0, e1, e2
+    (written and returned).
+    The per-element part is affine, so the batch is one matrix product A @ X + t.
+    ops per element: 6/4
+    """
+    S = motor_on_line_setup(V)
+    X = _np.asarray(X)
+    dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
+    A = _np.array([[1.0, S[0], S[1]], [0.0, S[2], S[3]], [0.0, -1.0 * S[3], S[2]]], dtype=dt)
+    t = _np.array([[0.0], [0.0], [0.0]], dtype=dt)
+    if out is None:
+        out = _np.empty((len(A), len(X.T)), dtype=dt)
+    _np.matmul(A, X.astype(dt, copy=False), out=out)
+    out += t
+    return out
+
+
+def motor_on_point_batch_soa(V, X, out=None):
+    """motor_on_point_batch_soa: V >> X for one V on the n elements of X (fields as rows)
+
+    X: array (3, n) of the fields e01, e20, e12 (any float dtype; kept);
+    out: optional preallocated array (3, n) of that dtype for e01, e20, e12
+    (written and returned).
+    The per-element part is affine, so the batch is one matrix product A @ X + t.
+    ops per element: 6/4
+    """
+    S = motor_on_point_setup(V)
+    X = _np.asarray(X)
+    dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
+    A = _np.array([[S[0], S[1], S[2]], [-1.0 * S[1], S[0], S[3]], [0.0, 0.0, 1.0]], dtype=dt)
+    t = _np.array([[0.0], [0.0], [0.0]], dtype=dt)
+    if out is None:
+        out = _np.empty((len(A), len(X.T)), dtype=dt)
+    _np.matmul(A, X.astype(dt, copy=False), out=out)
+    out += t
+    return out
+
+
+def motor_on_direction_batch_soa(V, X, out=None):
+    """motor_on_direction_batch_soa: V >> X for one V on the n elements of X (fields as rows)
+
+    X: array (2, n) of the fields e01, e20 (any float dtype; kept);
+    out: optional preallocated array (2, n) of that dtype for e01, e20
+    (written and returned).
+    The per-element part is affine, so the batch is one matrix product A @ X + t.
+    ops per element: 4/2
+    """
+    S = motor_on_direction_setup(V)
+    X = _np.asarray(X)
+    dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
+    A = _np.array([[S[0], S[1]], [-1.0 * S[1], S[0]]], dtype=dt)
+    t = _np.array([[0.0], [0.0]], dtype=dt)
     if out is None:
         out = _np.empty((len(A), len(X.T)), dtype=dt)
     _np.matmul(A, X.astype(dt, copy=False), out=out)

@@ -4,18 +4,16 @@ The sources are rendered from the jinja2 templates of ``templates/`` (DESIGN.md 
 printers of :mod:`pgagen.emit.printers` print each program, :mod:`pgagen.emit.abi` names the
 types (one ABI in every language).  This module builds the template context: one row per
 kernel (``_kernel_row``), one per batch loop (``loop_row``, kept separate so that batch
-entry points stay local to it), the types and their conversions.  Everything is written to a
-temporary folder first and moved into place at the end, so a failure leaves no half-written
-output.  Output is deterministic (sorted, no timestamps).
+entry points stay local to it), the types and their conversions.  Writing (owned folders,
+atomic replacement) is :mod:`pgagen.emit.writer`; names follow :mod:`pgagen.frontend.names`.
+Output is deterministic (sorted, no timestamps).
 """
 
 from __future__ import annotations
 
 import json
-import os
 import shutil
 import subprocess
-import tempfile
 from functools import lru_cache
 from pathlib import Path
 
@@ -32,6 +30,8 @@ from pgagen.emit.printers import PRINTERS
 from pgagen.frontend.expr import Call, parse
 from pgagen.optimize.cost import ops_text
 from pgagen.optimize.ir import Let
+from pgagen.emit.writer import write_atomically  # noqa: F401  (re-export)
+from pgagen.frontend.names import symbol
 from pgagen.optimize.kernel import Kernel
 
 LANGS = ("c", "rust", "glsl", "python")
@@ -62,11 +62,13 @@ def _environment() -> jinja2.Environment:
 
 
 def template_dir() -> Path:
-    """The templates folder (top level of the source tree, or installed package data)."""
-    here = Path(__file__).resolve().parent.parent.parent / "templates"
-    if not here.is_dir():
-        raise RuntimeError(f"templates folder not found at {here}")
-    return here
+    """The jinja2 templates: package data ``pgagen.templates`` in an installed wheel, the
+    top-level ``templates/`` of a checkout (editable install)."""
+    pkg = Path(__file__).resolve().parent.parent
+    for here in (pkg / "templates", pkg.parent / "templates"):
+        if here.is_dir():
+            return here
+    raise RuntimeError(f"templates folder not found at {pkg / 'templates'}")
 
 
 def _seed_refs(expr: str) -> str:
@@ -205,10 +207,11 @@ def _kernel_row(k: Kernel, abi: ABI, scalar: str) -> dict:
            "glsl_params": ", ".join(f"{abi.glsl(i.kind, 'float')} {i.name}" for i in inputs),
            "glsl_double_params": ", ".join(f"{abi.glsl(i.kind, 'double')} {i.name}"
                                            for i in inputs),
-           "rust_name": k.spec.name, "rust_out": abi.rust(out),
+           "rust_name": symbol("rust", k.spec.name), "rust_out": abi.rust(out),
            "rust_params": ", ".join(f"{rnames.params[i.name]}: {abi.rust(i.kind)}"
                                     for i in inputs),
-           "py_name": k.spec.name, "py_params": ", ".join(i.name for i in inputs),
+           "py_name": symbol("python", k.spec.name),
+           "py_params": ", ".join(i.name for i in inputs),
            "double_ok": k.program.uses_only(DOUBLE_GLSL_CALLS), "glsl": True,
            "c_math": bool(calls), "rust_std": bool(calls)}
     row["glsl_doc_lines"] = row["doc_lines"] + (
@@ -318,10 +321,10 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
             operators=operator_rows(kernels, abi), duals=unary_rows(kernels, abi, "hodge"))
     if "rust" in langs:
         file_names["rust"] = f"{prefix}.rs"
-        files[file_names["rust"]] = rustfmt(env.get_template("rust/lib.rs.j2").render(
+        files[file_names["rust"]] = env.get_template("rust/lib.rs.j2").render(
             **common, kernels=krows + loops, no_std=not any(r["rust_std"] for r in krows),
             operators=operator_rows(kernels, abi), methods=method_rows(kernels, abi),
-            duals=unary_rows(kernels, abi, "hodge")))
+            duals=unary_rows(kernels, abi, "hodge"))
     if "glsl" in langs:
         _render_glsl(env, common, krows, batches, abi, prefix, files, file_names)
     if "python" in langs:
@@ -336,13 +339,17 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
     files["KERNELS.md"] = kernel_table(kernels, prefix, dim, batches)
     files["manifest.json"] = json.dumps(
         manifest(kernels, krows, alg, abi, file_names, langs, batches), indent=1) + "\n"
-    if "c" in langs or "python" in langs:             # SoA entry points (emit/batch_forms)
-        soa, entries = batch_forms.render_forms(env, common, kernels, prefix, scalar,
-                                                file_names.get("c"), batches, abi)
+    if {"c", "rust", "python"} & set(langs):          # SoA entry points (emit/batch_forms)
+        soa, entries, forms = batch_forms.render_forms(env, common, kernels, prefix, scalar,
+                                                       file_names.get("c"), batches, abi)
+        if "rust" in langs:
+            files[file_names["rust"]] += batch_forms.render_rust(env, forms, entries)
         if "python" in langs:
             files[file_names["python"]] += batch_forms.render_python(env, kernels, batches,
                                                                      entries)
         batch_forms.add_to_manifest(files, soa, entries)
+    if "rust" in langs:
+        files[file_names["rust"]] = rustfmt(files[file_names["rust"]])
     return files
 
 
@@ -375,33 +382,3 @@ def _render_glsl(env, common, krows, batches, abi, prefix, files, file_names) ->
         comp = f"{prefix}_{bk.name}_batch.comp"
         files[comp] = compute_shader(bk, abi, files[file_names["glsl"]])
         file_names.setdefault("glsl_batch", {})[bk.name] = comp
-
-
-def write_atomically(files: dict[str, str], out_dir: str | os.PathLike) -> Path:
-    """Write files into a fresh temporary folder beside out_dir, then move it into place."""
-    out = Path(out_dir).resolve()
-    parent = out.parent
-    try:
-        parent.mkdir(parents=True, exist_ok=True)
-        tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", dir=parent))
-    except OSError as err:
-        raise OSError(f"cannot write to {parent}: {err.strerror}") from None
-    try:
-        for name, text in sorted(files.items()):
-            path = tmp / name
-            path.parent.mkdir(parents=True, exist_ok=True)
-            path.write_text(text, encoding="utf-8")
-        old = None
-        if out.exists():
-            if not out.is_dir():
-                raise OSError(f"{out} exists and is not a folder")
-            old = Path(tempfile.mkdtemp(prefix=f".{out.name}.old.", dir=parent))
-            os.rmdir(old)
-            os.replace(out, old)
-        os.replace(tmp, out)
-        if old is not None:
-            shutil.rmtree(old, ignore_errors=True)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
-    return out

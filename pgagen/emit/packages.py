@@ -1,7 +1,7 @@
 """Emit: ready packages beside the sources (spec key ``packages`` of ``[library]``).
 
-``rust``: ``Cargo.toml`` (the crate's ``lib`` is the emitted ``<prefix>.rs``) and
-``tests/abi.rs`` (the ABI's sizes and offsets, the batch length checks) — ``cargo build
+``rust``: ``Cargo.toml`` (the crate's ``lib`` is the emitted ``<prefix>.rs``) and the test
+target ``<prefix>_abi_test.rs`` (the ABI's sizes and offsets, the batch length checks) — ``cargo build
 --offline`` / ``cargo test --offline`` in the output folder.  ``cmake``: ``CMakeLists.txt``
 with an INTERFACE target ``<prefix>::<prefix>`` for the C and C++ headers (and install rules
 with an exported ``<prefix>Config.cmake``).  ``python``: ``pyproject.toml`` so that
@@ -11,8 +11,10 @@ nothing is duplicated.
 
 from __future__ import annotations
 
-#: package kind -> the language it packages
-PACKAGES = {"rust": "rust", "cmake": "c", "python": "python"}
+from pgagen.frontend.spec import PACKAGES as PACKAGE_NAMES
+
+#: package kind (the spec's names) -> the language it packages
+PACKAGES = dict(zip(PACKAGE_NAMES, ("rust", "c", "python")))
 
 
 def check_packages(packages, langs) -> list[str]:
@@ -36,8 +38,8 @@ def package_files(env, common: dict, packages: list[str], file_names: dict, batc
     if "rust" in packages:
         files["Cargo.toml"] = env.get_template("packages/Cargo.toml.j2").render(
             **ctx, rust_file=file_names["rust"])
-        files["tests/abi.rs"] = env.get_template("packages/abi.rs.j2").render(
-            **ctx, batches=batches)
+        files[f"{common['prefix']}_abi_test.rs"] = env.get_template(
+            "packages/abi.rs.j2").render(**ctx, batches=batches)
     if "cmake" in packages:
         files["CMakeLists.txt"] = env.get_template("packages/CMakeLists.txt.j2").render(
             **ctx, c_header=file_names["c"], cpp_header=file_names["cpp"])

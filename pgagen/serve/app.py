@@ -18,7 +18,7 @@ from fastapi import FastAPI, Query, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import HTMLResponse, JSONResponse, Response
 from fastapi.staticfiles import StaticFiles
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from pgagen import __version__
@@ -37,6 +37,7 @@ SLOW_OPS = {"build", "conventions"}
 @dataclass
 class ServeConfig:
     workers: int = 2
+    max_workers: int | None = None   # with spares for long jobs (default workers + 1)
     timeout: float = 20.0            # seconds of work per request
     memory_mb: int | None = 2048     # RLIMIT_AS of each worker
     max_queue: int = 64              # waiting jobs before 503
@@ -58,7 +59,7 @@ def emitter_langs() -> tuple[str, ...]:
 # -- request models (field names mirror the CLI flags) ---------------------------------------
 
 class KernelRequest(BaseModel):
-    """One expression with typed inputs: what ``pgagen count/derive`` take."""
+    """One expression with typed inputs: what `pgagen count/derive` take."""
     model_config = ConfigDict(extra="forbid", json_schema_extra={"examples": [{
         "expr": "M >> P", "dim": 3, "inputs": ["M:motor", "P:point"],
         "assumptions": ["M:normalized", "P:unit"]}]})
@@ -75,7 +76,7 @@ class KernelRequest(BaseModel):
 
 
 class GenRequest(KernelRequest):
-    """What ``pgagen gen`` takes, plus server-side verification and highlighting."""
+    """What `pgagen gen` takes, plus server-side verification and highlighting."""
     model_config = ConfigDict(extra="forbid", json_schema_extra={"examples": [{
         "expr": "M >> P", "dim": 3, "inputs": ["M:motor", "P:point"],
         "assumptions": ["M:normalized", "P:unit"], "langs": ["c", "python"], "verify": True}]})
@@ -105,7 +106,7 @@ def canonical(model: BaseModel) -> dict:
 # -- the body limit and server timing (plain ASGI, outermost) ---------------------------------
 
 class Guard:
-    """413 for a request body over ``max_bytes`` (declared or streamed); a ``Server-Timing``
+    """413 for a request body over `max_bytes` (declared or streamed); a `Server-Timing`
     header with the time the app spent on the request."""
 
     def __init__(self, app, max_bytes: int):
@@ -163,7 +164,7 @@ class Service:
     def __init__(self, cfg: ServeConfig):
         self.cfg = cfg
         self.pool = WorkerPool(cfg.workers, cfg.timeout, cfg.memory_mb, cfg.max_queue,
-                               cfg.warm)
+                               cfg.warm, cfg.max_workers)
         self.cache = Cache(cfg.cache_mb << 20, cfg.cache_dir, cfg.cache_disk_mb << 20)
         self.inflight: dict[str, Any] = {}
         self.lock = threading.RLock()
@@ -204,6 +205,13 @@ def _response(r: Reply, cache_state: str, extra: dict | None = None) -> Response
                     headers=headers)
 
 
+def _first_error(errors: list) -> str:
+    """'field: what is wrong' of the first validation error, on one line."""
+    first = errors[0] if errors else {"loc": (), "msg": "invalid request"}
+    where = ".".join(str(x) for x in first.get("loc", ()) if x != "body")
+    return f"{where}: {first['msg']}" if where else first["msg"]
+
+
 def _error(status: int, code: str, message: str) -> JSONResponse:
     return JSONResponse({"error": {"code": code, "message": message, "column": None}},
                         status_code=status)
@@ -212,6 +220,8 @@ def _error(status: int, code: str, message: str) -> JSONResponse:
 def create_app(cfg: ServeConfig | None = None) -> FastAPI:
     cfg = cfg or ServeConfig()
     svc = Service(cfg)
+    engine_id()                        # imports and digests now, not in the first request
+    opts = _options(cfg)
 
     @asynccontextmanager
     async def lifespan(app):
@@ -230,11 +240,7 @@ def create_app(cfg: ServeConfig | None = None) -> FastAPI:
 
     @app.exception_handler(RequestValidationError)
     async def _invalid(request, exc: RequestValidationError):
-        errs = exc.errors()
-        first = errs[0] if errs else {"loc": (), "msg": "invalid request"}
-        where = ".".join(str(x) for x in first.get("loc", ()) if x != "body")
-        return _error(400, "invalid_request", f"{where}: {first['msg']}" if where
-                      else first["msg"])
+        return _error(400, "invalid_request", _first_error(exc.errors()))
 
     @app.exception_handler(StarletteHTTPException)
     async def _http(request, exc: StarletteHTTPException):
@@ -243,20 +249,20 @@ def create_app(cfg: ServeConfig | None = None) -> FastAPI:
 
     @app.post("/v1/count", tags=["kernels"])
     async def count(body: KernelRequest):
-        """Operation counts, naive vs optimized (with ``batch``: setup and per element), as
-        ``pgagen count --format json`` prints them."""
+        """Operation counts, naive vs optimized (with `batch`: setup and per element), as
+        `pgagen count --format json` prints them."""
         return await svc.run("count", canonical(body), body.timeout)
 
     @app.post("/v1/derive", tags=["kernels"])
     async def derive(body: KernelRequest):
-        """The derived program (what ``pgagen derive`` prints, one line each), the counts and
+        """The derived program (what `pgagen derive` prints, one line each), the counts and
         the output kind."""
         return await svc.run("derive", canonical(body), body.timeout)
 
     @app.post("/v1/gen", tags=["kernels"])
     async def gen(body: GenRequest):
-        """The sources ``pgagen gen`` writes (file name -> text), the manifest, counts and
-        program; with ``verify`` the verifier's report on exactly these files."""
+        """The sources `pgagen gen` writes (file name -> text), the manifest, counts and
+        program; with `verify` the verifier's report on exactly these files."""
         return await svc.run("gen", canonical(body), body.timeout)
 
     @app.post("/v1/build", tags=["kernels"], response_class=Response, openapi_extra={
@@ -266,15 +272,14 @@ def create_app(cfg: ServeConfig | None = None) -> FastAPI:
         "responses": {"200": {"content": {"application/zip": {}},
                               "description": "the library's files (zip)"}}})
     async def build(request: Request, filename: str = Query("spec.toml", max_length=64)):
-        """A spec (JSON ``{"spec": TOML text or tables, "filename"}``, or the TOML itself as
-        ``application/toml``) -> a zip of the files ``pgagen build`` writes (same bytes)."""
+        """A spec (JSON `{"spec": TOML text or tables, "filename"}`, or the TOML itself as
+        `application/toml`) -> a zip of the files `pgagen build` writes (same bytes)."""
         raw = await request.body()
         if request.headers.get("content-type", "").split(";")[0].strip() == "application/json":
             try:
                 body = BuildRequest.model_validate_json(raw)
-            except ValueError as err:
-                msg = str(err).splitlines()
-                return _error(400, "invalid_request", msg[-1].strip() if msg else "bad JSON")
+            except ValidationError as err:
+                return _error(400, "invalid_request", _first_error(err.errors()))
         else:
             try:
                 body = BuildRequest(spec=raw.decode("utf-8"), filename=filename)
@@ -284,22 +289,22 @@ def create_app(cfg: ServeConfig | None = None) -> FastAPI:
 
     @app.get("/v1/table", tags=["algebra"])
     async def table(dim: int, product: str = "gp", profile: str = DEFAULT_PROFILE):
-        """``pgagen table --format json``: basis in grade order and product cells."""
+        """`pgagen table --format json`: basis in grade order and product cells."""
         return await svc.run("table", {"dim": dim, "product": product, "profile": profile},
                              None)
 
     @app.get("/v1/conventions", tags=["algebra"])
     async def conventions(dims: str = "1-6", profile: list[str] = Query(default=[]),
                           check: list[str] = Query(default=[])):
-        """``pgagen conventions --format json``: identity checks per profile and dimension."""
+        """`pgagen conventions --format json`: identity checks per profile and dimension."""
         return await svc.run("conventions", {"dims": dims, "profiles": profile,
                                              "checks": check}, None)
 
     @app.get("/v1/conventions/compare", tags=["algebra"])
     async def compare(to: str, from_: str = Query(DEFAULT_PROFILE, alias="from"),
                       dims: str = "3"):
-        """``pgagen conventions --compare FROM TO --format json``: sign differences of
-        ``to`` relative to ``from`` and the coefficient map per kind."""
+        """`pgagen conventions --compare FROM TO --format json`: sign differences of
+        `to` relative to `from` and the coefficient map per kind."""
         return await svc.run("compare", {"from": from_, "to": to, "dims": dims}, None)
 
     @app.get("/v1/health", tags=["service"])
@@ -316,11 +321,16 @@ def create_app(cfg: ServeConfig | None = None) -> FastAPI:
     @app.get("/v1/options", tags=["service"])
     async def options():
         """What the playground offers: profiles, kinds per dimension, languages, limits."""
-        return _options(cfg)
+        return opts
 
     @app.get("/", response_class=HTMLResponse, include_in_schema=False)
     async def index():
         return HTMLResponse((STATIC / "index.html").read_text(encoding="utf-8"))
+
+    @app.get("/v1/docs", response_class=HTMLResponse, include_in_schema=False)
+    async def docs():
+        """The API reference, rendered from the OpenAPI schema by a script of the package."""
+        return HTMLResponse((STATIC / "api.html").read_text(encoding="utf-8"))
 
     @app.get("/static/pygments.css", include_in_schema=False)
     async def pygments_css():
@@ -333,7 +343,7 @@ def create_app(cfg: ServeConfig | None = None) -> FastAPI:
 
 
 def _options(cfg: ServeConfig) -> dict:
-    from pgagen.cli import PRODUCTS, _CONVENTION_CHECKS
+    from pgagen.cli import PRODUCTS
     from pgagen.core.kinds import kind_names
     from pgagen.core.algebra import MAX_DIM
 
@@ -341,6 +351,6 @@ def _options(cfg: ServeConfig) -> dict:
     return {"version": __version__, "profiles": list(PROFILES), "default_profile":
             DEFAULT_PROFILE, "dims": dims, "kinds": {str(d): kind_names(d) for d in dims},
             "assumptions": ["normalized", "unit"], "langs": list(emitter_langs()),
-            "products": list(PRODUCTS), "checks": list(_CONVENTION_CHECKS),
+            "products": list(PRODUCTS),
             "limits": {"timeout_s": cfg.timeout, "memory_mb": cfg.memory_mb,
                        "max_body_kb": cfg.max_body_kb, "max_expr": MAX_EXPR}}

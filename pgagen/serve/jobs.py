@@ -178,18 +178,20 @@ def zip_bytes(files: dict[str, str]) -> bytes:
 def op_build(req: dict) -> Reply:
     """``pgagen build`` of a spec sent as TOML text or as its tables: a zip of the files that
     ``pgagen build`` writes (byte-identical; the spec's ``out`` is ignored)."""
-    from pgagen.frontend.spec import SpecError, library_files, parse_spec
+    from pgagen.build import library_files
+    from pgagen.frontend.spec import SpecError, parse_spec
 
     filename = req.get("filename") or "spec.toml"
     if not SAFE_NAME.match(filename) or filename.startswith("."):
         raise SpecError(f"bad spec file name '{filename}': letters, digits, _ . - only")
     try:
-        lib, specs = parse_spec(req["spec"], filename)
-        files, skipped = library_files(lib, specs, f"build {filename}", jobs=1)
+        spec = parse_spec(req["spec"], filename)
+        files, skipped = library_files(spec, f"build {filename}", jobs=1)
         _plain_names(files)
     except (TypeError, AttributeError) as err:   # a JSON spec with values of the wrong type
         raise SpecError(f"{filename}: malformed spec ({err})") from None
-    stem = str(lib["name"]) if SAFE_NAME.match(str(lib["name"])) else "library"
+    stem = spec.name
+    specs = spec.kernels
     return Reply(200, ZIP, zip_bytes(files), {
         "Content-Disposition": f'attachment; filename="{stem}.zip"',
         "X-Pgagen-Kernels": str(len(specs) - len(skipped)),
