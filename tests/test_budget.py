@@ -5,6 +5,8 @@ Stopping is asserted against the limit plus start-up slack, never how fast norma
 
 from __future__ import annotations
 
+import json
+
 import subprocess
 import sys
 import time
@@ -121,7 +123,11 @@ def _run_python(kernel, args):
         spec = importlib.util.spec_from_file_location("_budget_m", Path(d) / "m.py")
         mod = importlib.util.module_from_spec(spec)
         spec.loader.exec_module(mod)
-        return np.array(mod.kernel(*args), dtype=float)
+        # the one ABI: a NamedTuple per input kind; the result's fields read in out_blades
+        types = json.loads(files["manifest.json"])["kernels"][0]["symbols"]["python"]
+        res = mod.kernel(*(getattr(mod, t)(*a) for t, a in zip(types["input_types"], args)))
+        return np.array([getattr(res, "s" if b.name == "1" else b.name)
+                         for b in kernel.out_blades], dtype=float)
 
 
 def test_four_fold_sandwich_of_a_general_motor_is_the_motor():

@@ -91,7 +91,7 @@ def test_every_reserved_word_as_kernel_name_is_renamed_and_compiles_or_refused(t
             assert sym[lang]["function"] == want
             renamed += want != word
         assert sym["c"]["function"] == f"lib_{word}"
-        got = getattr(mod, sym["python"]["function"])(p)
+        got = getattr(mod, sym["python"]["function"])(mod.Point(*p))   # the one ABI
         assert np.allclose(np.asarray(got, dtype=float), 2 * p)
     assert renamed > 100
 

@@ -81,9 +81,9 @@ class ABI:
     def conversions(self) -> list[tuple[TypeDef, TypeDef]]:
         """(smaller, larger) type pairs where the larger's blades contain the smaller's."""
         ts = sorted(self.types.values(), key=lambda t: t.key)
-        return [(a, b) for a in ts for b in ts
-                if a is not b and set(a.blades) < set(b.blades) and not b.key.endswith("_out")
-                and not a.key.endswith("_out")]
+        kinds = [t for t in ts if not t.key.endswith(("_out", "_coefs"))]
+        return [(a, b) for a in kinds for b in kinds
+                if a is not b and set(a.blades) < set(b.blades)]
 
 
 def build_abi(alg: Algebra, prefix: str, scalar: str,
@@ -99,10 +99,12 @@ def build_abi(alg: Algebra, prefix: str, scalar: str,
     for kind, blades, custom in used:
         if kind == "scalar":
             continue
-        key = tuple(blades)
-        names = by_blades.get(key, [])
+        names = by_blades.get(tuple(blades), [])
+        # kinds with the same blades share one type; a custom type (a batch setup struct,
+        # an output no kind covers) is its own
+        key = tuple(blades) if kind in names else ("custom", custom)
         if key not in abi.types:
-            if kind is None or kind not in names:
+            if kind not in names:
                 abi.types[key] = TypeDef(custom, list(blades))
             else:
                 ranked = [n for n in TYPE_NAMES if n in names] or names

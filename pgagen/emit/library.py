@@ -340,17 +340,24 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
     files["manifest.json"] = json.dumps(
         manifest(kernels, krows, alg, abi, file_names, langs, batches), indent=1) + "\n"
     if {"c", "rust", "python"} & set(langs):          # SoA entry points (emit/batch_forms)
-        soa, entries, forms = batch_forms.render_forms(env, common, kernels, prefix, scalar,
-                                                       file_names.get("c"), batches, abi)
-        if "rust" in langs:
-            files[file_names["rust"]] += batch_forms.render_rust(env, forms, entries)
-        if "python" in langs:
-            files[file_names["python"]] += batch_forms.render_python(env, kernels, batches,
-                                                                     entries)
-        batch_forms.add_to_manifest(files, soa, entries)
+        _add_soa_forms(env, common, kernels, batches, abi, langs, files, file_names)
     if "rust" in langs:
         files[file_names["rust"]] = rustfmt(files[file_names["rust"]])
     return files
+
+
+def _add_soa_forms(env, common, kernels, batches, abi: ABI, langs, files, file_names) -> None:
+    """The structure-of-arrays forms (:mod:`pgagen.emit.batch_forms`): a C header, Rust and
+    Python functions appended to those files, and their manifest entries."""
+    soa, entries, forms = batch_forms.render_forms(env, common, kernels, abi.prefix,
+                                                   abi.scalar, file_names.get("c"), batches,
+                                                   abi)
+    if "rust" in langs:
+        files[file_names["rust"]] += batch_forms.render_rust(env, forms, entries)
+    if "python" in langs:
+        files[file_names["python"]] += batch_forms.render_python(env, kernels, batches,
+                                                                 entries)
+    batch_forms.add_to_manifest(files, soa, entries)
 
 
 def rustfmt(text: str) -> str:
