@@ -147,7 +147,7 @@ def test_shareable_url_opens_with_its_results(server, driver):
         .first_selected_option.get_attribute("value") == "normalized"
     langs = {e.get_attribute("data-lang")
              for e in driver.find_elements(By.CSS_SELECTOR, "article.panel")}
-    assert langs == {"c", "python"}
+    assert langs == {"c", "cpp", "python"}          # C comes with its C++ operator header
     assert "per_element" in text(driver, "#ops-table")  # batch=1: setup / per element rows
     assert "pga3d_kernel_batch" in text(driver, 'article.panel[data-lang="c"] pre')
     # batch=NAMES: the per-element inputs, kept in the shareable URL
