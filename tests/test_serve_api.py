@@ -488,12 +488,17 @@ def test_every_emitted_language_gets_a_panel(client):
 
 def test_output_names_never_leave_their_folder(client):
     r = client.post("/v1/gen", json={**MP, "prefix": "../../tmp/evil", "verify": True})
-    assert r.status_code == 400
-    assert "refusing output file name '../../tmp/evil.h'" in r.json()["error"]["message"]
+    assert r.status_code == 400                    # refused by the identifier rule
+    assert "'../../tmp/evil'" in r.json()["error"]["message"]
     assert not Path("/tmp/evil.h").exists()
     spec = SMALL_SPEC.replace('name = "mini"', 'name = "../up"')
     r = client.post("/v1/build", json={"spec": spec, "filename": "mini.toml"})
-    assert r.status_code == 400 and "refusing output file name" in r.json()["error"]["message"]
+    assert r.status_code == 400 and "../up" in r.json()["error"]["message"]
+    # and whatever a name rule lets through, no file name may hold a folder
+    from pgagen.serve.jobs import plain_names
+
+    with pytest.raises(ValueError, match="refusing output file name"):
+        plain_names({"ok.h": "", "../x.h": ""})
 
 
 @settings(max_examples=60, deadline=None,

@@ -127,7 +127,7 @@ def _verify(files: dict[str, str], samples: int) -> dict:
         shutil.rmtree(tmp, ignore_errors=True)
 
 
-def _plain_names(files: dict[str, str]) -> dict[str, str]:
+def plain_names(files: dict[str, str]) -> dict[str, str]:
     """The files, refused (ValueError) unless every name is a plain file name: they are
     written to a temporary folder (verify) or unpacked by clients (zip)."""
     for name in files:
@@ -144,7 +144,7 @@ def op_gen(req: dict) -> Reply:
     from pgagen.cli import count_table, derive_lines, gen_files
 
     k, batches = _compile(req, req["name"])
-    files = _plain_names(gen_files(k, batches, list(req["langs"]), req["scalar"],
+    files = plain_names(gen_files(k, batches, list(req["langs"]), req["scalar"],
                                    req.get("prefix")))
     body = {"counts": count_table(k, batches), "program": derive_lines(k),
             "output": _output(k), "files": files, "primary": primary_files(files),
@@ -187,7 +187,7 @@ def op_build(req: dict) -> Reply:
     try:
         spec = parse_spec(req["spec"], filename)
         files, skipped = library_files(spec, f"build {filename}", jobs=1)
-        _plain_names(files)
+        plain_names(files)
     except (TypeError, AttributeError) as err:   # a JSON spec with values of the wrong type
         raise SpecError(f"{filename}: malformed spec ({err})") from None
     stem = spec.name
