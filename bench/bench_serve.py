@@ -238,7 +238,8 @@ def format_text(res: dict) -> str:
         return (f"  {label:34s} n={s['n']:<4d} p50 {s['p50_ms']:8.2f} ms   "
                 f"p99 {s['p99_ms']:8.2f} ms   max {s['max_ms']:8.2f} ms")
 
-    lines = [f"pgagen serve on 127.0.0.1, {res['workers']} workers, {os.cpu_count()} cores"]
+    lines = [f"pgagen serve on 127.0.0.1, {res['workers']} workers, {os.cpu_count()} cores, "
+             f"--max-terms {res['max_terms']}"]
     lines.append("cached request (POST /v1/count, x-cache hit):")
     lines.append(row("server time", res["cached"]["server"]))
     lines.append(row("round trip", res["cached"]["round_trip"]))
@@ -266,10 +267,13 @@ def main(argv=None) -> int:
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--json", action="store_true")
     ap.add_argument("--no-browser", action="store_true")
+    ap.add_argument("--max-terms", default="0",
+                    help="the server's size budget (default 0: none, so that the blow-up "
+                         "runs until its worker is killed)")
     args = ap.parse_args(argv)
-    proc, base = launch.start("--workers", str(args.workers))
+    proc, base = launch.start("--workers", str(args.workers), "--max-terms", args.max_terms)
     try:
-        res = {"workers": args.workers, "cached": time_cached(base),
+        res = {"workers": args.workers, "max_terms": args.max_terms, "cached": time_cached(base),
                "uncached": time_uncached(base)}
         res["load"] = run_load(base, args.requests, args.clients)
         res["page"] = None if args.no_browser else time_page(base)

@@ -141,6 +141,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="with spares while all are busy with long jobs (default workers + 1)")
     p.add_argument("--timeout", type=float, default=20.0, help="seconds per request (20)")
     p.add_argument("--memory-mb", type=int, default=2048, help="memory per worker, 0: none")
+    p.add_argument("--max-terms", type=int, default=budget.DEFAULT_MAX_TERMS,
+                   help="expression-size budget per product, as for derive (0: none)")
     p.add_argument("--queue", type=int, default=64, help="waiting requests before 503")
     p.add_argument("--max-body-kb", type=int, default=256, help="request body limit")
     p.add_argument("--cache-mb", type=int, default=64, help="in-memory cache size")

@@ -37,7 +37,8 @@ MP = {"expr": "M >> P", "dim": 3, "inputs": ["M:motor", "P:point"],
       "assumptions": ["M:normalized", "P:unit"]}
 MP_ARGS = ["M >> P", "--dim", "3", "--in", "M:motor", "--in", "P:point",
            "--assume", "M:normalized", "--assume", "P:unit"]
-#: a derivation that cannot finish quickly: three general 7D multivectors (128 blades each)
+#: a derivation that cannot finish quickly: three general 7D multivectors (128 blades each);
+#: the size budget (--max-terms) refuses it early, so the tests of the kill path turn it off
 BLOWUP = {"expr": "A * B * C", "dim": 7,
           "inputs": ["A:multivector", "B:multivector", "C:multivector"]}
 SMALL_SPEC = """\
@@ -387,7 +388,7 @@ def test_cache_bounds_and_disk(tmp_path):
 # -- budgets: a blow-up is killed, replaced, and blocks nobody ----------------------------------
 
 def test_blowup_returns_422_and_others_go_on(tmp_path):
-    app = create_app(ServeConfig(workers=2, timeout=6))
+    app = create_app(ServeConfig(workers=2, timeout=6, max_terms=None))   # no size budget
     with TestClient(app) as c:
         result = {}
 
@@ -417,6 +418,17 @@ def test_blowup_returns_422_and_others_go_on(tmp_path):
             time.sleep(0.2)
         assert c.get("/v1/health").json()["pool"]["alive"] >= 2
         assert c.post("/v1/count", json=MP).json()["optimized"]["mul"] == 21
+
+
+def test_size_budget_is_the_clis(client, capsys):
+    """Under the CLI's expression-size budget the blow-up stops early, with its message."""
+    r = client.post("/v1/count", json=BLOWUP)
+    assert r.status_code == 422
+    err = r.json()["error"]
+    assert err["code"] == "budget" and "expression-size budget exceeded" in err["message"]
+    argv = ["count", BLOWUP["expr"], "--dim", "7"] + [a for i in BLOWUP["inputs"]
+                                                      for a in ("--in", i)]
+    assert err["message"] == cli_error(capsys, *argv)
 
 
 def test_memory_budget():

@@ -32,7 +32,8 @@ MP = bench_serve.MP
 
 @pytest.fixture(scope="module")
 def server():
-    proc, base = launch.start("--workers", "2", "--timeout", "20")
+    # no size budget: the blow-up runs until the worker is killed (the path under test)
+    proc, base = launch.start("--workers", "2", "--timeout", "20", "--max-terms", "0")
     yield proc, base
     launch.stop(proc)
 
@@ -97,7 +98,7 @@ def test_bounded_mixed_load_with_a_blowup(server):
 
 def test_full_queue_answers_503(tmp_path):
     proc, base = launch.start("--workers", "1", "--max-workers", "1", "--queue", "1",
-                              "--timeout", "4")
+                              "--timeout", "4", "--max-terms", "0")
     try:
         out = {}
 

@@ -21,7 +21,8 @@ def main_serve(args) -> int:
     if args.workers < 1 or args.timeout <= 0 or args.queue < 0:
         raise ValueError("--workers and --timeout must be positive, --queue at least 0")
     cfg = ServeConfig(workers=args.workers, max_workers=args.max_workers, timeout=args.timeout,
-                      memory_mb=args.memory_mb or None, max_queue=args.queue,
+                      memory_mb=args.memory_mb or None, max_terms=args.max_terms or None,
+                      max_queue=args.queue,
                       max_body_kb=args.max_body_kb, cache_mb=args.cache_mb,
                       cache_dir=args.cache_dir, cache_disk_mb=args.cache_disk_mb)
     app = create_app(cfg)

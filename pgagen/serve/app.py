@@ -22,6 +22,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from pgagen import __version__
+from pgagen.budget import DEFAULT_MAX_TERMS
 from pgagen.core.profiles import DEFAULT_PROFILE, PROFILES
 from pgagen.serve.cache import Cache, cache_key, engine_id
 from pgagen.serve.jobs import Reply, error_reply
@@ -40,6 +41,7 @@ class ServeConfig:
     max_workers: int | None = None   # with spares for long jobs (default workers + 1)
     timeout: float = 20.0            # seconds of work per request
     memory_mb: int | None = 2048     # RLIMIT_AS of each worker
+    max_terms: int | None = DEFAULT_MAX_TERMS   # the CLI's expression-size budget
     max_queue: int = 64              # waiting jobs before 503
     max_body_kb: int = 256           # request body limit (413 beyond)
     cache_mb: int = 64
@@ -164,7 +166,7 @@ class Service:
     def __init__(self, cfg: ServeConfig):
         self.cfg = cfg
         self.pool = WorkerPool(cfg.workers, cfg.timeout, cfg.memory_mb, cfg.max_queue,
-                               cfg.warm, cfg.max_workers)
+                               cfg.warm, cfg.max_workers, cfg.max_terms)
         self.cache = Cache(cfg.cache_mb << 20, cfg.cache_dir, cfg.cache_disk_mb << 20)
         self.inflight: dict[str, Any] = {}
         self.lock = threading.RLock()
@@ -353,4 +355,5 @@ def _options(cfg: ServeConfig) -> dict:
             "assumptions": ["normalized", "unit"], "langs": list(emitter_langs()),
             "products": list(PRODUCTS),
             "limits": {"timeout_s": cfg.timeout, "memory_mb": cfg.memory_mb,
+                       "max_terms": cfg.max_terms,
                        "max_body_kb": cfg.max_body_kb, "max_expr": MAX_EXPR}}

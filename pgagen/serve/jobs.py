@@ -240,12 +240,16 @@ OPS: dict[str, Callable[[dict], Reply]] = {
 
 
 def execute(op: str, req: dict) -> Reply:
-    """Run one operation; a bad request becomes a 400 reply with the CLI's one-line message."""
+    """Run one operation; a bad request becomes a 400 reply with the CLI's one-line message,
+    a product over the size budget a 422."""
+    from pgagen.budget import BudgetExceeded
     from pgagen.cli import error_message
     from pgagen.frontend.expr import ExprError
 
     try:
         return OPS[op](req)
+    except BudgetExceeded as err:                 # the size budget (a BaseException)
+        return error_reply(422, "budget", str(err))
     except (ValueError, KeyError, RuntimeError) as err:
         if isinstance(err, RecursionError):
             return error_reply(400, "bad_expression", "expression nested too deeply")

@@ -64,7 +64,7 @@ class _Slot:
         env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1",
                    MKL_NUM_THREADS="1")
         cmd = [sys.executable, "-m", "pgagen.serve.worker", str(self.pool.memory_mb or 0),
-               "1" if self.pool.warm else "0"]
+               "1" if self.pool.warm else "0", str(self.pool.max_terms or 0)]
         proc = subprocess.Popen(cmd, stdin=subprocess.PIPE, stdout=subprocess.PIPE, env=env,
                                 start_new_session=True, close_fds=True)
         self.proc = proc
@@ -147,9 +147,11 @@ class WorkerPool:
     ``max_queue`` jobs already wait."""
 
     def __init__(self, workers: int = 2, timeout: float = 20.0, memory_mb: int | None = 2048,
-                 max_queue: int = 64, warm: bool = True, max_workers: int | None = None):
+                 max_queue: int = 64, warm: bool = True, max_workers: int | None = None,
+                 max_terms: int | None = None):
         self.timeout, self.memory_mb, self.max_queue, self.warm = (timeout, memory_mb,
                                                                    max_queue, warm)
+        self.max_terms = max_terms                # expression-size budget (None: none)
         self.queue: queue.PriorityQueue = queue.PriorityQueue()   # (priority, order, job)
         self._order = itertools.count()
         self.restarts = 0
@@ -229,7 +231,7 @@ class WorkerPool:
                 "busy": sum(1 for s in slots if s.busy_since is not None),
                 "queued": self.queue.qsize(), "max_queue": self.max_queue,
                 "restarts": self.restarts, "timeout_s": self.timeout,
-                "memory_mb": self.memory_mb}
+                "memory_mb": self.memory_mb, "max_terms": self.max_terms}
 
     def close(self) -> None:
         with self.lock:

@@ -1,8 +1,9 @@
 """A worker process of ``pgagen serve`` (started by :mod:`pgagen.serve.pool`).
 
-``python -m pgagen.serve.worker MEMORY_MB WARM``: reads (op, request) messages on stdin and
+``python -m pgagen.serve.worker MEMORY_MB WARM [MAX_TERMS]``: reads (op, request) messages on stdin and
 writes (Reply, still_alive) messages on stdout (multiprocessing connection framing); its own
-prints go to stderr.  Exits when stdin closes, or after running out of memory.
+prints go to stderr.  Derivations run under the CLI's expression-size budget (MAX_TERMS
+monomials per product, 0: none).  Exits when stdin closes, or after running out of memory.
 """
 
 from __future__ import annotations
@@ -48,11 +49,13 @@ def _exit_with_parent() -> None:
 
 def main(argv: list[str]) -> int:
     memory_mb, warm = int(argv[0]), argv[1] == "1"
+    max_terms = int(argv[2]) if len(argv) > 2 and int(argv[2]) > 0 else None
     _exit_with_parent()
     jobs_in = Connection(os.dup(0), writable=False)
     replies = Connection(os.dup(1), readable=False)
     os.dup2(2, 1)                                 # stray prints must not reach the pipe
     _limit_memory(memory_mb)
+    from pgagen import budget
     from pgagen.serve.jobs import error_reply, execute
 
     if warm:
@@ -70,7 +73,8 @@ def main(argv: list[str]) -> int:
         except (EOFError, OSError):
             return 0
         try:
-            reply = execute(op, req)
+            with budget.size_budget(max_terms):   # the CLI's --max-terms
+                reply = execute(op, req)
         except MemoryError:
             reply = None                          # leave the handler: its frames are freed
         except Exception as err:                  # an engine bug: say so, keep serving
