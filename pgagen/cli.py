@@ -87,6 +87,26 @@ def _batch_names(args) -> list[str] | None:
     return None if args.batch is None else [x for x in args.batch.split(",") if x]
 
 
+def _serve_options(p: argparse.ArgumentParser) -> None:
+    """The options of ``pgagen serve`` (pgagen.serve reads them)."""
+    p.add_argument("--host", default="127.0.0.1")
+    p.add_argument("--port", type=int, default=8000)
+    p.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
+    p.add_argument("--max-workers", type=int, default=None,
+                   help="with spares while all are busy with long jobs (default workers + 1)")
+    p.add_argument("--timeout", type=float, default=20.0, help="seconds per request (20)")
+    p.add_argument("--memory-mb", type=int, default=2048, help="memory per worker, 0: none")
+    p.add_argument("--max-terms", type=int, default=budget.DEFAULT_MAX_TERMS,
+                   help="expression-size budget per product, as for derive (0: none)")
+    p.add_argument("--queue", type=int, default=64, help="waiting requests before 503")
+    p.add_argument("--max-body-kb", type=int, default=256, help="request body limit")
+    p.add_argument("--cache-mb", type=int, default=64, help="in-memory cache size")
+    p.add_argument("--cache-dir", default=None, help="also cache on disk in this folder")
+    p.add_argument("--cache-disk-mb", type=int, default=512, help="disk cache size")
+    p.add_argument("--log-level", default="warning",
+                   choices=("critical", "error", "warning", "info", "debug"))
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = _Parser(prog="pgagen", description="Derive, simplify, emit and verify PGA kernels.")
     sub = ap.add_subparsers(dest="command", required=True, parser_class=_Parser)
@@ -133,23 +153,8 @@ def build_parser() -> argparse.ArgumentParser:
     from pgagen.bench import add_arguments as bench_arguments
 
     bench_arguments(p)
-    p = sub.add_parser("serve", help="the HTTP API and the playground (needs pgagen[serve])")
-    p.add_argument("--host", default="127.0.0.1")
-    p.add_argument("--port", type=int, default=8000)
-    p.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
-    p.add_argument("--max-workers", type=int, default=None,
-                   help="with spares while all are busy with long jobs (default workers + 1)")
-    p.add_argument("--timeout", type=float, default=20.0, help="seconds per request (20)")
-    p.add_argument("--memory-mb", type=int, default=2048, help="memory per worker, 0: none")
-    p.add_argument("--max-terms", type=int, default=budget.DEFAULT_MAX_TERMS,
-                   help="expression-size budget per product, as for derive (0: none)")
-    p.add_argument("--queue", type=int, default=64, help="waiting requests before 503")
-    p.add_argument("--max-body-kb", type=int, default=256, help="request body limit")
-    p.add_argument("--cache-mb", type=int, default=64, help="in-memory cache size")
-    p.add_argument("--cache-dir", default=None, help="also cache on disk in this folder")
-    p.add_argument("--cache-disk-mb", type=int, default=512, help="disk cache size")
-    p.add_argument("--log-level", default="warning",
-                   choices=("critical", "error", "warning", "info", "debug"))
+    _serve_options(sub.add_parser("serve", help="the HTTP API and the playground "
+                                                 "(needs pgagen[serve])"))
     return ap
 
 
