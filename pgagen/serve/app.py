@@ -1,4 +1,4 @@
-"""The ASGI app (FastAPI): the /v1 API, the playground page and its assets (DESIGN.md §9).
+"""Serve stage, the ASGI app (FastAPI): the /v1 API, the playground page and its assets (DESIGN.md §9).
 
 Requests are validated here, looked up in the cache, and otherwise run by the worker pool;
 identical requests in flight share one job.  The app process itself never derives anything.
@@ -37,6 +37,7 @@ SLOW_OPS = {"build", "conventions"}
 
 @dataclass
 class ServeConfig:
+    """The options of `pgagen serve` (see its --help)."""
     workers: int = 2
     max_workers: int | None = None   # with spares for long jobs (default workers + 1)
     timeout: float = 20.0            # seconds of work per request
@@ -51,6 +52,7 @@ class ServeConfig:
 
 
 def emitter_langs() -> tuple[str, ...]:
+    """The languages the emitter offers."""
     try:
         from pgagen.emit.library import LANGS as langs
         return tuple(langs)
@@ -172,6 +174,7 @@ class Service:
         self.lock = threading.RLock()
 
     async def run(self, op: str, req: dict, timeout: float | None) -> Response:
+        """The reply to one request: from the cache, a job in flight, or a new job."""
         key = cache_key(op, req)
         hit = self.cache.get(key)
         if hit is not None:
@@ -220,6 +223,7 @@ def _error(status: int, code: str, message: str) -> JSONResponse:
 
 
 def create_app(cfg: ServeConfig | None = None) -> FastAPI:
+    """The app: its worker pool starts and stops with the app's lifespan."""
     cfg = cfg or ServeConfig()
     svc = Service(cfg)
     engine_id()                        # imports and digests now, not in the first request
@@ -239,7 +243,15 @@ def create_app(cfg: ServeConfig | None = None) -> FastAPI:
                               "Errors are {\"error\": {\"code\", \"message\", \"column\"}}.")
     app.state.service = svc
     app.add_middleware(Guard, max_bytes=cfg.max_body_kb * 1024)
+    _error_handlers(app)
+    _kernel_routes(app, svc)
+    _algebra_routes(app, svc)
+    _service_routes(app, svc, opts)
+    _pages(app)
+    return app
 
+
+def _error_handlers(app: FastAPI) -> None:
     @app.exception_handler(RequestValidationError)
     async def _invalid(request, exc: RequestValidationError):
         return _error(400, "invalid_request", _first_error(exc.errors()))
@@ -249,6 +261,8 @@ def create_app(cfg: ServeConfig | None = None) -> FastAPI:
         code = {404: "not_found", 405: "method_not_allowed"}.get(exc.status_code, "http")
         return _error(exc.status_code, code, str(exc.detail))
 
+
+def _kernel_routes(app: FastAPI, svc: Service) -> None:
     @app.post("/v1/count", tags=["kernels"])
     async def count(body: KernelRequest):
         """Operation counts, naive vs optimized (with `batch`: setup and per element), as
@@ -289,6 +303,9 @@ def create_app(cfg: ServeConfig | None = None) -> FastAPI:
                 return _error(400, "invalid_request", "the spec is not UTF-8 text")
         return await svc.run("build", canonical(body), body.timeout)
 
+
+
+def _algebra_routes(app: FastAPI, svc: Service) -> None:
     @app.get("/v1/table", tags=["algebra"])
     async def table(dim: int, product: str = "gp", profile: str = DEFAULT_PROFILE):
         """`pgagen table --format json`: basis in grade order and product cells."""
@@ -309,6 +326,9 @@ def create_app(cfg: ServeConfig | None = None) -> FastAPI:
         `to` relative to `from` and the coefficient map per kind."""
         return await svc.run("compare", {"from": from_, "to": to, "dims": dims}, None)
 
+
+
+def _service_routes(app: FastAPI, svc: Service, opts: dict) -> None:
     @app.get("/v1/health", tags=["service"])
     async def health():
         pool = svc.pool.status()
@@ -325,6 +345,10 @@ def create_app(cfg: ServeConfig | None = None) -> FastAPI:
         """What the playground offers: profiles, kinds per dimension, languages, limits."""
         return opts
 
+
+
+def _pages(app: FastAPI) -> None:
+    """The playground, the API reference and their assets (files of the package)."""
     @app.get("/", response_class=HTMLResponse, include_in_schema=False)
     async def index():
         return HTMLResponse((STATIC / "index.html").read_text(encoding="utf-8"))
@@ -341,7 +365,6 @@ def create_app(cfg: ServeConfig | None = None) -> FastAPI:
         return Response(stylesheet(), media_type="text/css")
 
     app.mount("/static", StaticFiles(directory=STATIC), name="static")
-    return app
 
 
 def _options(cfg: ServeConfig) -> dict:

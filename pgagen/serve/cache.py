@@ -1,4 +1,4 @@
-"""A content-addressed, bounded cache of replies: in memory (LRU) and optionally on disk.
+"""Serve stage, the reply cache: content-addressed and bounded, in memory (LRU) and optionally on disk.
 
 The key is the SHA-256 of the operation, the canonical request (every field, defaults
 filled in, JSON with sorted keys) and the engine id (the pgagen version and a digest of the
@@ -39,6 +39,7 @@ def engine_id() -> str:
 
 
 def cache_key(op: str, req: dict) -> str:
+    """SHA-256 of the operation, the canonical request and the engine id."""
     text = json.dumps({"engine": engine_id(), "op": op, "request": req}, sort_keys=True,
                       separators=(",", ":"), ensure_ascii=False)
     return hashlib.sha256(text.encode()).hexdigest()
@@ -66,6 +67,7 @@ class Cache:
             self._disk_bytes = sum(p.stat().st_size for p in self.disk.glob("*.reply"))
 
     def get(self, key: str) -> Reply | None:
+        """The reply under key (memory first, then disk), or None."""
         with self._lock:
             r = self._mem.get(key)
             if r is not None:
@@ -82,6 +84,7 @@ class Cache:
         return r
 
     def put(self, key: str, reply: Reply) -> None:
+        """Keep a reply (memory and, with a folder, disk)."""
         self._mem_put(key, reply)
         self._disk_put(key, reply)
 
@@ -156,6 +159,7 @@ class Cache:
             self._disk_bytes = total
 
     def status(self) -> dict:
+        """Sizes and hit counts (for /v1/health)."""
         with self._lock:
             return {"entries": len(self._mem), "bytes": self._bytes, "max_bytes": self.max_bytes,
                     "hits": self.hits, "misses": self.misses,

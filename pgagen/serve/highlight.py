@@ -1,4 +1,4 @@
-"""Syntax highlighting of generated files with Pygments, on the server (no page scripts)."""
+"""Serve stage, syntax highlighting of generated files with Pygments, on the server (no page scripts)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The service's operations, run inside a worker process: canonical request dict -> Reply.
+"""Serve stage, the operations run inside a worker process: canonical request dict -> Reply.
 
 Every operation calls the same engine functions as the command line (``pgagen.cli``'s
 ``kernel_spec``, ``compile_request``, ``count_table``, ``derive_lines``, ``gen_files``,
@@ -28,6 +28,7 @@ ZIP = "application/zip"
 
 
 class Reply(NamedTuple):
+    """An HTTP answer: status, content type, body, extra headers."""
     status: int
     content_type: str
     body: bytes
@@ -46,11 +47,13 @@ def _clean(x: Any) -> Any:
 
 
 def json_reply(obj: Any, status: int = 200, headers: dict | None = None) -> Reply:
+    """A JSON reply (compact, UTF-8, non-finite floats as null)."""
     body = json.dumps(_clean(obj), ensure_ascii=False, separators=(",", ":")).encode()
     return Reply(status, JSON, body, headers or {})
 
 
 def error_reply(status: int, code: str, message: str, column: int | None = None) -> Reply:
+    """``{"error": {"code", "message", "column"}}`` with an HTTP status."""
     return json_reply({"error": {"code": code, "message": message, "column": column}}, status)
 
 

@@ -1,4 +1,4 @@
-"""Start a real ``pgagen serve`` on a free loopback port and wait until it answers
+"""Serve stage, a launcher: start a real ``pgagen serve`` on a free loopback port and wait until it answers
 (for the live tests, the browser test and bench/bench_serve.py)."""
 
 from __future__ import annotations
@@ -15,6 +15,7 @@ import urllib.request
 
 
 def free_port() -> int:
+    """A TCP port free on 127.0.0.1 now."""
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         return s.getsockname()[1]

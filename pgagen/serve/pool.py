@@ -1,4 +1,5 @@
-"""Worker processes with a time and memory budget, behind a bounded queue.
+"""Serve stage, the worker pool: processes with a time and memory budget, behind a bounded
+queue.
 
 Each worker is a fresh ``python -m pgagen.serve.worker`` in its own session, talking over its
 stdin/stdout pipes, with ``RLIMIT_AS`` set to the memory budget; it warms up (one small
@@ -37,7 +38,7 @@ SPARE_IDLE = 30.0
 
 
 class QueueFull(Exception):
-    pass
+    """No room in the queue (the app answers 503)."""
 
 
 @dataclass
@@ -203,6 +204,7 @@ class WorkerPool:
             spare.thread.start()
 
     def retire(self, slot: _Slot) -> None:
+        """Remove an idle spare and stop its process."""
         with self.lock:
             if slot in self.slots:
                 self.slots.remove(slot)
@@ -222,6 +224,7 @@ class WorkerPool:
         return job.future
 
     def status(self) -> dict:
+        """Workers, spares, queue and budgets (for /v1/health)."""
         with self.lock:
             slots = list(self.slots)
         return {"workers": sum(1 for s in slots if not s.spare),
@@ -234,6 +237,7 @@ class WorkerPool:
                 "memory_mb": self.memory_mb, "max_terms": self.max_terms}
 
     def close(self) -> None:
+        """Stop taking jobs, stop every worker (a busy one's job answers 503)."""
         with self.lock:
             self.closed = True
             slots = list(self.slots)

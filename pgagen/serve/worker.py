@@ -1,4 +1,4 @@
-"""A worker process of ``pgagen serve`` (started by :mod:`pgagen.serve.pool`).
+"""Serve stage, a worker process of ``pgagen serve`` (started by :mod:`pgagen.serve.pool`).
 
 ``python -m pgagen.serve.worker MEMORY_MB WARM [MAX_TERMS]``: reads (op, request) messages on stdin and
 writes (Reply, still_alive) messages on stdout (multiprocessing connection framing); its own
@@ -48,6 +48,7 @@ def _exit_with_parent() -> None:
 
 
 def main(argv: list[str]) -> int:
+    """Serve jobs until stdin closes (0) or memory ran out (1)."""
     memory_mb, warm = int(argv[0]), argv[1] == "1"
     max_terms = int(argv[2]) if len(argv) > 2 and int(argv[2]) > 0 else None
     _exit_with_parent()
