@@ -1,5 +1,5 @@
-"""The command line (DESIGN.md §8): table, derive, count, gen, build, verify, conventions,
-serve.
+"""The cli stage, the command line (DESIGN.md §8): table, derive, count, gen, build, verify,
+conventions, serve.
 
 Every error ends with one line on stderr (``pgagen: error: ...``), exit status 2, and no
 file written; Ctrl-C ends with one line and exit status 130.  Commands that derive run
@@ -27,7 +27,7 @@ _CONVENTION_CHECKS = ("double_dual", "join_balanced", "join_swap", "points_swap"
 
 
 class UsageError(Exception):
-    pass
+    """A bad command line (argparse's message, one line)."""
 
 
 class _Parser(argparse.ArgumentParser):
@@ -88,7 +88,7 @@ def _batch_names(args) -> list[str] | None:
 
 
 def _serve_options(p: argparse.ArgumentParser) -> None:
-    """The options of ``pgagen serve`` (pgagen.serve reads them)."""
+    """The options of ``pgagen serve`` (its own per-request budget: --timeout)."""
     p.add_argument("--host", default="127.0.0.1")
     p.add_argument("--port", type=int, default=8000)
     p.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
@@ -108,6 +108,7 @@ def _serve_options(p: argparse.ArgumentParser) -> None:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of every subcommand (DESIGN.md §8)."""
     ap = _Parser(prog="pgagen", description="Derive, simplify, emit and verify PGA kernels.")
     sub = ap.add_subparsers(dest="command", required=True, parser_class=_Parser)
     p = sub.add_parser("table", help="Cayley / product / Hodge table of basis blades")
@@ -153,8 +154,8 @@ def build_parser() -> argparse.ArgumentParser:
     from pgagen.bench import add_arguments as bench_arguments
 
     bench_arguments(p)
-    _serve_options(sub.add_parser("serve", help="the HTTP API and the playground "
-                                                 "(needs pgagen[serve])"))
+    _serve_options(sub.add_parser("serve", help="the HTTP API and the playground (needs "
+                                                 "pgagen[serve])"))
     return ap
 
 
@@ -253,6 +254,7 @@ def product_table(dim: int, product: str, profile: str = DEFAULT_PROFILE) -> dic
 
 
 def cmd_table(args) -> int:
+    """``pgagen table``: a product or Hodge table of the basis blades."""
     t = product_table(args.dim, args.product, args.profile)
     if args.format == "json":
         print(json.dumps(t))
@@ -351,18 +353,20 @@ def gen_files(kernel, batches, langs: list[str], scalar: str = "double",
 
 
 def _prefix(prefix: str | None, dim: int) -> str:
-    from pgagen.emit import names
+    from pgagen.frontend import names
 
     return names.check_prefix(prefix or f"pga{dim}d", "--prefix")
 
 
 def cmd_derive(args) -> int:
+    """``pgagen derive``: the kernel's program, one assignment a line."""
     k, _ = compile_request(_spec(args))
     print("\n".join(derive_lines(k)))
     return 0
 
 
 def cmd_count(args) -> int:
+    """``pgagen count``: naive and optimized operation counts."""
     table = count_table(*compile_request(_spec(args), _batch_names(args)))
     if args.format == "json":
         print(json.dumps(table))
@@ -375,7 +379,8 @@ def cmd_count(args) -> int:
 
 
 def cmd_gen(args) -> int:
-    from pgagen.emit import names
+    """``pgagen gen``: one kernel in every language, into an owned folder."""
+    from pgagen.frontend import names
     from pgagen.emit.library import LANGS
     from pgagen.emit.writer import check_out_dir, write_library
 
@@ -396,6 +401,7 @@ def cmd_gen(args) -> int:
 
 
 def cmd_build(args) -> int:
+    """``pgagen build``: a library from a spec file (:mod:`pgagen.build`)."""
     from pgagen.build import build_library
 
     t0 = time.time()
@@ -407,6 +413,7 @@ def cmd_build(args) -> int:
 
 
 def cmd_conventions(args) -> int:
+    """``pgagen conventions``: sign-convention checks or a comparison of two profiles."""
     from pgagen import conventions as C
 
     dims = C.parse_dims(args.dims)
@@ -433,18 +440,21 @@ def cmd_conventions(args) -> int:
 
 
 def cmd_verify(args) -> int:
+    """``pgagen verify``: compile and run a folder's kernels against the reference."""
     from pgagen.verify.cli import main_verify
 
     return main_verify(args)
 
 
 def cmd_bench(args) -> int:
+    """``pgagen bench``: the benchmark tables."""
     from pgagen.bench import main_bench
 
     return main_bench(args)
 
 
 def cmd_serve(args) -> int:
+    """``pgagen serve``: the HTTP API and the playground."""
     from pgagen.serve import main_serve
 
     return main_serve(args)

@@ -45,6 +45,31 @@ pub struct Motor {
     pub e20: f64,
     pub e12: f64,
 }
+/// motor_on_direction_coefs: c0, c1
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MotorOnDirectionCoefs {
+    pub c0: f64,
+    pub c1: f64,
+}
+/// motor_on_line_coefs: c0, c1, c2, c3
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MotorOnLineCoefs {
+    pub c0: f64,
+    pub c1: f64,
+    pub c2: f64,
+    pub c3: f64,
+}
+/// motor_on_point_coefs: c0, c1, c2, c3
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MotorOnPointCoefs {
+    pub c0: f64,
+    pub c1: f64,
+    pub c2: f64,
+    pub c3: f64,
+}
 /// motor_on_unit_point_coefs: c0, c1, c2, c3
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -1370,6 +1395,42 @@ pub fn motor_on_unit_point_setup(M: Motor) -> MotorOnUnitPointCoefs {
 pub fn motor_on_unit_point_apply(S: MotorOnUnitPointCoefs, P: Point) -> Point {
     Point { e01: S.c0 + P.e01 * S.c1 + P.e20 * S.c2, e20: P.e20 * S.c1 + S.c3 - P.e01 * S.c2, e12: 1.0_f64 }
 }
+/// motor_on_line_setup = setup of V >> X  [assuming V:normalized]
+/// ops: 10 mul, 3 add
+#[inline]
+pub fn motor_on_line_setup(V: Motor) -> MotorOnLineCoefs {
+    MotorOnLineCoefs { c0: 2.0_f64 * (V.s * V.e01 + V.e20 * V.e12), c1: 2.0_f64 * (V.e01 * V.e12 - V.s * V.e20), c2: V.s * V.s - V.e12 * V.e12, c3: 2.0_f64 * (V.s * V.e12) }
+}
+/// motor_on_line_apply = per-element part of V >> X  [assuming V:normalized]
+/// ops: 6 mul, 4 add
+#[inline]
+pub fn motor_on_line_apply(S: MotorOnLineCoefs, X: Line) -> Line {
+    Line { e0: X.e0 + X.e1 * S.c0 + X.e2 * S.c1, e1: X.e1 * S.c2 + X.e2 * S.c3, e2: X.e2 * S.c2 - X.e1 * S.c3 }
+}
+/// motor_on_point_setup = setup of V >> X  [assuming V:normalized]
+/// ops: 10 mul, 3 add, 1 neg
+#[inline]
+pub fn motor_on_point_setup(V: Motor) -> MotorOnPointCoefs {
+    MotorOnPointCoefs { c0: V.s * V.s - V.e12 * V.e12, c1: -(2.0_f64 * (V.s * V.e12)), c2: 2.0_f64 * (V.s * V.e20 + V.e01 * V.e12), c3: 2.0_f64 * (V.e20 * V.e12 - V.s * V.e01) }
+}
+/// motor_on_point_apply = per-element part of V >> X  [assuming V:normalized]
+/// ops: 6 mul, 4 add
+#[inline]
+pub fn motor_on_point_apply(S: MotorOnPointCoefs, X: Point) -> Point {
+    Point { e01: X.e01 * S.c0 + X.e20 * S.c1 + X.e12 * S.c2, e20: X.e20 * S.c0 + X.e12 * S.c3 - X.e01 * S.c1, e12: X.e12 }
+}
+/// motor_on_direction_setup = setup of V >> X  [assuming V:normalized]
+/// ops: 4 mul, 1 add, 1 neg
+#[inline]
+pub fn motor_on_direction_setup(V: Motor) -> MotorOnDirectionCoefs {
+    MotorOnDirectionCoefs { c0: V.s * V.s - V.e12 * V.e12, c1: -(2.0_f64 * (V.s * V.e12)) }
+}
+/// motor_on_direction_apply = per-element part of V >> X  [assuming V:normalized]
+/// ops: 4 mul, 2 add
+#[inline]
+pub fn motor_on_direction_apply(S: MotorOnDirectionCoefs, X: Direction) -> Direction {
+    Direction { e01: X.e01 * S.c0 + X.e20 * S.c1, e20: X.e20 * S.c0 - X.e01 * S.c1 }
+}
 /// motor_on_unit_point_batch: motor_on_unit_point over arrays of P (setup once, then 4 mul, 4 add per element)
 /// ops: setup 10 mul, 3 add, 1 neg; per element 4 mul, 4 add
 #[inline]
@@ -1377,5 +1438,683 @@ pub fn motor_on_unit_point_batch(M: Motor, P: &[Point], out: &mut [Point]) -> ()
     let S = motor_on_unit_point_setup(M);
     for (o, p_i) in out.iter_mut().zip(P.iter()) {
         *o = motor_on_unit_point_apply(S, *p_i);
+    }
+}
+/// motor_on_line_batch: motor_on_line over arrays of X (setup once, then 6 mul, 4 add per element)
+/// ops: setup 10 mul, 3 add; per element 6 mul, 4 add
+#[inline]
+pub fn motor_on_line_batch(V: Motor, X: &[Line], out: &mut [Line]) -> () {
+    let S = motor_on_line_setup(V);
+    for (o, x_i) in out.iter_mut().zip(X.iter()) {
+        *o = motor_on_line_apply(S, *x_i);
+    }
+}
+/// motor_on_point_batch: motor_on_point over arrays of X (setup once, then 6 mul, 4 add per element)
+/// ops: setup 10 mul, 3 add, 1 neg; per element 6 mul, 4 add
+#[inline]
+pub fn motor_on_point_batch(V: Motor, X: &[Point], out: &mut [Point]) -> () {
+    let S = motor_on_point_setup(V);
+    for (o, x_i) in out.iter_mut().zip(X.iter()) {
+        *o = motor_on_point_apply(S, *x_i);
+    }
+}
+/// motor_on_direction_batch: motor_on_direction over arrays of X (setup once, then 4 mul, 2 add per element)
+/// ops: setup 4 mul, 1 add, 1 neg; per element 4 mul, 2 add
+#[inline]
+pub fn motor_on_direction_batch(V: Motor, X: &[Direction], out: &mut [Direction]) -> () {
+    let S = motor_on_direction_setup(V);
+    for (o, x_i) in out.iter_mut().zip(X.iter()) {
+        *o = motor_on_direction_apply(S, *x_i);
+    }
+}
+/// motor_on_unit_point_soa: M >> P over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/6;
+/// not stored: e12 = 1.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn motor_on_unit_point_soa(M_s: &[f64], M_e01: &[f64], M_e20: &[f64], M_e12: &[f64], P_e01: &[f64], P_e20: &[f64], r_e01: &mut [f64], r_e20: &mut [f64]) {
+    let n = r_e01.len();
+    let M_s = &M_s[..n];
+    let M_e01 = &M_e01[..n];
+    let M_e20 = &M_e20[..n];
+    let M_e12 = &M_e12[..n];
+    let P_e01 = &P_e01[..n];
+    let P_e20 = &P_e20[..n];
+    let r_e20 = &mut r_e20[..n];
+    for i in usize::MIN..n {
+        let M_ = Motor { s: M_s[i], e01: M_e01[i], e20: M_e20[i], e12: M_e12[i] };
+        let P_ = Point { e01: P_e01[i], e20: P_e20[i], e12: 1.0_f64 };
+        let r = motor_on_unit_point(M_, P_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+    }
+}
+/// motor_on_unit_point_batch_soa: M >> P over arrays of fields, M on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 4/4;
+/// not stored: e12 = 1.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn motor_on_unit_point_batch_soa(M: Motor, P_e01: &[f64], P_e20: &[f64], r_e01: &mut [f64], r_e20: &mut [f64]) {
+    let n = r_e01.len();
+    let P_e01 = &P_e01[..n];
+    let P_e20 = &P_e20[..n];
+    let r_e20 = &mut r_e20[..n];
+    let S = motor_on_unit_point_setup(M);
+    for i in usize::MIN..n {
+        let P_ = Point { e01: P_e01[i], e20: P_e20[i], e12: 1.0_f64 };
+        let r = motor_on_unit_point_apply(S, P_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+    }
+}
+/// gp_rotor_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 4/2.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn gp_rotor_rotor_soa(a_s: &[f64], a_e12: &[f64], b_s: &[f64], b_e12: &[f64], r_s: &mut [f64], r_e12: &mut [f64]) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e12 = &a_e12[..n];
+    let b_s = &b_s[..n];
+    let b_e12 = &b_e12[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let a_ = Rotor { s: a_s[i], e12: a_e12[i] };
+        let b_ = Rotor { s: b_s[i], e12: b_e12[i] };
+        let r = gp_rotor_rotor(a_, b_);
+        r_s[i] = r.s;
+        r_e12[i] = r.e12;
+    }
+}
+/// gp_rotor_translator_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 6/2.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn gp_rotor_translator_soa(a_s: &[f64], a_e12: &[f64], b_s: &[f64], b_e01: &[f64], b_e20: &[f64], r_s: &mut [f64], r_e01: &mut [f64], r_e20: &mut [f64], r_e12: &mut [f64]) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e12 = &a_e12[..n];
+    let b_s = &b_s[..n];
+    let b_e01 = &b_e01[..n];
+    let b_e20 = &b_e20[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let a_ = Rotor { s: a_s[i], e12: a_e12[i] };
+        let b_ = Translator { s: b_s[i], e01: b_e01[i], e20: b_e20[i] };
+        let r = gp_rotor_translator(a_, b_);
+        r_s[i] = r.s;
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// gp_rotor_motor_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn gp_rotor_motor_soa(a_s: &[f64], a_e12: &[f64], b_s: &[f64], b_e01: &[f64], b_e20: &[f64], b_e12: &[f64], r_s: &mut [f64], r_e01: &mut [f64], r_e20: &mut [f64], r_e12: &mut [f64]) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e12 = &a_e12[..n];
+    let b_s = &b_s[..n];
+    let b_e01 = &b_e01[..n];
+    let b_e20 = &b_e20[..n];
+    let b_e12 = &b_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let a_ = Rotor { s: a_s[i], e12: a_e12[i] };
+        let b_ = Motor { s: b_s[i], e01: b_e01[i], e20: b_e20[i], e12: b_e12[i] };
+        let r = gp_rotor_motor(a_, b_);
+        r_s[i] = r.s;
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// gp_translator_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 6/2.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn gp_translator_rotor_soa(a_s: &[f64], a_e01: &[f64], a_e20: &[f64], b_s: &[f64], b_e12: &[f64], r_s: &mut [f64], r_e01: &mut [f64], r_e20: &mut [f64], r_e12: &mut [f64]) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e01 = &a_e01[..n];
+    let a_e20 = &a_e20[..n];
+    let b_s = &b_s[..n];
+    let b_e12 = &b_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let a_ = Translator { s: a_s[i], e01: a_e01[i], e20: a_e20[i] };
+        let b_ = Rotor { s: b_s[i], e12: b_e12[i] };
+        let r = gp_translator_rotor(a_, b_);
+        r_s[i] = r.s;
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// gp_translator_translator_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 5/2.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn gp_translator_translator_soa(a_s: &[f64], a_e01: &[f64], a_e20: &[f64], b_s: &[f64], b_e01: &[f64], b_e20: &[f64], r_s: &mut [f64], r_e01: &mut [f64], r_e20: &mut [f64]) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e01 = &a_e01[..n];
+    let a_e20 = &a_e20[..n];
+    let b_s = &b_s[..n];
+    let b_e01 = &b_e01[..n];
+    let b_e20 = &b_e20[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e20 = &mut r_e20[..n];
+    for i in usize::MIN..n {
+        let a_ = Translator { s: a_s[i], e01: a_e01[i], e20: a_e20[i] };
+        let b_ = Translator { s: b_s[i], e01: b_e01[i], e20: b_e20[i] };
+        let r = gp_translator_translator(a_, b_);
+        r_s[i] = r.s;
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+    }
+}
+/// gp_translator_motor_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn gp_translator_motor_soa(a_s: &[f64], a_e01: &[f64], a_e20: &[f64], b_s: &[f64], b_e01: &[f64], b_e20: &[f64], b_e12: &[f64], r_s: &mut [f64], r_e01: &mut [f64], r_e20: &mut [f64], r_e12: &mut [f64]) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e01 = &a_e01[..n];
+    let a_e20 = &a_e20[..n];
+    let b_s = &b_s[..n];
+    let b_e01 = &b_e01[..n];
+    let b_e20 = &b_e20[..n];
+    let b_e12 = &b_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let a_ = Translator { s: a_s[i], e01: a_e01[i], e20: a_e20[i] };
+        let b_ = Motor { s: b_s[i], e01: b_e01[i], e20: b_e20[i], e12: b_e12[i] };
+        let r = gp_translator_motor(a_, b_);
+        r_s[i] = r.s;
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// gp_motor_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn gp_motor_rotor_soa(a_s: &[f64], a_e01: &[f64], a_e20: &[f64], a_e12: &[f64], b_s: &[f64], b_e12: &[f64], r_s: &mut [f64], r_e01: &mut [f64], r_e20: &mut [f64], r_e12: &mut [f64]) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e01 = &a_e01[..n];
+    let a_e20 = &a_e20[..n];
+    let a_e12 = &a_e12[..n];
+    let b_s = &b_s[..n];
+    let b_e12 = &b_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let a_ = Motor { s: a_s[i], e01: a_e01[i], e20: a_e20[i], e12: a_e12[i] };
+        let b_ = Rotor { s: b_s[i], e12: b_e12[i] };
+        let r = gp_motor_rotor(a_, b_);
+        r_s[i] = r.s;
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// gp_motor_translator_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn gp_motor_translator_soa(a_s: &[f64], a_e01: &[f64], a_e20: &[f64], a_e12: &[f64], b_s: &[f64], b_e01: &[f64], b_e20: &[f64], r_s: &mut [f64], r_e01: &mut [f64], r_e20: &mut [f64], r_e12: &mut [f64]) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e01 = &a_e01[..n];
+    let a_e20 = &a_e20[..n];
+    let a_e12 = &a_e12[..n];
+    let b_s = &b_s[..n];
+    let b_e01 = &b_e01[..n];
+    let b_e20 = &b_e20[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let a_ = Motor { s: a_s[i], e01: a_e01[i], e20: a_e20[i], e12: a_e12[i] };
+        let b_ = Translator { s: b_s[i], e01: b_e01[i], e20: b_e20[i] };
+        let r = gp_motor_translator(a_, b_);
+        r_s[i] = r.s;
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// gp_motor_motor_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 12/8.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn gp_motor_motor_soa(a_s: &[f64], a_e01: &[f64], a_e20: &[f64], a_e12: &[f64], b_s: &[f64], b_e01: &[f64], b_e20: &[f64], b_e12: &[f64], r_s: &mut [f64], r_e01: &mut [f64], r_e20: &mut [f64], r_e12: &mut [f64]) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e01 = &a_e01[..n];
+    let a_e20 = &a_e20[..n];
+    let a_e12 = &a_e12[..n];
+    let b_s = &b_s[..n];
+    let b_e01 = &b_e01[..n];
+    let b_e20 = &b_e20[..n];
+    let b_e12 = &b_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let a_ = Motor { s: a_s[i], e01: a_e01[i], e20: a_e20[i], e12: a_e12[i] };
+        let b_ = Motor { s: b_s[i], e01: b_e01[i], e20: b_e20[i], e12: b_e12[i] };
+        let r = gp_motor_motor(a_, b_);
+        r_s[i] = r.s;
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// motor_on_line_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 11/6.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn motor_on_line_soa(V_s: &[f64], V_e01: &[f64], V_e20: &[f64], V_e12: &[f64], X_e0: &[f64], X_e1: &[f64], X_e2: &[f64], r_e0: &mut [f64], r_e1: &mut [f64], r_e2: &mut [f64]) {
+    let n = r_e0.len();
+    let V_s = &V_s[..n];
+    let V_e01 = &V_e01[..n];
+    let V_e20 = &V_e20[..n];
+    let V_e12 = &V_e12[..n];
+    let X_e0 = &X_e0[..n];
+    let X_e1 = &X_e1[..n];
+    let X_e2 = &X_e2[..n];
+    let r_e1 = &mut r_e1[..n];
+    let r_e2 = &mut r_e2[..n];
+    for i in usize::MIN..n {
+        let V_ = Motor { s: V_s[i], e01: V_e01[i], e20: V_e20[i], e12: V_e12[i] };
+        let X_ = Line { e0: X_e0[i], e1: X_e1[i], e2: X_e2[i] };
+        let r = motor_on_line(V_, X_);
+        r_e0[i] = r.e0;
+        r_e1[i] = r.e1;
+        r_e2[i] = r.e2;
+    }
+}
+/// motor_on_line_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 6/4.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn motor_on_line_batch_soa(V: Motor, X_e0: &[f64], X_e1: &[f64], X_e2: &[f64], r_e0: &mut [f64], r_e1: &mut [f64], r_e2: &mut [f64]) {
+    let n = r_e0.len();
+    let X_e0 = &X_e0[..n];
+    let X_e1 = &X_e1[..n];
+    let X_e2 = &X_e2[..n];
+    let r_e1 = &mut r_e1[..n];
+    let r_e2 = &mut r_e2[..n];
+    let S = motor_on_line_setup(V);
+    for i in usize::MIN..n {
+        let X_ = Line { e0: X_e0[i], e1: X_e1[i], e2: X_e2[i] };
+        let r = motor_on_line_apply(S, X_);
+        r_e0[i] = r.e0;
+        r_e1[i] = r.e1;
+        r_e2[i] = r.e2;
+    }
+}
+/// motor_on_point_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 10/6.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn motor_on_point_soa(V_s: &[f64], V_e01: &[f64], V_e20: &[f64], V_e12: &[f64], X_e01: &[f64], X_e20: &[f64], X_e12: &[f64], r_e01: &mut [f64], r_e20: &mut [f64], r_e12: &mut [f64]) {
+    let n = r_e01.len();
+    let V_s = &V_s[..n];
+    let V_e01 = &V_e01[..n];
+    let V_e20 = &V_e20[..n];
+    let V_e12 = &V_e12[..n];
+    let X_e01 = &X_e01[..n];
+    let X_e20 = &X_e20[..n];
+    let X_e12 = &X_e12[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let V_ = Motor { s: V_s[i], e01: V_e01[i], e20: V_e20[i], e12: V_e12[i] };
+        let X_ = Point { e01: X_e01[i], e20: X_e20[i], e12: X_e12[i] };
+        let r = motor_on_point(V_, X_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// motor_on_point_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 6/4.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn motor_on_point_batch_soa(V: Motor, X_e01: &[f64], X_e20: &[f64], X_e12: &[f64], r_e01: &mut [f64], r_e20: &mut [f64], r_e12: &mut [f64]) {
+    let n = r_e01.len();
+    let X_e01 = &X_e01[..n];
+    let X_e20 = &X_e20[..n];
+    let X_e12 = &X_e12[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    let S = motor_on_point_setup(V);
+    for i in usize::MIN..n {
+        let X_ = Point { e01: X_e01[i], e20: X_e20[i], e12: X_e12[i] };
+        let r = motor_on_point_apply(S, X_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// motor_on_direction_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn motor_on_direction_soa(V_s: &[f64], V_e01: &[f64], V_e20: &[f64], V_e12: &[f64], X_e01: &[f64], X_e20: &[f64], r_e01: &mut [f64], r_e20: &mut [f64]) {
+    let n = r_e01.len();
+    let V_s = &V_s[..n];
+    let V_e01 = &V_e01[..n];
+    let V_e20 = &V_e20[..n];
+    let V_e12 = &V_e12[..n];
+    let X_e01 = &X_e01[..n];
+    let X_e20 = &X_e20[..n];
+    let r_e20 = &mut r_e20[..n];
+    for i in usize::MIN..n {
+        let V_ = Motor { s: V_s[i], e01: V_e01[i], e20: V_e20[i], e12: V_e12[i] };
+        let X_ = Direction { e01: X_e01[i], e20: X_e20[i] };
+        let r = motor_on_direction(V_, X_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+    }
+}
+/// motor_on_direction_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 4/2.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn motor_on_direction_batch_soa(V: Motor, X_e01: &[f64], X_e20: &[f64], r_e01: &mut [f64], r_e20: &mut [f64]) {
+    let n = r_e01.len();
+    let X_e01 = &X_e01[..n];
+    let X_e20 = &X_e20[..n];
+    let r_e20 = &mut r_e20[..n];
+    let S = motor_on_direction_setup(V);
+    for i in usize::MIN..n {
+        let X_ = Direction { e01: X_e01[i], e20: X_e20[i] };
+        let r = motor_on_direction_apply(S, X_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+    }
+}
+/// rotor_on_line_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn rotor_on_line_soa(V_s: &[f64], V_e12: &[f64], X_e0: &[f64], X_e1: &[f64], X_e2: &[f64], r_e0: &mut [f64], r_e1: &mut [f64], r_e2: &mut [f64]) {
+    let n = r_e0.len();
+    let V_s = &V_s[..n];
+    let V_e12 = &V_e12[..n];
+    let X_e0 = &X_e0[..n];
+    let X_e1 = &X_e1[..n];
+    let X_e2 = &X_e2[..n];
+    let r_e1 = &mut r_e1[..n];
+    let r_e2 = &mut r_e2[..n];
+    for i in usize::MIN..n {
+        let V_ = Rotor { s: V_s[i], e12: V_e12[i] };
+        let X_ = Line { e0: X_e0[i], e1: X_e1[i], e2: X_e2[i] };
+        let r = rotor_on_line(V_, X_);
+        r_e0[i] = r.e0;
+        r_e1[i] = r.e1;
+        r_e2[i] = r.e2;
+    }
+}
+/// rotor_on_line_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn rotor_on_line_batch_soa(V: Rotor, X_e0: &[f64], X_e1: &[f64], X_e2: &[f64], r_e0: &mut [f64], r_e1: &mut [f64], r_e2: &mut [f64]) {
+    let n = r_e0.len();
+    let X_e0 = &X_e0[..n];
+    let X_e1 = &X_e1[..n];
+    let X_e2 = &X_e2[..n];
+    let r_e1 = &mut r_e1[..n];
+    let r_e2 = &mut r_e2[..n];
+    for i in usize::MIN..n {
+        let X_ = Line { e0: X_e0[i], e1: X_e1[i], e2: X_e2[i] };
+        let r = rotor_on_line(V, X_);
+        r_e0[i] = r.e0;
+        r_e1[i] = r.e1;
+        r_e2[i] = r.e2;
+    }
+}
+/// rotor_on_point_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn rotor_on_point_soa(V_s: &[f64], V_e12: &[f64], X_e01: &[f64], X_e20: &[f64], X_e12: &[f64], r_e01: &mut [f64], r_e20: &mut [f64], r_e12: &mut [f64]) {
+    let n = r_e01.len();
+    let V_s = &V_s[..n];
+    let V_e12 = &V_e12[..n];
+    let X_e01 = &X_e01[..n];
+    let X_e20 = &X_e20[..n];
+    let X_e12 = &X_e12[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let V_ = Rotor { s: V_s[i], e12: V_e12[i] };
+        let X_ = Point { e01: X_e01[i], e20: X_e20[i], e12: X_e12[i] };
+        let r = rotor_on_point(V_, X_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// rotor_on_point_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn rotor_on_point_batch_soa(V: Rotor, X_e01: &[f64], X_e20: &[f64], X_e12: &[f64], r_e01: &mut [f64], r_e20: &mut [f64], r_e12: &mut [f64]) {
+    let n = r_e01.len();
+    let X_e01 = &X_e01[..n];
+    let X_e20 = &X_e20[..n];
+    let X_e12 = &X_e12[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let X_ = Point { e01: X_e01[i], e20: X_e20[i], e12: X_e12[i] };
+        let r = rotor_on_point(V, X_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// rotor_on_direction_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn rotor_on_direction_soa(V_s: &[f64], V_e12: &[f64], X_e01: &[f64], X_e20: &[f64], r_e01: &mut [f64], r_e20: &mut [f64]) {
+    let n = r_e01.len();
+    let V_s = &V_s[..n];
+    let V_e12 = &V_e12[..n];
+    let X_e01 = &X_e01[..n];
+    let X_e20 = &X_e20[..n];
+    let r_e20 = &mut r_e20[..n];
+    for i in usize::MIN..n {
+        let V_ = Rotor { s: V_s[i], e12: V_e12[i] };
+        let X_ = Direction { e01: X_e01[i], e20: X_e20[i] };
+        let r = rotor_on_direction(V_, X_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+    }
+}
+/// rotor_on_direction_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn rotor_on_direction_batch_soa(V: Rotor, X_e01: &[f64], X_e20: &[f64], r_e01: &mut [f64], r_e20: &mut [f64]) {
+    let n = r_e01.len();
+    let X_e01 = &X_e01[..n];
+    let X_e20 = &X_e20[..n];
+    let r_e20 = &mut r_e20[..n];
+    for i in usize::MIN..n {
+        let X_ = Direction { e01: X_e01[i], e20: X_e20[i] };
+        let r = rotor_on_direction(V, X_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+    }
+}
+/// translator_on_line_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 4/2.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn translator_on_line_soa(V_s: &[f64], V_e01: &[f64], V_e20: &[f64], X_e0: &[f64], X_e1: &[f64], X_e2: &[f64], r_e0: &mut [f64], r_e1: &mut [f64], r_e2: &mut [f64]) {
+    let n = r_e0.len();
+    let V_s = &V_s[..n];
+    let V_e01 = &V_e01[..n];
+    let V_e20 = &V_e20[..n];
+    let X_e0 = &X_e0[..n];
+    let X_e1 = &X_e1[..n];
+    let X_e2 = &X_e2[..n];
+    let r_e1 = &mut r_e1[..n];
+    let r_e2 = &mut r_e2[..n];
+    for i in usize::MIN..n {
+        let V_ = Translator { s: V_s[i], e01: V_e01[i], e20: V_e20[i] };
+        let X_ = Line { e0: X_e0[i], e1: X_e1[i], e2: X_e2[i] };
+        let r = translator_on_line(V_, X_);
+        r_e0[i] = r.e0;
+        r_e1[i] = r.e1;
+        r_e2[i] = r.e2;
+    }
+}
+/// translator_on_line_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 4/2.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn translator_on_line_batch_soa(V: Translator, X_e0: &[f64], X_e1: &[f64], X_e2: &[f64], r_e0: &mut [f64], r_e1: &mut [f64], r_e2: &mut [f64]) {
+    let n = r_e0.len();
+    let X_e0 = &X_e0[..n];
+    let X_e1 = &X_e1[..n];
+    let X_e2 = &X_e2[..n];
+    let r_e1 = &mut r_e1[..n];
+    let r_e2 = &mut r_e2[..n];
+    for i in usize::MIN..n {
+        let X_ = Line { e0: X_e0[i], e1: X_e1[i], e2: X_e2[i] };
+        let r = translator_on_line(V, X_);
+        r_e0[i] = r.e0;
+        r_e1[i] = r.e1;
+        r_e2[i] = r.e2;
+    }
+}
+/// translator_on_point_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 6/2.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn translator_on_point_soa(V_s: &[f64], V_e01: &[f64], V_e20: &[f64], X_e01: &[f64], X_e20: &[f64], X_e12: &[f64], r_e01: &mut [f64], r_e20: &mut [f64], r_e12: &mut [f64]) {
+    let n = r_e01.len();
+    let V_s = &V_s[..n];
+    let V_e01 = &V_e01[..n];
+    let V_e20 = &V_e20[..n];
+    let X_e01 = &X_e01[..n];
+    let X_e20 = &X_e20[..n];
+    let X_e12 = &X_e12[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let V_ = Translator { s: V_s[i], e01: V_e01[i], e20: V_e20[i] };
+        let X_ = Point { e01: X_e01[i], e20: X_e20[i], e12: X_e12[i] };
+        let r = translator_on_point(V_, X_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// translator_on_point_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 6/2.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn translator_on_point_batch_soa(V: Translator, X_e01: &[f64], X_e20: &[f64], X_e12: &[f64], r_e01: &mut [f64], r_e20: &mut [f64], r_e12: &mut [f64]) {
+    let n = r_e01.len();
+    let X_e01 = &X_e01[..n];
+    let X_e20 = &X_e20[..n];
+    let X_e12 = &X_e12[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let X_ = Point { e01: X_e01[i], e20: X_e20[i], e12: X_e12[i] };
+        let r = translator_on_point(V, X_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// translator_on_direction_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 0/0.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn translator_on_direction_soa(V_s: &[f64], V_e01: &[f64], V_e20: &[f64], X_e01: &[f64], X_e20: &[f64], r_e01: &mut [f64], r_e20: &mut [f64]) {
+    let n = r_e01.len();
+    let V_s = &V_s[..n];
+    let V_e01 = &V_e01[..n];
+    let V_e20 = &V_e20[..n];
+    let X_e01 = &X_e01[..n];
+    let X_e20 = &X_e20[..n];
+    let r_e20 = &mut r_e20[..n];
+    for i in usize::MIN..n {
+        let V_ = Translator { s: V_s[i], e01: V_e01[i], e20: V_e20[i] };
+        let X_ = Direction { e01: X_e01[i], e20: X_e20[i] };
+        let r = translator_on_direction(V_, X_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+    }
+}
+/// translator_on_direction_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 0/0.
+#[allow(non_snake_case, clippy::too_many_arguments)]
+pub fn translator_on_direction_batch_soa(V: Translator, X_e01: &[f64], X_e20: &[f64], r_e01: &mut [f64], r_e20: &mut [f64]) {
+    let n = r_e01.len();
+    let X_e01 = &X_e01[..n];
+    let X_e20 = &X_e20[..n];
+    let r_e20 = &mut r_e20[..n];
+    for i in usize::MIN..n {
+        let X_ = Direction { e01: X_e01[i], e20: X_e20[i] };
+        let r = translator_on_direction(V, X_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
     }
 }

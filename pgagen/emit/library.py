@@ -3,7 +3,7 @@
 The sources are rendered from the jinja2 templates in the top-level ``templates/`` folder;
 the printers of :mod:`pgagen.emit.printers` turn each program statement into source text.
 Writing (owned folders, atomic replacement) is :mod:`pgagen.emit.writer`, the names
-policy :mod:`pgagen.emit.names`.  Output is deterministic (sorted, no timestamps).
+policy :mod:`pgagen.frontend.names`.  Output is deterministic (sorted, no timestamps).
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ from pathlib import Path
 import jinja2
 
 from pgagen import __version__
-from pgagen.emit.names import symbol
+from pgagen.frontend.names import symbol
 from pgagen.emit.printers import PRINTERS
 from pgagen.emit.writer import write_atomically  # noqa: F401  (re-export)
 from pgagen.optimize.kernel import Kernel
@@ -300,11 +300,13 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
     files["manifest.json"] = json.dumps(
         manifest(kernels, krows, alg, prefix, scalar, file_names, langs, batches),
         indent=1) + "\n"
-    if "c" in langs or "python" in langs:             # SoA entry points (emit/batch_forms)
+    if {"c", "rust", "python"} & set(langs):          # SoA entry points (emit/batch_forms)
         from pgagen.emit import batch_forms
 
-        soa, entries = batch_forms.render_forms(env, common, kernels, prefix, scalar,
-                                                file_names.get("c"), batches)
+        soa, entries, forms = batch_forms.render_forms(env, common, kernels, prefix, scalar,
+                                                       file_names.get("c"), batches)
+        if "rust" in langs:
+            files[file_names["rust"]] += batch_forms.render_rust(env, forms, entries)
         if "python" in langs:
             files[file_names["python"]] += batch_forms.render_python(env, kernels, batches,
                                                                      entries)

@@ -1,8 +1,8 @@
-"""The spec schema of ``pgagen build``: TOML -> a typed, validated :class:`LibrarySpec`.
+"""The frontend's spec schema for ``pgagen build``: TOML -> a validated :class:`LibrarySpec`.
 
 Parsing only (no derivation; :mod:`pgagen.build` compiles and writes).  Every field is
 checked for its type, required and unknown keys are reported with the file name and the
-key, and names follow :mod:`pgagen.emit.names`; any failure is one :class:`SpecError` line.
+key, and names follow :mod:`pgagen.frontend.names`; any failure is one :class:`SpecError` line.
 
 A spec has one ``[library]`` table and any number of kernels, listed one by one or produced
 by generator tables::
@@ -31,6 +31,7 @@ by generator tables::
     [[sandwiches]]            # <versor>_on_<kind> = "V >> X", V normalized
     versors = ["motor", "rotor"]
     kinds = ["plane", "line", "point", "direction"]
+    batch = true              # optional: batch forms of each (per element: X)
 
     [[unary]]                 # <op>_<kind> = "op(X)"
     ops = ["norm", "vnorm", "hodge", "normalize"]
@@ -53,11 +54,11 @@ except ModuleNotFoundError:  # Python 3.10
     import tomli as tomllib  # type: ignore
 
 from pgagen.budget import check_dim
-from pgagen.core.kinds import check_kind
+from pgagen.core.kinds import BASE_KINDS, check_kind, kind_names, lookup
 from pgagen.core.ops import OPS
-from pgagen.core.profiles import DEFAULT_PROFILE, PROFILES
-from pgagen.emit import names as N
-from pgagen.optimize.kernel import KernelSpec
+from pgagen.core.profiles import DEFAULT_PROFILE, PROFILES, algebra
+from pgagen.frontend import names as N
+from pgagen.frontend.expr import parse
 
 LANGS = ("c", "rust", "glsl", "python")
 SCALARS = ("float", "double")
@@ -78,13 +79,26 @@ SCHEMA: dict[str, dict[str, tuple[str, bool]]] = {
                "batch": ("true or a list of input names", False)},
     "products": {"ops": ("list of binary operations", True), "kinds": ("list of kinds", True),
                  "assume": ("list of normalized|unit", False)},
-    "sandwiches": {"versors": ("list of kinds", True), "kinds": ("list of kinds", True)},
+    "sandwiches": {"versors": ("list of kinds", True), "kinds": ("list of kinds", True),
+                   "batch": ("true (batch forms of each, per element: X)", False)},
     "unary": {"ops": ("list of unary operations", True), "kinds": ("list of kinds", True)},
 }
 
 
 class SpecError(ValueError):
-    pass
+    """A spec that does not follow the schema (one line: file, table, key)."""
+
+
+@dataclass
+class KernelSpec:
+    """What to compile: a named expression with typed inputs and assumptions."""
+
+    name: str
+    expr: str
+    dim: int
+    inputs: list[tuple[str, str]]
+    assumptions: list[tuple[str, str]] = field(default_factory=list)
+    profile: str = DEFAULT_PROFILE
 
 
 @dataclass
@@ -268,10 +282,14 @@ def parse_spec(text: str | dict, path: str | os.PathLike = "spec.toml") -> Libra
     for i, g in enumerate(data.get("sandwiches", [])):
         where = _where(p, "sandwiches", i)
         _check_keys(where, "sandwiches", g)
+        if g.get("batch", False) not in (True, False):
+            raise SpecError(f"{where}: key 'batch' must be true or false")
         for v in _str_list(where, "versors", g["versors"]):
             for x in _str_list(where, "kinds", g["kinds"]):
                 ctx.add(where, f"{v}_on_{x}", "V >> X", [f"V:{v}", f"X:{x}"],
                         ["V:normalized"], False)
+                if g.get("batch"):
+                    spec.batch[f"{v}_on_{x}"] = None
     for i, g in enumerate(data.get("unary", [])):
         where = _where(p, "unary", i)
         _check_keys(where, "unary", g)
@@ -317,9 +335,6 @@ class _Kinds:
 
 @lru_cache(maxsize=None)
 def _vocabulary(dim: int, profile: str) -> tuple[frozenset[str], frozenset[str]]:
-    from pgagen.core.profiles import algebra
-    from pgagen.core.kinds import BASE_KINDS, kind_names, lookup
-
     kinds = frozenset(n for n in BASE_KINDS if lookup(n, dim) is not None) | \
         frozenset(kind_names(dim))
     return kinds, frozenset(algebra(dim, profile).by_name)
@@ -329,8 +344,6 @@ def kernel_spec(name: str, expr: str, dim: int, ins: list[str], assume: list[str
                 profile: str = DEFAULT_PROFILE) -> KernelSpec:
     """One kernel request, checked cheaply before any derivation: dimension, profile,
     names (identifier policy), kinds, assumptions and the expression's syntax."""
-    from pgagen.frontend.expr import parse
-
     check_dim(dim)
     if profile not in PROFILES:
         raise ValueError(f"unknown profile '{profile}' (known: {', '.join(PROFILES)})")
@@ -361,6 +374,7 @@ def parse_inputs(specs: list[str], kinds: set[str], blades: set[str],
 
 
 def parse_assumptions(specs: list[str], declared: list[str]) -> list[tuple[str, str]]:
+    """'M:normalized' strings -> [(name, assumption)] on declared inputs."""
     out = []
     for s in specs:
         name, sep, what = s.partition(":")
