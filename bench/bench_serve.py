@@ -204,6 +204,7 @@ def time_page(base: str, rounds: int = 2) -> dict:
                            options=opts)
     times = []
     parts: dict[str, list[float]] = {"debounce": [], "request": [], "render": []}
+    slowest = (0.0, "")
     try:
         # start on another kernel; the versors typed below are declared normalized
         drv.get(base + "/?expr=a%20%5E%20b&dim=3&in=a:plane&in=b:plane&in=M:motor&in=R:rotor"
@@ -224,12 +225,13 @@ def time_page(base: str, rounds: int = 2) -> dict:
                     "return window.pgagenTimes.render > window.pgagenTimes.input"))
                 t = drv.execute_script("return window.pgagenTimes")
                 times.append(t["render"] - t["input"])
+                slowest = max(slowest, (times[-1], e))
                 parts["debounce"].append(t["sent"] - t["input"])
                 parts["request"].append(t["received"] - t["sent"])
                 parts["render"].append(t["render"] - t["received"])
     finally:
         drv.quit()
-    return {"keystroke_to_render": summary(times), "debounce_ms": 120,
+    return {"keystroke_to_render": summary(times), "debounce_ms": 120, "slowest": slowest,
             "parts": {k: summary(v) for k, v in parts.items()}}
 
 
@@ -257,6 +259,8 @@ def format_text(res: dict) -> str:
         lines.append(row("3D sandwiches, uncached", res["page"]["keystroke_to_render"]))
         for k, v in res["page"]["parts"].items():
             lines.append(row(f"  of which {k}", v))
+        ms, expr = res["page"]["slowest"]
+        lines.append(f"  slowest: {expr} ({ms:.0f} ms)")
     return "\n".join(lines)
 
 

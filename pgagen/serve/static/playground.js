@@ -266,7 +266,8 @@ async function downloadZip(req, button) {
 
 async function verify(req, seq) {
   await new Promise((ok) => setTimeout(ok, VERIFY_DELAY_MS));
-  if (seq !== state.seq) return;                 // typing went on: verify the newer one
+  // typing went on (a newer request, or input not yet sent): verify the newer one
+  if (seq !== state.seq || state.times.input > state.times.render) return;
   let res;
   try { res = await api("/v1/gen", { ...req, verify: true }); } catch (e) { return; }
   if (seq !== state.seq) return;
