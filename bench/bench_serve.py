@@ -204,6 +204,7 @@ def time_page(base: str, rounds: int = 2) -> dict:
                            options=opts)
     times = []
     parts: dict[str, list[float]] = {"debounce": [], "request": [], "render": []}
+    slowest = (0.0, "")
     try:
         # start on another kernel; the versors typed below are declared normalized
         drv.get(base + "/?expr=a%20%5E%20b&dim=3&in=a:plane&in=b:plane&in=M:motor&in=R:rotor"
@@ -224,12 +225,13 @@ def time_page(base: str, rounds: int = 2) -> dict:
                     "return window.pgagenTimes.render > window.pgagenTimes.input"))
                 t = drv.execute_script("return window.pgagenTimes")
                 times.append(t["render"] - t["input"])
+                slowest = max(slowest, (times[-1], e))
                 parts["debounce"].append(t["sent"] - t["input"])
                 parts["request"].append(t["received"] - t["sent"])
                 parts["render"].append(t["render"] - t["received"])
     finally:
         drv.quit()
-    return {"keystroke_to_render": summary(times), "debounce_ms": 120,
+    return {"keystroke_to_render": summary(times), "debounce_ms": 120, "slowest": slowest,
             "parts": {k: summary(v) for k, v in parts.items()}}
 
 
@@ -238,7 +240,8 @@ def format_text(res: dict) -> str:
         return (f"  {label:34s} n={s['n']:<4d} p50 {s['p50_ms']:8.2f} ms   "
                 f"p99 {s['p99_ms']:8.2f} ms   max {s['max_ms']:8.2f} ms")
 
-    lines = [f"pgagen serve on 127.0.0.1, {res['workers']} workers, {os.cpu_count()} cores"]
+    lines = [f"pgagen serve on 127.0.0.1, {res['workers']} workers, {os.cpu_count()} cores, "
+             f"--max-terms {res['max_terms']}"]
     lines.append("cached request (POST /v1/count, x-cache hit):")
     lines.append(row("server time", res["cached"]["server"]))
     lines.append(row("round trip", res["cached"]["round_trip"]))
@@ -256,6 +259,8 @@ def format_text(res: dict) -> str:
         lines.append(row("3D sandwiches, uncached", res["page"]["keystroke_to_render"]))
         for k, v in res["page"]["parts"].items():
             lines.append(row(f"  of which {k}", v))
+        ms, expr = res["page"]["slowest"]
+        lines.append(f"  slowest: {expr} ({ms:.0f} ms)")
     return "\n".join(lines)
 
 
@@ -266,10 +271,13 @@ def main(argv=None) -> int:
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--json", action="store_true")
     ap.add_argument("--no-browser", action="store_true")
+    ap.add_argument("--max-terms", default="0",
+                    help="the server's size budget (default 0: none, so that the blow-up "
+                         "runs until its worker is killed)")
     args = ap.parse_args(argv)
-    proc, base = launch.start("--workers", str(args.workers))
+    proc, base = launch.start("--workers", str(args.workers), "--max-terms", args.max_terms)
     try:
-        res = {"workers": args.workers, "cached": time_cached(base),
+        res = {"workers": args.workers, "max_terms": args.max_terms, "cached": time_cached(base),
                "uncached": time_uncached(base)}
         res["load"] = run_load(base, args.requests, args.clients)
         res["page"] = None if args.no_browser else time_page(base)
