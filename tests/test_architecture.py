@@ -27,6 +27,8 @@ PENDING_IMPORTS = {
     # SAFETY: spec parsing only; building libraries moves to pgagen/build.py
     ("frontend.spec", "derive.evaluate"), ("frontend.spec", "optimize.kernel"),
     ("frontend.spec", "emit.library"), ("frontend.spec", "optimize.batch"),
+    # PACKAGES: the packages hook (emit.packages, verify.cases) goes with build.py
+    ("frontend.spec", "emit.packages"), ("frontend.spec", "verify.cases"),
     # SERVE / SAFETY: the service calls the engine through build.py, not the CLI
     ("serve.app", "cli"), ("serve.jobs", "cli"),
     # SAFETY: the identifier rule (emit/names.py) is needed by optimize: it belongs below it

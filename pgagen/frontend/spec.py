@@ -10,6 +10,9 @@ by generator tables::
     scalar = "double"         # float | double (C and Rust)
     langs = ["c", "rust", "glsl", "python"]
     out = "pga3d"             # output folder, relative to the spec file
+    packages = ["rust", "cmake", "python"]   # optional: Cargo.toml, CMakeLists.txt and
+                              # pyproject.toml beside the sources (pgagen/emit/packages.py)
+    version = "0.1.0"         # optional: the packages' version (default: pgagen's)
 
     [[kernel]]                # one kernel
     name = "motor_point"
@@ -38,6 +41,7 @@ skipped and reported; a listed ``[[kernel]]`` that is zero is an error.
 
 from __future__ import annotations
 
+import json
 import os
 import sys
 from concurrent.futures import ProcessPoolExecutor
@@ -51,9 +55,10 @@ except ModuleNotFoundError:  # Python 3.10
 from pgagen.derive.evaluate import parse_assumptions, parse_inputs
 from pgagen.optimize.kernel import KernelSpec, compile_kernel
 from pgagen.frontend.expr import parse
+from pgagen import __version__
 from pgagen.core.kinds import check_kind
 
-LIB_KEYS = {"name", "dim", "profile", "scalar", "langs", "out"}
+LIB_KEYS = {"name", "dim", "profile", "scalar", "langs", "out", "packages", "version"}
 
 
 class SpecError(ValueError):
@@ -81,6 +86,14 @@ def parse_spec(text: str | dict, path: str | os.PathLike = "spec.toml"):
     unknown = set(lib) - LIB_KEYS
     if unknown:
         raise SpecError(f"{path}: unknown [library] key(s): {', '.join(sorted(unknown))}")
+    try:
+        from pgagen.emit.packages import check_packages, check_version
+
+        check_packages(lib.get("packages", []),
+                       lib.get("langs", ["c", "rust", "glsl", "python"]))
+        check_version(lib.get("version", "0.1.0"))
+    except ValueError as err:
+        raise SpecError(f"{path}: [library] {err}") from None
     extra = set(data) - {"library", "kernel", "products", "sandwiches", "unary"}
     if extra:
         raise SpecError(f"{path}: unknown table(s): {', '.join(sorted(extra))}")
@@ -186,6 +199,13 @@ def library_files(lib: dict, specs, command: str, progress=None, jobs: int | Non
                for k in kernels if k.spec.name in lib.get("_batch", {})]
     files = render_library(kernels, lib["name"], langs, lib.get("scalar", "double"),
                            command, batches)
+    if lib.get("packages"):                   # emit/packages.py; moves to build.py
+        from pgagen.emit.packages import CRATE_SAMPLES, CRATE_SEED, add_packages
+        from pgagen.verify.cases import reference_cases
+
+        files = add_packages(files, lib["packages"], lib.get("version", __version__), command,
+                             reference_cases(json.loads(files["manifest.json"]),
+                                             CRATE_SAMPLES, CRATE_SEED))
     return files, skipped
 
 
