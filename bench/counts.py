@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from pgagen.optimize.program import format_ops
+from pgagen.optimize.cost import format_ops
 
 ARITH = ("mul", "add", "neg", "div", "sqrt", "select")
 STATUSES = ("met", "beaten", "missed", "reported")

@@ -247,18 +247,10 @@ def derive_lines(k) -> list[str]:
         def literal(self, q):
             return str(q) if q.denominator == 1 else f"({q})"
 
-    pr = Plain("double", ref, lambda t: f"t{t}", lambda i: f"d{i}")
-    defs, outs = dict(k.program.defs), dict(k.program.outputs)
-    lines = [f"# {spec.expr} in R({spec.dim},0,1) [{spec.profile}]; "
-             f"output {k.out_kind or 'custom'}: {', '.join(b.name for b in k.out_blades)}"]
-    for kind, key in k.program.schedule:
-        if kind == "temp":
-            lines.append(f"t{key} = {pr.expr(k.program.temps[key])}")
-        elif kind == "def":
-            lines.append(f"d{key} = {pr.expr(defs[key])}")
-        else:
-            lines.append(f"{key} = {pr.expr(outs[key])}")
-    return lines
+    pr = Plain("double", ref, lambda t: f"t{t}")
+    return [f"# {spec.expr} in R({spec.dim},0,1) [{spec.profile}]; "
+            f"output {k.out_kind or 'custom'}: {', '.join(b.name for b in k.out_blades)}"
+            ] + pr.outline(k.program.body)
 
 
 def gen_files(kernel, batches, langs: list[str], scalar: str = "double",

@@ -35,31 +35,23 @@ PENDING_IMPORTS = {
     ("optimize.kernel", "emit.names"),
 }
 PENDING_LOCAL = {
-    "emit.library",      # OUTPUTS: library -> template context
-    "optimize.program",  # OUTPUTS: the typed program IR
-    "optimize.batch",    # OUTPUTS: the cost model (optimize/cost.py) removes its lazy import
     "frontend.spec",     # SAFETY: see PENDING_IMPORTS
     "emit.names",        # SAFETY: imports the parser's tables inside a function
     "emit.batch_forms",  # PERF: imports emit.library inside functions
 }
 PENDING_PRIVATE = {
-    ("optimize.kernel", "_signed"),      # OUTPUTS: THE op counter and CostModel
-    ("optimize.batch", "_poly_cost"),    # OUTPUTS: THE op counter and CostModel
     ("serve.app", "_CONVENTION_CHECKS"),  # SERVE / SAFETY: the check names from conventions
 }
 #: modules whose owners add their docstrings with their own rework (issue 12)
 PENDING_DOCS = {
     "cli", "frontend.spec",                             # SAFETY
     "bench",                                            # PERF
-    "optimize.program", "emit.printers", "emit.library",  # OUTPUTS
     "core.cache", "simplify.ideal", "emit.batch_forms",  # PERF
-    "optimize.ir", "optimize.cost", "emit.abi",          # OUTPUTS
     "budget", "build", "emit.names", "emit.writer", "verify.manifest",  # SAFETY
     "serve.app", "serve.cache", "serve.jobs", "serve.launch", "serve.pool",
     "serve.worker",                                     # SERVE
 }
 PENDING_LONG = {
-    ("emit.library", "render_library"),  # OUTPUTS
     ("frontend.spec", "load_spec"),      # SAFETY
     ("serve.app", "create_app"),         # SERVE
     ("frontend.spec", "parse_spec"),     # SAFETY

@@ -95,9 +95,10 @@ def test_python_batch_form_keeps_dtype_and_writes_out(tmp_path):
     motor = ref.to_named(ref.exp(ref.random(rng, grades=[2]) * 0.4), names)   # normalized
     X = rng.standard_normal((3, 50)).astype(np.float32)
     dest = np.empty_like(X)
-    got = mod.k_batch_soa(tuple(motor), X, out=dest)
+    got = mod.k_batch_soa(mod.Motor(*motor), X, out=dest)
     assert got is dest and got.dtype == np.float32
-    want = mod.k(tuple(motor), tuple(X.astype(np.float64)))     # a unit point: 3 blades read
+    # the kernel takes the whole point (one ABI); its weight field is not read
+    want = mod.k(mod.Motor(*motor), mod.Point(1.0, *X.astype(np.float64)))
     for j in range(3):
         np.testing.assert_allclose(got[j], want[j + 1], rtol=1e-5, atol=1e-5)
     rows = _rows(verify_dir(str(out), langs="python", out=None))

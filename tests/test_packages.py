@@ -19,6 +19,7 @@ import numpy as np
 import pytest
 
 from pgagen.cli import main
+from pgagen.frontend.spec import SpecError, parse_spec
 from pgagen.reference.evaluator import evaluate_named
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -27,7 +28,8 @@ LIB = GENERATED / "pga3d"
 MANIFEST = json.loads((LIB / "manifest.json").read_text())
 KERNELS = {k["name"]: k for k in MANIFEST["kernels"]}
 FIELD = dict(zip(MANIFEST["algebra"]["basis"], MANIFEST["algebra"]["field_names"]))
-PACKAGE_FILES = {"rust": ["Cargo.toml", "pga3d_tests.rs"], "cmake": ["CMakeLists.txt"],
+PACKAGE_FILES = {"rust": ["Cargo.toml", "pga3d_abi.rs", "pga3d_tests.rs"],
+                 "cmake": ["CMakeLists.txt"],
                  "python": ["pyproject.toml"]}
 
 #: inputs of the consumers' calls: a unit line through (0, 0, 0) along (2, 3, 6)/7, 0.8 rad
@@ -108,12 +110,21 @@ def test_bad_package_keys_are_one_line_errors_and_write_nothing(tmp_path, capsys
     assert not out.exists()
 
 
+def test_packages_key_is_parsed():
+    base = '[library]\nname = "x"\ndim = 3\n'
+    with pytest.raises(SpecError, match="packages must be a list"):
+        parse_spec(base + 'packages = "rust"\n')
+    lib, _ = parse_spec(base + 'packages = ["rust", "cmake"]\nversion = "1.2.3"\n')
+    assert lib["packages"] == ["rust", "cmake"] and lib["version"] == "1.2.3"
+
+
 def test_without_the_key_no_package_is_written(tmp_path):
     spec = tmp_path / "tiny.toml"
     spec.write_text(SPEC.format(langs='["c", "rust", "python"]', extra='version = "2.1.0"'))
     assert main(["build", str(spec), "--out", str(tmp_path / "out"), "--quiet"]) == 0
     names = {p.name for p in (tmp_path / "out").iterdir()}
-    assert not names & {"Cargo.toml", "CMakeLists.txt", "pyproject.toml", "tiny_tests.rs"}
+    assert not names & {"Cargo.toml", "CMakeLists.txt", "pyproject.toml", "tiny_tests.rs",
+                        "tiny_abi.rs"}
     assert "packages" not in json.loads((tmp_path / "out" / "manifest.json").read_text())["files"]
 
 
@@ -131,11 +142,13 @@ def crate(tmp_path_factory):
     return folder, env, test_out
 
 
-def test_crate_builds_and_its_reference_tests_pass(crate):
-    _, _, out = crate
-    passed = sum(int(n) for n in re.findall(r"test result: ok\. (\d+) passed", out))
-    # one test per kernel the reference evaluates (every kernel of pga3d)
-    assert passed == len(MANIFEST["kernels"]), out[-2000:]
+def test_crate_builds_and_its_abi_and_reference_tests_pass(crate):
+    folder, _, out = crate
+    counts = [int(n) for n in re.findall(r"test result: ok\. (\d+) passed", out)]
+    abi = len(re.findall(r"^#\[test\]", (folder / "pga3d_abi.rs").read_text(), re.M))
+    # the ABI test, and one reference test per kernel (every kernel of pga3d)
+    assert abi in counts and len(MANIFEST["kernels"]) in counts, out[-2000:]
+    assert "batch_checks_lengths" in (folder / "pga3d_abi.rs").read_text()
 
 
 def test_crate_tests_hold_reference_values_and_can_fail(crate):
@@ -192,16 +205,40 @@ def _c_consumer() -> str:
     return "\n".join(lines + ["    return 0;", "}", ""])
 
 
+#: the C++ header's operators over the C kernels: exp(B) >> P is motor_on_point
+MAIN_CPP = """#include <cstdio>
+#include "pga3d.hpp"
+int main() {
+    pga3d_line B = {0.0, 0.0, 0.5, 1.0, 0.0, 0.0};
+    pga3d_point P = pga3d_exp_bivector(B) >> pga3d_point_from_coords(1.0, 2.0, 3.0);
+    std::printf("%.17g %.17g %.17g %.17g\\n", P.e123, P.e032, P.e013, P.e021);
+    return 0;
+}
+"""
+
+
+def _check_cpp(build: Path) -> None:
+    if "cpp" not in MANIFEST["files"]:
+        return
+    got = [float(x) for x in _run([str(build / "app_cpp")]).split()]
+    motor = KERNELS["exp_bivector"]["output"]["fields"]
+    M = dict(zip(motor, evaluate_named("exp(B)", 3, {"B": {"e12": 0.5, "e01": 1.0}}, motor)))
+    want = evaluate_named("M >> P", 3, {"M": M, "P": {"e123": 1.0, "e032": 1.0, "e013": 2.0,
+                                                       "e021": 3.0}},
+                          ["e123", "e032", "e013", "e021"])
+    assert np.allclose(got, np.asarray(want, float).ravel(), rtol=1e-12, atol=1e-12), got
+
+
 def _cmake_project(folder: Path, find: str) -> None:
     folder.mkdir()
     (folder / "main.c").write_text(_c_consumer())
     langs = "C CXX" if "cpp" in MANIFEST["files"] else "C"
     extra = ""
     if "cpp" in MANIFEST["files"]:
-        (folder / "check.cpp").write_text(f'#include "{MANIFEST["files"]["cpp"]}"\n'
-                                          "int main() { return 0; }\n")
-        extra = ("add_executable(check_cpp check.cpp)\n"
-                 "target_link_libraries(check_cpp PRIVATE pga3d::pga3d)\n")
+        (folder / "main.cpp").write_text(MAIN_CPP)
+        extra = ("add_executable(app_cpp main.cpp)\n"
+                 "target_link_libraries(app_cpp PRIVATE pga3d::pga3d)\n"
+                 "set_target_properties(app_cpp PROPERTIES CXX_STANDARD 17)\n")
     (folder / "CMakeLists.txt").write_text(
         f"cmake_minimum_required(VERSION 3.14)\nproject(consumer {langs})\n{find}\n"
         "add_executable(app main.c)\ntarget_link_libraries(app PRIVATE pga3d::pga3d)\n" + extra)
@@ -221,6 +258,7 @@ def test_cmake_target_builds_a_consumer_by_add_subdirectory_and_by_find_package(
     out = _run([str(tmp_path / "sub-build" / "app")])
     for kernel, inputs in CALLS:
         _assert_printed(out, kernel, inputs)
+    _check_cpp(tmp_path / "sub-build")
     # install the target, then a consumer that only knows the install prefix
     prefix = tmp_path / "prefix"
     _run(["cmake", "-S", str(lib), "-B", str(tmp_path / "lib-build"),
@@ -233,6 +271,8 @@ def test_cmake_target_builds_a_consumer_by_add_subdirectory_and_by_find_package(
     out = _run([str(tmp_path / "found-build" / "app")])
     for kernel, inputs in CALLS:
         _assert_printed(out, kernel, inputs)
+    _check_cpp(tmp_path / "found-build")
+    assert (prefix / "include" / "pga3d.hpp").is_file() or "cpp" not in MANIFEST["files"]
 
 
 # -- Python: pip install into a fresh venv ---------------------------------------------------

@@ -1,7 +1,7 @@
-# pga2d: a CMake INTERFACE target for the headers of this folder, written by
-# `pgagen build pga2d.toml` (packages "cmake").  Use it with
-#   add_subdirectory(path/to/pga2d)    or, after `cmake --install`, find_package(pga2d)
-#   target_link_libraries(your_target PRIVATE pga2d::pga2d)
+# pga2d: PGA kernels for R(2,0,1): a CMake INTERFACE target for the headers pga2d.h, pga2d.hpp
+# (written by `pgagen build pga2d.toml`, packages key "cmake").
+#   add_subdirectory(path/to/pga2d)  or  find_package(pga2d) after installing,
+#   then target_link_libraries(your_target PRIVATE pga2d::pga2d)
 cmake_minimum_required(VERSION 3.14)
 project(pga2d VERSION 0.1.0 LANGUAGES C)
 include(GNUInstallDirs)
@@ -13,12 +13,11 @@ target_include_directories(pga2d INTERFACE
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(pga2d INTERFACE c_std_99)
-if(UNIX)
+if(NOT MSVC)
     target_link_libraries(pga2d INTERFACE m)   # sqrt, sin, cos, atan2 of <math.h>
 endif()
 
-install(FILES pga2d.h pga2d_soa.h
-        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES pga2d.h pga2d.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS pga2d EXPORT pga2dTargets)
 install(EXPORT pga2dTargets NAMESPACE pga2d::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pga2d

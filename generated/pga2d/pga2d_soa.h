@@ -16,12 +16,14 @@
 #define PGA2D_SOA_H
 #include <stddef.h>
 #include "pga2d.h"
+#ifndef PGA2D_RESTRICT
 #if defined(__cplusplus)
 #define PGA2D_RESTRICT
 #elif defined(__STDC_VERSION__) && __STDC_VERSION__ >= 199901L
 #define PGA2D_RESTRICT restrict
 #else
 #define PGA2D_RESTRICT
+#endif
 #endif
 
 /* motor_on_unit_point_soa: M >> P over arrays of fields, n independent elements

@@ -1,6 +1,6 @@
-//! pga2d: every kernel on 2 input(s) drawn at generation time, checked
+//! pga2d: every kernel on up to 2 input(s) drawn at generation time, checked
 //! against the values the reference evaluator (pgagen.reference) gave for them.  Written by
-//! `pgagen build pga2d.toml` (packages "rust"); run with `cargo test --offline`.
+//! pgagen (packages "rust"); run with `cargo test --offline`.
 //! A value passes when |got - want| <= 1e-09 + 1e-09 * max(1, max |want|).
 
 #![allow(clippy::excessive_precision, clippy::unreadable_literal)]
@@ -16,16 +16,16 @@ fn check(kernel: &str, field: &str, got: f64, want: f64, scale: f64) {
 #[test]
 fn point_from_coords_matches_reference() {
     {
-        let a0 = lib::Scalar { s: 0.0 };
-        let a1 = lib::Scalar { s: -0.4435844416744875 };
+        let a0: f64 = 0.0;
+        let a1: f64 = -0.4435844416744875;
         let r = lib::point_from_coords(a0, a1);
         check("point_from_coords", "e01", r.e01, -0.4435844416745, 1.0);
         check("point_from_coords", "e20", r.e20, -0.0, 1.0);
         check("point_from_coords", "e12", r.e12, 1.0, 1.0);
     }
     {
-        let a0 = lib::Scalar { s: -2.7149542131173803 };
-        let a1 = lib::Scalar { s: 0.0 };
+        let a0: f64 = -2.7149542131173803;
+        let a1: f64 = 0.0;
         let r = lib::point_from_coords(a0, a1);
         check("point_from_coords", "e01", r.e01, 0.0, 2.714954213117);
         check("point_from_coords", "e20", r.e20, -2.714954213117, 2.714954213117);
@@ -36,15 +36,15 @@ fn point_from_coords_matches_reference() {
 #[test]
 fn direction_from_coords_matches_reference() {
     {
-        let a0 = lib::Scalar { s: 0.0 };
-        let a1 = lib::Scalar { s: -0.4941041465525846 };
+        let a0: f64 = 0.0;
+        let a1: f64 = -0.4941041465525846;
         let r = lib::direction_from_coords(a0, a1);
         check("direction_from_coords", "e01", r.e01, -0.4941041465526, 1.0);
         check("direction_from_coords", "e20", r.e20, -0.0, 1.0);
     }
     {
-        let a0 = lib::Scalar { s: 0.7247487119635323 };
-        let a1 = lib::Scalar { s: 0.0 };
+        let a0: f64 = 0.7247487119635323;
+        let a1: f64 = 0.0;
         let r = lib::direction_from_coords(a0, a1);
         check("direction_from_coords", "e01", r.e01, 0.0, 1.0);
         check("direction_from_coords", "e20", r.e20, 0.7247487119635, 1.0);
@@ -54,18 +54,18 @@ fn direction_from_coords_matches_reference() {
 #[test]
 fn line_from_normal_distance_matches_reference() {
     {
-        let a0 = lib::Scalar { s: 0.0 };
-        let a1 = lib::Scalar { s: -1.0446246597275468 };
-        let a2 = lib::Scalar { s: 0.2588770075611762 };
+        let a0: f64 = 0.0;
+        let a1: f64 = -1.0446246597275468;
+        let a2: f64 = 0.2588770075611762;
         let r = lib::line_from_normal_distance(a0, a1, a2);
         check("line_from_normal_distance", "e0", r.e0, -0.2588770075612, 1.044624659728);
         check("line_from_normal_distance", "e1", r.e1, 0.0, 1.044624659728);
         check("line_from_normal_distance", "e2", r.e2, -1.044624659728, 1.044624659728);
     }
     {
-        let a0 = lib::Scalar { s: -0.002486783755847549 };
-        let a1 = lib::Scalar { s: 0.0 };
-        let a2 = lib::Scalar { s: 0.02648419431749902 };
+        let a0: f64 = -0.002486783755847549;
+        let a1: f64 = 0.0;
+        let a2: f64 = 0.02648419431749902;
         let r = lib::line_from_normal_distance(a0, a1, a2);
         check("line_from_normal_distance", "e0", r.e0, -0.0264841943175, 1.0);
         check("line_from_normal_distance", "e1", r.e1, -0.002486783755848, 1.0);
@@ -77,7 +77,7 @@ fn line_from_normal_distance_matches_reference() {
 fn rotor_from_point_angle_matches_reference() {
     {
         let a0 = lib::Point { e01: 2.575311293434086, e20: 0.8584183971506698, e12: 1.0 };
-        let a1 = lib::Scalar { s: 0.0 };
+        let a1: f64 = 0.0;
         let r = lib::rotor_from_point_angle(a0, a1);
         check("rotor_from_point_angle", "s", r.s, 1.0, 1.0);
         check("rotor_from_point_angle", "e01", r.e01, 0.0, 1.0);
@@ -86,7 +86,7 @@ fn rotor_from_point_angle_matches_reference() {
     }
     {
         let a0 = lib::Point { e01: 1860.4195126851441, e20: 69.244250787154, e12: 1.0 };
-        let a1 = lib::Scalar { s: 1.4772279444674932 };
+        let a1: f64 = 1.4772279444674932;
         let r = lib::rotor_from_point_angle(a0, a1);
         check("rotor_from_point_angle", "s", r.s, 0.7394024308724, 1252.552973686);
         check("rotor_from_point_angle", "e01", r.e01, -1252.552973686, 1252.552973686);
@@ -98,16 +98,16 @@ fn rotor_from_point_angle_matches_reference() {
 #[test]
 fn translator_from_vector_matches_reference() {
     {
-        let a0 = lib::Scalar { s: 0.0 };
-        let a1 = lib::Scalar { s: -1.151157103749474 };
+        let a0: f64 = 0.0;
+        let a1: f64 = -1.151157103749474;
         let r = lib::translator_from_vector(a0, a1);
         check("translator_from_vector", "s", r.s, 1.0, 1.0);
         check("translator_from_vector", "e01", r.e01, 0.0, 1.0);
         check("translator_from_vector", "e20", r.e20, -0.5755785518747, 1.0);
     }
     {
-        let a0 = lib::Scalar { s: 1.325698871647581 };
-        let a1 = lib::Scalar { s: 0.0 };
+        let a0: f64 = 1.325698871647581;
+        let a1: f64 = 0.0;
         let r = lib::translator_from_vector(a0, a1);
         check("translator_from_vector", "s", r.s, 1.0, 1.0);
         check("translator_from_vector", "e01", r.e01, -0.6628494358238, 1.0);
@@ -291,20 +291,20 @@ fn distance_points_matches_reference() {
         let a0 = lib::Point { e01: 1682.7209002785553, e20: -731.2943679869139, e12: 1.0 };
         let a1 = lib::Point { e01: 2823.944442534834, e20: -741.6991798191539, e12: 1.0 };
         let r = lib::distance_points(a0, a1);
-        check("distance_points", "s", r.s, 1141.270972867, 1141.270972867);
+        check("distance_points", "s", r, 1141.270972867, 1141.270972867);
     }
     {
         let a0 = lib::Point { e01: 0.0001225578159392775, e20: -0.0007443777704613282, e12: 1.0 };
         let a1 = lib::Point { e01: 0.0013644019535198175, e20: -0.00036938592108129643, e12: 1.0 };
         let r = lib::distance_points(a0, a1);
-        check("distance_points", "s", r.s, 0.001297226175015, 1.0);
+        check("distance_points", "s", r, 0.001297226175015, 1.0);
     }
 }
 
 #[test]
 fn exp_bivector_matches_reference() {
     {
-        let a0 = lib::Bivector { e01: 0.0, e20: 0.0, e12: 0.0 };
+        let a0 = lib::Point { e01: 0.0, e20: 0.0, e12: 0.0 };
         let r = lib::exp_bivector(a0);
         check("exp_bivector", "s", r.s, 1.0, 1.0);
         check("exp_bivector", "e01", r.e01, 0.0, 1.0);
@@ -312,7 +312,7 @@ fn exp_bivector_matches_reference() {
         check("exp_bivector", "e12", r.e12, 0.0, 1.0);
     }
     {
-        let a0 = lib::Bivector { e01: -0.11151070727139399, e20: -1.4496178789980556, e12: 0.0 };
+        let a0 = lib::Point { e01: -0.11151070727139399, e20: -1.4496178789980556, e12: 0.0 };
         let r = lib::exp_bivector(a0);
         check("exp_bivector", "s", r.s, 1.0, 1.449617878998);
         check("exp_bivector", "e01", r.e01, -0.1115107072714, 1.449617878998);
@@ -363,7 +363,7 @@ fn sqrt_motor_matches_reference() {
 fn interpolate_motor_matches_reference() {
     {
         let a0 = lib::Motor { s: 1.0, e01: 0.0, e20: -0.0, e12: 0.0 };
-        let a1 = lib::Scalar { s: 1.2693646212660232 };
+        let a1: f64 = 1.2693646212660232;
         let r = lib::interpolate_motor(a0, a1);
         check("interpolate_motor", "s", r.s, 1.0, 1.0);
         check("interpolate_motor", "e01", r.e01, 0.0, 1.0);
@@ -372,7 +372,7 @@ fn interpolate_motor_matches_reference() {
     }
     {
         let a0 = lib::Motor { s: 1.0, e01: 0.07335524933813906, e20: -1.3371351415252428, e12: 0.0 };
-        let a1 = lib::Scalar { s: -0.6540948654187325 };
+        let a1: f64 = -0.6540948654187325;
         let r = lib::interpolate_motor(a0, a1);
         check("interpolate_motor", "s", r.s, 1.0, 1.0);
         check("interpolate_motor", "e01", r.e01, -0.04798129194359, 1.0);
@@ -384,14 +384,14 @@ fn interpolate_motor_matches_reference() {
 #[test]
 fn log_of_exp_matches_reference() {
     {
-        let a0 = lib::Bivector { e01: 2277.3342982189965, e20: -1990.221521133353, e12: -630.7675557006455 };
+        let a0 = lib::Point { e01: 2277.3342982189965, e20: -1990.221521133353, e12: -630.7675557006455 };
         let r = lib::log_of_exp(a0);
         check("log_of_exp", "e01", r.e01, -2.500458523161, 2.500458523161);
         check("log_of_exp", "e20", r.e20, 2.185215569531, 2.500458523161);
         check("log_of_exp", "e12", r.e12, 0.6925676709029, 2.500458523161);
     }
     {
-        let a0 = lib::Bivector { e01: -0.0009970205722897643, e20: -0.000565719488879924, e12: 0.0019023131389272285 };
+        let a0 = lib::Point { e01: -0.0009970205722897643, e20: -0.000565719488879924, e12: 0.0019023131389272285 };
         let r = lib::log_of_exp(a0);
         check("log_of_exp", "e01", r.e01, -0.0009970205722898, 1.0);
         check("log_of_exp", "e20", r.e20, -0.0005657194888799, 1.0);
@@ -1807,13 +1807,13 @@ fn join_line_point_matches_reference() {
         let a0 = lib::Line { e0: 0.0, e1: 0.0, e2: 0.0 };
         let a1 = lib::Point { e01: -1.9880102444522696, e20: 0.6671113182391302, e12: -1.5893506448000472 };
         let r = lib::join_line_point(a0, a1);
-        check("join_line_point", "s", r.s, 0.0, 1.0);
+        check("join_line_point", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Line { e0: -0.8536770648913079, e1: 0.0, e2: 0.0 };
         let a1 = lib::Point { e01: 1.4855373060313959, e20: 0.06079235780968976, e12: 1.094445591695179 };
         let r = lib::join_line_point(a0, a1);
-        check("join_line_point", "s", r.s, -0.9343031004016, 1.0);
+        check("join_line_point", "s", r, -0.9343031004016, 1.0);
     }
 }
 
@@ -1823,13 +1823,13 @@ fn join_line_direction_matches_reference() {
         let a0 = lib::Line { e0: 0.0, e1: 0.0, e2: 0.0 };
         let a1 = lib::Direction { e01: -0.32140169173110067, e20: -0.08634322810083925 };
         let r = lib::join_line_direction(a0, a1);
-        check("join_line_direction", "s", r.s, 0.0, 1.0);
+        check("join_line_direction", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Line { e0: 1.114370001549056, e1: 0.0, e2: 0.0 };
         let a1 = lib::Direction { e01: 0.9693652614448516, e20: -0.03507783255429884 };
         let r = lib::join_line_direction(a0, a1);
-        check("join_line_direction", "s", r.s, 0.0, 1.0);
+        check("join_line_direction", "s", r, 0.0, 1.0);
     }
 }
 
@@ -1839,13 +1839,13 @@ fn join_line_rotor_matches_reference() {
         let a0 = lib::Line { e0: 0.0, e1: 0.0, e2: 0.0 };
         let a1 = lib::Rotor { s: 0.90230629722539, e12: -1.047686162465766 };
         let r = lib::join_line_rotor(a0, a1);
-        check("join_line_rotor", "s", r.s, 0.0, 1.0);
+        check("join_line_rotor", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Line { e0: 0.31102269122056725, e1: 0.0, e2: 0.0 };
         let a1 = lib::Rotor { s: -2.26276022754777, e12: -0.96474984863115 };
         let r = lib::join_line_rotor(a0, a1);
-        check("join_line_rotor", "s", r.s, -0.3000590942759, 1.0);
+        check("join_line_rotor", "s", r, -0.3000590942759, 1.0);
     }
 }
 
@@ -1855,13 +1855,13 @@ fn join_line_translator_matches_reference() {
         let a0 = lib::Line { e0: 0.0, e1: 0.0, e2: 0.0 };
         let a1 = lib::Translator { s: -2.370373457460943, e01: -0.5381680655371756, e20: -0.44056251165216587 };
         let r = lib::join_line_translator(a0, a1);
-        check("join_line_translator", "s", r.s, 0.0, 1.0);
+        check("join_line_translator", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Line { e0: 0.8663590250889696, e1: 0.0, e2: 0.0 };
         let a1 = lib::Translator { s: -0.028986435283305145, e01: 1.0038475685327102, e20: -1.7115418406765108 };
         let r = lib::join_line_translator(a0, a1);
-        check("join_line_translator", "s", r.s, 0.0, 1.0);
+        check("join_line_translator", "s", r, 0.0, 1.0);
     }
 }
 
@@ -1871,13 +1871,13 @@ fn join_line_motor_matches_reference() {
         let a0 = lib::Line { e0: 0.0, e1: 0.0, e2: 0.0 };
         let a1 = lib::Motor { s: -0.6462426220347076, e01: -0.005807569422161414, e20: 1.9695910611453942, e12: 0.0050457858629812434 };
         let r = lib::join_line_motor(a0, a1);
-        check("join_line_motor", "s", r.s, 0.0, 1.0);
+        check("join_line_motor", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Line { e0: 1.4696001009426756, e1: 0.0, e2: 0.0 };
         let a1 = lib::Motor { s: 0.9703476828633334, e01: 1.9947189762356166, e20: -0.8296284497419628, e12: -0.08191443085859997 };
         let r = lib::join_line_motor(a0, a1);
-        check("join_line_motor", "s", r.s, -0.1203814558585, 1.0);
+        check("join_line_motor", "s", r, -0.1203814558585, 1.0);
     }
 }
 
@@ -1887,13 +1887,13 @@ fn join_point_line_matches_reference() {
         let a0 = lib::Point { e01: 0.0, e20: 0.0, e12: 0.0 };
         let a1 = lib::Line { e0: -0.6488786188729803, e1: -0.8755525919317263, e2: 2.3985026528055395 };
         let r = lib::join_point_line(a0, a1);
-        check("join_point_line", "s", r.s, 0.0, 1.0);
+        check("join_point_line", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Point { e01: -0.33995406109318976, e20: -0.17535497802102729, e12: 0.0 };
         let a1 = lib::Line { e0: -0.28203094518324046, e1: 0.8089746356756677, e2: -0.5467171487494733 };
         let r = lib::join_point_line(a0, a1);
-        check("join_point_line", "s", r.s, 0.0440009855282, 1.0);
+        check("join_point_line", "s", r, 0.0440009855282, 1.0);
     }
 }
 
@@ -2003,13 +2003,13 @@ fn join_direction_line_matches_reference() {
         let a0 = lib::Direction { e01: 0.0, e20: 0.0 };
         let a1 = lib::Line { e0: 0.262852954370319, e1: -1.3055297912627257, e2: -0.15580275166741991 };
         let r = lib::join_direction_line(a0, a1);
-        check("join_direction_line", "s", r.s, 0.0, 1.0);
+        check("join_direction_line", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Direction { e01: -1.9056031481457865, e20: -1.0996586558410397 };
         let a1 = lib::Line { e0: 0.0, e1: 0.0, e2: 0.0 };
         let r = lib::join_direction_line(a0, a1);
-        check("join_direction_line", "s", r.s, 0.0, 1.0);
+        check("join_direction_line", "s", r, 0.0, 1.0);
     }
 }
 
@@ -2119,13 +2119,13 @@ fn join_rotor_line_matches_reference() {
         let a0 = lib::Rotor { s: 0.0, e12: 0.0 };
         let a1 = lib::Line { e0: 0.4412577828746863, e1: -0.915316057453944, e2: -0.860264429883542 };
         let r = lib::join_rotor_line(a0, a1);
-        check("join_rotor_line", "s", r.s, 0.0, 1.0);
+        check("join_rotor_line", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Rotor { s: -1.0196082541620766, e12: 1.2934641900485222 };
         let a1 = lib::Line { e0: 0.0, e1: 0.0, e2: 0.0 };
         let r = lib::join_rotor_line(a0, a1);
-        check("join_rotor_line", "s", r.s, 0.0, 1.0);
+        check("join_rotor_line", "s", r, 0.0, 1.0);
     }
 }
 
@@ -2215,13 +2215,13 @@ fn join_translator_line_matches_reference() {
         let a0 = lib::Translator { s: 0.0, e01: 0.0, e20: 0.0 };
         let a1 = lib::Line { e0: -0.11984978973479027, e1: 0.58152070777444, e2: 0.8992257288967492 };
         let r = lib::join_translator_line(a0, a1);
-        check("join_translator_line", "s", r.s, 0.0, 1.0);
+        check("join_translator_line", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Translator { s: 0.00026140620816333693, e01: 0.06875676395953571, e20: -1.1056509677882385 };
         let a1 = lib::Line { e0: 0.0, e1: 0.0, e2: 0.0 };
         let r = lib::join_translator_line(a0, a1);
-        check("join_translator_line", "s", r.s, 0.0, 1.0);
+        check("join_translator_line", "s", r, 0.0, 1.0);
     }
 }
 
@@ -2331,13 +2331,13 @@ fn join_motor_line_matches_reference() {
         let a0 = lib::Motor { s: 0.0, e01: 0.0, e20: 0.0, e12: 0.0 };
         let a1 = lib::Line { e0: 0.4626741402941363, e1: -1.4576950044737225, e2: -0.06283225544229769 };
         let r = lib::join_motor_line(a0, a1);
-        check("join_motor_line", "s", r.s, 0.0, 1.0);
+        check("join_motor_line", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Motor { s: -1.4296186400751898, e01: 3.5559877372939988, e20: -0.9939959212777794, e12: 1.0842517361317585 };
         let a1 = lib::Line { e0: 0.0, e1: 0.0, e2: 0.0 };
         let r = lib::join_motor_line(a0, a1);
-        check("join_motor_line", "s", r.s, 0.0, 1.0);
+        check("join_motor_line", "s", r, 0.0, 1.0);
     }
 }
 
@@ -2447,13 +2447,13 @@ fn lc_line_line_matches_reference() {
         let a0 = lib::Line { e0: 0.0, e1: 0.0, e2: 0.0 };
         let a1 = lib::Line { e0: -0.7604811511762669, e1: -0.6951347751542578, e2: 0.10220893267819442 };
         let r = lib::lc_line_line(a0, a1);
-        check("lc_line_line", "s", r.s, 0.0, 1.0);
+        check("lc_line_line", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Line { e0: -0.3996261379445854, e1: 0.0, e2: 0.0 };
         let a1 = lib::Line { e0: -0.49045719974796737, e1: 0.2662768051706039, e2: 1.9626336068662105 };
         let r = lib::lc_line_line(a0, a1);
-        check("lc_line_line", "s", r.s, 0.0, 1.0);
+        check("lc_line_line", "s", r, 0.0, 1.0);
     }
 }
 
@@ -2563,13 +2563,13 @@ fn lc_point_point_matches_reference() {
         let a0 = lib::Point { e01: 0.0, e20: 0.0, e12: 0.0 };
         let a1 = lib::Point { e01: 0.7690587209990192, e20: -0.08891142448865992, e12: 0.3723088422482083 };
         let r = lib::lc_point_point(a0, a1);
-        check("lc_point_point", "s", r.s, 0.0, 1.0);
+        check("lc_point_point", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Point { e01: 0.6335091346796996, e20: 0.10917227082891451, e12: 0.0 };
         let a1 = lib::Point { e01: -0.47734481638052173, e20: -1.7858758813292637, e12: 0.260668416425268 };
         let r = lib::lc_point_point(a0, a1);
-        check("lc_point_point", "s", r.s, 0.0, 1.0);
+        check("lc_point_point", "s", r, 0.0, 1.0);
     }
 }
 
@@ -2579,13 +2579,13 @@ fn lc_point_rotor_matches_reference() {
         let a0 = lib::Point { e01: 0.0, e20: 0.0, e12: 0.0 };
         let a1 = lib::Rotor { s: -0.9826388630773549, e12: -0.36070085931970314 };
         let r = lib::lc_point_rotor(a0, a1);
-        check("lc_point_rotor", "s", r.s, 0.0, 1.0);
+        check("lc_point_rotor", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Point { e01: -0.43254169136933435, e20: -2.6968958028941445, e12: 0.0 };
         let a1 = lib::Rotor { s: 0.17389675200437804, e12: -1.3508998719674918 };
         let r = lib::lc_point_rotor(a0, a1);
-        check("lc_point_rotor", "s", r.s, 0.0, 1.0);
+        check("lc_point_rotor", "s", r, 0.0, 1.0);
     }
 }
 
@@ -2595,13 +2595,13 @@ fn lc_point_motor_matches_reference() {
         let a0 = lib::Point { e01: 0.0, e20: 0.0, e12: 0.0 };
         let a1 = lib::Motor { s: -1.0841963909301913, e01: -1.738254759288201, e20: -0.7269336532870696, e12: 0.356660863584162 };
         let r = lib::lc_point_motor(a0, a1);
-        check("lc_point_motor", "s", r.s, 0.0, 1.0);
+        check("lc_point_motor", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Point { e01: 1.7377243654636392, e20: 0.6310021402763086, e12: 0.0 };
         let a1 = lib::Motor { s: -0.3235372957032732, e01: -0.643834001753635, e20: -0.02515913483126862, e12: 0.49698284974421586 };
         let r = lib::lc_point_motor(a0, a1);
-        check("lc_point_motor", "s", r.s, 0.0, 1.0);
+        check("lc_point_motor", "s", r, 0.0, 1.0);
     }
 }
 
@@ -3258,12 +3258,12 @@ fn norm_line_matches_reference() {
     {
         let a0 = lib::Line { e0: 0.0, e1: 0.0, e2: 0.0 };
         let r = lib::norm_line(a0);
-        check("norm_line", "s", r.s, 0.0, 1.0);
+        check("norm_line", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Line { e0: -0.6819733414828248, e1: 0.0, e2: 0.0 };
         let r = lib::norm_line(a0);
-        check("norm_line", "s", r.s, 0.0, 1.0);
+        check("norm_line", "s", r, 0.0, 1.0);
     }
 }
 
@@ -3272,12 +3272,12 @@ fn norm_point_matches_reference() {
     {
         let a0 = lib::Point { e01: 0.0, e20: 0.0, e12: 0.0 };
         let r = lib::norm_point(a0);
-        check("norm_point", "s", r.s, 0.0, 1.0);
+        check("norm_point", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Point { e01: 0.9231506998853489, e20: -0.2313713970563902, e12: 0.0 };
         let r = lib::norm_point(a0);
-        check("norm_point", "s", r.s, 0.0, 1.0);
+        check("norm_point", "s", r, 0.0, 1.0);
     }
 }
 
@@ -3286,12 +3286,12 @@ fn norm_motor_matches_reference() {
     {
         let a0 = lib::Motor { s: 0.0, e01: 0.0, e20: 0.0, e12: 0.0 };
         let r = lib::norm_motor(a0);
-        check("norm_motor", "s", r.s, 0.0, 1.0);
+        check("norm_motor", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Motor { s: -589.7172769506058, e01: 179.10809901701384, e20: 626.7348099331831, e12: -184.9333678474556 };
         let r = lib::norm_motor(a0);
-        check("norm_motor", "s", r.s, 618.0346408394, 618.0346408394);
+        check("norm_motor", "s", r, 618.0346408394, 618.0346408394);
     }
 }
 
@@ -3300,12 +3300,12 @@ fn norm_rotor_matches_reference() {
     {
         let a0 = lib::Rotor { s: 0.0, e12: 0.0 };
         let r = lib::norm_rotor(a0);
-        check("norm_rotor", "s", r.s, 0.0, 1.0);
+        check("norm_rotor", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Rotor { s: 86.82310687384226, e12: -373.48278264584974 };
         let r = lib::norm_rotor(a0);
-        check("norm_rotor", "s", r.s, 383.4418349895, 383.4418349895);
+        check("norm_rotor", "s", r, 383.4418349895, 383.4418349895);
     }
 }
 
@@ -3314,12 +3314,12 @@ fn norm_translator_matches_reference() {
     {
         let a0 = lib::Translator { s: 0.0, e01: 0.0, e20: 0.0 };
         let r = lib::norm_translator(a0);
-        check("norm_translator", "s", r.s, 0.0, 1.0);
+        check("norm_translator", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Translator { s: 425.0727875560445, e01: 219.72738715260408, e20: 633.1006751815302 };
         let r = lib::norm_translator(a0);
-        check("norm_translator", "s", r.s, 425.072787556, 425.072787556);
+        check("norm_translator", "s", r, 425.072787556, 425.072787556);
     }
 }
 
@@ -3328,12 +3328,12 @@ fn vnorm_line_matches_reference() {
     {
         let a0 = lib::Line { e0: 0.0, e1: 0.0, e2: 0.0 };
         let r = lib::vnorm_line(a0);
-        check("vnorm_line", "s", r.s, 0.0, 1.0);
+        check("vnorm_line", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Line { e0: -1.088441572720203, e1: 0.0, e2: 0.0 };
         let r = lib::vnorm_line(a0);
-        check("vnorm_line", "s", r.s, 1.08844157272, 1.08844157272);
+        check("vnorm_line", "s", r, 1.08844157272, 1.08844157272);
     }
 }
 
@@ -3342,12 +3342,12 @@ fn vnorm_point_matches_reference() {
     {
         let a0 = lib::Point { e01: 0.0, e20: 0.0, e12: 0.0 };
         let r = lib::vnorm_point(a0);
-        check("vnorm_point", "s", r.s, 0.0, 1.0);
+        check("vnorm_point", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Point { e01: -1.3818856454520125, e20: -0.19868922477729462, e12: 0.0 };
         let r = lib::vnorm_point(a0);
-        check("vnorm_point", "s", r.s, 1.396096466992, 1.396096466992);
+        check("vnorm_point", "s", r, 1.396096466992, 1.396096466992);
     }
 }
 
@@ -3356,12 +3356,12 @@ fn vnorm_motor_matches_reference() {
     {
         let a0 = lib::Motor { s: 0.0, e01: 0.0, e20: 0.0, e12: 0.0 };
         let r = lib::vnorm_motor(a0);
-        check("vnorm_motor", "s", r.s, 0.0, 1.0);
+        check("vnorm_motor", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Motor { s: 177.3453410747958, e01: 507.3791906288607, e20: -258.0218204312891, e12: 1531.8861617102218 };
         let r = lib::vnorm_motor(a0);
-        check("vnorm_motor", "s", r.s, 569.2177991787, 569.2177991787);
+        check("vnorm_motor", "s", r, 569.2177991787, 569.2177991787);
     }
 }
 
@@ -3370,12 +3370,12 @@ fn vnorm_translator_matches_reference() {
     {
         let a0 = lib::Translator { s: 0.0, e01: 0.0, e20: 0.0 };
         let r = lib::vnorm_translator(a0);
-        check("vnorm_translator", "s", r.s, 0.0, 1.0);
+        check("vnorm_translator", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Translator { s: -30.822333989007063, e01: -209.67031387874528, e20: -437.30411575416775 };
         let r = lib::vnorm_translator(a0);
-        check("vnorm_translator", "s", r.s, 484.9706487794, 484.9706487794);
+        check("vnorm_translator", "s", r, 484.9706487794, 484.9706487794);
     }
 }
 

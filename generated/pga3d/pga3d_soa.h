@@ -16,12 +16,14 @@
 #define PGA3D_SOA_H
 #include <stddef.h>
 #include "pga3d.h"
+#ifndef PGA3D_RESTRICT
 #if defined(__cplusplus)
 #define PGA3D_RESTRICT
 #elif defined(__STDC_VERSION__) && __STDC_VERSION__ >= 199901L
 #define PGA3D_RESTRICT restrict
 #else
 #define PGA3D_RESTRICT
+#endif
 #endif
 
 /* motor_on_unit_point_soa: M >> P over arrays of fields, n independent elements

@@ -1,6 +1,6 @@
-//! pga3d: every kernel on 2 input(s) drawn at generation time, checked
+//! pga3d: every kernel on up to 2 input(s) drawn at generation time, checked
 //! against the values the reference evaluator (pgagen.reference) gave for them.  Written by
-//! `pgagen build pga3d.toml` (packages "rust"); run with `cargo test --offline`.
+//! pgagen (packages "rust"); run with `cargo test --offline`.
 //! A value passes when |got - want| <= 1e-09 + 1e-09 * max(1, max |want|).
 
 #![allow(clippy::excessive_precision, clippy::unreadable_literal)]
@@ -16,9 +16,9 @@ fn check(kernel: &str, field: &str, got: f64, want: f64, scale: f64) {
 #[test]
 fn point_from_coords_matches_reference() {
     {
-        let a0 = lib::Scalar { s: 0.0 };
-        let a1 = lib::Scalar { s: -0.4435844416744875 };
-        let a2 = lib::Scalar { s: -0.3693008894360808 };
+        let a0: f64 = 0.0;
+        let a1: f64 = -0.4435844416744875;
+        let a2: f64 = -0.3693008894360808;
         let r = lib::point_from_coords(a0, a1, a2);
         check("point_from_coords", "e123", r.e123, 1.0, 1.0);
         check("point_from_coords", "e032", r.e032, -0.0, 1.0);
@@ -26,9 +26,9 @@ fn point_from_coords_matches_reference() {
         check("point_from_coords", "e021", r.e021, -0.3693008894361, 1.0);
     }
     {
-        let a0 = lib::Scalar { s: -2.7149542131173803 };
-        let a1 = lib::Scalar { s: 0.0 };
-        let a2 = lib::Scalar { s: 0.027024126157381423 };
+        let a0: f64 = -2.7149542131173803;
+        let a1: f64 = 0.0;
+        let a2: f64 = 0.027024126157381423;
         let r = lib::point_from_coords(a0, a1, a2);
         check("point_from_coords", "e123", r.e123, 1.0, 2.714954213117);
         check("point_from_coords", "e032", r.e032, -2.714954213117, 2.714954213117);
@@ -40,18 +40,18 @@ fn point_from_coords_matches_reference() {
 #[test]
 fn direction_from_coords_matches_reference() {
     {
-        let a0 = lib::Scalar { s: 0.0 };
-        let a1 = lib::Scalar { s: -0.4941041465525846 };
-        let a2 = lib::Scalar { s: 0.9634552082230138 };
+        let a0: f64 = 0.0;
+        let a1: f64 = -0.4941041465525846;
+        let a2: f64 = 0.9634552082230138;
         let r = lib::direction_from_coords(a0, a1, a2);
         check("direction_from_coords", "e032", r.e032, -0.0, 1.0);
         check("direction_from_coords", "e013", r.e013, -0.4941041465526, 1.0);
         check("direction_from_coords", "e021", r.e021, 0.963455208223, 1.0);
     }
     {
-        let a0 = lib::Scalar { s: 0.7247487119635323 };
-        let a1 = lib::Scalar { s: 0.0 };
-        let a2 = lib::Scalar { s: -1.5601877603145236 };
+        let a0: f64 = 0.7247487119635323;
+        let a1: f64 = 0.0;
+        let a2: f64 = -1.5601877603145236;
         let r = lib::direction_from_coords(a0, a1, a2);
         check("direction_from_coords", "e032", r.e032, 0.7247487119635, 1.560187760315);
         check("direction_from_coords", "e013", r.e013, 0.0, 1.560187760315);
@@ -62,10 +62,10 @@ fn direction_from_coords_matches_reference() {
 #[test]
 fn plane_from_normal_distance_matches_reference() {
     {
-        let a0 = lib::Scalar { s: 0.0 };
-        let a1 = lib::Scalar { s: -1.3590522766965107 };
-        let a2 = lib::Scalar { s: 0.09201618988972504 };
-        let a3 = lib::Scalar { s: -0.8936508825176467 };
+        let a0: f64 = 0.0;
+        let a1: f64 = -1.3590522766965107;
+        let a2: f64 = 0.09201618988972504;
+        let a3: f64 = -0.8936508825176467;
         let r = lib::plane_from_normal_distance(a0, a1, a2, a3);
         check("plane_from_normal_distance", "e0", r.e0, 0.8936508825176, 1.359052276697);
         check("plane_from_normal_distance", "e1", r.e1, 0.0, 1.359052276697);
@@ -73,10 +73,10 @@ fn plane_from_normal_distance_matches_reference() {
         check("plane_from_normal_distance", "e3", r.e3, 0.09201618988973, 1.359052276697);
     }
     {
-        let a0 = lib::Scalar { s: 0.27302260787484095 };
-        let a1 = lib::Scalar { s: 0.0 };
-        let a2 = lib::Scalar { s: -1.5180617619041992 };
-        let a3 = lib::Scalar { s: 1.1067659808126598 };
+        let a0: f64 = 0.27302260787484095;
+        let a1: f64 = 0.0;
+        let a2: f64 = -1.5180617619041992;
+        let a3: f64 = 1.1067659808126598;
         let r = lib::plane_from_normal_distance(a0, a1, a2, a3);
         check("plane_from_normal_distance", "e0", r.e0, -1.106765980813, 1.518061761904);
         check("plane_from_normal_distance", "e1", r.e1, 0.2730226078748, 1.518061761904);
@@ -89,7 +89,7 @@ fn plane_from_normal_distance_matches_reference() {
 fn rotor_from_line_angle_matches_reference() {
     {
         let a0 = lib::Line { e23: 0.25614745972959274, e31: -0.054466107844784145, e12: -0.9651020267154747, e01: 0.99780623344452, e02: 0.8605672750375738, e03: 0.2162608472594265 };
-        let a1 = lib::Scalar { s: 0.0 };
+        let a1: f64 = 0.0;
         let r = lib::rotor_from_line_angle(a0, a1);
         check("rotor_from_line_angle", "s", r.s, 1.0, 1.0);
         check("rotor_from_line_angle", "e23", r.e23, 0.0, 1.0);
@@ -102,7 +102,7 @@ fn rotor_from_line_angle_matches_reference() {
     }
     {
         let a0 = lib::Line { e23: 0.8309286296489381, e31: 0.09430706658043721, e12: 0.5483281769367054, e01: 481.9425349147879, e02: 593.3447893056133, e03: -832.3782651591972 };
-        let a1 = lib::Scalar { s: -0.2923056498660489 };
+        let a1: f64 = -0.2923056498660489;
         let r = lib::rotor_from_line_angle(a0, a1);
         check("rotor_from_line_angle", "s", r.s, 0.9893386739045, 121.2217942671);
         check("rotor_from_line_angle", "e23", r.e23, 0.1210106794111, 121.2217942671);
@@ -118,9 +118,9 @@ fn rotor_from_line_angle_matches_reference() {
 #[test]
 fn translator_from_vector_matches_reference() {
     {
-        let a0 = lib::Scalar { s: 0.0 };
-        let a1 = lib::Scalar { s: -1.151157103749474 };
-        let a2 = lib::Scalar { s: -0.9642848096245376 };
+        let a0: f64 = 0.0;
+        let a1: f64 = -1.151157103749474;
+        let a2: f64 = -0.9642848096245376;
         let r = lib::translator_from_vector(a0, a1, a2);
         check("translator_from_vector", "s", r.s, 1.0, 1.0);
         check("translator_from_vector", "e01", r.e01, 0.0, 1.0);
@@ -128,9 +128,9 @@ fn translator_from_vector_matches_reference() {
         check("translator_from_vector", "e03", r.e03, 0.4821424048123, 1.0);
     }
     {
-        let a0 = lib::Scalar { s: 1.325698871647581 };
-        let a1 = lib::Scalar { s: 0.0 };
-        let a2 = lib::Scalar { s: -0.42475264494872605 };
+        let a0: f64 = 1.325698871647581;
+        let a1: f64 = 0.0;
+        let a2: f64 = -0.42475264494872605;
         let r = lib::translator_from_vector(a0, a1, a2);
         check("translator_from_vector", "s", r.s, 1.0, 1.0);
         check("translator_from_vector", "e01", r.e01, -0.6628494358238, 1.0);
@@ -669,13 +669,13 @@ fn distance_points_matches_reference() {
         let a0 = lib::Point { e123: 1.0, e032: -731.2943679869139, e013: 621.8834818551024, e021: 122.55781593927748 };
         let a1 = lib::Point { e123: 1.0, e032: 1364.4019535198174, e013: -369.38592108129643, e021: 104.00899739679143 };
         let r = lib::distance_points(a0, a1);
-        check("distance_points", "s", r.s, 2318.383523027, 2318.383523027);
+        check("distance_points", "s", r, 2318.383523027, 2318.383523027);
     }
     {
         let a0 = lib::Point { e123: 1.0, e032: -0.0019697894204695836, e013: 0.0028239444425348335, e021: -0.0007416991798191539 };
         let a1 = lib::Point { e123: 1.0, e032: -0.0002282609862450569, e013: -0.00057401924763303, e021: 0.0007588434282687906 };
         let r = lib::distance_points(a0, a1);
-        check("distance_points", "s", r.s, 0.004102524423523, 1.0);
+        check("distance_points", "s", r, 0.004102524423523, 1.0);
     }
 }
 
@@ -698,7 +698,7 @@ fn chirality_lines_matches_reference() {
 #[test]
 fn exp_bivector_matches_reference() {
     {
-        let a0 = lib::Bivector { e23: 0.0, e31: 0.0, e12: 0.0, e01: 0.0, e02: 0.0, e03: 0.0 };
+        let a0 = lib::Line { e23: 0.0, e31: 0.0, e12: 0.0, e01: 0.0, e02: 0.0, e03: 0.0 };
         let r = lib::exp_bivector(a0);
         check("exp_bivector", "s", r.s, 1.0, 1.0);
         check("exp_bivector", "e23", r.e23, 0.0, 1.0);
@@ -710,7 +710,7 @@ fn exp_bivector_matches_reference() {
         check("exp_bivector", "e0123", r.e0123, 0.0, 1.0);
     }
     {
-        let a0 = lib::Bivector { e23: 0.0, e31: 0.0, e12: 0.0, e01: 1.0388181773848741, e02: -2.124527132908744, e03: 1.1339780829353354 };
+        let a0 = lib::Line { e23: 0.0, e31: 0.0, e12: 0.0, e01: 1.0388181773848741, e02: -2.124527132908744, e03: 1.1339780829353354 };
         let r = lib::exp_bivector(a0);
         check("exp_bivector", "s", r.s, 1.0, 2.124527132909);
         check("exp_bivector", "e23", r.e23, 0.0, 2.124527132909);
@@ -779,7 +779,7 @@ fn sqrt_motor_matches_reference() {
 fn interpolate_motor_matches_reference() {
     {
         let a0 = lib::Motor { s: 1.0, e23: 0.0, e31: -0.0, e12: 0.0, e01: 0.0, e02: 0.0, e03: 0.0, e0123: 0.0 };
-        let a1 = lib::Scalar { s: 0.6798538076889581 };
+        let a1: f64 = 0.6798538076889581;
         let r = lib::interpolate_motor(a0, a1);
         check("interpolate_motor", "s", r.s, 1.0, 1.0);
         check("interpolate_motor", "e23", r.e23, 0.0, 1.0);
@@ -792,7 +792,7 @@ fn interpolate_motor_matches_reference() {
     }
     {
         let a0 = lib::Motor { s: 1.0, e23: 0.0, e31: -0.0, e12: 0.0, e01: 1.1260471136050223, e02: -1.4846031140357197, e03: 1.6116874706234614, e0123: 0.0 };
-        let a1 = lib::Scalar { s: -1.5772840463848858 };
+        let a1: f64 = -1.5772840463848858;
         let r = lib::interpolate_motor(a0, a1);
         check("interpolate_motor", "s", r.s, 1.0, 2.542088935173);
         check("interpolate_motor", "e23", r.e23, 0.0, 2.542088935173);
@@ -808,7 +808,7 @@ fn interpolate_motor_matches_reference() {
 #[test]
 fn log_of_exp_matches_reference() {
     {
-        let a0 = lib::Bivector { e23: 2277.3342982189965, e31: -1990.221521133353, e12: -130.7675557006455, e01: -997.0205722897643, e02: -565.7194888799239, e03: 1902.3131389272285 };
+        let a0 = lib::Line { e23: 2277.3342982189965, e31: -1990.221521133353, e12: -130.7675557006455, e01: -997.0205722897643, e02: -565.7194888799239, e03: 1902.3131389272285 };
         let r = lib::log_of_exp(a0);
         check("log_of_exp", "e23", r.e23, -0.9255391021266, 345.9957521523);
         check("log_of_exp", "e31", r.e31, 0.8088526314048, 345.9957521523);
@@ -818,7 +818,7 @@ fn log_of_exp_matches_reference() {
         check("log_of_exp", "e03", r.e03, 19.11767673734, 345.9957521523);
     }
     {
-        let a0 = lib::Bivector { e23: 0.0020770948644599175, e31: -0.00021267278644697854, e12: 0.001389538611232749, e01: -0.001123763077668386, e02: -0.0005193386627131423, e03: 0.0013598290248328098 };
+        let a0 = lib::Line { e23: 0.0020770948644599175, e31: -0.00021267278644697854, e12: 0.001389538611232749, e01: -0.001123763077668386, e02: -0.0005193386627131423, e03: 0.0013598290248328098 };
         let r = lib::log_of_exp(a0);
         check("log_of_exp", "e23", r.e23, 0.00207709486446, 1.0);
         check("log_of_exp", "e31", r.e31, -0.000212672786447, 1.0);
@@ -888,7 +888,7 @@ fn sqrt_squared_matches_reference() {
 #[test]
 fn split_euclidean_line_matches_reference() {
     {
-        let a0 = lib::Bivector { e23: 0.0, e31: 0.0, e12: 0.0, e01: 0.0, e02: 0.0, e03: 0.0 };
+        let a0 = lib::Line { e23: 0.0, e31: 0.0, e12: 0.0, e01: 0.0, e02: 0.0, e03: 0.0 };
         let r = lib::split_euclidean_line(a0);
         check("split_euclidean_line", "e23", r.e23, 0.0, 1.0);
         check("split_euclidean_line", "e31", r.e31, -0.0, 1.0);
@@ -898,7 +898,7 @@ fn split_euclidean_line_matches_reference() {
         check("split_euclidean_line", "e03", r.e03, 0.0, 1.0);
     }
     {
-        let a0 = lib::Bivector { e23: 0.0, e31: 0.0, e12: 0.0, e01: 1.796466414846235, e02: -0.6080475695253362, e03: 0.9495807060120998 };
+        let a0 = lib::Line { e23: 0.0, e31: 0.0, e12: 0.0, e01: 1.796466414846235, e02: -0.6080475695253362, e03: 0.9495807060120998 };
         let r = lib::split_euclidean_line(a0);
         check("split_euclidean_line", "e23", r.e23, 0.0, 1.0);
         check("split_euclidean_line", "e31", r.e31, -0.0, 1.0);
@@ -912,7 +912,7 @@ fn split_euclidean_line_matches_reference() {
 #[test]
 fn split_vanishing_line_matches_reference() {
     {
-        let a0 = lib::Bivector { e23: 0.0, e31: 0.0, e12: 0.0, e01: 0.0, e02: 0.0, e03: 0.0 };
+        let a0 = lib::Line { e23: 0.0, e31: 0.0, e12: 0.0, e01: 0.0, e02: 0.0, e03: 0.0 };
         let r = lib::split_vanishing_line(a0);
         check("split_vanishing_line", "s", r.s, 0.0, 1.0);
         check("split_vanishing_line", "e01", r.e01, 0.0, 1.0);
@@ -920,7 +920,7 @@ fn split_vanishing_line_matches_reference() {
         check("split_vanishing_line", "e03", r.e03, 0.0, 1.0);
     }
     {
-        let a0 = lib::Bivector { e23: 0.0, e31: 0.0, e12: 0.0, e01: -0.4955402199745321, e02: 0.6523314313752988, e03: -0.1893800253361833 };
+        let a0 = lib::Line { e23: 0.0, e31: 0.0, e12: 0.0, e01: -0.4955402199745321, e02: 0.6523314313752988, e03: -0.1893800253361833 };
         let r = lib::split_vanishing_line(a0);
         check("split_vanishing_line", "s", r.s, 0.0, 1.0);
         check("split_vanishing_line", "e01", r.e01, -0.4955402199745, 1.0);
@@ -3353,13 +3353,13 @@ fn join_plane_point_matches_reference() {
         let a0 = lib::Plane { e0: 0.0, e1: 0.0, e2: 0.0, e3: 0.0 };
         let a1 = lib::Point { e123: -2.185818354983263, e032: 0.2921675588763697, e013: 1.6130916164664932, e021: -0.5524384621244142 };
         let r = lib::join_plane_point(a0, a1);
-        check("join_plane_point", "s", r.s, 0.0, 1.0);
+        check("join_plane_point", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Plane { e0: 0.645235843742132, e1: 0.0, e2: 0.0, e3: 0.0 };
         let a1 = lib::Point { e123: -0.28123934888045016, e032: 1.0390010608893199, e013: 0.22303464030937084, e021: 0.3483588967214067 };
         let r = lib::join_plane_point(a0, a1);
-        check("join_plane_point", "s", r.s, -0.1814657085684, 1.0);
+        check("join_plane_point", "s", r, -0.1814657085684, 1.0);
     }
 }
 
@@ -3369,13 +3369,13 @@ fn join_plane_direction_matches_reference() {
         let a0 = lib::Plane { e0: 0.0, e1: 0.0, e2: 0.0, e3: 0.0 };
         let a1 = lib::Direction { e032: 0.43224819977600826, e013: 0.5253156412225669, e021: -0.29384274920078207 };
         let r = lib::join_plane_direction(a0, a1);
-        check("join_plane_direction", "s", r.s, 0.0, 1.0);
+        check("join_plane_direction", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Plane { e0: -0.19061360561742013, e1: 0.0, e2: 0.0, e3: 0.0 };
         let a1 = lib::Direction { e032: -0.3699903444176334, e013: 1.4372369736343324, e021: -0.08661612480709546 };
         let r = lib::join_plane_direction(a0, a1);
-        check("join_plane_direction", "s", r.s, 0.0, 1.0);
+        check("join_plane_direction", "s", r, 0.0, 1.0);
     }
 }
 
@@ -3407,13 +3407,13 @@ fn join_line_line_matches_reference() {
         let a0 = lib::Line { e23: 0.0, e31: 0.0, e12: 0.0, e01: 0.0, e02: 0.0, e03: 0.0 };
         let a1 = lib::Line { e23: 1.1675223139757203, e31: 2.757439850027907, e12: 0.4120296687701206, e01: -2.292593351795427, e02: -0.14033732192398787, e03: 0.5604701404659836 };
         let r = lib::join_line_line(a0, a1);
-        check("join_line_line", "s", r.s, 0.0, 1.0);
+        check("join_line_line", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Line { e23: 0.0, e31: 0.0, e12: 0.0, e01: 1.0924145756159183, e02: 0.6607094996272634, e03: 0.0031019687041061697 };
         let a1 = lib::Line { e23: 0.883045133702014, e31: -0.15950082738861288, e12: -0.5463919968699049, e01: 0.06864943848875, e02: 0.6070580071656823, e03: -0.8359172356861535 };
         let r = lib::join_line_line(a0, a1);
-        check("join_line_line", "s", r.s, 0.8575727722543, 1.0);
+        check("join_line_line", "s", r, 0.8575727722543, 1.0);
     }
 }
 
@@ -3467,13 +3467,13 @@ fn join_line_rotor_matches_reference() {
         let a0 = lib::Line { e23: 0.0, e31: 0.0, e12: 0.0, e01: 0.0, e02: 0.0, e03: 0.0 };
         let a1 = lib::Rotor { s: -0.96474984863115, e23: -0.4416192358822036, e31: -0.9662491478033592, e12: 0.08579819922139538 };
         let r = lib::join_line_rotor(a0, a1);
-        check("join_line_rotor", "s", r.s, 0.0, 1.0);
+        check("join_line_rotor", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Line { e23: 0.0, e31: 0.0, e12: 0.0, e01: 0.90230629722539, e02: -2.26276022754777, e03: -1.047686162465766 };
         let a1 = lib::Rotor { s: 0.2444673805923483, e23: -0.7909858382249916, e31: -0.5385984482762679, e12: -0.9884919070521585 };
         let r = lib::join_line_rotor(a0, a1);
-        check("join_line_rotor", "s", r.s, 1.54063693726, 1.54063693726);
+        check("join_line_rotor", "s", r, 1.54063693726, 1.54063693726);
     }
 }
 
@@ -3483,13 +3483,13 @@ fn join_line_translator_matches_reference() {
         let a0 = lib::Line { e23: 0.0, e31: 0.0, e12: 0.0, e01: 0.0, e02: 0.0, e03: 0.0 };
         let a1 = lib::Translator { s: 1.0038475685327102, e01: -1.7115418406765108, e02: -0.7842218280843198, e03: 0.565711667283397 };
         let r = lib::join_line_translator(a0, a1);
-        check("join_line_translator", "s", r.s, 0.0, 1.0);
+        check("join_line_translator", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Line { e23: 0.0, e31: 0.0, e12: 0.0, e01: -2.370373457460943, e02: -0.028986435283305145, e03: -0.5381680655371756 };
         let a1 = lib::Translator { s: -0.44056251165216587, e01: 0.4289375974773502, e02: 0.5794616997737558, e03: -0.0682530694728926 };
         let r = lib::join_line_translator(a0, a1);
-        check("join_line_translator", "s", r.s, 0.0, 1.0);
+        check("join_line_translator", "s", r, 0.0, 1.0);
     }
 }
 
@@ -3529,13 +3529,13 @@ fn join_point_plane_matches_reference() {
         let a0 = lib::Point { e123: 0.0, e032: 0.0, e013: 0.0, e021: 0.0 };
         let a1 = lib::Plane { e0: 1.7631627860832901, e1: 0.5595817144297685, e2: 1.3600915465176098, e3: 0.10091770805453594 };
         let r = lib::join_point_plane(a0, a1);
-        check("join_point_plane", "s", r.s, 0.0, 1.0);
+        check("join_point_plane", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Point { e123: 0.0, e032: -0.3453413271660532, e013: -0.35579435132583737, e021: -0.878018823890482 };
         let a1 = lib::Plane { e0: -2.5002898886639304, e1: 1.0419733454174032, e2: 1.0756390266624523, e3: 0.47860071819487104 };
         let r = lib::join_point_plane(a0, a1);
-        check("join_point_plane", "s", r.s, 1.162763187433, 1.162763187433);
+        check("join_point_plane", "s", r, 1.162763187433, 1.162763187433);
     }
 }
 
@@ -3693,13 +3693,13 @@ fn join_direction_plane_matches_reference() {
         let a0 = lib::Direction { e032: 0.0, e013: 0.0, e021: 0.0 };
         let a1 = lib::Plane { e0: 1.7623890137538507, e1: 1.5024635263145376, e2: -1.124233452098506, e3: 0.178054476355515 };
         let r = lib::join_direction_plane(a0, a1);
-        check("join_direction_plane", "s", r.s, 0.0, 1.0);
+        check("join_direction_plane", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Direction { e032: 0.3071060312230241, e013: -0.4153235160863967, e021: -0.8877086912871309 };
         let a1 = lib::Plane { e0: 0.0, e1: 0.0, e2: 0.0, e3: 0.0 };
         let r = lib::join_direction_plane(a0, a1);
-        check("join_direction_plane", "s", r.s, 0.0, 1.0);
+        check("join_direction_plane", "s", r, 0.0, 1.0);
     }
 }
 
@@ -3853,13 +3853,13 @@ fn join_rotor_line_matches_reference() {
         let a0 = lib::Rotor { s: 0.0, e23: 0.0, e31: 0.0, e12: 0.0 };
         let a1 = lib::Line { e23: -0.860264429883542, e31: -0.6577200328568468, e12: 0.419315941690128, e01: -1.3318527665421904, e02: 1.2913015096232212, e03: 0.39796266077890696 };
         let r = lib::join_rotor_line(a0, a1);
-        check("join_rotor_line", "s", r.s, 0.0, 1.0);
+        check("join_rotor_line", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Rotor { s: -1.0196082541620766, e23: 1.2934641900485222, e31: 0.4412577828746863, e12: -0.915316057453944 };
         let a1 = lib::Line { e23: 0.0, e31: 0.0, e12: 0.0, e01: 0.0, e02: 0.0, e03: 0.0 };
         let r = lib::join_rotor_line(a0, a1);
-        check("join_rotor_line", "s", r.s, 0.0, 1.0);
+        check("join_rotor_line", "s", r, 0.0, 1.0);
     }
 }
 
@@ -3913,13 +3913,13 @@ fn join_rotor_translator_matches_reference() {
         let a0 = lib::Rotor { s: 0.0, e23: 0.0, e31: 0.0, e12: 0.0 };
         let a1 = lib::Translator { s: 0.3466520022284234, e01: -0.06973213006218587, e02: 0.43673517507208287, e03: -0.48824773254798837 };
         let r = lib::join_rotor_translator(a0, a1);
-        check("join_rotor_translator", "s", r.s, 0.0, 1.0);
+        check("join_rotor_translator", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Rotor { s: 0.6061709556518169, e23: 0.746113609286704, e31: -0.08780175794442355, e12: 0.456301334411597 };
         let a1 = lib::Translator { s: 0.0, e01: 0.0, e02: 0.0, e03: 0.0 };
         let r = lib::join_rotor_translator(a0, a1);
-        check("join_rotor_translator", "s", r.s, 0.0, 1.0);
+        check("join_rotor_translator", "s", r, 0.0, 1.0);
     }
 }
 
@@ -3951,13 +3951,13 @@ fn join_translator_line_matches_reference() {
         let a0 = lib::Translator { s: 0.0, e01: 0.0, e02: 0.0, e03: 0.0 };
         let a1 = lib::Line { e23: 0.58152070777444, e31: 0.8992257288967492, e12: -1.574270213932731, e01: 0.09611820832689374, e02: 0.3018289224462599, e03: -1.241609728308376 };
         let r = lib::join_translator_line(a0, a1);
-        check("join_translator_line", "s", r.s, 0.0, 1.0);
+        check("join_translator_line", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Translator { s: 0.00026140620816333693, e01: 0.06875676395953571, e02: -1.1056509677882385, e03: -0.11984978973479027 };
         let a1 = lib::Line { e23: 0.0, e31: 0.0, e12: 0.0, e01: 0.0, e02: 0.0, e03: 0.0 };
         let r = lib::join_translator_line(a0, a1);
-        check("join_translator_line", "s", r.s, 0.0, 1.0);
+        check("join_translator_line", "s", r, 0.0, 1.0);
     }
 }
 
@@ -4011,13 +4011,13 @@ fn join_translator_rotor_matches_reference() {
         let a0 = lib::Translator { s: 0.0, e01: 0.0, e02: 0.0, e03: 0.0 };
         let a1 = lib::Rotor { s: 0.2185364844027545, e23: -0.2721156425162255, e31: 1.060590508197668, e12: -2.6914606910383805 };
         let r = lib::join_translator_rotor(a0, a1);
-        check("join_translator_rotor", "s", r.s, 0.0, 1.0);
+        check("join_translator_rotor", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Translator { s: 0.17647000453700445, e01: 0.7407653164250789, e02: -1.948006645403988, e03: -0.3509430135369723 };
         let a1 = lib::Rotor { s: 0.0, e23: 0.0, e31: 0.0, e12: 0.0 };
         let r = lib::join_translator_rotor(a0, a1);
-        check("join_translator_rotor", "s", r.s, 0.0, 1.0);
+        check("join_translator_rotor", "s", r, 0.0, 1.0);
     }
 }
 
@@ -4235,13 +4235,13 @@ fn lc_plane_plane_matches_reference() {
         let a0 = lib::Plane { e0: 0.0, e1: 0.0, e2: 0.0, e3: 0.0 };
         let a1 = lib::Plane { e0: -1.0492261778109873, e1: -2.0059298707497235, e2: 0.7320035007253545, e3: -1.3317260112474751 };
         let r = lib::lc_plane_plane(a0, a1);
-        check("lc_plane_plane", "s", r.s, 0.0, 1.0);
+        check("lc_plane_plane", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Plane { e0: -0.7328124639033639, e1: 0.0, e2: 0.0, e3: 0.0 };
         let a1 = lib::Plane { e0: -0.611306894539696, e1: -0.622516961238448, e2: -1.6141855825103106, e3: 0.6578667140162612 };
         let r = lib::lc_plane_plane(a0, a1);
-        check("lc_plane_plane", "s", r.s, 0.0, 1.0);
+        check("lc_plane_plane", "s", r, 0.0, 1.0);
     }
 }
 
@@ -4395,13 +4395,13 @@ fn lc_line_line_matches_reference() {
         let a0 = lib::Line { e23: 0.0, e31: 0.0, e12: 0.0, e01: 0.0, e02: 0.0, e03: 0.0 };
         let a1 = lib::Line { e23: 0.2662768051706039, e31: 1.9626336068662105, e12: -0.27548207027555843, e01: 1.1304977001582333, e02: -1.7720188685365883, e03: -0.24614553114751608 };
         let r = lib::lc_line_line(a0, a1);
-        check("lc_line_line", "s", r.s, 0.0, 1.0);
+        check("lc_line_line", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Line { e23: 0.0, e31: 0.0, e12: 0.0, e01: -0.7604811511762669, e02: -0.49045719974796737, e03: -0.6951347751542578 };
         let a1 = lib::Line { e23: 0.10220893267819442, e31: -1.4685953048592373, e12: 0.01335242210142959, e01: -0.77480096998999, e02: 1.0447791687970212, e03: -1.6270455600745917 };
         let r = lib::lc_line_line(a0, a1);
-        check("lc_line_line", "s", r.s, 0.0, 1.0);
+        check("lc_line_line", "s", r, 0.0, 1.0);
     }
 }
 
@@ -4455,13 +4455,13 @@ fn lc_line_rotor_matches_reference() {
         let a0 = lib::Line { e23: 0.0, e31: 0.0, e12: 0.0, e01: 0.0, e02: 0.0, e03: 0.0 };
         let a1 = lib::Rotor { s: -0.21603169470304528, e23: -0.9025209039213049, e31: 0.4230698332560484, e12: -1.585985152664864 };
         let r = lib::lc_line_rotor(a0, a1);
-        check("lc_line_rotor", "s", r.s, 0.0, 1.0);
+        check("lc_line_rotor", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Line { e23: 0.0, e31: 0.0, e12: 0.0, e01: 0.4305735844270367, e02: 0.5417046488671061, e03: 0.009624075676553797 };
         let a1 = lib::Rotor { s: 0.5302098782547522, e23: -1.6508138251751476, e31: -1.3121080452328175, e12: 0.137407279665127 };
         let r = lib::lc_line_rotor(a0, a1);
-        check("lc_line_rotor", "s", r.s, 0.0, 1.0);
+        check("lc_line_rotor", "s", r, 0.0, 1.0);
     }
 }
 
@@ -4493,13 +4493,13 @@ fn lc_point_point_matches_reference() {
         let a0 = lib::Point { e123: 0.0, e032: 0.0, e013: 0.0, e021: 0.0 };
         let a1 = lib::Point { e123: -0.47734481638052173, e032: -1.7858758813292637, e013: 0.260668416425268, e021: -0.7862724053881546 };
         let r = lib::lc_point_point(a0, a1);
-        check("lc_point_point", "s", r.s, 0.0, 1.0);
+        check("lc_point_point", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Point { e123: 0.0, e032: 0.10917227082891451, e013: 0.42223389961765123, e021: 0.7690587209990192 };
         let a1 = lib::Point { e123: -0.08891142448865992, e032: 0.3723088422482083, e013: -0.5191003869685743, e021: 0.50381566908632 };
         let r = lib::lc_point_point(a0, a1);
-        check("lc_point_point", "s", r.s, 0.0, 1.0);
+        check("lc_point_point", "s", r, 0.0, 1.0);
     }
 }
 
@@ -5516,12 +5516,12 @@ fn norm_plane_matches_reference() {
     {
         let a0 = lib::Plane { e0: 0.0, e1: 0.0, e2: 0.0, e3: 0.0 };
         let r = lib::norm_plane(a0);
-        check("norm_plane", "s", r.s, 0.0, 1.0);
+        check("norm_plane", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Plane { e0: -0.05678836697522122, e1: 0.0, e2: 0.0, e3: 0.0 };
         let r = lib::norm_plane(a0);
-        check("norm_plane", "s", r.s, 0.0, 1.0);
+        check("norm_plane", "s", r, 0.0, 1.0);
     }
 }
 
@@ -5530,12 +5530,12 @@ fn norm_line_matches_reference() {
     {
         let a0 = lib::Line { e23: 0.0, e31: 0.0, e12: 0.0, e01: 0.0, e02: 0.0, e03: 0.0 };
         let r = lib::norm_line(a0);
-        check("norm_line", "s", r.s, 0.0, 1.0);
+        check("norm_line", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Line { e23: 0.0, e31: 0.0, e12: 0.0, e01: -0.32589625634187663, e02: -0.5084095090616287, e03: 0.263651909755868 };
         let r = lib::norm_line(a0);
-        check("norm_line", "s", r.s, 0.0, 1.0);
+        check("norm_line", "s", r, 0.0, 1.0);
     }
 }
 
@@ -5544,12 +5544,12 @@ fn norm_point_matches_reference() {
     {
         let a0 = lib::Point { e123: 0.0, e032: 0.0, e013: 0.0, e021: 0.0 };
         let r = lib::norm_point(a0);
-        check("norm_point", "s", r.s, 0.0, 1.0);
+        check("norm_point", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Point { e123: 0.0, e032: -0.2313713970563902, e013: -0.5356970232426144, e021: 1.3660701104613313 };
         let r = lib::norm_point(a0);
-        check("norm_point", "s", r.s, 0.0, 1.0);
+        check("norm_point", "s", r, 0.0, 1.0);
     }
 }
 
@@ -5558,12 +5558,12 @@ fn norm_motor_matches_reference() {
     {
         let a0 = lib::Motor { s: 0.0, e23: 0.0, e31: 0.0, e12: 0.0, e01: 0.0, e02: 0.0, e03: 0.0, e0123: 0.0 };
         let r = lib::norm_motor(a0);
-        check("norm_motor", "s", r.s, 0.0, 1.0);
+        check("norm_motor", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Motor { s: -589.7172769506058, e23: 179.10809901701384, e31: 626.7348099331831, e12: -184.9333678474556, e01: 1211.9960460761433, e02: -90.8386694595556, e03: -1129.1334067236726, e0123: -1065.8870122058493 };
         let r = lib::norm_motor(a0);
-        check("norm_motor", "s", r.s, 898.2444268644, 898.2444268644);
+        check("norm_motor", "s", r, 898.2444268644, 898.2444268644);
     }
 }
 
@@ -5572,12 +5572,12 @@ fn norm_rotor_matches_reference() {
     {
         let a0 = lib::Rotor { s: 0.0, e23: 0.0, e31: 0.0, e12: 0.0 };
         let r = lib::norm_rotor(a0);
-        check("norm_rotor", "s", r.s, 0.0, 1.0);
+        check("norm_rotor", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Rotor { s: 86.82310687384226, e23: -373.48278264584974, e31: -1276.850728765209, e12: -582.3020161288923 };
         let r = lib::norm_rotor(a0);
-        check("norm_rotor", "s", r.s, 1454.8027572, 1454.8027572);
+        check("norm_rotor", "s", r, 1454.8027572, 1454.8027572);
     }
 }
 
@@ -5586,12 +5586,12 @@ fn norm_translator_matches_reference() {
     {
         let a0 = lib::Translator { s: 0.0, e01: 0.0, e02: 0.0, e03: 0.0 };
         let r = lib::norm_translator(a0);
-        check("norm_translator", "s", r.s, 0.0, 1.0);
+        check("norm_translator", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Translator { s: 425.0727875560445, e01: 219.72738715260408, e02: 633.1006751815302, e03: 768.9538376096065 };
         let r = lib::norm_translator(a0);
-        check("norm_translator", "s", r.s, 425.072787556, 425.072787556);
+        check("norm_translator", "s", r, 425.072787556, 425.072787556);
     }
 }
 
@@ -5600,12 +5600,12 @@ fn vnorm_plane_matches_reference() {
     {
         let a0 = lib::Plane { e0: 0.0, e1: 0.0, e2: 0.0, e3: 0.0 };
         let r = lib::vnorm_plane(a0);
-        check("vnorm_plane", "s", r.s, 0.0, 1.0);
+        check("vnorm_plane", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Plane { e0: -0.8223703648386615, e1: 0.0, e2: 0.0, e3: 0.0 };
         let r = lib::vnorm_plane(a0);
-        check("vnorm_plane", "s", r.s, 0.8223703648387, 1.0);
+        check("vnorm_plane", "s", r, 0.8223703648387, 1.0);
     }
 }
 
@@ -5614,12 +5614,12 @@ fn vnorm_line_matches_reference() {
     {
         let a0 = lib::Line { e23: 0.0, e31: 0.0, e12: 0.0, e01: 0.0, e02: 0.0, e03: 0.0 };
         let r = lib::vnorm_line(a0);
-        check("vnorm_line", "s", r.s, 0.0, 1.0);
+        check("vnorm_line", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Line { e23: 0.0, e31: 0.0, e12: 0.0, e01: -0.4008749250940391, e02: 0.22431075730320782, e03: -0.5238818313733813 };
         let r = lib::vnorm_line(a0);
-        check("vnorm_line", "s", r.s, 0.696755476946, 1.0);
+        check("vnorm_line", "s", r, 0.696755476946, 1.0);
     }
 }
 
@@ -5628,12 +5628,12 @@ fn vnorm_point_matches_reference() {
     {
         let a0 = lib::Point { e123: 0.0, e032: 0.0, e013: 0.0, e021: 0.0 };
         let r = lib::vnorm_point(a0);
-        check("vnorm_point", "s", r.s, 0.0, 1.0);
+        check("vnorm_point", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Point { e123: 0.0, e032: -0.19868922477729462, e013: 0.11671052566739444, e021: 1.2603250659802476 };
         let r = lib::vnorm_point(a0);
-        check("vnorm_point", "s", r.s, 1.281217400281, 1.281217400281);
+        check("vnorm_point", "s", r, 1.281217400281, 1.281217400281);
     }
 }
 
@@ -5642,12 +5642,12 @@ fn vnorm_motor_matches_reference() {
     {
         let a0 = lib::Motor { s: 0.0, e23: 0.0, e31: 0.0, e12: 0.0, e01: 0.0, e02: 0.0, e03: 0.0, e0123: 0.0 };
         let r = lib::vnorm_motor(a0);
-        check("vnorm_motor", "s", r.s, 0.0, 1.0);
+        check("vnorm_motor", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Motor { s: 177.3453410747958, e23: 507.3791906288607, e31: -258.0218204312891, e12: 1531.8861617102218, e01: -1310.6147760637243, e02: 1560.734287568733, e03: -652.8027239260241, e0123: -1250.8842867693238 };
         let r = lib::vnorm_motor(a0);
-        check("vnorm_motor", "s", r.s, 2478.80324005, 2478.80324005);
+        check("vnorm_motor", "s", r, 2478.80324005, 2478.80324005);
     }
 }
 
@@ -5656,12 +5656,12 @@ fn vnorm_translator_matches_reference() {
     {
         let a0 = lib::Translator { s: 0.0, e01: 0.0, e02: 0.0, e03: 0.0 };
         let r = lib::vnorm_translator(a0);
-        check("vnorm_translator", "s", r.s, 0.0, 1.0);
+        check("vnorm_translator", "s", r, 0.0, 1.0);
     }
     {
         let a0 = lib::Translator { s: -30.822333989007063, e01: -209.67031387874528, e02: -437.30411575416775, e03: -458.33767832967874 };
         let r = lib::vnorm_translator(a0);
-        check("vnorm_translator", "s", r.s, 667.2855142697, 667.2855142697);
+        check("vnorm_translator", "s", r, 667.2855142697, 667.2855142697);
     }
 }
 

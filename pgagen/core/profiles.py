@@ -92,6 +92,9 @@ class Profile:
     kinds: str = "planes"
     #: how every other d is named: "ascending" (e0, e1, …, e01, …)
     default_names: str = "ascending"
+    #: log(M): "positive" returns the log of whichever of ±M has ⟨M⟩₀ ≥ 0 (the seed's motion
+    #: logarithm, exp(log M) = ±M); "principal": exp(log M) = M (Klein's documented promise)
+    log: str = "positive"
 
     def algebra(self, d: int) -> Algebra:
         """The (cached) algebra of this profile in dimension d."""
@@ -164,7 +167,7 @@ PROFILES: dict[str, Profile] = {
         "projections without division",
         names={k: v for k, v in SEED_NAMES.items()},
         storage={3: _KLEIN_STORAGE_3D},
-        dual="reversal", sandwich="reverse", projection="klein",
+        dual="reversal", sandwich="reverse", projection="klein", log="principal",
     ),
     "ganja": Profile(
         "ganja",

@@ -148,10 +148,8 @@ def _apply(op: ops.Op, node: Call, args: list[S.MV], ctx: S.Context) -> S.MV | N
         return simplify.sandwich(args[0], args[1])
     if rule == "proj" and ctx.alg.rules.projection == "klein":
         return _klein_proj(args[0], args[1])
-    if rule == "proj":
-        return simplify.divide(S.lc(args[0], args[1]), args[1], node.args[1])
-    if rule == "rej":
-        return simplify.divide(S.wedge(args[0], args[1]), args[1], node.args[1])
+    if rule in ("proj", "rej"):
+        return _project(rule, args[0], args[1], node.args[1], simplify.divide)
     if rule in ("scalar", "closed_or_scalar") and args[0].is_scalar():
         return S.MV(ctx, {0: S.scalar_function(ctx, op.name, args[0].scalar_part())})
     if rule in ("closed", "closed_or_scalar"):
@@ -165,6 +163,17 @@ def _symbolic(hook: str):
     for part in hook.split("."):
         obj = getattr(obj, part)
     return obj
+
+
+def _project(f: str, x: S.MV, a: S.MV, a_node, divide) -> S.MV:
+    """proj(X, A) = (X·A)/A and rej(X, A) = (X∧A)/A (eq. 59, 61), except where grade X >
+    grade A: the left contraction X·A vanishes there and the seed's Table 2 uses
+    A⁻¹(A·X) and A⁻¹(A∧X) (section 5.4: a point onto a plane gives its foot point)."""
+    product = S.lc if f == "proj" else S.wedge
+    gx, ga = x.grades(), a.grades()
+    if gx and ga and min(gx) > max(ga):
+        return S.gp(divide(S.MV.scalar(x.ctx, 1), a, a_node), product(a, x))
+    return divide(product(x, a), a, a_node)
 
 
 def _klein_proj(x: S.MV, a: S.MV) -> S.MV:

@@ -23,7 +23,9 @@ import json
 from pgagen.core import poly as P
 from pgagen.frontend.expr import Call, parse
 from pgagen.optimize.kernel import Kernel
-from pgagen.optimize.program import format_ops
+from pgagen.emit.abi import ABI, field_name
+from pgagen.optimize.cost import format_ops
+from pgagen.optimize.ir import Const
 
 VERSORS = {"motor", "rotor", "translator"}
 
@@ -55,8 +57,8 @@ def _streams(k: Kernel) -> tuple[list[tuple[str, str]], list[str], list[str]]:
     stored, consts = [], []
     for b in k.out_fields:
         node = outputs.get(b.name)
-        if node is not None and node[0] == "c":
-            consts.append(f"{b.name} = {node[1]}")
+        if isinstance(node, Const):
+            consts.append(f"{b.name} = {node.value}")
         elif node is None:
             consts.append(f"{b.name} = 0")
         else:
@@ -66,8 +68,6 @@ def _streams(k: Kernel) -> tuple[list[tuple[str, str]], list[str], list[str]]:
 
 def _form(k: Kernel, prefix: str, scalar: str, batch: bool, restrict: str, out_c: str,
           split=None) -> dict:
-    from pgagen.emit.library import field_name
-
     inputs = list(k.ctx.inputs.values())
     ins, stored, consts = _streams(k)
     by_value = inputs[0].name if batch else None
@@ -163,20 +163,19 @@ def render_python(env, kernels: list[Kernel], batches, entries: list[dict]) -> s
 
 
 def render_forms(env, common: dict, kernels: list[Kernel], prefix: str, scalar: str,
-                 header: str | None, batches=()) -> tuple[dict[str, str], list[dict]]:
+                 header: str | None, batches=(), abi: ABI | None = None
+                 ) -> tuple[dict[str, str], list[dict]]:
     """({file: text}, manifest "soa" entries) for the kernels that have SoA forms; a kernel
     with a batch split (``batches``) uses its setup/apply parts in the batch form.  Without
     a C header (no C requested) only the entries, without C symbols."""
     splits = {bk.name: bk for bk in batches if len(bk.element) == 1}
-    from pgagen.emit.library import kernel_out_c
-
     restrict = f"{prefix.upper()}_RESTRICT"
     forms, entries = [], []
     for k in kernels:
         kind = form_kind(k)
         if kind is None:
             continue
-        out_c = kernel_out_c(k, prefix)
+        out_c = abi.c(k.out_kind or f"{k.spec.name}_out")
         mine = [_form(k, prefix, scalar, False, restrict, out_c)]
         if kind == "batch":
             split = splits.get(k.spec.name)
@@ -196,7 +195,7 @@ def render_forms(env, common: dict, kernels: list[Kernel], prefix: str, scalar: 
         return {}, []
     name = f"{prefix}_soa.h"
     text = env.get_template("c/soa.h.j2").render(
-        **common, scalar=scalar, guard=f"{prefix.upper()}_SOA_H", header=header,
+        **dict(common, scalar=scalar), guard=f"{prefix.upper()}_SOA_H", header=header,
         restrict=restrict, forms=forms)
     return {name: text}, entries
 

@@ -1,50 +1,49 @@
-"""Emit: ready packages beside a library's sources (spec key ``packages``, README "Packages").
+"""Emit: ready packages beside a library's sources (spec keys ``packages``, ``version``).
 
 Every package refers to the emitted files in place (nothing is copied), so the library
 folder is at once a Rust crate, a CMake project and a Python project:
 
-* ``rust``: ``Cargo.toml`` (the crate's ``lib`` is ``<prefix>.rs``) and
-  ``<prefix>_tests.rs``, the crate's test: every kernel on inputs drawn at generation time
-  against the reference evaluator's values (:func:`pgagen.verify.cases.reference_cases`),
-  baked in with the verifier's tolerance; ``cargo build --offline`` / ``cargo test --offline``.
+* ``rust``: ``Cargo.toml`` (the crate's ``lib`` is ``<prefix>.rs``) with two tests:
+  ``<prefix>_abi.rs`` (the ABI's sizes and offsets, the batch length checks) and
+  ``<prefix>_tests.rs`` (every kernel on inputs drawn at generation time against the
+  reference evaluator's values, baked in with the verifier's tolerance; the build adds it
+  with :func:`add_reference_tests` from :func:`pgagen.verify.cases.reference_cases`).
+  ``cargo build --offline`` / ``cargo test --offline`` in the folder.
 * ``cmake``: ``CMakeLists.txt`` with an INTERFACE target ``<prefix>::<prefix>`` for the C
-  (and C++) headers, install rules and an exported ``<prefix>Config.cmake`` for
-  ``find_package``.
+  and C++ headers, install rules and an exported ``<prefix>Config.cmake`` (+ version file)
+  for ``find_package``.
 * ``python``: ``pyproject.toml`` (setuptools) so that ``pip install <folder>`` installs the
   module ``<prefix>``.
 
-The package files are listed in the manifest (``files.packages``), so pgagen owns them like
-the sources.  Generation is deterministic: the cases come from a fixed seed and the baked
-reference values are rounded to 13 significant digits (far below the tolerance).
+The files have plain names (no subfolders) and are listed in the manifest
+(``files.packages``), so pgagen owns them like the sources.  Generation is deterministic:
+the cases come from a fixed seed and the baked reference values are rounded to 13
+significant digits (far below the tolerance).
 """
 
 from __future__ import annotations
 
 import json
-from functools import lru_cache
 
-import jinja2
-
-from pgagen.emit.library import template_dir
-
-#: package kind -> the language whose file it packages
+#: package kind -> the language it packages
 PACKAGES = {"rust": "rust", "cmake": "c", "python": "python"}
-#: cases per kernel in the crate's test, and the sampler's seed for them
+#: cases per kernel in the crate's reference test, and the sampler's seed for them
 CRATE_SAMPLES = 2
 CRATE_SEED = 13
 _PLAIN = ("f32", "f64")
 
 
-def check_packages(packages: object, langs: list[str]) -> list[str]:
-    """The validated package kinds in canonical order; ValueError (one line) otherwise."""
+def check_packages(packages, langs) -> list[str]:
+    """The validated list of package kinds; ValueError naming the problem."""
     if not isinstance(packages, (list, tuple)) or not all(isinstance(p, str) for p in packages):
-        raise ValueError(f"packages must be a list of names ({', '.join(PACKAGES)})")
+        raise ValueError("packages must be a list of names "
+                         f"({', '.join(PACKAGES)})")
     for p in packages:
         if p not in PACKAGES:
             raise ValueError(f"unknown package '{p}' (known: {', '.join(PACKAGES)})")
         if PACKAGES[p] not in langs:
             raise ValueError(f"package '{p}' needs language '{PACKAGES[p]}' in langs")
-    return [p for p in PACKAGES if p in packages]
+    return sorted(set(packages), key=list(PACKAGES).index)
 
 
 def check_version(version: object) -> str:
@@ -56,47 +55,62 @@ def check_version(version: object) -> str:
     return version
 
 
-@lru_cache(maxsize=1)
-def _environment() -> jinja2.Environment:
-    return jinja2.Environment(loader=jinja2.FileSystemLoader(str(template_dir())),
-                              trim_blocks=True, lstrip_blocks=True, keep_trailing_newline=True,
-                              undefined=jinja2.StrictUndefined, autoescape=False)
-
-
-def add_packages(files: dict[str, str], packages: list[str], version: str, command: str,
-                 crate_cases=None) -> dict[str, str]:
-    """files (a rendered library: name -> text) plus the requested packages; the manifest's
-    ``files.packages`` lists the added names.  crate_cases: ``(cases, (rtol, atol))`` of
-    :func:`pgagen.verify.cases.reference_cases`, needed for ``rust``."""
-    if not packages:
-        return files
-    env = _environment()
-    manifest = json.loads(files["manifest.json"])
-    names = manifest["files"]
-    prefix = manifest["prefix"]
-    ctx = {"prefix": prefix, "version": version, "command": command,
-           "title": f"{prefix}: PGA kernels for R({manifest['algebra']['dim']},0,1)"}
-    out: dict[str, str] = {}
+def package_files(env, common: dict, packages: list[str], file_names: dict, batches: list,
+                  version: str) -> dict[str, str]:
+    """File name -> text of the requested packages (rendered from templates/packages/)."""
+    files: dict[str, str] = {}
+    prefix = common["prefix"]
+    ctx = dict(common, version=version)
     if "rust" in packages:
-        test_file = f"{prefix}_tests.rs"
-        out["Cargo.toml"] = env.get_template("packages/Cargo.toml.j2").render(
-            **ctx, rust_file=names["rust"], test_file=test_file,
-            include=["Cargo.toml", names["rust"], test_file])
-        out[test_file] = env.get_template("packages/reference_tests.rs.j2").render(
-            **ctx, **rust_tests(manifest, *crate_cases))
+        files["Cargo.toml"] = env.get_template("packages/Cargo.toml.j2").render(
+            **ctx, rust_file=file_names["rust"], abi_file=f"{prefix}_abi.rs")
+        files[f"{prefix}_abi.rs"] = env.get_template("packages/abi.rs.j2").render(
+            **ctx, batches=batches)
     if "cmake" in packages:
-        headers = [names[k] for k in ("c", "cpp", "c_soa") if isinstance(names.get(k), str)]
-        out["CMakeLists.txt"] = env.get_template("packages/CMakeLists.txt.j2").render(
-            **ctx, headers=headers)
+        files["CMakeLists.txt"] = env.get_template("packages/CMakeLists.txt.j2").render(
+            **ctx, headers=[file_names[k] for k in ("c", "cpp") if k in file_names])
     if "python" in packages:
-        deps = ["numpy"] if "import numpy" in files[names["python"]] else []
-        out["pyproject.toml"] = env.get_template("packages/pyproject.toml.j2").render(
-            **ctx, module=names["python"].removesuffix(".py"), dependencies=deps)
-    clash = sorted(set(out) & set(files))
-    if clash:
-        raise ValueError(f"package file {clash[0]} would replace a library file")
-    names["packages"] = sorted(out)
-    return {**files, **out, "manifest.json": json.dumps(manifest, indent=1) + "\n"}
+        files["pyproject.toml"] = env.get_template("packages/pyproject.toml.j2").render(**ctx)
+    return files
+
+
+_TEST_HEAD = """//! {prefix}: every kernel on up to {samples} input(s) drawn at generation time, checked
+//! against the values the reference evaluator (pgagen.reference) gave for them.  Written by
+//! pgagen (packages "rust"); run with `cargo test --offline`.
+//! A value passes when |got - want| <= {atol} + {rtol} * max(1, max |want|).
+
+#![allow(clippy::excessive_precision, clippy::unreadable_literal)]
+
+use {prefix} as lib;
+
+fn check(kernel: &str, field: &str, got: {rtype}, want: f64, scale: f64) {{
+    let tol = {atol} + {rtol} * scale;
+    let err = (f64::from(got) - want).abs();
+    assert!(err <= tol, "{{kernel}}.{{field}}: got {{got}}, want {{want}} (|err| {{err:e}} > {{tol:e}})");
+}}
+"""
+
+
+def add_reference_tests(files: dict[str, str], cases: list,
+                        tolerances: tuple[float, float]) -> dict[str, str]:
+    """files (a library rendered with the ``rust`` package) plus the crate's reference test
+    ``<prefix>_tests.rs`` of ``cases`` (:class:`pgagen.verify.cases.Case`), declared in
+    ``Cargo.toml`` and listed in the manifest's ``files.packages``."""
+    manifest = json.loads(files["manifest.json"])
+    prefix = manifest["prefix"]
+    test_file = f"{prefix}_tests.rs"
+    if test_file in files:
+        raise ValueError(f"package file {test_file} would replace a library file")
+    rtol, atol = (_literal(t) for t in tolerances)
+    rtype = "f32" if manifest.get("scalar") == "float" else "f64"
+    parts = [_TEST_HEAD.format(prefix=prefix, samples=CRATE_SAMPLES, atol=atol, rtol=rtol,
+                               rtype=rtype)]
+    for kernel, function, body in rust_tests(manifest, cases):
+        parts.append(f"\n#[test]\nfn {kernel}_matches_reference() {{\n{body}}}\n")
+    manifest["files"]["packages"] = sorted([*manifest["files"].get("packages", []), test_file])
+    cargo = files["Cargo.toml"] + f'\n[[test]]\nname = "reference"\npath = "{test_file}"\n'
+    return {**files, "Cargo.toml": cargo, test_file: "".join(parts),
+            "manifest.json": json.dumps(manifest, indent=1) + "\n"}
 
 
 def _literal(x: float) -> str:
@@ -109,31 +123,32 @@ def _rounded(x: float) -> str:
     return _literal(float(f"{x:.12e}"))
 
 
-def rust_tests(manifest: dict, cases: list, tolerances: tuple[float, float]) -> dict:
-    """Template data of the crate's test: one ``#[test]`` per kernel with its cases, calls
-    written with the manifest's Rust symbols (a plain ``f32``/``f64`` scalar or a struct)."""
+def _case_lines(raw: dict, case) -> list[str]:
+    """One case: a block that builds the inputs, calls the kernel, checks every field."""
+    sym = raw["symbols"]["rust"]
+    lines, args = ["    {"], []
+    for a, (spec, typ) in enumerate(zip(raw["inputs"], sym["input_types"])):
+        vals = case.inputs[spec["name"]]
+        if typ in _PLAIN:                   # a plain scalar (the one ABI)
+            lines.append(f"        let a{a}: {typ} = {_literal(next(iter(vals.values())))};")
+        else:
+            body = ", ".join(f"{f}: {_literal(v)}" for f, v in vals.items())
+            lines.append(f"        let a{a} = lib::{typ} {{ {body} }};")
+        args.append(f"a{a}")
+    lines.append(f"        let r = lib::{sym['function']}({', '.join(args)});")
+    plain = sym["output_type"] in _PLAIN
+    for f, v in case.want.items():
+        got = "r" if plain else f"r.{f}"
+        lines.append(f'        check("{case.kernel}", "{f}", {got}, {_rounded(v)}, '
+                     f"{_rounded(case.scale)});")
+    return lines + ["    }"]
+
+
+def rust_tests(manifest: dict, cases: list) -> list[tuple[str, str, str]]:
+    """(kernel, Rust function, test body) per kernel with cases, in manifest order."""
     kernels = {k["name"]: k for k in manifest["kernels"]}
-    tests: dict[str, dict] = {}
+    bodies: dict[str, list[str]] = {}
     for case in cases:
-        raw = kernels[case.kernel]
-        sym = raw["symbols"]["rust"]
-        args = []
-        for spec, typ in zip(raw["inputs"], sym["input_types"]):
-            vals = case.inputs[spec["name"]]
-            if typ in _PLAIN:
-                args.append({"annot": f": {typ}", "value": _literal(next(iter(vals.values())))})
-            else:
-                body = ", ".join(f"{f}: {_literal(v)}" for f, v in vals.items())
-                args.append({"annot": "", "value": f"lib::{typ} {{ {body} }}"})
-        member = "" if sym["output_type"] in _PLAIN else "."
-        checks = [{"field": f, "member": member + f if member else "", "want": _rounded(v)}
-                  for f, v in case.want.items()]
-        test = tests.setdefault(case.kernel, {"name": f"{case.kernel}_matches_reference",
-                                              "kernel": case.kernel,
-                                              "function": sym["function"], "cases": []})
-        test["cases"].append({"args": args, "checks": checks, "scale": _rounded(case.scale),
-                              "call": ", ".join(f"a{a}" for a in range(len(args)))})
-    rtol, atol = tolerances
-    return {"tests": list(tests.values()), "samples": CRATE_SAMPLES, "rtol": _literal(rtol),
-            "atol": _literal(atol),
-            "rtype": "f32" if manifest.get("scalar") == "float" else "f64"}
+        bodies.setdefault(case.kernel, []).extend(_case_lines(kernels[case.kernel], case))
+    return [(k, kernels[k]["symbols"]["rust"]["function"], "\n".join(b) + "\n")
+            for k, b in bodies.items()]

@@ -10,8 +10,8 @@ by generator tables::
     scalar = "double"         # float | double (C and Rust)
     langs = ["c", "rust", "glsl", "python"]
     out = "pga3d"             # output folder, relative to the spec file
-    packages = ["rust", "cmake", "python"]   # optional: Cargo.toml, CMakeLists.txt and
-                              # pyproject.toml beside the sources (pgagen/emit/packages.py)
+    packages = ["rust", "cmake", "python"]   # optional: Cargo.toml (+ the crate's tests),
+                              # CMakeLists.txt (INTERFACE target), pyproject.toml
     version = "0.1.0"         # optional: the packages' version (default: pgagen's)
 
     [[kernel]]                # one kernel
@@ -55,7 +55,6 @@ except ModuleNotFoundError:  # Python 3.10
 from pgagen.derive.evaluate import parse_assumptions, parse_inputs
 from pgagen.optimize.kernel import KernelSpec, compile_kernel
 from pgagen.frontend.expr import parse
-from pgagen import __version__
 from pgagen.core.kinds import check_kind
 
 LIB_KEYS = {"name", "dim", "profile", "scalar", "langs", "out", "packages", "version"}
@@ -86,7 +85,7 @@ def parse_spec(text: str | dict, path: str | os.PathLike = "spec.toml"):
     unknown = set(lib) - LIB_KEYS
     if unknown:
         raise SpecError(f"{path}: unknown [library] key(s): {', '.join(sorted(unknown))}")
-    try:
+    try:                                      # emit/packages.py
         from pgagen.emit.packages import check_packages, check_version
 
         check_packages(lib.get("packages", []),
@@ -198,14 +197,13 @@ def library_files(lib: dict, specs, command: str, progress=None, jobs: int | Non
     batches = [compile_batch(k.spec, lib["_batch"][k.spec.name], kernel=k)
                for k in kernels if k.spec.name in lib.get("_batch", {})]
     files = render_library(kernels, lib["name"], langs, lib.get("scalar", "double"),
-                           command, batches)
-    if lib.get("packages"):                   # emit/packages.py; moves to build.py
-        from pgagen.emit.packages import CRATE_SAMPLES, CRATE_SEED, add_packages
+                           command, batches, lib.get("packages", ()), lib.get("version"))
+    if "rust" in lib.get("packages", ()):     # the crate's reference test; goes to build.py
+        from pgagen.emit.packages import CRATE_SAMPLES, CRATE_SEED, add_reference_tests
         from pgagen.verify.cases import reference_cases
 
-        files = add_packages(files, lib["packages"], lib.get("version", __version__), command,
-                             reference_cases(json.loads(files["manifest.json"]),
-                                             CRATE_SAMPLES, CRATE_SEED))
+        files = add_reference_tests(files, *reference_cases(
+            json.loads(files["manifest.json"]), CRATE_SAMPLES, CRATE_SEED))
     return files, skipped
 
 

@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 
 from pgagen.core import ops
 from pgagen.optimize import program as prog_mod
+from pgagen.optimize.cost import MODEL
 from pgagen.core.algebra import Blade
 from pgagen.derive.evaluate import Derivation, derive
 from pgagen.frontend.expr import Call, parse
@@ -67,13 +68,6 @@ class Kernel:
         return self.derivation.ctx
 
 
-def cost(ops: dict[str, int]) -> tuple:
-    """The search's cost of an op count (weights 1/8/16, see the README), then mul, then add."""
-    calls = sum(v for k, v in ops.items() if k not in ("mul", "add", "neg", "div", "sqrt"))
-    return (ops["mul"] + ops["add"] + ops["neg"] + 8 * ops["div"] + 8 * ops["sqrt"]
-            + 16 * calls, ops["mul"], ops["add"])
-
-
 def output_blades(result: MV) -> list[Blade]:
     """The blades the result can be nonzero on, in storage order."""
     alg = result.alg
@@ -88,14 +82,8 @@ def _reduce_outputs(d: Derivation, horner: bool) -> MV:
     out = {}
     for m, p in res.terms.items():
         r = d.reduced_terms[m]
-        out[m] = r if _poly_cost(r, horner) < _poly_cost(p, horner) else p
+        out[m] = r if prog_mod.poly_key(r, horner) < prog_mod.poly_key(p, horner) else p
     return MV(ctx, out)
-
-
-def _poly_cost(p, horner: bool) -> tuple:
-    acc = prog_mod.Counter()
-    prog_mod.node_ops(prog_mod._signed(prog_mod.shape(p, horner)), acc)
-    return (acc["mul"] + acc["add"] + acc["neg"], acc["mul"])
 
 
 #: operations whose simplifier rewrites the kernel search tries (the registry's flag)
@@ -159,7 +147,7 @@ def compile_kernel(spec: KernelSpec) -> Kernel:
             # blades that are zero under the assumptions
             prog = prog_mod.build(d.ctx, res, blades, horner=horner, factor=factor)
             ops = prog.ops()
-            key = cost(ops)
+            key = MODEL.key(ops)
             if best is None or key < best[0]:
                 best = (key, d, prog, ops, strat)
     _, d, prog, ops, strat = best

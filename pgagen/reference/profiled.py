@@ -49,6 +49,8 @@ class ProfiledRefAlgebra(RefAlgebra):
             raise ValueError(f"reference: unknown profile {profile!r}") from None
         self.profile = profile
         self.index_base = base
+        if profile == "klein":
+            self.log_branch = "principal"
         super().__init__(d, 0 if deg == "first" else d)
         self._dual, self._order, self._sw, self._proj = dual, order, sandwich, proj
         # orientation of the pseudoscalar the complement is taken against

@@ -217,6 +217,16 @@ def output_of(kernel: dict) -> tuple[list[str], list[str], str | None]:
     return blades, fields, out.get("kind")
 
 
+def plain(kind: str | None) -> bool:
+    """A scalar is a plain number in every language (the one ABI), not a struct."""
+    return kind == "scalar"
+
+
+def member(kind: str | None, alg: "AlgebraInfo", blade: str) -> str:
+    """'.field' of a struct kind, '' for a plain scalar."""
+    return "" if plain(kind) else f".{alg.field(blade)}"
+
+
 @dataclass(eq=False)
 class Kernel:
     """One manifest kernel with its samples and the reference results per precision."""
@@ -236,6 +246,11 @@ class Kernel:
     ref_error: str | None = None
     batch: "Batch | None" = None
     soa: dict = field(default_factory=dict)        # form -> manifest "soa" form entry
+
+    @property
+    def out_kind(self) -> str | None:
+        """The output's kind in the manifest (None when not given)."""
+        return (self.raw.get("output") or {}).get("kind")
 
     @property
     def in_stride(self) -> int:

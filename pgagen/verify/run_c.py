@@ -14,7 +14,7 @@ from typing import Callable
 import numpy as np
 
 from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, Kernel, VerifyRow, batch_sym, fail_row,
-                                 input_cols, precision)
+                                 input_cols, member, plain, precision)
 from pgagen.verify.native import start_wrapper
 from pgagen.verify.toolchain import Built, Clock, done, run_tool, usable_kernels
 
@@ -35,17 +35,14 @@ def _c_source(kernels: list[Kernel], alg: AlgebraInfo, headers: list[str], ctype
         lines.append(f"void pgv_layout_{ki}(size_t *o);")
         lines.append(f"void pgv_layout_{ki}(size_t *o) {{")
         pos = 0
-        for t, inp in zip(types, k.inputs):
+        for t, fields, scalar in [(t, i.fields, plain(i.kind)) for t, i in zip(types, k.inputs)] \
+                + [(otype, k.out_fields, plain(k.out_kind))]:
             lines.append(f"    o[{pos}] = sizeof({t});")
             pos += 1
-            for b in inp.fields:
-                lines.append(f"    o[{pos}] = offsetof({t}, {alg.field(b)});")
+            for b in fields:
+                lines.append(f"    o[{pos}] = 0;" if scalar else
+                             f"    o[{pos}] = offsetof({t}, {alg.field(b)});")
                 pos += 1
-        lines.append(f"    o[{pos}] = sizeof({otype});")
-        pos += 1
-        for b in k.out_fields:
-            lines.append(f"    o[{pos}] = offsetof({otype}, {alg.field(b)});")
-            pos += 1
         lines.append("}")
         lines.append(f"void pgv_kernel_{ki}(const {ctype} *in, {ctype} *out, size_t n);")
         lines.append(f"void pgv_kernel_{ki}(const {ctype} *in, {ctype} *out, size_t n) {{")
@@ -58,14 +55,14 @@ def _c_source(kernels: list[Kernel], alg: AlgebraInfo, headers: list[str], ctype
         for a, (t, inp) in enumerate(zip(types, k.inputs)):
             lines.append(f"        {t} a{a};")
             for b in inp.fields:
-                lines.append(f"        a{a}.{alg.field(b)} = p[{col}];")
+                lines.append(f"        a{a}{member(inp.kind, alg, b)} = p[{col}];")
                 col += 1
         if not k.inputs:
             lines.append("        (void)p;")
         args = ", ".join(f"a{a}" for a in range(len(k.inputs)))
         lines.append(f"        r = {fn}({args});")
         for j, b in enumerate(k.out_fields):
-            lines.append(f"        q[{j}] = r.{alg.field(b)};")
+            lines.append(f"        q[{j}] = r{member(k.out_kind, alg, b)};")
         lines.append("    }")
         lines.append("}")
         lines.append("")

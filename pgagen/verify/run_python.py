@@ -14,6 +14,7 @@ import numpy as np
 
 from pgagen.verify.compare import compare
 from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, Kernel, VerifyRow, batch_row, batch_sym,
+                                 plain,
                                  fail_row)
 
 
@@ -39,8 +40,7 @@ def python_setup_source(folder: Path, manifest: dict):
         fn = getattr(state["mod"], sym.get("setup", ""), None)
         if fn is None:
             raise ValueError(f"{rel} has no setup function {sym.get('setup')!r}")
-        args = [tuple(vals[k.inputs[a].name][b] for b in k.inputs[a].blades)
-                for a in k.batch.setup]
+        args = _py_args(state["mod"], k, k.batch.setup, vals)
         with np.errstate(all="ignore"):
             res = tuple(fn(*args))
         return np.stack([np.broadcast_to(np.asarray(r, dtype=np.float64), (k.n,))
@@ -81,7 +81,7 @@ def run_python(folder: Path, manifest: dict, kernels: list[Kernel],
             if fn is None:
                 rows.append(fail_row(k, lang, f"{rel} has no function {sym['function']}"))
                 continue
-            rows.append(_python_kernel(k, fn, alg))
+            rows.append(_python_kernel(k, fn, alg, mod))
             bsym = batch_sym(k, lang, BATCH_KEYS[lang])
             if bsym:
                 bfn = getattr(mod, bsym["batch"], None)
@@ -94,12 +94,12 @@ def run_python(folder: Path, manifest: dict, kernels: list[Kernel],
                 def batch_call(*args, _fn=bfn, _order=order):
                     return _fn(*[args[a] for a in _order])
 
-                rows.append(batch_row(_python_kernel(k, batch_call, alg), k))
+                rows.append(batch_row(_python_kernel(k, batch_call, alg, mod), k))
             form = (k.soa.get("batch_soa") or {})
             if form.get("python"):                    # A @ X + t (emit/batch_forms.py)
                 sfn = getattr(mod, form["python"], None)
                 name = f"{k.name}_batch_soa"
-                rows.append(_python_kernel(k, _soa_adapter(k, sfn, form), alg)._replace(
+                rows.append(_python_kernel(k, _soa_adapter(k, sfn, form), alg, mod)._replace(
                     kernel=name) if sfn else fail_row(k, lang, f"{rel} has no function "
                                                       f"{form['python']}")._replace(kernel=name))
     finally:
@@ -114,15 +114,20 @@ def _soa_adapter(k: Kernel, fn, form: dict):
     outs = list(form["outputs"])
 
     def call(v, x):
+        typed = _py_typed(k)                   # NamedTuples: X's rows are the blades read
+        if typed:
+            x = [getattr(x, "s" if b == "1" else b) for b in k.inputs[1].blades]
         n = np.broadcast(*[np.asarray(c) for c in (*v, *x)]).size
         cols = []
         for i in range(n):
             vi = tuple(float(np.broadcast_to(c, (n,))[i]) for c in v)
+            vi = type(v)(*vi) if typed else vi
             xi = np.array([[float(np.broadcast_to(c, (n,))[i])] for c in x])
             cols.append(np.asarray(fn(vi, xi))[:, 0])
         got = np.stack(cols, axis=1) if cols else np.zeros((len(outs), 0))
         by = {b: got[j] for j, b in enumerate(outs)}
-        res = tuple(by[b] if b in by else np.full(n, consts.get(b, 0.0)) for b in k.out_blades)
+        res = tuple(by[b] if b in by else np.full(n, consts.get(b, 0.0))
+                    for b in (k.out_fields if typed else k.out_blades))
         return res if np.ndim(v[0]) else tuple(float(r[0]) for r in res)
 
     return call
@@ -137,35 +142,58 @@ def import_python(path: Path, modname: str):
     return mod
 
 
-def _python_kernel(k: Kernel, fn, alg: AlgebraInfo) -> VerifyRow:
+def _py_typed(k: Kernel) -> bool:
+    """True when the manifest gives Python types (the one ABI: NamedTuples of all fields,
+    plain scalars); else the module takes and returns tuples in ``blades`` order."""
+    return "input_types" in (k.raw.get("symbols", {}).get("python") or {})
+
+
+def _py_args(mod, k: Kernel, which, vals: dict) -> list:
+    """Python arguments: a plain value for a scalar, else the module's NamedTuple of the
+    input's fields (types from the manifest's Python symbols)."""
+    if not _py_typed(k):
+        return [tuple(vals[k.inputs[a].name][b] for b in k.inputs[a].blades) for a in which]
+    types = k.raw["symbols"]["python"]["input_types"]
+    out = []
+    for a in which:
+        inp = k.inputs[a]
+        if plain(inp.kind):
+            out.append(vals[inp.name][inp.fields[0]])
+        else:
+            out.append(getattr(mod, types[a])(*(vals[inp.name][b] for b in inp.fields)))
+    return out
+
+
+def _python_kernel(k: Kernel, fn, alg: AlgebraInfo, mod=None) -> VerifyRow:
     lang = "python"
-    nb = len(k.out_blades)
+    outs = k.out_fields if _py_typed(k) else k.out_blades
+    nb = len(outs)
 
     def call(args, m):
         with np.errstate(all="ignore"), warnings.catch_warnings():
             warnings.simplefilter("ignore")
             res = fn(*args)
-        res = tuple(res)
+        res = (res,) if _py_typed(k) and plain(k.out_kind) else tuple(res)
         if len(res) != nb:
-            raise ValueError(f"returned {len(res)} values, output.blades has {nb}")
+            raise ValueError(f"returned {len(res)} values, the output has {nb}")
         return np.stack([np.broadcast_to(np.asarray(r, dtype=np.float64), (m,)) for r in res]) \
             if nb else np.zeros((0, m))
 
     try:
-        args = [tuple(k.values[i.name][b] for b in i.blades) for i in k.inputs]
-        got = call(args, k.n)
+        got = call(_py_args(mod, k, range(len(k.inputs)), k.values), k.n)
     except Exception as exc:  # noqa: BLE001
         return fail_row(k, lang, f"call with numpy arrays failed: {type(exc).__name__}: {exc}")
     m = min(PYTHON_SCALAR_CALLS, k.n)
     sc = np.zeros((nb, m))
     for j in range(m):
         try:
-            args = [tuple(float(k.values[i.name][b][j]) for b in i.blades) for i in k.inputs]
-            sc[:, j] = call(args, 1)[:, 0]
+            vals = {i.name: {b: float(k.values[i.name][b][j]) for b in i.fields}
+                    for i in k.inputs}
+            sc[:, j] = call(_py_args(mod, k, range(len(k.inputs)), vals), 1)[:, 0]
         except Exception as exc:  # noqa: BLE001
             return fail_row(k, lang, f"call with floats failed: {type(exc).__name__}: {exc}")
     got_all = np.concatenate([got, sc], axis=1)
     index = np.concatenate([np.arange(k.n), np.arange(m)])
     labels = k.labels + [f"{lab}, float call" for lab in k.labels[:m]]
-    return compare(k, lang, "double", got_all, k.out_blades, alg, labels=labels,
+    return compare(k, lang, "double", got_all, outs, alg, labels=labels,
                     sample_index=index)

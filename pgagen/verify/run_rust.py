@@ -10,6 +10,7 @@ from pathlib import Path
 from typing import Callable
 
 from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, Kernel, batch_sym, fail_row, input_cols,
+                                 member, plain,
                                  precision)
 from pgagen.verify.native import layout_len, start_wrapper
 from pgagen.verify.toolchain import Built, Clock, done, run_tool, usable_kernels
@@ -26,18 +27,21 @@ def _rust_source(kernels: list[Kernel], alg: AlgebraInfo, path: Path, rtype: str
              "mod kernels;", ""]
     for k in kernels:
         sym = k.raw["symbols"]["rust"]
-        types = [f"kernels::{t}" for t in sym["input_types"]]
-        otype = f"kernels::{sym['output_type']}"
+        types = [t if plain(i.kind) else f"kernels::{t}"
+                 for t, i in zip(sym["input_types"], k.inputs)]
+        otype = sym["output_type"] if plain(k.out_kind) else f"kernels::{sym['output_type']}"
         ki = k.index
         lines.append("#[no_mangle]")
         lines.append(f"pub unsafe extern \"C\" fn pgv_layout_{ki}(o: *mut usize) {{")
         lines.append(f"    let o = core::slice::from_raw_parts_mut(o, {layout_len(k)});")
         pos = 0
-        for t, inp in list(zip(types, [i.fields for i in k.inputs])) + [(otype, k.out_fields)]:
+        for t, fields, scalar in [(t, i.fields, plain(i.kind)) for t, i in zip(types, k.inputs)] \
+                + [(otype, k.out_fields, plain(k.out_kind))]:
             lines.append(f"    o[{pos}] = core::mem::size_of::<{t}>();")
             pos += 1
-            for b in inp:
-                lines.append(f"    o[{pos}] = core::mem::offset_of!({t}, {alg.field(b)});")
+            for b in fields:
+                lines.append(f"    o[{pos}] = 0;" if scalar else
+                             f"    o[{pos}] = core::mem::offset_of!({t}, {alg.field(b)});")
                 pos += 1
         lines.append("}")
         stride = max(k.in_stride, 1)
@@ -55,12 +59,15 @@ def _rust_source(kernels: list[Kernel], alg: AlgebraInfo, path: Path, rtype: str
             for b in inp.fields:
                 parts.append(f"{alg.field(b)}: *p.add({col})")
                 col += 1
-            lines.append(f"        let a{a} = {t} {{ {', '.join(parts)} }};")
+            if plain(inp.kind):
+                lines.append(f"        let a{a}: {t} = *p.add({col - 1});")
+            else:
+                lines.append(f"        let a{a} = {t} {{ {', '.join(parts)} }};")
         args = ", ".join(f"a{a}" for a in range(len(k.inputs)))
         lines.append(f"        let r: {otype} = kernels::{sym['function']}({args});")
         lines.append(f"        let q = out.add(i * {nout});")
         for j, b in enumerate(k.out_fields):
-            lines.append(f"        *q.add({j}) = r.{alg.field(b)};")
+            lines.append(f"        *q.add({j}) = r{member(k.out_kind, alg, b)};")
         lines.append("    }")
         lines.append("}")
         lines.append("")

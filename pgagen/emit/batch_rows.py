@@ -1,0 +1,132 @@
+"""Emit: the batch forms' template rows — setup/apply as printable kernels, the array loops
+(C, Rust, Python), the GLSL compute shader, the Rust package's length test.
+
+Kept apart from the single-kernel rows of :mod:`pgagen.emit.library`, so that batch entry
+points (array-of-structs loops here, structure-of-arrays forms in
+:mod:`pgagen.emit.batch_forms`) stay local to these modules.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from pgagen.core.algebra import Blade
+from pgagen.derive.evaluate import Derivation
+from pgagen.emit.abi import ABI, ParamNames, field_name, kernel_out_key
+from pgagen.optimize.cost import ops_text
+from pgagen.optimize.kernel import Kernel
+
+
+def batch_parts(bk) -> tuple[Kernel, Kernel]:
+    """The setup and apply functions of a batch kernel, as kernels the templates can print."""
+    k = bk.kernel
+    sctx = replace(bk.setup_ctx, inputs={n: bk.setup_ctx.inputs[n] for n in bk.setup_inputs})
+    fields = [Blade(f, -1 - i, 1) for i, f in enumerate(bk.fields)]
+    setup = Kernel(replace(k.spec, name=f"{k.spec.name}_setup",
+                           expr=f"setup of {k.spec.expr}"),
+                   Derivation(sctx, None, None), bk.setup, fields, setup_key(bk),
+                   fields, bk.setup_ops, bk.setup_ops, k.strategy)
+    apply = Kernel(replace(k.spec, name=f"{k.spec.name}_apply",
+                           expr=f"per-element part of {k.spec.expr}"),
+                   Derivation(bk.apply_ctx, None, None), bk.apply, k.out_blades, k.out_kind,
+                   k.out_fields, bk.apply_ops, bk.apply_ops, k.strategy)
+    return setup, apply
+
+
+def batch_package_row(bk, abi: ABI) -> dict:
+    """What the Rust package's length test calls: <k>_batch(default setup inputs, ...)."""
+    sins = [bk.setup_ctx.inputs[n] for n in bk.setup_inputs]
+    eins = [bk.setup_ctx.inputs[n] for n in bk.element]
+    return {"name": bk.name, "element_type": abi.rust(eins[0].kind),
+            "out_type": abi.rust(kernel_out_key(bk.kernel)),
+            "setup_args": "".join(f"{abi.prefix}::{abi.rust(i.kind)}::default(), "
+                                  if i.kind != "scalar" else "0.0, " for i in sins)}
+
+
+def setup_key(bk) -> str:
+    """The type key of a batch kernel's setup struct: '<kernel>_coefs'."""
+    return f"{bk.name}_coefs"
+
+
+def loop_row(bk, abi: ABI) -> dict:
+    """The array loop of a batch kernel: setup once, apply per element (C, Rust, Python).
+
+    C:    void <prefix>_<k>_batch(<setup inputs>, const <elem> *restrict X,
+                                  <out> *restrict out, size_t n)
+    Rust: pub fn <k>_batch(<setup inputs>, x: &[Elem], out: &mut [Out]) (panics on unequal
+          lengths)
+    Python: <k>_batch(<setup inputs>, X, out=None) with X's fields numpy arrays; ``out``
+          (a NamedTuple of arrays) is filled in place when given.
+    Arrays are plain arrays of the element / output structs (array of structs)."""
+    k = bk.kernel
+    name, prefix = k.spec.name, abi.prefix
+    sins = [bk.setup_ctx.inputs[n] for n in bk.setup_inputs]
+    eins = [bk.setup_ctx.inputs[n] for n in bk.element]
+    rn = ParamNames.rust(sins + eins).params
+    out_c, out_r = abi.c(kernel_out_key(k)), abi.rust(kernel_out_key(k))
+    sargs = ", ".join(i.name for i in sins)
+    restrict = f"{prefix.upper()}_RESTRICT"
+    c_params = ", ".join([f"{abi.c(i.kind)} {i.name}" for i in sins]
+                         + [f"const {abi.c(i.kind)} *{restrict} {i.name}" for i in eins]
+                         + [f"{out_c} *{restrict} out", "size_t n"])
+    c_body = [f"const {prefix}_{setup_key(bk)} coefs = {prefix}_{name}_setup({sargs});",
+              "size_t i;",
+              "for (i = 0; i < n; ++i) {",
+              f"    out[i] = {prefix}_{name}_apply(coefs, "
+              f"{', '.join(f'{i.name}[i]' for i in eins)});", "}"]
+    r_params = ", ".join([f"{rn[i.name]}: {abi.rust(i.kind)}" for i in sins]
+                         + [f"{rn[i.name]}: &[{abi.rust(i.kind)}]" for i in eins]
+                         + [f"out: &mut [{out_r}]"])
+    checks = [f'assert_eq!({rn[i.name]}.len(), out.len(), "{name}_batch: {rn[i.name]} and '
+              f'out differ in length");' for i in eins]
+    zipped = "out.iter_mut()" + "".join(f".zip({rn[i.name]}.iter())" for i in eins)
+    pattern = "o"
+    for i in eins:
+        pattern = f"({pattern}, {rn[i.name]}_i)"
+    r_body = checks + [f"let coefs = {name}_setup({', '.join(rn[i.name] for i in sins)});",
+                       f"for {pattern} in {zipped} {{",
+                       f"    *o = {name}_apply(coefs, "
+                       f"{', '.join(f'*{rn[i.name]}_i' for i in eins)});", "}"]
+    py_body = [f"r = {name}_apply({name}_setup({sargs}), {', '.join(i.name for i in eins)})",
+               "if out is None:", "    return r",
+               "for dst, src in zip(out, r):", "    dst[...] = src", "return out"]
+    return {"doc_lines": [f"{name}_batch: {name} over arrays of "
+                          f"{', '.join(i.name for i in eins)}",
+                          f"setup once ({ops_text(bk.setup_ops)}), then "
+                          f"{ops_text(bk.apply_ops)} per element"],
+            "name": f"{name}_batch",
+            "c_name": f"{prefix}_{name}_batch", "rust_name": f"{name}_batch",
+            "py_name": f"{name}_batch", "c_out": "void", "rust_out": None,
+            "c_params": c_params, "rust_params": r_params,
+            "py_params": ", ".join([i.name for i in sins + eins] + ["out=None"]),
+            "c_body": c_body, "rust_body": r_body, "py_body": py_body, "c_math": False,
+            "rust_std": False, "glsl": False, "double_ok": False}
+
+
+def compute_shader(bk, abi: ABI, library: str) -> str:
+    """A #version 430 compute shader applying a batch kernel to an SSBO of elements.
+
+    Layout: binding 0 holds the elements' struct fields as consecutive floats (element i at
+    i * stride), binding 1 receives the outputs the same way; the uniform ``S`` holds the
+    setup struct (computed on the host with <k>_setup), ``n`` the element count."""
+    k, prefix = bk.kernel, abi.prefix
+    eins = [bk.setup_ctx.inputs[n] for n in bk.element]
+    lines = ["#version 430", library, "layout(local_size_x = 64) in;",
+             "layout(std430, binding = 0) readonly buffer PgaIn { float pga_in[]; };",
+             "layout(std430, binding = 1) writeonly buffer PgaOut { float pga_out[]; };",
+             f"uniform {prefix}_{setup_key(bk)} S;", "uniform uint n;", "void main()", "{",
+             "    uint i = gl_GlobalInvocationID.x;", "    if (i >= n) return;"]
+    stride = sum(len(i.fields) for i in eins)
+    col = 0
+    for i in eins:
+        lines.append(f"    {abi.glsl(i.kind, 'float')} {i.name};")
+        for f in i.fields:
+            lines.append(f"    {i.name}.{field_name(f)} = pga_in[i * {stride}u + {col}u];")
+            col += 1
+    lines.append(f"    {abi.glsl(kernel_out_key(k), 'float')} r = {prefix}_{bk.name}_apply(S, "
+                 f"{', '.join(i.name for i in eins)});")
+    width = len(k.out_fields)
+    for q, b in enumerate(k.out_fields):
+        lines.append(f"    pga_out[i * {width}u + {q}u] = r.{field_name(b.name)};")
+    lines.append("}")
+    return "\n".join(lines) + "\n"

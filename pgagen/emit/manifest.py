@@ -1,0 +1,149 @@
+"""Emit: the manifest writer (DESIGN.md §7) and KERNELS.md — algebra, kinds, the ABI, and per
+kernel its inputs, output, counts (general path and special ``paths``) and symbols.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from pgagen import __version__
+from pgagen.core.kinds import kind_blades, kind_names
+from pgagen.core.profiles import to_plane_mask
+from pgagen.emit.abi import ABI, camel, field_name, kernel_out_key
+from pgagen.emit.batch_rows import setup_key
+from pgagen.optimize.cost import format_ops
+from pgagen.optimize.kernel import Kernel
+
+
+def kernel_table(kernels: list[Kernel], prefix: str, dim: int, batches=()) -> str:
+    """Markdown table of the library's kernels with naive and optimized operation counts."""
+    lines = [f"# {prefix}: kernels of R({dim},0,1) and their operation counts", "",
+             "mul/add/neg/div/sqrt and other calls as counted by `pgagen count` "
+             "(DESIGN.md §6): the general path as executed (each `select` is one comparison "
+             "of a branch); special paths are listed below the table. naive = direct "
+             "expansion without rewriting or CSE.", "",
+             "| kernel | expression | inputs | assumptions | output | naive | optimized |",
+             "|---|---|---|---|---|---|---|"]
+    special = []
+    for k in kernels:
+        ins = ", ".join(f"{n}:{kd}" for n, kd in k.spec.inputs)
+        ass = ", ".join(f"{n}:{w}" for n, w in k.spec.assumptions) or "-"
+        expr = k.spec.expr.replace("|", "\\|")
+        lines.append(f"| `{k.spec.name}` | `{expr}` | {ins} | {ass} | "
+                     f"{k.out_kind or 'custom'} | {format_ops(k.naive_ops)} | "
+                     f"{format_ops(k.ops)} |")
+        special += [f"| `{k.spec.name}` | `{p['when']}` | {format_ops(p['ops'])} |"
+                    for p in k.program.paths()]
+    if special:
+        lines += ["", "Special paths (the branch taken when the comparison holds):", "",
+                  "| kernel | when | ops |", "|---|---|---|"] + special
+    if batches:
+        lines += ["", "Batch forms (setup once per versor, then per element):", "",
+                  "| kernel | setup | per element |", "|---|---|---|"]
+        for bk in batches:
+            lines.append(f"| `{bk.name}_batch` | {format_ops(bk.setup_ops)} | "
+                         f"{format_ops(bk.apply_ops)} |")
+    return "\n".join(lines) + "\n"
+
+
+def _symbols(k: Kernel, row: dict, abi: ABI, file_names: dict, langs) -> dict:
+    inputs = list(k.ctx.inputs.values())
+    out = kernel_out_key(k)
+    sym = {}
+    if "c" in langs:
+        sym["c"] = {"header": file_names["c"], "function": row["c_name"],
+                    "input_types": [abi.c(i.kind) for i in inputs],
+                    "output_type": row["c_out"], "scalar": abi.scalar}
+    if "rust" in langs:
+        sym["rust"] = {"file": file_names["rust"], "function": row["rust_name"],
+                       "input_types": [abi.rust(i.kind) for i in inputs],
+                       "output_type": row["rust_out"], "scalar": abi.rust("scalar")}
+    if "glsl" in langs:
+        sym["glsl"] = {"file": file_names["glsl"], "function": row["c_name"],
+                       "input_types": [abi.glsl(i.kind, "float") for i in inputs],
+                       "output_type": abi.glsl(out, "float"),
+                       "file_double": file_names["glsl_double"] if row["double_ok"]
+                       else None, "file_es": file_names["glsl_es"]}
+    if "python" in langs:
+        sym["python"] = {"module": Path(file_names["python"]).stem, "function": row["py_name"],
+                         "input_types": [abi.python(i.kind) for i in inputs],
+                         "output_type": abi.python(out)}
+    return sym
+
+
+def abi_entry(abi: ABI) -> dict:
+    """The manifest's description of the ABI (README "One ABI")."""
+    return {"scalar_kind": "scalar is a plain number: C/GLSL scalar type, Rust f32/f64, "
+                           "Python float or numpy array",
+            "struct_fields": "one field per blade of the kind, in the kind's blade order; "
+                             "field 's' is the scalar blade '1'",
+            "python": "a NamedTuple per type; fields are floats or numpy arrays (broadcast, "
+                      "dtype kept)",
+            "unit_point": "a unit point keeps its weight field: ignored on input, 1 on output",
+            "types": {t.key: {"fields": t.fields, "blades": t.blades, "aliases": t.aliases,
+                              "c": f"{abi.prefix}_{t.key}", "rust": camel(t.key),
+                              "glsl": f"{abi.prefix}_{t.key}", "python": camel(t.key)}
+                      for t in abi.types.values()},
+            "kind_types": dict(sorted(abi.kind_key.items())),
+            "conversions": [f"{abi.prefix}_{a.key}_to_{b.key}" for a, b in abi.conversions()]}
+
+
+def manifest(kernels, krows, alg, abi: ABI, file_names, langs, batches=()) -> dict:
+    """The manifest (DESIGN.md §7): algebra, kinds, ABI, and per kernel its inputs, output,
+    counts (general path and special ``paths``) and symbols per language."""
+    kinds = {k: [b.name for b in kind_blades(alg, k)] for k in kind_names(alg.d)}
+    for alias in ("motor", "flector"):
+        kinds[alias] = [b.name for b in kind_blades(alg, alias)]
+    kinds = dict(sorted(kinds.items()))
+    out = {"algebra": {"dim": alg.d, "signature": [alg.d, 0, 1], "profile": alg.profile,
+                       "basis": [b.name for b in alg.storage_order],
+                       "field_names": [field_name(b.name) for b in alg.storage_order]},
+           "generator": f"pgagen {__version__}", "prefix": abi.prefix, "scalar": abi.scalar,
+           "files": file_names, "kinds": kinds, "abi": abi_entry(abi), "kernels": []}
+    if alg.rules.kinds == "points":
+        # complement kinds (Lengyel): the verifier's sampler needs the degenerate vector,
+        # which blades are ideal (no e(d+1)) and the grade of motor generators
+        out["algebra"]["degenerate"] = alg.degenerate
+        out["algebra"]["ideal_blades"] = [b.name for b in alg.storage_order
+                                          if to_plane_mask(alg, b.mask) & 1]
+        out["algebra"]["motor_generator_grade"] = alg.n - 2
+    for k, row in zip(kernels, krows):
+        inputs = list(k.ctx.inputs.values())
+        ass: dict[str, list[str]] = {}
+        for n, w in k.spec.assumptions:
+            ass.setdefault(n, []).append(w)
+        out["kernels"].append({
+            "name": k.spec.name, "expr": k.spec.expr,
+            "inputs": [{"name": i.name, "kind": i.kind, "blades": i.blades,
+                        "fields": i.fields} for i in inputs],
+            "output": {"blades": [b.name for b in k.out_blades], "kind": k.out_kind,
+                       "fields": [b.name for b in k.out_fields]},
+            "assumptions": ass, "ops": k.ops, "paths": k.program.paths(),
+            "naive_ops": k.naive_ops, "double_ok": row["double_ok"],
+            "symbols": _symbols(k, row, abi, file_names, langs)})
+    if batches:
+        out["batch"] = [batch_entry(bk, abi, file_names, langs) for bk in batches]
+    return out
+
+
+def batch_entry(bk, abi: ABI, file_names: dict, langs) -> dict:
+    """Manifest entry of a batch kernel: which inputs are per element, the setup struct,
+    counts and the symbols (setup, apply and the array loop) per language."""
+    name, prefix = bk.name, abi.prefix
+    sym = {}
+    if "c" in langs:
+        sym["c"] = {"setup": f"{prefix}_{name}_setup", "apply": f"{prefix}_{name}_apply",
+                    "batch": f"{prefix}_{name}_batch",
+                    "setup_type": f"{prefix}_{setup_key(bk)}"}
+    if "rust" in langs:
+        sym["rust"] = {"setup": f"{name}_setup", "apply": f"{name}_apply",
+                       "batch": f"{name}_batch", "setup_type": camel(setup_key(bk))}
+    if "glsl" in langs:
+        sym["glsl"] = {"file": file_names["glsl_batch"][name], "setup_uniform": "S",
+                       "count_uniform": "n", "in_binding": 0, "out_binding": 1}
+    if "python" in langs:
+        sym["python"] = {"setup": f"{name}_setup", "apply": f"{name}_apply",
+                         "batch": f"{name}_batch"}
+    return {"name": name, "element_inputs": bk.element, "setup_inputs": bk.setup_inputs,
+            "setup_fields": bk.fields, "setup_ops": bk.setup_ops,
+            "per_element_ops": bk.apply_ops, "symbols": sym}
