@@ -159,21 +159,22 @@ def test_crate_tests_hold_reference_values_and_can_fail(crate):
     text = tests.read_text()
     block = re.search(r"fn rotor_from_line_angle_matches_reference\(\) \{(.*?)\n\}\n", text,
                       re.S).group(1)
-    first = block.split("    }")[0]
-    line = dict(re.findall(r"(e\d+): ([-0-9.e+]+)", re.search(r"lib::\w+ \{(.*?)\}", first)
-                           .group(1)))
-    # a plain f64 (the one ABI) or a one-field struct (before it)
-    phi = float(re.search(r"let a1(?:: f64)? = (?:lib::\w+ \{ s: )?([-0-9.e+]+)", first)
-                .group(1))
-    want = _reference("rotor_from_line_angle",
-                      {"L": {b: float(v) for b, v in line.items()}, "phi": {"1": phi}})
-    baked = {f: float(v) for f, v in
-             re.findall(r'check\("rotor_from_line_angle", "(\w+)", r\.\w+, ([-0-9.e+]+)', first)}
-    assert set(baked) == set(want)
-    for f in want:
-        assert math.isclose(baked[f], want[f], rel_tol=1e-11, abs_tol=1e-12), f
-    f0 = next(iter(baked))
-    pattern = re.compile(rf'(check\("rotor_from_line_angle", "{f0}", r\.\w+, )([-0-9.e+]+)')
+    num = r"(-?[0-9.]+(?:e[-+]?\d+)?)"
+    cases = block.split("\n    {\n")[1:]
+    assert cases
+    for case in cases:
+        line = dict(re.findall(rf"(e\d+):\s*{num}", re.search(r"lib::\w+\s*\{(.*?)\}", case,
+                                                             re.S).group(1)))
+        # a plain f64 (the one ABI) or a one-field struct (before it)
+        phi = float(re.search(rf"let a1(?:: f64)? = (?:lib::\w+ \{{ s: )?{num}", case).group(1))
+        want = _reference("rotor_from_line_angle",
+                          {"L": {b: float(v) for b, v in line.items()}, "phi": {"1": phi}})
+        baked = {f: float(v) for f, v in re.findall(
+            rf'check\(\s*"rotor_from_line_angle",\s*"(\w+)",\s*r\.\w+,\s*{num}', case)}
+        assert set(baked) == set(want)
+        for f in want:
+            assert math.isclose(baked[f], want[f], rel_tol=1e-11, abs_tol=1e-12), f
+    pattern = re.compile(rf'(check\(\s*"rotor_from_line_angle",\s*"\w+",\s*r\.\w+,\s*){num}')
     tests.write_text(pattern.sub(lambda m: m[1] + repr(float(m[2]) + 1e-3), text, count=1))
     try:
         r = subprocess.run(["cargo", "test", "--offline", "--quiet"], cwd=folder, env=env,

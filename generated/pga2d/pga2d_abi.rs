@@ -5,65 +5,83 @@
 fn direction_is_an_array_of_its_2_fields() {
     let size = core::mem::size_of::<f64>();
     assert_eq!(core::mem::size_of::<pga2d::Direction>(), 2 * size);
-    assert_eq!(core::mem::offset_of!(pga2d::Direction, e01), 0 * size);
-    assert_eq!(core::mem::offset_of!(pga2d::Direction, e20), 1 * size);
+    assert_eq!(core::mem::offset_of!(pga2d::Direction, e01), 0);
+    assert_eq!(core::mem::offset_of!(pga2d::Direction, e20), size);
     let zero = pga2d::Direction::default();
-    assert_eq!(zero, zero);
+    assert!([zero.e01, zero.e20].iter().all(|v| *v == 0.0));
 }
 
 #[test]
 fn flector_is_an_array_of_its_4_fields() {
     let size = core::mem::size_of::<f64>();
     assert_eq!(core::mem::size_of::<pga2d::Flector>(), 4 * size);
-    assert_eq!(core::mem::offset_of!(pga2d::Flector, e0), 0 * size);
-    assert_eq!(core::mem::offset_of!(pga2d::Flector, e1), 1 * size);
+    assert_eq!(core::mem::offset_of!(pga2d::Flector, e0), 0);
+    assert_eq!(core::mem::offset_of!(pga2d::Flector, e1), size);
     assert_eq!(core::mem::offset_of!(pga2d::Flector, e2), 2 * size);
     assert_eq!(core::mem::offset_of!(pga2d::Flector, e012), 3 * size);
     let zero = pga2d::Flector::default();
-    assert_eq!(zero, zero);
+    assert!([zero.e0, zero.e1, zero.e2, zero.e012]
+        .iter()
+        .all(|v| *v == 0.0));
 }
 
 #[test]
 fn line_is_an_array_of_its_3_fields() {
     let size = core::mem::size_of::<f64>();
     assert_eq!(core::mem::size_of::<pga2d::Line>(), 3 * size);
-    assert_eq!(core::mem::offset_of!(pga2d::Line, e0), 0 * size);
-    assert_eq!(core::mem::offset_of!(pga2d::Line, e1), 1 * size);
+    assert_eq!(core::mem::offset_of!(pga2d::Line, e0), 0);
+    assert_eq!(core::mem::offset_of!(pga2d::Line, e1), size);
     assert_eq!(core::mem::offset_of!(pga2d::Line, e2), 2 * size);
     let zero = pga2d::Line::default();
-    assert_eq!(zero, zero);
+    assert!([zero.e0, zero.e1, zero.e2].iter().all(|v| *v == 0.0));
 }
 
 #[test]
 fn motor_is_an_array_of_its_4_fields() {
     let size = core::mem::size_of::<f64>();
     assert_eq!(core::mem::size_of::<pga2d::Motor>(), 4 * size);
-    assert_eq!(core::mem::offset_of!(pga2d::Motor, s), 0 * size);
-    assert_eq!(core::mem::offset_of!(pga2d::Motor, e01), 1 * size);
+    assert_eq!(core::mem::offset_of!(pga2d::Motor, s), 0);
+    assert_eq!(core::mem::offset_of!(pga2d::Motor, e01), size);
     assert_eq!(core::mem::offset_of!(pga2d::Motor, e20), 2 * size);
     assert_eq!(core::mem::offset_of!(pga2d::Motor, e12), 3 * size);
     let zero = pga2d::Motor::default();
-    assert_eq!(zero, zero);
+    assert!([zero.s, zero.e01, zero.e20, zero.e12]
+        .iter()
+        .all(|v| *v == 0.0));
 }
 
 #[test]
 fn motor_on_unit_point_coefs_is_an_array_of_its_4_fields() {
     let size = core::mem::size_of::<f64>();
-    assert_eq!(core::mem::size_of::<pga2d::MotorOnUnitPointCoefs>(), 4 * size);
-    assert_eq!(core::mem::offset_of!(pga2d::MotorOnUnitPointCoefs, c0), 0 * size);
-    assert_eq!(core::mem::offset_of!(pga2d::MotorOnUnitPointCoefs, c1), 1 * size);
-    assert_eq!(core::mem::offset_of!(pga2d::MotorOnUnitPointCoefs, c2), 2 * size);
-    assert_eq!(core::mem::offset_of!(pga2d::MotorOnUnitPointCoefs, c3), 3 * size);
+    assert_eq!(
+        core::mem::size_of::<pga2d::MotorOnUnitPointCoefs>(),
+        4 * size
+    );
+    assert_eq!(core::mem::offset_of!(pga2d::MotorOnUnitPointCoefs, c0), 0);
+    assert_eq!(
+        core::mem::offset_of!(pga2d::MotorOnUnitPointCoefs, c1),
+        size
+    );
+    assert_eq!(
+        core::mem::offset_of!(pga2d::MotorOnUnitPointCoefs, c2),
+        2 * size
+    );
+    assert_eq!(
+        core::mem::offset_of!(pga2d::MotorOnUnitPointCoefs, c3),
+        3 * size
+    );
     let zero = pga2d::MotorOnUnitPointCoefs::default();
-    assert_eq!(zero, zero);
+    assert!([zero.c0, zero.c1, zero.c2, zero.c3]
+        .iter()
+        .all(|v| *v == 0.0));
 }
 
 #[test]
 fn multivector_is_an_array_of_its_8_fields() {
     let size = core::mem::size_of::<f64>();
     assert_eq!(core::mem::size_of::<pga2d::Multivector>(), 8 * size);
-    assert_eq!(core::mem::offset_of!(pga2d::Multivector, s), 0 * size);
-    assert_eq!(core::mem::offset_of!(pga2d::Multivector, e0), 1 * size);
+    assert_eq!(core::mem::offset_of!(pga2d::Multivector, s), 0);
+    assert_eq!(core::mem::offset_of!(pga2d::Multivector, e0), size);
     assert_eq!(core::mem::offset_of!(pga2d::Multivector, e1), 2 * size);
     assert_eq!(core::mem::offset_of!(pga2d::Multivector, e2), 3 * size);
     assert_eq!(core::mem::offset_of!(pga2d::Multivector, e01), 4 * size);
@@ -71,48 +89,52 @@ fn multivector_is_an_array_of_its_8_fields() {
     assert_eq!(core::mem::offset_of!(pga2d::Multivector, e12), 6 * size);
     assert_eq!(core::mem::offset_of!(pga2d::Multivector, e012), 7 * size);
     let zero = pga2d::Multivector::default();
-    assert_eq!(zero, zero);
+    assert!(
+        [zero.s, zero.e0, zero.e1, zero.e2, zero.e01, zero.e20, zero.e12, zero.e012]
+            .iter()
+            .all(|v| *v == 0.0)
+    );
 }
 
 #[test]
 fn point_is_an_array_of_its_3_fields() {
     let size = core::mem::size_of::<f64>();
     assert_eq!(core::mem::size_of::<pga2d::Point>(), 3 * size);
-    assert_eq!(core::mem::offset_of!(pga2d::Point, e01), 0 * size);
-    assert_eq!(core::mem::offset_of!(pga2d::Point, e20), 1 * size);
+    assert_eq!(core::mem::offset_of!(pga2d::Point, e01), 0);
+    assert_eq!(core::mem::offset_of!(pga2d::Point, e20), size);
     assert_eq!(core::mem::offset_of!(pga2d::Point, e12), 2 * size);
     let zero = pga2d::Point::default();
-    assert_eq!(zero, zero);
+    assert!([zero.e01, zero.e20, zero.e12].iter().all(|v| *v == 0.0));
 }
 
 #[test]
 fn pseudoscalar_is_an_array_of_its_1_fields() {
     let size = core::mem::size_of::<f64>();
-    assert_eq!(core::mem::size_of::<pga2d::Pseudoscalar>(), 1 * size);
-    assert_eq!(core::mem::offset_of!(pga2d::Pseudoscalar, e012), 0 * size);
+    assert_eq!(core::mem::size_of::<pga2d::Pseudoscalar>(), size);
+    assert_eq!(core::mem::offset_of!(pga2d::Pseudoscalar, e012), 0);
     let zero = pga2d::Pseudoscalar::default();
-    assert_eq!(zero, zero);
+    assert!([zero.e012].iter().all(|v| *v == 0.0));
 }
 
 #[test]
 fn rotor_is_an_array_of_its_2_fields() {
     let size = core::mem::size_of::<f64>();
     assert_eq!(core::mem::size_of::<pga2d::Rotor>(), 2 * size);
-    assert_eq!(core::mem::offset_of!(pga2d::Rotor, s), 0 * size);
-    assert_eq!(core::mem::offset_of!(pga2d::Rotor, e12), 1 * size);
+    assert_eq!(core::mem::offset_of!(pga2d::Rotor, s), 0);
+    assert_eq!(core::mem::offset_of!(pga2d::Rotor, e12), size);
     let zero = pga2d::Rotor::default();
-    assert_eq!(zero, zero);
+    assert!([zero.s, zero.e12].iter().all(|v| *v == 0.0));
 }
 
 #[test]
 fn translator_is_an_array_of_its_3_fields() {
     let size = core::mem::size_of::<f64>();
     assert_eq!(core::mem::size_of::<pga2d::Translator>(), 3 * size);
-    assert_eq!(core::mem::offset_of!(pga2d::Translator, s), 0 * size);
-    assert_eq!(core::mem::offset_of!(pga2d::Translator, e01), 1 * size);
+    assert_eq!(core::mem::offset_of!(pga2d::Translator, s), 0);
+    assert_eq!(core::mem::offset_of!(pga2d::Translator, e01), size);
     assert_eq!(core::mem::offset_of!(pga2d::Translator, e20), 2 * size);
     let zero = pga2d::Translator::default();
-    assert_eq!(zero, zero);
+    assert!([zero.s, zero.e01, zero.e20].iter().all(|v| *v == 0.0));
 }
 
 #[test]

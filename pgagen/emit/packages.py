@@ -85,17 +85,21 @@ use {prefix} as lib;
 
 fn check(kernel: &str, field: &str, got: {rtype}, want: f64, scale: f64) {{
     let tol = {atol} + {rtol} * scale;
-    let err = (f64::from(got) - want).abs();
-    assert!(err <= tol, "{{kernel}}.{{field}}: got {{got}}, want {{want}} (|err| {{err:e}} > {{tol:e}})");
+    let err = ({got} - want).abs();
+    assert!(
+        err <= tol,
+        "{{kernel}}.{{field}}: got {{got}}, want {{want}} (|err| {{err:e}} > {{tol:e}})"
+    );
 }}
 """
 
 
-def add_reference_tests(files: dict[str, str], cases: list,
-                        tolerances: tuple[float, float]) -> dict[str, str]:
+def add_reference_tests(files: dict[str, str], cases: list, tolerances: tuple[float, float],
+                        fmt=lambda text: text) -> dict[str, str]:
     """files (a library rendered with the ``rust`` package) plus the crate's reference test
     ``<prefix>_tests.rs`` of ``cases`` (:class:`pgagen.verify.cases.Case`), declared in
-    ``Cargo.toml`` and listed in the manifest's ``files.packages``."""
+    ``Cargo.toml`` and listed in the manifest's ``files.packages``; ``fmt`` (rustfmt) lays
+    out the crate's two test files."""
     manifest = json.loads(files["manifest.json"])
     prefix = manifest["prefix"]
     test_file = f"{prefix}_tests.rs"
@@ -103,13 +107,16 @@ def add_reference_tests(files: dict[str, str], cases: list,
         raise ValueError(f"package file {test_file} would replace a library file")
     rtol, atol = (_literal(t) for t in tolerances)
     rtype = "f32" if manifest.get("scalar") == "float" else "f64"
+    got = "f64::from(got)" if rtype == "f32" else "got"
     parts = [_TEST_HEAD.format(prefix=prefix, samples=CRATE_SAMPLES, atol=atol, rtol=rtol,
-                               rtype=rtype)]
+                               rtype=rtype, got=got)]
     for kernel, function, body in rust_tests(manifest, cases):
         parts.append(f"\n#[test]\nfn {kernel}_matches_reference() {{\n{body}}}\n")
     manifest["files"]["packages"] = sorted([*manifest["files"].get("packages", []), test_file])
     cargo = files["Cargo.toml"] + f'\n[[test]]\nname = "reference"\npath = "{test_file}"\n'
-    return {**files, "Cargo.toml": cargo, test_file: "".join(parts),
+    abi_file = f"{prefix}_abi.rs"
+    return {**files, "Cargo.toml": cargo, test_file: fmt("".join(parts)),
+            abi_file: fmt(files[abi_file]),
             "manifest.json": json.dumps(manifest, indent=1) + "\n"}
 
 

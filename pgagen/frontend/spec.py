@@ -199,11 +199,12 @@ def library_files(lib: dict, specs, command: str, progress=None, jobs: int | Non
     files = render_library(kernels, lib["name"], langs, lib.get("scalar", "double"),
                            command, batches, lib.get("packages", ()), lib.get("version"))
     if "rust" in lib.get("packages", ()):     # the crate's reference test; goes to build.py
+        from pgagen.emit.library import rustfmt
         from pgagen.emit.packages import CRATE_SAMPLES, CRATE_SEED, add_reference_tests
         from pgagen.verify.cases import reference_cases
 
         files = add_reference_tests(files, *reference_cases(
-            json.loads(files["manifest.json"]), CRATE_SAMPLES, CRATE_SEED))
+            json.loads(files["manifest.json"]), CRATE_SAMPLES, CRATE_SEED), fmt=rustfmt)
     return files, skipped
 
 
