@@ -323,3 +323,16 @@ def test_python_package_installs_with_pip_into_a_fresh_venv(tmp_path):
         assert got, out
         for f, v in got.items():
             assert math.isclose(v, want[f], rel_tol=1e-12, abs_tol=1e-12), (kernel, f, v)
+
+
+def test_crate_is_clippy_and_rustfmt_clean(crate):
+    """The whole crate, its two tests included: `cargo clippy --all-targets -D warnings`
+    and rustfmt --check."""
+    folder, env, _ = crate
+    if shutil.which("cargo-clippy") is None and shutil.which("clippy-driver") is None:
+        pytest.skip("clippy not installed")
+    _run(["cargo", "clippy", "--offline", "--all-targets", "--quiet", "--", "-D", "warnings"],
+         cwd=folder, env=env)
+    if shutil.which("rustfmt"):
+        _run(["rustfmt", "--check", "--edition", "2021", "pga3d_abi.rs", "pga3d_tests.rs"],
+             cwd=folder)
