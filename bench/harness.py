@@ -68,14 +68,15 @@ TARGETS = {"points_batch": (1.1, 2.2), "points_single": (1.5, 1.7),
 def library_sources(out: Path, langs=("c", "rust", "python")) -> dict:
     """Compile the bench kernels of generated/pga3d.toml once, write them per scalar type."""
     from pgagen.emit.library import render_library, write_atomically
-    from pgagen.frontend.spec import compile_all, load_spec
+    from pgagen.build import compile_all
+    from pgagen.frontend.spec import load_spec
     from pgagen.optimize.batch import compile_batch
 
-    lib, specs = load_spec(SPEC)
-    chosen = [(s, True) for s, _ in specs if s.name in KERNELS]
+    lib = load_spec(SPEC)
+    chosen = [(s, True) for s, _ in lib.kernels if s.name in KERNELS]
     kernels, _ = compile_all(chosen, jobs=1)
-    batches = [compile_batch(k.spec, lib["_batch"][k.spec.name], kernel=k)
-               for k in kernels if k.spec.name in lib.get("_batch", {})]
+    batches = [compile_batch(k.spec, lib.batch[k.spec.name], kernel=k)
+               for k in kernels if k.spec.name in lib.batch]
     written = {}
     for scalar, prefix in PREFIXES.items():
         files = render_library(kernels, prefix, list(langs), scalar, "bench", batches)

@@ -28,7 +28,7 @@ LIB = GENERATED / "pga3d"
 MANIFEST = json.loads((LIB / "manifest.json").read_text())
 KERNELS = {k["name"]: k for k in MANIFEST["kernels"]}
 FIELD = dict(zip(MANIFEST["algebra"]["basis"], MANIFEST["algebra"]["field_names"]))
-PACKAGE_FILES = {"rust": ["Cargo.toml", "pga3d_abi.rs", "pga3d_tests.rs"],
+PACKAGE_FILES = {"rust": ["Cargo.toml", "pga3d_abi_test.rs", "pga3d_tests.rs"],
                  "cmake": ["CMakeLists.txt"],
                  "python": ["pyproject.toml"]}
 
@@ -94,9 +94,9 @@ in = ["x:scalar", "y:scalar", "z:scalar"]
 
 
 @pytest.mark.parametrize("extra,langs,message", [
-    ('packages = ["rust", "npm"]', '["c", "rust"]', "unknown package 'npm'"),
+    ('packages = ["rust", "npm"]', '["c", "rust"]', "key 'packages': unknown value 'npm'"),
     ('packages = ["python"]', '["c", "rust"]', "package 'python' needs language 'python'"),
-    ('packages = "rust"', '["c", "rust"]', "packages must be a list"),
+    ('packages = "rust"', '["c", "rust"]', "'packages' must be a list"),
     ('packages = ["cmake"]\nversion = "1.x"', '["c"]', "version must be numbers"),
 ])
 def test_bad_package_keys_are_one_line_errors_and_write_nothing(tmp_path, capsys, extra,
@@ -112,10 +112,12 @@ def test_bad_package_keys_are_one_line_errors_and_write_nothing(tmp_path, capsys
 
 def test_packages_key_is_parsed():
     base = '[library]\nname = "x"\ndim = 3\n'
-    with pytest.raises(SpecError, match="packages must be a list"):
+    with pytest.raises(SpecError, match="'packages' must be a list"):
         parse_spec(base + 'packages = "rust"\n')
-    lib, _ = parse_spec(base + 'packages = ["rust", "cmake"]\nversion = "1.2.3"\n')
-    assert lib["packages"] == ["rust", "cmake"] and lib["version"] == "1.2.3"
+    with pytest.raises(SpecError, match="packages"):
+        parse_spec(base + 'packages = ["conda"]\n')
+    spec = parse_spec(base + 'packages = ["rust", "cmake"]\nversion = "1.2.3"\n')
+    assert spec.packages == ["rust", "cmake"] and spec.version == "1.2.3"
 
 
 def test_without_the_key_no_package_is_written(tmp_path):
@@ -124,7 +126,7 @@ def test_without_the_key_no_package_is_written(tmp_path):
     assert main(["build", str(spec), "--out", str(tmp_path / "out"), "--quiet"]) == 0
     names = {p.name for p in (tmp_path / "out").iterdir()}
     assert not names & {"Cargo.toml", "CMakeLists.txt", "pyproject.toml", "tiny_tests.rs",
-                        "tiny_abi.rs"}
+                        "tiny_abi_test.rs"}
     assert "packages" not in json.loads((tmp_path / "out" / "manifest.json").read_text())["files"]
 
 
@@ -145,10 +147,10 @@ def crate(tmp_path_factory):
 def test_crate_builds_and_its_abi_and_reference_tests_pass(crate):
     folder, _, out = crate
     counts = [int(n) for n in re.findall(r"test result: ok\. (\d+) passed", out)]
-    abi = len(re.findall(r"^#\[test\]", (folder / "pga3d_abi.rs").read_text(), re.M))
+    abi = len(re.findall(r"^#\[test\]", (folder / "pga3d_abi_test.rs").read_text(), re.M))
     # the ABI test, and one reference test per kernel (every kernel of pga3d)
     assert abi in counts and len(MANIFEST["kernels"]) in counts, out[-2000:]
-    assert "batch_checks_lengths" in (folder / "pga3d_abi.rs").read_text()
+    assert "batch_checks_lengths" in (folder / "pga3d_abi_test.rs").read_text()
 
 
 def test_crate_tests_hold_reference_values_and_can_fail(crate):
@@ -334,5 +336,5 @@ def test_crate_is_clippy_and_rustfmt_clean(crate):
     _run(["cargo", "clippy", "--offline", "--all-targets", "--quiet", "--", "-D", "warnings"],
          cwd=folder, env=env)
     if shutil.which("rustfmt"):
-        _run(["rustfmt", "--check", "--edition", "2021", "pga3d_abi.rs", "pga3d_tests.rs"],
+        _run(["rustfmt", "--check", "--edition", "2021", "pga3d_abi_test.rs", "pga3d_tests.rs"],
              cwd=folder)

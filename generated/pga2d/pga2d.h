@@ -56,6 +56,12 @@ typedef struct pga2d_motor {
 } pga2d_motor;
 typedef pga2d_motor pga2d_even;
 
+/* motor_on_direction_coefs: c0, c1 */
+typedef struct pga2d_motor_on_direction_coefs {
+    double c0;
+    double c1;
+} pga2d_motor_on_direction_coefs;
+
 /* motor_on_unit_point_coefs: c0, c1, c2, c3 */
 typedef struct pga2d_motor_on_unit_point_coefs {
     double c0;
@@ -201,6 +207,17 @@ static inline pga2d_multivector pga2d_motor_to_multivector(const pga2d_motor a)
     r.e20 = a.e20;
     r.e12 = a.e12;
     r.e012 = 0.0;
+    return r;
+}
+
+/* pga2d_motor_on_direction_coefs -> pga2d_motor_on_unit_point_coefs: the same coefficients, the other blades zero (0 ops) */
+static inline pga2d_motor_on_unit_point_coefs pga2d_motor_on_direction_coefs_to_motor_on_unit_point_coefs(const pga2d_motor_on_direction_coefs a)
+{
+    pga2d_motor_on_unit_point_coefs r;
+    r.c0 = a.c0;
+    r.c1 = a.c1;
+    r.c2 = 0.0;
+    r.c3 = 0.0;
     return r;
 }
 
@@ -3041,6 +3058,84 @@ static inline pga2d_point pga2d_motor_on_unit_point_apply(pga2d_motor_on_unit_po
     return r;
 }
 
+/* motor_on_line_setup = setup of V >> X  [assuming V:normalized]
+ * strategy: reduced modulo the normalization ideal, shared subexpressions
+ * ops: 10 mul, 3 add
+ */
+static inline pga2d_motor_on_unit_point_coefs pga2d_motor_on_line_setup(pga2d_motor V)
+{
+    pga2d_motor_on_unit_point_coefs r;
+    r.c0 = 2.0 * (V.s * V.e01 + V.e20 * V.e12);
+    r.c1 = 2.0 * (V.e01 * V.e12 - V.s * V.e20);
+    r.c2 = V.s * V.s - V.e12 * V.e12;
+    r.c3 = 2.0 * (V.s * V.e12);
+    return r;
+}
+
+/* motor_on_line_apply = per-element part of V >> X  [assuming V:normalized]
+ * strategy: reduced modulo the normalization ideal, shared subexpressions
+ * ops: 6 mul, 4 add
+ */
+static inline pga2d_line pga2d_motor_on_line_apply(pga2d_motor_on_unit_point_coefs S, pga2d_line X)
+{
+    pga2d_line r;
+    r.e0 = X.e0 + X.e1 * S.c0 + X.e2 * S.c1;
+    r.e1 = X.e1 * S.c2 + X.e2 * S.c3;
+    r.e2 = X.e2 * S.c2 - X.e1 * S.c3;
+    return r;
+}
+
+/* motor_on_point_setup = setup of V >> X  [assuming V:normalized]
+ * strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
+ * ops: 10 mul, 3 add, 1 neg
+ */
+static inline pga2d_motor_on_unit_point_coefs pga2d_motor_on_point_setup(pga2d_motor V)
+{
+    pga2d_motor_on_unit_point_coefs r;
+    r.c0 = V.s * V.s - V.e12 * V.e12;
+    r.c1 = -(2.0 * (V.s * V.e12));
+    r.c2 = 2.0 * (V.s * V.e20 + V.e01 * V.e12);
+    r.c3 = 2.0 * (V.e20 * V.e12 - V.s * V.e01);
+    return r;
+}
+
+/* motor_on_point_apply = per-element part of V >> X  [assuming V:normalized]
+ * strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
+ * ops: 6 mul, 4 add
+ */
+static inline pga2d_point pga2d_motor_on_point_apply(pga2d_motor_on_unit_point_coefs S, pga2d_point X)
+{
+    pga2d_point r;
+    r.e01 = X.e01 * S.c0 + X.e20 * S.c1 + X.e12 * S.c2;
+    r.e20 = X.e20 * S.c0 + X.e12 * S.c3 - X.e01 * S.c1;
+    r.e12 = X.e12;
+    return r;
+}
+
+/* motor_on_direction_setup = setup of V >> X  [assuming V:normalized]
+ * strategy: reduced modulo the normalization ideal, shared subexpressions
+ * ops: 4 mul, 1 add, 1 neg
+ */
+static inline pga2d_motor_on_direction_coefs pga2d_motor_on_direction_setup(pga2d_motor V)
+{
+    pga2d_motor_on_direction_coefs r;
+    r.c0 = V.s * V.s - V.e12 * V.e12;
+    r.c1 = -(2.0 * (V.s * V.e12));
+    return r;
+}
+
+/* motor_on_direction_apply = per-element part of V >> X  [assuming V:normalized]
+ * strategy: reduced modulo the normalization ideal, shared subexpressions
+ * ops: 4 mul, 2 add
+ */
+static inline pga2d_direction pga2d_motor_on_direction_apply(pga2d_motor_on_direction_coefs S, pga2d_direction X)
+{
+    pga2d_direction r;
+    r.e01 = X.e01 * S.c0 + X.e20 * S.c1;
+    r.e20 = X.e20 * S.c0 - X.e01 * S.c1;
+    return r;
+}
+
 /* motor_on_unit_point_batch: motor_on_unit_point over arrays of P
  * setup once (10 mul, 3 add, 1 neg), then 4 mul, 4 add per element
  */
@@ -3050,6 +3145,42 @@ static inline void pga2d_motor_on_unit_point_batch(pga2d_motor M, const pga2d_po
     size_t i;
     for (i = 0; i < n; ++i) {
         out[i] = pga2d_motor_on_unit_point_apply(coefs, P[i]);
+    }
+}
+
+/* motor_on_line_batch: motor_on_line over arrays of X
+ * setup once (10 mul, 3 add), then 6 mul, 4 add per element
+ */
+static inline void pga2d_motor_on_line_batch(pga2d_motor V, const pga2d_line *PGA2D_RESTRICT X, pga2d_line *PGA2D_RESTRICT out, size_t n)
+{
+    const pga2d_motor_on_line_coefs coefs = pga2d_motor_on_line_setup(V);
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        out[i] = pga2d_motor_on_line_apply(coefs, X[i]);
+    }
+}
+
+/* motor_on_point_batch: motor_on_point over arrays of X
+ * setup once (10 mul, 3 add, 1 neg), then 6 mul, 4 add per element
+ */
+static inline void pga2d_motor_on_point_batch(pga2d_motor V, const pga2d_point *PGA2D_RESTRICT X, pga2d_point *PGA2D_RESTRICT out, size_t n)
+{
+    const pga2d_motor_on_point_coefs coefs = pga2d_motor_on_point_setup(V);
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        out[i] = pga2d_motor_on_point_apply(coefs, X[i]);
+    }
+}
+
+/* motor_on_direction_batch: motor_on_direction over arrays of X
+ * setup once (4 mul, 1 add, 1 neg), then 4 mul, 2 add per element
+ */
+static inline void pga2d_motor_on_direction_batch(pga2d_motor V, const pga2d_direction *PGA2D_RESTRICT X, pga2d_direction *PGA2D_RESTRICT out, size_t n)
+{
+    const pga2d_motor_on_direction_coefs coefs = pga2d_motor_on_direction_setup(V);
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        out[i] = pga2d_motor_on_direction_apply(coefs, X[i]);
     }
 }
 

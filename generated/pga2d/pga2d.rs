@@ -59,6 +59,14 @@ pub struct Motor {
 /// Even: the same blades as [`Motor`]
 pub type Even = Motor;
 
+/// motor_on_direction_coefs: c0, c1
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MotorOnDirectionCoefs {
+    pub c0: f64,
+    pub c1: f64,
+}
+
 /// motor_on_unit_point_coefs: c0, c1, c2, c3
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -233,6 +241,19 @@ impl From<Motor> for Multivector {
             e20: a.e20,
             e12: a.e12,
             e012: 0.0,
+        }
+    }
+}
+
+impl From<MotorOnDirectionCoefs> for MotorOnUnitPointCoefs {
+    /// The same coefficients, the other blades zero (0 ops).
+    #[inline]
+    fn from(a: MotorOnDirectionCoefs) -> Self {
+        Self {
+            c0: a.c0,
+            c1: a.c1,
+            c2: 0.0,
+            c3: 0.0,
         }
     }
 }
@@ -5008,6 +5029,84 @@ pub fn motor_on_unit_point_apply(s: MotorOnUnitPointCoefs, p: Point) -> Point {
     }
 }
 
+/// motor_on_line_setup = setup of V >> X  [assuming V:normalized]
+/// strategy: reduced modulo the normalization ideal, shared subexpressions
+/// ops: 10 mul, 3 add
+#[inline]
+#[must_use]
+pub fn motor_on_line_setup(v: Motor) -> MotorOnUnitPointCoefs {
+    MotorOnUnitPointCoefs {
+        c0: 2.0_f64 * (v.s * v.e01 + v.e20 * v.e12),
+        c1: 2.0_f64 * (v.e01 * v.e12 - v.s * v.e20),
+        c2: v.s * v.s - v.e12 * v.e12,
+        c3: 2.0_f64 * (v.s * v.e12),
+    }
+}
+
+/// motor_on_line_apply = per-element part of V >> X  [assuming V:normalized]
+/// strategy: reduced modulo the normalization ideal, shared subexpressions
+/// ops: 6 mul, 4 add
+#[inline]
+#[must_use]
+pub fn motor_on_line_apply(s: MotorOnUnitPointCoefs, x: Line) -> Line {
+    Line {
+        e0: x.e0 + x.e1 * s.c0 + x.e2 * s.c1,
+        e1: x.e1 * s.c2 + x.e2 * s.c3,
+        e2: x.e2 * s.c2 - x.e1 * s.c3,
+    }
+}
+
+/// motor_on_point_setup = setup of V >> X  [assuming V:normalized]
+/// strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
+/// ops: 10 mul, 3 add, 1 neg
+#[inline]
+#[must_use]
+pub fn motor_on_point_setup(v: Motor) -> MotorOnUnitPointCoefs {
+    MotorOnUnitPointCoefs {
+        c0: v.s * v.s - v.e12 * v.e12,
+        c1: -(2.0_f64 * (v.s * v.e12)),
+        c2: 2.0_f64 * (v.s * v.e20 + v.e01 * v.e12),
+        c3: 2.0_f64 * (v.e20 * v.e12 - v.s * v.e01),
+    }
+}
+
+/// motor_on_point_apply = per-element part of V >> X  [assuming V:normalized]
+/// strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
+/// ops: 6 mul, 4 add
+#[inline]
+#[must_use]
+pub fn motor_on_point_apply(s: MotorOnUnitPointCoefs, x: Point) -> Point {
+    Point {
+        e01: x.e01 * s.c0 + x.e20 * s.c1 + x.e12 * s.c2,
+        e20: x.e20 * s.c0 + x.e12 * s.c3 - x.e01 * s.c1,
+        e12: x.e12,
+    }
+}
+
+/// motor_on_direction_setup = setup of V >> X  [assuming V:normalized]
+/// strategy: reduced modulo the normalization ideal, shared subexpressions
+/// ops: 4 mul, 1 add, 1 neg
+#[inline]
+#[must_use]
+pub fn motor_on_direction_setup(v: Motor) -> MotorOnDirectionCoefs {
+    MotorOnDirectionCoefs {
+        c0: v.s * v.s - v.e12 * v.e12,
+        c1: -(2.0_f64 * (v.s * v.e12)),
+    }
+}
+
+/// motor_on_direction_apply = per-element part of V >> X  [assuming V:normalized]
+/// strategy: reduced modulo the normalization ideal, shared subexpressions
+/// ops: 4 mul, 2 add
+#[inline]
+#[must_use]
+pub fn motor_on_direction_apply(s: MotorOnDirectionCoefs, x: Direction) -> Direction {
+    Direction {
+        e01: x.e01 * s.c0 + x.e20 * s.c1,
+        e20: x.e20 * s.c0 - x.e01 * s.c1,
+    }
+}
+
 /// motor_on_unit_point_batch: motor_on_unit_point over arrays of P
 /// setup once (10 mul, 3 add, 1 neg), then 4 mul, 4 add per element
 #[inline]
@@ -5020,5 +5119,1149 @@ pub fn motor_on_unit_point_batch(m: Motor, p: &[Point], out: &mut [Point]) {
     let coefs = motor_on_unit_point_setup(m);
     for (o, p_i) in out.iter_mut().zip(p.iter()) {
         *o = motor_on_unit_point_apply(coefs, *p_i);
+    }
+}
+
+/// motor_on_line_batch: motor_on_line over arrays of X
+/// setup once (10 mul, 3 add), then 6 mul, 4 add per element
+#[inline]
+pub fn motor_on_line_batch(v: Motor, x: &[Line], out: &mut [Line]) {
+    assert_eq!(
+        x.len(),
+        out.len(),
+        "motor_on_line_batch: x and out differ in length"
+    );
+    let coefs = motor_on_line_setup(v);
+    for (o, x_i) in out.iter_mut().zip(x.iter()) {
+        *o = motor_on_line_apply(coefs, *x_i);
+    }
+}
+
+/// motor_on_point_batch: motor_on_point over arrays of X
+/// setup once (10 mul, 3 add, 1 neg), then 6 mul, 4 add per element
+#[inline]
+pub fn motor_on_point_batch(v: Motor, x: &[Point], out: &mut [Point]) {
+    assert_eq!(
+        x.len(),
+        out.len(),
+        "motor_on_point_batch: x and out differ in length"
+    );
+    let coefs = motor_on_point_setup(v);
+    for (o, x_i) in out.iter_mut().zip(x.iter()) {
+        *o = motor_on_point_apply(coefs, *x_i);
+    }
+}
+
+/// motor_on_direction_batch: motor_on_direction over arrays of X
+/// setup once (4 mul, 1 add, 1 neg), then 4 mul, 2 add per element
+#[inline]
+pub fn motor_on_direction_batch(v: Motor, x: &[Direction], out: &mut [Direction]) {
+    assert_eq!(
+        x.len(),
+        out.len(),
+        "motor_on_direction_batch: x and out differ in length"
+    );
+    let coefs = motor_on_direction_setup(v);
+    for (o, x_i) in out.iter_mut().zip(x.iter()) {
+        *o = motor_on_direction_apply(coefs, *x_i);
+    }
+}
+/// motor_on_unit_point_soa: M >> P over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/6;
+/// not stored: e12 = 1.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn motor_on_unit_point_soa(
+    m_s: &[f64],
+    m_e01: &[f64],
+    m_e20: &[f64],
+    m_e12: &[f64],
+    p_e01: &[f64],
+    p_e20: &[f64],
+    r_e01: &mut [f64],
+    r_e20: &mut [f64],
+) {
+    let n = r_e01.len();
+    let m_s = &m_s[..n];
+    let m_e01 = &m_e01[..n];
+    let m_e20 = &m_e20[..n];
+    let m_e12 = &m_e12[..n];
+    let p_e01 = &p_e01[..n];
+    let p_e20 = &p_e20[..n];
+    let r_e20 = &mut r_e20[..n];
+    for i in usize::MIN..n {
+        let m_ = Motor {
+            s: m_s[i],
+            e01: m_e01[i],
+            e20: m_e20[i],
+            e12: m_e12[i],
+        };
+        let p_ = Point {
+            e01: p_e01[i],
+            e20: p_e20[i],
+            e12: 1.0_f64,
+        };
+        let r = motor_on_unit_point(m_, p_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+    }
+}
+/// motor_on_unit_point_batch_soa: M >> P over arrays of fields, M on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 4/4;
+/// not stored: e12 = 1.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn motor_on_unit_point_batch_soa(
+    m: Motor,
+    p_e01: &[f64],
+    p_e20: &[f64],
+    r_e01: &mut [f64],
+    r_e20: &mut [f64],
+) {
+    let n = r_e01.len();
+    let p_e01 = &p_e01[..n];
+    let p_e20 = &p_e20[..n];
+    let r_e20 = &mut r_e20[..n];
+    let coefs = motor_on_unit_point_setup(m);
+    for i in usize::MIN..n {
+        let p_ = Point {
+            e01: p_e01[i],
+            e20: p_e20[i],
+            e12: 1.0_f64,
+        };
+        let r = motor_on_unit_point_apply(coefs, p_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+    }
+}
+/// gp_rotor_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 4/2.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn gp_rotor_rotor_soa(
+    a_s: &[f64],
+    a_e12: &[f64],
+    b_s: &[f64],
+    b_e12: &[f64],
+    r_s: &mut [f64],
+    r_e12: &mut [f64],
+) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e12 = &a_e12[..n];
+    let b_s = &b_s[..n];
+    let b_e12 = &b_e12[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let a_ = Rotor {
+            s: a_s[i],
+            e12: a_e12[i],
+        };
+        let b_ = Rotor {
+            s: b_s[i],
+            e12: b_e12[i],
+        };
+        let r = gp_rotor_rotor(a_, b_);
+        r_s[i] = r.s;
+        r_e12[i] = r.e12;
+    }
+}
+/// gp_rotor_translator_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 6/2.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn gp_rotor_translator_soa(
+    a_s: &[f64],
+    a_e12: &[f64],
+    b_s: &[f64],
+    b_e01: &[f64],
+    b_e20: &[f64],
+    r_s: &mut [f64],
+    r_e01: &mut [f64],
+    r_e20: &mut [f64],
+    r_e12: &mut [f64],
+) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e12 = &a_e12[..n];
+    let b_s = &b_s[..n];
+    let b_e01 = &b_e01[..n];
+    let b_e20 = &b_e20[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let a_ = Rotor {
+            s: a_s[i],
+            e12: a_e12[i],
+        };
+        let b_ = Translator {
+            s: b_s[i],
+            e01: b_e01[i],
+            e20: b_e20[i],
+        };
+        let r = gp_rotor_translator(a_, b_);
+        r_s[i] = r.s;
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// gp_rotor_motor_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn gp_rotor_motor_soa(
+    a_s: &[f64],
+    a_e12: &[f64],
+    b_s: &[f64],
+    b_e01: &[f64],
+    b_e20: &[f64],
+    b_e12: &[f64],
+    r_s: &mut [f64],
+    r_e01: &mut [f64],
+    r_e20: &mut [f64],
+    r_e12: &mut [f64],
+) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e12 = &a_e12[..n];
+    let b_s = &b_s[..n];
+    let b_e01 = &b_e01[..n];
+    let b_e20 = &b_e20[..n];
+    let b_e12 = &b_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let a_ = Rotor {
+            s: a_s[i],
+            e12: a_e12[i],
+        };
+        let b_ = Motor {
+            s: b_s[i],
+            e01: b_e01[i],
+            e20: b_e20[i],
+            e12: b_e12[i],
+        };
+        let r = gp_rotor_motor(a_, b_);
+        r_s[i] = r.s;
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// gp_translator_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 6/2.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn gp_translator_rotor_soa(
+    a_s: &[f64],
+    a_e01: &[f64],
+    a_e20: &[f64],
+    b_s: &[f64],
+    b_e12: &[f64],
+    r_s: &mut [f64],
+    r_e01: &mut [f64],
+    r_e20: &mut [f64],
+    r_e12: &mut [f64],
+) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e01 = &a_e01[..n];
+    let a_e20 = &a_e20[..n];
+    let b_s = &b_s[..n];
+    let b_e12 = &b_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let a_ = Translator {
+            s: a_s[i],
+            e01: a_e01[i],
+            e20: a_e20[i],
+        };
+        let b_ = Rotor {
+            s: b_s[i],
+            e12: b_e12[i],
+        };
+        let r = gp_translator_rotor(a_, b_);
+        r_s[i] = r.s;
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// gp_translator_translator_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 5/2.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn gp_translator_translator_soa(
+    a_s: &[f64],
+    a_e01: &[f64],
+    a_e20: &[f64],
+    b_s: &[f64],
+    b_e01: &[f64],
+    b_e20: &[f64],
+    r_s: &mut [f64],
+    r_e01: &mut [f64],
+    r_e20: &mut [f64],
+) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e01 = &a_e01[..n];
+    let a_e20 = &a_e20[..n];
+    let b_s = &b_s[..n];
+    let b_e01 = &b_e01[..n];
+    let b_e20 = &b_e20[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e20 = &mut r_e20[..n];
+    for i in usize::MIN..n {
+        let a_ = Translator {
+            s: a_s[i],
+            e01: a_e01[i],
+            e20: a_e20[i],
+        };
+        let b_ = Translator {
+            s: b_s[i],
+            e01: b_e01[i],
+            e20: b_e20[i],
+        };
+        let r = gp_translator_translator(a_, b_);
+        r_s[i] = r.s;
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+    }
+}
+/// gp_translator_motor_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn gp_translator_motor_soa(
+    a_s: &[f64],
+    a_e01: &[f64],
+    a_e20: &[f64],
+    b_s: &[f64],
+    b_e01: &[f64],
+    b_e20: &[f64],
+    b_e12: &[f64],
+    r_s: &mut [f64],
+    r_e01: &mut [f64],
+    r_e20: &mut [f64],
+    r_e12: &mut [f64],
+) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e01 = &a_e01[..n];
+    let a_e20 = &a_e20[..n];
+    let b_s = &b_s[..n];
+    let b_e01 = &b_e01[..n];
+    let b_e20 = &b_e20[..n];
+    let b_e12 = &b_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let a_ = Translator {
+            s: a_s[i],
+            e01: a_e01[i],
+            e20: a_e20[i],
+        };
+        let b_ = Motor {
+            s: b_s[i],
+            e01: b_e01[i],
+            e20: b_e20[i],
+            e12: b_e12[i],
+        };
+        let r = gp_translator_motor(a_, b_);
+        r_s[i] = r.s;
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// gp_motor_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn gp_motor_rotor_soa(
+    a_s: &[f64],
+    a_e01: &[f64],
+    a_e20: &[f64],
+    a_e12: &[f64],
+    b_s: &[f64],
+    b_e12: &[f64],
+    r_s: &mut [f64],
+    r_e01: &mut [f64],
+    r_e20: &mut [f64],
+    r_e12: &mut [f64],
+) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e01 = &a_e01[..n];
+    let a_e20 = &a_e20[..n];
+    let a_e12 = &a_e12[..n];
+    let b_s = &b_s[..n];
+    let b_e12 = &b_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let a_ = Motor {
+            s: a_s[i],
+            e01: a_e01[i],
+            e20: a_e20[i],
+            e12: a_e12[i],
+        };
+        let b_ = Rotor {
+            s: b_s[i],
+            e12: b_e12[i],
+        };
+        let r = gp_motor_rotor(a_, b_);
+        r_s[i] = r.s;
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// gp_motor_translator_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn gp_motor_translator_soa(
+    a_s: &[f64],
+    a_e01: &[f64],
+    a_e20: &[f64],
+    a_e12: &[f64],
+    b_s: &[f64],
+    b_e01: &[f64],
+    b_e20: &[f64],
+    r_s: &mut [f64],
+    r_e01: &mut [f64],
+    r_e20: &mut [f64],
+    r_e12: &mut [f64],
+) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e01 = &a_e01[..n];
+    let a_e20 = &a_e20[..n];
+    let a_e12 = &a_e12[..n];
+    let b_s = &b_s[..n];
+    let b_e01 = &b_e01[..n];
+    let b_e20 = &b_e20[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let a_ = Motor {
+            s: a_s[i],
+            e01: a_e01[i],
+            e20: a_e20[i],
+            e12: a_e12[i],
+        };
+        let b_ = Translator {
+            s: b_s[i],
+            e01: b_e01[i],
+            e20: b_e20[i],
+        };
+        let r = gp_motor_translator(a_, b_);
+        r_s[i] = r.s;
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// gp_motor_motor_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 12/8.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn gp_motor_motor_soa(
+    a_s: &[f64],
+    a_e01: &[f64],
+    a_e20: &[f64],
+    a_e12: &[f64],
+    b_s: &[f64],
+    b_e01: &[f64],
+    b_e20: &[f64],
+    b_e12: &[f64],
+    r_s: &mut [f64],
+    r_e01: &mut [f64],
+    r_e20: &mut [f64],
+    r_e12: &mut [f64],
+) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e01 = &a_e01[..n];
+    let a_e20 = &a_e20[..n];
+    let a_e12 = &a_e12[..n];
+    let b_s = &b_s[..n];
+    let b_e01 = &b_e01[..n];
+    let b_e20 = &b_e20[..n];
+    let b_e12 = &b_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let a_ = Motor {
+            s: a_s[i],
+            e01: a_e01[i],
+            e20: a_e20[i],
+            e12: a_e12[i],
+        };
+        let b_ = Motor {
+            s: b_s[i],
+            e01: b_e01[i],
+            e20: b_e20[i],
+            e12: b_e12[i],
+        };
+        let r = gp_motor_motor(a_, b_);
+        r_s[i] = r.s;
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// motor_on_line_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 11/6.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn motor_on_line_soa(
+    v_s: &[f64],
+    v_e01: &[f64],
+    v_e20: &[f64],
+    v_e12: &[f64],
+    x_e0: &[f64],
+    x_e1: &[f64],
+    x_e2: &[f64],
+    r_e0: &mut [f64],
+    r_e1: &mut [f64],
+    r_e2: &mut [f64],
+) {
+    let n = r_e0.len();
+    let v_s = &v_s[..n];
+    let v_e01 = &v_e01[..n];
+    let v_e20 = &v_e20[..n];
+    let v_e12 = &v_e12[..n];
+    let x_e0 = &x_e0[..n];
+    let x_e1 = &x_e1[..n];
+    let x_e2 = &x_e2[..n];
+    let r_e1 = &mut r_e1[..n];
+    let r_e2 = &mut r_e2[..n];
+    for i in usize::MIN..n {
+        let v_ = Motor {
+            s: v_s[i],
+            e01: v_e01[i],
+            e20: v_e20[i],
+            e12: v_e12[i],
+        };
+        let x_ = Line {
+            e0: x_e0[i],
+            e1: x_e1[i],
+            e2: x_e2[i],
+        };
+        let r = motor_on_line(v_, x_);
+        r_e0[i] = r.e0;
+        r_e1[i] = r.e1;
+        r_e2[i] = r.e2;
+    }
+}
+/// motor_on_line_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 6/4.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn motor_on_line_batch_soa(
+    v: Motor,
+    x_e0: &[f64],
+    x_e1: &[f64],
+    x_e2: &[f64],
+    r_e0: &mut [f64],
+    r_e1: &mut [f64],
+    r_e2: &mut [f64],
+) {
+    let n = r_e0.len();
+    let x_e0 = &x_e0[..n];
+    let x_e1 = &x_e1[..n];
+    let x_e2 = &x_e2[..n];
+    let r_e1 = &mut r_e1[..n];
+    let r_e2 = &mut r_e2[..n];
+    let coefs = motor_on_line_setup(v);
+    for i in usize::MIN..n {
+        let x_ = Line {
+            e0: x_e0[i],
+            e1: x_e1[i],
+            e2: x_e2[i],
+        };
+        let r = motor_on_line_apply(coefs, x_);
+        r_e0[i] = r.e0;
+        r_e1[i] = r.e1;
+        r_e2[i] = r.e2;
+    }
+}
+/// motor_on_point_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 10/6.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn motor_on_point_soa(
+    v_s: &[f64],
+    v_e01: &[f64],
+    v_e20: &[f64],
+    v_e12: &[f64],
+    x_e01: &[f64],
+    x_e20: &[f64],
+    x_e12: &[f64],
+    r_e01: &mut [f64],
+    r_e20: &mut [f64],
+    r_e12: &mut [f64],
+) {
+    let n = r_e01.len();
+    let v_s = &v_s[..n];
+    let v_e01 = &v_e01[..n];
+    let v_e20 = &v_e20[..n];
+    let v_e12 = &v_e12[..n];
+    let x_e01 = &x_e01[..n];
+    let x_e20 = &x_e20[..n];
+    let x_e12 = &x_e12[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let v_ = Motor {
+            s: v_s[i],
+            e01: v_e01[i],
+            e20: v_e20[i],
+            e12: v_e12[i],
+        };
+        let x_ = Point {
+            e01: x_e01[i],
+            e20: x_e20[i],
+            e12: x_e12[i],
+        };
+        let r = motor_on_point(v_, x_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// motor_on_point_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 6/4.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn motor_on_point_batch_soa(
+    v: Motor,
+    x_e01: &[f64],
+    x_e20: &[f64],
+    x_e12: &[f64],
+    r_e01: &mut [f64],
+    r_e20: &mut [f64],
+    r_e12: &mut [f64],
+) {
+    let n = r_e01.len();
+    let x_e01 = &x_e01[..n];
+    let x_e20 = &x_e20[..n];
+    let x_e12 = &x_e12[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    let coefs = motor_on_point_setup(v);
+    for i in usize::MIN..n {
+        let x_ = Point {
+            e01: x_e01[i],
+            e20: x_e20[i],
+            e12: x_e12[i],
+        };
+        let r = motor_on_point_apply(coefs, x_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// motor_on_direction_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn motor_on_direction_soa(
+    v_s: &[f64],
+    v_e01: &[f64],
+    v_e20: &[f64],
+    v_e12: &[f64],
+    x_e01: &[f64],
+    x_e20: &[f64],
+    r_e01: &mut [f64],
+    r_e20: &mut [f64],
+) {
+    let n = r_e01.len();
+    let v_s = &v_s[..n];
+    let v_e01 = &v_e01[..n];
+    let v_e20 = &v_e20[..n];
+    let v_e12 = &v_e12[..n];
+    let x_e01 = &x_e01[..n];
+    let x_e20 = &x_e20[..n];
+    let r_e20 = &mut r_e20[..n];
+    for i in usize::MIN..n {
+        let v_ = Motor {
+            s: v_s[i],
+            e01: v_e01[i],
+            e20: v_e20[i],
+            e12: v_e12[i],
+        };
+        let x_ = Direction {
+            e01: x_e01[i],
+            e20: x_e20[i],
+        };
+        let r = motor_on_direction(v_, x_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+    }
+}
+/// motor_on_direction_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 4/2.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn motor_on_direction_batch_soa(
+    v: Motor,
+    x_e01: &[f64],
+    x_e20: &[f64],
+    r_e01: &mut [f64],
+    r_e20: &mut [f64],
+) {
+    let n = r_e01.len();
+    let x_e01 = &x_e01[..n];
+    let x_e20 = &x_e20[..n];
+    let r_e20 = &mut r_e20[..n];
+    let coefs = motor_on_direction_setup(v);
+    for i in usize::MIN..n {
+        let x_ = Direction {
+            e01: x_e01[i],
+            e20: x_e20[i],
+        };
+        let r = motor_on_direction_apply(coefs, x_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+    }
+}
+/// rotor_on_line_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn rotor_on_line_soa(
+    v_s: &[f64],
+    v_e12: &[f64],
+    x_e0: &[f64],
+    x_e1: &[f64],
+    x_e2: &[f64],
+    r_e0: &mut [f64],
+    r_e1: &mut [f64],
+    r_e2: &mut [f64],
+) {
+    let n = r_e0.len();
+    let v_s = &v_s[..n];
+    let v_e12 = &v_e12[..n];
+    let x_e0 = &x_e0[..n];
+    let x_e1 = &x_e1[..n];
+    let x_e2 = &x_e2[..n];
+    let r_e1 = &mut r_e1[..n];
+    let r_e2 = &mut r_e2[..n];
+    for i in usize::MIN..n {
+        let v_ = Rotor {
+            s: v_s[i],
+            e12: v_e12[i],
+        };
+        let x_ = Line {
+            e0: x_e0[i],
+            e1: x_e1[i],
+            e2: x_e2[i],
+        };
+        let r = rotor_on_line(v_, x_);
+        r_e0[i] = r.e0;
+        r_e1[i] = r.e1;
+        r_e2[i] = r.e2;
+    }
+}
+/// rotor_on_line_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn rotor_on_line_batch_soa(
+    v: Rotor,
+    x_e0: &[f64],
+    x_e1: &[f64],
+    x_e2: &[f64],
+    r_e0: &mut [f64],
+    r_e1: &mut [f64],
+    r_e2: &mut [f64],
+) {
+    let n = r_e0.len();
+    let x_e0 = &x_e0[..n];
+    let x_e1 = &x_e1[..n];
+    let x_e2 = &x_e2[..n];
+    let r_e1 = &mut r_e1[..n];
+    let r_e2 = &mut r_e2[..n];
+    for i in usize::MIN..n {
+        let x_ = Line {
+            e0: x_e0[i],
+            e1: x_e1[i],
+            e2: x_e2[i],
+        };
+        let r = rotor_on_line(v, x_);
+        r_e0[i] = r.e0;
+        r_e1[i] = r.e1;
+        r_e2[i] = r.e2;
+    }
+}
+/// rotor_on_point_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn rotor_on_point_soa(
+    v_s: &[f64],
+    v_e12: &[f64],
+    x_e01: &[f64],
+    x_e20: &[f64],
+    x_e12: &[f64],
+    r_e01: &mut [f64],
+    r_e20: &mut [f64],
+    r_e12: &mut [f64],
+) {
+    let n = r_e01.len();
+    let v_s = &v_s[..n];
+    let v_e12 = &v_e12[..n];
+    let x_e01 = &x_e01[..n];
+    let x_e20 = &x_e20[..n];
+    let x_e12 = &x_e12[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let v_ = Rotor {
+            s: v_s[i],
+            e12: v_e12[i],
+        };
+        let x_ = Point {
+            e01: x_e01[i],
+            e20: x_e20[i],
+            e12: x_e12[i],
+        };
+        let r = rotor_on_point(v_, x_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// rotor_on_point_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn rotor_on_point_batch_soa(
+    v: Rotor,
+    x_e01: &[f64],
+    x_e20: &[f64],
+    x_e12: &[f64],
+    r_e01: &mut [f64],
+    r_e20: &mut [f64],
+    r_e12: &mut [f64],
+) {
+    let n = r_e01.len();
+    let x_e01 = &x_e01[..n];
+    let x_e20 = &x_e20[..n];
+    let x_e12 = &x_e12[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let x_ = Point {
+            e01: x_e01[i],
+            e20: x_e20[i],
+            e12: x_e12[i],
+        };
+        let r = rotor_on_point(v, x_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// rotor_on_direction_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn rotor_on_direction_soa(
+    v_s: &[f64],
+    v_e12: &[f64],
+    x_e01: &[f64],
+    x_e20: &[f64],
+    r_e01: &mut [f64],
+    r_e20: &mut [f64],
+) {
+    let n = r_e01.len();
+    let v_s = &v_s[..n];
+    let v_e12 = &v_e12[..n];
+    let x_e01 = &x_e01[..n];
+    let x_e20 = &x_e20[..n];
+    let r_e20 = &mut r_e20[..n];
+    for i in usize::MIN..n {
+        let v_ = Rotor {
+            s: v_s[i],
+            e12: v_e12[i],
+        };
+        let x_ = Direction {
+            e01: x_e01[i],
+            e20: x_e20[i],
+        };
+        let r = rotor_on_direction(v_, x_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+    }
+}
+/// rotor_on_direction_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 8/4.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn rotor_on_direction_batch_soa(
+    v: Rotor,
+    x_e01: &[f64],
+    x_e20: &[f64],
+    r_e01: &mut [f64],
+    r_e20: &mut [f64],
+) {
+    let n = r_e01.len();
+    let x_e01 = &x_e01[..n];
+    let x_e20 = &x_e20[..n];
+    let r_e20 = &mut r_e20[..n];
+    for i in usize::MIN..n {
+        let x_ = Direction {
+            e01: x_e01[i],
+            e20: x_e20[i],
+        };
+        let r = rotor_on_direction(v, x_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+    }
+}
+/// translator_on_line_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 4/2.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn translator_on_line_soa(
+    v_s: &[f64],
+    v_e01: &[f64],
+    v_e20: &[f64],
+    x_e0: &[f64],
+    x_e1: &[f64],
+    x_e2: &[f64],
+    r_e0: &mut [f64],
+    r_e1: &mut [f64],
+    r_e2: &mut [f64],
+) {
+    let n = r_e0.len();
+    let v_s = &v_s[..n];
+    let v_e01 = &v_e01[..n];
+    let v_e20 = &v_e20[..n];
+    let x_e0 = &x_e0[..n];
+    let x_e1 = &x_e1[..n];
+    let x_e2 = &x_e2[..n];
+    let r_e1 = &mut r_e1[..n];
+    let r_e2 = &mut r_e2[..n];
+    for i in usize::MIN..n {
+        let v_ = Translator {
+            s: v_s[i],
+            e01: v_e01[i],
+            e20: v_e20[i],
+        };
+        let x_ = Line {
+            e0: x_e0[i],
+            e1: x_e1[i],
+            e2: x_e2[i],
+        };
+        let r = translator_on_line(v_, x_);
+        r_e0[i] = r.e0;
+        r_e1[i] = r.e1;
+        r_e2[i] = r.e2;
+    }
+}
+/// translator_on_line_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 4/2.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn translator_on_line_batch_soa(
+    v: Translator,
+    x_e0: &[f64],
+    x_e1: &[f64],
+    x_e2: &[f64],
+    r_e0: &mut [f64],
+    r_e1: &mut [f64],
+    r_e2: &mut [f64],
+) {
+    let n = r_e0.len();
+    let x_e0 = &x_e0[..n];
+    let x_e1 = &x_e1[..n];
+    let x_e2 = &x_e2[..n];
+    let r_e1 = &mut r_e1[..n];
+    let r_e2 = &mut r_e2[..n];
+    for i in usize::MIN..n {
+        let x_ = Line {
+            e0: x_e0[i],
+            e1: x_e1[i],
+            e2: x_e2[i],
+        };
+        let r = translator_on_line(v, x_);
+        r_e0[i] = r.e0;
+        r_e1[i] = r.e1;
+        r_e2[i] = r.e2;
+    }
+}
+/// translator_on_point_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 6/2.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn translator_on_point_soa(
+    v_s: &[f64],
+    v_e01: &[f64],
+    v_e20: &[f64],
+    x_e01: &[f64],
+    x_e20: &[f64],
+    x_e12: &[f64],
+    r_e01: &mut [f64],
+    r_e20: &mut [f64],
+    r_e12: &mut [f64],
+) {
+    let n = r_e01.len();
+    let v_s = &v_s[..n];
+    let v_e01 = &v_e01[..n];
+    let v_e20 = &v_e20[..n];
+    let x_e01 = &x_e01[..n];
+    let x_e20 = &x_e20[..n];
+    let x_e12 = &x_e12[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let v_ = Translator {
+            s: v_s[i],
+            e01: v_e01[i],
+            e20: v_e20[i],
+        };
+        let x_ = Point {
+            e01: x_e01[i],
+            e20: x_e20[i],
+            e12: x_e12[i],
+        };
+        let r = translator_on_point(v_, x_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// translator_on_point_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 6/2.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn translator_on_point_batch_soa(
+    v: Translator,
+    x_e01: &[f64],
+    x_e20: &[f64],
+    x_e12: &[f64],
+    r_e01: &mut [f64],
+    r_e20: &mut [f64],
+    r_e12: &mut [f64],
+) {
+    let n = r_e01.len();
+    let x_e01 = &x_e01[..n];
+    let x_e20 = &x_e20[..n];
+    let x_e12 = &x_e12[..n];
+    let r_e20 = &mut r_e20[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let x_ = Point {
+            e01: x_e01[i],
+            e20: x_e20[i],
+            e12: x_e12[i],
+        };
+        let r = translator_on_point(v, x_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+        r_e12[i] = r.e12;
+    }
+}
+/// translator_on_direction_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 0/0.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn translator_on_direction_soa(
+    v_s: &[f64],
+    v_e01: &[f64],
+    v_e20: &[f64],
+    x_e01: &[f64],
+    x_e20: &[f64],
+    r_e01: &mut [f64],
+    r_e20: &mut [f64],
+) {
+    let n = r_e01.len();
+    let v_s = &v_s[..n];
+    let v_e01 = &v_e01[..n];
+    let v_e20 = &v_e20[..n];
+    let x_e01 = &x_e01[..n];
+    let x_e20 = &x_e20[..n];
+    let r_e20 = &mut r_e20[..n];
+    for i in usize::MIN..n {
+        let v_ = Translator {
+            s: v_s[i],
+            e01: v_e01[i],
+            e20: v_e20[i],
+        };
+        let x_ = Direction {
+            e01: x_e01[i],
+            e20: x_e20[i],
+        };
+        let r = translator_on_direction(v_, x_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
+    }
+}
+/// translator_on_direction_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 0/0.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn translator_on_direction_batch_soa(
+    v: Translator,
+    x_e01: &[f64],
+    x_e20: &[f64],
+    r_e01: &mut [f64],
+    r_e20: &mut [f64],
+) {
+    let n = r_e01.len();
+    let x_e01 = &x_e01[..n];
+    let x_e20 = &x_e20[..n];
+    let r_e20 = &mut r_e20[..n];
+    for i in usize::MIN..n {
+        let x_ = Direction {
+            e01: x_e01[i],
+            e20: x_e20[i],
+        };
+        let r = translator_on_direction(v, x_);
+        r_e01[i] = r.e01;
+        r_e20[i] = r.e20;
     }
 }

@@ -44,6 +44,12 @@ struct pga2d_motor {
 };
 #define pga2d_even pga2d_motor
 
+// motor_on_direction_coefs: c0, c1
+struct pga2d_motor_on_direction_coefs {
+    float c0;
+    float c1;
+};
+
 // motor_on_unit_point_coefs: c0, c1, c2, c3
 struct pga2d_motor_on_unit_point_coefs {
     float c0;
@@ -136,6 +142,12 @@ pga2d_multivector pga2d_line_to_multivector(pga2d_line a)
 pga2d_multivector pga2d_motor_to_multivector(pga2d_motor a)
 {
     return pga2d_multivector(a.s, 0.0, 0.0, 0.0, a.e01, a.e20, a.e12, 0.0);
+}
+
+// pga2d_motor_on_direction_coefs -> pga2d_motor_on_unit_point_coefs: the same coefficients, the other blades zero (0 ops)
+pga2d_motor_on_unit_point_coefs pga2d_motor_on_direction_coefs_to_motor_on_unit_point_coefs(pga2d_motor_on_direction_coefs a)
+{
+    return pga2d_motor_on_unit_point_coefs(a.c0, a.c1, 0.0, 0.0);
 }
 
 // pga2d_point -> pga2d_motor: the same coefficients, the other blades zero (0 ops)
@@ -358,6 +370,7 @@ pga2d_motor pga2d_exp_bivector(pga2d_point B)
 // ops: 5 mul, 1 div, 1 sqrt, 1 acos, 2 select (general path)
 // ops when M.s < 0.0: 5 mul, 1 add, 1 div, 1 sqrt, 1 acos, 2 select
 // ops when _d4 < 0.01: 16 mul, 6 add, 1 acos, 2 select
+// GLSL: acos x is computed as atan(sqrt((1 - x) * (1 + x)), x), i.e. 1 mul, 2 add, 1 sqrt and 1 atan in place of each acos counted above
 pga2d_point pga2d_log_motor(pga2d_motor M)
 {
     float _d4 = M.e12 * M.e12;
@@ -410,6 +423,7 @@ pga2d_motor pga2d_sqrt_motor(pga2d_motor M)
 // ops when M.s < 0.0: 15 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 // ops when _d5 < 0.01: 26 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 // ops when _d12 < 0.01: 26 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+// GLSL: acos x is computed as atan(sqrt((1 - x) * (1 + x)), x), i.e. 1 mul, 2 add, 1 sqrt and 1 atan in place of each acos counted above
 pga2d_motor pga2d_interpolate_motor(pga2d_motor M, float t)
 {
     float _t0 = M.e12 * M.e12;
@@ -458,6 +472,7 @@ pga2d_motor pga2d_interpolate_motor(pga2d_motor M, float t)
 // ops when _d3 < 0.01: 21 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
 // ops when _d5 < 0.0: 10 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 // ops when _d9 < 0.01: 21 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+// GLSL: acos x is computed as atan(sqrt((1 - x) * (1 + x)), x), i.e. 1 mul, 2 add, 1 sqrt and 1 atan in place of each acos counted above
 pga2d_point pga2d_log_of_exp(pga2d_point B)
 {
     float _t0 = B.e12 * B.e12;
@@ -506,6 +521,7 @@ pga2d_point pga2d_log_of_exp(pga2d_point B)
 // ops when M.s < 0.0: 10 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 // ops when _d4 < 0.01: 21 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 // ops when _d11 < 0.01: 21 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+// GLSL: acos x is computed as atan(sqrt((1 - x) * (1 + x)), x), i.e. 1 mul, 2 add, 1 sqrt and 1 atan in place of each acos counted above
 pga2d_motor pga2d_exp_of_log(pga2d_motor M)
 {
     float _t0 = M.e12 * M.e12;
@@ -2067,4 +2083,52 @@ pga2d_motor_on_unit_point_coefs pga2d_motor_on_unit_point_setup(pga2d_motor M)
 pga2d_point pga2d_motor_on_unit_point_apply(pga2d_motor_on_unit_point_coefs S, pga2d_point P)
 {
     return pga2d_point(S.c0 + P.e01 * S.c1 + P.e20 * S.c2, P.e20 * S.c1 + S.c3 - P.e01 * S.c2, 1.0);
+}
+
+// motor_on_line_setup = setup of V >> X  [assuming V:normalized]
+// strategy: reduced modulo the normalization ideal, shared subexpressions
+// ops: 10 mul, 3 add
+pga2d_motor_on_unit_point_coefs pga2d_motor_on_line_setup(pga2d_motor V)
+{
+    return pga2d_motor_on_unit_point_coefs(2.0 * (V.s * V.e01 + V.e20 * V.e12), 2.0 * (V.e01 * V.e12 - V.s * V.e20), V.s * V.s - V.e12 * V.e12, 2.0 * (V.s * V.e12));
+}
+
+// motor_on_line_apply = per-element part of V >> X  [assuming V:normalized]
+// strategy: reduced modulo the normalization ideal, shared subexpressions
+// ops: 6 mul, 4 add
+pga2d_line pga2d_motor_on_line_apply(pga2d_motor_on_unit_point_coefs S, pga2d_line X)
+{
+    return pga2d_line(X.e0 + X.e1 * S.c0 + X.e2 * S.c1, X.e1 * S.c2 + X.e2 * S.c3, X.e2 * S.c2 - X.e1 * S.c3);
+}
+
+// motor_on_point_setup = setup of V >> X  [assuming V:normalized]
+// strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
+// ops: 10 mul, 3 add, 1 neg
+pga2d_motor_on_unit_point_coefs pga2d_motor_on_point_setup(pga2d_motor V)
+{
+    return pga2d_motor_on_unit_point_coefs(V.s * V.s - V.e12 * V.e12, -(2.0 * (V.s * V.e12)), 2.0 * (V.s * V.e20 + V.e01 * V.e12), 2.0 * (V.e20 * V.e12 - V.s * V.e01));
+}
+
+// motor_on_point_apply = per-element part of V >> X  [assuming V:normalized]
+// strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
+// ops: 6 mul, 4 add
+pga2d_point pga2d_motor_on_point_apply(pga2d_motor_on_unit_point_coefs S, pga2d_point X)
+{
+    return pga2d_point(X.e01 * S.c0 + X.e20 * S.c1 + X.e12 * S.c2, X.e20 * S.c0 + X.e12 * S.c3 - X.e01 * S.c1, X.e12);
+}
+
+// motor_on_direction_setup = setup of V >> X  [assuming V:normalized]
+// strategy: reduced modulo the normalization ideal, shared subexpressions
+// ops: 4 mul, 1 add, 1 neg
+pga2d_motor_on_direction_coefs pga2d_motor_on_direction_setup(pga2d_motor V)
+{
+    return pga2d_motor_on_direction_coefs(V.s * V.s - V.e12 * V.e12, -(2.0 * (V.s * V.e12)));
+}
+
+// motor_on_direction_apply = per-element part of V >> X  [assuming V:normalized]
+// strategy: reduced modulo the normalization ideal, shared subexpressions
+// ops: 4 mul, 2 add
+pga2d_direction pga2d_motor_on_direction_apply(pga2d_motor_on_direction_coefs S, pga2d_direction X)
+{
+    return pga2d_direction(X.e01 * S.c0 + X.e20 * S.c1, X.e20 * S.c0 - X.e01 * S.c1);
 }

@@ -71,6 +71,43 @@ class Motor(NamedTuple):
 Even = Motor
 
 
+class MotorOnDirectionCoefs(NamedTuple):
+    """motor_on_direction_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8"""
+
+    c0: Any
+    c1: Any
+    c2: Any
+    c3: Any
+    c4: Any
+    c5: Any
+    c6: Any
+    c7: Any
+    c8: Any
+
+
+class MotorOnLineCoefs(NamedTuple):
+    """motor_on_line_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11, c12, c13, c14, c15, c16, c17"""
+
+    c0: Any
+    c1: Any
+    c2: Any
+    c3: Any
+    c4: Any
+    c5: Any
+    c6: Any
+    c7: Any
+    c8: Any
+    c9: Any
+    c10: Any
+    c11: Any
+    c12: Any
+    c13: Any
+    c14: Any
+    c15: Any
+    c16: Any
+    c17: Any
+
+
 class MotorOnUnitPointCoefs(NamedTuple):
     """motor_on_unit_point_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11"""
 
@@ -191,6 +228,21 @@ def line_to_multivector(a):
 def motor_to_multivector(a):
     """Motor -> Multivector: the same coefficients, the other blades zero (0 ops)."""
     return Multivector(0.0, 0.0, 0.0, 0.0, a.s, a.e23, a.e31, a.e12, a.e01, a.e02, a.e03, a.e0123, 0.0, 0.0, 0.0, 0.0)
+
+
+def motor_on_direction_coefs_to_motor_on_line_coefs(a):
+    """MotorOnDirectionCoefs -> MotorOnLineCoefs: the same coefficients, the other blades zero (0 ops)."""
+    return MotorOnLineCoefs(a.c0, a.c1, a.c2, a.c3, a.c4, a.c5, a.c6, a.c7, a.c8, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+
+
+def motor_on_direction_coefs_to_motor_on_unit_point_coefs(a):
+    """MotorOnDirectionCoefs -> MotorOnUnitPointCoefs: the same coefficients, the other blades zero (0 ops)."""
+    return MotorOnUnitPointCoefs(a.c0, a.c1, a.c2, a.c3, a.c4, a.c5, a.c6, a.c7, a.c8, 0.0, 0.0, 0.0)
+
+
+def motor_on_unit_point_coefs_to_motor_on_line_coefs(a):
+    """MotorOnUnitPointCoefs -> MotorOnLineCoefs: the same coefficients, the other blades zero (0 ops)."""
+    return MotorOnLineCoefs(a.c0, a.c1, a.c2, a.c3, a.c4, a.c5, a.c6, a.c7, a.c8, a.c9, a.c10, a.c11, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
 
 
 def plane_to_flector(a):
@@ -3332,12 +3384,187 @@ def motor_on_unit_point_apply(S, P):
     return _make(Point, 1.0, S.c0 + P.e032 * S.c1 + P.e013 * S.c2 + P.e021 * S.c3, S.c4 + P.e032 * S.c5 + P.e013 * S.c6 + P.e021 * S.c7, S.c8 + P.e032 * S.c9 + P.e013 * S.c10 + P.e021 * S.c11)
 
 
+def motor_on_plane_setup(V):
+    """motor_on_plane_setup = setup of V >> X  [assuming V:normalized]
+
+    strategy: reduced modulo the normalization ideal, shared subexpressions
+    ops: 33 mul, 21 add
+    """
+    _t0 = V.e31 * V.e31
+    _t1 = V.e12 * V.e12
+    _t2 = V.e23 * V.e31
+    _t3 = V.s * V.e12
+    _t4 = V.e23 * V.e12
+    _t5 = V.s * V.e31
+    _t6 = V.e23 * V.e23
+    _t7 = V.s * V.e23
+    _t8 = V.e31 * V.e12
+    return _make(MotorOnUnitPointCoefs, 2.0 * (V.s * V.e01 + V.e31 * V.e03 + V.e23 * V.e0123 - V.e12 * V.e02), 2.0 * (V.e12 * V.e01 + V.s * V.e02 + V.e31 * V.e0123 - V.e23 * V.e03), 2.0 * (V.e23 * V.e02 + V.s * V.e03 + V.e12 * V.e0123 - V.e31 * V.e01), 1.0 - 2.0 * (_t0 + _t1), 2.0 * (_t2 + _t3), 2.0 * (_t4 - _t5), 2.0 * (_t2 - _t3), 1.0 - 2.0 * (_t6 + _t1), 2.0 * (_t7 + _t8), 2.0 * (_t5 + _t4), 2.0 * (_t8 - _t7), 1.0 - 2.0 * (_t6 + _t0))
+
+
+def motor_on_plane_apply(S, X):
+    """motor_on_plane_apply = per-element part of V >> X  [assuming V:normalized]
+
+    strategy: reduced modulo the normalization ideal, shared subexpressions
+    ops: 12 mul, 9 add
+    """
+    return _make(Plane, X.e0 + X.e1 * S.c0 + X.e2 * S.c1 + X.e3 * S.c2, X.e1 * S.c3 + X.e2 * S.c4 + X.e3 * S.c5, X.e1 * S.c6 + X.e2 * S.c7 + X.e3 * S.c8, X.e1 * S.c9 + X.e2 * S.c10 + X.e3 * S.c11)
+
+
+def motor_on_line_setup(V):
+    """motor_on_line_setup = setup of V >> X  [assuming V:normalized]
+
+    strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
+    ops: 42 mul, 33 add, 1 neg
+    """
+    _t0 = V.e31 * V.e31
+    _t1 = V.e12 * V.e12
+    _t2 = V.e23 * V.e31
+    _t3 = V.s * V.e12
+    _t4 = V.e23 * V.e12
+    _t5 = V.s * V.e31
+    _t6 = V.e23 * V.e23
+    _t7 = V.s * V.e23
+    _t8 = V.e31 * V.e12
+    _t9 = V.e31 * V.e02
+    _t10 = V.e12 * V.e03
+    _t11 = V.e31 * V.e01
+    _t12 = V.e23 * V.e02
+    _t13 = V.s * V.e03
+    _t14 = V.e12 * V.e0123
+    _t15 = V.e12 * V.e01
+    _t16 = V.e23 * V.e03
+    _t17 = V.e31 * V.e0123
+    _t18 = V.s * V.e02
+    _t19 = V.s * V.e0123
+    _t20 = V.s * V.e01
+    _t21 = V.e12 * V.e02
+    _t22 = V.e31 * V.e03
+    _t23 = V.e23 * V.e0123
+    return _make(MotorOnLineCoefs, 1.0 - 2.0 * (_t0 + _t1), 2.0 * (_t2 + _t3), 2.0 * (_t4 - _t5), 2.0 * (_t2 - _t3), 1.0 - 2.0 * (_t6 + _t1), 2.0 * (_t7 + _t8), 2.0 * (_t5 + _t4), 2.0 * (_t8 - _t7), 1.0 - 2.0 * (_t6 + _t0), -(4.0 * (_t9 + _t10)), 2.0 * (_t11 + _t12 + _t13 - _t14), 2.0 * (_t15 + _t16 + _t17 - _t18), 2.0 * (_t11 + _t12 + _t14 - _t13), 4.0 * (_t9 - _t19), 2.0 * (_t20 + _t21 + _t22 - _t23), 2.0 * (_t15 + _t18 + _t16 - _t17), 2.0 * (_t21 + _t22 + _t23 - _t20), 4.0 * (_t10 - _t19))
+
+
+def motor_on_line_apply(S, X):
+    """motor_on_line_apply = per-element part of V >> X  [assuming V:normalized]
+
+    strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
+    ops: 27 mul, 21 add
+    """
+    return _make(Line, X.e23 * S.c0 + X.e31 * S.c1 + X.e12 * S.c2, X.e23 * S.c3 + X.e31 * S.c4 + X.e12 * S.c5, X.e23 * S.c6 + X.e31 * S.c7 + X.e12 * S.c8, X.e01 * S.c0 + X.e02 * S.c1 + X.e03 * S.c2 + X.e23 * S.c9 + X.e31 * S.c10 + X.e12 * S.c11, X.e01 * S.c3 + X.e02 * S.c4 + X.e03 * S.c5 + X.e23 * S.c12 + X.e31 * S.c13 + X.e12 * S.c14, X.e01 * S.c6 + X.e02 * S.c7 + X.e03 * S.c8 + X.e23 * S.c15 + X.e31 * S.c16 + X.e12 * S.c17)
+
+
+def motor_on_point_setup(V):
+    """motor_on_point_setup = setup of V >> X  [assuming V:normalized]
+
+    strategy: commutator form of the sandwich (right), sub-kernels materialized, shared subexpressions
+    ops: 33 mul, 21 add
+    """
+    _t0 = V.e31 * V.e31
+    _t1 = V.e12 * V.e12
+    _t2 = V.e23 * V.e31
+    _t3 = V.s * V.e12
+    _t4 = V.e23 * V.e12
+    _t5 = V.s * V.e31
+    _t6 = V.e23 * V.e23
+    _t7 = V.s * V.e23
+    _t8 = V.e31 * V.e12
+    return _make(MotorOnUnitPointCoefs, 2.0 * (V.e31 * V.e03 - V.s * V.e01 - V.e12 * V.e02 - V.e23 * V.e0123), 1.0 - 2.0 * (_t0 + _t1), 2.0 * (_t2 + _t3), 2.0 * (_t4 - _t5), 2.0 * (V.e12 * V.e01 - V.s * V.e02 - V.e23 * V.e03 - V.e31 * V.e0123), 2.0 * (_t2 - _t3), 1.0 - 2.0 * (_t6 + _t1), 2.0 * (_t7 + _t8), 2.0 * (V.e23 * V.e02 - V.e31 * V.e01 - V.s * V.e03 - V.e12 * V.e0123), 2.0 * (_t5 + _t4), 2.0 * (_t8 - _t7), 1.0 - 2.0 * (_t6 + _t0))
+
+
+def motor_on_point_apply(S, X):
+    """motor_on_point_apply = per-element part of V >> X  [assuming V:normalized]
+
+    strategy: commutator form of the sandwich (right), sub-kernels materialized, shared subexpressions
+    ops: 12 mul, 9 add
+    """
+    return _make(Point, X.e123, X.e123 * S.c0 + X.e032 * S.c1 + X.e013 * S.c2 + X.e021 * S.c3, X.e123 * S.c4 + X.e032 * S.c5 + X.e013 * S.c6 + X.e021 * S.c7, X.e123 * S.c8 + X.e032 * S.c9 + X.e013 * S.c10 + X.e021 * S.c11)
+
+
+def motor_on_direction_setup(V):
+    """motor_on_direction_setup = setup of V >> X  [assuming V:normalized]
+
+    strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
+    ops: 18 mul, 12 add
+    """
+    _t0 = 2.0 * (V.e31 * V.e31)
+    _t1 = 2.0 * (V.e12 * V.e12)
+    _t2 = 2.0 * (V.e23 * V.e31)
+    _t3 = 2.0 * (V.s * V.e12)
+    _t4 = 2.0 * (V.e23 * V.e12)
+    _t5 = 2.0 * (V.s * V.e31)
+    _t6 = 2.0 * (V.e23 * V.e23)
+    _t7 = 2.0 * (V.s * V.e23)
+    _t8 = 2.0 * (V.e31 * V.e12)
+    return _make(MotorOnDirectionCoefs, 1.0 - _t0 - _t1, _t2 + _t3, _t4 - _t5, _t2 - _t3, 1.0 - _t6 - _t1, _t7 + _t8, _t5 + _t4, _t8 - _t7, 1.0 - _t6 - _t0)
+
+
+def motor_on_direction_apply(S, X):
+    """motor_on_direction_apply = per-element part of V >> X  [assuming V:normalized]
+
+    strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
+    ops: 9 mul, 6 add
+    """
+    return _make(Direction, X.e032 * S.c0 + X.e013 * S.c1 + X.e021 * S.c2, X.e032 * S.c3 + X.e013 * S.c4 + X.e021 * S.c5, X.e032 * S.c6 + X.e013 * S.c7 + X.e021 * S.c8)
+
+
 def motor_on_unit_point_batch(M, P, out=None):
     """motor_on_unit_point_batch: motor_on_unit_point over arrays of P
 
     setup once (33 mul, 21 add), then 9 mul, 9 add per element
     """
     r = motor_on_unit_point_apply(motor_on_unit_point_setup(M), P)
+    if out is None:
+        return r
+    for dst, src in zip(out, r):
+        dst[...] = src
+    return out
+
+
+def motor_on_plane_batch(V, X, out=None):
+    """motor_on_plane_batch: motor_on_plane over arrays of X
+
+    setup once (33 mul, 21 add), then 12 mul, 9 add per element
+    """
+    r = motor_on_plane_apply(motor_on_plane_setup(V), X)
+    if out is None:
+        return r
+    for dst, src in zip(out, r):
+        dst[...] = src
+    return out
+
+
+def motor_on_line_batch(V, X, out=None):
+    """motor_on_line_batch: motor_on_line over arrays of X
+
+    setup once (42 mul, 33 add, 1 neg), then 27 mul, 21 add per element
+    """
+    r = motor_on_line_apply(motor_on_line_setup(V), X)
+    if out is None:
+        return r
+    for dst, src in zip(out, r):
+        dst[...] = src
+    return out
+
+
+def motor_on_point_batch(V, X, out=None):
+    """motor_on_point_batch: motor_on_point over arrays of X
+
+    setup once (33 mul, 21 add), then 12 mul, 9 add per element
+    """
+    r = motor_on_point_apply(motor_on_point_setup(V), X)
+    if out is None:
+        return r
+    for dst, src in zip(out, r):
+        dst[...] = src
+    return out
+
+
+def motor_on_direction_batch(V, X, out=None):
+    """motor_on_direction_batch: motor_on_direction over arrays of X
+
+    setup once (18 mul, 12 add), then 9 mul, 6 add per element
+    """
+    r = motor_on_direction_apply(motor_on_direction_setup(V), X)
     if out is None:
         return r
     for dst, src in zip(out, r):
@@ -3359,6 +3586,90 @@ def motor_on_unit_point_batch_soa(M, P, out=None):
     dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
     A = _np.array([[S[1], S[2], S[3]], [S[5], S[6], S[7]], [S[9], S[10], S[11]]], dtype=dt)
     t = _np.array([[S[0]], [S[4]], [S[8]]], dtype=dt)
+    if out is None:
+        out = _np.empty((len(A), len(X.T)), dtype=dt)
+    _np.matmul(A, X.astype(dt, copy=False), out=out)
+    out += t
+    return out
+
+
+def motor_on_plane_batch_soa(V, X, out=None):
+    """motor_on_plane_batch_soa: V >> X for one V on the n elements of X (fields as rows)
+
+    X: array (4, n) of the fields e0, e1, e2, e3 (any float dtype; kept);
+    out: optional preallocated array (4, n) of that dtype for e0, e1, e2, e3
+    (written and returned).
+    The per-element part is affine, so the batch is one matrix product A @ X + t.
+    ops per element: 12/9
+    """
+    S = motor_on_plane_setup(V)
+    X = _np.asarray(X)
+    dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
+    A = _np.array([[1.0, S[0], S[1], S[2]], [0.0, S[3], S[4], S[5]], [0.0, S[6], S[7], S[8]], [0.0, S[9], S[10], S[11]]], dtype=dt)
+    t = _np.array([[0.0], [0.0], [0.0], [0.0]], dtype=dt)
+    if out is None:
+        out = _np.empty((len(A), len(X.T)), dtype=dt)
+    _np.matmul(A, X.astype(dt, copy=False), out=out)
+    out += t
+    return out
+
+
+def motor_on_line_batch_soa(V, X, out=None):
+    """motor_on_line_batch_soa: V >> X for one V on the n elements of X (fields as rows)
+
+    X: array (6, n) of the fields e23, e31, e12, e01, e02, e03 (any float dtype; kept);
+    out: optional preallocated array (6, n) of that dtype for e23, e31, e12, e01, e02, e03
+    (written and returned).
+    The per-element part is affine, so the batch is one matrix product A @ X + t.
+    ops per element: 27/21
+    """
+    S = motor_on_line_setup(V)
+    X = _np.asarray(X)
+    dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
+    A = _np.array([[S[0], S[1], S[2], 0.0, 0.0, 0.0], [S[3], S[4], S[5], 0.0, 0.0, 0.0], [S[6], S[7], S[8], 0.0, 0.0, 0.0], [S[9], S[10], S[11], S[0], S[1], S[2]], [S[12], S[13], S[14], S[3], S[4], S[5]], [S[15], S[16], S[17], S[6], S[7], S[8]]], dtype=dt)
+    t = _np.array([[0.0], [0.0], [0.0], [0.0], [0.0], [0.0]], dtype=dt)
+    if out is None:
+        out = _np.empty((len(A), len(X.T)), dtype=dt)
+    _np.matmul(A, X.astype(dt, copy=False), out=out)
+    out += t
+    return out
+
+
+def motor_on_point_batch_soa(V, X, out=None):
+    """motor_on_point_batch_soa: V >> X for one V on the n elements of X (fields as rows)
+
+    X: array (4, n) of the fields e123, e032, e013, e021 (any float dtype; kept);
+    out: optional preallocated array (4, n) of that dtype for e123, e032, e013, e021
+    (written and returned).
+    The per-element part is affine, so the batch is one matrix product A @ X + t.
+    ops per element: 12/9
+    """
+    S = motor_on_point_setup(V)
+    X = _np.asarray(X)
+    dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
+    A = _np.array([[1.0, 0.0, 0.0, 0.0], [S[0], S[1], S[2], S[3]], [S[4], S[5], S[6], S[7]], [S[8], S[9], S[10], S[11]]], dtype=dt)
+    t = _np.array([[0.0], [0.0], [0.0], [0.0]], dtype=dt)
+    if out is None:
+        out = _np.empty((len(A), len(X.T)), dtype=dt)
+    _np.matmul(A, X.astype(dt, copy=False), out=out)
+    out += t
+    return out
+
+
+def motor_on_direction_batch_soa(V, X, out=None):
+    """motor_on_direction_batch_soa: V >> X for one V on the n elements of X (fields as rows)
+
+    X: array (3, n) of the fields e032, e013, e021 (any float dtype; kept);
+    out: optional preallocated array (3, n) of that dtype for e032, e013, e021
+    (written and returned).
+    The per-element part is affine, so the batch is one matrix product A @ X + t.
+    ops per element: 9/6
+    """
+    S = motor_on_direction_setup(V)
+    X = _np.asarray(X)
+    dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
+    A = _np.array([[S[0], S[1], S[2]], [S[3], S[4], S[5]], [S[6], S[7], S[8]]], dtype=dt)
+    t = _np.array([[0.0], [0.0], [0.0]], dtype=dt)
     if out is None:
         out = _np.empty((len(A), len(X.T)), dtype=dt)
     _np.matmul(A, X.astype(dt, copy=False), out=out)

@@ -68,6 +68,45 @@ pub struct Motor {
 /// Even: the same blades as [`Motor`]
 pub type Even = Motor;
 
+/// motor_on_direction_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MotorOnDirectionCoefs {
+    pub c0: f64,
+    pub c1: f64,
+    pub c2: f64,
+    pub c3: f64,
+    pub c4: f64,
+    pub c5: f64,
+    pub c6: f64,
+    pub c7: f64,
+    pub c8: f64,
+}
+
+/// motor_on_line_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11, c12, c13, c14, c15, c16, c17
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MotorOnLineCoefs {
+    pub c0: f64,
+    pub c1: f64,
+    pub c2: f64,
+    pub c3: f64,
+    pub c4: f64,
+    pub c5: f64,
+    pub c6: f64,
+    pub c7: f64,
+    pub c8: f64,
+    pub c9: f64,
+    pub c10: f64,
+    pub c11: f64,
+    pub c12: f64,
+    pub c13: f64,
+    pub c14: f64,
+    pub c15: f64,
+    pub c16: f64,
+    pub c17: f64,
+}
+
 /// motor_on_unit_point_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -304,6 +343,81 @@ impl From<Motor> for Multivector {
             e032: 0.0,
             e013: 0.0,
             e021: 0.0,
+        }
+    }
+}
+
+impl From<MotorOnDirectionCoefs> for MotorOnLineCoefs {
+    /// The same coefficients, the other blades zero (0 ops).
+    #[inline]
+    fn from(a: MotorOnDirectionCoefs) -> Self {
+        Self {
+            c0: a.c0,
+            c1: a.c1,
+            c2: a.c2,
+            c3: a.c3,
+            c4: a.c4,
+            c5: a.c5,
+            c6: a.c6,
+            c7: a.c7,
+            c8: a.c8,
+            c9: 0.0,
+            c10: 0.0,
+            c11: 0.0,
+            c12: 0.0,
+            c13: 0.0,
+            c14: 0.0,
+            c15: 0.0,
+            c16: 0.0,
+            c17: 0.0,
+        }
+    }
+}
+
+impl From<MotorOnDirectionCoefs> for MotorOnUnitPointCoefs {
+    /// The same coefficients, the other blades zero (0 ops).
+    #[inline]
+    fn from(a: MotorOnDirectionCoefs) -> Self {
+        Self {
+            c0: a.c0,
+            c1: a.c1,
+            c2: a.c2,
+            c3: a.c3,
+            c4: a.c4,
+            c5: a.c5,
+            c6: a.c6,
+            c7: a.c7,
+            c8: a.c8,
+            c9: 0.0,
+            c10: 0.0,
+            c11: 0.0,
+        }
+    }
+}
+
+impl From<MotorOnUnitPointCoefs> for MotorOnLineCoefs {
+    /// The same coefficients, the other blades zero (0 ops).
+    #[inline]
+    fn from(a: MotorOnUnitPointCoefs) -> Self {
+        Self {
+            c0: a.c0,
+            c1: a.c1,
+            c2: a.c2,
+            c3: a.c3,
+            c4: a.c4,
+            c5: a.c5,
+            c6: a.c6,
+            c7: a.c7,
+            c8: a.c8,
+            c9: a.c9,
+            c10: a.c10,
+            c11: a.c11,
+            c12: 0.0,
+            c13: 0.0,
+            c14: 0.0,
+            c15: 0.0,
+            c16: 0.0,
+            c17: 0.0,
         }
     }
 }
@@ -7852,6 +7966,220 @@ pub fn motor_on_unit_point_apply(s: MotorOnUnitPointCoefs, p: Point) -> Point {
     }
 }
 
+/// motor_on_plane_setup = setup of V >> X  [assuming V:normalized]
+/// strategy: reduced modulo the normalization ideal, shared subexpressions
+/// ops: 33 mul, 21 add
+#[inline]
+#[must_use]
+pub fn motor_on_plane_setup(v: Motor) -> MotorOnUnitPointCoefs {
+    let _t0 = v.e31 * v.e31;
+    let _t1 = v.e12 * v.e12;
+    let _t2 = v.e23 * v.e31;
+    let _t3 = v.s * v.e12;
+    let _t4 = v.e23 * v.e12;
+    let _t5 = v.s * v.e31;
+    let _t6 = v.e23 * v.e23;
+    let _t7 = v.s * v.e23;
+    let _t8 = v.e31 * v.e12;
+    MotorOnUnitPointCoefs {
+        c0: 2.0_f64 * (v.s * v.e01 + v.e31 * v.e03 + v.e23 * v.e0123 - v.e12 * v.e02),
+        c1: 2.0_f64 * (v.e12 * v.e01 + v.s * v.e02 + v.e31 * v.e0123 - v.e23 * v.e03),
+        c2: 2.0_f64 * (v.e23 * v.e02 + v.s * v.e03 + v.e12 * v.e0123 - v.e31 * v.e01),
+        c3: 1.0_f64 - 2.0_f64 * (_t0 + _t1),
+        c4: 2.0_f64 * (_t2 + _t3),
+        c5: 2.0_f64 * (_t4 - _t5),
+        c6: 2.0_f64 * (_t2 - _t3),
+        c7: 1.0_f64 - 2.0_f64 * (_t6 + _t1),
+        c8: 2.0_f64 * (_t7 + _t8),
+        c9: 2.0_f64 * (_t5 + _t4),
+        c10: 2.0_f64 * (_t8 - _t7),
+        c11: 1.0_f64 - 2.0_f64 * (_t6 + _t0),
+    }
+}
+
+/// motor_on_plane_apply = per-element part of V >> X  [assuming V:normalized]
+/// strategy: reduced modulo the normalization ideal, shared subexpressions
+/// ops: 12 mul, 9 add
+#[inline]
+#[must_use]
+pub fn motor_on_plane_apply(s: MotorOnUnitPointCoefs, x: Plane) -> Plane {
+    Plane {
+        e0: x.e0 + x.e1 * s.c0 + x.e2 * s.c1 + x.e3 * s.c2,
+        e1: x.e1 * s.c3 + x.e2 * s.c4 + x.e3 * s.c5,
+        e2: x.e1 * s.c6 + x.e2 * s.c7 + x.e3 * s.c8,
+        e3: x.e1 * s.c9 + x.e2 * s.c10 + x.e3 * s.c11,
+    }
+}
+
+/// motor_on_line_setup = setup of V >> X  [assuming V:normalized]
+/// strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
+/// ops: 42 mul, 33 add, 1 neg
+#[inline]
+#[must_use]
+pub fn motor_on_line_setup(v: Motor) -> MotorOnLineCoefs {
+    let _t0 = v.e31 * v.e31;
+    let _t1 = v.e12 * v.e12;
+    let _t2 = v.e23 * v.e31;
+    let _t3 = v.s * v.e12;
+    let _t4 = v.e23 * v.e12;
+    let _t5 = v.s * v.e31;
+    let _t6 = v.e23 * v.e23;
+    let _t7 = v.s * v.e23;
+    let _t8 = v.e31 * v.e12;
+    let _t9 = v.e31 * v.e02;
+    let _t10 = v.e12 * v.e03;
+    let _t11 = v.e31 * v.e01;
+    let _t12 = v.e23 * v.e02;
+    let _t13 = v.s * v.e03;
+    let _t14 = v.e12 * v.e0123;
+    let _t15 = v.e12 * v.e01;
+    let _t16 = v.e23 * v.e03;
+    let _t17 = v.e31 * v.e0123;
+    let _t18 = v.s * v.e02;
+    let _t19 = v.s * v.e0123;
+    let _t20 = v.s * v.e01;
+    let _t21 = v.e12 * v.e02;
+    let _t22 = v.e31 * v.e03;
+    let _t23 = v.e23 * v.e0123;
+    MotorOnLineCoefs {
+        c0: 1.0_f64 - 2.0_f64 * (_t0 + _t1),
+        c1: 2.0_f64 * (_t2 + _t3),
+        c2: 2.0_f64 * (_t4 - _t5),
+        c3: 2.0_f64 * (_t2 - _t3),
+        c4: 1.0_f64 - 2.0_f64 * (_t6 + _t1),
+        c5: 2.0_f64 * (_t7 + _t8),
+        c6: 2.0_f64 * (_t5 + _t4),
+        c7: 2.0_f64 * (_t8 - _t7),
+        c8: 1.0_f64 - 2.0_f64 * (_t6 + _t0),
+        c9: -(4.0_f64 * (_t9 + _t10)),
+        c10: 2.0_f64 * (_t11 + _t12 + _t13 - _t14),
+        c11: 2.0_f64 * (_t15 + _t16 + _t17 - _t18),
+        c12: 2.0_f64 * (_t11 + _t12 + _t14 - _t13),
+        c13: 4.0_f64 * (_t9 - _t19),
+        c14: 2.0_f64 * (_t20 + _t21 + _t22 - _t23),
+        c15: 2.0_f64 * (_t15 + _t18 + _t16 - _t17),
+        c16: 2.0_f64 * (_t21 + _t22 + _t23 - _t20),
+        c17: 4.0_f64 * (_t10 - _t19),
+    }
+}
+
+/// motor_on_line_apply = per-element part of V >> X  [assuming V:normalized]
+/// strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
+/// ops: 27 mul, 21 add
+#[inline]
+#[must_use]
+pub fn motor_on_line_apply(s: MotorOnLineCoefs, x: Line) -> Line {
+    Line {
+        e23: x.e23 * s.c0 + x.e31 * s.c1 + x.e12 * s.c2,
+        e31: x.e23 * s.c3 + x.e31 * s.c4 + x.e12 * s.c5,
+        e12: x.e23 * s.c6 + x.e31 * s.c7 + x.e12 * s.c8,
+        e01: x.e01 * s.c0
+            + x.e02 * s.c1
+            + x.e03 * s.c2
+            + x.e23 * s.c9
+            + x.e31 * s.c10
+            + x.e12 * s.c11,
+        e02: x.e01 * s.c3
+            + x.e02 * s.c4
+            + x.e03 * s.c5
+            + x.e23 * s.c12
+            + x.e31 * s.c13
+            + x.e12 * s.c14,
+        e03: x.e01 * s.c6
+            + x.e02 * s.c7
+            + x.e03 * s.c8
+            + x.e23 * s.c15
+            + x.e31 * s.c16
+            + x.e12 * s.c17,
+    }
+}
+
+/// motor_on_point_setup = setup of V >> X  [assuming V:normalized]
+/// strategy: commutator form of the sandwich (right), sub-kernels materialized, shared subexpressions
+/// ops: 33 mul, 21 add
+#[inline]
+#[must_use]
+pub fn motor_on_point_setup(v: Motor) -> MotorOnUnitPointCoefs {
+    let _t0 = v.e31 * v.e31;
+    let _t1 = v.e12 * v.e12;
+    let _t2 = v.e23 * v.e31;
+    let _t3 = v.s * v.e12;
+    let _t4 = v.e23 * v.e12;
+    let _t5 = v.s * v.e31;
+    let _t6 = v.e23 * v.e23;
+    let _t7 = v.s * v.e23;
+    let _t8 = v.e31 * v.e12;
+    MotorOnUnitPointCoefs {
+        c0: 2.0_f64 * (v.e31 * v.e03 - v.s * v.e01 - v.e12 * v.e02 - v.e23 * v.e0123),
+        c1: 1.0_f64 - 2.0_f64 * (_t0 + _t1),
+        c2: 2.0_f64 * (_t2 + _t3),
+        c3: 2.0_f64 * (_t4 - _t5),
+        c4: 2.0_f64 * (v.e12 * v.e01 - v.s * v.e02 - v.e23 * v.e03 - v.e31 * v.e0123),
+        c5: 2.0_f64 * (_t2 - _t3),
+        c6: 1.0_f64 - 2.0_f64 * (_t6 + _t1),
+        c7: 2.0_f64 * (_t7 + _t8),
+        c8: 2.0_f64 * (v.e23 * v.e02 - v.e31 * v.e01 - v.s * v.e03 - v.e12 * v.e0123),
+        c9: 2.0_f64 * (_t5 + _t4),
+        c10: 2.0_f64 * (_t8 - _t7),
+        c11: 1.0_f64 - 2.0_f64 * (_t6 + _t0),
+    }
+}
+
+/// motor_on_point_apply = per-element part of V >> X  [assuming V:normalized]
+/// strategy: commutator form of the sandwich (right), sub-kernels materialized, shared subexpressions
+/// ops: 12 mul, 9 add
+#[inline]
+#[must_use]
+pub fn motor_on_point_apply(s: MotorOnUnitPointCoefs, x: Point) -> Point {
+    Point {
+        e123: x.e123,
+        e032: x.e123 * s.c0 + x.e032 * s.c1 + x.e013 * s.c2 + x.e021 * s.c3,
+        e013: x.e123 * s.c4 + x.e032 * s.c5 + x.e013 * s.c6 + x.e021 * s.c7,
+        e021: x.e123 * s.c8 + x.e032 * s.c9 + x.e013 * s.c10 + x.e021 * s.c11,
+    }
+}
+
+/// motor_on_direction_setup = setup of V >> X  [assuming V:normalized]
+/// strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
+/// ops: 18 mul, 12 add
+#[inline]
+#[must_use]
+pub fn motor_on_direction_setup(v: Motor) -> MotorOnDirectionCoefs {
+    let _t0 = 2.0_f64 * (v.e31 * v.e31);
+    let _t1 = 2.0_f64 * (v.e12 * v.e12);
+    let _t2 = 2.0_f64 * (v.e23 * v.e31);
+    let _t3 = 2.0_f64 * (v.s * v.e12);
+    let _t4 = 2.0_f64 * (v.e23 * v.e12);
+    let _t5 = 2.0_f64 * (v.s * v.e31);
+    let _t6 = 2.0_f64 * (v.e23 * v.e23);
+    let _t7 = 2.0_f64 * (v.s * v.e23);
+    let _t8 = 2.0_f64 * (v.e31 * v.e12);
+    MotorOnDirectionCoefs {
+        c0: 1.0_f64 - _t0 - _t1,
+        c1: _t2 + _t3,
+        c2: _t4 - _t5,
+        c3: _t2 - _t3,
+        c4: 1.0_f64 - _t6 - _t1,
+        c5: _t7 + _t8,
+        c6: _t5 + _t4,
+        c7: _t8 - _t7,
+        c8: 1.0_f64 - _t6 - _t0,
+    }
+}
+
+/// motor_on_direction_apply = per-element part of V >> X  [assuming V:normalized]
+/// strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
+/// ops: 9 mul, 6 add
+#[inline]
+#[must_use]
+pub fn motor_on_direction_apply(s: MotorOnDirectionCoefs, x: Direction) -> Direction {
+    Direction {
+        e032: x.e032 * s.c0 + x.e013 * s.c1 + x.e021 * s.c2,
+        e013: x.e032 * s.c3 + x.e013 * s.c4 + x.e021 * s.c5,
+        e021: x.e032 * s.c6 + x.e013 * s.c7 + x.e021 * s.c8,
+    }
+}
+
 /// motor_on_unit_point_batch: motor_on_unit_point over arrays of P
 /// setup once (33 mul, 21 add), then 9 mul, 9 add per element
 #[inline]
@@ -7864,5 +8192,1930 @@ pub fn motor_on_unit_point_batch(m: Motor, p: &[Point], out: &mut [Point]) {
     let coefs = motor_on_unit_point_setup(m);
     for (o, p_i) in out.iter_mut().zip(p.iter()) {
         *o = motor_on_unit_point_apply(coefs, *p_i);
+    }
+}
+
+/// motor_on_plane_batch: motor_on_plane over arrays of X
+/// setup once (33 mul, 21 add), then 12 mul, 9 add per element
+#[inline]
+pub fn motor_on_plane_batch(v: Motor, x: &[Plane], out: &mut [Plane]) {
+    assert_eq!(
+        x.len(),
+        out.len(),
+        "motor_on_plane_batch: x and out differ in length"
+    );
+    let coefs = motor_on_plane_setup(v);
+    for (o, x_i) in out.iter_mut().zip(x.iter()) {
+        *o = motor_on_plane_apply(coefs, *x_i);
+    }
+}
+
+/// motor_on_line_batch: motor_on_line over arrays of X
+/// setup once (42 mul, 33 add, 1 neg), then 27 mul, 21 add per element
+#[inline]
+pub fn motor_on_line_batch(v: Motor, x: &[Line], out: &mut [Line]) {
+    assert_eq!(
+        x.len(),
+        out.len(),
+        "motor_on_line_batch: x and out differ in length"
+    );
+    let coefs = motor_on_line_setup(v);
+    for (o, x_i) in out.iter_mut().zip(x.iter()) {
+        *o = motor_on_line_apply(coefs, *x_i);
+    }
+}
+
+/// motor_on_point_batch: motor_on_point over arrays of X
+/// setup once (33 mul, 21 add), then 12 mul, 9 add per element
+#[inline]
+pub fn motor_on_point_batch(v: Motor, x: &[Point], out: &mut [Point]) {
+    assert_eq!(
+        x.len(),
+        out.len(),
+        "motor_on_point_batch: x and out differ in length"
+    );
+    let coefs = motor_on_point_setup(v);
+    for (o, x_i) in out.iter_mut().zip(x.iter()) {
+        *o = motor_on_point_apply(coefs, *x_i);
+    }
+}
+
+/// motor_on_direction_batch: motor_on_direction over arrays of X
+/// setup once (18 mul, 12 add), then 9 mul, 6 add per element
+#[inline]
+pub fn motor_on_direction_batch(v: Motor, x: &[Direction], out: &mut [Direction]) {
+    assert_eq!(
+        x.len(),
+        out.len(),
+        "motor_on_direction_batch: x and out differ in length"
+    );
+    let coefs = motor_on_direction_setup(v);
+    for (o, x_i) in out.iter_mut().zip(x.iter()) {
+        *o = motor_on_direction_apply(coefs, *x_i);
+    }
+}
+/// motor_on_unit_point_soa: M >> P over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 21/18;
+/// not stored: e123 = 1.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn motor_on_unit_point_soa(
+    m_s: &[f64],
+    m_e23: &[f64],
+    m_e31: &[f64],
+    m_e12: &[f64],
+    m_e01: &[f64],
+    m_e02: &[f64],
+    m_e03: &[f64],
+    m_e0123: &[f64],
+    p_e032: &[f64],
+    p_e013: &[f64],
+    p_e021: &[f64],
+    r_e032: &mut [f64],
+    r_e013: &mut [f64],
+    r_e021: &mut [f64],
+) {
+    let n = r_e032.len();
+    let m_s = &m_s[..n];
+    let m_e23 = &m_e23[..n];
+    let m_e31 = &m_e31[..n];
+    let m_e12 = &m_e12[..n];
+    let m_e01 = &m_e01[..n];
+    let m_e02 = &m_e02[..n];
+    let m_e03 = &m_e03[..n];
+    let m_e0123 = &m_e0123[..n];
+    let p_e032 = &p_e032[..n];
+    let p_e013 = &p_e013[..n];
+    let p_e021 = &p_e021[..n];
+    let r_e013 = &mut r_e013[..n];
+    let r_e021 = &mut r_e021[..n];
+    for i in usize::MIN..n {
+        let m_ = Motor {
+            s: m_s[i],
+            e23: m_e23[i],
+            e31: m_e31[i],
+            e12: m_e12[i],
+            e01: m_e01[i],
+            e02: m_e02[i],
+            e03: m_e03[i],
+            e0123: m_e0123[i],
+        };
+        let p_ = Point {
+            e123: 1.0_f64,
+            e032: p_e032[i],
+            e013: p_e013[i],
+            e021: p_e021[i],
+        };
+        let r = motor_on_unit_point(m_, p_);
+        r_e032[i] = r.e032;
+        r_e013[i] = r.e013;
+        r_e021[i] = r.e021;
+    }
+}
+/// motor_on_unit_point_batch_soa: M >> P over arrays of fields, M on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 9/9;
+/// not stored: e123 = 1.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn motor_on_unit_point_batch_soa(
+    m: Motor,
+    p_e032: &[f64],
+    p_e013: &[f64],
+    p_e021: &[f64],
+    r_e032: &mut [f64],
+    r_e013: &mut [f64],
+    r_e021: &mut [f64],
+) {
+    let n = r_e032.len();
+    let p_e032 = &p_e032[..n];
+    let p_e013 = &p_e013[..n];
+    let p_e021 = &p_e021[..n];
+    let r_e013 = &mut r_e013[..n];
+    let r_e021 = &mut r_e021[..n];
+    let coefs = motor_on_unit_point_setup(m);
+    for i in usize::MIN..n {
+        let p_ = Point {
+            e123: 1.0_f64,
+            e032: p_e032[i],
+            e013: p_e013[i],
+            e021: p_e021[i],
+        };
+        let r = motor_on_unit_point_apply(coefs, p_);
+        r_e032[i] = r.e032;
+        r_e013[i] = r.e013;
+        r_e021[i] = r.e021;
+    }
+}
+/// gp_rotor_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 16/12.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn gp_rotor_rotor_soa(
+    a_s: &[f64],
+    a_e23: &[f64],
+    a_e31: &[f64],
+    a_e12: &[f64],
+    b_s: &[f64],
+    b_e23: &[f64],
+    b_e31: &[f64],
+    b_e12: &[f64],
+    r_s: &mut [f64],
+    r_e23: &mut [f64],
+    r_e31: &mut [f64],
+    r_e12: &mut [f64],
+) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e23 = &a_e23[..n];
+    let a_e31 = &a_e31[..n];
+    let a_e12 = &a_e12[..n];
+    let b_s = &b_s[..n];
+    let b_e23 = &b_e23[..n];
+    let b_e31 = &b_e31[..n];
+    let b_e12 = &b_e12[..n];
+    let r_e23 = &mut r_e23[..n];
+    let r_e31 = &mut r_e31[..n];
+    let r_e12 = &mut r_e12[..n];
+    for i in usize::MIN..n {
+        let a_ = Rotor {
+            s: a_s[i],
+            e23: a_e23[i],
+            e31: a_e31[i],
+            e12: a_e12[i],
+        };
+        let b_ = Rotor {
+            s: b_s[i],
+            e23: b_e23[i],
+            e31: b_e31[i],
+            e12: b_e12[i],
+        };
+        let r = gp_rotor_rotor(a_, b_);
+        r_s[i] = r.s;
+        r_e23[i] = r.e23;
+        r_e31[i] = r.e31;
+        r_e12[i] = r.e12;
+    }
+}
+/// gp_rotor_translator_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 16/8.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn gp_rotor_translator_soa(
+    a_s: &[f64],
+    a_e23: &[f64],
+    a_e31: &[f64],
+    a_e12: &[f64],
+    b_s: &[f64],
+    b_e01: &[f64],
+    b_e02: &[f64],
+    b_e03: &[f64],
+    r_s: &mut [f64],
+    r_e23: &mut [f64],
+    r_e31: &mut [f64],
+    r_e12: &mut [f64],
+    r_e01: &mut [f64],
+    r_e02: &mut [f64],
+    r_e03: &mut [f64],
+    r_e0123: &mut [f64],
+) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e23 = &a_e23[..n];
+    let a_e31 = &a_e31[..n];
+    let a_e12 = &a_e12[..n];
+    let b_s = &b_s[..n];
+    let b_e01 = &b_e01[..n];
+    let b_e02 = &b_e02[..n];
+    let b_e03 = &b_e03[..n];
+    let r_e23 = &mut r_e23[..n];
+    let r_e31 = &mut r_e31[..n];
+    let r_e12 = &mut r_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e02 = &mut r_e02[..n];
+    let r_e03 = &mut r_e03[..n];
+    let r_e0123 = &mut r_e0123[..n];
+    for i in usize::MIN..n {
+        let a_ = Rotor {
+            s: a_s[i],
+            e23: a_e23[i],
+            e31: a_e31[i],
+            e12: a_e12[i],
+        };
+        let b_ = Translator {
+            s: b_s[i],
+            e01: b_e01[i],
+            e02: b_e02[i],
+            e03: b_e03[i],
+        };
+        let r = gp_rotor_translator(a_, b_);
+        r_s[i] = r.s;
+        r_e23[i] = r.e23;
+        r_e31[i] = r.e31;
+        r_e12[i] = r.e12;
+        r_e01[i] = r.e01;
+        r_e02[i] = r.e02;
+        r_e03[i] = r.e03;
+        r_e0123[i] = r.e0123;
+    }
+}
+/// gp_rotor_motor_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 32/24.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn gp_rotor_motor_soa(
+    a_s: &[f64],
+    a_e23: &[f64],
+    a_e31: &[f64],
+    a_e12: &[f64],
+    b_s: &[f64],
+    b_e23: &[f64],
+    b_e31: &[f64],
+    b_e12: &[f64],
+    b_e01: &[f64],
+    b_e02: &[f64],
+    b_e03: &[f64],
+    b_e0123: &[f64],
+    r_s: &mut [f64],
+    r_e23: &mut [f64],
+    r_e31: &mut [f64],
+    r_e12: &mut [f64],
+    r_e01: &mut [f64],
+    r_e02: &mut [f64],
+    r_e03: &mut [f64],
+    r_e0123: &mut [f64],
+) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e23 = &a_e23[..n];
+    let a_e31 = &a_e31[..n];
+    let a_e12 = &a_e12[..n];
+    let b_s = &b_s[..n];
+    let b_e23 = &b_e23[..n];
+    let b_e31 = &b_e31[..n];
+    let b_e12 = &b_e12[..n];
+    let b_e01 = &b_e01[..n];
+    let b_e02 = &b_e02[..n];
+    let b_e03 = &b_e03[..n];
+    let b_e0123 = &b_e0123[..n];
+    let r_e23 = &mut r_e23[..n];
+    let r_e31 = &mut r_e31[..n];
+    let r_e12 = &mut r_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e02 = &mut r_e02[..n];
+    let r_e03 = &mut r_e03[..n];
+    let r_e0123 = &mut r_e0123[..n];
+    for i in usize::MIN..n {
+        let a_ = Rotor {
+            s: a_s[i],
+            e23: a_e23[i],
+            e31: a_e31[i],
+            e12: a_e12[i],
+        };
+        let b_ = Motor {
+            s: b_s[i],
+            e23: b_e23[i],
+            e31: b_e31[i],
+            e12: b_e12[i],
+            e01: b_e01[i],
+            e02: b_e02[i],
+            e03: b_e03[i],
+            e0123: b_e0123[i],
+        };
+        let r = gp_rotor_motor(a_, b_);
+        r_s[i] = r.s;
+        r_e23[i] = r.e23;
+        r_e31[i] = r.e31;
+        r_e12[i] = r.e12;
+        r_e01[i] = r.e01;
+        r_e02[i] = r.e02;
+        r_e03[i] = r.e03;
+        r_e0123[i] = r.e0123;
+    }
+}
+/// gp_translator_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 16/8.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn gp_translator_rotor_soa(
+    a_s: &[f64],
+    a_e01: &[f64],
+    a_e02: &[f64],
+    a_e03: &[f64],
+    b_s: &[f64],
+    b_e23: &[f64],
+    b_e31: &[f64],
+    b_e12: &[f64],
+    r_s: &mut [f64],
+    r_e23: &mut [f64],
+    r_e31: &mut [f64],
+    r_e12: &mut [f64],
+    r_e01: &mut [f64],
+    r_e02: &mut [f64],
+    r_e03: &mut [f64],
+    r_e0123: &mut [f64],
+) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e01 = &a_e01[..n];
+    let a_e02 = &a_e02[..n];
+    let a_e03 = &a_e03[..n];
+    let b_s = &b_s[..n];
+    let b_e23 = &b_e23[..n];
+    let b_e31 = &b_e31[..n];
+    let b_e12 = &b_e12[..n];
+    let r_e23 = &mut r_e23[..n];
+    let r_e31 = &mut r_e31[..n];
+    let r_e12 = &mut r_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e02 = &mut r_e02[..n];
+    let r_e03 = &mut r_e03[..n];
+    let r_e0123 = &mut r_e0123[..n];
+    for i in usize::MIN..n {
+        let a_ = Translator {
+            s: a_s[i],
+            e01: a_e01[i],
+            e02: a_e02[i],
+            e03: a_e03[i],
+        };
+        let b_ = Rotor {
+            s: b_s[i],
+            e23: b_e23[i],
+            e31: b_e31[i],
+            e12: b_e12[i],
+        };
+        let r = gp_translator_rotor(a_, b_);
+        r_s[i] = r.s;
+        r_e23[i] = r.e23;
+        r_e31[i] = r.e31;
+        r_e12[i] = r.e12;
+        r_e01[i] = r.e01;
+        r_e02[i] = r.e02;
+        r_e03[i] = r.e03;
+        r_e0123[i] = r.e0123;
+    }
+}
+/// gp_translator_translator_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 7/3.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn gp_translator_translator_soa(
+    a_s: &[f64],
+    a_e01: &[f64],
+    a_e02: &[f64],
+    a_e03: &[f64],
+    b_s: &[f64],
+    b_e01: &[f64],
+    b_e02: &[f64],
+    b_e03: &[f64],
+    r_s: &mut [f64],
+    r_e01: &mut [f64],
+    r_e02: &mut [f64],
+    r_e03: &mut [f64],
+) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e01 = &a_e01[..n];
+    let a_e02 = &a_e02[..n];
+    let a_e03 = &a_e03[..n];
+    let b_s = &b_s[..n];
+    let b_e01 = &b_e01[..n];
+    let b_e02 = &b_e02[..n];
+    let b_e03 = &b_e03[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e02 = &mut r_e02[..n];
+    let r_e03 = &mut r_e03[..n];
+    for i in usize::MIN..n {
+        let a_ = Translator {
+            s: a_s[i],
+            e01: a_e01[i],
+            e02: a_e02[i],
+            e03: a_e03[i],
+        };
+        let b_ = Translator {
+            s: b_s[i],
+            e01: b_e01[i],
+            e02: b_e02[i],
+            e03: b_e03[i],
+        };
+        let r = gp_translator_translator(a_, b_);
+        r_s[i] = r.s;
+        r_e01[i] = r.e01;
+        r_e02[i] = r.e02;
+        r_e03[i] = r.e03;
+    }
+}
+/// gp_translator_motor_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 20/12.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn gp_translator_motor_soa(
+    a_s: &[f64],
+    a_e01: &[f64],
+    a_e02: &[f64],
+    a_e03: &[f64],
+    b_s: &[f64],
+    b_e23: &[f64],
+    b_e31: &[f64],
+    b_e12: &[f64],
+    b_e01: &[f64],
+    b_e02: &[f64],
+    b_e03: &[f64],
+    b_e0123: &[f64],
+    r_s: &mut [f64],
+    r_e23: &mut [f64],
+    r_e31: &mut [f64],
+    r_e12: &mut [f64],
+    r_e01: &mut [f64],
+    r_e02: &mut [f64],
+    r_e03: &mut [f64],
+    r_e0123: &mut [f64],
+) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e01 = &a_e01[..n];
+    let a_e02 = &a_e02[..n];
+    let a_e03 = &a_e03[..n];
+    let b_s = &b_s[..n];
+    let b_e23 = &b_e23[..n];
+    let b_e31 = &b_e31[..n];
+    let b_e12 = &b_e12[..n];
+    let b_e01 = &b_e01[..n];
+    let b_e02 = &b_e02[..n];
+    let b_e03 = &b_e03[..n];
+    let b_e0123 = &b_e0123[..n];
+    let r_e23 = &mut r_e23[..n];
+    let r_e31 = &mut r_e31[..n];
+    let r_e12 = &mut r_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e02 = &mut r_e02[..n];
+    let r_e03 = &mut r_e03[..n];
+    let r_e0123 = &mut r_e0123[..n];
+    for i in usize::MIN..n {
+        let a_ = Translator {
+            s: a_s[i],
+            e01: a_e01[i],
+            e02: a_e02[i],
+            e03: a_e03[i],
+        };
+        let b_ = Motor {
+            s: b_s[i],
+            e23: b_e23[i],
+            e31: b_e31[i],
+            e12: b_e12[i],
+            e01: b_e01[i],
+            e02: b_e02[i],
+            e03: b_e03[i],
+            e0123: b_e0123[i],
+        };
+        let r = gp_translator_motor(a_, b_);
+        r_s[i] = r.s;
+        r_e23[i] = r.e23;
+        r_e31[i] = r.e31;
+        r_e12[i] = r.e12;
+        r_e01[i] = r.e01;
+        r_e02[i] = r.e02;
+        r_e03[i] = r.e03;
+        r_e0123[i] = r.e0123;
+    }
+}
+/// gp_motor_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 32/24.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn gp_motor_rotor_soa(
+    a_s: &[f64],
+    a_e23: &[f64],
+    a_e31: &[f64],
+    a_e12: &[f64],
+    a_e01: &[f64],
+    a_e02: &[f64],
+    a_e03: &[f64],
+    a_e0123: &[f64],
+    b_s: &[f64],
+    b_e23: &[f64],
+    b_e31: &[f64],
+    b_e12: &[f64],
+    r_s: &mut [f64],
+    r_e23: &mut [f64],
+    r_e31: &mut [f64],
+    r_e12: &mut [f64],
+    r_e01: &mut [f64],
+    r_e02: &mut [f64],
+    r_e03: &mut [f64],
+    r_e0123: &mut [f64],
+) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e23 = &a_e23[..n];
+    let a_e31 = &a_e31[..n];
+    let a_e12 = &a_e12[..n];
+    let a_e01 = &a_e01[..n];
+    let a_e02 = &a_e02[..n];
+    let a_e03 = &a_e03[..n];
+    let a_e0123 = &a_e0123[..n];
+    let b_s = &b_s[..n];
+    let b_e23 = &b_e23[..n];
+    let b_e31 = &b_e31[..n];
+    let b_e12 = &b_e12[..n];
+    let r_e23 = &mut r_e23[..n];
+    let r_e31 = &mut r_e31[..n];
+    let r_e12 = &mut r_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e02 = &mut r_e02[..n];
+    let r_e03 = &mut r_e03[..n];
+    let r_e0123 = &mut r_e0123[..n];
+    for i in usize::MIN..n {
+        let a_ = Motor {
+            s: a_s[i],
+            e23: a_e23[i],
+            e31: a_e31[i],
+            e12: a_e12[i],
+            e01: a_e01[i],
+            e02: a_e02[i],
+            e03: a_e03[i],
+            e0123: a_e0123[i],
+        };
+        let b_ = Rotor {
+            s: b_s[i],
+            e23: b_e23[i],
+            e31: b_e31[i],
+            e12: b_e12[i],
+        };
+        let r = gp_motor_rotor(a_, b_);
+        r_s[i] = r.s;
+        r_e23[i] = r.e23;
+        r_e31[i] = r.e31;
+        r_e12[i] = r.e12;
+        r_e01[i] = r.e01;
+        r_e02[i] = r.e02;
+        r_e03[i] = r.e03;
+        r_e0123[i] = r.e0123;
+    }
+}
+/// gp_motor_translator_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 20/12.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn gp_motor_translator_soa(
+    a_s: &[f64],
+    a_e23: &[f64],
+    a_e31: &[f64],
+    a_e12: &[f64],
+    a_e01: &[f64],
+    a_e02: &[f64],
+    a_e03: &[f64],
+    a_e0123: &[f64],
+    b_s: &[f64],
+    b_e01: &[f64],
+    b_e02: &[f64],
+    b_e03: &[f64],
+    r_s: &mut [f64],
+    r_e23: &mut [f64],
+    r_e31: &mut [f64],
+    r_e12: &mut [f64],
+    r_e01: &mut [f64],
+    r_e02: &mut [f64],
+    r_e03: &mut [f64],
+    r_e0123: &mut [f64],
+) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e23 = &a_e23[..n];
+    let a_e31 = &a_e31[..n];
+    let a_e12 = &a_e12[..n];
+    let a_e01 = &a_e01[..n];
+    let a_e02 = &a_e02[..n];
+    let a_e03 = &a_e03[..n];
+    let a_e0123 = &a_e0123[..n];
+    let b_s = &b_s[..n];
+    let b_e01 = &b_e01[..n];
+    let b_e02 = &b_e02[..n];
+    let b_e03 = &b_e03[..n];
+    let r_e23 = &mut r_e23[..n];
+    let r_e31 = &mut r_e31[..n];
+    let r_e12 = &mut r_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e02 = &mut r_e02[..n];
+    let r_e03 = &mut r_e03[..n];
+    let r_e0123 = &mut r_e0123[..n];
+    for i in usize::MIN..n {
+        let a_ = Motor {
+            s: a_s[i],
+            e23: a_e23[i],
+            e31: a_e31[i],
+            e12: a_e12[i],
+            e01: a_e01[i],
+            e02: a_e02[i],
+            e03: a_e03[i],
+            e0123: a_e0123[i],
+        };
+        let b_ = Translator {
+            s: b_s[i],
+            e01: b_e01[i],
+            e02: b_e02[i],
+            e03: b_e03[i],
+        };
+        let r = gp_motor_translator(a_, b_);
+        r_s[i] = r.s;
+        r_e23[i] = r.e23;
+        r_e31[i] = r.e31;
+        r_e12[i] = r.e12;
+        r_e01[i] = r.e01;
+        r_e02[i] = r.e02;
+        r_e03[i] = r.e03;
+        r_e0123[i] = r.e0123;
+    }
+}
+/// gp_motor_motor_soa: gp(a, b) over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 48/40.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn gp_motor_motor_soa(
+    a_s: &[f64],
+    a_e23: &[f64],
+    a_e31: &[f64],
+    a_e12: &[f64],
+    a_e01: &[f64],
+    a_e02: &[f64],
+    a_e03: &[f64],
+    a_e0123: &[f64],
+    b_s: &[f64],
+    b_e23: &[f64],
+    b_e31: &[f64],
+    b_e12: &[f64],
+    b_e01: &[f64],
+    b_e02: &[f64],
+    b_e03: &[f64],
+    b_e0123: &[f64],
+    r_s: &mut [f64],
+    r_e23: &mut [f64],
+    r_e31: &mut [f64],
+    r_e12: &mut [f64],
+    r_e01: &mut [f64],
+    r_e02: &mut [f64],
+    r_e03: &mut [f64],
+    r_e0123: &mut [f64],
+) {
+    let n = r_s.len();
+    let a_s = &a_s[..n];
+    let a_e23 = &a_e23[..n];
+    let a_e31 = &a_e31[..n];
+    let a_e12 = &a_e12[..n];
+    let a_e01 = &a_e01[..n];
+    let a_e02 = &a_e02[..n];
+    let a_e03 = &a_e03[..n];
+    let a_e0123 = &a_e0123[..n];
+    let b_s = &b_s[..n];
+    let b_e23 = &b_e23[..n];
+    let b_e31 = &b_e31[..n];
+    let b_e12 = &b_e12[..n];
+    let b_e01 = &b_e01[..n];
+    let b_e02 = &b_e02[..n];
+    let b_e03 = &b_e03[..n];
+    let b_e0123 = &b_e0123[..n];
+    let r_e23 = &mut r_e23[..n];
+    let r_e31 = &mut r_e31[..n];
+    let r_e12 = &mut r_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e02 = &mut r_e02[..n];
+    let r_e03 = &mut r_e03[..n];
+    let r_e0123 = &mut r_e0123[..n];
+    for i in usize::MIN..n {
+        let a_ = Motor {
+            s: a_s[i],
+            e23: a_e23[i],
+            e31: a_e31[i],
+            e12: a_e12[i],
+            e01: a_e01[i],
+            e02: a_e02[i],
+            e03: a_e03[i],
+            e0123: a_e0123[i],
+        };
+        let b_ = Motor {
+            s: b_s[i],
+            e23: b_e23[i],
+            e31: b_e31[i],
+            e12: b_e12[i],
+            e01: b_e01[i],
+            e02: b_e02[i],
+            e03: b_e03[i],
+            e0123: b_e0123[i],
+        };
+        let r = gp_motor_motor(a_, b_);
+        r_s[i] = r.s;
+        r_e23[i] = r.e23;
+        r_e31[i] = r.e31;
+        r_e12[i] = r.e12;
+        r_e01[i] = r.e01;
+        r_e02[i] = r.e02;
+        r_e03[i] = r.e03;
+        r_e0123[i] = r.e0123;
+    }
+}
+/// motor_on_plane_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 26/18.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn motor_on_plane_soa(
+    v_s: &[f64],
+    v_e23: &[f64],
+    v_e31: &[f64],
+    v_e12: &[f64],
+    v_e01: &[f64],
+    v_e02: &[f64],
+    v_e03: &[f64],
+    v_e0123: &[f64],
+    x_e0: &[f64],
+    x_e1: &[f64],
+    x_e2: &[f64],
+    x_e3: &[f64],
+    r_e0: &mut [f64],
+    r_e1: &mut [f64],
+    r_e2: &mut [f64],
+    r_e3: &mut [f64],
+) {
+    let n = r_e0.len();
+    let v_s = &v_s[..n];
+    let v_e23 = &v_e23[..n];
+    let v_e31 = &v_e31[..n];
+    let v_e12 = &v_e12[..n];
+    let v_e01 = &v_e01[..n];
+    let v_e02 = &v_e02[..n];
+    let v_e03 = &v_e03[..n];
+    let v_e0123 = &v_e0123[..n];
+    let x_e0 = &x_e0[..n];
+    let x_e1 = &x_e1[..n];
+    let x_e2 = &x_e2[..n];
+    let x_e3 = &x_e3[..n];
+    let r_e1 = &mut r_e1[..n];
+    let r_e2 = &mut r_e2[..n];
+    let r_e3 = &mut r_e3[..n];
+    for i in usize::MIN..n {
+        let v_ = Motor {
+            s: v_s[i],
+            e23: v_e23[i],
+            e31: v_e31[i],
+            e12: v_e12[i],
+            e01: v_e01[i],
+            e02: v_e02[i],
+            e03: v_e03[i],
+            e0123: v_e0123[i],
+        };
+        let x_ = Plane {
+            e0: x_e0[i],
+            e1: x_e1[i],
+            e2: x_e2[i],
+            e3: x_e3[i],
+        };
+        let r = motor_on_plane(v_, x_);
+        r_e0[i] = r.e0;
+        r_e1[i] = r.e1;
+        r_e2[i] = r.e2;
+        r_e3[i] = r.e3;
+    }
+}
+/// motor_on_plane_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 12/9.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn motor_on_plane_batch_soa(
+    v: Motor,
+    x_e0: &[f64],
+    x_e1: &[f64],
+    x_e2: &[f64],
+    x_e3: &[f64],
+    r_e0: &mut [f64],
+    r_e1: &mut [f64],
+    r_e2: &mut [f64],
+    r_e3: &mut [f64],
+) {
+    let n = r_e0.len();
+    let x_e0 = &x_e0[..n];
+    let x_e1 = &x_e1[..n];
+    let x_e2 = &x_e2[..n];
+    let x_e3 = &x_e3[..n];
+    let r_e1 = &mut r_e1[..n];
+    let r_e2 = &mut r_e2[..n];
+    let r_e3 = &mut r_e3[..n];
+    let coefs = motor_on_plane_setup(v);
+    for i in usize::MIN..n {
+        let x_ = Plane {
+            e0: x_e0[i],
+            e1: x_e1[i],
+            e2: x_e2[i],
+            e3: x_e3[i],
+        };
+        let r = motor_on_plane_apply(coefs, x_);
+        r_e0[i] = r.e0;
+        r_e1[i] = r.e1;
+        r_e2[i] = r.e2;
+        r_e3[i] = r.e3;
+    }
+}
+/// motor_on_line_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 51/39.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn motor_on_line_soa(
+    v_s: &[f64],
+    v_e23: &[f64],
+    v_e31: &[f64],
+    v_e12: &[f64],
+    v_e01: &[f64],
+    v_e02: &[f64],
+    v_e03: &[f64],
+    v_e0123: &[f64],
+    x_e23: &[f64],
+    x_e31: &[f64],
+    x_e12: &[f64],
+    x_e01: &[f64],
+    x_e02: &[f64],
+    x_e03: &[f64],
+    r_e23: &mut [f64],
+    r_e31: &mut [f64],
+    r_e12: &mut [f64],
+    r_e01: &mut [f64],
+    r_e02: &mut [f64],
+    r_e03: &mut [f64],
+) {
+    let n = r_e23.len();
+    let v_s = &v_s[..n];
+    let v_e23 = &v_e23[..n];
+    let v_e31 = &v_e31[..n];
+    let v_e12 = &v_e12[..n];
+    let v_e01 = &v_e01[..n];
+    let v_e02 = &v_e02[..n];
+    let v_e03 = &v_e03[..n];
+    let v_e0123 = &v_e0123[..n];
+    let x_e23 = &x_e23[..n];
+    let x_e31 = &x_e31[..n];
+    let x_e12 = &x_e12[..n];
+    let x_e01 = &x_e01[..n];
+    let x_e02 = &x_e02[..n];
+    let x_e03 = &x_e03[..n];
+    let r_e31 = &mut r_e31[..n];
+    let r_e12 = &mut r_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e02 = &mut r_e02[..n];
+    let r_e03 = &mut r_e03[..n];
+    for i in usize::MIN..n {
+        let v_ = Motor {
+            s: v_s[i],
+            e23: v_e23[i],
+            e31: v_e31[i],
+            e12: v_e12[i],
+            e01: v_e01[i],
+            e02: v_e02[i],
+            e03: v_e03[i],
+            e0123: v_e0123[i],
+        };
+        let x_ = Line {
+            e23: x_e23[i],
+            e31: x_e31[i],
+            e12: x_e12[i],
+            e01: x_e01[i],
+            e02: x_e02[i],
+            e03: x_e03[i],
+        };
+        let r = motor_on_line(v_, x_);
+        r_e23[i] = r.e23;
+        r_e31[i] = r.e31;
+        r_e12[i] = r.e12;
+        r_e01[i] = r.e01;
+        r_e02[i] = r.e02;
+        r_e03[i] = r.e03;
+    }
+}
+/// motor_on_line_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 27/21.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn motor_on_line_batch_soa(
+    v: Motor,
+    x_e23: &[f64],
+    x_e31: &[f64],
+    x_e12: &[f64],
+    x_e01: &[f64],
+    x_e02: &[f64],
+    x_e03: &[f64],
+    r_e23: &mut [f64],
+    r_e31: &mut [f64],
+    r_e12: &mut [f64],
+    r_e01: &mut [f64],
+    r_e02: &mut [f64],
+    r_e03: &mut [f64],
+) {
+    let n = r_e23.len();
+    let x_e23 = &x_e23[..n];
+    let x_e31 = &x_e31[..n];
+    let x_e12 = &x_e12[..n];
+    let x_e01 = &x_e01[..n];
+    let x_e02 = &x_e02[..n];
+    let x_e03 = &x_e03[..n];
+    let r_e31 = &mut r_e31[..n];
+    let r_e12 = &mut r_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e02 = &mut r_e02[..n];
+    let r_e03 = &mut r_e03[..n];
+    let coefs = motor_on_line_setup(v);
+    for i in usize::MIN..n {
+        let x_ = Line {
+            e23: x_e23[i],
+            e31: x_e31[i],
+            e12: x_e12[i],
+            e01: x_e01[i],
+            e02: x_e02[i],
+            e03: x_e03[i],
+        };
+        let r = motor_on_line_apply(coefs, x_);
+        r_e23[i] = r.e23;
+        r_e31[i] = r.e31;
+        r_e12[i] = r.e12;
+        r_e01[i] = r.e01;
+        r_e02[i] = r.e02;
+        r_e03[i] = r.e03;
+    }
+}
+/// motor_on_point_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 25/18.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn motor_on_point_soa(
+    v_s: &[f64],
+    v_e23: &[f64],
+    v_e31: &[f64],
+    v_e12: &[f64],
+    v_e01: &[f64],
+    v_e02: &[f64],
+    v_e03: &[f64],
+    v_e0123: &[f64],
+    x_e123: &[f64],
+    x_e032: &[f64],
+    x_e013: &[f64],
+    x_e021: &[f64],
+    r_e123: &mut [f64],
+    r_e032: &mut [f64],
+    r_e013: &mut [f64],
+    r_e021: &mut [f64],
+) {
+    let n = r_e123.len();
+    let v_s = &v_s[..n];
+    let v_e23 = &v_e23[..n];
+    let v_e31 = &v_e31[..n];
+    let v_e12 = &v_e12[..n];
+    let v_e01 = &v_e01[..n];
+    let v_e02 = &v_e02[..n];
+    let v_e03 = &v_e03[..n];
+    let v_e0123 = &v_e0123[..n];
+    let x_e123 = &x_e123[..n];
+    let x_e032 = &x_e032[..n];
+    let x_e013 = &x_e013[..n];
+    let x_e021 = &x_e021[..n];
+    let r_e032 = &mut r_e032[..n];
+    let r_e013 = &mut r_e013[..n];
+    let r_e021 = &mut r_e021[..n];
+    for i in usize::MIN..n {
+        let v_ = Motor {
+            s: v_s[i],
+            e23: v_e23[i],
+            e31: v_e31[i],
+            e12: v_e12[i],
+            e01: v_e01[i],
+            e02: v_e02[i],
+            e03: v_e03[i],
+            e0123: v_e0123[i],
+        };
+        let x_ = Point {
+            e123: x_e123[i],
+            e032: x_e032[i],
+            e013: x_e013[i],
+            e021: x_e021[i],
+        };
+        let r = motor_on_point(v_, x_);
+        r_e123[i] = r.e123;
+        r_e032[i] = r.e032;
+        r_e013[i] = r.e013;
+        r_e021[i] = r.e021;
+    }
+}
+/// motor_on_point_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 12/9.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn motor_on_point_batch_soa(
+    v: Motor,
+    x_e123: &[f64],
+    x_e032: &[f64],
+    x_e013: &[f64],
+    x_e021: &[f64],
+    r_e123: &mut [f64],
+    r_e032: &mut [f64],
+    r_e013: &mut [f64],
+    r_e021: &mut [f64],
+) {
+    let n = r_e123.len();
+    let x_e123 = &x_e123[..n];
+    let x_e032 = &x_e032[..n];
+    let x_e013 = &x_e013[..n];
+    let x_e021 = &x_e021[..n];
+    let r_e032 = &mut r_e032[..n];
+    let r_e013 = &mut r_e013[..n];
+    let r_e021 = &mut r_e021[..n];
+    let coefs = motor_on_point_setup(v);
+    for i in usize::MIN..n {
+        let x_ = Point {
+            e123: x_e123[i],
+            e032: x_e032[i],
+            e013: x_e013[i],
+            e021: x_e021[i],
+        };
+        let r = motor_on_point_apply(coefs, x_);
+        r_e123[i] = r.e123;
+        r_e032[i] = r.e032;
+        r_e013[i] = r.e013;
+        r_e021[i] = r.e021;
+    }
+}
+/// motor_on_direction_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 18/12.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn motor_on_direction_soa(
+    v_s: &[f64],
+    v_e23: &[f64],
+    v_e31: &[f64],
+    v_e12: &[f64],
+    v_e01: &[f64],
+    v_e02: &[f64],
+    v_e03: &[f64],
+    v_e0123: &[f64],
+    x_e032: &[f64],
+    x_e013: &[f64],
+    x_e021: &[f64],
+    r_e032: &mut [f64],
+    r_e013: &mut [f64],
+    r_e021: &mut [f64],
+) {
+    let n = r_e032.len();
+    let v_s = &v_s[..n];
+    let v_e23 = &v_e23[..n];
+    let v_e31 = &v_e31[..n];
+    let v_e12 = &v_e12[..n];
+    let v_e01 = &v_e01[..n];
+    let v_e02 = &v_e02[..n];
+    let v_e03 = &v_e03[..n];
+    let v_e0123 = &v_e0123[..n];
+    let x_e032 = &x_e032[..n];
+    let x_e013 = &x_e013[..n];
+    let x_e021 = &x_e021[..n];
+    let r_e013 = &mut r_e013[..n];
+    let r_e021 = &mut r_e021[..n];
+    for i in usize::MIN..n {
+        let v_ = Motor {
+            s: v_s[i],
+            e23: v_e23[i],
+            e31: v_e31[i],
+            e12: v_e12[i],
+            e01: v_e01[i],
+            e02: v_e02[i],
+            e03: v_e03[i],
+            e0123: v_e0123[i],
+        };
+        let x_ = Direction {
+            e032: x_e032[i],
+            e013: x_e013[i],
+            e021: x_e021[i],
+        };
+        let r = motor_on_direction(v_, x_);
+        r_e032[i] = r.e032;
+        r_e013[i] = r.e013;
+        r_e021[i] = r.e021;
+    }
+}
+/// motor_on_direction_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 9/6.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn motor_on_direction_batch_soa(
+    v: Motor,
+    x_e032: &[f64],
+    x_e013: &[f64],
+    x_e021: &[f64],
+    r_e032: &mut [f64],
+    r_e013: &mut [f64],
+    r_e021: &mut [f64],
+) {
+    let n = r_e032.len();
+    let x_e032 = &x_e032[..n];
+    let x_e013 = &x_e013[..n];
+    let x_e021 = &x_e021[..n];
+    let r_e013 = &mut r_e013[..n];
+    let r_e021 = &mut r_e021[..n];
+    let coefs = motor_on_direction_setup(v);
+    for i in usize::MIN..n {
+        let x_ = Direction {
+            e032: x_e032[i],
+            e013: x_e013[i],
+            e021: x_e021[i],
+        };
+        let r = motor_on_direction_apply(coefs, x_);
+        r_e032[i] = r.e032;
+        r_e013[i] = r.e013;
+        r_e021[i] = r.e021;
+    }
+}
+/// rotor_on_plane_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 18/12.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn rotor_on_plane_soa(
+    v_s: &[f64],
+    v_e23: &[f64],
+    v_e31: &[f64],
+    v_e12: &[f64],
+    x_e0: &[f64],
+    x_e1: &[f64],
+    x_e2: &[f64],
+    x_e3: &[f64],
+    r_e0: &mut [f64],
+    r_e1: &mut [f64],
+    r_e2: &mut [f64],
+    r_e3: &mut [f64],
+) {
+    let n = r_e0.len();
+    let v_s = &v_s[..n];
+    let v_e23 = &v_e23[..n];
+    let v_e31 = &v_e31[..n];
+    let v_e12 = &v_e12[..n];
+    let x_e0 = &x_e0[..n];
+    let x_e1 = &x_e1[..n];
+    let x_e2 = &x_e2[..n];
+    let x_e3 = &x_e3[..n];
+    let r_e1 = &mut r_e1[..n];
+    let r_e2 = &mut r_e2[..n];
+    let r_e3 = &mut r_e3[..n];
+    for i in usize::MIN..n {
+        let v_ = Rotor {
+            s: v_s[i],
+            e23: v_e23[i],
+            e31: v_e31[i],
+            e12: v_e12[i],
+        };
+        let x_ = Plane {
+            e0: x_e0[i],
+            e1: x_e1[i],
+            e2: x_e2[i],
+            e3: x_e3[i],
+        };
+        let r = rotor_on_plane(v_, x_);
+        r_e0[i] = r.e0;
+        r_e1[i] = r.e1;
+        r_e2[i] = r.e2;
+        r_e3[i] = r.e3;
+    }
+}
+/// rotor_on_plane_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 18/12.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn rotor_on_plane_batch_soa(
+    v: Rotor,
+    x_e0: &[f64],
+    x_e1: &[f64],
+    x_e2: &[f64],
+    x_e3: &[f64],
+    r_e0: &mut [f64],
+    r_e1: &mut [f64],
+    r_e2: &mut [f64],
+    r_e3: &mut [f64],
+) {
+    let n = r_e0.len();
+    let x_e0 = &x_e0[..n];
+    let x_e1 = &x_e1[..n];
+    let x_e2 = &x_e2[..n];
+    let x_e3 = &x_e3[..n];
+    let r_e1 = &mut r_e1[..n];
+    let r_e2 = &mut r_e2[..n];
+    let r_e3 = &mut r_e3[..n];
+    for i in usize::MIN..n {
+        let x_ = Plane {
+            e0: x_e0[i],
+            e1: x_e1[i],
+            e2: x_e2[i],
+            e3: x_e3[i],
+        };
+        let r = rotor_on_plane(v, x_);
+        r_e0[i] = r.e0;
+        r_e1[i] = r.e1;
+        r_e2[i] = r.e2;
+        r_e3[i] = r.e3;
+    }
+}
+/// rotor_on_line_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 36/24.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn rotor_on_line_soa(
+    v_s: &[f64],
+    v_e23: &[f64],
+    v_e31: &[f64],
+    v_e12: &[f64],
+    x_e23: &[f64],
+    x_e31: &[f64],
+    x_e12: &[f64],
+    x_e01: &[f64],
+    x_e02: &[f64],
+    x_e03: &[f64],
+    r_e23: &mut [f64],
+    r_e31: &mut [f64],
+    r_e12: &mut [f64],
+    r_e01: &mut [f64],
+    r_e02: &mut [f64],
+    r_e03: &mut [f64],
+) {
+    let n = r_e23.len();
+    let v_s = &v_s[..n];
+    let v_e23 = &v_e23[..n];
+    let v_e31 = &v_e31[..n];
+    let v_e12 = &v_e12[..n];
+    let x_e23 = &x_e23[..n];
+    let x_e31 = &x_e31[..n];
+    let x_e12 = &x_e12[..n];
+    let x_e01 = &x_e01[..n];
+    let x_e02 = &x_e02[..n];
+    let x_e03 = &x_e03[..n];
+    let r_e31 = &mut r_e31[..n];
+    let r_e12 = &mut r_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e02 = &mut r_e02[..n];
+    let r_e03 = &mut r_e03[..n];
+    for i in usize::MIN..n {
+        let v_ = Rotor {
+            s: v_s[i],
+            e23: v_e23[i],
+            e31: v_e31[i],
+            e12: v_e12[i],
+        };
+        let x_ = Line {
+            e23: x_e23[i],
+            e31: x_e31[i],
+            e12: x_e12[i],
+            e01: x_e01[i],
+            e02: x_e02[i],
+            e03: x_e03[i],
+        };
+        let r = rotor_on_line(v_, x_);
+        r_e23[i] = r.e23;
+        r_e31[i] = r.e31;
+        r_e12[i] = r.e12;
+        r_e01[i] = r.e01;
+        r_e02[i] = r.e02;
+        r_e03[i] = r.e03;
+    }
+}
+/// rotor_on_line_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 36/24.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn rotor_on_line_batch_soa(
+    v: Rotor,
+    x_e23: &[f64],
+    x_e31: &[f64],
+    x_e12: &[f64],
+    x_e01: &[f64],
+    x_e02: &[f64],
+    x_e03: &[f64],
+    r_e23: &mut [f64],
+    r_e31: &mut [f64],
+    r_e12: &mut [f64],
+    r_e01: &mut [f64],
+    r_e02: &mut [f64],
+    r_e03: &mut [f64],
+) {
+    let n = r_e23.len();
+    let x_e23 = &x_e23[..n];
+    let x_e31 = &x_e31[..n];
+    let x_e12 = &x_e12[..n];
+    let x_e01 = &x_e01[..n];
+    let x_e02 = &x_e02[..n];
+    let x_e03 = &x_e03[..n];
+    let r_e31 = &mut r_e31[..n];
+    let r_e12 = &mut r_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e02 = &mut r_e02[..n];
+    let r_e03 = &mut r_e03[..n];
+    for i in usize::MIN..n {
+        let x_ = Line {
+            e23: x_e23[i],
+            e31: x_e31[i],
+            e12: x_e12[i],
+            e01: x_e01[i],
+            e02: x_e02[i],
+            e03: x_e03[i],
+        };
+        let r = rotor_on_line(v, x_);
+        r_e23[i] = r.e23;
+        r_e31[i] = r.e31;
+        r_e12[i] = r.e12;
+        r_e01[i] = r.e01;
+        r_e02[i] = r.e02;
+        r_e03[i] = r.e03;
+    }
+}
+/// rotor_on_point_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 18/12.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn rotor_on_point_soa(
+    v_s: &[f64],
+    v_e23: &[f64],
+    v_e31: &[f64],
+    v_e12: &[f64],
+    x_e123: &[f64],
+    x_e032: &[f64],
+    x_e013: &[f64],
+    x_e021: &[f64],
+    r_e123: &mut [f64],
+    r_e032: &mut [f64],
+    r_e013: &mut [f64],
+    r_e021: &mut [f64],
+) {
+    let n = r_e123.len();
+    let v_s = &v_s[..n];
+    let v_e23 = &v_e23[..n];
+    let v_e31 = &v_e31[..n];
+    let v_e12 = &v_e12[..n];
+    let x_e123 = &x_e123[..n];
+    let x_e032 = &x_e032[..n];
+    let x_e013 = &x_e013[..n];
+    let x_e021 = &x_e021[..n];
+    let r_e032 = &mut r_e032[..n];
+    let r_e013 = &mut r_e013[..n];
+    let r_e021 = &mut r_e021[..n];
+    for i in usize::MIN..n {
+        let v_ = Rotor {
+            s: v_s[i],
+            e23: v_e23[i],
+            e31: v_e31[i],
+            e12: v_e12[i],
+        };
+        let x_ = Point {
+            e123: x_e123[i],
+            e032: x_e032[i],
+            e013: x_e013[i],
+            e021: x_e021[i],
+        };
+        let r = rotor_on_point(v_, x_);
+        r_e123[i] = r.e123;
+        r_e032[i] = r.e032;
+        r_e013[i] = r.e013;
+        r_e021[i] = r.e021;
+    }
+}
+/// rotor_on_point_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 18/12.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn rotor_on_point_batch_soa(
+    v: Rotor,
+    x_e123: &[f64],
+    x_e032: &[f64],
+    x_e013: &[f64],
+    x_e021: &[f64],
+    r_e123: &mut [f64],
+    r_e032: &mut [f64],
+    r_e013: &mut [f64],
+    r_e021: &mut [f64],
+) {
+    let n = r_e123.len();
+    let x_e123 = &x_e123[..n];
+    let x_e032 = &x_e032[..n];
+    let x_e013 = &x_e013[..n];
+    let x_e021 = &x_e021[..n];
+    let r_e032 = &mut r_e032[..n];
+    let r_e013 = &mut r_e013[..n];
+    let r_e021 = &mut r_e021[..n];
+    for i in usize::MIN..n {
+        let x_ = Point {
+            e123: x_e123[i],
+            e032: x_e032[i],
+            e013: x_e013[i],
+            e021: x_e021[i],
+        };
+        let r = rotor_on_point(v, x_);
+        r_e123[i] = r.e123;
+        r_e032[i] = r.e032;
+        r_e013[i] = r.e013;
+        r_e021[i] = r.e021;
+    }
+}
+/// rotor_on_direction_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 18/12.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn rotor_on_direction_soa(
+    v_s: &[f64],
+    v_e23: &[f64],
+    v_e31: &[f64],
+    v_e12: &[f64],
+    x_e032: &[f64],
+    x_e013: &[f64],
+    x_e021: &[f64],
+    r_e032: &mut [f64],
+    r_e013: &mut [f64],
+    r_e021: &mut [f64],
+) {
+    let n = r_e032.len();
+    let v_s = &v_s[..n];
+    let v_e23 = &v_e23[..n];
+    let v_e31 = &v_e31[..n];
+    let v_e12 = &v_e12[..n];
+    let x_e032 = &x_e032[..n];
+    let x_e013 = &x_e013[..n];
+    let x_e021 = &x_e021[..n];
+    let r_e013 = &mut r_e013[..n];
+    let r_e021 = &mut r_e021[..n];
+    for i in usize::MIN..n {
+        let v_ = Rotor {
+            s: v_s[i],
+            e23: v_e23[i],
+            e31: v_e31[i],
+            e12: v_e12[i],
+        };
+        let x_ = Direction {
+            e032: x_e032[i],
+            e013: x_e013[i],
+            e021: x_e021[i],
+        };
+        let r = rotor_on_direction(v_, x_);
+        r_e032[i] = r.e032;
+        r_e013[i] = r.e013;
+        r_e021[i] = r.e021;
+    }
+}
+/// rotor_on_direction_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 18/12.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn rotor_on_direction_batch_soa(
+    v: Rotor,
+    x_e032: &[f64],
+    x_e013: &[f64],
+    x_e021: &[f64],
+    r_e032: &mut [f64],
+    r_e013: &mut [f64],
+    r_e021: &mut [f64],
+) {
+    let n = r_e032.len();
+    let x_e032 = &x_e032[..n];
+    let x_e013 = &x_e013[..n];
+    let x_e021 = &x_e021[..n];
+    let r_e013 = &mut r_e013[..n];
+    let r_e021 = &mut r_e021[..n];
+    for i in usize::MIN..n {
+        let x_ = Direction {
+            e032: x_e032[i],
+            e013: x_e013[i],
+            e021: x_e021[i],
+        };
+        let r = rotor_on_direction(v, x_);
+        r_e032[i] = r.e032;
+        r_e013[i] = r.e013;
+        r_e021[i] = r.e021;
+    }
+}
+/// translator_on_plane_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 5/3.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn translator_on_plane_soa(
+    v_s: &[f64],
+    v_e01: &[f64],
+    v_e02: &[f64],
+    v_e03: &[f64],
+    x_e0: &[f64],
+    x_e1: &[f64],
+    x_e2: &[f64],
+    x_e3: &[f64],
+    r_e0: &mut [f64],
+    r_e1: &mut [f64],
+    r_e2: &mut [f64],
+    r_e3: &mut [f64],
+) {
+    let n = r_e0.len();
+    let v_s = &v_s[..n];
+    let v_e01 = &v_e01[..n];
+    let v_e02 = &v_e02[..n];
+    let v_e03 = &v_e03[..n];
+    let x_e0 = &x_e0[..n];
+    let x_e1 = &x_e1[..n];
+    let x_e2 = &x_e2[..n];
+    let x_e3 = &x_e3[..n];
+    let r_e1 = &mut r_e1[..n];
+    let r_e2 = &mut r_e2[..n];
+    let r_e3 = &mut r_e3[..n];
+    for i in usize::MIN..n {
+        let v_ = Translator {
+            s: v_s[i],
+            e01: v_e01[i],
+            e02: v_e02[i],
+            e03: v_e03[i],
+        };
+        let x_ = Plane {
+            e0: x_e0[i],
+            e1: x_e1[i],
+            e2: x_e2[i],
+            e3: x_e3[i],
+        };
+        let r = translator_on_plane(v_, x_);
+        r_e0[i] = r.e0;
+        r_e1[i] = r.e1;
+        r_e2[i] = r.e2;
+        r_e3[i] = r.e3;
+    }
+}
+/// translator_on_plane_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 5/3.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn translator_on_plane_batch_soa(
+    v: Translator,
+    x_e0: &[f64],
+    x_e1: &[f64],
+    x_e2: &[f64],
+    x_e3: &[f64],
+    r_e0: &mut [f64],
+    r_e1: &mut [f64],
+    r_e2: &mut [f64],
+    r_e3: &mut [f64],
+) {
+    let n = r_e0.len();
+    let x_e0 = &x_e0[..n];
+    let x_e1 = &x_e1[..n];
+    let x_e2 = &x_e2[..n];
+    let x_e3 = &x_e3[..n];
+    let r_e1 = &mut r_e1[..n];
+    let r_e2 = &mut r_e2[..n];
+    let r_e3 = &mut r_e3[..n];
+    for i in usize::MIN..n {
+        let x_ = Plane {
+            e0: x_e0[i],
+            e1: x_e1[i],
+            e2: x_e2[i],
+            e3: x_e3[i],
+        };
+        let r = translator_on_plane(v, x_);
+        r_e0[i] = r.e0;
+        r_e1[i] = r.e1;
+        r_e2[i] = r.e2;
+        r_e3[i] = r.e3;
+    }
+}
+/// translator_on_line_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 12/6.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn translator_on_line_soa(
+    v_s: &[f64],
+    v_e01: &[f64],
+    v_e02: &[f64],
+    v_e03: &[f64],
+    x_e23: &[f64],
+    x_e31: &[f64],
+    x_e12: &[f64],
+    x_e01: &[f64],
+    x_e02: &[f64],
+    x_e03: &[f64],
+    r_e23: &mut [f64],
+    r_e31: &mut [f64],
+    r_e12: &mut [f64],
+    r_e01: &mut [f64],
+    r_e02: &mut [f64],
+    r_e03: &mut [f64],
+) {
+    let n = r_e23.len();
+    let v_s = &v_s[..n];
+    let v_e01 = &v_e01[..n];
+    let v_e02 = &v_e02[..n];
+    let v_e03 = &v_e03[..n];
+    let x_e23 = &x_e23[..n];
+    let x_e31 = &x_e31[..n];
+    let x_e12 = &x_e12[..n];
+    let x_e01 = &x_e01[..n];
+    let x_e02 = &x_e02[..n];
+    let x_e03 = &x_e03[..n];
+    let r_e31 = &mut r_e31[..n];
+    let r_e12 = &mut r_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e02 = &mut r_e02[..n];
+    let r_e03 = &mut r_e03[..n];
+    for i in usize::MIN..n {
+        let v_ = Translator {
+            s: v_s[i],
+            e01: v_e01[i],
+            e02: v_e02[i],
+            e03: v_e03[i],
+        };
+        let x_ = Line {
+            e23: x_e23[i],
+            e31: x_e31[i],
+            e12: x_e12[i],
+            e01: x_e01[i],
+            e02: x_e02[i],
+            e03: x_e03[i],
+        };
+        let r = translator_on_line(v_, x_);
+        r_e23[i] = r.e23;
+        r_e31[i] = r.e31;
+        r_e12[i] = r.e12;
+        r_e01[i] = r.e01;
+        r_e02[i] = r.e02;
+        r_e03[i] = r.e03;
+    }
+}
+/// translator_on_line_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 12/6.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn translator_on_line_batch_soa(
+    v: Translator,
+    x_e23: &[f64],
+    x_e31: &[f64],
+    x_e12: &[f64],
+    x_e01: &[f64],
+    x_e02: &[f64],
+    x_e03: &[f64],
+    r_e23: &mut [f64],
+    r_e31: &mut [f64],
+    r_e12: &mut [f64],
+    r_e01: &mut [f64],
+    r_e02: &mut [f64],
+    r_e03: &mut [f64],
+) {
+    let n = r_e23.len();
+    let x_e23 = &x_e23[..n];
+    let x_e31 = &x_e31[..n];
+    let x_e12 = &x_e12[..n];
+    let x_e01 = &x_e01[..n];
+    let x_e02 = &x_e02[..n];
+    let x_e03 = &x_e03[..n];
+    let r_e31 = &mut r_e31[..n];
+    let r_e12 = &mut r_e12[..n];
+    let r_e01 = &mut r_e01[..n];
+    let r_e02 = &mut r_e02[..n];
+    let r_e03 = &mut r_e03[..n];
+    for i in usize::MIN..n {
+        let x_ = Line {
+            e23: x_e23[i],
+            e31: x_e31[i],
+            e12: x_e12[i],
+            e01: x_e01[i],
+            e02: x_e02[i],
+            e03: x_e03[i],
+        };
+        let r = translator_on_line(v, x_);
+        r_e23[i] = r.e23;
+        r_e31[i] = r.e31;
+        r_e12[i] = r.e12;
+        r_e01[i] = r.e01;
+        r_e02[i] = r.e02;
+        r_e03[i] = r.e03;
+    }
+}
+/// translator_on_point_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 9/3.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn translator_on_point_soa(
+    v_s: &[f64],
+    v_e01: &[f64],
+    v_e02: &[f64],
+    v_e03: &[f64],
+    x_e123: &[f64],
+    x_e032: &[f64],
+    x_e013: &[f64],
+    x_e021: &[f64],
+    r_e123: &mut [f64],
+    r_e032: &mut [f64],
+    r_e013: &mut [f64],
+    r_e021: &mut [f64],
+) {
+    let n = r_e123.len();
+    let v_s = &v_s[..n];
+    let v_e01 = &v_e01[..n];
+    let v_e02 = &v_e02[..n];
+    let v_e03 = &v_e03[..n];
+    let x_e123 = &x_e123[..n];
+    let x_e032 = &x_e032[..n];
+    let x_e013 = &x_e013[..n];
+    let x_e021 = &x_e021[..n];
+    let r_e032 = &mut r_e032[..n];
+    let r_e013 = &mut r_e013[..n];
+    let r_e021 = &mut r_e021[..n];
+    for i in usize::MIN..n {
+        let v_ = Translator {
+            s: v_s[i],
+            e01: v_e01[i],
+            e02: v_e02[i],
+            e03: v_e03[i],
+        };
+        let x_ = Point {
+            e123: x_e123[i],
+            e032: x_e032[i],
+            e013: x_e013[i],
+            e021: x_e021[i],
+        };
+        let r = translator_on_point(v_, x_);
+        r_e123[i] = r.e123;
+        r_e032[i] = r.e032;
+        r_e013[i] = r.e013;
+        r_e021[i] = r.e021;
+    }
+}
+/// translator_on_point_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 9/3.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn translator_on_point_batch_soa(
+    v: Translator,
+    x_e123: &[f64],
+    x_e032: &[f64],
+    x_e013: &[f64],
+    x_e021: &[f64],
+    r_e123: &mut [f64],
+    r_e032: &mut [f64],
+    r_e013: &mut [f64],
+    r_e021: &mut [f64],
+) {
+    let n = r_e123.len();
+    let x_e123 = &x_e123[..n];
+    let x_e032 = &x_e032[..n];
+    let x_e013 = &x_e013[..n];
+    let x_e021 = &x_e021[..n];
+    let r_e032 = &mut r_e032[..n];
+    let r_e013 = &mut r_e013[..n];
+    let r_e021 = &mut r_e021[..n];
+    for i in usize::MIN..n {
+        let x_ = Point {
+            e123: x_e123[i],
+            e032: x_e032[i],
+            e013: x_e013[i],
+            e021: x_e021[i],
+        };
+        let r = translator_on_point(v, x_);
+        r_e123[i] = r.e123;
+        r_e032[i] = r.e032;
+        r_e013[i] = r.e013;
+        r_e021[i] = r.e021;
+    }
+}
+/// translator_on_direction_soa: V >> X over arrays of fields, n independent elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 0/0.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn translator_on_direction_soa(
+    v_s: &[f64],
+    v_e01: &[f64],
+    v_e02: &[f64],
+    v_e03: &[f64],
+    x_e032: &[f64],
+    x_e013: &[f64],
+    x_e021: &[f64],
+    r_e032: &mut [f64],
+    r_e013: &mut [f64],
+    r_e021: &mut [f64],
+) {
+    let n = r_e032.len();
+    let v_s = &v_s[..n];
+    let v_e01 = &v_e01[..n];
+    let v_e02 = &v_e02[..n];
+    let v_e03 = &v_e03[..n];
+    let x_e032 = &x_e032[..n];
+    let x_e013 = &x_e013[..n];
+    let x_e021 = &x_e021[..n];
+    let r_e013 = &mut r_e013[..n];
+    let r_e021 = &mut r_e021[..n];
+    for i in usize::MIN..n {
+        let v_ = Translator {
+            s: v_s[i],
+            e01: v_e01[i],
+            e02: v_e02[i],
+            e03: v_e03[i],
+        };
+        let x_ = Direction {
+            e032: x_e032[i],
+            e013: x_e013[i],
+            e021: x_e021[i],
+        };
+        let r = translator_on_direction(v_, x_);
+        r_e032[i] = r.e032;
+        r_e013[i] = r.e013;
+        r_e021[i] = r.e021;
+    }
+}
+/// translator_on_direction_batch_soa: V >> X over arrays of fields, V on n elements
+///
+/// Structure of arrays: one slice per field; n = the length of the first output slice (every
+/// slice must be at least that long). ops per element: 0/0.
+#[allow(clippy::too_many_arguments)] // one slice per field: the structure-of-arrays layout
+pub fn translator_on_direction_batch_soa(
+    v: Translator,
+    x_e032: &[f64],
+    x_e013: &[f64],
+    x_e021: &[f64],
+    r_e032: &mut [f64],
+    r_e013: &mut [f64],
+    r_e021: &mut [f64],
+) {
+    let n = r_e032.len();
+    let x_e032 = &x_e032[..n];
+    let x_e013 = &x_e013[..n];
+    let x_e021 = &x_e021[..n];
+    let r_e013 = &mut r_e013[..n];
+    let r_e021 = &mut r_e021[..n];
+    for i in usize::MIN..n {
+        let x_ = Direction {
+            e032: x_e032[i],
+            e013: x_e013[i],
+            e021: x_e021[i],
+        };
+        let r = translator_on_direction(v, x_);
+        r_e032[i] = r.e032;
+        r_e013[i] = r.e013;
+        r_e021[i] = r.e021;
     }
 }

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from pgagen.emit.abi import ABI, ParamNames, kernel_out_key
 from pgagen.frontend.expr import Call, parse
+from pgagen.frontend.names import symbol
 from pgagen.optimize.kernel import Kernel
 
 
@@ -39,7 +40,7 @@ def operator_rows(kernels: list[Kernel], abi: ABI) -> list[dict]:
         seen.add(key)
         trait = traits.get(tree.func)
         rows.append({"op": ops[tree.func], "kernel_c": f"{abi.prefix}_{k.spec.name}",
-                     "kernel_rust": k.spec.name, "a_c": key[1], "b_c": key[2],
+                     "kernel_rust": symbol("rust", k.spec.name), "a_c": key[1], "b_c": key[2],
                      "a_rust": abi.rust(ins[0].kind), "b_rust": abi.rust(ins[1].kind),
                      "out_c": abi.c(kernel_out_key(k)), "out_rust": abi.rust(kernel_out_key(k)),
                      "trait": trait[1] if trait else None, "method": trait[2] if trait else None})
@@ -71,7 +72,7 @@ def method_rows(kernels: list[Kernel], abi: ABI) -> list[dict]:
                    "args": ", ".join(["self"] + [rn[i.name] for i in ins[1:]])}
         if row is None or not row["name"]:
             continue
-        row.update(kernel=name, out=abi.rust(out_key))
+        row.update(kernel=symbol("rust", name), out=abi.rust(out_key))
         block = by_type.setdefault(row["type"], {"type": row["type"], "fns": {}})
         block["fns"].setdefault(row["name"], row)
     return [dict(b, fns=list(b["fns"].values())) for _, b in sorted(by_type.items())]
@@ -89,7 +90,8 @@ def unary_rows(kernels: list[Kernel], abi: ABI, op: str) -> list[dict]:
         if abi.c(ins[0].kind) in seen:
             continue
         seen.add(abi.c(ins[0].kind))
-        rows.append({"kernel_c": f"{abi.prefix}_{k.spec.name}", "kernel_rust": k.spec.name,
+        rows.append({"kernel_c": f"{abi.prefix}_{k.spec.name}",
+                     "kernel_rust": symbol("rust", k.spec.name),
                      "a_c": abi.c(ins[0].kind), "a_rust": abi.rust(ins[0].kind),
                      "out_c": abi.c(kernel_out_key(k)), "out_rust": abi.rust(kernel_out_key(k))})
     return rows

@@ -4,7 +4,7 @@ Every package refers to the emitted files in place (nothing is copied), so the l
 folder is at once a Rust crate, a CMake project and a Python project:
 
 * ``rust``: ``Cargo.toml`` (the crate's ``lib`` is ``<prefix>.rs``) with two tests:
-  ``<prefix>_abi.rs`` (the ABI's sizes and offsets, the batch length checks) and
+  ``<prefix>_abi_test.rs`` (the ABI's sizes and offsets, the batch length checks) and
   ``<prefix>_tests.rs`` (every kernel on inputs drawn at generation time against the
   reference evaluator's values, baked in with the verifier's tolerance; the build adds it
   with :func:`add_reference_tests` from :func:`pgagen.verify.cases.reference_cases`).
@@ -25,8 +25,10 @@ from __future__ import annotations
 
 import json
 
-#: package kind -> the language it packages
-PACKAGES = {"rust": "rust", "cmake": "c", "python": "python"}
+from pgagen.frontend.spec import PACKAGES as PACKAGE_NAMES
+
+#: package kind (the spec's names) -> the language it packages
+PACKAGES = dict(zip(PACKAGE_NAMES, ("rust", "c", "python")))
 #: cases per kernel in the crate's reference test, and the sampler's seed for them
 CRATE_SAMPLES = 2
 CRATE_SEED = 13
@@ -63,8 +65,8 @@ def package_files(env, common: dict, packages: list[str], file_names: dict, batc
     ctx = dict(common, version=version)
     if "rust" in packages:
         files["Cargo.toml"] = env.get_template("packages/Cargo.toml.j2").render(
-            **ctx, rust_file=file_names["rust"], abi_file=f"{prefix}_abi.rs")
-        files[f"{prefix}_abi.rs"] = env.get_template("packages/abi.rs.j2").render(
+            **ctx, rust_file=file_names["rust"], abi_file=f"{prefix}_abi_test.rs")
+        files[f"{prefix}_abi_test.rs"] = env.get_template("packages/abi.rs.j2").render(
             **ctx, batches=batches)
     if "cmake" in packages:
         files["CMakeLists.txt"] = env.get_template("packages/CMakeLists.txt.j2").render(
@@ -114,7 +116,7 @@ def add_reference_tests(files: dict[str, str], cases: list, tolerances: tuple[fl
         parts.append(f"\n#[test]\nfn {kernel}_matches_reference() {{\n{body}}}\n")
     manifest["files"]["packages"] = sorted([*manifest["files"].get("packages", []), test_file])
     cargo = files["Cargo.toml"] + f'\n[[test]]\nname = "reference"\npath = "{test_file}"\n'
-    abi_file = f"{prefix}_abi.rs"
+    abi_file = f"{prefix}_abi_test.rs"
     return {**files, "Cargo.toml": cargo, test_file: fmt("".join(parts)),
             abi_file: fmt(files[abi_file]),
             "manifest.json": json.dumps(manifest, indent=1) + "\n"}

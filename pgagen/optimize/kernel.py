@@ -8,15 +8,17 @@ keeps the cheapest program.  ``naive`` is the direct expansion (no rewriting, no
 
 from __future__ import annotations
 
-import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
+from pgagen import budget
 from pgagen.core import ops
 from pgagen.optimize import program as prog_mod
 from pgagen.optimize.cost import MODEL
 from pgagen.core.algebra import Blade
 from pgagen.derive.evaluate import Derivation, derive
 from pgagen.frontend.expr import Call, parse
+from pgagen.frontend.names import check_identifier
+from pgagen.frontend.spec import KernelSpec  # noqa: F401  (the request; defined there)
 from pgagen.core.kinds import kind_blades, smallest_kind
 from pgagen.symbolic.multivector import MV, Strategy
 
@@ -32,21 +34,6 @@ STRATEGIES = [
 #: (horner, factor) shapings of prog_mod.build tried for every strategy
 SHAPINGS = [(False, False), (True, False), ("canonical", False), (True, True),
             ("canonical", True)]
-
-NAME_RE = re.compile(r"[a-z_][a-z0-9_]*\Z")
-
-
-@dataclass
-class KernelSpec:
-    """What to compile: a named expression with typed inputs and assumptions."""
-
-    name: str
-    expr: str
-    dim: int
-    inputs: list[tuple[str, str]]
-    assumptions: list[tuple[str, str]] = field(default_factory=list)
-    profile: str = "dorst-dekeninck-2022"
-
 
 @dataclass
 class Kernel:
@@ -118,20 +105,41 @@ def _strategies(base: Derivation, heavy: bool) -> list[Strategy]:
             and (reducible or not s.reduce) and (s.materialize or not heavy)]
 
 
+def _poly_key(p) -> tuple:
+    return tuple(sorted(p.items()))
+
+
+def _signature(d: Derivation, res: MV) -> tuple:
+    """What a program is built from, names aside: the defined variables (op, arguments) and
+    the result's coefficients.  Two candidates with one signature give one program up to
+    variable names, so one cost: the first is kept, later ones need no build."""
+    defs = tuple((v.input, v.blade, v.op, tuple(_poly_key(a) for a in v.args))
+                 for v in d.ctx.vars)
+    return defs, tuple(sorted((m, _poly_key(p)) for m, p in res.terms.items()))
+
+
 def compile_kernel(spec: KernelSpec) -> Kernel:
     """Derive under every applicable strategy and keep the cheapest program (README "How kernels
     are made lean")."""
-    if not NAME_RE.match(spec.name):
-        raise ValueError(f"bad kernel name '{spec.name}': use lower-case letters, digits, _")
+    check_identifier(spec.name, "kernel name")      # the one identifier rule
     tree = parse(spec.expr)
-    heavy = _heavy(tree)
-    base = derive(tree, spec.dim, spec.inputs, spec.assumptions,
-                  Strategy(materialize=heavy), spec.profile)
+    heavy, base = _heavy(tree), None
+    if not heavy:
+        try:    # an expansion that grows too large is derived with sub-kernels instead
+            with budget.expansion_limit():
+                base = derive(tree, spec.dim, spec.inputs, spec.assumptions, Strategy(),
+                              spec.profile)
+        except budget.ExpansionTooLarge:
+            heavy = True
+    if base is None:
+        base = derive(tree, spec.dim, spec.inputs, spec.assumptions,
+                      Strategy(materialize=True), spec.profile)
     if not base.result.terms:
         raise ValueError(f"kernel '{spec.name}': '{spec.expr}' is identically zero")
     blades = output_blades(base.result)
     naive = prog_mod.naive_ops(base.ctx, base.result, blades)
     best = None
+    seen: set = set()                             # candidates already built (same cost)
     for strat in _strategies(base, heavy):
         d = base if strat == base.ctx.strategy else derive(base.tree, spec.dim, spec.inputs,
                                                     spec.assumptions, strat, spec.profile)
@@ -143,6 +151,10 @@ def compile_kernel(spec: KernelSpec) -> Kernel:
             cand_blades = output_blades(res)
             if not cand_blades:
                 continue
+            sig = (_signature(d, res), horner, factor)
+            if sig in seen:                       # an earlier strategy gave this program
+                continue
+            seen.add(sig)
             # the output blade list is that of the exact result; a strategy may only drop
             # blades that are zero under the assumptions
             prog = prog_mod.build(d.ctx, res, blades, horner=horner, factor=factor)

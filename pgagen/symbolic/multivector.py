@@ -16,6 +16,7 @@ from fractions import Fraction
 from typing import Callable
 
 from pgagen.core import poly as P
+from pgagen.budget import check_size, check_work
 from pgagen.core.algebra import Algebra, popcount
 from pgagen.core.kinds import kind_blades, weight_blade, canonical_kind
 from pgagen.core.profiles import named_complement_sign
@@ -190,6 +191,7 @@ class MV:
 
 def _product(a: MV, b: MV, keep) -> MV:
     """Σ over blade pairs (ma, mb) with keep(ma, mb) of the geometric product of the pair."""
+    check_work(a.terms, b.terms)        # the expression-size budget (pgagen.budget)
     table = a.alg.gp_table
     out: dict[int, P.Poly] = {}
     for ma, pa in a.terms.items():
@@ -201,6 +203,7 @@ def _product(a: MV, b: MV, keep) -> MV:
                 if acc is None:
                     acc = out[m] = {}
                 P.mul_into(acc, pa, pb, sign)
+    check_size(out)                     # the expression-size budget (pgagen.budget)
     return MV(a.ctx, out)
 
 
@@ -360,7 +363,8 @@ def inverse(a: MV, what: str = "divisor") -> MV:
     """Exact inverse A⁻¹ with A A⁻¹ = 1 (DESIGN.md §2).
 
     Ã/(AÃ) when AÃ is a scalar (blades, versors; eq. 78); for AÃ = α + βI (3D even
-    elements) (α - βI)/α²; otherwise Hitzer–Sangwine's conjugate formulas for n ≤ 5.
+    elements) (α - βI)/α²; for AÃ = α + Q, Q of grade n - 1 (4D even and odd elements)
+    Ã(α - Q)/(α² - Q²); otherwise Hitzer–Sangwine's conjugate formulas for n ≤ 5.
     """
     ctx = a.ctx
     if not a.terms:
@@ -375,9 +379,22 @@ def inverse(a: MV, what: str = "divisor") -> MV:
         r = scalar_inverse(ctx, alpha, what)
         corr = MV(ctx, {0: r, pss: P.scale(P.mul(beta, P.mul(r, r)), -1)})
         return gp(rev, corr)
+    if 0 in norm2.terms and all(popcount(m) == a.alg.n - 1 for m in norm2.terms if m):
+        # AÃ = α + Q with Q an (n-1)-vector, always a blade, so Q² is a scalar and
+        # (AÃ)⁻¹ = (α - Q)/(α² - Q²): every even (and odd) element in 4D
+        q = MV(ctx, {m: p for m, p in norm2.terms.items() if m})
+        q2 = reduced(gp(q, q))
+        if q2.is_scalar():
+            den = P.add(P.mul(norm2.terms[0], norm2.terms[0]), q2.scalar_part(), -1)
+            return gp(rev, MV(ctx, {0: norm2.terms[0]}) - q).scale(
+                scalar_inverse(ctx, den, what))
     n = a.alg.n
     if n <= 5:
         num = _hitzer_sangwine(a)
+        if ctx.strategy.materialize and n == 5:
+            # the factors are sub-kernels (variables), so A N cannot cancel symbolically to
+            # a scalar; Hitzer & Sangwine prove it is one: keep its scalar part
+            return num.scale(scalar_inverse(ctx, sp(a, num).scalar_part(), what))
         den = reduced(gp(a, num))
         if not den.is_scalar():
             raise DeriveError(f"internal: Hitzer–Sangwine denominator not scalar for {what}")
@@ -400,8 +417,14 @@ def _hitzer_sangwine(a: MV) -> MV:
     if n == 4:
         c = conjugate(a)
         return gp(c, _negate_grades(gp(a, c), {3, 4}))
-    c = gp(gp(conjugate(a), involute(a)), reverse(a))
-    return gp(c, _negate_grades(gp(a, c), {1, 4}))
+    sub = _sub_kernel if a.ctx.strategy.materialize else (lambda x: x)
+    c = sub(gp(sub(gp(conjugate(a), involute(a))), reverse(a)))
+    return sub(gp(c, _negate_grades(sub(gp(a, c)), {1, 4})))
+
+
+def _sub_kernel(mv: MV) -> MV:
+    """mv with each coefficient a defined variable (a sub-kernel of the program)."""
+    return MV(mv.ctx, {m: mv.ctx.define("poly", p, hint="h") for m, p in mv.terms.items()})
 
 
 def norm_squared(a: MV) -> P.Poly:

@@ -51,6 +51,22 @@ fn motor_is_an_array_of_its_4_fields() {
 }
 
 #[test]
+fn motor_on_direction_coefs_is_an_array_of_its_2_fields() {
+    let size = core::mem::size_of::<f64>();
+    assert_eq!(
+        core::mem::size_of::<pga2d::MotorOnDirectionCoefs>(),
+        2 * size
+    );
+    assert_eq!(core::mem::offset_of!(pga2d::MotorOnDirectionCoefs, c0), 0);
+    assert_eq!(
+        core::mem::offset_of!(pga2d::MotorOnDirectionCoefs, c1),
+        size
+    );
+    let zero = pga2d::MotorOnDirectionCoefs::default();
+    assert!([zero.c0, zero.c1].iter().all(|v| *v == 0.0));
+}
+
+#[test]
 fn motor_on_unit_point_coefs_is_an_array_of_its_4_fields() {
     let size = core::mem::size_of::<f64>();
     assert_eq!(
@@ -143,4 +159,28 @@ fn motor_on_unit_point_batch_checks_lengths() {
     let short = [pga2d::Point::default(); 2];
     let mut out = [pga2d::Point::default(); 3];
     pga2d::motor_on_unit_point_batch(pga2d::Motor::default(), &short, &mut out);
+}
+
+#[test]
+#[should_panic]
+fn motor_on_line_batch_checks_lengths() {
+    let short = [pga2d::Line::default(); 2];
+    let mut out = [pga2d::Line::default(); 3];
+    pga2d::motor_on_line_batch(pga2d::Motor::default(), &short, &mut out);
+}
+
+#[test]
+#[should_panic]
+fn motor_on_point_batch_checks_lengths() {
+    let short = [pga2d::Point::default(); 2];
+    let mut out = [pga2d::Point::default(); 3];
+    pga2d::motor_on_point_batch(pga2d::Motor::default(), &short, &mut out);
+}
+
+#[test]
+#[should_panic]
+fn motor_on_direction_batch_checks_lengths() {
+    let short = [pga2d::Direction::default(); 2];
+    let mut out = [pga2d::Direction::default(); 3];
+    pga2d::motor_on_direction_batch(pga2d::Motor::default(), &short, &mut out);
 }

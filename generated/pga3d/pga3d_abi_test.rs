@@ -69,6 +69,109 @@ fn motor_is_an_array_of_its_8_fields() {
 }
 
 #[test]
+fn motor_on_direction_coefs_is_an_array_of_its_9_fields() {
+    let size = core::mem::size_of::<f64>();
+    assert_eq!(
+        core::mem::size_of::<pga3d::MotorOnDirectionCoefs>(),
+        9 * size
+    );
+    assert_eq!(core::mem::offset_of!(pga3d::MotorOnDirectionCoefs, c0), 0);
+    assert_eq!(
+        core::mem::offset_of!(pga3d::MotorOnDirectionCoefs, c1),
+        size
+    );
+    assert_eq!(
+        core::mem::offset_of!(pga3d::MotorOnDirectionCoefs, c2),
+        2 * size
+    );
+    assert_eq!(
+        core::mem::offset_of!(pga3d::MotorOnDirectionCoefs, c3),
+        3 * size
+    );
+    assert_eq!(
+        core::mem::offset_of!(pga3d::MotorOnDirectionCoefs, c4),
+        4 * size
+    );
+    assert_eq!(
+        core::mem::offset_of!(pga3d::MotorOnDirectionCoefs, c5),
+        5 * size
+    );
+    assert_eq!(
+        core::mem::offset_of!(pga3d::MotorOnDirectionCoefs, c6),
+        6 * size
+    );
+    assert_eq!(
+        core::mem::offset_of!(pga3d::MotorOnDirectionCoefs, c7),
+        7 * size
+    );
+    assert_eq!(
+        core::mem::offset_of!(pga3d::MotorOnDirectionCoefs, c8),
+        8 * size
+    );
+    let zero = pga3d::MotorOnDirectionCoefs::default();
+    assert!(
+        [zero.c0, zero.c1, zero.c2, zero.c3, zero.c4, zero.c5, zero.c6, zero.c7, zero.c8]
+            .iter()
+            .all(|v| *v == 0.0)
+    );
+}
+
+#[test]
+fn motor_on_line_coefs_is_an_array_of_its_18_fields() {
+    let size = core::mem::size_of::<f64>();
+    assert_eq!(core::mem::size_of::<pga3d::MotorOnLineCoefs>(), 18 * size);
+    assert_eq!(core::mem::offset_of!(pga3d::MotorOnLineCoefs, c0), 0);
+    assert_eq!(core::mem::offset_of!(pga3d::MotorOnLineCoefs, c1), size);
+    assert_eq!(core::mem::offset_of!(pga3d::MotorOnLineCoefs, c2), 2 * size);
+    assert_eq!(core::mem::offset_of!(pga3d::MotorOnLineCoefs, c3), 3 * size);
+    assert_eq!(core::mem::offset_of!(pga3d::MotorOnLineCoefs, c4), 4 * size);
+    assert_eq!(core::mem::offset_of!(pga3d::MotorOnLineCoefs, c5), 5 * size);
+    assert_eq!(core::mem::offset_of!(pga3d::MotorOnLineCoefs, c6), 6 * size);
+    assert_eq!(core::mem::offset_of!(pga3d::MotorOnLineCoefs, c7), 7 * size);
+    assert_eq!(core::mem::offset_of!(pga3d::MotorOnLineCoefs, c8), 8 * size);
+    assert_eq!(core::mem::offset_of!(pga3d::MotorOnLineCoefs, c9), 9 * size);
+    assert_eq!(
+        core::mem::offset_of!(pga3d::MotorOnLineCoefs, c10),
+        10 * size
+    );
+    assert_eq!(
+        core::mem::offset_of!(pga3d::MotorOnLineCoefs, c11),
+        11 * size
+    );
+    assert_eq!(
+        core::mem::offset_of!(pga3d::MotorOnLineCoefs, c12),
+        12 * size
+    );
+    assert_eq!(
+        core::mem::offset_of!(pga3d::MotorOnLineCoefs, c13),
+        13 * size
+    );
+    assert_eq!(
+        core::mem::offset_of!(pga3d::MotorOnLineCoefs, c14),
+        14 * size
+    );
+    assert_eq!(
+        core::mem::offset_of!(pga3d::MotorOnLineCoefs, c15),
+        15 * size
+    );
+    assert_eq!(
+        core::mem::offset_of!(pga3d::MotorOnLineCoefs, c16),
+        16 * size
+    );
+    assert_eq!(
+        core::mem::offset_of!(pga3d::MotorOnLineCoefs, c17),
+        17 * size
+    );
+    let zero = pga3d::MotorOnLineCoefs::default();
+    assert!([
+        zero.c0, zero.c1, zero.c2, zero.c3, zero.c4, zero.c5, zero.c6, zero.c7, zero.c8, zero.c9,
+        zero.c10, zero.c11, zero.c12, zero.c13, zero.c14, zero.c15, zero.c16, zero.c17
+    ]
+    .iter()
+    .all(|v| *v == 0.0));
+}
+
+#[test]
 fn motor_on_unit_point_coefs_is_an_array_of_its_12_fields() {
     let size = core::mem::size_of::<f64>();
     assert_eq!(
@@ -229,4 +332,36 @@ fn motor_on_unit_point_batch_checks_lengths() {
     let short = [pga3d::Point::default(); 2];
     let mut out = [pga3d::Point::default(); 3];
     pga3d::motor_on_unit_point_batch(pga3d::Motor::default(), &short, &mut out);
+}
+
+#[test]
+#[should_panic]
+fn motor_on_plane_batch_checks_lengths() {
+    let short = [pga3d::Plane::default(); 2];
+    let mut out = [pga3d::Plane::default(); 3];
+    pga3d::motor_on_plane_batch(pga3d::Motor::default(), &short, &mut out);
+}
+
+#[test]
+#[should_panic]
+fn motor_on_line_batch_checks_lengths() {
+    let short = [pga3d::Line::default(); 2];
+    let mut out = [pga3d::Line::default(); 3];
+    pga3d::motor_on_line_batch(pga3d::Motor::default(), &short, &mut out);
+}
+
+#[test]
+#[should_panic]
+fn motor_on_point_batch_checks_lengths() {
+    let short = [pga3d::Point::default(); 2];
+    let mut out = [pga3d::Point::default(); 3];
+    pga3d::motor_on_point_batch(pga3d::Motor::default(), &short, &mut out);
+}
+
+#[test]
+#[should_panic]
+fn motor_on_direction_batch_checks_lengths() {
+    let short = [pga3d::Direction::default(); 2];
+    let mut out = [pga3d::Direction::default(); 3];
+    pga3d::motor_on_direction_batch(pga3d::Motor::default(), &short, &mut out);
 }
