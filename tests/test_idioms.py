@@ -165,7 +165,13 @@ def _crate(tmp_path: Path, source: str, name: str = "pgalib") -> Path:
 @pytest.mark.parametrize("lib", LIBS)
 def test_rust_is_clippy_and_rustfmt_clean(tmp_path, lib):
     text = (GENERATED / lib / f"{lib}.rs").read_text()
-    assert "allow(" not in text                          # no blanket allow, no allow at all
+    # no blanket allow; the one item-level allow is too_many_arguments on the
+    # structure-of-arrays entry points (one slice per field is their layout)
+    assert "#![allow" not in text
+    allows = re.findall(r"#\[allow\(([^)]*)\)\][^\n]*\npub fn (\w+)", text)
+    assert text.count("allow(") == len(allows)
+    assert allows and all(lint == "clippy::too_many_arguments" and fn.endswith("_soa")
+                          for lint, fn in allows)
     assert "3.141592653589793" not in text and "core::f64::consts::PI" in text
     assert re.search(r"pub fn motor_on_unit_point_batch\(m: Motor, p: &\[Point\], "
                      r"out: &mut \[Point\]\)", text) or lib == "pga2d"

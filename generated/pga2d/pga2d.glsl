@@ -47,6 +47,22 @@ struct pga2d_motor_on_direction_coefs {
     float c1;
 };
 
+// motor_on_line_coefs: c0, c1, c2, c3
+struct pga2d_motor_on_line_coefs {
+    float c0;
+    float c1;
+    float c2;
+    float c3;
+};
+
+// motor_on_point_coefs: c0, c1, c2, c3
+struct pga2d_motor_on_point_coefs {
+    float c0;
+    float c1;
+    float c2;
+    float c3;
+};
+
 // motor_on_unit_point_coefs: c0, c1, c2, c3
 struct pga2d_motor_on_unit_point_coefs {
     float c0;
@@ -139,12 +155,6 @@ pga2d_multivector pga2d_line_to_multivector(pga2d_line a)
 pga2d_multivector pga2d_motor_to_multivector(pga2d_motor a)
 {
     return pga2d_multivector(a.s, 0.0, 0.0, 0.0, a.e01, a.e20, a.e12, 0.0);
-}
-
-// pga2d_motor_on_direction_coefs -> pga2d_motor_on_unit_point_coefs: the same coefficients, the other blades zero (0 ops)
-pga2d_motor_on_unit_point_coefs pga2d_motor_on_direction_coefs_to_motor_on_unit_point_coefs(pga2d_motor_on_direction_coefs a)
-{
-    return pga2d_motor_on_unit_point_coefs(a.c0, a.c1, 0.0, 0.0);
 }
 
 // pga2d_point -> pga2d_motor: the same coefficients, the other blades zero (0 ops)
@@ -2085,15 +2095,15 @@ pga2d_point pga2d_motor_on_unit_point_apply(pga2d_motor_on_unit_point_coefs S, p
 // motor_on_line_setup = setup of V >> X  [assuming V:normalized]
 // strategy: reduced modulo the normalization ideal, shared subexpressions
 // ops: 10 mul, 3 add
-pga2d_motor_on_unit_point_coefs pga2d_motor_on_line_setup(pga2d_motor V)
+pga2d_motor_on_line_coefs pga2d_motor_on_line_setup(pga2d_motor V)
 {
-    return pga2d_motor_on_unit_point_coefs(2.0 * (V.s * V.e01 + V.e20 * V.e12), 2.0 * (V.e01 * V.e12 - V.s * V.e20), V.s * V.s - V.e12 * V.e12, 2.0 * (V.s * V.e12));
+    return pga2d_motor_on_line_coefs(2.0 * (V.s * V.e01 + V.e20 * V.e12), 2.0 * (V.e01 * V.e12 - V.s * V.e20), V.s * V.s - V.e12 * V.e12, 2.0 * (V.s * V.e12));
 }
 
 // motor_on_line_apply = per-element part of V >> X  [assuming V:normalized]
 // strategy: reduced modulo the normalization ideal, shared subexpressions
 // ops: 6 mul, 4 add
-pga2d_line pga2d_motor_on_line_apply(pga2d_motor_on_unit_point_coefs S, pga2d_line X)
+pga2d_line pga2d_motor_on_line_apply(pga2d_motor_on_line_coefs S, pga2d_line X)
 {
     return pga2d_line(X.e0 + X.e1 * S.c0 + X.e2 * S.c1, X.e1 * S.c2 + X.e2 * S.c3, X.e2 * S.c2 - X.e1 * S.c3);
 }
@@ -2101,15 +2111,15 @@ pga2d_line pga2d_motor_on_line_apply(pga2d_motor_on_unit_point_coefs S, pga2d_li
 // motor_on_point_setup = setup of V >> X  [assuming V:normalized]
 // strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
 // ops: 10 mul, 3 add, 1 neg
-pga2d_motor_on_unit_point_coefs pga2d_motor_on_point_setup(pga2d_motor V)
+pga2d_motor_on_point_coefs pga2d_motor_on_point_setup(pga2d_motor V)
 {
-    return pga2d_motor_on_unit_point_coefs(V.s * V.s - V.e12 * V.e12, -(2.0 * (V.s * V.e12)), 2.0 * (V.s * V.e20 + V.e01 * V.e12), 2.0 * (V.e20 * V.e12 - V.s * V.e01));
+    return pga2d_motor_on_point_coefs(V.s * V.s - V.e12 * V.e12, -(2.0 * (V.s * V.e12)), 2.0 * (V.s * V.e20 + V.e01 * V.e12), 2.0 * (V.e20 * V.e12 - V.s * V.e01));
 }
 
 // motor_on_point_apply = per-element part of V >> X  [assuming V:normalized]
 // strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
 // ops: 6 mul, 4 add
-pga2d_point pga2d_motor_on_point_apply(pga2d_motor_on_unit_point_coefs S, pga2d_point X)
+pga2d_point pga2d_motor_on_point_apply(pga2d_motor_on_point_coefs S, pga2d_point X)
 {
     return pga2d_point(X.e01 * S.c0 + X.e20 * S.c1 + X.e12 * S.c2, X.e20 * S.c0 + X.e12 * S.c3 - X.e01 * S.c1, X.e12);
 }

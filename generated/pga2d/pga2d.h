@@ -62,6 +62,22 @@ typedef struct pga2d_motor_on_direction_coefs {
     double c1;
 } pga2d_motor_on_direction_coefs;
 
+/* motor_on_line_coefs: c0, c1, c2, c3 */
+typedef struct pga2d_motor_on_line_coefs {
+    double c0;
+    double c1;
+    double c2;
+    double c3;
+} pga2d_motor_on_line_coefs;
+
+/* motor_on_point_coefs: c0, c1, c2, c3 */
+typedef struct pga2d_motor_on_point_coefs {
+    double c0;
+    double c1;
+    double c2;
+    double c3;
+} pga2d_motor_on_point_coefs;
+
 /* motor_on_unit_point_coefs: c0, c1, c2, c3 */
 typedef struct pga2d_motor_on_unit_point_coefs {
     double c0;
@@ -207,17 +223,6 @@ static inline pga2d_multivector pga2d_motor_to_multivector(const pga2d_motor a)
     r.e20 = a.e20;
     r.e12 = a.e12;
     r.e012 = 0.0;
-    return r;
-}
-
-/* pga2d_motor_on_direction_coefs -> pga2d_motor_on_unit_point_coefs: the same coefficients, the other blades zero (0 ops) */
-static inline pga2d_motor_on_unit_point_coefs pga2d_motor_on_direction_coefs_to_motor_on_unit_point_coefs(const pga2d_motor_on_direction_coefs a)
-{
-    pga2d_motor_on_unit_point_coefs r;
-    r.c0 = a.c0;
-    r.c1 = a.c1;
-    r.c2 = 0.0;
-    r.c3 = 0.0;
     return r;
 }
 
@@ -3062,9 +3067,9 @@ static inline pga2d_point pga2d_motor_on_unit_point_apply(pga2d_motor_on_unit_po
  * strategy: reduced modulo the normalization ideal, shared subexpressions
  * ops: 10 mul, 3 add
  */
-static inline pga2d_motor_on_unit_point_coefs pga2d_motor_on_line_setup(pga2d_motor V)
+static inline pga2d_motor_on_line_coefs pga2d_motor_on_line_setup(pga2d_motor V)
 {
-    pga2d_motor_on_unit_point_coefs r;
+    pga2d_motor_on_line_coefs r;
     r.c0 = 2.0 * (V.s * V.e01 + V.e20 * V.e12);
     r.c1 = 2.0 * (V.e01 * V.e12 - V.s * V.e20);
     r.c2 = V.s * V.s - V.e12 * V.e12;
@@ -3076,7 +3081,7 @@ static inline pga2d_motor_on_unit_point_coefs pga2d_motor_on_line_setup(pga2d_mo
  * strategy: reduced modulo the normalization ideal, shared subexpressions
  * ops: 6 mul, 4 add
  */
-static inline pga2d_line pga2d_motor_on_line_apply(pga2d_motor_on_unit_point_coefs S, pga2d_line X)
+static inline pga2d_line pga2d_motor_on_line_apply(pga2d_motor_on_line_coefs S, pga2d_line X)
 {
     pga2d_line r;
     r.e0 = X.e0 + X.e1 * S.c0 + X.e2 * S.c1;
@@ -3089,9 +3094,9 @@ static inline pga2d_line pga2d_motor_on_line_apply(pga2d_motor_on_unit_point_coe
  * strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
  * ops: 10 mul, 3 add, 1 neg
  */
-static inline pga2d_motor_on_unit_point_coefs pga2d_motor_on_point_setup(pga2d_motor V)
+static inline pga2d_motor_on_point_coefs pga2d_motor_on_point_setup(pga2d_motor V)
 {
-    pga2d_motor_on_unit_point_coefs r;
+    pga2d_motor_on_point_coefs r;
     r.c0 = V.s * V.s - V.e12 * V.e12;
     r.c1 = -(2.0 * (V.s * V.e12));
     r.c2 = 2.0 * (V.s * V.e20 + V.e01 * V.e12);
@@ -3103,7 +3108,7 @@ static inline pga2d_motor_on_unit_point_coefs pga2d_motor_on_point_setup(pga2d_m
  * strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
  * ops: 6 mul, 4 add
  */
-static inline pga2d_point pga2d_motor_on_point_apply(pga2d_motor_on_unit_point_coefs S, pga2d_point X)
+static inline pga2d_point pga2d_motor_on_point_apply(pga2d_motor_on_point_coefs S, pga2d_point X)
 {
     pga2d_point r;
     r.e01 = X.e01 * S.c0 + X.e20 * S.c1 + X.e12 * S.c2;

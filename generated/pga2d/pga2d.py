@@ -69,6 +69,24 @@ class MotorOnDirectionCoefs(NamedTuple):
     c1: Any
 
 
+class MotorOnLineCoefs(NamedTuple):
+    """motor_on_line_coefs: c0, c1, c2, c3"""
+
+    c0: Any
+    c1: Any
+    c2: Any
+    c3: Any
+
+
+class MotorOnPointCoefs(NamedTuple):
+    """motor_on_point_coefs: c0, c1, c2, c3"""
+
+    c0: Any
+    c1: Any
+    c2: Any
+    c3: Any
+
+
 class MotorOnUnitPointCoefs(NamedTuple):
     """motor_on_unit_point_coefs: c0, c1, c2, c3"""
 
@@ -162,11 +180,6 @@ def line_to_multivector(a):
 def motor_to_multivector(a):
     """Motor -> Multivector: the same coefficients, the other blades zero (0 ops)."""
     return Multivector(a.s, 0.0, 0.0, 0.0, a.e01, a.e20, a.e12, 0.0)
-
-
-def motor_on_direction_coefs_to_motor_on_unit_point_coefs(a):
-    """MotorOnDirectionCoefs -> MotorOnUnitPointCoefs: the same coefficients, the other blades zero (0 ops)."""
-    return MotorOnUnitPointCoefs(a.c0, a.c1, 0.0, 0.0)
 
 
 def point_to_motor(a):
@@ -2374,7 +2387,7 @@ def motor_on_line_setup(V):
     strategy: reduced modulo the normalization ideal, shared subexpressions
     ops: 10 mul, 3 add
     """
-    return _make(MotorOnUnitPointCoefs, 2.0 * (V.s * V.e01 + V.e20 * V.e12), 2.0 * (V.e01 * V.e12 - V.s * V.e20), V.s * V.s - V.e12 * V.e12, 2.0 * (V.s * V.e12))
+    return _make(MotorOnLineCoefs, 2.0 * (V.s * V.e01 + V.e20 * V.e12), 2.0 * (V.e01 * V.e12 - V.s * V.e20), V.s * V.s - V.e12 * V.e12, 2.0 * (V.s * V.e12))
 
 
 def motor_on_line_apply(S, X):
@@ -2392,7 +2405,7 @@ def motor_on_point_setup(V):
     strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
     ops: 10 mul, 3 add, 1 neg
     """
-    return _make(MotorOnUnitPointCoefs, V.s * V.s - V.e12 * V.e12, -(2.0 * (V.s * V.e12)), 2.0 * (V.s * V.e20 + V.e01 * V.e12), 2.0 * (V.e20 * V.e12 - V.s * V.e01))
+    return _make(MotorOnPointCoefs, V.s * V.s - V.e12 * V.e12, -(2.0 * (V.s * V.e12)), 2.0 * (V.s * V.e20 + V.e01 * V.e12), 2.0 * (V.e20 * V.e12 - V.s * V.e01))
 
 
 def motor_on_point_apply(S, X):

@@ -67,6 +67,26 @@ pub struct MotorOnDirectionCoefs {
     pub c1: f64,
 }
 
+/// motor_on_line_coefs: c0, c1, c2, c3
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MotorOnLineCoefs {
+    pub c0: f64,
+    pub c1: f64,
+    pub c2: f64,
+    pub c3: f64,
+}
+
+/// motor_on_point_coefs: c0, c1, c2, c3
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MotorOnPointCoefs {
+    pub c0: f64,
+    pub c1: f64,
+    pub c2: f64,
+    pub c3: f64,
+}
+
 /// motor_on_unit_point_coefs: c0, c1, c2, c3
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -241,19 +261,6 @@ impl From<Motor> for Multivector {
             e20: a.e20,
             e12: a.e12,
             e012: 0.0,
-        }
-    }
-}
-
-impl From<MotorOnDirectionCoefs> for MotorOnUnitPointCoefs {
-    /// The same coefficients, the other blades zero (0 ops).
-    #[inline]
-    fn from(a: MotorOnDirectionCoefs) -> Self {
-        Self {
-            c0: a.c0,
-            c1: a.c1,
-            c2: 0.0,
-            c3: 0.0,
         }
     }
 }
@@ -5034,8 +5041,8 @@ pub fn motor_on_unit_point_apply(s: MotorOnUnitPointCoefs, p: Point) -> Point {
 /// ops: 10 mul, 3 add
 #[inline]
 #[must_use]
-pub fn motor_on_line_setup(v: Motor) -> MotorOnUnitPointCoefs {
-    MotorOnUnitPointCoefs {
+pub fn motor_on_line_setup(v: Motor) -> MotorOnLineCoefs {
+    MotorOnLineCoefs {
         c0: 2.0_f64 * (v.s * v.e01 + v.e20 * v.e12),
         c1: 2.0_f64 * (v.e01 * v.e12 - v.s * v.e20),
         c2: v.s * v.s - v.e12 * v.e12,
@@ -5048,7 +5055,7 @@ pub fn motor_on_line_setup(v: Motor) -> MotorOnUnitPointCoefs {
 /// ops: 6 mul, 4 add
 #[inline]
 #[must_use]
-pub fn motor_on_line_apply(s: MotorOnUnitPointCoefs, x: Line) -> Line {
+pub fn motor_on_line_apply(s: MotorOnLineCoefs, x: Line) -> Line {
     Line {
         e0: x.e0 + x.e1 * s.c0 + x.e2 * s.c1,
         e1: x.e1 * s.c2 + x.e2 * s.c3,
@@ -5061,8 +5068,8 @@ pub fn motor_on_line_apply(s: MotorOnUnitPointCoefs, x: Line) -> Line {
 /// ops: 10 mul, 3 add, 1 neg
 #[inline]
 #[must_use]
-pub fn motor_on_point_setup(v: Motor) -> MotorOnUnitPointCoefs {
-    MotorOnUnitPointCoefs {
+pub fn motor_on_point_setup(v: Motor) -> MotorOnPointCoefs {
+    MotorOnPointCoefs {
         c0: v.s * v.s - v.e12 * v.e12,
         c1: -(2.0_f64 * (v.s * v.e12)),
         c2: 2.0_f64 * (v.s * v.e20 + v.e01 * v.e12),
@@ -5075,7 +5082,7 @@ pub fn motor_on_point_setup(v: Motor) -> MotorOnUnitPointCoefs {
 /// ops: 6 mul, 4 add
 #[inline]
 #[must_use]
-pub fn motor_on_point_apply(s: MotorOnUnitPointCoefs, x: Point) -> Point {
+pub fn motor_on_point_apply(s: MotorOnPointCoefs, x: Point) -> Point {
     Point {
         e01: x.e01 * s.c0 + x.e20 * s.c1 + x.e12 * s.c2,
         e20: x.e20 * s.c0 + x.e12 * s.c3 - x.e01 * s.c1,

@@ -67,6 +67,40 @@ fn motor_on_direction_coefs_is_an_array_of_its_2_fields() {
 }
 
 #[test]
+fn motor_on_line_coefs_is_an_array_of_its_4_fields() {
+    let size = core::mem::size_of::<f64>();
+    assert_eq!(core::mem::size_of::<pga2d::MotorOnLineCoefs>(), 4 * size);
+    assert_eq!(core::mem::offset_of!(pga2d::MotorOnLineCoefs, c0), 0);
+    assert_eq!(core::mem::offset_of!(pga2d::MotorOnLineCoefs, c1), size);
+    assert_eq!(core::mem::offset_of!(pga2d::MotorOnLineCoefs, c2), 2 * size);
+    assert_eq!(core::mem::offset_of!(pga2d::MotorOnLineCoefs, c3), 3 * size);
+    let zero = pga2d::MotorOnLineCoefs::default();
+    assert!([zero.c0, zero.c1, zero.c2, zero.c3]
+        .iter()
+        .all(|v| *v == 0.0));
+}
+
+#[test]
+fn motor_on_point_coefs_is_an_array_of_its_4_fields() {
+    let size = core::mem::size_of::<f64>();
+    assert_eq!(core::mem::size_of::<pga2d::MotorOnPointCoefs>(), 4 * size);
+    assert_eq!(core::mem::offset_of!(pga2d::MotorOnPointCoefs, c0), 0);
+    assert_eq!(core::mem::offset_of!(pga2d::MotorOnPointCoefs, c1), size);
+    assert_eq!(
+        core::mem::offset_of!(pga2d::MotorOnPointCoefs, c2),
+        2 * size
+    );
+    assert_eq!(
+        core::mem::offset_of!(pga2d::MotorOnPointCoefs, c3),
+        3 * size
+    );
+    let zero = pga2d::MotorOnPointCoefs::default();
+    assert!([zero.c0, zero.c1, zero.c2, zero.c3]
+        .iter()
+        .all(|v| *v == 0.0));
+}
+
+#[test]
 fn motor_on_unit_point_coefs_is_an_array_of_its_4_fields() {
     let size = core::mem::size_of::<f64>();
     assert_eq!(

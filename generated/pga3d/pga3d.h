@@ -102,6 +102,38 @@ typedef struct pga3d_motor_on_line_coefs {
     double c17;
 } pga3d_motor_on_line_coefs;
 
+/* motor_on_plane_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11 */
+typedef struct pga3d_motor_on_plane_coefs {
+    double c0;
+    double c1;
+    double c2;
+    double c3;
+    double c4;
+    double c5;
+    double c6;
+    double c7;
+    double c8;
+    double c9;
+    double c10;
+    double c11;
+} pga3d_motor_on_plane_coefs;
+
+/* motor_on_point_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11 */
+typedef struct pga3d_motor_on_point_coefs {
+    double c0;
+    double c1;
+    double c2;
+    double c3;
+    double c4;
+    double c5;
+    double c6;
+    double c7;
+    double c8;
+    double c9;
+    double c10;
+    double c11;
+} pga3d_motor_on_point_coefs;
+
 /* motor_on_unit_point_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11 */
 typedef struct pga3d_motor_on_unit_point_coefs {
     double c0;
@@ -307,75 +339,6 @@ static inline pga3d_multivector pga3d_motor_to_multivector(const pga3d_motor a)
     r.e032 = 0.0;
     r.e013 = 0.0;
     r.e021 = 0.0;
-    return r;
-}
-
-/* pga3d_motor_on_direction_coefs -> pga3d_motor_on_line_coefs: the same coefficients, the other blades zero (0 ops) */
-static inline pga3d_motor_on_line_coefs pga3d_motor_on_direction_coefs_to_motor_on_line_coefs(const pga3d_motor_on_direction_coefs a)
-{
-    pga3d_motor_on_line_coefs r;
-    r.c0 = a.c0;
-    r.c1 = a.c1;
-    r.c2 = a.c2;
-    r.c3 = a.c3;
-    r.c4 = a.c4;
-    r.c5 = a.c5;
-    r.c6 = a.c6;
-    r.c7 = a.c7;
-    r.c8 = a.c8;
-    r.c9 = 0.0;
-    r.c10 = 0.0;
-    r.c11 = 0.0;
-    r.c12 = 0.0;
-    r.c13 = 0.0;
-    r.c14 = 0.0;
-    r.c15 = 0.0;
-    r.c16 = 0.0;
-    r.c17 = 0.0;
-    return r;
-}
-
-/* pga3d_motor_on_direction_coefs -> pga3d_motor_on_unit_point_coefs: the same coefficients, the other blades zero (0 ops) */
-static inline pga3d_motor_on_unit_point_coefs pga3d_motor_on_direction_coefs_to_motor_on_unit_point_coefs(const pga3d_motor_on_direction_coefs a)
-{
-    pga3d_motor_on_unit_point_coefs r;
-    r.c0 = a.c0;
-    r.c1 = a.c1;
-    r.c2 = a.c2;
-    r.c3 = a.c3;
-    r.c4 = a.c4;
-    r.c5 = a.c5;
-    r.c6 = a.c6;
-    r.c7 = a.c7;
-    r.c8 = a.c8;
-    r.c9 = 0.0;
-    r.c10 = 0.0;
-    r.c11 = 0.0;
-    return r;
-}
-
-/* pga3d_motor_on_unit_point_coefs -> pga3d_motor_on_line_coefs: the same coefficients, the other blades zero (0 ops) */
-static inline pga3d_motor_on_line_coefs pga3d_motor_on_unit_point_coefs_to_motor_on_line_coefs(const pga3d_motor_on_unit_point_coefs a)
-{
-    pga3d_motor_on_line_coefs r;
-    r.c0 = a.c0;
-    r.c1 = a.c1;
-    r.c2 = a.c2;
-    r.c3 = a.c3;
-    r.c4 = a.c4;
-    r.c5 = a.c5;
-    r.c6 = a.c6;
-    r.c7 = a.c7;
-    r.c8 = a.c8;
-    r.c9 = a.c9;
-    r.c10 = a.c10;
-    r.c11 = a.c11;
-    r.c12 = 0.0;
-    r.c13 = 0.0;
-    r.c14 = 0.0;
-    r.c15 = 0.0;
-    r.c16 = 0.0;
-    r.c17 = 0.0;
     return r;
 }
 
@@ -5017,7 +4980,7 @@ static inline pga3d_point pga3d_motor_on_unit_point_apply(pga3d_motor_on_unit_po
  * strategy: reduced modulo the normalization ideal, shared subexpressions
  * ops: 33 mul, 21 add
  */
-static inline pga3d_motor_on_unit_point_coefs pga3d_motor_on_plane_setup(pga3d_motor V)
+static inline pga3d_motor_on_plane_coefs pga3d_motor_on_plane_setup(pga3d_motor V)
 {
     const double _t0 = V.e31 * V.e31;
     const double _t1 = V.e12 * V.e12;
@@ -5028,7 +4991,7 @@ static inline pga3d_motor_on_unit_point_coefs pga3d_motor_on_plane_setup(pga3d_m
     const double _t6 = V.e23 * V.e23;
     const double _t7 = V.s * V.e23;
     const double _t8 = V.e31 * V.e12;
-    pga3d_motor_on_unit_point_coefs r;
+    pga3d_motor_on_plane_coefs r;
     r.c0 = 2.0 * (V.s * V.e01 + V.e31 * V.e03 + V.e23 * V.e0123 - V.e12 * V.e02);
     r.c1 = 2.0 * (V.e12 * V.e01 + V.s * V.e02 + V.e31 * V.e0123 - V.e23 * V.e03);
     r.c2 = 2.0 * (V.e23 * V.e02 + V.s * V.e03 + V.e12 * V.e0123 - V.e31 * V.e01);
@@ -5048,7 +5011,7 @@ static inline pga3d_motor_on_unit_point_coefs pga3d_motor_on_plane_setup(pga3d_m
  * strategy: reduced modulo the normalization ideal, shared subexpressions
  * ops: 12 mul, 9 add
  */
-static inline pga3d_plane pga3d_motor_on_plane_apply(pga3d_motor_on_unit_point_coefs S, pga3d_plane X)
+static inline pga3d_plane pga3d_motor_on_plane_apply(pga3d_motor_on_plane_coefs S, pga3d_plane X)
 {
     pga3d_plane r;
     r.e0 = X.e0 + X.e1 * S.c0 + X.e2 * S.c1 + X.e3 * S.c2;
@@ -5130,7 +5093,7 @@ static inline pga3d_line pga3d_motor_on_line_apply(pga3d_motor_on_line_coefs S, 
  * strategy: commutator form of the sandwich (right), sub-kernels materialized, shared subexpressions
  * ops: 33 mul, 21 add
  */
-static inline pga3d_motor_on_unit_point_coefs pga3d_motor_on_point_setup(pga3d_motor V)
+static inline pga3d_motor_on_point_coefs pga3d_motor_on_point_setup(pga3d_motor V)
 {
     const double _t0 = V.e31 * V.e31;
     const double _t1 = V.e12 * V.e12;
@@ -5141,7 +5104,7 @@ static inline pga3d_motor_on_unit_point_coefs pga3d_motor_on_point_setup(pga3d_m
     const double _t6 = V.e23 * V.e23;
     const double _t7 = V.s * V.e23;
     const double _t8 = V.e31 * V.e12;
-    pga3d_motor_on_unit_point_coefs r;
+    pga3d_motor_on_point_coefs r;
     r.c0 = 2.0 * (V.e31 * V.e03 - V.s * V.e01 - V.e12 * V.e02 - V.e23 * V.e0123);
     r.c1 = 1.0 - 2.0 * (_t0 + _t1);
     r.c2 = 2.0 * (_t2 + _t3);
@@ -5161,7 +5124,7 @@ static inline pga3d_motor_on_unit_point_coefs pga3d_motor_on_point_setup(pga3d_m
  * strategy: commutator form of the sandwich (right), sub-kernels materialized, shared subexpressions
  * ops: 12 mul, 9 add
  */
-static inline pga3d_point pga3d_motor_on_point_apply(pga3d_motor_on_unit_point_coefs S, pga3d_point X)
+static inline pga3d_point pga3d_motor_on_point_apply(pga3d_motor_on_point_coefs S, pga3d_point X)
 {
     pga3d_point r;
     r.e123 = X.e123;

@@ -108,6 +108,40 @@ class MotorOnLineCoefs(NamedTuple):
     c17: Any
 
 
+class MotorOnPlaneCoefs(NamedTuple):
+    """motor_on_plane_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11"""
+
+    c0: Any
+    c1: Any
+    c2: Any
+    c3: Any
+    c4: Any
+    c5: Any
+    c6: Any
+    c7: Any
+    c8: Any
+    c9: Any
+    c10: Any
+    c11: Any
+
+
+class MotorOnPointCoefs(NamedTuple):
+    """motor_on_point_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11"""
+
+    c0: Any
+    c1: Any
+    c2: Any
+    c3: Any
+    c4: Any
+    c5: Any
+    c6: Any
+    c7: Any
+    c8: Any
+    c9: Any
+    c10: Any
+    c11: Any
+
+
 class MotorOnUnitPointCoefs(NamedTuple):
     """motor_on_unit_point_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11"""
 
@@ -228,21 +262,6 @@ def line_to_multivector(a):
 def motor_to_multivector(a):
     """Motor -> Multivector: the same coefficients, the other blades zero (0 ops)."""
     return Multivector(0.0, 0.0, 0.0, 0.0, a.s, a.e23, a.e31, a.e12, a.e01, a.e02, a.e03, a.e0123, 0.0, 0.0, 0.0, 0.0)
-
-
-def motor_on_direction_coefs_to_motor_on_line_coefs(a):
-    """MotorOnDirectionCoefs -> MotorOnLineCoefs: the same coefficients, the other blades zero (0 ops)."""
-    return MotorOnLineCoefs(a.c0, a.c1, a.c2, a.c3, a.c4, a.c5, a.c6, a.c7, a.c8, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
-
-
-def motor_on_direction_coefs_to_motor_on_unit_point_coefs(a):
-    """MotorOnDirectionCoefs -> MotorOnUnitPointCoefs: the same coefficients, the other blades zero (0 ops)."""
-    return MotorOnUnitPointCoefs(a.c0, a.c1, a.c2, a.c3, a.c4, a.c5, a.c6, a.c7, a.c8, 0.0, 0.0, 0.0)
-
-
-def motor_on_unit_point_coefs_to_motor_on_line_coefs(a):
-    """MotorOnUnitPointCoefs -> MotorOnLineCoefs: the same coefficients, the other blades zero (0 ops)."""
-    return MotorOnLineCoefs(a.c0, a.c1, a.c2, a.c3, a.c4, a.c5, a.c6, a.c7, a.c8, a.c9, a.c10, a.c11, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
 
 
 def plane_to_flector(a):
@@ -3399,7 +3418,7 @@ def motor_on_plane_setup(V):
     _t6 = V.e23 * V.e23
     _t7 = V.s * V.e23
     _t8 = V.e31 * V.e12
-    return _make(MotorOnUnitPointCoefs, 2.0 * (V.s * V.e01 + V.e31 * V.e03 + V.e23 * V.e0123 - V.e12 * V.e02), 2.0 * (V.e12 * V.e01 + V.s * V.e02 + V.e31 * V.e0123 - V.e23 * V.e03), 2.0 * (V.e23 * V.e02 + V.s * V.e03 + V.e12 * V.e0123 - V.e31 * V.e01), 1.0 - 2.0 * (_t0 + _t1), 2.0 * (_t2 + _t3), 2.0 * (_t4 - _t5), 2.0 * (_t2 - _t3), 1.0 - 2.0 * (_t6 + _t1), 2.0 * (_t7 + _t8), 2.0 * (_t5 + _t4), 2.0 * (_t8 - _t7), 1.0 - 2.0 * (_t6 + _t0))
+    return _make(MotorOnPlaneCoefs, 2.0 * (V.s * V.e01 + V.e31 * V.e03 + V.e23 * V.e0123 - V.e12 * V.e02), 2.0 * (V.e12 * V.e01 + V.s * V.e02 + V.e31 * V.e0123 - V.e23 * V.e03), 2.0 * (V.e23 * V.e02 + V.s * V.e03 + V.e12 * V.e0123 - V.e31 * V.e01), 1.0 - 2.0 * (_t0 + _t1), 2.0 * (_t2 + _t3), 2.0 * (_t4 - _t5), 2.0 * (_t2 - _t3), 1.0 - 2.0 * (_t6 + _t1), 2.0 * (_t7 + _t8), 2.0 * (_t5 + _t4), 2.0 * (_t8 - _t7), 1.0 - 2.0 * (_t6 + _t0))
 
 
 def motor_on_plane_apply(S, X):
@@ -3468,7 +3487,7 @@ def motor_on_point_setup(V):
     _t6 = V.e23 * V.e23
     _t7 = V.s * V.e23
     _t8 = V.e31 * V.e12
-    return _make(MotorOnUnitPointCoefs, 2.0 * (V.e31 * V.e03 - V.s * V.e01 - V.e12 * V.e02 - V.e23 * V.e0123), 1.0 - 2.0 * (_t0 + _t1), 2.0 * (_t2 + _t3), 2.0 * (_t4 - _t5), 2.0 * (V.e12 * V.e01 - V.s * V.e02 - V.e23 * V.e03 - V.e31 * V.e0123), 2.0 * (_t2 - _t3), 1.0 - 2.0 * (_t6 + _t1), 2.0 * (_t7 + _t8), 2.0 * (V.e23 * V.e02 - V.e31 * V.e01 - V.s * V.e03 - V.e12 * V.e0123), 2.0 * (_t5 + _t4), 2.0 * (_t8 - _t7), 1.0 - 2.0 * (_t6 + _t0))
+    return _make(MotorOnPointCoefs, 2.0 * (V.e31 * V.e03 - V.s * V.e01 - V.e12 * V.e02 - V.e23 * V.e0123), 1.0 - 2.0 * (_t0 + _t1), 2.0 * (_t2 + _t3), 2.0 * (_t4 - _t5), 2.0 * (V.e12 * V.e01 - V.s * V.e02 - V.e23 * V.e03 - V.e31 * V.e0123), 2.0 * (_t2 - _t3), 1.0 - 2.0 * (_t6 + _t1), 2.0 * (_t7 + _t8), 2.0 * (V.e23 * V.e02 - V.e31 * V.e01 - V.s * V.e03 - V.e12 * V.e0123), 2.0 * (_t5 + _t4), 2.0 * (_t8 - _t7), 1.0 - 2.0 * (_t6 + _t0))
 
 
 def motor_on_point_apply(S, X):

@@ -107,6 +107,42 @@ pub struct MotorOnLineCoefs {
     pub c17: f64,
 }
 
+/// motor_on_plane_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MotorOnPlaneCoefs {
+    pub c0: f64,
+    pub c1: f64,
+    pub c2: f64,
+    pub c3: f64,
+    pub c4: f64,
+    pub c5: f64,
+    pub c6: f64,
+    pub c7: f64,
+    pub c8: f64,
+    pub c9: f64,
+    pub c10: f64,
+    pub c11: f64,
+}
+
+/// motor_on_point_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MotorOnPointCoefs {
+    pub c0: f64,
+    pub c1: f64,
+    pub c2: f64,
+    pub c3: f64,
+    pub c4: f64,
+    pub c5: f64,
+    pub c6: f64,
+    pub c7: f64,
+    pub c8: f64,
+    pub c9: f64,
+    pub c10: f64,
+    pub c11: f64,
+}
+
 /// motor_on_unit_point_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -343,81 +379,6 @@ impl From<Motor> for Multivector {
             e032: 0.0,
             e013: 0.0,
             e021: 0.0,
-        }
-    }
-}
-
-impl From<MotorOnDirectionCoefs> for MotorOnLineCoefs {
-    /// The same coefficients, the other blades zero (0 ops).
-    #[inline]
-    fn from(a: MotorOnDirectionCoefs) -> Self {
-        Self {
-            c0: a.c0,
-            c1: a.c1,
-            c2: a.c2,
-            c3: a.c3,
-            c4: a.c4,
-            c5: a.c5,
-            c6: a.c6,
-            c7: a.c7,
-            c8: a.c8,
-            c9: 0.0,
-            c10: 0.0,
-            c11: 0.0,
-            c12: 0.0,
-            c13: 0.0,
-            c14: 0.0,
-            c15: 0.0,
-            c16: 0.0,
-            c17: 0.0,
-        }
-    }
-}
-
-impl From<MotorOnDirectionCoefs> for MotorOnUnitPointCoefs {
-    /// The same coefficients, the other blades zero (0 ops).
-    #[inline]
-    fn from(a: MotorOnDirectionCoefs) -> Self {
-        Self {
-            c0: a.c0,
-            c1: a.c1,
-            c2: a.c2,
-            c3: a.c3,
-            c4: a.c4,
-            c5: a.c5,
-            c6: a.c6,
-            c7: a.c7,
-            c8: a.c8,
-            c9: 0.0,
-            c10: 0.0,
-            c11: 0.0,
-        }
-    }
-}
-
-impl From<MotorOnUnitPointCoefs> for MotorOnLineCoefs {
-    /// The same coefficients, the other blades zero (0 ops).
-    #[inline]
-    fn from(a: MotorOnUnitPointCoefs) -> Self {
-        Self {
-            c0: a.c0,
-            c1: a.c1,
-            c2: a.c2,
-            c3: a.c3,
-            c4: a.c4,
-            c5: a.c5,
-            c6: a.c6,
-            c7: a.c7,
-            c8: a.c8,
-            c9: a.c9,
-            c10: a.c10,
-            c11: a.c11,
-            c12: 0.0,
-            c13: 0.0,
-            c14: 0.0,
-            c15: 0.0,
-            c16: 0.0,
-            c17: 0.0,
         }
     }
 }
@@ -7971,7 +7932,7 @@ pub fn motor_on_unit_point_apply(s: MotorOnUnitPointCoefs, p: Point) -> Point {
 /// ops: 33 mul, 21 add
 #[inline]
 #[must_use]
-pub fn motor_on_plane_setup(v: Motor) -> MotorOnUnitPointCoefs {
+pub fn motor_on_plane_setup(v: Motor) -> MotorOnPlaneCoefs {
     let _t0 = v.e31 * v.e31;
     let _t1 = v.e12 * v.e12;
     let _t2 = v.e23 * v.e31;
@@ -7981,7 +7942,7 @@ pub fn motor_on_plane_setup(v: Motor) -> MotorOnUnitPointCoefs {
     let _t6 = v.e23 * v.e23;
     let _t7 = v.s * v.e23;
     let _t8 = v.e31 * v.e12;
-    MotorOnUnitPointCoefs {
+    MotorOnPlaneCoefs {
         c0: 2.0_f64 * (v.s * v.e01 + v.e31 * v.e03 + v.e23 * v.e0123 - v.e12 * v.e02),
         c1: 2.0_f64 * (v.e12 * v.e01 + v.s * v.e02 + v.e31 * v.e0123 - v.e23 * v.e03),
         c2: 2.0_f64 * (v.e23 * v.e02 + v.s * v.e03 + v.e12 * v.e0123 - v.e31 * v.e01),
@@ -8002,7 +7963,7 @@ pub fn motor_on_plane_setup(v: Motor) -> MotorOnUnitPointCoefs {
 /// ops: 12 mul, 9 add
 #[inline]
 #[must_use]
-pub fn motor_on_plane_apply(s: MotorOnUnitPointCoefs, x: Plane) -> Plane {
+pub fn motor_on_plane_apply(s: MotorOnPlaneCoefs, x: Plane) -> Plane {
     Plane {
         e0: x.e0 + x.e1 * s.c0 + x.e2 * s.c1 + x.e3 * s.c2,
         e1: x.e1 * s.c3 + x.e2 * s.c4 + x.e3 * s.c5,
@@ -8099,7 +8060,7 @@ pub fn motor_on_line_apply(s: MotorOnLineCoefs, x: Line) -> Line {
 /// ops: 33 mul, 21 add
 #[inline]
 #[must_use]
-pub fn motor_on_point_setup(v: Motor) -> MotorOnUnitPointCoefs {
+pub fn motor_on_point_setup(v: Motor) -> MotorOnPointCoefs {
     let _t0 = v.e31 * v.e31;
     let _t1 = v.e12 * v.e12;
     let _t2 = v.e23 * v.e31;
@@ -8109,7 +8070,7 @@ pub fn motor_on_point_setup(v: Motor) -> MotorOnUnitPointCoefs {
     let _t6 = v.e23 * v.e23;
     let _t7 = v.s * v.e23;
     let _t8 = v.e31 * v.e12;
-    MotorOnUnitPointCoefs {
+    MotorOnPointCoefs {
         c0: 2.0_f64 * (v.e31 * v.e03 - v.s * v.e01 - v.e12 * v.e02 - v.e23 * v.e0123),
         c1: 1.0_f64 - 2.0_f64 * (_t0 + _t1),
         c2: 2.0_f64 * (_t2 + _t3),
@@ -8130,7 +8091,7 @@ pub fn motor_on_point_setup(v: Motor) -> MotorOnUnitPointCoefs {
 /// ops: 12 mul, 9 add
 #[inline]
 #[must_use]
-pub fn motor_on_point_apply(s: MotorOnUnitPointCoefs, x: Point) -> Point {
+pub fn motor_on_point_apply(s: MotorOnPointCoefs, x: Point) -> Point {
     Point {
         e123: x.e123,
         e032: x.e123 * s.c0 + x.e032 * s.c1 + x.e013 * s.c2 + x.e021 * s.c3,

@@ -87,6 +87,38 @@ struct pga3d_motor_on_line_coefs {
     double c17;
 };
 
+// motor_on_plane_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11
+struct pga3d_motor_on_plane_coefs {
+    double c0;
+    double c1;
+    double c2;
+    double c3;
+    double c4;
+    double c5;
+    double c6;
+    double c7;
+    double c8;
+    double c9;
+    double c10;
+    double c11;
+};
+
+// motor_on_point_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11
+struct pga3d_motor_on_point_coefs {
+    double c0;
+    double c1;
+    double c2;
+    double c3;
+    double c4;
+    double c5;
+    double c6;
+    double c7;
+    double c8;
+    double c9;
+    double c10;
+    double c11;
+};
+
 // motor_on_unit_point_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11
 struct pga3d_motor_on_unit_point_coefs {
     double c0;
@@ -202,24 +234,6 @@ pga3d_multivector pga3d_line_to_multivector(pga3d_line a)
 pga3d_multivector pga3d_motor_to_multivector(pga3d_motor a)
 {
     return pga3d_multivector(0.0lf, 0.0lf, 0.0lf, 0.0lf, a.s, a.e23, a.e31, a.e12, a.e01, a.e02, a.e03, a.e0123, 0.0lf, 0.0lf, 0.0lf, 0.0lf);
-}
-
-// pga3d_motor_on_direction_coefs -> pga3d_motor_on_line_coefs: the same coefficients, the other blades zero (0 ops)
-pga3d_motor_on_line_coefs pga3d_motor_on_direction_coefs_to_motor_on_line_coefs(pga3d_motor_on_direction_coefs a)
-{
-    return pga3d_motor_on_line_coefs(a.c0, a.c1, a.c2, a.c3, a.c4, a.c5, a.c6, a.c7, a.c8, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf);
-}
-
-// pga3d_motor_on_direction_coefs -> pga3d_motor_on_unit_point_coefs: the same coefficients, the other blades zero (0 ops)
-pga3d_motor_on_unit_point_coefs pga3d_motor_on_direction_coefs_to_motor_on_unit_point_coefs(pga3d_motor_on_direction_coefs a)
-{
-    return pga3d_motor_on_unit_point_coefs(a.c0, a.c1, a.c2, a.c3, a.c4, a.c5, a.c6, a.c7, a.c8, 0.0lf, 0.0lf, 0.0lf);
-}
-
-// pga3d_motor_on_unit_point_coefs -> pga3d_motor_on_line_coefs: the same coefficients, the other blades zero (0 ops)
-pga3d_motor_on_line_coefs pga3d_motor_on_unit_point_coefs_to_motor_on_line_coefs(pga3d_motor_on_unit_point_coefs a)
-{
-    return pga3d_motor_on_line_coefs(a.c0, a.c1, a.c2, a.c3, a.c4, a.c5, a.c6, a.c7, a.c8, a.c9, a.c10, a.c11, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf);
 }
 
 // pga3d_plane -> pga3d_flector: the same coefficients, the other blades zero (0 ops)
@@ -2779,7 +2793,7 @@ pga3d_point pga3d_motor_on_unit_point_apply(pga3d_motor_on_unit_point_coefs S, p
 // motor_on_plane_setup = setup of V >> X  [assuming V:normalized]
 // strategy: reduced modulo the normalization ideal, shared subexpressions
 // ops: 33 mul, 21 add
-pga3d_motor_on_unit_point_coefs pga3d_motor_on_plane_setup(pga3d_motor V)
+pga3d_motor_on_plane_coefs pga3d_motor_on_plane_setup(pga3d_motor V)
 {
     double _t0 = V.e31 * V.e31;
     double _t1 = V.e12 * V.e12;
@@ -2790,13 +2804,13 @@ pga3d_motor_on_unit_point_coefs pga3d_motor_on_plane_setup(pga3d_motor V)
     double _t6 = V.e23 * V.e23;
     double _t7 = V.s * V.e23;
     double _t8 = V.e31 * V.e12;
-    return pga3d_motor_on_unit_point_coefs(2.0lf * (V.s * V.e01 + V.e31 * V.e03 + V.e23 * V.e0123 - V.e12 * V.e02), 2.0lf * (V.e12 * V.e01 + V.s * V.e02 + V.e31 * V.e0123 - V.e23 * V.e03), 2.0lf * (V.e23 * V.e02 + V.s * V.e03 + V.e12 * V.e0123 - V.e31 * V.e01), 1.0lf - 2.0lf * (_t0 + _t1), 2.0lf * (_t2 + _t3), 2.0lf * (_t4 - _t5), 2.0lf * (_t2 - _t3), 1.0lf - 2.0lf * (_t6 + _t1), 2.0lf * (_t7 + _t8), 2.0lf * (_t5 + _t4), 2.0lf * (_t8 - _t7), 1.0lf - 2.0lf * (_t6 + _t0));
+    return pga3d_motor_on_plane_coefs(2.0lf * (V.s * V.e01 + V.e31 * V.e03 + V.e23 * V.e0123 - V.e12 * V.e02), 2.0lf * (V.e12 * V.e01 + V.s * V.e02 + V.e31 * V.e0123 - V.e23 * V.e03), 2.0lf * (V.e23 * V.e02 + V.s * V.e03 + V.e12 * V.e0123 - V.e31 * V.e01), 1.0lf - 2.0lf * (_t0 + _t1), 2.0lf * (_t2 + _t3), 2.0lf * (_t4 - _t5), 2.0lf * (_t2 - _t3), 1.0lf - 2.0lf * (_t6 + _t1), 2.0lf * (_t7 + _t8), 2.0lf * (_t5 + _t4), 2.0lf * (_t8 - _t7), 1.0lf - 2.0lf * (_t6 + _t0));
 }
 
 // motor_on_plane_apply = per-element part of V >> X  [assuming V:normalized]
 // strategy: reduced modulo the normalization ideal, shared subexpressions
 // ops: 12 mul, 9 add
-pga3d_plane pga3d_motor_on_plane_apply(pga3d_motor_on_unit_point_coefs S, pga3d_plane X)
+pga3d_plane pga3d_motor_on_plane_apply(pga3d_motor_on_plane_coefs S, pga3d_plane X)
 {
     return pga3d_plane(X.e0 + X.e1 * S.c0 + X.e2 * S.c1 + X.e3 * S.c2, X.e1 * S.c3 + X.e2 * S.c4 + X.e3 * S.c5, X.e1 * S.c6 + X.e2 * S.c7 + X.e3 * S.c8, X.e1 * S.c9 + X.e2 * S.c10 + X.e3 * S.c11);
 }
@@ -2844,7 +2858,7 @@ pga3d_line pga3d_motor_on_line_apply(pga3d_motor_on_line_coefs S, pga3d_line X)
 // motor_on_point_setup = setup of V >> X  [assuming V:normalized]
 // strategy: commutator form of the sandwich (right), sub-kernels materialized, shared subexpressions
 // ops: 33 mul, 21 add
-pga3d_motor_on_unit_point_coefs pga3d_motor_on_point_setup(pga3d_motor V)
+pga3d_motor_on_point_coefs pga3d_motor_on_point_setup(pga3d_motor V)
 {
     double _t0 = V.e31 * V.e31;
     double _t1 = V.e12 * V.e12;
@@ -2855,13 +2869,13 @@ pga3d_motor_on_unit_point_coefs pga3d_motor_on_point_setup(pga3d_motor V)
     double _t6 = V.e23 * V.e23;
     double _t7 = V.s * V.e23;
     double _t8 = V.e31 * V.e12;
-    return pga3d_motor_on_unit_point_coefs(2.0lf * (V.e31 * V.e03 - V.s * V.e01 - V.e12 * V.e02 - V.e23 * V.e0123), 1.0lf - 2.0lf * (_t0 + _t1), 2.0lf * (_t2 + _t3), 2.0lf * (_t4 - _t5), 2.0lf * (V.e12 * V.e01 - V.s * V.e02 - V.e23 * V.e03 - V.e31 * V.e0123), 2.0lf * (_t2 - _t3), 1.0lf - 2.0lf * (_t6 + _t1), 2.0lf * (_t7 + _t8), 2.0lf * (V.e23 * V.e02 - V.e31 * V.e01 - V.s * V.e03 - V.e12 * V.e0123), 2.0lf * (_t5 + _t4), 2.0lf * (_t8 - _t7), 1.0lf - 2.0lf * (_t6 + _t0));
+    return pga3d_motor_on_point_coefs(2.0lf * (V.e31 * V.e03 - V.s * V.e01 - V.e12 * V.e02 - V.e23 * V.e0123), 1.0lf - 2.0lf * (_t0 + _t1), 2.0lf * (_t2 + _t3), 2.0lf * (_t4 - _t5), 2.0lf * (V.e12 * V.e01 - V.s * V.e02 - V.e23 * V.e03 - V.e31 * V.e0123), 2.0lf * (_t2 - _t3), 1.0lf - 2.0lf * (_t6 + _t1), 2.0lf * (_t7 + _t8), 2.0lf * (V.e23 * V.e02 - V.e31 * V.e01 - V.s * V.e03 - V.e12 * V.e0123), 2.0lf * (_t5 + _t4), 2.0lf * (_t8 - _t7), 1.0lf - 2.0lf * (_t6 + _t0));
 }
 
 // motor_on_point_apply = per-element part of V >> X  [assuming V:normalized]
 // strategy: commutator form of the sandwich (right), sub-kernels materialized, shared subexpressions
 // ops: 12 mul, 9 add
-pga3d_point pga3d_motor_on_point_apply(pga3d_motor_on_unit_point_coefs S, pga3d_point X)
+pga3d_point pga3d_motor_on_point_apply(pga3d_motor_on_point_coefs S, pga3d_point X)
 {
     return pga3d_point(X.e123, X.e123 * S.c0 + X.e032 * S.c1 + X.e013 * S.c2 + X.e021 * S.c3, X.e123 * S.c4 + X.e032 * S.c5 + X.e013 * S.c6 + X.e021 * S.c7, X.e123 * S.c8 + X.e032 * S.c9 + X.e013 * S.c10 + X.e021 * S.c11);
 }

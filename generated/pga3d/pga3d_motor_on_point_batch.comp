@@ -88,6 +88,38 @@ struct pga3d_motor_on_line_coefs {
     float c17;
 };
 
+// motor_on_plane_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11
+struct pga3d_motor_on_plane_coefs {
+    float c0;
+    float c1;
+    float c2;
+    float c3;
+    float c4;
+    float c5;
+    float c6;
+    float c7;
+    float c8;
+    float c9;
+    float c10;
+    float c11;
+};
+
+// motor_on_point_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11
+struct pga3d_motor_on_point_coefs {
+    float c0;
+    float c1;
+    float c2;
+    float c3;
+    float c4;
+    float c5;
+    float c6;
+    float c7;
+    float c8;
+    float c9;
+    float c10;
+    float c11;
+};
+
 // motor_on_unit_point_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11
 struct pga3d_motor_on_unit_point_coefs {
     float c0;
@@ -203,24 +235,6 @@ pga3d_multivector pga3d_line_to_multivector(pga3d_line a)
 pga3d_multivector pga3d_motor_to_multivector(pga3d_motor a)
 {
     return pga3d_multivector(0.0, 0.0, 0.0, 0.0, a.s, a.e23, a.e31, a.e12, a.e01, a.e02, a.e03, a.e0123, 0.0, 0.0, 0.0, 0.0);
-}
-
-// pga3d_motor_on_direction_coefs -> pga3d_motor_on_line_coefs: the same coefficients, the other blades zero (0 ops)
-pga3d_motor_on_line_coefs pga3d_motor_on_direction_coefs_to_motor_on_line_coefs(pga3d_motor_on_direction_coefs a)
-{
-    return pga3d_motor_on_line_coefs(a.c0, a.c1, a.c2, a.c3, a.c4, a.c5, a.c6, a.c7, a.c8, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
-}
-
-// pga3d_motor_on_direction_coefs -> pga3d_motor_on_unit_point_coefs: the same coefficients, the other blades zero (0 ops)
-pga3d_motor_on_unit_point_coefs pga3d_motor_on_direction_coefs_to_motor_on_unit_point_coefs(pga3d_motor_on_direction_coefs a)
-{
-    return pga3d_motor_on_unit_point_coefs(a.c0, a.c1, a.c2, a.c3, a.c4, a.c5, a.c6, a.c7, a.c8, 0.0, 0.0, 0.0);
-}
-
-// pga3d_motor_on_unit_point_coefs -> pga3d_motor_on_line_coefs: the same coefficients, the other blades zero (0 ops)
-pga3d_motor_on_line_coefs pga3d_motor_on_unit_point_coefs_to_motor_on_line_coefs(pga3d_motor_on_unit_point_coefs a)
-{
-    return pga3d_motor_on_line_coefs(a.c0, a.c1, a.c2, a.c3, a.c4, a.c5, a.c6, a.c7, a.c8, a.c9, a.c10, a.c11, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
 // pga3d_plane -> pga3d_flector: the same coefficients, the other blades zero (0 ops)
@@ -3005,7 +3019,7 @@ pga3d_point pga3d_motor_on_unit_point_apply(pga3d_motor_on_unit_point_coefs S, p
 // motor_on_plane_setup = setup of V >> X  [assuming V:normalized]
 // strategy: reduced modulo the normalization ideal, shared subexpressions
 // ops: 33 mul, 21 add
-pga3d_motor_on_unit_point_coefs pga3d_motor_on_plane_setup(pga3d_motor V)
+pga3d_motor_on_plane_coefs pga3d_motor_on_plane_setup(pga3d_motor V)
 {
     float _t0 = V.e31 * V.e31;
     float _t1 = V.e12 * V.e12;
@@ -3016,13 +3030,13 @@ pga3d_motor_on_unit_point_coefs pga3d_motor_on_plane_setup(pga3d_motor V)
     float _t6 = V.e23 * V.e23;
     float _t7 = V.s * V.e23;
     float _t8 = V.e31 * V.e12;
-    return pga3d_motor_on_unit_point_coefs(2.0 * (V.s * V.e01 + V.e31 * V.e03 + V.e23 * V.e0123 - V.e12 * V.e02), 2.0 * (V.e12 * V.e01 + V.s * V.e02 + V.e31 * V.e0123 - V.e23 * V.e03), 2.0 * (V.e23 * V.e02 + V.s * V.e03 + V.e12 * V.e0123 - V.e31 * V.e01), 1.0 - 2.0 * (_t0 + _t1), 2.0 * (_t2 + _t3), 2.0 * (_t4 - _t5), 2.0 * (_t2 - _t3), 1.0 - 2.0 * (_t6 + _t1), 2.0 * (_t7 + _t8), 2.0 * (_t5 + _t4), 2.0 * (_t8 - _t7), 1.0 - 2.0 * (_t6 + _t0));
+    return pga3d_motor_on_plane_coefs(2.0 * (V.s * V.e01 + V.e31 * V.e03 + V.e23 * V.e0123 - V.e12 * V.e02), 2.0 * (V.e12 * V.e01 + V.s * V.e02 + V.e31 * V.e0123 - V.e23 * V.e03), 2.0 * (V.e23 * V.e02 + V.s * V.e03 + V.e12 * V.e0123 - V.e31 * V.e01), 1.0 - 2.0 * (_t0 + _t1), 2.0 * (_t2 + _t3), 2.0 * (_t4 - _t5), 2.0 * (_t2 - _t3), 1.0 - 2.0 * (_t6 + _t1), 2.0 * (_t7 + _t8), 2.0 * (_t5 + _t4), 2.0 * (_t8 - _t7), 1.0 - 2.0 * (_t6 + _t0));
 }
 
 // motor_on_plane_apply = per-element part of V >> X  [assuming V:normalized]
 // strategy: reduced modulo the normalization ideal, shared subexpressions
 // ops: 12 mul, 9 add
-pga3d_plane pga3d_motor_on_plane_apply(pga3d_motor_on_unit_point_coefs S, pga3d_plane X)
+pga3d_plane pga3d_motor_on_plane_apply(pga3d_motor_on_plane_coefs S, pga3d_plane X)
 {
     return pga3d_plane(X.e0 + X.e1 * S.c0 + X.e2 * S.c1 + X.e3 * S.c2, X.e1 * S.c3 + X.e2 * S.c4 + X.e3 * S.c5, X.e1 * S.c6 + X.e2 * S.c7 + X.e3 * S.c8, X.e1 * S.c9 + X.e2 * S.c10 + X.e3 * S.c11);
 }
@@ -3070,7 +3084,7 @@ pga3d_line pga3d_motor_on_line_apply(pga3d_motor_on_line_coefs S, pga3d_line X)
 // motor_on_point_setup = setup of V >> X  [assuming V:normalized]
 // strategy: commutator form of the sandwich (right), sub-kernels materialized, shared subexpressions
 // ops: 33 mul, 21 add
-pga3d_motor_on_unit_point_coefs pga3d_motor_on_point_setup(pga3d_motor V)
+pga3d_motor_on_point_coefs pga3d_motor_on_point_setup(pga3d_motor V)
 {
     float _t0 = V.e31 * V.e31;
     float _t1 = V.e12 * V.e12;
@@ -3081,13 +3095,13 @@ pga3d_motor_on_unit_point_coefs pga3d_motor_on_point_setup(pga3d_motor V)
     float _t6 = V.e23 * V.e23;
     float _t7 = V.s * V.e23;
     float _t8 = V.e31 * V.e12;
-    return pga3d_motor_on_unit_point_coefs(2.0 * (V.e31 * V.e03 - V.s * V.e01 - V.e12 * V.e02 - V.e23 * V.e0123), 1.0 - 2.0 * (_t0 + _t1), 2.0 * (_t2 + _t3), 2.0 * (_t4 - _t5), 2.0 * (V.e12 * V.e01 - V.s * V.e02 - V.e23 * V.e03 - V.e31 * V.e0123), 2.0 * (_t2 - _t3), 1.0 - 2.0 * (_t6 + _t1), 2.0 * (_t7 + _t8), 2.0 * (V.e23 * V.e02 - V.e31 * V.e01 - V.s * V.e03 - V.e12 * V.e0123), 2.0 * (_t5 + _t4), 2.0 * (_t8 - _t7), 1.0 - 2.0 * (_t6 + _t0));
+    return pga3d_motor_on_point_coefs(2.0 * (V.e31 * V.e03 - V.s * V.e01 - V.e12 * V.e02 - V.e23 * V.e0123), 1.0 - 2.0 * (_t0 + _t1), 2.0 * (_t2 + _t3), 2.0 * (_t4 - _t5), 2.0 * (V.e12 * V.e01 - V.s * V.e02 - V.e23 * V.e03 - V.e31 * V.e0123), 2.0 * (_t2 - _t3), 1.0 - 2.0 * (_t6 + _t1), 2.0 * (_t7 + _t8), 2.0 * (V.e23 * V.e02 - V.e31 * V.e01 - V.s * V.e03 - V.e12 * V.e0123), 2.0 * (_t5 + _t4), 2.0 * (_t8 - _t7), 1.0 - 2.0 * (_t6 + _t0));
 }
 
 // motor_on_point_apply = per-element part of V >> X  [assuming V:normalized]
 // strategy: commutator form of the sandwich (right), sub-kernels materialized, shared subexpressions
 // ops: 12 mul, 9 add
-pga3d_point pga3d_motor_on_point_apply(pga3d_motor_on_unit_point_coefs S, pga3d_point X)
+pga3d_point pga3d_motor_on_point_apply(pga3d_motor_on_point_coefs S, pga3d_point X)
 {
     return pga3d_point(X.e123, X.e123 * S.c0 + X.e032 * S.c1 + X.e013 * S.c2 + X.e021 * S.c3, X.e123 * S.c4 + X.e032 * S.c5 + X.e013 * S.c6 + X.e021 * S.c7, X.e123 * S.c8 + X.e032 * S.c9 + X.e013 * S.c10 + X.e021 * S.c11);
 }

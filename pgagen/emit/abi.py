@@ -82,8 +82,12 @@ class ABI:
         """(smaller, larger) type pairs where the larger's blades contain the smaller's."""
         ts = sorted(self.types.values(), key=lambda t: t.key)
         return [(a, b) for a in ts for b in ts
-                if a is not b and set(a.blades) < set(b.blades) and not b.key.endswith("_out")
-                and not a.key.endswith("_out")]
+                if a is not b and set(a.blades) < set(b.blades)
+                and not a.key.endswith(CUSTOM_SUFFIXES) and not b.key.endswith(CUSTOM_SUFFIXES)]
+
+
+#: type keys of custom (non-geometric) types: batch setups and kernels' own outputs
+CUSTOM_SUFFIXES = ("_coefs", "_out")
 
 
 def build_abi(alg: Algebra, prefix: str, scalar: str,
@@ -99,8 +103,11 @@ def build_abi(alg: Algebra, prefix: str, scalar: str,
     for kind, blades, custom in used:
         if kind == "scalar":
             continue
-        key = tuple(blades)
-        names = by_blades.get(key, [])
+        # a kind's type is shared by every kind with its blades; a custom type (a batch
+        # setup's coefficients, a kernel's own output) is its own type
+        own = kind is None or kind.endswith(CUSTOM_SUFFIXES)
+        key = (custom,) if own else tuple(blades)
+        names = [] if own else by_blades.get(key, [])
         if key not in abi.types:
             if kind is None or kind not in names:
                 abi.types[key] = TypeDef(custom, list(blades))

@@ -21,7 +21,8 @@ import jinja2
 
 from pgagen import __version__
 from pgagen.emit import batch_forms
-from pgagen.emit.abi import ABI, ParamNames, build_abi, camel, field_name, kernel_out_key
+from pgagen.emit.abi import (CUSTOM_SUFFIXES, ABI, ParamNames, build_abi, camel, field_name,
+                             kernel_out_key)
 from pgagen.emit.batch_rows import batch_package_row, batch_parts, compute_shader, loop_row
 from pgagen.emit.manifest import kernel_table, manifest
 from pgagen.emit.operators import method_rows, operator_rows, unary_rows
@@ -262,7 +263,7 @@ def _type_rows(abi: ABI, scalar: str) -> list[dict]:
         rows.append({"key": t.key, "c_name": f"{abi.prefix}_{t.key}", "rust_name": camel(t.key),
                      "py_name": camel(t.key), "fields": t.fields, "blades": t.blades,
                      "reverse": [(f, _grade(b) % 4 in (2, 3)) for f, b in zip(t.fields, t.blades)],
-                     "geometric": not t.key.endswith(("_coefs", "_out")),
+                     "geometric": not t.key.endswith(CUSTOM_SUFFIXES),
                      "doc": f"{t.key}: {', '.join(t.blades)}"
                             + (f" (also {', '.join(t.aliases)})" if t.aliases else ""),
                      "c_aliases": [f"{abi.prefix}_{a}" for a in t.aliases],
