@@ -16,6 +16,8 @@
 #include "pga3dd.h"
 #include "pga3df_soa.h"
 #include "pga3dd_soa.h"
+#include "pga3df_simd.h"
+#include "pga3dd_simd.h"
 
 typedef struct { const char *row, *form; double (*run)(void); } row_t;
 

@@ -170,6 +170,7 @@ __attribute__((noinline)) static double V(planes_single)(void)
 }
 
 #include "rows_soa.h"
+#include "rows_simd.h"
 
 static const row_t V(ROWS)[] = {
     {"affine_soa", "hand-soa", V(affine_soa)},
@@ -182,6 +183,7 @@ static const row_t V(ROWS)[] = {
     {"lines_single", "aos", V(lines_single)},
     {"planes_batch", "aos-loop", V(planes_single)},
     SOA_ROWS
+    SIMD_ROWS
 };
 
 #undef F
@@ -189,3 +191,5 @@ static const row_t V(ROWS)[] = {
 #undef CAT
 #undef CAT_
 #undef ALLOC
+#undef SOA_ROWS
+#undef SIMD_ROWS

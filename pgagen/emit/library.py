@@ -20,7 +20,7 @@ from pathlib import Path
 import jinja2
 
 from pgagen import __version__
-from pgagen.emit import batch_forms
+from pgagen.emit import batch_forms, simd_forms
 from pgagen.emit.abi import (CUSTOM_SUFFIXES, ABI, ParamNames, build_abi, camel, field_name,
                              kernel_out_key)
 from pgagen.emit.batch_rows import batch_package_row, batch_parts, compute_shader, loop_row
@@ -349,6 +349,9 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
             files[file_names["python"]] += batch_forms.render_python(env, kernels, batches,
                                                                      entries)
         batch_forms.add_to_manifest(files, soa, entries)
+        simd_files, simd = simd_forms.render_simd(env, common, kernels, prefix, scalar,
+                                                  file_names.get("c"), abi)
+        simd_forms.add_to_manifest(files, simd_files, simd)   # <prefix>_simd.h (emit/simd_forms)
     if "rust" in langs:
         files[file_names["rust"]] = rustfmt(files[file_names["rust"]])
     return files

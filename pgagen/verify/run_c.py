@@ -44,27 +44,7 @@ def _c_source(kernels: list[Kernel], alg: AlgebraInfo, headers: list[str], ctype
                              f"    o[{pos}] = offsetof({t}, {alg.field(b)});")
                 pos += 1
         lines.append("}")
-        lines.append(f"void pgv_kernel_{ki}(const {ctype} *in, {ctype} *out, size_t n);")
-        lines.append(f"void pgv_kernel_{ki}(const {ctype} *in, {ctype} *out, size_t n) {{")
-        lines.append("    size_t i;")
-        lines.append("    for (i = 0; i < n; ++i) {")
-        lines.append(f"        const {ctype} *p = in + i * {max(k.in_stride, 1)};")
-        lines.append(f"        {ctype} *q = out + i * {len(k.out_fields)};")
-        lines.append(f"        {otype} r;")
-        col = 0
-        for a, (t, inp) in enumerate(zip(types, k.inputs)):
-            lines.append(f"        {t} a{a};")
-            for b in inp.fields:
-                lines.append(f"        a{a}{member(inp.kind, alg, b)} = p[{col}];")
-                col += 1
-        if not k.inputs:
-            lines.append("        (void)p;")
-        args = ", ".join(f"a{a}" for a in range(len(k.inputs)))
-        lines.append(f"        r = {fn}({args});")
-        for j, b in enumerate(k.out_fields):
-            lines.append(f"        q[{j}] = r{member(k.out_kind, alg, b)};")
-        lines.append("    }")
-        lines.append("}")
+        lines += _c_call_source(k, alg, f"pgv_kernel_{ki}", fn, types, otype, ctype)
         lines.append("")
         if batch_sym(k, "c", BATCH_KEYS["c"]):
             lines += _c_batch_source(k, alg, types, otype, ctype)
@@ -72,6 +52,33 @@ def _c_source(kernels: list[Kernel], alg: AlgebraInfo, headers: list[str], ctype
             if "c" in entry:
                 lines += _c_soa_source(k, alg, form, entry, ctype)
     return "\n".join(lines) + "\n"
+
+
+def _c_call_source(k: Kernel, alg: AlgebraInfo, name: str, fn: str, types: list[str],
+                   otype: str, ctype: str) -> list[str]:
+    """<name>(in, out, n): ``fn`` (the kernel, or a form of its signature) on every sample."""
+    lines = [f"void {name}(const {ctype} *in, {ctype} *out, size_t n);"]
+    lines.append(f"void {name}(const {ctype} *in, {ctype} *out, size_t n) {{")
+    lines.append("    size_t i;")
+    lines.append("    for (i = 0; i < n; ++i) {")
+    lines.append(f"        const {ctype} *p = in + i * {max(k.in_stride, 1)};")
+    lines.append(f"        {ctype} *q = out + i * {len(k.out_fields)};")
+    lines.append(f"        {otype} r;")
+    col = 0
+    for a, (t, inp) in enumerate(zip(types, k.inputs)):
+        lines.append(f"        {t} a{a};")
+        for b in inp.fields:
+            lines.append(f"        a{a}{member(inp.kind, alg, b)} = p[{col}];")
+            col += 1
+    if not k.inputs:
+        lines.append("        (void)p;")
+    args = ", ".join(f"a{a}" for a in range(len(k.inputs)))
+    lines.append(f"        r = {fn}({args});")
+    for j, b in enumerate(k.out_fields):
+        lines.append(f"        q[{j}] = r{member(k.out_kind, alg, b)};")
+    lines.append("    }")
+    lines.append("}")
+    return lines
 
 
 def attach_soa(manifest: dict, kernels: list[Kernel]) -> list[VerifyRow]:
@@ -94,6 +101,10 @@ def _c_soa_source(k: Kernel, alg: AlgebraInfo, form: str, entry: dict, ctype: st
     one array per field, <k>_soa on all n (or, for <k>_batch_soa, per sample i the versor of
     sample i on all n elements, keeping output i), constant outputs from the manifest."""
     ki, stride, nout = k.index, max(k.in_stride, 1), len(k.out_fields)
+    if form == "simd":                  # <k>_simd (emit/simd_forms): the kernel's signature
+        sym = k.raw["symbols"]["c"]
+        return _c_call_source(k, alg, f"pgv_simd_{ki}", entry["c"], list(sym["input_types"]),
+                              sym["output_type"], ctype) + [""]
     cols = {}
     for a, inp in enumerate(k.inputs):
         for j, b in enumerate(inp.fields):
@@ -196,7 +207,7 @@ def start_c(pool, folder: Path, manifest: dict, kernels: list[Kernel], alg: Alge
     headers = list(dict.fromkeys(
         [manifest["files"]["c"]] + [k.raw["symbols"]["c"].get("header") or manifest["files"]["c"]
                                     for k in usable]
-        + ([manifest["files"]["c_soa"]] if manifest["files"].get("c_soa") else [])))
+        + [manifest["files"][f] for f in ("c_soa", "c_simd") if manifest["files"].get(f)]))
     for h in headers:
         if not (folder / h).is_file():
             msg = f"C header {h} missing"

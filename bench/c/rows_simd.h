@@ -1,0 +1,33 @@
+/* The explicit-SIMD rows (pgagen's <k>_simd of <prefix>_simd.h: the single-shot kernels on
+ * 4-lane vectors, same structs as the scalar kernels), included by rows.h with P and T
+ * defined; SIMD_ROWS lists them for the row table. */
+__attribute__((noinline)) static double V(motor_motor_simd)(void)
+{
+    V(data) *d = &V(D);
+    size_t i;
+    for (i = 0; i < d->n; ++i) d->mo[i] = F(gp_motor_motor_simd)(d->ma[i], d->mb[i]);
+    return (double)d->mo[d->n / 2].s + d->mo[d->n - 1].e0123;
+}
+
+__attribute__((noinline)) static double V(motor_motor_chain_simd)(void)
+{
+    V(data) *d = &V(D);
+    F(motor) m = d->M;
+    size_t i;
+    for (i = 0; i < d->n; ++i) m = F(gp_motor_motor_simd)(m, d->ma[i]);
+    return (double)m.s + m.e0123;
+}
+
+__attribute__((noinline)) static double V(lines_single_simd)(void)
+{
+    V(data) *d = &V(D);
+    const F(motor) M = d->M;
+    size_t i;
+    for (i = 0; i < d->n; ++i) d->lo[i] = F(motor_on_line_simd)(M, d->l[i]);
+    return (double)d->lo[d->n / 2].e01 + d->lo[d->n - 1].e12;
+}
+
+#define SIMD_ROWS \
+    {"motor_motor", "simd", V(motor_motor_simd)}, \
+    {"motor_motor_chain", "simd", V(motor_motor_chain_simd)}, \
+    {"lines_single", "simd", V(lines_single_simd)},

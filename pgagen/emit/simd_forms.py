@@ -1,0 +1,310 @@
+"""Emit: explicit-SIMD single-shot kernels beside the library (issue 14, item 1).
+
+For the kernels with no batch dimension that users call one at a time (a geometric product
+of two versors, motor ∘ motor in a dependent chain; a normalized motor on a line), a C header
+``<prefix>_simd.h`` (including ``<prefix>.h``) gets ``<k>_simd``: the same signature as the
+scalar kernel (inputs and result by value, the same structs), computed on GCC/Clang vector
+extensions (4 lanes of the scalar type, ``__builtin_shufflevector``) behind
+``#if defined(__GNUC__) || defined(__clang__)``; any other compiler calls the scalar kernel.
+
+The lanes come from the kernel's bilinear form, not from a hand-written formula: every
+operand's fields are loaded in blocks of 4 lanes (zero-padded), every output block of 4
+fields is Σ (one operand's coefficient broadcast) × (the other operand's coefficients
+permuted and signed), one term per broadcast coefficient, summed as a balanced tree.  A product of two versors takes its form from
+the derivation (every monomial of the engine's result is a_p b_q); a sandwich V X Ṽ of a
+normalized versor is two such products (V X, then its product with Ṽ, reverse signs folded
+in) from the algebra's product table, X and V X broadcast, V permuted.  A broadcast of an
+input is a load of its field (no shuffle); the signs are multiplies on the permuted side, so
+that side (a constant versor in a loop, the next a[i] in a chain m = m a[i]) is off the
+critical path and loop-invariant where the operand is.  ``pgagen verify`` checks every
+``<k>_simd`` against the reference like the scalar kernel (manifest ``"soa"`` form ``simd``).
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from dataclasses import dataclass
+
+from pgagen.core import poly as P
+from pgagen.emit.abi import ABI, field_name, kernel_out_key
+from pgagen.emit.batch_forms import form_kind
+from pgagen.optimize.kernel import Kernel
+
+LANES = 4
+#: (output index, index into the broadcast operand, index into the permuted operand, coef)
+Entry = tuple[int, int, int, int]
+
+
+@dataclass
+class Operand:
+    """One operand of a lane-parallel product: its vector variables (blocks of 4 lanes) and
+    how many fields are real (lanes past it are zero)."""
+
+    vecs: list[str]
+    nfields: int
+    scalars: list[str] | None = None    # the struct fields (a broadcast loads one directly)
+
+
+def _kind(k: Kernel) -> str | None:
+    """"gp" for a product of two versors, "sandwich" for a normalized motor on a line (the
+    rows of issue 14 with no batch dimension), None otherwise."""
+    form = form_kind(k)                 # products of versors, sandwiches of normalized ones
+    if form is None or max(len(i.fields) for i in k.ctx.inputs.values()) > 2 * LANES:
+        return None
+    a, b = list(k.ctx.inputs.values())
+    if form == "soa":
+        return "gp"
+    if a.kind == "motor" and b.kind == "line" and not getattr(k.ctx.alg.rules, "anti", False):
+        return "sandwich"
+    return None
+
+
+def derived_entries(k: Kernel) -> list[Entry] | None:
+    """The bilinear form of a product kernel from its derivation: (output, a field, b field,
+    coefficient) for every monomial a_p b_q; None if some monomial is not of that shape."""
+    a, b = list(k.ctx.inputs.values())
+    where = {}
+    for i, v in enumerate(k.ctx.vars):
+        if v.input in (a.name, b.name):
+            inp = a if v.input == a.name else b
+            where[i] = (v.input, inp.fields.index(v.blade))
+    out = []
+    for o, blade in enumerate(k.out_fields):
+        for m, c in k.derivation.result.terms.get(blade.mask, {}).items():
+            ex = P.monomial_exponents(m)
+            got = dict(where[i] for i in ex if i in where and ex[i] == 1)
+            if len(ex) != 2 or set(got) != {a.name, b.name} or c != int(c):
+                return None
+            out.append((o, got[a.name], got[b.name], int(c) * blade.sign))
+    return out
+
+
+def product_entries(alg, a_fields: list[str], b_fields: list[str], out_fields: list[str],
+                    b_signs: list[int] | None = None) -> list[Entry]:
+    """The geometric product's bilinear form on named fields (the algebra's product table
+    of canonical blades, each name's sign folded in; ``b_signs`` multiply b's fields)."""
+    outs = {alg.blade(f).mask: (o, alg.blade(f).sign) for o, f in enumerate(out_fields)}
+    entries = []
+    for p, fa in enumerate(a_fields):
+        ba = alg.blade(fa)
+        for q, fb in enumerate(b_fields):
+            bb = alg.blade(fb)
+            s, m = alg.gp_table[ba.mask][bb.mask]
+            if s and m in outs:
+                o, so = outs[m]
+                sign = b_signs[q] if b_signs else 1
+                entries.append((o, p, q, s * ba.sign * bb.sign * so * sign))
+    return entries
+
+
+def transpose(entries: list[Entry]) -> list[Entry]:
+    """The same form with the operands' roles swapped (broadcast the other one)."""
+    return [(o, q, p, c) for o, p, q, c in entries]
+
+
+class Emitter:
+    """Lines of one SIMD kernel body: vector loads, products, stores (names are local)."""
+
+    def __init__(self, vtype: str, shuf: str, scalar: str):
+        self.vtype, self.shuf, self.scalar = vtype, shuf, scalar
+        self.lines: list[str] = []
+        self.memo: dict[str, str] = {}
+        self.count = 0
+
+    def let(self, expr: str, prefix: str = "t") -> str:
+        """A const vector bound to ``expr`` (one binding per distinct expression)."""
+        if expr in self.memo:
+            return self.memo[expr]
+        name = f"{prefix}{self.count}"
+        self.count += 1
+        self.lines.append(f"const {self.vtype} {name} = {expr};")
+        self.memo[expr] = name
+        return name
+
+    def load(self, var: str, fields: list[str], tag: str) -> Operand:
+        """The fields of struct ``var`` in blocks of 4 lanes (zero-padded)."""
+        vecs = []
+        for blk in range(0, len(fields), LANES):
+            lanes = [f"{var}.{field_name(f)}" for f in fields[blk:blk + LANES]]
+            lanes += ["0"] * (LANES - len(lanes))
+            vecs.append(self.let(f"({self.vtype}){{{', '.join(lanes)}}}", tag))
+        return Operand(vecs, len(fields), scalars=[f"{var}.{field_name(f)}" for f in fields])
+
+    def _shuffle(self, x: str, y: str, idx: list[int]) -> str:
+        if idx == list(range(LANES)):
+            return x
+        if idx == list(range(LANES, 2 * LANES)):
+            return y
+        return self.let(f"{self.shuf}({x}, {y}, {', '.join(map(str, idx))})")
+
+    def _broadcast(self, op: Operand, p: int) -> str:
+        """Coefficient p of the operand in every lane: from its struct field where it has
+        one (a broadcast load, no shuffle), else a shuffle of its block."""
+        if op.scalars is not None:
+            return self.let(f"({self.vtype}){{{', '.join([op.scalars[p]] * LANES)}}}")
+        blk, lane = divmod(p, LANES)
+        return self._shuffle(op.vecs[blk], op.vecs[blk], [lane] * LANES)
+
+    def _lit(self, value: int) -> str:
+        return f"({self.scalar}){value}" if value not in (0, 1, -1) else \
+            {0: "0", 1: "1", -1: "-1"}[value]
+
+    def product(self, bc: Operand, pm: Operand, entries: list[Entry], nout: int) -> Operand:
+        """Σ over terms of (bc's coefficient p broadcast) × (pm's coefficients permuted,
+        signed) for every block of ``nout`` outputs, one term per coefficient p of bc."""
+        if len(pm.vecs) > 2:
+            raise ValueError("simd: an operand of more than 8 fields")
+        zero_lane = len(pm.vecs) * LANES - 1 if pm.nfields < len(pm.vecs) * LANES else None
+        outs = []
+        for blk in range(0, nout, LANES):
+            slots: dict[tuple[int, int], dict[int, tuple[int, int]]] = {}
+            for o, p, q, c in entries:
+                if not blk <= o < blk + LANES:
+                    continue
+                r = 0
+                while o - blk in slots.get((p, r), {}):
+                    r += 1
+                slots.setdefault((p, r), {})[o - blk] = (q, c)
+            terms = [self._term(bc, pm, p, lanes, zero_lane)
+                     for (p, _), lanes in sorted(slots.items())]
+            outs.append(self.let(_tree(terms) if terms else f"({self.vtype}){{0, 0, 0, 0}}",
+                                 "r"))
+        return Operand(outs, nout)
+
+    def _term(self, bc: Operand, pm: Operand, p: int, lanes: dict, zero_lane) -> str:
+        """bc's coefficient p broadcast times pm permuted to the lanes' fields, the lanes'
+        coefficients (signs, zeros where a lane has no such monomial) multiplied into the
+        permuted side."""
+        idx = [lanes[ln][0] if ln in lanes else (zero_lane if zero_lane is not None else 0)
+               for ln in range(LANES)]
+        coefs = [lanes[ln][1] if ln in lanes else (0 if zero_lane is None else 1)
+                 for ln in range(LANES)]
+        src = pm.vecs + pm.vecs[-1:] if len(pm.vecs) == 1 else pm.vecs
+        perm = self._shuffle(src[0], src[1], idx)
+        if any(c != 1 for c in coefs):
+            cvec = f"({self.vtype}){{{', '.join(self._lit(c) for c in coefs)}}}"
+            perm = self.let(f"{cvec} * {perm}")
+        return f"{self._broadcast(bc, p)} * {perm}"
+
+    def store(self, res: Operand, fields: list[str]) -> list[str]:
+        """r.<field> = lane of the result blocks."""
+        return [f"r.{field_name(f)} = {res.vecs[i // LANES]}[{i % LANES}];"
+                for i, f in enumerate(fields)]
+
+
+def _tree(terms: list[str]) -> str:
+    """The sum of the products as a balanced tree (a dependency depth of log2 of the terms,
+    not one long chain of fused multiply-adds)."""
+    while len(terms) > 1:
+        pairs = [f"{terms[i]} + {terms[i + 1]}" for i in range(0, len(terms) - 1, 2)]
+        terms = [f"({t})" if len(terms) > 2 else t for t in pairs] + \
+            (terms[-1:] if len(terms) % 2 else [])
+    return terms[0]
+
+
+def _reverse_sign(blade: str) -> int:
+    g = 0 if blade == "1" else len(blade) - 1
+    return -1 if (g // 2) % 2 else 1
+
+
+def _even_blades(alg, a_fields, b_fields) -> list[str]:
+    """The blades a product of these fields can be nonzero on, in storage order."""
+    masks = set()
+    for fa in a_fields:
+        for fb in b_fields:
+            s, m = alg.gp_table[alg.blade(fa).mask][alg.blade(fb).mask]
+            if s:
+                masks.add(m)
+    return [b.name for b in alg.storage_order if b.mask in masks]
+
+
+def simd_body(k: Kernel, kind: str, vtype: str, shuf: str, scalar: str, out_c: str
+              ) -> list[str] | None:
+    """The vector statements of ``<k>_simd`` (None when the kernel's form is not bilinear)."""
+    a, b = list(k.ctx.inputs.values())
+    outs = [x.name for x in k.out_fields]
+    em = Emitter(vtype, shuf, scalar)
+    A = em.load(a.name, a.fields, "a")
+    B = em.load(b.name, b.fields, "b")
+    if kind == "gp":
+        entries = derived_entries(k)
+        if entries is None:
+            return None
+        res = em.product(A, B, entries, len(outs))
+    else:                                   # V X Ṽ: (V X), then (V X) Ṽ; V is the constant
+        alg = k.ctx.alg
+        mid = _even_blades(alg, a.fields, b.fields)
+        first = transpose(product_entries(alg, a.fields, b.fields, mid))
+        T = em.product(B, A, first, len(mid))
+        second = product_entries(alg, mid, a.fields, outs,
+                                 [_reverse_sign(f) for f in a.fields])
+        res = em.product(T, A, second, len(outs))
+    return _live(em.lines, em.store(res, outs)) + [f"{out_c} r;"] + em.store(res, outs) + \
+        ["return r;"]
+
+
+def _live(lines: list[str], uses: list[str]) -> list[str]:
+    """The bindings that the stores need (an operand loaded but only broadcast from its
+    fields is not bound: no unused variables under -Wall)."""
+    need = set(re.findall(r"\b[a-z]+\d+\b", " ".join(uses)))
+    keep = []
+    for line in reversed(lines):
+        name, expr = re.match(r"const \S+ (\w+) = (.*);$", line).groups()
+        if name in need:
+            keep.append(line)
+            need |= set(re.findall(r"\b[a-z]+\d+\b", expr))
+    return keep[::-1]
+
+
+def render_simd(env, common: dict, kernels: list[Kernel], prefix: str, scalar: str,
+                header: str | None, abi: ABI) -> tuple[dict[str, str], list[dict]]:
+    """({<prefix>_simd.h: text}, [(kernel name, C symbol)]) for the kernels with a SIMD form;
+    nothing without a C header."""
+    if header is None:
+        return {}, []
+    vtype, shuf = f"{prefix}_v4", f"{prefix.upper()}_SHUFFLE"
+    rows = []
+    for k in kernels:
+        kind = _kind(k)
+        if kind is None:
+            continue
+        out_c = abi.c(kernel_out_key(k))
+        body = simd_body(k, kind, vtype, shuf, scalar, out_c)
+        if body is None:
+            continue
+        inputs = list(k.ctx.inputs.values())
+        rows.append({"name": k.spec.name, "c_name": f"{prefix}_{k.spec.name}_simd",
+                     "scalar_name": f"{prefix}_{k.spec.name}", "c_out": out_c,
+                     "c_params": ", ".join(f"{abi.c(i.kind)} {i.name}" for i in inputs),
+                     "c_args": ", ".join(i.name for i in inputs),
+                     "doc": f"{k.spec.name}_simd: {k.spec.expr} on 4-lane vectors "
+                            f"({'product of two versors' if kind == 'gp' else 'V X ~V as two products'})",
+                     "body": body})
+    if not rows:
+        return {}, []
+    name = f"{prefix}_simd.h"
+    text = env.get_template("c/simd.h.j2").render(
+        **dict(common, scalar=scalar), guard=f"{prefix.upper()}_SIMD_H", header=header,
+        vtype=vtype, shuf=shuf, bytes=LANES * (4 if scalar == "float" else 8),
+        itype="int" if scalar == "float" else "long long", forms=rows)
+    return {name: text}, [{"name": r["name"], "c": r["c_name"]} for r in rows]
+
+
+def add_to_manifest(files: dict[str, str], simd_files: dict[str, str], entries: list[dict]
+                    ) -> None:
+    """Record the header in manifest.json (files.c_simd) and each kernel's ``simd`` form in
+    its "soa" entry, where ``pgagen verify`` finds the forms."""
+    if not entries:
+        return
+    data = json.loads(files["manifest.json"])
+    data["files"]["c_simd"] = next(iter(simd_files))
+    soa = data.setdefault("soa", [])
+    for e in entries:
+        row = next((r for r in soa if r["name"] == e["name"]), None)
+        if row is None:
+            row = {"name": e["name"], "forms": {}}
+            soa.append(row)
+        row["forms"]["simd"] = {"c": e["c"]}
+    files.update(simd_files)
+    files["manifest.json"] = json.dumps(data, indent=1) + "\n"
