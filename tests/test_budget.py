@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 
 from pgagen import budget
+from pgagen.frontend.names import camel
 from pgagen.optimize.kernel import KernelSpec, compile_kernel
 
 SLACK = 45.0        # interpreter start-up and imports on a loaded 2-core machine
@@ -109,7 +110,8 @@ def test_overflow_is_one_line(tmp_path):
 # -- the former slow cases: exact and within the default budget ----------------------------
 
 def _run_python(kernel, args):
-    """Evaluate a compiled kernel through its emitted Python module."""
+    """Evaluate a compiled kernel through its emitted Python module (inputs as the module's
+    NamedTuples of their kinds)."""
     import importlib.util
     import tempfile
 
@@ -121,7 +123,9 @@ def _run_python(kernel, args):
         spec = importlib.util.spec_from_file_location("_budget_m", Path(d) / "m.py")
         mod = importlib.util.module_from_spec(spec)
         spec.loader.exec_module(mod)
-        return np.array(mod.kernel(*args), dtype=float)
+        kinds = [i.kind for i in kernel.ctx.inputs.values()]
+        typed = [getattr(mod, camel(kd))(*a) for kd, a in zip(kinds, args)]
+        return np.array(mod.kernel(*typed), dtype=float)
 
 
 def test_four_fold_sandwich_of_a_general_motor_is_the_motor():
@@ -129,7 +133,7 @@ def test_four_fold_sandwich_of_a_general_motor_is_the_motor():
     k = compile_kernel(KernelSpec("kernel", "M >> M >> M >> M", 3, [("M", "motor")]))
     rng = np.random.default_rng(3)
     fields = k.ctx.inputs["M"].fields
-    out = [b.name for b in k.out_blades]           # the Python module's return order
+    out = [b.name for b in k.out_fields]           # the Python module returns its kind
     assert set(out) <= set(fields)
     for _ in range(3):
         m = rng.normal(size=len(fields))
@@ -152,7 +156,7 @@ def test_general_4d_motor_sandwich_matches_the_reference():
         m, p = rng.normal(size=len(mf)), rng.normal(size=len(pf))
         M = alg.from_named(dict(zip(mf, m)))
         P = alg.from_named(dict(zip(pf, p)))
-        want = alg.to_named(alg.sandwich(M, P), [b.name for b in k.out_blades])
+        want = alg.to_named(alg.sandwich(M, P), [b.name for b in k.out_fields])
         got = _run_python(k, [m, p])
         assert np.allclose(got, want, rtol=1e-9, atol=1e-9 * max(1, np.max(np.abs(want))))
 
@@ -167,7 +171,7 @@ def test_division_of_general_4d_multivectors_is_exact():
     alg = R.algebra(4)
     rng = np.random.default_rng(8)
     fa, fb = k.ctx.inputs["A"].fields, k.ctx.inputs["B"].fields
-    out = [b.name for b in k.out_blades]
+    out = [b.name for b in k.out_fields]
     for _ in range(3):
         a, b = rng.normal(size=len(fa)), rng.normal(size=len(fb))
         q = alg.from_named(dict(zip(out, _run_python(k, [a, b]))))

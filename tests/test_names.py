@@ -68,7 +68,7 @@ def test_every_reserved_word_as_kernel_name_is_renamed_and_compiles_or_refused(t
     rows, refused = [], []
     for word in ALL_RESERVED:
         try:
-            N.check_identifier(word, "kernel name")
+            N.check_identifier(word, "kernel name", lower=True)
             N.library_names("lib", [N.KernelNames(w, ("P",), ("point",), "point")
                                     for w, _, _ in rows + [(word, None, None)]])
         except N.NameError_ as err:
@@ -76,8 +76,9 @@ def test_every_reserved_word_as_kernel_name_is_renamed_and_compiles_or_refused(t
             refused.append(word)
             continue
         rows.append((word, ["P:point"], "2 * P"))
-    # only names outside the rule (leading underscore) and the C include guard's twin
-    assert all(w.startswith("_") for w in refused), refused
+    # only names outside the rule: a leading underscore or capitals (Rust functions are
+    # snake_case)
+    assert all(w.startswith("_") or w != w.lower() for w in refused), refused
     folder, man = _build(tmp_path, "lib", rows)
     _compile_everything(folder, "lib", tmp_path)
     mod = _import(folder, "lib")
@@ -91,7 +92,7 @@ def test_every_reserved_word_as_kernel_name_is_renamed_and_compiles_or_refused(t
             assert sym[lang]["function"] == want
             renamed += want != word
         assert sym["c"]["function"] == f"lib_{word}"
-        got = getattr(mod, sym["python"]["function"])(p)
+        got = getattr(mod, sym["python"]["function"])(mod.Point(*p))
         assert np.allclose(np.asarray(got, dtype=float), 2 * p)
     assert renamed > 100
 
@@ -114,7 +115,7 @@ def test_random_identifiers_as_kernel_and_input_names_compile_or_are_refused(tmp
 
     rows, seen, refused = [], set(), 0
     for _ in range(150):
-        k, a, b = ident(), ident(), ident()
+        k, a, b = ident().lower(), ident(), ident()
         cand = rows + [(k, [f"{a}:point", f"{b}:point"], f"{a} & {b}")]
         try:
             if k in seen or a == b:
@@ -146,6 +147,7 @@ def test_reserved_input_names_are_refused(word):
 
 
 @pytest.mark.parametrize("name,why", [
+    ("MOVE", "snake_case"), ("Fn", "snake_case"),
     ("e12", "blade"), ("point", "kind"), ("normalize", "function"), ("r", "generated"),
     ("out", "reserved"), ("_d12", "identifier"), ("_np", "identifier"), ("self", "Rust"),
     ("type", "Rust"), ("int", "C"), ("vec4", "GLSL"), ("lambda", "Python"),
@@ -156,7 +158,7 @@ def test_input_name_refusals_say_why(name, why):
 
 
 @pytest.mark.parametrize("name", ["../evil", "/abs", "a-b", "a b", "", "a__b", "a_", "_a",
-                                  "9lives", "x" * 64, "pga.3d"])
+                                  "9lives", "x" * 64, "pga.3d", "Pga3d"])
 def test_library_names_are_identifiers_never_paths(name):
     with pytest.raises(N.NameError_, match="identifier"):
         N.check_prefix(name)

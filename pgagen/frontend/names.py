@@ -37,9 +37,14 @@ from dataclasses import dataclass
 from pgagen.frontend.expr import ALIASES, FUNCTIONS
 
 IDENT_RE = re.compile(r"[A-Za-z][A-Za-z0-9]*(?:_[A-Za-z0-9]+)*\Z")
+#: kernel and library names are also Rust function / crate names: snake_case
+LOWER_RE = re.compile(r"[a-z][a-z0-9]*(?:_[a-z0-9]+)*\Z")
 MAX_LEN = 63
 RULE = ("letters, digits and single underscores between them, starting with a letter "
         f"(pattern [A-Za-z][A-Za-z0-9]*(_[A-Za-z0-9]+)*, at most {MAX_LEN} characters)")
+LOWER_RULE = ("lower-case letters, digits and single underscores between them, starting "
+              f"with a letter (pattern [a-z][a-z0-9]*(_[a-z0-9]+)*, at most {MAX_LEN} "
+              "characters)")
 
 
 class NameError_(ValueError):
@@ -151,10 +156,12 @@ def _is_temporary(name: str) -> bool:
     return name.startswith("_")
 
 
-def check_identifier(name: object, what: str) -> str:
-    """name if it follows the rule, else NameError_ naming ``what``."""
-    if not isinstance(name, str) or not IDENT_RE.match(name) or len(name) > MAX_LEN:
-        raise NameError_(f"{what} {name!r} is not an identifier: use {RULE}")
+def check_identifier(name: object, what: str, lower: bool = False) -> str:
+    """name if it follows the rule (``lower``: the lower-case rule of kernel and library
+    names), else NameError_ naming ``what``."""
+    pattern, rule = (LOWER_RE, LOWER_RULE) if lower else (IDENT_RE, RULE)
+    if not isinstance(name, str) or not pattern.match(name) or len(name) > MAX_LEN:
+        raise NameError_(f"{what} {name!r} is not an identifier: use {rule}")
     return name
 
 
@@ -163,8 +170,8 @@ def _reserved_in(name: str) -> list[str]:
 
 
 def check_prefix(name: object, what: str = "library name") -> str:
-    """A library name / prefix: the rule, and nothing it would shadow or break."""
-    check_identifier(name, what)
+    """A library name / prefix: the lower-case rule, and nothing it would shadow or break."""
+    check_identifier(name, what, lower=True)
     why = _reserved_in(name)
     if why:
         raise NameError_(f"{what} '{name}' is reserved in "
@@ -199,6 +206,8 @@ def check_input(name: object, blades: set[str] = frozenset(),
     check_identifier(name, "input name")
     langs = _reserved_in(name)
     why = [f"reserved in {', '.join(_LANG_NAMES[x] for x in langs)}"] if langs else []
+    if name != name.lower() and (name.lower() in RUST or name.lower() in GENERATOR):
+        why.append(f"'{name.lower()}' as a Rust parameter (snake_case), which is reserved")
     if name in GENERATOR:
         why.append("a name the generated code uses")
     if name in blades:

@@ -360,7 +360,7 @@ def kernel_spec(name: str, expr: str, dim: int, ins: list[str], assume: list[str
     check_dim(dim)
     if profile not in PROFILES:
         raise ValueError(f"unknown profile '{profile}' (known: {', '.join(PROFILES)})")
-    N.check_identifier(name, "kernel name")
+    N.check_identifier(name, "kernel name", lower=True)
     kinds, blades = _vocabulary(dim, profile)
     inputs = parse_inputs(ins, kinds, blades, dim)
     assumptions = parse_assumptions(assume, [n for n, _ in inputs])

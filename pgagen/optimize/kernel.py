@@ -121,7 +121,7 @@ def _signature(d: Derivation, res: MV) -> tuple:
 def compile_kernel(spec: KernelSpec) -> Kernel:
     """Derive under every applicable strategy and keep the cheapest program (README "How kernels
     are made lean")."""
-    check_identifier(spec.name, "kernel name")      # the one identifier rule
+    check_identifier(spec.name, "kernel name", lower=True)      # the one identifier rule
     tree = parse(spec.expr)
     heavy, base = _heavy(tree), None
     if not heavy:
