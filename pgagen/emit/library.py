@@ -21,8 +21,7 @@ import jinja2
 
 from pgagen import __version__
 from pgagen.emit import batch_forms
-from pgagen.emit.abi import (CUSTOM_SUFFIXES, ABI, ParamNames, build_abi, camel, field_name,
-                             kernel_out_key)
+from pgagen.emit.abi import ABI, ParamNames, build_abi, camel, field_name, kernel_out_key
 from pgagen.emit.batch_rows import batch_package_row, batch_parts, compute_shader, loop_row
 from pgagen.emit.manifest import kernel_table, manifest
 from pgagen.emit.operators import method_rows, operator_rows, unary_rows
@@ -263,7 +262,7 @@ def _type_rows(abi: ABI, scalar: str) -> list[dict]:
         rows.append({"key": t.key, "c_name": f"{abi.prefix}_{t.key}", "rust_name": camel(t.key),
                      "py_name": camel(t.key), "fields": t.fields, "blades": t.blades,
                      "reverse": [(f, _grade(b) % 4 in (2, 3)) for f, b in zip(t.fields, t.blades)],
-                     "geometric": not t.key.endswith(CUSTOM_SUFFIXES),
+                     "geometric": not t.key.endswith(("_coefs", "_out")),
                      "doc": f"{t.key}: {', '.join(t.blades)}"
                             + (f" (also {', '.join(t.aliases)})" if t.aliases else ""),
                      "c_aliases": [f"{abi.prefix}_{a}" for a in t.aliases],
@@ -341,17 +340,24 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
     files["manifest.json"] = json.dumps(
         manifest(kernels, krows, alg, abi, file_names, langs, batches), indent=1) + "\n"
     if {"c", "rust", "python"} & set(langs):          # SoA entry points (emit/batch_forms)
-        soa, entries, forms = batch_forms.render_forms(env, common, kernels, prefix, scalar,
-                                                       file_names.get("c"), batches, abi)
-        if "rust" in langs:
-            files[file_names["rust"]] += batch_forms.render_rust(env, forms, entries)
-        if "python" in langs:
-            files[file_names["python"]] += batch_forms.render_python(env, kernels, batches,
-                                                                     entries)
-        batch_forms.add_to_manifest(files, soa, entries)
+        _add_soa_forms(env, common, kernels, batches, abi, langs, files, file_names)
     if "rust" in langs:
         files[file_names["rust"]] = rustfmt(files[file_names["rust"]])
     return files
+
+
+def _add_soa_forms(env, common, kernels, batches, abi: ABI, langs, files, file_names) -> None:
+    """The structure-of-arrays forms (:mod:`pgagen.emit.batch_forms`): a C header, Rust and
+    Python functions appended to those files, and their manifest entries."""
+    soa, entries, forms = batch_forms.render_forms(env, common, kernels, abi.prefix,
+                                                   abi.scalar, file_names.get("c"), batches,
+                                                   abi)
+    if "rust" in langs:
+        files[file_names["rust"]] += batch_forms.render_rust(env, forms, entries)
+    if "python" in langs:
+        files[file_names["python"]] += batch_forms.render_python(env, kernels, batches,
+                                                                 entries)
+    batch_forms.add_to_manifest(files, soa, entries)
 
 
 def rustfmt(text: str) -> str:
