@@ -96,7 +96,8 @@ def test_typing_a_kernel_shows_counts_code_and_verification(server, driver, tmp_
     assert re.search(r"\bpga3d_kernel\(\s*(const\s+)?pga3d_\w+\s+M,", c_code), c_code[:2000]
     langs = [e.get_attribute("data-lang")
              for e in driver.find_elements(By.CSS_SELECTOR, "article.panel")]
-    assert {"c", "rust", "glsl", "python"} <= set(langs)
+    assert {"c", "cpp", "rust", "glsl", "python"} <= set(langs)
+    assert "pga3d.hpp" in text(driver, 'article.panel[data-lang="cpp"] h3')
     # highlighted by the server: Pygments' classes in the code
     assert driver.find_elements(By.CSS_SELECTOR, 'article.panel[data-lang="c"] pre span.k')
     assert "e021 = " in text(driver, "#program")
@@ -147,7 +148,7 @@ def test_shareable_url_opens_with_its_results(server, driver):
         .first_selected_option.get_attribute("value") == "normalized"
     langs = {e.get_attribute("data-lang")
              for e in driver.find_elements(By.CSS_SELECTOR, "article.panel")}
-    assert langs == {"c", "python"}
+    assert langs == {"c", "cpp", "python"}          # the C++ header comes with the C one
     assert "per_element" in text(driver, "#ops-table")  # batch=1: setup / per element rows
     assert "pga3d_kernel_batch" in text(driver, 'article.panel[data-lang="c"] pre')
     # batch=NAMES: the per-element inputs, kept in the shareable URL
