@@ -295,7 +295,6 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
     ``packages`` (rust, cmake, python: :mod:`pgagen.emit.packages`) at ``version``."""
     batches = batches or []
     _check(kernels, langs, scalar)
-    packages = check_packages(list(packages), langs)
     dim, profile = kernels[0].spec.dim, kernels[0].spec.profile
     alg = kernels[0].ctx.alg
     env = _environment()
@@ -332,11 +331,8 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
         file_names["python"] = f"{prefix}.py"
         files[file_names["python"]] = env.get_template("python/module.py.j2").render(
             **common, kernels=krows + loops)
-    pkg = package_files(env, common, packages, file_names,
-                        [batch_package_row(bk, abi) for bk in batches], version or __version__)
-    files.update(pkg)
-    if pkg:
-        file_names["packages"] = sorted(pkg)
+    files.update(package_files(env, common, check_packages(list(packages), langs), file_names,
+                               [batch_package_row(bk, abi) for bk in batches], version))
     files["KERNELS.md"] = kernel_table(kernels, prefix, dim, batches)
     files["manifest.json"] = json.dumps(
         manifest(kernels, krows, alg, abi, file_names, langs, batches), indent=1) + "\n"

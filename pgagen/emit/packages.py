@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import json
 
+from pgagen import __version__
 from pgagen.frontend.spec import PACKAGES as PACKAGE_NAMES
 
 #: package kind (the spec's names) -> the language it packages
@@ -58,11 +59,13 @@ def check_version(version: object) -> str:
 
 
 def package_files(env, common: dict, packages: list[str], file_names: dict, batches: list,
-                  version: str) -> dict[str, str]:
-    """File name -> text of the requested packages (rendered from templates/packages/)."""
+                  version: str | None) -> dict[str, str]:
+    """File name -> text of the requested packages (rendered from templates/packages/);
+    their names go to ``file_names["packages"]`` (the manifest's ``files.packages``).  version
+    None: pgagen's."""
     files: dict[str, str] = {}
     prefix = common["prefix"]
-    ctx = dict(common, version=version)
+    ctx = dict(common, version=version or __version__)
     if "rust" in packages:
         files["Cargo.toml"] = env.get_template("packages/Cargo.toml.j2").render(
             **ctx, rust_file=file_names["rust"], abi_file=f"{prefix}_abi_test.rs")
@@ -73,6 +76,8 @@ def package_files(env, common: dict, packages: list[str], file_names: dict, batc
             **ctx, headers=[file_names[k] for k in ("c", "cpp") if k in file_names])
     if "python" in packages:
         files["pyproject.toml"] = env.get_template("packages/pyproject.toml.j2").render(**ctx)
+    if files:
+        file_names["packages"] = sorted(files)
     return files
 
 
