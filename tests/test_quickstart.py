@@ -32,14 +32,18 @@ def _run(cmd, **kw) -> subprocess.CompletedProcess:
 
 
 def _expected() -> list[str]:
-    """The moved point and log(exp(B)) by the reference evaluator."""
+    """The moved point, log(exp(B)) and the point moved by M M, by the reference evaluator."""
     motor = ["1", "e23", "e31", "e12", "e01", "e02", "e03", "e0123"]
+    point = ["e123", "e032", "e013", "e021"]
     B = {"e12": np.array(0.4), "e01": np.array(-0.5)}
     M = dict(zip(motor, reference.evaluate_named("exp(B)", 3, {"B": B}, motor)))
     P = {"e123": 1.0, "e032": 1.0, "e013": 2.0, "e021": 3.0}
-    Q = reference.evaluate_named("M >> P", 3, {"M": M, "P": P}, ["e123", "e032", "e013", "e021"])
-    Q = np.asarray(Q, float).ravel()
-    return [" ".join(f"{v:.6f}" for v in Q[1:] / Q[0]), "0.400000 -0.500000"]
+    lines = []
+    for expr, blades in (("M >> P", point), ("log(M)", ["e12", "e01"]), ("(M * M) >> P", point)):
+        v = np.asarray(reference.evaluate_named(expr, 3, {"M": M, "P": P}, blades), float).ravel()
+        v = v[1:] / v[0] if blades is point else v
+        lines.append(" ".join(f"{x:.6f}" for x in v + 0.0))    # + 0.0: no "-0.000000"
+    return lines
 
 
 def test_readme_has_the_four_programs():
