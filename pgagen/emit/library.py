@@ -21,8 +21,7 @@ import jinja2
 
 from pgagen import __version__
 from pgagen.emit import batch_forms, simd_forms
-from pgagen.emit.abi import (CUSTOM_SUFFIXES, ABI, ParamNames, build_abi, camel, field_name,
-                             kernel_out_key)
+from pgagen.emit.abi import ABI, ParamNames, build_abi, camel, field_name, kernel_out_key
 from pgagen.emit.batch_rows import batch_package_row, batch_parts, compute_shader, loop_row
 from pgagen.emit.manifest import kernel_table, manifest
 from pgagen.emit.operators import method_rows, operator_rows, unary_rows
@@ -263,7 +262,7 @@ def _type_rows(abi: ABI, scalar: str) -> list[dict]:
         rows.append({"key": t.key, "c_name": f"{abi.prefix}_{t.key}", "rust_name": camel(t.key),
                      "py_name": camel(t.key), "fields": t.fields, "blades": t.blades,
                      "reverse": [(f, _grade(b) % 4 in (2, 3)) for f, b in zip(t.fields, t.blades)],
-                     "geometric": not t.key.endswith(CUSTOM_SUFFIXES),
+                     "geometric": not t.key.endswith(("_coefs", "_out")),
                      "doc": f"{t.key}: {', '.join(t.blades)}"
                             + (f" (also {', '.join(t.aliases)})" if t.aliases else ""),
                      "c_aliases": [f"{abi.prefix}_{a}" for a in t.aliases],
@@ -295,7 +294,6 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
     ``packages`` (rust, cmake, python: :mod:`pgagen.emit.packages`) at ``version``."""
     batches = batches or []
     _check(kernels, langs, scalar)
-    packages = check_packages(list(packages), langs)
     dim, profile = kernels[0].spec.dim, kernels[0].spec.profile
     alg = kernels[0].ctx.alg
     env = _environment()
@@ -332,29 +330,33 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
         file_names["python"] = f"{prefix}.py"
         files[file_names["python"]] = env.get_template("python/module.py.j2").render(
             **common, kernels=krows + loops)
-    pkg = package_files(env, common, packages, file_names,
-                        [batch_package_row(bk, abi) for bk in batches], version or __version__)
-    files.update(pkg)
-    if pkg:
-        file_names["packages"] = sorted(pkg)
+    files.update(package_files(env, common, check_packages(list(packages), langs), file_names,
+                               [batch_package_row(bk, abi) for bk in batches], version))
     files["KERNELS.md"] = kernel_table(kernels, prefix, dim, batches)
     files["manifest.json"] = json.dumps(
         manifest(kernels, krows, alg, abi, file_names, langs, batches), indent=1) + "\n"
     if {"c", "rust", "python"} & set(langs):          # SoA entry points (emit/batch_forms)
-        soa, entries, forms = batch_forms.render_forms(env, common, kernels, prefix, scalar,
-                                                       file_names.get("c"), batches, abi)
-        if "rust" in langs:
-            files[file_names["rust"]] += batch_forms.render_rust(env, forms, entries)
-        if "python" in langs:
-            files[file_names["python"]] += batch_forms.render_python(env, kernels, batches,
-                                                                     entries)
-        batch_forms.add_to_manifest(files, soa, entries)
+        _add_soa_forms(env, common, kernels, batches, abi, langs, files, file_names)
         simd_files, simd = simd_forms.render_simd(env, common, kernels, prefix, scalar,
                                                   file_names.get("c"), abi)
         simd_forms.add_to_manifest(files, simd_files, simd)   # <prefix>_simd.h (emit/simd_forms)
     if "rust" in langs:
         files[file_names["rust"]] = rustfmt(files[file_names["rust"]])
     return files
+
+
+def _add_soa_forms(env, common, kernels, batches, abi: ABI, langs, files, file_names) -> None:
+    """The structure-of-arrays forms (:mod:`pgagen.emit.batch_forms`): a C header, Rust and
+    Python functions appended to those files, and their manifest entries."""
+    soa, entries, forms = batch_forms.render_forms(env, common, kernels, abi.prefix,
+                                                   abi.scalar, file_names.get("c"), batches,
+                                                   abi)
+    if "rust" in langs:
+        files[file_names["rust"]] += batch_forms.render_rust(env, forms, entries)
+    if "python" in langs:
+        files[file_names["python"]] += batch_forms.render_python(env, kernels, batches,
+                                                                 entries)
+    batch_forms.add_to_manifest(files, soa, entries)
 
 
 def rustfmt(text: str) -> str:
