@@ -42,8 +42,13 @@ class Operand:
     how many fields are real (lanes past it are zero)."""
 
     vecs: list[str]
-    nfields: int
+    layout: list[int | None]            # lane position -> field index (None: a zero lane)
     scalars: list[str] | None = None    # the struct fields (a broadcast loads one directly)
+
+    @property
+    def pos(self) -> dict[int, int]:
+        """Field index -> lane position."""
+        return {f: i for i, f in enumerate(self.layout) if f is not None}
 
 
 def _kind(k: Kernel) -> str | None:
@@ -122,14 +127,14 @@ class Emitter:
         self.memo[expr] = name
         return name
 
-    def load(self, var: str, fields: list[str], tag: str) -> Operand:
-        """The fields of struct ``var`` in blocks of 4 lanes (zero-padded)."""
+    def load(self, var: str, fields: list[str], layout: list[int | None], tag: str) -> Operand:
+        """The fields of struct ``var`` in blocks of 4 lanes as ``layout`` places them."""
+        names = [f"{var}.{field_name(f)}" for f in fields]
         vecs = []
-        for blk in range(0, len(fields), LANES):
-            lanes = [f"{var}.{field_name(f)}" for f in fields[blk:blk + LANES]]
-            lanes += ["0"] * (LANES - len(lanes))
+        for blk in range(0, len(layout), LANES):
+            lanes = ["0" if i is None else names[i] for i in layout[blk:blk + LANES]]
             vecs.append(self.let(f"({self.vtype}){{{', '.join(lanes)}}}", tag))
-        return Operand(vecs, len(fields), scalars=[f"{var}.{field_name(f)}" for f in fields])
+        return Operand(vecs, layout, scalars=names)
 
     def _shuffle(self, x: str, y: str, idx: list[int]) -> str:
         if idx == list(range(LANES)):
@@ -143,34 +148,38 @@ class Emitter:
         one (a broadcast load, no shuffle), else a shuffle of its block."""
         if op.scalars is not None:
             return self.let(f"({self.vtype}){{{', '.join([op.scalars[p]] * LANES)}}}")
-        blk, lane = divmod(p, LANES)
+        blk, lane = divmod(op.pos[p], LANES)
         return self._shuffle(op.vecs[blk], op.vecs[blk], [lane] * LANES)
 
     def _lit(self, value: int) -> str:
         return f"({self.scalar}){value}" if value not in (0, 1, -1) else \
             {0: "0", 1: "1", -1: "-1"}[value]
 
-    def product(self, bc: Operand, pm: Operand, entries: list[Entry], nout: int) -> Operand:
+    def product(self, bc: Operand, pm: Operand, entries: list[Entry],
+                out_layout: list[int | None]) -> Operand:
         """Σ over terms of (bc's coefficient p broadcast) × (pm's coefficients permuted,
-        signed) for every block of ``nout`` outputs, one term per coefficient p of bc."""
+        signed) for every block of the outputs (placed by ``out_layout``), one term per
+        coefficient p of bc."""
         if len(pm.vecs) > 2:
             raise ValueError("simd: an operand of more than 8 fields")
-        zero_lane = len(pm.vecs) * LANES - 1 if pm.nfields < len(pm.vecs) * LANES else None
+        zero_lane = next((i for i, f in enumerate(pm.layout) if f is None), None)
+        opos, qpos = {f: i for i, f in enumerate(out_layout) if f is not None}, pm.pos
         outs = []
-        for blk in range(0, nout, LANES):
+        for blk in range(0, len(out_layout), LANES):
             slots: dict[tuple[int, int], dict[int, tuple[int, int]]] = {}
             for o, p, q, c in entries:
-                if not blk <= o < blk + LANES:
+                ln = opos[o] - blk
+                if not 0 <= ln < LANES:
                     continue
                 r = 0
-                while o - blk in slots.get((p, r), {}):
+                while ln in slots.get((p, r), {}):
                     r += 1
-                slots.setdefault((p, r), {})[o - blk] = (q, c)
+                slots.setdefault((p, r), {})[ln] = (qpos[q], c)
             terms = [self._term(bc, pm, p, lanes, zero_lane)
                      for (p, _), lanes in sorted(slots.items())]
             outs.append(self.let(_tree(terms) if terms else f"({self.vtype}){{0, 0, 0, 0}}",
                                  "r"))
-        return Operand(outs, nout)
+        return Operand(outs, list(out_layout))
 
     def _term(self, bc: Operand, pm: Operand, p: int, lanes: dict, zero_lane) -> str:
         """bc's coefficient p broadcast times pm permuted to the lanes' fields, the lanes'
@@ -189,8 +198,25 @@ class Emitter:
 
     def store(self, res: Operand, fields: list[str]) -> list[str]:
         """r.<field> = lane of the result blocks."""
-        return [f"r.{field_name(f)} = {res.vecs[i // LANES]}[{i % LANES}];"
+        pos = res.pos
+        return [f"r.{field_name(f)} = {res.vecs[pos[i] // LANES]}[{pos[i] % LANES}];"
                 for i, f in enumerate(fields)]
+
+
+def layout(alg, fields: list[str]) -> list[int | None]:
+    """Lane positions of the fields (None: a zero lane): in order, 4 to a block; or, where
+    that takes no more blocks, the fields without e0 and those with e0 in separate blocks
+    (a line's e23 e31 e12 | e01 e02 e03: each block of a product then sums only the terms
+    its part has)."""
+    def pad(ix: list[int]) -> list[int | None]:
+        return list(ix) + [None] * (-len(ix) % LANES)
+
+    plain = pad(list(range(len(fields))))
+    e0 = 1 << alg.degenerate
+    parts = [[i for i, f in enumerate(fields) if not alg.blade(f).mask & e0],
+             [i for i, f in enumerate(fields) if alg.blade(f).mask & e0]]
+    split = [x for part in parts if part for x in pad(part)]
+    return split if len(split) <= len(plain) else plain
 
 
 def _tree(terms: list[str]) -> str:
@@ -225,21 +251,21 @@ def simd_body(k: Kernel, kind: str, vtype: str, shuf: str, scalar: str, out_c: s
     a, b = list(k.ctx.inputs.values())
     outs = [x.name for x in k.out_fields]
     em = Emitter(vtype, shuf, scalar)
-    A = em.load(a.name, a.fields, "a")
-    B = em.load(b.name, b.fields, "b")
+    alg = k.ctx.alg
+    A = em.load(a.name, a.fields, layout(alg, a.fields), "a")
+    B = em.load(b.name, b.fields, layout(alg, b.fields), "b")
     if kind == "gp":
         entries = derived_entries(k)
         if entries is None:
             return None
-        res = em.product(A, B, entries, len(outs))
+        res = em.product(A, B, entries, layout(alg, outs))
     else:                                   # V X Ṽ: (V X), then (V X) Ṽ; V is the constant
-        alg = k.ctx.alg
         mid = _even_blades(alg, a.fields, b.fields)
         first = transpose(product_entries(alg, a.fields, b.fields, mid))
-        T = em.product(B, A, first, len(mid))
+        T = em.product(B, A, first, layout(alg, mid))
         second = product_entries(alg, mid, a.fields, outs,
                                  [_reverse_sign(f) for f in a.fields])
-        res = em.product(T, A, second, len(outs))
+        res = em.product(T, A, second, layout(alg, outs))
     return _live(em.lines, em.store(res, outs)) + [f"{out_c} r;"] + em.store(res, outs) + \
         ["return r;"]
 
