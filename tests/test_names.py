@@ -147,7 +147,6 @@ def test_reserved_input_names_are_refused(word):
 
 
 @pytest.mark.parametrize("name,why", [
-    ("MOVE", "snake_case"), ("Fn", "snake_case"),
     ("e12", "blade"), ("point", "kind"), ("normalize", "function"), ("r", "generated"),
     ("out", "reserved"), ("_d12", "identifier"), ("_np", "identifier"), ("self", "Rust"),
     ("type", "Rust"), ("int", "C"), ("vec4", "GLSL"), ("lambda", "Python"),
@@ -209,3 +208,18 @@ def test_cli_renames_keyword_kernels_and_refuses_reserved_inputs(tmp_path):
     r = run("gen", "P & Q", "--dim", "3", "--in", "P:point", "--in", "Q:point", "--out",
             "o3", "--name", "point")
     assert r.returncode == 2 and "collides" in r.stderr and not (tmp_path / "o3").exists()
+
+
+@pytest.mark.skipif(not all(needs.values()), reason=f"needs {needs}")
+def test_capital_inputs_reserved_in_rust_snake_case_get_a_trailing_underscore(tmp_path):
+    """R, MOVE, Fn are Rust parameters r_, move_, fn_ (r is the generator's result, move and
+    fn are keywords); every language compiles and the kernel computes P + Q + R."""
+    folder, man = _build(tmp_path, "lib", [("sum3", ["R:point", "MOVE:point", "Fn:point"],
+                                            "R + MOVE + Fn")])
+    rust = (folder / "lib.rs").read_text()
+    assert "pub fn sum3(r_: Point, move_: Point, fn_: Point)" in rust
+    _compile_everything(folder, "lib", tmp_path)
+    mod = _import(folder, "lib")
+    a, b, c = (np.array(v) for v in ([1.0, 2, 3, 4], [0.5, -1, 2, 0], [-2.0, 0.25, 1, 3]))
+    got = mod.sum3(mod.Point(*a), mod.Point(*b), mod.Point(*c))
+    assert np.allclose(np.asarray(got, dtype=float), a + b + c)

@@ -1074,8 +1074,8 @@ impl Plane {
     /// [`plane_from_points`]
     #[inline]
     #[must_use]
-    pub fn from_points(p: Point, q: Point, r: Point) -> Plane {
-        plane_from_points(p, q, r)
+    pub fn from_points(p: Point, q: Point, r_: Point) -> Plane {
+        plane_from_points(p, q, r_)
     }
     /// [`plane_on_plane`]
     #[inline]
@@ -3661,13 +3661,13 @@ pub fn line_from_point_direction(p: Point, v: Direction) -> Line {
 /// ops: 24 mul, 14 add
 #[inline]
 #[must_use]
-pub fn plane_from_points(p: Point, q: Point, r: Point) -> Plane {
-    let _t0 = q.e032 * r.e021 - q.e021 * r.e032;
-    let _t1 = q.e013 * r.e021 - q.e021 * r.e013;
-    let _t2 = q.e032 * r.e013 - q.e013 * r.e032;
-    let _t3 = q.e123 * r.e013 - q.e013 * r.e123;
-    let _t4 = q.e123 * r.e021 - q.e021 * r.e123;
-    let _t5 = q.e123 * r.e032 - q.e032 * r.e123;
+pub fn plane_from_points(p: Point, q: Point, r_: Point) -> Plane {
+    let _t0 = q.e032 * r_.e021 - q.e021 * r_.e032;
+    let _t1 = q.e013 * r_.e021 - q.e021 * r_.e013;
+    let _t2 = q.e032 * r_.e013 - q.e013 * r_.e032;
+    let _t3 = q.e123 * r_.e013 - q.e013 * r_.e123;
+    let _t4 = q.e123 * r_.e021 - q.e021 * r_.e123;
+    let _t5 = q.e123 * r_.e032 - q.e032 * r_.e123;
     Plane {
         e0: p.e013 * _t0 - p.e032 * _t1 - p.e021 * _t2,
         e1: p.e123 * _t1 + p.e021 * _t3 - p.e013 * _t4,

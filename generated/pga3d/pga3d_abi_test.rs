@@ -282,46 +282,6 @@ fn motor_on_point_coefs_is_an_array_of_its_12_fields() {
 }
 
 #[test]
-fn motor_on_plane_coefs_is_an_array_of_its_12_fields() {
-    let size = core::mem::size_of::<f64>();
-    assert_eq!(core::mem::size_of::<pga3d::MotorOnPlaneCoefs>(), 12 * size);
-    assert_eq!(core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, c0), 0 * size);
-    assert_eq!(core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, c1), 1 * size);
-    assert_eq!(core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, c2), 2 * size);
-    assert_eq!(core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, c3), 3 * size);
-    assert_eq!(core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, c4), 4 * size);
-    assert_eq!(core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, c5), 5 * size);
-    assert_eq!(core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, c6), 6 * size);
-    assert_eq!(core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, c7), 7 * size);
-    assert_eq!(core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, c8), 8 * size);
-    assert_eq!(core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, c9), 9 * size);
-    assert_eq!(core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, c10), 10 * size);
-    assert_eq!(core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, c11), 11 * size);
-    let zero = pga3d::MotorOnPlaneCoefs::default();
-    assert_eq!(zero, zero);
-}
-
-#[test]
-fn motor_on_point_coefs_is_an_array_of_its_12_fields() {
-    let size = core::mem::size_of::<f64>();
-    assert_eq!(core::mem::size_of::<pga3d::MotorOnPointCoefs>(), 12 * size);
-    assert_eq!(core::mem::offset_of!(pga3d::MotorOnPointCoefs, c0), 0 * size);
-    assert_eq!(core::mem::offset_of!(pga3d::MotorOnPointCoefs, c1), 1 * size);
-    assert_eq!(core::mem::offset_of!(pga3d::MotorOnPointCoefs, c2), 2 * size);
-    assert_eq!(core::mem::offset_of!(pga3d::MotorOnPointCoefs, c3), 3 * size);
-    assert_eq!(core::mem::offset_of!(pga3d::MotorOnPointCoefs, c4), 4 * size);
-    assert_eq!(core::mem::offset_of!(pga3d::MotorOnPointCoefs, c5), 5 * size);
-    assert_eq!(core::mem::offset_of!(pga3d::MotorOnPointCoefs, c6), 6 * size);
-    assert_eq!(core::mem::offset_of!(pga3d::MotorOnPointCoefs, c7), 7 * size);
-    assert_eq!(core::mem::offset_of!(pga3d::MotorOnPointCoefs, c8), 8 * size);
-    assert_eq!(core::mem::offset_of!(pga3d::MotorOnPointCoefs, c9), 9 * size);
-    assert_eq!(core::mem::offset_of!(pga3d::MotorOnPointCoefs, c10), 10 * size);
-    assert_eq!(core::mem::offset_of!(pga3d::MotorOnPointCoefs, c11), 11 * size);
-    let zero = pga3d::MotorOnPointCoefs::default();
-    assert_eq!(zero, zero);
-}
-
-#[test]
 fn motor_on_unit_point_coefs_is_an_array_of_its_12_fields() {
     let size = core::mem::size_of::<f64>();
     assert_eq!(

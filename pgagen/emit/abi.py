@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 
 from pgagen.core.algebra import Algebra
 from pgagen.core.kinds import BASE_KINDS, kind_blades, kind_names
+from pgagen.frontend.names import GENERATOR, RUST
 
 #: the kind that names a type, first match wins
 TYPE_NAMES = ["point", "direction", "line", "plane", "motor", "rotor", "translator",
@@ -125,10 +126,16 @@ class ParamNames:
 
     @classmethod
     def rust(cls, inputs) -> "ParamNames":
-        """snake_case: lower-case names; 'cap_p' for P beside a p."""
+        """snake_case: lower-case names; 'cap_p' for P beside a p; a trailing underscore where
+        the lower-case name is reserved in Rust or used by the generated code (R -> r_; the
+        identifier rule forbids trailing underscores in user names, so none collides)."""
         lower = [i.name.lower() for i in inputs]
-        return cls({i.name: (f"cap_{i.name.lower()}" if lower.count(i.name.lower()) > 1
-                             and i.name != i.name.lower() else i.name.lower()) for i in inputs})
+        params = {}
+        for i in inputs:
+            name = (f"cap_{i.name.lower()}" if lower.count(i.name.lower()) > 1
+                    and i.name != i.name.lower() else i.name.lower())
+            params[i.name] = name + "_" if name in RUST or name in GENERATOR else name
+        return cls(params)
 
     @classmethod
     def same(cls, inputs) -> "ParamNames":

@@ -13,7 +13,10 @@ name is never a path.  Then, per kind of name:
   trailing underscore *in that language*: ``move`` -> ``pub fn move_``, ``def`` -> ``def
   def_``; the manifest records each language's symbol.  The rule's pattern forbids
   trailing underscores, so a renamed symbol never meets a user's name.
-* **Input names** become parameters and are read in the function bodies, so one that is
+* **Input names** keep their spelling in C, GLSL and Python; Rust parameters are their
+  snake_case (lower-case) form, with a trailing underscore where that form is reserved in
+  Rust or used by the generated code (``R`` -> ``r_``, ``Self`` -> ``self_``).  Input names
+  become parameters and are read in the function bodies, so one that is
   reserved anywhere — a word of :data:`RESERVED` in any target language, a generator
   temporary or helper (:data:`GENERATOR`), a blade, a kind, an expression function, or any
   type or function name the library generates — is refused with an error saying why.
@@ -206,8 +209,6 @@ def check_input(name: object, blades: set[str] = frozenset(),
     check_identifier(name, "input name")
     langs = _reserved_in(name)
     why = [f"reserved in {', '.join(_LANG_NAMES[x] for x in langs)}"] if langs else []
-    if name != name.lower() and (name.lower() in RUST or name.lower() in GENERATOR):
-        why.append(f"'{name.lower()}' as a Rust parameter (snake_case), which is reserved")
     if name in GENERATOR:
         why.append("a name the generated code uses")
     if name in blades:
