@@ -28,9 +28,9 @@ static inline pga2d_rotor pga2d_gp_rotor_rotor_simd(pga2d_rotor a, pga2d_rotor b
 {
 #if defined(__GNUC__) || defined(__clang__)
     const pga2d_v4 b1 = (pga2d_v4){b.s, b.e12, 0, 0};
-    const pga2d_v4 t2 = PGA2D_SHUFFLE(b1, b1, 0, 1, 3, 3);
+    const pga2d_v4 t2 = PGA2D_SHUFFLE(b1, b1, 0, 1, 2, 2);
     const pga2d_v4 t3 = (pga2d_v4){a.s, a.s, a.s, a.s};
-    const pga2d_v4 t4 = PGA2D_SHUFFLE(b1, b1, 1, 0, 3, 3);
+    const pga2d_v4 t4 = PGA2D_SHUFFLE(b1, b1, 1, 0, 2, 2);
     const pga2d_v4 t5 = (pga2d_v4){-1, 1, 1, 1} * t4;
     const pga2d_v4 t6 = (pga2d_v4){a.e12, a.e12, a.e12, a.e12};
     const pga2d_v4 r7 = t3 * t2 + t6 * t5;
@@ -90,12 +90,12 @@ static inline pga2d_motor pga2d_gp_translator_rotor_simd(pga2d_translator a, pga
 {
 #if defined(__GNUC__) || defined(__clang__)
     const pga2d_v4 b1 = (pga2d_v4){b.s, b.e12, 0, 0};
-    const pga2d_v4 t2 = PGA2D_SHUFFLE(b1, b1, 0, 3, 3, 1);
+    const pga2d_v4 t2 = PGA2D_SHUFFLE(b1, b1, 0, 2, 2, 1);
     const pga2d_v4 t3 = (pga2d_v4){a.s, a.s, a.s, a.s};
-    const pga2d_v4 t4 = PGA2D_SHUFFLE(b1, b1, 3, 0, 1, 3);
+    const pga2d_v4 t4 = PGA2D_SHUFFLE(b1, b1, 2, 0, 1, 2);
     const pga2d_v4 t5 = (pga2d_v4){1, 1, -1, 1} * t4;
     const pga2d_v4 t6 = (pga2d_v4){a.e01, a.e01, a.e01, a.e01};
-    const pga2d_v4 t7 = PGA2D_SHUFFLE(b1, b1, 3, 1, 0, 3);
+    const pga2d_v4 t7 = PGA2D_SHUFFLE(b1, b1, 2, 1, 0, 2);
     const pga2d_v4 t8 = (pga2d_v4){a.e20, a.e20, a.e20, a.e20};
     const pga2d_v4 r9 = (t3 * t2 + t6 * t5) + t8 * t7;
     pga2d_motor r;
@@ -159,14 +159,14 @@ static inline pga2d_motor pga2d_gp_motor_rotor_simd(pga2d_motor a, pga2d_rotor b
 {
 #if defined(__GNUC__) || defined(__clang__)
     const pga2d_v4 b1 = (pga2d_v4){b.s, b.e12, 0, 0};
-    const pga2d_v4 t2 = PGA2D_SHUFFLE(b1, b1, 0, 3, 3, 1);
+    const pga2d_v4 t2 = PGA2D_SHUFFLE(b1, b1, 0, 2, 2, 1);
     const pga2d_v4 t3 = (pga2d_v4){a.s, a.s, a.s, a.s};
-    const pga2d_v4 t4 = PGA2D_SHUFFLE(b1, b1, 3, 0, 1, 3);
+    const pga2d_v4 t4 = PGA2D_SHUFFLE(b1, b1, 2, 0, 1, 2);
     const pga2d_v4 t5 = (pga2d_v4){1, 1, -1, 1} * t4;
     const pga2d_v4 t6 = (pga2d_v4){a.e01, a.e01, a.e01, a.e01};
-    const pga2d_v4 t7 = PGA2D_SHUFFLE(b1, b1, 3, 1, 0, 3);
+    const pga2d_v4 t7 = PGA2D_SHUFFLE(b1, b1, 2, 1, 0, 2);
     const pga2d_v4 t8 = (pga2d_v4){a.e20, a.e20, a.e20, a.e20};
-    const pga2d_v4 t9 = PGA2D_SHUFFLE(b1, b1, 1, 3, 3, 0);
+    const pga2d_v4 t9 = PGA2D_SHUFFLE(b1, b1, 1, 2, 2, 0);
     const pga2d_v4 t10 = (pga2d_v4){-1, 1, 1, 1} * t9;
     const pga2d_v4 t11 = (pga2d_v4){a.e12, a.e12, a.e12, a.e12};
     const pga2d_v4 r12 = (t3 * t2 + t6 * t5) + (t8 * t7 + t11 * t10);
