@@ -206,7 +206,7 @@ def check_input(name: object, blades: set[str] = frozenset(),
     check_identifier(name, "input name")
     langs = _reserved_in(name)
     why = [f"reserved in {', '.join(_LANG_NAMES[x] for x in langs)}"] if langs else []
-    if name != name.lower() and (name.lower() in RUST or name.lower() in GENERATOR):
+    if name != name.lower() and name.lower() in RUST:
         why.append(f"'{name.lower()}' as a Rust parameter (snake_case), which is reserved")
     if name in GENERATOR:
         why.append("a name the generated code uses")
