@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 
 from pgagen.core.algebra import Algebra
 from pgagen.core.kinds import BASE_KINDS, kind_blades, kind_names
+from pgagen.frontend.names import GENERATOR, RUST
 
 #: the kind that names a type, first match wins
 TYPE_NAMES = ["point", "direction", "line", "plane", "motor", "rotor", "translator",
@@ -81,9 +82,9 @@ class ABI:
     def conversions(self) -> list[tuple[TypeDef, TypeDef]]:
         """(smaller, larger) type pairs where the larger's blades contain the smaller's."""
         ts = sorted(self.types.values(), key=lambda t: t.key)
-        return [(a, b) for a in ts for b in ts
-                if a is not b and set(a.blades) < set(b.blades) and not b.key.endswith("_out")
-                and not a.key.endswith("_out")]
+        kinds = [t for t in ts if not t.key.endswith(("_out", "_coefs"))]
+        return [(a, b) for a in kinds for b in kinds
+                if a is not b and set(a.blades) < set(b.blades)]
 
 
 def build_abi(alg: Algebra, prefix: str, scalar: str,
@@ -99,10 +100,12 @@ def build_abi(alg: Algebra, prefix: str, scalar: str,
     for kind, blades, custom in used:
         if kind == "scalar":
             continue
-        key = tuple(blades)
-        names = by_blades.get(key, [])
+        names = by_blades.get(tuple(blades), [])
+        # kinds with the same blades share one type; a custom type (a batch setup struct,
+        # an output no kind covers) is its own
+        key = tuple(blades) if kind in names else ("custom", custom)
         if key not in abi.types:
-            if kind is None or kind not in names:
+            if kind not in names:
                 abi.types[key] = TypeDef(custom, list(blades))
             else:
                 ranked = [n for n in TYPE_NAMES if n in names] or names
@@ -123,10 +126,16 @@ class ParamNames:
 
     @classmethod
     def rust(cls, inputs) -> "ParamNames":
-        """snake_case: lower-case names; 'cap_p' for P beside a p."""
+        """snake_case: lower-case names; 'cap_p' for P beside a p; a trailing underscore where
+        the lower-case name is reserved in Rust or used by the generated code (R -> r_; the
+        identifier rule forbids trailing underscores in user names, so none collides)."""
         lower = [i.name.lower() for i in inputs]
-        return cls({i.name: (f"cap_{i.name.lower()}" if lower.count(i.name.lower()) > 1
-                             and i.name != i.name.lower() else i.name.lower()) for i in inputs})
+        params = {}
+        for i in inputs:
+            name = (f"cap_{i.name.lower()}" if lower.count(i.name.lower()) > 1
+                    and i.name != i.name.lower() else i.name.lower())
+            params[i.name] = name + "_" if name in RUST or name in GENERATOR else name
+        return cls(params)
 
     @classmethod
     def same(cls, inputs) -> "ParamNames":
