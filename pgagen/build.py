@@ -10,6 +10,7 @@ every generated name is checked for collisions; only then is anything rendered a
 
 from __future__ import annotations
 
+import json
 import os
 import signal
 import sys
@@ -94,8 +95,15 @@ def library_text(kernels, batches, prefix: str, langs: list[str], scalar: str,
     from pgagen.emit.writer import record_files
 
     names.check_kernels(prefix, kernels, batches)
-    return record_files(render_library(kernels, prefix, langs, scalar, command, batches,
-                                       packages, version))
+    files = render_library(kernels, prefix, langs, scalar, command, batches, packages, version)
+    if "rust" in packages:      # the crate's reference test: sampled inputs, reference values
+        from pgagen.emit.library import rustfmt
+        from pgagen.emit.packages import CRATE_SAMPLES, CRATE_SEED, add_reference_tests
+        from pgagen.verify.cases import reference_cases
+
+        files = add_reference_tests(files, *reference_cases(
+            json.loads(files["manifest.json"]), CRATE_SAMPLES, CRATE_SEED), fmt=rustfmt)
+    return record_files(files)
 
 
 def emit(kernels, batches, prefix: str, langs: list[str], scalar: str, command: str,
@@ -109,8 +117,14 @@ def emit(kernels, batches, prefix: str, langs: list[str], scalar: str, command: 
 
 def library_files(spec: LibrarySpec, command: str, progress=None, jobs: int | None = None):
     """(file name -> text, skipped kernel names): what ``pgagen build`` writes for a spec."""
+    from pgagen.emit.packages import check_packages, check_version
     from pgagen.optimize.batch import compile_batch
 
+    try:                        # cheap checks first: before any derivation
+        check_packages(spec.packages, spec.langs)
+        check_version(spec.version or "0.1.0")
+    except ValueError as err:
+        raise SpecError(f"{spec.path}: [library] {err}") from None
     kernels, skipped = compile_all(spec.kernels, progress, jobs)
     batches = [compile_batch(k.spec, spec.batch[k.spec.name], kernel=k)
                for k in kernels if k.spec.name in spec.batch]

@@ -20,7 +20,7 @@ from pathlib import Path
 import jinja2
 
 from pgagen import __version__
-from pgagen.emit import batch_forms
+from pgagen.emit import batch_forms, simd_forms
 from pgagen.emit.abi import ABI, ParamNames, build_abi, camel, field_name, kernel_out_key
 from pgagen.emit.batch_rows import batch_package_row, batch_parts, compute_shader, loop_row
 from pgagen.emit.manifest import kernel_table, manifest
@@ -294,7 +294,6 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
     ``packages`` (rust, cmake, python: :mod:`pgagen.emit.packages`) at ``version``."""
     batches = batches or []
     _check(kernels, langs, scalar)
-    packages = check_packages(list(packages), langs)
     dim, profile = kernels[0].spec.dim, kernels[0].spec.profile
     alg = kernels[0].ctx.alg
     env = _environment()
@@ -331,16 +330,16 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
         file_names["python"] = f"{prefix}.py"
         files[file_names["python"]] = env.get_template("python/module.py.j2").render(
             **common, kernels=krows + loops)
-    pkg = package_files(env, common, packages, file_names,
-                        [batch_package_row(bk, abi) for bk in batches], version or __version__)
-    files.update(pkg)
-    if pkg:
-        file_names["packages"] = sorted(pkg)
+    files.update(package_files(env, common, check_packages(list(packages), langs), file_names,
+                               [batch_package_row(bk, abi) for bk in batches], version))
     files["KERNELS.md"] = kernel_table(kernels, prefix, dim, batches)
     files["manifest.json"] = json.dumps(
         manifest(kernels, krows, alg, abi, file_names, langs, batches), indent=1) + "\n"
     if {"c", "rust", "python"} & set(langs):          # SoA entry points (emit/batch_forms)
         _add_soa_forms(env, common, kernels, batches, abi, langs, files, file_names)
+        simd_files, simd = simd_forms.render_simd(env, common, kernels, prefix, scalar,
+                                                  file_names.get("c"), abi)
+        simd_forms.add_to_manifest(files, simd_files, simd)   # <prefix>_simd.h (emit/simd_forms)
     if "rust" in langs:
         files[file_names["rust"]] = rustfmt(files[file_names["rust"]])
     return files

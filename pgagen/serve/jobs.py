@@ -1,4 +1,4 @@
-"""The service's operations, run inside a worker process: canonical request dict -> Reply.
+"""Serve stage, the operations run inside a worker process: canonical request dict -> Reply.
 
 Every operation calls the same engine functions as the command line (``pgagen.cli``'s
 ``kernel_spec``, ``compile_request``, ``count_table``, ``derive_lines``, ``gen_files``,
@@ -28,6 +28,7 @@ ZIP = "application/zip"
 
 
 class Reply(NamedTuple):
+    """An HTTP answer: status, content type, body, extra headers."""
     status: int
     content_type: str
     body: bytes
@@ -46,11 +47,13 @@ def _clean(x: Any) -> Any:
 
 
 def json_reply(obj: Any, status: int = 200, headers: dict | None = None) -> Reply:
+    """A JSON reply (compact, UTF-8, non-finite floats as null)."""
     body = json.dumps(_clean(obj), ensure_ascii=False, separators=(",", ":")).encode()
     return Reply(status, JSON, body, headers or {})
 
 
 def error_reply(status: int, code: str, message: str, column: int | None = None) -> Reply:
+    """``{"error": {"code", "message", "column"}}`` with an HTTP status."""
     return json_reply({"error": {"code": code, "message": message, "column": column}}, status)
 
 
@@ -127,7 +130,7 @@ def _verify(files: dict[str, str], samples: int) -> dict:
         shutil.rmtree(tmp, ignore_errors=True)
 
 
-def _plain_names(files: dict[str, str]) -> dict[str, str]:
+def plain_names(files: dict[str, str]) -> dict[str, str]:
     """The files, refused (ValueError) unless every name is a plain file name: they are
     written to a temporary folder (verify) or unpacked by clients (zip)."""
     for name in files:
@@ -144,7 +147,7 @@ def op_gen(req: dict) -> Reply:
     from pgagen.cli import count_table, derive_lines, gen_files
 
     k, batches = _compile(req, req["name"])
-    files = _plain_names(gen_files(k, batches, list(req["langs"]), req["scalar"],
+    files = plain_names(gen_files(k, batches, list(req["langs"]), req["scalar"],
                                    req.get("prefix")))
     body = {"counts": count_table(k, batches), "program": derive_lines(k),
             "output": _output(k), "files": files, "primary": primary_files(files),
@@ -187,7 +190,7 @@ def op_build(req: dict) -> Reply:
     try:
         spec = parse_spec(req["spec"], filename)
         files, skipped = library_files(spec, f"build {filename}", jobs=1)
-        _plain_names(files)
+        plain_names(files)
     except (TypeError, AttributeError) as err:   # a JSON spec with values of the wrong type
         raise SpecError(f"{filename}: malformed spec ({err})") from None
     stem = spec.name
@@ -240,12 +243,16 @@ OPS: dict[str, Callable[[dict], Reply]] = {
 
 
 def execute(op: str, req: dict) -> Reply:
-    """Run one operation; a bad request becomes a 400 reply with the CLI's one-line message."""
+    """Run one operation; a bad request becomes a 400 reply with the CLI's one-line message,
+    a product over the size budget a 422."""
+    from pgagen.budget import BudgetExceeded
     from pgagen.cli import error_message
     from pgagen.frontend.expr import ExprError
 
     try:
         return OPS[op](req)
+    except BudgetExceeded as err:                 # the size budget (a BaseException)
+        return error_reply(422, "budget", str(err))
     except (ValueError, KeyError, RuntimeError) as err:
         if isinstance(err, RecursionError):
             return error_reply(400, "bad_expression", "expression nested too deeply")
