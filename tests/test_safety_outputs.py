@@ -181,7 +181,9 @@ def test_ctrl_c_during_build_exits_with_one_line_and_writes_nothing(tmp_path: Pa
                    for i, e in enumerate(["M >> M >> M >> P", "M >> P >> M >> P",
                                           "(M >> M) >> (M >> P)", "M >> M >> M >> M",
                                           "M >> (M >> M) >> P", "M >> P >> P >> M"]))
-    spec.write_text('[library]\nname = "big"\ndim = 3\nout = "big"\n' + slow)
+    # 4D general motors: each kernel takes seconds even with a warm ideal cache, so the
+    # build is still compiling when the signal comes
+    spec.write_text('[library]\nname = "big"\ndim = 4\nout = "big"\n' + slow)
     proc = subprocess.Popen([sys.executable, "-m", "pgagen", "build", str(spec)],
                             cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             text=True, start_new_session=True)
