@@ -171,8 +171,8 @@ def test_glsl_compute_batch():
     m, xyz, want = _case()
     coefs = mod.motor_on_unit_point_setup(mod.Motor(*m))
     shader = ctx.compute_shader((LIB3 / "pga3d_motor_on_unit_point_batch.comp").read_text())
-    for k, c in enumerate(coefs):
-        shader[f"S.c{k}"].value = float(c)
+    for name, c in coefs._asdict().items():
+        shader[f"S.{name}"].value = float(c)
     shader["n"].value = N
     pts = np.ascontiguousarray(np.vstack([np.ones(N), xyz]).T, dtype=np.float32)
     bin_ = ctx.buffer(pts.tobytes())
@@ -198,3 +198,31 @@ def test_batch_without_glsl(tmp_path):
     assert set(entry["symbols"]) == {"c", "python"}
     assert entry["element_inputs"] == ["P"] and entry["setup_inputs"] == ["M"]
     assert not list(out.glob("*.comp"))
+
+
+def test_setup_fields_are_the_named_affine_map():
+    """motor_on_unit_point's setup struct is the 3×4 map <output>_<input> by rows in every
+    language, each field equal to the reference map's entry, and setup+apply moves a point
+    as the reference sandwich does."""
+    rows = [f"{o}_{i}" for o in POINT3[1:] for i in POINT3[1:] + ["1"]]
+    header = (LIB3 / "pga3d.h").read_text()
+    struct = header.split("typedef struct pga3d_motor_on_unit_point_coefs {")[1].split("}")[0]
+    assert [ln.split()[1].rstrip(";") for ln in struct.strip().splitlines()] == rows
+    rust = (LIB3 / "pga3d.rs").read_text().split("pub struct MotorOnUnitPointCoefs {")[1]
+    assert [ln.split(":")[0].split()[-1] for ln in rust.split("}")[0].strip().splitlines()] \
+        == rows
+    mod = _module(LIB3 / "pga3d.py")
+    assert list(mod.MotorOnUnitPointCoefs._fields) == rows
+    R = reference.algebra(3)
+    m, xyz, want = _case(seed=11)
+    S = mod.motor_on_unit_point_setup(mod.Motor(*m))
+    M = R.from_named(dict(zip(MOTOR3, m)))
+    for i in POINT3[1:] + ["1"]:          # column i: the image of e_i (a direction) or origin
+        x = R.from_named({"e123": 1.0} if i == "1" else {i: 1.0})
+        col = R.to_named(R.sandwich(M, x), POINT3)
+        for j, o in enumerate(POINT3[1:], start=1):
+            assert getattr(S, f"{o}_{i}") == pytest.approx(float(col[j]), abs=1e-12)
+    for k in (0, 7, N - 1):
+        p = mod.Point(1.0, *(float(v) for v in xyz[:, k]))
+        got = mod.motor_on_unit_point_apply(S, p)
+        assert np.allclose(list(got), want[:, k], atol=1e-9)

@@ -273,3 +273,42 @@ def test_python_types_are_namedtuples_and_aliases_share_them():
     R = mod.rotor_from_line_angle(mod.normalize_line(mod.Line(0, 0, 1, 0, 0, 0)), 0.5)
     p = mod.motor_on_point(mod.rotor_to_motor(R), mod.point_from_coords(1.0, 0.0, 0.0))
     assert isinstance(p, mod.Point) and p.e123 == pytest.approx(1.0)
+
+
+CPP_CALL = r"""
+#include <cstdio>
+#include <type_traits>
+#include "pga3d.hpp"
+static_assert(sizeof(pga3d_motor) == 8 * sizeof(double), "M(P) must not change the layout");
+static_assert(sizeof(pga3d_rotor) == 4 * sizeof(double), "R(P) must not change the layout");
+static_assert(std::is_standard_layout<pga3d_motor>::value, "motor is standard layout");
+static_assert(std::is_trivially_copyable<pga3d_motor>::value, "motor is trivially copyable");
+int main() {
+    pga3d_line B = {0.3, -0.2, 0.5, 1.0, 2.0, -1.5};
+    const pga3d_motor M = pga3d_exp_bivector(B);
+    const pga3d_point P = pga3d_point_from_coords(1.0, 2.0, 3.0);
+    const pga3d_point a = M(P), b = pga3d_motor_on_point(M, P);
+    const pga3d_plane p = {0.5, 1.0, -1.0, 2.0};
+    const pga3d_plane c = M(p), d = pga3d_motor_on_plane(M, p);
+    std::printf("%.17g %.17g %.17g %.17g\n", a.e123, a.e032, a.e013, a.e021);
+    std::printf("%.17g %.17g %.17g %.17g\n", b.e123, b.e032, b.e013, b.e021);
+    std::printf("%.17g %.17g %.17g %.17g\n", c.e0, c.e1, c.e2, c.e3);
+    std::printf("%.17g %.17g %.17g %.17g\n", d.e0, d.e1, d.e2, d.e3);
+    return 0;
+}
+"""
+
+
+@pytest.mark.skipif(shutil.which("g++") is None, reason="g++ not installed")
+def test_cpp_versor_call_is_the_sandwich(tmp_path):
+    """klein's M(P): a member template declared in the C structs (C++ only) leaves their
+    layout as in C and gives the same numbers as the C kernel."""
+    src = tmp_path / "call.cpp"
+    src.write_text(CPP_CALL)
+    exe = tmp_path / "call"
+    _run(["g++", "-std=c++17", "-Wall", "-Wextra", "-Werror", "-I", str(GENERATED / "pga3d"),
+          str(src), "-o", str(exe)])
+    a, b, c, d = (np.array([float(v) for v in ln.split()])
+                  for ln in _run([str(exe)]).stdout.strip().split("\n"))
+    assert np.allclose(a, b, rtol=1e-14, atol=1e-14) and a[0] == pytest.approx(1.0)
+    assert np.allclose(c, d, rtol=1e-14, atol=1e-14) and np.any(a != 0)

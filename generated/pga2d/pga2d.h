@@ -43,6 +43,11 @@ typedef struct pga2d_line {
     double e0;
     double e1;
     double e2;
+#if defined(__cplusplus) && __cplusplus >= 201402L
+    /* C++ only: v(x) = v >> x, the sandwich (defined in pga2d.hpp); a member
+       function, so the layout above is unchanged */
+    template <class X> auto operator()(const X &x) const;
+#endif
 } pga2d_line;
 typedef pga2d_line pga2d_vector;
 typedef pga2d_line pga2d_hyperplane;
@@ -53,6 +58,11 @@ typedef struct pga2d_motor {
     double e01;
     double e20;
     double e12;
+#if defined(__cplusplus) && __cplusplus >= 201402L
+    /* C++ only: v(x) = v >> x, the sandwich (defined in pga2d.hpp); a member
+       function, so the layout above is unchanged */
+    template <class X> auto operator()(const X &x) const;
+#endif
 } pga2d_motor;
 typedef pga2d_motor pga2d_even;
 
@@ -62,28 +72,28 @@ typedef struct pga2d_motor_on_direction_coefs {
     double c1;
 } pga2d_motor_on_direction_coefs;
 
-/* motor_on_line_coefs: c0, c1, c2, c3 */
+/* motor_on_line_coefs: e0_e1, e0_e2, c2, c3 */
 typedef struct pga2d_motor_on_line_coefs {
-    double c0;
-    double c1;
+    double e0_e1;
+    double e0_e2;
     double c2;
     double c3;
 } pga2d_motor_on_line_coefs;
 
-/* motor_on_point_coefs: c0, c1, c2, c3 */
+/* motor_on_point_coefs: c0, c1, e01_e12, e20_e12 */
 typedef struct pga2d_motor_on_point_coefs {
     double c0;
     double c1;
-    double c2;
-    double c3;
+    double e01_e12;
+    double e20_e12;
 } pga2d_motor_on_point_coefs;
 
-/* motor_on_unit_point_coefs: c0, c1, c2, c3 */
+/* motor_on_unit_point_coefs: c0, c1, e01_1, e20_1 */
 typedef struct pga2d_motor_on_unit_point_coefs {
     double c0;
     double c1;
-    double c2;
-    double c3;
+    double e01_1;
+    double e20_1;
 } pga2d_motor_on_unit_point_coefs;
 
 /* multivector: 1, e0, e1, e2, e01, e20, e12, e012 */
@@ -103,6 +113,11 @@ typedef struct pga2d_point {
     double e01;
     double e20;
     double e12;
+#if defined(__cplusplus) && __cplusplus >= 201402L
+    /* C++ only: v(x) = v >> x, the sandwich (defined in pga2d.hpp); a member
+       function, so the layout above is unchanged */
+    template <class X> auto operator()(const X &x) const;
+#endif
 } pga2d_point;
 typedef pga2d_point pga2d_bivector;
 
@@ -115,6 +130,11 @@ typedef struct pga2d_pseudoscalar {
 typedef struct pga2d_rotor {
     double s;
     double e12;
+#if defined(__cplusplus) && __cplusplus >= 201402L
+    /* C++ only: v(x) = v >> x, the sandwich (defined in pga2d.hpp); a member
+       function, so the layout above is unchanged */
+    template <class X> auto operator()(const X &x) const;
+#endif
 } pga2d_rotor;
 
 /* translator: 1, e01, e20 */
@@ -122,6 +142,11 @@ typedef struct pga2d_translator {
     double s;
     double e01;
     double e20;
+#if defined(__cplusplus) && __cplusplus >= 201402L
+    /* C++ only: v(x) = v >> x, the sandwich (defined in pga2d.hpp); a member
+       function, so the layout above is unchanged */
+    template <class X> auto operator()(const X &x) const;
+#endif
 } pga2d_translator;
 
 /* pga2d_direction -> pga2d_motor: the same coefficients, the other blades zero (0 ops) */
@@ -3043,10 +3068,10 @@ static inline pga2d_translator pga2d_normalize_translator(pga2d_translator X)
 static inline pga2d_motor_on_unit_point_coefs pga2d_motor_on_unit_point_setup(pga2d_motor M)
 {
     pga2d_motor_on_unit_point_coefs r;
-    r.c0 = 2.0 * (M.s * M.e20 + M.e01 * M.e12);
-    r.c1 = M.s * M.s - M.e12 * M.e12;
-    r.c2 = -(2.0 * (M.s * M.e12));
-    r.c3 = 2.0 * (M.e20 * M.e12 - M.s * M.e01);
+    r.c0 = M.s * M.s - M.e12 * M.e12;
+    r.c1 = -(2.0 * (M.s * M.e12));
+    r.e01_1 = 2.0 * (M.s * M.e20 + M.e01 * M.e12);
+    r.e20_1 = 2.0 * (M.e20 * M.e12 - M.s * M.e01);
     return r;
 }
 
@@ -3057,8 +3082,8 @@ static inline pga2d_motor_on_unit_point_coefs pga2d_motor_on_unit_point_setup(pg
 static inline pga2d_point pga2d_motor_on_unit_point_apply(pga2d_motor_on_unit_point_coefs S, pga2d_point P)
 {
     pga2d_point r;
-    r.e01 = S.c0 + P.e01 * S.c1 + P.e20 * S.c2;
-    r.e20 = P.e20 * S.c1 + S.c3 - P.e01 * S.c2;
+    r.e01 = P.e01 * S.c0 + P.e20 * S.c1 + S.e01_1;
+    r.e20 = P.e20 * S.c0 + S.e20_1 - P.e01 * S.c1;
     r.e12 = 1.0;
     return r;
 }
@@ -3070,8 +3095,8 @@ static inline pga2d_point pga2d_motor_on_unit_point_apply(pga2d_motor_on_unit_po
 static inline pga2d_motor_on_line_coefs pga2d_motor_on_line_setup(pga2d_motor V)
 {
     pga2d_motor_on_line_coefs r;
-    r.c0 = 2.0 * (V.s * V.e01 + V.e20 * V.e12);
-    r.c1 = 2.0 * (V.e01 * V.e12 - V.s * V.e20);
+    r.e0_e1 = 2.0 * (V.s * V.e01 + V.e20 * V.e12);
+    r.e0_e2 = 2.0 * (V.e01 * V.e12 - V.s * V.e20);
     r.c2 = V.s * V.s - V.e12 * V.e12;
     r.c3 = 2.0 * (V.s * V.e12);
     return r;
@@ -3084,7 +3109,7 @@ static inline pga2d_motor_on_line_coefs pga2d_motor_on_line_setup(pga2d_motor V)
 static inline pga2d_line pga2d_motor_on_line_apply(pga2d_motor_on_line_coefs S, pga2d_line X)
 {
     pga2d_line r;
-    r.e0 = X.e0 + X.e1 * S.c0 + X.e2 * S.c1;
+    r.e0 = X.e0 + X.e1 * S.e0_e1 + X.e2 * S.e0_e2;
     r.e1 = X.e1 * S.c2 + X.e2 * S.c3;
     r.e2 = X.e2 * S.c2 - X.e1 * S.c3;
     return r;
@@ -3099,8 +3124,8 @@ static inline pga2d_motor_on_point_coefs pga2d_motor_on_point_setup(pga2d_motor 
     pga2d_motor_on_point_coefs r;
     r.c0 = V.s * V.s - V.e12 * V.e12;
     r.c1 = -(2.0 * (V.s * V.e12));
-    r.c2 = 2.0 * (V.s * V.e20 + V.e01 * V.e12);
-    r.c3 = 2.0 * (V.e20 * V.e12 - V.s * V.e01);
+    r.e01_e12 = 2.0 * (V.s * V.e20 + V.e01 * V.e12);
+    r.e20_e12 = 2.0 * (V.e20 * V.e12 - V.s * V.e01);
     return r;
 }
 
@@ -3111,8 +3136,8 @@ static inline pga2d_motor_on_point_coefs pga2d_motor_on_point_setup(pga2d_motor 
 static inline pga2d_point pga2d_motor_on_point_apply(pga2d_motor_on_point_coefs S, pga2d_point X)
 {
     pga2d_point r;
-    r.e01 = X.e01 * S.c0 + X.e20 * S.c1 + X.e12 * S.c2;
-    r.e20 = X.e20 * S.c0 + X.e12 * S.c3 - X.e01 * S.c1;
+    r.e01 = X.e01 * S.c0 + X.e20 * S.c1 + X.e12 * S.e01_e12;
+    r.e20 = X.e20 * S.c0 + X.e12 * S.e20_e12 - X.e01 * S.c1;
     r.e12 = X.e12;
     return r;
 }

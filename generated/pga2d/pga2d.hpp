@@ -4,8 +4,8 @@
 //
 // a * b (geometric product), a ^ b (meet), a & b (join), a | b (left contraction), -a, ~a
 // (reverse), !a (Hodge dual) and
-// v >> x (the sandwich, as in pgagen's expressions; the C structs cannot hold klein's
-// member call M(P), so pga2d::apply(M, P) spells it as a function).
+// v >> x = v(x) (the sandwich, as in pgagen's expressions, and klein's call M(P): a member
+// template declared in pga2d.h's structs under __cplusplus; also pga2d::apply(M, P)).
 // Each operator exists for the operand types that have a kernel in pga2d.h; a
 // sandwich assumes what its kernel assumes (see the kernel's comment there).
 #ifndef PGA2D_HPP
@@ -939,6 +939,44 @@ inline pga2d_flector operator!(const pga2d_translator &a)
 {
     return pga2d_hodge_translator(a);
 }
+
+#if __cplusplus >= 201402L   /* the call operators' declarations in pga2d.h need C++14 */
+
+// v(x) = v >> x for a pga2d_line v: the sandwich of x
+template <class X>
+inline auto pga2d_line::operator()(const X &x) const
+{
+    return *this >> x;
+}
+
+// v(x) = v >> x for a pga2d_motor v: the sandwich of x
+template <class X>
+inline auto pga2d_motor::operator()(const X &x) const
+{
+    return *this >> x;
+}
+
+// v(x) = v >> x for a pga2d_point v: the sandwich of x
+template <class X>
+inline auto pga2d_point::operator()(const X &x) const
+{
+    return *this >> x;
+}
+
+// v(x) = v >> x for a pga2d_rotor v: the sandwich of x
+template <class X>
+inline auto pga2d_rotor::operator()(const X &x) const
+{
+    return *this >> x;
+}
+
+// v(x) = v >> x for a pga2d_translator v: the sandwich of x
+template <class X>
+inline auto pga2d_translator::operator()(const X &x) const
+{
+    return *this >> x;
+}
+#endif
 
 namespace pga2d {
 

@@ -70,30 +70,30 @@ class MotorOnDirectionCoefs(NamedTuple):
 
 
 class MotorOnLineCoefs(NamedTuple):
-    """motor_on_line_coefs: c0, c1, c2, c3"""
+    """motor_on_line_coefs: e0_e1, e0_e2, c2, c3"""
 
-    c0: Any
-    c1: Any
+    e0_e1: Any
+    e0_e2: Any
     c2: Any
     c3: Any
 
 
 class MotorOnPointCoefs(NamedTuple):
-    """motor_on_point_coefs: c0, c1, c2, c3"""
+    """motor_on_point_coefs: c0, c1, e01_e12, e20_e12"""
 
     c0: Any
     c1: Any
-    c2: Any
-    c3: Any
+    e01_e12: Any
+    e20_e12: Any
 
 
 class MotorOnUnitPointCoefs(NamedTuple):
-    """motor_on_unit_point_coefs: c0, c1, c2, c3"""
+    """motor_on_unit_point_coefs: c0, c1, e01_1, e20_1"""
 
     c0: Any
     c1: Any
-    c2: Any
-    c3: Any
+    e01_1: Any
+    e20_1: Any
 
 
 class Multivector(NamedTuple):
@@ -2369,7 +2369,7 @@ def motor_on_unit_point_setup(M):
     strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
     ops: 10 mul, 3 add, 1 neg
     """
-    return _make(MotorOnUnitPointCoefs, 2.0 * (M.s * M.e20 + M.e01 * M.e12), M.s * M.s - M.e12 * M.e12, -(2.0 * (M.s * M.e12)), 2.0 * (M.e20 * M.e12 - M.s * M.e01))
+    return _make(MotorOnUnitPointCoefs, M.s * M.s - M.e12 * M.e12, -(2.0 * (M.s * M.e12)), 2.0 * (M.s * M.e20 + M.e01 * M.e12), 2.0 * (M.e20 * M.e12 - M.s * M.e01))
 
 
 def motor_on_unit_point_apply(S, P):
@@ -2378,7 +2378,7 @@ def motor_on_unit_point_apply(S, P):
     strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
     ops: 4 mul, 4 add
     """
-    return _make(Point, S.c0 + P.e01 * S.c1 + P.e20 * S.c2, P.e20 * S.c1 + S.c3 - P.e01 * S.c2, 1.0)
+    return _make(Point, P.e01 * S.c0 + P.e20 * S.c1 + S.e01_1, P.e20 * S.c0 + S.e20_1 - P.e01 * S.c1, 1.0)
 
 
 def motor_on_line_setup(V):
@@ -2396,7 +2396,7 @@ def motor_on_line_apply(S, X):
     strategy: reduced modulo the normalization ideal, shared subexpressions
     ops: 6 mul, 4 add
     """
-    return _make(Line, X.e0 + X.e1 * S.c0 + X.e2 * S.c1, X.e1 * S.c2 + X.e2 * S.c3, X.e2 * S.c2 - X.e1 * S.c3)
+    return _make(Line, X.e0 + X.e1 * S.e0_e1 + X.e2 * S.e0_e2, X.e1 * S.c2 + X.e2 * S.c3, X.e2 * S.c2 - X.e1 * S.c3)
 
 
 def motor_on_point_setup(V):
@@ -2414,7 +2414,7 @@ def motor_on_point_apply(S, X):
     strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
     ops: 6 mul, 4 add
     """
-    return _make(Point, X.e01 * S.c0 + X.e20 * S.c1 + X.e12 * S.c2, X.e20 * S.c0 + X.e12 * S.c3 - X.e01 * S.c1, X.e12)
+    return _make(Point, X.e01 * S.c0 + X.e20 * S.c1 + X.e12 * S.e01_e12, X.e20 * S.c0 + X.e12 * S.e20_e12 - X.e01 * S.c1, X.e12)
 
 
 def motor_on_direction_setup(V):
@@ -2499,8 +2499,8 @@ def motor_on_unit_point_batch_soa(M, P, out=None):
     S = motor_on_unit_point_setup(M)
     X = _np.asarray(P)
     dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
-    A = _np.array([[S[1], S[2]], [-1.0 * S[2], S[1]]], dtype=dt)
-    t = _np.array([[S[0]], [S[3]]], dtype=dt)
+    A = _np.array([[S.c0, S.c1], [-1.0 * S.c1, S.c0]], dtype=dt)
+    t = _np.array([[S.e01_1], [S.e20_1]], dtype=dt)
     if out is None:
         out = _np.empty((len(A), len(X.T)), dtype=dt)
     _np.matmul(A, X.astype(dt, copy=False), out=out)
@@ -2520,7 +2520,7 @@ def motor_on_line_batch_soa(V, X, out=None):
     S = motor_on_line_setup(V)
     X = _np.asarray(X)
     dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
-    A = _np.array([[1.0, S[0], S[1]], [0.0, S[2], S[3]], [0.0, -1.0 * S[3], S[2]]], dtype=dt)
+    A = _np.array([[1.0, S.e0_e1, S.e0_e2], [0.0, S.c2, S.c3], [0.0, -1.0 * S.c3, S.c2]], dtype=dt)
     t = _np.array([[0.0], [0.0], [0.0]], dtype=dt)
     if out is None:
         out = _np.empty((len(A), len(X.T)), dtype=dt)
@@ -2541,7 +2541,7 @@ def motor_on_point_batch_soa(V, X, out=None):
     S = motor_on_point_setup(V)
     X = _np.asarray(X)
     dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
-    A = _np.array([[S[0], S[1], S[2]], [-1.0 * S[1], S[0], S[3]], [0.0, 0.0, 1.0]], dtype=dt)
+    A = _np.array([[S.c0, S.c1, S.e01_e12], [-1.0 * S.c1, S.c0, S.e20_e12], [0.0, 0.0, 1.0]], dtype=dt)
     t = _np.array([[0.0], [0.0], [0.0]], dtype=dt)
     if out is None:
         out = _np.empty((len(A), len(X.T)), dtype=dt)
@@ -2562,7 +2562,7 @@ def motor_on_direction_batch_soa(V, X, out=None):
     S = motor_on_direction_setup(V)
     X = _np.asarray(X)
     dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
-    A = _np.array([[S[0], S[1]], [-1.0 * S[1], S[0]]], dtype=dt)
+    A = _np.array([[S.c0, S.c1], [-1.0 * S.c1, S.c0]], dtype=dt)
     t = _np.array([[0.0], [0.0]], dtype=dt)
     if out is None:
         out = _np.empty((len(A), len(X.T)), dtype=dt)

@@ -67,34 +67,34 @@ pub struct MotorOnDirectionCoefs {
     pub c1: f64,
 }
 
-/// motor_on_line_coefs: c0, c1, c2, c3
+/// motor_on_line_coefs: e0_e1, e0_e2, c2, c3
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct MotorOnLineCoefs {
-    pub c0: f64,
-    pub c1: f64,
+    pub e0_e1: f64,
+    pub e0_e2: f64,
     pub c2: f64,
     pub c3: f64,
 }
 
-/// motor_on_point_coefs: c0, c1, c2, c3
+/// motor_on_point_coefs: c0, c1, e01_e12, e20_e12
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct MotorOnPointCoefs {
     pub c0: f64,
     pub c1: f64,
-    pub c2: f64,
-    pub c3: f64,
+    pub e01_e12: f64,
+    pub e20_e12: f64,
 }
 
-/// motor_on_unit_point_coefs: c0, c1, c2, c3
+/// motor_on_unit_point_coefs: c0, c1, e01_1, e20_1
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct MotorOnUnitPointCoefs {
     pub c0: f64,
     pub c1: f64,
-    pub c2: f64,
-    pub c3: f64,
+    pub e01_1: f64,
+    pub e20_1: f64,
 }
 
 /// multivector: 1, e0, e1, e2, e01, e20, e12, e012
@@ -5016,10 +5016,10 @@ pub fn normalize_translator(x: Translator) -> Translator {
 #[must_use]
 pub fn motor_on_unit_point_setup(m: Motor) -> MotorOnUnitPointCoefs {
     MotorOnUnitPointCoefs {
-        c0: 2.0_f64 * (m.s * m.e20 + m.e01 * m.e12),
-        c1: m.s * m.s - m.e12 * m.e12,
-        c2: -(2.0_f64 * (m.s * m.e12)),
-        c3: 2.0_f64 * (m.e20 * m.e12 - m.s * m.e01),
+        c0: m.s * m.s - m.e12 * m.e12,
+        c1: -(2.0_f64 * (m.s * m.e12)),
+        e01_1: 2.0_f64 * (m.s * m.e20 + m.e01 * m.e12),
+        e20_1: 2.0_f64 * (m.e20 * m.e12 - m.s * m.e01),
     }
 }
 
@@ -5030,8 +5030,8 @@ pub fn motor_on_unit_point_setup(m: Motor) -> MotorOnUnitPointCoefs {
 #[must_use]
 pub fn motor_on_unit_point_apply(s: MotorOnUnitPointCoefs, p: Point) -> Point {
     Point {
-        e01: s.c0 + p.e01 * s.c1 + p.e20 * s.c2,
-        e20: p.e20 * s.c1 + s.c3 - p.e01 * s.c2,
+        e01: p.e01 * s.c0 + p.e20 * s.c1 + s.e01_1,
+        e20: p.e20 * s.c0 + s.e20_1 - p.e01 * s.c1,
         e12: 1.0_f64,
     }
 }
@@ -5043,8 +5043,8 @@ pub fn motor_on_unit_point_apply(s: MotorOnUnitPointCoefs, p: Point) -> Point {
 #[must_use]
 pub fn motor_on_line_setup(v: Motor) -> MotorOnLineCoefs {
     MotorOnLineCoefs {
-        c0: 2.0_f64 * (v.s * v.e01 + v.e20 * v.e12),
-        c1: 2.0_f64 * (v.e01 * v.e12 - v.s * v.e20),
+        e0_e1: 2.0_f64 * (v.s * v.e01 + v.e20 * v.e12),
+        e0_e2: 2.0_f64 * (v.e01 * v.e12 - v.s * v.e20),
         c2: v.s * v.s - v.e12 * v.e12,
         c3: 2.0_f64 * (v.s * v.e12),
     }
@@ -5057,7 +5057,7 @@ pub fn motor_on_line_setup(v: Motor) -> MotorOnLineCoefs {
 #[must_use]
 pub fn motor_on_line_apply(s: MotorOnLineCoefs, x: Line) -> Line {
     Line {
-        e0: x.e0 + x.e1 * s.c0 + x.e2 * s.c1,
+        e0: x.e0 + x.e1 * s.e0_e1 + x.e2 * s.e0_e2,
         e1: x.e1 * s.c2 + x.e2 * s.c3,
         e2: x.e2 * s.c2 - x.e1 * s.c3,
     }
@@ -5072,8 +5072,8 @@ pub fn motor_on_point_setup(v: Motor) -> MotorOnPointCoefs {
     MotorOnPointCoefs {
         c0: v.s * v.s - v.e12 * v.e12,
         c1: -(2.0_f64 * (v.s * v.e12)),
-        c2: 2.0_f64 * (v.s * v.e20 + v.e01 * v.e12),
-        c3: 2.0_f64 * (v.e20 * v.e12 - v.s * v.e01),
+        e01_e12: 2.0_f64 * (v.s * v.e20 + v.e01 * v.e12),
+        e20_e12: 2.0_f64 * (v.e20 * v.e12 - v.s * v.e01),
     }
 }
 
@@ -5084,8 +5084,8 @@ pub fn motor_on_point_setup(v: Motor) -> MotorOnPointCoefs {
 #[must_use]
 pub fn motor_on_point_apply(s: MotorOnPointCoefs, x: Point) -> Point {
     Point {
-        e01: x.e01 * s.c0 + x.e20 * s.c1 + x.e12 * s.c2,
-        e20: x.e20 * s.c0 + x.e12 * s.c3 - x.e01 * s.c1,
+        e01: x.e01 * s.c0 + x.e20 * s.c1 + x.e12 * s.e01_e12,
+        e20: x.e20 * s.c0 + x.e12 * s.e20_e12 - x.e01 * s.c1,
         e12: x.e12,
     }
 }

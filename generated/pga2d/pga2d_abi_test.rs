@@ -70,12 +70,12 @@ fn motor_on_direction_coefs_is_an_array_of_its_2_fields() {
 fn motor_on_line_coefs_is_an_array_of_its_4_fields() {
     let size = core::mem::size_of::<f64>();
     assert_eq!(core::mem::size_of::<pga2d::MotorOnLineCoefs>(), 4 * size);
-    assert_eq!(core::mem::offset_of!(pga2d::MotorOnLineCoefs, c0), 0);
-    assert_eq!(core::mem::offset_of!(pga2d::MotorOnLineCoefs, c1), size);
+    assert_eq!(core::mem::offset_of!(pga2d::MotorOnLineCoefs, e0_e1), 0);
+    assert_eq!(core::mem::offset_of!(pga2d::MotorOnLineCoefs, e0_e2), size);
     assert_eq!(core::mem::offset_of!(pga2d::MotorOnLineCoefs, c2), 2 * size);
     assert_eq!(core::mem::offset_of!(pga2d::MotorOnLineCoefs, c3), 3 * size);
     let zero = pga2d::MotorOnLineCoefs::default();
-    assert!([zero.c0, zero.c1, zero.c2, zero.c3]
+    assert!([zero.e0_e1, zero.e0_e2, zero.c2, zero.c3]
         .iter()
         .all(|v| *v == 0.0));
 }
@@ -87,15 +87,15 @@ fn motor_on_point_coefs_is_an_array_of_its_4_fields() {
     assert_eq!(core::mem::offset_of!(pga2d::MotorOnPointCoefs, c0), 0);
     assert_eq!(core::mem::offset_of!(pga2d::MotorOnPointCoefs, c1), size);
     assert_eq!(
-        core::mem::offset_of!(pga2d::MotorOnPointCoefs, c2),
+        core::mem::offset_of!(pga2d::MotorOnPointCoefs, e01_e12),
         2 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga2d::MotorOnPointCoefs, c3),
+        core::mem::offset_of!(pga2d::MotorOnPointCoefs, e20_e12),
         3 * size
     );
     let zero = pga2d::MotorOnPointCoefs::default();
-    assert!([zero.c0, zero.c1, zero.c2, zero.c3]
+    assert!([zero.c0, zero.c1, zero.e01_e12, zero.e20_e12]
         .iter()
         .all(|v| *v == 0.0));
 }
@@ -113,15 +113,15 @@ fn motor_on_unit_point_coefs_is_an_array_of_its_4_fields() {
         size
     );
     assert_eq!(
-        core::mem::offset_of!(pga2d::MotorOnUnitPointCoefs, c2),
+        core::mem::offset_of!(pga2d::MotorOnUnitPointCoefs, e01_1),
         2 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga2d::MotorOnUnitPointCoefs, c3),
+        core::mem::offset_of!(pga2d::MotorOnUnitPointCoefs, e20_1),
         3 * size
     );
     let zero = pga2d::MotorOnUnitPointCoefs::default();
-    assert!([zero.c0, zero.c1, zero.c2, zero.c3]
+    assert!([zero.c0, zero.c1, zero.e01_1, zero.e20_1]
         .iter()
         .all(|v| *v == 0.0));
 }

@@ -50,28 +50,28 @@ struct pga2d_motor_on_direction_coefs {
     float c1;
 };
 
-// motor_on_line_coefs: c0, c1, c2, c3
+// motor_on_line_coefs: e0_e1, e0_e2, c2, c3
 struct pga2d_motor_on_line_coefs {
-    float c0;
-    float c1;
+    float e0_e1;
+    float e0_e2;
     float c2;
     float c3;
 };
 
-// motor_on_point_coefs: c0, c1, c2, c3
+// motor_on_point_coefs: c0, c1, e01_e12, e20_e12
 struct pga2d_motor_on_point_coefs {
     float c0;
     float c1;
-    float c2;
-    float c3;
+    float e01_e12;
+    float e20_e12;
 };
 
-// motor_on_unit_point_coefs: c0, c1, c2, c3
+// motor_on_unit_point_coefs: c0, c1, e01_1, e20_1
 struct pga2d_motor_on_unit_point_coefs {
     float c0;
     float c1;
-    float c2;
-    float c3;
+    float e01_1;
+    float e20_1;
 };
 
 // multivector: 1, e0, e1, e2, e01, e20, e12, e012
@@ -2084,7 +2084,7 @@ pga2d_translator pga2d_normalize_translator(pga2d_translator X)
 // ops: 10 mul, 3 add, 1 neg
 pga2d_motor_on_unit_point_coefs pga2d_motor_on_unit_point_setup(pga2d_motor M)
 {
-    return pga2d_motor_on_unit_point_coefs(2.0 * (M.s * M.e20 + M.e01 * M.e12), M.s * M.s - M.e12 * M.e12, -(2.0 * (M.s * M.e12)), 2.0 * (M.e20 * M.e12 - M.s * M.e01));
+    return pga2d_motor_on_unit_point_coefs(M.s * M.s - M.e12 * M.e12, -(2.0 * (M.s * M.e12)), 2.0 * (M.s * M.e20 + M.e01 * M.e12), 2.0 * (M.e20 * M.e12 - M.s * M.e01));
 }
 
 // motor_on_unit_point_apply = per-element part of M >> P  [assuming M:normalized, P:unit]
@@ -2092,7 +2092,7 @@ pga2d_motor_on_unit_point_coefs pga2d_motor_on_unit_point_setup(pga2d_motor M)
 // ops: 4 mul, 4 add
 pga2d_point pga2d_motor_on_unit_point_apply(pga2d_motor_on_unit_point_coefs S, pga2d_point P)
 {
-    return pga2d_point(S.c0 + P.e01 * S.c1 + P.e20 * S.c2, P.e20 * S.c1 + S.c3 - P.e01 * S.c2, 1.0);
+    return pga2d_point(P.e01 * S.c0 + P.e20 * S.c1 + S.e01_1, P.e20 * S.c0 + S.e20_1 - P.e01 * S.c1, 1.0);
 }
 
 // motor_on_line_setup = setup of V >> X  [assuming V:normalized]
@@ -2108,7 +2108,7 @@ pga2d_motor_on_line_coefs pga2d_motor_on_line_setup(pga2d_motor V)
 // ops: 6 mul, 4 add
 pga2d_line pga2d_motor_on_line_apply(pga2d_motor_on_line_coefs S, pga2d_line X)
 {
-    return pga2d_line(X.e0 + X.e1 * S.c0 + X.e2 * S.c1, X.e1 * S.c2 + X.e2 * S.c3, X.e2 * S.c2 - X.e1 * S.c3);
+    return pga2d_line(X.e0 + X.e1 * S.e0_e1 + X.e2 * S.e0_e2, X.e1 * S.c2 + X.e2 * S.c3, X.e2 * S.c2 - X.e1 * S.c3);
 }
 
 // motor_on_point_setup = setup of V >> X  [assuming V:normalized]
@@ -2124,7 +2124,7 @@ pga2d_motor_on_point_coefs pga2d_motor_on_point_setup(pga2d_motor V)
 // ops: 6 mul, 4 add
 pga2d_point pga2d_motor_on_point_apply(pga2d_motor_on_point_coefs S, pga2d_point X)
 {
-    return pga2d_point(X.e01 * S.c0 + X.e20 * S.c1 + X.e12 * S.c2, X.e20 * S.c0 + X.e12 * S.c3 - X.e01 * S.c1, X.e12);
+    return pga2d_point(X.e01 * S.c0 + X.e20 * S.c1 + X.e12 * S.e01_e12, X.e20 * S.c0 + X.e12 * S.e20_e12 - X.e01 * S.c1, X.e12);
 }
 
 // motor_on_direction_setup = setup of V >> X  [assuming V:normalized]

@@ -64,23 +64,28 @@ typedef struct pga3d_motor {
     double e02;
     double e03;
     double e0123;
+#if defined(__cplusplus) && __cplusplus >= 201402L
+    /* C++ only: v(x) = v >> x, the sandwich (defined in pga3d.hpp); a member
+       function, so the layout above is unchanged */
+    template <class X> auto operator()(const X &x) const;
+#endif
 } pga3d_motor;
 typedef pga3d_motor pga3d_even;
 
-/* motor_on_direction_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8 */
+/* motor_on_direction_coefs: e032_e032, e032_e013, e032_e021, e013_e032, e013_e013, e013_e021, e021_e032, e021_e013, e021_e021 */
 typedef struct pga3d_motor_on_direction_coefs {
-    double c0;
-    double c1;
-    double c2;
-    double c3;
-    double c4;
-    double c5;
-    double c6;
-    double c7;
-    double c8;
+    double e032_e032;
+    double e032_e013;
+    double e032_e021;
+    double e013_e032;
+    double e013_e013;
+    double e013_e021;
+    double e021_e032;
+    double e021_e013;
+    double e021_e021;
 } pga3d_motor_on_direction_coefs;
 
-/* motor_on_line_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11, c12, c13, c14, c15, c16, c17 */
+/* motor_on_line_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, e01_e23, e01_e31, e01_e12, e02_e23, e02_e31, e02_e12, e03_e23, e03_e31, e03_e12 */
 typedef struct pga3d_motor_on_line_coefs {
     double c0;
     double c1;
@@ -91,63 +96,63 @@ typedef struct pga3d_motor_on_line_coefs {
     double c6;
     double c7;
     double c8;
-    double c9;
-    double c10;
-    double c11;
-    double c12;
-    double c13;
-    double c14;
-    double c15;
-    double c16;
-    double c17;
+    double e01_e23;
+    double e01_e31;
+    double e01_e12;
+    double e02_e23;
+    double e02_e31;
+    double e02_e12;
+    double e03_e23;
+    double e03_e31;
+    double e03_e12;
 } pga3d_motor_on_line_coefs;
 
-/* motor_on_plane_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11 */
+/* motor_on_plane_coefs: e0_e1, e0_e2, e0_e3, e1_e1, e1_e2, e1_e3, e2_e1, e2_e2, e2_e3, e3_e1, e3_e2, e3_e3 */
 typedef struct pga3d_motor_on_plane_coefs {
-    double c0;
-    double c1;
-    double c2;
-    double c3;
-    double c4;
-    double c5;
-    double c6;
-    double c7;
-    double c8;
-    double c9;
-    double c10;
-    double c11;
+    double e0_e1;
+    double e0_e2;
+    double e0_e3;
+    double e1_e1;
+    double e1_e2;
+    double e1_e3;
+    double e2_e1;
+    double e2_e2;
+    double e2_e3;
+    double e3_e1;
+    double e3_e2;
+    double e3_e3;
 } pga3d_motor_on_plane_coefs;
 
-/* motor_on_point_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11 */
+/* motor_on_point_coefs: e032_e123, e032_e032, e032_e013, e032_e021, e013_e123, e013_e032, e013_e013, e013_e021, e021_e123, e021_e032, e021_e013, e021_e021 */
 typedef struct pga3d_motor_on_point_coefs {
-    double c0;
-    double c1;
-    double c2;
-    double c3;
-    double c4;
-    double c5;
-    double c6;
-    double c7;
-    double c8;
-    double c9;
-    double c10;
-    double c11;
+    double e032_e123;
+    double e032_e032;
+    double e032_e013;
+    double e032_e021;
+    double e013_e123;
+    double e013_e032;
+    double e013_e013;
+    double e013_e021;
+    double e021_e123;
+    double e021_e032;
+    double e021_e013;
+    double e021_e021;
 } pga3d_motor_on_point_coefs;
 
-/* motor_on_unit_point_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11 */
+/* motor_on_unit_point_coefs: e032_e032, e032_e013, e032_e021, e032_1, e013_e032, e013_e013, e013_e021, e013_1, e021_e032, e021_e013, e021_e021, e021_1 */
 typedef struct pga3d_motor_on_unit_point_coefs {
-    double c0;
-    double c1;
-    double c2;
-    double c3;
-    double c4;
-    double c5;
-    double c6;
-    double c7;
-    double c8;
-    double c9;
-    double c10;
-    double c11;
+    double e032_e032;
+    double e032_e013;
+    double e032_e021;
+    double e032_1;
+    double e013_e032;
+    double e013_e013;
+    double e013_e021;
+    double e013_1;
+    double e021_e032;
+    double e021_e013;
+    double e021_e021;
+    double e021_1;
 } pga3d_motor_on_unit_point_coefs;
 
 /* multivector: e0, e1, e2, e3, 1, e23, e31, e12, e01, e02, e03, e0123, e123, e032, e013, e021 */
@@ -176,6 +181,11 @@ typedef struct pga3d_plane {
     double e1;
     double e2;
     double e3;
+#if defined(__cplusplus) && __cplusplus >= 201402L
+    /* C++ only: v(x) = v >> x, the sandwich (defined in pga3d.hpp); a member
+       function, so the layout above is unchanged */
+    template <class X> auto operator()(const X &x) const;
+#endif
 } pga3d_plane;
 typedef pga3d_plane pga3d_vector;
 typedef pga3d_plane pga3d_hyperplane;
@@ -186,6 +196,11 @@ typedef struct pga3d_point {
     double e032;
     double e013;
     double e021;
+#if defined(__cplusplus) && __cplusplus >= 201402L
+    /* C++ only: v(x) = v >> x, the sandwich (defined in pga3d.hpp); a member
+       function, so the layout above is unchanged */
+    template <class X> auto operator()(const X &x) const;
+#endif
 } pga3d_point;
 
 /* pseudoscalar: e0123 */
@@ -199,6 +214,11 @@ typedef struct pga3d_rotor {
     double e23;
     double e31;
     double e12;
+#if defined(__cplusplus) && __cplusplus >= 201402L
+    /* C++ only: v(x) = v >> x, the sandwich (defined in pga3d.hpp); a member
+       function, so the layout above is unchanged */
+    template <class X> auto operator()(const X &x) const;
+#endif
 } pga3d_rotor;
 
 /* translator: 1, e01, e02, e03 */
@@ -207,6 +227,11 @@ typedef struct pga3d_translator {
     double e01;
     double e02;
     double e03;
+#if defined(__cplusplus) && __cplusplus >= 201402L
+    /* C++ only: v(x) = v >> x, the sandwich (defined in pga3d.hpp); a member
+       function, so the layout above is unchanged */
+    template <class X> auto operator()(const X &x) const;
+#endif
 } pga3d_translator;
 
 /* pga3d_direction -> pga3d_flector: the same coefficients, the other blades zero (0 ops) */
@@ -4947,18 +4972,18 @@ static inline pga3d_motor_on_unit_point_coefs pga3d_motor_on_unit_point_setup(pg
     const double _t7 = M.s * M.e23;
     const double _t8 = M.e31 * M.e12;
     pga3d_motor_on_unit_point_coefs r;
-    r.c0 = 2.0 * (M.e31 * M.e03 - M.s * M.e01 - M.e12 * M.e02 - M.e23 * M.e0123);
-    r.c1 = 1.0 - 2.0 * (_t0 + _t1);
-    r.c2 = 2.0 * (_t2 + _t3);
-    r.c3 = 2.0 * (_t4 - _t5);
-    r.c4 = 2.0 * (M.e12 * M.e01 - M.s * M.e02 - M.e23 * M.e03 - M.e31 * M.e0123);
-    r.c5 = 2.0 * (_t2 - _t3);
-    r.c6 = 1.0 - 2.0 * (_t6 + _t1);
-    r.c7 = 2.0 * (_t7 + _t8);
-    r.c8 = 2.0 * (M.e23 * M.e02 - M.e31 * M.e01 - M.s * M.e03 - M.e12 * M.e0123);
-    r.c9 = 2.0 * (_t5 + _t4);
-    r.c10 = 2.0 * (_t8 - _t7);
-    r.c11 = 1.0 - 2.0 * (_t6 + _t0);
+    r.e032_e032 = 1.0 - 2.0 * (_t0 + _t1);
+    r.e032_e013 = 2.0 * (_t2 + _t3);
+    r.e032_e021 = 2.0 * (_t4 - _t5);
+    r.e032_1 = 2.0 * (M.e31 * M.e03 - M.s * M.e01 - M.e12 * M.e02 - M.e23 * M.e0123);
+    r.e013_e032 = 2.0 * (_t2 - _t3);
+    r.e013_e013 = 1.0 - 2.0 * (_t6 + _t1);
+    r.e013_e021 = 2.0 * (_t7 + _t8);
+    r.e013_1 = 2.0 * (M.e12 * M.e01 - M.s * M.e02 - M.e23 * M.e03 - M.e31 * M.e0123);
+    r.e021_e032 = 2.0 * (_t5 + _t4);
+    r.e021_e013 = 2.0 * (_t8 - _t7);
+    r.e021_e021 = 1.0 - 2.0 * (_t6 + _t0);
+    r.e021_1 = 2.0 * (M.e23 * M.e02 - M.e31 * M.e01 - M.s * M.e03 - M.e12 * M.e0123);
     return r;
 }
 
@@ -4970,9 +4995,9 @@ static inline pga3d_point pga3d_motor_on_unit_point_apply(pga3d_motor_on_unit_po
 {
     pga3d_point r;
     r.e123 = 1.0;
-    r.e032 = S.c0 + P.e032 * S.c1 + P.e013 * S.c2 + P.e021 * S.c3;
-    r.e013 = S.c4 + P.e032 * S.c5 + P.e013 * S.c6 + P.e021 * S.c7;
-    r.e021 = S.c8 + P.e032 * S.c9 + P.e013 * S.c10 + P.e021 * S.c11;
+    r.e032 = P.e032 * S.e032_e032 + P.e013 * S.e032_e013 + P.e021 * S.e032_e021 + S.e032_1;
+    r.e013 = P.e032 * S.e013_e032 + P.e013 * S.e013_e013 + P.e021 * S.e013_e021 + S.e013_1;
+    r.e021 = P.e032 * S.e021_e032 + P.e013 * S.e021_e013 + P.e021 * S.e021_e021 + S.e021_1;
     return r;
 }
 
@@ -4992,18 +5017,18 @@ static inline pga3d_motor_on_plane_coefs pga3d_motor_on_plane_setup(pga3d_motor 
     const double _t7 = V.s * V.e23;
     const double _t8 = V.e31 * V.e12;
     pga3d_motor_on_plane_coefs r;
-    r.c0 = 2.0 * (V.s * V.e01 + V.e31 * V.e03 + V.e23 * V.e0123 - V.e12 * V.e02);
-    r.c1 = 2.0 * (V.e12 * V.e01 + V.s * V.e02 + V.e31 * V.e0123 - V.e23 * V.e03);
-    r.c2 = 2.0 * (V.e23 * V.e02 + V.s * V.e03 + V.e12 * V.e0123 - V.e31 * V.e01);
-    r.c3 = 1.0 - 2.0 * (_t0 + _t1);
-    r.c4 = 2.0 * (_t2 + _t3);
-    r.c5 = 2.0 * (_t4 - _t5);
-    r.c6 = 2.0 * (_t2 - _t3);
-    r.c7 = 1.0 - 2.0 * (_t6 + _t1);
-    r.c8 = 2.0 * (_t7 + _t8);
-    r.c9 = 2.0 * (_t5 + _t4);
-    r.c10 = 2.0 * (_t8 - _t7);
-    r.c11 = 1.0 - 2.0 * (_t6 + _t0);
+    r.e0_e1 = 2.0 * (V.s * V.e01 + V.e31 * V.e03 + V.e23 * V.e0123 - V.e12 * V.e02);
+    r.e0_e2 = 2.0 * (V.e12 * V.e01 + V.s * V.e02 + V.e31 * V.e0123 - V.e23 * V.e03);
+    r.e0_e3 = 2.0 * (V.e23 * V.e02 + V.s * V.e03 + V.e12 * V.e0123 - V.e31 * V.e01);
+    r.e1_e1 = 1.0 - 2.0 * (_t0 + _t1);
+    r.e1_e2 = 2.0 * (_t2 + _t3);
+    r.e1_e3 = 2.0 * (_t4 - _t5);
+    r.e2_e1 = 2.0 * (_t2 - _t3);
+    r.e2_e2 = 1.0 - 2.0 * (_t6 + _t1);
+    r.e2_e3 = 2.0 * (_t7 + _t8);
+    r.e3_e1 = 2.0 * (_t5 + _t4);
+    r.e3_e2 = 2.0 * (_t8 - _t7);
+    r.e3_e3 = 1.0 - 2.0 * (_t6 + _t0);
     return r;
 }
 
@@ -5014,10 +5039,10 @@ static inline pga3d_motor_on_plane_coefs pga3d_motor_on_plane_setup(pga3d_motor 
 static inline pga3d_plane pga3d_motor_on_plane_apply(pga3d_motor_on_plane_coefs S, pga3d_plane X)
 {
     pga3d_plane r;
-    r.e0 = X.e0 + X.e1 * S.c0 + X.e2 * S.c1 + X.e3 * S.c2;
-    r.e1 = X.e1 * S.c3 + X.e2 * S.c4 + X.e3 * S.c5;
-    r.e2 = X.e1 * S.c6 + X.e2 * S.c7 + X.e3 * S.c8;
-    r.e3 = X.e1 * S.c9 + X.e2 * S.c10 + X.e3 * S.c11;
+    r.e0 = X.e0 + X.e1 * S.e0_e1 + X.e2 * S.e0_e2 + X.e3 * S.e0_e3;
+    r.e1 = X.e1 * S.e1_e1 + X.e2 * S.e1_e2 + X.e3 * S.e1_e3;
+    r.e2 = X.e1 * S.e2_e1 + X.e2 * S.e2_e2 + X.e3 * S.e2_e3;
+    r.e3 = X.e1 * S.e3_e1 + X.e2 * S.e3_e2 + X.e3 * S.e3_e3;
     return r;
 }
 
@@ -5061,15 +5086,15 @@ static inline pga3d_motor_on_line_coefs pga3d_motor_on_line_setup(pga3d_motor V)
     r.c6 = 2.0 * (_t5 + _t4);
     r.c7 = 2.0 * (_t8 - _t7);
     r.c8 = 1.0 - 2.0 * (_t6 + _t0);
-    r.c9 = -(4.0 * (_t9 + _t10));
-    r.c10 = 2.0 * (_t11 + _t12 + _t13 - _t14);
-    r.c11 = 2.0 * (_t15 + _t16 + _t17 - _t18);
-    r.c12 = 2.0 * (_t11 + _t12 + _t14 - _t13);
-    r.c13 = 4.0 * (_t9 - _t19);
-    r.c14 = 2.0 * (_t20 + _t21 + _t22 - _t23);
-    r.c15 = 2.0 * (_t15 + _t18 + _t16 - _t17);
-    r.c16 = 2.0 * (_t21 + _t22 + _t23 - _t20);
-    r.c17 = 4.0 * (_t10 - _t19);
+    r.e01_e23 = -(4.0 * (_t9 + _t10));
+    r.e01_e31 = 2.0 * (_t11 + _t12 + _t13 - _t14);
+    r.e01_e12 = 2.0 * (_t15 + _t16 + _t17 - _t18);
+    r.e02_e23 = 2.0 * (_t11 + _t12 + _t14 - _t13);
+    r.e02_e31 = 4.0 * (_t9 - _t19);
+    r.e02_e12 = 2.0 * (_t20 + _t21 + _t22 - _t23);
+    r.e03_e23 = 2.0 * (_t15 + _t18 + _t16 - _t17);
+    r.e03_e31 = 2.0 * (_t21 + _t22 + _t23 - _t20);
+    r.e03_e12 = 4.0 * (_t10 - _t19);
     return r;
 }
 
@@ -5083,9 +5108,9 @@ static inline pga3d_line pga3d_motor_on_line_apply(pga3d_motor_on_line_coefs S, 
     r.e23 = X.e23 * S.c0 + X.e31 * S.c1 + X.e12 * S.c2;
     r.e31 = X.e23 * S.c3 + X.e31 * S.c4 + X.e12 * S.c5;
     r.e12 = X.e23 * S.c6 + X.e31 * S.c7 + X.e12 * S.c8;
-    r.e01 = X.e01 * S.c0 + X.e02 * S.c1 + X.e03 * S.c2 + X.e23 * S.c9 + X.e31 * S.c10 + X.e12 * S.c11;
-    r.e02 = X.e01 * S.c3 + X.e02 * S.c4 + X.e03 * S.c5 + X.e23 * S.c12 + X.e31 * S.c13 + X.e12 * S.c14;
-    r.e03 = X.e01 * S.c6 + X.e02 * S.c7 + X.e03 * S.c8 + X.e23 * S.c15 + X.e31 * S.c16 + X.e12 * S.c17;
+    r.e01 = X.e01 * S.c0 + X.e02 * S.c1 + X.e03 * S.c2 + X.e23 * S.e01_e23 + X.e31 * S.e01_e31 + X.e12 * S.e01_e12;
+    r.e02 = X.e01 * S.c3 + X.e02 * S.c4 + X.e03 * S.c5 + X.e23 * S.e02_e23 + X.e31 * S.e02_e31 + X.e12 * S.e02_e12;
+    r.e03 = X.e01 * S.c6 + X.e02 * S.c7 + X.e03 * S.c8 + X.e23 * S.e03_e23 + X.e31 * S.e03_e31 + X.e12 * S.e03_e12;
     return r;
 }
 
@@ -5105,18 +5130,18 @@ static inline pga3d_motor_on_point_coefs pga3d_motor_on_point_setup(pga3d_motor 
     const double _t7 = V.s * V.e23;
     const double _t8 = V.e31 * V.e12;
     pga3d_motor_on_point_coefs r;
-    r.c0 = 2.0 * (V.e31 * V.e03 - V.s * V.e01 - V.e12 * V.e02 - V.e23 * V.e0123);
-    r.c1 = 1.0 - 2.0 * (_t0 + _t1);
-    r.c2 = 2.0 * (_t2 + _t3);
-    r.c3 = 2.0 * (_t4 - _t5);
-    r.c4 = 2.0 * (V.e12 * V.e01 - V.s * V.e02 - V.e23 * V.e03 - V.e31 * V.e0123);
-    r.c5 = 2.0 * (_t2 - _t3);
-    r.c6 = 1.0 - 2.0 * (_t6 + _t1);
-    r.c7 = 2.0 * (_t7 + _t8);
-    r.c8 = 2.0 * (V.e23 * V.e02 - V.e31 * V.e01 - V.s * V.e03 - V.e12 * V.e0123);
-    r.c9 = 2.0 * (_t5 + _t4);
-    r.c10 = 2.0 * (_t8 - _t7);
-    r.c11 = 1.0 - 2.0 * (_t6 + _t0);
+    r.e032_e123 = 2.0 * (V.e31 * V.e03 - V.s * V.e01 - V.e12 * V.e02 - V.e23 * V.e0123);
+    r.e032_e032 = 1.0 - 2.0 * (_t0 + _t1);
+    r.e032_e013 = 2.0 * (_t2 + _t3);
+    r.e032_e021 = 2.0 * (_t4 - _t5);
+    r.e013_e123 = 2.0 * (V.e12 * V.e01 - V.s * V.e02 - V.e23 * V.e03 - V.e31 * V.e0123);
+    r.e013_e032 = 2.0 * (_t2 - _t3);
+    r.e013_e013 = 1.0 - 2.0 * (_t6 + _t1);
+    r.e013_e021 = 2.0 * (_t7 + _t8);
+    r.e021_e123 = 2.0 * (V.e23 * V.e02 - V.e31 * V.e01 - V.s * V.e03 - V.e12 * V.e0123);
+    r.e021_e032 = 2.0 * (_t5 + _t4);
+    r.e021_e013 = 2.0 * (_t8 - _t7);
+    r.e021_e021 = 1.0 - 2.0 * (_t6 + _t0);
     return r;
 }
 
@@ -5128,9 +5153,9 @@ static inline pga3d_point pga3d_motor_on_point_apply(pga3d_motor_on_point_coefs 
 {
     pga3d_point r;
     r.e123 = X.e123;
-    r.e032 = X.e123 * S.c0 + X.e032 * S.c1 + X.e013 * S.c2 + X.e021 * S.c3;
-    r.e013 = X.e123 * S.c4 + X.e032 * S.c5 + X.e013 * S.c6 + X.e021 * S.c7;
-    r.e021 = X.e123 * S.c8 + X.e032 * S.c9 + X.e013 * S.c10 + X.e021 * S.c11;
+    r.e032 = X.e123 * S.e032_e123 + X.e032 * S.e032_e032 + X.e013 * S.e032_e013 + X.e021 * S.e032_e021;
+    r.e013 = X.e123 * S.e013_e123 + X.e032 * S.e013_e032 + X.e013 * S.e013_e013 + X.e021 * S.e013_e021;
+    r.e021 = X.e123 * S.e021_e123 + X.e032 * S.e021_e032 + X.e013 * S.e021_e013 + X.e021 * S.e021_e021;
     return r;
 }
 
@@ -5150,15 +5175,15 @@ static inline pga3d_motor_on_direction_coefs pga3d_motor_on_direction_setup(pga3
     const double _t7 = 2.0 * (V.s * V.e23);
     const double _t8 = 2.0 * (V.e31 * V.e12);
     pga3d_motor_on_direction_coefs r;
-    r.c0 = 1.0 - _t0 - _t1;
-    r.c1 = _t2 + _t3;
-    r.c2 = _t4 - _t5;
-    r.c3 = _t2 - _t3;
-    r.c4 = 1.0 - _t6 - _t1;
-    r.c5 = _t7 + _t8;
-    r.c6 = _t5 + _t4;
-    r.c7 = _t8 - _t7;
-    r.c8 = 1.0 - _t6 - _t0;
+    r.e032_e032 = 1.0 - _t0 - _t1;
+    r.e032_e013 = _t2 + _t3;
+    r.e032_e021 = _t4 - _t5;
+    r.e013_e032 = _t2 - _t3;
+    r.e013_e013 = 1.0 - _t6 - _t1;
+    r.e013_e021 = _t7 + _t8;
+    r.e021_e032 = _t5 + _t4;
+    r.e021_e013 = _t8 - _t7;
+    r.e021_e021 = 1.0 - _t6 - _t0;
     return r;
 }
 
@@ -5169,9 +5194,9 @@ static inline pga3d_motor_on_direction_coefs pga3d_motor_on_direction_setup(pga3
 static inline pga3d_direction pga3d_motor_on_direction_apply(pga3d_motor_on_direction_coefs S, pga3d_direction X)
 {
     pga3d_direction r;
-    r.e032 = X.e032 * S.c0 + X.e013 * S.c1 + X.e021 * S.c2;
-    r.e013 = X.e032 * S.c3 + X.e013 * S.c4 + X.e021 * S.c5;
-    r.e021 = X.e032 * S.c6 + X.e013 * S.c7 + X.e021 * S.c8;
+    r.e032 = X.e032 * S.e032_e032 + X.e013 * S.e032_e013 + X.e021 * S.e032_e021;
+    r.e013 = X.e032 * S.e013_e032 + X.e013 * S.e013_e013 + X.e021 * S.e013_e021;
+    r.e021 = X.e032 * S.e021_e032 + X.e013 * S.e021_e013 + X.e021 * S.e021_e021;
     return r;
 }
 

@@ -4,8 +4,8 @@
 //
 // a * b (geometric product), a ^ b (meet), a & b (join), a | b (left contraction), -a, ~a
 // (reverse), !a (Hodge dual) and
-// v >> x (the sandwich, as in pgagen's expressions; the C structs cannot hold klein's
-// member call M(P), so pga3d::apply(M, P) spells it as a function).
+// v >> x = v(x) (the sandwich, as in pgagen's expressions, and klein's call M(P): a member
+// template declared in pga3d.h's structs under __cplusplus; also pga3d::apply(M, P)).
 // Each operator exists for the operand types that have a kernel in pga3d.h; a
 // sandwich assumes what its kernel assumes (see the kernel's comment there).
 #ifndef PGA3D_HPP
@@ -1219,6 +1219,44 @@ inline pga3d_motor operator!(const pga3d_translator &a)
 {
     return pga3d_hodge_translator(a);
 }
+
+#if __cplusplus >= 201402L   /* the call operators' declarations in pga3d.h need C++14 */
+
+// v(x) = v >> x for a pga3d_motor v: the sandwich of x
+template <class X>
+inline auto pga3d_motor::operator()(const X &x) const
+{
+    return *this >> x;
+}
+
+// v(x) = v >> x for a pga3d_plane v: the sandwich of x
+template <class X>
+inline auto pga3d_plane::operator()(const X &x) const
+{
+    return *this >> x;
+}
+
+// v(x) = v >> x for a pga3d_point v: the sandwich of x
+template <class X>
+inline auto pga3d_point::operator()(const X &x) const
+{
+    return *this >> x;
+}
+
+// v(x) = v >> x for a pga3d_rotor v: the sandwich of x
+template <class X>
+inline auto pga3d_rotor::operator()(const X &x) const
+{
+    return *this >> x;
+}
+
+// v(x) = v >> x for a pga3d_translator v: the sandwich of x
+template <class X>
+inline auto pga3d_translator::operator()(const X &x) const
+{
+    return *this >> x;
+}
+#endif
 
 namespace pga3d {
 

@@ -72,21 +72,21 @@ Even = Motor
 
 
 class MotorOnDirectionCoefs(NamedTuple):
-    """motor_on_direction_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8"""
+    """motor_on_direction_coefs: e032_e032, e032_e013, e032_e021, e013_e032, e013_e013, e013_e021, e021_e032, e021_e013, e021_e021"""
 
-    c0: Any
-    c1: Any
-    c2: Any
-    c3: Any
-    c4: Any
-    c5: Any
-    c6: Any
-    c7: Any
-    c8: Any
+    e032_e032: Any
+    e032_e013: Any
+    e032_e021: Any
+    e013_e032: Any
+    e013_e013: Any
+    e013_e021: Any
+    e021_e032: Any
+    e021_e013: Any
+    e021_e021: Any
 
 
 class MotorOnLineCoefs(NamedTuple):
-    """motor_on_line_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11, c12, c13, c14, c15, c16, c17"""
+    """motor_on_line_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, e01_e23, e01_e31, e01_e12, e02_e23, e02_e31, e02_e12, e03_e23, e03_e31, e03_e12"""
 
     c0: Any
     c1: Any
@@ -97,66 +97,66 @@ class MotorOnLineCoefs(NamedTuple):
     c6: Any
     c7: Any
     c8: Any
-    c9: Any
-    c10: Any
-    c11: Any
-    c12: Any
-    c13: Any
-    c14: Any
-    c15: Any
-    c16: Any
-    c17: Any
+    e01_e23: Any
+    e01_e31: Any
+    e01_e12: Any
+    e02_e23: Any
+    e02_e31: Any
+    e02_e12: Any
+    e03_e23: Any
+    e03_e31: Any
+    e03_e12: Any
 
 
 class MotorOnPlaneCoefs(NamedTuple):
-    """motor_on_plane_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11"""
+    """motor_on_plane_coefs: e0_e1, e0_e2, e0_e3, e1_e1, e1_e2, e1_e3, e2_e1, e2_e2, e2_e3, e3_e1, e3_e2, e3_e3"""
 
-    c0: Any
-    c1: Any
-    c2: Any
-    c3: Any
-    c4: Any
-    c5: Any
-    c6: Any
-    c7: Any
-    c8: Any
-    c9: Any
-    c10: Any
-    c11: Any
+    e0_e1: Any
+    e0_e2: Any
+    e0_e3: Any
+    e1_e1: Any
+    e1_e2: Any
+    e1_e3: Any
+    e2_e1: Any
+    e2_e2: Any
+    e2_e3: Any
+    e3_e1: Any
+    e3_e2: Any
+    e3_e3: Any
 
 
 class MotorOnPointCoefs(NamedTuple):
-    """motor_on_point_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11"""
+    """motor_on_point_coefs: e032_e123, e032_e032, e032_e013, e032_e021, e013_e123, e013_e032, e013_e013, e013_e021, e021_e123, e021_e032, e021_e013, e021_e021"""
 
-    c0: Any
-    c1: Any
-    c2: Any
-    c3: Any
-    c4: Any
-    c5: Any
-    c6: Any
-    c7: Any
-    c8: Any
-    c9: Any
-    c10: Any
-    c11: Any
+    e032_e123: Any
+    e032_e032: Any
+    e032_e013: Any
+    e032_e021: Any
+    e013_e123: Any
+    e013_e032: Any
+    e013_e013: Any
+    e013_e021: Any
+    e021_e123: Any
+    e021_e032: Any
+    e021_e013: Any
+    e021_e021: Any
 
 
 class MotorOnUnitPointCoefs(NamedTuple):
-    """motor_on_unit_point_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11"""
+    """motor_on_unit_point_coefs: e032_e032, e032_e013, e032_e021, e032_1, e013_e032, e013_e013, e013_e021, e013_1, e021_e032, e021_e013, e021_e021, e021_1"""
 
-    c0: Any
-    c1: Any
-    c2: Any
-    c3: Any
-    c4: Any
-    c5: Any
-    c6: Any
-    c7: Any
-    c8: Any
-    c9: Any
-    c10: Any
-    c11: Any
+    e032_e032: Any
+    e032_e013: Any
+    e032_e021: Any
+    e032_1: Any
+    e013_e032: Any
+    e013_e013: Any
+    e013_e021: Any
+    e013_1: Any
+    e021_e032: Any
+    e021_e013: Any
+    e021_e021: Any
+    e021_1: Any
 
 
 class Multivector(NamedTuple):
@@ -3391,7 +3391,7 @@ def motor_on_unit_point_setup(M):
     _t6 = M.e23 * M.e23
     _t7 = M.s * M.e23
     _t8 = M.e31 * M.e12
-    return _make(MotorOnUnitPointCoefs, 2.0 * (M.e31 * M.e03 - M.s * M.e01 - M.e12 * M.e02 - M.e23 * M.e0123), 1.0 - 2.0 * (_t0 + _t1), 2.0 * (_t2 + _t3), 2.0 * (_t4 - _t5), 2.0 * (M.e12 * M.e01 - M.s * M.e02 - M.e23 * M.e03 - M.e31 * M.e0123), 2.0 * (_t2 - _t3), 1.0 - 2.0 * (_t6 + _t1), 2.0 * (_t7 + _t8), 2.0 * (M.e23 * M.e02 - M.e31 * M.e01 - M.s * M.e03 - M.e12 * M.e0123), 2.0 * (_t5 + _t4), 2.0 * (_t8 - _t7), 1.0 - 2.0 * (_t6 + _t0))
+    return _make(MotorOnUnitPointCoefs, 1.0 - 2.0 * (_t0 + _t1), 2.0 * (_t2 + _t3), 2.0 * (_t4 - _t5), 2.0 * (M.e31 * M.e03 - M.s * M.e01 - M.e12 * M.e02 - M.e23 * M.e0123), 2.0 * (_t2 - _t3), 1.0 - 2.0 * (_t6 + _t1), 2.0 * (_t7 + _t8), 2.0 * (M.e12 * M.e01 - M.s * M.e02 - M.e23 * M.e03 - M.e31 * M.e0123), 2.0 * (_t5 + _t4), 2.0 * (_t8 - _t7), 1.0 - 2.0 * (_t6 + _t0), 2.0 * (M.e23 * M.e02 - M.e31 * M.e01 - M.s * M.e03 - M.e12 * M.e0123))
 
 
 def motor_on_unit_point_apply(S, P):
@@ -3400,7 +3400,7 @@ def motor_on_unit_point_apply(S, P):
     strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
     ops: 9 mul, 9 add
     """
-    return _make(Point, 1.0, S.c0 + P.e032 * S.c1 + P.e013 * S.c2 + P.e021 * S.c3, S.c4 + P.e032 * S.c5 + P.e013 * S.c6 + P.e021 * S.c7, S.c8 + P.e032 * S.c9 + P.e013 * S.c10 + P.e021 * S.c11)
+    return _make(Point, 1.0, P.e032 * S.e032_e032 + P.e013 * S.e032_e013 + P.e021 * S.e032_e021 + S.e032_1, P.e032 * S.e013_e032 + P.e013 * S.e013_e013 + P.e021 * S.e013_e021 + S.e013_1, P.e032 * S.e021_e032 + P.e013 * S.e021_e013 + P.e021 * S.e021_e021 + S.e021_1)
 
 
 def motor_on_plane_setup(V):
@@ -3427,7 +3427,7 @@ def motor_on_plane_apply(S, X):
     strategy: reduced modulo the normalization ideal, shared subexpressions
     ops: 12 mul, 9 add
     """
-    return _make(Plane, X.e0 + X.e1 * S.c0 + X.e2 * S.c1 + X.e3 * S.c2, X.e1 * S.c3 + X.e2 * S.c4 + X.e3 * S.c5, X.e1 * S.c6 + X.e2 * S.c7 + X.e3 * S.c8, X.e1 * S.c9 + X.e2 * S.c10 + X.e3 * S.c11)
+    return _make(Plane, X.e0 + X.e1 * S.e0_e1 + X.e2 * S.e0_e2 + X.e3 * S.e0_e3, X.e1 * S.e1_e1 + X.e2 * S.e1_e2 + X.e3 * S.e1_e3, X.e1 * S.e2_e1 + X.e2 * S.e2_e2 + X.e3 * S.e2_e3, X.e1 * S.e3_e1 + X.e2 * S.e3_e2 + X.e3 * S.e3_e3)
 
 
 def motor_on_line_setup(V):
@@ -3469,7 +3469,7 @@ def motor_on_line_apply(S, X):
     strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
     ops: 27 mul, 21 add
     """
-    return _make(Line, X.e23 * S.c0 + X.e31 * S.c1 + X.e12 * S.c2, X.e23 * S.c3 + X.e31 * S.c4 + X.e12 * S.c5, X.e23 * S.c6 + X.e31 * S.c7 + X.e12 * S.c8, X.e01 * S.c0 + X.e02 * S.c1 + X.e03 * S.c2 + X.e23 * S.c9 + X.e31 * S.c10 + X.e12 * S.c11, X.e01 * S.c3 + X.e02 * S.c4 + X.e03 * S.c5 + X.e23 * S.c12 + X.e31 * S.c13 + X.e12 * S.c14, X.e01 * S.c6 + X.e02 * S.c7 + X.e03 * S.c8 + X.e23 * S.c15 + X.e31 * S.c16 + X.e12 * S.c17)
+    return _make(Line, X.e23 * S.c0 + X.e31 * S.c1 + X.e12 * S.c2, X.e23 * S.c3 + X.e31 * S.c4 + X.e12 * S.c5, X.e23 * S.c6 + X.e31 * S.c7 + X.e12 * S.c8, X.e01 * S.c0 + X.e02 * S.c1 + X.e03 * S.c2 + X.e23 * S.e01_e23 + X.e31 * S.e01_e31 + X.e12 * S.e01_e12, X.e01 * S.c3 + X.e02 * S.c4 + X.e03 * S.c5 + X.e23 * S.e02_e23 + X.e31 * S.e02_e31 + X.e12 * S.e02_e12, X.e01 * S.c6 + X.e02 * S.c7 + X.e03 * S.c8 + X.e23 * S.e03_e23 + X.e31 * S.e03_e31 + X.e12 * S.e03_e12)
 
 
 def motor_on_point_setup(V):
@@ -3496,7 +3496,7 @@ def motor_on_point_apply(S, X):
     strategy: commutator form of the sandwich (right), sub-kernels materialized, shared subexpressions
     ops: 12 mul, 9 add
     """
-    return _make(Point, X.e123, X.e123 * S.c0 + X.e032 * S.c1 + X.e013 * S.c2 + X.e021 * S.c3, X.e123 * S.c4 + X.e032 * S.c5 + X.e013 * S.c6 + X.e021 * S.c7, X.e123 * S.c8 + X.e032 * S.c9 + X.e013 * S.c10 + X.e021 * S.c11)
+    return _make(Point, X.e123, X.e123 * S.e032_e123 + X.e032 * S.e032_e032 + X.e013 * S.e032_e013 + X.e021 * S.e032_e021, X.e123 * S.e013_e123 + X.e032 * S.e013_e032 + X.e013 * S.e013_e013 + X.e021 * S.e013_e021, X.e123 * S.e021_e123 + X.e032 * S.e021_e032 + X.e013 * S.e021_e013 + X.e021 * S.e021_e021)
 
 
 def motor_on_direction_setup(V):
@@ -3523,7 +3523,7 @@ def motor_on_direction_apply(S, X):
     strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
     ops: 9 mul, 6 add
     """
-    return _make(Direction, X.e032 * S.c0 + X.e013 * S.c1 + X.e021 * S.c2, X.e032 * S.c3 + X.e013 * S.c4 + X.e021 * S.c5, X.e032 * S.c6 + X.e013 * S.c7 + X.e021 * S.c8)
+    return _make(Direction, X.e032 * S.e032_e032 + X.e013 * S.e032_e013 + X.e021 * S.e032_e021, X.e032 * S.e013_e032 + X.e013 * S.e013_e013 + X.e021 * S.e013_e021, X.e032 * S.e021_e032 + X.e013 * S.e021_e013 + X.e021 * S.e021_e021)
 
 
 def motor_on_unit_point_batch(M, P, out=None):
@@ -3603,8 +3603,8 @@ def motor_on_unit_point_batch_soa(M, P, out=None):
     S = motor_on_unit_point_setup(M)
     X = _np.asarray(P)
     dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
-    A = _np.array([[S[1], S[2], S[3]], [S[5], S[6], S[7]], [S[9], S[10], S[11]]], dtype=dt)
-    t = _np.array([[S[0]], [S[4]], [S[8]]], dtype=dt)
+    A = _np.array([[S.e032_e032, S.e032_e013, S.e032_e021], [S.e013_e032, S.e013_e013, S.e013_e021], [S.e021_e032, S.e021_e013, S.e021_e021]], dtype=dt)
+    t = _np.array([[S.e032_1], [S.e013_1], [S.e021_1]], dtype=dt)
     if out is None:
         out = _np.empty((len(A), len(X.T)), dtype=dt)
     _np.matmul(A, X.astype(dt, copy=False), out=out)
@@ -3624,7 +3624,7 @@ def motor_on_plane_batch_soa(V, X, out=None):
     S = motor_on_plane_setup(V)
     X = _np.asarray(X)
     dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
-    A = _np.array([[1.0, S[0], S[1], S[2]], [0.0, S[3], S[4], S[5]], [0.0, S[6], S[7], S[8]], [0.0, S[9], S[10], S[11]]], dtype=dt)
+    A = _np.array([[1.0, S.e0_e1, S.e0_e2, S.e0_e3], [0.0, S.e1_e1, S.e1_e2, S.e1_e3], [0.0, S.e2_e1, S.e2_e2, S.e2_e3], [0.0, S.e3_e1, S.e3_e2, S.e3_e3]], dtype=dt)
     t = _np.array([[0.0], [0.0], [0.0], [0.0]], dtype=dt)
     if out is None:
         out = _np.empty((len(A), len(X.T)), dtype=dt)
@@ -3645,7 +3645,7 @@ def motor_on_line_batch_soa(V, X, out=None):
     S = motor_on_line_setup(V)
     X = _np.asarray(X)
     dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
-    A = _np.array([[S[0], S[1], S[2], 0.0, 0.0, 0.0], [S[3], S[4], S[5], 0.0, 0.0, 0.0], [S[6], S[7], S[8], 0.0, 0.0, 0.0], [S[9], S[10], S[11], S[0], S[1], S[2]], [S[12], S[13], S[14], S[3], S[4], S[5]], [S[15], S[16], S[17], S[6], S[7], S[8]]], dtype=dt)
+    A = _np.array([[S.c0, S.c1, S.c2, 0.0, 0.0, 0.0], [S.c3, S.c4, S.c5, 0.0, 0.0, 0.0], [S.c6, S.c7, S.c8, 0.0, 0.0, 0.0], [S.e01_e23, S.e01_e31, S.e01_e12, S.c0, S.c1, S.c2], [S.e02_e23, S.e02_e31, S.e02_e12, S.c3, S.c4, S.c5], [S.e03_e23, S.e03_e31, S.e03_e12, S.c6, S.c7, S.c8]], dtype=dt)
     t = _np.array([[0.0], [0.0], [0.0], [0.0], [0.0], [0.0]], dtype=dt)
     if out is None:
         out = _np.empty((len(A), len(X.T)), dtype=dt)
@@ -3666,7 +3666,7 @@ def motor_on_point_batch_soa(V, X, out=None):
     S = motor_on_point_setup(V)
     X = _np.asarray(X)
     dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
-    A = _np.array([[1.0, 0.0, 0.0, 0.0], [S[0], S[1], S[2], S[3]], [S[4], S[5], S[6], S[7]], [S[8], S[9], S[10], S[11]]], dtype=dt)
+    A = _np.array([[1.0, 0.0, 0.0, 0.0], [S.e032_e123, S.e032_e032, S.e032_e013, S.e032_e021], [S.e013_e123, S.e013_e032, S.e013_e013, S.e013_e021], [S.e021_e123, S.e021_e032, S.e021_e013, S.e021_e021]], dtype=dt)
     t = _np.array([[0.0], [0.0], [0.0], [0.0]], dtype=dt)
     if out is None:
         out = _np.empty((len(A), len(X.T)), dtype=dt)
@@ -3687,7 +3687,7 @@ def motor_on_direction_batch_soa(V, X, out=None):
     S = motor_on_direction_setup(V)
     X = _np.asarray(X)
     dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
-    A = _np.array([[S[0], S[1], S[2]], [S[3], S[4], S[5]], [S[6], S[7], S[8]]], dtype=dt)
+    A = _np.array([[S.e032_e032, S.e032_e013, S.e032_e021], [S.e013_e032, S.e013_e013, S.e013_e021], [S.e021_e032, S.e021_e013, S.e021_e021]], dtype=dt)
     t = _np.array([[0.0], [0.0], [0.0]], dtype=dt)
     if out is None:
         out = _np.empty((len(A), len(X.T)), dtype=dt)

@@ -68,22 +68,22 @@ pub struct Motor {
 /// Even: the same blades as [`Motor`]
 pub type Even = Motor;
 
-/// motor_on_direction_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8
+/// motor_on_direction_coefs: e032_e032, e032_e013, e032_e021, e013_e032, e013_e013, e013_e021, e021_e032, e021_e013, e021_e021
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct MotorOnDirectionCoefs {
-    pub c0: f64,
-    pub c1: f64,
-    pub c2: f64,
-    pub c3: f64,
-    pub c4: f64,
-    pub c5: f64,
-    pub c6: f64,
-    pub c7: f64,
-    pub c8: f64,
+    pub e032_e032: f64,
+    pub e032_e013: f64,
+    pub e032_e021: f64,
+    pub e013_e032: f64,
+    pub e013_e013: f64,
+    pub e013_e021: f64,
+    pub e021_e032: f64,
+    pub e021_e013: f64,
+    pub e021_e021: f64,
 }
 
-/// motor_on_line_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11, c12, c13, c14, c15, c16, c17
+/// motor_on_line_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, e01_e23, e01_e31, e01_e12, e02_e23, e02_e31, e02_e12, e03_e23, e03_e31, e03_e12
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct MotorOnLineCoefs {
@@ -96,69 +96,69 @@ pub struct MotorOnLineCoefs {
     pub c6: f64,
     pub c7: f64,
     pub c8: f64,
-    pub c9: f64,
-    pub c10: f64,
-    pub c11: f64,
-    pub c12: f64,
-    pub c13: f64,
-    pub c14: f64,
-    pub c15: f64,
-    pub c16: f64,
-    pub c17: f64,
+    pub e01_e23: f64,
+    pub e01_e31: f64,
+    pub e01_e12: f64,
+    pub e02_e23: f64,
+    pub e02_e31: f64,
+    pub e02_e12: f64,
+    pub e03_e23: f64,
+    pub e03_e31: f64,
+    pub e03_e12: f64,
 }
 
-/// motor_on_plane_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11
+/// motor_on_plane_coefs: e0_e1, e0_e2, e0_e3, e1_e1, e1_e2, e1_e3, e2_e1, e2_e2, e2_e3, e3_e1, e3_e2, e3_e3
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct MotorOnPlaneCoefs {
-    pub c0: f64,
-    pub c1: f64,
-    pub c2: f64,
-    pub c3: f64,
-    pub c4: f64,
-    pub c5: f64,
-    pub c6: f64,
-    pub c7: f64,
-    pub c8: f64,
-    pub c9: f64,
-    pub c10: f64,
-    pub c11: f64,
+    pub e0_e1: f64,
+    pub e0_e2: f64,
+    pub e0_e3: f64,
+    pub e1_e1: f64,
+    pub e1_e2: f64,
+    pub e1_e3: f64,
+    pub e2_e1: f64,
+    pub e2_e2: f64,
+    pub e2_e3: f64,
+    pub e3_e1: f64,
+    pub e3_e2: f64,
+    pub e3_e3: f64,
 }
 
-/// motor_on_point_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11
+/// motor_on_point_coefs: e032_e123, e032_e032, e032_e013, e032_e021, e013_e123, e013_e032, e013_e013, e013_e021, e021_e123, e021_e032, e021_e013, e021_e021
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct MotorOnPointCoefs {
-    pub c0: f64,
-    pub c1: f64,
-    pub c2: f64,
-    pub c3: f64,
-    pub c4: f64,
-    pub c5: f64,
-    pub c6: f64,
-    pub c7: f64,
-    pub c8: f64,
-    pub c9: f64,
-    pub c10: f64,
-    pub c11: f64,
+    pub e032_e123: f64,
+    pub e032_e032: f64,
+    pub e032_e013: f64,
+    pub e032_e021: f64,
+    pub e013_e123: f64,
+    pub e013_e032: f64,
+    pub e013_e013: f64,
+    pub e013_e021: f64,
+    pub e021_e123: f64,
+    pub e021_e032: f64,
+    pub e021_e013: f64,
+    pub e021_e021: f64,
 }
 
-/// motor_on_unit_point_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11
+/// motor_on_unit_point_coefs: e032_e032, e032_e013, e032_e021, e032_1, e013_e032, e013_e013, e013_e021, e013_1, e021_e032, e021_e013, e021_e021, e021_1
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct MotorOnUnitPointCoefs {
-    pub c0: f64,
-    pub c1: f64,
-    pub c2: f64,
-    pub c3: f64,
-    pub c4: f64,
-    pub c5: f64,
-    pub c6: f64,
-    pub c7: f64,
-    pub c8: f64,
-    pub c9: f64,
-    pub c10: f64,
-    pub c11: f64,
+    pub e032_e032: f64,
+    pub e032_e013: f64,
+    pub e032_e021: f64,
+    pub e032_1: f64,
+    pub e013_e032: f64,
+    pub e013_e013: f64,
+    pub e013_e021: f64,
+    pub e013_1: f64,
+    pub e021_e032: f64,
+    pub e021_e013: f64,
+    pub e021_e021: f64,
+    pub e021_1: f64,
 }
 
 /// multivector: e0, e1, e2, e3, 1, e23, e31, e12, e01, e02, e03, e0123, e123, e032, e013, e021
@@ -7898,18 +7898,18 @@ pub fn motor_on_unit_point_setup(m: Motor) -> MotorOnUnitPointCoefs {
     let _t7 = m.s * m.e23;
     let _t8 = m.e31 * m.e12;
     MotorOnUnitPointCoefs {
-        c0: 2.0_f64 * (m.e31 * m.e03 - m.s * m.e01 - m.e12 * m.e02 - m.e23 * m.e0123),
-        c1: 1.0_f64 - 2.0_f64 * (_t0 + _t1),
-        c2: 2.0_f64 * (_t2 + _t3),
-        c3: 2.0_f64 * (_t4 - _t5),
-        c4: 2.0_f64 * (m.e12 * m.e01 - m.s * m.e02 - m.e23 * m.e03 - m.e31 * m.e0123),
-        c5: 2.0_f64 * (_t2 - _t3),
-        c6: 1.0_f64 - 2.0_f64 * (_t6 + _t1),
-        c7: 2.0_f64 * (_t7 + _t8),
-        c8: 2.0_f64 * (m.e23 * m.e02 - m.e31 * m.e01 - m.s * m.e03 - m.e12 * m.e0123),
-        c9: 2.0_f64 * (_t5 + _t4),
-        c10: 2.0_f64 * (_t8 - _t7),
-        c11: 1.0_f64 - 2.0_f64 * (_t6 + _t0),
+        e032_e032: 1.0_f64 - 2.0_f64 * (_t0 + _t1),
+        e032_e013: 2.0_f64 * (_t2 + _t3),
+        e032_e021: 2.0_f64 * (_t4 - _t5),
+        e032_1: 2.0_f64 * (m.e31 * m.e03 - m.s * m.e01 - m.e12 * m.e02 - m.e23 * m.e0123),
+        e013_e032: 2.0_f64 * (_t2 - _t3),
+        e013_e013: 1.0_f64 - 2.0_f64 * (_t6 + _t1),
+        e013_e021: 2.0_f64 * (_t7 + _t8),
+        e013_1: 2.0_f64 * (m.e12 * m.e01 - m.s * m.e02 - m.e23 * m.e03 - m.e31 * m.e0123),
+        e021_e032: 2.0_f64 * (_t5 + _t4),
+        e021_e013: 2.0_f64 * (_t8 - _t7),
+        e021_e021: 1.0_f64 - 2.0_f64 * (_t6 + _t0),
+        e021_1: 2.0_f64 * (m.e23 * m.e02 - m.e31 * m.e01 - m.s * m.e03 - m.e12 * m.e0123),
     }
 }
 
@@ -7921,9 +7921,9 @@ pub fn motor_on_unit_point_setup(m: Motor) -> MotorOnUnitPointCoefs {
 pub fn motor_on_unit_point_apply(s: MotorOnUnitPointCoefs, p: Point) -> Point {
     Point {
         e123: 1.0_f64,
-        e032: s.c0 + p.e032 * s.c1 + p.e013 * s.c2 + p.e021 * s.c3,
-        e013: s.c4 + p.e032 * s.c5 + p.e013 * s.c6 + p.e021 * s.c7,
-        e021: s.c8 + p.e032 * s.c9 + p.e013 * s.c10 + p.e021 * s.c11,
+        e032: p.e032 * s.e032_e032 + p.e013 * s.e032_e013 + p.e021 * s.e032_e021 + s.e032_1,
+        e013: p.e032 * s.e013_e032 + p.e013 * s.e013_e013 + p.e021 * s.e013_e021 + s.e013_1,
+        e021: p.e032 * s.e021_e032 + p.e013 * s.e021_e013 + p.e021 * s.e021_e021 + s.e021_1,
     }
 }
 
@@ -7943,18 +7943,18 @@ pub fn motor_on_plane_setup(v: Motor) -> MotorOnPlaneCoefs {
     let _t7 = v.s * v.e23;
     let _t8 = v.e31 * v.e12;
     MotorOnPlaneCoefs {
-        c0: 2.0_f64 * (v.s * v.e01 + v.e31 * v.e03 + v.e23 * v.e0123 - v.e12 * v.e02),
-        c1: 2.0_f64 * (v.e12 * v.e01 + v.s * v.e02 + v.e31 * v.e0123 - v.e23 * v.e03),
-        c2: 2.0_f64 * (v.e23 * v.e02 + v.s * v.e03 + v.e12 * v.e0123 - v.e31 * v.e01),
-        c3: 1.0_f64 - 2.0_f64 * (_t0 + _t1),
-        c4: 2.0_f64 * (_t2 + _t3),
-        c5: 2.0_f64 * (_t4 - _t5),
-        c6: 2.0_f64 * (_t2 - _t3),
-        c7: 1.0_f64 - 2.0_f64 * (_t6 + _t1),
-        c8: 2.0_f64 * (_t7 + _t8),
-        c9: 2.0_f64 * (_t5 + _t4),
-        c10: 2.0_f64 * (_t8 - _t7),
-        c11: 1.0_f64 - 2.0_f64 * (_t6 + _t0),
+        e0_e1: 2.0_f64 * (v.s * v.e01 + v.e31 * v.e03 + v.e23 * v.e0123 - v.e12 * v.e02),
+        e0_e2: 2.0_f64 * (v.e12 * v.e01 + v.s * v.e02 + v.e31 * v.e0123 - v.e23 * v.e03),
+        e0_e3: 2.0_f64 * (v.e23 * v.e02 + v.s * v.e03 + v.e12 * v.e0123 - v.e31 * v.e01),
+        e1_e1: 1.0_f64 - 2.0_f64 * (_t0 + _t1),
+        e1_e2: 2.0_f64 * (_t2 + _t3),
+        e1_e3: 2.0_f64 * (_t4 - _t5),
+        e2_e1: 2.0_f64 * (_t2 - _t3),
+        e2_e2: 1.0_f64 - 2.0_f64 * (_t6 + _t1),
+        e2_e3: 2.0_f64 * (_t7 + _t8),
+        e3_e1: 2.0_f64 * (_t5 + _t4),
+        e3_e2: 2.0_f64 * (_t8 - _t7),
+        e3_e3: 1.0_f64 - 2.0_f64 * (_t6 + _t0),
     }
 }
 
@@ -7965,10 +7965,10 @@ pub fn motor_on_plane_setup(v: Motor) -> MotorOnPlaneCoefs {
 #[must_use]
 pub fn motor_on_plane_apply(s: MotorOnPlaneCoefs, x: Plane) -> Plane {
     Plane {
-        e0: x.e0 + x.e1 * s.c0 + x.e2 * s.c1 + x.e3 * s.c2,
-        e1: x.e1 * s.c3 + x.e2 * s.c4 + x.e3 * s.c5,
-        e2: x.e1 * s.c6 + x.e2 * s.c7 + x.e3 * s.c8,
-        e3: x.e1 * s.c9 + x.e2 * s.c10 + x.e3 * s.c11,
+        e0: x.e0 + x.e1 * s.e0_e1 + x.e2 * s.e0_e2 + x.e3 * s.e0_e3,
+        e1: x.e1 * s.e1_e1 + x.e2 * s.e1_e2 + x.e3 * s.e1_e3,
+        e2: x.e1 * s.e2_e1 + x.e2 * s.e2_e2 + x.e3 * s.e2_e3,
+        e3: x.e1 * s.e3_e1 + x.e2 * s.e3_e2 + x.e3 * s.e3_e3,
     }
 }
 
@@ -8012,15 +8012,15 @@ pub fn motor_on_line_setup(v: Motor) -> MotorOnLineCoefs {
         c6: 2.0_f64 * (_t5 + _t4),
         c7: 2.0_f64 * (_t8 - _t7),
         c8: 1.0_f64 - 2.0_f64 * (_t6 + _t0),
-        c9: -(4.0_f64 * (_t9 + _t10)),
-        c10: 2.0_f64 * (_t11 + _t12 + _t13 - _t14),
-        c11: 2.0_f64 * (_t15 + _t16 + _t17 - _t18),
-        c12: 2.0_f64 * (_t11 + _t12 + _t14 - _t13),
-        c13: 4.0_f64 * (_t9 - _t19),
-        c14: 2.0_f64 * (_t20 + _t21 + _t22 - _t23),
-        c15: 2.0_f64 * (_t15 + _t18 + _t16 - _t17),
-        c16: 2.0_f64 * (_t21 + _t22 + _t23 - _t20),
-        c17: 4.0_f64 * (_t10 - _t19),
+        e01_e23: -(4.0_f64 * (_t9 + _t10)),
+        e01_e31: 2.0_f64 * (_t11 + _t12 + _t13 - _t14),
+        e01_e12: 2.0_f64 * (_t15 + _t16 + _t17 - _t18),
+        e02_e23: 2.0_f64 * (_t11 + _t12 + _t14 - _t13),
+        e02_e31: 4.0_f64 * (_t9 - _t19),
+        e02_e12: 2.0_f64 * (_t20 + _t21 + _t22 - _t23),
+        e03_e23: 2.0_f64 * (_t15 + _t18 + _t16 - _t17),
+        e03_e31: 2.0_f64 * (_t21 + _t22 + _t23 - _t20),
+        e03_e12: 4.0_f64 * (_t10 - _t19),
     }
 }
 
@@ -8037,21 +8037,21 @@ pub fn motor_on_line_apply(s: MotorOnLineCoefs, x: Line) -> Line {
         e01: x.e01 * s.c0
             + x.e02 * s.c1
             + x.e03 * s.c2
-            + x.e23 * s.c9
-            + x.e31 * s.c10
-            + x.e12 * s.c11,
+            + x.e23 * s.e01_e23
+            + x.e31 * s.e01_e31
+            + x.e12 * s.e01_e12,
         e02: x.e01 * s.c3
             + x.e02 * s.c4
             + x.e03 * s.c5
-            + x.e23 * s.c12
-            + x.e31 * s.c13
-            + x.e12 * s.c14,
+            + x.e23 * s.e02_e23
+            + x.e31 * s.e02_e31
+            + x.e12 * s.e02_e12,
         e03: x.e01 * s.c6
             + x.e02 * s.c7
             + x.e03 * s.c8
-            + x.e23 * s.c15
-            + x.e31 * s.c16
-            + x.e12 * s.c17,
+            + x.e23 * s.e03_e23
+            + x.e31 * s.e03_e31
+            + x.e12 * s.e03_e12,
     }
 }
 
@@ -8071,18 +8071,18 @@ pub fn motor_on_point_setup(v: Motor) -> MotorOnPointCoefs {
     let _t7 = v.s * v.e23;
     let _t8 = v.e31 * v.e12;
     MotorOnPointCoefs {
-        c0: 2.0_f64 * (v.e31 * v.e03 - v.s * v.e01 - v.e12 * v.e02 - v.e23 * v.e0123),
-        c1: 1.0_f64 - 2.0_f64 * (_t0 + _t1),
-        c2: 2.0_f64 * (_t2 + _t3),
-        c3: 2.0_f64 * (_t4 - _t5),
-        c4: 2.0_f64 * (v.e12 * v.e01 - v.s * v.e02 - v.e23 * v.e03 - v.e31 * v.e0123),
-        c5: 2.0_f64 * (_t2 - _t3),
-        c6: 1.0_f64 - 2.0_f64 * (_t6 + _t1),
-        c7: 2.0_f64 * (_t7 + _t8),
-        c8: 2.0_f64 * (v.e23 * v.e02 - v.e31 * v.e01 - v.s * v.e03 - v.e12 * v.e0123),
-        c9: 2.0_f64 * (_t5 + _t4),
-        c10: 2.0_f64 * (_t8 - _t7),
-        c11: 1.0_f64 - 2.0_f64 * (_t6 + _t0),
+        e032_e123: 2.0_f64 * (v.e31 * v.e03 - v.s * v.e01 - v.e12 * v.e02 - v.e23 * v.e0123),
+        e032_e032: 1.0_f64 - 2.0_f64 * (_t0 + _t1),
+        e032_e013: 2.0_f64 * (_t2 + _t3),
+        e032_e021: 2.0_f64 * (_t4 - _t5),
+        e013_e123: 2.0_f64 * (v.e12 * v.e01 - v.s * v.e02 - v.e23 * v.e03 - v.e31 * v.e0123),
+        e013_e032: 2.0_f64 * (_t2 - _t3),
+        e013_e013: 1.0_f64 - 2.0_f64 * (_t6 + _t1),
+        e013_e021: 2.0_f64 * (_t7 + _t8),
+        e021_e123: 2.0_f64 * (v.e23 * v.e02 - v.e31 * v.e01 - v.s * v.e03 - v.e12 * v.e0123),
+        e021_e032: 2.0_f64 * (_t5 + _t4),
+        e021_e013: 2.0_f64 * (_t8 - _t7),
+        e021_e021: 1.0_f64 - 2.0_f64 * (_t6 + _t0),
     }
 }
 
@@ -8094,9 +8094,18 @@ pub fn motor_on_point_setup(v: Motor) -> MotorOnPointCoefs {
 pub fn motor_on_point_apply(s: MotorOnPointCoefs, x: Point) -> Point {
     Point {
         e123: x.e123,
-        e032: x.e123 * s.c0 + x.e032 * s.c1 + x.e013 * s.c2 + x.e021 * s.c3,
-        e013: x.e123 * s.c4 + x.e032 * s.c5 + x.e013 * s.c6 + x.e021 * s.c7,
-        e021: x.e123 * s.c8 + x.e032 * s.c9 + x.e013 * s.c10 + x.e021 * s.c11,
+        e032: x.e123 * s.e032_e123
+            + x.e032 * s.e032_e032
+            + x.e013 * s.e032_e013
+            + x.e021 * s.e032_e021,
+        e013: x.e123 * s.e013_e123
+            + x.e032 * s.e013_e032
+            + x.e013 * s.e013_e013
+            + x.e021 * s.e013_e021,
+        e021: x.e123 * s.e021_e123
+            + x.e032 * s.e021_e032
+            + x.e013 * s.e021_e013
+            + x.e021 * s.e021_e021,
     }
 }
 
@@ -8116,15 +8125,15 @@ pub fn motor_on_direction_setup(v: Motor) -> MotorOnDirectionCoefs {
     let _t7 = 2.0_f64 * (v.s * v.e23);
     let _t8 = 2.0_f64 * (v.e31 * v.e12);
     MotorOnDirectionCoefs {
-        c0: 1.0_f64 - _t0 - _t1,
-        c1: _t2 + _t3,
-        c2: _t4 - _t5,
-        c3: _t2 - _t3,
-        c4: 1.0_f64 - _t6 - _t1,
-        c5: _t7 + _t8,
-        c6: _t5 + _t4,
-        c7: _t8 - _t7,
-        c8: 1.0_f64 - _t6 - _t0,
+        e032_e032: 1.0_f64 - _t0 - _t1,
+        e032_e013: _t2 + _t3,
+        e032_e021: _t4 - _t5,
+        e013_e032: _t2 - _t3,
+        e013_e013: 1.0_f64 - _t6 - _t1,
+        e013_e021: _t7 + _t8,
+        e021_e032: _t5 + _t4,
+        e021_e013: _t8 - _t7,
+        e021_e021: 1.0_f64 - _t6 - _t0,
     }
 }
 
@@ -8135,9 +8144,9 @@ pub fn motor_on_direction_setup(v: Motor) -> MotorOnDirectionCoefs {
 #[must_use]
 pub fn motor_on_direction_apply(s: MotorOnDirectionCoefs, x: Direction) -> Direction {
     Direction {
-        e032: x.e032 * s.c0 + x.e013 * s.c1 + x.e021 * s.c2,
-        e013: x.e032 * s.c3 + x.e013 * s.c4 + x.e021 * s.c5,
-        e021: x.e032 * s.c6 + x.e013 * s.c7 + x.e021 * s.c8,
+        e032: x.e032 * s.e032_e032 + x.e013 * s.e032_e013 + x.e021 * s.e032_e021,
+        e013: x.e032 * s.e013_e032 + x.e013 * s.e013_e013 + x.e021 * s.e013_e021,
+        e021: x.e032 * s.e021_e032 + x.e013 * s.e021_e013 + x.e021 * s.e021_e021,
     }
 }
 

@@ -75,45 +75,56 @@ fn motor_on_direction_coefs_is_an_array_of_its_9_fields() {
         core::mem::size_of::<pga3d::MotorOnDirectionCoefs>(),
         9 * size
     );
-    assert_eq!(core::mem::offset_of!(pga3d::MotorOnDirectionCoefs, c0), 0);
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnDirectionCoefs, c1),
+        core::mem::offset_of!(pga3d::MotorOnDirectionCoefs, e032_e032),
+        0
+    );
+    assert_eq!(
+        core::mem::offset_of!(pga3d::MotorOnDirectionCoefs, e032_e013),
         size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnDirectionCoefs, c2),
+        core::mem::offset_of!(pga3d::MotorOnDirectionCoefs, e032_e021),
         2 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnDirectionCoefs, c3),
+        core::mem::offset_of!(pga3d::MotorOnDirectionCoefs, e013_e032),
         3 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnDirectionCoefs, c4),
+        core::mem::offset_of!(pga3d::MotorOnDirectionCoefs, e013_e013),
         4 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnDirectionCoefs, c5),
+        core::mem::offset_of!(pga3d::MotorOnDirectionCoefs, e013_e021),
         5 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnDirectionCoefs, c6),
+        core::mem::offset_of!(pga3d::MotorOnDirectionCoefs, e021_e032),
         6 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnDirectionCoefs, c7),
+        core::mem::offset_of!(pga3d::MotorOnDirectionCoefs, e021_e013),
         7 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnDirectionCoefs, c8),
+        core::mem::offset_of!(pga3d::MotorOnDirectionCoefs, e021_e021),
         8 * size
     );
     let zero = pga3d::MotorOnDirectionCoefs::default();
-    assert!(
-        [zero.c0, zero.c1, zero.c2, zero.c3, zero.c4, zero.c5, zero.c6, zero.c7, zero.c8]
-            .iter()
-            .all(|v| *v == 0.0)
-    );
+    assert!([
+        zero.e032_e032,
+        zero.e032_e013,
+        zero.e032_e021,
+        zero.e013_e032,
+        zero.e013_e013,
+        zero.e013_e021,
+        zero.e021_e032,
+        zero.e021_e013,
+        zero.e021_e021
+    ]
+    .iter()
+    .all(|v| *v == 0.0));
 }
 
 #[test]
@@ -129,43 +140,62 @@ fn motor_on_line_coefs_is_an_array_of_its_18_fields() {
     assert_eq!(core::mem::offset_of!(pga3d::MotorOnLineCoefs, c6), 6 * size);
     assert_eq!(core::mem::offset_of!(pga3d::MotorOnLineCoefs, c7), 7 * size);
     assert_eq!(core::mem::offset_of!(pga3d::MotorOnLineCoefs, c8), 8 * size);
-    assert_eq!(core::mem::offset_of!(pga3d::MotorOnLineCoefs, c9), 9 * size);
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnLineCoefs, c10),
+        core::mem::offset_of!(pga3d::MotorOnLineCoefs, e01_e23),
+        9 * size
+    );
+    assert_eq!(
+        core::mem::offset_of!(pga3d::MotorOnLineCoefs, e01_e31),
         10 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnLineCoefs, c11),
+        core::mem::offset_of!(pga3d::MotorOnLineCoefs, e01_e12),
         11 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnLineCoefs, c12),
+        core::mem::offset_of!(pga3d::MotorOnLineCoefs, e02_e23),
         12 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnLineCoefs, c13),
+        core::mem::offset_of!(pga3d::MotorOnLineCoefs, e02_e31),
         13 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnLineCoefs, c14),
+        core::mem::offset_of!(pga3d::MotorOnLineCoefs, e02_e12),
         14 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnLineCoefs, c15),
+        core::mem::offset_of!(pga3d::MotorOnLineCoefs, e03_e23),
         15 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnLineCoefs, c16),
+        core::mem::offset_of!(pga3d::MotorOnLineCoefs, e03_e31),
         16 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnLineCoefs, c17),
+        core::mem::offset_of!(pga3d::MotorOnLineCoefs, e03_e12),
         17 * size
     );
     let zero = pga3d::MotorOnLineCoefs::default();
     assert!([
-        zero.c0, zero.c1, zero.c2, zero.c3, zero.c4, zero.c5, zero.c6, zero.c7, zero.c8, zero.c9,
-        zero.c10, zero.c11, zero.c12, zero.c13, zero.c14, zero.c15, zero.c16, zero.c17
+        zero.c0,
+        zero.c1,
+        zero.c2,
+        zero.c3,
+        zero.c4,
+        zero.c5,
+        zero.c6,
+        zero.c7,
+        zero.c8,
+        zero.e01_e23,
+        zero.e01_e31,
+        zero.e01_e12,
+        zero.e02_e23,
+        zero.e02_e31,
+        zero.e02_e12,
+        zero.e03_e23,
+        zero.e03_e31,
+        zero.e03_e12
     ]
     .iter()
     .all(|v| *v == 0.0));
@@ -175,52 +205,52 @@ fn motor_on_line_coefs_is_an_array_of_its_18_fields() {
 fn motor_on_plane_coefs_is_an_array_of_its_12_fields() {
     let size = core::mem::size_of::<f64>();
     assert_eq!(core::mem::size_of::<pga3d::MotorOnPlaneCoefs>(), 12 * size);
-    assert_eq!(core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, c0), 0);
-    assert_eq!(core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, c1), size);
+    assert_eq!(core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, e0_e1), 0);
+    assert_eq!(core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, e0_e2), size);
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, c2),
+        core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, e0_e3),
         2 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, c3),
+        core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, e1_e1),
         3 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, c4),
+        core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, e1_e2),
         4 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, c5),
+        core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, e1_e3),
         5 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, c6),
+        core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, e2_e1),
         6 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, c7),
+        core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, e2_e2),
         7 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, c8),
+        core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, e2_e3),
         8 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, c9),
+        core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, e3_e1),
         9 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, c10),
+        core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, e3_e2),
         10 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, c11),
+        core::mem::offset_of!(pga3d::MotorOnPlaneCoefs, e3_e3),
         11 * size
     );
     let zero = pga3d::MotorOnPlaneCoefs::default();
     assert!([
-        zero.c0, zero.c1, zero.c2, zero.c3, zero.c4, zero.c5, zero.c6, zero.c7, zero.c8, zero.c9,
-        zero.c10, zero.c11
+        zero.e0_e1, zero.e0_e2, zero.e0_e3, zero.e1_e1, zero.e1_e2, zero.e1_e3, zero.e2_e1,
+        zero.e2_e2, zero.e2_e3, zero.e3_e1, zero.e3_e2, zero.e3_e3
     ]
     .iter()
     .all(|v| *v == 0.0));
@@ -230,52 +260,68 @@ fn motor_on_plane_coefs_is_an_array_of_its_12_fields() {
 fn motor_on_point_coefs_is_an_array_of_its_12_fields() {
     let size = core::mem::size_of::<f64>();
     assert_eq!(core::mem::size_of::<pga3d::MotorOnPointCoefs>(), 12 * size);
-    assert_eq!(core::mem::offset_of!(pga3d::MotorOnPointCoefs, c0), 0);
-    assert_eq!(core::mem::offset_of!(pga3d::MotorOnPointCoefs, c1), size);
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnPointCoefs, c2),
+        core::mem::offset_of!(pga3d::MotorOnPointCoefs, e032_e123),
+        0
+    );
+    assert_eq!(
+        core::mem::offset_of!(pga3d::MotorOnPointCoefs, e032_e032),
+        size
+    );
+    assert_eq!(
+        core::mem::offset_of!(pga3d::MotorOnPointCoefs, e032_e013),
         2 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnPointCoefs, c3),
+        core::mem::offset_of!(pga3d::MotorOnPointCoefs, e032_e021),
         3 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnPointCoefs, c4),
+        core::mem::offset_of!(pga3d::MotorOnPointCoefs, e013_e123),
         4 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnPointCoefs, c5),
+        core::mem::offset_of!(pga3d::MotorOnPointCoefs, e013_e032),
         5 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnPointCoefs, c6),
+        core::mem::offset_of!(pga3d::MotorOnPointCoefs, e013_e013),
         6 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnPointCoefs, c7),
+        core::mem::offset_of!(pga3d::MotorOnPointCoefs, e013_e021),
         7 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnPointCoefs, c8),
+        core::mem::offset_of!(pga3d::MotorOnPointCoefs, e021_e123),
         8 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnPointCoefs, c9),
+        core::mem::offset_of!(pga3d::MotorOnPointCoefs, e021_e032),
         9 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnPointCoefs, c10),
+        core::mem::offset_of!(pga3d::MotorOnPointCoefs, e021_e013),
         10 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnPointCoefs, c11),
+        core::mem::offset_of!(pga3d::MotorOnPointCoefs, e021_e021),
         11 * size
     );
     let zero = pga3d::MotorOnPointCoefs::default();
     assert!([
-        zero.c0, zero.c1, zero.c2, zero.c3, zero.c4, zero.c5, zero.c6, zero.c7, zero.c8, zero.c9,
-        zero.c10, zero.c11
+        zero.e032_e123,
+        zero.e032_e032,
+        zero.e032_e013,
+        zero.e032_e021,
+        zero.e013_e123,
+        zero.e013_e032,
+        zero.e013_e013,
+        zero.e013_e021,
+        zero.e021_e123,
+        zero.e021_e032,
+        zero.e021_e013,
+        zero.e021_e021
     ]
     .iter()
     .all(|v| *v == 0.0));
@@ -288,55 +334,68 @@ fn motor_on_unit_point_coefs_is_an_array_of_its_12_fields() {
         core::mem::size_of::<pga3d::MotorOnUnitPointCoefs>(),
         12 * size
     );
-    assert_eq!(core::mem::offset_of!(pga3d::MotorOnUnitPointCoefs, c0), 0);
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnUnitPointCoefs, c1),
+        core::mem::offset_of!(pga3d::MotorOnUnitPointCoefs, e032_e032),
+        0
+    );
+    assert_eq!(
+        core::mem::offset_of!(pga3d::MotorOnUnitPointCoefs, e032_e013),
         size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnUnitPointCoefs, c2),
+        core::mem::offset_of!(pga3d::MotorOnUnitPointCoefs, e032_e021),
         2 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnUnitPointCoefs, c3),
+        core::mem::offset_of!(pga3d::MotorOnUnitPointCoefs, e032_1),
         3 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnUnitPointCoefs, c4),
+        core::mem::offset_of!(pga3d::MotorOnUnitPointCoefs, e013_e032),
         4 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnUnitPointCoefs, c5),
+        core::mem::offset_of!(pga3d::MotorOnUnitPointCoefs, e013_e013),
         5 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnUnitPointCoefs, c6),
+        core::mem::offset_of!(pga3d::MotorOnUnitPointCoefs, e013_e021),
         6 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnUnitPointCoefs, c7),
+        core::mem::offset_of!(pga3d::MotorOnUnitPointCoefs, e013_1),
         7 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnUnitPointCoefs, c8),
+        core::mem::offset_of!(pga3d::MotorOnUnitPointCoefs, e021_e032),
         8 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnUnitPointCoefs, c9),
+        core::mem::offset_of!(pga3d::MotorOnUnitPointCoefs, e021_e013),
         9 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnUnitPointCoefs, c10),
+        core::mem::offset_of!(pga3d::MotorOnUnitPointCoefs, e021_e021),
         10 * size
     );
     assert_eq!(
-        core::mem::offset_of!(pga3d::MotorOnUnitPointCoefs, c11),
+        core::mem::offset_of!(pga3d::MotorOnUnitPointCoefs, e021_1),
         11 * size
     );
     let zero = pga3d::MotorOnUnitPointCoefs::default();
     assert!([
-        zero.c0, zero.c1, zero.c2, zero.c3, zero.c4, zero.c5, zero.c6, zero.c7, zero.c8, zero.c9,
-        zero.c10, zero.c11
+        zero.e032_e032,
+        zero.e032_e013,
+        zero.e032_e021,
+        zero.e032_1,
+        zero.e013_e032,
+        zero.e013_e013,
+        zero.e013_e021,
+        zero.e013_1,
+        zero.e021_e032,
+        zero.e021_e013,
+        zero.e021_e021,
+        zero.e021_1
     ]
     .iter()
     .all(|v| *v == 0.0));

@@ -53,20 +53,20 @@ struct pga3d_motor {
 };
 #define pga3d_even pga3d_motor
 
-// motor_on_direction_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8
+// motor_on_direction_coefs: e032_e032, e032_e013, e032_e021, e013_e032, e013_e013, e013_e021, e021_e032, e021_e013, e021_e021
 struct pga3d_motor_on_direction_coefs {
-    float c0;
-    float c1;
-    float c2;
-    float c3;
-    float c4;
-    float c5;
-    float c6;
-    float c7;
-    float c8;
+    float e032_e032;
+    float e032_e013;
+    float e032_e021;
+    float e013_e032;
+    float e013_e013;
+    float e013_e021;
+    float e021_e032;
+    float e021_e013;
+    float e021_e021;
 };
 
-// motor_on_line_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11, c12, c13, c14, c15, c16, c17
+// motor_on_line_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, e01_e23, e01_e31, e01_e12, e02_e23, e02_e31, e02_e12, e03_e23, e03_e31, e03_e12
 struct pga3d_motor_on_line_coefs {
     float c0;
     float c1;
@@ -77,63 +77,63 @@ struct pga3d_motor_on_line_coefs {
     float c6;
     float c7;
     float c8;
-    float c9;
-    float c10;
-    float c11;
-    float c12;
-    float c13;
-    float c14;
-    float c15;
-    float c16;
-    float c17;
+    float e01_e23;
+    float e01_e31;
+    float e01_e12;
+    float e02_e23;
+    float e02_e31;
+    float e02_e12;
+    float e03_e23;
+    float e03_e31;
+    float e03_e12;
 };
 
-// motor_on_plane_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11
+// motor_on_plane_coefs: e0_e1, e0_e2, e0_e3, e1_e1, e1_e2, e1_e3, e2_e1, e2_e2, e2_e3, e3_e1, e3_e2, e3_e3
 struct pga3d_motor_on_plane_coefs {
-    float c0;
-    float c1;
-    float c2;
-    float c3;
-    float c4;
-    float c5;
-    float c6;
-    float c7;
-    float c8;
-    float c9;
-    float c10;
-    float c11;
+    float e0_e1;
+    float e0_e2;
+    float e0_e3;
+    float e1_e1;
+    float e1_e2;
+    float e1_e3;
+    float e2_e1;
+    float e2_e2;
+    float e2_e3;
+    float e3_e1;
+    float e3_e2;
+    float e3_e3;
 };
 
-// motor_on_point_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11
+// motor_on_point_coefs: e032_e123, e032_e032, e032_e013, e032_e021, e013_e123, e013_e032, e013_e013, e013_e021, e021_e123, e021_e032, e021_e013, e021_e021
 struct pga3d_motor_on_point_coefs {
-    float c0;
-    float c1;
-    float c2;
-    float c3;
-    float c4;
-    float c5;
-    float c6;
-    float c7;
-    float c8;
-    float c9;
-    float c10;
-    float c11;
+    float e032_e123;
+    float e032_e032;
+    float e032_e013;
+    float e032_e021;
+    float e013_e123;
+    float e013_e032;
+    float e013_e013;
+    float e013_e021;
+    float e021_e123;
+    float e021_e032;
+    float e021_e013;
+    float e021_e021;
 };
 
-// motor_on_unit_point_coefs: c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11
+// motor_on_unit_point_coefs: e032_e032, e032_e013, e032_e021, e032_1, e013_e032, e013_e013, e013_e021, e013_1, e021_e032, e021_e013, e021_e021, e021_1
 struct pga3d_motor_on_unit_point_coefs {
-    float c0;
-    float c1;
-    float c2;
-    float c3;
-    float c4;
-    float c5;
-    float c6;
-    float c7;
-    float c8;
-    float c9;
-    float c10;
-    float c11;
+    float e032_e032;
+    float e032_e013;
+    float e032_e021;
+    float e032_1;
+    float e013_e032;
+    float e013_e013;
+    float e013_e021;
+    float e013_1;
+    float e021_e032;
+    float e021_e013;
+    float e021_e021;
+    float e021_1;
 };
 
 // multivector: e0, e1, e2, e3, 1, e23, e31, e12, e01, e02, e03, e0123, e123, e032, e013, e021
@@ -3005,7 +3005,7 @@ pga3d_motor_on_unit_point_coefs pga3d_motor_on_unit_point_setup(pga3d_motor M)
     float _t6 = M.e23 * M.e23;
     float _t7 = M.s * M.e23;
     float _t8 = M.e31 * M.e12;
-    return pga3d_motor_on_unit_point_coefs(2.0 * (M.e31 * M.e03 - M.s * M.e01 - M.e12 * M.e02 - M.e23 * M.e0123), 1.0 - 2.0 * (_t0 + _t1), 2.0 * (_t2 + _t3), 2.0 * (_t4 - _t5), 2.0 * (M.e12 * M.e01 - M.s * M.e02 - M.e23 * M.e03 - M.e31 * M.e0123), 2.0 * (_t2 - _t3), 1.0 - 2.0 * (_t6 + _t1), 2.0 * (_t7 + _t8), 2.0 * (M.e23 * M.e02 - M.e31 * M.e01 - M.s * M.e03 - M.e12 * M.e0123), 2.0 * (_t5 + _t4), 2.0 * (_t8 - _t7), 1.0 - 2.0 * (_t6 + _t0));
+    return pga3d_motor_on_unit_point_coefs(1.0 - 2.0 * (_t0 + _t1), 2.0 * (_t2 + _t3), 2.0 * (_t4 - _t5), 2.0 * (M.e31 * M.e03 - M.s * M.e01 - M.e12 * M.e02 - M.e23 * M.e0123), 2.0 * (_t2 - _t3), 1.0 - 2.0 * (_t6 + _t1), 2.0 * (_t7 + _t8), 2.0 * (M.e12 * M.e01 - M.s * M.e02 - M.e23 * M.e03 - M.e31 * M.e0123), 2.0 * (_t5 + _t4), 2.0 * (_t8 - _t7), 1.0 - 2.0 * (_t6 + _t0), 2.0 * (M.e23 * M.e02 - M.e31 * M.e01 - M.s * M.e03 - M.e12 * M.e0123));
 }
 
 // motor_on_unit_point_apply = per-element part of M >> P  [assuming M:normalized, P:unit]
@@ -3013,7 +3013,7 @@ pga3d_motor_on_unit_point_coefs pga3d_motor_on_unit_point_setup(pga3d_motor M)
 // ops: 9 mul, 9 add
 pga3d_point pga3d_motor_on_unit_point_apply(pga3d_motor_on_unit_point_coefs S, pga3d_point P)
 {
-    return pga3d_point(1.0, S.c0 + P.e032 * S.c1 + P.e013 * S.c2 + P.e021 * S.c3, S.c4 + P.e032 * S.c5 + P.e013 * S.c6 + P.e021 * S.c7, S.c8 + P.e032 * S.c9 + P.e013 * S.c10 + P.e021 * S.c11);
+    return pga3d_point(1.0, P.e032 * S.e032_e032 + P.e013 * S.e032_e013 + P.e021 * S.e032_e021 + S.e032_1, P.e032 * S.e013_e032 + P.e013 * S.e013_e013 + P.e021 * S.e013_e021 + S.e013_1, P.e032 * S.e021_e032 + P.e013 * S.e021_e013 + P.e021 * S.e021_e021 + S.e021_1);
 }
 
 // motor_on_plane_setup = setup of V >> X  [assuming V:normalized]
@@ -3038,7 +3038,7 @@ pga3d_motor_on_plane_coefs pga3d_motor_on_plane_setup(pga3d_motor V)
 // ops: 12 mul, 9 add
 pga3d_plane pga3d_motor_on_plane_apply(pga3d_motor_on_plane_coefs S, pga3d_plane X)
 {
-    return pga3d_plane(X.e0 + X.e1 * S.c0 + X.e2 * S.c1 + X.e3 * S.c2, X.e1 * S.c3 + X.e2 * S.c4 + X.e3 * S.c5, X.e1 * S.c6 + X.e2 * S.c7 + X.e3 * S.c8, X.e1 * S.c9 + X.e2 * S.c10 + X.e3 * S.c11);
+    return pga3d_plane(X.e0 + X.e1 * S.e0_e1 + X.e2 * S.e0_e2 + X.e3 * S.e0_e3, X.e1 * S.e1_e1 + X.e2 * S.e1_e2 + X.e3 * S.e1_e3, X.e1 * S.e2_e1 + X.e2 * S.e2_e2 + X.e3 * S.e2_e3, X.e1 * S.e3_e1 + X.e2 * S.e3_e2 + X.e3 * S.e3_e3);
 }
 
 // motor_on_line_setup = setup of V >> X  [assuming V:normalized]
@@ -3078,7 +3078,7 @@ pga3d_motor_on_line_coefs pga3d_motor_on_line_setup(pga3d_motor V)
 // ops: 27 mul, 21 add
 pga3d_line pga3d_motor_on_line_apply(pga3d_motor_on_line_coefs S, pga3d_line X)
 {
-    return pga3d_line(X.e23 * S.c0 + X.e31 * S.c1 + X.e12 * S.c2, X.e23 * S.c3 + X.e31 * S.c4 + X.e12 * S.c5, X.e23 * S.c6 + X.e31 * S.c7 + X.e12 * S.c8, X.e01 * S.c0 + X.e02 * S.c1 + X.e03 * S.c2 + X.e23 * S.c9 + X.e31 * S.c10 + X.e12 * S.c11, X.e01 * S.c3 + X.e02 * S.c4 + X.e03 * S.c5 + X.e23 * S.c12 + X.e31 * S.c13 + X.e12 * S.c14, X.e01 * S.c6 + X.e02 * S.c7 + X.e03 * S.c8 + X.e23 * S.c15 + X.e31 * S.c16 + X.e12 * S.c17);
+    return pga3d_line(X.e23 * S.c0 + X.e31 * S.c1 + X.e12 * S.c2, X.e23 * S.c3 + X.e31 * S.c4 + X.e12 * S.c5, X.e23 * S.c6 + X.e31 * S.c7 + X.e12 * S.c8, X.e01 * S.c0 + X.e02 * S.c1 + X.e03 * S.c2 + X.e23 * S.e01_e23 + X.e31 * S.e01_e31 + X.e12 * S.e01_e12, X.e01 * S.c3 + X.e02 * S.c4 + X.e03 * S.c5 + X.e23 * S.e02_e23 + X.e31 * S.e02_e31 + X.e12 * S.e02_e12, X.e01 * S.c6 + X.e02 * S.c7 + X.e03 * S.c8 + X.e23 * S.e03_e23 + X.e31 * S.e03_e31 + X.e12 * S.e03_e12);
 }
 
 // motor_on_point_setup = setup of V >> X  [assuming V:normalized]
@@ -3103,7 +3103,7 @@ pga3d_motor_on_point_coefs pga3d_motor_on_point_setup(pga3d_motor V)
 // ops: 12 mul, 9 add
 pga3d_point pga3d_motor_on_point_apply(pga3d_motor_on_point_coefs S, pga3d_point X)
 {
-    return pga3d_point(X.e123, X.e123 * S.c0 + X.e032 * S.c1 + X.e013 * S.c2 + X.e021 * S.c3, X.e123 * S.c4 + X.e032 * S.c5 + X.e013 * S.c6 + X.e021 * S.c7, X.e123 * S.c8 + X.e032 * S.c9 + X.e013 * S.c10 + X.e021 * S.c11);
+    return pga3d_point(X.e123, X.e123 * S.e032_e123 + X.e032 * S.e032_e032 + X.e013 * S.e032_e013 + X.e021 * S.e032_e021, X.e123 * S.e013_e123 + X.e032 * S.e013_e032 + X.e013 * S.e013_e013 + X.e021 * S.e013_e021, X.e123 * S.e021_e123 + X.e032 * S.e021_e032 + X.e013 * S.e021_e013 + X.e021 * S.e021_e021);
 }
 
 // motor_on_direction_setup = setup of V >> X  [assuming V:normalized]
@@ -3128,7 +3128,7 @@ pga3d_motor_on_direction_coefs pga3d_motor_on_direction_setup(pga3d_motor V)
 // ops: 9 mul, 6 add
 pga3d_direction pga3d_motor_on_direction_apply(pga3d_motor_on_direction_coefs S, pga3d_direction X)
 {
-    return pga3d_direction(X.e032 * S.c0 + X.e013 * S.c1 + X.e021 * S.c2, X.e032 * S.c3 + X.e013 * S.c4 + X.e021 * S.c5, X.e032 * S.c6 + X.e013 * S.c7 + X.e021 * S.c8);
+    return pga3d_direction(X.e032 * S.e032_e032 + X.e013 * S.e032_e013 + X.e021 * S.e032_e021, X.e032 * S.e013_e032 + X.e013 * S.e013_e013 + X.e021 * S.e013_e021, X.e032 * S.e021_e032 + X.e013 * S.e021_e013 + X.e021 * S.e021_e021);
 }
 
 layout(local_size_x = 64) in;

@@ -160,7 +160,7 @@ def python_form(split) -> dict | None:
     ctx = split.apply_ctx
     einp = ctx.inputs[ename]
     cols = {i: einp.blades.index(v.blade) for i, v in enumerate(ctx.vars) if v.input == ename}
-    fields = {i: int(v.blade[1:]) for i, v in enumerate(ctx.vars) if v.input == "S"}
+    fields = {i: v.blade for i, v in enumerate(ctx.vars) if v.input == "S"}
     _, stored, consts = _streams(k)
     A = [[[] for _ in einp.blades] for _ in stored]
     t: list[list[str]] = [[] for _ in stored]
@@ -171,7 +171,7 @@ def python_form(split) -> dict | None:
             fs = [i for i in ex if i in fields]
             if len(es) > 1 or len(fs) > 1 or any(e != 1 for e in ex.values()):
                 return None
-            term = f"S[{fields[fs[0]]}]" if fs else ""
+            term = f"S.{fields[fs[0]]}" if fs else ""
             if c != 1 or not term:
                 term = f"{_coef(c)} * {term}" if term else _coef(c)
             (A[j][cols[es[0]]] if es else t[j]).append(term)

@@ -8,9 +8,12 @@ normalization ideal and optimized with CSE like any program — and ``apply`` ev
 polynomials in the element's coefficients per element.  For a normalized motor on unit
 points this is the 3×4 affine map: 9 mul + 9 add per point.
 
-The setup's coefficients are the fields c0, c1, ... of a struct ``<kernel>_coefs`` (made by ``<kernel>_setup``); equal
-coefficients share one field, and coefficients that are constants (0, ±1, ...) are folded
-into ``apply``.
+The setup's coefficients are the fields of a struct ``<kernel>_coefs`` (made by
+``<kernel>_setup``); equal coefficients share one field, and coefficients that are constants
+(0, ±1, ...) are folded into ``apply``.  A field that multiplies exactly one element
+coefficient (or the constant 1) in exactly one output is named ``<output>_<input field>``
+(``e032_e013``, ``e032_1``: for a motor on a point the 3×4 map by rows, see
+:func:`field_names`); any other field is ``c<k>``.
 """
 
 from __future__ import annotations
@@ -38,7 +41,7 @@ class BatchKernel:
     kernel: Kernel                 # the single-call form
     element: list[str]             # per-element input names
     setup_inputs: list[str]        # per-versor input names
-    fields: list[str]              # setup struct fields c0, c1, ...
+    fields: list[str]              # setup struct fields (see field_names)
     setup: prog_mod.Program        # outputs: the fields
     apply: prog_mod.Program        # inputs: the setup struct "S" and the element inputs
     setup_ctx: Context
@@ -72,6 +75,35 @@ def _depends(ctx: Context, i: int, element_vars: set[int], memo: dict[int, bool]
         memo[i] = any(_depends(ctx, j, element_vars, memo)
                       for a in var.args for j in P.variables(a))
     return memo[i]
+
+
+def field_names(apply_terms: dict[str, list[tuple[int, object]]], n: int,
+                blade_of: dict[int, str]) -> list[str]:
+    """The setup fields' names: ``<output>_<input field>`` (``<output>_1`` for the constant
+    monomial) where field k occurs in exactly one term of one output and that term's monomial
+    is one element coefficient or 1; ``c<k>`` otherwise or where that name repeats."""
+    from pgagen.emit.abi import field_name      # the emitted struct field of a blade
+    uses: dict[int, list[tuple[str, int]]] = {}
+    for out, terms in apply_terms.items():
+        for em, what in terms:
+            if what[0] == "field":
+                uses.setdefault(what[1], []).append((out, em))
+    names = [f"c{k}" for k in range(n)]
+    for k, found in uses.items():
+        if len(found) != 1:
+            continue
+        out, em = found[0]
+        if em == 0:
+            names[k] = f"{field_name(out)}_1".lower()
+            continue
+        factors = [(i, (em >> (P.BITS * i)) & P.MASK) for i in blade_of]
+        factors = [(i, e) for i, e in factors if e]
+        if len(factors) == 1 and factors[0][1] == 1:
+            names[k] = f"{field_name(out)}_{field_name(blade_of[factors[0][0]])}".lower()
+    counts: dict[str, int] = {}
+    for nm in names:
+        counts[nm] = counts.get(nm, 0) + 1
+    return [nm if counts[nm] == 1 else f"c{k}" for k, nm in enumerate(names)]
 
 
 def compile_batch(spec: KernelSpec, element: list[str] | None = None,
@@ -112,7 +144,7 @@ def compile_batch(spec: KernelSpec, element: list[str] | None = None,
         for m, c in p.items():
             groups.setdefault(m & emask, {})[m & ~emask] = c
         terms = []
-        for em, cp in sorted(groups.items()):
+        for em, cp in sorted(groups.items(), key=lambda g: (g[0] == 0, g[0])):
             red = ctx.reduce(cp)
             if prog_mod.poly_key(red, True) < prog_mod.poly_key(cp, True):
                 cp = red
@@ -132,7 +164,8 @@ def compile_batch(spec: KernelSpec, element: list[str] | None = None,
                 field_polys.append(cp)
                 terms.append((em, ("field", coefs[key], 1)))
         apply_terms[b.name] = terms
-    fields = [f"c{k}" for k in range(len(field_polys))]
+    fields = field_names(apply_terms, len(field_polys),
+                         {i: ctx.vars[i].blade for i in element_vars})
     setup = min((prog_mod.build_named(ctx, dict(zip(fields, field_polys)), horner=h)
                  for h in (False, True, "canonical")), key=lambda pr: MODEL.key(pr.ops()))
     # the apply program: its own context with the element coefficients and the setup fields
