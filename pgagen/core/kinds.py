@@ -194,3 +194,8 @@ def smallest_kind(alg: Algebra, masks: set[int], prefer: list[str] | None = None
             if best is None or cand < best:
                 best = cand
     return best[2] if best else None
+
+
+def field_name(blade: str) -> str:
+    """The struct field of a blade: 's' for the scalar blade '1', else the blade name."""
+    return "s" if blade == "1" else blade

@@ -16,18 +16,13 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from pgagen.core.algebra import Algebra
-from pgagen.core.kinds import BASE_KINDS, kind_blades, kind_names
+from pgagen.core.kinds import BASE_KINDS, field_name, kind_blades, kind_names
 from pgagen.frontend.names import GENERATOR, RUST
 
 #: the kind that names a type, first match wins
 TYPE_NAMES = ["point", "direction", "line", "plane", "motor", "rotor", "translator",
               "flector", "multivector", "pseudoscalar", "bivector", "vector", "hyperplane",
               "even", "odd"]
-
-
-def field_name(blade: str) -> str:
-    """The struct field of a blade: 's' for the scalar blade '1', else the blade name."""
-    return "s" if blade == "1" else blade
 
 
 def camel(name: str) -> str:

@@ -21,6 +21,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from pgagen.core import poly as P
+from pgagen.core.kinds import field_name
 from pgagen.optimize import program as prog_mod
 from pgagen.derive.evaluate import derive
 from pgagen.optimize.cost import MODEL
@@ -82,7 +83,6 @@ def field_names(apply_terms: dict[str, list[tuple[int, object]]], n: int,
     """The setup fields' names: ``<output>_<input field>`` (``<output>_1`` for the constant
     monomial) where field k occurs in exactly one term of one output and that term's monomial
     is one element coefficient or 1; ``c<k>`` otherwise or where that name repeats."""
-    from pgagen.emit.abi import field_name      # the emitted struct field of a blade
     uses: dict[int, list[tuple[str, int]]] = {}
     for out, terms in apply_terms.items():
         for em, what in terms:
