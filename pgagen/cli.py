@@ -16,14 +16,10 @@ import sys
 import time
 
 from pgagen import budget
-from pgagen.core import ops
 from pgagen.core.profiles import DEFAULT_PROFILE, PROFILES
-
-PRODUCTS = ops.table_products()
-#: kept here so that --help does not import the conventions module
-_CONVENTION_CHECKS = ("double_dual", "join_balanced", "join_swap", "points_swap",
-                      "point_formula", "common_factor", "pseudoscalar", "reflection",
-                      "rotation", "engine_reference")
+from pgagen.requests import (PRODUCTS, compile_request, count_table, derive_lines,
+                             error_message, gen_files, kernel_spec, library_prefix,
+                             product_table)
 
 
 class UsageError(Exception):
@@ -107,6 +103,19 @@ def _serve_options(p: argparse.ArgumentParser) -> None:
                    choices=("critical", "error", "warning", "info", "debug"))
 
 
+class _ChecksHelp(argparse.HelpFormatter):
+    """``pgagen conventions --help``: the check names from :data:`pgagen.conventions.CHECKS`,
+    imported only when the help is shown (``pgagen --help`` starts without sympy)."""
+
+    def _get_help_string(self, action):
+        text = super()._get_help_string(action)
+        if action.dest == "checks":
+            from pgagen.conventions import CHECKS
+
+            text = text.replace("%(checks)s", ", ".join(CHECKS))
+        return text
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of every subcommand (DESIGN.md §8)."""
     ap = _Parser(prog="pgagen", description="Derive, simplify, emit and verify PGA kernels.")
@@ -136,13 +145,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--quiet", action="store_true")
     _budget_options(p)
     _force_option(p)
-    p = sub.add_parser("conventions",
+    p = sub.add_parser("conventions", formatter_class=_ChecksHelp,
                        help="sign-convention identities across dimensions and profiles")
     p.add_argument("--dims", default="1-6", help="dimensions, e.g. 1-8 or 2,3 (default 1-6)")
     p.add_argument("--profile", dest="profiles", action="append", choices=sorted(PROFILES),
                    help="profile to check (repeat; default: all)")
     p.add_argument("--check", dest="checks", action="append", default=None,
-                   help="run only this check (repeat): " + ", ".join(_CONVENTION_CHECKS))
+                   help="run only this check (repeat): %(checks)s")
     p.add_argument("--compare", nargs=2, metavar=("P1", "P2"), default=None,
                    help="sign tables and coefficient maps of P2 relative to P1")
     p.add_argument("--format", default="text", choices=("text", "json"))
@@ -199,59 +208,7 @@ def main(argv: list[str] | None = None) -> int:
                       "PGAGEN_DEBUG=1 for the traceback")
 
 
-_ARITH = {OverflowError: "number out of range", ZeroDivisionError: "division by zero",
-          RecursionError: "expression nested too deeply", MemoryError: "out of memory"}
-
-
-def error_message(err: BaseException) -> str:
-    """The one-line message of an error (an ExprError names its column)."""
-    from pgagen.frontend.expr import ExprError
-
-    if isinstance(err, ExprError) and err.pos:
-        return f"{err.message} (at column {err.pos})"
-    msg = str(err).splitlines()[0] if str(err) else type(err).__name__
-    for kind, what in _ARITH.items():
-        if isinstance(err, kind):
-            return f"{what}: {msg}"
-    return msg
-
-
 # -- table -------------------------------------------------------------------------------------
-
-def _cell(alg, mv) -> str:
-    if not mv.terms:
-        return "0"
-    (mask, p), = mv.terms.items()
-    from pgagen.core import poly as P
-
-    c = P.const_value(p) * alg.by_mask[mask].sign
-    name = alg.by_mask[mask].name
-    if name == "1":
-        return str(c)
-    return ("-" if c < 0 else "") + (f"{abs(c)}" if abs(c) != 1 else "") + name
-
-
-def product_table(dim: int, product: str, profile: str = DEFAULT_PROFILE) -> dict:
-    """{"basis", "product", "rows"} with cells written as in seed Figure 1."""
-    from pgagen.symbolic import multivector as S
-    from pgagen.core import poly as P
-    from pgagen.core.profiles import algebra
-
-    budget.check_dim(dim)               # before the algebra is built
-    alg = algebra(dim, profile)
-    ctx = S.Context(alg)
-    basis = alg.grade_order
-
-    def blade_mv(b):
-        return S.MV(ctx, {b.mask: P.const(b.sign)})
-
-    if product == "hodge":
-        rows = [[_cell(alg, S.hodge(blade_mv(b)))] for b in basis]
-    else:
-        op = getattr(S, ops.BY_NAME[product].symbolic)
-        rows = [[_cell(alg, op(blade_mv(a), blade_mv(b))) for b in basis] for a in basis]
-    return {"basis": [b.name for b in basis], "product": product, "rows": rows}
-
 
 def cmd_table(args) -> int:
     """``pgagen table``: a product or Hodge table of the basis blades."""
@@ -275,79 +232,8 @@ def cmd_table(args) -> int:
 
 # -- derive / count / gen ------------------------------------------------------------------
 
-def kernel_spec(expr: str, dim: int, inputs: list[str], assume: list[str],
-                profile: str = DEFAULT_PROFILE, name: str = "kernel"):
-    """The KernelSpec of ``EXPR --dim D --in ... --assume ... --profile P``, checked
-    cheaply first (dimension, names, kinds, syntax: :func:`pgagen.frontend.spec.kernel_spec`)."""
-    from pgagen.frontend.spec import kernel_spec as checked
-
-    return checked(name, expr, dim, inputs, assume, profile)
-
-
 def _spec(args, name: str = "kernel"):
     return kernel_spec(args.expr, args.dim, args.inputs, args.assume, args.profile, name)
-
-
-def compile_request(spec, batch: list[str] | None = None):
-    """(kernel, batches): the compiled kernel and, with ``batch`` (per-element input names,
-    [] for the default), its setup/apply split as the one-element list ``render_library``
-    takes."""
-    from pgagen.optimize.kernel import compile_kernel
-
-    if batch is None:
-        return compile_kernel(spec), []
-    from pgagen.optimize.batch import compile_batch
-
-    bk = compile_batch(spec, batch or None)
-    return bk.kernel, [bk]
-
-
-def count_table(kernel, batches=()) -> dict:
-    """What ``pgagen count --format json`` prints (with a batch split: setup, per_element)."""
-    if batches:
-        from pgagen.optimize.batch import batch_counts
-
-        return batch_counts(batches[0])
-    return {"naive": kernel.naive_ops, "optimized": kernel.ops}
-
-
-def derive_lines(k) -> list[str]:
-    """What ``pgagen derive`` prints: a header, then the program one assignment a line."""
-    from pgagen.emit.printers import PythonPrinter
-
-    ctx = k.program.ctx                 # the program's variables (with extracted kernels)
-    spec = k.spec
-
-    def ref(i):
-        v = ctx.vars[i]
-        return f"{v.input}.{v.blade}" if v.input else f"d{i}"
-
-    class Plain(PythonPrinter):
-        def call(self, name, a):
-            return f"{name}({', '.join(a)})"
-
-        def literal(self, q):
-            return str(q) if q.denominator == 1 else f"({q})"
-
-    pr = Plain("double", ref, lambda t: f"t{t}")
-    return [f"# {spec.expr} in R({spec.dim},0,1) [{spec.profile}]; "
-            f"output {k.out_kind or 'custom'}: {', '.join(b.name for b in k.out_blades)}"
-            ] + pr.outline(k.program.body)
-
-
-def gen_files(kernel, batches, langs: list[str], scalar: str = "double",
-              prefix: str | None = None) -> dict[str, str]:
-    """File name -> text, exactly what ``pgagen gen`` writes (names checked first)."""
-    from pgagen.build import library_text
-
-    return library_text([kernel], batches, _prefix(prefix, kernel.spec.dim), langs, scalar,
-                        "gen")
-
-
-def _prefix(prefix: str | None, dim: int) -> str:
-    from pgagen.frontend import names
-
-    return names.check_prefix(prefix or f"pga{dim}d", "--prefix")
 
 
 def cmd_derive(args) -> int:
@@ -381,7 +267,7 @@ def cmd_gen(args) -> int:
     for lang in langs:
         if lang not in LANGS:
             raise UsageError(f"unknown language '{lang}' (known: {', '.join(LANGS)})")
-    _prefix(args.prefix, args.dim)
+    library_prefix(args.prefix, args.dim)
     out = check_out_dir(args.out)
     k, batches = compile_request(_spec(args, args.name), _batch_names(args))
     files = gen_files(k, batches, langs, args.scalar, args.prefix)

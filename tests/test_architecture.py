@@ -13,26 +13,23 @@ PKG = Path(__file__).resolve().parents[1] / "pgagen"
 
 #: the stages, lowest first; a module may import its own stage and the ones before it
 #: ("budget": SAFETY's pgagen/budget.py, the derivation's time and size limits; it belongs
-#: in core/ once it lands)
+#: in core/ once it lands; "requests": the engine calls behind each command, shared by cli
+#: and serve)
 STAGES = ["core", "budget", "frontend", "symbolic", "simplify", "derive", "optimize", "emit",
-          "reference", "verify", "conventions", "build", "serve", "bench", "cli", "__main__"]
+          "reference", "verify", "conventions", "build", "requests", "serve", "bench", "cli",
+          "__main__"]
 #: the independent checkers import only these stages (no product or derivation code)
 INDEPENDENT = {"reference": {"core", "frontend", "reference"},
                "verify": {"core", "frontend", "reference", "verify"}}
 #: the command layer imports the stages lazily, in functions, so that ``pgagen --help`` and
 #: light commands start without sympy (start-up speed)
-LAZY_OK = {"cli", "bench", "build", "serve", "__main__"}
+LAZY_OK = {"cli", "bench", "build", "requests", "serve", "__main__"}
 #: not yet in line, each with the engineer whose change removes it (issue 12)
-PENDING_IMPORTS = {
-    # SERVE / SAFETY: the service calls the engine through build.py, not the CLI
-    ("serve.app", "cli"), ("serve.jobs", "cli"),
-}
+PENDING_IMPORTS: set[tuple[str, str]] = set()
 PENDING_LOCAL = {
     "emit.batch_forms",  # PERF: imports emit.library inside functions
 }
-PENDING_PRIVATE = {
-    ("serve.app", "_CONVENTION_CHECKS"),  # SERVE / SAFETY: the check names from conventions
-}
+PENDING_PRIVATE: set[tuple[str, str]] = set()
 #: modules whose owners add their docstrings with their own rework (issue 12)
 PENDING_DOCS = {
     "bench",                                            # PERF

@@ -241,7 +241,7 @@ def test_unknown_profile_is_a_usage_error(capsys):
 
 
 def test_table_in_a_profile():
-    from pgagen.cli import product_table
+    from pgagen.requests import product_table
 
     t = product_table(3, "gp", "lexicographic")
     i, j = t["basis"].index("e1"), t["basis"].index("e3")

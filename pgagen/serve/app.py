@@ -368,7 +368,7 @@ def _pages(app: FastAPI) -> None:
 
 
 def _options(cfg: ServeConfig) -> dict:
-    from pgagen.cli import PRODUCTS
+    from pgagen.requests import PRODUCTS
     from pgagen.core.kinds import kind_names
     from pgagen.core.algebra import MAX_DIM
 

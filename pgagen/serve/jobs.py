@@ -1,6 +1,6 @@
 """Serve stage, the operations run inside a worker process: canonical request dict -> Reply.
 
-Every operation calls the same engine functions as the command line (``pgagen.cli``'s
+Every operation calls the same engine functions as the command line (:mod:`pgagen.requests`:
 ``kernel_spec``, ``compile_request``, ``count_table``, ``derive_lines``, ``gen_files``,
 ``product_table``; the spec loader; the verifier; the conventions checks).  Nothing a client
 sends is evaluated, read as a path or executed: expressions go through the whitelisting parser,
@@ -71,7 +71,7 @@ def _error_code(err: BaseException) -> str:
 # -- kernels ----------------------------------------------------------------------------------
 
 def _compile(req: dict, name: str = "kernel"):
-    from pgagen.cli import compile_request, kernel_spec
+    from pgagen.requests import compile_request, kernel_spec
 
     spec = kernel_spec(req["expr"], req["dim"], req["inputs"], req["assumptions"],
                        req["profile"], name)
@@ -86,14 +86,14 @@ def _output(k) -> dict:
 
 def op_count(req: dict) -> Reply:
     """``pgagen count --format json``."""
-    from pgagen.cli import count_table
+    from pgagen.requests import count_table
 
     return json_reply(count_table(*_compile(req)))
 
 
 def op_derive(req: dict) -> Reply:
     """``pgagen derive`` (the program, one assignment a line) with the counts."""
-    from pgagen.cli import count_table, derive_lines
+    from pgagen.requests import count_table, derive_lines
 
     k, batches = _compile(req)
     return json_reply({"counts": count_table(k, batches), "program": derive_lines(k),
@@ -144,7 +144,7 @@ def op_gen(req: dict) -> Reply:
     """``pgagen gen`` without writing: the files, the manifest, counts and program; optionally
     verified (server-side, these files only) and its main file per language highlighted
     (Pygments HTML)."""
-    from pgagen.cli import count_table, derive_lines, gen_files
+    from pgagen.requests import count_table, derive_lines, gen_files
 
     k, batches = _compile(req, req["name"])
     files = plain_names(gen_files(k, batches, list(req["langs"]), req["scalar"],
@@ -205,7 +205,7 @@ def op_build(req: dict) -> Reply:
 
 def op_table(req: dict) -> Reply:
     """``pgagen table --format json``."""
-    from pgagen.cli import PRODUCTS, product_table
+    from pgagen.requests import PRODUCTS, product_table
     from pgagen.core.profiles import get_profile
 
     if req["product"] not in PRODUCTS:
@@ -246,7 +246,7 @@ def execute(op: str, req: dict) -> Reply:
     """Run one operation; a bad request becomes a 400 reply with the CLI's one-line message,
     a product over the size budget a 422."""
     from pgagen.budget import BudgetExceeded
-    from pgagen.cli import error_message
+    from pgagen.requests import error_message
     from pgagen.frontend.expr import ExprError
 
     try:
