@@ -1,4 +1,5 @@
-"""``pgagen bench``: a thin loader of the harness in the top-level ``bench/`` folder.
+"""Bench stage, ``pgagen bench``: a thin loader of the harness in the top-level ``bench/``
+folder.
 
 The harness (C, Rust and Python timings, op counts, generation time by dimension) lives in
 ``bench/`` beside the ``pgagen`` package, as DESIGN.md lays out; it is not installed as a
@@ -18,6 +19,7 @@ MODULE = "pgagen_bench"
 
 
 def bench_dir() -> Path:
+    """The harness folder: ``$PGAGEN_BENCH_DIR``, else ``bench/`` beside the package."""
     env = os.environ.get("PGAGEN_BENCH_DIR")
     return Path(env) if env else Path(__file__).resolve().parents[1] / "bench"
 
@@ -51,4 +53,5 @@ def add_arguments(ap) -> None:
 
 
 def main_bench(args) -> int:
+    """``pgagen bench``: run the harness's ``main_args`` on the parsed options."""
     return load().main_args(args)

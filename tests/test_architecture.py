@@ -26,17 +26,10 @@ INDEPENDENT = {"reference": {"core", "frontend", "reference"},
 LAZY_OK = {"cli", "bench", "build", "requests", "serve", "__main__"}
 #: not yet in line, each with the engineer whose change removes it (issue 12)
 PENDING_IMPORTS: set[tuple[str, str]] = set()
-PENDING_LOCAL = {
-    "emit.batch_forms",  # PERF: imports emit.library inside functions
-}
+PENDING_LOCAL: set[str] = set()
 PENDING_PRIVATE: set[tuple[str, str]] = set()
 #: modules whose owners add their docstrings with their own rework (issue 12)
-PENDING_DOCS = {
-    "bench",                                            # PERF
-    "core.cache", "simplify.ideal", "emit.batch_forms",  # PERF
-    "serve.app", "serve.cache", "serve.jobs", "serve.launch", "serve.pool",
-    "serve.worker",                                     # SERVE
-}
+PENDING_DOCS: set[str] = set()
 PENDING_LONG = {
     ("serve.app", "create_app"),         # SERVE
     ("frontend.spec", "parse_spec"),     # SAFETY
