@@ -30,10 +30,7 @@ PENDING_LOCAL: set[str] = set()
 PENDING_PRIVATE: set[tuple[str, str]] = set()
 #: modules whose owners add their docstrings with their own rework (issue 12)
 PENDING_DOCS: set[str] = set()
-PENDING_LONG = {
-    ("serve.app", "create_app"),         # SERVE
-    ("frontend.spec", "parse_spec"),     # SAFETY
-}
+PENDING_LONG: set[tuple[str, str]] = set()
 MAX_MODULE_LINES = 600
 MAX_FUNCTION_LINES = 60
 

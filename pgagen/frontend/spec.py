@@ -218,6 +218,19 @@ def parse_spec(text: str | dict, path: str | os.PathLike = "spec.toml") -> Libra
     """Validate a spec given as TOML text or as its tables (a dict); ``path`` names it in
     messages and anchors its ``out``."""
     p = Path(path)
+    data = _tables(text, p)
+    spec = _library(p, data)
+    ctx = _Kinds(spec)
+    _kernels(p, data.get("kernel", []), spec, ctx)
+    _products(p, data.get("products", []), ctx)
+    _sandwiches(p, data.get("sandwiches", []), spec, ctx)
+    _unary(p, data.get("unary", []), ctx)
+    _check_names(p, spec)
+    return spec
+
+
+def _tables(text: str | dict, p: Path) -> dict:
+    """The spec's tables (TOML parsed), only known ones."""
     if isinstance(text, str):
         try:
             data = tomllib.loads(text)
@@ -230,6 +243,11 @@ def parse_spec(text: str | dict, path: str | os.PathLike = "spec.toml") -> Libra
     for key in data:
         if key not in SCHEMA:
             raise SpecError(f"{p}: unknown table '{key}' (known: {', '.join(SCHEMA)})")
+    return data
+
+
+def _library(p: Path, data: dict) -> LibrarySpec:
+    """The [library] table as an empty LibrarySpec; the kernel tables checked as arrays."""
     lib = data.get("library")
     if not isinstance(lib, dict):
         raise SpecError(f"{p}: needs a [library] table with name and dim")
@@ -258,8 +276,12 @@ def parse_spec(text: str | dict, path: str | os.PathLike = "spec.toml") -> Libra
         if not isinstance(rows, list) or not all(isinstance(r, dict) for r in rows):
             raise SpecError(f"{p}: '{table}' must be an array of tables: write "
                             f"[[{table}]]")
-    ctx = _Kinds(spec)
-    for i, k in enumerate(data.get("kernel", [])):
+    return spec
+
+
+def _kernels(p: Path, rows: list[dict], spec: LibrarySpec, ctx: _Kinds) -> None:
+    """The [[kernel]] tables: one kernel each, with its optional batch split."""
+    for i, k in enumerate(rows):
         where = _where(p, "kernel", i, k.get("name"))
         _check_keys(where, "kernel", k)
         kname = _str(where, "name", k["name"])
@@ -279,7 +301,11 @@ def parse_spec(text: str | dict, path: str | os.PathLike = "spec.toml") -> Libra
                         raise SpecError(f"{where}: key 'batch' names '{e}', which is not "
                                         "an input")
                 spec.batch[kname] = elems
-    for i, g in enumerate(data.get("products", [])):
+
+
+def _products(p: Path, rows: list[dict], ctx: _Kinds) -> None:
+    """The [[products]] tables: every op on every pair of kinds."""
+    for i, g in enumerate(rows):
         where = _where(p, "products", i)
         _check_keys(where, "products", g)
         ops = _str_list(where, "ops", g["ops"], BINARY_OPS)
@@ -292,7 +318,11 @@ def parse_spec(text: str | dict, path: str | os.PathLike = "spec.toml") -> Libra
                            if w != "unit" or kk == "point"]
                     ctx.add(where, f"{op}_{ka}_{kb}", f"{op}(a, b)", [f"a:{ka}", f"b:{kb}"],
                             ass, False)
-    for i, g in enumerate(data.get("sandwiches", [])):
+
+
+def _sandwiches(p: Path, rows: list[dict], spec: LibrarySpec, ctx: _Kinds) -> None:
+    """The [[sandwiches]] tables: every versor on every kind, optionally batched."""
+    for i, g in enumerate(rows):
         where = _where(p, "sandwiches", i)
         _check_keys(where, "sandwiches", g)
         if g.get("batch", False) not in (True, False):
@@ -303,24 +333,31 @@ def parse_spec(text: str | dict, path: str | os.PathLike = "spec.toml") -> Libra
                         ["V:normalized"], False)
                 if g.get("batch"):
                     spec.batch[f"{v}_on_{x}"] = None
-    for i, g in enumerate(data.get("unary", [])):
+
+
+def _unary(p: Path, rows: list[dict], ctx: _Kinds) -> None:
+    """The [[unary]] tables: every op on every kind."""
+    for i, g in enumerate(rows):
         where = _where(p, "unary", i)
         _check_keys(where, "unary", g)
         for op in _str_list(where, "ops", g["ops"], UNARY_OPS):
             for kd in _str_list(where, "kinds", g["kinds"]):
                 ctx.add(where, f"{op}_{kd}", f"{op}(X)", [f"X:{kd}"], [], False)
+
+
+def _check_names(p: Path, spec: LibrarySpec) -> None:
+    """No duplicate kernel names; every generated symbol passes the names policy."""
     names = [s.name for s, _ in spec.kernels]
     dup = sorted({n for n in names if names.count(n) > 1})
     if dup:
         raise SpecError(f"{p}: duplicate kernel name(s): {', '.join(dup)}")
     try:
-        N.library_names(name, [N.KernelNames(s.name, tuple(n for n, _ in s.inputs),
-                                             tuple(kd for _, kd in s.inputs), None,
-                                             _batch_split(s, spec.batch))
-                               for s, _ in spec.kernels])
+        N.library_names(spec.name, [N.KernelNames(s.name, tuple(n for n, _ in s.inputs),
+                                                  tuple(kd for _, kd in s.inputs), None,
+                                                  _batch_split(s, spec.batch))
+                                    for s, _ in spec.kernels])
     except N.NameError_ as err:
         raise SpecError(f"{p}: {err}") from None
-    return spec
 
 
 def _batch_split(s: KernelSpec, batch: dict):

@@ -13,7 +13,7 @@ import numpy as np
 
 from pgagen.verify.compare import compare
 from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, Kernel, VerifyRow, batch_inputs,
-                                 batch_row, batch_sym, fail_row)
+                                 batch_row, batch_sym, fail_row, plain)
 from pgagen.verify.toolchain import (Built, Clock, attributed_rows, build_attributed, first_lines,
                                      run_tool)
 
@@ -21,6 +21,22 @@ from pgagen.verify.toolchain import (Built, Clock, attributed_rows, build_attrib
 def layout_len(k: Kernel) -> int:
     """Length of the layout array a wrapper's ``pgv_layout_<i>`` fills."""
     return sum(1 + len(i.fields) for i in k.inputs) + 1 + len(k.out_fields)
+
+
+def layout_lines(k: Kernel, alg: AlgebraInfo, types: list[str], otype: str,
+                 size: Callable[[str], str], offset: Callable[[str, str], str]) -> list[str]:
+    """The body of a wrapper's ``pgv_layout_<i>``: ``o[pos] = size(type)`` per struct, then
+    ``offset(type, field)`` per field (0 for a plain scalar), inputs then output."""
+    lines, pos = [], 0
+    for t, fields, scalar in [(t, i.fields, plain(i.kind)) for t, i in zip(types, k.inputs)] \
+            + [(otype, k.out_fields, plain(k.out_kind))]:
+        lines.append(f"    o[{pos}] = {size(t)};")
+        pos += 1
+        for b in fields:
+            lines.append(f"    o[{pos}] = 0;" if scalar else
+                         f"    o[{pos}] = {offset(t, alg.field(b))};")
+            pos += 1
+    return lines
 
 
 def check_layout(k: Kernel, offsets: list[int], types: list[str], otype: str,

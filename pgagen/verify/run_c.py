@@ -14,8 +14,8 @@ from typing import Callable
 import numpy as np
 
 from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, Kernel, VerifyRow, batch_sym, fail_row,
-                                 input_cols, member, plain, precision)
-from pgagen.verify.native import start_wrapper
+                                 input_cols, member, precision)
+from pgagen.verify.native import layout_lines, start_wrapper
 from pgagen.verify.toolchain import Built, Clock, done, run_tool, usable_kernels
 
 
@@ -34,15 +34,8 @@ def _c_source(kernels: list[Kernel], alg: AlgebraInfo, headers: list[str], ctype
         ki = k.index
         lines.append(f"void pgv_layout_{ki}(size_t *o);")
         lines.append(f"void pgv_layout_{ki}(size_t *o) {{")
-        pos = 0
-        for t, fields, scalar in [(t, i.fields, plain(i.kind)) for t, i in zip(types, k.inputs)] \
-                + [(otype, k.out_fields, plain(k.out_kind))]:
-            lines.append(f"    o[{pos}] = sizeof({t});")
-            pos += 1
-            for b in fields:
-                lines.append(f"    o[{pos}] = 0;" if scalar else
-                             f"    o[{pos}] = offsetof({t}, {alg.field(b)});")
-                pos += 1
+        lines += layout_lines(k, alg, types, otype, lambda t: f"sizeof({t})",
+                              lambda t, f: f"offsetof({t}, {f})")
         lines.append("}")
         lines += _c_call_source(k, alg, f"pgv_kernel_{ki}", fn, types, otype, ctype)
         lines.append("")

@@ -12,7 +12,7 @@ from typing import Callable
 from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, Kernel, batch_sym, fail_row, input_cols,
                                  member, plain,
                                  precision)
-from pgagen.verify.native import layout_len, start_wrapper
+from pgagen.verify.native import layout_len, layout_lines, start_wrapper
 from pgagen.verify.toolchain import Built, Clock, done, run_tool, usable_kernels
 
 
@@ -34,15 +34,8 @@ def _rust_source(kernels: list[Kernel], alg: AlgebraInfo, path: Path, rtype: str
         lines.append("#[no_mangle]")
         lines.append(f"pub unsafe extern \"C\" fn pgv_layout_{ki}(o: *mut usize) {{")
         lines.append(f"    let o = core::slice::from_raw_parts_mut(o, {layout_len(k)});")
-        pos = 0
-        for t, fields, scalar in [(t, i.fields, plain(i.kind)) for t, i in zip(types, k.inputs)] \
-                + [(otype, k.out_fields, plain(k.out_kind))]:
-            lines.append(f"    o[{pos}] = core::mem::size_of::<{t}>();")
-            pos += 1
-            for b in fields:
-                lines.append(f"    o[{pos}] = 0;" if scalar else
-                             f"    o[{pos}] = core::mem::offset_of!({t}, {alg.field(b)});")
-                pos += 1
+        lines += layout_lines(k, alg, types, otype, lambda t: f"core::mem::size_of::<{t}>()",
+                              lambda t, f: f"core::mem::offset_of!({t}, {f})")
         lines.append("}")
         stride = max(k.in_stride, 1)
         nout = len(k.out_fields)

@@ -1,15 +1,6 @@
 // The API reference, rendered from /v1/openapi.json (no external scripts).
 "use strict";
-
-function el(tag, attrs = {}, ...kids) {
-  const e = document.createElement(tag);
-  for (const [k, v] of Object.entries(attrs)) {
-    if (k === "class") e.className = v; else if (k === "text") e.textContent = v;
-    else e.setAttribute(k, v);
-  }
-  for (const k of kids) e.append(k);
-  return e;
-}
+// el() comes from dom.js.
 
 function resolve(spec, s) {
   if (s && s.$ref) return spec.components.schemas[s.$ref.split("/").pop()];

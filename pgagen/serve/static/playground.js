@@ -2,6 +2,7 @@
 // shareable URLs (?expr=&dim=&in=NAME:KIND&assume=NAME:WHAT&profile=&lang=&batch=).
 // No external scripts; highlighting comes from the server (Pygments).
 "use strict";
+// el() comes from dom.js.
 
 const $ = (id) => document.getElementById(id);
 const DEBOUNCE_MS = 120;
@@ -13,16 +14,6 @@ const GUESS = { M: "motor", V: "motor", R: "rotor", T: "translator", P: "point",
 const state = { options: null, inputs: new Map(), batchNames: [], seq: 0, timer: null, abort: null,
                 lastKey: "", times: { input: 0, sent: 0, received: 0, render: 0, seq: 0 } };
 window.pgagenTimes = state.times;          // read by bench/bench_serve.py
-
-function el(tag, attrs = {}, ...kids) {
-  const e = document.createElement(tag);
-  for (const [k, v] of Object.entries(attrs)) {
-    if (k === "class") e.className = v; else if (k === "text") e.textContent = v;
-    else e.setAttribute(k, v);
-  }
-  for (const k of kids) e.append(k);
-  return e;
-}
 
 function opsText(ops) {
   const keys = Object.keys(ops).filter((k) => ops[k] || k === "mul" || k === "add");
