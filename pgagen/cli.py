@@ -155,6 +155,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--compare", nargs=2, metavar=("P1", "P2"), default=None,
                    help="sign tables and coefficient maps of P2 relative to P1")
     p.add_argument("--format", default="text", choices=("text", "json"))
+    _budget_options(p)
     p = sub.add_parser("verify", help="check every emitted kernel against the reference")
     p.add_argument("dir", metavar="DIR")
     p.add_argument("--lang", default=None)
@@ -169,7 +170,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 #: commands that derive: they run under --timeout / --max-terms (pgagen.budget)
-DERIVING = ("table", "derive", "count", "gen", "build")
+DERIVING = ("table", "derive", "count", "gen", "build", "conventions")
 
 
 def _error(msg: str, status: int = 2) -> int:

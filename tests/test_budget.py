@@ -64,6 +64,15 @@ def test_timeout_stops_a_blow_up_within_its_limit(tmp_path):
     assert took < 3 + SLACK
 
 
+def test_conventions_run_under_the_time_budget(tmp_path):
+    """`pgagen conventions` derives (every identity in every dimension): it takes --timeout
+    like the other deriving commands and stops with the budget's one line."""
+    r, took = pgagen("conventions", "--dims", "1-8", "--timeout", "0.5", cwd=tmp_path)
+    msg = one_line(r)
+    assert "time budget of 0.5 s" in msg and "--timeout" in msg
+    assert took < 0.5 + SLACK
+
+
 def test_size_budget_stops_a_blow_up(tmp_path):
     r, _ = pgagen("count", " * ".join(["A", "B"] * 4), "--dim", "6", "--in",
                   "A:multivector", "--in", "B:multivector", "--timeout", "600", cwd=tmp_path)
