@@ -286,14 +286,16 @@ static_assert(std::is_trivially_copyable<pga3d_motor>::value, "motor is triviall
 int main() {
     pga3d_line B = {0.3, -0.2, 0.5, 1.0, 2.0, -1.5};
     const pga3d_motor M = pga3d_exp_bivector(B);
-    const pga3d_point P = pga3d_point_from_coords(1.0, 2.0, 3.0);
+    const pga3d_point P = {2.0, 2.0, 4.0, 6.0};           /* weight 2: not a unit point */
     const pga3d_point a = M(P), b = pga3d_motor_on_point(M, P);
+    const pga3d_point u = pga3d_motor_on_unit_point(M, P);  /* would drop the weight */
     const pga3d_plane p = {0.5, 1.0, -1.0, 2.0};
     const pga3d_plane c = M(p), d = pga3d_motor_on_plane(M, p);
     std::printf("%.17g %.17g %.17g %.17g\n", a.e123, a.e032, a.e013, a.e021);
     std::printf("%.17g %.17g %.17g %.17g\n", b.e123, b.e032, b.e013, b.e021);
     std::printf("%.17g %.17g %.17g %.17g\n", c.e0, c.e1, c.e2, c.e3);
     std::printf("%.17g %.17g %.17g %.17g\n", d.e0, d.e1, d.e2, d.e3);
+    std::printf("%.17g %.17g %.17g %.17g\n", u.e123, u.e032, u.e013, u.e021);
     return 0;
 }
 """
@@ -308,7 +310,9 @@ def test_cpp_versor_call_is_the_sandwich(tmp_path):
     exe = tmp_path / "call"
     _run(["g++", "-std=c++17", "-Wall", "-Wextra", "-Werror", "-I", str(GENERATED / "pga3d"),
           str(src), "-o", str(exe)])
-    a, b, c, d = (np.array([float(v) for v in ln.split()])
-                  for ln in _run([str(exe)]).stdout.strip().split("\n"))
-    assert np.allclose(a, b, rtol=1e-14, atol=1e-14) and a[0] == pytest.approx(1.0)
+    a, b, c, d, u = (np.array([float(v) for v in ln.split()])
+                     for ln in _run([str(exe)]).stdout.strip().split("\n"))
+    # M(P) is the general-point sandwich (fewest assumptions): it keeps P's weight 2
+    assert np.allclose(a, b, rtol=1e-14, atol=1e-14) and a[0] == pytest.approx(2.0)
+    assert not np.allclose(a, u)
     assert np.allclose(c, d, rtol=1e-14, atol=1e-14) and np.any(a != 0)

@@ -15,7 +15,7 @@
 
 inline pga2d_point operator>>(const pga2d_motor &a, const pga2d_point &b)
 {
-    return pga2d_motor_on_unit_point(a, b);
+    return pga2d_motor_on_point(a, b);
 }
 
 inline pga2d_multivector operator*(const pga2d_multivector &a, const pga2d_multivector &b)

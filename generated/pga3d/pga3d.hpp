@@ -15,7 +15,7 @@
 
 inline pga3d_point operator>>(const pga3d_motor &a, const pga3d_point &b)
 {
-    return pga3d_motor_on_unit_point(a, b);
+    return pga3d_motor_on_point(a, b);
 }
 
 inline pga3d_multivector operator*(const pga3d_multivector &a, const pga3d_multivector &b)

@@ -1354,10 +1354,10 @@ impl core::ops::Not for Translator {
 
 impl core::ops::Shr<Point> for Motor {
     type Output = Point;
-    /// [`motor_on_unit_point`]
+    /// [`motor_on_point`]
     #[inline]
     fn shr(self, rhs: Point) -> Point {
-        motor_on_unit_point(self, rhs)
+        motor_on_point(self, rhs)
     }
 }
 

@@ -18,11 +18,12 @@ OPERATORS = [("*", "Mul", "mul", "gp"), ("^", "BitXor", "bitxor", "wedge"),
 
 def operator_rows(kernels: list[Kernel], abi: ABI) -> list[dict]:
     """Operators over kernels whose expression is exactly one binary product of its two
-    inputs (``A * B`` …) or a sandwich ``M >> X`` (C++ ``M(X)``); the first kernel per
-    operand types wins."""
-    rows, seen = [], set()
+    inputs (``A * B`` …) or a sandwich ``M >> X`` (C++ ``M(X)``); per operator and operand
+    types the kernel with the fewest assumptions wins, the first among equals (so ``M >> P``
+    is the sandwich that reads the point's weight, not the unit-point one)."""
     ops = {"gp": "*", "wedge": "^", "join": "&", "lc": "|", "sandwich": "()"}
     traits = {o[3]: o for o in OPERATORS}
+    chosen: dict[tuple, tuple[Kernel, list]] = {}
     for k in kernels:
         try:
             tree = parse(k.spec.expr)
@@ -35,12 +36,13 @@ def operator_rows(kernels: list[Kernel], abi: ABI) -> list[dict]:
         if any(i.kind == "scalar" for i in ins) or k.spec.assumptions and tree.func != "sandwich":
             continue
         key = (tree.func, abi.c(ins[0].kind), abi.c(ins[1].kind))
-        if key in seen:
-            continue
-        seen.add(key)
-        trait = traits.get(tree.func)
-        rows.append({"op": ops[tree.func], "kernel_c": f"{abi.prefix}_{k.spec.name}",
-                     "kernel_rust": symbol("rust", k.spec.name), "a_c": key[1], "b_c": key[2],
+        if key not in chosen or len(k.spec.assumptions) < len(chosen[key][0].spec.assumptions):
+            chosen[key] = (k, ins)
+    rows = []
+    for (func, a_c, b_c), (k, ins) in chosen.items():
+        trait = traits.get(func)
+        rows.append({"op": ops[func], "kernel_c": f"{abi.prefix}_{k.spec.name}",
+                     "kernel_rust": symbol("rust", k.spec.name), "a_c": a_c, "b_c": b_c,
                      "a_rust": abi.rust(ins[0].kind), "b_rust": abi.rust(ins[1].kind),
                      "out_c": abi.c(kernel_out_key(k)), "out_rust": abi.rust(kernel_out_key(k)),
                      "trait": trait[1] if trait else None, "method": trait[2] if trait else None})
