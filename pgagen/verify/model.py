@@ -227,6 +227,20 @@ def member(kind: str | None, alg: "AlgebraInfo", blade: str) -> str:
     return "" if plain(kind) else f".{alg.field(blade)}"
 
 
+def fill_inputs(k: "Kernel", alg: "AlgebraInfo", types: list[str], var: str, src: str,
+                indent: str = "        ") -> tuple[list[str], str]:
+    """C-like lines declaring the kernel's inputs ``<var>0, <var>1, …`` of ``types`` and
+    filling their fields from consecutive ``src[col]`` (C and GLSL harnesses); returns the
+    lines and the call's argument list."""
+    lines, col = [], 0
+    for a, (t, inp) in enumerate(zip(types, k.inputs)):
+        lines.append(f"{indent}{t} {var}{a};")
+        for b in inp.fields:
+            lines.append(f"{indent}{var}{a}{member(inp.kind, alg, b)} = {src}[{col}];")
+            col += 1
+    return lines, ", ".join(f"{var}{a}" for a in range(len(k.inputs)))
+
+
 @dataclass(eq=False)
 class Kernel:
     """One manifest kernel with its samples and the reference results per precision."""

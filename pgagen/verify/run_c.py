@@ -14,7 +14,7 @@ from typing import Callable
 import numpy as np
 
 from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, Kernel, VerifyRow, batch_sym, fail_row,
-                                 input_cols, member, precision)
+                                 input_cols, fill_inputs, member, precision)
 from pgagen.verify.native import layout_lines, start_wrapper
 from pgagen.verify.toolchain import Built, Clock, done, run_tool, usable_kernels
 
@@ -57,15 +57,10 @@ def _c_call_source(k: Kernel, alg: AlgebraInfo, name: str, fn: str, types: list[
     lines.append(f"        const {ctype} *p = in + i * {max(k.in_stride, 1)};")
     lines.append(f"        {ctype} *q = out + i * {len(k.out_fields)};")
     lines.append(f"        {otype} r;")
-    col = 0
-    for a, (t, inp) in enumerate(zip(types, k.inputs)):
-        lines.append(f"        {t} a{a};")
-        for b in inp.fields:
-            lines.append(f"        a{a}{member(inp.kind, alg, b)} = p[{col}];")
-            col += 1
+    fill, args = fill_inputs(k, alg, types, "a", "p")
+    lines += fill
     if not k.inputs:
         lines.append("        (void)p;")
-    args = ", ".join(f"a{a}" for a in range(len(k.inputs)))
     lines.append(f"        r = {fn}({args});")
     for j, b in enumerate(k.out_fields):
         lines.append(f"        q[{j}] = r{member(k.out_kind, alg, b)};")

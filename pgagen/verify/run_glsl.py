@@ -13,7 +13,7 @@ import numpy as np
 
 from pgagen.verify.compare import compare
 from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, Kernel, VerifyRow, batch_row, batch_sym,
-                                 member, plain,
+                                 fill_inputs, member, plain,
                                  fail_row)
 from pgagen.verify.toolchain import (Built, Clock, attributed_rows, build_attributed, done,
                                      first_lines, run_tool, usable_kernels)
@@ -58,13 +58,8 @@ def glsl_harness(kernels: list[Kernel], alg: AlgebraInfo, scalar: str) -> str:
         types = [scalar if plain(i.kind) else t for t, i in zip(sym["input_types"], k.inputs)]
         otype = scalar if plain(k.out_kind) else sym["output_type"]
         lines.append(f"    if (pgv_k == {y}) {{  // {k.name}")
-        col = 0
-        for a, (t, inp) in enumerate(zip(types, k.inputs)):
-            lines.append(f"        {t} pgv_a{a};")
-            for b in inp.fields:
-                lines.append(f"        pgv_a{a}{member(inp.kind, alg, b)} = pgv_x[{col}];")
-                col += 1
-        args = ", ".join(f"pgv_a{a}" for a in range(len(k.inputs)))
+        fill, args = fill_inputs(k, alg, types, "pgv_a", "pgv_x")
+        lines += fill
         lines.append(f"        {otype} pgv_r = {sym['function']}({args});")
         for q, b in enumerate(k.out_fields):
             lines.append(f"        pgv_y[{q}] = pgv_r{member(k.out_kind, alg, b)};")
