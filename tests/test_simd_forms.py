@@ -58,3 +58,63 @@ def test_verify_fails_on_a_broken_simd_kernel(tmp_path):
     h.write_text(broken)
     rows = _rows(out)
     assert rows["k"].ok and not rows["k_simd"].ok
+
+
+# -- the linear form of a sandwich with a batch split (emit/simd_linear.py) ------------------
+
+def _gen_batch(tmp_path, expr, ins, assume, scalar="double"):
+    return _gen(tmp_path, expr, ins, assume, scalar, batch=True)
+
+
+@pytest.mark.parametrize("scalar", ["float", "double"])
+def test_linear_form_of_motor_on_line_verifies(tmp_path, scalar):
+    out = _gen_batch(tmp_path, "M >> L", ["M:motor", "L:line"], ["M:normalized"], scalar)
+    text = (out / "pga3d_simd.h").read_text()
+    body = text[text.index("pga3d_k_simd("):]
+    # columns from the batch setup, one per line field, 8 lanes in struct order
+    assert "const pga3d_k_coefs S = pga3d_k_setup(M);" in body
+    assert len(re.findall(r"const pga3d_v8 k\d = ", body)) == 6
+    assert "vector_size(32)" in text if scalar == "float" else "vector_size(64)" in text
+    assert "6 vector multiply-adds per call" in text
+    rows = _rows(out)
+    assert rows["k_simd"].ok and rows["k"].ok
+
+
+def test_linear_form_of_motor_on_unit_point_keeps_the_weight(tmp_path):
+    out = _gen_batch(tmp_path, "M >> P", ["M:motor", "P:point"], ["M:normalized", "P:unit"])
+    body = (out / "pga3d_simd.h").read_text().split("pga3d_k_simd(")[1]
+    # the constant column carries the weight 1 and the translation; 3 columns for x, y, z
+    const = re.search(r"const pga3d_v4 k0 = \(pga3d_v4\)\{([^}]*)\};", body).group(1)
+    assert const.split(", ")[0] == "1"
+    assert "P.e123" not in body and body.count(" * k") == 3
+    assert _rows(out)["k_simd"].ok
+
+
+def test_verify_fails_on_a_broken_linear_column(tmp_path):
+    out = _gen_batch(tmp_path, "M >> L", ["M:motor", "L:line"], ["M:normalized"])
+    h = out / "pga3d_simd.h"
+    text = h.read_text()
+    broken, n = re.subn(r"(const pga3d_v8 k1 = \(pga3d_v8\)\{)S\.(\w+), ", r"\1-S.\2, ", text)
+    assert n == 1
+    h.write_text(broken)
+    rows = _rows(out)
+    assert rows["k"].ok and not rows["k_simd"].ok
+
+
+def test_linear_form_setup_is_hoisted_out_of_a_loop(tmp_path):
+    """Called in a loop with a constant motor, gcc -O3 hoists the setup and the columns: the
+    loop body is the 6 vector multiply-adds the comment promises (1 mul + 5 fma), no more."""
+    import subprocess
+    out = _gen_batch(tmp_path, "M >> L", ["M:motor", "L:line"], ["M:normalized"], "float")
+    src = tmp_path / "loop.c"
+    src.write_text('#include "pga3d_simd.h"\n'
+                   "void run(pga3d_motor M, const pga3d_line *l, pga3d_line *o, size_t n)\n"
+                   "{ size_t i; for (i = 0; i < n; ++i) o[i] = pga3d_k_simd(M, l[i]); }\n")
+    asm = subprocess.run(["gcc", "-O3", "-march=haswell", "-std=gnu99", "-I", str(out), "-S",
+                          "-o", "-", str(src)], capture_output=True, text=True, check=True).stdout
+    loops = re.findall(r"\n(\.L\d+):\n(.*?)\n\s+j\w+\s+\1\n", asm, re.S)
+    assert loops, asm
+    body = loops[-1][1]
+    fma = len(re.findall(r"\bvfn?m(add|sub)\d+ps\b", body))
+    mul = len(re.findall(r"\bvmulps\b", body))
+    assert (mul, fma) == (1, 5), body

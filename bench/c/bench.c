@@ -6,7 +6,7 @@
  * row, rep after rep); each timed sample repeats the row until at least 2^20 elements were
  * processed and reports ns per element (CLOCK_MONOTONIC).  Output: one JSON object per row
  * and line, {"row", "form", "scalar", "n", "ns": [per rep], "check"}.  */
-#define _POSIX_C_SOURCE 199309L
+#define _POSIX_C_SOURCE 200112L
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -28,6 +28,21 @@ static double rnd(void) /* uniform in [-1, 1) */
 {
     rng_state = rng_state * 6364136223846793005ULL + 1442695040888963407ULL;
     return (double)(rng_state >> 11) * (2.0 / 9007199254740992.0) - 1.0;
+}
+
+/* Every array starts at its own offset within a 4 KiB page (a multiple of 64 bytes, 13 cache
+ * lines apart): a load of one stream and a store of another then never share their low 12
+ * address bits, so no row is slowed by 4K aliasing through where malloc happened to put it. */
+static void *stream_alloc(size_t bytes)
+{
+    static size_t k;
+    void *base = NULL;
+    size_t offset = (k++ * 13 * 64) % 4096;
+    if (posix_memalign(&base, 4096, bytes + offset) != 0) {
+        fprintf(stderr, "out of memory\n");
+        exit(1);
+    }
+    return (char *)base + offset;
 }
 
 static double now_ns(void)

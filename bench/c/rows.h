@@ -33,8 +33,7 @@ static F(motor) V(rand_motor)(void)
     return F(gp_motor_motor)(r, t);
 }
 
-#define ALLOC(ptr, count) do { (ptr) = malloc((count) * sizeof *(ptr)); \
-    if (!(ptr)) { fprintf(stderr, "out of memory\n"); exit(1); } } while (0)
+#define ALLOC(ptr, count) ((ptr) = stream_alloc((count) * sizeof *(ptr)))
 
 static void V(setup)(size_t n)
 {

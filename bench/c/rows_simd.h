@@ -1,6 +1,25 @@
 /* The explicit-SIMD rows (pgagen's <k>_simd of <prefix>_simd.h: the single-shot kernels on
- * 4-lane vectors, same structs as the scalar kernels), included by rows.h with P and T
- * defined; SIMD_ROWS lists them for the row table. */
+ * vectors, same structs as the scalar kernels; a sandwich's in the linear form, whose
+ * columns the compiler hoists out of a loop with a constant motor), included by rows.h with
+ * P and T defined; SIMD_ROWS lists them for the row table. */
+__attribute__((noinline)) static double V(points_single_simd)(void)
+{
+    V(data) *d = &V(D);
+    const F(motor) M = d->M;
+    size_t i;
+    for (i = 0; i < d->n; ++i) d->po[i] = F(motor_on_unit_point_simd)(M, d->p[i]);
+    return (double)d->po[d->n / 2].e032 + d->po[d->n - 1].e021;
+}
+
+__attribute__((noinline)) static double V(planes_single_simd)(void)
+{
+    V(data) *d = &V(D);
+    const F(motor) M = d->M;
+    size_t i;
+    for (i = 0; i < d->n; ++i) d->qo[i] = F(motor_on_plane_simd)(M, d->q[i]);
+    return (double)d->qo[d->n / 2].e0 + d->qo[d->n - 1].e3;
+}
+
 __attribute__((noinline)) static double V(motor_motor_simd)(void)
 {
     V(data) *d = &V(D);
@@ -28,6 +47,9 @@ __attribute__((noinline)) static double V(lines_single_simd)(void)
 }
 
 #define SIMD_ROWS \
+    {"points_single", "simd", V(points_single_simd)}, \
+    {"planes_batch", "simd-loop", V(planes_single_simd)}, \
+    {"lines_batch", "simd-loop", V(lines_single_simd)}, \
     {"motor_motor", "simd", V(motor_motor_simd)}, \
     {"motor_motor_chain", "simd", V(motor_motor_chain_simd)}, \
     {"lines_single", "simd", V(lines_single_simd)},

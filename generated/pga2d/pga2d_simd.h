@@ -3,12 +3,17 @@
  * Algebra R(2,0,1), profile dorst-dekeninck-2022; scalar type double.
  *
  * <k>_simd has the signature of the scalar kernel <k> of pga2d.h (the same structs, by
- * value) and computes it on 4-lane vectors of GCC/Clang vector extensions: every operand
- * loaded in blocks of 4 fields, every block of 4 results a sum of (one coefficient,
- * broadcast and signed) x (the other operand, permuted), the lanes taken from the
- * kernel's bilinear form.  For a constant versor in a loop its permutations are
- * loop-invariant.  Other compilers call the scalar kernel.  Best with -O3 -march=native
- * (and -std=gnu99 or -ffp-contract=fast so that products and sums contract into FMA).
+ * value) and computes it on vectors of GCC/Clang vector extensions; other compilers call
+ * the scalar kernel.  Two forms:
+ *  - a product of two versors: the first operand loaded in blocks of 4 fields (the e0 part
+ *    in the order of its Euclidean duals), every block of 4 results a sum of (a coefficient
+ *    of the second operand, broadcast and signed) x (the first operand, permuted): in a
+ *    chain m = <k>_simd(m, a[i]) only m's permutations and the sums are on the critical path;
+ *  - a sandwich with a batch form (linear in X): columns from <k>_setup, then one vector
+ *    multiply-add per field of X; with a constant versor in a loop the compiler hoists the
+ *    setup and the columns, so each call costs only the multiply-adds.
+ * Best with -O3 -march=native (and -std=gnu99 or -ffp-contract=fast so that products and
+ * sums contract into FMA).
  */
 #ifndef PGA2D_SIMD_H
 #define PGA2D_SIMD_H
@@ -23,17 +28,36 @@ typedef long long pga2d_v4_index __attribute__((vector_size(32)));
 #endif
 #endif
 
+/* motor_on_unit_point_simd: M >> P, linear form on 4-lane vectors: columns from pga2d_motor_on_unit_point_setup (10 mul, 3 add, 1 neg, loop-invariant for a constant M), then 2 vector multiply-adds per call */
+static inline pga2d_point pga2d_motor_on_unit_point_simd(pga2d_motor M, pga2d_point P)
+{
+#if defined(__GNUC__) || defined(__clang__)
+    const pga2d_motor_on_unit_point_coefs S = pga2d_motor_on_unit_point_setup(M);
+    const pga2d_v4 k0 = (pga2d_v4){S.e01_1, S.e20_1, 1, 0};
+    const pga2d_v4 k1 = (pga2d_v4){S.c0, -S.c1, 0, 0};
+    const pga2d_v4 k2 = (pga2d_v4){S.c1, S.c0, 0, 0};
+    const pga2d_v4 v = k0 + P.e01 * k1 + P.e20 * k2;
+    pga2d_point r;
+    r.e01 = v[0];
+    r.e20 = v[1];
+    r.e12 = v[2];
+    return r;
+#else
+    return pga2d_motor_on_unit_point(M, P);
+#endif
+}
+
 /* gp_rotor_rotor_simd: gp(a, b) on 4-lane vectors (product of two versors) */
 static inline pga2d_rotor pga2d_gp_rotor_rotor_simd(pga2d_rotor a, pga2d_rotor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga2d_v4 b1 = (pga2d_v4){b.s, b.e12, 0, 0};
-    const pga2d_v4 t2 = PGA2D_SHUFFLE(b1, b1, 0, 1, 2, 2);
-    const pga2d_v4 t3 = (pga2d_v4){a.s, a.s, a.s, a.s};
-    const pga2d_v4 t4 = PGA2D_SHUFFLE(b1, b1, 1, 0, 2, 2);
-    const pga2d_v4 t5 = (pga2d_v4){-1, 1, 1, 1} * t4;
-    const pga2d_v4 t6 = (pga2d_v4){a.e12, a.e12, a.e12, a.e12};
-    const pga2d_v4 r7 = t3 * t2 + t6 * t5;
+    const pga2d_v4 a0 = (pga2d_v4){a.s, a.e12, 0, 0};
+    const pga2d_v4 t2 = PGA2D_SHUFFLE(a0, a0, 0, 1, 2, 2);
+    const pga2d_v4 t3 = (pga2d_v4){b.s, b.s, b.s, b.s};
+    const pga2d_v4 t4 = PGA2D_SHUFFLE(a0, a0, 1, 0, 2, 2);
+    const pga2d_v4 t5 = (pga2d_v4){b.e12, b.e12, b.e12, b.e12};
+    const pga2d_v4 t6 = (pga2d_v4){-1, 1, 1, 1} * t5;
+    const pga2d_v4 r7 = t3 * t2 + t6 * t4;
     pga2d_rotor r;
     r.s = r7[0];
     r.e12 = r7[1];
@@ -47,17 +71,20 @@ static inline pga2d_rotor pga2d_gp_rotor_rotor_simd(pga2d_rotor a, pga2d_rotor b
 static inline pga2d_motor pga2d_gp_rotor_translator_simd(pga2d_rotor a, pga2d_translator b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga2d_v4 b1 = (pga2d_v4){b.s, b.e01, b.e20, 0};
-    const pga2d_v4 t2 = (pga2d_v4){a.s, a.s, a.s, a.s};
-    const pga2d_v4 t3 = PGA2D_SHUFFLE(b1, b1, 3, 2, 1, 0);
-    const pga2d_v4 t4 = (pga2d_v4){1, -1, 1, 1} * t3;
-    const pga2d_v4 t5 = (pga2d_v4){a.e12, a.e12, a.e12, a.e12};
-    const pga2d_v4 r6 = t2 * b1 + t5 * t4;
+    const pga2d_v4 a0 = (pga2d_v4){a.s, a.e12, 0, 0};
+    const pga2d_v4 t2 = PGA2D_SHUFFLE(a0, a0, 0, 2, 2, 1);
+    const pga2d_v4 t3 = (pga2d_v4){b.s, b.s, b.s, b.s};
+    const pga2d_v4 t4 = PGA2D_SHUFFLE(a0, a0, 2, 0, 1, 2);
+    const pga2d_v4 t5 = (pga2d_v4){b.e01, b.e01, b.e01, b.e01};
+    const pga2d_v4 t6 = PGA2D_SHUFFLE(a0, a0, 2, 1, 0, 2);
+    const pga2d_v4 t7 = (pga2d_v4){b.e20, b.e20, b.e20, b.e20};
+    const pga2d_v4 t8 = (pga2d_v4){1, -1, 1, 1} * t7;
+    const pga2d_v4 r9 = (t3 * t2 + t5 * t4) + t8 * t6;
     pga2d_motor r;
-    r.s = r6[0];
-    r.e01 = r6[1];
-    r.e20 = r6[2];
-    r.e12 = r6[3];
+    r.s = r9[0];
+    r.e01 = r9[1];
+    r.e20 = r9[2];
+    r.e12 = r9[3];
     return r;
 #else
     return pga2d_gp_rotor_translator(a, b);
@@ -68,17 +95,23 @@ static inline pga2d_motor pga2d_gp_rotor_translator_simd(pga2d_rotor a, pga2d_tr
 static inline pga2d_motor pga2d_gp_rotor_motor_simd(pga2d_rotor a, pga2d_motor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga2d_v4 b1 = (pga2d_v4){b.s, b.e01, b.e20, b.e12};
-    const pga2d_v4 t2 = (pga2d_v4){a.s, a.s, a.s, a.s};
-    const pga2d_v4 t3 = PGA2D_SHUFFLE(b1, b1, 3, 2, 1, 0);
-    const pga2d_v4 t4 = (pga2d_v4){-1, -1, 1, 1} * t3;
-    const pga2d_v4 t5 = (pga2d_v4){a.e12, a.e12, a.e12, a.e12};
-    const pga2d_v4 r6 = t2 * b1 + t5 * t4;
+    const pga2d_v4 a0 = (pga2d_v4){a.s, a.e12, 0, 0};
+    const pga2d_v4 t2 = PGA2D_SHUFFLE(a0, a0, 0, 2, 2, 1);
+    const pga2d_v4 t3 = (pga2d_v4){b.s, b.s, b.s, b.s};
+    const pga2d_v4 t4 = PGA2D_SHUFFLE(a0, a0, 2, 0, 1, 2);
+    const pga2d_v4 t5 = (pga2d_v4){b.e01, b.e01, b.e01, b.e01};
+    const pga2d_v4 t6 = PGA2D_SHUFFLE(a0, a0, 2, 1, 0, 2);
+    const pga2d_v4 t7 = (pga2d_v4){b.e20, b.e20, b.e20, b.e20};
+    const pga2d_v4 t8 = (pga2d_v4){1, -1, 1, 1} * t7;
+    const pga2d_v4 t9 = PGA2D_SHUFFLE(a0, a0, 1, 2, 2, 0);
+    const pga2d_v4 t10 = (pga2d_v4){b.e12, b.e12, b.e12, b.e12};
+    const pga2d_v4 t11 = (pga2d_v4){-1, 1, 1, 1} * t10;
+    const pga2d_v4 r12 = (t3 * t2 + t5 * t4) + (t8 * t6 + t11 * t9);
     pga2d_motor r;
-    r.s = r6[0];
-    r.e01 = r6[1];
-    r.e20 = r6[2];
-    r.e12 = r6[3];
+    r.s = r12[0];
+    r.e01 = r12[1];
+    r.e20 = r12[2];
+    r.e12 = r12[3];
     return r;
 #else
     return pga2d_gp_rotor_motor(a, b);
@@ -89,20 +122,17 @@ static inline pga2d_motor pga2d_gp_rotor_motor_simd(pga2d_rotor a, pga2d_motor b
 static inline pga2d_motor pga2d_gp_translator_rotor_simd(pga2d_translator a, pga2d_rotor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga2d_v4 b1 = (pga2d_v4){b.s, b.e12, 0, 0};
-    const pga2d_v4 t2 = PGA2D_SHUFFLE(b1, b1, 0, 2, 2, 1);
-    const pga2d_v4 t3 = (pga2d_v4){a.s, a.s, a.s, a.s};
-    const pga2d_v4 t4 = PGA2D_SHUFFLE(b1, b1, 2, 0, 1, 2);
+    const pga2d_v4 a0 = (pga2d_v4){a.s, a.e01, a.e20, 0};
+    const pga2d_v4 t2 = (pga2d_v4){b.s, b.s, b.s, b.s};
+    const pga2d_v4 t3 = PGA2D_SHUFFLE(a0, a0, 3, 2, 1, 0);
+    const pga2d_v4 t4 = (pga2d_v4){b.e12, b.e12, b.e12, b.e12};
     const pga2d_v4 t5 = (pga2d_v4){1, 1, -1, 1} * t4;
-    const pga2d_v4 t6 = (pga2d_v4){a.e01, a.e01, a.e01, a.e01};
-    const pga2d_v4 t7 = PGA2D_SHUFFLE(b1, b1, 2, 1, 0, 2);
-    const pga2d_v4 t8 = (pga2d_v4){a.e20, a.e20, a.e20, a.e20};
-    const pga2d_v4 r9 = (t3 * t2 + t6 * t5) + t8 * t7;
+    const pga2d_v4 r6 = t2 * a0 + t5 * t3;
     pga2d_motor r;
-    r.s = r9[0];
-    r.e01 = r9[1];
-    r.e20 = r9[2];
-    r.e12 = r9[3];
+    r.s = r6[0];
+    r.e01 = r6[1];
+    r.e20 = r6[2];
+    r.e12 = r6[3];
     return r;
 #else
     return pga2d_gp_translator_rotor(a, b);
@@ -113,13 +143,13 @@ static inline pga2d_motor pga2d_gp_translator_rotor_simd(pga2d_translator a, pga
 static inline pga2d_translator pga2d_gp_translator_translator_simd(pga2d_translator a, pga2d_translator b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga2d_v4 b1 = (pga2d_v4){b.s, b.e01, b.e20, 0};
-    const pga2d_v4 t2 = (pga2d_v4){a.s, a.s, a.s, a.s};
-    const pga2d_v4 t3 = PGA2D_SHUFFLE(b1, b1, 3, 0, 3, 3);
-    const pga2d_v4 t4 = (pga2d_v4){a.e01, a.e01, a.e01, a.e01};
-    const pga2d_v4 t5 = PGA2D_SHUFFLE(b1, b1, 3, 3, 0, 3);
-    const pga2d_v4 t6 = (pga2d_v4){a.e20, a.e20, a.e20, a.e20};
-    const pga2d_v4 r7 = (t2 * b1 + t4 * t3) + t6 * t5;
+    const pga2d_v4 a0 = (pga2d_v4){a.s, a.e01, a.e20, 0};
+    const pga2d_v4 t2 = (pga2d_v4){b.s, b.s, b.s, b.s};
+    const pga2d_v4 t3 = PGA2D_SHUFFLE(a0, a0, 3, 0, 3, 3);
+    const pga2d_v4 t4 = (pga2d_v4){b.e01, b.e01, b.e01, b.e01};
+    const pga2d_v4 t5 = PGA2D_SHUFFLE(a0, a0, 3, 3, 0, 3);
+    const pga2d_v4 t6 = (pga2d_v4){b.e20, b.e20, b.e20, b.e20};
+    const pga2d_v4 r7 = (t2 * a0 + t4 * t3) + t6 * t5;
     pga2d_translator r;
     r.s = r7[0];
     r.e01 = r7[1];
@@ -134,20 +164,21 @@ static inline pga2d_translator pga2d_gp_translator_translator_simd(pga2d_transla
 static inline pga2d_motor pga2d_gp_translator_motor_simd(pga2d_translator a, pga2d_motor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga2d_v4 b1 = (pga2d_v4){b.s, b.e01, b.e20, b.e12};
-    const pga2d_v4 t2 = (pga2d_v4){a.s, a.s, a.s, a.s};
-    const pga2d_v4 t3 = PGA2D_SHUFFLE(b1, b1, 0, 0, 3, 0);
-    const pga2d_v4 t4 = (pga2d_v4){0, 1, -1, 0} * t3;
-    const pga2d_v4 t5 = (pga2d_v4){a.e01, a.e01, a.e01, a.e01};
-    const pga2d_v4 t6 = PGA2D_SHUFFLE(b1, b1, 0, 3, 0, 0);
-    const pga2d_v4 t7 = (pga2d_v4){0, 1, 1, 0} * t6;
-    const pga2d_v4 t8 = (pga2d_v4){a.e20, a.e20, a.e20, a.e20};
-    const pga2d_v4 r9 = (t2 * b1 + t5 * t4) + t8 * t7;
+    const pga2d_v4 a0 = (pga2d_v4){a.s, a.e01, a.e20, 0};
+    const pga2d_v4 t2 = (pga2d_v4){b.s, b.s, b.s, b.s};
+    const pga2d_v4 t3 = PGA2D_SHUFFLE(a0, a0, 3, 0, 3, 3);
+    const pga2d_v4 t4 = (pga2d_v4){b.e01, b.e01, b.e01, b.e01};
+    const pga2d_v4 t5 = PGA2D_SHUFFLE(a0, a0, 3, 3, 0, 3);
+    const pga2d_v4 t6 = (pga2d_v4){b.e20, b.e20, b.e20, b.e20};
+    const pga2d_v4 t7 = PGA2D_SHUFFLE(a0, a0, 3, 2, 1, 0);
+    const pga2d_v4 t8 = (pga2d_v4){b.e12, b.e12, b.e12, b.e12};
+    const pga2d_v4 t9 = (pga2d_v4){1, 1, -1, 1} * t8;
+    const pga2d_v4 r10 = (t2 * a0 + t4 * t3) + (t6 * t5 + t9 * t7);
     pga2d_motor r;
-    r.s = r9[0];
-    r.e01 = r9[1];
-    r.e20 = r9[2];
-    r.e12 = r9[3];
+    r.s = r10[0];
+    r.e01 = r10[1];
+    r.e20 = r10[2];
+    r.e12 = r10[3];
     return r;
 #else
     return pga2d_gp_translator_motor(a, b);
@@ -158,23 +189,17 @@ static inline pga2d_motor pga2d_gp_translator_motor_simd(pga2d_translator a, pga
 static inline pga2d_motor pga2d_gp_motor_rotor_simd(pga2d_motor a, pga2d_rotor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga2d_v4 b1 = (pga2d_v4){b.s, b.e12, 0, 0};
-    const pga2d_v4 t2 = PGA2D_SHUFFLE(b1, b1, 0, 2, 2, 1);
-    const pga2d_v4 t3 = (pga2d_v4){a.s, a.s, a.s, a.s};
-    const pga2d_v4 t4 = PGA2D_SHUFFLE(b1, b1, 2, 0, 1, 2);
-    const pga2d_v4 t5 = (pga2d_v4){1, 1, -1, 1} * t4;
-    const pga2d_v4 t6 = (pga2d_v4){a.e01, a.e01, a.e01, a.e01};
-    const pga2d_v4 t7 = PGA2D_SHUFFLE(b1, b1, 2, 1, 0, 2);
-    const pga2d_v4 t8 = (pga2d_v4){a.e20, a.e20, a.e20, a.e20};
-    const pga2d_v4 t9 = PGA2D_SHUFFLE(b1, b1, 1, 2, 2, 0);
-    const pga2d_v4 t10 = (pga2d_v4){-1, 1, 1, 1} * t9;
-    const pga2d_v4 t11 = (pga2d_v4){a.e12, a.e12, a.e12, a.e12};
-    const pga2d_v4 r12 = (t3 * t2 + t6 * t5) + (t8 * t7 + t11 * t10);
+    const pga2d_v4 a0 = (pga2d_v4){a.s, a.e01, a.e20, a.e12};
+    const pga2d_v4 t2 = (pga2d_v4){b.s, b.s, b.s, b.s};
+    const pga2d_v4 t3 = PGA2D_SHUFFLE(a0, a0, 3, 2, 1, 0);
+    const pga2d_v4 t4 = (pga2d_v4){b.e12, b.e12, b.e12, b.e12};
+    const pga2d_v4 t5 = (pga2d_v4){-1, 1, -1, 1} * t4;
+    const pga2d_v4 r6 = t2 * a0 + t5 * t3;
     pga2d_motor r;
-    r.s = r12[0];
-    r.e01 = r12[1];
-    r.e20 = r12[2];
-    r.e12 = r12[3];
+    r.s = r6[0];
+    r.e01 = r6[1];
+    r.e20 = r6[2];
+    r.e12 = r6[3];
     return r;
 #else
     return pga2d_gp_motor_rotor(a, b);
@@ -185,21 +210,20 @@ static inline pga2d_motor pga2d_gp_motor_rotor_simd(pga2d_motor a, pga2d_rotor b
 static inline pga2d_motor pga2d_gp_motor_translator_simd(pga2d_motor a, pga2d_translator b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga2d_v4 b1 = (pga2d_v4){b.s, b.e01, b.e20, 0};
-    const pga2d_v4 t2 = (pga2d_v4){a.s, a.s, a.s, a.s};
-    const pga2d_v4 t3 = PGA2D_SHUFFLE(b1, b1, 3, 0, 3, 3);
-    const pga2d_v4 t4 = (pga2d_v4){a.e01, a.e01, a.e01, a.e01};
-    const pga2d_v4 t5 = PGA2D_SHUFFLE(b1, b1, 3, 3, 0, 3);
-    const pga2d_v4 t6 = (pga2d_v4){a.e20, a.e20, a.e20, a.e20};
-    const pga2d_v4 t7 = PGA2D_SHUFFLE(b1, b1, 3, 2, 1, 0);
-    const pga2d_v4 t8 = (pga2d_v4){1, -1, 1, 1} * t7;
-    const pga2d_v4 t9 = (pga2d_v4){a.e12, a.e12, a.e12, a.e12};
-    const pga2d_v4 r10 = (t2 * b1 + t4 * t3) + (t6 * t5 + t9 * t8);
+    const pga2d_v4 a0 = (pga2d_v4){a.s, a.e01, a.e20, a.e12};
+    const pga2d_v4 t2 = (pga2d_v4){b.s, b.s, b.s, b.s};
+    const pga2d_v4 t3 = PGA2D_SHUFFLE(a0, a0, 0, 0, 3, 0);
+    const pga2d_v4 t4 = (pga2d_v4){b.e01, b.e01, b.e01, b.e01};
+    const pga2d_v4 t5 = (pga2d_v4){0, 1, 1, 0} * t4;
+    const pga2d_v4 t6 = PGA2D_SHUFFLE(a0, a0, 0, 3, 0, 0);
+    const pga2d_v4 t7 = (pga2d_v4){b.e20, b.e20, b.e20, b.e20};
+    const pga2d_v4 t8 = (pga2d_v4){0, -1, 1, 0} * t7;
+    const pga2d_v4 r9 = (t2 * a0 + t5 * t3) + t8 * t6;
     pga2d_motor r;
-    r.s = r10[0];
-    r.e01 = r10[1];
-    r.e20 = r10[2];
-    r.e12 = r10[3];
+    r.s = r9[0];
+    r.e01 = r9[1];
+    r.e20 = r9[2];
+    r.e12 = r9[3];
     return r;
 #else
     return pga2d_gp_motor_translator(a, b);
@@ -210,18 +234,18 @@ static inline pga2d_motor pga2d_gp_motor_translator_simd(pga2d_motor a, pga2d_tr
 static inline pga2d_motor pga2d_gp_motor_motor_simd(pga2d_motor a, pga2d_motor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga2d_v4 b1 = (pga2d_v4){b.s, b.e01, b.e20, b.e12};
-    const pga2d_v4 t2 = (pga2d_v4){a.s, a.s, a.s, a.s};
-    const pga2d_v4 t3 = PGA2D_SHUFFLE(b1, b1, 0, 0, 3, 0);
-    const pga2d_v4 t4 = (pga2d_v4){0, 1, -1, 0} * t3;
-    const pga2d_v4 t5 = (pga2d_v4){a.e01, a.e01, a.e01, a.e01};
-    const pga2d_v4 t6 = PGA2D_SHUFFLE(b1, b1, 0, 3, 0, 0);
-    const pga2d_v4 t7 = (pga2d_v4){0, 1, 1, 0} * t6;
-    const pga2d_v4 t8 = (pga2d_v4){a.e20, a.e20, a.e20, a.e20};
-    const pga2d_v4 t9 = PGA2D_SHUFFLE(b1, b1, 3, 2, 1, 0);
-    const pga2d_v4 t10 = (pga2d_v4){-1, -1, 1, 1} * t9;
-    const pga2d_v4 t11 = (pga2d_v4){a.e12, a.e12, a.e12, a.e12};
-    const pga2d_v4 r12 = (t2 * b1 + t5 * t4) + (t8 * t7 + t11 * t10);
+    const pga2d_v4 a0 = (pga2d_v4){a.s, a.e01, a.e20, a.e12};
+    const pga2d_v4 t2 = (pga2d_v4){b.s, b.s, b.s, b.s};
+    const pga2d_v4 t3 = PGA2D_SHUFFLE(a0, a0, 0, 0, 3, 0);
+    const pga2d_v4 t4 = (pga2d_v4){b.e01, b.e01, b.e01, b.e01};
+    const pga2d_v4 t5 = (pga2d_v4){0, 1, 1, 0} * t4;
+    const pga2d_v4 t6 = PGA2D_SHUFFLE(a0, a0, 0, 3, 0, 0);
+    const pga2d_v4 t7 = (pga2d_v4){b.e20, b.e20, b.e20, b.e20};
+    const pga2d_v4 t8 = (pga2d_v4){0, -1, 1, 0} * t7;
+    const pga2d_v4 t9 = PGA2D_SHUFFLE(a0, a0, 3, 2, 1, 0);
+    const pga2d_v4 t10 = (pga2d_v4){b.e12, b.e12, b.e12, b.e12};
+    const pga2d_v4 t11 = (pga2d_v4){-1, 1, -1, 1} * t10;
+    const pga2d_v4 r12 = (t2 * a0 + t5 * t3) + (t8 * t6 + t11 * t9);
     pga2d_motor r;
     r.s = r12[0];
     r.e01 = r12[1];
@@ -233,41 +257,58 @@ static inline pga2d_motor pga2d_gp_motor_motor_simd(pga2d_motor a, pga2d_motor b
 #endif
 }
 
-/* motor_on_line_simd: V >> X on 4-lane vectors (V X ~V as two products) */
+/* motor_on_line_simd: V >> X, linear form on 4-lane vectors: columns from pga2d_motor_on_line_setup (10 mul, 3 add, loop-invariant for a constant V), then 3 vector multiply-adds per call */
 static inline pga2d_line pga2d_motor_on_line_simd(pga2d_motor V, pga2d_line X)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga2d_v4 a0 = (pga2d_v4){V.s, V.e01, V.e20, V.e12};
-    const pga2d_v4 t2 = PGA2D_SHUFFLE(a0, a0, 0, 0, 0, 3);
-    const pga2d_v4 t3 = (pga2d_v4){1, 0, 0, 1} * t2;
-    const pga2d_v4 t4 = (pga2d_v4){X.e0, X.e0, X.e0, X.e0};
-    const pga2d_v4 t5 = PGA2D_SHUFFLE(a0, a0, 1, 0, 3, 2);
-    const pga2d_v4 t6 = (pga2d_v4){1, 1, -1, 1} * t5;
-    const pga2d_v4 t7 = (pga2d_v4){X.e1, X.e1, X.e1, X.e1};
-    const pga2d_v4 t8 = PGA2D_SHUFFLE(a0, a0, 2, 3, 0, 1);
-    const pga2d_v4 t9 = (pga2d_v4){-1, 1, 1, 1} * t8;
-    const pga2d_v4 t10 = (pga2d_v4){X.e2, X.e2, X.e2, X.e2};
-    const pga2d_v4 r11 = (t4 * t3 + t7 * t6) + t10 * t9;
-    const pga2d_v4 t12 = PGA2D_SHUFFLE(a0, a0, 0, 0, 0, 0);
-    const pga2d_v4 t13 = (pga2d_v4){1, 0, 0, 0} * t12;
-    const pga2d_v4 t14 = PGA2D_SHUFFLE(r11, r11, 0, 0, 0, 0);
-    const pga2d_v4 t15 = PGA2D_SHUFFLE(a0, a0, 1, 0, 3, 0);
-    const pga2d_v4 t16 = (pga2d_v4){1, 1, -1, 0} * t15;
-    const pga2d_v4 t17 = PGA2D_SHUFFLE(r11, r11, 1, 1, 1, 1);
-    const pga2d_v4 t18 = PGA2D_SHUFFLE(a0, a0, 2, 3, 0, 0);
-    const pga2d_v4 t19 = (pga2d_v4){-1, 1, 1, 0} * t18;
-    const pga2d_v4 t20 = PGA2D_SHUFFLE(r11, r11, 2, 2, 2, 2);
-    const pga2d_v4 t21 = PGA2D_SHUFFLE(a0, a0, 3, 0, 0, 0);
-    const pga2d_v4 t22 = (pga2d_v4){1, 0, 0, 0} * t21;
-    const pga2d_v4 t23 = PGA2D_SHUFFLE(r11, r11, 3, 3, 3, 3);
-    const pga2d_v4 r24 = (t14 * t13 + t17 * t16) + (t20 * t19 + t23 * t22);
+    const pga2d_motor_on_line_coefs S = pga2d_motor_on_line_setup(V);
+    const pga2d_v4 k0 = (pga2d_v4){1, 0, 0, 0};
+    const pga2d_v4 k1 = (pga2d_v4){S.e0_e1, S.c2, -S.c3, 0};
+    const pga2d_v4 k2 = (pga2d_v4){S.e0_e2, S.c3, S.c2, 0};
+    const pga2d_v4 v = X.e0 * k0 + X.e1 * k1 + X.e2 * k2;
     pga2d_line r;
-    r.e0 = r24[0];
-    r.e1 = r24[1];
-    r.e2 = r24[2];
+    r.e0 = v[0];
+    r.e1 = v[1];
+    r.e2 = v[2];
     return r;
 #else
     return pga2d_motor_on_line(V, X);
+#endif
+}
+
+/* motor_on_point_simd: V >> X, linear form on 4-lane vectors: columns from pga2d_motor_on_point_setup (10 mul, 3 add, 1 neg, loop-invariant for a constant V), then 3 vector multiply-adds per call */
+static inline pga2d_point pga2d_motor_on_point_simd(pga2d_motor V, pga2d_point X)
+{
+#if defined(__GNUC__) || defined(__clang__)
+    const pga2d_motor_on_point_coefs S = pga2d_motor_on_point_setup(V);
+    const pga2d_v4 k0 = (pga2d_v4){S.c0, -S.c1, 0, 0};
+    const pga2d_v4 k1 = (pga2d_v4){S.c1, S.c0, 0, 0};
+    const pga2d_v4 k2 = (pga2d_v4){S.e01_e12, S.e20_e12, 1, 0};
+    const pga2d_v4 v = X.e01 * k0 + X.e20 * k1 + X.e12 * k2;
+    pga2d_point r;
+    r.e01 = v[0];
+    r.e20 = v[1];
+    r.e12 = v[2];
+    return r;
+#else
+    return pga2d_motor_on_point(V, X);
+#endif
+}
+
+/* motor_on_direction_simd: V >> X, linear form on 4-lane vectors: columns from pga2d_motor_on_direction_setup (4 mul, 1 add, 1 neg, loop-invariant for a constant V), then 2 vector multiply-adds per call */
+static inline pga2d_direction pga2d_motor_on_direction_simd(pga2d_motor V, pga2d_direction X)
+{
+#if defined(__GNUC__) || defined(__clang__)
+    const pga2d_motor_on_direction_coefs S = pga2d_motor_on_direction_setup(V);
+    const pga2d_v4 k0 = (pga2d_v4){S.c0, -S.c1, 0, 0};
+    const pga2d_v4 k1 = (pga2d_v4){S.c1, S.c0, 0, 0};
+    const pga2d_v4 v = X.e01 * k0 + X.e20 * k1;
+    pga2d_direction r;
+    r.e01 = v[0];
+    r.e20 = v[1];
+    return r;
+#else
+    return pga2d_motor_on_direction(V, X);
 #endif
 }
 

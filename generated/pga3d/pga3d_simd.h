@@ -3,18 +3,24 @@
  * Algebra R(3,0,1), profile dorst-dekeninck-2022; scalar type double.
  *
  * <k>_simd has the signature of the scalar kernel <k> of pga3d.h (the same structs, by
- * value) and computes it on 4-lane vectors of GCC/Clang vector extensions: every operand
- * loaded in blocks of 4 fields, every block of 4 results a sum of (one coefficient,
- * broadcast and signed) x (the other operand, permuted), the lanes taken from the
- * kernel's bilinear form.  For a constant versor in a loop its permutations are
- * loop-invariant.  Other compilers call the scalar kernel.  Best with -O3 -march=native
- * (and -std=gnu99 or -ffp-contract=fast so that products and sums contract into FMA).
+ * value) and computes it on vectors of GCC/Clang vector extensions; other compilers call
+ * the scalar kernel.  Two forms:
+ *  - a product of two versors: the first operand loaded in blocks of 4 fields (the e0 part
+ *    in the order of its Euclidean duals), every block of 4 results a sum of (a coefficient
+ *    of the second operand, broadcast and signed) x (the first operand, permuted): in a
+ *    chain m = <k>_simd(m, a[i]) only m's permutations and the sums are on the critical path;
+ *  - a sandwich with a batch form (linear in X): columns from <k>_setup, then one vector
+ *    multiply-add per field of X; with a constant versor in a loop the compiler hoists the
+ *    setup and the columns, so each call costs only the multiply-adds.
+ * Best with -O3 -march=native (and -std=gnu99 or -ffp-contract=fast so that products and
+ * sums contract into FMA).
  */
 #ifndef PGA3D_SIMD_H
 #define PGA3D_SIMD_H
 #include "pga3d.h"
 #if defined(__GNUC__) || defined(__clang__)
 typedef double pga3d_v4 __attribute__((vector_size(32)));
+typedef double pga3d_v8 __attribute__((vector_size(64)));
 #if defined(__clang__) || __GNUC__ >= 12
 #define PGA3D_SHUFFLE(x, y, i, j, k, l) __builtin_shufflevector(x, y, i, j, k, l)
 #else
@@ -23,22 +29,43 @@ typedef long long pga3d_v4_index __attribute__((vector_size(32)));
 #endif
 #endif
 
+/* motor_on_unit_point_simd: M >> P, linear form on 4-lane vectors: columns from pga3d_motor_on_unit_point_setup (33 mul, 21 add, loop-invariant for a constant M), then 3 vector multiply-adds per call */
+static inline pga3d_point pga3d_motor_on_unit_point_simd(pga3d_motor M, pga3d_point P)
+{
+#if defined(__GNUC__) || defined(__clang__)
+    const pga3d_motor_on_unit_point_coefs S = pga3d_motor_on_unit_point_setup(M);
+    const pga3d_v4 k0 = (pga3d_v4){1, S.e032_1, S.e013_1, S.e021_1};
+    const pga3d_v4 k1 = (pga3d_v4){0, S.e032_e032, S.e013_e032, S.e021_e032};
+    const pga3d_v4 k2 = (pga3d_v4){0, S.e032_e013, S.e013_e013, S.e021_e013};
+    const pga3d_v4 k3 = (pga3d_v4){0, S.e032_e021, S.e013_e021, S.e021_e021};
+    const pga3d_v4 v = k0 + P.e032 * k1 + P.e013 * k2 + P.e021 * k3;
+    pga3d_point r;
+    r.e123 = v[0];
+    r.e032 = v[1];
+    r.e013 = v[2];
+    r.e021 = v[3];
+    return r;
+#else
+    return pga3d_motor_on_unit_point(M, P);
+#endif
+}
+
 /* gp_rotor_rotor_simd: gp(a, b) on 4-lane vectors (product of two versors) */
 static inline pga3d_rotor pga3d_gp_rotor_rotor_simd(pga3d_rotor a, pga3d_rotor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga3d_v4 b1 = (pga3d_v4){b.s, b.e23, b.e31, b.e12};
-    const pga3d_v4 t2 = (pga3d_v4){a.s, a.s, a.s, a.s};
-    const pga3d_v4 t3 = PGA3D_SHUFFLE(b1, b1, 1, 0, 3, 2);
-    const pga3d_v4 t4 = (pga3d_v4){-1, 1, 1, -1} * t3;
-    const pga3d_v4 t5 = (pga3d_v4){a.e23, a.e23, a.e23, a.e23};
-    const pga3d_v4 t6 = PGA3D_SHUFFLE(b1, b1, 2, 3, 0, 1);
-    const pga3d_v4 t7 = (pga3d_v4){-1, -1, 1, 1} * t6;
-    const pga3d_v4 t8 = (pga3d_v4){a.e31, a.e31, a.e31, a.e31};
-    const pga3d_v4 t9 = PGA3D_SHUFFLE(b1, b1, 3, 2, 1, 0);
-    const pga3d_v4 t10 = (pga3d_v4){-1, 1, -1, 1} * t9;
-    const pga3d_v4 t11 = (pga3d_v4){a.e12, a.e12, a.e12, a.e12};
-    const pga3d_v4 r12 = (t2 * b1 + t5 * t4) + (t8 * t7 + t11 * t10);
+    const pga3d_v4 a0 = (pga3d_v4){a.s, a.e23, a.e31, a.e12};
+    const pga3d_v4 t2 = (pga3d_v4){b.s, b.s, b.s, b.s};
+    const pga3d_v4 t3 = PGA3D_SHUFFLE(a0, a0, 1, 0, 3, 2);
+    const pga3d_v4 t4 = (pga3d_v4){b.e23, b.e23, b.e23, b.e23};
+    const pga3d_v4 t5 = (pga3d_v4){-1, 1, -1, 1} * t4;
+    const pga3d_v4 t6 = PGA3D_SHUFFLE(a0, a0, 2, 3, 0, 1);
+    const pga3d_v4 t7 = (pga3d_v4){b.e31, b.e31, b.e31, b.e31};
+    const pga3d_v4 t8 = (pga3d_v4){-1, 1, 1, -1} * t7;
+    const pga3d_v4 t9 = PGA3D_SHUFFLE(a0, a0, 3, 2, 1, 0);
+    const pga3d_v4 t10 = (pga3d_v4){b.e12, b.e12, b.e12, b.e12};
+    const pga3d_v4 t11 = (pga3d_v4){-1, -1, 1, 1} * t10;
+    const pga3d_v4 r12 = (t2 * a0 + t5 * t3) + (t8 * t6 + t11 * t9);
     pga3d_rotor r;
     r.s = r12[0];
     r.e23 = r12[1];
@@ -54,35 +81,28 @@ static inline pga3d_rotor pga3d_gp_rotor_rotor_simd(pga3d_rotor a, pga3d_rotor b
 static inline pga3d_motor pga3d_gp_rotor_translator_simd(pga3d_rotor a, pga3d_translator b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga3d_v4 b1 = (pga3d_v4){b.s, b.e01, b.e02, b.e03};
-    const pga3d_v4 t2 = PGA3D_SHUFFLE(b1, b1, 0, 0, 0, 0);
-    const pga3d_v4 t3 = (pga3d_v4){1, 0, 0, 0} * t2;
-    const pga3d_v4 t4 = (pga3d_v4){a.s, a.s, a.s, a.s};
-    const pga3d_v4 t5 = (pga3d_v4){0, 1, 0, 0} * t2;
-    const pga3d_v4 t6 = (pga3d_v4){a.e23, a.e23, a.e23, a.e23};
-    const pga3d_v4 t7 = (pga3d_v4){0, 0, 1, 0} * t2;
-    const pga3d_v4 t8 = (pga3d_v4){a.e31, a.e31, a.e31, a.e31};
-    const pga3d_v4 t9 = (pga3d_v4){0, 0, 0, 1} * t2;
-    const pga3d_v4 t10 = (pga3d_v4){a.e12, a.e12, a.e12, a.e12};
-    const pga3d_v4 r11 = (t4 * t3 + t6 * t5) + (t8 * t7 + t10 * t9);
-    const pga3d_v4 t12 = PGA3D_SHUFFLE(b1, b1, 1, 2, 3, 0);
-    const pga3d_v4 t13 = (pga3d_v4){1, 1, 1, 0} * t12;
-    const pga3d_v4 t14 = PGA3D_SHUFFLE(b1, b1, 0, 3, 2, 1);
-    const pga3d_v4 t15 = (pga3d_v4){0, 1, -1, 1} * t14;
-    const pga3d_v4 t16 = PGA3D_SHUFFLE(b1, b1, 3, 0, 1, 2);
-    const pga3d_v4 t17 = (pga3d_v4){-1, 0, 1, 1} * t16;
-    const pga3d_v4 t18 = PGA3D_SHUFFLE(b1, b1, 2, 1, 0, 3);
-    const pga3d_v4 t19 = (pga3d_v4){1, -1, 0, 1} * t18;
-    const pga3d_v4 r20 = (t4 * t13 + t6 * t15) + (t8 * t17 + t10 * t19);
+    const pga3d_v4 a0 = (pga3d_v4){a.s, a.e23, a.e31, a.e12};
+    const pga3d_v4 t2 = (pga3d_v4){b.s, b.s, b.s, b.s};
+    const pga3d_v4 t3 = PGA3D_SHUFFLE(a0, a0, 1, 0, 3, 2);
+    const pga3d_v4 t4 = (pga3d_v4){b.e01, b.e01, b.e01, b.e01};
+    const pga3d_v4 t5 = (pga3d_v4){1, 1, -1, 1} * t4;
+    const pga3d_v4 t6 = PGA3D_SHUFFLE(a0, a0, 2, 3, 0, 1);
+    const pga3d_v4 t7 = (pga3d_v4){b.e02, b.e02, b.e02, b.e02};
+    const pga3d_v4 t8 = (pga3d_v4){1, 1, 1, -1} * t7;
+    const pga3d_v4 t9 = PGA3D_SHUFFLE(a0, a0, 3, 2, 1, 0);
+    const pga3d_v4 t10 = (pga3d_v4){b.e03, b.e03, b.e03, b.e03};
+    const pga3d_v4 t11 = (pga3d_v4){1, -1, 1, 1} * t10;
+    const pga3d_v4 r12 = t2 * a0;
+    const pga3d_v4 r13 = (t5 * t3 + t8 * t6) + t11 * t9;
     pga3d_motor r;
-    r.s = r11[0];
-    r.e23 = r11[1];
-    r.e31 = r11[2];
-    r.e12 = r11[3];
-    r.e01 = r20[0];
-    r.e02 = r20[1];
-    r.e03 = r20[2];
-    r.e0123 = r20[3];
+    r.s = r12[0];
+    r.e23 = r12[1];
+    r.e31 = r12[2];
+    r.e12 = r12[3];
+    r.e01 = r13[1];
+    r.e02 = r13[2];
+    r.e03 = r13[3];
+    r.e0123 = r13[0];
     return r;
 #else
     return pga3d_gp_rotor_translator(a, b);
@@ -93,35 +113,36 @@ static inline pga3d_motor pga3d_gp_rotor_translator_simd(pga3d_rotor a, pga3d_tr
 static inline pga3d_motor pga3d_gp_rotor_motor_simd(pga3d_rotor a, pga3d_motor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga3d_v4 b1 = (pga3d_v4){b.s, b.e23, b.e31, b.e12};
-    const pga3d_v4 b2 = (pga3d_v4){b.e01, b.e02, b.e03, b.e0123};
-    const pga3d_v4 t3 = (pga3d_v4){a.s, a.s, a.s, a.s};
-    const pga3d_v4 t4 = PGA3D_SHUFFLE(b1, b2, 1, 0, 3, 2);
-    const pga3d_v4 t5 = (pga3d_v4){-1, 1, 1, -1} * t4;
-    const pga3d_v4 t6 = (pga3d_v4){a.e23, a.e23, a.e23, a.e23};
-    const pga3d_v4 t7 = PGA3D_SHUFFLE(b1, b2, 2, 3, 0, 1);
-    const pga3d_v4 t8 = (pga3d_v4){-1, -1, 1, 1} * t7;
-    const pga3d_v4 t9 = (pga3d_v4){a.e31, a.e31, a.e31, a.e31};
-    const pga3d_v4 t10 = PGA3D_SHUFFLE(b1, b2, 3, 2, 1, 0);
-    const pga3d_v4 t11 = (pga3d_v4){-1, 1, -1, 1} * t10;
-    const pga3d_v4 t12 = (pga3d_v4){a.e12, a.e12, a.e12, a.e12};
-    const pga3d_v4 r13 = (t3 * b1 + t6 * t5) + (t9 * t8 + t12 * t11);
-    const pga3d_v4 t14 = PGA3D_SHUFFLE(b1, b2, 7, 6, 5, 4);
-    const pga3d_v4 t15 = (pga3d_v4){-1, 1, -1, 1} * t14;
-    const pga3d_v4 t16 = PGA3D_SHUFFLE(b1, b2, 6, 7, 4, 5);
-    const pga3d_v4 t17 = (pga3d_v4){-1, -1, 1, 1} * t16;
-    const pga3d_v4 t18 = PGA3D_SHUFFLE(b1, b2, 5, 4, 7, 6);
-    const pga3d_v4 t19 = (pga3d_v4){1, -1, -1, 1} * t18;
-    const pga3d_v4 r20 = (t3 * b2 + t6 * t15) + (t9 * t17 + t12 * t19);
+    const pga3d_v4 a0 = (pga3d_v4){a.s, a.e23, a.e31, a.e12};
+    const pga3d_v4 t3 = (pga3d_v4){b.s, b.s, b.s, b.s};
+    const pga3d_v4 t4 = PGA3D_SHUFFLE(a0, a0, 1, 0, 3, 2);
+    const pga3d_v4 t5 = (pga3d_v4){b.e23, b.e23, b.e23, b.e23};
+    const pga3d_v4 t6 = (pga3d_v4){-1, 1, -1, 1} * t5;
+    const pga3d_v4 t7 = PGA3D_SHUFFLE(a0, a0, 2, 3, 0, 1);
+    const pga3d_v4 t8 = (pga3d_v4){b.e31, b.e31, b.e31, b.e31};
+    const pga3d_v4 t9 = (pga3d_v4){-1, 1, 1, -1} * t8;
+    const pga3d_v4 t10 = PGA3D_SHUFFLE(a0, a0, 3, 2, 1, 0);
+    const pga3d_v4 t11 = (pga3d_v4){b.e12, b.e12, b.e12, b.e12};
+    const pga3d_v4 t12 = (pga3d_v4){-1, -1, 1, 1} * t11;
+    const pga3d_v4 t13 = (pga3d_v4){b.e01, b.e01, b.e01, b.e01};
+    const pga3d_v4 t14 = (pga3d_v4){1, 1, -1, 1} * t13;
+    const pga3d_v4 t15 = (pga3d_v4){b.e02, b.e02, b.e02, b.e02};
+    const pga3d_v4 t16 = (pga3d_v4){1, 1, 1, -1} * t15;
+    const pga3d_v4 t17 = (pga3d_v4){b.e03, b.e03, b.e03, b.e03};
+    const pga3d_v4 t18 = (pga3d_v4){1, -1, 1, 1} * t17;
+    const pga3d_v4 t19 = (pga3d_v4){b.e0123, b.e0123, b.e0123, b.e0123};
+    const pga3d_v4 t20 = (pga3d_v4){1, -1, -1, -1} * t19;
+    const pga3d_v4 r21 = (t3 * a0 + t6 * t4) + (t9 * t7 + t12 * t10);
+    const pga3d_v4 r22 = (t14 * t4 + t16 * t7) + (t18 * t10 + t20 * a0);
     pga3d_motor r;
-    r.s = r13[0];
-    r.e23 = r13[1];
-    r.e31 = r13[2];
-    r.e12 = r13[3];
-    r.e01 = r20[0];
-    r.e02 = r20[1];
-    r.e03 = r20[2];
-    r.e0123 = r20[3];
+    r.s = r21[0];
+    r.e23 = r21[1];
+    r.e31 = r21[2];
+    r.e12 = r21[3];
+    r.e01 = r22[1];
+    r.e02 = r22[2];
+    r.e03 = r22[3];
+    r.e0123 = r22[0];
     return r;
 #else
     return pga3d_gp_rotor_motor(a, b);
@@ -132,28 +153,34 @@ static inline pga3d_motor pga3d_gp_rotor_motor_simd(pga3d_rotor a, pga3d_motor b
 static inline pga3d_motor pga3d_gp_translator_rotor_simd(pga3d_translator a, pga3d_rotor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga3d_v4 b1 = (pga3d_v4){b.s, b.e23, b.e31, b.e12};
-    const pga3d_v4 t2 = (pga3d_v4){a.s, a.s, a.s, a.s};
-    const pga3d_v4 r3 = t2 * b1;
-    const pga3d_v4 t4 = PGA3D_SHUFFLE(b1, b1, 0, 3, 2, 1);
-    const pga3d_v4 t5 = (pga3d_v4){1, 1, -1, 1} * t4;
-    const pga3d_v4 t6 = (pga3d_v4){a.e01, a.e01, a.e01, a.e01};
-    const pga3d_v4 t7 = PGA3D_SHUFFLE(b1, b1, 3, 0, 1, 2);
-    const pga3d_v4 t8 = (pga3d_v4){-1, 1, 1, 1} * t7;
-    const pga3d_v4 t9 = (pga3d_v4){a.e02, a.e02, a.e02, a.e02};
-    const pga3d_v4 t10 = PGA3D_SHUFFLE(b1, b1, 2, 1, 0, 3);
-    const pga3d_v4 t11 = (pga3d_v4){1, -1, 1, 1} * t10;
-    const pga3d_v4 t12 = (pga3d_v4){a.e03, a.e03, a.e03, a.e03};
-    const pga3d_v4 r13 = (t6 * t5 + t9 * t8) + t12 * t11;
+    const pga3d_v4 a0 = (pga3d_v4){a.s, a.e01, a.e02, a.e03};
+    const pga3d_v4 t2 = PGA3D_SHUFFLE(a0, a0, 0, 0, 0, 0);
+    const pga3d_v4 t3 = (pga3d_v4){b.s, b.s, b.s, b.s};
+    const pga3d_v4 t4 = (pga3d_v4){1, 0, 0, 0} * t3;
+    const pga3d_v4 t5 = (pga3d_v4){b.e23, b.e23, b.e23, b.e23};
+    const pga3d_v4 t6 = (pga3d_v4){0, 1, 0, 0} * t5;
+    const pga3d_v4 t7 = (pga3d_v4){b.e31, b.e31, b.e31, b.e31};
+    const pga3d_v4 t8 = (pga3d_v4){0, 0, 1, 0} * t7;
+    const pga3d_v4 t9 = (pga3d_v4){b.e12, b.e12, b.e12, b.e12};
+    const pga3d_v4 t10 = (pga3d_v4){0, 0, 0, 1} * t9;
+    const pga3d_v4 t11 = (pga3d_v4){0, 1, 1, 1} * t3;
+    const pga3d_v4 t12 = PGA3D_SHUFFLE(a0, a0, 1, 0, 3, 2);
+    const pga3d_v4 t13 = (pga3d_v4){1, 0, -1, 1} * t5;
+    const pga3d_v4 t14 = PGA3D_SHUFFLE(a0, a0, 2, 3, 0, 1);
+    const pga3d_v4 t15 = (pga3d_v4){1, 1, 0, -1} * t7;
+    const pga3d_v4 t16 = PGA3D_SHUFFLE(a0, a0, 3, 2, 1, 0);
+    const pga3d_v4 t17 = (pga3d_v4){1, -1, 1, 0} * t9;
+    const pga3d_v4 r18 = (t4 * t2 + t6 * t2) + (t8 * t2 + t10 * t2);
+    const pga3d_v4 r19 = (t11 * a0 + t13 * t12) + (t15 * t14 + t17 * t16);
     pga3d_motor r;
-    r.s = r3[0];
-    r.e23 = r3[1];
-    r.e31 = r3[2];
-    r.e12 = r3[3];
-    r.e01 = r13[0];
-    r.e02 = r13[1];
-    r.e03 = r13[2];
-    r.e0123 = r13[3];
+    r.s = r18[0];
+    r.e23 = r18[1];
+    r.e31 = r18[2];
+    r.e12 = r18[3];
+    r.e01 = r19[1];
+    r.e02 = r19[2];
+    r.e03 = r19[3];
+    r.e0123 = r19[0];
     return r;
 #else
     return pga3d_gp_translator_rotor(a, b);
@@ -164,16 +191,16 @@ static inline pga3d_motor pga3d_gp_translator_rotor_simd(pga3d_translator a, pga
 static inline pga3d_translator pga3d_gp_translator_translator_simd(pga3d_translator a, pga3d_translator b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga3d_v4 b1 = (pga3d_v4){b.s, b.e01, b.e02, b.e03};
-    const pga3d_v4 t2 = (pga3d_v4){a.s, a.s, a.s, a.s};
-    const pga3d_v4 t3 = PGA3D_SHUFFLE(b1, b1, 0, 0, 0, 0);
-    const pga3d_v4 t4 = (pga3d_v4){0, 1, 0, 0} * t3;
-    const pga3d_v4 t5 = (pga3d_v4){a.e01, a.e01, a.e01, a.e01};
-    const pga3d_v4 t6 = (pga3d_v4){0, 0, 1, 0} * t3;
-    const pga3d_v4 t7 = (pga3d_v4){a.e02, a.e02, a.e02, a.e02};
-    const pga3d_v4 t8 = (pga3d_v4){0, 0, 0, 1} * t3;
-    const pga3d_v4 t9 = (pga3d_v4){a.e03, a.e03, a.e03, a.e03};
-    const pga3d_v4 r10 = (t2 * b1 + t5 * t4) + (t7 * t6 + t9 * t8);
+    const pga3d_v4 a0 = (pga3d_v4){a.s, a.e01, a.e02, a.e03};
+    const pga3d_v4 t2 = (pga3d_v4){b.s, b.s, b.s, b.s};
+    const pga3d_v4 t3 = PGA3D_SHUFFLE(a0, a0, 0, 0, 0, 0);
+    const pga3d_v4 t4 = (pga3d_v4){b.e01, b.e01, b.e01, b.e01};
+    const pga3d_v4 t5 = (pga3d_v4){0, 1, 0, 0} * t4;
+    const pga3d_v4 t6 = (pga3d_v4){b.e02, b.e02, b.e02, b.e02};
+    const pga3d_v4 t7 = (pga3d_v4){0, 0, 1, 0} * t6;
+    const pga3d_v4 t8 = (pga3d_v4){b.e03, b.e03, b.e03, b.e03};
+    const pga3d_v4 t9 = (pga3d_v4){0, 0, 0, 1} * t8;
+    const pga3d_v4 r10 = (t2 * a0 + t5 * t3) + (t7 * t3 + t9 * t3);
     pga3d_translator r;
     r.s = r10[0];
     r.e01 = r10[1];
@@ -189,29 +216,42 @@ static inline pga3d_translator pga3d_gp_translator_translator_simd(pga3d_transla
 static inline pga3d_motor pga3d_gp_translator_motor_simd(pga3d_translator a, pga3d_motor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga3d_v4 b1 = (pga3d_v4){b.s, b.e23, b.e31, b.e12};
-    const pga3d_v4 b2 = (pga3d_v4){b.e01, b.e02, b.e03, b.e0123};
-    const pga3d_v4 t3 = (pga3d_v4){a.s, a.s, a.s, a.s};
-    const pga3d_v4 r4 = t3 * b1;
-    const pga3d_v4 t5 = PGA3D_SHUFFLE(b1, b2, 0, 3, 2, 1);
-    const pga3d_v4 t6 = (pga3d_v4){1, 1, -1, 1} * t5;
-    const pga3d_v4 t7 = (pga3d_v4){a.e01, a.e01, a.e01, a.e01};
-    const pga3d_v4 t8 = PGA3D_SHUFFLE(b1, b2, 3, 0, 1, 2);
-    const pga3d_v4 t9 = (pga3d_v4){-1, 1, 1, 1} * t8;
-    const pga3d_v4 t10 = (pga3d_v4){a.e02, a.e02, a.e02, a.e02};
-    const pga3d_v4 t11 = PGA3D_SHUFFLE(b1, b2, 2, 1, 0, 3);
-    const pga3d_v4 t12 = (pga3d_v4){1, -1, 1, 1} * t11;
-    const pga3d_v4 t13 = (pga3d_v4){a.e03, a.e03, a.e03, a.e03};
-    const pga3d_v4 r14 = (t3 * b2 + t7 * t6) + (t10 * t9 + t13 * t12);
+    const pga3d_v4 a0 = (pga3d_v4){a.s, a.e01, a.e02, a.e03};
+    const pga3d_v4 t3 = PGA3D_SHUFFLE(a0, a0, 0, 0, 0, 0);
+    const pga3d_v4 t4 = (pga3d_v4){b.s, b.s, b.s, b.s};
+    const pga3d_v4 t5 = (pga3d_v4){1, 0, 0, 0} * t4;
+    const pga3d_v4 t6 = (pga3d_v4){b.e23, b.e23, b.e23, b.e23};
+    const pga3d_v4 t7 = (pga3d_v4){0, 1, 0, 0} * t6;
+    const pga3d_v4 t8 = (pga3d_v4){b.e31, b.e31, b.e31, b.e31};
+    const pga3d_v4 t9 = (pga3d_v4){0, 0, 1, 0} * t8;
+    const pga3d_v4 t10 = (pga3d_v4){b.e12, b.e12, b.e12, b.e12};
+    const pga3d_v4 t11 = (pga3d_v4){0, 0, 0, 1} * t10;
+    const pga3d_v4 t12 = (pga3d_v4){0, 1, 1, 1} * t4;
+    const pga3d_v4 t13 = PGA3D_SHUFFLE(a0, a0, 1, 0, 3, 2);
+    const pga3d_v4 t14 = (pga3d_v4){1, 0, -1, 1} * t6;
+    const pga3d_v4 t15 = PGA3D_SHUFFLE(a0, a0, 2, 3, 0, 1);
+    const pga3d_v4 t16 = (pga3d_v4){1, 1, 0, -1} * t8;
+    const pga3d_v4 t17 = PGA3D_SHUFFLE(a0, a0, 3, 2, 1, 0);
+    const pga3d_v4 t18 = (pga3d_v4){1, -1, 1, 0} * t10;
+    const pga3d_v4 t19 = (pga3d_v4){b.e01, b.e01, b.e01, b.e01};
+    const pga3d_v4 t20 = (pga3d_v4){0, 1, 0, 0} * t19;
+    const pga3d_v4 t21 = (pga3d_v4){b.e02, b.e02, b.e02, b.e02};
+    const pga3d_v4 t22 = (pga3d_v4){0, 0, 1, 0} * t21;
+    const pga3d_v4 t23 = (pga3d_v4){b.e03, b.e03, b.e03, b.e03};
+    const pga3d_v4 t24 = (pga3d_v4){0, 0, 0, 1} * t23;
+    const pga3d_v4 t25 = (pga3d_v4){b.e0123, b.e0123, b.e0123, b.e0123};
+    const pga3d_v4 t26 = (pga3d_v4){1, 0, 0, 0} * t25;
+    const pga3d_v4 r27 = (t5 * t3 + t7 * t3) + (t9 * t3 + t11 * t3);
+    const pga3d_v4 r28 = ((t12 * a0 + t14 * t13) + (t16 * t15 + t18 * t17)) + ((t20 * t3 + t22 * t3) + (t24 * t3 + t26 * t3));
     pga3d_motor r;
-    r.s = r4[0];
-    r.e23 = r4[1];
-    r.e31 = r4[2];
-    r.e12 = r4[3];
-    r.e01 = r14[0];
-    r.e02 = r14[1];
-    r.e03 = r14[2];
-    r.e0123 = r14[3];
+    r.s = r27[0];
+    r.e23 = r27[1];
+    r.e31 = r27[2];
+    r.e12 = r27[3];
+    r.e01 = r28[1];
+    r.e02 = r28[2];
+    r.e03 = r28[3];
+    r.e0123 = r28[0];
     return r;
 #else
     return pga3d_gp_translator_motor(a, b);
@@ -222,40 +262,35 @@ static inline pga3d_motor pga3d_gp_translator_motor_simd(pga3d_translator a, pga
 static inline pga3d_motor pga3d_gp_motor_rotor_simd(pga3d_motor a, pga3d_rotor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga3d_v4 b2 = (pga3d_v4){b.s, b.e23, b.e31, b.e12};
-    const pga3d_v4 t3 = (pga3d_v4){a.s, a.s, a.s, a.s};
-    const pga3d_v4 t4 = PGA3D_SHUFFLE(b2, b2, 1, 0, 3, 2);
-    const pga3d_v4 t5 = (pga3d_v4){-1, 1, 1, -1} * t4;
-    const pga3d_v4 t6 = (pga3d_v4){a.e23, a.e23, a.e23, a.e23};
-    const pga3d_v4 t7 = PGA3D_SHUFFLE(b2, b2, 2, 3, 0, 1);
-    const pga3d_v4 t8 = (pga3d_v4){-1, -1, 1, 1} * t7;
-    const pga3d_v4 t9 = (pga3d_v4){a.e31, a.e31, a.e31, a.e31};
-    const pga3d_v4 t10 = PGA3D_SHUFFLE(b2, b2, 3, 2, 1, 0);
-    const pga3d_v4 t11 = (pga3d_v4){-1, 1, -1, 1} * t10;
-    const pga3d_v4 t12 = (pga3d_v4){a.e12, a.e12, a.e12, a.e12};
-    const pga3d_v4 r13 = (t3 * b2 + t6 * t5) + (t9 * t8 + t12 * t11);
-    const pga3d_v4 t14 = PGA3D_SHUFFLE(b2, b2, 0, 3, 2, 1);
-    const pga3d_v4 t15 = (pga3d_v4){1, 1, -1, 1} * t14;
-    const pga3d_v4 t16 = (pga3d_v4){a.e01, a.e01, a.e01, a.e01};
-    const pga3d_v4 t17 = PGA3D_SHUFFLE(b2, b2, 3, 0, 1, 2);
-    const pga3d_v4 t18 = (pga3d_v4){-1, 1, 1, 1} * t17;
-    const pga3d_v4 t19 = (pga3d_v4){a.e02, a.e02, a.e02, a.e02};
-    const pga3d_v4 t20 = PGA3D_SHUFFLE(b2, b2, 2, 1, 0, 3);
-    const pga3d_v4 t21 = (pga3d_v4){1, -1, 1, 1} * t20;
-    const pga3d_v4 t22 = (pga3d_v4){a.e03, a.e03, a.e03, a.e03};
-    const pga3d_v4 t23 = PGA3D_SHUFFLE(b2, b2, 1, 2, 3, 0);
-    const pga3d_v4 t24 = (pga3d_v4){-1, -1, -1, 1} * t23;
-    const pga3d_v4 t25 = (pga3d_v4){a.e0123, a.e0123, a.e0123, a.e0123};
-    const pga3d_v4 r26 = (t16 * t15 + t19 * t18) + (t22 * t21 + t25 * t24);
+    const pga3d_v4 a0 = (pga3d_v4){a.s, a.e23, a.e31, a.e12};
+    const pga3d_v4 a1 = (pga3d_v4){a.e0123, a.e01, a.e02, a.e03};
+    const pga3d_v4 t3 = (pga3d_v4){b.s, b.s, b.s, b.s};
+    const pga3d_v4 t4 = PGA3D_SHUFFLE(a0, a1, 1, 0, 3, 2);
+    const pga3d_v4 t5 = (pga3d_v4){b.e23, b.e23, b.e23, b.e23};
+    const pga3d_v4 t6 = (pga3d_v4){-1, 1, -1, 1} * t5;
+    const pga3d_v4 t7 = PGA3D_SHUFFLE(a0, a1, 2, 3, 0, 1);
+    const pga3d_v4 t8 = (pga3d_v4){b.e31, b.e31, b.e31, b.e31};
+    const pga3d_v4 t9 = (pga3d_v4){-1, 1, 1, -1} * t8;
+    const pga3d_v4 t10 = PGA3D_SHUFFLE(a0, a1, 3, 2, 1, 0);
+    const pga3d_v4 t11 = (pga3d_v4){b.e12, b.e12, b.e12, b.e12};
+    const pga3d_v4 t12 = (pga3d_v4){-1, -1, 1, 1} * t11;
+    const pga3d_v4 t13 = PGA3D_SHUFFLE(a0, a1, 5, 4, 7, 6);
+    const pga3d_v4 t14 = (pga3d_v4){1, -1, -1, 1} * t5;
+    const pga3d_v4 t15 = PGA3D_SHUFFLE(a0, a1, 6, 7, 4, 5);
+    const pga3d_v4 t16 = (pga3d_v4){1, 1, -1, -1} * t8;
+    const pga3d_v4 t17 = PGA3D_SHUFFLE(a0, a1, 7, 6, 5, 4);
+    const pga3d_v4 t18 = (pga3d_v4){1, -1, 1, -1} * t11;
+    const pga3d_v4 r19 = (t3 * a0 + t6 * t4) + (t9 * t7 + t12 * t10);
+    const pga3d_v4 r20 = (t3 * a1 + t14 * t13) + (t16 * t15 + t18 * t17);
     pga3d_motor r;
-    r.s = r13[0];
-    r.e23 = r13[1];
-    r.e31 = r13[2];
-    r.e12 = r13[3];
-    r.e01 = r26[0];
-    r.e02 = r26[1];
-    r.e03 = r26[2];
-    r.e0123 = r26[3];
+    r.s = r19[0];
+    r.e23 = r19[1];
+    r.e31 = r19[2];
+    r.e12 = r19[3];
+    r.e01 = r20[1];
+    r.e02 = r20[2];
+    r.e03 = r20[3];
+    r.e0123 = r20[0];
     return r;
 #else
     return pga3d_gp_motor_rotor(a, b);
@@ -266,39 +301,29 @@ static inline pga3d_motor pga3d_gp_motor_rotor_simd(pga3d_motor a, pga3d_rotor b
 static inline pga3d_motor pga3d_gp_motor_translator_simd(pga3d_motor a, pga3d_translator b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga3d_v4 b2 = (pga3d_v4){b.s, b.e01, b.e02, b.e03};
-    const pga3d_v4 t3 = PGA3D_SHUFFLE(b2, b2, 0, 0, 0, 0);
-    const pga3d_v4 t4 = (pga3d_v4){1, 0, 0, 0} * t3;
-    const pga3d_v4 t5 = (pga3d_v4){a.s, a.s, a.s, a.s};
-    const pga3d_v4 t6 = (pga3d_v4){0, 1, 0, 0} * t3;
-    const pga3d_v4 t7 = (pga3d_v4){a.e23, a.e23, a.e23, a.e23};
-    const pga3d_v4 t8 = (pga3d_v4){0, 0, 1, 0} * t3;
-    const pga3d_v4 t9 = (pga3d_v4){a.e31, a.e31, a.e31, a.e31};
-    const pga3d_v4 t10 = (pga3d_v4){0, 0, 0, 1} * t3;
-    const pga3d_v4 t11 = (pga3d_v4){a.e12, a.e12, a.e12, a.e12};
-    const pga3d_v4 r12 = (t5 * t4 + t7 * t6) + (t9 * t8 + t11 * t10);
-    const pga3d_v4 t13 = PGA3D_SHUFFLE(b2, b2, 1, 2, 3, 0);
-    const pga3d_v4 t14 = (pga3d_v4){1, 1, 1, 0} * t13;
-    const pga3d_v4 t15 = PGA3D_SHUFFLE(b2, b2, 0, 3, 2, 1);
-    const pga3d_v4 t16 = (pga3d_v4){0, 1, -1, 1} * t15;
-    const pga3d_v4 t17 = PGA3D_SHUFFLE(b2, b2, 3, 0, 1, 2);
-    const pga3d_v4 t18 = (pga3d_v4){-1, 0, 1, 1} * t17;
-    const pga3d_v4 t19 = PGA3D_SHUFFLE(b2, b2, 2, 1, 0, 3);
-    const pga3d_v4 t20 = (pga3d_v4){1, -1, 0, 1} * t19;
-    const pga3d_v4 t21 = (pga3d_v4){a.e01, a.e01, a.e01, a.e01};
-    const pga3d_v4 t22 = (pga3d_v4){a.e02, a.e02, a.e02, a.e02};
-    const pga3d_v4 t23 = (pga3d_v4){a.e03, a.e03, a.e03, a.e03};
-    const pga3d_v4 t24 = (pga3d_v4){a.e0123, a.e0123, a.e0123, a.e0123};
-    const pga3d_v4 r25 = ((t5 * t14 + t7 * t16) + (t9 * t18 + t11 * t20)) + ((t21 * t4 + t22 * t6) + (t23 * t8 + t24 * t10));
+    const pga3d_v4 a0 = (pga3d_v4){a.s, a.e23, a.e31, a.e12};
+    const pga3d_v4 a1 = (pga3d_v4){a.e0123, a.e01, a.e02, a.e03};
+    const pga3d_v4 t3 = (pga3d_v4){b.s, b.s, b.s, b.s};
+    const pga3d_v4 t4 = PGA3D_SHUFFLE(a0, a1, 1, 0, 3, 2);
+    const pga3d_v4 t5 = (pga3d_v4){b.e01, b.e01, b.e01, b.e01};
+    const pga3d_v4 t6 = (pga3d_v4){1, 1, -1, 1} * t5;
+    const pga3d_v4 t7 = PGA3D_SHUFFLE(a0, a1, 2, 3, 0, 1);
+    const pga3d_v4 t8 = (pga3d_v4){b.e02, b.e02, b.e02, b.e02};
+    const pga3d_v4 t9 = (pga3d_v4){1, 1, 1, -1} * t8;
+    const pga3d_v4 t10 = PGA3D_SHUFFLE(a0, a1, 3, 2, 1, 0);
+    const pga3d_v4 t11 = (pga3d_v4){b.e03, b.e03, b.e03, b.e03};
+    const pga3d_v4 t12 = (pga3d_v4){1, -1, 1, 1} * t11;
+    const pga3d_v4 r13 = t3 * a0;
+    const pga3d_v4 r14 = t3 * a1 + ((t6 * t4 + t9 * t7) + t12 * t10);
     pga3d_motor r;
-    r.s = r12[0];
-    r.e23 = r12[1];
-    r.e31 = r12[2];
-    r.e12 = r12[3];
-    r.e01 = r25[0];
-    r.e02 = r25[1];
-    r.e03 = r25[2];
-    r.e0123 = r25[3];
+    r.s = r13[0];
+    r.e23 = r13[1];
+    r.e31 = r13[2];
+    r.e12 = r13[3];
+    r.e01 = r14[1];
+    r.e02 = r14[2];
+    r.e03 = r14[3];
+    r.e0123 = r14[0];
     return r;
 #else
     return pga3d_gp_motor_translator(a, b);
@@ -309,122 +334,132 @@ static inline pga3d_motor pga3d_gp_motor_translator_simd(pga3d_motor a, pga3d_tr
 static inline pga3d_motor pga3d_gp_motor_motor_simd(pga3d_motor a, pga3d_motor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga3d_v4 b2 = (pga3d_v4){b.s, b.e23, b.e31, b.e12};
-    const pga3d_v4 b3 = (pga3d_v4){b.e01, b.e02, b.e03, b.e0123};
-    const pga3d_v4 t4 = (pga3d_v4){a.s, a.s, a.s, a.s};
-    const pga3d_v4 t5 = PGA3D_SHUFFLE(b2, b3, 1, 0, 3, 2);
-    const pga3d_v4 t6 = (pga3d_v4){-1, 1, 1, -1} * t5;
-    const pga3d_v4 t7 = (pga3d_v4){a.e23, a.e23, a.e23, a.e23};
-    const pga3d_v4 t8 = PGA3D_SHUFFLE(b2, b3, 2, 3, 0, 1);
-    const pga3d_v4 t9 = (pga3d_v4){-1, -1, 1, 1} * t8;
-    const pga3d_v4 t10 = (pga3d_v4){a.e31, a.e31, a.e31, a.e31};
-    const pga3d_v4 t11 = PGA3D_SHUFFLE(b2, b3, 3, 2, 1, 0);
-    const pga3d_v4 t12 = (pga3d_v4){-1, 1, -1, 1} * t11;
-    const pga3d_v4 t13 = (pga3d_v4){a.e12, a.e12, a.e12, a.e12};
-    const pga3d_v4 r14 = (t4 * b2 + t7 * t6) + (t10 * t9 + t13 * t12);
-    const pga3d_v4 t15 = PGA3D_SHUFFLE(b2, b3, 7, 6, 5, 4);
-    const pga3d_v4 t16 = (pga3d_v4){-1, 1, -1, 1} * t15;
-    const pga3d_v4 t17 = PGA3D_SHUFFLE(b2, b3, 6, 7, 4, 5);
-    const pga3d_v4 t18 = (pga3d_v4){-1, -1, 1, 1} * t17;
-    const pga3d_v4 t19 = PGA3D_SHUFFLE(b2, b3, 5, 4, 7, 6);
-    const pga3d_v4 t20 = (pga3d_v4){1, -1, -1, 1} * t19;
-    const pga3d_v4 t21 = PGA3D_SHUFFLE(b2, b3, 0, 3, 2, 1);
-    const pga3d_v4 t22 = (pga3d_v4){1, 1, -1, 1} * t21;
-    const pga3d_v4 t23 = (pga3d_v4){a.e01, a.e01, a.e01, a.e01};
-    const pga3d_v4 t24 = PGA3D_SHUFFLE(b2, b3, 3, 0, 1, 2);
-    const pga3d_v4 t25 = (pga3d_v4){-1, 1, 1, 1} * t24;
-    const pga3d_v4 t26 = (pga3d_v4){a.e02, a.e02, a.e02, a.e02};
-    const pga3d_v4 t27 = PGA3D_SHUFFLE(b2, b3, 2, 1, 0, 3);
-    const pga3d_v4 t28 = (pga3d_v4){1, -1, 1, 1} * t27;
-    const pga3d_v4 t29 = (pga3d_v4){a.e03, a.e03, a.e03, a.e03};
-    const pga3d_v4 t30 = PGA3D_SHUFFLE(b2, b3, 1, 2, 3, 0);
-    const pga3d_v4 t31 = (pga3d_v4){-1, -1, -1, 1} * t30;
-    const pga3d_v4 t32 = (pga3d_v4){a.e0123, a.e0123, a.e0123, a.e0123};
-    const pga3d_v4 r33 = ((t4 * b3 + t7 * t16) + (t10 * t18 + t13 * t20)) + ((t23 * t22 + t26 * t25) + (t29 * t28 + t32 * t31));
+    const pga3d_v4 a0 = (pga3d_v4){a.s, a.e23, a.e31, a.e12};
+    const pga3d_v4 a1 = (pga3d_v4){a.e0123, a.e01, a.e02, a.e03};
+    const pga3d_v4 t4 = (pga3d_v4){b.s, b.s, b.s, b.s};
+    const pga3d_v4 t5 = PGA3D_SHUFFLE(a0, a1, 1, 0, 3, 2);
+    const pga3d_v4 t6 = (pga3d_v4){b.e23, b.e23, b.e23, b.e23};
+    const pga3d_v4 t7 = (pga3d_v4){-1, 1, -1, 1} * t6;
+    const pga3d_v4 t8 = PGA3D_SHUFFLE(a0, a1, 2, 3, 0, 1);
+    const pga3d_v4 t9 = (pga3d_v4){b.e31, b.e31, b.e31, b.e31};
+    const pga3d_v4 t10 = (pga3d_v4){-1, 1, 1, -1} * t9;
+    const pga3d_v4 t11 = PGA3D_SHUFFLE(a0, a1, 3, 2, 1, 0);
+    const pga3d_v4 t12 = (pga3d_v4){b.e12, b.e12, b.e12, b.e12};
+    const pga3d_v4 t13 = (pga3d_v4){-1, -1, 1, 1} * t12;
+    const pga3d_v4 t14 = PGA3D_SHUFFLE(a0, a1, 5, 4, 7, 6);
+    const pga3d_v4 t15 = (pga3d_v4){1, -1, -1, 1} * t6;
+    const pga3d_v4 t16 = PGA3D_SHUFFLE(a0, a1, 6, 7, 4, 5);
+    const pga3d_v4 t17 = (pga3d_v4){1, 1, -1, -1} * t9;
+    const pga3d_v4 t18 = PGA3D_SHUFFLE(a0, a1, 7, 6, 5, 4);
+    const pga3d_v4 t19 = (pga3d_v4){1, -1, 1, -1} * t12;
+    const pga3d_v4 t20 = (pga3d_v4){b.e01, b.e01, b.e01, b.e01};
+    const pga3d_v4 t21 = (pga3d_v4){1, 1, -1, 1} * t20;
+    const pga3d_v4 t22 = (pga3d_v4){b.e02, b.e02, b.e02, b.e02};
+    const pga3d_v4 t23 = (pga3d_v4){1, 1, 1, -1} * t22;
+    const pga3d_v4 t24 = (pga3d_v4){b.e03, b.e03, b.e03, b.e03};
+    const pga3d_v4 t25 = (pga3d_v4){1, -1, 1, 1} * t24;
+    const pga3d_v4 t26 = (pga3d_v4){b.e0123, b.e0123, b.e0123, b.e0123};
+    const pga3d_v4 t27 = (pga3d_v4){1, -1, -1, -1} * t26;
+    const pga3d_v4 r28 = (t4 * a0 + t7 * t5) + (t10 * t8 + t13 * t11);
+    const pga3d_v4 r29 = (t4 * a1 + ((t21 * t5 + t23 * t8) + (t25 * t11 + t27 * a0)) + t15 * t14) + (t17 * t16 + t19 * t18);
     pga3d_motor r;
-    r.s = r14[0];
-    r.e23 = r14[1];
-    r.e31 = r14[2];
-    r.e12 = r14[3];
-    r.e01 = r33[0];
-    r.e02 = r33[1];
-    r.e03 = r33[2];
-    r.e0123 = r33[3];
+    r.s = r28[0];
+    r.e23 = r28[1];
+    r.e31 = r28[2];
+    r.e12 = r28[3];
+    r.e01 = r29[1];
+    r.e02 = r29[2];
+    r.e03 = r29[3];
+    r.e0123 = r29[0];
     return r;
 #else
     return pga3d_gp_motor_motor(a, b);
 #endif
 }
 
-/* motor_on_line_simd: V >> X on 4-lane vectors (V X ~V as two products) */
+/* motor_on_plane_simd: V >> X, linear form on 4-lane vectors: columns from pga3d_motor_on_plane_setup (33 mul, 21 add, loop-invariant for a constant V), then 4 vector multiply-adds per call */
+static inline pga3d_plane pga3d_motor_on_plane_simd(pga3d_motor V, pga3d_plane X)
+{
+#if defined(__GNUC__) || defined(__clang__)
+    const pga3d_motor_on_plane_coefs S = pga3d_motor_on_plane_setup(V);
+    const pga3d_v4 k0 = (pga3d_v4){1, 0, 0, 0};
+    const pga3d_v4 k1 = (pga3d_v4){S.e0_e1, S.e1_e1, S.e2_e1, S.e3_e1};
+    const pga3d_v4 k2 = (pga3d_v4){S.e0_e2, S.e1_e2, S.e2_e2, S.e3_e2};
+    const pga3d_v4 k3 = (pga3d_v4){S.e0_e3, S.e1_e3, S.e2_e3, S.e3_e3};
+    const pga3d_v4 v = X.e0 * k0 + X.e1 * k1 + X.e2 * k2 + X.e3 * k3;
+    pga3d_plane r;
+    r.e0 = v[0];
+    r.e1 = v[1];
+    r.e2 = v[2];
+    r.e3 = v[3];
+    return r;
+#else
+    return pga3d_motor_on_plane(V, X);
+#endif
+}
+
+/* motor_on_line_simd: V >> X, linear form on 8-lane vectors: columns from pga3d_motor_on_line_setup (42 mul, 33 add, 1 neg, loop-invariant for a constant V), then 6 vector multiply-adds per call */
 static inline pga3d_line pga3d_motor_on_line_simd(pga3d_motor V, pga3d_line X)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga3d_v4 a0 = (pga3d_v4){V.s, V.e23, V.e31, V.e12};
-    const pga3d_v4 a1 = (pga3d_v4){V.e01, V.e02, V.e03, V.e0123};
-    const pga3d_v4 t4 = PGA3D_SHUFFLE(a0, a1, 1, 0, 3, 2);
-    const pga3d_v4 t5 = (pga3d_v4){-1, 1, -1, 1} * t4;
-    const pga3d_v4 t6 = (pga3d_v4){X.e23, X.e23, X.e23, X.e23};
-    const pga3d_v4 t7 = PGA3D_SHUFFLE(a0, a1, 2, 3, 0, 1);
-    const pga3d_v4 t8 = (pga3d_v4){-1, 1, 1, -1} * t7;
-    const pga3d_v4 t9 = (pga3d_v4){X.e31, X.e31, X.e31, X.e31};
-    const pga3d_v4 t10 = PGA3D_SHUFFLE(a0, a1, 3, 2, 1, 0);
-    const pga3d_v4 t11 = (pga3d_v4){-1, -1, 1, 1} * t10;
-    const pga3d_v4 t12 = (pga3d_v4){X.e12, X.e12, X.e12, X.e12};
-    const pga3d_v4 r13 = (t6 * t5 + t9 * t8) + t12 * t11;
-    const pga3d_v4 t14 = PGA3D_SHUFFLE(a0, a1, 7, 6, 5, 4);
-    const pga3d_v4 t15 = (pga3d_v4){-1, -1, 1, 1} * t14;
-    const pga3d_v4 t16 = PGA3D_SHUFFLE(a0, a1, 6, 7, 4, 5);
-    const pga3d_v4 t17 = (pga3d_v4){1, -1, -1, 1} * t16;
-    const pga3d_v4 t18 = PGA3D_SHUFFLE(a0, a1, 5, 4, 7, 6);
-    const pga3d_v4 t19 = (pga3d_v4){-1, 1, -1, 1} * t18;
-    const pga3d_v4 t20 = PGA3D_SHUFFLE(a0, a1, 0, 3, 2, 1);
-    const pga3d_v4 t21 = (pga3d_v4){1, -1, 1, 1} * t20;
-    const pga3d_v4 t22 = (pga3d_v4){X.e01, X.e01, X.e01, X.e01};
-    const pga3d_v4 t23 = PGA3D_SHUFFLE(a0, a1, 3, 0, 1, 2);
-    const pga3d_v4 t24 = (pga3d_v4){1, 1, -1, 1} * t23;
-    const pga3d_v4 t25 = (pga3d_v4){X.e02, X.e02, X.e02, X.e02};
-    const pga3d_v4 t26 = PGA3D_SHUFFLE(a0, a1, 2, 1, 0, 3);
-    const pga3d_v4 t27 = (pga3d_v4){-1, 1, 1, 1} * t26;
-    const pga3d_v4 t28 = (pga3d_v4){X.e03, X.e03, X.e03, X.e03};
-    const pga3d_v4 r29 = ((t6 * t15 + t9 * t17) + (t12 * t19 + t22 * t21)) + (t25 * t24 + t28 * t27);
-    const pga3d_v4 t30 = PGA3D_SHUFFLE(a0, a1, 1, 2, 3, 0);
-    const pga3d_v4 t31 = (pga3d_v4){-1, -1, -1, 0} * t30;
-    const pga3d_v4 t32 = PGA3D_SHUFFLE(r13, r13, 0, 0, 0, 0);
-    const pga3d_v4 t33 = PGA3D_SHUFFLE(a0, a1, 0, 3, 2, 0);
-    const pga3d_v4 t34 = (pga3d_v4){1, -1, 1, 0} * t33;
-    const pga3d_v4 t35 = PGA3D_SHUFFLE(r13, r13, 1, 1, 1, 1);
-    const pga3d_v4 t36 = PGA3D_SHUFFLE(a0, a1, 3, 0, 1, 0);
-    const pga3d_v4 t37 = (pga3d_v4){1, 1, -1, 0} * t36;
-    const pga3d_v4 t38 = PGA3D_SHUFFLE(r13, r13, 2, 2, 2, 2);
-    const pga3d_v4 t39 = PGA3D_SHUFFLE(a0, a1, 2, 1, 0, 0);
-    const pga3d_v4 t40 = (pga3d_v4){-1, 1, 1, 0} * t39;
-    const pga3d_v4 t41 = PGA3D_SHUFFLE(r13, r13, 3, 3, 3, 3);
-    const pga3d_v4 r42 = (t32 * t31 + t35 * t34) + (t38 * t37 + t41 * t40);
-    const pga3d_v4 t43 = PGA3D_SHUFFLE(a0, a1, 4, 5, 6, 0);
-    const pga3d_v4 t44 = (pga3d_v4){-1, -1, -1, 0} * t43;
-    const pga3d_v4 t45 = PGA3D_SHUFFLE(a0, a1, 7, 6, 5, 0);
-    const pga3d_v4 t46 = (pga3d_v4){-1, -1, 1, 0} * t45;
-    const pga3d_v4 t47 = PGA3D_SHUFFLE(a0, a1, 6, 7, 4, 0);
-    const pga3d_v4 t48 = (pga3d_v4){1, -1, -1, 0} * t47;
-    const pga3d_v4 t49 = PGA3D_SHUFFLE(a0, a1, 5, 4, 7, 0);
-    const pga3d_v4 t50 = (pga3d_v4){-1, 1, -1, 0} * t49;
-    const pga3d_v4 t51 = PGA3D_SHUFFLE(r29, r29, 0, 0, 0, 0);
-    const pga3d_v4 t52 = PGA3D_SHUFFLE(r29, r29, 1, 1, 1, 1);
-    const pga3d_v4 t53 = PGA3D_SHUFFLE(r29, r29, 2, 2, 2, 2);
-    const pga3d_v4 t54 = (pga3d_v4){1, 1, 1, 0} * t30;
-    const pga3d_v4 t55 = PGA3D_SHUFFLE(r29, r29, 3, 3, 3, 3);
-    const pga3d_v4 r56 = ((t32 * t44 + t35 * t46) + (t38 * t48 + t41 * t50)) + ((t51 * t34 + t52 * t37) + (t53 * t40 + t55 * t54));
+    const pga3d_motor_on_line_coefs S = pga3d_motor_on_line_setup(V);
+    const pga3d_v8 k0 = (pga3d_v8){S.c0, S.c3, S.c6, S.e01_e23, S.e02_e23, S.e03_e23, 0, 0};
+    const pga3d_v8 k1 = (pga3d_v8){S.c1, S.c4, S.c7, S.e01_e31, S.e02_e31, S.e03_e31, 0, 0};
+    const pga3d_v8 k2 = (pga3d_v8){S.c2, S.c5, S.c8, S.e01_e12, S.e02_e12, S.e03_e12, 0, 0};
+    const pga3d_v8 k3 = (pga3d_v8){0, 0, 0, S.c0, S.c3, S.c6, 0, 0};
+    const pga3d_v8 k4 = (pga3d_v8){0, 0, 0, S.c1, S.c4, S.c7, 0, 0};
+    const pga3d_v8 k5 = (pga3d_v8){0, 0, 0, S.c2, S.c5, S.c8, 0, 0};
+    const pga3d_v8 v = X.e23 * k0 + X.e31 * k1 + X.e12 * k2 + X.e01 * k3 + X.e02 * k4 + X.e03 * k5;
     pga3d_line r;
-    r.e23 = r42[0];
-    r.e31 = r42[1];
-    r.e12 = r42[2];
-    r.e01 = r56[0];
-    r.e02 = r56[1];
-    r.e03 = r56[2];
+    r.e23 = v[0];
+    r.e31 = v[1];
+    r.e12 = v[2];
+    r.e01 = v[3];
+    r.e02 = v[4];
+    r.e03 = v[5];
     return r;
 #else
     return pga3d_motor_on_line(V, X);
+#endif
+}
+
+/* motor_on_point_simd: V >> X, linear form on 4-lane vectors: columns from pga3d_motor_on_point_setup (33 mul, 21 add, loop-invariant for a constant V), then 4 vector multiply-adds per call */
+static inline pga3d_point pga3d_motor_on_point_simd(pga3d_motor V, pga3d_point X)
+{
+#if defined(__GNUC__) || defined(__clang__)
+    const pga3d_motor_on_point_coefs S = pga3d_motor_on_point_setup(V);
+    const pga3d_v4 k0 = (pga3d_v4){1, S.e032_e123, S.e013_e123, S.e021_e123};
+    const pga3d_v4 k1 = (pga3d_v4){0, S.e032_e032, S.e013_e032, S.e021_e032};
+    const pga3d_v4 k2 = (pga3d_v4){0, S.e032_e013, S.e013_e013, S.e021_e013};
+    const pga3d_v4 k3 = (pga3d_v4){0, S.e032_e021, S.e013_e021, S.e021_e021};
+    const pga3d_v4 v = X.e123 * k0 + X.e032 * k1 + X.e013 * k2 + X.e021 * k3;
+    pga3d_point r;
+    r.e123 = v[0];
+    r.e032 = v[1];
+    r.e013 = v[2];
+    r.e021 = v[3];
+    return r;
+#else
+    return pga3d_motor_on_point(V, X);
+#endif
+}
+
+/* motor_on_direction_simd: V >> X, linear form on 4-lane vectors: columns from pga3d_motor_on_direction_setup (18 mul, 12 add, loop-invariant for a constant V), then 3 vector multiply-adds per call */
+static inline pga3d_direction pga3d_motor_on_direction_simd(pga3d_motor V, pga3d_direction X)
+{
+#if defined(__GNUC__) || defined(__clang__)
+    const pga3d_motor_on_direction_coefs S = pga3d_motor_on_direction_setup(V);
+    const pga3d_v4 k0 = (pga3d_v4){S.e032_e032, S.e013_e032, S.e021_e032, 0};
+    const pga3d_v4 k1 = (pga3d_v4){S.e032_e013, S.e013_e013, S.e021_e013, 0};
+    const pga3d_v4 k2 = (pga3d_v4){S.e032_e021, S.e013_e021, S.e021_e021, 0};
+    const pga3d_v4 v = X.e032 * k0 + X.e013 * k1 + X.e021 * k2;
+    pga3d_direction r;
+    r.e032 = v[0];
+    r.e013 = v[1];
+    r.e021 = v[2];
+    return r;
+#else
+    return pga3d_motor_on_direction(V, X);
 #endif
 }
 

@@ -341,7 +341,7 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
     if {"c", "rust", "python"} & set(langs):          # SoA entry points (emit/batch_forms)
         _add_soa_forms(env, common, kernels, batches, abi, langs, files, file_names)
         simd_files, simd = simd_forms.render_simd(env, common, kernels, prefix, scalar,
-                                                  file_names.get("c"), abi)
+                                                  file_names.get("c"), abi, batches)
         simd_forms.add_to_manifest(files, simd_files, simd)   # <prefix>_simd.h (emit/simd_forms)
     if "rust" in langs:
         files[file_names["rust"]] = rustfmt(files[file_names["rust"]])

@@ -1,23 +1,26 @@
 """Emit: explicit-SIMD single-shot kernels beside the library (issue 14, item 1).
 
-For the kernels with no batch dimension that users call one at a time (a geometric product
-of two versors, motor ∘ motor in a dependent chain; a normalized motor on a line), a C header
-``<prefix>_simd.h`` (including ``<prefix>.h``) gets ``<k>_simd``: the same signature as the
-scalar kernel (inputs and result by value, the same structs), computed on GCC/Clang vector
-extensions (4 lanes of the scalar type, ``__builtin_shufflevector``) behind
-``#if defined(__GNUC__) || defined(__clang__)``; any other compiler calls the scalar kernel.
+For the kernels that users call one at a time (a geometric product of two versors, motor ∘
+motor in a dependent chain; a normalized motor on a line or point called in a loop), a C
+header ``<prefix>_simd.h`` (including ``<prefix>.h``) gets ``<k>_simd``: the same signature
+as the scalar kernel (inputs and result by value, the same structs), computed on GCC/Clang
+vector extensions behind ``#if defined(__GNUC__) || defined(__clang__)``; any other compiler
+calls the scalar kernel.  A kernel with a batch split gets the linear form of
+:mod:`pgagen.emit.simd_linear`; the others below.
 
 The lanes come from the kernel's bilinear form, not from a hand-written formula: every
-operand's fields are loaded in blocks of 4 lanes (zero-padded), every output block of 4
-fields is Σ (one operand's coefficient broadcast) × (the other operand's coefficients
-permuted and signed), one term per broadcast coefficient, summed as a balanced tree.  A product of two versors takes its form from
-the derivation (every monomial of the engine's result is a_p b_q); a sandwich V X Ṽ of a
-normalized versor is two such products (V X, then its product with Ṽ, reverse signs folded
-in) from the algebra's product table, X and V X broadcast, V permuted.  A broadcast of an
-input is a load of its field (no shuffle); the signs are multiplies on the permuted side, so
-that side (a constant versor in a loop, the next a[i] in a chain m = m a[i]) is off the
-critical path and loop-invariant where the operand is.  ``pgagen verify`` checks every
-``<k>_simd`` against the reference like the scalar kernel (manifest ``"soa"`` form ``simd``).
+operand's fields are loaded in blocks of 4 lanes (zero-padded; the e0 part in the order of
+its Euclidean duals), every output block of 4 fields is Σ (one operand's coefficient
+broadcast and signed) × (the other operand's coefficients permuted), one term per broadcast
+coefficient, summed as a balanced tree.  A product of two versors takes its form from the
+derivation (every monomial of the engine's result is a_p b_q) and broadcasts the *second*
+operand: in a chain m = m a[i] the broadcasts and signs of a[i] are off the critical path,
+which holds only m's in-block permutations and the sums (a block's terms that read the
+earlier-ready block are summed first).  A sandwich V X Ṽ without a batch split is two such
+products (V X, then its product with Ṽ, reverse signs folded in) from the algebra's product
+table, X and V X broadcast, V permuted, its signs on V's side (loop-invariant).  ``pgagen
+verify`` checks every ``<k>_simd`` against the reference like the scalar kernel (manifest
+``"soa"`` form ``simd``).
 """
 
 from __future__ import annotations
@@ -28,6 +31,7 @@ from dataclasses import dataclass
 
 from pgagen.core import poly as P
 from pgagen.emit.abi import ABI, field_name, kernel_out_key
+from pgagen.emit import simd_linear
 from pgagen.emit.batch_forms import form_kind
 from pgagen.optimize.kernel import Kernel
 
@@ -116,6 +120,7 @@ class Emitter:
         self.lines: list[str] = []
         self.memo: dict[str, str] = {}
         self.count = 0
+        self.signs_on_broadcast = False
 
     def let(self, expr: str, prefix: str = "t") -> str:
         """A const vector bound to ``expr`` (one binding per distinct expression)."""
@@ -164,7 +169,7 @@ class Emitter:
             raise ValueError("simd: an operand of more than 8 fields")
         zero_lane = next((i for i, f in enumerate(pm.layout) if f is None), None)
         opos, qpos = {f: i for i, f in enumerate(out_layout) if f is not None}, pm.pos
-        outs = []
+        outs, blocks = [], []
         for blk in range(0, len(out_layout), LANES):
             slots: dict[tuple[int, int], dict[int, tuple[int, int]]] = {}
             for o, p, q, c in entries:
@@ -175,13 +180,14 @@ class Emitter:
                 while ln in slots.get((p, r), {}):
                     r += 1
                 slots.setdefault((p, r), {})[ln] = (qpos[q], c)
-            terms = [self._term(bc, pm, p, lanes, zero_lane)
-                     for (p, _), lanes in sorted(slots.items())]
-            outs.append(self.let(_tree(terms) if terms else f"({self.vtype}){{0, 0, 0, 0}}",
-                                 "r"))
+            blocks.append([self._term(bc, pm, p, lanes, zero_lane)
+                           for (p, _), lanes in sorted(slots.items())])
+        for terms in _early_first(blocks, out_layout == pm.layout):
+            outs.append(self.let(terms if terms else f"({self.vtype}){{0, 0, 0, 0}}", "r"))
         return Operand(outs, list(out_layout))
 
-    def _term(self, bc: Operand, pm: Operand, p: int, lanes: dict, zero_lane) -> str:
+    def _term(self, bc: Operand, pm: Operand, p: int, lanes: dict, zero_lane
+              ) -> tuple[str, set[int]]:
         """bc's coefficient p broadcast times pm permuted to the lanes' fields, the lanes'
         coefficients (signs, zeros where a lane has no such monomial) multiplied into the
         permuted side."""
@@ -191,10 +197,15 @@ class Emitter:
                  for ln in range(LANES)]
         src = pm.vecs + pm.vecs[-1:] if len(pm.vecs) == 1 else pm.vecs
         perm = self._shuffle(src[0], src[1], idx)
+        bcast = self._broadcast(bc, p)
         if any(c != 1 for c in coefs):
             cvec = f"({self.vtype}){{{', '.join(self._lit(c) for c in coefs)}}}"
-            perm = self.let(f"{cvec} * {perm}")
-        return f"{self._broadcast(bc, p)} * {perm}"
+            if self.signs_on_broadcast:
+                bcast = self.let(f"{cvec} * {bcast}")
+            else:
+                perm = self.let(f"{cvec} * {perm}")
+        srcs = {idx[ln] // LANES for ln in range(LANES) if coefs[ln]}
+        return f"{bcast} * {perm}", srcs
 
     def store(self, res: Operand, fields: list[str]) -> list[str]:
         """r.<field> = lane of the result blocks."""
@@ -215,8 +226,34 @@ def layout(alg, fields: list[str]) -> list[int | None]:
     e0 = 1 << alg.degenerate
     parts = [[i for i, f in enumerate(fields) if not alg.blade(f).mask & e0],
              [i for i, f in enumerate(fields) if alg.blade(f).mask & e0]]
+    # the e0 part in the order of its Euclidean duals (s | e0123, e23 | e01, ...): a product
+    # of two motors then has the same lane pattern in both blocks, so one signed broadcast
+    # serves both (the quaternion structure of the rotor part repeats in the e0 part)
+    full = (1 << alg.n) - 1
+    by_mask = {alg.blade(fields[i]).mask: i for i in parts[1]}
+    duals = [by_mask.get(full ^ alg.blade(fields[i]).mask) for i in parts[0]]
+    if len(parts[0]) == len(parts[1]) and None not in duals:
+        parts[1] = duals
     split = [x for part in parts if part for x in pad(part)]
     return split if len(split) <= len(plain) else plain
+
+
+def _early_first(blocks: list[list[tuple[str, set[int]]]], chained: bool) -> list[str]:
+    """Each output block's sum.  Where the result can feed the permuted operand again (a
+    chain m = m a[i]), a block's terms that read only blocks with fewer terms of their own
+    (ready earlier in the chain: a motor's rotor part, 4 terms, before its e0 part, 8) are
+    summed first and folded into the first of the late terms, so the late terms' tree alone
+    is on the chain's critical path (e0 part: 13 cycles of latency instead of 17)."""
+    sizes = [len(b) for b in blocks]
+    sums = []
+    for ob, terms in enumerate(blocks):
+        early = [t for t, src in terms
+                 if chained and all(s < len(sizes) and sizes[s] < sizes[ob] for s in src)]
+        late = [t for t, src in terms if t not in early]
+        if early and late:
+            late[0] = f"{late[0]} + ({_tree(early)})"
+        sums.append(_tree(late or early) if terms else "")
+    return sums
 
 
 def _tree(terms: list[str]) -> str:
@@ -258,7 +295,8 @@ def simd_body(k: Kernel, kind: str, vtype: str, shuf: str, scalar: str, out_c: s
         entries = derived_entries(k)
         if entries is None:
             return None
-        res = em.product(A, B, entries, layout(alg, outs))
+        em.signs_on_broadcast = True       # b's fields carry the signs, a is only permuted
+        res = em.product(B, A, transpose(entries), layout(alg, outs))
     else:                                   # V X Ṽ: (V X), then (V X) Ṽ; V is the constant
         mid = _even_blades(alg, a.fields, b.fields)
         first = transpose(product_entries(alg, a.fields, b.fields, mid))
@@ -284,37 +322,61 @@ def _live(lines: list[str], uses: list[str]) -> list[str]:
 
 
 def render_simd(env, common: dict, kernels: list[Kernel], prefix: str, scalar: str,
-                header: str | None, abi: ABI) -> tuple[dict[str, str], list[dict]]:
+                header: str | None, abi: ABI, batches=()) -> tuple[dict[str, str], list[dict]]:
     """({<prefix>_simd.h: text}, [(kernel name, C symbol)]) for the kernels with a SIMD form;
-    nothing without a C header."""
+    nothing without a C header.  A kernel with a batch form gets the linear form
+    (:mod:`pgagen.emit.simd_linear`), a product of two versors the bilinear one."""
     if header is None:
         return {}, []
-    vtype, shuf = f"{prefix}_v4", f"{prefix.upper()}_SHUFFLE"
-    rows = []
+    vtypes = {4: f"{prefix}_v4", 8: f"{prefix}_v8"}
+    shuf = f"{prefix.upper()}_SHUFFLE"
+    by_name = {bk.name: bk for bk in batches}
+    rows, widths = [], {4}
     for k in kernels:
-        kind = _kind(k)
-        if kind is None:
-            continue
         out_c = abi.c(kernel_out_key(k))
-        body = simd_body(k, kind, vtype, shuf, scalar, out_c)
+        inputs = list(k.ctx.inputs.values())
+        bk = by_name.get(k.spec.name)
+        body, doc = None, ""
+        if bk is not None:
+            width = simd_linear.lanes_for(len(k.out_fields)) or 0
+            body = simd_linear.linear_body(
+                bk, prefix, vtypes.get(width, ""), scalar,
+                ", ".join(n for n in bk.setup_inputs), out_c)
+            doc = (f"{k.spec.name}_simd: {k.spec.expr}, linear form on {width}-lane vectors: "
+                   f"columns from {prefix}_{k.spec.name}_setup ({_ops(bk.setup_ops)}, "
+                   f"loop-invariant for a constant {', '.join(bk.setup_inputs)}), then "
+                   f"{_terms(body)} vector multiply-adds per call")
+            widths.add(width)
+        kind = _kind(k) if body is None else None
+        if kind is not None:
+            body = simd_body(k, kind, vtypes[4], shuf, scalar, out_c)
+            doc = (f"{k.spec.name}_simd: {k.spec.expr} on 4-lane vectors "
+                   f"({'product of two versors' if kind == 'gp' else 'V X ~V as two products'})")
         if body is None:
             continue
-        inputs = list(k.ctx.inputs.values())
         rows.append({"name": k.spec.name, "c_name": f"{prefix}_{k.spec.name}_simd",
                      "scalar_name": f"{prefix}_{k.spec.name}", "c_out": out_c,
                      "c_params": ", ".join(f"{abi.c(i.kind)} {i.name}" for i in inputs),
-                     "c_args": ", ".join(i.name for i in inputs),
-                     "doc": f"{k.spec.name}_simd: {k.spec.expr} on 4-lane vectors "
-                            f"({'product of two versors' if kind == 'gp' else 'V X ~V as two products'})",
-                     "body": body})
+                     "c_args": ", ".join(i.name for i in inputs), "doc": doc, "body": body})
     if not rows:
         return {}, []
     name = f"{prefix}_simd.h"
     text = env.get_template("c/simd.h.j2").render(
         **dict(common, scalar=scalar), guard=f"{prefix.upper()}_SIMD_H", header=header,
-        vtype=vtype, shuf=shuf, bytes=LANES * (4 if scalar == "float" else 8),
+        vtype=vtypes[4], shuf=shuf, bytes=LANES * (4 if scalar == "float" else 8),
+        wide=[(vtypes[w], w * (4 if scalar == "float" else 8)) for w in sorted(widths) if w > 4],
         itype="int" if scalar == "float" else "long long", forms=rows)
     return {name: text}, [{"name": r["name"], "c": r["c_name"]} for r in rows]
+
+
+def _ops(ops: dict[str, int]) -> str:
+    return ", ".join(f"{n} {op}" for op, n in ops.items() if n)
+
+
+def _terms(body: list[str]) -> int:
+    """The vector multiply-adds of a linear body (the element fields it multiplies)."""
+    return next(line for line in body if line.startswith("const") and " v = " in line
+                ).count(" * ")
 
 
 def add_to_manifest(files: dict[str, str], simd_files: dict[str, str], entries: list[dict]

@@ -1,0 +1,89 @@
+"""Emit: the linear SIMD form of a sandwich, ``<k>_simd`` for kernels with a batch form
+(issue 14, item 1: one motor on many lines / points / planes, called one element at a time).
+
+A normalized versor's sandwich V X Ṽ is linear in X (seed eq. (76)-(77)): every output is
+Σ_j A_ij(V) X_j + t_i(V).  The batch split (:mod:`pgagen.optimize.batch`) already computes
+the A_ij and t_i once per versor (``<k>_setup``); this form lays them out as columns, one
+vector per element field with the outputs in struct order (4 or 8 lanes), and computes
+
+    r = t + X_0 · column_0 + X_1 · column_1 + ...
+
+as a chain of vector multiply-adds (X_j broadcast from its field: a load, no shuffle).  The
+setup and the columns depend only on V, so when the kernel is called in a loop with a
+constant V the compiler hoists them out of it (loop-invariant code motion), and each call
+costs one vector multiply-add per element field: 6 for a line on 8 lanes, 3 for a point.
+A single call costs the setup besides (its ops are in the comment).
+"""
+
+from __future__ import annotations
+
+from pgagen.core import poly as P
+from pgagen.emit.abi import field_name
+
+MAX_LANES = 8
+
+
+def lanes_for(n: int) -> int | None:
+    """The vector width holding n output fields (4 or 8 lanes; None past 8)."""
+    return 4 if n <= 4 else MAX_LANES if n <= MAX_LANES else None
+
+
+def columns(bk) -> tuple[list[str], dict[str | None, list[tuple[int, str | int]]]] | None:
+    """(output fields, {element field or None for the constant: [(output lane, term)]}),
+    a term a setup field (``"-c3"`` with its sign) or an integer constant; None when an
+    output is not linear in the single element input."""
+    if len(bk.element) != 1:
+        return None
+    actx, elem = bk.apply_ctx, bk.element[0]
+    outs = [b.name for b in bk.kernel.out_fields]
+    cols: dict[str | None, list[tuple[int, str | int]]] = {}
+    for lane, out in enumerate(outs):
+        for m, c in bk.apply_polys.get(out, {}).items():
+            ex = P.monomial_exponents(m)
+            if c != int(c) or any(e != 1 for e in ex.values()):
+                return None
+            setup = [actx.vars[i].blade for i in ex if actx.vars[i].input == "S"]
+            xs = [actx.vars[i].blade for i in ex if actx.vars[i].input == elem]
+            if len(setup) > 1 or len(xs) > 1 or len(setup) + len(xs) != len(ex):
+                return None
+            if setup:
+                term: str | int = ("-" if c < 0 else "") + setup[0]
+                if abs(c) != 1:
+                    return None
+            else:
+                term = int(c)
+            cols.setdefault(xs[0] if xs else None, []).append((lane, term))
+    return outs, cols
+
+
+def linear_body(bk, prefix: str, vtype: str, scalar: str, setup_args: str, c_out: str
+                ) -> list[str] | None:
+    """The statements of ``<k>_simd`` in the linear form (None where it does not apply)."""
+    got = columns(bk)
+    if got is None:
+        return None
+    outs, cols = got
+    width = lanes_for(len(outs))
+    if width is None or not cols:
+        return None
+    elem = bk.setup_ctx.inputs[bk.element[0]]
+    lines = [f"const {prefix}_{bk.name}_coefs S = {prefix}_{bk.name}_setup({setup_args});"]
+
+    def lane(term: str | int) -> str:
+        if isinstance(term, int):
+            return str(term) if term in (0, 1, -1) else f"({scalar}){term}"
+        return f"-S.{field_name(term[1:])}" if term.startswith("-") else f"S.{field_name(term)}"
+
+    terms = []
+    for n, f in enumerate(o for o in [None, *elem.fields] if o in cols):
+        vals = ["0"] * width
+        for ln, term in cols[f]:
+            vals[ln] = lane(term)
+        lines.append(f"const {vtype} k{n} = ({vtype}){{{', '.join(vals)}}};")
+        terms.append(f"k{n}" if f is None else f"{elem.name}.{field_name(f)} * k{n}")
+    # left to right: a chain of multiply-adds, the fewest vector operations per call
+    lines.append(f"const {vtype} v = {' + '.join(terms)};")
+    lines.append(f"{c_out} r;")
+    lines += [f"r.{field_name(o)} = v[{i}];" for i, o in enumerate(outs)]
+    lines.append("return r;")
+    return lines
