@@ -2141,6 +2141,218 @@ pga2d_direction pga2d_motor_on_direction_apply(pga2d_motor_on_direction_coefs S,
     return pga2d_direction(X.e01 * S.c0 + X.e20 * S.c1, X.e20 * S.c0 - X.e01 * S.c1);
 }
 
+// ---- vec4 blocks (pgagen/emit/glsl_vec4.py) ----
+// Every kind below in vec4 blocks, zero-padded: the fields without e0, then those with e0 in
+// the order of their Euclidean duals (s | e0123, e23 | e01, ...) where that takes no more
+// blocks, else in struct order; one block a vec4, two a mat2x4 (columns = blocks).
+// <k>_vec4 computes kernel <k> on the blocks: swizzles for permutations, a scalar times a
+// vector for a broadcast, plain a * b + c (the compiler contracts it where it has FMA).
+
+// pga2d_direction in vec4 blocks: (e01, e20, 0, 0)
+vec4 pga2d_direction_to_vec4(pga2d_direction x)
+{
+    return vec4(x.e01, x.e20, 0.0, 0.0);
+}
+
+pga2d_direction pga2d_direction_from_vec4(vec4 m)
+{
+    return pga2d_direction(m.x, m.y);
+}
+
+// pga2d_line in vec4 blocks: (e0, e1, e2, 0)
+vec4 pga2d_line_to_vec4(pga2d_line x)
+{
+    return vec4(x.e0, x.e1, x.e2, 0.0);
+}
+
+pga2d_line pga2d_line_from_vec4(vec4 m)
+{
+    return pga2d_line(m.x, m.y, m.z);
+}
+
+// pga2d_motor in vec4 blocks: (s, e01, e20, e12)
+vec4 pga2d_motor_to_vec4(pga2d_motor x)
+{
+    return vec4(x.s, x.e01, x.e20, x.e12);
+}
+
+pga2d_motor pga2d_motor_from_vec4(vec4 m)
+{
+    return pga2d_motor(m.x, m.y, m.z, m.w);
+}
+
+// pga2d_point in vec4 blocks: (e01, e20, e12, 0)
+vec4 pga2d_point_to_vec4(pga2d_point x)
+{
+    return vec4(x.e01, x.e20, x.e12, 0.0);
+}
+
+pga2d_point pga2d_point_from_vec4(vec4 m)
+{
+    return pga2d_point(m.x, m.y, m.z);
+}
+
+// pga2d_rotor in vec4 blocks: (s, e12, 0, 0)
+vec4 pga2d_rotor_to_vec4(pga2d_rotor x)
+{
+    return vec4(x.s, x.e12, 0.0, 0.0);
+}
+
+pga2d_rotor pga2d_rotor_from_vec4(vec4 m)
+{
+    return pga2d_rotor(m.x, m.y);
+}
+
+// pga2d_translator in vec4 blocks: (s, e01, e20, 0)
+vec4 pga2d_translator_to_vec4(pga2d_translator x)
+{
+    return vec4(x.s, x.e01, x.e20, 0.0);
+}
+
+pga2d_translator pga2d_translator_from_vec4(vec4 m)
+{
+    return pga2d_translator(m.x, m.y, m.z);
+}
+
+// motor_on_unit_point_vec4: M >> P on vec4 blocks, linear form: columns from pga2d_motor_on_unit_point_setup, then 2 mul, 2 add, 0 swizzle/constructor on vec4 (a multiply-add per element field and output block)
+vec4 pga2d_motor_on_unit_point_vec4(vec4 M, vec4 P)
+{
+    pga2d_motor_on_unit_point_coefs S = pga2d_motor_on_unit_point_setup(pga2d_motor_from_vec4(M));
+    vec4 k0 = vec4(S.e01_1, S.e20_1, 1.0, 0.0);
+    vec4 k1 = vec4(S.c0, -S.c1, 0.0, 0.0);
+    vec4 k2 = vec4(S.c1, S.c0, 0.0, 0.0);
+    vec4 v = k0 + P.x * k1 + P.y * k2;
+    return v;
+}
+
+// gp_rotor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 3 mul, 1 add, 2 swizzle/constructor on vec4
+vec4 pga2d_gp_rotor_rotor_vec4(vec4 a, vec4 b)
+{
+    vec4 t2 = a.xyzz;
+    vec4 t4 = a.yxzz;
+    vec4 t6 = vec4(-1.0, 1.0, 1.0, 1.0) * b.y;
+    vec4 r7 = b.x * t2 + t6 * t4;
+    return r7;
+}
+
+// gp_rotor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 4 mul, 2 add, 3 swizzle/constructor on vec4
+vec4 pga2d_gp_rotor_translator_vec4(vec4 a, vec4 b)
+{
+    vec4 t2 = a.xzzy;
+    vec4 t4 = a.zxyz;
+    vec4 t6 = a.zyxz;
+    vec4 t8 = vec4(1.0, -1.0, 1.0, 1.0) * b.z;
+    vec4 r9 = (b.x * t2 + b.y * t4) + t8 * t6;
+    return r9;
+}
+
+// gp_rotor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 6 mul, 3 add, 4 swizzle/constructor on vec4
+vec4 pga2d_gp_rotor_motor_vec4(vec4 a, vec4 b)
+{
+    vec4 t2 = a.xzzy;
+    vec4 t4 = a.zxyz;
+    vec4 t6 = a.zyxz;
+    vec4 t8 = vec4(1.0, -1.0, 1.0, 1.0) * b.z;
+    vec4 t9 = a.yzzx;
+    vec4 t11 = vec4(-1.0, 1.0, 1.0, 1.0) * b.w;
+    vec4 r12 = (b.x * t2 + b.y * t4) + (t8 * t6 + t11 * t9);
+    return r12;
+}
+
+// gp_translator_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 3 mul, 1 add, 1 swizzle/constructor on vec4
+vec4 pga2d_gp_translator_rotor_vec4(vec4 a, vec4 b)
+{
+    vec4 t3 = a.wzyx;
+    vec4 t5 = vec4(1.0, 1.0, -1.0, 1.0) * b.y;
+    vec4 r6 = b.x * a + t5 * t3;
+    return r6;
+}
+
+// gp_translator_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 3 mul, 2 add, 2 swizzle/constructor on vec4
+vec4 pga2d_gp_translator_translator_vec4(vec4 a, vec4 b)
+{
+    vec4 t3 = a.wxww;
+    vec4 t5 = a.wwxw;
+    vec4 r7 = (b.x * a + b.y * t3) + b.z * t5;
+    return r7;
+}
+
+// gp_translator_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 5 mul, 3 add, 3 swizzle/constructor on vec4
+vec4 pga2d_gp_translator_motor_vec4(vec4 a, vec4 b)
+{
+    vec4 t3 = a.wxww;
+    vec4 t5 = a.wwxw;
+    vec4 t7 = a.wzyx;
+    vec4 t9 = vec4(1.0, 1.0, -1.0, 1.0) * b.w;
+    vec4 r10 = (b.x * a + b.y * t3) + (b.z * t5 + t9 * t7);
+    return r10;
+}
+
+// gp_motor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 3 mul, 1 add, 1 swizzle/constructor on vec4
+vec4 pga2d_gp_motor_rotor_vec4(vec4 a, vec4 b)
+{
+    vec4 t3 = a.wzyx;
+    vec4 t5 = vec4(-1.0, 1.0, -1.0, 1.0) * b.y;
+    vec4 r6 = b.x * a + t5 * t3;
+    return r6;
+}
+
+// gp_motor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 5 mul, 2 add, 2 swizzle/constructor on vec4
+vec4 pga2d_gp_motor_translator_vec4(vec4 a, vec4 b)
+{
+    vec4 t3 = a.xxwx;
+    vec4 t5 = vec4(0.0, 1.0, 1.0, 0.0) * b.y;
+    vec4 t6 = a.xwxx;
+    vec4 t8 = vec4(0.0, -1.0, 1.0, 0.0) * b.z;
+    vec4 r9 = (b.x * a + t5 * t3) + t8 * t6;
+    return r9;
+}
+
+// gp_motor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 mul, 3 add, 3 swizzle/constructor on vec4
+vec4 pga2d_gp_motor_motor_vec4(vec4 a, vec4 b)
+{
+    vec4 t3 = a.xxwx;
+    vec4 t5 = vec4(0.0, 1.0, 1.0, 0.0) * b.y;
+    vec4 t6 = a.xwxx;
+    vec4 t8 = vec4(0.0, -1.0, 1.0, 0.0) * b.z;
+    vec4 t9 = a.wzyx;
+    vec4 t11 = vec4(-1.0, 1.0, -1.0, 1.0) * b.w;
+    vec4 r12 = (b.x * a + t5 * t3) + (t8 * t6 + t11 * t9);
+    return r12;
+}
+
+// motor_on_line_vec4: V >> X on vec4 blocks, linear form: columns from pga2d_motor_on_line_setup, then 3 mul, 2 add, 0 swizzle/constructor on vec4 (a multiply-add per element field and output block)
+vec4 pga2d_motor_on_line_vec4(vec4 V, vec4 X)
+{
+    pga2d_motor_on_line_coefs S = pga2d_motor_on_line_setup(pga2d_motor_from_vec4(V));
+    vec4 k0 = vec4(1.0, 0.0, 0.0, 0.0);
+    vec4 k1 = vec4(S.e0_e1, S.c2, -S.c3, 0.0);
+    vec4 k2 = vec4(S.e0_e2, S.c3, S.c2, 0.0);
+    vec4 v = X.x * k0 + X.y * k1 + X.z * k2;
+    return v;
+}
+
+// motor_on_point_vec4: V >> X on vec4 blocks, linear form: columns from pga2d_motor_on_point_setup, then 3 mul, 2 add, 0 swizzle/constructor on vec4 (a multiply-add per element field and output block)
+vec4 pga2d_motor_on_point_vec4(vec4 V, vec4 X)
+{
+    pga2d_motor_on_point_coefs S = pga2d_motor_on_point_setup(pga2d_motor_from_vec4(V));
+    vec4 k0 = vec4(S.c0, -S.c1, 0.0, 0.0);
+    vec4 k1 = vec4(S.c1, S.c0, 0.0, 0.0);
+    vec4 k2 = vec4(S.e01_e12, S.e20_e12, 1.0, 0.0);
+    vec4 v = X.x * k0 + X.y * k1 + X.z * k2;
+    return v;
+}
+
+// motor_on_direction_vec4: V >> X on vec4 blocks, linear form: columns from pga2d_motor_on_direction_setup, then 2 mul, 1 add, 0 swizzle/constructor on vec4 (a multiply-add per element field and output block)
+vec4 pga2d_motor_on_direction_vec4(vec4 V, vec4 X)
+{
+    pga2d_motor_on_direction_coefs S = pga2d_motor_on_direction_setup(pga2d_motor_from_vec4(V));
+    vec4 k0 = vec4(S.c0, -S.c1, 0.0, 0.0);
+    vec4 k1 = vec4(S.c1, S.c0, 0.0, 0.0);
+    vec4 v = X.x * k0 + X.y * k1;
+    return v;
+}
+
 layout(local_size_x = 64) in;
 layout(std430, binding = 0) readonly buffer PgaIn { float pga_in[]; };
 layout(std430, binding = 1) writeonly buffer PgaOut { float pga_out[]; };

@@ -3129,3 +3129,307 @@ pga3d_direction pga3d_motor_on_direction_apply(pga3d_motor_on_direction_coefs S,
 {
     return pga3d_direction(X.e032 * S.e032_e032 + X.e013 * S.e032_e013 + X.e021 * S.e032_e021, X.e032 * S.e013_e032 + X.e013 * S.e013_e013 + X.e021 * S.e013_e021, X.e032 * S.e021_e032 + X.e013 * S.e021_e013 + X.e021 * S.e021_e021);
 }
+
+// ---- vec4 blocks (pgagen/emit/glsl_vec4.py) ----
+// Every kind below in vec4 blocks, zero-padded: the fields without e0, then those with e0 in
+// the order of their Euclidean duals (s | e0123, e23 | e01, ...) where that takes no more
+// blocks, else in struct order; one block a vec4, two a mat2x4 (columns = blocks).
+// <k>_vec4 computes kernel <k> on the blocks: swizzles for permutations, a scalar times a
+// vector for a broadcast, plain a * b + c (the compiler contracts it where it has FMA).
+
+// pga3d_direction in vec4 blocks: (e032, e013, e021, 0)
+vec4 pga3d_direction_to_vec4(pga3d_direction x)
+{
+    return vec4(x.e032, x.e013, x.e021, 0.0);
+}
+
+pga3d_direction pga3d_direction_from_vec4(vec4 m)
+{
+    return pga3d_direction(m.x, m.y, m.z);
+}
+
+// pga3d_line in vec4 blocks: (e23, e31, e12, 0); (e01, e02, e03, 0)
+mat2x4 pga3d_line_to_vec4(pga3d_line x)
+{
+    return mat2x4(vec4(x.e23, x.e31, x.e12, 0.0), vec4(x.e01, x.e02, x.e03, 0.0));
+}
+
+pga3d_line pga3d_line_from_vec4(mat2x4 m)
+{
+    return pga3d_line(m[0].x, m[0].y, m[0].z, m[1].x, m[1].y, m[1].z);
+}
+
+// pga3d_motor in vec4 blocks: (s, e23, e31, e12); (e0123, e01, e02, e03)
+mat2x4 pga3d_motor_to_vec4(pga3d_motor x)
+{
+    return mat2x4(vec4(x.s, x.e23, x.e31, x.e12), vec4(x.e0123, x.e01, x.e02, x.e03));
+}
+
+pga3d_motor pga3d_motor_from_vec4(mat2x4 m)
+{
+    return pga3d_motor(m[0].x, m[0].y, m[0].z, m[0].w, m[1].y, m[1].z, m[1].w, m[1].x);
+}
+
+// pga3d_plane in vec4 blocks: (e0, e1, e2, e3)
+vec4 pga3d_plane_to_vec4(pga3d_plane x)
+{
+    return vec4(x.e0, x.e1, x.e2, x.e3);
+}
+
+pga3d_plane pga3d_plane_from_vec4(vec4 m)
+{
+    return pga3d_plane(m.x, m.y, m.z, m.w);
+}
+
+// pga3d_point in vec4 blocks: (e123, e032, e013, e021)
+vec4 pga3d_point_to_vec4(pga3d_point x)
+{
+    return vec4(x.e123, x.e032, x.e013, x.e021);
+}
+
+pga3d_point pga3d_point_from_vec4(vec4 m)
+{
+    return pga3d_point(m.x, m.y, m.z, m.w);
+}
+
+// pga3d_rotor in vec4 blocks: (s, e23, e31, e12)
+vec4 pga3d_rotor_to_vec4(pga3d_rotor x)
+{
+    return vec4(x.s, x.e23, x.e31, x.e12);
+}
+
+pga3d_rotor pga3d_rotor_from_vec4(vec4 m)
+{
+    return pga3d_rotor(m.x, m.y, m.z, m.w);
+}
+
+// pga3d_translator in vec4 blocks: (s, e01, e02, e03)
+vec4 pga3d_translator_to_vec4(pga3d_translator x)
+{
+    return vec4(x.s, x.e01, x.e02, x.e03);
+}
+
+pga3d_translator pga3d_translator_from_vec4(vec4 m)
+{
+    return pga3d_translator(m.x, m.y, m.z, m.w);
+}
+
+// motor_on_unit_point_vec4: M >> P on vec4 blocks, linear form: columns from pga3d_motor_on_unit_point_setup, then 3 mul, 3 add, 0 swizzle/constructor on vec4 (a multiply-add per element field and output block)
+vec4 pga3d_motor_on_unit_point_vec4(mat2x4 M, vec4 P)
+{
+    pga3d_motor_on_unit_point_coefs S = pga3d_motor_on_unit_point_setup(pga3d_motor_from_vec4(M));
+    vec4 k0 = vec4(1.0, S.e032_1, S.e013_1, S.e021_1);
+    vec4 k1 = vec4(0.0, S.e032_e032, S.e013_e032, S.e021_e032);
+    vec4 k2 = vec4(0.0, S.e032_e013, S.e013_e013, S.e021_e013);
+    vec4 k3 = vec4(0.0, S.e032_e021, S.e013_e021, S.e021_e021);
+    vec4 v = k0 + P.y * k1 + P.z * k2 + P.w * k3;
+    return v;
+}
+
+// gp_rotor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 mul, 3 add, 3 swizzle/constructor on vec4
+vec4 pga3d_gp_rotor_rotor_vec4(vec4 a, vec4 b)
+{
+    vec4 t3 = a.yxwz;
+    vec4 t5 = vec4(-1.0, 1.0, -1.0, 1.0) * b.y;
+    vec4 t6 = a.zwxy;
+    vec4 t8 = vec4(-1.0, 1.0, 1.0, -1.0) * b.z;
+    vec4 t9 = a.wzyx;
+    vec4 t11 = vec4(-1.0, -1.0, 1.0, 1.0) * b.w;
+    vec4 r12 = (b.x * a + t5 * t3) + (t8 * t6 + t11 * t9);
+    return r12;
+}
+
+// gp_rotor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 mul, 2 add, 3 swizzle/constructor on vec4
+mat2x4 pga3d_gp_rotor_translator_vec4(vec4 a, vec4 b)
+{
+    vec4 t3 = a.yxwz;
+    vec4 t5 = vec4(1.0, 1.0, -1.0, 1.0) * b.y;
+    vec4 t6 = a.zwxy;
+    vec4 t8 = vec4(1.0, 1.0, 1.0, -1.0) * b.z;
+    vec4 t9 = a.wzyx;
+    vec4 t11 = vec4(1.0, -1.0, 1.0, 1.0) * b.w;
+    vec4 r12 = b.x * a;
+    vec4 r13 = (t5 * t3 + t8 * t6) + t11 * t9;
+    return mat2x4(r12, r13);
+}
+
+// gp_rotor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 15 mul, 6 add, 3 swizzle/constructor on vec4
+mat2x4 pga3d_gp_rotor_motor_vec4(vec4 a, mat2x4 b)
+{
+    vec4 t4 = a.yxwz;
+    vec4 t6 = vec4(-1.0, 1.0, -1.0, 1.0) * b[0].y;
+    vec4 t7 = a.zwxy;
+    vec4 t9 = vec4(-1.0, 1.0, 1.0, -1.0) * b[0].z;
+    vec4 t10 = a.wzyx;
+    vec4 t12 = vec4(-1.0, -1.0, 1.0, 1.0) * b[0].w;
+    vec4 t14 = vec4(1.0, 1.0, -1.0, 1.0) * b[1].y;
+    vec4 t16 = vec4(1.0, 1.0, 1.0, -1.0) * b[1].z;
+    vec4 t18 = vec4(1.0, -1.0, 1.0, 1.0) * b[1].w;
+    vec4 t20 = vec4(1.0, -1.0, -1.0, -1.0) * b[1].x;
+    vec4 r21 = (b[0].x * a + t6 * t4) + (t9 * t7 + t12 * t10);
+    vec4 r22 = (t14 * t4 + t16 * t7) + (t18 * t10 + t20 * a);
+    return mat2x4(r21, r22);
+}
+
+// gp_translator_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 16 mul, 6 add, 4 swizzle/constructor on vec4
+mat2x4 pga3d_gp_translator_rotor_vec4(vec4 a, vec4 b)
+{
+    vec4 t2 = a.xxxx;
+    vec4 t4 = vec4(1.0, 0.0, 0.0, 0.0) * b.x;
+    vec4 t6 = vec4(0.0, 1.0, 0.0, 0.0) * b.y;
+    vec4 t8 = vec4(0.0, 0.0, 1.0, 0.0) * b.z;
+    vec4 t10 = vec4(0.0, 0.0, 0.0, 1.0) * b.w;
+    vec4 t11 = vec4(0.0, 1.0, 1.0, 1.0) * b.x;
+    vec4 t12 = a.yxwz;
+    vec4 t13 = vec4(1.0, 0.0, -1.0, 1.0) * b.y;
+    vec4 t14 = a.zwxy;
+    vec4 t15 = vec4(1.0, 1.0, 0.0, -1.0) * b.z;
+    vec4 t16 = a.wzyx;
+    vec4 t17 = vec4(1.0, -1.0, 1.0, 0.0) * b.w;
+    vec4 r18 = (t4 * t2 + t6 * t2) + (t8 * t2 + t10 * t2);
+    vec4 r19 = (t11 * a + t13 * t12) + (t15 * t14 + t17 * t16);
+    return mat2x4(r18, r19);
+}
+
+// gp_translator_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 mul, 3 add, 1 swizzle/constructor on vec4
+vec4 pga3d_gp_translator_translator_vec4(vec4 a, vec4 b)
+{
+    vec4 t3 = a.xxxx;
+    vec4 t5 = vec4(0.0, 1.0, 0.0, 0.0) * b.y;
+    vec4 t7 = vec4(0.0, 0.0, 1.0, 0.0) * b.z;
+    vec4 t9 = vec4(0.0, 0.0, 0.0, 1.0) * b.w;
+    vec4 r10 = (b.x * a + t5 * t3) + (t7 * t3 + t9 * t3);
+    return r10;
+}
+
+// gp_translator_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 24 mul, 10 add, 4 swizzle/constructor on vec4
+mat2x4 pga3d_gp_translator_motor_vec4(vec4 a, mat2x4 b)
+{
+    vec4 t3 = a.xxxx;
+    vec4 t5 = vec4(1.0, 0.0, 0.0, 0.0) * b[0].x;
+    vec4 t7 = vec4(0.0, 1.0, 0.0, 0.0) * b[0].y;
+    vec4 t9 = vec4(0.0, 0.0, 1.0, 0.0) * b[0].z;
+    vec4 t11 = vec4(0.0, 0.0, 0.0, 1.0) * b[0].w;
+    vec4 t12 = vec4(0.0, 1.0, 1.0, 1.0) * b[0].x;
+    vec4 t13 = a.yxwz;
+    vec4 t14 = vec4(1.0, 0.0, -1.0, 1.0) * b[0].y;
+    vec4 t15 = a.zwxy;
+    vec4 t16 = vec4(1.0, 1.0, 0.0, -1.0) * b[0].z;
+    vec4 t17 = a.wzyx;
+    vec4 t18 = vec4(1.0, -1.0, 1.0, 0.0) * b[0].w;
+    vec4 t20 = vec4(0.0, 1.0, 0.0, 0.0) * b[1].y;
+    vec4 t22 = vec4(0.0, 0.0, 1.0, 0.0) * b[1].z;
+    vec4 t24 = vec4(0.0, 0.0, 0.0, 1.0) * b[1].w;
+    vec4 t26 = vec4(1.0, 0.0, 0.0, 0.0) * b[1].x;
+    vec4 r27 = (t5 * t3 + t7 * t3) + (t9 * t3 + t11 * t3);
+    vec4 r28 = ((t12 * a + t14 * t13) + (t16 * t15 + t18 * t17)) + ((t20 * t3 + t22 * t3) + (t24 * t3 + t26 * t3));
+    return mat2x4(r27, r28);
+}
+
+// gp_motor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 14 mul, 6 add, 6 swizzle/constructor on vec4
+mat2x4 pga3d_gp_motor_rotor_vec4(mat2x4 a, vec4 b)
+{
+    vec4 t4 = a[0].yxwz;
+    vec4 t6 = vec4(-1.0, 1.0, -1.0, 1.0) * b.y;
+    vec4 t7 = a[0].zwxy;
+    vec4 t9 = vec4(-1.0, 1.0, 1.0, -1.0) * b.z;
+    vec4 t10 = a[0].wzyx;
+    vec4 t12 = vec4(-1.0, -1.0, 1.0, 1.0) * b.w;
+    vec4 t13 = a[1].yxwz;
+    vec4 t14 = vec4(1.0, -1.0, -1.0, 1.0) * b.y;
+    vec4 t15 = a[1].zwxy;
+    vec4 t16 = vec4(1.0, 1.0, -1.0, -1.0) * b.z;
+    vec4 t17 = a[1].wzyx;
+    vec4 t18 = vec4(1.0, -1.0, 1.0, -1.0) * b.w;
+    vec4 r19 = (b.x * a[0] + t6 * t4) + (t9 * t7 + t12 * t10);
+    vec4 r20 = (b.x * a[1] + t14 * t13) + (t16 * t15 + t18 * t17);
+    return mat2x4(r19, r20);
+}
+
+// gp_motor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 8 mul, 3 add, 3 swizzle/constructor on vec4
+mat2x4 pga3d_gp_motor_translator_vec4(mat2x4 a, vec4 b)
+{
+    vec4 t4 = a[0].yxwz;
+    vec4 t6 = vec4(1.0, 1.0, -1.0, 1.0) * b.y;
+    vec4 t7 = a[0].zwxy;
+    vec4 t9 = vec4(1.0, 1.0, 1.0, -1.0) * b.z;
+    vec4 t10 = a[0].wzyx;
+    vec4 t12 = vec4(1.0, -1.0, 1.0, 1.0) * b.w;
+    vec4 r13 = b.x * a[0];
+    vec4 r14 = b.x * a[1] + ((t6 * t4 + t9 * t7) + t12 * t10);
+    return mat2x4(r13, r14);
+}
+
+// gp_motor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 22 mul, 10 add, 6 swizzle/constructor on vec4
+mat2x4 pga3d_gp_motor_motor_vec4(mat2x4 a, mat2x4 b)
+{
+    vec4 t5 = a[0].yxwz;
+    vec4 t7 = vec4(-1.0, 1.0, -1.0, 1.0) * b[0].y;
+    vec4 t8 = a[0].zwxy;
+    vec4 t10 = vec4(-1.0, 1.0, 1.0, -1.0) * b[0].z;
+    vec4 t11 = a[0].wzyx;
+    vec4 t13 = vec4(-1.0, -1.0, 1.0, 1.0) * b[0].w;
+    vec4 t14 = a[1].yxwz;
+    vec4 t15 = vec4(1.0, -1.0, -1.0, 1.0) * b[0].y;
+    vec4 t16 = a[1].zwxy;
+    vec4 t17 = vec4(1.0, 1.0, -1.0, -1.0) * b[0].z;
+    vec4 t18 = a[1].wzyx;
+    vec4 t19 = vec4(1.0, -1.0, 1.0, -1.0) * b[0].w;
+    vec4 t21 = vec4(1.0, 1.0, -1.0, 1.0) * b[1].y;
+    vec4 t23 = vec4(1.0, 1.0, 1.0, -1.0) * b[1].z;
+    vec4 t25 = vec4(1.0, -1.0, 1.0, 1.0) * b[1].w;
+    vec4 t27 = vec4(1.0, -1.0, -1.0, -1.0) * b[1].x;
+    vec4 r28 = (b[0].x * a[0] + t7 * t5) + (t10 * t8 + t13 * t11);
+    vec4 r29 = (b[0].x * a[1] + ((t21 * t5 + t23 * t8) + (t25 * t11 + t27 * a[0])) + t15 * t14) + (t17 * t16 + t19 * t18);
+    return mat2x4(r28, r29);
+}
+
+// motor_on_plane_vec4: V >> X on vec4 blocks, linear form: columns from pga3d_motor_on_plane_setup, then 4 mul, 3 add, 0 swizzle/constructor on vec4 (a multiply-add per element field and output block)
+vec4 pga3d_motor_on_plane_vec4(mat2x4 V, vec4 X)
+{
+    pga3d_motor_on_plane_coefs S = pga3d_motor_on_plane_setup(pga3d_motor_from_vec4(V));
+    vec4 k0 = vec4(1.0, 0.0, 0.0, 0.0);
+    vec4 k1 = vec4(S.e0_e1, S.e1_e1, S.e2_e1, S.e3_e1);
+    vec4 k2 = vec4(S.e0_e2, S.e1_e2, S.e2_e2, S.e3_e2);
+    vec4 k3 = vec4(S.e0_e3, S.e1_e3, S.e2_e3, S.e3_e3);
+    vec4 v = X.x * k0 + X.y * k1 + X.z * k2 + X.w * k3;
+    return v;
+}
+
+// motor_on_line_vec4: V >> X on vec4 blocks, linear form: columns from pga3d_motor_on_line_setup, then 9 mul, 7 add, 0 swizzle/constructor on vec4 (a multiply-add per element field and output block)
+mat2x4 pga3d_motor_on_line_vec4(mat2x4 V, mat2x4 X)
+{
+    pga3d_motor_on_line_coefs S = pga3d_motor_on_line_setup(pga3d_motor_from_vec4(V));
+    vec4 k0 = vec4(S.c0, S.c3, S.c6, 0.0);
+    vec4 k1 = vec4(S.c1, S.c4, S.c7, 0.0);
+    vec4 k2 = vec4(S.c2, S.c5, S.c8, 0.0);
+    vec4 v0 = X[0].x * k0 + X[0].y * k1 + X[0].z * k2;
+    vec4 k3 = vec4(S.e01_e23, S.e02_e23, S.e03_e23, 0.0);
+    vec4 k4 = vec4(S.e01_e31, S.e02_e31, S.e03_e31, 0.0);
+    vec4 k5 = vec4(S.e01_e12, S.e02_e12, S.e03_e12, 0.0);
+    vec4 v1 = X[0].x * k3 + X[0].y * k4 + X[0].z * k5 + X[1].x * k0 + X[1].y * k1 + X[1].z * k2;
+    return mat2x4(v0, v1);
+}
+
+// motor_on_point_vec4: V >> X on vec4 blocks, linear form: columns from pga3d_motor_on_point_setup, then 4 mul, 3 add, 0 swizzle/constructor on vec4 (a multiply-add per element field and output block)
+vec4 pga3d_motor_on_point_vec4(mat2x4 V, vec4 X)
+{
+    pga3d_motor_on_point_coefs S = pga3d_motor_on_point_setup(pga3d_motor_from_vec4(V));
+    vec4 k0 = vec4(1.0, S.e032_e123, S.e013_e123, S.e021_e123);
+    vec4 k1 = vec4(0.0, S.e032_e032, S.e013_e032, S.e021_e032);
+    vec4 k2 = vec4(0.0, S.e032_e013, S.e013_e013, S.e021_e013);
+    vec4 k3 = vec4(0.0, S.e032_e021, S.e013_e021, S.e021_e021);
+    vec4 v = X.x * k0 + X.y * k1 + X.z * k2 + X.w * k3;
+    return v;
+}
+
+// motor_on_direction_vec4: V >> X on vec4 blocks, linear form: columns from pga3d_motor_on_direction_setup, then 3 mul, 2 add, 0 swizzle/constructor on vec4 (a multiply-add per element field and output block)
+vec4 pga3d_motor_on_direction_vec4(mat2x4 V, vec4 X)
+{
+    pga3d_motor_on_direction_coefs S = pga3d_motor_on_direction_setup(pga3d_motor_from_vec4(V));
+    vec4 k0 = vec4(S.e032_e032, S.e013_e032, S.e021_e032, 0.0);
+    vec4 k1 = vec4(S.e032_e013, S.e013_e013, S.e021_e013, 0.0);
+    vec4 k2 = vec4(S.e032_e021, S.e013_e021, S.e021_e021, 0.0);
+    vec4 v = X.x * k0 + X.y * k1 + X.z * k2;
+    return v;
+}

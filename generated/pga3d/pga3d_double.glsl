@@ -2904,3 +2904,307 @@ pga3d_direction pga3d_motor_on_direction_apply(pga3d_motor_on_direction_coefs S,
 {
     return pga3d_direction(X.e032 * S.e032_e032 + X.e013 * S.e032_e013 + X.e021 * S.e032_e021, X.e032 * S.e013_e032 + X.e013 * S.e013_e013 + X.e021 * S.e013_e021, X.e032 * S.e021_e032 + X.e013 * S.e021_e013 + X.e021 * S.e021_e021);
 }
+
+// ---- vec4 blocks (pgagen/emit/glsl_vec4.py) ----
+// Every kind below in vec4 blocks, zero-padded: the fields without e0, then those with e0 in
+// the order of their Euclidean duals (s | e0123, e23 | e01, ...) where that takes no more
+// blocks, else in struct order; one block a dvec4, two a dmat2x4 (columns = blocks).
+// <k>_vec4 computes kernel <k> on the blocks: swizzles for permutations, a scalar times a
+// vector for a broadcast, plain a * b + c (the compiler contracts it where it has FMA).
+
+// pga3d_direction in vec4 blocks: (e032, e013, e021, 0)
+dvec4 pga3d_direction_to_vec4(pga3d_direction x)
+{
+    return dvec4(x.e032, x.e013, x.e021, 0.0lf);
+}
+
+pga3d_direction pga3d_direction_from_vec4(dvec4 m)
+{
+    return pga3d_direction(m.x, m.y, m.z);
+}
+
+// pga3d_line in vec4 blocks: (e23, e31, e12, 0); (e01, e02, e03, 0)
+dmat2x4 pga3d_line_to_vec4(pga3d_line x)
+{
+    return dmat2x4(dvec4(x.e23, x.e31, x.e12, 0.0lf), dvec4(x.e01, x.e02, x.e03, 0.0lf));
+}
+
+pga3d_line pga3d_line_from_vec4(dmat2x4 m)
+{
+    return pga3d_line(m[0].x, m[0].y, m[0].z, m[1].x, m[1].y, m[1].z);
+}
+
+// pga3d_motor in vec4 blocks: (s, e23, e31, e12); (e0123, e01, e02, e03)
+dmat2x4 pga3d_motor_to_vec4(pga3d_motor x)
+{
+    return dmat2x4(dvec4(x.s, x.e23, x.e31, x.e12), dvec4(x.e0123, x.e01, x.e02, x.e03));
+}
+
+pga3d_motor pga3d_motor_from_vec4(dmat2x4 m)
+{
+    return pga3d_motor(m[0].x, m[0].y, m[0].z, m[0].w, m[1].y, m[1].z, m[1].w, m[1].x);
+}
+
+// pga3d_plane in vec4 blocks: (e0, e1, e2, e3)
+dvec4 pga3d_plane_to_vec4(pga3d_plane x)
+{
+    return dvec4(x.e0, x.e1, x.e2, x.e3);
+}
+
+pga3d_plane pga3d_plane_from_vec4(dvec4 m)
+{
+    return pga3d_plane(m.x, m.y, m.z, m.w);
+}
+
+// pga3d_point in vec4 blocks: (e123, e032, e013, e021)
+dvec4 pga3d_point_to_vec4(pga3d_point x)
+{
+    return dvec4(x.e123, x.e032, x.e013, x.e021);
+}
+
+pga3d_point pga3d_point_from_vec4(dvec4 m)
+{
+    return pga3d_point(m.x, m.y, m.z, m.w);
+}
+
+// pga3d_rotor in vec4 blocks: (s, e23, e31, e12)
+dvec4 pga3d_rotor_to_vec4(pga3d_rotor x)
+{
+    return dvec4(x.s, x.e23, x.e31, x.e12);
+}
+
+pga3d_rotor pga3d_rotor_from_vec4(dvec4 m)
+{
+    return pga3d_rotor(m.x, m.y, m.z, m.w);
+}
+
+// pga3d_translator in vec4 blocks: (s, e01, e02, e03)
+dvec4 pga3d_translator_to_vec4(pga3d_translator x)
+{
+    return dvec4(x.s, x.e01, x.e02, x.e03);
+}
+
+pga3d_translator pga3d_translator_from_vec4(dvec4 m)
+{
+    return pga3d_translator(m.x, m.y, m.z, m.w);
+}
+
+// motor_on_unit_point_vec4: M >> P on vec4 blocks, linear form: columns from pga3d_motor_on_unit_point_setup, then 3 mul, 3 add, 0 swizzle/constructor on vec4 (a multiply-add per element field and output block)
+dvec4 pga3d_motor_on_unit_point_vec4(dmat2x4 M, dvec4 P)
+{
+    pga3d_motor_on_unit_point_coefs S = pga3d_motor_on_unit_point_setup(pga3d_motor_from_vec4(M));
+    dvec4 k0 = dvec4(1.0lf, S.e032_1, S.e013_1, S.e021_1);
+    dvec4 k1 = dvec4(0.0lf, S.e032_e032, S.e013_e032, S.e021_e032);
+    dvec4 k2 = dvec4(0.0lf, S.e032_e013, S.e013_e013, S.e021_e013);
+    dvec4 k3 = dvec4(0.0lf, S.e032_e021, S.e013_e021, S.e021_e021);
+    dvec4 v = k0 + P.y * k1 + P.z * k2 + P.w * k3;
+    return v;
+}
+
+// gp_rotor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 mul, 3 add, 3 swizzle/constructor on vec4
+dvec4 pga3d_gp_rotor_rotor_vec4(dvec4 a, dvec4 b)
+{
+    dvec4 t3 = a.yxwz;
+    dvec4 t5 = dvec4(-1.0lf, 1.0lf, -1.0lf, 1.0lf) * b.y;
+    dvec4 t6 = a.zwxy;
+    dvec4 t8 = dvec4(-1.0lf, 1.0lf, 1.0lf, -1.0lf) * b.z;
+    dvec4 t9 = a.wzyx;
+    dvec4 t11 = dvec4(-1.0lf, -1.0lf, 1.0lf, 1.0lf) * b.w;
+    dvec4 r12 = (b.x * a + t5 * t3) + (t8 * t6 + t11 * t9);
+    return r12;
+}
+
+// gp_rotor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 mul, 2 add, 3 swizzle/constructor on vec4
+dmat2x4 pga3d_gp_rotor_translator_vec4(dvec4 a, dvec4 b)
+{
+    dvec4 t3 = a.yxwz;
+    dvec4 t5 = dvec4(1.0lf, 1.0lf, -1.0lf, 1.0lf) * b.y;
+    dvec4 t6 = a.zwxy;
+    dvec4 t8 = dvec4(1.0lf, 1.0lf, 1.0lf, -1.0lf) * b.z;
+    dvec4 t9 = a.wzyx;
+    dvec4 t11 = dvec4(1.0lf, -1.0lf, 1.0lf, 1.0lf) * b.w;
+    dvec4 r12 = b.x * a;
+    dvec4 r13 = (t5 * t3 + t8 * t6) + t11 * t9;
+    return dmat2x4(r12, r13);
+}
+
+// gp_rotor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 15 mul, 6 add, 3 swizzle/constructor on vec4
+dmat2x4 pga3d_gp_rotor_motor_vec4(dvec4 a, dmat2x4 b)
+{
+    dvec4 t4 = a.yxwz;
+    dvec4 t6 = dvec4(-1.0lf, 1.0lf, -1.0lf, 1.0lf) * b[0].y;
+    dvec4 t7 = a.zwxy;
+    dvec4 t9 = dvec4(-1.0lf, 1.0lf, 1.0lf, -1.0lf) * b[0].z;
+    dvec4 t10 = a.wzyx;
+    dvec4 t12 = dvec4(-1.0lf, -1.0lf, 1.0lf, 1.0lf) * b[0].w;
+    dvec4 t14 = dvec4(1.0lf, 1.0lf, -1.0lf, 1.0lf) * b[1].y;
+    dvec4 t16 = dvec4(1.0lf, 1.0lf, 1.0lf, -1.0lf) * b[1].z;
+    dvec4 t18 = dvec4(1.0lf, -1.0lf, 1.0lf, 1.0lf) * b[1].w;
+    dvec4 t20 = dvec4(1.0lf, -1.0lf, -1.0lf, -1.0lf) * b[1].x;
+    dvec4 r21 = (b[0].x * a + t6 * t4) + (t9 * t7 + t12 * t10);
+    dvec4 r22 = (t14 * t4 + t16 * t7) + (t18 * t10 + t20 * a);
+    return dmat2x4(r21, r22);
+}
+
+// gp_translator_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 16 mul, 6 add, 4 swizzle/constructor on vec4
+dmat2x4 pga3d_gp_translator_rotor_vec4(dvec4 a, dvec4 b)
+{
+    dvec4 t2 = a.xxxx;
+    dvec4 t4 = dvec4(1.0lf, 0.0lf, 0.0lf, 0.0lf) * b.x;
+    dvec4 t6 = dvec4(0.0lf, 1.0lf, 0.0lf, 0.0lf) * b.y;
+    dvec4 t8 = dvec4(0.0lf, 0.0lf, 1.0lf, 0.0lf) * b.z;
+    dvec4 t10 = dvec4(0.0lf, 0.0lf, 0.0lf, 1.0lf) * b.w;
+    dvec4 t11 = dvec4(0.0lf, 1.0lf, 1.0lf, 1.0lf) * b.x;
+    dvec4 t12 = a.yxwz;
+    dvec4 t13 = dvec4(1.0lf, 0.0lf, -1.0lf, 1.0lf) * b.y;
+    dvec4 t14 = a.zwxy;
+    dvec4 t15 = dvec4(1.0lf, 1.0lf, 0.0lf, -1.0lf) * b.z;
+    dvec4 t16 = a.wzyx;
+    dvec4 t17 = dvec4(1.0lf, -1.0lf, 1.0lf, 0.0lf) * b.w;
+    dvec4 r18 = (t4 * t2 + t6 * t2) + (t8 * t2 + t10 * t2);
+    dvec4 r19 = (t11 * a + t13 * t12) + (t15 * t14 + t17 * t16);
+    return dmat2x4(r18, r19);
+}
+
+// gp_translator_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 mul, 3 add, 1 swizzle/constructor on vec4
+dvec4 pga3d_gp_translator_translator_vec4(dvec4 a, dvec4 b)
+{
+    dvec4 t3 = a.xxxx;
+    dvec4 t5 = dvec4(0.0lf, 1.0lf, 0.0lf, 0.0lf) * b.y;
+    dvec4 t7 = dvec4(0.0lf, 0.0lf, 1.0lf, 0.0lf) * b.z;
+    dvec4 t9 = dvec4(0.0lf, 0.0lf, 0.0lf, 1.0lf) * b.w;
+    dvec4 r10 = (b.x * a + t5 * t3) + (t7 * t3 + t9 * t3);
+    return r10;
+}
+
+// gp_translator_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 24 mul, 10 add, 4 swizzle/constructor on vec4
+dmat2x4 pga3d_gp_translator_motor_vec4(dvec4 a, dmat2x4 b)
+{
+    dvec4 t3 = a.xxxx;
+    dvec4 t5 = dvec4(1.0lf, 0.0lf, 0.0lf, 0.0lf) * b[0].x;
+    dvec4 t7 = dvec4(0.0lf, 1.0lf, 0.0lf, 0.0lf) * b[0].y;
+    dvec4 t9 = dvec4(0.0lf, 0.0lf, 1.0lf, 0.0lf) * b[0].z;
+    dvec4 t11 = dvec4(0.0lf, 0.0lf, 0.0lf, 1.0lf) * b[0].w;
+    dvec4 t12 = dvec4(0.0lf, 1.0lf, 1.0lf, 1.0lf) * b[0].x;
+    dvec4 t13 = a.yxwz;
+    dvec4 t14 = dvec4(1.0lf, 0.0lf, -1.0lf, 1.0lf) * b[0].y;
+    dvec4 t15 = a.zwxy;
+    dvec4 t16 = dvec4(1.0lf, 1.0lf, 0.0lf, -1.0lf) * b[0].z;
+    dvec4 t17 = a.wzyx;
+    dvec4 t18 = dvec4(1.0lf, -1.0lf, 1.0lf, 0.0lf) * b[0].w;
+    dvec4 t20 = dvec4(0.0lf, 1.0lf, 0.0lf, 0.0lf) * b[1].y;
+    dvec4 t22 = dvec4(0.0lf, 0.0lf, 1.0lf, 0.0lf) * b[1].z;
+    dvec4 t24 = dvec4(0.0lf, 0.0lf, 0.0lf, 1.0lf) * b[1].w;
+    dvec4 t26 = dvec4(1.0lf, 0.0lf, 0.0lf, 0.0lf) * b[1].x;
+    dvec4 r27 = (t5 * t3 + t7 * t3) + (t9 * t3 + t11 * t3);
+    dvec4 r28 = ((t12 * a + t14 * t13) + (t16 * t15 + t18 * t17)) + ((t20 * t3 + t22 * t3) + (t24 * t3 + t26 * t3));
+    return dmat2x4(r27, r28);
+}
+
+// gp_motor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 14 mul, 6 add, 6 swizzle/constructor on vec4
+dmat2x4 pga3d_gp_motor_rotor_vec4(dmat2x4 a, dvec4 b)
+{
+    dvec4 t4 = a[0].yxwz;
+    dvec4 t6 = dvec4(-1.0lf, 1.0lf, -1.0lf, 1.0lf) * b.y;
+    dvec4 t7 = a[0].zwxy;
+    dvec4 t9 = dvec4(-1.0lf, 1.0lf, 1.0lf, -1.0lf) * b.z;
+    dvec4 t10 = a[0].wzyx;
+    dvec4 t12 = dvec4(-1.0lf, -1.0lf, 1.0lf, 1.0lf) * b.w;
+    dvec4 t13 = a[1].yxwz;
+    dvec4 t14 = dvec4(1.0lf, -1.0lf, -1.0lf, 1.0lf) * b.y;
+    dvec4 t15 = a[1].zwxy;
+    dvec4 t16 = dvec4(1.0lf, 1.0lf, -1.0lf, -1.0lf) * b.z;
+    dvec4 t17 = a[1].wzyx;
+    dvec4 t18 = dvec4(1.0lf, -1.0lf, 1.0lf, -1.0lf) * b.w;
+    dvec4 r19 = (b.x * a[0] + t6 * t4) + (t9 * t7 + t12 * t10);
+    dvec4 r20 = (b.x * a[1] + t14 * t13) + (t16 * t15 + t18 * t17);
+    return dmat2x4(r19, r20);
+}
+
+// gp_motor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 8 mul, 3 add, 3 swizzle/constructor on vec4
+dmat2x4 pga3d_gp_motor_translator_vec4(dmat2x4 a, dvec4 b)
+{
+    dvec4 t4 = a[0].yxwz;
+    dvec4 t6 = dvec4(1.0lf, 1.0lf, -1.0lf, 1.0lf) * b.y;
+    dvec4 t7 = a[0].zwxy;
+    dvec4 t9 = dvec4(1.0lf, 1.0lf, 1.0lf, -1.0lf) * b.z;
+    dvec4 t10 = a[0].wzyx;
+    dvec4 t12 = dvec4(1.0lf, -1.0lf, 1.0lf, 1.0lf) * b.w;
+    dvec4 r13 = b.x * a[0];
+    dvec4 r14 = b.x * a[1] + ((t6 * t4 + t9 * t7) + t12 * t10);
+    return dmat2x4(r13, r14);
+}
+
+// gp_motor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 22 mul, 10 add, 6 swizzle/constructor on vec4
+dmat2x4 pga3d_gp_motor_motor_vec4(dmat2x4 a, dmat2x4 b)
+{
+    dvec4 t5 = a[0].yxwz;
+    dvec4 t7 = dvec4(-1.0lf, 1.0lf, -1.0lf, 1.0lf) * b[0].y;
+    dvec4 t8 = a[0].zwxy;
+    dvec4 t10 = dvec4(-1.0lf, 1.0lf, 1.0lf, -1.0lf) * b[0].z;
+    dvec4 t11 = a[0].wzyx;
+    dvec4 t13 = dvec4(-1.0lf, -1.0lf, 1.0lf, 1.0lf) * b[0].w;
+    dvec4 t14 = a[1].yxwz;
+    dvec4 t15 = dvec4(1.0lf, -1.0lf, -1.0lf, 1.0lf) * b[0].y;
+    dvec4 t16 = a[1].zwxy;
+    dvec4 t17 = dvec4(1.0lf, 1.0lf, -1.0lf, -1.0lf) * b[0].z;
+    dvec4 t18 = a[1].wzyx;
+    dvec4 t19 = dvec4(1.0lf, -1.0lf, 1.0lf, -1.0lf) * b[0].w;
+    dvec4 t21 = dvec4(1.0lf, 1.0lf, -1.0lf, 1.0lf) * b[1].y;
+    dvec4 t23 = dvec4(1.0lf, 1.0lf, 1.0lf, -1.0lf) * b[1].z;
+    dvec4 t25 = dvec4(1.0lf, -1.0lf, 1.0lf, 1.0lf) * b[1].w;
+    dvec4 t27 = dvec4(1.0lf, -1.0lf, -1.0lf, -1.0lf) * b[1].x;
+    dvec4 r28 = (b[0].x * a[0] + t7 * t5) + (t10 * t8 + t13 * t11);
+    dvec4 r29 = (b[0].x * a[1] + ((t21 * t5 + t23 * t8) + (t25 * t11 + t27 * a[0])) + t15 * t14) + (t17 * t16 + t19 * t18);
+    return dmat2x4(r28, r29);
+}
+
+// motor_on_plane_vec4: V >> X on vec4 blocks, linear form: columns from pga3d_motor_on_plane_setup, then 4 mul, 3 add, 0 swizzle/constructor on vec4 (a multiply-add per element field and output block)
+dvec4 pga3d_motor_on_plane_vec4(dmat2x4 V, dvec4 X)
+{
+    pga3d_motor_on_plane_coefs S = pga3d_motor_on_plane_setup(pga3d_motor_from_vec4(V));
+    dvec4 k0 = dvec4(1.0lf, 0.0lf, 0.0lf, 0.0lf);
+    dvec4 k1 = dvec4(S.e0_e1, S.e1_e1, S.e2_e1, S.e3_e1);
+    dvec4 k2 = dvec4(S.e0_e2, S.e1_e2, S.e2_e2, S.e3_e2);
+    dvec4 k3 = dvec4(S.e0_e3, S.e1_e3, S.e2_e3, S.e3_e3);
+    dvec4 v = X.x * k0 + X.y * k1 + X.z * k2 + X.w * k3;
+    return v;
+}
+
+// motor_on_line_vec4: V >> X on vec4 blocks, linear form: columns from pga3d_motor_on_line_setup, then 9 mul, 7 add, 0 swizzle/constructor on vec4 (a multiply-add per element field and output block)
+dmat2x4 pga3d_motor_on_line_vec4(dmat2x4 V, dmat2x4 X)
+{
+    pga3d_motor_on_line_coefs S = pga3d_motor_on_line_setup(pga3d_motor_from_vec4(V));
+    dvec4 k0 = dvec4(S.c0, S.c3, S.c6, 0.0lf);
+    dvec4 k1 = dvec4(S.c1, S.c4, S.c7, 0.0lf);
+    dvec4 k2 = dvec4(S.c2, S.c5, S.c8, 0.0lf);
+    dvec4 v0 = X[0].x * k0 + X[0].y * k1 + X[0].z * k2;
+    dvec4 k3 = dvec4(S.e01_e23, S.e02_e23, S.e03_e23, 0.0lf);
+    dvec4 k4 = dvec4(S.e01_e31, S.e02_e31, S.e03_e31, 0.0lf);
+    dvec4 k5 = dvec4(S.e01_e12, S.e02_e12, S.e03_e12, 0.0lf);
+    dvec4 v1 = X[0].x * k3 + X[0].y * k4 + X[0].z * k5 + X[1].x * k0 + X[1].y * k1 + X[1].z * k2;
+    return dmat2x4(v0, v1);
+}
+
+// motor_on_point_vec4: V >> X on vec4 blocks, linear form: columns from pga3d_motor_on_point_setup, then 4 mul, 3 add, 0 swizzle/constructor on vec4 (a multiply-add per element field and output block)
+dvec4 pga3d_motor_on_point_vec4(dmat2x4 V, dvec4 X)
+{
+    pga3d_motor_on_point_coefs S = pga3d_motor_on_point_setup(pga3d_motor_from_vec4(V));
+    dvec4 k0 = dvec4(1.0lf, S.e032_e123, S.e013_e123, S.e021_e123);
+    dvec4 k1 = dvec4(0.0lf, S.e032_e032, S.e013_e032, S.e021_e032);
+    dvec4 k2 = dvec4(0.0lf, S.e032_e013, S.e013_e013, S.e021_e013);
+    dvec4 k3 = dvec4(0.0lf, S.e032_e021, S.e013_e021, S.e021_e021);
+    dvec4 v = X.x * k0 + X.y * k1 + X.z * k2 + X.w * k3;
+    return v;
+}
+
+// motor_on_direction_vec4: V >> X on vec4 blocks, linear form: columns from pga3d_motor_on_direction_setup, then 3 mul, 2 add, 0 swizzle/constructor on vec4 (a multiply-add per element field and output block)
+dvec4 pga3d_motor_on_direction_vec4(dmat2x4 V, dvec4 X)
+{
+    pga3d_motor_on_direction_coefs S = pga3d_motor_on_direction_setup(pga3d_motor_from_vec4(V));
+    dvec4 k0 = dvec4(S.e032_e032, S.e013_e032, S.e021_e032, 0.0lf);
+    dvec4 k1 = dvec4(S.e032_e013, S.e013_e013, S.e021_e013, 0.0lf);
+    dvec4 k2 = dvec4(S.e032_e021, S.e013_e021, S.e021_e021, 0.0lf);
+    dvec4 v = X.x * k0 + X.y * k1 + X.z * k2;
+    return v;
+}

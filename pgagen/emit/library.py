@@ -20,7 +20,7 @@ from pathlib import Path
 import jinja2
 
 from pgagen import __version__
-from pgagen.emit import batch_forms, simd_forms
+from pgagen.emit import batch_forms, glsl_vec4, simd_forms
 from pgagen.emit.abi import ABI, ParamNames, build_abi, camel, field_name, kernel_out_key
 from pgagen.emit.batch_rows import batch_package_row, batch_parts, compute_shader, loop_row
 from pgagen.emit.manifest import kernel_table, manifest
@@ -327,8 +327,8 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
             **common, kernels=krows + loops, no_std=not any(r["rust_std"] for r in krows),
             operators=operator_rows(kernels, abi), methods=method_rows(kernels, abi),
             duals=unary_rows(kernels, abi, "hodge"))
-    if "glsl" in langs:
-        _render_glsl(env, common, krows, batches, abi, prefix, files, file_names)
+    vec4 = _render_glsl(env, common, (kernels, krows), batches, abi, files, file_names) \
+        if "glsl" in langs else []
     if "python" in langs:
         file_names["python"] = f"{prefix}.py"
         files[file_names["python"]] = env.get_template("python/module.py.j2").render(
@@ -343,6 +343,7 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
         simd_files, simd = simd_forms.render_simd(env, common, kernels, prefix, scalar,
                                                   file_names.get("c"), abi, batches)
         simd_forms.add_to_manifest(files, simd_files, simd)   # <prefix>_simd.h (emit/simd_forms)
+    glsl_vec4.add_to_manifest(files, vec4, file_names)     # <k>_vec4 (emit/glsl_vec4)
     if "rust" in langs:
         files[file_names["rust"]] = rustfmt(files[file_names["rust"]])
     return files
@@ -373,21 +374,32 @@ def rustfmt(text: str) -> str:
     return done.stdout if done.returncode == 0 and done.stdout else text
 
 
-def _render_glsl(env, common, krows, batches, abi, prefix, files, file_names) -> None:
+def _render_glsl(env, common, kernels, batches, abi, files, file_names) -> list[dict]:
+    """The GLSL libraries (float, double, ES 3.10) with their vec4 forms
+    (:mod:`pgagen.emit.glsl_vec4`), the batch compute shaders; the vec4 manifest entries."""
+    kernels, krows = kernels
+    prefix = abi.prefix
+    vec4, convs, entries = glsl_vec4.vec4_forms(
+        kernels, batches, abi, {r["name"] for r in krows if r["double_ok"]})
     tpl = env.get_template("glsl/lib.glsl.j2")
     file_names["glsl"] = f"{prefix}.glsl"
     files[file_names["glsl"]] = tpl.render(**common, glsl_scalar="float", es=False,
-                                           target="#version 430", kernels=krows)
+                                           target="#version 430", kernels=krows,
+                                           vec4=vec4["float"], vec4_types=convs["float"])
     drows = [dict(r, glsl_body=r["glsl_double_body"], glsl_out=r["glsl_double_out"],
                   glsl_params=r["glsl_double_params"]) for r in krows if r["double_ok"]]
     file_names["glsl_double"] = f"{prefix}_double.glsl" if drows else None
     if drows:
         files[f"{prefix}_double.glsl"] = tpl.render(**common, glsl_scalar="double", es=False,
-                                                    target="#version 430", kernels=drows)
+                                                    target="#version 430", kernels=drows,
+                                                    vec4=vec4["double"],
+                                                    vec4_types=convs["double"])
     file_names["glsl_es"] = f"{prefix}_es.glsl"
     files[file_names["glsl_es"]] = tpl.render(**common, glsl_scalar="float", es=True,
-                                              target="#version 310 es", kernels=krows)
+                                              target="#version 310 es", kernels=krows,
+                                              vec4=vec4["float"], vec4_types=convs["float"])
     for bk in batches:
         comp = f"{prefix}_{bk.name}_batch.comp"
         files[comp] = compute_shader(bk, abi, files[file_names["glsl"]])
         file_names.setdefault("glsl_batch", {})[bk.name] = comp
+    return entries

@@ -4,7 +4,7 @@
 A normalized versor's sandwich V X Ṽ is linear in X (seed eq. (76)-(77)): every output is
 Σ_j A_ij(V) X_j + t_i(V).  The batch split (:mod:`pgagen.optimize.batch`) already computes
 the A_ij and t_i once per versor (``<k>_setup``); this form lays them out as columns, one
-vector per element field with the outputs in struct order (4 or 8 lanes), and computes
+vector per element field and output block, and computes
 
     r = t + X_0 · column_0 + X_1 · column_1 + ...
 
@@ -13,12 +13,19 @@ setup and the columns depend only on V, so when the kernel is called in a loop w
 constant V the compiler hoists them out of it (loop-invariant code motion), and each call
 costs one vector multiply-add per element field: 6 for a line on 8 lanes, 3 for a point.
 A single call costs the setup besides (its ops are in the comment).
+
+The lane program (:mod:`pgagen.emit.lanes`) is built for an output layout: C puts the
+outputs in struct order on one vector of 4 or 8 lanes (:func:`struct_layout`: a line's 6
+multiply-adds on one 512-bit vector), GLSL in the vec4 blocks of the output kind
+(:func:`pgagen.emit.lanes.layout`), each block keeping only its columns that are not zero
+(a line's Euclidean block reads only the element's Euclidean fields: 3 terms, then 6).
 """
 
 from __future__ import annotations
 
 from pgagen.core import poly as P
-from pgagen.emit.abi import field_name
+from pgagen.emit.lanes import (LANES, Add, Builder, Field, Mul, Operand, Pack, Program, Setup,
+                               Zero, layout)
 
 MAX_LANES = 8
 
@@ -56,34 +63,47 @@ def columns(bk) -> tuple[list[str], dict[str | None, list[tuple[int, str | int]]
     return outs, cols
 
 
-def linear_body(bk, prefix: str, vtype: str, scalar: str, setup_args: str, c_out: str
-                ) -> list[str] | None:
-    """The statements of ``<k>_simd`` in the linear form (None where it does not apply)."""
+def linear_program(bk, out_layout: list[int | None], width: int) -> Program | None:
+    """The lane program of the linear form (None where it does not apply): the setup S,
+    then per output block of ``width`` lanes (placed by ``out_layout``) its columns
+    ``k<n>`` (those not zero in the block) and ``v`` = k_const + X_0 k_0 + X_1 k_1 + ...,
+    left to right: a chain of multiply-adds, the fewest vector operations per call."""
     got = columns(bk)
     if got is None:
         return None
     outs, cols = got
-    width = lanes_for(len(outs))
-    if width is None or not cols:
+    if not cols or len(outs) > MAX_LANES:
         return None
     elem = bk.setup_ctx.inputs[bk.element[0]]
-    lines = [f"const {prefix}_{bk.name}_coefs S = {prefix}_{bk.name}_setup({setup_args});"]
+    elay = layout(bk.kernel.ctx.alg, elem.fields)
+    epos = {f: i for i, f in enumerate(elay) if f is not None}
+    em = Builder(width)
+    em.let(Setup(bk.name, tuple(bk.setup_inputs)), name="S")
+    order = [o for o in [None, *elem.fields] if o in cols]
+    nblk, n, vecs = len(out_layout) // width, 0, []
+    for b in range(nblk):
+        lane_of = {f: i for i, f in enumerate(out_layout[b * width:(b + 1) * width])
+                   if f is not None}
+        total = None
+        for f in order:
+            vals: list[str | int] = [0] * width
+            for out, term in cols[f]:
+                if out in lane_of:
+                    vals[lane_of[out]] = term
+            if all(v == 0 for v in vals):
+                continue
+            k = em.let(Pack(tuple(vals)), name=f"k{n}")
+            n += 1
+            x = elem.fields.index(f) if f is not None else None
+            term = k if f is None else Mul(Field(elem.name, f, *divmod(epos[x], LANES),
+                                                 len(elay) // LANES), k)
+            total = term if total is None else Add(total, term)
+        vecs.append(em.let(total if total is not None else Zero(),
+                           name="v" if nblk == 1 else f"v{b}"))
+    return Program(em.binds, Operand(vecs, list(out_layout), width=width), width)
 
-    def lane(term: str | int) -> str:
-        if isinstance(term, int):
-            return str(term) if term in (0, 1, -1) else f"({scalar}){term}"
-        return f"-S.{field_name(term[1:])}" if term.startswith("-") else f"S.{field_name(term)}"
 
-    terms = []
-    for n, f in enumerate(o for o in [None, *elem.fields] if o in cols):
-        vals = ["0"] * width
-        for ln, term in cols[f]:
-            vals[ln] = lane(term)
-        lines.append(f"const {vtype} k{n} = ({vtype}){{{', '.join(vals)}}};")
-        terms.append(f"k{n}" if f is None else f"{elem.name}.{field_name(f)} * k{n}")
-    # left to right: a chain of multiply-adds, the fewest vector operations per call
-    lines.append(f"const {vtype} v = {' + '.join(terms)};")
-    lines.append(f"{c_out} r;")
-    lines += [f"r.{field_name(o)} = v[{i}];" for i, o in enumerate(outs)]
-    lines.append("return r;")
-    return lines
+def struct_layout(n: int) -> tuple[list[int | None], int] | None:
+    """The C layout of n outputs: one vector of 4 or 8 lanes in struct order (None past 8)."""
+    width = lanes_for(n)
+    return None if width is None else (list(range(n)) + [None] * (width - n), width)

@@ -195,7 +195,7 @@ def _run_all(run: Run, variants: list[tuple[str, str]], samples: int,
                               for k in ks]
                 if v in ("c", "rust", "python"):
                     results[v] += batch_results(ks, v, rows)
-                if v in ("c", "rust", "python"):          # the SoA forms (run_c.attach_soa)
+                if v in ("c", "rust", "python", *GLSL_VARIANTS):   # the SoA, SIMD, vec4 forms
                     results[v] += [rows.get(f"{k.name}_{f}") or fail_row(
                         k, v, k.ref_error or "not run (build failed)")._replace(
                             kernel=f"{k.name}_{f}") for k in ks for f, e in k.soa.items()

@@ -5,6 +5,7 @@ harness is flat); batch ``.comp`` shaders.
 
 from __future__ import annotations
 
+import re
 import shutil
 from pathlib import Path
 from typing import Callable
@@ -29,14 +30,46 @@ def glsl_layout(kernels: list[Kernel]) -> tuple[int, int]:
             max([len(k.out_fields) for k in kernels] + [1]))
 
 
-def glsl_harness(kernels: list[Kernel], alg: AlgebraInfo, scalar: str) -> str:
+_IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+
+
+def vec4_form(k: Kernel, variant: str) -> dict | None:
+    """The kernel's manifest ``vec4`` form (emit/glsl_vec4) if it has one for this GLSL
+    variant and names a function and one to_vec4 conversion per input (identifiers only:
+    they go into the shader's text), else None."""
+    e = k.soa.get("vec4")
+    if not isinstance(e, dict) or variant not in e:
+        return None
+    names = [e.get(variant), e.get("from_vec4")] + list(e.get("to_vec4") or [])
+    if len(names) != len(k.inputs) + 2 or not all(isinstance(n, str) and _IDENT.fullmatch(n)
+                                                  for n in names):
+        return None
+    return e
+
+
+def harness_slots(kernels: list[Kernel], variant: str) -> list[tuple[Kernel, str, dict | None]]:
+    """(kernel, row name, vec4 form or None) per dispatch row: each kernel, then its vec4
+    form where the variant has one (rows ``<k>_vec4``)."""
+    slots = []
+    for k in kernels:
+        slots.append((k, k.name, None))
+        form = vec4_form(k, variant)
+        if form is not None:
+            slots.append((k, f"{k.name}_vec4", form))
+    return slots
+
+
+def glsl_harness(kernels: list[Kernel], alg: AlgebraInfo, scalar: str,
+                 variant: str = "glsl") -> str:
     """The compute shader main() that runs every kernel in ``kernels`` in one dispatch.
 
-    Invocation (x, y) evaluates kernel ``kernels[y]`` on its sample x.  Both buffers hold,
-    per kernel, ``pgv_n`` rows of a fixed stride (the largest input / output of the kernels).
-    The inputs are read and the outputs written once, outside the kernels; each kernel is a
-    top-level ``if (pgv_k == y)`` (no else, no switch), so the nesting depth stays 1 however
-    many kernels the shader holds (see NOTES.md: Mesa llvmpipe)."""
+    Invocation (x, y) evaluates dispatch row y (:func:`harness_slots`: a kernel, or its vec4
+    form on the inputs packed by the library's to_vec4 conversions, the result unpacked by
+    from_vec4) on its sample x.  Both buffers hold, per row, ``pgv_n`` samples of a fixed
+    stride (the largest input / output of the kernels).  The inputs are read and the
+    outputs written once, outside the kernels; each row is a top-level ``if (pgv_k == y)``
+    (no else, no switch), so the nesting depth stays 1 however many kernels the shader
+    holds (see NOTES.md: Mesa llvmpipe)."""
     stride, ostride = glsl_layout(kernels)
     lines = ["", "// ---- pgagen verify harness ----",
              "layout(local_size_x = 64) in;",
@@ -53,14 +86,19 @@ def glsl_harness(kernels: list[Kernel], alg: AlgebraInfo, scalar: str) -> str:
     lines.append(f"    {scalar} pgv_nan = {scalar}(uintBitsToFloat(0x7fc00000u));")
     lines.append(f"    {scalar} pgv_y[{ostride}];")
     lines += [f"    pgv_y[{q}] = pgv_nan;" for q in range(ostride)]
-    for y, k in enumerate(kernels):
+    for y, (k, row, form) in enumerate(harness_slots(kernels, variant)):
         sym = k.raw["symbols"]["glsl"]
         types = [scalar if plain(i.kind) else t for t, i in zip(sym["input_types"], k.inputs)]
         otype = scalar if plain(k.out_kind) else sym["output_type"]
-        lines.append(f"    if (pgv_k == {y}) {{  // {k.name}")
+        lines.append(f"    if (pgv_k == {y}) {{  // {row}")
         fill, args = fill_inputs(k, alg, types, "pgv_a", "pgv_x")
         lines += fill
-        lines.append(f"        {otype} pgv_r = {sym['function']}({args});")
+        if form is not None:
+            packed = ", ".join(f"{conv}(pgv_a{a})" for a, conv in enumerate(form["to_vec4"]))
+            call = f"{form['from_vec4']}({form[variant]}({packed}))"
+        else:
+            call = f"{sym['function']}({args})"
+        lines.append(f"        {otype} pgv_r = {call};")
         for q, b in enumerate(k.out_fields):
             lines.append(f"        pgv_y[{q}] = pgv_r{member(k.out_kind, alg, b)};")
         lines.append("    }")
@@ -135,7 +173,8 @@ def start_glsl(pool, variant: str, folder: Path, manifest: dict, kernels: list[K
     lib_job = pool.submit(_glslang, validator, header + library, clock)
 
     def build(ks: list[Kernel], _syntax_only: bool) -> str | None:
-        return _glslang(validator, header + library + glsl_harness(ks, alg, scalar), clock)
+        return _glslang(validator, header + library + glsl_harness(ks, alg, scalar, variant),
+                        clock)
 
     def harness_job():
         err = build(usable, False)
@@ -177,68 +216,76 @@ def run_glsl(variant: str, built: Built, runnable: list[Kernel], alg: AlgebraInf
     prefix = "#version 430\n" + ("precision highp float;\n" if variant == "glsl_es" else "")
     dtype = np.float64 if scalar == "double" else np.float32
     got, errors = _gl_dispatch(ctx, prefix + built.artefact, built.good, alg, scalar, dtype,
-                               clock)
+                               clock, variant)
     for k in built.good:
         if id(k) not in todo:
             continue
-        if k.name in errors:
-            rows[k.name] = fail_row(k, variant, "; ".join(notes + [errors[k.name]]))
-            continue
-        row = compare(k, variant, prec, got[k.name], k.out_fields, alg)
-        if notes:
-            row = row._replace(ok=False, message="; ".join(notes) + "; " + row.message)
-        rows[k.name] = row
+        if variant in (k.soa.get("vec4") or {}) and vec4_form(k, variant) is None:
+            rows[f"{k.name}_vec4"] = fail_row(k, variant, "vec4 form: the manifest needs a "
+                                              "function, from_vec4 and one to_vec4 per input "
+                                              "(identifiers)")._replace(kernel=f"{k.name}_vec4")
+        for _, name, _ in harness_slots([k], variant):
+            if k.name in errors:
+                rows[name] = fail_row(k, variant, "; ".join(notes + [errors[k.name]])
+                                      )._replace(kernel=name)
+                continue
+            row = compare(k, variant, prec, got[name], k.out_fields, alg)._replace(kernel=name)
+            if notes:
+                row = row._replace(ok=False, message="; ".join(notes) + "; " + row.message)
+            rows[name] = row
     return rows
 
 
 def _gl_dispatch(ctx, prefix: str, kernels: list[Kernel], alg: AlgebraInfo, scalar: str,
-                 dtype, clock: Clock) -> tuple[dict, dict]:
+                 dtype, clock: Clock, variant: str = "glsl") -> tuple[dict, dict]:
     """Compile one compute shader holding ``kernels`` and run it once.  If the driver
     rejects it, the two halves are tried, down to single kernels, to name the culprits.
 
     Returns ({kernel name: (fields, n) outputs}, {kernel name: error})."""
     try:
         with clock("GL compile"):
-            shader = ctx.compute_shader(prefix + glsl_harness(kernels, alg, scalar))
+            shader = ctx.compute_shader(prefix + glsl_harness(kernels, alg, scalar, variant))
     except Exception as exc:  # noqa: BLE001
         if len(kernels) == 1:
             return {}, {kernels[0].name: f"moderngl compile failed: {first_lines(str(exc))}"}
         half = len(kernels) // 2
-        got, errors = _gl_dispatch(ctx, prefix, kernels[:half], alg, scalar, dtype, clock)
-        got2, errors2 = _gl_dispatch(ctx, prefix, kernels[half:], alg, scalar, dtype, clock)
+        got, errors = _gl_dispatch(ctx, prefix, kernels[:half], alg, scalar, dtype, clock,
+                                   variant)
+        got2, errors2 = _gl_dispatch(ctx, prefix, kernels[half:], alg, scalar, dtype, clock,
+                                     variant)
         return {**got, **got2}, {**errors, **errors2}
     try:
         with clock("GL run"):
-            return _run_compute(ctx, shader, kernels, dtype), {}
+            return _run_compute(ctx, shader, harness_slots(kernels, variant), dtype), {}
     except Exception as exc:  # noqa: BLE001
         return {}, {k.name: f"GL run failed: {exc}" for k in kernels}
     finally:
         shader.release()
 
 
-def _run_compute(ctx, shader, kernels: list[Kernel], dtype) -> dict:
-    """One dispatch of the harness: x = sample, y = kernel."""
-    stride, ostride = glsl_layout(kernels)
-    n = max([k.n for k in kernels] + [1])
-    inp = np.zeros((len(kernels), n, stride), dtype=dtype)
-    for y, k in enumerate(kernels):
+def _run_compute(ctx, shader, slots: list[tuple[Kernel, str, dict | None]], dtype) -> dict:
+    """One dispatch of the harness: x = sample, y = dispatch row (:func:`harness_slots`)."""
+    stride, ostride = glsl_layout([k for k, _, _ in slots])
+    n = max([k.n for k, _, _ in slots] + [1])
+    inp = np.zeros((len(slots), n, stride), dtype=dtype)
+    for y, (k, _, _) in enumerate(slots):
         if k.n and k.in_stride:
             inp[y, :k.n, :k.in_stride] = k.packed_inputs()
-    out = np.full((len(kernels), n, ostride), np.nan, dtype=dtype)
+    out = np.full((len(slots), n, ostride), np.nan, dtype=dtype)
     bin_ = ctx.buffer(inp.tobytes())
     bout = ctx.buffer(out.tobytes())
     try:
         bin_.bind_to_storage_buffer(0)
         bout.bind_to_storage_buffer(1)
         shader["pgv_n"].value = n
-        shader.run(group_x=(n + 63) // 64, group_y=len(kernels))
+        shader.run(group_x=(n + 63) // 64, group_y=len(slots))
         ctx.finish()
-        res = np.frombuffer(bout.read(), dtype=dtype).reshape(len(kernels), n, ostride)
+        res = np.frombuffer(bout.read(), dtype=dtype).reshape(len(slots), n, ostride)
     finally:
         bin_.release()
         bout.release()
-    return {k.name: res[y, :k.n, :len(k.out_fields)].T.astype(np.float64)
-            for y, k in enumerate(kernels)}
+    return {name: res[y, :k.n, :len(k.out_fields)].T.astype(np.float64)
+            for y, (k, name, _) in enumerate(slots)}
 
 
 def run_glsl_batch(folder: Path, kernels: list[Kernel], alg: AlgebraInfo, gl: "GLContext",

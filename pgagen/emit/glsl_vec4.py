@@ -1,0 +1,211 @@
+"""Emit: the GLSL vec4-block variant (issue 14, item 1), the GLSL printer of the lane
+programs of :mod:`pgagen.emit.lanes` (the same programs as the C ``<k>_simd``).
+
+Layout, one rule for every kind (:func:`pgagen.emit.lanes.layout`): the fields in vec4
+blocks, zero-padded; where it takes no more blocks, the fields without e0 in the first
+block(s) and those with e0 in the next, the e0 part in the order of its Euclidean duals
+(s | e0123, e23 | e01, e31 | e02, e12 | e03); otherwise in struct order.  One block is a
+``vec4``, two a ``mat2x4`` whose columns are the blocks (``dvec4``/``dmat2x4`` in the
+double library).  3D: a motor ``mat2x4(vec4(s, e23, e31, e12), vec4(e0123, e01, e02,
+e03))``, a line ``mat2x4(vec4(e23, e31, e12, 0), vec4(e01, e02, e03, 0))``, a point
+``vec4(e123, e032, e013, e021)``, a rotor, translator or plane a vec4 in struct order.
+Every library (float, double, ES 3.10) gets ``<prefix>_<kind>_to_vec4(struct)`` and
+``<prefix>_<kind>_from_vec4(blocks)`` for the kinds the forms use, and
+``<prefix>_<k>_vec4(blocks...)`` for the kernels that get ``<k>_simd`` in C: products of
+two versors, a motor on a line (two products), and the sandwiches with a batch split in
+the linear form (columns from the library's ``<k>_setup`` of the converted versor, one
+multiply-add per element field and output block; a line's Euclidean block takes 3, its
+e0 block 6).
+
+Printing: a load is the parameter's block (``a[0]``), a broadcast a scalar component times
+a vec4 (``b[1].y * a[0].yxwz``), an in-block permutation a swizzle, lanes from two blocks
+a vec4 constructor, signs a constant vec4 multiplied in.  Plain ``a * b + c``, not
+``fma()``: ES 3.10 has no ``fma()`` (it needs ES 3.20 or EXT_gpu_shader5), and outside a
+``precise`` expression GLSL lets the compiler contract a * b + c into a fused
+multiply-add where the hardware has one, which is all ``fma()`` promises without
+``precise``; one text then serves the three libraries.  The sum trees of the lane
+program are kept (balanced, early-ready terms first), so its dependency depth is the
+C form's.  On GPUs that execute vec4 arithmetic lane by lane (and on llvmpipe, which
+vectorizes across invocations) the form executes the program's vector operations ×4
+scalar lanes, zero lanes included; its gain is the storage (16-byte blocks for SSBOs and
+uniforms, no per-field loads).  ``pgagen verify`` runs every form (manifest ``"soa"``
+form ``vec4``, one key per GLSL library) against the reference on the kernel's samples.
+"""
+
+from __future__ import annotations
+
+import json
+
+from pgagen.emit import lanes as L
+from pgagen.emit.abi import ABI, field_name, kernel_out_key
+from pgagen.emit.simd_forms import lane_programs, text
+from pgagen.optimize.kernel import Kernel
+
+SWIZZLE = "xyzw"
+
+
+class GlslPrinter:
+    """GLSL vec4 text of lane-program nodes (float or double)."""
+
+    def __init__(self, prefix: str, scalar: str):
+        d = scalar == "double"
+        self.prefix, self.suffix = prefix, "lf" if d else ""
+        self.vt, self.mt = ("dvec4", "dmat2x4") if d else ("vec4", "mat2x4")
+
+    def blocks_type(self, n: int) -> str:
+        """The type of n blocks."""
+        return self.vt if n == 1 else self.mt
+
+    @staticmethod
+    def _block(var: str, blk: int, nblocks: int) -> str:
+        return var if nblocks == 1 else f"{var}[{blk}]"
+
+    def _lit(self, v: int) -> str:
+        return f"{v}.0{self.suffix}"
+
+    def expr(self, x, ref, conv: dict[str, str]) -> str:
+        """The GLSL expression of a node (``ref`` prints a binding, ``conv``: the
+        from_vec4 function of each setup input)."""
+        if isinstance(x, str):
+            return ref(x)
+        if isinstance(x, L.Field):
+            return f"{self._block(x.var, x.blk, x.nblocks)}.{SWIZZLE[x.lane]}"
+        if isinstance(x, L.Load):
+            return self._block(x.var, x.blk, x.nblocks)
+        if isinstance(x, L.Splat):
+            return self.expr(x.field, ref, conv) if x.field is not None else \
+                f"{ref(x.src)}.{SWIZZLE[x.lane]}"
+        if isinstance(x, L.Shuf):
+            return self._shuf(x, ref)
+        if isinstance(x, L.Scale):
+            return f"{self.vt}({', '.join(self._lit(c) for c in x.coefs)}) * {ref(x.x)}"
+        if isinstance(x, L.Zero):
+            return f"{self.vt}({self._lit(0)})"
+        if isinstance(x, L.Pack):
+            return f"{self.vt}({', '.join(self._lane(v) for v in x.lanes)})"
+        if isinstance(x, L.Setup):
+            args = ", ".join(f"{conv[i]}({i})" for i in x.inputs)
+            return f"{self.prefix}_{x.kernel}_setup({args})"
+        return text(x, lambda y: self.expr(y, ref, conv))
+
+    def _shuf(self, x: L.Shuf, ref) -> str:
+        """A swizzle where the lanes come from one block, else a vec4 constructor."""
+        xs, ys = ref(x.x), ref(x.y)
+        if x.x == x.y or all(i < L.LANES for i in x.idx) or all(i >= L.LANES for i in x.idx):
+            src = xs if x.x == x.y or x.idx[0] < L.LANES else ys
+            return f"{src}.{''.join(SWIZZLE[i % L.LANES] for i in x.idx)}"
+        lanes = [f"{xs if i < L.LANES else ys}.{SWIZZLE[i % L.LANES]}" for i in x.idx]
+        return f"{self.vt}({', '.join(lanes)})"
+
+    def _lane(self, v: str | int) -> str:
+        if isinstance(v, int):
+            return self._lit(v)
+        return f"-S.{field_name(v[1:])}" if v.startswith("-") else f"S.{field_name(v)}"
+
+    def body(self, prog: L.Program, conv: dict[str, str]) -> tuple[list[str], dict]:
+        """(statements of ``<k>_vec4``, vector operation counts): loads and broadcasts
+        inline, the other live bindings as locals, the result blocks returned."""
+        nodes = dict(prog.binds)
+        inline = (L.Load, L.Splat)
+
+        def ref(n: str) -> str:
+            return self.expr(nodes[n], ref, conv) if isinstance(nodes[n], inline) else n
+
+        binds = [(n, self.expr(x, ref, conv)) for n, x in prog.binds
+                 if not isinstance(x, inline)]
+        types = {n: f"{self.prefix}_{x.kernel}_coefs" if isinstance(x, L.Setup) else self.vt
+                 for n, x in prog.binds}
+        vecs = prog.result.vecs
+        ret = f"return {self.mt}({', '.join(vecs)});" if len(vecs) > 1 else \
+            f"return {vecs[0]};"
+        kept = L.live(binds, ret)
+        return [f"{types[n]} {n} = {e};" for n, e in kept] + [ret], \
+            prog.counts({n for n, _ in kept})
+
+
+def vec4_forms(kernels: list[Kernel], batches, abi: ABI, double_ok: set[str]
+               ) -> tuple[dict[str, list[dict]], dict[str, list[dict]], list[dict]]:
+    """({scalar: function rows}, {scalar: conversion rows}, manifest entries) of the vec4
+    forms; a form is in the double library when its kernel (and setup) are."""
+    prefix, alg = abi.prefix, kernels[0].ctx.alg if kernels else None
+    progs = lane_programs(kernels, batches, lambda a, outs: (L.layout(a, outs), L.LANES))
+    rows: dict[str, list[dict]] = {"float": [], "double": []}
+    used: dict[str, list[str]] = {}
+    entries = []
+    by_key = {t.key: t for t in abi.types.values()}
+    for k, bk, prog in progs:
+        keys = [i.kind for i in k.ctx.inputs.values()] + [kernel_out_key(k)]
+        blades = [i.fields for i in k.ctx.inputs.values()] + [[b.name for b in k.out_fields]]
+        types = [by_key[abi.kind_key.get(x, x)] for x in keys]
+        if any(list(t.blades) != list(b) for t, b in zip(types, blades)):
+            continue                        # the blocks must be the type's fields
+        conv = {i.name: f"{prefix}_{t.key}_from_vec4"
+                for i, t in zip(k.ctx.inputs.values(), types)}
+        scalars = ["float"] + (["double"] if k.spec.name in double_ok and
+                               (bk is None or f"{bk.name}_setup" in double_ok) else [])
+        for scalar in scalars:
+            pr = GlslPrinter(prefix, scalar)
+            body, n = pr.body(prog, conv)
+            nb = [len(L.layout(alg, t.blades)) // L.LANES for t in types]
+            rows[scalar].append({
+                "c_name": f"{prefix}_{k.spec.name}_vec4", "body": body,
+                "glsl_out": pr.blocks_type(nb[-1]),
+                "glsl_params": ", ".join(f"{pr.blocks_type(b)} {i.name}" for b, i in
+                                         zip(nb, k.ctx.inputs.values())),
+                "doc": _doc(k, bk, prefix, n)})
+        for t in types:
+            used.setdefault(t.key, list(t.blades))
+        entries.append({"name": k.spec.name, "function": f"{prefix}_{k.spec.name}_vec4",
+                        "double": "double" in scalars,
+                        "to_vec4": [f"{prefix}_{t.key}_to_vec4" for t in types[:-1]],
+                        "from_vec4": f"{prefix}_{types[-1].key}_from_vec4"})
+    convs = {s: [_conversion(alg, prefix, key, blades, s) for key, blades in sorted(used.items())]
+             for s in ("float", "double")}
+    return rows, convs, entries
+
+
+def _doc(k: Kernel, bk, prefix: str, n: dict) -> str:
+    ops = f"{n['mul']} mul, {n['add']} add, {n['perm']} swizzle/constructor on vec4"
+    if bk is not None:
+        return (f"{k.spec.name}_vec4: {k.spec.expr} on vec4 blocks, linear form: columns from "
+                f"{prefix}_{k.spec.name}_setup, then {ops} (a multiply-add per element "
+                f"field and output block)")
+    form = "product of two versors" if L.lane_kind(k) == "gp" else "V X ~V as two products"
+    return f"{k.spec.name}_vec4: {k.spec.expr} on vec4 blocks ({form}): {ops}"
+
+
+def _conversion(alg, prefix: str, key: str, blades: list[str], scalar: str) -> dict:
+    """The to_vec4 / from_vec4 pair of one type."""
+    pr = GlslPrinter(prefix, scalar)
+    lay = L.layout(alg, blades)
+    nb = len(lay) // L.LANES
+    names = [field_name(b) for b in blades]
+    lanes = [lay[b * L.LANES:(b + 1) * L.LANES] for b in range(nb)]
+    blocks = [f"{pr.vt}({', '.join(pr._lit(0) if i is None else 'x.' + names[i] for i in ln)})"
+              for ln in lanes]
+    pos = {f: i for i, f in enumerate(lay) if f is not None}
+    back = [f"{pr._block('m', pos[i] // L.LANES, nb)}.{SWIZZLE[pos[i] % L.LANES]}"
+            for i in range(len(blades))]
+    doc = "; ".join(f"({', '.join('0' if i is None else names[i] for i in ln)})"
+                    for ln in lanes)
+    return {"c_name": f"{prefix}_{key}", "vtype": pr.blocks_type(nb), "doc": doc,
+            "to_expr": blocks[0] if nb == 1 else f"{pr.mt}({', '.join(blocks)})",
+            "from_args": ", ".join(back)}
+
+
+def add_to_manifest(files: dict[str, str], entries: list[dict], file_names: dict) -> None:
+    """Record each kernel's ``vec4`` form in its manifest "soa" entry: the function in each
+    GLSL library that has it (keys glsl, glsl_double, glsl_es) and the conversions."""
+    if not entries:
+        return
+    data = json.loads(files["manifest.json"])
+    soa = data.setdefault("soa", [])
+    for e in entries:
+        row = next((r for r in soa if r["name"] == e["name"]), None)
+        if row is None:
+            row = {"name": e["name"], "forms": {}}
+            soa.append(row)
+        form = {v: e["function"] for v in ("glsl", "glsl_double", "glsl_es")
+                if file_names.get(v) and (v != "glsl_double" or e["double"])}
+        row["forms"]["vec4"] = dict(form, to_vec4=e["to_vec4"], from_vec4=e["from_vec4"])
+    files["manifest.json"] = json.dumps(data, indent=1) + "\n"
