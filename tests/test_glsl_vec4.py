@@ -13,25 +13,13 @@ from pathlib import Path
 
 import pytest
 
-from pgagen.cli import main
 from pgagen.verify.driver import verify_dir
-from test_verify import HAVE         # tests/ is on sys.path (the toolchain probes)
+from test_batch_forms import _gen     # tests/ is on sys.path: one `pgagen gen` of kernel k
+from test_verify import HAVE         # the toolchain probes
 
 ROOT = Path(__file__).resolve().parent.parent
 needs_gl = pytest.mark.skipif(not HAVE["glsl"], reason="glslangValidator or GL not available")
 VARIANTS = ("glsl", "glsl_double", "glsl_es")
-
-
-def _gen(tmp_path, expr, ins, assume=(), batch=False, langs="c,glsl"):
-    out = tmp_path / "lib"
-    args = ["gen", expr, "--dim", "3", "--lang", langs, "--out", str(out), "--name", "k"]
-    args += ["--batch"] if batch else []
-    for x in ins:
-        args += ["--in", x]
-    for x in assume:
-        args += ["--assume", x]
-    assert main(args) == 0
-    return out
 
 
 def _rows(out):
@@ -63,7 +51,8 @@ def test_manifest_entry_and_layout_of_a_motor(tmp_path):
 
 
 def test_line_blocks_and_the_linear_form(tmp_path):
-    out = _gen(tmp_path, "M >> L", ["M:motor", "L:line"], ["M:normalized"], batch=True)
+    out = _gen(tmp_path, "M >> L", ["M:motor", "L:line"], ["M:normalized"], batch=True,
+               langs="c,glsl")
     text = (out / "pga3d.glsl").read_text()
     assert "return mat2x4(vec4(x.e23, x.e31, x.e12, 0.0), vec4(x.e01, x.e02, x.e03, 0.0));" \
         in _function(text, "pga3d_line_to_vec4")
@@ -113,7 +102,7 @@ def _glsl_bindings(text: str) -> dict[str, tuple]:
     ("A * B", ["A:motor", "B:motor"], []),
     ("M >> L", ["M:motor", "L:line"], ["M:normalized"])])
 def test_one_lane_program_two_printers(tmp_path, expr, ins, assume):
-    out = _gen(tmp_path, expr, ins, assume)
+    out = _gen(tmp_path, expr, ins, assume, langs="c,glsl")
     c = _function((out / "pga3d_simd.h").read_text(), "pga3d_k_simd")
     g = _function((out / "pga3d.glsl").read_text(), "pga3d_k_vec4")
     cb, gb = _c_bindings(c), _glsl_bindings(g)
@@ -132,7 +121,7 @@ def test_one_lane_program_two_printers(tmp_path, expr, ins, assume):
     ("M >> L", ["M:motor", "L:line"], ["M:normalized"], True),
     ("M >> P", ["M:motor", "P:point"], ["M:normalized", "P:unit"], True)])
 def test_vec4_forms_verify(tmp_path, expr, ins, assume, batch):
-    out = _gen(tmp_path, expr, ins, assume, batch, langs="glsl")
+    out = _gen(tmp_path, expr, ins, assume, batch=batch, langs="glsl")
     rows = _rows(out)
     for v in VARIANTS:
         assert rows["k", v].ok and rows["k_vec4", v].ok, rows["k_vec4", v]

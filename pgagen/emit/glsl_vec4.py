@@ -82,7 +82,7 @@ class GlslPrinter:
         if isinstance(x, L.Zero):
             return f"{self.vt}({self._lit(0)})"
         if isinstance(x, L.Pack):
-            return f"{self.vt}({', '.join(self._lane(v) for v in x.lanes)})"
+            return f"{self.vt}({', '.join(L.pack_lane(v, self._lit) for v in x.lanes)})"
         if isinstance(x, L.Setup):
             args = ", ".join(f"{conv[i]}({i})" for i in x.inputs)
             return f"{self.prefix}_{x.kernel}_setup({args})"
@@ -97,10 +97,6 @@ class GlslPrinter:
         lanes = [f"{xs if i < L.LANES else ys}.{SWIZZLE[i % L.LANES]}" for i in x.idx]
         return f"{self.vt}({', '.join(lanes)})"
 
-    def _lane(self, v: str | int) -> str:
-        if isinstance(v, int):
-            return self._lit(v)
-        return f"-S.{field_name(v[1:])}" if v.startswith("-") else f"S.{field_name(v)}"
 
     def body(self, prog: L.Program, conv: dict[str, str]) -> tuple[list[str], dict]:
         """(statements of ``<k>_vec4``, vector operation counts): loads and broadcasts

@@ -29,6 +29,7 @@ import re
 from dataclasses import dataclass
 
 from pgagen.core import poly as P
+from pgagen.emit.abi import field_name
 from pgagen.emit.batch_forms import form_kind
 from pgagen.optimize.kernel import Kernel
 
@@ -117,6 +118,14 @@ class Setup:
 class Pack:
     """A vector of lanes: an int constant or a setup field (``"-c3"``: negated)."""
     lanes: tuple
+
+
+def pack_lane(v: str | int, lit) -> str:
+    """The text of a Pack lane in C and GLSL: ``lit(v)`` for a constant, ``S.<field>`` or
+    ``-S.<field>`` for a setup field."""
+    if isinstance(v, int):
+        return lit(v)
+    return f"-S.{field_name(v[1:])}" if v.startswith("-") else f"S.{field_name(v)}"
 
 
 @dataclass

@@ -58,15 +58,11 @@ class CPrinter:
         if isinstance(x, L.Zero):
             return f"({vt}){{0, 0, 0, 0}}"
         if isinstance(x, L.Pack):
-            return f"({vt}){{{', '.join(self._lane(v) for v in x.lanes)}}}"
+            return f"({vt}){{{', '.join(L.pack_lane(v, self.lit) for v in x.lanes)}}}"
         if isinstance(x, L.Setup):
             return f"{self.prefix}_{x.kernel}_setup({', '.join(x.inputs)})"
         return text(x, lambda y: self.expr(y, vt))
 
-    def _lane(self, v: str | int) -> str:
-        if isinstance(v, int):
-            return self.lit(v)
-        return f"-S.{field_name(v[1:])}" if v.startswith("-") else f"S.{field_name(v)}"
 
     def body(self, prog: L.Program, fields: list[str], out_c: str) -> list[str]:
         """The statements of ``<k>_simd``: the live bindings, the stores, the return."""
