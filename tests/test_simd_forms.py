@@ -53,7 +53,7 @@ def test_verify_fails_on_a_broken_simd_kernel(tmp_path):
     out = _gen(tmp_path, "M >> L", ["M:motor", "L:line"], ["M:normalized"])
     h = out / "pga3d_simd.h"
     text = h.read_text()
-    broken, n = re.subn(r"r\.e31 = (r\d+)\[1\];", r"r.e31 = \1[0];", text)
+    broken, n = re.subn(r"r\.e31 = (_r\d+)\[1\];", r"r.e31 = \1[0];", text)
     assert n == 1
     h.write_text(broken)
     rows = _rows(out)
@@ -73,7 +73,7 @@ def test_linear_form_of_motor_on_line_verifies(tmp_path, scalar):
     body = text[text.index("pga3d_k_simd("):]
     # columns from the batch setup, one per line field, 8 lanes in struct order
     assert "const pga3d_k_coefs S = pga3d_k_setup(M);" in body
-    assert len(re.findall(r"const pga3d_v8 k\d = ", body)) == 6
+    assert len(re.findall(r"const pga3d_v8 _k\d = ", body)) == 6
     assert "vector_size(32)" in text if scalar == "float" else "vector_size(64)" in text
     assert "6 vector multiply-adds per call" in text
     rows = _rows(out)
@@ -84,9 +84,9 @@ def test_linear_form_of_motor_on_unit_point_keeps_the_weight(tmp_path):
     out = _gen_batch(tmp_path, "M >> P", ["M:motor", "P:point"], ["M:normalized", "P:unit"])
     body = (out / "pga3d_simd.h").read_text().split("pga3d_k_simd(")[1]
     # the constant column carries the weight 1 and the translation; 3 columns for x, y, z
-    const = re.search(r"const pga3d_v4 k0 = \(pga3d_v4\)\{([^}]*)\};", body).group(1)
+    const = re.search(r"const pga3d_v4 _k0 = \(pga3d_v4\)\{([^}]*)\};", body).group(1)
     assert const.split(", ")[0] == "1"
-    assert "P.e123" not in body and body.count(" * k") == 3
+    assert "P.e123" not in body and body.count(" * _k") == 3
     assert _rows(out)["k_simd"].ok
 
 
@@ -94,7 +94,7 @@ def test_verify_fails_on_a_broken_linear_column(tmp_path):
     out = _gen_batch(tmp_path, "M >> L", ["M:motor", "L:line"], ["M:normalized"])
     h = out / "pga3d_simd.h"
     text = h.read_text()
-    broken, n = re.subn(r"(const pga3d_v8 k1 = \(pga3d_v8\)\{)S\.(\w+), ", r"\1-S.\2, ", text)
+    broken, n = re.subn(r"(const pga3d_v8 _k1 = \(pga3d_v8\)\{)S\.(\w+), ", r"\1-S.\2, ", text)
     assert n == 1
     h.write_text(broken)
     rows = _rows(out)
@@ -118,3 +118,14 @@ def test_linear_form_setup_is_hoisted_out_of_a_loop(tmp_path):
     fma = len(re.findall(r"\bvfn?m(add|sub)\d+ps\b", body))
     mul = len(re.findall(r"\bvmulps\b", body))
     assert (mul, fma) == (1, 5), body
+
+
+@pytest.mark.parametrize("expr,ins,assume,batch", [
+    ("a0 * t5", ["a0:motor", "t5:motor"], [], False),
+    ("k0 >> v", ["k0:motor", "v:line"], ["k0:normalized"], True),
+])
+def test_simd_forms_take_any_input_names(tmp_path, expr, ins, assume, batch):
+    """The forms' own names start with an underscore (no user name does), so inputs named
+    like them (a0, t5, k0, v) still compile and verify."""
+    out = _gen(tmp_path, expr, ins, assume, "float", batch=batch)
+    assert _rows(out)["k_simd"].ok

@@ -33,14 +33,14 @@ static inline pga2d_point pga2d_motor_on_unit_point_simd(pga2d_motor M, pga2d_po
 {
 #if defined(__GNUC__) || defined(__clang__)
     const pga2d_motor_on_unit_point_coefs S = pga2d_motor_on_unit_point_setup(M);
-    const pga2d_v4 k0 = (pga2d_v4){S.e01_1, S.e20_1, 1, 0};
-    const pga2d_v4 k1 = (pga2d_v4){S.c0, -S.c1, 0, 0};
-    const pga2d_v4 k2 = (pga2d_v4){S.c1, S.c0, 0, 0};
-    const pga2d_v4 v = k0 + P.e01 * k1 + P.e20 * k2;
+    const pga2d_v4 _k0 = (pga2d_v4){S.e01_1, S.e20_1, 1, 0};
+    const pga2d_v4 _k1 = (pga2d_v4){S.c0, -S.c1, 0, 0};
+    const pga2d_v4 _k2 = (pga2d_v4){S.c1, S.c0, 0, 0};
+    const pga2d_v4 _v = _k0 + P.e01 * _k1 + P.e20 * _k2;
     pga2d_point r;
-    r.e01 = v[0];
-    r.e20 = v[1];
-    r.e12 = v[2];
+    r.e01 = _v[0];
+    r.e20 = _v[1];
+    r.e12 = _v[2];
     return r;
 #else
     return pga2d_motor_on_unit_point(M, P);
@@ -51,16 +51,16 @@ static inline pga2d_point pga2d_motor_on_unit_point_simd(pga2d_motor M, pga2d_po
 static inline pga2d_rotor pga2d_gp_rotor_rotor_simd(pga2d_rotor a, pga2d_rotor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga2d_v4 a0 = (pga2d_v4){a.s, a.e12, 0, 0};
-    const pga2d_v4 t2 = PGA2D_SHUFFLE(a0, a0, 0, 1, 2, 2);
-    const pga2d_v4 t3 = (pga2d_v4){b.s, b.s, b.s, b.s};
-    const pga2d_v4 t4 = PGA2D_SHUFFLE(a0, a0, 1, 0, 2, 2);
-    const pga2d_v4 t5 = (pga2d_v4){b.e12, b.e12, b.e12, b.e12};
-    const pga2d_v4 t6 = (pga2d_v4){-1, 1, 1, 1} * t5;
-    const pga2d_v4 r7 = t3 * t2 + t6 * t4;
+    const pga2d_v4 _a0 = (pga2d_v4){a.s, a.e12, 0, 0};
+    const pga2d_v4 _t2 = PGA2D_SHUFFLE(_a0, _a0, 0, 1, 2, 2);
+    const pga2d_v4 _t3 = (pga2d_v4){b.s, b.s, b.s, b.s};
+    const pga2d_v4 _t4 = PGA2D_SHUFFLE(_a0, _a0, 1, 0, 2, 2);
+    const pga2d_v4 _t5 = (pga2d_v4){b.e12, b.e12, b.e12, b.e12};
+    const pga2d_v4 _t6 = (pga2d_v4){-1, 1, 1, 1} * _t5;
+    const pga2d_v4 _r7 = _t3 * _t2 + _t6 * _t4;
     pga2d_rotor r;
-    r.s = r7[0];
-    r.e12 = r7[1];
+    r.s = _r7[0];
+    r.e12 = _r7[1];
     return r;
 #else
     return pga2d_gp_rotor_rotor(a, b);
@@ -71,20 +71,20 @@ static inline pga2d_rotor pga2d_gp_rotor_rotor_simd(pga2d_rotor a, pga2d_rotor b
 static inline pga2d_motor pga2d_gp_rotor_translator_simd(pga2d_rotor a, pga2d_translator b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga2d_v4 a0 = (pga2d_v4){a.s, a.e12, 0, 0};
-    const pga2d_v4 t2 = PGA2D_SHUFFLE(a0, a0, 0, 2, 2, 1);
-    const pga2d_v4 t3 = (pga2d_v4){b.s, b.s, b.s, b.s};
-    const pga2d_v4 t4 = PGA2D_SHUFFLE(a0, a0, 2, 0, 1, 2);
-    const pga2d_v4 t5 = (pga2d_v4){b.e01, b.e01, b.e01, b.e01};
-    const pga2d_v4 t6 = PGA2D_SHUFFLE(a0, a0, 2, 1, 0, 2);
-    const pga2d_v4 t7 = (pga2d_v4){b.e20, b.e20, b.e20, b.e20};
-    const pga2d_v4 t8 = (pga2d_v4){1, -1, 1, 1} * t7;
-    const pga2d_v4 r9 = (t3 * t2 + t5 * t4) + t8 * t6;
+    const pga2d_v4 _a0 = (pga2d_v4){a.s, a.e12, 0, 0};
+    const pga2d_v4 _t2 = PGA2D_SHUFFLE(_a0, _a0, 0, 2, 2, 1);
+    const pga2d_v4 _t3 = (pga2d_v4){b.s, b.s, b.s, b.s};
+    const pga2d_v4 _t4 = PGA2D_SHUFFLE(_a0, _a0, 2, 0, 1, 2);
+    const pga2d_v4 _t5 = (pga2d_v4){b.e01, b.e01, b.e01, b.e01};
+    const pga2d_v4 _t6 = PGA2D_SHUFFLE(_a0, _a0, 2, 1, 0, 2);
+    const pga2d_v4 _t7 = (pga2d_v4){b.e20, b.e20, b.e20, b.e20};
+    const pga2d_v4 _t8 = (pga2d_v4){1, -1, 1, 1} * _t7;
+    const pga2d_v4 _r9 = (_t3 * _t2 + _t5 * _t4) + _t8 * _t6;
     pga2d_motor r;
-    r.s = r9[0];
-    r.e01 = r9[1];
-    r.e20 = r9[2];
-    r.e12 = r9[3];
+    r.s = _r9[0];
+    r.e01 = _r9[1];
+    r.e20 = _r9[2];
+    r.e12 = _r9[3];
     return r;
 #else
     return pga2d_gp_rotor_translator(a, b);
@@ -95,23 +95,23 @@ static inline pga2d_motor pga2d_gp_rotor_translator_simd(pga2d_rotor a, pga2d_tr
 static inline pga2d_motor pga2d_gp_rotor_motor_simd(pga2d_rotor a, pga2d_motor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga2d_v4 a0 = (pga2d_v4){a.s, a.e12, 0, 0};
-    const pga2d_v4 t2 = PGA2D_SHUFFLE(a0, a0, 0, 2, 2, 1);
-    const pga2d_v4 t3 = (pga2d_v4){b.s, b.s, b.s, b.s};
-    const pga2d_v4 t4 = PGA2D_SHUFFLE(a0, a0, 2, 0, 1, 2);
-    const pga2d_v4 t5 = (pga2d_v4){b.e01, b.e01, b.e01, b.e01};
-    const pga2d_v4 t6 = PGA2D_SHUFFLE(a0, a0, 2, 1, 0, 2);
-    const pga2d_v4 t7 = (pga2d_v4){b.e20, b.e20, b.e20, b.e20};
-    const pga2d_v4 t8 = (pga2d_v4){1, -1, 1, 1} * t7;
-    const pga2d_v4 t9 = PGA2D_SHUFFLE(a0, a0, 1, 2, 2, 0);
-    const pga2d_v4 t10 = (pga2d_v4){b.e12, b.e12, b.e12, b.e12};
-    const pga2d_v4 t11 = (pga2d_v4){-1, 1, 1, 1} * t10;
-    const pga2d_v4 r12 = (t3 * t2 + t5 * t4) + (t8 * t6 + t11 * t9);
+    const pga2d_v4 _a0 = (pga2d_v4){a.s, a.e12, 0, 0};
+    const pga2d_v4 _t2 = PGA2D_SHUFFLE(_a0, _a0, 0, 2, 2, 1);
+    const pga2d_v4 _t3 = (pga2d_v4){b.s, b.s, b.s, b.s};
+    const pga2d_v4 _t4 = PGA2D_SHUFFLE(_a0, _a0, 2, 0, 1, 2);
+    const pga2d_v4 _t5 = (pga2d_v4){b.e01, b.e01, b.e01, b.e01};
+    const pga2d_v4 _t6 = PGA2D_SHUFFLE(_a0, _a0, 2, 1, 0, 2);
+    const pga2d_v4 _t7 = (pga2d_v4){b.e20, b.e20, b.e20, b.e20};
+    const pga2d_v4 _t8 = (pga2d_v4){1, -1, 1, 1} * _t7;
+    const pga2d_v4 _t9 = PGA2D_SHUFFLE(_a0, _a0, 1, 2, 2, 0);
+    const pga2d_v4 _t10 = (pga2d_v4){b.e12, b.e12, b.e12, b.e12};
+    const pga2d_v4 _t11 = (pga2d_v4){-1, 1, 1, 1} * _t10;
+    const pga2d_v4 _r12 = (_t3 * _t2 + _t5 * _t4) + (_t8 * _t6 + _t11 * _t9);
     pga2d_motor r;
-    r.s = r12[0];
-    r.e01 = r12[1];
-    r.e20 = r12[2];
-    r.e12 = r12[3];
+    r.s = _r12[0];
+    r.e01 = _r12[1];
+    r.e20 = _r12[2];
+    r.e12 = _r12[3];
     return r;
 #else
     return pga2d_gp_rotor_motor(a, b);
@@ -122,17 +122,17 @@ static inline pga2d_motor pga2d_gp_rotor_motor_simd(pga2d_rotor a, pga2d_motor b
 static inline pga2d_motor pga2d_gp_translator_rotor_simd(pga2d_translator a, pga2d_rotor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga2d_v4 a0 = (pga2d_v4){a.s, a.e01, a.e20, 0};
-    const pga2d_v4 t2 = (pga2d_v4){b.s, b.s, b.s, b.s};
-    const pga2d_v4 t3 = PGA2D_SHUFFLE(a0, a0, 3, 2, 1, 0);
-    const pga2d_v4 t4 = (pga2d_v4){b.e12, b.e12, b.e12, b.e12};
-    const pga2d_v4 t5 = (pga2d_v4){1, 1, -1, 1} * t4;
-    const pga2d_v4 r6 = t2 * a0 + t5 * t3;
+    const pga2d_v4 _a0 = (pga2d_v4){a.s, a.e01, a.e20, 0};
+    const pga2d_v4 _t2 = (pga2d_v4){b.s, b.s, b.s, b.s};
+    const pga2d_v4 _t3 = PGA2D_SHUFFLE(_a0, _a0, 3, 2, 1, 0);
+    const pga2d_v4 _t4 = (pga2d_v4){b.e12, b.e12, b.e12, b.e12};
+    const pga2d_v4 _t5 = (pga2d_v4){1, 1, -1, 1} * _t4;
+    const pga2d_v4 _r6 = _t2 * _a0 + _t5 * _t3;
     pga2d_motor r;
-    r.s = r6[0];
-    r.e01 = r6[1];
-    r.e20 = r6[2];
-    r.e12 = r6[3];
+    r.s = _r6[0];
+    r.e01 = _r6[1];
+    r.e20 = _r6[2];
+    r.e12 = _r6[3];
     return r;
 #else
     return pga2d_gp_translator_rotor(a, b);
@@ -143,17 +143,17 @@ static inline pga2d_motor pga2d_gp_translator_rotor_simd(pga2d_translator a, pga
 static inline pga2d_translator pga2d_gp_translator_translator_simd(pga2d_translator a, pga2d_translator b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga2d_v4 a0 = (pga2d_v4){a.s, a.e01, a.e20, 0};
-    const pga2d_v4 t2 = (pga2d_v4){b.s, b.s, b.s, b.s};
-    const pga2d_v4 t3 = PGA2D_SHUFFLE(a0, a0, 3, 0, 3, 3);
-    const pga2d_v4 t4 = (pga2d_v4){b.e01, b.e01, b.e01, b.e01};
-    const pga2d_v4 t5 = PGA2D_SHUFFLE(a0, a0, 3, 3, 0, 3);
-    const pga2d_v4 t6 = (pga2d_v4){b.e20, b.e20, b.e20, b.e20};
-    const pga2d_v4 r7 = (t2 * a0 + t4 * t3) + t6 * t5;
+    const pga2d_v4 _a0 = (pga2d_v4){a.s, a.e01, a.e20, 0};
+    const pga2d_v4 _t2 = (pga2d_v4){b.s, b.s, b.s, b.s};
+    const pga2d_v4 _t3 = PGA2D_SHUFFLE(_a0, _a0, 3, 0, 3, 3);
+    const pga2d_v4 _t4 = (pga2d_v4){b.e01, b.e01, b.e01, b.e01};
+    const pga2d_v4 _t5 = PGA2D_SHUFFLE(_a0, _a0, 3, 3, 0, 3);
+    const pga2d_v4 _t6 = (pga2d_v4){b.e20, b.e20, b.e20, b.e20};
+    const pga2d_v4 _r7 = (_t2 * _a0 + _t4 * _t3) + _t6 * _t5;
     pga2d_translator r;
-    r.s = r7[0];
-    r.e01 = r7[1];
-    r.e20 = r7[2];
+    r.s = _r7[0];
+    r.e01 = _r7[1];
+    r.e20 = _r7[2];
     return r;
 #else
     return pga2d_gp_translator_translator(a, b);
@@ -164,21 +164,21 @@ static inline pga2d_translator pga2d_gp_translator_translator_simd(pga2d_transla
 static inline pga2d_motor pga2d_gp_translator_motor_simd(pga2d_translator a, pga2d_motor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga2d_v4 a0 = (pga2d_v4){a.s, a.e01, a.e20, 0};
-    const pga2d_v4 t2 = (pga2d_v4){b.s, b.s, b.s, b.s};
-    const pga2d_v4 t3 = PGA2D_SHUFFLE(a0, a0, 3, 0, 3, 3);
-    const pga2d_v4 t4 = (pga2d_v4){b.e01, b.e01, b.e01, b.e01};
-    const pga2d_v4 t5 = PGA2D_SHUFFLE(a0, a0, 3, 3, 0, 3);
-    const pga2d_v4 t6 = (pga2d_v4){b.e20, b.e20, b.e20, b.e20};
-    const pga2d_v4 t7 = PGA2D_SHUFFLE(a0, a0, 3, 2, 1, 0);
-    const pga2d_v4 t8 = (pga2d_v4){b.e12, b.e12, b.e12, b.e12};
-    const pga2d_v4 t9 = (pga2d_v4){1, 1, -1, 1} * t8;
-    const pga2d_v4 r10 = (t2 * a0 + t4 * t3) + (t6 * t5 + t9 * t7);
+    const pga2d_v4 _a0 = (pga2d_v4){a.s, a.e01, a.e20, 0};
+    const pga2d_v4 _t2 = (pga2d_v4){b.s, b.s, b.s, b.s};
+    const pga2d_v4 _t3 = PGA2D_SHUFFLE(_a0, _a0, 3, 0, 3, 3);
+    const pga2d_v4 _t4 = (pga2d_v4){b.e01, b.e01, b.e01, b.e01};
+    const pga2d_v4 _t5 = PGA2D_SHUFFLE(_a0, _a0, 3, 3, 0, 3);
+    const pga2d_v4 _t6 = (pga2d_v4){b.e20, b.e20, b.e20, b.e20};
+    const pga2d_v4 _t7 = PGA2D_SHUFFLE(_a0, _a0, 3, 2, 1, 0);
+    const pga2d_v4 _t8 = (pga2d_v4){b.e12, b.e12, b.e12, b.e12};
+    const pga2d_v4 _t9 = (pga2d_v4){1, 1, -1, 1} * _t8;
+    const pga2d_v4 _r10 = (_t2 * _a0 + _t4 * _t3) + (_t6 * _t5 + _t9 * _t7);
     pga2d_motor r;
-    r.s = r10[0];
-    r.e01 = r10[1];
-    r.e20 = r10[2];
-    r.e12 = r10[3];
+    r.s = _r10[0];
+    r.e01 = _r10[1];
+    r.e20 = _r10[2];
+    r.e12 = _r10[3];
     return r;
 #else
     return pga2d_gp_translator_motor(a, b);
@@ -189,17 +189,17 @@ static inline pga2d_motor pga2d_gp_translator_motor_simd(pga2d_translator a, pga
 static inline pga2d_motor pga2d_gp_motor_rotor_simd(pga2d_motor a, pga2d_rotor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga2d_v4 a0 = (pga2d_v4){a.s, a.e01, a.e20, a.e12};
-    const pga2d_v4 t2 = (pga2d_v4){b.s, b.s, b.s, b.s};
-    const pga2d_v4 t3 = PGA2D_SHUFFLE(a0, a0, 3, 2, 1, 0);
-    const pga2d_v4 t4 = (pga2d_v4){b.e12, b.e12, b.e12, b.e12};
-    const pga2d_v4 t5 = (pga2d_v4){-1, 1, -1, 1} * t4;
-    const pga2d_v4 r6 = t2 * a0 + t5 * t3;
+    const pga2d_v4 _a0 = (pga2d_v4){a.s, a.e01, a.e20, a.e12};
+    const pga2d_v4 _t2 = (pga2d_v4){b.s, b.s, b.s, b.s};
+    const pga2d_v4 _t3 = PGA2D_SHUFFLE(_a0, _a0, 3, 2, 1, 0);
+    const pga2d_v4 _t4 = (pga2d_v4){b.e12, b.e12, b.e12, b.e12};
+    const pga2d_v4 _t5 = (pga2d_v4){-1, 1, -1, 1} * _t4;
+    const pga2d_v4 _r6 = _t2 * _a0 + _t5 * _t3;
     pga2d_motor r;
-    r.s = r6[0];
-    r.e01 = r6[1];
-    r.e20 = r6[2];
-    r.e12 = r6[3];
+    r.s = _r6[0];
+    r.e01 = _r6[1];
+    r.e20 = _r6[2];
+    r.e12 = _r6[3];
     return r;
 #else
     return pga2d_gp_motor_rotor(a, b);
@@ -210,20 +210,20 @@ static inline pga2d_motor pga2d_gp_motor_rotor_simd(pga2d_motor a, pga2d_rotor b
 static inline pga2d_motor pga2d_gp_motor_translator_simd(pga2d_motor a, pga2d_translator b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga2d_v4 a0 = (pga2d_v4){a.s, a.e01, a.e20, a.e12};
-    const pga2d_v4 t2 = (pga2d_v4){b.s, b.s, b.s, b.s};
-    const pga2d_v4 t3 = PGA2D_SHUFFLE(a0, a0, 0, 0, 3, 0);
-    const pga2d_v4 t4 = (pga2d_v4){b.e01, b.e01, b.e01, b.e01};
-    const pga2d_v4 t5 = (pga2d_v4){0, 1, 1, 0} * t4;
-    const pga2d_v4 t6 = PGA2D_SHUFFLE(a0, a0, 0, 3, 0, 0);
-    const pga2d_v4 t7 = (pga2d_v4){b.e20, b.e20, b.e20, b.e20};
-    const pga2d_v4 t8 = (pga2d_v4){0, -1, 1, 0} * t7;
-    const pga2d_v4 r9 = (t2 * a0 + t5 * t3) + t8 * t6;
+    const pga2d_v4 _a0 = (pga2d_v4){a.s, a.e01, a.e20, a.e12};
+    const pga2d_v4 _t2 = (pga2d_v4){b.s, b.s, b.s, b.s};
+    const pga2d_v4 _t3 = PGA2D_SHUFFLE(_a0, _a0, 0, 0, 3, 0);
+    const pga2d_v4 _t4 = (pga2d_v4){b.e01, b.e01, b.e01, b.e01};
+    const pga2d_v4 _t5 = (pga2d_v4){0, 1, 1, 0} * _t4;
+    const pga2d_v4 _t6 = PGA2D_SHUFFLE(_a0, _a0, 0, 3, 0, 0);
+    const pga2d_v4 _t7 = (pga2d_v4){b.e20, b.e20, b.e20, b.e20};
+    const pga2d_v4 _t8 = (pga2d_v4){0, -1, 1, 0} * _t7;
+    const pga2d_v4 _r9 = (_t2 * _a0 + _t5 * _t3) + _t8 * _t6;
     pga2d_motor r;
-    r.s = r9[0];
-    r.e01 = r9[1];
-    r.e20 = r9[2];
-    r.e12 = r9[3];
+    r.s = _r9[0];
+    r.e01 = _r9[1];
+    r.e20 = _r9[2];
+    r.e12 = _r9[3];
     return r;
 #else
     return pga2d_gp_motor_translator(a, b);
@@ -234,23 +234,23 @@ static inline pga2d_motor pga2d_gp_motor_translator_simd(pga2d_motor a, pga2d_tr
 static inline pga2d_motor pga2d_gp_motor_motor_simd(pga2d_motor a, pga2d_motor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga2d_v4 a0 = (pga2d_v4){a.s, a.e01, a.e20, a.e12};
-    const pga2d_v4 t2 = (pga2d_v4){b.s, b.s, b.s, b.s};
-    const pga2d_v4 t3 = PGA2D_SHUFFLE(a0, a0, 0, 0, 3, 0);
-    const pga2d_v4 t4 = (pga2d_v4){b.e01, b.e01, b.e01, b.e01};
-    const pga2d_v4 t5 = (pga2d_v4){0, 1, 1, 0} * t4;
-    const pga2d_v4 t6 = PGA2D_SHUFFLE(a0, a0, 0, 3, 0, 0);
-    const pga2d_v4 t7 = (pga2d_v4){b.e20, b.e20, b.e20, b.e20};
-    const pga2d_v4 t8 = (pga2d_v4){0, -1, 1, 0} * t7;
-    const pga2d_v4 t9 = PGA2D_SHUFFLE(a0, a0, 3, 2, 1, 0);
-    const pga2d_v4 t10 = (pga2d_v4){b.e12, b.e12, b.e12, b.e12};
-    const pga2d_v4 t11 = (pga2d_v4){-1, 1, -1, 1} * t10;
-    const pga2d_v4 r12 = (t2 * a0 + t5 * t3) + (t8 * t6 + t11 * t9);
+    const pga2d_v4 _a0 = (pga2d_v4){a.s, a.e01, a.e20, a.e12};
+    const pga2d_v4 _t2 = (pga2d_v4){b.s, b.s, b.s, b.s};
+    const pga2d_v4 _t3 = PGA2D_SHUFFLE(_a0, _a0, 0, 0, 3, 0);
+    const pga2d_v4 _t4 = (pga2d_v4){b.e01, b.e01, b.e01, b.e01};
+    const pga2d_v4 _t5 = (pga2d_v4){0, 1, 1, 0} * _t4;
+    const pga2d_v4 _t6 = PGA2D_SHUFFLE(_a0, _a0, 0, 3, 0, 0);
+    const pga2d_v4 _t7 = (pga2d_v4){b.e20, b.e20, b.e20, b.e20};
+    const pga2d_v4 _t8 = (pga2d_v4){0, -1, 1, 0} * _t7;
+    const pga2d_v4 _t9 = PGA2D_SHUFFLE(_a0, _a0, 3, 2, 1, 0);
+    const pga2d_v4 _t10 = (pga2d_v4){b.e12, b.e12, b.e12, b.e12};
+    const pga2d_v4 _t11 = (pga2d_v4){-1, 1, -1, 1} * _t10;
+    const pga2d_v4 _r12 = (_t2 * _a0 + _t5 * _t3) + (_t8 * _t6 + _t11 * _t9);
     pga2d_motor r;
-    r.s = r12[0];
-    r.e01 = r12[1];
-    r.e20 = r12[2];
-    r.e12 = r12[3];
+    r.s = _r12[0];
+    r.e01 = _r12[1];
+    r.e20 = _r12[2];
+    r.e12 = _r12[3];
     return r;
 #else
     return pga2d_gp_motor_motor(a, b);
@@ -262,14 +262,14 @@ static inline pga2d_line pga2d_motor_on_line_simd(pga2d_motor V, pga2d_line X)
 {
 #if defined(__GNUC__) || defined(__clang__)
     const pga2d_motor_on_line_coefs S = pga2d_motor_on_line_setup(V);
-    const pga2d_v4 k0 = (pga2d_v4){1, 0, 0, 0};
-    const pga2d_v4 k1 = (pga2d_v4){S.e0_e1, S.c2, -S.c3, 0};
-    const pga2d_v4 k2 = (pga2d_v4){S.e0_e2, S.c3, S.c2, 0};
-    const pga2d_v4 v = X.e0 * k0 + X.e1 * k1 + X.e2 * k2;
+    const pga2d_v4 _k0 = (pga2d_v4){1, 0, 0, 0};
+    const pga2d_v4 _k1 = (pga2d_v4){S.e0_e1, S.c2, -S.c3, 0};
+    const pga2d_v4 _k2 = (pga2d_v4){S.e0_e2, S.c3, S.c2, 0};
+    const pga2d_v4 _v = X.e0 * _k0 + X.e1 * _k1 + X.e2 * _k2;
     pga2d_line r;
-    r.e0 = v[0];
-    r.e1 = v[1];
-    r.e2 = v[2];
+    r.e0 = _v[0];
+    r.e1 = _v[1];
+    r.e2 = _v[2];
     return r;
 #else
     return pga2d_motor_on_line(V, X);
@@ -281,14 +281,14 @@ static inline pga2d_point pga2d_motor_on_point_simd(pga2d_motor V, pga2d_point X
 {
 #if defined(__GNUC__) || defined(__clang__)
     const pga2d_motor_on_point_coefs S = pga2d_motor_on_point_setup(V);
-    const pga2d_v4 k0 = (pga2d_v4){S.c0, -S.c1, 0, 0};
-    const pga2d_v4 k1 = (pga2d_v4){S.c1, S.c0, 0, 0};
-    const pga2d_v4 k2 = (pga2d_v4){S.e01_e12, S.e20_e12, 1, 0};
-    const pga2d_v4 v = X.e01 * k0 + X.e20 * k1 + X.e12 * k2;
+    const pga2d_v4 _k0 = (pga2d_v4){S.c0, -S.c1, 0, 0};
+    const pga2d_v4 _k1 = (pga2d_v4){S.c1, S.c0, 0, 0};
+    const pga2d_v4 _k2 = (pga2d_v4){S.e01_e12, S.e20_e12, 1, 0};
+    const pga2d_v4 _v = X.e01 * _k0 + X.e20 * _k1 + X.e12 * _k2;
     pga2d_point r;
-    r.e01 = v[0];
-    r.e20 = v[1];
-    r.e12 = v[2];
+    r.e01 = _v[0];
+    r.e20 = _v[1];
+    r.e12 = _v[2];
     return r;
 #else
     return pga2d_motor_on_point(V, X);
@@ -300,12 +300,12 @@ static inline pga2d_direction pga2d_motor_on_direction_simd(pga2d_motor V, pga2d
 {
 #if defined(__GNUC__) || defined(__clang__)
     const pga2d_motor_on_direction_coefs S = pga2d_motor_on_direction_setup(V);
-    const pga2d_v4 k0 = (pga2d_v4){S.c0, -S.c1, 0, 0};
-    const pga2d_v4 k1 = (pga2d_v4){S.c1, S.c0, 0, 0};
-    const pga2d_v4 v = X.e01 * k0 + X.e20 * k1;
+    const pga2d_v4 _k0 = (pga2d_v4){S.c0, -S.c1, 0, 0};
+    const pga2d_v4 _k1 = (pga2d_v4){S.c1, S.c0, 0, 0};
+    const pga2d_v4 _v = X.e01 * _k0 + X.e20 * _k1;
     pga2d_direction r;
-    r.e01 = v[0];
-    r.e20 = v[1];
+    r.e01 = _v[0];
+    r.e20 = _v[1];
     return r;
 #else
     return pga2d_motor_on_direction(V, X);

@@ -126,7 +126,7 @@ class Emitter:
         """A const vector bound to ``expr`` (one binding per distinct expression)."""
         if expr in self.memo:
             return self.memo[expr]
-        name = f"{prefix}{self.count}"
+        name = f"_{prefix}{self.count}"     # a leading _: no user name starts so
         self.count += 1
         self.lines.append(f"const {self.vtype} {name} = {expr};")
         self.memo[expr] = name
@@ -311,13 +311,13 @@ def simd_body(k: Kernel, kind: str, vtype: str, shuf: str, scalar: str, out_c: s
 def _live(lines: list[str], uses: list[str]) -> list[str]:
     """The bindings that the stores need (an operand loaded but only broadcast from its
     fields is not bound: no unused variables under -Wall)."""
-    need = set(re.findall(r"\b[a-z]+\d+\b", " ".join(uses)))
+    need = set(re.findall(r"\b_[a-z]+\d+\b", " ".join(uses)))
     keep = []
     for line in reversed(lines):
         name, expr = re.match(r"const \S+ (\w+) = (.*);$", line).groups()
         if name in need:
             keep.append(line)
-            need |= set(re.findall(r"\b[a-z]+\d+\b", expr))
+            need |= set(re.findall(r"\b_[a-z]+\d+\b", expr))
     return keep[::-1]
 
 
@@ -375,7 +375,7 @@ def _ops(ops: dict[str, int]) -> str:
 
 def _terms(body: list[str]) -> int:
     """The vector multiply-adds of a linear body (the element fields it multiplies)."""
-    return next(line for line in body if line.startswith("const") and " v = " in line
+    return next(line for line in body if line.startswith("const") and " _v = " in line
                 ).count(" * ")
 
 

@@ -79,11 +79,11 @@ def linear_body(bk, prefix: str, vtype: str, scalar: str, setup_args: str, c_out
         vals = ["0"] * width
         for ln, term in cols[f]:
             vals[ln] = lane(term)
-        lines.append(f"const {vtype} k{n} = ({vtype}){{{', '.join(vals)}}};")
-        terms.append(f"k{n}" if f is None else f"{elem.name}.{field_name(f)} * k{n}")
+        lines.append(f"const {vtype} _k{n} = ({vtype}){{{', '.join(vals)}}};")
+        terms.append(f"_k{n}" if f is None else f"{elem.name}.{field_name(f)} * _k{n}")
     # left to right: a chain of multiply-adds, the fewest vector operations per call
-    lines.append(f"const {vtype} v = {' + '.join(terms)};")
+    lines.append(f"const {vtype} _v = {' + '.join(terms)};")
     lines.append(f"{c_out} r;")
-    lines += [f"r.{field_name(o)} = v[{i}];" for i, o in enumerate(outs)]
+    lines += [f"r.{field_name(o)} = _v[{i}];" for i, o in enumerate(outs)]
     lines.append("return r;")
     return lines
