@@ -15,9 +15,9 @@ from pgagen.verify.driver import verify_dir
 pytestmark = pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc not installed")
 
 
-def _gen(tmp_path, expr, ins, assume=(), scalar="double", batch=False):
+def _gen(tmp_path, expr, ins, assume=(), scalar="double", batch=False, lang="c"):
     out = tmp_path / "lib"
-    args = ["gen", expr, "--dim", "3", "--lang", "c", "--scalar", scalar, "--out", str(out),
+    args = ["gen", expr, "--dim", "3", "--lang", lang, "--scalar", scalar, "--out", str(out),
             "--name", "k"] + (["--batch"] if batch else [])
     for x in ins:
         args += ["--in", x]

@@ -129,3 +129,23 @@ def test_simd_forms_take_any_input_names(tmp_path, expr, ins, assume, batch):
     like them (a0, t5, k0, v) still compile and verify."""
     out = _gen(tmp_path, expr, ins, assume, "float", batch=batch)
     assert _rows(out)["k_simd"].ok
+
+
+@pytest.mark.skipif(shutil.which("rustc") is None, reason="rustc not installed")
+def test_rust_linear_form_verifies_and_fails_when_broken(tmp_path):
+    out = _gen(tmp_path, "M >> L", ["M:motor", "L:line"], ["M:normalized"], "float",
+               batch=True, lang="rust")
+    man = json.loads((out / "manifest.json").read_text())
+    (entry,) = man["soa"]
+    assert entry["forms"]["simd"] == {"rust": "k_simd"} and "c_simd" not in man["files"]
+    rs = out / "pga3d.rs"
+    text = rs.read_text()
+    assert "pub fn k_simd(m: Motor, l: Line) -> Line {" in text
+    assert "core::array::from_fn(|_l|" in text
+    rows = {r.kernel: r for r in verify_dir(str(out), langs="rust", out=None).rows}
+    assert rows["k_simd"].ok and rows["k"].ok
+    broken, n = re.subn(r"e31: _r\[1\]", "e31: _r[0]", text)
+    assert n == 1
+    rs.write_text(broken)
+    rows = {r.kernel: r for r in verify_dir(str(out), langs="rust", out=None).rows}
+    assert rows["k"].ok and not rows["k_simd"].ok

@@ -6272,3 +6272,76 @@ pub fn translator_on_direction_batch_soa(
         r_e20[i] = r.e20;
     }
 }
+/// motor_on_unit_point_simd: M >> P, linear form on 4 lanes: columns from motor_on_unit_point_setup, then 2 multiply-adds per lane per call.
+///
+/// The kernel's signature; with a constant versor in a loop the setup and the columns are
+/// loop-invariant, so each call costs only the multiply-adds.
+#[inline]
+pub fn motor_on_unit_point_simd(m: Motor, p: Point) -> Point {
+    let _s = motor_on_unit_point_setup(m);
+    let _k: [[f64; 4]; 3] = [
+        [_s.e01_1, _s.e20_1, 1.0, 0.0],
+        [_s.c0, -_s.c1, 0.0, 0.0],
+        [_s.c1, _s.c0, 0.0, 0.0],
+    ];
+    let _r: [f64; 4] = core::array::from_fn(|_l| _k[0][_l] + p.e01 * _k[1][_l] + p.e20 * _k[2][_l]);
+    Point {
+        e01: _r[0],
+        e20: _r[1],
+        e12: _r[2],
+    }
+}
+/// motor_on_line_simd: V >> X, linear form on 4 lanes: columns from motor_on_line_setup, then 3 multiply-adds per lane per call.
+///
+/// The kernel's signature; with a constant versor in a loop the setup and the columns are
+/// loop-invariant, so each call costs only the multiply-adds.
+#[inline]
+pub fn motor_on_line_simd(v: Motor, x: Line) -> Line {
+    let _s = motor_on_line_setup(v);
+    let _k: [[f64; 4]; 3] = [
+        [1.0, 0.0, 0.0, 0.0],
+        [_s.e0_e1, _s.c2, -_s.c3, 0.0],
+        [_s.e0_e2, _s.c3, _s.c2, 0.0],
+    ];
+    let _r: [f64; 4] =
+        core::array::from_fn(|_l| x.e0 * _k[0][_l] + x.e1 * _k[1][_l] + x.e2 * _k[2][_l]);
+    Line {
+        e0: _r[0],
+        e1: _r[1],
+        e2: _r[2],
+    }
+}
+/// motor_on_point_simd: V >> X, linear form on 4 lanes: columns from motor_on_point_setup, then 3 multiply-adds per lane per call.
+///
+/// The kernel's signature; with a constant versor in a loop the setup and the columns are
+/// loop-invariant, so each call costs only the multiply-adds.
+#[inline]
+pub fn motor_on_point_simd(v: Motor, x: Point) -> Point {
+    let _s = motor_on_point_setup(v);
+    let _k: [[f64; 4]; 3] = [
+        [_s.c0, -_s.c1, 0.0, 0.0],
+        [_s.c1, _s.c0, 0.0, 0.0],
+        [_s.e01_e12, _s.e20_e12, 1.0, 0.0],
+    ];
+    let _r: [f64; 4] =
+        core::array::from_fn(|_l| x.e01 * _k[0][_l] + x.e20 * _k[1][_l] + x.e12 * _k[2][_l]);
+    Point {
+        e01: _r[0],
+        e20: _r[1],
+        e12: _r[2],
+    }
+}
+/// motor_on_direction_simd: V >> X, linear form on 4 lanes: columns from motor_on_direction_setup, then 2 multiply-adds per lane per call.
+///
+/// The kernel's signature; with a constant versor in a loop the setup and the columns are
+/// loop-invariant, so each call costs only the multiply-adds.
+#[inline]
+pub fn motor_on_direction_simd(v: Motor, x: Direction) -> Direction {
+    let _s = motor_on_direction_setup(v);
+    let _k: [[f64; 4]; 2] = [[_s.c0, -_s.c1, 0.0, 0.0], [_s.c1, _s.c0, 0.0, 0.0]];
+    let _r: [f64; 4] = core::array::from_fn(|_l| x.e01 * _k[0][_l] + x.e20 * _k[1][_l]);
+    Direction {
+        e01: _r[0],
+        e20: _r[1],
+    }
+}

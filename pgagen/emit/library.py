@@ -20,7 +20,7 @@ from pathlib import Path
 import jinja2
 
 from pgagen import __version__
-from pgagen.emit import batch_forms, simd_forms
+from pgagen.emit import batch_forms, simd_forms, simd_linear
 from pgagen.emit.abi import ABI, ParamNames, build_abi, camel, field_name, kernel_out_key
 from pgagen.emit.batch_rows import batch_package_row, batch_parts, compute_shader, loop_row
 from pgagen.emit.manifest import kernel_table, manifest
@@ -340,9 +340,7 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
         manifest(kernels, krows, alg, abi, file_names, langs, batches), indent=1) + "\n"
     if {"c", "rust", "python"} & set(langs):          # SoA entry points (emit/batch_forms)
         _add_soa_forms(env, common, kernels, batches, abi, langs, files, file_names)
-        simd_files, simd = simd_forms.render_simd(env, common, kernels, prefix, scalar,
-                                                  file_names.get("c"), abi, batches)
-        simd_forms.add_to_manifest(files, simd_files, simd)   # <prefix>_simd.h (emit/simd_forms)
+        _add_simd_forms(env, common, kernels, batches, abi, langs, files, file_names)
     if "rust" in langs:
         files[file_names["rust"]] = rustfmt(files[file_names["rust"]])
     return files
@@ -360,6 +358,21 @@ def _add_soa_forms(env, common, kernels, batches, abi: ABI, langs, files, file_n
         files[file_names["python"]] += batch_forms.render_python(env, kernels, batches,
                                                                  entries)
     batch_forms.add_to_manifest(files, soa, entries)
+
+
+def _add_simd_forms(env, common, kernels, batches, abi: ABI, langs, files, file_names
+                    ) -> None:
+    """The explicit-SIMD forms: ``<prefix>_simd.h`` (:mod:`pgagen.emit.simd_forms`), the Rust
+    linear forms appended to the Rust file (:mod:`pgagen.emit.simd_linear`), their manifest
+    entries."""
+    simd_files, simd = simd_forms.render_simd(env, common, kernels, abi.prefix, abi.scalar,
+                                              file_names.get("c"), abi, batches)
+    if "rust" in langs:
+        rust_simd, rust_entries = simd_linear.render_rust(env, batches, abi,
+                                                          common["rust_scalar"])
+        files[file_names["rust"]] += rust_simd
+        simd += rust_entries
+    simd_forms.add_to_manifest(files, simd_files, simd)
 
 
 def rustfmt(text: str) -> str:

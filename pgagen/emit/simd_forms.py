@@ -386,13 +386,15 @@ def add_to_manifest(files: dict[str, str], simd_files: dict[str, str], entries: 
     if not entries:
         return
     data = json.loads(files["manifest.json"])
-    data["files"]["c_simd"] = next(iter(simd_files))
+    if simd_files:
+        data["files"]["c_simd"] = next(iter(simd_files))
     soa = data.setdefault("soa", [])
-    for e in entries:
+    for e in entries:                   # {"name", and "c" and/or "rust": the symbol}
         row = next((r for r in soa if r["name"] == e["name"]), None)
         if row is None:
             row = {"name": e["name"], "forms": {}}
             soa.append(row)
-        row["forms"]["simd"] = {"c": e["c"]}
+        row["forms"].setdefault("simd", {}).update(
+            {lang: e[lang] for lang in ("c", "rust") if lang in e})
     files.update(simd_files)
     files["manifest.json"] = json.dumps(data, indent=1) + "\n"

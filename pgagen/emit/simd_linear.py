@@ -18,7 +18,8 @@ A single call costs the setup besides (its ops are in the comment).
 from __future__ import annotations
 
 from pgagen.core import poly as P
-from pgagen.emit.abi import field_name
+from pgagen.emit.abi import ParamNames, field_name, kernel_out_key
+from pgagen.frontend.names import symbol
 
 MAX_LANES = 8
 
@@ -87,3 +88,58 @@ def linear_body(bk, prefix: str, vtype: str, scalar: str, setup_args: str, c_out
     lines += [f"r.{field_name(o)} = _v[{i}];" for i, o in enumerate(outs)]
     lines.append("return r;")
     return lines
+
+
+def rust_form(bk, abi, rust_scalar: str) -> dict | None:
+    """The template row of the Rust linear form ``<k>_simd`` (same signature as the Rust
+    kernel): the columns as arrays of lanes, the lanes by ``core::array::from_fn`` (LLVM
+    vectorizes the fixed-width lanes; inlined into a loop with a constant versor, LICM hoists
+    the setup and the columns).  None where the linear form does not apply."""
+    got = columns(bk)
+    if got is None:
+        return None
+    outs, cols = got
+    width = lanes_for(len(outs))
+    if width is None or not cols:
+        return None
+    k = bk.kernel
+    inputs = list(k.ctx.inputs.values())
+    names = ParamNames.rust(inputs).params
+    elem = bk.setup_ctx.inputs[bk.element[0]]
+
+    def lane(term: str | int) -> str:
+        if isinstance(term, int):
+            return f"{float(term)!r}"
+        return f"-_s.{field_name(term[1:])}" if term.startswith("-") else \
+            f"_s.{field_name(term)}"
+
+    rows, terms = [], []
+    for f in (o for o in [None, *elem.fields] if o in cols):
+        vals = ["0.0"] * width
+        for ln, term in cols[f]:
+            vals[ln] = lane(term)
+        j = len(rows)
+        rows.append(f"[{', '.join(vals)}]")
+        terms.append(f"_k[{j}][_l]" if f is None
+                     else f"{names[elem.name]}.{field_name(f)} * _k[{j}][_l]")
+    out = abi.rust(kernel_out_key(k))
+    return {"name": symbol("rust", f"{k.spec.name}_simd"),
+            "setup": symbol("rust", f"{k.spec.name}_setup"),
+            "setup_args": ", ".join(names[n] for n in bk.setup_inputs),
+            "params": ", ".join(f"{names[i.name]}: {abi.rust(i.kind)}" for i in inputs),
+            "out": out, "scalar": rust_scalar, "width": width, "columns": rows,
+            "sum": " + ".join(terms), "doc": f"{k.spec.name}_simd: {k.spec.expr}, linear form "
+            f"on {width} lanes: columns from {k.spec.name}_setup, then {len(terms) - (None in cols)} "
+            f"multiply-adds per lane per call",
+            "fields": [f"{field_name(o)}: _r[{i}]" for i, o in enumerate(outs)]}
+
+
+def render_rust(env, batches, abi, rust_scalar: str) -> tuple[str, list[dict]]:
+    """(Rust text appended to the library, [{"name", "rust"}] manifest entries) of the linear
+    forms."""
+    forms = [(bk.name, f) for bk in batches
+             if (f := rust_form(bk, abi, rust_scalar)) is not None]
+    if not forms:
+        return "", []
+    text = env.get_template("rust/simd.rs.j2").render(forms=[f for _, f in forms])
+    return text, [{"name": n, "rust": f["name"]} for n, f in forms]

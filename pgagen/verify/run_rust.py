@@ -37,39 +37,46 @@ def _rust_source(kernels: list[Kernel], alg: AlgebraInfo, path: Path, rtype: str
         lines += layout_lines(k, alg, types, otype, lambda t: f"core::mem::size_of::<{t}>()",
                               lambda t, f: f"core::mem::offset_of!({t}, {f})")
         lines.append("}")
-        stride = max(k.in_stride, 1)
-        nout = len(k.out_fields)
-        lines.append("#[no_mangle]")
-        lines.append(f"pub unsafe extern \"C\" fn pgv_kernel_{ki}(inp: *const {rtype}, "
-                     f"out: *mut {rtype}, n: usize) {{")
-        lines.append("    for i in 0..n {")
-        # raw pointers, not bounds-checked slices: a third less rustc time; the buffers
-        # are (n, stride) and (n, max(nout, 1)) arrays allocated by call_ctypes
-        lines.append(f"        let p = inp.add(i * {stride});")
-        col = 0
-        for a, (t, inp) in enumerate(zip(types, k.inputs)):
-            parts = []
-            for b in inp.fields:
-                parts.append(f"{alg.field(b)}: *p.add({col})")
-                col += 1
-            if plain(inp.kind):
-                lines.append(f"        let a{a}: {t} = *p.add({col - 1});")
-            else:
-                lines.append(f"        let a{a} = {t} {{ {', '.join(parts)} }};")
-        args = ", ".join(f"a{a}" for a in range(len(k.inputs)))
-        lines.append(f"        let r: {otype} = kernels::{sym['function']}({args});")
-        lines.append(f"        let q = out.add(i * {nout});")
-        for j, b in enumerate(k.out_fields):
-            lines.append(f"        *q.add({j}) = r{member(k.out_kind, alg, b)};")
-        lines.append("    }")
-        lines.append("}")
-        lines.append("")
+        lines += _rust_call_source(k, alg, types, otype, rtype, f"pgv_kernel_{ki}",
+                                   sym["function"])
         if batch_sym(k, "rust", BATCH_KEYS["rust"]):
             lines += _rust_batch_source(k, alg, types, otype, rtype)
         for form, entry in k.soa.items():
-            if "rust" in entry:
+            if "rust" in entry and form == "simd":  # <k>_simd: the kernel's signature
+                lines += _rust_call_source(k, alg, types, otype, rtype, f"pgv_simd_{ki}",
+                                           entry["rust"])
+            elif "rust" in entry:
                 lines += _rust_soa_source(k, alg, form, entry, types, rtype)
     return "\n".join(lines) + "\n"
+
+
+def _rust_call_source(k: Kernel, alg: AlgebraInfo, types: list[str], otype: str, rtype: str,
+                      wrapper: str, function: str) -> list[str]:
+    """wrapper(in, out, n): ``kernels::function`` on every sample (the kernel's signature)."""
+    stride, nout = max(k.in_stride, 1), len(k.out_fields)
+    lines = ["#[no_mangle]",
+             f"pub unsafe extern \"C\" fn {wrapper}(inp: *const {rtype}, "
+             f"out: *mut {rtype}, n: usize) {{",
+             "    for i in 0..n {",
+             # raw pointers, not bounds-checked slices: a third less rustc time; the buffers
+             # are (n, stride) and (n, max(nout, 1)) arrays allocated by call_ctypes
+             f"        let p = inp.add(i * {stride});"]
+    col = 0
+    for a, (t, inp) in enumerate(zip(types, k.inputs)):
+        parts = []
+        for b in inp.fields:
+            parts.append(f"{alg.field(b)}: *p.add({col})")
+            col += 1
+        if plain(inp.kind):
+            lines.append(f"        let a{a}: {t} = *p.add({col - 1});")
+        else:
+            lines.append(f"        let a{a} = {t} {{ {', '.join(parts)} }};")
+    args = ", ".join(f"a{a}" for a in range(len(k.inputs)))
+    lines.append(f"        let r: {otype} = kernels::{function}({args});")
+    lines.append(f"        let q = out.add(i * {nout});")
+    for j, b in enumerate(k.out_fields):
+        lines.append(f"        *q.add({j}) = r{member(k.out_kind, alg, b)};")
+    return lines + ["    }", "}", ""]
 
 
 def _rust_soa_source(k: Kernel, alg: AlgebraInfo, form: str, entry: dict, types: list[str],
