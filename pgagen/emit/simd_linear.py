@@ -57,9 +57,10 @@ def columns(bk) -> tuple[list[str], dict[str | None, list[tuple[int, str | int]]
     return outs, cols
 
 
-def linear_body(bk, prefix: str, vtype: str, scalar: str, setup_args: str, c_out: str
-                ) -> list[str] | None:
-    """The statements of ``<k>_simd`` in the linear form (None where it does not apply)."""
+def grid(bk, lane, zero: str):
+    """(output fields, the element input, lanes, [(element field or None for the constant
+    column, the column's lanes printed by ``lane``, ``zero`` elsewhere)]) in the order the
+    sums take them; None where the linear form does not apply."""
     got = columns(bk)
     if got is None:
         return None
@@ -68,18 +69,31 @@ def linear_body(bk, prefix: str, vtype: str, scalar: str, setup_args: str, c_out
     if width is None or not cols:
         return None
     elem = bk.setup_ctx.inputs[bk.element[0]]
-    lines = [f"const {prefix}_{bk.name}_coefs S = {prefix}_{bk.name}_setup({setup_args});"]
-
-    def lane(term: str | int) -> str:
-        if isinstance(term, int):
-            return str(term) if term in (0, 1, -1) else f"({scalar}){term}"
-        return f"-S.{field_name(term[1:])}" if term.startswith("-") else f"S.{field_name(term)}"
-
-    terms = []
-    for n, f in enumerate(o for o in [None, *elem.fields] if o in cols):
-        vals = ["0"] * width
+    rows = []
+    for f in (o for o in [None, *elem.fields] if o in cols):
+        vals = [zero] * width
         for ln, term in cols[f]:
             vals[ln] = lane(term)
+        rows.append((f, vals))
+    return outs, elem, width, rows
+
+
+def _setup_field(term: str, struct: str) -> str:
+    return f"-{struct}.{field_name(term[1:])}" if term.startswith("-") else \
+        f"{struct}.{field_name(term)}"
+
+
+def linear_body(bk, prefix: str, vtype: str, scalar: str, setup_args: str, c_out: str
+                ) -> list[str] | None:
+    """The statements of ``<k>_simd`` in the linear form (None where it does not apply)."""
+    got = grid(bk, lambda t: (str(t) if t in (0, 1, -1) else f"({scalar}){t}")
+               if isinstance(t, int) else _setup_field(t, "S"), "0")
+    if got is None:
+        return None
+    outs, elem, _, rows = got
+    lines = [f"const {prefix}_{bk.name}_coefs S = {prefix}_{bk.name}_setup({setup_args});"]
+    terms = []
+    for n, (f, vals) in enumerate(rows):
         lines.append(f"const {vtype} _k{n} = ({vtype}){{{', '.join(vals)}}};")
         terms.append(f"_k{n}" if f is None else f"{elem.name}.{field_name(f)} * _k{n}")
     # left to right: a chain of multiply-adds, the fewest vector operations per call
@@ -95,42 +109,26 @@ def rust_form(bk, abi, rust_scalar: str) -> dict | None:
     kernel): the columns as arrays of lanes, the lanes by ``core::array::from_fn`` (LLVM
     vectorizes the fixed-width lanes; inlined into a loop with a constant versor, LICM hoists
     the setup and the columns).  None where the linear form does not apply."""
-    got = columns(bk)
+    got = grid(bk, lambda t: f"{float(t)!r}" if isinstance(t, int) else _setup_field(t, "_s"),
+               "0.0")
     if got is None:
         return None
-    outs, cols = got
-    width = lanes_for(len(outs))
-    if width is None or not cols:
-        return None
+    outs, elem, width, rows = got
     k = bk.kernel
     inputs = list(k.ctx.inputs.values())
     names = ParamNames.rust(inputs).params
-    elem = bk.setup_ctx.inputs[bk.element[0]]
-
-    def lane(term: str | int) -> str:
-        if isinstance(term, int):
-            return f"{float(term)!r}"
-        return f"-_s.{field_name(term[1:])}" if term.startswith("-") else \
-            f"_s.{field_name(term)}"
-
-    rows, terms = [], []
-    for f in (o for o in [None, *elem.fields] if o in cols):
-        vals = ["0.0"] * width
-        for ln, term in cols[f]:
-            vals[ln] = lane(term)
-        j = len(rows)
-        rows.append(f"[{', '.join(vals)}]")
-        terms.append(f"_k[{j}][_l]" if f is None
-                     else f"{names[elem.name]}.{field_name(f)} * _k[{j}][_l]")
+    terms = [f"_k[{j}][_l]" if f is None else f"{names[elem.name]}.{field_name(f)} * _k[{j}][_l]"
+             for j, (f, _) in enumerate(rows)]
     out = abi.rust(kernel_out_key(k))
     return {"name": symbol("rust", f"{k.spec.name}_simd"),
             "setup": symbol("rust", f"{k.spec.name}_setup"),
             "setup_args": ", ".join(names[n] for n in bk.setup_inputs),
             "params": ", ".join(f"{names[i.name]}: {abi.rust(i.kind)}" for i in inputs),
-            "out": out, "scalar": rust_scalar, "width": width, "columns": rows,
+            "out": out, "scalar": rust_scalar, "width": width,
+            "columns": [f"[{', '.join(vals)}]" for _, vals in rows],
             "sum": " + ".join(terms), "doc": f"{k.spec.name}_simd: {k.spec.expr}, linear form "
-            f"on {width} lanes: columns from {k.spec.name}_setup, then {len(terms) - (None in cols)} "
-            f"multiply-adds per lane per call",
+            f"on {width} lanes: columns from {k.spec.name}_setup, then "
+            f"{sum(f is not None for f, _ in rows)} multiply-adds per lane per call",
             "fields": [f"{field_name(o)}: _r[{i}]" for i, o in enumerate(outs)]}
 
 
