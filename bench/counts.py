@@ -88,7 +88,7 @@ ROWS: tuple[Row, ...] = (
     Row("sqrt_motor", "sqrt motor", "sqrt(M)", 3, ("M:motor",), ("M:normalized",),
         _mo(21, 6), "21/6"),
     Row("normalize_motor", "normalize motor", "normalize(M)", 3, ("M:motor",), (),
-        _mo(21, 5), "21/5"),
+        _mo(21, 10), "21/10 (DESIGN §6: the published 21/5 counts differently)"),
     Row("motor_unit_point_batch", "batch: normalized motor on unit points", "M >> P", 3,
         *MOTOR_UNIT_POINT, _mo(9, 9), "≤ 9/9 per point (3×4 affine)", batch=True,
         source="issue 5", name="motor_point"),

@@ -233,6 +233,10 @@ def format_text(result: dict) -> str:
         ratio = f"{r['ratio']:.2f}" if r.get("ratio") is not None else "–"
         lines.append(f"| {r['row']} | {r['lang']} | {r['flags']} | {r['scalar']} | {r['n']} | "
                      f"{r['form']} | {r['ns']:.3f} | {ratio} | {r['spread']:.2f} | {tgt} |")
+    from .report import summary
+
+    lines += ["", "Summary (float, N = 4096 unless the table says; bench/report.py):", "",
+              summary(result)]
     if result.get("generation"):
         from .generation import format_text as generation_text
 

@@ -21,6 +21,7 @@ from pgagen.cli import main
 
 STATUSES = load("counts").STATUSES
 format_text = load("harness").format_text
+report = load("report")
 ROWS = {"affine_soa", "points_batch", "points_single", "motor_per_point", "motor_motor",
         "motor_motor_chain", "lines_batch", "lines_single", "planes_batch"}
 PY_ROWS = {"points_batch", "motor_per_point", "motor_motor", "lines_batch", "planes_batch"}
@@ -41,7 +42,7 @@ ANCHORS = {
     "exp_bivector": {"mul": 17, "add": 8, "div": 2, "sqrt": 1, "calls": 2},
     "log_motor": {"mul": 14, "add": 5, "div": 1, "sqrt": 1, "calls": 1},
     "sqrt_motor": {"mul": 21, "add": 6},
-    "normalize_motor": {"mul": 21, "add": 5},
+    "normalize_motor": {"mul": 21, "add": 10},     # DESIGN §6: the floor of this counting
     "motor_unit_point_batch": {"mul": 9, "add": 9},
     "motor_unit_point_2d_batch": {"mul": 4, "add": 4},
     "motor_unit_point_4d_batch": {"mul": 16, "add": 16},
@@ -104,7 +105,7 @@ def test_count_rows_structure(result):
     for i in ("motor_unit_point", "motor_point", "motor_direction", "motor_plane",
               "motor_line", "motor_motor", "rotor_rotor", "join_unit_points",
               "line_through_point", "gp_full", "nested_sandwich", "exp_bivector",
-              "log_motor", "sqrt_motor", "motor_unit_point_batch",
+              "log_motor", "sqrt_motor", "normalize_motor", "motor_unit_point_batch",
               "motor_unit_point_2d_batch", "motor_unit_point_4d_batch"):
         assert by_id[i]["status"] in ("met", "beaten"), i
     # normalize: 21 mul as published, 10 add (the least an exact normalization needs, README)
@@ -184,3 +185,28 @@ def test_text_format(result):
 def test_bad_options_exit_2(capsys):
     assert main(["bench", "--lang", "cobol"]) == 2
     assert "unknown language" in capsys.readouterr().err
+
+
+def test_report_tables_follow_the_rows(result):
+    """bench/report.py (the README's tables): every row's best C form and its status follow
+    from the rows' ratios and targets; Python is compared with numpy of the same scalar."""
+    text = report.summary(result)
+    rows = result["rows"]
+    for name in ROWS - {"affine_soa"}:
+        cs = [r for r in rows if r["row"] == name and r["lang"] == "c"
+              and r["scalar"] == "float" and r["flags"] == "native"]
+        best = min(cs, key=lambda r: r["ns"])
+        line = next(ln for ln in text.splitlines() if ln.startswith(f"| {name} | ≤"))
+        assert f"| {best['ratio']:.2f} {best['form']} ({best['ns']:.3f} ns" in line
+        rust = [r for r in rows if r["row"] == name and r["lang"] == "rust"
+                and r["scalar"] == "float"]
+        ratio = min([best["ratio"]] + [r["ratio"] for r in rust])
+        target = best["target"]
+        assert (("| met |" in line) == (ratio <= target)), line
+        if ratio > target:
+            assert f"missed by {ratio / target - 1:.0%}" in line
+    numpy = {r["scalar"]: r["ns"] for r in rows if r["lang"] == "numpy"
+             and r["row"] == "points_batch"}
+    for r in rows:
+        if r["lang"] == "python" and r["row"] == "points_batch":
+            assert f"| {r['ns'] / numpy[r['scalar']]:.2f}× |" in text
