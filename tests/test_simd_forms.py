@@ -82,7 +82,7 @@ def test_linear_form_of_motor_on_line_verifies(tmp_path, scalar):
 
 def test_linear_form_of_motor_on_unit_point_keeps_the_weight(tmp_path):
     out = _gen_batch(tmp_path, "M >> P", ["M:motor", "P:point"], ["M:normalized", "P:unit"])
-    body = (out / "pga3d_simd.h").read_text().split("pga3d_k_simd(")[1]
+    body = (out / "pga3d_simd.h").read_text().split("pga3d_k_simd(")[1].split("\n}\n")[0]
     # the constant column carries the weight 1 and the translation; 3 columns for x, y, z
     const = re.search(r"const pga3d_v4 _k0 = \(pga3d_v4\)\{([^}]*)\};", body).group(1)
     assert const.split(", ")[0] == "1"
@@ -149,3 +149,24 @@ def test_rust_linear_form_verifies_and_fails_when_broken(tmp_path):
     rs.write_text(broken)
     rows = {r.kernel: r for r in verify_dir(str(out), langs="rust", out=None).rows}
     assert rows["k"].ok and not rows["k_simd"].ok
+
+
+def test_aos_batch_two_per_vector_verifies_and_fails_when_broken(tmp_path):
+    """<k>_batch_simd: two 4-field structs per 8-lane vector; verify runs it on every sample
+    (both halves of a vector) and on an odd count (the last element takes <k>_simd)."""
+    out = _gen_batch(tmp_path, "M >> P", ["M:motor", "P:point"], ["M:normalized", "P:unit"],
+                     "float")
+    man = json.loads((out / "manifest.json").read_text())
+    (entry,) = man["soa"]
+    assert entry["forms"]["batch_simd"] == {"c": "pga3d_k_batch_simd"}
+    h = out / "pga3d_simd.h"
+    text = h.read_text()
+    assert "PGA3D_SHUFFLE8(_x, _x, 1, 1, 1, 1, 5, 5, 5, 5)" in text
+    assert _rows(out)["k_batch_simd"].ok
+    # the upper half's y taken from the lower point: only the second point of a pair is wrong
+    broken = text.replace("PGA3D_SHUFFLE8(_x, _x, 2, 2, 2, 2, 6, 6, 6, 6)",
+                          "PGA3D_SHUFFLE8(_x, _x, 2, 2, 2, 2, 2, 2, 2, 2)")
+    assert broken != text
+    h.write_text(broken)
+    rows = _rows(out)
+    assert rows["k_simd"].ok and not rows["k_batch_simd"].ok

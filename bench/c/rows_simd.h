@@ -11,6 +11,20 @@ __attribute__((noinline)) static double V(points_single_simd)(void)
     return (double)d->po[d->n / 2].e032 + d->po[d->n - 1].e021;
 }
 
+__attribute__((noinline)) static double V(points_batch_simd)(void)
+{
+    V(data) *d = &V(D);
+    F(motor_on_unit_point_batch_simd)(d->M, d->p, d->po, d->n);
+    return (double)d->po[d->n / 2].e032 + d->po[d->n - 1].e021;
+}
+
+__attribute__((noinline)) static double V(planes_batch_simd)(void)
+{
+    V(data) *d = &V(D);
+    F(motor_on_plane_batch_simd)(d->M, d->q, d->qo, d->n);
+    return (double)d->qo[d->n / 2].e0 + d->qo[d->n - 1].e3;
+}
+
 __attribute__((noinline)) static double V(planes_single_simd)(void)
 {
     V(data) *d = &V(D);
@@ -47,6 +61,8 @@ __attribute__((noinline)) static double V(lines_single_simd)(void)
 }
 
 #define SIMD_ROWS \
+    {"points_batch", "simd-aos", V(points_batch_simd)}, \
+    {"planes_batch", "simd-aos", V(planes_batch_simd)}, \
     {"points_single", "simd", V(points_single_simd)}, \
     {"planes_batch", "simd-loop", V(planes_single_simd)}, \
     {"lines_batch", "simd-loop", V(lines_single_simd)}, \

@@ -17,6 +17,7 @@
  */
 #ifndef PGA2D_SIMD_H
 #define PGA2D_SIMD_H
+#include <string.h>
 #include "pga2d.h"
 #if defined(__GNUC__) || defined(__clang__)
 typedef double pga2d_v4 __attribute__((vector_size(32)));

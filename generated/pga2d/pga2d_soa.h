@@ -16,13 +16,11 @@
 #define PGA2D_SOA_H
 #include <stddef.h>
 #include "pga2d.h"
-#ifndef PGA2D_RESTRICT
+#ifndef PGA2D_RESTRICT               /* as pga2d.h defines it where it has batch loops */
 #if defined(__cplusplus)
-#define PGA2D_RESTRICT
-#elif defined(__STDC_VERSION__) && __STDC_VERSION__ >= 199901L
-#define PGA2D_RESTRICT restrict
+#define PGA2D_RESTRICT __restrict
 #else
-#define PGA2D_RESTRICT
+#define PGA2D_RESTRICT restrict
 #endif
 #endif
 
@@ -592,5 +590,4 @@ static inline void pga2d_translator_on_direction_batch_soa(pga2d_translator V, s
     }
 }
 
-#undef PGA2D_RESTRICT
 #endif /* PGA2D_SOA_H */

@@ -17,15 +17,19 @@
  */
 #ifndef PGA3D_SIMD_H
 #define PGA3D_SIMD_H
+#include <string.h>
 #include "pga3d.h"
 #if defined(__GNUC__) || defined(__clang__)
 typedef double pga3d_v4 __attribute__((vector_size(32)));
 typedef double pga3d_v8 __attribute__((vector_size(64)));
 #if defined(__clang__) || __GNUC__ >= 12
 #define PGA3D_SHUFFLE(x, y, i, j, k, l) __builtin_shufflevector(x, y, i, j, k, l)
+#define PGA3D_SHUFFLE8(x, y, a, b, c, d, e, f, g, h) __builtin_shufflevector(x, y, a, b, c, d, e, f, g, h)
 #else
 typedef long long pga3d_v4_index __attribute__((vector_size(32)));
 #define PGA3D_SHUFFLE(x, y, i, j, k, l) __builtin_shuffle(x, y, (pga3d_v4_index){i, j, k, l})
+typedef long long pga3d_v8_index __attribute__((vector_size(64)));
+#define PGA3D_SHUFFLE8(x, y, a, b, c, d, e, f, g, h) __builtin_shuffle(x, y, (pga3d_v8_index){a, b, c, d, e, f, g, h})
 #endif
 #endif
 
@@ -47,6 +51,31 @@ static inline pga3d_point pga3d_motor_on_unit_point_simd(pga3d_motor M, pga3d_po
     return r;
 #else
     return pga3d_motor_on_unit_point(M, P);
+#endif
+}
+
+/* motor_on_unit_point_batch_simd: M >> P on arrays of P, two elements per 8-lane vector: columns from pga3d_motor_on_unit_point_setup once, then 3 vector multiply-adds per two elements */
+static inline void pga3d_motor_on_unit_point_batch_simd(pga3d_motor M, const pga3d_point *PGA3D_RESTRICT P, pga3d_point *PGA3D_RESTRICT out, size_t n)
+{
+#if defined(__GNUC__) || defined(__clang__)
+    const pga3d_motor_on_unit_point_coefs S = pga3d_motor_on_unit_point_setup(M);
+    const pga3d_v8 _k0 = (pga3d_v8){1, S.e032_1, S.e013_1, S.e021_1, 1, S.e032_1, S.e013_1, S.e021_1};
+    const pga3d_v8 _k1 = (pga3d_v8){0, S.e032_e032, S.e013_e032, S.e021_e032, 0, S.e032_e032, S.e013_e032, S.e021_e032};
+    const pga3d_v8 _k2 = (pga3d_v8){0, S.e032_e013, S.e013_e013, S.e021_e013, 0, S.e032_e013, S.e013_e013, S.e021_e013};
+    const pga3d_v8 _k3 = (pga3d_v8){0, S.e032_e021, S.e013_e021, S.e021_e021, 0, S.e032_e021, S.e013_e021, S.e021_e021};
+    size_t i;
+    for (i = 0; i + 2 <= n; i += 2) {
+        pga3d_v8 _x;
+        memcpy(&_x, &P[i], sizeof _x);
+        const pga3d_v8 _x1 = PGA3D_SHUFFLE8(_x, _x, 1, 1, 1, 1, 5, 5, 5, 5);
+        const pga3d_v8 _x2 = PGA3D_SHUFFLE8(_x, _x, 2, 2, 2, 2, 6, 6, 6, 6);
+        const pga3d_v8 _x3 = PGA3D_SHUFFLE8(_x, _x, 3, 3, 3, 3, 7, 7, 7, 7);
+        const pga3d_v8 _v = _k0 + _x1 * _k1 + _x2 * _k2 + _x3 * _k3;
+        memcpy(&out[i], &_v, sizeof _v);
+    }
+    for (; i < n; ++i) out[i] = pga3d_motor_on_unit_point_simd(M, P[i]);
+#else
+    pga3d_motor_on_unit_point_batch(M, P, out, n);
 #endif
 }
 
@@ -398,6 +427,32 @@ static inline pga3d_plane pga3d_motor_on_plane_simd(pga3d_motor V, pga3d_plane X
 #endif
 }
 
+/* motor_on_plane_batch_simd: V >> X on arrays of X, two elements per 8-lane vector: columns from pga3d_motor_on_plane_setup once, then 4 vector multiply-adds per two elements */
+static inline void pga3d_motor_on_plane_batch_simd(pga3d_motor V, const pga3d_plane *PGA3D_RESTRICT X, pga3d_plane *PGA3D_RESTRICT out, size_t n)
+{
+#if defined(__GNUC__) || defined(__clang__)
+    const pga3d_motor_on_plane_coefs S = pga3d_motor_on_plane_setup(V);
+    const pga3d_v8 _k0 = (pga3d_v8){1, 0, 0, 0, 1, 0, 0, 0};
+    const pga3d_v8 _k1 = (pga3d_v8){S.e0_e1, S.e1_e1, S.e2_e1, S.e3_e1, S.e0_e1, S.e1_e1, S.e2_e1, S.e3_e1};
+    const pga3d_v8 _k2 = (pga3d_v8){S.e0_e2, S.e1_e2, S.e2_e2, S.e3_e2, S.e0_e2, S.e1_e2, S.e2_e2, S.e3_e2};
+    const pga3d_v8 _k3 = (pga3d_v8){S.e0_e3, S.e1_e3, S.e2_e3, S.e3_e3, S.e0_e3, S.e1_e3, S.e2_e3, S.e3_e3};
+    size_t i;
+    for (i = 0; i + 2 <= n; i += 2) {
+        pga3d_v8 _x;
+        memcpy(&_x, &X[i], sizeof _x);
+        const pga3d_v8 _x0 = PGA3D_SHUFFLE8(_x, _x, 0, 0, 0, 0, 4, 4, 4, 4);
+        const pga3d_v8 _x1 = PGA3D_SHUFFLE8(_x, _x, 1, 1, 1, 1, 5, 5, 5, 5);
+        const pga3d_v8 _x2 = PGA3D_SHUFFLE8(_x, _x, 2, 2, 2, 2, 6, 6, 6, 6);
+        const pga3d_v8 _x3 = PGA3D_SHUFFLE8(_x, _x, 3, 3, 3, 3, 7, 7, 7, 7);
+        const pga3d_v8 _v = _x0 * _k0 + _x1 * _k1 + _x2 * _k2 + _x3 * _k3;
+        memcpy(&out[i], &_v, sizeof _v);
+    }
+    for (; i < n; ++i) out[i] = pga3d_motor_on_plane_simd(V, X[i]);
+#else
+    pga3d_motor_on_plane_batch(V, X, out, n);
+#endif
+}
+
 /* motor_on_line_simd: V >> X, linear form on 8-lane vectors: columns from pga3d_motor_on_line_setup (42 mul, 33 add, 1 neg, loop-invariant for a constant V), then 6 vector multiply-adds per call */
 static inline pga3d_line pga3d_motor_on_line_simd(pga3d_motor V, pga3d_line X)
 {
@@ -441,6 +496,32 @@ static inline pga3d_point pga3d_motor_on_point_simd(pga3d_motor V, pga3d_point X
     return r;
 #else
     return pga3d_motor_on_point(V, X);
+#endif
+}
+
+/* motor_on_point_batch_simd: V >> X on arrays of X, two elements per 8-lane vector: columns from pga3d_motor_on_point_setup once, then 4 vector multiply-adds per two elements */
+static inline void pga3d_motor_on_point_batch_simd(pga3d_motor V, const pga3d_point *PGA3D_RESTRICT X, pga3d_point *PGA3D_RESTRICT out, size_t n)
+{
+#if defined(__GNUC__) || defined(__clang__)
+    const pga3d_motor_on_point_coefs S = pga3d_motor_on_point_setup(V);
+    const pga3d_v8 _k0 = (pga3d_v8){1, S.e032_e123, S.e013_e123, S.e021_e123, 1, S.e032_e123, S.e013_e123, S.e021_e123};
+    const pga3d_v8 _k1 = (pga3d_v8){0, S.e032_e032, S.e013_e032, S.e021_e032, 0, S.e032_e032, S.e013_e032, S.e021_e032};
+    const pga3d_v8 _k2 = (pga3d_v8){0, S.e032_e013, S.e013_e013, S.e021_e013, 0, S.e032_e013, S.e013_e013, S.e021_e013};
+    const pga3d_v8 _k3 = (pga3d_v8){0, S.e032_e021, S.e013_e021, S.e021_e021, 0, S.e032_e021, S.e013_e021, S.e021_e021};
+    size_t i;
+    for (i = 0; i + 2 <= n; i += 2) {
+        pga3d_v8 _x;
+        memcpy(&_x, &X[i], sizeof _x);
+        const pga3d_v8 _x0 = PGA3D_SHUFFLE8(_x, _x, 0, 0, 0, 0, 4, 4, 4, 4);
+        const pga3d_v8 _x1 = PGA3D_SHUFFLE8(_x, _x, 1, 1, 1, 1, 5, 5, 5, 5);
+        const pga3d_v8 _x2 = PGA3D_SHUFFLE8(_x, _x, 2, 2, 2, 2, 6, 6, 6, 6);
+        const pga3d_v8 _x3 = PGA3D_SHUFFLE8(_x, _x, 3, 3, 3, 3, 7, 7, 7, 7);
+        const pga3d_v8 _v = _x0 * _k0 + _x1 * _k1 + _x2 * _k2 + _x3 * _k3;
+        memcpy(&out[i], &_v, sizeof _v);
+    }
+    for (; i < n; ++i) out[i] = pga3d_motor_on_point_simd(V, X[i]);
+#else
+    pga3d_motor_on_point_batch(V, X, out, n);
 #endif
 }
 

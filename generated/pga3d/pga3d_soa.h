@@ -16,13 +16,11 @@
 #define PGA3D_SOA_H
 #include <stddef.h>
 #include "pga3d.h"
-#ifndef PGA3D_RESTRICT
+#ifndef PGA3D_RESTRICT               /* as pga3d.h defines it where it has batch loops */
 #if defined(__cplusplus)
-#define PGA3D_RESTRICT
-#elif defined(__STDC_VERSION__) && __STDC_VERSION__ >= 199901L
-#define PGA3D_RESTRICT restrict
+#define PGA3D_RESTRICT __restrict
 #else
-#define PGA3D_RESTRICT
+#define PGA3D_RESTRICT restrict
 #endif
 #endif
 
@@ -888,5 +886,4 @@ static inline void pga3d_translator_on_direction_batch_soa(pga3d_translator V, s
     }
 }
 
-#undef PGA3D_RESTRICT
 #endif /* PGA3D_SOA_H */

@@ -70,6 +70,11 @@ class ABI:
         """Python type of a kind ('float' for a scalar)."""
         return "float" if kind == "scalar" else camel(self.kind_key[kind])
 
+    def type_of(self, kind: str) -> TypeDef:
+        """The struct type of a (non-scalar) kind."""
+        key = self.kind_key[kind]
+        return next(t for t in self.types.values() if t.key == key)
+
     def is_scalar(self, kind: str) -> bool:
         """True for the scalar kind (a plain number in every language)."""
         return kind == "scalar"

@@ -355,9 +355,16 @@ def render_simd(env, common: dict, kernels: list[Kernel], prefix: str, scalar: s
         if body is None:
             continue
         rows.append({"name": k.spec.name, "c_name": f"{prefix}_{k.spec.name}_simd",
-                     "scalar_name": f"{prefix}_{k.spec.name}", "c_out": out_c,
+                     "form": "simd", "c_out": out_c,
                      "c_params": ", ".join(f"{abi.c(i.kind)} {i.name}" for i in inputs),
-                     "c_args": ", ".join(i.name for i in inputs), "doc": doc, "body": body})
+                     "fallback": f"return {prefix}_{k.spec.name}("
+                                 f"{', '.join(i.name for i in inputs)});",
+                     "doc": doc, "body": body})
+        batch = simd_linear.batch_form(bk, abi, prefix, scalar) if bk and kind is None \
+            else None
+        if batch is not None:                # two elements per 8-lane vector (AoS)
+            rows.append(dict(batch, form="batch_simd"))
+            widths.add(8)
     if not rows:
         return {}, []
     name = f"{prefix}_simd.h"
@@ -366,7 +373,8 @@ def render_simd(env, common: dict, kernels: list[Kernel], prefix: str, scalar: s
         vtype=vtypes[4], shuf=shuf, bytes=LANES * (4 if scalar == "float" else 8),
         wide=[(vtypes[w], w * (4 if scalar == "float" else 8)) for w in sorted(widths) if w > 4],
         itype="int" if scalar == "float" else "long long", forms=rows)
-    return {name: text}, [{"name": r["name"], "c": r["c_name"]} for r in rows]
+    return {name: text}, [{"name": r["name"], "form": r["form"], "c": r["c_name"]}
+                          for r in rows]
 
 
 def _ops(ops: dict[str, int]) -> str:
@@ -394,7 +402,7 @@ def add_to_manifest(files: dict[str, str], simd_files: dict[str, str], entries: 
         if row is None:
             row = {"name": e["name"], "forms": {}}
             soa.append(row)
-        row["forms"].setdefault("simd", {}).update(
+        row["forms"].setdefault(e.get("form", "simd"), {}).update(
             {lang: e[lang] for lang in ("c", "rust") if lang in e})
     files.update(simd_files)
     files["manifest.json"] = json.dumps(data, indent=1) + "\n"

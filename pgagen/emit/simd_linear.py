@@ -86,8 +86,7 @@ def _setup_field(term: str, struct: str) -> str:
 def linear_body(bk, prefix: str, vtype: str, scalar: str, setup_args: str, c_out: str
                 ) -> list[str] | None:
     """The statements of ``<k>_simd`` in the linear form (None where it does not apply)."""
-    got = grid(bk, lambda t: (str(t) if t in (0, 1, -1) else f"({scalar}){t}")
-               if isinstance(t, int) else _setup_field(t, "S"), "0")
+    got = grid(bk, lambda t: _c_lane(t, scalar), "0")
     if got is None:
         return None
     outs, elem, _, rows = got
@@ -141,3 +140,55 @@ def render_rust(env, batches, abi, rust_scalar: str) -> tuple[str, list[dict]]:
         return "", []
     text = env.get_template("rust/simd.rs.j2").render(forms=[f for _, f in forms])
     return text, [{"name": n, "rust": f["name"]} for n, f in forms]
+
+
+def batch_form(bk, abi, prefix: str, scalar: str) -> dict | None:
+    """``<k>_batch_simd(V, X[], out[], n)``: the AoS batch of a sandwich whose element and
+    result are 4 fields (points, planes, directions), two elements per 8-lane vector: one
+    load of two structs, each field broadcast within its half (an in-lane shuffle), one
+    multiply-add per field, one store of two results; an odd last element takes ``<k>_simd``.
+    The row for the template, or None where it does not apply."""
+    got = grid(bk, lambda t: _c_lane(t, scalar), "0")
+    if got is None:
+        return None
+    outs, elem, width, rows = got
+    k = bk.kernel
+    etype, otype = abi.type_of(elem.kind), abi.type_of(kernel_out_key(k))
+    if width != 4 or len(etype.fields) != 4 or [field_name(o) for o in outs] != otype.fields:
+        return None
+    v8, shuf, restrict = f"{prefix}_v8", f"{prefix.upper()}_SHUFFLE8", f"{prefix.upper()}_RESTRICT"
+    x = elem.name
+    setup = [i for i in k.ctx.inputs.values() if i.name != x]
+    pre = [f"const {prefix}_{bk.name}_coefs S = {prefix}_{bk.name}_setup("
+           f"{', '.join(bk.setup_inputs)});"]
+    loop = [f"{v8} _x;", f"memcpy(&_x, &{x}[i], sizeof _x);"]
+    terms = []
+    for n, (f, vals) in enumerate(rows):
+        pre.append(f"const {v8} _k{n} = ({v8}){{{', '.join(vals + vals)}}};")
+        if f is None:
+            terms.append(f"_k{n}")
+            continue
+        j = etype.fields.index(field_name(f))     # the field's lane in each half
+        loop.append(f"const {v8} _x{n} = {shuf}(_x, _x, {', '.join([str(j)] * 4)}, "
+                    f"{', '.join([str(4 + j)] * 4)});")
+        terms.append(f"_x{n} * _k{n}")
+    loop += [f"const {v8} _v = {' + '.join(terms)};", "memcpy(&out[i], &_v, sizeof _v);"]
+    tail = ", ".join(f"{x}[i]" if i.name == x else i.name for i in k.ctx.inputs.values())
+    return {"name": k.spec.name, "c_name": f"{prefix}_{k.spec.name}_batch_simd", "c_out": "void",
+            "c_params": ", ".join([f"{abi.c(i.kind)} {i.name}" for i in setup]
+                                  + [f"const {abi.c(elem.kind)} *{restrict} {x}",
+                                     f"{abi.c(kernel_out_key(k))} *{restrict} out", "size_t n"]),
+            "fallback": f"{prefix}_{k.spec.name}_batch("
+                        f"{', '.join([i.name for i in setup] + [x, 'out', 'n'])});",
+            "doc": f"{k.spec.name}_batch_simd: {k.spec.expr} on arrays of {x}, two elements "
+                   f"per 8-lane vector: columns from {prefix}_{k.spec.name}_setup once, then "
+                   f"{len(terms) - (rows[0][0] is None)} vector multiply-adds per two elements",
+            "body": pre + ["size_t i;", "for (i = 0; i + 2 <= n; i += 2) {"]
+            + [f"    {ln}" for ln in loop]
+            + ["}", f"for (; i < n; ++i) out[i] = {prefix}_{k.spec.name}_simd({tail});"]}
+
+
+def _c_lane(term: str | int, scalar: str) -> str:
+    if isinstance(term, int):
+        return str(term) if term in (0, 1, -1) else f"({scalar}){term}"
+    return _setup_field(term, "S")

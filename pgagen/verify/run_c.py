@@ -93,6 +93,8 @@ def _c_soa_source(k: Kernel, alg: AlgebraInfo, form: str, entry: dict, ctype: st
         sym = k.raw["symbols"]["c"]
         return _c_call_source(k, alg, f"pgv_simd_{ki}", entry["c"], list(sym["input_types"]),
                               sym["output_type"], ctype) + [""]
+    if form == "batch_simd":            # <k>_batch_simd(setup..., X[], out[], n)
+        return _c_batch_simd_source(k, alg, entry["c"], ctype)
     cols = {}
     for a, inp in enumerate(k.inputs):
         for j, b in enumerate(inp.fields):
@@ -133,6 +135,36 @@ def _c_soa_source(k: Kernel, alg: AlgebraInfo, form: str, entry: dict, ctype: st
         lines.append(f"        out[i * {nout} + {k.out_fields.index(b)}] = ({ctype})({c});")
     lines += ["    }", "    free(buf);", "}", ""]
     return lines
+
+
+def _c_batch_simd_source(k: Kernel, alg: AlgebraInfo, fn: str, ctype: str) -> list[str]:
+    """pgv_batch_simd_<i>(in, out, n): per sample i, ``fn`` (an AoS batch of the batch split's
+    signature) with sample i's setup inputs on every sample's element, keeping result i; the
+    last sample's result comes from the run on elements 1..n-1, where it is the odd tail."""
+    sym = k.raw["symbols"]["c"]
+    types, otype = list(sym["input_types"]), sym["output_type"]
+    (e,) = k.batch.element
+    ki, stride = k.index, max(k.in_stride, 1)
+    fill, _ = fill_inputs(k, alg, types, "a", "p", "        ")
+    setup = ", ".join(f"a{a}" for a in k.batch.setup)
+    lines = [f"void pgv_batch_simd_{ki}(const {ctype} *in, {ctype} *out, size_t n);",
+             f"void pgv_batch_simd_{ki}(const {ctype} *in, {ctype} *out, size_t n) {{",
+             "    size_t i;",
+             f"    {types[e]} *el = malloc(sizeof *el * n + 1);",
+             f"    {otype} *res = malloc(sizeof *res * n + 1);",
+             "    if (!el || !res) { free(el); free(res); return; }",
+             "    for (i = 0; i < n; ++i) {",
+             f"        const {ctype} *p = in + i * {stride};", *fill, f"        el[i] = a{e};",
+             *[f"        (void)a{a};" for a in k.batch.setup], "    }",
+             "    for (i = 0; i < n; ++i) {",
+             f"        const {ctype} *p = in + i * {stride};",
+             f"        {ctype} *q = out + i * {len(k.out_fields)};",
+             f"        {otype} r;", *fill, f"        (void)a{e};",
+             f"        if (i + 1 < n || n == 1) {{ {fn}({setup}, el, res, n); r = res[i]; }}",
+             f"        else {{ {fn}({setup}, el + 1, res, n - 1); r = res[n - 2]; }}"]
+    lines += [f"        q[{j}] = r{member(k.out_kind, alg, b)};"
+              for j, b in enumerate(k.out_fields)]
+    return lines + ["    }", "    free(el);", "    free(res);", "}", ""]
 
 
 def _c_batch_source(k: Kernel, alg: AlgebraInfo, types: list[str], otype: str,
