@@ -32,7 +32,7 @@ def _function(text: str, name: str) -> str:
 
 
 def test_manifest_entry_and_layout_of_a_motor(tmp_path):
-    out = _gen(tmp_path, "A * B", ["A:motor", "B:motor"], langs="glsl")
+    out = _gen(tmp_path, "A * B", ["A:motor", "B:motor"], lang="glsl")
     man = json.loads((out / "manifest.json").read_text())
     (entry,) = man["soa"]
     assert entry["forms"]["vec4"] == {
@@ -52,34 +52,34 @@ def test_manifest_entry_and_layout_of_a_motor(tmp_path):
 
 def test_line_blocks_and_the_linear_form(tmp_path):
     out = _gen(tmp_path, "M >> L", ["M:motor", "L:line"], ["M:normalized"], batch=True,
-               langs="c,glsl")
+               lang="c,glsl")
     text = (out / "pga3d.glsl").read_text()
     assert "return mat2x4(vec4(x.e23, x.e31, x.e12, 0.0), vec4(x.e01, x.e02, x.e03, 0.0));" \
         in _function(text, "pga3d_line_to_vec4")
     body = _function(text, "pga3d_k_vec4")
     assert "pga3d_k_coefs S = pga3d_k_setup(pga3d_motor_from_vec4(M));" in body
     # the Euclidean output block reads the Euclidean fields only, the e0 block all six
-    v0 = re.search(r"vec4 v0 = (.*);", body).group(1)
-    v1 = re.search(r"vec4 v1 = (.*);", body).group(1)
+    v0 = re.search(r"vec4 _v0 = (.*);", body).group(1)
+    v1 = re.search(r"vec4 _v1 = (.*);", body).group(1)
     assert re.findall(r"L\[(\d)\]", v0) == ["0"] * 3 and len(re.findall(r"L\[\d\]", v1)) == 6
-    assert "return mat2x4(v0, v1);" in body
+    assert "return mat2x4(_v0, _v1);" in body
 
 
 def _c_bindings(text: str) -> dict[str, tuple]:
     """C <k>_simd: name -> ("perm", ((source block, lane) per lane)) / ("scale", coefs); a
     load is named as the GLSL parameter block (A or A[0])."""
     loads: dict[str, list[str]] = {}
-    for n, var in re.findall(r"const \w+ ([ab]\d+) = \(pga3d_v4\)\{(\w+)\.", text):
+    for n, var in re.findall(r"const \w+ (_[ab]\d+) = \(pga3d_v4\)\{(\w+)\.", text):
         loads.setdefault(var, []).append(n)
     block = {n: var if len(ns) == 1 else f"{var}[{i}]"
              for var, ns in loads.items() for i, n in enumerate(ns)}
     got = {}
     for n, x, y, i in re.findall(
-            r"const \w+ (t\d+) = PGA3D_SHUFFLE\((\w+), (\w+), ([\d, ]+)\)", text):
+            r"const \w+ (_t\d+) = PGA3D_SHUFFLE\((\w+), (\w+), ([\d, ]+)\)", text):
         idx = [int(v) for v in i.split(", ")]
         got[n] = ("perm", tuple((block.get(x if v < 4 else y, x if v < 4 else y), v % 4)
                                 for v in idx))
-    for n, c in re.findall(r"const \w+ (t\d+) = \(pga3d_v4\)\{([-\d, ]+)\} \*", text):
+    for n, c in re.findall(r"const \w+ (_t\d+) = \(pga3d_v4\)\{([-\d, ]+)\} \*", text):
         got[n] = ("scale", tuple(int(v) for v in c.split(", ")))
     return got
 
@@ -87,13 +87,13 @@ def _c_bindings(text: str) -> dict[str, tuple]:
 def _glsl_bindings(text: str) -> dict[str, tuple]:
     """GLSL <k>_vec4: the same, from swizzles, vec4 constructors and coefficient vectors."""
     got = {}
-    for n, x, sw in re.findall(r"vec4 (t\d+) = (\w+(?:\[\d\])?)\.([xyzw]{4});", text):
+    for n, x, sw in re.findall(r"vec4 (_t\d+) = (\w+(?:\[\d\])?)\.([xyzw]{4});", text):
         got[n] = ("perm", tuple((x, "xyzw".index(c)) for c in sw))
-    for n, lanes in re.findall(r"vec4 (t\d+) = vec4\(((?:\w+(?:\[\d\])?\.[xyzw](?:, )?){4})\);",
+    for n, lanes in re.findall(r"vec4 (_t\d+) = vec4\(((?:\w+(?:\[\d\])?\.[xyzw](?:, )?){4})\);",
                                text):
         got[n] = ("perm", tuple((x, "xyzw".index(c)) for x, c in
                                 re.findall(r"(\w+(?:\[\d\])?)\.([xyzw])", lanes)))
-    for n, c in re.findall(r"vec4 (t\d+) = vec4\(([-\d., ]+)\) \*", text):
+    for n, c in re.findall(r"vec4 (_t\d+) = vec4\(([-\d., ]+)\) \*", text):
         got[n] = ("scale", tuple(int(float(v)) for v in c.split(", ")))
     return got
 
@@ -102,14 +102,14 @@ def _glsl_bindings(text: str) -> dict[str, tuple]:
     ("A * B", ["A:motor", "B:motor"], []),
     ("M >> L", ["M:motor", "L:line"], ["M:normalized"])])
 def test_one_lane_program_two_printers(tmp_path, expr, ins, assume):
-    out = _gen(tmp_path, expr, ins, assume, langs="c,glsl")
+    out = _gen(tmp_path, expr, ins, assume, lang="c,glsl")
     c = _function((out / "pga3d_simd.h").read_text(), "pga3d_k_simd")
     g = _function((out / "pga3d.glsl").read_text(), "pga3d_k_vec4")
     cb, gb = _c_bindings(c), _glsl_bindings(g)
     # the same bindings: each C shuffle is the GLSL swizzle or constructor of the same
     # lanes, each C coefficient vector the GLSL one
     assert len(cb) >= 6 and cb == gb
-    sums = re.findall(r"const \w+ (r\d+) = ", c)
+    sums = re.findall(r"const \w+ (_r\d+) = ", c)
     assert sums and all(re.search(rf"vec4 {r} = ", g) for r in sums)
 
 
@@ -121,7 +121,7 @@ def test_one_lane_program_two_printers(tmp_path, expr, ins, assume):
     ("M >> L", ["M:motor", "L:line"], ["M:normalized"], True),
     ("M >> P", ["M:motor", "P:point"], ["M:normalized", "P:unit"], True)])
 def test_vec4_forms_verify(tmp_path, expr, ins, assume, batch):
-    out = _gen(tmp_path, expr, ins, assume, batch=batch, langs="glsl")
+    out = _gen(tmp_path, expr, ins, assume, batch=batch, lang="glsl")
     rows = _rows(out)
     for v in VARIANTS:
         assert rows["k", v].ok and rows["k_vec4", v].ok, rows["k_vec4", v]
@@ -129,7 +129,7 @@ def test_vec4_forms_verify(tmp_path, expr, ins, assume, batch):
 
 @needs_gl
 def test_verify_fails_on_a_broken_swizzle(tmp_path):
-    out = _gen(tmp_path, "A * B", ["A:motor", "B:motor"], langs="glsl")
+    out = _gen(tmp_path, "A * B", ["A:motor", "B:motor"], lang="glsl")
     path = out / "pga3d.glsl"
     text = path.read_text()
     start = text.index(" pga3d_k_vec4(")
@@ -144,7 +144,7 @@ def test_verify_fails_on_a_broken_swizzle(tmp_path):
 
 @needs_gl
 def test_verify_fails_on_a_broken_conversion_and_a_bad_entry(tmp_path):
-    out = _gen(tmp_path, "A * B", ["A:motor", "B:motor"], langs="glsl")
+    out = _gen(tmp_path, "A * B", ["A:motor", "B:motor"], lang="glsl")
     path = out / "pga3d_es.glsl"
     text = path.read_text()
     path.write_text(text.replace("m[0].w, m[1].y, m[1].z, m[1].w, m[1].x);",
@@ -161,7 +161,7 @@ def test_verify_fails_on_a_broken_conversion_and_a_bad_entry(tmp_path):
 
 
 def test_other_kernels_get_no_vec4_form(tmp_path):
-    out = _gen(tmp_path, "P & Q", ["P:point", "Q:point"], langs="glsl")
+    out = _gen(tmp_path, "P & Q", ["P:point", "Q:point"], lang="glsl")
     man = json.loads((out / "manifest.json").read_text())
     assert not man.get("soa") and "_vec4(" not in (out / "pga3d.glsl").read_text()
 

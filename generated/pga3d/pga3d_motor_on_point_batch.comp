@@ -3219,220 +3219,220 @@ pga3d_translator pga3d_translator_from_vec4(vec4 m)
 vec4 pga3d_motor_on_unit_point_vec4(mat2x4 M, vec4 P)
 {
     pga3d_motor_on_unit_point_coefs S = pga3d_motor_on_unit_point_setup(pga3d_motor_from_vec4(M));
-    vec4 k0 = vec4(1.0, S.e032_1, S.e013_1, S.e021_1);
-    vec4 k1 = vec4(0.0, S.e032_e032, S.e013_e032, S.e021_e032);
-    vec4 k2 = vec4(0.0, S.e032_e013, S.e013_e013, S.e021_e013);
-    vec4 k3 = vec4(0.0, S.e032_e021, S.e013_e021, S.e021_e021);
-    vec4 v = k0 + P.y * k1 + P.z * k2 + P.w * k3;
-    return v;
+    vec4 _k0 = vec4(1.0, S.e032_1, S.e013_1, S.e021_1);
+    vec4 _k1 = vec4(0.0, S.e032_e032, S.e013_e032, S.e021_e032);
+    vec4 _k2 = vec4(0.0, S.e032_e013, S.e013_e013, S.e021_e013);
+    vec4 _k3 = vec4(0.0, S.e032_e021, S.e013_e021, S.e021_e021);
+    vec4 _v = _k0 + P.y * _k1 + P.z * _k2 + P.w * _k3;
+    return _v;
 }
 
 // gp_rotor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 mul, 3 add, 3 swizzle/constructor on vec4
 vec4 pga3d_gp_rotor_rotor_vec4(vec4 a, vec4 b)
 {
-    vec4 t3 = a.yxwz;
-    vec4 t5 = vec4(-1.0, 1.0, -1.0, 1.0) * b.y;
-    vec4 t6 = a.zwxy;
-    vec4 t8 = vec4(-1.0, 1.0, 1.0, -1.0) * b.z;
-    vec4 t9 = a.wzyx;
-    vec4 t11 = vec4(-1.0, -1.0, 1.0, 1.0) * b.w;
-    vec4 r12 = (b.x * a + t5 * t3) + (t8 * t6 + t11 * t9);
-    return r12;
+    vec4 _t3 = a.yxwz;
+    vec4 _t5 = vec4(-1.0, 1.0, -1.0, 1.0) * b.y;
+    vec4 _t6 = a.zwxy;
+    vec4 _t8 = vec4(-1.0, 1.0, 1.0, -1.0) * b.z;
+    vec4 _t9 = a.wzyx;
+    vec4 _t11 = vec4(-1.0, -1.0, 1.0, 1.0) * b.w;
+    vec4 _r12 = (b.x * a + _t5 * _t3) + (_t8 * _t6 + _t11 * _t9);
+    return _r12;
 }
 
 // gp_rotor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 mul, 2 add, 3 swizzle/constructor on vec4
 mat2x4 pga3d_gp_rotor_translator_vec4(vec4 a, vec4 b)
 {
-    vec4 t3 = a.yxwz;
-    vec4 t5 = vec4(1.0, 1.0, -1.0, 1.0) * b.y;
-    vec4 t6 = a.zwxy;
-    vec4 t8 = vec4(1.0, 1.0, 1.0, -1.0) * b.z;
-    vec4 t9 = a.wzyx;
-    vec4 t11 = vec4(1.0, -1.0, 1.0, 1.0) * b.w;
-    vec4 r12 = b.x * a;
-    vec4 r13 = (t5 * t3 + t8 * t6) + t11 * t9;
-    return mat2x4(r12, r13);
+    vec4 _t3 = a.yxwz;
+    vec4 _t5 = vec4(1.0, 1.0, -1.0, 1.0) * b.y;
+    vec4 _t6 = a.zwxy;
+    vec4 _t8 = vec4(1.0, 1.0, 1.0, -1.0) * b.z;
+    vec4 _t9 = a.wzyx;
+    vec4 _t11 = vec4(1.0, -1.0, 1.0, 1.0) * b.w;
+    vec4 _r12 = b.x * a;
+    vec4 _r13 = (_t5 * _t3 + _t8 * _t6) + _t11 * _t9;
+    return mat2x4(_r12, _r13);
 }
 
 // gp_rotor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 15 mul, 6 add, 3 swizzle/constructor on vec4
 mat2x4 pga3d_gp_rotor_motor_vec4(vec4 a, mat2x4 b)
 {
-    vec4 t4 = a.yxwz;
-    vec4 t6 = vec4(-1.0, 1.0, -1.0, 1.0) * b[0].y;
-    vec4 t7 = a.zwxy;
-    vec4 t9 = vec4(-1.0, 1.0, 1.0, -1.0) * b[0].z;
-    vec4 t10 = a.wzyx;
-    vec4 t12 = vec4(-1.0, -1.0, 1.0, 1.0) * b[0].w;
-    vec4 t14 = vec4(1.0, 1.0, -1.0, 1.0) * b[1].y;
-    vec4 t16 = vec4(1.0, 1.0, 1.0, -1.0) * b[1].z;
-    vec4 t18 = vec4(1.0, -1.0, 1.0, 1.0) * b[1].w;
-    vec4 t20 = vec4(1.0, -1.0, -1.0, -1.0) * b[1].x;
-    vec4 r21 = (b[0].x * a + t6 * t4) + (t9 * t7 + t12 * t10);
-    vec4 r22 = (t14 * t4 + t16 * t7) + (t18 * t10 + t20 * a);
-    return mat2x4(r21, r22);
+    vec4 _t4 = a.yxwz;
+    vec4 _t6 = vec4(-1.0, 1.0, -1.0, 1.0) * b[0].y;
+    vec4 _t7 = a.zwxy;
+    vec4 _t9 = vec4(-1.0, 1.0, 1.0, -1.0) * b[0].z;
+    vec4 _t10 = a.wzyx;
+    vec4 _t12 = vec4(-1.0, -1.0, 1.0, 1.0) * b[0].w;
+    vec4 _t14 = vec4(1.0, 1.0, -1.0, 1.0) * b[1].y;
+    vec4 _t16 = vec4(1.0, 1.0, 1.0, -1.0) * b[1].z;
+    vec4 _t18 = vec4(1.0, -1.0, 1.0, 1.0) * b[1].w;
+    vec4 _t20 = vec4(1.0, -1.0, -1.0, -1.0) * b[1].x;
+    vec4 _r21 = (b[0].x * a + _t6 * _t4) + (_t9 * _t7 + _t12 * _t10);
+    vec4 _r22 = (_t14 * _t4 + _t16 * _t7) + (_t18 * _t10 + _t20 * a);
+    return mat2x4(_r21, _r22);
 }
 
 // gp_translator_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 16 mul, 6 add, 4 swizzle/constructor on vec4
 mat2x4 pga3d_gp_translator_rotor_vec4(vec4 a, vec4 b)
 {
-    vec4 t2 = a.xxxx;
-    vec4 t4 = vec4(1.0, 0.0, 0.0, 0.0) * b.x;
-    vec4 t6 = vec4(0.0, 1.0, 0.0, 0.0) * b.y;
-    vec4 t8 = vec4(0.0, 0.0, 1.0, 0.0) * b.z;
-    vec4 t10 = vec4(0.0, 0.0, 0.0, 1.0) * b.w;
-    vec4 t11 = vec4(0.0, 1.0, 1.0, 1.0) * b.x;
-    vec4 t12 = a.yxwz;
-    vec4 t13 = vec4(1.0, 0.0, -1.0, 1.0) * b.y;
-    vec4 t14 = a.zwxy;
-    vec4 t15 = vec4(1.0, 1.0, 0.0, -1.0) * b.z;
-    vec4 t16 = a.wzyx;
-    vec4 t17 = vec4(1.0, -1.0, 1.0, 0.0) * b.w;
-    vec4 r18 = (t4 * t2 + t6 * t2) + (t8 * t2 + t10 * t2);
-    vec4 r19 = (t11 * a + t13 * t12) + (t15 * t14 + t17 * t16);
-    return mat2x4(r18, r19);
+    vec4 _t2 = a.xxxx;
+    vec4 _t4 = vec4(1.0, 0.0, 0.0, 0.0) * b.x;
+    vec4 _t6 = vec4(0.0, 1.0, 0.0, 0.0) * b.y;
+    vec4 _t8 = vec4(0.0, 0.0, 1.0, 0.0) * b.z;
+    vec4 _t10 = vec4(0.0, 0.0, 0.0, 1.0) * b.w;
+    vec4 _t11 = vec4(0.0, 1.0, 1.0, 1.0) * b.x;
+    vec4 _t12 = a.yxwz;
+    vec4 _t13 = vec4(1.0, 0.0, -1.0, 1.0) * b.y;
+    vec4 _t14 = a.zwxy;
+    vec4 _t15 = vec4(1.0, 1.0, 0.0, -1.0) * b.z;
+    vec4 _t16 = a.wzyx;
+    vec4 _t17 = vec4(1.0, -1.0, 1.0, 0.0) * b.w;
+    vec4 _r18 = (_t4 * _t2 + _t6 * _t2) + (_t8 * _t2 + _t10 * _t2);
+    vec4 _r19 = (_t11 * a + _t13 * _t12) + (_t15 * _t14 + _t17 * _t16);
+    return mat2x4(_r18, _r19);
 }
 
 // gp_translator_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 mul, 3 add, 1 swizzle/constructor on vec4
 vec4 pga3d_gp_translator_translator_vec4(vec4 a, vec4 b)
 {
-    vec4 t3 = a.xxxx;
-    vec4 t5 = vec4(0.0, 1.0, 0.0, 0.0) * b.y;
-    vec4 t7 = vec4(0.0, 0.0, 1.0, 0.0) * b.z;
-    vec4 t9 = vec4(0.0, 0.0, 0.0, 1.0) * b.w;
-    vec4 r10 = (b.x * a + t5 * t3) + (t7 * t3 + t9 * t3);
-    return r10;
+    vec4 _t3 = a.xxxx;
+    vec4 _t5 = vec4(0.0, 1.0, 0.0, 0.0) * b.y;
+    vec4 _t7 = vec4(0.0, 0.0, 1.0, 0.0) * b.z;
+    vec4 _t9 = vec4(0.0, 0.0, 0.0, 1.0) * b.w;
+    vec4 _r10 = (b.x * a + _t5 * _t3) + (_t7 * _t3 + _t9 * _t3);
+    return _r10;
 }
 
 // gp_translator_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 24 mul, 10 add, 4 swizzle/constructor on vec4
 mat2x4 pga3d_gp_translator_motor_vec4(vec4 a, mat2x4 b)
 {
-    vec4 t3 = a.xxxx;
-    vec4 t5 = vec4(1.0, 0.0, 0.0, 0.0) * b[0].x;
-    vec4 t7 = vec4(0.0, 1.0, 0.0, 0.0) * b[0].y;
-    vec4 t9 = vec4(0.0, 0.0, 1.0, 0.0) * b[0].z;
-    vec4 t11 = vec4(0.0, 0.0, 0.0, 1.0) * b[0].w;
-    vec4 t12 = vec4(0.0, 1.0, 1.0, 1.0) * b[0].x;
-    vec4 t13 = a.yxwz;
-    vec4 t14 = vec4(1.0, 0.0, -1.0, 1.0) * b[0].y;
-    vec4 t15 = a.zwxy;
-    vec4 t16 = vec4(1.0, 1.0, 0.0, -1.0) * b[0].z;
-    vec4 t17 = a.wzyx;
-    vec4 t18 = vec4(1.0, -1.0, 1.0, 0.0) * b[0].w;
-    vec4 t20 = vec4(0.0, 1.0, 0.0, 0.0) * b[1].y;
-    vec4 t22 = vec4(0.0, 0.0, 1.0, 0.0) * b[1].z;
-    vec4 t24 = vec4(0.0, 0.0, 0.0, 1.0) * b[1].w;
-    vec4 t26 = vec4(1.0, 0.0, 0.0, 0.0) * b[1].x;
-    vec4 r27 = (t5 * t3 + t7 * t3) + (t9 * t3 + t11 * t3);
-    vec4 r28 = ((t12 * a + t14 * t13) + (t16 * t15 + t18 * t17)) + ((t20 * t3 + t22 * t3) + (t24 * t3 + t26 * t3));
-    return mat2x4(r27, r28);
+    vec4 _t3 = a.xxxx;
+    vec4 _t5 = vec4(1.0, 0.0, 0.0, 0.0) * b[0].x;
+    vec4 _t7 = vec4(0.0, 1.0, 0.0, 0.0) * b[0].y;
+    vec4 _t9 = vec4(0.0, 0.0, 1.0, 0.0) * b[0].z;
+    vec4 _t11 = vec4(0.0, 0.0, 0.0, 1.0) * b[0].w;
+    vec4 _t12 = vec4(0.0, 1.0, 1.0, 1.0) * b[0].x;
+    vec4 _t13 = a.yxwz;
+    vec4 _t14 = vec4(1.0, 0.0, -1.0, 1.0) * b[0].y;
+    vec4 _t15 = a.zwxy;
+    vec4 _t16 = vec4(1.0, 1.0, 0.0, -1.0) * b[0].z;
+    vec4 _t17 = a.wzyx;
+    vec4 _t18 = vec4(1.0, -1.0, 1.0, 0.0) * b[0].w;
+    vec4 _t20 = vec4(0.0, 1.0, 0.0, 0.0) * b[1].y;
+    vec4 _t22 = vec4(0.0, 0.0, 1.0, 0.0) * b[1].z;
+    vec4 _t24 = vec4(0.0, 0.0, 0.0, 1.0) * b[1].w;
+    vec4 _t26 = vec4(1.0, 0.0, 0.0, 0.0) * b[1].x;
+    vec4 _r27 = (_t5 * _t3 + _t7 * _t3) + (_t9 * _t3 + _t11 * _t3);
+    vec4 _r28 = ((_t12 * a + _t14 * _t13) + (_t16 * _t15 + _t18 * _t17)) + ((_t20 * _t3 + _t22 * _t3) + (_t24 * _t3 + _t26 * _t3));
+    return mat2x4(_r27, _r28);
 }
 
 // gp_motor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 14 mul, 6 add, 6 swizzle/constructor on vec4
 mat2x4 pga3d_gp_motor_rotor_vec4(mat2x4 a, vec4 b)
 {
-    vec4 t4 = a[0].yxwz;
-    vec4 t6 = vec4(-1.0, 1.0, -1.0, 1.0) * b.y;
-    vec4 t7 = a[0].zwxy;
-    vec4 t9 = vec4(-1.0, 1.0, 1.0, -1.0) * b.z;
-    vec4 t10 = a[0].wzyx;
-    vec4 t12 = vec4(-1.0, -1.0, 1.0, 1.0) * b.w;
-    vec4 t13 = a[1].yxwz;
-    vec4 t14 = vec4(1.0, -1.0, -1.0, 1.0) * b.y;
-    vec4 t15 = a[1].zwxy;
-    vec4 t16 = vec4(1.0, 1.0, -1.0, -1.0) * b.z;
-    vec4 t17 = a[1].wzyx;
-    vec4 t18 = vec4(1.0, -1.0, 1.0, -1.0) * b.w;
-    vec4 r19 = (b.x * a[0] + t6 * t4) + (t9 * t7 + t12 * t10);
-    vec4 r20 = (b.x * a[1] + t14 * t13) + (t16 * t15 + t18 * t17);
-    return mat2x4(r19, r20);
+    vec4 _t4 = a[0].yxwz;
+    vec4 _t6 = vec4(-1.0, 1.0, -1.0, 1.0) * b.y;
+    vec4 _t7 = a[0].zwxy;
+    vec4 _t9 = vec4(-1.0, 1.0, 1.0, -1.0) * b.z;
+    vec4 _t10 = a[0].wzyx;
+    vec4 _t12 = vec4(-1.0, -1.0, 1.0, 1.0) * b.w;
+    vec4 _t13 = a[1].yxwz;
+    vec4 _t14 = vec4(1.0, -1.0, -1.0, 1.0) * b.y;
+    vec4 _t15 = a[1].zwxy;
+    vec4 _t16 = vec4(1.0, 1.0, -1.0, -1.0) * b.z;
+    vec4 _t17 = a[1].wzyx;
+    vec4 _t18 = vec4(1.0, -1.0, 1.0, -1.0) * b.w;
+    vec4 _r19 = (b.x * a[0] + _t6 * _t4) + (_t9 * _t7 + _t12 * _t10);
+    vec4 _r20 = (b.x * a[1] + _t14 * _t13) + (_t16 * _t15 + _t18 * _t17);
+    return mat2x4(_r19, _r20);
 }
 
 // gp_motor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 8 mul, 3 add, 3 swizzle/constructor on vec4
 mat2x4 pga3d_gp_motor_translator_vec4(mat2x4 a, vec4 b)
 {
-    vec4 t4 = a[0].yxwz;
-    vec4 t6 = vec4(1.0, 1.0, -1.0, 1.0) * b.y;
-    vec4 t7 = a[0].zwxy;
-    vec4 t9 = vec4(1.0, 1.0, 1.0, -1.0) * b.z;
-    vec4 t10 = a[0].wzyx;
-    vec4 t12 = vec4(1.0, -1.0, 1.0, 1.0) * b.w;
-    vec4 r13 = b.x * a[0];
-    vec4 r14 = b.x * a[1] + ((t6 * t4 + t9 * t7) + t12 * t10);
-    return mat2x4(r13, r14);
+    vec4 _t4 = a[0].yxwz;
+    vec4 _t6 = vec4(1.0, 1.0, -1.0, 1.0) * b.y;
+    vec4 _t7 = a[0].zwxy;
+    vec4 _t9 = vec4(1.0, 1.0, 1.0, -1.0) * b.z;
+    vec4 _t10 = a[0].wzyx;
+    vec4 _t12 = vec4(1.0, -1.0, 1.0, 1.0) * b.w;
+    vec4 _r13 = b.x * a[0];
+    vec4 _r14 = b.x * a[1] + ((_t6 * _t4 + _t9 * _t7) + _t12 * _t10);
+    return mat2x4(_r13, _r14);
 }
 
 // gp_motor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 22 mul, 10 add, 6 swizzle/constructor on vec4
 mat2x4 pga3d_gp_motor_motor_vec4(mat2x4 a, mat2x4 b)
 {
-    vec4 t5 = a[0].yxwz;
-    vec4 t7 = vec4(-1.0, 1.0, -1.0, 1.0) * b[0].y;
-    vec4 t8 = a[0].zwxy;
-    vec4 t10 = vec4(-1.0, 1.0, 1.0, -1.0) * b[0].z;
-    vec4 t11 = a[0].wzyx;
-    vec4 t13 = vec4(-1.0, -1.0, 1.0, 1.0) * b[0].w;
-    vec4 t14 = a[1].yxwz;
-    vec4 t15 = vec4(1.0, -1.0, -1.0, 1.0) * b[0].y;
-    vec4 t16 = a[1].zwxy;
-    vec4 t17 = vec4(1.0, 1.0, -1.0, -1.0) * b[0].z;
-    vec4 t18 = a[1].wzyx;
-    vec4 t19 = vec4(1.0, -1.0, 1.0, -1.0) * b[0].w;
-    vec4 t21 = vec4(1.0, 1.0, -1.0, 1.0) * b[1].y;
-    vec4 t23 = vec4(1.0, 1.0, 1.0, -1.0) * b[1].z;
-    vec4 t25 = vec4(1.0, -1.0, 1.0, 1.0) * b[1].w;
-    vec4 t27 = vec4(1.0, -1.0, -1.0, -1.0) * b[1].x;
-    vec4 r28 = (b[0].x * a[0] + t7 * t5) + (t10 * t8 + t13 * t11);
-    vec4 r29 = (b[0].x * a[1] + ((t21 * t5 + t23 * t8) + (t25 * t11 + t27 * a[0])) + t15 * t14) + (t17 * t16 + t19 * t18);
-    return mat2x4(r28, r29);
+    vec4 _t5 = a[0].yxwz;
+    vec4 _t7 = vec4(-1.0, 1.0, -1.0, 1.0) * b[0].y;
+    vec4 _t8 = a[0].zwxy;
+    vec4 _t10 = vec4(-1.0, 1.0, 1.0, -1.0) * b[0].z;
+    vec4 _t11 = a[0].wzyx;
+    vec4 _t13 = vec4(-1.0, -1.0, 1.0, 1.0) * b[0].w;
+    vec4 _t14 = a[1].yxwz;
+    vec4 _t15 = vec4(1.0, -1.0, -1.0, 1.0) * b[0].y;
+    vec4 _t16 = a[1].zwxy;
+    vec4 _t17 = vec4(1.0, 1.0, -1.0, -1.0) * b[0].z;
+    vec4 _t18 = a[1].wzyx;
+    vec4 _t19 = vec4(1.0, -1.0, 1.0, -1.0) * b[0].w;
+    vec4 _t21 = vec4(1.0, 1.0, -1.0, 1.0) * b[1].y;
+    vec4 _t23 = vec4(1.0, 1.0, 1.0, -1.0) * b[1].z;
+    vec4 _t25 = vec4(1.0, -1.0, 1.0, 1.0) * b[1].w;
+    vec4 _t27 = vec4(1.0, -1.0, -1.0, -1.0) * b[1].x;
+    vec4 _r28 = (b[0].x * a[0] + _t7 * _t5) + (_t10 * _t8 + _t13 * _t11);
+    vec4 _r29 = (b[0].x * a[1] + ((_t21 * _t5 + _t23 * _t8) + (_t25 * _t11 + _t27 * a[0])) + _t15 * _t14) + (_t17 * _t16 + _t19 * _t18);
+    return mat2x4(_r28, _r29);
 }
 
 // motor_on_plane_vec4: V >> X on vec4 blocks, linear form: columns from pga3d_motor_on_plane_setup, then 4 mul, 3 add, 0 swizzle/constructor on vec4 (a multiply-add per element field and output block)
 vec4 pga3d_motor_on_plane_vec4(mat2x4 V, vec4 X)
 {
     pga3d_motor_on_plane_coefs S = pga3d_motor_on_plane_setup(pga3d_motor_from_vec4(V));
-    vec4 k0 = vec4(1.0, 0.0, 0.0, 0.0);
-    vec4 k1 = vec4(S.e0_e1, S.e1_e1, S.e2_e1, S.e3_e1);
-    vec4 k2 = vec4(S.e0_e2, S.e1_e2, S.e2_e2, S.e3_e2);
-    vec4 k3 = vec4(S.e0_e3, S.e1_e3, S.e2_e3, S.e3_e3);
-    vec4 v = X.x * k0 + X.y * k1 + X.z * k2 + X.w * k3;
-    return v;
+    vec4 _k0 = vec4(1.0, 0.0, 0.0, 0.0);
+    vec4 _k1 = vec4(S.e0_e1, S.e1_e1, S.e2_e1, S.e3_e1);
+    vec4 _k2 = vec4(S.e0_e2, S.e1_e2, S.e2_e2, S.e3_e2);
+    vec4 _k3 = vec4(S.e0_e3, S.e1_e3, S.e2_e3, S.e3_e3);
+    vec4 _v = X.x * _k0 + X.y * _k1 + X.z * _k2 + X.w * _k3;
+    return _v;
 }
 
 // motor_on_line_vec4: V >> X on vec4 blocks, linear form: columns from pga3d_motor_on_line_setup, then 9 mul, 7 add, 0 swizzle/constructor on vec4 (a multiply-add per element field and output block)
 mat2x4 pga3d_motor_on_line_vec4(mat2x4 V, mat2x4 X)
 {
     pga3d_motor_on_line_coefs S = pga3d_motor_on_line_setup(pga3d_motor_from_vec4(V));
-    vec4 k0 = vec4(S.c0, S.c3, S.c6, 0.0);
-    vec4 k1 = vec4(S.c1, S.c4, S.c7, 0.0);
-    vec4 k2 = vec4(S.c2, S.c5, S.c8, 0.0);
-    vec4 v0 = X[0].x * k0 + X[0].y * k1 + X[0].z * k2;
-    vec4 k3 = vec4(S.e01_e23, S.e02_e23, S.e03_e23, 0.0);
-    vec4 k4 = vec4(S.e01_e31, S.e02_e31, S.e03_e31, 0.0);
-    vec4 k5 = vec4(S.e01_e12, S.e02_e12, S.e03_e12, 0.0);
-    vec4 v1 = X[0].x * k3 + X[0].y * k4 + X[0].z * k5 + X[1].x * k0 + X[1].y * k1 + X[1].z * k2;
-    return mat2x4(v0, v1);
+    vec4 _k0 = vec4(S.c0, S.c3, S.c6, 0.0);
+    vec4 _k1 = vec4(S.c1, S.c4, S.c7, 0.0);
+    vec4 _k2 = vec4(S.c2, S.c5, S.c8, 0.0);
+    vec4 _v0 = X[0].x * _k0 + X[0].y * _k1 + X[0].z * _k2;
+    vec4 _k3 = vec4(S.e01_e23, S.e02_e23, S.e03_e23, 0.0);
+    vec4 _k4 = vec4(S.e01_e31, S.e02_e31, S.e03_e31, 0.0);
+    vec4 _k5 = vec4(S.e01_e12, S.e02_e12, S.e03_e12, 0.0);
+    vec4 _v1 = X[0].x * _k3 + X[0].y * _k4 + X[0].z * _k5 + X[1].x * _k0 + X[1].y * _k1 + X[1].z * _k2;
+    return mat2x4(_v0, _v1);
 }
 
 // motor_on_point_vec4: V >> X on vec4 blocks, linear form: columns from pga3d_motor_on_point_setup, then 4 mul, 3 add, 0 swizzle/constructor on vec4 (a multiply-add per element field and output block)
 vec4 pga3d_motor_on_point_vec4(mat2x4 V, vec4 X)
 {
     pga3d_motor_on_point_coefs S = pga3d_motor_on_point_setup(pga3d_motor_from_vec4(V));
-    vec4 k0 = vec4(1.0, S.e032_e123, S.e013_e123, S.e021_e123);
-    vec4 k1 = vec4(0.0, S.e032_e032, S.e013_e032, S.e021_e032);
-    vec4 k2 = vec4(0.0, S.e032_e013, S.e013_e013, S.e021_e013);
-    vec4 k3 = vec4(0.0, S.e032_e021, S.e013_e021, S.e021_e021);
-    vec4 v = X.x * k0 + X.y * k1 + X.z * k2 + X.w * k3;
-    return v;
+    vec4 _k0 = vec4(1.0, S.e032_e123, S.e013_e123, S.e021_e123);
+    vec4 _k1 = vec4(0.0, S.e032_e032, S.e013_e032, S.e021_e032);
+    vec4 _k2 = vec4(0.0, S.e032_e013, S.e013_e013, S.e021_e013);
+    vec4 _k3 = vec4(0.0, S.e032_e021, S.e013_e021, S.e021_e021);
+    vec4 _v = X.x * _k0 + X.y * _k1 + X.z * _k2 + X.w * _k3;
+    return _v;
 }
 
 // motor_on_direction_vec4: V >> X on vec4 blocks, linear form: columns from pga3d_motor_on_direction_setup, then 3 mul, 2 add, 0 swizzle/constructor on vec4 (a multiply-add per element field and output block)
 vec4 pga3d_motor_on_direction_vec4(mat2x4 V, vec4 X)
 {
     pga3d_motor_on_direction_coefs S = pga3d_motor_on_direction_setup(pga3d_motor_from_vec4(V));
-    vec4 k0 = vec4(S.e032_e032, S.e013_e032, S.e021_e032, 0.0);
-    vec4 k1 = vec4(S.e032_e013, S.e013_e013, S.e021_e013, 0.0);
-    vec4 k2 = vec4(S.e032_e021, S.e013_e021, S.e021_e021, 0.0);
-    vec4 v = X.x * k0 + X.y * k1 + X.z * k2;
-    return v;
+    vec4 _k0 = vec4(S.e032_e032, S.e013_e032, S.e021_e032, 0.0);
+    vec4 _k1 = vec4(S.e032_e013, S.e013_e013, S.e021_e013, 0.0);
+    vec4 _k2 = vec4(S.e032_e021, S.e013_e021, S.e021_e021, 0.0);
+    vec4 _v = X.x * _k0 + X.y * _k1 + X.z * _k2;
+    return _v;
 }
 
 layout(local_size_x = 64) in;

@@ -17,15 +17,19 @@
  */
 #ifndef PGA3D_SIMD_H
 #define PGA3D_SIMD_H
+#include <string.h>
 #include "pga3d.h"
 #if defined(__GNUC__) || defined(__clang__)
 typedef double pga3d_v4 __attribute__((vector_size(32)));
 typedef double pga3d_v8 __attribute__((vector_size(64)));
 #if defined(__clang__) || __GNUC__ >= 12
 #define PGA3D_SHUFFLE(x, y, i, j, k, l) __builtin_shufflevector(x, y, i, j, k, l)
+#define PGA3D_SHUFFLE8(x, y, a, b, c, d, e, f, g, h) __builtin_shufflevector(x, y, a, b, c, d, e, f, g, h)
 #else
 typedef long long pga3d_v4_index __attribute__((vector_size(32)));
 #define PGA3D_SHUFFLE(x, y, i, j, k, l) __builtin_shuffle(x, y, (pga3d_v4_index){i, j, k, l})
+typedef long long pga3d_v8_index __attribute__((vector_size(64)));
+#define PGA3D_SHUFFLE8(x, y, a, b, c, d, e, f, g, h) __builtin_shuffle(x, y, (pga3d_v8_index){a, b, c, d, e, f, g, h})
 #endif
 #endif
 
@@ -34,19 +38,44 @@ static inline pga3d_point pga3d_motor_on_unit_point_simd(pga3d_motor M, pga3d_po
 {
 #if defined(__GNUC__) || defined(__clang__)
     const pga3d_motor_on_unit_point_coefs S = pga3d_motor_on_unit_point_setup(M);
-    const pga3d_v4 k0 = (pga3d_v4){1, S.e032_1, S.e013_1, S.e021_1};
-    const pga3d_v4 k1 = (pga3d_v4){0, S.e032_e032, S.e013_e032, S.e021_e032};
-    const pga3d_v4 k2 = (pga3d_v4){0, S.e032_e013, S.e013_e013, S.e021_e013};
-    const pga3d_v4 k3 = (pga3d_v4){0, S.e032_e021, S.e013_e021, S.e021_e021};
-    const pga3d_v4 v = k0 + P.e032 * k1 + P.e013 * k2 + P.e021 * k3;
+    const pga3d_v4 _k0 = (pga3d_v4){1, S.e032_1, S.e013_1, S.e021_1};
+    const pga3d_v4 _k1 = (pga3d_v4){0, S.e032_e032, S.e013_e032, S.e021_e032};
+    const pga3d_v4 _k2 = (pga3d_v4){0, S.e032_e013, S.e013_e013, S.e021_e013};
+    const pga3d_v4 _k3 = (pga3d_v4){0, S.e032_e021, S.e013_e021, S.e021_e021};
+    const pga3d_v4 _v = _k0 + P.e032 * _k1 + P.e013 * _k2 + P.e021 * _k3;
     pga3d_point r;
-    r.e123 = v[0];
-    r.e032 = v[1];
-    r.e013 = v[2];
-    r.e021 = v[3];
+    r.e123 = _v[0];
+    r.e032 = _v[1];
+    r.e013 = _v[2];
+    r.e021 = _v[3];
     return r;
 #else
     return pga3d_motor_on_unit_point(M, P);
+#endif
+}
+
+/* motor_on_unit_point_batch_simd: M >> P on arrays of P, two elements per 8-lane vector: columns from pga3d_motor_on_unit_point_setup once, then 3 vector multiply-adds per two elements */
+static inline void pga3d_motor_on_unit_point_batch_simd(pga3d_motor M, const pga3d_point *PGA3D_RESTRICT P, pga3d_point *PGA3D_RESTRICT out, size_t n)
+{
+#if defined(__GNUC__) || defined(__clang__)
+    const pga3d_motor_on_unit_point_coefs S = pga3d_motor_on_unit_point_setup(M);
+    const pga3d_v8 _k0 = (pga3d_v8){1, S.e032_1, S.e013_1, S.e021_1, 1, S.e032_1, S.e013_1, S.e021_1};
+    const pga3d_v8 _k1 = (pga3d_v8){0, S.e032_e032, S.e013_e032, S.e021_e032, 0, S.e032_e032, S.e013_e032, S.e021_e032};
+    const pga3d_v8 _k2 = (pga3d_v8){0, S.e032_e013, S.e013_e013, S.e021_e013, 0, S.e032_e013, S.e013_e013, S.e021_e013};
+    const pga3d_v8 _k3 = (pga3d_v8){0, S.e032_e021, S.e013_e021, S.e021_e021, 0, S.e032_e021, S.e013_e021, S.e021_e021};
+    size_t i;
+    for (i = 0; i + 2 <= n; i += 2) {
+        pga3d_v8 _x;
+        memcpy(&_x, &P[i], sizeof _x);
+        const pga3d_v8 _x1 = PGA3D_SHUFFLE8(_x, _x, 1, 1, 1, 1, 5, 5, 5, 5);
+        const pga3d_v8 _x2 = PGA3D_SHUFFLE8(_x, _x, 2, 2, 2, 2, 6, 6, 6, 6);
+        const pga3d_v8 _x3 = PGA3D_SHUFFLE8(_x, _x, 3, 3, 3, 3, 7, 7, 7, 7);
+        const pga3d_v8 _v = _k0 + _x1 * _k1 + _x2 * _k2 + _x3 * _k3;
+        memcpy(&out[i], &_v, sizeof _v);
+    }
+    for (; i < n; ++i) out[i] = pga3d_motor_on_unit_point_simd(M, P[i]);
+#else
+    pga3d_motor_on_unit_point_batch(M, P, out, n);
 #endif
 }
 
@@ -54,23 +83,23 @@ static inline pga3d_point pga3d_motor_on_unit_point_simd(pga3d_motor M, pga3d_po
 static inline pga3d_rotor pga3d_gp_rotor_rotor_simd(pga3d_rotor a, pga3d_rotor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga3d_v4 a0 = (pga3d_v4){a.s, a.e23, a.e31, a.e12};
-    const pga3d_v4 t2 = (pga3d_v4){b.s, b.s, b.s, b.s};
-    const pga3d_v4 t3 = PGA3D_SHUFFLE(a0, a0, 1, 0, 3, 2);
-    const pga3d_v4 t4 = (pga3d_v4){b.e23, b.e23, b.e23, b.e23};
-    const pga3d_v4 t5 = (pga3d_v4){-1, 1, -1, 1} * t4;
-    const pga3d_v4 t6 = PGA3D_SHUFFLE(a0, a0, 2, 3, 0, 1);
-    const pga3d_v4 t7 = (pga3d_v4){b.e31, b.e31, b.e31, b.e31};
-    const pga3d_v4 t8 = (pga3d_v4){-1, 1, 1, -1} * t7;
-    const pga3d_v4 t9 = PGA3D_SHUFFLE(a0, a0, 3, 2, 1, 0);
-    const pga3d_v4 t10 = (pga3d_v4){b.e12, b.e12, b.e12, b.e12};
-    const pga3d_v4 t11 = (pga3d_v4){-1, -1, 1, 1} * t10;
-    const pga3d_v4 r12 = (t2 * a0 + t5 * t3) + (t8 * t6 + t11 * t9);
+    const pga3d_v4 _a0 = (pga3d_v4){a.s, a.e23, a.e31, a.e12};
+    const pga3d_v4 _t2 = (pga3d_v4){b.s, b.s, b.s, b.s};
+    const pga3d_v4 _t3 = PGA3D_SHUFFLE(_a0, _a0, 1, 0, 3, 2);
+    const pga3d_v4 _t4 = (pga3d_v4){b.e23, b.e23, b.e23, b.e23};
+    const pga3d_v4 _t5 = (pga3d_v4){-1, 1, -1, 1} * _t4;
+    const pga3d_v4 _t6 = PGA3D_SHUFFLE(_a0, _a0, 2, 3, 0, 1);
+    const pga3d_v4 _t7 = (pga3d_v4){b.e31, b.e31, b.e31, b.e31};
+    const pga3d_v4 _t8 = (pga3d_v4){-1, 1, 1, -1} * _t7;
+    const pga3d_v4 _t9 = PGA3D_SHUFFLE(_a0, _a0, 3, 2, 1, 0);
+    const pga3d_v4 _t10 = (pga3d_v4){b.e12, b.e12, b.e12, b.e12};
+    const pga3d_v4 _t11 = (pga3d_v4){-1, -1, 1, 1} * _t10;
+    const pga3d_v4 _r12 = (_t2 * _a0 + _t5 * _t3) + (_t8 * _t6 + _t11 * _t9);
     pga3d_rotor r;
-    r.s = r12[0];
-    r.e23 = r12[1];
-    r.e31 = r12[2];
-    r.e12 = r12[3];
+    r.s = _r12[0];
+    r.e23 = _r12[1];
+    r.e31 = _r12[2];
+    r.e12 = _r12[3];
     return r;
 #else
     return pga3d_gp_rotor_rotor(a, b);
@@ -81,28 +110,28 @@ static inline pga3d_rotor pga3d_gp_rotor_rotor_simd(pga3d_rotor a, pga3d_rotor b
 static inline pga3d_motor pga3d_gp_rotor_translator_simd(pga3d_rotor a, pga3d_translator b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga3d_v4 a0 = (pga3d_v4){a.s, a.e23, a.e31, a.e12};
-    const pga3d_v4 t2 = (pga3d_v4){b.s, b.s, b.s, b.s};
-    const pga3d_v4 t3 = PGA3D_SHUFFLE(a0, a0, 1, 0, 3, 2);
-    const pga3d_v4 t4 = (pga3d_v4){b.e01, b.e01, b.e01, b.e01};
-    const pga3d_v4 t5 = (pga3d_v4){1, 1, -1, 1} * t4;
-    const pga3d_v4 t6 = PGA3D_SHUFFLE(a0, a0, 2, 3, 0, 1);
-    const pga3d_v4 t7 = (pga3d_v4){b.e02, b.e02, b.e02, b.e02};
-    const pga3d_v4 t8 = (pga3d_v4){1, 1, 1, -1} * t7;
-    const pga3d_v4 t9 = PGA3D_SHUFFLE(a0, a0, 3, 2, 1, 0);
-    const pga3d_v4 t10 = (pga3d_v4){b.e03, b.e03, b.e03, b.e03};
-    const pga3d_v4 t11 = (pga3d_v4){1, -1, 1, 1} * t10;
-    const pga3d_v4 r12 = t2 * a0;
-    const pga3d_v4 r13 = (t5 * t3 + t8 * t6) + t11 * t9;
+    const pga3d_v4 _a0 = (pga3d_v4){a.s, a.e23, a.e31, a.e12};
+    const pga3d_v4 _t2 = (pga3d_v4){b.s, b.s, b.s, b.s};
+    const pga3d_v4 _t3 = PGA3D_SHUFFLE(_a0, _a0, 1, 0, 3, 2);
+    const pga3d_v4 _t4 = (pga3d_v4){b.e01, b.e01, b.e01, b.e01};
+    const pga3d_v4 _t5 = (pga3d_v4){1, 1, -1, 1} * _t4;
+    const pga3d_v4 _t6 = PGA3D_SHUFFLE(_a0, _a0, 2, 3, 0, 1);
+    const pga3d_v4 _t7 = (pga3d_v4){b.e02, b.e02, b.e02, b.e02};
+    const pga3d_v4 _t8 = (pga3d_v4){1, 1, 1, -1} * _t7;
+    const pga3d_v4 _t9 = PGA3D_SHUFFLE(_a0, _a0, 3, 2, 1, 0);
+    const pga3d_v4 _t10 = (pga3d_v4){b.e03, b.e03, b.e03, b.e03};
+    const pga3d_v4 _t11 = (pga3d_v4){1, -1, 1, 1} * _t10;
+    const pga3d_v4 _r12 = _t2 * _a0;
+    const pga3d_v4 _r13 = (_t5 * _t3 + _t8 * _t6) + _t11 * _t9;
     pga3d_motor r;
-    r.s = r12[0];
-    r.e23 = r12[1];
-    r.e31 = r12[2];
-    r.e12 = r12[3];
-    r.e01 = r13[1];
-    r.e02 = r13[2];
-    r.e03 = r13[3];
-    r.e0123 = r13[0];
+    r.s = _r12[0];
+    r.e23 = _r12[1];
+    r.e31 = _r12[2];
+    r.e12 = _r12[3];
+    r.e01 = _r13[1];
+    r.e02 = _r13[2];
+    r.e03 = _r13[3];
+    r.e0123 = _r13[0];
     return r;
 #else
     return pga3d_gp_rotor_translator(a, b);
@@ -113,36 +142,36 @@ static inline pga3d_motor pga3d_gp_rotor_translator_simd(pga3d_rotor a, pga3d_tr
 static inline pga3d_motor pga3d_gp_rotor_motor_simd(pga3d_rotor a, pga3d_motor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga3d_v4 a0 = (pga3d_v4){a.s, a.e23, a.e31, a.e12};
-    const pga3d_v4 t3 = (pga3d_v4){b.s, b.s, b.s, b.s};
-    const pga3d_v4 t4 = PGA3D_SHUFFLE(a0, a0, 1, 0, 3, 2);
-    const pga3d_v4 t5 = (pga3d_v4){b.e23, b.e23, b.e23, b.e23};
-    const pga3d_v4 t6 = (pga3d_v4){-1, 1, -1, 1} * t5;
-    const pga3d_v4 t7 = PGA3D_SHUFFLE(a0, a0, 2, 3, 0, 1);
-    const pga3d_v4 t8 = (pga3d_v4){b.e31, b.e31, b.e31, b.e31};
-    const pga3d_v4 t9 = (pga3d_v4){-1, 1, 1, -1} * t8;
-    const pga3d_v4 t10 = PGA3D_SHUFFLE(a0, a0, 3, 2, 1, 0);
-    const pga3d_v4 t11 = (pga3d_v4){b.e12, b.e12, b.e12, b.e12};
-    const pga3d_v4 t12 = (pga3d_v4){-1, -1, 1, 1} * t11;
-    const pga3d_v4 t13 = (pga3d_v4){b.e01, b.e01, b.e01, b.e01};
-    const pga3d_v4 t14 = (pga3d_v4){1, 1, -1, 1} * t13;
-    const pga3d_v4 t15 = (pga3d_v4){b.e02, b.e02, b.e02, b.e02};
-    const pga3d_v4 t16 = (pga3d_v4){1, 1, 1, -1} * t15;
-    const pga3d_v4 t17 = (pga3d_v4){b.e03, b.e03, b.e03, b.e03};
-    const pga3d_v4 t18 = (pga3d_v4){1, -1, 1, 1} * t17;
-    const pga3d_v4 t19 = (pga3d_v4){b.e0123, b.e0123, b.e0123, b.e0123};
-    const pga3d_v4 t20 = (pga3d_v4){1, -1, -1, -1} * t19;
-    const pga3d_v4 r21 = (t3 * a0 + t6 * t4) + (t9 * t7 + t12 * t10);
-    const pga3d_v4 r22 = (t14 * t4 + t16 * t7) + (t18 * t10 + t20 * a0);
+    const pga3d_v4 _a0 = (pga3d_v4){a.s, a.e23, a.e31, a.e12};
+    const pga3d_v4 _t3 = (pga3d_v4){b.s, b.s, b.s, b.s};
+    const pga3d_v4 _t4 = PGA3D_SHUFFLE(_a0, _a0, 1, 0, 3, 2);
+    const pga3d_v4 _t5 = (pga3d_v4){b.e23, b.e23, b.e23, b.e23};
+    const pga3d_v4 _t6 = (pga3d_v4){-1, 1, -1, 1} * _t5;
+    const pga3d_v4 _t7 = PGA3D_SHUFFLE(_a0, _a0, 2, 3, 0, 1);
+    const pga3d_v4 _t8 = (pga3d_v4){b.e31, b.e31, b.e31, b.e31};
+    const pga3d_v4 _t9 = (pga3d_v4){-1, 1, 1, -1} * _t8;
+    const pga3d_v4 _t10 = PGA3D_SHUFFLE(_a0, _a0, 3, 2, 1, 0);
+    const pga3d_v4 _t11 = (pga3d_v4){b.e12, b.e12, b.e12, b.e12};
+    const pga3d_v4 _t12 = (pga3d_v4){-1, -1, 1, 1} * _t11;
+    const pga3d_v4 _t13 = (pga3d_v4){b.e01, b.e01, b.e01, b.e01};
+    const pga3d_v4 _t14 = (pga3d_v4){1, 1, -1, 1} * _t13;
+    const pga3d_v4 _t15 = (pga3d_v4){b.e02, b.e02, b.e02, b.e02};
+    const pga3d_v4 _t16 = (pga3d_v4){1, 1, 1, -1} * _t15;
+    const pga3d_v4 _t17 = (pga3d_v4){b.e03, b.e03, b.e03, b.e03};
+    const pga3d_v4 _t18 = (pga3d_v4){1, -1, 1, 1} * _t17;
+    const pga3d_v4 _t19 = (pga3d_v4){b.e0123, b.e0123, b.e0123, b.e0123};
+    const pga3d_v4 _t20 = (pga3d_v4){1, -1, -1, -1} * _t19;
+    const pga3d_v4 _r21 = (_t3 * _a0 + _t6 * _t4) + (_t9 * _t7 + _t12 * _t10);
+    const pga3d_v4 _r22 = (_t14 * _t4 + _t16 * _t7) + (_t18 * _t10 + _t20 * _a0);
     pga3d_motor r;
-    r.s = r21[0];
-    r.e23 = r21[1];
-    r.e31 = r21[2];
-    r.e12 = r21[3];
-    r.e01 = r22[1];
-    r.e02 = r22[2];
-    r.e03 = r22[3];
-    r.e0123 = r22[0];
+    r.s = _r21[0];
+    r.e23 = _r21[1];
+    r.e31 = _r21[2];
+    r.e12 = _r21[3];
+    r.e01 = _r22[1];
+    r.e02 = _r22[2];
+    r.e03 = _r22[3];
+    r.e0123 = _r22[0];
     return r;
 #else
     return pga3d_gp_rotor_motor(a, b);
@@ -153,34 +182,34 @@ static inline pga3d_motor pga3d_gp_rotor_motor_simd(pga3d_rotor a, pga3d_motor b
 static inline pga3d_motor pga3d_gp_translator_rotor_simd(pga3d_translator a, pga3d_rotor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga3d_v4 a0 = (pga3d_v4){a.s, a.e01, a.e02, a.e03};
-    const pga3d_v4 t2 = PGA3D_SHUFFLE(a0, a0, 0, 0, 0, 0);
-    const pga3d_v4 t3 = (pga3d_v4){b.s, b.s, b.s, b.s};
-    const pga3d_v4 t4 = (pga3d_v4){1, 0, 0, 0} * t3;
-    const pga3d_v4 t5 = (pga3d_v4){b.e23, b.e23, b.e23, b.e23};
-    const pga3d_v4 t6 = (pga3d_v4){0, 1, 0, 0} * t5;
-    const pga3d_v4 t7 = (pga3d_v4){b.e31, b.e31, b.e31, b.e31};
-    const pga3d_v4 t8 = (pga3d_v4){0, 0, 1, 0} * t7;
-    const pga3d_v4 t9 = (pga3d_v4){b.e12, b.e12, b.e12, b.e12};
-    const pga3d_v4 t10 = (pga3d_v4){0, 0, 0, 1} * t9;
-    const pga3d_v4 t11 = (pga3d_v4){0, 1, 1, 1} * t3;
-    const pga3d_v4 t12 = PGA3D_SHUFFLE(a0, a0, 1, 0, 3, 2);
-    const pga3d_v4 t13 = (pga3d_v4){1, 0, -1, 1} * t5;
-    const pga3d_v4 t14 = PGA3D_SHUFFLE(a0, a0, 2, 3, 0, 1);
-    const pga3d_v4 t15 = (pga3d_v4){1, 1, 0, -1} * t7;
-    const pga3d_v4 t16 = PGA3D_SHUFFLE(a0, a0, 3, 2, 1, 0);
-    const pga3d_v4 t17 = (pga3d_v4){1, -1, 1, 0} * t9;
-    const pga3d_v4 r18 = (t4 * t2 + t6 * t2) + (t8 * t2 + t10 * t2);
-    const pga3d_v4 r19 = (t11 * a0 + t13 * t12) + (t15 * t14 + t17 * t16);
+    const pga3d_v4 _a0 = (pga3d_v4){a.s, a.e01, a.e02, a.e03};
+    const pga3d_v4 _t2 = PGA3D_SHUFFLE(_a0, _a0, 0, 0, 0, 0);
+    const pga3d_v4 _t3 = (pga3d_v4){b.s, b.s, b.s, b.s};
+    const pga3d_v4 _t4 = (pga3d_v4){1, 0, 0, 0} * _t3;
+    const pga3d_v4 _t5 = (pga3d_v4){b.e23, b.e23, b.e23, b.e23};
+    const pga3d_v4 _t6 = (pga3d_v4){0, 1, 0, 0} * _t5;
+    const pga3d_v4 _t7 = (pga3d_v4){b.e31, b.e31, b.e31, b.e31};
+    const pga3d_v4 _t8 = (pga3d_v4){0, 0, 1, 0} * _t7;
+    const pga3d_v4 _t9 = (pga3d_v4){b.e12, b.e12, b.e12, b.e12};
+    const pga3d_v4 _t10 = (pga3d_v4){0, 0, 0, 1} * _t9;
+    const pga3d_v4 _t11 = (pga3d_v4){0, 1, 1, 1} * _t3;
+    const pga3d_v4 _t12 = PGA3D_SHUFFLE(_a0, _a0, 1, 0, 3, 2);
+    const pga3d_v4 _t13 = (pga3d_v4){1, 0, -1, 1} * _t5;
+    const pga3d_v4 _t14 = PGA3D_SHUFFLE(_a0, _a0, 2, 3, 0, 1);
+    const pga3d_v4 _t15 = (pga3d_v4){1, 1, 0, -1} * _t7;
+    const pga3d_v4 _t16 = PGA3D_SHUFFLE(_a0, _a0, 3, 2, 1, 0);
+    const pga3d_v4 _t17 = (pga3d_v4){1, -1, 1, 0} * _t9;
+    const pga3d_v4 _r18 = (_t4 * _t2 + _t6 * _t2) + (_t8 * _t2 + _t10 * _t2);
+    const pga3d_v4 _r19 = (_t11 * _a0 + _t13 * _t12) + (_t15 * _t14 + _t17 * _t16);
     pga3d_motor r;
-    r.s = r18[0];
-    r.e23 = r18[1];
-    r.e31 = r18[2];
-    r.e12 = r18[3];
-    r.e01 = r19[1];
-    r.e02 = r19[2];
-    r.e03 = r19[3];
-    r.e0123 = r19[0];
+    r.s = _r18[0];
+    r.e23 = _r18[1];
+    r.e31 = _r18[2];
+    r.e12 = _r18[3];
+    r.e01 = _r19[1];
+    r.e02 = _r19[2];
+    r.e03 = _r19[3];
+    r.e0123 = _r19[0];
     return r;
 #else
     return pga3d_gp_translator_rotor(a, b);
@@ -191,21 +220,21 @@ static inline pga3d_motor pga3d_gp_translator_rotor_simd(pga3d_translator a, pga
 static inline pga3d_translator pga3d_gp_translator_translator_simd(pga3d_translator a, pga3d_translator b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga3d_v4 a0 = (pga3d_v4){a.s, a.e01, a.e02, a.e03};
-    const pga3d_v4 t2 = (pga3d_v4){b.s, b.s, b.s, b.s};
-    const pga3d_v4 t3 = PGA3D_SHUFFLE(a0, a0, 0, 0, 0, 0);
-    const pga3d_v4 t4 = (pga3d_v4){b.e01, b.e01, b.e01, b.e01};
-    const pga3d_v4 t5 = (pga3d_v4){0, 1, 0, 0} * t4;
-    const pga3d_v4 t6 = (pga3d_v4){b.e02, b.e02, b.e02, b.e02};
-    const pga3d_v4 t7 = (pga3d_v4){0, 0, 1, 0} * t6;
-    const pga3d_v4 t8 = (pga3d_v4){b.e03, b.e03, b.e03, b.e03};
-    const pga3d_v4 t9 = (pga3d_v4){0, 0, 0, 1} * t8;
-    const pga3d_v4 r10 = (t2 * a0 + t5 * t3) + (t7 * t3 + t9 * t3);
+    const pga3d_v4 _a0 = (pga3d_v4){a.s, a.e01, a.e02, a.e03};
+    const pga3d_v4 _t2 = (pga3d_v4){b.s, b.s, b.s, b.s};
+    const pga3d_v4 _t3 = PGA3D_SHUFFLE(_a0, _a0, 0, 0, 0, 0);
+    const pga3d_v4 _t4 = (pga3d_v4){b.e01, b.e01, b.e01, b.e01};
+    const pga3d_v4 _t5 = (pga3d_v4){0, 1, 0, 0} * _t4;
+    const pga3d_v4 _t6 = (pga3d_v4){b.e02, b.e02, b.e02, b.e02};
+    const pga3d_v4 _t7 = (pga3d_v4){0, 0, 1, 0} * _t6;
+    const pga3d_v4 _t8 = (pga3d_v4){b.e03, b.e03, b.e03, b.e03};
+    const pga3d_v4 _t9 = (pga3d_v4){0, 0, 0, 1} * _t8;
+    const pga3d_v4 _r10 = (_t2 * _a0 + _t5 * _t3) + (_t7 * _t3 + _t9 * _t3);
     pga3d_translator r;
-    r.s = r10[0];
-    r.e01 = r10[1];
-    r.e02 = r10[2];
-    r.e03 = r10[3];
+    r.s = _r10[0];
+    r.e01 = _r10[1];
+    r.e02 = _r10[2];
+    r.e03 = _r10[3];
     return r;
 #else
     return pga3d_gp_translator_translator(a, b);
@@ -216,42 +245,42 @@ static inline pga3d_translator pga3d_gp_translator_translator_simd(pga3d_transla
 static inline pga3d_motor pga3d_gp_translator_motor_simd(pga3d_translator a, pga3d_motor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga3d_v4 a0 = (pga3d_v4){a.s, a.e01, a.e02, a.e03};
-    const pga3d_v4 t3 = PGA3D_SHUFFLE(a0, a0, 0, 0, 0, 0);
-    const pga3d_v4 t4 = (pga3d_v4){b.s, b.s, b.s, b.s};
-    const pga3d_v4 t5 = (pga3d_v4){1, 0, 0, 0} * t4;
-    const pga3d_v4 t6 = (pga3d_v4){b.e23, b.e23, b.e23, b.e23};
-    const pga3d_v4 t7 = (pga3d_v4){0, 1, 0, 0} * t6;
-    const pga3d_v4 t8 = (pga3d_v4){b.e31, b.e31, b.e31, b.e31};
-    const pga3d_v4 t9 = (pga3d_v4){0, 0, 1, 0} * t8;
-    const pga3d_v4 t10 = (pga3d_v4){b.e12, b.e12, b.e12, b.e12};
-    const pga3d_v4 t11 = (pga3d_v4){0, 0, 0, 1} * t10;
-    const pga3d_v4 t12 = (pga3d_v4){0, 1, 1, 1} * t4;
-    const pga3d_v4 t13 = PGA3D_SHUFFLE(a0, a0, 1, 0, 3, 2);
-    const pga3d_v4 t14 = (pga3d_v4){1, 0, -1, 1} * t6;
-    const pga3d_v4 t15 = PGA3D_SHUFFLE(a0, a0, 2, 3, 0, 1);
-    const pga3d_v4 t16 = (pga3d_v4){1, 1, 0, -1} * t8;
-    const pga3d_v4 t17 = PGA3D_SHUFFLE(a0, a0, 3, 2, 1, 0);
-    const pga3d_v4 t18 = (pga3d_v4){1, -1, 1, 0} * t10;
-    const pga3d_v4 t19 = (pga3d_v4){b.e01, b.e01, b.e01, b.e01};
-    const pga3d_v4 t20 = (pga3d_v4){0, 1, 0, 0} * t19;
-    const pga3d_v4 t21 = (pga3d_v4){b.e02, b.e02, b.e02, b.e02};
-    const pga3d_v4 t22 = (pga3d_v4){0, 0, 1, 0} * t21;
-    const pga3d_v4 t23 = (pga3d_v4){b.e03, b.e03, b.e03, b.e03};
-    const pga3d_v4 t24 = (pga3d_v4){0, 0, 0, 1} * t23;
-    const pga3d_v4 t25 = (pga3d_v4){b.e0123, b.e0123, b.e0123, b.e0123};
-    const pga3d_v4 t26 = (pga3d_v4){1, 0, 0, 0} * t25;
-    const pga3d_v4 r27 = (t5 * t3 + t7 * t3) + (t9 * t3 + t11 * t3);
-    const pga3d_v4 r28 = ((t12 * a0 + t14 * t13) + (t16 * t15 + t18 * t17)) + ((t20 * t3 + t22 * t3) + (t24 * t3 + t26 * t3));
+    const pga3d_v4 _a0 = (pga3d_v4){a.s, a.e01, a.e02, a.e03};
+    const pga3d_v4 _t3 = PGA3D_SHUFFLE(_a0, _a0, 0, 0, 0, 0);
+    const pga3d_v4 _t4 = (pga3d_v4){b.s, b.s, b.s, b.s};
+    const pga3d_v4 _t5 = (pga3d_v4){1, 0, 0, 0} * _t4;
+    const pga3d_v4 _t6 = (pga3d_v4){b.e23, b.e23, b.e23, b.e23};
+    const pga3d_v4 _t7 = (pga3d_v4){0, 1, 0, 0} * _t6;
+    const pga3d_v4 _t8 = (pga3d_v4){b.e31, b.e31, b.e31, b.e31};
+    const pga3d_v4 _t9 = (pga3d_v4){0, 0, 1, 0} * _t8;
+    const pga3d_v4 _t10 = (pga3d_v4){b.e12, b.e12, b.e12, b.e12};
+    const pga3d_v4 _t11 = (pga3d_v4){0, 0, 0, 1} * _t10;
+    const pga3d_v4 _t12 = (pga3d_v4){0, 1, 1, 1} * _t4;
+    const pga3d_v4 _t13 = PGA3D_SHUFFLE(_a0, _a0, 1, 0, 3, 2);
+    const pga3d_v4 _t14 = (pga3d_v4){1, 0, -1, 1} * _t6;
+    const pga3d_v4 _t15 = PGA3D_SHUFFLE(_a0, _a0, 2, 3, 0, 1);
+    const pga3d_v4 _t16 = (pga3d_v4){1, 1, 0, -1} * _t8;
+    const pga3d_v4 _t17 = PGA3D_SHUFFLE(_a0, _a0, 3, 2, 1, 0);
+    const pga3d_v4 _t18 = (pga3d_v4){1, -1, 1, 0} * _t10;
+    const pga3d_v4 _t19 = (pga3d_v4){b.e01, b.e01, b.e01, b.e01};
+    const pga3d_v4 _t20 = (pga3d_v4){0, 1, 0, 0} * _t19;
+    const pga3d_v4 _t21 = (pga3d_v4){b.e02, b.e02, b.e02, b.e02};
+    const pga3d_v4 _t22 = (pga3d_v4){0, 0, 1, 0} * _t21;
+    const pga3d_v4 _t23 = (pga3d_v4){b.e03, b.e03, b.e03, b.e03};
+    const pga3d_v4 _t24 = (pga3d_v4){0, 0, 0, 1} * _t23;
+    const pga3d_v4 _t25 = (pga3d_v4){b.e0123, b.e0123, b.e0123, b.e0123};
+    const pga3d_v4 _t26 = (pga3d_v4){1, 0, 0, 0} * _t25;
+    const pga3d_v4 _r27 = (_t5 * _t3 + _t7 * _t3) + (_t9 * _t3 + _t11 * _t3);
+    const pga3d_v4 _r28 = ((_t12 * _a0 + _t14 * _t13) + (_t16 * _t15 + _t18 * _t17)) + ((_t20 * _t3 + _t22 * _t3) + (_t24 * _t3 + _t26 * _t3));
     pga3d_motor r;
-    r.s = r27[0];
-    r.e23 = r27[1];
-    r.e31 = r27[2];
-    r.e12 = r27[3];
-    r.e01 = r28[1];
-    r.e02 = r28[2];
-    r.e03 = r28[3];
-    r.e0123 = r28[0];
+    r.s = _r27[0];
+    r.e23 = _r27[1];
+    r.e31 = _r27[2];
+    r.e12 = _r27[3];
+    r.e01 = _r28[1];
+    r.e02 = _r28[2];
+    r.e03 = _r28[3];
+    r.e0123 = _r28[0];
     return r;
 #else
     return pga3d_gp_translator_motor(a, b);
@@ -262,35 +291,35 @@ static inline pga3d_motor pga3d_gp_translator_motor_simd(pga3d_translator a, pga
 static inline pga3d_motor pga3d_gp_motor_rotor_simd(pga3d_motor a, pga3d_rotor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga3d_v4 a0 = (pga3d_v4){a.s, a.e23, a.e31, a.e12};
-    const pga3d_v4 a1 = (pga3d_v4){a.e0123, a.e01, a.e02, a.e03};
-    const pga3d_v4 t3 = (pga3d_v4){b.s, b.s, b.s, b.s};
-    const pga3d_v4 t4 = PGA3D_SHUFFLE(a0, a1, 1, 0, 3, 2);
-    const pga3d_v4 t5 = (pga3d_v4){b.e23, b.e23, b.e23, b.e23};
-    const pga3d_v4 t6 = (pga3d_v4){-1, 1, -1, 1} * t5;
-    const pga3d_v4 t7 = PGA3D_SHUFFLE(a0, a1, 2, 3, 0, 1);
-    const pga3d_v4 t8 = (pga3d_v4){b.e31, b.e31, b.e31, b.e31};
-    const pga3d_v4 t9 = (pga3d_v4){-1, 1, 1, -1} * t8;
-    const pga3d_v4 t10 = PGA3D_SHUFFLE(a0, a1, 3, 2, 1, 0);
-    const pga3d_v4 t11 = (pga3d_v4){b.e12, b.e12, b.e12, b.e12};
-    const pga3d_v4 t12 = (pga3d_v4){-1, -1, 1, 1} * t11;
-    const pga3d_v4 t13 = PGA3D_SHUFFLE(a0, a1, 5, 4, 7, 6);
-    const pga3d_v4 t14 = (pga3d_v4){1, -1, -1, 1} * t5;
-    const pga3d_v4 t15 = PGA3D_SHUFFLE(a0, a1, 6, 7, 4, 5);
-    const pga3d_v4 t16 = (pga3d_v4){1, 1, -1, -1} * t8;
-    const pga3d_v4 t17 = PGA3D_SHUFFLE(a0, a1, 7, 6, 5, 4);
-    const pga3d_v4 t18 = (pga3d_v4){1, -1, 1, -1} * t11;
-    const pga3d_v4 r19 = (t3 * a0 + t6 * t4) + (t9 * t7 + t12 * t10);
-    const pga3d_v4 r20 = (t3 * a1 + t14 * t13) + (t16 * t15 + t18 * t17);
+    const pga3d_v4 _a0 = (pga3d_v4){a.s, a.e23, a.e31, a.e12};
+    const pga3d_v4 _a1 = (pga3d_v4){a.e0123, a.e01, a.e02, a.e03};
+    const pga3d_v4 _t3 = (pga3d_v4){b.s, b.s, b.s, b.s};
+    const pga3d_v4 _t4 = PGA3D_SHUFFLE(_a0, _a1, 1, 0, 3, 2);
+    const pga3d_v4 _t5 = (pga3d_v4){b.e23, b.e23, b.e23, b.e23};
+    const pga3d_v4 _t6 = (pga3d_v4){-1, 1, -1, 1} * _t5;
+    const pga3d_v4 _t7 = PGA3D_SHUFFLE(_a0, _a1, 2, 3, 0, 1);
+    const pga3d_v4 _t8 = (pga3d_v4){b.e31, b.e31, b.e31, b.e31};
+    const pga3d_v4 _t9 = (pga3d_v4){-1, 1, 1, -1} * _t8;
+    const pga3d_v4 _t10 = PGA3D_SHUFFLE(_a0, _a1, 3, 2, 1, 0);
+    const pga3d_v4 _t11 = (pga3d_v4){b.e12, b.e12, b.e12, b.e12};
+    const pga3d_v4 _t12 = (pga3d_v4){-1, -1, 1, 1} * _t11;
+    const pga3d_v4 _t13 = PGA3D_SHUFFLE(_a0, _a1, 5, 4, 7, 6);
+    const pga3d_v4 _t14 = (pga3d_v4){1, -1, -1, 1} * _t5;
+    const pga3d_v4 _t15 = PGA3D_SHUFFLE(_a0, _a1, 6, 7, 4, 5);
+    const pga3d_v4 _t16 = (pga3d_v4){1, 1, -1, -1} * _t8;
+    const pga3d_v4 _t17 = PGA3D_SHUFFLE(_a0, _a1, 7, 6, 5, 4);
+    const pga3d_v4 _t18 = (pga3d_v4){1, -1, 1, -1} * _t11;
+    const pga3d_v4 _r19 = (_t3 * _a0 + _t6 * _t4) + (_t9 * _t7 + _t12 * _t10);
+    const pga3d_v4 _r20 = (_t3 * _a1 + _t14 * _t13) + (_t16 * _t15 + _t18 * _t17);
     pga3d_motor r;
-    r.s = r19[0];
-    r.e23 = r19[1];
-    r.e31 = r19[2];
-    r.e12 = r19[3];
-    r.e01 = r20[1];
-    r.e02 = r20[2];
-    r.e03 = r20[3];
-    r.e0123 = r20[0];
+    r.s = _r19[0];
+    r.e23 = _r19[1];
+    r.e31 = _r19[2];
+    r.e12 = _r19[3];
+    r.e01 = _r20[1];
+    r.e02 = _r20[2];
+    r.e03 = _r20[3];
+    r.e0123 = _r20[0];
     return r;
 #else
     return pga3d_gp_motor_rotor(a, b);
@@ -301,29 +330,29 @@ static inline pga3d_motor pga3d_gp_motor_rotor_simd(pga3d_motor a, pga3d_rotor b
 static inline pga3d_motor pga3d_gp_motor_translator_simd(pga3d_motor a, pga3d_translator b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga3d_v4 a0 = (pga3d_v4){a.s, a.e23, a.e31, a.e12};
-    const pga3d_v4 a1 = (pga3d_v4){a.e0123, a.e01, a.e02, a.e03};
-    const pga3d_v4 t3 = (pga3d_v4){b.s, b.s, b.s, b.s};
-    const pga3d_v4 t4 = PGA3D_SHUFFLE(a0, a1, 1, 0, 3, 2);
-    const pga3d_v4 t5 = (pga3d_v4){b.e01, b.e01, b.e01, b.e01};
-    const pga3d_v4 t6 = (pga3d_v4){1, 1, -1, 1} * t5;
-    const pga3d_v4 t7 = PGA3D_SHUFFLE(a0, a1, 2, 3, 0, 1);
-    const pga3d_v4 t8 = (pga3d_v4){b.e02, b.e02, b.e02, b.e02};
-    const pga3d_v4 t9 = (pga3d_v4){1, 1, 1, -1} * t8;
-    const pga3d_v4 t10 = PGA3D_SHUFFLE(a0, a1, 3, 2, 1, 0);
-    const pga3d_v4 t11 = (pga3d_v4){b.e03, b.e03, b.e03, b.e03};
-    const pga3d_v4 t12 = (pga3d_v4){1, -1, 1, 1} * t11;
-    const pga3d_v4 r13 = t3 * a0;
-    const pga3d_v4 r14 = t3 * a1 + ((t6 * t4 + t9 * t7) + t12 * t10);
+    const pga3d_v4 _a0 = (pga3d_v4){a.s, a.e23, a.e31, a.e12};
+    const pga3d_v4 _a1 = (pga3d_v4){a.e0123, a.e01, a.e02, a.e03};
+    const pga3d_v4 _t3 = (pga3d_v4){b.s, b.s, b.s, b.s};
+    const pga3d_v4 _t4 = PGA3D_SHUFFLE(_a0, _a1, 1, 0, 3, 2);
+    const pga3d_v4 _t5 = (pga3d_v4){b.e01, b.e01, b.e01, b.e01};
+    const pga3d_v4 _t6 = (pga3d_v4){1, 1, -1, 1} * _t5;
+    const pga3d_v4 _t7 = PGA3D_SHUFFLE(_a0, _a1, 2, 3, 0, 1);
+    const pga3d_v4 _t8 = (pga3d_v4){b.e02, b.e02, b.e02, b.e02};
+    const pga3d_v4 _t9 = (pga3d_v4){1, 1, 1, -1} * _t8;
+    const pga3d_v4 _t10 = PGA3D_SHUFFLE(_a0, _a1, 3, 2, 1, 0);
+    const pga3d_v4 _t11 = (pga3d_v4){b.e03, b.e03, b.e03, b.e03};
+    const pga3d_v4 _t12 = (pga3d_v4){1, -1, 1, 1} * _t11;
+    const pga3d_v4 _r13 = _t3 * _a0;
+    const pga3d_v4 _r14 = _t3 * _a1 + ((_t6 * _t4 + _t9 * _t7) + _t12 * _t10);
     pga3d_motor r;
-    r.s = r13[0];
-    r.e23 = r13[1];
-    r.e31 = r13[2];
-    r.e12 = r13[3];
-    r.e01 = r14[1];
-    r.e02 = r14[2];
-    r.e03 = r14[3];
-    r.e0123 = r14[0];
+    r.s = _r13[0];
+    r.e23 = _r13[1];
+    r.e31 = _r13[2];
+    r.e12 = _r13[3];
+    r.e01 = _r14[1];
+    r.e02 = _r14[2];
+    r.e03 = _r14[3];
+    r.e0123 = _r14[0];
     return r;
 #else
     return pga3d_gp_motor_translator(a, b);
@@ -334,43 +363,43 @@ static inline pga3d_motor pga3d_gp_motor_translator_simd(pga3d_motor a, pga3d_tr
 static inline pga3d_motor pga3d_gp_motor_motor_simd(pga3d_motor a, pga3d_motor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga3d_v4 a0 = (pga3d_v4){a.s, a.e23, a.e31, a.e12};
-    const pga3d_v4 a1 = (pga3d_v4){a.e0123, a.e01, a.e02, a.e03};
-    const pga3d_v4 t4 = (pga3d_v4){b.s, b.s, b.s, b.s};
-    const pga3d_v4 t5 = PGA3D_SHUFFLE(a0, a1, 1, 0, 3, 2);
-    const pga3d_v4 t6 = (pga3d_v4){b.e23, b.e23, b.e23, b.e23};
-    const pga3d_v4 t7 = (pga3d_v4){-1, 1, -1, 1} * t6;
-    const pga3d_v4 t8 = PGA3D_SHUFFLE(a0, a1, 2, 3, 0, 1);
-    const pga3d_v4 t9 = (pga3d_v4){b.e31, b.e31, b.e31, b.e31};
-    const pga3d_v4 t10 = (pga3d_v4){-1, 1, 1, -1} * t9;
-    const pga3d_v4 t11 = PGA3D_SHUFFLE(a0, a1, 3, 2, 1, 0);
-    const pga3d_v4 t12 = (pga3d_v4){b.e12, b.e12, b.e12, b.e12};
-    const pga3d_v4 t13 = (pga3d_v4){-1, -1, 1, 1} * t12;
-    const pga3d_v4 t14 = PGA3D_SHUFFLE(a0, a1, 5, 4, 7, 6);
-    const pga3d_v4 t15 = (pga3d_v4){1, -1, -1, 1} * t6;
-    const pga3d_v4 t16 = PGA3D_SHUFFLE(a0, a1, 6, 7, 4, 5);
-    const pga3d_v4 t17 = (pga3d_v4){1, 1, -1, -1} * t9;
-    const pga3d_v4 t18 = PGA3D_SHUFFLE(a0, a1, 7, 6, 5, 4);
-    const pga3d_v4 t19 = (pga3d_v4){1, -1, 1, -1} * t12;
-    const pga3d_v4 t20 = (pga3d_v4){b.e01, b.e01, b.e01, b.e01};
-    const pga3d_v4 t21 = (pga3d_v4){1, 1, -1, 1} * t20;
-    const pga3d_v4 t22 = (pga3d_v4){b.e02, b.e02, b.e02, b.e02};
-    const pga3d_v4 t23 = (pga3d_v4){1, 1, 1, -1} * t22;
-    const pga3d_v4 t24 = (pga3d_v4){b.e03, b.e03, b.e03, b.e03};
-    const pga3d_v4 t25 = (pga3d_v4){1, -1, 1, 1} * t24;
-    const pga3d_v4 t26 = (pga3d_v4){b.e0123, b.e0123, b.e0123, b.e0123};
-    const pga3d_v4 t27 = (pga3d_v4){1, -1, -1, -1} * t26;
-    const pga3d_v4 r28 = (t4 * a0 + t7 * t5) + (t10 * t8 + t13 * t11);
-    const pga3d_v4 r29 = (t4 * a1 + ((t21 * t5 + t23 * t8) + (t25 * t11 + t27 * a0)) + t15 * t14) + (t17 * t16 + t19 * t18);
+    const pga3d_v4 _a0 = (pga3d_v4){a.s, a.e23, a.e31, a.e12};
+    const pga3d_v4 _a1 = (pga3d_v4){a.e0123, a.e01, a.e02, a.e03};
+    const pga3d_v4 _t4 = (pga3d_v4){b.s, b.s, b.s, b.s};
+    const pga3d_v4 _t5 = PGA3D_SHUFFLE(_a0, _a1, 1, 0, 3, 2);
+    const pga3d_v4 _t6 = (pga3d_v4){b.e23, b.e23, b.e23, b.e23};
+    const pga3d_v4 _t7 = (pga3d_v4){-1, 1, -1, 1} * _t6;
+    const pga3d_v4 _t8 = PGA3D_SHUFFLE(_a0, _a1, 2, 3, 0, 1);
+    const pga3d_v4 _t9 = (pga3d_v4){b.e31, b.e31, b.e31, b.e31};
+    const pga3d_v4 _t10 = (pga3d_v4){-1, 1, 1, -1} * _t9;
+    const pga3d_v4 _t11 = PGA3D_SHUFFLE(_a0, _a1, 3, 2, 1, 0);
+    const pga3d_v4 _t12 = (pga3d_v4){b.e12, b.e12, b.e12, b.e12};
+    const pga3d_v4 _t13 = (pga3d_v4){-1, -1, 1, 1} * _t12;
+    const pga3d_v4 _t14 = PGA3D_SHUFFLE(_a0, _a1, 5, 4, 7, 6);
+    const pga3d_v4 _t15 = (pga3d_v4){1, -1, -1, 1} * _t6;
+    const pga3d_v4 _t16 = PGA3D_SHUFFLE(_a0, _a1, 6, 7, 4, 5);
+    const pga3d_v4 _t17 = (pga3d_v4){1, 1, -1, -1} * _t9;
+    const pga3d_v4 _t18 = PGA3D_SHUFFLE(_a0, _a1, 7, 6, 5, 4);
+    const pga3d_v4 _t19 = (pga3d_v4){1, -1, 1, -1} * _t12;
+    const pga3d_v4 _t20 = (pga3d_v4){b.e01, b.e01, b.e01, b.e01};
+    const pga3d_v4 _t21 = (pga3d_v4){1, 1, -1, 1} * _t20;
+    const pga3d_v4 _t22 = (pga3d_v4){b.e02, b.e02, b.e02, b.e02};
+    const pga3d_v4 _t23 = (pga3d_v4){1, 1, 1, -1} * _t22;
+    const pga3d_v4 _t24 = (pga3d_v4){b.e03, b.e03, b.e03, b.e03};
+    const pga3d_v4 _t25 = (pga3d_v4){1, -1, 1, 1} * _t24;
+    const pga3d_v4 _t26 = (pga3d_v4){b.e0123, b.e0123, b.e0123, b.e0123};
+    const pga3d_v4 _t27 = (pga3d_v4){1, -1, -1, -1} * _t26;
+    const pga3d_v4 _r28 = (_t4 * _a0 + _t7 * _t5) + (_t10 * _t8 + _t13 * _t11);
+    const pga3d_v4 _r29 = (_t4 * _a1 + ((_t21 * _t5 + _t23 * _t8) + (_t25 * _t11 + _t27 * _a0)) + _t15 * _t14) + (_t17 * _t16 + _t19 * _t18);
     pga3d_motor r;
-    r.s = r28[0];
-    r.e23 = r28[1];
-    r.e31 = r28[2];
-    r.e12 = r28[3];
-    r.e01 = r29[1];
-    r.e02 = r29[2];
-    r.e03 = r29[3];
-    r.e0123 = r29[0];
+    r.s = _r28[0];
+    r.e23 = _r28[1];
+    r.e31 = _r28[2];
+    r.e12 = _r28[3];
+    r.e01 = _r29[1];
+    r.e02 = _r29[2];
+    r.e03 = _r29[3];
+    r.e0123 = _r29[0];
     return r;
 #else
     return pga3d_gp_motor_motor(a, b);
@@ -382,19 +411,45 @@ static inline pga3d_plane pga3d_motor_on_plane_simd(pga3d_motor V, pga3d_plane X
 {
 #if defined(__GNUC__) || defined(__clang__)
     const pga3d_motor_on_plane_coefs S = pga3d_motor_on_plane_setup(V);
-    const pga3d_v4 k0 = (pga3d_v4){1, 0, 0, 0};
-    const pga3d_v4 k1 = (pga3d_v4){S.e0_e1, S.e1_e1, S.e2_e1, S.e3_e1};
-    const pga3d_v4 k2 = (pga3d_v4){S.e0_e2, S.e1_e2, S.e2_e2, S.e3_e2};
-    const pga3d_v4 k3 = (pga3d_v4){S.e0_e3, S.e1_e3, S.e2_e3, S.e3_e3};
-    const pga3d_v4 v = X.e0 * k0 + X.e1 * k1 + X.e2 * k2 + X.e3 * k3;
+    const pga3d_v4 _k0 = (pga3d_v4){1, 0, 0, 0};
+    const pga3d_v4 _k1 = (pga3d_v4){S.e0_e1, S.e1_e1, S.e2_e1, S.e3_e1};
+    const pga3d_v4 _k2 = (pga3d_v4){S.e0_e2, S.e1_e2, S.e2_e2, S.e3_e2};
+    const pga3d_v4 _k3 = (pga3d_v4){S.e0_e3, S.e1_e3, S.e2_e3, S.e3_e3};
+    const pga3d_v4 _v = X.e0 * _k0 + X.e1 * _k1 + X.e2 * _k2 + X.e3 * _k3;
     pga3d_plane r;
-    r.e0 = v[0];
-    r.e1 = v[1];
-    r.e2 = v[2];
-    r.e3 = v[3];
+    r.e0 = _v[0];
+    r.e1 = _v[1];
+    r.e2 = _v[2];
+    r.e3 = _v[3];
     return r;
 #else
     return pga3d_motor_on_plane(V, X);
+#endif
+}
+
+/* motor_on_plane_batch_simd: V >> X on arrays of X, two elements per 8-lane vector: columns from pga3d_motor_on_plane_setup once, then 4 vector multiply-adds per two elements */
+static inline void pga3d_motor_on_plane_batch_simd(pga3d_motor V, const pga3d_plane *PGA3D_RESTRICT X, pga3d_plane *PGA3D_RESTRICT out, size_t n)
+{
+#if defined(__GNUC__) || defined(__clang__)
+    const pga3d_motor_on_plane_coefs S = pga3d_motor_on_plane_setup(V);
+    const pga3d_v8 _k0 = (pga3d_v8){1, 0, 0, 0, 1, 0, 0, 0};
+    const pga3d_v8 _k1 = (pga3d_v8){S.e0_e1, S.e1_e1, S.e2_e1, S.e3_e1, S.e0_e1, S.e1_e1, S.e2_e1, S.e3_e1};
+    const pga3d_v8 _k2 = (pga3d_v8){S.e0_e2, S.e1_e2, S.e2_e2, S.e3_e2, S.e0_e2, S.e1_e2, S.e2_e2, S.e3_e2};
+    const pga3d_v8 _k3 = (pga3d_v8){S.e0_e3, S.e1_e3, S.e2_e3, S.e3_e3, S.e0_e3, S.e1_e3, S.e2_e3, S.e3_e3};
+    size_t i;
+    for (i = 0; i + 2 <= n; i += 2) {
+        pga3d_v8 _x;
+        memcpy(&_x, &X[i], sizeof _x);
+        const pga3d_v8 _x0 = PGA3D_SHUFFLE8(_x, _x, 0, 0, 0, 0, 4, 4, 4, 4);
+        const pga3d_v8 _x1 = PGA3D_SHUFFLE8(_x, _x, 1, 1, 1, 1, 5, 5, 5, 5);
+        const pga3d_v8 _x2 = PGA3D_SHUFFLE8(_x, _x, 2, 2, 2, 2, 6, 6, 6, 6);
+        const pga3d_v8 _x3 = PGA3D_SHUFFLE8(_x, _x, 3, 3, 3, 3, 7, 7, 7, 7);
+        const pga3d_v8 _v = _x0 * _k0 + _x1 * _k1 + _x2 * _k2 + _x3 * _k3;
+        memcpy(&out[i], &_v, sizeof _v);
+    }
+    for (; i < n; ++i) out[i] = pga3d_motor_on_plane_simd(V, X[i]);
+#else
+    pga3d_motor_on_plane_batch(V, X, out, n);
 #endif
 }
 
@@ -403,20 +458,20 @@ static inline pga3d_line pga3d_motor_on_line_simd(pga3d_motor V, pga3d_line X)
 {
 #if defined(__GNUC__) || defined(__clang__)
     const pga3d_motor_on_line_coefs S = pga3d_motor_on_line_setup(V);
-    const pga3d_v8 k0 = (pga3d_v8){S.c0, S.c3, S.c6, S.e01_e23, S.e02_e23, S.e03_e23, 0, 0};
-    const pga3d_v8 k1 = (pga3d_v8){S.c1, S.c4, S.c7, S.e01_e31, S.e02_e31, S.e03_e31, 0, 0};
-    const pga3d_v8 k2 = (pga3d_v8){S.c2, S.c5, S.c8, S.e01_e12, S.e02_e12, S.e03_e12, 0, 0};
-    const pga3d_v8 k3 = (pga3d_v8){0, 0, 0, S.c0, S.c3, S.c6, 0, 0};
-    const pga3d_v8 k4 = (pga3d_v8){0, 0, 0, S.c1, S.c4, S.c7, 0, 0};
-    const pga3d_v8 k5 = (pga3d_v8){0, 0, 0, S.c2, S.c5, S.c8, 0, 0};
-    const pga3d_v8 v = X.e23 * k0 + X.e31 * k1 + X.e12 * k2 + X.e01 * k3 + X.e02 * k4 + X.e03 * k5;
+    const pga3d_v8 _k0 = (pga3d_v8){S.c0, S.c3, S.c6, S.e01_e23, S.e02_e23, S.e03_e23, 0, 0};
+    const pga3d_v8 _k1 = (pga3d_v8){S.c1, S.c4, S.c7, S.e01_e31, S.e02_e31, S.e03_e31, 0, 0};
+    const pga3d_v8 _k2 = (pga3d_v8){S.c2, S.c5, S.c8, S.e01_e12, S.e02_e12, S.e03_e12, 0, 0};
+    const pga3d_v8 _k3 = (pga3d_v8){0, 0, 0, S.c0, S.c3, S.c6, 0, 0};
+    const pga3d_v8 _k4 = (pga3d_v8){0, 0, 0, S.c1, S.c4, S.c7, 0, 0};
+    const pga3d_v8 _k5 = (pga3d_v8){0, 0, 0, S.c2, S.c5, S.c8, 0, 0};
+    const pga3d_v8 _v = X.e23 * _k0 + X.e31 * _k1 + X.e12 * _k2 + X.e01 * _k3 + X.e02 * _k4 + X.e03 * _k5;
     pga3d_line r;
-    r.e23 = v[0];
-    r.e31 = v[1];
-    r.e12 = v[2];
-    r.e01 = v[3];
-    r.e02 = v[4];
-    r.e03 = v[5];
+    r.e23 = _v[0];
+    r.e31 = _v[1];
+    r.e12 = _v[2];
+    r.e01 = _v[3];
+    r.e02 = _v[4];
+    r.e03 = _v[5];
     return r;
 #else
     return pga3d_motor_on_line(V, X);
@@ -428,19 +483,45 @@ static inline pga3d_point pga3d_motor_on_point_simd(pga3d_motor V, pga3d_point X
 {
 #if defined(__GNUC__) || defined(__clang__)
     const pga3d_motor_on_point_coefs S = pga3d_motor_on_point_setup(V);
-    const pga3d_v4 k0 = (pga3d_v4){1, S.e032_e123, S.e013_e123, S.e021_e123};
-    const pga3d_v4 k1 = (pga3d_v4){0, S.e032_e032, S.e013_e032, S.e021_e032};
-    const pga3d_v4 k2 = (pga3d_v4){0, S.e032_e013, S.e013_e013, S.e021_e013};
-    const pga3d_v4 k3 = (pga3d_v4){0, S.e032_e021, S.e013_e021, S.e021_e021};
-    const pga3d_v4 v = X.e123 * k0 + X.e032 * k1 + X.e013 * k2 + X.e021 * k3;
+    const pga3d_v4 _k0 = (pga3d_v4){1, S.e032_e123, S.e013_e123, S.e021_e123};
+    const pga3d_v4 _k1 = (pga3d_v4){0, S.e032_e032, S.e013_e032, S.e021_e032};
+    const pga3d_v4 _k2 = (pga3d_v4){0, S.e032_e013, S.e013_e013, S.e021_e013};
+    const pga3d_v4 _k3 = (pga3d_v4){0, S.e032_e021, S.e013_e021, S.e021_e021};
+    const pga3d_v4 _v = X.e123 * _k0 + X.e032 * _k1 + X.e013 * _k2 + X.e021 * _k3;
     pga3d_point r;
-    r.e123 = v[0];
-    r.e032 = v[1];
-    r.e013 = v[2];
-    r.e021 = v[3];
+    r.e123 = _v[0];
+    r.e032 = _v[1];
+    r.e013 = _v[2];
+    r.e021 = _v[3];
     return r;
 #else
     return pga3d_motor_on_point(V, X);
+#endif
+}
+
+/* motor_on_point_batch_simd: V >> X on arrays of X, two elements per 8-lane vector: columns from pga3d_motor_on_point_setup once, then 4 vector multiply-adds per two elements */
+static inline void pga3d_motor_on_point_batch_simd(pga3d_motor V, const pga3d_point *PGA3D_RESTRICT X, pga3d_point *PGA3D_RESTRICT out, size_t n)
+{
+#if defined(__GNUC__) || defined(__clang__)
+    const pga3d_motor_on_point_coefs S = pga3d_motor_on_point_setup(V);
+    const pga3d_v8 _k0 = (pga3d_v8){1, S.e032_e123, S.e013_e123, S.e021_e123, 1, S.e032_e123, S.e013_e123, S.e021_e123};
+    const pga3d_v8 _k1 = (pga3d_v8){0, S.e032_e032, S.e013_e032, S.e021_e032, 0, S.e032_e032, S.e013_e032, S.e021_e032};
+    const pga3d_v8 _k2 = (pga3d_v8){0, S.e032_e013, S.e013_e013, S.e021_e013, 0, S.e032_e013, S.e013_e013, S.e021_e013};
+    const pga3d_v8 _k3 = (pga3d_v8){0, S.e032_e021, S.e013_e021, S.e021_e021, 0, S.e032_e021, S.e013_e021, S.e021_e021};
+    size_t i;
+    for (i = 0; i + 2 <= n; i += 2) {
+        pga3d_v8 _x;
+        memcpy(&_x, &X[i], sizeof _x);
+        const pga3d_v8 _x0 = PGA3D_SHUFFLE8(_x, _x, 0, 0, 0, 0, 4, 4, 4, 4);
+        const pga3d_v8 _x1 = PGA3D_SHUFFLE8(_x, _x, 1, 1, 1, 1, 5, 5, 5, 5);
+        const pga3d_v8 _x2 = PGA3D_SHUFFLE8(_x, _x, 2, 2, 2, 2, 6, 6, 6, 6);
+        const pga3d_v8 _x3 = PGA3D_SHUFFLE8(_x, _x, 3, 3, 3, 3, 7, 7, 7, 7);
+        const pga3d_v8 _v = _x0 * _k0 + _x1 * _k1 + _x2 * _k2 + _x3 * _k3;
+        memcpy(&out[i], &_v, sizeof _v);
+    }
+    for (; i < n; ++i) out[i] = pga3d_motor_on_point_simd(V, X[i]);
+#else
+    pga3d_motor_on_point_batch(V, X, out, n);
 #endif
 }
 
@@ -449,14 +530,14 @@ static inline pga3d_direction pga3d_motor_on_direction_simd(pga3d_motor V, pga3d
 {
 #if defined(__GNUC__) || defined(__clang__)
     const pga3d_motor_on_direction_coefs S = pga3d_motor_on_direction_setup(V);
-    const pga3d_v4 k0 = (pga3d_v4){S.e032_e032, S.e013_e032, S.e021_e032, 0};
-    const pga3d_v4 k1 = (pga3d_v4){S.e032_e013, S.e013_e013, S.e021_e013, 0};
-    const pga3d_v4 k2 = (pga3d_v4){S.e032_e021, S.e013_e021, S.e021_e021, 0};
-    const pga3d_v4 v = X.e032 * k0 + X.e013 * k1 + X.e021 * k2;
+    const pga3d_v4 _k0 = (pga3d_v4){S.e032_e032, S.e013_e032, S.e021_e032, 0};
+    const pga3d_v4 _k1 = (pga3d_v4){S.e032_e013, S.e013_e013, S.e021_e013, 0};
+    const pga3d_v4 _k2 = (pga3d_v4){S.e032_e021, S.e013_e021, S.e021_e021, 0};
+    const pga3d_v4 _v = X.e032 * _k0 + X.e013 * _k1 + X.e021 * _k2;
     pga3d_direction r;
-    r.e032 = v[0];
-    r.e013 = v[1];
-    r.e021 = v[2];
+    r.e032 = _v[0];
+    r.e013 = _v[1];
+    r.e021 = _v[2];
     return r;
 #else
     return pga3d_motor_on_direction(V, X);

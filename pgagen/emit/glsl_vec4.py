@@ -37,15 +37,15 @@ from __future__ import annotations
 import json
 
 from pgagen.emit import lanes as L
+from pgagen.emit import simd_linear
 from pgagen.emit.abi import ABI, field_name, kernel_out_key
-from pgagen.emit.simd_forms import lane_programs, text
 from pgagen.optimize.kernel import Kernel
 
 SWIZZLE = "xyzw"
 
 
 class GlslPrinter:
-    """GLSL vec4 text of lane-program nodes (float or double)."""
+    """GLSL vec4 text of lane-program nodes and linear lane grids (float or double)."""
 
     def __init__(self, prefix: str, scalar: str):
         d = scalar == "double"
@@ -57,36 +57,32 @@ class GlslPrinter:
         return self.vt if n == 1 else self.mt
 
     @staticmethod
-    def _block(var: str, blk: int, nblocks: int) -> str:
+    def block(var: str, blk: int, nblocks: int) -> str:
+        """Block ``blk`` of a value of ``nblocks`` blocks."""
         return var if nblocks == 1 else f"{var}[{blk}]"
 
-    def _lit(self, v: int) -> str:
+    def lit(self, v: int) -> str:
+        """An integer constant as a literal of the scalar type."""
         return f"{v}.0{self.suffix}"
 
-    def expr(self, x, ref, conv: dict[str, str]) -> str:
-        """The GLSL expression of a node (``ref`` prints a binding, ``conv``: the
-        from_vec4 function of each setup input)."""
+    def expr(self, x, ref) -> str:
+        """The GLSL expression of a node (``ref`` prints a binding)."""
         if isinstance(x, str):
             return ref(x)
         if isinstance(x, L.Field):
-            return f"{self._block(x.var, x.blk, x.nblocks)}.{SWIZZLE[x.lane]}"
+            return f"{self.block(x.var, x.blk, x.nblocks)}.{SWIZZLE[x.lane]}"
         if isinstance(x, L.Load):
-            return self._block(x.var, x.blk, x.nblocks)
+            return self.block(x.var, x.blk, x.nblocks)
         if isinstance(x, L.Splat):
-            return self.expr(x.field, ref, conv) if x.field is not None else \
+            return self.expr(x.field, ref) if x.field is not None else \
                 f"{ref(x.src)}.{SWIZZLE[x.lane]}"
         if isinstance(x, L.Shuf):
             return self._shuf(x, ref)
         if isinstance(x, L.Scale):
-            return f"{self.vt}({', '.join(self._lit(c) for c in x.coefs)}) * {ref(x.x)}"
+            return f"{self.vt}({', '.join(self.lit(c) for c in x.coefs)}) * {ref(x.x)}"
         if isinstance(x, L.Zero):
-            return f"{self.vt}({self._lit(0)})"
-        if isinstance(x, L.Pack):
-            return f"{self.vt}({', '.join(L.pack_lane(v, self._lit) for v in x.lanes)})"
-        if isinstance(x, L.Setup):
-            args = ", ".join(f"{conv[i]}({i})" for i in x.inputs)
-            return f"{self.prefix}_{x.kernel}_setup({args})"
-        return text(x, lambda y: self.expr(y, ref, conv))
+            return f"{self.vt}({self.lit(0)})"
+        return L.text(x, lambda y: self.expr(y, ref))
 
     def _shuf(self, x: L.Shuf, ref) -> str:
         """A swizzle where the lanes come from one block, else a vec4 constructor."""
@@ -97,67 +93,127 @@ class GlslPrinter:
         lanes = [f"{xs if i < L.LANES else ys}.{SWIZZLE[i % L.LANES]}" for i in x.idx]
         return f"{self.vt}({', '.join(lanes)})"
 
+    def _return(self, vecs: list[str]) -> str:
+        return f"return {self.mt}({', '.join(vecs)});" if len(vecs) > 1 else \
+            f"return {vecs[0]};"
 
-    def body(self, prog: L.Program, conv: dict[str, str]) -> tuple[list[str], dict]:
-        """(statements of ``<k>_vec4``, vector operation counts): loads and broadcasts
-        inline, the other live bindings as locals, the result blocks returned."""
+    def body(self, prog: L.Program) -> tuple[list[str], dict]:
+        """(statements of ``<k>_vec4``, vector operation counts) of a bilinear program:
+        loads and broadcasts inline, the other live bindings as locals, the result blocks
+        returned."""
         nodes = dict(prog.binds)
         inline = (L.Load, L.Splat)
 
         def ref(n: str) -> str:
-            return self.expr(nodes[n], ref, conv) if isinstance(nodes[n], inline) else n
+            return self.expr(nodes[n], ref) if isinstance(nodes[n], inline) else n
 
-        binds = [(n, self.expr(x, ref, conv)) for n, x in prog.binds
-                 if not isinstance(x, inline)]
-        types = {n: f"{self.prefix}_{x.kernel}_coefs" if isinstance(x, L.Setup) else self.vt
-                 for n, x in prog.binds}
-        vecs = prog.result.vecs
-        ret = f"return {self.mt}({', '.join(vecs)});" if len(vecs) > 1 else \
-            f"return {vecs[0]};"
+        binds = [(n, self.expr(x, ref)) for n, x in prog.binds if not isinstance(x, inline)]
+        ret = self._return(prog.result.vecs)
         kept = L.live(binds, ret)
-        return [f"{types[n]} {n} = {e};" for n, e in kept] + [ret], \
+        return [f"{self.vt} {n} = {e};" for n, e in kept] + [ret], \
             prog.counts({n for n, _ in kept})
+
+    def linear(self, bk, alg, conv: dict[str, str]) -> tuple[list[str], dict] | None:
+        """(statements, counts) of the linear form: the lane grid of
+        :func:`pgagen.emit.simd_linear.grid` with the outputs in their vec4 blocks, per block
+        its columns that are not zero there (equal columns bound once) and one multiply-add
+        per element field; None where the linear form does not apply."""
+        lay = L.layout(alg, [b.name for b in bk.kernel.out_fields])
+        pos = {f: i for i, f in enumerate(lay) if f is not None}
+        zero = self.lit(0)
+        got = simd_linear.grid(
+            bk, lambda t: self.lit(t) if isinstance(t, int) else simd_linear.setup_field(t, "S"),
+            zero, lambda outs: ([pos[i] for i in range(len(outs))], len(lay)))
+        if got is None or len(lay) > 2 * L.LANES:
+            return None
+        _, elem, width, rows = got
+        elay = L.layout(alg, elem.fields)
+        epos = {elem.fields[f]: i for i, f in enumerate(elay) if f is not None}
+        args = ", ".join(f"{conv[n]}({n})" for n in bk.setup_inputs)
+        lines = [f"{self.prefix}_{bk.name}_coefs S = {self.prefix}_{bk.name}_setup({args});"]
+        cols: dict[tuple, str] = {}
+        vecs, n = [], {"mul": 0, "add": 0, "perm": 0}
+        for b in range(width // L.LANES):
+            terms = []
+            for f, vals in rows:
+                lanes = tuple(vals[b * L.LANES:(b + 1) * L.LANES])
+                if all(v == zero for v in lanes):
+                    continue
+                if lanes not in cols:
+                    cols[lanes] = f"_k{len(cols)}"
+                    lines.append(f"{self.vt} {cols[lanes]} = {self.vt}({', '.join(lanes)});")
+                x = None if f is None else self.block(elem.name, epos[f] // L.LANES,
+                                                     len(elay) // L.LANES)
+                terms.append(cols[lanes] if x is None else
+                             f"{x}.{SWIZZLE[epos[f] % L.LANES]} * {cols[lanes]}")
+            vecs.append("_v" if width == L.LANES else f"_v{b}")
+            total = " + ".join(terms) or f"{self.vt}({zero})"
+            lines.append(f"{self.vt} {vecs[-1]} = {total};")
+            n["mul"] += sum(" * " in t for t in terms)
+            n["add"] += max(len(terms) - 1, 0)
+        return lines + [self._return(vecs)], n
 
 
 def vec4_forms(kernels: list[Kernel], batches, abi: ABI, double_ok: set[str]
                ) -> tuple[dict[str, list[dict]], dict[str, list[dict]], list[dict]]:
     """({scalar: function rows}, {scalar: conversion rows}, manifest entries) of the vec4
-    forms; a form is in the double library when its kernel (and setup) are."""
-    prefix, alg = abi.prefix, kernels[0].ctx.alg if kernels else None
-    progs = lane_programs(kernels, batches, lambda a, outs: (L.layout(a, outs), L.LANES))
+    forms: the kernels that get ``<k>_simd`` in C, a form in the double library when its
+    kernel (and setup) are."""
+    prefix = abi.prefix
+    by_name = {bk.name: bk for bk in batches}
     rows: dict[str, list[dict]] = {"float": [], "double": []}
     used: dict[str, list[str]] = {}
     entries = []
     by_key = {t.key: t for t in abi.types.values()}
-    for k, bk, prog in progs:
+    for k in kernels:
+        alg, bk = k.ctx.alg, by_name.get(k.spec.name)
         keys = [i.kind for i in k.ctx.inputs.values()] + [kernel_out_key(k)]
         blades = [i.fields for i in k.ctx.inputs.values()] + [[b.name for b in k.out_fields]]
-        types = [by_key[abi.kind_key.get(x, x)] for x in keys]
-        if any(list(t.blades) != list(b) for t, b in zip(types, blades)):
+        types = [by_key.get(abi.kind_key.get(x, x)) for x in keys]
+        if any(t is None or list(t.blades) != list(b) for t, b in zip(types, blades)):
             continue                        # the blocks must be the type's fields
         conv = {i.name: f"{prefix}_{t.key}_from_vec4"
                 for i, t in zip(k.ctx.inputs.values(), types)}
         scalars = ["float"] + (["double"] if k.spec.name in double_ok and
                                (bk is None or f"{bk.name}_setup" in double_ok) else [])
+        made = []
         for scalar in scalars:
-            pr = GlslPrinter(prefix, scalar)
-            body, n = pr.body(prog, conv)
-            nb = [len(L.layout(alg, t.blades)) // L.LANES for t in types]
-            rows[scalar].append({
-                "c_name": f"{prefix}_{k.spec.name}_vec4", "body": body,
-                "glsl_out": pr.blocks_type(nb[-1]),
-                "glsl_params": ", ".join(f"{pr.blocks_type(b)} {i.name}" for b, i in
-                                         zip(nb, k.ctx.inputs.values())),
-                "doc": _doc(k, bk, prefix, n)})
+            made.append(_function(k, bk, GlslPrinter(prefix, scalar), conv, types))
+        if made[0] is None:
+            continue
+        for scalar, row in zip(scalars, made):
+            rows[scalar].append(row)
         for t in types:
             used.setdefault(t.key, list(t.blades))
         entries.append({"name": k.spec.name, "function": f"{prefix}_{k.spec.name}_vec4",
                         "double": "double" in scalars,
                         "to_vec4": [f"{prefix}_{t.key}_to_vec4" for t in types[:-1]],
                         "from_vec4": f"{prefix}_{types[-1].key}_from_vec4"})
+    alg = kernels[0].ctx.alg if kernels else None
     convs = {s: [_conversion(alg, prefix, key, blades, s) for key, blades in sorted(used.items())]
              for s in ("float", "double")}
     return rows, convs, entries
+
+
+def _function(k: Kernel, bk, pr: GlslPrinter, conv: dict[str, str], types) -> dict | None:
+    """The template row of ``<k>_vec4``: the linear form where the kernel has a batch split,
+    else the bilinear lane program (None: neither applies)."""
+    alg = k.ctx.alg
+    got = pr.linear(bk, alg, conv) if bk is not None else None
+    if got is None:
+        bk = None
+        kind = L.lane_kind(k)
+        prog = L.product_program(k, kind) if kind is not None else None
+        if prog is None:
+            return None
+        got = pr.body(prog)
+    body, n = got
+    nb = [len(L.layout(alg, t.blades)) // L.LANES for t in types]
+    return {"c_name": f"{pr.prefix}_{k.spec.name}_vec4", "body": body,
+            "glsl_out": pr.blocks_type(nb[-1]),
+            "glsl_params": ", ".join(f"{pr.blocks_type(b)} {i.name}"
+                                     for b, i in zip(nb, k.ctx.inputs.values())),
+            "doc": _doc(k, bk, pr.prefix, n)}
 
 
 def _doc(k: Kernel, bk, prefix: str, n: dict) -> str:
@@ -177,10 +233,10 @@ def _conversion(alg, prefix: str, key: str, blades: list[str], scalar: str) -> d
     nb = len(lay) // L.LANES
     names = [field_name(b) for b in blades]
     lanes = [lay[b * L.LANES:(b + 1) * L.LANES] for b in range(nb)]
-    blocks = [f"{pr.vt}({', '.join(pr._lit(0) if i is None else 'x.' + names[i] for i in ln)})"
+    blocks = [f"{pr.vt}({', '.join(pr.lit(0) if i is None else 'x.' + names[i] for i in ln)})"
               for ln in lanes]
     pos = {f: i for i, f in enumerate(lay) if f is not None}
-    back = [f"{pr._block('m', pos[i] // L.LANES, nb)}.{SWIZZLE[pos[i] % L.LANES]}"
+    back = [f"{pr.block('m', pos[i] // L.LANES, nb)}.{SWIZZLE[pos[i] % L.LANES]}"
             for i in range(len(blades))]
     doc = "; ".join(f"({', '.join('0' if i is None else names[i] for i in ln)})"
                     for ln in lanes)

@@ -3,10 +3,10 @@
 A lane program is a straight list of vector bindings on blocks of lanes: loads of an
 operand's fields in blocks (zero-padded, placed by :func:`layout`), broadcasts of one
 coefficient, in-block or two-block permutations, sign/coefficient vectors, and sums of
-products (balanced trees, or multiply-add chains for the linear form), ending in result
-blocks.  It is built once here (products of two versors and sandwiches as two products,
-from the kernel's bilinear form; the linear form of a sandwich with a batch split in
-:mod:`pgagen.emit.simd_linear`) and printed per language: C vector extensions
+products (balanced trees), ending in result blocks.  It is built once here (products of two
+versors and sandwiches as two products, from the kernel's bilinear form; the linear form of
+a sandwich with a batch split is the lane grid of :mod:`pgagen.emit.simd_linear`, printed
+by C, Rust and GLSL alike) and printed per language: C vector extensions
 (:mod:`pgagen.emit.simd_forms`, ``<k>_simd``) and GLSL vec4 (:mod:`pgagen.emit.glsl_vec4`,
 ``<k>_vec4``).  The nodes say what a binding computes, the printers how: a broadcast is a
 shuffle or a scalar, a permutation a shuffle or a swizzle.
@@ -29,7 +29,6 @@ import re
 from dataclasses import dataclass
 
 from pgagen.core import poly as P
-from pgagen.emit.abi import field_name
 from pgagen.emit.batch_forms import form_kind
 from pgagen.optimize.kernel import Kernel
 
@@ -107,35 +106,13 @@ class Paren:
     x: object
 
 
-@dataclass(frozen=True)
-class Setup:
-    """The setup struct of a batch kernel (``<prefix>_<kernel>_setup(inputs)``)."""
-    kernel: str
-    inputs: tuple
-
-
-@dataclass(frozen=True)
-class Pack:
-    """A vector of lanes: an int constant or a setup field (``"-c3"``: negated)."""
-    lanes: tuple
-
-
-def pack_lane(v: str | int, lit) -> str:
-    """The text of a Pack lane in C and GLSL: ``lit(v)`` for a constant, ``S.<field>`` or
-    ``-S.<field>`` for a setup field."""
-    if isinstance(v, int):
-        return lit(v)
-    return f"-S.{field_name(v[1:])}" if v.startswith("-") else f"S.{field_name(v)}"
-
-
 @dataclass
 class Operand:
-    """Vector bindings (blocks of ``width`` lanes) and the field placed in each lane."""
+    """Vector bindings (blocks of 4 lanes) and the field placed in each lane."""
 
     vecs: list[str]
     layout: list[int | None]            # lane position -> field index (None: a zero lane)
     scalars: list[Field] | None = None  # an input's fields (a broadcast reads one directly)
-    width: int = LANES
 
     @property
     def pos(self) -> dict[int, int]:
@@ -145,11 +122,10 @@ class Operand:
 
 @dataclass
 class Program:
-    """Bindings (name, node) in order, the result blocks and the vector width."""
+    """Bindings (name, node) in order and the result blocks."""
 
     binds: list[tuple[str, object]]
     result: Operand
-    width: int = LANES
 
     def counts(self, live: set[str]) -> dict[str, int]:
         """Vector operations of the live bindings: mul, add, permutations."""
@@ -175,8 +151,7 @@ class Program:
 class Builder:
     """Builds a lane program: bindings memoized by node."""
 
-    def __init__(self, width: int = LANES):
-        self.width = width
+    def __init__(self):
         self.binds: list[tuple[str, object]] = []
         self.memo: dict[object, str] = {}
         self.count = 0
@@ -187,7 +162,7 @@ class Builder:
         if node in self.memo:
             return self.memo[node]
         if name is None:
-            name = f"{prefix}{self.count}"
+            name = f"_{prefix}{self.count}"     # a leading _: no user name starts so
             self.count += 1
         self.binds.append((name, node))
         self.memo[node] = name
@@ -263,6 +238,17 @@ class Builder:
                 perm = self.let(Scale(tuple(coefs), perm))
         srcs = {idx[ln] // LANES for ln in range(LANES) if coefs[ln]}
         return Mul(bcast, perm), srcs
+
+
+def text(x, sub) -> str:
+    """The text of a sum-of-products node in C and GLSL alike (``sub`` prints the leaves)."""
+    if isinstance(x, Mul):
+        return f"{sub(x.a)} * {sub(x.b)}"
+    if isinstance(x, Add):
+        return f"{text(x.l, sub)} + {text(x.r, sub)}"
+    if isinstance(x, Paren):
+        return f"({text(x.x, sub)})"
+    return sub(x)
 
 
 def layout(alg, fields: list[str]) -> list[int | None]:

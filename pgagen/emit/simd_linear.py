@@ -4,7 +4,7 @@
 A normalized versor's sandwich V X Ṽ is linear in X (seed eq. (76)-(77)): every output is
 Σ_j A_ij(V) X_j + t_i(V).  The batch split (:mod:`pgagen.optimize.batch`) already computes
 the A_ij and t_i once per versor (``<k>_setup``); this form lays them out as columns, one
-vector per element field and output block, and computes
+vector per element field with the outputs in struct order (4 or 8 lanes), and computes
 
     r = t + X_0 · column_0 + X_1 · column_1 + ...
 
@@ -13,19 +13,13 @@ setup and the columns depend only on V, so when the kernel is called in a loop w
 constant V the compiler hoists them out of it (loop-invariant code motion), and each call
 costs one vector multiply-add per element field: 6 for a line on 8 lanes, 3 for a point.
 A single call costs the setup besides (its ops are in the comment).
-
-The lane program (:mod:`pgagen.emit.lanes`) is built for an output layout: C puts the
-outputs in struct order on one vector of 4 or 8 lanes (:func:`struct_layout`: a line's 6
-multiply-adds on one 512-bit vector), GLSL in the vec4 blocks of the output kind
-(:func:`pgagen.emit.lanes.layout`), each block keeping only its columns that are not zero
-(a line's Euclidean block reads only the element's Euclidean fields: 3 terms, then 6).
 """
 
 from __future__ import annotations
 
 from pgagen.core import poly as P
-from pgagen.emit.lanes import (LANES, Add, Builder, Field, Mul, Operand, Pack, Program, Setup,
-                               Zero, layout)
+from pgagen.emit.abi import ParamNames, field_name, kernel_out_key
+from pgagen.frontend.names import symbol
 
 MAX_LANES = 8
 
@@ -63,47 +57,144 @@ def columns(bk) -> tuple[list[str], dict[str | None, list[tuple[int, str | int]]
     return outs, cols
 
 
-def linear_program(bk, out_layout: list[int | None], width: int) -> Program | None:
-    """The lane program of the linear form (None where it does not apply): the setup S,
-    then per output block of ``width`` lanes (placed by ``out_layout``) its columns
-    ``k<n>`` (those not zero in the block) and ``v`` = k_const + X_0 k_0 + X_1 k_1 + ...,
-    left to right: a chain of multiply-adds, the fewest vector operations per call."""
+def grid(bk, lane, zero: str, place=None):
+    """(output fields, the element input, lanes, [(element field or None for the constant
+    column, the column's lanes printed by ``lane``, ``zero`` elsewhere)]) in the order the
+    sums take them; None where the linear form does not apply.  The outputs are in struct
+    order on 4 or 8 lanes, or where ``place(outputs)`` -> (lane of each output, lanes) puts
+    them (GLSL: the vec4 blocks of :func:`pgagen.emit.lanes.layout`)."""
     got = columns(bk)
     if got is None:
         return None
     outs, cols = got
-    if not cols or len(outs) > MAX_LANES:
+    width = lanes_for(len(outs))
+    if width is None or not cols:
         return None
+    at = list(range(len(outs)))
+    if place is not None:
+        at, width = place(outs)
     elem = bk.setup_ctx.inputs[bk.element[0]]
-    elay = layout(bk.kernel.ctx.alg, elem.fields)
-    epos = {f: i for i, f in enumerate(elay) if f is not None}
-    em = Builder(width)
-    em.let(Setup(bk.name, tuple(bk.setup_inputs)), name="S")
-    order = [o for o in [None, *elem.fields] if o in cols]
-    nblk, n, vecs = len(out_layout) // width, 0, []
-    for b in range(nblk):
-        lane_of = {f: i for i, f in enumerate(out_layout[b * width:(b + 1) * width])
-                   if f is not None}
-        total = None
-        for f in order:
-            vals: list[str | int] = [0] * width
-            for out, term in cols[f]:
-                if out in lane_of:
-                    vals[lane_of[out]] = term
-            if all(v == 0 for v in vals):
-                continue
-            k = em.let(Pack(tuple(vals)), name=f"k{n}")
-            n += 1
-            x = elem.fields.index(f) if f is not None else None
-            term = k if f is None else Mul(Field(elem.name, f, *divmod(epos[x], LANES),
-                                                 len(elay) // LANES), k)
-            total = term if total is None else Add(total, term)
-        vecs.append(em.let(total if total is not None else Zero(),
-                           name="v" if nblk == 1 else f"v{b}"))
-    return Program(em.binds, Operand(vecs, list(out_layout), width=width), width)
+    rows = []
+    for f in (o for o in [None, *elem.fields] if o in cols):
+        vals = [zero] * width
+        for ln, term in cols[f]:
+            vals[at[ln]] = lane(term)
+        rows.append((f, vals))
+    return outs, elem, width, rows
 
 
-def struct_layout(n: int) -> tuple[list[int | None], int] | None:
-    """The C layout of n outputs: one vector of 4 or 8 lanes in struct order (None past 8)."""
-    width = lanes_for(n)
-    return None if width is None else (list(range(n)) + [None] * (width - n), width)
+def setup_field(term: str, struct: str) -> str:
+    """A setup field as C/Rust/GLSL text: ``S.c3``, or ``-S.c3`` for the term "-c3"."""
+    return f"-{struct}.{field_name(term[1:])}" if term.startswith("-") else \
+        f"{struct}.{field_name(term)}"
+
+
+def linear_body(bk, prefix: str, vtype: str, scalar: str, setup_args: str, c_out: str
+                ) -> list[str] | None:
+    """The statements of ``<k>_simd`` in the linear form (None where it does not apply)."""
+    got = grid(bk, lambda t: _c_lane(t, scalar), "0")
+    if got is None:
+        return None
+    outs, elem, _, rows = got
+    lines = [f"const {prefix}_{bk.name}_coefs S = {prefix}_{bk.name}_setup({setup_args});"]
+    terms = []
+    for n, (f, vals) in enumerate(rows):
+        lines.append(f"const {vtype} _k{n} = ({vtype}){{{', '.join(vals)}}};")
+        terms.append(f"_k{n}" if f is None else f"{elem.name}.{field_name(f)} * _k{n}")
+    # left to right: a chain of multiply-adds, the fewest vector operations per call
+    lines.append(f"const {vtype} _v = {' + '.join(terms)};")
+    lines.append(f"{c_out} r;")
+    lines += [f"r.{field_name(o)} = _v[{i}];" for i, o in enumerate(outs)]
+    lines.append("return r;")
+    return lines
+
+
+def rust_form(bk, abi, rust_scalar: str) -> dict | None:
+    """The template row of the Rust linear form ``<k>_simd`` (same signature as the Rust
+    kernel): the columns as arrays of lanes, the lanes by ``core::array::from_fn`` (LLVM
+    vectorizes the fixed-width lanes; inlined into a loop with a constant versor, LICM hoists
+    the setup and the columns).  None where the linear form does not apply."""
+    got = grid(bk, lambda t: f"{float(t)!r}" if isinstance(t, int) else setup_field(t, "_s"),
+               "0.0")
+    if got is None:
+        return None
+    outs, elem, width, rows = got
+    k = bk.kernel
+    inputs = list(k.ctx.inputs.values())
+    names = ParamNames.rust(inputs).params
+    terms = [f"_k[{j}][_l]" if f is None else f"{names[elem.name]}.{field_name(f)} * _k[{j}][_l]"
+             for j, (f, _) in enumerate(rows)]
+    out = abi.rust(kernel_out_key(k))
+    return {"name": symbol("rust", f"{k.spec.name}_simd"),
+            "setup": symbol("rust", f"{k.spec.name}_setup"),
+            "setup_args": ", ".join(names[n] for n in bk.setup_inputs),
+            "params": ", ".join(f"{names[i.name]}: {abi.rust(i.kind)}" for i in inputs),
+            "out": out, "scalar": rust_scalar, "width": width,
+            "columns": [f"[{', '.join(vals)}]" for _, vals in rows],
+            "sum": " + ".join(terms), "doc": f"{k.spec.name}_simd: {k.spec.expr}, linear form "
+            f"on {width} lanes: columns from {k.spec.name}_setup, then "
+            f"{sum(f is not None for f, _ in rows)} multiply-adds per lane per call",
+            "fields": [f"{field_name(o)}: _r[{i}]" for i, o in enumerate(outs)]}
+
+
+def render_rust(env, batches, abi, rust_scalar: str) -> tuple[str, list[dict]]:
+    """(Rust text appended to the library, [{"name", "rust"}] manifest entries) of the linear
+    forms."""
+    forms = [(bk.name, f) for bk in batches
+             if (f := rust_form(bk, abi, rust_scalar)) is not None]
+    if not forms:
+        return "", []
+    text = env.get_template("rust/simd.rs.j2").render(forms=[f for _, f in forms])
+    return text, [{"name": n, "rust": f["name"]} for n, f in forms]
+
+
+def batch_form(bk, abi, prefix: str, scalar: str) -> dict | None:
+    """``<k>_batch_simd(V, X[], out[], n)``: the AoS batch of a sandwich whose element and
+    result are 4 fields (points, planes, directions), two elements per 8-lane vector: one
+    load of two structs, each field broadcast within its half (an in-lane shuffle), one
+    multiply-add per field, one store of two results; an odd last element takes ``<k>_simd``.
+    The row for the template, or None where it does not apply."""
+    got = grid(bk, lambda t: _c_lane(t, scalar), "0")
+    if got is None:
+        return None
+    outs, elem, width, rows = got
+    k = bk.kernel
+    etype, otype = abi.type_of(elem.kind), abi.type_of(kernel_out_key(k))
+    if width != 4 or len(etype.fields) != 4 or [field_name(o) for o in outs] != otype.fields:
+        return None
+    v8, shuf, restrict = f"{prefix}_v8", f"{prefix.upper()}_SHUFFLE8", f"{prefix.upper()}_RESTRICT"
+    x = elem.name
+    setup = [i for i in k.ctx.inputs.values() if i.name != x]
+    pre = [f"const {prefix}_{bk.name}_coefs S = {prefix}_{bk.name}_setup("
+           f"{', '.join(bk.setup_inputs)});"]
+    loop = [f"{v8} _x;", f"memcpy(&_x, &{x}[i], sizeof _x);"]
+    terms = []
+    for n, (f, vals) in enumerate(rows):
+        pre.append(f"const {v8} _k{n} = ({v8}){{{', '.join(vals + vals)}}};")
+        if f is None:
+            terms.append(f"_k{n}")
+            continue
+        j = etype.fields.index(field_name(f))     # the field's lane in each half
+        loop.append(f"const {v8} _x{n} = {shuf}(_x, _x, {', '.join([str(j)] * 4)}, "
+                    f"{', '.join([str(4 + j)] * 4)});")
+        terms.append(f"_x{n} * _k{n}")
+    loop += [f"const {v8} _v = {' + '.join(terms)};", "memcpy(&out[i], &_v, sizeof _v);"]
+    tail = ", ".join(f"{x}[i]" if i.name == x else i.name for i in k.ctx.inputs.values())
+    return {"name": k.spec.name, "c_name": f"{prefix}_{k.spec.name}_batch_simd", "c_out": "void",
+            "c_params": ", ".join([f"{abi.c(i.kind)} {i.name}" for i in setup]
+                                  + [f"const {abi.c(elem.kind)} *{restrict} {x}",
+                                     f"{abi.c(kernel_out_key(k))} *{restrict} out", "size_t n"]),
+            "fallback": f"{prefix}_{k.spec.name}_batch("
+                        f"{', '.join([i.name for i in setup] + [x, 'out', 'n'])});",
+            "doc": f"{k.spec.name}_batch_simd: {k.spec.expr} on arrays of {x}, two elements "
+                   f"per 8-lane vector: columns from {prefix}_{k.spec.name}_setup once, then "
+                   f"{len(terms) - (rows[0][0] is None)} vector multiply-adds per two elements",
+            "body": pre + ["size_t i;", "for (i = 0; i + 2 <= n; i += 2) {"]
+            + [f"    {ln}" for ln in loop]
+            + ["}", f"for (; i < n; ++i) out[i] = {prefix}_{k.spec.name}_simd({tail});"]}
+
+
+def _c_lane(term: str | int, scalar: str) -> str:
+    if isinstance(term, int):
+        return str(term) if term in (0, 1, -1) else f"({scalar}){term}"
+    return setup_field(term, "S")
