@@ -2214,7 +2214,7 @@ pga2d_translator pga2d_translator_from_vec4(vec4 m)
     return pga2d_translator(m.x, m.y, m.z);
 }
 
-// motor_on_unit_point_vec4: M >> P on vec4 blocks, linear form: columns from pga2d_motor_on_unit_point_setup, then 2 mul, 2 add, 0 swizzle/constructor on vec4 (a multiply-add per element field and output block)
+// motor_on_unit_point_vec4: M >> P on vec4 blocks, linear form: the converted versor's pga2d_motor_on_unit_point_setup (10 mul, 3 add, 1 neg), its 3 columns as vec4, then 2 vec4 mul and 2 vec4 add (a multiply-add per element field and output block)
 vec4 pga2d_motor_on_unit_point_vec4(vec4 M, vec4 P)
 {
     pga2d_motor_on_unit_point_coefs S = pga2d_motor_on_unit_point_setup(pga2d_motor_from_vec4(M));
@@ -2225,7 +2225,7 @@ vec4 pga2d_motor_on_unit_point_vec4(vec4 M, vec4 P)
     return _v;
 }
 
-// gp_rotor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 3 mul, 1 add, 2 swizzle/constructor on vec4
+// gp_rotor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 2 swizzles or constructors
 vec4 pga2d_gp_rotor_rotor_vec4(vec4 a, vec4 b)
 {
     vec4 _t2 = a.xyzz;
@@ -2235,7 +2235,7 @@ vec4 pga2d_gp_rotor_rotor_vec4(vec4 a, vec4 b)
     return _r7;
 }
 
-// gp_rotor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 4 mul, 2 add, 3 swizzle/constructor on vec4
+// gp_rotor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 4 vec4 mul (signs included), 2 vec4 add, 3 swizzles or constructors
 vec4 pga2d_gp_rotor_translator_vec4(vec4 a, vec4 b)
 {
     vec4 _t2 = a.xzzy;
@@ -2246,7 +2246,7 @@ vec4 pga2d_gp_rotor_translator_vec4(vec4 a, vec4 b)
     return _r9;
 }
 
-// gp_rotor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 6 mul, 3 add, 4 swizzle/constructor on vec4
+// gp_rotor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 6 vec4 mul (signs included), 3 vec4 add, 4 swizzles or constructors
 vec4 pga2d_gp_rotor_motor_vec4(vec4 a, vec4 b)
 {
     vec4 _t2 = a.xzzy;
@@ -2259,7 +2259,7 @@ vec4 pga2d_gp_rotor_motor_vec4(vec4 a, vec4 b)
     return _r12;
 }
 
-// gp_translator_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 3 mul, 1 add, 1 swizzle/constructor on vec4
+// gp_translator_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 1 swizzles or constructors
 vec4 pga2d_gp_translator_rotor_vec4(vec4 a, vec4 b)
 {
     vec4 _t3 = a.wzyx;
@@ -2268,7 +2268,7 @@ vec4 pga2d_gp_translator_rotor_vec4(vec4 a, vec4 b)
     return _r6;
 }
 
-// gp_translator_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 3 mul, 2 add, 2 swizzle/constructor on vec4
+// gp_translator_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 2 vec4 add, 2 swizzles or constructors
 vec4 pga2d_gp_translator_translator_vec4(vec4 a, vec4 b)
 {
     vec4 _t3 = a.wxww;
@@ -2277,7 +2277,7 @@ vec4 pga2d_gp_translator_translator_vec4(vec4 a, vec4 b)
     return _r7;
 }
 
-// gp_translator_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 5 mul, 3 add, 3 swizzle/constructor on vec4
+// gp_translator_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 5 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
 vec4 pga2d_gp_translator_motor_vec4(vec4 a, vec4 b)
 {
     vec4 _t3 = a.wxww;
@@ -2288,7 +2288,7 @@ vec4 pga2d_gp_translator_motor_vec4(vec4 a, vec4 b)
     return _r10;
 }
 
-// gp_motor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 3 mul, 1 add, 1 swizzle/constructor on vec4
+// gp_motor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 1 swizzles or constructors
 vec4 pga2d_gp_motor_rotor_vec4(vec4 a, vec4 b)
 {
     vec4 _t3 = a.wzyx;
@@ -2297,7 +2297,7 @@ vec4 pga2d_gp_motor_rotor_vec4(vec4 a, vec4 b)
     return _r6;
 }
 
-// gp_motor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 5 mul, 2 add, 2 swizzle/constructor on vec4
+// gp_motor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 5 vec4 mul (signs included), 2 vec4 add, 2 swizzles or constructors
 vec4 pga2d_gp_motor_translator_vec4(vec4 a, vec4 b)
 {
     vec4 _t3 = a.xxwx;
@@ -2308,7 +2308,7 @@ vec4 pga2d_gp_motor_translator_vec4(vec4 a, vec4 b)
     return _r9;
 }
 
-// gp_motor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 mul, 3 add, 3 swizzle/constructor on vec4
+// gp_motor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
 vec4 pga2d_gp_motor_motor_vec4(vec4 a, vec4 b)
 {
     vec4 _t3 = a.xxwx;
@@ -2321,7 +2321,7 @@ vec4 pga2d_gp_motor_motor_vec4(vec4 a, vec4 b)
     return _r12;
 }
 
-// motor_on_line_vec4: V >> X on vec4 blocks, linear form: columns from pga2d_motor_on_line_setup, then 3 mul, 2 add, 0 swizzle/constructor on vec4 (a multiply-add per element field and output block)
+// motor_on_line_vec4: V >> X on vec4 blocks, linear form: the converted versor's pga2d_motor_on_line_setup (10 mul, 3 add), its 3 columns as vec4, then 3 vec4 mul and 2 vec4 add (a multiply-add per element field and output block)
 vec4 pga2d_motor_on_line_vec4(vec4 V, vec4 X)
 {
     pga2d_motor_on_line_coefs S = pga2d_motor_on_line_setup(pga2d_motor_from_vec4(V));
@@ -2332,7 +2332,7 @@ vec4 pga2d_motor_on_line_vec4(vec4 V, vec4 X)
     return _v;
 }
 
-// motor_on_point_vec4: V >> X on vec4 blocks, linear form: columns from pga2d_motor_on_point_setup, then 3 mul, 2 add, 0 swizzle/constructor on vec4 (a multiply-add per element field and output block)
+// motor_on_point_vec4: V >> X on vec4 blocks, linear form: the converted versor's pga2d_motor_on_point_setup (10 mul, 3 add, 1 neg), its 3 columns as vec4, then 3 vec4 mul and 2 vec4 add (a multiply-add per element field and output block)
 vec4 pga2d_motor_on_point_vec4(vec4 V, vec4 X)
 {
     pga2d_motor_on_point_coefs S = pga2d_motor_on_point_setup(pga2d_motor_from_vec4(V));
@@ -2343,7 +2343,7 @@ vec4 pga2d_motor_on_point_vec4(vec4 V, vec4 X)
     return _v;
 }
 
-// motor_on_direction_vec4: V >> X on vec4 blocks, linear form: columns from pga2d_motor_on_direction_setup, then 2 mul, 1 add, 0 swizzle/constructor on vec4 (a multiply-add per element field and output block)
+// motor_on_direction_vec4: V >> X on vec4 blocks, linear form: the converted versor's pga2d_motor_on_direction_setup (4 mul, 1 add, 1 neg), its 2 columns as vec4, then 2 vec4 mul and 1 vec4 add (a multiply-add per element field and output block)
 vec4 pga2d_motor_on_direction_vec4(vec4 V, vec4 X)
 {
     pga2d_motor_on_direction_coefs S = pga2d_motor_on_direction_setup(pga2d_motor_from_vec4(V));

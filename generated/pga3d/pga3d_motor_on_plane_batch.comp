@@ -3215,7 +3215,7 @@ pga3d_translator pga3d_translator_from_vec4(vec4 m)
     return pga3d_translator(m.x, m.y, m.z, m.w);
 }
 
-// motor_on_unit_point_vec4: M >> P on vec4 blocks, linear form: columns from pga3d_motor_on_unit_point_setup, then 3 mul, 3 add, 0 swizzle/constructor on vec4 (a multiply-add per element field and output block)
+// motor_on_unit_point_vec4: M >> P on vec4 blocks, linear form: the converted versor's pga3d_motor_on_unit_point_setup (33 mul, 21 add), its 4 columns as vec4, then 3 vec4 mul and 3 vec4 add (a multiply-add per element field and output block)
 vec4 pga3d_motor_on_unit_point_vec4(mat2x4 M, vec4 P)
 {
     pga3d_motor_on_unit_point_coefs S = pga3d_motor_on_unit_point_setup(pga3d_motor_from_vec4(M));
@@ -3227,7 +3227,7 @@ vec4 pga3d_motor_on_unit_point_vec4(mat2x4 M, vec4 P)
     return _v;
 }
 
-// gp_rotor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 mul, 3 add, 3 swizzle/constructor on vec4
+// gp_rotor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
 vec4 pga3d_gp_rotor_rotor_vec4(vec4 a, vec4 b)
 {
     vec4 _t3 = a.yxwz;
@@ -3240,7 +3240,7 @@ vec4 pga3d_gp_rotor_rotor_vec4(vec4 a, vec4 b)
     return _r12;
 }
 
-// gp_rotor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 mul, 2 add, 3 swizzle/constructor on vec4
+// gp_rotor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 2 vec4 add, 3 swizzles or constructors
 mat2x4 pga3d_gp_rotor_translator_vec4(vec4 a, vec4 b)
 {
     vec4 _t3 = a.yxwz;
@@ -3254,7 +3254,7 @@ mat2x4 pga3d_gp_rotor_translator_vec4(vec4 a, vec4 b)
     return mat2x4(_r12, _r13);
 }
 
-// gp_rotor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 15 mul, 6 add, 3 swizzle/constructor on vec4
+// gp_rotor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 15 vec4 mul (signs included), 6 vec4 add, 3 swizzles or constructors
 mat2x4 pga3d_gp_rotor_motor_vec4(vec4 a, mat2x4 b)
 {
     vec4 _t4 = a.yxwz;
@@ -3272,7 +3272,7 @@ mat2x4 pga3d_gp_rotor_motor_vec4(vec4 a, mat2x4 b)
     return mat2x4(_r21, _r22);
 }
 
-// gp_translator_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 16 mul, 6 add, 4 swizzle/constructor on vec4
+// gp_translator_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 16 vec4 mul (signs included), 6 vec4 add, 4 swizzles or constructors
 mat2x4 pga3d_gp_translator_rotor_vec4(vec4 a, vec4 b)
 {
     vec4 _t2 = a.xxxx;
@@ -3292,7 +3292,7 @@ mat2x4 pga3d_gp_translator_rotor_vec4(vec4 a, vec4 b)
     return mat2x4(_r18, _r19);
 }
 
-// gp_translator_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 mul, 3 add, 1 swizzle/constructor on vec4
+// gp_translator_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 3 vec4 add, 1 swizzles or constructors
 vec4 pga3d_gp_translator_translator_vec4(vec4 a, vec4 b)
 {
     vec4 _t3 = a.xxxx;
@@ -3303,7 +3303,7 @@ vec4 pga3d_gp_translator_translator_vec4(vec4 a, vec4 b)
     return _r10;
 }
 
-// gp_translator_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 24 mul, 10 add, 4 swizzle/constructor on vec4
+// gp_translator_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 24 vec4 mul (signs included), 10 vec4 add, 4 swizzles or constructors
 mat2x4 pga3d_gp_translator_motor_vec4(vec4 a, mat2x4 b)
 {
     vec4 _t3 = a.xxxx;
@@ -3327,7 +3327,7 @@ mat2x4 pga3d_gp_translator_motor_vec4(vec4 a, mat2x4 b)
     return mat2x4(_r27, _r28);
 }
 
-// gp_motor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 14 mul, 6 add, 6 swizzle/constructor on vec4
+// gp_motor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 14 vec4 mul (signs included), 6 vec4 add, 6 swizzles or constructors
 mat2x4 pga3d_gp_motor_rotor_vec4(mat2x4 a, vec4 b)
 {
     vec4 _t4 = a[0].yxwz;
@@ -3347,7 +3347,7 @@ mat2x4 pga3d_gp_motor_rotor_vec4(mat2x4 a, vec4 b)
     return mat2x4(_r19, _r20);
 }
 
-// gp_motor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 8 mul, 3 add, 3 swizzle/constructor on vec4
+// gp_motor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 8 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
 mat2x4 pga3d_gp_motor_translator_vec4(mat2x4 a, vec4 b)
 {
     vec4 _t4 = a[0].yxwz;
@@ -3361,7 +3361,7 @@ mat2x4 pga3d_gp_motor_translator_vec4(mat2x4 a, vec4 b)
     return mat2x4(_r13, _r14);
 }
 
-// gp_motor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 22 mul, 10 add, 6 swizzle/constructor on vec4
+// gp_motor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 22 vec4 mul (signs included), 10 vec4 add, 6 swizzles or constructors
 mat2x4 pga3d_gp_motor_motor_vec4(mat2x4 a, mat2x4 b)
 {
     vec4 _t5 = a[0].yxwz;
@@ -3385,7 +3385,7 @@ mat2x4 pga3d_gp_motor_motor_vec4(mat2x4 a, mat2x4 b)
     return mat2x4(_r28, _r29);
 }
 
-// motor_on_plane_vec4: V >> X on vec4 blocks, linear form: columns from pga3d_motor_on_plane_setup, then 4 mul, 3 add, 0 swizzle/constructor on vec4 (a multiply-add per element field and output block)
+// motor_on_plane_vec4: V >> X on vec4 blocks, linear form: the converted versor's pga3d_motor_on_plane_setup (33 mul, 21 add), its 4 columns as vec4, then 4 vec4 mul and 3 vec4 add (a multiply-add per element field and output block)
 vec4 pga3d_motor_on_plane_vec4(mat2x4 V, vec4 X)
 {
     pga3d_motor_on_plane_coefs S = pga3d_motor_on_plane_setup(pga3d_motor_from_vec4(V));
@@ -3397,7 +3397,7 @@ vec4 pga3d_motor_on_plane_vec4(mat2x4 V, vec4 X)
     return _v;
 }
 
-// motor_on_line_vec4: V >> X on vec4 blocks, linear form: columns from pga3d_motor_on_line_setup, then 9 mul, 7 add, 0 swizzle/constructor on vec4 (a multiply-add per element field and output block)
+// motor_on_line_vec4: V >> X on vec4 blocks, linear form: the converted versor's pga3d_motor_on_line_setup (42 mul, 33 add, 1 neg), its 6 columns as vec4, then 9 vec4 mul and 7 vec4 add (a multiply-add per element field and output block)
 mat2x4 pga3d_motor_on_line_vec4(mat2x4 V, mat2x4 X)
 {
     pga3d_motor_on_line_coefs S = pga3d_motor_on_line_setup(pga3d_motor_from_vec4(V));
@@ -3412,7 +3412,7 @@ mat2x4 pga3d_motor_on_line_vec4(mat2x4 V, mat2x4 X)
     return mat2x4(_v0, _v1);
 }
 
-// motor_on_point_vec4: V >> X on vec4 blocks, linear form: columns from pga3d_motor_on_point_setup, then 4 mul, 3 add, 0 swizzle/constructor on vec4 (a multiply-add per element field and output block)
+// motor_on_point_vec4: V >> X on vec4 blocks, linear form: the converted versor's pga3d_motor_on_point_setup (33 mul, 21 add), its 4 columns as vec4, then 4 vec4 mul and 3 vec4 add (a multiply-add per element field and output block)
 vec4 pga3d_motor_on_point_vec4(mat2x4 V, vec4 X)
 {
     pga3d_motor_on_point_coefs S = pga3d_motor_on_point_setup(pga3d_motor_from_vec4(V));
@@ -3424,7 +3424,7 @@ vec4 pga3d_motor_on_point_vec4(mat2x4 V, vec4 X)
     return _v;
 }
 
-// motor_on_direction_vec4: V >> X on vec4 blocks, linear form: columns from pga3d_motor_on_direction_setup, then 3 mul, 2 add, 0 swizzle/constructor on vec4 (a multiply-add per element field and output block)
+// motor_on_direction_vec4: V >> X on vec4 blocks, linear form: the converted versor's pga3d_motor_on_direction_setup (18 mul, 12 add), its 3 columns as vec4, then 3 vec4 mul and 2 vec4 add (a multiply-add per element field and output block)
 vec4 pga3d_motor_on_direction_vec4(mat2x4 V, vec4 X)
 {
     pga3d_motor_on_direction_coefs S = pga3d_motor_on_direction_setup(pga3d_motor_from_vec4(V));

@@ -151,7 +151,7 @@ class GlslPrinter:
             lines.append(f"{self.vt} {vecs[-1]} = {total};")
             n["mul"] += sum(" * " in t for t in terms)
             n["add"] += max(len(terms) - 1, 0)
-        return lines + [self._return(vecs)], n
+        return lines + [self._return(vecs)], dict(n, cols=len(cols))
 
 
 def vec4_forms(kernels: list[Kernel], batches, abi: ABI, double_ok: set[str]
@@ -217,13 +217,16 @@ def _function(k: Kernel, bk, pr: GlslPrinter, conv: dict[str, str], types) -> di
 
 
 def _doc(k: Kernel, bk, prefix: str, n: dict) -> str:
-    ops = f"{n['mul']} mul, {n['add']} add, {n['perm']} swizzle/constructor on vec4"
+    """The comment of ``<k>_vec4``: its form and the vector operations it executes."""
     if bk is not None:
-        return (f"{k.spec.name}_vec4: {k.spec.expr} on vec4 blocks, linear form: columns from "
-                f"{prefix}_{k.spec.name}_setup, then {ops} (a multiply-add per element "
-                f"field and output block)")
+        setup = ", ".join(f"{c} {op}" for op, c in bk.setup_ops.items() if c)
+        return (f"{k.spec.name}_vec4: {k.spec.expr} on vec4 blocks, linear form: the "
+                f"converted versor's {prefix}_{k.spec.name}_setup ({setup}), its {n['cols']} "
+                f"columns as vec4, then {n['mul']} vec4 mul and {n['add']} vec4 add (a "
+                f"multiply-add per element field and output block)")
     form = "product of two versors" if L.lane_kind(k) == "gp" else "V X ~V as two products"
-    return f"{k.spec.name}_vec4: {k.spec.expr} on vec4 blocks ({form}): {ops}"
+    return (f"{k.spec.name}_vec4: {k.spec.expr} on vec4 blocks ({form}): {n['mul']} vec4 mul "
+            f"(signs included), {n['add']} vec4 add, {n['perm']} swizzles or constructors")
 
 
 def _conversion(alg, prefix: str, key: str, blades: list[str], scalar: str) -> dict:
