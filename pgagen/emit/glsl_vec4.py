@@ -1,5 +1,6 @@
-"""Emit: the GLSL vec4-block variant (issue 14, item 1), the GLSL printer of the lane
-programs of :mod:`pgagen.emit.lanes` (the same programs as the C ``<k>_simd``).
+"""Emit: the GLSL vec4-block variant (issue 14, item 1), the GLSL printer of the same lane
+programs as the C ``<k>_simd``: the bilinear programs of :mod:`pgagen.emit.lanes` and the
+linear form's lane grid (:func:`pgagen.emit.simd_linear.grid`, outputs placed in blocks).
 
 Layout, one rule for every kind (:func:`pgagen.emit.lanes.layout`): the fields in vec4
 blocks, zero-padded; where it takes no more blocks, the fields without e0 in the first
