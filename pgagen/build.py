@@ -14,7 +14,8 @@ import json
 import os
 import signal
 import sys
-from concurrent.futures import ProcessPoolExecutor
+import threading
+from concurrent.futures import InvalidStateError, ProcessPoolExecutor
 from pathlib import Path
 
 from pgagen import budget
@@ -38,6 +39,24 @@ def _compile(item: tuple[KernelSpec, bool]):
         return None, "\0" + str(err)
 
 
+def _stop(pool: ProcessPoolExecutor) -> None:
+    """Cancel the pending kernels, then kill the workers.  The executor's management thread
+    may then report the broken pool on futures already cancelled (CPython's
+    ``InvalidStateError`` from ``terminate_broken``): that report is silenced, the one-line
+    error stays the only output."""
+    previous = threading.excepthook
+
+    def quiet(args) -> None:
+        if not isinstance(args.exc_value, InvalidStateError):
+            previous(args)
+
+    threading.excepthook = quiet
+    procs = list(getattr(pool, "_processes", {}).values())
+    pool.shutdown(wait=False, cancel_futures=True)
+    for proc in procs:
+        proc.terminate()
+
+
 def compile_all(specs: list[tuple[KernelSpec, bool]], progress=None, jobs: int | None = None):
     """Compile kernels (in parallel on the machine's cores); order is the spec's order.
     Returns (kernels, names of skipped identically-zero kernels)."""
@@ -52,9 +71,7 @@ def compile_all(specs: list[tuple[KernelSpec, bool]], progress=None, jobs: int |
                 _progress(progress, i + 1, len(specs), specs[i][0].name)
         except BaseException:
             # budget, Ctrl-C or an error: stop the workers now, not after their kernels
-            for proc in list(getattr(pool, "_processes", {}).values()):
-                proc.terminate()
-            pool.shutdown(wait=False, cancel_futures=True)
+            _stop(pool)
             raise
         pool.shutdown()
     else:

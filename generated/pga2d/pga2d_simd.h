@@ -48,7 +48,7 @@ static inline pga2d_point pga2d_motor_on_unit_point_simd(pga2d_motor M, pga2d_po
 #endif
 }
 
-/* gp_rotor_rotor_simd: gp(a, b) on 4-lane vectors (product of two versors) */
+/* gp_rotor_rotor_simd: gp(a, b) on 4-lane vectors (product of two versors): 2 vector multiply-adds, 1 sign multiplies, 2 shuffles, 2 broadcasts of struct fields */
 static inline pga2d_rotor pga2d_gp_rotor_rotor_simd(pga2d_rotor a, pga2d_rotor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -68,7 +68,7 @@ static inline pga2d_rotor pga2d_gp_rotor_rotor_simd(pga2d_rotor a, pga2d_rotor b
 #endif
 }
 
-/* gp_rotor_translator_simd: gp(a, b) on 4-lane vectors (product of two versors) */
+/* gp_rotor_translator_simd: gp(a, b) on 4-lane vectors (product of two versors): 3 vector multiply-adds, 1 sign multiplies, 3 shuffles, 3 broadcasts of struct fields */
 static inline pga2d_motor pga2d_gp_rotor_translator_simd(pga2d_rotor a, pga2d_translator b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -92,7 +92,7 @@ static inline pga2d_motor pga2d_gp_rotor_translator_simd(pga2d_rotor a, pga2d_tr
 #endif
 }
 
-/* gp_rotor_motor_simd: gp(a, b) on 4-lane vectors (product of two versors) */
+/* gp_rotor_motor_simd: gp(a, b) on 4-lane vectors (product of two versors): 4 vector multiply-adds, 2 sign multiplies, 4 shuffles, 4 broadcasts of struct fields */
 static inline pga2d_motor pga2d_gp_rotor_motor_simd(pga2d_rotor a, pga2d_motor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -119,7 +119,7 @@ static inline pga2d_motor pga2d_gp_rotor_motor_simd(pga2d_rotor a, pga2d_motor b
 #endif
 }
 
-/* gp_translator_rotor_simd: gp(a, b) on 4-lane vectors (product of two versors) */
+/* gp_translator_rotor_simd: gp(a, b) on 4-lane vectors (product of two versors): 2 vector multiply-adds, 1 sign multiplies, 1 shuffles, 2 broadcasts of struct fields */
 static inline pga2d_motor pga2d_gp_translator_rotor_simd(pga2d_translator a, pga2d_rotor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -140,7 +140,7 @@ static inline pga2d_motor pga2d_gp_translator_rotor_simd(pga2d_translator a, pga
 #endif
 }
 
-/* gp_translator_translator_simd: gp(a, b) on 4-lane vectors (product of two versors) */
+/* gp_translator_translator_simd: gp(a, b) on 4-lane vectors (product of two versors): 3 vector multiply-adds, 0 sign multiplies, 2 shuffles, 3 broadcasts of struct fields */
 static inline pga2d_translator pga2d_gp_translator_translator_simd(pga2d_translator a, pga2d_translator b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -161,7 +161,7 @@ static inline pga2d_translator pga2d_gp_translator_translator_simd(pga2d_transla
 #endif
 }
 
-/* gp_translator_motor_simd: gp(a, b) on 4-lane vectors (product of two versors) */
+/* gp_translator_motor_simd: gp(a, b) on 4-lane vectors (product of two versors): 4 vector multiply-adds, 1 sign multiplies, 3 shuffles, 4 broadcasts of struct fields */
 static inline pga2d_motor pga2d_gp_translator_motor_simd(pga2d_translator a, pga2d_motor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -186,7 +186,7 @@ static inline pga2d_motor pga2d_gp_translator_motor_simd(pga2d_translator a, pga
 #endif
 }
 
-/* gp_motor_rotor_simd: gp(a, b) on 4-lane vectors (product of two versors) */
+/* gp_motor_rotor_simd: gp(a, b) on 4-lane vectors (product of two versors): 2 vector multiply-adds, 1 sign multiplies, 1 shuffles, 2 broadcasts of struct fields */
 static inline pga2d_motor pga2d_gp_motor_rotor_simd(pga2d_motor a, pga2d_rotor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -207,7 +207,7 @@ static inline pga2d_motor pga2d_gp_motor_rotor_simd(pga2d_motor a, pga2d_rotor b
 #endif
 }
 
-/* gp_motor_translator_simd: gp(a, b) on 4-lane vectors (product of two versors) */
+/* gp_motor_translator_simd: gp(a, b) on 4-lane vectors (product of two versors): 3 vector multiply-adds, 2 sign multiplies, 2 shuffles, 3 broadcasts of struct fields */
 static inline pga2d_motor pga2d_gp_motor_translator_simd(pga2d_motor a, pga2d_translator b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -231,7 +231,7 @@ static inline pga2d_motor pga2d_gp_motor_translator_simd(pga2d_motor a, pga2d_tr
 #endif
 }
 
-/* gp_motor_motor_simd: gp(a, b) on 4-lane vectors (product of two versors) */
+/* gp_motor_motor_simd: gp(a, b) on 4-lane vectors (product of two versors): 4 vector multiply-adds, 3 sign multiplies, 3 shuffles, 4 broadcasts of struct fields */
 static inline pga2d_motor pga2d_gp_motor_motor_simd(pga2d_motor a, pga2d_motor b)
 {
 #if defined(__GNUC__) || defined(__clang__)

@@ -79,7 +79,7 @@ static inline void pga3d_motor_on_unit_point_batch_simd(pga3d_motor M, const pga
 #endif
 }
 
-/* gp_rotor_rotor_simd: gp(a, b) on 4-lane vectors (product of two versors) */
+/* gp_rotor_rotor_simd: gp(a, b) on 4-lane vectors (product of two versors): 4 vector multiply-adds, 3 sign multiplies, 3 shuffles, 4 broadcasts of struct fields */
 static inline pga3d_rotor pga3d_gp_rotor_rotor_simd(pga3d_rotor a, pga3d_rotor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -106,7 +106,7 @@ static inline pga3d_rotor pga3d_gp_rotor_rotor_simd(pga3d_rotor a, pga3d_rotor b
 #endif
 }
 
-/* gp_rotor_translator_simd: gp(a, b) on 4-lane vectors (product of two versors) */
+/* gp_rotor_translator_simd: gp(a, b) on 4-lane vectors (product of two versors): 4 vector multiply-adds, 3 sign multiplies, 3 shuffles, 4 broadcasts of struct fields */
 static inline pga3d_motor pga3d_gp_rotor_translator_simd(pga3d_rotor a, pga3d_translator b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -138,7 +138,7 @@ static inline pga3d_motor pga3d_gp_rotor_translator_simd(pga3d_rotor a, pga3d_tr
 #endif
 }
 
-/* gp_rotor_motor_simd: gp(a, b) on 4-lane vectors (product of two versors) */
+/* gp_rotor_motor_simd: gp(a, b) on 4-lane vectors (product of two versors): 8 vector multiply-adds, 7 sign multiplies, 3 shuffles, 8 broadcasts of struct fields */
 static inline pga3d_motor pga3d_gp_rotor_motor_simd(pga3d_rotor a, pga3d_motor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -178,7 +178,7 @@ static inline pga3d_motor pga3d_gp_rotor_motor_simd(pga3d_rotor a, pga3d_motor b
 #endif
 }
 
-/* gp_translator_rotor_simd: gp(a, b) on 4-lane vectors (product of two versors) */
+/* gp_translator_rotor_simd: gp(a, b) on 4-lane vectors (product of two versors): 8 vector multiply-adds, 8 sign multiplies, 4 shuffles, 4 broadcasts of struct fields */
 static inline pga3d_motor pga3d_gp_translator_rotor_simd(pga3d_translator a, pga3d_rotor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -216,7 +216,7 @@ static inline pga3d_motor pga3d_gp_translator_rotor_simd(pga3d_translator a, pga
 #endif
 }
 
-/* gp_translator_translator_simd: gp(a, b) on 4-lane vectors (product of two versors) */
+/* gp_translator_translator_simd: gp(a, b) on 4-lane vectors (product of two versors): 4 vector multiply-adds, 3 sign multiplies, 1 shuffles, 4 broadcasts of struct fields */
 static inline pga3d_translator pga3d_gp_translator_translator_simd(pga3d_translator a, pga3d_translator b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -241,7 +241,7 @@ static inline pga3d_translator pga3d_gp_translator_translator_simd(pga3d_transla
 #endif
 }
 
-/* gp_translator_motor_simd: gp(a, b) on 4-lane vectors (product of two versors) */
+/* gp_translator_motor_simd: gp(a, b) on 4-lane vectors (product of two versors): 12 vector multiply-adds, 12 sign multiplies, 4 shuffles, 8 broadcasts of struct fields */
 static inline pga3d_motor pga3d_gp_translator_motor_simd(pga3d_translator a, pga3d_motor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -287,7 +287,7 @@ static inline pga3d_motor pga3d_gp_translator_motor_simd(pga3d_translator a, pga
 #endif
 }
 
-/* gp_motor_rotor_simd: gp(a, b) on 4-lane vectors (product of two versors) */
+/* gp_motor_rotor_simd: gp(a, b) on 4-lane vectors (product of two versors): 8 vector multiply-adds, 6 sign multiplies, 6 shuffles, 4 broadcasts of struct fields */
 static inline pga3d_motor pga3d_gp_motor_rotor_simd(pga3d_motor a, pga3d_rotor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -326,7 +326,7 @@ static inline pga3d_motor pga3d_gp_motor_rotor_simd(pga3d_motor a, pga3d_rotor b
 #endif
 }
 
-/* gp_motor_translator_simd: gp(a, b) on 4-lane vectors (product of two versors) */
+/* gp_motor_translator_simd: gp(a, b) on 4-lane vectors (product of two versors): 5 vector multiply-adds, 3 sign multiplies, 3 shuffles, 4 broadcasts of struct fields */
 static inline pga3d_motor pga3d_gp_motor_translator_simd(pga3d_motor a, pga3d_translator b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -359,7 +359,7 @@ static inline pga3d_motor pga3d_gp_motor_translator_simd(pga3d_motor a, pga3d_tr
 #endif
 }
 
-/* gp_motor_motor_simd: gp(a, b) on 4-lane vectors (product of two versors) */
+/* gp_motor_motor_simd: gp(a, b) on 4-lane vectors (product of two versors): 12 vector multiply-adds, 10 sign multiplies, 6 shuffles, 8 broadcasts of struct fields */
 static inline pga3d_motor pga3d_gp_motor_motor_simd(pga3d_motor a, pga3d_motor b)
 {
 #if defined(__GNUC__) || defined(__clang__)

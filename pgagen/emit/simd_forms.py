@@ -351,7 +351,8 @@ def render_simd(env, common: dict, kernels: list[Kernel], prefix: str, scalar: s
         if kind is not None:
             body = simd_body(k, kind, vtypes[4], shuf, scalar, out_c)
             doc = (f"{k.spec.name}_simd: {k.spec.expr} on 4-lane vectors "
-                   f"({'product of two versors' if kind == 'gp' else 'V X ~V as two products'})")
+                   f"({'product of two versors' if kind == 'gp' else 'V X ~V as two products'}"
+                   f"): {_vector_ops(body)}") if body else ""
         if body is None:
             continue
         rows.append({"name": k.spec.name, "c_name": f"{prefix}_{k.spec.name}_simd",
@@ -375,6 +376,18 @@ def render_simd(env, common: dict, kernels: list[Kernel], prefix: str, scalar: s
         itype="int" if scalar == "float" else "long long", forms=rows)
     return {name: text}, [{"name": r["name"], "form": r["form"], "c": r["c_name"]}
                           for r in rows]
+
+
+def _vector_ops(body: list[str]) -> str:
+    """What a bilinear body executes: vector multiply-adds (the products in the sums), sign
+    multiplies and shuffles."""
+    sums = [ln for ln in body if re.match(r"const \S+ _r\d+ = ", ln)]
+    products = sum(ln.split(" = ", 1)[1].count(" * ") for ln in sums)
+    signs = sum(bool(re.search(r"= \(\w+\)\{[^}]*\} \* ", ln)) for ln in body)
+    shuffles = sum("_SHUFFLE(" in ln for ln in body)
+    fields = sum(bool(re.search(r"= \(\w+\)\{(\w+\.\w+)(, \1)+\};", ln)) for ln in body)
+    return (f"{products} vector multiply-adds, {signs} sign multiplies, {shuffles} shuffles, "
+            f"{fields} broadcasts of struct fields")
 
 
 def _ops(ops: dict[str, int]) -> str:
