@@ -20,6 +20,7 @@ like the scalar kernel (manifest ``"soa"`` form ``simd``).
 from __future__ import annotations
 
 import json
+import re
 
 from pgagen.emit import lanes as L
 from pgagen.emit import simd_linear
