@@ -517,8 +517,11 @@ def test_batch_rows_in_report(batch_lib):
     langs = {r.lang for r in rep.rows if r.kernel == "kernel_batch"}
     assert langs == {"c", "rust", "glsl", "python"}
     assert f"{rep.passed} passed, {rep.failed} failed" in buf.getvalue()
-    # + C, Rust kernel_soa, _batch_soa, Python _batch_soa, C kernel_simd; GLSL kernel_vec4 x 3
-    assert rep.passed + rep.failed == len(rep.rows) == 10 + 6 + 3
+    # + C, Rust kernel_soa, _batch_soa, Python _batch_soa; C kernel_simd, _batch_simd, Rust
+    # kernel_simd (the SIMD forms); GLSL kernel_vec4 in each of the 3 libraries
+    assert rep.passed + rep.failed == len(rep.rows) == 10 + 5 + 3 + 3
+    assert {r.lang for r in rep.rows if r.kernel == "kernel_vec4"} == \
+        {"glsl", "glsl_double", "glsl_es"}
     assert {r.kernel for r in rep.rows if r.lang == "c"} >= {"kernel_soa", "kernel_batch_soa"}
 
 
