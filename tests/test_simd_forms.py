@@ -141,10 +141,10 @@ def test_rust_linear_form_verifies_and_fails_when_broken(tmp_path):
     rs = out / "pga3d.rs"
     text = rs.read_text()
     assert "pub fn k_simd(m: Motor, l: Line) -> Line {" in text
-    assert "core::array::from_fn(|_l|" in text
+    assert "let mut _r = _k0.map(|k| l.e23 * k);" in text
     rows = {r.kernel: r for r in verify_dir(str(out), langs="rust", out=None).rows}
     assert rows["k_simd"].ok and rows["k"].ok
-    broken, n = re.subn(r"e31: _r\[1\]", "e31: _r[0]", text)
+    broken, n = re.subn(r"e31: r1,", "e31: r0,", text)
     assert n == 1
     rs.write_text(broken)
     rows = {r.kernel: r for r in verify_dir(str(out), langs="rust", out=None).rows}

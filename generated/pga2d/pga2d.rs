@@ -6275,73 +6275,92 @@ pub fn translator_on_direction_batch_soa(
 /// motor_on_unit_point_simd: M >> P, linear form on 4 lanes: columns from motor_on_unit_point_setup, then 2 multiply-adds per lane per call.
 ///
 /// The kernel's signature; with a constant versor in a loop the setup and the columns are
-/// loop-invariant, so each call costs only the multiply-adds.
+/// loop-invariant, so each call costs only the multiply-adds (the lanes' loops are fixed
+/// width: LLVM unrolls and vectorizes them).
 #[inline]
 pub fn motor_on_unit_point_simd(m: Motor, p: Point) -> Point {
     let _s = motor_on_unit_point_setup(m);
-    let _k: [[f64; 4]; 3] = [
-        [_s.e01_1, _s.e20_1, 1.0, 0.0],
-        [_s.c0, -_s.c1, 0.0, 0.0],
-        [_s.c1, _s.c0, 0.0, 0.0],
-    ];
-    let _r: [f64; 4] = core::array::from_fn(|_l| _k[0][_l] + p.e01 * _k[1][_l] + p.e20 * _k[2][_l]);
+    let _k0 = [_s.e01_1, _s.e20_1, 1.0_f64, 0.0_f64];
+    let _k1 = [_s.c0, -_s.c1, 0.0_f64, 0.0_f64];
+    let _k2 = [_s.c1, _s.c0, 0.0_f64, 0.0_f64];
+    let mut _r = _k0;
+    for (r, k) in _r.iter_mut().zip(_k1) {
+        *r += p.e01 * k;
+    }
+    for (r, k) in _r.iter_mut().zip(_k2) {
+        *r += p.e20 * k;
+    }
+    let [r0, r1, r2, _] = _r;
     Point {
-        e01: _r[0],
-        e20: _r[1],
-        e12: _r[2],
+        e01: r0,
+        e20: r1,
+        e12: r2,
     }
 }
 /// motor_on_line_simd: V >> X, linear form on 4 lanes: columns from motor_on_line_setup, then 3 multiply-adds per lane per call.
 ///
 /// The kernel's signature; with a constant versor in a loop the setup and the columns are
-/// loop-invariant, so each call costs only the multiply-adds.
+/// loop-invariant, so each call costs only the multiply-adds (the lanes' loops are fixed
+/// width: LLVM unrolls and vectorizes them).
 #[inline]
 pub fn motor_on_line_simd(v: Motor, x: Line) -> Line {
     let _s = motor_on_line_setup(v);
-    let _k: [[f64; 4]; 3] = [
-        [1.0, 0.0, 0.0, 0.0],
-        [_s.e0_e1, _s.c2, -_s.c3, 0.0],
-        [_s.e0_e2, _s.c3, _s.c2, 0.0],
-    ];
-    let _r: [f64; 4] =
-        core::array::from_fn(|_l| x.e0 * _k[0][_l] + x.e1 * _k[1][_l] + x.e2 * _k[2][_l]);
+    let _k0 = [1.0_f64, 0.0_f64, 0.0_f64, 0.0_f64];
+    let _k1 = [_s.e0_e1, _s.c2, -_s.c3, 0.0_f64];
+    let _k2 = [_s.e0_e2, _s.c3, _s.c2, 0.0_f64];
+    let mut _r = _k0.map(|k| x.e0 * k);
+    for (r, k) in _r.iter_mut().zip(_k1) {
+        *r += x.e1 * k;
+    }
+    for (r, k) in _r.iter_mut().zip(_k2) {
+        *r += x.e2 * k;
+    }
+    let [r0, r1, r2, _] = _r;
     Line {
-        e0: _r[0],
-        e1: _r[1],
-        e2: _r[2],
+        e0: r0,
+        e1: r1,
+        e2: r2,
     }
 }
 /// motor_on_point_simd: V >> X, linear form on 4 lanes: columns from motor_on_point_setup, then 3 multiply-adds per lane per call.
 ///
 /// The kernel's signature; with a constant versor in a loop the setup and the columns are
-/// loop-invariant, so each call costs only the multiply-adds.
+/// loop-invariant, so each call costs only the multiply-adds (the lanes' loops are fixed
+/// width: LLVM unrolls and vectorizes them).
 #[inline]
 pub fn motor_on_point_simd(v: Motor, x: Point) -> Point {
     let _s = motor_on_point_setup(v);
-    let _k: [[f64; 4]; 3] = [
-        [_s.c0, -_s.c1, 0.0, 0.0],
-        [_s.c1, _s.c0, 0.0, 0.0],
-        [_s.e01_e12, _s.e20_e12, 1.0, 0.0],
-    ];
-    let _r: [f64; 4] =
-        core::array::from_fn(|_l| x.e01 * _k[0][_l] + x.e20 * _k[1][_l] + x.e12 * _k[2][_l]);
+    let _k0 = [_s.c0, -_s.c1, 0.0_f64, 0.0_f64];
+    let _k1 = [_s.c1, _s.c0, 0.0_f64, 0.0_f64];
+    let _k2 = [_s.e01_e12, _s.e20_e12, 1.0_f64, 0.0_f64];
+    let mut _r = _k0.map(|k| x.e01 * k);
+    for (r, k) in _r.iter_mut().zip(_k1) {
+        *r += x.e20 * k;
+    }
+    for (r, k) in _r.iter_mut().zip(_k2) {
+        *r += x.e12 * k;
+    }
+    let [r0, r1, r2, _] = _r;
     Point {
-        e01: _r[0],
-        e20: _r[1],
-        e12: _r[2],
+        e01: r0,
+        e20: r1,
+        e12: r2,
     }
 }
 /// motor_on_direction_simd: V >> X, linear form on 4 lanes: columns from motor_on_direction_setup, then 2 multiply-adds per lane per call.
 ///
 /// The kernel's signature; with a constant versor in a loop the setup and the columns are
-/// loop-invariant, so each call costs only the multiply-adds.
+/// loop-invariant, so each call costs only the multiply-adds (the lanes' loops are fixed
+/// width: LLVM unrolls and vectorizes them).
 #[inline]
 pub fn motor_on_direction_simd(v: Motor, x: Direction) -> Direction {
     let _s = motor_on_direction_setup(v);
-    let _k: [[f64; 4]; 2] = [[_s.c0, -_s.c1, 0.0, 0.0], [_s.c1, _s.c0, 0.0, 0.0]];
-    let _r: [f64; 4] = core::array::from_fn(|_l| x.e01 * _k[0][_l] + x.e20 * _k[1][_l]);
-    Direction {
-        e01: _r[0],
-        e20: _r[1],
+    let _k0 = [_s.c0, -_s.c1, 0.0_f64, 0.0_f64];
+    let _k1 = [_s.c1, _s.c0, 0.0_f64, 0.0_f64];
+    let mut _r = _k0.map(|k| x.e01 * k);
+    for (r, k) in _r.iter_mut().zip(_k1) {
+        *r += x.e20 * k;
     }
+    let [r0, r1, _, _] = _r;
+    Direction { e01: r0, e20: r1 }
 }

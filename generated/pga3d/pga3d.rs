@@ -10092,127 +10092,167 @@ pub fn translator_on_direction_batch_soa(
 /// motor_on_unit_point_simd: M >> P, linear form on 4 lanes: columns from motor_on_unit_point_setup, then 3 multiply-adds per lane per call.
 ///
 /// The kernel's signature; with a constant versor in a loop the setup and the columns are
-/// loop-invariant, so each call costs only the multiply-adds.
+/// loop-invariant, so each call costs only the multiply-adds (the lanes' loops are fixed
+/// width: LLVM unrolls and vectorizes them).
 #[inline]
 pub fn motor_on_unit_point_simd(m: Motor, p: Point) -> Point {
     let _s = motor_on_unit_point_setup(m);
-    let _k: [[f64; 4]; 4] = [
-        [1.0, _s.e032_1, _s.e013_1, _s.e021_1],
-        [0.0, _s.e032_e032, _s.e013_e032, _s.e021_e032],
-        [0.0, _s.e032_e013, _s.e013_e013, _s.e021_e013],
-        [0.0, _s.e032_e021, _s.e013_e021, _s.e021_e021],
-    ];
-    let _r: [f64; 4] = core::array::from_fn(|_l| {
-        _k[0][_l] + p.e032 * _k[1][_l] + p.e013 * _k[2][_l] + p.e021 * _k[3][_l]
-    });
+    let _k0 = [1.0_f64, _s.e032_1, _s.e013_1, _s.e021_1];
+    let _k1 = [0.0_f64, _s.e032_e032, _s.e013_e032, _s.e021_e032];
+    let _k2 = [0.0_f64, _s.e032_e013, _s.e013_e013, _s.e021_e013];
+    let _k3 = [0.0_f64, _s.e032_e021, _s.e013_e021, _s.e021_e021];
+    let mut _r = _k0;
+    for (r, k) in _r.iter_mut().zip(_k1) {
+        *r += p.e032 * k;
+    }
+    for (r, k) in _r.iter_mut().zip(_k2) {
+        *r += p.e013 * k;
+    }
+    for (r, k) in _r.iter_mut().zip(_k3) {
+        *r += p.e021 * k;
+    }
+    let [r0, r1, r2, r3] = _r;
     Point {
-        e123: _r[0],
-        e032: _r[1],
-        e013: _r[2],
-        e021: _r[3],
+        e123: r0,
+        e032: r1,
+        e013: r2,
+        e021: r3,
     }
 }
 /// motor_on_plane_simd: V >> X, linear form on 4 lanes: columns from motor_on_plane_setup, then 4 multiply-adds per lane per call.
 ///
 /// The kernel's signature; with a constant versor in a loop the setup and the columns are
-/// loop-invariant, so each call costs only the multiply-adds.
+/// loop-invariant, so each call costs only the multiply-adds (the lanes' loops are fixed
+/// width: LLVM unrolls and vectorizes them).
 #[inline]
 pub fn motor_on_plane_simd(v: Motor, x: Plane) -> Plane {
     let _s = motor_on_plane_setup(v);
-    let _k: [[f64; 4]; 4] = [
-        [1.0, 0.0, 0.0, 0.0],
-        [_s.e0_e1, _s.e1_e1, _s.e2_e1, _s.e3_e1],
-        [_s.e0_e2, _s.e1_e2, _s.e2_e2, _s.e3_e2],
-        [_s.e0_e3, _s.e1_e3, _s.e2_e3, _s.e3_e3],
-    ];
-    let _r: [f64; 4] = core::array::from_fn(|_l| {
-        x.e0 * _k[0][_l] + x.e1 * _k[1][_l] + x.e2 * _k[2][_l] + x.e3 * _k[3][_l]
-    });
+    let _k0 = [1.0_f64, 0.0_f64, 0.0_f64, 0.0_f64];
+    let _k1 = [_s.e0_e1, _s.e1_e1, _s.e2_e1, _s.e3_e1];
+    let _k2 = [_s.e0_e2, _s.e1_e2, _s.e2_e2, _s.e3_e2];
+    let _k3 = [_s.e0_e3, _s.e1_e3, _s.e2_e3, _s.e3_e3];
+    let mut _r = _k0.map(|k| x.e0 * k);
+    for (r, k) in _r.iter_mut().zip(_k1) {
+        *r += x.e1 * k;
+    }
+    for (r, k) in _r.iter_mut().zip(_k2) {
+        *r += x.e2 * k;
+    }
+    for (r, k) in _r.iter_mut().zip(_k3) {
+        *r += x.e3 * k;
+    }
+    let [r0, r1, r2, r3] = _r;
     Plane {
-        e0: _r[0],
-        e1: _r[1],
-        e2: _r[2],
-        e3: _r[3],
+        e0: r0,
+        e1: r1,
+        e2: r2,
+        e3: r3,
     }
 }
 /// motor_on_line_simd: V >> X, linear form on 8 lanes: columns from motor_on_line_setup, then 6 multiply-adds per lane per call.
 ///
 /// The kernel's signature; with a constant versor in a loop the setup and the columns are
-/// loop-invariant, so each call costs only the multiply-adds.
+/// loop-invariant, so each call costs only the multiply-adds (the lanes' loops are fixed
+/// width: LLVM unrolls and vectorizes them).
 #[inline]
 pub fn motor_on_line_simd(v: Motor, x: Line) -> Line {
     let _s = motor_on_line_setup(v);
-    let _k: [[f64; 8]; 6] = [
-        [
-            _s.c0, _s.c3, _s.c6, _s.e01_e23, _s.e02_e23, _s.e03_e23, 0.0, 0.0,
-        ],
-        [
-            _s.c1, _s.c4, _s.c7, _s.e01_e31, _s.e02_e31, _s.e03_e31, 0.0, 0.0,
-        ],
-        [
-            _s.c2, _s.c5, _s.c8, _s.e01_e12, _s.e02_e12, _s.e03_e12, 0.0, 0.0,
-        ],
-        [0.0, 0.0, 0.0, _s.c0, _s.c3, _s.c6, 0.0, 0.0],
-        [0.0, 0.0, 0.0, _s.c1, _s.c4, _s.c7, 0.0, 0.0],
-        [0.0, 0.0, 0.0, _s.c2, _s.c5, _s.c8, 0.0, 0.0],
+    let _k0 = [
+        _s.c0, _s.c3, _s.c6, _s.e01_e23, _s.e02_e23, _s.e03_e23, 0.0_f64, 0.0_f64,
     ];
-    let _r: [f64; 8] = core::array::from_fn(|_l| {
-        x.e23 * _k[0][_l]
-            + x.e31 * _k[1][_l]
-            + x.e12 * _k[2][_l]
-            + x.e01 * _k[3][_l]
-            + x.e02 * _k[4][_l]
-            + x.e03 * _k[5][_l]
-    });
+    let _k1 = [
+        _s.c1, _s.c4, _s.c7, _s.e01_e31, _s.e02_e31, _s.e03_e31, 0.0_f64, 0.0_f64,
+    ];
+    let _k2 = [
+        _s.c2, _s.c5, _s.c8, _s.e01_e12, _s.e02_e12, _s.e03_e12, 0.0_f64, 0.0_f64,
+    ];
+    let _k3 = [
+        0.0_f64, 0.0_f64, 0.0_f64, _s.c0, _s.c3, _s.c6, 0.0_f64, 0.0_f64,
+    ];
+    let _k4 = [
+        0.0_f64, 0.0_f64, 0.0_f64, _s.c1, _s.c4, _s.c7, 0.0_f64, 0.0_f64,
+    ];
+    let _k5 = [
+        0.0_f64, 0.0_f64, 0.0_f64, _s.c2, _s.c5, _s.c8, 0.0_f64, 0.0_f64,
+    ];
+    let mut _r = _k0.map(|k| x.e23 * k);
+    for (r, k) in _r.iter_mut().zip(_k1) {
+        *r += x.e31 * k;
+    }
+    for (r, k) in _r.iter_mut().zip(_k2) {
+        *r += x.e12 * k;
+    }
+    for (r, k) in _r.iter_mut().zip(_k3) {
+        *r += x.e01 * k;
+    }
+    for (r, k) in _r.iter_mut().zip(_k4) {
+        *r += x.e02 * k;
+    }
+    for (r, k) in _r.iter_mut().zip(_k5) {
+        *r += x.e03 * k;
+    }
+    let [r0, r1, r2, r3, r4, r5, _, _] = _r;
     Line {
-        e23: _r[0],
-        e31: _r[1],
-        e12: _r[2],
-        e01: _r[3],
-        e02: _r[4],
-        e03: _r[5],
+        e23: r0,
+        e31: r1,
+        e12: r2,
+        e01: r3,
+        e02: r4,
+        e03: r5,
     }
 }
 /// motor_on_point_simd: V >> X, linear form on 4 lanes: columns from motor_on_point_setup, then 4 multiply-adds per lane per call.
 ///
 /// The kernel's signature; with a constant versor in a loop the setup and the columns are
-/// loop-invariant, so each call costs only the multiply-adds.
+/// loop-invariant, so each call costs only the multiply-adds (the lanes' loops are fixed
+/// width: LLVM unrolls and vectorizes them).
 #[inline]
 pub fn motor_on_point_simd(v: Motor, x: Point) -> Point {
     let _s = motor_on_point_setup(v);
-    let _k: [[f64; 4]; 4] = [
-        [1.0, _s.e032_e123, _s.e013_e123, _s.e021_e123],
-        [0.0, _s.e032_e032, _s.e013_e032, _s.e021_e032],
-        [0.0, _s.e032_e013, _s.e013_e013, _s.e021_e013],
-        [0.0, _s.e032_e021, _s.e013_e021, _s.e021_e021],
-    ];
-    let _r: [f64; 4] = core::array::from_fn(|_l| {
-        x.e123 * _k[0][_l] + x.e032 * _k[1][_l] + x.e013 * _k[2][_l] + x.e021 * _k[3][_l]
-    });
+    let _k0 = [1.0_f64, _s.e032_e123, _s.e013_e123, _s.e021_e123];
+    let _k1 = [0.0_f64, _s.e032_e032, _s.e013_e032, _s.e021_e032];
+    let _k2 = [0.0_f64, _s.e032_e013, _s.e013_e013, _s.e021_e013];
+    let _k3 = [0.0_f64, _s.e032_e021, _s.e013_e021, _s.e021_e021];
+    let mut _r = _k0.map(|k| x.e123 * k);
+    for (r, k) in _r.iter_mut().zip(_k1) {
+        *r += x.e032 * k;
+    }
+    for (r, k) in _r.iter_mut().zip(_k2) {
+        *r += x.e013 * k;
+    }
+    for (r, k) in _r.iter_mut().zip(_k3) {
+        *r += x.e021 * k;
+    }
+    let [r0, r1, r2, r3] = _r;
     Point {
-        e123: _r[0],
-        e032: _r[1],
-        e013: _r[2],
-        e021: _r[3],
+        e123: r0,
+        e032: r1,
+        e013: r2,
+        e021: r3,
     }
 }
 /// motor_on_direction_simd: V >> X, linear form on 4 lanes: columns from motor_on_direction_setup, then 3 multiply-adds per lane per call.
 ///
 /// The kernel's signature; with a constant versor in a loop the setup and the columns are
-/// loop-invariant, so each call costs only the multiply-adds.
+/// loop-invariant, so each call costs only the multiply-adds (the lanes' loops are fixed
+/// width: LLVM unrolls and vectorizes them).
 #[inline]
 pub fn motor_on_direction_simd(v: Motor, x: Direction) -> Direction {
     let _s = motor_on_direction_setup(v);
-    let _k: [[f64; 4]; 3] = [
-        [_s.e032_e032, _s.e013_e032, _s.e021_e032, 0.0],
-        [_s.e032_e013, _s.e013_e013, _s.e021_e013, 0.0],
-        [_s.e032_e021, _s.e013_e021, _s.e021_e021, 0.0],
-    ];
-    let _r: [f64; 4] =
-        core::array::from_fn(|_l| x.e032 * _k[0][_l] + x.e013 * _k[1][_l] + x.e021 * _k[2][_l]);
+    let _k0 = [_s.e032_e032, _s.e013_e032, _s.e021_e032, 0.0_f64];
+    let _k1 = [_s.e032_e013, _s.e013_e013, _s.e021_e013, 0.0_f64];
+    let _k2 = [_s.e032_e021, _s.e013_e021, _s.e021_e021, 0.0_f64];
+    let mut _r = _k0.map(|k| x.e032 * k);
+    for (r, k) in _r.iter_mut().zip(_k1) {
+        *r += x.e013 * k;
+    }
+    for (r, k) in _r.iter_mut().zip(_k2) {
+        *r += x.e021 * k;
+    }
+    let [r0, r1, r2, _] = _r;
     Direction {
-        e032: _r[0],
-        e013: _r[1],
-        e021: _r[2],
+        e032: r0,
+        e013: r1,
+        e021: r2,
     }
 }

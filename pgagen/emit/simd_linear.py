@@ -105,30 +105,33 @@ def linear_body(bk, prefix: str, vtype: str, scalar: str, setup_args: str, c_out
 
 def rust_form(bk, abi, rust_scalar: str) -> dict | None:
     """The template row of the Rust linear form ``<k>_simd`` (same signature as the Rust
-    kernel): the columns as arrays of lanes, the lanes by ``core::array::from_fn`` (LLVM
-    vectorizes the fixed-width lanes; inlined into a loop with a constant versor, LICM hoists
-    the setup and the columns).  None where the linear form does not apply."""
-    got = grid(bk, lambda t: f"{float(t)!r}" if isinstance(t, int) else _setup_field(t, "_s"),
-               "0.0")
+    kernel): the columns as arrays of lanes, then one fixed-width loop per element field
+    (LLVM unrolls and vectorizes them; inlined into a loop with a constant versor, LICM hoists
+    the setup and the columns), no integer literal (the Rust literal rule).  None where the
+    linear form does not apply."""
+    zero = f"0.0_{rust_scalar}"
+    got = grid(bk, lambda t: f"{float(t)!r}_{rust_scalar}" if isinstance(t, int)
+               else _setup_field(t, "_s"), zero)
     if got is None:
         return None
     outs, elem, width, rows = got
     k = bk.kernel
     inputs = list(k.ctx.inputs.values())
     names = ParamNames.rust(inputs).params
-    terms = [f"_k[{j}][_l]" if f is None else f"{names[elem.name]}.{field_name(f)} * _k[{j}][_l]"
-             for j, (f, _) in enumerate(rows)]
+    xs = [None if f is None else f"{names[elem.name]}.{field_name(f)}" for f, _ in rows]
+    first = "_k0" if xs[0] is None else f"_k0.map(|k| {xs[0]} * k)"
+    lanes = [f"r{i}" for i in range(len(outs))] + ["_"] * (width - len(outs))
     out = abi.rust(kernel_out_key(k))
     return {"name": symbol("rust", f"{k.spec.name}_simd"),
             "setup": symbol("rust", f"{k.spec.name}_setup"),
             "setup_args": ", ".join(names[n] for n in bk.setup_inputs),
             "params": ", ".join(f"{names[i.name]}: {abi.rust(i.kind)}" for i in inputs),
-            "out": out, "scalar": rust_scalar, "width": width,
-            "columns": [f"[{', '.join(vals)}]" for _, vals in rows],
-            "sum": " + ".join(terms), "doc": f"{k.spec.name}_simd: {k.spec.expr}, linear form "
-            f"on {width} lanes: columns from {k.spec.name}_setup, then "
-            f"{sum(f is not None for f, _ in rows)} multiply-adds per lane per call",
-            "fields": [f"{field_name(o)}: _r[{i}]" for i, o in enumerate(outs)]}
+            "out": out, "columns": [f"[{', '.join(vals)}]" for _, vals in rows],
+            "first": first, "rest": [{"col": j, "x": x} for j, x in enumerate(xs) if j],
+            "lanes": lanes, "doc": f"{k.spec.name}_simd: {k.spec.expr}, linear form on {width} "
+            f"lanes: columns from {k.spec.name}_setup, then {sum(x is not None for x in xs)} "
+            f"multiply-adds per lane per call",
+            "fields": [f"{field_name(o)}: r{i}" for i, o in enumerate(outs)]}
 
 
 def render_rust(env, batches, abi, rust_scalar: str) -> tuple[str, list[dict]]:
