@@ -26,7 +26,11 @@ def test_motor_motor_simd_verifies(tmp_path, scalar):
     man = json.loads((out / "manifest.json").read_text())
     assert man["files"]["c_simd"] == "pga3d_simd.h"
     (entry,) = man["soa"]
-    assert entry["forms"]["simd"] == {"c": "pga3d_k_simd"}
+    assert entry["forms"]["simd"]["c"] == "pga3d_k_simd"
+    # what one call executes, counted from the emitted statements
+    assert entry["forms"]["simd"]["executes"] == (
+        "A * B on 4-lane vectors (product of two versors): 12 vector multiply-adds, 10 sign "
+        "multiplies, 6 shuffles, 8 broadcasts of struct fields")
     text = (out / "pga3d_simd.h").read_text()
     # the scalar kernel's signature; vector extensions behind #if, the scalar kernel otherwise
     assert "static inline pga3d_motor pga3d_k_simd(pga3d_motor A, pga3d_motor B)" in text
@@ -137,7 +141,8 @@ def test_rust_linear_form_verifies_and_fails_when_broken(tmp_path):
                batch=True, lang="rust")
     man = json.loads((out / "manifest.json").read_text())
     (entry,) = man["soa"]
-    assert entry["forms"]["simd"] == {"rust": "k_simd"} and "c_simd" not in man["files"]
+    assert entry["forms"]["simd"]["rust"] == "k_simd" and "c_simd" not in man["files"]
+    assert "6 multiply-adds per lane per call" in entry["forms"]["simd"]["executes"]
     rs = out / "pga3d.rs"
     text = rs.read_text()
     assert "pub fn k_simd(m: Motor, l: Line) -> Line {" in text
@@ -158,7 +163,9 @@ def test_aos_batch_two_per_vector_verifies_and_fails_when_broken(tmp_path):
                      "float")
     man = json.loads((out / "manifest.json").read_text())
     (entry,) = man["soa"]
-    assert entry["forms"]["batch_simd"] == {"c": "pga3d_k_batch_simd"}
+    assert entry["forms"]["batch_simd"]["c"] == "pga3d_k_batch_simd"
+    assert entry["forms"]["batch_simd"]["executes"].endswith(
+        "3 vector multiply-adds per two elements")
     h = out / "pga3d_simd.h"
     text = h.read_text()
     assert "PGA3D_SHUFFLE8(_x, _x, 1, 1, 1, 1, 5, 5, 5, 5)" in text

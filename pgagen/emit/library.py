@@ -23,7 +23,7 @@ from pgagen import __version__
 from pgagen.emit import batch_forms, simd_forms, simd_linear
 from pgagen.emit.abi import ABI, ParamNames, build_abi, camel, field_name, kernel_out_key
 from pgagen.emit.batch_rows import batch_package_row, batch_parts, compute_shader, loop_row
-from pgagen.emit.manifest import kernel_table, manifest
+from pgagen.emit.manifest import forms_table, kernel_table, manifest
 from pgagen.emit.operators import method_rows, operator_rows, unary_rows
 from pgagen.emit.packages import check_packages, package_files
 from pgagen.emit.printers import PRINTERS
@@ -373,6 +373,7 @@ def _add_simd_forms(env, common, kernels, batches, abi: ABI, langs, files, file_
         files[file_names["rust"]] += rust_simd
         simd += rust_entries
     simd_forms.add_to_manifest(files, simd_files, simd)
+    files["KERNELS.md"] += forms_table(json.loads(files["manifest.json"]).get("soa") or [])
 
 
 def rustfmt(text: str) -> str:

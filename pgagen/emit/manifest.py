@@ -46,6 +46,21 @@ def kernel_table(kernels: list[Kernel], prefix: str, dim: int, batches=()) -> st
     return "\n".join(lines) + "\n"
 
 
+def forms_table(soa: list[dict]) -> str:
+    """The KERNELS.md section of the vectorizing forms (manifest "soa"): per kernel and form
+    what one element or call executes."""
+    if not soa:
+        return ""
+    lines = ["", "Vectorizing forms (README \"Structure-of-arrays entry points\", \"Explicit-SIMD "
+             "forms\"): what each executes", "", "| kernel | form | executes |", "|---|---|---|"]
+    for e in soa:
+        for form, f in e["forms"].items():
+            what = (f"{format_ops(f['per_element_ops'])} per element" if "per_element_ops" in f
+                    else f.get("executes", ""))
+            lines.append(f"| `{e['name']}` | `{form}` | {what} |")
+    return "\n".join(lines) + "\n"
+
+
 def _symbols(k: Kernel, row: dict, abi: ABI, file_names: dict, langs) -> dict:
     inputs = list(k.ctx.inputs.values())
     out = kernel_out_key(k)

@@ -374,8 +374,8 @@ def render_simd(env, common: dict, kernels: list[Kernel], prefix: str, scalar: s
         vtype=vtypes[4], shuf=shuf, bytes=LANES * (4 if scalar == "float" else 8),
         wide=[(vtypes[w], w * (4 if scalar == "float" else 8)) for w in sorted(widths) if w > 4],
         itype="int" if scalar == "float" else "long long", forms=rows)
-    return {name: text}, [{"name": r["name"], "form": r["form"], "c": r["c_name"]}
-                          for r in rows]
+    return {name: text}, [{"name": r["name"], "form": r["form"], "c": r["c_name"],
+                           "executes": r["doc"].split(": ", 1)[1]} for r in rows]
 
 
 def _vector_ops(body: list[str]) -> str:
@@ -415,7 +415,9 @@ def add_to_manifest(files: dict[str, str], simd_files: dict[str, str], entries: 
         if row is None:
             row = {"name": e["name"], "forms": {}}
             soa.append(row)
-        row["forms"].setdefault(e.get("form", "simd"), {}).update(
-            {lang: e[lang] for lang in ("c", "rust") if lang in e})
+        form = row["forms"].setdefault(e.get("form", "simd"), {})
+        form.update({lang: e[lang] for lang in ("c", "rust") if lang in e})
+        if "executes" in e:                 # the C form's account where there is one
+            form.setdefault("executes", e["executes"])
     files.update(simd_files)
     files["manifest.json"] = json.dumps(data, indent=1) + "\n"

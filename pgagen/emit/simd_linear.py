@@ -142,7 +142,8 @@ def render_rust(env, batches, abi, rust_scalar: str) -> tuple[str, list[dict]]:
     if not forms:
         return "", []
     text = env.get_template("rust/simd.rs.j2").render(forms=[f for _, f in forms])
-    return text, [{"name": n, "rust": f["name"]} for n, f in forms]
+    return text, [{"name": n, "rust": f["name"], "executes": f["doc"].split(": ", 1)[1]}
+                  for n, f in forms]
 
 
 def batch_form(bk, abi, prefix: str, scalar: str) -> dict | None:
