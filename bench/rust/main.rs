@@ -8,8 +8,44 @@ mod pga3df;
 #[path = "pga3dd.rs"]
 mod pga3dd;
 
+use std::alloc::{GlobalAlloc, Layout, System};
 use std::hint::black_box;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
+
+/// Every allocation of a page or more starts at its own offset within a 4 KiB page (a
+/// multiple of 64 bytes, 13 cache lines apart), as the C program's arrays do: a load of one
+/// stream and a store of another never share their low 12 address bits (no 4K aliasing).
+struct Placed;
+static NEXT: AtomicUsize = AtomicUsize::new(0);
+const PAGE: usize = 4096;
+
+unsafe impl GlobalAlloc for Placed {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        if layout.size() < PAGE || layout.align() > 64 {
+            return System.alloc(layout);
+        }
+        let k = NEXT.fetch_add(1, Ordering::Relaxed);
+        let offset = 64 + (k * 13 * 64) % PAGE;         // room for the base pointer below
+        let base = System.alloc(Layout::from_size_align_unchecked(layout.size() + PAGE + 64, PAGE));
+        if base.is_null() {
+            return base;
+        }
+        let p = base.add(offset);
+        (p as *mut *mut u8).sub(1).write(base);
+        p
+    }
+    unsafe fn dealloc(&self, p: *mut u8, layout: Layout) {
+        if layout.size() < PAGE || layout.align() > 64 {
+            return System.dealloc(p, layout);
+        }
+        let base = (p as *mut *mut u8).sub(1).read();
+        System.dealloc(base, Layout::from_size_align_unchecked(layout.size() + PAGE + 64, PAGE));
+    }
+}
+
+#[global_allocator]
+static ALLOCATOR: Placed = Placed;
 
 struct Rng(u64);
 impl Rng {
@@ -120,6 +156,28 @@ macro_rules! rows {
                 (lo6[n / 2].e01 + lo6[n - 1].e12) as f64
             })));
         }
+        // pgagen's <k>_simd: the linear form, its setup hoisted out of the loop
+        for name in ["lines_batch", "lines_single"] {
+            let (l6, mut lo6) = (lines.clone(), vec![Line::default(); n]);
+            rows.push((name, if name == "lines_batch" { "simd-loop" } else { "simd" }, $scalar,
+                       Box::new(move || {
+                for (o, l) in lo6.iter_mut().zip(&l6) { *o = motor_on_line_simd(m0, *l); }
+                black_box(&lo6);
+                (lo6[n / 2].e01 + lo6[n - 1].e12) as f64
+            })));
+        }
+        let (p2s, mut po2s) = (pts.clone(), vec![Point::default(); n]);
+        rows.push(("points_single", "simd", $scalar, Box::new(move || {
+            for (o, p) in po2s.iter_mut().zip(&p2s) { *o = motor_on_unit_point_simd(m0, *p); }
+            black_box(&po2s);
+            (po2s[n / 2].e032 + po2s[n - 1].e021) as f64
+        })));
+        let (q7s, mut qo7s) = (planes.clone(), vec![Plane::default(); n]);
+        rows.push(("planes_batch", "simd-loop", $scalar, Box::new(move || {
+            for (o, q) in qo7s.iter_mut().zip(&q7s) { *o = motor_on_plane_simd(m0, *q); }
+            black_box(&qo7s);
+            (qo7s[n / 2].e0 + qo7s[n - 1].e3) as f64
+        })));
         // structure of arrays: pgagen's <k>_soa / <k>_batch_soa
         let fld = |v: &Vec<Motor>, f: fn(&Motor) -> $t| -> Vec<$t> { v.iter().map(f).collect() };
         let mfields = |v: &Vec<Motor>| -> Vec<Vec<$t>> {
