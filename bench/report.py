@@ -20,9 +20,10 @@ PYTHON_WITHIN = 1.1
 
 #: why a row misses its target where it does (shown only for a missed row)
 WHY = {
-    "motor_motor_chain": "latency-bound: each step is a 4-term sum per lane after the previous "
-                         "step (≥ 13 cycles at 4-cycle FMA latency), and gcc keeps the chained "
-                         "motor in 8 scalars, so every step rebuilds and splits its vectors",
+    "motor_motor_chain": "latency-bound: every step is a sum of 4 products per lane of the "
+                         "previous step's result, at least 13 cycles with a 4-cycle FMA "
+                         "(the fold); a caller's loop over <k>_simd also rebuilds the motor's "
+                         "vectors from 8 scalars every step",
     "motor_per_point": "L2 bandwidth: 14 streams (56 bytes) per point against the reference's "
                        "6 streams (24 bytes)",
     "motor_motor": "arithmetic: the SoA loop runs the 48 multiply-adds per pair on 8 lanes "

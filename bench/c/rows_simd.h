@@ -51,6 +51,13 @@ __attribute__((noinline)) static double V(motor_motor_chain_simd)(void)
     return (double)m.s + m.e0123;
 }
 
+__attribute__((noinline)) static double V(motor_motor_chain_fold)(void)
+{
+    V(data) *d = &V(D);
+    const F(motor) m = F(gp_motor_motor_fold_simd)(d->M, d->ma, d->n);
+    return (double)m.s + m.e0123;
+}
+
 __attribute__((noinline)) static double V(lines_single_simd)(void)
 {
     V(data) *d = &V(D);
@@ -68,4 +75,5 @@ __attribute__((noinline)) static double V(lines_single_simd)(void)
     {"lines_batch", "simd-loop", V(lines_single_simd)}, \
     {"motor_motor", "simd", V(motor_motor_simd)}, \
     {"motor_motor_chain", "simd", V(motor_motor_chain_simd)}, \
+    {"motor_motor_chain", "simd-fold", V(motor_motor_chain_fold)}, \
     {"lines_single", "simd", V(lines_single_simd)},

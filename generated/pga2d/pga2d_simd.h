@@ -68,6 +68,33 @@ static inline pga2d_rotor pga2d_gp_rotor_rotor_simd(pga2d_rotor a, pga2d_rotor b
 #endif
 }
 
+/* gp_rotor_rotor_fold_simd: a b[0] b[1] ... b[n-1], the chain m = m b[i] with m in vector registers: per step 0 vector multiply-adds, 1 sign multiplies, 2 shuffles, 2 broadcasts of struct fields */
+static inline pga2d_rotor pga2d_gp_rotor_rotor_fold_simd(pga2d_rotor a, const pga2d_rotor *b, size_t n)
+{
+#if defined(__GNUC__) || defined(__clang__)
+    pga2d_v4 _m0 = (pga2d_v4){a.s, a.e12, 0, 0};
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        const pga2d_rotor _b = b[i];
+        const pga2d_v4 _t2 = PGA2D_SHUFFLE(_m0, _m0, 0, 1, 2, 2);
+        const pga2d_v4 _t3 = (pga2d_v4){_b.s, _b.s, _b.s, _b.s};
+        const pga2d_v4 _t4 = PGA2D_SHUFFLE(_m0, _m0, 1, 0, 2, 2);
+        const pga2d_v4 _t5 = (pga2d_v4){_b.e12, _b.e12, _b.e12, _b.e12};
+        const pga2d_v4 _t6 = (pga2d_v4){-1, 1, 1, 1} * _t5;
+        const pga2d_v4 _r7 = _t3 * _t2 + _t6 * _t4;
+        _m0 = _r7;
+    }
+    pga2d_rotor r;
+    r.s = _m0[0];
+    r.e12 = _m0[1];
+    return r;
+#else
+    size_t i;
+    for (i = 0; i < n; ++i) a = pga2d_gp_rotor_rotor(a, b[i]);
+    return a;
+#endif
+}
+
 /* gp_rotor_translator_simd: gp(a, b) on 4-lane vectors (product of two versors): 3 vector multiply-adds, 1 sign multiplies, 3 shuffles, 3 broadcasts of struct fields */
 static inline pga2d_motor pga2d_gp_rotor_translator_simd(pga2d_rotor a, pga2d_translator b)
 {
@@ -158,6 +185,34 @@ static inline pga2d_translator pga2d_gp_translator_translator_simd(pga2d_transla
     return r;
 #else
     return pga2d_gp_translator_translator(a, b);
+#endif
+}
+
+/* gp_translator_translator_fold_simd: a b[0] b[1] ... b[n-1], the chain m = m b[i] with m in vector registers: per step 0 vector multiply-adds, 0 sign multiplies, 2 shuffles, 3 broadcasts of struct fields */
+static inline pga2d_translator pga2d_gp_translator_translator_fold_simd(pga2d_translator a, const pga2d_translator *b, size_t n)
+{
+#if defined(__GNUC__) || defined(__clang__)
+    pga2d_v4 _m0 = (pga2d_v4){a.s, a.e01, a.e20, 0};
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        const pga2d_translator _b = b[i];
+        const pga2d_v4 _t2 = (pga2d_v4){_b.s, _b.s, _b.s, _b.s};
+        const pga2d_v4 _t3 = PGA2D_SHUFFLE(_m0, _m0, 3, 0, 3, 3);
+        const pga2d_v4 _t4 = (pga2d_v4){_b.e01, _b.e01, _b.e01, _b.e01};
+        const pga2d_v4 _t5 = PGA2D_SHUFFLE(_m0, _m0, 3, 3, 0, 3);
+        const pga2d_v4 _t6 = (pga2d_v4){_b.e20, _b.e20, _b.e20, _b.e20};
+        const pga2d_v4 _r7 = (_t2 * _m0 + _t4 * _t3) + _t6 * _t5;
+        _m0 = _r7;
+    }
+    pga2d_translator r;
+    r.s = _m0[0];
+    r.e01 = _m0[1];
+    r.e20 = _m0[2];
+    return r;
+#else
+    size_t i;
+    for (i = 0; i < n; ++i) a = pga2d_gp_translator_translator(a, b[i]);
+    return a;
 #endif
 }
 
@@ -255,6 +310,40 @@ static inline pga2d_motor pga2d_gp_motor_motor_simd(pga2d_motor a, pga2d_motor b
     return r;
 #else
     return pga2d_gp_motor_motor(a, b);
+#endif
+}
+
+/* gp_motor_motor_fold_simd: a b[0] b[1] ... b[n-1], the chain m = m b[i] with m in vector registers: per step 0 vector multiply-adds, 3 sign multiplies, 3 shuffles, 4 broadcasts of struct fields */
+static inline pga2d_motor pga2d_gp_motor_motor_fold_simd(pga2d_motor a, const pga2d_motor *b, size_t n)
+{
+#if defined(__GNUC__) || defined(__clang__)
+    pga2d_v4 _m0 = (pga2d_v4){a.s, a.e01, a.e20, a.e12};
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        const pga2d_motor _b = b[i];
+        const pga2d_v4 _t2 = (pga2d_v4){_b.s, _b.s, _b.s, _b.s};
+        const pga2d_v4 _t3 = PGA2D_SHUFFLE(_m0, _m0, 0, 0, 3, 0);
+        const pga2d_v4 _t4 = (pga2d_v4){_b.e01, _b.e01, _b.e01, _b.e01};
+        const pga2d_v4 _t5 = (pga2d_v4){0, 1, 1, 0} * _t4;
+        const pga2d_v4 _t6 = PGA2D_SHUFFLE(_m0, _m0, 0, 3, 0, 0);
+        const pga2d_v4 _t7 = (pga2d_v4){_b.e20, _b.e20, _b.e20, _b.e20};
+        const pga2d_v4 _t8 = (pga2d_v4){0, -1, 1, 0} * _t7;
+        const pga2d_v4 _t9 = PGA2D_SHUFFLE(_m0, _m0, 3, 2, 1, 0);
+        const pga2d_v4 _t10 = (pga2d_v4){_b.e12, _b.e12, _b.e12, _b.e12};
+        const pga2d_v4 _t11 = (pga2d_v4){-1, 1, -1, 1} * _t10;
+        const pga2d_v4 _r12 = (_t2 * _m0 + _t5 * _t3) + (_t8 * _t6 + _t11 * _t9);
+        _m0 = _r12;
+    }
+    pga2d_motor r;
+    r.s = _m0[0];
+    r.e01 = _m0[1];
+    r.e20 = _m0[2];
+    r.e12 = _m0[3];
+    return r;
+#else
+    size_t i;
+    for (i = 0; i < n; ++i) a = pga2d_gp_motor_motor(a, b[i]);
+    return a;
 #endif
 }
 

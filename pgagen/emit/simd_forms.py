@@ -308,6 +308,35 @@ def simd_body(k: Kernel, kind: str, vtype: str, shuf: str, scalar: str, out_c: s
         ["return r;"]
 
 
+def fold_body(k: Kernel, vtype: str, shuf: str, scalar: str, out_c: str) -> list[str] | None:
+    """The statements of ``<k>_fold_simd(a, b[], n)`` = a b[0] b[1] ... b[n-1], the chain
+    m = m b[i] with m kept in its vector blocks across the steps (a caller's loop over
+    ``<k>_simd`` lets the compiler split m into scalars and rebuild its vectors every step).
+    Only for a product whose result has the kind of its first operand; None otherwise."""
+    a, b = list(k.ctx.inputs.values())
+    outs = [x.name for x in k.out_fields]
+    alg = k.ctx.alg
+    entries = derived_entries(k)
+    if entries is None or outs != list(a.fields) or a.kind != b.kind:
+        return None
+    em = Emitter(vtype, shuf, scalar)
+    lay = layout(alg, a.fields)
+    pre = Emitter(vtype, shuf, scalar)
+    start = pre.load(a.name, a.fields, lay, "m")
+    carried = [f"_m{i}" for i in range(len(start.vecs))]
+    em.count = pre.count
+    B = em.load("_b", b.fields, layout(alg, b.fields), "b")
+    em.signs_on_broadcast = True
+    res = em.product(B, Operand(carried, lay), transpose(entries), lay)
+    step = _live(em.lines, res.vecs)
+    body = [ln.replace(f"const {vtype} {v} =", f"{vtype} {c} =")
+            for ln, v, c in zip(pre.lines, start.vecs, carried)]
+    body += ["size_t i;", "for (i = 0; i < n; ++i) {", f"    const {out_c} _b = {b.name}[i];"]
+    body += [f"    {ln}" for ln in step] + [f"    {c} = {v};" for c, v in zip(carried, res.vecs)]
+    body += ["}", f"{out_c} r;"]
+    return body + em.store(Operand(carried, lay), outs) + ["return r;"]
+
+
 def _live(lines: list[str], uses: list[str]) -> list[str]:
     """The bindings that the stores need (an operand loaded but only broadcast from its
     fields is not bound: no unused variables under -Wall)."""
@@ -361,6 +390,9 @@ def render_simd(env, common: dict, kernels: list[Kernel], prefix: str, scalar: s
                      "fallback": f"return {prefix}_{k.spec.name}("
                                  f"{', '.join(i.name for i in inputs)});",
                      "doc": doc, "body": body})
+        fold = _fold_row(k, prefix, vtypes[4], shuf, scalar, abi) if kind == "gp" else None
+        if fold is not None:                  # the chain m = m b[i] in one call
+            rows.append(fold)
         batch = simd_linear.batch_form(bk, abi, prefix, scalar) if bk and kind is None \
             else None
         if batch is not None:                # two elements per 8-lane vector (AoS)
@@ -376,6 +408,25 @@ def render_simd(env, common: dict, kernels: list[Kernel], prefix: str, scalar: s
         itype="int" if scalar == "float" else "long long", forms=rows)
     return {name: text}, [{"name": r["name"], "form": r["form"], "c": r["c_name"],
                            "executes": r["doc"].split(": ", 1)[1]} for r in rows]
+
+
+def _fold_row(k: Kernel, prefix: str, vtype: str, shuf: str, scalar: str, abi: ABI
+              ) -> dict | None:
+    """The template row of ``<k>_fold_simd`` (None where :func:`fold_body` does not apply)."""
+    out_c = abi.c(kernel_out_key(k))
+    fold = fold_body(k, vtype, shuf, scalar, out_c)
+    if fold is None:
+        return None
+    a, b = list(k.ctx.inputs.values())
+    return {"name": k.spec.name, "c_name": f"{prefix}_{k.spec.name}_fold_simd",
+            "form": "fold_simd", "c_out": out_c,
+            "c_params": f"{abi.c(a.kind)} {a.name}, const {abi.c(b.kind)} *{b.name}, size_t n",
+            "fallback": f"size_t i;\n    for (i = 0; i < n; ++i) {a.name} = "
+                        f"{prefix}_{k.spec.name}({a.name}, {b.name}[i]);\n    return {a.name};",
+            "doc": f"{k.spec.name}_fold_simd: {a.name} {b.name}[0] {b.name}[1] ... "
+                   f"{b.name}[n-1], the chain m = m {b.name}[i] with m in vector registers: "
+                   f"per step {_vector_ops(fold)}",
+            "body": fold}
 
 
 def _vector_ops(body: list[str]) -> str:

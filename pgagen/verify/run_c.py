@@ -23,7 +23,7 @@ C_STRICT_FLAGS = ["-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Werror"]
 
 
 def _c_source(kernels: list[Kernel], alg: AlgebraInfo, headers: list[str], ctype: str) -> str:
-    lines = ["#include <stddef.h>", "#include <stdlib.h>"]
+    lines = ["#include <stddef.h>", "#include <stdlib.h>", "#include <string.h>"]
     lines += [f'#include "{h}"' for h in headers]
     lines.append("")
     for k in kernels:
@@ -95,6 +95,8 @@ def _c_soa_source(k: Kernel, alg: AlgebraInfo, form: str, entry: dict, ctype: st
                               sym["output_type"], ctype) + [""]
     if form == "batch_simd":            # <k>_batch_simd(setup..., X[], out[], n)
         return _c_batch_simd_source(k, alg, entry["c"], ctype)
+    if form == "fold_simd":             # <k>_fold_simd(a, b[], n) = a b[0] ... b[n-1]
+        return _c_fold_source(k, alg, entry["c"], ctype)
     cols = {}
     for a, inp in enumerate(k.inputs):
         for j, b in enumerate(inp.fields):
@@ -165,6 +167,27 @@ def _c_batch_simd_source(k: Kernel, alg: AlgebraInfo, fn: str, ctype: str) -> li
     lines += [f"        q[{j}] = r{member(k.out_kind, alg, b)};"
               for j, b in enumerate(k.out_fields)]
     return lines + ["    }", "    free(el);", "    free(res);", "}", ""]
+
+
+def _c_fold_source(k: Kernel, alg: AlgebraInfo, fn: str, ctype: str) -> list[str]:
+    """pgv_fold_simd_<i>(in, out, n): per sample, ``fn(a, {1, b, 1}, 3)`` = a 1 b 1 (the
+    identity is exact), so that a, a b and the result all go round the carried vectors."""
+    sym = k.raw["symbols"]["c"]
+    types, otype = list(sym["input_types"]), sym["output_type"]
+    fill, _ = fill_inputs(k, alg, types, "a", "p", "        ")
+    one = "".join(f"        b2[{j}]{member(k.inputs[1].kind, alg, '1')} = 1;" for j in (0, 2)) \
+        if "1" in k.inputs[1].fields else ""
+    lines = [f"void pgv_fold_simd_{k.index}(const {ctype} *in, {ctype} *out, size_t n);",
+             f"void pgv_fold_simd_{k.index}(const {ctype} *in, {ctype} *out, size_t n) {{",
+             "    size_t i;", "    for (i = 0; i < n; ++i) {",
+             f"        const {ctype} *p = in + i * {max(k.in_stride, 1)};",
+             f"        {ctype} *q = out + i * {len(k.out_fields)};",
+             f"        {types[1]} b2[3];", f"        {otype} r;", *fill,
+             "        memset(b2, 0, sizeof b2);", f"        b2[{1 if one else 0}] = a1;", one,
+             f"        r = {fn}(a0, b2, {3 if one else 1});"]
+    lines += [f"        q[{j}] = r{member(k.out_kind, alg, b)};"
+              for j, b in enumerate(k.out_fields)]
+    return lines + ["    }", "}", ""]
 
 
 def _c_batch_source(k: Kernel, alg: AlgebraInfo, types: list[str], otype: str,
