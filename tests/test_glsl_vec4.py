@@ -35,9 +35,13 @@ def test_manifest_entry_and_layout_of_a_motor(tmp_path):
     out = _gen(tmp_path, "A * B", ["A:motor", "B:motor"], lang="glsl")
     man = json.loads((out / "manifest.json").read_text())
     (entry,) = man["soa"]
-    assert entry["forms"]["vec4"] == {
+    form = entry["forms"]["vec4"]
+    assert form.pop("executes").endswith("22 vec4 mul (signs included), 10 vec4 add, "
+                                         "6 swizzles or constructors")
+    assert form == {
         "glsl": "pga3d_k_vec4", "glsl_double": "pga3d_k_vec4", "glsl_es": "pga3d_k_vec4",
         "to_vec4": ["pga3d_motor_to_vec4"] * 2, "from_vec4": "pga3d_motor_from_vec4"}
+    assert "| `k` | `vec4` |" in (out / "KERNELS.md").read_text()
     for name, vt, mt in (("pga3d.glsl", "vec4", "mat2x4"), ("pga3d_es.glsl", "vec4", "mat2x4"),
                          ("pga3d_double.glsl", "dvec4", "dmat2x4")):
         text = (out / name).read_text()

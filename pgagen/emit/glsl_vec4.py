@@ -189,7 +189,8 @@ def vec4_forms(kernels: list[Kernel], batches, abi: ABI, double_ok: set[str]
         entries.append({"name": k.spec.name, "function": f"{prefix}_{k.spec.name}_vec4",
                         "double": "double" in scalars,
                         "to_vec4": [f"{prefix}_{t.key}_to_vec4" for t in types[:-1]],
-                        "from_vec4": f"{prefix}_{types[-1].key}_from_vec4"})
+                        "from_vec4": f"{prefix}_{types[-1].key}_from_vec4",
+                        "executes": made[0]["doc"].split(": ", 1)[1]})
     alg = kernels[0].ctx.alg if kernels else None
     convs = {s: [_conversion(alg, prefix, key, blades, s) for key, blades in sorted(used.items())]
              for s in ("float", "double")}
@@ -263,5 +264,6 @@ def add_to_manifest(files: dict[str, str], entries: list[dict], file_names: dict
             soa.append(row)
         form = {v: e["function"] for v in ("glsl", "glsl_double", "glsl_es")
                 if file_names.get(v) and (v != "glsl_double" or e["double"])}
-        row["forms"]["vec4"] = dict(form, to_vec4=e["to_vec4"], from_vec4=e["from_vec4"])
+        row["forms"]["vec4"] = dict(form, to_vec4=e["to_vec4"], from_vec4=e["from_vec4"],
+                                    executes=e["executes"])
     files["manifest.json"] = json.dumps(data, indent=1) + "\n"

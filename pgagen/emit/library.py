@@ -23,7 +23,7 @@ from pgagen import __version__
 from pgagen.emit import batch_forms, glsl_vec4, simd_forms, simd_linear
 from pgagen.emit.abi import ABI, ParamNames, build_abi, camel, field_name, kernel_out_key
 from pgagen.emit.batch_rows import batch_package_row, batch_parts, compute_shader, loop_row
-from pgagen.emit.manifest import kernel_table, manifest
+from pgagen.emit.manifest import forms_table, kernel_table, manifest
 from pgagen.emit.operators import method_rows, operator_rows, unary_rows
 from pgagen.emit.packages import check_packages, package_files
 from pgagen.emit.printers import PRINTERS
@@ -342,6 +342,7 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
         _add_soa_forms(env, common, kernels, batches, abi, langs, files, file_names)
         _add_simd_forms(env, common, kernels, batches, abi, langs, files, file_names)
     glsl_vec4.add_to_manifest(files, vec4, file_names)     # <k>_vec4 (emit/glsl_vec4)
+    files["KERNELS.md"] += forms_table(json.loads(files["manifest.json"]).get("soa") or [])
     if "rust" in langs:
         files[file_names["rust"]] = rustfmt(files[file_names["rust"]])
     return files

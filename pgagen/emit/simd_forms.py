@@ -63,15 +63,68 @@ class CPrinter:
             return f"({vt}){{0, 0, 0, 0}}"
         return L.text(x, self.expr)
 
+    @staticmethod
+    def stores(res: L.Operand, fields: list[str]) -> list[str]:
+        """r.<field> = lane of the result blocks."""
+        return [f"r.{field_name(f)} = {res.vecs[res.pos[i] // LANES]}[{res.pos[i] % LANES}];"
+                for i, f in enumerate(fields)]
+
+    def lets(self, binds, uses: str) -> list[str]:
+        """The live bindings of ``binds`` for ``uses``, as const declarations."""
+        kept = L.live([(n, self.expr(x)) for n, x in binds], uses)
+        return [f"const {self.vt} {n} = {e};" for n, e in kept]
+
     def body(self, prog: L.Program, fields: list[str], out_c: str) -> list[str]:
         """The statements of ``<k>_simd``: the live bindings, the stores, the return."""
-        binds = [(n, self.expr(x)) for n, x in prog.binds]
-        res = prog.result
-        stores = [f"r.{field_name(f)} = {res.vecs[res.pos[i] // LANES]}[{res.pos[i] % LANES}];"
-                  for i, f in enumerate(fields)]
-        kept = L.live(binds, " ".join(stores))
-        return [f"const {self.vt} {n} = {e};" for n, e in kept] + [f"{out_c} r;"] + stores + \
+        stores = self.stores(prog.result, fields)
+        return self.lets(prog.binds, " ".join(stores)) + [f"{out_c} r;"] + stores + \
             ["return r;"]
+
+
+def fold_body(k: Kernel, pr: CPrinter, out_c: str) -> list[str] | None:
+    """The statements of ``<k>_fold_simd(a, b[], n)`` = a b[0] b[1] ... b[n-1], the chain
+    m = m b[i] with m kept in its vector blocks across the steps (a caller's loop over
+    ``<k>_simd`` lets the compiler split m into scalars and rebuild its vectors every step):
+    the product's lane program with m's blocks as the permuted operand.  Only for a product
+    whose result has the kind of its first operand; None otherwise."""
+    a, b = list(k.ctx.inputs.values())
+    outs = [x.name for x in k.out_fields]
+    alg = k.ctx.alg
+    entries = L.derived_entries(k)
+    if entries is None or outs != list(a.fields) or a.kind != b.kind:
+        return None
+    lay = L.layout(alg, a.fields)
+    pre = L.Builder()
+    start = pre.load(a.name, a.fields, lay, "m")
+    carried = [f"_m{i}" for i in range(len(start.vecs))]
+    em = L.Builder()
+    em.count = pre.count
+    B = em.load("_b", b.fields, L.layout(alg, b.fields), "b")
+    em.signs_on_broadcast = True
+    res = em.product(B, L.Operand(carried, lay), L.transpose(entries), lay)
+    body = [f"{pr.vt} {c} = {pr.expr(x)};" for (_, x), c in zip(pre.binds, carried)]
+    body += ["size_t i;", "for (i = 0; i < n; ++i) {", f"    const {out_c} _b = {b.name}[i];"]
+    body += [f"    {ln}" for ln in pr.lets(em.binds, " ".join(res.vecs))]
+    body += [f"    {c} = {v};" for c, v in zip(carried, res.vecs)] + ["}", f"{out_c} r;"]
+    return body + pr.stores(L.Operand(carried, lay), outs) + ["return r;"]
+
+
+def _fold_row(k: Kernel, prefix: str, pr: CPrinter, abi: ABI) -> dict | None:
+    """The template row of ``<k>_fold_simd`` (None where :func:`fold_body` does not apply)."""
+    out_c = abi.c(kernel_out_key(k))
+    fold = fold_body(k, pr, out_c)
+    if fold is None:
+        return None
+    a, b = list(k.ctx.inputs.values())
+    return {"name": k.spec.name, "c_name": f"{prefix}_{k.spec.name}_fold_simd",
+            "form": "fold_simd", "c_out": out_c,
+            "c_params": f"{abi.c(a.kind)} {a.name}, const {abi.c(b.kind)} *{b.name}, size_t n",
+            "fallback": f"size_t i;\n    for (i = 0; i < n; ++i) {a.name} = "
+                        f"{prefix}_{k.spec.name}({a.name}, {b.name}[i]);\n    return {a.name};",
+            "doc": f"{k.spec.name}_fold_simd: {a.name} {b.name}[0] {b.name}[1] ... "
+                   f"{b.name}[n-1], the chain m = m {b.name}[i] with m in vector registers: "
+                   f"per step {_vector_ops(fold)}",
+            "body": fold}
 
 
 def render_simd(env, common: dict, kernels: list[Kernel], prefix: str, scalar: str,
@@ -116,6 +169,9 @@ def render_simd(env, common: dict, kernels: list[Kernel], prefix: str, scalar: s
                      "fallback": f"return {prefix}_{k.spec.name}("
                                  f"{', '.join(i.name for i in inputs)});",
                      "doc": doc, "body": body})
+        fold = _fold_row(k, prefix, pr, abi) if kind == "gp" else None
+        if fold is not None:                  # the chain m = m b[i] in one call
+            rows.append(fold)
         batch = simd_linear.batch_form(bk, abi, prefix, scalar) if bk and kind is None \
             else None
         if batch is not None:                # two elements per 8-lane vector (AoS)
@@ -129,14 +185,14 @@ def render_simd(env, common: dict, kernels: list[Kernel], prefix: str, scalar: s
         vtype=vtypes[4], shuf=shuf, bytes=LANES * (4 if scalar == "float" else 8),
         wide=[(vtypes[w], w * (4 if scalar == "float" else 8)) for w in sorted(widths) if w > 4],
         itype="int" if scalar == "float" else "long long", forms=rows)
-    return {name: text}, [{"name": r["name"], "form": r["form"], "c": r["c_name"]}
-                          for r in rows]
+    return {name: text}, [{"name": r["name"], "form": r["form"], "c": r["c_name"],
+                           "executes": r["doc"].split(": ", 1)[1]} for r in rows]
 
 
 def _vector_ops(body: list[str]) -> str:
     """What a bilinear body executes: vector multiply-adds (the products in the sums), sign
     multiplies and shuffles."""
-    sums = [ln for ln in body if re.match(r"const \S+ _r\d+ = ", ln)]
+    sums = [ln for ln in body if re.match(r"const \S+ _r\d+ = ", ln.strip())]
     products = sum(ln.split(" = ", 1)[1].count(" * ") for ln in sums)
     signs = sum(bool(re.search(r"= \(\w+\)\{[^}]*\} \* ", ln)) for ln in body)
     shuffles = sum("_SHUFFLE(" in ln for ln in body)
@@ -170,7 +226,9 @@ def add_to_manifest(files: dict[str, str], simd_files: dict[str, str], entries: 
         if row is None:
             row = {"name": e["name"], "forms": {}}
             soa.append(row)
-        row["forms"].setdefault(e.get("form", "simd"), {}).update(
-            {lang: e[lang] for lang in ("c", "rust") if lang in e})
+        form = row["forms"].setdefault(e.get("form", "simd"), {})
+        form.update({lang: e[lang] for lang in ("c", "rust") if lang in e})
+        if "executes" in e:                 # the C form's account where there is one
+            form.setdefault("executes", e["executes"])
     files.update(simd_files)
     files["manifest.json"] = json.dumps(data, indent=1) + "\n"
