@@ -61,6 +61,8 @@ TARGETS = {"points_batch": (1.1, 2.2), "points_single": (1.5, 1.7),
            "motor_per_point": (1.6, 7.7), "motor_motor": (3.0, 8.4),
            "motor_motor_chain": (9.0, 11.7), "lines_batch": (2.0, 3.6),
            "lines_single": (3.0, 3.3), "planes_batch": (1.5, 3.0)}
+#: issue 14: Python batch forms ≤ 1.1× numpy's A @ X + t into a preallocated array (vs_numpy)
+PYTHON_TARGET = 1.1
 
 
 # -- kernels ------------------------------------------------------------------------------------
@@ -165,11 +167,25 @@ def check_agreement(rows: list[dict]) -> None:
 
 
 def add_ratios(rows: list[dict]) -> None:
+    """``ratio`` to the C affine loop; Python rows also ``vs_numpy`` = ns / ns of the fastest
+    numpy form of the same row, scalar and N, and their target is PYTHON_TARGET of that."""
     ref = {r["n"]: r["ns"] for r in rows if r["row"] == "affine_soa" and r["lang"] == "c"
            and r["scalar"] == "float" and r["flags"] == "native"}
+    numpy: dict[tuple, float] = {}
+    for r in rows:
+        if r["lang"] == "numpy":
+            key = (r["row"], r["scalar"], r["n"])
+            numpy[key] = min(r["ns"], numpy.get(key, r["ns"]))
     for r in rows:
         base = ref.get(r["n"])
         r["ratio"] = r["ns"] / base if base else None
+        if r["lang"] in ("python", "numpy"):
+            best = numpy.get((r["row"], r["scalar"], r["n"]))
+            if r["lang"] == "python" and best:
+                r["vs_numpy"] = r["ns"] / best
+                r["target"], r["klein"] = PYTHON_TARGET, None
+                r["met"] = r["vs_numpy"] <= PYTHON_TARGET
+            continue
         t = TARGETS.get(r["row"])
         if t and r["n"] == 4096 and r["ratio"] is not None:
             r["target"], r["klein"] = t
@@ -228,7 +244,10 @@ def format_text(result: dict) -> str:
              "|---|---|---|---|---|---|---|---|---|---|"]
     for r in result["rows"]:
         tgt = ""
-        if "target" in r:
+        if "vs_numpy" in r:
+            tgt = (f"{r['vs_numpy']:.2f}× numpy, ≤ {r['target']}× "
+                   f"{'met' if r['met'] else 'MISSED'}")
+        elif "target" in r:
             tgt = f"≤ {r['target']} [{r['klein']}] {'met' if r['met'] else 'MISSED'}"
         ratio = f"{r['ratio']:.2f}" if r.get("ratio") is not None else "–"
         lines.append(f"| {r['row']} | {r['lang']} | {r['flags']} | {r['scalar']} | {r['n']} | "

@@ -1,5 +1,8 @@
 """The Python rows of `pgagen bench`: the generated module's kernels on numpy arrays
-(``lang: python``) beside numpy's own ``A @ X + t`` into preallocated arrays (``lang: numpy``).
+(``lang: python``) beside numpy's own ``A @ X + t`` into preallocated arrays (``lang: numpy``):
+points ``matmul`` (``np.matmul(A, X, out=out); out += t``) and ``matmul-rows`` (t added row
+by row), lines and planes ``matmul`` with the matching 6×6 / 4×4 matrix (t = 0).  A and t
+are computed once, outside the timed loop; the generated batch forms must agree with them.
 
 Inputs are arrays of fields (one numpy array per coefficient, the module's calling
 convention); a kernel's batch form, where the module has one, is used for points_batch.
@@ -47,6 +50,30 @@ def _motors(rng, n: int, dtype) -> np.ndarray:
     return m.astype(dtype)
 
 
+def _affine(A: np.ndarray, X: np.ndarray) -> np.ndarray:
+    """A @ X in float64 (the reference the timed forms are checked against)."""
+    return A.astype(np.float64) @ X.astype(np.float64)
+
+
+def _agree(got: np.ndarray, want: np.ndarray, scalar: str, row: str) -> None:
+    """The generated batch form computes numpy's product (or the bench fails)."""
+    tol = 1e-4 if scalar == "float" else 1e-10
+    if got.shape != want.shape or not np.allclose(got, want, rtol=tol, atol=tol):
+        raise RuntimeError(f"bench: python {row} ({scalar}) disagrees with numpy's A @ X + t")
+
+
+def _affine_case(mod, kernel: str, row: str, scalar: str, m1, X: np.ndarray) -> list[tuple]:
+    """The batch form on its BatchAffine prepared once (``<k>_affine``, the setup outside the
+    timed loop as numpy's A and t are): form ``soa-affine``; none for a module without it."""
+    prepare = getattr(mod, f"{kernel}_affine", None)
+    if prepare is None:
+        return []
+    f, aff = getattr(mod, f"{kernel}_batch_soa"), prepare(m1, X.dtype)
+    _agree(f(aff, X), f(m1, X).astype(np.float64), scalar, row)
+    return [(row, "python", scalar, "soa-affine",
+             lambda f=f, aff=aff, X=X, d=np.empty_like(X): f(aff, X, out=d))]
+
+
 def run(tmp: Path, ns: list[int], reps: int) -> list[dict]:
     rows = []
     for n in ns:
@@ -62,34 +89,54 @@ def run(tmp: Path, ns: list[int], reps: int) -> list[dict]:
             # the one ABI: a NamedTuple per kind (issue 13)
             pt = mod.Point(np.ones(n, dtype), X[0], X[1], X[2])
             m1 = mod.Motor(*(dtype(v) for v in M1))
-            # the numpy reference: R, t from the kernel on the origin and e_j
+            # the numpy references: A (and t) from the kernels on the origin and the e_j,
+            # computed once outside the timed loop, the products into preallocated arrays
             o = np.array(mod.motor_on_unit_point(m1, mod.Point(1.0, 0.0, 0.0, 0.0))[1:], dtype=dtype)
             R = np.stack([np.array(mod.motor_on_unit_point(m1, mod.Point(1.0, *np.eye(3)[j]))[1:])
                           - o for j in range(3)], axis=1).astype(dtype)
             t = o.reshape(3, 1)
+            t0, t1, t2 = (float(v) for v in o)
             out = np.empty_like(X)
 
             def numpy_affine(R=R, X=X, t=t, out=out):
                 np.matmul(R, X, out=out)
                 out += t
 
+            def numpy_affine_rows(R=R, X=X, t0=t0, t1=t1, t2=t2, out=out):
+                np.matmul(R, X, out=out)        # t row by row: no broadcast of a (3, 1) array
+                r = out[0]
+                r += t0
+                r = out[1]
+                r += t1
+                r = out[2]
+                r += t2
+
+            cases += [("points_batch", "numpy", scalar, "matmul", numpy_affine),
+                      ("points_batch", "numpy", scalar, "matmul-rows", numpy_affine_rows),
+                      ("points_batch", "python", scalar, "fields",
+                       lambda mod=mod, m1=m1, pt=pt: mod.motor_on_unit_point(m1, pt))]
             soa = getattr(mod, "motor_on_unit_point_batch_soa", None)
-            dest = np.empty_like(X)
-            cases += [
-                ("points_batch", "numpy", scalar, "matmul", numpy_affine),
-                ("points_batch", "python", scalar, "fields",
-                 lambda mod=mod, m1=m1, pt=pt: mod.motor_on_unit_point(m1, pt)),
-            ]
             if soa is not None:
+                _agree(soa(m1, X), _affine(R, X) + t, scalar, "points_batch")
                 cases.append(("points_batch", "python", scalar, "soa-matmul",
-                              lambda f=soa, m1=m1, X=X, d=dest: f(m1, X, out=d)))
-            for row, fname, data in (("lines_batch", "motor_on_line_batch_soa", L),
-                                     ("planes_batch", "motor_on_plane_batch_soa", Q)):
-                f = getattr(mod, fname, None)
+                              lambda f=soa, m1=m1, X=X, d=np.empty_like(X): f(m1, X, out=d)))
+                cases += _affine_case(mod, "motor_on_unit_point", "points_batch", scalar, m1, X)
+            for row, kernel, kind, data in (("lines_batch", "motor_on_line", "Line", L),
+                                            ("planes_batch", "motor_on_plane", "Plane", Q)):
+                # the matching linear map (t = 0): column j = the kernel on the j-th basis element
+                k = getattr(mod, kernel)
+                eye = np.eye(len(data))
+                A = np.stack([np.array(k(m1, getattr(mod, kind)(*eye[j]))) for j in
+                              range(len(data))], axis=1).astype(dtype)
+                cases.append((row, "numpy", scalar, "matmul",
+                              lambda A=A, X=data, d=np.empty_like(data): np.matmul(A, X, out=d)))
+                f = getattr(mod, f"{kernel}_batch_soa", None)
                 if f is not None:
+                    _agree(f(m1, data), _affine(A, data), scalar, row)
                     cases.append((row, "python", scalar, "soa-matmul",
                                   lambda f=f, m1=m1, X=data, d=np.empty_like(data):
                                   f(m1, X, out=d)))
+                    cases += _affine_case(mod, kernel, row, scalar, m1, data)
             cases += [
                 ("motor_per_point", "python", scalar, "fields",
                  lambda mod=mod, Ms=Ms, pt=pt: mod.motor_on_unit_point(mod.Motor(*Ms), pt)),

@@ -21,6 +21,7 @@ from pgagen.cli import main
 
 STATUSES = load("counts").STATUSES
 format_text = load("harness").format_text
+add_ratios = load("harness").add_ratios
 ROWS = {"affine_soa", "points_batch", "points_single", "motor_per_point", "motor_motor",
         "motor_motor_chain", "lines_batch", "lines_single", "planes_batch"}
 PY_ROWS = {"points_batch", "motor_per_point", "motor_motor", "lines_batch", "planes_batch"}
@@ -157,6 +158,48 @@ def test_timing_rows(result):
         assert r["row"] in ROWS and r["n"] == 4096            # --quick: N = 4096 only
         assert r["ns"] > 0 and math.isfinite(r["ns"]) and r["spread"] >= 0
         assert r["ratio"] == pytest.approx(r["ns"] / ref[0]["ns"])
+
+
+def test_python_rows_against_numpy(result):
+    """Python rows are ratios to the fastest numpy form of the same row, scalar and N (the
+    target ≤ 1.1× of issue 14), beside numpy's rows for points, lines and planes."""
+    rows = result["rows"]
+    for scalar in ("float", "double"):
+        forms = {(r["row"], r["form"]) for r in rows if r["scalar"] == scalar
+                 and r["lang"] in ("numpy", "python")}
+        assert {("points_batch", "matmul"), ("points_batch", "matmul-rows"),
+                ("lines_batch", "matmul"), ("planes_batch", "matmul")} <= forms
+        for row in ("points_batch", "lines_batch", "planes_batch"):
+            assert {(row, "soa-matmul"), (row, "soa-affine")} <= forms
+    for r in rows:
+        numpy = [q["ns"] for q in rows if q["lang"] == "numpy" and q["row"] == r["row"]
+                 and q["scalar"] == r["scalar"] and q["n"] == r["n"]]
+        if r["lang"] == "python" and numpy:
+            assert r["vs_numpy"] == pytest.approx(r["ns"] / min(numpy))
+            assert r["target"] == 1.1 and r["met"] == (r["vs_numpy"] <= 1.1)
+        else:
+            assert "vs_numpy" not in r
+
+
+def test_add_ratios_python_status():
+    """Synthetic rows: C against the affine loop, Python against the best numpy form."""
+    base = {"flags": "native", "n": 4096}
+    rows = [dict(base, row="affine_soa", lang="c", scalar="float", ns=0.5),
+            dict(base, row="points_batch", lang="c", scalar="float", ns=0.6),
+            dict(base, row="points_batch", lang="numpy", scalar="float", ns=2.0, flags=""),
+            dict(base, row="points_batch", lang="numpy", scalar="float", ns=1.6, flags=""),
+            dict(base, row="points_batch", lang="python", scalar="float", ns=1.7, flags=""),
+            dict(base, row="planes_batch", lang="numpy", scalar="float", ns=1.0, flags=""),
+            dict(base, row="planes_batch", lang="python", scalar="float", ns=2.0, flags=""),
+            dict(base, row="points_batch", lang="python", scalar="double", ns=3.0, flags="")]
+    add_ratios(rows)
+    c, np1, np2, py, npl, pyl, py64 = rows[1:]
+    assert c["ratio"] == pytest.approx(1.2) and c["target"] == 1.1 and not c["met"]
+    assert py["vs_numpy"] == pytest.approx(1.7 / 1.6) and py["met"] and py["target"] == 1.1
+    assert py["ratio"] == pytest.approx(3.4)
+    assert pyl["vs_numpy"] == pytest.approx(2.0) and not pyl["met"]
+    assert "met" not in np1 and "met" not in np2 and "vs_numpy" not in np1
+    assert "vs_numpy" not in py64 and "met" not in py64          # no numpy double row
 
 
 def test_rows_of_the_same_work_agree(result):

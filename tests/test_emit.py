@@ -403,6 +403,10 @@ SUFFIX = {("c", "float"): "f", ("c", "double"): "", ("rust", "float"): "_f32",
           ("glsl_double", "double"): "lf", ("python", "double"): ""}
 
 
+#: the integer bookkeeping of the Python batch forms (shape checks, reshape, out[j], t[j])
+PY_SHAPES = re.compile(r"shape|\bout\[\d+\]|\bt\[\d+\]")
+
+
 def _check_literals(text: str, key: str, scalar: str) -> int:
     """key: c, rust, glsl, glsl_es, glsl_double or python."""
     lang = "glsl" if key.startswith("glsl") else key
@@ -413,6 +417,8 @@ def _check_literals(text: str, key: str, scalar: str) -> int:
     for line in body:
         if line.lstrip().startswith(("for (", "size_t ")):
             continue            # the index arithmetic of a batch kernel's array loop
+        if lang == "python" and PY_SHAPES.search(line):
+            continue            # a Python batch form's shapes and row indices
         assert "pow(" not in line and "powf(" not in line and ".powi(" not in line
         assert "**" not in line
         for m in TOKEN.finditer(line):

@@ -2487,85 +2487,253 @@ def motor_on_direction_batch(V, X, out=None):
     return out
 
 
+class BatchAffine(NamedTuple):
+    """A batch form's affine map, prepared once by ``<k>_affine(V, dtype)``: out = A @ X + t
+    with A an array (rows, columns) of the batches' dtype and t one float per output row."""
+
+    A: Any
+    t: Any
+
+
+def _out_error(name, out, shape, dtype):
+    """The message for an ``out=`` of a batch form that is not an array of shape and dtype."""
+    got = (f"{out.shape} {out.dtype}" if isinstance(out, _np.ndarray)
+           else type(out).__name__)
+    return f"{name}: out must be a numpy array of shape {shape} and dtype {dtype}, got {got}"
+
+
+def motor_on_unit_point_affine(M, dtype=float):
+    """The affine map of M >> P for one M: BatchAffine(A, t), A (2, 2)
+    in ``dtype`` (the setup, 10/3 (1 neg), in Python floats), for motor_on_unit_point_batch_soa
+    on many batches of that dtype without repeating the setup.
+    """
+    dtype = _np.dtype(dtype)
+    if dtype.kind != "f":
+        raise ValueError(f"motor_on_unit_point_affine: dtype must be a float dtype, got {dtype}")
+    M_s, M_e01, M_e20, M_e12 = map(float, M)
+    S_c0 = M_s * M_s - M_e12 * M_e12
+    S_c1 = -(2.0 * (M_s * M_e12))
+    S_e01_1 = 2.0 * (M_s * M_e20 + M_e01 * M_e12)
+    S_e20_1 = 2.0 * (M_e20 * M_e12 - M_s * M_e01)
+    A = _np.array((S_c0, S_c1, -1.0 * S_c1, S_c0), dtype).reshape(2, 2)
+    t = (S_e01_1, S_e20_1)
+    return BatchAffine(A, t)
+
+
 def motor_on_unit_point_batch_soa(M, P, out=None):
     """motor_on_unit_point_batch_soa: M >> P for one M on the n elements of P (fields as rows)
 
-    P: array (2, n) of the fields e01, e20 (any float dtype; kept);
-    out: optional preallocated array (2, n) of that dtype for e01, e20
-    (written and returned); not stored: e12 = 1.
-    The per-element part is affine, so the batch is one matrix product A @ X + t.
+    M: one value (fields are numbers; the setup, 10/3 (1 neg), runs per call
+    in Python floats), or the BatchAffine of motor_on_unit_point_affine(M, dtype) for P's dtype.
+    P: array (2, n) of the fields e01, e20; a float dtype is kept
+    (float32 stays float32), any other becomes float64.
+    out: optional preallocated array (2, n) of P's dtype for e01, e20,
+    written and returned (ValueError on another shape or dtype); not stored: e12 = 1.
+    The per-element part is affine: out = A @ X + t, one matrix product into out and
+    t's nonzero rows added row by row.
     ops per element: 4/4
     """
-    S = motor_on_unit_point_setup(M)
-    X = _np.asarray(P)
-    dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
-    A = _np.array([[S.c0, S.c1], [-1.0 * S.c1, S.c0]], dtype=dt)
-    t = _np.array([[S.e01_1], [S.e20_1]], dtype=dt)
+    X = P if type(P) is _np.ndarray else _np.asarray(P)
+    dt = X.dtype
+    if dt.kind != "f":
+        X = X.astype(float)
+        dt = X.dtype
+    shape = X.shape
+    if len(shape) != 2 or shape[0] != 2:
+        raise ValueError(f"motor_on_unit_point_batch_soa: P must have shape (2, n), got {shape}")
     if out is None:
-        out = _np.empty((len(A), len(X.T)), dtype=dt)
-    _np.matmul(A, X.astype(dt, copy=False), out=out)
-    out += t
+        out = _np.empty(shape, dt)
+    elif type(out) is not _np.ndarray or out.shape != shape or out.dtype != dt:
+        raise ValueError(_out_error("motor_on_unit_point_batch_soa", out, shape, dt))
+    if type(M) is BatchAffine:
+        A, t = M
+        if A.dtype != dt or A.shape != (2, 2):
+            raise ValueError(f"motor_on_unit_point_batch_soa: M must be a BatchAffine of shape (2, 2) and "
+                             f"dtype {dt}, got {A.shape} {A.dtype}")
+    else:
+        M_s, M_e01, M_e20, M_e12 = map(float, M)
+        S_c0 = M_s * M_s - M_e12 * M_e12
+        S_c1 = -(2.0 * (M_s * M_e12))
+        S_e01_1 = 2.0 * (M_s * M_e20 + M_e01 * M_e12)
+        S_e20_1 = 2.0 * (M_e20 * M_e12 - M_s * M_e01)
+        A = _np.array((S_c0, S_c1, -1.0 * S_c1, S_c0), dt).reshape(2, 2)
+        t = (S_e01_1, S_e20_1)
+    _np.matmul(A, X, out=out)
+    r = out[0]
+    r += t[0]
+    r = out[1]
+    r += t[1]
     return out
+
+
+def motor_on_line_affine(V, dtype=float):
+    """The affine map of V >> X for one V: BatchAffine(A, t), A (3, 3)
+    in ``dtype`` (the setup, 10/3, in Python floats), for motor_on_line_batch_soa
+    on many batches of that dtype without repeating the setup.
+    """
+    dtype = _np.dtype(dtype)
+    if dtype.kind != "f":
+        raise ValueError(f"motor_on_line_affine: dtype must be a float dtype, got {dtype}")
+    V_s, V_e01, V_e20, V_e12 = map(float, V)
+    S_e0_e1 = 2.0 * (V_s * V_e01 + V_e20 * V_e12)
+    S_e0_e2 = 2.0 * (V_e01 * V_e12 - V_s * V_e20)
+    S_c2 = V_s * V_s - V_e12 * V_e12
+    S_c3 = 2.0 * (V_s * V_e12)
+    A = _np.array((1.0, S_e0_e1, S_e0_e2, 0.0, S_c2, S_c3, 0.0, -1.0 * S_c3, S_c2), dtype).reshape(3, 3)
+    t = (0.0, 0.0, 0.0)
+    return BatchAffine(A, t)
 
 
 def motor_on_line_batch_soa(V, X, out=None):
     """motor_on_line_batch_soa: V >> X for one V on the n elements of X (fields as rows)
 
-    X: array (3, n) of the fields e0, e1, e2 (any float dtype; kept);
-    out: optional preallocated array (3, n) of that dtype for e0, e1, e2
-    (written and returned).
-    The per-element part is affine, so the batch is one matrix product A @ X + t.
+    V: one value (fields are numbers; the setup, 10/3, runs per call
+    in Python floats), or the BatchAffine of motor_on_line_affine(V, dtype) for X's dtype.
+    X: array (3, n) of the fields e0, e1, e2; a float dtype is kept
+    (float32 stays float32), any other becomes float64.
+    out: optional preallocated array (3, n) of X's dtype for e0, e1, e2,
+    written and returned (ValueError on another shape or dtype).
+    The per-element part is affine: out = A @ X + t, one matrix product into out.
     ops per element: 6/4
     """
-    S = motor_on_line_setup(V)
-    X = _np.asarray(X)
-    dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
-    A = _np.array([[1.0, S.e0_e1, S.e0_e2], [0.0, S.c2, S.c3], [0.0, -1.0 * S.c3, S.c2]], dtype=dt)
-    t = _np.array([[0.0], [0.0], [0.0]], dtype=dt)
+    X = X if type(X) is _np.ndarray else _np.asarray(X)
+    dt = X.dtype
+    if dt.kind != "f":
+        X = X.astype(float)
+        dt = X.dtype
+    shape = X.shape
+    if len(shape) != 2 or shape[0] != 3:
+        raise ValueError(f"motor_on_line_batch_soa: X must have shape (3, n), got {shape}")
     if out is None:
-        out = _np.empty((len(A), len(X.T)), dtype=dt)
-    _np.matmul(A, X.astype(dt, copy=False), out=out)
-    out += t
+        out = _np.empty(shape, dt)
+    elif type(out) is not _np.ndarray or out.shape != shape or out.dtype != dt:
+        raise ValueError(_out_error("motor_on_line_batch_soa", out, shape, dt))
+    if type(V) is BatchAffine:
+        A, t = V
+        if A.dtype != dt or A.shape != (3, 3):
+            raise ValueError(f"motor_on_line_batch_soa: V must be a BatchAffine of shape (3, 3) and "
+                             f"dtype {dt}, got {A.shape} {A.dtype}")
+    else:
+        V_s, V_e01, V_e20, V_e12 = map(float, V)
+        S_e0_e1 = 2.0 * (V_s * V_e01 + V_e20 * V_e12)
+        S_e0_e2 = 2.0 * (V_e01 * V_e12 - V_s * V_e20)
+        S_c2 = V_s * V_s - V_e12 * V_e12
+        S_c3 = 2.0 * (V_s * V_e12)
+        A = _np.array((1.0, S_e0_e1, S_e0_e2, 0.0, S_c2, S_c3, 0.0, -1.0 * S_c3, S_c2), dt).reshape(3, 3)
+        t = (0.0, 0.0, 0.0)
+    _np.matmul(A, X, out=out)
     return out
+
+
+def motor_on_point_affine(V, dtype=float):
+    """The affine map of V >> X for one V: BatchAffine(A, t), A (3, 3)
+    in ``dtype`` (the setup, 10/3 (1 neg), in Python floats), for motor_on_point_batch_soa
+    on many batches of that dtype without repeating the setup.
+    """
+    dtype = _np.dtype(dtype)
+    if dtype.kind != "f":
+        raise ValueError(f"motor_on_point_affine: dtype must be a float dtype, got {dtype}")
+    V_s, V_e01, V_e20, V_e12 = map(float, V)
+    S_c0 = V_s * V_s - V_e12 * V_e12
+    S_c1 = -(2.0 * (V_s * V_e12))
+    S_e01_e12 = 2.0 * (V_s * V_e20 + V_e01 * V_e12)
+    S_e20_e12 = 2.0 * (V_e20 * V_e12 - V_s * V_e01)
+    A = _np.array((S_c0, S_c1, S_e01_e12, -1.0 * S_c1, S_c0, S_e20_e12, 0.0, 0.0, 1.0), dtype).reshape(3, 3)
+    t = (0.0, 0.0, 0.0)
+    return BatchAffine(A, t)
 
 
 def motor_on_point_batch_soa(V, X, out=None):
     """motor_on_point_batch_soa: V >> X for one V on the n elements of X (fields as rows)
 
-    X: array (3, n) of the fields e01, e20, e12 (any float dtype; kept);
-    out: optional preallocated array (3, n) of that dtype for e01, e20, e12
-    (written and returned).
-    The per-element part is affine, so the batch is one matrix product A @ X + t.
+    V: one value (fields are numbers; the setup, 10/3 (1 neg), runs per call
+    in Python floats), or the BatchAffine of motor_on_point_affine(V, dtype) for X's dtype.
+    X: array (3, n) of the fields e01, e20, e12; a float dtype is kept
+    (float32 stays float32), any other becomes float64.
+    out: optional preallocated array (3, n) of X's dtype for e01, e20, e12,
+    written and returned (ValueError on another shape or dtype).
+    The per-element part is affine: out = A @ X + t, one matrix product into out.
     ops per element: 6/4
     """
-    S = motor_on_point_setup(V)
-    X = _np.asarray(X)
-    dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
-    A = _np.array([[S.c0, S.c1, S.e01_e12], [-1.0 * S.c1, S.c0, S.e20_e12], [0.0, 0.0, 1.0]], dtype=dt)
-    t = _np.array([[0.0], [0.0], [0.0]], dtype=dt)
+    X = X if type(X) is _np.ndarray else _np.asarray(X)
+    dt = X.dtype
+    if dt.kind != "f":
+        X = X.astype(float)
+        dt = X.dtype
+    shape = X.shape
+    if len(shape) != 2 or shape[0] != 3:
+        raise ValueError(f"motor_on_point_batch_soa: X must have shape (3, n), got {shape}")
     if out is None:
-        out = _np.empty((len(A), len(X.T)), dtype=dt)
-    _np.matmul(A, X.astype(dt, copy=False), out=out)
-    out += t
+        out = _np.empty(shape, dt)
+    elif type(out) is not _np.ndarray or out.shape != shape or out.dtype != dt:
+        raise ValueError(_out_error("motor_on_point_batch_soa", out, shape, dt))
+    if type(V) is BatchAffine:
+        A, t = V
+        if A.dtype != dt or A.shape != (3, 3):
+            raise ValueError(f"motor_on_point_batch_soa: V must be a BatchAffine of shape (3, 3) and "
+                             f"dtype {dt}, got {A.shape} {A.dtype}")
+    else:
+        V_s, V_e01, V_e20, V_e12 = map(float, V)
+        S_c0 = V_s * V_s - V_e12 * V_e12
+        S_c1 = -(2.0 * (V_s * V_e12))
+        S_e01_e12 = 2.0 * (V_s * V_e20 + V_e01 * V_e12)
+        S_e20_e12 = 2.0 * (V_e20 * V_e12 - V_s * V_e01)
+        A = _np.array((S_c0, S_c1, S_e01_e12, -1.0 * S_c1, S_c0, S_e20_e12, 0.0, 0.0, 1.0), dt).reshape(3, 3)
+        t = (0.0, 0.0, 0.0)
+    _np.matmul(A, X, out=out)
     return out
+
+
+def motor_on_direction_affine(V, dtype=float):
+    """The affine map of V >> X for one V: BatchAffine(A, t), A (2, 2)
+    in ``dtype`` (the setup, 4/1 (1 neg), in Python floats), for motor_on_direction_batch_soa
+    on many batches of that dtype without repeating the setup.
+    """
+    dtype = _np.dtype(dtype)
+    if dtype.kind != "f":
+        raise ValueError(f"motor_on_direction_affine: dtype must be a float dtype, got {dtype}")
+    V_s, V_e01, V_e20, V_e12 = map(float, V)
+    S_c0 = V_s * V_s - V_e12 * V_e12
+    S_c1 = -(2.0 * (V_s * V_e12))
+    A = _np.array((S_c0, S_c1, -1.0 * S_c1, S_c0), dtype).reshape(2, 2)
+    t = (0.0, 0.0)
+    return BatchAffine(A, t)
 
 
 def motor_on_direction_batch_soa(V, X, out=None):
     """motor_on_direction_batch_soa: V >> X for one V on the n elements of X (fields as rows)
 
-    X: array (2, n) of the fields e01, e20 (any float dtype; kept);
-    out: optional preallocated array (2, n) of that dtype for e01, e20
-    (written and returned).
-    The per-element part is affine, so the batch is one matrix product A @ X + t.
+    V: one value (fields are numbers; the setup, 4/1 (1 neg), runs per call
+    in Python floats), or the BatchAffine of motor_on_direction_affine(V, dtype) for X's dtype.
+    X: array (2, n) of the fields e01, e20; a float dtype is kept
+    (float32 stays float32), any other becomes float64.
+    out: optional preallocated array (2, n) of X's dtype for e01, e20,
+    written and returned (ValueError on another shape or dtype).
+    The per-element part is affine: out = A @ X + t, one matrix product into out.
     ops per element: 4/2
     """
-    S = motor_on_direction_setup(V)
-    X = _np.asarray(X)
-    dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
-    A = _np.array([[S.c0, S.c1], [-1.0 * S.c1, S.c0]], dtype=dt)
-    t = _np.array([[0.0], [0.0]], dtype=dt)
+    X = X if type(X) is _np.ndarray else _np.asarray(X)
+    dt = X.dtype
+    if dt.kind != "f":
+        X = X.astype(float)
+        dt = X.dtype
+    shape = X.shape
+    if len(shape) != 2 or shape[0] != 2:
+        raise ValueError(f"motor_on_direction_batch_soa: X must have shape (2, n), got {shape}")
     if out is None:
-        out = _np.empty((len(A), len(X.T)), dtype=dt)
-    _np.matmul(A, X.astype(dt, copy=False), out=out)
-    out += t
+        out = _np.empty(shape, dt)
+    elif type(out) is not _np.ndarray or out.shape != shape or out.dtype != dt:
+        raise ValueError(_out_error("motor_on_direction_batch_soa", out, shape, dt))
+    if type(V) is BatchAffine:
+        A, t = V
+        if A.dtype != dt or A.shape != (2, 2):
+            raise ValueError(f"motor_on_direction_batch_soa: V must be a BatchAffine of shape (2, 2) and "
+                             f"dtype {dt}, got {A.shape} {A.dtype}")
+    else:
+        V_s, V_e01, V_e20, V_e12 = map(float, V)
+        S_c0 = V_s * V_s - V_e12 * V_e12
+        S_c1 = -(2.0 * (V_s * V_e12))
+        A = _np.array((S_c0, S_c1, -1.0 * S_c1, S_c0), dt).reshape(2, 2)
+        t = (0.0, 0.0)
+    _np.matmul(A, X, out=out)
     return out

@@ -3591,106 +3591,524 @@ def motor_on_direction_batch(V, X, out=None):
     return out
 
 
+class BatchAffine(NamedTuple):
+    """A batch form's affine map, prepared once by ``<k>_affine(V, dtype)``: out = A @ X + t
+    with A an array (rows, columns) of the batches' dtype and t one float per output row."""
+
+    A: Any
+    t: Any
+
+
+def _out_error(name, out, shape, dtype):
+    """The message for an ``out=`` of a batch form that is not an array of shape and dtype."""
+    got = (f"{out.shape} {out.dtype}" if isinstance(out, _np.ndarray)
+           else type(out).__name__)
+    return f"{name}: out must be a numpy array of shape {shape} and dtype {dtype}, got {got}"
+
+
+def motor_on_unit_point_affine(M, dtype=float):
+    """The affine map of M >> P for one M: BatchAffine(A, t), A (3, 3)
+    in ``dtype`` (the setup, 33/21, in Python floats), for motor_on_unit_point_batch_soa
+    on many batches of that dtype without repeating the setup.
+    """
+    dtype = _np.dtype(dtype)
+    if dtype.kind != "f":
+        raise ValueError(f"motor_on_unit_point_affine: dtype must be a float dtype, got {dtype}")
+    M_s, M_e23, M_e31, M_e12, M_e01, M_e02, M_e03, M_e0123 = map(float, M)
+    _t0 = M_e31 * M_e31
+    _t1 = M_e12 * M_e12
+    _t2 = M_e23 * M_e31
+    _t3 = M_s * M_e12
+    _t4 = M_e23 * M_e12
+    _t5 = M_s * M_e31
+    _t6 = M_e23 * M_e23
+    _t7 = M_s * M_e23
+    _t8 = M_e31 * M_e12
+    S_e032_e032 = 1.0 - 2.0 * (_t0 + _t1)
+    S_e032_e013 = 2.0 * (_t2 + _t3)
+    S_e032_e021 = 2.0 * (_t4 - _t5)
+    S_e032_1 = 2.0 * (M_e31 * M_e03 - M_s * M_e01 - M_e12 * M_e02 - M_e23 * M_e0123)
+    S_e013_e032 = 2.0 * (_t2 - _t3)
+    S_e013_e013 = 1.0 - 2.0 * (_t6 + _t1)
+    S_e013_e021 = 2.0 * (_t7 + _t8)
+    S_e013_1 = 2.0 * (M_e12 * M_e01 - M_s * M_e02 - M_e23 * M_e03 - M_e31 * M_e0123)
+    S_e021_e032 = 2.0 * (_t5 + _t4)
+    S_e021_e013 = 2.0 * (_t8 - _t7)
+    S_e021_e021 = 1.0 - 2.0 * (_t6 + _t0)
+    S_e021_1 = 2.0 * (M_e23 * M_e02 - M_e31 * M_e01 - M_s * M_e03 - M_e12 * M_e0123)
+    A = _np.array((S_e032_e032, S_e032_e013, S_e032_e021, S_e013_e032, S_e013_e013, S_e013_e021, S_e021_e032, S_e021_e013, S_e021_e021), dtype).reshape(3, 3)
+    t = (S_e032_1, S_e013_1, S_e021_1)
+    return BatchAffine(A, t)
+
+
 def motor_on_unit_point_batch_soa(M, P, out=None):
     """motor_on_unit_point_batch_soa: M >> P for one M on the n elements of P (fields as rows)
 
-    P: array (3, n) of the fields e032, e013, e021 (any float dtype; kept);
-    out: optional preallocated array (3, n) of that dtype for e032, e013, e021
-    (written and returned); not stored: e123 = 1.
-    The per-element part is affine, so the batch is one matrix product A @ X + t.
+    M: one value (fields are numbers; the setup, 33/21, runs per call
+    in Python floats), or the BatchAffine of motor_on_unit_point_affine(M, dtype) for P's dtype.
+    P: array (3, n) of the fields e032, e013, e021; a float dtype is kept
+    (float32 stays float32), any other becomes float64.
+    out: optional preallocated array (3, n) of P's dtype for e032, e013, e021,
+    written and returned (ValueError on another shape or dtype); not stored: e123 = 1.
+    The per-element part is affine: out = A @ X + t, one matrix product into out and
+    t's nonzero rows added row by row.
     ops per element: 9/9
     """
-    S = motor_on_unit_point_setup(M)
-    X = _np.asarray(P)
-    dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
-    A = _np.array([[S.e032_e032, S.e032_e013, S.e032_e021], [S.e013_e032, S.e013_e013, S.e013_e021], [S.e021_e032, S.e021_e013, S.e021_e021]], dtype=dt)
-    t = _np.array([[S.e032_1], [S.e013_1], [S.e021_1]], dtype=dt)
+    X = P if type(P) is _np.ndarray else _np.asarray(P)
+    dt = X.dtype
+    if dt.kind != "f":
+        X = X.astype(float)
+        dt = X.dtype
+    shape = X.shape
+    if len(shape) != 2 or shape[0] != 3:
+        raise ValueError(f"motor_on_unit_point_batch_soa: P must have shape (3, n), got {shape}")
     if out is None:
-        out = _np.empty((len(A), len(X.T)), dtype=dt)
-    _np.matmul(A, X.astype(dt, copy=False), out=out)
-    out += t
+        out = _np.empty(shape, dt)
+    elif type(out) is not _np.ndarray or out.shape != shape or out.dtype != dt:
+        raise ValueError(_out_error("motor_on_unit_point_batch_soa", out, shape, dt))
+    if type(M) is BatchAffine:
+        A, t = M
+        if A.dtype != dt or A.shape != (3, 3):
+            raise ValueError(f"motor_on_unit_point_batch_soa: M must be a BatchAffine of shape (3, 3) and "
+                             f"dtype {dt}, got {A.shape} {A.dtype}")
+    else:
+        M_s, M_e23, M_e31, M_e12, M_e01, M_e02, M_e03, M_e0123 = map(float, M)
+        _t0 = M_e31 * M_e31
+        _t1 = M_e12 * M_e12
+        _t2 = M_e23 * M_e31
+        _t3 = M_s * M_e12
+        _t4 = M_e23 * M_e12
+        _t5 = M_s * M_e31
+        _t6 = M_e23 * M_e23
+        _t7 = M_s * M_e23
+        _t8 = M_e31 * M_e12
+        S_e032_e032 = 1.0 - 2.0 * (_t0 + _t1)
+        S_e032_e013 = 2.0 * (_t2 + _t3)
+        S_e032_e021 = 2.0 * (_t4 - _t5)
+        S_e032_1 = 2.0 * (M_e31 * M_e03 - M_s * M_e01 - M_e12 * M_e02 - M_e23 * M_e0123)
+        S_e013_e032 = 2.0 * (_t2 - _t3)
+        S_e013_e013 = 1.0 - 2.0 * (_t6 + _t1)
+        S_e013_e021 = 2.0 * (_t7 + _t8)
+        S_e013_1 = 2.0 * (M_e12 * M_e01 - M_s * M_e02 - M_e23 * M_e03 - M_e31 * M_e0123)
+        S_e021_e032 = 2.0 * (_t5 + _t4)
+        S_e021_e013 = 2.0 * (_t8 - _t7)
+        S_e021_e021 = 1.0 - 2.0 * (_t6 + _t0)
+        S_e021_1 = 2.0 * (M_e23 * M_e02 - M_e31 * M_e01 - M_s * M_e03 - M_e12 * M_e0123)
+        A = _np.array((S_e032_e032, S_e032_e013, S_e032_e021, S_e013_e032, S_e013_e013, S_e013_e021, S_e021_e032, S_e021_e013, S_e021_e021), dt).reshape(3, 3)
+        t = (S_e032_1, S_e013_1, S_e021_1)
+    _np.matmul(A, X, out=out)
+    r = out[0]
+    r += t[0]
+    r = out[1]
+    r += t[1]
+    r = out[2]
+    r += t[2]
     return out
+
+
+def motor_on_plane_affine(V, dtype=float):
+    """The affine map of V >> X for one V: BatchAffine(A, t), A (4, 4)
+    in ``dtype`` (the setup, 33/21, in Python floats), for motor_on_plane_batch_soa
+    on many batches of that dtype without repeating the setup.
+    """
+    dtype = _np.dtype(dtype)
+    if dtype.kind != "f":
+        raise ValueError(f"motor_on_plane_affine: dtype must be a float dtype, got {dtype}")
+    V_s, V_e23, V_e31, V_e12, V_e01, V_e02, V_e03, V_e0123 = map(float, V)
+    _t0 = V_e31 * V_e31
+    _t1 = V_e12 * V_e12
+    _t2 = V_e23 * V_e31
+    _t3 = V_s * V_e12
+    _t4 = V_e23 * V_e12
+    _t5 = V_s * V_e31
+    _t6 = V_e23 * V_e23
+    _t7 = V_s * V_e23
+    _t8 = V_e31 * V_e12
+    S_e0_e1 = 2.0 * (V_s * V_e01 + V_e31 * V_e03 + V_e23 * V_e0123 - V_e12 * V_e02)
+    S_e0_e2 = 2.0 * (V_e12 * V_e01 + V_s * V_e02 + V_e31 * V_e0123 - V_e23 * V_e03)
+    S_e0_e3 = 2.0 * (V_e23 * V_e02 + V_s * V_e03 + V_e12 * V_e0123 - V_e31 * V_e01)
+    S_e1_e1 = 1.0 - 2.0 * (_t0 + _t1)
+    S_e1_e2 = 2.0 * (_t2 + _t3)
+    S_e1_e3 = 2.0 * (_t4 - _t5)
+    S_e2_e1 = 2.0 * (_t2 - _t3)
+    S_e2_e2 = 1.0 - 2.0 * (_t6 + _t1)
+    S_e2_e3 = 2.0 * (_t7 + _t8)
+    S_e3_e1 = 2.0 * (_t5 + _t4)
+    S_e3_e2 = 2.0 * (_t8 - _t7)
+    S_e3_e3 = 1.0 - 2.0 * (_t6 + _t0)
+    A = _np.array((1.0, S_e0_e1, S_e0_e2, S_e0_e3, 0.0, S_e1_e1, S_e1_e2, S_e1_e3, 0.0, S_e2_e1, S_e2_e2, S_e2_e3, 0.0, S_e3_e1, S_e3_e2, S_e3_e3), dtype).reshape(4, 4)
+    t = (0.0, 0.0, 0.0, 0.0)
+    return BatchAffine(A, t)
 
 
 def motor_on_plane_batch_soa(V, X, out=None):
     """motor_on_plane_batch_soa: V >> X for one V on the n elements of X (fields as rows)
 
-    X: array (4, n) of the fields e0, e1, e2, e3 (any float dtype; kept);
-    out: optional preallocated array (4, n) of that dtype for e0, e1, e2, e3
-    (written and returned).
-    The per-element part is affine, so the batch is one matrix product A @ X + t.
+    V: one value (fields are numbers; the setup, 33/21, runs per call
+    in Python floats), or the BatchAffine of motor_on_plane_affine(V, dtype) for X's dtype.
+    X: array (4, n) of the fields e0, e1, e2, e3; a float dtype is kept
+    (float32 stays float32), any other becomes float64.
+    out: optional preallocated array (4, n) of X's dtype for e0, e1, e2, e3,
+    written and returned (ValueError on another shape or dtype).
+    The per-element part is affine: out = A @ X + t, one matrix product into out.
     ops per element: 12/9
     """
-    S = motor_on_plane_setup(V)
-    X = _np.asarray(X)
-    dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
-    A = _np.array([[1.0, S.e0_e1, S.e0_e2, S.e0_e3], [0.0, S.e1_e1, S.e1_e2, S.e1_e3], [0.0, S.e2_e1, S.e2_e2, S.e2_e3], [0.0, S.e3_e1, S.e3_e2, S.e3_e3]], dtype=dt)
-    t = _np.array([[0.0], [0.0], [0.0], [0.0]], dtype=dt)
+    X = X if type(X) is _np.ndarray else _np.asarray(X)
+    dt = X.dtype
+    if dt.kind != "f":
+        X = X.astype(float)
+        dt = X.dtype
+    shape = X.shape
+    if len(shape) != 2 or shape[0] != 4:
+        raise ValueError(f"motor_on_plane_batch_soa: X must have shape (4, n), got {shape}")
     if out is None:
-        out = _np.empty((len(A), len(X.T)), dtype=dt)
-    _np.matmul(A, X.astype(dt, copy=False), out=out)
-    out += t
+        out = _np.empty(shape, dt)
+    elif type(out) is not _np.ndarray or out.shape != shape or out.dtype != dt:
+        raise ValueError(_out_error("motor_on_plane_batch_soa", out, shape, dt))
+    if type(V) is BatchAffine:
+        A, t = V
+        if A.dtype != dt or A.shape != (4, 4):
+            raise ValueError(f"motor_on_plane_batch_soa: V must be a BatchAffine of shape (4, 4) and "
+                             f"dtype {dt}, got {A.shape} {A.dtype}")
+    else:
+        V_s, V_e23, V_e31, V_e12, V_e01, V_e02, V_e03, V_e0123 = map(float, V)
+        _t0 = V_e31 * V_e31
+        _t1 = V_e12 * V_e12
+        _t2 = V_e23 * V_e31
+        _t3 = V_s * V_e12
+        _t4 = V_e23 * V_e12
+        _t5 = V_s * V_e31
+        _t6 = V_e23 * V_e23
+        _t7 = V_s * V_e23
+        _t8 = V_e31 * V_e12
+        S_e0_e1 = 2.0 * (V_s * V_e01 + V_e31 * V_e03 + V_e23 * V_e0123 - V_e12 * V_e02)
+        S_e0_e2 = 2.0 * (V_e12 * V_e01 + V_s * V_e02 + V_e31 * V_e0123 - V_e23 * V_e03)
+        S_e0_e3 = 2.0 * (V_e23 * V_e02 + V_s * V_e03 + V_e12 * V_e0123 - V_e31 * V_e01)
+        S_e1_e1 = 1.0 - 2.0 * (_t0 + _t1)
+        S_e1_e2 = 2.0 * (_t2 + _t3)
+        S_e1_e3 = 2.0 * (_t4 - _t5)
+        S_e2_e1 = 2.0 * (_t2 - _t3)
+        S_e2_e2 = 1.0 - 2.0 * (_t6 + _t1)
+        S_e2_e3 = 2.0 * (_t7 + _t8)
+        S_e3_e1 = 2.0 * (_t5 + _t4)
+        S_e3_e2 = 2.0 * (_t8 - _t7)
+        S_e3_e3 = 1.0 - 2.0 * (_t6 + _t0)
+        A = _np.array((1.0, S_e0_e1, S_e0_e2, S_e0_e3, 0.0, S_e1_e1, S_e1_e2, S_e1_e3, 0.0, S_e2_e1, S_e2_e2, S_e2_e3, 0.0, S_e3_e1, S_e3_e2, S_e3_e3), dt).reshape(4, 4)
+        t = (0.0, 0.0, 0.0, 0.0)
+    _np.matmul(A, X, out=out)
     return out
+
+
+def motor_on_line_affine(V, dtype=float):
+    """The affine map of V >> X for one V: BatchAffine(A, t), A (6, 6)
+    in ``dtype`` (the setup, 42/33 (1 neg), in Python floats), for motor_on_line_batch_soa
+    on many batches of that dtype without repeating the setup.
+    """
+    dtype = _np.dtype(dtype)
+    if dtype.kind != "f":
+        raise ValueError(f"motor_on_line_affine: dtype must be a float dtype, got {dtype}")
+    V_s, V_e23, V_e31, V_e12, V_e01, V_e02, V_e03, V_e0123 = map(float, V)
+    _t0 = V_e31 * V_e31
+    _t1 = V_e12 * V_e12
+    _t2 = V_e23 * V_e31
+    _t3 = V_s * V_e12
+    _t4 = V_e23 * V_e12
+    _t5 = V_s * V_e31
+    _t6 = V_e23 * V_e23
+    _t7 = V_s * V_e23
+    _t8 = V_e31 * V_e12
+    _t9 = V_e31 * V_e02
+    _t10 = V_e12 * V_e03
+    _t11 = V_e31 * V_e01
+    _t12 = V_e23 * V_e02
+    _t13 = V_s * V_e03
+    _t14 = V_e12 * V_e0123
+    _t15 = V_e12 * V_e01
+    _t16 = V_e23 * V_e03
+    _t17 = V_e31 * V_e0123
+    _t18 = V_s * V_e02
+    _t19 = V_s * V_e0123
+    _t20 = V_s * V_e01
+    _t21 = V_e12 * V_e02
+    _t22 = V_e31 * V_e03
+    _t23 = V_e23 * V_e0123
+    S_c0 = 1.0 - 2.0 * (_t0 + _t1)
+    S_c1 = 2.0 * (_t2 + _t3)
+    S_c2 = 2.0 * (_t4 - _t5)
+    S_c3 = 2.0 * (_t2 - _t3)
+    S_c4 = 1.0 - 2.0 * (_t6 + _t1)
+    S_c5 = 2.0 * (_t7 + _t8)
+    S_c6 = 2.0 * (_t5 + _t4)
+    S_c7 = 2.0 * (_t8 - _t7)
+    S_c8 = 1.0 - 2.0 * (_t6 + _t0)
+    S_e01_e23 = -(4.0 * (_t9 + _t10))
+    S_e01_e31 = 2.0 * (_t11 + _t12 + _t13 - _t14)
+    S_e01_e12 = 2.0 * (_t15 + _t16 + _t17 - _t18)
+    S_e02_e23 = 2.0 * (_t11 + _t12 + _t14 - _t13)
+    S_e02_e31 = 4.0 * (_t9 - _t19)
+    S_e02_e12 = 2.0 * (_t20 + _t21 + _t22 - _t23)
+    S_e03_e23 = 2.0 * (_t15 + _t18 + _t16 - _t17)
+    S_e03_e31 = 2.0 * (_t21 + _t22 + _t23 - _t20)
+    S_e03_e12 = 4.0 * (_t10 - _t19)
+    A = _np.array((S_c0, S_c1, S_c2, 0.0, 0.0, 0.0, S_c3, S_c4, S_c5, 0.0, 0.0, 0.0, S_c6, S_c7, S_c8, 0.0, 0.0, 0.0, S_e01_e23, S_e01_e31, S_e01_e12, S_c0, S_c1, S_c2, S_e02_e23, S_e02_e31, S_e02_e12, S_c3, S_c4, S_c5, S_e03_e23, S_e03_e31, S_e03_e12, S_c6, S_c7, S_c8), dtype).reshape(6, 6)
+    t = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    return BatchAffine(A, t)
 
 
 def motor_on_line_batch_soa(V, X, out=None):
     """motor_on_line_batch_soa: V >> X for one V on the n elements of X (fields as rows)
 
-    X: array (6, n) of the fields e23, e31, e12, e01, e02, e03 (any float dtype; kept);
-    out: optional preallocated array (6, n) of that dtype for e23, e31, e12, e01, e02, e03
-    (written and returned).
-    The per-element part is affine, so the batch is one matrix product A @ X + t.
+    V: one value (fields are numbers; the setup, 42/33 (1 neg), runs per call
+    in Python floats), or the BatchAffine of motor_on_line_affine(V, dtype) for X's dtype.
+    X: array (6, n) of the fields e23, e31, e12, e01, e02, e03; a float dtype is kept
+    (float32 stays float32), any other becomes float64.
+    out: optional preallocated array (6, n) of X's dtype for e23, e31, e12, e01, e02, e03,
+    written and returned (ValueError on another shape or dtype).
+    The per-element part is affine: out = A @ X + t, one matrix product into out.
     ops per element: 27/21
     """
-    S = motor_on_line_setup(V)
-    X = _np.asarray(X)
-    dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
-    A = _np.array([[S.c0, S.c1, S.c2, 0.0, 0.0, 0.0], [S.c3, S.c4, S.c5, 0.0, 0.0, 0.0], [S.c6, S.c7, S.c8, 0.0, 0.0, 0.0], [S.e01_e23, S.e01_e31, S.e01_e12, S.c0, S.c1, S.c2], [S.e02_e23, S.e02_e31, S.e02_e12, S.c3, S.c4, S.c5], [S.e03_e23, S.e03_e31, S.e03_e12, S.c6, S.c7, S.c8]], dtype=dt)
-    t = _np.array([[0.0], [0.0], [0.0], [0.0], [0.0], [0.0]], dtype=dt)
+    X = X if type(X) is _np.ndarray else _np.asarray(X)
+    dt = X.dtype
+    if dt.kind != "f":
+        X = X.astype(float)
+        dt = X.dtype
+    shape = X.shape
+    if len(shape) != 2 or shape[0] != 6:
+        raise ValueError(f"motor_on_line_batch_soa: X must have shape (6, n), got {shape}")
     if out is None:
-        out = _np.empty((len(A), len(X.T)), dtype=dt)
-    _np.matmul(A, X.astype(dt, copy=False), out=out)
-    out += t
+        out = _np.empty(shape, dt)
+    elif type(out) is not _np.ndarray or out.shape != shape or out.dtype != dt:
+        raise ValueError(_out_error("motor_on_line_batch_soa", out, shape, dt))
+    if type(V) is BatchAffine:
+        A, t = V
+        if A.dtype != dt or A.shape != (6, 6):
+            raise ValueError(f"motor_on_line_batch_soa: V must be a BatchAffine of shape (6, 6) and "
+                             f"dtype {dt}, got {A.shape} {A.dtype}")
+    else:
+        V_s, V_e23, V_e31, V_e12, V_e01, V_e02, V_e03, V_e0123 = map(float, V)
+        _t0 = V_e31 * V_e31
+        _t1 = V_e12 * V_e12
+        _t2 = V_e23 * V_e31
+        _t3 = V_s * V_e12
+        _t4 = V_e23 * V_e12
+        _t5 = V_s * V_e31
+        _t6 = V_e23 * V_e23
+        _t7 = V_s * V_e23
+        _t8 = V_e31 * V_e12
+        _t9 = V_e31 * V_e02
+        _t10 = V_e12 * V_e03
+        _t11 = V_e31 * V_e01
+        _t12 = V_e23 * V_e02
+        _t13 = V_s * V_e03
+        _t14 = V_e12 * V_e0123
+        _t15 = V_e12 * V_e01
+        _t16 = V_e23 * V_e03
+        _t17 = V_e31 * V_e0123
+        _t18 = V_s * V_e02
+        _t19 = V_s * V_e0123
+        _t20 = V_s * V_e01
+        _t21 = V_e12 * V_e02
+        _t22 = V_e31 * V_e03
+        _t23 = V_e23 * V_e0123
+        S_c0 = 1.0 - 2.0 * (_t0 + _t1)
+        S_c1 = 2.0 * (_t2 + _t3)
+        S_c2 = 2.0 * (_t4 - _t5)
+        S_c3 = 2.0 * (_t2 - _t3)
+        S_c4 = 1.0 - 2.0 * (_t6 + _t1)
+        S_c5 = 2.0 * (_t7 + _t8)
+        S_c6 = 2.0 * (_t5 + _t4)
+        S_c7 = 2.0 * (_t8 - _t7)
+        S_c8 = 1.0 - 2.0 * (_t6 + _t0)
+        S_e01_e23 = -(4.0 * (_t9 + _t10))
+        S_e01_e31 = 2.0 * (_t11 + _t12 + _t13 - _t14)
+        S_e01_e12 = 2.0 * (_t15 + _t16 + _t17 - _t18)
+        S_e02_e23 = 2.0 * (_t11 + _t12 + _t14 - _t13)
+        S_e02_e31 = 4.0 * (_t9 - _t19)
+        S_e02_e12 = 2.0 * (_t20 + _t21 + _t22 - _t23)
+        S_e03_e23 = 2.0 * (_t15 + _t18 + _t16 - _t17)
+        S_e03_e31 = 2.0 * (_t21 + _t22 + _t23 - _t20)
+        S_e03_e12 = 4.0 * (_t10 - _t19)
+        A = _np.array((S_c0, S_c1, S_c2, 0.0, 0.0, 0.0, S_c3, S_c4, S_c5, 0.0, 0.0, 0.0, S_c6, S_c7, S_c8, 0.0, 0.0, 0.0, S_e01_e23, S_e01_e31, S_e01_e12, S_c0, S_c1, S_c2, S_e02_e23, S_e02_e31, S_e02_e12, S_c3, S_c4, S_c5, S_e03_e23, S_e03_e31, S_e03_e12, S_c6, S_c7, S_c8), dt).reshape(6, 6)
+        t = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    _np.matmul(A, X, out=out)
     return out
+
+
+def motor_on_point_affine(V, dtype=float):
+    """The affine map of V >> X for one V: BatchAffine(A, t), A (4, 4)
+    in ``dtype`` (the setup, 33/21, in Python floats), for motor_on_point_batch_soa
+    on many batches of that dtype without repeating the setup.
+    """
+    dtype = _np.dtype(dtype)
+    if dtype.kind != "f":
+        raise ValueError(f"motor_on_point_affine: dtype must be a float dtype, got {dtype}")
+    V_s, V_e23, V_e31, V_e12, V_e01, V_e02, V_e03, V_e0123 = map(float, V)
+    _t0 = V_e31 * V_e31
+    _t1 = V_e12 * V_e12
+    _t2 = V_e23 * V_e31
+    _t3 = V_s * V_e12
+    _t4 = V_e23 * V_e12
+    _t5 = V_s * V_e31
+    _t6 = V_e23 * V_e23
+    _t7 = V_s * V_e23
+    _t8 = V_e31 * V_e12
+    S_e032_e123 = 2.0 * (V_e31 * V_e03 - V_s * V_e01 - V_e12 * V_e02 - V_e23 * V_e0123)
+    S_e032_e032 = 1.0 - 2.0 * (_t0 + _t1)
+    S_e032_e013 = 2.0 * (_t2 + _t3)
+    S_e032_e021 = 2.0 * (_t4 - _t5)
+    S_e013_e123 = 2.0 * (V_e12 * V_e01 - V_s * V_e02 - V_e23 * V_e03 - V_e31 * V_e0123)
+    S_e013_e032 = 2.0 * (_t2 - _t3)
+    S_e013_e013 = 1.0 - 2.0 * (_t6 + _t1)
+    S_e013_e021 = 2.0 * (_t7 + _t8)
+    S_e021_e123 = 2.0 * (V_e23 * V_e02 - V_e31 * V_e01 - V_s * V_e03 - V_e12 * V_e0123)
+    S_e021_e032 = 2.0 * (_t5 + _t4)
+    S_e021_e013 = 2.0 * (_t8 - _t7)
+    S_e021_e021 = 1.0 - 2.0 * (_t6 + _t0)
+    A = _np.array((1.0, 0.0, 0.0, 0.0, S_e032_e123, S_e032_e032, S_e032_e013, S_e032_e021, S_e013_e123, S_e013_e032, S_e013_e013, S_e013_e021, S_e021_e123, S_e021_e032, S_e021_e013, S_e021_e021), dtype).reshape(4, 4)
+    t = (0.0, 0.0, 0.0, 0.0)
+    return BatchAffine(A, t)
 
 
 def motor_on_point_batch_soa(V, X, out=None):
     """motor_on_point_batch_soa: V >> X for one V on the n elements of X (fields as rows)
 
-    X: array (4, n) of the fields e123, e032, e013, e021 (any float dtype; kept);
-    out: optional preallocated array (4, n) of that dtype for e123, e032, e013, e021
-    (written and returned).
-    The per-element part is affine, so the batch is one matrix product A @ X + t.
+    V: one value (fields are numbers; the setup, 33/21, runs per call
+    in Python floats), or the BatchAffine of motor_on_point_affine(V, dtype) for X's dtype.
+    X: array (4, n) of the fields e123, e032, e013, e021; a float dtype is kept
+    (float32 stays float32), any other becomes float64.
+    out: optional preallocated array (4, n) of X's dtype for e123, e032, e013, e021,
+    written and returned (ValueError on another shape or dtype).
+    The per-element part is affine: out = A @ X + t, one matrix product into out.
     ops per element: 12/9
     """
-    S = motor_on_point_setup(V)
-    X = _np.asarray(X)
-    dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
-    A = _np.array([[1.0, 0.0, 0.0, 0.0], [S.e032_e123, S.e032_e032, S.e032_e013, S.e032_e021], [S.e013_e123, S.e013_e032, S.e013_e013, S.e013_e021], [S.e021_e123, S.e021_e032, S.e021_e013, S.e021_e021]], dtype=dt)
-    t = _np.array([[0.0], [0.0], [0.0], [0.0]], dtype=dt)
+    X = X if type(X) is _np.ndarray else _np.asarray(X)
+    dt = X.dtype
+    if dt.kind != "f":
+        X = X.astype(float)
+        dt = X.dtype
+    shape = X.shape
+    if len(shape) != 2 or shape[0] != 4:
+        raise ValueError(f"motor_on_point_batch_soa: X must have shape (4, n), got {shape}")
     if out is None:
-        out = _np.empty((len(A), len(X.T)), dtype=dt)
-    _np.matmul(A, X.astype(dt, copy=False), out=out)
-    out += t
+        out = _np.empty(shape, dt)
+    elif type(out) is not _np.ndarray or out.shape != shape or out.dtype != dt:
+        raise ValueError(_out_error("motor_on_point_batch_soa", out, shape, dt))
+    if type(V) is BatchAffine:
+        A, t = V
+        if A.dtype != dt or A.shape != (4, 4):
+            raise ValueError(f"motor_on_point_batch_soa: V must be a BatchAffine of shape (4, 4) and "
+                             f"dtype {dt}, got {A.shape} {A.dtype}")
+    else:
+        V_s, V_e23, V_e31, V_e12, V_e01, V_e02, V_e03, V_e0123 = map(float, V)
+        _t0 = V_e31 * V_e31
+        _t1 = V_e12 * V_e12
+        _t2 = V_e23 * V_e31
+        _t3 = V_s * V_e12
+        _t4 = V_e23 * V_e12
+        _t5 = V_s * V_e31
+        _t6 = V_e23 * V_e23
+        _t7 = V_s * V_e23
+        _t8 = V_e31 * V_e12
+        S_e032_e123 = 2.0 * (V_e31 * V_e03 - V_s * V_e01 - V_e12 * V_e02 - V_e23 * V_e0123)
+        S_e032_e032 = 1.0 - 2.0 * (_t0 + _t1)
+        S_e032_e013 = 2.0 * (_t2 + _t3)
+        S_e032_e021 = 2.0 * (_t4 - _t5)
+        S_e013_e123 = 2.0 * (V_e12 * V_e01 - V_s * V_e02 - V_e23 * V_e03 - V_e31 * V_e0123)
+        S_e013_e032 = 2.0 * (_t2 - _t3)
+        S_e013_e013 = 1.0 - 2.0 * (_t6 + _t1)
+        S_e013_e021 = 2.0 * (_t7 + _t8)
+        S_e021_e123 = 2.0 * (V_e23 * V_e02 - V_e31 * V_e01 - V_s * V_e03 - V_e12 * V_e0123)
+        S_e021_e032 = 2.0 * (_t5 + _t4)
+        S_e021_e013 = 2.0 * (_t8 - _t7)
+        S_e021_e021 = 1.0 - 2.0 * (_t6 + _t0)
+        A = _np.array((1.0, 0.0, 0.0, 0.0, S_e032_e123, S_e032_e032, S_e032_e013, S_e032_e021, S_e013_e123, S_e013_e032, S_e013_e013, S_e013_e021, S_e021_e123, S_e021_e032, S_e021_e013, S_e021_e021), dt).reshape(4, 4)
+        t = (0.0, 0.0, 0.0, 0.0)
+    _np.matmul(A, X, out=out)
     return out
+
+
+def motor_on_direction_affine(V, dtype=float):
+    """The affine map of V >> X for one V: BatchAffine(A, t), A (3, 3)
+    in ``dtype`` (the setup, 18/12, in Python floats), for motor_on_direction_batch_soa
+    on many batches of that dtype without repeating the setup.
+    """
+    dtype = _np.dtype(dtype)
+    if dtype.kind != "f":
+        raise ValueError(f"motor_on_direction_affine: dtype must be a float dtype, got {dtype}")
+    V_s, V_e23, V_e31, V_e12, V_e01, V_e02, V_e03, V_e0123 = map(float, V)
+    _t0 = 2.0 * (V_e31 * V_e31)
+    _t1 = 2.0 * (V_e12 * V_e12)
+    _t2 = 2.0 * (V_e23 * V_e31)
+    _t3 = 2.0 * (V_s * V_e12)
+    _t4 = 2.0 * (V_e23 * V_e12)
+    _t5 = 2.0 * (V_s * V_e31)
+    _t6 = 2.0 * (V_e23 * V_e23)
+    _t7 = 2.0 * (V_s * V_e23)
+    _t8 = 2.0 * (V_e31 * V_e12)
+    S_e032_e032 = 1.0 - _t0 - _t1
+    S_e032_e013 = _t2 + _t3
+    S_e032_e021 = _t4 - _t5
+    S_e013_e032 = _t2 - _t3
+    S_e013_e013 = 1.0 - _t6 - _t1
+    S_e013_e021 = _t7 + _t8
+    S_e021_e032 = _t5 + _t4
+    S_e021_e013 = _t8 - _t7
+    S_e021_e021 = 1.0 - _t6 - _t0
+    A = _np.array((S_e032_e032, S_e032_e013, S_e032_e021, S_e013_e032, S_e013_e013, S_e013_e021, S_e021_e032, S_e021_e013, S_e021_e021), dtype).reshape(3, 3)
+    t = (0.0, 0.0, 0.0)
+    return BatchAffine(A, t)
 
 
 def motor_on_direction_batch_soa(V, X, out=None):
     """motor_on_direction_batch_soa: V >> X for one V on the n elements of X (fields as rows)
 
-    X: array (3, n) of the fields e032, e013, e021 (any float dtype; kept);
-    out: optional preallocated array (3, n) of that dtype for e032, e013, e021
-    (written and returned).
-    The per-element part is affine, so the batch is one matrix product A @ X + t.
+    V: one value (fields are numbers; the setup, 18/12, runs per call
+    in Python floats), or the BatchAffine of motor_on_direction_affine(V, dtype) for X's dtype.
+    X: array (3, n) of the fields e032, e013, e021; a float dtype is kept
+    (float32 stays float32), any other becomes float64.
+    out: optional preallocated array (3, n) of X's dtype for e032, e013, e021,
+    written and returned (ValueError on another shape or dtype).
+    The per-element part is affine: out = A @ X + t, one matrix product into out.
     ops per element: 9/6
     """
-    S = motor_on_direction_setup(V)
-    X = _np.asarray(X)
-    dt = X.dtype if X.dtype.kind == "f" else _np.dtype(float)
-    A = _np.array([[S.e032_e032, S.e032_e013, S.e032_e021], [S.e013_e032, S.e013_e013, S.e013_e021], [S.e021_e032, S.e021_e013, S.e021_e021]], dtype=dt)
-    t = _np.array([[0.0], [0.0], [0.0]], dtype=dt)
+    X = X if type(X) is _np.ndarray else _np.asarray(X)
+    dt = X.dtype
+    if dt.kind != "f":
+        X = X.astype(float)
+        dt = X.dtype
+    shape = X.shape
+    if len(shape) != 2 or shape[0] != 3:
+        raise ValueError(f"motor_on_direction_batch_soa: X must have shape (3, n), got {shape}")
     if out is None:
-        out = _np.empty((len(A), len(X.T)), dtype=dt)
-    _np.matmul(A, X.astype(dt, copy=False), out=out)
-    out += t
+        out = _np.empty(shape, dt)
+    elif type(out) is not _np.ndarray or out.shape != shape or out.dtype != dt:
+        raise ValueError(_out_error("motor_on_direction_batch_soa", out, shape, dt))
+    if type(V) is BatchAffine:
+        A, t = V
+        if A.dtype != dt or A.shape != (3, 3):
+            raise ValueError(f"motor_on_direction_batch_soa: V must be a BatchAffine of shape (3, 3) and "
+                             f"dtype {dt}, got {A.shape} {A.dtype}")
+    else:
+        V_s, V_e23, V_e31, V_e12, V_e01, V_e02, V_e03, V_e0123 = map(float, V)
+        _t0 = 2.0 * (V_e31 * V_e31)
+        _t1 = 2.0 * (V_e12 * V_e12)
+        _t2 = 2.0 * (V_e23 * V_e31)
+        _t3 = 2.0 * (V_s * V_e12)
+        _t4 = 2.0 * (V_e23 * V_e12)
+        _t5 = 2.0 * (V_s * V_e31)
+        _t6 = 2.0 * (V_e23 * V_e23)
+        _t7 = 2.0 * (V_s * V_e23)
+        _t8 = 2.0 * (V_e31 * V_e12)
+        S_e032_e032 = 1.0 - _t0 - _t1
+        S_e032_e013 = _t2 + _t3
+        S_e032_e021 = _t4 - _t5
+        S_e013_e032 = _t2 - _t3
+        S_e013_e013 = 1.0 - _t6 - _t1
+        S_e013_e021 = _t7 + _t8
+        S_e021_e032 = _t5 + _t4
+        S_e021_e013 = _t8 - _t7
+        S_e021_e021 = 1.0 - _t6 - _t0
+        A = _np.array((S_e032_e032, S_e032_e013, S_e032_e021, S_e013_e032, S_e013_e013, S_e013_e021, S_e021_e032, S_e021_e013, S_e021_e021), dt).reshape(3, 3)
+        t = (0.0, 0.0, 0.0)
+    _np.matmul(A, X, out=out)
     return out

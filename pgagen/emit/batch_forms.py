@@ -22,6 +22,7 @@ import json
 
 from pgagen.core import poly as P
 from pgagen.emit.abi import ABI, field_name
+from pgagen.emit.printers import PythonPrinter
 from pgagen.frontend.expr import Call, parse
 from pgagen.optimize.kernel import Kernel
 from pgagen.optimize.cost import format_ops
@@ -149,10 +150,44 @@ def _coef(c) -> str:
     return repr(float(c))
 
 
+def _setup_lines(split) -> tuple[list[str], dict[str, str]]:
+    """The setup as plain Python float arithmetic, inlined in the batch form: lines that read
+    the versor's fields into locals ``<V>_<field>`` (``float()`` of each, so a numpy scalar
+    costs one conversion, not numpy scalar arithmetic) and compute the setup fields, and
+    {setup field: expression}.  A setup that divides or branches (inf/nan and masks need
+    numpy semantics) calls the module's ``<k>_setup`` instead and converts its fields."""
+    prog, ctx = split.setup, split.setup_ctx
+    sins = [ctx.inputs[n] for n in split.setup_inputs]
+    if prog.divides() or prog.branches():
+        call = f"{split.name}_setup({', '.join(i.name for i in sins)})"
+        return [f"S = {call}"], {f: f"float(S.{f})" for f in split.fields}
+    lines = []
+    for inp in sins:
+        if inp.kind == "scalar":
+            lines.append(f"{inp.name}_ = float({inp.name})")
+        else:
+            names = [f"{inp.name}_{field_name(b)}" for b in inp.fields]
+            lines.append(f"{', '.join(names)} = map(float, {inp.name})")
+
+    def var_ref(i: int) -> str:
+        v = prog.ctx.vars[i]
+        if v.input is None:
+            return f"_d{i}"
+        inp = ctx.inputs[v.input]
+        return f"{v.input}_" if inp.kind == "scalar" else f"{v.input}_{field_name(v.blade)}"
+
+    body, outs = PythonPrinter("double", var_ref, lambda t: f"_t{t}").program(prog.body)
+    return lines + body, {f: outs.get(f, "0.0") for f in split.fields}
+
+
 def python_form(split) -> dict | None:
     """The Python batch form of a batch split whose per-element part is affine in the one
     element input: ``<k>_batch_soa(V, X, out=None)`` = A @ X + t, A and t from the setup
-    fields (None when the per-element part is not affine)."""
+    (inlined in Python floats); None when the per-element part is not affine.
+
+    The template writes one ``np.matmul(A, X, out=out)`` (A built by one call in X's dtype)
+    and adds t row by row, only its nonzero entries, as Python floats (a contiguous
+    array-plus-scalar loop per row, cheaper than numpy's broadcast of a (rows, 1) array)."""
     k = split.kernel
     if split.apply_polys is None or len(split.element) != 1:
         return None
@@ -164,6 +199,7 @@ def python_form(split) -> dict | None:
     _, stored, consts = _streams(k)
     A = [[[] for _ in einp.blades] for _ in stored]
     t: list[list[str]] = [[] for _ in stored]
+    used: set[str] = set()                      # the setup fields A and t read
     for j, b in enumerate(stored):
         for m, c in split.apply_polys.get(b, {}).items():
             ex = P.monomial_exponents(m)
@@ -171,11 +207,14 @@ def python_form(split) -> dict | None:
             fs = [i for i in ex if i in fields]
             if len(es) > 1 or len(fs) > 1 or any(e != 1 for e in ex.values()):
                 return None
-            term = f"S.{fields[fs[0]]}" if fs else ""
+            term = f"S_{fields[fs[0]]}" if fs else ""
+            used.update(fields[i] for i in fs)
             if c != 1 or not term:
                 term = f"{_coef(c)} * {term}" if term else _coef(c)
             (A[j][cols[es[0]]] if es else t[j]).append(term)
     join = (lambda ts: " + ".join(ts) if ts else "0.0")
+    lines, souts = _setup_lines(split)
+    lines += [f"S_{f} = {souts[f]}" for f in split.fields if f in used]
     sinputs = split.setup_inputs
     return {"name": f"{k.spec.name}_batch_soa", "params": ", ".join(sinputs + [ename]),
             "doc": f"{k.spec.name}_batch_soa: {k.spec.expr} for one "
@@ -183,8 +222,11 @@ def python_form(split) -> dict | None:
             "x": ename, "nin": len(einp.blades), "in_fields": ", ".join(einp.blades),
             "nout": len(stored), "out_fields": ", ".join(stored),
             "constants": ", ".join(consts), "ops_text": format_ops(split.apply_ops),
-            "setup": f"{k.spec.name}_setup", "setup_args": ", ".join(sinputs),
-            "A": [[join(e) for e in row] for row in A], "t": [join(e) for e in t]}
+            "setup_ops": format_ops(split.setup_ops), "versors": ", ".join(sinputs),
+            "setup_lines": lines, "A": [join(e) for row in A for e in row],
+            "t_all": [join(e) for e in t], "t": [j for j, e in enumerate(t) if e],
+            "affine": f"{k.spec.name}_affine", "expr": k.spec.expr, "v": sinputs[0],
+            "params_v": ", ".join(sinputs)}
 
 
 def render_python(env, kernels: list[Kernel], batches, entries: list[dict]) -> str:
