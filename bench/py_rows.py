@@ -6,12 +6,14 @@ are computed once, outside the timed loop; the generated batch forms must agree 
 
 Inputs are arrays of fields (one numpy array per coefficient, the module's calling
 convention); a kernel's batch form, where the module has one, is used for points_batch.
-Times: best of REPS interleaved samples of time.perf_counter, ns per element.
+Times: best of REPS (at least MIN_REPS for N ≤ 2^16) interleaved samples of
+time.perf_counter, ns per element, the rows in a new (seeded) random order each repetition.
 """
 
 from __future__ import annotations
 
 import importlib.util
+import random
 import statistics
 import time
 from pathlib import Path
@@ -19,6 +21,10 @@ from pathlib import Path
 import numpy as np
 
 PREFIXES = {"float": ("pga3df", np.float32), "double": ("pga3dd", np.float64)}
+#: at least this many interleaved samples per row for cache-resident N (≤ 2^16): such a Python
+#: sample is short (about 1 ms), and on the shared machine the best of 9 still carries other
+#: work's noise into the ratios
+MIN_REPS = 40
 
 
 def _module(tmp: Path, prefix: str):
@@ -149,9 +155,12 @@ def run(tmp: Path, ns: list[int], reps: int) -> list[dict]:
             ]
         inner = max(1, (1 << 18) // n)
         samples = [[] for _ in cases]
-        for r in range(reps + 1):
-            for k, case in enumerate(cases):
-                fn = case[4]
+        order = list(range(len(cases)))
+        shuffle = random.Random(n).shuffle
+        for r in range((max(reps, MIN_REPS) if n <= 1 << 16 else reps) + 1):
+            shuffle(order)          # no row always runs after the same one (caches, pages)
+            for k in order:
+                fn = cases[k][4]
                 t0 = time.perf_counter()
                 for _ in range(inner):
                     fn()
