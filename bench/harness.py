@@ -25,7 +25,8 @@ one array per field, ``simd`` explicit vectors), ``flags`` the compiler flags: `
 ``-O3 -march=native -std=gnu99`` (FMA contraction on), ``portable`` = ``-O3 -std=gnu99``
 (baseline x86-64), Rust ``-C opt-level=3 -C target-cpu=native``.  Python rows call the
 generated module's functions on numpy arrays (``lang: python``) beside numpy's ``A @ X + t``
-into preallocated arrays (``lang: numpy``).
+into preallocated arrays (``lang: numpy``); their target is ``vs_numpy`` (ns over the fastest
+numpy form of the same row, scalar and N) ≤ PYTHON_TARGET, not a ratio to the C loop.
 
 ``generation``: see bench/generation.py (fresh `pgagen gen` vs the bare imports, warm
 per-kernel times, `pgagen build`, and a fresh `pgagen count` per dimension); ``counts``: the
