@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import importlib.util
 import json
+import re
 from pathlib import Path
 
 import numpy as np
@@ -123,6 +124,19 @@ def test_prepared_affine_is_the_same_map(mods, lib, kernel, etype, fields, rows,
             np.testing.assert_array_equal(fn(aff, X), fn(M, X))
             want = aff.A.astype(np.float64) @ X.astype(np.float64) + np.array(aff.t)[:, None]
             np.testing.assert_allclose(fn(aff, X), want, rtol=1e-5, atol=1e-5)
+
+
+@pytest.mark.parametrize("lib,kernel,etype,fields,rows,stored", FORMS, ids=NAMES)
+def test_reported_ops_are_the_product(mods, lib, kernel, etype, fields, rows, stored):
+    """The docstring's per-element count is what the form executes: the dense product of
+    its A (zeros included) and one add per nonzero row of t (for a random motor)."""
+    mod = mods[lib]
+    fn = getattr(mod, f"{kernel}_batch_soa")
+    mul, add = map(int, re.search(r"ops per element: (\d+)/(\d+)", fn.__doc__).groups())
+    aff = getattr(mod, f"{kernel}_affine")(_motor(mod, 3 if lib == "pga3d" else 2,
+                                                 np.random.default_rng(6)))
+    r, c = aff.A.shape
+    assert (mul, add) == (r * c, r * (c - 1) + sum(1 for v in aff.t if v != 0.0))
 
 
 def test_unit_point_translation_is_t(mods):

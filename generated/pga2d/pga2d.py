@@ -2531,7 +2531,8 @@ def motor_on_unit_point_batch_soa(M, P, out=None):
     written and returned (ValueError on another shape or dtype); not stored: e12 = 1.
     The per-element part is affine: out = A @ X + t, one matrix product into out and
     t's nonzero rows added row by row.
-    ops per element: 4/4
+    ops per element: 4/4 (the dense 2×2 product and t; the apply
+    program is 4/4)
     """
     X = P if type(P) is _np.ndarray else _np.asarray(P)
     dt = X.dtype
@@ -2594,7 +2595,8 @@ def motor_on_line_batch_soa(V, X, out=None):
     out: optional preallocated array (3, n) of X's dtype for e0, e1, e2,
     written and returned (ValueError on another shape or dtype).
     The per-element part is affine: out = A @ X + t, one matrix product into out.
-    ops per element: 6/4
+    ops per element: 9/6 (the dense 3×3 product; the apply
+    program is 6/4)
     """
     X = X if type(X) is _np.ndarray else _np.asarray(X)
     dt = X.dtype
@@ -2653,7 +2655,8 @@ def motor_on_point_batch_soa(V, X, out=None):
     out: optional preallocated array (3, n) of X's dtype for e01, e20, e12,
     written and returned (ValueError on another shape or dtype).
     The per-element part is affine: out = A @ X + t, one matrix product into out.
-    ops per element: 6/4
+    ops per element: 9/6 (the dense 3×3 product; the apply
+    program is 6/4)
     """
     X = X if type(X) is _np.ndarray else _np.asarray(X)
     dt = X.dtype
@@ -2710,7 +2713,8 @@ def motor_on_direction_batch_soa(V, X, out=None):
     out: optional preallocated array (2, n) of X's dtype for e01, e20,
     written and returned (ValueError on another shape or dtype).
     The per-element part is affine: out = A @ X + t, one matrix product into out.
-    ops per element: 4/2
+    ops per element: 4/2 (the dense 2×2 product; the apply
+    program is 4/2)
     """
     X = X if type(X) is _np.ndarray else _np.asarray(X)
     dt = X.dtype

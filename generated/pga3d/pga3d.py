@@ -3652,7 +3652,8 @@ def motor_on_unit_point_batch_soa(M, P, out=None):
     written and returned (ValueError on another shape or dtype); not stored: e123 = 1.
     The per-element part is affine: out = A @ X + t, one matrix product into out and
     t's nonzero rows added row by row.
-    ops per element: 9/9
+    ops per element: 9/9 (the dense 3×3 product and t; the apply
+    program is 9/9)
     """
     X = P if type(P) is _np.ndarray else _np.asarray(P)
     dt = X.dtype
@@ -3751,7 +3752,8 @@ def motor_on_plane_batch_soa(V, X, out=None):
     out: optional preallocated array (4, n) of X's dtype for e0, e1, e2, e3,
     written and returned (ValueError on another shape or dtype).
     The per-element part is affine: out = A @ X + t, one matrix product into out.
-    ops per element: 12/9
+    ops per element: 16/12 (the dense 4×4 product; the apply
+    program is 12/9)
     """
     X = X if type(X) is _np.ndarray else _np.asarray(X)
     dt = X.dtype
@@ -3865,7 +3867,8 @@ def motor_on_line_batch_soa(V, X, out=None):
     out: optional preallocated array (6, n) of X's dtype for e23, e31, e12, e01, e02, e03,
     written and returned (ValueError on another shape or dtype).
     The per-element part is affine: out = A @ X + t, one matrix product into out.
-    ops per element: 27/21
+    ops per element: 36/30 (the dense 6×6 product; the apply
+    program is 27/21)
     """
     X = X if type(X) is _np.ndarray else _np.asarray(X)
     dt = X.dtype
@@ -3979,7 +3982,8 @@ def motor_on_point_batch_soa(V, X, out=None):
     out: optional preallocated array (4, n) of X's dtype for e123, e032, e013, e021,
     written and returned (ValueError on another shape or dtype).
     The per-element part is affine: out = A @ X + t, one matrix product into out.
-    ops per element: 12/9
+    ops per element: 16/12 (the dense 4×4 product; the apply
+    program is 12/9)
     """
     X = X if type(X) is _np.ndarray else _np.asarray(X)
     dt = X.dtype
@@ -4069,7 +4073,8 @@ def motor_on_direction_batch_soa(V, X, out=None):
     out: optional preallocated array (3, n) of X's dtype for e032, e013, e021,
     written and returned (ValueError on another shape or dtype).
     The per-element part is affine: out = A @ X + t, one matrix product into out.
-    ops per element: 9/6
+    ops per element: 9/6 (the dense 3×3 product; the apply
+    program is 9/6)
     """
     X = X if type(X) is _np.ndarray else _np.asarray(X)
     dt = X.dtype

@@ -180,6 +180,12 @@ def _setup_lines(split) -> tuple[list[str], dict[str, str]]:
     return lines + body, {f: outs.get(f, "0.0") for f in split.fields}
 
 
+def _matmul_ops(rows: int, cols: int, offsets: int) -> dict[str, int]:
+    """What the Python form executes per element: the dense rows × cols product (zeros
+    included) and one add per nonzero offset row."""
+    return {"mul": rows * cols, "add": rows * (cols - 1) + offsets}
+
+
 def python_form(split) -> dict | None:
     """The Python batch form of a batch split whose per-element part is affine in the one
     element input: ``<k>_batch_soa(V, X, out=None)`` = A @ X + t, A and t from the setup
@@ -221,7 +227,9 @@ def python_form(split) -> dict | None:
                    f"{', '.join(sinputs)} on the n elements of {ename} (fields as rows)",
             "x": ename, "nin": len(einp.blades), "in_fields": ", ".join(einp.blades),
             "nout": len(stored), "out_fields": ", ".join(stored),
-            "constants": ", ".join(consts), "ops_text": format_ops(split.apply_ops),
+            "constants": ", ".join(consts), "apply_ops": format_ops(split.apply_ops),
+            "ops_text": format_ops(_matmul_ops(len(stored), len(einp.blades),
+                                               sum(1 for e in t if e))),
             "setup_ops": format_ops(split.setup_ops), "versors": ", ".join(sinputs),
             "setup_lines": lines, "A": [join(e) for row in A for e in row],
             "t_all": [join(e) for e in t], "t": [j for j, e in enumerate(t) if e],
