@@ -10,6 +10,12 @@ dtype (float32 stays float32).  Kinds with the same blades are one type (the ali
 A unit point keeps its weight field: ignored on input, 1 on output.  Guarded special cases
 run as real branches: an if/else for scalars; for arrays each branch runs only on the
 elements it is taken for.
+
+Batch forms, where the library has them (at the end of this file): ``<k>_batch(...,
+out=None)`` loops the kernel over NamedTuples of arrays; ``<k>_batch_soa(V, X, out=None)``
+takes one versor V and X as one array (fields read, n), keeps a float dtype, writes ``out``
+(an array (fields stored, n) of X's dtype; ValueError otherwise) and returns it, computing
+A @ X + t; ``<k>_affine(V, dtype)`` prepares that BatchAffine(A, t) once, to pass as V.
 """
 
 from typing import Any, NamedTuple
