@@ -149,6 +149,15 @@ def python_rows(tmp: Path, ns: list[int], reps: int) -> list[dict]:
 SAME = {"affine_soa": "points", "points_batch": "points", "points_single": "points",
         "lines_batch": "lines", "lines_single": "lines"}
 TOLERANCE = {"float": 1e-4, "double": 1e-10}
+#: a dependent chain of n products accumulates rounding in every step (the forms associate
+#: their sums differently): its forms must agree within n times the unit roundoff
+CHAIN_EPS = {"float": 6e-8, "double": 1.2e-16}
+
+
+def _tolerance(r: dict) -> float:
+    if r["row"] == "motor_motor_chain":
+        return max(TOLERANCE[r["scalar"]], 4 * r["n"] * CHAIN_EPS[r["scalar"]])
+    return TOLERANCE[r["scalar"]]
 
 
 def check_agreement(rows: list[dict]) -> None:
@@ -161,7 +170,7 @@ def check_agreement(rows: list[dict]) -> None:
     for key, rs in groups.items():
         ref = rs[0]["check"]
         for r in rs[1:]:
-            if abs(r["check"] - ref) > TOLERANCE[r["scalar"]] * max(1.0, abs(ref)):
+            if abs(r["check"] - ref) > _tolerance(r) * max(1.0, abs(ref)):
                 raise RuntimeError(f"bench: {r['lang']} {r['row']} ({r['form']}, {r['scalar']}) "
                                    f"disagrees with {rs[0]['row']} ({rs[0]['form']}): "
                                    f"{r['check']} vs {ref}")
