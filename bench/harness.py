@@ -25,7 +25,8 @@ one array per field, ``simd`` explicit vectors), ``flags`` the compiler flags: `
 ``-O3 -march=native -std=gnu99`` (FMA contraction on), ``portable`` = ``-O3 -std=gnu99``
 (baseline x86-64), Rust ``-C opt-level=3 -C target-cpu=native``.  Python rows call the
 generated module's functions on numpy arrays (``lang: python``) beside numpy's ``A @ X + t``
-into preallocated arrays (``lang: numpy``).
+into preallocated arrays (``lang: numpy``); their target is ``vs_numpy`` (ns over the fastest
+numpy form of the same row, scalar and N) ≤ PYTHON_TARGET, not a ratio to the C loop.
 
 ``generation``: see bench/generation.py (fresh `pgagen gen` vs the bare imports, warm
 per-kernel times, `pgagen build`, and a fresh `pgagen count` per dimension); ``counts``: the
@@ -61,6 +62,8 @@ TARGETS = {"points_batch": (1.1, 2.2), "points_single": (1.5, 1.7),
            "motor_per_point": (1.6, 7.7), "motor_motor": (3.0, 8.4),
            "motor_motor_chain": (9.0, 11.7), "lines_batch": (2.0, 3.6),
            "lines_single": (3.0, 3.3), "planes_batch": (1.5, 3.0)}
+#: issue 14: Python batch forms ≤ 1.1× numpy's A @ X + t into a preallocated array (vs_numpy)
+PYTHON_TARGET = 1.1
 
 
 # -- kernels ------------------------------------------------------------------------------------
@@ -146,6 +149,15 @@ def python_rows(tmp: Path, ns: list[int], reps: int) -> list[dict]:
 SAME = {"affine_soa": "points", "points_batch": "points", "points_single": "points",
         "lines_batch": "lines", "lines_single": "lines"}
 TOLERANCE = {"float": 1e-4, "double": 1e-10}
+#: a dependent chain of n products accumulates rounding in every step (the forms associate
+#: their sums differently): its forms must agree within n times the unit roundoff
+CHAIN_EPS = {"float": 6e-8, "double": 1.2e-16}
+
+
+def _tolerance(r: dict) -> float:
+    if r["row"] == "motor_motor_chain":
+        return max(TOLERANCE[r["scalar"]], 4 * r["n"] * CHAIN_EPS[r["scalar"]])
+    return TOLERANCE[r["scalar"]]
 
 
 def check_agreement(rows: list[dict]) -> None:
@@ -158,18 +170,32 @@ def check_agreement(rows: list[dict]) -> None:
     for key, rs in groups.items():
         ref = rs[0]["check"]
         for r in rs[1:]:
-            if abs(r["check"] - ref) > TOLERANCE[r["scalar"]] * max(1.0, abs(ref)):
+            if abs(r["check"] - ref) > _tolerance(r) * max(1.0, abs(ref)):
                 raise RuntimeError(f"bench: {r['lang']} {r['row']} ({r['form']}, {r['scalar']}) "
                                    f"disagrees with {rs[0]['row']} ({rs[0]['form']}): "
                                    f"{r['check']} vs {ref}")
 
 
 def add_ratios(rows: list[dict]) -> None:
+    """``ratio`` to the C affine loop; Python rows also ``vs_numpy`` = ns / ns of the fastest
+    numpy form of the same row, scalar and N, and their target is PYTHON_TARGET of that."""
     ref = {r["n"]: r["ns"] for r in rows if r["row"] == "affine_soa" and r["lang"] == "c"
            and r["scalar"] == "float" and r["flags"] == "native"}
+    numpy: dict[tuple, float] = {}
+    for r in rows:
+        if r["lang"] == "numpy":
+            key = (r["row"], r["scalar"], r["n"])
+            numpy[key] = min(r["ns"], numpy.get(key, r["ns"]))
     for r in rows:
         base = ref.get(r["n"])
         r["ratio"] = r["ns"] / base if base else None
+        if r["lang"] in ("python", "numpy"):
+            best = numpy.get((r["row"], r["scalar"], r["n"]))
+            if r["lang"] == "python" and best:
+                r["vs_numpy"] = r["ns"] / best
+                r["target"], r["klein"] = PYTHON_TARGET, None
+                r["met"] = r["vs_numpy"] <= PYTHON_TARGET
+            continue
         t = TARGETS.get(r["row"])
         if t and r["n"] == 4096 and r["ratio"] is not None:
             r["target"], r["klein"] = t
@@ -228,7 +254,10 @@ def format_text(result: dict) -> str:
              "|---|---|---|---|---|---|---|---|---|---|"]
     for r in result["rows"]:
         tgt = ""
-        if "target" in r:
+        if "vs_numpy" in r:
+            tgt = (f"{r['vs_numpy']:.2f}× numpy, ≤ {r['target']}× "
+                   f"{'met' if r['met'] else 'MISSED'}")
+        elif "target" in r:
             tgt = f"≤ {r['target']} [{r['klein']}] {'met' if r['met'] else 'MISSED'}"
         ratio = f"{r['ratio']:.2f}" if r.get("ratio") is not None else "–"
         lines.append(f"| {r['row']} | {r['lang']} | {r['flags']} | {r['scalar']} | {r['n']} | "
