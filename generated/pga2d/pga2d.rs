@@ -10,6 +10,34 @@
 //! meet, `&` join, `|` left contraction, `>>` sandwich, for the operand types that have a
 //! kernel below.
 
+/// a * b + c: one fused multiply-add (a single rounding) where the target has FMA, the
+/// plain expression elsewhere; counted as 1 mul + 1 add either way.
+#[inline(always)]
+fn _fma(a: f64, b: f64, c: f64) -> f64 {
+    #[cfg(any(target_feature = "fma", target_arch = "aarch64"))]
+    {
+        a.mul_add(b, c)
+    }
+    #[cfg(not(any(target_feature = "fma", target_arch = "aarch64")))]
+    {
+        a * b + c
+    }
+}
+
+/// c - a * b: one fused multiply-add (a single rounding) where the target has FMA, the
+/// plain expression elsewhere; counted as 1 mul + 1 add either way.
+#[inline(always)]
+fn _fnma(a: f64, b: f64, c: f64) -> f64 {
+    #[cfg(any(target_feature = "fma", target_arch = "aarch64"))]
+    {
+        (-a).mul_add(b, c)
+    }
+    #[cfg(not(any(target_feature = "fma", target_arch = "aarch64")))]
+    {
+        c - a * b
+    }
+}
+
 /// direction: e01, e20
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -2327,10 +2355,10 @@ pub fn translator_from_vector(x: f64, y: f64) -> Translator {
 #[inline]
 #[must_use]
 pub fn motor_on_unit_point(m: Motor, p: Point) -> Point {
-    let _d6 = m.e20 - m.e12 * p.e20;
-    let _d7 = m.e01 - m.e12 * p.e01;
-    let _d8 = 2.0_f64 * (m.s * _d6 + m.e12 * _d7) + p.e01;
-    let _d9 = 2.0_f64 * (m.e12 * _d6 - m.s * _d7) + p.e20;
+    let _d6 = _fnma(m.e12, p.e20, m.e20);
+    let _d7 = _fnma(m.e12, p.e01, m.e01);
+    let _d8 = _fma(2.0_f64, _fma(m.e12, _d7, m.s * _d6), p.e01);
+    let _d9 = _fma(2.0_f64, _fnma(m.s, _d7, m.e12 * _d6), p.e20);
     Point {
         e01: _d8,
         e20: _d9,
@@ -2346,7 +2374,7 @@ pub fn motor_on_unit_point(m: Motor, p: Point) -> Point {
 #[must_use]
 pub fn join_unit_points(p: Point, q: Point) -> Line {
     Line {
-        e0: p.e20 * q.e01 - p.e01 * q.e20,
+        e0: _fnma(p.e01, q.e20, p.e20 * q.e01),
         e1: p.e01 - q.e01,
         e2: q.e20 - p.e20,
     }
@@ -2360,39 +2388,46 @@ pub fn join_unit_points(p: Point, q: Point) -> Line {
 #[must_use]
 pub fn gp_multivector_multivector(a: Multivector, b: Multivector) -> Multivector {
     Multivector {
-        s: a.s * b.s + a.e1 * b.e1 + a.e2 * b.e2 - a.e12 * b.e12,
-        e0: a.e0 * b.s + a.s * b.e0 + a.e01 * b.e1 + a.e2 * b.e20
-            - a.e20 * b.e2
-            - a.e1 * b.e01
-            - a.e012 * b.e12
-            - a.e12 * b.e012,
-        e1: a.e1 * b.s + a.s * b.e1 + a.e12 * b.e2 - a.e2 * b.e12,
-        e2: a.e2 * b.s + a.s * b.e2 + a.e1 * b.e12 - a.e12 * b.e1,
-        e01: a.e01 * b.s
-            + a.e0 * b.e1
-            + a.e012 * b.e2
-            + a.s * b.e01
-            + a.e20 * b.e12
-            + a.e2 * b.e012
-            - a.e1 * b.e0
-            - a.e12 * b.e20,
-        e20: a.e20 * b.s
-            + a.e2 * b.e0
-            + a.e012 * b.e1
-            + a.e12 * b.e01
-            + a.s * b.e20
-            + a.e1 * b.e012
-            - a.e0 * b.e2
-            - a.e01 * b.e12,
-        e12: a.e12 * b.s + a.e1 * b.e2 + a.s * b.e12 - a.e2 * b.e1,
-        e012: a.e012 * b.s
-            + a.e12 * b.e0
-            + a.e20 * b.e1
-            + a.e01 * b.e2
-            + a.e2 * b.e01
-            + a.e1 * b.e20
-            + a.e0 * b.e12
-            + a.s * b.e012,
+        s: _fnma(a.e12, b.e12, _fma(a.e2, b.e2, _fma(a.e1, b.e1, a.s * b.s))),
+        e0: _fnma(
+            a.e012,
+            b.e12,
+            _fnma(a.e20, b.e2, _fma(a.e01, b.e1, a.e0 * b.s)),
+        ) + _fnma(
+            a.e12,
+            b.e012,
+            _fnma(a.e1, b.e01, _fma(a.e2, b.e20, a.s * b.e0)),
+        ),
+        e1: _fnma(a.e2, b.e12, _fma(a.e12, b.e2, _fma(a.s, b.e1, a.e1 * b.s))),
+        e2: _fnma(a.e12, b.e1, _fma(a.e1, b.e12, _fma(a.s, b.e2, a.e2 * b.s))),
+        e01: _fnma(
+            a.e1,
+            b.e0,
+            _fma(a.e20, b.e12, _fma(a.e012, b.e2, a.e01 * b.s)),
+        ) + _fnma(
+            a.e12,
+            b.e20,
+            _fma(a.e2, b.e012, _fma(a.s, b.e01, a.e0 * b.e1)),
+        ),
+        e20: _fnma(
+            a.e0,
+            b.e2,
+            _fma(a.s, b.e20, _fma(a.e012, b.e1, a.e20 * b.s)),
+        ) + _fnma(
+            a.e01,
+            b.e12,
+            _fma(a.e1, b.e012, _fma(a.e12, b.e01, a.e2 * b.e0)),
+        ),
+        e12: _fnma(a.e2, b.e1, _fma(a.s, b.e12, _fma(a.e1, b.e2, a.e12 * b.s))),
+        e012: _fma(
+            a.e0,
+            b.e12,
+            _fma(a.e2, b.e01, _fma(a.e20, b.e1, a.e012 * b.s)),
+        ) + _fma(
+            a.s,
+            b.e012,
+            _fma(a.e1, b.e20, _fma(a.e01, b.e2, a.e12 * b.e0)),
+        ),
     }
 }
 
@@ -2404,9 +2439,9 @@ pub fn gp_multivector_multivector(a: Multivector, b: Multivector) -> Multivector
 #[must_use]
 pub fn line_from_points(p: Point, q: Point) -> Line {
     Line {
-        e0: p.e20 * q.e01 - p.e01 * q.e20,
-        e1: p.e01 * q.e12 - p.e12 * q.e01,
-        e2: p.e12 * q.e20 - p.e20 * q.e12,
+        e0: _fnma(p.e01, q.e20, p.e20 * q.e01),
+        e1: _fnma(p.e12, q.e01, p.e01 * q.e12),
+        e2: _fnma(p.e20, q.e12, p.e12 * q.e20),
     }
 }
 
@@ -2418,9 +2453,9 @@ pub fn line_from_points(p: Point, q: Point) -> Line {
 #[must_use]
 pub fn meet_lines(l: Line, m: Line) -> Point {
     Point {
-        e01: l.e0 * m.e1 - l.e1 * m.e0,
-        e20: l.e2 * m.e0 - l.e0 * m.e2,
-        e12: l.e1 * m.e2 - l.e2 * m.e1,
+        e01: _fnma(l.e1, m.e0, l.e0 * m.e1),
+        e20: _fnma(l.e0, m.e2, l.e2 * m.e0),
+        e12: _fnma(l.e2, m.e1, l.e1 * m.e2),
     }
 }
 
@@ -2432,7 +2467,7 @@ pub fn meet_lines(l: Line, m: Line) -> Point {
 #[must_use]
 pub fn line_perp_through_point(l: Line, p: Point) -> Line {
     Line {
-        e0: l.e2 * p.e20 - l.e1 * p.e01,
+        e0: _fnma(l.e1, p.e01, l.e2 * p.e20),
         e1: -(l.e2 * p.e12),
         e2: l.e1 * p.e12,
     }
@@ -2448,7 +2483,7 @@ pub fn line_parallel_through_point(l: Line, p: Point) -> Line {
     let _d9 = 1.0_f64 / (p.e12 * p.e12);
     let _d8 = -(l.e2 * p.e12);
     let _d7 = l.e1 * p.e12;
-    let _d11 = _d9 * (p.e01 * _d8 - p.e20 * _d7);
+    let _d11 = _d9 * _fnma(p.e20, _d7, p.e01 * _d8);
     let _d12 = p.e12 * _d7 * _d9;
     let _d13 = -(p.e12 * _d8 * _d9);
     Line {
@@ -2465,12 +2500,12 @@ pub fn line_parallel_through_point(l: Line, p: Point) -> Line {
 #[inline]
 #[must_use]
 pub fn point_projected_on_line(l: Line, p: Point) -> Point {
-    let _t0 = l.e1 * l.e1 + l.e2 * l.e2;
+    let _t0 = _fma(l.e2, l.e2, l.e1 * l.e1);
     let _d6 = 1.0_f64 / _t0;
-    let _d7 = l.e1 * p.e01 - l.e2 * p.e20;
+    let _d7 = _fnma(l.e2, p.e20, l.e1 * p.e01);
     Point {
-        e01: _d6 * (l.e1 * _d7 - l.e0 * l.e2 * p.e12),
-        e20: -(_d6 * (l.e0 * l.e1 * p.e12 + l.e2 * _d7)),
+        e01: _d6 * _fnma(l.e0 * l.e2, p.e12, l.e1 * _d7),
+        e20: -(_d6 * _fma(l.e2, _d7, l.e0 * l.e1 * p.e12)),
         e12: p.e12 * (_d6 * _t0),
     }
 }
@@ -2482,11 +2517,20 @@ pub fn point_projected_on_line(l: Line, p: Point) -> Point {
 #[inline]
 #[must_use]
 pub fn distance_points(p: Point, q: Point) -> f64 {
-    (p.e01 * (p.e01 - 2.0_f64 * q.e01)
-        + p.e20 * (p.e20 - 2.0_f64 * q.e20)
-        + q.e01 * q.e01
-        + q.e20 * q.e20)
-        .sqrt()
+    _fma(
+        q.e20,
+        q.e20,
+        _fma(
+            q.e01,
+            q.e01,
+            _fma(
+                p.e20,
+                _fnma(2.0_f64, q.e20, p.e20),
+                p.e01 * _fnma(2.0_f64, q.e01, p.e01),
+            ),
+        ),
+    )
+    .sqrt()
 }
 
 /// exp_bivector = exp(B)
@@ -2505,13 +2549,23 @@ pub fn exp_bivector(b: Point) -> Motor {
         let _t1 = _t0 * _d3;
         let _t2 = _t1 * _d3;
         let _t3 = _t2 * _d3;
-        1.0_f64
-            + 0.008333333333333333_f64 * _t0
-            + 2.7557319223985893e-06_f64 * _t2
-            + 1.6059043836821613e-10_f64 * (_t3 * _d3)
-            - 0.16666666666666666_f64 * _d3
-            - 0.0001984126984126984_f64 * _t1
-            - 2.505210838544172e-08_f64 * _t3
+        _fnma(
+            2.505210838544172e-08_f64,
+            _t3,
+            _fnma(
+                0.16666666666666666_f64,
+                _d3,
+                _fma(2.7557319223985893e-06_f64, _t2, 1.0_f64),
+            ),
+        ) + _fnma(
+            0.0001984126984126984_f64,
+            _t1,
+            _fma(
+                1.6059043836821613e-10_f64,
+                _t3 * _d3,
+                0.008333333333333333_f64 * _t0,
+            ),
+        )
     } else {
         let _d6 = _d4.sin();
         _d6 / _d4
@@ -2546,12 +2600,19 @@ pub fn log_motor(m: Motor) -> Point {
         let _t2 = _t1 * _d4;
         let _t3 = _t2 * _d4;
         let _t4 = _t3 * _d4;
-        m.s + 0.6666666666666666_f64 * _t0
-            + 0.5333333333333333_f64 * _t1
-            + 0.45714285714285713_f64 * _t2
-            + 0.40634920634920635_f64 * _t3
-            + 0.3694083694083694_f64 * _t4
-            + 0.340992340992341_f64 * (_t4 * _d4)
+        _fma(
+            0.340992340992341_f64,
+            _t4 * _d4,
+            _fma(
+                0.40634920634920635_f64,
+                _t3,
+                _fma(0.5333333333333333_f64, _t1, m.s),
+            ),
+        ) + _fma(
+            0.3694083694083694_f64,
+            _t4,
+            _fma(0.45714285714285713_f64, _t2, 0.6666666666666666_f64 * _t0),
+        )
     } else {
         let _d7 = 1.0_f64 / _d4;
         let _d8 = _d7.sqrt();
@@ -2612,12 +2673,19 @@ pub fn interpolate_motor(m: Motor, t: f64) -> Motor {
         let _t3 = _t2 * _d5;
         let _t4 = _t3 * _d5;
         let _t5 = _t4 * _d5;
-        m.s + 0.6666666666666666_f64 * _t1
-            + 0.5333333333333333_f64 * _t2
-            + 0.45714285714285713_f64 * _t3
-            + 0.40634920634920635_f64 * _t4
-            + 0.3694083694083694_f64 * _t5
-            + 0.340992340992341_f64 * (_t5 * _d5)
+        _fma(
+            0.340992340992341_f64,
+            _t5 * _d5,
+            _fma(
+                0.40634920634920635_f64,
+                _t4,
+                _fma(0.5333333333333333_f64, _t2, m.s),
+            ),
+        ) + _fma(
+            0.3694083694083694_f64,
+            _t5,
+            _fma(0.45714285714285713_f64, _t3, 0.6666666666666666_f64 * _t1),
+        )
     } else {
         let _d8 = 1.0_f64 / _d5;
         let _d9 = _d8.sqrt();
@@ -2631,13 +2699,23 @@ pub fn interpolate_motor(m: Motor, t: f64) -> Motor {
         let _t7 = _t6 * _d12;
         let _t8 = _t7 * _d12;
         let _t9 = _t8 * _d12;
-        1.0_f64
-            + 0.008333333333333333_f64 * _t6
-            + 2.7557319223985893e-06_f64 * _t8
-            + 1.6059043836821613e-10_f64 * (_t9 * _d12)
-            - 0.16666666666666666_f64 * _d12
-            - 0.0001984126984126984_f64 * _t7
-            - 2.505210838544172e-08_f64 * _t9
+        _fnma(
+            2.505210838544172e-08_f64,
+            _t9,
+            _fnma(
+                0.16666666666666666_f64,
+                _d12,
+                _fma(2.7557319223985893e-06_f64, _t8, 1.0_f64),
+            ),
+        ) + _fnma(
+            0.0001984126984126984_f64,
+            _t7,
+            _fma(
+                1.6059043836821613e-10_f64,
+                _t9 * _d12,
+                0.008333333333333333_f64 * _t6,
+            ),
+        )
     } else {
         let _d15 = _d13.sin();
         _d15 / _d13
@@ -2668,13 +2746,23 @@ pub fn log_of_exp(b: Point) -> Point {
         let _t2 = _t1 * _d3;
         let _t3 = _t2 * _d3;
         let _t4 = _t3 * _d3;
-        1.0_f64
-            + 0.008333333333333333_f64 * _t1
-            + 2.7557319223985893e-06_f64 * _t3
-            + 1.6059043836821613e-10_f64 * (_t4 * _d3)
-            - 0.16666666666666666_f64 * _d3
-            - 0.0001984126984126984_f64 * _t2
-            - 2.505210838544172e-08_f64 * _t4
+        _fnma(
+            2.505210838544172e-08_f64,
+            _t4,
+            _fnma(
+                0.16666666666666666_f64,
+                _d3,
+                _fma(2.7557319223985893e-06_f64, _t3, 1.0_f64),
+            ),
+        ) + _fnma(
+            0.0001984126984126984_f64,
+            _t2,
+            _fma(
+                1.6059043836821613e-10_f64,
+                _t4 * _d3,
+                0.008333333333333333_f64 * _t1,
+            ),
+        )
     } else {
         let _d6 = _d4.sin();
         _d6 / _d4
@@ -2693,12 +2781,19 @@ pub fn log_of_exp(b: Point) -> Point {
         let _t7 = _t6 * _d9;
         let _t8 = _t7 * _d9;
         let _t9 = _t8 * _d9;
-        _d5 + 0.6666666666666666_f64 * _t5
-            + 0.5333333333333333_f64 * _t6
-            + 0.45714285714285713_f64 * _t7
-            + 0.40634920634920635_f64 * _t8
-            + 0.3694083694083694_f64 * _t9
-            + 0.340992340992341_f64 * (_t9 * _d9)
+        _fma(
+            0.340992340992341_f64,
+            _t9 * _d9,
+            _fma(
+                0.40634920634920635_f64,
+                _t8,
+                _fma(0.5333333333333333_f64, _t6, _d5),
+            ),
+        ) + _fma(
+            0.3694083694083694_f64,
+            _t9,
+            _fma(0.45714285714285713_f64, _t7, 0.6666666666666666_f64 * _t5),
+        )
     } else {
         let _d12 = 1.0_f64 / _d9;
         let _d13 = _d12.sqrt();
@@ -2735,12 +2830,19 @@ pub fn exp_of_log(m: Motor) -> Motor {
         let _t3 = _t2 * _d4;
         let _t4 = _t3 * _d4;
         let _t5 = _t4 * _d4;
-        m.s + 0.6666666666666666_f64 * _t1
-            + 0.5333333333333333_f64 * _t2
-            + 0.45714285714285713_f64 * _t3
-            + 0.40634920634920635_f64 * _t4
-            + 0.3694083694083694_f64 * _t5
-            + 0.340992340992341_f64 * (_t5 * _d4)
+        _fma(
+            0.340992340992341_f64,
+            _t5 * _d4,
+            _fma(
+                0.40634920634920635_f64,
+                _t4,
+                _fma(0.5333333333333333_f64, _t2, m.s),
+            ),
+        ) + _fma(
+            0.3694083694083694_f64,
+            _t5,
+            _fma(0.45714285714285713_f64, _t3, 0.6666666666666666_f64 * _t1),
+        )
     } else {
         let _d7 = 1.0_f64 / _d4;
         let _d8 = _d7.sqrt();
@@ -2754,13 +2856,23 @@ pub fn exp_of_log(m: Motor) -> Motor {
         let _t7 = _t6 * _d11;
         let _t8 = _t7 * _d11;
         let _t9 = _t8 * _d11;
-        1.0_f64
-            + 0.008333333333333333_f64 * _t6
-            + 2.7557319223985893e-06_f64 * _t8
-            + 1.6059043836821613e-10_f64 * (_t9 * _d11)
-            - 0.16666666666666666_f64 * _d11
-            - 0.0001984126984126984_f64 * _t7
-            - 2.505210838544172e-08_f64 * _t9
+        _fnma(
+            2.505210838544172e-08_f64,
+            _t9,
+            _fnma(
+                0.16666666666666666_f64,
+                _d11,
+                _fma(2.7557319223985893e-06_f64, _t8, 1.0_f64),
+            ),
+        ) + _fnma(
+            0.0001984126984126984_f64,
+            _t7,
+            _fma(
+                1.6059043836821613e-10_f64,
+                _t9 * _d11,
+                0.008333333333333333_f64 * _t6,
+            ),
+        )
     } else {
         let _d14 = _d12.sin();
         _d14 / _d12
@@ -2806,10 +2918,10 @@ pub fn sqrt_squared(m: Motor) -> Motor {
 #[must_use]
 pub fn gp_line_line(a: Line, b: Line) -> Motor {
     Motor {
-        s: a.e1 * b.e1 + a.e2 * b.e2,
-        e01: a.e0 * b.e1 - a.e1 * b.e0,
-        e20: a.e2 * b.e0 - a.e0 * b.e2,
-        e12: a.e1 * b.e2 - a.e2 * b.e1,
+        s: _fma(a.e2, b.e2, a.e1 * b.e1),
+        e01: _fnma(a.e1, b.e0, a.e0 * b.e1),
+        e20: _fnma(a.e0, b.e2, a.e2 * b.e0),
+        e12: _fnma(a.e2, b.e1, a.e1 * b.e2),
     }
 }
 
@@ -2821,10 +2933,10 @@ pub fn gp_line_line(a: Line, b: Line) -> Motor {
 #[must_use]
 pub fn gp_line_point(a: Line, b: Point) -> Flector {
     Flector {
-        e0: a.e2 * b.e20 - a.e1 * b.e01,
+        e0: _fnma(a.e1, b.e01, a.e2 * b.e20),
         e1: -(a.e2 * b.e12),
         e2: a.e1 * b.e12,
-        e012: a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12,
+        e012: _fma(a.e0, b.e12, _fma(a.e1, b.e20, a.e2 * b.e01)),
     }
 }
 
@@ -2836,10 +2948,10 @@ pub fn gp_line_point(a: Line, b: Point) -> Flector {
 #[must_use]
 pub fn gp_line_direction(a: Line, b: Direction) -> Flector {
     Flector {
-        e0: a.e2 * b.e20 - a.e1 * b.e01,
+        e0: _fnma(a.e1, b.e01, a.e2 * b.e20),
         e1: 0.0_f64,
         e2: 0.0_f64,
-        e012: a.e2 * b.e01 + a.e1 * b.e20,
+        e012: _fma(a.e1, b.e20, a.e2 * b.e01),
     }
 }
 
@@ -2852,8 +2964,8 @@ pub fn gp_line_direction(a: Line, b: Direction) -> Flector {
 pub fn gp_line_rotor(a: Line, b: Rotor) -> Flector {
     Flector {
         e0: a.e0 * b.s,
-        e1: a.e1 * b.s - a.e2 * b.e12,
-        e2: a.e2 * b.s + a.e1 * b.e12,
+        e1: _fnma(a.e2, b.e12, a.e1 * b.s),
+        e2: _fma(a.e1, b.e12, a.e2 * b.s),
         e012: a.e0 * b.e12,
     }
 }
@@ -2866,10 +2978,10 @@ pub fn gp_line_rotor(a: Line, b: Rotor) -> Flector {
 #[must_use]
 pub fn gp_line_translator(a: Line, b: Translator) -> Flector {
     Flector {
-        e0: a.e0 * b.s + a.e2 * b.e20 - a.e1 * b.e01,
+        e0: _fnma(a.e1, b.e01, _fma(a.e2, b.e20, a.e0 * b.s)),
         e1: a.e1 * b.s,
         e2: a.e2 * b.s,
-        e012: a.e2 * b.e01 + a.e1 * b.e20,
+        e012: _fma(a.e1, b.e20, a.e2 * b.e01),
     }
 }
 
@@ -2881,10 +2993,10 @@ pub fn gp_line_translator(a: Line, b: Translator) -> Flector {
 #[must_use]
 pub fn gp_line_motor(a: Line, b: Motor) -> Flector {
     Flector {
-        e0: a.e0 * b.s + a.e2 * b.e20 - a.e1 * b.e01,
-        e1: a.e1 * b.s - a.e2 * b.e12,
-        e2: a.e2 * b.s + a.e1 * b.e12,
-        e012: a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12,
+        e0: _fnma(a.e1, b.e01, _fma(a.e2, b.e20, a.e0 * b.s)),
+        e1: _fnma(a.e2, b.e12, a.e1 * b.s),
+        e2: _fma(a.e1, b.e12, a.e2 * b.s),
+        e012: _fma(a.e0, b.e12, _fma(a.e1, b.e20, a.e2 * b.e01)),
     }
 }
 
@@ -2896,10 +3008,10 @@ pub fn gp_line_motor(a: Line, b: Motor) -> Flector {
 #[must_use]
 pub fn gp_point_line(a: Point, b: Line) -> Flector {
     Flector {
-        e0: a.e01 * b.e1 - a.e20 * b.e2,
+        e0: _fnma(a.e20, b.e2, a.e01 * b.e1),
         e1: a.e12 * b.e2,
         e2: -(a.e12 * b.e1),
-        e012: a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2,
+        e012: _fma(a.e01, b.e2, _fma(a.e20, b.e1, a.e12 * b.e0)),
     }
 }
 
@@ -2912,8 +3024,8 @@ pub fn gp_point_line(a: Point, b: Line) -> Flector {
 pub fn gp_point_point(a: Point, b: Point) -> Translator {
     Translator {
         s: -(a.e12 * b.e12),
-        e01: a.e20 * b.e12 - a.e12 * b.e20,
-        e20: a.e12 * b.e01 - a.e01 * b.e12,
+        e01: _fnma(a.e12, b.e20, a.e20 * b.e12),
+        e20: _fnma(a.e01, b.e12, a.e12 * b.e01),
     }
 }
 
@@ -2939,8 +3051,8 @@ pub fn gp_point_direction(a: Point, b: Direction) -> Direction {
 pub fn gp_point_rotor(a: Point, b: Rotor) -> Motor {
     Motor {
         s: -(a.e12 * b.e12),
-        e01: a.e01 * b.s + a.e20 * b.e12,
-        e20: a.e20 * b.s - a.e01 * b.e12,
+        e01: _fma(a.e20, b.e12, a.e01 * b.s),
+        e20: _fnma(a.e01, b.e12, a.e20 * b.s),
         e12: a.e12 * b.s,
     }
 }
@@ -2953,8 +3065,8 @@ pub fn gp_point_rotor(a: Point, b: Rotor) -> Motor {
 #[must_use]
 pub fn gp_point_translator(a: Point, b: Translator) -> Point {
     Point {
-        e01: a.e01 * b.s - a.e12 * b.e20,
-        e20: a.e20 * b.s + a.e12 * b.e01,
+        e01: _fnma(a.e12, b.e20, a.e01 * b.s),
+        e20: _fma(a.e12, b.e01, a.e20 * b.s),
         e12: a.e12 * b.s,
     }
 }
@@ -2968,8 +3080,8 @@ pub fn gp_point_translator(a: Point, b: Translator) -> Point {
 pub fn gp_point_motor(a: Point, b: Motor) -> Motor {
     Motor {
         s: -(a.e12 * b.e12),
-        e01: a.e01 * b.s + a.e20 * b.e12 - a.e12 * b.e20,
-        e20: a.e20 * b.s + a.e12 * b.e01 - a.e01 * b.e12,
+        e01: _fnma(a.e12, b.e20, _fma(a.e20, b.e12, a.e01 * b.s)),
+        e20: _fnma(a.e01, b.e12, _fma(a.e12, b.e01, a.e20 * b.s)),
         e12: a.e12 * b.s,
     }
 }
@@ -2982,10 +3094,10 @@ pub fn gp_point_motor(a: Point, b: Motor) -> Motor {
 #[must_use]
 pub fn gp_direction_line(a: Direction, b: Line) -> Flector {
     Flector {
-        e0: a.e01 * b.e1 - a.e20 * b.e2,
+        e0: _fnma(a.e20, b.e2, a.e01 * b.e1),
         e1: 0.0_f64,
         e2: 0.0_f64,
-        e012: a.e20 * b.e1 + a.e01 * b.e2,
+        e012: _fma(a.e01, b.e2, a.e20 * b.e1),
     }
 }
 
@@ -3010,8 +3122,8 @@ pub fn gp_direction_point(a: Direction, b: Point) -> Direction {
 #[must_use]
 pub fn gp_direction_rotor(a: Direction, b: Rotor) -> Direction {
     Direction {
-        e01: a.e01 * b.s + a.e20 * b.e12,
-        e20: a.e20 * b.s - a.e01 * b.e12,
+        e01: _fma(a.e20, b.e12, a.e01 * b.s),
+        e20: _fnma(a.e01, b.e12, a.e20 * b.s),
     }
 }
 
@@ -3036,8 +3148,8 @@ pub fn gp_direction_translator(a: Direction, b: Translator) -> Direction {
 #[must_use]
 pub fn gp_direction_motor(a: Direction, b: Motor) -> Direction {
     Direction {
-        e01: a.e01 * b.s + a.e20 * b.e12,
-        e20: a.e20 * b.s - a.e01 * b.e12,
+        e01: _fma(a.e20, b.e12, a.e01 * b.s),
+        e20: _fnma(a.e01, b.e12, a.e20 * b.s),
     }
 }
 
@@ -3050,8 +3162,8 @@ pub fn gp_direction_motor(a: Direction, b: Motor) -> Direction {
 pub fn gp_rotor_line(a: Rotor, b: Line) -> Flector {
     Flector {
         e0: a.s * b.e0,
-        e1: a.s * b.e1 + a.e12 * b.e2,
-        e2: a.s * b.e2 - a.e12 * b.e1,
+        e1: _fma(a.e12, b.e2, a.s * b.e1),
+        e2: _fnma(a.e12, b.e1, a.s * b.e2),
         e012: a.e12 * b.e0,
     }
 }
@@ -3065,8 +3177,8 @@ pub fn gp_rotor_line(a: Rotor, b: Line) -> Flector {
 pub fn gp_rotor_point(a: Rotor, b: Point) -> Motor {
     Motor {
         s: -(a.e12 * b.e12),
-        e01: a.s * b.e01 - a.e12 * b.e20,
-        e20: a.e12 * b.e01 + a.s * b.e20,
+        e01: _fnma(a.e12, b.e20, a.s * b.e01),
+        e20: _fma(a.s, b.e20, a.e12 * b.e01),
         e12: a.s * b.e12,
     }
 }
@@ -3079,8 +3191,8 @@ pub fn gp_rotor_point(a: Rotor, b: Point) -> Motor {
 #[must_use]
 pub fn gp_rotor_direction(a: Rotor, b: Direction) -> Direction {
     Direction {
-        e01: a.s * b.e01 - a.e12 * b.e20,
-        e20: a.e12 * b.e01 + a.s * b.e20,
+        e01: _fnma(a.e12, b.e20, a.s * b.e01),
+        e20: _fma(a.s, b.e20, a.e12 * b.e01),
     }
 }
 
@@ -3092,8 +3204,8 @@ pub fn gp_rotor_direction(a: Rotor, b: Direction) -> Direction {
 #[must_use]
 pub fn gp_rotor_rotor(a: Rotor, b: Rotor) -> Rotor {
     Rotor {
-        s: a.s * b.s - a.e12 * b.e12,
-        e12: a.e12 * b.s + a.s * b.e12,
+        s: _fnma(a.e12, b.e12, a.s * b.s),
+        e12: _fma(a.s, b.e12, a.e12 * b.s),
     }
 }
 
@@ -3106,8 +3218,8 @@ pub fn gp_rotor_rotor(a: Rotor, b: Rotor) -> Rotor {
 pub fn gp_rotor_translator(a: Rotor, b: Translator) -> Motor {
     Motor {
         s: a.s * b.s,
-        e01: a.s * b.e01 - a.e12 * b.e20,
-        e20: a.e12 * b.e01 + a.s * b.e20,
+        e01: _fnma(a.e12, b.e20, a.s * b.e01),
+        e20: _fma(a.s, b.e20, a.e12 * b.e01),
         e12: a.e12 * b.s,
     }
 }
@@ -3120,10 +3232,10 @@ pub fn gp_rotor_translator(a: Rotor, b: Translator) -> Motor {
 #[must_use]
 pub fn gp_rotor_motor(a: Rotor, b: Motor) -> Motor {
     Motor {
-        s: a.s * b.s - a.e12 * b.e12,
-        e01: a.s * b.e01 - a.e12 * b.e20,
-        e20: a.e12 * b.e01 + a.s * b.e20,
-        e12: a.e12 * b.s + a.s * b.e12,
+        s: _fnma(a.e12, b.e12, a.s * b.s),
+        e01: _fnma(a.e12, b.e20, a.s * b.e01),
+        e20: _fma(a.s, b.e20, a.e12 * b.e01),
+        e12: _fma(a.s, b.e12, a.e12 * b.s),
     }
 }
 
@@ -3135,10 +3247,10 @@ pub fn gp_rotor_motor(a: Rotor, b: Motor) -> Motor {
 #[must_use]
 pub fn gp_translator_line(a: Translator, b: Line) -> Flector {
     Flector {
-        e0: a.s * b.e0 + a.e01 * b.e1 - a.e20 * b.e2,
+        e0: _fnma(a.e20, b.e2, _fma(a.e01, b.e1, a.s * b.e0)),
         e1: a.s * b.e1,
         e2: a.s * b.e2,
-        e012: a.e20 * b.e1 + a.e01 * b.e2,
+        e012: _fma(a.e01, b.e2, a.e20 * b.e1),
     }
 }
 
@@ -3150,8 +3262,8 @@ pub fn gp_translator_line(a: Translator, b: Line) -> Flector {
 #[must_use]
 pub fn gp_translator_point(a: Translator, b: Point) -> Point {
     Point {
-        e01: a.s * b.e01 + a.e20 * b.e12,
-        e20: a.s * b.e20 - a.e01 * b.e12,
+        e01: _fma(a.e20, b.e12, a.s * b.e01),
+        e20: _fnma(a.e01, b.e12, a.s * b.e20),
         e12: a.s * b.e12,
     }
 }
@@ -3178,8 +3290,8 @@ pub fn gp_translator_direction(a: Translator, b: Direction) -> Direction {
 pub fn gp_translator_rotor(a: Translator, b: Rotor) -> Motor {
     Motor {
         s: a.s * b.s,
-        e01: a.e01 * b.s + a.e20 * b.e12,
-        e20: a.e20 * b.s - a.e01 * b.e12,
+        e01: _fma(a.e20, b.e12, a.e01 * b.s),
+        e20: _fnma(a.e01, b.e12, a.e20 * b.s),
         e12: a.s * b.e12,
     }
 }
@@ -3193,8 +3305,8 @@ pub fn gp_translator_rotor(a: Translator, b: Rotor) -> Motor {
 pub fn gp_translator_translator(a: Translator, b: Translator) -> Translator {
     Translator {
         s: a.s * b.s,
-        e01: a.e01 * b.s + a.s * b.e01,
-        e20: a.e20 * b.s + a.s * b.e20,
+        e01: _fma(a.s, b.e01, a.e01 * b.s),
+        e20: _fma(a.s, b.e20, a.e20 * b.s),
     }
 }
 
@@ -3207,8 +3319,8 @@ pub fn gp_translator_translator(a: Translator, b: Translator) -> Translator {
 pub fn gp_translator_motor(a: Translator, b: Motor) -> Motor {
     Motor {
         s: a.s * b.s,
-        e01: a.e01 * b.s + a.s * b.e01 + a.e20 * b.e12,
-        e20: a.e20 * b.s + a.s * b.e20 - a.e01 * b.e12,
+        e01: _fma(a.e20, b.e12, _fma(a.s, b.e01, a.e01 * b.s)),
+        e20: _fnma(a.e01, b.e12, _fma(a.s, b.e20, a.e20 * b.s)),
         e12: a.s * b.e12,
     }
 }
@@ -3221,10 +3333,10 @@ pub fn gp_translator_motor(a: Translator, b: Motor) -> Motor {
 #[must_use]
 pub fn gp_motor_line(a: Motor, b: Line) -> Flector {
     Flector {
-        e0: a.s * b.e0 + a.e01 * b.e1 - a.e20 * b.e2,
-        e1: a.s * b.e1 + a.e12 * b.e2,
-        e2: a.s * b.e2 - a.e12 * b.e1,
-        e012: a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2,
+        e0: _fnma(a.e20, b.e2, _fma(a.e01, b.e1, a.s * b.e0)),
+        e1: _fma(a.e12, b.e2, a.s * b.e1),
+        e2: _fnma(a.e12, b.e1, a.s * b.e2),
+        e012: _fma(a.e01, b.e2, _fma(a.e20, b.e1, a.e12 * b.e0)),
     }
 }
 
@@ -3237,8 +3349,8 @@ pub fn gp_motor_line(a: Motor, b: Line) -> Flector {
 pub fn gp_motor_point(a: Motor, b: Point) -> Motor {
     Motor {
         s: -(a.e12 * b.e12),
-        e01: a.s * b.e01 + a.e20 * b.e12 - a.e12 * b.e20,
-        e20: a.e12 * b.e01 + a.s * b.e20 - a.e01 * b.e12,
+        e01: _fnma(a.e12, b.e20, _fma(a.e20, b.e12, a.s * b.e01)),
+        e20: _fnma(a.e01, b.e12, _fma(a.s, b.e20, a.e12 * b.e01)),
         e12: a.s * b.e12,
     }
 }
@@ -3251,8 +3363,8 @@ pub fn gp_motor_point(a: Motor, b: Point) -> Motor {
 #[must_use]
 pub fn gp_motor_direction(a: Motor, b: Direction) -> Direction {
     Direction {
-        e01: a.s * b.e01 - a.e12 * b.e20,
-        e20: a.e12 * b.e01 + a.s * b.e20,
+        e01: _fnma(a.e12, b.e20, a.s * b.e01),
+        e20: _fma(a.s, b.e20, a.e12 * b.e01),
     }
 }
 
@@ -3264,10 +3376,10 @@ pub fn gp_motor_direction(a: Motor, b: Direction) -> Direction {
 #[must_use]
 pub fn gp_motor_rotor(a: Motor, b: Rotor) -> Motor {
     Motor {
-        s: a.s * b.s - a.e12 * b.e12,
-        e01: a.e01 * b.s + a.e20 * b.e12,
-        e20: a.e20 * b.s - a.e01 * b.e12,
-        e12: a.e12 * b.s + a.s * b.e12,
+        s: _fnma(a.e12, b.e12, a.s * b.s),
+        e01: _fma(a.e20, b.e12, a.e01 * b.s),
+        e20: _fnma(a.e01, b.e12, a.e20 * b.s),
+        e12: _fma(a.s, b.e12, a.e12 * b.s),
     }
 }
 
@@ -3280,8 +3392,8 @@ pub fn gp_motor_rotor(a: Motor, b: Rotor) -> Motor {
 pub fn gp_motor_translator(a: Motor, b: Translator) -> Motor {
     Motor {
         s: a.s * b.s,
-        e01: a.e01 * b.s + a.s * b.e01 - a.e12 * b.e20,
-        e20: a.e20 * b.s + a.e12 * b.e01 + a.s * b.e20,
+        e01: _fnma(a.e12, b.e20, _fma(a.s, b.e01, a.e01 * b.s)),
+        e20: _fma(a.s, b.e20, _fma(a.e12, b.e01, a.e20 * b.s)),
         e12: a.e12 * b.s,
     }
 }
@@ -3294,10 +3406,18 @@ pub fn gp_motor_translator(a: Motor, b: Translator) -> Motor {
 #[must_use]
 pub fn gp_motor_motor(a: Motor, b: Motor) -> Motor {
     Motor {
-        s: a.s * b.s - a.e12 * b.e12,
-        e01: a.e01 * b.s + a.s * b.e01 + a.e20 * b.e12 - a.e12 * b.e20,
-        e20: a.e20 * b.s + a.e12 * b.e01 + a.s * b.e20 - a.e01 * b.e12,
-        e12: a.e12 * b.s + a.s * b.e12,
+        s: _fnma(a.e12, b.e12, a.s * b.s),
+        e01: _fnma(
+            a.e12,
+            b.e20,
+            _fma(a.e20, b.e12, _fma(a.s, b.e01, a.e01 * b.s)),
+        ),
+        e20: _fnma(
+            a.e01,
+            b.e12,
+            _fma(a.s, b.e20, _fma(a.e12, b.e01, a.e20 * b.s)),
+        ),
+        e12: _fma(a.s, b.e12, a.e12 * b.s),
     }
 }
 
@@ -3309,9 +3429,9 @@ pub fn gp_motor_motor(a: Motor, b: Motor) -> Motor {
 #[must_use]
 pub fn wedge_line_line(a: Line, b: Line) -> Point {
     Point {
-        e01: a.e0 * b.e1 - a.e1 * b.e0,
-        e20: a.e2 * b.e0 - a.e0 * b.e2,
-        e12: a.e1 * b.e2 - a.e2 * b.e1,
+        e01: _fnma(a.e1, b.e0, a.e0 * b.e1),
+        e20: _fnma(a.e0, b.e2, a.e2 * b.e0),
+        e12: _fnma(a.e2, b.e1, a.e1 * b.e2),
     }
 }
 
@@ -3323,7 +3443,7 @@ pub fn wedge_line_line(a: Line, b: Line) -> Point {
 #[must_use]
 pub fn wedge_line_point(a: Line, b: Point) -> Pseudoscalar {
     Pseudoscalar {
-        e012: a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12,
+        e012: _fma(a.e0, b.e12, _fma(a.e1, b.e20, a.e2 * b.e01)),
     }
 }
 
@@ -3335,7 +3455,7 @@ pub fn wedge_line_point(a: Line, b: Point) -> Pseudoscalar {
 #[must_use]
 pub fn wedge_line_direction(a: Line, b: Direction) -> Pseudoscalar {
     Pseudoscalar {
-        e012: a.e2 * b.e01 + a.e1 * b.e20,
+        e012: _fma(a.e1, b.e20, a.e2 * b.e01),
     }
 }
 
@@ -3365,7 +3485,7 @@ pub fn wedge_line_translator(a: Line, b: Translator) -> Flector {
         e0: a.e0 * b.s,
         e1: a.e1 * b.s,
         e2: a.e2 * b.s,
-        e012: a.e2 * b.e01 + a.e1 * b.e20,
+        e012: _fma(a.e1, b.e20, a.e2 * b.e01),
     }
 }
 
@@ -3380,7 +3500,7 @@ pub fn wedge_line_motor(a: Line, b: Motor) -> Flector {
         e0: a.e0 * b.s,
         e1: a.e1 * b.s,
         e2: a.e2 * b.s,
-        e012: a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12,
+        e012: _fma(a.e0, b.e12, _fma(a.e1, b.e20, a.e2 * b.e01)),
     }
 }
 
@@ -3392,7 +3512,7 @@ pub fn wedge_line_motor(a: Line, b: Motor) -> Flector {
 #[must_use]
 pub fn wedge_point_line(a: Point, b: Line) -> Pseudoscalar {
     Pseudoscalar {
-        e012: a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2,
+        e012: _fma(a.e01, b.e2, _fma(a.e20, b.e1, a.e12 * b.e0)),
     }
 }
 
@@ -3446,7 +3566,7 @@ pub fn wedge_point_motor(a: Point, b: Motor) -> Point {
 #[must_use]
 pub fn wedge_direction_line(a: Direction, b: Line) -> Pseudoscalar {
     Pseudoscalar {
-        e012: a.e20 * b.e1 + a.e01 * b.e2,
+        e012: _fma(a.e01, b.e2, a.e20 * b.e1),
     }
 }
 
@@ -3540,7 +3660,7 @@ pub fn wedge_rotor_direction(a: Rotor, b: Direction) -> Direction {
 pub fn wedge_rotor_rotor(a: Rotor, b: Rotor) -> Rotor {
     Rotor {
         s: a.s * b.s,
-        e12: a.e12 * b.s + a.s * b.e12,
+        e12: _fma(a.s, b.e12, a.e12 * b.s),
     }
 }
 
@@ -3570,7 +3690,7 @@ pub fn wedge_rotor_motor(a: Rotor, b: Motor) -> Motor {
         s: a.s * b.s,
         e01: a.s * b.e01,
         e20: a.s * b.e20,
-        e12: a.e12 * b.s + a.s * b.e12,
+        e12: _fma(a.s, b.e12, a.e12 * b.s),
     }
 }
 
@@ -3585,7 +3705,7 @@ pub fn wedge_translator_line(a: Translator, b: Line) -> Flector {
         e0: a.s * b.e0,
         e1: a.s * b.e1,
         e2: a.s * b.e2,
-        e012: a.e20 * b.e1 + a.e01 * b.e2,
+        e012: _fma(a.e01, b.e2, a.e20 * b.e1),
     }
 }
 
@@ -3640,8 +3760,8 @@ pub fn wedge_translator_rotor(a: Translator, b: Rotor) -> Motor {
 pub fn wedge_translator_translator(a: Translator, b: Translator) -> Translator {
     Translator {
         s: a.s * b.s,
-        e01: a.e01 * b.s + a.s * b.e01,
-        e20: a.e20 * b.s + a.s * b.e20,
+        e01: _fma(a.s, b.e01, a.e01 * b.s),
+        e20: _fma(a.s, b.e20, a.e20 * b.s),
     }
 }
 
@@ -3654,8 +3774,8 @@ pub fn wedge_translator_translator(a: Translator, b: Translator) -> Translator {
 pub fn wedge_translator_motor(a: Translator, b: Motor) -> Motor {
     Motor {
         s: a.s * b.s,
-        e01: a.e01 * b.s + a.s * b.e01,
-        e20: a.e20 * b.s + a.s * b.e20,
+        e01: _fma(a.s, b.e01, a.e01 * b.s),
+        e20: _fma(a.s, b.e20, a.e20 * b.s),
         e12: a.s * b.e12,
     }
 }
@@ -3671,7 +3791,7 @@ pub fn wedge_motor_line(a: Motor, b: Line) -> Flector {
         e0: a.s * b.e0,
         e1: a.s * b.e1,
         e2: a.s * b.e2,
-        e012: a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2,
+        e012: _fma(a.e01, b.e2, _fma(a.e20, b.e1, a.e12 * b.e0)),
     }
 }
 
@@ -3713,7 +3833,7 @@ pub fn wedge_motor_rotor(a: Motor, b: Rotor) -> Motor {
         s: a.s * b.s,
         e01: a.e01 * b.s,
         e20: a.e20 * b.s,
-        e12: a.e12 * b.s + a.s * b.e12,
+        e12: _fma(a.s, b.e12, a.e12 * b.s),
     }
 }
 
@@ -3726,8 +3846,8 @@ pub fn wedge_motor_rotor(a: Motor, b: Rotor) -> Motor {
 pub fn wedge_motor_translator(a: Motor, b: Translator) -> Motor {
     Motor {
         s: a.s * b.s,
-        e01: a.e01 * b.s + a.s * b.e01,
-        e20: a.e20 * b.s + a.s * b.e20,
+        e01: _fma(a.s, b.e01, a.e01 * b.s),
+        e20: _fma(a.s, b.e20, a.e20 * b.s),
         e12: a.e12 * b.s,
     }
 }
@@ -3741,9 +3861,9 @@ pub fn wedge_motor_translator(a: Motor, b: Translator) -> Motor {
 pub fn wedge_motor_motor(a: Motor, b: Motor) -> Motor {
     Motor {
         s: a.s * b.s,
-        e01: a.e01 * b.s + a.s * b.e01,
-        e20: a.e20 * b.s + a.s * b.e20,
-        e12: a.e12 * b.s + a.s * b.e12,
+        e01: _fma(a.s, b.e01, a.e01 * b.s),
+        e20: _fma(a.s, b.e20, a.e20 * b.s),
+        e12: _fma(a.s, b.e12, a.e12 * b.s),
     }
 }
 
@@ -3754,7 +3874,7 @@ pub fn wedge_motor_motor(a: Motor, b: Motor) -> Motor {
 #[inline]
 #[must_use]
 pub fn join_line_point(a: Line, b: Point) -> f64 {
-    a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12
+    _fma(a.e0, b.e12, _fma(a.e1, b.e20, a.e2 * b.e01))
 }
 
 /// join_line_direction = join(a, b)
@@ -3764,7 +3884,7 @@ pub fn join_line_point(a: Line, b: Point) -> f64 {
 #[inline]
 #[must_use]
 pub fn join_line_direction(a: Line, b: Direction) -> f64 {
-    a.e2 * b.e01 + a.e1 * b.e20
+    _fma(a.e1, b.e20, a.e2 * b.e01)
 }
 
 /// join_line_rotor = join(a, b)
@@ -3784,7 +3904,7 @@ pub fn join_line_rotor(a: Line, b: Rotor) -> f64 {
 #[inline]
 #[must_use]
 pub fn join_line_translator(a: Line, b: Translator) -> f64 {
-    a.e2 * b.e01 + a.e1 * b.e20
+    _fma(a.e1, b.e20, a.e2 * b.e01)
 }
 
 /// join_line_motor = join(a, b)
@@ -3794,7 +3914,7 @@ pub fn join_line_translator(a: Line, b: Translator) -> f64 {
 #[inline]
 #[must_use]
 pub fn join_line_motor(a: Line, b: Motor) -> f64 {
-    a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12
+    _fma(a.e0, b.e12, _fma(a.e1, b.e20, a.e2 * b.e01))
 }
 
 /// join_point_line = join(a, b)
@@ -3804,7 +3924,7 @@ pub fn join_line_motor(a: Line, b: Motor) -> f64 {
 #[inline]
 #[must_use]
 pub fn join_point_line(a: Point, b: Line) -> f64 {
-    a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2
+    _fma(a.e01, b.e2, _fma(a.e20, b.e1, a.e12 * b.e0))
 }
 
 /// join_point_point = join(a, b)
@@ -3815,9 +3935,9 @@ pub fn join_point_line(a: Point, b: Line) -> f64 {
 #[must_use]
 pub fn join_point_point(a: Point, b: Point) -> Line {
     Line {
-        e0: a.e20 * b.e01 - a.e01 * b.e20,
-        e1: a.e01 * b.e12 - a.e12 * b.e01,
-        e2: a.e12 * b.e20 - a.e20 * b.e12,
+        e0: _fnma(a.e01, b.e20, a.e20 * b.e01),
+        e1: _fnma(a.e12, b.e01, a.e01 * b.e12),
+        e2: _fnma(a.e20, b.e12, a.e12 * b.e20),
     }
 }
 
@@ -3829,7 +3949,7 @@ pub fn join_point_point(a: Point, b: Point) -> Line {
 #[must_use]
 pub fn join_point_direction(a: Point, b: Direction) -> Line {
     Line {
-        e0: a.e20 * b.e01 - a.e01 * b.e20,
+        e0: _fnma(a.e01, b.e20, a.e20 * b.e01),
         e1: -(a.e12 * b.e01),
         e2: a.e12 * b.e20,
     }
@@ -3857,7 +3977,7 @@ pub fn join_point_rotor(a: Point, b: Rotor) -> Line {
 #[must_use]
 pub fn join_point_translator(a: Point, b: Translator) -> Line {
     Line {
-        e0: a.e20 * b.e01 - a.e01 * b.e20,
+        e0: _fnma(a.e01, b.e20, a.e20 * b.e01),
         e1: -(a.e12 * b.e01),
         e2: a.e12 * b.e20,
     }
@@ -3871,9 +3991,9 @@ pub fn join_point_translator(a: Point, b: Translator) -> Line {
 #[must_use]
 pub fn join_point_motor(a: Point, b: Motor) -> Line {
     Line {
-        e0: a.e20 * b.e01 - a.e01 * b.e20,
-        e1: a.e01 * b.e12 - a.e12 * b.e01,
-        e2: a.e12 * b.e20 - a.e20 * b.e12,
+        e0: _fnma(a.e01, b.e20, a.e20 * b.e01),
+        e1: _fnma(a.e12, b.e01, a.e01 * b.e12),
+        e2: _fnma(a.e20, b.e12, a.e12 * b.e20),
     }
 }
 
@@ -3884,7 +4004,7 @@ pub fn join_point_motor(a: Point, b: Motor) -> Line {
 #[inline]
 #[must_use]
 pub fn join_direction_line(a: Direction, b: Line) -> f64 {
-    a.e20 * b.e1 + a.e01 * b.e2
+    _fma(a.e01, b.e2, a.e20 * b.e1)
 }
 
 /// join_direction_point = join(a, b)
@@ -3895,7 +4015,7 @@ pub fn join_direction_line(a: Direction, b: Line) -> f64 {
 #[must_use]
 pub fn join_direction_point(a: Direction, b: Point) -> Line {
     Line {
-        e0: a.e20 * b.e01 - a.e01 * b.e20,
+        e0: _fnma(a.e01, b.e20, a.e20 * b.e01),
         e1: a.e01 * b.e12,
         e2: -(a.e20 * b.e12),
     }
@@ -3909,7 +4029,7 @@ pub fn join_direction_point(a: Direction, b: Point) -> Line {
 #[must_use]
 pub fn join_direction_direction(a: Direction, b: Direction) -> Line {
     Line {
-        e0: a.e20 * b.e01 - a.e01 * b.e20,
+        e0: _fnma(a.e01, b.e20, a.e20 * b.e01),
         e1: 0.0_f64,
         e2: 0.0_f64,
     }
@@ -3937,7 +4057,7 @@ pub fn join_direction_rotor(a: Direction, b: Rotor) -> Line {
 #[must_use]
 pub fn join_direction_translator(a: Direction, b: Translator) -> Line {
     Line {
-        e0: a.e20 * b.e01 - a.e01 * b.e20,
+        e0: _fnma(a.e01, b.e20, a.e20 * b.e01),
         e1: 0.0_f64,
         e2: 0.0_f64,
     }
@@ -3951,7 +4071,7 @@ pub fn join_direction_translator(a: Direction, b: Translator) -> Line {
 #[must_use]
 pub fn join_direction_motor(a: Direction, b: Motor) -> Line {
     Line {
-        e0: a.e20 * b.e01 - a.e01 * b.e20,
+        e0: _fnma(a.e01, b.e20, a.e20 * b.e01),
         e1: a.e01 * b.e12,
         e2: -(a.e20 * b.e12),
     }
@@ -4030,7 +4150,7 @@ pub fn join_rotor_motor(a: Rotor, b: Motor) -> Line {
 #[inline]
 #[must_use]
 pub fn join_translator_line(a: Translator, b: Line) -> f64 {
-    a.e20 * b.e1 + a.e01 * b.e2
+    _fma(a.e01, b.e2, a.e20 * b.e1)
 }
 
 /// join_translator_point = join(a, b)
@@ -4041,7 +4161,7 @@ pub fn join_translator_line(a: Translator, b: Line) -> f64 {
 #[must_use]
 pub fn join_translator_point(a: Translator, b: Point) -> Line {
     Line {
-        e0: a.e20 * b.e01 - a.e01 * b.e20,
+        e0: _fnma(a.e01, b.e20, a.e20 * b.e01),
         e1: a.e01 * b.e12,
         e2: -(a.e20 * b.e12),
     }
@@ -4055,7 +4175,7 @@ pub fn join_translator_point(a: Translator, b: Point) -> Line {
 #[must_use]
 pub fn join_translator_direction(a: Translator, b: Direction) -> Line {
     Line {
-        e0: a.e20 * b.e01 - a.e01 * b.e20,
+        e0: _fnma(a.e01, b.e20, a.e20 * b.e01),
         e1: 0.0_f64,
         e2: 0.0_f64,
     }
@@ -4083,7 +4203,7 @@ pub fn join_translator_rotor(a: Translator, b: Rotor) -> Line {
 #[must_use]
 pub fn join_translator_translator(a: Translator, b: Translator) -> Line {
     Line {
-        e0: a.e20 * b.e01 - a.e01 * b.e20,
+        e0: _fnma(a.e01, b.e20, a.e20 * b.e01),
         e1: 0.0_f64,
         e2: 0.0_f64,
     }
@@ -4097,7 +4217,7 @@ pub fn join_translator_translator(a: Translator, b: Translator) -> Line {
 #[must_use]
 pub fn join_translator_motor(a: Translator, b: Motor) -> Line {
     Line {
-        e0: a.e20 * b.e01 - a.e01 * b.e20,
+        e0: _fnma(a.e01, b.e20, a.e20 * b.e01),
         e1: a.e01 * b.e12,
         e2: -(a.e20 * b.e12),
     }
@@ -4110,7 +4230,7 @@ pub fn join_translator_motor(a: Translator, b: Motor) -> Line {
 #[inline]
 #[must_use]
 pub fn join_motor_line(a: Motor, b: Line) -> f64 {
-    a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2
+    _fma(a.e01, b.e2, _fma(a.e20, b.e1, a.e12 * b.e0))
 }
 
 /// join_motor_point = join(a, b)
@@ -4121,9 +4241,9 @@ pub fn join_motor_line(a: Motor, b: Line) -> f64 {
 #[must_use]
 pub fn join_motor_point(a: Motor, b: Point) -> Line {
     Line {
-        e0: a.e20 * b.e01 - a.e01 * b.e20,
-        e1: a.e01 * b.e12 - a.e12 * b.e01,
-        e2: a.e12 * b.e20 - a.e20 * b.e12,
+        e0: _fnma(a.e01, b.e20, a.e20 * b.e01),
+        e1: _fnma(a.e12, b.e01, a.e01 * b.e12),
+        e2: _fnma(a.e20, b.e12, a.e12 * b.e20),
     }
 }
 
@@ -4135,7 +4255,7 @@ pub fn join_motor_point(a: Motor, b: Point) -> Line {
 #[must_use]
 pub fn join_motor_direction(a: Motor, b: Direction) -> Line {
     Line {
-        e0: a.e20 * b.e01 - a.e01 * b.e20,
+        e0: _fnma(a.e01, b.e20, a.e20 * b.e01),
         e1: -(a.e12 * b.e01),
         e2: a.e12 * b.e20,
     }
@@ -4163,7 +4283,7 @@ pub fn join_motor_rotor(a: Motor, b: Rotor) -> Line {
 #[must_use]
 pub fn join_motor_translator(a: Motor, b: Translator) -> Line {
     Line {
-        e0: a.e20 * b.e01 - a.e01 * b.e20,
+        e0: _fnma(a.e01, b.e20, a.e20 * b.e01),
         e1: -(a.e12 * b.e01),
         e2: a.e12 * b.e20,
     }
@@ -4177,9 +4297,9 @@ pub fn join_motor_translator(a: Motor, b: Translator) -> Line {
 #[must_use]
 pub fn join_motor_motor(a: Motor, b: Motor) -> Line {
     Line {
-        e0: a.e20 * b.e01 - a.e01 * b.e20,
-        e1: a.e01 * b.e12 - a.e12 * b.e01,
-        e2: a.e12 * b.e20 - a.e20 * b.e12,
+        e0: _fnma(a.e01, b.e20, a.e20 * b.e01),
+        e1: _fnma(a.e12, b.e01, a.e01 * b.e12),
+        e2: _fnma(a.e20, b.e12, a.e12 * b.e20),
     }
 }
 
@@ -4190,7 +4310,7 @@ pub fn join_motor_motor(a: Motor, b: Motor) -> Line {
 #[inline]
 #[must_use]
 pub fn lc_line_line(a: Line, b: Line) -> f64 {
-    a.e1 * b.e1 + a.e2 * b.e2
+    _fma(a.e2, b.e2, a.e1 * b.e1)
 }
 
 /// lc_line_point = lc(a, b)
@@ -4201,7 +4321,7 @@ pub fn lc_line_line(a: Line, b: Line) -> f64 {
 #[must_use]
 pub fn lc_line_point(a: Line, b: Point) -> Line {
     Line {
-        e0: a.e2 * b.e20 - a.e1 * b.e01,
+        e0: _fnma(a.e1, b.e01, a.e2 * b.e20),
         e1: -(a.e2 * b.e12),
         e2: a.e1 * b.e12,
     }
@@ -4215,7 +4335,7 @@ pub fn lc_line_point(a: Line, b: Point) -> Line {
 #[must_use]
 pub fn lc_line_direction(a: Line, b: Direction) -> Line {
     Line {
-        e0: a.e2 * b.e20 - a.e1 * b.e01,
+        e0: _fnma(a.e1, b.e01, a.e2 * b.e20),
         e1: 0.0_f64,
         e2: 0.0_f64,
     }
@@ -4243,7 +4363,7 @@ pub fn lc_line_rotor(a: Line, b: Rotor) -> Line {
 #[must_use]
 pub fn lc_line_translator(a: Line, b: Translator) -> Line {
     Line {
-        e0: a.e2 * b.e20 - a.e1 * b.e01,
+        e0: _fnma(a.e1, b.e01, a.e2 * b.e20),
         e1: 0.0_f64,
         e2: 0.0_f64,
     }
@@ -4257,7 +4377,7 @@ pub fn lc_line_translator(a: Line, b: Translator) -> Line {
 #[must_use]
 pub fn lc_line_motor(a: Line, b: Motor) -> Line {
     Line {
-        e0: a.e2 * b.e20 - a.e1 * b.e01,
+        e0: _fnma(a.e1, b.e01, a.e2 * b.e20),
         e1: -(a.e2 * b.e12),
         e2: a.e1 * b.e12,
     }
@@ -4343,7 +4463,7 @@ pub fn lc_rotor_direction(a: Rotor, b: Direction) -> Direction {
 #[must_use]
 pub fn lc_rotor_rotor(a: Rotor, b: Rotor) -> Rotor {
     Rotor {
-        s: a.s * b.s - a.e12 * b.e12,
+        s: _fnma(a.e12, b.e12, a.s * b.s),
         e12: a.s * b.e12,
     }
 }
@@ -4370,7 +4490,7 @@ pub fn lc_rotor_translator(a: Rotor, b: Translator) -> Translator {
 #[must_use]
 pub fn lc_rotor_motor(a: Rotor, b: Motor) -> Motor {
     Motor {
-        s: a.s * b.s - a.e12 * b.e12,
+        s: _fnma(a.e12, b.e12, a.s * b.s),
         e01: a.s * b.e01,
         e20: a.s * b.e20,
         e12: a.s * b.e12,
@@ -4510,7 +4630,7 @@ pub fn lc_motor_direction(a: Motor, b: Direction) -> Direction {
 #[must_use]
 pub fn lc_motor_rotor(a: Motor, b: Rotor) -> Rotor {
     Rotor {
-        s: a.s * b.s - a.e12 * b.e12,
+        s: _fnma(a.e12, b.e12, a.s * b.s),
         e12: a.s * b.e12,
     }
 }
@@ -4537,7 +4657,7 @@ pub fn lc_motor_translator(a: Motor, b: Translator) -> Translator {
 #[must_use]
 pub fn lc_motor_motor(a: Motor, b: Motor) -> Motor {
     Motor {
-        s: a.s * b.s - a.e12 * b.e12,
+        s: _fnma(a.e12, b.e12, a.s * b.s),
         e01: a.s * b.e01,
         e20: a.s * b.e20,
         e12: a.s * b.e12,
@@ -4551,12 +4671,12 @@ pub fn lc_motor_motor(a: Motor, b: Motor) -> Motor {
 #[inline]
 #[must_use]
 pub fn motor_on_line(v: Motor, x: Line) -> Line {
-    let _d7 = v.s * x.e1 + v.e12 * x.e2;
-    let _d8 = v.e12 * x.e1 - v.s * x.e2;
+    let _d7 = _fma(v.e12, x.e2, v.s * x.e1);
+    let _d8 = _fnma(v.s, x.e2, v.e12 * x.e1);
     Line {
-        e0: 2.0_f64 * (v.e01 * _d7 + v.e20 * _d8) + x.e0,
-        e1: x.e1 - 2.0_f64 * (v.e12 * _d8),
-        e2: x.e2 - 2.0_f64 * (v.e12 * _d7),
+        e0: _fma(2.0_f64, _fma(v.e20, _d8, v.e01 * _d7), x.e0),
+        e1: _fnma(2.0_f64, v.e12 * _d8, x.e1),
+        e2: _fnma(2.0_f64, v.e12 * _d7, x.e2),
     }
 }
 
@@ -4567,10 +4687,10 @@ pub fn motor_on_line(v: Motor, x: Line) -> Line {
 #[inline]
 #[must_use]
 pub fn motor_on_point(v: Motor, x: Point) -> Point {
-    let _d7 = v.e20 * x.e12 - v.e12 * x.e20;
-    let _d8 = v.e01 * x.e12 - v.e12 * x.e01;
-    let _d9 = 2.0_f64 * (v.s * _d7 + v.e12 * _d8) + x.e01;
-    let _d10 = 2.0_f64 * (v.e12 * _d7 - v.s * _d8) + x.e20;
+    let _d7 = _fnma(v.e12, x.e20, v.e20 * x.e12);
+    let _d8 = _fnma(v.e12, x.e01, v.e01 * x.e12);
+    let _d9 = _fma(2.0_f64, _fma(v.e12, _d8, v.s * _d7), x.e01);
+    let _d10 = _fma(2.0_f64, _fnma(v.s, _d8, v.e12 * _d7), x.e20);
     Point {
         e01: _d9,
         e20: _d10,
@@ -4586,8 +4706,8 @@ pub fn motor_on_point(v: Motor, x: Point) -> Point {
 #[must_use]
 pub fn motor_on_direction(v: Motor, x: Direction) -> Direction {
     Direction {
-        e01: x.e01 - 2.0_f64 * (v.e12 * (v.e12 * x.e01 + v.s * x.e20)),
-        e20: 2.0_f64 * (v.e12 * (v.s * x.e01 - v.e12 * x.e20)) + x.e20,
+        e01: _fnma(2.0_f64, v.e12 * _fma(v.s, x.e20, v.e12 * x.e01), x.e01),
+        e20: _fma(2.0_f64, v.e12 * _fnma(v.e12, x.e20, v.s * x.e01), x.e20),
     }
 }
 
@@ -4600,8 +4720,8 @@ pub fn motor_on_direction(v: Motor, x: Direction) -> Direction {
 pub fn rotor_on_line(v: Rotor, x: Line) -> Line {
     Line {
         e0: x.e0,
-        e1: 2.0_f64 * (v.e12 * (v.s * x.e2 - v.e12 * x.e1)) + x.e1,
-        e2: x.e2 - 2.0_f64 * (v.e12 * (v.s * x.e1 + v.e12 * x.e2)),
+        e1: _fma(2.0_f64, v.e12 * _fnma(v.e12, x.e1, v.s * x.e2), x.e1),
+        e2: _fnma(2.0_f64, v.e12 * _fma(v.e12, x.e2, v.s * x.e1), x.e2),
     }
 }
 
@@ -4613,8 +4733,8 @@ pub fn rotor_on_line(v: Rotor, x: Line) -> Line {
 #[must_use]
 pub fn rotor_on_point(v: Rotor, x: Point) -> Point {
     Point {
-        e01: x.e01 - 2.0_f64 * (v.e12 * (v.e12 * x.e01 + v.s * x.e20)),
-        e20: 2.0_f64 * (v.e12 * (v.s * x.e01 - v.e12 * x.e20)) + x.e20,
+        e01: _fnma(2.0_f64, v.e12 * _fma(v.s, x.e20, v.e12 * x.e01), x.e01),
+        e20: _fma(2.0_f64, v.e12 * _fnma(v.e12, x.e20, v.s * x.e01), x.e20),
         e12: x.e12,
     }
 }
@@ -4627,8 +4747,8 @@ pub fn rotor_on_point(v: Rotor, x: Point) -> Point {
 #[must_use]
 pub fn rotor_on_direction(v: Rotor, x: Direction) -> Direction {
     Direction {
-        e01: x.e01 - 2.0_f64 * (v.e12 * (v.e12 * x.e01 + v.s * x.e20)),
-        e20: 2.0_f64 * (v.e12 * (v.s * x.e01 - v.e12 * x.e20)) + x.e20,
+        e01: _fnma(2.0_f64, v.e12 * _fma(v.s, x.e20, v.e12 * x.e01), x.e01),
+        e20: _fma(2.0_f64, v.e12 * _fnma(v.e12, x.e20, v.s * x.e01), x.e20),
     }
 }
 
@@ -4639,8 +4759,8 @@ pub fn rotor_on_direction(v: Rotor, x: Direction) -> Direction {
 #[inline]
 #[must_use]
 pub fn translator_on_line(v: Translator, x: Line) -> Line {
-    let _d6 = v.e01 * x.e1 - v.e20 * x.e2;
-    let _d7 = x.e0 + 2.0_f64 * (v.s * _d6);
+    let _d6 = _fnma(v.e20, x.e2, v.e01 * x.e1);
+    let _d7 = _fma(2.0_f64, v.s * _d6, x.e0);
     Line {
         e0: _d7,
         e1: x.e1,
@@ -4656,9 +4776,9 @@ pub fn translator_on_line(v: Translator, x: Line) -> Line {
 #[must_use]
 pub fn translator_on_point(v: Translator, x: Point) -> Point {
     let _d6 = v.e20 * x.e12;
-    let _d8 = x.e01 + 2.0_f64 * (v.s * _d6);
+    let _d8 = _fma(2.0_f64, v.s * _d6, x.e01);
     let _d7 = v.e01 * x.e12;
-    let _d9 = x.e20 - 2.0_f64 * (v.s * _d7);
+    let _d9 = _fnma(2.0_f64, v.s * _d7, x.e20);
     Point {
         e01: _d8,
         e20: _d9,
@@ -4687,11 +4807,11 @@ pub fn translator_on_direction(v: Translator, x: Direction) -> Direction {
 #[inline]
 #[must_use]
 pub fn line_on_line(v: Line, x: Line) -> Line {
-    let _t0 = v.e1 * x.e1 + v.e2 * x.e2;
+    let _t0 = _fma(v.e2, x.e2, v.e1 * x.e1);
     Line {
-        e0: x.e0 - 2.0_f64 * (v.e0 * _t0),
-        e1: 2.0_f64 * (v.e2 * (v.e2 * x.e1 - v.e1 * x.e2)) - x.e1,
-        e2: x.e2 - 2.0_f64 * (v.e2 * _t0),
+        e0: _fnma(2.0_f64, v.e0 * _t0, x.e0),
+        e1: 2.0_f64 * (v.e2 * _fnma(v.e1, x.e2, v.e2 * x.e1)) - x.e1,
+        e2: _fnma(2.0_f64, v.e2 * _t0, x.e2),
     }
 }
 
@@ -4705,8 +4825,12 @@ pub fn line_on_point(v: Line, x: Point) -> Point {
     let _t0 = v.e2 * x.e01;
     let _t1 = v.e0 * x.e12;
     Point {
-        e01: 2.0_f64 * (v.e2 * (_t0 + v.e1 * x.e20 + _t1)) - x.e01,
-        e20: 2.0_f64 * (v.e1 * (_t0 + _t1) - v.e2 * v.e2 * x.e20) + x.e20,
+        e01: 2.0_f64 * (v.e2 * (_fma(v.e1, x.e20, _t0) + _t1)) - x.e01,
+        e20: _fma(
+            2.0_f64,
+            _fnma(v.e2 * v.e2, x.e20, v.e1 * (_t0 + _t1)),
+            x.e20,
+        ),
         e12: -x.e12,
     }
 }
@@ -4718,9 +4842,9 @@ pub fn line_on_point(v: Line, x: Point) -> Point {
 #[inline]
 #[must_use]
 pub fn line_on_direction(v: Line, x: Direction) -> Direction {
-    let _d5 = v.e2 * x.e20 - v.e1 * x.e01;
-    let _d6 = x.e01 + 2.0_f64 * (v.e1 * _d5);
-    let _d7 = x.e20 - 2.0_f64 * (v.e2 * _d5);
+    let _d5 = _fnma(v.e1, x.e01, v.e2 * x.e20);
+    let _d6 = _fma(2.0_f64, v.e1 * _d5, x.e01);
+    let _d7 = _fnma(2.0_f64, v.e2 * _d5, x.e20);
     Direction { e01: _d6, e20: _d7 }
 }
 
@@ -4732,7 +4856,7 @@ pub fn line_on_direction(v: Line, x: Direction) -> Direction {
 #[must_use]
 pub fn point_on_line(v: Point, x: Line) -> Line {
     Line {
-        e0: 2.0_f64 * (v.e12 * (v.e20 * x.e1 + v.e01 * x.e2)) + x.e0,
+        e0: _fma(2.0_f64, v.e12 * _fma(v.e01, x.e2, v.e20 * x.e1), x.e0),
         e1: -x.e1,
         e2: -x.e2,
     }
@@ -4773,7 +4897,7 @@ pub fn point_on_direction(v: Point, x: Direction) -> Direction {
 #[inline]
 #[must_use]
 pub fn norm_line(x: Line) -> f64 {
-    (x.e1 * x.e1 + x.e2 * x.e2).sqrt()
+    _fma(x.e2, x.e2, x.e1 * x.e1).sqrt()
 }
 
 /// norm_point = norm(X)
@@ -4793,7 +4917,7 @@ pub fn norm_point(x: Point) -> f64 {
 #[inline]
 #[must_use]
 pub fn norm_motor(x: Motor) -> f64 {
-    (x.s * x.s + x.e12 * x.e12).sqrt()
+    _fma(x.e12, x.e12, x.s * x.s).sqrt()
 }
 
 /// norm_rotor = norm(X)
@@ -4803,7 +4927,7 @@ pub fn norm_motor(x: Motor) -> f64 {
 #[inline]
 #[must_use]
 pub fn norm_rotor(x: Rotor) -> f64 {
-    (x.s * x.s + x.e12 * x.e12).sqrt()
+    _fma(x.e12, x.e12, x.s * x.s).sqrt()
 }
 
 /// norm_translator = norm(X)
@@ -4833,7 +4957,7 @@ pub fn vnorm_line(x: Line) -> f64 {
 #[inline]
 #[must_use]
 pub fn vnorm_point(x: Point) -> f64 {
-    (x.e01 * x.e01 + x.e20 * x.e20).sqrt()
+    _fma(x.e20, x.e20, x.e01 * x.e01).sqrt()
 }
 
 /// vnorm_motor = vnorm(X)
@@ -4843,7 +4967,7 @@ pub fn vnorm_point(x: Point) -> f64 {
 #[inline]
 #[must_use]
 pub fn vnorm_motor(x: Motor) -> f64 {
-    (x.e01 * x.e01 + x.e20 * x.e20).sqrt()
+    _fma(x.e20, x.e20, x.e01 * x.e01).sqrt()
 }
 
 /// vnorm_translator = vnorm(X)
@@ -4853,7 +4977,7 @@ pub fn vnorm_motor(x: Motor) -> f64 {
 #[inline]
 #[must_use]
 pub fn vnorm_translator(x: Translator) -> f64 {
-    (x.e01 * x.e01 + x.e20 * x.e20).sqrt()
+    _fma(x.e20, x.e20, x.e01 * x.e01).sqrt()
 }
 
 /// hodge_line = hodge(X)
@@ -4936,7 +5060,7 @@ pub fn hodge_translator(x: Translator) -> Flector {
 #[inline]
 #[must_use]
 pub fn normalize_line(x: Line) -> Line {
-    let _d3 = (x.e1 * x.e1 + x.e2 * x.e2).sqrt();
+    let _d3 = _fma(x.e2, x.e2, x.e1 * x.e1).sqrt();
     let _d4 = 1.0_f64 / _d3;
     Line {
         e0: x.e0 * _d4,
@@ -4968,7 +5092,7 @@ pub fn normalize_point(x: Point) -> Point {
 #[inline]
 #[must_use]
 pub fn normalize_motor(x: Motor) -> Motor {
-    let _d4 = (x.s * x.s + x.e12 * x.e12).sqrt();
+    let _d4 = _fma(x.e12, x.e12, x.s * x.s).sqrt();
     let _d5 = 1.0_f64 / _d4;
     Motor {
         s: x.s * _d5,
@@ -4985,7 +5109,7 @@ pub fn normalize_motor(x: Motor) -> Motor {
 #[inline]
 #[must_use]
 pub fn normalize_rotor(x: Rotor) -> Rotor {
-    let _d2 = (x.s * x.s + x.e12 * x.e12).sqrt();
+    let _d2 = _fma(x.e12, x.e12, x.s * x.s).sqrt();
     let _d3 = 1.0_f64 / _d2;
     Rotor {
         s: x.s * _d3,
@@ -5016,10 +5140,10 @@ pub fn normalize_translator(x: Translator) -> Translator {
 #[must_use]
 pub fn motor_on_unit_point_setup(m: Motor) -> MotorOnUnitPointCoefs {
     MotorOnUnitPointCoefs {
-        c0: m.s * m.s - m.e12 * m.e12,
+        c0: _fnma(m.e12, m.e12, m.s * m.s),
         c1: -(2.0_f64 * (m.s * m.e12)),
-        e01_1: 2.0_f64 * (m.s * m.e20 + m.e01 * m.e12),
-        e20_1: 2.0_f64 * (m.e20 * m.e12 - m.s * m.e01),
+        e01_1: 2.0_f64 * _fma(m.e01, m.e12, m.s * m.e20),
+        e20_1: 2.0_f64 * _fnma(m.s, m.e01, m.e20 * m.e12),
     }
 }
 
@@ -5030,8 +5154,8 @@ pub fn motor_on_unit_point_setup(m: Motor) -> MotorOnUnitPointCoefs {
 #[must_use]
 pub fn motor_on_unit_point_apply(s: MotorOnUnitPointCoefs, p: Point) -> Point {
     Point {
-        e01: p.e01 * s.c0 + p.e20 * s.c1 + s.e01_1,
-        e20: p.e20 * s.c0 + s.e20_1 - p.e01 * s.c1,
+        e01: _fma(p.e20, s.c1, _fma(p.e01, s.c0, s.e01_1)),
+        e20: _fnma(p.e01, s.c1, _fma(p.e20, s.c0, s.e20_1)),
         e12: 1.0_f64,
     }
 }
@@ -5043,9 +5167,9 @@ pub fn motor_on_unit_point_apply(s: MotorOnUnitPointCoefs, p: Point) -> Point {
 #[must_use]
 pub fn motor_on_line_setup(v: Motor) -> MotorOnLineCoefs {
     MotorOnLineCoefs {
-        e0_e1: 2.0_f64 * (v.s * v.e01 + v.e20 * v.e12),
-        e0_e2: 2.0_f64 * (v.e01 * v.e12 - v.s * v.e20),
-        c2: v.s * v.s - v.e12 * v.e12,
+        e0_e1: 2.0_f64 * _fma(v.e20, v.e12, v.s * v.e01),
+        e0_e2: 2.0_f64 * _fnma(v.s, v.e20, v.e01 * v.e12),
+        c2: _fnma(v.e12, v.e12, v.s * v.s),
         c3: 2.0_f64 * (v.s * v.e12),
     }
 }
@@ -5057,9 +5181,9 @@ pub fn motor_on_line_setup(v: Motor) -> MotorOnLineCoefs {
 #[must_use]
 pub fn motor_on_line_apply(s: MotorOnLineCoefs, x: Line) -> Line {
     Line {
-        e0: x.e0 + x.e1 * s.e0_e1 + x.e2 * s.e0_e2,
-        e1: x.e1 * s.c2 + x.e2 * s.c3,
-        e2: x.e2 * s.c2 - x.e1 * s.c3,
+        e0: _fma(x.e2, s.e0_e2, _fma(x.e1, s.e0_e1, x.e0)),
+        e1: _fma(x.e2, s.c3, x.e1 * s.c2),
+        e2: _fnma(x.e1, s.c3, x.e2 * s.c2),
     }
 }
 
@@ -5070,10 +5194,10 @@ pub fn motor_on_line_apply(s: MotorOnLineCoefs, x: Line) -> Line {
 #[must_use]
 pub fn motor_on_point_setup(v: Motor) -> MotorOnPointCoefs {
     MotorOnPointCoefs {
-        c0: v.s * v.s - v.e12 * v.e12,
+        c0: _fnma(v.e12, v.e12, v.s * v.s),
         c1: -(2.0_f64 * (v.s * v.e12)),
-        e01_e12: 2.0_f64 * (v.s * v.e20 + v.e01 * v.e12),
-        e20_e12: 2.0_f64 * (v.e20 * v.e12 - v.s * v.e01),
+        e01_e12: 2.0_f64 * _fma(v.e01, v.e12, v.s * v.e20),
+        e20_e12: 2.0_f64 * _fnma(v.s, v.e01, v.e20 * v.e12),
     }
 }
 
@@ -5084,8 +5208,8 @@ pub fn motor_on_point_setup(v: Motor) -> MotorOnPointCoefs {
 #[must_use]
 pub fn motor_on_point_apply(s: MotorOnPointCoefs, x: Point) -> Point {
     Point {
-        e01: x.e01 * s.c0 + x.e20 * s.c1 + x.e12 * s.e01_e12,
-        e20: x.e20 * s.c0 + x.e12 * s.e20_e12 - x.e01 * s.c1,
+        e01: _fma(x.e12, s.e01_e12, _fma(x.e20, s.c1, x.e01 * s.c0)),
+        e20: _fnma(x.e01, s.c1, _fma(x.e12, s.e20_e12, x.e20 * s.c0)),
         e12: x.e12,
     }
 }
@@ -5097,7 +5221,7 @@ pub fn motor_on_point_apply(s: MotorOnPointCoefs, x: Point) -> Point {
 #[must_use]
 pub fn motor_on_direction_setup(v: Motor) -> MotorOnDirectionCoefs {
     MotorOnDirectionCoefs {
-        c0: v.s * v.s - v.e12 * v.e12,
+        c0: _fnma(v.e12, v.e12, v.s * v.s),
         c1: -(2.0_f64 * (v.s * v.e12)),
     }
 }
@@ -5109,8 +5233,8 @@ pub fn motor_on_direction_setup(v: Motor) -> MotorOnDirectionCoefs {
 #[must_use]
 pub fn motor_on_direction_apply(s: MotorOnDirectionCoefs, x: Direction) -> Direction {
     Direction {
-        e01: x.e01 * s.c0 + x.e20 * s.c1,
-        e20: x.e20 * s.c0 - x.e01 * s.c1,
+        e01: _fma(x.e20, s.c1, x.e01 * s.c0),
+        e20: _fnma(x.e01, s.c1, x.e20 * s.c0),
     }
 }
 

@@ -10,6 +10,34 @@
 //! meet, `&` join, `|` left contraction, `>>` sandwich, for the operand types that have a
 //! kernel below.
 
+/// a * b + c: one fused multiply-add (a single rounding) where the target has FMA, the
+/// plain expression elsewhere; counted as 1 mul + 1 add either way.
+#[inline(always)]
+fn _fma(a: f64, b: f64, c: f64) -> f64 {
+    #[cfg(any(target_feature = "fma", target_arch = "aarch64"))]
+    {
+        a.mul_add(b, c)
+    }
+    #[cfg(not(any(target_feature = "fma", target_arch = "aarch64")))]
+    {
+        a * b + c
+    }
+}
+
+/// c - a * b: one fused multiply-add (a single rounding) where the target has FMA, the
+/// plain expression elsewhere; counted as 1 mul + 1 add either way.
+#[inline(always)]
+fn _fnma(a: f64, b: f64, c: f64) -> f64 {
+    #[cfg(any(target_feature = "fma", target_arch = "aarch64"))]
+    {
+        (-a).mul_add(b, c)
+    }
+    #[cfg(not(any(target_feature = "fma", target_arch = "aarch64")))]
+    {
+        c - a * b
+    }
+}
+
 /// direction: e032, e013, e021
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -3105,12 +3133,36 @@ pub fn translator_from_vector(x: f64, y: f64, z: f64) -> Translator {
 #[inline]
 #[must_use]
 pub fn motor_on_unit_point(m: Motor, p: Point) -> Point {
-    let _d12 = m.e23 * p.e021 - m.e02 - m.e12 * p.e032;
-    let _d13 = m.e03 + m.e23 * p.e013 - m.e31 * p.e032;
-    let _d11 = m.e01 + m.e31 * p.e021 - m.e12 * p.e013;
-    let _d14 = 2.0_f64 * (m.e12 * _d12 + m.e31 * _d13 - m.e23 * m.e0123 - m.s * _d11) + p.e032;
-    let _d15 = 2.0_f64 * (m.e12 * _d11 + m.s * _d12 - m.e31 * m.e0123 - m.e23 * _d13) + p.e013;
-    let _d16 = p.e021 - 2.0_f64 * (m.e12 * m.e0123 + m.e31 * _d11 + m.e23 * _d12 + m.s * _d13);
+    let _d12 = m.e23 * p.e021 - _fma(m.e12, p.e032, m.e02);
+    let _d13 = _fnma(m.e31, p.e032, _fma(m.e23, p.e013, m.e03));
+    let _d11 = _fnma(m.e12, p.e013, _fma(m.e31, p.e021, m.e01));
+    let _d14 = _fma(
+        2.0_f64,
+        _fnma(
+            m.s,
+            _d11,
+            _fnma(m.e23, m.e0123, _fma(m.e31, _d13, m.e12 * _d12)),
+        ),
+        p.e032,
+    );
+    let _d15 = _fma(
+        2.0_f64,
+        _fnma(
+            m.e23,
+            _d13,
+            _fnma(m.e31, m.e0123, _fma(m.s, _d12, m.e12 * _d11)),
+        ),
+        p.e013,
+    );
+    let _d16 = _fnma(
+        2.0_f64,
+        _fma(
+            m.s,
+            _d13,
+            _fma(m.e23, _d12, _fma(m.e31, _d11, m.e12 * m.e0123)),
+        ),
+        p.e021,
+    );
     Point {
         e123: 1.0_f64,
         e032: _d14,
@@ -3130,9 +3182,9 @@ pub fn join_unit_points(p: Point, q: Point) -> Line {
         e23: q.e032 - p.e032,
         e31: q.e013 - p.e013,
         e12: q.e021 - p.e021,
-        e01: p.e013 * q.e021 - p.e021 * q.e013,
-        e02: p.e021 * q.e032 - p.e032 * q.e021,
-        e03: p.e032 * q.e013 - p.e013 * q.e032,
+        e01: _fnma(p.e021, q.e013, p.e013 * q.e021),
+        e02: _fnma(p.e032, q.e021, p.e021 * q.e032),
+        e03: _fnma(p.e013, q.e032, p.e032 * q.e013),
     }
 }
 
@@ -3144,186 +3196,208 @@ pub fn join_unit_points(p: Point, q: Point) -> Line {
 #[must_use]
 pub fn gp_multivector_multivector(a: Multivector, b: Multivector) -> Multivector {
     Multivector {
-        e0: a.s * b.e0
-            + a.e01 * b.e1
-            + a.e02 * b.e2
-            + a.e03 * b.e3
-            + a.e0 * b.s
-            + a.e032 * b.e23
-            + a.e013 * b.e31
-            + a.e021 * b.e12
-            + a.e123 * b.e0123
-            + a.e23 * b.e032
-            + a.e31 * b.e013
-            + a.e12 * b.e021
-            - a.e1 * b.e01
-            - a.e2 * b.e02
-            - a.e3 * b.e03
-            - a.e0123 * b.e123,
-        e1: a.s * b.e1 + a.e12 * b.e2 + a.e1 * b.s + a.e3 * b.e31
-            - a.e31 * b.e3
-            - a.e123 * b.e23
-            - a.e2 * b.e12
-            - a.e23 * b.e123,
-        e2: a.s * b.e2 + a.e23 * b.e3 + a.e2 * b.s + a.e1 * b.e12
-            - a.e12 * b.e1
-            - a.e3 * b.e23
-            - a.e123 * b.e31
-            - a.e31 * b.e123,
-        e3: a.e31 * b.e1 + a.s * b.e3 + a.e3 * b.s + a.e2 * b.e23
-            - a.e23 * b.e2
-            - a.e1 * b.e31
-            - a.e123 * b.e12
-            - a.e12 * b.e123,
-        s: a.e1 * b.e1 + a.e2 * b.e2 + a.e3 * b.e3 + a.s * b.s
-            - a.e23 * b.e23
-            - a.e31 * b.e31
-            - a.e12 * b.e12
-            - a.e123 * b.e123,
-        e23: a.e123 * b.e1
-            + a.e2 * b.e3
-            + a.e23 * b.s
-            + a.s * b.e23
-            + a.e12 * b.e31
-            + a.e1 * b.e123
-            - a.e3 * b.e2
-            - a.e31 * b.e12,
-        e31: a.e3 * b.e1
-            + a.e123 * b.e2
-            + a.e31 * b.s
-            + a.s * b.e31
-            + a.e23 * b.e12
-            + a.e2 * b.e123
-            - a.e1 * b.e3
-            - a.e12 * b.e23,
-        e12: a.e1 * b.e2
-            + a.e123 * b.e3
-            + a.e12 * b.s
-            + a.e31 * b.e23
-            + a.s * b.e12
-            + a.e3 * b.e123
-            - a.e2 * b.e1
-            - a.e23 * b.e31,
-        e01: a.e0 * b.e1
-            + a.e013 * b.e3
-            + a.e01 * b.s
-            + a.e03 * b.e31
-            + a.s * b.e01
-            + a.e12 * b.e02
-            + a.e032 * b.e123
-            + a.e3 * b.e013
-            - a.e1 * b.e0
-            - a.e021 * b.e2
-            - a.e0123 * b.e23
-            - a.e02 * b.e12
-            - a.e31 * b.e03
-            - a.e23 * b.e0123
-            - a.e123 * b.e032
-            - a.e2 * b.e021,
-        e02: a.e021 * b.e1
-            + a.e0 * b.e2
-            + a.e02 * b.s
-            + a.e01 * b.e12
-            + a.s * b.e02
-            + a.e23 * b.e03
-            + a.e013 * b.e123
-            + a.e1 * b.e021
-            - a.e2 * b.e0
-            - a.e032 * b.e3
-            - a.e03 * b.e23
-            - a.e0123 * b.e31
-            - a.e12 * b.e01
-            - a.e31 * b.e0123
-            - a.e3 * b.e032
-            - a.e123 * b.e013,
-        e03: a.e032 * b.e2
-            + a.e0 * b.e3
-            + a.e03 * b.s
-            + a.e02 * b.e23
-            + a.e31 * b.e01
-            + a.s * b.e03
-            + a.e021 * b.e123
-            + a.e2 * b.e032
-            - a.e3 * b.e0
-            - a.e013 * b.e1
-            - a.e01 * b.e31
-            - a.e0123 * b.e12
-            - a.e23 * b.e02
-            - a.e12 * b.e0123
-            - a.e1 * b.e013
-            - a.e123 * b.e021,
-        e0123: a.e0123 * b.s
-            + a.e01 * b.e23
-            + a.e02 * b.e31
-            + a.e03 * b.e12
-            + a.e23 * b.e01
-            + a.e31 * b.e02
-            + a.e12 * b.e03
-            + a.s * b.e0123
-            + a.e0 * b.e123
-            + a.e1 * b.e032
-            + a.e2 * b.e013
-            + a.e3 * b.e021
-            - a.e123 * b.e0
-            - a.e032 * b.e1
-            - a.e013 * b.e2
-            - a.e021 * b.e3,
-        e123: a.e23 * b.e1
-            + a.e31 * b.e2
-            + a.e12 * b.e3
-            + a.e123 * b.s
-            + a.e1 * b.e23
-            + a.e2 * b.e31
-            + a.e3 * b.e12
-            + a.s * b.e123,
-        e032: a.e03 * b.e2
-            + a.e032 * b.s
-            + a.e021 * b.e31
-            + a.e123 * b.e01
-            + a.e2 * b.e03
-            + a.e1 * b.e0123
-            + a.s * b.e032
-            + a.e12 * b.e013
-            - a.e23 * b.e0
-            - a.e0123 * b.e1
-            - a.e02 * b.e3
-            - a.e0 * b.e23
-            - a.e013 * b.e12
-            - a.e3 * b.e02
-            - a.e01 * b.e123
-            - a.e31 * b.e021,
-        e013: a.e01 * b.e3
-            + a.e013 * b.s
-            + a.e032 * b.e12
-            + a.e3 * b.e01
-            + a.e123 * b.e02
-            + a.e2 * b.e0123
-            + a.s * b.e013
-            + a.e23 * b.e021
-            - a.e31 * b.e0
-            - a.e03 * b.e1
-            - a.e0123 * b.e2
-            - a.e021 * b.e23
-            - a.e0 * b.e31
-            - a.e1 * b.e03
-            - a.e02 * b.e123
-            - a.e12 * b.e032,
-        e021: a.e02 * b.e1
-            + a.e021 * b.s
-            + a.e013 * b.e23
-            + a.e1 * b.e02
-            + a.e123 * b.e03
-            + a.e3 * b.e0123
-            + a.e31 * b.e032
-            + a.s * b.e021
-            - a.e12 * b.e0
-            - a.e01 * b.e2
-            - a.e0123 * b.e3
-            - a.e032 * b.e31
-            - a.e0 * b.e12
-            - a.e2 * b.e01
-            - a.e03 * b.e123
-            - a.e23 * b.e013,
+        e0: _fnma(
+            a.e1,
+            b.e01,
+            _fma(a.e123, b.e0123, _fma(a.e0, b.s, a.s * b.e0)),
+        ) + _fnma(
+            a.e2,
+            b.e02,
+            _fma(a.e23, b.e032, _fma(a.e032, b.e23, a.e01 * b.e1)),
+        ) + (_fnma(
+            a.e3,
+            b.e03,
+            _fma(a.e31, b.e013, _fma(a.e013, b.e31, a.e02 * b.e2)),
+        ) + _fnma(
+            a.e0123,
+            b.e123,
+            _fma(a.e12, b.e021, _fma(a.e021, b.e12, a.e03 * b.e3)),
+        )),
+        e1: _fnma(a.e2, b.e12, _fnma(a.e31, b.e3, _fma(a.e1, b.s, a.s * b.e1)))
+            + _fnma(
+                a.e23,
+                b.e123,
+                _fnma(a.e123, b.e23, _fma(a.e3, b.e31, a.e12 * b.e2)),
+            ),
+        e2: _fnma(
+            a.e123,
+            b.e31,
+            _fnma(a.e12, b.e1, _fma(a.e2, b.s, a.s * b.e2)),
+        ) + _fnma(
+            a.e31,
+            b.e123,
+            _fnma(a.e3, b.e23, _fma(a.e1, b.e12, a.e23 * b.e3)),
+        ),
+        e3: _fnma(
+            a.e123,
+            b.e12,
+            _fnma(a.e23, b.e2, _fma(a.e3, b.s, a.e31 * b.e1)),
+        ) + _fnma(
+            a.e12,
+            b.e123,
+            _fnma(a.e1, b.e31, _fma(a.e2, b.e23, a.s * b.e3)),
+        ),
+        s: _fnma(
+            a.e12,
+            b.e12,
+            _fnma(a.e23, b.e23, _fma(a.e3, b.e3, a.e1 * b.e1)),
+        ) + _fnma(
+            a.e123,
+            b.e123,
+            _fnma(a.e31, b.e31, _fma(a.s, b.s, a.e2 * b.e2)),
+        ),
+        e23: _fnma(
+            a.e3,
+            b.e2,
+            _fma(a.e12, b.e31, _fma(a.e23, b.s, a.e123 * b.e1)),
+        ) + _fnma(
+            a.e31,
+            b.e12,
+            _fma(a.e1, b.e123, _fma(a.s, b.e23, a.e2 * b.e3)),
+        ),
+        e31: _fnma(
+            a.e1,
+            b.e3,
+            _fma(a.e23, b.e12, _fma(a.e31, b.s, a.e3 * b.e1)),
+        ) + _fnma(
+            a.e12,
+            b.e23,
+            _fma(a.e2, b.e123, _fma(a.s, b.e31, a.e123 * b.e2)),
+        ),
+        e12: _fnma(a.e2, b.e1, _fma(a.s, b.e12, _fma(a.e12, b.s, a.e1 * b.e2)))
+            + _fnma(
+                a.e23,
+                b.e31,
+                _fma(a.e3, b.e123, _fma(a.e31, b.e23, a.e123 * b.e3)),
+            ),
+        e01: _fnma(
+            a.e31,
+            b.e03,
+            _fnma(a.e1, b.e0, _fma(a.s, b.e01, a.e0 * b.e1)),
+        ) + _fnma(
+            a.e23,
+            b.e0123,
+            _fnma(a.e021, b.e2, _fma(a.e12, b.e02, a.e013 * b.e3)),
+        ) + (_fnma(
+            a.e123,
+            b.e032,
+            _fnma(a.e0123, b.e23, _fma(a.e032, b.e123, a.e01 * b.s)),
+        ) + _fnma(
+            a.e2,
+            b.e021,
+            _fnma(a.e02, b.e12, _fma(a.e3, b.e013, a.e03 * b.e31)),
+        )),
+        e02: _fnma(
+            a.e12,
+            b.e01,
+            _fnma(a.e2, b.e0, _fma(a.s, b.e02, a.e021 * b.e1)),
+        ) + _fnma(
+            a.e31,
+            b.e0123,
+            _fnma(a.e032, b.e3, _fma(a.e23, b.e03, a.e0 * b.e2)),
+        ) + (_fnma(
+            a.e3,
+            b.e032,
+            _fnma(a.e03, b.e23, _fma(a.e013, b.e123, a.e02 * b.s)),
+        ) + _fnma(
+            a.e123,
+            b.e013,
+            _fnma(a.e0123, b.e31, _fma(a.e1, b.e021, a.e01 * b.e12)),
+        )),
+        e03: _fnma(
+            a.e23,
+            b.e02,
+            _fnma(a.e3, b.e0, _fma(a.e31, b.e01, a.e032 * b.e2)),
+        ) + _fnma(
+            a.e12,
+            b.e0123,
+            _fnma(a.e013, b.e1, _fma(a.s, b.e03, a.e0 * b.e3)),
+        ) + (_fnma(
+            a.e1,
+            b.e013,
+            _fnma(a.e01, b.e31, _fma(a.e021, b.e123, a.e03 * b.s)),
+        ) + _fnma(
+            a.e123,
+            b.e021,
+            _fnma(a.e0123, b.e12, _fma(a.e2, b.e032, a.e02 * b.e23)),
+        )),
+        e0123: _fnma(
+            a.e123,
+            b.e0,
+            _fma(a.e0, b.e123, _fma(a.e23, b.e01, a.e0123 * b.s)),
+        ) + _fnma(
+            a.e032,
+            b.e1,
+            _fma(a.e1, b.e032, _fma(a.e31, b.e02, a.e01 * b.e23)),
+        ) + (_fnma(
+            a.e013,
+            b.e2,
+            _fma(a.e2, b.e013, _fma(a.e12, b.e03, a.e02 * b.e31)),
+        ) + _fnma(
+            a.e021,
+            b.e3,
+            _fma(a.e3, b.e021, _fma(a.s, b.e0123, a.e03 * b.e12)),
+        )),
+        e123: _fma(
+            a.e3,
+            b.e12,
+            _fma(a.e1, b.e23, _fma(a.e12, b.e3, a.e23 * b.e1)),
+        ) + _fma(
+            a.s,
+            b.e123,
+            _fma(a.e2, b.e31, _fma(a.e123, b.s, a.e31 * b.e2)),
+        ),
+        e032: _fnma(
+            a.e013,
+            b.e12,
+            _fnma(a.e23, b.e0, _fma(a.e2, b.e03, a.e03 * b.e2)),
+        ) + _fnma(
+            a.e3,
+            b.e02,
+            _fnma(a.e0123, b.e1, _fma(a.e1, b.e0123, a.e032 * b.s)),
+        ) + (_fnma(
+            a.e01,
+            b.e123,
+            _fnma(a.e02, b.e3, _fma(a.s, b.e032, a.e021 * b.e31)),
+        ) + _fnma(
+            a.e31,
+            b.e021,
+            _fnma(a.e0, b.e23, _fma(a.e12, b.e013, a.e123 * b.e01)),
+        )),
+        e013: _fnma(
+            a.e0,
+            b.e31,
+            _fnma(a.e31, b.e0, _fma(a.e123, b.e02, a.e01 * b.e3)),
+        ) + _fnma(
+            a.e1,
+            b.e03,
+            _fnma(a.e03, b.e1, _fma(a.e2, b.e0123, a.e013 * b.s)),
+        ) + (_fnma(
+            a.e02,
+            b.e123,
+            _fnma(a.e0123, b.e2, _fma(a.s, b.e013, a.e032 * b.e12)),
+        ) + _fnma(
+            a.e12,
+            b.e032,
+            _fnma(a.e021, b.e23, _fma(a.e23, b.e021, a.e3 * b.e01)),
+        )),
+        e021: _fnma(
+            a.e0,
+            b.e12,
+            _fnma(a.e12, b.e0, _fma(a.e123, b.e03, a.e02 * b.e1)),
+        ) + _fnma(
+            a.e2,
+            b.e01,
+            _fnma(a.e01, b.e2, _fma(a.e3, b.e0123, a.e021 * b.s)),
+        ) + (_fnma(
+            a.e03,
+            b.e123,
+            _fnma(a.e0123, b.e3, _fma(a.e31, b.e032, a.e013 * b.e23)),
+        ) + _fnma(
+            a.e23,
+            b.e013,
+            _fnma(a.e032, b.e31, _fma(a.s, b.e021, a.e1 * b.e02)),
+        )),
     }
 }
 
@@ -3334,18 +3408,60 @@ pub fn gp_multivector_multivector(a: Multivector, b: Multivector) -> Multivector
 #[inline]
 #[must_use]
 pub fn motor_after_motor(a: Motor, b: Motor, p: Point) -> Point {
-    let _d19 = b.e01 + b.e31 * p.e021 - b.e12 * p.e013;
-    let _d20 = b.e23 * p.e021 - b.e02 - b.e12 * p.e032;
-    let _d21 = b.e03 + b.e23 * p.e013 - b.e31 * p.e032;
-    let _d22 = 2.0_f64 * (b.e23 * b.e0123 + b.s * _d19 - b.e12 * _d20 - b.e31 * _d21) - p.e032;
-    let _d24 = 2.0_f64 * (b.e12 * b.e0123 + b.e31 * _d19 + b.e23 * _d20 + b.s * _d21) - p.e021;
-    let _d26 = a.e12 * _d22 - a.e02 - a.e23 * _d24;
-    let _d23 = 2.0_f64 * (b.e12 * _d19 + b.s * _d20 - b.e31 * b.e0123 - b.e23 * _d21) + p.e013;
-    let _d27 = a.e03 + a.e31 * _d22 + a.e23 * _d23;
-    let _d25 = a.e01 - a.e12 * _d23 - a.e31 * _d24;
-    let _d28 = 2.0_f64 * (a.e12 * _d26 + a.e31 * _d27 - a.e23 * a.e0123 - a.s * _d25) - _d22;
-    let _d29 = 2.0_f64 * (a.e12 * _d25 + a.s * _d26 - a.e31 * a.e0123 - a.e23 * _d27) + _d23;
-    let _d30 = -(2.0_f64 * (a.e12 * a.e0123 + a.e31 * _d25 + a.e23 * _d26 + a.s * _d27) + _d24);
+    let _d19 = _fnma(b.e12, p.e013, _fma(b.e31, p.e021, b.e01));
+    let _d20 = b.e23 * p.e021 - _fma(b.e12, p.e032, b.e02);
+    let _d21 = _fnma(b.e31, p.e032, _fma(b.e23, p.e013, b.e03));
+    let _d22 = 2.0_f64
+        * _fnma(
+            b.e31,
+            _d21,
+            _fnma(b.e12, _d20, _fma(b.s, _d19, b.e23 * b.e0123)),
+        )
+        - p.e032;
+    let _d24 = 2.0_f64
+        * _fma(
+            b.s,
+            _d21,
+            _fma(b.e23, _d20, _fma(b.e31, _d19, b.e12 * b.e0123)),
+        )
+        - p.e021;
+    let _d26 = a.e12 * _d22 - _fma(a.e23, _d24, a.e02);
+    let _d23 = _fma(
+        2.0_f64,
+        _fnma(
+            b.e23,
+            _d21,
+            _fnma(b.e31, b.e0123, _fma(b.s, _d20, b.e12 * _d19)),
+        ),
+        p.e013,
+    );
+    let _d27 = _fma(a.e23, _d23, _fma(a.e31, _d22, a.e03));
+    let _d25 = _fnma(a.e31, _d24, _fnma(a.e12, _d23, a.e01));
+    let _d28 = 2.0_f64
+        * _fnma(
+            a.s,
+            _d25,
+            _fnma(a.e23, a.e0123, _fma(a.e31, _d27, a.e12 * _d26)),
+        )
+        - _d22;
+    let _d29 = _fma(
+        2.0_f64,
+        _fnma(
+            a.e23,
+            _d27,
+            _fnma(a.e31, a.e0123, _fma(a.s, _d26, a.e12 * _d25)),
+        ),
+        _d23,
+    );
+    let _d30 = -_fma(
+        2.0_f64,
+        _fma(
+            a.s,
+            _d27,
+            _fma(a.e23, _d26, _fma(a.e31, _d25, a.e12 * a.e0123)),
+        ),
+        _d24,
+    );
     Point {
         e123: 1.0_f64,
         e032: _d28,
@@ -3362,10 +3478,10 @@ pub fn motor_after_motor(a: Motor, b: Motor, p: Point) -> Point {
 #[must_use]
 pub fn plane_perp_plane_through_line(p: Plane, l: Line) -> Plane {
     Plane {
-        e0: -(p.e1 * l.e01 + p.e2 * l.e02 + p.e3 * l.e03),
-        e1: p.e3 * l.e31 - p.e2 * l.e12,
-        e2: p.e1 * l.e12 - p.e3 * l.e23,
-        e3: p.e2 * l.e23 - p.e1 * l.e31,
+        e0: -_fma(p.e3, l.e03, _fma(p.e2, l.e02, p.e1 * l.e01)),
+        e1: _fnma(p.e2, l.e12, p.e3 * l.e31),
+        e2: _fnma(p.e3, l.e23, p.e1 * l.e12),
+        e3: _fnma(p.e1, l.e31, p.e2 * l.e23),
     }
 }
 
@@ -3377,10 +3493,10 @@ pub fn plane_perp_plane_through_line(p: Plane, l: Line) -> Plane {
 #[must_use]
 pub fn meet_plane_line(p: Plane, l: Line) -> Point {
     Point {
-        e123: p.e1 * l.e23 + p.e2 * l.e31 + p.e3 * l.e12,
-        e032: p.e2 * l.e03 - p.e0 * l.e23 - p.e3 * l.e02,
-        e013: p.e3 * l.e01 - p.e0 * l.e31 - p.e1 * l.e03,
-        e021: p.e1 * l.e02 - p.e0 * l.e12 - p.e2 * l.e01,
+        e123: _fma(p.e3, l.e12, _fma(p.e2, l.e31, p.e1 * l.e23)),
+        e032: _fnma(p.e3, l.e02, _fnma(p.e0, l.e23, p.e2 * l.e03)),
+        e013: _fnma(p.e1, l.e03, _fnma(p.e0, l.e31, p.e3 * l.e01)),
+        e021: _fnma(p.e2, l.e01, _fnma(p.e0, l.e12, p.e1 * l.e02)),
     }
 }
 
@@ -3395,9 +3511,9 @@ pub fn line_perp_plane_through_point(p: Plane, cap_p: Point) -> Line {
         e23: p.e1 * cap_p.e123,
         e31: p.e2 * cap_p.e123,
         e12: p.e3 * cap_p.e123,
-        e01: p.e3 * cap_p.e013 - p.e2 * cap_p.e021,
-        e02: p.e1 * cap_p.e021 - p.e3 * cap_p.e032,
-        e03: p.e2 * cap_p.e032 - p.e1 * cap_p.e013,
+        e01: _fnma(p.e2, cap_p.e021, p.e3 * cap_p.e013),
+        e02: _fnma(p.e3, cap_p.e032, p.e1 * cap_p.e021),
+        e03: _fnma(p.e1, cap_p.e013, p.e2 * cap_p.e032),
     }
 }
 
@@ -3409,7 +3525,11 @@ pub fn line_perp_plane_through_point(p: Plane, cap_p: Point) -> Line {
 #[must_use]
 pub fn distance_point_plane(p: Plane, cap_p: Point) -> Pseudoscalar {
     Pseudoscalar {
-        e0123: p.e0 * cap_p.e123 + p.e1 * cap_p.e032 + p.e2 * cap_p.e013 + p.e3 * cap_p.e021,
+        e0123: _fma(
+            p.e3,
+            cap_p.e021,
+            _fma(p.e2, cap_p.e013, _fma(p.e1, cap_p.e032, p.e0 * cap_p.e123)),
+        ),
     }
 }
 
@@ -3421,7 +3541,7 @@ pub fn distance_point_plane(p: Plane, cap_p: Point) -> Pseudoscalar {
 #[must_use]
 pub fn plane_perp_line_through_point(l: Line, p: Point) -> Plane {
     Plane {
-        e0: l.e23 * p.e032 + l.e31 * p.e013 + l.e12 * p.e021,
+        e0: _fma(l.e12, p.e021, _fma(l.e31, p.e013, l.e23 * p.e032)),
         e1: -(l.e23 * p.e123),
         e2: -(l.e31 * p.e123),
         e3: -(l.e12 * p.e123),
@@ -3439,7 +3559,7 @@ pub fn plane_parallel_through_point(p: Plane, cap_p: Point) -> Plane {
     let _d11 = -(p.e2 * cap_p.e123);
     let _d8 = p.e1 * cap_p.e123;
     let _d13 = p.e3 * cap_p.e123;
-    let _d16 = _d14 * (cap_p.e013 * _d11 - cap_p.e032 * _d8 - cap_p.e021 * _d13);
+    let _d16 = _d14 * _fnma(cap_p.e021, _d13, _fnma(cap_p.e032, _d8, cap_p.e013 * _d11));
     let _d15 = cap_p.e123 * _d8 * _d14;
     let _d19 = -(cap_p.e123 * _d11 * _d14);
     let _d21 = cap_p.e123 * _d13 * _d14;
@@ -3466,9 +3586,9 @@ pub fn line_parallel_through_point(l: Line, p: Point) -> Line {
         e23: _t0 * p.e123 * _d10,
         e31: _t1 * p.e123 * _d10,
         e12: _t2 * p.e123 * _d10,
-        e01: _t2 * p.e013 * _d10 - _t1 * p.e021 * _d10,
-        e02: _t0 * p.e021 * _d10 - _t2 * p.e032 * _d10,
-        e03: _t1 * p.e032 * _d10 - _t0 * p.e013 * _d10,
+        e01: _fnma(_t1 * p.e021, _d10, _t2 * p.e013 * _d10),
+        e02: _fnma(_t2 * p.e032, _d10, _t0 * p.e021 * _d10),
+        e03: _fnma(_t0 * p.e013, _d10, _t1 * p.e032 * _d10),
     }
 }
 
@@ -3496,24 +3616,24 @@ pub fn point_repositioned(x: Point, p: Point) -> Point {
 #[inline]
 #[must_use]
 pub fn plane_projected_on_line(p: Plane, l: Line) -> Flector {
-    let _d10 = 1.0_f64 / (l.e23 * l.e23 + l.e31 * l.e31 + l.e12 * l.e12);
-    let _d12 = p.e2 * l.e23 - p.e1 * l.e31;
-    let _d14 = p.e3 * l.e31 - p.e2 * l.e12;
-    let _d13 = p.e3 * l.e23 - p.e1 * l.e12;
-    let _d15 = l.e31 * _d12 + l.e12 * _d13;
+    let _d10 = 1.0_f64 / _fma(l.e12, l.e12, _fma(l.e31, l.e31, l.e23 * l.e23));
+    let _d12 = _fnma(p.e1, l.e31, p.e2 * l.e23);
+    let _d14 = _fnma(p.e2, l.e12, p.e3 * l.e31);
+    let _d13 = _fnma(p.e1, l.e12, p.e3 * l.e23);
+    let _d15 = _fma(l.e12, _d13, l.e31 * _d12);
     let _t0 = _d10 * _d15;
-    let _d16 = l.e23 * _d12 - l.e12 * _d14;
+    let _d16 = _fnma(l.e12, _d14, l.e23 * _d12);
     let _t1 = _d10 * _d16;
-    let _d17 = l.e23 * _d13 + l.e31 * _d14;
+    let _d17 = _fma(l.e31, _d14, l.e23 * _d13);
     let _t2 = _d10 * _d17;
-    let _d11 = l.e23 * l.e01 + l.e31 * l.e02 + l.e12 * l.e03;
+    let _d11 = _fma(l.e12, l.e03, _fma(l.e31, l.e02, l.e23 * l.e01));
     Flector {
-        e0: _d10 * (l.e03 * _d12 + l.e01 * _d14 - l.e02 * _d13),
+        e0: _d10 * _fnma(l.e02, _d13, _fma(l.e01, _d14, l.e03 * _d12)),
         e1: -_t0,
         e2: _t1,
         e3: _t2,
         e123: 0.0_f64,
-        e032: -(_d10 * (_d11 * (p.e1 + 2.0_f64 * _t0))),
+        e032: -(_d10 * (_d11 * _fma(2.0_f64, _t0, p.e1))),
         e013: _d10 * (_d11 * (2.0_f64 * _t1 - p.e2)),
         e021: _d10 * (_d11 * (2.0_f64 * _t2 - p.e3)),
     }
@@ -3526,20 +3646,20 @@ pub fn plane_projected_on_line(p: Plane, l: Line) -> Flector {
 #[inline]
 #[must_use]
 pub fn point_projected_on_line(l: Line, p: Point) -> Flector {
-    let _t0 = l.e23 * l.e23 + l.e31 * l.e31 + l.e12 * l.e12;
+    let _t0 = _fma(l.e12, l.e12, _fma(l.e31, l.e31, l.e23 * l.e23));
     let _d10 = 1.0_f64 / _t0;
     let _d13 = _t0;
-    let _d11 = 1.0_f64 - 2.0_f64 * (_d10 * _d13);
-    let _d12 = l.e23 * p.e032 + l.e31 * p.e013 + l.e12 * p.e021;
+    let _d11 = _fnma(2.0_f64, _d10 * _d13, 1.0_f64);
+    let _d12 = _fma(l.e12, p.e021, _fma(l.e31, p.e013, l.e23 * p.e032));
     Flector {
-        e0: p.e123 * (_d10 * (_d11 * (l.e23 * l.e01 + l.e31 * l.e02 + l.e12 * l.e03))),
+        e0: p.e123 * (_d10 * (_d11 * _fma(l.e12, l.e03, _fma(l.e31, l.e02, l.e23 * l.e01)))),
         e1: 0.0_f64,
         e2: 0.0_f64,
         e3: 0.0_f64,
         e123: p.e123 * _d10 * _d13,
-        e032: _d10 * (p.e123 * (l.e31 * l.e03 - l.e12 * l.e02) + l.e23 * _d12),
-        e013: _d10 * (p.e123 * (l.e12 * l.e01 - l.e23 * l.e03) + l.e31 * _d12),
-        e021: _d10 * (p.e123 * (l.e23 * l.e02 - l.e31 * l.e01) + l.e12 * _d12),
+        e032: _d10 * _fma(l.e23, _d12, p.e123 * _fnma(l.e12, l.e02, l.e31 * l.e03)),
+        e013: _d10 * _fma(l.e31, _d12, p.e123 * _fnma(l.e23, l.e03, l.e12 * l.e01)),
+        e021: _d10 * _fma(l.e12, _d12, p.e123 * _fnma(l.e31, l.e01, l.e23 * l.e02)),
     }
 }
 
@@ -3561,9 +3681,9 @@ pub fn point_projected_on_plane(p: Plane, cap_p: Point) -> Point {
     let _t7 = p.e1 * cap_p.e032;
     Point {
         e123: cap_p.e123 * (_d8 * _t3),
-        e032: _d8 * (cap_p.e032 * (_t1 + _t2) - p.e1 * (_t4 + _t5 + _t6)),
-        e013: _d8 * (cap_p.e013 * (_t0 + _t2) - p.e2 * (_t4 + _t7 + _t6)),
-        e021: _d8 * (cap_p.e021 * (_t0 + _t1) - p.e3 * (_t4 + _t7 + _t5)),
+        e032: _d8 * _fnma(p.e1, _t4 + _t5 + _t6, cap_p.e032 * (_t1 + _t2)),
+        e013: _d8 * _fnma(p.e2, _t4 + _t7 + _t6, cap_p.e013 * (_t0 + _t2)),
+        e021: _d8 * _fnma(p.e3, _t4 + _t7 + _t5, cap_p.e021 * (_t0 + _t1)),
     }
 }
 
@@ -3578,7 +3698,12 @@ pub fn plane_reflected_in_point(x: Point, p: Plane) -> Plane {
     let _d8 = 1.0_f64 / _t0;
     Plane {
         e0: x.e123
-            * (_d8 * (2.0_f64 * (x.e032 * p.e1 + x.e013 * p.e2 + x.e021 * p.e3) + x.e123 * p.e0)),
+            * (_d8
+                * _fma(
+                    x.e123,
+                    p.e0,
+                    2.0_f64 * _fma(x.e021, p.e3, _fma(x.e013, p.e2, x.e032 * p.e1)),
+                )),
         e1: -(_t0 * p.e1 * _d8),
         e2: -(_t0 * p.e2 * _d8),
         e3: -(_t0 * p.e3 * _d8),
@@ -3598,9 +3723,27 @@ pub fn line_reflected_in_point(x: Point, l: Line) -> Line {
         e23: _t0 * l.e23 * _d10,
         e31: _t0 * l.e31 * _d10,
         e12: _t0 * l.e12 * _d10,
-        e01: x.e123 * (_d10 * (2.0_f64 * (x.e013 * l.e12 - x.e021 * l.e31) - x.e123 * l.e01)),
-        e02: x.e123 * (_d10 * (2.0_f64 * (x.e021 * l.e23 - x.e032 * l.e12) - x.e123 * l.e02)),
-        e03: x.e123 * (_d10 * (2.0_f64 * (x.e032 * l.e31 - x.e013 * l.e23) - x.e123 * l.e03)),
+        e01: x.e123
+            * (_d10
+                * _fnma(
+                    x.e123,
+                    l.e01,
+                    2.0_f64 * _fnma(x.e021, l.e31, x.e013 * l.e12),
+                )),
+        e02: x.e123
+            * (_d10
+                * _fnma(
+                    x.e123,
+                    l.e02,
+                    2.0_f64 * _fnma(x.e032, l.e12, x.e021 * l.e23),
+                )),
+        e03: x.e123
+            * (_d10
+                * _fnma(
+                    x.e123,
+                    l.e03,
+                    2.0_f64 * _fnma(x.e013, l.e23, x.e032 * l.e31),
+                )),
     }
 }
 
@@ -3615,9 +3758,9 @@ pub fn point_reflected_in_point(x: Point, p: Point) -> Point {
     let _d8 = 1.0_f64 / _t0;
     Point {
         e123: -(_t0 * p.e123 * _d8),
-        e032: x.e123 * (_d8 * (x.e123 * p.e032 - 2.0_f64 * (x.e032 * p.e123))),
-        e013: x.e123 * (_d8 * (x.e123 * p.e013 - 2.0_f64 * (x.e013 * p.e123))),
-        e021: x.e123 * (_d8 * (x.e123 * p.e021 - 2.0_f64 * (x.e021 * p.e123))),
+        e032: x.e123 * (_d8 * _fnma(2.0_f64, x.e032 * p.e123, x.e123 * p.e032)),
+        e013: x.e123 * (_d8 * _fnma(2.0_f64, x.e013 * p.e123, x.e123 * p.e013)),
+        e021: x.e123 * (_d8 * _fnma(2.0_f64, x.e021 * p.e123, x.e123 * p.e021)),
     }
 }
 
@@ -3629,12 +3772,12 @@ pub fn point_reflected_in_point(x: Point, p: Point) -> Point {
 #[must_use]
 pub fn line_from_points(p: Point, q: Point) -> Line {
     Line {
-        e23: p.e123 * q.e032 - p.e032 * q.e123,
-        e31: p.e123 * q.e013 - p.e013 * q.e123,
-        e12: p.e123 * q.e021 - p.e021 * q.e123,
-        e01: p.e013 * q.e021 - p.e021 * q.e013,
-        e02: p.e021 * q.e032 - p.e032 * q.e021,
-        e03: p.e032 * q.e013 - p.e013 * q.e032,
+        e23: _fnma(p.e032, q.e123, p.e123 * q.e032),
+        e31: _fnma(p.e013, q.e123, p.e123 * q.e013),
+        e12: _fnma(p.e021, q.e123, p.e123 * q.e021),
+        e01: _fnma(p.e021, q.e013, p.e013 * q.e021),
+        e02: _fnma(p.e032, q.e021, p.e021 * q.e032),
+        e03: _fnma(p.e013, q.e032, p.e032 * q.e013),
     }
 }
 
@@ -3649,9 +3792,9 @@ pub fn line_from_point_direction(p: Point, v: Direction) -> Line {
         e23: p.e123 * v.e032,
         e31: p.e123 * v.e013,
         e12: p.e123 * v.e021,
-        e01: p.e013 * v.e021 - p.e021 * v.e013,
-        e02: p.e021 * v.e032 - p.e032 * v.e021,
-        e03: p.e032 * v.e013 - p.e013 * v.e032,
+        e01: _fnma(p.e021, v.e013, p.e013 * v.e021),
+        e02: _fnma(p.e032, v.e021, p.e021 * v.e032),
+        e03: _fnma(p.e013, v.e032, p.e032 * v.e013),
     }
 }
 
@@ -3662,17 +3805,17 @@ pub fn line_from_point_direction(p: Point, v: Direction) -> Line {
 #[inline]
 #[must_use]
 pub fn plane_from_points(p: Point, q: Point, r_: Point) -> Plane {
-    let _t0 = q.e032 * r_.e021 - q.e021 * r_.e032;
-    let _t1 = q.e013 * r_.e021 - q.e021 * r_.e013;
-    let _t2 = q.e032 * r_.e013 - q.e013 * r_.e032;
-    let _t3 = q.e123 * r_.e013 - q.e013 * r_.e123;
-    let _t4 = q.e123 * r_.e021 - q.e021 * r_.e123;
-    let _t5 = q.e123 * r_.e032 - q.e032 * r_.e123;
+    let _t0 = _fnma(q.e021, r_.e032, q.e032 * r_.e021);
+    let _t1 = _fnma(q.e021, r_.e013, q.e013 * r_.e021);
+    let _t2 = _fnma(q.e013, r_.e032, q.e032 * r_.e013);
+    let _t3 = _fnma(q.e013, r_.e123, q.e123 * r_.e013);
+    let _t4 = _fnma(q.e021, r_.e123, q.e123 * r_.e021);
+    let _t5 = _fnma(q.e032, r_.e123, q.e123 * r_.e032);
     Plane {
-        e0: p.e013 * _t0 - p.e032 * _t1 - p.e021 * _t2,
-        e1: p.e123 * _t1 + p.e021 * _t3 - p.e013 * _t4,
-        e2: p.e032 * _t4 - p.e123 * _t0 - p.e021 * _t5,
-        e3: p.e123 * _t2 + p.e013 * _t5 - p.e032 * _t3,
+        e0: _fnma(p.e021, _t2, _fnma(p.e032, _t1, p.e013 * _t0)),
+        e1: _fnma(p.e013, _t4, _fma(p.e021, _t3, p.e123 * _t1)),
+        e2: _fnma(p.e021, _t5, _fnma(p.e123, _t0, p.e032 * _t4)),
+        e3: _fnma(p.e032, _t3, _fma(p.e013, _t5, p.e123 * _t2)),
     }
 }
 
@@ -3683,14 +3826,12 @@ pub fn plane_from_points(p: Point, q: Point, r_: Point) -> Plane {
 #[inline]
 #[must_use]
 pub fn distance_points(p: Point, q: Point) -> f64 {
-    (p.e032 * p.e032
-        + p.e013 * p.e013
-        + p.e021 * p.e021
-        + q.e032 * q.e032
-        + q.e013 * q.e013
-        + q.e021 * q.e021
-        - 2.0_f64 * (p.e032 * q.e032 + p.e013 * q.e013 + p.e021 * q.e021))
-        .sqrt()
+    (_fnma(
+        2.0_f64,
+        _fma(p.e021, q.e021, _fma(p.e013, q.e013, p.e032 * q.e032)),
+        _fma(q.e013, q.e013, _fma(p.e021, p.e021, p.e032 * p.e032)),
+    ) + _fma(q.e021, q.e021, _fma(q.e032, q.e032, p.e013 * p.e013)))
+    .sqrt()
 }
 
 /// chirality_lines = L ^ M
@@ -3701,12 +3842,8 @@ pub fn distance_points(p: Point, q: Point) -> f64 {
 #[must_use]
 pub fn chirality_lines(l: Line, m: Line) -> Pseudoscalar {
     Pseudoscalar {
-        e0123: l.e01 * m.e23
-            + l.e02 * m.e31
-            + l.e03 * m.e12
-            + l.e23 * m.e01
-            + l.e31 * m.e02
-            + l.e12 * m.e03,
+        e0123: _fma(l.e31, m.e02, _fma(l.e03, m.e12, l.e01 * m.e23))
+            + _fma(l.e12, m.e03, _fma(l.e23, m.e01, l.e02 * m.e31)),
     }
 }
 
@@ -3718,7 +3855,7 @@ pub fn chirality_lines(l: Line, m: Line) -> Pseudoscalar {
 #[inline]
 #[must_use]
 pub fn exp_bivector(b: Line) -> Motor {
-    let _d6 = b.e23 * b.e23 + b.e31 * b.e31 + b.e12 * b.e12;
+    let _d6 = _fma(b.e12, b.e12, _fma(b.e31, b.e31, b.e23 * b.e23));
     let _d8 = _d6.sqrt();
     let _d9 = _d8.cos();
     let (_d12, _d14) = if _d6 < 0.01_f64 {
@@ -3727,20 +3864,40 @@ pub fn exp_bivector(b: Line) -> Motor {
         let _t2 = _t1 * _d6;
         let _t3 = _t2 * _d6;
         let _t4 = _t3 * _d6;
-        let _d12 = 1.0_f64
-            + 0.008333333333333333_f64 * _t0
-            + 2.7557319223985893e-06_f64 * _t2
-            + 1.6059043836821613e-10_f64 * _t4
-            - 0.16666666666666666_f64 * _d6
-            - 0.0001984126984126984_f64 * _t1
-            - 2.505210838544172e-08_f64 * _t3;
-        let _d14 = 0.3333333333333333_f64
-            + 0.0011904761904761906_f64 * _t0
-            + 2.505210838544172e-07_f64 * _t2
-            + 1.0706029224547743e-11_f64 * _t4
-            - 0.03333333333333333_f64 * _d6
-            - 2.2045855379188714e-05_f64 * _t1
-            - 1.9270852604185937e-09_f64 * _t3;
+        let _d12 = _fnma(
+            2.505210838544172e-08_f64,
+            _t3,
+            _fnma(
+                0.16666666666666666_f64,
+                _d6,
+                _fma(2.7557319223985893e-06_f64, _t2, 1.0_f64),
+            ),
+        ) + _fnma(
+            0.0001984126984126984_f64,
+            _t1,
+            _fma(
+                1.6059043836821613e-10_f64,
+                _t4,
+                0.008333333333333333_f64 * _t0,
+            ),
+        );
+        let _d14 = _fnma(
+            1.9270852604185937e-09_f64,
+            _t3,
+            _fnma(
+                0.03333333333333333_f64,
+                _d6,
+                _fma(2.505210838544172e-07_f64, _t2, 0.3333333333333333_f64),
+            ),
+        ) + _fnma(
+            2.2045855379188714e-05_f64,
+            _t1,
+            _fma(
+                1.0706029224547743e-11_f64,
+                _t4,
+                0.0011904761904761906_f64 * _t0,
+            ),
+        );
         (_d12, _d14)
     } else {
         let _d10 = _d8.sin();
@@ -3748,16 +3905,16 @@ pub fn exp_bivector(b: Line) -> Motor {
         let _d14 = (_d12 - _d9) / _d6;
         (_d12, _d14)
     };
-    let _d7 = b.e23 * b.e01 + b.e31 * b.e02 + b.e12 * b.e03;
+    let _d7 = _fma(b.e12, b.e03, _fma(b.e31, b.e02, b.e23 * b.e01));
     let _d15 = _d7 * _d14;
     Motor {
         s: _d9,
         e23: b.e23 * _d12,
         e31: b.e31 * _d12,
         e12: b.e12 * _d12,
-        e01: b.e01 * _d12 - b.e23 * _d15,
-        e02: b.e02 * _d12 - b.e31 * _d15,
-        e03: b.e03 * _d12 - b.e12 * _d15,
+        e01: _fnma(b.e23, _d15, b.e01 * _d12),
+        e02: _fnma(b.e31, _d15, b.e02 * _d12),
+        e03: _fnma(b.e12, _d15, b.e03 * _d12),
         e0123: _d7 * _d12,
     }
 }
@@ -3771,7 +3928,7 @@ pub fn exp_bivector(b: Line) -> Motor {
 #[inline]
 #[must_use]
 pub fn log_motor(m: Motor) -> Line {
-    let _d8 = 1.0_f64 - m.s * m.s;
+    let _d8 = _fnma(m.s, m.s, 1.0_f64);
     let _d10 = m.s.acos();
     let _d11 = if m.s < 0.0_f64 {
         _d10 - core::f64::consts::PI
@@ -3784,24 +3941,36 @@ pub fn log_motor(m: Motor) -> Line {
         let _t2 = _t1 * _d8;
         let _t3 = _t2 * _d8;
         let _t4 = _t3 * _d8;
-        let _d15 = m.s
-            + 0.6666666666666666_f64 * _t0
-            + 0.5333333333333333_f64 * _t1
-            + 0.45714285714285713_f64 * _t2
-            + 0.40634920634920635_f64 * _t3
-            + 0.3694083694083694_f64 * _t4
-            + 0.340992340992341_f64 * (_t4 * _d8);
+        let _d15 = _fma(
+            0.340992340992341_f64,
+            _t4 * _d8,
+            _fma(
+                0.40634920634920635_f64,
+                _t3,
+                _fma(0.5333333333333333_f64, _t1, m.s),
+            ),
+        ) + _fma(
+            0.3694083694083694_f64,
+            _t4,
+            _fma(0.45714285714285713_f64, _t2, 0.6666666666666666_f64 * _t0),
+        );
         let _t5 = _d8 * _d8;
         let _t6 = _t5 * _d8;
         let _t7 = _t6 * _d8;
         let _t8 = _t7 * _d8;
-        let _d17 = -(0.3333333333333333_f64
-            + 0.13333333333333333_f64 * _d8
-            + 0.0761904761904762_f64 * _t5
-            + 0.050793650793650794_f64 * _t6
-            + 0.03694083694083694_f64 * _t7
-            + 0.028416028416028416_f64 * _t8
-            + 0.022732822732822733_f64 * (_t8 * _d8));
+        let _d17 = -(_fma(
+            0.022732822732822733_f64,
+            _t8 * _d8,
+            _fma(
+                0.03694083694083694_f64,
+                _t7,
+                _fma(0.0761904761904762_f64, _t5, 0.3333333333333333_f64),
+            ),
+        ) + _fma(
+            0.028416028416028416_f64,
+            _t8,
+            _fma(0.050793650793650794_f64, _t6, 0.13333333333333333_f64 * _d8),
+        ));
         (_d15, _d17)
     } else {
         let _d12 = 1.0_f64 / _d8;
@@ -3815,9 +3984,9 @@ pub fn log_motor(m: Motor) -> Line {
         e23: m.e23 * _d15,
         e31: m.e31 * _d15,
         e12: m.e12 * _d15,
-        e01: m.e01 * _d15 - m.e23 * _d18,
-        e02: m.e02 * _d15 - m.e31 * _d18,
-        e03: m.e03 * _d15 - m.e12 * _d18,
+        e01: _fnma(m.e23, _d18, m.e01 * _d15),
+        e02: _fnma(m.e31, _d18, m.e02 * _d15),
+        e03: _fnma(m.e12, _d18, m.e03 * _d15),
     }
 }
 
@@ -3830,7 +3999,7 @@ pub fn log_motor(m: Motor) -> Line {
 #[must_use]
 pub fn sqrt_motor(m: Motor) -> Motor {
     let _d11 = if m.s < 0.0_f64 {
-        let _d8 = m.e23 * m.e23 + m.e31 * m.e31 + m.e12 * m.e12;
+        let _d8 = _fma(m.e12, m.e12, _fma(m.e31, m.e31, m.e23 * m.e23));
         _d8 / (1.0_f64 - m.s)
     } else {
         1.0_f64 + m.s
@@ -3843,10 +4012,10 @@ pub fn sqrt_motor(m: Motor) -> Motor {
         e23: m.e23 * _d13,
         e31: m.e31 * _d13,
         e12: m.e12 * _d13,
-        e01: m.e01 * _d13 + m.e23 * m.e0123 * _d14,
-        e02: m.e02 * _d13 + m.e31 * m.e0123 * _d14,
-        e03: m.e03 * _d13 + m.e12 * m.e0123 * _d14,
-        e0123: m.e0123 * (_d13 - _d11 * _d14),
+        e01: _fma(m.e23 * m.e0123, _d14, m.e01 * _d13),
+        e02: _fma(m.e31 * m.e0123, _d14, m.e02 * _d13),
+        e03: _fma(m.e12 * m.e0123, _d14, m.e03 * _d13),
+        e0123: m.e0123 * _fnma(_d11, _d14, _d13),
     }
 }
 
@@ -3860,7 +4029,7 @@ pub fn sqrt_motor(m: Motor) -> Motor {
 #[inline]
 #[must_use]
 pub fn interpolate_motor(m: Motor, t: f64) -> Motor {
-    let _t0 = m.e23 * m.e23 + m.e31 * m.e31 + m.e12 * m.e12;
+    let _t0 = _fma(m.e12, m.e12, _fma(m.e31, m.e31, m.e23 * m.e23));
     let _d9 = _t0;
     let _d11 = m.s.acos();
     let _d12 = if m.s < 0.0_f64 {
@@ -3870,26 +4039,48 @@ pub fn interpolate_motor(m: Motor, t: f64) -> Motor {
     };
     let (_d16, _d18) = if _d9 < 0.01_f64 {
         let _d16 = m.s
-            * (_d9
-                * (_d9
-                    * (_d9
-                        * (_d9
-                            * (_d9 * (0.3694083694083694_f64 + 0.340992340992341_f64 * _d9)
-                                + 0.40634920634920635_f64)
-                            + 0.45714285714285713_f64)
-                        + 0.5333333333333333_f64)
-                    + 0.6666666666666666_f64)
-                + 1.0_f64);
-        let _d18 = -(_d9
-            * (_d9
-                * (_d9
-                    * (_d9
-                        * (_d9 * (0.028416028416028416_f64 + 0.022732822732822733_f64 * _d9)
-                            + 0.03694083694083694_f64)
-                        + 0.050793650793650794_f64)
-                    + 0.0761904761904762_f64)
-                + 0.13333333333333333_f64)
-            + 0.3333333333333333_f64);
+            * _fma(
+                _d9,
+                _fma(
+                    _d9,
+                    _fma(
+                        _d9,
+                        _fma(
+                            _d9,
+                            _fma(
+                                _d9,
+                                _fma(0.340992340992341_f64, _d9, 0.3694083694083694_f64),
+                                0.40634920634920635_f64,
+                            ),
+                            0.45714285714285713_f64,
+                        ),
+                        0.5333333333333333_f64,
+                    ),
+                    0.6666666666666666_f64,
+                ),
+                1.0_f64,
+            );
+        let _d18 = -_fma(
+            _d9,
+            _fma(
+                _d9,
+                _fma(
+                    _d9,
+                    _fma(
+                        _d9,
+                        _fma(
+                            _d9,
+                            _fma(0.022732822732822733_f64, _d9, 0.028416028416028416_f64),
+                            0.03694083694083694_f64,
+                        ),
+                        0.050793650793650794_f64,
+                    ),
+                    0.0761904761904762_f64,
+                ),
+                0.13333333333333333_f64,
+            ),
+            0.3333333333333333_f64,
+        );
         (_d16, _d18)
     } else {
         let _d13 = 1.0_f64 / _d9;
@@ -3902,28 +4093,32 @@ pub fn interpolate_motor(m: Motor, t: f64) -> Motor {
     let _d22 = _d20.sqrt();
     let _d23 = _d22.cos();
     let (_d26, _d28) = if _d20 < 0.01_f64 {
-        let _d26 = _d20
-            * (_d20
-                * (_d20
-                    * (_d20
-                        * (_d20
-                            * (1.6059043836821613e-10_f64 * _d20 - 2.505210838544172e-08_f64)
-                            + 2.7557319223985893e-06_f64)
-                        - 0.0001984126984126984_f64)
-                    + 0.008333333333333333_f64)
-                - 0.16666666666666666_f64)
-            + 1.0_f64;
-        let _d28 = _d20
-            * (_d20
-                * (_d20
-                    * (_d20
-                        * (_d20
-                            * (1.0706029224547743e-11_f64 * _d20 - 1.9270852604185937e-09_f64)
-                            + 2.505210838544172e-07_f64)
-                        - 2.2045855379188714e-05_f64)
-                    + 0.0011904761904761906_f64)
-                - 0.03333333333333333_f64)
-            + 0.3333333333333333_f64;
+        let _d26 = _fma(
+            _d20,
+            _d20 * _fma(
+                _d20,
+                _d20 * _fma(
+                    _d20,
+                    1.6059043836821613e-10_f64 * _d20 - 2.505210838544172e-08_f64,
+                    2.7557319223985893e-06_f64,
+                ) - 0.0001984126984126984_f64,
+                0.008333333333333333_f64,
+            ) - 0.16666666666666666_f64,
+            1.0_f64,
+        );
+        let _d28 = _fma(
+            _d20,
+            _d20 * _fma(
+                _d20,
+                _d20 * _fma(
+                    _d20,
+                    1.0706029224547743e-11_f64 * _d20 - 1.9270852604185937e-09_f64,
+                    2.505210838544172e-07_f64,
+                ) - 2.2045855379188714e-05_f64,
+                0.0011904761904761906_f64,
+            ) - 0.03333333333333333_f64,
+            0.3333333333333333_f64,
+        );
         (_d26, _d28)
     } else {
         let _d24 = _d22.sin();
@@ -3932,18 +4127,23 @@ pub fn interpolate_motor(m: Motor, t: f64) -> Motor {
         (_d26, _d28)
     };
     let _d19 = m.e0123 * _d18;
-    let _d21 =
-        t * (t * (_d16 * (_d16 * (m.e23 * m.e01 + m.e31 * m.e02 + m.e12 * m.e03) - _d19 * _t0)));
+    let _d21 = t
+        * (t * (_d16
+            * _fnma(
+                _d19,
+                _t0,
+                _d16 * _fma(m.e12, m.e03, _fma(m.e31, m.e02, m.e23 * m.e01)),
+            )));
     let _d29 = _d21 * _d28;
-    let _t1 = _d19 * _d26 + _d16 * _d29;
+    let _t1 = _fma(_d16, _d29, _d19 * _d26);
     Motor {
         s: _d23,
         e23: m.e23 * t * _d16 * _d26,
         e31: m.e31 * t * _d16 * _d26,
         e12: m.e12 * t * _d16 * _d26,
-        e01: t * (m.e01 * _d16 * _d26 - m.e23 * _t1),
-        e02: t * (m.e02 * _d16 * _d26 - m.e31 * _t1),
-        e03: t * (m.e03 * _d16 * _d26 - m.e12 * _t1),
+        e01: t * _fnma(m.e23, _t1, m.e01 * _d16 * _d26),
+        e02: t * _fnma(m.e31, _t1, m.e02 * _d16 * _d26),
+        e03: t * _fnma(m.e12, _t1, m.e03 * _d16 * _d26),
         e0123: _d21 * _d26,
     }
 }
@@ -3958,32 +4158,37 @@ pub fn interpolate_motor(m: Motor, t: f64) -> Motor {
 #[inline]
 #[must_use]
 pub fn log_of_exp(b: Line) -> Line {
-    let _t0 = b.e23 * b.e23 + b.e31 * b.e31 + b.e12 * b.e12;
+    let _t0 = _fma(b.e12, b.e12, _fma(b.e31, b.e31, b.e23 * b.e23));
     let _d6 = _t0;
     let _d8 = _d6.sqrt();
     let _d9 = _d8.cos();
     let (_d12, _d14) = if _d6 < 0.01_f64 {
-        let _d12 = _d6
-            * (_d6
-                * (_d6
-                    * (_d6
-                        * (_d6 * (1.6059043836821613e-10_f64 * _d6 - 2.505210838544172e-08_f64)
-                            + 2.7557319223985893e-06_f64)
-                        - 0.0001984126984126984_f64)
-                    + 0.008333333333333333_f64)
-                - 0.16666666666666666_f64)
-            + 1.0_f64;
-        let _d14 = _d6
-            * (_d6
-                * (_d6
-                    * (_d6
-                        * (_d6
-                            * (1.0706029224547743e-11_f64 * _d6 - 1.9270852604185937e-09_f64)
-                            + 2.505210838544172e-07_f64)
-                        - 2.2045855379188714e-05_f64)
-                    + 0.0011904761904761906_f64)
-                - 0.03333333333333333_f64)
-            + 0.3333333333333333_f64;
+        let _d12 = _fma(
+            _d6,
+            _d6 * _fma(
+                _d6,
+                _d6 * _fma(
+                    _d6,
+                    1.6059043836821613e-10_f64 * _d6 - 2.505210838544172e-08_f64,
+                    2.7557319223985893e-06_f64,
+                ) - 0.0001984126984126984_f64,
+                0.008333333333333333_f64,
+            ) - 0.16666666666666666_f64,
+            1.0_f64,
+        );
+        let _d14 = _fma(
+            _d6,
+            _d6 * _fma(
+                _d6,
+                _d6 * _fma(
+                    _d6,
+                    1.0706029224547743e-11_f64 * _d6 - 1.9270852604185937e-09_f64,
+                    2.505210838544172e-07_f64,
+                ) - 2.2045855379188714e-05_f64,
+                0.0011904761904761906_f64,
+            ) - 0.03333333333333333_f64,
+            0.3333333333333333_f64,
+        );
         (_d12, _d14)
     } else {
         let _d10 = _d8.sin();
@@ -4000,26 +4205,48 @@ pub fn log_of_exp(b: Line) -> Line {
     };
     let (_d23, _d25) = if _d16 < 0.01_f64 {
         let _d23 = _d9
-            * (_d16
-                * (_d16
-                    * (_d16
-                        * (_d16
-                            * (_d16 * (0.3694083694083694_f64 + 0.340992340992341_f64 * _d16)
-                                + 0.40634920634920635_f64)
-                            + 0.45714285714285713_f64)
-                        + 0.5333333333333333_f64)
-                    + 0.6666666666666666_f64)
-                + 1.0_f64);
-        let _d25 = -(_d16
-            * (_d16
-                * (_d16
-                    * (_d16
-                        * (_d16 * (0.028416028416028416_f64 + 0.022732822732822733_f64 * _d16)
-                            + 0.03694083694083694_f64)
-                        + 0.050793650793650794_f64)
-                    + 0.0761904761904762_f64)
-                + 0.13333333333333333_f64)
-            + 0.3333333333333333_f64);
+            * _fma(
+                _d16,
+                _fma(
+                    _d16,
+                    _fma(
+                        _d16,
+                        _fma(
+                            _d16,
+                            _fma(
+                                _d16,
+                                _fma(0.340992340992341_f64, _d16, 0.3694083694083694_f64),
+                                0.40634920634920635_f64,
+                            ),
+                            0.45714285714285713_f64,
+                        ),
+                        0.5333333333333333_f64,
+                    ),
+                    0.6666666666666666_f64,
+                ),
+                1.0_f64,
+            );
+        let _d25 = -_fma(
+            _d16,
+            _fma(
+                _d16,
+                _fma(
+                    _d16,
+                    _fma(
+                        _d16,
+                        _fma(
+                            _d16,
+                            _fma(0.022732822732822733_f64, _d16, 0.028416028416028416_f64),
+                            0.03694083694083694_f64,
+                        ),
+                        0.050793650793650794_f64,
+                    ),
+                    0.0761904761904762_f64,
+                ),
+                0.13333333333333333_f64,
+            ),
+            0.3333333333333333_f64,
+        );
         (_d23, _d25)
     } else {
         let _d20 = 1.0_f64 / _d16;
@@ -4028,17 +4255,17 @@ pub fn log_of_exp(b: Line) -> Line {
         let _d25 = _d20 * (_d9 * _d23 - 1.0_f64);
         (_d23, _d25)
     };
-    let _d7 = b.e23 * b.e01 + b.e31 * b.e02 + b.e12 * b.e03;
+    let _d7 = _fma(b.e12, b.e03, _fma(b.e31, b.e02, b.e23 * b.e01));
     let _d15 = _d7 * _d14;
     let _d26 = _d7 * _d12 * _d25;
-    let _t1 = _d15 * _d23 + _d12 * _d26;
+    let _t1 = _fma(_d12, _d26, _d15 * _d23);
     Line {
         e23: b.e23 * _d12 * _d23,
         e31: b.e31 * _d12 * _d23,
         e12: b.e12 * _d12 * _d23,
-        e01: b.e01 * _d12 * _d23 - b.e23 * _t1,
-        e02: b.e02 * _d12 * _d23 - b.e31 * _t1,
-        e03: b.e03 * _d12 * _d23 - b.e12 * _t1,
+        e01: _fnma(b.e23, _t1, b.e01 * _d12 * _d23),
+        e02: _fnma(b.e31, _t1, b.e02 * _d12 * _d23),
+        e03: _fnma(b.e12, _t1, b.e03 * _d12 * _d23),
     }
 }
 
@@ -4052,7 +4279,7 @@ pub fn log_of_exp(b: Line) -> Line {
 #[inline]
 #[must_use]
 pub fn exp_of_log(m: Motor) -> Motor {
-    let _t0 = m.e23 * m.e23 + m.e31 * m.e31 + m.e12 * m.e12;
+    let _t0 = _fma(m.e12, m.e12, _fma(m.e31, m.e31, m.e23 * m.e23));
     let _d8 = _t0;
     let _d10 = m.s.acos();
     let _d11 = if m.s < 0.0_f64 {
@@ -4062,26 +4289,48 @@ pub fn exp_of_log(m: Motor) -> Motor {
     };
     let (_d15, _d17) = if _d8 < 0.01_f64 {
         let _d15 = m.s
-            * (_d8
-                * (_d8
-                    * (_d8
-                        * (_d8
-                            * (_d8 * (0.3694083694083694_f64 + 0.340992340992341_f64 * _d8)
-                                + 0.40634920634920635_f64)
-                            + 0.45714285714285713_f64)
-                        + 0.5333333333333333_f64)
-                    + 0.6666666666666666_f64)
-                + 1.0_f64);
-        let _d17 = -(_d8
-            * (_d8
-                * (_d8
-                    * (_d8
-                        * (_d8 * (0.028416028416028416_f64 + 0.022732822732822733_f64 * _d8)
-                            + 0.03694083694083694_f64)
-                        + 0.050793650793650794_f64)
-                    + 0.0761904761904762_f64)
-                + 0.13333333333333333_f64)
-            + 0.3333333333333333_f64);
+            * _fma(
+                _d8,
+                _fma(
+                    _d8,
+                    _fma(
+                        _d8,
+                        _fma(
+                            _d8,
+                            _fma(
+                                _d8,
+                                _fma(0.340992340992341_f64, _d8, 0.3694083694083694_f64),
+                                0.40634920634920635_f64,
+                            ),
+                            0.45714285714285713_f64,
+                        ),
+                        0.5333333333333333_f64,
+                    ),
+                    0.6666666666666666_f64,
+                ),
+                1.0_f64,
+            );
+        let _d17 = -_fma(
+            _d8,
+            _fma(
+                _d8,
+                _fma(
+                    _d8,
+                    _fma(
+                        _d8,
+                        _fma(
+                            _d8,
+                            _fma(0.022732822732822733_f64, _d8, 0.028416028416028416_f64),
+                            0.03694083694083694_f64,
+                        ),
+                        0.050793650793650794_f64,
+                    ),
+                    0.0761904761904762_f64,
+                ),
+                0.13333333333333333_f64,
+            ),
+            0.3333333333333333_f64,
+        );
         (_d15, _d17)
     } else {
         let _d12 = 1.0_f64 / _d8;
@@ -4094,28 +4343,32 @@ pub fn exp_of_log(m: Motor) -> Motor {
     let _d21 = _d19.sqrt();
     let _d22 = _d21.cos();
     let (_d25, _d27) = if _d19 < 0.01_f64 {
-        let _d25 = _d19
-            * (_d19
-                * (_d19
-                    * (_d19
-                        * (_d19
-                            * (1.6059043836821613e-10_f64 * _d19 - 2.505210838544172e-08_f64)
-                            + 2.7557319223985893e-06_f64)
-                        - 0.0001984126984126984_f64)
-                    + 0.008333333333333333_f64)
-                - 0.16666666666666666_f64)
-            + 1.0_f64;
-        let _d27 = _d19
-            * (_d19
-                * (_d19
-                    * (_d19
-                        * (_d19
-                            * (1.0706029224547743e-11_f64 * _d19 - 1.9270852604185937e-09_f64)
-                            + 2.505210838544172e-07_f64)
-                        - 2.2045855379188714e-05_f64)
-                    + 0.0011904761904761906_f64)
-                - 0.03333333333333333_f64)
-            + 0.3333333333333333_f64;
+        let _d25 = _fma(
+            _d19,
+            _d19 * _fma(
+                _d19,
+                _d19 * _fma(
+                    _d19,
+                    1.6059043836821613e-10_f64 * _d19 - 2.505210838544172e-08_f64,
+                    2.7557319223985893e-06_f64,
+                ) - 0.0001984126984126984_f64,
+                0.008333333333333333_f64,
+            ) - 0.16666666666666666_f64,
+            1.0_f64,
+        );
+        let _d27 = _fma(
+            _d19,
+            _d19 * _fma(
+                _d19,
+                _d19 * _fma(
+                    _d19,
+                    1.0706029224547743e-11_f64 * _d19 - 1.9270852604185937e-09_f64,
+                    2.505210838544172e-07_f64,
+                ) - 2.2045855379188714e-05_f64,
+                0.0011904761904761906_f64,
+            ) - 0.03333333333333333_f64,
+            0.3333333333333333_f64,
+        );
         (_d25, _d27)
     } else {
         let _d23 = _d21.sin();
@@ -4124,17 +4377,22 @@ pub fn exp_of_log(m: Motor) -> Motor {
         (_d25, _d27)
     };
     let _d18 = m.e0123 * _d17;
-    let _d20 = _d15 * (_d15 * (m.e23 * m.e01 + m.e31 * m.e02 + m.e12 * m.e03) - _d18 * _t0);
+    let _d20 = _d15
+        * _fnma(
+            _d18,
+            _t0,
+            _d15 * _fma(m.e12, m.e03, _fma(m.e31, m.e02, m.e23 * m.e01)),
+        );
     let _d28 = _d20 * _d27;
-    let _t1 = _d18 * _d25 + _d15 * _d28;
+    let _t1 = _fma(_d15, _d28, _d18 * _d25);
     Motor {
         s: _d22,
         e23: m.e23 * _d15 * _d25,
         e31: m.e31 * _d15 * _d25,
         e12: m.e12 * _d15 * _d25,
-        e01: m.e01 * _d15 * _d25 - m.e23 * _t1,
-        e02: m.e02 * _d15 * _d25 - m.e31 * _t1,
-        e03: m.e03 * _d15 * _d25 - m.e12 * _t1,
+        e01: _fnma(m.e23, _t1, m.e01 * _d15 * _d25),
+        e02: _fnma(m.e31, _t1, m.e02 * _d15 * _d25),
+        e03: _fnma(m.e12, _t1, m.e03 * _d15 * _d25),
         e0123: _d20 * _d25,
     }
 }
@@ -4159,18 +4417,18 @@ pub fn sqrt_squared(m: Motor) -> Motor {
     let _d12 = (2.0_f64 * _d11).sqrt();
     let _d13 = 1.0_f64 / _d12;
     let _t3 = _d13 * _d13;
-    let _d15 = _t0 + _t1 + _t2 - _d11 * _d11;
+    let _d15 = _fnma(_d11, _d11, _t0) + (_t1 + _t2);
     let _d14 = _t3 * _d13;
-    let _d16 = _d13 - 2.0_f64 * (_d11 * _d14);
+    let _d16 = _fnma(2.0_f64, _d11 * _d14, _d13);
     Motor {
         s: -(_t3 * _d15),
         e23: 2.0_f64 * (m.e23 * _d11 * _d13 * _d13),
         e31: 2.0_f64 * (m.e31 * _d11 * _d13 * _d13),
         e12: 2.0_f64 * (m.e12 * _d11 * _d13 * _d13),
-        e01: 2.0_f64 * (_d13 * (m.e01 * _d11 * _d13 - m.e23 * m.e0123 * _d16)),
-        e02: 2.0_f64 * (_d13 * (m.e02 * _d11 * _d13 - m.e31 * m.e0123 * _d16)),
-        e03: 2.0_f64 * (_d13 * (m.e03 * _d11 * _d13 - m.e12 * m.e0123 * _d16)),
-        e0123: 2.0_f64 * (m.e0123 * (_d13 * (_d13 * (m.s + _d11) + _d14 * _d15))),
+        e01: 2.0_f64 * (_d13 * _fnma(m.e23 * m.e0123, _d16, m.e01 * _d11 * _d13)),
+        e02: 2.0_f64 * (_d13 * _fnma(m.e31 * m.e0123, _d16, m.e02 * _d11 * _d13)),
+        e03: 2.0_f64 * (_d13 * _fnma(m.e12 * m.e0123, _d16, m.e03 * _d11 * _d13)),
+        e0123: 2.0_f64 * (m.e0123 * (_d13 * _fma(_d14, _d15, _d13 * (m.s + _d11)))),
     }
 }
 
@@ -4182,14 +4440,14 @@ pub fn sqrt_squared(m: Motor) -> Motor {
 #[inline]
 #[must_use]
 pub fn split_euclidean_line(b: Line) -> Line {
-    let _d6 = b.e23 * b.e23 + b.e31 * b.e31 + b.e12 * b.e12;
+    let _d6 = _fma(b.e12, b.e12, _fma(b.e31, b.e31, b.e23 * b.e23));
     let (_d9, _d10, _d11) = if _d6 < 1e-30_f64 {
         let _d9 = b.e01;
         let _d10 = b.e02;
         let _d11 = b.e03;
         (_d9, _d10, _d11)
     } else {
-        let _d7 = b.e23 * b.e01 + b.e31 * b.e02 + b.e12 * b.e03;
+        let _d7 = _fma(b.e12, b.e03, _fma(b.e31, b.e02, b.e23 * b.e01));
         let _d8 = -_d7 / _d6;
         let _d9 = -(b.e23 * _d8);
         let _d10 = -(b.e31 * _d8);
@@ -4214,14 +4472,14 @@ pub fn split_euclidean_line(b: Line) -> Line {
 #[inline]
 #[must_use]
 pub fn split_vanishing_line(b: Line) -> Translator {
-    let _d6 = b.e23 * b.e23 + b.e31 * b.e31 + b.e12 * b.e12;
+    let _d6 = _fma(b.e12, b.e12, _fma(b.e31, b.e31, b.e23 * b.e23));
     let (_d9, _d10, _d11) = if _d6 < 1e-30_f64 {
         let _d9 = b.e01;
         let _d10 = b.e02;
         let _d11 = b.e03;
         (_d9, _d10, _d11)
     } else {
-        let _d7 = b.e23 * b.e01 + b.e31 * b.e02 + b.e12 * b.e03;
+        let _d7 = _fma(b.e12, b.e03, _fma(b.e31, b.e02, b.e23 * b.e01));
         let _d8 = -_d7 / _d6;
         let _d9 = -(b.e23 * _d8);
         let _d10 = -(b.e31 * _d8);
@@ -4252,140 +4510,168 @@ pub fn motor_from_points(a: Point, b: Point, c: Point, a2: Point, b2: Point, c2:
     let _d20 = a.e021 - a2.e021;
     let _d23 = _d20 - b.e021;
     let _d26 = -(a2.e021 + _d23);
-    let _d36 = 1.0_f64 / (_d24 * _d24 + _d25 * _d25 + _d26 * _d26);
+    let _d36 = 1.0_f64 / _fma(_d26, _d26, _fma(_d25, _d25, _d24 * _d24));
     let _d104 = a2.e032 - b2.e032;
     let _d30 = -_d104;
     let _d105 = a2.e013 - b2.e013;
     let _d31 = _d105;
     let _d106 = a2.e021 - b2.e021;
     let _d32 = -_d106;
-    let _d97 = _d24 * _d30 + _d25 * _d31 + _d26 * _d32;
+    let _d97 = _fma(_d26, _d32, _fma(_d25, _d31, _d24 * _d30));
     let _d37 = _d36 * _d97;
-    let _d101 = _d25 * _d30 - _d24 * _d31;
+    let _d101 = _fnma(_d24, _d31, _d25 * _d30);
     let _d39 = -(_d36 * _d101);
-    let _d102 = _d26 * _d30 - _d24 * _d32;
+    let _d102 = _fnma(_d24, _d32, _d26 * _d30);
     let _d41 = _d36 * _d102;
-    let _d103 = _d26 * _d31 - _d25 * _d32;
+    let _d103 = _fnma(_d25, _d32, _d26 * _d31);
     let _d43 = -(_d36 * _d103);
-    let _d45 =
-        1.0_f64 / (_d37 * (2.0_f64 + _d37) + 1.0_f64 + _d39 * _d39 + _d41 * _d41 + _d43 * _d43);
+    let _d45 = 1.0_f64
+        / (_fma(_d43, _d43, _fma(_d39, _d39, 1.0_f64)) + _fma(_d41, _d41, _d37 * (2.0_f64 + _d37)));
     let _d47 = _d45.sqrt();
     let _d107 = 1.0_f64 + _d37;
     let _d48 = _d47 * _d107;
-    let _d98 = a2.e013 * b2.e032 - a2.e032 * b2.e013;
-    let _d28 = a2.e032 * _d23 - a2.e021 * _d21;
-    let _d99 = a2.e021 * b2.e032 - a2.e032 * b2.e021;
+    let _d98 = _fnma(a2.e032, b2.e013, a2.e013 * b2.e032);
+    let _d28 = _fnma(a2.e021, _d21, a2.e032 * _d23);
+    let _d99 = _fnma(a2.e032, b2.e021, a2.e021 * b2.e032);
     let _d34 = _d99;
-    let _d27 = a2.e013 * _d21 + a2.e032 * _d22;
-    let _d29 = -(a2.e021 * _d22 + a2.e013 * _d23);
-    let _d92 = _d26 * _d27 + _d24 * _d29 - _d25 * _d28;
+    let _d27 = _fma(a2.e032, _d22, a2.e013 * _d21);
+    let _d29 = -_fma(a2.e013, _d23, a2.e021 * _d22);
+    let _d92 = _fnma(_d25, _d28, _fma(_d24, _d29, _d26 * _d27));
     let _t0 = _d36 * _d92;
     let _d33 = -_d98;
-    let _d100 = a2.e021 * b2.e013 - a2.e013 * b2.e021;
+    let _d100 = _fnma(a2.e013, b2.e021, a2.e021 * b2.e013);
     let _d35 = -_d100;
     let _d38 = _d36
-        * (_d28 * _d31 + _d25 * _d34 + 2.0_f64 * (_t0 * _d97)
-            - _d29 * _d30
-            - _d27 * _d32
-            - _d26 * _d33
-            - _d24 * _d35);
-    let _d42 =
-        _d36 * (_d29 * _d32 + _d24 * _d33 + 2.0_f64 * (_t0 * _d102) - _d27 * _d30 - _d26 * _d35);
-    let _d40 =
-        _d36 * (_d28 * _d30 + _d29 * _d31 + 2.0_f64 * (_t0 * _d101) - _d24 * _d34 - _d25 * _d35);
-    let _d44 =
-        _d36 * (_d25 * _d33 + _d26 * _d34 + 2.0_f64 * (_t0 * _d103) - _d27 * _d31 - _d28 * _d32);
-    let _d46 = _d45 * (_d41 * _d42 + _d38 * _d107 - _d39 * _d40 - _d43 * _d44);
-    let _d49 = _d47 * (_d38 - _d46 * _d107);
+        * (_fnma(
+            _d24,
+            _d35,
+            _fnma(_d27, _d32, _fma(2.0_f64, _t0 * _d97, _d28 * _d31)),
+        ) + _fnma(_d26, _d33, _fnma(_d29, _d30, _d25 * _d34)));
+    let _d42 = _d36
+        * (_fnma(_d26, _d35, _fma(2.0_f64, _t0 * _d102, _d29 * _d32))
+            + _fnma(_d27, _d30, _d24 * _d33));
+    let _d40 = _d36
+        * (_fnma(_d25, _d35, _fma(2.0_f64, _t0 * _d101, _d28 * _d30))
+            + _fnma(_d24, _d34, _d29 * _d31));
+    let _d44 = _d36
+        * (_fnma(_d28, _d32, _fma(2.0_f64, _t0 * _d103, _d25 * _d33))
+            + _fnma(_d27, _d31, _d26 * _d34));
+    let _d46 = _d45
+        * _fnma(
+            _d43,
+            _d44,
+            _fnma(_d39, _d40, _fma(_d38, _d107, _d41 * _d42)),
+        );
+    let _d49 = _d47 * _fnma(_d46, _d107, _d38);
     let _d52 = _d41 * _d47;
     let _d50 = _d39 * _d47;
-    let _d55 = _d47 * (_d44 + _d43 * _d46);
+    let _d55 = _d47 * _fma(_d43, _d46, _d44);
     let _d58 = _d20 - c.e021;
     let _d57 = c.e013 - _d19;
-    let _d59 = _d55 + _d52 * _d58 - _d50 * _d57;
+    let _d59 = _fnma(_d50, _d57, _fma(_d52, _d58, _d55));
     let _d56 = _d18 - c.e032;
-    let _d53 = _d47 * (_d42 - _d41 * _d46);
+    let _d53 = _d47 * _fnma(_d41, _d46, _d42);
     let _d54 = _d43 * _d47;
-    let _d60 = _d50 * _d56 - _d53 - _d54 * _d58;
-    let _d51 = _d47 * (_d40 + _d39 * _d46);
-    let _d61 = _d51 + _d54 * _d57 - _d52 * _d56;
-    let _d63 = 2.0_f64 * (_d49 * _d52 + _d50 * _d59 + _d48 * _d60 - _d54 * _d61) + _d57;
-    let _d62 = 2.0_f64 * (_d49 * _d54 + _d48 * _d59 + _d52 * _d61 - _d50 * _d60) + _d56;
-    let _d65 = -(_d98 + _d63 * _d104 + _d62 * _d105);
-    let _d64 = 2.0_f64 * (_d49 * _d50 + _d54 * _d60 + _d48 * _d61 - _d52 * _d59) + _d58;
-    let _d66 = _d99 + _d62 * _d106 - _d64 * _d104;
-    let _d67 = _d64 * _d105 + _d63 * _d106 - _d100;
-    let _d73 = 1.0_f64 / (_d65 * _d65 + _d66 * _d66 + _d67 * _d67);
-    let _d69 = c2.e032 * _d105 - _d98 - c2.e013 * _d104;
-    let _d70 = _d99 + c2.e021 * _d104 - c2.e032 * _d106;
-    let _d71 = c2.e013 * _d106 - _d100 - c2.e021 * _d105;
-    let _d74 = _d73 * (_d65 * _d69 + _d66 * _d70 + _d67 * _d71);
-    let _d75 = _d73 * (_d65 * _d70 - _d66 * _d69);
-    let _d76 = _d73 * (_d65 * _d71 - _d67 * _d69);
-    let _d78 = _d73 * (_d66 * _d71 - _d67 * _d70);
-    let _d81 =
-        1.0_f64 / (_d74 * (2.0_f64 + _d74) + 1.0_f64 + _d75 * _d75 + _d76 * _d76 + _d78 * _d78);
+    let _d60 = _d50 * _d56 - _fma(_d54, _d58, _d53);
+    let _d51 = _d47 * _fma(_d39, _d46, _d40);
+    let _d61 = _fnma(_d52, _d56, _fma(_d54, _d57, _d51));
+    let _d63 = _fma(
+        2.0_f64,
+        _fnma(_d54, _d61, _fma(_d48, _d60, _fma(_d50, _d59, _d49 * _d52))),
+        _d57,
+    );
+    let _d62 = _fma(
+        2.0_f64,
+        _fnma(_d50, _d60, _fma(_d52, _d61, _fma(_d48, _d59, _d49 * _d54))),
+        _d56,
+    );
+    let _d65 = -_fma(_d62, _d105, _fma(_d63, _d104, _d98));
+    let _d64 = _fma(
+        2.0_f64,
+        _fnma(_d52, _d59, _fma(_d48, _d61, _fma(_d54, _d60, _d49 * _d50))),
+        _d58,
+    );
+    let _d66 = _fnma(_d64, _d104, _fma(_d62, _d106, _d99));
+    let _d67 = _d64 * _d105 - _fnma(_d63, _d106, _d100);
+    let _d73 = 1.0_f64 / _fma(_d67, _d67, _fma(_d66, _d66, _d65 * _d65));
+    let _d69 = c2.e032 * _d105 - _fma(c2.e013, _d104, _d98);
+    let _d70 = _fnma(c2.e032, _d106, _fma(c2.e021, _d104, _d99));
+    let _d71 = c2.e013 * _d106 - _fma(c2.e021, _d105, _d100);
+    let _d74 = _d73 * _fma(_d67, _d71, _fma(_d66, _d70, _d65 * _d69));
+    let _d75 = _d73 * _fnma(_d66, _d69, _d65 * _d70);
+    let _d76 = _d73 * _fnma(_d67, _d69, _d65 * _d71);
+    let _d78 = _d73 * _fnma(_d67, _d70, _d66 * _d71);
+    let _d81 = 1.0_f64
+        / (_fma(_d78, _d78, _fma(_d75, _d75, 1.0_f64)) + _fma(_d76, _d76, _d74 * (2.0_f64 + _d74)));
     let _d83 = _d81.sqrt();
     let _d108 = 1.0_f64 + _d74;
     let _d84 = _d83 * _d108;
     let _d85 = _d75 * _d83;
     let _d86 = _d76 * _d83;
     let _d88 = _d78 * _d83;
-    let _d93 = _d48 * _d84 - _d54 * _d85 - _d52 * _d86 - _d50 * _d88;
-    let _d96 = _d54 * _d84 + _d48 * _d85 + _d50 * _d86 - _d52 * _d88;
-    let _d95 = _d52 * _d84 + _d48 * _d86 + _d54 * _d88 - _d50 * _d85;
-    let _d94 = _d50 * _d84 + _d52 * _d85 + _d48 * _d88 - _d54 * _d86;
-    let _d72 = c2.e021 * _d98 + c2.e032 * _d100 - c2.e013 * _d99;
-    let _d68 = -(_d64 * _d98 + _d63 * _d99 + _d62 * _d100);
-    let _d80 = _d73 * (_d67 * _d72 - _d68 * _d71);
-    let _d79 = _d73 * (_d66 * _d72 - _d68 * _d70);
-    let _d77 = _d73 * (_d65 * _d72 - _d68 * _d69);
-    let _d82 = _d81 * (_d76 * _d79 - _d77 * _d78 - _d75 * _d80);
-    let _d90 = _d83 * (_d80 + _d75 * _d82);
-    let _d87 = _d83 * (_d77 + _d78 * _d82);
-    let _d89 = _d83 * (_d79 - _d76 * _d82);
+    let _d93 = _fnma(
+        _d50,
+        _d88,
+        _fnma(_d52, _d86, _fnma(_d54, _d85, _d48 * _d84)),
+    );
+    let _d96 = _fnma(_d52, _d88, _fma(_d50, _d86, _fma(_d48, _d85, _d54 * _d84)));
+    let _d95 = _fnma(_d50, _d85, _fma(_d54, _d88, _fma(_d48, _d86, _d52 * _d84)));
+    let _d94 = _fnma(_d54, _d86, _fma(_d48, _d88, _fma(_d52, _d85, _d50 * _d84)));
+    let _d72 = _fnma(c2.e013, _d99, _fma(c2.e032, _d100, c2.e021 * _d98));
+    let _d68 = -_fma(_d62, _d100, _fma(_d63, _d99, _d64 * _d98));
+    let _d80 = _d73 * _fnma(_d68, _d71, _d67 * _d72);
+    let _d79 = _d73 * _fnma(_d68, _d70, _d66 * _d72);
+    let _d77 = _d73 * _fnma(_d68, _d69, _d65 * _d72);
+    let _d82 = _d81 * _fnma(_d75, _d80, _fnma(_d77, _d78, _d76 * _d79));
+    let _d90 = _d83 * _fma(_d75, _d82, _d80);
+    let _d87 = _d83 * _fma(_d78, _d82, _d77);
+    let _d89 = _d83 * _fnma(_d76, _d82, _d79);
     let _d91 = -(_d82 * _d83 * _d108);
     Motor {
         s: _d93,
         e23: _d96,
         e31: -_d95,
         e12: _d94,
-        e01: 0.5_f64 * (_d18 * _d93 + _d19 * _d94 + _d20 * _d95)
-            + _d55 * _d84
-            + _d51 * _d86
-            + _d53 * _d88
-            + _d48 * _d90
-            - _d49 * _d85
-            - _d52 * _d87
-            - _d50 * _d89
-            - _d54 * _d91,
-        e02: 0.5_f64 * (_d19 * _d93 + _d20 * _d96 - _d18 * _d94)
-            + _d53 * _d84
-            + _d51 * _d85
-            + _d49 * _d86
-            + _d48 * _d89
-            + _d50 * _d90
-            + _d52 * _d91
-            - _d54 * _d87
-            - _d55 * _d88,
-        e03: 0.5_f64 * (_d20 * _d93 - _d18 * _d95 - _d19 * _d96)
-            + _d51 * _d84
-            + _d48 * _d87
-            + _d54 * _d89
-            + _d52 * _d90
-            - _d53 * _d85
-            - _d55 * _d86
-            - _d49 * _d88
-            - _d50 * _d91,
-        e0123: 0.5_f64 * (_d20 * _d94 + _d18 * _d96 - _d19 * _d95)
-            + _d49 * _d84
-            + _d55 * _d85
-            + _d50 * _d87
-            + _d51 * _d88
-            + _d54 * _d90
-            + _d48 * _d91
-            - _d53 * _d86
-            - _d52 * _d89,
+        e01: _fnma(
+            _d52,
+            _d87,
+            _fma(
+                _d53,
+                _d88,
+                0.5_f64 * _fma(_d20, _d95, _fma(_d19, _d94, _d18 * _d93)),
+            ),
+        ) + (_fnma(_d50, _d89, _fma(_d48, _d90, _d55 * _d84))
+            + _fnma(_d54, _d91, _fnma(_d49, _d85, _d51 * _d86))),
+        e02: _fma(
+            _d52,
+            _d91,
+            _fma(
+                _d49,
+                _d86,
+                0.5_f64 * _fnma(_d18, _d94, _fma(_d20, _d96, _d19 * _d93)),
+            ),
+        ) + (_fnma(_d54, _d87, _fma(_d48, _d89, _d53 * _d84))
+            + _fnma(_d55, _d88, _fma(_d50, _d90, _d51 * _d85))),
+        e03: _fnma(
+            _d55,
+            _d86,
+            _fma(
+                _d54,
+                _d89,
+                0.5_f64 * _fnma(_d19, _d96, _fnma(_d18, _d95, _d20 * _d93)),
+            ),
+        ) + (_fnma(_d49, _d88, _fma(_d52, _d90, _d51 * _d84))
+            + _fnma(_d50, _d91, _fnma(_d53, _d85, _d48 * _d87))),
+        e0123: _fma(
+            _d48,
+            _d91,
+            _fma(
+                _d50,
+                _d87,
+                0.5_f64 * _fnma(_d19, _d95, _fma(_d18, _d96, _d20 * _d94)),
+            ),
+        ) + (_fnma(_d53, _d86, _fma(_d51, _d88, _d49 * _d84))
+            + _fnma(_d52, _d89, _fma(_d54, _d90, _d55 * _d85))),
     }
 }
 
@@ -4397,13 +4683,13 @@ pub fn motor_from_points(a: Point, b: Point, c: Point, a2: Point, b2: Point, c2:
 #[must_use]
 pub fn gp_plane_plane(a: Plane, b: Plane) -> Motor {
     Motor {
-        s: a.e1 * b.e1 + a.e2 * b.e2 + a.e3 * b.e3,
-        e23: a.e2 * b.e3 - a.e3 * b.e2,
-        e31: a.e3 * b.e1 - a.e1 * b.e3,
-        e12: a.e1 * b.e2 - a.e2 * b.e1,
-        e01: a.e0 * b.e1 - a.e1 * b.e0,
-        e02: a.e0 * b.e2 - a.e2 * b.e0,
-        e03: a.e0 * b.e3 - a.e3 * b.e0,
+        s: _fma(a.e3, b.e3, _fma(a.e2, b.e2, a.e1 * b.e1)),
+        e23: _fnma(a.e3, b.e2, a.e2 * b.e3),
+        e31: _fnma(a.e1, b.e3, a.e3 * b.e1),
+        e12: _fnma(a.e2, b.e1, a.e1 * b.e2),
+        e01: _fnma(a.e1, b.e0, a.e0 * b.e1),
+        e02: _fnma(a.e2, b.e0, a.e0 * b.e2),
+        e03: _fnma(a.e3, b.e0, a.e0 * b.e3),
         e0123: 0.0_f64,
     }
 }
@@ -4416,14 +4702,14 @@ pub fn gp_plane_plane(a: Plane, b: Plane) -> Motor {
 #[must_use]
 pub fn gp_plane_line(a: Plane, b: Line) -> Flector {
     Flector {
-        e0: -(a.e1 * b.e01 + a.e2 * b.e02 + a.e3 * b.e03),
-        e1: a.e3 * b.e31 - a.e2 * b.e12,
-        e2: a.e1 * b.e12 - a.e3 * b.e23,
-        e3: a.e2 * b.e23 - a.e1 * b.e31,
-        e123: a.e1 * b.e23 + a.e2 * b.e31 + a.e3 * b.e12,
-        e032: a.e2 * b.e03 - a.e0 * b.e23 - a.e3 * b.e02,
-        e013: a.e3 * b.e01 - a.e0 * b.e31 - a.e1 * b.e03,
-        e021: a.e1 * b.e02 - a.e0 * b.e12 - a.e2 * b.e01,
+        e0: -_fma(a.e3, b.e03, _fma(a.e2, b.e02, a.e1 * b.e01)),
+        e1: _fnma(a.e2, b.e12, a.e3 * b.e31),
+        e2: _fnma(a.e3, b.e23, a.e1 * b.e12),
+        e3: _fnma(a.e1, b.e31, a.e2 * b.e23),
+        e123: _fma(a.e3, b.e12, _fma(a.e2, b.e31, a.e1 * b.e23)),
+        e032: _fnma(a.e3, b.e02, _fnma(a.e0, b.e23, a.e2 * b.e03)),
+        e013: _fnma(a.e1, b.e03, _fnma(a.e0, b.e31, a.e3 * b.e01)),
+        e021: _fnma(a.e2, b.e01, _fnma(a.e0, b.e12, a.e1 * b.e02)),
     }
 }
 
@@ -4439,10 +4725,14 @@ pub fn gp_plane_point(a: Plane, b: Point) -> Motor {
         e23: a.e1 * b.e123,
         e31: a.e2 * b.e123,
         e12: a.e3 * b.e123,
-        e01: a.e3 * b.e013 - a.e2 * b.e021,
-        e02: a.e1 * b.e021 - a.e3 * b.e032,
-        e03: a.e2 * b.e032 - a.e1 * b.e013,
-        e0123: a.e0 * b.e123 + a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021,
+        e01: _fnma(a.e2, b.e021, a.e3 * b.e013),
+        e02: _fnma(a.e3, b.e032, a.e1 * b.e021),
+        e03: _fnma(a.e1, b.e013, a.e2 * b.e032),
+        e0123: _fma(
+            a.e3,
+            b.e021,
+            _fma(a.e2, b.e013, _fma(a.e1, b.e032, a.e0 * b.e123)),
+        ),
     }
 }
 
@@ -4458,10 +4748,10 @@ pub fn gp_plane_direction(a: Plane, b: Direction) -> Motor {
         e23: 0.0_f64,
         e31: 0.0_f64,
         e12: 0.0_f64,
-        e01: a.e3 * b.e013 - a.e2 * b.e021,
-        e02: a.e1 * b.e021 - a.e3 * b.e032,
-        e03: a.e2 * b.e032 - a.e1 * b.e013,
-        e0123: a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021,
+        e01: _fnma(a.e2, b.e021, a.e3 * b.e013),
+        e02: _fnma(a.e3, b.e032, a.e1 * b.e021),
+        e03: _fnma(a.e1, b.e013, a.e2 * b.e032),
+        e0123: _fma(a.e3, b.e021, _fma(a.e2, b.e013, a.e1 * b.e032)),
     }
 }
 
@@ -4474,10 +4764,10 @@ pub fn gp_plane_direction(a: Plane, b: Direction) -> Motor {
 pub fn gp_plane_rotor(a: Plane, b: Rotor) -> Flector {
     Flector {
         e0: a.e0 * b.s,
-        e1: a.e1 * b.s + a.e3 * b.e31 - a.e2 * b.e12,
-        e2: a.e2 * b.s + a.e1 * b.e12 - a.e3 * b.e23,
-        e3: a.e3 * b.s + a.e2 * b.e23 - a.e1 * b.e31,
-        e123: a.e1 * b.e23 + a.e2 * b.e31 + a.e3 * b.e12,
+        e1: _fnma(a.e2, b.e12, _fma(a.e3, b.e31, a.e1 * b.s)),
+        e2: _fnma(a.e3, b.e23, _fma(a.e1, b.e12, a.e2 * b.s)),
+        e3: _fnma(a.e1, b.e31, _fma(a.e2, b.e23, a.e3 * b.s)),
+        e123: _fma(a.e3, b.e12, _fma(a.e2, b.e31, a.e1 * b.e23)),
         e032: -(a.e0 * b.e23),
         e013: -(a.e0 * b.e31),
         e021: -(a.e0 * b.e12),
@@ -4492,14 +4782,18 @@ pub fn gp_plane_rotor(a: Plane, b: Rotor) -> Flector {
 #[must_use]
 pub fn gp_plane_translator(a: Plane, b: Translator) -> Flector {
     Flector {
-        e0: a.e0 * b.s - a.e1 * b.e01 - a.e2 * b.e02 - a.e3 * b.e03,
+        e0: _fnma(
+            a.e3,
+            b.e03,
+            _fnma(a.e2, b.e02, _fnma(a.e1, b.e01, a.e0 * b.s)),
+        ),
         e1: a.e1 * b.s,
         e2: a.e2 * b.s,
         e3: a.e3 * b.s,
         e123: 0.0_f64,
-        e032: a.e2 * b.e03 - a.e3 * b.e02,
-        e013: a.e3 * b.e01 - a.e1 * b.e03,
-        e021: a.e1 * b.e02 - a.e2 * b.e01,
+        e032: _fnma(a.e3, b.e02, a.e2 * b.e03),
+        e013: _fnma(a.e1, b.e03, a.e3 * b.e01),
+        e021: _fnma(a.e2, b.e01, a.e1 * b.e02),
     }
 }
 
@@ -4511,14 +4805,30 @@ pub fn gp_plane_translator(a: Plane, b: Translator) -> Flector {
 #[must_use]
 pub fn gp_plane_motor(a: Plane, b: Motor) -> Flector {
     Flector {
-        e0: a.e0 * b.s - a.e1 * b.e01 - a.e2 * b.e02 - a.e3 * b.e03,
-        e1: a.e1 * b.s + a.e3 * b.e31 - a.e2 * b.e12,
-        e2: a.e2 * b.s + a.e1 * b.e12 - a.e3 * b.e23,
-        e3: a.e3 * b.s + a.e2 * b.e23 - a.e1 * b.e31,
-        e123: a.e1 * b.e23 + a.e2 * b.e31 + a.e3 * b.e12,
-        e032: a.e2 * b.e03 + a.e1 * b.e0123 - a.e0 * b.e23 - a.e3 * b.e02,
-        e013: a.e3 * b.e01 + a.e2 * b.e0123 - a.e0 * b.e31 - a.e1 * b.e03,
-        e021: a.e1 * b.e02 + a.e3 * b.e0123 - a.e0 * b.e12 - a.e2 * b.e01,
+        e0: _fnma(
+            a.e3,
+            b.e03,
+            _fnma(a.e2, b.e02, _fnma(a.e1, b.e01, a.e0 * b.s)),
+        ),
+        e1: _fnma(a.e2, b.e12, _fma(a.e3, b.e31, a.e1 * b.s)),
+        e2: _fnma(a.e3, b.e23, _fma(a.e1, b.e12, a.e2 * b.s)),
+        e3: _fnma(a.e1, b.e31, _fma(a.e2, b.e23, a.e3 * b.s)),
+        e123: _fma(a.e3, b.e12, _fma(a.e2, b.e31, a.e1 * b.e23)),
+        e032: _fnma(
+            a.e3,
+            b.e02,
+            _fnma(a.e0, b.e23, _fma(a.e1, b.e0123, a.e2 * b.e03)),
+        ),
+        e013: _fnma(
+            a.e1,
+            b.e03,
+            _fnma(a.e0, b.e31, _fma(a.e2, b.e0123, a.e3 * b.e01)),
+        ),
+        e021: _fnma(
+            a.e2,
+            b.e01,
+            _fnma(a.e0, b.e12, _fma(a.e3, b.e0123, a.e1 * b.e02)),
+        ),
     }
 }
 
@@ -4530,14 +4840,14 @@ pub fn gp_plane_motor(a: Plane, b: Motor) -> Flector {
 #[must_use]
 pub fn gp_line_plane(a: Line, b: Plane) -> Flector {
     Flector {
-        e0: a.e01 * b.e1 + a.e02 * b.e2 + a.e03 * b.e3,
-        e1: a.e12 * b.e2 - a.e31 * b.e3,
-        e2: a.e23 * b.e3 - a.e12 * b.e1,
-        e3: a.e31 * b.e1 - a.e23 * b.e2,
-        e123: a.e23 * b.e1 + a.e31 * b.e2 + a.e12 * b.e3,
-        e032: a.e03 * b.e2 - a.e23 * b.e0 - a.e02 * b.e3,
-        e013: a.e01 * b.e3 - a.e31 * b.e0 - a.e03 * b.e1,
-        e021: a.e02 * b.e1 - a.e12 * b.e0 - a.e01 * b.e2,
+        e0: _fma(a.e03, b.e3, _fma(a.e02, b.e2, a.e01 * b.e1)),
+        e1: _fnma(a.e31, b.e3, a.e12 * b.e2),
+        e2: _fnma(a.e12, b.e1, a.e23 * b.e3),
+        e3: _fnma(a.e23, b.e2, a.e31 * b.e1),
+        e123: _fma(a.e12, b.e3, _fma(a.e31, b.e2, a.e23 * b.e1)),
+        e032: _fnma(a.e02, b.e3, _fnma(a.e23, b.e0, a.e03 * b.e2)),
+        e013: _fnma(a.e03, b.e1, _fnma(a.e31, b.e0, a.e01 * b.e3)),
+        e021: _fnma(a.e01, b.e2, _fnma(a.e12, b.e0, a.e02 * b.e1)),
     }
 }
 
@@ -4549,19 +4859,27 @@ pub fn gp_line_plane(a: Line, b: Plane) -> Flector {
 #[must_use]
 pub fn gp_line_line(a: Line, b: Line) -> Motor {
     Motor {
-        s: -(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12),
-        e23: a.e12 * b.e31 - a.e31 * b.e12,
-        e31: a.e23 * b.e12 - a.e12 * b.e23,
-        e12: a.e31 * b.e23 - a.e23 * b.e31,
-        e01: a.e03 * b.e31 + a.e12 * b.e02 - a.e02 * b.e12 - a.e31 * b.e03,
-        e02: a.e01 * b.e12 + a.e23 * b.e03 - a.e03 * b.e23 - a.e12 * b.e01,
-        e03: a.e02 * b.e23 + a.e31 * b.e01 - a.e01 * b.e31 - a.e23 * b.e02,
-        e0123: a.e01 * b.e23
-            + a.e02 * b.e31
-            + a.e03 * b.e12
-            + a.e23 * b.e01
-            + a.e31 * b.e02
-            + a.e12 * b.e03,
+        s: -_fma(a.e12, b.e12, _fma(a.e31, b.e31, a.e23 * b.e23)),
+        e23: _fnma(a.e31, b.e12, a.e12 * b.e31),
+        e31: _fnma(a.e12, b.e23, a.e23 * b.e12),
+        e12: _fnma(a.e23, b.e31, a.e31 * b.e23),
+        e01: _fnma(
+            a.e31,
+            b.e03,
+            _fnma(a.e02, b.e12, _fma(a.e12, b.e02, a.e03 * b.e31)),
+        ),
+        e02: _fnma(
+            a.e12,
+            b.e01,
+            _fnma(a.e03, b.e23, _fma(a.e23, b.e03, a.e01 * b.e12)),
+        ),
+        e03: _fnma(
+            a.e23,
+            b.e02,
+            _fnma(a.e01, b.e31, _fma(a.e31, b.e01, a.e02 * b.e23)),
+        ),
+        e0123: _fma(a.e31, b.e02, _fma(a.e03, b.e12, a.e01 * b.e23))
+            + _fma(a.e12, b.e03, _fma(a.e23, b.e01, a.e02 * b.e31)),
     }
 }
 
@@ -4573,14 +4891,14 @@ pub fn gp_line_line(a: Line, b: Line) -> Motor {
 #[must_use]
 pub fn gp_line_point(a: Line, b: Point) -> Flector {
     Flector {
-        e0: a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021,
+        e0: _fma(a.e12, b.e021, _fma(a.e31, b.e013, a.e23 * b.e032)),
         e1: -(a.e23 * b.e123),
         e2: -(a.e31 * b.e123),
         e3: -(a.e12 * b.e123),
         e123: 0.0_f64,
-        e032: a.e12 * b.e013 - a.e01 * b.e123 - a.e31 * b.e021,
-        e013: a.e23 * b.e021 - a.e02 * b.e123 - a.e12 * b.e032,
-        e021: a.e31 * b.e032 - a.e03 * b.e123 - a.e23 * b.e013,
+        e032: _fnma(a.e31, b.e021, _fnma(a.e01, b.e123, a.e12 * b.e013)),
+        e013: _fnma(a.e12, b.e032, _fnma(a.e02, b.e123, a.e23 * b.e021)),
+        e021: _fnma(a.e23, b.e013, _fnma(a.e03, b.e123, a.e31 * b.e032)),
     }
 }
 
@@ -4592,14 +4910,14 @@ pub fn gp_line_point(a: Line, b: Point) -> Flector {
 #[must_use]
 pub fn gp_line_direction(a: Line, b: Direction) -> Flector {
     Flector {
-        e0: a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021,
+        e0: _fma(a.e12, b.e021, _fma(a.e31, b.e013, a.e23 * b.e032)),
         e1: 0.0_f64,
         e2: 0.0_f64,
         e3: 0.0_f64,
         e123: 0.0_f64,
-        e032: a.e12 * b.e013 - a.e31 * b.e021,
-        e013: a.e23 * b.e021 - a.e12 * b.e032,
-        e021: a.e31 * b.e032 - a.e23 * b.e013,
+        e032: _fnma(a.e31, b.e021, a.e12 * b.e013),
+        e013: _fnma(a.e12, b.e032, a.e23 * b.e021),
+        e021: _fnma(a.e23, b.e013, a.e31 * b.e032),
     }
 }
 
@@ -4611,14 +4929,14 @@ pub fn gp_line_direction(a: Line, b: Direction) -> Flector {
 #[must_use]
 pub fn gp_line_rotor(a: Line, b: Rotor) -> Motor {
     Motor {
-        s: -(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12),
-        e23: a.e23 * b.s + a.e12 * b.e31 - a.e31 * b.e12,
-        e31: a.e31 * b.s + a.e23 * b.e12 - a.e12 * b.e23,
-        e12: a.e12 * b.s + a.e31 * b.e23 - a.e23 * b.e31,
-        e01: a.e01 * b.s + a.e03 * b.e31 - a.e02 * b.e12,
-        e02: a.e02 * b.s + a.e01 * b.e12 - a.e03 * b.e23,
-        e03: a.e03 * b.s + a.e02 * b.e23 - a.e01 * b.e31,
-        e0123: a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12,
+        s: -_fma(a.e12, b.e12, _fma(a.e31, b.e31, a.e23 * b.e23)),
+        e23: _fnma(a.e31, b.e12, _fma(a.e12, b.e31, a.e23 * b.s)),
+        e31: _fnma(a.e12, b.e23, _fma(a.e23, b.e12, a.e31 * b.s)),
+        e12: _fnma(a.e23, b.e31, _fma(a.e31, b.e23, a.e12 * b.s)),
+        e01: _fnma(a.e02, b.e12, _fma(a.e03, b.e31, a.e01 * b.s)),
+        e02: _fnma(a.e03, b.e23, _fma(a.e01, b.e12, a.e02 * b.s)),
+        e03: _fnma(a.e01, b.e31, _fma(a.e02, b.e23, a.e03 * b.s)),
+        e0123: _fma(a.e03, b.e12, _fma(a.e02, b.e31, a.e01 * b.e23)),
     }
 }
 
@@ -4634,10 +4952,10 @@ pub fn gp_line_translator(a: Line, b: Translator) -> Motor {
         e23: a.e23 * b.s,
         e31: a.e31 * b.s,
         e12: a.e12 * b.s,
-        e01: a.e01 * b.s + a.e12 * b.e02 - a.e31 * b.e03,
-        e02: a.e02 * b.s + a.e23 * b.e03 - a.e12 * b.e01,
-        e03: a.e03 * b.s + a.e31 * b.e01 - a.e23 * b.e02,
-        e0123: a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03,
+        e01: _fnma(a.e31, b.e03, _fma(a.e12, b.e02, a.e01 * b.s)),
+        e02: _fnma(a.e12, b.e01, _fma(a.e23, b.e03, a.e02 * b.s)),
+        e03: _fnma(a.e23, b.e02, _fma(a.e31, b.e01, a.e03 * b.s)),
+        e0123: _fma(a.e12, b.e03, _fma(a.e31, b.e02, a.e23 * b.e01)),
     }
 }
 
@@ -4649,28 +4967,18 @@ pub fn gp_line_translator(a: Line, b: Translator) -> Motor {
 #[must_use]
 pub fn gp_line_motor(a: Line, b: Motor) -> Motor {
     Motor {
-        s: -(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12),
-        e23: a.e23 * b.s + a.e12 * b.e31 - a.e31 * b.e12,
-        e31: a.e31 * b.s + a.e23 * b.e12 - a.e12 * b.e23,
-        e12: a.e12 * b.s + a.e31 * b.e23 - a.e23 * b.e31,
-        e01: a.e01 * b.s + a.e03 * b.e31 + a.e12 * b.e02
-            - a.e02 * b.e12
-            - a.e31 * b.e03
-            - a.e23 * b.e0123,
-        e02: a.e02 * b.s + a.e01 * b.e12 + a.e23 * b.e03
-            - a.e03 * b.e23
-            - a.e12 * b.e01
-            - a.e31 * b.e0123,
-        e03: a.e03 * b.s + a.e02 * b.e23 + a.e31 * b.e01
-            - a.e01 * b.e31
-            - a.e23 * b.e02
-            - a.e12 * b.e0123,
-        e0123: a.e01 * b.e23
-            + a.e02 * b.e31
-            + a.e03 * b.e12
-            + a.e23 * b.e01
-            + a.e31 * b.e02
-            + a.e12 * b.e03,
+        s: -_fma(a.e12, b.e12, _fma(a.e31, b.e31, a.e23 * b.e23)),
+        e23: _fnma(a.e31, b.e12, _fma(a.e12, b.e31, a.e23 * b.s)),
+        e31: _fnma(a.e12, b.e23, _fma(a.e23, b.e12, a.e31 * b.s)),
+        e12: _fnma(a.e23, b.e31, _fma(a.e31, b.e23, a.e12 * b.s)),
+        e01: _fnma(a.e31, b.e03, _fma(a.e12, b.e02, a.e01 * b.s))
+            + _fnma(a.e23, b.e0123, _fnma(a.e02, b.e12, a.e03 * b.e31)),
+        e02: _fnma(a.e12, b.e01, _fma(a.e23, b.e03, a.e02 * b.s))
+            + _fnma(a.e31, b.e0123, _fnma(a.e03, b.e23, a.e01 * b.e12)),
+        e03: _fnma(a.e23, b.e02, _fma(a.e31, b.e01, a.e03 * b.s))
+            + _fnma(a.e12, b.e0123, _fnma(a.e01, b.e31, a.e02 * b.e23)),
+        e0123: _fma(a.e31, b.e02, _fma(a.e03, b.e12, a.e01 * b.e23))
+            + _fma(a.e12, b.e03, _fma(a.e23, b.e01, a.e02 * b.e31)),
     }
 }
 
@@ -4686,10 +4994,14 @@ pub fn gp_point_plane(a: Point, b: Plane) -> Motor {
         e23: a.e123 * b.e1,
         e31: a.e123 * b.e2,
         e12: a.e123 * b.e3,
-        e01: a.e013 * b.e3 - a.e021 * b.e2,
-        e02: a.e021 * b.e1 - a.e032 * b.e3,
-        e03: a.e032 * b.e2 - a.e013 * b.e1,
-        e0123: -(a.e123 * b.e0 + a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3),
+        e01: _fnma(a.e021, b.e2, a.e013 * b.e3),
+        e02: _fnma(a.e032, b.e3, a.e021 * b.e1),
+        e03: _fnma(a.e013, b.e1, a.e032 * b.e2),
+        e0123: -_fma(
+            a.e021,
+            b.e3,
+            _fma(a.e013, b.e2, _fma(a.e032, b.e1, a.e123 * b.e0)),
+        ),
     }
 }
 
@@ -4701,14 +5013,14 @@ pub fn gp_point_plane(a: Point, b: Plane) -> Motor {
 #[must_use]
 pub fn gp_point_line(a: Point, b: Line) -> Flector {
     Flector {
-        e0: a.e032 * b.e23 + a.e013 * b.e31 + a.e021 * b.e12,
+        e0: _fma(a.e021, b.e12, _fma(a.e013, b.e31, a.e032 * b.e23)),
         e1: -(a.e123 * b.e23),
         e2: -(a.e123 * b.e31),
         e3: -(a.e123 * b.e12),
         e123: 0.0_f64,
-        e032: a.e021 * b.e31 + a.e123 * b.e01 - a.e013 * b.e12,
-        e013: a.e032 * b.e12 + a.e123 * b.e02 - a.e021 * b.e23,
-        e021: a.e013 * b.e23 + a.e123 * b.e03 - a.e032 * b.e31,
+        e032: _fnma(a.e013, b.e12, _fma(a.e123, b.e01, a.e021 * b.e31)),
+        e013: _fnma(a.e021, b.e23, _fma(a.e123, b.e02, a.e032 * b.e12)),
+        e021: _fnma(a.e032, b.e31, _fma(a.e123, b.e03, a.e013 * b.e23)),
     }
 }
 
@@ -4721,9 +5033,9 @@ pub fn gp_point_line(a: Point, b: Line) -> Flector {
 pub fn gp_point_point(a: Point, b: Point) -> Translator {
     Translator {
         s: -(a.e123 * b.e123),
-        e01: a.e032 * b.e123 - a.e123 * b.e032,
-        e02: a.e013 * b.e123 - a.e123 * b.e013,
-        e03: a.e021 * b.e123 - a.e123 * b.e021,
+        e01: _fnma(a.e123, b.e032, a.e032 * b.e123),
+        e02: _fnma(a.e123, b.e013, a.e013 * b.e123),
+        e03: _fnma(a.e123, b.e021, a.e021 * b.e123),
     }
 }
 
@@ -4750,14 +5062,14 @@ pub fn gp_point_direction(a: Point, b: Direction) -> Translator {
 #[must_use]
 pub fn gp_point_rotor(a: Point, b: Rotor) -> Flector {
     Flector {
-        e0: a.e032 * b.e23 + a.e013 * b.e31 + a.e021 * b.e12,
+        e0: _fma(a.e021, b.e12, _fma(a.e013, b.e31, a.e032 * b.e23)),
         e1: -(a.e123 * b.e23),
         e2: -(a.e123 * b.e31),
         e3: -(a.e123 * b.e12),
         e123: a.e123 * b.s,
-        e032: a.e032 * b.s + a.e021 * b.e31 - a.e013 * b.e12,
-        e013: a.e013 * b.s + a.e032 * b.e12 - a.e021 * b.e23,
-        e021: a.e021 * b.s + a.e013 * b.e23 - a.e032 * b.e31,
+        e032: _fnma(a.e013, b.e12, _fma(a.e021, b.e31, a.e032 * b.s)),
+        e013: _fnma(a.e021, b.e23, _fma(a.e032, b.e12, a.e013 * b.s)),
+        e021: _fnma(a.e032, b.e31, _fma(a.e013, b.e23, a.e021 * b.s)),
     }
 }
 
@@ -4770,9 +5082,9 @@ pub fn gp_point_rotor(a: Point, b: Rotor) -> Flector {
 pub fn gp_point_translator(a: Point, b: Translator) -> Point {
     Point {
         e123: a.e123 * b.s,
-        e032: a.e032 * b.s + a.e123 * b.e01,
-        e013: a.e013 * b.s + a.e123 * b.e02,
-        e021: a.e021 * b.s + a.e123 * b.e03,
+        e032: _fma(a.e123, b.e01, a.e032 * b.s),
+        e013: _fma(a.e123, b.e02, a.e013 * b.s),
+        e021: _fma(a.e123, b.e03, a.e021 * b.s),
     }
 }
 
@@ -4784,14 +5096,30 @@ pub fn gp_point_translator(a: Point, b: Translator) -> Point {
 #[must_use]
 pub fn gp_point_motor(a: Point, b: Motor) -> Flector {
     Flector {
-        e0: a.e032 * b.e23 + a.e013 * b.e31 + a.e021 * b.e12 + a.e123 * b.e0123,
+        e0: _fma(
+            a.e123,
+            b.e0123,
+            _fma(a.e021, b.e12, _fma(a.e013, b.e31, a.e032 * b.e23)),
+        ),
         e1: -(a.e123 * b.e23),
         e2: -(a.e123 * b.e31),
         e3: -(a.e123 * b.e12),
         e123: a.e123 * b.s,
-        e032: a.e032 * b.s + a.e021 * b.e31 + a.e123 * b.e01 - a.e013 * b.e12,
-        e013: a.e013 * b.s + a.e032 * b.e12 + a.e123 * b.e02 - a.e021 * b.e23,
-        e021: a.e021 * b.s + a.e013 * b.e23 + a.e123 * b.e03 - a.e032 * b.e31,
+        e032: _fnma(
+            a.e013,
+            b.e12,
+            _fma(a.e123, b.e01, _fma(a.e021, b.e31, a.e032 * b.s)),
+        ),
+        e013: _fnma(
+            a.e021,
+            b.e23,
+            _fma(a.e123, b.e02, _fma(a.e032, b.e12, a.e013 * b.s)),
+        ),
+        e021: _fnma(
+            a.e032,
+            b.e31,
+            _fma(a.e123, b.e03, _fma(a.e013, b.e23, a.e021 * b.s)),
+        ),
     }
 }
 
@@ -4807,10 +5135,10 @@ pub fn gp_direction_plane(a: Direction, b: Plane) -> Motor {
         e23: 0.0_f64,
         e31: 0.0_f64,
         e12: 0.0_f64,
-        e01: a.e013 * b.e3 - a.e021 * b.e2,
-        e02: a.e021 * b.e1 - a.e032 * b.e3,
-        e03: a.e032 * b.e2 - a.e013 * b.e1,
-        e0123: -(a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3),
+        e01: _fnma(a.e021, b.e2, a.e013 * b.e3),
+        e02: _fnma(a.e032, b.e3, a.e021 * b.e1),
+        e03: _fnma(a.e013, b.e1, a.e032 * b.e2),
+        e0123: -_fma(a.e021, b.e3, _fma(a.e013, b.e2, a.e032 * b.e1)),
     }
 }
 
@@ -4822,14 +5150,14 @@ pub fn gp_direction_plane(a: Direction, b: Plane) -> Motor {
 #[must_use]
 pub fn gp_direction_line(a: Direction, b: Line) -> Flector {
     Flector {
-        e0: a.e032 * b.e23 + a.e013 * b.e31 + a.e021 * b.e12,
+        e0: _fma(a.e021, b.e12, _fma(a.e013, b.e31, a.e032 * b.e23)),
         e1: 0.0_f64,
         e2: 0.0_f64,
         e3: 0.0_f64,
         e123: 0.0_f64,
-        e032: a.e021 * b.e31 - a.e013 * b.e12,
-        e013: a.e032 * b.e12 - a.e021 * b.e23,
-        e021: a.e013 * b.e23 - a.e032 * b.e31,
+        e032: _fnma(a.e013, b.e12, a.e021 * b.e31),
+        e013: _fnma(a.e021, b.e23, a.e032 * b.e12),
+        e021: _fnma(a.e032, b.e31, a.e013 * b.e23),
     }
 }
 
@@ -4856,14 +5184,14 @@ pub fn gp_direction_point(a: Direction, b: Point) -> Translator {
 #[must_use]
 pub fn gp_direction_rotor(a: Direction, b: Rotor) -> Flector {
     Flector {
-        e0: a.e032 * b.e23 + a.e013 * b.e31 + a.e021 * b.e12,
+        e0: _fma(a.e021, b.e12, _fma(a.e013, b.e31, a.e032 * b.e23)),
         e1: 0.0_f64,
         e2: 0.0_f64,
         e3: 0.0_f64,
         e123: 0.0_f64,
-        e032: a.e032 * b.s + a.e021 * b.e31 - a.e013 * b.e12,
-        e013: a.e013 * b.s + a.e032 * b.e12 - a.e021 * b.e23,
-        e021: a.e021 * b.s + a.e013 * b.e23 - a.e032 * b.e31,
+        e032: _fnma(a.e013, b.e12, _fma(a.e021, b.e31, a.e032 * b.s)),
+        e013: _fnma(a.e021, b.e23, _fma(a.e032, b.e12, a.e013 * b.s)),
+        e021: _fnma(a.e032, b.e31, _fma(a.e013, b.e23, a.e021 * b.s)),
     }
 }
 
@@ -4889,14 +5217,14 @@ pub fn gp_direction_translator(a: Direction, b: Translator) -> Direction {
 #[must_use]
 pub fn gp_direction_motor(a: Direction, b: Motor) -> Flector {
     Flector {
-        e0: a.e032 * b.e23 + a.e013 * b.e31 + a.e021 * b.e12,
+        e0: _fma(a.e021, b.e12, _fma(a.e013, b.e31, a.e032 * b.e23)),
         e1: 0.0_f64,
         e2: 0.0_f64,
         e3: 0.0_f64,
         e123: 0.0_f64,
-        e032: a.e032 * b.s + a.e021 * b.e31 - a.e013 * b.e12,
-        e013: a.e013 * b.s + a.e032 * b.e12 - a.e021 * b.e23,
-        e021: a.e021 * b.s + a.e013 * b.e23 - a.e032 * b.e31,
+        e032: _fnma(a.e013, b.e12, _fma(a.e021, b.e31, a.e032 * b.s)),
+        e013: _fnma(a.e021, b.e23, _fma(a.e032, b.e12, a.e013 * b.s)),
+        e021: _fnma(a.e032, b.e31, _fma(a.e013, b.e23, a.e021 * b.s)),
     }
 }
 
@@ -4909,10 +5237,10 @@ pub fn gp_direction_motor(a: Direction, b: Motor) -> Flector {
 pub fn gp_rotor_plane(a: Rotor, b: Plane) -> Flector {
     Flector {
         e0: a.s * b.e0,
-        e1: a.s * b.e1 + a.e12 * b.e2 - a.e31 * b.e3,
-        e2: a.s * b.e2 + a.e23 * b.e3 - a.e12 * b.e1,
-        e3: a.e31 * b.e1 + a.s * b.e3 - a.e23 * b.e2,
-        e123: a.e23 * b.e1 + a.e31 * b.e2 + a.e12 * b.e3,
+        e1: _fnma(a.e31, b.e3, _fma(a.e12, b.e2, a.s * b.e1)),
+        e2: _fnma(a.e12, b.e1, _fma(a.e23, b.e3, a.s * b.e2)),
+        e3: _fnma(a.e23, b.e2, _fma(a.s, b.e3, a.e31 * b.e1)),
+        e123: _fma(a.e12, b.e3, _fma(a.e31, b.e2, a.e23 * b.e1)),
         e032: -(a.e23 * b.e0),
         e013: -(a.e31 * b.e0),
         e021: -(a.e12 * b.e0),
@@ -4927,14 +5255,14 @@ pub fn gp_rotor_plane(a: Rotor, b: Plane) -> Flector {
 #[must_use]
 pub fn gp_rotor_line(a: Rotor, b: Line) -> Motor {
     Motor {
-        s: -(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12),
-        e23: a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12,
-        e31: a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23,
-        e12: a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31,
-        e01: a.s * b.e01 + a.e12 * b.e02 - a.e31 * b.e03,
-        e02: a.s * b.e02 + a.e23 * b.e03 - a.e12 * b.e01,
-        e03: a.e31 * b.e01 + a.s * b.e03 - a.e23 * b.e02,
-        e0123: a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03,
+        s: -_fma(a.e12, b.e12, _fma(a.e31, b.e31, a.e23 * b.e23)),
+        e23: _fnma(a.e31, b.e12, _fma(a.e12, b.e31, a.s * b.e23)),
+        e31: _fnma(a.e12, b.e23, _fma(a.e23, b.e12, a.s * b.e31)),
+        e12: _fnma(a.e23, b.e31, _fma(a.s, b.e12, a.e31 * b.e23)),
+        e01: _fnma(a.e31, b.e03, _fma(a.e12, b.e02, a.s * b.e01)),
+        e02: _fnma(a.e12, b.e01, _fma(a.e23, b.e03, a.s * b.e02)),
+        e03: _fnma(a.e23, b.e02, _fma(a.s, b.e03, a.e31 * b.e01)),
+        e0123: _fma(a.e12, b.e03, _fma(a.e31, b.e02, a.e23 * b.e01)),
     }
 }
 
@@ -4946,14 +5274,14 @@ pub fn gp_rotor_line(a: Rotor, b: Line) -> Motor {
 #[must_use]
 pub fn gp_rotor_point(a: Rotor, b: Point) -> Flector {
     Flector {
-        e0: a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021,
+        e0: _fma(a.e12, b.e021, _fma(a.e31, b.e013, a.e23 * b.e032)),
         e1: -(a.e23 * b.e123),
         e2: -(a.e31 * b.e123),
         e3: -(a.e12 * b.e123),
         e123: a.s * b.e123,
-        e032: a.s * b.e032 + a.e12 * b.e013 - a.e31 * b.e021,
-        e013: a.s * b.e013 + a.e23 * b.e021 - a.e12 * b.e032,
-        e021: a.e31 * b.e032 + a.s * b.e021 - a.e23 * b.e013,
+        e032: _fnma(a.e31, b.e021, _fma(a.e12, b.e013, a.s * b.e032)),
+        e013: _fnma(a.e12, b.e032, _fma(a.e23, b.e021, a.s * b.e013)),
+        e021: _fnma(a.e23, b.e013, _fma(a.s, b.e021, a.e31 * b.e032)),
     }
 }
 
@@ -4965,14 +5293,14 @@ pub fn gp_rotor_point(a: Rotor, b: Point) -> Flector {
 #[must_use]
 pub fn gp_rotor_direction(a: Rotor, b: Direction) -> Flector {
     Flector {
-        e0: a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021,
+        e0: _fma(a.e12, b.e021, _fma(a.e31, b.e013, a.e23 * b.e032)),
         e1: 0.0_f64,
         e2: 0.0_f64,
         e3: 0.0_f64,
         e123: 0.0_f64,
-        e032: a.s * b.e032 + a.e12 * b.e013 - a.e31 * b.e021,
-        e013: a.s * b.e013 + a.e23 * b.e021 - a.e12 * b.e032,
-        e021: a.e31 * b.e032 + a.s * b.e021 - a.e23 * b.e013,
+        e032: _fnma(a.e31, b.e021, _fma(a.e12, b.e013, a.s * b.e032)),
+        e013: _fnma(a.e12, b.e032, _fma(a.e23, b.e021, a.s * b.e013)),
+        e021: _fnma(a.e23, b.e013, _fma(a.s, b.e021, a.e31 * b.e032)),
     }
 }
 
@@ -4984,10 +5312,26 @@ pub fn gp_rotor_direction(a: Rotor, b: Direction) -> Flector {
 #[must_use]
 pub fn gp_rotor_rotor(a: Rotor, b: Rotor) -> Rotor {
     Rotor {
-        s: a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12,
-        e23: a.e23 * b.s + a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12,
-        e31: a.e31 * b.s + a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23,
-        e12: a.e12 * b.s + a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31,
+        s: _fnma(
+            a.e12,
+            b.e12,
+            _fnma(a.e31, b.e31, _fnma(a.e23, b.e23, a.s * b.s)),
+        ),
+        e23: _fnma(
+            a.e31,
+            b.e12,
+            _fma(a.e12, b.e31, _fma(a.s, b.e23, a.e23 * b.s)),
+        ),
+        e31: _fnma(
+            a.e12,
+            b.e23,
+            _fma(a.e23, b.e12, _fma(a.s, b.e31, a.e31 * b.s)),
+        ),
+        e12: _fnma(
+            a.e23,
+            b.e31,
+            _fma(a.s, b.e12, _fma(a.e31, b.e23, a.e12 * b.s)),
+        ),
     }
 }
 
@@ -5003,10 +5347,10 @@ pub fn gp_rotor_translator(a: Rotor, b: Translator) -> Motor {
         e23: a.e23 * b.s,
         e31: a.e31 * b.s,
         e12: a.e12 * b.s,
-        e01: a.s * b.e01 + a.e12 * b.e02 - a.e31 * b.e03,
-        e02: a.s * b.e02 + a.e23 * b.e03 - a.e12 * b.e01,
-        e03: a.e31 * b.e01 + a.s * b.e03 - a.e23 * b.e02,
-        e0123: a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03,
+        e01: _fnma(a.e31, b.e03, _fma(a.e12, b.e02, a.s * b.e01)),
+        e02: _fnma(a.e12, b.e01, _fma(a.e23, b.e03, a.s * b.e02)),
+        e03: _fnma(a.e23, b.e02, _fma(a.s, b.e03, a.e31 * b.e01)),
+        e0123: _fma(a.e12, b.e03, _fma(a.e31, b.e02, a.e23 * b.e01)),
     }
 }
 
@@ -5018,14 +5362,46 @@ pub fn gp_rotor_translator(a: Rotor, b: Translator) -> Motor {
 #[must_use]
 pub fn gp_rotor_motor(a: Rotor, b: Motor) -> Motor {
     Motor {
-        s: a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12,
-        e23: a.e23 * b.s + a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12,
-        e31: a.e31 * b.s + a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23,
-        e12: a.e12 * b.s + a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31,
-        e01: a.s * b.e01 + a.e12 * b.e02 - a.e31 * b.e03 - a.e23 * b.e0123,
-        e02: a.s * b.e02 + a.e23 * b.e03 - a.e12 * b.e01 - a.e31 * b.e0123,
-        e03: a.e31 * b.e01 + a.s * b.e03 - a.e23 * b.e02 - a.e12 * b.e0123,
-        e0123: a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03 + a.s * b.e0123,
+        s: _fnma(
+            a.e12,
+            b.e12,
+            _fnma(a.e31, b.e31, _fnma(a.e23, b.e23, a.s * b.s)),
+        ),
+        e23: _fnma(
+            a.e31,
+            b.e12,
+            _fma(a.e12, b.e31, _fma(a.s, b.e23, a.e23 * b.s)),
+        ),
+        e31: _fnma(
+            a.e12,
+            b.e23,
+            _fma(a.e23, b.e12, _fma(a.s, b.e31, a.e31 * b.s)),
+        ),
+        e12: _fnma(
+            a.e23,
+            b.e31,
+            _fma(a.s, b.e12, _fma(a.e31, b.e23, a.e12 * b.s)),
+        ),
+        e01: _fnma(
+            a.e23,
+            b.e0123,
+            _fnma(a.e31, b.e03, _fma(a.e12, b.e02, a.s * b.e01)),
+        ),
+        e02: _fnma(
+            a.e31,
+            b.e0123,
+            _fnma(a.e12, b.e01, _fma(a.e23, b.e03, a.s * b.e02)),
+        ),
+        e03: _fnma(
+            a.e12,
+            b.e0123,
+            _fnma(a.e23, b.e02, _fma(a.s, b.e03, a.e31 * b.e01)),
+        ),
+        e0123: _fma(
+            a.s,
+            b.e0123,
+            _fma(a.e12, b.e03, _fma(a.e31, b.e02, a.e23 * b.e01)),
+        ),
     }
 }
 
@@ -5037,14 +5413,18 @@ pub fn gp_rotor_motor(a: Rotor, b: Motor) -> Motor {
 #[must_use]
 pub fn gp_translator_plane(a: Translator, b: Plane) -> Flector {
     Flector {
-        e0: a.s * b.e0 + a.e01 * b.e1 + a.e02 * b.e2 + a.e03 * b.e3,
+        e0: _fma(
+            a.e03,
+            b.e3,
+            _fma(a.e02, b.e2, _fma(a.e01, b.e1, a.s * b.e0)),
+        ),
         e1: a.s * b.e1,
         e2: a.s * b.e2,
         e3: a.s * b.e3,
         e123: 0.0_f64,
-        e032: a.e03 * b.e2 - a.e02 * b.e3,
-        e013: a.e01 * b.e3 - a.e03 * b.e1,
-        e021: a.e02 * b.e1 - a.e01 * b.e2,
+        e032: _fnma(a.e02, b.e3, a.e03 * b.e2),
+        e013: _fnma(a.e03, b.e1, a.e01 * b.e3),
+        e021: _fnma(a.e01, b.e2, a.e02 * b.e1),
     }
 }
 
@@ -5060,10 +5440,10 @@ pub fn gp_translator_line(a: Translator, b: Line) -> Motor {
         e23: a.s * b.e23,
         e31: a.s * b.e31,
         e12: a.s * b.e12,
-        e01: a.e03 * b.e31 + a.s * b.e01 - a.e02 * b.e12,
-        e02: a.e01 * b.e12 + a.s * b.e02 - a.e03 * b.e23,
-        e03: a.e02 * b.e23 + a.s * b.e03 - a.e01 * b.e31,
-        e0123: a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12,
+        e01: _fnma(a.e02, b.e12, _fma(a.s, b.e01, a.e03 * b.e31)),
+        e02: _fnma(a.e03, b.e23, _fma(a.s, b.e02, a.e01 * b.e12)),
+        e03: _fnma(a.e01, b.e31, _fma(a.s, b.e03, a.e02 * b.e23)),
+        e0123: _fma(a.e03, b.e12, _fma(a.e02, b.e31, a.e01 * b.e23)),
     }
 }
 
@@ -5076,9 +5456,9 @@ pub fn gp_translator_line(a: Translator, b: Line) -> Motor {
 pub fn gp_translator_point(a: Translator, b: Point) -> Point {
     Point {
         e123: a.s * b.e123,
-        e032: a.s * b.e032 - a.e01 * b.e123,
-        e013: a.s * b.e013 - a.e02 * b.e123,
-        e021: a.s * b.e021 - a.e03 * b.e123,
+        e032: _fnma(a.e01, b.e123, a.s * b.e032),
+        e013: _fnma(a.e02, b.e123, a.s * b.e013),
+        e021: _fnma(a.e03, b.e123, a.s * b.e021),
     }
 }
 
@@ -5108,10 +5488,10 @@ pub fn gp_translator_rotor(a: Translator, b: Rotor) -> Motor {
         e23: a.s * b.e23,
         e31: a.s * b.e31,
         e12: a.s * b.e12,
-        e01: a.e01 * b.s + a.e03 * b.e31 - a.e02 * b.e12,
-        e02: a.e02 * b.s + a.e01 * b.e12 - a.e03 * b.e23,
-        e03: a.e03 * b.s + a.e02 * b.e23 - a.e01 * b.e31,
-        e0123: a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12,
+        e01: _fnma(a.e02, b.e12, _fma(a.e03, b.e31, a.e01 * b.s)),
+        e02: _fnma(a.e03, b.e23, _fma(a.e01, b.e12, a.e02 * b.s)),
+        e03: _fnma(a.e01, b.e31, _fma(a.e02, b.e23, a.e03 * b.s)),
+        e0123: _fma(a.e03, b.e12, _fma(a.e02, b.e31, a.e01 * b.e23)),
     }
 }
 
@@ -5124,9 +5504,9 @@ pub fn gp_translator_rotor(a: Translator, b: Rotor) -> Motor {
 pub fn gp_translator_translator(a: Translator, b: Translator) -> Translator {
     Translator {
         s: a.s * b.s,
-        e01: a.e01 * b.s + a.s * b.e01,
-        e02: a.e02 * b.s + a.s * b.e02,
-        e03: a.e03 * b.s + a.s * b.e03,
+        e01: _fma(a.s, b.e01, a.e01 * b.s),
+        e02: _fma(a.s, b.e02, a.e02 * b.s),
+        e03: _fma(a.s, b.e03, a.e03 * b.s),
     }
 }
 
@@ -5142,10 +5522,26 @@ pub fn gp_translator_motor(a: Translator, b: Motor) -> Motor {
         e23: a.s * b.e23,
         e31: a.s * b.e31,
         e12: a.s * b.e12,
-        e01: a.e01 * b.s + a.e03 * b.e31 + a.s * b.e01 - a.e02 * b.e12,
-        e02: a.e02 * b.s + a.e01 * b.e12 + a.s * b.e02 - a.e03 * b.e23,
-        e03: a.e03 * b.s + a.e02 * b.e23 + a.s * b.e03 - a.e01 * b.e31,
-        e0123: a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.s * b.e0123,
+        e01: _fnma(
+            a.e02,
+            b.e12,
+            _fma(a.s, b.e01, _fma(a.e03, b.e31, a.e01 * b.s)),
+        ),
+        e02: _fnma(
+            a.e03,
+            b.e23,
+            _fma(a.s, b.e02, _fma(a.e01, b.e12, a.e02 * b.s)),
+        ),
+        e03: _fnma(
+            a.e01,
+            b.e31,
+            _fma(a.s, b.e03, _fma(a.e02, b.e23, a.e03 * b.s)),
+        ),
+        e0123: _fma(
+            a.s,
+            b.e0123,
+            _fma(a.e03, b.e12, _fma(a.e02, b.e31, a.e01 * b.e23)),
+        ),
     }
 }
 
@@ -5157,14 +5553,30 @@ pub fn gp_translator_motor(a: Translator, b: Motor) -> Motor {
 #[must_use]
 pub fn gp_motor_plane(a: Motor, b: Plane) -> Flector {
     Flector {
-        e0: a.s * b.e0 + a.e01 * b.e1 + a.e02 * b.e2 + a.e03 * b.e3,
-        e1: a.s * b.e1 + a.e12 * b.e2 - a.e31 * b.e3,
-        e2: a.s * b.e2 + a.e23 * b.e3 - a.e12 * b.e1,
-        e3: a.e31 * b.e1 + a.s * b.e3 - a.e23 * b.e2,
-        e123: a.e23 * b.e1 + a.e31 * b.e2 + a.e12 * b.e3,
-        e032: a.e03 * b.e2 - a.e23 * b.e0 - a.e0123 * b.e1 - a.e02 * b.e3,
-        e013: a.e01 * b.e3 - a.e31 * b.e0 - a.e03 * b.e1 - a.e0123 * b.e2,
-        e021: a.e02 * b.e1 - a.e12 * b.e0 - a.e01 * b.e2 - a.e0123 * b.e3,
+        e0: _fma(
+            a.e03,
+            b.e3,
+            _fma(a.e02, b.e2, _fma(a.e01, b.e1, a.s * b.e0)),
+        ),
+        e1: _fnma(a.e31, b.e3, _fma(a.e12, b.e2, a.s * b.e1)),
+        e2: _fnma(a.e12, b.e1, _fma(a.e23, b.e3, a.s * b.e2)),
+        e3: _fnma(a.e23, b.e2, _fma(a.s, b.e3, a.e31 * b.e1)),
+        e123: _fma(a.e12, b.e3, _fma(a.e31, b.e2, a.e23 * b.e1)),
+        e032: _fnma(
+            a.e02,
+            b.e3,
+            _fnma(a.e0123, b.e1, _fnma(a.e23, b.e0, a.e03 * b.e2)),
+        ),
+        e013: _fnma(
+            a.e0123,
+            b.e2,
+            _fnma(a.e03, b.e1, _fnma(a.e31, b.e0, a.e01 * b.e3)),
+        ),
+        e021: _fnma(
+            a.e0123,
+            b.e3,
+            _fnma(a.e01, b.e2, _fnma(a.e12, b.e0, a.e02 * b.e1)),
+        ),
     }
 }
 
@@ -5176,28 +5588,18 @@ pub fn gp_motor_plane(a: Motor, b: Plane) -> Flector {
 #[must_use]
 pub fn gp_motor_line(a: Motor, b: Line) -> Motor {
     Motor {
-        s: -(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12),
-        e23: a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12,
-        e31: a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23,
-        e12: a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31,
-        e01: a.e03 * b.e31 + a.s * b.e01 + a.e12 * b.e02
-            - a.e0123 * b.e23
-            - a.e02 * b.e12
-            - a.e31 * b.e03,
-        e02: a.e01 * b.e12 + a.s * b.e02 + a.e23 * b.e03
-            - a.e03 * b.e23
-            - a.e0123 * b.e31
-            - a.e12 * b.e01,
-        e03: a.e02 * b.e23 + a.e31 * b.e01 + a.s * b.e03
-            - a.e01 * b.e31
-            - a.e0123 * b.e12
-            - a.e23 * b.e02,
-        e0123: a.e01 * b.e23
-            + a.e02 * b.e31
-            + a.e03 * b.e12
-            + a.e23 * b.e01
-            + a.e31 * b.e02
-            + a.e12 * b.e03,
+        s: -_fma(a.e12, b.e12, _fma(a.e31, b.e31, a.e23 * b.e23)),
+        e23: _fnma(a.e31, b.e12, _fma(a.e12, b.e31, a.s * b.e23)),
+        e31: _fnma(a.e12, b.e23, _fma(a.e23, b.e12, a.s * b.e31)),
+        e12: _fnma(a.e23, b.e31, _fma(a.s, b.e12, a.e31 * b.e23)),
+        e01: _fnma(a.e02, b.e12, _fma(a.e12, b.e02, a.e03 * b.e31))
+            + _fnma(a.e31, b.e03, _fnma(a.e0123, b.e23, a.s * b.e01)),
+        e02: _fnma(a.e0123, b.e31, _fma(a.e23, b.e03, a.e01 * b.e12))
+            + _fnma(a.e12, b.e01, _fnma(a.e03, b.e23, a.s * b.e02)),
+        e03: _fnma(a.e0123, b.e12, _fma(a.s, b.e03, a.e02 * b.e23))
+            + _fnma(a.e23, b.e02, _fnma(a.e01, b.e31, a.e31 * b.e01)),
+        e0123: _fma(a.e31, b.e02, _fma(a.e03, b.e12, a.e01 * b.e23))
+            + _fma(a.e12, b.e03, _fma(a.e23, b.e01, a.e02 * b.e31)),
     }
 }
 
@@ -5209,14 +5611,30 @@ pub fn gp_motor_line(a: Motor, b: Line) -> Motor {
 #[must_use]
 pub fn gp_motor_point(a: Motor, b: Point) -> Flector {
     Flector {
-        e0: a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021 - a.e0123 * b.e123,
+        e0: _fnma(
+            a.e0123,
+            b.e123,
+            _fma(a.e12, b.e021, _fma(a.e31, b.e013, a.e23 * b.e032)),
+        ),
         e1: -(a.e23 * b.e123),
         e2: -(a.e31 * b.e123),
         e3: -(a.e12 * b.e123),
         e123: a.s * b.e123,
-        e032: a.s * b.e032 + a.e12 * b.e013 - a.e01 * b.e123 - a.e31 * b.e021,
-        e013: a.s * b.e013 + a.e23 * b.e021 - a.e02 * b.e123 - a.e12 * b.e032,
-        e021: a.e31 * b.e032 + a.s * b.e021 - a.e03 * b.e123 - a.e23 * b.e013,
+        e032: _fnma(
+            a.e31,
+            b.e021,
+            _fnma(a.e01, b.e123, _fma(a.e12, b.e013, a.s * b.e032)),
+        ),
+        e013: _fnma(
+            a.e12,
+            b.e032,
+            _fnma(a.e02, b.e123, _fma(a.e23, b.e021, a.s * b.e013)),
+        ),
+        e021: _fnma(
+            a.e23,
+            b.e013,
+            _fnma(a.e03, b.e123, _fma(a.s, b.e021, a.e31 * b.e032)),
+        ),
     }
 }
 
@@ -5228,14 +5646,14 @@ pub fn gp_motor_point(a: Motor, b: Point) -> Flector {
 #[must_use]
 pub fn gp_motor_direction(a: Motor, b: Direction) -> Flector {
     Flector {
-        e0: a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021,
+        e0: _fma(a.e12, b.e021, _fma(a.e31, b.e013, a.e23 * b.e032)),
         e1: 0.0_f64,
         e2: 0.0_f64,
         e3: 0.0_f64,
         e123: 0.0_f64,
-        e032: a.s * b.e032 + a.e12 * b.e013 - a.e31 * b.e021,
-        e013: a.s * b.e013 + a.e23 * b.e021 - a.e12 * b.e032,
-        e021: a.e31 * b.e032 + a.s * b.e021 - a.e23 * b.e013,
+        e032: _fnma(a.e31, b.e021, _fma(a.e12, b.e013, a.s * b.e032)),
+        e013: _fnma(a.e12, b.e032, _fma(a.e23, b.e021, a.s * b.e013)),
+        e021: _fnma(a.e23, b.e013, _fma(a.s, b.e021, a.e31 * b.e032)),
     }
 }
 
@@ -5247,14 +5665,46 @@ pub fn gp_motor_direction(a: Motor, b: Direction) -> Flector {
 #[must_use]
 pub fn gp_motor_rotor(a: Motor, b: Rotor) -> Motor {
     Motor {
-        s: a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12,
-        e23: a.e23 * b.s + a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12,
-        e31: a.e31 * b.s + a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23,
-        e12: a.e12 * b.s + a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31,
-        e01: a.e01 * b.s + a.e03 * b.e31 - a.e0123 * b.e23 - a.e02 * b.e12,
-        e02: a.e02 * b.s + a.e01 * b.e12 - a.e03 * b.e23 - a.e0123 * b.e31,
-        e03: a.e03 * b.s + a.e02 * b.e23 - a.e01 * b.e31 - a.e0123 * b.e12,
-        e0123: a.e0123 * b.s + a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12,
+        s: _fnma(
+            a.e12,
+            b.e12,
+            _fnma(a.e31, b.e31, _fnma(a.e23, b.e23, a.s * b.s)),
+        ),
+        e23: _fnma(
+            a.e31,
+            b.e12,
+            _fma(a.e12, b.e31, _fma(a.s, b.e23, a.e23 * b.s)),
+        ),
+        e31: _fnma(
+            a.e12,
+            b.e23,
+            _fma(a.e23, b.e12, _fma(a.s, b.e31, a.e31 * b.s)),
+        ),
+        e12: _fnma(
+            a.e23,
+            b.e31,
+            _fma(a.s, b.e12, _fma(a.e31, b.e23, a.e12 * b.s)),
+        ),
+        e01: _fnma(
+            a.e02,
+            b.e12,
+            _fnma(a.e0123, b.e23, _fma(a.e03, b.e31, a.e01 * b.s)),
+        ),
+        e02: _fnma(
+            a.e0123,
+            b.e31,
+            _fnma(a.e03, b.e23, _fma(a.e01, b.e12, a.e02 * b.s)),
+        ),
+        e03: _fnma(
+            a.e0123,
+            b.e12,
+            _fnma(a.e01, b.e31, _fma(a.e02, b.e23, a.e03 * b.s)),
+        ),
+        e0123: _fma(
+            a.e03,
+            b.e12,
+            _fma(a.e02, b.e31, _fma(a.e01, b.e23, a.e0123 * b.s)),
+        ),
     }
 }
 
@@ -5270,10 +5720,26 @@ pub fn gp_motor_translator(a: Motor, b: Translator) -> Motor {
         e23: a.e23 * b.s,
         e31: a.e31 * b.s,
         e12: a.e12 * b.s,
-        e01: a.e01 * b.s + a.s * b.e01 + a.e12 * b.e02 - a.e31 * b.e03,
-        e02: a.e02 * b.s + a.s * b.e02 + a.e23 * b.e03 - a.e12 * b.e01,
-        e03: a.e03 * b.s + a.e31 * b.e01 + a.s * b.e03 - a.e23 * b.e02,
-        e0123: a.e0123 * b.s + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03,
+        e01: _fnma(
+            a.e31,
+            b.e03,
+            _fma(a.e12, b.e02, _fma(a.s, b.e01, a.e01 * b.s)),
+        ),
+        e02: _fnma(
+            a.e12,
+            b.e01,
+            _fma(a.e23, b.e03, _fma(a.s, b.e02, a.e02 * b.s)),
+        ),
+        e03: _fnma(
+            a.e23,
+            b.e02,
+            _fma(a.s, b.e03, _fma(a.e31, b.e01, a.e03 * b.s)),
+        ),
+        e0123: _fma(
+            a.e12,
+            b.e03,
+            _fma(a.e31, b.e02, _fma(a.e23, b.e01, a.e0123 * b.s)),
+        ),
     }
 }
 
@@ -5285,33 +5751,62 @@ pub fn gp_motor_translator(a: Motor, b: Translator) -> Motor {
 #[must_use]
 pub fn gp_motor_motor(a: Motor, b: Motor) -> Motor {
     Motor {
-        s: a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12,
-        e23: a.e23 * b.s + a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12,
-        e31: a.e31 * b.s + a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23,
-        e12: a.e12 * b.s + a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31,
-        e01: a.e01 * b.s + a.e03 * b.e31 + a.s * b.e01 + a.e12 * b.e02
-            - a.e0123 * b.e23
-            - a.e02 * b.e12
-            - a.e31 * b.e03
-            - a.e23 * b.e0123,
-        e02: a.e02 * b.s + a.e01 * b.e12 + a.s * b.e02 + a.e23 * b.e03
-            - a.e03 * b.e23
-            - a.e0123 * b.e31
-            - a.e12 * b.e01
-            - a.e31 * b.e0123,
-        e03: a.e03 * b.s + a.e02 * b.e23 + a.e31 * b.e01 + a.s * b.e03
-            - a.e01 * b.e31
-            - a.e0123 * b.e12
-            - a.e23 * b.e02
-            - a.e12 * b.e0123,
-        e0123: a.e0123 * b.s
-            + a.e01 * b.e23
-            + a.e02 * b.e31
-            + a.e03 * b.e12
-            + a.e23 * b.e01
-            + a.e31 * b.e02
-            + a.e12 * b.e03
-            + a.s * b.e0123,
+        s: _fnma(
+            a.e12,
+            b.e12,
+            _fnma(a.e31, b.e31, _fnma(a.e23, b.e23, a.s * b.s)),
+        ),
+        e23: _fnma(
+            a.e31,
+            b.e12,
+            _fma(a.e12, b.e31, _fma(a.s, b.e23, a.e23 * b.s)),
+        ),
+        e31: _fnma(
+            a.e12,
+            b.e23,
+            _fma(a.e23, b.e12, _fma(a.s, b.e31, a.e31 * b.s)),
+        ),
+        e12: _fnma(
+            a.e23,
+            b.e31,
+            _fma(a.s, b.e12, _fma(a.e31, b.e23, a.e12 * b.s)),
+        ),
+        e01: _fnma(
+            a.e31,
+            b.e03,
+            _fnma(a.e0123, b.e23, _fma(a.s, b.e01, a.e01 * b.s)),
+        ) + _fnma(
+            a.e23,
+            b.e0123,
+            _fnma(a.e02, b.e12, _fma(a.e12, b.e02, a.e03 * b.e31)),
+        ),
+        e02: _fnma(
+            a.e12,
+            b.e01,
+            _fnma(a.e03, b.e23, _fma(a.s, b.e02, a.e02 * b.s)),
+        ) + _fnma(
+            a.e31,
+            b.e0123,
+            _fnma(a.e0123, b.e31, _fma(a.e23, b.e03, a.e01 * b.e12)),
+        ),
+        e03: _fnma(
+            a.e23,
+            b.e02,
+            _fnma(a.e01, b.e31, _fma(a.e31, b.e01, a.e03 * b.s)),
+        ) + _fnma(
+            a.e12,
+            b.e0123,
+            _fnma(a.e0123, b.e12, _fma(a.s, b.e03, a.e02 * b.e23)),
+        ),
+        e0123: _fma(
+            a.e12,
+            b.e03,
+            _fma(a.e23, b.e01, _fma(a.e02, b.e31, a.e0123 * b.s)),
+        ) + _fma(
+            a.s,
+            b.e0123,
+            _fma(a.e31, b.e02, _fma(a.e03, b.e12, a.e01 * b.e23)),
+        ),
     }
 }
 
@@ -5323,12 +5818,12 @@ pub fn gp_motor_motor(a: Motor, b: Motor) -> Motor {
 #[must_use]
 pub fn wedge_plane_plane(a: Plane, b: Plane) -> Line {
     Line {
-        e23: a.e2 * b.e3 - a.e3 * b.e2,
-        e31: a.e3 * b.e1 - a.e1 * b.e3,
-        e12: a.e1 * b.e2 - a.e2 * b.e1,
-        e01: a.e0 * b.e1 - a.e1 * b.e0,
-        e02: a.e0 * b.e2 - a.e2 * b.e0,
-        e03: a.e0 * b.e3 - a.e3 * b.e0,
+        e23: _fnma(a.e3, b.e2, a.e2 * b.e3),
+        e31: _fnma(a.e1, b.e3, a.e3 * b.e1),
+        e12: _fnma(a.e2, b.e1, a.e1 * b.e2),
+        e01: _fnma(a.e1, b.e0, a.e0 * b.e1),
+        e02: _fnma(a.e2, b.e0, a.e0 * b.e2),
+        e03: _fnma(a.e3, b.e0, a.e0 * b.e3),
     }
 }
 
@@ -5340,10 +5835,10 @@ pub fn wedge_plane_plane(a: Plane, b: Plane) -> Line {
 #[must_use]
 pub fn wedge_plane_line(a: Plane, b: Line) -> Point {
     Point {
-        e123: a.e1 * b.e23 + a.e2 * b.e31 + a.e3 * b.e12,
-        e032: a.e2 * b.e03 - a.e0 * b.e23 - a.e3 * b.e02,
-        e013: a.e3 * b.e01 - a.e0 * b.e31 - a.e1 * b.e03,
-        e021: a.e1 * b.e02 - a.e0 * b.e12 - a.e2 * b.e01,
+        e123: _fma(a.e3, b.e12, _fma(a.e2, b.e31, a.e1 * b.e23)),
+        e032: _fnma(a.e3, b.e02, _fnma(a.e0, b.e23, a.e2 * b.e03)),
+        e013: _fnma(a.e1, b.e03, _fnma(a.e0, b.e31, a.e3 * b.e01)),
+        e021: _fnma(a.e2, b.e01, _fnma(a.e0, b.e12, a.e1 * b.e02)),
     }
 }
 
@@ -5355,7 +5850,11 @@ pub fn wedge_plane_line(a: Plane, b: Line) -> Point {
 #[must_use]
 pub fn wedge_plane_point(a: Plane, b: Point) -> Pseudoscalar {
     Pseudoscalar {
-        e0123: a.e0 * b.e123 + a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021,
+        e0123: _fma(
+            a.e3,
+            b.e021,
+            _fma(a.e2, b.e013, _fma(a.e1, b.e032, a.e0 * b.e123)),
+        ),
     }
 }
 
@@ -5367,7 +5866,7 @@ pub fn wedge_plane_point(a: Plane, b: Point) -> Pseudoscalar {
 #[must_use]
 pub fn wedge_plane_direction(a: Plane, b: Direction) -> Pseudoscalar {
     Pseudoscalar {
-        e0123: a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021,
+        e0123: _fma(a.e3, b.e021, _fma(a.e2, b.e013, a.e1 * b.e032)),
     }
 }
 
@@ -5383,7 +5882,7 @@ pub fn wedge_plane_rotor(a: Plane, b: Rotor) -> Flector {
         e1: a.e1 * b.s,
         e2: a.e2 * b.s,
         e3: a.e3 * b.s,
-        e123: a.e1 * b.e23 + a.e2 * b.e31 + a.e3 * b.e12,
+        e123: _fma(a.e3, b.e12, _fma(a.e2, b.e31, a.e1 * b.e23)),
         e032: -(a.e0 * b.e23),
         e013: -(a.e0 * b.e31),
         e021: -(a.e0 * b.e12),
@@ -5403,9 +5902,9 @@ pub fn wedge_plane_translator(a: Plane, b: Translator) -> Flector {
         e2: a.e2 * b.s,
         e3: a.e3 * b.s,
         e123: 0.0_f64,
-        e032: a.e2 * b.e03 - a.e3 * b.e02,
-        e013: a.e3 * b.e01 - a.e1 * b.e03,
-        e021: a.e1 * b.e02 - a.e2 * b.e01,
+        e032: _fnma(a.e3, b.e02, a.e2 * b.e03),
+        e013: _fnma(a.e1, b.e03, a.e3 * b.e01),
+        e021: _fnma(a.e2, b.e01, a.e1 * b.e02),
     }
 }
 
@@ -5421,10 +5920,10 @@ pub fn wedge_plane_motor(a: Plane, b: Motor) -> Flector {
         e1: a.e1 * b.s,
         e2: a.e2 * b.s,
         e3: a.e3 * b.s,
-        e123: a.e1 * b.e23 + a.e2 * b.e31 + a.e3 * b.e12,
-        e032: a.e2 * b.e03 - a.e0 * b.e23 - a.e3 * b.e02,
-        e013: a.e3 * b.e01 - a.e0 * b.e31 - a.e1 * b.e03,
-        e021: a.e1 * b.e02 - a.e0 * b.e12 - a.e2 * b.e01,
+        e123: _fma(a.e3, b.e12, _fma(a.e2, b.e31, a.e1 * b.e23)),
+        e032: _fnma(a.e3, b.e02, _fnma(a.e0, b.e23, a.e2 * b.e03)),
+        e013: _fnma(a.e1, b.e03, _fnma(a.e0, b.e31, a.e3 * b.e01)),
+        e021: _fnma(a.e2, b.e01, _fnma(a.e0, b.e12, a.e1 * b.e02)),
     }
 }
 
@@ -5436,10 +5935,10 @@ pub fn wedge_plane_motor(a: Plane, b: Motor) -> Flector {
 #[must_use]
 pub fn wedge_line_plane(a: Line, b: Plane) -> Point {
     Point {
-        e123: a.e23 * b.e1 + a.e31 * b.e2 + a.e12 * b.e3,
-        e032: a.e03 * b.e2 - a.e23 * b.e0 - a.e02 * b.e3,
-        e013: a.e01 * b.e3 - a.e31 * b.e0 - a.e03 * b.e1,
-        e021: a.e02 * b.e1 - a.e12 * b.e0 - a.e01 * b.e2,
+        e123: _fma(a.e12, b.e3, _fma(a.e31, b.e2, a.e23 * b.e1)),
+        e032: _fnma(a.e02, b.e3, _fnma(a.e23, b.e0, a.e03 * b.e2)),
+        e013: _fnma(a.e03, b.e1, _fnma(a.e31, b.e0, a.e01 * b.e3)),
+        e021: _fnma(a.e01, b.e2, _fnma(a.e12, b.e0, a.e02 * b.e1)),
     }
 }
 
@@ -5451,12 +5950,8 @@ pub fn wedge_line_plane(a: Line, b: Plane) -> Point {
 #[must_use]
 pub fn wedge_line_line(a: Line, b: Line) -> Pseudoscalar {
     Pseudoscalar {
-        e0123: a.e01 * b.e23
-            + a.e02 * b.e31
-            + a.e03 * b.e12
-            + a.e23 * b.e01
-            + a.e31 * b.e02
-            + a.e12 * b.e03,
+        e0123: _fma(a.e31, b.e02, _fma(a.e03, b.e12, a.e01 * b.e23))
+            + _fma(a.e12, b.e03, _fma(a.e23, b.e01, a.e02 * b.e31)),
     }
 }
 
@@ -5475,7 +5970,7 @@ pub fn wedge_line_rotor(a: Line, b: Rotor) -> Motor {
         e01: a.e01 * b.s,
         e02: a.e02 * b.s,
         e03: a.e03 * b.s,
-        e0123: a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12,
+        e0123: _fma(a.e03, b.e12, _fma(a.e02, b.e31, a.e01 * b.e23)),
     }
 }
 
@@ -5494,7 +5989,7 @@ pub fn wedge_line_translator(a: Line, b: Translator) -> Motor {
         e01: a.e01 * b.s,
         e02: a.e02 * b.s,
         e03: a.e03 * b.s,
-        e0123: a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03,
+        e0123: _fma(a.e12, b.e03, _fma(a.e31, b.e02, a.e23 * b.e01)),
     }
 }
 
@@ -5513,12 +6008,8 @@ pub fn wedge_line_motor(a: Line, b: Motor) -> Motor {
         e01: a.e01 * b.s,
         e02: a.e02 * b.s,
         e03: a.e03 * b.s,
-        e0123: a.e01 * b.e23
-            + a.e02 * b.e31
-            + a.e03 * b.e12
-            + a.e23 * b.e01
-            + a.e31 * b.e02
-            + a.e12 * b.e03,
+        e0123: _fma(a.e31, b.e02, _fma(a.e03, b.e12, a.e01 * b.e23))
+            + _fma(a.e12, b.e03, _fma(a.e23, b.e01, a.e02 * b.e31)),
     }
 }
 
@@ -5530,7 +6021,11 @@ pub fn wedge_line_motor(a: Line, b: Motor) -> Motor {
 #[must_use]
 pub fn wedge_point_plane(a: Point, b: Plane) -> Pseudoscalar {
     Pseudoscalar {
-        e0123: -(a.e123 * b.e0 + a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3),
+        e0123: -_fma(
+            a.e021,
+            b.e3,
+            _fma(a.e013, b.e2, _fma(a.e032, b.e1, a.e123 * b.e0)),
+        ),
     }
 }
 
@@ -5587,7 +6082,7 @@ pub fn wedge_point_motor(a: Point, b: Motor) -> Point {
 #[must_use]
 pub fn wedge_direction_plane(a: Direction, b: Plane) -> Pseudoscalar {
     Pseudoscalar {
-        e0123: -(a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3),
+        e0123: -_fma(a.e021, b.e3, _fma(a.e013, b.e2, a.e032 * b.e1)),
     }
 }
 
@@ -5645,7 +6140,7 @@ pub fn wedge_rotor_plane(a: Rotor, b: Plane) -> Flector {
         e1: a.s * b.e1,
         e2: a.s * b.e2,
         e3: a.s * b.e3,
-        e123: a.e23 * b.e1 + a.e31 * b.e2 + a.e12 * b.e3,
+        e123: _fma(a.e12, b.e3, _fma(a.e31, b.e2, a.e23 * b.e1)),
         e032: -(a.e23 * b.e0),
         e013: -(a.e31 * b.e0),
         e021: -(a.e12 * b.e0),
@@ -5667,7 +6162,7 @@ pub fn wedge_rotor_line(a: Rotor, b: Line) -> Motor {
         e01: a.s * b.e01,
         e02: a.s * b.e02,
         e03: a.s * b.e03,
-        e0123: a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03,
+        e0123: _fma(a.e12, b.e03, _fma(a.e31, b.e02, a.e23 * b.e01)),
     }
 }
 
@@ -5709,9 +6204,9 @@ pub fn wedge_rotor_direction(a: Rotor, b: Direction) -> Direction {
 pub fn wedge_rotor_rotor(a: Rotor, b: Rotor) -> Rotor {
     Rotor {
         s: a.s * b.s,
-        e23: a.e23 * b.s + a.s * b.e23,
-        e31: a.e31 * b.s + a.s * b.e31,
-        e12: a.e12 * b.s + a.s * b.e12,
+        e23: _fma(a.s, b.e23, a.e23 * b.s),
+        e31: _fma(a.s, b.e31, a.e31 * b.s),
+        e12: _fma(a.s, b.e12, a.e12 * b.s),
     }
 }
 
@@ -5730,7 +6225,7 @@ pub fn wedge_rotor_translator(a: Rotor, b: Translator) -> Motor {
         e01: a.s * b.e01,
         e02: a.s * b.e02,
         e03: a.s * b.e03,
-        e0123: a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03,
+        e0123: _fma(a.e12, b.e03, _fma(a.e31, b.e02, a.e23 * b.e01)),
     }
 }
 
@@ -5743,13 +6238,17 @@ pub fn wedge_rotor_translator(a: Rotor, b: Translator) -> Motor {
 pub fn wedge_rotor_motor(a: Rotor, b: Motor) -> Motor {
     Motor {
         s: a.s * b.s,
-        e23: a.e23 * b.s + a.s * b.e23,
-        e31: a.e31 * b.s + a.s * b.e31,
-        e12: a.e12 * b.s + a.s * b.e12,
+        e23: _fma(a.s, b.e23, a.e23 * b.s),
+        e31: _fma(a.s, b.e31, a.e31 * b.s),
+        e12: _fma(a.s, b.e12, a.e12 * b.s),
         e01: a.s * b.e01,
         e02: a.s * b.e02,
         e03: a.s * b.e03,
-        e0123: a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03 + a.s * b.e0123,
+        e0123: _fma(
+            a.s,
+            b.e0123,
+            _fma(a.e12, b.e03, _fma(a.e31, b.e02, a.e23 * b.e01)),
+        ),
     }
 }
 
@@ -5766,9 +6265,9 @@ pub fn wedge_translator_plane(a: Translator, b: Plane) -> Flector {
         e2: a.s * b.e2,
         e3: a.s * b.e3,
         e123: 0.0_f64,
-        e032: a.e03 * b.e2 - a.e02 * b.e3,
-        e013: a.e01 * b.e3 - a.e03 * b.e1,
-        e021: a.e02 * b.e1 - a.e01 * b.e2,
+        e032: _fnma(a.e02, b.e3, a.e03 * b.e2),
+        e013: _fnma(a.e03, b.e1, a.e01 * b.e3),
+        e021: _fnma(a.e01, b.e2, a.e02 * b.e1),
     }
 }
 
@@ -5787,7 +6286,7 @@ pub fn wedge_translator_line(a: Translator, b: Line) -> Motor {
         e01: a.s * b.e01,
         e02: a.s * b.e02,
         e03: a.s * b.e03,
-        e0123: a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12,
+        e0123: _fma(a.e03, b.e12, _fma(a.e02, b.e31, a.e01 * b.e23)),
     }
 }
 
@@ -5835,7 +6334,7 @@ pub fn wedge_translator_rotor(a: Translator, b: Rotor) -> Motor {
         e01: a.e01 * b.s,
         e02: a.e02 * b.s,
         e03: a.e03 * b.s,
-        e0123: a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12,
+        e0123: _fma(a.e03, b.e12, _fma(a.e02, b.e31, a.e01 * b.e23)),
     }
 }
 
@@ -5848,9 +6347,9 @@ pub fn wedge_translator_rotor(a: Translator, b: Rotor) -> Motor {
 pub fn wedge_translator_translator(a: Translator, b: Translator) -> Translator {
     Translator {
         s: a.s * b.s,
-        e01: a.e01 * b.s + a.s * b.e01,
-        e02: a.e02 * b.s + a.s * b.e02,
-        e03: a.e03 * b.s + a.s * b.e03,
+        e01: _fma(a.s, b.e01, a.e01 * b.s),
+        e02: _fma(a.s, b.e02, a.e02 * b.s),
+        e03: _fma(a.s, b.e03, a.e03 * b.s),
     }
 }
 
@@ -5866,10 +6365,14 @@ pub fn wedge_translator_motor(a: Translator, b: Motor) -> Motor {
         e23: a.s * b.e23,
         e31: a.s * b.e31,
         e12: a.s * b.e12,
-        e01: a.e01 * b.s + a.s * b.e01,
-        e02: a.e02 * b.s + a.s * b.e02,
-        e03: a.e03 * b.s + a.s * b.e03,
-        e0123: a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.s * b.e0123,
+        e01: _fma(a.s, b.e01, a.e01 * b.s),
+        e02: _fma(a.s, b.e02, a.e02 * b.s),
+        e03: _fma(a.s, b.e03, a.e03 * b.s),
+        e0123: _fma(
+            a.s,
+            b.e0123,
+            _fma(a.e03, b.e12, _fma(a.e02, b.e31, a.e01 * b.e23)),
+        ),
     }
 }
 
@@ -5885,10 +6388,10 @@ pub fn wedge_motor_plane(a: Motor, b: Plane) -> Flector {
         e1: a.s * b.e1,
         e2: a.s * b.e2,
         e3: a.s * b.e3,
-        e123: a.e23 * b.e1 + a.e31 * b.e2 + a.e12 * b.e3,
-        e032: a.e03 * b.e2 - a.e23 * b.e0 - a.e02 * b.e3,
-        e013: a.e01 * b.e3 - a.e31 * b.e0 - a.e03 * b.e1,
-        e021: a.e02 * b.e1 - a.e12 * b.e0 - a.e01 * b.e2,
+        e123: _fma(a.e12, b.e3, _fma(a.e31, b.e2, a.e23 * b.e1)),
+        e032: _fnma(a.e02, b.e3, _fnma(a.e23, b.e0, a.e03 * b.e2)),
+        e013: _fnma(a.e03, b.e1, _fnma(a.e31, b.e0, a.e01 * b.e3)),
+        e021: _fnma(a.e01, b.e2, _fnma(a.e12, b.e0, a.e02 * b.e1)),
     }
 }
 
@@ -5907,12 +6410,8 @@ pub fn wedge_motor_line(a: Motor, b: Line) -> Motor {
         e01: a.s * b.e01,
         e02: a.s * b.e02,
         e03: a.s * b.e03,
-        e0123: a.e01 * b.e23
-            + a.e02 * b.e31
-            + a.e03 * b.e12
-            + a.e23 * b.e01
-            + a.e31 * b.e02
-            + a.e12 * b.e03,
+        e0123: _fma(a.e31, b.e02, _fma(a.e03, b.e12, a.e01 * b.e23))
+            + _fma(a.e12, b.e03, _fma(a.e23, b.e01, a.e02 * b.e31)),
     }
 }
 
@@ -5954,13 +6453,17 @@ pub fn wedge_motor_direction(a: Motor, b: Direction) -> Direction {
 pub fn wedge_motor_rotor(a: Motor, b: Rotor) -> Motor {
     Motor {
         s: a.s * b.s,
-        e23: a.e23 * b.s + a.s * b.e23,
-        e31: a.e31 * b.s + a.s * b.e31,
-        e12: a.e12 * b.s + a.s * b.e12,
+        e23: _fma(a.s, b.e23, a.e23 * b.s),
+        e31: _fma(a.s, b.e31, a.e31 * b.s),
+        e12: _fma(a.s, b.e12, a.e12 * b.s),
         e01: a.e01 * b.s,
         e02: a.e02 * b.s,
         e03: a.e03 * b.s,
-        e0123: a.e0123 * b.s + a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12,
+        e0123: _fma(
+            a.e03,
+            b.e12,
+            _fma(a.e02, b.e31, _fma(a.e01, b.e23, a.e0123 * b.s)),
+        ),
     }
 }
 
@@ -5976,10 +6479,14 @@ pub fn wedge_motor_translator(a: Motor, b: Translator) -> Motor {
         e23: a.e23 * b.s,
         e31: a.e31 * b.s,
         e12: a.e12 * b.s,
-        e01: a.e01 * b.s + a.s * b.e01,
-        e02: a.e02 * b.s + a.s * b.e02,
-        e03: a.e03 * b.s + a.s * b.e03,
-        e0123: a.e0123 * b.s + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03,
+        e01: _fma(a.s, b.e01, a.e01 * b.s),
+        e02: _fma(a.s, b.e02, a.e02 * b.s),
+        e03: _fma(a.s, b.e03, a.e03 * b.s),
+        e0123: _fma(
+            a.e12,
+            b.e03,
+            _fma(a.e31, b.e02, _fma(a.e23, b.e01, a.e0123 * b.s)),
+        ),
     }
 }
 
@@ -5992,20 +6499,21 @@ pub fn wedge_motor_translator(a: Motor, b: Translator) -> Motor {
 pub fn wedge_motor_motor(a: Motor, b: Motor) -> Motor {
     Motor {
         s: a.s * b.s,
-        e23: a.e23 * b.s + a.s * b.e23,
-        e31: a.e31 * b.s + a.s * b.e31,
-        e12: a.e12 * b.s + a.s * b.e12,
-        e01: a.e01 * b.s + a.s * b.e01,
-        e02: a.e02 * b.s + a.s * b.e02,
-        e03: a.e03 * b.s + a.s * b.e03,
-        e0123: a.e0123 * b.s
-            + a.e01 * b.e23
-            + a.e02 * b.e31
-            + a.e03 * b.e12
-            + a.e23 * b.e01
-            + a.e31 * b.e02
-            + a.e12 * b.e03
-            + a.s * b.e0123,
+        e23: _fma(a.s, b.e23, a.e23 * b.s),
+        e31: _fma(a.s, b.e31, a.e31 * b.s),
+        e12: _fma(a.s, b.e12, a.e12 * b.s),
+        e01: _fma(a.s, b.e01, a.e01 * b.s),
+        e02: _fma(a.s, b.e02, a.e02 * b.s),
+        e03: _fma(a.s, b.e03, a.e03 * b.s),
+        e0123: _fma(
+            a.e12,
+            b.e03,
+            _fma(a.e23, b.e01, _fma(a.e02, b.e31, a.e0123 * b.s)),
+        ) + _fma(
+            a.s,
+            b.e0123,
+            _fma(a.e31, b.e02, _fma(a.e03, b.e12, a.e01 * b.e23)),
+        ),
     }
 }
 
@@ -6016,7 +6524,11 @@ pub fn wedge_motor_motor(a: Motor, b: Motor) -> Motor {
 #[inline]
 #[must_use]
 pub fn join_plane_point(a: Plane, b: Point) -> f64 {
-    a.e0 * b.e123 + a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021
+    _fma(
+        a.e3,
+        b.e021,
+        _fma(a.e2, b.e013, _fma(a.e1, b.e032, a.e0 * b.e123)),
+    )
 }
 
 /// join_plane_direction = join(a, b)
@@ -6026,7 +6538,7 @@ pub fn join_plane_point(a: Plane, b: Point) -> f64 {
 #[inline]
 #[must_use]
 pub fn join_plane_direction(a: Plane, b: Direction) -> f64 {
-    a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021
+    _fma(a.e3, b.e021, _fma(a.e2, b.e013, a.e1 * b.e032))
 }
 
 /// join_plane_motor = join(a, b)
@@ -6051,7 +6563,8 @@ pub fn join_plane_motor(a: Plane, b: Motor) -> Plane {
 #[inline]
 #[must_use]
 pub fn join_line_line(a: Line, b: Line) -> f64 {
-    a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03
+    _fma(a.e31, b.e02, _fma(a.e03, b.e12, a.e01 * b.e23))
+        + _fma(a.e12, b.e03, _fma(a.e23, b.e01, a.e02 * b.e31))
 }
 
 /// join_line_point = join(a, b)
@@ -6062,10 +6575,10 @@ pub fn join_line_line(a: Line, b: Line) -> f64 {
 #[must_use]
 pub fn join_line_point(a: Line, b: Point) -> Plane {
     Plane {
-        e0: -(a.e01 * b.e032 + a.e02 * b.e013 + a.e03 * b.e021),
-        e1: a.e01 * b.e123 + a.e31 * b.e021 - a.e12 * b.e013,
-        e2: a.e02 * b.e123 + a.e12 * b.e032 - a.e23 * b.e021,
-        e3: a.e03 * b.e123 + a.e23 * b.e013 - a.e31 * b.e032,
+        e0: -_fma(a.e03, b.e021, _fma(a.e02, b.e013, a.e01 * b.e032)),
+        e1: _fnma(a.e12, b.e013, _fma(a.e31, b.e021, a.e01 * b.e123)),
+        e2: _fnma(a.e23, b.e021, _fma(a.e12, b.e032, a.e02 * b.e123)),
+        e3: _fnma(a.e31, b.e032, _fma(a.e23, b.e013, a.e03 * b.e123)),
     }
 }
 
@@ -6077,10 +6590,10 @@ pub fn join_line_point(a: Line, b: Point) -> Plane {
 #[must_use]
 pub fn join_line_direction(a: Line, b: Direction) -> Plane {
     Plane {
-        e0: -(a.e01 * b.e032 + a.e02 * b.e013 + a.e03 * b.e021),
-        e1: a.e31 * b.e021 - a.e12 * b.e013,
-        e2: a.e12 * b.e032 - a.e23 * b.e021,
-        e3: a.e23 * b.e013 - a.e31 * b.e032,
+        e0: -_fma(a.e03, b.e021, _fma(a.e02, b.e013, a.e01 * b.e032)),
+        e1: _fnma(a.e12, b.e013, a.e31 * b.e021),
+        e2: _fnma(a.e23, b.e021, a.e12 * b.e032),
+        e3: _fnma(a.e31, b.e032, a.e23 * b.e013),
     }
 }
 
@@ -6091,7 +6604,7 @@ pub fn join_line_direction(a: Line, b: Direction) -> Plane {
 #[inline]
 #[must_use]
 pub fn join_line_rotor(a: Line, b: Rotor) -> f64 {
-    a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12
+    _fma(a.e03, b.e12, _fma(a.e02, b.e31, a.e01 * b.e23))
 }
 
 /// join_line_translator = join(a, b)
@@ -6101,7 +6614,7 @@ pub fn join_line_rotor(a: Line, b: Rotor) -> f64 {
 #[inline]
 #[must_use]
 pub fn join_line_translator(a: Line, b: Translator) -> f64 {
-    a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03
+    _fma(a.e12, b.e03, _fma(a.e31, b.e02, a.e23 * b.e01))
 }
 
 /// join_line_motor = join(a, b)
@@ -6112,12 +6625,8 @@ pub fn join_line_translator(a: Line, b: Translator) -> f64 {
 #[must_use]
 pub fn join_line_motor(a: Line, b: Motor) -> Motor {
     Motor {
-        s: a.e01 * b.e23
-            + a.e02 * b.e31
-            + a.e03 * b.e12
-            + a.e23 * b.e01
-            + a.e31 * b.e02
-            + a.e12 * b.e03,
+        s: _fma(a.e31, b.e02, _fma(a.e03, b.e12, a.e01 * b.e23))
+            + _fma(a.e12, b.e03, _fma(a.e23, b.e01, a.e02 * b.e31)),
         e23: a.e23 * b.e0123,
         e31: a.e31 * b.e0123,
         e12: a.e12 * b.e0123,
@@ -6135,7 +6644,11 @@ pub fn join_line_motor(a: Line, b: Motor) -> Motor {
 #[inline]
 #[must_use]
 pub fn join_point_plane(a: Point, b: Plane) -> f64 {
-    -(a.e123 * b.e0 + a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3)
+    -_fma(
+        a.e021,
+        b.e3,
+        _fma(a.e013, b.e2, _fma(a.e032, b.e1, a.e123 * b.e0)),
+    )
 }
 
 /// join_point_line = join(a, b)
@@ -6146,10 +6659,10 @@ pub fn join_point_plane(a: Point, b: Plane) -> f64 {
 #[must_use]
 pub fn join_point_line(a: Point, b: Line) -> Plane {
     Plane {
-        e0: -(a.e032 * b.e01 + a.e013 * b.e02 + a.e021 * b.e03),
-        e1: a.e021 * b.e31 + a.e123 * b.e01 - a.e013 * b.e12,
-        e2: a.e032 * b.e12 + a.e123 * b.e02 - a.e021 * b.e23,
-        e3: a.e013 * b.e23 + a.e123 * b.e03 - a.e032 * b.e31,
+        e0: -_fma(a.e021, b.e03, _fma(a.e013, b.e02, a.e032 * b.e01)),
+        e1: _fnma(a.e013, b.e12, _fma(a.e123, b.e01, a.e021 * b.e31)),
+        e2: _fnma(a.e021, b.e23, _fma(a.e123, b.e02, a.e032 * b.e12)),
+        e3: _fnma(a.e032, b.e31, _fma(a.e123, b.e03, a.e013 * b.e23)),
     }
 }
 
@@ -6161,12 +6674,12 @@ pub fn join_point_line(a: Point, b: Line) -> Plane {
 #[must_use]
 pub fn join_point_point(a: Point, b: Point) -> Line {
     Line {
-        e23: a.e123 * b.e032 - a.e032 * b.e123,
-        e31: a.e123 * b.e013 - a.e013 * b.e123,
-        e12: a.e123 * b.e021 - a.e021 * b.e123,
-        e01: a.e013 * b.e021 - a.e021 * b.e013,
-        e02: a.e021 * b.e032 - a.e032 * b.e021,
-        e03: a.e032 * b.e013 - a.e013 * b.e032,
+        e23: _fnma(a.e032, b.e123, a.e123 * b.e032),
+        e31: _fnma(a.e013, b.e123, a.e123 * b.e013),
+        e12: _fnma(a.e021, b.e123, a.e123 * b.e021),
+        e01: _fnma(a.e021, b.e013, a.e013 * b.e021),
+        e02: _fnma(a.e032, b.e021, a.e021 * b.e032),
+        e03: _fnma(a.e013, b.e032, a.e032 * b.e013),
     }
 }
 
@@ -6181,9 +6694,9 @@ pub fn join_point_direction(a: Point, b: Direction) -> Line {
         e23: a.e123 * b.e032,
         e31: a.e123 * b.e013,
         e12: a.e123 * b.e021,
-        e01: a.e013 * b.e021 - a.e021 * b.e013,
-        e02: a.e021 * b.e032 - a.e032 * b.e021,
-        e03: a.e032 * b.e013 - a.e013 * b.e032,
+        e01: _fnma(a.e021, b.e013, a.e013 * b.e021),
+        e02: _fnma(a.e032, b.e021, a.e021 * b.e032),
+        e03: _fnma(a.e013, b.e032, a.e032 * b.e013),
     }
 }
 
@@ -6196,9 +6709,9 @@ pub fn join_point_direction(a: Point, b: Direction) -> Line {
 pub fn join_point_rotor(a: Point, b: Rotor) -> Plane {
     Plane {
         e0: 0.0_f64,
-        e1: a.e021 * b.e31 - a.e013 * b.e12,
-        e2: a.e032 * b.e12 - a.e021 * b.e23,
-        e3: a.e013 * b.e23 - a.e032 * b.e31,
+        e1: _fnma(a.e013, b.e12, a.e021 * b.e31),
+        e2: _fnma(a.e021, b.e23, a.e032 * b.e12),
+        e3: _fnma(a.e032, b.e31, a.e013 * b.e23),
     }
 }
 
@@ -6210,7 +6723,7 @@ pub fn join_point_rotor(a: Point, b: Rotor) -> Plane {
 #[must_use]
 pub fn join_point_translator(a: Point, b: Translator) -> Plane {
     Plane {
-        e0: -(a.e032 * b.e01 + a.e013 * b.e02 + a.e021 * b.e03),
+        e0: -_fma(a.e021, b.e03, _fma(a.e013, b.e02, a.e032 * b.e01)),
         e1: a.e123 * b.e01,
         e2: a.e123 * b.e02,
         e3: a.e123 * b.e03,
@@ -6225,10 +6738,10 @@ pub fn join_point_translator(a: Point, b: Translator) -> Plane {
 #[must_use]
 pub fn join_point_motor(a: Point, b: Motor) -> Flector {
     Flector {
-        e0: -(a.e032 * b.e01 + a.e013 * b.e02 + a.e021 * b.e03),
-        e1: a.e021 * b.e31 + a.e123 * b.e01 - a.e013 * b.e12,
-        e2: a.e032 * b.e12 + a.e123 * b.e02 - a.e021 * b.e23,
-        e3: a.e013 * b.e23 + a.e123 * b.e03 - a.e032 * b.e31,
+        e0: -_fma(a.e021, b.e03, _fma(a.e013, b.e02, a.e032 * b.e01)),
+        e1: _fnma(a.e013, b.e12, _fma(a.e123, b.e01, a.e021 * b.e31)),
+        e2: _fnma(a.e021, b.e23, _fma(a.e123, b.e02, a.e032 * b.e12)),
+        e3: _fnma(a.e032, b.e31, _fma(a.e123, b.e03, a.e013 * b.e23)),
         e123: a.e123 * b.e0123,
         e032: a.e032 * b.e0123,
         e013: a.e013 * b.e0123,
@@ -6243,7 +6756,7 @@ pub fn join_point_motor(a: Point, b: Motor) -> Flector {
 #[inline]
 #[must_use]
 pub fn join_direction_plane(a: Direction, b: Plane) -> f64 {
-    -(a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3)
+    -_fma(a.e021, b.e3, _fma(a.e013, b.e2, a.e032 * b.e1))
 }
 
 /// join_direction_line = join(a, b)
@@ -6254,10 +6767,10 @@ pub fn join_direction_plane(a: Direction, b: Plane) -> f64 {
 #[must_use]
 pub fn join_direction_line(a: Direction, b: Line) -> Plane {
     Plane {
-        e0: -(a.e032 * b.e01 + a.e013 * b.e02 + a.e021 * b.e03),
-        e1: a.e021 * b.e31 - a.e013 * b.e12,
-        e2: a.e032 * b.e12 - a.e021 * b.e23,
-        e3: a.e013 * b.e23 - a.e032 * b.e31,
+        e0: -_fma(a.e021, b.e03, _fma(a.e013, b.e02, a.e032 * b.e01)),
+        e1: _fnma(a.e013, b.e12, a.e021 * b.e31),
+        e2: _fnma(a.e021, b.e23, a.e032 * b.e12),
+        e3: _fnma(a.e032, b.e31, a.e013 * b.e23),
     }
 }
 
@@ -6272,9 +6785,9 @@ pub fn join_direction_point(a: Direction, b: Point) -> Line {
         e23: -(a.e032 * b.e123),
         e31: -(a.e013 * b.e123),
         e12: -(a.e021 * b.e123),
-        e01: a.e013 * b.e021 - a.e021 * b.e013,
-        e02: a.e021 * b.e032 - a.e032 * b.e021,
-        e03: a.e032 * b.e013 - a.e013 * b.e032,
+        e01: _fnma(a.e021, b.e013, a.e013 * b.e021),
+        e02: _fnma(a.e032, b.e021, a.e021 * b.e032),
+        e03: _fnma(a.e013, b.e032, a.e032 * b.e013),
     }
 }
 
@@ -6287,9 +6800,9 @@ pub fn join_direction_point(a: Direction, b: Point) -> Line {
 pub fn join_direction_direction(a: Direction, b: Direction) -> Translator {
     Translator {
         s: 0.0_f64,
-        e01: a.e013 * b.e021 - a.e021 * b.e013,
-        e02: a.e021 * b.e032 - a.e032 * b.e021,
-        e03: a.e032 * b.e013 - a.e013 * b.e032,
+        e01: _fnma(a.e021, b.e013, a.e013 * b.e021),
+        e02: _fnma(a.e032, b.e021, a.e021 * b.e032),
+        e03: _fnma(a.e013, b.e032, a.e032 * b.e013),
     }
 }
 
@@ -6302,9 +6815,9 @@ pub fn join_direction_direction(a: Direction, b: Direction) -> Translator {
 pub fn join_direction_rotor(a: Direction, b: Rotor) -> Plane {
     Plane {
         e0: 0.0_f64,
-        e1: a.e021 * b.e31 - a.e013 * b.e12,
-        e2: a.e032 * b.e12 - a.e021 * b.e23,
-        e3: a.e013 * b.e23 - a.e032 * b.e31,
+        e1: _fnma(a.e013, b.e12, a.e021 * b.e31),
+        e2: _fnma(a.e021, b.e23, a.e032 * b.e12),
+        e3: _fnma(a.e032, b.e31, a.e013 * b.e23),
     }
 }
 
@@ -6316,7 +6829,7 @@ pub fn join_direction_rotor(a: Direction, b: Rotor) -> Plane {
 #[must_use]
 pub fn join_direction_translator(a: Direction, b: Translator) -> Plane {
     Plane {
-        e0: -(a.e032 * b.e01 + a.e013 * b.e02 + a.e021 * b.e03),
+        e0: -_fma(a.e021, b.e03, _fma(a.e013, b.e02, a.e032 * b.e01)),
         e1: 0.0_f64,
         e2: 0.0_f64,
         e3: 0.0_f64,
@@ -6331,10 +6844,10 @@ pub fn join_direction_translator(a: Direction, b: Translator) -> Plane {
 #[must_use]
 pub fn join_direction_motor(a: Direction, b: Motor) -> Flector {
     Flector {
-        e0: -(a.e032 * b.e01 + a.e013 * b.e02 + a.e021 * b.e03),
-        e1: a.e021 * b.e31 - a.e013 * b.e12,
-        e2: a.e032 * b.e12 - a.e021 * b.e23,
-        e3: a.e013 * b.e23 - a.e032 * b.e31,
+        e0: -_fma(a.e021, b.e03, _fma(a.e013, b.e02, a.e032 * b.e01)),
+        e1: _fnma(a.e013, b.e12, a.e021 * b.e31),
+        e2: _fnma(a.e021, b.e23, a.e032 * b.e12),
+        e3: _fnma(a.e032, b.e31, a.e013 * b.e23),
         e123: 0.0_f64,
         e032: a.e032 * b.e0123,
         e013: a.e013 * b.e0123,
@@ -6349,7 +6862,7 @@ pub fn join_direction_motor(a: Direction, b: Motor) -> Flector {
 #[inline]
 #[must_use]
 pub fn join_rotor_line(a: Rotor, b: Line) -> f64 {
-    a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03
+    _fma(a.e12, b.e03, _fma(a.e31, b.e02, a.e23 * b.e01))
 }
 
 /// join_rotor_point = join(a, b)
@@ -6361,9 +6874,9 @@ pub fn join_rotor_line(a: Rotor, b: Line) -> f64 {
 pub fn join_rotor_point(a: Rotor, b: Point) -> Plane {
     Plane {
         e0: 0.0_f64,
-        e1: a.e31 * b.e021 - a.e12 * b.e013,
-        e2: a.e12 * b.e032 - a.e23 * b.e021,
-        e3: a.e23 * b.e013 - a.e31 * b.e032,
+        e1: _fnma(a.e12, b.e013, a.e31 * b.e021),
+        e2: _fnma(a.e23, b.e021, a.e12 * b.e032),
+        e3: _fnma(a.e31, b.e032, a.e23 * b.e013),
     }
 }
 
@@ -6376,9 +6889,9 @@ pub fn join_rotor_point(a: Rotor, b: Point) -> Plane {
 pub fn join_rotor_direction(a: Rotor, b: Direction) -> Plane {
     Plane {
         e0: 0.0_f64,
-        e1: a.e31 * b.e021 - a.e12 * b.e013,
-        e2: a.e12 * b.e032 - a.e23 * b.e021,
-        e3: a.e23 * b.e013 - a.e31 * b.e032,
+        e1: _fnma(a.e12, b.e013, a.e31 * b.e021),
+        e2: _fnma(a.e23, b.e021, a.e12 * b.e032),
+        e3: _fnma(a.e31, b.e032, a.e23 * b.e013),
     }
 }
 
@@ -6389,7 +6902,7 @@ pub fn join_rotor_direction(a: Rotor, b: Direction) -> Plane {
 #[inline]
 #[must_use]
 pub fn join_rotor_translator(a: Rotor, b: Translator) -> f64 {
-    a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03
+    _fma(a.e12, b.e03, _fma(a.e31, b.e02, a.e23 * b.e01))
 }
 
 /// join_rotor_motor = join(a, b)
@@ -6400,7 +6913,11 @@ pub fn join_rotor_translator(a: Rotor, b: Translator) -> f64 {
 #[must_use]
 pub fn join_rotor_motor(a: Rotor, b: Motor) -> Rotor {
     Rotor {
-        s: a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03 + a.s * b.e0123,
+        s: _fma(
+            a.s,
+            b.e0123,
+            _fma(a.e12, b.e03, _fma(a.e31, b.e02, a.e23 * b.e01)),
+        ),
         e23: a.e23 * b.e0123,
         e31: a.e31 * b.e0123,
         e12: a.e12 * b.e0123,
@@ -6414,7 +6931,7 @@ pub fn join_rotor_motor(a: Rotor, b: Motor) -> Rotor {
 #[inline]
 #[must_use]
 pub fn join_translator_line(a: Translator, b: Line) -> f64 {
-    a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12
+    _fma(a.e03, b.e12, _fma(a.e02, b.e31, a.e01 * b.e23))
 }
 
 /// join_translator_point = join(a, b)
@@ -6425,7 +6942,7 @@ pub fn join_translator_line(a: Translator, b: Line) -> f64 {
 #[must_use]
 pub fn join_translator_point(a: Translator, b: Point) -> Plane {
     Plane {
-        e0: -(a.e01 * b.e032 + a.e02 * b.e013 + a.e03 * b.e021),
+        e0: -_fma(a.e03, b.e021, _fma(a.e02, b.e013, a.e01 * b.e032)),
         e1: a.e01 * b.e123,
         e2: a.e02 * b.e123,
         e3: a.e03 * b.e123,
@@ -6440,7 +6957,7 @@ pub fn join_translator_point(a: Translator, b: Point) -> Plane {
 #[must_use]
 pub fn join_translator_direction(a: Translator, b: Direction) -> Plane {
     Plane {
-        e0: -(a.e01 * b.e032 + a.e02 * b.e013 + a.e03 * b.e021),
+        e0: -_fma(a.e03, b.e021, _fma(a.e02, b.e013, a.e01 * b.e032)),
         e1: 0.0_f64,
         e2: 0.0_f64,
         e3: 0.0_f64,
@@ -6454,7 +6971,7 @@ pub fn join_translator_direction(a: Translator, b: Direction) -> Plane {
 #[inline]
 #[must_use]
 pub fn join_translator_rotor(a: Translator, b: Rotor) -> f64 {
-    a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12
+    _fma(a.e03, b.e12, _fma(a.e02, b.e31, a.e01 * b.e23))
 }
 
 /// join_translator_motor = join(a, b)
@@ -6465,7 +6982,11 @@ pub fn join_translator_rotor(a: Translator, b: Rotor) -> f64 {
 #[must_use]
 pub fn join_translator_motor(a: Translator, b: Motor) -> Translator {
     Translator {
-        s: a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.s * b.e0123,
+        s: _fma(
+            a.s,
+            b.e0123,
+            _fma(a.e03, b.e12, _fma(a.e02, b.e31, a.e01 * b.e23)),
+        ),
         e01: a.e01 * b.e0123,
         e02: a.e02 * b.e0123,
         e03: a.e03 * b.e0123,
@@ -6495,12 +7016,8 @@ pub fn join_motor_plane(a: Motor, b: Plane) -> Plane {
 #[must_use]
 pub fn join_motor_line(a: Motor, b: Line) -> Motor {
     Motor {
-        s: a.e01 * b.e23
-            + a.e02 * b.e31
-            + a.e03 * b.e12
-            + a.e23 * b.e01
-            + a.e31 * b.e02
-            + a.e12 * b.e03,
+        s: _fma(a.e31, b.e02, _fma(a.e03, b.e12, a.e01 * b.e23))
+            + _fma(a.e12, b.e03, _fma(a.e23, b.e01, a.e02 * b.e31)),
         e23: a.e0123 * b.e23,
         e31: a.e0123 * b.e31,
         e12: a.e0123 * b.e12,
@@ -6519,10 +7036,10 @@ pub fn join_motor_line(a: Motor, b: Line) -> Motor {
 #[must_use]
 pub fn join_motor_point(a: Motor, b: Point) -> Flector {
     Flector {
-        e0: -(a.e01 * b.e032 + a.e02 * b.e013 + a.e03 * b.e021),
-        e1: a.e01 * b.e123 + a.e31 * b.e021 - a.e12 * b.e013,
-        e2: a.e02 * b.e123 + a.e12 * b.e032 - a.e23 * b.e021,
-        e3: a.e03 * b.e123 + a.e23 * b.e013 - a.e31 * b.e032,
+        e0: -_fma(a.e03, b.e021, _fma(a.e02, b.e013, a.e01 * b.e032)),
+        e1: _fnma(a.e12, b.e013, _fma(a.e31, b.e021, a.e01 * b.e123)),
+        e2: _fnma(a.e23, b.e021, _fma(a.e12, b.e032, a.e02 * b.e123)),
+        e3: _fnma(a.e31, b.e032, _fma(a.e23, b.e013, a.e03 * b.e123)),
         e123: a.e0123 * b.e123,
         e032: a.e0123 * b.e032,
         e013: a.e0123 * b.e013,
@@ -6538,10 +7055,10 @@ pub fn join_motor_point(a: Motor, b: Point) -> Flector {
 #[must_use]
 pub fn join_motor_direction(a: Motor, b: Direction) -> Flector {
     Flector {
-        e0: -(a.e01 * b.e032 + a.e02 * b.e013 + a.e03 * b.e021),
-        e1: a.e31 * b.e021 - a.e12 * b.e013,
-        e2: a.e12 * b.e032 - a.e23 * b.e021,
-        e3: a.e23 * b.e013 - a.e31 * b.e032,
+        e0: -_fma(a.e03, b.e021, _fma(a.e02, b.e013, a.e01 * b.e032)),
+        e1: _fnma(a.e12, b.e013, a.e31 * b.e021),
+        e2: _fnma(a.e23, b.e021, a.e12 * b.e032),
+        e3: _fnma(a.e31, b.e032, a.e23 * b.e013),
         e123: 0.0_f64,
         e032: a.e0123 * b.e032,
         e013: a.e0123 * b.e013,
@@ -6557,7 +7074,11 @@ pub fn join_motor_direction(a: Motor, b: Direction) -> Flector {
 #[must_use]
 pub fn join_motor_rotor(a: Motor, b: Rotor) -> Rotor {
     Rotor {
-        s: a.e0123 * b.s + a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12,
+        s: _fma(
+            a.e03,
+            b.e12,
+            _fma(a.e02, b.e31, _fma(a.e01, b.e23, a.e0123 * b.s)),
+        ),
         e23: a.e0123 * b.e23,
         e31: a.e0123 * b.e31,
         e12: a.e0123 * b.e12,
@@ -6572,7 +7093,11 @@ pub fn join_motor_rotor(a: Motor, b: Rotor) -> Rotor {
 #[must_use]
 pub fn join_motor_translator(a: Motor, b: Translator) -> Translator {
     Translator {
-        s: a.e0123 * b.s + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03,
+        s: _fma(
+            a.e12,
+            b.e03,
+            _fma(a.e31, b.e02, _fma(a.e23, b.e01, a.e0123 * b.s)),
+        ),
         e01: a.e0123 * b.e01,
         e02: a.e0123 * b.e02,
         e03: a.e0123 * b.e03,
@@ -6587,20 +7112,21 @@ pub fn join_motor_translator(a: Motor, b: Translator) -> Translator {
 #[must_use]
 pub fn join_motor_motor(a: Motor, b: Motor) -> Motor {
     Motor {
-        s: a.e0123 * b.s
-            + a.e01 * b.e23
-            + a.e02 * b.e31
-            + a.e03 * b.e12
-            + a.e23 * b.e01
-            + a.e31 * b.e02
-            + a.e12 * b.e03
-            + a.s * b.e0123,
-        e23: a.e0123 * b.e23 + a.e23 * b.e0123,
-        e31: a.e0123 * b.e31 + a.e31 * b.e0123,
-        e12: a.e0123 * b.e12 + a.e12 * b.e0123,
-        e01: a.e0123 * b.e01 + a.e01 * b.e0123,
-        e02: a.e0123 * b.e02 + a.e02 * b.e0123,
-        e03: a.e0123 * b.e03 + a.e03 * b.e0123,
+        s: _fma(
+            a.e12,
+            b.e03,
+            _fma(a.e23, b.e01, _fma(a.e02, b.e31, a.e0123 * b.s)),
+        ) + _fma(
+            a.s,
+            b.e0123,
+            _fma(a.e31, b.e02, _fma(a.e03, b.e12, a.e01 * b.e23)),
+        ),
+        e23: _fma(a.e23, b.e0123, a.e0123 * b.e23),
+        e31: _fma(a.e31, b.e0123, a.e0123 * b.e31),
+        e12: _fma(a.e12, b.e0123, a.e0123 * b.e12),
+        e01: _fma(a.e01, b.e0123, a.e0123 * b.e01),
+        e02: _fma(a.e02, b.e0123, a.e0123 * b.e02),
+        e03: _fma(a.e03, b.e0123, a.e0123 * b.e03),
         e0123: a.e0123 * b.e0123,
     }
 }
@@ -6612,7 +7138,7 @@ pub fn join_motor_motor(a: Motor, b: Motor) -> Motor {
 #[inline]
 #[must_use]
 pub fn lc_plane_plane(a: Plane, b: Plane) -> f64 {
-    a.e1 * b.e1 + a.e2 * b.e2 + a.e3 * b.e3
+    _fma(a.e3, b.e3, _fma(a.e2, b.e2, a.e1 * b.e1))
 }
 
 /// lc_plane_line = lc(a, b)
@@ -6623,10 +7149,10 @@ pub fn lc_plane_plane(a: Plane, b: Plane) -> f64 {
 #[must_use]
 pub fn lc_plane_line(a: Plane, b: Line) -> Plane {
     Plane {
-        e0: -(a.e1 * b.e01 + a.e2 * b.e02 + a.e3 * b.e03),
-        e1: a.e3 * b.e31 - a.e2 * b.e12,
-        e2: a.e1 * b.e12 - a.e3 * b.e23,
-        e3: a.e2 * b.e23 - a.e1 * b.e31,
+        e0: -_fma(a.e3, b.e03, _fma(a.e2, b.e02, a.e1 * b.e01)),
+        e1: _fnma(a.e2, b.e12, a.e3 * b.e31),
+        e2: _fnma(a.e3, b.e23, a.e1 * b.e12),
+        e3: _fnma(a.e1, b.e31, a.e2 * b.e23),
     }
 }
 
@@ -6641,9 +7167,9 @@ pub fn lc_plane_point(a: Plane, b: Point) -> Line {
         e23: a.e1 * b.e123,
         e31: a.e2 * b.e123,
         e12: a.e3 * b.e123,
-        e01: a.e3 * b.e013 - a.e2 * b.e021,
-        e02: a.e1 * b.e021 - a.e3 * b.e032,
-        e03: a.e2 * b.e032 - a.e1 * b.e013,
+        e01: _fnma(a.e2, b.e021, a.e3 * b.e013),
+        e02: _fnma(a.e3, b.e032, a.e1 * b.e021),
+        e03: _fnma(a.e1, b.e013, a.e2 * b.e032),
     }
 }
 
@@ -6656,9 +7182,9 @@ pub fn lc_plane_point(a: Plane, b: Point) -> Line {
 pub fn lc_plane_direction(a: Plane, b: Direction) -> Translator {
     Translator {
         s: 0.0_f64,
-        e01: a.e3 * b.e013 - a.e2 * b.e021,
-        e02: a.e1 * b.e021 - a.e3 * b.e032,
-        e03: a.e2 * b.e032 - a.e1 * b.e013,
+        e01: _fnma(a.e2, b.e021, a.e3 * b.e013),
+        e02: _fnma(a.e3, b.e032, a.e1 * b.e021),
+        e03: _fnma(a.e1, b.e013, a.e2 * b.e032),
     }
 }
 
@@ -6671,9 +7197,9 @@ pub fn lc_plane_direction(a: Plane, b: Direction) -> Translator {
 pub fn lc_plane_rotor(a: Plane, b: Rotor) -> Plane {
     Plane {
         e0: 0.0_f64,
-        e1: a.e3 * b.e31 - a.e2 * b.e12,
-        e2: a.e1 * b.e12 - a.e3 * b.e23,
-        e3: a.e2 * b.e23 - a.e1 * b.e31,
+        e1: _fnma(a.e2, b.e12, a.e3 * b.e31),
+        e2: _fnma(a.e3, b.e23, a.e1 * b.e12),
+        e3: _fnma(a.e1, b.e31, a.e2 * b.e23),
     }
 }
 
@@ -6685,7 +7211,7 @@ pub fn lc_plane_rotor(a: Plane, b: Rotor) -> Plane {
 #[must_use]
 pub fn lc_plane_translator(a: Plane, b: Translator) -> Plane {
     Plane {
-        e0: -(a.e1 * b.e01 + a.e2 * b.e02 + a.e3 * b.e03),
+        e0: -_fma(a.e3, b.e03, _fma(a.e2, b.e02, a.e1 * b.e01)),
         e1: 0.0_f64,
         e2: 0.0_f64,
         e3: 0.0_f64,
@@ -6700,10 +7226,10 @@ pub fn lc_plane_translator(a: Plane, b: Translator) -> Plane {
 #[must_use]
 pub fn lc_plane_motor(a: Plane, b: Motor) -> Flector {
     Flector {
-        e0: -(a.e1 * b.e01 + a.e2 * b.e02 + a.e3 * b.e03),
-        e1: a.e3 * b.e31 - a.e2 * b.e12,
-        e2: a.e1 * b.e12 - a.e3 * b.e23,
-        e3: a.e2 * b.e23 - a.e1 * b.e31,
+        e0: -_fma(a.e3, b.e03, _fma(a.e2, b.e02, a.e1 * b.e01)),
+        e1: _fnma(a.e2, b.e12, a.e3 * b.e31),
+        e2: _fnma(a.e3, b.e23, a.e1 * b.e12),
+        e3: _fnma(a.e1, b.e31, a.e2 * b.e23),
         e123: 0.0_f64,
         e032: a.e1 * b.e0123,
         e013: a.e2 * b.e0123,
@@ -6718,7 +7244,7 @@ pub fn lc_plane_motor(a: Plane, b: Motor) -> Flector {
 #[inline]
 #[must_use]
 pub fn lc_line_line(a: Line, b: Line) -> f64 {
-    -(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12)
+    -_fma(a.e12, b.e12, _fma(a.e31, b.e31, a.e23 * b.e23))
 }
 
 /// lc_line_point = lc(a, b)
@@ -6729,7 +7255,7 @@ pub fn lc_line_line(a: Line, b: Line) -> f64 {
 #[must_use]
 pub fn lc_line_point(a: Line, b: Point) -> Plane {
     Plane {
-        e0: a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021,
+        e0: _fma(a.e12, b.e021, _fma(a.e31, b.e013, a.e23 * b.e032)),
         e1: -(a.e23 * b.e123),
         e2: -(a.e31 * b.e123),
         e3: -(a.e12 * b.e123),
@@ -6744,7 +7270,7 @@ pub fn lc_line_point(a: Line, b: Point) -> Plane {
 #[must_use]
 pub fn lc_line_direction(a: Line, b: Direction) -> Plane {
     Plane {
-        e0: a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021,
+        e0: _fma(a.e12, b.e021, _fma(a.e31, b.e013, a.e23 * b.e032)),
         e1: 0.0_f64,
         e2: 0.0_f64,
         e3: 0.0_f64,
@@ -6758,7 +7284,7 @@ pub fn lc_line_direction(a: Line, b: Direction) -> Plane {
 #[inline]
 #[must_use]
 pub fn lc_line_rotor(a: Line, b: Rotor) -> f64 {
-    -(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12)
+    -_fma(a.e12, b.e12, _fma(a.e31, b.e31, a.e23 * b.e23))
 }
 
 /// lc_line_motor = lc(a, b)
@@ -6769,7 +7295,7 @@ pub fn lc_line_rotor(a: Line, b: Rotor) -> f64 {
 #[must_use]
 pub fn lc_line_motor(a: Line, b: Motor) -> Translator {
     Translator {
-        s: -(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12),
+        s: -_fma(a.e12, b.e12, _fma(a.e31, b.e31, a.e23 * b.e23)),
         e01: -(a.e23 * b.e0123),
         e02: -(a.e31 * b.e0123),
         e03: -(a.e12 * b.e0123),
@@ -6824,7 +7350,7 @@ pub fn lc_rotor_plane(a: Rotor, b: Plane) -> Plane {
 #[must_use]
 pub fn lc_rotor_line(a: Rotor, b: Line) -> Motor {
     Motor {
-        s: -(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12),
+        s: -_fma(a.e12, b.e12, _fma(a.e31, b.e31, a.e23 * b.e23)),
         e23: a.s * b.e23,
         e31: a.s * b.e31,
         e12: a.s * b.e12,
@@ -6843,7 +7369,7 @@ pub fn lc_rotor_line(a: Rotor, b: Line) -> Motor {
 #[must_use]
 pub fn lc_rotor_point(a: Rotor, b: Point) -> Flector {
     Flector {
-        e0: a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021,
+        e0: _fma(a.e12, b.e021, _fma(a.e31, b.e013, a.e23 * b.e032)),
         e1: -(a.e23 * b.e123),
         e2: -(a.e31 * b.e123),
         e3: -(a.e12 * b.e123),
@@ -6862,7 +7388,7 @@ pub fn lc_rotor_point(a: Rotor, b: Point) -> Flector {
 #[must_use]
 pub fn lc_rotor_direction(a: Rotor, b: Direction) -> Flector {
     Flector {
-        e0: a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021,
+        e0: _fma(a.e12, b.e021, _fma(a.e31, b.e013, a.e23 * b.e032)),
         e1: 0.0_f64,
         e2: 0.0_f64,
         e3: 0.0_f64,
@@ -6881,7 +7407,11 @@ pub fn lc_rotor_direction(a: Rotor, b: Direction) -> Flector {
 #[must_use]
 pub fn lc_rotor_rotor(a: Rotor, b: Rotor) -> Rotor {
     Rotor {
-        s: a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12,
+        s: _fnma(
+            a.e12,
+            b.e12,
+            _fnma(a.e31, b.e31, _fnma(a.e23, b.e23, a.s * b.s)),
+        ),
         e23: a.s * b.e23,
         e31: a.s * b.e31,
         e12: a.s * b.e12,
@@ -6911,13 +7441,17 @@ pub fn lc_rotor_translator(a: Rotor, b: Translator) -> Translator {
 #[must_use]
 pub fn lc_rotor_motor(a: Rotor, b: Motor) -> Motor {
     Motor {
-        s: a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12,
+        s: _fnma(
+            a.e12,
+            b.e12,
+            _fnma(a.e31, b.e31, _fnma(a.e23, b.e23, a.s * b.s)),
+        ),
         e23: a.s * b.e23,
         e31: a.s * b.e31,
         e12: a.s * b.e12,
-        e01: a.s * b.e01 - a.e23 * b.e0123,
-        e02: a.s * b.e02 - a.e31 * b.e0123,
-        e03: a.s * b.e03 - a.e12 * b.e0123,
+        e01: _fnma(a.e23, b.e0123, a.s * b.e01),
+        e02: _fnma(a.e31, b.e0123, a.s * b.e02),
+        e03: _fnma(a.e12, b.e0123, a.s * b.e03),
         e0123: a.s * b.e0123,
     }
 }
@@ -7055,7 +7589,7 @@ pub fn lc_motor_plane(a: Motor, b: Plane) -> Plane {
 #[must_use]
 pub fn lc_motor_line(a: Motor, b: Line) -> Motor {
     Motor {
-        s: -(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12),
+        s: -_fma(a.e12, b.e12, _fma(a.e31, b.e31, a.e23 * b.e23)),
         e23: a.s * b.e23,
         e31: a.s * b.e31,
         e12: a.s * b.e12,
@@ -7074,7 +7608,7 @@ pub fn lc_motor_line(a: Motor, b: Line) -> Motor {
 #[must_use]
 pub fn lc_motor_point(a: Motor, b: Point) -> Flector {
     Flector {
-        e0: a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021,
+        e0: _fma(a.e12, b.e021, _fma(a.e31, b.e013, a.e23 * b.e032)),
         e1: -(a.e23 * b.e123),
         e2: -(a.e31 * b.e123),
         e3: -(a.e12 * b.e123),
@@ -7093,7 +7627,7 @@ pub fn lc_motor_point(a: Motor, b: Point) -> Flector {
 #[must_use]
 pub fn lc_motor_direction(a: Motor, b: Direction) -> Flector {
     Flector {
-        e0: a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021,
+        e0: _fma(a.e12, b.e021, _fma(a.e31, b.e013, a.e23 * b.e032)),
         e1: 0.0_f64,
         e2: 0.0_f64,
         e3: 0.0_f64,
@@ -7112,7 +7646,11 @@ pub fn lc_motor_direction(a: Motor, b: Direction) -> Flector {
 #[must_use]
 pub fn lc_motor_rotor(a: Motor, b: Rotor) -> Rotor {
     Rotor {
-        s: a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12,
+        s: _fnma(
+            a.e12,
+            b.e12,
+            _fnma(a.e31, b.e31, _fnma(a.e23, b.e23, a.s * b.s)),
+        ),
         e23: a.s * b.e23,
         e31: a.s * b.e31,
         e12: a.s * b.e12,
@@ -7142,13 +7680,17 @@ pub fn lc_motor_translator(a: Motor, b: Translator) -> Translator {
 #[must_use]
 pub fn lc_motor_motor(a: Motor, b: Motor) -> Motor {
     Motor {
-        s: a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12,
+        s: _fnma(
+            a.e12,
+            b.e12,
+            _fnma(a.e31, b.e31, _fnma(a.e23, b.e23, a.s * b.s)),
+        ),
         e23: a.s * b.e23,
         e31: a.s * b.e31,
         e12: a.s * b.e12,
-        e01: a.s * b.e01 - a.e23 * b.e0123,
-        e02: a.s * b.e02 - a.e31 * b.e0123,
-        e03: a.s * b.e03 - a.e12 * b.e0123,
+        e01: _fnma(a.e23, b.e0123, a.s * b.e01),
+        e02: _fnma(a.e31, b.e0123, a.s * b.e02),
+        e03: _fnma(a.e12, b.e0123, a.s * b.e03),
         e0123: a.s * b.e0123,
     }
 }
@@ -7160,19 +7702,30 @@ pub fn lc_motor_motor(a: Motor, b: Motor) -> Motor {
 #[inline]
 #[must_use]
 pub fn motor_on_plane(v: Motor, x: Plane) -> Plane {
-    let _d12 = v.s * x.e1 + v.e12 * x.e2 - v.e31 * x.e3;
-    let _d14 = v.e31 * x.e1 + v.s * x.e3 - v.e23 * x.e2;
-    let _d13 = v.e12 * x.e1 - v.s * x.e2 - v.e23 * x.e3;
+    let _d12 = _fnma(v.e31, x.e3, _fma(v.e12, x.e2, v.s * x.e1));
+    let _d14 = _fnma(v.e23, x.e2, _fma(v.s, x.e3, v.e31 * x.e1));
+    let _d13 = _fnma(v.e23, x.e3, _fnma(v.s, x.e2, v.e12 * x.e1));
     Plane {
-        e0: 2.0_f64
-            * (v.e0123 * (v.e23 * x.e1 + v.e31 * x.e2 + v.e12 * x.e3)
-                + v.e01 * _d12
-                + v.e03 * _d14
-                - v.e02 * _d13)
-            + x.e0,
-        e1: x.e1 - 2.0_f64 * (v.e12 * _d13 + v.e31 * _d14),
-        e2: 2.0_f64 * (v.e23 * _d14 - v.e12 * _d12) + x.e2,
-        e3: 2.0_f64 * (v.e31 * _d12 + v.e23 * _d13) + x.e3,
+        e0: _fma(
+            2.0_f64,
+            _fnma(
+                v.e02,
+                _d13,
+                _fma(
+                    v.e03,
+                    _d14,
+                    _fma(
+                        v.e01,
+                        _d12,
+                        v.e0123 * _fma(v.e12, x.e3, _fma(v.e31, x.e2, v.e23 * x.e1)),
+                    ),
+                ),
+            ),
+            x.e0,
+        ),
+        e1: _fnma(2.0_f64, _fma(v.e31, _d14, v.e12 * _d13), x.e1),
+        e2: _fma(2.0_f64, _fnma(v.e12, _d12, v.e23 * _d14), x.e2),
+        e3: _fma(2.0_f64, _fma(v.e23, _d13, v.e31 * _d12), x.e3),
     }
 }
 
@@ -7183,24 +7736,57 @@ pub fn motor_on_plane(v: Motor, x: Plane) -> Plane {
 #[inline]
 #[must_use]
 pub fn motor_on_line(v: Motor, x: Line) -> Line {
-    let _d14 = v.e12 * x.e31 - v.e31 * x.e12;
-    let _d15 = v.e12 * x.e23 - v.e23 * x.e12;
-    let _d16 = v.e31 * x.e23 - v.e23 * x.e31;
-    let _d20 = 2.0_f64 * (v.s * _d14 - v.e12 * _d15 - v.e31 * _d16) + x.e23;
-    let _d21 = 2.0_f64 * (v.e23 * _d16 - v.e12 * _d14 - v.s * _d15) + x.e31;
-    let _d22 = 2.0_f64 * (v.e31 * _d14 + v.e23 * _d15 + v.s * _d16) + x.e12;
-    let _d17 = v.e03 * x.e31 + v.e12 * x.e02 - v.e02 * x.e12 - v.e31 * x.e03;
-    let _d18 = v.e01 * x.e12 + v.e23 * x.e03 - v.e03 * x.e23 - v.e12 * x.e01;
-    let _d19 = v.e02 * x.e23 + v.e31 * x.e01 - v.e01 * x.e31 - v.e23 * x.e02;
-    let _d23 = 2.0_f64
-        * (v.s * _d17 + v.e12 * _d18 - v.e0123 * _d14 - v.e03 * _d15 - v.e02 * _d16 - v.e31 * _d19)
-        + x.e01;
-    let _d24 = 2.0_f64
-        * (v.e0123 * _d15 + v.e01 * _d16 + v.s * _d18 + v.e23 * _d19 - v.e03 * _d14 - v.e12 * _d17)
-        + x.e02;
-    let _d25 = 2.0_f64
-        * (v.e02 * _d14 + v.e01 * _d15 + v.e31 * _d17 + v.s * _d19 - v.e0123 * _d16 - v.e23 * _d18)
-        + x.e03;
+    let _d14 = _fnma(v.e31, x.e12, v.e12 * x.e31);
+    let _d15 = _fnma(v.e23, x.e12, v.e12 * x.e23);
+    let _d16 = _fnma(v.e23, x.e31, v.e31 * x.e23);
+    let _d20 = _fma(
+        2.0_f64,
+        _fnma(v.e31, _d16, _fnma(v.e12, _d15, v.s * _d14)),
+        x.e23,
+    );
+    let _d21 = _fma(
+        2.0_f64,
+        _fnma(v.s, _d15, _fnma(v.e12, _d14, v.e23 * _d16)),
+        x.e31,
+    );
+    let _d22 = _fma(
+        2.0_f64,
+        _fma(v.s, _d16, _fma(v.e23, _d15, v.e31 * _d14)),
+        x.e12,
+    );
+    let _d17 = _fnma(
+        v.e31,
+        x.e03,
+        _fnma(v.e02, x.e12, _fma(v.e12, x.e02, v.e03 * x.e31)),
+    );
+    let _d18 = _fnma(
+        v.e12,
+        x.e01,
+        _fnma(v.e03, x.e23, _fma(v.e23, x.e03, v.e01 * x.e12)),
+    );
+    let _d19 = _fnma(
+        v.e23,
+        x.e02,
+        _fnma(v.e01, x.e31, _fma(v.e31, x.e01, v.e02 * x.e23)),
+    );
+    let _d23 = _fma(
+        2.0_f64,
+        _fnma(v.e02, _d16, _fnma(v.e0123, _d14, v.s * _d17))
+            + _fnma(v.e31, _d19, _fnma(v.e03, _d15, v.e12 * _d18)),
+        x.e01,
+    );
+    let _d24 = _fma(
+        2.0_f64,
+        _fnma(v.e03, _d14, _fma(v.s, _d18, v.e0123 * _d15))
+            + _fnma(v.e12, _d17, _fma(v.e23, _d19, v.e01 * _d16)),
+        x.e02,
+    );
+    let _d25 = _fma(
+        2.0_f64,
+        _fnma(v.e0123, _d16, _fma(v.e31, _d17, v.e02 * _d14))
+            + _fnma(v.e23, _d18, _fma(v.s, _d19, v.e01 * _d15)),
+        x.e03,
+    );
     Line {
         e23: _d20,
         e31: _d21,
@@ -7218,13 +7804,37 @@ pub fn motor_on_line(v: Motor, x: Line) -> Line {
 #[inline]
 #[must_use]
 pub fn motor_on_point(v: Motor, x: Point) -> Point {
-    let _d13 = v.e23 * x.e021 - v.e02 * x.e123 - v.e12 * x.e032;
-    let _d14 = v.e03 * x.e123 + v.e23 * x.e013 - v.e31 * x.e032;
-    let _d12 = v.e01 * x.e123 + v.e31 * x.e021 - v.e12 * x.e013;
+    let _d13 = _fnma(v.e12, x.e032, _fnma(v.e02, x.e123, v.e23 * x.e021));
+    let _d14 = _fnma(v.e31, x.e032, _fma(v.e23, x.e013, v.e03 * x.e123));
+    let _d12 = _fnma(v.e12, x.e013, _fma(v.e31, x.e021, v.e01 * x.e123));
     let _d15 = v.e0123 * x.e123;
-    let _d16 = 2.0_f64 * (v.e12 * _d13 + v.e31 * _d14 - v.s * _d12 - v.e23 * _d15) + x.e032;
-    let _d17 = 2.0_f64 * (v.e12 * _d12 + v.s * _d13 - v.e23 * _d14 - v.e31 * _d15) + x.e013;
-    let _d18 = x.e021 - 2.0_f64 * (v.e31 * _d12 + v.e23 * _d13 + v.s * _d14 + v.e12 * _d15);
+    let _d16 = _fma(
+        2.0_f64,
+        _fnma(
+            v.e23,
+            _d15,
+            _fnma(v.s, _d12, _fma(v.e31, _d14, v.e12 * _d13)),
+        ),
+        x.e032,
+    );
+    let _d17 = _fma(
+        2.0_f64,
+        _fnma(
+            v.e31,
+            _d15,
+            _fnma(v.e23, _d14, _fma(v.s, _d13, v.e12 * _d12)),
+        ),
+        x.e013,
+    );
+    let _d18 = _fnma(
+        2.0_f64,
+        _fma(
+            v.e12,
+            _d15,
+            _fma(v.s, _d14, _fma(v.e23, _d13, v.e31 * _d12)),
+        ),
+        x.e021,
+    );
     Point {
         e123: x.e123,
         e032: _d16,
@@ -7240,12 +7850,24 @@ pub fn motor_on_point(v: Motor, x: Point) -> Point {
 #[inline]
 #[must_use]
 pub fn motor_on_direction(v: Motor, x: Direction) -> Direction {
-    let _d12 = v.e23 * x.e021 - v.e12 * x.e032;
-    let _d13 = v.e23 * x.e013 - v.e31 * x.e032;
-    let _d11 = v.e31 * x.e021 - v.e12 * x.e013;
-    let _d14 = 2.0_f64 * (v.e12 * _d12 + v.e31 * _d13 - v.s * _d11) + x.e032;
-    let _d15 = 2.0_f64 * (v.e12 * _d11 + v.s * _d12 - v.e23 * _d13) + x.e013;
-    let _d16 = x.e021 - 2.0_f64 * (v.e31 * _d11 + v.e23 * _d12 + v.s * _d13);
+    let _d12 = _fnma(v.e12, x.e032, v.e23 * x.e021);
+    let _d13 = _fnma(v.e31, x.e032, v.e23 * x.e013);
+    let _d11 = _fnma(v.e12, x.e013, v.e31 * x.e021);
+    let _d14 = _fma(
+        2.0_f64,
+        _fnma(v.s, _d11, _fma(v.e31, _d13, v.e12 * _d12)),
+        x.e032,
+    );
+    let _d15 = _fma(
+        2.0_f64,
+        _fnma(v.e23, _d13, _fma(v.s, _d12, v.e12 * _d11)),
+        x.e013,
+    );
+    let _d16 = _fnma(
+        2.0_f64,
+        _fma(v.s, _d13, _fma(v.e23, _d12, v.e31 * _d11)),
+        x.e021,
+    );
     Direction {
         e032: _d14,
         e013: _d15,
@@ -7260,12 +7882,24 @@ pub fn motor_on_direction(v: Motor, x: Direction) -> Direction {
 #[inline]
 #[must_use]
 pub fn rotor_on_plane(v: Rotor, x: Plane) -> Plane {
-    let _d8 = v.e12 * x.e2 - v.e31 * x.e3;
-    let _d9 = v.e23 * x.e3 - v.e12 * x.e1;
-    let _d10 = v.e31 * x.e1 - v.e23 * x.e2;
-    let _d11 = 2.0_f64 * (v.s * _d8 + v.e12 * _d9 - v.e31 * _d10) + x.e1;
-    let _d12 = 2.0_f64 * (v.s * _d9 + v.e23 * _d10 - v.e12 * _d8) + x.e2;
-    let _d13 = 2.0_f64 * (v.e31 * _d8 + v.s * _d10 - v.e23 * _d9) + x.e3;
+    let _d8 = _fnma(v.e31, x.e3, v.e12 * x.e2);
+    let _d9 = _fnma(v.e12, x.e1, v.e23 * x.e3);
+    let _d10 = _fnma(v.e23, x.e2, v.e31 * x.e1);
+    let _d11 = _fma(
+        2.0_f64,
+        _fnma(v.e31, _d10, _fma(v.e12, _d9, v.s * _d8)),
+        x.e1,
+    );
+    let _d12 = _fma(
+        2.0_f64,
+        _fnma(v.e12, _d8, _fma(v.e23, _d10, v.s * _d9)),
+        x.e2,
+    );
+    let _d13 = _fma(
+        2.0_f64,
+        _fnma(v.e23, _d9, _fma(v.s, _d10, v.e31 * _d8)),
+        x.e3,
+    );
     Plane {
         e0: x.e0,
         e1: _d11,
@@ -7281,18 +7915,42 @@ pub fn rotor_on_plane(v: Rotor, x: Plane) -> Plane {
 #[inline]
 #[must_use]
 pub fn rotor_on_line(v: Rotor, x: Line) -> Line {
-    let _d10 = v.e12 * x.e31 - v.e31 * x.e12;
-    let _d11 = v.e12 * x.e23 - v.e23 * x.e12;
-    let _d12 = v.e31 * x.e23 - v.e23 * x.e31;
-    let _d16 = 2.0_f64 * (v.s * _d10 - v.e12 * _d11 - v.e31 * _d12) + x.e23;
-    let _d17 = 2.0_f64 * (v.e23 * _d12 - v.e12 * _d10 - v.s * _d11) + x.e31;
-    let _d18 = 2.0_f64 * (v.e31 * _d10 + v.e23 * _d11 + v.s * _d12) + x.e12;
-    let _d13 = v.e12 * x.e02 - v.e31 * x.e03;
-    let _d14 = v.e23 * x.e03 - v.e12 * x.e01;
-    let _d15 = v.e31 * x.e01 - v.e23 * x.e02;
-    let _d19 = 2.0_f64 * (v.s * _d13 + v.e12 * _d14 - v.e31 * _d15) + x.e01;
-    let _d20 = 2.0_f64 * (v.s * _d14 + v.e23 * _d15 - v.e12 * _d13) + x.e02;
-    let _d21 = 2.0_f64 * (v.e31 * _d13 + v.s * _d15 - v.e23 * _d14) + x.e03;
+    let _d10 = _fnma(v.e31, x.e12, v.e12 * x.e31);
+    let _d11 = _fnma(v.e23, x.e12, v.e12 * x.e23);
+    let _d12 = _fnma(v.e23, x.e31, v.e31 * x.e23);
+    let _d16 = _fma(
+        2.0_f64,
+        _fnma(v.e31, _d12, _fnma(v.e12, _d11, v.s * _d10)),
+        x.e23,
+    );
+    let _d17 = _fma(
+        2.0_f64,
+        _fnma(v.s, _d11, _fnma(v.e12, _d10, v.e23 * _d12)),
+        x.e31,
+    );
+    let _d18 = _fma(
+        2.0_f64,
+        _fma(v.s, _d12, _fma(v.e23, _d11, v.e31 * _d10)),
+        x.e12,
+    );
+    let _d13 = _fnma(v.e31, x.e03, v.e12 * x.e02);
+    let _d14 = _fnma(v.e12, x.e01, v.e23 * x.e03);
+    let _d15 = _fnma(v.e23, x.e02, v.e31 * x.e01);
+    let _d19 = _fma(
+        2.0_f64,
+        _fnma(v.e31, _d15, _fma(v.e12, _d14, v.s * _d13)),
+        x.e01,
+    );
+    let _d20 = _fma(
+        2.0_f64,
+        _fnma(v.e12, _d13, _fma(v.e23, _d15, v.s * _d14)),
+        x.e02,
+    );
+    let _d21 = _fma(
+        2.0_f64,
+        _fnma(v.e23, _d14, _fma(v.s, _d15, v.e31 * _d13)),
+        x.e03,
+    );
     Line {
         e23: _d16,
         e31: _d17,
@@ -7310,12 +7968,24 @@ pub fn rotor_on_line(v: Rotor, x: Line) -> Line {
 #[inline]
 #[must_use]
 pub fn rotor_on_point(v: Rotor, x: Point) -> Point {
-    let _d9 = v.e23 * x.e021 - v.e12 * x.e032;
-    let _d10 = v.e23 * x.e013 - v.e31 * x.e032;
-    let _d8 = v.e31 * x.e021 - v.e12 * x.e013;
-    let _d11 = 2.0_f64 * (v.e12 * _d9 + v.e31 * _d10 - v.s * _d8) + x.e032;
-    let _d12 = 2.0_f64 * (v.e12 * _d8 + v.s * _d9 - v.e23 * _d10) + x.e013;
-    let _d13 = x.e021 - 2.0_f64 * (v.e31 * _d8 + v.e23 * _d9 + v.s * _d10);
+    let _d9 = _fnma(v.e12, x.e032, v.e23 * x.e021);
+    let _d10 = _fnma(v.e31, x.e032, v.e23 * x.e013);
+    let _d8 = _fnma(v.e12, x.e013, v.e31 * x.e021);
+    let _d11 = _fma(
+        2.0_f64,
+        _fnma(v.s, _d8, _fma(v.e31, _d10, v.e12 * _d9)),
+        x.e032,
+    );
+    let _d12 = _fma(
+        2.0_f64,
+        _fnma(v.e23, _d10, _fma(v.s, _d9, v.e12 * _d8)),
+        x.e013,
+    );
+    let _d13 = _fnma(
+        2.0_f64,
+        _fma(v.s, _d10, _fma(v.e23, _d9, v.e31 * _d8)),
+        x.e021,
+    );
     Point {
         e123: x.e123,
         e032: _d11,
@@ -7331,12 +8001,24 @@ pub fn rotor_on_point(v: Rotor, x: Point) -> Point {
 #[inline]
 #[must_use]
 pub fn rotor_on_direction(v: Rotor, x: Direction) -> Direction {
-    let _d8 = v.e23 * x.e021 - v.e12 * x.e032;
-    let _d9 = v.e23 * x.e013 - v.e31 * x.e032;
-    let _d7 = v.e31 * x.e021 - v.e12 * x.e013;
-    let _d10 = 2.0_f64 * (v.e12 * _d8 + v.e31 * _d9 - v.s * _d7) + x.e032;
-    let _d11 = 2.0_f64 * (v.e12 * _d7 + v.s * _d8 - v.e23 * _d9) + x.e013;
-    let _d12 = x.e021 - 2.0_f64 * (v.e31 * _d7 + v.e23 * _d8 + v.s * _d9);
+    let _d8 = _fnma(v.e12, x.e032, v.e23 * x.e021);
+    let _d9 = _fnma(v.e31, x.e032, v.e23 * x.e013);
+    let _d7 = _fnma(v.e12, x.e013, v.e31 * x.e021);
+    let _d10 = _fma(
+        2.0_f64,
+        _fnma(v.s, _d7, _fma(v.e31, _d9, v.e12 * _d8)),
+        x.e032,
+    );
+    let _d11 = _fma(
+        2.0_f64,
+        _fnma(v.e23, _d9, _fma(v.s, _d8, v.e12 * _d7)),
+        x.e013,
+    );
+    let _d12 = _fnma(
+        2.0_f64,
+        _fma(v.s, _d9, _fma(v.e23, _d8, v.e31 * _d7)),
+        x.e021,
+    );
     Direction {
         e032: _d10,
         e013: _d11,
@@ -7351,8 +8033,8 @@ pub fn rotor_on_direction(v: Rotor, x: Direction) -> Direction {
 #[inline]
 #[must_use]
 pub fn translator_on_plane(v: Translator, x: Plane) -> Plane {
-    let _d8 = v.e01 * x.e1 + v.e02 * x.e2 + v.e03 * x.e3;
-    let _d9 = x.e0 + 2.0_f64 * (v.s * _d8);
+    let _d8 = _fma(v.e03, x.e3, _fma(v.e02, x.e2, v.e01 * x.e1));
+    let _d9 = _fma(2.0_f64, v.s * _d8, x.e0);
     Plane {
         e0: _d9,
         e1: x.e1,
@@ -7368,12 +8050,12 @@ pub fn translator_on_plane(v: Translator, x: Plane) -> Plane {
 #[inline]
 #[must_use]
 pub fn translator_on_line(v: Translator, x: Line) -> Line {
-    let _d10 = v.e03 * x.e31 - v.e02 * x.e12;
-    let _d13 = x.e01 + 2.0_f64 * (v.s * _d10);
-    let _d11 = v.e01 * x.e12 - v.e03 * x.e23;
-    let _d14 = x.e02 + 2.0_f64 * (v.s * _d11);
-    let _d12 = v.e02 * x.e23 - v.e01 * x.e31;
-    let _d15 = x.e03 + 2.0_f64 * (v.s * _d12);
+    let _d10 = _fnma(v.e02, x.e12, v.e03 * x.e31);
+    let _d13 = _fma(2.0_f64, v.s * _d10, x.e01);
+    let _d11 = _fnma(v.e03, x.e23, v.e01 * x.e12);
+    let _d14 = _fma(2.0_f64, v.s * _d11, x.e02);
+    let _d12 = _fnma(v.e01, x.e31, v.e02 * x.e23);
+    let _d15 = _fma(2.0_f64, v.s * _d12, x.e03);
     Line {
         e23: x.e23,
         e31: x.e31,
@@ -7393,9 +8075,9 @@ pub fn translator_on_line(v: Translator, x: Line) -> Line {
 pub fn translator_on_point(v: Translator, x: Point) -> Point {
     Point {
         e123: x.e123,
-        e032: x.e032 - 2.0_f64 * (v.s * v.e01 * x.e123),
-        e013: x.e013 - 2.0_f64 * (v.s * v.e02 * x.e123),
-        e021: x.e021 - 2.0_f64 * (v.s * v.e03 * x.e123),
+        e032: _fnma(2.0_f64, v.s * v.e01 * x.e123, x.e032),
+        e013: _fnma(2.0_f64, v.s * v.e02 * x.e123, x.e013),
+        e021: _fnma(2.0_f64, v.s * v.e03 * x.e123, x.e021),
     }
 }
 
@@ -7423,12 +8105,12 @@ pub fn translator_on_direction(v: Translator, x: Direction) -> Direction {
 pub fn plane_on_plane(v: Plane, x: Plane) -> Plane {
     let _t0 = v.e2 * x.e2;
     let _t1 = v.e3 * x.e3;
-    let _t2 = v.e1 * x.e1 + _t0 + _t1;
+    let _t2 = _fma(v.e1, x.e1, _t0) + _t1;
     Plane {
-        e0: x.e0 - 2.0_f64 * (v.e0 * _t2),
-        e1: 2.0_f64 * (x.e1 * (v.e2 * v.e2 + v.e3 * v.e3) - v.e1 * (_t0 + _t1)) - x.e1,
-        e2: x.e2 - 2.0_f64 * (v.e2 * _t2),
-        e3: x.e3 - 2.0_f64 * (v.e3 * _t2),
+        e0: _fnma(2.0_f64, v.e0 * _t2, x.e0),
+        e1: 2.0_f64 * _fnma(v.e1, _t0 + _t1, x.e1 * _fma(v.e3, v.e3, v.e2 * v.e2)) - x.e1,
+        e2: _fnma(2.0_f64, v.e2 * _t2, x.e2),
+        e3: _fnma(2.0_f64, v.e3 * _t2, x.e3),
     }
 }
 
@@ -7439,16 +8121,16 @@ pub fn plane_on_plane(v: Plane, x: Plane) -> Plane {
 #[inline]
 #[must_use]
 pub fn plane_on_line(v: Plane, x: Line) -> Line {
-    let _d10 = v.e1 * x.e31 - v.e2 * x.e23;
-    let _d11 = v.e3 * x.e23 - v.e1 * x.e12;
-    let _d14 = 2.0_f64 * (v.e2 * _d10 - v.e3 * _d11) + x.e23;
-    let _d12 = v.e2 * x.e12 - v.e3 * x.e31;
-    let _d15 = 2.0_f64 * (v.e3 * _d12 - v.e1 * _d10) + x.e31;
-    let _d16 = 2.0_f64 * (v.e1 * _d11 - v.e2 * _d12) + x.e12;
-    let _d13 = v.e1 * x.e01 + v.e2 * x.e02 + v.e3 * x.e03;
-    let _d17 = 2.0_f64 * (v.e0 * _d12 - v.e1 * _d13) + x.e01;
-    let _d18 = 2.0_f64 * (v.e0 * _d11 - v.e2 * _d13) + x.e02;
-    let _d19 = 2.0_f64 * (v.e0 * _d10 - v.e3 * _d13) + x.e03;
+    let _d10 = _fnma(v.e2, x.e23, v.e1 * x.e31);
+    let _d11 = _fnma(v.e1, x.e12, v.e3 * x.e23);
+    let _d14 = _fma(2.0_f64, _fnma(v.e3, _d11, v.e2 * _d10), x.e23);
+    let _d12 = _fnma(v.e3, x.e31, v.e2 * x.e12);
+    let _d15 = _fma(2.0_f64, _fnma(v.e1, _d10, v.e3 * _d12), x.e31);
+    let _d16 = _fma(2.0_f64, _fnma(v.e2, _d12, v.e1 * _d11), x.e12);
+    let _d13 = _fma(v.e3, x.e03, _fma(v.e2, x.e02, v.e1 * x.e01));
+    let _d17 = _fma(2.0_f64, _fnma(v.e1, _d13, v.e0 * _d12), x.e01);
+    let _d18 = _fma(2.0_f64, _fnma(v.e2, _d13, v.e0 * _d11), x.e02);
+    let _d19 = _fma(2.0_f64, _fnma(v.e3, _d13, v.e0 * _d10), x.e03);
     Line {
         e23: _d14,
         e31: _d15,
@@ -7466,7 +8148,11 @@ pub fn plane_on_line(v: Plane, x: Line) -> Line {
 #[inline]
 #[must_use]
 pub fn plane_on_point(v: Plane, x: Point) -> Point {
-    let _d8 = v.e0 * x.e123 + v.e1 * x.e032 + v.e2 * x.e013 + v.e3 * x.e021;
+    let _d8 = _fma(
+        v.e3,
+        x.e021,
+        _fma(v.e2, x.e013, _fma(v.e1, x.e032, v.e0 * x.e123)),
+    );
     let _d9 = 2.0_f64 * (v.e1 * _d8) - x.e032;
     let _d10 = 2.0_f64 * (v.e2 * _d8) - x.e013;
     let _d11 = 2.0_f64 * (v.e3 * _d8) - x.e021;
@@ -7485,7 +8171,7 @@ pub fn plane_on_point(v: Plane, x: Point) -> Point {
 #[inline]
 #[must_use]
 pub fn plane_on_direction(v: Plane, x: Direction) -> Direction {
-    let _d7 = v.e1 * x.e032 + v.e2 * x.e013 + v.e3 * x.e021;
+    let _d7 = _fma(v.e3, x.e021, _fma(v.e2, x.e013, v.e1 * x.e032));
     let _d8 = 2.0_f64 * (v.e1 * _d7) - x.e032;
     let _d9 = 2.0_f64 * (v.e2 * _d7) - x.e013;
     let _d10 = 2.0_f64 * (v.e3 * _d7) - x.e021;
@@ -7504,7 +8190,11 @@ pub fn plane_on_direction(v: Plane, x: Direction) -> Direction {
 #[must_use]
 pub fn point_on_plane(v: Point, x: Plane) -> Plane {
     Plane {
-        e0: 2.0_f64 * (v.e123 * (v.e032 * x.e1 + v.e013 * x.e2 + v.e021 * x.e3)) + x.e0,
+        e0: _fma(
+            2.0_f64,
+            v.e123 * _fma(v.e021, x.e3, _fma(v.e013, x.e2, v.e032 * x.e1)),
+            x.e0,
+        ),
         e1: -x.e1,
         e2: -x.e2,
         e3: -x.e3,
@@ -7522,9 +8212,9 @@ pub fn point_on_line(v: Point, x: Line) -> Line {
         e23: x.e23,
         e31: x.e31,
         e12: x.e12,
-        e01: 2.0_f64 * (v.e123 * (v.e013 * x.e12 - v.e021 * x.e31)) - x.e01,
-        e02: 2.0_f64 * (v.e123 * (v.e021 * x.e23 - v.e032 * x.e12)) - x.e02,
-        e03: 2.0_f64 * (v.e123 * (v.e032 * x.e31 - v.e013 * x.e23)) - x.e03,
+        e01: 2.0_f64 * (v.e123 * _fnma(v.e021, x.e31, v.e013 * x.e12)) - x.e01,
+        e02: 2.0_f64 * (v.e123 * _fnma(v.e032, x.e12, v.e021 * x.e23)) - x.e02,
+        e03: 2.0_f64 * (v.e123 * _fnma(v.e013, x.e23, v.e032 * x.e31)) - x.e03,
     }
 }
 
@@ -7537,9 +8227,9 @@ pub fn point_on_line(v: Point, x: Line) -> Line {
 pub fn point_on_point(v: Point, x: Point) -> Point {
     Point {
         e123: -x.e123,
-        e032: x.e032 - 2.0_f64 * (v.e123 * v.e032 * x.e123),
-        e013: x.e013 - 2.0_f64 * (v.e123 * v.e013 * x.e123),
-        e021: x.e021 - 2.0_f64 * (v.e123 * v.e021 * x.e123),
+        e032: _fnma(2.0_f64, v.e123 * v.e032 * x.e123, x.e032),
+        e013: _fnma(2.0_f64, v.e123 * v.e013 * x.e123, x.e013),
+        e021: _fnma(2.0_f64, v.e123 * v.e021 * x.e123, x.e021),
     }
 }
 
@@ -7565,7 +8255,7 @@ pub fn point_on_direction(v: Point, x: Direction) -> Direction {
 #[inline]
 #[must_use]
 pub fn norm_plane(x: Plane) -> f64 {
-    (x.e1 * x.e1 + x.e2 * x.e2 + x.e3 * x.e3).sqrt()
+    _fma(x.e3, x.e3, _fma(x.e2, x.e2, x.e1 * x.e1)).sqrt()
 }
 
 /// norm_line = norm(X)
@@ -7575,7 +8265,7 @@ pub fn norm_plane(x: Plane) -> f64 {
 #[inline]
 #[must_use]
 pub fn norm_line(x: Line) -> f64 {
-    (x.e23 * x.e23 + x.e31 * x.e31 + x.e12 * x.e12).sqrt()
+    _fma(x.e12, x.e12, _fma(x.e31, x.e31, x.e23 * x.e23)).sqrt()
 }
 
 /// norm_point = norm(X)
@@ -7595,7 +8285,12 @@ pub fn norm_point(x: Point) -> f64 {
 #[inline]
 #[must_use]
 pub fn norm_motor(x: Motor) -> f64 {
-    (x.s * x.s + x.e23 * x.e23 + x.e31 * x.e31 + x.e12 * x.e12).sqrt()
+    _fma(
+        x.e12,
+        x.e12,
+        _fma(x.e31, x.e31, _fma(x.e23, x.e23, x.s * x.s)),
+    )
+    .sqrt()
 }
 
 /// norm_rotor = norm(X)
@@ -7605,7 +8300,12 @@ pub fn norm_motor(x: Motor) -> f64 {
 #[inline]
 #[must_use]
 pub fn norm_rotor(x: Rotor) -> f64 {
-    (x.s * x.s + x.e23 * x.e23 + x.e31 * x.e31 + x.e12 * x.e12).sqrt()
+    _fma(
+        x.e12,
+        x.e12,
+        _fma(x.e31, x.e31, _fma(x.e23, x.e23, x.s * x.s)),
+    )
+    .sqrt()
 }
 
 /// norm_translator = norm(X)
@@ -7635,7 +8335,7 @@ pub fn vnorm_plane(x: Plane) -> f64 {
 #[inline]
 #[must_use]
 pub fn vnorm_line(x: Line) -> f64 {
-    (x.e01 * x.e01 + x.e02 * x.e02 + x.e03 * x.e03).sqrt()
+    _fma(x.e03, x.e03, _fma(x.e02, x.e02, x.e01 * x.e01)).sqrt()
 }
 
 /// vnorm_point = vnorm(X)
@@ -7645,7 +8345,7 @@ pub fn vnorm_line(x: Line) -> f64 {
 #[inline]
 #[must_use]
 pub fn vnorm_point(x: Point) -> f64 {
-    (x.e032 * x.e032 + x.e013 * x.e013 + x.e021 * x.e021).sqrt()
+    _fma(x.e021, x.e021, _fma(x.e013, x.e013, x.e032 * x.e032)).sqrt()
 }
 
 /// vnorm_motor = vnorm(X)
@@ -7655,7 +8355,12 @@ pub fn vnorm_point(x: Point) -> f64 {
 #[inline]
 #[must_use]
 pub fn vnorm_motor(x: Motor) -> f64 {
-    (x.e01 * x.e01 + x.e02 * x.e02 + x.e03 * x.e03 + x.e0123 * x.e0123).sqrt()
+    _fma(
+        x.e0123,
+        x.e0123,
+        _fma(x.e03, x.e03, _fma(x.e02, x.e02, x.e01 * x.e01)),
+    )
+    .sqrt()
 }
 
 /// vnorm_translator = vnorm(X)
@@ -7665,7 +8370,7 @@ pub fn vnorm_motor(x: Motor) -> f64 {
 #[inline]
 #[must_use]
 pub fn vnorm_translator(x: Translator) -> f64 {
-    (x.e01 * x.e01 + x.e02 * x.e02 + x.e03 * x.e03).sqrt()
+    _fma(x.e03, x.e03, _fma(x.e02, x.e02, x.e01 * x.e01)).sqrt()
 }
 
 /// hodge_plane = hodge(X)
@@ -7779,7 +8484,7 @@ pub fn hodge_translator(x: Translator) -> Motor {
 #[inline]
 #[must_use]
 pub fn normalize_plane(x: Plane) -> Plane {
-    let _d4 = (x.e1 * x.e1 + x.e2 * x.e2 + x.e3 * x.e3).sqrt();
+    let _d4 = _fma(x.e3, x.e3, _fma(x.e2, x.e2, x.e1 * x.e1)).sqrt();
     let _d5 = 1.0_f64 / _d4;
     Plane {
         e0: x.e0 * _d5,
@@ -7796,16 +8501,16 @@ pub fn normalize_plane(x: Plane) -> Plane {
 #[inline]
 #[must_use]
 pub fn normalize_line(x: Line) -> Line {
-    let _d6 = 1.0_f64 / (x.e23 * x.e23 + x.e31 * x.e31 + x.e12 * x.e12);
+    let _d6 = 1.0_f64 / _fma(x.e12, x.e12, _fma(x.e31, x.e31, x.e23 * x.e23));
     let _d8 = _d6.sqrt();
-    let _d7 = -(_d6 * (x.e23 * x.e01 + x.e31 * x.e02 + x.e12 * x.e03));
+    let _d7 = -(_d6 * _fma(x.e12, x.e03, _fma(x.e31, x.e02, x.e23 * x.e01)));
     Line {
         e23: x.e23 * _d8,
         e31: x.e31 * _d8,
         e12: x.e12 * _d8,
-        e01: _d8 * (x.e01 + x.e23 * _d7),
-        e02: _d8 * (x.e02 + x.e31 * _d7),
-        e03: _d8 * (x.e03 + x.e12 * _d7),
+        e01: _d8 * _fma(x.e23, _d7, x.e01),
+        e02: _d8 * _fma(x.e31, _d7, x.e02),
+        e03: _d8 * _fma(x.e12, _d7, x.e03),
     }
 }
 
@@ -7833,18 +8538,28 @@ pub fn normalize_point(x: Point) -> Point {
 #[inline]
 #[must_use]
 pub fn normalize_motor(x: Motor) -> Motor {
-    let _d8 = 1.0_f64 / (x.s * x.s + x.e23 * x.e23 + x.e31 * x.e31 + x.e12 * x.e12);
+    let _d8 = 1.0_f64
+        / _fma(
+            x.e12,
+            x.e12,
+            _fma(x.e31, x.e31, _fma(x.e23, x.e23, x.s * x.s)),
+        );
     let _d10 = _d8.sqrt();
-    let _d9 = _d8 * (x.s * x.e0123 - x.e23 * x.e01 - x.e31 * x.e02 - x.e12 * x.e03);
+    let _d9 = _d8
+        * _fnma(
+            x.e12,
+            x.e03,
+            _fnma(x.e31, x.e02, _fnma(x.e23, x.e01, x.s * x.e0123)),
+        );
     Motor {
         s: x.s * _d10,
         e23: x.e23 * _d10,
         e31: x.e31 * _d10,
         e12: x.e12 * _d10,
-        e01: _d10 * (x.e01 + x.e23 * _d9),
-        e02: _d10 * (x.e02 + x.e31 * _d9),
-        e03: _d10 * (x.e03 + x.e12 * _d9),
-        e0123: _d10 * (x.e0123 - x.s * _d9),
+        e01: _d10 * _fma(x.e23, _d9, x.e01),
+        e02: _d10 * _fma(x.e31, _d9, x.e02),
+        e03: _d10 * _fma(x.e12, _d9, x.e03),
+        e0123: _d10 * _fnma(x.s, _d9, x.e0123),
     }
 }
 
@@ -7855,7 +8570,12 @@ pub fn normalize_motor(x: Motor) -> Motor {
 #[inline]
 #[must_use]
 pub fn normalize_rotor(x: Rotor) -> Rotor {
-    let _d4 = (x.s * x.s + x.e23 * x.e23 + x.e31 * x.e31 + x.e12 * x.e12).sqrt();
+    let _d4 = _fma(
+        x.e12,
+        x.e12,
+        _fma(x.e31, x.e31, _fma(x.e23, x.e23, x.s * x.s)),
+    )
+    .sqrt();
     let _d5 = 1.0_f64 / _d4;
     Rotor {
         s: x.s * _d5,
@@ -7898,18 +8618,33 @@ pub fn motor_on_unit_point_setup(m: Motor) -> MotorOnUnitPointCoefs {
     let _t7 = m.s * m.e23;
     let _t8 = m.e31 * m.e12;
     MotorOnUnitPointCoefs {
-        e032_e032: 1.0_f64 - 2.0_f64 * (_t0 + _t1),
+        e032_e032: _fnma(2.0_f64, _t0 + _t1, 1.0_f64),
         e032_e013: 2.0_f64 * (_t2 + _t3),
         e032_e021: 2.0_f64 * (_t4 - _t5),
-        e032_1: 2.0_f64 * (m.e31 * m.e03 - m.s * m.e01 - m.e12 * m.e02 - m.e23 * m.e0123),
+        e032_1: 2.0_f64
+            * _fnma(
+                m.e23,
+                m.e0123,
+                _fnma(m.e12, m.e02, _fnma(m.s, m.e01, m.e31 * m.e03)),
+            ),
         e013_e032: 2.0_f64 * (_t2 - _t3),
-        e013_e013: 1.0_f64 - 2.0_f64 * (_t6 + _t1),
+        e013_e013: _fnma(2.0_f64, _t6 + _t1, 1.0_f64),
         e013_e021: 2.0_f64 * (_t7 + _t8),
-        e013_1: 2.0_f64 * (m.e12 * m.e01 - m.s * m.e02 - m.e23 * m.e03 - m.e31 * m.e0123),
+        e013_1: 2.0_f64
+            * _fnma(
+                m.e31,
+                m.e0123,
+                _fnma(m.e23, m.e03, _fnma(m.s, m.e02, m.e12 * m.e01)),
+            ),
         e021_e032: 2.0_f64 * (_t5 + _t4),
         e021_e013: 2.0_f64 * (_t8 - _t7),
-        e021_e021: 1.0_f64 - 2.0_f64 * (_t6 + _t0),
-        e021_1: 2.0_f64 * (m.e23 * m.e02 - m.e31 * m.e01 - m.s * m.e03 - m.e12 * m.e0123),
+        e021_e021: _fnma(2.0_f64, _t6 + _t0, 1.0_f64),
+        e021_1: 2.0_f64
+            * _fnma(
+                m.e12,
+                m.e0123,
+                _fnma(m.s, m.e03, _fnma(m.e31, m.e01, m.e23 * m.e02)),
+            ),
     }
 }
 
@@ -7921,9 +8656,21 @@ pub fn motor_on_unit_point_setup(m: Motor) -> MotorOnUnitPointCoefs {
 pub fn motor_on_unit_point_apply(s: MotorOnUnitPointCoefs, p: Point) -> Point {
     Point {
         e123: 1.0_f64,
-        e032: p.e032 * s.e032_e032 + p.e013 * s.e032_e013 + p.e021 * s.e032_e021 + s.e032_1,
-        e013: p.e032 * s.e013_e032 + p.e013 * s.e013_e013 + p.e021 * s.e013_e021 + s.e013_1,
-        e021: p.e032 * s.e021_e032 + p.e013 * s.e021_e013 + p.e021 * s.e021_e021 + s.e021_1,
+        e032: _fma(
+            p.e021,
+            s.e032_e021,
+            _fma(p.e013, s.e032_e013, _fma(p.e032, s.e032_e032, s.e032_1)),
+        ),
+        e013: _fma(
+            p.e021,
+            s.e013_e021,
+            _fma(p.e013, s.e013_e013, _fma(p.e032, s.e013_e032, s.e013_1)),
+        ),
+        e021: _fma(
+            p.e021,
+            s.e021_e021,
+            _fma(p.e013, s.e021_e013, _fma(p.e032, s.e021_e032, s.e021_1)),
+        ),
     }
 }
 
@@ -7943,18 +8690,33 @@ pub fn motor_on_plane_setup(v: Motor) -> MotorOnPlaneCoefs {
     let _t7 = v.s * v.e23;
     let _t8 = v.e31 * v.e12;
     MotorOnPlaneCoefs {
-        e0_e1: 2.0_f64 * (v.s * v.e01 + v.e31 * v.e03 + v.e23 * v.e0123 - v.e12 * v.e02),
-        e0_e2: 2.0_f64 * (v.e12 * v.e01 + v.s * v.e02 + v.e31 * v.e0123 - v.e23 * v.e03),
-        e0_e3: 2.0_f64 * (v.e23 * v.e02 + v.s * v.e03 + v.e12 * v.e0123 - v.e31 * v.e01),
-        e1_e1: 1.0_f64 - 2.0_f64 * (_t0 + _t1),
+        e0_e1: 2.0_f64
+            * _fnma(
+                v.e12,
+                v.e02,
+                _fma(v.e23, v.e0123, _fma(v.e31, v.e03, v.s * v.e01)),
+            ),
+        e0_e2: 2.0_f64
+            * _fnma(
+                v.e23,
+                v.e03,
+                _fma(v.e31, v.e0123, _fma(v.s, v.e02, v.e12 * v.e01)),
+            ),
+        e0_e3: 2.0_f64
+            * _fnma(
+                v.e31,
+                v.e01,
+                _fma(v.e12, v.e0123, _fma(v.s, v.e03, v.e23 * v.e02)),
+            ),
+        e1_e1: _fnma(2.0_f64, _t0 + _t1, 1.0_f64),
         e1_e2: 2.0_f64 * (_t2 + _t3),
         e1_e3: 2.0_f64 * (_t4 - _t5),
         e2_e1: 2.0_f64 * (_t2 - _t3),
-        e2_e2: 1.0_f64 - 2.0_f64 * (_t6 + _t1),
+        e2_e2: _fnma(2.0_f64, _t6 + _t1, 1.0_f64),
         e2_e3: 2.0_f64 * (_t7 + _t8),
         e3_e1: 2.0_f64 * (_t5 + _t4),
         e3_e2: 2.0_f64 * (_t8 - _t7),
-        e3_e3: 1.0_f64 - 2.0_f64 * (_t6 + _t0),
+        e3_e3: _fnma(2.0_f64, _t6 + _t0, 1.0_f64),
     }
 }
 
@@ -7965,10 +8727,14 @@ pub fn motor_on_plane_setup(v: Motor) -> MotorOnPlaneCoefs {
 #[must_use]
 pub fn motor_on_plane_apply(s: MotorOnPlaneCoefs, x: Plane) -> Plane {
     Plane {
-        e0: x.e0 + x.e1 * s.e0_e1 + x.e2 * s.e0_e2 + x.e3 * s.e0_e3,
-        e1: x.e1 * s.e1_e1 + x.e2 * s.e1_e2 + x.e3 * s.e1_e3,
-        e2: x.e1 * s.e2_e1 + x.e2 * s.e2_e2 + x.e3 * s.e2_e3,
-        e3: x.e1 * s.e3_e1 + x.e2 * s.e3_e2 + x.e3 * s.e3_e3,
+        e0: _fma(
+            x.e3,
+            s.e0_e3,
+            _fma(x.e2, s.e0_e2, _fma(x.e1, s.e0_e1, x.e0)),
+        ),
+        e1: _fma(x.e3, s.e1_e3, _fma(x.e2, s.e1_e2, x.e1 * s.e1_e1)),
+        e2: _fma(x.e3, s.e2_e3, _fma(x.e2, s.e2_e2, x.e1 * s.e2_e1)),
+        e3: _fma(x.e3, s.e3_e3, _fma(x.e2, s.e3_e2, x.e1 * s.e3_e1)),
     }
 }
 
@@ -8003,15 +8769,15 @@ pub fn motor_on_line_setup(v: Motor) -> MotorOnLineCoefs {
     let _t22 = v.e31 * v.e03;
     let _t23 = v.e23 * v.e0123;
     MotorOnLineCoefs {
-        c0: 1.0_f64 - 2.0_f64 * (_t0 + _t1),
+        c0: _fnma(2.0_f64, _t0 + _t1, 1.0_f64),
         c1: 2.0_f64 * (_t2 + _t3),
         c2: 2.0_f64 * (_t4 - _t5),
         c3: 2.0_f64 * (_t2 - _t3),
-        c4: 1.0_f64 - 2.0_f64 * (_t6 + _t1),
+        c4: _fnma(2.0_f64, _t6 + _t1, 1.0_f64),
         c5: 2.0_f64 * (_t7 + _t8),
         c6: 2.0_f64 * (_t5 + _t4),
         c7: 2.0_f64 * (_t8 - _t7),
-        c8: 1.0_f64 - 2.0_f64 * (_t6 + _t0),
+        c8: _fnma(2.0_f64, _t6 + _t0, 1.0_f64),
         e01_e23: -(4.0_f64 * (_t9 + _t10)),
         e01_e31: 2.0_f64 * (_t11 + _t12 + _t13 - _t14),
         e01_e12: 2.0_f64 * (_t15 + _t16 + _t17 - _t18),
@@ -8031,27 +8797,15 @@ pub fn motor_on_line_setup(v: Motor) -> MotorOnLineCoefs {
 #[must_use]
 pub fn motor_on_line_apply(s: MotorOnLineCoefs, x: Line) -> Line {
     Line {
-        e23: x.e23 * s.c0 + x.e31 * s.c1 + x.e12 * s.c2,
-        e31: x.e23 * s.c3 + x.e31 * s.c4 + x.e12 * s.c5,
-        e12: x.e23 * s.c6 + x.e31 * s.c7 + x.e12 * s.c8,
-        e01: x.e01 * s.c0
-            + x.e02 * s.c1
-            + x.e03 * s.c2
-            + x.e23 * s.e01_e23
-            + x.e31 * s.e01_e31
-            + x.e12 * s.e01_e12,
-        e02: x.e01 * s.c3
-            + x.e02 * s.c4
-            + x.e03 * s.c5
-            + x.e23 * s.e02_e23
-            + x.e31 * s.e02_e31
-            + x.e12 * s.e02_e12,
-        e03: x.e01 * s.c6
-            + x.e02 * s.c7
-            + x.e03 * s.c8
-            + x.e23 * s.e03_e23
-            + x.e31 * s.e03_e31
-            + x.e12 * s.e03_e12,
+        e23: _fma(x.e12, s.c2, _fma(x.e31, s.c1, x.e23 * s.c0)),
+        e31: _fma(x.e12, s.c5, _fma(x.e31, s.c4, x.e23 * s.c3)),
+        e12: _fma(x.e12, s.c8, _fma(x.e31, s.c7, x.e23 * s.c6)),
+        e01: _fma(x.e31, s.e01_e31, _fma(x.e03, s.c2, x.e01 * s.c0))
+            + _fma(x.e12, s.e01_e12, _fma(x.e23, s.e01_e23, x.e02 * s.c1)),
+        e02: _fma(x.e31, s.e02_e31, _fma(x.e03, s.c5, x.e01 * s.c3))
+            + _fma(x.e12, s.e02_e12, _fma(x.e23, s.e02_e23, x.e02 * s.c4)),
+        e03: _fma(x.e31, s.e03_e31, _fma(x.e03, s.c8, x.e01 * s.c6))
+            + _fma(x.e12, s.e03_e12, _fma(x.e23, s.e03_e23, x.e02 * s.c7)),
     }
 }
 
@@ -8071,18 +8825,33 @@ pub fn motor_on_point_setup(v: Motor) -> MotorOnPointCoefs {
     let _t7 = v.s * v.e23;
     let _t8 = v.e31 * v.e12;
     MotorOnPointCoefs {
-        e032_e123: 2.0_f64 * (v.e31 * v.e03 - v.s * v.e01 - v.e12 * v.e02 - v.e23 * v.e0123),
-        e032_e032: 1.0_f64 - 2.0_f64 * (_t0 + _t1),
+        e032_e123: 2.0_f64
+            * _fnma(
+                v.e23,
+                v.e0123,
+                _fnma(v.e12, v.e02, _fnma(v.s, v.e01, v.e31 * v.e03)),
+            ),
+        e032_e032: _fnma(2.0_f64, _t0 + _t1, 1.0_f64),
         e032_e013: 2.0_f64 * (_t2 + _t3),
         e032_e021: 2.0_f64 * (_t4 - _t5),
-        e013_e123: 2.0_f64 * (v.e12 * v.e01 - v.s * v.e02 - v.e23 * v.e03 - v.e31 * v.e0123),
+        e013_e123: 2.0_f64
+            * _fnma(
+                v.e31,
+                v.e0123,
+                _fnma(v.e23, v.e03, _fnma(v.s, v.e02, v.e12 * v.e01)),
+            ),
         e013_e032: 2.0_f64 * (_t2 - _t3),
-        e013_e013: 1.0_f64 - 2.0_f64 * (_t6 + _t1),
+        e013_e013: _fnma(2.0_f64, _t6 + _t1, 1.0_f64),
         e013_e021: 2.0_f64 * (_t7 + _t8),
-        e021_e123: 2.0_f64 * (v.e23 * v.e02 - v.e31 * v.e01 - v.s * v.e03 - v.e12 * v.e0123),
+        e021_e123: 2.0_f64
+            * _fnma(
+                v.e12,
+                v.e0123,
+                _fnma(v.s, v.e03, _fnma(v.e31, v.e01, v.e23 * v.e02)),
+            ),
         e021_e032: 2.0_f64 * (_t5 + _t4),
         e021_e013: 2.0_f64 * (_t8 - _t7),
-        e021_e021: 1.0_f64 - 2.0_f64 * (_t6 + _t0),
+        e021_e021: _fnma(2.0_f64, _t6 + _t0, 1.0_f64),
     }
 }
 
@@ -8094,18 +8863,33 @@ pub fn motor_on_point_setup(v: Motor) -> MotorOnPointCoefs {
 pub fn motor_on_point_apply(s: MotorOnPointCoefs, x: Point) -> Point {
     Point {
         e123: x.e123,
-        e032: x.e123 * s.e032_e123
-            + x.e032 * s.e032_e032
-            + x.e013 * s.e032_e013
-            + x.e021 * s.e032_e021,
-        e013: x.e123 * s.e013_e123
-            + x.e032 * s.e013_e032
-            + x.e013 * s.e013_e013
-            + x.e021 * s.e013_e021,
-        e021: x.e123 * s.e021_e123
-            + x.e032 * s.e021_e032
-            + x.e013 * s.e021_e013
-            + x.e021 * s.e021_e021,
+        e032: _fma(
+            x.e021,
+            s.e032_e021,
+            _fma(
+                x.e013,
+                s.e032_e013,
+                _fma(x.e032, s.e032_e032, x.e123 * s.e032_e123),
+            ),
+        ),
+        e013: _fma(
+            x.e021,
+            s.e013_e021,
+            _fma(
+                x.e013,
+                s.e013_e013,
+                _fma(x.e032, s.e013_e032, x.e123 * s.e013_e123),
+            ),
+        ),
+        e021: _fma(
+            x.e021,
+            s.e021_e021,
+            _fma(
+                x.e013,
+                s.e021_e013,
+                _fma(x.e032, s.e021_e032, x.e123 * s.e021_e123),
+            ),
+        ),
     }
 }
 
@@ -8144,9 +8928,21 @@ pub fn motor_on_direction_setup(v: Motor) -> MotorOnDirectionCoefs {
 #[must_use]
 pub fn motor_on_direction_apply(s: MotorOnDirectionCoefs, x: Direction) -> Direction {
     Direction {
-        e032: x.e032 * s.e032_e032 + x.e013 * s.e032_e013 + x.e021 * s.e032_e021,
-        e013: x.e032 * s.e013_e032 + x.e013 * s.e013_e013 + x.e021 * s.e013_e021,
-        e021: x.e032 * s.e021_e032 + x.e013 * s.e021_e013 + x.e021 * s.e021_e021,
+        e032: _fma(
+            x.e021,
+            s.e032_e021,
+            _fma(x.e013, s.e032_e013, x.e032 * s.e032_e032),
+        ),
+        e013: _fma(
+            x.e021,
+            s.e013_e021,
+            _fma(x.e013, s.e013_e013, x.e032 * s.e013_e032),
+        ),
+        e021: _fma(
+            x.e021,
+            s.e021_e021,
+            _fma(x.e013, s.e021_e013, x.e032 * s.e021_e032),
+        ),
     }
 }
 

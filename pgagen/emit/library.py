@@ -138,10 +138,14 @@ def _printer(k: Kernel, lang: str, scalar: str, names: ParamNames):
     return PRINTERS[lang](scalar, var_ref, lambda t: f"_t{t}")
 
 
-def _body(k: Kernel, lang: str, scalar: str, abi: ABI, names: ParamNames) -> list[str]:
-    """Statements of the kernel's program in one language, ending with the result."""
+def _body(k: Kernel, lang: str, scalar: str, abi: ABI, names: ParamNames,
+          helpers: set[str] | None = None) -> list[str]:
+    """Statements of the kernel's program in one language, ending with the result;
+    ``helpers`` collects the file-level helpers they call (Rust's fused multiply-adds)."""
     printer = _printer(k, lang, scalar, names)
     lines, outs = printer.program(_inline_last(k.program))
+    if helpers is not None:
+        helpers |= getattr(printer, "helpers", set())
     zero = printer.literal(0)
     uses = k.program.used_inputs()
     unused = [names.params[n] for n in k.ctx.inputs if n not in uses]
@@ -218,7 +222,8 @@ def _kernel_row(k: Kernel, abi: ABI, scalar: str) -> dict:
         ["GLSL: acos x is computed as atan(sqrt((1 - x) * (1 + x)), x), i.e. 1 mul, 2 add, "
          "1 sqrt and 1 atan in place of each acos counted above"] if "acos" in calls else [])
     row["c_body"] = _body(k, "c", scalar, abi, same)
-    row["rust_body"] = _body(k, "rust", scalar, abi, rnames)
+    row["rust_helpers"] = set()
+    row["rust_body"] = _body(k, "rust", scalar, abi, rnames, row["rust_helpers"])
     row["glsl_body"] = _body(k, "glsl", "float", abi, same)
     row["glsl_double_body"] = _body(k, "glsl", "double", abi, same)
     row["py_body"] = _body(k, "python", "double", abi, same)
@@ -325,6 +330,7 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
         file_names["rust"] = f"{prefix}.rs"
         files[file_names["rust"]] = env.get_template("rust/lib.rs.j2").render(
             **common, kernels=krows + loops, no_std=not any(r["rust_std"] for r in krows),
+            helpers=set().union(*(r["rust_helpers"] for r in krows)),
             operators=operator_rows(kernels, abi), methods=method_rows(kernels, abi),
             duals=unary_rows(kernels, abi, "hodge"))
     if "glsl" in langs:

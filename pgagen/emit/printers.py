@@ -283,6 +283,78 @@ class RustPrinter(Printer):
                 return f"core::{ty}::consts::{name}"
         return float_literal(q) + "_" + ty
 
+    #: the generated file's helpers: a * b + c and c - a * b, one fused multiply-add where
+    #: the target has FMA (rustc never contracts a * b + c itself), the plain expression
+    #: elsewhere (templates/rust/fma.rs.j2); each counts 1 mul + 1 add either way
+    FMA, FNMA = "_fma", "_fnma"
+    #: terms per multiply-add chain: a longer sum is split into chains of about this many
+    #: terms, added pairwise at the end (one more add per chain, but a dependent chain of n
+    #: fused terms has n roundings of latency in a row; 4 keeps motor ∘ motor's 8-term sums at
+    #: two chains of 4)
+    CHAIN = 4
+
+    def __init__(self, scalar, *a, fuse: bool = True):
+        super().__init__(scalar, *a)
+        self.fuse = fuse
+        #: the helpers the printed code calls (the file defines only those)
+        self.helpers: set[str] = set()
+
+    def visit_Sum(self, node):
+        """A sum with products as chains of fused multiply-adds (:meth:`_fused`); the same
+        operations as the plain sum: each fused product is its mul and its add, the chains'
+        sums the remaining adds, and a negated first term the one neg."""
+        terms = list(node.terms)
+        if not self.fuse or not any(_is_product(t) for _, t in terms) or len(terms) < 2:
+            return Printer.visit_Sum(self, node)
+        if terms[0][0] < 0:                     # -(t0 - t1 ...): the source's one neg
+            text, prec = self._fused([(-s, t) for s, t in terms])
+            return (f"-{text}" if prec == _ATOM else f"-({text})"), _UNARY
+        return self._fused(terms)
+
+    def _fused(self, terms: list) -> tuple[str, int]:
+        """terms (the first positive) as chains: every non-product term seeds a chain, at
+        least ceil(n / CHAIN) chains, the products fused onto the shortest chain in order (an
+        empty chain takes its first product as the seed; the first term seeds one when no
+        other seed is positive), the chains summed pairwise."""
+        others = [(s, t) for s, t in terms if not _is_product(t)]
+        products = [(s, t) for s, t in terms if _is_product(t)]
+        count = max(1, len(others), -(-len(terms) // self.CHAIN))
+        if count == len(others) and all(s < 0 for s, _ in others):
+            count += 1                          # the first term (a product) seeds one
+        chains: list[list] = [[o] for o in others] + [[] for _ in range(count - len(others))]
+        for p in products:
+            min(chains, key=len).append(p)
+        sign, text, prec = self._pairwise([self._chain(c) for c in chains if c])
+        assert sign > 0, "a chain with a positive seed"
+        return text, prec
+
+    def _chain(self, chain: list) -> tuple[int, str, int]:
+        """(sign, text, precedence) of seed ± products: sign * text is the chain's value."""
+        (sign, seed), rest = chain[0], chain[1:]
+        if not rest:
+            text, prec = self.visit(seed)
+            return sign, text, prec
+        acc = self.expr(seed)
+        for s, t in rest:
+            helper = self.FMA if s == sign else self.FNMA
+            self.helpers.add(helper)
+            a, b = (self.literal(t.q), self.expr(t.a)) if isinstance(t, ir.Scale) else \
+                (self.expr(t.a), self.expr(t.b))
+            acc = f"{helper}({a}, {b}, {acc})"
+        return sign, acc, _ATOM
+
+    def _pairwise(self, values: list) -> tuple[int, str, int]:
+        """The signed values summed as a balanced tree (the result's sign is + when any
+        value's is)."""
+        if len(values) == 1:
+            return values[0]
+        half = len(values) // 2
+        (s1, t1, p1), (s2, t2, p2) = self._pairwise(values[:half]), self._pairwise(values[half:])
+        if s1 < 0 < s2:
+            (s1, t1, p1), (s2, t2, p2) = (s2, t2, p2), (s1, t1, p1)
+        right = f"({t2})" if p2 <= _SUM else t2
+        return s1, f"{t1} {'+' if s1 == s2 else '-'} {right}", _SUM
+
     def visit_Call(self, node):
         """Float methods: the receiver in parentheses only when it is not an atom."""
         Printer.call(self, node.name, [])           # known-function check
@@ -316,6 +388,11 @@ class RustPrinter(Printer):
             names = [self.target(t) for t in results]
             tail = names[0] if len(names) == 1 else f"({', '.join(names)})"
         return self.block(stmts, set()) + [INDENT + tail]
+
+
+def _is_product(node: ir.Node) -> bool:
+    """A product a * b or q * a: one fused multiply-add with an addend."""
+    return isinstance(node, (ir.Mul, ir.Scale))
 
 
 class PythonPrinter(Printer):
