@@ -1,0 +1,143 @@
+"""Emit: the linear SIMD form of a sandwich, ``<k>_simd`` for kernels with a batch form
+(issue 14, item 1: one motor on many lines / points / planes, called one element at a time).
+
+A normalized versor's sandwich V X Ṽ is linear in X (seed eq. (76)-(77)): every output is
+Σ_j A_ij(V) X_j + t_i(V).  The batch split (:mod:`pgagen.optimize.batch`) already computes
+the A_ij and t_i once per versor (``<k>_setup``); this form lays them out as columns, one
+vector per element field with the outputs in struct order (4 or 8 lanes), and computes
+
+    r = t + X_0 · column_0 + X_1 · column_1 + ...
+
+as a chain of vector multiply-adds (X_j broadcast from its field: a load, no shuffle).  The
+setup and the columns depend only on V, so when the kernel is called in a loop with a
+constant V the compiler hoists them out of it (loop-invariant code motion), and each call
+costs one vector multiply-add per element field: 6 for a line on 8 lanes, 3 for a point.
+A single call costs the setup besides (its ops are in the comment).
+"""
+
+from __future__ import annotations
+
+from pgagen.core import poly as P
+from pgagen.emit.abi import ParamNames, field_name, kernel_out_key
+from pgagen.frontend.names import symbol
+
+MAX_LANES = 8
+
+
+def lanes_for(n: int) -> int | None:
+    """The vector width holding n output fields (4 or 8 lanes; None past 8)."""
+    return 4 if n <= 4 else MAX_LANES if n <= MAX_LANES else None
+
+
+def columns(bk) -> tuple[list[str], dict[str | None, list[tuple[int, str | int]]]] | None:
+    """(output fields, {element field or None for the constant: [(output lane, term)]}),
+    a term a setup field (``"-c3"`` with its sign) or an integer constant; None when an
+    output is not linear in the single element input."""
+    if len(bk.element) != 1:
+        return None
+    actx, elem = bk.apply_ctx, bk.element[0]
+    outs = [b.name for b in bk.kernel.out_fields]
+    cols: dict[str | None, list[tuple[int, str | int]]] = {}
+    for lane, out in enumerate(outs):
+        for m, c in bk.apply_polys.get(out, {}).items():
+            ex = P.monomial_exponents(m)
+            if c != int(c) or any(e != 1 for e in ex.values()):
+                return None
+            setup = [actx.vars[i].blade for i in ex if actx.vars[i].input == "S"]
+            xs = [actx.vars[i].blade for i in ex if actx.vars[i].input == elem]
+            if len(setup) > 1 or len(xs) > 1 or len(setup) + len(xs) != len(ex):
+                return None
+            if setup:
+                term: str | int = ("-" if c < 0 else "") + setup[0]
+                if abs(c) != 1:
+                    return None
+            else:
+                term = int(c)
+            cols.setdefault(xs[0] if xs else None, []).append((lane, term))
+    return outs, cols
+
+
+def grid(bk, lane, zero: str):
+    """(output fields, the element input, lanes, [(element field or None for the constant
+    column, the column's lanes printed by ``lane``, ``zero`` elsewhere)]) in the order the
+    sums take them; None where the linear form does not apply."""
+    got = columns(bk)
+    if got is None:
+        return None
+    outs, cols = got
+    width = lanes_for(len(outs))
+    if width is None or not cols:
+        return None
+    elem = bk.setup_ctx.inputs[bk.element[0]]
+    rows = []
+    for f in (o for o in [None, *elem.fields] if o in cols):
+        vals = [zero] * width
+        for ln, term in cols[f]:
+            vals[ln] = lane(term)
+        rows.append((f, vals))
+    return outs, elem, width, rows
+
+
+def _setup_field(term: str, struct: str) -> str:
+    return f"-{struct}.{field_name(term[1:])}" if term.startswith("-") else \
+        f"{struct}.{field_name(term)}"
+
+
+def linear_body(bk, prefix: str, vtype: str, scalar: str, setup_args: str, c_out: str
+                ) -> list[str] | None:
+    """The statements of ``<k>_simd`` in the linear form (None where it does not apply)."""
+    got = grid(bk, lambda t: (str(t) if t in (0, 1, -1) else f"({scalar}){t}")
+               if isinstance(t, int) else _setup_field(t, "S"), "0")
+    if got is None:
+        return None
+    outs, elem, _, rows = got
+    lines = [f"const {prefix}_{bk.name}_coefs S = {prefix}_{bk.name}_setup({setup_args});"]
+    terms = []
+    for n, (f, vals) in enumerate(rows):
+        lines.append(f"const {vtype} _k{n} = ({vtype}){{{', '.join(vals)}}};")
+        terms.append(f"_k{n}" if f is None else f"{elem.name}.{field_name(f)} * _k{n}")
+    # left to right: a chain of multiply-adds, the fewest vector operations per call
+    lines.append(f"const {vtype} _v = {' + '.join(terms)};")
+    lines.append(f"{c_out} r;")
+    lines += [f"r.{field_name(o)} = _v[{i}];" for i, o in enumerate(outs)]
+    lines.append("return r;")
+    return lines
+
+
+def rust_form(bk, abi, rust_scalar: str) -> dict | None:
+    """The template row of the Rust linear form ``<k>_simd`` (same signature as the Rust
+    kernel): the columns as arrays of lanes, the lanes by ``core::array::from_fn`` (LLVM
+    vectorizes the fixed-width lanes; inlined into a loop with a constant versor, LICM hoists
+    the setup and the columns).  None where the linear form does not apply."""
+    got = grid(bk, lambda t: f"{float(t)!r}" if isinstance(t, int) else _setup_field(t, "_s"),
+               "0.0")
+    if got is None:
+        return None
+    outs, elem, width, rows = got
+    k = bk.kernel
+    inputs = list(k.ctx.inputs.values())
+    names = ParamNames.rust(inputs).params
+    terms = [f"_k[{j}][_l]" if f is None else f"{names[elem.name]}.{field_name(f)} * _k[{j}][_l]"
+             for j, (f, _) in enumerate(rows)]
+    out = abi.rust(kernel_out_key(k))
+    return {"name": symbol("rust", f"{k.spec.name}_simd"),
+            "setup": symbol("rust", f"{k.spec.name}_setup"),
+            "setup_args": ", ".join(names[n] for n in bk.setup_inputs),
+            "params": ", ".join(f"{names[i.name]}: {abi.rust(i.kind)}" for i in inputs),
+            "out": out, "scalar": rust_scalar, "width": width,
+            "columns": [f"[{', '.join(vals)}]" for _, vals in rows],
+            "sum": " + ".join(terms), "doc": f"{k.spec.name}_simd: {k.spec.expr}, linear form "
+            f"on {width} lanes: columns from {k.spec.name}_setup, then "
+            f"{sum(f is not None for f, _ in rows)} multiply-adds per lane per call",
+            "fields": [f"{field_name(o)}: _r[{i}]" for i, o in enumerate(outs)]}
+
+
+def render_rust(env, batches, abi, rust_scalar: str) -> tuple[str, list[dict]]:
+    """(Rust text appended to the library, [{"name", "rust"}] manifest entries) of the linear
+    forms."""
+    forms = [(bk.name, f) for bk in batches
+             if (f := rust_form(bk, abi, rust_scalar)) is not None]
+    if not forms:
+        return "", []
+    text = env.get_template("rust/simd.rs.j2").render(forms=[f for _, f in forms])
+    return text, [{"name": n, "rust": f["name"]} for n, f in forms]
