@@ -113,6 +113,16 @@ def test_fused_text_has_the_counted_operations(seed):
     assert got == {k: want.get(k, 0) for k in ("mul", "add", "neg")}
 
 
+def test_linear_simd_forms_fuse_their_lanes():
+    """The Rust linear forms (<k>_simd) print their lane sums through the same printer: a
+    point's lane is t + x·c1 + y·c2 + z·c3, three fused multiply-adds."""
+    text = (GENERATED / "pga3d" / "pga3d.rs").read_text()
+    body = text[text.index("pub fn motor_on_unit_point_simd("):]
+    body = re.sub(r"\s+", " ", body[:body.index("\n}\n")])
+    assert ("_fma( p.e021, _k[3][_l], _fma(p.e013, _k[2][_l], _fma(p.e032, _k[1][_l], "
+            "_k[0][_l])), )") in body
+
+
 # -- compiled: both builds agree with the reference ----------------------------------------------
 
 def _with_rustflags(monkeypatch, flags: list[str]) -> list[list[str]]:
@@ -257,13 +267,18 @@ fn report(name: &str) {
 """
 
 
+def _counted_line(line: str) -> str:
+    line = re.sub(r"core::f64::consts::(\w+)", r"Cnt(CONSTS::\1)", line)
+    line = re.sub(r"(?<![\w.])(\d+\.\d+(?:e[-+]?\d+)?)(?![\w.])", r"Cnt(\1)", line)  # 0.0
+    line = re.sub(r"(-?)\b(\d+(?:\.\d+)?(?:e[-+]?\d+)?)_f64\b", r"Cnt(\1\2)", line)
+    return re.sub(r"\bf64\b", "Cnt", line).replace("CONSTS::", "core::f64::consts::")
+
+
 def _counted_source(text: str) -> str:
-    """The generated Rust with f64 replaced by the counting type (literals wrapped)."""
-    text = re.sub(r"core::f64::consts::(\w+)", r"Cnt(CONSTS::\1)", text)
-    text = re.sub(r"(-?)\b(\d+(?:\.\d+)?(?:e[-+]?\d+)?)_f64\b", r"Cnt(\1\2)", text)
-    text = re.sub(r"(?<=: )0\.0(?=,)", "Cnt(0.0)", text)       # From conversions
-    text = re.sub(r"\bf64\b", "Cnt", text).replace("CONSTS::", "core::f64::consts::")
-    return text
+    """The generated Rust with f64 replaced by the counting type (literals wrapped; the
+    comments as they are)."""
+    return "\n".join(line if line.lstrip().startswith("//") else _counted_line(line)
+                     for line in text.splitlines()) + "\n"
 
 
 def _value(var: str, kind: str, rtype: str, fields: list[str], cursor: list[int]) -> str:

@@ -120,6 +120,27 @@ macro_rules! rows {
                 (lo6[n / 2].e01 + lo6[n - 1].e12) as f64
             })));
         }
+        // the linear SIMD forms <k>_simd (columns from <k>_setup, hoisted out of the loop)
+        let (p10, mut po10) = (pts.clone(), vec![Point::default(); n]);
+        rows.push(("points_single", "simd", $scalar, Box::new(move || {
+            for (o, p) in po10.iter_mut().zip(&p10) { *o = motor_on_unit_point_simd(m0, *p); }
+            black_box(&po10);
+            (po10[n / 2].e032 + po10[n - 1].e021) as f64
+        })));
+        let (q11, mut qo11) = (planes.clone(), vec![Plane::default(); n]);
+        rows.push(("planes_batch", "simd-loop", $scalar, Box::new(move || {
+            for (o, q) in qo11.iter_mut().zip(&q11) { *o = motor_on_plane_simd(m0, *q); }
+            black_box(&qo11);
+            (qo11[n / 2].e0 + qo11[n - 1].e3) as f64
+        })));
+        for (name, form) in [("lines_batch", "simd-loop"), ("lines_single", "simd")] {
+            let (l12, mut lo12) = (lines.clone(), vec![Line::default(); n]);
+            rows.push((name, form, $scalar, Box::new(move || {
+                for (o, l) in lo12.iter_mut().zip(&l12) { *o = motor_on_line_simd(m0, *l); }
+                black_box(&lo12);
+                (lo12[n / 2].e01 + lo12[n - 1].e12) as f64
+            })));
+        }
         // structure of arrays: pgagen's <k>_soa / <k>_batch_soa
         let fld = |v: &Vec<Motor>, f: fn(&Motor) -> $t| -> Vec<$t> { v.iter().map(f).collect() };
         let mfields = |v: &Vec<Motor>| -> Vec<Vec<$t>> {

@@ -6408,7 +6408,8 @@ pub fn motor_on_unit_point_simd(m: Motor, p: Point) -> Point {
         [_s.c0, -_s.c1, 0.0, 0.0],
         [_s.c1, _s.c0, 0.0, 0.0],
     ];
-    let _r: [f64; 4] = core::array::from_fn(|_l| _k[0][_l] + p.e01 * _k[1][_l] + p.e20 * _k[2][_l]);
+    let _r: [f64; 4] =
+        core::array::from_fn(|_l| _fma(p.e20, _k[2][_l], _fma(p.e01, _k[1][_l], _k[0][_l])));
     Point {
         e01: _r[0],
         e20: _r[1],
@@ -6428,7 +6429,7 @@ pub fn motor_on_line_simd(v: Motor, x: Line) -> Line {
         [_s.e0_e2, _s.c3, _s.c2, 0.0],
     ];
     let _r: [f64; 4] =
-        core::array::from_fn(|_l| x.e0 * _k[0][_l] + x.e1 * _k[1][_l] + x.e2 * _k[2][_l]);
+        core::array::from_fn(|_l| _fma(x.e2, _k[2][_l], _fma(x.e1, _k[1][_l], x.e0 * _k[0][_l])));
     Line {
         e0: _r[0],
         e1: _r[1],
@@ -6447,8 +6448,9 @@ pub fn motor_on_point_simd(v: Motor, x: Point) -> Point {
         [_s.c1, _s.c0, 0.0, 0.0],
         [_s.e01_e12, _s.e20_e12, 1.0, 0.0],
     ];
-    let _r: [f64; 4] =
-        core::array::from_fn(|_l| x.e01 * _k[0][_l] + x.e20 * _k[1][_l] + x.e12 * _k[2][_l]);
+    let _r: [f64; 4] = core::array::from_fn(|_l| {
+        _fma(x.e12, _k[2][_l], _fma(x.e20, _k[1][_l], x.e01 * _k[0][_l]))
+    });
     Point {
         e01: _r[0],
         e20: _r[1],
@@ -6463,7 +6465,7 @@ pub fn motor_on_point_simd(v: Motor, x: Point) -> Point {
 pub fn motor_on_direction_simd(v: Motor, x: Direction) -> Direction {
     let _s = motor_on_direction_setup(v);
     let _k: [[f64; 4]; 2] = [[_s.c0, -_s.c1, 0.0, 0.0], [_s.c1, _s.c0, 0.0, 0.0]];
-    let _r: [f64; 4] = core::array::from_fn(|_l| x.e01 * _k[0][_l] + x.e20 * _k[1][_l]);
+    let _r: [f64; 4] = core::array::from_fn(|_l| _fma(x.e20, _k[1][_l], x.e01 * _k[0][_l]));
     Direction {
         e01: _r[0],
         e20: _r[1],

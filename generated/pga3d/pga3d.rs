@@ -10899,7 +10899,11 @@ pub fn motor_on_unit_point_simd(m: Motor, p: Point) -> Point {
         [0.0, _s.e032_e021, _s.e013_e021, _s.e021_e021],
     ];
     let _r: [f64; 4] = core::array::from_fn(|_l| {
-        _k[0][_l] + p.e032 * _k[1][_l] + p.e013 * _k[2][_l] + p.e021 * _k[3][_l]
+        _fma(
+            p.e021,
+            _k[3][_l],
+            _fma(p.e013, _k[2][_l], _fma(p.e032, _k[1][_l], _k[0][_l])),
+        )
     });
     Point {
         e123: _r[0],
@@ -10922,7 +10926,11 @@ pub fn motor_on_plane_simd(v: Motor, x: Plane) -> Plane {
         [_s.e0_e3, _s.e1_e3, _s.e2_e3, _s.e3_e3],
     ];
     let _r: [f64; 4] = core::array::from_fn(|_l| {
-        x.e0 * _k[0][_l] + x.e1 * _k[1][_l] + x.e2 * _k[2][_l] + x.e3 * _k[3][_l]
+        _fma(
+            x.e3,
+            _k[3][_l],
+            _fma(x.e2, _k[2][_l], _fma(x.e1, _k[1][_l], x.e0 * _k[0][_l])),
+        )
     });
     Plane {
         e0: _r[0],
@@ -10953,12 +10961,8 @@ pub fn motor_on_line_simd(v: Motor, x: Line) -> Line {
         [0.0, 0.0, 0.0, _s.c2, _s.c5, _s.c8, 0.0, 0.0],
     ];
     let _r: [f64; 8] = core::array::from_fn(|_l| {
-        x.e23 * _k[0][_l]
-            + x.e31 * _k[1][_l]
-            + x.e12 * _k[2][_l]
-            + x.e01 * _k[3][_l]
-            + x.e02 * _k[4][_l]
-            + x.e03 * _k[5][_l]
+        _fma(x.e02, _k[4][_l], _fma(x.e12, _k[2][_l], x.e23 * _k[0][_l]))
+            + _fma(x.e03, _k[5][_l], _fma(x.e01, _k[3][_l], x.e31 * _k[1][_l]))
     });
     Line {
         e23: _r[0],
@@ -10983,7 +10987,15 @@ pub fn motor_on_point_simd(v: Motor, x: Point) -> Point {
         [0.0, _s.e032_e021, _s.e013_e021, _s.e021_e021],
     ];
     let _r: [f64; 4] = core::array::from_fn(|_l| {
-        x.e123 * _k[0][_l] + x.e032 * _k[1][_l] + x.e013 * _k[2][_l] + x.e021 * _k[3][_l]
+        _fma(
+            x.e021,
+            _k[3][_l],
+            _fma(
+                x.e013,
+                _k[2][_l],
+                _fma(x.e032, _k[1][_l], x.e123 * _k[0][_l]),
+            ),
+        )
     });
     Point {
         e123: _r[0],
@@ -11004,8 +11016,13 @@ pub fn motor_on_direction_simd(v: Motor, x: Direction) -> Direction {
         [_s.e032_e013, _s.e013_e013, _s.e021_e013, 0.0],
         [_s.e032_e021, _s.e013_e021, _s.e021_e021, 0.0],
     ];
-    let _r: [f64; 4] =
-        core::array::from_fn(|_l| x.e032 * _k[0][_l] + x.e013 * _k[1][_l] + x.e021 * _k[2][_l]);
+    let _r: [f64; 4] = core::array::from_fn(|_l| {
+        _fma(
+            x.e021,
+            _k[2][_l],
+            _fma(x.e013, _k[1][_l], x.e032 * _k[0][_l]),
+        )
+    });
     Direction {
         e032: _r[0],
         e013: _r[1],

@@ -330,7 +330,8 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
         file_names["rust"] = f"{prefix}.rs"
         files[file_names["rust"]] = env.get_template("rust/lib.rs.j2").render(
             **common, kernels=krows + loops, no_std=not any(r["rust_std"] for r in krows),
-            helpers=set().union(*(r["rust_helpers"] for r in krows)),
+            helpers=set().union(*(r["rust_helpers"] for r in krows),
+                                simd_linear.rust_helpers(batches, abi, rust_scalar)),
             operators=operator_rows(kernels, abi), methods=method_rows(kernels, abi),
             duals=unary_rows(kernels, abi, "hodge"))
     if "glsl" in langs:

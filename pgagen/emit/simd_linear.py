@@ -19,7 +19,9 @@ from __future__ import annotations
 
 from pgagen.core import poly as P
 from pgagen.emit.abi import ParamNames, field_name, kernel_out_key
+from pgagen.emit.printers import RustPrinter
 from pgagen.frontend.names import symbol
+from pgagen.optimize import ir
 
 MAX_LANES = 8
 
@@ -117,8 +119,18 @@ def rust_form(bk, abi, rust_scalar: str) -> dict | None:
     k = bk.kernel
     inputs = list(k.ctx.inputs.values())
     names = ParamNames.rust(inputs).params
-    terms = [f"_k[{j}][_l]" if f is None else f"{names[elem.name]}.{field_name(f)} * _k[{j}][_l]"
+    # the lane's sum of products through the Rust printer: fused multiply-adds (_fma)
+    texts: list[str] = []
+
+    def var(text: str) -> ir.Var:
+        texts.append(text)
+        return ir.Var(len(texts) - 1)
+
+    terms = [(1, var(f"_k[{j}][_l]") if f is None else
+              ir.Mul(var(f"{names[elem.name]}.{field_name(f)}"), var(f"_k[{j}][_l]")))
              for j, (f, _) in enumerate(rows)]
+    printer = RustPrinter(abi.scalar, texts.__getitem__, str)
+    total = printer.expr(ir.Sum(tuple(terms)) if len(terms) > 1 else terms[0][1])
     out = abi.rust(kernel_out_key(k))
     return {"name": symbol("rust", f"{k.spec.name}_simd"),
             "setup": symbol("rust", f"{k.spec.name}_setup"),
@@ -126,10 +138,17 @@ def rust_form(bk, abi, rust_scalar: str) -> dict | None:
             "params": ", ".join(f"{names[i.name]}: {abi.rust(i.kind)}" for i in inputs),
             "out": out, "scalar": rust_scalar, "width": width,
             "columns": [f"[{', '.join(vals)}]" for _, vals in rows],
-            "sum": " + ".join(terms), "doc": f"{k.spec.name}_simd: {k.spec.expr}, linear form "
+            "sum": total, "helpers": printer.helpers, "doc": f"{k.spec.name}_simd: {k.spec.expr}, linear form "
             f"on {width} lanes: columns from {k.spec.name}_setup, then "
             f"{sum(f is not None for f, _ in rows)} multiply-adds per lane per call",
             "fields": [f"{field_name(o)}: _r[{i}]" for i, o in enumerate(outs)]}
+
+
+def rust_helpers(batches, abi, rust_scalar: str) -> set[str]:
+    """The Rust file's helpers (:class:`RustPrinter`'s fused multiply-adds) the linear forms
+    call."""
+    return set().union(*(f["helpers"] for bk in batches
+                         if (f := rust_form(bk, abi, rust_scalar)) is not None))
 
 
 def render_rust(env, batches, abi, rust_scalar: str) -> tuple[str, list[dict]]:
