@@ -1,7 +1,8 @@
 //! pgagen bench: the Rust rows (driven by bench/harness.py, which writes pga3df.rs and
 //! pga3dd.rs beside this file).  `bench N REPS` prints one JSON object per row and line,
 //! like the C program: every row of both scalar types is warmed up, then timed REPS times
-//! interleaved; each sample repeats the row until 2^20 elements were processed.
+//! interleaved; each sample repeats the row until 2^20 elements were processed.  Every array
+//! starts at its own offset within a 4 KiB page (`stream`), as in the C rows.
 #![allow(non_snake_case)]
 #[path = "pga3df.rs"]
 mod pga3df;
@@ -9,7 +10,27 @@ mod pga3df;
 mod pga3dd;
 
 use std::hint::black_box;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
+
+/// A copy of `init` that starts at its own offset within a 4 KiB page (13 cache lines per
+/// array, as the C rows' stream_alloc), so no row is slowed by 4K aliasing between one
+/// stream's loads and another's stores through where the allocator put them.  Never freed.
+fn stream<T: Copy>(init: &[T]) -> &'static mut [T] {
+    static K: AtomicUsize = AtomicUsize::new(0);
+    let offset = (K.fetch_add(1, Ordering::Relaxed) * 13 * 64) % 4096;
+    let bytes = std::mem::size_of_val(init) + offset;
+    let layout = std::alloc::Layout::from_size_align(bytes.max(1), 4096).expect("layout");
+    // SAFETY: a fresh allocation of bytes >= offset + the copy, 4096-aligned, so base +
+    // offset (a multiple of 64) is aligned for T; it is never freed, so 'static holds
+    unsafe {
+        let base = std::alloc::alloc(layout);
+        assert!(!base.is_null(), "out of memory");
+        let p = base.add(offset) as *mut T;
+        std::ptr::copy_nonoverlapping(init.as_ptr(), p, init.len());
+        std::slice::from_raw_parts_mut(p, init.len())
+    }
+}
 
 struct Rng(u64);
 impl Rng {
@@ -65,111 +86,109 @@ macro_rules! rows {
             let q = motor_on_unit_point(m0, c);
             a[k] = q.e032 - a[3]; a[4 + k] = q.e013 - a[7]; a[8 + k] = q.e021 - a[11];
         }
-        let xs: Vec<$t> = pts.iter().map(|p| p.e032).collect();
-        let ys: Vec<$t> = pts.iter().map(|p| p.e013).collect();
-        let zs: Vec<$t> = pts.iter().map(|p| p.e021).collect();
-        let (mut ox, mut oy, mut oz) = (vec![0.0 as $t; n], vec![0.0 as $t; n], vec![0.0 as $t; n]);
+        let zeros = vec![0.0 as $t; n];
+        let field = |f: fn(&Point) -> $t| stream(&pts.iter().map(f).collect::<Vec<$t>>());
+        let (xs, ys, zs) = (field(|p| p.e032), field(|p| p.e013), field(|p| p.e021));
+        let (ox, oy, oz) = (stream(&zeros), stream(&zeros), stream(&zeros));
         let rows: &mut Vec<Row> = $out;
         rows.push(("affine_soa", "hand-soa", $scalar, Box::new(move || {
-            for ((((x, y), z), (o1, o2)), o3) in xs.iter().zip(&ys).zip(&zs)
+            for ((((x, y), z), (o1, o2)), o3) in xs.iter().zip(ys.iter()).zip(zs.iter())
                 .zip(ox.iter_mut().zip(oy.iter_mut())).zip(oz.iter_mut()) {
                 *o1 = a[0] * x + a[1] * y + a[2] * z + a[3];
                 *o2 = a[4] * x + a[5] * y + a[6] * z + a[7];
                 *o3 = a[8] * x + a[9] * y + a[10] * z + a[11];
             }
-            black_box(&ox); black_box(&oy); black_box(&oz);
+            black_box(&*ox); black_box(&*oy); black_box(&*oz);
             (ox[n / 2] + oz[n - 1]) as f64
         })));
-        let (p1, mut po1) = (pts.clone(), vec![Point::default(); n]);
+        let (p1, po1) = (stream(&pts), stream(&vec![Point::default(); n]));
         rows.push(("points_batch", "aos", $scalar, Box::new(move || {
-            motor_on_unit_point_batch(m0, &p1, &mut po1);
+            motor_on_unit_point_batch(m0, p1, po1);
             black_box(&po1);
             (po1[n / 2].e032 + po1[n - 1].e021) as f64
         })));
-        let (p2, mut po2) = (pts.clone(), vec![Point::default(); n]);
+        let (p2, po2) = (stream(&pts), stream(&vec![Point::default(); n]));
         rows.push(("points_single", "aos", $scalar, Box::new(move || {
-            for (o, p) in po2.iter_mut().zip(&p2) { *o = motor_on_unit_point(m0, *p); }
+            for (o, p) in po2.iter_mut().zip(p2.iter()) { *o = motor_on_unit_point(m0, *p); }
             black_box(&po2);
             (po2[n / 2].e032 + po2[n - 1].e021) as f64
         })));
-        let (p3, ms3, mut po3) = (pts.clone(), ms.clone(), vec![Point::default(); n]);
+        let (p3, ms3, po3) = (stream(&pts), stream(&ms), stream(&vec![Point::default(); n]));
         rows.push(("motor_per_point", "aos", $scalar, Box::new(move || {
-            for ((o, p), m) in po3.iter_mut().zip(&p3).zip(&ms3) { *o = motor_on_unit_point(*m, *p); }
+            for ((o, p), m) in po3.iter_mut().zip(p3.iter()).zip(ms3.iter()) { *o = motor_on_unit_point(*m, *p); }
             black_box(&po3);
             (po3[n / 2].e032 + po3[n - 1].e021) as f64
         })));
-        let (a4, b4, mut mo4) = (ma.clone(), mb.clone(), vec![Motor::default(); n]);
+        let (a4, b4, mo4) = (stream(&ma), stream(&mb), stream(&vec![Motor::default(); n]));
         rows.push(("motor_motor", "aos", $scalar, Box::new(move || {
-            for ((o, x), y) in mo4.iter_mut().zip(&a4).zip(&b4) { *o = gp_motor_motor(*x, *y); }
+            for ((o, x), y) in mo4.iter_mut().zip(a4.iter()).zip(b4.iter()) { *o = gp_motor_motor(*x, *y); }
             black_box(&mo4);
             (mo4[n / 2].s + mo4[n - 1].e0123) as f64
         })));
-        let a5 = ma.clone();
+        let a5 = stream(&ma);
         rows.push(("motor_motor_chain", "scalar", $scalar, Box::new(move || {
             let mut m = m0;
-            for x in &a5 { m = gp_motor_motor(m, *x); }
+            for x in a5.iter() { m = gp_motor_motor(m, *x); }
             black_box(m);
             (m.s + m.e0123) as f64
         })));
         for name in ["lines_batch", "lines_single"] {
-            let (l6, mut lo6) = (lines.clone(), vec![Line::default(); n]);
+            let (l6, lo6) = (stream(&lines), stream(&vec![Line::default(); n]));
             rows.push((name, if name == "lines_batch" { "aos-loop" } else { "aos" }, $scalar,
                        Box::new(move || {
-                for (o, l) in lo6.iter_mut().zip(&l6) { *o = motor_on_line(m0, *l); }
+                for (o, l) in lo6.iter_mut().zip(l6.iter()) { *o = motor_on_line(m0, *l); }
                 black_box(&lo6);
                 (lo6[n / 2].e01 + lo6[n - 1].e12) as f64
             })));
         }
         // the linear SIMD forms <k>_simd (columns from <k>_setup, hoisted out of the loop)
-        let (p10, mut po10) = (pts.clone(), vec![Point::default(); n]);
+        let (p10, po10) = (stream(&pts), stream(&vec![Point::default(); n]));
         rows.push(("points_single", "simd", $scalar, Box::new(move || {
-            for (o, p) in po10.iter_mut().zip(&p10) { *o = motor_on_unit_point_simd(m0, *p); }
+            for (o, p) in po10.iter_mut().zip(p10.iter()) { *o = motor_on_unit_point_simd(m0, *p); }
             black_box(&po10);
             (po10[n / 2].e032 + po10[n - 1].e021) as f64
         })));
-        let (q11, mut qo11) = (planes.clone(), vec![Plane::default(); n]);
+        let (q11, qo11) = (stream(&planes), stream(&vec![Plane::default(); n]));
         rows.push(("planes_batch", "simd-loop", $scalar, Box::new(move || {
-            for (o, q) in qo11.iter_mut().zip(&q11) { *o = motor_on_plane_simd(m0, *q); }
+            for (o, q) in qo11.iter_mut().zip(q11.iter()) { *o = motor_on_plane_simd(m0, *q); }
             black_box(&qo11);
             (qo11[n / 2].e0 + qo11[n - 1].e3) as f64
         })));
         for (name, form) in [("lines_batch", "simd-loop"), ("lines_single", "simd")] {
-            let (l12, mut lo12) = (lines.clone(), vec![Line::default(); n]);
+            let (l12, lo12) = (stream(&lines), stream(&vec![Line::default(); n]));
             rows.push((name, form, $scalar, Box::new(move || {
-                for (o, l) in lo12.iter_mut().zip(&l12) { *o = motor_on_line_simd(m0, *l); }
+                for (o, l) in lo12.iter_mut().zip(l12.iter()) { *o = motor_on_line_simd(m0, *l); }
                 black_box(&lo12);
                 (lo12[n / 2].e01 + lo12[n - 1].e12) as f64
             })));
         }
         // structure of arrays: pgagen's <k>_soa / <k>_batch_soa
-        let fld = |v: &Vec<Motor>, f: fn(&Motor) -> $t| -> Vec<$t> { v.iter().map(f).collect() };
-        let mfields = |v: &Vec<Motor>| -> Vec<Vec<$t>> {
+        let fld = |v: &Vec<Motor>, f: fn(&Motor) -> $t| -> &'static mut [$t] {
+            stream(&v.iter().map(f).collect::<Vec<$t>>())
+        };
+        let mfields = |v: &Vec<Motor>| -> Vec<&'static mut [$t]> {
             vec![fld(v, |m| m.s), fld(v, |m| m.e23), fld(v, |m| m.e31), fld(v, |m| m.e12),
                  fld(v, |m| m.e01), fld(v, |m| m.e02), fld(v, |m| m.e03), fld(v, |m| m.e0123)]
         };
-        let (x8, y8, z8) = (pts.iter().map(|p| p.e032).collect::<Vec<$t>>(),
-                            pts.iter().map(|p| p.e013).collect::<Vec<$t>>(),
-                            pts.iter().map(|p| p.e021).collect::<Vec<$t>>());
-        let (mut a8, mut b8, mut c8) = (vec![0.0 as $t; n], vec![0.0 as $t; n], vec![0.0 as $t; n]);
+        let (x8, y8, z8) = (field(|p| p.e032), field(|p| p.e013), field(|p| p.e021));
+        let (a8, b8, c8) = (stream(&zeros), stream(&zeros), stream(&zeros));
         rows.push(("points_batch", "soa", $scalar, Box::new(move || {
-            motor_on_unit_point_batch_soa(m0, &x8, &y8, &z8, &mut a8, &mut b8, &mut c8);
+            motor_on_unit_point_batch_soa(m0, x8, y8, z8, a8, b8, c8);
             black_box(&a8);
             (a8[n / 2] + c8[n - 1]) as f64
         })));
         let m9 = mfields(&ms);
-        let (x9, y9, z9) = (pts.iter().map(|p| p.e032).collect::<Vec<$t>>(),
-                            pts.iter().map(|p| p.e013).collect::<Vec<$t>>(),
-                            pts.iter().map(|p| p.e021).collect::<Vec<$t>>());
-        let (mut a9, mut b9, mut c9) = (vec![0.0 as $t; n], vec![0.0 as $t; n], vec![0.0 as $t; n]);
+        let (x9, y9, z9) = (field(|p| p.e032), field(|p| p.e013), field(|p| p.e021));
+        let (a9, b9, c9) = (stream(&zeros), stream(&zeros), stream(&zeros));
         rows.push(("motor_per_point", "soa", $scalar, Box::new(move || {
             let m = &m9;
             motor_on_unit_point_soa(&m[0], &m[1], &m[2], &m[3], &m[4], &m[5], &m[6], &m[7],
-                                    &x9, &y9, &z9, &mut a9, &mut b9, &mut c9);
+                                    x9, y9, z9, a9, b9, c9);
             black_box(&a9);
             (a9[n / 2] + c9[n - 1]) as f64
         })));
         let (fa, fb) = (mfields(&ma), mfields(&mb));
-        let mut fo: Vec<Vec<$t>> = (0..8).map(|_| vec![0.0 as $t; n]).collect();
+        let mut fo: Vec<&'static mut [$t]> = (0..8).map(|_| stream(&zeros)).collect();
         rows.push(("motor_motor", "soa", $scalar, Box::new(move || {
             let (a, b) = (&fa, &fb);
             if let [o0, o1, o2, o3, o4, o5, o6, o7] = &mut fo[..] {
@@ -180,10 +199,10 @@ macro_rules! rows {
             black_box(&fo);
             (fo[0][n / 2] + fo[7][n - 1]) as f64
         })));
-        let lf: Vec<Vec<$t>> = vec![lines.iter().map(|l| l.e23).collect(), lines.iter().map(|l| l.e31).collect(),
-                                    lines.iter().map(|l| l.e12).collect(), lines.iter().map(|l| l.e01).collect(),
-                                    lines.iter().map(|l| l.e02).collect(), lines.iter().map(|l| l.e03).collect()];
-        let mut lo: Vec<Vec<$t>> = (0..6).map(|_| vec![0.0 as $t; n]).collect();
+        let lfield = |f: fn(&Line) -> $t| stream(&lines.iter().map(f).collect::<Vec<$t>>());
+        let lf = [lfield(|l| l.e23), lfield(|l| l.e31), lfield(|l| l.e12), lfield(|l| l.e01),
+                  lfield(|l| l.e02), lfield(|l| l.e03)];
+        let mut lo: Vec<&'static mut [$t]> = (0..6).map(|_| stream(&zeros)).collect();
         rows.push(("lines_batch", "soa", $scalar, Box::new(move || {
             let l = &lf;
             if let [o0, o1, o2, o3, o4, o5] = &mut lo[..] {
@@ -193,9 +212,9 @@ macro_rules! rows {
             black_box(&lo);
             (lo[3][n / 2] + lo[2][n - 1]) as f64
         })));
-        let qf: Vec<Vec<$t>> = vec![planes.iter().map(|q| q.e0).collect(), planes.iter().map(|q| q.e1).collect(),
-                                    planes.iter().map(|q| q.e2).collect(), planes.iter().map(|q| q.e3).collect()];
-        let mut qo: Vec<Vec<$t>> = (0..4).map(|_| vec![0.0 as $t; n]).collect();
+        let qfield = |f: fn(&Plane) -> $t| stream(&planes.iter().map(f).collect::<Vec<$t>>());
+        let qf = [qfield(|q| q.e0), qfield(|q| q.e1), qfield(|q| q.e2), qfield(|q| q.e3)];
+        let mut qo: Vec<&'static mut [$t]> = (0..4).map(|_| stream(&zeros)).collect();
         rows.push(("planes_batch", "soa", $scalar, Box::new(move || {
             let q = &qf;
             if let [o0, o1, o2, o3] = &mut qo[..] {
@@ -204,9 +223,9 @@ macro_rules! rows {
             black_box(&qo);
             (qo[0][n / 2] + qo[3][n - 1]) as f64
         })));
-        let (q7, mut qo7) = (planes.clone(), vec![Plane::default(); n]);
+        let (q7, qo7) = (stream(&planes), stream(&vec![Plane::default(); n]));
         rows.push(("planes_batch", "aos-loop", $scalar, Box::new(move || {
-            for (o, q) in qo7.iter_mut().zip(&q7) { *o = motor_on_plane(m0, *q); }
+            for (o, q) in qo7.iter_mut().zip(q7.iter()) { *o = motor_on_plane(m0, *q); }
             black_box(&qo7);
             (qo7[n / 2].e0 + qo7[n - 1].e3) as f64
         })));
