@@ -288,9 +288,10 @@ class RustPrinter(Printer):
     #: elsewhere (templates/rust/fma.rs.j2); each counts 1 mul + 1 add either way
     FMA, FNMA = "_fma", "_fnma"
     #: terms per multiply-add chain: a longer sum is split into chains of about this many
-    #: terms, added pairwise at the end (one more add per chain, but a dependent chain of n
-    #: fused terms has n roundings of latency in a row; 4 keeps motor ∘ motor's 8-term sums at
-    #: two chains of 4)
+    #: terms, added pairwise at the end.  One chain is the fewest instructions (best in
+    #: loops over independent elements), but its fused steps wait on each other (a
+    #: dependent m = m · a[i] pays them all); 4 keeps motor ∘ motor's 8-term sums at two
+    #: chains (mul + 3 fma + add deep, 9 instructions); 2 was faster only on that chain
     CHAIN = 4
 
     def __init__(self, scalar, *a, fuse: bool = True):
