@@ -415,7 +415,7 @@ def _check_literals(text: str, key: str, scalar: str) -> int:
             continue            # the index arithmetic of a batch kernel's array loop
         assert "pow(" not in line and "powf(" not in line and ".powi(" not in line
         assert "**" not in line
-        for m in TOKEN.finditer(line):
+        for m in TOKEN.finditer(re.sub(r";\s*\d+\]", "]", line)):   # not [T; N]'s length
             num = m.group("num")
             if num is None:
                 continue

@@ -6404,9 +6404,9 @@ pub fn translator_on_direction_batch_soa(
 pub fn motor_on_unit_point_simd(m: Motor, p: Point) -> Point {
     let _s = motor_on_unit_point_setup(m);
     let _k: [[f64; 4]; 3] = [
-        [_s.e01_1, _s.e20_1, 1.0, 0.0],
-        [_s.c0, -_s.c1, 0.0, 0.0],
-        [_s.c1, _s.c0, 0.0, 0.0],
+        [_s.e01_1, _s.e20_1, 1.0_f64, 0.0_f64],
+        [_s.c0, -_s.c1, 0.0_f64, 0.0_f64],
+        [_s.c1, _s.c0, 0.0_f64, 0.0_f64],
     ];
     let _r: [f64; 4] =
         core::array::from_fn(|_l| _fma(p.e20, _k[2][_l], _fma(p.e01, _k[1][_l], _k[0][_l])));
@@ -6424,9 +6424,9 @@ pub fn motor_on_unit_point_simd(m: Motor, p: Point) -> Point {
 pub fn motor_on_line_simd(v: Motor, x: Line) -> Line {
     let _s = motor_on_line_setup(v);
     let _k: [[f64; 4]; 3] = [
-        [1.0, 0.0, 0.0, 0.0],
-        [_s.e0_e1, _s.c2, -_s.c3, 0.0],
-        [_s.e0_e2, _s.c3, _s.c2, 0.0],
+        [1.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
+        [_s.e0_e1, _s.c2, -_s.c3, 0.0_f64],
+        [_s.e0_e2, _s.c3, _s.c2, 0.0_f64],
     ];
     let _r: [f64; 4] =
         core::array::from_fn(|_l| _fma(x.e2, _k[2][_l], _fma(x.e1, _k[1][_l], x.e0 * _k[0][_l])));
@@ -6444,9 +6444,9 @@ pub fn motor_on_line_simd(v: Motor, x: Line) -> Line {
 pub fn motor_on_point_simd(v: Motor, x: Point) -> Point {
     let _s = motor_on_point_setup(v);
     let _k: [[f64; 4]; 3] = [
-        [_s.c0, -_s.c1, 0.0, 0.0],
-        [_s.c1, _s.c0, 0.0, 0.0],
-        [_s.e01_e12, _s.e20_e12, 1.0, 0.0],
+        [_s.c0, -_s.c1, 0.0_f64, 0.0_f64],
+        [_s.c1, _s.c0, 0.0_f64, 0.0_f64],
+        [_s.e01_e12, _s.e20_e12, 1.0_f64, 0.0_f64],
     ];
     let _r: [f64; 4] = core::array::from_fn(|_l| {
         _fma(x.e12, _k[2][_l], _fma(x.e20, _k[1][_l], x.e01 * _k[0][_l]))
@@ -6464,7 +6464,10 @@ pub fn motor_on_point_simd(v: Motor, x: Point) -> Point {
 #[inline]
 pub fn motor_on_direction_simd(v: Motor, x: Direction) -> Direction {
     let _s = motor_on_direction_setup(v);
-    let _k: [[f64; 4]; 2] = [[_s.c0, -_s.c1, 0.0, 0.0], [_s.c1, _s.c0, 0.0, 0.0]];
+    let _k: [[f64; 4]; 2] = [
+        [_s.c0, -_s.c1, 0.0_f64, 0.0_f64],
+        [_s.c1, _s.c0, 0.0_f64, 0.0_f64],
+    ];
     let _r: [f64; 4] = core::array::from_fn(|_l| _fma(x.e20, _k[1][_l], x.e01 * _k[0][_l]));
     Direction {
         e01: _r[0],

@@ -10893,10 +10893,10 @@ pub fn translator_on_direction_batch_soa(
 pub fn motor_on_unit_point_simd(m: Motor, p: Point) -> Point {
     let _s = motor_on_unit_point_setup(m);
     let _k: [[f64; 4]; 4] = [
-        [1.0, _s.e032_1, _s.e013_1, _s.e021_1],
-        [0.0, _s.e032_e032, _s.e013_e032, _s.e021_e032],
-        [0.0, _s.e032_e013, _s.e013_e013, _s.e021_e013],
-        [0.0, _s.e032_e021, _s.e013_e021, _s.e021_e021],
+        [1.0_f64, _s.e032_1, _s.e013_1, _s.e021_1],
+        [0.0_f64, _s.e032_e032, _s.e013_e032, _s.e021_e032],
+        [0.0_f64, _s.e032_e013, _s.e013_e013, _s.e021_e013],
+        [0.0_f64, _s.e032_e021, _s.e013_e021, _s.e021_e021],
     ];
     let _r: [f64; 4] = core::array::from_fn(|_l| {
         _fma(
@@ -10920,7 +10920,7 @@ pub fn motor_on_unit_point_simd(m: Motor, p: Point) -> Point {
 pub fn motor_on_plane_simd(v: Motor, x: Plane) -> Plane {
     let _s = motor_on_plane_setup(v);
     let _k: [[f64; 4]; 4] = [
-        [1.0, 0.0, 0.0, 0.0],
+        [1.0_f64, 0.0_f64, 0.0_f64, 0.0_f64],
         [_s.e0_e1, _s.e1_e1, _s.e2_e1, _s.e3_e1],
         [_s.e0_e2, _s.e1_e2, _s.e2_e2, _s.e3_e2],
         [_s.e0_e3, _s.e1_e3, _s.e2_e3, _s.e3_e3],
@@ -10948,17 +10948,23 @@ pub fn motor_on_line_simd(v: Motor, x: Line) -> Line {
     let _s = motor_on_line_setup(v);
     let _k: [[f64; 8]; 6] = [
         [
-            _s.c0, _s.c3, _s.c6, _s.e01_e23, _s.e02_e23, _s.e03_e23, 0.0, 0.0,
+            _s.c0, _s.c3, _s.c6, _s.e01_e23, _s.e02_e23, _s.e03_e23, 0.0_f64, 0.0_f64,
         ],
         [
-            _s.c1, _s.c4, _s.c7, _s.e01_e31, _s.e02_e31, _s.e03_e31, 0.0, 0.0,
+            _s.c1, _s.c4, _s.c7, _s.e01_e31, _s.e02_e31, _s.e03_e31, 0.0_f64, 0.0_f64,
         ],
         [
-            _s.c2, _s.c5, _s.c8, _s.e01_e12, _s.e02_e12, _s.e03_e12, 0.0, 0.0,
+            _s.c2, _s.c5, _s.c8, _s.e01_e12, _s.e02_e12, _s.e03_e12, 0.0_f64, 0.0_f64,
         ],
-        [0.0, 0.0, 0.0, _s.c0, _s.c3, _s.c6, 0.0, 0.0],
-        [0.0, 0.0, 0.0, _s.c1, _s.c4, _s.c7, 0.0, 0.0],
-        [0.0, 0.0, 0.0, _s.c2, _s.c5, _s.c8, 0.0, 0.0],
+        [
+            0.0_f64, 0.0_f64, 0.0_f64, _s.c0, _s.c3, _s.c6, 0.0_f64, 0.0_f64,
+        ],
+        [
+            0.0_f64, 0.0_f64, 0.0_f64, _s.c1, _s.c4, _s.c7, 0.0_f64, 0.0_f64,
+        ],
+        [
+            0.0_f64, 0.0_f64, 0.0_f64, _s.c2, _s.c5, _s.c8, 0.0_f64, 0.0_f64,
+        ],
     ];
     let _r: [f64; 8] = core::array::from_fn(|_l| {
         _fma(x.e02, _k[4][_l], _fma(x.e12, _k[2][_l], x.e23 * _k[0][_l]))
@@ -10981,10 +10987,10 @@ pub fn motor_on_line_simd(v: Motor, x: Line) -> Line {
 pub fn motor_on_point_simd(v: Motor, x: Point) -> Point {
     let _s = motor_on_point_setup(v);
     let _k: [[f64; 4]; 4] = [
-        [1.0, _s.e032_e123, _s.e013_e123, _s.e021_e123],
-        [0.0, _s.e032_e032, _s.e013_e032, _s.e021_e032],
-        [0.0, _s.e032_e013, _s.e013_e013, _s.e021_e013],
-        [0.0, _s.e032_e021, _s.e013_e021, _s.e021_e021],
+        [1.0_f64, _s.e032_e123, _s.e013_e123, _s.e021_e123],
+        [0.0_f64, _s.e032_e032, _s.e013_e032, _s.e021_e032],
+        [0.0_f64, _s.e032_e013, _s.e013_e013, _s.e021_e013],
+        [0.0_f64, _s.e032_e021, _s.e013_e021, _s.e021_e021],
     ];
     let _r: [f64; 4] = core::array::from_fn(|_l| {
         _fma(
@@ -11012,9 +11018,9 @@ pub fn motor_on_point_simd(v: Motor, x: Point) -> Point {
 pub fn motor_on_direction_simd(v: Motor, x: Direction) -> Direction {
     let _s = motor_on_direction_setup(v);
     let _k: [[f64; 4]; 3] = [
-        [_s.e032_e032, _s.e013_e032, _s.e021_e032, 0.0],
-        [_s.e032_e013, _s.e013_e013, _s.e021_e013, 0.0],
-        [_s.e032_e021, _s.e013_e021, _s.e021_e021, 0.0],
+        [_s.e032_e032, _s.e013_e032, _s.e021_e032, 0.0_f64],
+        [_s.e032_e013, _s.e013_e013, _s.e021_e013, 0.0_f64],
+        [_s.e032_e021, _s.e013_e021, _s.e021_e021, 0.0_f64],
     ];
     let _r: [f64; 4] = core::array::from_fn(|_l| {
         _fma(
