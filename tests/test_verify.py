@@ -517,7 +517,9 @@ def test_batch_rows_in_report(batch_lib):
     langs = {r.lang for r in rep.rows if r.kernel == "kernel_batch"}
     assert langs == {"c", "rust", "glsl", "python"}
     assert f"{rep.passed} passed, {rep.failed} failed" in buf.getvalue()
-    assert rep.passed + rep.failed == len(rep.rows) == 10 + 5   # + C, Rust kernel_soa, _batch_soa, Python _batch_soa
+    # + C, Rust kernel_soa, _batch_soa, Python _batch_soa; C kernel_simd, _batch_simd, Rust
+    # kernel_simd (the SIMD forms)
+    assert rep.passed + rep.failed == len(rep.rows) == 10 + 5 + 3
     assert {r.kernel for r in rep.rows if r.lang == "c"} >= {"kernel_soa", "kernel_batch_soa"}
 
 
