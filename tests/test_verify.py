@@ -494,9 +494,14 @@ def _batch_copy(batch_lib: Path, tmp_path: Path) -> Path:
 
 
 def _flip_apply_sign(path: Path) -> None:
-    """Flip the first '+' in the body of kernel_apply."""
+    """Flip the first '+' in the body of kernel_apply (in Rust, whose sums are fused
+    multiply-adds, the sign of the first fused product: _fma(x, ...) -> _fma(-x, ...))."""
     text = path.read_text()
     start = text.index("kernel_apply(")
+    if path.suffix == ".rs":
+        at = text.index("_fma(", start) + len("_fma(")
+        path.write_text(text[:at] + "-" + text[at:])
+        return
     plus = text.index(" + ", start)
     path.write_text(text[:plus] + " - " + text[plus + 3:])
 
