@@ -121,6 +121,12 @@ def test_linear_simd_forms_fuse_their_lanes():
     body = re.sub(r"\s+", " ", body[:body.index("\n}\n")])
     assert ("_fma( p.e021, _k[3][_l], _fma(p.e013, _k[2][_l], _fma(p.e032, _k[1][_l], "
             "_k[0][_l])), )") in body
+    # a line's 6 products: one chain (1 mul + 5 fma; the calls in a loop are independent),
+    # not the kernels' chains of 4
+    line = text[text.index("pub fn motor_on_line_simd("):]
+    lane = line[line.index("from_fn("):line.index("});")]
+    assert lane.count("_fma(") == 5 and lane.count(" * ") == 1 and " + " not in lane
+    assert RustPrinter("float", str, str, chain=6).chain == 6 and _printer().chain == 4
 
 
 # -- compiled: both builds agree with the reference ----------------------------------------------

@@ -10967,8 +10967,19 @@ pub fn motor_on_line_simd(v: Motor, x: Line) -> Line {
         ],
     ];
     let _r: [f64; 8] = core::array::from_fn(|_l| {
-        _fma(x.e02, _k[4][_l], _fma(x.e12, _k[2][_l], x.e23 * _k[0][_l]))
-            + _fma(x.e03, _k[5][_l], _fma(x.e01, _k[3][_l], x.e31 * _k[1][_l]))
+        _fma(
+            x.e03,
+            _k[5][_l],
+            _fma(
+                x.e02,
+                _k[4][_l],
+                _fma(
+                    x.e01,
+                    _k[3][_l],
+                    _fma(x.e12, _k[2][_l], _fma(x.e31, _k[1][_l], x.e23 * _k[0][_l])),
+                ),
+            ),
+        )
     });
     Line {
         e23: _r[0],

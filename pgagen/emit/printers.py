@@ -294,9 +294,11 @@ class RustPrinter(Printer):
     #: chains (mul + 3 fma + add deep, 9 instructions); 2 was faster only on that chain
     CHAIN = 4
 
-    def __init__(self, scalar, *a, fuse: bool = True):
+    def __init__(self, scalar, *a, fuse: bool = True, chain: int | None = None):
         super().__init__(scalar, *a)
         self.fuse = fuse
+        #: terms per chain (CHAIN unless the caller knows its sums run throughput-bound)
+        self.chain = chain or self.CHAIN
         #: the helpers the printed code calls (the file defines only those)
         self.helpers: set[str] = set()
 
@@ -319,7 +321,7 @@ class RustPrinter(Printer):
         other seed is positive), the chains summed pairwise."""
         others = [(s, t) for s, t in terms if not _is_product(t)]
         products = [(s, t) for s, t in terms if _is_product(t)]
-        count = max(1, len(others), -(-len(terms) // self.CHAIN))
+        count = max(1, len(others), -(-len(terms) // self.chain))
         if count == len(others) and all(s < 0 for s, _ in others):
             count += 1                          # the first term (a product) seeds one
         chains: list[list] = [[o] for o in others] + [[] for _ in range(count - len(others))]

@@ -128,7 +128,9 @@ def rust_form(bk, abi, rust_scalar: str) -> dict | None:
     terms = [(1, var(f"_k[{j}][_l]") if f is None else
               ir.Mul(var(f"{names[elem.name]}.{field_name(f)}"), var(f"_k[{j}][_l]")))
              for j, (f, _) in enumerate(rows)]
-    printer = RustPrinter(abi.scalar, texts.__getitem__, str)
+    # one chain: the calls in a loop are independent (throughput, not latency, counts), as
+    # the C form's left-to-right sum
+    printer = RustPrinter(abi.scalar, texts.__getitem__, str, chain=len(terms))
     total = printer.expr(ir.Sum(tuple(terms)) if len(terms) > 1 else terms[0][1])
     out = abi.rust(kernel_out_key(k))
     return {"name": symbol("rust", f"{k.spec.name}_simd"),
