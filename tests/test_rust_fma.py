@@ -114,19 +114,16 @@ def test_fused_text_has_the_counted_operations(seed):
 
 
 def test_linear_simd_forms_fuse_their_lanes():
-    """The Rust linear forms (<k>_simd) print their lane sums through the same printer: a
-    point's lane is t + x·c1 + y·c2 + z·c3, three fused multiply-adds."""
+    """The Rust linear forms (<k>_simd) print their lane steps through the same printer: a
+    line's is its 6 columns, the first a product and each further one *r = _fma(x, k, *r),
+    one chain of fused multiply-adds (the calls in a loop are independent)."""
     text = (GENERATED / "pga3d" / "pga3d.rs").read_text()
-    body = text[text.index("pub fn motor_on_unit_point_simd("):]
-    body = re.sub(r"\s+", " ", body[:body.index("\n}\n")])
-    assert ("_fma( p.e021, _k[3][_l], _fma(p.e013, _k[2][_l], _fma(p.e032, _k[1][_l], "
-            "_k[0][_l])), )") in body
-    # a line's 6 products: one chain (1 mul + 5 fma; the calls in a loop are independent),
-    # not the kernels' chains of 4
-    line = text[text.index("pub fn motor_on_line_simd("):]
-    lane = line[line.index("from_fn("):line.index("});")]
-    assert lane.count("_fma(") == 5 and lane.count(" * ") == 1 and " + " not in lane
-    assert RustPrinter("float", str, str, chain=6).chain == 6 and _printer().chain == 4
+    body = text[text.index("pub fn motor_on_line_simd("):]
+    body = body[:body.index("\n}\n")]
+    assert "_k0.map(|k| x.e23 * k)" in body
+    steps = re.findall(r"\*r = _fma\((x\.\w+), k, \*r\);", body)
+    assert steps == ["x.e31", "x.e12", "x.e01", "x.e02", "x.e03"]
+    assert "+=" not in body
 
 
 # -- compiled: both builds agree with the reference ----------------------------------------------
