@@ -19,9 +19,13 @@ from __future__ import annotations
 
 from pgagen.core import poly as P
 from pgagen.emit.abi import ParamNames, field_name, kernel_out_key
+from pgagen.emit.printers import RustPrinter
 from pgagen.frontend.names import symbol
+from pgagen.optimize import ir
 
 MAX_LANES = 8
+#: one lane step of the Rust form, *r + x * k (variables 0, 1, 2)
+_STEP = ir.Sum(((1, ir.Var(0)), (1, ir.Mul(ir.Var(1), ir.Var(2)))))
 
 
 def lanes_for(n: int) -> int | None:
@@ -127,17 +131,31 @@ def rust_form(bk, abi, rust_scalar: str) -> dict | None:
     xs = [None if f is None else f"{names[elem.name]}.{field_name(f)}" for f, _ in rows]
     first = "_k0" if xs[0] is None else f"_k0.map(|k| {xs[0]} * k)"
     lanes = [f"r{i}" for i in range(len(outs))] + ["_"] * (width - len(outs))
+    # each step *r + x * k through the Rust printer: its fused multiply-add (_fma)
+    helpers: set[str] = set()
+    rest = []
+    for j, x in enumerate(xs[1:], 1):
+        printer = RustPrinter(abi.scalar, ["*r", x, "k"].__getitem__, str)
+        rest.append({"col": j, "x": x, "step": printer.expr(_STEP)})
+        helpers |= printer.helpers
     out = abi.rust(kernel_out_key(k))
     return {"name": symbol("rust", f"{k.spec.name}_simd"),
             "setup": symbol("rust", f"{k.spec.name}_setup"),
             "setup_args": ", ".join(names[n] for n in bk.setup_inputs),
             "params": ", ".join(f"{names[i.name]}: {abi.rust(i.kind)}" for i in inputs),
             "out": out, "columns": [f"[{', '.join(vals)}]" for _, vals in rows],
-            "first": first, "rest": [{"col": j, "x": x} for j, x in enumerate(xs) if j],
+            "first": first, "rest": rest, "helpers": helpers,
             "lanes": lanes, "doc": f"{k.spec.name}_simd: {k.spec.expr}, linear form on {width} "
             f"lanes: columns from {k.spec.name}_setup, then {sum(x is not None for x in xs)} "
             f"multiply-adds per lane per call",
             "fields": [f"{field_name(o)}: r{i}" for i, o in enumerate(outs)]}
+
+
+def rust_helpers(batches, abi, rust_scalar: str) -> set[str]:
+    """The Rust file's helpers (:class:`RustPrinter`'s fused multiply-adds) the linear forms
+    call."""
+    return set().union(*(f["helpers"] for bk in batches
+                         if (f := rust_form(bk, abi, rust_scalar)) is not None))
 
 
 def render_rust(env, batches, abi, rust_scalar: str) -> tuple[str, list[dict]]:
