@@ -72,6 +72,9 @@ def row_table(result: dict, n: int = 4096) -> list[str]:
         if target is not None:
             status = "met" if best <= target else f"missed by {best / target - 1:.0%}"
             why = "" if best <= target else WHY.get(name, "")
+            if best <= target < c["ratio"]:
+                status = f"met by Rust (C missed by {c['ratio'] / target - 1:.0%})"
+                why = WHY.get(name, "")
         rc = rust["ns"] / c["ns"] if rust else None
         rust_txt = "–" if rc is None else f"{rc:.2f}" + ("" if rc <= RUST_WITHIN else " (> 1.15)")
         lines.append(
@@ -84,21 +87,42 @@ def row_table(result: dict, n: int = 4096) -> list[str]:
     return lines
 
 
+#: the Python batch forms (the kernel on arrays of fields, form "fields", is not one)
+PY_FORMS = (("soa-matmul", "per call: `<k>_batch_soa(M, X, out=)`"),
+            ("soa-affine", "prepared: `<k>_batch_soa(<k>_affine(M), X, out=)`"))
+
+
 def python_table(result: dict) -> list[str]:
-    """Python rows against numpy's product of the same scalar type and N."""
+    """Python batch forms against numpy's product (the fastest numpy form) of the same
+    scalar type and N; the status is the better form's."""
     rows = result["rows"]
-    lines = ["| Python row | N | scalar | pgagen form | pgagen ns | numpy ns | pgagen / numpy "
-             "| status |", "|---|---|---|---|---|---|---|---|"]
+    lines = ["| Python row | N | scalar | numpy ns | " + " | ".join(t for _, t in PY_FORMS)
+             + " | status |", "|---|---|---|---|" + "---|" * len(PY_FORMS) + "---|"]
+    seen = []
     for r in _sel(rows, lang="python"):
-        np_rows = _sel(rows, lang="numpy", scalar=r["scalar"], n=r["n"],
-                       row=r.get("numpy_row", r["row"]))
-        if not np_rows:
+        key = (r["row"], r["n"], r["scalar"])
+        if key in seen:
             continue
-        base = _best(np_rows)
-        q = r["ns"] / base["ns"]
-        status = "met" if q <= PYTHON_WITHIN else f"missed by {q / PYTHON_WITHIN - 1:.0%}"
-        lines.append(f"| {r['row']} | {r['n']} | {r['scalar']} | {r['form']} | {r['ns']:.3f} | "
-                     f"{base['ns']:.3f} | {q:.2f}× | {status} |")
+        seen.append(key)
+        base = _best(_sel(rows, lang="numpy", scalar=r["scalar"], n=r["n"],
+                          row=r.get("numpy_row", r["row"])))
+        if base is None:
+            continue
+        cells, best = [], None
+        for form, _ in PY_FORMS:
+            f = _best(_sel(rows, lang="python", row=r["row"], n=r["n"], scalar=r["scalar"],
+                           form=form))
+            if f is None:
+                cells.append("–")
+                continue
+            q = f["ns"] / base["ns"]
+            best = q if best is None else min(best, q)
+            cells.append(f"{f['ns']:.3f} ({q:.2f}×)")
+        if best is None:
+            continue
+        status = "met" if best <= PYTHON_WITHIN else f"missed by {best / PYTHON_WITHIN - 1:.0%}"
+        lines.append(f"| {r['row']} | {r['n']} | {r['scalar']} | {base['ns']:.3f} | "
+                     + " | ".join(cells) + f" | {status} |")
     return lines if len(lines) > 2 else []
 
 

@@ -245,11 +245,11 @@ def test_report_tables_follow_the_rows(result):
                 and r["scalar"] == "float"]
         ratio = min([best["ratio"]] + [r["ratio"] for r in rust])
         target = best["target"]
-        assert (("| met |" in line) == (ratio <= target)), line
+        assert (("| met" in line) == (ratio <= target)), line
         if ratio > target:
             assert f"missed by {ratio / target - 1:.0%}" in line
     numpy = {r["scalar"]: r["ns"] for r in rows if r["lang"] == "numpy"
              and r["row"] == "points_batch"}
     for r in rows:
-        if r["lang"] == "python" and r["row"] == "points_batch":
-            assert f"| {r['ns'] / numpy[r['scalar']]:.2f}× |" in text
+        if r["lang"] == "python" and r["row"] == "points_batch" and r["form"] != "fields":
+            assert f"{r['ns']:.3f} ({r['ns'] / numpy[r['scalar']]:.2f}×)" in text

@@ -314,18 +314,7 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
     files: dict[str, str] = {}
     file_names: dict = {}
     if "c" in langs:
-        operators = operator_rows(kernels, abi)
-        versors = {o["a_c"] for o in operators if o["op"] == "()"}   # C++ v(x) = v >> x
-        callables = [t["c_name"] for t in common["types"] if t["c_name"] in versors]
-        file_names["c"] = f"{prefix}.h"
-        files[file_names["c"]] = env.get_template("c/header.h.j2").render(
-            **common, guard=f"{prefix.upper()}_H",
-            needs_math=any(r["c_math"] for r in krows), needs_size=bool(loops),
-            kernels=krows + loops, callables=callables, cpp_header=f"{prefix}.hpp")
-        file_names["cpp"] = f"{prefix}.hpp"
-        files[file_names["cpp"]] = env.get_template("cpp/header.hpp.j2").render(
-            **common, guard=f"{prefix.upper()}_HPP", header=file_names["c"],
-            operators=operators, duals=unary_rows(kernels, abi, "hodge"), callables=callables)
+        _render_c(env, common, kernels, (krows, loops), abi, files, file_names)
     if "rust" in langs:
         file_names["rust"] = f"{prefix}.rs"
         files[file_names["rust"]] = env.get_template("rust/lib.rs.j2").render(
@@ -353,6 +342,24 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
     if "rust" in langs:
         files[file_names["rust"]] = rustfmt(files[file_names["rust"]])
     return files
+
+
+def _render_c(env, common, kernels, rows, abi: ABI, files, file_names) -> None:
+    """``<prefix>.h`` (``rows``: the kernels' rows and the batch loops') and ``<prefix>.hpp``
+    (C++ operators)."""
+    prefix, (krows, loops) = abi.prefix, rows
+    operators = operator_rows(kernels, abi)
+    versors = {o["a_c"] for o in operators if o["op"] == "()"}   # C++ v(x) = v >> x
+    callables = [t["c_name"] for t in common["types"] if t["c_name"] in versors]
+    file_names["c"] = f"{prefix}.h"
+    files[file_names["c"]] = env.get_template("c/header.h.j2").render(
+        **common, guard=f"{prefix.upper()}_H",
+        needs_math=any(r["c_math"] for r in krows), needs_size=bool(loops),
+        kernels=krows + loops, callables=callables, cpp_header=f"{prefix}.hpp")
+    file_names["cpp"] = f"{prefix}.hpp"
+    files[file_names["cpp"]] = env.get_template("cpp/header.hpp.j2").render(
+        **common, guard=f"{prefix.upper()}_HPP", header=file_names["c"],
+        operators=operators, duals=unary_rows(kernels, abi, "hodge"), callables=callables)
 
 
 def _add_soa_forms(env, common, kernels, batches, abi: ABI, langs, files, file_names) -> None:
