@@ -185,6 +185,13 @@ def test_collisions_of_generated_names_are_refused():
     with pytest.raises(N.NameError_, match="generated name"):   # input = a function
         N.library_names("lib", [K("k", ("f",), ("point",), "point"),
                                 K("f", ("P",), ("point",), "point")])
+    for form in N.VECTOR_FORMS:                                 # k beside k_<form>
+        with pytest.raises(N.NameError_, match=f"the {form} form of kernel 'k'"):
+            N.library_names("lib", [K("k", ("A", "B"), ("motor", "motor"), "motor"),
+                                    K(f"k_{form}", ("A", "B"), ("motor", "motor"), "motor")])
+    with pytest.raises(N.NameError_, match="vec4 conversion of kind motor"):
+        N.library_names("lib", [K("k", ("A", "B"), ("motor", "motor"), "motor"),
+                                K("motor_to_vec4", ("A",), ("motor",), "motor")])
     # the standard names pass
     N.library_names("pga3d", [K("motor_on_point", ("M", "P"), ("motor", "point"), "point",
                                 (("M",), ("P",)))])

@@ -26,7 +26,8 @@ name is never a path.  Then, per kind of name:
   is refused.
 * **Collisions.**  Every generated name of the library — C/GLSL types and functions (one
   namespace), Rust types, Rust functions, Python functions, the C include guard, the batch
-  forms ``<k>_setup``/``<k>_apply``/``<k>_batch``/``<k>_coefs`` and the batch loops' locals
+  forms ``<k>_setup``/``<k>_apply``/``<k>_batch``/``<k>_coefs``, the vectorizing forms
+  (:data:`VECTOR_FORMS`: ``<k>_soa``, ``<k>_simd``, ``<k>_vec4``, …) and the batch loops' locals
   — is collected per language before anything is written; two equal names, or a generated
   name that is reserved in its language, are refused with both origins named.
 """
@@ -155,6 +156,13 @@ _LANG_NAMES = {"c": "C/C++", "glsl": "GLSL", "rust": "Rust", "python": "Python"}
 GENERATOR = _words("r S i n o out pga_in pga_out PgaIn PgaOut")
 
 
+#: the vectorizing forms a kernel may get (emit/batch_forms, simd_forms, simd_linear,
+#: glsl_vec4) and the namespaces they take a name in
+VECTOR_FORMS = {"soa": ("c", "rust_fn"), "batch_soa": ("c", "rust_fn", "python"),
+                "simd": ("c", "rust_fn"), "batch_simd": ("c",), "fold_simd": ("c",),
+                "vec4": ("c",), "affine": ("python",)}
+
+
 def _is_temporary(name: str) -> bool:
     return name.startswith("_")
 
@@ -260,6 +268,8 @@ def library_names(prefix: str, kernels: list[KernelNames]) -> dict[str, dict[str
         for kind in k.kinds:
             add("c", f"{prefix}_{kind}", f"kind {kind}")
             add("rust_type", camel(kind), f"kind {kind}")
+            for way in ("to", "from"):      # the GLSL vec4 blocks' conversions
+                add("c", f"{prefix}_{kind}_{way}_vec4", f"the vec4 conversion of kind {kind}")
     for k in kernels:
         origin = f"kernel '{k.name}'"
         add("c", f"{prefix}_{k.name}", origin)
@@ -270,6 +280,10 @@ def library_names(prefix: str, kernels: list[KernelNames]) -> dict[str, dict[str
                 if k.out_key.endswith("_out") else f"kind {k.out_key}")
             add("rust_type", camel(k.out_key), f"the output type of {origin}"
                 if k.out_key.endswith("_out") else f"kind {k.out_key}")
+        for form, spaces_of in VECTOR_FORMS.items():    # emitted where the kernel has them
+            for space in spaces_of:
+                name = f"{prefix}_{k.name}_{form}" if space == "c" else f"{k.name}_{form}"
+                add(space, name, f"the {form} form of {origin}")
         if k.batch is not None:
             for part in ("setup", "apply", "batch"):
                 add("c", f"{prefix}_{k.name}_{part}", f"the {part} form of {origin}")
