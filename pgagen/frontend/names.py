@@ -245,6 +245,28 @@ def camel(name: str) -> str:
     return "".join(part[:1].upper() + part[1:] for part in name.split("_") if part)
 
 
+def _kernel_names(prefix: str, k: "KernelNames") -> list[tuple[str, str, str]]:
+    """(namespace, name, origin) of every name kernel k generates: its function, output
+    type, vectorizing forms and batch parts."""
+    origin = f"kernel '{k.name}'"
+    out = [("c", f"{prefix}_{k.name}", origin), ("rust_fn", symbol("rust", k.name), origin),
+           ("python", symbol("python", k.name), origin)]
+    if k.out_key is not None:
+        what = f"the output type of {origin}" if k.out_key.endswith("_out") \
+            else f"kind {k.out_key}"
+        out += [("c", f"{prefix}_{k.out_key}", what), ("rust_type", camel(k.out_key), what)]
+    for form, spaces_of in VECTOR_FORMS.items():        # emitted where the kernel has them
+        out += [(space, f"{prefix}_{k.name}_{form}" if space == "c" else f"{k.name}_{form}",
+                 f"the {form} form of {origin}") for space in spaces_of]
+    if k.batch is not None:
+        for part in ("setup", "apply", "batch"):
+            out += [(space, f"{prefix}_{k.name}_{part}" if space == "c" else f"{k.name}_{part}",
+                     f"the {part} form of {origin}") for space in ("c", "rust_fn", "python")]
+        out += [("c", f"{prefix}_{k.name}_coefs", f"the setup type of {origin}"),
+                ("rust_type", camel(f"{k.name}_coefs"), f"the setup type of {origin}")]
+    return out
+
+
 def library_names(prefix: str, kernels: list[KernelNames]) -> dict[str, dict[str, str]]:
     """namespace -> {generated name: its origin} for the whole library; raises NameError_
     on any collision or reserved generated name."""
@@ -271,26 +293,8 @@ def library_names(prefix: str, kernels: list[KernelNames]) -> dict[str, dict[str
             for way in ("to", "from"):      # the GLSL vec4 blocks' conversions
                 add("c", f"{prefix}_{kind}_{way}_vec4", f"the vec4 conversion of kind {kind}")
     for k in kernels:
-        origin = f"kernel '{k.name}'"
-        add("c", f"{prefix}_{k.name}", origin)
-        add("rust_fn", symbol("rust", k.name), origin)
-        add("python", symbol("python", k.name), origin)
-        if k.out_key is not None:
-            add("c", f"{prefix}_{k.out_key}", f"the output type of {origin}"
-                if k.out_key.endswith("_out") else f"kind {k.out_key}")
-            add("rust_type", camel(k.out_key), f"the output type of {origin}"
-                if k.out_key.endswith("_out") else f"kind {k.out_key}")
-        for form, spaces_of in VECTOR_FORMS.items():    # emitted where the kernel has them
-            for space in spaces_of:
-                name = f"{prefix}_{k.name}_{form}" if space == "c" else f"{k.name}_{form}"
-                add(space, name, f"the {form} form of {origin}")
-        if k.batch is not None:
-            for part in ("setup", "apply", "batch"):
-                add("c", f"{prefix}_{k.name}_{part}", f"the {part} form of {origin}")
-                add("rust_fn", f"{k.name}_{part}", f"the {part} form of {origin}")
-                add("python", f"{k.name}_{part}", f"the {part} form of {origin}")
-            add("c", f"{prefix}_{k.name}_coefs", f"the setup type of {origin}")
-            add("rust_type", camel(f"{k.name}_coefs"), f"the setup type of {origin}")
+        for space, name, origin in _kernel_names(prefix, k):
+            add(space, name, origin)
     globals_ = {n for space in spaces.values() for n in space}
     for k in kernels:
         for inp in k.inputs:
