@@ -40,6 +40,8 @@ import json
 from pgagen.emit import lanes as L
 from pgagen.emit import simd_linear
 from pgagen.emit.abi import ABI, field_name, kernel_out_key
+from pgagen.emit.manifest import soa_form
+from pgagen.optimize.cost import ops_text
 from pgagen.optimize.kernel import Kernel
 
 SWIZZLE = "xyzw"
@@ -221,9 +223,9 @@ def _function(k: Kernel, bk, pr: GlslPrinter, conv: dict[str, str], types) -> di
 def _doc(k: Kernel, bk, prefix: str, n: dict) -> str:
     """The comment of ``<k>_vec4``: its form and the vector operations it executes."""
     if bk is not None:
-        setup = ", ".join(f"{c} {op}" for op, c in bk.setup_ops.items() if c)
         return (f"{k.spec.name}_vec4: {k.spec.expr} on vec4 blocks, linear form: the "
-                f"converted versor's {prefix}_{k.spec.name}_setup ({setup}), its {n['cols']} "
+                f"converted versor's {prefix}_{k.spec.name}_setup ({ops_text(bk.setup_ops)}), "
+                f"its {n['cols']} "
                 f"columns as vec4, then {n['mul']} vec4 mul and {n['add']} vec4 add (a "
                 f"multiply-add per element field and output block)")
     form = "product of two versors" if L.lane_kind(k) == "gp" else "V X ~V as two products"
@@ -256,14 +258,9 @@ def add_to_manifest(files: dict[str, str], entries: list[dict], file_names: dict
     if not entries:
         return
     data = json.loads(files["manifest.json"])
-    soa = data.setdefault("soa", [])
     for e in entries:
-        row = next((r for r in soa if r["name"] == e["name"]), None)
-        if row is None:
-            row = {"name": e["name"], "forms": {}}
-            soa.append(row)
-        form = {v: e["function"] for v in ("glsl", "glsl_double", "glsl_es")
-                if file_names.get(v) and (v != "glsl_double" or e["double"])}
-        row["forms"]["vec4"] = dict(form, to_vec4=e["to_vec4"], from_vec4=e["from_vec4"],
-                                    executes=e["executes"])
+        form = soa_form(data, e["name"], "vec4")
+        form.update({v: e["function"] for v in ("glsl", "glsl_double", "glsl_es")
+                     if file_names.get(v) and (v != "glsl_double" or e["double"])})
+        form.update(to_vec4=e["to_vec4"], from_vec4=e["from_vec4"], executes=e["executes"])
     files["manifest.json"] = json.dumps(data, indent=1) + "\n"

@@ -128,24 +128,33 @@ class Program:
     result: Operand
 
     def counts(self, live: set[str]) -> dict[str, int]:
-        """Vector operations of the live bindings: mul, add, permutations."""
-        n = {"mul": 0, "add": 0, "perm": 0}
+        """Vector operations of the live bindings (:func:`vector_ops`)."""
+        return vector_ops(self.binds, live)
 
-        def walk(x):
-            if isinstance(x, Mul):
-                n["mul"] += 1
-            elif isinstance(x, Add):
-                n["add"] += 1
-                walk(x.l)
-                walk(x.r)
-            elif isinstance(x, Paren):
-                walk(x.x)
-        for name, node in self.binds:
-            if name in live:
-                n["mul"] += isinstance(node, Scale)
-                n["perm"] += isinstance(node, Shuf)
-                walk(node)
-        return n
+
+def vector_ops(binds: list[tuple[str, object]], live: set[str]) -> dict[str, int]:
+    """What the live bindings execute: ``mul`` vector multiplies (the products in the sums
+    and the ``signs``, coefficient vectors multiplied in), ``add`` vector adds, ``perm``
+    permutations and ``splats``, broadcasts of an input field."""
+    n = {"mul": 0, "add": 0, "perm": 0, "signs": 0, "splats": 0}
+
+    def walk(x):
+        if isinstance(x, Mul):
+            n["mul"] += 1
+        elif isinstance(x, Add):
+            n["add"] += 1
+            walk(x.l)
+            walk(x.r)
+        elif isinstance(x, Paren):
+            walk(x.x)
+    for name, node in binds:
+        if name in live:
+            n["signs"] += isinstance(node, Scale)
+            n["mul"] += isinstance(node, Scale)
+            n["perm"] += isinstance(node, Shuf)
+            n["splats"] += isinstance(node, Splat) and node.field is not None
+            walk(node)
+    return n
 
 
 class Builder:

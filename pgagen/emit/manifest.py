@@ -46,6 +46,17 @@ def kernel_table(kernels: list[Kernel], prefix: str, dim: int, batches=()) -> st
     return "\n".join(lines) + "\n"
 
 
+def soa_form(data: dict, name: str, form: str) -> dict:
+    """Form ``form`` of kernel ``name`` in the manifest's "soa" entries (entry and form
+    created where missing), for the emitters that add forms to it."""
+    soa = data.setdefault("soa", [])
+    row = next((r for r in soa if r["name"] == name), None)
+    if row is None:
+        row = {"name": name, "forms": {}}
+        soa.append(row)
+    return row["forms"].setdefault(form, {})
+
+
 def forms_table(soa: list[dict]) -> str:
     """The KERNELS.md section of the vectorizing forms (manifest "soa"): per kernel and form
     what one element or call executes."""

@@ -20,11 +20,12 @@ like the scalar kernel (manifest ``"soa"`` form ``simd``).
 from __future__ import annotations
 
 import json
-import re
 
 from pgagen.emit import lanes as L
 from pgagen.emit import simd_linear
 from pgagen.emit.abi import ABI, field_name, kernel_out_key
+from pgagen.emit.manifest import soa_form
+from pgagen.optimize.cost import ops_text
 from pgagen.optimize.kernel import Kernel
 
 LANES = L.LANES
@@ -69,19 +70,23 @@ class CPrinter:
         return [f"r.{field_name(f)} = {res.vecs[res.pos[i] // LANES]}[{res.pos[i] % LANES}];"
                 for i, f in enumerate(fields)]
 
-    def lets(self, binds, uses: str) -> list[str]:
-        """The live bindings of ``binds`` for ``uses``, as const declarations."""
+    def lets(self, binds, uses: str) -> tuple[list[str], dict[str, int]]:
+        """(the live bindings of ``binds`` for ``uses`` as const declarations, what they
+        execute: :func:`pgagen.emit.lanes.vector_ops`)."""
         kept = L.live([(n, self.expr(x)) for n, x in binds], uses)
-        return [f"const {self.vt} {n} = {e};" for n, e in kept]
+        return [f"const {self.vt} {n} = {e};" for n, e in kept], \
+            L.vector_ops(binds, {n for n, _ in kept})
 
-    def body(self, prog: L.Program, fields: list[str], out_c: str) -> list[str]:
-        """The statements of ``<k>_simd``: the live bindings, the stores, the return."""
+    def body(self, prog: L.Program, fields: list[str], out_c: str
+             ) -> tuple[list[str], dict[str, int]]:
+        """(the statements of ``<k>_simd``: the live bindings, the stores, the return; what
+        they execute)."""
         stores = self.stores(prog.result, fields)
-        return self.lets(prog.binds, " ".join(stores)) + [f"{out_c} r;"] + stores + \
-            ["return r;"]
+        lets, ops = self.lets(prog.binds, " ".join(stores))
+        return lets + [f"{out_c} r;"] + stores + ["return r;"], ops
 
 
-def fold_body(k: Kernel, pr: CPrinter, out_c: str) -> list[str] | None:
+def fold_body(k: Kernel, pr: CPrinter, out_c: str) -> tuple[list[str], dict] | None:
     """The statements of ``<k>_fold_simd(a, b[], n)`` = a b[0] b[1] ... b[n-1], the chain
     m = m b[i] with m kept in its vector blocks across the steps (a caller's loop over
     ``<k>_simd`` lets the compiler split m into scalars and rebuild its vectors every step):
@@ -104,17 +109,19 @@ def fold_body(k: Kernel, pr: CPrinter, out_c: str) -> list[str] | None:
     res = em.product(B, L.Operand(carried, lay), L.transpose(entries), lay)
     body = [f"{pr.vt} {c} = {pr.expr(x)};" for (_, x), c in zip(pre.binds, carried)]
     body += ["size_t i;", "for (i = 0; i < n; ++i) {", f"    const {out_c} _b = {b.name}[i];"]
-    body += [f"    {ln}" for ln in pr.lets(em.binds, " ".join(res.vecs))]
+    step, ops = pr.lets(em.binds, " ".join(res.vecs))
+    body += [f"    {ln}" for ln in step]
     body += [f"    {c} = {v};" for c, v in zip(carried, res.vecs)] + ["}", f"{out_c} r;"]
-    return body + pr.stores(L.Operand(carried, lay), outs) + ["return r;"]
+    return body + pr.stores(L.Operand(carried, lay), outs) + ["return r;"], ops
 
 
 def _fold_row(k: Kernel, prefix: str, pr: CPrinter, abi: ABI) -> dict | None:
     """The template row of ``<k>_fold_simd`` (None where :func:`fold_body` does not apply)."""
     out_c = abi.c(kernel_out_key(k))
-    fold = fold_body(k, pr, out_c)
-    if fold is None:
+    got = fold_body(k, pr, out_c)
+    if got is None:
         return None
+    fold, ops = got
     a, b = list(k.ctx.inputs.values())
     return {"name": k.spec.name, "c_name": f"{prefix}_{k.spec.name}_fold_simd",
             "form": "fold_simd", "c_out": out_c,
@@ -123,7 +130,7 @@ def _fold_row(k: Kernel, prefix: str, pr: CPrinter, abi: ABI) -> dict | None:
                         f"{prefix}_{k.spec.name}({a.name}, {b.name}[i]);\n    return {a.name};",
             "doc": f"{k.spec.name}_fold_simd: {a.name} {b.name}[0] {b.name}[1] ... "
                    f"{b.name}[n-1], the chain m = m {b.name}[i] with m in vector registers: "
-                   f"per step {_vector_ops(fold)}",
+                   f"per step {_vector_ops(ops)}",
             "body": fold}
 
 
@@ -144,23 +151,23 @@ def render_simd(env, common: dict, kernels: list[Kernel], prefix: str, scalar: s
         inputs = list(k.ctx.inputs.values())
         bk = by_name.get(k.spec.name)
         body, doc = None, ""
-        if bk is not None:
-            width = simd_linear.lanes_for(len(k.out_fields)) or 0
-            body = simd_linear.linear_body(
-                bk, prefix, vtypes.get(width, ""), scalar,
-                ", ".join(n for n in bk.setup_inputs), out_c)
+        width = simd_linear.lanes_for(len(k.out_fields)) or 0
+        got = simd_linear.linear_body(bk, prefix, vtypes.get(width, ""), scalar,
+                                      ", ".join(bk.setup_inputs), out_c) if bk else None
+        if got is not None:
+            body, terms = got
             doc = (f"{k.spec.name}_simd: {k.spec.expr}, linear form on {width}-lane vectors: "
-                   f"columns from {prefix}_{k.spec.name}_setup ({_ops(bk.setup_ops)}, "
+                   f"columns from {prefix}_{k.spec.name}_setup ({ops_text(bk.setup_ops)}, "
                    f"loop-invariant for a constant {', '.join(bk.setup_inputs)}), then "
-                   f"{_terms(body)} vector multiply-adds per call")
+                   f"{terms} vector multiply-adds per call")
             widths.add(width)
         kind = L.lane_kind(k) if body is None else None
         prog = L.product_program(k, kind) if kind is not None else None
         if prog is not None:
-            body = pr.body(prog, [b.name for b in k.out_fields], out_c)
+            body, ops = pr.body(prog, [b.name for b in k.out_fields], out_c)
             doc = (f"{k.spec.name}_simd: {k.spec.expr} on 4-lane vectors "
                    f"({'product of two versors' if kind == 'gp' else 'V X ~V as two products'}"
-                   f"): {_vector_ops(body)}") if body else ""
+                   f"): {_vector_ops(ops)}")
         if body is None:
             continue
         rows.append({"name": k.spec.name, "c_name": f"{prefix}_{k.spec.name}_simd",
@@ -189,26 +196,10 @@ def render_simd(env, common: dict, kernels: list[Kernel], prefix: str, scalar: s
                            "executes": r["doc"].split(": ", 1)[1]} for r in rows]
 
 
-def _vector_ops(body: list[str]) -> str:
-    """What a bilinear body executes: vector multiply-adds (the products in the sums), sign
-    multiplies and shuffles."""
-    sums = [ln for ln in body if re.match(r"const \S+ _r\d+ = ", ln.strip())]
-    products = sum(ln.split(" = ", 1)[1].count(" * ") for ln in sums)
-    signs = sum(bool(re.search(r"= \(\w+\)\{[^}]*\} \* ", ln)) for ln in body)
-    shuffles = sum("_SHUFFLE(" in ln for ln in body)
-    fields = sum(bool(re.search(r"= \(\w+\)\{(\w+\.\w+)(, \1)+\};", ln)) for ln in body)
-    return (f"{products} vector multiply-adds, {signs} sign multiplies, {shuffles} shuffles, "
-            f"{fields} broadcasts of struct fields")
-
-
-def _ops(ops: dict[str, int]) -> str:
-    return ", ".join(f"{n} {op}" for op, n in ops.items() if n)
-
-
-def _terms(body: list[str]) -> int:
-    """The vector multiply-adds of a linear body (the element fields it multiplies)."""
-    return next(line for line in body if line.startswith("const") and " _v = " in line
-                ).count(" * ")
+def _vector_ops(ops: dict[str, int]) -> str:
+    """What a bilinear body executes (:func:`pgagen.emit.lanes.vector_ops`)."""
+    return (f"{ops['mul'] - ops['signs']} vector multiply-adds, {ops['signs']} sign multiplies, "
+            f"{ops['perm']} shuffles, {ops['splats']} broadcasts of struct fields")
 
 
 def add_to_manifest(files: dict[str, str], simd_files: dict[str, str], entries: list[dict]
@@ -220,13 +211,8 @@ def add_to_manifest(files: dict[str, str], simd_files: dict[str, str], entries: 
     data = json.loads(files["manifest.json"])
     if simd_files:
         data["files"]["c_simd"] = next(iter(simd_files))
-    soa = data.setdefault("soa", [])
     for e in entries:                   # {"name", and "c" and/or "rust": the symbol}
-        row = next((r for r in soa if r["name"] == e["name"]), None)
-        if row is None:
-            row = {"name": e["name"], "forms": {}}
-            soa.append(row)
-        form = row["forms"].setdefault(e.get("form", "simd"), {})
+        form = soa_form(data, e["name"], e.get("form", "simd"))
         form.update({lang: e[lang] for lang in ("c", "rust") if lang in e})
         if "executes" in e:                 # the C form's account where there is one
             form.setdefault("executes", e["executes"])

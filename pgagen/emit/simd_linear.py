@@ -94,8 +94,9 @@ def setup_field(term: str, struct: str) -> str:
 
 
 def linear_body(bk, prefix: str, vtype: str, scalar: str, setup_args: str, c_out: str
-                ) -> list[str] | None:
-    """The statements of ``<k>_simd`` in the linear form (None where it does not apply)."""
+                ) -> tuple[list[str], int] | None:
+    """(the statements of ``<k>_simd`` in the linear form, its vector multiply-adds per
+    call), None where it does not apply."""
     got = grid(bk, lambda t: _c_lane(t, scalar), "0")
     if got is None:
         return None
@@ -110,7 +111,7 @@ def linear_body(bk, prefix: str, vtype: str, scalar: str, setup_args: str, c_out
     lines.append(f"{c_out} r;")
     lines += [f"r.{field_name(o)} = _v[{i}];" for i, o in enumerate(outs)]
     lines.append("return r;")
-    return lines
+    return lines, sum(f is not None for f, _ in rows)
 
 
 def rust_form(bk, abi, rust_scalar: str) -> dict | None:
