@@ -1,6 +1,6 @@
 """Operation counts against the published targets (issue 5), part of `pgagen bench`.
 
-For every anchor of DESIGN.md §6 (and the batch / 2D / 4D rows of issue 5) the kernel is
+For every anchor of docs/design.md §6 (and the batch / 2D / 4D rows of issue 5) the kernel is
 compiled exactly as ``pgagen count`` compiles it, and its naive and optimized operation counts
 are compared with the published target: ``met`` (equal on every counted key), ``beaten`` (no
 key worse, one better) or ``missed`` (one key worse).  A target lists only the keys it
@@ -32,7 +32,7 @@ class Row:
     target: dict | None = None               # keys compared; None: no published target
     target_text: str = "–"
     batch: bool = False                      # compare per_element (setup reported)
-    source: str = "DESIGN.md §6"
+    source: str = "docs/design.md §6"
     twice: str | None = None                 # target = 2 × this row's optimized counts
     name: str = "kernel"                     # kernel name (the C function for the timings)
 

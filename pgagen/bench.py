@@ -2,7 +2,7 @@
 folder.
 
 The harness (C, Rust and Python timings, op counts, generation time by dimension) lives in
-``bench/`` beside the ``pgagen`` package, as DESIGN.md lays out; it is not installed as a
+``bench/`` beside the ``pgagen`` package, as docs/design.md lays out; it is not installed as a
 package of its own (a top-level ``bench`` module would clash with others), so this module
 loads it by path: ``$PGAGEN_BENCH_DIR`` if set, else ``<checkout>/bench`` (a source checkout
 or an editable install).  A wheel install without the folder gets a one-line error.

@@ -1,4 +1,4 @@
-"""Budgets: every derivation runs under a time and an expression-size limit (DESIGN.md §8).
+"""Budgets: every derivation runs under a time and an expression-size limit (docs/design.md §8).
 
 * **Time** — ``--timeout SECONDS`` (default :data:`DEFAULT_TIMEOUT`) on every command that
   derives.  :func:`time_budget` arms ``SIGALRM`` (``setitimer``) in the main thread; the

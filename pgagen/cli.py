@@ -1,4 +1,4 @@
-"""The cli stage, the command line (DESIGN.md §8): table, derive, count, gen, build, verify,
+"""The cli stage, the command line (docs/design.md §8): table, derive, count, gen, build, verify,
 conventions, serve.
 
 Every error ends with one line on stderr (``pgagen: error: ...``), exit status 2, and no
@@ -117,7 +117,7 @@ class _ChecksHelp(argparse.HelpFormatter):
 
 
 def build_parser() -> argparse.ArgumentParser:
-    """The argument parser of every subcommand (DESIGN.md §8)."""
+    """The argument parser of every subcommand (docs/design.md §8)."""
     ap = _Parser(prog="pgagen", description="Derive, simplify, emit and verify PGA kernels.")
     sub = ap.add_subparsers(dest="command", required=True, parser_class=_Parser)
     p = sub.add_parser("table", help="Cayley / product / Hodge table of basis blades")

@@ -28,7 +28,7 @@ ROWS = {"affine_soa", "points_batch", "points_single", "motor_per_point", "motor
 PY_ROWS = {"points_batch", "motor_per_point", "motor_motor", "lines_batch", "planes_batch"}
 TIMING_KEYS = {"row", "lang", "scalar", "n", "ns", "ratio", "spread"}
 
-#: the published anchors (DESIGN.md §6, issue 5), typed here a second time
+#: the published anchors (docs/design.md §6, issue 5), typed here a second time
 ANCHORS = {
     "motor_unit_point": {"mul": 21, "add": 18},
     "motor_point": {"mul": 25, "add": 18},

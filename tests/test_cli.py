@@ -1,4 +1,4 @@
-"""The command line (DESIGN.md §6, §8): tables, counts, derive, errors, gen."""
+"""The command line (docs/design.md §6, §8): tables, counts, derive, errors, gen."""
 
 from __future__ import annotations
 

@@ -69,7 +69,7 @@ def test_exp_matches_reference(case):
 
 def test_exp_counts_meet_published():
     ops = kernel("exp(B)", 3, [("B", "bivector")]).ops
-    # DESIGN.md §6: 17 mul, 8 add, 2 div, 1 sqrt, 1 cos, 1 sin
+    # docs/design.md §6: 17 mul, 8 add, 2 div, 1 sqrt, 1 cos, 1 sin
     assert (ops["mul"], ops["add"], ops["div"], ops["sqrt"]) == (17, 8, 2, 1)
     assert ops["cos"] == 1 and ops["sin"] == 1
 
@@ -134,7 +134,7 @@ def test_log_of_pure_translation_is_its_bivector():
 
 
 def test_log_counts_meet_published():
-    # DESIGN.md §6: 14 mul 5 add 1 div 1 acos 1 sqrt (general path; selects apart)
+    # docs/design.md §6: 14 mul 5 add 1 div 1 acos 1 sqrt (general path; selects apart)
     ops = kernel("log(M)", 3, [("M", "motor")], [("M", "normalized")]).ops
     calls = {k: v for k, v in ops.items() if k not in ("mul", "add", "neg", "div", "sqrt",
                                                         "select")}

@@ -1,4 +1,4 @@
-"""Emitted sources (DESIGN.md §7): they compile, broadcast, print exactly, carry a manifest,
+"""Emitted sources (docs/design.md §7): they compile, broadcast, print exactly, carry a manifest,
 and the committed generated/ libraries are up to date."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""The expression language parser (pgagen.frontend.expr, DESIGN.md §4): precedence, aliases, and every
+"""The expression language parser (pgagen.frontend.expr, docs/design.md §4): precedence, aliases, and every
 class of error with its (1-based) column."""
 
 from __future__ import annotations
@@ -30,7 +30,7 @@ a, b, c, d = Name("a"), Name("b"), Name("c"), Name("d")
 # ----------------------------------------------------------------------------- precedence
 
 @pytest.mark.parametrize("text,tree", [
-    # `a + b ^ c` is `(a + b) ^ c` (Python precedence, DESIGN.md §4)
+    # `a + b ^ c` is `(a + b) ^ c` (Python precedence, docs/design.md §4)
     ("a + b ^ c", C("wedge", C("add", a, b), c)),
     ("a + (b ^ c)", C("add", a, C("wedge", b, c))),
     ("~a * b", C("gp", C("reverse", a), b)),

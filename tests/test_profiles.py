@@ -1,4 +1,4 @@
-"""Sign-convention profiles (DESIGN.md §3, issue 6): values pinned from each source's published
+"""Sign-convention profiles (docs/design.md §3, issue 6): values pinned from each source's published
 definitions, the reference evaluator's independent restatement, and gen + verify per profile.
 
 Worked-out values (each from the source's own definition, by hand):

@@ -1,6 +1,6 @@
 """The HTTP API in-process (FastAPI's TestClient, real worker processes): every endpoint
 against the command line's output and the seed, errors, budgets, limits, the cache
-(DESIGN.md §9, issue 15)."""
+(docs/design.md §9, issue 15)."""
 
 from __future__ import annotations
 
@@ -86,7 +86,7 @@ def test_count_is_the_published_anchor_and_the_cli_output(client, capsys):
     r = client.post("/v1/count", json=MP)
     assert r.status_code == 200, r.text
     body = r.json()
-    # DESIGN.md §6: a normalized motor on a unit point, 21 mul / 18 add
+    # docs/design.md §6: a normalized motor on a unit point, 21 mul / 18 add
     assert (body["optimized"]["mul"], body["optimized"]["add"]) == (21, 18)
     assert body == cli_json(capsys, "count", *MP_ARGS, "--format", "json")
 
@@ -317,7 +317,7 @@ def test_conventions_report_and_compare_match_cli(client, capsys):
     body = c.json()
     assert body == cli_json(capsys, "conventions", "--compare", "dorst-dekeninck-2022",
                             "lexicographic", "--dims", "3", "--format", "json")
-    # lexicographic names e023 = -e032 (DESIGN.md §3): the point's e032 maps with a sign
+    # lexicographic names e023 = -e032 (docs/design.md §3): the point's e032 maps with a sign
     assert ["e032", "-e023"] in body[0]["kinds"]["point"]
     bad = client.get("/v1/conventions/compare", params={"to": "nope"})
     assert bad.status_code == 400 and "unknown profile 'nope'" in bad.json()["error"]["message"]

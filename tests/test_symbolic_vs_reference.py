@@ -1,6 +1,6 @@
 """Symbolic engine vs the independent numeric reference, operation by operation, d = 1..5.
 
-For each operation of the expression language (DESIGN.md §4) an expression is derived
+For each operation of the expression language (docs/design.md §4) an expression is derived
 symbolically (pgagen.derive.evaluate) for inputs of (seeded) random kinds, turned into the
 straight-line program for *every* blade of the algebra (alg.storage_order, so blades the
 result should not touch are checked to be zero as well), evaluated with numpy on random inputs

@@ -82,7 +82,7 @@ def ascending_name(mask: int, index_base: int = 0) -> str:
     return "1" if mask == 0 else "e" + "".join(str(i + index_base) for i in indices(mask))
 
 
-#: The seed's names (Figure 1, section 2 of DESIGN.md) per dimension.
+#: The seed's names (Figure 1, section 2 of docs/design.md) per dimension.
 SEED_NAMES = {
     2: ["1", "e0", "e1", "e2", "e01", "e20", "e12", "e012"],
     3: ["1", "e0", "e1", "e2", "e3", "e01", "e02", "e03", "e12", "e31", "e23",

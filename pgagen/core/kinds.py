@@ -1,4 +1,4 @@
-"""Core stage: THE kind registry (DESIGN.md §5): every element kind, its aliases, its blades
+"""Core stage: THE kind registry (docs/design.md §5): every element kind, its aliases, its blades
 in each dimension, whether it is a versor and how the verifier samples it.
 
 A kind is an ordered list of named blades: the algebra's storage order filtered to the kind's
@@ -160,7 +160,7 @@ def kind_blades(alg: Algebra, kind: str) -> list[Blade]:
 
 def manifest_kinds(alg: Algebra) -> dict[str, list[str]]:
     """The manifest's ``kinds`` object: every kind name of ``alg``'s dimension -> its blade
-    names in storage order, sorted by kind name (DESIGN.md §7)."""
+    names in storage order, sorted by kind name (docs/design.md §7)."""
     return dict(sorted((k, [b.name for b in kind_blades(alg, k)]) for k in kind_names(alg.d)))
 
 

@@ -1,4 +1,4 @@
-"""Core stage: THE operation registry (DESIGN.md §4): every function of the expression
+"""Core stage: THE operation registry (docs/design.md §4): every function of the expression
 language with its arity, aliases, operator, how each stage implements it, and its flags.
 
 One table drives the parser's whitelist and operators (:mod:`pgagen.frontend.expr`), the

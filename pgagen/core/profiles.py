@@ -1,4 +1,4 @@
-"""Core stage: sign-convention profiles (DESIGN.md §3): blade names and orientations,
+"""Core stage: sign-convention profiles (docs/design.md §3): blade names and orientations,
 storage order, dual, join, sandwich sign rule, projections and what a "point" is; and the
 algebra of each profile (:func:`algebra`: no other module builds one).
 

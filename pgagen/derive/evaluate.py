@@ -62,7 +62,7 @@ def parse_assumptions(specs: list[str]) -> list[tuple[str, str]]:
 def derive(text: str | Node, dim: int, inputs: list[tuple[str, str]],
            assumptions: list[tuple[str, str]] = (), strategy: S.Strategy | None = None,
            profile: str = "dorst-dekeninck-2022") -> Derivation:
-    """Derive an expression symbolically in dimension ``dim`` (DESIGN.md §4): inputs typed by
+    """Derive an expression symbolically in dimension ``dim`` (docs/design.md §4): inputs typed by
     kind, assumptions applied, ExprError with the column on failure."""
     tree = parse(text) if isinstance(text, str) else text
     alg = algebra(dim, profile)

@@ -1,6 +1,6 @@
 """Emit: the one ABI of an emitted library — which type each kind is in every language.
 
-A kind is its ordered blades (storage order, DESIGN.md §5).  Kinds with the same blades in a
+A kind is its ordered blades (storage order, docs/design.md §5).  Kinds with the same blades in a
 dimension are ONE type (3D ``line`` = ``bivector`` = ``grade2``), named after the first kind
 of :data:`TYPE_NAMES` that has those blades; the other kind names are aliases of it.  So
 ``exp(log(M))`` and every other chain compose without casts.  A ``scalar`` is a plain number

@@ -1,6 +1,6 @@
 """Emit: kernels -> C (+ C++ operators), Rust, GLSL and Python sources and manifest.json.
 
-The sources are rendered from the jinja2 templates of ``templates/`` (DESIGN.md §7); the
+The sources are rendered from the jinja2 templates of ``templates/`` (docs/design.md §7); the
 printers of :mod:`pgagen.emit.printers` print each program, :mod:`pgagen.emit.abi` names the
 types (one ABI in every language).  This module builds the template context: one row per
 kernel (``_kernel_row``), one per batch loop (``loop_row``, kept separate so that batch
@@ -38,7 +38,7 @@ LANGS = ("c", "rust", "glsl", "python")
 SCALARS = ("float", "double")
 DOUBLE_GLSL_CALLS = {"sqrt", "abs"}
 
-#: operation -> where the seed defines it (DESIGN.md §4 and the seed's equation numbers)
+#: operation -> where the seed defines it (docs/design.md §4 and the seed's equation numbers)
 SEED_REFS = {
     "gp": "geometric product, eq. (27)", "wedge": "meet, eq. (5)",
     "join": "join, eq. (37)-(38)", "lc": "left contraction, eq. (52)",

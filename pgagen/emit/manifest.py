@@ -1,4 +1,4 @@
-"""Emit: the manifest writer (DESIGN.md §7) and KERNELS.md — algebra, kinds, the ABI, and per
+"""Emit: the manifest writer (docs/design.md §7) and KERNELS.md — algebra, kinds, the ABI, and per
 kernel its inputs, output, counts (general path and special ``paths``) and symbols.
 """
 
@@ -19,7 +19,7 @@ def kernel_table(kernels: list[Kernel], prefix: str, dim: int, batches=()) -> st
     """Markdown table of the library's kernels with naive and optimized operation counts."""
     lines = [f"# {prefix}: kernels of R({dim},0,1) and their operation counts", "",
              "mul/add/neg/div/sqrt and other calls as counted by `pgagen count` "
-             "(DESIGN.md §6): the general path as executed (each `select` is one comparison "
+             "(docs/design.md §6): the general path as executed (each `select` is one comparison "
              "of a branch); special paths are listed below the table. naive = direct "
              "expansion without rewriting or CSE.", "",
              "| kernel | expression | inputs | assumptions | output | naive | optimized |",
@@ -116,7 +116,7 @@ def abi_entry(abi: ABI) -> dict:
 
 
 def manifest(kernels, krows, alg, abi: ABI, file_names, langs, batches=()) -> dict:
-    """The manifest (DESIGN.md §7): algebra, kinds, ABI, and per kernel its inputs, output,
+    """The manifest (docs/design.md §7): algebra, kinds, ABI, and per kernel its inputs, output,
     counts (general path and special ``paths``) and symbols per language."""
     kinds = {k: [b.name for b in kind_blades(alg, k)] for k in kind_names(alg.d)}
     for alias in ("motor", "flector"):

@@ -1,4 +1,4 @@
-"""Frontend stage: the expression language (DESIGN.md §4), parsed with ``ast`` against the
+"""Frontend stage: the expression language (docs/design.md §4), parsed with ``ast`` against the
 operation registry's whitelist (:mod:`pgagen.core.ops`); never eval.
 
 The parser turns text such as ``M >> P`` or ``(L | P) / P`` into a small tree of

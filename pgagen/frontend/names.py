@@ -1,5 +1,5 @@
 """The frontend's identifier policy: one rule for every name that reaches emitted code
-(DESIGN.md §8).
+(docs/design.md §8).
 
 **The rule.**  A library name (prefix), kernel name or input name matches
 ``[A-Za-z][A-Za-z0-9]*(_[A-Za-z0-9]+)*`` and has at most 63 characters: an ASCII letter,

@@ -1,4 +1,4 @@
-"""Optimize: THE operation counter (DESIGN.md §6), the one cost model and the ops formatter.
+"""Optimize: THE operation counter (docs/design.md §6), the one cost model and the ops formatter.
 
 The counter counts what the emitted code executes: every statement outside a branch, and
 for each :class:`~pgagen.optimize.ir.If` its comparison plus the block of the path counted
@@ -105,7 +105,7 @@ def path_ops(block: list) -> list[dict[str, int]]:
 
 @dataclass(frozen=True)
 class CostModel:
-    """Weights that turn an ops dict into one number to minimize (DESIGN.md §6): a division
+    """Weights that turn an ops dict into one number to minimize (docs/design.md §6): a division
     or square root costs as much as ``div``/``sqrt`` multiplications, any other call
     (sin, cos, acos, atan2 …) ``call``; ties are broken by fewer mul, then fewer add."""
 

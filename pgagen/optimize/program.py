@@ -6,7 +6,7 @@ variables and integer constants), common subexpressions across all statements be
 temporaries, and :func:`structure` turns the guarded special cases (selects) into real
 ``If`` statements: each statement goes into the innermost block that all its uses share, and
 selects with the same comparison share one ``If``.  So the general path executes exactly the
-statements it needs, and :mod:`pgagen.optimize.cost` counts those (DESIGN.md §6).  Every
+statements it needs, and :mod:`pgagen.optimize.cost` counts those (docs/design.md §6).  Every
 language prints this same program, so counts agree across languages.
 """
 
@@ -388,7 +388,7 @@ def _schedule(prog: Program) -> list[tuple]:
 # -- counting -----------------------------------------------------------------------------------
 
 def count_ops(prog: Program) -> dict[str, int]:
-    """The operations of the general path as executed (DESIGN.md §6): the top-level
+    """The operations of the general path as executed (docs/design.md §6): the top-level
     statements, each If's comparison and its general (``other``) block."""
     return cost.ordered(cost.block_ops(prog.body))
 

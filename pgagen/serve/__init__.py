@@ -1,4 +1,4 @@
-"""``pgagen serve``: the HTTP API and the playground (DESIGN.md §9).
+"""``pgagen serve``: the HTTP API and the playground (docs/design.md §9).
 
 Needs the ``serve`` extra (``pip install -e '.[serve]'``: fastapi, uvicorn, pygments); the
 command line imports this package only for ``pgagen serve``.

@@ -1,4 +1,4 @@
-"""Serve stage, the ASGI app (FastAPI): the /v1 API, the playground page and its assets (DESIGN.md §9).
+"""Serve stage, the ASGI app (FastAPI): the /v1 API, the playground page and its assets (docs/design.md §9).
 
 Requests are validated here, looked up in the cache, and otherwise run by the worker pool;
 identical requests in flight share one job.  The app process itself never derives anything.
@@ -239,7 +239,7 @@ def create_app(cfg: ServeConfig | None = None) -> FastAPI:
 
     app = FastAPI(title="pgagen", version=__version__, lifespan=lifespan,
                   openapi_url="/v1/openapi.json", docs_url=None, redoc_url=None,
-                  description="Derive, count, emit and verify PGA kernels (DESIGN.md §9). "
+                  description="Derive, count, emit and verify PGA kernels (docs/design.md §9). "
                               "Errors are {\"error\": {\"code\", \"message\", \"column\"}}.")
     app.state.service = svc
     app.add_middleware(Guard, max_bytes=cfg.max_body_kb * 1024)

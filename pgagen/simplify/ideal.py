@@ -1,5 +1,5 @@
 """Simplify: the normalization ideal — generators, a cached Gröbner basis, normal forms
-(DESIGN.md §4).
+(docs/design.md §4).
 
 Every normalized input V contributes the coefficients of V Ṽ − 1 (for motors: unit norm and
 the Study condition).  Their reduced Gröbner basis (grevlex, the ideal's variables in index

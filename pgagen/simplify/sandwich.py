@@ -1,4 +1,4 @@
-"""Simplify: repeated-factor sandwiches and normalization assumptions (DESIGN.md §1, §2).
+"""Simplify: repeated-factor sandwiches and normalization assumptions (docs/design.md §1, §2).
 
 Three general mechanisms, switched by :class:`pgagen.symbolic.multivector.Strategy`:
 

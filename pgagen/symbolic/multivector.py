@@ -1,5 +1,5 @@
 """Symbolic stage: sparse symbolic multivectors and every product / unary operation
-(DESIGN.md §2, §4).
+(docs/design.md §2, §4).
 
 A :class:`MV` maps canonical blade masks (see :mod:`pgagen.core.algebra`) to polynomials
 (:mod:`pgagen.core.poly`) in the variables of a :class:`Context`.  Variables are either input
@@ -39,7 +39,7 @@ class Var:
 
 @dataclass
 class Input:
-    """A kernel input as the derivation sees it (DESIGN.md §7's ``inputs`` entry)."""
+    """A kernel input as the derivation sees it (docs/design.md §7's ``inputs`` entry)."""
 
     name: str
     kind: str
@@ -360,7 +360,7 @@ def scalar_inverse(ctx: Context, p: P.Poly, what: str) -> P.Poly:
 
 
 def inverse(a: MV, what: str = "divisor") -> MV:
-    """Exact inverse A⁻¹ with A A⁻¹ = 1 (DESIGN.md §2).
+    """Exact inverse A⁻¹ with A A⁻¹ = 1 (docs/design.md §2).
 
     Ã/(AÃ) when AÃ is a scalar (blades, versors; eq. 78); for AÃ = α + βI (3D even
     elements) (α - βI)/α²; for AÃ = α + Q, Q of grade n - 1 (4D even and odd elements)

@@ -1,7 +1,7 @@
 """Verify stage: ``pgagen verify DIR`` runs every emitted kernel in every language against the
 reference evaluator.
 
-The folder is described by its ``manifest.json`` (DESIGN.md §7).  For every kernel and every
+The folder is described by its ``manifest.json`` (docs/design.md §7).  For every kernel and every
 emitted language (and GLSL variant) the verifier
 
 1. draws random inputs that honour the kernel's kinds and assumptions

@@ -1,4 +1,4 @@
-"""Manifest validation before ``pgagen verify`` compiles or runs anything (DESIGN.md §7).
+"""Manifest validation before ``pgagen verify`` compiles or runs anything (docs/design.md §7).
 
 ``pgagen verify DIR`` compiles (gcc, rustc, glslangValidator) and runs (ctypes, moderngl,
 Python import) the code in DIR, so a manifest is checked first: its shape and the types of

@@ -1,5 +1,5 @@
 """Verify stage: the manifest's data model for verification (algebra, inputs, kernels, batch
-entries, report rows), read from ``manifest.json`` alone (DESIGN.md §7).
+entries, report rows), read from ``manifest.json`` alone (docs/design.md §7).
 """
 
 from __future__ import annotations
@@ -132,7 +132,7 @@ class AlgebraInfo:
     field_names: list[str]
     profile: str | None = None
     signature: list[int] | None = None
-    #: index of the basis vector that squares to 0 (DESIGN.md: e0); only passed on to the
+    #: index of the basis vector that squares to 0 (docs/design.md: e0); only passed on to the
     #: reference, the sampler's "ideal" blades are those containing index 0
     degenerate: int = 0
     #: manifest ``ideal_blades`` / ``motor_generator_grade`` (profiles such as Lengyel's,
