@@ -17,6 +17,7 @@ import time
 
 from pgagen import budget
 from pgagen.core.profiles import DEFAULT_PROFILE, PROFILES
+from pgagen.core.targets import LANGUAGES
 from pgagen.requests import (PRODUCTS, compile_request, count_table, derive_lines,
                              error_message, gen_files, kernel_spec, library_prefix,
                              product_table)
@@ -133,7 +134,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("gen", help="emit one kernel in C, Rust, GLSL and Python")
     _common(p)
     _batch_option(p)
-    p.add_argument("--lang", default="c,rust,glsl,python")
+    p.add_argument("--lang", default=",".join(LANGUAGES))
     p.add_argument("--scalar", default="double", choices=("float", "double"))
     p.add_argument("--out", required=True, metavar="DIR")
     p.add_argument("--name", default="kernel", help="kernel (function) name")
@@ -260,14 +261,13 @@ def cmd_count(args) -> int:
 def cmd_gen(args) -> int:
     """``pgagen gen``: one kernel in every language, into an owned folder."""
     from pgagen.frontend import names
-    from pgagen.emit.library import LANGS
     from pgagen.emit.writer import check_out_dir, write_library
 
     # cheap checks first: languages, names, the output folder; then derive
     langs = [x.strip() for x in args.lang.split(",") if x.strip()]
     for lang in langs:
-        if lang not in LANGS:
-            raise UsageError(f"unknown language '{lang}' (known: {', '.join(LANGS)})")
+        if lang not in LANGUAGES:
+            raise UsageError(f"unknown language '{lang}' (known: {', '.join(LANGUAGES)})")
     library_prefix(args.prefix, args.dim)
     out = check_out_dir(args.out)
     k, batches = compile_request(_spec(args, args.name), _batch_names(args))

@@ -17,17 +17,13 @@ from dataclasses import dataclass, field
 
 from pgagen.core.algebra import Algebra
 from pgagen.core.kinds import BASE_KINDS, field_name, kind_blades, kind_names
-from pgagen.frontend.names import GENERATOR, RUST
+from pgagen.core.targets import RUST, camel
+from pgagen.frontend.names import GENERATOR
 
 #: the kind that names a type, first match wins
 TYPE_NAMES = ["point", "direction", "line", "plane", "motor", "rotor", "translator",
               "flector", "multivector", "pseudoscalar", "bivector", "vector", "hyperplane",
               "even", "odd"]
-
-
-def camel(name: str) -> str:
-    """snake_case -> CamelCase (Rust and Python type names)."""
-    return "".join(part[:1].upper() + part[1:] for part in name.split("_") if part)
 
 
 @dataclass

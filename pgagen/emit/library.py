@@ -21,7 +21,8 @@ import jinja2
 
 from pgagen import __version__
 from pgagen.emit import batch_forms, glsl_vec4, simd_forms, simd_linear
-from pgagen.emit.abi import ABI, ParamNames, build_abi, camel, field_name, kernel_out_key
+from pgagen.core.targets import LANGUAGES, SCALARS, camel
+from pgagen.emit.abi import ABI, ParamNames, build_abi, field_name, kernel_out_key
 from pgagen.emit.batch_rows import batch_package_row, batch_parts, compute_shader, loop_row
 from pgagen.emit.manifest import forms_table, kernel_table, manifest
 from pgagen.emit.operators import method_rows, operator_rows, unary_rows
@@ -34,8 +35,6 @@ from pgagen.emit.writer import write_atomically  # noqa: F401  (re-export)
 from pgagen.frontend.names import symbol
 from pgagen.optimize.kernel import Kernel
 
-LANGS = ("c", "rust", "glsl", "python")
-SCALARS = ("float", "double")
 DOUBLE_GLSL_CALLS = {"sqrt", "abs"}
 
 #: operation -> where the seed defines it (docs/design.md §4 and the seed's equation numbers)
@@ -239,8 +238,8 @@ def _check(kernels: list[Kernel], langs: list[str], scalar: str) -> None:
     if not kernels:
         raise ValueError("no kernels to emit")
     for lang in langs:
-        if lang not in LANGS:
-            raise ValueError(f"unknown language '{lang}' (known: {', '.join(LANGS)})")
+        if lang not in LANGUAGES:
+            raise ValueError(f"unknown language '{lang}' (known: {', '.join(LANGUAGES)})")
     if scalar not in SCALARS:
         raise ValueError(f"unknown scalar type '{scalar}' (use float or double)")
     names = [k.spec.name for k in kernels]

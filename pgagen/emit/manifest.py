@@ -9,7 +9,8 @@ from pathlib import Path
 from pgagen import __version__
 from pgagen.core.kinds import kind_blades, kind_names
 from pgagen.core.profiles import to_plane_mask
-from pgagen.emit.abi import ABI, camel, field_name, kernel_out_key
+from pgagen.core.targets import camel
+from pgagen.emit.abi import ABI, field_name, kernel_out_key
 from pgagen.emit.batch_rows import setup_key
 from pgagen.optimize.cost import format_ops
 from pgagen.optimize.kernel import Kernel

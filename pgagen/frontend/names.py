@@ -38,6 +38,7 @@ import re
 import sys
 from dataclasses import dataclass
 
+from pgagen.core.targets import GLSL, RESERVED, TITLES, camel, words
 from pgagen.frontend.expr import ALIASES, FUNCTIONS
 
 IDENT_RE = re.compile(r"[A-Za-z][A-Za-z0-9]*(?:_[A-Za-z0-9]+)*\Z")
@@ -55,105 +56,12 @@ class NameError_(ValueError):
     """A name refused by the identifier policy (one line)."""
 
 
-def _words(text: str) -> frozenset[str]:
-    return frozenset(text.split())
-
-
-#: C99/C11/C23 keywords, C++ keywords and alternative tokens, names of the headers pgagen
-#: includes (<math.h>, <stddef.h>) and GNU predefined macros (g++ defines ``linux``, ``unix``)
-C = _words("""
-auto break case char const continue default do double else enum extern float for goto if
-inline int long register restrict return short signed sizeof static struct switch typedef
-union unsigned void volatile while _Bool _Complex _Imaginary _Alignas _Alignof _Atomic
-_Generic _Noreturn _Static_assert _Thread_local bool true false nullptr static_assert alignas
-alignof thread_local typeof typeof_unqual constexpr _BitInt _Decimal32 _Decimal64 _Decimal128
-alignas and and_eq asm atomic_cancel atomic_commit atomic_noexcept bitand bitor catch char8_t
-char16_t char32_t class compl concept consteval constinit const_cast co_await co_return
-co_yield decltype delete dynamic_cast explicit export friend module import mutable namespace
-new noexcept not not_eq operator or or_eq private protected public reflexpr
-reinterpret_cast requires static_cast synchronized template this throw try typeid typename
-using virtual wchar_t xor xor_eq final override
-NULL offsetof size_t ptrdiff_t max_align_t nullptr_t float_t double_t HUGE_VAL HUGE_VALF
-HUGE_VALL INFINITY NAN FP_INFINITE FP_NAN FP_NORMAL FP_SUBNORMAL FP_ZERO FP_FAST_FMA
-FP_FAST_FMAF FP_FAST_FMAL FP_ILOGB0 FP_ILOGBNAN MATH_ERRNO MATH_ERREXCEPT math_errhandling
-errno fpclassify isfinite isinf isnan isnormal signbit isgreater isgreaterequal isless
-islessequal islessgreater isunordered acos asin atan atan2 cos sin tan acosh asinh atanh cosh
-sinh tanh exp exp2 expm1 frexp ilogb ldexp log log10 log1p log2 logb modf scalbn scalbln cbrt
-fabs hypot pow sqrt erf erfc lgamma tgamma ceil floor nearbyint rint lrint llrint round lround
-llround trunc fmod remainder remquo copysign nan nextafter nexttoward fdim fmax fmin fma
-acosf asinf atanf atan2f cosf sinf tanf expf logf powf sqrtf fabsf acosl asinl atanl atan2l
-cosl sinl tanl expl logl powl sqrtl fabsl main linux unix i386 assert
-M_E M_LOG2E M_LOG10E M_LN2 M_LN10 M_PI M_PI_2 M_PI_4 M_1_PI M_2_PI M_2_SQRTPI M_SQRT2
-M_SQRT1_2 M_El M_LOG2El M_LOG10El M_LN2l M_LN10l M_PIl M_PI_2l M_PI_4l M_1_PIl M_2_PIl
-M_2_SQRTPIl M_SQRT2l M_SQRT1_2l MAXFLOAT HUGE DOMAIN SING OVERFLOW UNDERFLOW TLOSS PLOSS
-X_TLOSS FP_INT_UPWARD FP_INT_DOWNWARD FP_INT_TOWARDZERO FP_INT_TONEARESTFROMZERO
-FP_INT_TONEAREST FP_LLOGB0 FP_LLOGBNAN SNAN SNANF SNANL EOF
-""")
-
-#: Rust strict, reserved (2015-2024) and weak keywords, prelude patterns, primitive types and
-#: the toolchain's crates
-RUST = _words("""
-as break const continue crate else enum extern false fn for if impl in let loop match mod
-move mut pub ref return self Self static struct super trait true type unsafe use where while
-async await dyn abstract become box do final macro override priv typeof unsized virtual yield
-try gen union macro_rules raw safe
-Some None Ok Err Option Result Vec String Box
-bool char str i8 i16 i32 i64 i128 isize u8 u16 u32 u64 u128 usize f32 f64
-std core alloc proc_macro test
-""")
-
-#: GLSL 4.30 / ES 3.10 keywords, reserved words, built-in types and the built-in functions
-GLSL = _words("""
-attribute const uniform varying buffer shared coherent volatile restrict readonly writeonly
-atomic_uint layout centroid flat smooth noperspective patch sample break continue do for while
-switch case default if else subroutine in out inout float double int void bool true false
-invariant precise discard return lowp mediump highp precision struct uint
-vec2 vec3 vec4 dvec2 dvec3 dvec4 bvec2 bvec3 bvec4 ivec2 ivec3 ivec4 uvec2 uvec3 uvec4
-mat2 mat3 mat4 mat2x2 mat2x3 mat2x4 mat3x2 mat3x3 mat3x4 mat4x2 mat4x3 mat4x4
-dmat2 dmat3 dmat4 dmat2x2 dmat2x3 dmat2x4 dmat3x2 dmat3x3 dmat3x4 dmat4x2 dmat4x3 dmat4x4
-sampler1D sampler2D sampler3D samplerCube sampler1DShadow sampler2DShadow samplerCubeShadow
-sampler1DArray sampler2DArray sampler1DArrayShadow sampler2DArrayShadow isampler1D isampler2D
-isampler3D isamplerCube isampler1DArray isampler2DArray usampler1D usampler2D usampler3D
-usamplerCube usampler1DArray usampler2DArray sampler2DRect sampler2DRectShadow isampler2DRect
-usampler2DRect samplerBuffer isamplerBuffer usamplerBuffer sampler2DMS isampler2DMS
-usampler2DMS sampler2DMSArray isampler2DMSArray usampler2DMSArray samplerCubeArray
-samplerCubeArrayShadow isamplerCubeArray usamplerCubeArray image1D iimage1D uimage1D image2D
-iimage2D uimage2D image3D iimage3D uimage3D image2DRect iimage2DRect uimage2DRect imageCube
-iimageCube uimageCube imageBuffer iimageBuffer uimageBuffer image1DArray iimage1DArray
-uimage1DArray image2DArray iimage2DArray uimage2DArray imageCubeArray iimageCubeArray
-uimageCubeArray image2DMS iimage2DMS uimage2DMS image2DMSArray iimage2DMSArray
-uimage2DMSArray
-common partition active asm class union enum typedef template this resource goto inline
-noinline public static extern external interface long short half fixed unsigned superp input
-output hvec2 hvec3 hvec4 fvec2 fvec3 fvec4 sampler3DRect filter sizeof cast namespace using
-radians degrees sin cos tan asin acos atan sinh cosh tanh asinh acosh atanh pow exp log exp2
-log2 sqrt inversesqrt abs sign floor trunc round roundEven ceil fract mod modf min max clamp
-mix step smoothstep isnan isinf fma frexp ldexp length distance dot cross normalize
-faceforward reflect refract matrixCompMult outerProduct transpose determinant inverse
-lessThan lessThanEqual greaterThan greaterThanEqual equal notEqual any all not main
-""")
-
-#: Python keywords (soft ones too) and the builtins
-PYTHON = _words("""
-False None True and as assert async await break class continue def del elif else except
-finally for from global if import in is lambda nonlocal not or pass raise return try while
-with yield match case type _
-abs aiter all anext any ascii bin bool breakpoint bytearray bytes callable chr classmethod
-compile complex copyright credits delattr dict dir divmod enumerate eval exec exit filter
-float format frozenset getattr globals hasattr hash help hex id input int isinstance
-issubclass iter len license list locals map max memoryview min next object oct open ord pow
-print property quit range repr reversed round set setattr slice sorted staticmethod str sum
-super tuple vars zip NotImplemented Ellipsis NamedTuple typing numpy np math
-""")
-
-RESERVED = {"c": C, "glsl": GLSL, "rust": RUST, "python": PYTHON}
-_LANG_NAMES = {"c": "C/C++", "glsl": "GLSL", "rust": "Rust", "python": "Python"}
 
 #: names the generator itself uses inside function bodies: the C result ``r``, the batch
 #: loops' ``S`` (setup), ``i``, ``n``, ``o`` and ``out``, the compute shader's buffers; every
 #: temporary (``_t12``, ``_d12``) and helper (``_np``, ``_out``, ``_ieee``) starts with an
 #: underscore, which the rule excludes from user names
-GENERATOR = _words("r S i n o out pga_in pga_out PgaIn PgaOut")
+GENERATOR = words("r S i n o out pga_in pga_out PgaIn PgaOut")
 
 
 #: the vectorizing forms a kernel may get (emit/batch_forms, simd_forms, simd_linear,
@@ -177,7 +85,7 @@ def check_identifier(name: object, what: str, lower: bool = False) -> str:
 
 
 def _reserved_in(name: str) -> list[str]:
-    return [lang for lang, words in RESERVED.items() if name in words]
+    return [lang for lang, table in RESERVED.items() if name in table]
 
 
 def check_prefix(name: object, what: str = "library name") -> str:
@@ -186,7 +94,7 @@ def check_prefix(name: object, what: str = "library name") -> str:
     why = _reserved_in(name)
     if why:
         raise NameError_(f"{what} '{name}' is reserved in "
-                         f"{', '.join(_LANG_NAMES[x] for x in why)}: choose another")
+                         f"{', '.join(TITLES[x] for x in why)}: choose another")
     if name.startswith("gl_") or name == "gl" or name.lower() in _PY_MODULES:
         raise NameError_(f"{what} '{name}' would shadow a GLSL built-in or a Python "
                          "module: choose another")
@@ -216,7 +124,7 @@ def check_input(name: object, blades: set[str] = frozenset(),
     """An input name: the rule, not reserved anywhere, not a blade, kind or function."""
     check_identifier(name, "input name")
     langs = _reserved_in(name)
-    why = [f"reserved in {', '.join(_LANG_NAMES[x] for x in langs)}"] if langs else []
+    why = [f"reserved in {', '.join(TITLES[x] for x in langs)}"] if langs else []
     if name in GENERATOR:
         why.append("a name the generated code uses")
     if name in blades:
@@ -238,11 +146,6 @@ class KernelNames:
     kinds: tuple[str, ...]            # the inputs' kinds (their struct types)
     out_key: str | None = None        # output type key: kind or "<name>_out" (after compile)
     batch: tuple[tuple[str, ...], tuple[str, ...]] | None = None   # (setup, element) inputs
-
-
-def camel(name: str) -> str:
-    """Rust type name of a kind or type key (as the emitter spells it)."""
-    return "".join(part[:1].upper() + part[1:] for part in name.split("_") if part)
 
 
 def _kernel_names(prefix: str, k: "KernelNames") -> list[tuple[str, str, str]]:
@@ -279,8 +182,8 @@ def library_names(prefix: str, kernels: list[KernelNames]) -> dict[str, dict[str
         if name in have and have[name] != origin:
             raise NameError_(f"generated name '{name}' of {origin} collides with "
                              f"{have[name]}: rename one of them")
-        words = RESERVED[lang_of[space]] | (GLSL if space == "c" else frozenset())
-        if name in words or (space == "c" and name.startswith("gl_")):
+        taken = RESERVED[lang_of[space]] | (GLSL if space == "c" else frozenset())
+        if name in taken or (space == "c" and name.startswith("gl_")):
             raise NameError_(f"generated name '{name}' of {origin} is reserved in "
                              f"{'C/GLSL' if space == 'c' else lang_of[space]}: rename it")
         have[name] = origin

@@ -60,11 +60,10 @@ from pgagen.budget import check_dim
 from pgagen.core.kinds import BASE_KINDS, check_kind, kind_names, lookup
 from pgagen.core.ops import OPS
 from pgagen.core.profiles import DEFAULT_PROFILE, PROFILES, algebra
+from pgagen.core.targets import LANGUAGES, SCALARS
 from pgagen.frontend import names as N
 from pgagen.frontend.expr import parse
 
-LANGS = ("c", "rust", "glsl", "python")
-SCALARS = ("float", "double")
 #: the ready packages ``pgagen build`` can write beside the sources (emit/packages.py)
 PACKAGES = ("rust", "cmake", "python")
 ASSUMPTIONS = ("normalized", "unit")
@@ -116,7 +115,7 @@ class LibrarySpec:
     dim: int
     profile: str = DEFAULT_PROFILE
     scalar: str = "double"
-    langs: list[str] = field(default_factory=lambda: list(LANGS))
+    langs: list[str] = field(default_factory=lambda: list(LANGUAGES))
     out: str | None = None                  # as written in the spec (relative)
     packages: list[str] = field(default_factory=list)   # ready packages (emit/packages.py)
     version: str | None = None              # the packages' version (None: pgagen's)
@@ -264,7 +263,7 @@ def _library(p: Path, data: dict) -> LibrarySpec:
     if "scalar" in lib:
         spec.scalar = _str(where, "scalar", lib["scalar"], SCALARS)
     if "langs" in lib:
-        spec.langs = _str_list(where, "langs", lib["langs"], LANGS)
+        spec.langs = _str_list(where, "langs", lib["langs"], LANGUAGES)
     if "out" in lib:
         spec.out = _str(where, "out", lib["out"])   # confined where it is used: out_dir()
     if "packages" in lib:

@@ -24,12 +24,12 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 from pgagen import __version__
 from pgagen.budget import DEFAULT_MAX_TERMS
 from pgagen.core.profiles import DEFAULT_PROFILE, PROFILES
+from pgagen.core.targets import LANGUAGES
 from pgagen.serve.cache import Cache, cache_key, engine_id
 from pgagen.serve.jobs import Reply, error_reply
 from pgagen.serve.pool import QueueFull, WorkerPool
 
 STATIC = Path(__file__).resolve().parent / "static"
-LANGS = ("c", "rust", "glsl", "python")      # fallback; the emitter's own list wins
 MAX_EXPR = 4000
 #: queued behind interactive requests (counts, derives, emits, tables)
 SLOW_OPS = {"build", "conventions"}
@@ -52,12 +52,8 @@ class ServeConfig:
 
 
 def emitter_langs() -> tuple[str, ...]:
-    """The languages the emitter offers."""
-    try:
-        from pgagen.emit.library import LANGS as langs
-        return tuple(langs)
-    except ImportError:
-        return LANGS
+    """The languages the emitter offers (:data:`pgagen.core.targets.LANGUAGES`)."""
+    return LANGUAGES
 
 
 # -- request models (field names mirror the CLI flags) ---------------------------------------

@@ -27,11 +27,12 @@ def _limit_memory(memory_mb: int) -> None:
 def _warm_up() -> None:
     """Import the engine and fill its caches, so the first request is as fast as the rest."""
     from pgagen.core.profiles import DEFAULT_PROFILE
+    from pgagen.core.targets import LANGUAGES
     from pgagen.serve.jobs import execute
 
     execute("gen", {"expr": "M >> P", "dim": 3, "inputs": ["M:motor", "P:point"],
                     "assumptions": ["M:normalized", "P:unit"], "profile": DEFAULT_PROFILE,
-                    "batch": None, "name": "kernel", "langs": ["c", "rust", "glsl", "python"],
+                    "batch": None, "name": "kernel", "langs": list(LANGUAGES),
                     "scalar": "double", "prefix": None, "highlight": True})
 
 

@@ -17,9 +17,9 @@ from typing import Callable
 
 import numpy as np
 
-from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, DEFAULT_SAMPLES, GLSL_VARIANTS, Kernel,
-                                 LANGS, VerifyError, VerifyReport, VerifyRow, attach_batches,
-                                 batch_sym, fail_row, inputs_of, output_of, precision,
+from pgagen.core.targets import GLSL_VARIANTS, LANGUAGES
+from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, DEFAULT_SAMPLES, Kernel, VerifyError,
+                                 VerifyReport, VerifyRow, attach_batches, batch_sym, fail_row, inputs_of, output_of, precision,
                                  variant_precision)
 from pgagen.verify.manifest import ManifestError, check_manifest
 from pgagen.verify.native import run_native
@@ -51,8 +51,8 @@ def parse_langs(langs) -> list[str] | None:
             x = x.strip().lower()
             if not x:
                 continue
-            if x not in LANGS and x not in GLSL_VARIANTS:
-                raise VerifyError(f"unknown language {x!r} (choose from {', '.join(LANGS)})")
+            if x not in LANGUAGES and x not in GLSL_VARIANTS:
+                raise VerifyError(f"unknown language {x!r} (choose from {', '.join(LANGUAGES)})")
             out.append(x)
     return list(dict.fromkeys(out))
 
@@ -143,7 +143,7 @@ def _kernels_of(manifest: dict) -> list[Kernel]:
 
 def _plan(files: dict, selected: list[str] | None, kernels: list[Kernel]):
     """The wanted (language group, variant) runs, and rows for requested but absent ones."""
-    emitted = [x for x in LANGS if files.get(x) or (x == "glsl" and any(
+    emitted = [x for x in LANGUAGES if files.get(x) or (x == "glsl" and any(
         files.get(v) for v in GLSL_VARIANTS))]
     want_langs = emitted if selected is None else selected
     variants: list[tuple[str, str]] = []  # (lang group, variant)

@@ -20,13 +20,6 @@ TOLERANCES = {"double": (1e-9, 1e-9), "float": (2e-4, 2e-4)}
 DEFAULT_SAMPLES = 64
 
 
-#: languages accepted by --lang; "glsl" selects every GLSL variant
-LANGS = ("c", "rust", "glsl", "python")
-
-
-GLSL_VARIANTS = ("glsl", "glsl_double", "glsl_es")
-
-
 LARGE = 1e3
 
 

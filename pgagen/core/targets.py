@@ -1,0 +1,129 @@
+"""Core: the target languages of the emitter, in one place (docs/design.md §7): their names,
+titles, output variants (the GLSL float, double and ES libraries), scalar types and reserved
+words.  The frontend (identifier policy), the emitter's targets (:mod:`pgagen.emit.targets`),
+verify, serve and the command line read the language list from here.
+"""
+
+from __future__ import annotations
+
+#: the target languages, in emission order
+LANGUAGES = ("c", "rust", "glsl", "python")
+#: the scalar types a library may use
+SCALARS = ("float", "double")
+#: language -> its title in messages
+TITLES = {"c": "C/C++", "glsl": "GLSL", "rust": "Rust", "python": "Python"}
+#: language -> its output variants (the keys of the manifest's "files"); one per language
+#: except GLSL: float #version 430, double #version 430, float #version 310 es
+VARIANTS = {"c": ("c",), "rust": ("rust",), "glsl": ("glsl", "glsl_double", "glsl_es"),
+            "python": ("python",)}
+#: the GLSL variants (``glsl`` selects all three)
+GLSL_VARIANTS = VARIANTS["glsl"]
+
+
+def camel(name: str) -> str:
+    """snake_case -> CamelCase (the Rust and Python type name of a kind or type key)."""
+    return "".join(part[:1].upper() + part[1:] for part in name.split("_") if part)
+
+
+def variant_scalar(variant: str, scalar: str) -> str:
+    """The scalar type of an output variant in a library of ``scalar`` (GLSL's variants fix
+    their own)."""
+    if variant in GLSL_VARIANTS:
+        return "double" if variant == "glsl_double" else "float"
+    return scalar
+
+
+def words(text: str) -> frozenset[str]:
+    """The whitespace-separated words of text."""
+    return frozenset(text.split())
+
+
+#: C99/C11/C23 keywords, C++ keywords and alternative tokens, names of the headers pgagen
+#: includes (<math.h>, <stddef.h>) and GNU predefined macros (g++ defines ``linux``, ``unix``)
+C = words("""
+auto break case char const continue default do double else enum extern float for goto if
+inline int long register restrict return short signed sizeof static struct switch typedef
+union unsigned void volatile while _Bool _Complex _Imaginary _Alignas _Alignof _Atomic
+_Generic _Noreturn _Static_assert _Thread_local bool true false nullptr static_assert alignas
+alignof thread_local typeof typeof_unqual constexpr _BitInt _Decimal32 _Decimal64 _Decimal128
+alignas and and_eq asm atomic_cancel atomic_commit atomic_noexcept bitand bitor catch char8_t
+char16_t char32_t class compl concept consteval constinit const_cast co_await co_return
+co_yield decltype delete dynamic_cast explicit export friend module import mutable namespace
+new noexcept not not_eq operator or or_eq private protected public reflexpr
+reinterpret_cast requires static_cast synchronized template this throw try typeid typename
+using virtual wchar_t xor xor_eq final override
+NULL offsetof size_t ptrdiff_t max_align_t nullptr_t float_t double_t HUGE_VAL HUGE_VALF
+HUGE_VALL INFINITY NAN FP_INFINITE FP_NAN FP_NORMAL FP_SUBNORMAL FP_ZERO FP_FAST_FMA
+FP_FAST_FMAF FP_FAST_FMAL FP_ILOGB0 FP_ILOGBNAN MATH_ERRNO MATH_ERREXCEPT math_errhandling
+errno fpclassify isfinite isinf isnan isnormal signbit isgreater isgreaterequal isless
+islessequal islessgreater isunordered acos asin atan atan2 cos sin tan acosh asinh atanh cosh
+sinh tanh exp exp2 expm1 frexp ilogb ldexp log log10 log1p log2 logb modf scalbn scalbln cbrt
+fabs hypot pow sqrt erf erfc lgamma tgamma ceil floor nearbyint rint lrint llrint round lround
+llround trunc fmod remainder remquo copysign nan nextafter nexttoward fdim fmax fmin fma
+acosf asinf atanf atan2f cosf sinf tanf expf logf powf sqrtf fabsf acosl asinl atanl atan2l
+cosl sinl tanl expl logl powl sqrtl fabsl main linux unix i386 assert
+M_E M_LOG2E M_LOG10E M_LN2 M_LN10 M_PI M_PI_2 M_PI_4 M_1_PI M_2_PI M_2_SQRTPI M_SQRT2
+M_SQRT1_2 M_El M_LOG2El M_LOG10El M_LN2l M_LN10l M_PIl M_PI_2l M_PI_4l M_1_PIl M_2_PIl
+M_2_SQRTPIl M_SQRT2l M_SQRT1_2l MAXFLOAT HUGE DOMAIN SING OVERFLOW UNDERFLOW TLOSS PLOSS
+X_TLOSS FP_INT_UPWARD FP_INT_DOWNWARD FP_INT_TOWARDZERO FP_INT_TONEARESTFROMZERO
+FP_INT_TONEAREST FP_LLOGB0 FP_LLOGBNAN SNAN SNANF SNANL EOF
+""")
+
+#: Rust strict, reserved (2015-2024) and weak keywords, prelude patterns, primitive types and
+#: the toolchain's crates
+RUST = words("""
+as break const continue crate else enum extern false fn for if impl in let loop match mod
+move mut pub ref return self Self static struct super trait true type unsafe use where while
+async await dyn abstract become box do final macro override priv typeof unsized virtual yield
+try gen union macro_rules raw safe
+Some None Ok Err Option Result Vec String Box
+bool char str i8 i16 i32 i64 i128 isize u8 u16 u32 u64 u128 usize f32 f64
+std core alloc proc_macro test
+""")
+
+#: GLSL 4.30 / ES 3.10 keywords, reserved words, built-in types and the built-in functions
+GLSL = words("""
+attribute const uniform varying buffer shared coherent volatile restrict readonly writeonly
+atomic_uint layout centroid flat smooth noperspective patch sample break continue do for while
+switch case default if else subroutine in out inout float double int void bool true false
+invariant precise discard return lowp mediump highp precision struct uint
+vec2 vec3 vec4 dvec2 dvec3 dvec4 bvec2 bvec3 bvec4 ivec2 ivec3 ivec4 uvec2 uvec3 uvec4
+mat2 mat3 mat4 mat2x2 mat2x3 mat2x4 mat3x2 mat3x3 mat3x4 mat4x2 mat4x3 mat4x4
+dmat2 dmat3 dmat4 dmat2x2 dmat2x3 dmat2x4 dmat3x2 dmat3x3 dmat3x4 dmat4x2 dmat4x3 dmat4x4
+sampler1D sampler2D sampler3D samplerCube sampler1DShadow sampler2DShadow samplerCubeShadow
+sampler1DArray sampler2DArray sampler1DArrayShadow sampler2DArrayShadow isampler1D isampler2D
+isampler3D isamplerCube isampler1DArray isampler2DArray usampler1D usampler2D usampler3D
+usamplerCube usampler1DArray usampler2DArray sampler2DRect sampler2DRectShadow isampler2DRect
+usampler2DRect samplerBuffer isamplerBuffer usamplerBuffer sampler2DMS isampler2DMS
+usampler2DMS sampler2DMSArray isampler2DMSArray usampler2DMSArray samplerCubeArray
+samplerCubeArrayShadow isamplerCubeArray usamplerCubeArray image1D iimage1D uimage1D image2D
+iimage2D uimage2D image3D iimage3D uimage3D image2DRect iimage2DRect uimage2DRect imageCube
+iimageCube uimageCube imageBuffer iimageBuffer uimageBuffer image1DArray iimage1DArray
+uimage1DArray image2DArray iimage2DArray uimage2DArray imageCubeArray iimageCubeArray
+uimageCubeArray image2DMS iimage2DMS uimage2DMS image2DMSArray iimage2DMSArray
+uimage2DMSArray
+common partition active asm class union enum typedef template this resource goto inline
+noinline public static extern external interface long short half fixed unsigned superp input
+output hvec2 hvec3 hvec4 fvec2 fvec3 fvec4 sampler3DRect filter sizeof cast namespace using
+radians degrees sin cos tan asin acos atan sinh cosh tanh asinh acosh atanh pow exp log exp2
+log2 sqrt inversesqrt abs sign floor trunc round roundEven ceil fract mod modf min max clamp
+mix step smoothstep isnan isinf fma frexp ldexp length distance dot cross normalize
+faceforward reflect refract matrixCompMult outerProduct transpose determinant inverse
+lessThan lessThanEqual greaterThan greaterThanEqual equal notEqual any all not main
+""")
+
+#: Python keywords (soft ones too) and the builtins
+PYTHON = words("""
+False None True and as assert async await break class continue def del elif else except
+finally for from global if import in is lambda nonlocal not or pass raise return try while
+with yield match case type _
+abs aiter all anext any ascii bin bool breakpoint bytearray bytes callable chr classmethod
+compile complex copyright credits delattr dict dir divmod enumerate eval exec exit filter
+float format frozenset getattr globals hasattr hash help hex id input int isinstance
+issubclass iter len license list locals map max memoryview min next object oct open ord pow
+print property quit range repr reversed round set setattr slice sorted staticmethod str sum
+super tuple vars zip NotImplemented Ellipsis NamedTuple typing numpy np math
+""")
+
+#: language -> the words an identifier must not be in it
+RESERVED = {"c": C, "glsl": GLSL, "rust": RUST, "python": PYTHON}
