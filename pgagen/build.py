@@ -114,7 +114,7 @@ def library_text(kernels, batches, prefix: str, langs: list[str], scalar: str,
     names.check_kernels(prefix, kernels, batches)
     files = render_library(kernels, prefix, langs, scalar, command, batches, packages, version)
     if "rust" in packages:      # the crate's reference test: sampled inputs, reference values
-        from pgagen.emit.library import rustfmt
+        from pgagen.emit.targets.rust import rustfmt
         from pgagen.emit.packages import CRATE_SAMPLES, CRATE_SEED, add_reference_tests
         from pgagen.verify.cases import reference_cases
 

@@ -106,7 +106,7 @@ def count_table(kernel, batches=()) -> dict:
 
 def derive_lines(k) -> list[str]:
     """What ``pgagen derive`` prints: a header, then the program one assignment a line."""
-    from pgagen.emit.printers import PythonPrinter
+    from pgagen.emit.targets.python import PythonPrinter
 
     ctx = k.program.ctx                 # the program's variables (with extracted kernels)
     spec = k.spec

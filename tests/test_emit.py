@@ -19,7 +19,7 @@ import numpy as np
 import pytest
 
 from pgagen.cli import main
-from pgagen.emit.printers import PRINTERS
+from pgagen.emit.targets.registry import TARGETS
 from pgagen.optimize.ir import Call, Const, Div, Mul, Neg, Scale, Sum, Var
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -467,7 +467,7 @@ def test_literals_in_committed_library():
 
 
 def _printer(lang, scalar):
-    return PRINTERS[lang](scalar, lambda i: "abc"[i], lambda k: f"t{k}", lambda i: f"d{i}")
+    return TARGETS[lang].printer(scalar, lambda i: "abc"[i], lambda k: f"t{k}", lambda i: f"d{i}")
 
 
 ALL_PRINTERS = [("c", "float"), ("c", "double"), ("rust", "float"), ("rust", "double"),
@@ -634,10 +634,10 @@ def test_glsl_prints_acos_through_the_accurate_two_argument_atan():
     keep their libm acos."""
     node = Call("acos", (Var(0),))
     ref = (lambda i: "a", lambda k: f"t{k}", lambda i: f"d{i}")
-    assert PRINTERS["glsl"]("float", *ref).expr(node) == \
+    assert TARGETS["glsl"].printer("float", *ref).expr(node) == \
         "atan(sqrt((1.0 - (a)) * (1.0 + (a))), (a))"
-    assert PRINTERS["c"]("double", *ref).expr(node) == "acos(a)"
-    assert PRINTERS["c"]("float", *ref).expr(node) == "acosf(a)"
-    assert PRINTERS["python"]("double", *ref).expr(node) == "_np.arccos(a)"
+    assert TARGETS["c"].printer("double", *ref).expr(node) == "acos(a)"
+    assert TARGETS["c"].printer("float", *ref).expr(node) == "acosf(a)"
+    assert TARGETS["python"].printer("double", *ref).expr(node) == "_np.arccos(a)"
     x = np.linspace(-0.999, 0.999, 101)
     assert np.allclose(np.arctan2(np.sqrt((1 - x) * (1 + x)), x), np.arccos(x), atol=1e-15)

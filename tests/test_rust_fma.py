@@ -20,7 +20,7 @@ import numpy as np
 import pytest
 
 from pgagen.emit.library import render_library
-from pgagen.emit.printers import RustPrinter
+from pgagen.emit.targets.rust import RustPrinter
 from pgagen.optimize import ir
 from pgagen.optimize.cost import expr_ops
 from pgagen.optimize.kernel import KernelSpec, compile_kernel

@@ -19,6 +19,9 @@ VARIANTS = {"c": ("c",), "rust": ("rust",), "glsl": ("glsl", "glsl_double", "gls
 #: the GLSL variants (``glsl`` selects all three)
 GLSL_VARIANTS = VARIANTS["glsl"]
 
+#: the calls every GLSL double library has (a kernel calling others is in the float ones only)
+DOUBLE_CALLS = frozenset({"sqrt", "abs"})
+
 
 def camel(name: str) -> str:
     """snake_case -> CamelCase (the Rust and Python type name of a kind or type key)."""

@@ -22,7 +22,7 @@ import json
 
 from pgagen.core import poly as P
 from pgagen.emit.abi import ABI, field_name
-from pgagen.emit.printers import PythonPrinter
+from pgagen.emit.targets.python import PythonPrinter
 from pgagen.frontend.expr import Call, parse
 from pgagen.optimize.kernel import Kernel
 from pgagen.optimize.cost import format_ops

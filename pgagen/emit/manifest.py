@@ -4,14 +4,11 @@ kernel its inputs, output, counts (general path and special ``paths``) and symbo
 
 from __future__ import annotations
 
-from pathlib import Path
-
 from pgagen import __version__
 from pgagen.core.kinds import kind_blades, kind_names
 from pgagen.core.profiles import to_plane_mask
 from pgagen.core.targets import camel
-from pgagen.emit.abi import ABI, field_name, kernel_out_key
-from pgagen.emit.batch_rows import setup_key
+from pgagen.emit.abi import ABI, field_name
 from pgagen.optimize.cost import format_ops
 from pgagen.optimize.kernel import Kernel
 
@@ -74,31 +71,6 @@ def forms_table(soa: list[dict]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _symbols(k: Kernel, row: dict, abi: ABI, file_names: dict, langs) -> dict:
-    inputs = list(k.ctx.inputs.values())
-    out = kernel_out_key(k)
-    sym = {}
-    if "c" in langs:
-        sym["c"] = {"header": file_names["c"], "function": row["c_name"],
-                    "input_types": [abi.c(i.kind) for i in inputs],
-                    "output_type": row["c_out"], "scalar": abi.scalar}
-    if "rust" in langs:
-        sym["rust"] = {"file": file_names["rust"], "function": row["rust_name"],
-                       "input_types": [abi.rust(i.kind) for i in inputs],
-                       "output_type": row["rust_out"], "scalar": abi.rust("scalar")}
-    if "glsl" in langs:
-        sym["glsl"] = {"file": file_names["glsl"], "function": row["c_name"],
-                       "input_types": [abi.glsl(i.kind, "float") for i in inputs],
-                       "output_type": abi.glsl(out, "float"),
-                       "file_double": file_names["glsl_double"] if row["double_ok"]
-                       else None, "file_es": file_names["glsl_es"]}
-    if "python" in langs:
-        sym["python"] = {"module": Path(file_names["python"]).stem, "function": row["py_name"],
-                         "input_types": [abi.python(i.kind) for i in inputs],
-                         "output_type": abi.python(out)}
-    return sym
-
-
 def abi_entry(abi: ABI) -> dict:
     """The manifest's description of the ABI (README "One ABI")."""
     return {"scalar_kind": "scalar is a plain number: C/GLSL scalar type, Rust f32/f64, "
@@ -116,9 +88,10 @@ def abi_entry(abi: ABI) -> dict:
             "conversions": [f"{abi.prefix}_{a.key}_to_{b.key}" for a, b in abi.conversions()]}
 
 
-def manifest(kernels, krows, alg, abi: ABI, file_names, langs, batches=()) -> dict:
+def manifest(kernels, krows, alg, abi: ABI, file_names, targets, batches=()) -> dict:
     """The manifest (docs/design.md §7): algebra, kinds, ABI, and per kernel its inputs, output,
-    counts (general path and special ``paths``) and symbols per language."""
+    counts (general path and special ``paths``) and symbols per language (each of
+    ``targets``, :class:`pgagen.emit.targets.base.Target`)."""
     kinds = {k: [b.name for b in kind_blades(alg, k)] for k in kind_names(alg.d)}
     for alias in ("motor", "flector"):
         kinds[alias] = [b.name for b in kind_blades(alg, alias)]
@@ -148,30 +121,17 @@ def manifest(kernels, krows, alg, abi: ABI, file_names, langs, batches=()) -> di
                        "fields": [b.name for b in k.out_fields]},
             "assumptions": ass, "ops": k.ops, "paths": k.program.paths(),
             "naive_ops": k.naive_ops, "double_ok": row["double_ok"],
-            "symbols": _symbols(k, row, abi, file_names, langs)})
+            "symbols": {t.language: t.kernel_symbols(k, row, abi, file_names)
+                        for t in targets}})
     if batches:
-        out["batch"] = [batch_entry(bk, abi, file_names, langs) for bk in batches]
+        out["batch"] = [batch_entry(bk, abi, file_names, targets) for bk in batches]
     return out
 
 
-def batch_entry(bk, abi: ABI, file_names: dict, langs) -> dict:
+def batch_entry(bk, abi: ABI, file_names: dict, targets) -> dict:
     """Manifest entry of a batch kernel: which inputs are per element, the setup struct,
     counts and the symbols (setup, apply and the array loop) per language."""
-    name, prefix = bk.name, abi.prefix
-    sym = {}
-    if "c" in langs:
-        sym["c"] = {"setup": f"{prefix}_{name}_setup", "apply": f"{prefix}_{name}_apply",
-                    "batch": f"{prefix}_{name}_batch",
-                    "setup_type": f"{prefix}_{setup_key(bk)}"}
-    if "rust" in langs:
-        sym["rust"] = {"setup": f"{name}_setup", "apply": f"{name}_apply",
-                       "batch": f"{name}_batch", "setup_type": camel(setup_key(bk))}
-    if "glsl" in langs:
-        sym["glsl"] = {"file": file_names["glsl_batch"][name], "setup_uniform": "S",
-                       "count_uniform": "n", "in_binding": 0, "out_binding": 1}
-    if "python" in langs:
-        sym["python"] = {"setup": f"{name}_setup", "apply": f"{name}_apply",
-                         "batch": f"{name}_batch"}
-    return {"name": name, "element_inputs": bk.element, "setup_inputs": bk.setup_inputs,
+    return {"name": bk.name, "element_inputs": bk.element, "setup_inputs": bk.setup_inputs,
             "setup_fields": bk.fields, "setup_ops": bk.setup_ops,
-            "per_element_ops": bk.apply_ops, "symbols": sym}
+            "per_element_ops": bk.apply_ops,
+            "symbols": {t.language: t.batch_symbols(bk, abi, file_names) for t in targets}}

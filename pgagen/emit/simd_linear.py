@@ -19,7 +19,7 @@ from __future__ import annotations
 
 from pgagen.core import poly as P
 from pgagen.emit.abi import ParamNames, field_name, kernel_out_key
-from pgagen.emit.printers import RustPrinter
+from pgagen.emit.targets.rust import RustPrinter
 from pgagen.frontend.names import symbol
 from pgagen.optimize import ir
 

@@ -11,32 +11,28 @@ import subprocess
 import sys
 import tempfile
 import time
-from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable
 
 import numpy as np
 
-from pgagen.core.targets import GLSL_VARIANTS, LANGUAGES
+from pgagen.core.targets import LANGUAGES, VARIANTS
+from pgagen.verify import run_c, run_glsl, run_python, run_rust  # noqa: F401 (their runners)
 from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, DEFAULT_SAMPLES, Kernel, VerifyError,
-                                 VerifyReport, VerifyRow, attach_batches, batch_sym, fail_row, inputs_of, output_of, precision,
-                                 variant_precision)
+                                 VerifyReport, VerifyRow, attach_batches, batch_sym, fail_row,
+                                 inputs_of, output_of, precision, variant_precision)
 from pgagen.verify.manifest import ManifestError, check_manifest
-from pgagen.verify.native import run_native
-from pgagen.verify.run_c import attach_soa, c_setup_fields, start_c
-from pgagen.verify.run_glsl import GLContext, run_glsl, run_glsl_batch, start_glsl
-from pgagen.verify.run_python import python_setup_source, run_python
-from pgagen.verify.run_rust import start_rust
+from pgagen.verify.run_c import attach_soa, c_setup_fields
+from pgagen.verify.run_glsl import GLContext, run_glsl_batch
+from pgagen.verify.run_python import python_setup_source
+from pgagen.verify.runner import RUNNERS, Run
 from pgagen.verify.sampling import prepare
 from pgagen.verify.toolchain import Built, Clock, TOOL_WORKERS
 
 
-#: the order in which the builds are started (longest first) and the runs are done
-#: (in-process runs first, while gcc and rustc are still busy)
-_START_ORDER = ("rust", "c", "glsl", "glsl_double", "glsl_es", "python")
-
-
-_RUN_ORDER = ("glsl", "glsl_double", "glsl_es", "python", "c", "rust")
+#: output variant -> its language
+LANGUAGE_OF = {v: lang for lang, vs in VARIANTS.items() for v in vs}
+#: the report's order of the variants (the languages' order)
+REPORT_ORDER = {v: i for i, v in enumerate(LANGUAGE_OF)}
 
 
 def parse_langs(langs) -> list[str] | None:
@@ -51,7 +47,7 @@ def parse_langs(langs) -> list[str] | None:
             x = x.strip().lower()
             if not x:
                 continue
-            if x not in LANGUAGES and x not in GLSL_VARIANTS:
+            if x not in LANGUAGES and x not in LANGUAGE_OF:
                 raise VerifyError(f"unknown language {x!r} (choose from {', '.join(LANGUAGES)})")
             out.append(x)
     return list(dict.fromkeys(out))
@@ -118,17 +114,6 @@ def verify_dir(path, langs=None, samples: int = DEFAULT_SAMPLES, seed: int = 0,
     return report
 
 
-@dataclass
-class Run:
-    """What every stage of one verify run shares: the folder, its manifest, the kernels."""
-
-    folder: Path
-    manifest: dict
-    alg: AlgebraInfo
-    kernels: list[Kernel]
-    clock: Clock
-
-
 def _kernels_of(manifest: dict) -> list[Kernel]:
     kinds = manifest.get("kinds")
     kernels = []
@@ -143,16 +128,14 @@ def _kernels_of(manifest: dict) -> list[Kernel]:
 
 def _plan(files: dict, selected: list[str] | None, kernels: list[Kernel]):
     """The wanted (language group, variant) runs, and rows for requested but absent ones."""
-    emitted = [x for x in LANGUAGES if files.get(x) or (x == "glsl" and any(
-        files.get(v) for v in GLSL_VARIANTS))]
+    emitted = [x for x in LANGUAGES if any(files.get(v) for v in VARIANTS[x])]
     want_langs = emitted if selected is None else selected
-    variants: list[tuple[str, str]] = []  # (lang group, variant)
+    variants: list[tuple[str, str]] = []  # (language, variant)
     missing_rows: list[VerifyRow] = []
     for lang in want_langs:
-        group = "glsl" if lang in GLSL_VARIANTS else lang
-        vs = [v for v in GLSL_VARIANTS if files.get(v)] if lang == "glsl" else [lang]
-        if lang == "glsl" and not vs:
-            vs = ["glsl"]
+        group = LANGUAGE_OF.get(lang, lang)
+        vs = ([v for v in VARIANTS[lang] if files.get(v)] or [VARIANTS[lang][0]]
+              if lang in VARIANTS else [lang])
         for v in vs:
             if not files.get(v):
                 for k in kernels:
@@ -174,6 +157,7 @@ def _run_all(run: Run, variants: list[tuple[str, str]], samples: int,
         precisions.add("float")
     per_variant = {v: [k for k in kernels if v != "glsl_double" or k.raw.get("double_ok", True)]
                    for _, v in variants}
+    runners = {v: RUNNERS[v] for v in per_variant}
     gl = GLContext()
     results: dict[str, list[VerifyRow]] = {}
     builts: dict[str, Built] = {}
@@ -182,24 +166,22 @@ def _run_all(run: Run, variants: list[tuple[str, str]], samples: int,
                 concurrent.futures.ThreadPoolExecutor(max_workers=TOOL_WORKERS) as pool:
             tmp = Path(tmpname)
             # 1. every toolchain starts now, in the worker threads
-            starts = {v: _start(pool, v, run, per_variant[v], tmp)
-                      for v in sorted(per_variant, key=_START_ORDER.index)}
+            starts = {v: r.start and r.start(pool, run, per_variant[v], tmp)
+                      for v, r in sorted(runners.items(), key=lambda vr: vr[1].start_rank)}
             # 2. meanwhile, here: samples and the reference (shared by all languages)
             prepare(kernels, run.alg, samples, seed, precisions, manifest.get("kinds"), clock)
             # 3. the runs: in-process ones first, while the compilers finish
-            for v in sorted(per_variant, key=_RUN_ORDER.index):
+            for v in sorted(per_variant, key=lambda v: runners[v].run_rank):
                 ks = per_variant[v]
-                rows = _run_variant(v, run, ks, starts, builts, gl)
+                rows = _run_variant(runners[v], run, ks, starts, builts, gl)
                 results[v] = [fail_row(k, v, k.ref_error) if k.ref_error else
                               rows.get(k.name) or fail_row(k, v, "not run (internal error)")
                               for k in ks]
-                if v in ("c", "rust", "python"):
+                if runners[v].batch:
                     results[v] += batch_results(ks, v, rows)
-                if v in ("c", "rust", "python", *GLSL_VARIANTS):   # the SoA, SIMD, vec4 forms
-                    results[v] += [rows.get(f"{k.name}_{f}") or fail_row(
-                        k, v, k.ref_error or "not run (build failed)")._replace(
-                            kernel=f"{k.name}_{f}") for k in ks for f, e in k.soa.items()
-                        if v in e]
+                results[v] += [rows.get(f"{k.name}_{f}") or fail_row(   # SoA, SIMD, vec4
+                    k, v, k.ref_error or "not run (build failed)")._replace(
+                        kernel=f"{k.name}_{f}") for k in ks for f, e in k.soa.items() if v in e]
             if glsl_batch:
                 results["glsl_batch"] = glsl_batch_results(run.folder, manifest, kernels,
                                                            run.alg, gl, clock, builts)
@@ -209,36 +191,18 @@ def _run_all(run: Run, variants: list[tuple[str, str]], samples: int,
     return results
 
 
-def _start(pool, v: str, run: Run, ks: list[Kernel], tmp: Path) -> Callable[[], Built] | None:
-    """Start variant v's builds in ``pool`` (None for Python, which needs no build)."""
-    if v == "c":
-        return start_c(pool, run.folder, run.manifest, ks, run.alg, tmp, run.clock)
-    if v == "rust":
-        return start_rust(pool, run.folder, run.manifest, ks, run.alg, tmp, run.clock)
-    if v in GLSL_VARIANTS:
-        return start_glsl(pool, v, run.folder, run.manifest, ks, run.alg, run.clock)
-    return None
-
-
-def _run_variant(v: str, run: Run, ks: list[Kernel], starts: dict, builts: dict,
+def _run_variant(runner, run: Run, ks: list[Kernel], starts: dict, builts: dict,
                  gl: GLContext) -> dict[str, VerifyRow]:
-    """Rows by kernel name of variant v on its sampled kernels (waits for its build)."""
+    """Rows by kernel name of one variant on its sampled kernels (waits for its build)."""
+    v = runner.variant
     runnable = [k for k in ks if k.ref_error is None]
     if not runnable:
         return {}
     try:
-        if v == "python":
-            with run.clock("python run"):
-                return {r.kernel: r for r in run_python(run.folder, run.manifest, runnable,
-                                                        run.alg)}
+        if starts[v] is None:
+            return runner.check(run, runnable, None, gl)
         built = builts[v] = starts[v]()
-        rows = dict(built.rows)
-        if v in GLSL_VARIANTS:
-            rows.update(run_glsl(v, built, runnable, run.alg, gl, run.clock))
-        else:
-            rows.update(run_native(v, "C" if v == "c" else "Rust", precision(run.manifest),
-                                   built, runnable, run.alg, run.clock))
-        return rows
+        return {**built.rows, **runner.check(run, runnable, built, gl)}
     except subprocess.TimeoutExpired as exc:
         return {k.name: fail_row(k, v, f"timed out: {exc.cmd[0]}") for k in runnable}
 
@@ -248,9 +212,7 @@ def _order_rows(report: VerifyReport, kernels: list[Kernel]) -> None:
     order = {k.name: k.index for k in kernels}
     order.update({f"{k.name}_batch": k.index + 0.5 for k in kernels if k.batch})
     order.update({f"{k.name}_{f}": k.index + 0.6 for k in kernels for f in k.soa})
-    lang_order = {v: i for i, v in enumerate(("c", "rust", "glsl", "glsl_double", "glsl_es",
-                                              "python"))}
-    report.rows.sort(key=lambda r: (order.get(r.kernel, 0), lang_order.get(r.lang, 99)))
+    report.rows.sort(key=lambda r: (order.get(r.kernel, 0), REPORT_ORDER.get(r.lang, 99)))
     if not report.rows:
         report.rows.append(VerifyRow("-", "-", math.nan, math.nan, False,
                                      "nothing to verify (no kernels or no languages)"))

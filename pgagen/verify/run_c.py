@@ -15,7 +15,8 @@ import numpy as np
 
 from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, Kernel, VerifyRow, batch_sym, fail_row,
                                  input_cols, fill_inputs, member, precision)
-from pgagen.verify.native import layout_lines, start_wrapper
+from pgagen.verify.native import layout_lines, run_native, start_wrapper
+from pgagen.verify.runner import Run, Runner, register_runner
 from pgagen.verify.toolchain import Built, Clock, done, run_tool, usable_kernels
 
 
@@ -290,3 +291,17 @@ def c_setup_fields(lib_path, k: Kernel, dtype, rounded: dict) -> np.ndarray:
     out = np.full((k.n, max(nf, 1)), np.nan, dtype=dtype)
     fn(inp.ctypes.data, out.ctypes.data, k.n)
     return out[:, :nf].T.astype(np.float64)
+
+
+def _start(pool, run: Run, kernels: list[Kernel], tmp: Path) -> Callable[[], Built]:
+    """The C builds of this run (:func:`start_c`)."""
+    return start_c(pool, run.folder, run.manifest, kernels, run.alg, tmp, run.clock)
+
+
+def _check(run: Run, kernels: list[Kernel], built: Built, gl) -> dict:
+    """The C wrapper library called on the samples."""
+    return run_native("c", "C", precision(run.manifest), built, kernels, run.alg, run.clock)
+
+
+RUNNER = register_runner(Runner("c", "c", _check, _start, start_rank=1, run_rank=4,
+                                batch=True))

@@ -12,10 +12,12 @@ from typing import Callable
 
 import numpy as np
 
+from pgagen.core.targets import GLSL_VARIANTS
 from pgagen.verify.compare import compare
 from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, Kernel, VerifyRow, batch_row, batch_sym,
                                  fill_inputs, member, plain,
                                  fail_row)
+from pgagen.verify.runner import Run, Runner, register_runner
 from pgagen.verify.toolchain import (Built, Clock, attributed_rows, build_attributed, done,
                                      first_lines, run_tool, usable_kernels)
 
@@ -372,3 +374,22 @@ def _run_batch_compute(ctx, shader, k: Kernel, setup: np.ndarray, fields: list[s
         bin_.release()
         bout.release()
     return got
+
+
+def _start(variant: str):
+    """The glslangValidator runs of one variant (:func:`start_glsl`)."""
+    def start(pool, run: Run, kernels: list[Kernel], tmp: Path) -> Callable[[], Built]:
+        return start_glsl(pool, variant, run.folder, run.manifest, kernels, run.alg, run.clock)
+    return start
+
+
+def _check(variant: str):
+    """The harness of one variant run under moderngl (:func:`run_glsl`)."""
+    def check(run: Run, kernels: list[Kernel], built: Built, gl: GLContext) -> dict:
+        return run_glsl(variant, built, kernels, run.alg, gl, run.clock)
+    return check
+
+
+RUNNERS = [register_runner(Runner(v, "glsl", _check(v), _start(v), start_rank=2 + i,
+                                  run_rank=i))
+           for i, v in enumerate(GLSL_VARIANTS)]

@@ -16,6 +16,7 @@ from pgagen.verify.compare import compare
 from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, Kernel, VerifyRow, batch_row, batch_sym,
                                  plain,
                                  fail_row)
+from pgagen.verify.runner import Run, Runner, register_runner
 
 
 #: how many samples the Python module is also called on with plain floats
@@ -197,3 +198,13 @@ def _python_kernel(k: Kernel, fn, alg: AlgebraInfo, mod=None) -> VerifyRow:
     labels = k.labels + [f"{lab}, float call" for lab in k.labels[:m]]
     return compare(k, lang, "double", got_all, outs, alg, labels=labels,
                     sample_index=index)
+
+
+def _check(run: Run, kernels: list[Kernel], built, gl) -> dict:
+    """The emitted module imported and called (no build)."""
+    with run.clock("python run"):
+        return {r.kernel: r for r in run_python(run.folder, run.manifest, kernels, run.alg)}
+
+
+RUNNER = register_runner(Runner("python", "python", _check, start_rank=5, run_rank=3,
+                                batch=True))

@@ -12,7 +12,8 @@ from typing import Callable
 from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, Kernel, batch_sym, fail_row, input_cols,
                                  member, plain,
                                  precision)
-from pgagen.verify.native import layout_len, layout_lines, start_wrapper
+from pgagen.verify.native import layout_len, layout_lines, run_native, start_wrapper
+from pgagen.verify.runner import Run, Runner, register_runner
 from pgagen.verify.toolchain import Built, Clock, done, run_tool, usable_kernels
 
 
@@ -198,3 +199,18 @@ def start_rust(pool, folder: Path, manifest: dict, kernels: list[Kernel], alg: A
     return start_wrapper(pool, lang, kernels, rows, usable, check_job,
                           "does not compile as a crate (rustc --crate-type rlib): ", command,
                           tmp, lib, clock)
+
+
+def _start(pool, run: Run, kernels: list[Kernel], tmp: Path) -> Callable[[], Built]:
+    """The Rust builds of this run (:func:`start_rust`)."""
+    return start_rust(pool, run.folder, run.manifest, kernels, run.alg, tmp, run.clock)
+
+
+def _check(run: Run, kernels: list[Kernel], built: Built, gl) -> dict:
+    """The Rust wrapper library called on the samples."""
+    return run_native("rust", "Rust", precision(run.manifest), built, kernels, run.alg,
+                      run.clock)
+
+
+RUNNER = register_runner(Runner("rust", "rust", _check, _start, start_rank=0, run_rank=5,
+                                batch=True))

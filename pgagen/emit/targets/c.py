@@ -1,0 +1,101 @@
+"""Emit target C (C99, and the C++ header over it: :mod:`pgagen.emit.targets.cpp`): its
+printer, how a kernel returns its struct, the header ``<prefix>.h`` and its manifest symbols
+(docs/design.md §7).
+"""
+
+from __future__ import annotations
+
+from pgagen.core.targets import RESERVED
+from pgagen.emit.abi import ABI, field_name, kernel_out_key
+from pgagen.emit.batch_rows import setup_key
+from pgagen.emit.operators import operator_rows
+from pgagen.emit.targets.base import Emission, Printer, Target
+from pgagen.emit.targets.cpp import render_cpp
+from pgagen.optimize.kernel import Kernel
+
+
+class CPrinter(Printer):
+    """C99 (and the C++ that includes the same header)."""
+
+    lang = "c"
+    functions = {n: n for n in ("sqrt", "sin", "cos", "acos", "atan2", "atan")} | \
+        {"abs": "fabs"}
+    reserved = RESERVED["c"]
+
+    def __init__(self, scalar, *a):
+        super().__init__(scalar, *a)
+        self.float_suffix = "f" if scalar == "float" else ""
+
+    def call(self, name, args):
+        """A call of a known function (the language's spelling)."""
+        fn = super().call(name, args)
+        return fn.replace("(", "f(", 1) if self.scalar == "float" else fn
+
+    def let(self, name, value, assign):
+        """One assignment (a declaration unless ``assign``)."""
+        return f"{name} = {value};" if assign else f"const {self.scalar} {name} = {value};"
+
+    def declare(self, names: list[str]) -> str:
+        """Declarations of the If's results before it."""
+        return f"{self.scalar} {', '.join(names)};"
+
+    def if_statement(self, st):
+        """An If as this language's if/else."""
+        names = [self.target(t) for t in st.results]
+        res = set(names)
+        return ([self.declare(names), f"if ({self.condition(st.cond)}) {{"]
+                + self.block(st.then, res) + ["} else {"] + self.block(st.other, res) + ["}"])
+
+
+
+class CTarget(Target):
+    """C: ``static inline`` functions on structs in one header."""
+
+    language = "c"
+    printer = CPrinter
+
+    def result(self, k, lines, values, unused, abi, scalar):
+        """Unused inputs cast to void, the result struct filled field by field."""
+        lines = [f"(void){n};" for n in unused] + lines
+        if k.out_kind == "scalar":
+            return lines + [f"return {values[0]};"]
+        ctype = abi.c(kernel_out_key(k))
+        return lines + [f"{ctype} r;"] + [f"r.{field_name(b.name)} = {v};"
+                                          for b, v in zip(k.out_fields, values)] + ["return r;"]
+
+    def kernel_row(self, k, abi, scalar, row):
+        """The C function's type, parameters and body."""
+        inputs = list(k.ctx.inputs.values())
+        return {"c_out": abi.c(kernel_out_key(k)),
+                "c_params": ", ".join(f"{abi.c(i.kind)} {i.name}" for i in inputs) or "void",
+                "c_math": bool(row["calls"]),
+                "c_body": self.body(k, scalar, abi, self.param_names(inputs))}
+
+    def render(self, em: Emission) -> None:
+        """``<prefix>.h`` (the kernels and the batch loops) and ``<prefix>.hpp`` (C++
+        operators)."""
+        prefix, abi = em.abi.prefix, em.abi
+        operators = operator_rows(em.kernels, abi)
+        versors = {o["a_c"] for o in operators if o["op"] == "()"}   # C++ v(x) = v >> x
+        callables = [t["c_name"] for t in em.common["types"] if t["c_name"] in versors]
+        em.file_names["c"] = f"{prefix}.h"
+        em.files[em.file_names["c"]] = em.env.get_template("c/header.h.j2").render(
+            **em.common, guard=f"{prefix.upper()}_H",
+            needs_math=any(r["c_math"] for r in em.rows), needs_size=bool(em.loops),
+            kernels=em.rows + em.loops, callables=callables, cpp_header=f"{prefix}.hpp")
+        render_cpp(em, operators, callables)
+
+    def kernel_symbols(self, k: Kernel, row: dict, abi: ABI, file_names: dict) -> dict:
+        """The header, the function, its parameter and result types, the scalar."""
+        return {"header": file_names["c"], "function": row["c_name"],
+                "input_types": [abi.c(i.kind) for i in k.ctx.inputs.values()],
+                "output_type": row["c_out"], "scalar": abi.scalar}
+
+    def batch_symbols(self, bk, abi: ABI, file_names: dict) -> dict:
+        """``<prefix>_<k>_setup``, ``_apply``, ``_batch`` and the setup struct."""
+        prefix, name = abi.prefix, bk.name
+        return {"setup": f"{prefix}_{name}_setup", "apply": f"{prefix}_{name}_apply",
+                "batch": f"{prefix}_{name}_batch", "setup_type": f"{prefix}_{setup_key(bk)}"}
+
+
+TARGET = CTarget()

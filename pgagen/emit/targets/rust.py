@@ -1,0 +1,231 @@
+"""Emit target Rust: its printer (fused multiply-add chains, float methods), how a kernel
+returns its struct, the file ``<prefix>.rs`` (kernels, operators, methods) laid out by
+rustfmt, and its manifest symbols (docs/design.md §7).
+"""
+
+from __future__ import annotations
+
+import math
+import shutil
+import subprocess
+
+from pgagen.core.targets import RESERVED, camel
+from pgagen.emit.abi import ABI, ParamNames, field_name, kernel_out_key
+from pgagen.emit.batch_rows import setup_key
+from pgagen.emit.operators import method_rows, operator_rows, unary_rows
+from pgagen.emit.targets.base import (ATOM, INDENT, SUM, UNARY, Emission, Printer, Target,
+                                      float_literal)
+from pgagen.frontend.names import symbol
+from pgagen.optimize import ir
+from pgagen.optimize.kernel import Kernel
+
+
+class RustPrinter(Printer):
+    """Rust: float methods, if-expressions that yield the branch results."""
+
+    lang = "rust"
+    neg_paren_always = True   # -x.sqrt() would parse as -(x.sqrt()) anyway; keep explicit
+    functions = {n: n for n in ("sqrt", "sin", "cos", "acos", "atan2", "atan", "abs")}
+    reserved = RESERVED["rust"]
+
+    #: core::f64::consts (clippy's approx_constant denies their literals)
+    CONSTS = {"PI": math.pi, "TAU": math.tau, "E": math.e, "FRAC_PI_2": math.pi / 2,
+              "FRAC_PI_3": math.pi / 3, "FRAC_PI_4": math.pi / 4, "FRAC_PI_6": math.pi / 6,
+              "FRAC_PI_8": math.pi / 8, "FRAC_1_PI": 1 / math.pi, "FRAC_2_PI": 2 / math.pi,
+              "FRAC_2_SQRT_PI": 2 / math.sqrt(math.pi), "SQRT_2": math.sqrt(2),
+              "FRAC_1_SQRT_2": 1 / math.sqrt(2), "LN_2": math.log(2), "LN_10": math.log(10),
+              "LOG2_E": math.log2(math.e), "LOG10_E": math.log10(math.e),
+              "LOG2_10": math.log2(10), "LOG10_2": math.log10(2)}
+
+    def literal(self, q):
+        """A float literal of this language for the rational q."""
+        ty = "f32" if self.scalar == "float" else "f64"
+        for name, value in self.CONSTS.items():
+            if float(q) == value:
+                return f"core::{ty}::consts::{name}"
+        return float_literal(q) + "_" + ty
+
+    #: the generated file's helpers: a * b + c and c - a * b, one fused multiply-add where
+    #: the target has FMA (rustc never contracts a * b + c itself), the plain expression
+    #: elsewhere (templates/rust/fma.rs.j2); each counts 1 mul + 1 add either way
+    FMA, FNMA = "_fma", "_fnma"
+    #: terms per multiply-add chain: a longer sum is split into chains of about this many
+    #: terms, added pairwise at the end.  One chain is the fewest instructions (best in
+    #: loops over independent elements), but its fused steps wait on each other (a
+    #: dependent m = m · a[i] pays them all); 4 keeps motor ∘ motor's 8-term sums at two
+    #: chains (mul + 3 fma + add deep, 9 instructions); 2 was faster only on that chain
+    CHAIN = 4
+
+    def __init__(self, scalar, *a, fuse: bool = True):
+        super().__init__(scalar, *a)
+        self.fuse = fuse
+        #: the helpers the printed code calls (the file defines only those)
+        self.helpers: set[str] = set()
+
+    def visit_Sum(self, node):
+        """A sum with products as chains of fused multiply-adds (:meth:`_fused`); the same
+        operations as the plain sum: each fused product is its mul and its add, the chains'
+        sums the remaining adds, and a negated first term the one neg."""
+        terms = list(node.terms)
+        if not self.fuse or not any(_is_product(t) for _, t in terms) or len(terms) < 2:
+            return Printer.visit_Sum(self, node)
+        if terms[0][0] < 0:                     # -(t0 - t1 ...): the source's one neg
+            text, prec = self._fused([(-s, t) for s, t in terms])
+            return (f"-{text}" if prec == ATOM else f"-({text})"), UNARY
+        return self._fused(terms)
+
+    def _fused(self, terms: list) -> tuple[str, int]:
+        """terms (the first positive) as chains: every non-product term seeds a chain, at
+        least ceil(n / CHAIN) chains, the products fused onto the shortest chain in order (an
+        empty chain takes its first product as the seed; the first term seeds one when no
+        other seed is positive), the chains summed pairwise."""
+        others = [(s, t) for s, t in terms if not _is_product(t)]
+        products = [(s, t) for s, t in terms if _is_product(t)]
+        count = max(1, len(others), -(-len(terms) // self.CHAIN))
+        if count == len(others) and all(s < 0 for s, _ in others):
+            count += 1                          # the first term (a product) seeds one
+        chains: list[list] = [[o] for o in others] + [[] for _ in range(count - len(others))]
+        for p in products:
+            min(chains, key=len).append(p)
+        sign, text, prec = self._pairwise([self._chain(c) for c in chains if c])
+        assert sign > 0, "a chain with a positive seed"
+        return text, prec
+
+    def _chain(self, chain: list) -> tuple[int, str, int]:
+        """(sign, text, precedence) of seed ± products: sign * text is the chain's value."""
+        (sign, seed), rest = chain[0], chain[1:]
+        if not rest:
+            text, prec = self.visit(seed)
+            return sign, text, prec
+        acc = self.expr(seed)
+        for s, t in rest:
+            helper = self.FMA if s == sign else self.FNMA
+            self.helpers.add(helper)
+            a, b = (self.literal(t.q), self.expr(t.a)) if isinstance(t, ir.Scale) else \
+                (self.expr(t.a), self.expr(t.b))
+            acc = f"{helper}({a}, {b}, {acc})"
+        return sign, acc, ATOM
+
+    def _pairwise(self, values: list) -> tuple[int, str, int]:
+        """The signed values summed as a balanced tree (the result's sign is + when any
+        value's is)."""
+        if len(values) == 1:
+            return values[0]
+        half = len(values) // 2
+        (s1, t1, p1), (s2, t2, p2) = self._pairwise(values[:half]), self._pairwise(values[half:])
+        if s1 < 0 < s2:
+            (s1, t1, p1), (s2, t2, p2) = (s2, t2, p2), (s1, t1, p1)
+        right = f"({t2})" if p2 <= SUM else t2
+        return s1, f"{t1} {'+' if s1 == s2 else '-'} {right}", SUM
+
+    def visit_Call(self, node):
+        """Float methods: the receiver in parentheses only when it is not an atom."""
+        Printer.call(self, node.name, [])           # known-function check
+        recv = self._wrap(node.args[0], ATOM)
+        rest = ", ".join(self.expr(a) for a in node.args[1:])
+        return f"{recv}.{self.functions[node.name]}({rest})", ATOM
+
+    def let(self, name, value, assign):
+        """One assignment (a declaration unless ``assign``)."""
+        return f"let {name} = {value};"
+
+    def if_statement(self, st):
+        """An If as this language's if/else."""
+        names = [self.target(t) for t in st.results]
+        pattern = names[0] if len(names) == 1 else f"({', '.join(names)})"
+        lines = [f"let {pattern} = if {self.condition(st.cond)} {{"]
+        lines += self._branch(st.then, st.results)
+        lines.append("} else {")
+        lines += self._branch(st.other, st.results)
+        lines.append("};")
+        return lines
+
+    def _branch(self, stmts, results) -> list[str]:
+        """A branch block whose value is its results (the last let inlined when it is the
+        only result, as clippy's let_and_return asks)."""
+        stmts = list(stmts)
+        if len(results) == 1 and stmts and isinstance(stmts[-1], ir.Let) \
+                and stmts[-1].target == results[0]:
+            tail = self.expr(stmts.pop().expr)
+        else:
+            names = [self.target(t) for t in results]
+            tail = names[0] if len(names) == 1 else f"({', '.join(names)})"
+        return self.block(stmts, set()) + [INDENT + tail]
+
+
+def _is_product(node: ir.Node) -> bool:
+    """A product a * b or q * a: one fused multiply-add with an addend."""
+    return isinstance(node, (ir.Mul, ir.Scale))
+
+
+
+class RustTarget(Target):
+    """Rust: ``pub fn`` on ``Copy`` structs, ``no_std`` unless a kernel calls a float
+    method."""
+
+    language = "rust"
+    printer = RustPrinter
+
+    def param_names(self, inputs: list) -> ParamNames:
+        """snake_case parameters (:meth:`pgagen.emit.abi.ParamNames.rust`)."""
+        return ParamNames.rust(inputs)
+
+    def result(self, k, lines, values, unused, abi, scalar):
+        """Unused inputs bound to ``_``, the result struct as the tail expression."""
+        lines = [f"let _ = {n};" for n in unused] + lines
+        if k.out_kind == "scalar":
+            return lines + [values[0]]
+        fields = ", ".join(f if v == f else f"{f}: {v}"
+                           for f, v in ((field_name(b.name), v)
+                                        for b, v in zip(k.out_fields, values)))
+        return lines + [f"{abi.rust(kernel_out_key(k))} {{ {fields} }}"]
+
+    def kernel_row(self, k, abi, scalar, row):
+        """The function's name, type, parameters, body and the helpers it calls."""
+        inputs = list(k.ctx.inputs.values())
+        names, helpers = self.param_names(inputs), set()
+        return {"rust_name": symbol("rust", k.spec.name), "rust_out": abi.rust(kernel_out_key(k)),
+                "rust_params": ", ".join(f"{names.params[i.name]}: {abi.rust(i.kind)}"
+                                         for i in inputs),
+                "rust_std": bool(row["calls"]), "rust_helpers": helpers,
+                "rust_body": self.body(k, scalar, abi, names, helpers)}
+
+    def render(self, em: Emission) -> None:
+        """``<prefix>.rs``: types, kernels, batch loops, operators, methods, duals."""
+        krows, abi = em.rows, em.abi
+        em.file_names["rust"] = f"{abi.prefix}.rs"
+        em.files[em.file_names["rust"]] = em.env.get_template("rust/lib.rs.j2").render(
+            **em.common, kernels=krows + em.loops, no_std=not any(r["rust_std"] for r in krows),
+            helpers=set().union(*(r["rust_helpers"] for r in krows), em.helpers),
+            operators=operator_rows(em.kernels, abi), methods=method_rows(em.kernels, abi),
+            duals=unary_rows(em.kernels, abi, "hodge"))
+
+    def finish(self, em: Emission) -> None:
+        """The file in rustfmt's layout."""
+        em.files[em.file_names["rust"]] = rustfmt(em.files[em.file_names["rust"]])
+
+    def kernel_symbols(self, k: Kernel, row: dict, abi: ABI, file_names: dict) -> dict:
+        """The file, the function, its parameter and result types, the scalar."""
+        return {"file": file_names["rust"], "function": row["rust_name"],
+                "input_types": [abi.rust(i.kind) for i in k.ctx.inputs.values()],
+                "output_type": row["rust_out"], "scalar": abi.rust("scalar")}
+
+    def batch_symbols(self, bk, abi: ABI, file_names: dict) -> dict:
+        """``<k>_setup``, ``_apply``, ``_batch`` and the setup struct."""
+        name = bk.name
+        return {"setup": f"{name}_setup", "apply": f"{name}_apply", "batch": f"{name}_batch",
+                "setup_type": camel(setup_key(bk))}
+
+
+def rustfmt(text: str) -> str:
+    """Rust source in rustfmt's layout (edition 2021) when rustfmt is on PATH; unchanged
+    otherwise (the source is valid either way)."""
+    exe = shutil.which("rustfmt")
+    if exe is None:
+        return text
+    done = subprocess.run([exe, "--edition", "2021", "--emit", "stdout", "--quiet"],
+                          input=text, capture_output=True, text=True, check=False)
+    return done.stdout if done.returncode == 0 and done.stdout else text
+
+
+TARGET = RustTarget()

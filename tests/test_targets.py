@@ -1,0 +1,144 @@
+"""The target registry (docs/design.md §7): a language is one target class.  A toy target,
+defined here and nowhere in pgagen, is plugged into the registry; the library it builds runs
+and matches the reference evaluator on random inputs, and its manifest passes the verifier's
+manifest check."""
+
+from __future__ import annotations
+
+import json
+import math
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from pgagen.core.targets import LANGUAGES, RESERVED
+from pgagen.emit.abi import field_name, kernel_out_key
+from pgagen.emit.library import render_library
+from pgagen.emit.targets.base import INDENT, Printer, Target
+from pgagen.emit.targets.registry import TARGETS, register
+from pgagen.frontend.spec import KernelSpec
+from pgagen.optimize.kernel import compile_kernel
+from pgagen.reference.evaluator import evaluate_named
+from pgagen.verify.manifest import check_manifest
+
+
+class ToyPrinter(Printer):
+    """Python over SimpleNamespace inputs, results as dicts: enough to run here."""
+
+    lang = "toy"
+    functions = {n: f"math.{n}" for n in ("sqrt", "sin", "cos", "acos", "atan2", "atan")} | \
+        {"abs": "abs"}
+
+    def let(self, name, value, assign):
+        """One assignment."""
+        return f"{name} = {value}"
+
+    def if_statement(self, st):
+        """A Python if/else."""
+        return ([f"if {self.condition(st.cond)}:"] + self.block(st.then, set())
+                + ["else:"] + self.block(st.other, set()))
+
+
+class ToyTarget(Target):
+    """One file ``<prefix>_toy.py`` with one function per kernel; nothing else."""
+
+    language = "toy"
+    printer = ToyPrinter
+
+    def result(self, k, lines, values, unused, abi, scalar):
+        """A dict of the output fields (a bare value for a scalar)."""
+        if k.out_kind == "scalar":
+            return lines + [f"return {values[0]}"]
+        pairs = ", ".join(f"{field_name(b.name)!r}: {v}" for b, v in zip(k.out_fields, values))
+        return lines + [f"return {{{pairs}}}"]
+
+    def kernel_row(self, k, abi, scalar, row):
+        """The function's parameters and body."""
+        inputs = list(k.ctx.inputs.values())
+        return {"toy_params": ", ".join(i.name for i in inputs),
+                "toy_body": self.body(k, "double", abi, self.param_names(inputs))}
+
+    def render(self, em):
+        """The one file, no template."""
+        em.file_names["toy"] = f"{em.abi.prefix}_toy.py"
+        text = ["import math", ""]
+        for r in em.rows:
+            text += [f"def {r['name']}({r['toy_params']}):"] + [INDENT + x for x in r["toy_body"]]
+        em.files[em.file_names["toy"]] = "\n".join(text) + "\n"
+
+    def kernel_symbols(self, k, row, abi, file_names):
+        """The file and the function."""
+        return {"file": file_names["toy"], "function": k.spec.name,
+                "output_type": kernel_out_key(k)}
+
+    def batch_symbols(self, bk, abi, file_names):
+        """No batch loops."""
+        return {}
+
+
+KERNELS = [("gp_motors", "A * B", [("A", "motor"), ("B", "motor")]),
+           ("join_points", "P & Q", [("P", "point"), ("Q", "point")]),
+           ("line_norm", "norm(L)", [("L", "line")])]
+
+
+@pytest.fixture(scope="module")
+def toy_library(tmp_path_factory):
+    """The toy target registered for the module's tests, and the library it built."""
+    mp = pytest.MonkeyPatch()
+    mp.setitem(TARGETS, "toy", ToyTarget())
+    try:
+        kernels = [compile_kernel(KernelSpec(n, e, 3, ins)) for n, e, ins in KERNELS]
+        files = render_library(kernels, "toyl", ["toy"], "double", "test")
+    finally:
+        mp.undo()
+    folder = tmp_path_factory.mktemp("toy")
+    for name, text in files.items():
+        (folder / name).write_text(text)
+    return kernels, files, folder
+
+
+def test_the_core_languages_are_registered_in_order():
+    """Every language of the core list has a target, in the list's order, whose printer's
+    reserved words are the core table."""
+    assert list(TARGETS) == list(LANGUAGES)
+    for name, target in TARGETS.items():
+        assert target.language == name
+        assert target.printer.reserved == RESERVED[name]
+
+
+def test_a_plugged_in_target_writes_only_its_files(toy_library):
+    """The toy language gets its one file, KERNELS.md and the manifest, with its symbols."""
+    _, files, _ = toy_library
+    assert sorted(files) == ["KERNELS.md", "manifest.json", "toyl_toy.py"]
+    manifest = json.loads(files["manifest.json"])
+    assert manifest["files"] == {"toy": "toyl_toy.py"}
+    assert [sorted(k["symbols"]) for k in manifest["kernels"]] == [["toy"]] * len(KERNELS)
+    assert "toy" not in TARGETS                 # the registry is as it was
+
+
+def test_a_plugged_in_target_passes_the_manifest_check(toy_library):
+    """The verifier's manifest check accepts the toy symbols (a file in the folder)."""
+    _, files, folder = toy_library
+    check_manifest(json.loads(files["manifest.json"]), folder)
+
+
+def test_a_plugged_in_target_computes_the_reference_values(toy_library):
+    """Each toy function on random inputs equals the reference evaluator's result."""
+    kernels, files, _ = toy_library
+    scope: dict = {}
+    exec(compile(files["toyl_toy.py"], "toyl_toy.py", "exec"), scope)   # noqa: S102
+    rng = np.random.default_rng(20)
+    for k in kernels:
+        fn = scope[k.spec.name]
+        for _ in range(5):
+            values = {i.name: {b: float(rng.normal()) for b in i.blades}
+                      for i in k.ctx.inputs.values()}
+            args = [SimpleNamespace(**{field_name(b): v for b, v in values[n].items()})
+                    for n in k.ctx.inputs]
+            got = fn(*args)
+            blades = [b.name for b in k.out_fields]
+            want = evaluate_named(k.spec.expr, 3, values, blades)
+            got = [got] if k.out_kind == "scalar" else [got[field_name(b)] for b in blades]
+            assert np.allclose(got, want, rtol=1e-12, atol=1e-12), (k.spec.name, got, want)
+            assert all(math.isfinite(g) for g in got)
