@@ -35,7 +35,7 @@ def _rows(report):
 def test_sandwich_forms_verify(tmp_path, scalar):
     out = _gen(tmp_path, "M >> P", ["M:motor", "P:point"], ["M:normalized", "P:unit"], scalar)
     man = json.loads((out / "manifest.json").read_text())
-    (entry,) = man["soa"]
+    (entry,) = man["forms"]
     assert man["files"]["c_soa"] == "pga3d_soa.h" and (out / "pga3d_soa.h").is_file()
     soa, batch = entry["forms"]["soa"], entry["forms"]["batch_soa"]
     # no weight stream for the unit point, no store of the constant weight 1
@@ -59,7 +59,7 @@ def test_product_of_versors_has_the_elementwise_form_only(tmp_path):
 def test_other_kernels_get_no_soa_header(tmp_path):
     out = _gen(tmp_path, "P & Q", ["P:point", "Q:point"])
     man = json.loads((out / "manifest.json").read_text())
-    assert "soa" not in man and "c_soa" not in man["files"]
+    assert "forms" not in man and "c_soa" not in man["files"]
     assert not (out / "pga3d_soa.h").exists()
 
 

@@ -34,7 +34,7 @@ def _function(text: str, name: str) -> str:
 def test_manifest_entry_and_layout_of_a_motor(tmp_path):
     out = _gen(tmp_path, "A * B", ["A:motor", "B:motor"], lang="glsl")
     man = json.loads((out / "manifest.json").read_text())
-    (entry,) = man["soa"]
+    (entry,) = man["forms"]
     form = entry["forms"]["vec4"]
     assert form.pop("executes").endswith("22 vec4 mul (signs included), 10 vec4 add, "
                                          "6 swizzles or constructors")
@@ -155,7 +155,7 @@ def test_verify_fails_on_a_broken_conversion_and_a_bad_entry(tmp_path):
                                  "m[0].w, m[1].x, m[1].z, m[1].w, m[1].y);", 1))
     man_path = out / "manifest.json"
     man = json.loads(man_path.read_text())
-    man["soa"][0]["forms"]["vec4"]["glsl_double"] = "pga3d_k_vec4(A, B); }"
+    man["forms"][0]["forms"]["vec4"]["glsl_double"] = "pga3d_k_vec4(A, B); }"
     man_path.write_text(json.dumps(man))
     rows = _rows(out)
     assert not rows["k_vec4", "glsl_es"].ok and rows["k_vec4", "glsl"].ok
@@ -167,7 +167,7 @@ def test_verify_fails_on_a_broken_conversion_and_a_bad_entry(tmp_path):
 def test_other_kernels_get_no_vec4_form(tmp_path):
     out = _gen(tmp_path, "P & Q", ["P:point", "Q:point"], lang="glsl")
     man = json.loads((out / "manifest.json").read_text())
-    assert not man.get("soa") and "_vec4(" not in (out / "pga3d.glsl").read_text()
+    assert not man.get("forms") and "_vec4(" not in (out / "pga3d.glsl").read_text()
 
 
 @pytest.mark.skipif(shutil.which("glslangValidator") is None, reason="no glslangValidator")

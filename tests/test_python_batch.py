@@ -31,7 +31,7 @@ def _forms() -> list[tuple]:
     for lib in ("pga2d", "pga3d"):
         man = json.loads((ROOT / "generated" / lib / "manifest.json").read_text())
         kernels = {k["name"]: k for k in man["kernels"]}
-        for e in man["soa"]:
+        for e in man["forms"]:
             f = e["forms"].get("batch_soa") or {}
             if f.get("python"):
                 k = kernels[e["name"]]

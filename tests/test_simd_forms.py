@@ -25,7 +25,7 @@ def test_motor_motor_simd_verifies(tmp_path, scalar):
     out = _gen(tmp_path, "A * B", ["A:motor", "B:motor"], scalar=scalar)
     man = json.loads((out / "manifest.json").read_text())
     assert man["files"]["c_simd"] == "pga3d_simd.h"
-    (entry,) = man["soa"]
+    (entry,) = man["forms"]
     assert entry["forms"]["simd"]["c"] == "pga3d_k_simd"
     # what one call executes, counted from the emitted statements
     assert entry["forms"]["simd"]["executes"] == (
@@ -50,7 +50,7 @@ def test_other_kernels_get_no_simd_header(tmp_path):
     out = _gen(tmp_path, "M >> P", ["M:motor", "P:point"], ["M:normalized", "P:unit"])
     man = json.loads((out / "manifest.json").read_text())
     assert "c_simd" not in man["files"] and not (out / "pga3d_simd.h").exists()
-    assert all("simd" not in e["forms"] for e in man["soa"])
+    assert all("simd" not in e["forms"] for e in man["forms"])
 
 
 def test_verify_fails_on_a_broken_simd_kernel(tmp_path):
@@ -140,7 +140,7 @@ def test_rust_linear_form_verifies_and_fails_when_broken(tmp_path):
     out = _gen(tmp_path, "M >> L", ["M:motor", "L:line"], ["M:normalized"], "float",
                batch=True, lang="rust")
     man = json.loads((out / "manifest.json").read_text())
-    (entry,) = man["soa"]
+    (entry,) = man["forms"]
     assert entry["forms"]["simd"]["rust"] == "k_simd" and "c_simd" not in man["files"]
     assert "6 multiply-adds per lane per call" in entry["forms"]["simd"]["executes"]
     rs = out / "pga3d.rs"
@@ -162,7 +162,7 @@ def test_aos_batch_two_per_vector_verifies_and_fails_when_broken(tmp_path):
     out = _gen_batch(tmp_path, "M >> P", ["M:motor", "P:point"], ["M:normalized", "P:unit"],
                      "float")
     man = json.loads((out / "manifest.json").read_text())
-    (entry,) = man["soa"]
+    (entry,) = man["forms"]
     assert entry["forms"]["batch_simd"]["c"] == "pga3d_k_batch_simd"
     assert entry["forms"]["batch_simd"]["executes"].endswith(
         "3 vector multiply-adds per two elements")
@@ -185,7 +185,7 @@ def test_fold_keeps_the_chain_in_vectors_and_verify_checks_the_carry(tmp_path):
     still passes."""
     out = _gen(tmp_path, "A * B", ["A:motor", "B:motor"], (), "float")
     man = json.loads((out / "manifest.json").read_text())
-    (entry,) = man["soa"]
+    (entry,) = man["forms"]
     assert entry["forms"]["fold_simd"]["c"] == "pga3d_k_fold_simd"
     h = out / "pga3d_simd.h"
     text = h.read_text()

@@ -12,13 +12,11 @@ Each loop body calls the library's own ``static inline`` kernel on structs assem
 arrays, so it is the same verified program; gcc/clang scalar-replace the structs, and the
 loop over fields vectorizes without shuffles.  Pointers exist only for fields the kernel reads
 (no weight stream for a unit point) and outputs that are not constant (a unit point's weight
-1 is not stored).  The manifest lists the forms under ``"soa"`` (one entry per kernel, the
+1 is not stored).  The manifest lists the forms under ``"forms"`` (one entry per kernel, the
 C symbols and the streams), and ``pgagen verify`` checks them like the kernels.
 """
 
 from __future__ import annotations
-
-import json
 
 from pgagen.core import poly as P
 from pgagen.emit.abi import ABI, field_name
@@ -254,7 +252,7 @@ def render_python(env, kernels: list[Kernel], batches, entries: list[dict]) -> s
 def render_forms(env, common: dict, kernels: list[Kernel], prefix: str, scalar: str,
                  header: str | None, batches=(), abi: ABI | None = None
                  ) -> tuple[dict[str, str], list[dict], list]:
-    """({file: text}, manifest "soa" entries, form rows) for the kernels with SoA forms; a kernel
+    """({file: text}, manifest "forms" entries, form rows) for the kernels with SoA forms; a kernel
     with a batch split (``batches``) uses its setup/apply parts in the batch form.  Without
     a C header (no C requested) only the entries, without C symbols."""
     splits = {bk.name: bk for bk in batches if len(bk.element) == 1}
@@ -297,17 +295,15 @@ def render_rust(env, forms: list[dict], entries: list[dict]) -> str:
     return env.get_template("rust/batch_soa.rs.j2").render(forms=forms) if forms else ""
 
 
-def add_to_manifest(files: dict[str, str], soa_files: dict[str, str], entries: list[dict]) -> None:
-    """Record the SoA header and entries in manifest.json (same formatting)."""
+def add_to_manifest(data: dict, soa_files: dict[str, str], entries: list[dict]) -> None:
+    """Record the SoA header (``files.c_soa``) and the entries (``forms``) in the manifest
+    ``data``."""
     for e in entries:                           # only forms some language emitted
         e["forms"] = {n: f for n, f in e["forms"].items()
                       if {"c", "rust", "python"} & set(f)}
     entries = [e for e in entries if e["forms"]]
     if not entries:
         return
-    data = json.loads(files["manifest.json"])
     if soa_files:
         data["files"]["c_soa"] = next(iter(soa_files))
-    data["soa"] = entries
-    files.update(soa_files)
-    files["manifest.json"] = json.dumps(data, indent=1) + "\n"
+    data["forms"] = entries

@@ -29,18 +29,16 @@ program are kept (balanced, early-ready terms first), so its dependency depth is
 C form's.  On GPUs that execute vec4 arithmetic lane by lane (and on llvmpipe, which
 vectorizes across invocations) the form executes the program's vector operations ×4
 scalar lanes, zero lanes included; its gain is the storage (16-byte blocks for SSBOs and
-uniforms, no per-field loads).  ``pgagen verify`` runs every form (manifest ``"soa"``
+uniforms, no per-field loads).  ``pgagen verify`` runs every form (manifest ``"forms"``
 form ``vec4``, one key per GLSL library) against the reference on the kernel's samples.
 """
 
 from __future__ import annotations
 
-import json
-
 from pgagen.emit import lanes as L
 from pgagen.emit import simd_linear
 from pgagen.emit.abi import ABI, field_name, kernel_out_key
-from pgagen.emit.manifest import soa_form
+from pgagen.emit.manifest import form_entry
 from pgagen.optimize.cost import ops_text
 from pgagen.optimize.kernel import Kernel
 
@@ -252,15 +250,14 @@ def _conversion(alg, prefix: str, key: str, blades: list[str], scalar: str) -> d
             "from_args": ", ".join(back)}
 
 
-def add_to_manifest(files: dict[str, str], entries: list[dict], file_names: dict) -> None:
-    """Record each kernel's ``vec4`` form in its manifest "soa" entry: the function in each
-    GLSL library that has it (keys glsl, glsl_double, glsl_es) and the conversions."""
+def add_to_manifest(data: dict, entries: list[dict], file_names: dict) -> None:
+    """Record each kernel's ``vec4`` form in its entry of the manifest ``data``'s "forms":
+    the function in each GLSL library that has it (keys glsl, glsl_double, glsl_es) and the
+    conversions."""
     if not entries:
         return
-    data = json.loads(files["manifest.json"])
     for e in entries:
-        form = soa_form(data, e["name"], "vec4")
+        form = form_entry(data, e["name"], "vec4")
         form.update({v: e["function"] for v in ("glsl", "glsl_double", "glsl_es")
                      if file_names.get(v) and (v != "glsl_double" or e["double"])})
         form.update(to_vec4=e["to_vec4"], from_vec4=e["from_vec4"], executes=e["executes"])
-    files["manifest.json"] = json.dumps(data, indent=1) + "\n"

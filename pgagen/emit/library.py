@@ -220,49 +220,52 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
 
 
 def _add_forms(em: Emission, langs, targets, packages, version) -> None:
-    """The packages, KERNELS.md, manifest.json and the vectorizing forms."""
+    """The packages, KERNELS.md, the vectorizing forms and manifest.json (built here as one
+    dict, serialized once)."""
     files, file_names, abi = em.files, em.file_names, em.abi
     kernels, batches = em.kernels, em.batches
     files.update(package_files(em.env, em.common, check_packages(list(packages), langs),
                                file_names, [batch_package_row(bk, abi) for bk in batches],
                                version))
-    files["KERNELS.md"] = kernel_table(kernels, abi.prefix, em.common["dim"], batches)
-    files["manifest.json"] = json.dumps(
-        manifest(kernels, em.rows, kernels[0].ctx.alg, abi, file_names, targets, batches),
-        indent=1) + "\n"
+    data = manifest(kernels, em.rows, kernels[0].ctx.alg, abi, file_names, targets, batches)
+    headers: dict[str, str] = {}                    # the forms' C headers
     if {"c", "rust", "python"} & set(langs):          # SoA entry points (emit/batch_forms)
-        _add_soa_forms(em.env, em.common, kernels, batches, abi, langs, files, file_names)
-        _add_simd_forms(em.env, em.common, kernels, batches, abi, langs, files, file_names)
-    glsl_vec4.add_to_manifest(files, em.vec4, file_names)     # <k>_vec4 (emit/glsl_vec4)
-    files["KERNELS.md"] += forms_table(json.loads(files["manifest.json"]).get("soa") or [])
+        _add_soa_forms(em, data, langs, headers)
+        _add_simd_forms(em, data, langs, headers)
+    glsl_vec4.add_to_manifest(data, em.vec4, file_names)     # <k>_vec4 (emit/glsl_vec4)
+    files["KERNELS.md"] = kernel_table(kernels, abi.prefix, em.common["dim"], batches) + \
+        forms_table(data.get("forms") or [])
+    files["manifest.json"] = json.dumps(data, indent=1) + "\n"
+    files.update(headers)
 
 
-def _add_soa_forms(env, common, kernels, batches, abi: ABI, langs, files, file_names) -> None:
+def _add_soa_forms(em: Emission, data: dict, langs, headers: dict) -> None:
     """The structure-of-arrays forms (:mod:`pgagen.emit.batch_forms`): a C header, Rust and
     Python functions appended to those files, and their manifest entries."""
-    soa, entries, forms = batch_forms.render_forms(env, common, kernels, abi.prefix,
-                                                   abi.scalar, file_names.get("c"), batches,
-                                                   abi)
+    files, file_names, abi = em.files, em.file_names, em.abi
+    soa, entries, forms = batch_forms.render_forms(em.env, em.common, em.kernels, abi.prefix,
+                                                   abi.scalar, file_names.get("c"),
+                                                   em.batches, abi)
     if "rust" in langs:
-        files[file_names["rust"]] += batch_forms.render_rust(env, forms, entries)
+        files[file_names["rust"]] += batch_forms.render_rust(em.env, forms, entries)
     if "python" in langs:
-        files[file_names["python"]] += batch_forms.render_python(env, kernels, batches,
-                                                                 entries)
-    batch_forms.add_to_manifest(files, soa, entries)
+        files[file_names["python"]] += batch_forms.render_python(em.env, em.kernels,
+                                                                 em.batches, entries)
+    batch_forms.add_to_manifest(data, soa, entries)
+    headers.update(soa)
 
 
-def _add_simd_forms(env, common, kernels, batches, abi: ABI, langs, files, file_names
-                    ) -> None:
+def _add_simd_forms(em: Emission, data: dict, langs, headers: dict) -> None:
     """The explicit-SIMD forms: ``<prefix>_simd.h`` (:mod:`pgagen.emit.simd_forms`), the Rust
     linear forms appended to the Rust file (:mod:`pgagen.emit.simd_linear`), their manifest
     entries."""
-    simd_files, simd = simd_forms.render_simd(env, common, kernels, abi.prefix, abi.scalar,
-                                              file_names.get("c"), abi, batches)
+    files, file_names, abi = em.files, em.file_names, em.abi
+    simd_files, simd = simd_forms.render_simd(em.env, em.common, em.kernels, abi.prefix,
+                                              abi.scalar, file_names.get("c"), abi, em.batches)
     if "rust" in langs:
-        rust_simd, rust_entries = simd_linear.render_rust(env, batches, abi,
-                                                          common["rust_scalar"])
+        rust_simd, rust_entries = simd_linear.render_rust(em.env, em.batches, abi,
+                                                          em.common["rust_scalar"])
         files[file_names["rust"]] += rust_simd
         simd += rust_entries
-    simd_forms.add_to_manifest(files, simd_files, simd)
-
-
+    simd_forms.add_to_manifest(data, simd_files, simd)
+    headers.update(simd_files)

@@ -44,26 +44,26 @@ def kernel_table(kernels: list[Kernel], prefix: str, dim: int, batches=()) -> st
     return "\n".join(lines) + "\n"
 
 
-def soa_form(data: dict, name: str, form: str) -> dict:
-    """Form ``form`` of kernel ``name`` in the manifest's "soa" entries (entry and form
+def form_entry(data: dict, name: str, form: str) -> dict:
+    """Form ``form`` of kernel ``name`` in the manifest's "forms" entries (entry and form
     created where missing), for the emitters that add forms to it."""
-    soa = data.setdefault("soa", [])
-    row = next((r for r in soa if r["name"] == name), None)
+    entries = data.setdefault("forms", [])
+    row = next((r for r in entries if r["name"] == name), None)
     if row is None:
         row = {"name": name, "forms": {}}
-        soa.append(row)
+        entries.append(row)
     return row["forms"].setdefault(form, {})
 
 
-def forms_table(soa: list[dict]) -> str:
-    """The KERNELS.md section of the vectorizing forms (manifest "soa"): per kernel and form
+def forms_table(entries: list[dict]) -> str:
+    """The KERNELS.md section of the vectorizing forms (manifest "forms"): per kernel and form
     what one element or call executes."""
-    if not soa:
+    if not entries:
         return ""
     lines = ["", "Vectorizing forms (README \"Structure-of-arrays entry points\", \"Explicit-SIMD "
              "forms\", \"GLSL vec4 blocks\"): what each executes", "",
              "| kernel | form | executes |", "|---|---|---|"]
-    for e in soa:
+    for e in entries:
         for form, f in e["forms"].items():
             what = (f"{format_ops(f['per_element_ops'])} per element" if "per_element_ops" in f
                     else f.get("executes", ""))

@@ -14,17 +14,15 @@ fields, a broadcast of an input coefficient a vector literal of its field (a bro
 load), a permutation ``<PREFIX>_SHUFFLE``, a coefficient vector a literal multiplied in;
 gcc contracts the products and sums into FMA where allowed (-ffp-contract=fast, the
 default of -std=gnu*).  ``pgagen verify`` checks every ``<k>_simd`` against the reference
-like the scalar kernel (manifest ``"soa"`` form ``simd``).
+like the scalar kernel (manifest ``"forms"`` form ``simd``).
 """
 
 from __future__ import annotations
 
-import json
-
 from pgagen.emit import lanes as L
 from pgagen.emit import simd_linear
 from pgagen.emit.abi import ABI, field_name, kernel_out_key
-from pgagen.emit.manifest import soa_form
+from pgagen.emit.manifest import form_entry
 from pgagen.optimize.cost import ops_text
 from pgagen.optimize.kernel import Kernel
 
@@ -202,19 +200,15 @@ def _vector_ops(ops: dict[str, int]) -> str:
             f"{ops['perm']} shuffles, {ops['splats']} broadcasts of struct fields")
 
 
-def add_to_manifest(files: dict[str, str], simd_files: dict[str, str], entries: list[dict]
-                    ) -> None:
-    """Record the header in manifest.json (files.c_simd) and each kernel's ``simd`` form in
-    its "soa" entry, where ``pgagen verify`` finds the forms."""
+def add_to_manifest(data: dict, simd_files: dict[str, str], entries: list[dict]) -> None:
+    """Record the header in the manifest ``data`` (files.c_simd) and each kernel's ``simd``
+    form in its "forms" entry, where ``pgagen verify`` finds the forms."""
     if not entries:
         return
-    data = json.loads(files["manifest.json"])
     if simd_files:
         data["files"]["c_simd"] = next(iter(simd_files))
     for e in entries:                   # {"name", and "c" and/or "rust": the symbol}
-        form = soa_form(data, e["name"], e.get("form", "simd"))
+        form = form_entry(data, e["name"], e.get("form", "simd"))
         form.update({lang: e[lang] for lang in ("c", "rust") if lang in e})
         if "executes" in e:                 # the C form's account where there is one
             form.setdefault("executes", e["executes"])
-    files.update(simd_files)
-    files["manifest.json"] = json.dumps(data, indent=1) + "\n"

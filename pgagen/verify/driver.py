@@ -18,10 +18,11 @@ import numpy as np
 from pgagen.core.targets import LANGUAGES, VARIANTS
 from pgagen.verify import run_c, run_glsl, run_python, run_rust  # noqa: F401 (their runners)
 from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, DEFAULT_SAMPLES, Kernel, VerifyError,
-                                 VerifyReport, VerifyRow, attach_batches, batch_sym, fail_row,
-                                 inputs_of, output_of, precision, variant_precision)
+                                 VerifyReport, VerifyRow, attach_batches, attach_forms,
+                                 batch_sym, fail_row, inputs_of, output_of, precision,
+                                 variant_precision)
 from pgagen.verify.manifest import ManifestError, check_manifest
-from pgagen.verify.run_c import attach_soa, c_setup_fields
+from pgagen.verify.run_c import c_setup_fields
 from pgagen.verify.run_glsl import GLContext, run_glsl_batch
 from pgagen.verify.run_python import python_setup_source
 from pgagen.verify.runner import RUNNERS, Run
@@ -95,7 +96,7 @@ def verify_dir(path, langs=None, samples: int = DEFAULT_SAMPLES, seed: int = 0,
     if samples < 1:
         raise VerifyError("samples must be at least 1")
     kernels = _kernels_of(manifest)
-    batch_rows = attach_batches(manifest, kernels) + attach_soa(manifest, kernels)
+    batch_rows = attach_batches(manifest, kernels) + attach_forms(manifest, kernels)
     variants, missing_rows = _plan(manifest.get("files") or {}, selected, kernels)
     clock = Clock()
     results = _run_all(Run(folder, manifest, alg, kernels, clock), variants, samples, seed)
@@ -181,7 +182,7 @@ def _run_all(run: Run, variants: list[tuple[str, str]], samples: int,
                     results[v] += batch_results(ks, v, rows)
                 results[v] += [rows.get(f"{k.name}_{f}") or fail_row(   # SoA, SIMD, vec4
                     k, v, k.ref_error or "not run (build failed)")._replace(
-                        kernel=f"{k.name}_{f}") for k in ks for f, e in k.soa.items() if v in e]
+                        kernel=f"{k.name}_{f}") for k in ks for f, e in k.forms.items() if v in e]
             if glsl_batch:
                 results["glsl_batch"] = glsl_batch_results(run.folder, manifest, kernels,
                                                            run.alg, gl, clock, builts)
@@ -211,7 +212,7 @@ def _order_rows(report: VerifyReport, kernels: list[Kernel]) -> None:
     """Sort the rows by kernel (batch forms after their kernel), then language."""
     order = {k.name: k.index for k in kernels}
     order.update({f"{k.name}_batch": k.index + 0.5 for k in kernels if k.batch})
-    order.update({f"{k.name}_{f}": k.index + 0.6 for k in kernels for f in k.soa})
+    order.update({f"{k.name}_{f}": k.index + 0.6 for k in kernels for f in k.forms})
     report.rows.sort(key=lambda r: (order.get(r.kernel, 0), REPORT_ORDER.get(r.lang, 99)))
     if not report.rows:
         report.rows.append(VerifyRow("-", "-", math.nan, math.nan, False,

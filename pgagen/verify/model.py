@@ -252,7 +252,7 @@ class Kernel:
     valid: dict = field(default_factory=dict)      # precision -> bool (n,)
     ref_error: str | None = None
     batch: "Batch | None" = None
-    soa: dict = field(default_factory=dict)        # form -> manifest "soa" form entry
+    forms: dict = field(default_factory=dict)      # form -> its manifest "forms" entry
 
     @property
     def out_kind(self) -> str | None:
@@ -357,3 +357,18 @@ def precision(manifest: dict) -> str:
     """The manifest's scalar type as "float" or "double"."""
     s = str(manifest.get("scalar", "double")).lower()
     return "float" if s in ("float", "f32", "single") else "double"
+
+
+def attach_forms(manifest: dict, kernels: list[Kernel]) -> list[VerifyRow]:
+    """Attach the manifest's "forms" entries (the vectorizing forms: SoA, SIMD, vec4) to
+    their kernels; rows for entries naming no kernel."""
+    by_name = {k.name: k for k in kernels}
+    bad = []
+    for entry in manifest.get("forms") or []:
+        k = by_name.get(entry.get("name"))
+        if k is None:
+            bad.append(VerifyRow(f"{entry.get('name')}_forms", "-", math.nan, math.nan, False,
+                                 f"forms entry: no kernel named {entry.get('name')!r}"))
+            continue
+        k.forms = dict(entry.get("forms") or {})
+    return bad

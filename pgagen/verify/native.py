@@ -117,7 +117,7 @@ def run_native(lang: str, label: str, prec: str, built: Built, runnable: list[Ke
                 if lerr:
                     brow = brow._replace(ok=False, message=lerr + "; " + brow.message)
                 rows[brow.kernel] = brow
-            for form in [f for f, e in k.soa.items() if lang in e]:     # the SoA forms
+            for form in [f for f, e in k.forms.items() if lang in e]:     # the SoA forms
                 got = call_ctypes(getattr(lib, f"pgv_{form}_{k.index}"), k, dtype)
                 rows[f"{k.name}_{form}"] = compare(k, lang, prec, got, k.out_fields,
                                                    alg)._replace(kernel=f"{k.name}_{form}")

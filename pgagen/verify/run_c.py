@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import ctypes
 import itertools
-import math
 import shutil
 from pathlib import Path
 from typing import Callable
@@ -42,7 +41,7 @@ def _c_source(kernels: list[Kernel], alg: AlgebraInfo, headers: list[str], ctype
         lines.append("")
         if batch_sym(k, "c", BATCH_KEYS["c"]):
             lines += _c_batch_source(k, alg, types, otype, ctype)
-        for form, entry in k.soa.items():
+        for form, entry in k.forms.items():
             if "c" in entry:
                 lines += _c_soa_source(k, alg, form, entry, ctype)
     return "\n".join(lines) + "\n"
@@ -68,21 +67,6 @@ def _c_call_source(k: Kernel, alg: AlgebraInfo, name: str, fn: str, types: list[
     lines.append("    }")
     lines.append("}")
     return lines
-
-
-def attach_soa(manifest: dict, kernels: list[Kernel]) -> list[VerifyRow]:
-    """Attach the manifest's "soa" entries (structure-of-arrays forms, emit/batch_forms) to
-    their kernels; rows for entries naming no kernel."""
-    by_name = {k.name: k for k in kernels}
-    bad = []
-    for entry in manifest.get("soa") or []:
-        k = by_name.get(entry.get("name"))
-        if k is None:
-            bad.append(VerifyRow(f"{entry.get('name')}_soa", "c", math.nan, math.nan, False,
-                                 f"soa entry: no kernel named {entry.get('name')!r}"))
-            continue
-        k.soa = dict(entry.get("forms") or {})
-    return bad
 
 
 def _c_soa_source(k: Kernel, alg: AlgebraInfo, form: str, entry: dict, ctype: str) -> list[str]:

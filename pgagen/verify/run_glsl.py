@@ -39,7 +39,7 @@ def vec4_form(k: Kernel, variant: str) -> dict | None:
     """The kernel's manifest ``vec4`` form (emit/glsl_vec4) if it has one for this GLSL
     variant and names a function and one to_vec4 conversion per input (identifiers only:
     they go into the shader's text), else None."""
-    e = k.soa.get("vec4")
+    e = k.forms.get("vec4")
     if not isinstance(e, dict) or variant not in e:
         return None
     names = [e.get(variant), e.get("from_vec4")] + list(e.get("to_vec4") or [])
@@ -222,7 +222,7 @@ def run_glsl(variant: str, built: Built, runnable: list[Kernel], alg: AlgebraInf
     for k in built.good:
         if id(k) not in todo:
             continue
-        if variant in (k.soa.get("vec4") or {}) and vec4_form(k, variant) is None:
+        if variant in (k.forms.get("vec4") or {}) and vec4_form(k, variant) is None:
             rows[f"{k.name}_vec4"] = fail_row(k, variant, "vec4 form: the manifest needs a "
                                               "function, from_vec4 and one to_vec4 per input "
                                               "(identifiers)")._replace(kernel=f"{k.name}_vec4")

@@ -96,7 +96,7 @@ def run_python(folder: Path, manifest: dict, kernels: list[Kernel],
                     return _fn(*[args[a] for a in _order])
 
                 rows.append(batch_row(_python_kernel(k, batch_call, alg, mod), k))
-            form = (k.soa.get("batch_soa") or {})
+            form = (k.forms.get("batch_soa") or {})
             if form.get("python"):                    # A @ X + t (emit/batch_forms.py)
                 sfn = getattr(mod, form["python"], None)
                 name = f"{k.name}_batch_soa"

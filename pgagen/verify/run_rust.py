@@ -42,7 +42,7 @@ def _rust_source(kernels: list[Kernel], alg: AlgebraInfo, path: Path, rtype: str
                                    sym["function"])
         if batch_sym(k, "rust", BATCH_KEYS["rust"]):
             lines += _rust_batch_source(k, alg, types, otype, rtype)
-        for form, entry in k.soa.items():
+        for form, entry in k.forms.items():
             if "rust" in entry and form == "simd":  # <k>_simd: the kernel's signature
                 lines += _rust_call_source(k, alg, types, otype, rtype, f"pgv_simd_{ki}",
                                            entry["rust"])
