@@ -1,6 +1,7 @@
 """The layout is the pipeline (README "Architecture"): each stage imports only the stages
 below it, no function-local imports dodge a cycle, no private name crosses a module, and
-modules, functions and docstrings stay small and present.  Read with ``ast``, not imported."""
+modules, functions and docstrings stay small and present, and a language is named only in its
+target, its verify runner and the core list.  Read with ``ast``, not imported."""
 
 from __future__ import annotations
 
@@ -189,3 +190,51 @@ def test_the_rules_can_fail():
     assert "emit.library" in targets and "core.ops" in targets
     assert [t for fn in _function_bodies(tree) for t, _, _ in _imports(fn)] == ["core.ops"]
     assert STAGES.index("emit") > STAGES.index("core")
+
+
+# -- one place per language ------------------------------------------------------------------
+
+#: the names of the target languages and their output variants (pgagen.core.targets)
+LANGUAGE_NAMES = {"c", "cpp", "rust", "glsl", "glsl_double", "glsl_es", "python"}
+#: where a language may be named as a string: the core list, its target, its verify runner
+LANGUAGE_HOMES = ("core.targets", "emit.targets.", "verify.run_", "verify.runner")
+#: the stages the rule covers
+LANGUAGE_STAGES = ("emit", "verify")
+#: modules that still name languages: the vectorizing forms (until they are a registry of
+#: language-neutral forms), the ready packages, and verify's variant precision, batch symbol
+#: keys and GLSL compute-shader check
+PENDING_LANGUAGE_NAMES = {"emit.library", "emit.batch_forms", "emit.simd_forms",
+                          "emit.simd_linear", "emit.glsl_vec4", "emit.packages",
+                          "verify.driver", "verify.model"}
+
+
+def _language_literals(tree: ast.AST) -> list[str]:
+    """``line N: 'rust'`` for each string constant that is a language's name."""
+    return [f"line {n.lineno}: {n.value!r}" for n in ast.walk(tree)
+            if isinstance(n, ast.Constant) and isinstance(n.value, str)
+            and n.value in LANGUAGE_NAMES]
+
+
+@pytest.mark.parametrize("module", sorted(m for m in MODULES
+                                          if _stage(m) in LANGUAGE_STAGES))
+def test_languages_are_named_only_in_their_targets(module):
+    """A language's name appears as a string only in the core list, its target
+    (``emit/targets/<language>.py``) and its verify runner: every other module reads the
+    registries, so adding a language is one target module plus one runner."""
+    if module.startswith(LANGUAGE_HOMES) or module in PENDING_LANGUAGE_NAMES:
+        return
+    found = _language_literals(MODULES[module])
+    assert not found, f"pgagen.{module} names languages: {found}"
+
+
+def test_the_pending_language_modules_still_name_languages():
+    """Each module on the pending list still needs to be there (the list only shrinks)."""
+    stale = [m for m in sorted(PENDING_LANGUAGE_NAMES)
+             if m not in MODULES or not _language_literals(MODULES[m])]
+    assert not stale, f"in line now, remove from PENDING_LANGUAGE_NAMES: {stale}"
+
+
+def test_the_language_rule_can_fail():
+    """The language rule sees a language named outside its target."""
+    tree = ast.parse('def f(langs):\n    return "rust" in langs\n')
+    assert _language_literals(tree) == ["line 2: 'rust'"]

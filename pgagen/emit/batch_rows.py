@@ -1,5 +1,6 @@
-"""Emit: the batch forms' template rows — setup/apply as printable kernels, the array loops
-(C, Rust, Python), the GLSL compute shader, the Rust package's length test.
+"""Emit: the batch kernels' template rows — setup/apply as printable kernels, the shared keys
+of the array loops (each target prints its own), the compute shader, the package's length
+test.
 
 Kept apart from the single-kernel rows of :mod:`pgagen.emit.library`, so that batch entry
 points (array-of-structs loops here, structure-of-arrays forms in
@@ -12,7 +13,7 @@ from dataclasses import replace
 
 from pgagen.core.algebra import Blade
 from pgagen.derive.evaluate import Derivation
-from pgagen.emit.abi import ABI, ParamNames, field_name, kernel_out_key
+from pgagen.emit.abi import ABI, field_name, kernel_out_key
 from pgagen.optimize.cost import ops_text
 from pgagen.optimize.kernel import Kernel
 
@@ -35,8 +36,7 @@ def batch_parts(bk) -> tuple[Kernel, Kernel]:
 
 def batch_package_row(bk, abi: ABI) -> dict:
     """What the Rust package's length test calls: <k>_batch(default setup inputs, ...)."""
-    sins = [bk.setup_ctx.inputs[n] for n in bk.setup_inputs]
-    eins = [bk.setup_ctx.inputs[n] for n in bk.element]
+    sins, eins = loop_inputs(bk)
     return {"name": bk.name, "element_type": abi.rust(eins[0].kind),
             "out_type": abi.rust(kernel_out_key(bk.kernel)),
             "setup_args": "".join(f"{abi.prefix}::{abi.rust(i.kind)}::default(), "
@@ -48,59 +48,23 @@ def setup_key(bk) -> str:
     return f"{bk.name}_coefs"
 
 
-def loop_row(bk, abi: ABI) -> dict:
-    """The array loop of a batch kernel: setup once, apply per element (C, Rust, Python).
-
-    C:    void <prefix>_<k>_batch(<setup inputs>, const <elem> *restrict X,
-                                  <out> *restrict out, size_t n)
-    Rust: pub fn <k>_batch(<setup inputs>, x: &[Elem], out: &mut [Out]) (panics on unequal
-          lengths)
-    Python: <k>_batch(<setup inputs>, X, out=None) with X's fields numpy arrays; ``out``
-          (a NamedTuple of arrays) is filled in place when given.
-    Arrays are plain arrays of the element / output structs (array of structs)."""
-    k = bk.kernel
-    name, prefix = k.spec.name, abi.prefix
-    sins = [bk.setup_ctx.inputs[n] for n in bk.setup_inputs]
+def loop_row(bk) -> dict:
+    """The shared keys of a batch kernel's array loop (setup once, apply per element), to
+    which each target adds its function (:meth:`pgagen.emit.targets.base.Target.loop_row`);
+    the arrays are plain arrays of the element / output structs (array of structs)."""
+    name = bk.kernel.spec.name
     eins = [bk.setup_ctx.inputs[n] for n in bk.element]
-    rn = ParamNames.rust(sins + eins).params
-    out_c, out_r = abi.c(kernel_out_key(k)), abi.rust(kernel_out_key(k))
-    sargs = ", ".join(i.name for i in sins)
-    restrict = f"{prefix.upper()}_RESTRICT"
-    c_params = ", ".join([f"{abi.c(i.kind)} {i.name}" for i in sins]
-                         + [f"const {abi.c(i.kind)} *{restrict} {i.name}" for i in eins]
-                         + [f"{out_c} *{restrict} out", "size_t n"])
-    c_body = [f"const {prefix}_{setup_key(bk)} coefs = {prefix}_{name}_setup({sargs});",
-              "size_t i;",
-              "for (i = 0; i < n; ++i) {",
-              f"    out[i] = {prefix}_{name}_apply(coefs, "
-              f"{', '.join(f'{i.name}[i]' for i in eins)});", "}"]
-    r_params = ", ".join([f"{rn[i.name]}: {abi.rust(i.kind)}" for i in sins]
-                         + [f"{rn[i.name]}: &[{abi.rust(i.kind)}]" for i in eins]
-                         + [f"out: &mut [{out_r}]"])
-    checks = [f'assert_eq!({rn[i.name]}.len(), out.len(), "{name}_batch: {rn[i.name]} and '
-              f'out differ in length");' for i in eins]
-    zipped = "out.iter_mut()" + "".join(f".zip({rn[i.name]}.iter())" for i in eins)
-    pattern = "o"
-    for i in eins:
-        pattern = f"({pattern}, {rn[i.name]}_i)"
-    r_body = checks + [f"let coefs = {name}_setup({', '.join(rn[i.name] for i in sins)});",
-                       f"for {pattern} in {zipped} {{",
-                       f"    *o = {name}_apply(coefs, "
-                       f"{', '.join(f'*{rn[i.name]}_i' for i in eins)});", "}"]
-    py_body = [f"r = {name}_apply({name}_setup({sargs}), {', '.join(i.name for i in eins)})",
-               "if out is None:", "    return r",
-               "for dst, src in zip(out, r):", "    dst[...] = src", "return out"]
     return {"doc_lines": [f"{name}_batch: {name} over arrays of "
                           f"{', '.join(i.name for i in eins)}",
                           f"setup once ({ops_text(bk.setup_ops)}), then "
                           f"{ops_text(bk.apply_ops)} per element"],
-            "name": f"{name}_batch",
-            "c_name": f"{prefix}_{name}_batch", "rust_name": f"{name}_batch",
-            "py_name": f"{name}_batch", "c_out": "void", "rust_out": None,
-            "c_params": c_params, "rust_params": r_params,
-            "py_params": ", ".join([i.name for i in sins + eins] + ["out=None"]),
-            "c_body": c_body, "rust_body": r_body, "py_body": py_body, "c_math": False,
-            "rust_std": False, "glsl": False, "double_ok": False}
+            "name": f"{name}_batch"}
+
+
+def loop_inputs(bk) -> tuple[list, list]:
+    """(setup inputs, element inputs) of a batch kernel, in order."""
+    return ([bk.setup_ctx.inputs[n] for n in bk.setup_inputs],
+            [bk.setup_ctx.inputs[n] for n in bk.element])
 
 
 def compute_shader(bk, abi: ABI, library: str) -> str:

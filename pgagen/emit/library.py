@@ -122,7 +122,7 @@ def _kernel_row(k: Kernel, abi: ABI, scalar: str, targets: list[Target]) -> dict
     calls = {n.name for n in k.program.subnodes() if type(n).__name__ == "Call"}
     row = {"doc_lines": _doc_lines(k), "name": k.spec.name,
            "c_name": f"{abi.prefix}_{k.spec.name}", "calls": calls,
-           "double_ok": k.program.uses_only(DOUBLE_CALLS), "glsl": True}
+           "double_ok": k.program.uses_only(DOUBLE_CALLS)}
     for target in targets:
         row.update(target.kernel_row(k, abi, scalar, row))
     return row
@@ -132,6 +132,14 @@ def _kernel_row(k: Kernel, abi: ABI, scalar: str, targets: list[Target]) -> dict
 
 
 # -- the library -------------------------------------------------------------------------------
+
+def _loop_row(bk, abi: ABI, targets: list[Target]) -> dict:
+    """Template context of one batch loop: the shared keys, then each target's."""
+    row = loop_row(bk)
+    for target in targets:
+        row.update(target.loop_row(bk, abi))
+    return row
+
 
 def _check(kernels: list[Kernel], langs: list[str], scalar: str) -> None:
     if not kernels:
@@ -209,7 +217,7 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
               "scalar": scalar, "rust_scalar": rust_scalar}
     em = Emission(_environment(), common, kernels,
                   [_kernel_row(k, abi, scalar, targets) for k in kernels + parts],
-                  [loop_row(bk, abi) for bk in batches], batches, abi,
+                  [_loop_row(bk, abi, targets) for bk in batches], batches, abi,
                   helpers=simd_linear.rust_helpers(batches, abi, rust_scalar))
     for target in targets:
         target.render(em)
@@ -227,7 +235,8 @@ def _add_forms(em: Emission, langs, targets, packages, version) -> None:
     files.update(package_files(em.env, em.common, check_packages(list(packages), langs),
                                file_names, [batch_package_row(bk, abi) for bk in batches],
                                version))
-    data = manifest(kernels, em.rows, kernels[0].ctx.alg, abi, file_names, targets, batches)
+    data = manifest(kernels, em.rows, kernels[0].ctx.alg, abi, file_names, targets, batches,
+                    list(TARGETS.values()))
     headers: dict[str, str] = {}                    # the forms' C headers
     if {"c", "rust", "python"} & set(langs):          # SoA entry points (emit/batch_forms)
         _add_soa_forms(em, data, langs, headers)

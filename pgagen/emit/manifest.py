@@ -7,7 +7,6 @@ from __future__ import annotations
 from pgagen import __version__
 from pgagen.core.kinds import kind_blades, kind_names
 from pgagen.core.profiles import to_plane_mask
-from pgagen.core.targets import camel
 from pgagen.emit.abi import ABI, field_name
 from pgagen.optimize.cost import format_ops
 from pgagen.optimize.kernel import Kernel
@@ -71,27 +70,28 @@ def forms_table(entries: list[dict]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def abi_entry(abi: ABI) -> dict:
-    """The manifest's description of the ABI (README "One ABI")."""
+def abi_entry(abi: ABI, known=()) -> dict:
+    """The manifest's description of the ABI (README "One ABI"), with each type's name in
+    every ``known`` target (the registered ones, requested or not)."""
     return {"scalar_kind": "scalar is a plain number: C/GLSL scalar type, Rust f32/f64, "
                            "Python float or numpy array",
             "struct_fields": "one field per blade of the kind, in the kind's blade order; "
                              "field 's' is the scalar blade '1'",
-            "python": "a NamedTuple per type; fields are floats or numpy arrays (broadcast, "
-                      "dtype kept)",
+            **{t.language: t.abi_note for t in known if t.abi_note},
             "unit_point": "a unit point keeps its weight field: ignored on input, 1 on output",
             "types": {t.key: {"fields": t.fields, "blades": t.blades, "aliases": t.aliases,
-                              "c": f"{abi.prefix}_{t.key}", "rust": camel(t.key),
-                              "glsl": f"{abi.prefix}_{t.key}", "python": camel(t.key)}
+                              **{x.language: x.type_name(abi, t.key) for x in known
+                                 if x.type_name(abi, t.key) is not None}}
                       for t in abi.types.values()},
             "kind_types": dict(sorted(abi.kind_key.items())),
             "conversions": [f"{abi.prefix}_{a.key}_to_{b.key}" for a, b in abi.conversions()]}
 
 
-def manifest(kernels, krows, alg, abi: ABI, file_names, targets, batches=()) -> dict:
+def manifest(kernels, krows, alg, abi: ABI, file_names, targets, batches=(), known=()) -> dict:
     """The manifest (docs/design.md §7): algebra, kinds, ABI, and per kernel its inputs, output,
     counts (general path and special ``paths``) and symbols per language (each of
-    ``targets``, :class:`pgagen.emit.targets.base.Target`)."""
+    ``targets``, :class:`pgagen.emit.targets.base.Target`; ``known``: every registered
+    target, for the ABI's type names)."""
     kinds = {k: [b.name for b in kind_blades(alg, k)] for k in kind_names(alg.d)}
     for alias in ("motor", "flector"):
         kinds[alias] = [b.name for b in kind_blades(alg, alias)]
@@ -100,7 +100,7 @@ def manifest(kernels, krows, alg, abi: ABI, file_names, targets, batches=()) -> 
                        "basis": [b.name for b in alg.storage_order],
                        "field_names": [field_name(b.name) for b in alg.storage_order]},
            "generator": f"pgagen {__version__}", "prefix": abi.prefix, "scalar": abi.scalar,
-           "files": file_names, "kinds": kinds, "abi": abi_entry(abi), "kernels": []}
+           "files": file_names, "kinds": kinds, "abi": abi_entry(abi, known), "kernels": []}
     if alg.rules.kinds == "points":
         # complement kinds (Lengyel): the verifier's sampler needs the degenerate vector,
         # which blades are ideal (no e(d+1)) and the grade of motor generators

@@ -74,7 +74,7 @@ def _symbols(folder: Path, sym: object, where: str) -> None:
         for key in PATH_KEYS:
             if s.get(key) is not None:
                 check_path(folder, s[key], f"{w}.{key}")
-        if lang == "python" and "module" in s:
+        if "module" in s:                   # a module of the folder (Python's)
             mod = s["module"]
             _type(mod, str, f"{w}.module", "a module name")
             if not _MODULE_RE.match(mod):

@@ -233,6 +233,12 @@ class Target:
     language = ""
     #: the printer class of the program IR
     printer: type[Printer] = Printer
+    #: what the manifest's ABI says of this language's types (None: nothing beyond the rest)
+    abi_note: str | None = None
+
+    def type_name(self, abi: ABI, key: str) -> str | None:
+        """The name of the ABI's type ``key`` in this language (None: no named types)."""
+        return None
 
     def param_names(self, inputs: list) -> ParamNames:
         """The parameter names of a kernel's inputs in this language."""
@@ -277,6 +283,10 @@ class Target:
     def kernel_row(self, k: Kernel, abi: ABI, scalar: str, row: dict) -> dict:
         """This language's keys of kernel k's template row (``row``: the shared keys)."""
         raise NotImplementedError
+
+    def loop_row(self, bk, abi: ABI) -> dict:
+        """This language's keys of batch kernel bk's array loop (none: no loop)."""
+        return {}
 
     def render(self, em: Emission) -> None:
         """Add this language's files to ``em.files`` and their names to ``em.file_names``."""

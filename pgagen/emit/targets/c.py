@@ -7,8 +7,8 @@ from __future__ import annotations
 
 from pgagen.core.targets import RESERVED
 from pgagen.emit.abi import ABI, field_name, kernel_out_key
-from pgagen.emit.batch_rows import setup_key
-from pgagen.emit.operators import operator_rows
+from pgagen.emit.batch_rows import loop_inputs, setup_key
+from pgagen.emit.targets.operators import operator_rows
 from pgagen.emit.targets.base import Emission, Printer, Target
 from pgagen.emit.targets.cpp import render_cpp
 from pgagen.optimize.kernel import Kernel
@@ -54,6 +54,10 @@ class CTarget(Target):
     language = "c"
     printer = CPrinter
 
+    def type_name(self, abi, key):
+        """``<prefix>_<key>``."""
+        return f"{abi.prefix}_{key}"
+
     def result(self, k, lines, values, unused, abi, scalar):
         """Unused inputs cast to void, the result struct filled field by field."""
         lines = [f"(void){n};" for n in unused] + lines
@@ -70,6 +74,23 @@ class CTarget(Target):
                 "c_params": ", ".join(f"{abi.c(i.kind)} {i.name}" for i in inputs) or "void",
                 "c_math": bool(row["calls"]),
                 "c_body": self.body(k, scalar, abi, self.param_names(inputs))}
+
+    def loop_row(self, bk, abi):
+        """``void <prefix>_<k>_batch(<setup inputs>, const <elem> *restrict X, <out>
+        *restrict out, size_t n)``."""
+        name, prefix = bk.kernel.spec.name, abi.prefix
+        sins, eins = loop_inputs(bk)
+        sargs = ", ".join(i.name for i in sins)
+        restrict = f"{prefix.upper()}_RESTRICT"
+        params = ", ".join([f"{abi.c(i.kind)} {i.name}" for i in sins]
+                           + [f"const {abi.c(i.kind)} *{restrict} {i.name}" for i in eins]
+                           + [f"{abi.c(kernel_out_key(bk.kernel))} *{restrict} out", "size_t n"])
+        body = [f"const {prefix}_{setup_key(bk)} coefs = {prefix}_{name}_setup({sargs});",
+                "size_t i;", "for (i = 0; i < n; ++i) {",
+                f"    out[i] = {prefix}_{name}_apply(coefs, "
+                f"{', '.join(f'{i.name}[i]' for i in eins)});", "}"]
+        return {"c_name": f"{prefix}_{name}_batch", "c_out": "void", "c_params": params,
+                "c_body": body}
 
     def render(self, em: Emission) -> None:
         """``<prefix>.h`` (the kernels and the batch loops) and ``<prefix>.hpp`` (C++

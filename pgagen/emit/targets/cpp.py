@@ -1,10 +1,11 @@
-"""Emit target C++: the header ``<prefix>.hpp`` over the C header — operators on the C structs
-(:mod:`pgagen.emit.operators`), the Hodge duals and the versors' call operator (docs/design.md §7).
+"""Emit target C++: the header ``<prefix>.hpp`` over the C header — operators on the C
+structs (:mod:`pgagen.emit.targets.operators`), the Hodge duals and the versors' call
+operator (docs/design.md §7).
 """
 
 from __future__ import annotations
 
-from pgagen.emit.operators import unary_rows
+from pgagen.emit.targets.operators import unary_rows
 from pgagen.emit.targets.base import Emission
 
 

@@ -56,6 +56,10 @@ class GlslTarget(Target):
     language = "glsl"
     printer = GLSLPrinter
 
+    def type_name(self, abi, key):
+        """``<prefix>_<key>`` (the C names)."""
+        return f"{abi.prefix}_{key}"
+
     def result(self, k, lines, values, unused, abi, scalar):
         """The result struct built by its constructor."""
         if k.out_kind == "scalar":
@@ -73,7 +77,7 @@ class GlslTarget(Target):
                                          for i in inputs),
                 "glsl_double_params": ", ".join(f"{abi.glsl(i.kind, 'double')} {i.name}"
                                                 for i in inputs),
-                "glsl_doc_lines": row["doc_lines"] + (acos if "acos" in row["calls"] else []),
+                "glsl": True, "glsl_doc_lines": row["doc_lines"] + (acos if "acos" in row["calls"] else []),
                 "glsl_body": self.body(k, "float", abi, same),
                 "glsl_double_body": self.body(k, "double", abi, same)}
 

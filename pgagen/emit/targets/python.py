@@ -7,8 +7,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from pgagen.core.targets import RESERVED
+from pgagen.core.targets import RESERVED, camel
 from pgagen.emit.abi import ABI, kernel_out_key
+from pgagen.emit.batch_rows import loop_inputs
 from pgagen.emit.targets.base import INDENT, Emission, Printer, Target
 from pgagen.frontend.names import symbol
 from pgagen.optimize import ir
@@ -73,6 +74,11 @@ class PythonTarget(Target):
 
     language = "python"
     printer = PythonPrinter
+    abi_note = "a NamedTuple per type; fields are floats or numpy arrays (broadcast, dtype kept)"
+
+    def type_name(self, abi, key):
+        """CamelCase of the key."""
+        return camel(key)
 
     def result(self, k, lines, values, unused, abi, scalar):
         """The result NamedTuple; a kernel that divides runs with numpy's IEEE semantics
@@ -94,6 +100,19 @@ class PythonTarget(Target):
         return {"py_name": symbol("python", k.spec.name),
                 "py_params": ", ".join(i.name for i in inputs),
                 "py_body": self.body(k, "double", abi, self.param_names(inputs))}
+
+    def loop_row(self, bk, abi):
+        """``<k>_batch(<setup inputs>, X, out=None)`` with X's fields numpy arrays; ``out``
+        (a NamedTuple of arrays) is filled in place when given."""
+        name = bk.kernel.spec.name
+        sins, eins = loop_inputs(bk)
+        sargs = ", ".join(i.name for i in sins)
+        body = [f"r = {name}_apply({name}_setup({sargs}), {', '.join(i.name for i in eins)})",
+                "if out is None:", "    return r",
+                "for dst, src in zip(out, r):", "    dst[...] = src", "return out"]
+        return {"py_name": f"{name}_batch",
+                "py_params": ", ".join([i.name for i in sins + eins] + ["out=None"]),
+                "py_body": body}
 
     def render(self, em: Emission) -> None:
         """``<prefix>.py``: types, kernels, batch loops."""

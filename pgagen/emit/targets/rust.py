@@ -11,8 +11,8 @@ import subprocess
 
 from pgagen.core.targets import RESERVED, camel
 from pgagen.emit.abi import ABI, ParamNames, field_name, kernel_out_key
-from pgagen.emit.batch_rows import setup_key
-from pgagen.emit.operators import method_rows, operator_rows, unary_rows
+from pgagen.emit.batch_rows import loop_inputs, setup_key
+from pgagen.emit.targets.operators import method_rows, operator_rows, unary_rows
 from pgagen.emit.targets.base import (ATOM, INDENT, SUM, UNARY, Emission, Printer, Target,
                                       float_literal)
 from pgagen.frontend.names import symbol
@@ -166,6 +166,10 @@ class RustTarget(Target):
     language = "rust"
     printer = RustPrinter
 
+    def type_name(self, abi, key):
+        """CamelCase of the key."""
+        return camel(key)
+
     def param_names(self, inputs: list) -> ParamNames:
         """snake_case parameters (:meth:`pgagen.emit.abi.ParamNames.rust`)."""
         return ParamNames.rust(inputs)
@@ -189,6 +193,28 @@ class RustTarget(Target):
                                          for i in inputs),
                 "rust_std": bool(row["calls"]), "rust_helpers": helpers,
                 "rust_body": self.body(k, scalar, abi, names, helpers)}
+
+    def loop_row(self, bk, abi):
+        """``pub fn <k>_batch(<setup inputs>, x: &[Elem], out: &mut [Out])``, panicking on
+        unequal lengths."""
+        name = bk.kernel.spec.name
+        sins, eins = loop_inputs(bk)
+        rn = ParamNames.rust(sins + eins).params
+        params = ", ".join([f"{rn[i.name]}: {abi.rust(i.kind)}" for i in sins]
+                           + [f"{rn[i.name]}: &[{abi.rust(i.kind)}]" for i in eins]
+                           + [f"out: &mut [{abi.rust(kernel_out_key(bk.kernel))}]"])
+        checks = [f'assert_eq!({rn[i.name]}.len(), out.len(), "{name}_batch: {rn[i.name]} and '
+                  f'out differ in length");' for i in eins]
+        zipped = "out.iter_mut()" + "".join(f".zip({rn[i.name]}.iter())" for i in eins)
+        pattern = "o"
+        for i in eins:
+            pattern = f"({pattern}, {rn[i.name]}_i)"
+        body = checks + [f"let coefs = {name}_setup({', '.join(rn[i.name] for i in sins)});",
+                         f"for {pattern} in {zipped} {{",
+                         f"    *o = {name}_apply(coefs, "
+                         f"{', '.join(f'*{rn[i.name]}_i' for i in eins)});", "}"]
+        return {"rust_name": f"{name}_batch", "rust_out": None, "rust_params": params,
+                "rust_body": body}
 
     def render(self, em: Emission) -> None:
         """``<prefix>.rs``: types, kernels, batch loops, operators, methods, duals."""
