@@ -12,7 +12,7 @@ the target.  Cases:
   Strategy(commutator=True, materialize=True) — target 20 ms.
 
 Program building (CSE) and operation counts are shown for information where cheap, with the
-published anchors (seed §10.1: 192/176; docs/design.md §6: 21/18).
+published anchors (guided tour §10.1: 192/176; docs/design.md §6: 21/18).
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Timings of ``pgagen serve`` on 127.0.0.1 (issue 15): cached and uncached request times, a
+"""Timings of ``pgagen serve`` on 127.0.0.1: cached and uncached request times, a
 mixed load test, and the playground's update time after the last keystroke.
 
     python bench/bench_serve.py [--requests 500] [--clients 16] [--workers 2] [--json]
@@ -88,7 +88,7 @@ def _cheap(rng: random.Random):
                 lambda b: json.loads(b)["output"]["blades"] == ["e123", "e032", "e013", "e021"])
     if choice == 2:
         return ("GET", "/v1/table?dim=3", None,
-                lambda b: json.loads(b)["rows"][2][2] == "1")   # e1 e1 = 1 (seed Figure 1)
+                lambda b: json.loads(b)["rows"][2][2] == "1")   # e1 e1 = 1 (guided tour Figure 1)
     if choice == 3:
         return ("POST", "/v1/count", {"expr": "A * B", "dim": 3, "inputs": ["A:motor", "B:motor"]},
                 lambda b: json.loads(b)["optimized"]["mul"] == 48)

@@ -13,7 +13,7 @@ GLSL float/double/ES, Python) and prints, per phase, the seconds it took (see
 * GL context, GL compile (moderngl compute_shader: the GLSL front end), GL run (the first
   dispatch: llvmpipe's LLVM JIT and the run), python run, c run, rust run - main thread.
 
-Then the wall-clock total against the target (pga3d: 60 s, DESIGN/issue 4), the CPU seconds
+Then the wall-clock total against the target (pga3d: 60 s), the CPU seconds
 of this process and of its children (gcc, rustc, glslangValidator), and the result line.
 Mesa's shader disk cache is switched off (MESA_SHADER_CACHE_DISABLE=true) unless
 --warm-cache is given, so the GLSL numbers are those of a fresh CI machine.  The machine's

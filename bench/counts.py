@@ -1,11 +1,11 @@
-"""Operation counts against the published targets (issue 5), part of `pgagen bench`.
+"""Operation counts against the published targets, part of `pgagen bench`.
 
-For every anchor of docs/design.md §6 (and the batch / 2D / 4D rows of issue 5) the kernel is
+For every anchor of docs/design.md §6 (with its batch, 2D and 4D rows) the kernel is
 compiled exactly as ``pgagen count`` compiles it, and its naive and optimized operation counts
 are compared with the published target: ``met`` (equal on every counted key), ``beaten`` (no
 key worse, one better) or ``missed`` (one key worse).  A target lists only the keys it
 publishes (e.g. "29 mul"); ``calls`` is the number of transcendental calls (sin, cos, atan,
-acos, …: the seed's acos and our atan are both one call); ``neg`` and ``select`` are reported
+acos, …: the guided tour's acos and our atan are both one call); ``neg`` and ``select`` are reported
 but never compared.
 """
 
@@ -63,9 +63,9 @@ ROWS: tuple[Row, ...] = (
     Row("motor_direction", "normalized motor on direction", "M >> P", 3,
         ("M:motor", "P:direction"), ("M:normalized",), _mo(18, 12), "18/12"),
     Row("motor_plane", "normalized motor on plane", "M >> p", 3, ("M:motor", "p:plane"),
-        ("M:normalized",), _mo(26, 18), "26/18", source="issue 5"),
+        ("M:normalized",), _mo(26, 18), "26/18"),
     Row("motor_line", "normalized motor on line", "M >> L", 3, ("M:motor", "L:line"),
-        ("M:normalized",), _mo(60, 44), "60/44", source="issue 5"),
+        ("M:normalized",), _mo(60, 44), "60/44"),
     Row("motor_motor", "motor ∘ motor", "A * B", 3, ("A:motor", "B:motor"), (),
         _mo(48, 40), "48/40"),
     Row("rotor_rotor", "rotor ∘ rotor", "A * B", 3, ("A:rotor", "B:rotor"), (),
@@ -73,12 +73,12 @@ ROWS: tuple[Row, ...] = (
     Row("join_unit_points", "unit point ∨ unit point", "P & Q", 3, ("P:point", "Q:point"),
         ("P:unit", "Q:unit"), _mo(6, 6), "6/6"),
     Row("line_through_point", "(L·P)/P", "(L | P) / P", 3, ("L:line", "P:point"), (),
-        {"mul": 29}, "29 mul (div apart)", source="seed §10.4"),
+        {"mul": 29}, "29 mul (div apart)", source="PGA guided tour §10.4"),
     Row("gp_full", "full geometric product", "A * B", 3, ("A:multivector", "B:multivector"),
-        (), _mo(192, 176), "192/176", source="seed §10.1"),
+        (), _mo(192, 176), "192/176", source="PGA guided tour §10.1"),
     Row("nested_sandwich", "A >> (B >> P), both normalized, unit P", "A >> (B >> P)", 3,
         ("A:motor", "B:motor", "P:point"), ("A:normalized", "B:normalized", "P:unit"),
-        None, "≤ 2 × single", source="issue 5", twice="motor_unit_point"),
+        None, "≤ 2 × single", twice="motor_unit_point"),
     Row("exp_bivector", "exp bivector", "exp(B)", 3, ("B:bivector",), (),
         {"mul": 17, "add": 8, "div": 2, "sqrt": 1, "calls": 2},
         "17 mul 8 add 2 div 1 sqrt 1 cos 1 sin"),
@@ -88,24 +88,22 @@ ROWS: tuple[Row, ...] = (
     Row("sqrt_motor", "sqrt motor", "sqrt(M)", 3, ("M:motor",), ("M:normalized",),
         _mo(21, 6), "21/6"),
     Row("normalize_motor", "normalize motor", "normalize(M)", 3, ("M:motor",), (),
-        _mo(21, 10), "21/10 (DESIGN §6: the published 21/5 counts differently)"),
+        _mo(21, 10), "21/10 (docs/design.md §6: the published 21/5 counts differently)"),
     Row("motor_unit_point_batch", "batch: normalized motor on unit points", "M >> P", 3,
         *MOTOR_UNIT_POINT, _mo(9, 9), "≤ 9/9 per point (3×4 affine)", batch=True,
-        source="issue 5", name="motor_point"),
+        name="motor_point"),
     Row("motor_unit_point_2d", "2D normalized motor on unit point", "M >> P", 2,
-        *MOTOR_UNIT_POINT, source="issue 5"),
+        *MOTOR_UNIT_POINT),
     Row("motor_unit_point_2d_batch", "2D batch: normalized motor on unit points", "M >> P", 2,
-        *MOTOR_UNIT_POINT, _mo(4, 4), "≤ 4/4 per point (2×3 affine)", batch=True,
-        source="issue 5"),
+        *MOTOR_UNIT_POINT, _mo(4, 4), "≤ 4/4 per point (2×3 affine)", batch=True),
     Row("motor_unit_point_4d", "4D normalized motor on unit point", "M >> P", 4,
-        *MOTOR_UNIT_POINT, source="issue 5"),
+        *MOTOR_UNIT_POINT),
     Row("motor_unit_point_4d_batch", "4D batch: normalized motor on unit points", "M >> P", 4,
-        *MOTOR_UNIT_POINT, _mo(16, 16), "≤ 16/16 per point (4×5 affine)", batch=True,
-        source="issue 5"),
+        *MOTOR_UNIT_POINT, _mo(16, 16), "≤ 16/16 per point (4×5 affine)", batch=True),
     Row("motor_line_2d", "2D normalized motor on line", "M >> p", 2, ("M:motor", "p:vector"),
-        ("M:normalized",), source="issue 5"),
+        ("M:normalized",)),
     Row("motor_hyperplane_4d", "4D normalized motor on hyperplane", "M >> p", 4,
-        ("M:motor", "p:vector"), ("M:normalized",), source="issue 5"),
+        ("M:motor", "p:vector"), ("M:normalized",)),
 )
 
 

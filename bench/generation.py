@@ -1,4 +1,4 @@
-"""Generation speed (issue 14, item 4), part of `pgagen bench`.
+"""Generation speed, part of `pgagen bench`.
 
 * ``fresh``: wall time of ``pgagen gen`` of the normalized motor on a unit point (3D, four
   languages) in a fresh process, beside ``python -c "import sympy, numpy, jinja2"``; best of

@@ -3,7 +3,7 @@
 The kernels are those of the standard library (``generated/pga3d.toml``: motor_on_unit_point
 with its batch forms, gp_motor_motor, motor_on_line, motor_on_plane), compiled once and
 rendered in float (prefix ``pga3df``) and double (``pga3dd``) into a temporary folder.
-Rows (issue 14), ns per element:
+Rows, ns per element:
 
     affine_soa         hand-written 3×4 affine loop x' = R x + t over x[], y[], z[] (restrict):
                        the reference; every ratio is ns / ns of this row in C, float,
@@ -57,12 +57,12 @@ C_FLAGS = {"native": ["-O3", "-march=native", "-std=gnu99"],
 RUST_FLAGS = ["-C", "opt-level=3", "-C", "target-cpu=native", "--edition", "2021"]
 ROW_NAMES = ("affine_soa", "points_batch", "points_single", "motor_per_point", "motor_motor",
              "motor_motor_chain", "lines_batch", "lines_single", "planes_batch")
-#: issue 14 targets, ratio to affine_soa at N = 4096 (klein, measured earlier, in brackets)
+#: targets, ratio to affine_soa at N = 4096 (klein, measured earlier, in brackets)
 TARGETS = {"points_batch": (1.1, 2.2), "points_single": (1.5, 1.7),
            "motor_per_point": (1.6, 7.7), "motor_motor": (3.0, 8.4),
            "motor_motor_chain": (9.0, 11.7), "lines_batch": (2.0, 3.6),
            "lines_single": (3.0, 3.3), "planes_batch": (1.5, 3.0)}
-#: issue 14: Python batch forms ≤ 1.1× numpy's A @ X + t into a preallocated array (vs_numpy)
+#: Python batch forms ≤ 1.1× numpy's A @ X + t into a preallocated array (vs_numpy)
 PYTHON_TARGET = 1.1
 
 

@@ -46,7 +46,7 @@ def _motors(rng, n: int, dtype) -> np.ndarray:
     # (c + B)(1 + T e0): the e0i part is c t + B × t-ish; compute with the generic product
     m = np.zeros((8, n))
     m[:4] = r
-    # product rotor * translator (1 + t1 e01 + t2 e02 + t3 e03) in the seed's basis
+    # product rotor * translator (1 + t1 e01 + t2 e02 + t3 e03) in the guided tour's basis
     b1, b2, b3 = r[1], r[2], r[3]
     t1, t2, t3 = t
     m[4] = c * t1 + b2 * t3 * -1 + b3 * t2
@@ -92,7 +92,7 @@ def run(tmp: Path, ns: list[int], reps: int) -> list[dict]:
             X = rng.uniform(-1, 1, (3, n)).astype(dtype)
             L = rng.uniform(-1, 1, (6, n)).astype(dtype)
             Q = rng.uniform(-1, 1, (4, n)).astype(dtype)
-            # the one ABI: a NamedTuple per kind (issue 13)
+            # the one ABI: a NamedTuple per kind
             pt = mod.Point(np.ones(n, dtype), X[0], X[1], X[2])
             m1 = mod.Motor(*(dtype(v) for v in M1))
             # the numpy references: A (and t) from the kernels on the origin and the e_j,

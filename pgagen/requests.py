@@ -49,7 +49,7 @@ def _cell(alg, mv) -> str:
 
 
 def product_table(dim: int, product: str, profile: str = DEFAULT_PROFILE) -> dict:
-    """{"basis", "product", "rows"} with cells written as in seed Figure 1."""
+    """{"basis", "product", "rows"} with cells written as in guided tour Figure 1."""
     from pgagen.symbolic import multivector as S
     from pgagen.core import poly as P
     from pgagen.core.profiles import algebra

@@ -1,4 +1,4 @@
-"""Shared test settings: the seed's transcribed tables live in the repository (tests/data/).
+"""Shared test settings: the guided tour's transcribed tables live in the repository (tests/data/).
 
 Figure 1 (the 3D Cayley table) and Table 4 (the 3D Hodge duals) of Dorst & De Keninck (2022)
 are facts from the paper, transcribed as JSON; the tests read nothing outside the checkout.
@@ -8,4 +8,4 @@ from __future__ import annotations
 
 from pathlib import Path
 
-SEED_DATA = Path(__file__).resolve().parent / "data"
+PAPER_DATA = Path(__file__).resolve().parent / "data"

@@ -1,13 +1,13 @@
 """The algebra R(d,0,1) through the SYMBOLIC engine (pgagen.symbolic.multivector / pgagen.derive.evaluate),
-checked value by value against the seed (Dorst & De Keninck, "A Guided Tour to PGA", v2.0):
+checked value by value against the guided tour (Dorst & De Keninck, "A Guided Tour to PGA", v2.0):
 
-* Figure 1 (the 3D Cayley table) cell by cell, from tests/data (transcribed from the seed);
+* Figure 1 (the 3D Cayley table) cell by cell, from tests/data (transcribed from the guided tour);
 * Table 4 (the 3D Hodge dual) entry by entry;
 * the double dual eq. (131) and the undual eq. (132) for d = 1..8;
 * the point formula eq. (137) for d = 1..8, and its named coefficients in 2D and 3D;
 * the join of two points eq. (37) (and eq. 134);
 * the swap signs of Table 3 / eq. (115)-(116), by grade pair, on general elements;
-* the drills of seed §12.1;
+* the drills of guided tour §12.1;
 * the bivector split example eq. (72)-(74).
 
 Everything is exact: coefficients are polynomials with rational coefficients (pgagen.core.poly),
@@ -29,10 +29,10 @@ from pgagen.core.algebra import popcount
 from pgagen.core.profiles import algebra
 from pgagen.derive.evaluate import derive
 
-from conftest import SEED_DATA as DATA  # noqa: E402
+from conftest import PAPER_DATA as DATA  # noqa: E402
 
-FIGURE1 = json.loads((DATA / "seed_figure1_cayley3d.json").read_text())["table"]
-TABLE4 = json.loads((DATA / "seed_table4_hodge3d.json").read_text())["hodge"]
+FIGURE1 = json.loads((DATA / "paper_figure1_cayley3d.json").read_text())["table"]
+TABLE4 = json.loads((DATA / "paper_table4_hodge3d.json").read_text())["hodge"]
 
 #: Figure 1 order (grade order), without the scalar, as printed.
 FIG1_NAMES = ["e0", "e1", "e2", "e3", "e01", "e02", "e03", "e12", "e31", "e23",
@@ -126,7 +126,7 @@ def test_figure1_constant_blades(a):
     ctx = ctx_of(3)
     for b in FIG1_NAMES:
         got = cell(S.gp(blade(ctx, a), blade(ctx, b)))
-        assert got == FIGURE1[f"{a}*{b}"], f"{a}*{b}: engine {got}, seed {FIGURE1[f'{a}*{b}']}"
+        assert got == FIGURE1[f"{a}*{b}"], f"{a}*{b}: engine {got}, paper {FIGURE1[f'{a}*{b}']}"
 
 
 def test_figure1_gp_blades_with_name_signs():
@@ -207,7 +207,7 @@ def test_figure1_is_associative_and_metric():
 def test_table4_hodge(name):
     ctx = ctx_of(3)
     got = cell(S.hodge(blade(ctx, name)))
-    assert got == TABLE4[name], f"⋆{name}: engine {got}, seed {TABLE4[name]}"
+    assert got == TABLE4[name], f"⋆{name}: engine {got}, paper {TABLE4[name]}"
     # S ∧ ⋆S = I = e0123 (eq. 125)
     assert cell(S.wedge(blade(ctx, name), S.hodge(blade(ctx, name)))) == "e0123"
 
@@ -349,7 +349,7 @@ def test_point_on_joined_line():
 
 # ------------------------------------------------------------------- Table 3 / eq. (116)
 
-#: Table 3 as printed in the seed, rows = grade of A, columns = grade of B.
+#: Table 3 as printed in the guided tour, rows = grade of A, columns = grade of B.
 TABLE3_3D = ["+++++", "+-+-+", "+++++", "+-+-+", "+++++"]     # n-D meet, 3D join
 TABLE3_2D_JOIN = ["-+-+", "++++", "-+-+", "++++"]
 
@@ -407,7 +407,7 @@ def test_swap_signs_other_dimensions(d):
             assert same(x, y if (a * b) % 2 == 0 else -y), (a, b)
 
 
-# ----------------------------------------------------------------------- drills, seed §12.1
+# ----------------------------------------------------------------------- drills, guided tour §12.1
 
 def test_drill1_not_a_blade():
     """e0∧e1 + e2∧e3 is a 2-vector but not a 2-blade: B ∧ B = 2 e0123 ≠ 0."""
@@ -468,7 +468,7 @@ def test_bivector_split_example_eq72_74():
 
     Eq. (72) B ∧ B̃ = -2 e0123 and eq. (73) B · B̃ = 2 hold.  Eq. (71) then gives the vanishing
     part ½ B (B∧B̃)/(B·B̃) = -½ B e0123 = +½ e0 (e1 + e3) = ½ e01 + ½ e03, and the Euclidean part
-    e12 + e23 + ½ e03 - ½ e01.  The seed prints the vanishing part of eq. (74) as
+    e12 + e23 + ½ e03 - ½ e01.  The guided tour prints the vanishing part of eq. (74) as
     -½ e0 (e1 + e3): that is a sign slip (with it the two parts do not add up to B, and the
     printed Euclidean part e0 ∧ (1.5 e3 - e1) is wrong too; it should read e0 ∧ ½(e3 - e1)).
     The last line's Euclidean factorization (1 + e0 e2 / 2)(e1 + e3) I_3 is right, with

@@ -1,4 +1,4 @@
-"""`pgagen bench` (issues 5, 14): structure of its json, the rows' agreement and ratios, and
+"""`pgagen bench`: structure of its json, the rows' agreement and ratios, and
 its counts = those of `pgagen count`.
 
 No timing is asserted (speed targets live in bench/, not in tests): only that every row ran
@@ -28,7 +28,7 @@ ROWS = {"affine_soa", "points_batch", "points_single", "motor_per_point", "motor
 PY_ROWS = {"points_batch", "motor_per_point", "motor_motor", "lines_batch", "planes_batch"}
 TIMING_KEYS = {"row", "lang", "scalar", "n", "ns", "ratio", "spread"}
 
-#: the published anchors (docs/design.md §6, issue 5), typed here a second time
+#: the published anchors (docs/design.md §6), typed here a second time
 ANCHORS = {
     "motor_unit_point": {"mul": 21, "add": 18},
     "motor_point": {"mul": 25, "add": 18},
@@ -43,7 +43,7 @@ ANCHORS = {
     "exp_bivector": {"mul": 17, "add": 8, "div": 2, "sqrt": 1, "calls": 2},
     "log_motor": {"mul": 14, "add": 5, "div": 1, "sqrt": 1, "calls": 1},
     "sqrt_motor": {"mul": 21, "add": 6},
-    "normalize_motor": {"mul": 21, "add": 10},     # DESIGN §6: the floor of this counting
+    "normalize_motor": {"mul": 21, "add": 10},     # docs/design.md §6: the floor of this counting
     "motor_unit_point_batch": {"mul": 9, "add": 9},
     "motor_unit_point_2d_batch": {"mul": 4, "add": 4},
     "motor_unit_point_4d_batch": {"mul": 16, "add": 16},
@@ -163,7 +163,7 @@ def test_timing_rows(result):
 
 def test_python_rows_against_numpy(result):
     """Python rows are ratios to the fastest numpy form of the same row, scalar and N (the
-    target ≤ 1.1× of issue 14), beside numpy's rows for points, lines and planes."""
+    target ≤ 1.1×), beside numpy's rows for points, lines and planes."""
     rows = result["rows"]
     for scalar in ("float", "double"):
         forms = {(r["row"], r["form"]) for r in rows if r["scalar"] == scalar
@@ -248,8 +248,14 @@ def test_report_tables_follow_the_rows(result):
         assert (("| met" in line) == (ratio <= target)), line
         if ratio > target:
             assert f"missed by {ratio / target - 1:.0%}" in line
-    numpy = {r["scalar"]: r["ns"] for r in rows if r["lang"] == "numpy"
-             and r["row"] == "points_batch"}
     for r in rows:
         if r["lang"] == "python" and r["row"] == "points_batch" and r["form"] != "fields":
-            assert f"{r['ns']:.3f} ({r['ns'] / numpy[r['scalar']]:.2f}×)" in text
+            same = [q for q in rows if q["lang"] == "python" and q["row"] == r["row"]
+                    and q["scalar"] == r["scalar"] and q["n"] == r["n"]
+                    and q["form"] == r["form"]]
+            if r is not min(same, key=lambda q: q["ns"]):
+                continue                        # the table prints each form's best run
+            fastest = min(q["ns"] for q in rows if q["lang"] == "numpy"
+                          and q["row"] == r.get("numpy_row", r["row"])
+                          and q["scalar"] == r["scalar"] and q["n"] == r["n"])
+            assert f"{r['ns']:.3f} ({r['ns'] / fastest:.2f}×)" in text

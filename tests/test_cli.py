@@ -13,7 +13,7 @@ import pytest
 
 from pgagen.cli import main
 
-from conftest import SEED_DATA as DATA  # noqa: E402
+from conftest import PAPER_DATA as DATA  # noqa: E402
 
 BASIS3 = ["1", "e0", "e1", "e2", "e3", "e01", "e02", "e03", "e12", "e31", "e23",
           "e021", "e013", "e032", "e123", "e0123"]
@@ -45,14 +45,14 @@ def cell(t: dict, a: str, b: str) -> str:
 
 # -- table ------------------------------------------------------------------------------
 
-def test_table_3d_json_is_seed_figure1(capsys):
+def test_table_3d_json_is_paper_figure1(capsys):
     t = table(capsys, "--dim", "3")
     assert t["product"] == "gp"
     assert t["basis"] == BASIS3
     assert len(t["rows"]) == 16 and all(len(r) == 16 for r in t["rows"])
-    seed = json.loads((DATA / "seed_figure1_cayley3d.json").read_text())["table"]
-    assert len(seed) == 225
-    mismatches = [(k, cell(t, *k.split("*")), v) for k, v in seed.items()
+    paper = json.loads((DATA / "paper_figure1_cayley3d.json").read_text())["table"]
+    assert len(paper) == 225
+    mismatches = [(k, cell(t, *k.split("*")), v) for k, v in paper.items()
                   if cell(t, *k.split("*")) != v]
     assert mismatches == []
     # the scalar row and column, omitted in the figure: 1*X = X*1 = X
@@ -67,15 +67,15 @@ def test_table_3d_json_via_subprocess_matches_in_process(capsys):
     assert json.loads(r.stdout) == table(capsys, "--dim", "3")
 
 
-def test_table_hodge_3d_is_seed_table4(capsys):
+def test_table_hodge_3d_is_paper_table4(capsys):
     t = table(capsys, "--dim", "3", "--product", "hodge")
     assert t["product"] == "hodge"
     assert t["basis"] == BASIS3
-    seed = json.loads((DATA / "seed_table4_hodge3d.json").read_text())["hodge"]
-    assert set(seed) == set(BASIS3)
+    paper = json.loads((DATA / "paper_table4_hodge3d.json").read_text())["hodge"]
+    assert set(paper) == set(BASIS3)
     got = {b: row[0] for b, row in zip(t["basis"], t["rows"])}
     assert all(len(row) == 1 for row in t["rows"])
-    assert got == seed
+    assert got == paper
 
 
 @pytest.mark.parametrize("fmt", ["text", "markdown"])

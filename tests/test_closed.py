@@ -197,9 +197,9 @@ def test_pow_interpolates():
 
 # -- split ---------------------------------------------------------------------------------
 
-def test_split_of_seed_example():
+def test_split_of_the_paper_example():
     """eq. (72)-(74): B = (e1 - e3)∧e2 + e0∧e3 splits into the Euclidean line
-    e12 + e23 + ½e03 - ½e01 and the vanishing line ½ e0 (e1 + e3) (the seed prints -½;
+    e12 + e23 + ½e03 - ½e01 and the vanishing line ½ e0 (e1 + e3) (the guided tour prints -½;
     only +½ adds up to B)."""
     B = {"e12": 1.0, "e23": 1.0, "e31": 0.0, "e01": 0.0, "e02": 0.0, "e03": 1.0}
     eu = run(kernel("split(B, 0)", 3, [("B", "bivector")]), {"B": B})
@@ -247,7 +247,7 @@ def test_higher_dimensions_are_a_clear_error():
         kernel("log(M)", 4, [("M", "motor")], [("M", "normalized")])
 
 
-# -- the motor from three exact point correspondences (seed §6.8, eq. 93-95) -----------------
+# -- the motor from three exact point correspondences (guided tour §6.8, eq. 93-95) -----------------
 
 def test_motor_from_three_points_recovers_random_rigid_motions():
     from pgagen.frontend.spec import load_spec

@@ -1,4 +1,4 @@
-"""`pgagen conventions`: the seed's identities per dimension and profile, the reports of where
+"""`pgagen conventions`: the guided tour's identities per dimension and profile, the reports of where
 profiles differ, `--compare`, and the CLI exit codes."""
 
 from __future__ import annotations
@@ -13,7 +13,7 @@ from pgagen.cli import main
 
 
 @pytest.mark.parametrize("d", [1, 2, 3, 4, 5])
-def test_the_seed_passes_every_check(d):
+def test_the_paper_profile_passes_every_check(d):
     res = C.run_checks("dorst-dekeninck-2022", d)
     assert {k: v["status"] for k, v in res.items()} == {k: "pass" for k in C.CHECKS}
 
@@ -53,10 +53,10 @@ def test_join_against_the_balanced_algebra():
 
 
 def test_rotation_orientation_and_reflection_reports():
-    seed = C.run_checks("dorst-dekeninck-2022", 3, ["rotation", "reflection"])
-    assert seed["rotation"]["table"] == {"meet of x1=0, x2=0": "right-handed",
+    paper = C.run_checks("dorst-dekeninck-2022", 3, ["rotation", "reflection"])
+    assert paper["rotation"]["table"] == {"meet of x1=0, x2=0": "right-handed",
                                          "O ∨ (0,0,1)": "right-handed"}
-    assert "weight -1" in seed["reflection"]["summary"]          # −pXp⁻¹ on a 3D point
+    assert "weight -1" in paper["reflection"]["summary"]          # −pXp⁻¹ on a 3D point
     g = C.run_checks("ganja", 3, ["rotation"])["rotation"]
     assert g["status"] == "differs" and g["table"]["O ∨ (0,0,1)"] == "left-handed"
     k = C.run_checks("klein", 3, ["reflection"])["reflection"]

@@ -86,7 +86,7 @@ def test_c_structs_have_tags_and_comments_say_what_and_how(lib):
         for p in k["paths"]:
             assert f"ops when {p['when']}:" in comment
         if any(f in k["expr"] for f in ("exp(", "log(", "sqrt(", ">>")):
-            assert "seed:" in comment and "eq." in comment
+            assert "PGA guided tour:" in comment and "eq." in comment
 
 
 # -- C++ -------------------------------------------------------------------------------------

@@ -6,10 +6,10 @@ Worked-out values (each from the source's own definition, by hand):
 * Klein (public/klein/join.hpp): ``!`` relabels without signs; the documented example: the dual
   of the point e123 + 3 e013 − 2 e021 is the plane e0 + 3 e2 − 2 e3.  ``a & b = !(!a ^ !b)``:
   for O = e123 and X = e123 + e032 (the point (1,0,0)): !O = e0, !X = e0 + e1,
-  e0 ^ (e0 + e1) = e01, !e01 = e23, so O & X = +e23 (the seed's eq. 120 gives the same line);
+  e0 ^ (e0 + e1) = e01, !e01 = e23, so O & X = +e23 (the guided tour's eq. 120 gives the same line);
   for P = (0,1,0) and the x axis L = e23: (e0 + e2) ^ e01 = e012 = −e021 -> !(−e021) = −e3,
-  whereas the seed's ⋆⁻¹(⋆P ∧ ⋆L) = +e3.  ``plane(point)`` = p P p: the origin reflected in
-  e1 stays +e123 (the seed's −pPp⁻¹ gives −e123).  project(point, plane) = (a|b)^b: the origin
+  whereas the guided tour's ⋆⁻¹(⋆P ∧ ⋆L) = +e3.  ``plane(point)`` = p P p: the origin reflected in
+  e1 stays +e123 (the guided tour's −pPp⁻¹ gives −e123).  project(point, plane) = (a|b)^b: the origin
   onto x = 1 (plane e1 − e0) is e23 ^ (e1 − e0) = e123 + e032.
 * ganja.js (flat generator): Vee(a, b) = Dual⁻¹(Dual b ^ Dual a) with Dual the complement
   x ^ Dual x = e0123: O = e123 -> −e0, X = e123 − e023 -> −e0 − e1, (−e0 − e1) ^ (−e0) =
@@ -81,15 +81,15 @@ def test_every_profile_has_a_source_and_summary():
         get_profile("nope")
 
 
-def test_lexicographic_names_are_the_seed_elements_with_other_signs():
-    seed = get_profile("dorst-dekeninck-2022").algebra(3)
+def test_lexicographic_names_are_the_paper_elements_with_other_signs():
+    paper = get_profile("dorst-dekeninck-2022").algebra(3)
     lex = get_profile("lexicographic").algebra(3)
     assert [b.name for b in lex.grade_order] == [
         "1", "e0", "e1", "e2", "e3", "e01", "e02", "e03", "e12", "e13", "e23",
         "e012", "e013", "e023", "e123", "e0123"]
     assert [b.name for b in lex.storage_order] == [b.name for b in lex.grade_order]
     for s_name, l_name in (("e31", "e13"), ("e032", "e023"), ("e021", "e012")):
-        s, l_ = seed.blade(s_name), lex.blade(l_name)
+        s, l_ = paper.blade(s_name), lex.blade(l_name)
         assert s.mask == l_.mask and s.sign == -l_.sign
     from pgagen.frontend.expr import ExprError
 
@@ -135,7 +135,7 @@ def test_lengyel_basis_kinds_and_degenerate_vector():
 def test_klein_dual_is_a_sign_free_relabelling_documented_example():
     # join.hpp: the dual of e123 + 3 e013 - 2 e021 is e0 + 3 e2 - 2 e3
     assert const("hodge(e123 + 3*e013 - 2*e021)", 3, "klein") == {"e0": 1, "e2": 3, "e3": -2}
-    # the seed's Hodge dual has the sign of Table 4 on trivectors
+    # the guided tour's Hodge dual has the sign of Table 4 on trivectors
     assert const("hodge(e123)", 3, "dorst-dekeninck-2022") == {"e0": -1}
     assert const("hodge(e123)", 3, "klein") == {"e0": 1}
     assert const("unhodge(hodge(e032))", 3, "klein") == {"e032": 1}
@@ -168,7 +168,7 @@ def test_join_of_two_points_per_profile():
     assert value("O & X", 3, "lengyel", ins, leng) == {}          # antiwedge of points
 
 
-def test_join_point_with_line_klein_vs_seed():
+def test_join_point_with_line_klein_vs_paper():
     ins = [("P", "point"), ("L", "line")]
     env = {"P": {"e123": 1, "e013": 1}, "L": {"e23": 1}}
     assert value("P & L", 3, "dorst-dekeninck-2022", ins, env) == {"e3": 1}
@@ -177,7 +177,7 @@ def test_join_point_with_line_klein_vs_seed():
 
 def test_lengyel_antiwedge_meets_planes():
     assert const("e423 & e431", 3, "lengyel") == {"e43": -1}
-    # the seed's meet of the same planes: e1 ^ e2 = e12 (direction +z, eq. 121)
+    # the guided tour's meet of the same planes: e1 ^ e2 = e12 (direction +z, eq. 121)
     assert const("e1 ^ e2", 3, "dorst-dekeninck-2022") == {"e12": 1}
 
 
@@ -327,8 +327,8 @@ def test_lengyel_manifest_carries_sampling_hints(tmp_path):
     alg = json.loads((out / "manifest.json").read_text())["algebra"]
     assert alg["degenerate"] == 3 and alg["motor_generator_grade"] == 2
     assert set(alg["ideal_blades"]) == {"e1", "e2", "e3", "e23", "e31", "e12", "1", "e321"}
-    seed = _gen(tmp_path, "dorst-dekeninck-2022", 3, "motor_point")
-    assert "ideal_blades" not in json.loads((seed / "manifest.json").read_text())["algebra"]
+    paper = _gen(tmp_path, "dorst-dekeninck-2022", 3, "motor_point")
+    assert "ideal_blades" not in json.loads((paper / "manifest.json").read_text())["algebra"]
 
 
 def test_verify_all_languages_lengyel_and_klein(tmp_path, capsys):
@@ -340,7 +340,7 @@ def test_verify_all_languages_lengyel_and_klein(tmp_path, capsys):
 def test_verify_catches_a_wrong_profile(tmp_path, capsys):
     out = _gen(tmp_path, "ganja", 3, "join_points")
     man = json.loads((out / "manifest.json").read_text())
-    man["algebra"]["profile"] = "dorst-dekeninck-2022"      # ganja's join is -seed's here
+    man["algebra"]["profile"] = "dorst-dekeninck-2022"      # ganja's join is -the guided tour's here
     (out / "manifest.json").write_text(json.dumps(man))
     assert main(["verify", str(out)]) == 1
 

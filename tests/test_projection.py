@@ -1,4 +1,4 @@
-"""proj / rej for every grade pair (seed Table 2, section 5.4) and Klein's log contract.
+"""proj / rej for every grade pair (guided tour Table 2, section 5.4) and Klein's log contract.
 
 Where grade X > grade A the left contraction X·A vanishes, and Table 2 projects with
 A⁻¹(A·X) (and rejects with A⁻¹(A∧X)): a point onto a plane gives its foot point.  The

@@ -1,4 +1,4 @@
-"""Tests of the independent numeric reference evaluator (pgagen.reference.evaluator) against the seed."""
+"""Tests of the independent numeric reference evaluator (pgagen.reference.evaluator) against the guided tour."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ import pytest
 
 from pgagen.reference.evaluator import RefAlgebra, algebra, evaluate, evaluate_named, max_outside
 
-from conftest import SEED_DATA as DATA  # noqa: E402
+from conftest import PAPER_DATA as DATA  # noqa: E402
 
 A3 = algebra(3)
 A2 = algebra(2)
@@ -31,7 +31,7 @@ def cell(alg: RefAlgebra, text: str) -> np.ndarray:
 
 
 def point3(x, y, z, w=1.0):
-    """Seed eq. (13)/(137): X = (1 - e0 x) I_3 = e123 + x e032 + y e013 + z e021."""
+    """Guided tour eq. (13)/(137): X = (1 - e0 x) I_3 = e123 + x e032 + y e013 + z e021."""
     return A3.from_named({"e123": w, "e032": x, "e013": y, "e021": z})
 
 
@@ -67,10 +67,10 @@ def test_named_batches_broadcast():
     assert np.allclose(A3.to_named(mv, ["e123"])[0], np.ones(5))
 
 
-# ---------------------------------------------------------------------------- seed tables
+# ---------------------------------------------------------------------------- the paper's tables
 
 def test_figure1_cayley_table_cell_by_cell():
-    table = json.loads((DATA / "seed_figure1_cayley3d.json").read_text())["table"]
+    table = json.loads((DATA / "paper_figure1_cayley3d.json").read_text())["table"]
     assert len(table) == 225
     for key, want in table.items():
         left, right = key.split("*")
@@ -87,7 +87,7 @@ def test_figure1_scalar_row_and_column():
 
 
 def test_table4_hodge_entry_by_entry():
-    table = json.loads((DATA / "seed_table4_hodge3d.json").read_text())["hodge"]
+    table = json.loads((DATA / "paper_table4_hodge3d.json").read_text())["hodge"]
     assert len(table) == 16
     I = A3.blade("e0123")
     for src, want in table.items():
@@ -298,7 +298,7 @@ def test_exp_log_sqrt_round_trips_motors():
     assert np.allclose(A3.gp(S, S), M, atol=1e-10)
     assert np.allclose(S, A3.exp(0.5 * B), atol=1e-10)
     assert np.allclose(A3.pow(M, 0.5), S, atol=1e-10)
-    # seed eq. (90): sqrt(M) = (1+M)/sqrt(2(1+<M>)) (1 - <M>_4 / (2(1+<M>)))
+    # guided tour eq. (90): sqrt(M) = (1+M)/sqrt(2(1+<M>)) (1 - <M>_4 / (2(1+<M>)))
     s0 = M[0]
     one = A3.scalar(np.ones(6))
     f = A3.add(one, M) / np.sqrt(2 * (1 + s0))

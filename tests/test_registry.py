@@ -24,7 +24,7 @@ def test_manifest_kinds_are_the_registry():
     man = json.loads((ROOT / "generated" / "pga3d" / "manifest.json").read_text())
     assert man["kinds"] == manifest_kinds(algebra(3))
     assert set(man["kinds"]) == set(kind_names(3))
-    # seed Table 5 order for the point and the motor
+    # guided tour Table 5 order for the point and the motor
     assert man["kinds"]["point"] == ["e123", "e032", "e013", "e021"]
     assert man["kinds"]["motor"] == ["1", "e23", "e31", "e12", "e01", "e02", "e03", "e0123"]
 

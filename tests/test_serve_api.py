@@ -1,5 +1,5 @@
 """The HTTP API in-process (FastAPI's TestClient, real worker processes): every endpoint
-against the command line's output and the seed, errors, budgets, limits, the cache
+against the command line's output and the guided tour, errors, budgets, limits, the cache
 (docs/design.md §9, issue 15)."""
 
 from __future__ import annotations
@@ -30,7 +30,7 @@ from pgagen.serve.cache import Cache, cache_key  # noqa: E402
 from pgagen.serve.jobs import Reply, zip_bytes  # noqa: E402
 from pgagen.serve.pool import QueueFull, WorkerPool  # noqa: E402
 
-from conftest import SEED_DATA as DATA  # noqa: E402
+from conftest import PAPER_DATA as DATA  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 MP = {"expr": "M >> P", "dim": 3, "inputs": ["M:motor", "P:point"],
@@ -290,11 +290,11 @@ def test_build_errors(client, body, fragment):
 
 # -- tables and conventions -------------------------------------------------------------------
 
-def test_table_is_seed_figure1(client, capsys):
+def test_table_is_paper_figure1(client, capsys):
     t = client.get("/v1/table", params={"dim": 3}).json()
-    seed = json.loads((DATA / "seed_figure1_cayley3d.json").read_text())["table"]
+    paper = json.loads((DATA / "paper_figure1_cayley3d.json").read_text())["table"]
     idx = {b: i for i, b in enumerate(t["basis"])}
-    for k, v in seed.items():
+    for k, v in paper.items():
         a, b = k.split("*")
         assert t["rows"][idx[a]][idx[b]] == v, k
     assert t == cli_json(capsys, "table", "--dim", "3", "--format", "json")

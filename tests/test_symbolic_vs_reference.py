@@ -477,7 +477,7 @@ def test_derived_versors_and_divisors(expr, d, si):
 
 def test_strategies_agree_on_op_counts_direction():
     """The commutator strategy never costs more multiplications than the plain sandwich for
-    the seed anchor case (normalized motor on a unit point, 3D)."""
+    the published anchor case (normalized motor on a unit point, 3D)."""
     counts = []
     for s in STRATEGIES:
         dv = derive("M >> P", 3, [("M", "motor"), ("P", "point")],

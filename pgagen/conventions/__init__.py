@@ -3,12 +3,12 @@ and profiles.
 
 For every dimension d and profile (:mod:`pgagen.core.profiles`) the checks below compute, with the
 symbolic engine on exact integer blades (and with the independent reference evaluator for the
-numeric ones), the identities of the seed (Dorst & De Keninck 2022) and report their signs:
+numeric ones), the identities of the guided tour (Dorst & De Keninck 2022) and report their signs:
 
 ``double_dual``      ⋆⋆S = (−1)^(grade(S)·d) S (eq. 131), undual ∘ dual = 1 (eq. 132)
 ``join_balanced``    the profile's join against (B* ∧ A*)^(−*) built in the balanced algebra
                      R(d+1, 1) with the reciprocal e0ʳ (e0ʳ·e0 = 1), A* = A ⌋ 𝓘ʳ,
-                     𝓘ʳ = Ĩ_d ∧ e0ʳ, X^(−*) = X ⌋ 𝓘 (eq. 30-35); equal in the seed (eq. 151)
+                     𝓘ʳ = Ĩ_d ∧ e0ʳ, X^(−*) = X ⌋ 𝓘 (eq. 30-35); equal in the guided tour (eq. 151)
 ``join_swap``        A ∨ B = (−1)^((n−a)(n−b)) B ∨ A (eq. 116, Table 3), n = d + 1
 ``points_swap``      P ∨ Q = −Q ∨ P for points (eq. 116; Lengyel: P ∧ Q = −Q ∧ P)
 ``point_formula``    the point at p is (1 − e0 p) I_d (eq. 137): its coefficients on the
@@ -25,9 +25,9 @@ numeric ones), the identities of the seed (Dorst & De Keninck 2022) and report t
 ``engine_reference`` the symbolic engine and the reference evaluator agree on the profile's
                      dual, join and sandwich
 
-Each check is ``pass`` (the seed's identity holds), ``differs`` (the profile's published rule
+Each check is ``pass`` (the guided tour's identity holds), ``differs`` (the profile's published rule
 gives other signs — reported, not an error) or ``fail`` (an identity every profile must keep
-is broken, a seed-rule profile breaks a seed identity, or engine and reference disagree);
+is broken, a guided-tour-rule profile breaks a guided tour identity, or engine and reference disagree);
 ``pgagen conventions`` exits with status 1 if any check fails.
 
 ``compare(P, Q, d)`` gives, for each geometric operation (meet, join, gp, dual, sandwich), the

@@ -1,5 +1,5 @@
 """Conventions stage: the balanced algebra R(d+1, 1), PGA plus the reciprocal of the
-degenerate vector, in which the seed defines the join (eq. 30-35).
+degenerate vector, in which the guided tour defines the join (eq. 30-35).
 """
 
 from __future__ import annotations

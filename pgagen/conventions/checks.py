@@ -23,8 +23,8 @@ CHECKS = ("double_dual", "join_balanced", "join_swap", "points_swap", "point_for
           "common_factor", "pseudoscalar", "reflection", "rotation", "engine_reference")
 
 
-#: profiles that follow every rule of the seed (only names / storage may differ)
-SEED_RULES = {"dorst-dekeninck-2022", "lexicographic"}
+#: profiles that follow every rule of the guided tour (only names / storage may differ)
+PAPER_RULES = {"dorst-dekeninck-2022", "lexicographic"}
 
 
 def check_double_dual(eng: Engine, rng) -> dict:
@@ -39,15 +39,15 @@ def check_double_dual(eng: Engine, rng) -> dict:
             signs.append(rel(b, S.hodge(S.hodge(b))))
             inverse_ok &= rel(b, S.unhodge(S.hodge(b))) == "+"
         table[g] = combine(signs)
-    seed = {g: "+" if g * d % 2 == 0 else "-" for g in range(n + 1)}
+    paper = {g: "+" if g * d % 2 == 0 else "-" for g in range(n + 1)}
     text = f"dual∘dual by grade {table_text(table)}; undual∘dual = 1: {inverse_ok}"
     if not inverse_ok:
         return result("fail", text, table)
-    if table == seed:
+    if table == paper:
         return result("pass", text + " (eq. 131)", table)
     expect_j = {g: "+" for g in range(n + 1)}
     ok = eng.profile.dual == "reversal" and table == expect_j
-    return result("differs" if ok else "fail", text + " (seed: (−1)^(grade·d))", table)
+    return result("differs" if ok else "fail", text + " (guided tour: (−1)^(grade·d))", table)
 
 
 def check_join_balanced(eng: Engine, rng, samples: int = 2) -> dict:
@@ -73,7 +73,7 @@ def check_join_balanced(eng: Engine, rng, samples: int = 2) -> dict:
     if not diff:
         return result("pass", "join = (B* ∧ A*)^(−*) of the balanced algebra for every "
                                "pair of grades (eq. 151)", table)
-    status = "fail" if eng.profile.name in SEED_RULES else "differs"
+    status = "fail" if eng.profile.name in PAPER_RULES else "differs"
     return result(status, "join vs balanced (B*∧A*)^(−*), grades (a,b) where not +: "
                    + table_text(diff, lambda k: f"({k[0]},{k[1]})"), table)
 
@@ -118,15 +118,15 @@ def check_points_swap(eng: Engine, rng) -> dict:
 def check_point_formula(eng: Engine, rng) -> dict:
     """The translator T = 1 − e0 p/2 moves the origin I_d to (1 − e0 p) I_d (eq. 83, 137);
     reports the point's coefficients on the profile's blades.  Lengyel: the translator is
-    the kind-map image of the seed's, the origin e(d+1), the point p + e(d+1)."""
+    the kind-map image of the guided tour's, the origin e(d+1), the point p + e(d+1)."""
     d = eng.d
     p = [int(v) for v in rng.integers(-5, 6, d)]
     if eng.is_point_vector():
-        seed = Engine("dorst-dekeninck-2022", d)
-        phi = kind_map(seed, eng)
-        t_seed = seed.mv({0: 1}) - seed.mv({1 | 1 << (i + 1): Fraction(p[i], 2)
+        paper = Engine("dorst-dekeninck-2022", d)
+        phi = kind_map(paper, eng)
+        t_paper = paper.mv({0: 1}) - paper.mv({1 | 1 << (i + 1): Fraction(p[i], 2)
                                            for i in range(d)})
-        T = eng.mv({phi[m][0]: c * phi[m][1] for m, c in seed.coeffs(t_seed).items()})
+        T = eng.mv({phi[m][0]: c * phi[m][1] for m, c in paper.coeffs(t_paper).items()})
     else:
         T = eng.mv({0: 1}) - eng.mv({1 | 1 << (i + 1): Fraction(p[i], 2) for i in range(d)})
     moved = simplify.sandwich(T, eng.point([0] * d))
@@ -173,7 +173,7 @@ def check_common_factor(eng: Engine, rng) -> dict:
         return result("fail", text + "; (A∧B∧C) ∨ B ≠ B ∨ (A∧B∧C)", table)
     if not diff:
         return result("pass", text + " for every (a,b,c)", table)
-    status = "fail" if eng.profile.name in SEED_RULES else "differs"
+    status = "fail" if eng.profile.name in PAPER_RULES else "differs"
     return result(status, text + "; sign at (a,b,c): "
                    + table_text(diff, lambda k: f"({k[0]},{k[1]},{k[2]})"), table)
 
@@ -221,15 +221,15 @@ def _read_point(eng: Engine, x: dict[int, float]) -> tuple[float, list[float]]:
 
 
 def check_reflection(eng: Engine, rng) -> dict:
-    """reflect(V, X) against the seed's V X̂ V⁻¹ (eq. 76-77; Table 2 in 3D) for a hyperplane
-    and a point reflector V and X of every grade (exact, through the kind map to the seed),
+    """reflect(V, X) against the guided tour's V X̂ V⁻¹ (eq. 76-77; Table 2 in 3D) for a hyperplane
+    and a point reflector V and X of every grade (exact, through the kind map to the guided tour),
     and the mirrored position of a point reflected in x1 = 0 (reference evaluator)."""
     d, n = eng.d, eng.n
-    seed = Engine("dorst-dekeninck-2022", d)
-    phi = kind_map(eng, seed)
+    paper = Engine("dorst-dekeninck-2022", d)
+    phi = kind_map(eng, paper)
 
-    def to_seed(x: S.MV) -> S.MV:
-        return seed.mv({phi[m][0]: c * phi[m][1] for m, c in eng.coeffs(x).items()})
+    def to_paper(x: S.MV) -> S.MV:
+        return paper.mv({phi[m][0]: c * phi[m][1] for m, c in eng.coeffs(x).items()})
 
     table = {}
     refl = {"hyperplane": eng.hyperplane([1] + [0] * (d - 1), Fraction(1, 2)),
@@ -237,8 +237,8 @@ def check_reflection(eng: Engine, rng) -> dict:
     for vname, V in refl.items():
         for g in range(n + 1):
             X = eng.random_blade(g, rng)
-            got = to_seed(simplify.sandwich(V, X))
-            want = simplify.sandwich(to_seed(V), to_seed(X))
+            got = to_paper(simplify.sandwich(V, X))
+            want = simplify.sandwich(to_paper(V), to_paper(X))
             gs = g if not eng.is_point_vector() else n - g
             table[(vname, gs)] = rel(want, got)
     ra = _ref(eng)
@@ -254,9 +254,9 @@ def check_reflection(eng: Engine, rng) -> dict:
         return result("fail", geo, table)
     if not diff:
         return result("pass", "V X̂ V⁻¹ (eq. 76-77, Table 2 in 3D); " + geo, table)
-    status = "fail" if eng.profile.name in SEED_RULES else "differs"
-    return result(status, "vs V X̂ V⁻¹ (eq. 76-77), by reflector/seed grade of X: "
-                   + table_text(diff, lambda k: f"{k[0]}/{k[1]}") + "; " + geo, table)
+    status = "fail" if eng.profile.name in PAPER_RULES else "differs"
+    return result(status, "vs V X̂ V⁻¹ (eq. 76-77), by reflector and default-profile grade "
+                  "of X: " + table_text(diff, lambda k: f"{k[0]}/{k[1]}") + "; " + geo, table)
 
 
 def _point_float(eng: Engine, p: list[float]) -> S.MV:
@@ -288,7 +288,7 @@ def check_rotation(eng: Engine, rng) -> dict:
         f"{'+' if v == 'right-handed' else '−'}x2 ({v}) for L = {k}" for k, v in out.items())
     if all(hands):
         return result("pass", text, out)
-    status = "fail" if eng.profile.name in SEED_RULES else "differs"
+    status = "fail" if eng.profile.name in PAPER_RULES else "differs"
     return result(status, text, out)
 
 

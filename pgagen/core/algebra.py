@@ -1,15 +1,15 @@
-"""Core stage: the algebra R(d,0,1): basis blades, metric and product signs (seed §2,
+"""Core stage: the algebra R(d,0,1): basis blades, metric and product signs (guided tour §2,
 Table 1, eq. 4-5).
 
 Internally a basis blade is a bitmask over the basis vectors e0..ed (bit i = e_i), standing
 for the *canonical* blade e_{i1} e_{i2} ... with ascending indices.  e0 squares to 0 and every
-e_i (i >= 1) to +1.  A *named* blade of a profile (e.g. the seed's ``e021`` = e0 e2 e1) is a
+e_i (i >= 1) to +1.  A *named* blade of a profile (e.g. the guided tour's ``e021`` = e0 e2 e1) is a
 canonical blade times an orientation sign; :class:`Algebra` converts between the two.
 
-Blade names (profile ``dorst-dekeninck-2022``, the seed):
+Blade names (profile ``dorst-dekeninck-2022``, the guided tour):
 
 * 3D: 1, e0, e1, e2, e3, e01, e02, e03, e12, e31, e23, e021, e013, e032, e123, e0123
-  (seed Figure 1), stored in the order of seed Table 5.
+  (guided tour Figure 1), stored in the order of guided tour Table 5.
 * 2D: 1, e0, e1, e2, e01, e20, e12, e012 (a 2D point is e12 + x e20 + y e01).
 * every other d: the ascending names e0, e1, ..., e01, e02, ..., e012...d, stored in grade
   order.  (The ascending name of a blade is its canonical form, so no signs.)
@@ -82,14 +82,14 @@ def ascending_name(mask: int, index_base: int = 0) -> str:
     return "1" if mask == 0 else "e" + "".join(str(i + index_base) for i in indices(mask))
 
 
-#: The seed's names (Figure 1, section 2 of docs/design.md) per dimension.
-SEED_NAMES = {
+#: The guided tour's names (Figure 1, section 2 of docs/design.md) per dimension.
+PAPER_NAMES = {
     2: ["1", "e0", "e1", "e2", "e01", "e20", "e12", "e012"],
     3: ["1", "e0", "e1", "e2", "e3", "e01", "e02", "e03", "e12", "e31", "e23",
         "e021", "e013", "e032", "e123", "e0123"],
 }
-#: Storage order of a full multivector: seed Table 5 in 3D (blocks of four).
-SEED_STORAGE = {
+#: Storage order of a full multivector: guided tour Table 5 in 3D (blocks of four).
+PAPER_STORAGE = {
     3: ["e0", "e1", "e2", "e3", "1", "e23", "e31", "e12",
         "e01", "e02", "e03", "e0123", "e123", "e032", "e013", "e021"],
 }
@@ -122,11 +122,11 @@ class Algebra:
         self.d = d
         self.n = d + 1
         self.profile = profile
-        #: bit of the basis vector that squares to 0 (0 = e0, the seed's)
+        #: bit of the basis vector that squares to 0 (0 = e0, the guided tour's)
         self.degenerate = degenerate
         self.index_base = index_base
         if names is None:
-            names = SEED_NAMES.get(d) or [ascending_name(m) for m in range(1 << self.n)]
+            names = PAPER_NAMES.get(d) or [ascending_name(m) for m in range(1 << self.n)]
         blades = [Blade(nm, *parse_blade_name(nm, index_base)) for nm in names]
         if sorted(b.mask for b in blades) != list(range(1 << self.n)):
             raise ValueError(f"blade names {names} do not span R({d},0,1)")
@@ -172,7 +172,7 @@ class Algebra:
     # -- Hodge dual on canonical blades (eq. 125, Table 4) ---------------------------------
     def hodge_blade(self, a: int) -> tuple[int, int]:
         """⋆ of the canonical blade a: (sign, complement) with a ∧ ⋆a = I, the named
-        pseudoscalar (e0 e1 ... ed in the seed)."""
+        pseudoscalar (e0 e1 ... ed in the guided tour)."""
         c = self.pseudoscalar ^ a
         return reorder_sign(a, c) * self.pseudoscalar_sign, c
 

@@ -1,8 +1,8 @@
-"""Core stage: THE kind registry (docs/design.md §5): every element kind, its aliases, its blades
-in each dimension, whether it is a versor and how the verifier samples it.
+"""Core stage: THE kind registry (docs/design.md §5, §10): every element kind, its aliases,
+its blades in each dimension, whether it is a versor and how the verifier samples it.
 
 A kind is an ordered list of named blades: the algebra's storage order filtered to the kind's
-blades (in 3D: seed Table 5, so a point is e123, e032, e013, e021 and a motor 1, e23, e31,
+blades (in 3D: guided tour Table 5, so a point is e123, e032, e013, e021 and a motor 1, e23, e31,
 e12, e01, e02, e03, e0123).  Parsing (:func:`check_kind`), the symbolic engine
 (:func:`kind_blades`), emission (:func:`manifest_kinds`, :func:`smallest_kind`) and the
 verifier's sampler (:func:`sampling_rule`) all read this one table.

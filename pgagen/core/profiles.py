@@ -10,7 +10,7 @@ published rules with its own code, so ``pgagen verify`` checks emitted kernels a
 Profiles (``pgagen conventions --compare P Q`` prints how two of them differ):
 
 ``dorst-dekeninck-2022`` (default)
-    The seed: L. Dorst, S. De Keninck, *A Guided Tour to the Plane-Based Geometric Algebra
+    The guided tour: L. Dorst, S. De Keninck, *A Guided Tour to the Plane-Based Geometric Algebra
     PGA*, v2.0 (2022).  Names of Figure 1, storage of Table 5, Hodge dual eq. (125)/Table 4,
     undual eq. (132), join ⋆⁻¹(⋆A ∧ ⋆B) eq. (133)/(151), sandwich V X̂ V⁻¹ eq. (76)-(77),
     projection (X·A)/A (Table 2).
@@ -23,7 +23,7 @@ Profiles (``pgagen conventions --compare P Q`` prints how two of them differ):
     is J(J a ∧ J b), a motor or plane acts as V X Ṽ (``m(p)``, ``plane(point)`` = p P p: no
     inverse and no odd-versor sign), and projections use no division: for grade(a) <
     grade(b) ``(a | b) | b``, for grade(a) > grade(b) ``(a | b) ^ b`` with ``|`` Klein's
-    symmetric inner product.  Blade names are the seed's; storage follows Klein's SSE
+    symmetric inner product.  Blade names are the guided tour's; storage follows Klein's SSE
     partitions p0 = (e0, e1, e2, e3), p1 = (1, e23, e31, e12), p2 = (e0123, e01, e02, e03),
     p3 = (e123, e032, e013, e021).  Klein is 3D only: in 2D the names are ganja's PGA2D
     names (so J is again a sign-free reversal), elsewhere ascending names.
@@ -31,14 +31,14 @@ Profiles (``pgagen conventions --compare P Q`` prints how two of them differ):
     S. De Keninck, *ganja.js* (github.com/enkimute/ganja.js, ``ganja.js``, flat generator
     for up to 6 basis vectors): default basis names in grade then lexical order (e12, e13,
     e23, e012, e013, e023, …), ``Dual`` = the complement D with x ∧ D(x) = I (for r > 0 a
-    remap with signs, i.e. the seed's ⋆), ``Vee(a, b)`` = D⁻¹(D(b) ∧ D(a)) (operands
-    swapped, as in eq. (30), but with the Hodge-like dual: (−1)^((n−a)(n−b)) times the seed's
+    remap with signs, i.e. the guided tour's ⋆), ``Vee(a, b)`` = D⁻¹(D(b) ∧ D(a)) (operands
+    swapped, as in eq. (30), but with the Hodge-like dual: (−1)^((n−a)(n−b)) times the guided tour's
     join), sandwich ``a >>> b`` = a b ã.
 ``lexicographic``
     The blade names of ``clifford`` (pygae) and ``kingdon``: every blade named by its
-    ascending indices (e13, e012, e023 instead of the seed's e31, e021, e032), stored in grade
-    order (grade, then lexical).  The same elements as the seed with other signs
-    (e13 = −e31); all rules (dual, join, sandwich) are the seed's.
+    ascending indices (e13, e012, e023 instead of the guided tour's e31, e021, e032), stored in grade
+    order (grade, then lexical).  The same elements as the guided tour with other signs
+    (e13 = −e31); all rules (dual, join, sandwich) are the guided tour's.
 ``lengyel``
     E. Lengyel, *Projective/Rigid Geometric Algebra* (rigidgeometricalgebra.org,
     projectivegeometricalgebra.org; FGED vol. 2): basis e1 … ed, e(d+1) with the last one
@@ -59,7 +59,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from functools import lru_cache
 
-from pgagen.core.algebra import SEED_NAMES, SEED_STORAGE, Algebra, ascending_name, indices
+from pgagen.core.algebra import PAPER_NAMES, PAPER_STORAGE, Algebra, ascending_name, indices
 
 DEFAULT_PROFILE = "dorst-dekeninck-2022"
 
@@ -82,9 +82,9 @@ class Profile:
     dual: str = "hodge"
     #: join = undual(dual a ∧ dual b) ("ab") or undual(dual b ∧ dual a) ("ba", ganja)
     join_order: str = "ab"
-    #: "seed": V X̂ V⁻¹ (eq. 76-77); "reverse": V X Ṽ (Klein, ganja);
+    #: "inverse": V X̂ V⁻¹ (eq. 76-77); "reverse": V X Ṽ (Klein, ganja);
     #: "antiproduct": ±V ⟇ X ⟇ V̰, − for an antiodd V (Lengyel)
-    sandwich: str = "seed"
+    sandwich: str = "inverse"
     #: "divide": proj(X, A) = (X·A)/A (Table 2); "klein": Klein's projection (no division)
     projection: str = "divide"
     #: "planes": vectors are hyperplanes (PGA); "points": vectors are points and every
@@ -92,7 +92,7 @@ class Profile:
     kinds: str = "planes"
     #: how every other d is named: "ascending" (e0, e1, …, e01, …)
     default_names: str = "ascending"
-    #: log(M): "positive" returns the log of whichever of ±M has ⟨M⟩₀ ≥ 0 (the seed's motion
+    #: log(M): "positive" returns the log of whichever of ±M has ⟨M⟩₀ ≥ 0 (the guided tour's motion
     #: logarithm, exp(log M) = ±M); "principal": exp(log M) = M (Klein's documented promise)
     log: str = "positive"
 
@@ -128,7 +128,7 @@ def _algebra(profile_name: str, d: int) -> Algebra:
                    rules=profile)
 
 
-_SEED_SOURCE = ("L. Dorst, S. De Keninck, A Guided Tour to the Plane-Based Geometric Algebra "
+_PAPER_SOURCE = ("L. Dorst, S. De Keninck, A Guided Tour to the Plane-Based Geometric Algebra "
                 "PGA, v2.0 (2022): Figure 1, Table 4, Table 5, eq. (76)-(77), (125)-(133), "
                 "(151)")
 
@@ -152,11 +152,11 @@ _LENGYEL_STORAGE = {
 
 PROFILES: dict[str, Profile] = {
     DEFAULT_PROFILE: Profile(
-        DEFAULT_PROFILE, _SEED_SOURCE,
-        "the seed: Figure 1 names, Table 5 storage, Hodge dual, join ⋆⁻¹(⋆A∧⋆B), "
+        DEFAULT_PROFILE, _PAPER_SOURCE,
+        "the guided tour: Figure 1 names, Table 5 storage, Hodge dual, join ⋆⁻¹(⋆A∧⋆B), "
         "sandwich V X̂ V⁻¹",
-        names={k: v for k, v in SEED_NAMES.items()},
-        storage={k: v for k, v in SEED_STORAGE.items()},
+        names={k: v for k, v in PAPER_NAMES.items()},
+        storage={k: v for k, v in PAPER_STORAGE.items()},
     ),
     "klein": Profile(
         "klein",
@@ -165,7 +165,7 @@ PROFILES: dict[str, Profile] = {
         "inner_product.hpp)",
         "sign-free coefficient-reversal dual J, join J(J a ∧ J b), sandwich V X Ṽ, "
         "projections without division",
-        names={k: v for k, v in SEED_NAMES.items()},
+        names={k: v for k, v in PAPER_NAMES.items()},
         storage={3: _KLEIN_STORAGE_3D},
         dual="reversal", sandwich="reverse", projection="klein", log="principal",
     ),
@@ -180,8 +180,8 @@ PROFILES: dict[str, Profile] = {
         "lexicographic",
         "clifford (pygae, clifford.readthedocs.io: Cl(3,0,1) layout names) and kingdon "
         "(kingdon.readthedocs.io: Algebra(3, 0, 1) blade names): ascending index names in "
-        "grade order; rules of the seed",
-        "ascending names e13, e012, e023 …, grade-order storage, the seed's rules",
+        "grade order; rules of the guided tour",
+        "ascending names e13, e012, e023 …, grade-order storage, the guided tour's rules",
     ),
     "lengyel": Profile(
         "lengyel",

@@ -1,4 +1,4 @@
-"""Derive stage: closed-form exp, log, sqrt, pow and bivector split for d ≤ 3 (seed §5.6,
+"""Derive stage: closed-form exp, log, sqrt, pow and bivector split for d ≤ 3 (guided tour §5.6,
 §6.6, §7).
 
 All formulas are written with the algebra's own products (so no sign is typed by hand) in
@@ -13,7 +13,7 @@ are guarded selects with series forms, so nothing divides by a value near zero:
 * exp(B) = cos α + sa B + h g B I + h sa I, sa = sin α / α, g = (sa - cos α)/α²  (eq. 103,
   108); series for α² < 1e-2; a vanishing bivector (α = 0) gives 1 + B (eq. 101).
 * log(M) for a normalized motor (eq. 106-114, 107): a = ⟨M⟩₀ = cos α and s² = x = 1 - a²
-  (eq. 108 with the Study condition), α = acos a — the seed's eq. (110) atan(s/a) — less π
+  (eq. 108 with the Study condition), α = acos a — the guided tour's eq. (110) atan(s/a) — less π
   when a < 0, so it returns the logarithm of whichever of ±M has ⟨M⟩₀ ≥ 0
   (exp(log M) = ±M) and gives α = π/2 at ⟨M⟩₀ = 0 without dividing by it;
   log M = k ⟨M⟩₂ + p f ⟨M⟩₂ I with k = α/s, f = (a k - 1)/s², p = ⟨M⟩₄; series in s² for
@@ -21,7 +21,7 @@ are guarded selects with series forms, so nothing divides by a value near zero:
   so acos is only used where its condition number 1/s is at most 10.
 * sqrt(M) for a normalized motor, eq. (90): (1 + M)(1 - ⟨M⟩₄ I/(2(1 + ⟨M⟩₀)))/√(2(1 + ⟨M⟩₀));
   in 2D this is eq. (92); 1 + ⟨M⟩ is computed as s²/(1 - ⟨M⟩) when ⟨M⟩ < 0, so it keeps
-  its precision near ⟨M⟩ = -1.  M = -1 itself is excluded, as in the seed.
+  its precision near ⟨M⟩ = -1.  M = -1 itself is excluded, as in the guided tour.
 * pow(M, t) = exp(t log M).
 * split(B, 0) / split(B, 1): the Euclidean line B + (h/x) B I and the vanishing line
   -(h/x) B I of eq. (71) (B∧B̃ = -2hI, B·B̃ = x); a vanishing B (x = 0) is all vanishing line.

@@ -167,7 +167,7 @@ def _symbolic(hook: str):
 
 def _project(f: str, x: S.MV, a: S.MV, a_node, divide) -> S.MV:
     """proj(X, A) = (X·A)/A and rej(X, A) = (X∧A)/A (eq. 59, 61), except where grade X >
-    grade A: the left contraction X·A vanishes there and the seed's Table 2 uses
+    grade A: the left contraction X·A vanishes there and the guided tour's Table 2 uses
     A⁻¹(A·X) and A⁻¹(A∧X) (section 5.4: a point onto a plane gives its foot point)."""
     product = S.lc if f == "proj" else S.wedge
     gx, ga = x.grades(), a.grades()

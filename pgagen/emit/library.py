@@ -38,8 +38,8 @@ LANGS = ("c", "rust", "glsl", "python")
 SCALARS = ("float", "double")
 DOUBLE_GLSL_CALLS = {"sqrt", "abs"}
 
-#: operation -> where the seed defines it (docs/design.md §4 and the seed's equation numbers)
-SEED_REFS = {
+#: operation -> its equations in the PGA guided tour (the functions: docs/design.md §4)
+PAPER_REFS = {
     "gp": "geometric product, eq. (27)", "wedge": "meet, eq. (5)",
     "join": "join, eq. (37)-(38)", "lc": "left contraction, eq. (52)",
     "sandwich": "sandwich, eq. (76)-(77)", "reflect": "reflection, eq. (76)-(77)",
@@ -71,12 +71,12 @@ def template_dir() -> Path:
     raise RuntimeError(f"templates folder not found at {pkg / 'templates'}")
 
 
-def _seed_refs(expr: str) -> str:
+def _paper_refs(expr: str) -> str:
     funcs: list[str] = []
 
     def walk(node):
         if isinstance(node, Call):
-            if node.func in SEED_REFS and node.func not in funcs:
+            if node.func in PAPER_REFS and node.func not in funcs:
                 funcs.append(node.func)
             for a in node.args:
                 walk(a)
@@ -85,7 +85,7 @@ def _seed_refs(expr: str) -> str:
         walk(parse(expr))
     except ValueError:
         return ""
-    return "; ".join(SEED_REFS[f] for f in funcs)
+    return "; ".join(PAPER_REFS[f] for f in funcs)
 
 
 def _strategy_text(k: Kernel) -> str:
@@ -105,13 +105,13 @@ def _strategy_text(k: Kernel) -> str:
 
 
 def _doc_lines(k: Kernel) -> list[str]:
-    """The kernel comment: expression, strategy, seed reference, counts (per path)."""
+    """The kernel comment: expression, strategy, the paper's equations, counts (per path)."""
     ass = (f"  [assuming {', '.join(f'{n}:{w}' for n, w in k.spec.assumptions)}]"
            if k.spec.assumptions else "")
     lines = [f"{k.spec.name} = {k.spec.expr}{ass}"]
-    refs = _seed_refs(k.spec.expr)
+    refs = _paper_refs(k.spec.expr)
     if refs:
-        lines.append(f"seed: {refs}")
+        lines.append(f"PGA guided tour: {refs}")
     lines.append(f"strategy: {_strategy_text(k)}")
     lines.append(f"ops: {ops_text(k.ops) or 'none'}" + (" (general path)"
                                                          if k.program.branches() else ""))

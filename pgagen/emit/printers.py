@@ -315,7 +315,7 @@ class RustPrinter(Printer):
     def _fused(self, terms: list) -> tuple[str, int]:
         """terms (the first positive) as chains: every non-product term seeds a chain, at
         least ceil(n / CHAIN) chains, the products fused onto the shortest chain in order (an
-        empty chain takes its first product as the seed; the first term seeds one when no
+        empty chain takes its first product as its seed; the first term seeds one when no
         other seed is positive), the chains summed pairwise."""
         others = [(s, t) for s, t in terms if not _is_product(t)]
         products = [(s, t) for s, t in terms if _is_product(t)]

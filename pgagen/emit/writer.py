@@ -1,4 +1,4 @@
-"""The emit stage's writer: pgagen owns exactly the files it wrote (docs/design.md §7-8).
+"""The emit stage's writer: pgagen owns exactly the files it wrote (docs/design.md §13).
 
 The ownership rule:
 

@@ -11,7 +11,7 @@ operator    canonical call
 ``a * b``   ``gp(a, b)``          geometric product
 ``a ^ b``   ``wedge(a, b)``       outer product = meet
 ``a & b``   ``join(a, b)``        regressive product (eq. 133)
-``a | b``   ``lc(a, b)``          left contraction (seed §5.4)
+``a | b``   ``lc(a, b)``          left contraction (guided tour §5.4)
 ``a / b``   ``div(a, b)``         right division a b⁻¹
 ``a >> b``  ``sandwich(a, b)``    versor sandwich (eq. 76-77)
 ``~a``      ``reverse(a)``

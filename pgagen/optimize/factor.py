@@ -9,7 +9,7 @@ and each occurrence ``r · c · K`` becomes the single term ``r · c · k``.
 This is what finds sharing that neither common subexpressions nor Horner's rule see, for
 example in a normalized motor on a plane, whose reduced outputs (modulo the Study ideal)
 share v = ⟨R n⟩₁ between the rotated normal, n + 2 q × v, and the offset,
-δ + 2 (t · v + g q · n) (the sandwich of seed eq. 77; 26/18 in docs/design.md §6).
+δ + 2 (t · v + g q · n) (the sandwich of guided tour eq. 77; 26/18 in docs/design.md §6).
 
 The extraction is greedy: every round scores each candidate kernel by the operations a flat
 evaluation saves and takes the best, until nothing saves anything.  It is a heuristic, and

@@ -8,7 +8,7 @@ the operation registry's names and arities (:mod:`pgagen.core.ops`).
 Conventions (docs/design.md §2, seed = Dorst & De Keninck, "A Guided Tour to PGA"):
 
 * Basis vectors e0..ed; the vector with index ``degenerate`` squares to 0, the others to +1
-  (seed Table 1, eq. 4-5).
+  (guided tour Table 1, eq. 4-5).
 * A multivector is a float64 array of shape ``(2**(d+1), *batch)``; the leading axis runs over
   this module's own blade enumeration (grade by grade, ascending index tuples within a grade,
   see :attr:`RefAlgebra.blades`).  Batch dimensions broadcast numpy-style.
@@ -19,7 +19,7 @@ Conventions (docs/design.md §2, seed = Dorst & De Keninck, "A Guided Tour to PG
   and contracting equal neighbours with the metric.  No bitmask/popcount sign trick is used.
 
 Modules: ``blades`` (basis enumeration, blade products by sorting), ``matrix`` (matrix
-inverse, square root and logarithm), ``algebra`` (:class:`RefAlgebra`, the seed's rules),
+inverse, square root and logarithm), ``algebra`` (:class:`RefAlgebra`, the guided tour's rules),
 ``profiled`` (the other sign-convention profiles, restated from their sources) and
 ``evaluator`` (expression evaluation: :func:`evaluate`, :func:`evaluate_named`).
 """

@@ -1,5 +1,5 @@
 """Reference stage: :class:`RefAlgebra`, multivectors as numpy arrays and every operation
-of the expression language under the seed's rules (Dorst & De Keninck 2022).
+of the expression language under the guided tour's rules (Dorst & De Keninck 2022).
 """
 
 from __future__ import annotations
@@ -183,7 +183,7 @@ class RefAlgebra:
         return self._bilinear(self._tabs["wedge"], a, b)
 
     def lc(self, a: ArrayLike, b: ArrayLike) -> np.ndarray:
-        """Left contraction a·b = a⌋b (seed §5.4): grade(b)-grade(a) part, 0 if negative."""
+        """Left contraction a·b = a⌋b (guided tour §5.4): grade(b)-grade(a) part, 0 if negative."""
         return self._bilinear(self._tabs["lc"], a, b)
 
     def rc(self, a: ArrayLike, b: ArrayLike) -> np.ndarray:
@@ -353,7 +353,7 @@ class RefAlgebra:
         """Principal logarithm through L_A: inverse scaling and squaring (repeated
         Denman–Beavers square roots, then the series log X = 2 atanh((X-1)(X+1)⁻¹)).
 
-        For an even element this is the seed's motor logarithm (eq. 109-113), which depends
+        For an even element this is the guided tour's motor logarithm (eq. 109-113), which depends
         only on the motion: A is first normalized (A Ã = 1) and replaced by -A when ⟨A⟩₀ < 0,
         so exp(log A) = ±A/‖A‖.  ValueError when no principal log exists."""
         a = self.as_mv(a)
@@ -364,7 +364,7 @@ class RefAlgebra:
                 a = a * np.where(a[0] < 0, -1.0, 1.0)
         return self._from_matrix(logm(self.left_matrix(a)))
 
-    #: log of an even element: "positive" = of ±A with ⟨A⟩₀ ≥ 0 (the seed's motion log);
+    #: log of an even element: "positive" = of ±A with ⟨A⟩₀ ≥ 0 (the guided tour's motion log);
     #: "principal" = the principal log, exp(log A) = A (Klein's motor.hpp promise)
     log_branch = "positive"
 
@@ -426,7 +426,7 @@ class RefAlgebra:
         return self.sandwich(p, x)
 
     def split(self, b: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
-        """Split a bivector into (Euclidean line, vanishing line), seed eq. (66)-(71):
+        """Split a bivector into (Euclidean line, vanishing line), guided tour eq. (66)-(71):
 
         B = B(1 − ½ B∧B̃ / B·B̃) + ½ B (B∧B̃ / B·B̃); when B·B̃ = 0, B is already a vanishing
         line and (0, B) is returned.  (Complete for d <= 3, where eq. 71 holds.)"""

@@ -15,7 +15,7 @@ from pgagen.reference.blades import ArrayLike, permutation_sign
 _PROFILE_RULES = {
     # Dorst & De Keninck 2022: ⋆ (eq. 125), ⋆⁻¹(⋆A∧⋆B) (eq. 133), V X̂ V⁻¹ (eq. 76-77)
     "dorst-dekeninck-2022": (0, "first", "complement", "ab", "inverse", "divide"),
-    # clifford / kingdon names; the seed's rules
+    # clifford / kingdon names; the guided tour's rules
     "lexicographic": (0, "first", "complement", "ab", "inverse", "divide"),
     # Klein: operator! relabels coordinates (no sign), a & b = !(!a ^ !b), m(x) = m x ~m,
     # plane(x) = p x p, project = (a|b)|b or (a|b)^b

@@ -1,11 +1,11 @@
-"""Simplify: repeated-factor sandwiches and normalization assumptions (docs/design.md §1, §2).
+"""Simplify: repeated-factor sandwiches and normalization assumptions (docs/design.md §2, §4).
 
 Three general mechanisms, switched by :class:`pgagen.symbolic.multivector.Strategy`:
 
 * **commutator rewrite** — for a versor with V Ṽ = 1 (normalized, or of a kind that is
   always unit once reduced), V X Ṽ = X + (VX − XV) Ṽ = X + 2 (V×X) Ṽ (eq. 64, 76-77).  The
   commutator V×X is linear in X and sparse; the final product keeps only X's grades, since a
-  versor sandwich preserves grade (seed §6, eq. 97).
+  versor sandwich preserves grade (guided tour §6, eq. 97).
 * **materialization** — a sandwich's operand, a commutator, or a divisor is evaluated as a
   sub-kernel: its coefficients become program variables, so nested sandwiches cost the sum
   of their parts instead of the expansion of one big polynomial.
@@ -44,7 +44,7 @@ def unit_versor(v: S.MV) -> bool:
 def sandwich(v: S.MV, x: S.MV) -> S.MV:
     """The profile's sandwich (``Profile.sandwich``):
 
-    * ``seed``: V X V⁻¹ for even V, V X̂ V⁻¹ for odd V (eq. 76-77); so reflect(p, X) =
+    * ``inverse``: V X V⁻¹ for even V, V X̂ V⁻¹ for odd V (eq. 76-77); so reflect(p, X) =
       −pXp⁻¹ on a 3D point (Table 2 signs);
     * ``reverse``: V X Ṽ, no inverse and no odd-versor sign (Klein's ``m(p)`` and
       ``plane(p)``, ganja's ``a >>> b``);

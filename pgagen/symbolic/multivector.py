@@ -208,7 +208,7 @@ def _product(a: MV, b: MV, keep) -> MV:
 
 
 def gp(a: MV, b: MV) -> MV:
-    """Geometric product (seed Figure 1 on basis blades); unit versors compose to one."""
+    """Geometric product (guided tour Figure 1 on basis blades); unit versors compose to one."""
     out = _product(a, b, lambda ma, mb, m: True)
     out.unit = a.unit and b.unit and not a.alg.rules.anti   # (Lengyel: units under ⟇)
     return out
@@ -220,7 +220,7 @@ def wedge(a: MV, b: MV) -> MV:
 
 
 def lc(a: MV, b: MV) -> MV:
-    """Left contraction (seed §5.4): the grade(b) - grade(a) part, zero when negative."""
+    """Left contraction (guided tour §5.4): the grade(b) - grade(a) part, zero when negative."""
     return _product(a, b, lambda ma, mb, m: ma & mb == ma)
 
 
@@ -300,7 +300,7 @@ def unhodge(a: MV) -> MV:
 
 
 def join(a: MV, b: MV) -> MV:
-    """The profile's regressive product: undual(dual A ∧ dual B) — the seed's
+    """The profile's regressive product: undual(dual A ∧ dual B) — the guided tour's
     A ∨ B = ⋆⁻¹(⋆A ∧ ⋆B) (eq. 133, 151), Klein's J(J a ∧ J b), Lengyel's antiwedge
     lc(rc a ∧ rc b) — or with swapped operands, ganja's D⁻¹(D b ∧ D a)."""
     if a.alg.rules.join_order == "ba":
