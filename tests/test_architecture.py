@@ -203,7 +203,7 @@ LANGUAGE_STAGES = ("emit", "verify")
 #: modules that still name languages: the vectorizing forms (until they are a registry of
 #: language-neutral forms), the ready packages, and verify's variant precision, batch symbol
 #: keys and GLSL compute-shader check
-PENDING_LANGUAGE_NAMES = {"emit.library", "emit.batch_forms", "emit.simd_forms",
+PENDING_LANGUAGE_NAMES = {"emit.library", "emit.soa_forms", "emit.simd_forms",
                           "emit.simd_linear", "emit.glsl_vec4", "emit.packages",
                           "verify.driver", "verify.model"}
 

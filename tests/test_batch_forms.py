@@ -1,4 +1,4 @@
-"""Structure-of-arrays entry points (emit/batch_forms.py, issue 14): which kernels get them,
+"""Structure-of-arrays entry points (emit/soa_forms.py, issue 14): which kernels get them,
 their streams, and `pgagen verify` checking them against the reference (and failing on a
 broken one)."""
 

@@ -1,4 +1,4 @@
-"""Emit: the GLSL vec4-block variant (issue 14, item 1), the GLSL printer of the same lane
+"""Emit: the GLSL vec4-block variant, the GLSL printer of the same lane
 programs as the C ``<k>_simd``: the bilinear programs of :mod:`pgagen.emit.lanes` and the
 linear form's lane grid (:func:`pgagen.emit.simd_linear.grid`, outputs placed in blocks).
 
@@ -45,7 +45,7 @@ from pgagen.optimize.kernel import Kernel
 SWIZZLE = "xyzw"
 
 
-class GlslPrinter:
+class Vec4Printer:
     """GLSL vec4 text of lane-program nodes and linear lane grids (float or double)."""
 
     def __init__(self, prefix: str, scalar: str):
@@ -79,7 +79,7 @@ class GlslPrinter:
                 f"{ref(x.src)}.{SWIZZLE[x.lane]}"
         if isinstance(x, L.Shuf):
             return self._shuf(x, ref)
-        if isinstance(x, L.Scale):
+        if isinstance(x, L.LaneScale):
             return f"{self.vt}({', '.join(self.lit(c) for c in x.coefs)}) * {ref(x.x)}"
         if isinstance(x, L.Zero):
             return f"{self.vt}({self.lit(0)})"
@@ -98,7 +98,7 @@ class GlslPrinter:
         return f"return {self.mt}({', '.join(vecs)});" if len(vecs) > 1 else \
             f"return {vecs[0]};"
 
-    def body(self, prog: L.Program) -> tuple[list[str], dict]:
+    def body(self, prog: L.LaneProgram) -> tuple[list[str], dict]:
         """(statements of ``<k>_vec4``, vector operation counts) of a bilinear program:
         loads and broadcasts inline, the other live bindings as locals, the result blocks
         returned."""
@@ -179,7 +179,7 @@ def vec4_forms(kernels: list[Kernel], batches, abi: ABI, double_ok: set[str]
                                (bk is None or f"{bk.name}_setup" in double_ok) else [])
         made = []
         for scalar in scalars:
-            made.append(_function(k, bk, GlslPrinter(prefix, scalar), conv, types))
+            made.append(_function(k, bk, Vec4Printer(prefix, scalar), conv, types))
         if made[0] is None:
             continue
         for scalar, row in zip(scalars, made):
@@ -197,7 +197,7 @@ def vec4_forms(kernels: list[Kernel], batches, abi: ABI, double_ok: set[str]
     return rows, convs, entries
 
 
-def _function(k: Kernel, bk, pr: GlslPrinter, conv: dict[str, str], types) -> dict | None:
+def _function(k: Kernel, bk, pr: Vec4Printer, conv: dict[str, str], types) -> dict | None:
     """The template row of ``<k>_vec4``: the linear form where the kernel has a batch split,
     else the bilinear lane program (None: neither applies)."""
     alg = k.ctx.alg
@@ -233,7 +233,7 @@ def _doc(k: Kernel, bk, prefix: str, n: dict) -> str:
 
 def _conversion(alg, prefix: str, key: str, blades: list[str], scalar: str) -> dict:
     """The to_vec4 / from_vec4 pair of one type."""
-    pr = GlslPrinter(prefix, scalar)
+    pr = Vec4Printer(prefix, scalar)
     lay = L.layout(alg, blades)
     nb = len(lay) // L.LANES
     names = [field_name(b) for b in blades]

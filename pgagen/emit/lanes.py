@@ -1,4 +1,4 @@
-"""Emit: lane programs, the one definition of the explicit-SIMD kernels (issue 14, item 1).
+"""Emit: lane programs, the one definition of the explicit-SIMD kernels.
 
 A lane program is a straight list of vector bindings on blocks of lanes: loads of an
 operand's fields in blocks (zero-padded, placed by :func:`layout`), broadcasts of one
@@ -29,7 +29,7 @@ import re
 from dataclasses import dataclass
 
 from pgagen.core import poly as P
-from pgagen.emit.batch_forms import form_kind
+from pgagen.emit.soa_forms import form_kind
 from pgagen.optimize.kernel import Kernel
 
 LANES = 4
@@ -75,7 +75,7 @@ class Shuf:
 
 
 @dataclass(frozen=True)
-class Scale:
+class LaneScale:
     """An integer coefficient per lane times x."""
     coefs: tuple
     x: str
@@ -87,7 +87,7 @@ class Zero:
 
 
 @dataclass(frozen=True)
-class Mul:
+class LaneMul:
     """a × b (a: a binding or a scalar Field, b: a binding)."""
     a: object
     b: str
@@ -121,7 +121,7 @@ class Operand:
 
 
 @dataclass
-class Program:
+class LaneProgram:
     """Bindings (name, node) in order and the result blocks."""
 
     binds: list[tuple[str, object]]
@@ -139,7 +139,7 @@ def vector_ops(binds: list[tuple[str, object]], live: set[str]) -> dict[str, int
     n = {"mul": 0, "add": 0, "perm": 0, "signs": 0, "splats": 0}
 
     def walk(x):
-        if isinstance(x, Mul):
+        if isinstance(x, LaneMul):
             n["mul"] += 1
         elif isinstance(x, Add):
             n["add"] += 1
@@ -149,8 +149,8 @@ def vector_ops(binds: list[tuple[str, object]], live: set[str]) -> dict[str, int
             walk(x.x)
     for name, node in binds:
         if name in live:
-            n["signs"] += isinstance(node, Scale)
-            n["mul"] += isinstance(node, Scale)
+            n["signs"] += isinstance(node, LaneScale)
+            n["mul"] += isinstance(node, LaneScale)
             n["perm"] += isinstance(node, Shuf)
             n["splats"] += isinstance(node, Splat) and node.field is not None
             walk(node)
@@ -229,7 +229,7 @@ class Builder:
         return Operand(outs, list(out_layout))
 
     def _term(self, bc: Operand, pm: Operand, p: int, lanes: dict, zero_lane
-              ) -> tuple[Mul, set[int]]:
+              ) -> tuple[LaneMul, set[int]]:
         """bc's coefficient p broadcast times pm permuted to the lanes' fields, the lanes'
         coefficients (signs, zeros where a lane has no such monomial) multiplied into the
         permuted side (or the broadcast side, ``signs_on_broadcast``)."""
@@ -242,16 +242,16 @@ class Builder:
         bcast = self._broadcast(bc, p)
         if any(c != 1 for c in coefs):
             if self.signs_on_broadcast:
-                bcast = self.let(Scale(tuple(coefs), bcast))
+                bcast = self.let(LaneScale(tuple(coefs), bcast))
             else:
-                perm = self.let(Scale(tuple(coefs), perm))
+                perm = self.let(LaneScale(tuple(coefs), perm))
         srcs = {idx[ln] // LANES for ln in range(LANES) if coefs[ln]}
-        return Mul(bcast, perm), srcs
+        return LaneMul(bcast, perm), srcs
 
 
 def text(x, sub) -> str:
     """The text of a sum-of-products node in C and GLSL alike (``sub`` prints the leaves)."""
-    if isinstance(x, Mul):
+    if isinstance(x, LaneMul):
         return f"{sub(x.a)} * {sub(x.b)}"
     if isinstance(x, Add):
         return f"{text(x.l, sub)} + {text(x.r, sub)}"
@@ -284,7 +284,7 @@ def layout(alg, fields: list[str]) -> list[int | None]:
     return split if len(split) <= len(plain) else plain
 
 
-def _early_first(blocks: list[list[tuple[Mul, set[int]]]], chained: bool) -> list:
+def _early_first(blocks: list[list[tuple[LaneMul, set[int]]]], chained: bool) -> list:
     """Each output block's sum (None: no terms).  Where the result can feed the permuted
     operand again (a chain m = m a[i]), a block's terms that read only blocks with fewer
     terms of their own (ready earlier in the chain: a motor's rotor part, 4 terms, before
@@ -317,12 +317,12 @@ def tree(terms: list) -> object:
 
 def lane_kind(k: Kernel) -> str | None:
     """"gp" for a product of two versors, "sandwich" for a normalized motor on a line (the
-    rows of issue 14 with no batch dimension), None otherwise."""
+    bench rows with no batch dimension), None otherwise."""
     form = form_kind(k)                 # products of versors, sandwiches of normalized ones
     if form is None or max(len(i.fields) for i in k.ctx.inputs.values()) > 2 * LANES:
         return None
     a, b = list(k.ctx.inputs.values())
-    if form == "soa":
+    if form == "product":
         return "gp"
     if a.kind == "motor" and b.kind == "line" and not getattr(k.ctx.alg.rules, "anti", False):
         return "sandwich"
@@ -388,7 +388,7 @@ def _even_blades(alg, a_fields, b_fields) -> list[str]:
     return [b.name for b in alg.storage_order if b.mask in masks]
 
 
-def product_program(k: Kernel, kind: str) -> Program | None:
+def product_program(k: Kernel, kind: str) -> LaneProgram | None:
     """The lane program of a product of two versors ("gp") or of a sandwich as two products
     ("sandwich"); None when the kernel's form is not bilinear."""
     a, b = list(k.ctx.inputs.values())
@@ -410,7 +410,7 @@ def product_program(k: Kernel, kind: str) -> Program | None:
         second = product_entries(alg, mid, a.fields, outs,
                                  [_reverse_sign(f) for f in a.fields])
         res = em.product(T, A, second, layout(alg, outs))
-    return Program(em.binds, res)
+    return LaneProgram(em.binds, res)
 
 
 def live(binds: list[tuple[str, str]], uses: str) -> list[tuple[str, str]]:

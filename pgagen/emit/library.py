@@ -20,7 +20,7 @@ import jinja2
 
 from pgagen import __version__
 from pgagen.core.targets import DOUBLE_CALLS, SCALARS, camel
-from pgagen.emit import batch_forms, glsl_vec4, simd_forms, simd_linear
+from pgagen.emit import glsl_vec4, simd_forms, simd_linear, soa_forms
 from pgagen.emit.abi import ABI, build_abi, kernel_out_key
 from pgagen.emit.batch_rows import batch_package_row, batch_parts, loop_row
 from pgagen.emit.manifest import forms_table, kernel_table, manifest
@@ -238,7 +238,7 @@ def _add_forms(em: Emission, langs, targets, packages, version) -> None:
     data = manifest(kernels, em.rows, kernels[0].ctx.alg, abi, file_names, targets, batches,
                     list(TARGETS.values()))
     headers: dict[str, str] = {}                    # the forms' C headers
-    if {"c", "rust", "python"} & set(langs):          # SoA entry points (emit/batch_forms)
+    if {"c", "rust", "python"} & set(langs):          # SoA entry points (emit/soa_forms)
         _add_soa_forms(em, data, langs, headers)
         _add_simd_forms(em, data, langs, headers)
     glsl_vec4.add_to_manifest(data, em.vec4, file_names)     # <k>_vec4 (emit/glsl_vec4)
@@ -249,18 +249,18 @@ def _add_forms(em: Emission, langs, targets, packages, version) -> None:
 
 
 def _add_soa_forms(em: Emission, data: dict, langs, headers: dict) -> None:
-    """The structure-of-arrays forms (:mod:`pgagen.emit.batch_forms`): a C header, Rust and
+    """The structure-of-arrays forms (:mod:`pgagen.emit.soa_forms`): a C header, Rust and
     Python functions appended to those files, and their manifest entries."""
     files, file_names, abi = em.files, em.file_names, em.abi
-    soa, entries, forms = batch_forms.render_forms(em.env, em.common, em.kernels, abi.prefix,
+    soa, entries, forms = soa_forms.render_forms(em.env, em.common, em.kernels, abi.prefix,
                                                    abi.scalar, file_names.get("c"),
                                                    em.batches, abi)
     if "rust" in langs:
-        files[file_names["rust"]] += batch_forms.render_rust(em.env, forms, entries)
+        files[file_names["rust"]] += soa_forms.render_rust(em.env, forms, entries)
     if "python" in langs:
-        files[file_names["python"]] += batch_forms.render_python(em.env, em.kernels,
+        files[file_names["python"]] += soa_forms.render_python(em.env, em.kernels,
                                                                  em.batches, entries)
-    batch_forms.add_to_manifest(data, soa, entries)
+    soa_forms.add_to_manifest(data, soa, entries)
     headers.update(soa)
 
 

@@ -1,4 +1,4 @@
-"""Emit: explicit-SIMD single-shot kernels beside the library (issue 14, item 1), the C
+"""Emit: explicit-SIMD single-shot kernels beside the library, the C
 printer of the lane programs (:mod:`pgagen.emit.lanes`; GLSL: :mod:`pgagen.emit.glsl_vec4`).
 
 For the kernels that users call one at a time (a geometric product of two versors, motor ∘
@@ -29,7 +29,7 @@ from pgagen.optimize.kernel import Kernel
 LANES = L.LANES
 
 
-class CPrinter:
+class SimdPrinter:
     """C vector-extension text of the bilinear lane programs' nodes."""
 
     def __init__(self, prefix: str, scalar: str, vtype: str):
@@ -56,7 +56,7 @@ class CPrinter:
             return f"{self.shuf}({x.src}, {x.src}, {', '.join([str(x.lane)] * LANES)})"
         if isinstance(x, L.Shuf):
             return f"{self.shuf}({x.x}, {x.y}, {', '.join(map(str, x.idx))})"
-        if isinstance(x, L.Scale):
+        if isinstance(x, L.LaneScale):
             return f"({vt}){{{', '.join(self.lit(c) for c in x.coefs)}}} * {x.x}"
         if isinstance(x, L.Zero):
             return f"({vt}){{0, 0, 0, 0}}"
@@ -75,7 +75,7 @@ class CPrinter:
         return [f"const {self.vt} {n} = {e};" for n, e in kept], \
             L.vector_ops(binds, {n for n, _ in kept})
 
-    def body(self, prog: L.Program, fields: list[str], out_c: str
+    def body(self, prog: L.LaneProgram, fields: list[str], out_c: str
              ) -> tuple[list[str], dict[str, int]]:
         """(the statements of ``<k>_simd``: the live bindings, the stores, the return; what
         they execute)."""
@@ -84,7 +84,7 @@ class CPrinter:
         return lets + [f"{out_c} r;"] + stores + ["return r;"], ops
 
 
-def fold_body(k: Kernel, pr: CPrinter, out_c: str) -> tuple[list[str], dict] | None:
+def fold_body(k: Kernel, pr: SimdPrinter, out_c: str) -> tuple[list[str], dict] | None:
     """The statements of ``<k>_fold_simd(a, b[], n)`` = a b[0] b[1] ... b[n-1], the chain
     m = m b[i] with m kept in its vector blocks across the steps (a caller's loop over
     ``<k>_simd`` lets the compiler split m into scalars and rebuild its vectors every step):
@@ -113,7 +113,7 @@ def fold_body(k: Kernel, pr: CPrinter, out_c: str) -> tuple[list[str], dict] | N
     return body + pr.stores(L.Operand(carried, lay), outs) + ["return r;"], ops
 
 
-def _fold_row(k: Kernel, prefix: str, pr: CPrinter, abi: ABI) -> dict | None:
+def _fold_row(k: Kernel, prefix: str, pr: SimdPrinter, abi: ABI) -> dict | None:
     """The template row of ``<k>_fold_simd`` (None where :func:`fold_body` does not apply)."""
     out_c = abi.c(kernel_out_key(k))
     got = fold_body(k, pr, out_c)
@@ -140,7 +140,7 @@ def render_simd(env, common: dict, kernels: list[Kernel], prefix: str, scalar: s
     if header is None:
         return {}, []
     vtypes = {4: f"{prefix}_v4", 8: f"{prefix}_v8"}
-    pr = CPrinter(prefix, scalar, vtypes[4])
+    pr = SimdPrinter(prefix, scalar, vtypes[4])
     shuf = pr.shuf
     by_name = {bk.name: bk for bk in batches}
     rows, widths = [], {4}

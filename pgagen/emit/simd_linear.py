@@ -1,5 +1,5 @@
 """Emit: the linear SIMD form of a sandwich, ``<k>_simd`` for kernels with a batch form
-(issue 14, item 1: one motor on many lines / points / planes, called one element at a time).
+(one motor on many lines / points / planes, called one element at a time).
 
 A normalized versor's sandwich V X Ṽ is linear in X (guided tour eq. (76)-(77)): every output is
 Σ_j A_ij(V) X_j + t_i(V).  The batch split (:mod:`pgagen.optimize.batch`) already computes

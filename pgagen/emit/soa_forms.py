@@ -1,4 +1,4 @@
-"""Emit: structure-of-arrays entry points beside the library (issue 14, item 1).
+"""Emit: structure-of-arrays entry points beside the library.
 
 For every sandwich kernel ``V >> X`` (V a normalized versor) and every geometric product of
 two versors, a C header ``<prefix>_soa.h`` (including ``<prefix>.h``) gets
@@ -30,8 +30,9 @@ VERSORS = {"motor", "rotor", "translator"}
 
 
 def form_kind(k: Kernel) -> str | None:
-    """"batch" for a sandwich V >> X of a versor (both forms), "soa" for a product of two
-    versors (elementwise only), None for the other kernels."""
+    """"sandwich" for a sandwich V >> X of a normalized versor (both SoA forms: ``<k>_soa``
+    and ``<k>_batch_soa``), "product" for a product of two versors (``<k>_soa`` only), None
+    for the other kernels."""
     inputs = list(k.ctx.inputs.values())
     if len(inputs) != 2 or not k.out_kind:
         return None
@@ -43,9 +44,9 @@ def form_kind(k: Kernel) -> str | None:
         return None
     a, b = inputs
     if tree.func == "sandwich" and a.kind in VERSORS and "normalized" in a.assumptions:
-        return "batch"
+        return "sandwich"
     if tree.func == "gp" and a.kind in VERSORS and b.kind in VERSORS:
-        return "soa"
+        return "product"
     return None
 
 
@@ -264,7 +265,7 @@ def render_forms(env, common: dict, kernels: list[Kernel], prefix: str, scalar: 
             continue
         out_c = abi.c(k.out_kind or f"{k.spec.name}_out")
         mine = [_form(k, prefix, scalar, False, restrict, out_c, abi=abi)]
-        if kind == "batch":
+        if kind == "sandwich":
             split = splits.get(k.spec.name)
             if split is not None and split.element != [list(k.ctx.inputs)[1]]:
                 split = None
