@@ -45,11 +45,13 @@ from pgagen.optimize.kernel import Kernel
 SWIZZLE = "xyzw"
 
 
-class Vec4Printer:
-    """GLSL vec4 text of lane-program nodes and linear lane grids (float or double)."""
+class Vec4Printer(L.LanePrinter):
+    """GLSL vec4 text of lane-program nodes and linear lane grids (float or double); ``ref``
+    prints a binding (inline where :meth:`body` inlines it)."""
 
     def __init__(self, prefix: str, scalar: str):
         d = scalar == "double"
+        self.ref = str
         self.prefix, self.suffix = prefix, "lf" if d else ""
         self.vt, self.mt = ("dvec4", "dmat2x4") if d else ("vec4", "mat2x4")
 
@@ -66,27 +68,30 @@ class Vec4Printer:
         """An integer constant as a literal of the scalar type."""
         return f"{v}.0{self.suffix}"
 
-    def expr(self, x, ref) -> str:
-        """The GLSL expression of a node (``ref`` prints a binding)."""
-        if isinstance(x, str):
-            return ref(x)
-        if isinstance(x, L.Field):
-            return f"{self.block(x.var, x.blk, x.nblocks)}.{SWIZZLE[x.lane]}"
-        if isinstance(x, L.Load):
-            return self.block(x.var, x.blk, x.nblocks)
-        if isinstance(x, L.Splat):
-            return self.expr(x.field, ref) if x.field is not None else \
-                f"{ref(x.src)}.{SWIZZLE[x.lane]}"
-        if isinstance(x, L.Shuf):
-            return self._shuf(x, ref)
-        if isinstance(x, L.LaneScale):
-            return f"{self.vt}({', '.join(self.lit(c) for c in x.coefs)}) * {ref(x.x)}"
-        if isinstance(x, L.Zero):
-            return f"{self.vt}({self.lit(0)})"
-        return L.text(x, lambda y: self.expr(y, ref))
+    def visit_Field(self, x: L.Field) -> str:
+        """One field: a component of its block."""
+        return f"{self.block(x.var, x.blk, x.nblocks)}.{SWIZZLE[x.lane]}"
 
-    def _shuf(self, x: L.Shuf, ref) -> str:
+    def visit_Load(self, x: L.Load) -> str:
+        """A block of an input."""
+        return self.block(x.var, x.blk, x.nblocks)
+
+    def visit_Splat(self, x: L.Splat) -> str:
+        """A field (a scalar, broadcast by GLSL's arithmetic) or a component of a binding."""
+        return self.expr(x.field) if x.field is not None else \
+            f"{self.ref(x.src)}.{SWIZZLE[x.lane]}"
+
+    def visit_LaneScale(self, x: L.LaneScale) -> str:
+        """A vector of integer coefficients times x."""
+        return f"{self.vt}({', '.join(self.lit(c) for c in x.coefs)}) * {self.ref(x.x)}"
+
+    def visit_Zero(self, x: L.Zero) -> str:
+        """The zero vector."""
+        return f"{self.vt}({self.lit(0)})"
+
+    def visit_Shuf(self, x: L.Shuf) -> str:
         """A swizzle where the lanes come from one block, else a vec4 constructor."""
+        ref = self.ref
         xs, ys = ref(x.x), ref(x.y)
         if x.x == x.y or all(i < L.LANES for i in x.idx) or all(i >= L.LANES for i in x.idx):
             src = xs if x.x == x.y or x.idx[0] < L.LANES else ys
@@ -106,9 +111,11 @@ class Vec4Printer:
         inline = (L.Load, L.Splat)
 
         def ref(n: str) -> str:
-            return self.expr(nodes[n], ref) if isinstance(nodes[n], inline) else n
+            return self.expr(nodes[n]) if isinstance(nodes[n], inline) else n
 
-        binds = [(n, self.expr(x, ref)) for n, x in prog.binds if not isinstance(x, inline)]
+        self.ref = ref
+        binds = [(n, self.expr(x)) for n, x in prog.binds if not isinstance(x, inline)]
+        self.ref = str
         ret = self._return(prog.result.vecs)
         kept = L.live(binds, ret)
         return [f"{self.vt} {n} = {e};" for n, e in kept] + [ret], \

@@ -30,6 +30,7 @@ from dataclasses import dataclass
 
 from pgagen.core import poly as P
 from pgagen.emit.soa_forms import form_kind
+from pgagen.optimize import ir
 from pgagen.optimize.kernel import Kernel
 
 LANES = 4
@@ -249,15 +250,36 @@ class Builder:
         return LaneMul(bcast, perm), srcs
 
 
-def text(x, sub) -> str:
-    """The text of a sum-of-products node in C and GLSL alike (``sub`` prints the leaves)."""
-    if isinstance(x, LaneMul):
-        return f"{sub(x.a)} * {sub(x.b)}"
-    if isinstance(x, Add):
-        return f"{text(x.l, sub)} + {text(x.r, sub)}"
-    if isinstance(x, Paren):
-        return f"({text(x.x, sub)})"
-    return sub(x)
+class LanePrinter(ir.Visitor):
+    """The base printer of lane programs, a Visitor over their nodes like the program IR's
+    printers: the sums of products are printed alike in every language; a target's lane
+    printer adds the leaves (``visit_Load``, ``visit_Field``, ``visit_Splat``,
+    ``visit_Shuf``, ``visit_LaneScale``, ``visit_Zero``) and ``ref``, which prints a
+    binding's name."""
+
+    def ref(self, name: str) -> str:
+        """A binding by its name."""
+        return name
+
+    def expr(self, x) -> str:
+        """The text of a node (a binding's name: :meth:`ref`)."""
+        return self.visit(x)
+
+    def visit_str(self, x: str) -> str:
+        """A binding."""
+        return self.ref(x)
+
+    def visit_LaneMul(self, x: LaneMul) -> str:
+        """a * b."""
+        return f"{self.expr(x.a)} * {self.expr(x.b)}"
+
+    def visit_Add(self, x: Add) -> str:
+        """l + r."""
+        return f"{self.expr(x.l)} + {self.expr(x.r)}"
+
+    def visit_Paren(self, x: Paren) -> str:
+        """(x)."""
+        return f"({self.expr(x.x)})"
 
 
 def layout(alg, fields: list[str]) -> list[int | None]:

@@ -29,7 +29,7 @@ from pgagen.optimize.kernel import Kernel
 LANES = L.LANES
 
 
-class SimdPrinter:
+class SimdPrinter(L.LanePrinter):
     """C vector-extension text of the bilinear lane programs' nodes."""
 
     def __init__(self, prefix: str, scalar: str, vtype: str):
@@ -40,27 +40,32 @@ class SimdPrinter:
         """An integer coefficient."""
         return {0: "0", 1: "1", -1: "-1"}.get(value, f"({self.scalar}){value}")
 
-    def expr(self, x) -> str:
-        """The C expression of a node."""
-        vt = self.vt
-        if isinstance(x, str):
-            return x
-        if isinstance(x, L.Field):
-            return f"{x.var}.{field_name(x.blade)}"
-        if isinstance(x, L.Load):
-            lanes = ["0" if f is None else f"{x.var}.{field_name(f)}" for f in x.fields]
-            return f"({vt}){{{', '.join(lanes)}}}"
-        if isinstance(x, L.Splat):
-            if x.field is not None:
-                return f"({vt}){{{', '.join([self.expr(x.field)] * LANES)}}}"
-            return f"{self.shuf}({x.src}, {x.src}, {', '.join([str(x.lane)] * LANES)})"
-        if isinstance(x, L.Shuf):
-            return f"{self.shuf}({x.x}, {x.y}, {', '.join(map(str, x.idx))})"
-        if isinstance(x, L.LaneScale):
-            return f"({vt}){{{', '.join(self.lit(c) for c in x.coefs)}}} * {x.x}"
-        if isinstance(x, L.Zero):
-            return f"({vt}){{0, 0, 0, 0}}"
-        return L.text(x, self.expr)
+    def visit_Field(self, x: L.Field) -> str:
+        """One field of an input struct."""
+        return f"{x.var}.{field_name(x.blade)}"
+
+    def visit_Load(self, x: L.Load) -> str:
+        """A vector literal of an input's fields."""
+        lanes = ["0" if f is None else f"{x.var}.{field_name(f)}" for f in x.fields]
+        return f"({self.vt}){{{', '.join(lanes)}}}"
+
+    def visit_Splat(self, x: L.Splat) -> str:
+        """A field in every lane (read from the struct where it is one), else a shuffle."""
+        if x.field is not None:
+            return f"({self.vt}){{{', '.join([self.expr(x.field)] * LANES)}}}"
+        return f"{self.shuf}({x.src}, {x.src}, {', '.join([str(x.lane)] * LANES)})"
+
+    def visit_Shuf(self, x: L.Shuf) -> str:
+        """A two-vector shuffle."""
+        return f"{self.shuf}({x.x}, {x.y}, {', '.join(map(str, x.idx))})"
+
+    def visit_LaneScale(self, x: L.LaneScale) -> str:
+        """A vector of integer coefficients times x."""
+        return f"({self.vt}){{{', '.join(self.lit(c) for c in x.coefs)}}} * {x.x}"
+
+    def visit_Zero(self, x: L.Zero) -> str:
+        """The zero vector."""
+        return f"({self.vt}){{0, 0, 0, 0}}"
 
     @staticmethod
     def stores(res: L.Operand, fields: list[str]) -> list[str]:
