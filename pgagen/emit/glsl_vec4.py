@@ -38,7 +38,7 @@ from __future__ import annotations
 from pgagen.emit import lanes as L
 from pgagen.emit import simd_linear
 from pgagen.emit.abi import ABI, field_name, kernel_out_key
-from pgagen.emit.manifest import form_entry
+from pgagen.emit.manifest import form_doc, form_entry
 from pgagen.optimize.cost import ops_text
 from pgagen.optimize.kernel import Kernel
 
@@ -197,7 +197,7 @@ def vec4_forms(kernels: list[Kernel], batches, abi: ABI, double_ok: set[str]
                         "double": "double" in scalars,
                         "to_vec4": [f"{prefix}_{t.key}_to_vec4" for t in types[:-1]],
                         "from_vec4": f"{prefix}_{types[-1].key}_from_vec4",
-                        "executes": made[0]["doc"].split(": ", 1)[1]})
+                        "executes": made[0]["executes"]})
     alg = kernels[0].ctx.alg if kernels else None
     convs = {s: [_conversion(alg, prefix, key, blades, s) for key, blades in sorted(used.items())]
              for s in ("float", "double")}
@@ -222,19 +222,19 @@ def _function(k: Kernel, bk, pr: Vec4Printer, conv: dict[str, str], types) -> di
             "glsl_out": pr.blocks_type(nb[-1]),
             "glsl_params": ", ".join(f"{pr.blocks_type(b)} {i.name}"
                                      for b, i in zip(nb, k.ctx.inputs.values())),
-            "doc": _doc(k, bk, pr.prefix, n)}
+            **form_doc(f"{k.spec.name}_vec4", _executes(k, bk, pr.prefix, n))}
 
 
-def _doc(k: Kernel, bk, prefix: str, n: dict) -> str:
-    """The comment of ``<k>_vec4``: its form and the vector operations it executes."""
+def _executes(k: Kernel, bk, prefix: str, n: dict) -> str:
+    """What ``<k>_vec4`` executes: its form and its vector operations."""
     if bk is not None:
-        return (f"{k.spec.name}_vec4: {k.spec.expr} on vec4 blocks, linear form: the "
+        return (f"{k.spec.expr} on vec4 blocks, linear form: the "
                 f"converted versor's {prefix}_{k.spec.name}_setup ({ops_text(bk.setup_ops)}), "
                 f"its {n['cols']} "
                 f"columns as vec4, then {n['mul']} vec4 mul and {n['add']} vec4 add (a "
                 f"multiply-add per element field and output block)")
     form = "product of two versors" if L.lane_kind(k) == "gp" else "V X ~V as two products"
-    return (f"{k.spec.name}_vec4: {k.spec.expr} on vec4 blocks ({form}): {n['mul']} vec4 mul "
+    return (f"{k.spec.expr} on vec4 blocks ({form}): {n['mul']} vec4 mul "
             f"(signs included), {n['add']} vec4 add, {n['perm']} swizzles or constructors")
 
 

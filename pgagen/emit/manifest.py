@@ -54,6 +54,12 @@ def form_entry(data: dict, name: str, form: str) -> dict:
     return row["forms"].setdefault(form, {})
 
 
+def form_doc(symbol: str, executes: str) -> dict:
+    """A form's comment ``<symbol>: <what it executes>`` and, apart, what it executes (the
+    manifest's ``executes``, never parsed back out of the comment)."""
+    return {"doc": f"{symbol}: {executes}", "executes": executes}
+
+
 def forms_table(entries: list[dict]) -> str:
     """The KERNELS.md section of the vectorizing forms (manifest "forms"): per kernel and form
     what one element or call executes."""

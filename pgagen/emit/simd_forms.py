@@ -22,7 +22,7 @@ from __future__ import annotations
 from pgagen.emit import lanes as L
 from pgagen.emit import simd_linear
 from pgagen.emit.abi import ABI, field_name, kernel_out_key
-from pgagen.emit.manifest import form_entry
+from pgagen.emit.manifest import form_doc, form_entry
 from pgagen.optimize.cost import ops_text
 from pgagen.optimize.kernel import Kernel
 
@@ -131,9 +131,10 @@ def _fold_row(k: Kernel, prefix: str, pr: SimdPrinter, abi: ABI) -> dict | None:
             "c_params": f"{abi.c(a.kind)} {a.name}, const {abi.c(b.kind)} *{b.name}, size_t n",
             "fallback": f"size_t i;\n    for (i = 0; i < n; ++i) {a.name} = "
                         f"{prefix}_{k.spec.name}({a.name}, {b.name}[i]);\n    return {a.name};",
-            "doc": f"{k.spec.name}_fold_simd: {a.name} {b.name}[0] {b.name}[1] ... "
-                   f"{b.name}[n-1], the chain m = m {b.name}[i] with m in vector registers: "
-                   f"per step {_vector_ops(ops)}",
+            **form_doc(f"{k.spec.name}_fold_simd",
+                       f"{a.name} {b.name}[0] {b.name}[1] ... {b.name}[n-1], the chain "
+                       f"m = m {b.name}[i] with m in vector registers: per step "
+                       f"{_vector_ops(ops)}"),
             "body": fold}
 
 
@@ -153,24 +154,24 @@ def render_simd(env, common: dict, kernels: list[Kernel], prefix: str, scalar: s
         out_c = abi.c(kernel_out_key(k))
         inputs = list(k.ctx.inputs.values())
         bk = by_name.get(k.spec.name)
-        body, doc = None, ""
+        body, executes = None, ""
         width = simd_linear.lanes_for(len(k.out_fields)) or 0
         got = simd_linear.linear_body(bk, prefix, vtypes.get(width, ""), scalar,
                                       ", ".join(bk.setup_inputs), out_c) if bk else None
         if got is not None:
             body, terms = got
-            doc = (f"{k.spec.name}_simd: {k.spec.expr}, linear form on {width}-lane vectors: "
-                   f"columns from {prefix}_{k.spec.name}_setup ({ops_text(bk.setup_ops)}, "
-                   f"loop-invariant for a constant {', '.join(bk.setup_inputs)}), then "
-                   f"{terms} vector multiply-adds per call")
+            executes = (f"{k.spec.expr}, linear form on {width}-lane vectors: "
+                        f"columns from {prefix}_{k.spec.name}_setup ({ops_text(bk.setup_ops)}, "
+                        f"loop-invariant for a constant {', '.join(bk.setup_inputs)}), then "
+                        f"{terms} vector multiply-adds per call")
             widths.add(width)
         kind = L.lane_kind(k) if body is None else None
         prog = L.product_program(k, kind) if kind is not None else None
         if prog is not None:
             body, ops = pr.body(prog, [b.name for b in k.out_fields], out_c)
-            doc = (f"{k.spec.name}_simd: {k.spec.expr} on 4-lane vectors "
-                   f"({'product of two versors' if kind == 'gp' else 'V X ~V as two products'}"
-                   f"): {_vector_ops(ops)}")
+            executes = (f"{k.spec.expr} on 4-lane vectors "
+                        f"({'product of two versors' if kind == 'gp' else 'V X ~V as two products'}"
+                        f"): {_vector_ops(ops)}")
         if body is None:
             continue
         rows.append({"name": k.spec.name, "c_name": f"{prefix}_{k.spec.name}_simd",
@@ -178,7 +179,7 @@ def render_simd(env, common: dict, kernels: list[Kernel], prefix: str, scalar: s
                      "c_params": ", ".join(f"{abi.c(i.kind)} {i.name}" for i in inputs),
                      "fallback": f"return {prefix}_{k.spec.name}("
                                  f"{', '.join(i.name for i in inputs)});",
-                     "doc": doc, "body": body})
+                     **form_doc(f"{k.spec.name}_simd", executes), "body": body})
         fold = _fold_row(k, prefix, pr, abi) if kind == "gp" else None
         if fold is not None:                  # the chain m = m b[i] in one call
             rows.append(fold)
@@ -196,7 +197,7 @@ def render_simd(env, common: dict, kernels: list[Kernel], prefix: str, scalar: s
         wide=[(vtypes[w], w * (4 if scalar == "float" else 8)) for w in sorted(widths) if w > 4],
         itype="int" if scalar == "float" else "long long", forms=rows)
     return {name: text}, [{"name": r["name"], "form": r["form"], "c": r["c_name"],
-                           "executes": r["doc"].split(": ", 1)[1]} for r in rows]
+                           "executes": r["executes"]} for r in rows]
 
 
 def _vector_ops(ops: dict[str, int]) -> str:

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 from pgagen.core import poly as P
 from pgagen.emit.abi import ParamNames, field_name, kernel_out_key
+from pgagen.emit.manifest import form_doc
 from pgagen.emit.targets.rust import RustPrinter
 from pgagen.frontend.names import symbol
 from pgagen.optimize import ir
@@ -146,9 +147,11 @@ def rust_form(bk, abi, rust_scalar: str) -> dict | None:
             "params": ", ".join(f"{names[i.name]}: {abi.rust(i.kind)}" for i in inputs),
             "out": out, "columns": [f"[{', '.join(vals)}]" for _, vals in rows],
             "first": first, "rest": rest, "helpers": helpers,
-            "lanes": lanes, "doc": f"{k.spec.name}_simd: {k.spec.expr}, linear form on {width} "
-            f"lanes: columns from {k.spec.name}_setup, then {sum(x is not None for x in xs)} "
-            f"multiply-adds per lane per call",
+            "lanes": lanes,
+            **form_doc(f"{k.spec.name}_simd",
+                       f"{k.spec.expr}, linear form on {width} lanes: columns from "
+                       f"{k.spec.name}_setup, then {sum(x is not None for x in xs)} "
+                       "multiply-adds per lane per call"),
             "fields": [f"{field_name(o)}: r{i}" for i, o in enumerate(outs)]}
 
 
@@ -167,7 +170,7 @@ def render_rust(env, batches, abi, rust_scalar: str) -> tuple[str, list[dict]]:
     if not forms:
         return "", []
     text = env.get_template("rust/simd.rs.j2").render(forms=[f for _, f in forms])
-    return text, [{"name": n, "rust": f["name"], "executes": f["doc"].split(": ", 1)[1]}
+    return text, [{"name": n, "rust": f["name"], "executes": f["executes"]}
                   for n, f in forms]
 
 
@@ -209,9 +212,11 @@ def batch_form(bk, abi, prefix: str, scalar: str) -> dict | None:
                                      f"{abi.c(kernel_out_key(k))} *{restrict} out", "size_t n"]),
             "fallback": f"{prefix}_{k.spec.name}_batch("
                         f"{', '.join([i.name for i in setup] + [x, 'out', 'n'])});",
-            "doc": f"{k.spec.name}_batch_simd: {k.spec.expr} on arrays of {x}, two elements "
-                   f"per 8-lane vector: columns from {prefix}_{k.spec.name}_setup once, then "
-                   f"{len(terms) - (rows[0][0] is None)} vector multiply-adds per two elements",
+            **form_doc(f"{k.spec.name}_batch_simd",
+                       f"{k.spec.expr} on arrays of {x}, two elements per 8-lane vector: "
+                       f"columns from {prefix}_{k.spec.name}_setup once, then "
+                       f"{len(terms) - (rows[0][0] is None)} vector multiply-adds per two "
+                       "elements"),
             "body": pre + ["size_t i;", "for (i = 0; i + 2 <= n; i += 2) {"]
             + [f"    {ln}" for ln in loop]
             + ["}", f"for (; i < n; ++i) out[i] = {prefix}_{k.spec.name}_simd({tail});"]}

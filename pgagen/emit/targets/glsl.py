@@ -77,7 +77,8 @@ class GlslTarget(Target):
                                          for i in inputs),
                 "glsl_double_params": ", ".join(f"{abi.glsl(i.kind, 'double')} {i.name}"
                                                 for i in inputs),
-                "glsl": True, "glsl_doc_lines": row["doc_lines"] + (acos if "acos" in row["calls"] else []),
+                "glsl": True,
+                "glsl_doc_lines": row["doc_lines"] + (acos if "acos" in row["calls"] else []),
                 "glsl_body": self.body(k, "float", abi, same),
                 "glsl_double_body": self.body(k, "double", abi, same)}
 
