@@ -12,7 +12,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from pgagen.core.targets import LANGUAGES, RESERVED
+from pgagen.core.targets import FILE_SUFFIXES, LANGUAGES, RESERVED, TITLES, VARIANTS
 from pgagen.emit.abi import field_name, kernel_out_key
 from pgagen.emit.library import render_library
 from pgagen.emit.targets.base import INDENT, Printer, Target
@@ -20,6 +20,7 @@ from pgagen.emit.targets.registry import TARGETS, register
 from pgagen.frontend.spec import KernelSpec
 from pgagen.optimize.kernel import compile_kernel
 from pgagen.reference.evaluator import evaluate_named
+from pgagen.verify.driver import RUNNERS
 from pgagen.verify.manifest import check_manifest
 
 
@@ -105,6 +106,17 @@ def test_the_core_languages_are_registered_in_order():
     for name, target in TARGETS.items():
         assert target.language == name
         assert target.printer.reserved == RESERVED[name]
+
+
+def test_every_output_variant_has_a_file_and_a_verify_runner():
+    """Each language of the core list has a title, reserved words and output variants, each
+    variant a file name and a verify runner registered under its language."""
+    variants = [v for lang in LANGUAGES for v in VARIANTS[lang]]
+    assert set(TITLES) == set(RESERVED) == set(VARIANTS) == set(LANGUAGES)
+    assert set(variants) <= set(FILE_SUFFIXES)
+    assert sorted(RUNNERS) == sorted(variants)
+    for lang in LANGUAGES:
+        assert {RUNNERS[v].language for v in VARIANTS[lang]} == {lang}
 
 
 def test_a_plugged_in_target_writes_only_its_files(toy_library):

@@ -18,9 +18,18 @@ VARIANTS = {"c": ("c",), "rust": ("rust",), "glsl": ("glsl", "glsl_double", "gls
             "python": ("python",)}
 #: the GLSL variants (``glsl`` selects all three)
 GLSL_VARIANTS = VARIANTS["glsl"]
+#: output -> its file name after the library's prefix (``cpp``: the C++ operator header
+#: beside the C header; the GLSL batch compute shaders are ``_<kernel>_batch.comp``)
+FILE_SUFFIXES = {"c": ".h", "cpp": ".hpp", "rust": ".rs", "glsl": ".glsl",
+                 "glsl_double": "_double.glsl", "glsl_es": "_es.glsl", "python": ".py"}
 
 #: the calls every GLSL double library has (a kernel calling others is in the float ones only)
 DOUBLE_CALLS = frozenset({"sqrt", "abs"})
+
+
+def file_name(output: str, prefix: str) -> str:
+    """The file of an output (a key of :data:`FILE_SUFFIXES`) in a library of ``prefix``."""
+    return prefix + FILE_SUFFIXES[output]
 
 
 def camel(name: str) -> str:

@@ -5,7 +5,7 @@ printer, how a kernel returns its struct, the header ``<prefix>.h`` and its mani
 
 from __future__ import annotations
 
-from pgagen.core.targets import RESERVED
+from pgagen.core.targets import RESERVED, file_name
 from pgagen.emit.abi import ABI, field_name, kernel_out_key
 from pgagen.emit.batch_rows import loop_inputs, setup_key
 from pgagen.emit.targets.operators import operator_rows
@@ -99,11 +99,11 @@ class CTarget(Target):
         operators = operator_rows(em.kernels, abi)
         versors = {o["a_c"] for o in operators if o["op"] == "()"}   # C++ v(x) = v >> x
         callables = [t["c_name"] for t in em.common["types"] if t["c_name"] in versors]
-        em.file_names["c"] = f"{prefix}.h"
+        em.file_names["c"] = file_name("c", prefix)
         em.files[em.file_names["c"]] = em.env.get_template("c/header.h.j2").render(
             **em.common, guard=f"{prefix.upper()}_H",
             needs_math=any(r["c_math"] for r in em.rows), needs_size=bool(em.loops),
-            kernels=em.rows + em.loops, callables=callables, cpp_header=f"{prefix}.hpp")
+            kernels=em.rows + em.loops, callables=callables, cpp_header=file_name("cpp", prefix))
         render_cpp(em, operators, callables)
 
     def kernel_symbols(self, k: Kernel, row: dict, abi: ABI, file_names: dict) -> dict:

@@ -6,7 +6,7 @@ kernel returns its struct, the three libraries with their vec4 forms
 
 from __future__ import annotations
 
-from pgagen.core.targets import RESERVED
+from pgagen.core.targets import RESERVED, file_name
 from pgagen.emit import glsl_vec4
 from pgagen.emit.abi import ABI, kernel_out_key
 from pgagen.emit.batch_rows import compute_shader
@@ -89,18 +89,18 @@ class GlslTarget(Target):
         vec4, convs, em.vec4 = glsl_vec4.vec4_forms(
             em.kernels, em.batches, abi, {r["name"] for r in krows if r["double_ok"]})
         tpl = em.env.get_template("glsl/lib.glsl.j2")
-        em.file_names["glsl"] = f"{prefix}.glsl"
+        em.file_names["glsl"] = file_name("glsl", prefix)
         em.files[em.file_names["glsl"]] = tpl.render(
             **em.common, glsl_scalar="float", es=False, target=VERSION, kernels=krows,
             vec4=vec4["float"], vec4_types=convs["float"])
         drows = [dict(r, glsl_body=r["glsl_double_body"], glsl_out=r["glsl_double_out"],
                       glsl_params=r["glsl_double_params"]) for r in krows if r["double_ok"]]
-        em.file_names["glsl_double"] = f"{prefix}_double.glsl" if drows else None
+        em.file_names["glsl_double"] = file_name("glsl_double", prefix) if drows else None
         if drows:
-            em.files[f"{prefix}_double.glsl"] = tpl.render(
+            em.files[em.file_names["glsl_double"]] = tpl.render(
                 **em.common, glsl_scalar="double", es=False, target=VERSION, kernels=drows,
                 vec4=vec4["double"], vec4_types=convs["double"])
-        em.file_names["glsl_es"] = f"{prefix}_es.glsl"
+        em.file_names["glsl_es"] = file_name("glsl_es", prefix)
         em.files[em.file_names["glsl_es"]] = tpl.render(
             **em.common, glsl_scalar="float", es=True, target=VERSION_ES, kernels=krows,
             vec4=vec4["float"], vec4_types=convs["float"])

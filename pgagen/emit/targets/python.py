@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from pgagen.core.targets import RESERVED, camel
+from pgagen.core.targets import RESERVED, camel, file_name
 from pgagen.emit.abi import ABI, kernel_out_key
 from pgagen.emit.batch_rows import loop_inputs
 from pgagen.emit.targets.base import INDENT, Emission, Printer, Target
@@ -116,7 +116,7 @@ class PythonTarget(Target):
 
     def render(self, em: Emission) -> None:
         """``<prefix>.py``: types, kernels, batch loops."""
-        em.file_names["python"] = f"{em.abi.prefix}.py"
+        em.file_names["python"] = file_name("python", em.abi.prefix)
         em.files[em.file_names["python"]] = em.env.get_template("python/module.py.j2").render(
             **em.common, kernels=em.rows + em.loops)
 

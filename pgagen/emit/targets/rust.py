@@ -9,7 +9,7 @@ import math
 import shutil
 import subprocess
 
-from pgagen.core.targets import RESERVED, camel
+from pgagen.core.targets import RESERVED, camel, file_name
 from pgagen.emit.abi import ABI, ParamNames, field_name, kernel_out_key
 from pgagen.emit.batch_rows import loop_inputs, setup_key
 from pgagen.emit.targets.operators import method_rows, operator_rows, unary_rows
@@ -219,7 +219,7 @@ class RustTarget(Target):
     def render(self, em: Emission) -> None:
         """``<prefix>.rs``: types, kernels, batch loops, operators, methods, duals."""
         krows, abi = em.rows, em.abi
-        em.file_names["rust"] = f"{abi.prefix}.rs"
+        em.file_names["rust"] = file_name("rust", abi.prefix)
         em.files[em.file_names["rust"]] = em.env.get_template("rust/lib.rs.j2").render(
             **em.common, kernels=krows + em.loops, no_std=not any(r["rust_std"] for r in krows),
             helpers=set().union(*(r["rust_helpers"] for r in krows), em.helpers),
