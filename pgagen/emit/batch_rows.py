@@ -34,15 +34,6 @@ def batch_parts(bk) -> tuple[Kernel, Kernel]:
     return setup, apply
 
 
-def batch_package_row(bk, abi: ABI) -> dict:
-    """What the Rust package's length test calls: <k>_batch(default setup inputs, ...)."""
-    sins, eins = loop_inputs(bk)
-    return {"name": bk.name, "element_type": abi.rust(eins[0].kind),
-            "out_type": abi.rust(kernel_out_key(bk.kernel)),
-            "setup_args": "".join(f"{abi.prefix}::{abi.rust(i.kind)}::default(), "
-                                  if i.kind != "scalar" else "0.0, " for i in sins)}
-
-
 def setup_key(bk) -> str:
     """The type key of a batch kernel's setup struct: '<kernel>_coefs'."""
     return f"{bk.name}_coefs"

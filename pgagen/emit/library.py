@@ -22,7 +22,7 @@ from pgagen import __version__
 from pgagen.core.targets import DOUBLE_CALLS, SCALARS, camel
 from pgagen.emit import glsl_vec4, simd_forms, simd_linear, soa_forms
 from pgagen.emit.abi import ABI, build_abi, kernel_out_key
-from pgagen.emit.batch_rows import batch_package_row, batch_parts, loop_row
+from pgagen.emit.batch_rows import batch_parts, loop_row
 from pgagen.emit.manifest import forms_table, kernel_table, manifest
 from pgagen.emit.packages import check_packages, package_files
 from pgagen.emit.targets.registry import TARGETS, targets_for
@@ -232,9 +232,7 @@ def _add_forms(em: Emission, langs, targets, packages, version) -> None:
     dict, serialized once)."""
     files, file_names, abi = em.files, em.file_names, em.abi
     kernels, batches = em.kernels, em.batches
-    files.update(package_files(em.env, em.common, check_packages(list(packages), langs),
-                               file_names, [batch_package_row(bk, abi) for bk in batches],
-                               version))
+    files.update(package_files(em, check_packages(list(packages), langs), version))
     data = manifest(kernels, em.rows, kernels[0].ctx.alg, abi, file_names, targets, batches,
                     list(TARGETS.values()))
     headers: dict[str, str] = {}                    # the forms' C headers

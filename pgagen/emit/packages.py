@@ -26,10 +26,13 @@ from __future__ import annotations
 import json
 
 from pgagen import __version__
+from pgagen.emit.targets.registry import TARGETS
 from pgagen.frontend.spec import PACKAGES as PACKAGE_NAMES
 
-#: package kind (the spec's names) -> the language it packages
-PACKAGES = dict(zip(PACKAGE_NAMES, ("rust", "c", "python")))
+#: package kind (the spec's names) -> the target that writes it
+PACKAGE_TARGETS = {p: t for p in PACKAGE_NAMES for t in TARGETS.values() if t.package == p}
+#: package kind -> the language it packages
+PACKAGES = {p: t.language for p, t in PACKAGE_TARGETS.items()}
 #: cases per kernel in the crate's reference test, and the sampler's seed for them
 CRATE_SAMPLES = 2
 CRATE_SEED = 13
@@ -58,26 +61,17 @@ def check_version(version: object) -> str:
     return version
 
 
-def package_files(env, common: dict, packages: list[str], file_names: dict, batches: list,
-                  version: str | None) -> dict[str, str]:
-    """File name -> text of the requested packages (rendered from templates/packages/);
-    their names go to ``file_names["packages"]`` (the manifest's ``files.packages``).  version
+def package_files(em, packages: list[str], version: str | None) -> dict[str, str]:
+    """File name -> text of the requested packages, each written by the target that owns
+    it (:attr:`pgagen.emit.targets.base.Target.package`, from templates/packages/); their
+    names go to ``em.file_names["packages"]`` (the manifest's ``files.packages``).  version
     None: pgagen's."""
     files: dict[str, str] = {}
-    prefix = common["prefix"]
-    ctx = dict(common, version=version or __version__)
-    if "rust" in packages:
-        files["Cargo.toml"] = env.get_template("packages/Cargo.toml.j2").render(
-            **ctx, rust_file=file_names["rust"], abi_file=f"{prefix}_abi_test.rs")
-        files[f"{prefix}_abi_test.rs"] = env.get_template("packages/abi.rs.j2").render(
-            **ctx, batches=batches)
-    if "cmake" in packages:
-        files["CMakeLists.txt"] = env.get_template("packages/CMakeLists.txt.j2").render(
-            **ctx, headers=[file_names[k] for k in ("c", "cpp") if k in file_names])
-    if "python" in packages:
-        files["pyproject.toml"] = env.get_template("packages/pyproject.toml.j2").render(**ctx)
+    ctx = dict(em.common, version=version or __version__)
+    for p in packages:
+        files.update(PACKAGE_TARGETS[p].package_files(em, ctx))
     if files:
-        file_names["packages"] = sorted(files)
+        em.file_names["packages"] = sorted(files)
     return files
 
 

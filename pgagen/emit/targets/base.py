@@ -235,6 +235,8 @@ class Target:
     printer: type[Printer] = Printer
     #: what the manifest's ABI says of this language's types (None: nothing beyond the rest)
     abi_note: str | None = None
+    #: the ready package (spec key ``packages``) this target writes, or None
+    package: str | None = None
 
     def type_name(self, abi: ABI, key: str) -> str | None:
         """The name of the ABI's type ``key`` in this language (None: no named types)."""
@@ -291,6 +293,11 @@ class Target:
     def render(self, em: Emission) -> None:
         """Add this language's files to ``em.files`` and their names to ``em.file_names``."""
         raise NotImplementedError
+
+    def package_files(self, em: Emission, ctx: dict) -> dict[str, str]:
+        """File name -> text of this target's package (``ctx``: the templates' context with
+        the package ``version``)."""
+        return {}
 
     def finish(self, em: Emission) -> None:
         """Last touches once every form is in the files (a formatter)."""

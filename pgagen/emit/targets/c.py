@@ -53,6 +53,7 @@ class CTarget(Target):
 
     language = "c"
     printer = CPrinter
+    package = "cmake"
 
     def type_name(self, abi, key):
         """``<prefix>_<key>``."""
@@ -105,6 +106,12 @@ class CTarget(Target):
             needs_math=any(r["c_math"] for r in em.rows), needs_size=bool(em.loops),
             kernels=em.rows + em.loops, callables=callables, cpp_header=file_name("cpp", prefix))
         render_cpp(em, operators, callables)
+
+    def package_files(self, em, ctx):
+        """``CMakeLists.txt``: an INTERFACE target of the C and C++ headers."""
+        headers = [em.file_names[k] for k in ("c", "cpp") if k in em.file_names]
+        return {"CMakeLists.txt": em.env.get_template("packages/CMakeLists.txt.j2").render(
+            **ctx, headers=headers)}
 
     def kernel_symbols(self, k: Kernel, row: dict, abi: ABI, file_names: dict) -> dict:
         """The header, the function, its parameter and result types, the scalar."""

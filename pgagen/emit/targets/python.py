@@ -74,6 +74,7 @@ class PythonTarget(Target):
 
     language = "python"
     printer = PythonPrinter
+    package = "python"
     abi_note = "a NamedTuple per type; fields are floats or numpy arrays (broadcast, dtype kept)"
 
     def type_name(self, abi, key):
@@ -119,6 +120,10 @@ class PythonTarget(Target):
         em.file_names["python"] = file_name("python", em.abi.prefix)
         em.files[em.file_names["python"]] = em.env.get_template("python/module.py.j2").render(
             **em.common, kernels=em.rows + em.loops)
+
+    def package_files(self, em, ctx):
+        """``pyproject.toml`` (setuptools) installing the module."""
+        return {"pyproject.toml": em.env.get_template("packages/pyproject.toml.j2").render(**ctx)}
 
     def kernel_symbols(self, k: Kernel, row: dict, abi: ABI, file_names: dict) -> dict:
         """The module, the function, its parameter and result types."""

@@ -165,6 +165,7 @@ class RustTarget(Target):
 
     language = "rust"
     printer = RustPrinter
+    package = "rust"
 
     def type_name(self, abi, key):
         """CamelCase of the key."""
@@ -230,6 +231,15 @@ class RustTarget(Target):
         """The file in rustfmt's layout."""
         em.files[em.file_names["rust"]] = rustfmt(em.files[em.file_names["rust"]])
 
+    def package_files(self, em, ctx):
+        """``Cargo.toml`` (the crate's lib is the Rust file) and its ABI test."""
+        prefix, abi = em.abi.prefix, em.abi
+        abi_file = f"{prefix}_abi_test.rs"
+        return {"Cargo.toml": em.env.get_template("packages/Cargo.toml.j2").render(
+                    **ctx, rust_file=em.file_names["rust"], abi_file=abi_file),
+                abi_file: em.env.get_template("packages/abi.rs.j2").render(
+                    **ctx, batches=[batch_package_row(bk, abi) for bk in em.batches])}
+
     def kernel_symbols(self, k: Kernel, row: dict, abi: ABI, file_names: dict) -> dict:
         """The file, the function, its parameter and result types, the scalar."""
         return {"file": file_names["rust"], "function": row["rust_name"],
@@ -241,6 +251,15 @@ class RustTarget(Target):
         name = bk.name
         return {"setup": f"{name}_setup", "apply": f"{name}_apply", "batch": f"{name}_batch",
                 "setup_type": camel(setup_key(bk))}
+
+
+def batch_package_row(bk, abi: ABI) -> dict:
+    """What the Rust package's length test calls: <k>_batch(default setup inputs, ...)."""
+    sins, eins = loop_inputs(bk)
+    return {"name": bk.name, "element_type": abi.rust(eins[0].kind),
+            "out_type": abi.rust(kernel_out_key(bk.kernel)),
+            "setup_args": "".join(f"{abi.prefix}::{abi.rust(i.kind)}::default(), "
+                                  if i.kind != "scalar" else "0.0, " for i in sins)}
 
 
 def rustfmt(text: str) -> str:
