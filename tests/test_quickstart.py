@@ -1,6 +1,6 @@
-"""The README's quick start (issue 13, item 7): each program block is compiled and run
-exactly as printed, against generated/pga3d, and they agree with each other and with the
-reference evaluator."""
+"""The README's quick start: each program block (C, C++, Rust, GLSL with its host, Python)
+is compiled and run exactly as printed, against generated/pga3d, and they agree with each
+other and with the reference evaluator."""
 
 from __future__ import annotations
 
@@ -21,7 +21,7 @@ LIB = ROOT / "generated" / "pga3d"
 
 def _blocks() -> dict[str, str]:
     text = (ROOT / "README.md").read_text()
-    found = re.findall(r"<!-- quickstart: (\w+) -->\n```\w+\n(.*?)\n```", text, re.S)
+    found = re.findall(r"<!-- quickstart: ([\w-]+) -->\n```\w+\n(.*?)\n```", text, re.S)
     return dict(found)
 
 
@@ -46,9 +46,9 @@ def _expected() -> list[str]:
     return lines
 
 
-def test_readme_has_the_four_programs():
+def test_readme_has_the_programs():
     blocks = _blocks()
-    assert set(blocks) == {"c", "rust", "glsl", "python"}
+    assert set(blocks) == {"c", "cpp", "rust", "glsl", "glsl-host", "python"}
     for lang, code in blocks.items():
         assert len(code.splitlines()) <= 22, lang          # a short program
 
@@ -60,6 +60,16 @@ def test_quickstart_c(tmp_path):
     exe = tmp_path / "quickstart"
     _run(["gcc", "-std=c99", "-O2", "-Wall", "-Wextra", "-Werror", "-I", str(LIB), str(src),
           "-o", str(exe), "-lm"])
+    assert _run([str(exe)]).stdout.splitlines() == _expected()
+
+
+@pytest.mark.skipif(shutil.which("g++") is None, reason="g++ not installed")
+def test_quickstart_cpp(tmp_path):
+    src = tmp_path / "quickstart.cpp"
+    src.write_text(_blocks()["cpp"] + "\n")
+    exe = tmp_path / "quickstart"
+    _run(["g++", "-std=c++17", "-O2", "-Wall", "-Wextra", "-Werror", "-I", str(LIB), str(src),
+          "-o", str(exe)])
     assert _run([str(exe)]).stdout.splitlines() == _expected()
 
 
@@ -87,22 +97,17 @@ def test_quickstart_python(tmp_path):
 
 @pytest.mark.skipif(shutil.which("glslangValidator") is None, reason="no glslangValidator")
 def test_quickstart_glsl(tmp_path):
+    """The shader, assembled as its first line says, validated, then run by the README's
+    host snippet in its own process."""
     shader = "#version 430\n" + (LIB / "pga3d.glsl").read_text() + _blocks()["glsl"] + "\n"
-    src = tmp_path / "shader.comp"
-    src.write_text(shader)
-    _run(["glslangValidator", str(src)])
+    (tmp_path / "shader.comp").write_text(shader)
+    _run(["glslangValidator", str(tmp_path / "shader.comp")])
     moderngl = pytest.importorskip("moderngl")
     try:
-        ctx = moderngl.create_context(standalone=True, backend="egl", require=430)
+        moderngl.create_context(standalone=True, backend="egl", require=430).release()
     except Exception as err:  # noqa: BLE001
         pytest.skip(f"no OpenGL 4.3 context: {err}")
-    prog = ctx.compute_shader(shader)
-    pts = np.array([[1.0, 2.0, 3.0, 0.0]], dtype=np.float32)
-    buf = ctx.buffer(pts.tobytes())
-    buf.bind_to_storage_buffer(0)
-    prog["n"].value = 1
-    prog.run(group_x=1)
-    ctx.finish()
-    got = np.frombuffer(buf.read(), dtype=np.float32)[:3]
+    (tmp_path / "host.py").write_text(_blocks()["glsl-host"] + "\n")
+    out = _run([sys.executable, "host.py"], cwd=tmp_path).stdout.split()
     want = [float(v) for v in _expected()[0].split()]
-    assert np.allclose(got, want, atol=1e-5)
+    assert np.allclose([float(v) for v in out], want, atol=1e-4)

@@ -73,31 +73,7 @@ def test_bivector_kinds_verify_like_line_in_3d(tmp_path, capsys, kind):
 # ---------------------------------------------------------------------------------------
 # the operation registry
 # ---------------------------------------------------------------------------------------
-def _readme_functions() -> list[tuple[str, str, str, tuple[str, ...]]]:
-    """(name, args, operator, aliases) per row of the README's function table."""
-    lines = (ROOT / "README.md").read_text().splitlines()
-    start = lines.index("| function | args | operator | aliases | meaning |") + 2
-    rows = []
-    for ln in lines[start:]:
-        if not ln.startswith("|"):
-            break
-        cells = [c.strip() for c in ln.replace("\\|", "¦").strip("|").split(" | ")]
-        rows.append((cells[0].strip("`"), cells[1], cells[2].replace("¦", "|"),
-                     tuple(a.strip("`") for a in cells[3].split())))
-    return rows
-
-
-def test_readme_lists_exactly_the_registry():
-    def args(op):
-        lo, hi = op.arity
-        return str(lo) if lo == hi else f"{lo}–{hi}"
-
-    def oper(op):
-        if op.operator is None:
-            return ""
-        return f"`a {op.operator} b`" if op.arity == (2, 2) else f"`{op.operator}a`"
-
-    assert _readme_functions() == [(op.name, args(op), oper(op), op.aliases) for op in ops.OPS]
+# the function table of docs/ops.md is checked against the registry in tests/test_docs.py
 
 
 def test_parser_whitelist_is_the_registry():

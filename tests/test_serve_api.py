@@ -466,9 +466,10 @@ def test_queue_bound():
         pool.close()
 
 
-def test_readme_has_a_curl_example_for_every_endpoint(client):
-    readme = (ROOT / "README.md").read_text(encoding="utf-8")
-    curls = [line for line in readme.splitlines() if line.strip().startswith("curl ")]
+def test_docs_have_a_curl_example_for_every_endpoint(client):
+    text = "\n".join(p.read_text(encoding="utf-8") for p in
+                     [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))])
+    curls = [line for line in text.splitlines() if line.strip().startswith("curl ")]
     paths = {r.path for r in client.app.routes if getattr(r, "path", "").startswith("/v1/")}
     assert len(paths) >= 11
     for path in paths:
