@@ -53,23 +53,16 @@ def test_readme_has_the_programs():
         assert len(code.splitlines()) <= 22, lang          # a short program
 
 
-@pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc not installed")
-def test_quickstart_c(tmp_path):
-    src = tmp_path / "quickstart.c"
-    src.write_text(_blocks()["c"] + "\n")
+@pytest.mark.parametrize("lang, compiler, flags", [
+    ("c", "gcc", ["-std=c99", "-lm"]), ("cpp", "g++", ["-std=c++17"])])
+def test_quickstart_c_and_cpp(tmp_path, lang, compiler, flags):
+    if shutil.which(compiler) is None:
+        pytest.skip(f"{compiler} not installed")
+    src = tmp_path / f"quickstart.{lang}"
+    src.write_text(_blocks()[lang] + "\n")
     exe = tmp_path / "quickstart"
-    _run(["gcc", "-std=c99", "-O2", "-Wall", "-Wextra", "-Werror", "-I", str(LIB), str(src),
-          "-o", str(exe), "-lm"])
-    assert _run([str(exe)]).stdout.splitlines() == _expected()
-
-
-@pytest.mark.skipif(shutil.which("g++") is None, reason="g++ not installed")
-def test_quickstart_cpp(tmp_path):
-    src = tmp_path / "quickstart.cpp"
-    src.write_text(_blocks()["cpp"] + "\n")
-    exe = tmp_path / "quickstart"
-    _run(["g++", "-std=c++17", "-O2", "-Wall", "-Wextra", "-Werror", "-I", str(LIB), str(src),
-          "-o", str(exe)])
+    _run([compiler, "-O2", "-Wall", "-Wextra", "-Werror", "-I", str(LIB), str(src),
+          "-o", str(exe), *flags])
     assert _run([str(exe)]).stdout.splitlines() == _expected()
 
 
