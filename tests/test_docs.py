@@ -266,7 +266,7 @@ def test_function_table_lists_exactly_the_registry():
 
 def test_counts_are_those_pgagen_count_prints(capsys):
     """Two rows of the counts table against a fresh `pgagen count` (the manifests are
-    checked against a fresh build elsewhere)."""
+    checked against a fresh build elsewhere), and the count docs/conventions.md quotes."""
     k = _kernels("pga3d")
     for name, args in (("motor_on_unit_point", ["M >> P", "--in", "M:motor", "--in", "P:point",
                                                 "--assume", "M:normalized", "--assume",
@@ -277,6 +277,13 @@ def test_counts_are_those_pgagen_count_prints(capsys):
         got = json.loads(capsys.readouterr().out)
         assert {key: v for key, v in got["optimized"].items() if v} == \
             {key: v for key, v in k[name]["ops"].items() if v}
+    # docs/conventions.md: in Lengyel's profile the motor on a unit point costs the same
+    assert main(["count", "M >> P", "--dim", "3", "--in", "M:motor", "--in", "P:point",
+                 "--assume", "M:normalized", "--assume", "P:unit", "--profile", "lengyel",
+                 "--format", "json"]) == 0
+    got = json.loads(capsys.readouterr().out)["optimized"]
+    assert (got["mul"], got["add"]) == (21, 18) == \
+        (k["motor_on_unit_point"]["ops"]["mul"], k["motor_on_unit_point"]["ops"]["add"])
 
 
 # ---------------------------------------------------------------------------------------
