@@ -186,12 +186,14 @@ def _bench() -> dict:
 def bench_run_table() -> str:
     """docs/benchmarks.md: the file and the machine it records."""
     m = _bench()["machine"]
-    load = m.get("load", [None])[0]
-    after = m.get("load_after", [None])[0]
+
+    def load(key: str) -> str:
+        return " / ".join(f"{v:.2f}" for v in m[key]) if m.get(key) else "not recorded"
+
     rows = [("file", f"`bench/results/{bench_file().name}`"), ("platform", m["platform"]),
             ("CPUs", str(m["cpus"])), ("Python", m.get("python", "–")),
-            ("load average (1 min)", f"{load:.2f} at the start, {after:.2f} at the end"
-             if load is not None and after is not None else "not recorded")]
+            ("load average (1, 5, 15 min) at the start", load("load")),
+            ("load average at the end", load("load_after"))]
     return "\n".join([_row(["run", ""]), "|---|---|"] + [_row(r) for r in rows])
 
 
@@ -298,8 +300,10 @@ def test_readme_speaks_to_users():
     for word in INTERNAL:
         assert not re.search(word, text, re.I), word
     assert len(text.splitlines()) <= 320
-    assert "*A Guided Tour to the Plane-Based Geometric Algebra PGA* (2022)" in " ".join(
-        text.split())
+    flat = " ".join(text.split())
+    assert "*A Guided Tour to the Plane-Based Geometric Algebra PGA* (2022)" in flat
+    ops_ = _kernels("pga3d")["motor_on_unit_point"]["ops"]
+    assert f"a normalized motor on a unit point: {ops_['mul']} mul, {ops_['add']} add" in flat
 
 
 def test_docs_speak_of_the_project_and_its_users():
