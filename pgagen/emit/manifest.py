@@ -62,8 +62,8 @@ def forms_table(soa: list[dict]) -> str:
     what one element or call executes."""
     if not soa:
         return ""
-    lines = ["", "Vectorizing forms (README \"Structure-of-arrays entry points\", \"Explicit-SIMD "
-             "forms\", \"GLSL vec4 blocks\"): what each executes", "",
+    lines = ["", "Vectorizing forms (pgagen's documentation, \"Kernel forms\"): what each "
+             "executes", "",
              "| kernel | form | executes |", "|---|---|---|"]
     for e in soa:
         for form, f in e["forms"].items():
