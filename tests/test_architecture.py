@@ -1,4 +1,4 @@
-"""The layout is the pipeline (README "Architecture"): each stage imports only the stages
+"""The layout is the pipeline (docs/architecture.md): each stage imports only the stages
 below it, no function-local imports dodge a cycle, no private name crosses a module, and
 modules, functions and docstrings stay small and present.  Read with ``ast``, not imported."""
 

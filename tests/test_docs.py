@@ -14,6 +14,7 @@ evaluator, its spec is built and verified, and ``mkdocs build --strict`` builds 
 from __future__ import annotations
 
 import json
+import os
 import re
 import subprocess
 import sys
@@ -427,7 +428,7 @@ def test_mkdocs_build_strict(tmp_path):
     pytest.importorskip("material", reason="mkdocs-material not installed (the test extra)")
     r = subprocess.run([sys.executable, "-m", "mkdocs", "build", "--strict", "--site-dir",
                         str(tmp_path / "site")], cwd=ROOT, capture_output=True, text=True,
-                       timeout=300)
+                       timeout=300, env={**os.environ, "NO_MKDOCS_2_WARNING": "1"})
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     assert (tmp_path / "site" / "index.html").is_file()
     assert (tmp_path / "site" / "ops" / "index.html").is_file()
