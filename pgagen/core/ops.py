@@ -72,7 +72,7 @@ OPS: tuple[Op, ...] = (
     _op("wedge", 2, "outer product = meet", aliases=("meet",), operator="^", table=True),
     _op("join", 2, "regressive product ⋆⁻¹(⋆a ∧ ⋆b) (eq. 133); Lengyel: the antiwedge",
         aliases=("antiwedge",), operator="&", table=True),
-    _op("lc", 2, "left contraction (the paper's §5.4)", aliases=("dot",), operator="|", table=True),
+    _op("lc", 2, "left contraction (guided tour §5.4)", aliases=("dot",), operator="|", table=True),
     _op("rc", 2, "right contraction", table=True),
     _op("sp", 2, "scalar product ⟨a b⟩₀"),
     _op("cp", 2, "commutator product (ab − ba)/2 (eq. 64)", table=True),
