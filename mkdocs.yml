@@ -37,3 +37,4 @@ nav:
   - Benchmarks: benchmarks.md
   - The playground and HTTP API: playground.md
   - Architecture: architecture.md
+  - Design: design.md
