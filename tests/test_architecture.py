@@ -1,4 +1,4 @@
-"""The layout is the pipeline (README "Architecture"): each stage imports only the stages
+"""The layout is the pipeline (docs/architecture.md): each stage imports only the stages
 below it, no function-local imports dodge a cycle, no private name crosses a module, and
 modules, functions and docstrings stay small and present, and a language is named only in its
 target, its verify runner and the core list.  Read with ``ast``, not imported."""

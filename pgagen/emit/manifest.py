@@ -65,8 +65,8 @@ def forms_table(entries: list[dict]) -> str:
     what one element or call executes."""
     if not entries:
         return ""
-    lines = ["", "Vectorizing forms (README \"Structure-of-arrays entry points\", \"Explicit-SIMD "
-             "forms\", \"GLSL vec4 blocks\"): what each executes", "",
+    lines = ["", "Vectorizing forms (pgagen's documentation, \"Kernel forms\"): what each "
+             "executes", "",
              "| kernel | form | executes |", "|---|---|---|"]
     for e in entries:
         for form, f in e["forms"].items():
