@@ -28,7 +28,7 @@ from pgagen.emit.packages import check_packages, package_files
 from pgagen.emit.targets.registry import TARGETS, targets_for
 from pgagen.emit.targets.base import Emission, Target
 from pgagen.emit.writer import write_atomically  # noqa: F401  (re-export)
-from pgagen.frontend.expr import Call, parse
+from pgagen.frontend.expr import Call
 from pgagen.optimize.cost import ops_text
 from pgagen.optimize.kernel import Kernel
 
@@ -65,7 +65,9 @@ def template_dir() -> Path:
     raise RuntimeError(f"templates folder not found at {pkg / 'templates'}")
 
 
-def _paper_refs(expr: str) -> str:
+def _paper_refs(tree) -> str:
+    """The guided tour's equations of the operations in a kernel's parse tree (None: a
+    batch part, which has none of its own)."""
     funcs: list[str] = []
 
     def walk(node):
@@ -75,10 +77,7 @@ def _paper_refs(expr: str) -> str:
             for a in node.args:
                 walk(a)
 
-    try:
-        walk(parse(expr))
-    except ValueError:
-        return ""
+    walk(tree)
     return "; ".join(PAPER_REFS[f] for f in funcs)
 
 
@@ -103,7 +102,7 @@ def _doc_lines(k: Kernel) -> list[str]:
     ass = (f"  [assuming {', '.join(f'{n}:{w}' for n, w in k.spec.assumptions)}]"
            if k.spec.assumptions else "")
     lines = [f"{k.spec.name} = {k.spec.expr}{ass}"]
-    refs = _paper_refs(k.spec.expr)
+    refs = _paper_refs(k.derivation.tree)
     if refs:
         lines.append(f"PGA guided tour: {refs}")
     lines.append(f"strategy: {_strategy_text(k)}")

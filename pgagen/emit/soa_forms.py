@@ -21,7 +21,7 @@ from __future__ import annotations
 from pgagen.core import poly as P
 from pgagen.emit.abi import ABI, field_name
 from pgagen.emit.targets.python import PythonPrinter
-from pgagen.frontend.expr import Call, parse
+from pgagen.frontend.expr import Call
 from pgagen.optimize.kernel import Kernel
 from pgagen.optimize.cost import format_ops
 from pgagen.optimize.ir import Const
@@ -36,10 +36,7 @@ def form_kind(k: Kernel) -> str | None:
     inputs = list(k.ctx.inputs.values())
     if len(inputs) != 2 or not k.out_kind:
         return None
-    try:
-        tree = parse(k.spec.expr)
-    except ValueError:
-        return None
+    tree = k.derivation.tree            # the kernel's parse tree (None: a batch part)
     if not isinstance(tree, Call):
         return None
     a, b = inputs

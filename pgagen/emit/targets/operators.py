@@ -6,7 +6,7 @@ method (``Point::from_coords``, ``m.on_unit_point(p)``) calls.
 from __future__ import annotations
 
 from pgagen.emit.abi import ABI, ParamNames, kernel_out_key
-from pgagen.frontend.expr import Call, parse
+from pgagen.frontend.expr import Call
 from pgagen.frontend.names import symbol
 from pgagen.optimize.kernel import Kernel
 
@@ -25,10 +25,7 @@ def operator_rows(kernels: list[Kernel], abi: ABI) -> list[dict]:
     traits = {o[3]: o for o in OPERATORS}
     chosen: dict[tuple, tuple[Kernel, list]] = {}
     for k in kernels:
-        try:
-            tree = parse(k.spec.expr)
-        except ValueError:
-            continue
+        tree = k.derivation.tree        # the kernel's parse tree
         ins = list(k.ctx.inputs.values())
         if not (isinstance(tree, Call) and tree.func in ops and len(ins) == 2
                 and [getattr(a, "id", None) for a in tree.args] == [i.name for i in ins]):
