@@ -19,8 +19,7 @@ from pgagen.core.targets import LANGUAGES, VARIANTS
 from pgagen.verify import run_c, run_glsl, run_python, run_rust  # noqa: F401 (their runners)
 from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, DEFAULT_SAMPLES, Kernel, VerifyError,
                                  VerifyReport, VerifyRow, attach_batches, attach_forms,
-                                 batch_sym, fail_row, inputs_of, output_of, precision,
-                                 variant_precision)
+                                 batch_sym, fail_row, inputs_of, output_of, precision)
 from pgagen.verify.manifest import ManifestError, check_manifest
 from pgagen.verify.run_c import c_setup_fields
 from pgagen.verify.run_glsl import GLContext, run_glsl_batch
@@ -151,7 +150,7 @@ def _run_all(run: Run, variants: list[tuple[str, str]], samples: int,
     """Start every toolchain, sample and evaluate the reference meanwhile, then run each
     variant (in-process ones first, while the compilers finish); rows per variant."""
     manifest, kernels, clock = run.manifest, run.kernels, run.clock
-    precisions = {variant_precision(v, manifest) for _, v in variants}
+    precisions = {RUNNERS[v].precision or precision(manifest) for _, v in variants}
     glsl_batch = any(g == "glsl" for g, _ in variants) and any(
         batch_sym(k, "glsl", BATCH_KEYS["glsl"]) for k in kernels)
     if glsl_batch:

@@ -346,13 +346,6 @@ def input_cols(k: Kernel) -> list[int]:
     return cols
 
 
-def variant_precision(variant: str, manifest: dict) -> str:
-    """"float" or "double" for a language or GLSL variant of this manifest."""
-    if variant in ("c", "rust"):
-        return precision(manifest)
-    return "float" if variant in ("glsl", "glsl_es") else "double"
-
-
 def precision(manifest: dict) -> str:
     """The manifest's scalar type as "float" or "double"."""
     s = str(manifest.get("scalar", "double")).lower()

@@ -12,7 +12,7 @@ from typing import Callable
 
 import numpy as np
 
-from pgagen.core.targets import GLSL_VARIANTS
+from pgagen.core.targets import GLSL_VARIANTS, variant_scalar
 from pgagen.verify.compare import compare
 from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, Kernel, VerifyRow, batch_row, batch_sym,
                                  fill_inputs, member, plain,
@@ -155,7 +155,7 @@ def start_glsl(pool, variant: str, folder: Path, manifest: dict, kernels: list[K
                alg: AlgebraInfo, clock: Clock) -> Callable[[], Built]:
     """Start glslangValidator on the library alone and on library + harness (all kernels)
     in ``pool``; returns the function that waits for them."""
-    scalar = "double" if variant == "glsl_double" else "float"
+    scalar = variant_scalar(variant, "float")
     rel = manifest["files"][variant]
     path = folder / rel
     if not path.is_file():
@@ -208,7 +208,7 @@ def run_glsl(variant: str, built: Built, runnable: list[Kernel], alg: AlgebraInf
     if not any(id(k) in todo for k in built.good):
         return rows
     notes = built.notes
-    scalar = prec = "double" if variant == "glsl_double" else "float"
+    scalar = prec = variant_scalar(variant, "float")
     with clock("GL context"):
         ctx = gl.get()
     if ctx is None:
@@ -391,5 +391,5 @@ def _check(variant: str):
 
 
 RUNNERS = [register_runner(Runner(v, "glsl", _check(v), _start(v), start_rank=2 + i,
-                                  run_rank=i))
+                                  run_rank=i, precision=variant_scalar(v, "float")))
            for i, v in enumerate(GLSL_VARIANTS)]

@@ -207,4 +207,4 @@ def _check(run: Run, kernels: list[Kernel], built, gl) -> dict:
 
 
 RUNNER = register_runner(Runner("python", "python", _check, start_rank=5, run_rank=3,
-                                batch=True))
+                                batch=True, precision="double"))

@@ -32,7 +32,8 @@ class Runner:
     starts its builds in the pool and returns the wait for them (None: no build), and
     ``check(run, kernels, built, gl)`` gives the rows by kernel name.  ``start_rank`` and
     ``run_rank`` order the variants (longest build first; in-process runs first, while the
-    compilers are busy); ``batch``: the variant has the ``<k>_batch`` loops."""
+    compilers are busy); ``batch``: the variant has the ``<k>_batch`` loops; ``precision``:
+    the variant's own scalar type ("float" or "double"; None: the manifest's)."""
 
     variant: str
     language: str
@@ -41,6 +42,7 @@ class Runner:
     start_rank: int = 0
     run_rank: int = 0
     batch: bool = False
+    precision: str | None = None
 
 
 #: output variant -> its runner
