@@ -358,7 +358,7 @@ def _fixture_kernels():
 
 def test_glsl_harness_is_flat():
     """Mesa llvmpipe ignores conditions nested deeper than 80 and compiles SSBO accesses
-    superlinearly (see NOTES.md): the harness selects each kernel with a
+    superlinearly (docs/verification.md): the harness selects each kernel with a
     top-level if and reads/writes the buffers once, whatever the number of kernels."""
     ks, alg = _fixture_kernels()
     many = ks * 30  # 120 kernels, more than llvmpipe's nesting limit

@@ -71,7 +71,7 @@ Rust libraries.
 Modules: ``model`` (manifest data, report rows), ``sampling``, ``compare``, ``toolchain`` and
 ``native`` (shared by the runners), one runner per language (``run_c``, ``run_rust``,
 ``run_glsl``, ``run_python``), ``driver`` (:func:`verify_dir`) and ``cli``.  Mesa/llvmpipe
-findings behind the GLSL harness's shape: NOTES.md.
+findings behind the GLSL harness's shape: docs/verification.md.
 """
 
 from pgagen.verify.cli import main_verify

@@ -1,5 +1,5 @@
 """Verify stage, GLSL runner: glslangValidator on each variant alone and in the harness, then
-ONE compute shader and ONE dispatch per variant under moderngl (see NOTES.md for why the
+ONE compute shader and ONE dispatch per variant under moderngl (see docs/verification.md for why the
 harness is flat); batch ``.comp`` shaders.
 """
 
@@ -69,7 +69,7 @@ def glsl_harness(kernels: list[Kernel], alg: AlgebraInfo, scalar: str,
     stride (the largest input / output of the kernels).  The inputs are read and the
     outputs written once, outside the kernels; each row is a top-level ``if (pgv_k == y)``
     (no else, no switch), so the nesting depth stays 1 however many kernels the shader
-    holds (see NOTES.md: Mesa llvmpipe)."""
+    holds (docs/verification.md, GLSL on Mesa llvmpipe)."""
     stride, ostride = glsl_layout(kernels)
     lines = ["", "// ---- pgagen verify harness ----",
              "layout(local_size_x = 64) in;",
