@@ -200,12 +200,9 @@ LANGUAGE_NAMES = {"c", "cpp", "rust", "glsl", "glsl_double", "glsl_es", "python"
 LANGUAGE_HOMES = ("core.targets", "emit.targets.", "verify.run_", "verify.runner")
 #: the stages the rule covers
 LANGUAGE_STAGES = ("emit", "verify")
-#: modules that still name languages: the vectorizing forms (until they are a registry of
-#: language-neutral forms), the ready packages, and verify's variant precision, batch symbol
-#: keys and GLSL compute-shader check
-PENDING_LANGUAGE_NAMES = {"emit.library", "emit.soa_forms", "emit.simd_forms",
-                          "emit.simd_linear", "emit.glsl_vec4", "emit.packages",
-                          "verify.driver", "verify.model"}
+#: modules that still name languages: the ready packages, and verify's batch symbol keys and
+#: GLSL compute-shader check
+PENDING_LANGUAGE_NAMES = {"emit.packages", "verify.driver", "verify.model"}
 
 
 def _language_literals(tree: ast.AST) -> list[str]:

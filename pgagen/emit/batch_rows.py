@@ -4,7 +4,7 @@ test.
 
 Kept apart from the single-kernel rows of :mod:`pgagen.emit.library`, so that batch entry
 points (array-of-structs loops here, structure-of-arrays forms in
-:mod:`pgagen.emit.soa_forms`) stay local to these modules.
+:mod:`pgagen.emit.forms.soa`) stay local to these modules.
 """
 
 from __future__ import annotations

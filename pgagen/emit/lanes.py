@@ -5,11 +5,12 @@ operand's fields in blocks (zero-padded, placed by :func:`layout`), broadcasts o
 coefficient, in-block or two-block permutations, sign/coefficient vectors, and sums of
 products (balanced trees), ending in result blocks.  It is built once here (products of two
 versors and sandwiches as two products, from the kernel's bilinear form; the linear form of
-a sandwich with a batch split is the lane grid of :mod:`pgagen.emit.simd_linear`, printed
-by C, Rust and GLSL alike) and printed per language: C vector extensions
-(:mod:`pgagen.emit.simd_forms`, ``<k>_simd``) and GLSL vec4 (:mod:`pgagen.emit.glsl_vec4`,
-``<k>_vec4``).  The nodes say what a binding computes, the printers how: a broadcast is a
-shuffle or a scalar, a permutation a shuffle or a swizzle.
+a sandwich with a batch split is the lane grid of :mod:`pgagen.emit.forms.linear`, printed
+by every target alike) and printed per target: C vector extensions
+(:mod:`pgagen.emit.targets.c_forms`, ``<k>_simd``) and GLSL vec4
+(:mod:`pgagen.emit.targets.glsl_forms`, ``<k>_vec4``).  The nodes say what a binding
+computes, the printers how: a broadcast is a shuffle or a scalar, a permutation a shuffle or
+a swizzle.
 
 The lanes come from the kernel's bilinear form, not from a hand-written formula: every
 output block of 4 fields is Σ (one operand's coefficient broadcast and signed) × (the other
@@ -29,7 +30,7 @@ import re
 from dataclasses import dataclass
 
 from pgagen.core import poly as P
-from pgagen.emit.soa_forms import form_kind
+from pgagen.emit.forms.soa import form_kind
 from pgagen.optimize import ir
 from pgagen.optimize.kernel import Kernel
 

@@ -20,9 +20,9 @@ import jinja2
 
 from pgagen import __version__
 from pgagen.core.targets import DOUBLE_CALLS, SCALARS, camel
-from pgagen.emit import glsl_vec4, simd_forms, simd_linear, soa_forms
 from pgagen.emit.abi import ABI, build_abi, kernel_out_key
 from pgagen.emit.batch_rows import batch_parts, loop_row
+from pgagen.emit.forms.registry import FORMS
 from pgagen.emit.manifest import forms_table, kernel_table, manifest
 from pgagen.emit.packages import check_packages, package_files
 from pgagen.emit.targets.registry import TARGETS, targets_for
@@ -216,8 +216,7 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
               "scalar": scalar, "rust_scalar": rust_scalar}
     em = Emission(_environment(), common, kernels,
                   [_kernel_row(k, abi, scalar, targets) for k in kernels + parts],
-                  [_loop_row(bk, abi, targets) for bk in batches], batches, abi,
-                  helpers=simd_linear.rust_helpers(batches, abi, rust_scalar))
+                  [_loop_row(bk, abi, targets) for bk in batches], batches, abi)
     for target in targets:
         target.render(em)
     _add_forms(em, langs, targets, packages, version)
@@ -227,51 +226,18 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
 
 
 def _add_forms(em: Emission, langs, targets, packages, version) -> None:
-    """The packages, KERNELS.md, the vectorizing forms and manifest.json (built here as one
-    dict, serialized once)."""
+    """The packages, the kernel forms (each registered form printed by every target that has
+    it, :mod:`pgagen.emit.forms`), KERNELS.md and manifest.json (built here as one dict,
+    serialized once)."""
     files, file_names, abi = em.files, em.file_names, em.abi
     kernels, batches = em.kernels, em.batches
     files.update(package_files(em, check_packages(list(packages), langs), version))
     data = manifest(kernels, em.rows, kernels[0].ctx.alg, abi, file_names, targets, batches,
                     list(TARGETS.values()))
-    headers: dict[str, str] = {}                    # the forms' C headers
-    if {"c", "rust", "python"} & set(langs):          # SoA entry points (emit/soa_forms)
-        _add_soa_forms(em, data, langs, headers)
-        _add_simd_forms(em, data, langs, headers)
-    glsl_vec4.add_to_manifest(data, em.vec4, file_names)     # <k>_vec4 (emit/glsl_vec4)
+    own: dict[str, str] = {}                        # the forms' own files
+    for form in FORMS.values():
+        own.update(form.add(em, data, targets))
     files["KERNELS.md"] = kernel_table(kernels, abi.prefix, em.common["dim"], batches) + \
         forms_table(data.get("forms") or [])
     files["manifest.json"] = json.dumps(data, indent=1) + "\n"
-    files.update(headers)
-
-
-def _add_soa_forms(em: Emission, data: dict, langs, headers: dict) -> None:
-    """The structure-of-arrays forms (:mod:`pgagen.emit.soa_forms`): a C header, Rust and
-    Python functions appended to those files, and their manifest entries."""
-    files, file_names, abi = em.files, em.file_names, em.abi
-    soa, entries, forms = soa_forms.render_forms(em.env, em.common, em.kernels, abi.prefix,
-                                                   abi.scalar, file_names.get("c"),
-                                                   em.batches, abi)
-    if "rust" in langs:
-        files[file_names["rust"]] += soa_forms.render_rust(em.env, forms, entries)
-    if "python" in langs:
-        files[file_names["python"]] += soa_forms.render_python(em.env, em.kernels,
-                                                                 em.batches, entries)
-    soa_forms.add_to_manifest(data, soa, entries)
-    headers.update(soa)
-
-
-def _add_simd_forms(em: Emission, data: dict, langs, headers: dict) -> None:
-    """The explicit-SIMD forms: ``<prefix>_simd.h`` (:mod:`pgagen.emit.simd_forms`), the Rust
-    linear forms appended to the Rust file (:mod:`pgagen.emit.simd_linear`), their manifest
-    entries."""
-    files, file_names, abi = em.files, em.file_names, em.abi
-    simd_files, simd = simd_forms.render_simd(em.env, em.common, em.kernels, abi.prefix,
-                                              abi.scalar, file_names.get("c"), abi, em.batches)
-    if "rust" in langs:
-        rust_simd, rust_entries = simd_linear.render_rust(em.env, em.batches, abi,
-                                                          em.common["rust_scalar"])
-        files[file_names["rust"]] += rust_simd
-        simd += rust_entries
-    simd_forms.add_to_manifest(data, simd_files, simd)
-    headers.update(simd_files)
+    files.update(own)

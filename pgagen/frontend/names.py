@@ -64,8 +64,8 @@ class NameError_(ValueError):
 GENERATOR = words("r S i n o out pga_in pga_out PgaIn PgaOut")
 
 
-#: the vectorizing forms a kernel may get (emit/soa_forms, simd_forms, simd_linear,
-#: glsl_vec4) and the namespaces they take a name in
+#: the vectorizing forms a kernel may get (the form registry, emit/forms)
+#: and the namespaces they take a name in
 VECTOR_FORMS = {"soa": ("c", "rust_fn"), "batch_soa": ("c", "rust_fn", "python"),
                 "simd": ("c", "rust_fn"), "batch_simd": ("c",), "fold_simd": ("c",),
                 "vec4": ("c",), "affine": ("python",)}

@@ -74,7 +74,7 @@ def _c_soa_source(k: Kernel, alg: AlgebraInfo, form: str, entry: dict, ctype: st
     one array per field, <k>_soa on all n (or, for <k>_batch_soa, per sample i the versor of
     sample i on all n elements, keeping output i), constant outputs from the manifest."""
     ki, stride, nout = k.index, max(k.in_stride, 1), len(k.out_fields)
-    if form == "simd":                  # <k>_simd (emit/simd_forms): the kernel's signature
+    if form == "simd":                  # <k>_simd (emit/targets/c_forms): the kernel's signature
         sym = k.raw["symbols"]["c"]
         return _c_call_source(k, alg, f"pgv_simd_{ki}", entry["c"], list(sym["input_types"]),
                               sym["output_type"], ctype) + [""]

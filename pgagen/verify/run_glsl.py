@@ -36,7 +36,7 @@ _IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 
 
 def vec4_form(k: Kernel, variant: str) -> dict | None:
-    """The kernel's manifest ``vec4`` form (emit/glsl_vec4) if it has one for this GLSL
+    """The kernel's manifest ``vec4`` form (emit/targets/glsl_forms) if it has one for this GLSL
     variant and names a function and one to_vec4 conversion per input (identifiers only:
     they go into the shader's text), else None."""
     e = k.forms.get("vec4")

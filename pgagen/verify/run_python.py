@@ -97,7 +97,7 @@ def run_python(folder: Path, manifest: dict, kernels: list[Kernel],
 
                 rows.append(batch_row(_python_kernel(k, batch_call, alg, mod), k))
             form = (k.forms.get("batch_soa") or {})
-            if form.get("python"):                    # A @ X + t (emit/soa_forms.py)
+            if form.get("python"):                    # A @ X + t (emit/forms/soa.py)
                 sfn = getattr(mod, form["python"], None)
                 name = f"{k.name}_batch_soa"
                 rows.append(_python_kernel(k, _soa_adapter(k, sfn, form), alg, mod)._replace(

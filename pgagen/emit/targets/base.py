@@ -219,10 +219,9 @@ class Emission:
     loops: list[dict]           # template rows of the batch loops
     batches: list               # the batch splits (:mod:`pgagen.optimize.batch`)
     abi: ABI
-    helpers: set[str] = field(default_factory=set)   # file-level helpers the forms call
     files: dict[str, str] = field(default_factory=dict)
     file_names: dict = field(default_factory=dict)
-    vec4: list[dict] = field(default_factory=list)   # the vec4 forms' manifest entries
+    form_rows: dict = field(default_factory=dict)    # form name -> its language-neutral rows
 
 
 class Target:
@@ -298,6 +297,13 @@ class Target:
         """File name -> text of this target's package (``ctx``: the templates' context with
         the package ``version``)."""
         return {}
+
+    def print_form(self, form: str, em: Emission):
+        """What this target prints of the kernel form ``form``
+        (:class:`pgagen.emit.forms.base.FormPrint`): its method ``print_<form>``; None where
+        the target has no such form."""
+        method = getattr(self, f"print_{form}", None)
+        return method(em) if method is not None else None
 
     def finish(self, em: Emission) -> None:
         """Last touches once every form is in the files (a formatter)."""

@@ -8,6 +8,8 @@ from __future__ import annotations
 from pgagen.core.targets import RESERVED, file_name
 from pgagen.emit.abi import ABI, field_name, kernel_out_key
 from pgagen.emit.batch_rows import loop_inputs, setup_key
+from pgagen.emit.forms.base import FormPrint
+from pgagen.emit.targets import c_forms
 from pgagen.emit.targets.operators import operator_rows
 from pgagen.emit.targets.base import Emission, Printer, Target
 from pgagen.emit.targets.cpp import render_cpp
@@ -106,6 +108,14 @@ class CTarget(Target):
             needs_math=any(r["c_math"] for r in em.rows), needs_size=bool(em.loops),
             kernels=em.rows + em.loops, callables=callables, cpp_header=file_name("cpp", prefix))
         render_cpp(em, operators, callables)
+
+    def print_soa(self, em: Emission) -> FormPrint | None:
+        """``<prefix>_soa.h`` (:func:`pgagen.emit.targets.c_forms.print_soa`)."""
+        return c_forms.print_soa(em)
+
+    def print_simd(self, em: Emission) -> FormPrint | None:
+        """``<prefix>_simd.h`` (:func:`pgagen.emit.targets.c_forms.print_simd`)."""
+        return c_forms.print_simd(em)
 
     def package_files(self, em, ctx):
         """``CMakeLists.txt``: an INTERFACE target of the C and C++ headers."""

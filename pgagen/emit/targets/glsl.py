@@ -1,15 +1,16 @@
 """Emit target GLSL (4.30, and its variants: double precision, ES 3.10): its printer, how a
 kernel returns its struct, the three libraries with their vec4 forms
-(:mod:`pgagen.emit.glsl_vec4`), the batch compute shaders and the manifest symbols
+(:mod:`pgagen.emit.targets.glsl_forms`), the batch compute shaders and the manifest symbols
 (docs/design.md §7).
 """
 
 from __future__ import annotations
 
 from pgagen.core.targets import RESERVED, file_name
-from pgagen.emit import glsl_vec4
 from pgagen.emit.abi import ABI, kernel_out_key
 from pgagen.emit.batch_rows import compute_shader
+from pgagen.emit.forms.base import FormPrint
+from pgagen.emit.targets import glsl_forms
 from pgagen.emit.targets.base import Emission, Printer, Target
 from pgagen.emit.targets.c import CPrinter
 from pgagen.optimize.kernel import Kernel
@@ -84,9 +85,9 @@ class GlslTarget(Target):
 
     def render(self, em: Emission) -> None:
         """The GLSL libraries (float, double, ES 3.10) with their vec4 forms, the batch
-        compute shaders; the vec4 manifest entries go to ``em.vec4``."""
+        compute shaders; the vec4 forms' entries go to ``em.form_rows["vec4"]``."""
         prefix, abi, krows = em.abi.prefix, em.abi, em.rows
-        vec4, convs, em.vec4 = glsl_vec4.vec4_forms(
+        vec4, convs, em.form_rows["vec4"] = glsl_forms.vec4_forms(
             em.kernels, em.batches, abi, {r["name"] for r in krows if r["double_ok"]})
         tpl = em.env.get_template("glsl/lib.glsl.j2")
         em.file_names["glsl"] = file_name("glsl", prefix)
@@ -108,6 +109,17 @@ class GlslTarget(Target):
             comp = f"{prefix}_{bk.name}_batch.comp"
             em.files[comp] = compute_shader(bk, abi, em.files[em.file_names["glsl"]])
             em.file_names.setdefault("glsl_batch", {})[bk.name] = comp
+
+    def print_vec4(self, em: Emission) -> FormPrint | None:
+        """The manifest keys of the vec4 forms (printed into the libraries by
+        :meth:`render`): the function in each GLSL library that has it, the conversions."""
+        names = em.file_names
+        return FormPrint(symbols={
+            (e["name"], "vec4"): {**{v: e["function"] for v in ("glsl", "glsl_double", "glsl_es")
+                                     if names.get(v) and (v != "glsl_double" or e["double"])},
+                                  "to_vec4": e["to_vec4"], "from_vec4": e["from_vec4"],
+                                  "executes": e["executes"]}
+            for e in em.form_rows.get("vec4", [])})
 
     def kernel_symbols(self, k: Kernel, row: dict, abi: ABI, file_names: dict) -> dict:
         """The float library and function (the double and ES libraries beside it)."""

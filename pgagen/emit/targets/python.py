@@ -1,15 +1,19 @@
 """Emit target Python (numpy): its printer (branches as pairs of local functions), how a
-kernel returns its NamedTuple with IEEE division, the module ``<prefix>.py`` and its manifest
-symbols (docs/design.md §7).
+kernel returns its NamedTuple with IEEE division, the module ``<prefix>.py``, its manifest
+symbols and its structure-of-arrays batch forms, ``A @ X + t`` (docs/design.md §7).
 """
 
 from __future__ import annotations
 
 from pathlib import Path
 
+from pgagen.core import poly as P
 from pgagen.core.targets import RESERVED, camel, file_name
-from pgagen.emit.abi import ABI, kernel_out_key
+from pgagen.emit.abi import ABI, field_name, kernel_out_key
 from pgagen.emit.batch_rows import loop_inputs
+from pgagen.emit.forms.base import FormPrint
+from pgagen.emit.forms.soa import streams
+from pgagen.optimize.cost import format_ops
 from pgagen.emit.targets.base import INDENT, Emission, Printer, Target
 from pgagen.frontend.names import symbol
 from pgagen.optimize import ir
@@ -121,6 +125,10 @@ class PythonTarget(Target):
         em.files[em.file_names["python"]] = em.env.get_template("python/module.py.j2").render(
             **em.common, kernels=em.rows + em.loops)
 
+    def print_soa(self, em: Emission) -> FormPrint | None:
+        """The structure-of-arrays batch forms (:func:`soa_forms`)."""
+        return soa_forms(em)
+
     def package_files(self, em, ctx):
         """``pyproject.toml`` (setuptools) installing the module."""
         return {"pyproject.toml": em.env.get_template("packages/pyproject.toml.j2").render(**ctx)}
@@ -135,6 +143,110 @@ class PythonTarget(Target):
         """``<k>_setup``, ``_apply`` and ``_batch``."""
         name = bk.name
         return {"setup": f"{name}_setup", "apply": f"{name}_apply", "batch": f"{name}_batch"}
+
+
+def _coef(c) -> str:
+    return repr(float(c))
+
+
+def _setup_lines(split) -> tuple[list[str], dict[str, str]]:
+    """The setup as plain Python float arithmetic, inlined in the batch form: lines that read
+    the versor's fields into locals ``<V>_<field>`` (``float()`` of each, so a numpy scalar
+    costs one conversion, not numpy scalar arithmetic) and compute the setup fields, and
+    {setup field: expression}.  A setup that divides or branches (inf/nan and masks need
+    numpy semantics) calls the module's ``<k>_setup`` instead and converts its fields."""
+    prog, ctx = split.setup, split.setup_ctx
+    sins = [ctx.inputs[n] for n in split.setup_inputs]
+    if prog.divides() or prog.branches():
+        call = f"{split.name}_setup({', '.join(i.name for i in sins)})"
+        return [f"S = {call}"], {f: f"float(S.{f})" for f in split.fields}
+    lines = []
+    for inp in sins:
+        if inp.kind == "scalar":
+            lines.append(f"{inp.name}_ = float({inp.name})")
+        else:
+            names = [f"{inp.name}_{field_name(b)}" for b in inp.fields]
+            lines.append(f"{', '.join(names)} = map(float, {inp.name})")
+
+    def var_ref(i: int) -> str:
+        v = prog.ctx.vars[i]
+        if v.input is None:
+            return f"_d{i}"
+        inp = ctx.inputs[v.input]
+        return f"{v.input}_" if inp.kind == "scalar" else f"{v.input}_{field_name(v.blade)}"
+
+    body, outs = PythonPrinter("double", var_ref, lambda t: f"_t{t}").program(prog.body)
+    return lines + body, {f: outs.get(f, "0.0") for f in split.fields}
+
+
+def _matmul_ops(rows: int, cols: int, offsets: int) -> dict[str, int]:
+    """What the Python form executes per element: the dense rows × cols product (zeros
+    included) and one add per nonzero offset row."""
+    return {"mul": rows * cols, "add": rows * (cols - 1) + offsets}
+
+
+def python_form(split) -> dict | None:
+    """The Python batch form of a batch split whose per-element part is affine in the one
+    element input: ``<k>_batch_soa(V, X, out=None)`` = A @ X + t, A and t from the setup
+    (inlined in Python floats); None when the per-element part is not affine.
+
+    The template writes one ``np.matmul(A, X, out=out)`` (A built by one call in X's dtype)
+    and adds t row by row, only its nonzero entries, as Python floats (a contiguous
+    array-plus-scalar loop per row, cheaper than numpy's broadcast of a (rows, 1) array)."""
+    k = split.kernel
+    if split.apply_polys is None or len(split.element) != 1:
+        return None
+    (ename,) = split.element
+    ctx = split.apply_ctx
+    einp = ctx.inputs[ename]
+    cols = {i: einp.blades.index(v.blade) for i, v in enumerate(ctx.vars) if v.input == ename}
+    fields = {i: v.blade for i, v in enumerate(ctx.vars) if v.input == "S"}
+    _, stored, consts = streams(k)
+    A = [[[] for _ in einp.blades] for _ in stored]
+    t: list[list[str]] = [[] for _ in stored]
+    used: set[str] = set()                      # the setup fields A and t read
+    for j, b in enumerate(stored):
+        for m, c in split.apply_polys.get(b, {}).items():
+            ex = P.monomial_exponents(m)
+            es = [i for i in ex if i in cols]
+            fs = [i for i in ex if i in fields]
+            if len(es) > 1 or len(fs) > 1 or any(e != 1 for e in ex.values()):
+                return None
+            term = f"S_{fields[fs[0]]}" if fs else ""
+            used.update(fields[i] for i in fs)
+            if c != 1 or not term:
+                term = f"{_coef(c)} * {term}" if term else _coef(c)
+            (A[j][cols[es[0]]] if es else t[j]).append(term)
+    join = (lambda ts: " + ".join(ts) if ts else "0.0")
+    lines, souts = _setup_lines(split)
+    lines += [f"S_{f} = {souts[f]}" for f in split.fields if f in used]
+    sinputs = split.setup_inputs
+    return {"name": f"{k.spec.name}_batch_soa", "params": ", ".join(sinputs + [ename]),
+            "doc": f"{k.spec.name}_batch_soa: {k.spec.expr} for one "
+                   f"{', '.join(sinputs)} on the n elements of {ename} (fields as rows)",
+            "x": ename, "nin": len(einp.blades), "in_fields": ", ".join(einp.blades),
+            "nout": len(stored), "out_fields": ", ".join(stored),
+            "constants": ", ".join(consts), "apply_ops": format_ops(split.apply_ops),
+            "ops_text": format_ops(_matmul_ops(len(stored), len(einp.blades),
+                                               sum(1 for e in t if e))),
+            "setup_ops": format_ops(split.setup_ops), "versors": ", ".join(sinputs),
+            "setup_lines": lines, "A": [join(e) for row in A for e in row],
+            "t_all": [join(e) for e in t], "t": [j for j, e in enumerate(t) if e],
+            "affine": f"{k.spec.name}_affine", "expr": k.spec.expr, "v": sinputs[0],
+            "params_v": ", ".join(sinputs)}
+
+
+def soa_forms(em) -> FormPrint | None:
+    """The Python batch forms (appended to the module); the symbol of each that is a
+    kernel's ``batch_soa`` form (:mod:`pgagen.emit.forms.soa`)."""
+    batch = {r["name"] for r in em.form_rows["soa"] if r["form"] == "batch_soa"}
+    forms = [f for bk in em.batches if (f := python_form(bk)) is not None]
+    if not forms:
+        return None
+    return FormPrint(text=em.env.get_template("python/batch_soa.py.j2").render(forms=forms),
+                     symbols={(bk.name, "batch_soa"): {"python": f"{bk.name}_batch_soa"}
+                              for bk in em.batches
+                              if bk.name in batch and python_form(bk) is not None})
 
 
 TARGET = PythonTarget()

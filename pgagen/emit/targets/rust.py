@@ -1,6 +1,8 @@
 """Emit target Rust: its printer (fused multiply-add chains, float methods), how a kernel
 returns its struct, the file ``<prefix>.rs`` (kernels, operators, methods) laid out by
-rustfmt, and its manifest symbols (docs/design.md §7).
+rustfmt, its manifest symbols, and its kernel forms appended to the file: the
+structure-of-arrays functions (rows of :mod:`pgagen.emit.forms.soa`) and the linear SIMD
+form (the lane grid of :mod:`pgagen.emit.forms.linear`) (docs/design.md §7).
 """
 
 from __future__ import annotations
@@ -12,6 +14,9 @@ import subprocess
 from pgagen.core.targets import RESERVED, camel, file_name
 from pgagen.emit.abi import ABI, ParamNames, field_name, kernel_out_key
 from pgagen.emit.batch_rows import loop_inputs, setup_key
+from pgagen.emit.forms.base import FormPrint
+from pgagen.emit.forms.linear import grid, setup_field
+from pgagen.emit.manifest import form_doc
 from pgagen.emit.targets.operators import method_rows, operator_rows, unary_rows
 from pgagen.emit.targets.base import (ATOM, INDENT, SUM, UNARY, Emission, Printer, Target,
                                       float_literal)
@@ -223,9 +228,18 @@ class RustTarget(Target):
         em.file_names["rust"] = file_name("rust", abi.prefix)
         em.files[em.file_names["rust"]] = em.env.get_template("rust/lib.rs.j2").render(
             **em.common, kernels=krows + em.loops, no_std=not any(r["rust_std"] for r in krows),
-            helpers=set().union(*(r["rust_helpers"] for r in krows), em.helpers),
+            helpers=set().union(*(r["rust_helpers"] for r in krows),
+                                 rust_helpers(em.batches, abi, em.common["rust_scalar"])),
             operators=operator_rows(em.kernels, abi), methods=method_rows(em.kernels, abi),
             duals=unary_rows(em.kernels, abi, "hodge"))
+
+    def print_soa(self, em: Emission) -> FormPrint | None:
+        """The structure-of-arrays forms (:func:`soa_forms`)."""
+        return soa_forms(em)
+
+    def print_simd(self, em: Emission) -> FormPrint | None:
+        """The linear SIMD forms (:func:`simd_forms`)."""
+        return simd_forms(em)
 
     def finish(self, em: Emission) -> None:
         """The file in rustfmt's layout."""
@@ -271,6 +285,130 @@ def rustfmt(text: str) -> str:
     done = subprocess.run([exe, "--edition", "2021", "--emit", "stdout", "--quiet"],
                           input=text, capture_output=True, text=True, check=False)
     return done.stdout if done.returncode == 0 and done.stdout else text
+
+
+#: one lane step of the Rust form, *r + x * k (variables 0, 1, 2)
+_STEP = ir.Sum(((1, ir.Var(0)), (1, ir.Mul(ir.Var(1), ir.Var(2)))))
+
+
+def _soa_row(r: dict, rt: str, abi: ABI) -> dict:
+    """The Rust keys of one SoA form row: slices re-sliced to n (no bounds checks in the
+    loop); snake_case names (the kernel's ``M`` is ``m``)."""
+    k, inputs, by_value, split, stored = (r["kernel"], r["inputs"], r["by_value"], r["split"],
+                                          r["stored"])
+    params, pre, loads, slices = [], [], [], []
+    low = {i.name: i.name.lower() for i in inputs}
+    if by_value:
+        params.append(f"{low[by_value]}: {abi.rust(inputs[0].kind)}")
+    for inp in inputs:
+        if inp.name == by_value:
+            continue
+        parts = []
+        for b in inp.fields:
+            f = field_name(b)
+            if b in inp.blades:
+                params.append(f"{low[inp.name]}_{f}: &[{rt}]")
+                slices.append((f"{low[inp.name]}_{f}", False))
+                parts.append(f"{f}: {low[inp.name]}_{f}[i]")
+            else:
+                parts.append(f"{f}: 1.0_{rt}")
+        loads.append(f"let {low[inp.name]}_ = {abi.rust(inp.kind)} {{ {', '.join(parts)} }};")
+    outs = [f"r_{field_name(b)}" for b in stored]
+    params += [f"{o}: &mut [{rt}]" for o in outs]
+    slices += [(o, True) for o in outs[1:]]
+    for name, mut in slices:
+        pre.append(f"let {name} = &{'mut ' if mut else ''}{name}[..n];")
+    args = ", ".join(low[i.name] if i.name == by_value else f"{low[i.name]}_" for i in inputs)
+    call = f"{k.spec.name}({args})"
+    if by_value and split is not None:
+        pre.append(f"let coefs = {split.name}_setup({low[by_value]});")
+        call = f"{split.name}_apply(coefs, {low[inputs[1].name]}_)"
+    return dict(r, **{"rust_name": f"{k.spec.name}_{r['form']}", "rust_params": ", ".join(params),
+            "rust_first": outs[0], "rust_pre": pre, "rust_loads": loads, "rust_call": call,
+            "rust_stores": [f"{o}[i] = r.{field_name(b)};" for o, b in zip(outs, stored)]})
+
+
+
+
+def soa_forms(em) -> FormPrint | None:
+    """The Rust SoA forms, appended to the Rust file."""
+    rt = em.common["rust_scalar"]
+    forms = [_soa_row(r, rt, em.abi) for r in em.form_rows["soa"]]
+    if not forms:
+        return None
+    return FormPrint(text=em.env.get_template("rust/batch_soa.rs.j2").render(forms=forms),
+                     symbols={(f["name"], f["form"]): {"rust": f["rust_name"]} for f in forms})
+
+
+def rust_form(bk, abi, rust_scalar: str) -> dict | None:
+    """The template row of the Rust linear form ``<k>_simd`` (same signature as the Rust
+    kernel): the columns as arrays of lanes, then one fixed-width loop per element field
+    (LLVM unrolls and vectorizes them; inlined into a loop with a constant versor, LICM hoists
+    the setup and the columns), no integer literal (the Rust literal rule).  None where the
+    linear form does not apply."""
+    zero = f"0.0_{rust_scalar}"
+    got = grid(bk, lambda t: f"{float(t)!r}_{rust_scalar}" if isinstance(t, int)
+               else setup_field(t, "_s"), zero)
+    if got is None:
+        return None
+    outs, elem, width, rows = got
+    k = bk.kernel
+    inputs = list(k.ctx.inputs.values())
+    names = ParamNames.rust(inputs).params
+    xs = [None if f is None else f"{names[elem.name]}.{field_name(f)}" for f, _ in rows]
+    first = "_k0" if xs[0] is None else f"_k0.map(|k| {xs[0]} * k)"
+    lanes = [f"r{i}" for i in range(len(outs))] + ["_"] * (width - len(outs))
+    # each step *r + x * k through the Rust printer: its fused multiply-add (_fma)
+    helpers: set[str] = set()
+    rest = []
+    for j, x in enumerate(xs[1:], 1):
+        printer = RustPrinter(abi.scalar, ["*r", x, "k"].__getitem__, str)
+        rest.append({"col": j, "x": x, "step": printer.expr(_STEP)})
+        helpers |= printer.helpers
+    out = abi.rust(kernel_out_key(k))
+    return {"name": symbol("rust", f"{k.spec.name}_simd"),
+            "setup": symbol("rust", f"{k.spec.name}_setup"),
+            "setup_args": ", ".join(names[n] for n in bk.setup_inputs),
+            "params": ", ".join(f"{names[i.name]}: {abi.rust(i.kind)}" for i in inputs),
+            "out": out, "columns": [f"[{', '.join(vals)}]" for _, vals in rows],
+            "first": first, "rest": rest, "helpers": helpers,
+            "lanes": lanes,
+            **form_doc(f"{k.spec.name}_simd",
+                       f"{k.spec.expr}, linear form on {width} lanes: columns from "
+                       f"{k.spec.name}_setup, then {sum(x is not None for x in xs)} "
+                       "multiply-adds per lane per call"),
+            "fields": [f"{field_name(o)}: r{i}" for i, o in enumerate(outs)]}
+
+
+def rust_helpers(batches, abi, rust_scalar: str) -> set[str]:
+    """The Rust file's helpers (:class:`RustPrinter`'s fused multiply-adds) the linear forms
+    call."""
+    return set().union(*(f["helpers"] for bk in batches
+                         if (f := rust_form(bk, abi, rust_scalar)) is not None))
+
+
+def render_rust(env, batches, abi, rust_scalar: str) -> tuple[str, list[dict]]:
+    """(Rust text appended to the library, [{"name", "rust"}] manifest entries) of the linear
+    forms."""
+    forms = [(bk.name, f) for bk in batches
+             if (f := rust_form(bk, abi, rust_scalar)) is not None]
+    if not forms:
+        return "", []
+    text = env.get_template("rust/simd.rs.j2").render(forms=[f for _, f in forms])
+    return text, [{"name": n, "rust": f["name"], "executes": f["executes"]}
+                  for n, f in forms]
+
+
+
+
+def simd_forms(em) -> FormPrint | None:
+    """The Rust linear SIMD forms, appended to the Rust file."""
+    text, entries = render_rust(em.env, em.batches, em.abi, em.common["rust_scalar"])
+    if not entries:
+        return None
+    return FormPrint(text=text, symbols={(e["name"], "simd"): {"rust": e["rust"],
+                                                                "executes": e["executes"]}
+                                         for e in entries})
 
 
 TARGET = RustTarget()

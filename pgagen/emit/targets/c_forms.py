@@ -1,5 +1,7 @@
-"""Emit: explicit-SIMD single-shot kernels beside the library, the C
-printer of the lane programs (:mod:`pgagen.emit.lanes`; GLSL: :mod:`pgagen.emit.glsl_vec4`).
+"""Emit target C's kernel forms (docs/design.md §7): the structure-of-arrays header
+``<prefix>_soa.h`` (the rows of :mod:`pgagen.emit.forms.soa`), and the explicit-SIMD header
+``<prefix>_simd.h`` with :class:`SimdPrinter`, the C printer of the lane programs
+(:mod:`pgagen.emit.lanes`, :mod:`pgagen.emit.forms.linear`).
 
 For the kernels that users call one at a time (a geometric product of two versors, motor ∘
 motor in a dependent chain; a normalized motor on a line or point called in a loop), a C
@@ -7,7 +9,7 @@ header ``<prefix>_simd.h`` (including ``<prefix>.h``) gets ``<k>_simd``: the sam
 as the scalar kernel (inputs and result by value, the same structs), computed on GCC/Clang
 vector extensions behind ``#if defined(__GNUC__) || defined(__clang__)``; any other compiler
 calls the scalar kernel.  A kernel with a batch split gets the linear form of
-:mod:`pgagen.emit.simd_linear` (its lane grid, outputs in struct order on one vector of 4
+:func:`linear_body` (its lane grid, outputs in struct order on one vector of 4
 or 8 lanes), a product of two versors or a motor on a line without one the bilinear lane
 program of :mod:`pgagen.emit.lanes`.  Here a load is a vector literal of the struct's
 fields, a broadcast of an input coefficient a vector literal of its field (a broadcast
@@ -20,9 +22,10 @@ like the scalar kernel (manifest ``"forms"`` form ``simd``).
 from __future__ import annotations
 
 from pgagen.emit import lanes as L
-from pgagen.emit import simd_linear
 from pgagen.emit.abi import ABI, field_name, kernel_out_key
-from pgagen.emit.manifest import form_doc, form_entry
+from pgagen.emit.forms.base import FormPrint
+from pgagen.emit.forms.linear import grid, lanes_for, setup_field
+from pgagen.emit.manifest import form_doc
 from pgagen.optimize.cost import ops_text
 from pgagen.optimize.kernel import Kernel
 
@@ -142,7 +145,7 @@ def render_simd(env, common: dict, kernels: list[Kernel], prefix: str, scalar: s
                 header: str | None, abi: ABI, batches=()) -> tuple[dict[str, str], list[dict]]:
     """({<prefix>_simd.h: text}, [(kernel name, C symbol)]) for the kernels with a SIMD form;
     nothing without a C header.  A kernel with a batch form gets the linear form
-    (:mod:`pgagen.emit.simd_linear`), a product of two versors the bilinear one."""
+    (:func:`linear_body`), a product of two versors the bilinear one."""
     if header is None:
         return {}, []
     vtypes = {4: f"{prefix}_v4", 8: f"{prefix}_v8"}
@@ -155,8 +158,8 @@ def render_simd(env, common: dict, kernels: list[Kernel], prefix: str, scalar: s
         inputs = list(k.ctx.inputs.values())
         bk = by_name.get(k.spec.name)
         body, executes = None, ""
-        width = simd_linear.lanes_for(len(k.out_fields)) or 0
-        got = simd_linear.linear_body(bk, prefix, vtypes.get(width, ""), scalar,
+        width = lanes_for(len(k.out_fields)) or 0
+        got = linear_body(bk, prefix, vtypes.get(width, ""), scalar,
                                       ", ".join(bk.setup_inputs), out_c) if bk else None
         if got is not None:
             body, terms = got
@@ -183,7 +186,7 @@ def render_simd(env, common: dict, kernels: list[Kernel], prefix: str, scalar: s
         fold = _fold_row(k, prefix, pr, abi) if kind == "gp" else None
         if fold is not None:                  # the chain m = m b[i] in one call
             rows.append(fold)
-        batch = simd_linear.batch_form(bk, abi, prefix, scalar) if bk and kind is None \
+        batch = batch_form(bk, abi, prefix, scalar) if bk and kind is None \
             else None
         if batch is not None:                # two elements per 8-lane vector (AoS)
             rows.append(dict(batch, form="batch_simd"))
@@ -206,15 +209,133 @@ def _vector_ops(ops: dict[str, int]) -> str:
             f"{ops['perm']} shuffles, {ops['splats']} broadcasts of struct fields")
 
 
-def add_to_manifest(data: dict, simd_files: dict[str, str], entries: list[dict]) -> None:
-    """Record the header in the manifest ``data`` (files.c_simd) and each kernel's ``simd``
-    form in its "forms" entry, where ``pgagen verify`` finds the forms."""
-    if not entries:
-        return
-    if simd_files:
-        data["files"]["c_simd"] = next(iter(simd_files))
-    for e in entries:                   # {"name", and "c" and/or "rust": the symbol}
-        form = form_entry(data, e["name"], e.get("form", "simd"))
-        form.update({lang: e[lang] for lang in ("c", "rust") if lang in e})
-        if "executes" in e:                 # the C form's account where there is one
-            form.setdefault("executes", e["executes"])
+def linear_body(bk, prefix: str, vtype: str, scalar: str, setup_args: str, c_out: str
+                ) -> tuple[list[str], int] | None:
+    """(the statements of ``<k>_simd`` in the linear form, its vector multiply-adds per
+    call), None where it does not apply."""
+    got = grid(bk, lambda t: _c_lane(t, scalar), "0")
+    if got is None:
+        return None
+    outs, elem, _, rows = got
+    lines = [f"const {prefix}_{bk.name}_coefs S = {prefix}_{bk.name}_setup({setup_args});"]
+    terms = []
+    for n, (f, vals) in enumerate(rows):
+        lines.append(f"const {vtype} _k{n} = ({vtype}){{{', '.join(vals)}}};")
+        terms.append(f"_k{n}" if f is None else f"{elem.name}.{field_name(f)} * _k{n}")
+    # left to right: a chain of multiply-adds, the fewest vector operations per call
+    lines.append(f"const {vtype} _v = {' + '.join(terms)};")
+    lines.append(f"{c_out} r;")
+    lines += [f"r.{field_name(o)} = _v[{i}];" for i, o in enumerate(outs)]
+    lines.append("return r;")
+    return lines, sum(f is not None for f, _ in rows)
+
+
+def batch_form(bk, abi, prefix: str, scalar: str) -> dict | None:
+    """``<k>_batch_simd(V, X[], out[], n)``: the AoS batch of a sandwich whose element and
+    result are 4 fields (points, planes, directions), two elements per 8-lane vector: one
+    load of two structs, each field broadcast within its half (an in-lane shuffle), one
+    multiply-add per field, one store of two results; an odd last element takes ``<k>_simd``.
+    The row for the template, or None where it does not apply."""
+    got = grid(bk, lambda t: _c_lane(t, scalar), "0")
+    if got is None:
+        return None
+    outs, elem, width, rows = got
+    k = bk.kernel
+    etype, otype = abi.type_of(elem.kind), abi.type_of(kernel_out_key(k))
+    if width != 4 or len(etype.fields) != 4 or [field_name(o) for o in outs] != otype.fields:
+        return None
+    v8, shuf, restrict = f"{prefix}_v8", f"{prefix.upper()}_SHUFFLE8", f"{prefix.upper()}_RESTRICT"
+    x = elem.name
+    setup = [i for i in k.ctx.inputs.values() if i.name != x]
+    pre = [f"const {prefix}_{bk.name}_coefs S = {prefix}_{bk.name}_setup("
+           f"{', '.join(bk.setup_inputs)});"]
+    loop = [f"{v8} _x;", f"memcpy(&_x, &{x}[i], sizeof _x);"]
+    terms = []
+    for n, (f, vals) in enumerate(rows):
+        pre.append(f"const {v8} _k{n} = ({v8}){{{', '.join(vals + vals)}}};")
+        if f is None:
+            terms.append(f"_k{n}")
+            continue
+        j = etype.fields.index(field_name(f))     # the field's lane in each half
+        loop.append(f"const {v8} _x{n} = {shuf}(_x, _x, {', '.join([str(j)] * 4)}, "
+                    f"{', '.join([str(4 + j)] * 4)});")
+        terms.append(f"_x{n} * _k{n}")
+    loop += [f"const {v8} _v = {' + '.join(terms)};", "memcpy(&out[i], &_v, sizeof _v);"]
+    tail = ", ".join(f"{x}[i]" if i.name == x else i.name for i in k.ctx.inputs.values())
+    return {"name": k.spec.name, "c_name": f"{prefix}_{k.spec.name}_batch_simd", "c_out": "void",
+            "c_params": ", ".join([f"{abi.c(i.kind)} {i.name}" for i in setup]
+                                  + [f"const {abi.c(elem.kind)} *{restrict} {x}",
+                                     f"{abi.c(kernel_out_key(k))} *{restrict} out", "size_t n"]),
+            "fallback": f"{prefix}_{k.spec.name}_batch("
+                        f"{', '.join([i.name for i in setup] + [x, 'out', 'n'])});",
+            **form_doc(f"{k.spec.name}_batch_simd",
+                       f"{k.spec.expr} on arrays of {x}, two elements per 8-lane vector: "
+                       f"columns from {prefix}_{k.spec.name}_setup once, then "
+                       f"{len(terms) - (rows[0][0] is None)} vector multiply-adds per two "
+                       "elements"),
+            "body": pre + ["size_t i;", "for (i = 0; i + 2 <= n; i += 2) {"]
+            + [f"    {ln}" for ln in loop]
+            + ["}", f"for (; i < n; ++i) out[i] = {prefix}_{k.spec.name}_simd({tail});"]}
+
+
+def _c_lane(term: str | int, scalar: str) -> str:
+    if isinstance(term, int):
+        return str(term) if term in (0, 1, -1) else f"({scalar}){term}"
+    return setup_field(term, "S")
+
+
+def print_simd(em) -> FormPrint | None:
+    """The C SIMD forms (``simd``, ``fold_simd``, ``batch_simd``) in ``<prefix>_simd.h``."""
+    abi = em.abi
+    files, entries = render_simd(em.env, em.common, em.kernels, abi.prefix, abi.scalar,
+                                 em.file_names["c"], abi, em.batches)
+    if not files:
+        return None
+    return FormPrint(files={"c_simd": next(iter(files.items()))},
+                     symbols={(e["name"], e["form"]): {"c": e["c"], "executes": e["executes"]}
+                              for e in entries})
+
+
+def _soa_row(r: dict, prefix: str, scalar: str, restrict: str, abi: ABI) -> dict:
+    """The C keys of one SoA form row (:func:`pgagen.emit.forms.soa.soa_rows`): pointers per
+    stream, loads into structs, the kernel's (or the split's setup and apply) call, stores."""
+    k, inputs, by_value, split = r["kernel"], r["inputs"], r["by_value"], r["split"]
+    params, loads = [], []
+    if by_value:
+        params.append(f"{prefix}_{inputs[0].kind} {by_value}")
+    params.append("size_t n")
+    for inp in inputs:
+        if inp.name == by_value:
+            continue
+        loads.append(f"{prefix}_{inp.kind} {inp.name}_;")
+        for b in inp.fields:
+            f = field_name(b)
+            if b in inp.blades:
+                params.append(f"const {scalar} *{restrict} {inp.name}_{f}")
+                loads.append(f"{inp.name}_.{f} = {inp.name}_{f}[i];")
+            else:
+                loads.append(f"{inp.name}_.{f} = 1;   /* not read (unit) */")
+    params += [f"{scalar} *{restrict} r_{field_name(b)}" for b in r["stored"]]
+    args = ", ".join(i.name if i.name == by_value else f"{i.name}_" for i in inputs)
+    call, pre = f"{prefix}_{k.spec.name}({args})", []
+    if split is not None:             # setup once, the per-element part per element
+        pre = [f"const {prefix}_{split.name}_coefs S = {prefix}_{split.name}_setup({by_value});"]
+        call = f"{prefix}_{split.name}_apply(S, {inputs[1].name}_)"
+    return dict(r, c_name=f"{prefix}_{k.spec.name}_{r['form']}", c_params=", ".join(params),
+                c_loads=loads, c_out=abi.c(k.out_kind or f"{k.spec.name}_out"), c_pre=pre,
+                c_call=call, c_stores=[f"r_{field_name(b)}[i] = r.{field_name(b)};"
+                                       for b in r["stored"]])
+
+
+def print_soa(em) -> FormPrint | None:
+    """The C SoA forms in ``<prefix>_soa.h`` (including the library's header)."""
+    abi, prefix = em.abi, em.abi.prefix
+    restrict = f"{prefix.upper()}_RESTRICT"
+    forms = [_soa_row(r, prefix, abi.scalar, restrict, abi) for r in em.form_rows["soa"]]
+    if not forms:
+        return None
+    text = em.env.get_template("c/soa.h.j2").render(
+        **dict(em.common, scalar=abi.scalar), guard=f"{prefix.upper()}_SOA_H",
+        header=em.file_names["c"], restrict=restrict, forms=forms)
+    return FormPrint(files={"c_soa": (f"{prefix}_soa.h", text)},
+                     symbols={(f["name"], f["form"]): {"c": f["c_name"]} for f in forms})

@@ -1,6 +1,7 @@
-"""Emit: the GLSL vec4-block variant, the GLSL printer of the same lane
-programs as the C ``<k>_simd``: the bilinear programs of :mod:`pgagen.emit.lanes` and the
-linear form's lane grid (:func:`pgagen.emit.simd_linear.grid`, outputs placed in blocks).
+"""Emit target GLSL's vec4-block forms (docs/design.md §7): :class:`Vec4Printer`, the GLSL
+printer of the same lane programs as the C ``<k>_simd``: the bilinear programs of
+:mod:`pgagen.emit.lanes` and the linear form's lane grid
+(:func:`pgagen.emit.forms.linear.grid`, outputs placed in blocks).
 
 Layout, one rule for every kind (:func:`pgagen.emit.lanes.layout`): the fields in vec4
 blocks, zero-padded; where it takes no more blocks, the fields without e0 in the first
@@ -36,9 +37,9 @@ form ``vec4``, one key per GLSL library) against the reference on the kernel's s
 from __future__ import annotations
 
 from pgagen.emit import lanes as L
-from pgagen.emit import simd_linear
 from pgagen.emit.abi import ABI, field_name, kernel_out_key
-from pgagen.emit.manifest import form_doc, form_entry
+from pgagen.emit.forms.linear import grid, setup_field
+from pgagen.emit.manifest import form_doc
 from pgagen.optimize.cost import ops_text
 from pgagen.optimize.kernel import Kernel
 
@@ -123,14 +124,14 @@ class Vec4Printer(L.LanePrinter):
 
     def linear(self, bk, alg, conv: dict[str, str]) -> tuple[list[str], dict] | None:
         """(statements, counts) of the linear form: the lane grid of
-        :func:`pgagen.emit.simd_linear.grid` with the outputs in their vec4 blocks, per block
+        :func:`pgagen.emit.forms.linear.grid` with the outputs in their vec4 blocks, per block
         its columns that are not zero there (equal columns bound once) and one multiply-add
         per element field; None where the linear form does not apply."""
         lay = L.layout(alg, [b.name for b in bk.kernel.out_fields])
         pos = {f: i for i, f in enumerate(lay) if f is not None}
         zero = self.lit(0)
-        got = simd_linear.grid(
-            bk, lambda t: self.lit(t) if isinstance(t, int) else simd_linear.setup_field(t, "S"),
+        got = grid(
+            bk, lambda t: self.lit(t) if isinstance(t, int) else setup_field(t, "S"),
             zero, lambda outs: ([pos[i] for i in range(len(outs))], len(lay)))
         if got is None or len(lay) > 2 * L.LANES:
             return None
@@ -255,16 +256,3 @@ def _conversion(alg, prefix: str, key: str, blades: list[str], scalar: str) -> d
     return {"c_name": f"{prefix}_{key}", "vtype": pr.blocks_type(nb), "doc": doc,
             "to_expr": blocks[0] if nb == 1 else f"{pr.mt}({', '.join(blocks)})",
             "from_args": ", ".join(back)}
-
-
-def add_to_manifest(data: dict, entries: list[dict], file_names: dict) -> None:
-    """Record each kernel's ``vec4`` form in its entry of the manifest ``data``'s "forms":
-    the function in each GLSL library that has it (keys glsl, glsl_double, glsl_es) and the
-    conversions."""
-    if not entries:
-        return
-    for e in entries:
-        form = form_entry(data, e["name"], "vec4")
-        form.update({v: e["function"] for v in ("glsl", "glsl_double", "glsl_es")
-                     if file_names.get(v) and (v != "glsl_double" or e["double"])})
-        form.update(to_vec4=e["to_vec4"], from_vec4=e["from_vec4"], executes=e["executes"])
