@@ -113,13 +113,16 @@ def library_text(kernels, batches, prefix: str, langs: list[str], scalar: str,
 
     names.check_kernels(prefix, kernels, batches)
     files = render_library(kernels, prefix, langs, scalar, command, batches, packages, version)
-    if "rust" in packages:      # the crate's reference test: sampled inputs, reference values
+    if "rust" in packages:      # the crate's reference test: sampled inputs, exact values
         from pgagen.emit.library import rustfmt
-        from pgagen.emit.packages import CRATE_SAMPLES, CRATE_SEED, add_reference_tests
+        from pgagen.emit.packages import (CRATE_SAMPLES, CRATE_SEED, add_reference_tests,
+                                          exact_cases)
         from pgagen.verify.cases import reference_cases
 
-        files = add_reference_tests(files, *reference_cases(
-            json.loads(files["manifest.json"]), CRATE_SAMPLES, CRATE_SEED), fmt=rustfmt)
+        cases, tolerances = reference_cases(json.loads(files["manifest.json"]), CRATE_SAMPLES,
+                                            CRATE_SEED)
+        files = add_reference_tests(files, exact_cases(kernels, cases, tolerances, scalar),
+                                    tolerances, fmt=rustfmt)
     return record_files(files)
 
 

@@ -23,7 +23,7 @@ fn point_from_coords_matches_reference() {
         let a1: f64 = -0.4435844416744875;
         let r = lib::point_from_coords(a0, a1);
         check("point_from_coords", "e01", r.e01, -0.4435844416745, 1.0);
-        check("point_from_coords", "e20", r.e20, -0.0, 1.0);
+        check("point_from_coords", "e20", r.e20, 0.0, 1.0);
         check("point_from_coords", "e12", r.e12, 1.0, 1.0);
     }
     {
@@ -49,7 +49,7 @@ fn direction_from_coords_matches_reference() {
         let a1: f64 = -0.4941041465525846;
         let r = lib::direction_from_coords(a0, a1);
         check("direction_from_coords", "e01", r.e01, -0.4941041465526, 1.0);
-        check("direction_from_coords", "e20", r.e20, -0.0, 1.0);
+        check("direction_from_coords", "e20", r.e20, 0.0, 1.0);
     }
     {
         let a0: f64 = 0.7247487119635323;
@@ -118,7 +118,7 @@ fn rotor_from_point_angle_matches_reference() {
         let r = lib::rotor_from_point_angle(a0, a1);
         check("rotor_from_point_angle", "s", r.s, 1.0, 1.0);
         check("rotor_from_point_angle", "e01", r.e01, 0.0, 1.0);
-        check("rotor_from_point_angle", "e20", r.e20, -0.0, 1.0);
+        check("rotor_from_point_angle", "e20", r.e20, 0.0, 1.0);
         check("rotor_from_point_angle", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -188,7 +188,7 @@ fn translator_from_vector_matches_reference() {
             -0.6628494358238,
             1.0,
         );
-        check("translator_from_vector", "e20", r.e20, -0.0, 1.0);
+        check("translator_from_vector", "e20", r.e20, 0.0, 1.0);
     }
 }
 
@@ -313,7 +313,7 @@ fn gp_multivector_multivector_matches_reference() {
         check("gp_multivector_multivector", "e1", r.e1, 0.0, 1.0);
         check("gp_multivector_multivector", "e2", r.e2, 0.0, 1.0);
         check("gp_multivector_multivector", "e01", r.e01, 0.0, 1.0);
-        check("gp_multivector_multivector", "e20", r.e20, -0.0, 1.0);
+        check("gp_multivector_multivector", "e20", r.e20, 0.0, 1.0);
         check("gp_multivector_multivector", "e12", r.e12, 0.0, 1.0);
         check("gp_multivector_multivector", "e012", r.e012, 0.0, 1.0);
     }
@@ -344,7 +344,7 @@ fn gp_multivector_multivector_matches_reference() {
         check("gp_multivector_multivector", "e1", r.e1, 0.0, 1.0);
         check("gp_multivector_multivector", "e2", r.e2, 0.0, 1.0);
         check("gp_multivector_multivector", "e01", r.e01, 0.0, 1.0);
-        check("gp_multivector_multivector", "e20", r.e20, -0.0, 1.0);
+        check("gp_multivector_multivector", "e20", r.e20, 0.0, 1.0);
         check("gp_multivector_multivector", "e12", r.e12, 0.0, 1.0);
         check("gp_multivector_multivector", "e012", r.e012, 0.0, 1.0);
     }
@@ -365,7 +365,7 @@ fn line_from_points_matches_reference() {
         };
         let r = lib::line_from_points(a0, a1);
         check("line_from_points", "e0", r.e0, 0.0, 1.0);
-        check("line_from_points", "e1", r.e1, -0.0, 1.0);
+        check("line_from_points", "e1", r.e1, 0.0, 1.0);
         check("line_from_points", "e2", r.e2, 0.0, 1.0);
     }
     {
@@ -401,7 +401,7 @@ fn meet_lines_matches_reference() {
         };
         let r = lib::meet_lines(a0, a1);
         check("meet_lines", "e01", r.e01, 0.0, 1.0);
-        check("meet_lines", "e20", r.e20, -0.0, 1.0);
+        check("meet_lines", "e20", r.e20, 0.0, 1.0);
         check("meet_lines", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -509,7 +509,7 @@ fn point_projected_on_line_matches_reference() {
         };
         let r = lib::point_projected_on_line(a0, a1);
         check("point_projected_on_line", "e01", r.e01, 0.0, 1.0);
-        check("point_projected_on_line", "e20", r.e20, -0.0, 1.0);
+        check("point_projected_on_line", "e20", r.e20, 0.0, 1.0);
         check("point_projected_on_line", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -585,7 +585,7 @@ fn exp_bivector_matches_reference() {
         let r = lib::exp_bivector(a0);
         check("exp_bivector", "s", r.s, 1.0, 1.0);
         check("exp_bivector", "e01", r.e01, 0.0, 1.0);
-        check("exp_bivector", "e20", r.e20, -0.0, 1.0);
+        check("exp_bivector", "e20", r.e20, 0.0, 1.0);
         check("exp_bivector", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -625,7 +625,7 @@ fn log_motor_matches_reference() {
         };
         let r = lib::log_motor(a0);
         check("log_motor", "e01", r.e01, 0.0, 1.0);
-        check("log_motor", "e20", r.e20, -0.0, 1.0);
+        check("log_motor", "e20", r.e20, 0.0, 1.0);
         check("log_motor", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -654,7 +654,7 @@ fn sqrt_motor_matches_reference() {
         let r = lib::sqrt_motor(a0);
         check("sqrt_motor", "s", r.s, 1.0, 1.0);
         check("sqrt_motor", "e01", r.e01, 0.0, 1.0);
-        check("sqrt_motor", "e20", r.e20, -0.0, 1.0);
+        check("sqrt_motor", "e20", r.e20, 0.0, 1.0);
         check("sqrt_motor", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -685,7 +685,7 @@ fn interpolate_motor_matches_reference() {
         let r = lib::interpolate_motor(a0, a1);
         check("interpolate_motor", "s", r.s, 1.0, 1.0);
         check("interpolate_motor", "e01", r.e01, 0.0, 1.0);
-        check("interpolate_motor", "e20", r.e20, -0.0, 1.0);
+        check("interpolate_motor", "e20", r.e20, 0.0, 1.0);
         check("interpolate_motor", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -742,7 +742,7 @@ fn exp_of_log_matches_reference() {
         let r = lib::exp_of_log(a0);
         check("exp_of_log", "s", r.s, 1.0, 1.0);
         check("exp_of_log", "e01", r.e01, 0.0, 1.0);
-        check("exp_of_log", "e20", r.e20, -0.0, 1.0);
+        check("exp_of_log", "e20", r.e20, 0.0, 1.0);
         check("exp_of_log", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -778,7 +778,7 @@ fn sqrt_squared_matches_reference() {
         let r = lib::sqrt_squared(a0);
         check("sqrt_squared", "s", r.s, 1.0, 1.0);
         check("sqrt_squared", "e01", r.e01, 0.0, 1.0);
-        check("sqrt_squared", "e20", r.e20, -0.0, 1.0);
+        check("sqrt_squared", "e20", r.e20, 0.0, 1.0);
         check("sqrt_squared", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -818,7 +818,7 @@ fn gp_line_line_matches_reference() {
         let r = lib::gp_line_line(a0, a1);
         check("gp_line_line", "s", r.s, 0.0, 1.0);
         check("gp_line_line", "e01", r.e01, 0.0, 1.0);
-        check("gp_line_line", "e20", r.e20, -0.0, 1.0);
+        check("gp_line_line", "e20", r.e20, 0.0, 1.0);
         check("gp_line_line", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -1094,7 +1094,7 @@ fn gp_point_point_matches_reference() {
         let r = lib::gp_point_point(a0, a1);
         check("gp_point_point", "s", r.s, 0.0, 1.0);
         check("gp_point_point", "e01", r.e01, 0.0, 1.0);
-        check("gp_point_point", "e20", r.e20, -0.0, 1.0);
+        check("gp_point_point", "e20", r.e20, 0.0, 1.0);
     }
     {
         let a0 = lib::Point {
@@ -1128,7 +1128,7 @@ fn gp_point_direction_matches_reference() {
         };
         let r = lib::gp_point_direction(a0, a1);
         check("gp_point_direction", "e01", r.e01, 0.0, 1.0);
-        check("gp_point_direction", "e20", r.e20, -0.0, 1.0);
+        check("gp_point_direction", "e20", r.e20, 0.0, 1.0);
     }
     {
         let a0 = lib::Point {
@@ -1142,7 +1142,7 @@ fn gp_point_direction_matches_reference() {
         };
         let r = lib::gp_point_direction(a0, a1);
         check("gp_point_direction", "e01", r.e01, 0.0, 1.0);
-        check("gp_point_direction", "e20", r.e20, -0.0, 1.0);
+        check("gp_point_direction", "e20", r.e20, 0.0, 1.0);
     }
 }
 
@@ -1161,7 +1161,7 @@ fn gp_point_rotor_matches_reference() {
         let r = lib::gp_point_rotor(a0, a1);
         check("gp_point_rotor", "s", r.s, 0.0, 1.0);
         check("gp_point_rotor", "e01", r.e01, 0.0, 1.0);
-        check("gp_point_rotor", "e20", r.e20, -0.0, 1.0);
+        check("gp_point_rotor", "e20", r.e20, 0.0, 1.0);
         check("gp_point_rotor", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -1209,7 +1209,7 @@ fn gp_point_translator_matches_reference() {
         };
         let r = lib::gp_point_translator(a0, a1);
         check("gp_point_translator", "e01", r.e01, 0.0, 1.0);
-        check("gp_point_translator", "e20", r.e20, -0.0, 1.0);
+        check("gp_point_translator", "e20", r.e20, 0.0, 1.0);
         check("gp_point_translator", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -1259,7 +1259,7 @@ fn gp_point_motor_matches_reference() {
         let r = lib::gp_point_motor(a0, a1);
         check("gp_point_motor", "s", r.s, 0.0, 1.0);
         check("gp_point_motor", "e01", r.e01, 0.0, 1.0);
-        check("gp_point_motor", "e20", r.e20, -0.0, 1.0);
+        check("gp_point_motor", "e20", r.e20, 0.0, 1.0);
         check("gp_point_motor", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -1326,7 +1326,7 @@ fn gp_direction_point_matches_reference() {
         };
         let r = lib::gp_direction_point(a0, a1);
         check("gp_direction_point", "e01", r.e01, 0.0, 1.0);
-        check("gp_direction_point", "e20", r.e20, -0.0, 1.0);
+        check("gp_direction_point", "e20", r.e20, 0.0, 1.0);
     }
     {
         let a0 = lib::Direction {
@@ -1340,7 +1340,7 @@ fn gp_direction_point_matches_reference() {
         };
         let r = lib::gp_direction_point(a0, a1);
         check("gp_direction_point", "e01", r.e01, 0.0, 1.0);
-        check("gp_direction_point", "e20", r.e20, -0.0, 1.0);
+        check("gp_direction_point", "e20", r.e20, 0.0, 1.0);
     }
 }
 
@@ -1354,7 +1354,7 @@ fn gp_direction_rotor_matches_reference() {
         };
         let r = lib::gp_direction_rotor(a0, a1);
         check("gp_direction_rotor", "e01", r.e01, 0.0, 1.0);
-        check("gp_direction_rotor", "e20", r.e20, -0.0, 1.0);
+        check("gp_direction_rotor", "e20", r.e20, 0.0, 1.0);
     }
     {
         let a0 = lib::Direction {
@@ -1364,7 +1364,7 @@ fn gp_direction_rotor_matches_reference() {
         let a1 = lib::Rotor { s: 0.0, e12: 0.0 };
         let r = lib::gp_direction_rotor(a0, a1);
         check("gp_direction_rotor", "e01", r.e01, 0.0, 1.0);
-        check("gp_direction_rotor", "e20", r.e20, -0.0, 1.0);
+        check("gp_direction_rotor", "e20", r.e20, 0.0, 1.0);
     }
 }
 
@@ -1379,7 +1379,7 @@ fn gp_direction_translator_matches_reference() {
         };
         let r = lib::gp_direction_translator(a0, a1);
         check("gp_direction_translator", "e01", r.e01, 0.0, 1.0);
-        check("gp_direction_translator", "e20", r.e20, -0.0, 1.0);
+        check("gp_direction_translator", "e20", r.e20, 0.0, 1.0);
     }
     {
         let a0 = lib::Direction {
@@ -1393,7 +1393,7 @@ fn gp_direction_translator_matches_reference() {
         };
         let r = lib::gp_direction_translator(a0, a1);
         check("gp_direction_translator", "e01", r.e01, 0.0, 1.0);
-        check("gp_direction_translator", "e20", r.e20, -0.0, 1.0);
+        check("gp_direction_translator", "e20", r.e20, 0.0, 1.0);
     }
 }
 
@@ -1409,7 +1409,7 @@ fn gp_direction_motor_matches_reference() {
         };
         let r = lib::gp_direction_motor(a0, a1);
         check("gp_direction_motor", "e01", r.e01, 0.0, 1.0);
-        check("gp_direction_motor", "e20", r.e20, -0.0, 1.0);
+        check("gp_direction_motor", "e20", r.e20, 0.0, 1.0);
     }
     {
         let a0 = lib::Direction {
@@ -1424,7 +1424,7 @@ fn gp_direction_motor_matches_reference() {
         };
         let r = lib::gp_direction_motor(a0, a1);
         check("gp_direction_motor", "e01", r.e01, 0.0, 1.0);
-        check("gp_direction_motor", "e20", r.e20, -0.0, 1.0);
+        check("gp_direction_motor", "e20", r.e20, 0.0, 1.0);
     }
 }
 
@@ -1473,7 +1473,7 @@ fn gp_rotor_point_matches_reference() {
         let r = lib::gp_rotor_point(a0, a1);
         check("gp_rotor_point", "s", r.s, 0.0, 1.0);
         check("gp_rotor_point", "e01", r.e01, 0.0, 1.0);
-        check("gp_rotor_point", "e20", r.e20, -0.0, 1.0);
+        check("gp_rotor_point", "e20", r.e20, 0.0, 1.0);
         check("gp_rotor_point", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -1489,7 +1489,7 @@ fn gp_rotor_point_matches_reference() {
         let r = lib::gp_rotor_point(a0, a1);
         check("gp_rotor_point", "s", r.s, 0.0, 1.0);
         check("gp_rotor_point", "e01", r.e01, 0.0, 1.0);
-        check("gp_rotor_point", "e20", r.e20, -0.0, 1.0);
+        check("gp_rotor_point", "e20", r.e20, 0.0, 1.0);
         check("gp_rotor_point", "e12", r.e12, 0.0, 1.0);
     }
 }
@@ -1504,7 +1504,7 @@ fn gp_rotor_direction_matches_reference() {
         };
         let r = lib::gp_rotor_direction(a0, a1);
         check("gp_rotor_direction", "e01", r.e01, 0.0, 1.0);
-        check("gp_rotor_direction", "e20", r.e20, -0.0, 1.0);
+        check("gp_rotor_direction", "e20", r.e20, 0.0, 1.0);
     }
     {
         let a0 = lib::Rotor {
@@ -1514,7 +1514,7 @@ fn gp_rotor_direction_matches_reference() {
         let a1 = lib::Direction { e01: 0.0, e20: 0.0 };
         let r = lib::gp_rotor_direction(a0, a1);
         check("gp_rotor_direction", "e01", r.e01, 0.0, 1.0);
-        check("gp_rotor_direction", "e20", r.e20, -0.0, 1.0);
+        check("gp_rotor_direction", "e20", r.e20, 0.0, 1.0);
     }
 }
 
@@ -1554,7 +1554,7 @@ fn gp_rotor_translator_matches_reference() {
         let r = lib::gp_rotor_translator(a0, a1);
         check("gp_rotor_translator", "s", r.s, 0.0, 1.0);
         check("gp_rotor_translator", "e01", r.e01, 0.0, 1.0);
-        check("gp_rotor_translator", "e20", r.e20, -0.0, 1.0);
+        check("gp_rotor_translator", "e20", r.e20, 0.0, 1.0);
         check("gp_rotor_translator", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -1570,7 +1570,7 @@ fn gp_rotor_translator_matches_reference() {
         let r = lib::gp_rotor_translator(a0, a1);
         check("gp_rotor_translator", "s", r.s, 0.0, 1.0);
         check("gp_rotor_translator", "e01", r.e01, 0.0, 1.0);
-        check("gp_rotor_translator", "e20", r.e20, -0.0, 1.0);
+        check("gp_rotor_translator", "e20", r.e20, 0.0, 1.0);
         check("gp_rotor_translator", "e12", r.e12, 0.0, 1.0);
     }
 }
@@ -1588,7 +1588,7 @@ fn gp_rotor_motor_matches_reference() {
         let r = lib::gp_rotor_motor(a0, a1);
         check("gp_rotor_motor", "s", r.s, 0.0, 1.0);
         check("gp_rotor_motor", "e01", r.e01, 0.0, 1.0);
-        check("gp_rotor_motor", "e20", r.e20, -0.0, 1.0);
+        check("gp_rotor_motor", "e20", r.e20, 0.0, 1.0);
         check("gp_rotor_motor", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -1605,7 +1605,7 @@ fn gp_rotor_motor_matches_reference() {
         let r = lib::gp_rotor_motor(a0, a1);
         check("gp_rotor_motor", "s", r.s, 0.0, 1.0);
         check("gp_rotor_motor", "e01", r.e01, 0.0, 1.0);
-        check("gp_rotor_motor", "e20", r.e20, -0.0, 1.0);
+        check("gp_rotor_motor", "e20", r.e20, 0.0, 1.0);
         check("gp_rotor_motor", "e12", r.e12, 0.0, 1.0);
     }
 }
@@ -1663,7 +1663,7 @@ fn gp_translator_point_matches_reference() {
         };
         let r = lib::gp_translator_point(a0, a1);
         check("gp_translator_point", "e01", r.e01, 0.0, 1.0);
-        check("gp_translator_point", "e20", r.e20, -0.0, 1.0);
+        check("gp_translator_point", "e20", r.e20, 0.0, 1.0);
         check("gp_translator_point", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -1679,7 +1679,7 @@ fn gp_translator_point_matches_reference() {
         };
         let r = lib::gp_translator_point(a0, a1);
         check("gp_translator_point", "e01", r.e01, 0.0, 1.0);
-        check("gp_translator_point", "e20", r.e20, -0.0, 1.0);
+        check("gp_translator_point", "e20", r.e20, 0.0, 1.0);
         check("gp_translator_point", "e12", r.e12, 0.0, 1.0);
     }
 }
@@ -1698,7 +1698,7 @@ fn gp_translator_direction_matches_reference() {
         };
         let r = lib::gp_translator_direction(a0, a1);
         check("gp_translator_direction", "e01", r.e01, 0.0, 1.0);
-        check("gp_translator_direction", "e20", r.e20, -0.0, 1.0);
+        check("gp_translator_direction", "e20", r.e20, 0.0, 1.0);
     }
     {
         let a0 = lib::Translator {
@@ -1709,7 +1709,7 @@ fn gp_translator_direction_matches_reference() {
         let a1 = lib::Direction { e01: 0.0, e20: 0.0 };
         let r = lib::gp_translator_direction(a0, a1);
         check("gp_translator_direction", "e01", r.e01, 0.0, 1.0);
-        check("gp_translator_direction", "e20", r.e20, -0.0, 1.0);
+        check("gp_translator_direction", "e20", r.e20, 0.0, 1.0);
     }
 }
 
@@ -1728,7 +1728,7 @@ fn gp_translator_rotor_matches_reference() {
         let r = lib::gp_translator_rotor(a0, a1);
         check("gp_translator_rotor", "s", r.s, 0.0, 1.0);
         check("gp_translator_rotor", "e01", r.e01, 0.0, 1.0);
-        check("gp_translator_rotor", "e20", r.e20, -0.0, 1.0);
+        check("gp_translator_rotor", "e20", r.e20, 0.0, 1.0);
         check("gp_translator_rotor", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -1741,7 +1741,7 @@ fn gp_translator_rotor_matches_reference() {
         let r = lib::gp_translator_rotor(a0, a1);
         check("gp_translator_rotor", "s", r.s, 0.0, 1.0);
         check("gp_translator_rotor", "e01", r.e01, 0.0, 1.0);
-        check("gp_translator_rotor", "e20", r.e20, -0.0, 1.0);
+        check("gp_translator_rotor", "e20", r.e20, 0.0, 1.0);
         check("gp_translator_rotor", "e12", r.e12, 0.0, 1.0);
     }
 }
@@ -1762,7 +1762,7 @@ fn gp_translator_translator_matches_reference() {
         let r = lib::gp_translator_translator(a0, a1);
         check("gp_translator_translator", "s", r.s, 0.0, 1.0);
         check("gp_translator_translator", "e01", r.e01, 0.0, 1.0);
-        check("gp_translator_translator", "e20", r.e20, -0.0, 1.0);
+        check("gp_translator_translator", "e20", r.e20, 0.0, 1.0);
     }
     {
         let a0 = lib::Translator {
@@ -1778,7 +1778,7 @@ fn gp_translator_translator_matches_reference() {
         let r = lib::gp_translator_translator(a0, a1);
         check("gp_translator_translator", "s", r.s, 0.0, 1.0);
         check("gp_translator_translator", "e01", r.e01, 0.0, 1.0);
-        check("gp_translator_translator", "e20", r.e20, -0.0, 1.0);
+        check("gp_translator_translator", "e20", r.e20, 0.0, 1.0);
     }
 }
 
@@ -1799,7 +1799,7 @@ fn gp_translator_motor_matches_reference() {
         let r = lib::gp_translator_motor(a0, a1);
         check("gp_translator_motor", "s", r.s, 0.0, 1.0);
         check("gp_translator_motor", "e01", r.e01, 0.0, 1.0);
-        check("gp_translator_motor", "e20", r.e20, -0.0, 1.0);
+        check("gp_translator_motor", "e20", r.e20, 0.0, 1.0);
         check("gp_translator_motor", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -1817,7 +1817,7 @@ fn gp_translator_motor_matches_reference() {
         let r = lib::gp_translator_motor(a0, a1);
         check("gp_translator_motor", "s", r.s, 0.0, 1.0);
         check("gp_translator_motor", "e01", r.e01, 0.0, 1.0);
-        check("gp_translator_motor", "e20", r.e20, -0.0, 1.0);
+        check("gp_translator_motor", "e20", r.e20, 0.0, 1.0);
         check("gp_translator_motor", "e12", r.e12, 0.0, 1.0);
     }
 }
@@ -1879,7 +1879,7 @@ fn gp_motor_point_matches_reference() {
         let r = lib::gp_motor_point(a0, a1);
         check("gp_motor_point", "s", r.s, 0.0, 1.0);
         check("gp_motor_point", "e01", r.e01, 0.0, 1.0);
-        check("gp_motor_point", "e20", r.e20, -0.0, 1.0);
+        check("gp_motor_point", "e20", r.e20, 0.0, 1.0);
         check("gp_motor_point", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -1897,7 +1897,7 @@ fn gp_motor_point_matches_reference() {
         let r = lib::gp_motor_point(a0, a1);
         check("gp_motor_point", "s", r.s, 0.0, 1.0);
         check("gp_motor_point", "e01", r.e01, 0.0, 1.0);
-        check("gp_motor_point", "e20", r.e20, -0.0, 1.0);
+        check("gp_motor_point", "e20", r.e20, 0.0, 1.0);
         check("gp_motor_point", "e12", r.e12, 0.0, 1.0);
     }
 }
@@ -1917,7 +1917,7 @@ fn gp_motor_direction_matches_reference() {
         };
         let r = lib::gp_motor_direction(a0, a1);
         check("gp_motor_direction", "e01", r.e01, 0.0, 1.0);
-        check("gp_motor_direction", "e20", r.e20, -0.0, 1.0);
+        check("gp_motor_direction", "e20", r.e20, 0.0, 1.0);
     }
     {
         let a0 = lib::Motor {
@@ -1929,7 +1929,7 @@ fn gp_motor_direction_matches_reference() {
         let a1 = lib::Direction { e01: 0.0, e20: 0.0 };
         let r = lib::gp_motor_direction(a0, a1);
         check("gp_motor_direction", "e01", r.e01, 0.0, 1.0);
-        check("gp_motor_direction", "e20", r.e20, -0.0, 1.0);
+        check("gp_motor_direction", "e20", r.e20, 0.0, 1.0);
     }
 }
 
@@ -1949,7 +1949,7 @@ fn gp_motor_rotor_matches_reference() {
         let r = lib::gp_motor_rotor(a0, a1);
         check("gp_motor_rotor", "s", r.s, 0.0, 1.0);
         check("gp_motor_rotor", "e01", r.e01, 0.0, 1.0);
-        check("gp_motor_rotor", "e20", r.e20, -0.0, 1.0);
+        check("gp_motor_rotor", "e20", r.e20, 0.0, 1.0);
         check("gp_motor_rotor", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -1963,7 +1963,7 @@ fn gp_motor_rotor_matches_reference() {
         let r = lib::gp_motor_rotor(a0, a1);
         check("gp_motor_rotor", "s", r.s, 0.0, 1.0);
         check("gp_motor_rotor", "e01", r.e01, 0.0, 1.0);
-        check("gp_motor_rotor", "e20", r.e20, -0.0, 1.0);
+        check("gp_motor_rotor", "e20", r.e20, 0.0, 1.0);
         check("gp_motor_rotor", "e12", r.e12, 0.0, 1.0);
     }
 }
@@ -1985,7 +1985,7 @@ fn gp_motor_translator_matches_reference() {
         let r = lib::gp_motor_translator(a0, a1);
         check("gp_motor_translator", "s", r.s, 0.0, 1.0);
         check("gp_motor_translator", "e01", r.e01, 0.0, 1.0);
-        check("gp_motor_translator", "e20", r.e20, -0.0, 1.0);
+        check("gp_motor_translator", "e20", r.e20, 0.0, 1.0);
         check("gp_motor_translator", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -2003,7 +2003,7 @@ fn gp_motor_translator_matches_reference() {
         let r = lib::gp_motor_translator(a0, a1);
         check("gp_motor_translator", "s", r.s, 0.0, 1.0);
         check("gp_motor_translator", "e01", r.e01, 0.0, 1.0);
-        check("gp_motor_translator", "e20", r.e20, -0.0, 1.0);
+        check("gp_motor_translator", "e20", r.e20, 0.0, 1.0);
         check("gp_motor_translator", "e12", r.e12, 0.0, 1.0);
     }
 }
@@ -2026,7 +2026,7 @@ fn gp_motor_motor_matches_reference() {
         let r = lib::gp_motor_motor(a0, a1);
         check("gp_motor_motor", "s", r.s, 0.0, 1.0);
         check("gp_motor_motor", "e01", r.e01, 0.0, 1.0);
-        check("gp_motor_motor", "e20", r.e20, -0.0, 1.0);
+        check("gp_motor_motor", "e20", r.e20, 0.0, 1.0);
         check("gp_motor_motor", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -2045,7 +2045,7 @@ fn gp_motor_motor_matches_reference() {
         let r = lib::gp_motor_motor(a0, a1);
         check("gp_motor_motor", "s", r.s, 0.0, 1.0);
         check("gp_motor_motor", "e01", r.e01, 0.0, 1.0);
-        check("gp_motor_motor", "e20", r.e20, -0.0, 1.0);
+        check("gp_motor_motor", "e20", r.e20, 0.0, 1.0);
         check("gp_motor_motor", "e12", r.e12, 0.0, 1.0);
     }
 }
@@ -2065,7 +2065,7 @@ fn wedge_line_line_matches_reference() {
         };
         let r = lib::wedge_line_line(a0, a1);
         check("wedge_line_line", "e01", r.e01, 0.0, 1.0);
-        check("wedge_line_line", "e20", r.e20, -0.0, 1.0);
+        check("wedge_line_line", "e20", r.e20, 0.0, 1.0);
         check("wedge_line_line", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -2326,7 +2326,7 @@ fn wedge_point_rotor_matches_reference() {
         };
         let r = lib::wedge_point_rotor(a0, a1);
         check("wedge_point_rotor", "e01", r.e01, 0.0, 1.0);
-        check("wedge_point_rotor", "e20", r.e20, -0.0, 1.0);
+        check("wedge_point_rotor", "e20", r.e20, 0.0, 1.0);
         check("wedge_point_rotor", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -2361,7 +2361,7 @@ fn wedge_point_translator_matches_reference() {
         };
         let r = lib::wedge_point_translator(a0, a1);
         check("wedge_point_translator", "e01", r.e01, 0.0, 1.0);
-        check("wedge_point_translator", "e20", r.e20, -0.0, 1.0);
+        check("wedge_point_translator", "e20", r.e20, 0.0, 1.0);
         check("wedge_point_translator", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -2410,7 +2410,7 @@ fn wedge_point_motor_matches_reference() {
         };
         let r = lib::wedge_point_motor(a0, a1);
         check("wedge_point_motor", "e01", r.e01, 0.0, 1.0);
-        check("wedge_point_motor", "e20", r.e20, -0.0, 1.0);
+        check("wedge_point_motor", "e20", r.e20, 0.0, 1.0);
         check("wedge_point_motor", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -2469,7 +2469,7 @@ fn wedge_direction_rotor_matches_reference() {
         };
         let r = lib::wedge_direction_rotor(a0, a1);
         check("wedge_direction_rotor", "e01", r.e01, 0.0, 1.0);
-        check("wedge_direction_rotor", "e20", r.e20, -0.0, 1.0);
+        check("wedge_direction_rotor", "e20", r.e20, 0.0, 1.0);
     }
     {
         let a0 = lib::Direction {
@@ -2479,7 +2479,7 @@ fn wedge_direction_rotor_matches_reference() {
         let a1 = lib::Rotor { s: 0.0, e12: 0.0 };
         let r = lib::wedge_direction_rotor(a0, a1);
         check("wedge_direction_rotor", "e01", r.e01, 0.0, 1.0);
-        check("wedge_direction_rotor", "e20", r.e20, -0.0, 1.0);
+        check("wedge_direction_rotor", "e20", r.e20, 0.0, 1.0);
     }
 }
 
@@ -2494,7 +2494,7 @@ fn wedge_direction_translator_matches_reference() {
         };
         let r = lib::wedge_direction_translator(a0, a1);
         check("wedge_direction_translator", "e01", r.e01, 0.0, 1.0);
-        check("wedge_direction_translator", "e20", r.e20, -0.0, 1.0);
+        check("wedge_direction_translator", "e20", r.e20, 0.0, 1.0);
     }
     {
         let a0 = lib::Direction {
@@ -2508,7 +2508,7 @@ fn wedge_direction_translator_matches_reference() {
         };
         let r = lib::wedge_direction_translator(a0, a1);
         check("wedge_direction_translator", "e01", r.e01, 0.0, 1.0);
-        check("wedge_direction_translator", "e20", r.e20, -0.0, 1.0);
+        check("wedge_direction_translator", "e20", r.e20, 0.0, 1.0);
     }
 }
 
@@ -2524,7 +2524,7 @@ fn wedge_direction_motor_matches_reference() {
         };
         let r = lib::wedge_direction_motor(a0, a1);
         check("wedge_direction_motor", "e01", r.e01, 0.0, 1.0);
-        check("wedge_direction_motor", "e20", r.e20, -0.0, 1.0);
+        check("wedge_direction_motor", "e20", r.e20, 0.0, 1.0);
     }
     {
         let a0 = lib::Direction {
@@ -2539,7 +2539,7 @@ fn wedge_direction_motor_matches_reference() {
         };
         let r = lib::wedge_direction_motor(a0, a1);
         check("wedge_direction_motor", "e01", r.e01, 0.0, 1.0);
-        check("wedge_direction_motor", "e20", r.e20, -0.0, 1.0);
+        check("wedge_direction_motor", "e20", r.e20, 0.0, 1.0);
     }
 }
 
@@ -2587,7 +2587,7 @@ fn wedge_rotor_point_matches_reference() {
         };
         let r = lib::wedge_rotor_point(a0, a1);
         check("wedge_rotor_point", "e01", r.e01, 0.0, 1.0);
-        check("wedge_rotor_point", "e20", r.e20, -0.0, 1.0);
+        check("wedge_rotor_point", "e20", r.e20, 0.0, 1.0);
         check("wedge_rotor_point", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -2602,7 +2602,7 @@ fn wedge_rotor_point_matches_reference() {
         };
         let r = lib::wedge_rotor_point(a0, a1);
         check("wedge_rotor_point", "e01", r.e01, 0.0, 1.0);
-        check("wedge_rotor_point", "e20", r.e20, -0.0, 1.0);
+        check("wedge_rotor_point", "e20", r.e20, 0.0, 1.0);
         check("wedge_rotor_point", "e12", r.e12, 0.0, 1.0);
     }
 }
@@ -2617,7 +2617,7 @@ fn wedge_rotor_direction_matches_reference() {
         };
         let r = lib::wedge_rotor_direction(a0, a1);
         check("wedge_rotor_direction", "e01", r.e01, 0.0, 1.0);
-        check("wedge_rotor_direction", "e20", r.e20, -0.0, 1.0);
+        check("wedge_rotor_direction", "e20", r.e20, 0.0, 1.0);
     }
     {
         let a0 = lib::Rotor {
@@ -2627,7 +2627,7 @@ fn wedge_rotor_direction_matches_reference() {
         let a1 = lib::Direction { e01: 0.0, e20: 0.0 };
         let r = lib::wedge_rotor_direction(a0, a1);
         check("wedge_rotor_direction", "e01", r.e01, 0.0, 1.0);
-        check("wedge_rotor_direction", "e20", r.e20, -0.0, 1.0);
+        check("wedge_rotor_direction", "e20", r.e20, 0.0, 1.0);
     }
 }
 
@@ -2665,9 +2665,9 @@ fn wedge_rotor_translator_matches_reference() {
             e20: 0.18922122176331882,
         };
         let r = lib::wedge_rotor_translator(a0, a1);
-        check("wedge_rotor_translator", "s", r.s, -0.0, 1.0);
+        check("wedge_rotor_translator", "s", r.s, 0.0, 1.0);
         check("wedge_rotor_translator", "e01", r.e01, 0.0, 1.0);
-        check("wedge_rotor_translator", "e20", r.e20, -0.0, 1.0);
+        check("wedge_rotor_translator", "e20", r.e20, 0.0, 1.0);
         check("wedge_rotor_translator", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -2681,9 +2681,9 @@ fn wedge_rotor_translator_matches_reference() {
             e20: 0.0,
         };
         let r = lib::wedge_rotor_translator(a0, a1);
-        check("wedge_rotor_translator", "s", r.s, -0.0, 1.0);
+        check("wedge_rotor_translator", "s", r.s, 0.0, 1.0);
         check("wedge_rotor_translator", "e01", r.e01, 0.0, 1.0);
-        check("wedge_rotor_translator", "e20", r.e20, -0.0, 1.0);
+        check("wedge_rotor_translator", "e20", r.e20, 0.0, 1.0);
         check("wedge_rotor_translator", "e12", r.e12, 0.0, 1.0);
     }
 }
@@ -2699,9 +2699,9 @@ fn wedge_rotor_motor_matches_reference() {
             e12: -0.30915164411557056,
         };
         let r = lib::wedge_rotor_motor(a0, a1);
-        check("wedge_rotor_motor", "s", r.s, -0.0, 1.0);
+        check("wedge_rotor_motor", "s", r.s, 0.0, 1.0);
         check("wedge_rotor_motor", "e01", r.e01, 0.0, 1.0);
-        check("wedge_rotor_motor", "e20", r.e20, -0.0, 1.0);
+        check("wedge_rotor_motor", "e20", r.e20, 0.0, 1.0);
         check("wedge_rotor_motor", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -2716,9 +2716,9 @@ fn wedge_rotor_motor_matches_reference() {
             e12: 0.0,
         };
         let r = lib::wedge_rotor_motor(a0, a1);
-        check("wedge_rotor_motor", "s", r.s, -0.0, 1.0);
+        check("wedge_rotor_motor", "s", r.s, 0.0, 1.0);
         check("wedge_rotor_motor", "e01", r.e01, 0.0, 1.0);
-        check("wedge_rotor_motor", "e20", r.e20, -0.0, 1.0);
+        check("wedge_rotor_motor", "e20", r.e20, 0.0, 1.0);
         check("wedge_rotor_motor", "e12", r.e12, 0.0, 1.0);
     }
 }
@@ -2776,7 +2776,7 @@ fn wedge_translator_point_matches_reference() {
         };
         let r = lib::wedge_translator_point(a0, a1);
         check("wedge_translator_point", "e01", r.e01, 0.0, 1.0);
-        check("wedge_translator_point", "e20", r.e20, -0.0, 1.0);
+        check("wedge_translator_point", "e20", r.e20, 0.0, 1.0);
         check("wedge_translator_point", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -2792,7 +2792,7 @@ fn wedge_translator_point_matches_reference() {
         };
         let r = lib::wedge_translator_point(a0, a1);
         check("wedge_translator_point", "e01", r.e01, 0.0, 1.0);
-        check("wedge_translator_point", "e20", r.e20, -0.0, 1.0);
+        check("wedge_translator_point", "e20", r.e20, 0.0, 1.0);
         check("wedge_translator_point", "e12", r.e12, 0.0, 1.0);
     }
 }
@@ -2811,7 +2811,7 @@ fn wedge_translator_direction_matches_reference() {
         };
         let r = lib::wedge_translator_direction(a0, a1);
         check("wedge_translator_direction", "e01", r.e01, 0.0, 1.0);
-        check("wedge_translator_direction", "e20", r.e20, -0.0, 1.0);
+        check("wedge_translator_direction", "e20", r.e20, 0.0, 1.0);
     }
     {
         let a0 = lib::Translator {
@@ -2822,7 +2822,7 @@ fn wedge_translator_direction_matches_reference() {
         let a1 = lib::Direction { e01: 0.0, e20: 0.0 };
         let r = lib::wedge_translator_direction(a0, a1);
         check("wedge_translator_direction", "e01", r.e01, 0.0, 1.0);
-        check("wedge_translator_direction", "e20", r.e20, -0.0, 1.0);
+        check("wedge_translator_direction", "e20", r.e20, 0.0, 1.0);
     }
 }
 
@@ -2839,9 +2839,9 @@ fn wedge_translator_rotor_matches_reference() {
             e12: 0.7123153529828263,
         };
         let r = lib::wedge_translator_rotor(a0, a1);
-        check("wedge_translator_rotor", "s", r.s, -0.0, 1.0);
+        check("wedge_translator_rotor", "s", r.s, 0.0, 1.0);
         check("wedge_translator_rotor", "e01", r.e01, 0.0, 1.0);
-        check("wedge_translator_rotor", "e20", r.e20, -0.0, 1.0);
+        check("wedge_translator_rotor", "e20", r.e20, 0.0, 1.0);
         check("wedge_translator_rotor", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -2854,7 +2854,7 @@ fn wedge_translator_rotor_matches_reference() {
         let r = lib::wedge_translator_rotor(a0, a1);
         check("wedge_translator_rotor", "s", r.s, 0.0, 1.0);
         check("wedge_translator_rotor", "e01", r.e01, 0.0, 1.0);
-        check("wedge_translator_rotor", "e20", r.e20, -0.0, 1.0);
+        check("wedge_translator_rotor", "e20", r.e20, 0.0, 1.0);
         check("wedge_translator_rotor", "e12", r.e12, 0.0, 1.0);
     }
 }
@@ -2875,7 +2875,7 @@ fn wedge_translator_translator_matches_reference() {
         let r = lib::wedge_translator_translator(a0, a1);
         check("wedge_translator_translator", "s", r.s, 0.0, 1.0);
         check("wedge_translator_translator", "e01", r.e01, 0.0, 1.0);
-        check("wedge_translator_translator", "e20", r.e20, -0.0, 1.0);
+        check("wedge_translator_translator", "e20", r.e20, 0.0, 1.0);
     }
     {
         let a0 = lib::Translator {
@@ -2891,7 +2891,7 @@ fn wedge_translator_translator_matches_reference() {
         let r = lib::wedge_translator_translator(a0, a1);
         check("wedge_translator_translator", "s", r.s, 0.0, 1.0);
         check("wedge_translator_translator", "e01", r.e01, 0.0, 1.0);
-        check("wedge_translator_translator", "e20", r.e20, -0.0, 1.0);
+        check("wedge_translator_translator", "e20", r.e20, 0.0, 1.0);
     }
 }
 
@@ -2910,9 +2910,9 @@ fn wedge_translator_motor_matches_reference() {
             e12: 0.44462936819327337,
         };
         let r = lib::wedge_translator_motor(a0, a1);
-        check("wedge_translator_motor", "s", r.s, -0.0, 1.0);
+        check("wedge_translator_motor", "s", r.s, 0.0, 1.0);
         check("wedge_translator_motor", "e01", r.e01, 0.0, 1.0);
-        check("wedge_translator_motor", "e20", r.e20, -0.0, 1.0);
+        check("wedge_translator_motor", "e20", r.e20, 0.0, 1.0);
         check("wedge_translator_motor", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -2930,7 +2930,7 @@ fn wedge_translator_motor_matches_reference() {
         let r = lib::wedge_translator_motor(a0, a1);
         check("wedge_translator_motor", "s", r.s, 0.0, 1.0);
         check("wedge_translator_motor", "e01", r.e01, 0.0, 1.0);
-        check("wedge_translator_motor", "e20", r.e20, -0.0, 1.0);
+        check("wedge_translator_motor", "e20", r.e20, 0.0, 1.0);
         check("wedge_translator_motor", "e12", r.e12, 0.0, 1.0);
     }
 }
@@ -2991,7 +2991,7 @@ fn wedge_motor_point_matches_reference() {
         };
         let r = lib::wedge_motor_point(a0, a1);
         check("wedge_motor_point", "e01", r.e01, 0.0, 1.0);
-        check("wedge_motor_point", "e20", r.e20, -0.0, 1.0);
+        check("wedge_motor_point", "e20", r.e20, 0.0, 1.0);
         check("wedge_motor_point", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -3008,7 +3008,7 @@ fn wedge_motor_point_matches_reference() {
         };
         let r = lib::wedge_motor_point(a0, a1);
         check("wedge_motor_point", "e01", r.e01, 0.0, 1.0);
-        check("wedge_motor_point", "e20", r.e20, -0.0, 1.0);
+        check("wedge_motor_point", "e20", r.e20, 0.0, 1.0);
         check("wedge_motor_point", "e12", r.e12, 0.0, 1.0);
     }
 }
@@ -3028,7 +3028,7 @@ fn wedge_motor_direction_matches_reference() {
         };
         let r = lib::wedge_motor_direction(a0, a1);
         check("wedge_motor_direction", "e01", r.e01, 0.0, 1.0);
-        check("wedge_motor_direction", "e20", r.e20, -0.0, 1.0);
+        check("wedge_motor_direction", "e20", r.e20, 0.0, 1.0);
     }
     {
         let a0 = lib::Motor {
@@ -3040,7 +3040,7 @@ fn wedge_motor_direction_matches_reference() {
         let a1 = lib::Direction { e01: 0.0, e20: 0.0 };
         let r = lib::wedge_motor_direction(a0, a1);
         check("wedge_motor_direction", "e01", r.e01, 0.0, 1.0);
-        check("wedge_motor_direction", "e20", r.e20, -0.0, 1.0);
+        check("wedge_motor_direction", "e20", r.e20, 0.0, 1.0);
     }
 }
 
@@ -3060,7 +3060,7 @@ fn wedge_motor_rotor_matches_reference() {
         let r = lib::wedge_motor_rotor(a0, a1);
         check("wedge_motor_rotor", "s", r.s, 0.0, 1.0);
         check("wedge_motor_rotor", "e01", r.e01, 0.0, 1.0);
-        check("wedge_motor_rotor", "e20", r.e20, -0.0, 1.0);
+        check("wedge_motor_rotor", "e20", r.e20, 0.0, 1.0);
         check("wedge_motor_rotor", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -3074,7 +3074,7 @@ fn wedge_motor_rotor_matches_reference() {
         let r = lib::wedge_motor_rotor(a0, a1);
         check("wedge_motor_rotor", "s", r.s, 0.0, 1.0);
         check("wedge_motor_rotor", "e01", r.e01, 0.0, 1.0);
-        check("wedge_motor_rotor", "e20", r.e20, -0.0, 1.0);
+        check("wedge_motor_rotor", "e20", r.e20, 0.0, 1.0);
         check("wedge_motor_rotor", "e12", r.e12, 0.0, 1.0);
     }
 }
@@ -3096,7 +3096,7 @@ fn wedge_motor_translator_matches_reference() {
         let r = lib::wedge_motor_translator(a0, a1);
         check("wedge_motor_translator", "s", r.s, 0.0, 1.0);
         check("wedge_motor_translator", "e01", r.e01, 0.0, 1.0);
-        check("wedge_motor_translator", "e20", r.e20, -0.0, 1.0);
+        check("wedge_motor_translator", "e20", r.e20, 0.0, 1.0);
         check("wedge_motor_translator", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -3114,7 +3114,7 @@ fn wedge_motor_translator_matches_reference() {
         let r = lib::wedge_motor_translator(a0, a1);
         check("wedge_motor_translator", "s", r.s, 0.0, 1.0);
         check("wedge_motor_translator", "e01", r.e01, 0.0, 1.0);
-        check("wedge_motor_translator", "e20", r.e20, -0.0, 1.0);
+        check("wedge_motor_translator", "e20", r.e20, 0.0, 1.0);
         check("wedge_motor_translator", "e12", r.e12, 0.0, 1.0);
     }
 }
@@ -3137,7 +3137,7 @@ fn wedge_motor_motor_matches_reference() {
         let r = lib::wedge_motor_motor(a0, a1);
         check("wedge_motor_motor", "s", r.s, 0.0, 1.0);
         check("wedge_motor_motor", "e01", r.e01, 0.0, 1.0);
-        check("wedge_motor_motor", "e20", r.e20, -0.0, 1.0);
+        check("wedge_motor_motor", "e20", r.e20, 0.0, 1.0);
         check("wedge_motor_motor", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -3156,7 +3156,7 @@ fn wedge_motor_motor_matches_reference() {
         let r = lib::wedge_motor_motor(a0, a1);
         check("wedge_motor_motor", "s", r.s, 0.0, 1.0);
         check("wedge_motor_motor", "e01", r.e01, 0.0, 1.0);
-        check("wedge_motor_motor", "e20", r.e20, -0.0, 1.0);
+        check("wedge_motor_motor", "e20", r.e20, 0.0, 1.0);
         check("wedge_motor_motor", "e12", r.e12, 0.0, 1.0);
     }
 }
@@ -3419,7 +3419,7 @@ fn join_point_direction_matches_reference() {
         };
         let r = lib::join_point_direction(a0, a1);
         check("join_point_direction", "e0", r.e0, 0.0, 1.0);
-        check("join_point_direction", "e1", r.e1, -0.0, 1.0);
+        check("join_point_direction", "e1", r.e1, 0.0, 1.0);
         check("join_point_direction", "e2", r.e2, 0.0, 1.0);
     }
     {
@@ -3434,7 +3434,7 @@ fn join_point_direction_matches_reference() {
         };
         let r = lib::join_point_direction(a0, a1);
         check("join_point_direction", "e0", r.e0, -0.06548207598745, 1.0);
-        check("join_point_direction", "e1", r.e1, -0.0, 1.0);
+        check("join_point_direction", "e1", r.e1, 0.0, 1.0);
         check("join_point_direction", "e2", r.e2, 0.0, 1.0);
     }
 }
@@ -3453,7 +3453,7 @@ fn join_point_rotor_matches_reference() {
         };
         let r = lib::join_point_rotor(a0, a1);
         check("join_point_rotor", "e0", r.e0, 0.0, 1.0);
-        check("join_point_rotor", "e1", r.e1, -0.0, 1.0);
+        check("join_point_rotor", "e1", r.e1, 0.0, 1.0);
         check("join_point_rotor", "e2", r.e2, 0.0, 1.0);
     }
     {
@@ -3516,7 +3516,7 @@ fn join_point_translator_matches_reference() {
         };
         let r = lib::join_point_translator(a0, a1);
         check("join_point_translator", "e0", r.e0, 0.2220258846717, 1.0);
-        check("join_point_translator", "e1", r.e1, -0.0, 1.0);
+        check("join_point_translator", "e1", r.e1, 0.0, 1.0);
         check("join_point_translator", "e2", r.e2, 0.0, 1.0);
     }
 }
@@ -3615,7 +3615,7 @@ fn join_direction_point_matches_reference() {
         };
         let r = lib::join_direction_point(a0, a1);
         check("join_direction_point", "e0", r.e0, 0.0, 1.0);
-        check("join_direction_point", "e1", r.e1, -0.0, 1.0);
+        check("join_direction_point", "e1", r.e1, 0.0, 1.0);
         check("join_direction_point", "e2", r.e2, 0.0, 1.0);
     }
     {
@@ -3630,7 +3630,7 @@ fn join_direction_point_matches_reference() {
         };
         let r = lib::join_direction_point(a0, a1);
         check("join_direction_point", "e0", r.e0, 0.0, 1.0);
-        check("join_direction_point", "e1", r.e1, -0.0, 1.0);
+        check("join_direction_point", "e1", r.e1, 0.0, 1.0);
         check("join_direction_point", "e2", r.e2, 0.0, 1.0);
     }
 }
@@ -3656,7 +3656,7 @@ fn join_direction_direction_matches_reference() {
         let a1 = lib::Direction { e01: 0.0, e20: 0.0 };
         let r = lib::join_direction_direction(a0, a1);
         check("join_direction_direction", "e0", r.e0, 0.0, 1.0);
-        check("join_direction_direction", "e1", r.e1, -0.0, 1.0);
+        check("join_direction_direction", "e1", r.e1, 0.0, 1.0);
         check("join_direction_direction", "e2", r.e2, 0.0, 1.0);
     }
 }
@@ -3671,7 +3671,7 @@ fn join_direction_rotor_matches_reference() {
         };
         let r = lib::join_direction_rotor(a0, a1);
         check("join_direction_rotor", "e0", r.e0, 0.0, 1.0);
-        check("join_direction_rotor", "e1", r.e1, -0.0, 1.0);
+        check("join_direction_rotor", "e1", r.e1, 0.0, 1.0);
         check("join_direction_rotor", "e2", r.e2, 0.0, 1.0);
     }
     {
@@ -3682,7 +3682,7 @@ fn join_direction_rotor_matches_reference() {
         let a1 = lib::Rotor { s: 0.0, e12: 0.0 };
         let r = lib::join_direction_rotor(a0, a1);
         check("join_direction_rotor", "e0", r.e0, 0.0, 1.0);
-        check("join_direction_rotor", "e1", r.e1, -0.0, 1.0);
+        check("join_direction_rotor", "e1", r.e1, 0.0, 1.0);
         check("join_direction_rotor", "e2", r.e2, 0.0, 1.0);
     }
 }
@@ -3698,7 +3698,7 @@ fn join_direction_translator_matches_reference() {
         };
         let r = lib::join_direction_translator(a0, a1);
         check("join_direction_translator", "e0", r.e0, 0.0, 1.0);
-        check("join_direction_translator", "e1", r.e1, -0.0, 1.0);
+        check("join_direction_translator", "e1", r.e1, 0.0, 1.0);
         check("join_direction_translator", "e2", r.e2, 0.0, 1.0);
     }
     {
@@ -3713,7 +3713,7 @@ fn join_direction_translator_matches_reference() {
         };
         let r = lib::join_direction_translator(a0, a1);
         check("join_direction_translator", "e0", r.e0, 0.0, 1.0);
-        check("join_direction_translator", "e1", r.e1, -0.0, 1.0);
+        check("join_direction_translator", "e1", r.e1, 0.0, 1.0);
         check("join_direction_translator", "e2", r.e2, 0.0, 1.0);
     }
 }
@@ -3730,7 +3730,7 @@ fn join_direction_motor_matches_reference() {
         };
         let r = lib::join_direction_motor(a0, a1);
         check("join_direction_motor", "e0", r.e0, 0.0, 1.0);
-        check("join_direction_motor", "e1", r.e1, -0.0, 1.0);
+        check("join_direction_motor", "e1", r.e1, 0.0, 1.0);
         check("join_direction_motor", "e2", r.e2, 0.0, 1.0);
     }
     {
@@ -3746,7 +3746,7 @@ fn join_direction_motor_matches_reference() {
         };
         let r = lib::join_direction_motor(a0, a1);
         check("join_direction_motor", "e0", r.e0, 0.0, 1.0);
-        check("join_direction_motor", "e1", r.e1, -0.0, 1.0);
+        check("join_direction_motor", "e1", r.e1, 0.0, 1.0);
         check("join_direction_motor", "e2", r.e2, 0.0, 1.0);
     }
 }
@@ -3789,7 +3789,7 @@ fn join_rotor_point_matches_reference() {
         };
         let r = lib::join_rotor_point(a0, a1);
         check("join_rotor_point", "e0", r.e0, 0.0, 1.0);
-        check("join_rotor_point", "e1", r.e1, -0.0, 1.0);
+        check("join_rotor_point", "e1", r.e1, 0.0, 1.0);
         check("join_rotor_point", "e2", r.e2, 0.0, 1.0);
     }
     {
@@ -3804,7 +3804,7 @@ fn join_rotor_point_matches_reference() {
         };
         let r = lib::join_rotor_point(a0, a1);
         check("join_rotor_point", "e0", r.e0, 0.0, 1.0);
-        check("join_rotor_point", "e1", r.e1, -0.0, 1.0);
+        check("join_rotor_point", "e1", r.e1, 0.0, 1.0);
         check("join_rotor_point", "e2", r.e2, 0.0, 1.0);
     }
 }
@@ -3819,7 +3819,7 @@ fn join_rotor_direction_matches_reference() {
         };
         let r = lib::join_rotor_direction(a0, a1);
         check("join_rotor_direction", "e0", r.e0, 0.0, 1.0);
-        check("join_rotor_direction", "e1", r.e1, -0.0, 1.0);
+        check("join_rotor_direction", "e1", r.e1, 0.0, 1.0);
         check("join_rotor_direction", "e2", r.e2, 0.0, 1.0);
     }
     {
@@ -3846,7 +3846,7 @@ fn join_rotor_translator_matches_reference() {
         };
         let r = lib::join_rotor_translator(a0, a1);
         check("join_rotor_translator", "e0", r.e0, 0.0, 1.0);
-        check("join_rotor_translator", "e1", r.e1, -0.0, 1.0);
+        check("join_rotor_translator", "e1", r.e1, 0.0, 1.0);
         check("join_rotor_translator", "e2", r.e2, 0.0, 1.0);
     }
     {
@@ -3861,7 +3861,7 @@ fn join_rotor_translator_matches_reference() {
         };
         let r = lib::join_rotor_translator(a0, a1);
         check("join_rotor_translator", "e0", r.e0, 0.0, 1.0);
-        check("join_rotor_translator", "e1", r.e1, -0.0, 1.0);
+        check("join_rotor_translator", "e1", r.e1, 0.0, 1.0);
         check("join_rotor_translator", "e2", r.e2, 0.0, 1.0);
     }
 }
@@ -3946,7 +3946,7 @@ fn join_translator_point_matches_reference() {
         };
         let r = lib::join_translator_point(a0, a1);
         check("join_translator_point", "e0", r.e0, 0.0, 1.0);
-        check("join_translator_point", "e1", r.e1, -0.0, 1.0);
+        check("join_translator_point", "e1", r.e1, 0.0, 1.0);
         check("join_translator_point", "e2", r.e2, 0.0, 1.0);
     }
     {
@@ -3962,7 +3962,7 @@ fn join_translator_point_matches_reference() {
         };
         let r = lib::join_translator_point(a0, a1);
         check("join_translator_point", "e0", r.e0, 0.0, 1.0);
-        check("join_translator_point", "e1", r.e1, -0.0, 1.0);
+        check("join_translator_point", "e1", r.e1, 0.0, 1.0);
         check("join_translator_point", "e2", r.e2, 0.0, 1.0);
     }
 }
@@ -3993,7 +3993,7 @@ fn join_translator_direction_matches_reference() {
         let a1 = lib::Direction { e01: 0.0, e20: 0.0 };
         let r = lib::join_translator_direction(a0, a1);
         check("join_translator_direction", "e0", r.e0, 0.0, 1.0);
-        check("join_translator_direction", "e1", r.e1, -0.0, 1.0);
+        check("join_translator_direction", "e1", r.e1, 0.0, 1.0);
         check("join_translator_direction", "e2", r.e2, 0.0, 1.0);
     }
 }
@@ -4012,7 +4012,7 @@ fn join_translator_rotor_matches_reference() {
         };
         let r = lib::join_translator_rotor(a0, a1);
         check("join_translator_rotor", "e0", r.e0, 0.0, 1.0);
-        check("join_translator_rotor", "e1", r.e1, -0.0, 1.0);
+        check("join_translator_rotor", "e1", r.e1, 0.0, 1.0);
         check("join_translator_rotor", "e2", r.e2, 0.0, 1.0);
     }
     {
@@ -4024,7 +4024,7 @@ fn join_translator_rotor_matches_reference() {
         let a1 = lib::Rotor { s: 0.0, e12: 0.0 };
         let r = lib::join_translator_rotor(a0, a1);
         check("join_translator_rotor", "e0", r.e0, 0.0, 1.0);
-        check("join_translator_rotor", "e1", r.e1, -0.0, 1.0);
+        check("join_translator_rotor", "e1", r.e1, 0.0, 1.0);
         check("join_translator_rotor", "e2", r.e2, 0.0, 1.0);
     }
 }
@@ -4044,7 +4044,7 @@ fn join_translator_translator_matches_reference() {
         };
         let r = lib::join_translator_translator(a0, a1);
         check("join_translator_translator", "e0", r.e0, 0.0, 1.0);
-        check("join_translator_translator", "e1", r.e1, -0.0, 1.0);
+        check("join_translator_translator", "e1", r.e1, 0.0, 1.0);
         check("join_translator_translator", "e2", r.e2, 0.0, 1.0);
     }
     {
@@ -4060,7 +4060,7 @@ fn join_translator_translator_matches_reference() {
         };
         let r = lib::join_translator_translator(a0, a1);
         check("join_translator_translator", "e0", r.e0, 0.0, 1.0);
-        check("join_translator_translator", "e1", r.e1, -0.0, 1.0);
+        check("join_translator_translator", "e1", r.e1, 0.0, 1.0);
         check("join_translator_translator", "e2", r.e2, 0.0, 1.0);
     }
 }
@@ -4081,7 +4081,7 @@ fn join_translator_motor_matches_reference() {
         };
         let r = lib::join_translator_motor(a0, a1);
         check("join_translator_motor", "e0", r.e0, 0.0, 1.0);
-        check("join_translator_motor", "e1", r.e1, -0.0, 1.0);
+        check("join_translator_motor", "e1", r.e1, 0.0, 1.0);
         check("join_translator_motor", "e2", r.e2, 0.0, 1.0);
     }
     {
@@ -4098,7 +4098,7 @@ fn join_translator_motor_matches_reference() {
         };
         let r = lib::join_translator_motor(a0, a1);
         check("join_translator_motor", "e0", r.e0, 0.0, 1.0);
-        check("join_translator_motor", "e1", r.e1, -0.0, 1.0);
+        check("join_translator_motor", "e1", r.e1, 0.0, 1.0);
         check("join_translator_motor", "e2", r.e2, 0.0, 1.0);
     }
 }
@@ -4153,7 +4153,7 @@ fn join_motor_point_matches_reference() {
         };
         let r = lib::join_motor_point(a0, a1);
         check("join_motor_point", "e0", r.e0, 0.0, 1.0);
-        check("join_motor_point", "e1", r.e1, -0.0, 1.0);
+        check("join_motor_point", "e1", r.e1, 0.0, 1.0);
         check("join_motor_point", "e2", r.e2, 0.0, 1.0);
     }
     {
@@ -4170,7 +4170,7 @@ fn join_motor_point_matches_reference() {
         };
         let r = lib::join_motor_point(a0, a1);
         check("join_motor_point", "e0", r.e0, 0.0, 1.0);
-        check("join_motor_point", "e1", r.e1, -0.0, 1.0);
+        check("join_motor_point", "e1", r.e1, 0.0, 1.0);
         check("join_motor_point", "e2", r.e2, 0.0, 1.0);
     }
 }
@@ -4223,7 +4223,7 @@ fn join_motor_rotor_matches_reference() {
         };
         let r = lib::join_motor_rotor(a0, a1);
         check("join_motor_rotor", "e0", r.e0, 0.0, 1.0);
-        check("join_motor_rotor", "e1", r.e1, -0.0, 1.0);
+        check("join_motor_rotor", "e1", r.e1, 0.0, 1.0);
         check("join_motor_rotor", "e2", r.e2, 0.0, 1.0);
     }
     {
@@ -4257,7 +4257,7 @@ fn join_motor_translator_matches_reference() {
         };
         let r = lib::join_motor_translator(a0, a1);
         check("join_motor_translator", "e0", r.e0, 0.0, 1.0);
-        check("join_motor_translator", "e1", r.e1, -0.0, 1.0);
+        check("join_motor_translator", "e1", r.e1, 0.0, 1.0);
         check("join_motor_translator", "e2", r.e2, 0.0, 1.0);
     }
     {
@@ -4274,7 +4274,7 @@ fn join_motor_translator_matches_reference() {
         };
         let r = lib::join_motor_translator(a0, a1);
         check("join_motor_translator", "e0", r.e0, 0.0, 1.0);
-        check("join_motor_translator", "e1", r.e1, -0.0, 1.0);
+        check("join_motor_translator", "e1", r.e1, 0.0, 1.0);
         check("join_motor_translator", "e2", r.e2, 0.0, 1.0);
     }
 }
@@ -4314,7 +4314,7 @@ fn join_motor_motor_matches_reference() {
         };
         let r = lib::join_motor_motor(a0, a1);
         check("join_motor_motor", "e0", r.e0, 0.0, 1.0);
-        check("join_motor_motor", "e1", r.e1, -0.0, 1.0);
+        check("join_motor_motor", "e1", r.e1, 0.0, 1.0);
         check("join_motor_motor", "e2", r.e2, 0.0, 1.0);
     }
 }
@@ -4635,7 +4635,7 @@ fn lc_rotor_line_matches_reference() {
             e2: -0.328198365313,
         };
         let r = lib::lc_rotor_line(a0, a1);
-        check("lc_rotor_line", "e0", r.e0, -0.0, 1.0);
+        check("lc_rotor_line", "e0", r.e0, 0.0, 1.0);
         check("lc_rotor_line", "e1", r.e1, 0.0, 1.0);
         check("lc_rotor_line", "e2", r.e2, 0.0, 1.0);
     }
@@ -4651,7 +4651,7 @@ fn lc_rotor_line_matches_reference() {
         };
         let r = lib::lc_rotor_line(a0, a1);
         check("lc_rotor_line", "e0", r.e0, 0.0, 1.0);
-        check("lc_rotor_line", "e1", r.e1, -0.0, 1.0);
+        check("lc_rotor_line", "e1", r.e1, 0.0, 1.0);
         check("lc_rotor_line", "e2", r.e2, 0.0, 1.0);
     }
 }
@@ -4669,7 +4669,7 @@ fn lc_rotor_point_matches_reference() {
         check("lc_rotor_point", "s", r.s, 0.0, 1.0);
         check("lc_rotor_point", "e01", r.e01, 0.0, 1.0);
         check("lc_rotor_point", "e20", r.e20, 0.0, 1.0);
-        check("lc_rotor_point", "e12", r.e12, -0.0, 1.0);
+        check("lc_rotor_point", "e12", r.e12, 0.0, 1.0);
     }
     {
         let a0 = lib::Rotor {
@@ -4684,7 +4684,7 @@ fn lc_rotor_point_matches_reference() {
         let r = lib::lc_rotor_point(a0, a1);
         check("lc_rotor_point", "s", r.s, 0.0, 1.0);
         check("lc_rotor_point", "e01", r.e01, 0.0, 1.0);
-        check("lc_rotor_point", "e20", r.e20, -0.0, 1.0);
+        check("lc_rotor_point", "e20", r.e20, 0.0, 1.0);
         check("lc_rotor_point", "e12", r.e12, 0.0, 1.0);
     }
 }
@@ -4709,7 +4709,7 @@ fn lc_rotor_direction_matches_reference() {
         let a1 = lib::Direction { e01: 0.0, e20: 0.0 };
         let r = lib::lc_rotor_direction(a0, a1);
         check("lc_rotor_direction", "e01", r.e01, 0.0, 1.0);
-        check("lc_rotor_direction", "e20", r.e20, -0.0, 1.0);
+        check("lc_rotor_direction", "e20", r.e20, 0.0, 1.0);
     }
 }
 
@@ -4723,7 +4723,7 @@ fn lc_rotor_rotor_matches_reference() {
         };
         let r = lib::lc_rotor_rotor(a0, a1);
         check("lc_rotor_rotor", "s", r.s, 0.0, 1.0);
-        check("lc_rotor_rotor", "e12", r.e12, -0.0, 1.0);
+        check("lc_rotor_rotor", "e12", r.e12, 0.0, 1.0);
     }
     {
         let a0 = lib::Rotor {
@@ -4781,7 +4781,7 @@ fn lc_rotor_motor_matches_reference() {
         let r = lib::lc_rotor_motor(a0, a1);
         check("lc_rotor_motor", "s", r.s, 0.0, 1.0);
         check("lc_rotor_motor", "e01", r.e01, 0.0, 1.0);
-        check("lc_rotor_motor", "e20", r.e20, -0.0, 1.0);
+        check("lc_rotor_motor", "e20", r.e20, 0.0, 1.0);
         check("lc_rotor_motor", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -4799,7 +4799,7 @@ fn lc_rotor_motor_matches_reference() {
         check("lc_rotor_motor", "s", r.s, 0.0, 1.0);
         check("lc_rotor_motor", "e01", r.e01, 0.0, 1.0);
         check("lc_rotor_motor", "e20", r.e20, 0.0, 1.0);
-        check("lc_rotor_motor", "e12", r.e12, -0.0, 1.0);
+        check("lc_rotor_motor", "e12", r.e12, 0.0, 1.0);
     }
 }
 
@@ -4833,8 +4833,8 @@ fn lc_translator_line_matches_reference() {
             e2: 0.0,
         };
         let r = lib::lc_translator_line(a0, a1);
-        check("lc_translator_line", "e0", r.e0, -0.0, 1.0);
-        check("lc_translator_line", "e1", r.e1, -0.0, 1.0);
+        check("lc_translator_line", "e0", r.e0, 0.0, 1.0);
+        check("lc_translator_line", "e1", r.e1, 0.0, 1.0);
         check("lc_translator_line", "e2", r.e2, 0.0, 1.0);
     }
 }
@@ -4855,7 +4855,7 @@ fn lc_translator_point_matches_reference() {
         let r = lib::lc_translator_point(a0, a1);
         check("lc_translator_point", "e01", r.e01, 0.0, 1.0);
         check("lc_translator_point", "e20", r.e20, 0.0, 1.0);
-        check("lc_translator_point", "e12", r.e12, -0.0, 1.0);
+        check("lc_translator_point", "e12", r.e12, 0.0, 1.0);
     }
     {
         let a0 = lib::Translator {
@@ -4870,7 +4870,7 @@ fn lc_translator_point_matches_reference() {
         };
         let r = lib::lc_translator_point(a0, a1);
         check("lc_translator_point", "e01", r.e01, 0.0, 1.0);
-        check("lc_translator_point", "e20", r.e20, -0.0, 1.0);
+        check("lc_translator_point", "e20", r.e20, 0.0, 1.0);
         check("lc_translator_point", "e12", r.e12, 0.0, 1.0);
     }
 }
@@ -4918,7 +4918,7 @@ fn lc_translator_rotor_matches_reference() {
         };
         let r = lib::lc_translator_rotor(a0, a1);
         check("lc_translator_rotor", "s", r.s, 0.0, 1.0);
-        check("lc_translator_rotor", "e12", r.e12, -0.0, 1.0);
+        check("lc_translator_rotor", "e12", r.e12, 0.0, 1.0);
     }
     {
         let a0 = lib::Translator {
@@ -4949,7 +4949,7 @@ fn lc_translator_translator_matches_reference() {
         let r = lib::lc_translator_translator(a0, a1);
         check("lc_translator_translator", "s", r.s, 0.0, 1.0);
         check("lc_translator_translator", "e01", r.e01, 0.0, 1.0);
-        check("lc_translator_translator", "e20", r.e20, -0.0, 1.0);
+        check("lc_translator_translator", "e20", r.e20, 0.0, 1.0);
     }
     {
         let a0 = lib::Translator {
@@ -4965,7 +4965,7 @@ fn lc_translator_translator_matches_reference() {
         let r = lib::lc_translator_translator(a0, a1);
         check("lc_translator_translator", "s", r.s, 0.0, 1.0);
         check("lc_translator_translator", "e01", r.e01, 0.0, 1.0);
-        check("lc_translator_translator", "e20", r.e20, -0.0, 1.0);
+        check("lc_translator_translator", "e20", r.e20, 0.0, 1.0);
     }
 }
 
@@ -4986,8 +4986,8 @@ fn lc_translator_motor_matches_reference() {
         let r = lib::lc_translator_motor(a0, a1);
         check("lc_translator_motor", "s", r.s, 0.0, 1.0);
         check("lc_translator_motor", "e01", r.e01, 0.0, 1.0);
-        check("lc_translator_motor", "e20", r.e20, -0.0, 1.0);
-        check("lc_translator_motor", "e12", r.e12, -0.0, 1.0);
+        check("lc_translator_motor", "e20", r.e20, 0.0, 1.0);
+        check("lc_translator_motor", "e12", r.e12, 0.0, 1.0);
     }
     {
         let a0 = lib::Translator {
@@ -5005,7 +5005,7 @@ fn lc_translator_motor_matches_reference() {
         check("lc_translator_motor", "s", r.s, 0.0, 1.0);
         check("lc_translator_motor", "e01", r.e01, 0.0, 1.0);
         check("lc_translator_motor", "e20", r.e20, 0.0, 1.0);
-        check("lc_translator_motor", "e12", r.e12, -0.0, 1.0);
+        check("lc_translator_motor", "e12", r.e12, 0.0, 1.0);
     }
 }
 
@@ -5041,8 +5041,8 @@ fn lc_motor_line_matches_reference() {
             e2: 0.0,
         };
         let r = lib::lc_motor_line(a0, a1);
-        check("lc_motor_line", "e0", r.e0, -0.0, 1.0);
-        check("lc_motor_line", "e1", r.e1, -0.0, 1.0);
+        check("lc_motor_line", "e0", r.e0, 0.0, 1.0);
+        check("lc_motor_line", "e1", r.e1, 0.0, 1.0);
         check("lc_motor_line", "e2", r.e2, 0.0, 1.0);
     }
 }
@@ -5065,7 +5065,7 @@ fn lc_motor_point_matches_reference() {
         check("lc_motor_point", "s", r.s, 0.0, 1.0);
         check("lc_motor_point", "e01", r.e01, 0.0, 1.0);
         check("lc_motor_point", "e20", r.e20, 0.0, 1.0);
-        check("lc_motor_point", "e12", r.e12, -0.0, 1.0);
+        check("lc_motor_point", "e12", r.e12, 0.0, 1.0);
     }
     {
         let a0 = lib::Motor {
@@ -5083,7 +5083,7 @@ fn lc_motor_point_matches_reference() {
         check("lc_motor_point", "s", r.s, 0.0, 1.0);
         check("lc_motor_point", "e01", r.e01, 0.0, 1.0);
         check("lc_motor_point", "e20", r.e20, 0.0, 1.0);
-        check("lc_motor_point", "e12", r.e12, -0.0, 1.0);
+        check("lc_motor_point", "e12", r.e12, 0.0, 1.0);
     }
 }
 
@@ -5102,7 +5102,7 @@ fn lc_motor_direction_matches_reference() {
         };
         let r = lib::lc_motor_direction(a0, a1);
         check("lc_motor_direction", "e01", r.e01, 0.0, 1.0);
-        check("lc_motor_direction", "e20", r.e20, -0.0, 1.0);
+        check("lc_motor_direction", "e20", r.e20, 0.0, 1.0);
     }
     {
         let a0 = lib::Motor {
@@ -5114,7 +5114,7 @@ fn lc_motor_direction_matches_reference() {
         let a1 = lib::Direction { e01: 0.0, e20: 0.0 };
         let r = lib::lc_motor_direction(a0, a1);
         check("lc_motor_direction", "e01", r.e01, 0.0, 1.0);
-        check("lc_motor_direction", "e20", r.e20, -0.0, 1.0);
+        check("lc_motor_direction", "e20", r.e20, 0.0, 1.0);
     }
 }
 
@@ -5145,7 +5145,7 @@ fn lc_motor_rotor_matches_reference() {
         let a1 = lib::Rotor { s: 0.0, e12: 0.0 };
         let r = lib::lc_motor_rotor(a0, a1);
         check("lc_motor_rotor", "s", r.s, 0.0, 1.0);
-        check("lc_motor_rotor", "e12", r.e12, -0.0, 1.0);
+        check("lc_motor_rotor", "e12", r.e12, 0.0, 1.0);
     }
 }
 
@@ -5183,7 +5183,7 @@ fn lc_motor_translator_matches_reference() {
         let r = lib::lc_motor_translator(a0, a1);
         check("lc_motor_translator", "s", r.s, 0.0, 1.0);
         check("lc_motor_translator", "e01", r.e01, 0.0, 1.0);
-        check("lc_motor_translator", "e20", r.e20, -0.0, 1.0);
+        check("lc_motor_translator", "e20", r.e20, 0.0, 1.0);
     }
 }
 
@@ -5206,7 +5206,7 @@ fn lc_motor_motor_matches_reference() {
         check("lc_motor_motor", "s", r.s, 0.0, 1.0);
         check("lc_motor_motor", "e01", r.e01, 0.0, 1.0);
         check("lc_motor_motor", "e20", r.e20, 0.0, 1.0);
-        check("lc_motor_motor", "e12", r.e12, -0.0, 1.0);
+        check("lc_motor_motor", "e12", r.e12, 0.0, 1.0);
     }
     {
         let a0 = lib::Motor {
@@ -5224,7 +5224,7 @@ fn lc_motor_motor_matches_reference() {
         let r = lib::lc_motor_motor(a0, a1);
         check("lc_motor_motor", "s", r.s, 0.0, 1.0);
         check("lc_motor_motor", "e01", r.e01, 0.0, 1.0);
-        check("lc_motor_motor", "e20", r.e20, -0.0, 1.0);
+        check("lc_motor_motor", "e20", r.e20, 0.0, 1.0);
         check("lc_motor_motor", "e12", r.e12, 0.0, 1.0);
     }
 }
@@ -5450,7 +5450,7 @@ fn rotor_on_point_matches_reference() {
         };
         let r = lib::rotor_on_point(a0, a1);
         check("rotor_on_point", "e01", r.e01, 0.0, 1.0);
-        check("rotor_on_point", "e20", r.e20, -0.0, 1.0);
+        check("rotor_on_point", "e20", r.e20, 0.0, 1.0);
         check("rotor_on_point", "e12", r.e12, 0.0, 1.0);
     }
 }
@@ -5487,7 +5487,7 @@ fn rotor_on_direction_matches_reference() {
         let a1 = lib::Direction { e01: 0.0, e20: 0.0 };
         let r = lib::rotor_on_direction(a0, a1);
         check("rotor_on_direction", "e01", r.e01, 0.0, 1.0);
-        check("rotor_on_direction", "e20", r.e20, -0.0, 1.0);
+        check("rotor_on_direction", "e20", r.e20, 0.0, 1.0);
     }
 }
 
@@ -5576,7 +5576,7 @@ fn translator_on_point_matches_reference() {
         };
         let r = lib::translator_on_point(a0, a1);
         check("translator_on_point", "e01", r.e01, 0.0, 1.0);
-        check("translator_on_point", "e20", r.e20, -0.0, 1.0);
+        check("translator_on_point", "e20", r.e20, 0.0, 1.0);
         check("translator_on_point", "e12", r.e12, 0.0, 1.0);
     }
 }
@@ -5618,7 +5618,7 @@ fn translator_on_direction_matches_reference() {
         let a1 = lib::Direction { e01: 0.0, e20: 0.0 };
         let r = lib::translator_on_direction(a0, a1);
         check("translator_on_direction", "e01", r.e01, 0.0, 1.0);
-        check("translator_on_direction", "e20", r.e20, -0.0, 1.0);
+        check("translator_on_direction", "e20", r.e20, 0.0, 1.0);
     }
 }
 
@@ -5673,7 +5673,7 @@ fn line_on_point_matches_reference() {
         };
         let r = lib::line_on_point(a0, a1);
         check("line_on_point", "e01", r.e01, 0.0, 1.0);
-        check("line_on_point", "e20", r.e20, -0.0, 1.0);
+        check("line_on_point", "e20", r.e20, 0.0, 1.0);
         check("line_on_point", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -5717,7 +5717,7 @@ fn line_on_direction_matches_reference() {
         let a1 = lib::Direction { e01: 0.0, e20: 0.0 };
         let r = lib::line_on_direction(a0, a1);
         check("line_on_direction", "e01", r.e01, 0.0, 1.0);
-        check("line_on_direction", "e20", r.e20, -0.0, 1.0);
+        check("line_on_direction", "e20", r.e20, 0.0, 1.0);
     }
     {
         let a0 = lib::Line {
@@ -5798,7 +5798,7 @@ fn point_on_point_matches_reference() {
         };
         let r = lib::point_on_point(a0, a1);
         check("point_on_point", "e01", r.e01, 0.0, 1.0);
-        check("point_on_point", "e20", r.e20, -0.0, 1.0);
+        check("point_on_point", "e20", r.e20, 0.0, 1.0);
         check("point_on_point", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -5842,7 +5842,7 @@ fn point_on_direction_matches_reference() {
         let a1 = lib::Direction { e01: 0.0, e20: 0.0 };
         let r = lib::point_on_direction(a0, a1);
         check("point_on_direction", "e01", r.e01, 0.0, 1.0);
-        check("point_on_direction", "e20", r.e20, -0.0, 1.0);
+        check("point_on_direction", "e20", r.e20, 0.0, 1.0);
     }
     {
         let a0 = lib::Point {
@@ -6105,7 +6105,7 @@ fn hodge_point_matches_reference() {
         };
         let r = lib::hodge_point(a0);
         check("hodge_point", "e0", r.e0, 0.0, 1.0);
-        check("hodge_point", "e1", r.e1, -0.0, 1.0);
+        check("hodge_point", "e1", r.e1, 0.0, 1.0);
         check("hodge_point", "e2", r.e2, 0.0, 1.0);
     }
     {
@@ -6132,7 +6132,7 @@ fn hodge_motor_matches_reference() {
         };
         let r = lib::hodge_motor(a0);
         check("hodge_motor", "e0", r.e0, 0.0, 1.0);
-        check("hodge_motor", "e1", r.e1, -0.0, 1.0);
+        check("hodge_motor", "e1", r.e1, 0.0, 1.0);
         check("hodge_motor", "e2", r.e2, 0.0, 1.0);
         check("hodge_motor", "e012", r.e012, 0.0, 1.0);
     }
@@ -6163,7 +6163,7 @@ fn hodge_rotor_matches_reference() {
         let a0 = lib::Rotor { s: 0.0, e12: 0.0 };
         let r = lib::hodge_rotor(a0);
         check("hodge_rotor", "e0", r.e0, 0.0, 1.0);
-        check("hodge_rotor", "e1", r.e1, -0.0, 1.0);
+        check("hodge_rotor", "e1", r.e1, 0.0, 1.0);
         check("hodge_rotor", "e2", r.e2, 0.0, 1.0);
         check("hodge_rotor", "e012", r.e012, 0.0, 1.0);
     }
@@ -6174,7 +6174,7 @@ fn hodge_rotor_matches_reference() {
         };
         let r = lib::hodge_rotor(a0);
         check("hodge_rotor", "e0", r.e0, -287.3252839587, 1264.336815652);
-        check("hodge_rotor", "e1", r.e1, -0.0, 1264.336815652);
+        check("hodge_rotor", "e1", r.e1, 0.0, 1264.336815652);
         check("hodge_rotor", "e2", r.e2, 0.0, 1264.336815652);
         check(
             "hodge_rotor",
@@ -6196,7 +6196,7 @@ fn hodge_translator_matches_reference() {
         };
         let r = lib::hodge_translator(a0);
         check("hodge_translator", "e0", r.e0, 0.0, 1.0);
-        check("hodge_translator", "e1", r.e1, -0.0, 1.0);
+        check("hodge_translator", "e1", r.e1, 0.0, 1.0);
         check("hodge_translator", "e2", r.e2, 0.0, 1.0);
         check("hodge_translator", "e012", r.e012, 0.0, 1.0);
     }

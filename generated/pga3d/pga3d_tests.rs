@@ -24,7 +24,7 @@ fn point_from_coords_matches_reference() {
         let a2: f64 = -0.3693008894360808;
         let r = lib::point_from_coords(a0, a1, a2);
         check("point_from_coords", "e123", r.e123, 1.0, 1.0);
-        check("point_from_coords", "e032", r.e032, -0.0, 1.0);
+        check("point_from_coords", "e032", r.e032, 0.0, 1.0);
         check("point_from_coords", "e013", r.e013, -0.4435844416745, 1.0);
         check("point_from_coords", "e021", r.e021, -0.3693008894361, 1.0);
     }
@@ -59,7 +59,7 @@ fn direction_from_coords_matches_reference() {
         let a1: f64 = -0.4941041465525846;
         let a2: f64 = 0.9634552082230138;
         let r = lib::direction_from_coords(a0, a1, a2);
-        check("direction_from_coords", "e032", r.e032, -0.0, 1.0);
+        check("direction_from_coords", "e032", r.e032, 0.0, 1.0);
         check(
             "direction_from_coords",
             "e013",
@@ -181,7 +181,7 @@ fn rotor_from_line_angle_matches_reference() {
         let r = lib::rotor_from_line_angle(a0, a1);
         check("rotor_from_line_angle", "s", r.s, 1.0, 1.0);
         check("rotor_from_line_angle", "e23", r.e23, 0.0, 1.0);
-        check("rotor_from_line_angle", "e31", r.e31, -0.0, 1.0);
+        check("rotor_from_line_angle", "e31", r.e31, 0.0, 1.0);
         check("rotor_from_line_angle", "e12", r.e12, 0.0, 1.0);
         check("rotor_from_line_angle", "e01", r.e01, 0.0, 1.0);
         check("rotor_from_line_angle", "e02", r.e02, 0.0, 1.0);
@@ -466,16 +466,16 @@ fn gp_multivector_multivector_matches_reference() {
         check("gp_multivector_multivector", "e3", r.e3, 0.0, 1.0);
         check("gp_multivector_multivector", "s", r.s, 0.0, 1.0);
         check("gp_multivector_multivector", "e23", r.e23, 0.0, 1.0);
-        check("gp_multivector_multivector", "e31", r.e31, -0.0, 1.0);
+        check("gp_multivector_multivector", "e31", r.e31, 0.0, 1.0);
         check("gp_multivector_multivector", "e12", r.e12, 0.0, 1.0);
         check("gp_multivector_multivector", "e01", r.e01, 0.0, 1.0);
         check("gp_multivector_multivector", "e02", r.e02, 0.0, 1.0);
         check("gp_multivector_multivector", "e03", r.e03, 0.0, 1.0);
         check("gp_multivector_multivector", "e0123", r.e0123, 0.0, 1.0);
         check("gp_multivector_multivector", "e123", r.e123, 0.0, 1.0);
-        check("gp_multivector_multivector", "e032", r.e032, -0.0, 1.0);
+        check("gp_multivector_multivector", "e032", r.e032, 0.0, 1.0);
         check("gp_multivector_multivector", "e013", r.e013, 0.0, 1.0);
-        check("gp_multivector_multivector", "e021", r.e021, -0.0, 1.0);
+        check("gp_multivector_multivector", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Multivector {
@@ -521,16 +521,16 @@ fn gp_multivector_multivector_matches_reference() {
         check("gp_multivector_multivector", "e3", r.e3, 0.0, 1.0);
         check("gp_multivector_multivector", "s", r.s, 0.0, 1.0);
         check("gp_multivector_multivector", "e23", r.e23, 0.0, 1.0);
-        check("gp_multivector_multivector", "e31", r.e31, -0.0, 1.0);
+        check("gp_multivector_multivector", "e31", r.e31, 0.0, 1.0);
         check("gp_multivector_multivector", "e12", r.e12, 0.0, 1.0);
         check("gp_multivector_multivector", "e01", r.e01, 0.0, 1.0);
         check("gp_multivector_multivector", "e02", r.e02, 0.0, 1.0);
         check("gp_multivector_multivector", "e03", r.e03, 0.0, 1.0);
         check("gp_multivector_multivector", "e0123", r.e0123, 0.0, 1.0);
         check("gp_multivector_multivector", "e123", r.e123, 0.0, 1.0);
-        check("gp_multivector_multivector", "e032", r.e032, -0.0, 1.0);
+        check("gp_multivector_multivector", "e032", r.e032, 0.0, 1.0);
         check("gp_multivector_multivector", "e013", r.e013, 0.0, 1.0);
-        check("gp_multivector_multivector", "e021", r.e021, -0.0, 1.0);
+        check("gp_multivector_multivector", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -705,9 +705,9 @@ fn meet_plane_line_matches_reference() {
         };
         let r = lib::meet_plane_line(a0, a1);
         check("meet_plane_line", "e123", r.e123, 0.0, 1.0);
-        check("meet_plane_line", "e032", r.e032, -0.0, 1.0);
+        check("meet_plane_line", "e032", r.e032, 0.0, 1.0);
         check("meet_plane_line", "e013", r.e013, 0.0, 1.0);
-        check("meet_plane_line", "e021", r.e021, -0.0, 1.0);
+        check("meet_plane_line", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Plane {
@@ -767,7 +767,7 @@ fn line_perp_plane_through_point_matches_reference() {
         };
         let r = lib::line_perp_plane_through_point(a0, a1);
         check("line_perp_plane_through_point", "e23", r.e23, 0.0, 1.0);
-        check("line_perp_plane_through_point", "e31", r.e31, -0.0, 1.0);
+        check("line_perp_plane_through_point", "e31", r.e31, 0.0, 1.0);
         check("line_perp_plane_through_point", "e12", r.e12, 0.0, 1.0);
         check("line_perp_plane_through_point", "e01", r.e01, 0.0, 1.0);
         check("line_perp_plane_through_point", "e02", r.e02, 0.0, 1.0);
@@ -788,7 +788,7 @@ fn line_perp_plane_through_point_matches_reference() {
         };
         let r = lib::line_perp_plane_through_point(a0, a1);
         check("line_perp_plane_through_point", "e23", r.e23, 0.0, 1.0);
-        check("line_perp_plane_through_point", "e31", r.e31, -0.0, 1.0);
+        check("line_perp_plane_through_point", "e31", r.e31, 0.0, 1.0);
         check("line_perp_plane_through_point", "e12", r.e12, 0.0, 1.0);
         check("line_perp_plane_through_point", "e01", r.e01, 0.0, 1.0);
         check("line_perp_plane_through_point", "e02", r.e02, 0.0, 1.0);
@@ -945,7 +945,7 @@ fn line_parallel_through_point_matches_reference() {
         };
         let r = lib::line_parallel_through_point(a0, a1);
         check("line_parallel_through_point", "e23", r.e23, 0.0, 1.0);
-        check("line_parallel_through_point", "e31", r.e31, -0.0, 1.0);
+        check("line_parallel_through_point", "e31", r.e31, 0.0, 1.0);
         check("line_parallel_through_point", "e12", r.e12, 0.0, 1.0);
         check("line_parallel_through_point", "e01", r.e01, 0.0, 1.0);
         check("line_parallel_through_point", "e02", r.e02, 0.0, 1.0);
@@ -968,7 +968,7 @@ fn line_parallel_through_point_matches_reference() {
         };
         let r = lib::line_parallel_through_point(a0, a1);
         check("line_parallel_through_point", "e23", r.e23, 0.0, 1.0);
-        check("line_parallel_through_point", "e31", r.e31, -0.0, 1.0);
+        check("line_parallel_through_point", "e31", r.e31, 0.0, 1.0);
         check("line_parallel_through_point", "e12", r.e12, 0.0, 1.0);
         check("line_parallel_through_point", "e01", r.e01, 0.0, 1.0);
         check("line_parallel_through_point", "e02", r.e02, 0.0, 1.0);
@@ -993,9 +993,9 @@ fn point_repositioned_matches_reference() {
         };
         let r = lib::point_repositioned(a0, a1);
         check("point_repositioned", "e123", r.e123, 0.0, 1.0);
-        check("point_repositioned", "e032", r.e032, -0.0, 1.0);
+        check("point_repositioned", "e032", r.e032, 0.0, 1.0);
         check("point_repositioned", "e013", r.e013, 0.0, 1.0);
-        check("point_repositioned", "e021", r.e021, -0.0, 1.0);
+        check("point_repositioned", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Point {
@@ -1012,9 +1012,9 @@ fn point_repositioned_matches_reference() {
         };
         let r = lib::point_repositioned(a0, a1);
         check("point_repositioned", "e123", r.e123, 0.0, 1.0);
-        check("point_repositioned", "e032", r.e032, -0.0, 1.0);
+        check("point_repositioned", "e032", r.e032, 0.0, 1.0);
         check("point_repositioned", "e013", r.e013, 0.0, 1.0);
-        check("point_repositioned", "e021", r.e021, -0.0, 1.0);
+        check("point_repositioned", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -1041,9 +1041,9 @@ fn plane_projected_on_line_matches_reference() {
         check("plane_projected_on_line", "e2", r.e2, 0.0, 1.0);
         check("plane_projected_on_line", "e3", r.e3, 0.0, 1.0);
         check("plane_projected_on_line", "e123", r.e123, 0.0, 1.0);
-        check("plane_projected_on_line", "e032", r.e032, -0.0, 1.0);
+        check("plane_projected_on_line", "e032", r.e032, 0.0, 1.0);
         check("plane_projected_on_line", "e013", r.e013, 0.0, 1.0);
-        check("plane_projected_on_line", "e021", r.e021, -0.0, 1.0);
+        check("plane_projected_on_line", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Plane {
@@ -1066,9 +1066,9 @@ fn plane_projected_on_line_matches_reference() {
         check("plane_projected_on_line", "e2", r.e2, 0.0, 1.0);
         check("plane_projected_on_line", "e3", r.e3, 0.0, 1.0);
         check("plane_projected_on_line", "e123", r.e123, 0.0, 1.0);
-        check("plane_projected_on_line", "e032", r.e032, -0.0, 1.0);
+        check("plane_projected_on_line", "e032", r.e032, 0.0, 1.0);
         check("plane_projected_on_line", "e013", r.e013, 0.0, 1.0);
-        check("plane_projected_on_line", "e021", r.e021, -0.0, 1.0);
+        check("plane_projected_on_line", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -1095,9 +1095,9 @@ fn point_projected_on_line_matches_reference() {
         check("point_projected_on_line", "e2", r.e2, 0.0, 1.0);
         check("point_projected_on_line", "e3", r.e3, 0.0, 1.0);
         check("point_projected_on_line", "e123", r.e123, 0.0, 1.0);
-        check("point_projected_on_line", "e032", r.e032, -0.0, 1.0);
+        check("point_projected_on_line", "e032", r.e032, 0.0, 1.0);
         check("point_projected_on_line", "e013", r.e013, 0.0, 1.0);
-        check("point_projected_on_line", "e021", r.e021, -0.0, 1.0);
+        check("point_projected_on_line", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Line {
@@ -1115,13 +1115,7 @@ fn point_projected_on_line_matches_reference() {
             e021: -0.22543878632018882,
         };
         let r = lib::point_projected_on_line(a0, a1);
-        check(
-            "point_projected_on_line",
-            "e0",
-            r.e0,
-            -1.718608576888e-18,
-            1.0,
-        );
+        check("point_projected_on_line", "e0", r.e0, 0.0, 1.0);
         check("point_projected_on_line", "e1", r.e1, 0.0, 1.0);
         check("point_projected_on_line", "e2", r.e2, 0.0, 1.0);
         check("point_projected_on_line", "e3", r.e3, 0.0, 1.0);
@@ -1167,9 +1161,9 @@ fn point_projected_on_plane_matches_reference() {
         };
         let r = lib::point_projected_on_plane(a0, a1);
         check("point_projected_on_plane", "e123", r.e123, 0.0, 1.0);
-        check("point_projected_on_plane", "e032", r.e032, -0.0, 1.0);
+        check("point_projected_on_plane", "e032", r.e032, 0.0, 1.0);
         check("point_projected_on_plane", "e013", r.e013, 0.0, 1.0);
-        check("point_projected_on_plane", "e021", r.e021, -0.0, 1.0);
+        check("point_projected_on_plane", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Plane {
@@ -1226,10 +1220,10 @@ fn plane_reflected_in_point_matches_reference() {
             e3: 0.0,
         };
         let r = lib::plane_reflected_in_point(a0, a1);
-        check("plane_reflected_in_point", "e0", r.e0, -0.0, 1.0);
-        check("plane_reflected_in_point", "e1", r.e1, -0.0, 1.0);
-        check("plane_reflected_in_point", "e2", r.e2, -0.0, 1.0);
-        check("plane_reflected_in_point", "e3", r.e3, -0.0, 1.0);
+        check("plane_reflected_in_point", "e0", r.e0, 0.0, 1.0);
+        check("plane_reflected_in_point", "e1", r.e1, 0.0, 1.0);
+        check("plane_reflected_in_point", "e2", r.e2, 0.0, 1.0);
+        check("plane_reflected_in_point", "e3", r.e3, 0.0, 1.0);
     }
     {
         let a0 = lib::Point {
@@ -1252,9 +1246,9 @@ fn plane_reflected_in_point_matches_reference() {
             -2.277411739435,
             2.277411739435,
         );
-        check("plane_reflected_in_point", "e1", r.e1, -0.0, 2.277411739435);
-        check("plane_reflected_in_point", "e2", r.e2, -0.0, 2.277411739435);
-        check("plane_reflected_in_point", "e3", r.e3, -0.0, 2.277411739435);
+        check("plane_reflected_in_point", "e1", r.e1, 0.0, 2.277411739435);
+        check("plane_reflected_in_point", "e2", r.e2, 0.0, 2.277411739435);
+        check("plane_reflected_in_point", "e3", r.e3, 0.0, 2.277411739435);
     }
 }
 
@@ -1277,7 +1271,7 @@ fn line_reflected_in_point_matches_reference() {
         };
         let r = lib::line_reflected_in_point(a0, a1);
         check("line_reflected_in_point", "e23", r.e23, 0.0, 1.0);
-        check("line_reflected_in_point", "e31", r.e31, -0.0, 1.0);
+        check("line_reflected_in_point", "e31", r.e31, 0.0, 1.0);
         check("line_reflected_in_point", "e12", r.e12, 0.0, 1.0);
         check("line_reflected_in_point", "e01", r.e01, 0.0, 1.0);
         check("line_reflected_in_point", "e02", r.e02, 0.0, 1.0);
@@ -1300,13 +1294,7 @@ fn line_reflected_in_point_matches_reference() {
         };
         let r = lib::line_reflected_in_point(a0, a1);
         check("line_reflected_in_point", "e23", r.e23, 0.0, 1.980553422141);
-        check(
-            "line_reflected_in_point",
-            "e31",
-            r.e31,
-            -0.0,
-            1.980553422141,
-        );
+        check("line_reflected_in_point", "e31", r.e31, 0.0, 1.980553422141);
         check("line_reflected_in_point", "e12", r.e12, 0.0, 1.980553422141);
         check(
             "line_reflected_in_point",
@@ -1348,9 +1336,9 @@ fn point_reflected_in_point_matches_reference() {
             e021: 0.0,
         };
         let r = lib::point_reflected_in_point(a0, a1);
-        check("point_reflected_in_point", "e123", r.e123, -0.0, 1.0);
+        check("point_reflected_in_point", "e123", r.e123, 0.0, 1.0);
         check("point_reflected_in_point", "e032", r.e032, 0.0, 1.0);
-        check("point_reflected_in_point", "e013", r.e013, -0.0, 1.0);
+        check("point_reflected_in_point", "e013", r.e013, 0.0, 1.0);
         check("point_reflected_in_point", "e021", r.e021, 0.0, 1.0);
     }
     {
@@ -1371,7 +1359,7 @@ fn point_reflected_in_point_matches_reference() {
             "point_reflected_in_point",
             "e123",
             r.e123,
-            -0.0,
+            0.0,
             1.989558967568,
         );
         check(
@@ -1460,10 +1448,10 @@ fn line_from_point_direction_matches_reference() {
         };
         let r = lib::line_from_point_direction(a0, a1);
         check("line_from_point_direction", "e23", r.e23, 0.0, 1.0);
-        check("line_from_point_direction", "e31", r.e31, -0.0, 1.0);
+        check("line_from_point_direction", "e31", r.e31, 0.0, 1.0);
         check("line_from_point_direction", "e12", r.e12, 0.0, 1.0);
         check("line_from_point_direction", "e01", r.e01, 0.0, 1.0);
-        check("line_from_point_direction", "e02", r.e02, -0.0, 1.0);
+        check("line_from_point_direction", "e02", r.e02, 0.0, 1.0);
         check("line_from_point_direction", "e03", r.e03, 0.0, 1.0);
     }
     {
@@ -1529,9 +1517,9 @@ fn plane_from_points_matches_reference() {
         };
         let r = lib::plane_from_points(a0, a1, a2);
         check("plane_from_points", "e0", r.e0, 0.0, 1.0);
-        check("plane_from_points", "e1", r.e1, -0.0, 1.0);
+        check("plane_from_points", "e1", r.e1, 0.0, 1.0);
         check("plane_from_points", "e2", r.e2, 0.0, 1.0);
-        check("plane_from_points", "e3", r.e3, -0.0, 1.0);
+        check("plane_from_points", "e3", r.e3, 0.0, 1.0);
     }
     {
         let a0 = lib::Point {
@@ -1654,7 +1642,7 @@ fn exp_bivector_matches_reference() {
         let r = lib::exp_bivector(a0);
         check("exp_bivector", "s", r.s, 1.0, 1.0);
         check("exp_bivector", "e23", r.e23, 0.0, 1.0);
-        check("exp_bivector", "e31", r.e31, -0.0, 1.0);
+        check("exp_bivector", "e31", r.e31, 0.0, 1.0);
         check("exp_bivector", "e12", r.e12, 0.0, 1.0);
         check("exp_bivector", "e01", r.e01, 0.0, 1.0);
         check("exp_bivector", "e02", r.e02, 0.0, 1.0);
@@ -1673,7 +1661,7 @@ fn exp_bivector_matches_reference() {
         let r = lib::exp_bivector(a0);
         check("exp_bivector", "s", r.s, 1.0, 2.124527132909);
         check("exp_bivector", "e23", r.e23, 0.0, 2.124527132909);
-        check("exp_bivector", "e31", r.e31, -0.0, 2.124527132909);
+        check("exp_bivector", "e31", r.e31, 0.0, 2.124527132909);
         check("exp_bivector", "e12", r.e12, 0.0, 2.124527132909);
         check("exp_bivector", "e01", r.e01, 1.038818177385, 2.124527132909);
         check(
@@ -1703,7 +1691,7 @@ fn log_motor_matches_reference() {
         };
         let r = lib::log_motor(a0);
         check("log_motor", "e23", r.e23, 0.0, 1.0);
-        check("log_motor", "e31", r.e31, -0.0, 1.0);
+        check("log_motor", "e31", r.e31, 0.0, 1.0);
         check("log_motor", "e12", r.e12, 0.0, 1.0);
         check("log_motor", "e01", r.e01, 0.0, 1.0);
         check("log_motor", "e02", r.e02, 0.0, 1.0);
@@ -1722,7 +1710,7 @@ fn log_motor_matches_reference() {
         };
         let r = lib::log_motor(a0);
         check("log_motor", "e23", r.e23, 0.0, 1.0);
-        check("log_motor", "e31", r.e31, -0.0, 1.0);
+        check("log_motor", "e31", r.e31, 0.0, 1.0);
         check("log_motor", "e12", r.e12, 0.0, 1.0);
         check("log_motor", "e01", r.e01, 0.4282364013055, 1.0);
         check("log_motor", "e02", r.e02, 0.7515565581978, 1.0);
@@ -1746,7 +1734,7 @@ fn sqrt_motor_matches_reference() {
         let r = lib::sqrt_motor(a0);
         check("sqrt_motor", "s", r.s, 1.0, 1.0);
         check("sqrt_motor", "e23", r.e23, 0.0, 1.0);
-        check("sqrt_motor", "e31", r.e31, -0.0, 1.0);
+        check("sqrt_motor", "e31", r.e31, 0.0, 1.0);
         check("sqrt_motor", "e12", r.e12, 0.0, 1.0);
         check("sqrt_motor", "e01", r.e01, 0.0, 1.0);
         check("sqrt_motor", "e02", r.e02, 0.0, 1.0);
@@ -1767,7 +1755,7 @@ fn sqrt_motor_matches_reference() {
         let r = lib::sqrt_motor(a0);
         check("sqrt_motor", "s", r.s, 1.0, 1.0);
         check("sqrt_motor", "e23", r.e23, 0.0, 1.0);
-        check("sqrt_motor", "e31", r.e31, -0.0, 1.0);
+        check("sqrt_motor", "e31", r.e31, 0.0, 1.0);
         check("sqrt_motor", "e12", r.e12, 0.0, 1.0);
         check("sqrt_motor", "e01", r.e01, -0.3576243785208, 1.0);
         check("sqrt_motor", "e02", r.e02, 0.1350233514148, 1.0);
@@ -1793,7 +1781,7 @@ fn interpolate_motor_matches_reference() {
         let r = lib::interpolate_motor(a0, a1);
         check("interpolate_motor", "s", r.s, 1.0, 1.0);
         check("interpolate_motor", "e23", r.e23, 0.0, 1.0);
-        check("interpolate_motor", "e31", r.e31, -0.0, 1.0);
+        check("interpolate_motor", "e31", r.e31, 0.0, 1.0);
         check("interpolate_motor", "e12", r.e12, 0.0, 1.0);
         check("interpolate_motor", "e01", r.e01, 0.0, 1.0);
         check("interpolate_motor", "e02", r.e02, 0.0, 1.0);
@@ -1815,7 +1803,7 @@ fn interpolate_motor_matches_reference() {
         let r = lib::interpolate_motor(a0, a1);
         check("interpolate_motor", "s", r.s, 1.0, 2.542088935173);
         check("interpolate_motor", "e23", r.e23, 0.0, 2.542088935173);
-        check("interpolate_motor", "e31", r.e31, -0.0, 2.542088935173);
+        check("interpolate_motor", "e31", r.e31, 0.0, 2.542088935173);
         check("interpolate_motor", "e12", r.e12, 0.0, 2.542088935173);
         check(
             "interpolate_motor",
@@ -1854,9 +1842,9 @@ fn log_of_exp_matches_reference() {
             e03: 1902.3131389272285,
         };
         let r = lib::log_of_exp(a0);
-        check("log_of_exp", "e23", r.e23, -0.9255391021266, 345.9957521523);
-        check("log_of_exp", "e31", r.e31, 0.8088526314048, 345.9957521523);
-        check("log_of_exp", "e12", r.e12, 0.05314568273314, 345.9957521523);
+        check("log_of_exp", "e23", r.e23, -0.9255391021261, 345.9957521523);
+        check("log_of_exp", "e31", r.e31, 0.8088526314043, 345.9957521523);
+        check("log_of_exp", "e12", r.e12, 0.05314568273312, 345.9957521523);
         check("log_of_exp", "e01", r.e01, -345.9957521523, 345.9957521523);
         check("log_of_exp", "e02", r.e02, 302.9586964527, 345.9957521523);
         check("log_of_exp", "e03", r.e03, 19.11767673734, 345.9957521523);
@@ -1896,7 +1884,7 @@ fn exp_of_log_matches_reference() {
         let r = lib::exp_of_log(a0);
         check("exp_of_log", "s", r.s, 1.0, 1.0);
         check("exp_of_log", "e23", r.e23, 0.0, 1.0);
-        check("exp_of_log", "e31", r.e31, -0.0, 1.0);
+        check("exp_of_log", "e31", r.e31, 0.0, 1.0);
         check("exp_of_log", "e12", r.e12, 0.0, 1.0);
         check("exp_of_log", "e01", r.e01, 0.0, 1.0);
         check("exp_of_log", "e02", r.e02, 0.0, 1.0);
@@ -1917,7 +1905,7 @@ fn exp_of_log_matches_reference() {
         let r = lib::exp_of_log(a0);
         check("exp_of_log", "s", r.s, 1.0, 1.0);
         check("exp_of_log", "e23", r.e23, 0.0, 1.0);
-        check("exp_of_log", "e31", r.e31, -0.0, 1.0);
+        check("exp_of_log", "e31", r.e31, 0.0, 1.0);
         check("exp_of_log", "e12", r.e12, 0.0, 1.0);
         check("exp_of_log", "e01", r.e01, 0.7949135604615, 1.0);
         check("exp_of_log", "e02", r.e02, -0.5275501786348, 1.0);
@@ -1942,7 +1930,7 @@ fn sqrt_squared_matches_reference() {
         let r = lib::sqrt_squared(a0);
         check("sqrt_squared", "s", r.s, 1.0, 1.0);
         check("sqrt_squared", "e23", r.e23, 0.0, 1.0);
-        check("sqrt_squared", "e31", r.e31, -0.0, 1.0);
+        check("sqrt_squared", "e31", r.e31, 0.0, 1.0);
         check("sqrt_squared", "e12", r.e12, 0.0, 1.0);
         check("sqrt_squared", "e01", r.e01, 0.0, 1.0);
         check("sqrt_squared", "e02", r.e02, 0.0, 1.0);
@@ -1963,7 +1951,7 @@ fn sqrt_squared_matches_reference() {
         let r = lib::sqrt_squared(a0);
         check("sqrt_squared", "s", r.s, 1.0, 1.0);
         check("sqrt_squared", "e23", r.e23, 0.0, 1.0);
-        check("sqrt_squared", "e31", r.e31, -0.0, 1.0);
+        check("sqrt_squared", "e31", r.e31, 0.0, 1.0);
         check("sqrt_squared", "e12", r.e12, 0.0, 1.0);
         check("sqrt_squared", "e01", r.e01, 0.7032620255313, 1.0);
         check("sqrt_squared", "e02", r.e02, -0.462842455807, 1.0);
@@ -1985,7 +1973,7 @@ fn split_euclidean_line_matches_reference() {
         };
         let r = lib::split_euclidean_line(a0);
         check("split_euclidean_line", "e23", r.e23, 0.0, 1.0);
-        check("split_euclidean_line", "e31", r.e31, -0.0, 1.0);
+        check("split_euclidean_line", "e31", r.e31, 0.0, 1.0);
         check("split_euclidean_line", "e12", r.e12, 0.0, 1.0);
         check("split_euclidean_line", "e01", r.e01, 0.0, 1.0);
         check("split_euclidean_line", "e02", r.e02, 0.0, 1.0);
@@ -2002,7 +1990,7 @@ fn split_euclidean_line_matches_reference() {
         };
         let r = lib::split_euclidean_line(a0);
         check("split_euclidean_line", "e23", r.e23, 0.0, 1.0);
-        check("split_euclidean_line", "e31", r.e31, -0.0, 1.0);
+        check("split_euclidean_line", "e31", r.e31, 0.0, 1.0);
         check("split_euclidean_line", "e12", r.e12, 0.0, 1.0);
         check("split_euclidean_line", "e01", r.e01, 0.0, 1.0);
         check("split_euclidean_line", "e02", r.e02, 0.0, 1.0);
@@ -2214,7 +2202,7 @@ fn gp_plane_plane_matches_reference() {
         let r = lib::gp_plane_plane(a0, a1);
         check("gp_plane_plane", "s", r.s, 0.0, 1.0);
         check("gp_plane_plane", "e23", r.e23, 0.0, 1.0);
-        check("gp_plane_plane", "e31", r.e31, -0.0, 1.0);
+        check("gp_plane_plane", "e31", r.e31, 0.0, 1.0);
         check("gp_plane_plane", "e12", r.e12, 0.0, 1.0);
         check("gp_plane_plane", "e01", r.e01, 0.0, 1.0);
         check("gp_plane_plane", "e02", r.e02, 0.0, 1.0);
@@ -2237,7 +2225,7 @@ fn gp_plane_plane_matches_reference() {
         let r = lib::gp_plane_plane(a0, a1);
         check("gp_plane_plane", "s", r.s, 0.0, 1.0);
         check("gp_plane_plane", "e23", r.e23, 0.0, 1.0);
-        check("gp_plane_plane", "e31", r.e31, -0.0, 1.0);
+        check("gp_plane_plane", "e31", r.e31, 0.0, 1.0);
         check("gp_plane_plane", "e12", r.e12, 0.0, 1.0);
         check("gp_plane_plane", "e01", r.e01, 0.2317370525898, 1.0);
         check("gp_plane_plane", "e02", r.e02, 0.08040589089424, 1.0);
@@ -2269,9 +2257,9 @@ fn gp_plane_line_matches_reference() {
         check("gp_plane_line", "e2", r.e2, 0.0, 1.0);
         check("gp_plane_line", "e3", r.e3, 0.0, 1.0);
         check("gp_plane_line", "e123", r.e123, 0.0, 1.0);
-        check("gp_plane_line", "e032", r.e032, -0.0, 1.0);
+        check("gp_plane_line", "e032", r.e032, 0.0, 1.0);
         check("gp_plane_line", "e013", r.e013, 0.0, 1.0);
-        check("gp_plane_line", "e021", r.e021, -0.0, 1.0);
+        check("gp_plane_line", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Plane {
@@ -2318,7 +2306,7 @@ fn gp_plane_point_matches_reference() {
         let r = lib::gp_plane_point(a0, a1);
         check("gp_plane_point", "s", r.s, 0.0, 1.0);
         check("gp_plane_point", "e23", r.e23, 0.0, 1.0);
-        check("gp_plane_point", "e31", r.e31, -0.0, 1.0);
+        check("gp_plane_point", "e31", r.e31, 0.0, 1.0);
         check("gp_plane_point", "e12", r.e12, 0.0, 1.0);
         check("gp_plane_point", "e01", r.e01, 0.0, 1.0);
         check("gp_plane_point", "e02", r.e02, 0.0, 1.0);
@@ -2341,7 +2329,7 @@ fn gp_plane_point_matches_reference() {
         let r = lib::gp_plane_point(a0, a1);
         check("gp_plane_point", "s", r.s, 0.0, 1.0);
         check("gp_plane_point", "e23", r.e23, 0.0, 1.0);
-        check("gp_plane_point", "e31", r.e31, -0.0, 1.0);
+        check("gp_plane_point", "e31", r.e31, 0.0, 1.0);
         check("gp_plane_point", "e12", r.e12, 0.0, 1.0);
         check("gp_plane_point", "e01", r.e01, 0.0, 1.0);
         check("gp_plane_point", "e02", r.e02, 0.0, 1.0);
@@ -2367,7 +2355,7 @@ fn gp_plane_direction_matches_reference() {
         let r = lib::gp_plane_direction(a0, a1);
         check("gp_plane_direction", "s", r.s, 0.0, 1.0);
         check("gp_plane_direction", "e23", r.e23, 0.0, 1.0);
-        check("gp_plane_direction", "e31", r.e31, -0.0, 1.0);
+        check("gp_plane_direction", "e31", r.e31, 0.0, 1.0);
         check("gp_plane_direction", "e12", r.e12, 0.0, 1.0);
         check("gp_plane_direction", "e01", r.e01, 0.0, 1.0);
         check("gp_plane_direction", "e02", r.e02, 0.0, 1.0);
@@ -2389,7 +2377,7 @@ fn gp_plane_direction_matches_reference() {
         let r = lib::gp_plane_direction(a0, a1);
         check("gp_plane_direction", "s", r.s, 0.0, 1.0);
         check("gp_plane_direction", "e23", r.e23, 0.0, 1.0);
-        check("gp_plane_direction", "e31", r.e31, -0.0, 1.0);
+        check("gp_plane_direction", "e31", r.e31, 0.0, 1.0);
         check("gp_plane_direction", "e12", r.e12, 0.0, 1.0);
         check("gp_plane_direction", "e01", r.e01, 0.0, 1.0);
         check("gp_plane_direction", "e02", r.e02, 0.0, 1.0);
@@ -2419,9 +2407,9 @@ fn gp_plane_rotor_matches_reference() {
         check("gp_plane_rotor", "e2", r.e2, 0.0, 1.0);
         check("gp_plane_rotor", "e3", r.e3, 0.0, 1.0);
         check("gp_plane_rotor", "e123", r.e123, 0.0, 1.0);
-        check("gp_plane_rotor", "e032", r.e032, -0.0, 1.0);
+        check("gp_plane_rotor", "e032", r.e032, 0.0, 1.0);
         check("gp_plane_rotor", "e013", r.e013, 0.0, 1.0);
-        check("gp_plane_rotor", "e021", r.e021, -0.0, 1.0);
+        check("gp_plane_rotor", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Plane {
@@ -2493,9 +2481,9 @@ fn gp_plane_translator_matches_reference() {
         check("gp_plane_translator", "e2", r.e2, 0.0, 1.0);
         check("gp_plane_translator", "e3", r.e3, 0.0, 1.0);
         check("gp_plane_translator", "e123", r.e123, 0.0, 1.0);
-        check("gp_plane_translator", "e032", r.e032, -0.0, 1.0);
+        check("gp_plane_translator", "e032", r.e032, 0.0, 1.0);
         check("gp_plane_translator", "e013", r.e013, 0.0, 1.0);
-        check("gp_plane_translator", "e021", r.e021, -0.0, 1.0);
+        check("gp_plane_translator", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Plane {
@@ -2516,9 +2504,9 @@ fn gp_plane_translator_matches_reference() {
         check("gp_plane_translator", "e2", r.e2, 0.0, 1.0);
         check("gp_plane_translator", "e3", r.e3, 0.0, 1.0);
         check("gp_plane_translator", "e123", r.e123, 0.0, 1.0);
-        check("gp_plane_translator", "e032", r.e032, -0.0, 1.0);
+        check("gp_plane_translator", "e032", r.e032, 0.0, 1.0);
         check("gp_plane_translator", "e013", r.e013, 0.0, 1.0);
-        check("gp_plane_translator", "e021", r.e021, -0.0, 1.0);
+        check("gp_plane_translator", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -2547,9 +2535,9 @@ fn gp_plane_motor_matches_reference() {
         check("gp_plane_motor", "e2", r.e2, 0.0, 1.0);
         check("gp_plane_motor", "e3", r.e3, 0.0, 1.0);
         check("gp_plane_motor", "e123", r.e123, 0.0, 1.0);
-        check("gp_plane_motor", "e032", r.e032, -0.0, 1.0);
+        check("gp_plane_motor", "e032", r.e032, 0.0, 1.0);
         check("gp_plane_motor", "e013", r.e013, 0.0, 1.0);
-        check("gp_plane_motor", "e021", r.e021, -0.0, 1.0);
+        check("gp_plane_motor", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Plane {
@@ -2603,9 +2591,9 @@ fn gp_line_plane_matches_reference() {
         check("gp_line_plane", "e2", r.e2, 0.0, 1.0);
         check("gp_line_plane", "e3", r.e3, 0.0, 1.0);
         check("gp_line_plane", "e123", r.e123, 0.0, 1.0);
-        check("gp_line_plane", "e032", r.e032, -0.0, 1.0);
+        check("gp_line_plane", "e032", r.e032, 0.0, 1.0);
         check("gp_line_plane", "e013", r.e013, 0.0, 1.0);
-        check("gp_line_plane", "e021", r.e021, -0.0, 1.0);
+        check("gp_line_plane", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Line {
@@ -2674,7 +2662,7 @@ fn gp_line_line_matches_reference() {
         let r = lib::gp_line_line(a0, a1);
         check("gp_line_line", "s", r.s, 0.0, 1.0);
         check("gp_line_line", "e23", r.e23, 0.0, 1.0);
-        check("gp_line_line", "e31", r.e31, -0.0, 1.0);
+        check("gp_line_line", "e31", r.e31, 0.0, 1.0);
         check("gp_line_line", "e12", r.e12, 0.0, 1.0);
         check("gp_line_line", "e01", r.e01, 0.0, 1.0);
         check("gp_line_line", "e02", r.e02, 0.0, 1.0);
@@ -2701,7 +2689,7 @@ fn gp_line_line_matches_reference() {
         let r = lib::gp_line_line(a0, a1);
         check("gp_line_line", "s", r.s, 0.0, 2.078477768987);
         check("gp_line_line", "e23", r.e23, 0.0, 2.078477768987);
-        check("gp_line_line", "e31", r.e31, -0.0, 2.078477768987);
+        check("gp_line_line", "e31", r.e31, 0.0, 2.078477768987);
         check("gp_line_line", "e12", r.e12, 0.0, 2.078477768987);
         check("gp_line_line", "e01", r.e01, 1.40451937314, 2.078477768987);
         check("gp_line_line", "e02", r.e02, 2.078477768987, 2.078477768987);
@@ -2745,9 +2733,9 @@ fn gp_line_point_matches_reference() {
         check("gp_line_point", "e2", r.e2, 0.0, 1.0);
         check("gp_line_point", "e3", r.e3, 0.0, 1.0);
         check("gp_line_point", "e123", r.e123, 0.0, 1.0);
-        check("gp_line_point", "e032", r.e032, -0.0, 1.0);
+        check("gp_line_point", "e032", r.e032, 0.0, 1.0);
         check("gp_line_point", "e013", r.e013, 0.0, 1.0);
-        check("gp_line_point", "e021", r.e021, -0.0, 1.0);
+        check("gp_line_point", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Line {
@@ -2798,9 +2786,9 @@ fn gp_line_direction_matches_reference() {
         check("gp_line_direction", "e2", r.e2, 0.0, 1.0);
         check("gp_line_direction", "e3", r.e3, 0.0, 1.0);
         check("gp_line_direction", "e123", r.e123, 0.0, 1.0);
-        check("gp_line_direction", "e032", r.e032, -0.0, 1.0);
+        check("gp_line_direction", "e032", r.e032, 0.0, 1.0);
         check("gp_line_direction", "e013", r.e013, 0.0, 1.0);
-        check("gp_line_direction", "e021", r.e021, -0.0, 1.0);
+        check("gp_line_direction", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Line {
@@ -2822,9 +2810,9 @@ fn gp_line_direction_matches_reference() {
         check("gp_line_direction", "e2", r.e2, 0.0, 1.0);
         check("gp_line_direction", "e3", r.e3, 0.0, 1.0);
         check("gp_line_direction", "e123", r.e123, 0.0, 1.0);
-        check("gp_line_direction", "e032", r.e032, -0.0, 1.0);
+        check("gp_line_direction", "e032", r.e032, 0.0, 1.0);
         check("gp_line_direction", "e013", r.e013, 0.0, 1.0);
-        check("gp_line_direction", "e021", r.e021, -0.0, 1.0);
+        check("gp_line_direction", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -2848,7 +2836,7 @@ fn gp_line_rotor_matches_reference() {
         let r = lib::gp_line_rotor(a0, a1);
         check("gp_line_rotor", "s", r.s, 0.0, 1.0);
         check("gp_line_rotor", "e23", r.e23, 0.0, 1.0);
-        check("gp_line_rotor", "e31", r.e31, -0.0, 1.0);
+        check("gp_line_rotor", "e31", r.e31, 0.0, 1.0);
         check("gp_line_rotor", "e12", r.e12, 0.0, 1.0);
         check("gp_line_rotor", "e01", r.e01, 0.0, 1.0);
         check("gp_line_rotor", "e02", r.e02, 0.0, 1.0);
@@ -2873,7 +2861,7 @@ fn gp_line_rotor_matches_reference() {
         let r = lib::gp_line_rotor(a0, a1);
         check("gp_line_rotor", "s", r.s, 0.0, 1.756301992822);
         check("gp_line_rotor", "e23", r.e23, 0.0, 1.756301992822);
-        check("gp_line_rotor", "e31", r.e31, -0.0, 1.756301992822);
+        check("gp_line_rotor", "e31", r.e31, 0.0, 1.756301992822);
         check("gp_line_rotor", "e12", r.e12, 0.0, 1.756301992822);
         check(
             "gp_line_rotor",
@@ -2926,7 +2914,7 @@ fn gp_line_translator_matches_reference() {
         let r = lib::gp_line_translator(a0, a1);
         check("gp_line_translator", "s", r.s, 0.0, 1.0);
         check("gp_line_translator", "e23", r.e23, 0.0, 1.0);
-        check("gp_line_translator", "e31", r.e31, -0.0, 1.0);
+        check("gp_line_translator", "e31", r.e31, 0.0, 1.0);
         check("gp_line_translator", "e12", r.e12, 0.0, 1.0);
         check("gp_line_translator", "e01", r.e01, 0.0, 1.0);
         check("gp_line_translator", "e02", r.e02, 0.0, 1.0);
@@ -2951,7 +2939,7 @@ fn gp_line_translator_matches_reference() {
         let r = lib::gp_line_translator(a0, a1);
         check("gp_line_translator", "s", r.s, 0.0, 1.635869414175);
         check("gp_line_translator", "e23", r.e23, 0.0, 1.635869414175);
-        check("gp_line_translator", "e31", r.e31, -0.0, 1.635869414175);
+        check("gp_line_translator", "e31", r.e31, 0.0, 1.635869414175);
         check("gp_line_translator", "e12", r.e12, 0.0, 1.635869414175);
         check(
             "gp_line_translator",
@@ -3002,7 +2990,7 @@ fn gp_line_motor_matches_reference() {
         let r = lib::gp_line_motor(a0, a1);
         check("gp_line_motor", "s", r.s, 0.0, 1.0);
         check("gp_line_motor", "e23", r.e23, 0.0, 1.0);
-        check("gp_line_motor", "e31", r.e31, -0.0, 1.0);
+        check("gp_line_motor", "e31", r.e31, 0.0, 1.0);
         check("gp_line_motor", "e12", r.e12, 0.0, 1.0);
         check("gp_line_motor", "e01", r.e01, 0.0, 1.0);
         check("gp_line_motor", "e02", r.e02, 0.0, 1.0);
@@ -3031,7 +3019,7 @@ fn gp_line_motor_matches_reference() {
         let r = lib::gp_line_motor(a0, a1);
         check("gp_line_motor", "s", r.s, 0.0, 1.372989628737);
         check("gp_line_motor", "e23", r.e23, 0.0, 1.372989628737);
-        check("gp_line_motor", "e31", r.e31, -0.0, 1.372989628737);
+        check("gp_line_motor", "e31", r.e31, 0.0, 1.372989628737);
         check("gp_line_motor", "e12", r.e12, 0.0, 1.372989628737);
         check(
             "gp_line_motor",
@@ -3082,7 +3070,7 @@ fn gp_point_plane_matches_reference() {
         let r = lib::gp_point_plane(a0, a1);
         check("gp_point_plane", "s", r.s, 0.0, 1.0);
         check("gp_point_plane", "e23", r.e23, 0.0, 1.0);
-        check("gp_point_plane", "e31", r.e31, -0.0, 1.0);
+        check("gp_point_plane", "e31", r.e31, 0.0, 1.0);
         check("gp_point_plane", "e12", r.e12, 0.0, 1.0);
         check("gp_point_plane", "e01", r.e01, 0.0, 1.0);
         check("gp_point_plane", "e02", r.e02, 0.0, 1.0);
@@ -3105,7 +3093,7 @@ fn gp_point_plane_matches_reference() {
         let r = lib::gp_point_plane(a0, a1);
         check("gp_point_plane", "s", r.s, 0.0, 1.492960793477);
         check("gp_point_plane", "e23", r.e23, 0.0, 1.492960793477);
-        check("gp_point_plane", "e31", r.e31, -0.0, 1.492960793477);
+        check("gp_point_plane", "e31", r.e31, 0.0, 1.492960793477);
         check("gp_point_plane", "e12", r.e12, 0.0, 1.492960793477);
         check(
             "gp_point_plane",
@@ -3161,9 +3149,9 @@ fn gp_point_line_matches_reference() {
         check("gp_point_line", "e2", r.e2, 0.0, 1.0);
         check("gp_point_line", "e3", r.e3, 0.0, 1.0);
         check("gp_point_line", "e123", r.e123, 0.0, 1.0);
-        check("gp_point_line", "e032", r.e032, -0.0, 1.0);
+        check("gp_point_line", "e032", r.e032, 0.0, 1.0);
         check("gp_point_line", "e013", r.e013, 0.0, 1.0);
-        check("gp_point_line", "e021", r.e021, -0.0, 1.0);
+        check("gp_point_line", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Point {
@@ -3319,9 +3307,9 @@ fn gp_point_rotor_matches_reference() {
         check("gp_point_rotor", "e2", r.e2, 0.0, 1.0);
         check("gp_point_rotor", "e3", r.e3, 0.0, 1.0);
         check("gp_point_rotor", "e123", r.e123, 0.0, 1.0);
-        check("gp_point_rotor", "e032", r.e032, -0.0, 1.0);
+        check("gp_point_rotor", "e032", r.e032, 0.0, 1.0);
         check("gp_point_rotor", "e013", r.e013, 0.0, 1.0);
-        check("gp_point_rotor", "e021", r.e021, -0.0, 1.0);
+        check("gp_point_rotor", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Point {
@@ -3365,9 +3353,9 @@ fn gp_point_translator_matches_reference() {
         };
         let r = lib::gp_point_translator(a0, a1);
         check("gp_point_translator", "e123", r.e123, 0.0, 1.0);
-        check("gp_point_translator", "e032", r.e032, -0.0, 1.0);
+        check("gp_point_translator", "e032", r.e032, 0.0, 1.0);
         check("gp_point_translator", "e013", r.e013, 0.0, 1.0);
-        check("gp_point_translator", "e021", r.e021, -0.0, 1.0);
+        check("gp_point_translator", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Point {
@@ -3421,9 +3409,9 @@ fn gp_point_motor_matches_reference() {
         check("gp_point_motor", "e2", r.e2, 0.0, 1.0);
         check("gp_point_motor", "e3", r.e3, 0.0, 1.0);
         check("gp_point_motor", "e123", r.e123, 0.0, 1.0);
-        check("gp_point_motor", "e032", r.e032, -0.0, 1.0);
+        check("gp_point_motor", "e032", r.e032, 0.0, 1.0);
         check("gp_point_motor", "e013", r.e013, 0.0, 1.0);
-        check("gp_point_motor", "e021", r.e021, -0.0, 1.0);
+        check("gp_point_motor", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Point {
@@ -3495,7 +3483,7 @@ fn gp_direction_plane_matches_reference() {
         let r = lib::gp_direction_plane(a0, a1);
         check("gp_direction_plane", "s", r.s, 0.0, 1.0);
         check("gp_direction_plane", "e23", r.e23, 0.0, 1.0);
-        check("gp_direction_plane", "e31", r.e31, -0.0, 1.0);
+        check("gp_direction_plane", "e31", r.e31, 0.0, 1.0);
         check("gp_direction_plane", "e12", r.e12, 0.0, 1.0);
         check("gp_direction_plane", "e01", r.e01, 0.0, 1.0);
         check("gp_direction_plane", "e02", r.e02, 0.0, 1.0);
@@ -3517,7 +3505,7 @@ fn gp_direction_plane_matches_reference() {
         let r = lib::gp_direction_plane(a0, a1);
         check("gp_direction_plane", "s", r.s, 0.0, 1.0);
         check("gp_direction_plane", "e23", r.e23, 0.0, 1.0);
-        check("gp_direction_plane", "e31", r.e31, -0.0, 1.0);
+        check("gp_direction_plane", "e31", r.e31, 0.0, 1.0);
         check("gp_direction_plane", "e12", r.e12, 0.0, 1.0);
         check("gp_direction_plane", "e01", r.e01, 0.0, 1.0);
         check("gp_direction_plane", "e02", r.e02, 0.0, 1.0);
@@ -3548,9 +3536,9 @@ fn gp_direction_line_matches_reference() {
         check("gp_direction_line", "e2", r.e2, 0.0, 1.0);
         check("gp_direction_line", "e3", r.e3, 0.0, 1.0);
         check("gp_direction_line", "e123", r.e123, 0.0, 1.0);
-        check("gp_direction_line", "e032", r.e032, -0.0, 1.0);
+        check("gp_direction_line", "e032", r.e032, 0.0, 1.0);
         check("gp_direction_line", "e013", r.e013, 0.0, 1.0);
-        check("gp_direction_line", "e021", r.e021, -0.0, 1.0);
+        check("gp_direction_line", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Direction {
@@ -3572,9 +3560,9 @@ fn gp_direction_line_matches_reference() {
         check("gp_direction_line", "e2", r.e2, 0.0, 1.0);
         check("gp_direction_line", "e3", r.e3, 0.0, 1.0);
         check("gp_direction_line", "e123", r.e123, 0.0, 1.0);
-        check("gp_direction_line", "e032", r.e032, -0.0, 1.0);
+        check("gp_direction_line", "e032", r.e032, 0.0, 1.0);
         check("gp_direction_line", "e013", r.e013, 0.0, 1.0);
-        check("gp_direction_line", "e021", r.e021, -0.0, 1.0);
+        check("gp_direction_line", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -3638,9 +3626,9 @@ fn gp_direction_rotor_matches_reference() {
         check("gp_direction_rotor", "e2", r.e2, 0.0, 1.0);
         check("gp_direction_rotor", "e3", r.e3, 0.0, 1.0);
         check("gp_direction_rotor", "e123", r.e123, 0.0, 1.0);
-        check("gp_direction_rotor", "e032", r.e032, -0.0, 1.0);
+        check("gp_direction_rotor", "e032", r.e032, 0.0, 1.0);
         check("gp_direction_rotor", "e013", r.e013, 0.0, 1.0);
-        check("gp_direction_rotor", "e021", r.e021, -0.0, 1.0);
+        check("gp_direction_rotor", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Direction {
@@ -3660,9 +3648,9 @@ fn gp_direction_rotor_matches_reference() {
         check("gp_direction_rotor", "e2", r.e2, 0.0, 1.0);
         check("gp_direction_rotor", "e3", r.e3, 0.0, 1.0);
         check("gp_direction_rotor", "e123", r.e123, 0.0, 1.0);
-        check("gp_direction_rotor", "e032", r.e032, -0.0, 1.0);
+        check("gp_direction_rotor", "e032", r.e032, 0.0, 1.0);
         check("gp_direction_rotor", "e013", r.e013, 0.0, 1.0);
-        check("gp_direction_rotor", "e021", r.e021, -0.0, 1.0);
+        check("gp_direction_rotor", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -3681,9 +3669,9 @@ fn gp_direction_translator_matches_reference() {
             e03: -0.20253905690262103,
         };
         let r = lib::gp_direction_translator(a0, a1);
-        check("gp_direction_translator", "e032", r.e032, -0.0, 1.0);
+        check("gp_direction_translator", "e032", r.e032, 0.0, 1.0);
         check("gp_direction_translator", "e013", r.e013, 0.0, 1.0);
-        check("gp_direction_translator", "e021", r.e021, -0.0, 1.0);
+        check("gp_direction_translator", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Direction {
@@ -3698,9 +3686,9 @@ fn gp_direction_translator_matches_reference() {
             e03: 0.0,
         };
         let r = lib::gp_direction_translator(a0, a1);
-        check("gp_direction_translator", "e032", r.e032, -0.0, 1.0);
+        check("gp_direction_translator", "e032", r.e032, 0.0, 1.0);
         check("gp_direction_translator", "e013", r.e013, 0.0, 1.0);
-        check("gp_direction_translator", "e021", r.e021, -0.0, 1.0);
+        check("gp_direction_translator", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -3728,9 +3716,9 @@ fn gp_direction_motor_matches_reference() {
         check("gp_direction_motor", "e2", r.e2, 0.0, 1.0);
         check("gp_direction_motor", "e3", r.e3, 0.0, 1.0);
         check("gp_direction_motor", "e123", r.e123, 0.0, 1.0);
-        check("gp_direction_motor", "e032", r.e032, -0.0, 1.0);
+        check("gp_direction_motor", "e032", r.e032, 0.0, 1.0);
         check("gp_direction_motor", "e013", r.e013, 0.0, 1.0);
-        check("gp_direction_motor", "e021", r.e021, -0.0, 1.0);
+        check("gp_direction_motor", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Direction {
@@ -3754,9 +3742,9 @@ fn gp_direction_motor_matches_reference() {
         check("gp_direction_motor", "e2", r.e2, 0.0, 1.0);
         check("gp_direction_motor", "e3", r.e3, 0.0, 1.0);
         check("gp_direction_motor", "e123", r.e123, 0.0, 1.0);
-        check("gp_direction_motor", "e032", r.e032, -0.0, 1.0);
+        check("gp_direction_motor", "e032", r.e032, 0.0, 1.0);
         check("gp_direction_motor", "e013", r.e013, 0.0, 1.0);
-        check("gp_direction_motor", "e021", r.e021, -0.0, 1.0);
+        check("gp_direction_motor", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -3781,9 +3769,9 @@ fn gp_rotor_plane_matches_reference() {
         check("gp_rotor_plane", "e2", r.e2, 0.0, 1.0);
         check("gp_rotor_plane", "e3", r.e3, 0.0, 1.0);
         check("gp_rotor_plane", "e123", r.e123, 0.0, 1.0);
-        check("gp_rotor_plane", "e032", r.e032, -0.0, 1.0);
+        check("gp_rotor_plane", "e032", r.e032, 0.0, 1.0);
         check("gp_rotor_plane", "e013", r.e013, 0.0, 1.0);
-        check("gp_rotor_plane", "e021", r.e021, -0.0, 1.0);
+        check("gp_rotor_plane", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Rotor {
@@ -3804,9 +3792,9 @@ fn gp_rotor_plane_matches_reference() {
         check("gp_rotor_plane", "e2", r.e2, 0.0, 1.0);
         check("gp_rotor_plane", "e3", r.e3, 0.0, 1.0);
         check("gp_rotor_plane", "e123", r.e123, 0.0, 1.0);
-        check("gp_rotor_plane", "e032", r.e032, -0.0, 1.0);
+        check("gp_rotor_plane", "e032", r.e032, 0.0, 1.0);
         check("gp_rotor_plane", "e013", r.e013, 0.0, 1.0);
-        check("gp_rotor_plane", "e021", r.e021, -0.0, 1.0);
+        check("gp_rotor_plane", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -3830,7 +3818,7 @@ fn gp_rotor_line_matches_reference() {
         let r = lib::gp_rotor_line(a0, a1);
         check("gp_rotor_line", "s", r.s, 0.0, 1.0);
         check("gp_rotor_line", "e23", r.e23, 0.0, 1.0);
-        check("gp_rotor_line", "e31", r.e31, -0.0, 1.0);
+        check("gp_rotor_line", "e31", r.e31, 0.0, 1.0);
         check("gp_rotor_line", "e12", r.e12, 0.0, 1.0);
         check("gp_rotor_line", "e01", r.e01, 0.0, 1.0);
         check("gp_rotor_line", "e02", r.e02, 0.0, 1.0);
@@ -3855,7 +3843,7 @@ fn gp_rotor_line_matches_reference() {
         let r = lib::gp_rotor_line(a0, a1);
         check("gp_rotor_line", "s", r.s, 0.0, 1.0);
         check("gp_rotor_line", "e23", r.e23, 0.0, 1.0);
-        check("gp_rotor_line", "e31", r.e31, -0.0, 1.0);
+        check("gp_rotor_line", "e31", r.e31, 0.0, 1.0);
         check("gp_rotor_line", "e12", r.e12, 0.0, 1.0);
         check("gp_rotor_line", "e01", r.e01, 0.0, 1.0);
         check("gp_rotor_line", "e02", r.e02, 0.0, 1.0);
@@ -3885,9 +3873,9 @@ fn gp_rotor_point_matches_reference() {
         check("gp_rotor_point", "e2", r.e2, 0.0, 1.0);
         check("gp_rotor_point", "e3", r.e3, 0.0, 1.0);
         check("gp_rotor_point", "e123", r.e123, 0.0, 1.0);
-        check("gp_rotor_point", "e032", r.e032, -0.0, 1.0);
+        check("gp_rotor_point", "e032", r.e032, 0.0, 1.0);
         check("gp_rotor_point", "e013", r.e013, 0.0, 1.0);
-        check("gp_rotor_point", "e021", r.e021, -0.0, 1.0);
+        check("gp_rotor_point", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Rotor {
@@ -3908,9 +3896,9 @@ fn gp_rotor_point_matches_reference() {
         check("gp_rotor_point", "e2", r.e2, 0.0, 1.0);
         check("gp_rotor_point", "e3", r.e3, 0.0, 1.0);
         check("gp_rotor_point", "e123", r.e123, 0.0, 1.0);
-        check("gp_rotor_point", "e032", r.e032, -0.0, 1.0);
+        check("gp_rotor_point", "e032", r.e032, 0.0, 1.0);
         check("gp_rotor_point", "e013", r.e013, 0.0, 1.0);
-        check("gp_rotor_point", "e021", r.e021, -0.0, 1.0);
+        check("gp_rotor_point", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -3934,9 +3922,9 @@ fn gp_rotor_direction_matches_reference() {
         check("gp_rotor_direction", "e2", r.e2, 0.0, 1.0);
         check("gp_rotor_direction", "e3", r.e3, 0.0, 1.0);
         check("gp_rotor_direction", "e123", r.e123, 0.0, 1.0);
-        check("gp_rotor_direction", "e032", r.e032, -0.0, 1.0);
+        check("gp_rotor_direction", "e032", r.e032, 0.0, 1.0);
         check("gp_rotor_direction", "e013", r.e013, 0.0, 1.0);
-        check("gp_rotor_direction", "e021", r.e021, -0.0, 1.0);
+        check("gp_rotor_direction", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Rotor {
@@ -3956,9 +3944,9 @@ fn gp_rotor_direction_matches_reference() {
         check("gp_rotor_direction", "e2", r.e2, 0.0, 1.0);
         check("gp_rotor_direction", "e3", r.e3, 0.0, 1.0);
         check("gp_rotor_direction", "e123", r.e123, 0.0, 1.0);
-        check("gp_rotor_direction", "e032", r.e032, -0.0, 1.0);
+        check("gp_rotor_direction", "e032", r.e032, 0.0, 1.0);
         check("gp_rotor_direction", "e013", r.e013, 0.0, 1.0);
-        check("gp_rotor_direction", "e021", r.e021, -0.0, 1.0);
+        check("gp_rotor_direction", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -3980,7 +3968,7 @@ fn gp_rotor_rotor_matches_reference() {
         let r = lib::gp_rotor_rotor(a0, a1);
         check("gp_rotor_rotor", "s", r.s, 0.0, 1.0);
         check("gp_rotor_rotor", "e23", r.e23, 0.0, 1.0);
-        check("gp_rotor_rotor", "e31", r.e31, -0.0, 1.0);
+        check("gp_rotor_rotor", "e31", r.e31, 0.0, 1.0);
         check("gp_rotor_rotor", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -3999,7 +3987,7 @@ fn gp_rotor_rotor_matches_reference() {
         let r = lib::gp_rotor_rotor(a0, a1);
         check("gp_rotor_rotor", "s", r.s, 0.0, 1.0);
         check("gp_rotor_rotor", "e23", r.e23, 0.0, 1.0);
-        check("gp_rotor_rotor", "e31", r.e31, -0.0, 1.0);
+        check("gp_rotor_rotor", "e31", r.e31, 0.0, 1.0);
         check("gp_rotor_rotor", "e12", r.e12, 0.0, 1.0);
     }
 }
@@ -4022,7 +4010,7 @@ fn gp_rotor_translator_matches_reference() {
         let r = lib::gp_rotor_translator(a0, a1);
         check("gp_rotor_translator", "s", r.s, 0.0, 1.0);
         check("gp_rotor_translator", "e23", r.e23, 0.0, 1.0);
-        check("gp_rotor_translator", "e31", r.e31, -0.0, 1.0);
+        check("gp_rotor_translator", "e31", r.e31, 0.0, 1.0);
         check("gp_rotor_translator", "e12", r.e12, 0.0, 1.0);
         check("gp_rotor_translator", "e01", r.e01, 0.0, 1.0);
         check("gp_rotor_translator", "e02", r.e02, 0.0, 1.0);
@@ -4045,7 +4033,7 @@ fn gp_rotor_translator_matches_reference() {
         let r = lib::gp_rotor_translator(a0, a1);
         check("gp_rotor_translator", "s", r.s, 0.0, 1.0);
         check("gp_rotor_translator", "e23", r.e23, 0.0, 1.0);
-        check("gp_rotor_translator", "e31", r.e31, -0.0, 1.0);
+        check("gp_rotor_translator", "e31", r.e31, 0.0, 1.0);
         check("gp_rotor_translator", "e12", r.e12, 0.0, 1.0);
         check("gp_rotor_translator", "e01", r.e01, 0.0, 1.0);
         check("gp_rotor_translator", "e02", r.e02, 0.0, 1.0);
@@ -4076,7 +4064,7 @@ fn gp_rotor_motor_matches_reference() {
         let r = lib::gp_rotor_motor(a0, a1);
         check("gp_rotor_motor", "s", r.s, 0.0, 1.0);
         check("gp_rotor_motor", "e23", r.e23, 0.0, 1.0);
-        check("gp_rotor_motor", "e31", r.e31, -0.0, 1.0);
+        check("gp_rotor_motor", "e31", r.e31, 0.0, 1.0);
         check("gp_rotor_motor", "e12", r.e12, 0.0, 1.0);
         check("gp_rotor_motor", "e01", r.e01, 0.0, 1.0);
         check("gp_rotor_motor", "e02", r.e02, 0.0, 1.0);
@@ -4103,7 +4091,7 @@ fn gp_rotor_motor_matches_reference() {
         let r = lib::gp_rotor_motor(a0, a1);
         check("gp_rotor_motor", "s", r.s, 0.0, 1.0);
         check("gp_rotor_motor", "e23", r.e23, 0.0, 1.0);
-        check("gp_rotor_motor", "e31", r.e31, -0.0, 1.0);
+        check("gp_rotor_motor", "e31", r.e31, 0.0, 1.0);
         check("gp_rotor_motor", "e12", r.e12, 0.0, 1.0);
         check("gp_rotor_motor", "e01", r.e01, 0.0, 1.0);
         check("gp_rotor_motor", "e02", r.e02, 0.0, 1.0);
@@ -4133,9 +4121,9 @@ fn gp_translator_plane_matches_reference() {
         check("gp_translator_plane", "e2", r.e2, 0.0, 1.0);
         check("gp_translator_plane", "e3", r.e3, 0.0, 1.0);
         check("gp_translator_plane", "e123", r.e123, 0.0, 1.0);
-        check("gp_translator_plane", "e032", r.e032, -0.0, 1.0);
+        check("gp_translator_plane", "e032", r.e032, 0.0, 1.0);
         check("gp_translator_plane", "e013", r.e013, 0.0, 1.0);
-        check("gp_translator_plane", "e021", r.e021, -0.0, 1.0);
+        check("gp_translator_plane", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Translator {
@@ -4156,9 +4144,9 @@ fn gp_translator_plane_matches_reference() {
         check("gp_translator_plane", "e2", r.e2, 0.0, 1.0);
         check("gp_translator_plane", "e3", r.e3, 0.0, 1.0);
         check("gp_translator_plane", "e123", r.e123, 0.0, 1.0);
-        check("gp_translator_plane", "e032", r.e032, -0.0, 1.0);
+        check("gp_translator_plane", "e032", r.e032, 0.0, 1.0);
         check("gp_translator_plane", "e013", r.e013, 0.0, 1.0);
-        check("gp_translator_plane", "e021", r.e021, -0.0, 1.0);
+        check("gp_translator_plane", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -4182,7 +4170,7 @@ fn gp_translator_line_matches_reference() {
         let r = lib::gp_translator_line(a0, a1);
         check("gp_translator_line", "s", r.s, 0.0, 1.0);
         check("gp_translator_line", "e23", r.e23, 0.0, 1.0);
-        check("gp_translator_line", "e31", r.e31, -0.0, 1.0);
+        check("gp_translator_line", "e31", r.e31, 0.0, 1.0);
         check("gp_translator_line", "e12", r.e12, 0.0, 1.0);
         check("gp_translator_line", "e01", r.e01, 0.0, 1.0);
         check("gp_translator_line", "e02", r.e02, 0.0, 1.0);
@@ -4207,7 +4195,7 @@ fn gp_translator_line_matches_reference() {
         let r = lib::gp_translator_line(a0, a1);
         check("gp_translator_line", "s", r.s, 0.0, 1.0);
         check("gp_translator_line", "e23", r.e23, 0.0, 1.0);
-        check("gp_translator_line", "e31", r.e31, -0.0, 1.0);
+        check("gp_translator_line", "e31", r.e31, 0.0, 1.0);
         check("gp_translator_line", "e12", r.e12, 0.0, 1.0);
         check("gp_translator_line", "e01", r.e01, 0.0, 1.0);
         check("gp_translator_line", "e02", r.e02, 0.0, 1.0);
@@ -4233,9 +4221,9 @@ fn gp_translator_point_matches_reference() {
         };
         let r = lib::gp_translator_point(a0, a1);
         check("gp_translator_point", "e123", r.e123, 0.0, 1.0);
-        check("gp_translator_point", "e032", r.e032, -0.0, 1.0);
+        check("gp_translator_point", "e032", r.e032, 0.0, 1.0);
         check("gp_translator_point", "e013", r.e013, 0.0, 1.0);
-        check("gp_translator_point", "e021", r.e021, -0.0, 1.0);
+        check("gp_translator_point", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Translator {
@@ -4252,9 +4240,9 @@ fn gp_translator_point_matches_reference() {
         };
         let r = lib::gp_translator_point(a0, a1);
         check("gp_translator_point", "e123", r.e123, 0.0, 1.0);
-        check("gp_translator_point", "e032", r.e032, -0.0, 1.0);
+        check("gp_translator_point", "e032", r.e032, 0.0, 1.0);
         check("gp_translator_point", "e013", r.e013, 0.0, 1.0);
-        check("gp_translator_point", "e021", r.e021, -0.0, 1.0);
+        check("gp_translator_point", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -4273,9 +4261,9 @@ fn gp_translator_direction_matches_reference() {
             e021: 0.9237399306469051,
         };
         let r = lib::gp_translator_direction(a0, a1);
-        check("gp_translator_direction", "e032", r.e032, -0.0, 1.0);
+        check("gp_translator_direction", "e032", r.e032, 0.0, 1.0);
         check("gp_translator_direction", "e013", r.e013, 0.0, 1.0);
-        check("gp_translator_direction", "e021", r.e021, -0.0, 1.0);
+        check("gp_translator_direction", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Translator {
@@ -4290,9 +4278,9 @@ fn gp_translator_direction_matches_reference() {
             e021: 0.0,
         };
         let r = lib::gp_translator_direction(a0, a1);
-        check("gp_translator_direction", "e032", r.e032, -0.0, 1.0);
+        check("gp_translator_direction", "e032", r.e032, 0.0, 1.0);
         check("gp_translator_direction", "e013", r.e013, 0.0, 1.0);
-        check("gp_translator_direction", "e021", r.e021, -0.0, 1.0);
+        check("gp_translator_direction", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -4314,7 +4302,7 @@ fn gp_translator_rotor_matches_reference() {
         let r = lib::gp_translator_rotor(a0, a1);
         check("gp_translator_rotor", "s", r.s, 0.0, 1.0);
         check("gp_translator_rotor", "e23", r.e23, 0.0, 1.0);
-        check("gp_translator_rotor", "e31", r.e31, -0.0, 1.0);
+        check("gp_translator_rotor", "e31", r.e31, 0.0, 1.0);
         check("gp_translator_rotor", "e12", r.e12, 0.0, 1.0);
         check("gp_translator_rotor", "e01", r.e01, 0.0, 1.0);
         check("gp_translator_rotor", "e02", r.e02, 0.0, 1.0);
@@ -4337,7 +4325,7 @@ fn gp_translator_rotor_matches_reference() {
         let r = lib::gp_translator_rotor(a0, a1);
         check("gp_translator_rotor", "s", r.s, 0.0, 1.0);
         check("gp_translator_rotor", "e23", r.e23, 0.0, 1.0);
-        check("gp_translator_rotor", "e31", r.e31, -0.0, 1.0);
+        check("gp_translator_rotor", "e31", r.e31, 0.0, 1.0);
         check("gp_translator_rotor", "e12", r.e12, 0.0, 1.0);
         check("gp_translator_rotor", "e01", r.e01, 0.0, 1.0);
         check("gp_translator_rotor", "e02", r.e02, 0.0, 1.0);
@@ -4410,7 +4398,7 @@ fn gp_translator_motor_matches_reference() {
         let r = lib::gp_translator_motor(a0, a1);
         check("gp_translator_motor", "s", r.s, 0.0, 1.0);
         check("gp_translator_motor", "e23", r.e23, 0.0, 1.0);
-        check("gp_translator_motor", "e31", r.e31, -0.0, 1.0);
+        check("gp_translator_motor", "e31", r.e31, 0.0, 1.0);
         check("gp_translator_motor", "e12", r.e12, 0.0, 1.0);
         check("gp_translator_motor", "e01", r.e01, 0.0, 1.0);
         check("gp_translator_motor", "e02", r.e02, 0.0, 1.0);
@@ -4437,7 +4425,7 @@ fn gp_translator_motor_matches_reference() {
         let r = lib::gp_translator_motor(a0, a1);
         check("gp_translator_motor", "s", r.s, 0.0, 1.0);
         check("gp_translator_motor", "e23", r.e23, 0.0, 1.0);
-        check("gp_translator_motor", "e31", r.e31, -0.0, 1.0);
+        check("gp_translator_motor", "e31", r.e31, 0.0, 1.0);
         check("gp_translator_motor", "e12", r.e12, 0.0, 1.0);
         check("gp_translator_motor", "e01", r.e01, 0.0, 1.0);
         check("gp_translator_motor", "e02", r.e02, 0.0, 1.0);
@@ -4471,9 +4459,9 @@ fn gp_motor_plane_matches_reference() {
         check("gp_motor_plane", "e2", r.e2, 0.0, 1.0);
         check("gp_motor_plane", "e3", r.e3, 0.0, 1.0);
         check("gp_motor_plane", "e123", r.e123, 0.0, 1.0);
-        check("gp_motor_plane", "e032", r.e032, -0.0, 1.0);
+        check("gp_motor_plane", "e032", r.e032, 0.0, 1.0);
         check("gp_motor_plane", "e013", r.e013, 0.0, 1.0);
-        check("gp_motor_plane", "e021", r.e021, -0.0, 1.0);
+        check("gp_motor_plane", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Motor {
@@ -4498,9 +4486,9 @@ fn gp_motor_plane_matches_reference() {
         check("gp_motor_plane", "e2", r.e2, 0.0, 1.0);
         check("gp_motor_plane", "e3", r.e3, 0.0, 1.0);
         check("gp_motor_plane", "e123", r.e123, 0.0, 1.0);
-        check("gp_motor_plane", "e032", r.e032, -0.0, 1.0);
+        check("gp_motor_plane", "e032", r.e032, 0.0, 1.0);
         check("gp_motor_plane", "e013", r.e013, 0.0, 1.0);
-        check("gp_motor_plane", "e021", r.e021, -0.0, 1.0);
+        check("gp_motor_plane", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -4528,7 +4516,7 @@ fn gp_motor_line_matches_reference() {
         let r = lib::gp_motor_line(a0, a1);
         check("gp_motor_line", "s", r.s, 0.0, 1.0);
         check("gp_motor_line", "e23", r.e23, 0.0, 1.0);
-        check("gp_motor_line", "e31", r.e31, -0.0, 1.0);
+        check("gp_motor_line", "e31", r.e31, 0.0, 1.0);
         check("gp_motor_line", "e12", r.e12, 0.0, 1.0);
         check("gp_motor_line", "e01", r.e01, 0.0, 1.0);
         check("gp_motor_line", "e02", r.e02, 0.0, 1.0);
@@ -4557,7 +4545,7 @@ fn gp_motor_line_matches_reference() {
         let r = lib::gp_motor_line(a0, a1);
         check("gp_motor_line", "s", r.s, 0.0, 1.0);
         check("gp_motor_line", "e23", r.e23, 0.0, 1.0);
-        check("gp_motor_line", "e31", r.e31, -0.0, 1.0);
+        check("gp_motor_line", "e31", r.e31, 0.0, 1.0);
         check("gp_motor_line", "e12", r.e12, 0.0, 1.0);
         check("gp_motor_line", "e01", r.e01, 0.0, 1.0);
         check("gp_motor_line", "e02", r.e02, 0.0, 1.0);
@@ -4591,9 +4579,9 @@ fn gp_motor_point_matches_reference() {
         check("gp_motor_point", "e2", r.e2, 0.0, 1.0);
         check("gp_motor_point", "e3", r.e3, 0.0, 1.0);
         check("gp_motor_point", "e123", r.e123, 0.0, 1.0);
-        check("gp_motor_point", "e032", r.e032, -0.0, 1.0);
+        check("gp_motor_point", "e032", r.e032, 0.0, 1.0);
         check("gp_motor_point", "e013", r.e013, 0.0, 1.0);
-        check("gp_motor_point", "e021", r.e021, -0.0, 1.0);
+        check("gp_motor_point", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Motor {
@@ -4618,9 +4606,9 @@ fn gp_motor_point_matches_reference() {
         check("gp_motor_point", "e2", r.e2, 0.0, 1.0);
         check("gp_motor_point", "e3", r.e3, 0.0, 1.0);
         check("gp_motor_point", "e123", r.e123, 0.0, 1.0);
-        check("gp_motor_point", "e032", r.e032, -0.0, 1.0);
+        check("gp_motor_point", "e032", r.e032, 0.0, 1.0);
         check("gp_motor_point", "e013", r.e013, 0.0, 1.0);
-        check("gp_motor_point", "e021", r.e021, -0.0, 1.0);
+        check("gp_motor_point", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -4648,9 +4636,9 @@ fn gp_motor_direction_matches_reference() {
         check("gp_motor_direction", "e2", r.e2, 0.0, 1.0);
         check("gp_motor_direction", "e3", r.e3, 0.0, 1.0);
         check("gp_motor_direction", "e123", r.e123, 0.0, 1.0);
-        check("gp_motor_direction", "e032", r.e032, -0.0, 1.0);
+        check("gp_motor_direction", "e032", r.e032, 0.0, 1.0);
         check("gp_motor_direction", "e013", r.e013, 0.0, 1.0);
-        check("gp_motor_direction", "e021", r.e021, -0.0, 1.0);
+        check("gp_motor_direction", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Motor {
@@ -4674,9 +4662,9 @@ fn gp_motor_direction_matches_reference() {
         check("gp_motor_direction", "e2", r.e2, 0.0, 1.0);
         check("gp_motor_direction", "e3", r.e3, 0.0, 1.0);
         check("gp_motor_direction", "e123", r.e123, 0.0, 1.0);
-        check("gp_motor_direction", "e032", r.e032, -0.0, 1.0);
+        check("gp_motor_direction", "e032", r.e032, 0.0, 1.0);
         check("gp_motor_direction", "e013", r.e013, 0.0, 1.0);
-        check("gp_motor_direction", "e021", r.e021, -0.0, 1.0);
+        check("gp_motor_direction", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -4702,7 +4690,7 @@ fn gp_motor_rotor_matches_reference() {
         let r = lib::gp_motor_rotor(a0, a1);
         check("gp_motor_rotor", "s", r.s, 0.0, 1.0);
         check("gp_motor_rotor", "e23", r.e23, 0.0, 1.0);
-        check("gp_motor_rotor", "e31", r.e31, -0.0, 1.0);
+        check("gp_motor_rotor", "e31", r.e31, 0.0, 1.0);
         check("gp_motor_rotor", "e12", r.e12, 0.0, 1.0);
         check("gp_motor_rotor", "e01", r.e01, 0.0, 1.0);
         check("gp_motor_rotor", "e02", r.e02, 0.0, 1.0);
@@ -4729,7 +4717,7 @@ fn gp_motor_rotor_matches_reference() {
         let r = lib::gp_motor_rotor(a0, a1);
         check("gp_motor_rotor", "s", r.s, 0.0, 1.0);
         check("gp_motor_rotor", "e23", r.e23, 0.0, 1.0);
-        check("gp_motor_rotor", "e31", r.e31, -0.0, 1.0);
+        check("gp_motor_rotor", "e31", r.e31, 0.0, 1.0);
         check("gp_motor_rotor", "e12", r.e12, 0.0, 1.0);
         check("gp_motor_rotor", "e01", r.e01, 0.0, 1.0);
         check("gp_motor_rotor", "e02", r.e02, 0.0, 1.0);
@@ -4760,7 +4748,7 @@ fn gp_motor_translator_matches_reference() {
         let r = lib::gp_motor_translator(a0, a1);
         check("gp_motor_translator", "s", r.s, 0.0, 1.0);
         check("gp_motor_translator", "e23", r.e23, 0.0, 1.0);
-        check("gp_motor_translator", "e31", r.e31, -0.0, 1.0);
+        check("gp_motor_translator", "e31", r.e31, 0.0, 1.0);
         check("gp_motor_translator", "e12", r.e12, 0.0, 1.0);
         check("gp_motor_translator", "e01", r.e01, 0.0, 1.0);
         check("gp_motor_translator", "e02", r.e02, 0.0, 1.0);
@@ -4787,7 +4775,7 @@ fn gp_motor_translator_matches_reference() {
         let r = lib::gp_motor_translator(a0, a1);
         check("gp_motor_translator", "s", r.s, 0.0, 1.0);
         check("gp_motor_translator", "e23", r.e23, 0.0, 1.0);
-        check("gp_motor_translator", "e31", r.e31, -0.0, 1.0);
+        check("gp_motor_translator", "e31", r.e31, 0.0, 1.0);
         check("gp_motor_translator", "e12", r.e12, 0.0, 1.0);
         check("gp_motor_translator", "e01", r.e01, 0.0, 1.0);
         check("gp_motor_translator", "e02", r.e02, 0.0, 1.0);
@@ -4822,7 +4810,7 @@ fn gp_motor_motor_matches_reference() {
         let r = lib::gp_motor_motor(a0, a1);
         check("gp_motor_motor", "s", r.s, 0.0, 1.0);
         check("gp_motor_motor", "e23", r.e23, 0.0, 1.0);
-        check("gp_motor_motor", "e31", r.e31, -0.0, 1.0);
+        check("gp_motor_motor", "e31", r.e31, 0.0, 1.0);
         check("gp_motor_motor", "e12", r.e12, 0.0, 1.0);
         check("gp_motor_motor", "e01", r.e01, 0.0, 1.0);
         check("gp_motor_motor", "e02", r.e02, 0.0, 1.0);
@@ -4853,7 +4841,7 @@ fn gp_motor_motor_matches_reference() {
         let r = lib::gp_motor_motor(a0, a1);
         check("gp_motor_motor", "s", r.s, 0.0, 1.0);
         check("gp_motor_motor", "e23", r.e23, 0.0, 1.0);
-        check("gp_motor_motor", "e31", r.e31, -0.0, 1.0);
+        check("gp_motor_motor", "e31", r.e31, 0.0, 1.0);
         check("gp_motor_motor", "e12", r.e12, 0.0, 1.0);
         check("gp_motor_motor", "e01", r.e01, 0.0, 1.0);
         check("gp_motor_motor", "e02", r.e02, 0.0, 1.0);
@@ -4879,7 +4867,7 @@ fn wedge_plane_plane_matches_reference() {
         };
         let r = lib::wedge_plane_plane(a0, a1);
         check("wedge_plane_plane", "e23", r.e23, 0.0, 1.0);
-        check("wedge_plane_plane", "e31", r.e31, -0.0, 1.0);
+        check("wedge_plane_plane", "e31", r.e31, 0.0, 1.0);
         check("wedge_plane_plane", "e12", r.e12, 0.0, 1.0);
         check("wedge_plane_plane", "e01", r.e01, 0.0, 1.0);
         check("wedge_plane_plane", "e02", r.e02, 0.0, 1.0);
@@ -4900,7 +4888,7 @@ fn wedge_plane_plane_matches_reference() {
         };
         let r = lib::wedge_plane_plane(a0, a1);
         check("wedge_plane_plane", "e23", r.e23, 0.0, 1.0);
-        check("wedge_plane_plane", "e31", r.e31, -0.0, 1.0);
+        check("wedge_plane_plane", "e31", r.e31, 0.0, 1.0);
         check("wedge_plane_plane", "e12", r.e12, 0.0, 1.0);
         check("wedge_plane_plane", "e01", r.e01, 0.05896214098255, 1.0);
         check("wedge_plane_plane", "e02", r.e02, 0.1075409276406, 1.0);
@@ -4927,9 +4915,9 @@ fn wedge_plane_line_matches_reference() {
         };
         let r = lib::wedge_plane_line(a0, a1);
         check("wedge_plane_line", "e123", r.e123, 0.0, 1.0);
-        check("wedge_plane_line", "e032", r.e032, -0.0, 1.0);
+        check("wedge_plane_line", "e032", r.e032, 0.0, 1.0);
         check("wedge_plane_line", "e013", r.e013, 0.0, 1.0);
-        check("wedge_plane_line", "e021", r.e021, -0.0, 1.0);
+        check("wedge_plane_line", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Plane {
@@ -5045,9 +5033,9 @@ fn wedge_plane_rotor_matches_reference() {
         check("wedge_plane_rotor", "e2", r.e2, 0.0, 1.0);
         check("wedge_plane_rotor", "e3", r.e3, 0.0, 1.0);
         check("wedge_plane_rotor", "e123", r.e123, 0.0, 1.0);
-        check("wedge_plane_rotor", "e032", r.e032, -0.0, 1.0);
+        check("wedge_plane_rotor", "e032", r.e032, 0.0, 1.0);
         check("wedge_plane_rotor", "e013", r.e013, 0.0, 1.0);
-        check("wedge_plane_rotor", "e021", r.e021, -0.0, 1.0);
+        check("wedge_plane_rotor", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Plane {
@@ -5095,9 +5083,9 @@ fn wedge_plane_translator_matches_reference() {
         check("wedge_plane_translator", "e2", r.e2, 0.0, 1.0);
         check("wedge_plane_translator", "e3", r.e3, 0.0, 1.0);
         check("wedge_plane_translator", "e123", r.e123, 0.0, 1.0);
-        check("wedge_plane_translator", "e032", r.e032, -0.0, 1.0);
+        check("wedge_plane_translator", "e032", r.e032, 0.0, 1.0);
         check("wedge_plane_translator", "e013", r.e013, 0.0, 1.0);
-        check("wedge_plane_translator", "e021", r.e021, -0.0, 1.0);
+        check("wedge_plane_translator", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Plane {
@@ -5118,9 +5106,9 @@ fn wedge_plane_translator_matches_reference() {
         check("wedge_plane_translator", "e2", r.e2, 0.0, 1.0);
         check("wedge_plane_translator", "e3", r.e3, 0.0, 1.0);
         check("wedge_plane_translator", "e123", r.e123, 0.0, 1.0);
-        check("wedge_plane_translator", "e032", r.e032, -0.0, 1.0);
+        check("wedge_plane_translator", "e032", r.e032, 0.0, 1.0);
         check("wedge_plane_translator", "e013", r.e013, 0.0, 1.0);
-        check("wedge_plane_translator", "e021", r.e021, -0.0, 1.0);
+        check("wedge_plane_translator", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -5149,9 +5137,9 @@ fn wedge_plane_motor_matches_reference() {
         check("wedge_plane_motor", "e2", r.e2, 0.0, 1.0);
         check("wedge_plane_motor", "e3", r.e3, 0.0, 1.0);
         check("wedge_plane_motor", "e123", r.e123, 0.0, 1.0);
-        check("wedge_plane_motor", "e032", r.e032, -0.0, 1.0);
+        check("wedge_plane_motor", "e032", r.e032, 0.0, 1.0);
         check("wedge_plane_motor", "e013", r.e013, 0.0, 1.0);
-        check("wedge_plane_motor", "e021", r.e021, -0.0, 1.0);
+        check("wedge_plane_motor", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Plane {
@@ -5225,9 +5213,9 @@ fn wedge_line_plane_matches_reference() {
         };
         let r = lib::wedge_line_plane(a0, a1);
         check("wedge_line_plane", "e123", r.e123, 0.0, 1.0);
-        check("wedge_line_plane", "e032", r.e032, -0.0, 1.0);
+        check("wedge_line_plane", "e032", r.e032, 0.0, 1.0);
         check("wedge_line_plane", "e013", r.e013, 0.0, 1.0);
-        check("wedge_line_plane", "e021", r.e021, -0.0, 1.0);
+        check("wedge_line_plane", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Line {
@@ -5320,9 +5308,9 @@ fn wedge_line_rotor_matches_reference() {
             e12: 1.986645845408029,
         };
         let r = lib::wedge_line_rotor(a0, a1);
-        check("wedge_line_rotor", "s", r.s, -0.0, 1.0);
+        check("wedge_line_rotor", "s", r.s, 0.0, 1.0);
         check("wedge_line_rotor", "e23", r.e23, 0.0, 1.0);
-        check("wedge_line_rotor", "e31", r.e31, -0.0, 1.0);
+        check("wedge_line_rotor", "e31", r.e31, 0.0, 1.0);
         check("wedge_line_rotor", "e12", r.e12, 0.0, 1.0);
         check("wedge_line_rotor", "e01", r.e01, 0.0, 1.0);
         check("wedge_line_rotor", "e02", r.e02, 0.0, 1.0);
@@ -5347,7 +5335,7 @@ fn wedge_line_rotor_matches_reference() {
         let r = lib::wedge_line_rotor(a0, a1);
         check("wedge_line_rotor", "s", r.s, 0.0, 1.640656820206);
         check("wedge_line_rotor", "e23", r.e23, 0.0, 1.640656820206);
-        check("wedge_line_rotor", "e31", r.e31, -0.0, 1.640656820206);
+        check("wedge_line_rotor", "e31", r.e31, 0.0, 1.640656820206);
         check("wedge_line_rotor", "e12", r.e12, 0.0, 1.640656820206);
         check(
             "wedge_line_rotor",
@@ -5400,7 +5388,7 @@ fn wedge_line_translator_matches_reference() {
         let r = lib::wedge_line_translator(a0, a1);
         check("wedge_line_translator", "s", r.s, 0.0, 1.0);
         check("wedge_line_translator", "e23", r.e23, 0.0, 1.0);
-        check("wedge_line_translator", "e31", r.e31, -0.0, 1.0);
+        check("wedge_line_translator", "e31", r.e31, 0.0, 1.0);
         check("wedge_line_translator", "e12", r.e12, 0.0, 1.0);
         check("wedge_line_translator", "e01", r.e01, 0.0, 1.0);
         check("wedge_line_translator", "e02", r.e02, 0.0, 1.0);
@@ -5423,9 +5411,9 @@ fn wedge_line_translator_matches_reference() {
             e03: 0.45171381108714126,
         };
         let r = lib::wedge_line_translator(a0, a1);
-        check("wedge_line_translator", "s", r.s, -0.0, 4.366834245065);
+        check("wedge_line_translator", "s", r.s, 0.0, 4.366834245065);
         check("wedge_line_translator", "e23", r.e23, 0.0, 4.366834245065);
-        check("wedge_line_translator", "e31", r.e31, -0.0, 4.366834245065);
+        check("wedge_line_translator", "e31", r.e31, 0.0, 4.366834245065);
         check("wedge_line_translator", "e12", r.e12, 0.0, 4.366834245065);
         check(
             "wedge_line_translator",
@@ -5482,7 +5470,7 @@ fn wedge_line_motor_matches_reference() {
         let r = lib::wedge_line_motor(a0, a1);
         check("wedge_line_motor", "s", r.s, 0.0, 1.0);
         check("wedge_line_motor", "e23", r.e23, 0.0, 1.0);
-        check("wedge_line_motor", "e31", r.e31, -0.0, 1.0);
+        check("wedge_line_motor", "e31", r.e31, 0.0, 1.0);
         check("wedge_line_motor", "e12", r.e12, 0.0, 1.0);
         check("wedge_line_motor", "e01", r.e01, 0.0, 1.0);
         check("wedge_line_motor", "e02", r.e02, 0.0, 1.0);
@@ -5509,9 +5497,9 @@ fn wedge_line_motor_matches_reference() {
             e0123: 1.5252926347656175,
         };
         let r = lib::wedge_line_motor(a0, a1);
-        check("wedge_line_motor", "s", r.s, -0.0, 2.042978876283);
+        check("wedge_line_motor", "s", r.s, 0.0, 2.042978876283);
         check("wedge_line_motor", "e23", r.e23, 0.0, 2.042978876283);
-        check("wedge_line_motor", "e31", r.e31, -0.0, 2.042978876283);
+        check("wedge_line_motor", "e31", r.e31, 0.0, 2.042978876283);
         check("wedge_line_motor", "e12", r.e12, 0.0, 2.042978876283);
         check(
             "wedge_line_motor",
@@ -5603,9 +5591,9 @@ fn wedge_point_rotor_matches_reference() {
         };
         let r = lib::wedge_point_rotor(a0, a1);
         check("wedge_point_rotor", "e123", r.e123, 0.0, 1.0);
-        check("wedge_point_rotor", "e032", r.e032, -0.0, 1.0);
+        check("wedge_point_rotor", "e032", r.e032, 0.0, 1.0);
         check("wedge_point_rotor", "e013", r.e013, 0.0, 1.0);
-        check("wedge_point_rotor", "e021", r.e021, -0.0, 1.0);
+        check("wedge_point_rotor", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Point {
@@ -5645,9 +5633,9 @@ fn wedge_point_translator_matches_reference() {
         };
         let r = lib::wedge_point_translator(a0, a1);
         check("wedge_point_translator", "e123", r.e123, 0.0, 1.0);
-        check("wedge_point_translator", "e032", r.e032, -0.0, 1.0);
+        check("wedge_point_translator", "e032", r.e032, 0.0, 1.0);
         check("wedge_point_translator", "e013", r.e013, 0.0, 1.0);
-        check("wedge_point_translator", "e021", r.e021, -0.0, 1.0);
+        check("wedge_point_translator", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Point {
@@ -5709,9 +5697,9 @@ fn wedge_point_motor_matches_reference() {
         };
         let r = lib::wedge_point_motor(a0, a1);
         check("wedge_point_motor", "e123", r.e123, 0.0, 1.0);
-        check("wedge_point_motor", "e032", r.e032, -0.0, 1.0);
+        check("wedge_point_motor", "e032", r.e032, 0.0, 1.0);
         check("wedge_point_motor", "e013", r.e013, 0.0, 1.0);
-        check("wedge_point_motor", "e021", r.e021, -0.0, 1.0);
+        check("wedge_point_motor", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Point {
@@ -5787,9 +5775,9 @@ fn wedge_direction_rotor_matches_reference() {
             e12: 0.5680974928459864,
         };
         let r = lib::wedge_direction_rotor(a0, a1);
-        check("wedge_direction_rotor", "e032", r.e032, -0.0, 1.0);
+        check("wedge_direction_rotor", "e032", r.e032, 0.0, 1.0);
         check("wedge_direction_rotor", "e013", r.e013, 0.0, 1.0);
-        check("wedge_direction_rotor", "e021", r.e021, -0.0, 1.0);
+        check("wedge_direction_rotor", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Direction {
@@ -5804,9 +5792,9 @@ fn wedge_direction_rotor_matches_reference() {
             e12: 0.0,
         };
         let r = lib::wedge_direction_rotor(a0, a1);
-        check("wedge_direction_rotor", "e032", r.e032, -0.0, 1.0);
+        check("wedge_direction_rotor", "e032", r.e032, 0.0, 1.0);
         check("wedge_direction_rotor", "e013", r.e013, 0.0, 1.0);
-        check("wedge_direction_rotor", "e021", r.e021, -0.0, 1.0);
+        check("wedge_direction_rotor", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -5825,9 +5813,9 @@ fn wedge_direction_translator_matches_reference() {
             e03: -0.6691593433784233,
         };
         let r = lib::wedge_direction_translator(a0, a1);
-        check("wedge_direction_translator", "e032", r.e032, -0.0, 1.0);
+        check("wedge_direction_translator", "e032", r.e032, 0.0, 1.0);
         check("wedge_direction_translator", "e013", r.e013, 0.0, 1.0);
-        check("wedge_direction_translator", "e021", r.e021, -0.0, 1.0);
+        check("wedge_direction_translator", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Direction {
@@ -5842,9 +5830,9 @@ fn wedge_direction_translator_matches_reference() {
             e03: 0.0,
         };
         let r = lib::wedge_direction_translator(a0, a1);
-        check("wedge_direction_translator", "e032", r.e032, -0.0, 1.0);
+        check("wedge_direction_translator", "e032", r.e032, 0.0, 1.0);
         check("wedge_direction_translator", "e013", r.e013, 0.0, 1.0);
-        check("wedge_direction_translator", "e021", r.e021, -0.0, 1.0);
+        check("wedge_direction_translator", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -5867,9 +5855,9 @@ fn wedge_direction_motor_matches_reference() {
             e0123: -1.2191658663388538,
         };
         let r = lib::wedge_direction_motor(a0, a1);
-        check("wedge_direction_motor", "e032", r.e032, -0.0, 1.0);
+        check("wedge_direction_motor", "e032", r.e032, 0.0, 1.0);
         check("wedge_direction_motor", "e013", r.e013, 0.0, 1.0);
-        check("wedge_direction_motor", "e021", r.e021, -0.0, 1.0);
+        check("wedge_direction_motor", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Direction {
@@ -5888,9 +5876,9 @@ fn wedge_direction_motor_matches_reference() {
             e0123: 0.0,
         };
         let r = lib::wedge_direction_motor(a0, a1);
-        check("wedge_direction_motor", "e032", r.e032, -0.0, 1.0);
+        check("wedge_direction_motor", "e032", r.e032, 0.0, 1.0);
         check("wedge_direction_motor", "e013", r.e013, 0.0, 1.0);
-        check("wedge_direction_motor", "e021", r.e021, -0.0, 1.0);
+        check("wedge_direction_motor", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -5915,9 +5903,9 @@ fn wedge_rotor_plane_matches_reference() {
         check("wedge_rotor_plane", "e2", r.e2, 0.0, 1.0);
         check("wedge_rotor_plane", "e3", r.e3, 0.0, 1.0);
         check("wedge_rotor_plane", "e123", r.e123, 0.0, 1.0);
-        check("wedge_rotor_plane", "e032", r.e032, -0.0, 1.0);
+        check("wedge_rotor_plane", "e032", r.e032, 0.0, 1.0);
         check("wedge_rotor_plane", "e013", r.e013, 0.0, 1.0);
-        check("wedge_rotor_plane", "e021", r.e021, -0.0, 1.0);
+        check("wedge_rotor_plane", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Rotor {
@@ -5938,9 +5926,9 @@ fn wedge_rotor_plane_matches_reference() {
         check("wedge_rotor_plane", "e2", r.e2, 0.0, 1.0);
         check("wedge_rotor_plane", "e3", r.e3, 0.0, 1.0);
         check("wedge_rotor_plane", "e123", r.e123, 0.0, 1.0);
-        check("wedge_rotor_plane", "e032", r.e032, -0.0, 1.0);
+        check("wedge_rotor_plane", "e032", r.e032, 0.0, 1.0);
         check("wedge_rotor_plane", "e013", r.e013, 0.0, 1.0);
-        check("wedge_rotor_plane", "e021", r.e021, -0.0, 1.0);
+        check("wedge_rotor_plane", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -5964,7 +5952,7 @@ fn wedge_rotor_line_matches_reference() {
         let r = lib::wedge_rotor_line(a0, a1);
         check("wedge_rotor_line", "s", r.s, 0.0, 1.0);
         check("wedge_rotor_line", "e23", r.e23, 0.0, 1.0);
-        check("wedge_rotor_line", "e31", r.e31, -0.0, 1.0);
+        check("wedge_rotor_line", "e31", r.e31, 0.0, 1.0);
         check("wedge_rotor_line", "e12", r.e12, 0.0, 1.0);
         check("wedge_rotor_line", "e01", r.e01, 0.0, 1.0);
         check("wedge_rotor_line", "e02", r.e02, 0.0, 1.0);
@@ -5987,9 +5975,9 @@ fn wedge_rotor_line_matches_reference() {
             e03: 0.0,
         };
         let r = lib::wedge_rotor_line(a0, a1);
-        check("wedge_rotor_line", "s", r.s, -0.0, 1.0);
+        check("wedge_rotor_line", "s", r.s, 0.0, 1.0);
         check("wedge_rotor_line", "e23", r.e23, 0.0, 1.0);
-        check("wedge_rotor_line", "e31", r.e31, -0.0, 1.0);
+        check("wedge_rotor_line", "e31", r.e31, 0.0, 1.0);
         check("wedge_rotor_line", "e12", r.e12, 0.0, 1.0);
         check("wedge_rotor_line", "e01", r.e01, 0.0, 1.0);
         check("wedge_rotor_line", "e02", r.e02, 0.0, 1.0);
@@ -6015,9 +6003,9 @@ fn wedge_rotor_point_matches_reference() {
         };
         let r = lib::wedge_rotor_point(a0, a1);
         check("wedge_rotor_point", "e123", r.e123, 0.0, 1.0);
-        check("wedge_rotor_point", "e032", r.e032, -0.0, 1.0);
+        check("wedge_rotor_point", "e032", r.e032, 0.0, 1.0);
         check("wedge_rotor_point", "e013", r.e013, 0.0, 1.0);
-        check("wedge_rotor_point", "e021", r.e021, -0.0, 1.0);
+        check("wedge_rotor_point", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Rotor {
@@ -6034,9 +6022,9 @@ fn wedge_rotor_point_matches_reference() {
         };
         let r = lib::wedge_rotor_point(a0, a1);
         check("wedge_rotor_point", "e123", r.e123, 0.0, 1.0);
-        check("wedge_rotor_point", "e032", r.e032, -0.0, 1.0);
+        check("wedge_rotor_point", "e032", r.e032, 0.0, 1.0);
         check("wedge_rotor_point", "e013", r.e013, 0.0, 1.0);
-        check("wedge_rotor_point", "e021", r.e021, -0.0, 1.0);
+        check("wedge_rotor_point", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -6055,9 +6043,9 @@ fn wedge_rotor_direction_matches_reference() {
             e021: 1.3229638651386795,
         };
         let r = lib::wedge_rotor_direction(a0, a1);
-        check("wedge_rotor_direction", "e032", r.e032, -0.0, 1.0);
+        check("wedge_rotor_direction", "e032", r.e032, 0.0, 1.0);
         check("wedge_rotor_direction", "e013", r.e013, 0.0, 1.0);
-        check("wedge_rotor_direction", "e021", r.e021, -0.0, 1.0);
+        check("wedge_rotor_direction", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Rotor {
@@ -6072,9 +6060,9 @@ fn wedge_rotor_direction_matches_reference() {
             e021: 0.0,
         };
         let r = lib::wedge_rotor_direction(a0, a1);
-        check("wedge_rotor_direction", "e032", r.e032, -0.0, 1.0);
+        check("wedge_rotor_direction", "e032", r.e032, 0.0, 1.0);
         check("wedge_rotor_direction", "e013", r.e013, 0.0, 1.0);
-        check("wedge_rotor_direction", "e021", r.e021, -0.0, 1.0);
+        check("wedge_rotor_direction", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -6096,7 +6084,7 @@ fn wedge_rotor_rotor_matches_reference() {
         let r = lib::wedge_rotor_rotor(a0, a1);
         check("wedge_rotor_rotor", "s", r.s, 0.0, 1.0);
         check("wedge_rotor_rotor", "e23", r.e23, 0.0, 1.0);
-        check("wedge_rotor_rotor", "e31", r.e31, -0.0, 1.0);
+        check("wedge_rotor_rotor", "e31", r.e31, 0.0, 1.0);
         check("wedge_rotor_rotor", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -6115,7 +6103,7 @@ fn wedge_rotor_rotor_matches_reference() {
         let r = lib::wedge_rotor_rotor(a0, a1);
         check("wedge_rotor_rotor", "s", r.s, 0.0, 1.0);
         check("wedge_rotor_rotor", "e23", r.e23, 0.0, 1.0);
-        check("wedge_rotor_rotor", "e31", r.e31, -0.0, 1.0);
+        check("wedge_rotor_rotor", "e31", r.e31, 0.0, 1.0);
         check("wedge_rotor_rotor", "e12", r.e12, 0.0, 1.0);
     }
 }
@@ -6138,7 +6126,7 @@ fn wedge_rotor_translator_matches_reference() {
         let r = lib::wedge_rotor_translator(a0, a1);
         check("wedge_rotor_translator", "s", r.s, 0.0, 1.0);
         check("wedge_rotor_translator", "e23", r.e23, 0.0, 1.0);
-        check("wedge_rotor_translator", "e31", r.e31, -0.0, 1.0);
+        check("wedge_rotor_translator", "e31", r.e31, 0.0, 1.0);
         check("wedge_rotor_translator", "e12", r.e12, 0.0, 1.0);
         check("wedge_rotor_translator", "e01", r.e01, 0.0, 1.0);
         check("wedge_rotor_translator", "e02", r.e02, 0.0, 1.0);
@@ -6159,9 +6147,9 @@ fn wedge_rotor_translator_matches_reference() {
             e03: 0.0,
         };
         let r = lib::wedge_rotor_translator(a0, a1);
-        check("wedge_rotor_translator", "s", r.s, -0.0, 1.0);
+        check("wedge_rotor_translator", "s", r.s, 0.0, 1.0);
         check("wedge_rotor_translator", "e23", r.e23, 0.0, 1.0);
-        check("wedge_rotor_translator", "e31", r.e31, -0.0, 1.0);
+        check("wedge_rotor_translator", "e31", r.e31, 0.0, 1.0);
         check("wedge_rotor_translator", "e12", r.e12, 0.0, 1.0);
         check("wedge_rotor_translator", "e01", r.e01, 0.0, 1.0);
         check("wedge_rotor_translator", "e02", r.e02, 0.0, 1.0);
@@ -6190,9 +6178,9 @@ fn wedge_rotor_motor_matches_reference() {
             e0123: -0.21450674446181217,
         };
         let r = lib::wedge_rotor_motor(a0, a1);
-        check("wedge_rotor_motor", "s", r.s, -0.0, 1.0);
+        check("wedge_rotor_motor", "s", r.s, 0.0, 1.0);
         check("wedge_rotor_motor", "e23", r.e23, 0.0, 1.0);
-        check("wedge_rotor_motor", "e31", r.e31, -0.0, 1.0);
+        check("wedge_rotor_motor", "e31", r.e31, 0.0, 1.0);
         check("wedge_rotor_motor", "e12", r.e12, 0.0, 1.0);
         check("wedge_rotor_motor", "e01", r.e01, 0.0, 1.0);
         check("wedge_rotor_motor", "e02", r.e02, 0.0, 1.0);
@@ -6217,9 +6205,9 @@ fn wedge_rotor_motor_matches_reference() {
             e0123: 0.0,
         };
         let r = lib::wedge_rotor_motor(a0, a1);
-        check("wedge_rotor_motor", "s", r.s, -0.0, 1.0);
+        check("wedge_rotor_motor", "s", r.s, 0.0, 1.0);
         check("wedge_rotor_motor", "e23", r.e23, 0.0, 1.0);
-        check("wedge_rotor_motor", "e31", r.e31, -0.0, 1.0);
+        check("wedge_rotor_motor", "e31", r.e31, 0.0, 1.0);
         check("wedge_rotor_motor", "e12", r.e12, 0.0, 1.0);
         check("wedge_rotor_motor", "e01", r.e01, 0.0, 1.0);
         check("wedge_rotor_motor", "e02", r.e02, 0.0, 1.0);
@@ -6249,9 +6237,9 @@ fn wedge_translator_plane_matches_reference() {
         check("wedge_translator_plane", "e2", r.e2, 0.0, 1.0);
         check("wedge_translator_plane", "e3", r.e3, 0.0, 1.0);
         check("wedge_translator_plane", "e123", r.e123, 0.0, 1.0);
-        check("wedge_translator_plane", "e032", r.e032, -0.0, 1.0);
+        check("wedge_translator_plane", "e032", r.e032, 0.0, 1.0);
         check("wedge_translator_plane", "e013", r.e013, 0.0, 1.0);
-        check("wedge_translator_plane", "e021", r.e021, -0.0, 1.0);
+        check("wedge_translator_plane", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Translator {
@@ -6272,9 +6260,9 @@ fn wedge_translator_plane_matches_reference() {
         check("wedge_translator_plane", "e2", r.e2, 0.0, 1.0);
         check("wedge_translator_plane", "e3", r.e3, 0.0, 1.0);
         check("wedge_translator_plane", "e123", r.e123, 0.0, 1.0);
-        check("wedge_translator_plane", "e032", r.e032, -0.0, 1.0);
+        check("wedge_translator_plane", "e032", r.e032, 0.0, 1.0);
         check("wedge_translator_plane", "e013", r.e013, 0.0, 1.0);
-        check("wedge_translator_plane", "e021", r.e021, -0.0, 1.0);
+        check("wedge_translator_plane", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -6298,7 +6286,7 @@ fn wedge_translator_line_matches_reference() {
         let r = lib::wedge_translator_line(a0, a1);
         check("wedge_translator_line", "s", r.s, 0.0, 1.0);
         check("wedge_translator_line", "e23", r.e23, 0.0, 1.0);
-        check("wedge_translator_line", "e31", r.e31, -0.0, 1.0);
+        check("wedge_translator_line", "e31", r.e31, 0.0, 1.0);
         check("wedge_translator_line", "e12", r.e12, 0.0, 1.0);
         check("wedge_translator_line", "e01", r.e01, 0.0, 1.0);
         check("wedge_translator_line", "e02", r.e02, 0.0, 1.0);
@@ -6321,9 +6309,9 @@ fn wedge_translator_line_matches_reference() {
             e03: 0.0,
         };
         let r = lib::wedge_translator_line(a0, a1);
-        check("wedge_translator_line", "s", r.s, -0.0, 1.0);
+        check("wedge_translator_line", "s", r.s, 0.0, 1.0);
         check("wedge_translator_line", "e23", r.e23, 0.0, 1.0);
-        check("wedge_translator_line", "e31", r.e31, -0.0, 1.0);
+        check("wedge_translator_line", "e31", r.e31, 0.0, 1.0);
         check("wedge_translator_line", "e12", r.e12, 0.0, 1.0);
         check("wedge_translator_line", "e01", r.e01, 0.0, 1.0);
         check("wedge_translator_line", "e02", r.e02, 0.0, 1.0);
@@ -6349,9 +6337,9 @@ fn wedge_translator_point_matches_reference() {
         };
         let r = lib::wedge_translator_point(a0, a1);
         check("wedge_translator_point", "e123", r.e123, 0.0, 1.0);
-        check("wedge_translator_point", "e032", r.e032, -0.0, 1.0);
+        check("wedge_translator_point", "e032", r.e032, 0.0, 1.0);
         check("wedge_translator_point", "e013", r.e013, 0.0, 1.0);
-        check("wedge_translator_point", "e021", r.e021, -0.0, 1.0);
+        check("wedge_translator_point", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Translator {
@@ -6368,9 +6356,9 @@ fn wedge_translator_point_matches_reference() {
         };
         let r = lib::wedge_translator_point(a0, a1);
         check("wedge_translator_point", "e123", r.e123, 0.0, 1.0);
-        check("wedge_translator_point", "e032", r.e032, -0.0, 1.0);
+        check("wedge_translator_point", "e032", r.e032, 0.0, 1.0);
         check("wedge_translator_point", "e013", r.e013, 0.0, 1.0);
-        check("wedge_translator_point", "e021", r.e021, -0.0, 1.0);
+        check("wedge_translator_point", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -6389,9 +6377,9 @@ fn wedge_translator_direction_matches_reference() {
             e021: -0.4758033422625121,
         };
         let r = lib::wedge_translator_direction(a0, a1);
-        check("wedge_translator_direction", "e032", r.e032, -0.0, 1.0);
+        check("wedge_translator_direction", "e032", r.e032, 0.0, 1.0);
         check("wedge_translator_direction", "e013", r.e013, 0.0, 1.0);
-        check("wedge_translator_direction", "e021", r.e021, -0.0, 1.0);
+        check("wedge_translator_direction", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Translator {
@@ -6406,9 +6394,9 @@ fn wedge_translator_direction_matches_reference() {
             e021: 0.0,
         };
         let r = lib::wedge_translator_direction(a0, a1);
-        check("wedge_translator_direction", "e032", r.e032, -0.0, 1.0);
+        check("wedge_translator_direction", "e032", r.e032, 0.0, 1.0);
         check("wedge_translator_direction", "e013", r.e013, 0.0, 1.0);
-        check("wedge_translator_direction", "e021", r.e021, -0.0, 1.0);
+        check("wedge_translator_direction", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -6430,7 +6418,7 @@ fn wedge_translator_rotor_matches_reference() {
         let r = lib::wedge_translator_rotor(a0, a1);
         check("wedge_translator_rotor", "s", r.s, 0.0, 1.0);
         check("wedge_translator_rotor", "e23", r.e23, 0.0, 1.0);
-        check("wedge_translator_rotor", "e31", r.e31, -0.0, 1.0);
+        check("wedge_translator_rotor", "e31", r.e31, 0.0, 1.0);
         check("wedge_translator_rotor", "e12", r.e12, 0.0, 1.0);
         check("wedge_translator_rotor", "e01", r.e01, 0.0, 1.0);
         check("wedge_translator_rotor", "e02", r.e02, 0.0, 1.0);
@@ -6453,7 +6441,7 @@ fn wedge_translator_rotor_matches_reference() {
         let r = lib::wedge_translator_rotor(a0, a1);
         check("wedge_translator_rotor", "s", r.s, 0.0, 1.0);
         check("wedge_translator_rotor", "e23", r.e23, 0.0, 1.0);
-        check("wedge_translator_rotor", "e31", r.e31, -0.0, 1.0);
+        check("wedge_translator_rotor", "e31", r.e31, 0.0, 1.0);
         check("wedge_translator_rotor", "e12", r.e12, 0.0, 1.0);
         check("wedge_translator_rotor", "e01", r.e01, 0.0, 1.0);
         check("wedge_translator_rotor", "e02", r.e02, 0.0, 1.0);
@@ -6526,7 +6514,7 @@ fn wedge_translator_motor_matches_reference() {
         let r = lib::wedge_translator_motor(a0, a1);
         check("wedge_translator_motor", "s", r.s, 0.0, 1.0);
         check("wedge_translator_motor", "e23", r.e23, 0.0, 1.0);
-        check("wedge_translator_motor", "e31", r.e31, -0.0, 1.0);
+        check("wedge_translator_motor", "e31", r.e31, 0.0, 1.0);
         check("wedge_translator_motor", "e12", r.e12, 0.0, 1.0);
         check("wedge_translator_motor", "e01", r.e01, 0.0, 1.0);
         check("wedge_translator_motor", "e02", r.e02, 0.0, 1.0);
@@ -6553,7 +6541,7 @@ fn wedge_translator_motor_matches_reference() {
         let r = lib::wedge_translator_motor(a0, a1);
         check("wedge_translator_motor", "s", r.s, 0.0, 1.0);
         check("wedge_translator_motor", "e23", r.e23, 0.0, 1.0);
-        check("wedge_translator_motor", "e31", r.e31, -0.0, 1.0);
+        check("wedge_translator_motor", "e31", r.e31, 0.0, 1.0);
         check("wedge_translator_motor", "e12", r.e12, 0.0, 1.0);
         check("wedge_translator_motor", "e01", r.e01, 0.0, 1.0);
         check("wedge_translator_motor", "e02", r.e02, 0.0, 1.0);
@@ -6587,9 +6575,9 @@ fn wedge_motor_plane_matches_reference() {
         check("wedge_motor_plane", "e2", r.e2, 0.0, 1.0);
         check("wedge_motor_plane", "e3", r.e3, 0.0, 1.0);
         check("wedge_motor_plane", "e123", r.e123, 0.0, 1.0);
-        check("wedge_motor_plane", "e032", r.e032, -0.0, 1.0);
+        check("wedge_motor_plane", "e032", r.e032, 0.0, 1.0);
         check("wedge_motor_plane", "e013", r.e013, 0.0, 1.0);
-        check("wedge_motor_plane", "e021", r.e021, -0.0, 1.0);
+        check("wedge_motor_plane", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Motor {
@@ -6614,9 +6602,9 @@ fn wedge_motor_plane_matches_reference() {
         check("wedge_motor_plane", "e2", r.e2, 0.0, 1.0);
         check("wedge_motor_plane", "e3", r.e3, 0.0, 1.0);
         check("wedge_motor_plane", "e123", r.e123, 0.0, 1.0);
-        check("wedge_motor_plane", "e032", r.e032, -0.0, 1.0);
+        check("wedge_motor_plane", "e032", r.e032, 0.0, 1.0);
         check("wedge_motor_plane", "e013", r.e013, 0.0, 1.0);
-        check("wedge_motor_plane", "e021", r.e021, -0.0, 1.0);
+        check("wedge_motor_plane", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -6644,7 +6632,7 @@ fn wedge_motor_line_matches_reference() {
         let r = lib::wedge_motor_line(a0, a1);
         check("wedge_motor_line", "s", r.s, 0.0, 1.0);
         check("wedge_motor_line", "e23", r.e23, 0.0, 1.0);
-        check("wedge_motor_line", "e31", r.e31, -0.0, 1.0);
+        check("wedge_motor_line", "e31", r.e31, 0.0, 1.0);
         check("wedge_motor_line", "e12", r.e12, 0.0, 1.0);
         check("wedge_motor_line", "e01", r.e01, 0.0, 1.0);
         check("wedge_motor_line", "e02", r.e02, 0.0, 1.0);
@@ -6671,9 +6659,9 @@ fn wedge_motor_line_matches_reference() {
             e03: 0.0,
         };
         let r = lib::wedge_motor_line(a0, a1);
-        check("wedge_motor_line", "s", r.s, -0.0, 1.0);
+        check("wedge_motor_line", "s", r.s, 0.0, 1.0);
         check("wedge_motor_line", "e23", r.e23, 0.0, 1.0);
-        check("wedge_motor_line", "e31", r.e31, -0.0, 1.0);
+        check("wedge_motor_line", "e31", r.e31, 0.0, 1.0);
         check("wedge_motor_line", "e12", r.e12, 0.0, 1.0);
         check("wedge_motor_line", "e01", r.e01, 0.0, 1.0);
         check("wedge_motor_line", "e02", r.e02, 0.0, 1.0);
@@ -6703,9 +6691,9 @@ fn wedge_motor_point_matches_reference() {
         };
         let r = lib::wedge_motor_point(a0, a1);
         check("wedge_motor_point", "e123", r.e123, 0.0, 1.0);
-        check("wedge_motor_point", "e032", r.e032, -0.0, 1.0);
+        check("wedge_motor_point", "e032", r.e032, 0.0, 1.0);
         check("wedge_motor_point", "e013", r.e013, 0.0, 1.0);
-        check("wedge_motor_point", "e021", r.e021, -0.0, 1.0);
+        check("wedge_motor_point", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Motor {
@@ -6726,9 +6714,9 @@ fn wedge_motor_point_matches_reference() {
         };
         let r = lib::wedge_motor_point(a0, a1);
         check("wedge_motor_point", "e123", r.e123, 0.0, 1.0);
-        check("wedge_motor_point", "e032", r.e032, -0.0, 1.0);
+        check("wedge_motor_point", "e032", r.e032, 0.0, 1.0);
         check("wedge_motor_point", "e013", r.e013, 0.0, 1.0);
-        check("wedge_motor_point", "e021", r.e021, -0.0, 1.0);
+        check("wedge_motor_point", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -6751,9 +6739,9 @@ fn wedge_motor_direction_matches_reference() {
             e021: 0.7383747363847755,
         };
         let r = lib::wedge_motor_direction(a0, a1);
-        check("wedge_motor_direction", "e032", r.e032, -0.0, 1.0);
+        check("wedge_motor_direction", "e032", r.e032, 0.0, 1.0);
         check("wedge_motor_direction", "e013", r.e013, 0.0, 1.0);
-        check("wedge_motor_direction", "e021", r.e021, -0.0, 1.0);
+        check("wedge_motor_direction", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Motor {
@@ -6772,9 +6760,9 @@ fn wedge_motor_direction_matches_reference() {
             e021: 0.0,
         };
         let r = lib::wedge_motor_direction(a0, a1);
-        check("wedge_motor_direction", "e032", r.e032, -0.0, 1.0);
+        check("wedge_motor_direction", "e032", r.e032, 0.0, 1.0);
         check("wedge_motor_direction", "e013", r.e013, 0.0, 1.0);
-        check("wedge_motor_direction", "e021", r.e021, -0.0, 1.0);
+        check("wedge_motor_direction", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -6798,9 +6786,9 @@ fn wedge_motor_rotor_matches_reference() {
             e12: -0.082108963891719,
         };
         let r = lib::wedge_motor_rotor(a0, a1);
-        check("wedge_motor_rotor", "s", r.s, -0.0, 1.0);
+        check("wedge_motor_rotor", "s", r.s, 0.0, 1.0);
         check("wedge_motor_rotor", "e23", r.e23, 0.0, 1.0);
-        check("wedge_motor_rotor", "e31", r.e31, -0.0, 1.0);
+        check("wedge_motor_rotor", "e31", r.e31, 0.0, 1.0);
         check("wedge_motor_rotor", "e12", r.e12, 0.0, 1.0);
         check("wedge_motor_rotor", "e01", r.e01, 0.0, 1.0);
         check("wedge_motor_rotor", "e02", r.e02, 0.0, 1.0);
@@ -6827,7 +6815,7 @@ fn wedge_motor_rotor_matches_reference() {
         let r = lib::wedge_motor_rotor(a0, a1);
         check("wedge_motor_rotor", "s", r.s, 0.0, 1.0);
         check("wedge_motor_rotor", "e23", r.e23, 0.0, 1.0);
-        check("wedge_motor_rotor", "e31", r.e31, -0.0, 1.0);
+        check("wedge_motor_rotor", "e31", r.e31, 0.0, 1.0);
         check("wedge_motor_rotor", "e12", r.e12, 0.0, 1.0);
         check("wedge_motor_rotor", "e01", r.e01, 0.0, 1.0);
         check("wedge_motor_rotor", "e02", r.e02, 0.0, 1.0);
@@ -6856,9 +6844,9 @@ fn wedge_motor_translator_matches_reference() {
             e03: -1.0750871411349066,
         };
         let r = lib::wedge_motor_translator(a0, a1);
-        check("wedge_motor_translator", "s", r.s, -0.0, 1.0);
+        check("wedge_motor_translator", "s", r.s, 0.0, 1.0);
         check("wedge_motor_translator", "e23", r.e23, 0.0, 1.0);
-        check("wedge_motor_translator", "e31", r.e31, -0.0, 1.0);
+        check("wedge_motor_translator", "e31", r.e31, 0.0, 1.0);
         check("wedge_motor_translator", "e12", r.e12, 0.0, 1.0);
         check("wedge_motor_translator", "e01", r.e01, 0.0, 1.0);
         check("wedge_motor_translator", "e02", r.e02, 0.0, 1.0);
@@ -6885,7 +6873,7 @@ fn wedge_motor_translator_matches_reference() {
         let r = lib::wedge_motor_translator(a0, a1);
         check("wedge_motor_translator", "s", r.s, 0.0, 1.0);
         check("wedge_motor_translator", "e23", r.e23, 0.0, 1.0);
-        check("wedge_motor_translator", "e31", r.e31, -0.0, 1.0);
+        check("wedge_motor_translator", "e31", r.e31, 0.0, 1.0);
         check("wedge_motor_translator", "e12", r.e12, 0.0, 1.0);
         check("wedge_motor_translator", "e01", r.e01, 0.0, 1.0);
         check("wedge_motor_translator", "e02", r.e02, 0.0, 1.0);
@@ -6918,9 +6906,9 @@ fn wedge_motor_motor_matches_reference() {
             e0123: -0.37866788641358723,
         };
         let r = lib::wedge_motor_motor(a0, a1);
-        check("wedge_motor_motor", "s", r.s, -0.0, 1.0);
+        check("wedge_motor_motor", "s", r.s, 0.0, 1.0);
         check("wedge_motor_motor", "e23", r.e23, 0.0, 1.0);
-        check("wedge_motor_motor", "e31", r.e31, -0.0, 1.0);
+        check("wedge_motor_motor", "e31", r.e31, 0.0, 1.0);
         check("wedge_motor_motor", "e12", r.e12, 0.0, 1.0);
         check("wedge_motor_motor", "e01", r.e01, 0.0, 1.0);
         check("wedge_motor_motor", "e02", r.e02, 0.0, 1.0);
@@ -6951,7 +6939,7 @@ fn wedge_motor_motor_matches_reference() {
         let r = lib::wedge_motor_motor(a0, a1);
         check("wedge_motor_motor", "s", r.s, 0.0, 1.0);
         check("wedge_motor_motor", "e23", r.e23, 0.0, 1.0);
-        check("wedge_motor_motor", "e31", r.e31, -0.0, 1.0);
+        check("wedge_motor_motor", "e31", r.e31, 0.0, 1.0);
         check("wedge_motor_motor", "e12", r.e12, 0.0, 1.0);
         check("wedge_motor_motor", "e01", r.e01, 0.0, 1.0);
         check("wedge_motor_motor", "e02", r.e02, 0.0, 1.0);
@@ -7051,9 +7039,9 @@ fn join_plane_motor_matches_reference() {
         };
         let r = lib::join_plane_motor(a0, a1);
         check("join_plane_motor", "e0", r.e0, 0.0, 1.0);
-        check("join_plane_motor", "e1", r.e1, -0.0, 1.0);
+        check("join_plane_motor", "e1", r.e1, 0.0, 1.0);
         check("join_plane_motor", "e2", r.e2, 0.0, 1.0);
-        check("join_plane_motor", "e3", r.e3, -0.0, 1.0);
+        check("join_plane_motor", "e3", r.e3, 0.0, 1.0);
     }
     {
         let a0 = lib::Plane {
@@ -7074,9 +7062,9 @@ fn join_plane_motor_matches_reference() {
         };
         let r = lib::join_plane_motor(a0, a1);
         check("join_plane_motor", "e0", r.e0, -0.0838913349904, 1.0);
-        check("join_plane_motor", "e1", r.e1, -0.0, 1.0);
+        check("join_plane_motor", "e1", r.e1, 0.0, 1.0);
         check("join_plane_motor", "e2", r.e2, 0.0, 1.0);
-        check("join_plane_motor", "e3", r.e3, -0.0, 1.0);
+        check("join_plane_motor", "e3", r.e3, 0.0, 1.0);
     }
 }
 
@@ -7143,9 +7131,9 @@ fn join_line_point_matches_reference() {
         };
         let r = lib::join_line_point(a0, a1);
         check("join_line_point", "e0", r.e0, 0.0, 1.0);
-        check("join_line_point", "e1", r.e1, -0.0, 1.0);
+        check("join_line_point", "e1", r.e1, 0.0, 1.0);
         check("join_line_point", "e2", r.e2, 0.0, 1.0);
-        check("join_line_point", "e3", r.e3, -0.0, 1.0);
+        check("join_line_point", "e3", r.e3, 0.0, 1.0);
     }
     {
         let a0 = lib::Line {
@@ -7212,9 +7200,9 @@ fn join_line_direction_matches_reference() {
         };
         let r = lib::join_line_direction(a0, a1);
         check("join_line_direction", "e0", r.e0, 0.0, 1.0);
-        check("join_line_direction", "e1", r.e1, -0.0, 1.0);
+        check("join_line_direction", "e1", r.e1, 0.0, 1.0);
         check("join_line_direction", "e2", r.e2, 0.0, 1.0);
-        check("join_line_direction", "e3", r.e3, -0.0, 1.0);
+        check("join_line_direction", "e3", r.e3, 0.0, 1.0);
     }
     {
         let a0 = lib::Line {
@@ -7232,9 +7220,9 @@ fn join_line_direction_matches_reference() {
         };
         let r = lib::join_line_direction(a0, a1);
         check("join_line_direction", "e0", r.e0, -0.145914118837, 1.0);
-        check("join_line_direction", "e1", r.e1, -0.0, 1.0);
+        check("join_line_direction", "e1", r.e1, 0.0, 1.0);
         check("join_line_direction", "e2", r.e2, 0.0, 1.0);
-        check("join_line_direction", "e3", r.e3, -0.0, 1.0);
+        check("join_line_direction", "e3", r.e3, 0.0, 1.0);
     }
 }
 
@@ -7345,9 +7333,9 @@ fn join_line_motor_matches_reference() {
         check("join_line_motor", "e31", r.e31, 0.0, 1.0);
         check("join_line_motor", "e12", r.e12, 0.0, 1.0);
         check("join_line_motor", "e01", r.e01, 0.0, 1.0);
-        check("join_line_motor", "e02", r.e02, -0.0, 1.0);
+        check("join_line_motor", "e02", r.e02, 0.0, 1.0);
         check("join_line_motor", "e03", r.e03, 0.0, 1.0);
-        check("join_line_motor", "e0123", r.e0123, -0.0, 1.0);
+        check("join_line_motor", "e0123", r.e0123, 0.0, 1.0);
     }
     {
         let a0 = lib::Line {
@@ -7376,7 +7364,7 @@ fn join_line_motor_matches_reference() {
         check("join_line_motor", "e01", r.e01, 0.3537327637767, 1.0);
         check("join_line_motor", "e02", r.e02, -0.5311376191852, 1.0);
         check("join_line_motor", "e03", r.e03, 0.003178879746523, 1.0);
-        check("join_line_motor", "e0123", r.e0123, -0.0, 1.0);
+        check("join_line_motor", "e0123", r.e0123, 0.0, 1.0);
     }
 }
 
@@ -7435,9 +7423,9 @@ fn join_point_line_matches_reference() {
         };
         let r = lib::join_point_line(a0, a1);
         check("join_point_line", "e0", r.e0, 0.0, 1.0);
-        check("join_point_line", "e1", r.e1, -0.0, 1.0);
+        check("join_point_line", "e1", r.e1, 0.0, 1.0);
         check("join_point_line", "e2", r.e2, 0.0, 1.0);
-        check("join_point_line", "e3", r.e3, -0.0, 1.0);
+        check("join_point_line", "e3", r.e3, 0.0, 1.0);
     }
     {
         let a0 = lib::Point {
@@ -7560,10 +7548,10 @@ fn join_point_direction_matches_reference() {
         };
         let r = lib::join_point_direction(a0, a1);
         check("join_point_direction", "e23", r.e23, 0.0, 1.0);
-        check("join_point_direction", "e31", r.e31, -0.0, 1.0);
+        check("join_point_direction", "e31", r.e31, 0.0, 1.0);
         check("join_point_direction", "e12", r.e12, 0.0, 1.0);
         check("join_point_direction", "e01", r.e01, 0.0, 1.0);
-        check("join_point_direction", "e02", r.e02, -0.0, 1.0);
+        check("join_point_direction", "e02", r.e02, 0.0, 1.0);
         check("join_point_direction", "e03", r.e03, 0.0, 1.0);
     }
     {
@@ -7580,7 +7568,7 @@ fn join_point_direction_matches_reference() {
         };
         let r = lib::join_point_direction(a0, a1);
         check("join_point_direction", "e23", r.e23, 0.0, 3.055679686016);
-        check("join_point_direction", "e31", r.e31, -0.0, 3.055679686016);
+        check("join_point_direction", "e31", r.e31, 0.0, 3.055679686016);
         check("join_point_direction", "e12", r.e12, 0.0, 3.055679686016);
         check(
             "join_point_direction",
@@ -7623,9 +7611,9 @@ fn join_point_rotor_matches_reference() {
         };
         let r = lib::join_point_rotor(a0, a1);
         check("join_point_rotor", "e0", r.e0, 0.0, 1.0);
-        check("join_point_rotor", "e1", r.e1, -0.0, 1.0);
+        check("join_point_rotor", "e1", r.e1, 0.0, 1.0);
         check("join_point_rotor", "e2", r.e2, 0.0, 1.0);
-        check("join_point_rotor", "e3", r.e3, -0.0, 1.0);
+        check("join_point_rotor", "e3", r.e3, 0.0, 1.0);
     }
     {
         let a0 = lib::Point {
@@ -7683,9 +7671,9 @@ fn join_point_translator_matches_reference() {
         };
         let r = lib::join_point_translator(a0, a1);
         check("join_point_translator", "e0", r.e0, 0.0, 1.0);
-        check("join_point_translator", "e1", r.e1, -0.0, 1.0);
+        check("join_point_translator", "e1", r.e1, 0.0, 1.0);
         check("join_point_translator", "e2", r.e2, 0.0, 1.0);
-        check("join_point_translator", "e3", r.e3, -0.0, 1.0);
+        check("join_point_translator", "e3", r.e3, 0.0, 1.0);
     }
     {
         let a0 = lib::Point {
@@ -7702,9 +7690,9 @@ fn join_point_translator_matches_reference() {
         };
         let r = lib::join_point_translator(a0, a1);
         check("join_point_translator", "e0", r.e0, 0.1334174776069, 1.0);
-        check("join_point_translator", "e1", r.e1, -0.0, 1.0);
+        check("join_point_translator", "e1", r.e1, 0.0, 1.0);
         check("join_point_translator", "e2", r.e2, 0.0, 1.0);
-        check("join_point_translator", "e3", r.e3, -0.0, 1.0);
+        check("join_point_translator", "e3", r.e3, 0.0, 1.0);
     }
 }
 
@@ -7729,13 +7717,13 @@ fn join_point_motor_matches_reference() {
         };
         let r = lib::join_point_motor(a0, a1);
         check("join_point_motor", "e0", r.e0, 0.0, 1.0);
-        check("join_point_motor", "e1", r.e1, -0.0, 1.0);
+        check("join_point_motor", "e1", r.e1, 0.0, 1.0);
         check("join_point_motor", "e2", r.e2, 0.0, 1.0);
-        check("join_point_motor", "e3", r.e3, -0.0, 1.0);
-        check("join_point_motor", "e123", r.e123, -0.0, 1.0);
-        check("join_point_motor", "e032", r.e032, -0.0, 1.0);
-        check("join_point_motor", "e013", r.e013, -0.0, 1.0);
-        check("join_point_motor", "e021", r.e021, -0.0, 1.0);
+        check("join_point_motor", "e3", r.e3, 0.0, 1.0);
+        check("join_point_motor", "e123", r.e123, 0.0, 1.0);
+        check("join_point_motor", "e032", r.e032, 0.0, 1.0);
+        check("join_point_motor", "e013", r.e013, 0.0, 1.0);
+        check("join_point_motor", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Point {
@@ -7860,9 +7848,9 @@ fn join_direction_line_matches_reference() {
         };
         let r = lib::join_direction_line(a0, a1);
         check("join_direction_line", "e0", r.e0, 0.0, 1.0);
-        check("join_direction_line", "e1", r.e1, -0.0, 1.0);
+        check("join_direction_line", "e1", r.e1, 0.0, 1.0);
         check("join_direction_line", "e2", r.e2, 0.0, 1.0);
-        check("join_direction_line", "e3", r.e3, -0.0, 1.0);
+        check("join_direction_line", "e3", r.e3, 0.0, 1.0);
     }
     {
         let a0 = lib::Direction {
@@ -7880,9 +7868,9 @@ fn join_direction_line_matches_reference() {
         };
         let r = lib::join_direction_line(a0, a1);
         check("join_direction_line", "e0", r.e0, 0.0, 1.0);
-        check("join_direction_line", "e1", r.e1, -0.0, 1.0);
+        check("join_direction_line", "e1", r.e1, 0.0, 1.0);
         check("join_direction_line", "e2", r.e2, 0.0, 1.0);
-        check("join_direction_line", "e3", r.e3, -0.0, 1.0);
+        check("join_direction_line", "e3", r.e3, 0.0, 1.0);
     }
 }
 
@@ -7946,7 +7934,7 @@ fn join_direction_direction_matches_reference() {
         let r = lib::join_direction_direction(a0, a1);
         check("join_direction_direction", "s", r.s, 0.0, 1.0);
         check("join_direction_direction", "e01", r.e01, 0.0, 1.0);
-        check("join_direction_direction", "e02", r.e02, -0.0, 1.0);
+        check("join_direction_direction", "e02", r.e02, 0.0, 1.0);
         check("join_direction_direction", "e03", r.e03, 0.0, 1.0);
     }
     {
@@ -7984,9 +7972,9 @@ fn join_direction_rotor_matches_reference() {
         };
         let r = lib::join_direction_rotor(a0, a1);
         check("join_direction_rotor", "e0", r.e0, 0.0, 1.0);
-        check("join_direction_rotor", "e1", r.e1, -0.0, 1.0);
+        check("join_direction_rotor", "e1", r.e1, 0.0, 1.0);
         check("join_direction_rotor", "e2", r.e2, 0.0, 1.0);
-        check("join_direction_rotor", "e3", r.e3, -0.0, 1.0);
+        check("join_direction_rotor", "e3", r.e3, 0.0, 1.0);
     }
     {
         let a0 = lib::Direction {
@@ -8002,9 +7990,9 @@ fn join_direction_rotor_matches_reference() {
         };
         let r = lib::join_direction_rotor(a0, a1);
         check("join_direction_rotor", "e0", r.e0, 0.0, 1.0);
-        check("join_direction_rotor", "e1", r.e1, -0.0, 1.0);
+        check("join_direction_rotor", "e1", r.e1, 0.0, 1.0);
         check("join_direction_rotor", "e2", r.e2, 0.0, 1.0);
-        check("join_direction_rotor", "e3", r.e3, -0.0, 1.0);
+        check("join_direction_rotor", "e3", r.e3, 0.0, 1.0);
     }
 }
 
@@ -8024,9 +8012,9 @@ fn join_direction_translator_matches_reference() {
         };
         let r = lib::join_direction_translator(a0, a1);
         check("join_direction_translator", "e0", r.e0, 0.0, 1.0);
-        check("join_direction_translator", "e1", r.e1, -0.0, 1.0);
+        check("join_direction_translator", "e1", r.e1, 0.0, 1.0);
         check("join_direction_translator", "e2", r.e2, 0.0, 1.0);
-        check("join_direction_translator", "e3", r.e3, -0.0, 1.0);
+        check("join_direction_translator", "e3", r.e3, 0.0, 1.0);
     }
     {
         let a0 = lib::Direction {
@@ -8042,9 +8030,9 @@ fn join_direction_translator_matches_reference() {
         };
         let r = lib::join_direction_translator(a0, a1);
         check("join_direction_translator", "e0", r.e0, 0.0, 1.0);
-        check("join_direction_translator", "e1", r.e1, -0.0, 1.0);
+        check("join_direction_translator", "e1", r.e1, 0.0, 1.0);
         check("join_direction_translator", "e2", r.e2, 0.0, 1.0);
-        check("join_direction_translator", "e3", r.e3, -0.0, 1.0);
+        check("join_direction_translator", "e3", r.e3, 0.0, 1.0);
     }
 }
 
@@ -8068,13 +8056,13 @@ fn join_direction_motor_matches_reference() {
         };
         let r = lib::join_direction_motor(a0, a1);
         check("join_direction_motor", "e0", r.e0, 0.0, 1.0);
-        check("join_direction_motor", "e1", r.e1, -0.0, 1.0);
+        check("join_direction_motor", "e1", r.e1, 0.0, 1.0);
         check("join_direction_motor", "e2", r.e2, 0.0, 1.0);
-        check("join_direction_motor", "e3", r.e3, -0.0, 1.0);
-        check("join_direction_motor", "e123", r.e123, -0.0, 1.0);
-        check("join_direction_motor", "e032", r.e032, -0.0, 1.0);
-        check("join_direction_motor", "e013", r.e013, -0.0, 1.0);
-        check("join_direction_motor", "e021", r.e021, -0.0, 1.0);
+        check("join_direction_motor", "e3", r.e3, 0.0, 1.0);
+        check("join_direction_motor", "e123", r.e123, 0.0, 1.0);
+        check("join_direction_motor", "e032", r.e032, 0.0, 1.0);
+        check("join_direction_motor", "e013", r.e013, 0.0, 1.0);
+        check("join_direction_motor", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Direction {
@@ -8094,13 +8082,13 @@ fn join_direction_motor_matches_reference() {
         };
         let r = lib::join_direction_motor(a0, a1);
         check("join_direction_motor", "e0", r.e0, 0.0, 1.0);
-        check("join_direction_motor", "e1", r.e1, -0.0, 1.0);
+        check("join_direction_motor", "e1", r.e1, 0.0, 1.0);
         check("join_direction_motor", "e2", r.e2, 0.0, 1.0);
-        check("join_direction_motor", "e3", r.e3, -0.0, 1.0);
+        check("join_direction_motor", "e3", r.e3, 0.0, 1.0);
         check("join_direction_motor", "e123", r.e123, 0.0, 1.0);
-        check("join_direction_motor", "e032", r.e032, -0.0, 1.0);
-        check("join_direction_motor", "e013", r.e013, -0.0, 1.0);
-        check("join_direction_motor", "e021", r.e021, -0.0, 1.0);
+        check("join_direction_motor", "e032", r.e032, 0.0, 1.0);
+        check("join_direction_motor", "e013", r.e013, 0.0, 1.0);
+        check("join_direction_motor", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -8161,9 +8149,9 @@ fn join_rotor_point_matches_reference() {
         };
         let r = lib::join_rotor_point(a0, a1);
         check("join_rotor_point", "e0", r.e0, 0.0, 1.0);
-        check("join_rotor_point", "e1", r.e1, -0.0, 1.0);
+        check("join_rotor_point", "e1", r.e1, 0.0, 1.0);
         check("join_rotor_point", "e2", r.e2, 0.0, 1.0);
-        check("join_rotor_point", "e3", r.e3, -0.0, 1.0);
+        check("join_rotor_point", "e3", r.e3, 0.0, 1.0);
     }
     {
         let a0 = lib::Rotor {
@@ -8180,9 +8168,9 @@ fn join_rotor_point_matches_reference() {
         };
         let r = lib::join_rotor_point(a0, a1);
         check("join_rotor_point", "e0", r.e0, 0.0, 1.0);
-        check("join_rotor_point", "e1", r.e1, -0.0, 1.0);
+        check("join_rotor_point", "e1", r.e1, 0.0, 1.0);
         check("join_rotor_point", "e2", r.e2, 0.0, 1.0);
-        check("join_rotor_point", "e3", r.e3, -0.0, 1.0);
+        check("join_rotor_point", "e3", r.e3, 0.0, 1.0);
     }
 }
 
@@ -8202,9 +8190,9 @@ fn join_rotor_direction_matches_reference() {
         };
         let r = lib::join_rotor_direction(a0, a1);
         check("join_rotor_direction", "e0", r.e0, 0.0, 1.0);
-        check("join_rotor_direction", "e1", r.e1, -0.0, 1.0);
+        check("join_rotor_direction", "e1", r.e1, 0.0, 1.0);
         check("join_rotor_direction", "e2", r.e2, 0.0, 1.0);
-        check("join_rotor_direction", "e3", r.e3, -0.0, 1.0);
+        check("join_rotor_direction", "e3", r.e3, 0.0, 1.0);
     }
     {
         let a0 = lib::Rotor {
@@ -8220,9 +8208,9 @@ fn join_rotor_direction_matches_reference() {
         };
         let r = lib::join_rotor_direction(a0, a1);
         check("join_rotor_direction", "e0", r.e0, 0.0, 1.0);
-        check("join_rotor_direction", "e1", r.e1, -0.0, 1.0);
+        check("join_rotor_direction", "e1", r.e1, 0.0, 1.0);
         check("join_rotor_direction", "e2", r.e2, 0.0, 1.0);
-        check("join_rotor_direction", "e3", r.e3, -0.0, 1.0);
+        check("join_rotor_direction", "e3", r.e3, 0.0, 1.0);
     }
 }
 
@@ -8369,9 +8357,9 @@ fn join_translator_point_matches_reference() {
         };
         let r = lib::join_translator_point(a0, a1);
         check("join_translator_point", "e0", r.e0, 0.0, 1.0);
-        check("join_translator_point", "e1", r.e1, -0.0, 1.0);
+        check("join_translator_point", "e1", r.e1, 0.0, 1.0);
         check("join_translator_point", "e2", r.e2, 0.0, 1.0);
-        check("join_translator_point", "e3", r.e3, -0.0, 1.0);
+        check("join_translator_point", "e3", r.e3, 0.0, 1.0);
     }
     {
         let a0 = lib::Translator {
@@ -8388,9 +8376,9 @@ fn join_translator_point_matches_reference() {
         };
         let r = lib::join_translator_point(a0, a1);
         check("join_translator_point", "e0", r.e0, 0.0, 1.0);
-        check("join_translator_point", "e1", r.e1, -0.0, 1.0);
+        check("join_translator_point", "e1", r.e1, 0.0, 1.0);
         check("join_translator_point", "e2", r.e2, 0.0, 1.0);
-        check("join_translator_point", "e3", r.e3, -0.0, 1.0);
+        check("join_translator_point", "e3", r.e3, 0.0, 1.0);
     }
 }
 
@@ -8410,9 +8398,9 @@ fn join_translator_direction_matches_reference() {
         };
         let r = lib::join_translator_direction(a0, a1);
         check("join_translator_direction", "e0", r.e0, 0.0, 1.0);
-        check("join_translator_direction", "e1", r.e1, -0.0, 1.0);
+        check("join_translator_direction", "e1", r.e1, 0.0, 1.0);
         check("join_translator_direction", "e2", r.e2, 0.0, 1.0);
-        check("join_translator_direction", "e3", r.e3, -0.0, 1.0);
+        check("join_translator_direction", "e3", r.e3, 0.0, 1.0);
     }
     {
         let a0 = lib::Translator {
@@ -8428,9 +8416,9 @@ fn join_translator_direction_matches_reference() {
         };
         let r = lib::join_translator_direction(a0, a1);
         check("join_translator_direction", "e0", r.e0, 0.0, 1.0);
-        check("join_translator_direction", "e1", r.e1, -0.0, 1.0);
+        check("join_translator_direction", "e1", r.e1, 0.0, 1.0);
         check("join_translator_direction", "e2", r.e2, 0.0, 1.0);
-        check("join_translator_direction", "e3", r.e3, -0.0, 1.0);
+        check("join_translator_direction", "e3", r.e3, 0.0, 1.0);
     }
 }
 
@@ -8492,7 +8480,7 @@ fn join_translator_motor_matches_reference() {
         let r = lib::join_translator_motor(a0, a1);
         check("join_translator_motor", "s", r.s, 0.0, 1.0);
         check("join_translator_motor", "e01", r.e01, 0.0, 1.0);
-        check("join_translator_motor", "e02", r.e02, -0.0, 1.0);
+        check("join_translator_motor", "e02", r.e02, 0.0, 1.0);
         check("join_translator_motor", "e03", r.e03, 0.0, 1.0);
     }
     {
@@ -8515,7 +8503,7 @@ fn join_translator_motor_matches_reference() {
         let r = lib::join_translator_motor(a0, a1);
         check("join_translator_motor", "s", r.s, 0.0, 1.0);
         check("join_translator_motor", "e01", r.e01, 0.0, 1.0);
-        check("join_translator_motor", "e02", r.e02, -0.0, 1.0);
+        check("join_translator_motor", "e02", r.e02, 0.0, 1.0);
         check("join_translator_motor", "e03", r.e03, 0.0, 1.0);
     }
 }
@@ -8541,9 +8529,9 @@ fn join_motor_plane_matches_reference() {
         };
         let r = lib::join_motor_plane(a0, a1);
         check("join_motor_plane", "e0", r.e0, 0.0, 1.0);
-        check("join_motor_plane", "e1", r.e1, -0.0, 1.0);
+        check("join_motor_plane", "e1", r.e1, 0.0, 1.0);
         check("join_motor_plane", "e2", r.e2, 0.0, 1.0);
-        check("join_motor_plane", "e3", r.e3, -0.0, 1.0);
+        check("join_motor_plane", "e3", r.e3, 0.0, 1.0);
     }
     {
         let a0 = lib::Motor {
@@ -8564,9 +8552,9 @@ fn join_motor_plane_matches_reference() {
         };
         let r = lib::join_motor_plane(a0, a1);
         check("join_motor_plane", "e0", r.e0, 0.0, 1.0);
-        check("join_motor_plane", "e1", r.e1, -0.0, 1.0);
+        check("join_motor_plane", "e1", r.e1, 0.0, 1.0);
         check("join_motor_plane", "e2", r.e2, 0.0, 1.0);
-        check("join_motor_plane", "e3", r.e3, -0.0, 1.0);
+        check("join_motor_plane", "e3", r.e3, 0.0, 1.0);
     }
 }
 
@@ -8597,7 +8585,7 @@ fn join_motor_line_matches_reference() {
         check("join_motor_line", "e31", r.e31, 0.0, 1.0);
         check("join_motor_line", "e12", r.e12, 0.0, 1.0);
         check("join_motor_line", "e01", r.e01, 0.0, 1.0);
-        check("join_motor_line", "e02", r.e02, -0.0, 1.0);
+        check("join_motor_line", "e02", r.e02, 0.0, 1.0);
         check("join_motor_line", "e03", r.e03, 0.0, 1.0);
         check("join_motor_line", "e0123", r.e0123, 0.0, 1.0);
     }
@@ -8626,9 +8614,9 @@ fn join_motor_line_matches_reference() {
         check("join_motor_line", "e31", r.e31, 0.0, 1.0);
         check("join_motor_line", "e12", r.e12, 0.0, 1.0);
         check("join_motor_line", "e01", r.e01, 0.0, 1.0);
-        check("join_motor_line", "e02", r.e02, -0.0, 1.0);
+        check("join_motor_line", "e02", r.e02, 0.0, 1.0);
         check("join_motor_line", "e03", r.e03, 0.0, 1.0);
-        check("join_motor_line", "e0123", r.e0123, -0.0, 1.0);
+        check("join_motor_line", "e0123", r.e0123, 0.0, 1.0);
     }
 }
 
@@ -8653,13 +8641,13 @@ fn join_motor_point_matches_reference() {
         };
         let r = lib::join_motor_point(a0, a1);
         check("join_motor_point", "e0", r.e0, 0.0, 1.0);
-        check("join_motor_point", "e1", r.e1, -0.0, 1.0);
+        check("join_motor_point", "e1", r.e1, 0.0, 1.0);
         check("join_motor_point", "e2", r.e2, 0.0, 1.0);
-        check("join_motor_point", "e3", r.e3, -0.0, 1.0);
-        check("join_motor_point", "e123", r.e123, -0.0, 1.0);
-        check("join_motor_point", "e032", r.e032, -0.0, 1.0);
+        check("join_motor_point", "e3", r.e3, 0.0, 1.0);
+        check("join_motor_point", "e123", r.e123, 0.0, 1.0);
+        check("join_motor_point", "e032", r.e032, 0.0, 1.0);
         check("join_motor_point", "e013", r.e013, 0.0, 1.0);
-        check("join_motor_point", "e021", r.e021, -0.0, 1.0);
+        check("join_motor_point", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Motor {
@@ -8680,13 +8668,13 @@ fn join_motor_point_matches_reference() {
         };
         let r = lib::join_motor_point(a0, a1);
         check("join_motor_point", "e0", r.e0, 0.0, 1.0);
-        check("join_motor_point", "e1", r.e1, -0.0, 1.0);
+        check("join_motor_point", "e1", r.e1, 0.0, 1.0);
         check("join_motor_point", "e2", r.e2, 0.0, 1.0);
-        check("join_motor_point", "e3", r.e3, -0.0, 1.0);
-        check("join_motor_point", "e123", r.e123, -0.0, 1.0);
-        check("join_motor_point", "e032", r.e032, -0.0, 1.0);
-        check("join_motor_point", "e013", r.e013, -0.0, 1.0);
-        check("join_motor_point", "e021", r.e021, -0.0, 1.0);
+        check("join_motor_point", "e3", r.e3, 0.0, 1.0);
+        check("join_motor_point", "e123", r.e123, 0.0, 1.0);
+        check("join_motor_point", "e032", r.e032, 0.0, 1.0);
+        check("join_motor_point", "e013", r.e013, 0.0, 1.0);
+        check("join_motor_point", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -8710,13 +8698,13 @@ fn join_motor_direction_matches_reference() {
         };
         let r = lib::join_motor_direction(a0, a1);
         check("join_motor_direction", "e0", r.e0, 0.0, 1.0);
-        check("join_motor_direction", "e1", r.e1, -0.0, 1.0);
+        check("join_motor_direction", "e1", r.e1, 0.0, 1.0);
         check("join_motor_direction", "e2", r.e2, 0.0, 1.0);
-        check("join_motor_direction", "e3", r.e3, -0.0, 1.0);
+        check("join_motor_direction", "e3", r.e3, 0.0, 1.0);
         check("join_motor_direction", "e123", r.e123, 0.0, 1.0);
-        check("join_motor_direction", "e032", r.e032, -0.0, 1.0);
-        check("join_motor_direction", "e013", r.e013, -0.0, 1.0);
-        check("join_motor_direction", "e021", r.e021, -0.0, 1.0);
+        check("join_motor_direction", "e032", r.e032, 0.0, 1.0);
+        check("join_motor_direction", "e013", r.e013, 0.0, 1.0);
+        check("join_motor_direction", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Motor {
@@ -8736,13 +8724,13 @@ fn join_motor_direction_matches_reference() {
         };
         let r = lib::join_motor_direction(a0, a1);
         check("join_motor_direction", "e0", r.e0, 0.0, 1.0);
-        check("join_motor_direction", "e1", r.e1, -0.0, 1.0);
+        check("join_motor_direction", "e1", r.e1, 0.0, 1.0);
         check("join_motor_direction", "e2", r.e2, 0.0, 1.0);
-        check("join_motor_direction", "e3", r.e3, -0.0, 1.0);
+        check("join_motor_direction", "e3", r.e3, 0.0, 1.0);
         check("join_motor_direction", "e123", r.e123, 0.0, 1.0);
-        check("join_motor_direction", "e032", r.e032, -0.0, 1.0);
+        check("join_motor_direction", "e032", r.e032, 0.0, 1.0);
         check("join_motor_direction", "e013", r.e013, 0.0, 1.0);
-        check("join_motor_direction", "e021", r.e021, -0.0, 1.0);
+        check("join_motor_direction", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -8818,7 +8806,7 @@ fn join_motor_translator_matches_reference() {
         let r = lib::join_motor_translator(a0, a1);
         check("join_motor_translator", "s", r.s, 0.0, 1.0);
         check("join_motor_translator", "e01", r.e01, 0.0, 1.0);
-        check("join_motor_translator", "e02", r.e02, -0.0, 1.0);
+        check("join_motor_translator", "e02", r.e02, 0.0, 1.0);
         check("join_motor_translator", "e03", r.e03, 0.0, 1.0);
     }
     {
@@ -8841,7 +8829,7 @@ fn join_motor_translator_matches_reference() {
         let r = lib::join_motor_translator(a0, a1);
         check("join_motor_translator", "s", r.s, 0.0, 1.0);
         check("join_motor_translator", "e01", r.e01, 0.0, 1.0);
-        check("join_motor_translator", "e02", r.e02, -0.0, 1.0);
+        check("join_motor_translator", "e02", r.e02, 0.0, 1.0);
         check("join_motor_translator", "e03", r.e03, 0.0, 1.0);
     }
 }
@@ -8875,7 +8863,7 @@ fn join_motor_motor_matches_reference() {
         check("join_motor_motor", "e31", r.e31, 0.0, 1.0);
         check("join_motor_motor", "e12", r.e12, 0.0, 1.0);
         check("join_motor_motor", "e01", r.e01, 0.0, 1.0);
-        check("join_motor_motor", "e02", r.e02, -0.0, 1.0);
+        check("join_motor_motor", "e02", r.e02, 0.0, 1.0);
         check("join_motor_motor", "e03", r.e03, 0.0, 1.0);
         check("join_motor_motor", "e0123", r.e0123, 0.0, 1.0);
     }
@@ -8906,7 +8894,7 @@ fn join_motor_motor_matches_reference() {
         check("join_motor_motor", "e31", r.e31, 0.0, 1.0);
         check("join_motor_motor", "e12", r.e12, 0.0, 1.0);
         check("join_motor_motor", "e01", r.e01, 0.0, 1.0);
-        check("join_motor_motor", "e02", r.e02, -0.0, 1.0);
+        check("join_motor_motor", "e02", r.e02, 0.0, 1.0);
         check("join_motor_motor", "e03", r.e03, 0.0, 1.0);
         check("join_motor_motor", "e0123", r.e0123, 0.0, 1.0);
     }
@@ -9011,7 +8999,7 @@ fn lc_plane_point_matches_reference() {
         };
         let r = lib::lc_plane_point(a0, a1);
         check("lc_plane_point", "e23", r.e23, 0.0, 1.0);
-        check("lc_plane_point", "e31", r.e31, -0.0, 1.0);
+        check("lc_plane_point", "e31", r.e31, 0.0, 1.0);
         check("lc_plane_point", "e12", r.e12, 0.0, 1.0);
         check("lc_plane_point", "e01", r.e01, 0.0, 1.0);
         check("lc_plane_point", "e02", r.e02, 0.0, 1.0);
@@ -9032,7 +9020,7 @@ fn lc_plane_point_matches_reference() {
         };
         let r = lib::lc_plane_point(a0, a1);
         check("lc_plane_point", "e23", r.e23, 0.0, 1.0);
-        check("lc_plane_point", "e31", r.e31, -0.0, 1.0);
+        check("lc_plane_point", "e31", r.e31, 0.0, 1.0);
         check("lc_plane_point", "e12", r.e12, 0.0, 1.0);
         check("lc_plane_point", "e01", r.e01, 0.0, 1.0);
         check("lc_plane_point", "e02", r.e02, 0.0, 1.0);
@@ -9189,9 +9177,9 @@ fn lc_plane_motor_matches_reference() {
         check("lc_plane_motor", "e2", r.e2, 0.0, 1.0);
         check("lc_plane_motor", "e3", r.e3, 0.0, 1.0);
         check("lc_plane_motor", "e123", r.e123, 0.0, 1.0);
-        check("lc_plane_motor", "e032", r.e032, -0.0, 1.0);
+        check("lc_plane_motor", "e032", r.e032, 0.0, 1.0);
         check("lc_plane_motor", "e013", r.e013, 0.0, 1.0);
-        check("lc_plane_motor", "e021", r.e021, -0.0, 1.0);
+        check("lc_plane_motor", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Plane {
@@ -9216,9 +9204,9 @@ fn lc_plane_motor_matches_reference() {
         check("lc_plane_motor", "e2", r.e2, 0.0, 1.0);
         check("lc_plane_motor", "e3", r.e3, 0.0, 1.0);
         check("lc_plane_motor", "e123", r.e123, 0.0, 1.0);
-        check("lc_plane_motor", "e032", r.e032, -0.0, 1.0);
+        check("lc_plane_motor", "e032", r.e032, 0.0, 1.0);
         check("lc_plane_motor", "e013", r.e013, 0.0, 1.0);
-        check("lc_plane_motor", "e021", r.e021, -0.0, 1.0);
+        check("lc_plane_motor", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -9553,7 +9541,7 @@ fn lc_rotor_plane_matches_reference() {
         };
         let r = lib::lc_rotor_plane(a0, a1);
         check("lc_rotor_plane", "e0", r.e0, 0.0, 1.0);
-        check("lc_rotor_plane", "e1", r.e1, -0.0, 1.0);
+        check("lc_rotor_plane", "e1", r.e1, 0.0, 1.0);
         check("lc_rotor_plane", "e2", r.e2, 0.0, 1.0);
         check("lc_rotor_plane", "e3", r.e3, 0.0, 1.0);
     }
@@ -9627,8 +9615,8 @@ fn lc_rotor_line_matches_reference() {
         check("lc_rotor_line", "e12", r.e12, 0.0, 1.0);
         check("lc_rotor_line", "e01", r.e01, 0.0, 1.0);
         check("lc_rotor_line", "e02", r.e02, 0.0, 1.0);
-        check("lc_rotor_line", "e03", r.e03, -0.0, 1.0);
-        check("lc_rotor_line", "e0123", r.e0123, -0.0, 1.0);
+        check("lc_rotor_line", "e03", r.e03, 0.0, 1.0);
+        check("lc_rotor_line", "e0123", r.e0123, 0.0, 1.0);
     }
 }
 
@@ -9652,7 +9640,7 @@ fn lc_rotor_point_matches_reference() {
         check("lc_rotor_point", "e1", r.e1, 0.0, 1.0);
         check("lc_rotor_point", "e2", r.e2, 0.0, 1.0);
         check("lc_rotor_point", "e3", r.e3, 0.0, 1.0);
-        check("lc_rotor_point", "e123", r.e123, -0.0, 1.0);
+        check("lc_rotor_point", "e123", r.e123, 0.0, 1.0);
         check("lc_rotor_point", "e032", r.e032, 0.0, 1.0);
         check("lc_rotor_point", "e013", r.e013, 0.0, 1.0);
         check("lc_rotor_point", "e021", r.e021, 0.0, 1.0);
@@ -9676,9 +9664,9 @@ fn lc_rotor_point_matches_reference() {
         check("lc_rotor_point", "e2", r.e2, 0.0, 1.0);
         check("lc_rotor_point", "e3", r.e3, 0.0, 1.0);
         check("lc_rotor_point", "e123", r.e123, 0.0, 1.0);
-        check("lc_rotor_point", "e032", r.e032, -0.0, 1.0);
+        check("lc_rotor_point", "e032", r.e032, 0.0, 1.0);
         check("lc_rotor_point", "e013", r.e013, 0.0, 1.0);
-        check("lc_rotor_point", "e021", r.e021, -0.0, 1.0);
+        check("lc_rotor_point", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -9702,9 +9690,9 @@ fn lc_rotor_direction_matches_reference() {
         check("lc_rotor_direction", "e2", r.e2, 0.0, 1.0);
         check("lc_rotor_direction", "e3", r.e3, 0.0, 1.0);
         check("lc_rotor_direction", "e123", r.e123, 0.0, 1.0);
-        check("lc_rotor_direction", "e032", r.e032, -0.0, 1.0);
+        check("lc_rotor_direction", "e032", r.e032, 0.0, 1.0);
         check("lc_rotor_direction", "e013", r.e013, 0.0, 1.0);
-        check("lc_rotor_direction", "e021", r.e021, -0.0, 1.0);
+        check("lc_rotor_direction", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Rotor {
@@ -9724,9 +9712,9 @@ fn lc_rotor_direction_matches_reference() {
         check("lc_rotor_direction", "e2", r.e2, 0.0, 1.0);
         check("lc_rotor_direction", "e3", r.e3, 0.0, 1.0);
         check("lc_rotor_direction", "e123", r.e123, 0.0, 1.0);
-        check("lc_rotor_direction", "e032", r.e032, -0.0, 1.0);
+        check("lc_rotor_direction", "e032", r.e032, 0.0, 1.0);
         check("lc_rotor_direction", "e013", r.e013, 0.0, 1.0);
-        check("lc_rotor_direction", "e021", r.e021, -0.0, 1.0);
+        check("lc_rotor_direction", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -9767,7 +9755,7 @@ fn lc_rotor_rotor_matches_reference() {
         let r = lib::lc_rotor_rotor(a0, a1);
         check("lc_rotor_rotor", "s", r.s, 0.0, 1.0);
         check("lc_rotor_rotor", "e23", r.e23, 0.0, 1.0);
-        check("lc_rotor_rotor", "e31", r.e31, -0.0, 1.0);
+        check("lc_rotor_rotor", "e31", r.e31, 0.0, 1.0);
         check("lc_rotor_rotor", "e12", r.e12, 0.0, 1.0);
     }
 }
@@ -9791,7 +9779,7 @@ fn lc_rotor_translator_matches_reference() {
         check("lc_rotor_translator", "s", r.s, 0.0, 1.0);
         check("lc_rotor_translator", "e01", r.e01, 0.0, 1.0);
         check("lc_rotor_translator", "e02", r.e02, 0.0, 1.0);
-        check("lc_rotor_translator", "e03", r.e03, -0.0, 1.0);
+        check("lc_rotor_translator", "e03", r.e03, 0.0, 1.0);
     }
     {
         let a0 = lib::Rotor {
@@ -9836,12 +9824,12 @@ fn lc_rotor_motor_matches_reference() {
         let r = lib::lc_rotor_motor(a0, a1);
         check("lc_rotor_motor", "s", r.s, 0.0, 1.0);
         check("lc_rotor_motor", "e23", r.e23, 0.0, 1.0);
-        check("lc_rotor_motor", "e31", r.e31, -0.0, 1.0);
+        check("lc_rotor_motor", "e31", r.e31, 0.0, 1.0);
         check("lc_rotor_motor", "e12", r.e12, 0.0, 1.0);
         check("lc_rotor_motor", "e01", r.e01, 0.0, 1.0);
         check("lc_rotor_motor", "e02", r.e02, 0.0, 1.0);
         check("lc_rotor_motor", "e03", r.e03, 0.0, 1.0);
-        check("lc_rotor_motor", "e0123", r.e0123, -0.0, 1.0);
+        check("lc_rotor_motor", "e0123", r.e0123, 0.0, 1.0);
     }
     {
         let a0 = lib::Rotor {
@@ -9868,7 +9856,7 @@ fn lc_rotor_motor_matches_reference() {
         check("lc_rotor_motor", "e01", r.e01, 0.0, 1.0);
         check("lc_rotor_motor", "e02", r.e02, 0.0, 1.0);
         check("lc_rotor_motor", "e03", r.e03, 0.0, 1.0);
-        check("lc_rotor_motor", "e0123", r.e0123, -0.0, 1.0);
+        check("lc_rotor_motor", "e0123", r.e0123, 0.0, 1.0);
     }
 }
 
@@ -9889,7 +9877,7 @@ fn lc_translator_plane_matches_reference() {
         };
         let r = lib::lc_translator_plane(a0, a1);
         check("lc_translator_plane", "e0", r.e0, 0.0, 1.0);
-        check("lc_translator_plane", "e1", r.e1, -0.0, 1.0);
+        check("lc_translator_plane", "e1", r.e1, 0.0, 1.0);
         check("lc_translator_plane", "e2", r.e2, 0.0, 1.0);
         check("lc_translator_plane", "e3", r.e3, 0.0, 1.0);
     }
@@ -9908,7 +9896,7 @@ fn lc_translator_plane_matches_reference() {
         };
         let r = lib::lc_translator_plane(a0, a1);
         check("lc_translator_plane", "e0", r.e0, 0.0, 1.0);
-        check("lc_translator_plane", "e1", r.e1, -0.0, 1.0);
+        check("lc_translator_plane", "e1", r.e1, 0.0, 1.0);
         check("lc_translator_plane", "e2", r.e2, 0.0, 1.0);
         check("lc_translator_plane", "e3", r.e3, 0.0, 1.0);
     }
@@ -9933,11 +9921,11 @@ fn lc_translator_line_matches_reference() {
         };
         let r = lib::lc_translator_line(a0, a1);
         check("lc_translator_line", "e23", r.e23, 0.0, 1.0);
-        check("lc_translator_line", "e31", r.e31, -0.0, 1.0);
+        check("lc_translator_line", "e31", r.e31, 0.0, 1.0);
         check("lc_translator_line", "e12", r.e12, 0.0, 1.0);
         check("lc_translator_line", "e01", r.e01, 0.0, 1.0);
         check("lc_translator_line", "e02", r.e02, 0.0, 1.0);
-        check("lc_translator_line", "e03", r.e03, -0.0, 1.0);
+        check("lc_translator_line", "e03", r.e03, 0.0, 1.0);
     }
     {
         let a0 = lib::Translator {
@@ -9960,7 +9948,7 @@ fn lc_translator_line_matches_reference() {
         check("lc_translator_line", "e12", r.e12, 0.0, 1.0);
         check("lc_translator_line", "e01", r.e01, 0.0, 1.0);
         check("lc_translator_line", "e02", r.e02, 0.0, 1.0);
-        check("lc_translator_line", "e03", r.e03, -0.0, 1.0);
+        check("lc_translator_line", "e03", r.e03, 0.0, 1.0);
     }
 }
 
@@ -9981,7 +9969,7 @@ fn lc_translator_point_matches_reference() {
         };
         let r = lib::lc_translator_point(a0, a1);
         check("lc_translator_point", "e123", r.e123, 0.0, 1.0);
-        check("lc_translator_point", "e032", r.e032, -0.0, 1.0);
+        check("lc_translator_point", "e032", r.e032, 0.0, 1.0);
         check("lc_translator_point", "e013", r.e013, 0.0, 1.0);
         check("lc_translator_point", "e021", r.e021, 0.0, 1.0);
     }
@@ -10000,9 +9988,9 @@ fn lc_translator_point_matches_reference() {
         };
         let r = lib::lc_translator_point(a0, a1);
         check("lc_translator_point", "e123", r.e123, 0.0, 1.0);
-        check("lc_translator_point", "e032", r.e032, -0.0, 1.0);
+        check("lc_translator_point", "e032", r.e032, 0.0, 1.0);
         check("lc_translator_point", "e013", r.e013, 0.0, 1.0);
-        check("lc_translator_point", "e021", r.e021, -0.0, 1.0);
+        check("lc_translator_point", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -10081,7 +10069,7 @@ fn lc_translator_rotor_matches_reference() {
         let r = lib::lc_translator_rotor(a0, a1);
         check("lc_translator_rotor", "s", r.s, 0.0, 1.0);
         check("lc_translator_rotor", "e23", r.e23, 0.0, 1.0);
-        check("lc_translator_rotor", "e31", r.e31, -0.0, 1.0);
+        check("lc_translator_rotor", "e31", r.e31, 0.0, 1.0);
         check("lc_translator_rotor", "e12", r.e12, 0.0, 1.0);
     }
 }
@@ -10150,11 +10138,11 @@ fn lc_translator_motor_matches_reference() {
         let r = lib::lc_translator_motor(a0, a1);
         check("lc_translator_motor", "s", r.s, 0.0, 1.0);
         check("lc_translator_motor", "e23", r.e23, 0.0, 1.0);
-        check("lc_translator_motor", "e31", r.e31, -0.0, 1.0);
+        check("lc_translator_motor", "e31", r.e31, 0.0, 1.0);
         check("lc_translator_motor", "e12", r.e12, 0.0, 1.0);
         check("lc_translator_motor", "e01", r.e01, 0.0, 1.0);
         check("lc_translator_motor", "e02", r.e02, 0.0, 1.0);
-        check("lc_translator_motor", "e03", r.e03, -0.0, 1.0);
+        check("lc_translator_motor", "e03", r.e03, 0.0, 1.0);
         check("lc_translator_motor", "e0123", r.e0123, 0.0, 1.0);
     }
     {
@@ -10181,8 +10169,8 @@ fn lc_translator_motor_matches_reference() {
         check("lc_translator_motor", "e12", r.e12, 0.0, 1.0);
         check("lc_translator_motor", "e01", r.e01, 0.0, 1.0);
         check("lc_translator_motor", "e02", r.e02, 0.0, 1.0);
-        check("lc_translator_motor", "e03", r.e03, -0.0, 1.0);
-        check("lc_translator_motor", "e0123", r.e0123, -0.0, 1.0);
+        check("lc_translator_motor", "e03", r.e03, 0.0, 1.0);
+        check("lc_translator_motor", "e0123", r.e0123, 0.0, 1.0);
     }
 }
 
@@ -10207,7 +10195,7 @@ fn lc_motor_plane_matches_reference() {
         };
         let r = lib::lc_motor_plane(a0, a1);
         check("lc_motor_plane", "e0", r.e0, 0.0, 1.0);
-        check("lc_motor_plane", "e1", r.e1, -0.0, 1.0);
+        check("lc_motor_plane", "e1", r.e1, 0.0, 1.0);
         check("lc_motor_plane", "e2", r.e2, 0.0, 1.0);
         check("lc_motor_plane", "e3", r.e3, 0.0, 1.0);
     }
@@ -10260,7 +10248,7 @@ fn lc_motor_line_matches_reference() {
         let r = lib::lc_motor_line(a0, a1);
         check("lc_motor_line", "s", r.s, 0.0, 1.0);
         check("lc_motor_line", "e23", r.e23, 0.0, 1.0);
-        check("lc_motor_line", "e31", r.e31, -0.0, 1.0);
+        check("lc_motor_line", "e31", r.e31, 0.0, 1.0);
         check("lc_motor_line", "e12", r.e12, 0.0, 1.0);
         check("lc_motor_line", "e01", r.e01, 0.0, 1.0);
         check("lc_motor_line", "e02", r.e02, 0.0, 1.0);
@@ -10293,8 +10281,8 @@ fn lc_motor_line_matches_reference() {
         check("lc_motor_line", "e12", r.e12, 0.0, 1.0);
         check("lc_motor_line", "e01", r.e01, 0.0, 1.0);
         check("lc_motor_line", "e02", r.e02, 0.0, 1.0);
-        check("lc_motor_line", "e03", r.e03, -0.0, 1.0);
-        check("lc_motor_line", "e0123", r.e0123, -0.0, 1.0);
+        check("lc_motor_line", "e03", r.e03, 0.0, 1.0);
+        check("lc_motor_line", "e0123", r.e0123, 0.0, 1.0);
     }
 }
 
@@ -10323,7 +10311,7 @@ fn lc_motor_point_matches_reference() {
         check("lc_motor_point", "e2", r.e2, 0.0, 1.0);
         check("lc_motor_point", "e3", r.e3, 0.0, 1.0);
         check("lc_motor_point", "e123", r.e123, 0.0, 1.0);
-        check("lc_motor_point", "e032", r.e032, -0.0, 1.0);
+        check("lc_motor_point", "e032", r.e032, 0.0, 1.0);
         check("lc_motor_point", "e013", r.e013, 0.0, 1.0);
         check("lc_motor_point", "e021", r.e021, 0.0, 1.0);
     }
@@ -10349,7 +10337,7 @@ fn lc_motor_point_matches_reference() {
         check("lc_motor_point", "e1", r.e1, 0.0, 1.0);
         check("lc_motor_point", "e2", r.e2, 0.0, 1.0);
         check("lc_motor_point", "e3", r.e3, 0.0, 1.0);
-        check("lc_motor_point", "e123", r.e123, -0.0, 1.0);
+        check("lc_motor_point", "e123", r.e123, 0.0, 1.0);
         check("lc_motor_point", "e032", r.e032, 0.0, 1.0);
         check("lc_motor_point", "e013", r.e013, 0.0, 1.0);
         check("lc_motor_point", "e021", r.e021, 0.0, 1.0);
@@ -10380,9 +10368,9 @@ fn lc_motor_direction_matches_reference() {
         check("lc_motor_direction", "e2", r.e2, 0.0, 1.0);
         check("lc_motor_direction", "e3", r.e3, 0.0, 1.0);
         check("lc_motor_direction", "e123", r.e123, 0.0, 1.0);
-        check("lc_motor_direction", "e032", r.e032, -0.0, 1.0);
+        check("lc_motor_direction", "e032", r.e032, 0.0, 1.0);
         check("lc_motor_direction", "e013", r.e013, 0.0, 1.0);
-        check("lc_motor_direction", "e021", r.e021, -0.0, 1.0);
+        check("lc_motor_direction", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Motor {
@@ -10406,9 +10394,9 @@ fn lc_motor_direction_matches_reference() {
         check("lc_motor_direction", "e2", r.e2, 0.0, 1.0);
         check("lc_motor_direction", "e3", r.e3, 0.0, 1.0);
         check("lc_motor_direction", "e123", r.e123, 0.0, 1.0);
-        check("lc_motor_direction", "e032", r.e032, -0.0, 1.0);
+        check("lc_motor_direction", "e032", r.e032, 0.0, 1.0);
         check("lc_motor_direction", "e013", r.e013, 0.0, 1.0);
-        check("lc_motor_direction", "e021", r.e021, -0.0, 1.0);
+        check("lc_motor_direction", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -10434,7 +10422,7 @@ fn lc_motor_rotor_matches_reference() {
         let r = lib::lc_motor_rotor(a0, a1);
         check("lc_motor_rotor", "s", r.s, 0.0, 1.0);
         check("lc_motor_rotor", "e23", r.e23, 0.0, 1.0);
-        check("lc_motor_rotor", "e31", r.e31, -0.0, 1.0);
+        check("lc_motor_rotor", "e31", r.e31, 0.0, 1.0);
         check("lc_motor_rotor", "e12", r.e12, 0.0, 1.0);
     }
     {
@@ -10538,11 +10526,11 @@ fn lc_motor_motor_matches_reference() {
         let r = lib::lc_motor_motor(a0, a1);
         check("lc_motor_motor", "s", r.s, 0.0, 1.0);
         check("lc_motor_motor", "e23", r.e23, 0.0, 1.0);
-        check("lc_motor_motor", "e31", r.e31, -0.0, 1.0);
+        check("lc_motor_motor", "e31", r.e31, 0.0, 1.0);
         check("lc_motor_motor", "e12", r.e12, 0.0, 1.0);
         check("lc_motor_motor", "e01", r.e01, 0.0, 1.0);
         check("lc_motor_motor", "e02", r.e02, 0.0, 1.0);
-        check("lc_motor_motor", "e03", r.e03, -0.0, 1.0);
+        check("lc_motor_motor", "e03", r.e03, 0.0, 1.0);
         check("lc_motor_motor", "e0123", r.e0123, 0.0, 1.0);
     }
     {
@@ -10569,7 +10557,7 @@ fn lc_motor_motor_matches_reference() {
         let r = lib::lc_motor_motor(a0, a1);
         check("lc_motor_motor", "s", r.s, 0.0, 1.0);
         check("lc_motor_motor", "e23", r.e23, 0.0, 1.0);
-        check("lc_motor_motor", "e31", r.e31, -0.0, 1.0);
+        check("lc_motor_motor", "e31", r.e31, 0.0, 1.0);
         check("lc_motor_motor", "e12", r.e12, 0.0, 1.0);
         check("lc_motor_motor", "e01", r.e01, 0.0, 1.0);
         check("lc_motor_motor", "e02", r.e02, 0.0, 1.0);
@@ -11058,7 +11046,7 @@ fn rotor_on_line_matches_reference() {
         };
         let r = lib::rotor_on_line(a0, a1);
         check("rotor_on_line", "e23", r.e23, 0.0, 1.0);
-        check("rotor_on_line", "e31", r.e31, -0.0, 1.0);
+        check("rotor_on_line", "e31", r.e31, 0.0, 1.0);
         check("rotor_on_line", "e12", r.e12, 0.0, 1.0);
         check("rotor_on_line", "e01", r.e01, 0.0, 1.0);
         check("rotor_on_line", "e02", r.e02, 0.0, 1.0);
@@ -11102,9 +11090,9 @@ fn rotor_on_point_matches_reference() {
         };
         let r = lib::rotor_on_point(a0, a1);
         check("rotor_on_point", "e123", r.e123, 0.0, 1.0);
-        check("rotor_on_point", "e032", r.e032, -0.0, 1.0);
+        check("rotor_on_point", "e032", r.e032, 0.0, 1.0);
         check("rotor_on_point", "e013", r.e013, 0.0, 1.0);
-        check("rotor_on_point", "e021", r.e021, -0.0, 1.0);
+        check("rotor_on_point", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -11158,9 +11146,9 @@ fn rotor_on_direction_matches_reference() {
             e021: 0.0,
         };
         let r = lib::rotor_on_direction(a0, a1);
-        check("rotor_on_direction", "e032", r.e032, -0.0, 1.0);
+        check("rotor_on_direction", "e032", r.e032, 0.0, 1.0);
         check("rotor_on_direction", "e013", r.e013, 0.0, 1.0);
-        check("rotor_on_direction", "e021", r.e021, -0.0, 1.0);
+        check("rotor_on_direction", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -11308,7 +11296,7 @@ fn translator_on_line_matches_reference() {
         };
         let r = lib::translator_on_line(a0, a1);
         check("translator_on_line", "e23", r.e23, 0.0, 1.0);
-        check("translator_on_line", "e31", r.e31, -0.0, 1.0);
+        check("translator_on_line", "e31", r.e31, 0.0, 1.0);
         check("translator_on_line", "e12", r.e12, 0.0, 1.0);
         check("translator_on_line", "e01", r.e01, 0.0, 1.0);
         check("translator_on_line", "e02", r.e02, 0.0, 1.0);
@@ -11376,9 +11364,9 @@ fn translator_on_point_matches_reference() {
         };
         let r = lib::translator_on_point(a0, a1);
         check("translator_on_point", "e123", r.e123, 0.0, 1.0);
-        check("translator_on_point", "e032", r.e032, -0.0, 1.0);
+        check("translator_on_point", "e032", r.e032, 0.0, 1.0);
         check("translator_on_point", "e013", r.e013, 0.0, 1.0);
-        check("translator_on_point", "e021", r.e021, -0.0, 1.0);
+        check("translator_on_point", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -11432,9 +11420,9 @@ fn translator_on_direction_matches_reference() {
             e021: 0.0,
         };
         let r = lib::translator_on_direction(a0, a1);
-        check("translator_on_direction", "e032", r.e032, -0.0, 1.0);
+        check("translator_on_direction", "e032", r.e032, 0.0, 1.0);
         check("translator_on_direction", "e013", r.e013, 0.0, 1.0);
-        check("translator_on_direction", "e021", r.e021, -0.0, 1.0);
+        check("translator_on_direction", "e021", r.e021, 0.0, 1.0);
     }
 }
 
@@ -11499,7 +11487,7 @@ fn plane_on_line_matches_reference() {
         };
         let r = lib::plane_on_line(a0, a1);
         check("plane_on_line", "e23", r.e23, 0.0, 1.0);
-        check("plane_on_line", "e31", r.e31, -0.0, 1.0);
+        check("plane_on_line", "e31", r.e31, 0.0, 1.0);
         check("plane_on_line", "e12", r.e12, 0.0, 1.0);
         check("plane_on_line", "e01", r.e01, 0.0, 1.0);
         check("plane_on_line", "e02", r.e02, 0.0, 1.0);
@@ -11522,7 +11510,7 @@ fn plane_on_line_matches_reference() {
         };
         let r = lib::plane_on_line(a0, a1);
         check("plane_on_line", "e23", r.e23, 0.0, 1.0);
-        check("plane_on_line", "e31", r.e31, -0.0, 1.0);
+        check("plane_on_line", "e31", r.e31, 0.0, 1.0);
         check("plane_on_line", "e12", r.e12, 0.0, 1.0);
         check("plane_on_line", "e01", r.e01, 0.3294591478612, 1.0);
         check("plane_on_line", "e02", r.e02, -0.002193755739301, 1.0);
@@ -11547,9 +11535,9 @@ fn plane_on_point_matches_reference() {
         };
         let r = lib::plane_on_point(a0, a1);
         check("plane_on_point", "e123", r.e123, 0.0, 1.0);
-        check("plane_on_point", "e032", r.e032, -0.0, 1.0);
+        check("plane_on_point", "e032", r.e032, 0.0, 1.0);
         check("plane_on_point", "e013", r.e013, 0.0, 1.0);
-        check("plane_on_point", "e021", r.e021, -0.0, 1.0);
+        check("plane_on_point", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Plane {
@@ -11605,9 +11593,9 @@ fn plane_on_direction_matches_reference() {
             e021: 0.0,
         };
         let r = lib::plane_on_direction(a0, a1);
-        check("plane_on_direction", "e032", r.e032, -0.0, 1.0);
+        check("plane_on_direction", "e032", r.e032, 0.0, 1.0);
         check("plane_on_direction", "e013", r.e013, 0.0, 1.0);
-        check("plane_on_direction", "e021", r.e021, -0.0, 1.0);
+        check("plane_on_direction", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Plane {
@@ -11707,7 +11695,7 @@ fn point_on_line_matches_reference() {
         };
         let r = lib::point_on_line(a0, a1);
         check("point_on_line", "e23", r.e23, 0.0, 1.0);
-        check("point_on_line", "e31", r.e31, -0.0, 1.0);
+        check("point_on_line", "e31", r.e31, 0.0, 1.0);
         check("point_on_line", "e12", r.e12, 0.0, 1.0);
         check("point_on_line", "e01", r.e01, 0.0, 1.0);
         check("point_on_line", "e02", r.e02, 0.0, 1.0);
@@ -11730,7 +11718,7 @@ fn point_on_line_matches_reference() {
         };
         let r = lib::point_on_line(a0, a1);
         check("point_on_line", "e23", r.e23, 0.0, 2.377490446566);
-        check("point_on_line", "e31", r.e31, -0.0, 2.377490446566);
+        check("point_on_line", "e31", r.e31, 0.0, 2.377490446566);
         check("point_on_line", "e12", r.e12, 0.0, 2.377490446566);
         check(
             "point_on_line",
@@ -11773,9 +11761,9 @@ fn point_on_point_matches_reference() {
         };
         let r = lib::point_on_point(a0, a1);
         check("point_on_point", "e123", r.e123, 0.0, 1.0);
-        check("point_on_point", "e032", r.e032, -0.0, 1.0);
+        check("point_on_point", "e032", r.e032, 0.0, 1.0);
         check("point_on_point", "e013", r.e013, 0.0, 1.0);
-        check("point_on_point", "e021", r.e021, -0.0, 1.0);
+        check("point_on_point", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Point {
@@ -11831,9 +11819,9 @@ fn point_on_direction_matches_reference() {
             e021: 0.0,
         };
         let r = lib::point_on_direction(a0, a1);
-        check("point_on_direction", "e032", r.e032, -0.0, 1.0);
+        check("point_on_direction", "e032", r.e032, 0.0, 1.0);
         check("point_on_direction", "e013", r.e013, 0.0, 1.0);
-        check("point_on_direction", "e021", r.e021, -0.0, 1.0);
+        check("point_on_direction", "e021", r.e021, 0.0, 1.0);
     }
     {
         let a0 = lib::Point {
@@ -11866,7 +11854,7 @@ fn point_on_direction_matches_reference() {
             "point_on_direction",
             "e021",
             r.e021,
-            -33.52982536547,
+            -33.52982536542,
             1472.238208293,
         );
     }
@@ -12206,7 +12194,7 @@ fn hodge_line_matches_reference() {
         check("hodge_line", "e31", r.e31, 0.0, 1.0);
         check("hodge_line", "e12", r.e12, 0.0, 1.0);
         check("hodge_line", "e01", r.e01, 0.0, 1.0);
-        check("hodge_line", "e02", r.e02, -0.0, 1.0);
+        check("hodge_line", "e02", r.e02, 0.0, 1.0);
         check("hodge_line", "e03", r.e03, 0.0, 1.0);
     }
     {
@@ -12223,7 +12211,7 @@ fn hodge_line_matches_reference() {
         check("hodge_line", "e31", r.e31, 0.4148958215208, 2.010974642806);
         check("hodge_line", "e12", r.e12, -2.010974642806, 2.010974642806);
         check("hodge_line", "e01", r.e01, 0.0, 2.010974642806);
-        check("hodge_line", "e02", r.e02, -0.0, 2.010974642806);
+        check("hodge_line", "e02", r.e02, 0.0, 2.010974642806);
         check("hodge_line", "e03", r.e03, 0.0, 2.010974642806);
     }
 }
@@ -12238,9 +12226,9 @@ fn hodge_point_matches_reference() {
             e021: 0.0,
         };
         let r = lib::hodge_point(a0);
-        check("hodge_point", "e0", r.e0, -0.0, 1.0);
+        check("hodge_point", "e0", r.e0, 0.0, 1.0);
         check("hodge_point", "e1", r.e1, 0.0, 1.0);
-        check("hodge_point", "e2", r.e2, -0.0, 1.0);
+        check("hodge_point", "e2", r.e2, 0.0, 1.0);
         check("hodge_point", "e3", r.e3, 0.0, 1.0);
     }
     {
@@ -12251,7 +12239,7 @@ fn hodge_point_matches_reference() {
             e021: -0.701292857792144,
         };
         let r = lib::hodge_point(a0);
-        check("hodge_point", "e0", r.e0, -0.0, 2.113911941338);
+        check("hodge_point", "e0", r.e0, 0.0, 2.113911941338);
         check("hodge_point", "e1", r.e1, -1.790657927986, 2.113911941338);
         check("hodge_point", "e2", r.e2, 2.113911941338, 2.113911941338);
         check("hodge_point", "e3", r.e3, 0.7012928577921, 2.113911941338);
@@ -12277,7 +12265,7 @@ fn hodge_motor_matches_reference() {
         check("hodge_motor", "e31", r.e31, 0.0, 1.0);
         check("hodge_motor", "e12", r.e12, 0.0, 1.0);
         check("hodge_motor", "e01", r.e01, 0.0, 1.0);
-        check("hodge_motor", "e02", r.e02, -0.0, 1.0);
+        check("hodge_motor", "e02", r.e02, 0.0, 1.0);
         check("hodge_motor", "e03", r.e03, 0.0, 1.0);
         check("hodge_motor", "e0123", r.e0123, 0.0, 1.0);
     }
@@ -12325,7 +12313,7 @@ fn hodge_rotor_matches_reference() {
         check("hodge_rotor", "e31", r.e31, 0.0, 1.0);
         check("hodge_rotor", "e12", r.e12, 0.0, 1.0);
         check("hodge_rotor", "e01", r.e01, 0.0, 1.0);
-        check("hodge_rotor", "e02", r.e02, -0.0, 1.0);
+        check("hodge_rotor", "e02", r.e02, 0.0, 1.0);
         check("hodge_rotor", "e03", r.e03, 0.0, 1.0);
         check("hodge_rotor", "e0123", r.e0123, 0.0, 1.0);
     }
@@ -12369,7 +12357,7 @@ fn hodge_translator_matches_reference() {
         check("hodge_translator", "e31", r.e31, 0.0, 1.0);
         check("hodge_translator", "e12", r.e12, 0.0, 1.0);
         check("hodge_translator", "e01", r.e01, 0.0, 1.0);
-        check("hodge_translator", "e02", r.e02, -0.0, 1.0);
+        check("hodge_translator", "e02", r.e02, 0.0, 1.0);
         check("hodge_translator", "e03", r.e03, 0.0, 1.0);
         check("hodge_translator", "e0123", r.e0123, 0.0, 1.0);
     }
@@ -12404,7 +12392,7 @@ fn hodge_translator_matches_reference() {
             1278.609976396,
         );
         check("hodge_translator", "e01", r.e01, 0.0, 1278.609976396);
-        check("hodge_translator", "e02", r.e02, -0.0, 1278.609976396);
+        check("hodge_translator", "e02", r.e02, 0.0, 1278.609976396);
         check("hodge_translator", "e03", r.e03, 0.0, 1278.609976396);
         check(
             "hodge_translator",

@@ -5,9 +5,9 @@ folder is at once a Rust crate, a CMake project and a Python project:
 
 * ``rust``: ``Cargo.toml`` (the crate's ``lib`` is ``<prefix>.rs``) with two tests:
   ``<prefix>_abi_test.rs`` (the ABI's sizes and offsets, the batch length checks) and
-  ``<prefix>_tests.rs`` (every kernel on inputs drawn at generation time against the
-  reference evaluator's values, baked in with the verifier's tolerance; the build adds it
-  with :func:`add_reference_tests` from :func:`pgagen.verify.cases.reference_cases`).
+  ``<prefix>_tests.rs`` (every kernel on inputs drawn at generation time against baked
+  values, with the verifier's tolerance; the build adds it with :func:`add_reference_tests`
+  from :func:`pgagen.verify.cases.reference_cases` and :func:`exact_cases`).
   ``cargo build --offline`` / ``cargo test --offline`` in the folder.
 * ``cmake``: ``CMakeLists.txt`` with an INTERFACE target ``<prefix>::<prefix>`` for the C
   and C++ headers, install rules and an exported ``<prefix>Config.cmake`` (+ version file)
@@ -17,22 +17,32 @@ folder is at once a Rust crate, a CMake project and a Python project:
 
 The files have plain names (no subfolders) and are listed in the manifest
 (``files.packages``), so pgagen owns them like the sources.  Generation is deterministic:
-the cases come from a fixed seed and the baked reference values are rounded to 13
-significant digits (far below the tolerance).
+the cases come from a fixed seed, and the baked values do not depend on the machine
+(docs/design.md §15): :func:`exact_cases` takes each from the kernel's program in 40-digit
+arithmetic (:mod:`pgagen.optimize.exact`), accepted only where the reference evaluator's
+value agrees within the verifier's tolerance, rounded to 13 significant digits and written
+as 0 below :data:`ZERO` of the case's scale.
 """
 
 from __future__ import annotations
 
 import json
+from dataclasses import replace
+
+import numpy as np
 
 from pgagen import __version__
 from pgagen.frontend.spec import PACKAGES as PACKAGE_NAMES
+from pgagen.optimize import exact
 
 #: package kind (the spec's names) -> the language it packages
 PACKAGES = dict(zip(PACKAGE_NAMES, ("rust", "c", "python")))
 #: cases per kernel in the crate's reference test, and the sampler's seed for them
 CRATE_SAMPLES = 2
 CRATE_SEED = 13
+#: a baked value below this fraction of its case's scale is written as 0 (the tolerance is
+#: 1e-9 of the scale for double, 2e-4 for float)
+ZERO = 1e-12
 _PLAIN = ("f32", "f64")
 
 
@@ -125,6 +135,35 @@ def add_reference_tests(files: dict[str, str], cases: list, tolerances: tuple[fl
     return {**files, "Cargo.toml": cargo, test_file: fmt("".join(parts)),
             abi_file: fmt(files[abi_file]),
             "manifest.json": json.dumps(manifest, indent=1) + "\n"}
+
+
+def exact_cases(kernels, cases: list, tolerances: tuple[float, float],
+                scalar: str = "double") -> list:
+    """``cases`` (:class:`pgagen.verify.cases.Case`) with every expected value and scale
+    computed from the kernel's program in high precision on the case's inputs (rounded to
+    float first for a ``float`` library), so that they are the same on every machine.
+    ValueError where the reference evaluator's value disagrees beyond the tolerance; a case
+    whose program divides by an exact zero is left out."""
+    by_name = {k.spec.name: k for k in kernels}
+    rtol, atol = tolerances
+    single = scalar == "float"
+    out = []
+    for case in cases:
+        inputs = {n: {f: float(np.float32(v)) if single else v for f, v in fields.items()}
+                  for n, fields in case.inputs.items()}
+        try:
+            values = exact.evaluate(by_name[case.kernel], inputs)
+        except ZeroDivisionError:
+            continue
+        want = {f: float(v) for f, v in values.items()}
+        scale = max([1.0] + [abs(v) for v in want.values()])
+        for f, v in want.items():
+            if abs(v - case.want[f]) > atol + rtol * max(scale, case.scale):
+                raise ValueError(f"kernel {case.kernel}: the program gives {f} = {v!r}, the "
+                                 f"reference evaluator {case.want[f]!r}")
+        want = {f: 0.0 if abs(v) < ZERO * scale else v for f, v in want.items()}
+        out.append(replace(case, inputs=inputs, want=want, scale=scale))
+    return out
 
 
 def _literal(x: float) -> str:

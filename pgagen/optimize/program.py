@@ -404,45 +404,59 @@ _NUMERIC_CALLS = {"sqrt": "sqrt", "sin": "sin", "cos": "cos", "acos": "arccos",
                   "atan2": "arctan2", "atan": "arctan", "abs": "abs"}
 
 
-class _Eval(ir.Visitor):
-    """numpy evaluation of expressions over an environment of statement values."""
+class Evaluator(ir.Visitor):
+    """The value of an expression over an environment of statement values (keys ``("v", i)``
+    for variables, ``("t", k)`` for temporaries), in the number system that ``number`` (a
+    rational constant -> value) and ``calls`` (function name -> function) define: numpy
+    arrays here, mpmath in :mod:`pgagen.optimize.exact`."""
 
-    def __init__(self, env: dict):
+    def __init__(self, env: dict, number=float, calls: dict | None = None):
         import numpy as np
 
-        self.np, self.env = np, env
+        self.np, self.env, self.number = np, env, number
+        self.calls = calls or {n: getattr(np, f) for n, f in _NUMERIC_CALLS.items()}
 
     def visit_Var(self, node):
+        """An input coefficient or a definition."""
         return self.env[("v", node.index)]
 
     def visit_Temp(self, node):
+        """A temporary."""
         return self.env[("t", node.index)]
 
     def visit_Const(self, node):
-        return float(node.value)
+        """The constant in this number system."""
+        return self.number(node.value)
 
     def visit_Mul(self, node):
+        """a * b."""
         return self.visit(node.a) * self.visit(node.b)
 
     def visit_Scale(self, node):
-        return float(node.q) * self.visit(node.a)
+        """q * a."""
+        return self.number(node.q) * self.visit(node.a)
 
     def visit_Div(self, node):
+        """a / b."""
         return self.visit(node.a) / self.visit(node.b)
 
     def visit_Neg(self, node):
+        """-a."""
         return -self.visit(node.a)
 
     def visit_Sum(self, node):
-        total = 0.0
+        """The signed sum, left to right."""
+        total = self.number(0)
         for s, t in node.terms:
             total = total + self.visit(t) if s > 0 else total - self.visit(t)
         return total
 
     def visit_Call(self, node):
-        return getattr(self.np, _NUMERIC_CALLS[node.name])(*[self.visit(a) for a in node.args])
+        """A known function of its arguments."""
+        return self.calls[node.name](*[self.visit(a) for a in node.args])
 
     def compare(self, cond: ir.Compare):
+        """The comparison's truth value (elementwise for arrays)."""
         lhs, rhs = self.visit(cond.lhs), self.visit(cond.rhs)
         return lhs < rhs if cond.op == "<" else lhs > rhs
 
@@ -456,7 +470,7 @@ def _env_key(target) -> tuple:
 
 
 def _run(block: list, env: dict) -> None:
-    ev = _Eval(env)
+    ev = Evaluator(env)
     for st in block:
         if isinstance(st, Let):
             env[_env_key(st.target)] = ev.visit(st.expr)
