@@ -16,6 +16,7 @@ import signal
 import sys
 import threading
 from concurrent.futures import InvalidStateError, ProcessPoolExecutor
+from contextlib import contextmanager
 from pathlib import Path
 
 from pgagen import budget
@@ -57,21 +58,41 @@ def _stop(pool: ProcessPoolExecutor) -> None:
         proc.terminate()
 
 
+@contextmanager
+def _sigint_held():
+    """Ctrl-C held back while the pool starts its workers and takes the kernels: a
+    KeyboardInterrupt inside the executor's locks could leave one held and hang the stop;
+    the forked workers start with SIGINT blocked too.  A Ctrl-C that came meanwhile is
+    raised right after."""
+    if not hasattr(signal, "pthread_sigmask"):
+        yield
+        return
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, old)
+
+
 def compile_all(specs: list[tuple[KernelSpec, bool]], progress=None, jobs: int | None = None):
     """Compile kernels (in parallel on the machine's cores); order is the spec's order.
     Returns (kernels, names of skipped identically-zero kernels)."""
     jobs = jobs or min(len(specs), os.cpu_count() or 1)
     results = []
     if jobs > 1 and len(specs) > 4:
-        pool = ProcessPoolExecutor(jobs, initializer=_init_worker,
-                                   initargs=(budget.remaining(), budget.STATE.max_terms))
+        pool = None
         try:
-            for i, r in enumerate(pool.map(_compile, specs, chunksize=1)):
-                results.append(r)
+            with _sigint_held():
+                pool = ProcessPoolExecutor(jobs, initializer=_init_worker,
+                                           initargs=(budget.remaining(), budget.STATE.max_terms))
+                futures = [pool.submit(_compile, s) for s in specs]
+            for i, fut in enumerate(futures):
+                results.append(fut.result())
                 _progress(progress, i + 1, len(specs), specs[i][0].name)
         except BaseException:
             # budget, Ctrl-C or an error: stop the workers now, not after their kernels
-            _stop(pool)
+            if pool is not None:
+                _stop(pool)
             raise
         pool.shutdown()
     else:
