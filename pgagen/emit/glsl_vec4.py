@@ -1,4 +1,4 @@
-"""Emit: the GLSL vec4-block variant (issue 14, item 1), the GLSL printer of the same lane
+"""Emit: the GLSL vec4-block variant, the GLSL printer of the same lane
 programs as the C ``<k>_simd``: the bilinear programs of :mod:`pgagen.emit.lanes` and the
 linear form's lane grid (:func:`pgagen.emit.simd_linear.grid`, outputs placed in blocks).
 
@@ -29,29 +29,29 @@ program are kept (balanced, early-ready terms first), so its dependency depth is
 C form's.  On GPUs that execute vec4 arithmetic lane by lane (and on llvmpipe, which
 vectorizes across invocations) the form executes the program's vector operations ×4
 scalar lanes, zero lanes included; its gain is the storage (16-byte blocks for SSBOs and
-uniforms, no per-field loads).  ``pgagen verify`` runs every form (manifest ``"soa"``
+uniforms, no per-field loads).  ``pgagen verify`` runs every form (manifest ``"forms"``
 form ``vec4``, one key per GLSL library) against the reference on the kernel's samples.
 """
 
 from __future__ import annotations
 
-import json
-
 from pgagen.emit import lanes as L
 from pgagen.emit import simd_linear
 from pgagen.emit.abi import ABI, field_name, kernel_out_key
-from pgagen.emit.manifest import soa_form
+from pgagen.emit.manifest import form_doc, form_entry
 from pgagen.optimize.cost import ops_text
 from pgagen.optimize.kernel import Kernel
 
 SWIZZLE = "xyzw"
 
 
-class GlslPrinter:
-    """GLSL vec4 text of lane-program nodes and linear lane grids (float or double)."""
+class Vec4Printer(L.LanePrinter):
+    """GLSL vec4 text of lane-program nodes and linear lane grids (float or double); ``ref``
+    prints a binding (inline where :meth:`body` inlines it)."""
 
     def __init__(self, prefix: str, scalar: str):
         d = scalar == "double"
+        self.ref = str
         self.prefix, self.suffix = prefix, "lf" if d else ""
         self.vt, self.mt = ("dvec4", "dmat2x4") if d else ("vec4", "mat2x4")
 
@@ -68,27 +68,30 @@ class GlslPrinter:
         """An integer constant as a literal of the scalar type."""
         return f"{v}.0{self.suffix}"
 
-    def expr(self, x, ref) -> str:
-        """The GLSL expression of a node (``ref`` prints a binding)."""
-        if isinstance(x, str):
-            return ref(x)
-        if isinstance(x, L.Field):
-            return f"{self.block(x.var, x.blk, x.nblocks)}.{SWIZZLE[x.lane]}"
-        if isinstance(x, L.Load):
-            return self.block(x.var, x.blk, x.nblocks)
-        if isinstance(x, L.Splat):
-            return self.expr(x.field, ref) if x.field is not None else \
-                f"{ref(x.src)}.{SWIZZLE[x.lane]}"
-        if isinstance(x, L.Shuf):
-            return self._shuf(x, ref)
-        if isinstance(x, L.Scale):
-            return f"{self.vt}({', '.join(self.lit(c) for c in x.coefs)}) * {ref(x.x)}"
-        if isinstance(x, L.Zero):
-            return f"{self.vt}({self.lit(0)})"
-        return L.text(x, lambda y: self.expr(y, ref))
+    def visit_Field(self, x: L.Field) -> str:
+        """One field: a component of its block."""
+        return f"{self.block(x.var, x.blk, x.nblocks)}.{SWIZZLE[x.lane]}"
 
-    def _shuf(self, x: L.Shuf, ref) -> str:
+    def visit_Load(self, x: L.Load) -> str:
+        """A block of an input."""
+        return self.block(x.var, x.blk, x.nblocks)
+
+    def visit_Splat(self, x: L.Splat) -> str:
+        """A field (a scalar, broadcast by GLSL's arithmetic) or a component of a binding."""
+        return self.expr(x.field) if x.field is not None else \
+            f"{self.ref(x.src)}.{SWIZZLE[x.lane]}"
+
+    def visit_LaneScale(self, x: L.LaneScale) -> str:
+        """A vector of integer coefficients times x."""
+        return f"{self.vt}({', '.join(self.lit(c) for c in x.coefs)}) * {self.ref(x.x)}"
+
+    def visit_Zero(self, x: L.Zero) -> str:
+        """The zero vector."""
+        return f"{self.vt}({self.lit(0)})"
+
+    def visit_Shuf(self, x: L.Shuf) -> str:
         """A swizzle where the lanes come from one block, else a vec4 constructor."""
+        ref = self.ref
         xs, ys = ref(x.x), ref(x.y)
         if x.x == x.y or all(i < L.LANES for i in x.idx) or all(i >= L.LANES for i in x.idx):
             src = xs if x.x == x.y or x.idx[0] < L.LANES else ys
@@ -100,7 +103,7 @@ class GlslPrinter:
         return f"return {self.mt}({', '.join(vecs)});" if len(vecs) > 1 else \
             f"return {vecs[0]};"
 
-    def body(self, prog: L.Program) -> tuple[list[str], dict]:
+    def body(self, prog: L.LaneProgram) -> tuple[list[str], dict]:
         """(statements of ``<k>_vec4``, vector operation counts) of a bilinear program:
         loads and broadcasts inline, the other live bindings as locals, the result blocks
         returned."""
@@ -108,9 +111,11 @@ class GlslPrinter:
         inline = (L.Load, L.Splat)
 
         def ref(n: str) -> str:
-            return self.expr(nodes[n], ref) if isinstance(nodes[n], inline) else n
+            return self.expr(nodes[n]) if isinstance(nodes[n], inline) else n
 
-        binds = [(n, self.expr(x, ref)) for n, x in prog.binds if not isinstance(x, inline)]
+        self.ref = ref
+        binds = [(n, self.expr(x)) for n, x in prog.binds if not isinstance(x, inline)]
+        self.ref = str
         ret = self._return(prog.result.vecs)
         kept = L.live(binds, ret)
         return [f"{self.vt} {n} = {e};" for n, e in kept] + [ret], \
@@ -181,7 +186,7 @@ def vec4_forms(kernels: list[Kernel], batches, abi: ABI, double_ok: set[str]
                                (bk is None or f"{bk.name}_setup" in double_ok) else [])
         made = []
         for scalar in scalars:
-            made.append(_function(k, bk, GlslPrinter(prefix, scalar), conv, types))
+            made.append(_function(k, bk, Vec4Printer(prefix, scalar), conv, types))
         if made[0] is None:
             continue
         for scalar, row in zip(scalars, made):
@@ -192,14 +197,14 @@ def vec4_forms(kernels: list[Kernel], batches, abi: ABI, double_ok: set[str]
                         "double": "double" in scalars,
                         "to_vec4": [f"{prefix}_{t.key}_to_vec4" for t in types[:-1]],
                         "from_vec4": f"{prefix}_{types[-1].key}_from_vec4",
-                        "executes": made[0]["doc"].split(": ", 1)[1]})
+                        "executes": made[0]["executes"]})
     alg = kernels[0].ctx.alg if kernels else None
     convs = {s: [_conversion(alg, prefix, key, blades, s) for key, blades in sorted(used.items())]
              for s in ("float", "double")}
     return rows, convs, entries
 
 
-def _function(k: Kernel, bk, pr: GlslPrinter, conv: dict[str, str], types) -> dict | None:
+def _function(k: Kernel, bk, pr: Vec4Printer, conv: dict[str, str], types) -> dict | None:
     """The template row of ``<k>_vec4``: the linear form where the kernel has a batch split,
     else the bilinear lane program (None: neither applies)."""
     alg = k.ctx.alg
@@ -217,25 +222,25 @@ def _function(k: Kernel, bk, pr: GlslPrinter, conv: dict[str, str], types) -> di
             "glsl_out": pr.blocks_type(nb[-1]),
             "glsl_params": ", ".join(f"{pr.blocks_type(b)} {i.name}"
                                      for b, i in zip(nb, k.ctx.inputs.values())),
-            "doc": _doc(k, bk, pr.prefix, n)}
+            **form_doc(f"{k.spec.name}_vec4", _executes(k, bk, pr.prefix, n))}
 
 
-def _doc(k: Kernel, bk, prefix: str, n: dict) -> str:
-    """The comment of ``<k>_vec4``: its form and the vector operations it executes."""
+def _executes(k: Kernel, bk, prefix: str, n: dict) -> str:
+    """What ``<k>_vec4`` executes: its form and its vector operations."""
     if bk is not None:
-        return (f"{k.spec.name}_vec4: {k.spec.expr} on vec4 blocks, linear form: the "
+        return (f"{k.spec.expr} on vec4 blocks, linear form: the "
                 f"converted versor's {prefix}_{k.spec.name}_setup ({ops_text(bk.setup_ops)}), "
                 f"its {n['cols']} "
                 f"columns as vec4, then {n['mul']} vec4 mul and {n['add']} vec4 add (a "
                 f"multiply-add per element field and output block)")
     form = "product of two versors" if L.lane_kind(k) == "gp" else "V X ~V as two products"
-    return (f"{k.spec.name}_vec4: {k.spec.expr} on vec4 blocks ({form}): {n['mul']} vec4 mul "
+    return (f"{k.spec.expr} on vec4 blocks ({form}): {n['mul']} vec4 mul "
             f"(signs included), {n['add']} vec4 add, {n['perm']} swizzles or constructors")
 
 
 def _conversion(alg, prefix: str, key: str, blades: list[str], scalar: str) -> dict:
     """The to_vec4 / from_vec4 pair of one type."""
-    pr = GlslPrinter(prefix, scalar)
+    pr = Vec4Printer(prefix, scalar)
     lay = L.layout(alg, blades)
     nb = len(lay) // L.LANES
     names = [field_name(b) for b in blades]
@@ -252,15 +257,14 @@ def _conversion(alg, prefix: str, key: str, blades: list[str], scalar: str) -> d
             "from_args": ", ".join(back)}
 
 
-def add_to_manifest(files: dict[str, str], entries: list[dict], file_names: dict) -> None:
-    """Record each kernel's ``vec4`` form in its manifest "soa" entry: the function in each
-    GLSL library that has it (keys glsl, glsl_double, glsl_es) and the conversions."""
+def add_to_manifest(data: dict, entries: list[dict], file_names: dict) -> None:
+    """Record each kernel's ``vec4`` form in its entry of the manifest ``data``'s "forms":
+    the function in each GLSL library that has it (keys glsl, glsl_double, glsl_es) and the
+    conversions."""
     if not entries:
         return
-    data = json.loads(files["manifest.json"])
     for e in entries:
-        form = soa_form(data, e["name"], "vec4")
+        form = form_entry(data, e["name"], "vec4")
         form.update({v: e["function"] for v in ("glsl", "glsl_double", "glsl_es")
                      if file_names.get(v) and (v != "glsl_double" or e["double"])})
         form.update(to_vec4=e["to_vec4"], from_vec4=e["from_vec4"], executes=e["executes"])
-    files["manifest.json"] = json.dumps(data, indent=1) + "\n"

@@ -4,13 +4,10 @@ kernel its inputs, output, counts (general path and special ``paths``) and symbo
 
 from __future__ import annotations
 
-from pathlib import Path
-
 from pgagen import __version__
 from pgagen.core.kinds import kind_blades, kind_names
 from pgagen.core.profiles import to_plane_mask
-from pgagen.emit.abi import ABI, camel, field_name, kernel_out_key
-from pgagen.emit.batch_rows import setup_key
+from pgagen.emit.abi import ABI, field_name
 from pgagen.optimize.cost import format_ops
 from pgagen.optimize.kernel import Kernel
 
@@ -46,26 +43,32 @@ def kernel_table(kernels: list[Kernel], prefix: str, dim: int, batches=()) -> st
     return "\n".join(lines) + "\n"
 
 
-def soa_form(data: dict, name: str, form: str) -> dict:
-    """Form ``form`` of kernel ``name`` in the manifest's "soa" entries (entry and form
+def form_entry(data: dict, name: str, form: str) -> dict:
+    """Form ``form`` of kernel ``name`` in the manifest's "forms" entries (entry and form
     created where missing), for the emitters that add forms to it."""
-    soa = data.setdefault("soa", [])
-    row = next((r for r in soa if r["name"] == name), None)
+    entries = data.setdefault("forms", [])
+    row = next((r for r in entries if r["name"] == name), None)
     if row is None:
         row = {"name": name, "forms": {}}
-        soa.append(row)
+        entries.append(row)
     return row["forms"].setdefault(form, {})
 
 
-def forms_table(soa: list[dict]) -> str:
-    """The KERNELS.md section of the vectorizing forms (manifest "soa"): per kernel and form
+def form_doc(symbol: str, executes: str) -> dict:
+    """A form's comment ``<symbol>: <what it executes>`` and, apart, what it executes (the
+    manifest's ``executes``, never parsed back out of the comment)."""
+    return {"doc": f"{symbol}: {executes}", "executes": executes}
+
+
+def forms_table(entries: list[dict]) -> str:
+    """The KERNELS.md section of the vectorizing forms (manifest "forms"): per kernel and form
     what one element or call executes."""
-    if not soa:
+    if not entries:
         return ""
     lines = ["", "Vectorizing forms (pgagen's documentation, \"Kernel forms\"): what each "
              "executes", "",
              "| kernel | form | executes |", "|---|---|---|"]
-    for e in soa:
+    for e in entries:
         for form, f in e["forms"].items():
             what = (f"{format_ops(f['per_element_ops'])} per element" if "per_element_ops" in f
                     else f.get("executes", ""))
@@ -73,51 +76,28 @@ def forms_table(soa: list[dict]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _symbols(k: Kernel, row: dict, abi: ABI, file_names: dict, langs) -> dict:
-    inputs = list(k.ctx.inputs.values())
-    out = kernel_out_key(k)
-    sym = {}
-    if "c" in langs:
-        sym["c"] = {"header": file_names["c"], "function": row["c_name"],
-                    "input_types": [abi.c(i.kind) for i in inputs],
-                    "output_type": row["c_out"], "scalar": abi.scalar}
-    if "rust" in langs:
-        sym["rust"] = {"file": file_names["rust"], "function": row["rust_name"],
-                       "input_types": [abi.rust(i.kind) for i in inputs],
-                       "output_type": row["rust_out"], "scalar": abi.rust("scalar")}
-    if "glsl" in langs:
-        sym["glsl"] = {"file": file_names["glsl"], "function": row["c_name"],
-                       "input_types": [abi.glsl(i.kind, "float") for i in inputs],
-                       "output_type": abi.glsl(out, "float"),
-                       "file_double": file_names["glsl_double"] if row["double_ok"]
-                       else None, "file_es": file_names["glsl_es"]}
-    if "python" in langs:
-        sym["python"] = {"module": Path(file_names["python"]).stem, "function": row["py_name"],
-                         "input_types": [abi.python(i.kind) for i in inputs],
-                         "output_type": abi.python(out)}
-    return sym
-
-
-def abi_entry(abi: ABI) -> dict:
-    """The manifest's description of the ABI (README "One ABI")."""
+def abi_entry(abi: ABI, known=()) -> dict:
+    """The manifest's description of the ABI (README "One ABI"), with each type's name in
+    every ``known`` target (the registered ones, requested or not)."""
     return {"scalar_kind": "scalar is a plain number: C/GLSL scalar type, Rust f32/f64, "
                            "Python float or numpy array",
             "struct_fields": "one field per blade of the kind, in the kind's blade order; "
                              "field 's' is the scalar blade '1'",
-            "python": "a NamedTuple per type; fields are floats or numpy arrays (broadcast, "
-                      "dtype kept)",
+            **{t.language: t.abi_note for t in known if t.abi_note},
             "unit_point": "a unit point keeps its weight field: ignored on input, 1 on output",
             "types": {t.key: {"fields": t.fields, "blades": t.blades, "aliases": t.aliases,
-                              "c": f"{abi.prefix}_{t.key}", "rust": camel(t.key),
-                              "glsl": f"{abi.prefix}_{t.key}", "python": camel(t.key)}
+                              **{x.language: x.type_name(abi, t.key) for x in known
+                                 if x.type_name(abi, t.key) is not None}}
                       for t in abi.types.values()},
             "kind_types": dict(sorted(abi.kind_key.items())),
             "conversions": [f"{abi.prefix}_{a.key}_to_{b.key}" for a, b in abi.conversions()]}
 
 
-def manifest(kernels, krows, alg, abi: ABI, file_names, langs, batches=()) -> dict:
+def manifest(kernels, krows, alg, abi: ABI, file_names, targets, batches=(), known=()) -> dict:
     """The manifest (docs/design.md §7): algebra, kinds, ABI, and per kernel its inputs, output,
-    counts (general path and special ``paths``) and symbols per language."""
+    counts (general path and special ``paths``) and symbols per language (each of
+    ``targets``, :class:`pgagen.emit.targets.base.Target`; ``known``: every registered
+    target, for the ABI's type names)."""
     kinds = {k: [b.name for b in kind_blades(alg, k)] for k in kind_names(alg.d)}
     for alias in ("motor", "flector"):
         kinds[alias] = [b.name for b in kind_blades(alg, alias)]
@@ -126,7 +106,7 @@ def manifest(kernels, krows, alg, abi: ABI, file_names, langs, batches=()) -> di
                        "basis": [b.name for b in alg.storage_order],
                        "field_names": [field_name(b.name) for b in alg.storage_order]},
            "generator": f"pgagen {__version__}", "prefix": abi.prefix, "scalar": abi.scalar,
-           "files": file_names, "kinds": kinds, "abi": abi_entry(abi), "kernels": []}
+           "files": file_names, "kinds": kinds, "abi": abi_entry(abi, known), "kernels": []}
     if alg.rules.kinds == "points":
         # complement kinds (Lengyel): the verifier's sampler needs the degenerate vector,
         # which blades are ideal (no e(d+1)) and the grade of motor generators
@@ -147,30 +127,17 @@ def manifest(kernels, krows, alg, abi: ABI, file_names, langs, batches=()) -> di
                        "fields": [b.name for b in k.out_fields]},
             "assumptions": ass, "ops": k.ops, "paths": k.program.paths(),
             "naive_ops": k.naive_ops, "double_ok": row["double_ok"],
-            "symbols": _symbols(k, row, abi, file_names, langs)})
+            "symbols": {t.language: t.kernel_symbols(k, row, abi, file_names)
+                        for t in targets}})
     if batches:
-        out["batch"] = [batch_entry(bk, abi, file_names, langs) for bk in batches]
+        out["batch"] = [batch_entry(bk, abi, file_names, targets) for bk in batches]
     return out
 
 
-def batch_entry(bk, abi: ABI, file_names: dict, langs) -> dict:
+def batch_entry(bk, abi: ABI, file_names: dict, targets) -> dict:
     """Manifest entry of a batch kernel: which inputs are per element, the setup struct,
     counts and the symbols (setup, apply and the array loop) per language."""
-    name, prefix = bk.name, abi.prefix
-    sym = {}
-    if "c" in langs:
-        sym["c"] = {"setup": f"{prefix}_{name}_setup", "apply": f"{prefix}_{name}_apply",
-                    "batch": f"{prefix}_{name}_batch",
-                    "setup_type": f"{prefix}_{setup_key(bk)}"}
-    if "rust" in langs:
-        sym["rust"] = {"setup": f"{name}_setup", "apply": f"{name}_apply",
-                       "batch": f"{name}_batch", "setup_type": camel(setup_key(bk))}
-    if "glsl" in langs:
-        sym["glsl"] = {"file": file_names["glsl_batch"][name], "setup_uniform": "S",
-                       "count_uniform": "n", "in_binding": 0, "out_binding": 1}
-    if "python" in langs:
-        sym["python"] = {"setup": f"{name}_setup", "apply": f"{name}_apply",
-                         "batch": f"{name}_batch"}
-    return {"name": name, "element_inputs": bk.element, "setup_inputs": bk.setup_inputs,
+    return {"name": bk.name, "element_inputs": bk.element, "setup_inputs": bk.setup_inputs,
             "setup_fields": bk.fields, "setup_ops": bk.setup_ops,
-            "per_element_ops": bk.apply_ops, "symbols": sym}
+            "per_element_ops": bk.apply_ops,
+            "symbols": {t.language: t.batch_symbols(bk, abi, file_names) for t in targets}}

@@ -1,4 +1,4 @@
-"""Emit: structure-of-arrays entry points beside the library (issue 14, item 1).
+"""Emit: structure-of-arrays entry points beside the library.
 
 For every sandwich kernel ``V >> X`` (V a normalized versor) and every geometric product of
 two versors, a C header ``<prefix>_soa.h`` (including ``<prefix>.h``) gets
@@ -12,18 +12,16 @@ Each loop body calls the library's own ``static inline`` kernel on structs assem
 arrays, so it is the same verified program; gcc/clang scalar-replace the structs, and the
 loop over fields vectorizes without shuffles.  Pointers exist only for fields the kernel reads
 (no weight stream for a unit point) and outputs that are not constant (a unit point's weight
-1 is not stored).  The manifest lists the forms under ``"soa"`` (one entry per kernel, the
+1 is not stored).  The manifest lists the forms under ``"forms"`` (one entry per kernel, the
 C symbols and the streams), and ``pgagen verify`` checks them like the kernels.
 """
 
 from __future__ import annotations
 
-import json
-
 from pgagen.core import poly as P
 from pgagen.emit.abi import ABI, field_name
-from pgagen.emit.printers import PythonPrinter
-from pgagen.frontend.expr import Call, parse
+from pgagen.emit.targets.python import PythonPrinter
+from pgagen.frontend.expr import Call
 from pgagen.optimize.kernel import Kernel
 from pgagen.optimize.cost import format_ops
 from pgagen.optimize.ir import Const
@@ -32,22 +30,20 @@ VERSORS = {"motor", "rotor", "translator"}
 
 
 def form_kind(k: Kernel) -> str | None:
-    """"batch" for a sandwich V >> X of a versor (both forms), "soa" for a product of two
-    versors (elementwise only), None for the other kernels."""
+    """"sandwich" for a sandwich V >> X of a normalized versor (both SoA forms: ``<k>_soa``
+    and ``<k>_batch_soa``), "product" for a product of two versors (``<k>_soa`` only), None
+    for the other kernels."""
     inputs = list(k.ctx.inputs.values())
     if len(inputs) != 2 or not k.out_kind:
         return None
-    try:
-        tree = parse(k.spec.expr)
-    except ValueError:
-        return None
+    tree = k.derivation.tree            # the kernel's parse tree (None: a batch part)
     if not isinstance(tree, Call):
         return None
     a, b = inputs
     if tree.func == "sandwich" and a.kind in VERSORS and "normalized" in a.assumptions:
-        return "batch"
+        return "sandwich"
     if tree.func == "gp" and a.kind in VERSORS and b.kind in VERSORS:
-        return "soa"
+        return "product"
     return None
 
 
@@ -254,7 +250,7 @@ def render_python(env, kernels: list[Kernel], batches, entries: list[dict]) -> s
 def render_forms(env, common: dict, kernels: list[Kernel], prefix: str, scalar: str,
                  header: str | None, batches=(), abi: ABI | None = None
                  ) -> tuple[dict[str, str], list[dict], list]:
-    """({file: text}, manifest "soa" entries, form rows) for the kernels with SoA forms; a kernel
+    """({file: text}, manifest "forms" entries, form rows) for the kernels with SoA forms; a kernel
     with a batch split (``batches``) uses its setup/apply parts in the batch form.  Without
     a C header (no C requested) only the entries, without C symbols."""
     splits = {bk.name: bk for bk in batches if len(bk.element) == 1}
@@ -266,7 +262,7 @@ def render_forms(env, common: dict, kernels: list[Kernel], prefix: str, scalar: 
             continue
         out_c = abi.c(k.out_kind or f"{k.spec.name}_out")
         mine = [_form(k, prefix, scalar, False, restrict, out_c, abi=abi)]
-        if kind == "batch":
+        if kind == "sandwich":
             split = splits.get(k.spec.name)
             if split is not None and split.element != [list(k.ctx.inputs)[1]]:
                 split = None
@@ -297,17 +293,15 @@ def render_rust(env, forms: list[dict], entries: list[dict]) -> str:
     return env.get_template("rust/batch_soa.rs.j2").render(forms=forms) if forms else ""
 
 
-def add_to_manifest(files: dict[str, str], soa_files: dict[str, str], entries: list[dict]) -> None:
-    """Record the SoA header and entries in manifest.json (same formatting)."""
+def add_to_manifest(data: dict, soa_files: dict[str, str], entries: list[dict]) -> None:
+    """Record the SoA header (``files.c_soa``) and the entries (``forms``) in the manifest
+    ``data``."""
     for e in entries:                           # only forms some language emitted
         e["forms"] = {n: f for n, f in e["forms"].items()
                       if {"c", "rust", "python"} & set(f)}
     entries = [e for e in entries if e["forms"]]
     if not entries:
         return
-    data = json.loads(files["manifest.json"])
     if soa_files:
         data["files"]["c_soa"] = next(iter(soa_files))
-    data["soa"] = entries
-    files.update(soa_files)
-    files["manifest.json"] = json.dumps(data, indent=1) + "\n"
+    data["forms"] = entries
