@@ -14,6 +14,10 @@ import pytest
 
 from pgagen.core.targets import FILE_SUFFIXES, LANGUAGES, RESERVED, TITLES, VARIANTS
 from pgagen.emit.abi import field_name, kernel_out_key
+from pgagen.emit.forms.base import Form, FormPrint
+from pgagen.emit.forms.registry import FORMS
+from pgagen.emit.forms.soa import form_kind
+from pgagen.emit.lanes import LanePrinter
 from pgagen.emit.library import render_library
 from pgagen.emit.targets.base import INDENT, Printer, Target
 from pgagen.emit.targets.registry import TARGETS, register
@@ -77,6 +81,25 @@ class ToyTarget(Target):
         """No batch loops."""
         return {}
 
+    def print_pairs(self, em):
+        """The toy form: ``<k>_pairs(As, Bs)``, the kernel over two lists, appended."""
+        text = "".join(f"\ndef {n}_pairs(As, Bs):\n{INDENT}return [{n}(a, b) for a, b in "
+                       "zip(As, Bs)]\n" for n in em.form_rows["pairs"])
+        return FormPrint(text=text, symbols={(n, "pairs"): {"toy": f"{n}_pairs",
+                                                            "executes": "one call per pair"}
+                                             for n in em.form_rows["pairs"]})
+
+
+class PairsForm(Form):
+    """A toy form, defined here and nowhere in pgagen: the products of two versors over two
+    lists."""
+
+    name = "pairs"
+
+    def rows(self, em):
+        """The kernels that are products of two versors."""
+        return [k.spec.name for k in em.kernels if form_kind(k) == "product"]
+
 
 KERNELS = [("gp_motors", "A * B", [("A", "motor"), ("B", "motor")]),
            ("join_points", "P & Q", [("P", "point"), ("Q", "point")]),
@@ -88,6 +111,7 @@ def toy_library(tmp_path_factory):
     """The toy target registered for the module's tests, and the library it built."""
     mp = pytest.MonkeyPatch()
     mp.setitem(TARGETS, "toy", ToyTarget())
+    mp.setitem(FORMS, "pairs", PairsForm())
     try:
         kernels = [compile_kernel(KernelSpec(n, e, 3, ins)) for n, e, ins in KERNELS]
         files = render_library(kernels, "toyl", ["toy"], "double", "test")
@@ -126,7 +150,37 @@ def test_a_plugged_in_target_writes_only_its_files(toy_library):
     manifest = json.loads(files["manifest.json"])
     assert manifest["files"] == {"toy": "toyl_toy.py"}
     assert [sorted(k["symbols"]) for k in manifest["kernels"]] == [["toy"]] * len(KERNELS)
-    assert "toy" not in TARGETS                 # the registry is as it was
+    assert "toy" not in TARGETS and "pairs" not in FORMS     # the registries are as they were
+
+
+def test_a_plugged_in_form_is_printed_by_the_target_that_has_it(toy_library):
+    """The toy form reaches the manifest for the one product of two versors (and no core
+    form, which the toy target does not print), and its function gives the kernel's values
+    pair by pair."""
+    kernels, files, _ = toy_library
+    manifest = json.loads(files["manifest.json"])
+    assert manifest["forms"] == [{"name": "gp_motors", "forms": {"pairs": {
+        "toy": "gp_motors_pairs", "executes": "one call per pair"}}}]
+    scope: dict = {}
+    exec(compile(files["toyl_toy.py"], "toyl_toy.py", "exec"), scope)   # noqa: S102
+    rng = np.random.default_rng(21)
+    k = kernels[0]
+    blades = [b.name for b in k.out_fields]
+    values = [{i.name: {b: float(rng.normal()) for b in i.blades} for i in k.ctx.inputs.values()}
+              for _ in range(3)]
+    args = [[SimpleNamespace(**{field_name(b): x for b, x in v[n].items()}) for v in values]
+            for n in k.ctx.inputs]
+    for got, v in zip(scope["gp_motors_pairs"](*args), values):
+        want = evaluate_named(k.spec.expr, 3, v, blades)
+        assert np.allclose([got[field_name(b)] for b in blades], want, rtol=1e-12, atol=1e-12)
+
+
+def test_the_lane_forms_targets_name_their_lane_printers():
+    """The targets that print lane programs own their lane printer (a Visitor of the lane
+    IR); the others have none."""
+    printers = {name: t.lane_printer for name, t in TARGETS.items()}
+    assert {n for n, p in printers.items() if p is not None} == {"c", "glsl"}
+    assert all(issubclass(p, LanePrinter) for p in printers.values() if p is not None)
 
 
 def test_a_plugged_in_target_passes_the_manifest_check(toy_library):

@@ -217,6 +217,8 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
     em = Emission(_environment(), common, kernels,
                   [_kernel_row(k, abi, scalar, targets) for k in kernels + parts],
                   [_loop_row(bk, abi, targets) for bk in batches], batches, abi)
+    for form in FORMS.values():                     # the forms' rows, built once
+        em.form_rows[form.name] = form.rows(em)
     for target in targets:
         target.render(em)
     _add_forms(em, langs, targets, packages, version)

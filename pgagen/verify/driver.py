@@ -17,7 +17,7 @@ import numpy as np
 
 from pgagen.core.targets import LANGUAGES, VARIANTS
 from pgagen.verify import run_c, run_glsl, run_python, run_rust  # noqa: F401 (their runners)
-from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, DEFAULT_SAMPLES, Kernel, VerifyError,
+from pgagen.verify.model import (AlgebraInfo, DEFAULT_SAMPLES, Kernel, VerifyError,
                                  VerifyReport, VerifyRow, attach_batches, attach_forms,
                                  batch_sym, fail_row, inputs_of, output_of, precision)
 from pgagen.verify.manifest import ManifestError, check_manifest
@@ -152,7 +152,7 @@ def _run_all(run: Run, variants: list[tuple[str, str]], samples: int,
     manifest, kernels, clock = run.manifest, run.kernels, run.clock
     precisions = {RUNNERS[v].precision or precision(manifest) for _, v in variants}
     glsl_batch = any(g == "glsl" for g, _ in variants) and any(
-        batch_sym(k, "glsl", BATCH_KEYS["glsl"]) for k in kernels)
+        batch_sym(k, "glsl", RUNNERS["glsl"].batch_keys) for k in kernels)
     if glsl_batch:
         precisions.add("float")
     per_variant = {v: [k for k in kernels if v != "glsl_double" or k.raw.get("double_ok", True)]
@@ -230,9 +230,9 @@ def batch_results(ks: list[Kernel], v: str, rows: dict) -> list[VerifyRow]:
             base = rows.get(k.name)
             if k.ref_error:
                 msg = k.ref_error
-            elif not batch_sym(k, v, BATCH_KEYS[v]):
+            elif not batch_sym(k, v, RUNNERS[v].batch_keys):
                 msg = f"incomplete {v} batch symbols in the manifest (need " \
-                      f"{', '.join(BATCH_KEYS[v])})"
+                      f"{', '.join(RUNNERS[v].batch_keys)})"
             elif base is not None and not base.ok and math.isnan(base.max_abs_err):
                 msg = base.message
             else:
@@ -257,7 +257,7 @@ def glsl_batch_results(folder: Path, manifest: dict, kernels: list[Kernel],
             dtype = np.float32 if precision(manifest) == "float" else np.float64
 
             def source(k, vals, _lib=c.artefact):
-                if id(k) not in good or not batch_sym(k, "c", BATCH_KEYS["c"]):
+                if id(k) not in good or not batch_sym(k, "c", RUNNERS["c"].batch_keys):
                     raise ValueError("the C wrapper has no setup for this kernel "
                                      "(C build failed or no C batch symbols)")
                 return c_setup_fields(_lib, k, dtype, vals)
@@ -268,7 +268,8 @@ def glsl_batch_results(folder: Path, manifest: dict, kernels: list[Kernel],
     rows = run_glsl_batch(folder, kernels, alg, gl, source, why, clock)
     out = []
     for k in kernels:
-        if batch_sym(k, "glsl", BATCH_KEYS["glsl"]) or (k.batch and k.batch.sym("glsl")):
+        if batch_sym(k, "glsl", RUNNERS["glsl"].batch_keys) or \
+                (k.batch and k.batch.sym("glsl")):
             bname = f"{k.name}_batch"
             out.append(rows.get(bname) or VerifyRow(
                 bname, "glsl", math.nan, math.nan, False,

@@ -327,10 +327,6 @@ def fail_row(k: Kernel, lang: str, message: str) -> VerifyRow:
     return VerifyRow(k.name, lang, math.nan, math.nan, False, message)
 
 
-BATCH_KEYS = {"c": ("setup", "batch", "setup_type"), "rust": ("batch",),
-               "python": ("batch",), "glsl": ("file",)}
-
-
 def batch_sym(k: Kernel, lang: str, keys) -> dict | None:
     """The batch symbols of ``lang`` if they hold every key of ``keys``, else None."""
     sym = k.batch.sym(lang) if k.batch else None

@@ -12,7 +12,8 @@ from typing import Callable
 import numpy as np
 
 from pgagen.verify.compare import compare
-from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, Kernel, VerifyRow, batch_inputs,
+from pgagen.verify.runner import RUNNERS
+from pgagen.verify.model import (AlgebraInfo, Kernel, VerifyRow, batch_inputs,
                                  batch_row, batch_sym, fail_row, plain)
 from pgagen.verify.toolchain import (Built, Clock, attributed_rows, build_attributed, first_lines,
                                      run_tool)
@@ -111,7 +112,7 @@ def run_native(lang: str, label: str, prec: str, built: Built, runnable: list[Ke
             if lerr:
                 row = row._replace(ok=False, message=lerr + "; " + row.message)
             rows[k.name] = row
-            if batch_sym(k, lang, BATCH_KEYS[lang]):
+            if batch_sym(k, lang, RUNNERS[lang].batch_keys):
                 got = call_batch(getattr(lib, f"pgv_batch_{k.index}"), k, dtype)
                 brow = batch_row(compare(k, lang, prec, got, k.out_fields, alg), k)
                 if lerr:

@@ -12,7 +12,7 @@ from typing import Callable
 
 import numpy as np
 
-from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, Kernel, VerifyRow, batch_sym, fail_row,
+from pgagen.verify.model import (AlgebraInfo, Kernel, VerifyRow, batch_sym, fail_row,
                                  input_cols, fill_inputs, member, precision)
 from pgagen.verify.native import layout_lines, run_native, start_wrapper
 from pgagen.verify.runner import Run, Runner, register_runner
@@ -39,7 +39,7 @@ def _c_source(kernels: list[Kernel], alg: AlgebraInfo, headers: list[str], ctype
         lines.append("}")
         lines += _c_call_source(k, alg, f"pgv_kernel_{ki}", fn, types, otype, ctype)
         lines.append("")
-        if batch_sym(k, "c", BATCH_KEYS["c"]):
+        if batch_sym(k, "c", RUNNER.batch_keys):
             lines += _c_batch_source(k, alg, types, otype, ctype)
         for form, entry in k.forms.items():
             if "c" in entry:
@@ -288,4 +288,5 @@ def _check(run: Run, kernels: list[Kernel], built: Built, gl) -> dict:
 
 
 RUNNER = register_runner(Runner("c", "c", _check, _start, start_rank=1, run_rank=4,
-                                batch=True))
+                                batch=True,
+                                batch_keys=("setup", "batch", "setup_type")))

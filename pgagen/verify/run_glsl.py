@@ -14,7 +14,7 @@ import numpy as np
 
 from pgagen.core.targets import GLSL_VARIANTS, variant_scalar
 from pgagen.verify.compare import compare
-from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, Kernel, VerifyRow, batch_row, batch_sym,
+from pgagen.verify.model import (AlgebraInfo, Kernel, VerifyRow, batch_row, batch_sym,
                                  fill_inputs, member, plain,
                                  fail_row)
 from pgagen.verify.runner import Run, Runner, register_runner
@@ -24,6 +24,9 @@ from pgagen.verify.toolchain import (Built, Clock, attributed_rows, build_attrib
 
 _GLSL_VERSION = {"glsl": "#version 430\n", "glsl_double": "#version 430\n",
                  "glsl_es": "#version 310 es\nprecision highp float;\nprecision highp int;\n"}
+
+#: the manifest's batch symbols of a compute-shader batch
+BATCH_KEYS = ("file",)
 
 
 def glsl_layout(kernels: list[Kernel]) -> tuple[int, int]:
@@ -298,7 +301,7 @@ def run_glsl_batch(folder: Path, kernels: list[Kernel], alg: AlgebraInfo, gl: "G
     lang = "glsl"
     rows: dict[str, VerifyRow] = {}
     for k in kernels:
-        sym = batch_sym(k, lang, BATCH_KEYS[lang])
+        sym = batch_sym(k, lang, BATCH_KEYS)
         if not sym or k.ref_error:
             continue
         bname = f"{k.name}_batch"
@@ -391,5 +394,6 @@ def _check(variant: str):
 
 
 RUNNERS = [register_runner(Runner(v, "glsl", _check(v), _start(v), start_rank=2 + i,
-                                  run_rank=i, precision=variant_scalar(v, "float")))
+                                  run_rank=i, precision=variant_scalar(v, "float"),
+                                  batch_keys=BATCH_KEYS))
            for i, v in enumerate(GLSL_VARIANTS)]

@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from pgagen.verify.compare import compare
-from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, Kernel, VerifyRow, batch_row, batch_sym,
+from pgagen.verify.model import (AlgebraInfo, Kernel, VerifyRow, batch_row, batch_sym,
                                  plain,
                                  fail_row)
 from pgagen.verify.runner import Run, Runner, register_runner
@@ -83,7 +83,7 @@ def run_python(folder: Path, manifest: dict, kernels: list[Kernel],
                 rows.append(fail_row(k, lang, f"{rel} has no function {sym['function']}"))
                 continue
             rows.append(_python_kernel(k, fn, alg, mod))
-            bsym = batch_sym(k, lang, BATCH_KEYS[lang])
+            bsym = batch_sym(k, lang, RUNNER.batch_keys)
             if bsym:
                 bfn = getattr(mod, bsym["batch"], None)
                 if bfn is None:
@@ -207,4 +207,5 @@ def _check(run: Run, kernels: list[Kernel], built, gl) -> dict:
 
 
 RUNNER = register_runner(Runner("python", "python", _check, start_rank=5, run_rank=3,
-                                batch=True, precision="double"))
+                                batch=True, precision="double",
+                                batch_keys=("batch",)))

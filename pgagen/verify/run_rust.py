@@ -9,7 +9,7 @@ import shutil
 from pathlib import Path
 from typing import Callable
 
-from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, Kernel, batch_sym, fail_row, input_cols,
+from pgagen.verify.model import (AlgebraInfo, Kernel, batch_sym, fail_row, input_cols,
                                  member, plain,
                                  precision)
 from pgagen.verify.native import layout_len, layout_lines, run_native, start_wrapper
@@ -40,7 +40,7 @@ def _rust_source(kernels: list[Kernel], alg: AlgebraInfo, path: Path, rtype: str
         lines.append("}")
         lines += _rust_call_source(k, alg, types, otype, rtype, f"pgv_kernel_{ki}",
                                    sym["function"])
-        if batch_sym(k, "rust", BATCH_KEYS["rust"]):
+        if batch_sym(k, "rust", RUNNER.batch_keys):
             lines += _rust_batch_source(k, alg, types, otype, rtype)
         for form, entry in k.forms.items():
             if "rust" in entry and form == "simd":  # <k>_simd: the kernel's signature
@@ -213,4 +213,5 @@ def _check(run: Run, kernels: list[Kernel], built: Built, gl) -> dict:
 
 
 RUNNER = register_runner(Runner("rust", "rust", _check, _start, start_rank=0, run_rank=5,
-                                batch=True))
+                                batch=True,
+                                batch_keys=("batch",)))

@@ -32,8 +32,9 @@ class Runner:
     starts its builds in the pool and returns the wait for them (None: no build), and
     ``check(run, kernels, built, gl)`` gives the rows by kernel name.  ``start_rank`` and
     ``run_rank`` order the variants (longest build first; in-process runs first, while the
-    compilers are busy); ``batch``: the variant has the ``<k>_batch`` loops; ``precision``:
-    the variant's own scalar type ("float" or "double"; None: the manifest's)."""
+    compilers are busy); ``batch``: the variant has the ``<k>_batch`` loops; ``batch_keys``:
+    the manifest's batch symbols its language's batch check needs; ``precision``: the
+    variant's own scalar type ("float" or "double"; None: the manifest's)."""
 
     variant: str
     language: str
@@ -43,6 +44,7 @@ class Runner:
     run_rank: int = 0
     batch: bool = False
     precision: str | None = None
+    batch_keys: tuple[str, ...] = ()
 
 
 #: output variant -> its runner

@@ -31,6 +31,11 @@ class Form:
     #: the form's name (the registry's key)
     name = ""
 
+    def rows(self, em):
+        """The form's language-neutral rows, built once before the targets render
+        (``em.form_rows[name]``); none by default."""
+        return []
+
     def add(self, em, data: dict, targets: list) -> dict[str, str]:
         """Print this form by every target of ``targets`` that has it, add the texts to
         ``em.files`` and the entries to the manifest ``data``; returns the form's own files

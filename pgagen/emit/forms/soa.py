@@ -107,9 +107,12 @@ class SoaForm(Form):
 
     name = "soa"
 
+    def rows(self, em) -> list[dict]:
+        """The SoA rows (:func:`soa_rows`)."""
+        return soa_rows(em.kernels, em.batches)
+
     def add(self, em, data: dict, targets: list) -> dict[str, str]:
         """The forms printed by the targets, their entries in the manifest."""
-        em.form_rows[self.name] = soa_rows(em.kernels, em.batches)
         prints = [(t, t.print_form(self.name, em)) for t in targets]
         prints = [(t, p) for t, p in prints if p is not None]
         own = [p for _, p in prints if p.files]

@@ -222,6 +222,7 @@ class Emission:
     files: dict[str, str] = field(default_factory=dict)
     file_names: dict = field(default_factory=dict)
     form_rows: dict = field(default_factory=dict)    # form name -> its language-neutral rows
+    printed: dict = field(default_factory=dict)      # form name -> what render printed of it
 
 
 class Target:
@@ -232,6 +233,8 @@ class Target:
     language = ""
     #: the printer class of the program IR
     printer: type[Printer] = Printer
+    #: the printer class of the lane programs (:mod:`pgagen.emit.lanes`), None: no lane forms
+    lane_printer: type | None = None
     #: what the manifest's ABI says of this language's types (None: nothing beyond the rest)
     abi_note: str | None = None
     #: the ready package (spec key ``packages``) this target writes, or None

@@ -55,6 +55,7 @@ class CTarget(Target):
 
     language = "c"
     printer = CPrinter
+    lane_printer = c_forms.SimdPrinter
     package = "cmake"
 
     def type_name(self, abi, key):

@@ -142,15 +142,16 @@ def _fold_row(k: Kernel, prefix: str, pr: SimdPrinter, abi: ABI) -> dict | None:
 
 
 def render_simd(env, common: dict, kernels: list[Kernel], prefix: str, scalar: str,
-                header: str | None, abi: ABI, batches=()) -> tuple[dict[str, str], list[dict]]:
+                header: str | None, abi: ABI, batches=(), programs=None
+                ) -> tuple[dict[str, str], list[dict]]:
     """({<prefix>_simd.h: text}, [(kernel name, C symbol)]) for the kernels with a SIMD form;
     nothing without a C header.  A kernel with a batch form gets the linear form
-    (:func:`linear_body`), a product of two versors the bilinear one."""
+    (:func:`linear_body`), a product of two versors the bilinear one of ``programs``
+    (:func:`pgagen.emit.forms.simd.lane_programs`)."""
     if header is None:
         return {}, []
     vtypes = {4: f"{prefix}_v4", 8: f"{prefix}_v8"}
     pr = SimdPrinter(prefix, scalar, vtypes[4])
-    shuf = pr.shuf
     by_name = {bk.name: bk for bk in batches}
     rows, widths = [], {4}
     for k in kernels:
@@ -168,8 +169,7 @@ def render_simd(env, common: dict, kernels: list[Kernel], prefix: str, scalar: s
                         f"loop-invariant for a constant {', '.join(bk.setup_inputs)}), then "
                         f"{terms} vector multiply-adds per call")
             widths.add(width)
-        kind = L.lane_kind(k) if body is None else None
-        prog = L.product_program(k, kind) if kind is not None else None
+        kind, prog = programs.get(k.spec.name, (None, None)) if body is None else (None, None)
         if prog is not None:
             body, ops = pr.body(prog, [b.name for b in k.out_fields], out_c)
             executes = (f"{k.spec.expr} on 4-lane vectors "
@@ -196,7 +196,7 @@ def render_simd(env, common: dict, kernels: list[Kernel], prefix: str, scalar: s
     name = f"{prefix}_simd.h"
     text = env.get_template("c/simd.h.j2").render(
         **dict(common, scalar=scalar), guard=f"{prefix.upper()}_SIMD_H", header=header,
-        vtype=vtypes[4], shuf=shuf, bytes=LANES * (4 if scalar == "float" else 8),
+        vtype=vtypes[4], shuf=pr.shuf, bytes=LANES * (4 if scalar == "float" else 8),
         wide=[(vtypes[w], w * (4 if scalar == "float" else 8)) for w in sorted(widths) if w > 4],
         itype="int" if scalar == "float" else "long long", forms=rows)
     return {name: text}, [{"name": r["name"], "form": r["form"], "c": r["c_name"],
@@ -288,7 +288,7 @@ def print_simd(em) -> FormPrint | None:
     """The C SIMD forms (``simd``, ``fold_simd``, ``batch_simd``) in ``<prefix>_simd.h``."""
     abi = em.abi
     files, entries = render_simd(em.env, em.common, em.kernels, abi.prefix, abi.scalar,
-                                 em.file_names["c"], abi, em.batches)
+                                 em.file_names["c"], abi, em.batches, em.form_rows["simd"])
     if not files:
         return None
     return FormPrint(files={"c_simd": next(iter(files.items()))},

@@ -56,6 +56,7 @@ class GlslTarget(Target):
 
     language = "glsl"
     printer = GLSLPrinter
+    lane_printer = glsl_forms.Vec4Printer
 
     def type_name(self, abi, key):
         """``<prefix>_<key>`` (the C names)."""
@@ -85,10 +86,11 @@ class GlslTarget(Target):
 
     def render(self, em: Emission) -> None:
         """The GLSL libraries (float, double, ES 3.10) with their vec4 forms, the batch
-        compute shaders; the vec4 forms' entries go to ``em.form_rows["vec4"]``."""
+        compute shaders; the vec4 forms' entries go to ``em.printed["vec4"]``."""
         prefix, abi, krows = em.abi.prefix, em.abi, em.rows
-        vec4, convs, em.form_rows["vec4"] = glsl_forms.vec4_forms(
-            em.kernels, em.batches, abi, {r["name"] for r in krows if r["double_ok"]})
+        vec4, convs, em.printed["vec4"] = glsl_forms.vec4_forms(
+            em.kernels, em.batches, abi, {r["name"] for r in krows if r["double_ok"]},
+            em.form_rows["simd"])
         tpl = em.env.get_template("glsl/lib.glsl.j2")
         em.file_names["glsl"] = file_name("glsl", prefix)
         em.files[em.file_names["glsl"]] = tpl.render(
@@ -119,7 +121,7 @@ class GlslTarget(Target):
                                      if names.get(v) and (v != "glsl_double" or e["double"])},
                                   "to_vec4": e["to_vec4"], "from_vec4": e["from_vec4"],
                                   "executes": e["executes"]}
-            for e in em.form_rows.get("vec4", [])})
+            for e in em.printed.get("vec4", [])})
 
     def kernel_symbols(self, k: Kernel, row: dict, abi: ABI, file_names: dict) -> dict:
         """The float library and function (the double and ES libraries beside it)."""

@@ -163,7 +163,7 @@ class Vec4Printer(L.LanePrinter):
         return lines + [self._return(vecs)], dict(n, cols=len(cols))
 
 
-def vec4_forms(kernels: list[Kernel], batches, abi: ABI, double_ok: set[str]
+def vec4_forms(kernels: list[Kernel], batches, abi: ABI, double_ok: set[str], programs: dict
                ) -> tuple[dict[str, list[dict]], dict[str, list[dict]], list[dict]]:
     """({scalar: function rows}, {scalar: conversion rows}, manifest entries) of the vec4
     forms: the kernels that get ``<k>_simd`` in C, a form in the double library when its
@@ -187,7 +187,8 @@ def vec4_forms(kernels: list[Kernel], batches, abi: ABI, double_ok: set[str]
                                (bk is None or f"{bk.name}_setup" in double_ok) else [])
         made = []
         for scalar in scalars:
-            made.append(_function(k, bk, Vec4Printer(prefix, scalar), conv, types))
+            made.append(_function(k, bk, Vec4Printer(prefix, scalar), conv, types,
+                                  programs.get(k.spec.name)))
         if made[0] is None:
             continue
         for scalar, row in zip(scalars, made):
@@ -205,18 +206,18 @@ def vec4_forms(kernels: list[Kernel], batches, abi: ABI, double_ok: set[str]
     return rows, convs, entries
 
 
-def _function(k: Kernel, bk, pr: Vec4Printer, conv: dict[str, str], types) -> dict | None:
+def _function(k: Kernel, bk, pr: Vec4Printer, conv: dict[str, str], types, lanes
+               ) -> dict | None:
     """The template row of ``<k>_vec4``: the linear form where the kernel has a batch split,
-    else the bilinear lane program (None: neither applies)."""
+    else the bilinear lane program ``lanes`` (its kind and program, None: neither
+    applies)."""
     alg = k.ctx.alg
     got = pr.linear(bk, alg, conv) if bk is not None else None
     if got is None:
         bk = None
-        kind = L.lane_kind(k)
-        prog = L.product_program(k, kind) if kind is not None else None
-        if prog is None:
+        if lanes is None:
             return None
-        got = pr.body(prog)
+        got = pr.body(lanes[1])
     body, n = got
     nb = [len(L.layout(alg, t.blades)) // L.LANES for t in types]
     return {"c_name": f"{pr.prefix}_{k.spec.name}_vec4", "body": body,
