@@ -200,9 +200,8 @@ LANGUAGE_NAMES = {"c", "cpp", "rust", "glsl", "glsl_double", "glsl_es", "python"
 LANGUAGE_HOMES = ("core.targets", "emit.targets.", "verify.run_", "verify.runner")
 #: the stages the rule covers
 LANGUAGE_STAGES = ("emit", "verify")
-#: modules that still name languages: the ready packages (the crate's reference test) and
-#: verify's GLSL compute-shader check
-PENDING_LANGUAGE_NAMES = {"emit.packages", "verify.driver"}
+#: modules that still name languages (none: every module reads the registries)
+PENDING_LANGUAGE_NAMES: set[str] = set()
 
 
 def _language_literals(tree: ast.AST) -> list[str]:

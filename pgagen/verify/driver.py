@@ -13,7 +13,6 @@ import tempfile
 import time
 from pathlib import Path
 
-import numpy as np
 
 from pgagen.core.targets import LANGUAGES, VARIANTS
 from pgagen.verify import run_c, run_glsl, run_python, run_rust  # noqa: F401 (their runners)
@@ -21,9 +20,7 @@ from pgagen.verify.model import (AlgebraInfo, DEFAULT_SAMPLES, Kernel, VerifyErr
                                  VerifyReport, VerifyRow, attach_batches, attach_forms,
                                  batch_sym, fail_row, inputs_of, output_of, precision)
 from pgagen.verify.manifest import ManifestError, check_manifest
-from pgagen.verify.run_c import c_setup_fields
-from pgagen.verify.run_glsl import GLContext, run_glsl_batch
-from pgagen.verify.run_python import python_setup_source
+from pgagen.verify.run_glsl import GLContext
 from pgagen.verify.runner import RUNNERS, Run
 from pgagen.verify.sampling import prepare
 from pgagen.verify.toolchain import Built, Clock, TOOL_WORKERS
@@ -102,7 +99,10 @@ def verify_dir(path, langs=None, samples: int = DEFAULT_SAMPLES, seed: int = 0,
     report = VerifyReport()
     for _, v in variants:
         report.rows.extend(results.get(v, []))
-    report.rows.extend(results.get("glsl_batch", []))
+    names = {v for _, v in variants}
+    for name, rows in results.items():          # the final checks (GLSL's compute shaders)
+        if name not in names:
+            report.rows.extend(rows)
     report.rows.extend(missing_rows)
     report.rows.extend(batch_rows)
     _order_rows(report, kernels)
@@ -151,11 +151,11 @@ def _run_all(run: Run, variants: list[tuple[str, str]], samples: int,
     variant (in-process ones first, while the compilers finish); rows per variant."""
     manifest, kernels, clock = run.manifest, run.kernels, run.clock
     precisions = {RUNNERS[v].precision or precision(manifest) for _, v in variants}
-    glsl_batch = any(g == "glsl" for g, _ in variants) and any(
-        batch_sym(k, "glsl", RUNNERS["glsl"].batch_keys) for k in kernels)
-    if glsl_batch:
-        precisions.add("float")
-    per_variant = {v: [k for k in kernels if v != "glsl_double" or k.raw.get("double_ok", True)]
+    finals = {r.final.name: r.final for _, v in variants
+              if (r := RUNNERS[v]).final is not None and r.final.applies(kernels)}
+    precisions |= {f.precision for f in finals.values()}
+    per_variant = {v: [k for k in kernels
+                       if not RUNNERS[v].double_ok_only or k.raw.get("double_ok", True)]
                    for _, v in variants}
     runners = {v: RUNNERS[v] for v in per_variant}
     gl = GLContext()
@@ -182,9 +182,8 @@ def _run_all(run: Run, variants: list[tuple[str, str]], samples: int,
                 results[v] += [rows.get(f"{k.name}_{f}") or fail_row(   # SoA, SIMD, vec4
                     k, v, k.ref_error or "not run (build failed)")._replace(
                         kernel=f"{k.name}_{f}") for k in ks for f, e in k.forms.items() if v in e]
-            if glsl_batch:
-                results["glsl_batch"] = glsl_batch_results(run.folder, manifest, kernels,
-                                                           run.alg, gl, clock, builts)
+            for name, final in finals.items():
+                results[name] = final.check(run, kernels, gl, builts)
             pool.shutdown(wait=True, cancel_futures=True)
     finally:
         gl.release()
@@ -239,39 +238,4 @@ def batch_results(ks: list[Kernel], v: str, rows: dict) -> list[VerifyRow]:
                 msg = "not run (internal error)"
             row = VerifyRow(bname, v, math.nan, math.nan, False, msg)
         out.append(row)
-    return out
-
-
-def glsl_batch_results(folder: Path, manifest: dict, kernels: list[Kernel],
-                       alg: AlgebraInfo, gl: "GLContext", clock: Clock, builts: dict):
-    """The GLSL ``<kernel>_batch`` rows; the uniform setup struct comes from the Python
-    module's <k>_setup, else from the C library's (built by the C check)."""
-    source = python_setup_source(folder, manifest)
-    why = ("GLSL batch needs the setup struct for its uniform from the Python module or the "
-           "C library: the folder has no Python module")
-    if source is None:
-        c = builts.get("c")
-        files = manifest.get("files") or {}
-        if c is not None and c.good:
-            good = {id(k) for k in c.good}
-            dtype = np.float32 if precision(manifest) == "float" else np.float64
-
-            def source(k, vals, _lib=c.artefact):
-                if id(k) not in good or not batch_sym(k, "c", RUNNERS["c"].batch_keys):
-                    raise ValueError("the C wrapper has no setup for this kernel "
-                                     "(C build failed or no C batch symbols)")
-                return c_setup_fields(_lib, k, dtype, vals)
-        elif files.get("c"):
-            why += " and the C library was not built (C not verified or its build failed)"
-        else:
-            why += " and no C header"
-    rows = run_glsl_batch(folder, kernels, alg, gl, source, why, clock)
-    out = []
-    for k in kernels:
-        if batch_sym(k, "glsl", RUNNERS["glsl"].batch_keys) or \
-                (k.batch and k.batch.sym("glsl")):
-            bname = f"{k.name}_batch"
-            out.append(rows.get(bname) or VerifyRow(
-                bname, "glsl", math.nan, math.nan, False,
-                k.ref_error or "incomplete glsl batch symbols in the manifest (need file)"))
     return out

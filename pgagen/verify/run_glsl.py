@@ -5,6 +5,7 @@ harness is flat); batch ``.comp`` shaders.
 
 from __future__ import annotations
 
+import math
 import re
 import shutil
 from pathlib import Path
@@ -14,10 +15,11 @@ import numpy as np
 
 from pgagen.core.targets import GLSL_VARIANTS, variant_scalar
 from pgagen.verify.compare import compare
-from pgagen.verify.model import (AlgebraInfo, Kernel, VerifyRow, batch_row, batch_sym,
-                                 fill_inputs, member, plain,
-                                 fail_row)
-from pgagen.verify.runner import Run, Runner, register_runner
+from pgagen.verify.model import (AlgebraInfo, Kernel, VerifyRow, batch_row, batch_sym, fail_row,
+                                 fill_inputs, member, plain, precision)
+from pgagen.verify.run_c import RUNNER as C_RUNNER, c_setup_fields
+from pgagen.verify.run_python import python_setup_source
+from pgagen.verify.runner import FinalCheck, Run, Runner, register_runner
 from pgagen.verify.toolchain import (Built, Clock, attributed_rows, build_attributed, done,
                                      first_lines, run_tool, usable_kernels)
 
@@ -393,7 +395,58 @@ def _check(variant: str):
     return check
 
 
+def glsl_batch_results(folder: Path, manifest: dict, kernels: list[Kernel],
+                       alg: AlgebraInfo, gl: "GLContext", clock: Clock, builts: dict):
+    """The GLSL ``<kernel>_batch`` rows; the uniform setup struct comes from the Python
+    module's <k>_setup, else from the C library's (built by the C check)."""
+    source = python_setup_source(folder, manifest)
+    why = ("GLSL batch needs the setup struct for its uniform from the Python module or the "
+           "C library: the folder has no Python module")
+    if source is None:
+        c = builts.get("c")
+        files = manifest.get("files") or {}
+        if c is not None and c.good:
+            good = {id(k) for k in c.good}
+            dtype = np.float32 if precision(manifest) == "float" else np.float64
+
+            def source(k, vals, _lib=c.artefact):
+                if id(k) not in good or not batch_sym(k, "c", C_RUNNER.batch_keys):
+                    raise ValueError("the C wrapper has no setup for this kernel "
+                                     "(C build failed or no C batch symbols)")
+                return c_setup_fields(_lib, k, dtype, vals)
+        elif files.get("c"):
+            why += " and the C library was not built (C not verified or its build failed)"
+        else:
+            why += " and no C header"
+    rows = run_glsl_batch(folder, kernels, alg, gl, source, why, clock)
+    out = []
+    for k in kernels:
+        if batch_sym(k, "glsl", BATCH_KEYS) or \
+                (k.batch and k.batch.sym("glsl")):
+            bname = f"{k.name}_batch"
+            out.append(rows.get(bname) or VerifyRow(
+                bname, "glsl", math.nan, math.nan, False,
+                k.ref_error or "incomplete glsl batch symbols in the manifest (need file)"))
+    return out
+
+
+def _has_batch(kernels: list[Kernel]) -> bool:
+    """Whether the manifest lists a compute-shader batch."""
+    return any(batch_sym(k, "glsl", BATCH_KEYS) for k in kernels)
+
+
+def _batch_check(run: Run, kernels: list[Kernel], gl, builts: dict) -> list[VerifyRow]:
+    """The compute-shader batch rows (:func:`glsl_batch_results`)."""
+    return glsl_batch_results(run.folder, run.manifest, kernels, run.alg, gl, run.clock, builts)
+
+
+#: the compute-shader batch check, once after every variant (the uniform setup struct from
+#: the Python module or the C build)
+BATCH_CHECK = FinalCheck("glsl_batch", _has_batch, _batch_check)
+
+
 RUNNERS = [register_runner(Runner(v, "glsl", _check(v), _start(v), start_rank=2 + i,
                                   run_rank=i, precision=variant_scalar(v, "float"),
-                                  batch_keys=BATCH_KEYS))
+                                  batch_keys=BATCH_KEYS, final=BATCH_CHECK,
+                                  double_ok_only=variant_scalar(v, "float") == "double"))
            for i, v in enumerate(GLSL_VARIANTS)]

@@ -34,7 +34,9 @@ class Runner:
     ``run_rank`` order the variants (longest build first; in-process runs first, while the
     compilers are busy); ``batch``: the variant has the ``<k>_batch`` loops; ``batch_keys``:
     the manifest's batch symbols its language's batch check needs; ``precision``: the
-    variant's own scalar type ("float" or "double"; None: the manifest's)."""
+    variant's own scalar type ("float" or "double"; None: the manifest's); ``final``: a
+    check after every variant ran (:class:`FinalCheck`, one per language);
+    ``double_ok_only``: the variant's library holds only the kernels with ``double_ok``."""
 
     variant: str
     language: str
@@ -45,6 +47,21 @@ class Runner:
     batch: bool = False
     precision: str | None = None
     batch_keys: tuple[str, ...] = ()
+    final: FinalCheck | None = None
+    double_ok_only: bool = False
+
+
+@dataclass(frozen=True)
+class FinalCheck:
+    """A check run once after every variant (it may read their builds, ``builts``):
+    ``applies(kernels)`` says whether the manifest has what it checks, ``check(run,
+    kernels, gl, builts)`` gives its rows, named ``name`` in the report, sampled in
+    ``precision``."""
+
+    name: str
+    applies: Callable
+    check: Callable
+    precision: str = "float"
 
 
 #: output variant -> its runner
