@@ -22,6 +22,9 @@ GLSL_VARIANTS = VARIANTS["glsl"]
 #: beside the C header; the GLSL batch compute shaders are ``_<kernel>_batch.comp``)
 FILE_SUFFIXES = {"c": ".h", "cpp": ".hpp", "rust": ".rs", "glsl": ".glsl",
                  "glsl_double": "_double.glsl", "glsl_es": "_es.glsl", "python": ".py"}
+#: (file suffix, output) of each output with a suffix of its own (a variant like the GLSL
+#: double library shares its language's), in the order of FILE_SUFFIXES
+PRIMARY_SUFFIXES = tuple((s, o) for o, s in FILE_SUFFIXES.items() if s.startswith("."))
 
 #: the calls every GLSL double library has (a kernel calling others is in the float ones only)
 DOUBLE_CALLS = frozenset({"sqrt", "abs"})

@@ -4,9 +4,12 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-#: file name suffix -> Pygments lexer name
-LEXERS = {".h": "c", ".hpp": "cpp", ".cpp": "cpp", ".rs": "rust", ".glsl": "glsl",
-          ".comp": "glsl", ".py": "python", ".json": "json", ".md": "markdown"}
+from pgagen.core.targets import PRIMARY_SUFFIXES
+
+#: file name suffix -> Pygments lexer name: each output's own (its name is the lexer's),
+#: the GLSL compute shaders, the manifest and KERNELS.md
+LEXERS = {**dict(PRIMARY_SUFFIXES), ".comp": "glsl", ".json": "json",
+          ".md": "markdown"}
 CSS_CLASS = "hl"
 
 

@@ -21,6 +21,8 @@ import tempfile
 import zipfile
 from typing import Any, Callable, NamedTuple
 
+from pgagen.core.targets import PRIMARY_SUFFIXES
+
 JSON = "application/json"
 #: a file or spec name the service accepts: no folders, no hidden files
 SAFE_NAME = re.compile(r"[A-Za-z0-9_.-]{1,96}\Z")
@@ -101,8 +103,7 @@ def op_derive(req: dict) -> Reply:
 
 
 #: file name suffix -> language of the playground's panels (first file of a language wins)
-SUFFIX_LANG = ((".h", "c"), (".hpp", "cpp"), (".rs", "rust"), (".glsl", "glsl"),
-               (".py", "python"))
+SUFFIX_LANG = PRIMARY_SUFFIXES
 
 
 def primary_files(files: dict[str, str]) -> dict[str, str]:
