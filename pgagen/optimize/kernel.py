@@ -97,12 +97,15 @@ def _heavy(tree) -> bool:
 
 
 def _strategies(base: Derivation, heavy: bool) -> list[Strategy]:
-    """The strategies that can change this derivation (the others give the same result)."""
+    """The strategies that can change this derivation (the others give the same result),
+    always with the one ``base`` was derived under (a heavy expression without rewritable
+    operations, such as a general ``A * B`` in dim 5 and up, has no other)."""
     rewritable = bool(set(_funcs(base.tree)) & REWRITABLE)
     reducible = bool(base.ctx.normalized)
     return [s for s in STRATEGIES
-            if (rewritable or not (s.commutator or s.materialize))
-            and (reducible or not s.reduce) and (s.materialize or not heavy)]
+            if s == base.ctx.strategy or (
+                (rewritable or not (s.commutator or s.materialize))
+                and (reducible or not s.reduce) and (s.materialize or not heavy))]
 
 
 def _poly_key(p) -> tuple:
