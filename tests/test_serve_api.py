@@ -33,6 +33,8 @@ from pgagen.serve.pool import QueueFull, WorkerPool  # noqa: E402
 from conftest import SEED_DATA as DATA  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
+#: the test client's base URL: a loopback name, which the Host allow-list serves by default
+LOCAL = "http://localhost"
 MP = {"expr": "M >> P", "dim": 3, "inputs": ["M:motor", "P:point"],
       "assumptions": ["M:normalized", "P:unit"]}
 MP_ARGS = ["M >> P", "--dim", "3", "--in", "M:motor", "--in", "P:point",
@@ -64,7 +66,7 @@ in = ["a:point", "b:point"]
 @pytest.fixture(scope="module")
 def client():
     app = create_app(ServeConfig(workers=2, timeout=60, max_queue=32, max_body_kb=64))
-    with TestClient(app) as c:
+    with TestClient(app, base_url=LOCAL) as c:
         yield c
 
 
@@ -263,7 +265,7 @@ def test_build_standard_2d_library_matches_generated(client):
 
 def test_build_malformed_json():
     app = create_app(ServeConfig(workers=1, warm=False))
-    with TestClient(app) as c:
+    with TestClient(app, base_url=LOCAL) as c:
         r = c.post("/v1/build", json={"filename": "x.toml"})
         assert r.status_code == 400
         assert r.json()["error"]["message"] == "spec: Field required"
@@ -389,7 +391,7 @@ def test_cache_bounds_and_disk(tmp_path):
 
 def test_blowup_returns_422_and_others_go_on(tmp_path):
     app = create_app(ServeConfig(workers=2, timeout=6, max_terms=None))   # no size budget
-    with TestClient(app) as c:
+    with TestClient(app, base_url=LOCAL) as c:
         result = {}
 
         def blow():

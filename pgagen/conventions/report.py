@@ -36,14 +36,19 @@ def format_report(rep: dict) -> str:
 
 def parse_dims(text: str) -> list[int]:
     """'1-8', '3', '2,3,5' -> sorted list of dimensions (1..8)."""
+    bad = ValueError(f"bad --dims '{text}': use e.g. 1-8 or 2,3 (dimensions 1..8)")
     out = set()
     for part in text.split(","):
         part = part.strip()
-        if "-" in part:
-            lo, hi = part.split("-", 1)
-            out |= set(range(int(lo), int(hi) + 1))
-        elif part:
-            out.add(int(part))
-    if not out or min(out) < 1 or max(out) > 8:
-        raise ValueError(f"bad --dims '{text}': use e.g. 1-8 or 2,3 (dimensions 1..8)")
+        lo, sep, hi = part.partition("-")
+        if not part:
+            continue
+        if not (lo.strip().isdecimal() and (hi.strip().isdecimal() or not sep)):
+            raise bad
+        lo_d, hi_d = int(lo), int(hi) if sep else int(lo)
+        if not 1 <= lo_d <= hi_d <= 8:        # checked before the range is expanded
+            raise bad
+        out |= set(range(lo_d, hi_d + 1))
+    if not out:
+        raise bad
     return sorted(out)

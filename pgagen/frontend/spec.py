@@ -149,6 +149,26 @@ def resolve_spec_out(spec_path: Path, out: str) -> Path:
     return target
 
 
+def check_text(value: object, where: str) -> None:
+    """Every string in ``value`` (nested lists and tables, their keys too) is Unicode text a
+    file can hold; a lone surrogate (e.g. JSON's ``"\\ud800"``) is a one-line ValueError
+    naming where it is, without echoing it."""
+    if isinstance(value, str):
+        try:
+            value.encode("utf-8")
+        except UnicodeEncodeError as err:
+            raise ValueError(f"{where}: character {err.start + 1} is the lone surrogate "
+                             f"U+{ord(value[err.start]):04X}, which is not text; send UTF-8"
+                             ) from None
+    elif isinstance(value, dict):
+        for k, v in value.items():
+            check_text(k, f"a key of {where}" if where else "a table name")
+            check_text(v, f"{where}.{k}" if where else str(k))
+    elif isinstance(value, (list, tuple)):
+        for i, v in enumerate(value):
+            check_text(v, f"{where}[{i}]")
+
+
 def _where(path, table: str, i: int | None, name: object = None) -> str:
     if i is None:
         return f"{path}: [{table}]"
@@ -217,7 +237,12 @@ def load_spec(path: str | os.PathLike) -> LibrarySpec:
 def parse_spec(text: str | dict, path: str | os.PathLike = "spec.toml") -> LibrarySpec:
     """Validate a spec given as TOML text or as its tables (a dict); ``path`` names it in
     messages and anchors its ``out``."""
+    check_text(str(path), "the spec's file name")
     p = Path(path)
+    try:
+        check_text(text, "the spec text" if isinstance(text, str) else "")
+    except ValueError as err:
+        raise SpecError(f"{p}: {err}") from None
     data = _tables(text, p)
     spec = _library(p, data)
     ctx = _Kinds(spec)
@@ -394,6 +419,9 @@ def kernel_spec(name: str, expr: str, dim: int, ins: list[str], assume: list[str
                 profile: str = DEFAULT_PROFILE) -> KernelSpec:
     """One kernel request, checked cheaply before any derivation: dimension, profile,
     names (identifier policy), kinds, assumptions and the expression's syntax."""
+    for where, text in (("kernel name", name), ("expression", expr), ("inputs", ins),
+                        ("assumptions", assume), ("profile", profile)):
+        check_text(text, where)
     check_dim(dim)
     if profile not in PROFILES:
         raise ValueError(f"unknown profile '{profile}' (known: {', '.join(PROFILES)})")

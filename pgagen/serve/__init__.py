@@ -15,6 +15,8 @@ def main_serve(args) -> int:
         import uvicorn
 
         from pgagen.serve.app import ServeConfig, create_app
+        from pgagen.serve.deadline import read_deadline_protocol
+        from pgagen.serve.guard import served_hosts
     except ImportError as err:
         raise RuntimeError(f"pgagen serve needs the serve extra ({err.name} is missing): "
                            "pip install 'pgagen[serve]'") from None
@@ -24,10 +26,15 @@ def main_serve(args) -> int:
                       memory_mb=args.memory_mb or None, max_terms=args.max_terms or None,
                       max_queue=args.queue,
                       max_body_kb=args.max_body_kb, cache_mb=args.cache_mb,
-                      cache_dir=args.cache_dir, cache_disk_mb=args.cache_disk_mb)
+                      cache_dir=args.cache_dir, cache_disk_mb=args.cache_disk_mb,
+                      allow_hosts=served_hosts(args.host, args.allow_host),
+                      read_timeout=args.read_timeout, keep_alive=args.keep_alive,
+                      max_connections=args.max_connections or None)
     app = create_app(cfg)
     print(f"pgagen serve: http://{args.host}:{args.port}/ ({cfg.workers} workers, "
           f"{cfg.timeout:g} s budget)", file=sys.stderr, flush=True)
     uvicorn.run(app, host=args.host, port=args.port, log_level=args.log_level,
-                access_log=args.log_level in ("info", "debug"))
+                access_log=args.log_level in ("info", "debug"),
+                http=read_deadline_protocol(cfg.read_timeout),
+                timeout_keep_alive=cfg.keep_alive, limit_concurrency=cfg.max_connections)
     return 0

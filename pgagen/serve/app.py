@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import asyncio
 import threading
-import time
 from contextlib import asynccontextmanager
 from dataclasses import dataclass
 from pathlib import Path
@@ -18,13 +17,16 @@ from fastapi import FastAPI, Query, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import HTMLResponse, JSONResponse, Response
 from fastapi.staticfiles import StaticFiles
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic_core import PydanticCustomError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from pgagen import __version__
-from pgagen.budget import DEFAULT_MAX_TERMS
+from pgagen.budget import DEFAULT_MAX_TERMS, check_dim
+from pgagen.frontend.spec import check_text
 from pgagen.core.profiles import DEFAULT_PROFILE, PROFILES
 from pgagen.serve.cache import Cache, cache_key, engine_id
+from pgagen.serve.guard import JSON_BODY, LOOPBACK_HOSTS, Guard
 from pgagen.serve.jobs import Reply, error_reply
 from pgagen.serve.pool import QueueFull, WorkerPool
 
@@ -49,6 +51,10 @@ class ServeConfig:
     cache_dir: str | None = None
     cache_disk_mb: int = 512
     warm: bool = True
+    allow_hosts: tuple[str, ...] = LOOPBACK_HOSTS   # Host names served (421 otherwise)
+    read_timeout: float = 10.0       # seconds to receive a whole request (then 408, closed)
+    keep_alive: float = 5.0          # seconds an idle connection stays open
+    max_connections: int | None = 1000   # open connections before 503
 
 
 def emitter_langs() -> tuple[str, ...]:
@@ -62,9 +68,24 @@ def emitter_langs() -> tuple[str, ...]:
 
 # -- request models (field names mirror the CLI flags) ---------------------------------------
 
-class KernelRequest(BaseModel):
+class ApiRequest(BaseModel):
+    """A request body: no unknown keys, no coercion (``true`` is not a number, ``1`` not a
+    flag), and every string Unicode text (no lone surrogate, checked before anything else)."""
+    model_config = ConfigDict(extra="forbid", strict=True)
+
+    @model_validator(mode="before")
+    @classmethod
+    def _only_text(cls, data: Any) -> Any:
+        try:
+            check_text(data, "")
+        except ValueError as err:
+            raise PydanticCustomError("text", str(err)) from None
+        return data
+
+
+class KernelRequest(ApiRequest):
     """One expression with typed inputs: what `pgagen count/derive` take."""
-    model_config = ConfigDict(extra="forbid", json_schema_extra={"examples": [{
+    model_config = ConfigDict(extra="forbid", strict=True, json_schema_extra={"examples": [{
         "expr": "M >> P", "dim": 3, "inputs": ["M:motor", "P:point"],
         "assumptions": ["M:normalized", "P:unit"]}]})
     expr: str = Field(max_length=MAX_EXPR, description="expression, e.g. 'M >> P'")
@@ -81,7 +102,7 @@ class KernelRequest(BaseModel):
 
 class GenRequest(KernelRequest):
     """What `pgagen gen` takes, plus server-side verification and highlighting."""
-    model_config = ConfigDict(extra="forbid", json_schema_extra={"examples": [{
+    model_config = ConfigDict(extra="forbid", strict=True, json_schema_extra={"examples": [{
         "expr": "M >> P", "dim": 3, "inputs": ["M:motor", "P:point"],
         "assumptions": ["M:normalized", "P:unit"], "langs": ["c", "python"], "verify": True}]})
     langs: list[str] = Field(default_factory=lambda: list(emitter_langs()), max_length=16)
@@ -93,9 +114,8 @@ class GenRequest(KernelRequest):
     highlight: bool = Field(default=False, description="add Pygments HTML of each file")
 
 
-class BuildRequest(BaseModel):
+class BuildRequest(ApiRequest):
     """A spec as TOML text or as its tables (the JSON form of the same TOML)."""
-    model_config = ConfigDict(extra="forbid")
     spec: str | dict[str, Any]
     filename: str = Field(default="spec.toml", max_length=64,
                           description="the spec's file name, as `pgagen build NAME` shows it")
@@ -105,59 +125,6 @@ class BuildRequest(BaseModel):
 def canonical(model: BaseModel) -> dict:
     """The request with every default filled in, without the budget (not part of the key)."""
     return model.model_dump(exclude={"timeout"})
-
-
-# -- the body limit and server timing (plain ASGI, outermost) ---------------------------------
-
-class Guard:
-    """413 for a request body over `max_bytes` (declared or streamed); a `Server-Timing`
-    header with the time the app spent on the request."""
-
-    def __init__(self, app, max_bytes: int):
-        self.app, self.max_bytes = app, max_bytes
-
-    async def __call__(self, scope, receive, send):
-        if scope["type"] != "http":
-            return await self.app(scope, receive, send)
-        t0 = time.perf_counter()
-        started = False
-        for k, v in scope.get("headers", []):
-            if k == b"content-length" and v.isdigit() and int(v) > self.max_bytes:
-                return await self._too_large(send)
-        seen = 0
-        refused = False
-
-        async def limited_receive():
-            nonlocal seen, refused, started
-            msg = await receive()
-            if msg["type"] == "http.request":
-                seen += len(msg.get("body", b""))
-                if seen > self.max_bytes:     # answer 413 now; the app sees a disconnect
-                    if not started:
-                        started = refused = True
-                        await self._too_large(send)
-                    return {"type": "http.disconnect"}
-            return msg
-
-        async def timed_send(msg):
-            nonlocal started
-            if refused:
-                return
-            if msg["type"] == "http.response.start":
-                started = True
-                ms = (time.perf_counter() - t0) * 1000
-                msg = dict(msg, headers=list(msg.get("headers", [])) + [
-                    (b"server-timing", f"app;dur={ms:.3f}".encode())])
-            await send(msg)
-
-        await self.app(scope, limited_receive, timed_send)
-
-    async def _too_large(self, send):
-        r = error_reply(413, "too_large", f"request body over {self.max_bytes // 1024} KiB")
-        await send({"type": "http.response.start", "status": 413,
-                    "headers": [(b"content-type", r.content_type.encode()),
-                                (b"content-length", str(len(r.body)).encode())]})
-        await send({"type": "http.response.body", "body": r.body})
 
 
 # -- the app ----------------------------------------------------------------------------------
@@ -242,7 +209,8 @@ def create_app(cfg: ServeConfig | None = None) -> FastAPI:
                   description="Derive, count, emit and verify PGA kernels (docs/design.md §9). "
                               "Errors are {\"error\": {\"code\", \"message\", \"column\"}}.")
     app.state.service = svc
-    app.add_middleware(Guard, max_bytes=cfg.max_body_kb * 1024)
+    app.add_middleware(Guard, max_bytes=cfg.max_body_kb * 1024, hosts=cfg.allow_hosts,
+                       body_types={"/v1/build": JSON_BODY + ("application/toml",)})
     _error_handlers(app)
     _kernel_routes(app, svc)
     _algebra_routes(app, svc)
@@ -309,6 +277,10 @@ def _algebra_routes(app: FastAPI, svc: Service) -> None:
     @app.get("/v1/table", tags=["algebra"])
     async def table(dim: int, product: str = "gp", profile: str = DEFAULT_PROFILE):
         """`pgagen table --format json`: basis in grade order and product cells."""
+        try:
+            check_dim(dim)
+        except ValueError as err:
+            return _error(400, "bad_request", str(err))
         return await svc.run("table", {"dim": dim, "product": product, "profile": profile},
                              None)
 
