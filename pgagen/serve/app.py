@@ -7,6 +7,7 @@ identical requests in flight share one job.  The app process itself never derive
 from __future__ import annotations
 
 import asyncio
+import json
 import threading
 from contextlib import asynccontextmanager
 from dataclasses import dataclass
@@ -260,10 +261,12 @@ def _kernel_routes(app: FastAPI, svc: Service) -> None:
         `application/toml`) -> a zip of the files `pgagen build` writes (same bytes)."""
         raw = await request.body()
         if request.headers.get("content-type", "").split(";")[0].strip() == "application/json":
-            try:
-                body = BuildRequest.model_validate_json(raw)
+            try:            # parsed as the other routes are (a lone surrogate: one message)
+                body = BuildRequest.model_validate(json.loads(raw))
             except ValidationError as err:
                 return _error(400, "invalid_request", _first_error(err.errors()))
+            except ValueError as err:           # not JSON, not UTF-8
+                return _error(400, "invalid_request", f"invalid JSON: {err}")
         else:
             try:
                 body = BuildRequest(spec=raw.decode("utf-8"), filename=filename)
