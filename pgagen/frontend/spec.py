@@ -93,7 +93,13 @@ SCHEMA: dict[str, dict[str, tuple[str, bool]]] = {
 
 
 class SpecError(ValueError):
-    """A spec that does not follow the schema (one line: file, table, key)."""
+    """A spec that does not follow the schema (one line: file, table, key).  Characters
+    that do not print (a newline or a lone surrogate in a quoted key) are shown escaped."""
+
+    def __init__(self, message: str):
+        super().__init__("".join(c if c.isprintable() else
+                                 c.encode("unicode_escape", "backslashreplace").decode()
+                                 for c in message))
 
 
 @dataclass
@@ -237,7 +243,10 @@ def load_spec(path: str | os.PathLike) -> LibrarySpec:
 def parse_spec(text: str | dict, path: str | os.PathLike = "spec.toml") -> LibrarySpec:
     """Validate a spec given as TOML text or as its tables (a dict); ``path`` names it in
     messages and anchors its ``out``."""
-    check_text(str(path), "the spec's file name")
+    try:
+        check_text(str(path), "the spec's file name")
+    except ValueError as err:
+        raise SpecError(str(err)) from None
     p = Path(path)
     try:
         check_text(text, "the spec text" if isinstance(text, str) else "")

@@ -185,9 +185,33 @@ def _first_error(errors: list) -> str:
     return f"{where}: {first['msg']}" if where else first["msg"]
 
 
-def _error(status: int, code: str, message: str) -> JSONResponse:
+def _error(status: int, code: str, message: str, headers: dict | None = None) -> JSONResponse:
     return JSONResponse({"error": {"code": code, "message": message, "column": None}},
-                        status_code=status)
+                        status_code=status, headers=headers)
+
+
+class ErrorDetail(BaseModel):
+    """What went wrong, on one line (``column``: where, in an expression)."""
+    code: str
+    message: str
+    column: int | None
+
+
+class ErrorReply(BaseModel):
+    """Every error the service answers."""
+    error: ErrorDetail
+
+
+#: the errors any route may answer, documented in the OpenAPI schema
+ERROR_RESPONSES: dict[int | str, dict[str, Any]] = {status: {
+    "model": ErrorReply, "description": what} for status, what in (
+    (400, "a bad request: the command line's one-line message"),
+    (405, "a method the route does not take"),
+    (413, "a body over the server's limit"),
+    (415, "a POST body that is not JSON (or TOML where a route takes it)"),
+    (421, "a Host name this server does not answer to"),
+    (422, "a request over the time, size or memory budget"),
+    (503, "no worker free: the queue is full, or the server is starting or stopping"))}
 
 
 def create_app(cfg: ServeConfig | None = None) -> FastAPI:
@@ -207,6 +231,7 @@ def create_app(cfg: ServeConfig | None = None) -> FastAPI:
 
     app = FastAPI(title="pgagen", version=__version__, lifespan=lifespan,
                   openapi_url="/v1/openapi.json", docs_url=None, redoc_url=None,
+                  responses=ERROR_RESPONSES,
                   description="Derive, count, emit and verify PGA kernels (docs/design.md §9). "
                               "Errors are {\"error\": {\"code\", \"message\", \"column\"}}.")
     app.state.service = svc
@@ -228,7 +253,7 @@ def _error_handlers(app: FastAPI) -> None:
     @app.exception_handler(StarletteHTTPException)
     async def _http(request, exc: StarletteHTTPException):
         code = {404: "not_found", 405: "method_not_allowed"}.get(exc.status_code, "http")
-        return _error(exc.status_code, code, str(exc.detail))
+        return _error(exc.status_code, code, str(exc.detail), getattr(exc, "headers", None))
 
 
 def _kernel_routes(app: FastAPI, svc: Service) -> None:
