@@ -360,3 +360,38 @@ def test_pipelined_requests_on_one_connection_are_answered(live):
         s.sendall(one * 3)
         got = _read_until_closed(s)
     assert got.count(b"HTTP/1.1 200 ") == 3
+
+
+# -- the playground under its policy, in a browser ---------------------------------------------
+
+def test_playground_runs_under_its_policy_in_chromium(live):
+    """The page works with the headers on (a shared link shows its counts, Enter in the
+    expression box submits nothing) and Chromium reports no policy violation."""
+    webdriver = pytest.importorskip("selenium.webdriver", reason="selenium is not installed")
+    import shutil
+
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.common.keys import Keys
+    from selenium.webdriver.support.ui import WebDriverWait
+
+    chromium, driver_bin = shutil.which("chromium"), shutil.which("chromedriver")
+    if not (chromium and driver_bin):
+        pytest.skip("needs chromium and chromedriver (.ci/install installs them)")
+    opts = webdriver.ChromeOptions()
+    for a in ("--headless=new", "--no-sandbox", "--disable-dev-shm-usage", "--disable-gpu"):
+        opts.add_argument(a)
+    opts.binary_location = chromium
+    opts.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    drv = webdriver.Chrome(service=webdriver.ChromeService(driver_bin), options=opts)
+    try:
+        drv.get(live + "/?expr=M%20%3E%3E%20P&dim=3&in=M:motor&in=P:point")
+        state = lambda d: d.find_element(By.TAG_NAME, "body").get_attribute("data-state")  # noqa
+        WebDriverWait(drv, PATIENCE).until(lambda d: state(d) == "ok")
+        assert "mul" in drv.find_element(By.ID, "counts").text
+        drv.find_element(By.ID, "expr").send_keys(Keys.ENTER)
+        WebDriverWait(drv, PATIENCE).until(lambda d: state(d) == "ok")
+        assert drv.execute_script("return location.pathname") == "/"
+        logs = [e["message"] for e in drv.get_log("browser")]
+    finally:
+        drv.quit()
+    assert not [m for m in logs if "Content Security Policy" in m], logs
