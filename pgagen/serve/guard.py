@@ -37,6 +37,7 @@ def _script_hash(text: str) -> str:
 CONTENT_SECURITY_POLICY = "; ".join([
     "default-src 'self'",
     "script-src 'self' 'unsafe-hashes' " + " ".join(_script_hash(h) for h in INLINE_HANDLERS),
+    "connect-src 'self' blob:",      # blob: the library zip the page itself made
     "style-src 'self'", "img-src 'self' data:", "object-src 'none'", "base-uri 'none'",
     "form-action 'none'", "frame-ancestors 'none'"])
 SECURITY_HEADERS = (
