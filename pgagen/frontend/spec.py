@@ -164,7 +164,7 @@ def check_text(value: object, where: str) -> None:
             value.encode("utf-8")
         except UnicodeEncodeError as err:
             raise ValueError(f"{where}: character {err.start + 1} is the lone surrogate "
-                             f"U+{ord(value[err.start]):04X}, which is not text; send UTF-8"
+                             f"U+{ord(value[err.start]):04X}, which is not UTF-8 text"
                              ) from None
     elif isinstance(value, dict):
         for k, v in value.items():
