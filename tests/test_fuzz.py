@@ -1,7 +1,7 @@
-"""Property-based fuzzing of what clients send (docs/design.md §3 specs, §9 service): the spec
-loader turns any TOML-ish value into a spec or its one-line SpecError, and schemathesis drives
-every endpoint of the OpenAPI schema against a live ``pgagen serve``: no 5xx from any endpoint,
-every answer documented in the schema (status, media type, body)."""
+"""Property-based fuzzing of what clients send (docs/design.md §8 ``pgagen build``, §9 the
+service): the spec loader turns any TOML-ish value into a spec or its one-line SpecError, and
+schemathesis drives every endpoint of the OpenAPI schema against a live ``pgagen serve``: no
+5xx from any endpoint, every answer documented in the schema (status, media type, body)."""
 
 from __future__ import annotations
 
