@@ -226,6 +226,24 @@ def test_lone_surrogates_in_a_spec_are_400(client, spec):
     assert "lone surrogate" in msg
 
 
+DEEP = 2000                  # levels: past the recursion limit, within the 16 KiB body limit
+
+
+@pytest.mark.parametrize("path, body, ctype, fragment", [
+    ("/v1/count", "[" * DEEP, "application/json", "error parsing the body"),
+    ("/v1/build", "[" * DEEP, "application/json", "nested too deeply"),
+    ("/v1/build", '{"spec": ' + '{"a":' * DEEP + "1" + "}" * (DEEP + 1), "application/json",
+     "nested too deeply"),
+    ("/v1/build", '{"spec": ' + '{"a": ' * 20 + "1" + "}" * 21, "application/json",
+     "deeper than 16 levels"),
+    ("/v1/count", json.dumps(dict(MP, inputs=[[[[[[[[[[[[[[[[["M:motor"]]]]]]]]]]]]]]]]])),
+     "application/json", "deeper than 16 levels"),
+    ("/v1/build", "a = " + "[" * DEEP + "]" * DEEP, "application/toml", "nested too deeply")])
+def test_deeply_nested_bodies_are_400(client, path, body, ctype, fragment):
+    """JSON or TOML nested past the parsers' recursion: a 400, never a RecursionError."""
+    assert fragment in one_line_error(post(client, path, body, ctype), 400)
+
+
 @pytest.mark.parametrize("path, field, value", [
     ("/v1/count", "dim", True), ("/v1/count", "dim", False), ("/v1/count", "dim", 3.0),
     ("/v1/count", "timeout", True), ("/v1/gen", "samples", True), ("/v1/gen", "verify", 1),

@@ -229,10 +229,17 @@ def _read(path: Path) -> dict:
         raise SpecError(f"spec file not found: {path}") from None
     except (OSError, UnicodeDecodeError) as err:
         raise SpecError(f"cannot read spec file {path}: {err}") from None
+    return _toml(text, path)
+
+
+def _toml(text: str, path) -> dict:
+    """TOML text -> its tables; any failure, a too deeply nested array too, one SpecError."""
     try:
         return tomllib.loads(text)
     except tomllib.TOMLDecodeError as err:
         raise SpecError(f"{path}: {err}") from None
+    except RecursionError:
+        raise SpecError(f"{path}: arrays or tables nested too deeply") from None
 
 
 def load_spec(path: str | os.PathLike) -> LibrarySpec:
@@ -266,10 +273,7 @@ def parse_spec(text: str | dict, path: str | os.PathLike = "spec.toml") -> Libra
 def _tables(text: str | dict, p: Path) -> dict:
     """The spec's tables (TOML parsed), only known ones."""
     if isinstance(text, str):
-        try:
-            data = tomllib.loads(text)
-        except tomllib.TOMLDecodeError as err:
-            raise SpecError(f"{p}: {err}") from None
+        data = _toml(text, p)
     elif isinstance(text, dict):
         data = text
     else:

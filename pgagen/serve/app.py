@@ -34,6 +34,8 @@ from pgagen.serve.pool import QueueFull, WorkerPool
 STATIC = Path(__file__).resolve().parent / "static"
 LANGS = ("c", "rust", "glsl", "python")      # fallback; the emitter's own list wins
 MAX_EXPR = 4000
+#: lists and tables in a request body (a spec's tables nest three deep)
+MAX_NESTING = 16
 #: queued behind interactive requests (counts, derives, emits, tables)
 SLOW_OPS = {"build", "conventions"}
 
@@ -69,14 +71,31 @@ def emitter_langs() -> tuple[str, ...]:
 
 # -- request models (field names mirror the CLI flags) ---------------------------------------
 
+def nesting(data: Any) -> int:
+    """How deep lists and tables nest in a JSON value (counted without recursion)."""
+    deepest, todo = 0, [(data, 0)]
+    while todo:
+        x, depth = todo.pop()
+        deepest = max(deepest, depth)
+        if isinstance(x, dict):
+            todo.extend((v, depth + 1) for v in x.values())
+        elif isinstance(x, list):
+            todo.extend((v, depth + 1) for v in x)
+    return deepest
+
+
 class ApiRequest(BaseModel):
     """A request body: no unknown keys, no coercion (``true`` is not a number, ``1`` not a
-    flag), and every string Unicode text (no lone surrogate, checked before anything else)."""
+    flag), at most :data:`MAX_NESTING` levels deep, and every string Unicode text (no lone
+    surrogate); checked before anything else."""
     model_config = ConfigDict(extra="forbid", strict=True)
 
     @model_validator(mode="before")
     @classmethod
     def _only_text(cls, data: Any) -> Any:
+        if nesting(data) > MAX_NESTING:
+            raise PydanticCustomError("nesting", f"the body nests lists and tables deeper "
+                                      f"than {MAX_NESTING} levels")
         try:
             check_text(data, "")
         except ValueError as err:
@@ -292,6 +311,8 @@ def _kernel_routes(app: FastAPI, svc: Service) -> None:
                 return _error(400, "invalid_request", _first_error(err.errors()))
             except ValueError as err:           # not JSON, not UTF-8
                 return _error(400, "invalid_request", f"invalid JSON: {err}")
+            except RecursionError:
+                return _error(400, "invalid_request", "invalid JSON: nested too deeply")
         else:
             try:
                 body = BuildRequest(spec=raw.decode("utf-8"), filename=filename)
