@@ -110,6 +110,12 @@ def test_serve_timeouts_must_be_positive(capsys, flag):
     assert "expected a positive number" in capsys.readouterr().err
 
 
+def test_serve_refuses_a_negative_connection_limit(capsys):
+    assert main(["serve", "--max-connections", "-1"]) == 2
+    assert capsys.readouterr().err.strip() == \
+        "pgagen: error: --max-connections must be at least 0 (0: no limit)"
+
+
 def test_any_host_entry_serves_every_host():
     app = create_app(ServeConfig(workers=1, warm=False, allow_hosts=("*",)))
     with TestClient(app, base_url="http://pga.internal") as c:

@@ -22,6 +22,8 @@ def main_serve(args) -> int:
                            "pip install 'pgagen[serve]'") from None
     if args.workers < 1 or args.timeout <= 0 or args.queue < 0:
         raise ValueError("--workers and --timeout must be positive, --queue at least 0")
+    if args.max_connections < 0:
+        raise ValueError("--max-connections must be at least 0 (0: no limit)")
     cfg = ServeConfig(workers=args.workers, max_workers=args.max_workers, timeout=args.timeout,
                       memory_mb=args.memory_mb or None, max_terms=args.max_terms or None,
                       max_queue=args.queue,
