@@ -52,6 +52,11 @@ def post(client, path: str, body, ctype: str = "application/json", **kw):
     return client.post(path, content=data, headers={"content-type": ctype, **kw})
 
 
+def before_any_work(r) -> None:
+    """Answered by the app itself: no cache lookup, no job (those set X-Cache)."""
+    assert "x-cache" not in r.headers, r.headers
+
+
 def one_line_error(r, status: int) -> str:
     assert r.status_code == status, r.text
     msg = r.json()["error"]["message"]
@@ -217,7 +222,9 @@ SURROGATE = "\ud800"
     ("/v1/gen", "prefix", SURROGATE),
     ("/v1/count", "x" + SURROGATE, 1)])
 def test_lone_surrogates_are_400(client, path, field, value):
-    msg = one_line_error(post(client, path, dict(MP, **{field: value})), 400)
+    r = post(client, path, dict(MP, **{field: value}))
+    msg = one_line_error(r, 400)
+    before_any_work(r)
     assert "lone surrogate U+D" in msg
     assert msg.encode("utf-8")                 # the message itself is text
 
@@ -255,7 +262,9 @@ def test_deeply_nested_bodies_are_400(client, path, body, ctype, fragment):
     ("/v1/count", "timeout", True), ("/v1/gen", "samples", True), ("/v1/gen", "verify", 1),
     ("/v1/gen", "highlight", "yes"), ("/v1/count", "dim", "3")])
 def test_no_coercion_of_numbers_and_flags(client, path, field, value):
-    msg = one_line_error(post(client, path, dict(MP, **{field: value})), 400)
+    r = post(client, path, dict(MP, **{field: value}))
+    msg = one_line_error(r, 400)
+    before_any_work(r)
     assert msg.startswith(f"{field}: ")
 
 
@@ -264,7 +273,9 @@ def test_no_coercion_of_numbers_and_flags(client, path, field, value):
     "/v1/conventions/compare?to=klein&dims=2-1000000000", "/v1/conventions?dims=8-1",
     "/v1/table?dim=1000000000"])
 def test_oversized_ranges_are_400(client, url):
-    msg = one_line_error(client.get(url), 400)
+    r = client.get(url)
+    msg = one_line_error(r, 400)
+    before_any_work(r)
     assert "1..8" in msg
 
 

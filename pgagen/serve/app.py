@@ -24,6 +24,7 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from pgagen import __version__
 from pgagen.budget import DEFAULT_MAX_TERMS, check_dim
+from pgagen.conventions.report import parse_dims
 from pgagen.frontend.spec import check_text
 from pgagen.core.profiles import DEFAULT_PROFILE, PROFILES
 from pgagen.serve.cache import Cache, cache_key, engine_id
@@ -264,6 +265,15 @@ def create_app(cfg: ServeConfig | None = None) -> FastAPI:
     return app
 
 
+def _refused(check, *args) -> JSONResponse | None:
+    """The 400 of a cheap check that fails in the app, before any job is queued."""
+    try:
+        check(*args)
+    except ValueError as err:
+        return _error(400, "bad_request", str(err))
+    return None
+
+
 def _error_handlers(app: FastAPI) -> None:
     @app.exception_handler(RequestValidationError)
     async def _invalid(request, exc: RequestValidationError):
@@ -326,10 +336,8 @@ def _algebra_routes(app: FastAPI, svc: Service) -> None:
     @app.get("/v1/table", tags=["algebra"])
     async def table(dim: int, product: str = "gp", profile: str = DEFAULT_PROFILE):
         """`pgagen table --format json`: basis in grade order and product cells."""
-        try:
-            check_dim(dim)
-        except ValueError as err:
-            return _error(400, "bad_request", str(err))
+        if (refused := _refused(check_dim, dim)) is not None:
+            return refused
         return await svc.run("table", {"dim": dim, "product": product, "profile": profile},
                              None)
 
@@ -337,6 +345,8 @@ def _algebra_routes(app: FastAPI, svc: Service) -> None:
     async def conventions(dims: str = "1-6", profile: list[str] = Query(default=[]),
                           check: list[str] = Query(default=[])):
         """`pgagen conventions --format json`: identity checks per profile and dimension."""
+        if (refused := _refused(parse_dims, dims)) is not None:
+            return refused
         return await svc.run("conventions", {"dims": dims, "profiles": profile,
                                              "checks": check}, None)
 
@@ -345,6 +355,8 @@ def _algebra_routes(app: FastAPI, svc: Service) -> None:
                       dims: str = "3"):
         """`pgagen conventions --compare FROM TO --format json`: sign differences of
         `to` relative to `from` and the coefficient map per kind."""
+        if (refused := _refused(parse_dims, dims)) is not None:
+            return refused
         return await svc.run("compare", {"from": from_, "to": to, "dims": dims}, None)
 
 
