@@ -93,7 +93,7 @@ class ApiRequest(BaseModel):
 
     @model_validator(mode="before")
     @classmethod
-    def _only_text(cls, data: Any) -> Any:
+    def _shape_and_text(cls, data: Any) -> Any:
         if nesting(data) > MAX_NESTING:
             raise PydanticCustomError("nesting", f"the body nests lists and tables deeper "
                                       f"than {MAX_NESTING} levels")
