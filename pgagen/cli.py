@@ -100,8 +100,9 @@ def _serve_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--cache-dir", default=None, help="also cache on disk in this folder")
     p.add_argument("--cache-disk-mb", type=int, default=512, help="disk cache size")
     p.add_argument("--allow-host", action="append", default=[], metavar="NAME",
-                   help="also answer requests for this Host name (repeatable; loopback "
-                        "names always; '*': any, behind a proxy that checks it)")
+                   help="also answer requests for this Host name (repeatable; the loopback "
+                        "names and a non-wildcard --host always; '*': any, behind a proxy "
+                        "that checks it)")
     p.add_argument("--read-timeout", type=_positive(float), default=10.0, metavar="SECONDS",
                    help="close a connection whose request has not arrived whole (10)")
     p.add_argument("--keep-alive", type=_positive(float), default=5.0, metavar="SECONDS",
