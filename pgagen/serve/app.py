@@ -27,13 +27,13 @@ from pgagen.budget import DEFAULT_MAX_TERMS, check_dim
 from pgagen.conventions.report import parse_dims
 from pgagen.frontend.spec import check_text
 from pgagen.core.profiles import DEFAULT_PROFILE, PROFILES
+from pgagen.core.targets import LANGUAGES
 from pgagen.serve.cache import Cache, cache_key, engine_id
 from pgagen.serve.guard import JSON_BODY, LOOPBACK_HOSTS, Guard
 from pgagen.serve.jobs import Reply, error_reply
 from pgagen.serve.pool import QueueFull, WorkerPool
 
 STATIC = Path(__file__).resolve().parent / "static"
-LANGS = ("c", "rust", "glsl", "python")      # fallback; the emitter's own list wins
 MAX_EXPR = 4000
 #: lists and tables in a request body (a spec's tables nest three deep)
 MAX_NESTING = 16
@@ -62,12 +62,8 @@ class ServeConfig:
 
 
 def emitter_langs() -> tuple[str, ...]:
-    """The languages the emitter offers."""
-    try:
-        from pgagen.emit.library import LANGS as langs
-        return tuple(langs)
-    except ImportError:
-        return LANGS
+    """The languages the emitter offers (:data:`pgagen.core.targets.LANGUAGES`)."""
+    return LANGUAGES
 
 
 # -- request models (field names mirror the CLI flags) ---------------------------------------

@@ -1,5 +1,5 @@
 """Verify stage, GLSL runner: glslangValidator on each variant alone and in the harness, then
-ONE compute shader and ONE dispatch per variant under moderngl (see NOTES.md for why the
+ONE compute shader and ONE dispatch per variant under moderngl (see docs/verification.md for why the
 harness is flat); batch ``.comp`` shaders.
 """
 
@@ -12,10 +12,12 @@ from typing import Callable
 
 import numpy as np
 
+from pgagen.core.targets import GLSL_VARIANTS, variant_scalar
 from pgagen.verify.compare import compare
 from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, Kernel, VerifyRow, batch_row, batch_sym,
                                  fill_inputs, member, plain,
                                  fail_row)
+from pgagen.verify.runner import Run, Runner, register_runner
 from pgagen.verify.toolchain import (Built, Clock, attributed_rows, build_attributed, done,
                                      first_lines, run_tool, usable_kernels)
 
@@ -37,7 +39,7 @@ def vec4_form(k: Kernel, variant: str) -> dict | None:
     """The kernel's manifest ``vec4`` form (emit/glsl_vec4) if it has one for this GLSL
     variant and names a function and one to_vec4 conversion per input (identifiers only:
     they go into the shader's text), else None."""
-    e = k.soa.get("vec4")
+    e = k.forms.get("vec4")
     if not isinstance(e, dict) or variant not in e:
         return None
     names = [e.get(variant), e.get("from_vec4")] + list(e.get("to_vec4") or [])
@@ -69,7 +71,7 @@ def glsl_harness(kernels: list[Kernel], alg: AlgebraInfo, scalar: str,
     stride (the largest input / output of the kernels).  The inputs are read and the
     outputs written once, outside the kernels; each row is a top-level ``if (pgv_k == y)``
     (no else, no switch), so the nesting depth stays 1 however many kernels the shader
-    holds (see NOTES.md: Mesa llvmpipe)."""
+    holds (docs/verification.md, GLSL on Mesa llvmpipe)."""
     stride, ostride = glsl_layout(kernels)
     lines = ["", "// ---- pgagen verify harness ----",
              "layout(local_size_x = 64) in;",
@@ -153,7 +155,7 @@ def start_glsl(pool, variant: str, folder: Path, manifest: dict, kernels: list[K
                alg: AlgebraInfo, clock: Clock) -> Callable[[], Built]:
     """Start glslangValidator on the library alone and on library + harness (all kernels)
     in ``pool``; returns the function that waits for them."""
-    scalar = "double" if variant == "glsl_double" else "float"
+    scalar = variant_scalar(variant, "float")
     rel = manifest["files"][variant]
     path = folder / rel
     if not path.is_file():
@@ -206,7 +208,7 @@ def run_glsl(variant: str, built: Built, runnable: list[Kernel], alg: AlgebraInf
     if not any(id(k) in todo for k in built.good):
         return rows
     notes = built.notes
-    scalar = prec = "double" if variant == "glsl_double" else "float"
+    scalar = prec = variant_scalar(variant, "float")
     with clock("GL context"):
         ctx = gl.get()
     if ctx is None:
@@ -220,7 +222,7 @@ def run_glsl(variant: str, built: Built, runnable: list[Kernel], alg: AlgebraInf
     for k in built.good:
         if id(k) not in todo:
             continue
-        if variant in (k.soa.get("vec4") or {}) and vec4_form(k, variant) is None:
+        if variant in (k.forms.get("vec4") or {}) and vec4_form(k, variant) is None:
             rows[f"{k.name}_vec4"] = fail_row(k, variant, "vec4 form: the manifest needs a "
                                               "function, from_vec4 and one to_vec4 per input "
                                               "(identifiers)")._replace(kernel=f"{k.name}_vec4")
@@ -372,3 +374,22 @@ def _run_batch_compute(ctx, shader, k: Kernel, setup: np.ndarray, fields: list[s
         bin_.release()
         bout.release()
     return got
+
+
+def _start(variant: str):
+    """The glslangValidator runs of one variant (:func:`start_glsl`)."""
+    def start(pool, run: Run, kernels: list[Kernel], tmp: Path) -> Callable[[], Built]:
+        return start_glsl(pool, variant, run.folder, run.manifest, kernels, run.alg, run.clock)
+    return start
+
+
+def _check(variant: str):
+    """The harness of one variant run under moderngl (:func:`run_glsl`)."""
+    def check(run: Run, kernels: list[Kernel], built: Built, gl: GLContext) -> dict:
+        return run_glsl(variant, built, kernels, run.alg, gl, run.clock)
+    return check
+
+
+RUNNERS = [register_runner(Runner(v, "glsl", _check(v), _start(v), start_rank=2 + i,
+                                  run_rank=i, precision=variant_scalar(v, "float")))
+           for i, v in enumerate(GLSL_VARIANTS)]
