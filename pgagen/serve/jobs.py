@@ -16,8 +16,6 @@ import io
 import json
 import math
 import re
-import shutil
-import tempfile
 import zipfile
 from typing import Any, Callable, NamedTuple
 
@@ -28,11 +26,13 @@ ZIP = "application/zip"
 
 
 class Reply(NamedTuple):
-    """An HTTP answer: status, content type, body, extra headers."""
+    """An HTTP answer: status, content type, body, extra headers; ``cacheable`` false when
+    it may depend on more than the request (a verify that failed)."""
     status: int
     content_type: str
     body: bytes
     headers: dict[str, str]
+    cacheable: bool = True
 
 
 def _clean(x: Any) -> Any:
@@ -115,19 +115,48 @@ def primary_files(files: dict[str, str]) -> dict[str, str]:
     return out
 
 
-def _verify(files: dict[str, str], samples: int) -> dict:
-    """Run the verifier on exactly these generated files (in a private temporary folder)."""
-    from pgagen.emit.library import write_atomically
+def verify_report(folder: str, samples: int) -> dict:
+    """The verifier's report on a folder, as JSON data (what a sandboxed call returns)."""
     from pgagen.verify.driver import verify_dir
 
-    tmp = tempfile.mkdtemp(prefix="pgagen-serve-")
+    rep = verify_dir(folder, samples=samples, out=None)
+    return {"ok": rep.ok, "passed": rep.passed, "failed": rep.failed,
+            "rows": [r._asdict() for r in rep.rows], "text": rep.format()}
+
+
+def preload_verifier() -> None:
+    """Import everything ``verify`` needs, so a sandboxed child (forked, maybe as a user who
+    cannot read the interpreter's library) finds it loaded."""
+    import concurrent.futures.thread  # noqa: F401
+    import ctypes.util  # noqa: F401
+    import importlib.util  # noqa: F401
+    import secrets  # noqa: F401
+
+    import numpy.random  # noqa: F401
+
+    import pgagen.verify.driver  # noqa: F401
     try:
-        out = write_atomically(files, f"{tmp}/lib")
-        rep = verify_dir(out, samples=samples, out=None)
-        return {"ok": rep.ok, "passed": rep.passed, "failed": rep.failed,
-                "rows": [r._asdict() for r in rep.rows], "text": rep.format()}
-    finally:
-        shutil.rmtree(tmp, ignore_errors=True)
+        import moderngl  # noqa: F401
+        import glcontext.egl  # noqa: F401
+    except ImportError:                            # no GL: verify says so per kernel
+        pass
+
+
+def _verify(files: dict[str, str], samples: int) -> dict:
+    """Run the verifier on exactly these generated files, in a sandbox (its own folder, the
+    worker's limits, a minimal environment, an unprivileged user when root: docs/service.md
+    "Threat model").  A sandbox that did not finish gives ``ok`` false and its ``error``."""
+    from pgagen.emit.library import write_atomically
+    from pgagen.verify.sandbox import Sandbox
+
+    preload_verifier()
+    with Sandbox() as box:
+        out = write_atomically(files, box.path / "lib")
+        res = box.call(verify_report, str(out), samples)
+    if res.kind == "ok":
+        return res.value
+    return {"ok": False, "passed": 0, "failed": 0, "rows": [], "text": res.message,
+            "error": {"code": res.kind, "message": f"verify {res.message}"}}
 
 
 def plain_names(files: dict[str, str]) -> dict[str, str]:
@@ -158,7 +187,9 @@ def op_gen(req: dict) -> Reply:
         from pgagen.serve.highlight import highlight
 
         body["highlighted"] = {n: highlight(n, files[n]) for n in body["primary"].values()}
-    return json_reply(body)
+    # a failed verify may be the machine's doing (memory, a missing toolchain): not cached
+    passed = body["verify"] is None or body["verify"]["ok"]
+    return json_reply(body)._replace(cacheable=passed)
 
 
 # -- build ------------------------------------------------------------------------------------

@@ -1,16 +1,18 @@
 """Serve stage, the worker pool: processes with a time and memory budget, behind a bounded
-queue.
+queue, kept at strength by a supervisor (docs/service.md "The worker pool").
 
 Each worker is a fresh ``python -m pgagen.serve.worker`` in its own session, talking over its
 stdin/stdout pipes, with ``RLIMIT_AS`` set to the memory budget; it warms up (one small
-derivation) before it takes work.  One thread per worker
-feeds it jobs from a bounded queue and waits for the answer at most the time budget: a
-worker that runs over is killed with its whole process group (compilers started by
-``verify`` included) and replaced, and its job answers 422; the other workers go on.
-A full queue raises :class:`QueueFull` at once (the app answers 503).  While every worker
-has been busy with one job for a second and more jobs wait, up to ``max_workers`` spare
-workers start (and retire when idle), so even as many blow-ups as workers leave the short
-requests a way through.
+derivation) before it takes work.  One thread per worker feeds it jobs from a bounded queue
+and waits for the answer at most the server's time budget (a client's own ``timeout`` only
+limits how long that client waits, in the app): a worker that runs over is killed with its
+whole process tree (compilers and the verify sandbox included), and its job answers with the
+cause (time budget, memory budget, killed by a signal, crashed).  A supervisor thread looks
+at every worker ten times a second and replaces one that died while idle (killed, crashed,
+out of memory), so capacity comes back without traffic.  A full queue raises
+:class:`QueueFull` at once (the app answers 503).  While every worker has been busy with one
+job for a second and more jobs wait, up to ``max_workers`` spare workers start (and retire
+when idle), so even as many blow-ups as workers leave the short requests a way through.
 """
 
 from __future__ import annotations
@@ -18,16 +20,16 @@ from __future__ import annotations
 import itertools
 import os
 import queue
-import signal
 import subprocess
 import sys
 import threading
 import time
-from multiprocessing.connection import Connection
 from concurrent.futures import Future
 from dataclasses import dataclass, field
+from multiprocessing.connection import Connection
 
 from pgagen.serve.jobs import Reply, error_reply
+from pgagen.verify.sandbox import exit_cause, kill_tree
 
 #: how long a fresh worker may take to import the engine and warm up
 START_TIMEOUT = 120.0
@@ -35,6 +37,10 @@ START_TIMEOUT = 120.0
 SPARE_AFTER = 1.0
 #: ... and stops after this long without work
 SPARE_IDLE = 30.0
+#: how often the supervisor looks at the workers (seconds)
+SUPERVISE_EVERY = 0.1
+#: after a failed start, the supervisor waits this long before the next try (seconds)
+RETRY_AFTER = 1.0
 
 
 class QueueFull(Exception):
@@ -49,48 +55,75 @@ class _Job:
     future: Future = field(default_factory=Future)
 
 
+class WorkerProcess:
+    """One ``python -m pgagen.serve.worker`` and its two pipes."""
+
+    def __init__(self, pool: "WorkerPool", warm: str):
+        env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1",
+                   MKL_NUM_THREADS="1")
+        cmd = [sys.executable, "-m", "pgagen.serve.worker", str(pool.memory_mb or 0), warm,
+               str(pool.max_terms or 0), f"{pool.timeout:g}"]
+        self.proc = subprocess.Popen(cmd, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                                     env=env, start_new_session=True, close_fds=True)
+        self.send = Connection(os.dup(self.proc.stdin.fileno()), readable=False)
+        self.conn = Connection(os.dup(self.proc.stdout.fileno()), writable=False)
+        self.proc.stdin.close()
+        self.proc.stdout.close()
+        self.pid = self.proc.pid
+
+    def wait_ready(self) -> None:
+        """Wait for the worker's "ready" (RuntimeError if it does not come)."""
+        try:
+            if self.conn.poll(START_TIMEOUT) and self.conn.recv() == "ready":
+                return
+        except (EOFError, OSError):
+            pass
+        raise RuntimeError(f"worker did not start: it {exit_cause(self.proc.poll())}")
+
+    def alive(self) -> bool:
+        """True while the process runs."""
+        return self.proc.poll() is None
+
+    def kill(self) -> None:
+        """Stop it and everything it started; close the pipes."""
+        if self.proc.poll() is None:
+            kill_tree(self.pid)
+        try:
+            self.proc.wait(10)
+        except subprocess.TimeoutExpired:
+            pass
+        self.send.close()
+        self.conn.close()
+
+
 class _Slot:
-    """One worker process and the thread that feeds it."""
+    """One place in the pool: its worker process and the thread that feeds it."""
 
     def __init__(self, pool: "WorkerPool", index: int, spare: bool = False):
         self.pool, self.index, self.spare = pool, index, spare
-        self.proc: subprocess.Popen | None = None
-        self.conn: Connection | None = None      # replies from the worker
-        self.send: Connection | None = None      # jobs to the worker
+        self.worker: WorkerProcess | None = None
+        self.lock = threading.Lock()              # held while a job runs or on replacement
         self.busy_since: float | None = None
+        self.retry_at = 0.0
         self.thread = threading.Thread(target=self._run, name=f"pgagen-worker-{index}",
                                        daemon=True)
 
-    def start_process(self) -> None:
-        env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1",
-                   MKL_NUM_THREADS="1")
-        cmd = [sys.executable, "-m", "pgagen.serve.worker", str(self.pool.memory_mb or 0),
-               "1" if self.pool.warm else "0", str(self.pool.max_terms or 0)]
-        proc = subprocess.Popen(cmd, stdin=subprocess.PIPE, stdout=subprocess.PIPE, env=env,
-                                start_new_session=True, close_fds=True)
-        self.proc = proc
-        self.send = Connection(os.dup(proc.stdin.fileno()), readable=False)
-        self.conn = Connection(os.dup(proc.stdout.fileno()), writable=False)
-        proc.stdin.close()
-        proc.stdout.close()
-        if not self.conn.poll(START_TIMEOUT) or self.conn.recv() != "ready":
-            raise RuntimeError("worker did not start")
+    def start_process(self, warm: str | None = None) -> None:
+        """Start a worker and wait until it is ready (``warm``: "1" warms up before it says
+        ready, "2" after, "0" never)."""
+        w = WorkerProcess(self.pool, warm or ("1" if self.pool.warm else "0"))
+        self.worker = w
+        w.wait_ready()
 
     def alive(self) -> bool:
-        return self.proc is not None and self.proc.poll() is None
+        """True while this slot's worker runs."""
+        return self.worker is not None and self.worker.alive()
 
     def kill(self) -> None:
-        proc, self.proc = self.proc, None
-        if proc is not None:
-            try:
-                os.killpg(proc.pid, signal.SIGKILL)   # the worker and its compilers
-            except (ProcessLookupError, PermissionError):
-                proc.kill()
-            proc.wait(10)
-        for c in (self.conn, self.send):
-            if c is not None:
-                c.close()
-        self.conn = self.send = None
+        """Stop this slot's worker (if any)."""
+        w, self.worker = self.worker, None
+        if w is not None:
+            w.kill()
 
     def _run(self) -> None:
         while True:
@@ -104,43 +137,50 @@ class _Slot:
                 return
             if not job.future.set_running_or_notify_cancel():
                 continue
-            job.future.set_result(self._do(job))
-            if self.proc is None and not self.pool.closed:
-                try:                              # replace a killed worker right away
-                    self.start_process()
-                except Exception:
-                    self.kill()                   # retried on the next job
+            with self.lock:
+                reply = self._do(job)
+            job.future.set_result(reply)
 
     def _do(self, job: _Job) -> Reply:
         try:
             if not self.alive():
                 self.kill()
-                self.start_process()
+                self.start_process("2" if self.pool.warm else "0")
         except Exception as err:
             self.kill()
             return error_reply(503, "unavailable", f"no worker available ({err})")
+        w = self.worker
         self.busy_since = time.monotonic()
         try:
-            self.send.send((job.op, job.req))
-            if self.conn.poll(job.timeout):
-                reply, alive = self.conn.recv()
+            w.send.send((job.op, job.req))
+            if w.conn.poll(job.timeout):
+                reply, alive = w.conn.recv()
                 if not alive:                     # ran out of memory: replace it
-                    self.kill()
-                    self.pool.restarts += 1
+                    self._lost()
                 return reply
-            self.kill()
-            self.pool.restarts += 1
-            return error_reply(422, "budget", f"the request ran past the time budget of "
-                                              f"{job.timeout:g} s")
-        except (EOFError, OSError, AttributeError):
-            self.kill()                           # died: killed for memory, or crashed
-            if self.pool.closed:
-                return error_reply(503, "unavailable", "the server is shutting down")
-            self.pool.restarts += 1
-            return error_reply(422, "budget", "the request stopped its worker (memory "
-                                              f"budget {self.pool.memory_mb} MiB)")
+            self._lost()
+            return error_reply(422, "budget", f"the request ran past the server's time "
+                                              f"budget of {job.timeout:g} s")
+        except (EOFError, OSError):
+            return self._died(w)
         finally:
             self.busy_since = None
+
+    def _lost(self) -> None:
+        self.kill()
+        self.pool.restarts += 1
+
+    def _died(self, w: WorkerProcess) -> Reply:
+        """The reply for a job whose worker died under it (the cause from its exit)."""
+        try:
+            rc = w.proc.wait(5)
+        except subprocess.TimeoutExpired:
+            rc = None
+        self._lost()
+        if self.pool.closed:
+            return error_reply(503, "unavailable", "the server is shutting down")
+        return error_reply(503, "killed" if (rc or 0) < 0 else "crashed",
+                           f"the worker running the request {exit_cause(rc)}")
 
 
 class WorkerPool:
@@ -155,7 +195,7 @@ class WorkerPool:
         self.max_terms = max_terms                # expression-size budget (None: none)
         self.queue: queue.PriorityQueue = queue.PriorityQueue()   # (priority, order, job)
         self._order = itertools.count()
-        self.restarts = 0
+        self.restarts = 0                         # workers lost (and replaced)
         self.slots = [_Slot(self, i) for i in range(max(1, workers))]
         self.max_workers = max(len(self.slots), max_workers if max_workers is not None
                                else len(self.slots) + 1)
@@ -164,8 +204,14 @@ class WorkerPool:
         self.closed = False
 
     def start(self, wait: bool = True) -> None:
-        """Start the processes (in parallel) and their feeding threads."""
-        starters = [threading.Thread(target=s.start_process) for s in self.slots]
+        """Start the processes (in parallel), their feeding threads and the supervisor."""
+        def first_start(slot: _Slot) -> None:
+            try:
+                slot.start_process()
+            except Exception:
+                slot.kill()                       # the supervisor tries again
+
+        starters = [threading.Thread(target=first_start, args=(s,)) for s in self.slots]
         for t in starters:
             t.start()
         if wait:
@@ -173,47 +219,72 @@ class WorkerPool:
                 t.join()
         for s in self.slots:
             s.thread.start()
-        if self.max_workers > len(self.slots):
-            threading.Thread(target=self._watch, name="pgagen-pool-watch", daemon=True).start()
+        threading.Thread(target=self._supervise, name="pgagen-pool-supervisor",
+                         daemon=True).start()
 
-    def _watch(self) -> None:
-        """Add a spare worker while every worker has been busy for SPARE_AFTER seconds and
-        jobs wait (so long jobs, blow-ups included, do not hold up the short ones); spares
-        retire after SPARE_IDLE idle seconds."""
+    def _supervise(self) -> None:
+        """Replace dead idle workers; add a spare while every worker is stuck in a long job
+        and jobs wait (so blow-ups do not hold up the short ones)."""
         while not self.closed:
-            time.sleep(0.1)
-            now = time.monotonic()
+            time.sleep(SUPERVISE_EVERY)
             with self.lock:
                 slots = list(self.slots)
-            stuck = all(s.busy_since is not None and now - s.busy_since > SPARE_AFTER
-                        for s in slots)
-            if not (stuck and self.queue.qsize() and len(slots) < self.max_workers):
-                continue
-            spare = _Slot(self, len(slots), spare=True)
-            try:
-                spare.start_process()
-            except Exception:
+            for s in slots:
+                self.revive(s)
+            self._add_spare(slots)
+
+    def revive(self, slot: _Slot) -> None:
+        """Start a new worker in an idle slot whose worker is gone (killed, crashed, out of
+        memory); a busy slot's own thread handles its worker."""
+        if slot.alive() or time.monotonic() < slot.retry_at or \
+                not slot.lock.acquire(blocking=False):
+            return
+        try:
+            if slot.alive() or self.closed:
+                return
+            if slot.worker is not None:           # died while idle: count it
+                self.restarts += 1
+            slot.kill()
+            slot.start_process("2" if self.warm else "0")   # ready first, warm after
+        except Exception:
+            slot.kill()
+            slot.retry_at = time.monotonic() + RETRY_AFTER
+        finally:
+            slot.lock.release()
+
+    def _add_spare(self, slots: list[_Slot]) -> None:
+        now = time.monotonic()
+        stuck = all(s.busy_since is not None and now - s.busy_since > SPARE_AFTER
+                    for s in slots)
+        if not (stuck and self.queue.qsize() and len(slots) < self.max_workers):
+            return
+        spare = _Slot(self, len(slots), spare=True)
+        try:
+            spare.start_process()
+        except Exception:
+            spare.kill()
+            return
+        with self.lock:
+            if self.closed:
                 spare.kill()
-                continue
-            with self.lock:
-                if self.closed:
-                    spare.kill()
-                    return
-                self.slots.append(spare)
-                self.spares_started += 1
-            spare.thread.start()
+                return
+            self.slots.append(spare)
+            self.spares_started += 1
+        spare.thread.start()
 
     def retire(self, slot: _Slot) -> None:
         """Remove an idle spare and stop its process."""
         with self.lock:
             if slot in self.slots:
                 self.slots.remove(slot)
-        slot.kill()
+        with slot.lock:
+            slot.kill()
 
     def submit(self, op: str, req: dict, timeout: float | None = None,
                priority: int = 0) -> Future:
-        """Queue a job; lower ``priority`` first (interactive requests before verification
-        and builds), first come first served within one priority."""
+        """Queue a job under the server's time budget (``timeout`` may only shorten it);
+        lower ``priority`` first (interactive requests before verification and builds),
+        first come first served within one priority."""
         if self.closed:
             raise QueueFull("the server is shutting down")
         if self.queue.qsize() >= self.max_queue:
@@ -223,15 +294,23 @@ class WorkerPool:
         self.queue.put((priority, next(self._order), job))
         return job.future
 
-    def status(self) -> dict:
-        """Workers, spares, queue and budgets (for /v1/health)."""
+    def pids(self) -> list[int]:
+        """The process ids of the live workers (for tests and operators, not for clients)."""
         with self.lock:
             slots = list(self.slots)
+        return [s.worker.pid for s in slots if s.worker is not None and s.alive()]
+
+    def status(self) -> dict:
+        """Real capacity: workers alive, busy and idle, the queue, losses and budgets (for
+        /v1/health)."""
+        with self.lock:
+            slots = list(self.slots)
+        alive = sum(1 for s in slots if s.alive())
+        busy = sum(1 for s in slots if s.busy_since is not None)
         return {"workers": sum(1 for s in slots if not s.spare),
                 "spares": sum(1 for s in slots if s.spare), "max_workers": self.max_workers,
-                "spares_started": self.spares_started,
-                "alive": sum(1 for s in slots if s.alive()),
-                "busy": sum(1 for s in slots if s.busy_since is not None),
+                "spares_started": self.spares_started, "alive": alive, "busy": busy,
+                "idle": sum(1 for s in slots if s.alive() and s.busy_since is None),
                 "queued": self.queue.qsize(), "max_queue": self.max_queue,
                 "restarts": self.restarts, "timeout_s": self.timeout,
                 "memory_mb": self.memory_mb, "max_terms": self.max_terms}

@@ -5,7 +5,6 @@ the phases, and narrowing a failing build down to the kernels that break it.
 from __future__ import annotations
 
 import contextlib
-import subprocess
 import threading
 import time
 from dataclasses import dataclass, field
@@ -13,6 +12,7 @@ from pathlib import Path
 from typing import Any, Callable
 
 from pgagen.verify.model import Kernel, VerifyRow, fail_row
+from pgagen.verify.sandbox import run_command
 
 
 #: worker threads for the toolchain commands (gcc, rustc, glslangValidator run at once)
@@ -61,11 +61,11 @@ class Clock:
 
 def run_tool(cmd: list[str], cwd: str | None = None, stdin: str | None = None,
              clock: Clock | None = None):
-    """Run a command under :data:`TOOL_TIMEOUT`, its time added to the tool's phase."""
+    """Run a command under :data:`TOOL_TIMEOUT` and the sandbox policy's limits
+    (:func:`pgagen.verify.sandbox.run_command`), its time added to the tool's phase."""
     start = time.perf_counter()
     try:
-        return subprocess.run(cmd, cwd=cwd, input=stdin, capture_output=True, text=True,
-                              timeout=TOOL_TIMEOUT)
+        return run_command(cmd, cwd=cwd, stdin=stdin, timeout=TOOL_TIMEOUT)
     finally:
         if clock is not None:
             clock.add(Path(cmd[0]).name, time.perf_counter() - start)
