@@ -99,6 +99,10 @@ def _serve_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--cache-mb", type=int, default=64, help="in-memory cache size")
     p.add_argument("--cache-dir", default=None, help="also cache on disk in this folder")
     p.add_argument("--cache-disk-mb", type=int, default=512, help="disk cache size")
+    p.add_argument("--redis", default=None, metavar="URL",
+                   help="also cache in this Redis, shared by replicas (redis://host:port/0)")
+    p.add_argument("--redis-ttl", type=int, default=None, metavar="S",
+                   help="expiry of the Redis entries in seconds (default: none)")
     p.add_argument("--log-level", default="warning",
                    choices=("critical", "error", "warning", "info", "debug"))
 

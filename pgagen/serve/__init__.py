@@ -24,7 +24,8 @@ def main_serve(args) -> int:
                       memory_mb=args.memory_mb or None, max_terms=args.max_terms or None,
                       max_queue=args.queue,
                       max_body_kb=args.max_body_kb, cache_mb=args.cache_mb,
-                      cache_dir=args.cache_dir, cache_disk_mb=args.cache_disk_mb)
+                      cache_dir=args.cache_dir, cache_disk_mb=args.cache_disk_mb,
+                      redis_url=args.redis, redis_ttl_s=args.redis_ttl)
     app = create_app(cfg)
     print(f"pgagen serve: http://{args.host}:{args.port}/ ({cfg.workers} workers, "
           f"{cfg.timeout:g} s budget)", file=sys.stderr, flush=True)

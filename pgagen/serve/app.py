@@ -25,7 +25,7 @@ from pgagen import __version__
 from pgagen.budget import DEFAULT_MAX_TERMS
 from pgagen.core.profiles import DEFAULT_PROFILE, PROFILES
 from pgagen.serve.cache import Cache, cache_key, engine_id
-from pgagen.serve.jobs import Reply, error_reply
+from pgagen.serve.jobs import Reply, error_reply, json_reply
 from pgagen.serve.pool import QueueFull, WorkerPool
 
 STATIC = Path(__file__).resolve().parent / "static"
@@ -48,6 +48,8 @@ class ServeConfig:
     cache_mb: int = 64
     cache_dir: str | None = None
     cache_disk_mb: int = 512
+    redis_url: str | None = None     # a Redis shared by replicas (redis://host:port/db)
+    redis_ttl_s: int | None = None   # expiry of its entries (None: its own maxmemory policy)
     warm: bool = True
 
 
@@ -169,12 +171,15 @@ class Service:
         self.cfg = cfg
         self.pool = WorkerPool(cfg.workers, cfg.timeout, cfg.memory_mb, cfg.max_queue,
                                cfg.warm, cfg.max_workers, cfg.max_terms)
-        self.cache = Cache(cfg.cache_mb << 20, cfg.cache_dir, cfg.cache_disk_mb << 20)
+        self.cache = Cache(cfg.cache_mb << 20, cfg.cache_dir, cfg.cache_disk_mb << 20,
+                           cfg.redis_url, cfg.redis_ttl_s)
         self.inflight: dict[str, Any] = {}
         self.lock = threading.RLock()
 
     async def run(self, op: str, req: dict, timeout: float | None) -> Response:
-        """The reply to one request: from the cache, a job in flight, or a new job."""
+        """The reply to one request: from the cache, a job in flight, or a new job.  The job
+        runs under the server's budget; the client's ``timeout`` only stops this client
+        waiting (202: the job goes on, its result is cached for the next ask)."""
         key = cache_key(op, req)
         hit = self.cache.get(key)
         if hit is not None:
@@ -185,13 +190,19 @@ class Service:
             if fut is None:
                 slow = op in SLOW_OPS or req.get("verify")
                 try:
-                    fut = self.pool.submit(op, req, timeout, priority=1 if slow else 0)
+                    fut = self.pool.submit(op, req, priority=1 if slow else 0)
                 except QueueFull as err:
                     return _response(error_reply(503, "busy", str(err)), "miss",
                                      {"Retry-After": "1"})
                 self.inflight[key] = fut
                 fut.add_done_callback(lambda f: self._done(key, f))
-        reply = await asyncio.shield(asyncio.wrap_future(fut))
+        try:
+            reply = await asyncio.wait_for(asyncio.shield(asyncio.wrap_future(fut)), timeout)
+        except asyncio.TimeoutError:
+            return _response(json_reply({"status": "running", "message": (
+                f"not done within the request's timeout of {timeout:g} s; it goes on under "
+                "the server's budget: ask again for its result")}, 202), state,
+                {"Retry-After": "1"})
         return _response(reply, state)
 
     def _done(self, key: str, fut) -> None:
@@ -199,9 +210,7 @@ class Service:
             self.inflight.pop(key, None)
         if fut.cancelled() or fut.exception() is not None:
             return
-        reply = fut.result()
-        if reply.status in (200, 400):       # deterministic: cache; budgets and 5xx: not
-            self.cache.put(key, reply)
+        self.cache.put(key, fut.result())    # kept only if it depends on the request alone
 
 
 def _response(r: Reply, cache_state: str, extra: dict | None = None) -> Response:

@@ -142,7 +142,7 @@ def preload_verifier() -> None:
         pass
 
 
-def _verify(files: dict[str, str], samples: int) -> dict:
+def verify_files(files: dict[str, str], samples: int) -> dict:
     """Run the verifier on exactly these generated files, in a sandbox (its own folder, the
     worker's limits, a minimal environment, an unprivileged user when root: docs/service.md
     "Threat model").  A sandbox that did not finish gives ``ok`` false and its ``error``."""
@@ -182,7 +182,7 @@ def op_gen(req: dict) -> Reply:
             "output": _output(k), "files": files, "primary": primary_files(files),
             "manifest": json.loads(files["manifest.json"]), "verify": None}
     if req.get("verify"):
-        body["verify"] = _verify(files, req["samples"])
+        body["verify"] = verify_files(files, req["samples"])
     if req.get("highlight"):
         from pgagen.serve.highlight import highlight
 

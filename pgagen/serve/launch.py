@@ -1,10 +1,12 @@
 """Serve stage, a launcher: start a real ``pgagen serve`` on a free loopback port and wait until it answers
-(for the live tests, the browser test and bench/bench_serve.py)."""
+(for the live tests, the browser test and bench/bench_serve.py), and a throw-away
+``redis-server`` on loopback for replicas that share a cache."""
 
 from __future__ import annotations
 
 import json
 import os
+import shutil
 import signal
 import socket
 import subprocess
@@ -60,3 +62,30 @@ def stop(proc: subprocess.Popen) -> None:
     except (ProcessLookupError, PermissionError):
         pass
     proc.wait(10)
+
+
+def start_redis(folder: str | os.PathLike, ready_timeout: float = 30.0):
+    """(process, URL) of Debian's ``redis-server`` on a free loopback port, working in
+    ``folder``, persisting nothing; RuntimeError if it is not installed or does not answer."""
+    exe = shutil.which("redis-server")
+    if exe is None:
+        raise RuntimeError("redis-server is not installed (.ci/install installs it)")
+    port = free_port()
+    proc = subprocess.Popen([exe, "--port", str(port), "--bind", "127.0.0.1", "--save", "",
+                             "--appendonly", "no", "--dir", str(folder)],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            start_new_session=True)
+    deadline = time.monotonic() + ready_timeout
+    while time.monotonic() < deadline:
+        try:
+            with socket.create_connection(("127.0.0.1", port), timeout=1) as s:
+                s.sendall(b"PING\r\n")
+                if s.recv(16).startswith(b"+PONG"):
+                    return proc, f"redis://127.0.0.1:{port}/0"
+        except OSError:
+            pass
+        if proc.poll() is not None:
+            break
+        time.sleep(0.1)
+    stop(proc)
+    raise RuntimeError("redis-server did not answer")

@@ -139,6 +139,7 @@ class _Slot:
                 continue
             with self.lock:
                 reply = self._do(job)
+            self.pool.jobs += 1
             job.future.set_result(reply)
 
     def _do(self, job: _Job) -> Reply:
@@ -196,6 +197,7 @@ class WorkerPool:
         self.queue: queue.PriorityQueue = queue.PriorityQueue()   # (priority, order, job)
         self._order = itertools.count()
         self.restarts = 0                         # workers lost (and replaced)
+        self.jobs = 0                             # jobs answered by a worker
         self.slots = [_Slot(self, i) for i in range(max(1, workers))]
         self.max_workers = max(len(self.slots), max_workers if max_workers is not None
                                else len(self.slots) + 1)
@@ -312,7 +314,7 @@ class WorkerPool:
                 "spares_started": self.spares_started, "alive": alive, "busy": busy,
                 "idle": sum(1 for s in slots if s.alive() and s.busy_since is None),
                 "queued": self.queue.qsize(), "max_queue": self.max_queue,
-                "restarts": self.restarts, "timeout_s": self.timeout,
+                "jobs": self.jobs, "restarts": self.restarts, "timeout_s": self.timeout,
                 "memory_mb": self.memory_mb, "max_terms": self.max_terms}
 
     def close(self) -> None:

@@ -155,21 +155,24 @@ def _tasks_of(uid: int) -> int:
     return n
 
 
-def _lower(kind: int, value: int) -> None:
+def _lower(kind: int, value: int, grace: int = 0) -> None:
+    """Set a limit to ``value`` (hard limit ``value + grace``) unless it is lower already."""
     soft, hard = resource.getrlimit(kind)
+    if soft != resource.RLIM_INFINITY and soft <= value:
+        return
     if hard != resource.RLIM_INFINITY:
         value = min(value, hard)
-    if soft == resource.RLIM_INFINITY or value < soft or hard == resource.RLIM_INFINITY:
-        try:
-            resource.setrlimit(kind, (value, value))
-        except (ValueError, OSError):
-            pass
+        grace = min(grace, hard - value)
+    try:
+        resource.setrlimit(kind, (value, value + grace))
+    except (ValueError, OSError):
+        pass
 
 
 def apply_limits(policy: Policy, nproc_base: int) -> None:
     """Lower this process's limits to the policy's (never raises one)."""
     if policy.cpu_s is not None:
-        _lower(resource.RLIMIT_CPU, policy.cpu_s)
+        _lower(resource.RLIMIT_CPU, policy.cpu_s, 1)      # SIGXCPU first, SIGKILL 1 s later
     if policy.memory_mb:
         _lower(resource.RLIMIT_AS, policy.memory_mb << 20)
     if policy.fsize_mb is not None:
@@ -299,13 +302,15 @@ class Sandbox:
             os.close(r)
             _child(self, fn, args, env, base, w, no_memory)
         os.close(w)
+        data, status = None, None
         try:
-            data, timed_out = _read_all(r, self.policy.wall_s)
+            data, status = _answer(r, pid, self.policy.wall_s)
+            timed_out = data is None and status is None
         finally:
             os.close(r)
-            if data is None or timed_out:
-                kill_tree(pid)
-            _, status = os.waitpid(pid, 0)
+            kill_tree(pid)
+            if status is None:
+                _, status = os.waitpid(pid, 0)
             _kill_group(pid)
         return _outcome(data, timed_out, os.waitstatus_to_exitcode(status), self.policy)
 
@@ -332,7 +337,7 @@ def _child(box: Sandbox, fn, args, env: dict, base: int, w: int, no_memory: byte
         except BaseException as err:              # noqa: BLE001 - reported, not raised
             text = str(err).splitlines()[0] if str(err) else ""
             data = json.dumps(["error", None, f"{type(err).__name__}: {text}"]).encode()
-        view = memoryview(data)
+        view = memoryview(len(data).to_bytes(8, "big") + data)
         while view:
             view = view[os.write(w, view):]
     except BaseException:                         # noqa: BLE001
@@ -341,27 +346,36 @@ def _child(box: Sandbox, fn, args, env: dict, base: int, w: int, no_memory: byte
         os._exit(code)
 
 
-def _read_all(fd: int, wall_s: float | None) -> tuple[bytes | None, bool]:
-    """Everything written to ``fd`` until it closes, or (None/partial, True) at the deadline."""
+def _answer(fd: int, pid: int, wall_s: float | None) -> tuple[bytes | None, int | None]:
+    """(the child's length-prefixed answer or None, its wait status or None while it runs),
+    read until the answer is complete, the child exits, or the deadline passes (processes
+    it started may hold the pipe open: the answer's length, not EOF, ends it)."""
     deadline = None if wall_s is None else time.monotonic() + wall_s
-    chunks, size = [], 0
-    while True:
-        left = None if deadline is None else deadline - time.monotonic()
-        if left is not None and left <= 0:
-            return None, True
-        ready, _, _ = select.select([fd], [], [], left)
-        if not ready:
-            continue
-        chunk = os.read(fd, 1 << 16)
+    buf = bytearray()
+    status = None
+    while deadline is None or time.monotonic() < deadline:
+        if len(buf) >= 8 and len(buf) >= 8 + int.from_bytes(buf[:8], "big"):
+            return bytes(buf[8:8 + int.from_bytes(buf[:8], "big")]), status
+        if len(buf) > MAX_ANSWER or status is not None:
+            return b"", status                    # too much, or exited without answering
+        chunk = _read_ready(fd, 0.05)
+        buf += chunk
         if not chunk:
-            return b"".join(chunks), False
-        chunks.append(chunk)
-        size += len(chunk)
-        if size > MAX_ANSWER:
-            return None, False
+            done, st = os.waitpid(pid, os.WNOHANG)
+            if done:
+                status = st
+                while len(buf) <= MAX_ANSWER and (chunk := _read_ready(fd, 0)):
+                    buf += chunk                  # what it wrote before it exited
+    return None, None
+
+
+def _read_ready(fd: int, wait: float) -> bytes:
+    ready, _, _ = select.select([fd], [], [], wait)
+    return os.read(fd, 1 << 16) if ready else b""
 
 
 def _outcome(data: bytes | None, timed_out: bool, code: int, policy: Policy) -> Outcome:
+    """The Outcome from the child's answer (or its absence) and its exit code."""
     if timed_out:
         return Outcome("timeout", None, f"ran past the time budget of {policy.wall_s:g} s")
     if data:
