@@ -114,10 +114,11 @@ def run_load(base: str, total: int = 500, clients: int = 16, expensive_share: fl
             plan.append(("expensive",) + _expensive(i))
         else:
             plan.append(("cheap",) + _cheap(rng))
-    if blowup:
+    if blowup:        # 422 at the server's budget; 202 at the client's own timeout
         body = dict(BLOWUP, **({"timeout": blowup_timeout} if blowup_timeout else {}))
-        plan.insert(min(len(plan), clients), ("blowup", "POST", "/v1/count", body,
-                                              lambda b: json.loads(b)["error"]["code"] == "budget"))
+        check = (lambda b: json.loads(b)["status"] == "running") if blowup_timeout else \
+            (lambda b: json.loads(b)["error"]["code"] == "budget")
+        plan.insert(min(len(plan), clients), ("blowup", "POST", "/v1/count", body, check))
     results: dict[str, list] = {"cheap": [], "expensive": [], "blowup": []}
     failures: dict[str, list] = {k: [] for k in results}
     lock = threading.Lock()
@@ -132,7 +133,7 @@ def run_load(base: str, total: int = 500, clients: int = 16, expensive_share: fl
                 return
             cls, method, path, body, check = job
             status, payload, _, dt = c.call(method, path, body)
-            want = 422 if cls == "blowup" else 200
+            want = (202 if blowup_timeout else 422) if cls == "blowup" else 200
             try:
                 ok = status == want and check(payload)
             except (ValueError, KeyError, TypeError):

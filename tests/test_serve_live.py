@@ -86,7 +86,7 @@ def test_bounded_mixed_load_with_a_blowup(server):
     """120 requests from 8 clients, a quarter of them uncached 3D emissions, one blow-up:
     every cheap and expensive request answers correctly, the blow-up answers 422."""
     _, base = server
-    res = bench_serve.run_load(base, total=120, clients=8, blowup=True, blowup_timeout=5)
+    res = bench_serve.run_load(base, total=120, clients=8, blowup=True)
     cls = res["classes"]
     assert cls["cheap"]["failed"] == 0, cls["cheap"]["failures"]
     assert cls["expensive"]["failed"] == 0, cls["expensive"]["failures"]
