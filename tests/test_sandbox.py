@@ -1,19 +1,21 @@
-"""The verify sandbox (pgagen/verify/sandbox.py, docs/service.md "Threat model"): stand-ins
-for hostile generated code read secrets, write outside their folder, fork-bomb, allocate,
-spin and fill the disk; each is stopped or contained.  As root, the child is not root."""
+"""The verify sandbox (pgagen/verify/sandbox.py, landlock.py, docs/service.md "Threat
+model"): stand-ins for hostile generated code read secrets, write outside their folder,
+connect out, fork-bomb, allocate, spin and fill the disk; each is stopped or contained.  As
+root, the child is not root."""
 
 from __future__ import annotations
 
 import json
 import os
 import resource
+import socket
 import time
 from pathlib import Path
 
 import pytest
 
 from pgagen.serve.jobs import execute, verify_files
-from pgagen.verify import sandbox
+from pgagen.verify import landlock, sandbox
 from pgagen.verify.sandbox import Policy, Sandbox, sandbox_user
 
 SECRET = "PGAGEN_TEST_SECRET"
@@ -69,9 +71,14 @@ def write_to(path: str) -> str:
     return "written"
 
 
-@needs_root
+LANDLOCK = landlock.abi_version()
+
+
+@pytest.mark.skipif(not (ROOT or LANDLOCK), reason="neither a user switch nor Landlock")
 def test_writing_outside_the_folder_is_refused(tmp_path):
-    tmp_path.chmod(0o755)                             # readable, not writable, by others
+    """Even into a folder anyone may write to (Landlock); without Landlock, the user switch
+    keeps the child out of the server's folders."""
+    tmp_path.chmod(0o777 if LANDLOCK else 0o755)
     target = tmp_path / "canary"
     with Sandbox(service()) as box:
         out = box.call(write_to, str(target))
@@ -79,6 +86,26 @@ def test_writing_outside_the_folder_is_refused(tmp_path):
     assert out.kind == "error" and "PermissionError" in out.message
     assert not target.exists()
     assert inside.kind == "ok"
+
+
+def connect(port: int) -> str:
+    with socket.socket() as s:
+        s.settimeout(5)
+        s.connect((b"127.0.0.1", port))                 # bytes: no codec to import
+        return "connected"
+
+
+@pytest.mark.skipif(LANDLOCK < 4, reason="Landlock ABI 4 (Linux 6.7) restricts TCP")
+def test_the_child_opens_no_tcp_connection():
+    with socket.socket() as server:
+        server.bind(("127.0.0.1", 0))
+        server.listen(1)
+        port = server.getsockname()[1]
+        with Sandbox(service()) as box:
+            out = box.call(connect, port)
+        with Sandbox(sandbox.CLI_POLICY) as box:
+            assert box.call(connect, port).value == "connected"   # the server's own: allowed
+    assert out.kind == "error" and "PermissionError" in out.message
 
 
 def fork_bomb() -> dict:
@@ -196,7 +223,7 @@ def test_service_verify_of_hostile_python_touches_nothing(tmp_path, monkeypatch)
         sandbox.configure(before)
     rows = {(r["kernel"], r["lang"]): r for r in report["rows"]}
     assert rows[("kernel", "c")]["ok"]
-    if ROOT:
+    if ROOT or LANDLOCK:
         assert not canary.exists() and not rows[("kernel", "python")]["ok"]
     else:
         assert canary.read_text() == "no secret"

@@ -7,7 +7,8 @@ environment is replaced by a minimal one (``PATH``, ``HOME`` = its temporary fol
 and, when the caller is root, the unprivileged user it runs as.  :class:`Sandbox` gives a
 child its own temporary folder: :meth:`Sandbox.call` runs a Python function in a forked child
 (the service's whole ``verify``: compilers, ``ctypes`` calls, the imported module, the GL
-context), :meth:`Sandbox.run` a command.  Every compiler that ``verify`` starts goes through
+context), :meth:`Sandbox.run` a command; with ``confine``, Landlock
+(:mod:`pgagen.verify.landlock`) refuses writes outside the folder and TCP connections.  Every compiler that ``verify`` starts goes through
 :func:`run_command` under the current policy: the service's (:func:`service_policy`, set by
 its workers) or the command line's (:data:`CLI_POLICY`: limits only, as the invoking user,
 with its environment).
@@ -32,6 +33,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, NamedTuple
 
+from pgagen.verify import landlock
+
 #: the user a root server runs generated code as: a dedicated one if .ci/install made it
 SANDBOX_USERS = ("pgagen-verify", "nobody")
 #: the PATH a scrubbed environment starts from, before the server's own (entries the user
@@ -52,6 +55,7 @@ class Policy:
     nproc: int | None = 256            # RLIMIT_NPROC: tasks beyond those the user has
     user: str | None = None            # run as this user (only when root)
     scrub_env: bool = False            # PATH, HOME = the sandbox folder, LANG only
+    confine: bool = False              # Landlock: write below the folder only, no TCP
     wall_s: float | None = None        # wall-clock limit of a call or run
 
 
@@ -77,7 +81,7 @@ def service_policy(memory_mb: int | None, timeout: float) -> Policy:
     """What the service's verify runs under: its memory and time budget, a scrubbed
     environment, an unprivileged user when the server is root."""
     return Policy(cpu_s=math.ceil(timeout) + 1, memory_mb=memory_mb, fsize_mb=64, nproc=256,
-                  user=sandbox_user(), scrub_env=True, wall_s=timeout)
+                  user=sandbox_user(), scrub_env=True, confine=True, wall_s=timeout)
 
 
 def configure(policy: Policy) -> None:
@@ -259,8 +263,8 @@ class Sandbox:
         return dict(os.environ)
 
     def enter(self, nproc_base: int) -> None:
-        """In the child: limits, its folder, its environment, its user (in that order: the
-        limits are set while still allowed, the user last)."""
+        """In the child: limits, its folder, its user, then Landlock (the limits are set
+        while still allowed; from then on writes outside the folder are refused)."""
         os.setpgid(0, 0)
         apply_limits(self.policy, nproc_base)
         os.chdir(self.path)
@@ -268,6 +272,8 @@ class Sandbox:
             os.setgroups([])
             os.setgid(self.gid)
             os.setuid(self.uid)
+        if self.policy.confine:
+            landlock.confine(str(self.path))
 
     def run(self, cmd: list[str], stdin: str | None = None) -> subprocess.CompletedProcess:
         """Run a command confined (in the folder, its group killed after it)."""
@@ -329,8 +335,9 @@ def _child(box: Sandbox, fn, args, env: dict, base: int, w: int, no_memory: byte
         ctypes.CDLL(None).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)   # dies with its parent
         os.environ.clear()
         os.environ.update(env)
-        box.enter(base)
+        tempfile.tempdir = None                   # found again from TMPDIR (the folder)
         try:
+            box.enter(base)
             data = json.dumps(["ok", fn(*args), ""]).encode()
         except MemoryError:
             data = no_memory
