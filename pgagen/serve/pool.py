@@ -105,6 +105,7 @@ class _Slot:
         self.lock = threading.Lock()              # held while a job runs or on replacement
         self.busy_since: float | None = None
         self.retry_at = 0.0
+        self.reviving = False                     # the supervisor is starting its worker
         self.thread = threading.Thread(target=self._run, name=f"pgagen-worker-{index}",
                                        daemon=True)
 
@@ -231,8 +232,11 @@ class WorkerPool:
             time.sleep(SUPERVISE_EVERY)
             with self.lock:
                 slots = list(self.slots)
-            for s in slots:
-                self.revive(s)
+            for s in slots:                       # each in a thread: a slow start holds
+                if not (s.alive() or s.reviving or s.busy_since or   # up no other slot
+                        time.monotonic() < s.retry_at):
+                    s.reviving = True
+                    threading.Thread(target=self.revive, args=(s,), daemon=True).start()
             self._add_spare(slots)
 
     def revive(self, slot: _Slot) -> None:
@@ -240,6 +244,7 @@ class WorkerPool:
         memory); a busy slot's own thread handles its worker."""
         if slot.alive() or time.monotonic() < slot.retry_at or \
                 not slot.lock.acquire(blocking=False):
+            slot.reviving = False
             return
         try:
             if slot.alive() or self.closed:
@@ -248,10 +253,13 @@ class WorkerPool:
                 self.restarts += 1
             slot.kill()
             slot.start_process("2" if self.warm else "0")   # ready first, warm after
+            if self.closed:
+                slot.kill()
         except Exception:
             slot.kill()
             slot.retry_at = time.monotonic() + RETRY_AFTER
         finally:
+            slot.reviving = False
             slot.lock.release()
 
     def _add_spare(self, slots: list[_Slot]) -> None:
