@@ -7,7 +7,8 @@ Starts its own server on a free port.  Two clients send cheap requests in a boun
 (a cached count, and a small count never asked before, which needs a worker) while a
 sampler reads /v1/health every 0.1 s.  After a quiet phase one blow-up (three general 7D
 multivectors, size budget off) runs until the memory or time budget stops it; later one idle
-worker is killed with SIGKILL.  Per phase: p50/p95 round trip of each kind of cheap request
+worker is killed with SIGKILL, and last 20 clients ask for one uncached emission with a 50 ms
+``timeout``.  Per phase: p50/p95 round trip of each kind of cheap request
 and its failures; health: samples not 200, fewest workers alive, seconds until the killed
 worker was replaced.
 """
@@ -110,6 +111,10 @@ def run(workers: int = 2, timeout: float = 8.0, memory_mb: int = 1024) -> dict:
             time.sleep(0.02)
         marks["replaced"] = rec.now()
         time.sleep(QUIET)
+        marks["timeouts"] = rec.now()
+        marks.update(client_timeouts(base, proc.pid))
+        marks["timeouts_done"] = rec.now()
+        time.sleep(QUIET)
         rec.stop.set()
         for t in threads:
             t.join(60)
@@ -118,13 +123,36 @@ def run(workers: int = 2, timeout: float = 8.0, memory_mb: int = 1024) -> dict:
     return figures(rec, marks)
 
 
+def client_timeouts(base: str, server_pid: int, n: int = 20) -> dict:
+    """``n`` clients send one uncached emission with a 50 ms ``timeout`` at once: how they
+    were answered and whether any worker was replaced."""
+    before = set(workers_of(server_pid))
+    body = {"expr": "(M >> P) & (M >> Q)", "dim": 3, "timeout": 0.05,
+            "inputs": ["M:motor", "P:point", "Q:point"], "name": f"t{os.getpid()}"}
+    statuses: list[int] = []
+
+    def one():
+        statuses.append(Client(base).call("POST", "/v1/gen", body)[0])
+    threads = [threading.Thread(target=one) for _ in range(n)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join(120)
+    final = Client(base).call("POST", "/v1/gen", {**body, "timeout": None})
+    return {"timeout_statuses": {s: statuses.count(s) for s in sorted(set(statuses))},
+            "timeout_final": f"{final[0]} {final[2].get('x-cache')}",
+            "workers_unchanged": set(workers_of(server_pid)) == before}
+
+
 def figures(rec: Recorder, marks: dict) -> dict:
     """Per phase: p50/p95 per kind of cheap request, failures, health samples."""
     edges = [("before", 0.0, marks["blowup"]),
              ("during blow-up", marks["blowup"], marks["blowup_done"]),
              ("after blow-up", marks["blowup_done"], marks["kill"]),
              ("kill to replaced", marks["kill"], marks["replaced"]),
-             ("after kill", marks["replaced"], float("inf"))]
+             ("after kill", marks["replaced"], marks["timeouts"]),
+             ("20 client timeouts", marks["timeouts"], marks["timeouts_done"]),
+             ("after timeouts", marks["timeouts_done"], float("inf"))]
     phases = {}
     for name, lo, hi in edges:
         rows = [r for r in rec.requests if lo <= r[0] < hi]
@@ -148,6 +176,9 @@ def format_text(res: dict) -> str:
     """A table of the phases."""
     lines = [f"blow-up answered: {res['marks']['blowup_answer']}",
              f"killed worker replaced after {res['replaced_after_s']} s",
+             f"20 client timeouts: {res['marks']['timeout_statuses']}, then "
+             f"{res['marks']['timeout_final']}, workers unchanged: "
+             f"{res['marks']['workers_unchanged']}",
              f"{'phase':18} {'s':>5} {'cached p50/p95 ms':>18} {'uncached p50/p95 ms':>20} "
              f"{'failed':>6} {'health!=200':>11} {'min alive':>9}"]
     for name, p in res["phases"].items():

@@ -1,5 +1,6 @@
 """Serve stage, the reply cache: content-addressed and bounded, in memory (LRU), optionally on
-disk and in a Redis server shared by several replicas (docs/service.md "The cache").
+disk and in a Redis server shared by several replicas (docs/design.md §9, docs/service.md
+"The cache").
 
 The key is the SHA-256 of the operation, the canonical request (every field, defaults
 filled in, JSON with sorted keys), the engine id (the pgagen version, a digest of the

@@ -1,5 +1,5 @@
 """Serve stage, the worker pool: processes with a time and memory budget, behind a bounded
-queue, kept at strength by a supervisor (docs/service.md "The worker pool").
+queue, kept at strength by a supervisor (docs/design.md §9, docs/service.md "The worker pool").
 
 Each worker is a fresh ``python -m pgagen.serve.worker`` in its own session, talking over its
 stdin/stdout pipes, with ``RLIMIT_AS`` set to the memory budget; it warms up (one small

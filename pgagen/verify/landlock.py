@@ -1,6 +1,6 @@
 """Verify stage, Landlock (Linux 5.13 and later): a sandboxed child may write only below its
-own folder and, from ABI 4 (Linux 6.7), open no TCP connection (docs/service.md "Threat
-model").  Reading stays allowed.  A kernel without Landlock leaves the child to the user
+own folder and, from ABI 4 (Linux 6.7), open no TCP connection (docs/design.md §14, docs/service.md
+"Threat model").  Reading stays allowed.  A kernel without Landlock leaves the child to the user
 switch and the limits of :mod:`pgagen.verify.sandbox`.
 """
 

@@ -1,5 +1,5 @@
 """Verify stage, the sandbox: generated code is compiled and run with least privilege
-(docs/service.md "Threat model").
+(docs/design.md §14, docs/service.md "Threat model").
 
 One :class:`Policy` says what a child may use: CPU seconds, address space, file size and
 processes (``RLIMIT_CPU``, ``RLIMIT_AS``, ``RLIMIT_FSIZE``, ``RLIMIT_NPROC``), whether its
