@@ -27,9 +27,18 @@ MP = {"expr": "M >> P", "dim": 3, "inputs": ["M:motor", "P:point"],
       "prefix": None, "highlight": False, "samples": 8}
 
 
+def vm_mb() -> int:
+    """This process's address space now (a forked child starts with it)."""
+    for line in Path("/proc/self/status").read_text().splitlines():
+        if line.startswith("VmSize:"):
+            return int(line.split()[1]) >> 10
+    raise AssertionError("no VmSize")
+
+
 def service(**kw) -> Policy:
-    """The service's policy (a 20 s budget, 1 GiB) with some limits changed."""
-    base = sandbox.service_policy(1024, 20.0)
+    """The service's policy (a 20 s budget, 1 GiB more than this process has) with some
+    limits changed."""
+    base = sandbox.service_policy(vm_mb() + 1024, 20.0)
     return Policy(**{**base.__dict__, **kw})
 
 
@@ -42,7 +51,8 @@ def what_the_child_sees() -> dict:
 
 def test_the_child_has_no_secrets_its_own_folder_and_limits(monkeypatch):
     monkeypatch.setenv(SECRET, "hunter2")
-    with Sandbox(service()) as box:
+    policy = service()
+    with Sandbox(policy) as box:
         out = box.call(what_the_child_sees)
         folder = str(box.path)
     assert out.kind == "ok", out.message
@@ -51,7 +61,7 @@ def test_the_child_has_no_secrets_its_own_folder_and_limits(monkeypatch):
     assert set(seen["env"]) <= {"PATH", "HOME", "TMPDIR", "LANG", "OPENBLAS_NUM_THREADS",
                                 "OMP_NUM_THREADS"}
     assert seen["home"] == seen["cwd"] == folder
-    assert seen["as"] == 1024 << 20 and seen["cpu"] == 21
+    assert seen["as"] == policy.memory_mb << 20 and seen["cpu"] == 21
     assert not Path(folder).exists()                  # removed after use
     if ROOT:
         assert sandbox_user() is not None
@@ -161,7 +171,7 @@ def fill(path: str) -> int:
 
 
 def test_memory_cpu_file_size_and_wall_clock_limits_stop_the_child(tmp_path):
-    with Sandbox(service(memory_mb=256)) as box:
+    with Sandbox(service(memory_mb=vm_mb() + 256)) as box:
         assert box.call(allocate, 1024).kind == "memory"
         assert box.call(allocate, 16) == ("ok", 16 << 20, "")
     with Sandbox(service(cpu_s=1, wall_s=30)) as box:
@@ -222,7 +232,7 @@ def test_service_verify_of_hostile_python_touches_nothing(tmp_path, monkeypatch)
     finally:
         sandbox.configure(before)
     rows = {(r["kernel"], r["lang"]): r for r in report["rows"]}
-    assert rows[("kernel", "c")]["ok"]
+    assert rows and rows[("kernel", "c")]["ok"], report["text"]
     if ROOT or LANDLOCK:
         assert not canary.exists() and not rows[("kernel", "python")]["ok"]
     else:
