@@ -90,3 +90,14 @@ def test_redis_urls_are_shown_without_credentials_and_options_checked():
     assert store.url == "redis://127.0.0.1:6390/2"
     with pytest.raises(ValueError, match="--redis-ttl must be positive"):
         RedisStore("redis://127.0.0.1:6390/0", ttl_s=0)
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--redis", "foo"], "Redis URL must specify one of the following schemes"),
+    (["--redis", "redis://127.0.0.1:1/0", "--redis-ttl", "0"], "--redis-ttl must be positive")])
+def test_bad_redis_options_are_one_line_errors(capsys, args, message):
+    from pgagen.cli import main
+
+    assert main(["serve", "--port", "0", *args]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("pgagen: error: ") and message in err[0]
