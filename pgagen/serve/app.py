@@ -78,7 +78,8 @@ class KernelRequest(BaseModel):
     batch: bool | list[str] | None = Field(
         default=None, description="setup/apply split (--batch): true, or per-element inputs")
     timeout: float | None = Field(default=None, gt=0,
-                                  description="seconds (capped by the server's budget)")
+                                  description="seconds this client waits (then 202; the job "
+                                              "goes on under the server's budget)")
 
 
 class GenRequest(KernelRequest):
