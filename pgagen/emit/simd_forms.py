@@ -1,4 +1,4 @@
-"""Emit: explicit-SIMD single-shot kernels beside the library (issue 14, item 1), the C
+"""Emit: explicit-SIMD single-shot kernels beside the library, the C
 printer of the lane programs (:mod:`pgagen.emit.lanes`; GLSL: :mod:`pgagen.emit.glsl_vec4`).
 
 For the kernels that users call one at a time (a geometric product of two versors, motor ∘
@@ -14,24 +14,22 @@ fields, a broadcast of an input coefficient a vector literal of its field (a bro
 load), a permutation ``<PREFIX>_SHUFFLE``, a coefficient vector a literal multiplied in;
 gcc contracts the products and sums into FMA where allowed (-ffp-contract=fast, the
 default of -std=gnu*).  ``pgagen verify`` checks every ``<k>_simd`` against the reference
-like the scalar kernel (manifest ``"soa"`` form ``simd``).
+like the scalar kernel (manifest ``"forms"`` form ``simd``).
 """
 
 from __future__ import annotations
 
-import json
-
 from pgagen.emit import lanes as L
 from pgagen.emit import simd_linear
 from pgagen.emit.abi import ABI, field_name, kernel_out_key
-from pgagen.emit.manifest import soa_form
+from pgagen.emit.manifest import form_doc, form_entry
 from pgagen.optimize.cost import ops_text
 from pgagen.optimize.kernel import Kernel
 
 LANES = L.LANES
 
 
-class CPrinter:
+class SimdPrinter(L.LanePrinter):
     """C vector-extension text of the bilinear lane programs' nodes."""
 
     def __init__(self, prefix: str, scalar: str, vtype: str):
@@ -42,27 +40,32 @@ class CPrinter:
         """An integer coefficient."""
         return {0: "0", 1: "1", -1: "-1"}.get(value, f"({self.scalar}){value}")
 
-    def expr(self, x) -> str:
-        """The C expression of a node."""
-        vt = self.vt
-        if isinstance(x, str):
-            return x
-        if isinstance(x, L.Field):
-            return f"{x.var}.{field_name(x.blade)}"
-        if isinstance(x, L.Load):
-            lanes = ["0" if f is None else f"{x.var}.{field_name(f)}" for f in x.fields]
-            return f"({vt}){{{', '.join(lanes)}}}"
-        if isinstance(x, L.Splat):
-            if x.field is not None:
-                return f"({vt}){{{', '.join([self.expr(x.field)] * LANES)}}}"
-            return f"{self.shuf}({x.src}, {x.src}, {', '.join([str(x.lane)] * LANES)})"
-        if isinstance(x, L.Shuf):
-            return f"{self.shuf}({x.x}, {x.y}, {', '.join(map(str, x.idx))})"
-        if isinstance(x, L.Scale):
-            return f"({vt}){{{', '.join(self.lit(c) for c in x.coefs)}}} * {x.x}"
-        if isinstance(x, L.Zero):
-            return f"({vt}){{0, 0, 0, 0}}"
-        return L.text(x, self.expr)
+    def visit_Field(self, x: L.Field) -> str:
+        """One field of an input struct."""
+        return f"{x.var}.{field_name(x.blade)}"
+
+    def visit_Load(self, x: L.Load) -> str:
+        """A vector literal of an input's fields."""
+        lanes = ["0" if f is None else f"{x.var}.{field_name(f)}" for f in x.fields]
+        return f"({self.vt}){{{', '.join(lanes)}}}"
+
+    def visit_Splat(self, x: L.Splat) -> str:
+        """A field in every lane (read from the struct where it is one), else a shuffle."""
+        if x.field is not None:
+            return f"({self.vt}){{{', '.join([self.expr(x.field)] * LANES)}}}"
+        return f"{self.shuf}({x.src}, {x.src}, {', '.join([str(x.lane)] * LANES)})"
+
+    def visit_Shuf(self, x: L.Shuf) -> str:
+        """A two-vector shuffle."""
+        return f"{self.shuf}({x.x}, {x.y}, {', '.join(map(str, x.idx))})"
+
+    def visit_LaneScale(self, x: L.LaneScale) -> str:
+        """A vector of integer coefficients times x."""
+        return f"({self.vt}){{{', '.join(self.lit(c) for c in x.coefs)}}} * {x.x}"
+
+    def visit_Zero(self, x: L.Zero) -> str:
+        """The zero vector."""
+        return f"({self.vt}){{0, 0, 0, 0}}"
 
     @staticmethod
     def stores(res: L.Operand, fields: list[str]) -> list[str]:
@@ -77,7 +80,7 @@ class CPrinter:
         return [f"const {self.vt} {n} = {e};" for n, e in kept], \
             L.vector_ops(binds, {n for n, _ in kept})
 
-    def body(self, prog: L.Program, fields: list[str], out_c: str
+    def body(self, prog: L.LaneProgram, fields: list[str], out_c: str
              ) -> tuple[list[str], dict[str, int]]:
         """(the statements of ``<k>_simd``: the live bindings, the stores, the return; what
         they execute)."""
@@ -86,7 +89,7 @@ class CPrinter:
         return lets + [f"{out_c} r;"] + stores + ["return r;"], ops
 
 
-def fold_body(k: Kernel, pr: CPrinter, out_c: str) -> tuple[list[str], dict] | None:
+def fold_body(k: Kernel, pr: SimdPrinter, out_c: str) -> tuple[list[str], dict] | None:
     """The statements of ``<k>_fold_simd(a, b[], n)`` = a b[0] b[1] ... b[n-1], the chain
     m = m b[i] with m kept in its vector blocks across the steps (a caller's loop over
     ``<k>_simd`` lets the compiler split m into scalars and rebuild its vectors every step):
@@ -115,7 +118,7 @@ def fold_body(k: Kernel, pr: CPrinter, out_c: str) -> tuple[list[str], dict] | N
     return body + pr.stores(L.Operand(carried, lay), outs) + ["return r;"], ops
 
 
-def _fold_row(k: Kernel, prefix: str, pr: CPrinter, abi: ABI) -> dict | None:
+def _fold_row(k: Kernel, prefix: str, pr: SimdPrinter, abi: ABI) -> dict | None:
     """The template row of ``<k>_fold_simd`` (None where :func:`fold_body` does not apply)."""
     out_c = abi.c(kernel_out_key(k))
     got = fold_body(k, pr, out_c)
@@ -128,9 +131,10 @@ def _fold_row(k: Kernel, prefix: str, pr: CPrinter, abi: ABI) -> dict | None:
             "c_params": f"{abi.c(a.kind)} {a.name}, const {abi.c(b.kind)} *{b.name}, size_t n",
             "fallback": f"size_t i;\n    for (i = 0; i < n; ++i) {a.name} = "
                         f"{prefix}_{k.spec.name}({a.name}, {b.name}[i]);\n    return {a.name};",
-            "doc": f"{k.spec.name}_fold_simd: {a.name} {b.name}[0] {b.name}[1] ... "
-                   f"{b.name}[n-1], the chain m = m {b.name}[i] with m in vector registers: "
-                   f"per step {_vector_ops(ops)}",
+            **form_doc(f"{k.spec.name}_fold_simd",
+                       f"{a.name} {b.name}[0] {b.name}[1] ... {b.name}[n-1], the chain "
+                       f"m = m {b.name}[i] with m in vector registers: per step "
+                       f"{_vector_ops(ops)}"),
             "body": fold}
 
 
@@ -142,7 +146,7 @@ def render_simd(env, common: dict, kernels: list[Kernel], prefix: str, scalar: s
     if header is None:
         return {}, []
     vtypes = {4: f"{prefix}_v4", 8: f"{prefix}_v8"}
-    pr = CPrinter(prefix, scalar, vtypes[4])
+    pr = SimdPrinter(prefix, scalar, vtypes[4])
     shuf = pr.shuf
     by_name = {bk.name: bk for bk in batches}
     rows, widths = [], {4}
@@ -150,24 +154,24 @@ def render_simd(env, common: dict, kernels: list[Kernel], prefix: str, scalar: s
         out_c = abi.c(kernel_out_key(k))
         inputs = list(k.ctx.inputs.values())
         bk = by_name.get(k.spec.name)
-        body, doc = None, ""
+        body, executes = None, ""
         width = simd_linear.lanes_for(len(k.out_fields)) or 0
         got = simd_linear.linear_body(bk, prefix, vtypes.get(width, ""), scalar,
                                       ", ".join(bk.setup_inputs), out_c) if bk else None
         if got is not None:
             body, terms = got
-            doc = (f"{k.spec.name}_simd: {k.spec.expr}, linear form on {width}-lane vectors: "
-                   f"columns from {prefix}_{k.spec.name}_setup ({ops_text(bk.setup_ops)}, "
-                   f"loop-invariant for a constant {', '.join(bk.setup_inputs)}), then "
-                   f"{terms} vector multiply-adds per call")
+            executes = (f"{k.spec.expr}, linear form on {width}-lane vectors: "
+                        f"columns from {prefix}_{k.spec.name}_setup ({ops_text(bk.setup_ops)}, "
+                        f"loop-invariant for a constant {', '.join(bk.setup_inputs)}), then "
+                        f"{terms} vector multiply-adds per call")
             widths.add(width)
         kind = L.lane_kind(k) if body is None else None
         prog = L.product_program(k, kind) if kind is not None else None
         if prog is not None:
             body, ops = pr.body(prog, [b.name for b in k.out_fields], out_c)
-            doc = (f"{k.spec.name}_simd: {k.spec.expr} on 4-lane vectors "
-                   f"({'product of two versors' if kind == 'gp' else 'V X ~V as two products'}"
-                   f"): {_vector_ops(ops)}")
+            executes = (f"{k.spec.expr} on 4-lane vectors "
+                        f"({'product of two versors' if kind == 'gp' else 'V X ~V as two products'}"
+                        f"): {_vector_ops(ops)}")
         if body is None:
             continue
         rows.append({"name": k.spec.name, "c_name": f"{prefix}_{k.spec.name}_simd",
@@ -175,7 +179,7 @@ def render_simd(env, common: dict, kernels: list[Kernel], prefix: str, scalar: s
                      "c_params": ", ".join(f"{abi.c(i.kind)} {i.name}" for i in inputs),
                      "fallback": f"return {prefix}_{k.spec.name}("
                                  f"{', '.join(i.name for i in inputs)});",
-                     "doc": doc, "body": body})
+                     **form_doc(f"{k.spec.name}_simd", executes), "body": body})
         fold = _fold_row(k, prefix, pr, abi) if kind == "gp" else None
         if fold is not None:                  # the chain m = m b[i] in one call
             rows.append(fold)
@@ -193,7 +197,7 @@ def render_simd(env, common: dict, kernels: list[Kernel], prefix: str, scalar: s
         wide=[(vtypes[w], w * (4 if scalar == "float" else 8)) for w in sorted(widths) if w > 4],
         itype="int" if scalar == "float" else "long long", forms=rows)
     return {name: text}, [{"name": r["name"], "form": r["form"], "c": r["c_name"],
-                           "executes": r["doc"].split(": ", 1)[1]} for r in rows]
+                           "executes": r["executes"]} for r in rows]
 
 
 def _vector_ops(ops: dict[str, int]) -> str:
@@ -202,19 +206,15 @@ def _vector_ops(ops: dict[str, int]) -> str:
             f"{ops['perm']} shuffles, {ops['splats']} broadcasts of struct fields")
 
 
-def add_to_manifest(files: dict[str, str], simd_files: dict[str, str], entries: list[dict]
-                    ) -> None:
-    """Record the header in manifest.json (files.c_simd) and each kernel's ``simd`` form in
-    its "soa" entry, where ``pgagen verify`` finds the forms."""
+def add_to_manifest(data: dict, simd_files: dict[str, str], entries: list[dict]) -> None:
+    """Record the header in the manifest ``data`` (files.c_simd) and each kernel's ``simd``
+    form in its "forms" entry, where ``pgagen verify`` finds the forms."""
     if not entries:
         return
-    data = json.loads(files["manifest.json"])
     if simd_files:
         data["files"]["c_simd"] = next(iter(simd_files))
     for e in entries:                   # {"name", and "c" and/or "rust": the symbol}
-        form = soa_form(data, e["name"], e.get("form", "simd"))
+        form = form_entry(data, e["name"], e.get("form", "simd"))
         form.update({lang: e[lang] for lang in ("c", "rust") if lang in e})
         if "executes" in e:                 # the C form's account where there is one
             form.setdefault("executes", e["executes"])
-    files.update(simd_files)
-    files["manifest.json"] = json.dumps(data, indent=1) + "\n"

@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import ctypes
 import itertools
-import math
 import shutil
 from pathlib import Path
 from typing import Callable
@@ -15,7 +14,8 @@ import numpy as np
 
 from pgagen.verify.model import (AlgebraInfo, BATCH_KEYS, Kernel, VerifyRow, batch_sym, fail_row,
                                  input_cols, fill_inputs, member, precision)
-from pgagen.verify.native import layout_lines, start_wrapper
+from pgagen.verify.native import layout_lines, run_native, start_wrapper
+from pgagen.verify.runner import Run, Runner, register_runner
 from pgagen.verify.toolchain import Built, Clock, done, run_tool, usable_kernels
 
 
@@ -41,7 +41,7 @@ def _c_source(kernels: list[Kernel], alg: AlgebraInfo, headers: list[str], ctype
         lines.append("")
         if batch_sym(k, "c", BATCH_KEYS["c"]):
             lines += _c_batch_source(k, alg, types, otype, ctype)
-        for form, entry in k.soa.items():
+        for form, entry in k.forms.items():
             if "c" in entry:
                 lines += _c_soa_source(k, alg, form, entry, ctype)
     return "\n".join(lines) + "\n"
@@ -67,21 +67,6 @@ def _c_call_source(k: Kernel, alg: AlgebraInfo, name: str, fn: str, types: list[
     lines.append("    }")
     lines.append("}")
     return lines
-
-
-def attach_soa(manifest: dict, kernels: list[Kernel]) -> list[VerifyRow]:
-    """Attach the manifest's "soa" entries (structure-of-arrays forms, emit/batch_forms) to
-    their kernels; rows for entries naming no kernel."""
-    by_name = {k.name: k for k in kernels}
-    bad = []
-    for entry in manifest.get("soa") or []:
-        k = by_name.get(entry.get("name"))
-        if k is None:
-            bad.append(VerifyRow(f"{entry.get('name')}_soa", "c", math.nan, math.nan, False,
-                                 f"soa entry: no kernel named {entry.get('name')!r}"))
-            continue
-        k.soa = dict(entry.get("forms") or {})
-    return bad
 
 
 def _c_soa_source(k: Kernel, alg: AlgebraInfo, form: str, entry: dict, ctype: str) -> list[str]:
@@ -290,3 +275,17 @@ def c_setup_fields(lib_path, k: Kernel, dtype, rounded: dict) -> np.ndarray:
     out = np.full((k.n, max(nf, 1)), np.nan, dtype=dtype)
     fn(inp.ctypes.data, out.ctypes.data, k.n)
     return out[:, :nf].T.astype(np.float64)
+
+
+def _start(pool, run: Run, kernels: list[Kernel], tmp: Path) -> Callable[[], Built]:
+    """The C builds of this run (:func:`start_c`)."""
+    return start_c(pool, run.folder, run.manifest, kernels, run.alg, tmp, run.clock)
+
+
+def _check(run: Run, kernels: list[Kernel], built: Built, gl) -> dict:
+    """The C wrapper library called on the samples."""
+    return run_native("c", "C", precision(run.manifest), built, kernels, run.alg, run.clock)
+
+
+RUNNER = register_runner(Runner("c", "c", _check, _start, start_rank=1, run_rank=4,
+                                batch=True))
