@@ -36,5 +36,6 @@ nav:
   - Verification: verification.md
   - Benchmarks: benchmarks.md
   - The playground and HTTP API: playground.md
+  - The service: service.md
   - Architecture: architecture.md
   - Design: design.md

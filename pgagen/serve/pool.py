@@ -1,7 +1,7 @@
 """Serve stage, the worker pool: processes with a time and memory budget, behind a bounded
 queue, kept at strength by a supervisor (docs/design.md §9, docs/service.md "The worker pool").
 
-Each worker is a fresh ``python -m pgagen.serve.worker`` in its own session, talking over its
+Each worker is a fresh ``python -m pgagen.serve.worker`` in its own process group, talking over its
 stdin/stdout pipes, with ``RLIMIT_AS`` set to the memory budget; it warms up (one small
 derivation) before it takes work.  One thread per worker feeds it jobs from a bounded queue
 and waits for the answer at most the server's time budget (a client's own ``timeout`` only
