@@ -9,6 +9,8 @@ import json
 import os
 import resource
 import socket
+import subprocess
+import sys
 import time
 from pathlib import Path
 
@@ -237,3 +239,31 @@ def test_service_verify_of_hostile_python_touches_nothing(tmp_path, monkeypatch)
         assert not canary.exists() and not rows[("kernel", "python")]["ok"]
     else:
         assert canary.read_text() == "no secret"
+
+
+#: a fresh process, as a worker is: a GL context this test process may hold from earlier
+#: tests does not survive a fork
+BOXED = """
+import json, sys
+from pgagen.serve.jobs import verify_files
+from pgagen.verify import sandbox
+sandbox.configure(sandbox.service_policy(None, 120.0))
+print(json.dumps(verify_files(json.load(sys.stdin), 8)))
+"""
+
+
+def test_the_sandbox_verifies_what_the_command_line_verifies(tmp_path):
+    """Every language, under the service's policy (an unprivileged user when root, Landlock,
+    a minimal environment): the same rows pass as in the command line's own process."""
+    from pgagen.emit.library import write_atomically
+    from pgagen.verify.driver import verify_dir
+
+    files = json.loads(execute("gen", {**MP, "langs": ["c", "rust", "glsl", "python"]}).body)[
+        "files"]
+    out = subprocess.run([sys.executable, "-c", BOXED], input=json.dumps(files), text=True,
+                         capture_output=True, timeout=600, check=True).stdout
+    boxed = json.loads(out)
+    here = verify_dir(write_atomically(files, tmp_path / "lib"), samples=8, out=None)
+    assert {(r.kernel, r.lang) for r in here.rows if r.ok} == \
+        {(r["kernel"], r["lang"]) for r in boxed["rows"] if r["ok"]}, boxed["text"]
+    assert boxed["passed"] == here.passed >= 6
