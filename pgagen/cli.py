@@ -110,6 +110,10 @@ def _serve_options(p: argparse.ArgumentParser) -> None:
                    help="close an idle connection between requests (5)")
     p.add_argument("--max-connections", type=int, default=1000,
                    help="open connections before 503 (1000; 0: no limit)")
+    p.add_argument("--redis", default=None, metavar="URL",
+                   help="also cache in this Redis, shared by replicas (redis://host:port/0)")
+    p.add_argument("--redis-ttl", type=int, default=None, metavar="S",
+                   help="expiry of the Redis entries in seconds (default: none)")
     p.add_argument("--log-level", default="warning",
                    choices=("critical", "error", "warning", "info", "debug"))
 
