@@ -396,17 +396,16 @@ def test_blowup_returns_422_and_others_go_on(tmp_path):
 
         def blow():
             result["blowup"] = c.post("/v1/count", json=BLOWUP)
-            result["blowup_done"] = time.monotonic()
 
         t = threading.Thread(target=blow)
         t.start()
         time.sleep(0.5)
         cheap = c.post("/v1/count", json={"expr": "a ^ b", "dim": 3,
                                           "inputs": ["a:plane", "b:plane"]})
-        cheap_done = time.monotonic()
+        in_flight = "blowup" not in result    # answered while the blow-up still held a worker
         t.join(120)
         assert cheap.status_code == 200 and cheap.json()["optimized"]["mul"] > 0
-        assert cheap_done < result["blowup_done"]     # it did not wait for the blow-up
+        assert in_flight                              # it did not wait for the blow-up
         r = result["blowup"]
         assert r.status_code == 422
         err = r.json()["error"]

@@ -228,6 +228,12 @@ class ErrorReply(BaseModel):
     error: ErrorDetail
 
 
+class RunningReply(BaseModel):
+    """The client's own timeout passed first: the job goes on under the server's budget."""
+    status: str
+    message: str
+
+
 #: the errors any route may answer, documented in the OpenAPI schema
 ERROR_RESPONSES: dict[int | str, dict[str, Any]] = {status: {
     "model": ErrorReply, "description": what} for status, what in (
@@ -257,7 +263,9 @@ def create_app(cfg: ServeConfig | None = None) -> FastAPI:
 
     app = FastAPI(title="pgagen", version=__version__, lifespan=lifespan,
                   openapi_url="/v1/openapi.json", docs_url=None, redoc_url=None,
-                  responses=ERROR_RESPONSES,
+                  responses={**ERROR_RESPONSES, 202: {
+                      "model": RunningReply, "description": "not done within the request's "
+                      "timeout; the job goes on and its result is cached: ask again"}},
                   description="Derive, count, emit and verify PGA kernels (docs/design.md §9). "
                               "Errors are {\"error\": {\"code\", \"message\", \"column\"}}.")
     app.state.service = svc
