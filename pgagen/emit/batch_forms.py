@@ -104,19 +104,19 @@ def _rust(k: Kernel, inputs, by_value, stored: list[str], rt: str, split, suffix
 
 
 def _form(k: Kernel, prefix: str, scalar: str, batch: bool, restrict: str, out_c: str,
-          split=None, abi: ABI | None = None) -> dict:
+          split, abi: ABI) -> dict:
     inputs = list(k.ctx.inputs.values())
     ins, stored, consts = _streams(k)
     rust_scalar = "f32" if scalar == "float" else "f64"
     by_value = inputs[0].name if batch else None
     params, loads = [], []
     if batch:
-        params.append(f"{prefix}_{inputs[0].kind} {by_value}")
+        params.append(f"{abi.c(inputs[0].kind)} {by_value}")
     params.append("size_t n")
     for inp in inputs:
         if inp.name == by_value:
             continue
-        loads.append(f"{prefix}_{inp.kind} {inp.name}_;")
+        loads.append(f"{abi.c(inp.kind)} {inp.name}_;")
         for b in inp.fields:
             f = field_name(b)
             if b in inp.blades:
@@ -265,7 +265,7 @@ def render_forms(env, common: dict, kernels: list[Kernel], prefix: str, scalar: 
         if kind is None:
             continue
         out_c = abi.c(k.out_kind or f"{k.spec.name}_out")
-        mine = [_form(k, prefix, scalar, False, restrict, out_c, abi=abi)]
+        mine = [_form(k, prefix, scalar, False, restrict, out_c, None, abi)]
         if kind == "batch":
             split = splits.get(k.spec.name)
             if split is not None and split.element != [list(k.ctx.inputs)[1]]:

@@ -16,7 +16,8 @@ Every library (float, double, ES 3.10) gets ``<prefix>_<kind>_to_vec4(struct)`` 
 two versors, a motor on a line (two products), and the sandwiches with a batch split in
 the linear form (columns from the library's ``<k>_setup`` of the converted versor, one
 multiply-add per element field and output block; a line's Euclidean block takes 3, its
-e0 block 6).
+e0 block 6).  A kernel with a value of more than two blocks (the 16 fields of a 4D motor
+take four) gets no vec4 form; its manifest "soa" entry says so (``offered: false`` and why).
 
 Printing: a load is the parameter's block (``a[0]``), a broadcast a scalar component times
 a vec4 (``b[1].y * a[0].yxwz``), an in-block permutation a swizzle, lanes from two blocks
@@ -45,6 +46,8 @@ from pgagen.optimize.cost import ops_text
 from pgagen.optimize.kernel import Kernel
 
 SWIZZLE = "xyzw"
+#: the most vec4 blocks of one value (a mat2x4's columns)
+MAX_BLOCKS = 2
 
 
 class GlslPrinter:
@@ -175,6 +178,13 @@ def vec4_forms(kernels: list[Kernel], batches, abi: ABI, double_ok: set[str]
         types = [by_key.get(abi.kind_key.get(x, x)) for x in keys]
         if any(t is None or list(t.blades) != list(b) for t, b in zip(types, blades)):
             continue                        # the blocks must be the type's fields
+        wide = [t for t in types if len(L.layout(alg, t.blades)) > MAX_BLOCKS * L.LANES]
+        if wide:                            # a value is one vec4 or one mat2x4
+            entries.append({"name": k.spec.name, "not_offered": (
+                f"not offered: {prefix}_{wide[0].key} takes "
+                f"{len(L.layout(alg, wide[0].blades)) // L.LANES} vec4 blocks, a vec4 form "
+                f"at most {MAX_BLOCKS} (mat2x4)")})
+            continue
         conv = {i.name: f"{prefix}_{t.key}_from_vec4"
                 for i, t in zip(k.ctx.inputs.values(), types)}
         scalars = ["float"] + (["double"] if k.spec.name in double_ok and
@@ -260,6 +270,9 @@ def add_to_manifest(files: dict[str, str], entries: list[dict], file_names: dict
     data = json.loads(files["manifest.json"])
     for e in entries:
         form = soa_form(data, e["name"], "vec4")
+        if "not_offered" in e:
+            form.update(offered=False, executes=e["not_offered"])
+            continue
         form.update({v: e["function"] for v in ("glsl", "glsl_double", "glsl_es")
                      if file_names.get(v) and (v != "glsl_double" or e["double"])})
         form.update(to_vec4=e["to_vec4"], from_vec4=e["from_vec4"], executes=e["executes"])
