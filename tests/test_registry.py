@@ -33,7 +33,7 @@ def test_aliases_resolve_to_one_entry():
     assert lookup("motor", 3) is lookup("even", 3)
     assert lookup("flector", 3) is lookup("odd", 3)
     assert lookup("hyperplane", 4) is lookup("vector", 4)
-    assert lookup("plane", 4) is None and lookup("plane", 3) is not None
+    assert lookup("plane", 2) is None and lookup("plane", 4) is not None
     assert lookup("grade5", 3) is None and lookup("grade4", 3) is not None
     assert len({k.name for k in KINDS}) == len(KINDS)
     with pytest.raises(ValueError, match="unknown kind 'blob' for input X in 3D"):
@@ -66,8 +66,7 @@ def test_bivector_kinds_verify_like_line_in_3d(tmp_path, capsys, kind):
                  "--name", "t"]) == 0
     report = verify_dir(out, samples=16, out=None)
     assert report.ok, report.format()
-    assert sampling_rule(kind, 3) == "line"
-    assert sampling_rule(kind, 4) != "line" or kind == "line"
+    assert sampling_rule(kind, 3) == sampling_rule("line", 3) == "flat"
 
 
 # ---------------------------------------------------------------------------------------

@@ -2,8 +2,13 @@
 in each dimension, whether it is a versor and how the verifier samples it.
 
 A kind is an ordered list of named blades: the algebra's storage order filtered to the kind's
-blades (in 3D: seed Table 5, so a point is e123, e032, e013, e021 and a motor 1, e23, e31,
-e12, e01, e02, e03, e0123).  Parsing (:func:`check_kind`), the symbolic engine
+blades (in 3D: Table 5 of the PGA paper, so a point is e123, e032, e013, e021 and a motor 1,
+e23, e31, e12, e01, e02, e03, e0123).  The flats of R(d,0,1) are named by their own dimension:
+a ``point`` is grade d, a ``line`` grade d-1, a ``plane`` grade d-2 (d >= 3), a ``space`` grade
+d-3 (d >= 5; in 4D the hyperplane), a ``hyperplane`` grade 1.  A ``rotor`` is the even
+Euclidean subalgebra (every rotation: in 4D 1, six bivectors and e1234, a double rotation),
+a ``motor`` the even subalgebra (every rigid motion), a ``translator`` 1 + the ideal
+bivectors.  Parsing (:func:`check_kind`), the symbolic engine
 (:func:`kind_blades`), emission (:func:`manifest_kinds`, :func:`smallest_kind`) and the
 verifier's sampler (:func:`sampling_rule`) all read this one table.
 
@@ -28,10 +33,10 @@ MaskPredicate = Callable[[int], bool]
 
 #: the verifier's sampling rules (see :mod:`pgagen.verify.sampling`): "general" (normal
 #: coefficients), "blade" (a blade-like kind: also sampled ideal, normalized by its
-#: Euclidean norm), "line" (a meet of d-1 vectors), "point" (weight 1 when normalized),
-#: "scalar", "motor" / "rotor" / "translator" (exp of a bivector when normalized),
-#: "flector" (a unit plane times a motor)
-SAMPLING_RULES = ("general", "blade", "line", "point", "scalar", "motor", "rotor",
+#: Euclidean norm), "flat" (a meet of k vectors, k its grade), "point" (weight 1 when
+#: normalized), "scalar", "motor" / "rotor" / "translator" (exp of a bivector of the kind
+#: when normalized), "flector" (a unit hyperplane times a motor)
+SAMPLING_RULES = ("general", "blade", "flat", "point", "scalar", "motor", "rotor",
                   "translator", "flector")
 
 
@@ -54,14 +59,14 @@ class Kind:
 
 def _grade_rule(k: int, d: int) -> str:
     """The sampling rule of the blades of grade k in dimension d: the rule of the geometric
-    kind with those blades (grade d-1 = a line in d >= 3, so ``grade2`` and ``bivector`` in
-    3D sample like ``line``)."""
+    kind with those blades (grades 2 .. d-1 are flats, meets of k hyperplanes: ``grade2`` and
+    ``bivector`` in 3D sample like ``line``, in 4D like ``plane``)."""
     if k == 0:
         return "scalar"
     if k == d:
         return "point"
-    if k == d - 1 and d >= 3:
-        return "line"
+    if 2 <= k <= d - 1:
+        return "flat"
     return "blade"
 
 
@@ -82,13 +87,15 @@ KINDS: tuple[Kind, ...] = (
     Kind("scalar", lambda d: (lambda m: m == 0), (), True, _const("scalar"), literal=True),
     Kind("pseudoscalar", lambda d: (lambda m: popcount(m) == d + 1), literal=True),
     Kind("vector", _grade(1), ("hyperplane",), True, _const("blade")),
-    Kind("plane", lambda d: (lambda m: popcount(m) == 1) if d == 3 else None, (), True,
-         _const("blade")),
+    Kind("plane", lambda d: (lambda m: popcount(m) == d - 2) if d >= 3 else None, (), True,
+         lambda d: _grade_rule(d - 2, d)),
+    Kind("space", lambda d: (lambda m: popcount(m) == d - 3) if d >= 5 else None, (), True,
+         lambda d: _grade_rule(d - 3, d)),
     Kind("point", lambda d: (lambda m: popcount(m) == d), (), True, _const("point")),
     Kind("line", lambda d: (lambda m: popcount(m) == d - 1) if d >= 2 else None, (), True,
          lambda d: _grade_rule(d - 1, d)),
     Kind("bivector", _grade(2), sampling=lambda d: _grade_rule(2, d), literal=True),
-    Kind("rotor", lambda d: (lambda m: m == 0 or (popcount(m) == 2 and not m & 1)), (), True,
+    Kind("rotor", lambda d: (lambda m: popcount(m) % 2 == 0 and not m & 1), (), True,
          _const("rotor")),
     Kind("translator", lambda d: (lambda m: m == 0 or (popcount(m) == 2 and bool(m & 1))),
          (), True, _const("translator")),
@@ -182,7 +189,7 @@ def weight_blade(alg: Algebra) -> Blade:
 def smallest_kind(alg: Algebra, masks: set[int], prefer: list[str] | None = None) -> str | None:
     """The kind with the fewest blades that covers ``masks`` (ties: the order of ``prefer``)."""
     best: tuple[int, int, str] | None = None
-    order = prefer or ["scalar", "pseudoscalar", "point", "direction", "line", "plane", "vector",
+    order = prefer or ["scalar", "pseudoscalar", "point", "direction", "line", "plane", "space", "vector",
                        "rotor", "translator", "bivector", "motor", "flector", "multivector"]
     for i, k in enumerate(order):
         pred = mask_predicate(alg, k)

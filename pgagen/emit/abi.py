@@ -20,8 +20,8 @@ from pgagen.core.kinds import BASE_KINDS, field_name, kind_blades, kind_names
 from pgagen.frontend.names import GENERATOR, RUST
 
 #: the kind that names a type, first match wins
-TYPE_NAMES = ["point", "direction", "line", "plane", "motor", "rotor", "translator",
-              "flector", "multivector", "pseudoscalar", "bivector", "vector", "hyperplane",
+TYPE_NAMES = ["point", "direction", "line", "plane", "space", "motor", "rotor", "translator",
+              "flector", "multivector", "pseudoscalar", "bivector", "hyperplane", "vector",
               "even", "odd"]
 
 

@@ -87,7 +87,7 @@ def reference_eval(ref, expr: str, alg: AlgebraInfo, inputs: dict, out_blades: l
 
 
 #: rules whose kinds are blades (sampled ideal too, where they have ideal and other fields)
-_BLADE_RULES = {"blade", "line", "point", "scalar"}
+_BLADE_RULES = {"blade", "flat", "point", "scalar"}
 #: rules of the versors sampled as exp of a bivector when normalized
 _EXP_RULES = {"motor", "rotor", "translator"}
 
@@ -182,30 +182,17 @@ def _scale_ideal(vals: dict, mode: str) -> None:
 
 def _sample_normalized(inp: Input, alg: AlgebraInfo, mode: str, m: int, rng, ref) -> dict:
     """m samples of a normalized (or unit) input by its kind's sampling rule: versors as
-    exp of a random bivector (rotor: Euclidean, translator: ideal), flectors a unit plane
-    times such a motor, points of weight 1, scalars ±1, lines meets of d-1 vectors, other
-    blades divided by their Euclidean norm."""
+    exp of a random bivector of the kind (:func:`_sample_versor`), flectors a unit
+    hyperplane times such a motor, points of weight 1, scalars ±1, flats of grade k meets of
+    k vectors, other blades divided by their Euclidean norm."""
     kind = inp.kind or "multivector"
     rule = _rule(inp, alg.dim)
     fields = inp.fields
     d = alg.dim
     if rule in _EXP_RULES:
-        biv = alg.blades_of_grade(alg.generator_grade)
-        if rule == "rotor":
-            biv = [b for b in biv if not is_ideal(b)]
-        elif rule == "translator":
-            biv = [b for b in biv if is_ideal(b)]
-        B = {b: rng.standard_normal(m) for b in biv}
+        return _sample_versor(inp, alg, mode, m, rng, ref)
         if mode == "zero":
             B = {b: np.zeros(m) for b in biv}
-        elif mode == "ideal":
-            B = {b: (v if is_ideal(b) else np.zeros(m)) for b, v in B.items()}
-        elif mode == "tiny":
-            B = {b: v * TINY for b, v in B.items()}
-        else:
-            _scale_ideal(B, mode)
-        out = reference_eval(ref, "exp(B)", alg, {"B": B}, fields, m)
-        return {b: out[i] for i, b in enumerate(fields)}
     if rule == "flector":
         vec = alg.blades_of_grade(1)
         p = _normal(rng, vec, m)
@@ -228,9 +215,9 @@ def _sample_normalized(inp: Input, alg: AlgebraInfo, mode: str, m: int, rng, ref
     if rule == "scalar":
         v = _normal(rng, fields, m, euclid_floor=False)
         return {b: np.where(x < 0, -1.0, 1.0) for b, x in v.items()}
-    if rule == "line":
+    if rule == "flat":
         vec = alg.blades_of_grade(1)
-        names = [f"v{i}" for i in range(d - 1)]
+        names = [f"v{i}" for i in range(blade_grade(fields[0]))]
         vs = {nm: _normal(rng, vec, m) for nm in names}
         out = reference_eval(ref, " ^ ".join(names), alg, vs, fields, m)
         vals = {b: out[i] for i, b in enumerate(fields)}
@@ -240,6 +227,30 @@ def _sample_normalized(inp: Input, alg: AlgebraInfo, mode: str, m: int, rng, ref
     vals = {b: v / nrm for b, v in vals.items()}
     _scale_ideal(vals, mode)
     return vals
+
+
+def _sample_versor(inp: Input, alg: AlgebraInfo, mode: str, m: int, rng, ref) -> dict:
+    """m normalized versors of a kind, one rule for every d: exp of a random bivector made
+    of the kind's own bivector blades (rotor: the Euclidean ones, translator: the ideal
+    ones, motor: all), so each sample satisfies V Ṽ = 1 and lies in the kind; ValueError
+    where exp leaves the kind (a kind that is not closed under its exponential)."""
+    biv = [b for b in alg.blades_of_grade(alg.generator_grade) if b in inp.fields]
+    B = {b: rng.standard_normal(m) for b in biv}
+    if mode == "zero":
+        B = {b: np.zeros(m) for b in biv}
+    elif mode == "ideal":
+        B = {b: (v if is_ideal(b) else np.zeros(m)) for b, v in B.items()}
+    elif mode == "tiny":
+        B = {b: v * TINY for b, v in B.items()}
+    else:
+        _scale_ideal(B, mode)
+    out = reference_eval(ref, "exp(B)", alg, {"B": B}, alg.basis, m)
+    rows = {b: out[i] for i, b in enumerate(alg.basis)}
+    outside = [b for b in alg.basis if b not in inp.fields
+               and np.any(np.abs(rows[b]) > 1e-9 * (1 + np.abs(out).max(axis=0)))]
+    if outside:
+        raise ValueError(f"exp of a {inp.kind} bivector leaves the kind ({outside[0]})")
+    return {b: rows[b] for b in inp.fields}
 
 
 def _sample_one(inp: Input, alg: AlgebraInfo, mode: str, m: int, rng, ref,
@@ -283,8 +294,8 @@ def sample_inputs(manifest_kernel: dict, algebra_info, n: int, rng, *,
 
     General kinds get standard normal coefficients; "normalized" motors/rotors/translators
     are exp of a random (full / Euclidean / ideal) bivector through the reference's exp,
-    flectors a unit plane times such a motor, points get weight 1, planes/lines are divided
-    by their Euclidean norm (3D lines are meets of planes); "unit" inputs get weight 1.
+    flectors a unit hyperplane times such a motor, points get weight 1, flats of grade k are
+    meets of k vectors divided by their Euclidean norm; "unit" inputs get weight 1.
     Hard cases come first (see :mod:`pgagen.verify`).  With ``return_labels`` also returns
     one label per sample."""
     alg = AlgebraInfo.from_manifest(algebra_info)
