@@ -59,7 +59,8 @@ def _stop(pool: ProcessPoolExecutor) -> None:
 
 def compile_all(specs: list[tuple[KernelSpec, bool]], progress=None, jobs: int | None = None):
     """Compile kernels (in parallel on the machine's cores); order is the spec's order.
-    Returns (kernels, names of skipped identically-zero kernels)."""
+    Returns (kernels, names of skipped identically-zero kernels); every kernel is compiled
+    before a failing one is reported, all failures in one error (:func:`_collect`)."""
     jobs = jobs or min(len(specs), os.cpu_count() or 1)
     results = []
     if jobs > 1 and len(specs) > 4:
@@ -80,16 +81,27 @@ def compile_all(specs: list[tuple[KernelSpec, bool]], progress=None, jobs: int |
             _progress(progress, i + 1, len(specs), s[0].name)
     if progress is not None and getattr(progress, "isatty", lambda: False)():
         progress.write("\n")
-    kernels, skipped = [], []
+    return _collect(specs, results)
+
+
+def _collect(specs: list[tuple[KernelSpec, bool]], results: list) -> tuple[list, list[str]]:
+    """(kernels, skipped identically-zero names) of the compile results; one SpecError that
+    names every failing kernel (one line: ``2 kernels cannot be built: kernel 'a': …;
+    kernel 'b': …``), so a build reports them together and writes nothing."""
+    kernels, skipped, failed = [], [], []
     for (spec, required), (kernel, err) in zip(specs, results):
         if kernel is not None:
             kernels.append(kernel)
         elif err.startswith("\0"):
             raise budget.BudgetExceeded(f"kernel '{spec.name}': {err[1:]}")
         elif required or "identically zero" not in err:
-            raise SpecError(f"kernel '{spec.name}': {err}")
+            failed.append(f"kernel '{spec.name}': {err}")
         else:
             skipped.append(spec.name)
+    if len(failed) == 1:
+        raise SpecError(failed[0])
+    if failed:
+        raise SpecError(f"{len(failed)} kernels cannot be built: " + "; ".join(failed))
     return kernels, skipped
 
 
