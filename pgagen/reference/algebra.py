@@ -276,7 +276,8 @@ class RefAlgebra:
 
         When AÃ = α is a scalar this is A/‖A‖; when AÃ = α + βI (I² = 0, e.g. a 3D motor
         off the Study condition) it is A (1 - βI/(2α))/sqrt(α), which satisfies AÃ = 1
-        exactly; otherwise A/‖A‖.  ValueError when ‖A‖ = 0."""
+        exactly; when AÃ = α + W with W² a scalar (a 4D motor) :meth:`_study_normalize`;
+        otherwise A/‖A‖.  ValueError when ‖A‖ = 0."""
         a = self.as_mv(a)
         n2 = self.gp(a, self.reverse(a))
         alpha = n2[0]
@@ -288,12 +289,31 @@ class RefAlgebra:
         beta = n2[top]
         rest[top] = 0
         scale = np.maximum(1.0, np.abs(alpha))
-        if np.max(np.abs(rest) / scale) > 1e-9:   # general element: A/‖A‖ (eq. 42)
-            return a / np.sqrt(np.abs(alpha))
+        if np.max(np.abs(rest) / scale) > 1e-9:   # a Study number α + W, W² scalar
+            return self._study_normalize(a, n2, scale)
         corr = np.zeros_like(n2)
         corr[0] = 1 / np.sqrt(alpha)
         corr[top] = -beta / (2 * alpha * np.sqrt(alpha))
         return self.gp(a, corr)
+
+    def _study_normalize(self, a: np.ndarray, n2: np.ndarray, scale) -> np.ndarray:
+        """(AÃ)^(-1/2) A where AÃ = α + W with W² = c a scalar (4D motors and flats; De
+        Keninck and Roelfs 2022, the Study number): its square root is x + W/(2x) with
+        x² = (α + sqrt(α² − c))/2, checked numerically here by squaring; A/‖A‖ otherwise."""
+        alpha = n2[0]
+        w = n2.copy()
+        w[0] = 0
+        w2 = self.gp(w, w)
+        c = w2[0].copy()
+        w2[0] = 0
+        r2 = alpha ** 2 - c
+        if np.max(np.abs(w2) / scale ** 2) > 1e-9 or np.any(r2 <= 0):
+            return a / np.sqrt(np.abs(alpha))     # general element: A/‖A‖ (eq. 42)
+        r = np.sqrt(r2)
+        x = np.sqrt((alpha + r) / 2)
+        inv = -w / (2 * x * r)
+        inv[0] = x / r
+        return self.gp(inv, a)
 
     # ---- left-multiplication matrix, inverse, division -------------------------------------
     def left_matrix(self, a: ArrayLike) -> np.ndarray:

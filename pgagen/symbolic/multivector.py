@@ -490,10 +490,37 @@ def _normalize_gp(a: MV) -> MV:
         corrected = a - gp(a, MV(ctx, {pss: P.const(1)})).scale(eps)
         out = corrected.scale(sqrt_of(ctx, inv_norm2))
     else:
-        raise DeriveError("normalize: A Ã is not of the form α + βI for this element")
-    # an even element with A Ã = 1 is a motor in d ≤ 3; other elements need not be versors
-    out.unit = a.alg.d <= 3 and all(g % 2 == 0 for g in a.grades())
+        out = gp(study_inverse_sqrt(norm2), a)
+    # an even element with A Ã = 1 is a motor in d ≤ 4 (6 conditions on 16 coefficients in
+    # 4D, the 10 of a rigid motion); other elements need not be versors
+    out.unit = a.alg.d <= 4 and all(g % 2 == 0 for g in a.grades())
     return out
+
+
+def study_inverse_sqrt(z: MV) -> MV:
+    """z^(-1/2) of a Study number z = α + W, W² = c a scalar (A Ã of a 4D motor or flat:
+    De Keninck and Roelfs, *Normalization, Square Roots, and the Exponential and Logarithmic
+    Maps in Geometric Algebras of Less than 6D*, the Study number a + bP with P² scalar).
+    With r = sqrt(α² − c) and x = sqrt((α + r)/2), sqrt(z) = x + W/(2x), so
+    z^(-1/2) = (x − W/(2x))/r; for c ≡ 0 (W nilpotent) this is (1 − W/(2α))/sqrt(α).
+    DeriveError where W² is not a scalar (a general 5D even element)."""
+    ctx = z.ctx
+    alpha = z.terms.get(0, {})
+    w = MV(ctx, {m: p for m, p in z.terms.items() if m != 0})
+    w2 = reduced(gp(w, w))
+    if set(w2.terms) - {0}:
+        raise DeriveError("normalize: A Ã = α + W with W² not a scalar (not a Study "
+                          "number) for this element")
+    c = w2.terms.get(0, {})
+    if not c:
+        inv = scalar_inverse(ctx, alpha, "norm")
+        half = ctx.define("poly", P.scale(inv, Fraction(-1, 2)), hint="n")
+        return (MV.scalar(ctx, 1) + w.scale(half)).scale(sqrt_of(ctx, inv))
+    r = sqrt_of(ctx, P.add(P.mul(alpha, alpha), c, -1))
+    x = sqrt_of(ctx, P.scale(P.add(alpha, r), Fraction(1, 2)))
+    inv_r = scalar_inverse(ctx, r, "norm")
+    inv_2xr = scalar_inverse(ctx, P.scale(P.mul(x, r), 2), "norm")
+    return MV(ctx, {0: P.mul(x, inv_r)}) + w.scale(P.scale(inv_2xr, -1))
 
 
 def normalize(a: MV) -> MV:
