@@ -93,7 +93,8 @@ class Profile:
     #: how every other d is named: "ascending" (e0, e1, …, e01, …)
     default_names: str = "ascending"
     #: log(M): "positive" returns the log of whichever of ±M has ⟨M⟩₀ ≥ 0 (the seed's motion
-    #: logarithm, exp(log M) = ±M); "principal": exp(log M) = M (Klein's documented promise)
+    #: logarithm, exp(log M) = ±M); "principal": exp(log M) = M (Klein's motor.hpp and
+    #: ganja.js's Log: docs/profiles.md)
     log: str = "positive"
 
     def algebra(self, d: int) -> Algebra:
@@ -174,7 +175,7 @@ PROFILES: dict[str, Profile] = {
         "S. De Keninck, ganja.js (github.com/enkimute/ganja.js, ganja.js: flat generator, "
         "Dual via drm/drms, Vee, static sw = a*b*a.Reverse, default basis names)",
         "lexical names, dual D with x ∧ D x = I, join D⁻¹(D b ∧ D a), sandwich a b ã",
-        join_order="ba", sandwich="reverse",
+        join_order="ba", sandwich="reverse", log="principal",
     ),
     "lexicographic": Profile(
         "lexicographic",

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from pgagen.core.profiles import PROFILES
 from pgagen.reference.algebra import RefAlgebra
 from pgagen.reference.blades import ArrayLike, permutation_sign
 
@@ -49,8 +50,7 @@ class ProfiledRefAlgebra(RefAlgebra):
             raise ValueError(f"reference: unknown profile {profile!r}") from None
         self.profile = profile
         self.index_base = base
-        if profile == "klein":
-            self.log_branch = "principal"
+        self.log_branch = PROFILES[profile].log      # "positive" or "principal"
         super().__init__(d, 0 if deg == "first" else d)
         self._dual, self._order, self._sw, self._proj = dual, order, sandwich, proj
         # orientation of the pseudoscalar the complement is taken against
