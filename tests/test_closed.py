@@ -15,6 +15,7 @@ from pgagen.reference import evaluator as reference
 from pgagen.frontend.expr import ExprError
 from pgagen.optimize.kernel import KernelSpec, compile_kernel
 from pgagen.core.kinds import kind_blades
+from pgagen.core.profiles import algebra as profile_algebra
 
 BIV3 = ["e23", "e31", "e12", "e01", "e02", "e03"]
 MOTOR3 = ["1", "e23", "e31", "e12", "e01", "e02", "e03", "e0123"]
@@ -240,11 +241,55 @@ def test_low_dimensions_match_reference(d):
 
 
 def test_higher_dimensions_are_a_clear_error():
-    for f in ("exp(B)",):
-        with pytest.raises(ExprError, match="d ≤ 3"):
-            kernel(f, 4, [("B", "bivector")])
+    with pytest.raises(ExprError, match="d ≤ 4"):
+        kernel("exp(B)", 5, [("B", "bivector")])
     with pytest.raises(ExprError, match="d ≤ 3"):
         kernel("log(M)", 4, [("M", "motor")], [("M", "normalized")])
+
+
+# -- 4D: the invariant decomposition (De Keninck and Roelfs 2022, Study numbers) ----------
+
+BIV4 = ["e01", "e02", "e03", "e04", "e12", "e13", "e14", "e23", "e24", "e34"]
+BIVECTOR4_CASES = {
+    "random": dict(zip(BIV4, np.random.default_rng(4).normal(size=10))),
+    "simple (one plane)": {"e12": 0.9, "e03": 0.4, "e04": -1.2},
+    "isoclinic (α₁ = α₂)": {"e12": 0.8, "e34": 0.8, "e01": 0.3},
+    "near isoclinic": {"e12": 0.8, "e34": 0.8 + 1e-7, "e02": -0.5},
+    "near simple": {"e12": 1.3, "e34": 1e-7, "e13": 0.2, "e04": 0.7},
+    "small (series)": {"e12": 0.03, "e34": 0.05, "e14": -0.02, "e01": 0.6},
+    "series boundary": {"e12": 0.1, "e34": 0.0001, "e02": 0.2},
+    "pure translation": {"e01": 0.5, "e02": -1.5, "e03": 2.0, "e04": 0.1},
+    "large angles": {"e12": 2.9, "e34": -3.1, "e13": 0.4, "e03": 1.0},
+}
+
+
+@pytest.mark.parametrize("case", list(BIVECTOR4_CASES))
+def test_exp_4d_matches_reference_on_every_branch(case):
+    """exp of a 4D bivector (double rotations, isoclinic and simple ones, the series
+    region, pure translations) equals the reference's scaling-and-squaring exp."""
+    R = reference.algebra(4)
+    B = {n: np.array([BIVECTOR4_CASES[case].get(n, 0.0)]) for n in BIV4}
+    k = kernel("exp(B)", 4, [("B", "bivector")])
+    names = [b.name for b in k.out_blades]
+    want = R.to_named(R.exp(R.from_named(B)), names)
+    check(k, {"B": B}, names, want, atol=1e-12)
+
+
+def test_sqrt_4d_squares_back_and_is_the_reference_root():
+    """sqrt of a normalized 4D motor (normalize(1 + M) with the Study-number normalize):
+    sqrt(M)² = M and it is the reference's principal root."""
+    R = reference.algebra(4)
+    rng = np.random.default_rng(9)
+    B = {n: rng.normal(size=32) * 0.6 for n in BIV4}
+    M = R.exp(R.from_named(B))
+    motor = [b.name for b in kind_blades(profile_algebra(4), "motor")]
+    values = {"M": dict(zip(motor, R.to_named(M, motor)))}
+    k = kernel("sqrt(M)", 4, [("M", "motor")], [("M", "normalized")])
+    got = run(k, values)
+    S = R.from_named({n: got.get(n, np.zeros(32)) for n in motor})
+    np.testing.assert_allclose(R.gp(S, S), M, atol=1e-10)
+    np.testing.assert_allclose(S, R.sqrt(M), atol=1e-9)
+
 
 
 # -- the motor from three exact point correspondences (seed §6.8, eq. 93-95) -----------------

@@ -1,5 +1,6 @@
-"""Derive stage: closed-form exp, log, sqrt, pow and bivector split for d ≤ 3 (seed §5.6,
-§6.6, §7).
+"""Derive stage: closed-form exp, log, sqrt, pow and bivector split for d ≤ 3 (the PGA
+paper §5.6, §6.6, §7), exp and sqrt in 4D (De Keninck and Roelfs, *Normalization, Square
+Roots, and the Exponential and Logarithmic Maps in Geometric Algebras of Less than 6D*).
 
 All formulas are written with the algebra's own products (so no sign is typed by hand) in
 terms of a bivector's two invariants
@@ -26,8 +27,10 @@ are guarded selects with series forms, so nothing divides by a value near zero:
 * split(B, 0) / split(B, 1): the Euclidean line B + (h/x) B I and the vanishing line
   -(h/x) B I of eq. (71) (B∧B̃ = -2hI, B·B̃ = x); a vanishing B (x = 0) is all vanishing line.
 
-Higher dimensions have bivectors whose square has more parts (eq. 90 gains grade-6 terms for
-d > 4): every function here raises a clear error there rather than emit something wrong.
+In 4D a bivector is the sum of two commuting simple ones and B² = −x + W a Study number
+(W = B∧B, W² scalar): :func:`exp4`; sqrt(M) = normalize(1 + M) with the Study-number
+normalize.  log, pow and split in 4D, and everything in d ≥ 5 (where B∧B no longer squares to
+a scalar), raise a clear error rather than emit something wrong.
 """
 
 from __future__ import annotations
@@ -56,9 +59,9 @@ PI = Q(math.pi)             # the double nearest π, exactly (prints as 3.141592
 ZERO_EPS = Q(1, 10 ** 30)  # x below which a bivector counts as vanishing
 
 
-def _check_dim(a: MV, name: str) -> None:
-    if a.alg.d > 3:
-        raise S.DeriveError(f"{name}: closed form implemented for d ≤ 3 only "
+def _check_dim(a: MV, name: str, top: int = 3) -> None:
+    if a.alg.d > top:
+        raise S.DeriveError(f"{name}: closed form implemented for d ≤ {top} only "
                             f"(this is {a.alg.d}D)")
 
 
@@ -107,11 +110,13 @@ def _bivector(b: MV, name: str) -> None:
 
 
 def exp(b: MV) -> MV:
-    """exp(B) of a bivector (eq. 103, 108): a normalized motor."""
-    _check_dim(b, "exp")
+    """exp(B) of a bivector (eq. 103, 108; in 4D :func:`exp4`): a normalized motor."""
+    _check_dim(b, "exp", 4)
     if not b.terms:
         return MV.scalar(b.ctx, 1)
     _bivector(b, "exp")
+    if b.alg.d == 4:
+        return exp4(b)
     ctx = b.ctx
     x, h = _invariants(b)
     alpha = S.sqrt_of(ctx, x)
@@ -132,13 +137,88 @@ def exp(b: MV) -> MV:
     return out
 
 
-def _motor_parts(m: MV, name: str) -> tuple[P.Poly, MV, P.Poly]:
-    _check_dim(m, name)
+def _check_motor(m: MV, name: str) -> None:
     if m.grades() - {0, 2, 4}:
         raise S.DeriveError(f"{name} needs a motor (grades 0, 2, 4)")
     if not unit_versor(m):
         raise S.DeriveError(f"{name}(M) needs a normalized motor: declare M:normalized, "
                             f"or use {name}(normalize(M))")
+
+
+def _sinc(ctx: S.Context, t2: P.Poly, hint: str) -> tuple[P.Poly, P.Poly]:
+    """(cos t, sin t / t) of t = sqrt(t2) ≥ 0, the series below SERIES_EPS."""
+    t = S.sqrt_of(ctx, t2)
+    sinc = _select_below(ctx, t2, SERIES_EPS, _series(t2, SIN_OVER),
+                         ctx.define("div", ctx.define("sin", t, hint=hint), t, hint=hint), hint)
+    return ctx.define("cos", t, hint=hint), sinc
+
+
+def _study_series(a: P.Poly, c: P.Poly, first: int) -> tuple[P.Poly, P.Poly]:
+    """f(a + W) = f₀ + f₄ W for W² = c and f(z) = Σ zⁿ/(2n + first)! (first 0: cos √−z,
+    1: sin √−z / √−z), from (a + W)ⁿ⁺¹ = (a Eₙ + c Oₙ) + (Eₙ + a Oₙ) W; 7 terms (|z| < 0.02)."""
+    even, odd = P.const(1), {}
+    f0: P.Poly = {}
+    f4: P.Poly = {}
+    for n in range(7):
+        k = Q(1, math.factorial(2 * n + first))
+        P.add_into(f0, even, k)
+        P.add_into(f4, odd, k)
+        even, odd = P.add(P.mul(a, even), P.mul(c, odd)), P.add(even, P.mul(a, odd))
+    return f0, f4
+
+
+def _materialized(mv: MV) -> MV:
+    """mv with each coefficient a defined variable (so squares of them stay sums of
+    squares)."""
+    return MV(mv.ctx, {m: mv.ctx.define("poly", p, hint="h") for m, p in mv.terms.items()})
+
+
+def exp4(b: MV) -> MV:
+    """exp(B) of a 4D bivector, its invariant decomposition into commuting simple parts
+    B = B₁ + B₂ (angles α₁, α₂) written with the Study number B² = −x + W, W = B∧B,
+    W² = w² (w its e1234 part): exp B = c₀ + c₄ W + (s₀ + s₄ W) B with
+    c₀ = cos α₁ cos α₂, c₄ = ½ sinc α₁ sinc α₂, s₀ = ½(sinc P + sinc Q),
+    s₄ = (sinc Q − sinc P)/(P² − Q²) = ½(cos α₂ sinc α₁ − cos α₁ sinc α₂)/(PQ), where
+    P = α₁ + α₂, Q = α₁ − α₂ are the norms of B's self-dual and anti-self-dual parts
+    (sums of squares, no cancellation).  Branches: x < 1e-2 the series in (−x, w²)
+    (a vanishing B gives 1 + B); s₄ in whichever form has the larger denominator
+    (2|w| for a near-isoclinic B, PQ for a near-simple one)."""
+    ctx, alg = b.ctx, b.alg
+    bb = S.gp(b, b)
+    x = ctx.define("poly", P.scale(bb.terms.get(0, {}), -1), hint="x")
+    big = S.grade(bb, 4)
+    i4 = alg.pseudoscalar & ~(1 << alg.degenerate)
+    if not x:                                  # an ideal bivector: B² = 0
+        return MV.scalar(ctx, 1) + b
+    eu = MV(ctx, {m: p for m, p in b.terms.items() if not m & (1 << alg.degenerate)})
+    dual = S.gp(eu, MV(ctx, {i4: P.const(1)}))
+    p2, q2 = (ctx.define("poly", P.scale(S.gp(h, h).terms.get(0, {}), Q(-1, 2)), hint="p")
+              for h in (_materialized(eu - dual), _materialized(eu + dual)))
+    p_, q_ = S.sqrt_of(ctx, p2), S.sqrt_of(ctx, q2)
+    a1 = P.scale(P.add(p_, q_), Q(1, 2))
+    a2 = ctx.define("poly", P.scale(P.add(p_, q_, -1), Q(1, 2)), hint="a")
+    (ca1, sa1), (ca2, sa2) = _sinc(ctx, P.mul(a1, a1), "u"), _sinc(ctx, P.mul(a2, a2), "v")
+    sp_, sq_ = _sinc(ctx, p2, "p")[1], _sinc(ctx, q2, "q")[1]
+    diff = ctx.define("poly", P.add(p2, q2, -1), hint="d")          # P² − Q² = ±2w
+    iso = ctx.define("div", P.add(sq_, sp_, -1), diff, hint="s")
+    simple = ctx.define("div", P.scale(P.add(P.mul(ca2, sa1), P.mul(ca1, sa2), -1), Q(1, 2)),
+                        S.sqrt_of(ctx, P.mul(p2, q2)), hint="s")
+    s4 = ctx.define("select<", P.mul(p2, q2), P.mul(diff, diff), iso, simple, hint="s")
+    c = S.gp(big, big).terms.get(0, {})
+    (c0s, c4s), (s0s, s4s) = (_study_series(P.scale(x, -1), c, f) for f in (0, 1))
+    c0 = _select_below(ctx, x, SERIES_EPS, c0s, P.mul(ca1, ca2), "c")
+    c4 = _select_below(ctx, x, SERIES_EPS, c4s, P.scale(P.mul(sa1, sa2), Q(1, 2)), "c")
+    s0 = _select_below(ctx, x, SERIES_EPS, s0s, P.scale(P.add(sp_, sq_), Q(1, 2)), "s")
+    s4 = _select_below(ctx, x, SERIES_EPS, s4s, s4, "s")
+    out = MV.scalar(ctx, 1).scale(c0) + big.scale(c4) + b.scale(s0) + \
+        S.gp(big, b).scale(s4)
+    out.unit = True
+    return out
+
+
+def _motor_parts(m: MV, name: str) -> tuple[P.Poly, MV, P.Poly]:
+    _check_dim(m, name)
+    _check_motor(m, name)
     q = _quadvector(m.alg)
     return m.scalar_part(), S.grade(m, 2), (m.terms.get(q, {}) if q else {})
 
@@ -189,7 +269,14 @@ def _size(p: P.Poly) -> int:
 
 
 def sqrt(m: MV) -> MV:
-    """Square root of a normalized motor, eq. (90) (eq. 92 when ⟨M⟩₄ = 0)."""
+    """Square root of a normalized motor, eq. (90) (eq. 92 when ⟨M⟩₄ = 0); in 4D
+    normalize(1 + M): 1 + M = √M (√M + √M~) with a Study number in the brackets, which the
+    Study-number normalize removes (M ≠ −1 and no rotation by π, as in 3D)."""
+    if m.alg.d == 4:
+        _check_motor(m, "sqrt")
+        out = S.normalize(m + MV.scalar(m.ctx, 1))
+        out.unit = True
+        return out
     a, w, p = _motor_parts(m, "sqrt")
     ctx = m.ctx
     # q = 1 + ⟨M⟩ cancels as ⟨M⟩ → -1; there use q = s²/(1 - ⟨M⟩) (a² + s² = 1)
