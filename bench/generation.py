@@ -7,6 +7,8 @@
   process (disk and memory caches warm), best of 5 (targets 50 ms and 150 ms);
 * ``build_s``: ``pgagen build generated/pga3d.toml`` into a temporary folder (target ≤ 5 s on
   the idle machine; not in --quick);
+* ``build_dims``: ``pgagen build generated/pga4d.toml`` and ``pga5d.toml`` cold (an empty disk
+  cache; targets ≤ 60 s and ≤ 5 min idle), then again with one kernel changed (target < 10 s);
 * ``by_dim``: a fresh ``pgagen count`` of the normalized motor on a unit point per dimension,
   with its counts (targets: ≤ 10 s for d = 5, within the default budget for d ≤ 8).
 """
@@ -14,6 +16,7 @@
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 import tempfile
@@ -74,6 +77,42 @@ def build() -> dict:
     return {"seconds": round(t, 2), "target": 5.0}
 
 
+#: cold-build targets of the standard libraries, seconds on the idle 2-core machine
+DIM_TARGETS = {"pga4d": 60.0, "pga5d": 300.0}
+#: rebuild after one changed kernel, seconds
+REBUILD_TARGET = 10.0
+
+
+def _build_into(spec: Path, out: Path, env: dict) -> float:
+    """Wall seconds of one ``pgagen build`` of ``spec`` into ``out`` with ``env`` added."""
+    t = time.perf_counter()
+    done = subprocess.run([sys.executable, "-m", "pgagen", "build", str(spec), "--out", str(out),
+                           "--quiet", "--force", "--timeout", "900"], capture_output=True,
+                          text=True, timeout=1200, env={**os.environ, **env})
+    t = time.perf_counter() - t
+    if done.returncode != 0:
+        raise RuntimeError(f"bench: pgagen build {spec.name} failed: {done.stderr.strip()}")
+    return t
+
+
+def build_dims(libs=("pga4d", "pga5d")) -> list[dict]:
+    """Rows: the cold build of each standard library (an empty disk cache), then the rebuild
+    of the same spec with one kernel's expression changed (the cache now warm)."""
+    rows = []
+    for lib in libs:
+        with tempfile.TemporaryDirectory(prefix="pgagen-dims-") as tmp:
+            env = {"PGAGEN_CACHE_DIR": str(Path(tmp) / "cache")}
+            cold = _build_into(ROOT / "generated" / f"{lib}.toml", Path(tmp) / "o", env)
+            text = (ROOT / "generated" / f"{lib}.toml").read_text()
+            changed = Path(tmp) / f"{lib}.toml"
+            changed.write_text(text.replace('expr = "P & Q"', 'expr = "Q & P"', 1))
+            again = _build_into(changed, Path(tmp) / "o", env)
+        rows.append({"library": lib, "cold_s": round(cold, 1), "target_s": DIM_TARGETS[lib],
+                     "rebuild_one_changed_s": round(again, 1),
+                     "rebuild_target_s": REBUILD_TARGET})
+    return rows
+
+
 def by_dim(dims: list[int]) -> list[dict]:
     out = []
     for d in dims:
@@ -90,6 +129,7 @@ def run(quick: bool) -> dict:
     res = {"fresh": fresh(), "warm_ms": warm()}
     if not quick:
         res["build"] = build()
+        res["build_dims"] = build_dims()
     res["by_dim"] = by_dim([2, 3, 4, 5] if quick else [2, 3, 4, 5, 6, 7, 8])
     return res
 
@@ -105,6 +145,10 @@ def format_text(g: dict) -> str:
     if "build" in g:
         lines.append(f"- `pgagen build generated/pga3d.toml`: {g['build']['seconds']:.2f} s "
                      f"(target ≤ {g['build']['target']} s idle)")
+    for r in g.get("build_dims", []):
+        lines.append(f"- `pgagen build generated/{r['library']}.toml` cold: {r['cold_s']:.1f} s "
+                     f"(target ≤ {r['target_s']:.0f} s idle); after one changed kernel: "
+                     f"{r['rebuild_one_changed_s']:.1f} s (target < {r['rebuild_target_s']:.0f} s)")
     lines += ["", "| d | fresh `pgagen count` M >> P (normalized, unit), s | mul/add |",
               "|---|---|---|"]
     for r in g["by_dim"]:

@@ -489,12 +489,21 @@ def _normalize_gp(a: MV) -> MV:
                          hint="n")
         corrected = a - gp(a, MV(ctx, {pss: P.const(1)})).scale(eps)
         out = corrected.scale(sqrt_of(ctx, inv_norm2))
+    elif len(a.grades()) == 1 and not study_number(norm2):
+        # a flat of one grade (5D grade 2, 3): A/‖A‖, eq. (42), as the reference
+        out = a.scale(scalar_inverse(ctx, sqrt_of(ctx, alpha), "norm"))
     else:
         out = gp(study_inverse_sqrt(norm2), a)
     # an even element with A Ã = 1 is a motor in d ≤ 4 (6 conditions on 16 coefficients in
     # 4D, the 10 of a rigid motion); other elements need not be versors
     out.unit = a.alg.d <= 4 and all(g % 2 == 0 for g in a.grades())
     return out
+
+
+def study_number(z: MV) -> bool:
+    """True when z = α + W with W² a scalar (a Study number)."""
+    w = MV(z.ctx, {m: p for m, p in z.terms.items() if m != 0})
+    return not set(reduced(gp(w, w)).terms) - {0}
 
 
 def study_inverse_sqrt(z: MV) -> MV:
@@ -507,11 +516,10 @@ def study_inverse_sqrt(z: MV) -> MV:
     ctx = z.ctx
     alpha = z.terms.get(0, {})
     w = MV(ctx, {m: p for m, p in z.terms.items() if m != 0})
-    w2 = reduced(gp(w, w))
-    if set(w2.terms) - {0}:
+    if not study_number(z):
         raise DeriveError("normalize: A Ã = α + W with W² not a scalar (not a Study "
                           "number) for this element")
-    c = w2.terms.get(0, {})
+    c = reduced(gp(w, w)).terms.get(0, {})
     if not c:
         inv = scalar_inverse(ctx, alpha, "norm")
         half = ctx.define("poly", P.scale(inv, Fraction(-1, 2)), hint="n")
