@@ -1,8 +1,8 @@
-"""Core stage: THE kind registry (docs/design.md §5): every element kind, its aliases, its blades
-in each dimension, whether it is a versor and how the verifier samples it.
+"""Core stage: THE kind registry (docs/design.md §5, §10): every element kind, its aliases,
+its blades in each dimension, whether it is a versor and how the verifier samples it.
 
 A kind is an ordered list of named blades: the algebra's storage order filtered to the kind's
-blades (in 3D: Table 5 of the PGA paper, so a point is e123, e032, e013, e021 and a motor 1,
+blades (in 3D: guided tour Table 5, so a point is e123, e032, e013, e021 and a motor 1,
 e23, e31, e12, e01, e02, e03, e0123).  The flats of R(d,0,1) are named by their own dimension:
 a ``point`` is grade d, a ``line`` grade d-1, a ``plane`` grade d-2 (d >= 3), a ``space`` grade
 d-3 (d >= 5; in 4D the hyperplane), a ``hyperplane`` grade 1.  A ``rotor`` is the even
