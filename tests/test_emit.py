@@ -615,12 +615,13 @@ def _tree(d: Path) -> dict[str, bytes]:
     return {str(p.relative_to(d)): p.read_bytes() for p in sorted(d.rglob("*")) if p.is_file()}
 
 
-@pytest.mark.parametrize("lib", ["pga2d", "pga3d"])
+@pytest.mark.parametrize("lib", ["pga2d", "pga3d", "pga4d", "pga5d"])
 def test_generated_is_up_to_date(tmp_path, lib):
     spec = GENERATED / f"{lib}.toml"
     out = tmp_path / lib
     r = subprocess.run([sys.executable, "-m", "pgagen", "build", str(spec), "--out", str(out),
-                        "--quiet"], capture_output=True, text=True, timeout=300)
+                        "--quiet", "--timeout", "900"], capture_output=True, text=True,
+                       timeout=900)
     assert r.returncode == 0, r.stderr
     built, committed = _tree(out), _tree(GENERATED / lib)
     assert sorted(built) == sorted(committed)

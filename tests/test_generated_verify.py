@@ -14,7 +14,7 @@ LIBS = sorted(p.parent.name for p in GENERATED.glob("*/manifest.json"))
 
 
 def test_standard_libraries_exist():
-    assert {"pga2d", "pga3d"} <= set(LIBS)
+    assert {"pga2d", "pga3d", "pga4d", "pga5d"} <= set(LIBS)
 
 
 @pytest.mark.parametrize("lib", LIBS)
