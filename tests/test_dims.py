@@ -137,7 +137,7 @@ def test_4d_library_compiles_in_every_target(tmp_path):
                     'in = ["R:rotor", "P:point"]\nassume = ["R:normalized"]\n')
     assert main(["build", str(spec), "--quiet"]) == 0
     man = json.loads((tmp_path / "l4" / "manifest.json").read_text())
-    vec4 = {e["name"]: e["forms"].get("vec4") for e in man.get("soa", [])}
+    vec4 = {e["name"]: e["forms"].get("vec4") for e in man.get("forms", [])}
     assert vec4["gp_motor_motor"]["offered"] is False
     assert "4 vec4 blocks" in vec4["gp_motor_motor"]["executes"]
     report = verify_dir(tmp_path / "l4", samples=16, out=None)
