@@ -92,7 +92,13 @@ SCHEMA: dict[str, dict[str, tuple[str, bool]]] = {
 
 
 class SpecError(ValueError):
-    """A spec that does not follow the schema (one line: file, table, key)."""
+    """A spec that does not follow the schema (one line: file, table, key).  Characters
+    that do not print (a newline or a lone surrogate in a quoted key) are shown escaped."""
+
+    def __init__(self, message: str):
+        super().__init__("".join(c if c.isprintable() else
+                                 c.encode("unicode_escape", "backslashreplace").decode()
+                                 for c in message))
 
 
 @dataclass
@@ -146,6 +152,26 @@ def resolve_spec_out(spec_path: Path, out: str) -> Path:
     if target == base or base not in target.parents:
         raise SpecError(f"{where}: '{out}' does not name a folder inside the spec's folder")
     return target
+
+
+def check_text(value: object, where: str) -> None:
+    """Every string in ``value`` (nested lists and tables, their keys too) is Unicode text a
+    file can hold; a lone surrogate (e.g. JSON's ``"\\ud800"``) is a one-line ValueError
+    naming where it is, without echoing it."""
+    if isinstance(value, str):
+        try:
+            value.encode("utf-8")
+        except UnicodeEncodeError as err:
+            raise ValueError(f"{where}: character {err.start + 1} is the lone surrogate "
+                             f"U+{ord(value[err.start]):04X}, which is not UTF-8 text"
+                             ) from None
+    elif isinstance(value, dict):
+        for k, v in value.items():
+            check_text(k, f"a key of {where}" if where else "a table name")
+            check_text(v, f"{where}.{k}" if where else str(k))
+    elif isinstance(value, (list, tuple)):
+        for i, v in enumerate(value):
+            check_text(v, f"{where}[{i}]")
 
 
 def _where(path, table: str, i: int | None, name: object = None) -> str:
@@ -202,10 +228,17 @@ def _read(path: Path) -> dict:
         raise SpecError(f"spec file not found: {path}") from None
     except (OSError, UnicodeDecodeError) as err:
         raise SpecError(f"cannot read spec file {path}: {err}") from None
+    return _toml(text, path)
+
+
+def _toml(text: str, path) -> dict:
+    """TOML text -> its tables; any failure, a too deeply nested array too, one SpecError."""
     try:
         return tomllib.loads(text)
     except tomllib.TOMLDecodeError as err:
         raise SpecError(f"{path}: {err}") from None
+    except RecursionError:
+        raise SpecError(f"{path}: arrays or tables nested too deeply") from None
 
 
 def load_spec(path: str | os.PathLike) -> LibrarySpec:
@@ -216,7 +249,15 @@ def load_spec(path: str | os.PathLike) -> LibrarySpec:
 def parse_spec(text: str | dict, path: str | os.PathLike = "spec.toml") -> LibrarySpec:
     """Validate a spec given as TOML text or as its tables (a dict); ``path`` names it in
     messages and anchors its ``out``."""
+    try:
+        check_text(str(path), "the spec's file name")
+    except ValueError as err:
+        raise SpecError(str(err)) from None
     p = Path(path)
+    try:
+        check_text(text, "the spec text" if isinstance(text, str) else "")
+    except ValueError as err:
+        raise SpecError(f"{p}: {err}") from None
     data = _tables(text, p)
     spec = _library(p, data)
     ctx = _Kinds(spec)
@@ -231,10 +272,7 @@ def parse_spec(text: str | dict, path: str | os.PathLike = "spec.toml") -> Libra
 def _tables(text: str | dict, p: Path) -> dict:
     """The spec's tables (TOML parsed), only known ones."""
     if isinstance(text, str):
-        try:
-            data = tomllib.loads(text)
-        except tomllib.TOMLDecodeError as err:
-            raise SpecError(f"{p}: {err}") from None
+        data = _toml(text, p)
     elif isinstance(text, dict):
         data = text
     else:
@@ -393,6 +431,9 @@ def kernel_spec(name: str, expr: str, dim: int, ins: list[str], assume: list[str
                 profile: str = DEFAULT_PROFILE) -> KernelSpec:
     """One kernel request, checked cheaply before any derivation: dimension, profile,
     names (identifier policy), kinds, assumptions and the expression's syntax."""
+    for where, text in (("kernel name", name), ("expression", expr), ("inputs", ins),
+                        ("assumptions", assume), ("profile", profile)):
+        check_text(text, where)
     check_dim(dim)
     if profile not in PROFILES:
         raise ValueError(f"unknown profile '{profile}' (known: {', '.join(PROFILES)})")
