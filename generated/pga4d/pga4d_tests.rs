@@ -583,90 +583,6 @@ fn distance_point_hyperplane_matches_reference() {
 }
 
 #[test]
-fn exp_bivector_matches_reference() {
-    {
-        let a0 = lib::Plane {
-            e01: 0.0,
-            e02: 0.0,
-            e03: 0.0,
-            e04: 0.0,
-            e12: 0.0,
-            e13: 0.0,
-            e14: 0.0,
-            e23: 0.0,
-            e24: 0.0,
-            e34: 0.0,
-        };
-        let r = lib::exp_bivector(a0);
-        check("exp_bivector", "s", r.s, 1.0, 1.0);
-        check("exp_bivector", "e01", r.e01, 0.0, 1.0);
-        check("exp_bivector", "e02", r.e02, 0.0, 1.0);
-        check("exp_bivector", "e03", r.e03, 0.0, 1.0);
-        check("exp_bivector", "e04", r.e04, 0.0, 1.0);
-        check("exp_bivector", "e12", r.e12, 0.0, 1.0);
-        check("exp_bivector", "e13", r.e13, 0.0, 1.0);
-        check("exp_bivector", "e14", r.e14, 0.0, 1.0);
-        check("exp_bivector", "e23", r.e23, 0.0, 1.0);
-        check("exp_bivector", "e24", r.e24, 0.0, 1.0);
-        check("exp_bivector", "e34", r.e34, 0.0, 1.0);
-        check("exp_bivector", "e0123", r.e0123, 0.0, 1.0);
-        check("exp_bivector", "e0124", r.e0124, 0.0, 1.0);
-        check("exp_bivector", "e0134", r.e0134, 0.0, 1.0);
-        check("exp_bivector", "e0234", r.e0234, 0.0, 1.0);
-        check("exp_bivector", "e1234", r.e1234, 0.0, 1.0);
-    }
-    {
-        let a0 = lib::Plane {
-            e01: -0.11151070727139399,
-            e02: -1.4496178789980556,
-            e03: -0.24980263936382868,
-            e04: 1.0388181773848741,
-            e12: 0.0,
-            e13: 0.0,
-            e14: 0.0,
-            e23: 0.0,
-            e24: 0.0,
-            e34: 0.0,
-        };
-        let r = lib::exp_bivector(a0);
-        check("exp_bivector", "s", r.s, 1.0, 1.449617878998);
-        check(
-            "exp_bivector",
-            "e01",
-            r.e01,
-            -0.1115107072714,
-            1.449617878998,
-        );
-        check(
-            "exp_bivector",
-            "e02",
-            r.e02,
-            -1.449617878998,
-            1.449617878998,
-        );
-        check(
-            "exp_bivector",
-            "e03",
-            r.e03,
-            -0.2498026393638,
-            1.449617878998,
-        );
-        check("exp_bivector", "e04", r.e04, 1.038818177385, 1.449617878998);
-        check("exp_bivector", "e12", r.e12, 0.0, 1.449617878998);
-        check("exp_bivector", "e13", r.e13, 0.0, 1.449617878998);
-        check("exp_bivector", "e14", r.e14, 0.0, 1.449617878998);
-        check("exp_bivector", "e23", r.e23, 0.0, 1.449617878998);
-        check("exp_bivector", "e24", r.e24, 0.0, 1.449617878998);
-        check("exp_bivector", "e34", r.e34, 0.0, 1.449617878998);
-        check("exp_bivector", "e0123", r.e0123, 0.0, 1.449617878998);
-        check("exp_bivector", "e0124", r.e0124, 0.0, 1.449617878998);
-        check("exp_bivector", "e0134", r.e0134, 0.0, 1.449617878998);
-        check("exp_bivector", "e0234", r.e0234, 0.0, 1.449617878998);
-        check("exp_bivector", "e1234", r.e1234, 0.0, 1.449617878998);
-    }
-}
-
-#[test]
 fn sqrt_motor_matches_reference() {
     {
         let a0 = lib::Motor {
@@ -7758,7 +7674,7 @@ fn wedge_plane_rotor_matches_reference() {
             e1234: -0.6758785600750887,
         };
         let r = lib::wedge_plane_rotor(a0, a1);
-        check("wedge_plane_rotor", "s", r.s, -0.0, 1.0);
+        check("wedge_plane_rotor", "s", r.s, 0.0, 1.0);
         check("wedge_plane_rotor", "e01", r.e01, 0.0, 1.0);
         check("wedge_plane_rotor", "e02", r.e02, 0.0, 1.0);
         check("wedge_plane_rotor", "e03", r.e03, 0.0, 1.0);
@@ -7927,7 +7843,7 @@ fn wedge_plane_translator_matches_reference() {
             e04: 0.8164058634857703,
         };
         let r = lib::wedge_plane_translator(a0, a1);
-        check("wedge_plane_translator", "s", r.s, -0.0, 1.0);
+        check("wedge_plane_translator", "s", r.s, 0.0, 1.0);
         check("wedge_plane_translator", "e01", r.e01, 0.1811789750763, 1.0);
         check("wedge_plane_translator", "e02", r.e02, 0.7714470020561, 1.0);
         check(
@@ -9257,7 +9173,7 @@ fn wedge_rotor_plane_matches_reference() {
             e34: 0.0,
         };
         let r = lib::wedge_rotor_plane(a0, a1);
-        check("wedge_rotor_plane", "s", r.s, -0.0, 1.0);
+        check("wedge_rotor_plane", "s", r.s, 0.0, 1.0);
         check("wedge_rotor_plane", "e01", r.e01, 0.0, 1.0);
         check("wedge_rotor_plane", "e02", r.e02, 0.0, 1.0);
         check("wedge_rotor_plane", "e03", r.e03, 0.0, 1.0);
@@ -9490,7 +9406,7 @@ fn wedge_rotor_rotor_matches_reference() {
             e1234: -0.04450255856821886,
         };
         let r = lib::wedge_rotor_rotor(a0, a1);
-        check("wedge_rotor_rotor", "s", r.s, -0.0, 1.0);
+        check("wedge_rotor_rotor", "s", r.s, 0.0, 1.0);
         check("wedge_rotor_rotor", "e12", r.e12, 0.0, 1.0);
         check("wedge_rotor_rotor", "e13", r.e13, 0.0, 1.0);
         check("wedge_rotor_rotor", "e14", r.e14, 0.0, 1.0);
@@ -9553,7 +9469,7 @@ fn wedge_rotor_translator_matches_reference() {
             e04: -1.4193004549650157,
         };
         let r = lib::wedge_rotor_translator(a0, a1);
-        check("wedge_rotor_translator", "s", r.s, -0.0, 1.0);
+        check("wedge_rotor_translator", "s", r.s, 0.0, 1.0);
         check("wedge_rotor_translator", "e01", r.e01, 0.0, 1.0);
         check("wedge_rotor_translator", "e02", r.e02, 0.0, 1.0);
         check("wedge_rotor_translator", "e03", r.e03, 0.0, 1.0);
@@ -9589,7 +9505,7 @@ fn wedge_rotor_translator_matches_reference() {
             e04: 0.0,
         };
         let r = lib::wedge_rotor_translator(a0, a1);
-        check("wedge_rotor_translator", "s", r.s, -0.0, 1.0);
+        check("wedge_rotor_translator", "s", r.s, 0.0, 1.0);
         check("wedge_rotor_translator", "e01", r.e01, 0.0, 1.0);
         check("wedge_rotor_translator", "e02", r.e02, 0.0, 1.0);
         check("wedge_rotor_translator", "e03", r.e03, 0.0, 1.0);
@@ -9687,7 +9603,7 @@ fn wedge_rotor_motor_matches_reference() {
             e1234: 0.0,
         };
         let r = lib::wedge_rotor_motor(a0, a1);
-        check("wedge_rotor_motor", "s", r.s, -0.0, 1.0);
+        check("wedge_rotor_motor", "s", r.s, 0.0, 1.0);
         check("wedge_rotor_motor", "e01", r.e01, 0.0, 1.0);
         check("wedge_rotor_motor", "e02", r.e02, 0.0, 1.0);
         check("wedge_rotor_motor", "e03", r.e03, 0.0, 1.0);
@@ -9837,7 +9753,7 @@ fn wedge_translator_plane_matches_reference() {
             e34: 0.0,
         };
         let r = lib::wedge_translator_plane(a0, a1);
-        check("wedge_translator_plane", "s", r.s, -0.0, 1.0);
+        check("wedge_translator_plane", "s", r.s, 0.0, 1.0);
         check("wedge_translator_plane", "e01", r.e01, 0.0, 1.0);
         check("wedge_translator_plane", "e02", r.e02, 0.0, 1.0);
         check("wedge_translator_plane", "e03", r.e03, 0.0, 1.0);
@@ -10708,7 +10624,7 @@ fn wedge_motor_rotor_matches_reference() {
             e1234: -0.6338690620818609,
         };
         let r = lib::wedge_motor_rotor(a0, a1);
-        check("wedge_motor_rotor", "s", r.s, -0.0, 1.0);
+        check("wedge_motor_rotor", "s", r.s, 0.0, 1.0);
         check("wedge_motor_rotor", "e01", r.e01, 0.0, 1.0);
         check("wedge_motor_rotor", "e02", r.e02, 0.0, 1.0);
         check("wedge_motor_rotor", "e03", r.e03, 0.0, 1.0);
@@ -10906,7 +10822,7 @@ fn wedge_motor_motor_matches_reference() {
             e1234: -1.2728644951332555,
         };
         let r = lib::wedge_motor_motor(a0, a1);
-        check("wedge_motor_motor", "s", r.s, -0.0, 1.0);
+        check("wedge_motor_motor", "s", r.s, 0.0, 1.0);
         check("wedge_motor_motor", "e01", r.e01, 0.0, 1.0);
         check("wedge_motor_motor", "e02", r.e02, 0.0, 1.0);
         check("wedge_motor_motor", "e03", r.e03, 0.0, 1.0);
@@ -11250,9 +11166,9 @@ fn join_plane_point_matches_reference() {
         };
         let r = lib::join_plane_point(a0, a1);
         check("join_plane_point", "e0", r.e0, 0.0, 1.0);
-        check("join_plane_point", "e1", r.e1, -0.0, 1.0);
+        check("join_plane_point", "e1", r.e1, 0.0, 1.0);
         check("join_plane_point", "e2", r.e2, 0.0, 1.0);
-        check("join_plane_point", "e3", r.e3, -0.0, 1.0);
+        check("join_plane_point", "e3", r.e3, 0.0, 1.0);
         check("join_plane_point", "e4", r.e4, 0.0, 1.0);
     }
     {
@@ -11307,9 +11223,9 @@ fn join_plane_direction_matches_reference() {
         };
         let r = lib::join_plane_direction(a0, a1);
         check("join_plane_direction", "e0", r.e0, 0.0, 1.0);
-        check("join_plane_direction", "e1", r.e1, -0.0, 1.0);
+        check("join_plane_direction", "e1", r.e1, 0.0, 1.0);
         check("join_plane_direction", "e2", r.e2, 0.0, 1.0);
-        check("join_plane_direction", "e3", r.e3, -0.0, 1.0);
+        check("join_plane_direction", "e3", r.e3, 0.0, 1.0);
         check("join_plane_direction", "e4", r.e4, 0.0, 1.0);
     }
     {
@@ -11339,9 +11255,9 @@ fn join_plane_direction_matches_reference() {
             1.152539077845,
             1.152539077845,
         );
-        check("join_plane_direction", "e1", r.e1, -0.0, 1.152539077845);
+        check("join_plane_direction", "e1", r.e1, 0.0, 1.152539077845);
         check("join_plane_direction", "e2", r.e2, 0.0, 1.152539077845);
-        check("join_plane_direction", "e3", r.e3, -0.0, 1.152539077845);
+        check("join_plane_direction", "e3", r.e3, 0.0, 1.152539077845);
         check("join_plane_direction", "e4", r.e4, 0.0, 1.152539077845);
     }
 }
@@ -11373,9 +11289,9 @@ fn join_plane_rotor_matches_reference() {
         };
         let r = lib::join_plane_rotor(a0, a1);
         check("join_plane_rotor", "e0", r.e0, 0.0, 1.0);
-        check("join_plane_rotor", "e1", r.e1, -0.0, 1.0);
+        check("join_plane_rotor", "e1", r.e1, 0.0, 1.0);
         check("join_plane_rotor", "e2", r.e2, 0.0, 1.0);
-        check("join_plane_rotor", "e3", r.e3, -0.0, 1.0);
+        check("join_plane_rotor", "e3", r.e3, 0.0, 1.0);
         check("join_plane_rotor", "e4", r.e4, 0.0, 1.0);
     }
     {
@@ -11445,9 +11361,9 @@ fn join_plane_motor_matches_reference() {
         };
         let r = lib::join_plane_motor(a0, a1);
         check("join_plane_motor", "e0", r.e0, 0.0, 1.0);
-        check("join_plane_motor", "e1", r.e1, -0.0, 1.0);
+        check("join_plane_motor", "e1", r.e1, 0.0, 1.0);
         check("join_plane_motor", "e2", r.e2, 0.0, 1.0);
-        check("join_plane_motor", "e3", r.e3, -0.0, 1.0);
+        check("join_plane_motor", "e3", r.e3, 0.0, 1.0);
         check("join_plane_motor", "e4", r.e4, 0.0, 1.0);
     }
     {
@@ -11609,9 +11525,9 @@ fn join_line_line_matches_reference() {
         };
         let r = lib::join_line_line(a0, a1);
         check("join_line_line", "e0", r.e0, 0.0, 1.0);
-        check("join_line_line", "e1", r.e1, -0.0, 1.0);
+        check("join_line_line", "e1", r.e1, 0.0, 1.0);
         check("join_line_line", "e2", r.e2, 0.0, 1.0);
-        check("join_line_line", "e3", r.e3, -0.0, 1.0);
+        check("join_line_line", "e3", r.e3, 0.0, 1.0);
         check("join_line_line", "e4", r.e4, 0.0, 1.0);
     }
     {
@@ -11684,14 +11600,14 @@ fn join_line_point_matches_reference() {
         };
         let r = lib::join_line_point(a0, a1);
         check("join_line_point", "e01", r.e01, 0.0, 1.0);
-        check("join_line_point", "e02", r.e02, -0.0, 1.0);
+        check("join_line_point", "e02", r.e02, 0.0, 1.0);
         check("join_line_point", "e03", r.e03, 0.0, 1.0);
-        check("join_line_point", "e04", r.e04, -0.0, 1.0);
+        check("join_line_point", "e04", r.e04, 0.0, 1.0);
         check("join_line_point", "e12", r.e12, 0.0, 1.0);
-        check("join_line_point", "e13", r.e13, -0.0, 1.0);
+        check("join_line_point", "e13", r.e13, 0.0, 1.0);
         check("join_line_point", "e14", r.e14, 0.0, 1.0);
         check("join_line_point", "e23", r.e23, 0.0, 1.0);
-        check("join_line_point", "e24", r.e24, -0.0, 1.0);
+        check("join_line_point", "e24", r.e24, 0.0, 1.0);
         check("join_line_point", "e34", r.e34, 0.0, 1.0);
     }
     {
@@ -11811,14 +11727,14 @@ fn join_line_direction_matches_reference() {
         };
         let r = lib::join_line_direction(a0, a1);
         check("join_line_direction", "e01", r.e01, 0.0, 1.0);
-        check("join_line_direction", "e02", r.e02, -0.0, 1.0);
+        check("join_line_direction", "e02", r.e02, 0.0, 1.0);
         check("join_line_direction", "e03", r.e03, 0.0, 1.0);
-        check("join_line_direction", "e04", r.e04, -0.0, 1.0);
+        check("join_line_direction", "e04", r.e04, 0.0, 1.0);
         check("join_line_direction", "e12", r.e12, 0.0, 1.0);
-        check("join_line_direction", "e13", r.e13, -0.0, 1.0);
+        check("join_line_direction", "e13", r.e13, 0.0, 1.0);
         check("join_line_direction", "e14", r.e14, 0.0, 1.0);
         check("join_line_direction", "e23", r.e23, 0.0, 1.0);
-        check("join_line_direction", "e24", r.e24, -0.0, 1.0);
+        check("join_line_direction", "e24", r.e24, 0.0, 1.0);
         check("join_line_direction", "e34", r.e34, 0.0, 1.0);
     }
     {
@@ -11870,10 +11786,10 @@ fn join_line_direction_matches_reference() {
             2.740450618883,
         );
         check("join_line_direction", "e12", r.e12, 0.0, 2.740450618883);
-        check("join_line_direction", "e13", r.e13, -0.0, 2.740450618883);
+        check("join_line_direction", "e13", r.e13, 0.0, 2.740450618883);
         check("join_line_direction", "e14", r.e14, 0.0, 2.740450618883);
         check("join_line_direction", "e23", r.e23, 0.0, 2.740450618883);
-        check("join_line_direction", "e24", r.e24, -0.0, 2.740450618883);
+        check("join_line_direction", "e24", r.e24, 0.0, 2.740450618883);
         check("join_line_direction", "e34", r.e34, 0.0, 2.740450618883);
     }
 }
@@ -11906,10 +11822,10 @@ fn join_line_rotor_matches_reference() {
         let r = lib::join_line_rotor(a0, a1);
         check("join_line_rotor", "s", r.s, 0.0, 1.0);
         check("join_line_rotor", "e12", r.e12, 0.0, 1.0);
-        check("join_line_rotor", "e13", r.e13, -0.0, 1.0);
+        check("join_line_rotor", "e13", r.e13, 0.0, 1.0);
         check("join_line_rotor", "e14", r.e14, 0.0, 1.0);
         check("join_line_rotor", "e23", r.e23, 0.0, 1.0);
-        check("join_line_rotor", "e24", r.e24, -0.0, 1.0);
+        check("join_line_rotor", "e24", r.e24, 0.0, 1.0);
         check("join_line_rotor", "e34", r.e34, 0.0, 1.0);
         check("join_line_rotor", "e1234", r.e1234, 0.0, 1.0);
     }
@@ -12070,14 +11986,14 @@ fn join_line_motor_matches_reference() {
         let r = lib::join_line_motor(a0, a1);
         check("join_line_motor", "s", r.s, 0.0, 1.0);
         check("join_line_motor", "e01", r.e01, 0.0, 1.0);
-        check("join_line_motor", "e02", r.e02, -0.0, 1.0);
+        check("join_line_motor", "e02", r.e02, 0.0, 1.0);
         check("join_line_motor", "e03", r.e03, 0.0, 1.0);
-        check("join_line_motor", "e04", r.e04, -0.0, 1.0);
+        check("join_line_motor", "e04", r.e04, 0.0, 1.0);
         check("join_line_motor", "e12", r.e12, 0.0, 1.0);
-        check("join_line_motor", "e13", r.e13, -0.0, 1.0);
+        check("join_line_motor", "e13", r.e13, 0.0, 1.0);
         check("join_line_motor", "e14", r.e14, 0.0, 1.0);
         check("join_line_motor", "e23", r.e23, 0.0, 1.0);
-        check("join_line_motor", "e24", r.e24, -0.0, 1.0);
+        check("join_line_motor", "e24", r.e24, 0.0, 1.0);
         check("join_line_motor", "e34", r.e34, 0.0, 1.0);
         check("join_line_motor", "e0123", r.e0123, 0.0, 1.0);
         check("join_line_motor", "e0124", r.e0124, 0.0, 1.0);
@@ -12189,7 +12105,7 @@ fn join_line_motor_matches_reference() {
             3.541209644795,
         );
         check("join_line_motor", "e0123", r.e0123, 0.0, 3.541209644795);
-        check("join_line_motor", "e0124", r.e0124, -0.0, 3.541209644795);
+        check("join_line_motor", "e0124", r.e0124, 0.0, 3.541209644795);
         check("join_line_motor", "e0134", r.e0134, 0.0, 3.541209644795);
         check("join_line_motor", "e0234", r.e0234, 0.0, 3.541209644795);
         check("join_line_motor", "e1234", r.e1234, 0.0, 3.541209644795);
@@ -12266,9 +12182,9 @@ fn join_point_plane_matches_reference() {
         };
         let r = lib::join_point_plane(a0, a1);
         check("join_point_plane", "e0", r.e0, 0.0, 1.0);
-        check("join_point_plane", "e1", r.e1, -0.0, 1.0);
+        check("join_point_plane", "e1", r.e1, 0.0, 1.0);
         check("join_point_plane", "e2", r.e2, 0.0, 1.0);
-        check("join_point_plane", "e3", r.e3, -0.0, 1.0);
+        check("join_point_plane", "e3", r.e3, 0.0, 1.0);
         check("join_point_plane", "e4", r.e4, 0.0, 1.0);
     }
     {
@@ -12354,14 +12270,14 @@ fn join_point_line_matches_reference() {
         };
         let r = lib::join_point_line(a0, a1);
         check("join_point_line", "e01", r.e01, 0.0, 1.0);
-        check("join_point_line", "e02", r.e02, -0.0, 1.0);
+        check("join_point_line", "e02", r.e02, 0.0, 1.0);
         check("join_point_line", "e03", r.e03, 0.0, 1.0);
-        check("join_point_line", "e04", r.e04, -0.0, 1.0);
+        check("join_point_line", "e04", r.e04, 0.0, 1.0);
         check("join_point_line", "e12", r.e12, 0.0, 1.0);
-        check("join_point_line", "e13", r.e13, -0.0, 1.0);
+        check("join_point_line", "e13", r.e13, 0.0, 1.0);
         check("join_point_line", "e14", r.e14, 0.0, 1.0);
         check("join_point_line", "e23", r.e23, 0.0, 1.0);
-        check("join_point_line", "e24", r.e24, -0.0, 1.0);
+        check("join_point_line", "e24", r.e24, 0.0, 1.0);
         check("join_point_line", "e34", r.e34, 0.0, 1.0);
     }
     {
@@ -12480,11 +12396,11 @@ fn join_point_point_matches_reference() {
         check("join_point_point", "e013", r.e013, 0.0, 1.0);
         check("join_point_point", "e014", r.e014, 0.0, 1.0);
         check("join_point_point", "e023", r.e023, 0.0, 1.0);
-        check("join_point_point", "e024", r.e024, -0.0, 1.0);
+        check("join_point_point", "e024", r.e024, 0.0, 1.0);
         check("join_point_point", "e034", r.e034, 0.0, 1.0);
         check("join_point_point", "e123", r.e123, 0.0, 1.0);
         check("join_point_point", "e124", r.e124, 0.0, 1.0);
-        check("join_point_point", "e134", r.e134, -0.0, 1.0);
+        check("join_point_point", "e134", r.e134, 0.0, 1.0);
         check("join_point_point", "e234", r.e234, 0.0, 1.0);
     }
     {
@@ -12601,7 +12517,7 @@ fn join_point_direction_matches_reference() {
         check("join_point_direction", "e034", r.e034, 0.0, 1.0);
         check("join_point_direction", "e123", r.e123, 0.0, 1.0);
         check("join_point_direction", "e124", r.e124, 0.0, 1.0);
-        check("join_point_direction", "e134", r.e134, -0.0, 1.0);
+        check("join_point_direction", "e134", r.e134, 0.0, 1.0);
         check("join_point_direction", "e234", r.e234, 0.0, 1.0);
     }
     {
@@ -12661,7 +12577,7 @@ fn join_point_direction_matches_reference() {
             1.009305527045,
             1.06800200658,
         );
-        check("join_point_direction", "e123", r.e123, -0.0, 1.06800200658);
+        check("join_point_direction", "e123", r.e123, 0.0, 1.06800200658);
         check("join_point_direction", "e124", r.e124, 0.0, 1.06800200658);
         check("join_point_direction", "e134", r.e134, 0.0, 1.06800200658);
         check("join_point_direction", "e234", r.e234, 0.0, 1.06800200658);
@@ -12690,19 +12606,19 @@ fn join_point_rotor_matches_reference() {
         };
         let r = lib::join_point_rotor(a0, a1);
         check("join_point_rotor", "e0", r.e0, 0.0, 1.0);
-        check("join_point_rotor", "e1", r.e1, -0.0, 1.0);
+        check("join_point_rotor", "e1", r.e1, 0.0, 1.0);
         check("join_point_rotor", "e2", r.e2, 0.0, 1.0);
-        check("join_point_rotor", "e3", r.e3, -0.0, 1.0);
+        check("join_point_rotor", "e3", r.e3, 0.0, 1.0);
         check("join_point_rotor", "e4", r.e4, 0.0, 1.0);
         check("join_point_rotor", "e012", r.e012, 0.0, 1.0);
-        check("join_point_rotor", "e013", r.e013, -0.0, 1.0);
+        check("join_point_rotor", "e013", r.e013, 0.0, 1.0);
         check("join_point_rotor", "e014", r.e014, 0.0, 1.0);
         check("join_point_rotor", "e023", r.e023, 0.0, 1.0);
-        check("join_point_rotor", "e024", r.e024, -0.0, 1.0);
+        check("join_point_rotor", "e024", r.e024, 0.0, 1.0);
         check("join_point_rotor", "e034", r.e034, 0.0, 1.0);
-        check("join_point_rotor", "e123", r.e123, -0.0, 1.0);
+        check("join_point_rotor", "e123", r.e123, 0.0, 1.0);
         check("join_point_rotor", "e124", r.e124, 0.0, 1.0);
-        check("join_point_rotor", "e134", r.e134, -0.0, 1.0);
+        check("join_point_rotor", "e134", r.e134, 0.0, 1.0);
         check("join_point_rotor", "e234", r.e234, 0.0, 1.0);
         check("join_point_rotor", "e01234", r.e01234, 0.0, 1.0);
     }
@@ -12755,10 +12671,10 @@ fn join_point_rotor_matches_reference() {
             5.126386722678,
         );
         check("join_point_rotor", "e012", r.e012, 0.0, 5.126386722678);
-        check("join_point_rotor", "e013", r.e013, -0.0, 5.126386722678);
+        check("join_point_rotor", "e013", r.e013, 0.0, 5.126386722678);
         check("join_point_rotor", "e014", r.e014, 0.0, 5.126386722678);
         check("join_point_rotor", "e023", r.e023, 0.0, 5.126386722678);
-        check("join_point_rotor", "e024", r.e024, -0.0, 5.126386722678);
+        check("join_point_rotor", "e024", r.e024, 0.0, 5.126386722678);
         check("join_point_rotor", "e034", r.e034, 0.0, 5.126386722678);
         check(
             "join_point_rotor",
@@ -12811,9 +12727,9 @@ fn join_point_translator_matches_reference() {
         };
         let r = lib::join_point_translator(a0, a1);
         check("join_point_translator", "e0", r.e0, 0.0, 1.0);
-        check("join_point_translator", "e1", r.e1, -0.0, 1.0);
+        check("join_point_translator", "e1", r.e1, 0.0, 1.0);
         check("join_point_translator", "e2", r.e2, 0.0, 1.0);
-        check("join_point_translator", "e3", r.e3, -0.0, 1.0);
+        check("join_point_translator", "e3", r.e3, 0.0, 1.0);
         check("join_point_translator", "e4", r.e4, 0.0, 1.0);
     }
     {
@@ -12833,9 +12749,9 @@ fn join_point_translator_matches_reference() {
         };
         let r = lib::join_point_translator(a0, a1);
         check("join_point_translator", "e0", r.e0, -0.1718781527538, 1.0);
-        check("join_point_translator", "e1", r.e1, -0.0, 1.0);
+        check("join_point_translator", "e1", r.e1, 0.0, 1.0);
         check("join_point_translator", "e2", r.e2, 0.0, 1.0);
-        check("join_point_translator", "e3", r.e3, -0.0, 1.0);
+        check("join_point_translator", "e3", r.e3, 0.0, 1.0);
         check("join_point_translator", "e4", r.e4, 0.0, 1.0);
     }
 }
@@ -12870,19 +12786,19 @@ fn join_point_motor_matches_reference() {
         };
         let r = lib::join_point_motor(a0, a1);
         check("join_point_motor", "e0", r.e0, 0.0, 1.0);
-        check("join_point_motor", "e1", r.e1, -0.0, 1.0);
+        check("join_point_motor", "e1", r.e1, 0.0, 1.0);
         check("join_point_motor", "e2", r.e2, 0.0, 1.0);
-        check("join_point_motor", "e3", r.e3, -0.0, 1.0);
+        check("join_point_motor", "e3", r.e3, 0.0, 1.0);
         check("join_point_motor", "e4", r.e4, 0.0, 1.0);
         check("join_point_motor", "e012", r.e012, 0.0, 1.0);
-        check("join_point_motor", "e013", r.e013, -0.0, 1.0);
+        check("join_point_motor", "e013", r.e013, 0.0, 1.0);
         check("join_point_motor", "e014", r.e014, 0.0, 1.0);
         check("join_point_motor", "e023", r.e023, 0.0, 1.0);
         check("join_point_motor", "e024", r.e024, 0.0, 1.0);
         check("join_point_motor", "e034", r.e034, 0.0, 1.0);
-        check("join_point_motor", "e123", r.e123, -0.0, 1.0);
+        check("join_point_motor", "e123", r.e123, 0.0, 1.0);
         check("join_point_motor", "e124", r.e124, 0.0, 1.0);
-        check("join_point_motor", "e134", r.e134, -0.0, 1.0);
+        check("join_point_motor", "e134", r.e134, 0.0, 1.0);
         check("join_point_motor", "e234", r.e234, 0.0, 1.0);
         check("join_point_motor", "e01234", r.e01234, 0.0, 1.0);
     }
@@ -13083,9 +12999,9 @@ fn join_direction_plane_matches_reference() {
         };
         let r = lib::join_direction_plane(a0, a1);
         check("join_direction_plane", "e0", r.e0, 0.0, 1.0);
-        check("join_direction_plane", "e1", r.e1, -0.0, 1.0);
+        check("join_direction_plane", "e1", r.e1, 0.0, 1.0);
         check("join_direction_plane", "e2", r.e2, 0.0, 1.0);
-        check("join_direction_plane", "e3", r.e3, -0.0, 1.0);
+        check("join_direction_plane", "e3", r.e3, 0.0, 1.0);
         check("join_direction_plane", "e4", r.e4, 0.0, 1.0);
     }
     {
@@ -13109,9 +13025,9 @@ fn join_direction_plane_matches_reference() {
         };
         let r = lib::join_direction_plane(a0, a1);
         check("join_direction_plane", "e0", r.e0, 0.0, 1.0);
-        check("join_direction_plane", "e1", r.e1, -0.0, 1.0);
+        check("join_direction_plane", "e1", r.e1, 0.0, 1.0);
         check("join_direction_plane", "e2", r.e2, 0.0, 1.0);
-        check("join_direction_plane", "e3", r.e3, -0.0, 1.0);
+        check("join_direction_plane", "e3", r.e3, 0.0, 1.0);
         check("join_direction_plane", "e4", r.e4, 0.0, 1.0);
     }
 }
@@ -13139,14 +13055,14 @@ fn join_direction_line_matches_reference() {
         };
         let r = lib::join_direction_line(a0, a1);
         check("join_direction_line", "e01", r.e01, 0.0, 1.0);
-        check("join_direction_line", "e02", r.e02, -0.0, 1.0);
+        check("join_direction_line", "e02", r.e02, 0.0, 1.0);
         check("join_direction_line", "e03", r.e03, 0.0, 1.0);
-        check("join_direction_line", "e04", r.e04, -0.0, 1.0);
+        check("join_direction_line", "e04", r.e04, 0.0, 1.0);
         check("join_direction_line", "e12", r.e12, 0.0, 1.0);
-        check("join_direction_line", "e13", r.e13, -0.0, 1.0);
+        check("join_direction_line", "e13", r.e13, 0.0, 1.0);
         check("join_direction_line", "e14", r.e14, 0.0, 1.0);
         check("join_direction_line", "e23", r.e23, 0.0, 1.0);
-        check("join_direction_line", "e24", r.e24, -0.0, 1.0);
+        check("join_direction_line", "e24", r.e24, 0.0, 1.0);
         check("join_direction_line", "e34", r.e34, 0.0, 1.0);
     }
     {
@@ -13170,14 +13086,14 @@ fn join_direction_line_matches_reference() {
         };
         let r = lib::join_direction_line(a0, a1);
         check("join_direction_line", "e01", r.e01, 0.0, 1.0);
-        check("join_direction_line", "e02", r.e02, -0.0, 1.0);
+        check("join_direction_line", "e02", r.e02, 0.0, 1.0);
         check("join_direction_line", "e03", r.e03, 0.0, 1.0);
-        check("join_direction_line", "e04", r.e04, -0.0, 1.0);
+        check("join_direction_line", "e04", r.e04, 0.0, 1.0);
         check("join_direction_line", "e12", r.e12, 0.0, 1.0);
-        check("join_direction_line", "e13", r.e13, -0.0, 1.0);
+        check("join_direction_line", "e13", r.e13, 0.0, 1.0);
         check("join_direction_line", "e14", r.e14, 0.0, 1.0);
         check("join_direction_line", "e23", r.e23, 0.0, 1.0);
-        check("join_direction_line", "e24", r.e24, -0.0, 1.0);
+        check("join_direction_line", "e24", r.e24, 0.0, 1.0);
         check("join_direction_line", "e34", r.e34, 0.0, 1.0);
     }
 }
@@ -13203,11 +13119,11 @@ fn join_direction_point_matches_reference() {
         check("join_direction_point", "e013", r.e013, 0.0, 1.0);
         check("join_direction_point", "e014", r.e014, 0.0, 1.0);
         check("join_direction_point", "e023", r.e023, 0.0, 1.0);
-        check("join_direction_point", "e024", r.e024, -0.0, 1.0);
+        check("join_direction_point", "e024", r.e024, 0.0, 1.0);
         check("join_direction_point", "e034", r.e034, 0.0, 1.0);
         check("join_direction_point", "e123", r.e123, 0.0, 1.0);
         check("join_direction_point", "e124", r.e124, 0.0, 1.0);
-        check("join_direction_point", "e134", r.e134, -0.0, 1.0);
+        check("join_direction_point", "e134", r.e134, 0.0, 1.0);
         check("join_direction_point", "e234", r.e234, 0.0, 1.0);
     }
     {
@@ -13229,11 +13145,11 @@ fn join_direction_point_matches_reference() {
         check("join_direction_point", "e013", r.e013, 0.0, 1.0);
         check("join_direction_point", "e014", r.e014, 0.0, 1.0);
         check("join_direction_point", "e023", r.e023, 0.0, 1.0);
-        check("join_direction_point", "e024", r.e024, -0.0, 1.0);
+        check("join_direction_point", "e024", r.e024, 0.0, 1.0);
         check("join_direction_point", "e034", r.e034, 0.0, 1.0);
-        check("join_direction_point", "e123", r.e123, -0.0, 1.0);
+        check("join_direction_point", "e123", r.e123, 0.0, 1.0);
         check("join_direction_point", "e124", r.e124, 0.0, 1.0);
-        check("join_direction_point", "e134", r.e134, -0.0, 1.0);
+        check("join_direction_point", "e134", r.e134, 0.0, 1.0);
         check("join_direction_point", "e234", r.e234, 0.0, 1.0);
     }
 }
@@ -13255,10 +13171,10 @@ fn join_direction_direction_matches_reference() {
         };
         let r = lib::join_direction_direction(a0, a1);
         check("join_direction_direction", "e012", r.e012, 0.0, 1.0);
-        check("join_direction_direction", "e013", r.e013, -0.0, 1.0);
+        check("join_direction_direction", "e013", r.e013, 0.0, 1.0);
         check("join_direction_direction", "e014", r.e014, 0.0, 1.0);
         check("join_direction_direction", "e023", r.e023, 0.0, 1.0);
-        check("join_direction_direction", "e024", r.e024, -0.0, 1.0);
+        check("join_direction_direction", "e024", r.e024, 0.0, 1.0);
         check("join_direction_direction", "e034", r.e034, 0.0, 1.0);
         check("join_direction_direction", "e123", r.e123, 0.0, 1.0);
         check("join_direction_direction", "e124", r.e124, 0.0, 1.0);
@@ -13283,11 +13199,11 @@ fn join_direction_direction_matches_reference() {
         check("join_direction_direction", "e013", r.e013, 0.0, 1.0);
         check("join_direction_direction", "e014", r.e014, 0.0, 1.0);
         check("join_direction_direction", "e023", r.e023, 0.0, 1.0);
-        check("join_direction_direction", "e024", r.e024, -0.0, 1.0);
+        check("join_direction_direction", "e024", r.e024, 0.0, 1.0);
         check("join_direction_direction", "e034", r.e034, 0.0, 1.0);
-        check("join_direction_direction", "e123", r.e123, -0.0, 1.0);
+        check("join_direction_direction", "e123", r.e123, 0.0, 1.0);
         check("join_direction_direction", "e124", r.e124, 0.0, 1.0);
-        check("join_direction_direction", "e134", r.e134, -0.0, 1.0);
+        check("join_direction_direction", "e134", r.e134, 0.0, 1.0);
         check("join_direction_direction", "e234", r.e234, 0.0, 1.0);
     }
 }
@@ -13313,19 +13229,19 @@ fn join_direction_rotor_matches_reference() {
         };
         let r = lib::join_direction_rotor(a0, a1);
         check("join_direction_rotor", "e0", r.e0, 0.0, 1.0);
-        check("join_direction_rotor", "e1", r.e1, -0.0, 1.0);
+        check("join_direction_rotor", "e1", r.e1, 0.0, 1.0);
         check("join_direction_rotor", "e2", r.e2, 0.0, 1.0);
-        check("join_direction_rotor", "e3", r.e3, -0.0, 1.0);
+        check("join_direction_rotor", "e3", r.e3, 0.0, 1.0);
         check("join_direction_rotor", "e4", r.e4, 0.0, 1.0);
         check("join_direction_rotor", "e012", r.e012, 0.0, 1.0);
-        check("join_direction_rotor", "e013", r.e013, -0.0, 1.0);
+        check("join_direction_rotor", "e013", r.e013, 0.0, 1.0);
         check("join_direction_rotor", "e014", r.e014, 0.0, 1.0);
         check("join_direction_rotor", "e023", r.e023, 0.0, 1.0);
-        check("join_direction_rotor", "e024", r.e024, -0.0, 1.0);
+        check("join_direction_rotor", "e024", r.e024, 0.0, 1.0);
         check("join_direction_rotor", "e034", r.e034, 0.0, 1.0);
-        check("join_direction_rotor", "e123", r.e123, -0.0, 1.0);
+        check("join_direction_rotor", "e123", r.e123, 0.0, 1.0);
         check("join_direction_rotor", "e124", r.e124, 0.0, 1.0);
-        check("join_direction_rotor", "e134", r.e134, -0.0, 1.0);
+        check("join_direction_rotor", "e134", r.e134, 0.0, 1.0);
         check("join_direction_rotor", "e234", r.e234, 0.0, 1.0);
         check("join_direction_rotor", "e01234", r.e01234, 0.0, 1.0);
     }
@@ -13348,19 +13264,19 @@ fn join_direction_rotor_matches_reference() {
         };
         let r = lib::join_direction_rotor(a0, a1);
         check("join_direction_rotor", "e0", r.e0, 0.0, 1.0);
-        check("join_direction_rotor", "e1", r.e1, -0.0, 1.0);
+        check("join_direction_rotor", "e1", r.e1, 0.0, 1.0);
         check("join_direction_rotor", "e2", r.e2, 0.0, 1.0);
-        check("join_direction_rotor", "e3", r.e3, -0.0, 1.0);
+        check("join_direction_rotor", "e3", r.e3, 0.0, 1.0);
         check("join_direction_rotor", "e4", r.e4, 0.0, 1.0);
         check("join_direction_rotor", "e012", r.e012, 0.0, 1.0);
         check("join_direction_rotor", "e013", r.e013, 0.0, 1.0);
         check("join_direction_rotor", "e014", r.e014, 0.0, 1.0);
         check("join_direction_rotor", "e023", r.e023, 0.0, 1.0);
-        check("join_direction_rotor", "e024", r.e024, -0.0, 1.0);
+        check("join_direction_rotor", "e024", r.e024, 0.0, 1.0);
         check("join_direction_rotor", "e034", r.e034, 0.0, 1.0);
-        check("join_direction_rotor", "e123", r.e123, -0.0, 1.0);
+        check("join_direction_rotor", "e123", r.e123, 0.0, 1.0);
         check("join_direction_rotor", "e124", r.e124, 0.0, 1.0);
-        check("join_direction_rotor", "e134", r.e134, -0.0, 1.0);
+        check("join_direction_rotor", "e134", r.e134, 0.0, 1.0);
         check("join_direction_rotor", "e234", r.e234, 0.0, 1.0);
         check("join_direction_rotor", "e01234", r.e01234, 0.0, 1.0);
     }
@@ -13384,9 +13300,9 @@ fn join_direction_translator_matches_reference() {
         };
         let r = lib::join_direction_translator(a0, a1);
         check("join_direction_translator", "e0", r.e0, 0.0, 1.0);
-        check("join_direction_translator", "e1", r.e1, -0.0, 1.0);
+        check("join_direction_translator", "e1", r.e1, 0.0, 1.0);
         check("join_direction_translator", "e2", r.e2, 0.0, 1.0);
-        check("join_direction_translator", "e3", r.e3, -0.0, 1.0);
+        check("join_direction_translator", "e3", r.e3, 0.0, 1.0);
         check("join_direction_translator", "e4", r.e4, 0.0, 1.0);
     }
     {
@@ -13405,9 +13321,9 @@ fn join_direction_translator_matches_reference() {
         };
         let r = lib::join_direction_translator(a0, a1);
         check("join_direction_translator", "e0", r.e0, 0.0, 1.0);
-        check("join_direction_translator", "e1", r.e1, -0.0, 1.0);
+        check("join_direction_translator", "e1", r.e1, 0.0, 1.0);
         check("join_direction_translator", "e2", r.e2, 0.0, 1.0);
-        check("join_direction_translator", "e3", r.e3, -0.0, 1.0);
+        check("join_direction_translator", "e3", r.e3, 0.0, 1.0);
         check("join_direction_translator", "e4", r.e4, 0.0, 1.0);
     }
 }
@@ -13441,19 +13357,19 @@ fn join_direction_motor_matches_reference() {
         };
         let r = lib::join_direction_motor(a0, a1);
         check("join_direction_motor", "e0", r.e0, 0.0, 1.0);
-        check("join_direction_motor", "e1", r.e1, -0.0, 1.0);
+        check("join_direction_motor", "e1", r.e1, 0.0, 1.0);
         check("join_direction_motor", "e2", r.e2, 0.0, 1.0);
-        check("join_direction_motor", "e3", r.e3, -0.0, 1.0);
+        check("join_direction_motor", "e3", r.e3, 0.0, 1.0);
         check("join_direction_motor", "e4", r.e4, 0.0, 1.0);
         check("join_direction_motor", "e012", r.e012, 0.0, 1.0);
         check("join_direction_motor", "e013", r.e013, 0.0, 1.0);
         check("join_direction_motor", "e014", r.e014, 0.0, 1.0);
         check("join_direction_motor", "e023", r.e023, 0.0, 1.0);
-        check("join_direction_motor", "e024", r.e024, -0.0, 1.0);
+        check("join_direction_motor", "e024", r.e024, 0.0, 1.0);
         check("join_direction_motor", "e034", r.e034, 0.0, 1.0);
-        check("join_direction_motor", "e123", r.e123, -0.0, 1.0);
+        check("join_direction_motor", "e123", r.e123, 0.0, 1.0);
         check("join_direction_motor", "e124", r.e124, 0.0, 1.0);
-        check("join_direction_motor", "e134", r.e134, -0.0, 1.0);
+        check("join_direction_motor", "e134", r.e134, 0.0, 1.0);
         check("join_direction_motor", "e234", r.e234, 0.0, 1.0);
         check("join_direction_motor", "e01234", r.e01234, 0.0, 1.0);
     }
@@ -13484,19 +13400,19 @@ fn join_direction_motor_matches_reference() {
         };
         let r = lib::join_direction_motor(a0, a1);
         check("join_direction_motor", "e0", r.e0, 0.0, 1.0);
-        check("join_direction_motor", "e1", r.e1, -0.0, 1.0);
+        check("join_direction_motor", "e1", r.e1, 0.0, 1.0);
         check("join_direction_motor", "e2", r.e2, 0.0, 1.0);
-        check("join_direction_motor", "e3", r.e3, -0.0, 1.0);
+        check("join_direction_motor", "e3", r.e3, 0.0, 1.0);
         check("join_direction_motor", "e4", r.e4, 0.0, 1.0);
         check("join_direction_motor", "e012", r.e012, 0.0, 1.0);
-        check("join_direction_motor", "e013", r.e013, -0.0, 1.0);
+        check("join_direction_motor", "e013", r.e013, 0.0, 1.0);
         check("join_direction_motor", "e014", r.e014, 0.0, 1.0);
         check("join_direction_motor", "e023", r.e023, 0.0, 1.0);
-        check("join_direction_motor", "e024", r.e024, -0.0, 1.0);
+        check("join_direction_motor", "e024", r.e024, 0.0, 1.0);
         check("join_direction_motor", "e034", r.e034, 0.0, 1.0);
-        check("join_direction_motor", "e123", r.e123, -0.0, 1.0);
+        check("join_direction_motor", "e123", r.e123, 0.0, 1.0);
         check("join_direction_motor", "e124", r.e124, 0.0, 1.0);
-        check("join_direction_motor", "e134", r.e134, -0.0, 1.0);
+        check("join_direction_motor", "e134", r.e134, 0.0, 1.0);
         check("join_direction_motor", "e234", r.e234, 0.0, 1.0);
         check("join_direction_motor", "e01234", r.e01234, 0.0, 1.0);
     }
@@ -13575,9 +13491,9 @@ fn join_rotor_plane_matches_reference() {
         };
         let r = lib::join_rotor_plane(a0, a1);
         check("join_rotor_plane", "e0", r.e0, 0.0, 1.0);
-        check("join_rotor_plane", "e1", r.e1, -0.0, 1.0);
+        check("join_rotor_plane", "e1", r.e1, 0.0, 1.0);
         check("join_rotor_plane", "e2", r.e2, 0.0, 1.0);
-        check("join_rotor_plane", "e3", r.e3, -0.0, 1.0);
+        check("join_rotor_plane", "e3", r.e3, 0.0, 1.0);
         check("join_rotor_plane", "e4", r.e4, 0.0, 1.0);
     }
     {
@@ -13605,9 +13521,9 @@ fn join_rotor_plane_matches_reference() {
         };
         let r = lib::join_rotor_plane(a0, a1);
         check("join_rotor_plane", "e0", r.e0, 0.0, 1.0);
-        check("join_rotor_plane", "e1", r.e1, -0.0, 1.0);
+        check("join_rotor_plane", "e1", r.e1, 0.0, 1.0);
         check("join_rotor_plane", "e2", r.e2, 0.0, 1.0);
-        check("join_rotor_plane", "e3", r.e3, -0.0, 1.0);
+        check("join_rotor_plane", "e3", r.e3, 0.0, 1.0);
         check("join_rotor_plane", "e4", r.e4, 0.0, 1.0);
     }
 }
@@ -13640,10 +13556,10 @@ fn join_rotor_line_matches_reference() {
         let r = lib::join_rotor_line(a0, a1);
         check("join_rotor_line", "s", r.s, 0.0, 1.0);
         check("join_rotor_line", "e12", r.e12, 0.0, 1.0);
-        check("join_rotor_line", "e13", r.e13, -0.0, 1.0);
+        check("join_rotor_line", "e13", r.e13, 0.0, 1.0);
         check("join_rotor_line", "e14", r.e14, 0.0, 1.0);
         check("join_rotor_line", "e23", r.e23, 0.0, 1.0);
-        check("join_rotor_line", "e24", r.e24, -0.0, 1.0);
+        check("join_rotor_line", "e24", r.e24, 0.0, 1.0);
         check("join_rotor_line", "e34", r.e34, 0.0, 1.0);
         check("join_rotor_line", "e1234", r.e1234, 0.0, 1.0);
     }
@@ -13673,10 +13589,10 @@ fn join_rotor_line_matches_reference() {
         let r = lib::join_rotor_line(a0, a1);
         check("join_rotor_line", "s", r.s, 0.0, 1.0);
         check("join_rotor_line", "e12", r.e12, 0.0, 1.0);
-        check("join_rotor_line", "e13", r.e13, -0.0, 1.0);
+        check("join_rotor_line", "e13", r.e13, 0.0, 1.0);
         check("join_rotor_line", "e14", r.e14, 0.0, 1.0);
         check("join_rotor_line", "e23", r.e23, 0.0, 1.0);
-        check("join_rotor_line", "e24", r.e24, -0.0, 1.0);
+        check("join_rotor_line", "e24", r.e24, 0.0, 1.0);
         check("join_rotor_line", "e34", r.e34, 0.0, 1.0);
         check("join_rotor_line", "e1234", r.e1234, 0.0, 1.0);
     }
@@ -13704,17 +13620,17 @@ fn join_rotor_point_matches_reference() {
         };
         let r = lib::join_rotor_point(a0, a1);
         check("join_rotor_point", "e0", r.e0, 0.0, 1.0);
-        check("join_rotor_point", "e1", r.e1, -0.0, 1.0);
+        check("join_rotor_point", "e1", r.e1, 0.0, 1.0);
         check("join_rotor_point", "e2", r.e2, 0.0, 1.0);
-        check("join_rotor_point", "e3", r.e3, -0.0, 1.0);
+        check("join_rotor_point", "e3", r.e3, 0.0, 1.0);
         check("join_rotor_point", "e4", r.e4, 0.0, 1.0);
         check("join_rotor_point", "e012", r.e012, 0.0, 1.0);
-        check("join_rotor_point", "e013", r.e013, -0.0, 1.0);
+        check("join_rotor_point", "e013", r.e013, 0.0, 1.0);
         check("join_rotor_point", "e014", r.e014, 0.0, 1.0);
         check("join_rotor_point", "e023", r.e023, 0.0, 1.0);
-        check("join_rotor_point", "e024", r.e024, -0.0, 1.0);
+        check("join_rotor_point", "e024", r.e024, 0.0, 1.0);
         check("join_rotor_point", "e034", r.e034, 0.0, 1.0);
-        check("join_rotor_point", "e123", r.e123, -0.0, 1.0);
+        check("join_rotor_point", "e123", r.e123, 0.0, 1.0);
         check("join_rotor_point", "e124", r.e124, 0.0, 1.0);
         check("join_rotor_point", "e134", r.e134, 0.0, 1.0);
         check("join_rotor_point", "e234", r.e234, 0.0, 1.0);
@@ -13740,15 +13656,15 @@ fn join_rotor_point_matches_reference() {
         };
         let r = lib::join_rotor_point(a0, a1);
         check("join_rotor_point", "e0", r.e0, 0.0, 1.0);
-        check("join_rotor_point", "e1", r.e1, -0.0, 1.0);
+        check("join_rotor_point", "e1", r.e1, 0.0, 1.0);
         check("join_rotor_point", "e2", r.e2, 0.0, 1.0);
-        check("join_rotor_point", "e3", r.e3, -0.0, 1.0);
+        check("join_rotor_point", "e3", r.e3, 0.0, 1.0);
         check("join_rotor_point", "e4", r.e4, 0.0, 1.0);
         check("join_rotor_point", "e012", r.e012, 0.0, 1.0);
-        check("join_rotor_point", "e013", r.e013, -0.0, 1.0);
+        check("join_rotor_point", "e013", r.e013, 0.0, 1.0);
         check("join_rotor_point", "e014", r.e014, 0.0, 1.0);
         check("join_rotor_point", "e023", r.e023, 0.0, 1.0);
-        check("join_rotor_point", "e024", r.e024, -0.0, 1.0);
+        check("join_rotor_point", "e024", r.e024, 0.0, 1.0);
         check("join_rotor_point", "e034", r.e034, 0.0, 1.0);
         check("join_rotor_point", "e123", r.e123, 0.0, 1.0);
         check("join_rotor_point", "e124", r.e124, 0.0, 1.0);
@@ -13779,9 +13695,9 @@ fn join_rotor_direction_matches_reference() {
         };
         let r = lib::join_rotor_direction(a0, a1);
         check("join_rotor_direction", "e0", r.e0, 0.0, 1.0);
-        check("join_rotor_direction", "e1", r.e1, -0.0, 1.0);
+        check("join_rotor_direction", "e1", r.e1, 0.0, 1.0);
         check("join_rotor_direction", "e2", r.e2, 0.0, 1.0);
-        check("join_rotor_direction", "e3", r.e3, -0.0, 1.0);
+        check("join_rotor_direction", "e3", r.e3, 0.0, 1.0);
         check("join_rotor_direction", "e4", r.e4, 0.0, 1.0);
         check("join_rotor_direction", "e012", r.e012, 0.0, 1.0);
         check("join_rotor_direction", "e013", r.e013, 0.0, 1.0);
@@ -13791,7 +13707,7 @@ fn join_rotor_direction_matches_reference() {
         check("join_rotor_direction", "e034", r.e034, 0.0, 1.0);
         check("join_rotor_direction", "e123", r.e123, 0.0, 1.0);
         check("join_rotor_direction", "e124", r.e124, 0.0, 1.0);
-        check("join_rotor_direction", "e134", r.e134, -0.0, 1.0);
+        check("join_rotor_direction", "e134", r.e134, 0.0, 1.0);
         check("join_rotor_direction", "e234", r.e234, 0.0, 1.0);
         check("join_rotor_direction", "e01234", r.e01234, 0.0, 1.0);
     }
@@ -13814,19 +13730,19 @@ fn join_rotor_direction_matches_reference() {
         };
         let r = lib::join_rotor_direction(a0, a1);
         check("join_rotor_direction", "e0", r.e0, 0.0, 1.0);
-        check("join_rotor_direction", "e1", r.e1, -0.0, 1.0);
+        check("join_rotor_direction", "e1", r.e1, 0.0, 1.0);
         check("join_rotor_direction", "e2", r.e2, 0.0, 1.0);
-        check("join_rotor_direction", "e3", r.e3, -0.0, 1.0);
+        check("join_rotor_direction", "e3", r.e3, 0.0, 1.0);
         check("join_rotor_direction", "e4", r.e4, 0.0, 1.0);
         check("join_rotor_direction", "e012", r.e012, 0.0, 1.0);
-        check("join_rotor_direction", "e013", r.e013, -0.0, 1.0);
+        check("join_rotor_direction", "e013", r.e013, 0.0, 1.0);
         check("join_rotor_direction", "e014", r.e014, 0.0, 1.0);
         check("join_rotor_direction", "e023", r.e023, 0.0, 1.0);
-        check("join_rotor_direction", "e024", r.e024, -0.0, 1.0);
+        check("join_rotor_direction", "e024", r.e024, 0.0, 1.0);
         check("join_rotor_direction", "e034", r.e034, 0.0, 1.0);
-        check("join_rotor_direction", "e123", r.e123, -0.0, 1.0);
+        check("join_rotor_direction", "e123", r.e123, 0.0, 1.0);
         check("join_rotor_direction", "e124", r.e124, 0.0, 1.0);
-        check("join_rotor_direction", "e134", r.e134, -0.0, 1.0);
+        check("join_rotor_direction", "e134", r.e134, 0.0, 1.0);
         check("join_rotor_direction", "e234", r.e234, 0.0, 1.0);
         check("join_rotor_direction", "e01234", r.e01234, 0.0, 1.0);
     }
@@ -13854,9 +13770,9 @@ fn join_rotor_translator_matches_reference() {
         };
         let r = lib::join_rotor_translator(a0, a1);
         check("join_rotor_translator", "e0", r.e0, 0.0, 1.0);
-        check("join_rotor_translator", "e1", r.e1, -0.0, 1.0);
+        check("join_rotor_translator", "e1", r.e1, 0.0, 1.0);
         check("join_rotor_translator", "e2", r.e2, 0.0, 1.0);
-        check("join_rotor_translator", "e3", r.e3, -0.0, 1.0);
+        check("join_rotor_translator", "e3", r.e3, 0.0, 1.0);
         check("join_rotor_translator", "e4", r.e4, 0.0, 1.0);
     }
     {
@@ -13879,9 +13795,9 @@ fn join_rotor_translator_matches_reference() {
         };
         let r = lib::join_rotor_translator(a0, a1);
         check("join_rotor_translator", "e0", r.e0, 0.0, 1.0);
-        check("join_rotor_translator", "e1", r.e1, -0.0, 1.0);
+        check("join_rotor_translator", "e1", r.e1, 0.0, 1.0);
         check("join_rotor_translator", "e2", r.e2, 0.0, 1.0);
-        check("join_rotor_translator", "e3", r.e3, -0.0, 1.0);
+        check("join_rotor_translator", "e3", r.e3, 0.0, 1.0);
         check("join_rotor_translator", "e4", r.e4, 0.0, 1.0);
     }
 }
@@ -13919,19 +13835,19 @@ fn join_rotor_motor_matches_reference() {
         };
         let r = lib::join_rotor_motor(a0, a1);
         check("join_rotor_motor", "e0", r.e0, 0.0, 1.0);
-        check("join_rotor_motor", "e1", r.e1, -0.0, 1.0);
+        check("join_rotor_motor", "e1", r.e1, 0.0, 1.0);
         check("join_rotor_motor", "e2", r.e2, 0.0, 1.0);
-        check("join_rotor_motor", "e3", r.e3, -0.0, 1.0);
+        check("join_rotor_motor", "e3", r.e3, 0.0, 1.0);
         check("join_rotor_motor", "e4", r.e4, 0.0, 1.0);
         check("join_rotor_motor", "e012", r.e012, 0.0, 1.0);
-        check("join_rotor_motor", "e013", r.e013, -0.0, 1.0);
+        check("join_rotor_motor", "e013", r.e013, 0.0, 1.0);
         check("join_rotor_motor", "e014", r.e014, 0.0, 1.0);
         check("join_rotor_motor", "e023", r.e023, 0.0, 1.0);
-        check("join_rotor_motor", "e024", r.e024, -0.0, 1.0);
+        check("join_rotor_motor", "e024", r.e024, 0.0, 1.0);
         check("join_rotor_motor", "e034", r.e034, 0.0, 1.0);
-        check("join_rotor_motor", "e123", r.e123, -0.0, 1.0);
+        check("join_rotor_motor", "e123", r.e123, 0.0, 1.0);
         check("join_rotor_motor", "e124", r.e124, 0.0, 1.0);
-        check("join_rotor_motor", "e134", r.e134, -0.0, 1.0);
+        check("join_rotor_motor", "e134", r.e134, 0.0, 1.0);
         check("join_rotor_motor", "e234", r.e234, 0.0, 1.0);
         check("join_rotor_motor", "e01234", r.e01234, 0.0, 1.0);
     }
@@ -13966,19 +13882,19 @@ fn join_rotor_motor_matches_reference() {
         };
         let r = lib::join_rotor_motor(a0, a1);
         check("join_rotor_motor", "e0", r.e0, 0.0, 1.0);
-        check("join_rotor_motor", "e1", r.e1, -0.0, 1.0);
+        check("join_rotor_motor", "e1", r.e1, 0.0, 1.0);
         check("join_rotor_motor", "e2", r.e2, 0.0, 1.0);
-        check("join_rotor_motor", "e3", r.e3, -0.0, 1.0);
+        check("join_rotor_motor", "e3", r.e3, 0.0, 1.0);
         check("join_rotor_motor", "e4", r.e4, 0.0, 1.0);
         check("join_rotor_motor", "e012", r.e012, 0.0, 1.0);
-        check("join_rotor_motor", "e013", r.e013, -0.0, 1.0);
+        check("join_rotor_motor", "e013", r.e013, 0.0, 1.0);
         check("join_rotor_motor", "e014", r.e014, 0.0, 1.0);
         check("join_rotor_motor", "e023", r.e023, 0.0, 1.0);
-        check("join_rotor_motor", "e024", r.e024, -0.0, 1.0);
+        check("join_rotor_motor", "e024", r.e024, 0.0, 1.0);
         check("join_rotor_motor", "e034", r.e034, 0.0, 1.0);
-        check("join_rotor_motor", "e123", r.e123, -0.0, 1.0);
+        check("join_rotor_motor", "e123", r.e123, 0.0, 1.0);
         check("join_rotor_motor", "e124", r.e124, 0.0, 1.0);
-        check("join_rotor_motor", "e134", r.e134, -0.0, 1.0);
+        check("join_rotor_motor", "e134", r.e134, 0.0, 1.0);
         check("join_rotor_motor", "e234", r.e234, 0.0, 1.0);
         check("join_rotor_motor", "e01234", r.e01234, 0.0, 1.0);
     }
@@ -14053,9 +13969,9 @@ fn join_translator_point_matches_reference() {
         };
         let r = lib::join_translator_point(a0, a1);
         check("join_translator_point", "e0", r.e0, 0.0, 1.0);
-        check("join_translator_point", "e1", r.e1, -0.0, 1.0);
+        check("join_translator_point", "e1", r.e1, 0.0, 1.0);
         check("join_translator_point", "e2", r.e2, 0.0, 1.0);
-        check("join_translator_point", "e3", r.e3, -0.0, 1.0);
+        check("join_translator_point", "e3", r.e3, 0.0, 1.0);
         check("join_translator_point", "e4", r.e4, 0.0, 1.0);
     }
     {
@@ -14075,9 +13991,9 @@ fn join_translator_point_matches_reference() {
         };
         let r = lib::join_translator_point(a0, a1);
         check("join_translator_point", "e0", r.e0, 0.0, 1.0);
-        check("join_translator_point", "e1", r.e1, -0.0, 1.0);
+        check("join_translator_point", "e1", r.e1, 0.0, 1.0);
         check("join_translator_point", "e2", r.e2, 0.0, 1.0);
-        check("join_translator_point", "e3", r.e3, -0.0, 1.0);
+        check("join_translator_point", "e3", r.e3, 0.0, 1.0);
         check("join_translator_point", "e4", r.e4, 0.0, 1.0);
     }
 }
@@ -14100,9 +14016,9 @@ fn join_translator_direction_matches_reference() {
         };
         let r = lib::join_translator_direction(a0, a1);
         check("join_translator_direction", "e0", r.e0, 0.0, 1.0);
-        check("join_translator_direction", "e1", r.e1, -0.0, 1.0);
+        check("join_translator_direction", "e1", r.e1, 0.0, 1.0);
         check("join_translator_direction", "e2", r.e2, 0.0, 1.0);
-        check("join_translator_direction", "e3", r.e3, -0.0, 1.0);
+        check("join_translator_direction", "e3", r.e3, 0.0, 1.0);
         check("join_translator_direction", "e4", r.e4, 0.0, 1.0);
     }
     {
@@ -14121,9 +14037,9 @@ fn join_translator_direction_matches_reference() {
         };
         let r = lib::join_translator_direction(a0, a1);
         check("join_translator_direction", "e0", r.e0, 0.0, 1.0);
-        check("join_translator_direction", "e1", r.e1, -0.0, 1.0);
+        check("join_translator_direction", "e1", r.e1, 0.0, 1.0);
         check("join_translator_direction", "e2", r.e2, 0.0, 1.0);
-        check("join_translator_direction", "e3", r.e3, -0.0, 1.0);
+        check("join_translator_direction", "e3", r.e3, 0.0, 1.0);
         check("join_translator_direction", "e4", r.e4, 0.0, 1.0);
     }
 }
@@ -14150,9 +14066,9 @@ fn join_translator_rotor_matches_reference() {
         };
         let r = lib::join_translator_rotor(a0, a1);
         check("join_translator_rotor", "e0", r.e0, 0.0, 1.0);
-        check("join_translator_rotor", "e1", r.e1, -0.0, 1.0);
+        check("join_translator_rotor", "e1", r.e1, 0.0, 1.0);
         check("join_translator_rotor", "e2", r.e2, 0.0, 1.0);
-        check("join_translator_rotor", "e3", r.e3, -0.0, 1.0);
+        check("join_translator_rotor", "e3", r.e3, 0.0, 1.0);
         check("join_translator_rotor", "e4", r.e4, 0.0, 1.0);
     }
     {
@@ -14175,9 +14091,9 @@ fn join_translator_rotor_matches_reference() {
         };
         let r = lib::join_translator_rotor(a0, a1);
         check("join_translator_rotor", "e0", r.e0, 0.0, 1.0);
-        check("join_translator_rotor", "e1", r.e1, -0.0, 1.0);
+        check("join_translator_rotor", "e1", r.e1, 0.0, 1.0);
         check("join_translator_rotor", "e2", r.e2, 0.0, 1.0);
-        check("join_translator_rotor", "e3", r.e3, -0.0, 1.0);
+        check("join_translator_rotor", "e3", r.e3, 0.0, 1.0);
         check("join_translator_rotor", "e4", r.e4, 0.0, 1.0);
     }
 }
@@ -14212,9 +14128,9 @@ fn join_translator_motor_matches_reference() {
         };
         let r = lib::join_translator_motor(a0, a1);
         check("join_translator_motor", "e0", r.e0, 0.0, 1.0);
-        check("join_translator_motor", "e1", r.e1, -0.0, 1.0);
+        check("join_translator_motor", "e1", r.e1, 0.0, 1.0);
         check("join_translator_motor", "e2", r.e2, 0.0, 1.0);
-        check("join_translator_motor", "e3", r.e3, -0.0, 1.0);
+        check("join_translator_motor", "e3", r.e3, 0.0, 1.0);
         check("join_translator_motor", "e4", r.e4, 0.0, 1.0);
     }
     {
@@ -14245,9 +14161,9 @@ fn join_translator_motor_matches_reference() {
         };
         let r = lib::join_translator_motor(a0, a1);
         check("join_translator_motor", "e0", r.e0, 0.0, 1.0);
-        check("join_translator_motor", "e1", r.e1, -0.0, 1.0);
+        check("join_translator_motor", "e1", r.e1, 0.0, 1.0);
         check("join_translator_motor", "e2", r.e2, 0.0, 1.0);
-        check("join_translator_motor", "e3", r.e3, -0.0, 1.0);
+        check("join_translator_motor", "e3", r.e3, 0.0, 1.0);
         check("join_translator_motor", "e4", r.e4, 0.0, 1.0);
     }
 }
@@ -14349,9 +14265,9 @@ fn join_motor_plane_matches_reference() {
         };
         let r = lib::join_motor_plane(a0, a1);
         check("join_motor_plane", "e0", r.e0, 0.0, 1.0);
-        check("join_motor_plane", "e1", r.e1, -0.0, 1.0);
+        check("join_motor_plane", "e1", r.e1, 0.0, 1.0);
         check("join_motor_plane", "e2", r.e2, 0.0, 1.0);
-        check("join_motor_plane", "e3", r.e3, -0.0, 1.0);
+        check("join_motor_plane", "e3", r.e3, 0.0, 1.0);
         check("join_motor_plane", "e4", r.e4, 0.0, 1.0);
     }
     {
@@ -14387,9 +14303,9 @@ fn join_motor_plane_matches_reference() {
         };
         let r = lib::join_motor_plane(a0, a1);
         check("join_motor_plane", "e0", r.e0, 0.0, 1.0);
-        check("join_motor_plane", "e1", r.e1, -0.0, 1.0);
+        check("join_motor_plane", "e1", r.e1, 0.0, 1.0);
         check("join_motor_plane", "e2", r.e2, 0.0, 1.0);
-        check("join_motor_plane", "e3", r.e3, -0.0, 1.0);
+        check("join_motor_plane", "e3", r.e3, 0.0, 1.0);
         check("join_motor_plane", "e4", r.e4, 0.0, 1.0);
     }
 }
@@ -14430,14 +14346,14 @@ fn join_motor_line_matches_reference() {
         let r = lib::join_motor_line(a0, a1);
         check("join_motor_line", "s", r.s, 0.0, 1.0);
         check("join_motor_line", "e01", r.e01, 0.0, 1.0);
-        check("join_motor_line", "e02", r.e02, -0.0, 1.0);
+        check("join_motor_line", "e02", r.e02, 0.0, 1.0);
         check("join_motor_line", "e03", r.e03, 0.0, 1.0);
-        check("join_motor_line", "e04", r.e04, -0.0, 1.0);
+        check("join_motor_line", "e04", r.e04, 0.0, 1.0);
         check("join_motor_line", "e12", r.e12, 0.0, 1.0);
-        check("join_motor_line", "e13", r.e13, -0.0, 1.0);
+        check("join_motor_line", "e13", r.e13, 0.0, 1.0);
         check("join_motor_line", "e14", r.e14, 0.0, 1.0);
         check("join_motor_line", "e23", r.e23, 0.0, 1.0);
-        check("join_motor_line", "e24", r.e24, -0.0, 1.0);
+        check("join_motor_line", "e24", r.e24, 0.0, 1.0);
         check("join_motor_line", "e34", r.e34, 0.0, 1.0);
         check("join_motor_line", "e0123", r.e0123, 0.0, 1.0);
         check("join_motor_line", "e0124", r.e0124, 0.0, 1.0);
@@ -14479,19 +14395,19 @@ fn join_motor_line_matches_reference() {
         let r = lib::join_motor_line(a0, a1);
         check("join_motor_line", "s", r.s, 0.0, 1.0);
         check("join_motor_line", "e01", r.e01, 0.0, 1.0);
-        check("join_motor_line", "e02", r.e02, -0.0, 1.0);
+        check("join_motor_line", "e02", r.e02, 0.0, 1.0);
         check("join_motor_line", "e03", r.e03, 0.0, 1.0);
-        check("join_motor_line", "e04", r.e04, -0.0, 1.0);
+        check("join_motor_line", "e04", r.e04, 0.0, 1.0);
         check("join_motor_line", "e12", r.e12, 0.0, 1.0);
-        check("join_motor_line", "e13", r.e13, -0.0, 1.0);
+        check("join_motor_line", "e13", r.e13, 0.0, 1.0);
         check("join_motor_line", "e14", r.e14, 0.0, 1.0);
         check("join_motor_line", "e23", r.e23, 0.0, 1.0);
-        check("join_motor_line", "e24", r.e24, -0.0, 1.0);
+        check("join_motor_line", "e24", r.e24, 0.0, 1.0);
         check("join_motor_line", "e34", r.e34, 0.0, 1.0);
         check("join_motor_line", "e0123", r.e0123, 0.0, 1.0);
         check("join_motor_line", "e0124", r.e0124, 0.0, 1.0);
         check("join_motor_line", "e0134", r.e0134, 0.0, 1.0);
-        check("join_motor_line", "e0234", r.e0234, -0.0, 1.0);
+        check("join_motor_line", "e0234", r.e0234, 0.0, 1.0);
         check("join_motor_line", "e1234", r.e1234, 0.0, 1.0);
     }
 }
@@ -14526,19 +14442,19 @@ fn join_motor_point_matches_reference() {
         };
         let r = lib::join_motor_point(a0, a1);
         check("join_motor_point", "e0", r.e0, 0.0, 1.0);
-        check("join_motor_point", "e1", r.e1, -0.0, 1.0);
+        check("join_motor_point", "e1", r.e1, 0.0, 1.0);
         check("join_motor_point", "e2", r.e2, 0.0, 1.0);
-        check("join_motor_point", "e3", r.e3, -0.0, 1.0);
+        check("join_motor_point", "e3", r.e3, 0.0, 1.0);
         check("join_motor_point", "e4", r.e4, 0.0, 1.0);
         check("join_motor_point", "e012", r.e012, 0.0, 1.0);
-        check("join_motor_point", "e013", r.e013, -0.0, 1.0);
+        check("join_motor_point", "e013", r.e013, 0.0, 1.0);
         check("join_motor_point", "e014", r.e014, 0.0, 1.0);
         check("join_motor_point", "e023", r.e023, 0.0, 1.0);
         check("join_motor_point", "e024", r.e024, 0.0, 1.0);
         check("join_motor_point", "e034", r.e034, 0.0, 1.0);
-        check("join_motor_point", "e123", r.e123, -0.0, 1.0);
+        check("join_motor_point", "e123", r.e123, 0.0, 1.0);
         check("join_motor_point", "e124", r.e124, 0.0, 1.0);
-        check("join_motor_point", "e134", r.e134, -0.0, 1.0);
+        check("join_motor_point", "e134", r.e134, 0.0, 1.0);
         check("join_motor_point", "e234", r.e234, 0.0, 1.0);
         check("join_motor_point", "e01234", r.e01234, 0.0, 1.0);
     }
@@ -14570,19 +14486,19 @@ fn join_motor_point_matches_reference() {
         };
         let r = lib::join_motor_point(a0, a1);
         check("join_motor_point", "e0", r.e0, 0.0, 1.0);
-        check("join_motor_point", "e1", r.e1, -0.0, 1.0);
+        check("join_motor_point", "e1", r.e1, 0.0, 1.0);
         check("join_motor_point", "e2", r.e2, 0.0, 1.0);
-        check("join_motor_point", "e3", r.e3, -0.0, 1.0);
+        check("join_motor_point", "e3", r.e3, 0.0, 1.0);
         check("join_motor_point", "e4", r.e4, 0.0, 1.0);
         check("join_motor_point", "e012", r.e012, 0.0, 1.0);
-        check("join_motor_point", "e013", r.e013, -0.0, 1.0);
+        check("join_motor_point", "e013", r.e013, 0.0, 1.0);
         check("join_motor_point", "e014", r.e014, 0.0, 1.0);
         check("join_motor_point", "e023", r.e023, 0.0, 1.0);
-        check("join_motor_point", "e024", r.e024, -0.0, 1.0);
+        check("join_motor_point", "e024", r.e024, 0.0, 1.0);
         check("join_motor_point", "e034", r.e034, 0.0, 1.0);
-        check("join_motor_point", "e123", r.e123, -0.0, 1.0);
+        check("join_motor_point", "e123", r.e123, 0.0, 1.0);
         check("join_motor_point", "e124", r.e124, 0.0, 1.0);
-        check("join_motor_point", "e134", r.e134, -0.0, 1.0);
+        check("join_motor_point", "e134", r.e134, 0.0, 1.0);
         check("join_motor_point", "e234", r.e234, 0.0, 1.0);
         check("join_motor_point", "e01234", r.e01234, 0.0, 1.0);
     }
@@ -14617,17 +14533,17 @@ fn join_motor_direction_matches_reference() {
         };
         let r = lib::join_motor_direction(a0, a1);
         check("join_motor_direction", "e0", r.e0, 0.0, 1.0);
-        check("join_motor_direction", "e1", r.e1, -0.0, 1.0);
+        check("join_motor_direction", "e1", r.e1, 0.0, 1.0);
         check("join_motor_direction", "e2", r.e2, 0.0, 1.0);
-        check("join_motor_direction", "e3", r.e3, -0.0, 1.0);
+        check("join_motor_direction", "e3", r.e3, 0.0, 1.0);
         check("join_motor_direction", "e4", r.e4, 0.0, 1.0);
         check("join_motor_direction", "e012", r.e012, 0.0, 1.0);
-        check("join_motor_direction", "e013", r.e013, -0.0, 1.0);
+        check("join_motor_direction", "e013", r.e013, 0.0, 1.0);
         check("join_motor_direction", "e014", r.e014, 0.0, 1.0);
         check("join_motor_direction", "e023", r.e023, 0.0, 1.0);
-        check("join_motor_direction", "e024", r.e024, -0.0, 1.0);
+        check("join_motor_direction", "e024", r.e024, 0.0, 1.0);
         check("join_motor_direction", "e034", r.e034, 0.0, 1.0);
-        check("join_motor_direction", "e123", r.e123, -0.0, 1.0);
+        check("join_motor_direction", "e123", r.e123, 0.0, 1.0);
         check("join_motor_direction", "e124", r.e124, 0.0, 1.0);
         check("join_motor_direction", "e134", r.e134, 0.0, 1.0);
         check("join_motor_direction", "e234", r.e234, 0.0, 1.0);
@@ -14660,9 +14576,9 @@ fn join_motor_direction_matches_reference() {
         };
         let r = lib::join_motor_direction(a0, a1);
         check("join_motor_direction", "e0", r.e0, 0.0, 1.0);
-        check("join_motor_direction", "e1", r.e1, -0.0, 1.0);
+        check("join_motor_direction", "e1", r.e1, 0.0, 1.0);
         check("join_motor_direction", "e2", r.e2, 0.0, 1.0);
-        check("join_motor_direction", "e3", r.e3, -0.0, 1.0);
+        check("join_motor_direction", "e3", r.e3, 0.0, 1.0);
         check("join_motor_direction", "e4", r.e4, 0.0, 1.0);
         check("join_motor_direction", "e012", r.e012, 0.0, 1.0);
         check("join_motor_direction", "e013", r.e013, 0.0, 1.0);
@@ -14670,9 +14586,9 @@ fn join_motor_direction_matches_reference() {
         check("join_motor_direction", "e023", r.e023, 0.0, 1.0);
         check("join_motor_direction", "e024", r.e024, 0.0, 1.0);
         check("join_motor_direction", "e034", r.e034, 0.0, 1.0);
-        check("join_motor_direction", "e123", r.e123, -0.0, 1.0);
+        check("join_motor_direction", "e123", r.e123, 0.0, 1.0);
         check("join_motor_direction", "e124", r.e124, 0.0, 1.0);
-        check("join_motor_direction", "e134", r.e134, -0.0, 1.0);
+        check("join_motor_direction", "e134", r.e134, 0.0, 1.0);
         check("join_motor_direction", "e234", r.e234, 0.0, 1.0);
         check("join_motor_direction", "e01234", r.e01234, 0.0, 1.0);
     }
@@ -14711,19 +14627,19 @@ fn join_motor_rotor_matches_reference() {
         };
         let r = lib::join_motor_rotor(a0, a1);
         check("join_motor_rotor", "e0", r.e0, 0.0, 1.0);
-        check("join_motor_rotor", "e1", r.e1, -0.0, 1.0);
+        check("join_motor_rotor", "e1", r.e1, 0.0, 1.0);
         check("join_motor_rotor", "e2", r.e2, 0.0, 1.0);
-        check("join_motor_rotor", "e3", r.e3, -0.0, 1.0);
+        check("join_motor_rotor", "e3", r.e3, 0.0, 1.0);
         check("join_motor_rotor", "e4", r.e4, 0.0, 1.0);
         check("join_motor_rotor", "e012", r.e012, 0.0, 1.0);
-        check("join_motor_rotor", "e013", r.e013, -0.0, 1.0);
+        check("join_motor_rotor", "e013", r.e013, 0.0, 1.0);
         check("join_motor_rotor", "e014", r.e014, 0.0, 1.0);
         check("join_motor_rotor", "e023", r.e023, 0.0, 1.0);
-        check("join_motor_rotor", "e024", r.e024, -0.0, 1.0);
+        check("join_motor_rotor", "e024", r.e024, 0.0, 1.0);
         check("join_motor_rotor", "e034", r.e034, 0.0, 1.0);
-        check("join_motor_rotor", "e123", r.e123, -0.0, 1.0);
+        check("join_motor_rotor", "e123", r.e123, 0.0, 1.0);
         check("join_motor_rotor", "e124", r.e124, 0.0, 1.0);
-        check("join_motor_rotor", "e134", r.e134, -0.0, 1.0);
+        check("join_motor_rotor", "e134", r.e134, 0.0, 1.0);
         check("join_motor_rotor", "e234", r.e234, 0.0, 1.0);
         check("join_motor_rotor", "e01234", r.e01234, 0.0, 1.0);
     }
@@ -14758,19 +14674,19 @@ fn join_motor_rotor_matches_reference() {
         };
         let r = lib::join_motor_rotor(a0, a1);
         check("join_motor_rotor", "e0", r.e0, 0.0, 1.0);
-        check("join_motor_rotor", "e1", r.e1, -0.0, 1.0);
+        check("join_motor_rotor", "e1", r.e1, 0.0, 1.0);
         check("join_motor_rotor", "e2", r.e2, 0.0, 1.0);
-        check("join_motor_rotor", "e3", r.e3, -0.0, 1.0);
+        check("join_motor_rotor", "e3", r.e3, 0.0, 1.0);
         check("join_motor_rotor", "e4", r.e4, 0.0, 1.0);
         check("join_motor_rotor", "e012", r.e012, 0.0, 1.0);
-        check("join_motor_rotor", "e013", r.e013, -0.0, 1.0);
+        check("join_motor_rotor", "e013", r.e013, 0.0, 1.0);
         check("join_motor_rotor", "e014", r.e014, 0.0, 1.0);
         check("join_motor_rotor", "e023", r.e023, 0.0, 1.0);
-        check("join_motor_rotor", "e024", r.e024, -0.0, 1.0);
+        check("join_motor_rotor", "e024", r.e024, 0.0, 1.0);
         check("join_motor_rotor", "e034", r.e034, 0.0, 1.0);
-        check("join_motor_rotor", "e123", r.e123, -0.0, 1.0);
+        check("join_motor_rotor", "e123", r.e123, 0.0, 1.0);
         check("join_motor_rotor", "e124", r.e124, 0.0, 1.0);
-        check("join_motor_rotor", "e134", r.e134, -0.0, 1.0);
+        check("join_motor_rotor", "e134", r.e134, 0.0, 1.0);
         check("join_motor_rotor", "e234", r.e234, 0.0, 1.0);
         check("join_motor_rotor", "e01234", r.e01234, 0.0, 1.0);
     }
@@ -14806,9 +14722,9 @@ fn join_motor_translator_matches_reference() {
         };
         let r = lib::join_motor_translator(a0, a1);
         check("join_motor_translator", "e0", r.e0, 0.0, 1.0);
-        check("join_motor_translator", "e1", r.e1, -0.0, 1.0);
+        check("join_motor_translator", "e1", r.e1, 0.0, 1.0);
         check("join_motor_translator", "e2", r.e2, 0.0, 1.0);
-        check("join_motor_translator", "e3", r.e3, -0.0, 1.0);
+        check("join_motor_translator", "e3", r.e3, 0.0, 1.0);
         check("join_motor_translator", "e4", r.e4, 0.0, 1.0);
     }
     {
@@ -14839,9 +14755,9 @@ fn join_motor_translator_matches_reference() {
         };
         let r = lib::join_motor_translator(a0, a1);
         check("join_motor_translator", "e0", r.e0, 0.0, 1.0);
-        check("join_motor_translator", "e1", r.e1, -0.0, 1.0);
+        check("join_motor_translator", "e1", r.e1, 0.0, 1.0);
         check("join_motor_translator", "e2", r.e2, 0.0, 1.0);
-        check("join_motor_translator", "e3", r.e3, -0.0, 1.0);
+        check("join_motor_translator", "e3", r.e3, 0.0, 1.0);
         check("join_motor_translator", "e4", r.e4, 0.0, 1.0);
     }
 }
@@ -14887,19 +14803,19 @@ fn join_motor_motor_matches_reference() {
         };
         let r = lib::join_motor_motor(a0, a1);
         check("join_motor_motor", "e0", r.e0, 0.0, 1.0);
-        check("join_motor_motor", "e1", r.e1, -0.0, 1.0);
+        check("join_motor_motor", "e1", r.e1, 0.0, 1.0);
         check("join_motor_motor", "e2", r.e2, 0.0, 1.0);
-        check("join_motor_motor", "e3", r.e3, -0.0, 1.0);
+        check("join_motor_motor", "e3", r.e3, 0.0, 1.0);
         check("join_motor_motor", "e4", r.e4, 0.0, 1.0);
         check("join_motor_motor", "e012", r.e012, 0.0, 1.0);
-        check("join_motor_motor", "e013", r.e013, -0.0, 1.0);
+        check("join_motor_motor", "e013", r.e013, 0.0, 1.0);
         check("join_motor_motor", "e014", r.e014, 0.0, 1.0);
         check("join_motor_motor", "e023", r.e023, 0.0, 1.0);
-        check("join_motor_motor", "e024", r.e024, -0.0, 1.0);
+        check("join_motor_motor", "e024", r.e024, 0.0, 1.0);
         check("join_motor_motor", "e034", r.e034, 0.0, 1.0);
-        check("join_motor_motor", "e123", r.e123, -0.0, 1.0);
+        check("join_motor_motor", "e123", r.e123, 0.0, 1.0);
         check("join_motor_motor", "e124", r.e124, 0.0, 1.0);
-        check("join_motor_motor", "e134", r.e134, -0.0, 1.0);
+        check("join_motor_motor", "e134", r.e134, 0.0, 1.0);
         check("join_motor_motor", "e234", r.e234, 0.0, 1.0);
         check("join_motor_motor", "e01234", r.e01234, 0.0, 1.0);
     }
@@ -14942,19 +14858,19 @@ fn join_motor_motor_matches_reference() {
         };
         let r = lib::join_motor_motor(a0, a1);
         check("join_motor_motor", "e0", r.e0, 0.0, 1.0);
-        check("join_motor_motor", "e1", r.e1, -0.0, 1.0);
+        check("join_motor_motor", "e1", r.e1, 0.0, 1.0);
         check("join_motor_motor", "e2", r.e2, 0.0, 1.0);
-        check("join_motor_motor", "e3", r.e3, -0.0, 1.0);
+        check("join_motor_motor", "e3", r.e3, 0.0, 1.0);
         check("join_motor_motor", "e4", r.e4, 0.0, 1.0);
         check("join_motor_motor", "e012", r.e012, 0.0, 1.0);
-        check("join_motor_motor", "e013", r.e013, -0.0, 1.0);
+        check("join_motor_motor", "e013", r.e013, 0.0, 1.0);
         check("join_motor_motor", "e014", r.e014, 0.0, 1.0);
         check("join_motor_motor", "e023", r.e023, 0.0, 1.0);
-        check("join_motor_motor", "e024", r.e024, -0.0, 1.0);
+        check("join_motor_motor", "e024", r.e024, 0.0, 1.0);
         check("join_motor_motor", "e034", r.e034, 0.0, 1.0);
-        check("join_motor_motor", "e123", r.e123, -0.0, 1.0);
+        check("join_motor_motor", "e123", r.e123, 0.0, 1.0);
         check("join_motor_motor", "e124", r.e124, 0.0, 1.0);
-        check("join_motor_motor", "e134", r.e134, -0.0, 1.0);
+        check("join_motor_motor", "e134", r.e134, 0.0, 1.0);
         check("join_motor_motor", "e234", r.e234, 0.0, 1.0);
         check("join_motor_motor", "e01234", r.e01234, 0.0, 1.0);
     }
@@ -15737,7 +15653,7 @@ fn lc_plane_rotor_matches_reference() {
         check("lc_plane_rotor", "s", r.s, 0.0, 1.0);
         check("lc_plane_rotor", "e12", r.e12, 0.0, 1.0);
         check("lc_plane_rotor", "e13", r.e13, 0.0, 1.0);
-        check("lc_plane_rotor", "e14", r.e14, -0.0, 1.0);
+        check("lc_plane_rotor", "e14", r.e14, 0.0, 1.0);
         check("lc_plane_rotor", "e23", r.e23, 0.0, 1.0);
         check("lc_plane_rotor", "e24", r.e24, 0.0, 1.0);
         check("lc_plane_rotor", "e34", r.e34, 0.0, 1.0);
@@ -15774,7 +15690,7 @@ fn lc_plane_rotor_matches_reference() {
         check("lc_plane_rotor", "e23", r.e23, 0.0, 1.0);
         check("lc_plane_rotor", "e24", r.e24, 0.0, 1.0);
         check("lc_plane_rotor", "e34", r.e34, 0.0, 1.0);
-        check("lc_plane_rotor", "e1234", r.e1234, -0.0, 1.0);
+        check("lc_plane_rotor", "e1234", r.e1234, 0.0, 1.0);
     }
 }
 
@@ -15819,14 +15735,14 @@ fn lc_plane_motor_matches_reference() {
         check("lc_plane_motor", "e04", r.e04, 0.0, 1.0);
         check("lc_plane_motor", "e12", r.e12, 0.0, 1.0);
         check("lc_plane_motor", "e13", r.e13, 0.0, 1.0);
-        check("lc_plane_motor", "e14", r.e14, -0.0, 1.0);
+        check("lc_plane_motor", "e14", r.e14, 0.0, 1.0);
         check("lc_plane_motor", "e23", r.e23, 0.0, 1.0);
         check("lc_plane_motor", "e24", r.e24, 0.0, 1.0);
         check("lc_plane_motor", "e34", r.e34, 0.0, 1.0);
         check("lc_plane_motor", "e0123", r.e0123, 0.0, 1.0);
-        check("lc_plane_motor", "e0124", r.e0124, -0.0, 1.0);
+        check("lc_plane_motor", "e0124", r.e0124, 0.0, 1.0);
         check("lc_plane_motor", "e0134", r.e0134, 0.0, 1.0);
-        check("lc_plane_motor", "e0234", r.e0234, -0.0, 1.0);
+        check("lc_plane_motor", "e0234", r.e0234, 0.0, 1.0);
         check("lc_plane_motor", "e1234", r.e1234, 0.0, 1.0);
     }
     {
@@ -15868,12 +15784,12 @@ fn lc_plane_motor_matches_reference() {
         check("lc_plane_motor", "e04", r.e04, 0.0, 1.0);
         check("lc_plane_motor", "e12", r.e12, 0.0, 1.0);
         check("lc_plane_motor", "e13", r.e13, 0.0, 1.0);
-        check("lc_plane_motor", "e14", r.e14, -0.0, 1.0);
+        check("lc_plane_motor", "e14", r.e14, 0.0, 1.0);
         check("lc_plane_motor", "e23", r.e23, 0.0, 1.0);
         check("lc_plane_motor", "e24", r.e24, 0.0, 1.0);
         check("lc_plane_motor", "e34", r.e34, 0.0, 1.0);
         check("lc_plane_motor", "e0123", r.e0123, 0.0, 1.0);
-        check("lc_plane_motor", "e0124", r.e0124, -0.0, 1.0);
+        check("lc_plane_motor", "e0124", r.e0124, 0.0, 1.0);
         check("lc_plane_motor", "e0134", r.e0134, 0.0, 1.0);
         check("lc_plane_motor", "e0234", r.e0234, 0.0, 1.0);
         check("lc_plane_motor", "e1234", r.e1234, 0.0, 1.0);
@@ -16479,10 +16395,10 @@ fn lc_rotor_plane_matches_reference() {
         check("lc_rotor_plane", "e24", r.e24, 0.0, 1.0);
         check("lc_rotor_plane", "e34", r.e34, 0.0, 1.0);
         check("lc_rotor_plane", "e0123", r.e0123, 0.0, 1.0);
-        check("lc_rotor_plane", "e0124", r.e0124, -0.0, 1.0);
+        check("lc_rotor_plane", "e0124", r.e0124, 0.0, 1.0);
         check("lc_rotor_plane", "e0134", r.e0134, 0.0, 1.0);
-        check("lc_rotor_plane", "e0234", r.e0234, -0.0, 1.0);
-        check("lc_rotor_plane", "e1234", r.e1234, -0.0, 1.0);
+        check("lc_rotor_plane", "e0234", r.e0234, 0.0, 1.0);
+        check("lc_rotor_plane", "e1234", r.e1234, 0.0, 1.0);
     }
 }
 
@@ -16520,12 +16436,12 @@ fn lc_rotor_line_matches_reference() {
         check("lc_rotor_line", "e012", r.e012, 0.0, 1.0);
         check("lc_rotor_line", "e013", r.e013, 0.0, 1.0);
         check("lc_rotor_line", "e014", r.e014, 0.0, 1.0);
-        check("lc_rotor_line", "e023", r.e023, -0.0, 1.0);
+        check("lc_rotor_line", "e023", r.e023, 0.0, 1.0);
         check("lc_rotor_line", "e024", r.e024, 0.0, 1.0);
-        check("lc_rotor_line", "e034", r.e034, -0.0, 1.0);
-        check("lc_rotor_line", "e123", r.e123, -0.0, 1.0);
+        check("lc_rotor_line", "e034", r.e034, 0.0, 1.0);
+        check("lc_rotor_line", "e123", r.e123, 0.0, 1.0);
         check("lc_rotor_line", "e124", r.e124, 0.0, 1.0);
-        check("lc_rotor_line", "e134", r.e134, -0.0, 1.0);
+        check("lc_rotor_line", "e134", r.e134, 0.0, 1.0);
         check("lc_rotor_line", "e234", r.e234, 0.0, 1.0);
         check("lc_rotor_line", "e01234", r.e01234, 0.0, 1.0);
     }
@@ -16558,17 +16474,17 @@ fn lc_rotor_line_matches_reference() {
         check("lc_rotor_line", "e2", r.e2, 0.0, 1.0);
         check("lc_rotor_line", "e3", r.e3, 0.0, 1.0);
         check("lc_rotor_line", "e4", r.e4, 0.0, 1.0);
-        check("lc_rotor_line", "e012", r.e012, -0.0, 1.0);
+        check("lc_rotor_line", "e012", r.e012, 0.0, 1.0);
         check("lc_rotor_line", "e013", r.e013, 0.0, 1.0);
         check("lc_rotor_line", "e014", r.e014, 0.0, 1.0);
-        check("lc_rotor_line", "e023", r.e023, -0.0, 1.0);
+        check("lc_rotor_line", "e023", r.e023, 0.0, 1.0);
         check("lc_rotor_line", "e024", r.e024, 0.0, 1.0);
         check("lc_rotor_line", "e034", r.e034, 0.0, 1.0);
-        check("lc_rotor_line", "e123", r.e123, -0.0, 1.0);
+        check("lc_rotor_line", "e123", r.e123, 0.0, 1.0);
         check("lc_rotor_line", "e124", r.e124, 0.0, 1.0);
-        check("lc_rotor_line", "e134", r.e134, -0.0, 1.0);
+        check("lc_rotor_line", "e134", r.e134, 0.0, 1.0);
         check("lc_rotor_line", "e234", r.e234, 0.0, 1.0);
-        check("lc_rotor_line", "e01234", r.e01234, -0.0, 1.0);
+        check("lc_rotor_line", "e01234", r.e01234, 0.0, 1.0);
     }
 }
 
@@ -16605,9 +16521,9 @@ fn lc_rotor_point_matches_reference() {
         check("lc_rotor_point", "e24", r.e24, 0.0, 1.0);
         check("lc_rotor_point", "e34", r.e34, 0.0, 1.0);
         check("lc_rotor_point", "e0123", r.e0123, 0.0, 1.0);
-        check("lc_rotor_point", "e0124", r.e0124, -0.0, 1.0);
+        check("lc_rotor_point", "e0124", r.e0124, 0.0, 1.0);
         check("lc_rotor_point", "e0134", r.e0134, 0.0, 1.0);
-        check("lc_rotor_point", "e0234", r.e0234, -0.0, 1.0);
+        check("lc_rotor_point", "e0234", r.e0234, 0.0, 1.0);
         check("lc_rotor_point", "e1234", r.e1234, 0.0, 1.0);
     }
     {
@@ -16682,7 +16598,7 @@ fn lc_rotor_direction_matches_reference() {
         check("lc_rotor_direction", "e0123", r.e0123, 0.0, 1.0);
         check("lc_rotor_direction", "e0124", r.e0124, 0.0, 1.0);
         check("lc_rotor_direction", "e0134", r.e0134, 0.0, 1.0);
-        check("lc_rotor_direction", "e0234", r.e0234, -0.0, 1.0);
+        check("lc_rotor_direction", "e0234", r.e0234, 0.0, 1.0);
         check("lc_rotor_direction", "e1234", r.e1234, 0.0, 1.0);
     }
     {
@@ -16753,7 +16669,7 @@ fn lc_rotor_rotor_matches_reference() {
         check("lc_rotor_rotor", "e23", r.e23, 0.0, 1.0);
         check("lc_rotor_rotor", "e24", r.e24, 0.0, 1.0);
         check("lc_rotor_rotor", "e34", r.e34, 0.0, 1.0);
-        check("lc_rotor_rotor", "e1234", r.e1234, -0.0, 1.0);
+        check("lc_rotor_rotor", "e1234", r.e1234, 0.0, 1.0);
     }
     {
         let a0 = lib::Rotor {
@@ -16889,7 +16805,7 @@ fn lc_rotor_motor_matches_reference() {
         check("lc_rotor_motor", "e0124", r.e0124, 0.0, 1.0);
         check("lc_rotor_motor", "e0134", r.e0134, 0.0, 1.0);
         check("lc_rotor_motor", "e0234", r.e0234, 0.0, 1.0);
-        check("lc_rotor_motor", "e1234", r.e1234, -0.0, 1.0);
+        check("lc_rotor_motor", "e1234", r.e1234, 0.0, 1.0);
     }
     {
         let a0 = lib::Rotor {
@@ -16933,10 +16849,10 @@ fn lc_rotor_motor_matches_reference() {
         check("lc_rotor_motor", "e24", r.e24, 0.0, 1.0);
         check("lc_rotor_motor", "e34", r.e34, 0.0, 1.0);
         check("lc_rotor_motor", "e0123", r.e0123, 0.0, 1.0);
-        check("lc_rotor_motor", "e0124", r.e0124, -0.0, 1.0);
+        check("lc_rotor_motor", "e0124", r.e0124, 0.0, 1.0);
         check("lc_rotor_motor", "e0134", r.e0134, 0.0, 1.0);
-        check("lc_rotor_motor", "e0234", r.e0234, -0.0, 1.0);
-        check("lc_rotor_motor", "e1234", r.e1234, -0.0, 1.0);
+        check("lc_rotor_motor", "e0234", r.e0234, 0.0, 1.0);
+        check("lc_rotor_motor", "e1234", r.e1234, 0.0, 1.0);
     }
 }
 
@@ -17017,7 +16933,7 @@ fn lc_translator_plane_matches_reference() {
         check("lc_translator_plane", "e04", r.e04, 0.0, 1.0);
         check("lc_translator_plane", "e12", r.e12, 0.0, 1.0);
         check("lc_translator_plane", "e13", r.e13, 0.0, 1.0);
-        check("lc_translator_plane", "e14", r.e14, -0.0, 1.0);
+        check("lc_translator_plane", "e14", r.e14, 0.0, 1.0);
         check("lc_translator_plane", "e23", r.e23, 0.0, 1.0);
         check("lc_translator_plane", "e24", r.e24, 0.0, 1.0);
         check("lc_translator_plane", "e34", r.e34, 0.0, 1.0);
@@ -17049,7 +16965,7 @@ fn lc_translator_plane_matches_reference() {
         check("lc_translator_plane", "e04", r.e04, 0.0, 1.0);
         check("lc_translator_plane", "e12", r.e12, 0.0, 1.0);
         check("lc_translator_plane", "e13", r.e13, 0.0, 1.0);
-        check("lc_translator_plane", "e14", r.e14, -0.0, 1.0);
+        check("lc_translator_plane", "e14", r.e14, 0.0, 1.0);
         check("lc_translator_plane", "e23", r.e23, 0.0, 1.0);
         check("lc_translator_plane", "e24", r.e24, 0.0, 1.0);
         check("lc_translator_plane", "e34", r.e34, 0.0, 1.0);
@@ -17079,13 +16995,13 @@ fn lc_translator_line_matches_reference() {
             e234: -0.22611350280468748,
         };
         let r = lib::lc_translator_line(a0, a1);
-        check("lc_translator_line", "e012", r.e012, -0.0, 1.0);
+        check("lc_translator_line", "e012", r.e012, 0.0, 1.0);
         check("lc_translator_line", "e013", r.e013, 0.0, 1.0);
         check("lc_translator_line", "e014", r.e014, 0.0, 1.0);
         check("lc_translator_line", "e023", r.e023, 0.0, 1.0);
         check("lc_translator_line", "e024", r.e024, 0.0, 1.0);
         check("lc_translator_line", "e034", r.e034, 0.0, 1.0);
-        check("lc_translator_line", "e123", r.e123, -0.0, 1.0);
+        check("lc_translator_line", "e123", r.e123, 0.0, 1.0);
         check("lc_translator_line", "e124", r.e124, 0.0, 1.0);
         check("lc_translator_line", "e134", r.e134, 0.0, 1.0);
         check("lc_translator_line", "e234", r.e234, 0.0, 1.0);
@@ -17111,15 +17027,15 @@ fn lc_translator_line_matches_reference() {
             e234: 0.0,
         };
         let r = lib::lc_translator_line(a0, a1);
-        check("lc_translator_line", "e012", r.e012, -0.0, 1.0);
+        check("lc_translator_line", "e012", r.e012, 0.0, 1.0);
         check("lc_translator_line", "e013", r.e013, 0.0, 1.0);
         check("lc_translator_line", "e014", r.e014, 0.0, 1.0);
-        check("lc_translator_line", "e023", r.e023, -0.0, 1.0);
+        check("lc_translator_line", "e023", r.e023, 0.0, 1.0);
         check("lc_translator_line", "e024", r.e024, 0.0, 1.0);
-        check("lc_translator_line", "e034", r.e034, -0.0, 1.0);
-        check("lc_translator_line", "e123", r.e123, -0.0, 1.0);
+        check("lc_translator_line", "e034", r.e034, 0.0, 1.0);
+        check("lc_translator_line", "e123", r.e123, 0.0, 1.0);
         check("lc_translator_line", "e124", r.e124, 0.0, 1.0);
-        check("lc_translator_line", "e134", r.e134, -0.0, 1.0);
+        check("lc_translator_line", "e134", r.e134, 0.0, 1.0);
         check("lc_translator_line", "e234", r.e234, 0.0, 1.0);
     }
 }
@@ -17143,9 +17059,9 @@ fn lc_translator_point_matches_reference() {
         };
         let r = lib::lc_translator_point(a0, a1);
         check("lc_translator_point", "e0123", r.e0123, 0.0, 1.0);
-        check("lc_translator_point", "e0124", r.e0124, -0.0, 1.0);
+        check("lc_translator_point", "e0124", r.e0124, 0.0, 1.0);
         check("lc_translator_point", "e0134", r.e0134, 0.0, 1.0);
-        check("lc_translator_point", "e0234", r.e0234, -0.0, 1.0);
+        check("lc_translator_point", "e0234", r.e0234, 0.0, 1.0);
         check("lc_translator_point", "e1234", r.e1234, 0.0, 1.0);
     }
     {
@@ -17210,9 +17126,9 @@ fn lc_translator_direction_matches_reference() {
         };
         let r = lib::lc_translator_direction(a0, a1);
         check("lc_translator_direction", "e0123", r.e0123, 0.0, 1.0);
-        check("lc_translator_direction", "e0124", r.e0124, -0.0, 1.0);
+        check("lc_translator_direction", "e0124", r.e0124, 0.0, 1.0);
         check("lc_translator_direction", "e0134", r.e0134, 0.0, 1.0);
-        check("lc_translator_direction", "e0234", r.e0234, -0.0, 1.0);
+        check("lc_translator_direction", "e0234", r.e0234, 0.0, 1.0);
     }
 }
 
@@ -17240,7 +17156,7 @@ fn lc_translator_rotor_matches_reference() {
         check("lc_translator_rotor", "s", r.s, 0.0, 1.0);
         check("lc_translator_rotor", "e12", r.e12, 0.0, 1.0);
         check("lc_translator_rotor", "e13", r.e13, 0.0, 1.0);
-        check("lc_translator_rotor", "e14", r.e14, -0.0, 1.0);
+        check("lc_translator_rotor", "e14", r.e14, 0.0, 1.0);
         check("lc_translator_rotor", "e23", r.e23, 0.0, 1.0);
         check("lc_translator_rotor", "e24", r.e24, 0.0, 1.0);
         check("lc_translator_rotor", "e34", r.e34, 0.0, 1.0);
@@ -17365,10 +17281,10 @@ fn lc_translator_motor_matches_reference() {
         check("lc_translator_motor", "e24", r.e24, 0.0, 1.0);
         check("lc_translator_motor", "e34", r.e34, 0.0, 1.0);
         check("lc_translator_motor", "e0123", r.e0123, 0.0, 1.0);
-        check("lc_translator_motor", "e0124", r.e0124, -0.0, 1.0);
+        check("lc_translator_motor", "e0124", r.e0124, 0.0, 1.0);
         check("lc_translator_motor", "e0134", r.e0134, 0.0, 1.0);
         check("lc_translator_motor", "e0234", r.e0234, 0.0, 1.0);
-        check("lc_translator_motor", "e1234", r.e1234, -0.0, 1.0);
+        check("lc_translator_motor", "e1234", r.e1234, 0.0, 1.0);
     }
     {
         let a0 = lib::Translator {
@@ -17404,15 +17320,15 @@ fn lc_translator_motor_matches_reference() {
         check("lc_translator_motor", "e04", r.e04, 0.0, 1.0);
         check("lc_translator_motor", "e12", r.e12, 0.0, 1.0);
         check("lc_translator_motor", "e13", r.e13, 0.0, 1.0);
-        check("lc_translator_motor", "e14", r.e14, -0.0, 1.0);
+        check("lc_translator_motor", "e14", r.e14, 0.0, 1.0);
         check("lc_translator_motor", "e23", r.e23, 0.0, 1.0);
         check("lc_translator_motor", "e24", r.e24, 0.0, 1.0);
         check("lc_translator_motor", "e34", r.e34, 0.0, 1.0);
         check("lc_translator_motor", "e0123", r.e0123, 0.0, 1.0);
-        check("lc_translator_motor", "e0124", r.e0124, -0.0, 1.0);
+        check("lc_translator_motor", "e0124", r.e0124, 0.0, 1.0);
         check("lc_translator_motor", "e0134", r.e0134, 0.0, 1.0);
-        check("lc_translator_motor", "e0234", r.e0234, -0.0, 1.0);
-        check("lc_translator_motor", "e1234", r.e1234, -0.0, 1.0);
+        check("lc_translator_motor", "e0234", r.e0234, 0.0, 1.0);
+        check("lc_translator_motor", "e1234", r.e1234, 0.0, 1.0);
     }
 }
 
@@ -17527,7 +17443,7 @@ fn lc_motor_plane_matches_reference() {
         check("lc_motor_plane", "e04", r.e04, 0.0, 1.0);
         check("lc_motor_plane", "e12", r.e12, 0.0, 1.0);
         check("lc_motor_plane", "e13", r.e13, 0.0, 1.0);
-        check("lc_motor_plane", "e14", r.e14, -0.0, 1.0);
+        check("lc_motor_plane", "e14", r.e14, 0.0, 1.0);
         check("lc_motor_plane", "e23", r.e23, 0.0, 1.0);
         check("lc_motor_plane", "e24", r.e24, 0.0, 1.0);
         check("lc_motor_plane", "e34", r.e34, 0.0, 1.0);
@@ -17576,15 +17492,15 @@ fn lc_motor_plane_matches_reference() {
         check("lc_motor_plane", "e04", r.e04, 0.0, 1.0);
         check("lc_motor_plane", "e12", r.e12, 0.0, 1.0);
         check("lc_motor_plane", "e13", r.e13, 0.0, 1.0);
-        check("lc_motor_plane", "e14", r.e14, -0.0, 1.0);
+        check("lc_motor_plane", "e14", r.e14, 0.0, 1.0);
         check("lc_motor_plane", "e23", r.e23, 0.0, 1.0);
         check("lc_motor_plane", "e24", r.e24, 0.0, 1.0);
         check("lc_motor_plane", "e34", r.e34, 0.0, 1.0);
         check("lc_motor_plane", "e0123", r.e0123, 0.0, 1.0);
-        check("lc_motor_plane", "e0124", r.e0124, -0.0, 1.0);
+        check("lc_motor_plane", "e0124", r.e0124, 0.0, 1.0);
         check("lc_motor_plane", "e0134", r.e0134, 0.0, 1.0);
-        check("lc_motor_plane", "e0234", r.e0234, -0.0, 1.0);
-        check("lc_motor_plane", "e1234", r.e1234, -0.0, 1.0);
+        check("lc_motor_plane", "e0234", r.e0234, 0.0, 1.0);
+        check("lc_motor_plane", "e1234", r.e1234, 0.0, 1.0);
     }
 }
 
@@ -17630,12 +17546,12 @@ fn lc_motor_line_matches_reference() {
         check("lc_motor_line", "e012", r.e012, 0.0, 1.0);
         check("lc_motor_line", "e013", r.e013, 0.0, 1.0);
         check("lc_motor_line", "e014", r.e014, 0.0, 1.0);
-        check("lc_motor_line", "e023", r.e023, -0.0, 1.0);
+        check("lc_motor_line", "e023", r.e023, 0.0, 1.0);
         check("lc_motor_line", "e024", r.e024, 0.0, 1.0);
         check("lc_motor_line", "e034", r.e034, 0.0, 1.0);
-        check("lc_motor_line", "e123", r.e123, -0.0, 1.0);
+        check("lc_motor_line", "e123", r.e123, 0.0, 1.0);
         check("lc_motor_line", "e124", r.e124, 0.0, 1.0);
-        check("lc_motor_line", "e134", r.e134, -0.0, 1.0);
+        check("lc_motor_line", "e134", r.e134, 0.0, 1.0);
         check("lc_motor_line", "e234", r.e234, 0.0, 1.0);
         check("lc_motor_line", "e01234", r.e01234, 0.0, 1.0);
     }
@@ -17679,14 +17595,14 @@ fn lc_motor_line_matches_reference() {
         check("lc_motor_line", "e012", r.e012, 0.0, 1.0);
         check("lc_motor_line", "e013", r.e013, 0.0, 1.0);
         check("lc_motor_line", "e014", r.e014, 0.0, 1.0);
-        check("lc_motor_line", "e023", r.e023, -0.0, 1.0);
+        check("lc_motor_line", "e023", r.e023, 0.0, 1.0);
         check("lc_motor_line", "e024", r.e024, 0.0, 1.0);
-        check("lc_motor_line", "e034", r.e034, -0.0, 1.0);
-        check("lc_motor_line", "e123", r.e123, -0.0, 1.0);
+        check("lc_motor_line", "e034", r.e034, 0.0, 1.0);
+        check("lc_motor_line", "e123", r.e123, 0.0, 1.0);
         check("lc_motor_line", "e124", r.e124, 0.0, 1.0);
-        check("lc_motor_line", "e134", r.e134, -0.0, 1.0);
+        check("lc_motor_line", "e134", r.e134, 0.0, 1.0);
         check("lc_motor_line", "e234", r.e234, 0.0, 1.0);
-        check("lc_motor_line", "e01234", r.e01234, -0.0, 1.0);
+        check("lc_motor_line", "e01234", r.e01234, 0.0, 1.0);
     }
 }
 
@@ -17731,9 +17647,9 @@ fn lc_motor_point_matches_reference() {
         check("lc_motor_point", "e24", r.e24, 0.0, 1.0);
         check("lc_motor_point", "e34", r.e34, 0.0, 1.0);
         check("lc_motor_point", "e0123", r.e0123, 0.0, 1.0);
-        check("lc_motor_point", "e0124", r.e0124, -0.0, 1.0);
+        check("lc_motor_point", "e0124", r.e0124, 0.0, 1.0);
         check("lc_motor_point", "e0134", r.e0134, 0.0, 1.0);
-        check("lc_motor_point", "e0234", r.e0234, -0.0, 1.0);
+        check("lc_motor_point", "e0234", r.e0234, 0.0, 1.0);
         check("lc_motor_point", "e1234", r.e1234, 0.0, 1.0);
     }
     {
@@ -17770,15 +17686,15 @@ fn lc_motor_point_matches_reference() {
         check("lc_motor_point", "e04", r.e04, 0.0, 1.0);
         check("lc_motor_point", "e12", r.e12, 0.0, 1.0);
         check("lc_motor_point", "e13", r.e13, 0.0, 1.0);
-        check("lc_motor_point", "e14", r.e14, -0.0, 1.0);
+        check("lc_motor_point", "e14", r.e14, 0.0, 1.0);
         check("lc_motor_point", "e23", r.e23, 0.0, 1.0);
         check("lc_motor_point", "e24", r.e24, 0.0, 1.0);
         check("lc_motor_point", "e34", r.e34, 0.0, 1.0);
         check("lc_motor_point", "e0123", r.e0123, 0.0, 1.0);
-        check("lc_motor_point", "e0124", r.e0124, -0.0, 1.0);
+        check("lc_motor_point", "e0124", r.e0124, 0.0, 1.0);
         check("lc_motor_point", "e0134", r.e0134, 0.0, 1.0);
-        check("lc_motor_point", "e0234", r.e0234, -0.0, 1.0);
-        check("lc_motor_point", "e1234", r.e1234, -0.0, 1.0);
+        check("lc_motor_point", "e0234", r.e0234, 0.0, 1.0);
+        check("lc_motor_point", "e1234", r.e1234, 0.0, 1.0);
     }
 }
 
@@ -17824,7 +17740,7 @@ fn lc_motor_direction_matches_reference() {
         check("lc_motor_direction", "e0123", r.e0123, 0.0, 1.0);
         check("lc_motor_direction", "e0124", r.e0124, 0.0, 1.0);
         check("lc_motor_direction", "e0134", r.e0134, 0.0, 1.0);
-        check("lc_motor_direction", "e0234", r.e0234, -0.0, 1.0);
+        check("lc_motor_direction", "e0234", r.e0234, 0.0, 1.0);
         check("lc_motor_direction", "e1234", r.e1234, 0.0, 1.0);
     }
     {
@@ -17946,11 +17862,11 @@ fn lc_motor_rotor_matches_reference() {
         check("lc_motor_rotor", "s", r.s, 0.0, 1.0);
         check("lc_motor_rotor", "e12", r.e12, 0.0, 1.0);
         check("lc_motor_rotor", "e13", r.e13, 0.0, 1.0);
-        check("lc_motor_rotor", "e14", r.e14, -0.0, 1.0);
+        check("lc_motor_rotor", "e14", r.e14, 0.0, 1.0);
         check("lc_motor_rotor", "e23", r.e23, 0.0, 1.0);
         check("lc_motor_rotor", "e24", r.e24, 0.0, 1.0);
         check("lc_motor_rotor", "e34", r.e34, 0.0, 1.0);
-        check("lc_motor_rotor", "e1234", r.e1234, -0.0, 1.0);
+        check("lc_motor_rotor", "e1234", r.e1234, 0.0, 1.0);
     }
 }
 
@@ -18079,7 +17995,7 @@ fn lc_motor_motor_matches_reference() {
         check("lc_motor_motor", "e0124", r.e0124, 0.0, 1.0);
         check("lc_motor_motor", "e0134", r.e0134, 0.0, 1.0);
         check("lc_motor_motor", "e0234", r.e0234, 0.0, 1.0);
-        check("lc_motor_motor", "e1234", r.e1234, -0.0, 1.0);
+        check("lc_motor_motor", "e1234", r.e1234, 0.0, 1.0);
     }
     {
         let a0 = lib::Motor {
@@ -21052,9 +20968,9 @@ fn hodge_hyperplane_matches_reference() {
         };
         let r = lib::hodge_hyperplane(a0);
         check("hodge_hyperplane", "e0123", r.e0123, 0.0, 1.0);
-        check("hodge_hyperplane", "e0124", r.e0124, -0.0, 1.0);
+        check("hodge_hyperplane", "e0124", r.e0124, 0.0, 1.0);
         check("hodge_hyperplane", "e0134", r.e0134, 0.0, 1.0);
-        check("hodge_hyperplane", "e0234", r.e0234, -0.0, 1.0);
+        check("hodge_hyperplane", "e0234", r.e0234, 0.0, 1.0);
         check("hodge_hyperplane", "e1234", r.e1234, 0.0, 1.0);
     }
     {
@@ -21067,9 +20983,9 @@ fn hodge_hyperplane_matches_reference() {
         };
         let r = lib::hodge_hyperplane(a0);
         check("hodge_hyperplane", "e0123", r.e0123, 0.0, 1.0);
-        check("hodge_hyperplane", "e0124", r.e0124, -0.0, 1.0);
+        check("hodge_hyperplane", "e0124", r.e0124, 0.0, 1.0);
         check("hodge_hyperplane", "e0134", r.e0134, 0.0, 1.0);
-        check("hodge_hyperplane", "e0234", r.e0234, -0.0, 1.0);
+        check("hodge_hyperplane", "e0234", r.e0234, 0.0, 1.0);
         check("hodge_hyperplane", "e1234", r.e1234, -0.412221360635, 1.0);
     }
 }
@@ -21091,14 +21007,14 @@ fn hodge_plane_matches_reference() {
         };
         let r = lib::hodge_plane(a0);
         check("hodge_plane", "e012", r.e012, 0.0, 1.0);
-        check("hodge_plane", "e013", r.e013, -0.0, 1.0);
+        check("hodge_plane", "e013", r.e013, 0.0, 1.0);
         check("hodge_plane", "e014", r.e014, 0.0, 1.0);
         check("hodge_plane", "e023", r.e023, 0.0, 1.0);
-        check("hodge_plane", "e024", r.e024, -0.0, 1.0);
+        check("hodge_plane", "e024", r.e024, 0.0, 1.0);
         check("hodge_plane", "e034", r.e034, 0.0, 1.0);
-        check("hodge_plane", "e123", r.e123, -0.0, 1.0);
+        check("hodge_plane", "e123", r.e123, 0.0, 1.0);
         check("hodge_plane", "e124", r.e124, 0.0, 1.0);
-        check("hodge_plane", "e134", r.e134, -0.0, 1.0);
+        check("hodge_plane", "e134", r.e134, 0.0, 1.0);
         check("hodge_plane", "e234", r.e234, 0.0, 1.0);
     }
     {
@@ -21116,10 +21032,10 @@ fn hodge_plane_matches_reference() {
         };
         let r = lib::hodge_plane(a0);
         check("hodge_plane", "e012", r.e012, 0.0, 1.50898368849);
-        check("hodge_plane", "e013", r.e013, -0.0, 1.50898368849);
+        check("hodge_plane", "e013", r.e013, 0.0, 1.50898368849);
         check("hodge_plane", "e014", r.e014, 0.0, 1.50898368849);
         check("hodge_plane", "e023", r.e023, 0.0, 1.50898368849);
-        check("hodge_plane", "e024", r.e024, -0.0, 1.50898368849);
+        check("hodge_plane", "e024", r.e024, 0.0, 1.50898368849);
         check("hodge_plane", "e034", r.e034, 0.0, 1.50898368849);
         check("hodge_plane", "e123", r.e123, 1.449868350413, 1.50898368849);
         check("hodge_plane", "e124", r.e124, -1.50898368849, 1.50898368849);
@@ -21151,14 +21067,14 @@ fn hodge_line_matches_reference() {
         };
         let r = lib::hodge_line(a0);
         check("hodge_line", "e01", r.e01, 0.0, 1.0);
-        check("hodge_line", "e02", r.e02, -0.0, 1.0);
+        check("hodge_line", "e02", r.e02, 0.0, 1.0);
         check("hodge_line", "e03", r.e03, 0.0, 1.0);
-        check("hodge_line", "e04", r.e04, -0.0, 1.0);
+        check("hodge_line", "e04", r.e04, 0.0, 1.0);
         check("hodge_line", "e12", r.e12, 0.0, 1.0);
-        check("hodge_line", "e13", r.e13, -0.0, 1.0);
+        check("hodge_line", "e13", r.e13, 0.0, 1.0);
         check("hodge_line", "e14", r.e14, 0.0, 1.0);
         check("hodge_line", "e23", r.e23, 0.0, 1.0);
-        check("hodge_line", "e24", r.e24, -0.0, 1.0);
+        check("hodge_line", "e24", r.e24, 0.0, 1.0);
         check("hodge_line", "e34", r.e34, 0.0, 1.0);
     }
     {
@@ -21176,9 +21092,9 @@ fn hodge_line_matches_reference() {
         };
         let r = lib::hodge_line(a0);
         check("hodge_line", "e01", r.e01, 0.0, 2.010974642806);
-        check("hodge_line", "e02", r.e02, -0.0, 2.010974642806);
+        check("hodge_line", "e02", r.e02, 0.0, 2.010974642806);
         check("hodge_line", "e03", r.e03, 0.0, 2.010974642806);
-        check("hodge_line", "e04", r.e04, -0.0, 2.010974642806);
+        check("hodge_line", "e04", r.e04, 0.0, 2.010974642806);
         check("hodge_line", "e12", r.e12, -2.010974642806, 2.010974642806);
         check("hodge_line", "e13", r.e13, -0.4148958215208, 2.010974642806);
         check("hodge_line", "e14", r.e14, -1.639531382365, 2.010974642806);
@@ -21200,9 +21116,9 @@ fn hodge_point_matches_reference() {
         };
         let r = lib::hodge_point(a0);
         check("hodge_point", "e0", r.e0, 0.0, 1.0);
-        check("hodge_point", "e1", r.e1, -0.0, 1.0);
+        check("hodge_point", "e1", r.e1, 0.0, 1.0);
         check("hodge_point", "e2", r.e2, 0.0, 1.0);
-        check("hodge_point", "e3", r.e3, -0.0, 1.0);
+        check("hodge_point", "e3", r.e3, 0.0, 1.0);
         check("hodge_point", "e4", r.e4, 0.0, 1.0);
     }
     {
@@ -21245,19 +21161,19 @@ fn hodge_motor_matches_reference() {
         };
         let r = lib::hodge_motor(a0);
         check("hodge_motor", "e0", r.e0, 0.0, 1.0);
-        check("hodge_motor", "e1", r.e1, -0.0, 1.0);
+        check("hodge_motor", "e1", r.e1, 0.0, 1.0);
         check("hodge_motor", "e2", r.e2, 0.0, 1.0);
-        check("hodge_motor", "e3", r.e3, -0.0, 1.0);
+        check("hodge_motor", "e3", r.e3, 0.0, 1.0);
         check("hodge_motor", "e4", r.e4, 0.0, 1.0);
         check("hodge_motor", "e012", r.e012, 0.0, 1.0);
-        check("hodge_motor", "e013", r.e013, -0.0, 1.0);
+        check("hodge_motor", "e013", r.e013, 0.0, 1.0);
         check("hodge_motor", "e014", r.e014, 0.0, 1.0);
         check("hodge_motor", "e023", r.e023, 0.0, 1.0);
-        check("hodge_motor", "e024", r.e024, -0.0, 1.0);
+        check("hodge_motor", "e024", r.e024, 0.0, 1.0);
         check("hodge_motor", "e034", r.e034, 0.0, 1.0);
-        check("hodge_motor", "e123", r.e123, -0.0, 1.0);
+        check("hodge_motor", "e123", r.e123, 0.0, 1.0);
         check("hodge_motor", "e124", r.e124, 0.0, 1.0);
-        check("hodge_motor", "e134", r.e134, -0.0, 1.0);
+        check("hodge_motor", "e134", r.e134, 0.0, 1.0);
         check("hodge_motor", "e234", r.e234, 0.0, 1.0);
         check("hodge_motor", "e01234", r.e01234, 0.0, 1.0);
     }
@@ -21381,19 +21297,19 @@ fn hodge_rotor_matches_reference() {
         };
         let r = lib::hodge_rotor(a0);
         check("hodge_rotor", "e0", r.e0, 0.0, 1.0);
-        check("hodge_rotor", "e1", r.e1, -0.0, 1.0);
+        check("hodge_rotor", "e1", r.e1, 0.0, 1.0);
         check("hodge_rotor", "e2", r.e2, 0.0, 1.0);
-        check("hodge_rotor", "e3", r.e3, -0.0, 1.0);
+        check("hodge_rotor", "e3", r.e3, 0.0, 1.0);
         check("hodge_rotor", "e4", r.e4, 0.0, 1.0);
         check("hodge_rotor", "e012", r.e012, 0.0, 1.0);
-        check("hodge_rotor", "e013", r.e013, -0.0, 1.0);
+        check("hodge_rotor", "e013", r.e013, 0.0, 1.0);
         check("hodge_rotor", "e014", r.e014, 0.0, 1.0);
         check("hodge_rotor", "e023", r.e023, 0.0, 1.0);
-        check("hodge_rotor", "e024", r.e024, -0.0, 1.0);
+        check("hodge_rotor", "e024", r.e024, 0.0, 1.0);
         check("hodge_rotor", "e034", r.e034, 0.0, 1.0);
-        check("hodge_rotor", "e123", r.e123, -0.0, 1.0);
+        check("hodge_rotor", "e123", r.e123, 0.0, 1.0);
         check("hodge_rotor", "e124", r.e124, 0.0, 1.0);
-        check("hodge_rotor", "e134", r.e134, -0.0, 1.0);
+        check("hodge_rotor", "e134", r.e134, 0.0, 1.0);
         check("hodge_rotor", "e234", r.e234, 0.0, 1.0);
         check("hodge_rotor", "e01234", r.e01234, 0.0, 1.0);
     }
@@ -21410,9 +21326,9 @@ fn hodge_rotor_matches_reference() {
         };
         let r = lib::hodge_rotor(a0);
         check("hodge_rotor", "e0", r.e0, 107.3573630544, 2376.876311146);
-        check("hodge_rotor", "e1", r.e1, -0.0, 2376.876311146);
+        check("hodge_rotor", "e1", r.e1, 0.0, 2376.876311146);
         check("hodge_rotor", "e2", r.e2, 0.0, 2376.876311146);
-        check("hodge_rotor", "e3", r.e3, -0.0, 2376.876311146);
+        check("hodge_rotor", "e3", r.e3, 0.0, 2376.876311146);
         check("hodge_rotor", "e4", r.e4, 0.0, 2376.876311146);
         check(
             "hodge_rotor",
@@ -21450,9 +21366,9 @@ fn hodge_rotor_matches_reference() {
             -287.3252839587,
             2376.876311146,
         );
-        check("hodge_rotor", "e123", r.e123, -0.0, 2376.876311146);
+        check("hodge_rotor", "e123", r.e123, 0.0, 2376.876311146);
         check("hodge_rotor", "e124", r.e124, 0.0, 2376.876311146);
-        check("hodge_rotor", "e134", r.e134, -0.0, 2376.876311146);
+        check("hodge_rotor", "e134", r.e134, 0.0, 2376.876311146);
         check("hodge_rotor", "e234", r.e234, 0.0, 2376.876311146);
         check(
             "hodge_rotor",
@@ -21476,19 +21392,19 @@ fn hodge_translator_matches_reference() {
         };
         let r = lib::hodge_translator(a0);
         check("hodge_translator", "e0", r.e0, 0.0, 1.0);
-        check("hodge_translator", "e1", r.e1, -0.0, 1.0);
+        check("hodge_translator", "e1", r.e1, 0.0, 1.0);
         check("hodge_translator", "e2", r.e2, 0.0, 1.0);
-        check("hodge_translator", "e3", r.e3, -0.0, 1.0);
+        check("hodge_translator", "e3", r.e3, 0.0, 1.0);
         check("hodge_translator", "e4", r.e4, 0.0, 1.0);
         check("hodge_translator", "e012", r.e012, 0.0, 1.0);
-        check("hodge_translator", "e013", r.e013, -0.0, 1.0);
+        check("hodge_translator", "e013", r.e013, 0.0, 1.0);
         check("hodge_translator", "e014", r.e014, 0.0, 1.0);
         check("hodge_translator", "e023", r.e023, 0.0, 1.0);
-        check("hodge_translator", "e024", r.e024, -0.0, 1.0);
+        check("hodge_translator", "e024", r.e024, 0.0, 1.0);
         check("hodge_translator", "e034", r.e034, 0.0, 1.0);
-        check("hodge_translator", "e123", r.e123, -0.0, 1.0);
+        check("hodge_translator", "e123", r.e123, 0.0, 1.0);
         check("hodge_translator", "e124", r.e124, 0.0, 1.0);
-        check("hodge_translator", "e134", r.e134, -0.0, 1.0);
+        check("hodge_translator", "e134", r.e134, 0.0, 1.0);
         check("hodge_translator", "e234", r.e234, 0.0, 1.0);
         check("hodge_translator", "e01234", r.e01234, 0.0, 1.0);
     }
@@ -21502,15 +21418,15 @@ fn hodge_translator_matches_reference() {
         };
         let r = lib::hodge_translator(a0);
         check("hodge_translator", "e0", r.e0, 0.0, 1278.609976396);
-        check("hodge_translator", "e1", r.e1, -0.0, 1278.609976396);
+        check("hodge_translator", "e1", r.e1, 0.0, 1278.609976396);
         check("hodge_translator", "e2", r.e2, 0.0, 1278.609976396);
-        check("hodge_translator", "e3", r.e3, -0.0, 1278.609976396);
+        check("hodge_translator", "e3", r.e3, 0.0, 1278.609976396);
         check("hodge_translator", "e4", r.e4, 0.0, 1278.609976396);
         check("hodge_translator", "e012", r.e012, 0.0, 1278.609976396);
-        check("hodge_translator", "e013", r.e013, -0.0, 1278.609976396);
+        check("hodge_translator", "e013", r.e013, 0.0, 1278.609976396);
         check("hodge_translator", "e014", r.e014, 0.0, 1278.609976396);
         check("hodge_translator", "e023", r.e023, 0.0, 1278.609976396);
-        check("hodge_translator", "e024", r.e024, -0.0, 1278.609976396);
+        check("hodge_translator", "e024", r.e024, 0.0, 1278.609976396);
         check("hodge_translator", "e034", r.e034, 0.0, 1278.609976396);
         check(
             "hodge_translator",

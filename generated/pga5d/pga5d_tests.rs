@@ -15981,7 +15981,7 @@ fn wedge_space_rotor_matches_reference() {
             e2345: -1.4629368832657104,
         };
         let r = lib::wedge_space_rotor(a0, a1);
-        check("wedge_space_rotor", "s", r.s, -0.0, 1.0);
+        check("wedge_space_rotor", "s", r.s, 0.0, 1.0);
         check("wedge_space_rotor", "e01", r.e01, 0.0, 1.0);
         check("wedge_space_rotor", "e02", r.e02, 0.0, 1.0);
         check("wedge_space_rotor", "e03", r.e03, 0.0, 1.0);
@@ -16211,7 +16211,7 @@ fn wedge_space_translator_matches_reference() {
             e05: -1.004941999716882,
         };
         let r = lib::wedge_space_translator(a0, a1);
-        check("wedge_space_translator", "s", r.s, -0.0, 1.0);
+        check("wedge_space_translator", "s", r.s, 0.0, 1.0);
         check("wedge_space_translator", "e01", r.e01, 0.0, 1.0);
         check("wedge_space_translator", "e02", r.e02, 0.0, 1.0);
         check("wedge_space_translator", "e03", r.e03, 0.0, 1.0);
@@ -16483,7 +16483,7 @@ fn wedge_space_motor_matches_reference() {
             e012345: 0.17855966283083752,
         };
         let r = lib::wedge_space_motor(a0, a1);
-        check("wedge_space_motor", "s", r.s, -0.0, 1.907412501718);
+        check("wedge_space_motor", "s", r.s, 0.0, 1.907412501718);
         check(
             "wedge_space_motor",
             "e01",
@@ -17957,7 +17957,7 @@ fn wedge_line_rotor_matches_reference() {
             e2345: 0.2365452860741891,
         };
         let r = lib::wedge_line_rotor(a0, a1);
-        check("wedge_line_rotor", "s", r.s, -0.0, 1.0);
+        check("wedge_line_rotor", "s", r.s, 0.0, 1.0);
         check("wedge_line_rotor", "e01", r.e01, 0.0, 1.0);
         check("wedge_line_rotor", "e02", r.e02, 0.0, 1.0);
         check("wedge_line_rotor", "e03", r.e03, 0.0, 1.0);
@@ -18403,7 +18403,7 @@ fn wedge_line_motor_matches_reference() {
             e012345: 1.2398106924413388,
         };
         let r = lib::wedge_line_motor(a0, a1);
-        check("wedge_line_motor", "s", r.s, -0.0, 1.0);
+        check("wedge_line_motor", "s", r.s, 0.0, 1.0);
         check("wedge_line_motor", "e01", r.e01, 0.0, 1.0);
         check("wedge_line_motor", "e02", r.e02, 0.0, 1.0);
         check("wedge_line_motor", "e03", r.e03, 0.0, 1.0);
@@ -19463,7 +19463,7 @@ fn wedge_rotor_space_matches_reference() {
             e45: 0.0,
         };
         let r = lib::wedge_rotor_space(a0, a1);
-        check("wedge_rotor_space", "s", r.s, -0.0, 1.0);
+        check("wedge_rotor_space", "s", r.s, 0.0, 1.0);
         check("wedge_rotor_space", "e01", r.e01, 0.0, 1.0);
         check("wedge_rotor_space", "e02", r.e02, 0.0, 1.0);
         check("wedge_rotor_space", "e03", r.e03, 0.0, 1.0);
@@ -19761,7 +19761,7 @@ fn wedge_rotor_line_matches_reference() {
             e2345: 0.0,
         };
         let r = lib::wedge_rotor_line(a0, a1);
-        check("wedge_rotor_line", "s", r.s, -0.0, 1.0);
+        check("wedge_rotor_line", "s", r.s, 0.0, 1.0);
         check("wedge_rotor_line", "e01", r.e01, 0.0, 1.0);
         check("wedge_rotor_line", "e02", r.e02, 0.0, 1.0);
         check("wedge_rotor_line", "e03", r.e03, 0.0, 1.0);
@@ -20084,7 +20084,7 @@ fn wedge_rotor_translator_matches_reference() {
             e05: -2.815608882173131,
         };
         let r = lib::wedge_rotor_translator(a0, a1);
-        check("wedge_rotor_translator", "s", r.s, -0.0, 1.0);
+        check("wedge_rotor_translator", "s", r.s, 0.0, 1.0);
         check("wedge_rotor_translator", "e01", r.e01, 0.0, 1.0);
         check("wedge_rotor_translator", "e02", r.e02, 0.0, 1.0);
         check("wedge_rotor_translator", "e03", r.e03, 0.0, 1.0);
@@ -20145,7 +20145,7 @@ fn wedge_rotor_translator_matches_reference() {
             e05: 0.0,
         };
         let r = lib::wedge_rotor_translator(a0, a1);
-        check("wedge_rotor_translator", "s", r.s, -0.0, 1.0);
+        check("wedge_rotor_translator", "s", r.s, 0.0, 1.0);
         check("wedge_rotor_translator", "e01", r.e01, 0.0, 1.0);
         check("wedge_rotor_translator", "e02", r.e02, 0.0, 1.0);
         check("wedge_rotor_translator", "e03", r.e03, 0.0, 1.0);
@@ -20236,7 +20236,7 @@ fn wedge_rotor_motor_matches_reference() {
             e012345: -0.5220911856170432,
         };
         let r = lib::wedge_rotor_motor(a0, a1);
-        check("wedge_rotor_motor", "s", r.s, -0.0, 1.0);
+        check("wedge_rotor_motor", "s", r.s, 0.0, 1.0);
         check("wedge_rotor_motor", "e01", r.e01, 0.0, 1.0);
         check("wedge_rotor_motor", "e02", r.e02, 0.0, 1.0);
         check("wedge_rotor_motor", "e03", r.e03, 0.0, 1.0);
@@ -20323,7 +20323,7 @@ fn wedge_rotor_motor_matches_reference() {
             e012345: 0.0,
         };
         let r = lib::wedge_rotor_motor(a0, a1);
-        check("wedge_rotor_motor", "s", r.s, -0.0, 1.0);
+        check("wedge_rotor_motor", "s", r.s, 0.0, 1.0);
         check("wedge_rotor_motor", "e01", r.e01, 0.0, 1.0);
         check("wedge_rotor_motor", "e02", r.e02, 0.0, 1.0);
         check("wedge_rotor_motor", "e03", r.e03, 0.0, 1.0);
@@ -20811,7 +20811,7 @@ fn wedge_translator_line_matches_reference() {
             e2345: 0.0,
         };
         let r = lib::wedge_translator_line(a0, a1);
-        check("wedge_translator_line", "s", r.s, -0.0, 1.0);
+        check("wedge_translator_line", "s", r.s, 0.0, 1.0);
         check("wedge_translator_line", "e01", r.e01, 0.0, 1.0);
         check("wedge_translator_line", "e02", r.e02, 0.0, 1.0);
         check("wedge_translator_line", "e03", r.e03, 0.0, 1.0);
@@ -20980,7 +20980,7 @@ fn wedge_translator_rotor_matches_reference() {
             e2345: -0.7418286784383796,
         };
         let r = lib::wedge_translator_rotor(a0, a1);
-        check("wedge_translator_rotor", "s", r.s, -0.0, 1.0);
+        check("wedge_translator_rotor", "s", r.s, 0.0, 1.0);
         check("wedge_translator_rotor", "e01", r.e01, 0.0, 1.0);
         check("wedge_translator_rotor", "e02", r.e02, 0.0, 1.0);
         check("wedge_translator_rotor", "e03", r.e03, 0.0, 1.0);
@@ -21587,7 +21587,7 @@ fn wedge_motor_space_matches_reference() {
             e45: 0.0,
         };
         let r = lib::wedge_motor_space(a0, a1);
-        check("wedge_motor_space", "s", r.s, -0.0, 1.0);
+        check("wedge_motor_space", "s", r.s, 0.0, 1.0);
         check("wedge_motor_space", "e01", r.e01, 0.0, 1.0);
         check("wedge_motor_space", "e02", r.e02, 0.0, 1.0);
         check("wedge_motor_space", "e03", r.e03, 0.0, 1.0);
@@ -21949,7 +21949,7 @@ fn wedge_motor_line_matches_reference() {
             e2345: 0.0,
         };
         let r = lib::wedge_motor_line(a0, a1);
-        check("wedge_motor_line", "s", r.s, -0.0, 1.0);
+        check("wedge_motor_line", "s", r.s, 0.0, 1.0);
         check("wedge_motor_line", "e01", r.e01, 0.0, 1.0);
         check("wedge_motor_line", "e02", r.e02, 0.0, 1.0);
         check("wedge_motor_line", "e03", r.e03, 0.0, 1.0);
@@ -22248,7 +22248,7 @@ fn wedge_motor_rotor_matches_reference() {
             e2345: 1.2001301256996806,
         };
         let r = lib::wedge_motor_rotor(a0, a1);
-        check("wedge_motor_rotor", "s", r.s, -0.0, 1.0);
+        check("wedge_motor_rotor", "s", r.s, 0.0, 1.0);
         check("wedge_motor_rotor", "e01", r.e01, 0.0, 1.0);
         check("wedge_motor_rotor", "e02", r.e02, 0.0, 1.0);
         check("wedge_motor_rotor", "e03", r.e03, 0.0, 1.0);
@@ -22871,11 +22871,11 @@ fn join_hyperplane_motor_matches_reference() {
         };
         let r = lib::join_hyperplane_motor(a0, a1);
         check("join_hyperplane_motor", "e0", r.e0, 0.0, 1.0);
-        check("join_hyperplane_motor", "e1", r.e1, -0.0, 1.0);
+        check("join_hyperplane_motor", "e1", r.e1, 0.0, 1.0);
         check("join_hyperplane_motor", "e2", r.e2, 0.0, 1.0);
-        check("join_hyperplane_motor", "e3", r.e3, -0.0, 1.0);
+        check("join_hyperplane_motor", "e3", r.e3, 0.0, 1.0);
         check("join_hyperplane_motor", "e4", r.e4, 0.0, 1.0);
-        check("join_hyperplane_motor", "e5", r.e5, -0.0, 1.0);
+        check("join_hyperplane_motor", "e5", r.e5, 0.0, 1.0);
     }
     {
         let a0 = lib::Hyperplane {
@@ -22922,11 +22922,11 @@ fn join_hyperplane_motor_matches_reference() {
         };
         let r = lib::join_hyperplane_motor(a0, a1);
         check("join_hyperplane_motor", "e0", r.e0, -0.343071329352, 1.0);
-        check("join_hyperplane_motor", "e1", r.e1, -0.0, 1.0);
+        check("join_hyperplane_motor", "e1", r.e1, 0.0, 1.0);
         check("join_hyperplane_motor", "e2", r.e2, 0.0, 1.0);
-        check("join_hyperplane_motor", "e3", r.e3, -0.0, 1.0);
+        check("join_hyperplane_motor", "e3", r.e3, 0.0, 1.0);
         check("join_hyperplane_motor", "e4", r.e4, 0.0, 1.0);
-        check("join_hyperplane_motor", "e5", r.e5, -0.0, 1.0);
+        check("join_hyperplane_motor", "e5", r.e5, 0.0, 1.0);
     }
 }
 
@@ -23040,11 +23040,11 @@ fn join_space_point_matches_reference() {
         };
         let r = lib::join_space_point(a0, a1);
         check("join_space_point", "e0", r.e0, 0.0, 1.0);
-        check("join_space_point", "e1", r.e1, -0.0, 1.0);
+        check("join_space_point", "e1", r.e1, 0.0, 1.0);
         check("join_space_point", "e2", r.e2, 0.0, 1.0);
-        check("join_space_point", "e3", r.e3, -0.0, 1.0);
+        check("join_space_point", "e3", r.e3, 0.0, 1.0);
         check("join_space_point", "e4", r.e4, 0.0, 1.0);
-        check("join_space_point", "e5", r.e5, -0.0, 1.0);
+        check("join_space_point", "e5", r.e5, 0.0, 1.0);
     }
     {
         let a0 = lib::Space {
@@ -23147,11 +23147,11 @@ fn join_space_direction_matches_reference() {
         };
         let r = lib::join_space_direction(a0, a1);
         check("join_space_direction", "e0", r.e0, 0.0, 1.0);
-        check("join_space_direction", "e1", r.e1, -0.0, 1.0);
+        check("join_space_direction", "e1", r.e1, 0.0, 1.0);
         check("join_space_direction", "e2", r.e2, 0.0, 1.0);
-        check("join_space_direction", "e3", r.e3, -0.0, 1.0);
+        check("join_space_direction", "e3", r.e3, 0.0, 1.0);
         check("join_space_direction", "e4", r.e4, 0.0, 1.0);
-        check("join_space_direction", "e5", r.e5, -0.0, 1.0);
+        check("join_space_direction", "e5", r.e5, 0.0, 1.0);
     }
     {
         let a0 = lib::Space {
@@ -23180,11 +23180,11 @@ fn join_space_direction_matches_reference() {
         };
         let r = lib::join_space_direction(a0, a1);
         check("join_space_direction", "e0", r.e0, 0.08405512770711, 1.0);
-        check("join_space_direction", "e1", r.e1, -0.0, 1.0);
+        check("join_space_direction", "e1", r.e1, 0.0, 1.0);
         check("join_space_direction", "e2", r.e2, 0.0, 1.0);
-        check("join_space_direction", "e3", r.e3, -0.0, 1.0);
+        check("join_space_direction", "e3", r.e3, 0.0, 1.0);
         check("join_space_direction", "e4", r.e4, 0.0, 1.0);
-        check("join_space_direction", "e5", r.e5, -0.0, 1.0);
+        check("join_space_direction", "e5", r.e5, 0.0, 1.0);
     }
 }
 
@@ -23327,34 +23327,34 @@ fn join_space_motor_matches_reference() {
         let r = lib::join_space_motor(a0, a1);
         check("join_space_motor", "s", r.s, 0.0, 1.0);
         check("join_space_motor", "e01", r.e01, 0.0, 1.0);
-        check("join_space_motor", "e02", r.e02, -0.0, 1.0);
+        check("join_space_motor", "e02", r.e02, 0.0, 1.0);
         check("join_space_motor", "e03", r.e03, 0.0, 1.0);
-        check("join_space_motor", "e04", r.e04, -0.0, 1.0);
+        check("join_space_motor", "e04", r.e04, 0.0, 1.0);
         check("join_space_motor", "e05", r.e05, 0.0, 1.0);
         check("join_space_motor", "e12", r.e12, 0.0, 1.0);
-        check("join_space_motor", "e13", r.e13, -0.0, 1.0);
+        check("join_space_motor", "e13", r.e13, 0.0, 1.0);
         check("join_space_motor", "e14", r.e14, 0.0, 1.0);
-        check("join_space_motor", "e15", r.e15, -0.0, 1.0);
+        check("join_space_motor", "e15", r.e15, 0.0, 1.0);
         check("join_space_motor", "e23", r.e23, 0.0, 1.0);
-        check("join_space_motor", "e24", r.e24, -0.0, 1.0);
+        check("join_space_motor", "e24", r.e24, 0.0, 1.0);
         check("join_space_motor", "e25", r.e25, 0.0, 1.0);
         check("join_space_motor", "e34", r.e34, 0.0, 1.0);
-        check("join_space_motor", "e35", r.e35, -0.0, 1.0);
+        check("join_space_motor", "e35", r.e35, 0.0, 1.0);
         check("join_space_motor", "e45", r.e45, 0.0, 1.0);
         check("join_space_motor", "e0123", r.e0123, 0.0, 1.0);
-        check("join_space_motor", "e0124", r.e0124, -0.0, 1.0);
+        check("join_space_motor", "e0124", r.e0124, 0.0, 1.0);
         check("join_space_motor", "e0125", r.e0125, 0.0, 1.0);
         check("join_space_motor", "e0134", r.e0134, 0.0, 1.0);
-        check("join_space_motor", "e0135", r.e0135, -0.0, 1.0);
+        check("join_space_motor", "e0135", r.e0135, 0.0, 1.0);
         check("join_space_motor", "e0145", r.e0145, 0.0, 1.0);
-        check("join_space_motor", "e0234", r.e0234, -0.0, 1.0);
+        check("join_space_motor", "e0234", r.e0234, 0.0, 1.0);
         check("join_space_motor", "e0235", r.e0235, 0.0, 1.0);
-        check("join_space_motor", "e0245", r.e0245, -0.0, 1.0);
+        check("join_space_motor", "e0245", r.e0245, 0.0, 1.0);
         check("join_space_motor", "e0345", r.e0345, 0.0, 1.0);
         check("join_space_motor", "e1234", r.e1234, 0.0, 1.0);
-        check("join_space_motor", "e1235", r.e1235, -0.0, 1.0);
+        check("join_space_motor", "e1235", r.e1235, 0.0, 1.0);
         check("join_space_motor", "e1245", r.e1245, 0.0, 1.0);
-        check("join_space_motor", "e1345", r.e1345, -0.0, 1.0);
+        check("join_space_motor", "e1345", r.e1345, 0.0, 1.0);
         check("join_space_motor", "e2345", r.e2345, 0.0, 1.0);
         check("join_space_motor", "e012345", r.e012345, 0.0, 1.0);
     }
@@ -23418,31 +23418,31 @@ fn join_space_motor_matches_reference() {
         check("join_space_motor", "e04", r.e04, -0.03499427462638, 1.0);
         check("join_space_motor", "e05", r.e05, 0.04831583439964, 1.0);
         check("join_space_motor", "e12", r.e12, 0.0, 1.0);
-        check("join_space_motor", "e13", r.e13, -0.0, 1.0);
+        check("join_space_motor", "e13", r.e13, 0.0, 1.0);
         check("join_space_motor", "e14", r.e14, 0.0, 1.0);
-        check("join_space_motor", "e15", r.e15, -0.0, 1.0);
+        check("join_space_motor", "e15", r.e15, 0.0, 1.0);
         check("join_space_motor", "e23", r.e23, 0.0, 1.0);
-        check("join_space_motor", "e24", r.e24, -0.0, 1.0);
+        check("join_space_motor", "e24", r.e24, 0.0, 1.0);
         check("join_space_motor", "e25", r.e25, 0.0, 1.0);
         check("join_space_motor", "e34", r.e34, 0.0, 1.0);
-        check("join_space_motor", "e35", r.e35, -0.0, 1.0);
+        check("join_space_motor", "e35", r.e35, 0.0, 1.0);
         check("join_space_motor", "e45", r.e45, 0.0, 1.0);
         check("join_space_motor", "e0123", r.e0123, 0.0, 1.0);
-        check("join_space_motor", "e0124", r.e0124, -0.0, 1.0);
+        check("join_space_motor", "e0124", r.e0124, 0.0, 1.0);
         check("join_space_motor", "e0125", r.e0125, 0.0, 1.0);
         check("join_space_motor", "e0134", r.e0134, 0.0, 1.0);
-        check("join_space_motor", "e0135", r.e0135, -0.0, 1.0);
+        check("join_space_motor", "e0135", r.e0135, 0.0, 1.0);
         check("join_space_motor", "e0145", r.e0145, 0.0, 1.0);
-        check("join_space_motor", "e0234", r.e0234, -0.0, 1.0);
+        check("join_space_motor", "e0234", r.e0234, 0.0, 1.0);
         check("join_space_motor", "e0235", r.e0235, 0.0, 1.0);
-        check("join_space_motor", "e0245", r.e0245, -0.0, 1.0);
+        check("join_space_motor", "e0245", r.e0245, 0.0, 1.0);
         check("join_space_motor", "e0345", r.e0345, 0.0, 1.0);
         check("join_space_motor", "e1234", r.e1234, 0.0, 1.0);
-        check("join_space_motor", "e1235", r.e1235, -0.0, 1.0);
+        check("join_space_motor", "e1235", r.e1235, 0.0, 1.0);
         check("join_space_motor", "e1245", r.e1245, 0.0, 1.0);
-        check("join_space_motor", "e1345", r.e1345, -0.0, 1.0);
+        check("join_space_motor", "e1345", r.e1345, 0.0, 1.0);
         check("join_space_motor", "e2345", r.e2345, 0.0, 1.0);
-        check("join_space_motor", "e012345", r.e012345, -0.0, 1.0);
+        check("join_space_motor", "e012345", r.e012345, 0.0, 1.0);
     }
 }
 
@@ -23590,11 +23590,11 @@ fn join_plane_line_matches_reference() {
         };
         let r = lib::join_plane_line(a0, a1);
         check("join_plane_line", "e0", r.e0, 0.0, 1.0);
-        check("join_plane_line", "e1", r.e1, -0.0, 1.0);
+        check("join_plane_line", "e1", r.e1, 0.0, 1.0);
         check("join_plane_line", "e2", r.e2, 0.0, 1.0);
-        check("join_plane_line", "e3", r.e3, -0.0, 1.0);
+        check("join_plane_line", "e3", r.e3, 0.0, 1.0);
         check("join_plane_line", "e4", r.e4, 0.0, 1.0);
-        check("join_plane_line", "e5", r.e5, -0.0, 1.0);
+        check("join_plane_line", "e5", r.e5, 0.0, 1.0);
     }
     {
         let a0 = lib::Plane {
@@ -23717,19 +23717,19 @@ fn join_plane_point_matches_reference() {
         };
         let r = lib::join_plane_point(a0, a1);
         check("join_plane_point", "e01", r.e01, 0.0, 1.0);
-        check("join_plane_point", "e02", r.e02, -0.0, 1.0);
+        check("join_plane_point", "e02", r.e02, 0.0, 1.0);
         check("join_plane_point", "e03", r.e03, 0.0, 1.0);
-        check("join_plane_point", "e04", r.e04, -0.0, 1.0);
+        check("join_plane_point", "e04", r.e04, 0.0, 1.0);
         check("join_plane_point", "e05", r.e05, 0.0, 1.0);
         check("join_plane_point", "e12", r.e12, 0.0, 1.0);
-        check("join_plane_point", "e13", r.e13, -0.0, 1.0);
+        check("join_plane_point", "e13", r.e13, 0.0, 1.0);
         check("join_plane_point", "e14", r.e14, 0.0, 1.0);
-        check("join_plane_point", "e15", r.e15, -0.0, 1.0);
+        check("join_plane_point", "e15", r.e15, 0.0, 1.0);
         check("join_plane_point", "e23", r.e23, 0.0, 1.0);
-        check("join_plane_point", "e24", r.e24, -0.0, 1.0);
+        check("join_plane_point", "e24", r.e24, 0.0, 1.0);
         check("join_plane_point", "e25", r.e25, 0.0, 1.0);
         check("join_plane_point", "e34", r.e34, 0.0, 1.0);
-        check("join_plane_point", "e35", r.e35, -0.0, 1.0);
+        check("join_plane_point", "e35", r.e35, 0.0, 1.0);
         check("join_plane_point", "e45", r.e45, 0.0, 1.0);
     }
     {
@@ -23906,19 +23906,19 @@ fn join_plane_direction_matches_reference() {
         };
         let r = lib::join_plane_direction(a0, a1);
         check("join_plane_direction", "e01", r.e01, 0.0, 1.0);
-        check("join_plane_direction", "e02", r.e02, -0.0, 1.0);
+        check("join_plane_direction", "e02", r.e02, 0.0, 1.0);
         check("join_plane_direction", "e03", r.e03, 0.0, 1.0);
-        check("join_plane_direction", "e04", r.e04, -0.0, 1.0);
+        check("join_plane_direction", "e04", r.e04, 0.0, 1.0);
         check("join_plane_direction", "e05", r.e05, 0.0, 1.0);
         check("join_plane_direction", "e12", r.e12, 0.0, 1.0);
-        check("join_plane_direction", "e13", r.e13, -0.0, 1.0);
+        check("join_plane_direction", "e13", r.e13, 0.0, 1.0);
         check("join_plane_direction", "e14", r.e14, 0.0, 1.0);
-        check("join_plane_direction", "e15", r.e15, -0.0, 1.0);
+        check("join_plane_direction", "e15", r.e15, 0.0, 1.0);
         check("join_plane_direction", "e23", r.e23, 0.0, 1.0);
-        check("join_plane_direction", "e24", r.e24, -0.0, 1.0);
+        check("join_plane_direction", "e24", r.e24, 0.0, 1.0);
         check("join_plane_direction", "e25", r.e25, 0.0, 1.0);
         check("join_plane_direction", "e34", r.e34, 0.0, 1.0);
-        check("join_plane_direction", "e35", r.e35, -0.0, 1.0);
+        check("join_plane_direction", "e35", r.e35, 0.0, 1.0);
         check("join_plane_direction", "e45", r.e45, 0.0, 1.0);
     }
     {
@@ -23988,14 +23988,14 @@ fn join_plane_direction_matches_reference() {
             3.889116503897,
         );
         check("join_plane_direction", "e12", r.e12, 0.0, 3.889116503897);
-        check("join_plane_direction", "e13", r.e13, -0.0, 3.889116503897);
+        check("join_plane_direction", "e13", r.e13, 0.0, 3.889116503897);
         check("join_plane_direction", "e14", r.e14, 0.0, 3.889116503897);
-        check("join_plane_direction", "e15", r.e15, -0.0, 3.889116503897);
+        check("join_plane_direction", "e15", r.e15, 0.0, 3.889116503897);
         check("join_plane_direction", "e23", r.e23, 0.0, 3.889116503897);
-        check("join_plane_direction", "e24", r.e24, -0.0, 3.889116503897);
+        check("join_plane_direction", "e24", r.e24, 0.0, 3.889116503897);
         check("join_plane_direction", "e25", r.e25, 0.0, 3.889116503897);
         check("join_plane_direction", "e34", r.e34, 0.0, 3.889116503897);
-        check("join_plane_direction", "e35", r.e35, -0.0, 3.889116503897);
+        check("join_plane_direction", "e35", r.e35, 0.0, 3.889116503897);
         check("join_plane_direction", "e45", r.e45, 0.0, 3.889116503897);
     }
 }
@@ -24045,11 +24045,11 @@ fn join_plane_rotor_matches_reference() {
         };
         let r = lib::join_plane_rotor(a0, a1);
         check("join_plane_rotor", "e0", r.e0, 0.0, 1.0);
-        check("join_plane_rotor", "e1", r.e1, -0.0, 1.0);
+        check("join_plane_rotor", "e1", r.e1, 0.0, 1.0);
         check("join_plane_rotor", "e2", r.e2, 0.0, 1.0);
-        check("join_plane_rotor", "e3", r.e3, -0.0, 1.0);
+        check("join_plane_rotor", "e3", r.e3, 0.0, 1.0);
         check("join_plane_rotor", "e4", r.e4, 0.0, 1.0);
-        check("join_plane_rotor", "e5", r.e5, -0.0, 1.0);
+        check("join_plane_rotor", "e5", r.e5, 0.0, 1.0);
     }
     {
         let a0 = lib::Plane {
@@ -24193,31 +24193,31 @@ fn join_plane_motor_matches_reference() {
         };
         let r = lib::join_plane_motor(a0, a1);
         check("join_plane_motor", "e0", r.e0, 0.0, 1.0);
-        check("join_plane_motor", "e1", r.e1, -0.0, 1.0);
+        check("join_plane_motor", "e1", r.e1, 0.0, 1.0);
         check("join_plane_motor", "e2", r.e2, 0.0, 1.0);
-        check("join_plane_motor", "e3", r.e3, -0.0, 1.0);
+        check("join_plane_motor", "e3", r.e3, 0.0, 1.0);
         check("join_plane_motor", "e4", r.e4, 0.0, 1.0);
-        check("join_plane_motor", "e5", r.e5, -0.0, 1.0);
+        check("join_plane_motor", "e5", r.e5, 0.0, 1.0);
         check("join_plane_motor", "e012", r.e012, 0.0, 1.0);
-        check("join_plane_motor", "e013", r.e013, -0.0, 1.0);
+        check("join_plane_motor", "e013", r.e013, 0.0, 1.0);
         check("join_plane_motor", "e014", r.e014, 0.0, 1.0);
-        check("join_plane_motor", "e015", r.e015, -0.0, 1.0);
+        check("join_plane_motor", "e015", r.e015, 0.0, 1.0);
         check("join_plane_motor", "e023", r.e023, 0.0, 1.0);
-        check("join_plane_motor", "e024", r.e024, -0.0, 1.0);
+        check("join_plane_motor", "e024", r.e024, 0.0, 1.0);
         check("join_plane_motor", "e025", r.e025, 0.0, 1.0);
         check("join_plane_motor", "e034", r.e034, 0.0, 1.0);
-        check("join_plane_motor", "e035", r.e035, -0.0, 1.0);
+        check("join_plane_motor", "e035", r.e035, 0.0, 1.0);
         check("join_plane_motor", "e045", r.e045, 0.0, 1.0);
-        check("join_plane_motor", "e123", r.e123, -0.0, 1.0);
+        check("join_plane_motor", "e123", r.e123, 0.0, 1.0);
         check("join_plane_motor", "e124", r.e124, 0.0, 1.0);
-        check("join_plane_motor", "e125", r.e125, -0.0, 1.0);
-        check("join_plane_motor", "e134", r.e134, -0.0, 1.0);
+        check("join_plane_motor", "e125", r.e125, 0.0, 1.0);
+        check("join_plane_motor", "e134", r.e134, 0.0, 1.0);
         check("join_plane_motor", "e135", r.e135, 0.0, 1.0);
-        check("join_plane_motor", "e145", r.e145, -0.0, 1.0);
+        check("join_plane_motor", "e145", r.e145, 0.0, 1.0);
         check("join_plane_motor", "e234", r.e234, 0.0, 1.0);
-        check("join_plane_motor", "e235", r.e235, -0.0, 1.0);
+        check("join_plane_motor", "e235", r.e235, 0.0, 1.0);
         check("join_plane_motor", "e245", r.e245, 0.0, 1.0);
-        check("join_plane_motor", "e345", r.e345, -0.0, 1.0);
+        check("join_plane_motor", "e345", r.e345, 0.0, 1.0);
         check("join_plane_motor", "e01234", r.e01234, 0.0, 1.0);
         check("join_plane_motor", "e01235", r.e01235, 0.0, 1.0);
         check("join_plane_motor", "e01245", r.e01245, 0.0, 1.0);
@@ -24395,16 +24395,16 @@ fn join_plane_motor_matches_reference() {
             0.1756273308059,
             3.177650754225,
         );
-        check("join_plane_motor", "e123", r.e123, -0.0, 3.177650754225);
+        check("join_plane_motor", "e123", r.e123, 0.0, 3.177650754225);
         check("join_plane_motor", "e124", r.e124, 0.0, 3.177650754225);
-        check("join_plane_motor", "e125", r.e125, -0.0, 3.177650754225);
-        check("join_plane_motor", "e134", r.e134, -0.0, 3.177650754225);
+        check("join_plane_motor", "e125", r.e125, 0.0, 3.177650754225);
+        check("join_plane_motor", "e134", r.e134, 0.0, 3.177650754225);
         check("join_plane_motor", "e135", r.e135, 0.0, 3.177650754225);
-        check("join_plane_motor", "e145", r.e145, -0.0, 3.177650754225);
+        check("join_plane_motor", "e145", r.e145, 0.0, 3.177650754225);
         check("join_plane_motor", "e234", r.e234, 0.0, 3.177650754225);
-        check("join_plane_motor", "e235", r.e235, -0.0, 3.177650754225);
+        check("join_plane_motor", "e235", r.e235, 0.0, 3.177650754225);
         check("join_plane_motor", "e245", r.e245, 0.0, 3.177650754225);
-        check("join_plane_motor", "e345", r.e345, -0.0, 3.177650754225);
+        check("join_plane_motor", "e345", r.e345, 0.0, 3.177650754225);
         check("join_plane_motor", "e01234", r.e01234, 0.0, 3.177650754225);
         check("join_plane_motor", "e01235", r.e01235, 0.0, 3.177650754225);
         check("join_plane_motor", "e01245", r.e01245, 0.0, 3.177650754225);
@@ -24538,11 +24538,11 @@ fn join_line_plane_matches_reference() {
         };
         let r = lib::join_line_plane(a0, a1);
         check("join_line_plane", "e0", r.e0, 0.0, 1.0);
-        check("join_line_plane", "e1", r.e1, -0.0, 1.0);
+        check("join_line_plane", "e1", r.e1, 0.0, 1.0);
         check("join_line_plane", "e2", r.e2, 0.0, 1.0);
-        check("join_line_plane", "e3", r.e3, -0.0, 1.0);
+        check("join_line_plane", "e3", r.e3, 0.0, 1.0);
         check("join_line_plane", "e4", r.e4, 0.0, 1.0);
-        check("join_line_plane", "e5", r.e5, -0.0, 1.0);
+        check("join_line_plane", "e5", r.e5, 0.0, 1.0);
     }
     {
         let a0 = lib::Line {
@@ -24669,19 +24669,19 @@ fn join_line_line_matches_reference() {
         };
         let r = lib::join_line_line(a0, a1);
         check("join_line_line", "e01", r.e01, 0.0, 1.0);
-        check("join_line_line", "e02", r.e02, -0.0, 1.0);
+        check("join_line_line", "e02", r.e02, 0.0, 1.0);
         check("join_line_line", "e03", r.e03, 0.0, 1.0);
-        check("join_line_line", "e04", r.e04, -0.0, 1.0);
+        check("join_line_line", "e04", r.e04, 0.0, 1.0);
         check("join_line_line", "e05", r.e05, 0.0, 1.0);
         check("join_line_line", "e12", r.e12, 0.0, 1.0);
-        check("join_line_line", "e13", r.e13, -0.0, 1.0);
+        check("join_line_line", "e13", r.e13, 0.0, 1.0);
         check("join_line_line", "e14", r.e14, 0.0, 1.0);
-        check("join_line_line", "e15", r.e15, -0.0, 1.0);
+        check("join_line_line", "e15", r.e15, 0.0, 1.0);
         check("join_line_line", "e23", r.e23, 0.0, 1.0);
-        check("join_line_line", "e24", r.e24, -0.0, 1.0);
+        check("join_line_line", "e24", r.e24, 0.0, 1.0);
         check("join_line_line", "e25", r.e25, 0.0, 1.0);
         check("join_line_line", "e34", r.e34, 0.0, 1.0);
-        check("join_line_line", "e35", r.e35, -0.0, 1.0);
+        check("join_line_line", "e35", r.e35, 0.0, 1.0);
         check("join_line_line", "e45", r.e45, 0.0, 1.0);
     }
     {
@@ -24858,25 +24858,25 @@ fn join_line_point_matches_reference() {
         };
         let r = lib::join_line_point(a0, a1);
         check("join_line_point", "e012", r.e012, 0.0, 1.0);
-        check("join_line_point", "e013", r.e013, -0.0, 1.0);
+        check("join_line_point", "e013", r.e013, 0.0, 1.0);
         check("join_line_point", "e014", r.e014, 0.0, 1.0);
-        check("join_line_point", "e015", r.e015, -0.0, 1.0);
+        check("join_line_point", "e015", r.e015, 0.0, 1.0);
         check("join_line_point", "e023", r.e023, 0.0, 1.0);
-        check("join_line_point", "e024", r.e024, -0.0, 1.0);
+        check("join_line_point", "e024", r.e024, 0.0, 1.0);
         check("join_line_point", "e025", r.e025, 0.0, 1.0);
         check("join_line_point", "e034", r.e034, 0.0, 1.0);
-        check("join_line_point", "e035", r.e035, -0.0, 1.0);
+        check("join_line_point", "e035", r.e035, 0.0, 1.0);
         check("join_line_point", "e045", r.e045, 0.0, 1.0);
-        check("join_line_point", "e123", r.e123, -0.0, 1.0);
+        check("join_line_point", "e123", r.e123, 0.0, 1.0);
         check("join_line_point", "e124", r.e124, 0.0, 1.0);
-        check("join_line_point", "e125", r.e125, -0.0, 1.0);
-        check("join_line_point", "e134", r.e134, -0.0, 1.0);
+        check("join_line_point", "e125", r.e125, 0.0, 1.0);
+        check("join_line_point", "e134", r.e134, 0.0, 1.0);
         check("join_line_point", "e135", r.e135, 0.0, 1.0);
-        check("join_line_point", "e145", r.e145, -0.0, 1.0);
+        check("join_line_point", "e145", r.e145, 0.0, 1.0);
         check("join_line_point", "e234", r.e234, 0.0, 1.0);
-        check("join_line_point", "e235", r.e235, -0.0, 1.0);
+        check("join_line_point", "e235", r.e235, 0.0, 1.0);
         check("join_line_point", "e245", r.e245, 0.0, 1.0);
-        check("join_line_point", "e345", r.e345, -0.0, 1.0);
+        check("join_line_point", "e345", r.e345, 0.0, 1.0);
     }
     {
         let a0 = lib::Line {
@@ -25077,25 +25077,25 @@ fn join_line_direction_matches_reference() {
         };
         let r = lib::join_line_direction(a0, a1);
         check("join_line_direction", "e012", r.e012, 0.0, 1.0);
-        check("join_line_direction", "e013", r.e013, -0.0, 1.0);
+        check("join_line_direction", "e013", r.e013, 0.0, 1.0);
         check("join_line_direction", "e014", r.e014, 0.0, 1.0);
-        check("join_line_direction", "e015", r.e015, -0.0, 1.0);
+        check("join_line_direction", "e015", r.e015, 0.0, 1.0);
         check("join_line_direction", "e023", r.e023, 0.0, 1.0);
-        check("join_line_direction", "e024", r.e024, -0.0, 1.0);
+        check("join_line_direction", "e024", r.e024, 0.0, 1.0);
         check("join_line_direction", "e025", r.e025, 0.0, 1.0);
         check("join_line_direction", "e034", r.e034, 0.0, 1.0);
-        check("join_line_direction", "e035", r.e035, -0.0, 1.0);
+        check("join_line_direction", "e035", r.e035, 0.0, 1.0);
         check("join_line_direction", "e045", r.e045, 0.0, 1.0);
-        check("join_line_direction", "e123", r.e123, -0.0, 1.0);
+        check("join_line_direction", "e123", r.e123, 0.0, 1.0);
         check("join_line_direction", "e124", r.e124, 0.0, 1.0);
-        check("join_line_direction", "e125", r.e125, -0.0, 1.0);
-        check("join_line_direction", "e134", r.e134, -0.0, 1.0);
+        check("join_line_direction", "e125", r.e125, 0.0, 1.0);
+        check("join_line_direction", "e134", r.e134, 0.0, 1.0);
         check("join_line_direction", "e135", r.e135, 0.0, 1.0);
-        check("join_line_direction", "e145", r.e145, -0.0, 1.0);
+        check("join_line_direction", "e145", r.e145, 0.0, 1.0);
         check("join_line_direction", "e234", r.e234, 0.0, 1.0);
-        check("join_line_direction", "e235", r.e235, -0.0, 1.0);
+        check("join_line_direction", "e235", r.e235, 0.0, 1.0);
         check("join_line_direction", "e245", r.e245, 0.0, 1.0);
-        check("join_line_direction", "e345", r.e345, -0.0, 1.0);
+        check("join_line_direction", "e345", r.e345, 0.0, 1.0);
     }
     {
         let a0 = lib::Line {
@@ -25193,16 +25193,16 @@ fn join_line_direction_matches_reference() {
             0.1371735804523,
             2.720890082743,
         );
-        check("join_line_direction", "e123", r.e123, -0.0, 2.720890082743);
+        check("join_line_direction", "e123", r.e123, 0.0, 2.720890082743);
         check("join_line_direction", "e124", r.e124, 0.0, 2.720890082743);
-        check("join_line_direction", "e125", r.e125, -0.0, 2.720890082743);
-        check("join_line_direction", "e134", r.e134, -0.0, 2.720890082743);
+        check("join_line_direction", "e125", r.e125, 0.0, 2.720890082743);
+        check("join_line_direction", "e134", r.e134, 0.0, 2.720890082743);
         check("join_line_direction", "e135", r.e135, 0.0, 2.720890082743);
-        check("join_line_direction", "e145", r.e145, -0.0, 2.720890082743);
+        check("join_line_direction", "e145", r.e145, 0.0, 2.720890082743);
         check("join_line_direction", "e234", r.e234, 0.0, 2.720890082743);
-        check("join_line_direction", "e235", r.e235, -0.0, 2.720890082743);
+        check("join_line_direction", "e235", r.e235, 0.0, 2.720890082743);
         check("join_line_direction", "e245", r.e245, 0.0, 2.720890082743);
-        check("join_line_direction", "e345", r.e345, -0.0, 2.720890082743);
+        check("join_line_direction", "e345", r.e345, 0.0, 2.720890082743);
     }
 }
 
@@ -25247,19 +25247,19 @@ fn join_line_rotor_matches_reference() {
         let r = lib::join_line_rotor(a0, a1);
         check("join_line_rotor", "s", r.s, 0.0, 1.0);
         check("join_line_rotor", "e12", r.e12, 0.0, 1.0);
-        check("join_line_rotor", "e13", r.e13, -0.0, 1.0);
+        check("join_line_rotor", "e13", r.e13, 0.0, 1.0);
         check("join_line_rotor", "e14", r.e14, 0.0, 1.0);
-        check("join_line_rotor", "e15", r.e15, -0.0, 1.0);
+        check("join_line_rotor", "e15", r.e15, 0.0, 1.0);
         check("join_line_rotor", "e23", r.e23, 0.0, 1.0);
-        check("join_line_rotor", "e24", r.e24, -0.0, 1.0);
+        check("join_line_rotor", "e24", r.e24, 0.0, 1.0);
         check("join_line_rotor", "e25", r.e25, 0.0, 1.0);
         check("join_line_rotor", "e34", r.e34, 0.0, 1.0);
-        check("join_line_rotor", "e35", r.e35, -0.0, 1.0);
+        check("join_line_rotor", "e35", r.e35, 0.0, 1.0);
         check("join_line_rotor", "e45", r.e45, 0.0, 1.0);
         check("join_line_rotor", "e1234", r.e1234, 0.0, 1.0);
-        check("join_line_rotor", "e1235", r.e1235, -0.0, 1.0);
+        check("join_line_rotor", "e1235", r.e1235, 0.0, 1.0);
         check("join_line_rotor", "e1245", r.e1245, 0.0, 1.0);
-        check("join_line_rotor", "e1345", r.e1345, -0.0, 1.0);
+        check("join_line_rotor", "e1345", r.e1345, 0.0, 1.0);
         check("join_line_rotor", "e2345", r.e2345, 0.0, 1.0);
     }
     {
@@ -25371,9 +25371,9 @@ fn join_line_rotor_matches_reference() {
             2.198900342839,
         );
         check("join_line_rotor", "e1234", r.e1234, 0.0, 2.198900342839);
-        check("join_line_rotor", "e1235", r.e1235, -0.0, 2.198900342839);
+        check("join_line_rotor", "e1235", r.e1235, 0.0, 2.198900342839);
         check("join_line_rotor", "e1245", r.e1245, 0.0, 2.198900342839);
-        check("join_line_rotor", "e1345", r.e1345, -0.0, 2.198900342839);
+        check("join_line_rotor", "e1345", r.e1345, 0.0, 2.198900342839);
         check("join_line_rotor", "e2345", r.e2345, 0.0, 2.198900342839);
     }
 }
@@ -25497,36 +25497,36 @@ fn join_line_motor_matches_reference() {
         let r = lib::join_line_motor(a0, a1);
         check("join_line_motor", "s", r.s, 0.0, 1.0);
         check("join_line_motor", "e01", r.e01, 0.0, 1.0);
-        check("join_line_motor", "e02", r.e02, -0.0, 1.0);
+        check("join_line_motor", "e02", r.e02, 0.0, 1.0);
         check("join_line_motor", "e03", r.e03, 0.0, 1.0);
-        check("join_line_motor", "e04", r.e04, -0.0, 1.0);
+        check("join_line_motor", "e04", r.e04, 0.0, 1.0);
         check("join_line_motor", "e05", r.e05, 0.0, 1.0);
         check("join_line_motor", "e12", r.e12, 0.0, 1.0);
-        check("join_line_motor", "e13", r.e13, -0.0, 1.0);
+        check("join_line_motor", "e13", r.e13, 0.0, 1.0);
         check("join_line_motor", "e14", r.e14, 0.0, 1.0);
-        check("join_line_motor", "e15", r.e15, -0.0, 1.0);
+        check("join_line_motor", "e15", r.e15, 0.0, 1.0);
         check("join_line_motor", "e23", r.e23, 0.0, 1.0);
-        check("join_line_motor", "e24", r.e24, -0.0, 1.0);
+        check("join_line_motor", "e24", r.e24, 0.0, 1.0);
         check("join_line_motor", "e25", r.e25, 0.0, 1.0);
         check("join_line_motor", "e34", r.e34, 0.0, 1.0);
-        check("join_line_motor", "e35", r.e35, -0.0, 1.0);
+        check("join_line_motor", "e35", r.e35, 0.0, 1.0);
         check("join_line_motor", "e45", r.e45, 0.0, 1.0);
         check("join_line_motor", "e0123", r.e0123, 0.0, 1.0);
-        check("join_line_motor", "e0124", r.e0124, -0.0, 1.0);
+        check("join_line_motor", "e0124", r.e0124, 0.0, 1.0);
         check("join_line_motor", "e0125", r.e0125, 0.0, 1.0);
         check("join_line_motor", "e0134", r.e0134, 0.0, 1.0);
-        check("join_line_motor", "e0135", r.e0135, -0.0, 1.0);
+        check("join_line_motor", "e0135", r.e0135, 0.0, 1.0);
         check("join_line_motor", "e0145", r.e0145, 0.0, 1.0);
-        check("join_line_motor", "e0234", r.e0234, -0.0, 1.0);
+        check("join_line_motor", "e0234", r.e0234, 0.0, 1.0);
         check("join_line_motor", "e0235", r.e0235, 0.0, 1.0);
-        check("join_line_motor", "e0245", r.e0245, -0.0, 1.0);
+        check("join_line_motor", "e0245", r.e0245, 0.0, 1.0);
         check("join_line_motor", "e0345", r.e0345, 0.0, 1.0);
         check("join_line_motor", "e1234", r.e1234, 0.0, 1.0);
-        check("join_line_motor", "e1235", r.e1235, -0.0, 1.0);
+        check("join_line_motor", "e1235", r.e1235, 0.0, 1.0);
         check("join_line_motor", "e1245", r.e1245, 0.0, 1.0);
-        check("join_line_motor", "e1345", r.e1345, -0.0, 1.0);
+        check("join_line_motor", "e1345", r.e1345, 0.0, 1.0);
         check("join_line_motor", "e2345", r.e2345, 0.0, 1.0);
-        check("join_line_motor", "e012345", r.e012345, -0.0, 1.0);
+        check("join_line_motor", "e012345", r.e012345, 0.0, 1.0);
     }
     {
         let a0 = lib::Line {
@@ -25758,9 +25758,9 @@ fn join_line_motor_matches_reference() {
             6.016994751262,
         );
         check("join_line_motor", "e1234", r.e1234, 0.0, 6.016994751262);
-        check("join_line_motor", "e1235", r.e1235, -0.0, 6.016994751262);
+        check("join_line_motor", "e1235", r.e1235, 0.0, 6.016994751262);
         check("join_line_motor", "e1245", r.e1245, 0.0, 6.016994751262);
-        check("join_line_motor", "e1345", r.e1345, -0.0, 6.016994751262);
+        check("join_line_motor", "e1345", r.e1345, 0.0, 6.016994751262);
         check("join_line_motor", "e2345", r.e2345, 0.0, 6.016994751262);
         check("join_line_motor", "e012345", r.e012345, 0.0, 6.016994751262);
     }
@@ -25840,11 +25840,11 @@ fn join_point_space_matches_reference() {
         };
         let r = lib::join_point_space(a0, a1);
         check("join_point_space", "e0", r.e0, 0.0, 1.0);
-        check("join_point_space", "e1", r.e1, -0.0, 1.0);
+        check("join_point_space", "e1", r.e1, 0.0, 1.0);
         check("join_point_space", "e2", r.e2, 0.0, 1.0);
-        check("join_point_space", "e3", r.e3, -0.0, 1.0);
+        check("join_point_space", "e3", r.e3, 0.0, 1.0);
         check("join_point_space", "e4", r.e4, 0.0, 1.0);
-        check("join_point_space", "e5", r.e5, -0.0, 1.0);
+        check("join_point_space", "e5", r.e5, 0.0, 1.0);
     }
     {
         let a0 = lib::Point {
@@ -25953,19 +25953,19 @@ fn join_point_plane_matches_reference() {
         };
         let r = lib::join_point_plane(a0, a1);
         check("join_point_plane", "e01", r.e01, 0.0, 1.0);
-        check("join_point_plane", "e02", r.e02, -0.0, 1.0);
+        check("join_point_plane", "e02", r.e02, 0.0, 1.0);
         check("join_point_plane", "e03", r.e03, 0.0, 1.0);
-        check("join_point_plane", "e04", r.e04, -0.0, 1.0);
+        check("join_point_plane", "e04", r.e04, 0.0, 1.0);
         check("join_point_plane", "e05", r.e05, 0.0, 1.0);
         check("join_point_plane", "e12", r.e12, 0.0, 1.0);
-        check("join_point_plane", "e13", r.e13, -0.0, 1.0);
+        check("join_point_plane", "e13", r.e13, 0.0, 1.0);
         check("join_point_plane", "e14", r.e14, 0.0, 1.0);
-        check("join_point_plane", "e15", r.e15, -0.0, 1.0);
+        check("join_point_plane", "e15", r.e15, 0.0, 1.0);
         check("join_point_plane", "e23", r.e23, 0.0, 1.0);
-        check("join_point_plane", "e24", r.e24, -0.0, 1.0);
+        check("join_point_plane", "e24", r.e24, 0.0, 1.0);
         check("join_point_plane", "e25", r.e25, 0.0, 1.0);
         check("join_point_plane", "e34", r.e34, 0.0, 1.0);
-        check("join_point_plane", "e35", r.e35, -0.0, 1.0);
+        check("join_point_plane", "e35", r.e35, 0.0, 1.0);
         check("join_point_plane", "e45", r.e45, 0.0, 1.0);
     }
     {
@@ -26138,25 +26138,25 @@ fn join_point_line_matches_reference() {
         };
         let r = lib::join_point_line(a0, a1);
         check("join_point_line", "e012", r.e012, 0.0, 1.0);
-        check("join_point_line", "e013", r.e013, -0.0, 1.0);
+        check("join_point_line", "e013", r.e013, 0.0, 1.0);
         check("join_point_line", "e014", r.e014, 0.0, 1.0);
-        check("join_point_line", "e015", r.e015, -0.0, 1.0);
+        check("join_point_line", "e015", r.e015, 0.0, 1.0);
         check("join_point_line", "e023", r.e023, 0.0, 1.0);
-        check("join_point_line", "e024", r.e024, -0.0, 1.0);
+        check("join_point_line", "e024", r.e024, 0.0, 1.0);
         check("join_point_line", "e025", r.e025, 0.0, 1.0);
         check("join_point_line", "e034", r.e034, 0.0, 1.0);
-        check("join_point_line", "e035", r.e035, -0.0, 1.0);
+        check("join_point_line", "e035", r.e035, 0.0, 1.0);
         check("join_point_line", "e045", r.e045, 0.0, 1.0);
-        check("join_point_line", "e123", r.e123, -0.0, 1.0);
+        check("join_point_line", "e123", r.e123, 0.0, 1.0);
         check("join_point_line", "e124", r.e124, 0.0, 1.0);
-        check("join_point_line", "e125", r.e125, -0.0, 1.0);
-        check("join_point_line", "e134", r.e134, -0.0, 1.0);
+        check("join_point_line", "e125", r.e125, 0.0, 1.0);
+        check("join_point_line", "e134", r.e134, 0.0, 1.0);
         check("join_point_line", "e135", r.e135, 0.0, 1.0);
-        check("join_point_line", "e145", r.e145, -0.0, 1.0);
+        check("join_point_line", "e145", r.e145, 0.0, 1.0);
         check("join_point_line", "e234", r.e234, 0.0, 1.0);
-        check("join_point_line", "e235", r.e235, -0.0, 1.0);
+        check("join_point_line", "e235", r.e235, 0.0, 1.0);
         check("join_point_line", "e245", r.e245, 0.0, 1.0);
-        check("join_point_line", "e345", r.e345, -0.0, 1.0);
+        check("join_point_line", "e345", r.e345, 0.0, 1.0);
     }
     {
         let a0 = lib::Point {
@@ -26352,16 +26352,16 @@ fn join_point_point_matches_reference() {
         check("join_point_point", "e0124", r.e0124, 0.0, 1.0);
         check("join_point_point", "e0125", r.e0125, 0.0, 1.0);
         check("join_point_point", "e0134", r.e0134, 0.0, 1.0);
-        check("join_point_point", "e0135", r.e0135, -0.0, 1.0);
+        check("join_point_point", "e0135", r.e0135, 0.0, 1.0);
         check("join_point_point", "e0145", r.e0145, 0.0, 1.0);
         check("join_point_point", "e0234", r.e0234, 0.0, 1.0);
         check("join_point_point", "e0235", r.e0235, 0.0, 1.0);
-        check("join_point_point", "e0245", r.e0245, -0.0, 1.0);
+        check("join_point_point", "e0245", r.e0245, 0.0, 1.0);
         check("join_point_point", "e0345", r.e0345, 0.0, 1.0);
         check("join_point_point", "e1234", r.e1234, 0.0, 1.0);
-        check("join_point_point", "e1235", r.e1235, -0.0, 1.0);
+        check("join_point_point", "e1235", r.e1235, 0.0, 1.0);
         check("join_point_point", "e1245", r.e1245, 0.0, 1.0);
-        check("join_point_point", "e1345", r.e1345, -0.0, 1.0);
+        check("join_point_point", "e1345", r.e1345, 0.0, 1.0);
         check("join_point_point", "e2345", r.e2345, 0.0, 1.0);
     }
     {
@@ -26510,19 +26510,19 @@ fn join_point_direction_matches_reference() {
         };
         let r = lib::join_point_direction(a0, a1);
         check("join_point_direction", "e0123", r.e0123, 0.0, 1.0);
-        check("join_point_direction", "e0124", r.e0124, -0.0, 1.0);
+        check("join_point_direction", "e0124", r.e0124, 0.0, 1.0);
         check("join_point_direction", "e0125", r.e0125, 0.0, 1.0);
         check("join_point_direction", "e0134", r.e0134, 0.0, 1.0);
         check("join_point_direction", "e0135", r.e0135, 0.0, 1.0);
         check("join_point_direction", "e0145", r.e0145, 0.0, 1.0);
-        check("join_point_direction", "e0234", r.e0234, -0.0, 1.0);
+        check("join_point_direction", "e0234", r.e0234, 0.0, 1.0);
         check("join_point_direction", "e0235", r.e0235, 0.0, 1.0);
-        check("join_point_direction", "e0245", r.e0245, -0.0, 1.0);
+        check("join_point_direction", "e0245", r.e0245, 0.0, 1.0);
         check("join_point_direction", "e0345", r.e0345, 0.0, 1.0);
         check("join_point_direction", "e1234", r.e1234, 0.0, 1.0);
         check("join_point_direction", "e1235", r.e1235, 0.0, 1.0);
         check("join_point_direction", "e1245", r.e1245, 0.0, 1.0);
-        check("join_point_direction", "e1345", r.e1345, -0.0, 1.0);
+        check("join_point_direction", "e1345", r.e1345, 0.0, 1.0);
         check("join_point_direction", "e2345", r.e2345, 0.0, 1.0);
     }
     {
@@ -26623,7 +26623,7 @@ fn join_point_direction_matches_reference() {
             "join_point_direction",
             "e1235",
             r.e1235,
-            -0.0,
+            0.0,
             2.747491754468,
         );
         check(
@@ -26681,31 +26681,31 @@ fn join_point_rotor_matches_reference() {
         };
         let r = lib::join_point_rotor(a0, a1);
         check("join_point_rotor", "e0", r.e0, 0.0, 1.0);
-        check("join_point_rotor", "e1", r.e1, -0.0, 1.0);
+        check("join_point_rotor", "e1", r.e1, 0.0, 1.0);
         check("join_point_rotor", "e2", r.e2, 0.0, 1.0);
-        check("join_point_rotor", "e3", r.e3, -0.0, 1.0);
+        check("join_point_rotor", "e3", r.e3, 0.0, 1.0);
         check("join_point_rotor", "e4", r.e4, 0.0, 1.0);
-        check("join_point_rotor", "e5", r.e5, -0.0, 1.0);
+        check("join_point_rotor", "e5", r.e5, 0.0, 1.0);
         check("join_point_rotor", "e012", r.e012, 0.0, 1.0);
-        check("join_point_rotor", "e013", r.e013, -0.0, 1.0);
+        check("join_point_rotor", "e013", r.e013, 0.0, 1.0);
         check("join_point_rotor", "e014", r.e014, 0.0, 1.0);
-        check("join_point_rotor", "e015", r.e015, -0.0, 1.0);
+        check("join_point_rotor", "e015", r.e015, 0.0, 1.0);
         check("join_point_rotor", "e023", r.e023, 0.0, 1.0);
-        check("join_point_rotor", "e024", r.e024, -0.0, 1.0);
+        check("join_point_rotor", "e024", r.e024, 0.0, 1.0);
         check("join_point_rotor", "e025", r.e025, 0.0, 1.0);
         check("join_point_rotor", "e034", r.e034, 0.0, 1.0);
-        check("join_point_rotor", "e035", r.e035, -0.0, 1.0);
+        check("join_point_rotor", "e035", r.e035, 0.0, 1.0);
         check("join_point_rotor", "e045", r.e045, 0.0, 1.0);
-        check("join_point_rotor", "e123", r.e123, -0.0, 1.0);
+        check("join_point_rotor", "e123", r.e123, 0.0, 1.0);
         check("join_point_rotor", "e124", r.e124, 0.0, 1.0);
-        check("join_point_rotor", "e125", r.e125, -0.0, 1.0);
-        check("join_point_rotor", "e134", r.e134, -0.0, 1.0);
+        check("join_point_rotor", "e125", r.e125, 0.0, 1.0);
+        check("join_point_rotor", "e134", r.e134, 0.0, 1.0);
         check("join_point_rotor", "e135", r.e135, 0.0, 1.0);
-        check("join_point_rotor", "e145", r.e145, -0.0, 1.0);
+        check("join_point_rotor", "e145", r.e145, 0.0, 1.0);
         check("join_point_rotor", "e234", r.e234, 0.0, 1.0);
-        check("join_point_rotor", "e235", r.e235, -0.0, 1.0);
+        check("join_point_rotor", "e235", r.e235, 0.0, 1.0);
         check("join_point_rotor", "e245", r.e245, 0.0, 1.0);
-        check("join_point_rotor", "e345", r.e345, -0.0, 1.0);
+        check("join_point_rotor", "e345", r.e345, 0.0, 1.0);
         check("join_point_rotor", "e01234", r.e01234, 0.0, 1.0);
         check("join_point_rotor", "e01235", r.e01235, 0.0, 1.0);
         check("join_point_rotor", "e01245", r.e01245, 0.0, 1.0);
@@ -26772,14 +26772,14 @@ fn join_point_rotor_matches_reference() {
             4.51876822667,
         );
         check("join_point_rotor", "e012", r.e012, 0.0, 4.51876822667);
-        check("join_point_rotor", "e013", r.e013, -0.0, 4.51876822667);
+        check("join_point_rotor", "e013", r.e013, 0.0, 4.51876822667);
         check("join_point_rotor", "e014", r.e014, 0.0, 4.51876822667);
-        check("join_point_rotor", "e015", r.e015, -0.0, 4.51876822667);
+        check("join_point_rotor", "e015", r.e015, 0.0, 4.51876822667);
         check("join_point_rotor", "e023", r.e023, 0.0, 4.51876822667);
-        check("join_point_rotor", "e024", r.e024, -0.0, 4.51876822667);
+        check("join_point_rotor", "e024", r.e024, 0.0, 4.51876822667);
         check("join_point_rotor", "e025", r.e025, 0.0, 4.51876822667);
         check("join_point_rotor", "e034", r.e034, 0.0, 4.51876822667);
-        check("join_point_rotor", "e035", r.e035, -0.0, 4.51876822667);
+        check("join_point_rotor", "e035", r.e035, 0.0, 4.51876822667);
         check("join_point_rotor", "e045", r.e045, 0.0, 4.51876822667);
         check(
             "join_point_rotor",
@@ -26881,11 +26881,11 @@ fn join_point_translator_matches_reference() {
         };
         let r = lib::join_point_translator(a0, a1);
         check("join_point_translator", "e0", r.e0, 0.0, 1.0);
-        check("join_point_translator", "e1", r.e1, -0.0, 1.0);
+        check("join_point_translator", "e1", r.e1, 0.0, 1.0);
         check("join_point_translator", "e2", r.e2, 0.0, 1.0);
-        check("join_point_translator", "e3", r.e3, -0.0, 1.0);
+        check("join_point_translator", "e3", r.e3, 0.0, 1.0);
         check("join_point_translator", "e4", r.e4, 0.0, 1.0);
-        check("join_point_translator", "e5", r.e5, -0.0, 1.0);
+        check("join_point_translator", "e5", r.e5, 0.0, 1.0);
     }
     {
         let a0 = lib::Point {
@@ -26906,11 +26906,11 @@ fn join_point_translator_matches_reference() {
         };
         let r = lib::join_point_translator(a0, a1);
         check("join_point_translator", "e0", r.e0, 0.04596735525053, 1.0);
-        check("join_point_translator", "e1", r.e1, -0.0, 1.0);
+        check("join_point_translator", "e1", r.e1, 0.0, 1.0);
         check("join_point_translator", "e2", r.e2, 0.0, 1.0);
-        check("join_point_translator", "e3", r.e3, -0.0, 1.0);
+        check("join_point_translator", "e3", r.e3, 0.0, 1.0);
         check("join_point_translator", "e4", r.e4, 0.0, 1.0);
-        check("join_point_translator", "e5", r.e5, -0.0, 1.0);
+        check("join_point_translator", "e5", r.e5, 0.0, 1.0);
     }
 }
 
@@ -26961,31 +26961,31 @@ fn join_point_motor_matches_reference() {
         };
         let r = lib::join_point_motor(a0, a1);
         check("join_point_motor", "e0", r.e0, 0.0, 1.0);
-        check("join_point_motor", "e1", r.e1, -0.0, 1.0);
+        check("join_point_motor", "e1", r.e1, 0.0, 1.0);
         check("join_point_motor", "e2", r.e2, 0.0, 1.0);
-        check("join_point_motor", "e3", r.e3, -0.0, 1.0);
+        check("join_point_motor", "e3", r.e3, 0.0, 1.0);
         check("join_point_motor", "e4", r.e4, 0.0, 1.0);
-        check("join_point_motor", "e5", r.e5, -0.0, 1.0);
+        check("join_point_motor", "e5", r.e5, 0.0, 1.0);
         check("join_point_motor", "e012", r.e012, 0.0, 1.0);
-        check("join_point_motor", "e013", r.e013, -0.0, 1.0);
+        check("join_point_motor", "e013", r.e013, 0.0, 1.0);
         check("join_point_motor", "e014", r.e014, 0.0, 1.0);
-        check("join_point_motor", "e015", r.e015, -0.0, 1.0);
+        check("join_point_motor", "e015", r.e015, 0.0, 1.0);
         check("join_point_motor", "e023", r.e023, 0.0, 1.0);
-        check("join_point_motor", "e024", r.e024, -0.0, 1.0);
+        check("join_point_motor", "e024", r.e024, 0.0, 1.0);
         check("join_point_motor", "e025", r.e025, 0.0, 1.0);
         check("join_point_motor", "e034", r.e034, 0.0, 1.0);
-        check("join_point_motor", "e035", r.e035, -0.0, 1.0);
+        check("join_point_motor", "e035", r.e035, 0.0, 1.0);
         check("join_point_motor", "e045", r.e045, 0.0, 1.0);
-        check("join_point_motor", "e123", r.e123, -0.0, 1.0);
+        check("join_point_motor", "e123", r.e123, 0.0, 1.0);
         check("join_point_motor", "e124", r.e124, 0.0, 1.0);
-        check("join_point_motor", "e125", r.e125, -0.0, 1.0);
-        check("join_point_motor", "e134", r.e134, -0.0, 1.0);
+        check("join_point_motor", "e125", r.e125, 0.0, 1.0);
+        check("join_point_motor", "e134", r.e134, 0.0, 1.0);
         check("join_point_motor", "e135", r.e135, 0.0, 1.0);
-        check("join_point_motor", "e145", r.e145, -0.0, 1.0);
+        check("join_point_motor", "e145", r.e145, 0.0, 1.0);
         check("join_point_motor", "e234", r.e234, 0.0, 1.0);
-        check("join_point_motor", "e235", r.e235, -0.0, 1.0);
+        check("join_point_motor", "e235", r.e235, 0.0, 1.0);
         check("join_point_motor", "e245", r.e245, 0.0, 1.0);
-        check("join_point_motor", "e345", r.e345, -0.0, 1.0);
+        check("join_point_motor", "e345", r.e345, 0.0, 1.0);
         check("join_point_motor", "e01234", r.e01234, 0.0, 1.0);
         check("join_point_motor", "e01235", r.e01235, 0.0, 1.0);
         check("join_point_motor", "e01245", r.e01245, 0.0, 1.0);
@@ -27254,7 +27254,7 @@ fn join_point_motor_matches_reference() {
             -0.1611371327775,
             2.751414621378,
         );
-        check("join_point_motor", "e12345", r.e12345, -0.0, 2.751414621378);
+        check("join_point_motor", "e12345", r.e12345, 0.0, 2.751414621378);
     }
 }
 
@@ -27329,11 +27329,11 @@ fn join_direction_space_matches_reference() {
         };
         let r = lib::join_direction_space(a0, a1);
         check("join_direction_space", "e0", r.e0, 0.0, 1.0);
-        check("join_direction_space", "e1", r.e1, -0.0, 1.0);
+        check("join_direction_space", "e1", r.e1, 0.0, 1.0);
         check("join_direction_space", "e2", r.e2, 0.0, 1.0);
-        check("join_direction_space", "e3", r.e3, -0.0, 1.0);
+        check("join_direction_space", "e3", r.e3, 0.0, 1.0);
         check("join_direction_space", "e4", r.e4, 0.0, 1.0);
-        check("join_direction_space", "e5", r.e5, -0.0, 1.0);
+        check("join_direction_space", "e5", r.e5, 0.0, 1.0);
     }
     {
         let a0 = lib::Direction {
@@ -27362,11 +27362,11 @@ fn join_direction_space_matches_reference() {
         };
         let r = lib::join_direction_space(a0, a1);
         check("join_direction_space", "e0", r.e0, 0.0, 1.0);
-        check("join_direction_space", "e1", r.e1, -0.0, 1.0);
+        check("join_direction_space", "e1", r.e1, 0.0, 1.0);
         check("join_direction_space", "e2", r.e2, 0.0, 1.0);
-        check("join_direction_space", "e3", r.e3, -0.0, 1.0);
+        check("join_direction_space", "e3", r.e3, 0.0, 1.0);
         check("join_direction_space", "e4", r.e4, 0.0, 1.0);
-        check("join_direction_space", "e5", r.e5, -0.0, 1.0);
+        check("join_direction_space", "e5", r.e5, 0.0, 1.0);
     }
 }
 
@@ -27404,19 +27404,19 @@ fn join_direction_plane_matches_reference() {
         };
         let r = lib::join_direction_plane(a0, a1);
         check("join_direction_plane", "e01", r.e01, 0.0, 1.0);
-        check("join_direction_plane", "e02", r.e02, -0.0, 1.0);
+        check("join_direction_plane", "e02", r.e02, 0.0, 1.0);
         check("join_direction_plane", "e03", r.e03, 0.0, 1.0);
-        check("join_direction_plane", "e04", r.e04, -0.0, 1.0);
+        check("join_direction_plane", "e04", r.e04, 0.0, 1.0);
         check("join_direction_plane", "e05", r.e05, 0.0, 1.0);
         check("join_direction_plane", "e12", r.e12, 0.0, 1.0);
-        check("join_direction_plane", "e13", r.e13, -0.0, 1.0);
+        check("join_direction_plane", "e13", r.e13, 0.0, 1.0);
         check("join_direction_plane", "e14", r.e14, 0.0, 1.0);
-        check("join_direction_plane", "e15", r.e15, -0.0, 1.0);
+        check("join_direction_plane", "e15", r.e15, 0.0, 1.0);
         check("join_direction_plane", "e23", r.e23, 0.0, 1.0);
-        check("join_direction_plane", "e24", r.e24, -0.0, 1.0);
+        check("join_direction_plane", "e24", r.e24, 0.0, 1.0);
         check("join_direction_plane", "e25", r.e25, 0.0, 1.0);
         check("join_direction_plane", "e34", r.e34, 0.0, 1.0);
-        check("join_direction_plane", "e35", r.e35, -0.0, 1.0);
+        check("join_direction_plane", "e35", r.e35, 0.0, 1.0);
         check("join_direction_plane", "e45", r.e45, 0.0, 1.0);
     }
     {
@@ -27451,19 +27451,19 @@ fn join_direction_plane_matches_reference() {
         };
         let r = lib::join_direction_plane(a0, a1);
         check("join_direction_plane", "e01", r.e01, 0.0, 1.0);
-        check("join_direction_plane", "e02", r.e02, -0.0, 1.0);
+        check("join_direction_plane", "e02", r.e02, 0.0, 1.0);
         check("join_direction_plane", "e03", r.e03, 0.0, 1.0);
-        check("join_direction_plane", "e04", r.e04, -0.0, 1.0);
+        check("join_direction_plane", "e04", r.e04, 0.0, 1.0);
         check("join_direction_plane", "e05", r.e05, 0.0, 1.0);
         check("join_direction_plane", "e12", r.e12, 0.0, 1.0);
-        check("join_direction_plane", "e13", r.e13, -0.0, 1.0);
+        check("join_direction_plane", "e13", r.e13, 0.0, 1.0);
         check("join_direction_plane", "e14", r.e14, 0.0, 1.0);
-        check("join_direction_plane", "e15", r.e15, -0.0, 1.0);
+        check("join_direction_plane", "e15", r.e15, 0.0, 1.0);
         check("join_direction_plane", "e23", r.e23, 0.0, 1.0);
-        check("join_direction_plane", "e24", r.e24, -0.0, 1.0);
+        check("join_direction_plane", "e24", r.e24, 0.0, 1.0);
         check("join_direction_plane", "e25", r.e25, 0.0, 1.0);
         check("join_direction_plane", "e34", r.e34, 0.0, 1.0);
-        check("join_direction_plane", "e35", r.e35, -0.0, 1.0);
+        check("join_direction_plane", "e35", r.e35, 0.0, 1.0);
         check("join_direction_plane", "e45", r.e45, 0.0, 1.0);
     }
 }
@@ -27497,25 +27497,25 @@ fn join_direction_line_matches_reference() {
         };
         let r = lib::join_direction_line(a0, a1);
         check("join_direction_line", "e012", r.e012, 0.0, 1.0);
-        check("join_direction_line", "e013", r.e013, -0.0, 1.0);
+        check("join_direction_line", "e013", r.e013, 0.0, 1.0);
         check("join_direction_line", "e014", r.e014, 0.0, 1.0);
-        check("join_direction_line", "e015", r.e015, -0.0, 1.0);
+        check("join_direction_line", "e015", r.e015, 0.0, 1.0);
         check("join_direction_line", "e023", r.e023, 0.0, 1.0);
-        check("join_direction_line", "e024", r.e024, -0.0, 1.0);
+        check("join_direction_line", "e024", r.e024, 0.0, 1.0);
         check("join_direction_line", "e025", r.e025, 0.0, 1.0);
         check("join_direction_line", "e034", r.e034, 0.0, 1.0);
-        check("join_direction_line", "e035", r.e035, -0.0, 1.0);
+        check("join_direction_line", "e035", r.e035, 0.0, 1.0);
         check("join_direction_line", "e045", r.e045, 0.0, 1.0);
-        check("join_direction_line", "e123", r.e123, -0.0, 1.0);
+        check("join_direction_line", "e123", r.e123, 0.0, 1.0);
         check("join_direction_line", "e124", r.e124, 0.0, 1.0);
-        check("join_direction_line", "e125", r.e125, -0.0, 1.0);
-        check("join_direction_line", "e134", r.e134, -0.0, 1.0);
+        check("join_direction_line", "e125", r.e125, 0.0, 1.0);
+        check("join_direction_line", "e134", r.e134, 0.0, 1.0);
         check("join_direction_line", "e135", r.e135, 0.0, 1.0);
-        check("join_direction_line", "e145", r.e145, -0.0, 1.0);
+        check("join_direction_line", "e145", r.e145, 0.0, 1.0);
         check("join_direction_line", "e234", r.e234, 0.0, 1.0);
-        check("join_direction_line", "e235", r.e235, -0.0, 1.0);
+        check("join_direction_line", "e235", r.e235, 0.0, 1.0);
         check("join_direction_line", "e245", r.e245, 0.0, 1.0);
-        check("join_direction_line", "e345", r.e345, -0.0, 1.0);
+        check("join_direction_line", "e345", r.e345, 0.0, 1.0);
     }
     {
         let a0 = lib::Direction {
@@ -27544,25 +27544,25 @@ fn join_direction_line_matches_reference() {
         };
         let r = lib::join_direction_line(a0, a1);
         check("join_direction_line", "e012", r.e012, 0.0, 1.0);
-        check("join_direction_line", "e013", r.e013, -0.0, 1.0);
+        check("join_direction_line", "e013", r.e013, 0.0, 1.0);
         check("join_direction_line", "e014", r.e014, 0.0, 1.0);
-        check("join_direction_line", "e015", r.e015, -0.0, 1.0);
+        check("join_direction_line", "e015", r.e015, 0.0, 1.0);
         check("join_direction_line", "e023", r.e023, 0.0, 1.0);
-        check("join_direction_line", "e024", r.e024, -0.0, 1.0);
+        check("join_direction_line", "e024", r.e024, 0.0, 1.0);
         check("join_direction_line", "e025", r.e025, 0.0, 1.0);
         check("join_direction_line", "e034", r.e034, 0.0, 1.0);
-        check("join_direction_line", "e035", r.e035, -0.0, 1.0);
+        check("join_direction_line", "e035", r.e035, 0.0, 1.0);
         check("join_direction_line", "e045", r.e045, 0.0, 1.0);
-        check("join_direction_line", "e123", r.e123, -0.0, 1.0);
+        check("join_direction_line", "e123", r.e123, 0.0, 1.0);
         check("join_direction_line", "e124", r.e124, 0.0, 1.0);
-        check("join_direction_line", "e125", r.e125, -0.0, 1.0);
-        check("join_direction_line", "e134", r.e134, -0.0, 1.0);
+        check("join_direction_line", "e125", r.e125, 0.0, 1.0);
+        check("join_direction_line", "e134", r.e134, 0.0, 1.0);
         check("join_direction_line", "e135", r.e135, 0.0, 1.0);
-        check("join_direction_line", "e145", r.e145, -0.0, 1.0);
+        check("join_direction_line", "e145", r.e145, 0.0, 1.0);
         check("join_direction_line", "e234", r.e234, 0.0, 1.0);
-        check("join_direction_line", "e235", r.e235, -0.0, 1.0);
+        check("join_direction_line", "e235", r.e235, 0.0, 1.0);
         check("join_direction_line", "e245", r.e245, 0.0, 1.0);
-        check("join_direction_line", "e345", r.e345, -0.0, 1.0);
+        check("join_direction_line", "e345", r.e345, 0.0, 1.0);
     }
 }
 
@@ -27586,19 +27586,19 @@ fn join_direction_point_matches_reference() {
         };
         let r = lib::join_direction_point(a0, a1);
         check("join_direction_point", "e0123", r.e0123, 0.0, 1.0);
-        check("join_direction_point", "e0124", r.e0124, -0.0, 1.0);
+        check("join_direction_point", "e0124", r.e0124, 0.0, 1.0);
         check("join_direction_point", "e0125", r.e0125, 0.0, 1.0);
         check("join_direction_point", "e0134", r.e0134, 0.0, 1.0);
-        check("join_direction_point", "e0135", r.e0135, -0.0, 1.0);
+        check("join_direction_point", "e0135", r.e0135, 0.0, 1.0);
         check("join_direction_point", "e0145", r.e0145, 0.0, 1.0);
-        check("join_direction_point", "e0234", r.e0234, -0.0, 1.0);
+        check("join_direction_point", "e0234", r.e0234, 0.0, 1.0);
         check("join_direction_point", "e0235", r.e0235, 0.0, 1.0);
-        check("join_direction_point", "e0245", r.e0245, -0.0, 1.0);
+        check("join_direction_point", "e0245", r.e0245, 0.0, 1.0);
         check("join_direction_point", "e0345", r.e0345, 0.0, 1.0);
         check("join_direction_point", "e1234", r.e1234, 0.0, 1.0);
-        check("join_direction_point", "e1235", r.e1235, -0.0, 1.0);
+        check("join_direction_point", "e1235", r.e1235, 0.0, 1.0);
         check("join_direction_point", "e1245", r.e1245, 0.0, 1.0);
-        check("join_direction_point", "e1345", r.e1345, -0.0, 1.0);
+        check("join_direction_point", "e1345", r.e1345, 0.0, 1.0);
         check("join_direction_point", "e2345", r.e2345, 0.0, 1.0);
     }
     {
@@ -27622,16 +27622,16 @@ fn join_direction_point_matches_reference() {
         check("join_direction_point", "e0124", r.e0124, 0.0, 1.0);
         check("join_direction_point", "e0125", r.e0125, 0.0, 1.0);
         check("join_direction_point", "e0134", r.e0134, 0.0, 1.0);
-        check("join_direction_point", "e0135", r.e0135, -0.0, 1.0);
+        check("join_direction_point", "e0135", r.e0135, 0.0, 1.0);
         check("join_direction_point", "e0145", r.e0145, 0.0, 1.0);
         check("join_direction_point", "e0234", r.e0234, 0.0, 1.0);
         check("join_direction_point", "e0235", r.e0235, 0.0, 1.0);
-        check("join_direction_point", "e0245", r.e0245, -0.0, 1.0);
+        check("join_direction_point", "e0245", r.e0245, 0.0, 1.0);
         check("join_direction_point", "e0345", r.e0345, 0.0, 1.0);
         check("join_direction_point", "e1234", r.e1234, 0.0, 1.0);
-        check("join_direction_point", "e1235", r.e1235, -0.0, 1.0);
+        check("join_direction_point", "e1235", r.e1235, 0.0, 1.0);
         check("join_direction_point", "e1245", r.e1245, 0.0, 1.0);
-        check("join_direction_point", "e1345", r.e1345, -0.0, 1.0);
+        check("join_direction_point", "e1345", r.e1345, 0.0, 1.0);
         check("join_direction_point", "e2345", r.e2345, 0.0, 1.0);
     }
 }
@@ -27655,14 +27655,14 @@ fn join_direction_direction_matches_reference() {
         };
         let r = lib::join_direction_direction(a0, a1);
         check("join_direction_direction", "e0123", r.e0123, 0.0, 1.0);
-        check("join_direction_direction", "e0124", r.e0124, -0.0, 1.0);
+        check("join_direction_direction", "e0124", r.e0124, 0.0, 1.0);
         check("join_direction_direction", "e0125", r.e0125, 0.0, 1.0);
         check("join_direction_direction", "e0134", r.e0134, 0.0, 1.0);
-        check("join_direction_direction", "e0135", r.e0135, -0.0, 1.0);
+        check("join_direction_direction", "e0135", r.e0135, 0.0, 1.0);
         check("join_direction_direction", "e0145", r.e0145, 0.0, 1.0);
-        check("join_direction_direction", "e0234", r.e0234, -0.0, 1.0);
+        check("join_direction_direction", "e0234", r.e0234, 0.0, 1.0);
         check("join_direction_direction", "e0235", r.e0235, 0.0, 1.0);
-        check("join_direction_direction", "e0245", r.e0245, -0.0, 1.0);
+        check("join_direction_direction", "e0245", r.e0245, 0.0, 1.0);
         check("join_direction_direction", "e0345", r.e0345, 0.0, 1.0);
         check("join_direction_direction", "e1234", r.e1234, 0.0, 1.0);
         check("join_direction_direction", "e1235", r.e1235, 0.0, 1.0);
@@ -27690,16 +27690,16 @@ fn join_direction_direction_matches_reference() {
         check("join_direction_direction", "e0124", r.e0124, 0.0, 1.0);
         check("join_direction_direction", "e0125", r.e0125, 0.0, 1.0);
         check("join_direction_direction", "e0134", r.e0134, 0.0, 1.0);
-        check("join_direction_direction", "e0135", r.e0135, -0.0, 1.0);
+        check("join_direction_direction", "e0135", r.e0135, 0.0, 1.0);
         check("join_direction_direction", "e0145", r.e0145, 0.0, 1.0);
         check("join_direction_direction", "e0234", r.e0234, 0.0, 1.0);
         check("join_direction_direction", "e0235", r.e0235, 0.0, 1.0);
-        check("join_direction_direction", "e0245", r.e0245, -0.0, 1.0);
+        check("join_direction_direction", "e0245", r.e0245, 0.0, 1.0);
         check("join_direction_direction", "e0345", r.e0345, 0.0, 1.0);
         check("join_direction_direction", "e1234", r.e1234, 0.0, 1.0);
-        check("join_direction_direction", "e1235", r.e1235, -0.0, 1.0);
+        check("join_direction_direction", "e1235", r.e1235, 0.0, 1.0);
         check("join_direction_direction", "e1245", r.e1245, 0.0, 1.0);
-        check("join_direction_direction", "e1345", r.e1345, -0.0, 1.0);
+        check("join_direction_direction", "e1345", r.e1345, 0.0, 1.0);
         check("join_direction_direction", "e2345", r.e2345, 0.0, 1.0);
     }
 }
@@ -27734,31 +27734,31 @@ fn join_direction_rotor_matches_reference() {
         };
         let r = lib::join_direction_rotor(a0, a1);
         check("join_direction_rotor", "e0", r.e0, 0.0, 1.0);
-        check("join_direction_rotor", "e1", r.e1, -0.0, 1.0);
+        check("join_direction_rotor", "e1", r.e1, 0.0, 1.0);
         check("join_direction_rotor", "e2", r.e2, 0.0, 1.0);
-        check("join_direction_rotor", "e3", r.e3, -0.0, 1.0);
+        check("join_direction_rotor", "e3", r.e3, 0.0, 1.0);
         check("join_direction_rotor", "e4", r.e4, 0.0, 1.0);
-        check("join_direction_rotor", "e5", r.e5, -0.0, 1.0);
+        check("join_direction_rotor", "e5", r.e5, 0.0, 1.0);
         check("join_direction_rotor", "e012", r.e012, 0.0, 1.0);
-        check("join_direction_rotor", "e013", r.e013, -0.0, 1.0);
+        check("join_direction_rotor", "e013", r.e013, 0.0, 1.0);
         check("join_direction_rotor", "e014", r.e014, 0.0, 1.0);
-        check("join_direction_rotor", "e015", r.e015, -0.0, 1.0);
+        check("join_direction_rotor", "e015", r.e015, 0.0, 1.0);
         check("join_direction_rotor", "e023", r.e023, 0.0, 1.0);
-        check("join_direction_rotor", "e024", r.e024, -0.0, 1.0);
+        check("join_direction_rotor", "e024", r.e024, 0.0, 1.0);
         check("join_direction_rotor", "e025", r.e025, 0.0, 1.0);
         check("join_direction_rotor", "e034", r.e034, 0.0, 1.0);
-        check("join_direction_rotor", "e035", r.e035, -0.0, 1.0);
+        check("join_direction_rotor", "e035", r.e035, 0.0, 1.0);
         check("join_direction_rotor", "e045", r.e045, 0.0, 1.0);
-        check("join_direction_rotor", "e123", r.e123, -0.0, 1.0);
+        check("join_direction_rotor", "e123", r.e123, 0.0, 1.0);
         check("join_direction_rotor", "e124", r.e124, 0.0, 1.0);
-        check("join_direction_rotor", "e125", r.e125, -0.0, 1.0);
-        check("join_direction_rotor", "e134", r.e134, -0.0, 1.0);
+        check("join_direction_rotor", "e125", r.e125, 0.0, 1.0);
+        check("join_direction_rotor", "e134", r.e134, 0.0, 1.0);
         check("join_direction_rotor", "e135", r.e135, 0.0, 1.0);
-        check("join_direction_rotor", "e145", r.e145, -0.0, 1.0);
+        check("join_direction_rotor", "e145", r.e145, 0.0, 1.0);
         check("join_direction_rotor", "e234", r.e234, 0.0, 1.0);
-        check("join_direction_rotor", "e235", r.e235, -0.0, 1.0);
+        check("join_direction_rotor", "e235", r.e235, 0.0, 1.0);
         check("join_direction_rotor", "e245", r.e245, 0.0, 1.0);
-        check("join_direction_rotor", "e345", r.e345, -0.0, 1.0);
+        check("join_direction_rotor", "e345", r.e345, 0.0, 1.0);
         check("join_direction_rotor", "e01234", r.e01234, 0.0, 1.0);
         check("join_direction_rotor", "e01235", r.e01235, 0.0, 1.0);
         check("join_direction_rotor", "e01245", r.e01245, 0.0, 1.0);
@@ -27794,33 +27794,33 @@ fn join_direction_rotor_matches_reference() {
         };
         let r = lib::join_direction_rotor(a0, a1);
         check("join_direction_rotor", "e0", r.e0, 0.0, 1.0);
-        check("join_direction_rotor", "e1", r.e1, -0.0, 1.0);
+        check("join_direction_rotor", "e1", r.e1, 0.0, 1.0);
         check("join_direction_rotor", "e2", r.e2, 0.0, 1.0);
-        check("join_direction_rotor", "e3", r.e3, -0.0, 1.0);
+        check("join_direction_rotor", "e3", r.e3, 0.0, 1.0);
         check("join_direction_rotor", "e4", r.e4, 0.0, 1.0);
-        check("join_direction_rotor", "e5", r.e5, -0.0, 1.0);
+        check("join_direction_rotor", "e5", r.e5, 0.0, 1.0);
         check("join_direction_rotor", "e012", r.e012, 0.0, 1.0);
-        check("join_direction_rotor", "e013", r.e013, -0.0, 1.0);
+        check("join_direction_rotor", "e013", r.e013, 0.0, 1.0);
         check("join_direction_rotor", "e014", r.e014, 0.0, 1.0);
-        check("join_direction_rotor", "e015", r.e015, -0.0, 1.0);
+        check("join_direction_rotor", "e015", r.e015, 0.0, 1.0);
         check("join_direction_rotor", "e023", r.e023, 0.0, 1.0);
-        check("join_direction_rotor", "e024", r.e024, -0.0, 1.0);
+        check("join_direction_rotor", "e024", r.e024, 0.0, 1.0);
         check("join_direction_rotor", "e025", r.e025, 0.0, 1.0);
         check("join_direction_rotor", "e034", r.e034, 0.0, 1.0);
-        check("join_direction_rotor", "e035", r.e035, -0.0, 1.0);
+        check("join_direction_rotor", "e035", r.e035, 0.0, 1.0);
         check("join_direction_rotor", "e045", r.e045, 0.0, 1.0);
-        check("join_direction_rotor", "e123", r.e123, -0.0, 1.0);
+        check("join_direction_rotor", "e123", r.e123, 0.0, 1.0);
         check("join_direction_rotor", "e124", r.e124, 0.0, 1.0);
-        check("join_direction_rotor", "e125", r.e125, -0.0, 1.0);
-        check("join_direction_rotor", "e134", r.e134, -0.0, 1.0);
+        check("join_direction_rotor", "e125", r.e125, 0.0, 1.0);
+        check("join_direction_rotor", "e134", r.e134, 0.0, 1.0);
         check("join_direction_rotor", "e135", r.e135, 0.0, 1.0);
-        check("join_direction_rotor", "e145", r.e145, -0.0, 1.0);
+        check("join_direction_rotor", "e145", r.e145, 0.0, 1.0);
         check("join_direction_rotor", "e234", r.e234, 0.0, 1.0);
-        check("join_direction_rotor", "e235", r.e235, -0.0, 1.0);
+        check("join_direction_rotor", "e235", r.e235, 0.0, 1.0);
         check("join_direction_rotor", "e245", r.e245, 0.0, 1.0);
-        check("join_direction_rotor", "e345", r.e345, -0.0, 1.0);
+        check("join_direction_rotor", "e345", r.e345, 0.0, 1.0);
         check("join_direction_rotor", "e01234", r.e01234, 0.0, 1.0);
-        check("join_direction_rotor", "e01235", r.e01235, -0.0, 1.0);
+        check("join_direction_rotor", "e01235", r.e01235, 0.0, 1.0);
         check("join_direction_rotor", "e01245", r.e01245, 0.0, 1.0);
         check("join_direction_rotor", "e01345", r.e01345, 0.0, 1.0);
         check("join_direction_rotor", "e02345", r.e02345, 0.0, 1.0);
@@ -27848,11 +27848,11 @@ fn join_direction_translator_matches_reference() {
         };
         let r = lib::join_direction_translator(a0, a1);
         check("join_direction_translator", "e0", r.e0, 0.0, 1.0);
-        check("join_direction_translator", "e1", r.e1, -0.0, 1.0);
+        check("join_direction_translator", "e1", r.e1, 0.0, 1.0);
         check("join_direction_translator", "e2", r.e2, 0.0, 1.0);
-        check("join_direction_translator", "e3", r.e3, -0.0, 1.0);
+        check("join_direction_translator", "e3", r.e3, 0.0, 1.0);
         check("join_direction_translator", "e4", r.e4, 0.0, 1.0);
-        check("join_direction_translator", "e5", r.e5, -0.0, 1.0);
+        check("join_direction_translator", "e5", r.e5, 0.0, 1.0);
     }
     {
         let a0 = lib::Direction {
@@ -27872,11 +27872,11 @@ fn join_direction_translator_matches_reference() {
         };
         let r = lib::join_direction_translator(a0, a1);
         check("join_direction_translator", "e0", r.e0, 0.0, 1.0);
-        check("join_direction_translator", "e1", r.e1, -0.0, 1.0);
+        check("join_direction_translator", "e1", r.e1, 0.0, 1.0);
         check("join_direction_translator", "e2", r.e2, 0.0, 1.0);
-        check("join_direction_translator", "e3", r.e3, -0.0, 1.0);
+        check("join_direction_translator", "e3", r.e3, 0.0, 1.0);
         check("join_direction_translator", "e4", r.e4, 0.0, 1.0);
-        check("join_direction_translator", "e5", r.e5, -0.0, 1.0);
+        check("join_direction_translator", "e5", r.e5, 0.0, 1.0);
     }
 }
 
@@ -27926,37 +27926,37 @@ fn join_direction_motor_matches_reference() {
         };
         let r = lib::join_direction_motor(a0, a1);
         check("join_direction_motor", "e0", r.e0, 0.0, 1.0);
-        check("join_direction_motor", "e1", r.e1, -0.0, 1.0);
+        check("join_direction_motor", "e1", r.e1, 0.0, 1.0);
         check("join_direction_motor", "e2", r.e2, 0.0, 1.0);
-        check("join_direction_motor", "e3", r.e3, -0.0, 1.0);
+        check("join_direction_motor", "e3", r.e3, 0.0, 1.0);
         check("join_direction_motor", "e4", r.e4, 0.0, 1.0);
-        check("join_direction_motor", "e5", r.e5, -0.0, 1.0);
+        check("join_direction_motor", "e5", r.e5, 0.0, 1.0);
         check("join_direction_motor", "e012", r.e012, 0.0, 1.0);
-        check("join_direction_motor", "e013", r.e013, -0.0, 1.0);
+        check("join_direction_motor", "e013", r.e013, 0.0, 1.0);
         check("join_direction_motor", "e014", r.e014, 0.0, 1.0);
-        check("join_direction_motor", "e015", r.e015, -0.0, 1.0);
+        check("join_direction_motor", "e015", r.e015, 0.0, 1.0);
         check("join_direction_motor", "e023", r.e023, 0.0, 1.0);
-        check("join_direction_motor", "e024", r.e024, -0.0, 1.0);
+        check("join_direction_motor", "e024", r.e024, 0.0, 1.0);
         check("join_direction_motor", "e025", r.e025, 0.0, 1.0);
         check("join_direction_motor", "e034", r.e034, 0.0, 1.0);
-        check("join_direction_motor", "e035", r.e035, -0.0, 1.0);
+        check("join_direction_motor", "e035", r.e035, 0.0, 1.0);
         check("join_direction_motor", "e045", r.e045, 0.0, 1.0);
-        check("join_direction_motor", "e123", r.e123, -0.0, 1.0);
+        check("join_direction_motor", "e123", r.e123, 0.0, 1.0);
         check("join_direction_motor", "e124", r.e124, 0.0, 1.0);
-        check("join_direction_motor", "e125", r.e125, -0.0, 1.0);
-        check("join_direction_motor", "e134", r.e134, -0.0, 1.0);
+        check("join_direction_motor", "e125", r.e125, 0.0, 1.0);
+        check("join_direction_motor", "e134", r.e134, 0.0, 1.0);
         check("join_direction_motor", "e135", r.e135, 0.0, 1.0);
-        check("join_direction_motor", "e145", r.e145, -0.0, 1.0);
+        check("join_direction_motor", "e145", r.e145, 0.0, 1.0);
         check("join_direction_motor", "e234", r.e234, 0.0, 1.0);
-        check("join_direction_motor", "e235", r.e235, -0.0, 1.0);
+        check("join_direction_motor", "e235", r.e235, 0.0, 1.0);
         check("join_direction_motor", "e245", r.e245, 0.0, 1.0);
-        check("join_direction_motor", "e345", r.e345, -0.0, 1.0);
+        check("join_direction_motor", "e345", r.e345, 0.0, 1.0);
         check("join_direction_motor", "e01234", r.e01234, 0.0, 1.0);
-        check("join_direction_motor", "e01235", r.e01235, -0.0, 1.0);
+        check("join_direction_motor", "e01235", r.e01235, 0.0, 1.0);
         check("join_direction_motor", "e01245", r.e01245, 0.0, 1.0);
-        check("join_direction_motor", "e01345", r.e01345, -0.0, 1.0);
+        check("join_direction_motor", "e01345", r.e01345, 0.0, 1.0);
         check("join_direction_motor", "e02345", r.e02345, 0.0, 1.0);
-        check("join_direction_motor", "e12345", r.e12345, -0.0, 1.0);
+        check("join_direction_motor", "e12345", r.e12345, 0.0, 1.0);
     }
     {
         let a0 = lib::Direction {
@@ -28002,33 +28002,33 @@ fn join_direction_motor_matches_reference() {
         };
         let r = lib::join_direction_motor(a0, a1);
         check("join_direction_motor", "e0", r.e0, 0.0, 1.0);
-        check("join_direction_motor", "e1", r.e1, -0.0, 1.0);
+        check("join_direction_motor", "e1", r.e1, 0.0, 1.0);
         check("join_direction_motor", "e2", r.e2, 0.0, 1.0);
-        check("join_direction_motor", "e3", r.e3, -0.0, 1.0);
+        check("join_direction_motor", "e3", r.e3, 0.0, 1.0);
         check("join_direction_motor", "e4", r.e4, 0.0, 1.0);
-        check("join_direction_motor", "e5", r.e5, -0.0, 1.0);
+        check("join_direction_motor", "e5", r.e5, 0.0, 1.0);
         check("join_direction_motor", "e012", r.e012, 0.0, 1.0);
-        check("join_direction_motor", "e013", r.e013, -0.0, 1.0);
+        check("join_direction_motor", "e013", r.e013, 0.0, 1.0);
         check("join_direction_motor", "e014", r.e014, 0.0, 1.0);
-        check("join_direction_motor", "e015", r.e015, -0.0, 1.0);
+        check("join_direction_motor", "e015", r.e015, 0.0, 1.0);
         check("join_direction_motor", "e023", r.e023, 0.0, 1.0);
-        check("join_direction_motor", "e024", r.e024, -0.0, 1.0);
+        check("join_direction_motor", "e024", r.e024, 0.0, 1.0);
         check("join_direction_motor", "e025", r.e025, 0.0, 1.0);
         check("join_direction_motor", "e034", r.e034, 0.0, 1.0);
-        check("join_direction_motor", "e035", r.e035, -0.0, 1.0);
+        check("join_direction_motor", "e035", r.e035, 0.0, 1.0);
         check("join_direction_motor", "e045", r.e045, 0.0, 1.0);
-        check("join_direction_motor", "e123", r.e123, -0.0, 1.0);
+        check("join_direction_motor", "e123", r.e123, 0.0, 1.0);
         check("join_direction_motor", "e124", r.e124, 0.0, 1.0);
-        check("join_direction_motor", "e125", r.e125, -0.0, 1.0);
-        check("join_direction_motor", "e134", r.e134, -0.0, 1.0);
+        check("join_direction_motor", "e125", r.e125, 0.0, 1.0);
+        check("join_direction_motor", "e134", r.e134, 0.0, 1.0);
         check("join_direction_motor", "e135", r.e135, 0.0, 1.0);
-        check("join_direction_motor", "e145", r.e145, -0.0, 1.0);
+        check("join_direction_motor", "e145", r.e145, 0.0, 1.0);
         check("join_direction_motor", "e234", r.e234, 0.0, 1.0);
-        check("join_direction_motor", "e235", r.e235, -0.0, 1.0);
+        check("join_direction_motor", "e235", r.e235, 0.0, 1.0);
         check("join_direction_motor", "e245", r.e245, 0.0, 1.0);
-        check("join_direction_motor", "e345", r.e345, -0.0, 1.0);
+        check("join_direction_motor", "e345", r.e345, 0.0, 1.0);
         check("join_direction_motor", "e01234", r.e01234, 0.0, 1.0);
-        check("join_direction_motor", "e01235", r.e01235, -0.0, 1.0);
+        check("join_direction_motor", "e01235", r.e01235, 0.0, 1.0);
         check("join_direction_motor", "e01245", r.e01245, 0.0, 1.0);
         check("join_direction_motor", "e01345", r.e01345, 0.0, 1.0);
         check("join_direction_motor", "e02345", r.e02345, 0.0, 1.0);
@@ -28163,11 +28163,11 @@ fn join_rotor_plane_matches_reference() {
         };
         let r = lib::join_rotor_plane(a0, a1);
         check("join_rotor_plane", "e0", r.e0, 0.0, 1.0);
-        check("join_rotor_plane", "e1", r.e1, -0.0, 1.0);
+        check("join_rotor_plane", "e1", r.e1, 0.0, 1.0);
         check("join_rotor_plane", "e2", r.e2, 0.0, 1.0);
-        check("join_rotor_plane", "e3", r.e3, -0.0, 1.0);
+        check("join_rotor_plane", "e3", r.e3, 0.0, 1.0);
         check("join_rotor_plane", "e4", r.e4, 0.0, 1.0);
-        check("join_rotor_plane", "e5", r.e5, -0.0, 1.0);
+        check("join_rotor_plane", "e5", r.e5, 0.0, 1.0);
     }
     {
         let a0 = lib::Rotor {
@@ -28212,11 +28212,11 @@ fn join_rotor_plane_matches_reference() {
         };
         let r = lib::join_rotor_plane(a0, a1);
         check("join_rotor_plane", "e0", r.e0, 0.0, 1.0);
-        check("join_rotor_plane", "e1", r.e1, -0.0, 1.0);
+        check("join_rotor_plane", "e1", r.e1, 0.0, 1.0);
         check("join_rotor_plane", "e2", r.e2, 0.0, 1.0);
-        check("join_rotor_plane", "e3", r.e3, -0.0, 1.0);
+        check("join_rotor_plane", "e3", r.e3, 0.0, 1.0);
         check("join_rotor_plane", "e4", r.e4, 0.0, 1.0);
-        check("join_rotor_plane", "e5", r.e5, -0.0, 1.0);
+        check("join_rotor_plane", "e5", r.e5, 0.0, 1.0);
     }
 }
 
@@ -28261,19 +28261,19 @@ fn join_rotor_line_matches_reference() {
         let r = lib::join_rotor_line(a0, a1);
         check("join_rotor_line", "s", r.s, 0.0, 1.0);
         check("join_rotor_line", "e12", r.e12, 0.0, 1.0);
-        check("join_rotor_line", "e13", r.e13, -0.0, 1.0);
+        check("join_rotor_line", "e13", r.e13, 0.0, 1.0);
         check("join_rotor_line", "e14", r.e14, 0.0, 1.0);
-        check("join_rotor_line", "e15", r.e15, -0.0, 1.0);
+        check("join_rotor_line", "e15", r.e15, 0.0, 1.0);
         check("join_rotor_line", "e23", r.e23, 0.0, 1.0);
-        check("join_rotor_line", "e24", r.e24, -0.0, 1.0);
+        check("join_rotor_line", "e24", r.e24, 0.0, 1.0);
         check("join_rotor_line", "e25", r.e25, 0.0, 1.0);
         check("join_rotor_line", "e34", r.e34, 0.0, 1.0);
-        check("join_rotor_line", "e35", r.e35, -0.0, 1.0);
+        check("join_rotor_line", "e35", r.e35, 0.0, 1.0);
         check("join_rotor_line", "e45", r.e45, 0.0, 1.0);
         check("join_rotor_line", "e1234", r.e1234, 0.0, 1.0);
-        check("join_rotor_line", "e1235", r.e1235, -0.0, 1.0);
+        check("join_rotor_line", "e1235", r.e1235, 0.0, 1.0);
         check("join_rotor_line", "e1245", r.e1245, 0.0, 1.0);
-        check("join_rotor_line", "e1345", r.e1345, -0.0, 1.0);
+        check("join_rotor_line", "e1345", r.e1345, 0.0, 1.0);
         check("join_rotor_line", "e2345", r.e2345, 0.0, 1.0);
     }
     {
@@ -28315,19 +28315,19 @@ fn join_rotor_line_matches_reference() {
         let r = lib::join_rotor_line(a0, a1);
         check("join_rotor_line", "s", r.s, 0.0, 1.0);
         check("join_rotor_line", "e12", r.e12, 0.0, 1.0);
-        check("join_rotor_line", "e13", r.e13, -0.0, 1.0);
+        check("join_rotor_line", "e13", r.e13, 0.0, 1.0);
         check("join_rotor_line", "e14", r.e14, 0.0, 1.0);
-        check("join_rotor_line", "e15", r.e15, -0.0, 1.0);
+        check("join_rotor_line", "e15", r.e15, 0.0, 1.0);
         check("join_rotor_line", "e23", r.e23, 0.0, 1.0);
-        check("join_rotor_line", "e24", r.e24, -0.0, 1.0);
+        check("join_rotor_line", "e24", r.e24, 0.0, 1.0);
         check("join_rotor_line", "e25", r.e25, 0.0, 1.0);
         check("join_rotor_line", "e34", r.e34, 0.0, 1.0);
-        check("join_rotor_line", "e35", r.e35, -0.0, 1.0);
+        check("join_rotor_line", "e35", r.e35, 0.0, 1.0);
         check("join_rotor_line", "e45", r.e45, 0.0, 1.0);
         check("join_rotor_line", "e1234", r.e1234, 0.0, 1.0);
-        check("join_rotor_line", "e1235", r.e1235, -0.0, 1.0);
+        check("join_rotor_line", "e1235", r.e1235, 0.0, 1.0);
         check("join_rotor_line", "e1245", r.e1245, 0.0, 1.0);
-        check("join_rotor_line", "e1345", r.e1345, -0.0, 1.0);
+        check("join_rotor_line", "e1345", r.e1345, 0.0, 1.0);
         check("join_rotor_line", "e2345", r.e2345, 0.0, 1.0);
     }
 }
@@ -28363,33 +28363,33 @@ fn join_rotor_point_matches_reference() {
         };
         let r = lib::join_rotor_point(a0, a1);
         check("join_rotor_point", "e0", r.e0, 0.0, 1.0);
-        check("join_rotor_point", "e1", r.e1, -0.0, 1.0);
+        check("join_rotor_point", "e1", r.e1, 0.0, 1.0);
         check("join_rotor_point", "e2", r.e2, 0.0, 1.0);
-        check("join_rotor_point", "e3", r.e3, -0.0, 1.0);
+        check("join_rotor_point", "e3", r.e3, 0.0, 1.0);
         check("join_rotor_point", "e4", r.e4, 0.0, 1.0);
-        check("join_rotor_point", "e5", r.e5, -0.0, 1.0);
+        check("join_rotor_point", "e5", r.e5, 0.0, 1.0);
         check("join_rotor_point", "e012", r.e012, 0.0, 1.0);
-        check("join_rotor_point", "e013", r.e013, -0.0, 1.0);
+        check("join_rotor_point", "e013", r.e013, 0.0, 1.0);
         check("join_rotor_point", "e014", r.e014, 0.0, 1.0);
-        check("join_rotor_point", "e015", r.e015, -0.0, 1.0);
+        check("join_rotor_point", "e015", r.e015, 0.0, 1.0);
         check("join_rotor_point", "e023", r.e023, 0.0, 1.0);
-        check("join_rotor_point", "e024", r.e024, -0.0, 1.0);
+        check("join_rotor_point", "e024", r.e024, 0.0, 1.0);
         check("join_rotor_point", "e025", r.e025, 0.0, 1.0);
         check("join_rotor_point", "e034", r.e034, 0.0, 1.0);
-        check("join_rotor_point", "e035", r.e035, -0.0, 1.0);
+        check("join_rotor_point", "e035", r.e035, 0.0, 1.0);
         check("join_rotor_point", "e045", r.e045, 0.0, 1.0);
-        check("join_rotor_point", "e123", r.e123, -0.0, 1.0);
+        check("join_rotor_point", "e123", r.e123, 0.0, 1.0);
         check("join_rotor_point", "e124", r.e124, 0.0, 1.0);
-        check("join_rotor_point", "e125", r.e125, -0.0, 1.0);
-        check("join_rotor_point", "e134", r.e134, -0.0, 1.0);
+        check("join_rotor_point", "e125", r.e125, 0.0, 1.0);
+        check("join_rotor_point", "e134", r.e134, 0.0, 1.0);
         check("join_rotor_point", "e135", r.e135, 0.0, 1.0);
-        check("join_rotor_point", "e145", r.e145, -0.0, 1.0);
+        check("join_rotor_point", "e145", r.e145, 0.0, 1.0);
         check("join_rotor_point", "e234", r.e234, 0.0, 1.0);
-        check("join_rotor_point", "e235", r.e235, -0.0, 1.0);
+        check("join_rotor_point", "e235", r.e235, 0.0, 1.0);
         check("join_rotor_point", "e245", r.e245, 0.0, 1.0);
-        check("join_rotor_point", "e345", r.e345, -0.0, 1.0);
+        check("join_rotor_point", "e345", r.e345, 0.0, 1.0);
         check("join_rotor_point", "e01234", r.e01234, 0.0, 1.0);
-        check("join_rotor_point", "e01235", r.e01235, -0.0, 1.0);
+        check("join_rotor_point", "e01235", r.e01235, 0.0, 1.0);
         check("join_rotor_point", "e01245", r.e01245, 0.0, 1.0);
         check("join_rotor_point", "e01345", r.e01345, 0.0, 1.0);
         check("join_rotor_point", "e02345", r.e02345, 0.0, 1.0);
@@ -28424,31 +28424,31 @@ fn join_rotor_point_matches_reference() {
         };
         let r = lib::join_rotor_point(a0, a1);
         check("join_rotor_point", "e0", r.e0, 0.0, 1.0);
-        check("join_rotor_point", "e1", r.e1, -0.0, 1.0);
+        check("join_rotor_point", "e1", r.e1, 0.0, 1.0);
         check("join_rotor_point", "e2", r.e2, 0.0, 1.0);
-        check("join_rotor_point", "e3", r.e3, -0.0, 1.0);
+        check("join_rotor_point", "e3", r.e3, 0.0, 1.0);
         check("join_rotor_point", "e4", r.e4, 0.0, 1.0);
-        check("join_rotor_point", "e5", r.e5, -0.0, 1.0);
+        check("join_rotor_point", "e5", r.e5, 0.0, 1.0);
         check("join_rotor_point", "e012", r.e012, 0.0, 1.0);
-        check("join_rotor_point", "e013", r.e013, -0.0, 1.0);
+        check("join_rotor_point", "e013", r.e013, 0.0, 1.0);
         check("join_rotor_point", "e014", r.e014, 0.0, 1.0);
-        check("join_rotor_point", "e015", r.e015, -0.0, 1.0);
+        check("join_rotor_point", "e015", r.e015, 0.0, 1.0);
         check("join_rotor_point", "e023", r.e023, 0.0, 1.0);
-        check("join_rotor_point", "e024", r.e024, -0.0, 1.0);
+        check("join_rotor_point", "e024", r.e024, 0.0, 1.0);
         check("join_rotor_point", "e025", r.e025, 0.0, 1.0);
         check("join_rotor_point", "e034", r.e034, 0.0, 1.0);
-        check("join_rotor_point", "e035", r.e035, -0.0, 1.0);
+        check("join_rotor_point", "e035", r.e035, 0.0, 1.0);
         check("join_rotor_point", "e045", r.e045, 0.0, 1.0);
-        check("join_rotor_point", "e123", r.e123, -0.0, 1.0);
+        check("join_rotor_point", "e123", r.e123, 0.0, 1.0);
         check("join_rotor_point", "e124", r.e124, 0.0, 1.0);
-        check("join_rotor_point", "e125", r.e125, -0.0, 1.0);
-        check("join_rotor_point", "e134", r.e134, -0.0, 1.0);
+        check("join_rotor_point", "e125", r.e125, 0.0, 1.0);
+        check("join_rotor_point", "e134", r.e134, 0.0, 1.0);
         check("join_rotor_point", "e135", r.e135, 0.0, 1.0);
-        check("join_rotor_point", "e145", r.e145, -0.0, 1.0);
+        check("join_rotor_point", "e145", r.e145, 0.0, 1.0);
         check("join_rotor_point", "e234", r.e234, 0.0, 1.0);
-        check("join_rotor_point", "e235", r.e235, -0.0, 1.0);
+        check("join_rotor_point", "e235", r.e235, 0.0, 1.0);
         check("join_rotor_point", "e245", r.e245, 0.0, 1.0);
-        check("join_rotor_point", "e345", r.e345, -0.0, 1.0);
+        check("join_rotor_point", "e345", r.e345, 0.0, 1.0);
         check("join_rotor_point", "e01234", r.e01234, 0.0, 1.0);
         check("join_rotor_point", "e01235", r.e01235, 0.0, 1.0);
         check("join_rotor_point", "e01245", r.e01245, 0.0, 1.0);
@@ -28488,35 +28488,35 @@ fn join_rotor_direction_matches_reference() {
         };
         let r = lib::join_rotor_direction(a0, a1);
         check("join_rotor_direction", "e0", r.e0, 0.0, 1.0);
-        check("join_rotor_direction", "e1", r.e1, -0.0, 1.0);
+        check("join_rotor_direction", "e1", r.e1, 0.0, 1.0);
         check("join_rotor_direction", "e2", r.e2, 0.0, 1.0);
-        check("join_rotor_direction", "e3", r.e3, -0.0, 1.0);
+        check("join_rotor_direction", "e3", r.e3, 0.0, 1.0);
         check("join_rotor_direction", "e4", r.e4, 0.0, 1.0);
-        check("join_rotor_direction", "e5", r.e5, -0.0, 1.0);
+        check("join_rotor_direction", "e5", r.e5, 0.0, 1.0);
         check("join_rotor_direction", "e012", r.e012, 0.0, 1.0);
-        check("join_rotor_direction", "e013", r.e013, -0.0, 1.0);
+        check("join_rotor_direction", "e013", r.e013, 0.0, 1.0);
         check("join_rotor_direction", "e014", r.e014, 0.0, 1.0);
-        check("join_rotor_direction", "e015", r.e015, -0.0, 1.0);
+        check("join_rotor_direction", "e015", r.e015, 0.0, 1.0);
         check("join_rotor_direction", "e023", r.e023, 0.0, 1.0);
-        check("join_rotor_direction", "e024", r.e024, -0.0, 1.0);
+        check("join_rotor_direction", "e024", r.e024, 0.0, 1.0);
         check("join_rotor_direction", "e025", r.e025, 0.0, 1.0);
         check("join_rotor_direction", "e034", r.e034, 0.0, 1.0);
-        check("join_rotor_direction", "e035", r.e035, -0.0, 1.0);
+        check("join_rotor_direction", "e035", r.e035, 0.0, 1.0);
         check("join_rotor_direction", "e045", r.e045, 0.0, 1.0);
-        check("join_rotor_direction", "e123", r.e123, -0.0, 1.0);
+        check("join_rotor_direction", "e123", r.e123, 0.0, 1.0);
         check("join_rotor_direction", "e124", r.e124, 0.0, 1.0);
-        check("join_rotor_direction", "e125", r.e125, -0.0, 1.0);
-        check("join_rotor_direction", "e134", r.e134, -0.0, 1.0);
+        check("join_rotor_direction", "e125", r.e125, 0.0, 1.0);
+        check("join_rotor_direction", "e134", r.e134, 0.0, 1.0);
         check("join_rotor_direction", "e135", r.e135, 0.0, 1.0);
-        check("join_rotor_direction", "e145", r.e145, -0.0, 1.0);
+        check("join_rotor_direction", "e145", r.e145, 0.0, 1.0);
         check("join_rotor_direction", "e234", r.e234, 0.0, 1.0);
-        check("join_rotor_direction", "e235", r.e235, -0.0, 1.0);
+        check("join_rotor_direction", "e235", r.e235, 0.0, 1.0);
         check("join_rotor_direction", "e245", r.e245, 0.0, 1.0);
-        check("join_rotor_direction", "e345", r.e345, -0.0, 1.0);
+        check("join_rotor_direction", "e345", r.e345, 0.0, 1.0);
         check("join_rotor_direction", "e01234", r.e01234, 0.0, 1.0);
-        check("join_rotor_direction", "e01235", r.e01235, -0.0, 1.0);
+        check("join_rotor_direction", "e01235", r.e01235, 0.0, 1.0);
         check("join_rotor_direction", "e01245", r.e01245, 0.0, 1.0);
-        check("join_rotor_direction", "e01345", r.e01345, -0.0, 1.0);
+        check("join_rotor_direction", "e01345", r.e01345, 0.0, 1.0);
         check("join_rotor_direction", "e02345", r.e02345, 0.0, 1.0);
         check("join_rotor_direction", "e12345", r.e12345, 0.0, 1.0);
     }
@@ -28548,31 +28548,31 @@ fn join_rotor_direction_matches_reference() {
         };
         let r = lib::join_rotor_direction(a0, a1);
         check("join_rotor_direction", "e0", r.e0, 0.0, 1.0);
-        check("join_rotor_direction", "e1", r.e1, -0.0, 1.0);
+        check("join_rotor_direction", "e1", r.e1, 0.0, 1.0);
         check("join_rotor_direction", "e2", r.e2, 0.0, 1.0);
-        check("join_rotor_direction", "e3", r.e3, -0.0, 1.0);
+        check("join_rotor_direction", "e3", r.e3, 0.0, 1.0);
         check("join_rotor_direction", "e4", r.e4, 0.0, 1.0);
-        check("join_rotor_direction", "e5", r.e5, -0.0, 1.0);
+        check("join_rotor_direction", "e5", r.e5, 0.0, 1.0);
         check("join_rotor_direction", "e012", r.e012, 0.0, 1.0);
-        check("join_rotor_direction", "e013", r.e013, -0.0, 1.0);
+        check("join_rotor_direction", "e013", r.e013, 0.0, 1.0);
         check("join_rotor_direction", "e014", r.e014, 0.0, 1.0);
-        check("join_rotor_direction", "e015", r.e015, -0.0, 1.0);
+        check("join_rotor_direction", "e015", r.e015, 0.0, 1.0);
         check("join_rotor_direction", "e023", r.e023, 0.0, 1.0);
-        check("join_rotor_direction", "e024", r.e024, -0.0, 1.0);
+        check("join_rotor_direction", "e024", r.e024, 0.0, 1.0);
         check("join_rotor_direction", "e025", r.e025, 0.0, 1.0);
         check("join_rotor_direction", "e034", r.e034, 0.0, 1.0);
-        check("join_rotor_direction", "e035", r.e035, -0.0, 1.0);
+        check("join_rotor_direction", "e035", r.e035, 0.0, 1.0);
         check("join_rotor_direction", "e045", r.e045, 0.0, 1.0);
-        check("join_rotor_direction", "e123", r.e123, -0.0, 1.0);
+        check("join_rotor_direction", "e123", r.e123, 0.0, 1.0);
         check("join_rotor_direction", "e124", r.e124, 0.0, 1.0);
-        check("join_rotor_direction", "e125", r.e125, -0.0, 1.0);
-        check("join_rotor_direction", "e134", r.e134, -0.0, 1.0);
+        check("join_rotor_direction", "e125", r.e125, 0.0, 1.0);
+        check("join_rotor_direction", "e134", r.e134, 0.0, 1.0);
         check("join_rotor_direction", "e135", r.e135, 0.0, 1.0);
-        check("join_rotor_direction", "e145", r.e145, -0.0, 1.0);
+        check("join_rotor_direction", "e145", r.e145, 0.0, 1.0);
         check("join_rotor_direction", "e234", r.e234, 0.0, 1.0);
-        check("join_rotor_direction", "e235", r.e235, -0.0, 1.0);
+        check("join_rotor_direction", "e235", r.e235, 0.0, 1.0);
         check("join_rotor_direction", "e245", r.e245, 0.0, 1.0);
-        check("join_rotor_direction", "e345", r.e345, -0.0, 1.0);
+        check("join_rotor_direction", "e345", r.e345, 0.0, 1.0);
         check("join_rotor_direction", "e01234", r.e01234, 0.0, 1.0);
         check("join_rotor_direction", "e01235", r.e01235, 0.0, 1.0);
         check("join_rotor_direction", "e01245", r.e01245, 0.0, 1.0);
@@ -28704,19 +28704,19 @@ fn join_rotor_motor_matches_reference() {
         let r = lib::join_rotor_motor(a0, a1);
         check("join_rotor_motor", "s", r.s, 0.0, 1.0);
         check("join_rotor_motor", "e12", r.e12, 0.0, 1.0);
-        check("join_rotor_motor", "e13", r.e13, -0.0, 1.0);
+        check("join_rotor_motor", "e13", r.e13, 0.0, 1.0);
         check("join_rotor_motor", "e14", r.e14, 0.0, 1.0);
-        check("join_rotor_motor", "e15", r.e15, -0.0, 1.0);
+        check("join_rotor_motor", "e15", r.e15, 0.0, 1.0);
         check("join_rotor_motor", "e23", r.e23, 0.0, 1.0);
-        check("join_rotor_motor", "e24", r.e24, -0.0, 1.0);
+        check("join_rotor_motor", "e24", r.e24, 0.0, 1.0);
         check("join_rotor_motor", "e25", r.e25, 0.0, 1.0);
         check("join_rotor_motor", "e34", r.e34, 0.0, 1.0);
-        check("join_rotor_motor", "e35", r.e35, -0.0, 1.0);
+        check("join_rotor_motor", "e35", r.e35, 0.0, 1.0);
         check("join_rotor_motor", "e45", r.e45, 0.0, 1.0);
         check("join_rotor_motor", "e1234", r.e1234, 0.0, 1.0);
-        check("join_rotor_motor", "e1235", r.e1235, -0.0, 1.0);
+        check("join_rotor_motor", "e1235", r.e1235, 0.0, 1.0);
         check("join_rotor_motor", "e1245", r.e1245, 0.0, 1.0);
-        check("join_rotor_motor", "e1345", r.e1345, -0.0, 1.0);
+        check("join_rotor_motor", "e1345", r.e1345, 0.0, 1.0);
         check("join_rotor_motor", "e2345", r.e2345, 0.0, 1.0);
     }
     {
@@ -28775,19 +28775,19 @@ fn join_rotor_motor_matches_reference() {
         let r = lib::join_rotor_motor(a0, a1);
         check("join_rotor_motor", "s", r.s, 0.0, 1.0);
         check("join_rotor_motor", "e12", r.e12, 0.0, 1.0);
-        check("join_rotor_motor", "e13", r.e13, -0.0, 1.0);
+        check("join_rotor_motor", "e13", r.e13, 0.0, 1.0);
         check("join_rotor_motor", "e14", r.e14, 0.0, 1.0);
-        check("join_rotor_motor", "e15", r.e15, -0.0, 1.0);
+        check("join_rotor_motor", "e15", r.e15, 0.0, 1.0);
         check("join_rotor_motor", "e23", r.e23, 0.0, 1.0);
-        check("join_rotor_motor", "e24", r.e24, -0.0, 1.0);
+        check("join_rotor_motor", "e24", r.e24, 0.0, 1.0);
         check("join_rotor_motor", "e25", r.e25, 0.0, 1.0);
         check("join_rotor_motor", "e34", r.e34, 0.0, 1.0);
-        check("join_rotor_motor", "e35", r.e35, -0.0, 1.0);
+        check("join_rotor_motor", "e35", r.e35, 0.0, 1.0);
         check("join_rotor_motor", "e45", r.e45, 0.0, 1.0);
         check("join_rotor_motor", "e1234", r.e1234, 0.0, 1.0);
-        check("join_rotor_motor", "e1235", r.e1235, -0.0, 1.0);
+        check("join_rotor_motor", "e1235", r.e1235, 0.0, 1.0);
         check("join_rotor_motor", "e1245", r.e1245, 0.0, 1.0);
-        check("join_rotor_motor", "e1345", r.e1345, -0.0, 1.0);
+        check("join_rotor_motor", "e1345", r.e1345, 0.0, 1.0);
         check("join_rotor_motor", "e2345", r.e2345, 0.0, 1.0);
     }
 }
@@ -28875,11 +28875,11 @@ fn join_translator_point_matches_reference() {
         };
         let r = lib::join_translator_point(a0, a1);
         check("join_translator_point", "e0", r.e0, 0.0, 1.0);
-        check("join_translator_point", "e1", r.e1, -0.0, 1.0);
+        check("join_translator_point", "e1", r.e1, 0.0, 1.0);
         check("join_translator_point", "e2", r.e2, 0.0, 1.0);
-        check("join_translator_point", "e3", r.e3, -0.0, 1.0);
+        check("join_translator_point", "e3", r.e3, 0.0, 1.0);
         check("join_translator_point", "e4", r.e4, 0.0, 1.0);
-        check("join_translator_point", "e5", r.e5, -0.0, 1.0);
+        check("join_translator_point", "e5", r.e5, 0.0, 1.0);
     }
     {
         let a0 = lib::Translator {
@@ -28900,11 +28900,11 @@ fn join_translator_point_matches_reference() {
         };
         let r = lib::join_translator_point(a0, a1);
         check("join_translator_point", "e0", r.e0, 0.0, 1.0);
-        check("join_translator_point", "e1", r.e1, -0.0, 1.0);
+        check("join_translator_point", "e1", r.e1, 0.0, 1.0);
         check("join_translator_point", "e2", r.e2, 0.0, 1.0);
-        check("join_translator_point", "e3", r.e3, -0.0, 1.0);
+        check("join_translator_point", "e3", r.e3, 0.0, 1.0);
         check("join_translator_point", "e4", r.e4, 0.0, 1.0);
-        check("join_translator_point", "e5", r.e5, -0.0, 1.0);
+        check("join_translator_point", "e5", r.e5, 0.0, 1.0);
     }
 }
 
@@ -28928,11 +28928,11 @@ fn join_translator_direction_matches_reference() {
         };
         let r = lib::join_translator_direction(a0, a1);
         check("join_translator_direction", "e0", r.e0, 0.0, 1.0);
-        check("join_translator_direction", "e1", r.e1, -0.0, 1.0);
+        check("join_translator_direction", "e1", r.e1, 0.0, 1.0);
         check("join_translator_direction", "e2", r.e2, 0.0, 1.0);
-        check("join_translator_direction", "e3", r.e3, -0.0, 1.0);
+        check("join_translator_direction", "e3", r.e3, 0.0, 1.0);
         check("join_translator_direction", "e4", r.e4, 0.0, 1.0);
-        check("join_translator_direction", "e5", r.e5, -0.0, 1.0);
+        check("join_translator_direction", "e5", r.e5, 0.0, 1.0);
     }
     {
         let a0 = lib::Translator {
@@ -28952,11 +28952,11 @@ fn join_translator_direction_matches_reference() {
         };
         let r = lib::join_translator_direction(a0, a1);
         check("join_translator_direction", "e0", r.e0, 0.0, 1.0);
-        check("join_translator_direction", "e1", r.e1, -0.0, 1.0);
+        check("join_translator_direction", "e1", r.e1, 0.0, 1.0);
         check("join_translator_direction", "e2", r.e2, 0.0, 1.0);
-        check("join_translator_direction", "e3", r.e3, -0.0, 1.0);
+        check("join_translator_direction", "e3", r.e3, 0.0, 1.0);
         check("join_translator_direction", "e4", r.e4, 0.0, 1.0);
-        check("join_translator_direction", "e5", r.e5, -0.0, 1.0);
+        check("join_translator_direction", "e5", r.e5, 0.0, 1.0);
     }
 }
 
@@ -29072,9 +29072,9 @@ fn join_translator_motor_matches_reference() {
         let r = lib::join_translator_motor(a0, a1);
         check("join_translator_motor", "s", r.s, 0.0, 1.0);
         check("join_translator_motor", "e01", r.e01, 0.0, 1.0);
-        check("join_translator_motor", "e02", r.e02, -0.0, 1.0);
+        check("join_translator_motor", "e02", r.e02, 0.0, 1.0);
         check("join_translator_motor", "e03", r.e03, 0.0, 1.0);
-        check("join_translator_motor", "e04", r.e04, -0.0, 1.0);
+        check("join_translator_motor", "e04", r.e04, 0.0, 1.0);
         check("join_translator_motor", "e05", r.e05, 0.0, 1.0);
     }
     {
@@ -29123,9 +29123,9 @@ fn join_translator_motor_matches_reference() {
         let r = lib::join_translator_motor(a0, a1);
         check("join_translator_motor", "s", r.s, 0.0, 1.0);
         check("join_translator_motor", "e01", r.e01, 0.0, 1.0);
-        check("join_translator_motor", "e02", r.e02, -0.0, 1.0);
+        check("join_translator_motor", "e02", r.e02, 0.0, 1.0);
         check("join_translator_motor", "e03", r.e03, 0.0, 1.0);
-        check("join_translator_motor", "e04", r.e04, -0.0, 1.0);
+        check("join_translator_motor", "e04", r.e04, 0.0, 1.0);
         check("join_translator_motor", "e05", r.e05, 0.0, 1.0);
     }
 }
@@ -29177,11 +29177,11 @@ fn join_motor_hyperplane_matches_reference() {
         };
         let r = lib::join_motor_hyperplane(a0, a1);
         check("join_motor_hyperplane", "e0", r.e0, 0.0, 1.0);
-        check("join_motor_hyperplane", "e1", r.e1, -0.0, 1.0);
+        check("join_motor_hyperplane", "e1", r.e1, 0.0, 1.0);
         check("join_motor_hyperplane", "e2", r.e2, 0.0, 1.0);
-        check("join_motor_hyperplane", "e3", r.e3, -0.0, 1.0);
+        check("join_motor_hyperplane", "e3", r.e3, 0.0, 1.0);
         check("join_motor_hyperplane", "e4", r.e4, 0.0, 1.0);
-        check("join_motor_hyperplane", "e5", r.e5, -0.0, 1.0);
+        check("join_motor_hyperplane", "e5", r.e5, 0.0, 1.0);
     }
     {
         let a0 = lib::Motor {
@@ -29228,11 +29228,11 @@ fn join_motor_hyperplane_matches_reference() {
         };
         let r = lib::join_motor_hyperplane(a0, a1);
         check("join_motor_hyperplane", "e0", r.e0, 0.0, 1.0);
-        check("join_motor_hyperplane", "e1", r.e1, -0.0, 1.0);
+        check("join_motor_hyperplane", "e1", r.e1, 0.0, 1.0);
         check("join_motor_hyperplane", "e2", r.e2, 0.0, 1.0);
-        check("join_motor_hyperplane", "e3", r.e3, -0.0, 1.0);
+        check("join_motor_hyperplane", "e3", r.e3, 0.0, 1.0);
         check("join_motor_hyperplane", "e4", r.e4, 0.0, 1.0);
-        check("join_motor_hyperplane", "e5", r.e5, -0.0, 1.0);
+        check("join_motor_hyperplane", "e5", r.e5, 0.0, 1.0);
     }
 }
 
@@ -29293,34 +29293,34 @@ fn join_motor_space_matches_reference() {
         let r = lib::join_motor_space(a0, a1);
         check("join_motor_space", "s", r.s, 0.0, 1.0);
         check("join_motor_space", "e01", r.e01, 0.0, 1.0);
-        check("join_motor_space", "e02", r.e02, -0.0, 1.0);
+        check("join_motor_space", "e02", r.e02, 0.0, 1.0);
         check("join_motor_space", "e03", r.e03, 0.0, 1.0);
-        check("join_motor_space", "e04", r.e04, -0.0, 1.0);
+        check("join_motor_space", "e04", r.e04, 0.0, 1.0);
         check("join_motor_space", "e05", r.e05, 0.0, 1.0);
         check("join_motor_space", "e12", r.e12, 0.0, 1.0);
-        check("join_motor_space", "e13", r.e13, -0.0, 1.0);
+        check("join_motor_space", "e13", r.e13, 0.0, 1.0);
         check("join_motor_space", "e14", r.e14, 0.0, 1.0);
-        check("join_motor_space", "e15", r.e15, -0.0, 1.0);
+        check("join_motor_space", "e15", r.e15, 0.0, 1.0);
         check("join_motor_space", "e23", r.e23, 0.0, 1.0);
-        check("join_motor_space", "e24", r.e24, -0.0, 1.0);
+        check("join_motor_space", "e24", r.e24, 0.0, 1.0);
         check("join_motor_space", "e25", r.e25, 0.0, 1.0);
         check("join_motor_space", "e34", r.e34, 0.0, 1.0);
-        check("join_motor_space", "e35", r.e35, -0.0, 1.0);
+        check("join_motor_space", "e35", r.e35, 0.0, 1.0);
         check("join_motor_space", "e45", r.e45, 0.0, 1.0);
         check("join_motor_space", "e0123", r.e0123, 0.0, 1.0);
-        check("join_motor_space", "e0124", r.e0124, -0.0, 1.0);
+        check("join_motor_space", "e0124", r.e0124, 0.0, 1.0);
         check("join_motor_space", "e0125", r.e0125, 0.0, 1.0);
         check("join_motor_space", "e0134", r.e0134, 0.0, 1.0);
-        check("join_motor_space", "e0135", r.e0135, -0.0, 1.0);
+        check("join_motor_space", "e0135", r.e0135, 0.0, 1.0);
         check("join_motor_space", "e0145", r.e0145, 0.0, 1.0);
-        check("join_motor_space", "e0234", r.e0234, -0.0, 1.0);
+        check("join_motor_space", "e0234", r.e0234, 0.0, 1.0);
         check("join_motor_space", "e0235", r.e0235, 0.0, 1.0);
-        check("join_motor_space", "e0245", r.e0245, -0.0, 1.0);
+        check("join_motor_space", "e0245", r.e0245, 0.0, 1.0);
         check("join_motor_space", "e0345", r.e0345, 0.0, 1.0);
         check("join_motor_space", "e1234", r.e1234, 0.0, 1.0);
-        check("join_motor_space", "e1235", r.e1235, -0.0, 1.0);
+        check("join_motor_space", "e1235", r.e1235, 0.0, 1.0);
         check("join_motor_space", "e1245", r.e1245, 0.0, 1.0);
-        check("join_motor_space", "e1345", r.e1345, -0.0, 1.0);
+        check("join_motor_space", "e1345", r.e1345, 0.0, 1.0);
         check("join_motor_space", "e2345", r.e2345, 0.0, 1.0);
         check("join_motor_space", "e012345", r.e012345, 0.0, 1.0);
     }
@@ -29379,36 +29379,36 @@ fn join_motor_space_matches_reference() {
         let r = lib::join_motor_space(a0, a1);
         check("join_motor_space", "s", r.s, 0.0, 1.0);
         check("join_motor_space", "e01", r.e01, 0.0, 1.0);
-        check("join_motor_space", "e02", r.e02, -0.0, 1.0);
+        check("join_motor_space", "e02", r.e02, 0.0, 1.0);
         check("join_motor_space", "e03", r.e03, 0.0, 1.0);
-        check("join_motor_space", "e04", r.e04, -0.0, 1.0);
+        check("join_motor_space", "e04", r.e04, 0.0, 1.0);
         check("join_motor_space", "e05", r.e05, 0.0, 1.0);
         check("join_motor_space", "e12", r.e12, 0.0, 1.0);
-        check("join_motor_space", "e13", r.e13, -0.0, 1.0);
+        check("join_motor_space", "e13", r.e13, 0.0, 1.0);
         check("join_motor_space", "e14", r.e14, 0.0, 1.0);
-        check("join_motor_space", "e15", r.e15, -0.0, 1.0);
+        check("join_motor_space", "e15", r.e15, 0.0, 1.0);
         check("join_motor_space", "e23", r.e23, 0.0, 1.0);
-        check("join_motor_space", "e24", r.e24, -0.0, 1.0);
+        check("join_motor_space", "e24", r.e24, 0.0, 1.0);
         check("join_motor_space", "e25", r.e25, 0.0, 1.0);
         check("join_motor_space", "e34", r.e34, 0.0, 1.0);
-        check("join_motor_space", "e35", r.e35, -0.0, 1.0);
+        check("join_motor_space", "e35", r.e35, 0.0, 1.0);
         check("join_motor_space", "e45", r.e45, 0.0, 1.0);
         check("join_motor_space", "e0123", r.e0123, 0.0, 1.0);
-        check("join_motor_space", "e0124", r.e0124, -0.0, 1.0);
+        check("join_motor_space", "e0124", r.e0124, 0.0, 1.0);
         check("join_motor_space", "e0125", r.e0125, 0.0, 1.0);
         check("join_motor_space", "e0134", r.e0134, 0.0, 1.0);
-        check("join_motor_space", "e0135", r.e0135, -0.0, 1.0);
+        check("join_motor_space", "e0135", r.e0135, 0.0, 1.0);
         check("join_motor_space", "e0145", r.e0145, 0.0, 1.0);
-        check("join_motor_space", "e0234", r.e0234, -0.0, 1.0);
+        check("join_motor_space", "e0234", r.e0234, 0.0, 1.0);
         check("join_motor_space", "e0235", r.e0235, 0.0, 1.0);
-        check("join_motor_space", "e0245", r.e0245, -0.0, 1.0);
+        check("join_motor_space", "e0245", r.e0245, 0.0, 1.0);
         check("join_motor_space", "e0345", r.e0345, 0.0, 1.0);
         check("join_motor_space", "e1234", r.e1234, 0.0, 1.0);
-        check("join_motor_space", "e1235", r.e1235, -0.0, 1.0);
+        check("join_motor_space", "e1235", r.e1235, 0.0, 1.0);
         check("join_motor_space", "e1245", r.e1245, 0.0, 1.0);
-        check("join_motor_space", "e1345", r.e1345, -0.0, 1.0);
+        check("join_motor_space", "e1345", r.e1345, 0.0, 1.0);
         check("join_motor_space", "e2345", r.e2345, 0.0, 1.0);
-        check("join_motor_space", "e012345", r.e012345, -0.0, 1.0);
+        check("join_motor_space", "e012345", r.e012345, 0.0, 1.0);
     }
 }
 
@@ -29473,31 +29473,31 @@ fn join_motor_plane_matches_reference() {
         };
         let r = lib::join_motor_plane(a0, a1);
         check("join_motor_plane", "e0", r.e0, 0.0, 1.0);
-        check("join_motor_plane", "e1", r.e1, -0.0, 1.0);
+        check("join_motor_plane", "e1", r.e1, 0.0, 1.0);
         check("join_motor_plane", "e2", r.e2, 0.0, 1.0);
-        check("join_motor_plane", "e3", r.e3, -0.0, 1.0);
+        check("join_motor_plane", "e3", r.e3, 0.0, 1.0);
         check("join_motor_plane", "e4", r.e4, 0.0, 1.0);
-        check("join_motor_plane", "e5", r.e5, -0.0, 1.0);
+        check("join_motor_plane", "e5", r.e5, 0.0, 1.0);
         check("join_motor_plane", "e012", r.e012, 0.0, 1.0);
-        check("join_motor_plane", "e013", r.e013, -0.0, 1.0);
+        check("join_motor_plane", "e013", r.e013, 0.0, 1.0);
         check("join_motor_plane", "e014", r.e014, 0.0, 1.0);
-        check("join_motor_plane", "e015", r.e015, -0.0, 1.0);
+        check("join_motor_plane", "e015", r.e015, 0.0, 1.0);
         check("join_motor_plane", "e023", r.e023, 0.0, 1.0);
-        check("join_motor_plane", "e024", r.e024, -0.0, 1.0);
+        check("join_motor_plane", "e024", r.e024, 0.0, 1.0);
         check("join_motor_plane", "e025", r.e025, 0.0, 1.0);
         check("join_motor_plane", "e034", r.e034, 0.0, 1.0);
-        check("join_motor_plane", "e035", r.e035, -0.0, 1.0);
+        check("join_motor_plane", "e035", r.e035, 0.0, 1.0);
         check("join_motor_plane", "e045", r.e045, 0.0, 1.0);
-        check("join_motor_plane", "e123", r.e123, -0.0, 1.0);
+        check("join_motor_plane", "e123", r.e123, 0.0, 1.0);
         check("join_motor_plane", "e124", r.e124, 0.0, 1.0);
-        check("join_motor_plane", "e125", r.e125, -0.0, 1.0);
-        check("join_motor_plane", "e134", r.e134, -0.0, 1.0);
+        check("join_motor_plane", "e125", r.e125, 0.0, 1.0);
+        check("join_motor_plane", "e134", r.e134, 0.0, 1.0);
         check("join_motor_plane", "e135", r.e135, 0.0, 1.0);
-        check("join_motor_plane", "e145", r.e145, -0.0, 1.0);
+        check("join_motor_plane", "e145", r.e145, 0.0, 1.0);
         check("join_motor_plane", "e234", r.e234, 0.0, 1.0);
-        check("join_motor_plane", "e235", r.e235, -0.0, 1.0);
+        check("join_motor_plane", "e235", r.e235, 0.0, 1.0);
         check("join_motor_plane", "e245", r.e245, 0.0, 1.0);
-        check("join_motor_plane", "e345", r.e345, -0.0, 1.0);
+        check("join_motor_plane", "e345", r.e345, 0.0, 1.0);
         check("join_motor_plane", "e01234", r.e01234, 0.0, 1.0);
         check("join_motor_plane", "e01235", r.e01235, 0.0, 1.0);
         check("join_motor_plane", "e01245", r.e01245, 0.0, 1.0);
@@ -29564,37 +29564,37 @@ fn join_motor_plane_matches_reference() {
         };
         let r = lib::join_motor_plane(a0, a1);
         check("join_motor_plane", "e0", r.e0, 0.0, 1.0);
-        check("join_motor_plane", "e1", r.e1, -0.0, 1.0);
+        check("join_motor_plane", "e1", r.e1, 0.0, 1.0);
         check("join_motor_plane", "e2", r.e2, 0.0, 1.0);
-        check("join_motor_plane", "e3", r.e3, -0.0, 1.0);
+        check("join_motor_plane", "e3", r.e3, 0.0, 1.0);
         check("join_motor_plane", "e4", r.e4, 0.0, 1.0);
-        check("join_motor_plane", "e5", r.e5, -0.0, 1.0);
+        check("join_motor_plane", "e5", r.e5, 0.0, 1.0);
         check("join_motor_plane", "e012", r.e012, 0.0, 1.0);
-        check("join_motor_plane", "e013", r.e013, -0.0, 1.0);
+        check("join_motor_plane", "e013", r.e013, 0.0, 1.0);
         check("join_motor_plane", "e014", r.e014, 0.0, 1.0);
-        check("join_motor_plane", "e015", r.e015, -0.0, 1.0);
+        check("join_motor_plane", "e015", r.e015, 0.0, 1.0);
         check("join_motor_plane", "e023", r.e023, 0.0, 1.0);
-        check("join_motor_plane", "e024", r.e024, -0.0, 1.0);
+        check("join_motor_plane", "e024", r.e024, 0.0, 1.0);
         check("join_motor_plane", "e025", r.e025, 0.0, 1.0);
         check("join_motor_plane", "e034", r.e034, 0.0, 1.0);
-        check("join_motor_plane", "e035", r.e035, -0.0, 1.0);
+        check("join_motor_plane", "e035", r.e035, 0.0, 1.0);
         check("join_motor_plane", "e045", r.e045, 0.0, 1.0);
-        check("join_motor_plane", "e123", r.e123, -0.0, 1.0);
+        check("join_motor_plane", "e123", r.e123, 0.0, 1.0);
         check("join_motor_plane", "e124", r.e124, 0.0, 1.0);
-        check("join_motor_plane", "e125", r.e125, -0.0, 1.0);
-        check("join_motor_plane", "e134", r.e134, -0.0, 1.0);
+        check("join_motor_plane", "e125", r.e125, 0.0, 1.0);
+        check("join_motor_plane", "e134", r.e134, 0.0, 1.0);
         check("join_motor_plane", "e135", r.e135, 0.0, 1.0);
-        check("join_motor_plane", "e145", r.e145, -0.0, 1.0);
+        check("join_motor_plane", "e145", r.e145, 0.0, 1.0);
         check("join_motor_plane", "e234", r.e234, 0.0, 1.0);
-        check("join_motor_plane", "e235", r.e235, -0.0, 1.0);
+        check("join_motor_plane", "e235", r.e235, 0.0, 1.0);
         check("join_motor_plane", "e245", r.e245, 0.0, 1.0);
-        check("join_motor_plane", "e345", r.e345, -0.0, 1.0);
+        check("join_motor_plane", "e345", r.e345, 0.0, 1.0);
         check("join_motor_plane", "e01234", r.e01234, 0.0, 1.0);
-        check("join_motor_plane", "e01235", r.e01235, -0.0, 1.0);
+        check("join_motor_plane", "e01235", r.e01235, 0.0, 1.0);
         check("join_motor_plane", "e01245", r.e01245, 0.0, 1.0);
-        check("join_motor_plane", "e01345", r.e01345, -0.0, 1.0);
+        check("join_motor_plane", "e01345", r.e01345, 0.0, 1.0);
         check("join_motor_plane", "e02345", r.e02345, 0.0, 1.0);
-        check("join_motor_plane", "e12345", r.e12345, -0.0, 1.0);
+        check("join_motor_plane", "e12345", r.e12345, 0.0, 1.0);
     }
 }
 
@@ -29655,34 +29655,34 @@ fn join_motor_line_matches_reference() {
         let r = lib::join_motor_line(a0, a1);
         check("join_motor_line", "s", r.s, 0.0, 1.0);
         check("join_motor_line", "e01", r.e01, 0.0, 1.0);
-        check("join_motor_line", "e02", r.e02, -0.0, 1.0);
+        check("join_motor_line", "e02", r.e02, 0.0, 1.0);
         check("join_motor_line", "e03", r.e03, 0.0, 1.0);
-        check("join_motor_line", "e04", r.e04, -0.0, 1.0);
+        check("join_motor_line", "e04", r.e04, 0.0, 1.0);
         check("join_motor_line", "e05", r.e05, 0.0, 1.0);
         check("join_motor_line", "e12", r.e12, 0.0, 1.0);
-        check("join_motor_line", "e13", r.e13, -0.0, 1.0);
+        check("join_motor_line", "e13", r.e13, 0.0, 1.0);
         check("join_motor_line", "e14", r.e14, 0.0, 1.0);
-        check("join_motor_line", "e15", r.e15, -0.0, 1.0);
+        check("join_motor_line", "e15", r.e15, 0.0, 1.0);
         check("join_motor_line", "e23", r.e23, 0.0, 1.0);
-        check("join_motor_line", "e24", r.e24, -0.0, 1.0);
+        check("join_motor_line", "e24", r.e24, 0.0, 1.0);
         check("join_motor_line", "e25", r.e25, 0.0, 1.0);
         check("join_motor_line", "e34", r.e34, 0.0, 1.0);
-        check("join_motor_line", "e35", r.e35, -0.0, 1.0);
+        check("join_motor_line", "e35", r.e35, 0.0, 1.0);
         check("join_motor_line", "e45", r.e45, 0.0, 1.0);
         check("join_motor_line", "e0123", r.e0123, 0.0, 1.0);
-        check("join_motor_line", "e0124", r.e0124, -0.0, 1.0);
+        check("join_motor_line", "e0124", r.e0124, 0.0, 1.0);
         check("join_motor_line", "e0125", r.e0125, 0.0, 1.0);
         check("join_motor_line", "e0134", r.e0134, 0.0, 1.0);
-        check("join_motor_line", "e0135", r.e0135, -0.0, 1.0);
+        check("join_motor_line", "e0135", r.e0135, 0.0, 1.0);
         check("join_motor_line", "e0145", r.e0145, 0.0, 1.0);
-        check("join_motor_line", "e0234", r.e0234, -0.0, 1.0);
+        check("join_motor_line", "e0234", r.e0234, 0.0, 1.0);
         check("join_motor_line", "e0235", r.e0235, 0.0, 1.0);
-        check("join_motor_line", "e0245", r.e0245, -0.0, 1.0);
+        check("join_motor_line", "e0245", r.e0245, 0.0, 1.0);
         check("join_motor_line", "e0345", r.e0345, 0.0, 1.0);
         check("join_motor_line", "e1234", r.e1234, 0.0, 1.0);
-        check("join_motor_line", "e1235", r.e1235, -0.0, 1.0);
+        check("join_motor_line", "e1235", r.e1235, 0.0, 1.0);
         check("join_motor_line", "e1245", r.e1245, 0.0, 1.0);
-        check("join_motor_line", "e1345", r.e1345, -0.0, 1.0);
+        check("join_motor_line", "e1345", r.e1345, 0.0, 1.0);
         check("join_motor_line", "e2345", r.e2345, 0.0, 1.0);
         check("join_motor_line", "e012345", r.e012345, 0.0, 1.0);
     }
@@ -29741,36 +29741,36 @@ fn join_motor_line_matches_reference() {
         let r = lib::join_motor_line(a0, a1);
         check("join_motor_line", "s", r.s, 0.0, 1.0);
         check("join_motor_line", "e01", r.e01, 0.0, 1.0);
-        check("join_motor_line", "e02", r.e02, -0.0, 1.0);
+        check("join_motor_line", "e02", r.e02, 0.0, 1.0);
         check("join_motor_line", "e03", r.e03, 0.0, 1.0);
-        check("join_motor_line", "e04", r.e04, -0.0, 1.0);
+        check("join_motor_line", "e04", r.e04, 0.0, 1.0);
         check("join_motor_line", "e05", r.e05, 0.0, 1.0);
         check("join_motor_line", "e12", r.e12, 0.0, 1.0);
-        check("join_motor_line", "e13", r.e13, -0.0, 1.0);
+        check("join_motor_line", "e13", r.e13, 0.0, 1.0);
         check("join_motor_line", "e14", r.e14, 0.0, 1.0);
-        check("join_motor_line", "e15", r.e15, -0.0, 1.0);
+        check("join_motor_line", "e15", r.e15, 0.0, 1.0);
         check("join_motor_line", "e23", r.e23, 0.0, 1.0);
-        check("join_motor_line", "e24", r.e24, -0.0, 1.0);
+        check("join_motor_line", "e24", r.e24, 0.0, 1.0);
         check("join_motor_line", "e25", r.e25, 0.0, 1.0);
         check("join_motor_line", "e34", r.e34, 0.0, 1.0);
-        check("join_motor_line", "e35", r.e35, -0.0, 1.0);
+        check("join_motor_line", "e35", r.e35, 0.0, 1.0);
         check("join_motor_line", "e45", r.e45, 0.0, 1.0);
         check("join_motor_line", "e0123", r.e0123, 0.0, 1.0);
-        check("join_motor_line", "e0124", r.e0124, -0.0, 1.0);
+        check("join_motor_line", "e0124", r.e0124, 0.0, 1.0);
         check("join_motor_line", "e0125", r.e0125, 0.0, 1.0);
         check("join_motor_line", "e0134", r.e0134, 0.0, 1.0);
-        check("join_motor_line", "e0135", r.e0135, -0.0, 1.0);
+        check("join_motor_line", "e0135", r.e0135, 0.0, 1.0);
         check("join_motor_line", "e0145", r.e0145, 0.0, 1.0);
-        check("join_motor_line", "e0234", r.e0234, -0.0, 1.0);
+        check("join_motor_line", "e0234", r.e0234, 0.0, 1.0);
         check("join_motor_line", "e0235", r.e0235, 0.0, 1.0);
-        check("join_motor_line", "e0245", r.e0245, -0.0, 1.0);
+        check("join_motor_line", "e0245", r.e0245, 0.0, 1.0);
         check("join_motor_line", "e0345", r.e0345, 0.0, 1.0);
         check("join_motor_line", "e1234", r.e1234, 0.0, 1.0);
-        check("join_motor_line", "e1235", r.e1235, -0.0, 1.0);
+        check("join_motor_line", "e1235", r.e1235, 0.0, 1.0);
         check("join_motor_line", "e1245", r.e1245, 0.0, 1.0);
-        check("join_motor_line", "e1345", r.e1345, -0.0, 1.0);
+        check("join_motor_line", "e1345", r.e1345, 0.0, 1.0);
         check("join_motor_line", "e2345", r.e2345, 0.0, 1.0);
-        check("join_motor_line", "e012345", r.e012345, -0.0, 1.0);
+        check("join_motor_line", "e012345", r.e012345, 0.0, 1.0);
     }
 }
 
@@ -29821,33 +29821,33 @@ fn join_motor_point_matches_reference() {
         };
         let r = lib::join_motor_point(a0, a1);
         check("join_motor_point", "e0", r.e0, 0.0, 1.0);
-        check("join_motor_point", "e1", r.e1, -0.0, 1.0);
+        check("join_motor_point", "e1", r.e1, 0.0, 1.0);
         check("join_motor_point", "e2", r.e2, 0.0, 1.0);
-        check("join_motor_point", "e3", r.e3, -0.0, 1.0);
+        check("join_motor_point", "e3", r.e3, 0.0, 1.0);
         check("join_motor_point", "e4", r.e4, 0.0, 1.0);
-        check("join_motor_point", "e5", r.e5, -0.0, 1.0);
+        check("join_motor_point", "e5", r.e5, 0.0, 1.0);
         check("join_motor_point", "e012", r.e012, 0.0, 1.0);
-        check("join_motor_point", "e013", r.e013, -0.0, 1.0);
+        check("join_motor_point", "e013", r.e013, 0.0, 1.0);
         check("join_motor_point", "e014", r.e014, 0.0, 1.0);
-        check("join_motor_point", "e015", r.e015, -0.0, 1.0);
+        check("join_motor_point", "e015", r.e015, 0.0, 1.0);
         check("join_motor_point", "e023", r.e023, 0.0, 1.0);
-        check("join_motor_point", "e024", r.e024, -0.0, 1.0);
+        check("join_motor_point", "e024", r.e024, 0.0, 1.0);
         check("join_motor_point", "e025", r.e025, 0.0, 1.0);
         check("join_motor_point", "e034", r.e034, 0.0, 1.0);
-        check("join_motor_point", "e035", r.e035, -0.0, 1.0);
+        check("join_motor_point", "e035", r.e035, 0.0, 1.0);
         check("join_motor_point", "e045", r.e045, 0.0, 1.0);
-        check("join_motor_point", "e123", r.e123, -0.0, 1.0);
+        check("join_motor_point", "e123", r.e123, 0.0, 1.0);
         check("join_motor_point", "e124", r.e124, 0.0, 1.0);
-        check("join_motor_point", "e125", r.e125, -0.0, 1.0);
-        check("join_motor_point", "e134", r.e134, -0.0, 1.0);
+        check("join_motor_point", "e125", r.e125, 0.0, 1.0);
+        check("join_motor_point", "e134", r.e134, 0.0, 1.0);
         check("join_motor_point", "e135", r.e135, 0.0, 1.0);
-        check("join_motor_point", "e145", r.e145, -0.0, 1.0);
+        check("join_motor_point", "e145", r.e145, 0.0, 1.0);
         check("join_motor_point", "e234", r.e234, 0.0, 1.0);
-        check("join_motor_point", "e235", r.e235, -0.0, 1.0);
+        check("join_motor_point", "e235", r.e235, 0.0, 1.0);
         check("join_motor_point", "e245", r.e245, 0.0, 1.0);
-        check("join_motor_point", "e345", r.e345, -0.0, 1.0);
+        check("join_motor_point", "e345", r.e345, 0.0, 1.0);
         check("join_motor_point", "e01234", r.e01234, 0.0, 1.0);
-        check("join_motor_point", "e01235", r.e01235, -0.0, 1.0);
+        check("join_motor_point", "e01235", r.e01235, 0.0, 1.0);
         check("join_motor_point", "e01245", r.e01245, 0.0, 1.0);
         check("join_motor_point", "e01345", r.e01345, 0.0, 1.0);
         check("join_motor_point", "e02345", r.e02345, 0.0, 1.0);
@@ -29898,31 +29898,31 @@ fn join_motor_point_matches_reference() {
         };
         let r = lib::join_motor_point(a0, a1);
         check("join_motor_point", "e0", r.e0, 0.0, 1.0);
-        check("join_motor_point", "e1", r.e1, -0.0, 1.0);
+        check("join_motor_point", "e1", r.e1, 0.0, 1.0);
         check("join_motor_point", "e2", r.e2, 0.0, 1.0);
-        check("join_motor_point", "e3", r.e3, -0.0, 1.0);
+        check("join_motor_point", "e3", r.e3, 0.0, 1.0);
         check("join_motor_point", "e4", r.e4, 0.0, 1.0);
-        check("join_motor_point", "e5", r.e5, -0.0, 1.0);
+        check("join_motor_point", "e5", r.e5, 0.0, 1.0);
         check("join_motor_point", "e012", r.e012, 0.0, 1.0);
-        check("join_motor_point", "e013", r.e013, -0.0, 1.0);
+        check("join_motor_point", "e013", r.e013, 0.0, 1.0);
         check("join_motor_point", "e014", r.e014, 0.0, 1.0);
-        check("join_motor_point", "e015", r.e015, -0.0, 1.0);
+        check("join_motor_point", "e015", r.e015, 0.0, 1.0);
         check("join_motor_point", "e023", r.e023, 0.0, 1.0);
-        check("join_motor_point", "e024", r.e024, -0.0, 1.0);
+        check("join_motor_point", "e024", r.e024, 0.0, 1.0);
         check("join_motor_point", "e025", r.e025, 0.0, 1.0);
         check("join_motor_point", "e034", r.e034, 0.0, 1.0);
-        check("join_motor_point", "e035", r.e035, -0.0, 1.0);
+        check("join_motor_point", "e035", r.e035, 0.0, 1.0);
         check("join_motor_point", "e045", r.e045, 0.0, 1.0);
-        check("join_motor_point", "e123", r.e123, -0.0, 1.0);
+        check("join_motor_point", "e123", r.e123, 0.0, 1.0);
         check("join_motor_point", "e124", r.e124, 0.0, 1.0);
-        check("join_motor_point", "e125", r.e125, -0.0, 1.0);
-        check("join_motor_point", "e134", r.e134, -0.0, 1.0);
+        check("join_motor_point", "e125", r.e125, 0.0, 1.0);
+        check("join_motor_point", "e134", r.e134, 0.0, 1.0);
         check("join_motor_point", "e135", r.e135, 0.0, 1.0);
-        check("join_motor_point", "e145", r.e145, -0.0, 1.0);
+        check("join_motor_point", "e145", r.e145, 0.0, 1.0);
         check("join_motor_point", "e234", r.e234, 0.0, 1.0);
-        check("join_motor_point", "e235", r.e235, -0.0, 1.0);
+        check("join_motor_point", "e235", r.e235, 0.0, 1.0);
         check("join_motor_point", "e245", r.e245, 0.0, 1.0);
-        check("join_motor_point", "e345", r.e345, -0.0, 1.0);
+        check("join_motor_point", "e345", r.e345, 0.0, 1.0);
         check("join_motor_point", "e01234", r.e01234, 0.0, 1.0);
         check("join_motor_point", "e01235", r.e01235, 0.0, 1.0);
         check("join_motor_point", "e01245", r.e01245, 0.0, 1.0);
@@ -29978,35 +29978,35 @@ fn join_motor_direction_matches_reference() {
         };
         let r = lib::join_motor_direction(a0, a1);
         check("join_motor_direction", "e0", r.e0, 0.0, 1.0);
-        check("join_motor_direction", "e1", r.e1, -0.0, 1.0);
+        check("join_motor_direction", "e1", r.e1, 0.0, 1.0);
         check("join_motor_direction", "e2", r.e2, 0.0, 1.0);
-        check("join_motor_direction", "e3", r.e3, -0.0, 1.0);
+        check("join_motor_direction", "e3", r.e3, 0.0, 1.0);
         check("join_motor_direction", "e4", r.e4, 0.0, 1.0);
-        check("join_motor_direction", "e5", r.e5, -0.0, 1.0);
+        check("join_motor_direction", "e5", r.e5, 0.0, 1.0);
         check("join_motor_direction", "e012", r.e012, 0.0, 1.0);
-        check("join_motor_direction", "e013", r.e013, -0.0, 1.0);
+        check("join_motor_direction", "e013", r.e013, 0.0, 1.0);
         check("join_motor_direction", "e014", r.e014, 0.0, 1.0);
-        check("join_motor_direction", "e015", r.e015, -0.0, 1.0);
+        check("join_motor_direction", "e015", r.e015, 0.0, 1.0);
         check("join_motor_direction", "e023", r.e023, 0.0, 1.0);
-        check("join_motor_direction", "e024", r.e024, -0.0, 1.0);
+        check("join_motor_direction", "e024", r.e024, 0.0, 1.0);
         check("join_motor_direction", "e025", r.e025, 0.0, 1.0);
         check("join_motor_direction", "e034", r.e034, 0.0, 1.0);
-        check("join_motor_direction", "e035", r.e035, -0.0, 1.0);
+        check("join_motor_direction", "e035", r.e035, 0.0, 1.0);
         check("join_motor_direction", "e045", r.e045, 0.0, 1.0);
-        check("join_motor_direction", "e123", r.e123, -0.0, 1.0);
+        check("join_motor_direction", "e123", r.e123, 0.0, 1.0);
         check("join_motor_direction", "e124", r.e124, 0.0, 1.0);
-        check("join_motor_direction", "e125", r.e125, -0.0, 1.0);
-        check("join_motor_direction", "e134", r.e134, -0.0, 1.0);
+        check("join_motor_direction", "e125", r.e125, 0.0, 1.0);
+        check("join_motor_direction", "e134", r.e134, 0.0, 1.0);
         check("join_motor_direction", "e135", r.e135, 0.0, 1.0);
-        check("join_motor_direction", "e145", r.e145, -0.0, 1.0);
+        check("join_motor_direction", "e145", r.e145, 0.0, 1.0);
         check("join_motor_direction", "e234", r.e234, 0.0, 1.0);
-        check("join_motor_direction", "e235", r.e235, -0.0, 1.0);
+        check("join_motor_direction", "e235", r.e235, 0.0, 1.0);
         check("join_motor_direction", "e245", r.e245, 0.0, 1.0);
-        check("join_motor_direction", "e345", r.e345, -0.0, 1.0);
+        check("join_motor_direction", "e345", r.e345, 0.0, 1.0);
         check("join_motor_direction", "e01234", r.e01234, 0.0, 1.0);
-        check("join_motor_direction", "e01235", r.e01235, -0.0, 1.0);
+        check("join_motor_direction", "e01235", r.e01235, 0.0, 1.0);
         check("join_motor_direction", "e01245", r.e01245, 0.0, 1.0);
-        check("join_motor_direction", "e01345", r.e01345, -0.0, 1.0);
+        check("join_motor_direction", "e01345", r.e01345, 0.0, 1.0);
         check("join_motor_direction", "e02345", r.e02345, 0.0, 1.0);
         check("join_motor_direction", "e12345", r.e12345, 0.0, 1.0);
     }
@@ -30054,37 +30054,37 @@ fn join_motor_direction_matches_reference() {
         };
         let r = lib::join_motor_direction(a0, a1);
         check("join_motor_direction", "e0", r.e0, 0.0, 1.0);
-        check("join_motor_direction", "e1", r.e1, -0.0, 1.0);
+        check("join_motor_direction", "e1", r.e1, 0.0, 1.0);
         check("join_motor_direction", "e2", r.e2, 0.0, 1.0);
-        check("join_motor_direction", "e3", r.e3, -0.0, 1.0);
+        check("join_motor_direction", "e3", r.e3, 0.0, 1.0);
         check("join_motor_direction", "e4", r.e4, 0.0, 1.0);
-        check("join_motor_direction", "e5", r.e5, -0.0, 1.0);
+        check("join_motor_direction", "e5", r.e5, 0.0, 1.0);
         check("join_motor_direction", "e012", r.e012, 0.0, 1.0);
-        check("join_motor_direction", "e013", r.e013, -0.0, 1.0);
+        check("join_motor_direction", "e013", r.e013, 0.0, 1.0);
         check("join_motor_direction", "e014", r.e014, 0.0, 1.0);
-        check("join_motor_direction", "e015", r.e015, -0.0, 1.0);
+        check("join_motor_direction", "e015", r.e015, 0.0, 1.0);
         check("join_motor_direction", "e023", r.e023, 0.0, 1.0);
-        check("join_motor_direction", "e024", r.e024, -0.0, 1.0);
+        check("join_motor_direction", "e024", r.e024, 0.0, 1.0);
         check("join_motor_direction", "e025", r.e025, 0.0, 1.0);
         check("join_motor_direction", "e034", r.e034, 0.0, 1.0);
-        check("join_motor_direction", "e035", r.e035, -0.0, 1.0);
+        check("join_motor_direction", "e035", r.e035, 0.0, 1.0);
         check("join_motor_direction", "e045", r.e045, 0.0, 1.0);
-        check("join_motor_direction", "e123", r.e123, -0.0, 1.0);
+        check("join_motor_direction", "e123", r.e123, 0.0, 1.0);
         check("join_motor_direction", "e124", r.e124, 0.0, 1.0);
-        check("join_motor_direction", "e125", r.e125, -0.0, 1.0);
-        check("join_motor_direction", "e134", r.e134, -0.0, 1.0);
+        check("join_motor_direction", "e125", r.e125, 0.0, 1.0);
+        check("join_motor_direction", "e134", r.e134, 0.0, 1.0);
         check("join_motor_direction", "e135", r.e135, 0.0, 1.0);
-        check("join_motor_direction", "e145", r.e145, -0.0, 1.0);
+        check("join_motor_direction", "e145", r.e145, 0.0, 1.0);
         check("join_motor_direction", "e234", r.e234, 0.0, 1.0);
-        check("join_motor_direction", "e235", r.e235, -0.0, 1.0);
+        check("join_motor_direction", "e235", r.e235, 0.0, 1.0);
         check("join_motor_direction", "e245", r.e245, 0.0, 1.0);
-        check("join_motor_direction", "e345", r.e345, -0.0, 1.0);
+        check("join_motor_direction", "e345", r.e345, 0.0, 1.0);
         check("join_motor_direction", "e01234", r.e01234, 0.0, 1.0);
-        check("join_motor_direction", "e01235", r.e01235, -0.0, 1.0);
+        check("join_motor_direction", "e01235", r.e01235, 0.0, 1.0);
         check("join_motor_direction", "e01245", r.e01245, 0.0, 1.0);
-        check("join_motor_direction", "e01345", r.e01345, -0.0, 1.0);
+        check("join_motor_direction", "e01345", r.e01345, 0.0, 1.0);
         check("join_motor_direction", "e02345", r.e02345, 0.0, 1.0);
-        check("join_motor_direction", "e12345", r.e12345, -0.0, 1.0);
+        check("join_motor_direction", "e12345", r.e12345, 0.0, 1.0);
     }
 }
 
@@ -30146,19 +30146,19 @@ fn join_motor_rotor_matches_reference() {
         let r = lib::join_motor_rotor(a0, a1);
         check("join_motor_rotor", "s", r.s, 0.0, 1.0);
         check("join_motor_rotor", "e12", r.e12, 0.0, 1.0);
-        check("join_motor_rotor", "e13", r.e13, -0.0, 1.0);
+        check("join_motor_rotor", "e13", r.e13, 0.0, 1.0);
         check("join_motor_rotor", "e14", r.e14, 0.0, 1.0);
-        check("join_motor_rotor", "e15", r.e15, -0.0, 1.0);
+        check("join_motor_rotor", "e15", r.e15, 0.0, 1.0);
         check("join_motor_rotor", "e23", r.e23, 0.0, 1.0);
-        check("join_motor_rotor", "e24", r.e24, -0.0, 1.0);
+        check("join_motor_rotor", "e24", r.e24, 0.0, 1.0);
         check("join_motor_rotor", "e25", r.e25, 0.0, 1.0);
         check("join_motor_rotor", "e34", r.e34, 0.0, 1.0);
-        check("join_motor_rotor", "e35", r.e35, -0.0, 1.0);
+        check("join_motor_rotor", "e35", r.e35, 0.0, 1.0);
         check("join_motor_rotor", "e45", r.e45, 0.0, 1.0);
         check("join_motor_rotor", "e1234", r.e1234, 0.0, 1.0);
-        check("join_motor_rotor", "e1235", r.e1235, -0.0, 1.0);
+        check("join_motor_rotor", "e1235", r.e1235, 0.0, 1.0);
         check("join_motor_rotor", "e1245", r.e1245, 0.0, 1.0);
-        check("join_motor_rotor", "e1345", r.e1345, -0.0, 1.0);
+        check("join_motor_rotor", "e1345", r.e1345, 0.0, 1.0);
         check("join_motor_rotor", "e2345", r.e2345, 0.0, 1.0);
     }
     {
@@ -30217,19 +30217,19 @@ fn join_motor_rotor_matches_reference() {
         let r = lib::join_motor_rotor(a0, a1);
         check("join_motor_rotor", "s", r.s, 0.0, 1.0);
         check("join_motor_rotor", "e12", r.e12, 0.0, 1.0);
-        check("join_motor_rotor", "e13", r.e13, -0.0, 1.0);
+        check("join_motor_rotor", "e13", r.e13, 0.0, 1.0);
         check("join_motor_rotor", "e14", r.e14, 0.0, 1.0);
-        check("join_motor_rotor", "e15", r.e15, -0.0, 1.0);
+        check("join_motor_rotor", "e15", r.e15, 0.0, 1.0);
         check("join_motor_rotor", "e23", r.e23, 0.0, 1.0);
-        check("join_motor_rotor", "e24", r.e24, -0.0, 1.0);
+        check("join_motor_rotor", "e24", r.e24, 0.0, 1.0);
         check("join_motor_rotor", "e25", r.e25, 0.0, 1.0);
         check("join_motor_rotor", "e34", r.e34, 0.0, 1.0);
-        check("join_motor_rotor", "e35", r.e35, -0.0, 1.0);
+        check("join_motor_rotor", "e35", r.e35, 0.0, 1.0);
         check("join_motor_rotor", "e45", r.e45, 0.0, 1.0);
         check("join_motor_rotor", "e1234", r.e1234, 0.0, 1.0);
-        check("join_motor_rotor", "e1235", r.e1235, -0.0, 1.0);
+        check("join_motor_rotor", "e1235", r.e1235, 0.0, 1.0);
         check("join_motor_rotor", "e1245", r.e1245, 0.0, 1.0);
-        check("join_motor_rotor", "e1345", r.e1345, -0.0, 1.0);
+        check("join_motor_rotor", "e1345", r.e1345, 0.0, 1.0);
         check("join_motor_rotor", "e2345", r.e2345, 0.0, 1.0);
     }
 }
@@ -30282,9 +30282,9 @@ fn join_motor_translator_matches_reference() {
         let r = lib::join_motor_translator(a0, a1);
         check("join_motor_translator", "s", r.s, 0.0, 1.0);
         check("join_motor_translator", "e01", r.e01, 0.0, 1.0);
-        check("join_motor_translator", "e02", r.e02, -0.0, 1.0);
+        check("join_motor_translator", "e02", r.e02, 0.0, 1.0);
         check("join_motor_translator", "e03", r.e03, 0.0, 1.0);
-        check("join_motor_translator", "e04", r.e04, -0.0, 1.0);
+        check("join_motor_translator", "e04", r.e04, 0.0, 1.0);
         check("join_motor_translator", "e05", r.e05, 0.0, 1.0);
     }
     {
@@ -30333,9 +30333,9 @@ fn join_motor_translator_matches_reference() {
         let r = lib::join_motor_translator(a0, a1);
         check("join_motor_translator", "s", r.s, 0.0, 1.0);
         check("join_motor_translator", "e01", r.e01, 0.0, 1.0);
-        check("join_motor_translator", "e02", r.e02, -0.0, 1.0);
+        check("join_motor_translator", "e02", r.e02, 0.0, 1.0);
         check("join_motor_translator", "e03", r.e03, 0.0, 1.0);
-        check("join_motor_translator", "e04", r.e04, -0.0, 1.0);
+        check("join_motor_translator", "e04", r.e04, 0.0, 1.0);
         check("join_motor_translator", "e05", r.e05, 0.0, 1.0);
     }
 }
@@ -30414,34 +30414,34 @@ fn join_motor_motor_matches_reference() {
         let r = lib::join_motor_motor(a0, a1);
         check("join_motor_motor", "s", r.s, 0.0, 1.0);
         check("join_motor_motor", "e01", r.e01, 0.0, 1.0);
-        check("join_motor_motor", "e02", r.e02, -0.0, 1.0);
+        check("join_motor_motor", "e02", r.e02, 0.0, 1.0);
         check("join_motor_motor", "e03", r.e03, 0.0, 1.0);
-        check("join_motor_motor", "e04", r.e04, -0.0, 1.0);
+        check("join_motor_motor", "e04", r.e04, 0.0, 1.0);
         check("join_motor_motor", "e05", r.e05, 0.0, 1.0);
         check("join_motor_motor", "e12", r.e12, 0.0, 1.0);
-        check("join_motor_motor", "e13", r.e13, -0.0, 1.0);
+        check("join_motor_motor", "e13", r.e13, 0.0, 1.0);
         check("join_motor_motor", "e14", r.e14, 0.0, 1.0);
-        check("join_motor_motor", "e15", r.e15, -0.0, 1.0);
+        check("join_motor_motor", "e15", r.e15, 0.0, 1.0);
         check("join_motor_motor", "e23", r.e23, 0.0, 1.0);
-        check("join_motor_motor", "e24", r.e24, -0.0, 1.0);
+        check("join_motor_motor", "e24", r.e24, 0.0, 1.0);
         check("join_motor_motor", "e25", r.e25, 0.0, 1.0);
         check("join_motor_motor", "e34", r.e34, 0.0, 1.0);
-        check("join_motor_motor", "e35", r.e35, -0.0, 1.0);
+        check("join_motor_motor", "e35", r.e35, 0.0, 1.0);
         check("join_motor_motor", "e45", r.e45, 0.0, 1.0);
         check("join_motor_motor", "e0123", r.e0123, 0.0, 1.0);
-        check("join_motor_motor", "e0124", r.e0124, -0.0, 1.0);
+        check("join_motor_motor", "e0124", r.e0124, 0.0, 1.0);
         check("join_motor_motor", "e0125", r.e0125, 0.0, 1.0);
         check("join_motor_motor", "e0134", r.e0134, 0.0, 1.0);
-        check("join_motor_motor", "e0135", r.e0135, -0.0, 1.0);
+        check("join_motor_motor", "e0135", r.e0135, 0.0, 1.0);
         check("join_motor_motor", "e0145", r.e0145, 0.0, 1.0);
-        check("join_motor_motor", "e0234", r.e0234, -0.0, 1.0);
+        check("join_motor_motor", "e0234", r.e0234, 0.0, 1.0);
         check("join_motor_motor", "e0235", r.e0235, 0.0, 1.0);
-        check("join_motor_motor", "e0245", r.e0245, -0.0, 1.0);
+        check("join_motor_motor", "e0245", r.e0245, 0.0, 1.0);
         check("join_motor_motor", "e0345", r.e0345, 0.0, 1.0);
         check("join_motor_motor", "e1234", r.e1234, 0.0, 1.0);
-        check("join_motor_motor", "e1235", r.e1235, -0.0, 1.0);
+        check("join_motor_motor", "e1235", r.e1235, 0.0, 1.0);
         check("join_motor_motor", "e1245", r.e1245, 0.0, 1.0);
-        check("join_motor_motor", "e1345", r.e1345, -0.0, 1.0);
+        check("join_motor_motor", "e1345", r.e1345, 0.0, 1.0);
         check("join_motor_motor", "e2345", r.e2345, 0.0, 1.0);
         check("join_motor_motor", "e012345", r.e012345, 0.0, 1.0);
     }
@@ -30517,36 +30517,36 @@ fn join_motor_motor_matches_reference() {
         let r = lib::join_motor_motor(a0, a1);
         check("join_motor_motor", "s", r.s, 0.0, 1.0);
         check("join_motor_motor", "e01", r.e01, 0.0, 1.0);
-        check("join_motor_motor", "e02", r.e02, -0.0, 1.0);
+        check("join_motor_motor", "e02", r.e02, 0.0, 1.0);
         check("join_motor_motor", "e03", r.e03, 0.0, 1.0);
-        check("join_motor_motor", "e04", r.e04, -0.0, 1.0);
+        check("join_motor_motor", "e04", r.e04, 0.0, 1.0);
         check("join_motor_motor", "e05", r.e05, 0.0, 1.0);
         check("join_motor_motor", "e12", r.e12, 0.0, 1.0);
-        check("join_motor_motor", "e13", r.e13, -0.0, 1.0);
+        check("join_motor_motor", "e13", r.e13, 0.0, 1.0);
         check("join_motor_motor", "e14", r.e14, 0.0, 1.0);
-        check("join_motor_motor", "e15", r.e15, -0.0, 1.0);
+        check("join_motor_motor", "e15", r.e15, 0.0, 1.0);
         check("join_motor_motor", "e23", r.e23, 0.0, 1.0);
-        check("join_motor_motor", "e24", r.e24, -0.0, 1.0);
+        check("join_motor_motor", "e24", r.e24, 0.0, 1.0);
         check("join_motor_motor", "e25", r.e25, 0.0, 1.0);
         check("join_motor_motor", "e34", r.e34, 0.0, 1.0);
-        check("join_motor_motor", "e35", r.e35, -0.0, 1.0);
+        check("join_motor_motor", "e35", r.e35, 0.0, 1.0);
         check("join_motor_motor", "e45", r.e45, 0.0, 1.0);
         check("join_motor_motor", "e0123", r.e0123, 0.0, 1.0);
-        check("join_motor_motor", "e0124", r.e0124, -0.0, 1.0);
+        check("join_motor_motor", "e0124", r.e0124, 0.0, 1.0);
         check("join_motor_motor", "e0125", r.e0125, 0.0, 1.0);
         check("join_motor_motor", "e0134", r.e0134, 0.0, 1.0);
-        check("join_motor_motor", "e0135", r.e0135, -0.0, 1.0);
+        check("join_motor_motor", "e0135", r.e0135, 0.0, 1.0);
         check("join_motor_motor", "e0145", r.e0145, 0.0, 1.0);
-        check("join_motor_motor", "e0234", r.e0234, -0.0, 1.0);
+        check("join_motor_motor", "e0234", r.e0234, 0.0, 1.0);
         check("join_motor_motor", "e0235", r.e0235, 0.0, 1.0);
-        check("join_motor_motor", "e0245", r.e0245, -0.0, 1.0);
+        check("join_motor_motor", "e0245", r.e0245, 0.0, 1.0);
         check("join_motor_motor", "e0345", r.e0345, 0.0, 1.0);
         check("join_motor_motor", "e1234", r.e1234, 0.0, 1.0);
-        check("join_motor_motor", "e1235", r.e1235, -0.0, 1.0);
+        check("join_motor_motor", "e1235", r.e1235, 0.0, 1.0);
         check("join_motor_motor", "e1245", r.e1245, 0.0, 1.0);
-        check("join_motor_motor", "e1345", r.e1345, -0.0, 1.0);
+        check("join_motor_motor", "e1345", r.e1345, 0.0, 1.0);
         check("join_motor_motor", "e2345", r.e2345, 0.0, 1.0);
-        check("join_motor_motor", "e012345", r.e012345, -0.0, 1.0);
+        check("join_motor_motor", "e012345", r.e012345, 0.0, 1.0);
     }
 }
 
@@ -31937,9 +31937,9 @@ fn lc_space_rotor_matches_reference() {
         check("lc_space_rotor", "e35", r.e35, 0.0, 1.0);
         check("lc_space_rotor", "e45", r.e45, 0.0, 1.0);
         check("lc_space_rotor", "e1234", r.e1234, 0.0, 1.0);
-        check("lc_space_rotor", "e1235", r.e1235, -0.0, 1.0);
+        check("lc_space_rotor", "e1235", r.e1235, 0.0, 1.0);
         check("lc_space_rotor", "e1245", r.e1245, 0.0, 1.0);
-        check("lc_space_rotor", "e1345", r.e1345, -0.0, 1.0);
+        check("lc_space_rotor", "e1345", r.e1345, 0.0, 1.0);
         check("lc_space_rotor", "e2345", r.e2345, 0.0, 1.0);
     }
 }
@@ -32017,14 +32017,14 @@ fn lc_space_motor_matches_reference() {
         check("lc_space_motor", "e45", r.e45, 0.0, 1.0);
         check("lc_space_motor", "e0123", r.e0123, 0.0, 1.0);
         check("lc_space_motor", "e0124", r.e0124, 0.0, 1.0);
-        check("lc_space_motor", "e0125", r.e0125, -0.0, 1.0);
+        check("lc_space_motor", "e0125", r.e0125, 0.0, 1.0);
         check("lc_space_motor", "e0134", r.e0134, 0.0, 1.0);
         check("lc_space_motor", "e0135", r.e0135, 0.0, 1.0);
         check("lc_space_motor", "e0145", r.e0145, 0.0, 1.0);
         check("lc_space_motor", "e0234", r.e0234, 0.0, 1.0);
-        check("lc_space_motor", "e0235", r.e0235, -0.0, 1.0);
+        check("lc_space_motor", "e0235", r.e0235, 0.0, 1.0);
         check("lc_space_motor", "e0245", r.e0245, 0.0, 1.0);
-        check("lc_space_motor", "e0345", r.e0345, -0.0, 1.0);
+        check("lc_space_motor", "e0345", r.e0345, 0.0, 1.0);
         check("lc_space_motor", "e1234", r.e1234, 0.0, 1.0);
         check("lc_space_motor", "e1235", r.e1235, 0.0, 1.0);
         check("lc_space_motor", "e1245", r.e1245, 0.0, 1.0);
@@ -32112,11 +32112,11 @@ fn lc_space_motor_matches_reference() {
         check("lc_space_motor", "e0245", r.e0245, 0.0, 1.0);
         check("lc_space_motor", "e0345", r.e0345, 0.0, 1.0);
         check("lc_space_motor", "e1234", r.e1234, 0.0, 1.0);
-        check("lc_space_motor", "e1235", r.e1235, -0.0, 1.0);
+        check("lc_space_motor", "e1235", r.e1235, 0.0, 1.0);
         check("lc_space_motor", "e1245", r.e1245, 0.0, 1.0);
-        check("lc_space_motor", "e1345", r.e1345, -0.0, 1.0);
+        check("lc_space_motor", "e1345", r.e1345, 0.0, 1.0);
         check("lc_space_motor", "e2345", r.e2345, 0.0, 1.0);
-        check("lc_space_motor", "e012345", r.e012345, -0.0, 1.0);
+        check("lc_space_motor", "e012345", r.e012345, 0.0, 1.0);
     }
 }
 
@@ -33644,12 +33644,12 @@ fn lc_rotor_plane_matches_reference() {
         check("lc_rotor_plane", "e034", r.e034, 0.0, 1.0);
         check("lc_rotor_plane", "e035", r.e035, 0.0, 1.0);
         check("lc_rotor_plane", "e045", r.e045, 0.0, 1.0);
-        check("lc_rotor_plane", "e123", r.e123, -0.0, 1.0);
+        check("lc_rotor_plane", "e123", r.e123, 0.0, 1.0);
         check("lc_rotor_plane", "e124", r.e124, 0.0, 1.0);
         check("lc_rotor_plane", "e125", r.e125, 0.0, 1.0);
-        check("lc_rotor_plane", "e134", r.e134, -0.0, 1.0);
+        check("lc_rotor_plane", "e134", r.e134, 0.0, 1.0);
         check("lc_rotor_plane", "e135", r.e135, 0.0, 1.0);
-        check("lc_rotor_plane", "e145", r.e145, -0.0, 1.0);
+        check("lc_rotor_plane", "e145", r.e145, 0.0, 1.0);
         check("lc_rotor_plane", "e234", r.e234, 0.0, 1.0);
         check("lc_rotor_plane", "e235", r.e235, 0.0, 1.0);
         check("lc_rotor_plane", "e245", r.e245, 0.0, 1.0);
@@ -33719,7 +33719,7 @@ fn lc_rotor_plane_matches_reference() {
         check("lc_rotor_plane", "e034", r.e034, 0.0, 1.0);
         check("lc_rotor_plane", "e035", r.e035, 0.0, 1.0);
         check("lc_rotor_plane", "e045", r.e045, 0.0, 1.0);
-        check("lc_rotor_plane", "e123", r.e123, -0.0, 1.0);
+        check("lc_rotor_plane", "e123", r.e123, 0.0, 1.0);
         check("lc_rotor_plane", "e124", r.e124, 0.0, 1.0);
         check("lc_rotor_plane", "e125", r.e125, 0.0, 1.0);
         check("lc_rotor_plane", "e134", r.e134, 0.0, 1.0);
@@ -33729,12 +33729,12 @@ fn lc_rotor_plane_matches_reference() {
         check("lc_rotor_plane", "e235", r.e235, 0.0, 1.0);
         check("lc_rotor_plane", "e245", r.e245, 0.0, 1.0);
         check("lc_rotor_plane", "e345", r.e345, 0.0, 1.0);
-        check("lc_rotor_plane", "e01234", r.e01234, -0.0, 1.0);
+        check("lc_rotor_plane", "e01234", r.e01234, 0.0, 1.0);
         check("lc_rotor_plane", "e01235", r.e01235, 0.0, 1.0);
-        check("lc_rotor_plane", "e01245", r.e01245, -0.0, 1.0);
+        check("lc_rotor_plane", "e01245", r.e01245, 0.0, 1.0);
         check("lc_rotor_plane", "e01345", r.e01345, 0.0, 1.0);
-        check("lc_rotor_plane", "e02345", r.e02345, -0.0, 1.0);
-        check("lc_rotor_plane", "e12345", r.e12345, -0.0, 1.0);
+        check("lc_rotor_plane", "e02345", r.e02345, 0.0, 1.0);
+        check("lc_rotor_plane", "e12345", r.e12345, 0.0, 1.0);
     }
 }
 
@@ -33800,13 +33800,13 @@ fn lc_rotor_line_matches_reference() {
         check("lc_rotor_line", "e0135", r.e0135, 0.0, 1.0);
         check("lc_rotor_line", "e0145", r.e0145, 0.0, 1.0);
         check("lc_rotor_line", "e0234", r.e0234, 0.0, 1.0);
-        check("lc_rotor_line", "e0235", r.e0235, -0.0, 1.0);
+        check("lc_rotor_line", "e0235", r.e0235, 0.0, 1.0);
         check("lc_rotor_line", "e0245", r.e0245, 0.0, 1.0);
         check("lc_rotor_line", "e0345", r.e0345, 0.0, 1.0);
         check("lc_rotor_line", "e1234", r.e1234, 0.0, 1.0);
-        check("lc_rotor_line", "e1235", r.e1235, -0.0, 1.0);
+        check("lc_rotor_line", "e1235", r.e1235, 0.0, 1.0);
         check("lc_rotor_line", "e1245", r.e1245, 0.0, 1.0);
-        check("lc_rotor_line", "e1345", r.e1345, -0.0, 1.0);
+        check("lc_rotor_line", "e1345", r.e1345, 0.0, 1.0);
         check("lc_rotor_line", "e2345", r.e2345, 0.0, 1.0);
         check("lc_rotor_line", "e012345", r.e012345, 0.0, 1.0);
     }
@@ -33865,20 +33865,20 @@ fn lc_rotor_line_matches_reference() {
         check("lc_rotor_line", "e45", r.e45, 0.0, 1.0);
         check("lc_rotor_line", "e0123", r.e0123, 0.0, 1.0);
         check("lc_rotor_line", "e0124", r.e0124, 0.0, 1.0);
-        check("lc_rotor_line", "e0125", r.e0125, -0.0, 1.0);
+        check("lc_rotor_line", "e0125", r.e0125, 0.0, 1.0);
         check("lc_rotor_line", "e0134", r.e0134, 0.0, 1.0);
         check("lc_rotor_line", "e0135", r.e0135, 0.0, 1.0);
         check("lc_rotor_line", "e0145", r.e0145, 0.0, 1.0);
         check("lc_rotor_line", "e0234", r.e0234, 0.0, 1.0);
-        check("lc_rotor_line", "e0235", r.e0235, -0.0, 1.0);
+        check("lc_rotor_line", "e0235", r.e0235, 0.0, 1.0);
         check("lc_rotor_line", "e0245", r.e0245, 0.0, 1.0);
         check("lc_rotor_line", "e0345", r.e0345, 0.0, 1.0);
         check("lc_rotor_line", "e1234", r.e1234, 0.0, 1.0);
-        check("lc_rotor_line", "e1235", r.e1235, -0.0, 1.0);
+        check("lc_rotor_line", "e1235", r.e1235, 0.0, 1.0);
         check("lc_rotor_line", "e1245", r.e1245, 0.0, 1.0);
-        check("lc_rotor_line", "e1345", r.e1345, -0.0, 1.0);
+        check("lc_rotor_line", "e1345", r.e1345, 0.0, 1.0);
         check("lc_rotor_line", "e2345", r.e2345, 0.0, 1.0);
-        check("lc_rotor_line", "e012345", r.e012345, -0.0, 1.0);
+        check("lc_rotor_line", "e012345", r.e012345, 0.0, 1.0);
     }
 }
 
@@ -33940,7 +33940,7 @@ fn lc_rotor_point_matches_reference() {
         check("lc_rotor_point", "e345", r.e345, 0.0, 1.0);
         check("lc_rotor_point", "e01234", r.e01234, 0.0, 1.0);
         check("lc_rotor_point", "e01235", r.e01235, 0.0, 1.0);
-        check("lc_rotor_point", "e01245", r.e01245, -0.0, 1.0);
+        check("lc_rotor_point", "e01245", r.e01245, 0.0, 1.0);
         check("lc_rotor_point", "e01345", r.e01345, 0.0, 1.0);
         check("lc_rotor_point", "e02345", r.e02345, 0.0, 1.0);
         check("lc_rotor_point", "e12345", r.e12345, 0.0, 1.0);
@@ -34063,11 +34063,11 @@ fn lc_rotor_direction_matches_reference() {
         check("lc_rotor_direction", "e235", r.e235, 0.0, 1.0);
         check("lc_rotor_direction", "e245", r.e245, 0.0, 1.0);
         check("lc_rotor_direction", "e345", r.e345, 0.0, 1.0);
-        check("lc_rotor_direction", "e01234", r.e01234, -0.0, 1.0);
+        check("lc_rotor_direction", "e01234", r.e01234, 0.0, 1.0);
         check("lc_rotor_direction", "e01235", r.e01235, 0.0, 1.0);
-        check("lc_rotor_direction", "e01245", r.e01245, -0.0, 1.0);
+        check("lc_rotor_direction", "e01245", r.e01245, 0.0, 1.0);
         check("lc_rotor_direction", "e01345", r.e01345, 0.0, 1.0);
-        check("lc_rotor_direction", "e02345", r.e02345, -0.0, 1.0);
+        check("lc_rotor_direction", "e02345", r.e02345, 0.0, 1.0);
         check("lc_rotor_direction", "e12345", r.e12345, 0.0, 1.0);
     }
     {
@@ -34184,9 +34184,9 @@ fn lc_rotor_rotor_matches_reference() {
         check("lc_rotor_rotor", "e35", r.e35, 0.0, 1.0);
         check("lc_rotor_rotor", "e45", r.e45, 0.0, 1.0);
         check("lc_rotor_rotor", "e1234", r.e1234, 0.0, 1.0);
-        check("lc_rotor_rotor", "e1235", r.e1235, -0.0, 1.0);
+        check("lc_rotor_rotor", "e1235", r.e1235, 0.0, 1.0);
         check("lc_rotor_rotor", "e1245", r.e1245, 0.0, 1.0);
-        check("lc_rotor_rotor", "e1345", r.e1345, -0.0, 1.0);
+        check("lc_rotor_rotor", "e1345", r.e1345, 0.0, 1.0);
         check("lc_rotor_rotor", "e2345", r.e2345, 0.0, 1.0);
     }
     {
@@ -34407,7 +34407,7 @@ fn lc_rotor_motor_matches_reference() {
         check("lc_rotor_motor", "e1245", r.e1245, 0.0, 1.0);
         check("lc_rotor_motor", "e1345", r.e1345, 0.0, 1.0);
         check("lc_rotor_motor", "e2345", r.e2345, 0.0, 1.0);
-        check("lc_rotor_motor", "e012345", r.e012345, -0.0, 1.0);
+        check("lc_rotor_motor", "e012345", r.e012345, 0.0, 1.0);
     }
     {
         let a0 = lib::Rotor {
@@ -34481,7 +34481,7 @@ fn lc_rotor_motor_matches_reference() {
         check("lc_rotor_motor", "e45", r.e45, 0.0, 1.0);
         check("lc_rotor_motor", "e0123", r.e0123, 0.0, 1.0);
         check("lc_rotor_motor", "e0124", r.e0124, 0.0, 1.0);
-        check("lc_rotor_motor", "e0125", r.e0125, -0.0, 1.0);
+        check("lc_rotor_motor", "e0125", r.e0125, 0.0, 1.0);
         check("lc_rotor_motor", "e0134", r.e0134, 0.0, 1.0);
         check("lc_rotor_motor", "e0135", r.e0135, 0.0, 1.0);
         check("lc_rotor_motor", "e0145", r.e0145, 0.0, 1.0);
@@ -34490,11 +34490,11 @@ fn lc_rotor_motor_matches_reference() {
         check("lc_rotor_motor", "e0245", r.e0245, 0.0, 1.0);
         check("lc_rotor_motor", "e0345", r.e0345, 0.0, 1.0);
         check("lc_rotor_motor", "e1234", r.e1234, 0.0, 1.0);
-        check("lc_rotor_motor", "e1235", r.e1235, -0.0, 1.0);
+        check("lc_rotor_motor", "e1235", r.e1235, 0.0, 1.0);
         check("lc_rotor_motor", "e1245", r.e1245, 0.0, 1.0);
-        check("lc_rotor_motor", "e1345", r.e1345, -0.0, 1.0);
+        check("lc_rotor_motor", "e1345", r.e1345, 0.0, 1.0);
         check("lc_rotor_motor", "e2345", r.e2345, 0.0, 1.0);
-        check("lc_rotor_motor", "e012345", r.e012345, -0.0, 1.0);
+        check("lc_rotor_motor", "e012345", r.e012345, 0.0, 1.0);
     }
 }
 
@@ -34686,10 +34686,10 @@ fn lc_translator_plane_matches_reference() {
         check("lc_translator_plane", "e034", r.e034, 0.0, 1.0);
         check("lc_translator_plane", "e035", r.e035, 0.0, 1.0);
         check("lc_translator_plane", "e045", r.e045, 0.0, 1.0);
-        check("lc_translator_plane", "e123", r.e123, -0.0, 1.0);
+        check("lc_translator_plane", "e123", r.e123, 0.0, 1.0);
         check("lc_translator_plane", "e124", r.e124, 0.0, 1.0);
         check("lc_translator_plane", "e125", r.e125, 0.0, 1.0);
-        check("lc_translator_plane", "e134", r.e134, -0.0, 1.0);
+        check("lc_translator_plane", "e134", r.e134, 0.0, 1.0);
         check("lc_translator_plane", "e135", r.e135, 0.0, 1.0);
         check("lc_translator_plane", "e145", r.e145, 0.0, 1.0);
         check("lc_translator_plane", "e234", r.e234, 0.0, 1.0);
@@ -34739,12 +34739,12 @@ fn lc_translator_plane_matches_reference() {
         check("lc_translator_plane", "e034", r.e034, 0.0, 1.0);
         check("lc_translator_plane", "e035", r.e035, 0.0, 1.0);
         check("lc_translator_plane", "e045", r.e045, 0.0, 1.0);
-        check("lc_translator_plane", "e123", r.e123, -0.0, 1.0);
+        check("lc_translator_plane", "e123", r.e123, 0.0, 1.0);
         check("lc_translator_plane", "e124", r.e124, 0.0, 1.0);
         check("lc_translator_plane", "e125", r.e125, 0.0, 1.0);
-        check("lc_translator_plane", "e134", r.e134, -0.0, 1.0);
+        check("lc_translator_plane", "e134", r.e134, 0.0, 1.0);
         check("lc_translator_plane", "e135", r.e135, 0.0, 1.0);
-        check("lc_translator_plane", "e145", r.e145, -0.0, 1.0);
+        check("lc_translator_plane", "e145", r.e145, 0.0, 1.0);
         check("lc_translator_plane", "e234", r.e234, 0.0, 1.0);
         check("lc_translator_plane", "e235", r.e235, 0.0, 1.0);
         check("lc_translator_plane", "e245", r.e245, 0.0, 1.0);
@@ -34826,18 +34826,18 @@ fn lc_translator_line_matches_reference() {
         let r = lib::lc_translator_line(a0, a1);
         check("lc_translator_line", "e0123", r.e0123, 0.0, 1.0);
         check("lc_translator_line", "e0124", r.e0124, 0.0, 1.0);
-        check("lc_translator_line", "e0125", r.e0125, -0.0, 1.0);
+        check("lc_translator_line", "e0125", r.e0125, 0.0, 1.0);
         check("lc_translator_line", "e0134", r.e0134, 0.0, 1.0);
         check("lc_translator_line", "e0135", r.e0135, 0.0, 1.0);
         check("lc_translator_line", "e0145", r.e0145, 0.0, 1.0);
         check("lc_translator_line", "e0234", r.e0234, 0.0, 1.0);
-        check("lc_translator_line", "e0235", r.e0235, -0.0, 1.0);
+        check("lc_translator_line", "e0235", r.e0235, 0.0, 1.0);
         check("lc_translator_line", "e0245", r.e0245, 0.0, 1.0);
-        check("lc_translator_line", "e0345", r.e0345, -0.0, 1.0);
+        check("lc_translator_line", "e0345", r.e0345, 0.0, 1.0);
         check("lc_translator_line", "e1234", r.e1234, 0.0, 1.0);
-        check("lc_translator_line", "e1235", r.e1235, -0.0, 1.0);
+        check("lc_translator_line", "e1235", r.e1235, 0.0, 1.0);
         check("lc_translator_line", "e1245", r.e1245, 0.0, 1.0);
-        check("lc_translator_line", "e1345", r.e1345, -0.0, 1.0);
+        check("lc_translator_line", "e1345", r.e1345, 0.0, 1.0);
         check("lc_translator_line", "e2345", r.e2345, 0.0, 1.0);
     }
 }
@@ -34862,12 +34862,12 @@ fn lc_translator_point_matches_reference() {
             e12345: -1.65152614980224,
         };
         let r = lib::lc_translator_point(a0, a1);
-        check("lc_translator_point", "e01234", r.e01234, -0.0, 1.0);
+        check("lc_translator_point", "e01234", r.e01234, 0.0, 1.0);
         check("lc_translator_point", "e01235", r.e01235, 0.0, 1.0);
-        check("lc_translator_point", "e01245", r.e01245, -0.0, 1.0);
+        check("lc_translator_point", "e01245", r.e01245, 0.0, 1.0);
         check("lc_translator_point", "e01345", r.e01345, 0.0, 1.0);
-        check("lc_translator_point", "e02345", r.e02345, -0.0, 1.0);
-        check("lc_translator_point", "e12345", r.e12345, -0.0, 1.0);
+        check("lc_translator_point", "e02345", r.e02345, 0.0, 1.0);
+        check("lc_translator_point", "e12345", r.e12345, 0.0, 1.0);
     }
     {
         let a0 = lib::Translator {
@@ -34938,11 +34938,11 @@ fn lc_translator_direction_matches_reference() {
             e02345: 0.0,
         };
         let r = lib::lc_translator_direction(a0, a1);
-        check("lc_translator_direction", "e01234", r.e01234, -0.0, 1.0);
+        check("lc_translator_direction", "e01234", r.e01234, 0.0, 1.0);
         check("lc_translator_direction", "e01235", r.e01235, 0.0, 1.0);
-        check("lc_translator_direction", "e01245", r.e01245, -0.0, 1.0);
+        check("lc_translator_direction", "e01245", r.e01245, 0.0, 1.0);
         check("lc_translator_direction", "e01345", r.e01345, 0.0, 1.0);
-        check("lc_translator_direction", "e02345", r.e02345, -0.0, 1.0);
+        check("lc_translator_direction", "e02345", r.e02345, 0.0, 1.0);
     }
 }
 
@@ -35171,7 +35171,7 @@ fn lc_translator_motor_matches_reference() {
         check("lc_translator_motor", "e1245", r.e1245, 0.0, 1.0);
         check("lc_translator_motor", "e1345", r.e1345, 0.0, 1.0);
         check("lc_translator_motor", "e2345", r.e2345, 0.0, 1.0);
-        check("lc_translator_motor", "e012345", r.e012345, -0.0, 1.0);
+        check("lc_translator_motor", "e012345", r.e012345, 0.0, 1.0);
     }
     {
         let a0 = lib::Translator {
@@ -35235,20 +35235,20 @@ fn lc_translator_motor_matches_reference() {
         check("lc_translator_motor", "e45", r.e45, 0.0, 1.0);
         check("lc_translator_motor", "e0123", r.e0123, 0.0, 1.0);
         check("lc_translator_motor", "e0124", r.e0124, 0.0, 1.0);
-        check("lc_translator_motor", "e0125", r.e0125, -0.0, 1.0);
+        check("lc_translator_motor", "e0125", r.e0125, 0.0, 1.0);
         check("lc_translator_motor", "e0134", r.e0134, 0.0, 1.0);
         check("lc_translator_motor", "e0135", r.e0135, 0.0, 1.0);
         check("lc_translator_motor", "e0145", r.e0145, 0.0, 1.0);
         check("lc_translator_motor", "e0234", r.e0234, 0.0, 1.0);
-        check("lc_translator_motor", "e0235", r.e0235, -0.0, 1.0);
+        check("lc_translator_motor", "e0235", r.e0235, 0.0, 1.0);
         check("lc_translator_motor", "e0245", r.e0245, 0.0, 1.0);
-        check("lc_translator_motor", "e0345", r.e0345, -0.0, 1.0);
+        check("lc_translator_motor", "e0345", r.e0345, 0.0, 1.0);
         check("lc_translator_motor", "e1234", r.e1234, 0.0, 1.0);
-        check("lc_translator_motor", "e1235", r.e1235, -0.0, 1.0);
+        check("lc_translator_motor", "e1235", r.e1235, 0.0, 1.0);
         check("lc_translator_motor", "e1245", r.e1245, 0.0, 1.0);
-        check("lc_translator_motor", "e1345", r.e1345, -0.0, 1.0);
+        check("lc_translator_motor", "e1345", r.e1345, 0.0, 1.0);
         check("lc_translator_motor", "e2345", r.e2345, 0.0, 1.0);
-        check("lc_translator_motor", "e012345", r.e012345, -0.0, 1.0);
+        check("lc_translator_motor", "e012345", r.e012345, 0.0, 1.0);
     }
 }
 
@@ -35517,20 +35517,20 @@ fn lc_motor_space_matches_reference() {
         check("lc_motor_space", "e45", r.e45, 0.0, 1.0);
         check("lc_motor_space", "e0123", r.e0123, 0.0, 1.0);
         check("lc_motor_space", "e0124", r.e0124, 0.0, 1.0);
-        check("lc_motor_space", "e0125", r.e0125, -0.0, 1.0);
+        check("lc_motor_space", "e0125", r.e0125, 0.0, 1.0);
         check("lc_motor_space", "e0134", r.e0134, 0.0, 1.0);
         check("lc_motor_space", "e0135", r.e0135, 0.0, 1.0);
         check("lc_motor_space", "e0145", r.e0145, 0.0, 1.0);
         check("lc_motor_space", "e0234", r.e0234, 0.0, 1.0);
-        check("lc_motor_space", "e0235", r.e0235, -0.0, 1.0);
+        check("lc_motor_space", "e0235", r.e0235, 0.0, 1.0);
         check("lc_motor_space", "e0245", r.e0245, 0.0, 1.0);
         check("lc_motor_space", "e0345", r.e0345, 0.0, 1.0);
         check("lc_motor_space", "e1234", r.e1234, 0.0, 1.0);
-        check("lc_motor_space", "e1235", r.e1235, -0.0, 1.0);
+        check("lc_motor_space", "e1235", r.e1235, 0.0, 1.0);
         check("lc_motor_space", "e1245", r.e1245, 0.0, 1.0);
-        check("lc_motor_space", "e1345", r.e1345, -0.0, 1.0);
+        check("lc_motor_space", "e1345", r.e1345, 0.0, 1.0);
         check("lc_motor_space", "e2345", r.e2345, 0.0, 1.0);
-        check("lc_motor_space", "e012345", r.e012345, -0.0, 1.0);
+        check("lc_motor_space", "e012345", r.e012345, 0.0, 1.0);
     }
 }
 
@@ -35610,7 +35610,7 @@ fn lc_motor_plane_matches_reference() {
         check("lc_motor_plane", "e034", r.e034, 0.0, 1.0);
         check("lc_motor_plane", "e035", r.e035, 0.0, 1.0);
         check("lc_motor_plane", "e045", r.e045, 0.0, 1.0);
-        check("lc_motor_plane", "e123", r.e123, -0.0, 1.0);
+        check("lc_motor_plane", "e123", r.e123, 0.0, 1.0);
         check("lc_motor_plane", "e124", r.e124, 0.0, 1.0);
         check("lc_motor_plane", "e125", r.e125, 0.0, 1.0);
         check("lc_motor_plane", "e134", r.e134, 0.0, 1.0);
@@ -35701,7 +35701,7 @@ fn lc_motor_plane_matches_reference() {
         check("lc_motor_plane", "e034", r.e034, 0.0, 1.0);
         check("lc_motor_plane", "e035", r.e035, 0.0, 1.0);
         check("lc_motor_plane", "e045", r.e045, 0.0, 1.0);
-        check("lc_motor_plane", "e123", r.e123, -0.0, 1.0);
+        check("lc_motor_plane", "e123", r.e123, 0.0, 1.0);
         check("lc_motor_plane", "e124", r.e124, 0.0, 1.0);
         check("lc_motor_plane", "e125", r.e125, 0.0, 1.0);
         check("lc_motor_plane", "e134", r.e134, 0.0, 1.0);
@@ -35711,12 +35711,12 @@ fn lc_motor_plane_matches_reference() {
         check("lc_motor_plane", "e235", r.e235, 0.0, 1.0);
         check("lc_motor_plane", "e245", r.e245, 0.0, 1.0);
         check("lc_motor_plane", "e345", r.e345, 0.0, 1.0);
-        check("lc_motor_plane", "e01234", r.e01234, -0.0, 1.0);
+        check("lc_motor_plane", "e01234", r.e01234, 0.0, 1.0);
         check("lc_motor_plane", "e01235", r.e01235, 0.0, 1.0);
-        check("lc_motor_plane", "e01245", r.e01245, -0.0, 1.0);
+        check("lc_motor_plane", "e01245", r.e01245, 0.0, 1.0);
         check("lc_motor_plane", "e01345", r.e01345, 0.0, 1.0);
-        check("lc_motor_plane", "e02345", r.e02345, -0.0, 1.0);
-        check("lc_motor_plane", "e12345", r.e12345, -0.0, 1.0);
+        check("lc_motor_plane", "e02345", r.e02345, 0.0, 1.0);
+        check("lc_motor_plane", "e12345", r.e12345, 0.0, 1.0);
     }
 }
 
@@ -35793,12 +35793,12 @@ fn lc_motor_line_matches_reference() {
         check("lc_motor_line", "e45", r.e45, 0.0, 1.0);
         check("lc_motor_line", "e0123", r.e0123, 0.0, 1.0);
         check("lc_motor_line", "e0124", r.e0124, 0.0, 1.0);
-        check("lc_motor_line", "e0125", r.e0125, -0.0, 1.0);
+        check("lc_motor_line", "e0125", r.e0125, 0.0, 1.0);
         check("lc_motor_line", "e0134", r.e0134, 0.0, 1.0);
         check("lc_motor_line", "e0135", r.e0135, 0.0, 1.0);
         check("lc_motor_line", "e0145", r.e0145, 0.0, 1.0);
         check("lc_motor_line", "e0234", r.e0234, 0.0, 1.0);
-        check("lc_motor_line", "e0235", r.e0235, -0.0, 1.0);
+        check("lc_motor_line", "e0235", r.e0235, 0.0, 1.0);
         check("lc_motor_line", "e0245", r.e0245, 0.0, 1.0);
         check("lc_motor_line", "e0345", r.e0345, 0.0, 1.0);
         check("lc_motor_line", "e1234", r.e1234, 0.0, 1.0);
@@ -35879,20 +35879,20 @@ fn lc_motor_line_matches_reference() {
         check("lc_motor_line", "e45", r.e45, 0.0, 1.0);
         check("lc_motor_line", "e0123", r.e0123, 0.0, 1.0);
         check("lc_motor_line", "e0124", r.e0124, 0.0, 1.0);
-        check("lc_motor_line", "e0125", r.e0125, -0.0, 1.0);
+        check("lc_motor_line", "e0125", r.e0125, 0.0, 1.0);
         check("lc_motor_line", "e0134", r.e0134, 0.0, 1.0);
         check("lc_motor_line", "e0135", r.e0135, 0.0, 1.0);
         check("lc_motor_line", "e0145", r.e0145, 0.0, 1.0);
         check("lc_motor_line", "e0234", r.e0234, 0.0, 1.0);
         check("lc_motor_line", "e0235", r.e0235, 0.0, 1.0);
         check("lc_motor_line", "e0245", r.e0245, 0.0, 1.0);
-        check("lc_motor_line", "e0345", r.e0345, -0.0, 1.0);
+        check("lc_motor_line", "e0345", r.e0345, 0.0, 1.0);
         check("lc_motor_line", "e1234", r.e1234, 0.0, 1.0);
-        check("lc_motor_line", "e1235", r.e1235, -0.0, 1.0);
+        check("lc_motor_line", "e1235", r.e1235, 0.0, 1.0);
         check("lc_motor_line", "e1245", r.e1245, 0.0, 1.0);
-        check("lc_motor_line", "e1345", r.e1345, -0.0, 1.0);
+        check("lc_motor_line", "e1345", r.e1345, 0.0, 1.0);
         check("lc_motor_line", "e2345", r.e2345, 0.0, 1.0);
-        check("lc_motor_line", "e012345", r.e012345, -0.0, 1.0);
+        check("lc_motor_line", "e012345", r.e012345, 0.0, 1.0);
     }
 }
 
@@ -35968,7 +35968,7 @@ fn lc_motor_point_matches_reference() {
         check("lc_motor_point", "e235", r.e235, 0.0, 1.0);
         check("lc_motor_point", "e245", r.e245, 0.0, 1.0);
         check("lc_motor_point", "e345", r.e345, 0.0, 1.0);
-        check("lc_motor_point", "e01234", r.e01234, -0.0, 1.0);
+        check("lc_motor_point", "e01234", r.e01234, 0.0, 1.0);
         check("lc_motor_point", "e01235", r.e01235, 0.0, 1.0);
         check("lc_motor_point", "e01245", r.e01245, 0.0, 1.0);
         check("lc_motor_point", "e01345", r.e01345, 0.0, 1.0);
@@ -36035,22 +36035,22 @@ fn lc_motor_point_matches_reference() {
         check("lc_motor_point", "e034", r.e034, 0.0, 1.0);
         check("lc_motor_point", "e035", r.e035, 0.0, 1.0);
         check("lc_motor_point", "e045", r.e045, 0.0, 1.0);
-        check("lc_motor_point", "e123", r.e123, -0.0, 1.0);
+        check("lc_motor_point", "e123", r.e123, 0.0, 1.0);
         check("lc_motor_point", "e124", r.e124, 0.0, 1.0);
         check("lc_motor_point", "e125", r.e125, 0.0, 1.0);
         check("lc_motor_point", "e134", r.e134, 0.0, 1.0);
         check("lc_motor_point", "e135", r.e135, 0.0, 1.0);
-        check("lc_motor_point", "e145", r.e145, -0.0, 1.0);
+        check("lc_motor_point", "e145", r.e145, 0.0, 1.0);
         check("lc_motor_point", "e234", r.e234, 0.0, 1.0);
         check("lc_motor_point", "e235", r.e235, 0.0, 1.0);
         check("lc_motor_point", "e245", r.e245, 0.0, 1.0);
         check("lc_motor_point", "e345", r.e345, 0.0, 1.0);
-        check("lc_motor_point", "e01234", r.e01234, -0.0, 1.0);
+        check("lc_motor_point", "e01234", r.e01234, 0.0, 1.0);
         check("lc_motor_point", "e01235", r.e01235, 0.0, 1.0);
-        check("lc_motor_point", "e01245", r.e01245, -0.0, 1.0);
+        check("lc_motor_point", "e01245", r.e01245, 0.0, 1.0);
         check("lc_motor_point", "e01345", r.e01345, 0.0, 1.0);
-        check("lc_motor_point", "e02345", r.e02345, -0.0, 1.0);
-        check("lc_motor_point", "e12345", r.e12345, -0.0, 1.0);
+        check("lc_motor_point", "e02345", r.e02345, 0.0, 1.0);
+        check("lc_motor_point", "e12345", r.e12345, 0.0, 1.0);
     }
 }
 
@@ -36125,11 +36125,11 @@ fn lc_motor_direction_matches_reference() {
         check("lc_motor_direction", "e235", r.e235, 0.0, 1.0);
         check("lc_motor_direction", "e245", r.e245, 0.0, 1.0);
         check("lc_motor_direction", "e345", r.e345, 0.0, 1.0);
-        check("lc_motor_direction", "e01234", r.e01234, -0.0, 1.0);
+        check("lc_motor_direction", "e01234", r.e01234, 0.0, 1.0);
         check("lc_motor_direction", "e01235", r.e01235, 0.0, 1.0);
         check("lc_motor_direction", "e01245", r.e01245, 0.0, 1.0);
         check("lc_motor_direction", "e01345", r.e01345, 0.0, 1.0);
-        check("lc_motor_direction", "e02345", r.e02345, -0.0, 1.0);
+        check("lc_motor_direction", "e02345", r.e02345, 0.0, 1.0);
         check("lc_motor_direction", "e12345", r.e12345, 0.0, 1.0);
     }
     {
@@ -36280,7 +36280,7 @@ fn lc_motor_rotor_matches_reference() {
         check("lc_motor_rotor", "e1234", r.e1234, 0.0, 1.0);
         check("lc_motor_rotor", "e1235", r.e1235, 0.0, 1.0);
         check("lc_motor_rotor", "e1245", r.e1245, 0.0, 1.0);
-        check("lc_motor_rotor", "e1345", r.e1345, -0.0, 1.0);
+        check("lc_motor_rotor", "e1345", r.e1345, 0.0, 1.0);
         check("lc_motor_rotor", "e2345", r.e2345, 0.0, 1.0);
     }
     {
@@ -36349,9 +36349,9 @@ fn lc_motor_rotor_matches_reference() {
         check("lc_motor_rotor", "e35", r.e35, 0.0, 1.0);
         check("lc_motor_rotor", "e45", r.e45, 0.0, 1.0);
         check("lc_motor_rotor", "e1234", r.e1234, 0.0, 1.0);
-        check("lc_motor_rotor", "e1235", r.e1235, -0.0, 1.0);
+        check("lc_motor_rotor", "e1235", r.e1235, 0.0, 1.0);
         check("lc_motor_rotor", "e1245", r.e1245, 0.0, 1.0);
-        check("lc_motor_rotor", "e1345", r.e1345, -0.0, 1.0);
+        check("lc_motor_rotor", "e1345", r.e1345, 0.0, 1.0);
         check("lc_motor_rotor", "e2345", r.e2345, 0.0, 1.0);
     }
 }
@@ -36559,7 +36559,7 @@ fn lc_motor_motor_matches_reference() {
         check("lc_motor_motor", "e0234", r.e0234, 0.0, 1.0);
         check("lc_motor_motor", "e0235", r.e0235, 0.0, 1.0);
         check("lc_motor_motor", "e0245", r.e0245, 0.0, 1.0);
-        check("lc_motor_motor", "e0345", r.e0345, -0.0, 1.0);
+        check("lc_motor_motor", "e0345", r.e0345, 0.0, 1.0);
         check("lc_motor_motor", "e1234", r.e1234, 0.0, 1.0);
         check("lc_motor_motor", "e1235", r.e1235, 0.0, 1.0);
         check("lc_motor_motor", "e1245", r.e1245, 0.0, 1.0);
@@ -41908,11 +41908,11 @@ fn hodge_hyperplane_matches_reference() {
             e5: 0.0,
         };
         let r = lib::hodge_hyperplane(a0);
-        check("hodge_hyperplane", "e01234", r.e01234, -0.0, 1.0);
+        check("hodge_hyperplane", "e01234", r.e01234, 0.0, 1.0);
         check("hodge_hyperplane", "e01235", r.e01235, 0.0, 1.0);
-        check("hodge_hyperplane", "e01245", r.e01245, -0.0, 1.0);
+        check("hodge_hyperplane", "e01245", r.e01245, 0.0, 1.0);
         check("hodge_hyperplane", "e01345", r.e01345, 0.0, 1.0);
-        check("hodge_hyperplane", "e02345", r.e02345, -0.0, 1.0);
+        check("hodge_hyperplane", "e02345", r.e02345, 0.0, 1.0);
         check("hodge_hyperplane", "e12345", r.e12345, 0.0, 1.0);
     }
     {
@@ -41925,11 +41925,11 @@ fn hodge_hyperplane_matches_reference() {
             e5: 0.0,
         };
         let r = lib::hodge_hyperplane(a0);
-        check("hodge_hyperplane", "e01234", r.e01234, -0.0, 1.0);
+        check("hodge_hyperplane", "e01234", r.e01234, 0.0, 1.0);
         check("hodge_hyperplane", "e01235", r.e01235, 0.0, 1.0);
-        check("hodge_hyperplane", "e01245", r.e01245, -0.0, 1.0);
+        check("hodge_hyperplane", "e01245", r.e01245, 0.0, 1.0);
         check("hodge_hyperplane", "e01345", r.e01345, 0.0, 1.0);
-        check("hodge_hyperplane", "e02345", r.e02345, -0.0, 1.0);
+        check("hodge_hyperplane", "e02345", r.e02345, 0.0, 1.0);
         check("hodge_hyperplane", "e12345", r.e12345, -0.412221360635, 1.0);
     }
 }
@@ -41956,19 +41956,19 @@ fn hodge_space_matches_reference() {
         };
         let r = lib::hodge_space(a0);
         check("hodge_space", "e0123", r.e0123, 0.0, 1.0);
-        check("hodge_space", "e0124", r.e0124, -0.0, 1.0);
+        check("hodge_space", "e0124", r.e0124, 0.0, 1.0);
         check("hodge_space", "e0125", r.e0125, 0.0, 1.0);
         check("hodge_space", "e0134", r.e0134, 0.0, 1.0);
-        check("hodge_space", "e0135", r.e0135, -0.0, 1.0);
+        check("hodge_space", "e0135", r.e0135, 0.0, 1.0);
         check("hodge_space", "e0145", r.e0145, 0.0, 1.0);
-        check("hodge_space", "e0234", r.e0234, -0.0, 1.0);
+        check("hodge_space", "e0234", r.e0234, 0.0, 1.0);
         check("hodge_space", "e0235", r.e0235, 0.0, 1.0);
-        check("hodge_space", "e0245", r.e0245, -0.0, 1.0);
+        check("hodge_space", "e0245", r.e0245, 0.0, 1.0);
         check("hodge_space", "e0345", r.e0345, 0.0, 1.0);
         check("hodge_space", "e1234", r.e1234, 0.0, 1.0);
-        check("hodge_space", "e1235", r.e1235, -0.0, 1.0);
+        check("hodge_space", "e1235", r.e1235, 0.0, 1.0);
         check("hodge_space", "e1245", r.e1245, 0.0, 1.0);
-        check("hodge_space", "e1345", r.e1345, -0.0, 1.0);
+        check("hodge_space", "e1345", r.e1345, 0.0, 1.0);
         check("hodge_space", "e2345", r.e2345, 0.0, 1.0);
     }
     {
@@ -41991,14 +41991,14 @@ fn hodge_space_matches_reference() {
         };
         let r = lib::hodge_space(a0);
         check("hodge_space", "e0123", r.e0123, 0.0, 1.0);
-        check("hodge_space", "e0124", r.e0124, -0.0, 1.0);
+        check("hodge_space", "e0124", r.e0124, 0.0, 1.0);
         check("hodge_space", "e0125", r.e0125, 0.0, 1.0);
         check("hodge_space", "e0134", r.e0134, 0.0, 1.0);
-        check("hodge_space", "e0135", r.e0135, -0.0, 1.0);
+        check("hodge_space", "e0135", r.e0135, 0.0, 1.0);
         check("hodge_space", "e0145", r.e0145, 0.0, 1.0);
-        check("hodge_space", "e0234", r.e0234, -0.0, 1.0);
+        check("hodge_space", "e0234", r.e0234, 0.0, 1.0);
         check("hodge_space", "e0235", r.e0235, 0.0, 1.0);
-        check("hodge_space", "e0245", r.e0245, -0.0, 1.0);
+        check("hodge_space", "e0245", r.e0245, 0.0, 1.0);
         check("hodge_space", "e0345", r.e0345, 0.0, 1.0);
         check("hodge_space", "e1234", r.e1234, -0.9703272113714, 1.0);
         check("hodge_space", "e1235", r.e1235, 0.1009885432338, 1.0);
@@ -42034,25 +42034,25 @@ fn hodge_plane_matches_reference() {
             e345: 0.0,
         };
         let r = lib::hodge_plane(a0);
-        check("hodge_plane", "e012", r.e012, -0.0, 1.0);
+        check("hodge_plane", "e012", r.e012, 0.0, 1.0);
         check("hodge_plane", "e013", r.e013, 0.0, 1.0);
-        check("hodge_plane", "e014", r.e014, -0.0, 1.0);
+        check("hodge_plane", "e014", r.e014, 0.0, 1.0);
         check("hodge_plane", "e015", r.e015, 0.0, 1.0);
-        check("hodge_plane", "e023", r.e023, -0.0, 1.0);
+        check("hodge_plane", "e023", r.e023, 0.0, 1.0);
         check("hodge_plane", "e024", r.e024, 0.0, 1.0);
-        check("hodge_plane", "e025", r.e025, -0.0, 1.0);
-        check("hodge_plane", "e034", r.e034, -0.0, 1.0);
+        check("hodge_plane", "e025", r.e025, 0.0, 1.0);
+        check("hodge_plane", "e034", r.e034, 0.0, 1.0);
         check("hodge_plane", "e035", r.e035, 0.0, 1.0);
-        check("hodge_plane", "e045", r.e045, -0.0, 1.0);
+        check("hodge_plane", "e045", r.e045, 0.0, 1.0);
         check("hodge_plane", "e123", r.e123, 0.0, 1.0);
-        check("hodge_plane", "e124", r.e124, -0.0, 1.0);
+        check("hodge_plane", "e124", r.e124, 0.0, 1.0);
         check("hodge_plane", "e125", r.e125, 0.0, 1.0);
         check("hodge_plane", "e134", r.e134, 0.0, 1.0);
-        check("hodge_plane", "e135", r.e135, -0.0, 1.0);
+        check("hodge_plane", "e135", r.e135, 0.0, 1.0);
         check("hodge_plane", "e145", r.e145, 0.0, 1.0);
-        check("hodge_plane", "e234", r.e234, -0.0, 1.0);
+        check("hodge_plane", "e234", r.e234, 0.0, 1.0);
         check("hodge_plane", "e235", r.e235, 0.0, 1.0);
-        check("hodge_plane", "e245", r.e245, -0.0, 1.0);
+        check("hodge_plane", "e245", r.e245, 0.0, 1.0);
         check("hodge_plane", "e345", r.e345, 0.0, 1.0);
     }
     {
@@ -42079,16 +42079,16 @@ fn hodge_plane_matches_reference() {
             e345: 0.0,
         };
         let r = lib::hodge_plane(a0);
-        check("hodge_plane", "e012", r.e012, -0.0, 1.50898368849);
+        check("hodge_plane", "e012", r.e012, 0.0, 1.50898368849);
         check("hodge_plane", "e013", r.e013, 0.0, 1.50898368849);
-        check("hodge_plane", "e014", r.e014, -0.0, 1.50898368849);
+        check("hodge_plane", "e014", r.e014, 0.0, 1.50898368849);
         check("hodge_plane", "e015", r.e015, 0.0, 1.50898368849);
-        check("hodge_plane", "e023", r.e023, -0.0, 1.50898368849);
+        check("hodge_plane", "e023", r.e023, 0.0, 1.50898368849);
         check("hodge_plane", "e024", r.e024, 0.0, 1.50898368849);
-        check("hodge_plane", "e025", r.e025, -0.0, 1.50898368849);
-        check("hodge_plane", "e034", r.e034, -0.0, 1.50898368849);
+        check("hodge_plane", "e025", r.e025, 0.0, 1.50898368849);
+        check("hodge_plane", "e034", r.e034, 0.0, 1.50898368849);
         check("hodge_plane", "e035", r.e035, 0.0, 1.50898368849);
-        check("hodge_plane", "e045", r.e045, -0.0, 1.50898368849);
+        check("hodge_plane", "e045", r.e045, 0.0, 1.50898368849);
         check(
             "hodge_plane",
             "e123",
@@ -42166,19 +42166,19 @@ fn hodge_line_matches_reference() {
         };
         let r = lib::hodge_line(a0);
         check("hodge_line", "e01", r.e01, 0.0, 1.0);
-        check("hodge_line", "e02", r.e02, -0.0, 1.0);
+        check("hodge_line", "e02", r.e02, 0.0, 1.0);
         check("hodge_line", "e03", r.e03, 0.0, 1.0);
-        check("hodge_line", "e04", r.e04, -0.0, 1.0);
+        check("hodge_line", "e04", r.e04, 0.0, 1.0);
         check("hodge_line", "e05", r.e05, 0.0, 1.0);
         check("hodge_line", "e12", r.e12, 0.0, 1.0);
-        check("hodge_line", "e13", r.e13, -0.0, 1.0);
+        check("hodge_line", "e13", r.e13, 0.0, 1.0);
         check("hodge_line", "e14", r.e14, 0.0, 1.0);
-        check("hodge_line", "e15", r.e15, -0.0, 1.0);
+        check("hodge_line", "e15", r.e15, 0.0, 1.0);
         check("hodge_line", "e23", r.e23, 0.0, 1.0);
-        check("hodge_line", "e24", r.e24, -0.0, 1.0);
+        check("hodge_line", "e24", r.e24, 0.0, 1.0);
         check("hodge_line", "e25", r.e25, 0.0, 1.0);
         check("hodge_line", "e34", r.e34, 0.0, 1.0);
-        check("hodge_line", "e35", r.e35, -0.0, 1.0);
+        check("hodge_line", "e35", r.e35, 0.0, 1.0);
         check("hodge_line", "e45", r.e45, 0.0, 1.0);
     }
     {
@@ -42201,9 +42201,9 @@ fn hodge_line_matches_reference() {
         };
         let r = lib::hodge_line(a0);
         check("hodge_line", "e01", r.e01, 0.0, 2.010974642806);
-        check("hodge_line", "e02", r.e02, -0.0, 2.010974642806);
+        check("hodge_line", "e02", r.e02, 0.0, 2.010974642806);
         check("hodge_line", "e03", r.e03, 0.0, 2.010974642806);
-        check("hodge_line", "e04", r.e04, -0.0, 2.010974642806);
+        check("hodge_line", "e04", r.e04, 0.0, 2.010974642806);
         check("hodge_line", "e05", r.e05, 0.0, 2.010974642806);
         check("hodge_line", "e12", r.e12, -0.89210256191, 2.010974642806);
         check("hodge_line", "e13", r.e13, -0.6116144893402, 2.010974642806);
@@ -42236,11 +42236,11 @@ fn hodge_point_matches_reference() {
             e12345: 0.0,
         };
         let r = lib::hodge_point(a0);
-        check("hodge_point", "e0", r.e0, -0.0, 1.0);
+        check("hodge_point", "e0", r.e0, 0.0, 1.0);
         check("hodge_point", "e1", r.e1, 0.0, 1.0);
-        check("hodge_point", "e2", r.e2, -0.0, 1.0);
+        check("hodge_point", "e2", r.e2, 0.0, 1.0);
         check("hodge_point", "e3", r.e3, 0.0, 1.0);
-        check("hodge_point", "e4", r.e4, -0.0, 1.0);
+        check("hodge_point", "e4", r.e4, 0.0, 1.0);
         check("hodge_point", "e5", r.e5, 0.0, 1.0);
     }
     {
@@ -42253,7 +42253,7 @@ fn hodge_point_matches_reference() {
             e12345: 0.0,
         };
         let r = lib::hodge_point(a0);
-        check("hodge_point", "e0", r.e0, -0.0, 2.113911941338);
+        check("hodge_point", "e0", r.e0, 0.0, 2.113911941338);
         check("hodge_point", "e1", r.e1, -0.1556836528955, 2.113911941338);
         check("hodge_point", "e2", r.e2, 0.7012928577921, 2.113911941338);
         check("hodge_point", "e3", r.e3, -2.113911941338, 2.113911941338);
@@ -42286,34 +42286,34 @@ fn hodge_rotor_matches_reference() {
         let r = lib::hodge_rotor(a0);
         check("hodge_rotor", "s", r.s, 0.0, 1.0);
         check("hodge_rotor", "e01", r.e01, 0.0, 1.0);
-        check("hodge_rotor", "e02", r.e02, -0.0, 1.0);
+        check("hodge_rotor", "e02", r.e02, 0.0, 1.0);
         check("hodge_rotor", "e03", r.e03, 0.0, 1.0);
-        check("hodge_rotor", "e04", r.e04, -0.0, 1.0);
+        check("hodge_rotor", "e04", r.e04, 0.0, 1.0);
         check("hodge_rotor", "e05", r.e05, 0.0, 1.0);
         check("hodge_rotor", "e12", r.e12, 0.0, 1.0);
-        check("hodge_rotor", "e13", r.e13, -0.0, 1.0);
+        check("hodge_rotor", "e13", r.e13, 0.0, 1.0);
         check("hodge_rotor", "e14", r.e14, 0.0, 1.0);
-        check("hodge_rotor", "e15", r.e15, -0.0, 1.0);
+        check("hodge_rotor", "e15", r.e15, 0.0, 1.0);
         check("hodge_rotor", "e23", r.e23, 0.0, 1.0);
-        check("hodge_rotor", "e24", r.e24, -0.0, 1.0);
+        check("hodge_rotor", "e24", r.e24, 0.0, 1.0);
         check("hodge_rotor", "e25", r.e25, 0.0, 1.0);
         check("hodge_rotor", "e34", r.e34, 0.0, 1.0);
-        check("hodge_rotor", "e35", r.e35, -0.0, 1.0);
+        check("hodge_rotor", "e35", r.e35, 0.0, 1.0);
         check("hodge_rotor", "e45", r.e45, 0.0, 1.0);
         check("hodge_rotor", "e0123", r.e0123, 0.0, 1.0);
-        check("hodge_rotor", "e0124", r.e0124, -0.0, 1.0);
+        check("hodge_rotor", "e0124", r.e0124, 0.0, 1.0);
         check("hodge_rotor", "e0125", r.e0125, 0.0, 1.0);
         check("hodge_rotor", "e0134", r.e0134, 0.0, 1.0);
-        check("hodge_rotor", "e0135", r.e0135, -0.0, 1.0);
+        check("hodge_rotor", "e0135", r.e0135, 0.0, 1.0);
         check("hodge_rotor", "e0145", r.e0145, 0.0, 1.0);
-        check("hodge_rotor", "e0234", r.e0234, -0.0, 1.0);
+        check("hodge_rotor", "e0234", r.e0234, 0.0, 1.0);
         check("hodge_rotor", "e0235", r.e0235, 0.0, 1.0);
-        check("hodge_rotor", "e0245", r.e0245, -0.0, 1.0);
+        check("hodge_rotor", "e0245", r.e0245, 0.0, 1.0);
         check("hodge_rotor", "e0345", r.e0345, 0.0, 1.0);
         check("hodge_rotor", "e1234", r.e1234, 0.0, 1.0);
-        check("hodge_rotor", "e1235", r.e1235, -0.0, 1.0);
+        check("hodge_rotor", "e1235", r.e1235, 0.0, 1.0);
         check("hodge_rotor", "e1245", r.e1245, 0.0, 1.0);
-        check("hodge_rotor", "e1345", r.e1345, -0.0, 1.0);
+        check("hodge_rotor", "e1345", r.e1345, 0.0, 1.0);
         check("hodge_rotor", "e2345", r.e2345, 0.0, 1.0);
         check("hodge_rotor", "e012345", r.e012345, 0.0, 1.0);
     }
@@ -42344,14 +42344,14 @@ fn hodge_rotor_matches_reference() {
         check("hodge_rotor", "e04", r.e04, 2127.845407585, 2376.876311146);
         check("hodge_rotor", "e05", r.e05, -330.2993311085, 2376.876311146);
         check("hodge_rotor", "e12", r.e12, 0.0, 2376.876311146);
-        check("hodge_rotor", "e13", r.e13, -0.0, 2376.876311146);
+        check("hodge_rotor", "e13", r.e13, 0.0, 2376.876311146);
         check("hodge_rotor", "e14", r.e14, 0.0, 2376.876311146);
-        check("hodge_rotor", "e15", r.e15, -0.0, 2376.876311146);
+        check("hodge_rotor", "e15", r.e15, 0.0, 2376.876311146);
         check("hodge_rotor", "e23", r.e23, 0.0, 2376.876311146);
-        check("hodge_rotor", "e24", r.e24, -0.0, 2376.876311146);
+        check("hodge_rotor", "e24", r.e24, 0.0, 2376.876311146);
         check("hodge_rotor", "e25", r.e25, 0.0, 2376.876311146);
         check("hodge_rotor", "e34", r.e34, 0.0, 2376.876311146);
-        check("hodge_rotor", "e35", r.e35, -0.0, 2376.876311146);
+        check("hodge_rotor", "e35", r.e35, 0.0, 2376.876311146);
         check("hodge_rotor", "e45", r.e45, 0.0, 2376.876311146);
         check(
             "hodge_rotor",
@@ -42424,9 +42424,9 @@ fn hodge_rotor_matches_reference() {
             2376.876311146,
         );
         check("hodge_rotor", "e1234", r.e1234, 0.0, 2376.876311146);
-        check("hodge_rotor", "e1235", r.e1235, -0.0, 2376.876311146);
+        check("hodge_rotor", "e1235", r.e1235, 0.0, 2376.876311146);
         check("hodge_rotor", "e1245", r.e1245, 0.0, 2376.876311146);
-        check("hodge_rotor", "e1345", r.e1345, -0.0, 2376.876311146);
+        check("hodge_rotor", "e1345", r.e1345, 0.0, 2376.876311146);
         check("hodge_rotor", "e2345", r.e2345, 0.0, 2376.876311146);
         check(
             "hodge_rotor",
@@ -42452,34 +42452,34 @@ fn hodge_translator_matches_reference() {
         let r = lib::hodge_translator(a0);
         check("hodge_translator", "s", r.s, 0.0, 1.0);
         check("hodge_translator", "e01", r.e01, 0.0, 1.0);
-        check("hodge_translator", "e02", r.e02, -0.0, 1.0);
+        check("hodge_translator", "e02", r.e02, 0.0, 1.0);
         check("hodge_translator", "e03", r.e03, 0.0, 1.0);
-        check("hodge_translator", "e04", r.e04, -0.0, 1.0);
+        check("hodge_translator", "e04", r.e04, 0.0, 1.0);
         check("hodge_translator", "e05", r.e05, 0.0, 1.0);
         check("hodge_translator", "e12", r.e12, 0.0, 1.0);
-        check("hodge_translator", "e13", r.e13, -0.0, 1.0);
+        check("hodge_translator", "e13", r.e13, 0.0, 1.0);
         check("hodge_translator", "e14", r.e14, 0.0, 1.0);
-        check("hodge_translator", "e15", r.e15, -0.0, 1.0);
+        check("hodge_translator", "e15", r.e15, 0.0, 1.0);
         check("hodge_translator", "e23", r.e23, 0.0, 1.0);
-        check("hodge_translator", "e24", r.e24, -0.0, 1.0);
+        check("hodge_translator", "e24", r.e24, 0.0, 1.0);
         check("hodge_translator", "e25", r.e25, 0.0, 1.0);
         check("hodge_translator", "e34", r.e34, 0.0, 1.0);
-        check("hodge_translator", "e35", r.e35, -0.0, 1.0);
+        check("hodge_translator", "e35", r.e35, 0.0, 1.0);
         check("hodge_translator", "e45", r.e45, 0.0, 1.0);
         check("hodge_translator", "e0123", r.e0123, 0.0, 1.0);
-        check("hodge_translator", "e0124", r.e0124, -0.0, 1.0);
+        check("hodge_translator", "e0124", r.e0124, 0.0, 1.0);
         check("hodge_translator", "e0125", r.e0125, 0.0, 1.0);
         check("hodge_translator", "e0134", r.e0134, 0.0, 1.0);
-        check("hodge_translator", "e0135", r.e0135, -0.0, 1.0);
+        check("hodge_translator", "e0135", r.e0135, 0.0, 1.0);
         check("hodge_translator", "e0145", r.e0145, 0.0, 1.0);
-        check("hodge_translator", "e0234", r.e0234, -0.0, 1.0);
+        check("hodge_translator", "e0234", r.e0234, 0.0, 1.0);
         check("hodge_translator", "e0235", r.e0235, 0.0, 1.0);
-        check("hodge_translator", "e0245", r.e0245, -0.0, 1.0);
+        check("hodge_translator", "e0245", r.e0245, 0.0, 1.0);
         check("hodge_translator", "e0345", r.e0345, 0.0, 1.0);
         check("hodge_translator", "e1234", r.e1234, 0.0, 1.0);
-        check("hodge_translator", "e1235", r.e1235, -0.0, 1.0);
+        check("hodge_translator", "e1235", r.e1235, 0.0, 1.0);
         check("hodge_translator", "e1245", r.e1245, 0.0, 1.0);
-        check("hodge_translator", "e1345", r.e1345, -0.0, 1.0);
+        check("hodge_translator", "e1345", r.e1345, 0.0, 1.0);
         check("hodge_translator", "e2345", r.e2345, 0.0, 1.0);
         check("hodge_translator", "e012345", r.e012345, 0.0, 1.0);
     }
@@ -42495,29 +42495,29 @@ fn hodge_translator_matches_reference() {
         let r = lib::hodge_translator(a0);
         check("hodge_translator", "s", r.s, 0.0, 1278.609976396);
         check("hodge_translator", "e01", r.e01, 0.0, 1278.609976396);
-        check("hodge_translator", "e02", r.e02, -0.0, 1278.609976396);
+        check("hodge_translator", "e02", r.e02, 0.0, 1278.609976396);
         check("hodge_translator", "e03", r.e03, 0.0, 1278.609976396);
-        check("hodge_translator", "e04", r.e04, -0.0, 1278.609976396);
+        check("hodge_translator", "e04", r.e04, 0.0, 1278.609976396);
         check("hodge_translator", "e05", r.e05, 0.0, 1278.609976396);
         check("hodge_translator", "e12", r.e12, 0.0, 1278.609976396);
-        check("hodge_translator", "e13", r.e13, -0.0, 1278.609976396);
+        check("hodge_translator", "e13", r.e13, 0.0, 1278.609976396);
         check("hodge_translator", "e14", r.e14, 0.0, 1278.609976396);
-        check("hodge_translator", "e15", r.e15, -0.0, 1278.609976396);
+        check("hodge_translator", "e15", r.e15, 0.0, 1278.609976396);
         check("hodge_translator", "e23", r.e23, 0.0, 1278.609976396);
-        check("hodge_translator", "e24", r.e24, -0.0, 1278.609976396);
+        check("hodge_translator", "e24", r.e24, 0.0, 1278.609976396);
         check("hodge_translator", "e25", r.e25, 0.0, 1278.609976396);
         check("hodge_translator", "e34", r.e34, 0.0, 1278.609976396);
-        check("hodge_translator", "e35", r.e35, -0.0, 1278.609976396);
+        check("hodge_translator", "e35", r.e35, 0.0, 1278.609976396);
         check("hodge_translator", "e45", r.e45, 0.0, 1278.609976396);
         check("hodge_translator", "e0123", r.e0123, 0.0, 1278.609976396);
-        check("hodge_translator", "e0124", r.e0124, -0.0, 1278.609976396);
+        check("hodge_translator", "e0124", r.e0124, 0.0, 1278.609976396);
         check("hodge_translator", "e0125", r.e0125, 0.0, 1278.609976396);
         check("hodge_translator", "e0134", r.e0134, 0.0, 1278.609976396);
-        check("hodge_translator", "e0135", r.e0135, -0.0, 1278.609976396);
+        check("hodge_translator", "e0135", r.e0135, 0.0, 1278.609976396);
         check("hodge_translator", "e0145", r.e0145, 0.0, 1278.609976396);
-        check("hodge_translator", "e0234", r.e0234, -0.0, 1278.609976396);
+        check("hodge_translator", "e0234", r.e0234, 0.0, 1278.609976396);
         check("hodge_translator", "e0235", r.e0235, 0.0, 1278.609976396);
-        check("hodge_translator", "e0245", r.e0245, -0.0, 1278.609976396);
+        check("hodge_translator", "e0245", r.e0245, 0.0, 1278.609976396);
         check("hodge_translator", "e0345", r.e0345, 0.0, 1278.609976396);
         check(
             "hodge_translator",
@@ -43264,34 +43264,34 @@ fn hodge_motor_matches_reference() {
         let r = lib::hodge_motor(a0);
         check("hodge_motor", "s", r.s, 0.0, 1.0);
         check("hodge_motor", "e01", r.e01, 0.0, 1.0);
-        check("hodge_motor", "e02", r.e02, -0.0, 1.0);
+        check("hodge_motor", "e02", r.e02, 0.0, 1.0);
         check("hodge_motor", "e03", r.e03, 0.0, 1.0);
-        check("hodge_motor", "e04", r.e04, -0.0, 1.0);
+        check("hodge_motor", "e04", r.e04, 0.0, 1.0);
         check("hodge_motor", "e05", r.e05, 0.0, 1.0);
         check("hodge_motor", "e12", r.e12, 0.0, 1.0);
-        check("hodge_motor", "e13", r.e13, -0.0, 1.0);
+        check("hodge_motor", "e13", r.e13, 0.0, 1.0);
         check("hodge_motor", "e14", r.e14, 0.0, 1.0);
-        check("hodge_motor", "e15", r.e15, -0.0, 1.0);
+        check("hodge_motor", "e15", r.e15, 0.0, 1.0);
         check("hodge_motor", "e23", r.e23, 0.0, 1.0);
-        check("hodge_motor", "e24", r.e24, -0.0, 1.0);
+        check("hodge_motor", "e24", r.e24, 0.0, 1.0);
         check("hodge_motor", "e25", r.e25, 0.0, 1.0);
         check("hodge_motor", "e34", r.e34, 0.0, 1.0);
-        check("hodge_motor", "e35", r.e35, -0.0, 1.0);
+        check("hodge_motor", "e35", r.e35, 0.0, 1.0);
         check("hodge_motor", "e45", r.e45, 0.0, 1.0);
         check("hodge_motor", "e0123", r.e0123, 0.0, 1.0);
-        check("hodge_motor", "e0124", r.e0124, -0.0, 1.0);
+        check("hodge_motor", "e0124", r.e0124, 0.0, 1.0);
         check("hodge_motor", "e0125", r.e0125, 0.0, 1.0);
         check("hodge_motor", "e0134", r.e0134, 0.0, 1.0);
-        check("hodge_motor", "e0135", r.e0135, -0.0, 1.0);
+        check("hodge_motor", "e0135", r.e0135, 0.0, 1.0);
         check("hodge_motor", "e0145", r.e0145, 0.0, 1.0);
-        check("hodge_motor", "e0234", r.e0234, -0.0, 1.0);
+        check("hodge_motor", "e0234", r.e0234, 0.0, 1.0);
         check("hodge_motor", "e0235", r.e0235, 0.0, 1.0);
-        check("hodge_motor", "e0245", r.e0245, -0.0, 1.0);
+        check("hodge_motor", "e0245", r.e0245, 0.0, 1.0);
         check("hodge_motor", "e0345", r.e0345, 0.0, 1.0);
         check("hodge_motor", "e1234", r.e1234, 0.0, 1.0);
-        check("hodge_motor", "e1235", r.e1235, -0.0, 1.0);
+        check("hodge_motor", "e1235", r.e1235, 0.0, 1.0);
         check("hodge_motor", "e1245", r.e1245, 0.0, 1.0);
-        check("hodge_motor", "e1345", r.e1345, -0.0, 1.0);
+        check("hodge_motor", "e1345", r.e1345, 0.0, 1.0);
         check("hodge_motor", "e2345", r.e2345, 0.0, 1.0);
         check("hodge_motor", "e012345", r.e012345, 0.0, 1.0);
     }
