@@ -32,7 +32,8 @@ nav:
       - Operations and functions: ops.md
       - Kernel forms: forms.md
       - Outputs: outputs.md
-  - Conventions and profiles: conventions.md
+  - Conventions: conventions.md
+  - Profiles: profiles.md
   - Verification: verification.md
   - Benchmarks: benchmarks.md
   - The playground and HTTP API: playground.md
