@@ -2145,7 +2145,7 @@ pga2d_direction pga2d_motor_on_direction_apply(pga2d_motor_on_direction_coefs S,
     return pga2d_direction(X.e01 * S.c0 + X.e20 * S.c1, X.e20 * S.c0 - X.e01 * S.c1);
 }
 
-// ---- vec4 blocks (pgagen/emit/glsl_vec4.py) ----
+// ---- vec4 blocks (pgagen/emit/targets/glsl_forms.py) ----
 // Every kind below in vec4 blocks, zero-padded: the fields without e0, then those with e0 in
 // the order of their Euclidean duals (s | e0123, e23 | e01, ...) where that takes no more
 // blocks, else in struct order; one block a vec4, two a mat2x4 (columns = blocks).

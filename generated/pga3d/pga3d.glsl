@@ -3132,7 +3132,7 @@ pga3d_direction pga3d_motor_on_direction_apply(pga3d_motor_on_direction_coefs S,
     return pga3d_direction(X.e032 * S.e032_e032 + X.e013 * S.e032_e013 + X.e021 * S.e032_e021, X.e032 * S.e013_e032 + X.e013 * S.e013_e013 + X.e021 * S.e013_e021, X.e032 * S.e021_e032 + X.e013 * S.e021_e013 + X.e021 * S.e021_e021);
 }
 
-// ---- vec4 blocks (pgagen/emit/glsl_vec4.py) ----
+// ---- vec4 blocks (pgagen/emit/targets/glsl_forms.py) ----
 // Every kind below in vec4 blocks, zero-padded: the fields without e0, then those with e0 in
 // the order of their Euclidean duals (s | e0123, e23 | e01, ...) where that takes no more
 // blocks, else in struct order; one block a vec4, two a mat2x4 (columns = blocks).

@@ -21,8 +21,8 @@ from pgagen.core.targets import RUST, camel
 from pgagen.frontend.names import GENERATOR
 
 #: the kind that names a type, first match wins
-TYPE_NAMES = ["point", "direction", "line", "plane", "motor", "rotor", "translator",
-              "flector", "multivector", "pseudoscalar", "bivector", "vector", "hyperplane",
+TYPE_NAMES = ["point", "direction", "line", "plane", "space", "motor", "rotor", "translator",
+              "flector", "multivector", "pseudoscalar", "bivector", "hyperplane", "vector",
               "even", "odd"]
 
 

@@ -31,7 +31,8 @@ def main_serve(args) -> int:
                       cache_dir=args.cache_dir, cache_disk_mb=args.cache_disk_mb,
                       allow_hosts=served_hosts(args.host, args.allow_host),
                       read_timeout=args.read_timeout, keep_alive=args.keep_alive,
-                      max_connections=args.max_connections or None)
+                      max_connections=args.max_connections or None,
+                      redis_url=args.redis, redis_ttl_s=args.redis_ttl)
     app = create_app(cfg)
     print(f"pgagen serve: http://{args.host}:{args.port}/ ({cfg.workers} workers, "
           f"{cfg.timeout:g} s budget)", file=sys.stderr, flush=True)

@@ -302,12 +302,12 @@ def _soa_row(r: dict, prefix: str, scalar: str, restrict: str, abi: ABI) -> dict
     k, inputs, by_value, split = r["kernel"], r["inputs"], r["by_value"], r["split"]
     params, loads = [], []
     if by_value:
-        params.append(f"{prefix}_{inputs[0].kind} {by_value}")
+        params.append(f"{abi.c(inputs[0].kind)} {by_value}")
     params.append("size_t n")
     for inp in inputs:
         if inp.name == by_value:
             continue
-        loads.append(f"{prefix}_{inp.kind} {inp.name}_;")
+        loads.append(f"{abi.c(inp.kind)} {inp.name}_;")
         for b in inp.fields:
             f = field_name(b)
             if b in inp.blades:

@@ -114,13 +114,15 @@ class GlslTarget(Target):
 
     def print_vec4(self, em: Emission) -> FormPrint | None:
         """The manifest keys of the vec4 forms (printed into the libraries by
-        :meth:`render`): the function in each GLSL library that has it, the conversions."""
+        :meth:`render`): the function in each GLSL library that has it, the conversions; or,
+        for a kernel with a value too wide for one, ``offered: false`` and why."""
         names = em.file_names
         return FormPrint(symbols={
-            (e["name"], "vec4"): {**{v: e["function"] for v in ("glsl", "glsl_double", "glsl_es")
-                                     if names.get(v) and (v != "glsl_double" or e["double"])},
-                                  "to_vec4": e["to_vec4"], "from_vec4": e["from_vec4"],
-                                  "executes": e["executes"]}
+            (e["name"], "vec4"): {"offered": False, "executes": e["not_offered"]}
+            if "not_offered" in e else
+            {**{v: e["function"] for v in ("glsl", "glsl_double", "glsl_es")
+                if names.get(v) and (v != "glsl_double" or e["double"])},
+             "to_vec4": e["to_vec4"], "from_vec4": e["from_vec4"], "executes": e["executes"]}
             for e in em.printed.get("vec4", [])})
 
     def kernel_symbols(self, k: Kernel, row: dict, abi: ABI, file_names: dict) -> dict:
