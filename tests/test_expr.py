@@ -3,12 +3,18 @@ class of error with its (1-based) column."""
 
 from __future__ import annotations
 
+import keyword
 from fractions import Fraction
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from pgagen.core import ops
 
 from pgagen.derive.evaluate import derive
-from pgagen.frontend.expr import Call, ExprError, Name, Number, names, parse, to_text
+from pgagen.frontend.expr import (ALPHABET, Call, ExprError, Name, Number, canonical, names, parse,
+                                  to_text, unparse)
 
 
 def C(f, *args):
@@ -126,8 +132,8 @@ def err(text) -> ExprError:
     ("a +", 4, "syntax"),
     ("a b", 3, "syntax"),
     ("(a", 1, "syntax"),
-    ("a = b", 3, "syntax"),
-    ("a; b", 2, "syntax"),
+    ("a = b", 3, "character '='"),
+    ("a; b", 2, "character ';'"),
     ("a + * b", 5, "syntax"),
     ("", 1, "empty"),
     ("   ", 1, "empty"),
@@ -135,14 +141,13 @@ def err(text) -> ExprError:
     ("a.b", 1, "attribute"),
     ("x + a.b", 5, "attribute"),
     ("x + a.b.c", 5, "attribute"),
-    ("a[0]", 1, "subscript"),
-    ("b * a[0:2]", 5, "subscript"),
+    ("a[0]", 2, "character '['"),
     # calls outside the whitelist, method calls
-    ("__import__('os')", 1, "unknown function '__import__'"),
-    ("a + eval('1')", 5, "unknown function 'eval'"),
+    ("__import__(os)", 1, "unknown function '__import__'"),
+    ("a + eval(a)", 5, "unknown function 'eval'"),
     ("foo(a)", 1, "unknown function 'foo'"),
     ("(a)(b)", 1, "unknown function"),
-    ("os.system('ls')", 1, "plain function names"),
+    ("os.system(ls)", 1, "plain function names"),
     ("gp(a, b)(c)", 1, "plain function names"),
     # wrong arity
     ("gp(a)", 1, "'gp' takes 2 argument(s), got 1"),
@@ -153,13 +158,12 @@ def err(text) -> ExprError:
     ("grade(a)", 1, "'grade' takes 2"),
     ("inverse()", 1, "'inverse' takes 1"),
     # keyword arguments
-    ("gp(a, b=c)", 1, "keyword"),
-    ("x + norm(a=b)", 5, "keyword"),
+    ("gp(a, b=c)", 8, "character '='"),
     ("gp(**a)", 1, "keyword"),
     # non-numeric constants
-    ("'s' + a", 1, "not a number"),
-    ("a * \"x\"", 5, "not a number"),
-    ("b'x'", 1, "not a number"),
+    ("'s' + a", 1, "strings are not allowed"),
+    ("a * \"x\"", 5, "strings are not allowed"),
+    ("b'x'", 2, "strings are not allowed"),
     ("True", 1, "not a number"),
     ("None * a", 1, "not a number"),
     ("1j * a", 1, "not a number"),
@@ -170,17 +174,22 @@ def err(text) -> ExprError:
     # operators outside the language
     ("a ** b", 1, "Pow"),
     ("a // b", 1, "FloorDiv"),
-    ("a @ b", 1, "MatMult"),
-    ("a % b", 1, "Mod"),
-    ("a << b", 1, "LShift"),
+    ("a @ b", 3, "character '@'"),
+    ("a % b", 3, "character '%'"),
+    ("a << b", 3, "character '<'"),
     ("not a", 1, "Not"),
-    ("x + (a < b)", 6, "not allowed"),
+    ("x + (a > b)", 6, "not allowed"),
     ("a and b", 1, "not allowed"),
-    ("lambda: a", 1, "not allowed"),
-    ("[a, b]", 1, "not allowed"),
+    ("lambda: a", 7, "character ':'"),
+    ("(a, b)", 1, "not allowed"),
     ("a if b else c", 1, "not allowed"),
-    ("f'{a}'", 1, "not allowed"),
-    ("(x := a)", 2, "not allowed"),
+    ("f'{a}'", 2, "strings are not allowed"),
+    ("(x := a)", 4, "character ':'"),
+    ("1e400 * a", 1, "out of range"),
+    ("0x" + "f" * 300, 1, "out of range"),
+    ("a" + " + a" * 250, 1, "nested too deeply"),
+    ("-" * 100000 + "a", 1, "nested too deeply"),
+    ("(" * 300 + "a" + ")" * 300, 201, "too many nested parentheses"),
 ])
 def test_error_classes(text, pos, words):
     e = err(text)
@@ -193,8 +202,39 @@ def test_error_column_counts_leading_blanks():
     assert err("  a +").pos == 6          # end of input, after the leading blanks
 
 
-def test_error_column_is_in_characters():
-    assert err("α + b.c").pos == 5
+# ------------------------------------------------------------------ the alphabet
+
+@pytest.mark.parametrize("text,pos,words", [
+    # a Python comment closing a generated docstring: refused at the '#'
+    ('M >> P # """; print("INJECTED"); """', 8, "comments are not allowed"),
+    ("M >> P # */ int x; /*", 8, "comments are not allowed"),
+    ("M >> P\nprint(1)", 7, "single line"),
+    ("M >> P\r", 7, "single line"),
+    ("M >> P\x00", 7, "U+0000"),
+    ("M\t>> P", 2, "U+0009"),
+    ("M >> P \\", 8, "'\\\\'"),
+    ("M >> P\x1b[2J", 7, "U+001B"),
+    # Unicode look-alikes of '#', of letters (Cyrillic a, Greek alpha), a bidi override
+    ("M >> P ＃ x", 8, "U+FF03"),
+    ("\u0430 + b", 1, "U+0430"),
+    ("α + b.c", 1, "U+03B1"),
+    ("a + b\u202e", 6, "U+202E"),
+    ("a\u00a0+ b", 2, "U+00A0"),
+])
+def test_characters_outside_the_language(text, pos, words):
+    e = err(text)
+    assert (e.pos, words in e.message) == (pos, True), e.message
+    assert e.message.isascii() and e.message.isprintable()   # never echoes the character
+
+
+def test_alphabet_is_ascii_and_has_no_comment_or_quote():
+    assert all(c.isascii() and c.isprintable() for c in ALPHABET)
+    assert not set("#'\"\\;:=[]{}@%<!`$") & ALPHABET
+    # every character below U+0800 (ASCII, Latin, Greek, Cyrillic, ...) and every 97th above
+    for c in map(chr, [*range(0x800), *range(0x800, 0x110000, 97)]):
+        if c not in ALPHABET and c not in "\n\r":
+            with pytest.raises(ExprError, match="not allowed"):
+                parse(f"a{c}")
 
 
 # --------------------------------------------------------------- errors found by derive
@@ -256,3 +296,100 @@ def test_bad_kinds_and_assumptions():
         derive("A", 3, [("A", "motor")], [("A", "unit")])
     with pytest.raises(ExprError):
         derive("A.b", 3, [("A", "point")])
+
+
+# ------------------------------------------------------------------- canonical printer
+
+@pytest.mark.parametrize("text,printed", [
+    ("M>>P", "M >> P"),
+    ("((M) >> (P))", "M >> P"),
+    ("meet(a, b) | dot(c, d)", "a ^ b | (c | d)"),      # aliases print canonical, | left-assoc
+    ("a + b ^ c", "a + b ^ c"),
+    ("(a ^ b) + c", "(a ^ b) + c"),
+    ("a - (b - c)", "a - (b - c)"),
+    ("(a - b) - c", "a - b - c"),
+    ("-(a * b)", "-(a * b)"),
+    ("(-a) * b", "-a * b"),
+    ("~(a * b)", "~(a * b)"),
+    ("--a", "--a"),
+    ("- -3 * a", "3 * a"),
+    ("neg(-3)", "neg(-3)"),                              # the operator form would fold
+    ("a * 0.1 + 1e-5", "a * 0.1 + 1e-05"),
+    ("1e300 * a", "1e+300 * a"),
+    ("0x10 * a", "16 * a"),
+    ("rc(a, b) * sp(a, b)", "rc(a, b) * sp(a, b)"),
+    ("grade(a * b, 2)", "grade(a * b, 2)"),
+    ("split(B)", "split(B)"),
+])
+def test_canonical_text(text, printed):
+    assert canonical(text) == printed
+    assert strip(parse(printed)) == strip(parse(text))
+
+
+def test_unparse_refuses_a_number_with_no_literal():
+    with pytest.raises(ValueError, match="not a decimal literal"):
+        unparse(C("gp", Number(Fraction(1, 3)), a))
+
+
+_KEYWORDS = frozenset(keyword.kwlist) | {"True", "False", "None"}
+_names = st.from_regex(r"[A-Za-z_][A-Za-z0-9_]{0,5}", fullmatch=True).filter(
+    lambda n: n not in _KEYWORDS).map(Name)
+_numbers = st.one_of(
+    st.integers(-10 ** 20, 10 ** 20).map(Fraction),
+    st.floats(allow_nan=False, allow_infinity=False).map(lambda f: Fraction(repr(f))),
+).map(Number)
+
+
+@st.composite
+def _calls(draw, children):
+    op = draw(st.sampled_from(ops.OPS))
+    n = draw(st.integers(*op.arity))
+    args = [draw(children) for _ in range(n)]
+    if op.name == "grade":
+        args[1] = Number(Fraction(draw(st.integers(0, 4))))
+    return Call(op.name, tuple(args))
+
+
+trees = st.recursive(_names | _numbers, _calls, max_leaves=24)
+
+
+def _dropped_parens(text: str):
+    """``text`` without each pair of grouping parentheses (not a call's), one at a time."""
+    stack, pairs = [], []
+    for i, ch in enumerate(text):
+        if ch == "(":
+            stack.append(i)
+        elif ch == ")":
+            j = stack.pop()
+            if j == 0 or not (text[j - 1].isalnum() or text[j - 1] == "_"):
+                pairs.append((j, i))
+    for j, i in pairs:
+        yield text[:j] + text[j + 1:i] + text[i + 1:]
+
+
+@settings(max_examples=400, deadline=None)
+@given(trees)
+def test_unparse_round_trips_with_minimal_parentheses(tree):
+    text = unparse(tree)
+    assert strip(parse(text)) == tree
+    assert canonical(text) == text
+    for shorter in _dropped_parens(text):         # every parenthesis is needed
+        try:
+            assert strip(parse(shorter)) != tree, (text, shorter)
+        except ExprError:
+            pass
+
+
+@settings(max_examples=600, deadline=None)
+@given(st.one_of(st.text(max_size=40),
+                 st.text(alphabet=sorted(ALPHABET) + ["#", "'", "\\", "\n", "\x00", "＃"],
+                         max_size=40)))
+def test_parse_returns_a_tree_or_raises_expr_error(text):
+    try:
+        tree = parse(text)
+    except ExprError as e:
+        assert "\n" not in str(e) and e.message.isprintable() and e.message.isascii()
+        assert 1 <= e.pos <= len(text) + 1
+        return
+    assert text.isascii() and not set(text) - ALPHABET
+    assert strip(parse(unparse(tree))) == strip(tree)

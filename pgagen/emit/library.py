@@ -22,6 +22,7 @@ import jinja2
 from pgagen import __version__
 from pgagen.emit import batch_forms, glsl_vec4, simd_forms, simd_linear
 from pgagen.emit.abi import ABI, ParamNames, build_abi, camel, field_name, kernel_out_key
+from pgagen.emit.escape import escape_for
 from pgagen.emit.batch_rows import batch_package_row, batch_parts, compute_shader, loop_row
 from pgagen.emit.manifest import forms_table, kernel_table, manifest
 from pgagen.emit.operators import method_rows, operator_rows, unary_rows
@@ -55,10 +56,13 @@ SEED_REFS = {
 @lru_cache(maxsize=1)
 def _environment() -> jinja2.Environment:
     """One environment per process: it keeps the compiled templates (50 ms each render
-    otherwise; it still reloads a template whose file changed)."""
-    return jinja2.Environment(loader=jinja2.FileSystemLoader(str(template_dir())),
-                              trim_blocks=True, lstrip_blocks=True, keep_trailing_newline=True,
-                              undefined=jinja2.StrictUndefined, autoescape=False)
+    otherwise; it still reloads a template whose file changed).  Templates pass every
+    string they insert into a comment or docstring through ``escape_for(lang)``."""
+    env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(template_dir())),
+                             trim_blocks=True, lstrip_blocks=True, keep_trailing_newline=True,
+                             undefined=jinja2.StrictUndefined, autoescape=False)
+    env.filters["escape_for"] = escape_for      # every inserted string (emit/escape.py)
+    return env
 
 
 def template_dir() -> Path:
@@ -105,7 +109,8 @@ def _strategy_text(k: Kernel) -> str:
 
 
 def _doc_lines(k: Kernel) -> list[str]:
-    """The kernel comment: expression, strategy, seed reference, counts (per path)."""
+    """The kernel comment: expression (the spec's canonical text, docs/design.md §4),
+    strategy, seed reference, counts (per path); the templates escape each line."""
     ass = (f"  [assuming {', '.join(f'{n}:{w}' for n, w in k.spec.assumptions)}]"
            if k.spec.assumptions else "")
     lines = [f"{k.spec.name} = {k.spec.expr}{ass}"]

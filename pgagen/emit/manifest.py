@@ -11,12 +11,14 @@ from pgagen.core.kinds import kind_blades, kind_names
 from pgagen.core.profiles import to_plane_mask
 from pgagen.emit.abi import ABI, camel, field_name, kernel_out_key
 from pgagen.emit.batch_rows import setup_key
+from pgagen.emit.escape import markdown_code
 from pgagen.optimize.cost import format_ops
 from pgagen.optimize.kernel import Kernel
 
 
 def kernel_table(kernels: list[Kernel], prefix: str, dim: int, batches=()) -> str:
-    """Markdown table of the library's kernels with naive and optimized operation counts."""
+    """Markdown table of the library's kernels with naive and optimized operation counts;
+    every inserted string is a code span (:func:`pgagen.emit.escape.markdown_code`)."""
     lines = [f"# {prefix}: kernels of R({dim},0,1) and their operation counts", "",
              "mul/add/neg/div/sqrt and other calls as counted by `pgagen count` "
              "(docs/design.md §6): the general path as executed (each `select` is one comparison "
@@ -27,12 +29,12 @@ def kernel_table(kernels: list[Kernel], prefix: str, dim: int, batches=()) -> st
     special = []
     for k in kernels:
         ins = ", ".join(f"{n}:{kd}" for n, kd in k.spec.inputs)
-        ass = ", ".join(f"{n}:{w}" for n, w in k.spec.assumptions) or "-"
-        expr = k.spec.expr.replace("|", "\\|")
-        lines.append(f"| `{k.spec.name}` | `{expr}` | {ins} | {ass} | "
-                     f"{k.out_kind or 'custom'} | {format_ops(k.naive_ops)} | "
-                     f"{format_ops(k.ops)} |")
-        special += [f"| `{k.spec.name}` | `{p['when']}` | {format_ops(p['ops'])} |"
+        ass = ", ".join(f"{n}:{w}" for n, w in k.spec.assumptions)
+        name = markdown_code(k.spec.name)
+        lines.append(f"| {name} | {markdown_code(k.spec.expr)} | {markdown_code(ins)} | "
+                     f"{markdown_code(ass) if ass else '-'} | {k.out_kind or 'custom'} | "
+                     f"{format_ops(k.naive_ops)} | {format_ops(k.ops)} |")
+        special += [f"| {name} | {markdown_code(p['when'])} | {format_ops(p['ops'])} |"
                     for p in k.program.paths()]
     if special:
         lines += ["", "Special paths (the branch taken when the comparison holds):", "",

@@ -22,11 +22,19 @@ operator    canonical call
 
 Precedence is Python's: ``~`` and unary ``-`` bind first, then ``* /``, then ``+ -``, then
 ``>>``, ``&``, ``^``, ``|``; so ``a + b ^ c`` is ``(a + b) ^ c``.
+
+The text is one line of :data:`ALPHABET` (ASCII letters, digits, ``_ . ( ) ,``, blanks and
+the operator symbols): a comment, a quote, a backslash, a control or non-ASCII character is
+refused at its column before Python's parser sees the text.  Outputs never carry the
+client's text: :func:`unparse` prints a tree back in canonical form (minimal parentheses),
+and ``parse(unparse(t)) == t``.
 """
 
 from __future__ import annotations
 
 import ast
+import math
+import string
 from dataclasses import dataclass
 from fractions import Fraction
 
@@ -82,94 +90,135 @@ _AST_UNARY = {"~": ast.Invert, "-": ast.USub}
 _BINOPS = {_AST_BINARY[sym]: name for sym, name in ops.operators(2).items()}
 _UNARY = {_AST_UNARY[sym]: name for sym, name in ops.operators(1).items()}
 
+#: every character the expression language has: ASCII letters, digits, ``_``, ``.`` (decimal
+#: numbers), the space, parentheses, the comma and the operator symbols of the registry
+ALPHABET = frozenset(string.ascii_letters + string.digits + "_. (),"
+                     + "".join(ops.operators(2)) + "".join(ops.operators(1)))
+#: the deepest tree the parser accepts (every later stage walks trees recursively)
+MAX_DEPTH = 200
+#: integer literals stay below this (a double's range)
+MAX_NUMBER = 2 ** 1024
+
 
 def parse(text: str) -> Node:
     """Parse an expression into a tree of Name / Number / Call nodes.
 
-    Raises :class:`ExprError` with the column of the offending token for anything outside
-    the whitelist (attribute access, subscripts, unknown functions, keywords, wrong arity).
+    Raises :class:`ExprError` with the column of the offending character or token for
+    anything outside the language: a character outside :data:`ALPHABET` (comments, quotes,
+    backslashes, control and non-ASCII characters), attribute access, subscripts, unknown
+    functions, keywords, wrong arity, non-finite numbers, nesting beyond :data:`MAX_DEPTH`.
     """
-    if not text or not text.strip():
+    if not isinstance(text, str):
+        raise ExprError(f"an expression is text, got {type(text).__name__}", 1)
+    check_alphabet(text)
+    body = text.strip(" ")
+    if not body:
         raise ExprError("empty expression", 1)
-    if "\n" in text.strip() or "\r" in text.strip():
-        raise ExprError("an expression is a single line", text.index(text.strip()[0]) + 1)
-    lead = len(text) - len(text.lstrip())
-    body = text.strip()
+    lead = len(text) - len(text.lstrip(" "))
     try:
         tree = ast.parse(body, mode="eval")
     except SyntaxError as err:
         col = err.offset or len(body) + 1
         raise ExprError(f"syntax error: {err.msg}", lead + min(col, len(body) + 1)) from None
-    _Columns.set(body, lead)
-    return _convert(tree.body, body)
+    except (RecursionError, MemoryError):
+        raise ExprError("expression nested too deeply", lead + 1) from None
+    try:
+        return _Reader(body, lead).convert(tree.body)
+    except RecursionError:
+        raise ExprError("expression nested too deeply", lead + 1) from None
 
 
-class _Columns:
-    """Maps ast's UTF-8 byte offsets of the stripped text to 1-based character columns."""
-
-    encoded = b""
-    lead = 0
-
-    @classmethod
-    def set(cls, body: str, lead: int) -> None:
-        cls.encoded, cls.lead = body.encode("utf-8"), lead
-
-    @classmethod
-    def column(cls, byte_offset: int) -> int:
-        return cls.lead + len(cls.encoded[:byte_offset].decode("utf-8", "ignore")) + 1
-
-
-def _pos(node: ast.AST) -> int:
-    return _Columns.column(getattr(node, "col_offset", 0))
+def check_alphabet(text: str) -> None:
+    """ExprError at the first character outside :data:`ALPHABET`, named by its code point
+    unless it is printable ASCII (a message never carries a control or look-alike character)."""
+    for i, ch in enumerate(text):
+        if ch in ALPHABET:
+            continue
+        if ch in "\n\r":
+            raise ExprError("an expression is a single line", i + 1)
+        shown = repr(ch) if " " < ch < "\x7f" else f"U+{ord(ch):04X}"
+        what = {"#": "comments are", "'": "strings are", '"': "strings are"}.get(
+            ch, f"character {shown} is")
+        raise ExprError(f"{what} not allowed in an expression", i + 1)
 
 
-def _convert(node: ast.AST, text: str) -> Node:
-    if isinstance(node, ast.BinOp):
-        op = _BINOPS.get(type(node.op))
-        if op is None:
-            raise ExprError(f"operator {type(node.op).__name__} is not allowed", _pos(node))
-        return Call(op, (_convert(node.left, text), _convert(node.right, text)), _pos(node))
-    if isinstance(node, ast.UnaryOp):
+class _Reader:
+    """Converts ast nodes of the stripped text ``text`` (``lead`` blanks dropped before it)
+    to the tree, checking each against the language."""
+
+    def __init__(self, text: str, lead: int):
+        self.text, self.lead = text, lead
+
+    def pos(self, node: ast.AST) -> int:
+        """The 1-based column of a node (the text is ASCII: ast's offsets are columns)."""
+        return self.lead + getattr(node, "col_offset", 0) + 1
+
+    def fail(self, message: str, node: ast.AST) -> ExprError:
+        return ExprError(message, self.pos(node))
+
+    def convert(self, node: ast.AST, depth: int = 0) -> Node:
+        if depth > MAX_DEPTH:
+            raise self.fail(f"expression nested too deeply (more than {MAX_DEPTH} levels)", node)
+        if isinstance(node, ast.BinOp):
+            op = _BINOPS.get(type(node.op))
+            if op is None:
+                raise self.fail(f"operator {type(node.op).__name__} is not allowed", node)
+            return Call(op, (self.convert(node.left, depth + 1),
+                             self.convert(node.right, depth + 1)), self.pos(node))
+        if isinstance(node, ast.UnaryOp):
+            return self.unary(node, depth)
+        if isinstance(node, ast.Name):
+            return Name(node.id, self.pos(node))
+        if isinstance(node, ast.Constant):
+            return self.number(node)
+        if isinstance(node, ast.Call):
+            return self.call(node, depth)
+        if isinstance(node, ast.Attribute):
+            raise self.fail("attribute access is not allowed", node)
+        if isinstance(node, ast.Subscript):
+            raise self.fail("subscripts are not allowed", node)
+        raise self.fail(f"'{ast.get_source_segment(self.text, node) or type(node).__name__}' "
+                        "is not allowed in an expression", node)
+
+    def unary(self, node: ast.UnaryOp, depth: int) -> Node:
         if isinstance(node.op, ast.UAdd):
-            return _convert(node.operand, text)
+            return self.convert(node.operand, depth + 1)
         op = _UNARY.get(type(node.op))
         if op is None:
-            raise ExprError(f"operator {type(node.op).__name__} is not allowed", _pos(node))
-        inner = _convert(node.operand, text)
+            raise self.fail(f"operator {type(node.op).__name__} is not allowed", node)
+        inner = self.convert(node.operand, depth + 1)
         if op == "neg" and isinstance(inner, Number):
-            return Number(-inner.value, _pos(node))
-        return Call(op, (inner,), _pos(node))
-    if isinstance(node, ast.Name):
-        return Name(node.id, _pos(node))
-    if isinstance(node, ast.Constant):
-        if isinstance(node.value, bool) or not isinstance(node.value, (int, float)):
-            raise ExprError(f"constant {node.value!r} is not a number", _pos(node))
-        return Number(Fraction(str(node.value)) if isinstance(node.value, float)
-                      else Fraction(node.value), _pos(node))
-    if isinstance(node, ast.Call):
+            return Number(-inner.value, self.pos(node))
+        return Call(op, (inner,), self.pos(node))
+
+    def number(self, node: ast.Constant) -> Number:
+        value = node.value
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise self.fail(f"constant {value!r} is not a number", node)
+        if isinstance(value, float) and not math.isfinite(value) or \
+                isinstance(value, int) and abs(value) >= MAX_NUMBER:
+            raise self.fail("number out of range (beyond a double)", node)
+        return Number(Fraction(repr(value)) if isinstance(value, float) else Fraction(value),
+                      self.pos(node))
+
+    def call(self, node: ast.Call, depth: int) -> Call:
         if not isinstance(node.func, ast.Name):
-            raise ExprError("only plain function names may be called", _pos(node))
+            raise self.fail("only plain function names may be called", node)
         if node.keywords:
-            raise ExprError("keyword arguments are not allowed", _pos(node))
+            raise self.fail("keyword arguments are not allowed", node)
         name = ALIASES.get(node.func.id, node.func.id)
         if name not in FUNCTIONS:
-            raise ExprError(f"unknown function '{node.func.id}'", _pos(node))
+            raise self.fail(f"unknown function '{node.func.id}'", node)
         lo, hi = FUNCTIONS[name]
         if not lo <= len(node.args) <= hi:
             want = str(lo) if lo == hi else f"{lo}-{hi}"
-            raise ExprError(f"'{node.func.id}' takes {want} argument(s), got {len(node.args)}",
-                            _pos(node))
-        args = tuple(_convert(a, text) for a in node.args)
+            raise self.fail(f"'{node.func.id}' takes {want} argument(s), got {len(node.args)}",
+                            node)
+        args = tuple(self.convert(a, depth + 1) for a in node.args)
         if name == "grade" and not (isinstance(args[1], Number)
                                     and args[1].value.denominator == 1):
             raise ExprError("grade(x, k) needs an integer k", args[1].pos)
-        return Call(name, args, _pos(node))
-    if isinstance(node, ast.Attribute):
-        raise ExprError("attribute access is not allowed", _pos(node))
-    if isinstance(node, ast.Subscript):
-        raise ExprError("subscripts are not allowed", _pos(node))
-    raise ExprError(f"'{ast.get_source_segment(text, node) or type(node).__name__}' "
-                    "is not allowed in an expression", _pos(node))
+        return Call(name, args, self.pos(node))
 
 
 def names(node: Node) -> list[str]:
@@ -189,10 +238,72 @@ def names(node: Node) -> list[str]:
 
 
 def to_text(node: Node) -> str:
-    """A canonical, fully parenthesized function-call form (used in manifests and errors)."""
+    """A fully parenthesized function-call form: a structural key of a tree (the
+    derivation's memo); text shown to users or written into outputs is :func:`unparse`'s."""
     if isinstance(node, Name):
         return node.id
     if isinstance(node, Number):
         v = node.value
         return str(v.numerator) if v.denominator == 1 else f"({v.numerator}/{v.denominator})"
     return f"{node.func}({', '.join(to_text(a) for a in node.args)})"
+
+
+# -- the canonical printer ----------------------------------------------------------------
+
+#: how tightly each operator symbol binds (Python's grammar): a higher level binds first
+_LEVEL = {"|": 1, "^": 2, "&": 3, ">>": 4, "+": 5, "-": 5, "*": 6, "/": 6}
+_PREFIX_LEVEL, _ATOM = 7, 8
+_INFIX = {name: sym for sym, name in ops.operators(2).items()}
+_PREFIX = {name: sym for sym, name in ops.operators(1).items()}
+
+
+def unparse(node: Node) -> str:
+    """The canonical text of a tree: operators of the registry where the parser reads them
+    back, minimal parentheses, canonical function names, exact decimal numbers; so that
+    ``parse(unparse(t))`` equals ``t`` (positions aside).  ValueError for a number that is
+    no literal of the language (a tree the parser cannot produce, e.g. 1/3)."""
+    return _printed(node)[0]
+
+
+def canonical(text: str) -> str:
+    """The canonical text of an expression (:func:`unparse` of :func:`parse`): the only
+    form of a client's expression that outputs carry (docs/design.md §7)."""
+    return unparse(parse(text))
+
+
+def _printed(node: Node) -> tuple[str, int]:
+    """(text, level): the level tells a parent whether the text needs parentheses."""
+    if isinstance(node, Name):
+        return node.id, _ATOM
+    if isinstance(node, Number):
+        if node.value < 0:
+            return "-" + _decimal(-node.value), _PREFIX_LEVEL
+        return _decimal(node.value), _ATOM
+    if node.func in _INFIX and len(node.args) == 2:
+        sym = _INFIX[node.func]
+        level = _LEVEL[sym]
+        left, right = (_printed(a) for a in node.args)
+        return f"{_wrap(left, left[1] < level)} {sym} {_wrap(right, right[1] <= level)}", level
+    folds = node.func == "neg" and isinstance(node.args[0], Number)   # -3 reads as Number
+    if node.func in _PREFIX and len(node.args) == 1 and not folds:
+        inner = _printed(node.args[0])
+        return _PREFIX[node.func] + _wrap(inner, inner[1] < _PREFIX_LEVEL), _PREFIX_LEVEL
+    return f"{node.func}({', '.join(unparse(a) for a in node.args)})", _ATOM
+
+
+def _wrap(printed: tuple[str, int], paren: bool) -> str:
+    return f"({printed[0]})" if paren else printed[0]
+
+
+def _decimal(value: Fraction) -> str:
+    """A non-negative number as the literal the parser reads back exactly (``0.1`` is 1/10)."""
+    exact = str(value.numerator) if value.denominator == 1 else None
+    try:
+        text = repr(float(value))           # 1e+300 rather than its 301 digits
+    except OverflowError:
+        text = ""
+    if text and Fraction(text) == value and (exact is None or len(text) < len(exact)):
+        return text
+    if exact is None:
+        raise ValueError(f"{value} is not a decimal literal of the expression language")
+    return exact

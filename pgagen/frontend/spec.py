@@ -61,7 +61,7 @@ from pgagen.core.kinds import BASE_KINDS, check_kind, kind_names, lookup
 from pgagen.core.ops import OPS
 from pgagen.core.profiles import DEFAULT_PROFILE, PROFILES, algebra
 from pgagen.frontend import names as N
-from pgagen.frontend.expr import parse
+from pgagen.frontend.expr import canonical
 
 LANGS = ("c", "rust", "glsl", "python")
 SCALARS = ("float", "double")
@@ -98,7 +98,11 @@ class SpecError(ValueError):
 
 @dataclass
 class KernelSpec:
-    """What to compile: a named expression with typed inputs and assumptions."""
+    """What to compile: a named expression with typed inputs and assumptions.
+
+    :func:`kernel_spec` makes ``expr`` the canonical text
+    (:func:`pgagen.frontend.expr.canonical`), the only form outputs carry, and keeps the
+    text as given in ``source``, parsed again only so that errors name its columns."""
 
     name: str
     expr: str
@@ -106,6 +110,7 @@ class KernelSpec:
     inputs: list[tuple[str, str]]
     assumptions: list[tuple[str, str]] = field(default_factory=list)
     profile: str = DEFAULT_PROFILE
+    source: str | None = field(default=None, compare=False, repr=False)
 
 
 @dataclass
@@ -403,8 +408,7 @@ def kernel_spec(name: str, expr: str, dim: int, ins: list[str], assume: list[str
     assumptions = parse_assumptions(assume, [n for n, _ in inputs])
     if not isinstance(expr, str):
         raise ValueError(f"expression must be a string, got {_typename(expr)}")
-    parse(expr)
-    return KernelSpec(name, expr, dim, inputs, assumptions, profile)
+    return KernelSpec(name, canonical(expr), dim, inputs, assumptions, profile, source=expr)
 
 
 def parse_inputs(specs: list[str], kinds: set[str], blades: set[str],

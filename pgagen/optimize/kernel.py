@@ -122,7 +122,7 @@ def compile_kernel(spec: KernelSpec) -> Kernel:
     """Derive under every applicable strategy and keep the cheapest program (README "How kernels
     are made lean")."""
     check_identifier(spec.name, "kernel name", lower=True)      # the one identifier rule
-    tree = parse(spec.expr)
+    tree = parse(spec.source or spec.expr)        # errors name the client's columns
     heavy, base = _heavy(tree), None
     if not heavy:
         try:    # an expansion that grows too large is derived with sub-kernels instead
