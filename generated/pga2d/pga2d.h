@@ -355,7 +355,7 @@ static inline pga2d_multivector pga2d_translator_to_multivector(const pga2d_tran
     return r;
 }
 
-/* point_from_coords = e12 + x*e20 + y*e01
+/* point_from_coords = e12 + x * e20 + y * e01
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: none
@@ -369,7 +369,7 @@ static inline pga2d_point pga2d_point_from_coords(double x, double y)
     return r;
 }
 
-/* direction_from_coords = x*e20 + y*e01
+/* direction_from_coords = x * e20 + y * e01
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: none
@@ -382,7 +382,7 @@ static inline pga2d_direction pga2d_direction_from_coords(double x, double y)
     return r;
 }
 
-/* line_from_normal_distance = nx*e1 + ny*e2 - delta*e0
+/* line_from_normal_distance = nx * e1 + ny * e2 - delta * e0
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 1 neg
@@ -396,7 +396,7 @@ static inline pga2d_line pga2d_line_from_normal_distance(double nx, double ny, d
     return r;
 }
 
-/* rotor_from_point_angle = cos(phi/2) - sin(phi/2)*P  [assuming P:unit]
+/* rotor_from_point_angle = cos(phi / 2) - sin(phi / 2) * P  [assuming P:unit]
  * seed: division by a versor, eq. (59); geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 3 mul, 3 neg, 1 cos, 1 sin
@@ -414,7 +414,7 @@ static inline pga2d_motor pga2d_rotor_from_point_angle(pga2d_point P, double phi
     return r;
 }
 
-/* translator_from_vector = 1 - (x*e01 - y*e20)/2
+/* translator_from_vector = 1 - (x * e01 - y * e20) / 2
  * seed: division by a versor, eq. (59); geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 neg
@@ -847,7 +847,7 @@ static inline pga2d_motor pga2d_sqrt_squared(pga2d_motor M)
     return r;
 }
 
-/* gp_line_line = gp(a, b)
+/* gp_line_line = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 8 mul, 4 add
@@ -862,7 +862,7 @@ static inline pga2d_motor pga2d_gp_line_line(pga2d_line a, pga2d_line b)
     return r;
 }
 
-/* gp_line_point = gp(a, b)
+/* gp_line_point = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add, 1 neg
@@ -877,7 +877,7 @@ static inline pga2d_flector pga2d_gp_line_point(pga2d_line a, pga2d_point b)
     return r;
 }
 
-/* gp_line_direction = gp(a, b)
+/* gp_line_direction = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 4 mul, 2 add
@@ -892,7 +892,7 @@ static inline pga2d_flector pga2d_gp_line_direction(pga2d_line a, pga2d_directio
     return r;
 }
 
-/* gp_line_rotor = gp(a, b)
+/* gp_line_rotor = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 6 mul, 2 add
@@ -907,7 +907,7 @@ static inline pga2d_flector pga2d_gp_line_rotor(pga2d_line a, pga2d_rotor b)
     return r;
 }
 
-/* gp_line_translator = gp(a, b)
+/* gp_line_translator = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add
@@ -922,7 +922,7 @@ static inline pga2d_flector pga2d_gp_line_translator(pga2d_line a, pga2d_transla
     return r;
 }
 
-/* gp_line_motor = gp(a, b)
+/* gp_line_motor = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 10 mul, 6 add
@@ -937,7 +937,7 @@ static inline pga2d_flector pga2d_gp_line_motor(pga2d_line a, pga2d_motor b)
     return r;
 }
 
-/* gp_point_line = gp(a, b)
+/* gp_point_line = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add, 1 neg
@@ -952,7 +952,7 @@ static inline pga2d_flector pga2d_gp_point_line(pga2d_point a, pga2d_line b)
     return r;
 }
 
-/* gp_point_point = gp(a, b)
+/* gp_point_point = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 5 mul, 2 add, 1 neg
@@ -966,7 +966,7 @@ static inline pga2d_translator pga2d_gp_point_point(pga2d_point a, pga2d_point b
     return r;
 }
 
-/* gp_point_direction = gp(a, b)
+/* gp_point_direction = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 neg
@@ -979,7 +979,7 @@ static inline pga2d_direction pga2d_gp_point_direction(pga2d_point a, pga2d_dire
     return r;
 }
 
-/* gp_point_rotor = gp(a, b)
+/* gp_point_rotor = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 6 mul, 2 add, 1 neg
@@ -994,7 +994,7 @@ static inline pga2d_motor pga2d_gp_point_rotor(pga2d_point a, pga2d_rotor b)
     return r;
 }
 
-/* gp_point_translator = gp(a, b)
+/* gp_point_translator = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 5 mul, 2 add
@@ -1008,7 +1008,7 @@ static inline pga2d_point pga2d_gp_point_translator(pga2d_point a, pga2d_transla
     return r;
 }
 
-/* gp_point_motor = gp(a, b)
+/* gp_point_motor = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 8 mul, 4 add, 1 neg
@@ -1023,7 +1023,7 @@ static inline pga2d_motor pga2d_gp_point_motor(pga2d_point a, pga2d_motor b)
     return r;
 }
 
-/* gp_direction_line = gp(a, b)
+/* gp_direction_line = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 4 mul, 2 add
@@ -1038,7 +1038,7 @@ static inline pga2d_flector pga2d_gp_direction_line(pga2d_direction a, pga2d_lin
     return r;
 }
 
-/* gp_direction_point = gp(a, b)
+/* gp_direction_point = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 neg
@@ -1051,7 +1051,7 @@ static inline pga2d_direction pga2d_gp_direction_point(pga2d_direction a, pga2d_
     return r;
 }
 
-/* gp_direction_rotor = gp(a, b)
+/* gp_direction_rotor = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 4 mul, 2 add
@@ -1064,7 +1064,7 @@ static inline pga2d_direction pga2d_gp_direction_rotor(pga2d_direction a, pga2d_
     return r;
 }
 
-/* gp_direction_translator = gp(a, b)
+/* gp_direction_translator = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 2 mul
@@ -1077,7 +1077,7 @@ static inline pga2d_direction pga2d_gp_direction_translator(pga2d_direction a, p
     return r;
 }
 
-/* gp_direction_motor = gp(a, b)
+/* gp_direction_motor = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 4 mul, 2 add
@@ -1090,7 +1090,7 @@ static inline pga2d_direction pga2d_gp_direction_motor(pga2d_direction a, pga2d_
     return r;
 }
 
-/* gp_rotor_line = gp(a, b)
+/* gp_rotor_line = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 6 mul, 2 add
@@ -1105,7 +1105,7 @@ static inline pga2d_flector pga2d_gp_rotor_line(pga2d_rotor a, pga2d_line b)
     return r;
 }
 
-/* gp_rotor_point = gp(a, b)
+/* gp_rotor_point = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 6 mul, 2 add, 1 neg
@@ -1120,7 +1120,7 @@ static inline pga2d_motor pga2d_gp_rotor_point(pga2d_rotor a, pga2d_point b)
     return r;
 }
 
-/* gp_rotor_direction = gp(a, b)
+/* gp_rotor_direction = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 4 mul, 2 add
@@ -1133,7 +1133,7 @@ static inline pga2d_direction pga2d_gp_rotor_direction(pga2d_rotor a, pga2d_dire
     return r;
 }
 
-/* gp_rotor_rotor = gp(a, b)
+/* gp_rotor_rotor = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 4 mul, 2 add
@@ -1146,7 +1146,7 @@ static inline pga2d_rotor pga2d_gp_rotor_rotor(pga2d_rotor a, pga2d_rotor b)
     return r;
 }
 
-/* gp_rotor_translator = gp(a, b)
+/* gp_rotor_translator = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 6 mul, 2 add
@@ -1161,7 +1161,7 @@ static inline pga2d_motor pga2d_gp_rotor_translator(pga2d_rotor a, pga2d_transla
     return r;
 }
 
-/* gp_rotor_motor = gp(a, b)
+/* gp_rotor_motor = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 8 mul, 4 add
@@ -1176,7 +1176,7 @@ static inline pga2d_motor pga2d_gp_rotor_motor(pga2d_rotor a, pga2d_motor b)
     return r;
 }
 
-/* gp_translator_line = gp(a, b)
+/* gp_translator_line = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add
@@ -1191,7 +1191,7 @@ static inline pga2d_flector pga2d_gp_translator_line(pga2d_translator a, pga2d_l
     return r;
 }
 
-/* gp_translator_point = gp(a, b)
+/* gp_translator_point = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 5 mul, 2 add
@@ -1205,7 +1205,7 @@ static inline pga2d_point pga2d_gp_translator_point(pga2d_translator a, pga2d_po
     return r;
 }
 
-/* gp_translator_direction = gp(a, b)
+/* gp_translator_direction = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 2 mul
@@ -1218,7 +1218,7 @@ static inline pga2d_direction pga2d_gp_translator_direction(pga2d_translator a, 
     return r;
 }
 
-/* gp_translator_rotor = gp(a, b)
+/* gp_translator_rotor = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 6 mul, 2 add
@@ -1233,7 +1233,7 @@ static inline pga2d_motor pga2d_gp_translator_rotor(pga2d_translator a, pga2d_ro
     return r;
 }
 
-/* gp_translator_translator = gp(a, b)
+/* gp_translator_translator = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 5 mul, 2 add
@@ -1247,7 +1247,7 @@ static inline pga2d_translator pga2d_gp_translator_translator(pga2d_translator a
     return r;
 }
 
-/* gp_translator_motor = gp(a, b)
+/* gp_translator_motor = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 8 mul, 4 add
@@ -1262,7 +1262,7 @@ static inline pga2d_motor pga2d_gp_translator_motor(pga2d_translator a, pga2d_mo
     return r;
 }
 
-/* gp_motor_line = gp(a, b)
+/* gp_motor_line = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 10 mul, 6 add
@@ -1277,7 +1277,7 @@ static inline pga2d_flector pga2d_gp_motor_line(pga2d_motor a, pga2d_line b)
     return r;
 }
 
-/* gp_motor_point = gp(a, b)
+/* gp_motor_point = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 8 mul, 4 add, 1 neg
@@ -1292,7 +1292,7 @@ static inline pga2d_motor pga2d_gp_motor_point(pga2d_motor a, pga2d_point b)
     return r;
 }
 
-/* gp_motor_direction = gp(a, b)
+/* gp_motor_direction = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 4 mul, 2 add
@@ -1305,7 +1305,7 @@ static inline pga2d_direction pga2d_gp_motor_direction(pga2d_motor a, pga2d_dire
     return r;
 }
 
-/* gp_motor_rotor = gp(a, b)
+/* gp_motor_rotor = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 8 mul, 4 add
@@ -1320,7 +1320,7 @@ static inline pga2d_motor pga2d_gp_motor_rotor(pga2d_motor a, pga2d_rotor b)
     return r;
 }
 
-/* gp_motor_translator = gp(a, b)
+/* gp_motor_translator = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 8 mul, 4 add
@@ -1335,7 +1335,7 @@ static inline pga2d_motor pga2d_gp_motor_translator(pga2d_motor a, pga2d_transla
     return r;
 }
 
-/* gp_motor_motor = gp(a, b)
+/* gp_motor_motor = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 12 mul, 8 add
@@ -1350,7 +1350,7 @@ static inline pga2d_motor pga2d_gp_motor_motor(pga2d_motor a, pga2d_motor b)
     return r;
 }
 
-/* wedge_line_line = wedge(a, b)
+/* wedge_line_line = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 6 mul, 3 add
@@ -1364,7 +1364,7 @@ static inline pga2d_point pga2d_wedge_line_line(pga2d_line a, pga2d_line b)
     return r;
 }
 
-/* wedge_line_point = wedge(a, b)
+/* wedge_line_point = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add
@@ -1376,7 +1376,7 @@ static inline pga2d_pseudoscalar pga2d_wedge_line_point(pga2d_line a, pga2d_poin
     return r;
 }
 
-/* wedge_line_direction = wedge(a, b)
+/* wedge_line_direction = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 add
@@ -1388,7 +1388,7 @@ static inline pga2d_pseudoscalar pga2d_wedge_line_direction(pga2d_line a, pga2d_
     return r;
 }
 
-/* wedge_line_rotor = wedge(a, b)
+/* wedge_line_rotor = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -1403,7 +1403,7 @@ static inline pga2d_flector pga2d_wedge_line_rotor(pga2d_line a, pga2d_rotor b)
     return r;
 }
 
-/* wedge_line_translator = wedge(a, b)
+/* wedge_line_translator = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 5 mul, 1 add
@@ -1418,7 +1418,7 @@ static inline pga2d_flector pga2d_wedge_line_translator(pga2d_line a, pga2d_tran
     return r;
 }
 
-/* wedge_line_motor = wedge(a, b)
+/* wedge_line_motor = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 6 mul, 2 add
@@ -1433,7 +1433,7 @@ static inline pga2d_flector pga2d_wedge_line_motor(pga2d_line a, pga2d_motor b)
     return r;
 }
 
-/* wedge_point_line = wedge(a, b)
+/* wedge_point_line = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add
@@ -1445,7 +1445,7 @@ static inline pga2d_pseudoscalar pga2d_wedge_point_line(pga2d_point a, pga2d_lin
     return r;
 }
 
-/* wedge_point_rotor = wedge(a, b)
+/* wedge_point_rotor = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -1459,7 +1459,7 @@ static inline pga2d_point pga2d_wedge_point_rotor(pga2d_point a, pga2d_rotor b)
     return r;
 }
 
-/* wedge_point_translator = wedge(a, b)
+/* wedge_point_translator = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -1473,7 +1473,7 @@ static inline pga2d_point pga2d_wedge_point_translator(pga2d_point a, pga2d_tran
     return r;
 }
 
-/* wedge_point_motor = wedge(a, b)
+/* wedge_point_motor = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -1487,7 +1487,7 @@ static inline pga2d_point pga2d_wedge_point_motor(pga2d_point a, pga2d_motor b)
     return r;
 }
 
-/* wedge_direction_line = wedge(a, b)
+/* wedge_direction_line = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 add
@@ -1499,7 +1499,7 @@ static inline pga2d_pseudoscalar pga2d_wedge_direction_line(pga2d_direction a, p
     return r;
 }
 
-/* wedge_direction_rotor = wedge(a, b)
+/* wedge_direction_rotor = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 2 mul
@@ -1512,7 +1512,7 @@ static inline pga2d_direction pga2d_wedge_direction_rotor(pga2d_direction a, pga
     return r;
 }
 
-/* wedge_direction_translator = wedge(a, b)
+/* wedge_direction_translator = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 2 mul
@@ -1525,7 +1525,7 @@ static inline pga2d_direction pga2d_wedge_direction_translator(pga2d_direction a
     return r;
 }
 
-/* wedge_direction_motor = wedge(a, b)
+/* wedge_direction_motor = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 2 mul
@@ -1538,7 +1538,7 @@ static inline pga2d_direction pga2d_wedge_direction_motor(pga2d_direction a, pga
     return r;
 }
 
-/* wedge_rotor_line = wedge(a, b)
+/* wedge_rotor_line = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -1553,7 +1553,7 @@ static inline pga2d_flector pga2d_wedge_rotor_line(pga2d_rotor a, pga2d_line b)
     return r;
 }
 
-/* wedge_rotor_point = wedge(a, b)
+/* wedge_rotor_point = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -1567,7 +1567,7 @@ static inline pga2d_point pga2d_wedge_rotor_point(pga2d_rotor a, pga2d_point b)
     return r;
 }
 
-/* wedge_rotor_direction = wedge(a, b)
+/* wedge_rotor_direction = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 2 mul
@@ -1580,7 +1580,7 @@ static inline pga2d_direction pga2d_wedge_rotor_direction(pga2d_rotor a, pga2d_d
     return r;
 }
 
-/* wedge_rotor_rotor = wedge(a, b)
+/* wedge_rotor_rotor = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul, 1 add
@@ -1593,7 +1593,7 @@ static inline pga2d_rotor pga2d_wedge_rotor_rotor(pga2d_rotor a, pga2d_rotor b)
     return r;
 }
 
-/* wedge_rotor_translator = wedge(a, b)
+/* wedge_rotor_translator = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -1608,7 +1608,7 @@ static inline pga2d_motor pga2d_wedge_rotor_translator(pga2d_rotor a, pga2d_tran
     return r;
 }
 
-/* wedge_rotor_motor = wedge(a, b)
+/* wedge_rotor_motor = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 5 mul, 1 add
@@ -1623,7 +1623,7 @@ static inline pga2d_motor pga2d_wedge_rotor_motor(pga2d_rotor a, pga2d_motor b)
     return r;
 }
 
-/* wedge_translator_line = wedge(a, b)
+/* wedge_translator_line = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 5 mul, 1 add
@@ -1638,7 +1638,7 @@ static inline pga2d_flector pga2d_wedge_translator_line(pga2d_translator a, pga2
     return r;
 }
 
-/* wedge_translator_point = wedge(a, b)
+/* wedge_translator_point = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -1652,7 +1652,7 @@ static inline pga2d_point pga2d_wedge_translator_point(pga2d_translator a, pga2d
     return r;
 }
 
-/* wedge_translator_direction = wedge(a, b)
+/* wedge_translator_direction = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 2 mul
@@ -1665,7 +1665,7 @@ static inline pga2d_direction pga2d_wedge_translator_direction(pga2d_translator 
     return r;
 }
 
-/* wedge_translator_rotor = wedge(a, b)
+/* wedge_translator_rotor = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -1680,7 +1680,7 @@ static inline pga2d_motor pga2d_wedge_translator_rotor(pga2d_translator a, pga2d
     return r;
 }
 
-/* wedge_translator_translator = wedge(a, b)
+/* wedge_translator_translator = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 5 mul, 2 add
@@ -1694,7 +1694,7 @@ static inline pga2d_translator pga2d_wedge_translator_translator(pga2d_translato
     return r;
 }
 
-/* wedge_translator_motor = wedge(a, b)
+/* wedge_translator_motor = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 6 mul, 2 add
@@ -1709,7 +1709,7 @@ static inline pga2d_motor pga2d_wedge_translator_motor(pga2d_translator a, pga2d
     return r;
 }
 
-/* wedge_motor_line = wedge(a, b)
+/* wedge_motor_line = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 6 mul, 2 add
@@ -1724,7 +1724,7 @@ static inline pga2d_flector pga2d_wedge_motor_line(pga2d_motor a, pga2d_line b)
     return r;
 }
 
-/* wedge_motor_point = wedge(a, b)
+/* wedge_motor_point = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -1738,7 +1738,7 @@ static inline pga2d_point pga2d_wedge_motor_point(pga2d_motor a, pga2d_point b)
     return r;
 }
 
-/* wedge_motor_direction = wedge(a, b)
+/* wedge_motor_direction = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 2 mul
@@ -1751,7 +1751,7 @@ static inline pga2d_direction pga2d_wedge_motor_direction(pga2d_motor a, pga2d_d
     return r;
 }
 
-/* wedge_motor_rotor = wedge(a, b)
+/* wedge_motor_rotor = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 5 mul, 1 add
@@ -1766,7 +1766,7 @@ static inline pga2d_motor pga2d_wedge_motor_rotor(pga2d_motor a, pga2d_rotor b)
     return r;
 }
 
-/* wedge_motor_translator = wedge(a, b)
+/* wedge_motor_translator = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 6 mul, 2 add
@@ -1781,7 +1781,7 @@ static inline pga2d_motor pga2d_wedge_motor_translator(pga2d_motor a, pga2d_tran
     return r;
 }
 
-/* wedge_motor_motor = wedge(a, b)
+/* wedge_motor_motor = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add
@@ -1796,7 +1796,7 @@ static inline pga2d_motor pga2d_wedge_motor_motor(pga2d_motor a, pga2d_motor b)
     return r;
 }
 
-/* join_line_point = join(a, b)
+/* join_line_point = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add
@@ -1806,7 +1806,7 @@ static inline double pga2d_join_line_point(pga2d_line a, pga2d_point b)
     return a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12;
 }
 
-/* join_line_direction = join(a, b)
+/* join_line_direction = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 add
@@ -1816,7 +1816,7 @@ static inline double pga2d_join_line_direction(pga2d_line a, pga2d_direction b)
     return a.e2 * b.e01 + a.e1 * b.e20;
 }
 
-/* join_line_rotor = join(a, b)
+/* join_line_rotor = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 1 mul
@@ -1826,7 +1826,7 @@ static inline double pga2d_join_line_rotor(pga2d_line a, pga2d_rotor b)
     return a.e0 * b.e12;
 }
 
-/* join_line_translator = join(a, b)
+/* join_line_translator = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 add
@@ -1836,7 +1836,7 @@ static inline double pga2d_join_line_translator(pga2d_line a, pga2d_translator b
     return a.e2 * b.e01 + a.e1 * b.e20;
 }
 
-/* join_line_motor = join(a, b)
+/* join_line_motor = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add
@@ -1846,7 +1846,7 @@ static inline double pga2d_join_line_motor(pga2d_line a, pga2d_motor b)
     return a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12;
 }
 
-/* join_point_line = join(a, b)
+/* join_point_line = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add
@@ -1856,7 +1856,7 @@ static inline double pga2d_join_point_line(pga2d_point a, pga2d_line b)
     return a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2;
 }
 
-/* join_point_point = join(a, b)
+/* join_point_point = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 6 mul, 3 add
@@ -1870,7 +1870,7 @@ static inline pga2d_line pga2d_join_point_point(pga2d_point a, pga2d_point b)
     return r;
 }
 
-/* join_point_direction = join(a, b)
+/* join_point_direction = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul, 1 add, 1 neg
@@ -1884,7 +1884,7 @@ static inline pga2d_line pga2d_join_point_direction(pga2d_point a, pga2d_directi
     return r;
 }
 
-/* join_point_rotor = join(a, b)
+/* join_point_rotor = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 neg
@@ -1898,7 +1898,7 @@ static inline pga2d_line pga2d_join_point_rotor(pga2d_point a, pga2d_rotor b)
     return r;
 }
 
-/* join_point_translator = join(a, b)
+/* join_point_translator = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul, 1 add, 1 neg
@@ -1912,7 +1912,7 @@ static inline pga2d_line pga2d_join_point_translator(pga2d_point a, pga2d_transl
     return r;
 }
 
-/* join_point_motor = join(a, b)
+/* join_point_motor = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 6 mul, 3 add
@@ -1926,7 +1926,7 @@ static inline pga2d_line pga2d_join_point_motor(pga2d_point a, pga2d_motor b)
     return r;
 }
 
-/* join_direction_line = join(a, b)
+/* join_direction_line = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 add
@@ -1936,7 +1936,7 @@ static inline double pga2d_join_direction_line(pga2d_direction a, pga2d_line b)
     return a.e20 * b.e1 + a.e01 * b.e2;
 }
 
-/* join_direction_point = join(a, b)
+/* join_direction_point = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul, 1 add, 1 neg
@@ -1950,7 +1950,7 @@ static inline pga2d_line pga2d_join_direction_point(pga2d_direction a, pga2d_poi
     return r;
 }
 
-/* join_direction_direction = join(a, b)
+/* join_direction_direction = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 add
@@ -1964,7 +1964,7 @@ static inline pga2d_line pga2d_join_direction_direction(pga2d_direction a, pga2d
     return r;
 }
 
-/* join_direction_rotor = join(a, b)
+/* join_direction_rotor = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 neg
@@ -1978,7 +1978,7 @@ static inline pga2d_line pga2d_join_direction_rotor(pga2d_direction a, pga2d_rot
     return r;
 }
 
-/* join_direction_translator = join(a, b)
+/* join_direction_translator = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 add
@@ -1992,7 +1992,7 @@ static inline pga2d_line pga2d_join_direction_translator(pga2d_direction a, pga2
     return r;
 }
 
-/* join_direction_motor = join(a, b)
+/* join_direction_motor = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul, 1 add, 1 neg
@@ -2006,7 +2006,7 @@ static inline pga2d_line pga2d_join_direction_motor(pga2d_direction a, pga2d_mot
     return r;
 }
 
-/* join_rotor_line = join(a, b)
+/* join_rotor_line = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 1 mul
@@ -2016,7 +2016,7 @@ static inline double pga2d_join_rotor_line(pga2d_rotor a, pga2d_line b)
     return a.e12 * b.e0;
 }
 
-/* join_rotor_point = join(a, b)
+/* join_rotor_point = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 neg
@@ -2030,7 +2030,7 @@ static inline pga2d_line pga2d_join_rotor_point(pga2d_rotor a, pga2d_point b)
     return r;
 }
 
-/* join_rotor_direction = join(a, b)
+/* join_rotor_direction = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 neg
@@ -2044,7 +2044,7 @@ static inline pga2d_line pga2d_join_rotor_direction(pga2d_rotor a, pga2d_directi
     return r;
 }
 
-/* join_rotor_translator = join(a, b)
+/* join_rotor_translator = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 neg
@@ -2058,7 +2058,7 @@ static inline pga2d_line pga2d_join_rotor_translator(pga2d_rotor a, pga2d_transl
     return r;
 }
 
-/* join_rotor_motor = join(a, b)
+/* join_rotor_motor = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 neg
@@ -2072,7 +2072,7 @@ static inline pga2d_line pga2d_join_rotor_motor(pga2d_rotor a, pga2d_motor b)
     return r;
 }
 
-/* join_translator_line = join(a, b)
+/* join_translator_line = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 add
@@ -2082,7 +2082,7 @@ static inline double pga2d_join_translator_line(pga2d_translator a, pga2d_line b
     return a.e20 * b.e1 + a.e01 * b.e2;
 }
 
-/* join_translator_point = join(a, b)
+/* join_translator_point = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul, 1 add, 1 neg
@@ -2096,7 +2096,7 @@ static inline pga2d_line pga2d_join_translator_point(pga2d_translator a, pga2d_p
     return r;
 }
 
-/* join_translator_direction = join(a, b)
+/* join_translator_direction = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 add
@@ -2110,7 +2110,7 @@ static inline pga2d_line pga2d_join_translator_direction(pga2d_translator a, pga
     return r;
 }
 
-/* join_translator_rotor = join(a, b)
+/* join_translator_rotor = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 neg
@@ -2124,7 +2124,7 @@ static inline pga2d_line pga2d_join_translator_rotor(pga2d_translator a, pga2d_r
     return r;
 }
 
-/* join_translator_translator = join(a, b)
+/* join_translator_translator = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 add
@@ -2138,7 +2138,7 @@ static inline pga2d_line pga2d_join_translator_translator(pga2d_translator a, pg
     return r;
 }
 
-/* join_translator_motor = join(a, b)
+/* join_translator_motor = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul, 1 add, 1 neg
@@ -2152,7 +2152,7 @@ static inline pga2d_line pga2d_join_translator_motor(pga2d_translator a, pga2d_m
     return r;
 }
 
-/* join_motor_line = join(a, b)
+/* join_motor_line = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add
@@ -2162,7 +2162,7 @@ static inline double pga2d_join_motor_line(pga2d_motor a, pga2d_line b)
     return a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2;
 }
 
-/* join_motor_point = join(a, b)
+/* join_motor_point = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 6 mul, 3 add
@@ -2176,7 +2176,7 @@ static inline pga2d_line pga2d_join_motor_point(pga2d_motor a, pga2d_point b)
     return r;
 }
 
-/* join_motor_direction = join(a, b)
+/* join_motor_direction = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul, 1 add, 1 neg
@@ -2190,7 +2190,7 @@ static inline pga2d_line pga2d_join_motor_direction(pga2d_motor a, pga2d_directi
     return r;
 }
 
-/* join_motor_rotor = join(a, b)
+/* join_motor_rotor = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 neg
@@ -2204,7 +2204,7 @@ static inline pga2d_line pga2d_join_motor_rotor(pga2d_motor a, pga2d_rotor b)
     return r;
 }
 
-/* join_motor_translator = join(a, b)
+/* join_motor_translator = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul, 1 add, 1 neg
@@ -2218,7 +2218,7 @@ static inline pga2d_line pga2d_join_motor_translator(pga2d_motor a, pga2d_transl
     return r;
 }
 
-/* join_motor_motor = join(a, b)
+/* join_motor_motor = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 6 mul, 3 add
@@ -2232,7 +2232,7 @@ static inline pga2d_line pga2d_join_motor_motor(pga2d_motor a, pga2d_motor b)
     return r;
 }
 
-/* lc_line_line = lc(a, b)
+/* lc_line_line = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 add
@@ -2242,7 +2242,7 @@ static inline double pga2d_lc_line_line(pga2d_line a, pga2d_line b)
     return a.e1 * b.e1 + a.e2 * b.e2;
 }
 
-/* lc_line_point = lc(a, b)
+/* lc_line_point = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 4 mul, 1 add, 1 neg
@@ -2256,7 +2256,7 @@ static inline pga2d_line pga2d_lc_line_point(pga2d_line a, pga2d_point b)
     return r;
 }
 
-/* lc_line_direction = lc(a, b)
+/* lc_line_direction = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 add
@@ -2270,7 +2270,7 @@ static inline pga2d_line pga2d_lc_line_direction(pga2d_line a, pga2d_direction b
     return r;
 }
 
-/* lc_line_rotor = lc(a, b)
+/* lc_line_rotor = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 neg
@@ -2284,7 +2284,7 @@ static inline pga2d_line pga2d_lc_line_rotor(pga2d_line a, pga2d_rotor b)
     return r;
 }
 
-/* lc_line_translator = lc(a, b)
+/* lc_line_translator = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 add
@@ -2298,7 +2298,7 @@ static inline pga2d_line pga2d_lc_line_translator(pga2d_line a, pga2d_translator
     return r;
 }
 
-/* lc_line_motor = lc(a, b)
+/* lc_line_motor = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 4 mul, 1 add, 1 neg
@@ -2312,7 +2312,7 @@ static inline pga2d_line pga2d_lc_line_motor(pga2d_line a, pga2d_motor b)
     return r;
 }
 
-/* lc_point_point = lc(a, b)
+/* lc_point_point = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 1 mul, 1 neg
@@ -2322,7 +2322,7 @@ static inline double pga2d_lc_point_point(pga2d_point a, pga2d_point b)
     return -(a.e12 * b.e12);
 }
 
-/* lc_point_rotor = lc(a, b)
+/* lc_point_rotor = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 1 mul, 1 neg
@@ -2332,7 +2332,7 @@ static inline double pga2d_lc_point_rotor(pga2d_point a, pga2d_rotor b)
     return -(a.e12 * b.e12);
 }
 
-/* lc_point_motor = lc(a, b)
+/* lc_point_motor = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 1 mul, 1 neg
@@ -2342,7 +2342,7 @@ static inline double pga2d_lc_point_motor(pga2d_point a, pga2d_motor b)
     return -(a.e12 * b.e12);
 }
 
-/* lc_rotor_line = lc(a, b)
+/* lc_rotor_line = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -2356,7 +2356,7 @@ static inline pga2d_line pga2d_lc_rotor_line(pga2d_rotor a, pga2d_line b)
     return r;
 }
 
-/* lc_rotor_point = lc(a, b)
+/* lc_rotor_point = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 4 mul, 1 neg
@@ -2371,7 +2371,7 @@ static inline pga2d_motor pga2d_lc_rotor_point(pga2d_rotor a, pga2d_point b)
     return r;
 }
 
-/* lc_rotor_direction = lc(a, b)
+/* lc_rotor_direction = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 2 mul
@@ -2384,7 +2384,7 @@ static inline pga2d_direction pga2d_lc_rotor_direction(pga2d_rotor a, pga2d_dire
     return r;
 }
 
-/* lc_rotor_rotor = lc(a, b)
+/* lc_rotor_rotor = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 3 mul, 1 add
@@ -2397,7 +2397,7 @@ static inline pga2d_rotor pga2d_lc_rotor_rotor(pga2d_rotor a, pga2d_rotor b)
     return r;
 }
 
-/* lc_rotor_translator = lc(a, b)
+/* lc_rotor_translator = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -2411,7 +2411,7 @@ static inline pga2d_translator pga2d_lc_rotor_translator(pga2d_rotor a, pga2d_tr
     return r;
 }
 
-/* lc_rotor_motor = lc(a, b)
+/* lc_rotor_motor = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 5 mul, 1 add
@@ -2426,7 +2426,7 @@ static inline pga2d_motor pga2d_lc_rotor_motor(pga2d_rotor a, pga2d_motor b)
     return r;
 }
 
-/* lc_translator_line = lc(a, b)
+/* lc_translator_line = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -2440,7 +2440,7 @@ static inline pga2d_line pga2d_lc_translator_line(pga2d_translator a, pga2d_line
     return r;
 }
 
-/* lc_translator_point = lc(a, b)
+/* lc_translator_point = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -2454,7 +2454,7 @@ static inline pga2d_point pga2d_lc_translator_point(pga2d_translator a, pga2d_po
     return r;
 }
 
-/* lc_translator_direction = lc(a, b)
+/* lc_translator_direction = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 2 mul
@@ -2467,7 +2467,7 @@ static inline pga2d_direction pga2d_lc_translator_direction(pga2d_translator a, 
     return r;
 }
 
-/* lc_translator_rotor = lc(a, b)
+/* lc_translator_rotor = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 2 mul
@@ -2480,7 +2480,7 @@ static inline pga2d_rotor pga2d_lc_translator_rotor(pga2d_translator a, pga2d_ro
     return r;
 }
 
-/* lc_translator_translator = lc(a, b)
+/* lc_translator_translator = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -2494,7 +2494,7 @@ static inline pga2d_translator pga2d_lc_translator_translator(pga2d_translator a
     return r;
 }
 
-/* lc_translator_motor = lc(a, b)
+/* lc_translator_motor = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -2509,7 +2509,7 @@ static inline pga2d_motor pga2d_lc_translator_motor(pga2d_translator a, pga2d_mo
     return r;
 }
 
-/* lc_motor_line = lc(a, b)
+/* lc_motor_line = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -2523,7 +2523,7 @@ static inline pga2d_line pga2d_lc_motor_line(pga2d_motor a, pga2d_line b)
     return r;
 }
 
-/* lc_motor_point = lc(a, b)
+/* lc_motor_point = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 4 mul, 1 neg
@@ -2538,7 +2538,7 @@ static inline pga2d_motor pga2d_lc_motor_point(pga2d_motor a, pga2d_point b)
     return r;
 }
 
-/* lc_motor_direction = lc(a, b)
+/* lc_motor_direction = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 2 mul
@@ -2551,7 +2551,7 @@ static inline pga2d_direction pga2d_lc_motor_direction(pga2d_motor a, pga2d_dire
     return r;
 }
 
-/* lc_motor_rotor = lc(a, b)
+/* lc_motor_rotor = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 3 mul, 1 add
@@ -2564,7 +2564,7 @@ static inline pga2d_rotor pga2d_lc_motor_rotor(pga2d_motor a, pga2d_rotor b)
     return r;
 }
 
-/* lc_motor_translator = lc(a, b)
+/* lc_motor_translator = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -2578,7 +2578,7 @@ static inline pga2d_translator pga2d_lc_motor_translator(pga2d_motor a, pga2d_tr
     return r;
 }
 
-/* lc_motor_motor = lc(a, b)
+/* lc_motor_motor = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 5 mul, 1 add

@@ -275,7 +275,7 @@ def _branch(cond, then, other, *args):
 
 
 def point_from_coords(x, y):
-    """point_from_coords = e12 + x*e20 + y*e01
+    """point_from_coords = e12 + x * e20 + y * e01
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -285,7 +285,7 @@ def point_from_coords(x, y):
 
 
 def direction_from_coords(x, y):
-    """direction_from_coords = x*e20 + y*e01
+    """direction_from_coords = x * e20 + y * e01
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -295,7 +295,7 @@ def direction_from_coords(x, y):
 
 
 def line_from_normal_distance(nx, ny, delta):
-    """line_from_normal_distance = nx*e1 + ny*e2 - delta*e0
+    """line_from_normal_distance = nx * e1 + ny * e2 - delta * e0
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -305,7 +305,7 @@ def line_from_normal_distance(nx, ny, delta):
 
 
 def rotor_from_point_angle(P, phi):
-    """rotor_from_point_angle = cos(phi/2) - sin(phi/2)*P  [assuming P:unit]
+    """rotor_from_point_angle = cos(phi / 2) - sin(phi / 2) * P  [assuming P:unit]
 
     seed: division by a versor, eq. (59); geometric product, eq. (27)
     strategy: shared subexpressions
@@ -318,7 +318,7 @@ def rotor_from_point_angle(P, phi):
 
 
 def translator_from_vector(x, y):
-    """translator_from_vector = 1 - (x*e01 - y*e20)/2
+    """translator_from_vector = 1 - (x * e01 - y * e20) / 2
 
     seed: division by a versor, eq. (59); geometric product, eq. (27)
     strategy: shared subexpressions
@@ -712,7 +712,7 @@ def sqrt_squared(M):
 
 
 def gp_line_line(a, b):
-    """gp_line_line = gp(a, b)
+    """gp_line_line = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -722,7 +722,7 @@ def gp_line_line(a, b):
 
 
 def gp_line_point(a, b):
-    """gp_line_point = gp(a, b)
+    """gp_line_point = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -732,7 +732,7 @@ def gp_line_point(a, b):
 
 
 def gp_line_direction(a, b):
-    """gp_line_direction = gp(a, b)
+    """gp_line_direction = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -742,7 +742,7 @@ def gp_line_direction(a, b):
 
 
 def gp_line_rotor(a, b):
-    """gp_line_rotor = gp(a, b)
+    """gp_line_rotor = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -752,7 +752,7 @@ def gp_line_rotor(a, b):
 
 
 def gp_line_translator(a, b):
-    """gp_line_translator = gp(a, b)
+    """gp_line_translator = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -762,7 +762,7 @@ def gp_line_translator(a, b):
 
 
 def gp_line_motor(a, b):
-    """gp_line_motor = gp(a, b)
+    """gp_line_motor = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -772,7 +772,7 @@ def gp_line_motor(a, b):
 
 
 def gp_point_line(a, b):
-    """gp_point_line = gp(a, b)
+    """gp_point_line = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -782,7 +782,7 @@ def gp_point_line(a, b):
 
 
 def gp_point_point(a, b):
-    """gp_point_point = gp(a, b)
+    """gp_point_point = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -792,7 +792,7 @@ def gp_point_point(a, b):
 
 
 def gp_point_direction(a, b):
-    """gp_point_direction = gp(a, b)
+    """gp_point_direction = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -802,7 +802,7 @@ def gp_point_direction(a, b):
 
 
 def gp_point_rotor(a, b):
-    """gp_point_rotor = gp(a, b)
+    """gp_point_rotor = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -812,7 +812,7 @@ def gp_point_rotor(a, b):
 
 
 def gp_point_translator(a, b):
-    """gp_point_translator = gp(a, b)
+    """gp_point_translator = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -822,7 +822,7 @@ def gp_point_translator(a, b):
 
 
 def gp_point_motor(a, b):
-    """gp_point_motor = gp(a, b)
+    """gp_point_motor = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -832,7 +832,7 @@ def gp_point_motor(a, b):
 
 
 def gp_direction_line(a, b):
-    """gp_direction_line = gp(a, b)
+    """gp_direction_line = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -842,7 +842,7 @@ def gp_direction_line(a, b):
 
 
 def gp_direction_point(a, b):
-    """gp_direction_point = gp(a, b)
+    """gp_direction_point = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -852,7 +852,7 @@ def gp_direction_point(a, b):
 
 
 def gp_direction_rotor(a, b):
-    """gp_direction_rotor = gp(a, b)
+    """gp_direction_rotor = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -862,7 +862,7 @@ def gp_direction_rotor(a, b):
 
 
 def gp_direction_translator(a, b):
-    """gp_direction_translator = gp(a, b)
+    """gp_direction_translator = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -872,7 +872,7 @@ def gp_direction_translator(a, b):
 
 
 def gp_direction_motor(a, b):
-    """gp_direction_motor = gp(a, b)
+    """gp_direction_motor = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -882,7 +882,7 @@ def gp_direction_motor(a, b):
 
 
 def gp_rotor_line(a, b):
-    """gp_rotor_line = gp(a, b)
+    """gp_rotor_line = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -892,7 +892,7 @@ def gp_rotor_line(a, b):
 
 
 def gp_rotor_point(a, b):
-    """gp_rotor_point = gp(a, b)
+    """gp_rotor_point = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -902,7 +902,7 @@ def gp_rotor_point(a, b):
 
 
 def gp_rotor_direction(a, b):
-    """gp_rotor_direction = gp(a, b)
+    """gp_rotor_direction = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -912,7 +912,7 @@ def gp_rotor_direction(a, b):
 
 
 def gp_rotor_rotor(a, b):
-    """gp_rotor_rotor = gp(a, b)
+    """gp_rotor_rotor = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -922,7 +922,7 @@ def gp_rotor_rotor(a, b):
 
 
 def gp_rotor_translator(a, b):
-    """gp_rotor_translator = gp(a, b)
+    """gp_rotor_translator = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -932,7 +932,7 @@ def gp_rotor_translator(a, b):
 
 
 def gp_rotor_motor(a, b):
-    """gp_rotor_motor = gp(a, b)
+    """gp_rotor_motor = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -942,7 +942,7 @@ def gp_rotor_motor(a, b):
 
 
 def gp_translator_line(a, b):
-    """gp_translator_line = gp(a, b)
+    """gp_translator_line = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -952,7 +952,7 @@ def gp_translator_line(a, b):
 
 
 def gp_translator_point(a, b):
-    """gp_translator_point = gp(a, b)
+    """gp_translator_point = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -962,7 +962,7 @@ def gp_translator_point(a, b):
 
 
 def gp_translator_direction(a, b):
-    """gp_translator_direction = gp(a, b)
+    """gp_translator_direction = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -972,7 +972,7 @@ def gp_translator_direction(a, b):
 
 
 def gp_translator_rotor(a, b):
-    """gp_translator_rotor = gp(a, b)
+    """gp_translator_rotor = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -982,7 +982,7 @@ def gp_translator_rotor(a, b):
 
 
 def gp_translator_translator(a, b):
-    """gp_translator_translator = gp(a, b)
+    """gp_translator_translator = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -992,7 +992,7 @@ def gp_translator_translator(a, b):
 
 
 def gp_translator_motor(a, b):
-    """gp_translator_motor = gp(a, b)
+    """gp_translator_motor = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1002,7 +1002,7 @@ def gp_translator_motor(a, b):
 
 
 def gp_motor_line(a, b):
-    """gp_motor_line = gp(a, b)
+    """gp_motor_line = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1012,7 +1012,7 @@ def gp_motor_line(a, b):
 
 
 def gp_motor_point(a, b):
-    """gp_motor_point = gp(a, b)
+    """gp_motor_point = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1022,7 +1022,7 @@ def gp_motor_point(a, b):
 
 
 def gp_motor_direction(a, b):
-    """gp_motor_direction = gp(a, b)
+    """gp_motor_direction = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1032,7 +1032,7 @@ def gp_motor_direction(a, b):
 
 
 def gp_motor_rotor(a, b):
-    """gp_motor_rotor = gp(a, b)
+    """gp_motor_rotor = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1042,7 +1042,7 @@ def gp_motor_rotor(a, b):
 
 
 def gp_motor_translator(a, b):
-    """gp_motor_translator = gp(a, b)
+    """gp_motor_translator = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1052,7 +1052,7 @@ def gp_motor_translator(a, b):
 
 
 def gp_motor_motor(a, b):
-    """gp_motor_motor = gp(a, b)
+    """gp_motor_motor = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1062,7 +1062,7 @@ def gp_motor_motor(a, b):
 
 
 def wedge_line_line(a, b):
-    """wedge_line_line = wedge(a, b)
+    """wedge_line_line = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1072,7 +1072,7 @@ def wedge_line_line(a, b):
 
 
 def wedge_line_point(a, b):
-    """wedge_line_point = wedge(a, b)
+    """wedge_line_point = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1082,7 +1082,7 @@ def wedge_line_point(a, b):
 
 
 def wedge_line_direction(a, b):
-    """wedge_line_direction = wedge(a, b)
+    """wedge_line_direction = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1092,7 +1092,7 @@ def wedge_line_direction(a, b):
 
 
 def wedge_line_rotor(a, b):
-    """wedge_line_rotor = wedge(a, b)
+    """wedge_line_rotor = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1102,7 +1102,7 @@ def wedge_line_rotor(a, b):
 
 
 def wedge_line_translator(a, b):
-    """wedge_line_translator = wedge(a, b)
+    """wedge_line_translator = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1112,7 +1112,7 @@ def wedge_line_translator(a, b):
 
 
 def wedge_line_motor(a, b):
-    """wedge_line_motor = wedge(a, b)
+    """wedge_line_motor = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1122,7 +1122,7 @@ def wedge_line_motor(a, b):
 
 
 def wedge_point_line(a, b):
-    """wedge_point_line = wedge(a, b)
+    """wedge_point_line = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1132,7 +1132,7 @@ def wedge_point_line(a, b):
 
 
 def wedge_point_rotor(a, b):
-    """wedge_point_rotor = wedge(a, b)
+    """wedge_point_rotor = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1142,7 +1142,7 @@ def wedge_point_rotor(a, b):
 
 
 def wedge_point_translator(a, b):
-    """wedge_point_translator = wedge(a, b)
+    """wedge_point_translator = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1152,7 +1152,7 @@ def wedge_point_translator(a, b):
 
 
 def wedge_point_motor(a, b):
-    """wedge_point_motor = wedge(a, b)
+    """wedge_point_motor = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1162,7 +1162,7 @@ def wedge_point_motor(a, b):
 
 
 def wedge_direction_line(a, b):
-    """wedge_direction_line = wedge(a, b)
+    """wedge_direction_line = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1172,7 +1172,7 @@ def wedge_direction_line(a, b):
 
 
 def wedge_direction_rotor(a, b):
-    """wedge_direction_rotor = wedge(a, b)
+    """wedge_direction_rotor = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1182,7 +1182,7 @@ def wedge_direction_rotor(a, b):
 
 
 def wedge_direction_translator(a, b):
-    """wedge_direction_translator = wedge(a, b)
+    """wedge_direction_translator = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1192,7 +1192,7 @@ def wedge_direction_translator(a, b):
 
 
 def wedge_direction_motor(a, b):
-    """wedge_direction_motor = wedge(a, b)
+    """wedge_direction_motor = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1202,7 +1202,7 @@ def wedge_direction_motor(a, b):
 
 
 def wedge_rotor_line(a, b):
-    """wedge_rotor_line = wedge(a, b)
+    """wedge_rotor_line = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1212,7 +1212,7 @@ def wedge_rotor_line(a, b):
 
 
 def wedge_rotor_point(a, b):
-    """wedge_rotor_point = wedge(a, b)
+    """wedge_rotor_point = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1222,7 +1222,7 @@ def wedge_rotor_point(a, b):
 
 
 def wedge_rotor_direction(a, b):
-    """wedge_rotor_direction = wedge(a, b)
+    """wedge_rotor_direction = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1232,7 +1232,7 @@ def wedge_rotor_direction(a, b):
 
 
 def wedge_rotor_rotor(a, b):
-    """wedge_rotor_rotor = wedge(a, b)
+    """wedge_rotor_rotor = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1242,7 +1242,7 @@ def wedge_rotor_rotor(a, b):
 
 
 def wedge_rotor_translator(a, b):
-    """wedge_rotor_translator = wedge(a, b)
+    """wedge_rotor_translator = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1252,7 +1252,7 @@ def wedge_rotor_translator(a, b):
 
 
 def wedge_rotor_motor(a, b):
-    """wedge_rotor_motor = wedge(a, b)
+    """wedge_rotor_motor = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1262,7 +1262,7 @@ def wedge_rotor_motor(a, b):
 
 
 def wedge_translator_line(a, b):
-    """wedge_translator_line = wedge(a, b)
+    """wedge_translator_line = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1272,7 +1272,7 @@ def wedge_translator_line(a, b):
 
 
 def wedge_translator_point(a, b):
-    """wedge_translator_point = wedge(a, b)
+    """wedge_translator_point = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1282,7 +1282,7 @@ def wedge_translator_point(a, b):
 
 
 def wedge_translator_direction(a, b):
-    """wedge_translator_direction = wedge(a, b)
+    """wedge_translator_direction = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1292,7 +1292,7 @@ def wedge_translator_direction(a, b):
 
 
 def wedge_translator_rotor(a, b):
-    """wedge_translator_rotor = wedge(a, b)
+    """wedge_translator_rotor = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1302,7 +1302,7 @@ def wedge_translator_rotor(a, b):
 
 
 def wedge_translator_translator(a, b):
-    """wedge_translator_translator = wedge(a, b)
+    """wedge_translator_translator = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1312,7 +1312,7 @@ def wedge_translator_translator(a, b):
 
 
 def wedge_translator_motor(a, b):
-    """wedge_translator_motor = wedge(a, b)
+    """wedge_translator_motor = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1322,7 +1322,7 @@ def wedge_translator_motor(a, b):
 
 
 def wedge_motor_line(a, b):
-    """wedge_motor_line = wedge(a, b)
+    """wedge_motor_line = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1332,7 +1332,7 @@ def wedge_motor_line(a, b):
 
 
 def wedge_motor_point(a, b):
-    """wedge_motor_point = wedge(a, b)
+    """wedge_motor_point = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1342,7 +1342,7 @@ def wedge_motor_point(a, b):
 
 
 def wedge_motor_direction(a, b):
-    """wedge_motor_direction = wedge(a, b)
+    """wedge_motor_direction = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1352,7 +1352,7 @@ def wedge_motor_direction(a, b):
 
 
 def wedge_motor_rotor(a, b):
-    """wedge_motor_rotor = wedge(a, b)
+    """wedge_motor_rotor = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1362,7 +1362,7 @@ def wedge_motor_rotor(a, b):
 
 
 def wedge_motor_translator(a, b):
-    """wedge_motor_translator = wedge(a, b)
+    """wedge_motor_translator = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1372,7 +1372,7 @@ def wedge_motor_translator(a, b):
 
 
 def wedge_motor_motor(a, b):
-    """wedge_motor_motor = wedge(a, b)
+    """wedge_motor_motor = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1382,7 +1382,7 @@ def wedge_motor_motor(a, b):
 
 
 def join_line_point(a, b):
-    """join_line_point = join(a, b)
+    """join_line_point = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1392,7 +1392,7 @@ def join_line_point(a, b):
 
 
 def join_line_direction(a, b):
-    """join_line_direction = join(a, b)
+    """join_line_direction = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1402,7 +1402,7 @@ def join_line_direction(a, b):
 
 
 def join_line_rotor(a, b):
-    """join_line_rotor = join(a, b)
+    """join_line_rotor = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1412,7 +1412,7 @@ def join_line_rotor(a, b):
 
 
 def join_line_translator(a, b):
-    """join_line_translator = join(a, b)
+    """join_line_translator = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1422,7 +1422,7 @@ def join_line_translator(a, b):
 
 
 def join_line_motor(a, b):
-    """join_line_motor = join(a, b)
+    """join_line_motor = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1432,7 +1432,7 @@ def join_line_motor(a, b):
 
 
 def join_point_line(a, b):
-    """join_point_line = join(a, b)
+    """join_point_line = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1442,7 +1442,7 @@ def join_point_line(a, b):
 
 
 def join_point_point(a, b):
-    """join_point_point = join(a, b)
+    """join_point_point = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1452,7 +1452,7 @@ def join_point_point(a, b):
 
 
 def join_point_direction(a, b):
-    """join_point_direction = join(a, b)
+    """join_point_direction = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1462,7 +1462,7 @@ def join_point_direction(a, b):
 
 
 def join_point_rotor(a, b):
-    """join_point_rotor = join(a, b)
+    """join_point_rotor = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1472,7 +1472,7 @@ def join_point_rotor(a, b):
 
 
 def join_point_translator(a, b):
-    """join_point_translator = join(a, b)
+    """join_point_translator = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1482,7 +1482,7 @@ def join_point_translator(a, b):
 
 
 def join_point_motor(a, b):
-    """join_point_motor = join(a, b)
+    """join_point_motor = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1492,7 +1492,7 @@ def join_point_motor(a, b):
 
 
 def join_direction_line(a, b):
-    """join_direction_line = join(a, b)
+    """join_direction_line = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1502,7 +1502,7 @@ def join_direction_line(a, b):
 
 
 def join_direction_point(a, b):
-    """join_direction_point = join(a, b)
+    """join_direction_point = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1512,7 +1512,7 @@ def join_direction_point(a, b):
 
 
 def join_direction_direction(a, b):
-    """join_direction_direction = join(a, b)
+    """join_direction_direction = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1522,7 +1522,7 @@ def join_direction_direction(a, b):
 
 
 def join_direction_rotor(a, b):
-    """join_direction_rotor = join(a, b)
+    """join_direction_rotor = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1532,7 +1532,7 @@ def join_direction_rotor(a, b):
 
 
 def join_direction_translator(a, b):
-    """join_direction_translator = join(a, b)
+    """join_direction_translator = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1542,7 +1542,7 @@ def join_direction_translator(a, b):
 
 
 def join_direction_motor(a, b):
-    """join_direction_motor = join(a, b)
+    """join_direction_motor = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1552,7 +1552,7 @@ def join_direction_motor(a, b):
 
 
 def join_rotor_line(a, b):
-    """join_rotor_line = join(a, b)
+    """join_rotor_line = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1562,7 +1562,7 @@ def join_rotor_line(a, b):
 
 
 def join_rotor_point(a, b):
-    """join_rotor_point = join(a, b)
+    """join_rotor_point = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1572,7 +1572,7 @@ def join_rotor_point(a, b):
 
 
 def join_rotor_direction(a, b):
-    """join_rotor_direction = join(a, b)
+    """join_rotor_direction = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1582,7 +1582,7 @@ def join_rotor_direction(a, b):
 
 
 def join_rotor_translator(a, b):
-    """join_rotor_translator = join(a, b)
+    """join_rotor_translator = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1592,7 +1592,7 @@ def join_rotor_translator(a, b):
 
 
 def join_rotor_motor(a, b):
-    """join_rotor_motor = join(a, b)
+    """join_rotor_motor = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1602,7 +1602,7 @@ def join_rotor_motor(a, b):
 
 
 def join_translator_line(a, b):
-    """join_translator_line = join(a, b)
+    """join_translator_line = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1612,7 +1612,7 @@ def join_translator_line(a, b):
 
 
 def join_translator_point(a, b):
-    """join_translator_point = join(a, b)
+    """join_translator_point = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1622,7 +1622,7 @@ def join_translator_point(a, b):
 
 
 def join_translator_direction(a, b):
-    """join_translator_direction = join(a, b)
+    """join_translator_direction = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1632,7 +1632,7 @@ def join_translator_direction(a, b):
 
 
 def join_translator_rotor(a, b):
-    """join_translator_rotor = join(a, b)
+    """join_translator_rotor = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1642,7 +1642,7 @@ def join_translator_rotor(a, b):
 
 
 def join_translator_translator(a, b):
-    """join_translator_translator = join(a, b)
+    """join_translator_translator = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1652,7 +1652,7 @@ def join_translator_translator(a, b):
 
 
 def join_translator_motor(a, b):
-    """join_translator_motor = join(a, b)
+    """join_translator_motor = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1662,7 +1662,7 @@ def join_translator_motor(a, b):
 
 
 def join_motor_line(a, b):
-    """join_motor_line = join(a, b)
+    """join_motor_line = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1672,7 +1672,7 @@ def join_motor_line(a, b):
 
 
 def join_motor_point(a, b):
-    """join_motor_point = join(a, b)
+    """join_motor_point = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1682,7 +1682,7 @@ def join_motor_point(a, b):
 
 
 def join_motor_direction(a, b):
-    """join_motor_direction = join(a, b)
+    """join_motor_direction = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1692,7 +1692,7 @@ def join_motor_direction(a, b):
 
 
 def join_motor_rotor(a, b):
-    """join_motor_rotor = join(a, b)
+    """join_motor_rotor = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1702,7 +1702,7 @@ def join_motor_rotor(a, b):
 
 
 def join_motor_translator(a, b):
-    """join_motor_translator = join(a, b)
+    """join_motor_translator = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1712,7 +1712,7 @@ def join_motor_translator(a, b):
 
 
 def join_motor_motor(a, b):
-    """join_motor_motor = join(a, b)
+    """join_motor_motor = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1722,7 +1722,7 @@ def join_motor_motor(a, b):
 
 
 def lc_line_line(a, b):
-    """lc_line_line = lc(a, b)
+    """lc_line_line = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1732,7 +1732,7 @@ def lc_line_line(a, b):
 
 
 def lc_line_point(a, b):
-    """lc_line_point = lc(a, b)
+    """lc_line_point = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1742,7 +1742,7 @@ def lc_line_point(a, b):
 
 
 def lc_line_direction(a, b):
-    """lc_line_direction = lc(a, b)
+    """lc_line_direction = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1752,7 +1752,7 @@ def lc_line_direction(a, b):
 
 
 def lc_line_rotor(a, b):
-    """lc_line_rotor = lc(a, b)
+    """lc_line_rotor = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1762,7 +1762,7 @@ def lc_line_rotor(a, b):
 
 
 def lc_line_translator(a, b):
-    """lc_line_translator = lc(a, b)
+    """lc_line_translator = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1772,7 +1772,7 @@ def lc_line_translator(a, b):
 
 
 def lc_line_motor(a, b):
-    """lc_line_motor = lc(a, b)
+    """lc_line_motor = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1782,7 +1782,7 @@ def lc_line_motor(a, b):
 
 
 def lc_point_point(a, b):
-    """lc_point_point = lc(a, b)
+    """lc_point_point = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1792,7 +1792,7 @@ def lc_point_point(a, b):
 
 
 def lc_point_rotor(a, b):
-    """lc_point_rotor = lc(a, b)
+    """lc_point_rotor = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1802,7 +1802,7 @@ def lc_point_rotor(a, b):
 
 
 def lc_point_motor(a, b):
-    """lc_point_motor = lc(a, b)
+    """lc_point_motor = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1812,7 +1812,7 @@ def lc_point_motor(a, b):
 
 
 def lc_rotor_line(a, b):
-    """lc_rotor_line = lc(a, b)
+    """lc_rotor_line = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1822,7 +1822,7 @@ def lc_rotor_line(a, b):
 
 
 def lc_rotor_point(a, b):
-    """lc_rotor_point = lc(a, b)
+    """lc_rotor_point = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1832,7 +1832,7 @@ def lc_rotor_point(a, b):
 
 
 def lc_rotor_direction(a, b):
-    """lc_rotor_direction = lc(a, b)
+    """lc_rotor_direction = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1842,7 +1842,7 @@ def lc_rotor_direction(a, b):
 
 
 def lc_rotor_rotor(a, b):
-    """lc_rotor_rotor = lc(a, b)
+    """lc_rotor_rotor = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1852,7 +1852,7 @@ def lc_rotor_rotor(a, b):
 
 
 def lc_rotor_translator(a, b):
-    """lc_rotor_translator = lc(a, b)
+    """lc_rotor_translator = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1862,7 +1862,7 @@ def lc_rotor_translator(a, b):
 
 
 def lc_rotor_motor(a, b):
-    """lc_rotor_motor = lc(a, b)
+    """lc_rotor_motor = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1872,7 +1872,7 @@ def lc_rotor_motor(a, b):
 
 
 def lc_translator_line(a, b):
-    """lc_translator_line = lc(a, b)
+    """lc_translator_line = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1882,7 +1882,7 @@ def lc_translator_line(a, b):
 
 
 def lc_translator_point(a, b):
-    """lc_translator_point = lc(a, b)
+    """lc_translator_point = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1892,7 +1892,7 @@ def lc_translator_point(a, b):
 
 
 def lc_translator_direction(a, b):
-    """lc_translator_direction = lc(a, b)
+    """lc_translator_direction = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1902,7 +1902,7 @@ def lc_translator_direction(a, b):
 
 
 def lc_translator_rotor(a, b):
-    """lc_translator_rotor = lc(a, b)
+    """lc_translator_rotor = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1912,7 +1912,7 @@ def lc_translator_rotor(a, b):
 
 
 def lc_translator_translator(a, b):
-    """lc_translator_translator = lc(a, b)
+    """lc_translator_translator = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1922,7 +1922,7 @@ def lc_translator_translator(a, b):
 
 
 def lc_translator_motor(a, b):
-    """lc_translator_motor = lc(a, b)
+    """lc_translator_motor = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1932,7 +1932,7 @@ def lc_translator_motor(a, b):
 
 
 def lc_motor_line(a, b):
-    """lc_motor_line = lc(a, b)
+    """lc_motor_line = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1942,7 +1942,7 @@ def lc_motor_line(a, b):
 
 
 def lc_motor_point(a, b):
-    """lc_motor_point = lc(a, b)
+    """lc_motor_point = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1952,7 +1952,7 @@ def lc_motor_point(a, b):
 
 
 def lc_motor_direction(a, b):
-    """lc_motor_direction = lc(a, b)
+    """lc_motor_direction = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1962,7 +1962,7 @@ def lc_motor_direction(a, b):
 
 
 def lc_motor_rotor(a, b):
-    """lc_motor_rotor = lc(a, b)
+    """lc_motor_rotor = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1972,7 +1972,7 @@ def lc_motor_rotor(a, b):
 
 
 def lc_motor_translator(a, b):
-    """lc_motor_translator = lc(a, b)
+    """lc_motor_translator = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1982,7 +1982,7 @@ def lc_motor_translator(a, b):
 
 
 def lc_motor_motor(a, b):
-    """lc_motor_motor = lc(a, b)
+    """lc_motor_motor = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions

@@ -2278,7 +2278,7 @@ impl core::ops::Shr<Direction> for Point {
     }
 }
 
-/// point_from_coords = e12 + x*e20 + y*e01
+/// point_from_coords = e12 + x * e20 + y * e01
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: none
@@ -2292,7 +2292,7 @@ pub fn point_from_coords(x: f64, y: f64) -> Point {
     }
 }
 
-/// direction_from_coords = x*e20 + y*e01
+/// direction_from_coords = x * e20 + y * e01
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: none
@@ -2302,7 +2302,7 @@ pub fn direction_from_coords(x: f64, y: f64) -> Direction {
     Direction { e01: y, e20: x }
 }
 
-/// line_from_normal_distance = nx*e1 + ny*e2 - delta*e0
+/// line_from_normal_distance = nx * e1 + ny * e2 - delta * e0
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 1 neg
@@ -2316,7 +2316,7 @@ pub fn line_from_normal_distance(nx: f64, ny: f64, delta: f64) -> Line {
     }
 }
 
-/// rotor_from_point_angle = cos(phi/2) - sin(phi/2)*P  [assuming P:unit]
+/// rotor_from_point_angle = cos(phi / 2) - sin(phi / 2) * P  [assuming P:unit]
 /// seed: division by a versor, eq. (59); geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 3 neg, 1 cos, 1 sin
@@ -2334,7 +2334,7 @@ pub fn rotor_from_point_angle(p: Point, phi: f64) -> Motor {
     }
 }
 
-/// translator_from_vector = 1 - (x*e01 - y*e20)/2
+/// translator_from_vector = 1 - (x * e01 - y * e20) / 2
 /// seed: division by a versor, eq. (59); geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 neg
@@ -2537,7 +2537,7 @@ pub fn distance_points(p: Point, q: Point) -> f64 {
 /// seed: exp, eq. (103), (108)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 4 mul, 1 div, 1 sqrt, 1 cos, 1 select, 1 sin (general path)
-/// ops when _d3 < 0.01: 15 mul, 6 add, 1 sqrt, 1 cos, 1 select
+/// ops when _d3 &lt; 0.01: 15 mul, 6 add, 1 sqrt, 1 cos, 1 select
 #[inline]
 #[must_use]
 pub fn exp_bivector(b: Point) -> Motor {
@@ -2582,8 +2582,8 @@ pub fn exp_bivector(b: Point) -> Motor {
 /// seed: log, eq. (109)-(114)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 5 mul, 1 div, 1 sqrt, 1 acos, 2 select (general path)
-/// ops when M.s < 0.0: 5 mul, 1 add, 1 div, 1 sqrt, 1 acos, 2 select
-/// ops when _d4 < 0.01: 16 mul, 6 add, 1 acos, 2 select
+/// ops when M.s &lt; 0.0: 5 mul, 1 add, 1 div, 1 sqrt, 1 acos, 2 select
+/// ops when _d4 &lt; 0.01: 16 mul, 6 add, 1 acos, 2 select
 #[inline]
 #[must_use]
 pub fn log_motor(m: Motor) -> Point {
@@ -2629,7 +2629,7 @@ pub fn log_motor(m: Motor) -> Point {
 /// seed: sqrt, eq. (90)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 5 mul, 1 add, 1 div, 1 sqrt, 1 select (general path)
-/// ops when M.s < 0.0: 6 mul, 1 add, 2 div, 1 sqrt, 1 select
+/// ops when M.s &lt; 0.0: 6 mul, 1 add, 2 div, 1 sqrt, 1 select
 #[inline]
 #[must_use]
 pub fn sqrt_motor(m: Motor) -> Motor {
@@ -2653,9 +2653,9 @@ pub fn sqrt_motor(m: Motor) -> Motor {
 /// seed: M^t = exp(t log M), eq. (103), (109)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 15 mul, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
-/// ops when M.s < 0.0: 15 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-/// ops when _d5 < 0.01: 26 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-/// ops when _d12 < 0.01: 26 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+/// ops when M.s &lt; 0.0: 15 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+/// ops when _d5 &lt; 0.01: 26 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+/// ops when _d12 &lt; 0.01: 26 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
 #[inline]
 #[must_use]
 pub fn interpolate_motor(m: Motor, t: f64) -> Motor {
@@ -2732,9 +2732,9 @@ pub fn interpolate_motor(m: Motor, t: f64) -> Motor {
 /// seed: log, eq. (109)-(114); exp, eq. (103), (108)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 10 mul, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
-/// ops when _d3 < 0.01: 21 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
-/// ops when _d5 < 0.0: 10 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-/// ops when _d9 < 0.01: 21 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+/// ops when _d3 &lt; 0.01: 21 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+/// ops when _d5 &lt; 0.0: 10 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+/// ops when _d9 &lt; 0.01: 21 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 #[inline]
 #[must_use]
 pub fn log_of_exp(b: Point) -> Point {
@@ -2810,9 +2810,9 @@ pub fn log_of_exp(b: Point) -> Point {
 /// seed: exp, eq. (103), (108); log, eq. (109)-(114)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 10 mul, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
-/// ops when M.s < 0.0: 10 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-/// ops when _d4 < 0.01: 21 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-/// ops when _d11 < 0.01: 21 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+/// ops when M.s &lt; 0.0: 10 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+/// ops when _d4 &lt; 0.01: 21 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+/// ops when _d11 &lt; 0.01: 21 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
 #[inline]
 #[must_use]
 pub fn exp_of_log(m: Motor) -> Motor {
@@ -2889,7 +2889,7 @@ pub fn exp_of_log(m: Motor) -> Motor {
 /// seed: geometric product, eq. (27); sqrt, eq. (90)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 17 mul, 2 add, 1 div, 1 sqrt, 1 select (general path)
-/// ops when M.s < 0.0: 17 mul, 2 add, 2 div, 1 sqrt, 1 select
+/// ops when M.s &lt; 0.0: 17 mul, 2 add, 2 div, 1 sqrt, 1 select
 #[inline]
 #[must_use]
 pub fn sqrt_squared(m: Motor) -> Motor {
@@ -2910,7 +2910,7 @@ pub fn sqrt_squared(m: Motor) -> Motor {
     }
 }
 
-/// gp_line_line = gp(a, b)
+/// gp_line_line = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 8 mul, 4 add
@@ -2925,7 +2925,7 @@ pub fn gp_line_line(a: Line, b: Line) -> Motor {
     }
 }
 
-/// gp_line_point = gp(a, b)
+/// gp_line_point = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add, 1 neg
@@ -2940,7 +2940,7 @@ pub fn gp_line_point(a: Line, b: Point) -> Flector {
     }
 }
 
-/// gp_line_direction = gp(a, b)
+/// gp_line_direction = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 2 add
@@ -2955,7 +2955,7 @@ pub fn gp_line_direction(a: Line, b: Direction) -> Flector {
     }
 }
 
-/// gp_line_rotor = gp(a, b)
+/// gp_line_rotor = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 2 add
@@ -2970,7 +2970,7 @@ pub fn gp_line_rotor(a: Line, b: Rotor) -> Flector {
     }
 }
 
-/// gp_line_translator = gp(a, b)
+/// gp_line_translator = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add
@@ -2985,7 +2985,7 @@ pub fn gp_line_translator(a: Line, b: Translator) -> Flector {
     }
 }
 
-/// gp_line_motor = gp(a, b)
+/// gp_line_motor = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 10 mul, 6 add
@@ -3000,7 +3000,7 @@ pub fn gp_line_motor(a: Line, b: Motor) -> Flector {
     }
 }
 
-/// gp_point_line = gp(a, b)
+/// gp_point_line = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add, 1 neg
@@ -3015,7 +3015,7 @@ pub fn gp_point_line(a: Point, b: Line) -> Flector {
     }
 }
 
-/// gp_point_point = gp(a, b)
+/// gp_point_point = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 2 add, 1 neg
@@ -3029,7 +3029,7 @@ pub fn gp_point_point(a: Point, b: Point) -> Translator {
     }
 }
 
-/// gp_point_direction = gp(a, b)
+/// gp_point_direction = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 neg
@@ -3042,7 +3042,7 @@ pub fn gp_point_direction(a: Point, b: Direction) -> Direction {
     }
 }
 
-/// gp_point_rotor = gp(a, b)
+/// gp_point_rotor = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 2 add, 1 neg
@@ -3057,7 +3057,7 @@ pub fn gp_point_rotor(a: Point, b: Rotor) -> Motor {
     }
 }
 
-/// gp_point_translator = gp(a, b)
+/// gp_point_translator = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 2 add
@@ -3071,7 +3071,7 @@ pub fn gp_point_translator(a: Point, b: Translator) -> Point {
     }
 }
 
-/// gp_point_motor = gp(a, b)
+/// gp_point_motor = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 8 mul, 4 add, 1 neg
@@ -3086,7 +3086,7 @@ pub fn gp_point_motor(a: Point, b: Motor) -> Motor {
     }
 }
 
-/// gp_direction_line = gp(a, b)
+/// gp_direction_line = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 2 add
@@ -3101,7 +3101,7 @@ pub fn gp_direction_line(a: Direction, b: Line) -> Flector {
     }
 }
 
-/// gp_direction_point = gp(a, b)
+/// gp_direction_point = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 neg
@@ -3114,7 +3114,7 @@ pub fn gp_direction_point(a: Direction, b: Point) -> Direction {
     }
 }
 
-/// gp_direction_rotor = gp(a, b)
+/// gp_direction_rotor = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 2 add
@@ -3127,7 +3127,7 @@ pub fn gp_direction_rotor(a: Direction, b: Rotor) -> Direction {
     }
 }
 
-/// gp_direction_translator = gp(a, b)
+/// gp_direction_translator = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 2 mul
@@ -3140,7 +3140,7 @@ pub fn gp_direction_translator(a: Direction, b: Translator) -> Direction {
     }
 }
 
-/// gp_direction_motor = gp(a, b)
+/// gp_direction_motor = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 2 add
@@ -3153,7 +3153,7 @@ pub fn gp_direction_motor(a: Direction, b: Motor) -> Direction {
     }
 }
 
-/// gp_rotor_line = gp(a, b)
+/// gp_rotor_line = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 2 add
@@ -3168,7 +3168,7 @@ pub fn gp_rotor_line(a: Rotor, b: Line) -> Flector {
     }
 }
 
-/// gp_rotor_point = gp(a, b)
+/// gp_rotor_point = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 2 add, 1 neg
@@ -3183,7 +3183,7 @@ pub fn gp_rotor_point(a: Rotor, b: Point) -> Motor {
     }
 }
 
-/// gp_rotor_direction = gp(a, b)
+/// gp_rotor_direction = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 2 add
@@ -3196,7 +3196,7 @@ pub fn gp_rotor_direction(a: Rotor, b: Direction) -> Direction {
     }
 }
 
-/// gp_rotor_rotor = gp(a, b)
+/// gp_rotor_rotor = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 2 add
@@ -3209,7 +3209,7 @@ pub fn gp_rotor_rotor(a: Rotor, b: Rotor) -> Rotor {
     }
 }
 
-/// gp_rotor_translator = gp(a, b)
+/// gp_rotor_translator = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 2 add
@@ -3224,7 +3224,7 @@ pub fn gp_rotor_translator(a: Rotor, b: Translator) -> Motor {
     }
 }
 
-/// gp_rotor_motor = gp(a, b)
+/// gp_rotor_motor = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 8 mul, 4 add
@@ -3239,7 +3239,7 @@ pub fn gp_rotor_motor(a: Rotor, b: Motor) -> Motor {
     }
 }
 
-/// gp_translator_line = gp(a, b)
+/// gp_translator_line = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add
@@ -3254,7 +3254,7 @@ pub fn gp_translator_line(a: Translator, b: Line) -> Flector {
     }
 }
 
-/// gp_translator_point = gp(a, b)
+/// gp_translator_point = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 2 add
@@ -3268,7 +3268,7 @@ pub fn gp_translator_point(a: Translator, b: Point) -> Point {
     }
 }
 
-/// gp_translator_direction = gp(a, b)
+/// gp_translator_direction = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 2 mul
@@ -3281,7 +3281,7 @@ pub fn gp_translator_direction(a: Translator, b: Direction) -> Direction {
     }
 }
 
-/// gp_translator_rotor = gp(a, b)
+/// gp_translator_rotor = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 2 add
@@ -3296,7 +3296,7 @@ pub fn gp_translator_rotor(a: Translator, b: Rotor) -> Motor {
     }
 }
 
-/// gp_translator_translator = gp(a, b)
+/// gp_translator_translator = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 2 add
@@ -3310,7 +3310,7 @@ pub fn gp_translator_translator(a: Translator, b: Translator) -> Translator {
     }
 }
 
-/// gp_translator_motor = gp(a, b)
+/// gp_translator_motor = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 8 mul, 4 add
@@ -3325,7 +3325,7 @@ pub fn gp_translator_motor(a: Translator, b: Motor) -> Motor {
     }
 }
 
-/// gp_motor_line = gp(a, b)
+/// gp_motor_line = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 10 mul, 6 add
@@ -3340,7 +3340,7 @@ pub fn gp_motor_line(a: Motor, b: Line) -> Flector {
     }
 }
 
-/// gp_motor_point = gp(a, b)
+/// gp_motor_point = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 8 mul, 4 add, 1 neg
@@ -3355,7 +3355,7 @@ pub fn gp_motor_point(a: Motor, b: Point) -> Motor {
     }
 }
 
-/// gp_motor_direction = gp(a, b)
+/// gp_motor_direction = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 2 add
@@ -3368,7 +3368,7 @@ pub fn gp_motor_direction(a: Motor, b: Direction) -> Direction {
     }
 }
 
-/// gp_motor_rotor = gp(a, b)
+/// gp_motor_rotor = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 8 mul, 4 add
@@ -3383,7 +3383,7 @@ pub fn gp_motor_rotor(a: Motor, b: Rotor) -> Motor {
     }
 }
 
-/// gp_motor_translator = gp(a, b)
+/// gp_motor_translator = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 8 mul, 4 add
@@ -3398,7 +3398,7 @@ pub fn gp_motor_translator(a: Motor, b: Translator) -> Motor {
     }
 }
 
-/// gp_motor_motor = gp(a, b)
+/// gp_motor_motor = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 8 add
@@ -3421,7 +3421,7 @@ pub fn gp_motor_motor(a: Motor, b: Motor) -> Motor {
     }
 }
 
-/// wedge_line_line = wedge(a, b)
+/// wedge_line_line = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 3 add
@@ -3435,7 +3435,7 @@ pub fn wedge_line_line(a: Line, b: Line) -> Point {
     }
 }
 
-/// wedge_line_point = wedge(a, b)
+/// wedge_line_point = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add
@@ -3447,7 +3447,7 @@ pub fn wedge_line_point(a: Line, b: Point) -> Pseudoscalar {
     }
 }
 
-/// wedge_line_direction = wedge(a, b)
+/// wedge_line_direction = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 add
@@ -3459,7 +3459,7 @@ pub fn wedge_line_direction(a: Line, b: Direction) -> Pseudoscalar {
     }
 }
 
-/// wedge_line_rotor = wedge(a, b)
+/// wedge_line_rotor = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -3474,7 +3474,7 @@ pub fn wedge_line_rotor(a: Line, b: Rotor) -> Flector {
     }
 }
 
-/// wedge_line_translator = wedge(a, b)
+/// wedge_line_translator = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 1 add
@@ -3489,7 +3489,7 @@ pub fn wedge_line_translator(a: Line, b: Translator) -> Flector {
     }
 }
 
-/// wedge_line_motor = wedge(a, b)
+/// wedge_line_motor = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 2 add
@@ -3504,7 +3504,7 @@ pub fn wedge_line_motor(a: Line, b: Motor) -> Flector {
     }
 }
 
-/// wedge_point_line = wedge(a, b)
+/// wedge_point_line = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add
@@ -3516,7 +3516,7 @@ pub fn wedge_point_line(a: Point, b: Line) -> Pseudoscalar {
     }
 }
 
-/// wedge_point_rotor = wedge(a, b)
+/// wedge_point_rotor = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -3530,7 +3530,7 @@ pub fn wedge_point_rotor(a: Point, b: Rotor) -> Point {
     }
 }
 
-/// wedge_point_translator = wedge(a, b)
+/// wedge_point_translator = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -3544,7 +3544,7 @@ pub fn wedge_point_translator(a: Point, b: Translator) -> Point {
     }
 }
 
-/// wedge_point_motor = wedge(a, b)
+/// wedge_point_motor = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -3558,7 +3558,7 @@ pub fn wedge_point_motor(a: Point, b: Motor) -> Point {
     }
 }
 
-/// wedge_direction_line = wedge(a, b)
+/// wedge_direction_line = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 add
@@ -3570,7 +3570,7 @@ pub fn wedge_direction_line(a: Direction, b: Line) -> Pseudoscalar {
     }
 }
 
-/// wedge_direction_rotor = wedge(a, b)
+/// wedge_direction_rotor = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 2 mul
@@ -3583,7 +3583,7 @@ pub fn wedge_direction_rotor(a: Direction, b: Rotor) -> Direction {
     }
 }
 
-/// wedge_direction_translator = wedge(a, b)
+/// wedge_direction_translator = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 2 mul
@@ -3596,7 +3596,7 @@ pub fn wedge_direction_translator(a: Direction, b: Translator) -> Direction {
     }
 }
 
-/// wedge_direction_motor = wedge(a, b)
+/// wedge_direction_motor = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 2 mul
@@ -3609,7 +3609,7 @@ pub fn wedge_direction_motor(a: Direction, b: Motor) -> Direction {
     }
 }
 
-/// wedge_rotor_line = wedge(a, b)
+/// wedge_rotor_line = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -3624,7 +3624,7 @@ pub fn wedge_rotor_line(a: Rotor, b: Line) -> Flector {
     }
 }
 
-/// wedge_rotor_point = wedge(a, b)
+/// wedge_rotor_point = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -3638,7 +3638,7 @@ pub fn wedge_rotor_point(a: Rotor, b: Point) -> Point {
     }
 }
 
-/// wedge_rotor_direction = wedge(a, b)
+/// wedge_rotor_direction = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 2 mul
@@ -3651,7 +3651,7 @@ pub fn wedge_rotor_direction(a: Rotor, b: Direction) -> Direction {
     }
 }
 
-/// wedge_rotor_rotor = wedge(a, b)
+/// wedge_rotor_rotor = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 1 add
@@ -3664,7 +3664,7 @@ pub fn wedge_rotor_rotor(a: Rotor, b: Rotor) -> Rotor {
     }
 }
 
-/// wedge_rotor_translator = wedge(a, b)
+/// wedge_rotor_translator = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -3679,7 +3679,7 @@ pub fn wedge_rotor_translator(a: Rotor, b: Translator) -> Motor {
     }
 }
 
-/// wedge_rotor_motor = wedge(a, b)
+/// wedge_rotor_motor = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 1 add
@@ -3694,7 +3694,7 @@ pub fn wedge_rotor_motor(a: Rotor, b: Motor) -> Motor {
     }
 }
 
-/// wedge_translator_line = wedge(a, b)
+/// wedge_translator_line = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 1 add
@@ -3709,7 +3709,7 @@ pub fn wedge_translator_line(a: Translator, b: Line) -> Flector {
     }
 }
 
-/// wedge_translator_point = wedge(a, b)
+/// wedge_translator_point = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -3723,7 +3723,7 @@ pub fn wedge_translator_point(a: Translator, b: Point) -> Point {
     }
 }
 
-/// wedge_translator_direction = wedge(a, b)
+/// wedge_translator_direction = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 2 mul
@@ -3736,7 +3736,7 @@ pub fn wedge_translator_direction(a: Translator, b: Direction) -> Direction {
     }
 }
 
-/// wedge_translator_rotor = wedge(a, b)
+/// wedge_translator_rotor = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -3751,7 +3751,7 @@ pub fn wedge_translator_rotor(a: Translator, b: Rotor) -> Motor {
     }
 }
 
-/// wedge_translator_translator = wedge(a, b)
+/// wedge_translator_translator = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 2 add
@@ -3765,7 +3765,7 @@ pub fn wedge_translator_translator(a: Translator, b: Translator) -> Translator {
     }
 }
 
-/// wedge_translator_motor = wedge(a, b)
+/// wedge_translator_motor = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 2 add
@@ -3780,7 +3780,7 @@ pub fn wedge_translator_motor(a: Translator, b: Motor) -> Motor {
     }
 }
 
-/// wedge_motor_line = wedge(a, b)
+/// wedge_motor_line = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 2 add
@@ -3795,7 +3795,7 @@ pub fn wedge_motor_line(a: Motor, b: Line) -> Flector {
     }
 }
 
-/// wedge_motor_point = wedge(a, b)
+/// wedge_motor_point = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -3809,7 +3809,7 @@ pub fn wedge_motor_point(a: Motor, b: Point) -> Point {
     }
 }
 
-/// wedge_motor_direction = wedge(a, b)
+/// wedge_motor_direction = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 2 mul
@@ -3822,7 +3822,7 @@ pub fn wedge_motor_direction(a: Motor, b: Direction) -> Direction {
     }
 }
 
-/// wedge_motor_rotor = wedge(a, b)
+/// wedge_motor_rotor = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 1 add
@@ -3837,7 +3837,7 @@ pub fn wedge_motor_rotor(a: Motor, b: Rotor) -> Motor {
     }
 }
 
-/// wedge_motor_translator = wedge(a, b)
+/// wedge_motor_translator = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 2 add
@@ -3852,7 +3852,7 @@ pub fn wedge_motor_translator(a: Motor, b: Translator) -> Motor {
     }
 }
 
-/// wedge_motor_motor = wedge(a, b)
+/// wedge_motor_motor = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add
@@ -3867,7 +3867,7 @@ pub fn wedge_motor_motor(a: Motor, b: Motor) -> Motor {
     }
 }
 
-/// join_line_point = join(a, b)
+/// join_line_point = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add
@@ -3877,7 +3877,7 @@ pub fn join_line_point(a: Line, b: Point) -> f64 {
     _fma(a.e0, b.e12, _fma(a.e1, b.e20, a.e2 * b.e01))
 }
 
-/// join_line_direction = join(a, b)
+/// join_line_direction = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 add
@@ -3887,7 +3887,7 @@ pub fn join_line_direction(a: Line, b: Direction) -> f64 {
     _fma(a.e1, b.e20, a.e2 * b.e01)
 }
 
-/// join_line_rotor = join(a, b)
+/// join_line_rotor = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 1 mul
@@ -3897,7 +3897,7 @@ pub fn join_line_rotor(a: Line, b: Rotor) -> f64 {
     a.e0 * b.e12
 }
 
-/// join_line_translator = join(a, b)
+/// join_line_translator = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 add
@@ -3907,7 +3907,7 @@ pub fn join_line_translator(a: Line, b: Translator) -> f64 {
     _fma(a.e1, b.e20, a.e2 * b.e01)
 }
 
-/// join_line_motor = join(a, b)
+/// join_line_motor = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add
@@ -3917,7 +3917,7 @@ pub fn join_line_motor(a: Line, b: Motor) -> f64 {
     _fma(a.e0, b.e12, _fma(a.e1, b.e20, a.e2 * b.e01))
 }
 
-/// join_point_line = join(a, b)
+/// join_point_line = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add
@@ -3927,7 +3927,7 @@ pub fn join_point_line(a: Point, b: Line) -> f64 {
     _fma(a.e01, b.e2, _fma(a.e20, b.e1, a.e12 * b.e0))
 }
 
-/// join_point_point = join(a, b)
+/// join_point_point = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 3 add
@@ -3941,7 +3941,7 @@ pub fn join_point_point(a: Point, b: Point) -> Line {
     }
 }
 
-/// join_point_direction = join(a, b)
+/// join_point_direction = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 1 add, 1 neg
@@ -3955,7 +3955,7 @@ pub fn join_point_direction(a: Point, b: Direction) -> Line {
     }
 }
 
-/// join_point_rotor = join(a, b)
+/// join_point_rotor = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 neg
@@ -3969,7 +3969,7 @@ pub fn join_point_rotor(a: Point, b: Rotor) -> Line {
     }
 }
 
-/// join_point_translator = join(a, b)
+/// join_point_translator = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 1 add, 1 neg
@@ -3983,7 +3983,7 @@ pub fn join_point_translator(a: Point, b: Translator) -> Line {
     }
 }
 
-/// join_point_motor = join(a, b)
+/// join_point_motor = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 3 add
@@ -3997,7 +3997,7 @@ pub fn join_point_motor(a: Point, b: Motor) -> Line {
     }
 }
 
-/// join_direction_line = join(a, b)
+/// join_direction_line = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 add
@@ -4007,7 +4007,7 @@ pub fn join_direction_line(a: Direction, b: Line) -> f64 {
     _fma(a.e01, b.e2, a.e20 * b.e1)
 }
 
-/// join_direction_point = join(a, b)
+/// join_direction_point = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 1 add, 1 neg
@@ -4021,7 +4021,7 @@ pub fn join_direction_point(a: Direction, b: Point) -> Line {
     }
 }
 
-/// join_direction_direction = join(a, b)
+/// join_direction_direction = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 add
@@ -4035,7 +4035,7 @@ pub fn join_direction_direction(a: Direction, b: Direction) -> Line {
     }
 }
 
-/// join_direction_rotor = join(a, b)
+/// join_direction_rotor = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 neg
@@ -4049,7 +4049,7 @@ pub fn join_direction_rotor(a: Direction, b: Rotor) -> Line {
     }
 }
 
-/// join_direction_translator = join(a, b)
+/// join_direction_translator = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 add
@@ -4063,7 +4063,7 @@ pub fn join_direction_translator(a: Direction, b: Translator) -> Line {
     }
 }
 
-/// join_direction_motor = join(a, b)
+/// join_direction_motor = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 1 add, 1 neg
@@ -4077,7 +4077,7 @@ pub fn join_direction_motor(a: Direction, b: Motor) -> Line {
     }
 }
 
-/// join_rotor_line = join(a, b)
+/// join_rotor_line = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 1 mul
@@ -4087,7 +4087,7 @@ pub fn join_rotor_line(a: Rotor, b: Line) -> f64 {
     a.e12 * b.e0
 }
 
-/// join_rotor_point = join(a, b)
+/// join_rotor_point = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 neg
@@ -4101,7 +4101,7 @@ pub fn join_rotor_point(a: Rotor, b: Point) -> Line {
     }
 }
 
-/// join_rotor_direction = join(a, b)
+/// join_rotor_direction = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 neg
@@ -4115,7 +4115,7 @@ pub fn join_rotor_direction(a: Rotor, b: Direction) -> Line {
     }
 }
 
-/// join_rotor_translator = join(a, b)
+/// join_rotor_translator = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 neg
@@ -4129,7 +4129,7 @@ pub fn join_rotor_translator(a: Rotor, b: Translator) -> Line {
     }
 }
 
-/// join_rotor_motor = join(a, b)
+/// join_rotor_motor = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 neg
@@ -4143,7 +4143,7 @@ pub fn join_rotor_motor(a: Rotor, b: Motor) -> Line {
     }
 }
 
-/// join_translator_line = join(a, b)
+/// join_translator_line = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 add
@@ -4153,7 +4153,7 @@ pub fn join_translator_line(a: Translator, b: Line) -> f64 {
     _fma(a.e01, b.e2, a.e20 * b.e1)
 }
 
-/// join_translator_point = join(a, b)
+/// join_translator_point = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 1 add, 1 neg
@@ -4167,7 +4167,7 @@ pub fn join_translator_point(a: Translator, b: Point) -> Line {
     }
 }
 
-/// join_translator_direction = join(a, b)
+/// join_translator_direction = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 add
@@ -4181,7 +4181,7 @@ pub fn join_translator_direction(a: Translator, b: Direction) -> Line {
     }
 }
 
-/// join_translator_rotor = join(a, b)
+/// join_translator_rotor = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 neg
@@ -4195,7 +4195,7 @@ pub fn join_translator_rotor(a: Translator, b: Rotor) -> Line {
     }
 }
 
-/// join_translator_translator = join(a, b)
+/// join_translator_translator = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 add
@@ -4209,7 +4209,7 @@ pub fn join_translator_translator(a: Translator, b: Translator) -> Line {
     }
 }
 
-/// join_translator_motor = join(a, b)
+/// join_translator_motor = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 1 add, 1 neg
@@ -4223,7 +4223,7 @@ pub fn join_translator_motor(a: Translator, b: Motor) -> Line {
     }
 }
 
-/// join_motor_line = join(a, b)
+/// join_motor_line = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add
@@ -4233,7 +4233,7 @@ pub fn join_motor_line(a: Motor, b: Line) -> f64 {
     _fma(a.e01, b.e2, _fma(a.e20, b.e1, a.e12 * b.e0))
 }
 
-/// join_motor_point = join(a, b)
+/// join_motor_point = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 3 add
@@ -4247,7 +4247,7 @@ pub fn join_motor_point(a: Motor, b: Point) -> Line {
     }
 }
 
-/// join_motor_direction = join(a, b)
+/// join_motor_direction = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 1 add, 1 neg
@@ -4261,7 +4261,7 @@ pub fn join_motor_direction(a: Motor, b: Direction) -> Line {
     }
 }
 
-/// join_motor_rotor = join(a, b)
+/// join_motor_rotor = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 neg
@@ -4275,7 +4275,7 @@ pub fn join_motor_rotor(a: Motor, b: Rotor) -> Line {
     }
 }
 
-/// join_motor_translator = join(a, b)
+/// join_motor_translator = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 1 add, 1 neg
@@ -4289,7 +4289,7 @@ pub fn join_motor_translator(a: Motor, b: Translator) -> Line {
     }
 }
 
-/// join_motor_motor = join(a, b)
+/// join_motor_motor = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 3 add
@@ -4303,7 +4303,7 @@ pub fn join_motor_motor(a: Motor, b: Motor) -> Line {
     }
 }
 
-/// lc_line_line = lc(a, b)
+/// lc_line_line = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 add
@@ -4313,7 +4313,7 @@ pub fn lc_line_line(a: Line, b: Line) -> f64 {
     _fma(a.e2, b.e2, a.e1 * b.e1)
 }
 
-/// lc_line_point = lc(a, b)
+/// lc_line_point = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 1 add, 1 neg
@@ -4327,7 +4327,7 @@ pub fn lc_line_point(a: Line, b: Point) -> Line {
     }
 }
 
-/// lc_line_direction = lc(a, b)
+/// lc_line_direction = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 add
@@ -4341,7 +4341,7 @@ pub fn lc_line_direction(a: Line, b: Direction) -> Line {
     }
 }
 
-/// lc_line_rotor = lc(a, b)
+/// lc_line_rotor = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 neg
@@ -4355,7 +4355,7 @@ pub fn lc_line_rotor(a: Line, b: Rotor) -> Line {
     }
 }
 
-/// lc_line_translator = lc(a, b)
+/// lc_line_translator = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 add
@@ -4369,7 +4369,7 @@ pub fn lc_line_translator(a: Line, b: Translator) -> Line {
     }
 }
 
-/// lc_line_motor = lc(a, b)
+/// lc_line_motor = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 1 add, 1 neg
@@ -4383,7 +4383,7 @@ pub fn lc_line_motor(a: Line, b: Motor) -> Line {
     }
 }
 
-/// lc_point_point = lc(a, b)
+/// lc_point_point = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 1 mul, 1 neg
@@ -4393,7 +4393,7 @@ pub fn lc_point_point(a: Point, b: Point) -> f64 {
     -(a.e12 * b.e12)
 }
 
-/// lc_point_rotor = lc(a, b)
+/// lc_point_rotor = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 1 mul, 1 neg
@@ -4403,7 +4403,7 @@ pub fn lc_point_rotor(a: Point, b: Rotor) -> f64 {
     -(a.e12 * b.e12)
 }
 
-/// lc_point_motor = lc(a, b)
+/// lc_point_motor = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 1 mul, 1 neg
@@ -4413,7 +4413,7 @@ pub fn lc_point_motor(a: Point, b: Motor) -> f64 {
     -(a.e12 * b.e12)
 }
 
-/// lc_rotor_line = lc(a, b)
+/// lc_rotor_line = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -4427,7 +4427,7 @@ pub fn lc_rotor_line(a: Rotor, b: Line) -> Line {
     }
 }
 
-/// lc_rotor_point = lc(a, b)
+/// lc_rotor_point = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 1 neg
@@ -4442,7 +4442,7 @@ pub fn lc_rotor_point(a: Rotor, b: Point) -> Motor {
     }
 }
 
-/// lc_rotor_direction = lc(a, b)
+/// lc_rotor_direction = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 2 mul
@@ -4455,7 +4455,7 @@ pub fn lc_rotor_direction(a: Rotor, b: Direction) -> Direction {
     }
 }
 
-/// lc_rotor_rotor = lc(a, b)
+/// lc_rotor_rotor = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 1 add
@@ -4468,7 +4468,7 @@ pub fn lc_rotor_rotor(a: Rotor, b: Rotor) -> Rotor {
     }
 }
 
-/// lc_rotor_translator = lc(a, b)
+/// lc_rotor_translator = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -4482,7 +4482,7 @@ pub fn lc_rotor_translator(a: Rotor, b: Translator) -> Translator {
     }
 }
 
-/// lc_rotor_motor = lc(a, b)
+/// lc_rotor_motor = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 1 add
@@ -4497,7 +4497,7 @@ pub fn lc_rotor_motor(a: Rotor, b: Motor) -> Motor {
     }
 }
 
-/// lc_translator_line = lc(a, b)
+/// lc_translator_line = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -4511,7 +4511,7 @@ pub fn lc_translator_line(a: Translator, b: Line) -> Line {
     }
 }
 
-/// lc_translator_point = lc(a, b)
+/// lc_translator_point = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -4525,7 +4525,7 @@ pub fn lc_translator_point(a: Translator, b: Point) -> Point {
     }
 }
 
-/// lc_translator_direction = lc(a, b)
+/// lc_translator_direction = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 2 mul
@@ -4538,7 +4538,7 @@ pub fn lc_translator_direction(a: Translator, b: Direction) -> Direction {
     }
 }
 
-/// lc_translator_rotor = lc(a, b)
+/// lc_translator_rotor = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 2 mul
@@ -4551,7 +4551,7 @@ pub fn lc_translator_rotor(a: Translator, b: Rotor) -> Rotor {
     }
 }
 
-/// lc_translator_translator = lc(a, b)
+/// lc_translator_translator = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -4565,7 +4565,7 @@ pub fn lc_translator_translator(a: Translator, b: Translator) -> Translator {
     }
 }
 
-/// lc_translator_motor = lc(a, b)
+/// lc_translator_motor = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -4580,7 +4580,7 @@ pub fn lc_translator_motor(a: Translator, b: Motor) -> Motor {
     }
 }
 
-/// lc_motor_line = lc(a, b)
+/// lc_motor_line = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -4594,7 +4594,7 @@ pub fn lc_motor_line(a: Motor, b: Line) -> Line {
     }
 }
 
-/// lc_motor_point = lc(a, b)
+/// lc_motor_point = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 1 neg
@@ -4609,7 +4609,7 @@ pub fn lc_motor_point(a: Motor, b: Point) -> Motor {
     }
 }
 
-/// lc_motor_direction = lc(a, b)
+/// lc_motor_direction = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 2 mul
@@ -4622,7 +4622,7 @@ pub fn lc_motor_direction(a: Motor, b: Direction) -> Direction {
     }
 }
 
-/// lc_motor_rotor = lc(a, b)
+/// lc_motor_rotor = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 1 add
@@ -4635,7 +4635,7 @@ pub fn lc_motor_rotor(a: Motor, b: Rotor) -> Rotor {
     }
 }
 
-/// lc_motor_translator = lc(a, b)
+/// lc_motor_translator = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -4649,7 +4649,7 @@ pub fn lc_motor_translator(a: Motor, b: Translator) -> Translator {
     }
 }
 
-/// lc_motor_motor = lc(a, b)
+/// lc_motor_motor = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 1 add
@@ -5367,7 +5367,7 @@ pub fn motor_on_unit_point_batch_soa(
         r_e20[i] = r.e20;
     }
 }
-/// gp_rotor_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_rotor_rotor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 4/2.
@@ -5400,7 +5400,7 @@ pub fn gp_rotor_rotor_soa(
         r_e12[i] = r.e12;
     }
 }
-/// gp_rotor_translator_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_rotor_translator_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 6/2.
@@ -5442,7 +5442,7 @@ pub fn gp_rotor_translator_soa(
         r_e12[i] = r.e12;
     }
 }
-/// gp_rotor_motor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_rotor_motor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 8/4.
@@ -5487,7 +5487,7 @@ pub fn gp_rotor_motor_soa(
         r_e12[i] = r.e12;
     }
 }
-/// gp_translator_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_translator_rotor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 6/2.
@@ -5529,7 +5529,7 @@ pub fn gp_translator_rotor_soa(
         r_e12[i] = r.e12;
     }
 }
-/// gp_translator_translator_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_translator_translator_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 5/2.
@@ -5571,7 +5571,7 @@ pub fn gp_translator_translator_soa(
         r_e20[i] = r.e20;
     }
 }
-/// gp_translator_motor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_translator_motor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 8/4.
@@ -5619,7 +5619,7 @@ pub fn gp_translator_motor_soa(
         r_e12[i] = r.e12;
     }
 }
-/// gp_motor_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_motor_rotor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 8/4.
@@ -5664,7 +5664,7 @@ pub fn gp_motor_rotor_soa(
         r_e12[i] = r.e12;
     }
 }
-/// gp_motor_translator_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_motor_translator_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 8/4.
@@ -5712,7 +5712,7 @@ pub fn gp_motor_translator_soa(
         r_e12[i] = r.e12;
     }
 }
-/// gp_motor_motor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_motor_motor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 12/8.

@@ -205,7 +205,7 @@ pga2d_multivector pga2d_translator_to_multivector(pga2d_translator a)
     return pga2d_multivector(a.s, 0.0lf, 0.0lf, 0.0lf, a.e01, a.e20, 0.0lf, 0.0lf);
 }
 
-// point_from_coords = e12 + x*e20 + y*e01
+// point_from_coords = e12 + x * e20 + y * e01
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: none
@@ -214,7 +214,7 @@ pga2d_point pga2d_point_from_coords(double x, double y)
     return pga2d_point(y, x, 1.0lf);
 }
 
-// direction_from_coords = x*e20 + y*e01
+// direction_from_coords = x * e20 + y * e01
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: none
@@ -223,7 +223,7 @@ pga2d_direction pga2d_direction_from_coords(double x, double y)
     return pga2d_direction(y, x);
 }
 
-// line_from_normal_distance = nx*e1 + ny*e2 - delta*e0
+// line_from_normal_distance = nx * e1 + ny * e2 - delta * e0
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 1 neg
@@ -232,7 +232,7 @@ pga2d_line pga2d_line_from_normal_distance(double nx, double ny, double delta)
     return pga2d_line(-delta, nx, ny);
 }
 
-// translator_from_vector = 1 - (x*e01 - y*e20)/2
+// translator_from_vector = 1 - (x * e01 - y * e20) / 2
 // seed: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -374,7 +374,7 @@ pga2d_motor pga2d_sqrt_squared(pga2d_motor M)
     return pga2d_motor(_d8 * (_d8 * (_d6 * _d6 - _t0)), 2.0lf * (M.e01 * _d6 * _d8 * _d8), 2.0lf * (M.e20 * _d6 * _d8 * _d8), 2.0lf * (M.e12 * _d6 * _d8 * _d8));
 }
 
-// gp_line_line = gp(a, b)
+// gp_line_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add
@@ -383,7 +383,7 @@ pga2d_motor pga2d_gp_line_line(pga2d_line a, pga2d_line b)
     return pga2d_motor(a.e1 * b.e1 + a.e2 * b.e2, a.e0 * b.e1 - a.e1 * b.e0, a.e2 * b.e0 - a.e0 * b.e2, a.e1 * b.e2 - a.e2 * b.e1);
 }
 
-// gp_line_point = gp(a, b)
+// gp_line_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add, 1 neg
@@ -392,7 +392,7 @@ pga2d_flector pga2d_gp_line_point(pga2d_line a, pga2d_point b)
     return pga2d_flector(a.e2 * b.e20 - a.e1 * b.e01, -(a.e2 * b.e12), a.e1 * b.e12, a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12);
 }
 
-// gp_line_direction = gp(a, b)
+// gp_line_direction = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -401,7 +401,7 @@ pga2d_flector pga2d_gp_line_direction(pga2d_line a, pga2d_direction b)
     return pga2d_flector(a.e2 * b.e20 - a.e1 * b.e01, 0.0lf, 0.0lf, a.e2 * b.e01 + a.e1 * b.e20);
 }
 
-// gp_line_rotor = gp(a, b)
+// gp_line_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -410,7 +410,7 @@ pga2d_flector pga2d_gp_line_rotor(pga2d_line a, pga2d_rotor b)
     return pga2d_flector(a.e0 * b.s, a.e1 * b.s - a.e2 * b.e12, a.e2 * b.s + a.e1 * b.e12, a.e0 * b.e12);
 }
 
-// gp_line_translator = gp(a, b)
+// gp_line_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -419,7 +419,7 @@ pga2d_flector pga2d_gp_line_translator(pga2d_line a, pga2d_translator b)
     return pga2d_flector(a.e0 * b.s + a.e2 * b.e20 - a.e1 * b.e01, a.e1 * b.s, a.e2 * b.s, a.e2 * b.e01 + a.e1 * b.e20);
 }
 
-// gp_line_motor = gp(a, b)
+// gp_line_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 10 mul, 6 add
@@ -428,7 +428,7 @@ pga2d_flector pga2d_gp_line_motor(pga2d_line a, pga2d_motor b)
     return pga2d_flector(a.e0 * b.s + a.e2 * b.e20 - a.e1 * b.e01, a.e1 * b.s - a.e2 * b.e12, a.e2 * b.s + a.e1 * b.e12, a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12);
 }
 
-// gp_point_line = gp(a, b)
+// gp_point_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add, 1 neg
@@ -437,7 +437,7 @@ pga2d_flector pga2d_gp_point_line(pga2d_point a, pga2d_line b)
     return pga2d_flector(a.e01 * b.e1 - a.e20 * b.e2, a.e12 * b.e2, -(a.e12 * b.e1), a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// gp_point_point = gp(a, b)
+// gp_point_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 5 mul, 2 add, 1 neg
@@ -446,7 +446,7 @@ pga2d_translator pga2d_gp_point_point(pga2d_point a, pga2d_point b)
     return pga2d_translator(-(a.e12 * b.e12), a.e20 * b.e12 - a.e12 * b.e20, a.e12 * b.e01 - a.e01 * b.e12);
 }
 
-// gp_point_direction = gp(a, b)
+// gp_point_direction = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -455,7 +455,7 @@ pga2d_direction pga2d_gp_point_direction(pga2d_point a, pga2d_direction b)
     return pga2d_direction(-(a.e12 * b.e20), a.e12 * b.e01);
 }
 
-// gp_point_rotor = gp(a, b)
+// gp_point_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add, 1 neg
@@ -464,7 +464,7 @@ pga2d_motor pga2d_gp_point_rotor(pga2d_point a, pga2d_rotor b)
     return pga2d_motor(-(a.e12 * b.e12), a.e01 * b.s + a.e20 * b.e12, a.e20 * b.s - a.e01 * b.e12, a.e12 * b.s);
 }
 
-// gp_point_translator = gp(a, b)
+// gp_point_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 5 mul, 2 add
@@ -473,7 +473,7 @@ pga2d_point pga2d_gp_point_translator(pga2d_point a, pga2d_translator b)
     return pga2d_point(a.e01 * b.s - a.e12 * b.e20, a.e20 * b.s + a.e12 * b.e01, a.e12 * b.s);
 }
 
-// gp_point_motor = gp(a, b)
+// gp_point_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add, 1 neg
@@ -482,7 +482,7 @@ pga2d_motor pga2d_gp_point_motor(pga2d_point a, pga2d_motor b)
     return pga2d_motor(-(a.e12 * b.e12), a.e01 * b.s + a.e20 * b.e12 - a.e12 * b.e20, a.e20 * b.s + a.e12 * b.e01 - a.e01 * b.e12, a.e12 * b.s);
 }
 
-// gp_direction_line = gp(a, b)
+// gp_direction_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -491,7 +491,7 @@ pga2d_flector pga2d_gp_direction_line(pga2d_direction a, pga2d_line b)
     return pga2d_flector(a.e01 * b.e1 - a.e20 * b.e2, 0.0lf, 0.0lf, a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// gp_direction_point = gp(a, b)
+// gp_direction_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -500,7 +500,7 @@ pga2d_direction pga2d_gp_direction_point(pga2d_direction a, pga2d_point b)
     return pga2d_direction(a.e20 * b.e12, -(a.e01 * b.e12));
 }
 
-// gp_direction_rotor = gp(a, b)
+// gp_direction_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -509,7 +509,7 @@ pga2d_direction pga2d_gp_direction_rotor(pga2d_direction a, pga2d_rotor b)
     return pga2d_direction(a.e01 * b.s + a.e20 * b.e12, a.e20 * b.s - a.e01 * b.e12);
 }
 
-// gp_direction_translator = gp(a, b)
+// gp_direction_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -518,7 +518,7 @@ pga2d_direction pga2d_gp_direction_translator(pga2d_direction a, pga2d_translato
     return pga2d_direction(a.e01 * b.s, a.e20 * b.s);
 }
 
-// gp_direction_motor = gp(a, b)
+// gp_direction_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -527,7 +527,7 @@ pga2d_direction pga2d_gp_direction_motor(pga2d_direction a, pga2d_motor b)
     return pga2d_direction(a.e01 * b.s + a.e20 * b.e12, a.e20 * b.s - a.e01 * b.e12);
 }
 
-// gp_rotor_line = gp(a, b)
+// gp_rotor_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -536,7 +536,7 @@ pga2d_flector pga2d_gp_rotor_line(pga2d_rotor a, pga2d_line b)
     return pga2d_flector(a.s * b.e0, a.s * b.e1 + a.e12 * b.e2, a.s * b.e2 - a.e12 * b.e1, a.e12 * b.e0);
 }
 
-// gp_rotor_point = gp(a, b)
+// gp_rotor_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add, 1 neg
@@ -545,7 +545,7 @@ pga2d_motor pga2d_gp_rotor_point(pga2d_rotor a, pga2d_point b)
     return pga2d_motor(-(a.e12 * b.e12), a.s * b.e01 - a.e12 * b.e20, a.e12 * b.e01 + a.s * b.e20, a.s * b.e12);
 }
 
-// gp_rotor_direction = gp(a, b)
+// gp_rotor_direction = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -554,7 +554,7 @@ pga2d_direction pga2d_gp_rotor_direction(pga2d_rotor a, pga2d_direction b)
     return pga2d_direction(a.s * b.e01 - a.e12 * b.e20, a.e12 * b.e01 + a.s * b.e20);
 }
 
-// gp_rotor_rotor = gp(a, b)
+// gp_rotor_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -563,7 +563,7 @@ pga2d_rotor pga2d_gp_rotor_rotor(pga2d_rotor a, pga2d_rotor b)
     return pga2d_rotor(a.s * b.s - a.e12 * b.e12, a.e12 * b.s + a.s * b.e12);
 }
 
-// gp_rotor_translator = gp(a, b)
+// gp_rotor_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -572,7 +572,7 @@ pga2d_motor pga2d_gp_rotor_translator(pga2d_rotor a, pga2d_translator b)
     return pga2d_motor(a.s * b.s, a.s * b.e01 - a.e12 * b.e20, a.e12 * b.e01 + a.s * b.e20, a.e12 * b.s);
 }
 
-// gp_rotor_motor = gp(a, b)
+// gp_rotor_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add
@@ -581,7 +581,7 @@ pga2d_motor pga2d_gp_rotor_motor(pga2d_rotor a, pga2d_motor b)
     return pga2d_motor(a.s * b.s - a.e12 * b.e12, a.s * b.e01 - a.e12 * b.e20, a.e12 * b.e01 + a.s * b.e20, a.e12 * b.s + a.s * b.e12);
 }
 
-// gp_translator_line = gp(a, b)
+// gp_translator_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -590,7 +590,7 @@ pga2d_flector pga2d_gp_translator_line(pga2d_translator a, pga2d_line b)
     return pga2d_flector(a.s * b.e0 + a.e01 * b.e1 - a.e20 * b.e2, a.s * b.e1, a.s * b.e2, a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// gp_translator_point = gp(a, b)
+// gp_translator_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 5 mul, 2 add
@@ -599,7 +599,7 @@ pga2d_point pga2d_gp_translator_point(pga2d_translator a, pga2d_point b)
     return pga2d_point(a.s * b.e01 + a.e20 * b.e12, a.s * b.e20 - a.e01 * b.e12, a.s * b.e12);
 }
 
-// gp_translator_direction = gp(a, b)
+// gp_translator_direction = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -608,7 +608,7 @@ pga2d_direction pga2d_gp_translator_direction(pga2d_translator a, pga2d_directio
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// gp_translator_rotor = gp(a, b)
+// gp_translator_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -617,7 +617,7 @@ pga2d_motor pga2d_gp_translator_rotor(pga2d_translator a, pga2d_rotor b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s + a.e20 * b.e12, a.e20 * b.s - a.e01 * b.e12, a.s * b.e12);
 }
 
-// gp_translator_translator = gp(a, b)
+// gp_translator_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 5 mul, 2 add
@@ -626,7 +626,7 @@ pga2d_translator pga2d_gp_translator_translator(pga2d_translator a, pga2d_transl
     return pga2d_translator(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e20 * b.s + a.s * b.e20);
 }
 
-// gp_translator_motor = gp(a, b)
+// gp_translator_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add
@@ -635,7 +635,7 @@ pga2d_motor pga2d_gp_translator_motor(pga2d_translator a, pga2d_motor b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01 + a.e20 * b.e12, a.e20 * b.s + a.s * b.e20 - a.e01 * b.e12, a.s * b.e12);
 }
 
-// gp_motor_line = gp(a, b)
+// gp_motor_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 10 mul, 6 add
@@ -644,7 +644,7 @@ pga2d_flector pga2d_gp_motor_line(pga2d_motor a, pga2d_line b)
     return pga2d_flector(a.s * b.e0 + a.e01 * b.e1 - a.e20 * b.e2, a.s * b.e1 + a.e12 * b.e2, a.s * b.e2 - a.e12 * b.e1, a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// gp_motor_point = gp(a, b)
+// gp_motor_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add, 1 neg
@@ -653,7 +653,7 @@ pga2d_motor pga2d_gp_motor_point(pga2d_motor a, pga2d_point b)
     return pga2d_motor(-(a.e12 * b.e12), a.s * b.e01 + a.e20 * b.e12 - a.e12 * b.e20, a.e12 * b.e01 + a.s * b.e20 - a.e01 * b.e12, a.s * b.e12);
 }
 
-// gp_motor_direction = gp(a, b)
+// gp_motor_direction = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -662,7 +662,7 @@ pga2d_direction pga2d_gp_motor_direction(pga2d_motor a, pga2d_direction b)
     return pga2d_direction(a.s * b.e01 - a.e12 * b.e20, a.e12 * b.e01 + a.s * b.e20);
 }
 
-// gp_motor_rotor = gp(a, b)
+// gp_motor_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add
@@ -671,7 +671,7 @@ pga2d_motor pga2d_gp_motor_rotor(pga2d_motor a, pga2d_rotor b)
     return pga2d_motor(a.s * b.s - a.e12 * b.e12, a.e01 * b.s + a.e20 * b.e12, a.e20 * b.s - a.e01 * b.e12, a.e12 * b.s + a.s * b.e12);
 }
 
-// gp_motor_translator = gp(a, b)
+// gp_motor_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add
@@ -680,7 +680,7 @@ pga2d_motor pga2d_gp_motor_translator(pga2d_motor a, pga2d_translator b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01 - a.e12 * b.e20, a.e20 * b.s + a.e12 * b.e01 + a.s * b.e20, a.e12 * b.s);
 }
 
-// gp_motor_motor = gp(a, b)
+// gp_motor_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add
@@ -689,7 +689,7 @@ pga2d_motor pga2d_gp_motor_motor(pga2d_motor a, pga2d_motor b)
     return pga2d_motor(a.s * b.s - a.e12 * b.e12, a.e01 * b.s + a.s * b.e01 + a.e20 * b.e12 - a.e12 * b.e20, a.e20 * b.s + a.e12 * b.e01 + a.s * b.e20 - a.e01 * b.e12, a.e12 * b.s + a.s * b.e12);
 }
 
-// wedge_line_line = wedge(a, b)
+// wedge_line_line = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -698,7 +698,7 @@ pga2d_point pga2d_wedge_line_line(pga2d_line a, pga2d_line b)
     return pga2d_point(a.e0 * b.e1 - a.e1 * b.e0, a.e2 * b.e0 - a.e0 * b.e2, a.e1 * b.e2 - a.e2 * b.e1);
 }
 
-// wedge_line_point = wedge(a, b)
+// wedge_line_point = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -707,7 +707,7 @@ pga2d_pseudoscalar pga2d_wedge_line_point(pga2d_line a, pga2d_point b)
     return pga2d_pseudoscalar(a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12);
 }
 
-// wedge_line_direction = wedge(a, b)
+// wedge_line_direction = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -716,7 +716,7 @@ pga2d_pseudoscalar pga2d_wedge_line_direction(pga2d_line a, pga2d_direction b)
     return pga2d_pseudoscalar(a.e2 * b.e01 + a.e1 * b.e20);
 }
 
-// wedge_line_rotor = wedge(a, b)
+// wedge_line_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -725,7 +725,7 @@ pga2d_flector pga2d_wedge_line_rotor(pga2d_line a, pga2d_rotor b)
     return pga2d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e0 * b.e12);
 }
 
-// wedge_line_translator = wedge(a, b)
+// wedge_line_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul, 1 add
@@ -734,7 +734,7 @@ pga2d_flector pga2d_wedge_line_translator(pga2d_line a, pga2d_translator b)
     return pga2d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e2 * b.e01 + a.e1 * b.e20);
 }
 
-// wedge_line_motor = wedge(a, b)
+// wedge_line_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -743,7 +743,7 @@ pga2d_flector pga2d_wedge_line_motor(pga2d_line a, pga2d_motor b)
     return pga2d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12);
 }
 
-// wedge_point_line = wedge(a, b)
+// wedge_point_line = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -752,7 +752,7 @@ pga2d_pseudoscalar pga2d_wedge_point_line(pga2d_point a, pga2d_line b)
     return pga2d_pseudoscalar(a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// wedge_point_rotor = wedge(a, b)
+// wedge_point_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -761,7 +761,7 @@ pga2d_point pga2d_wedge_point_rotor(pga2d_point a, pga2d_rotor b)
     return pga2d_point(a.e01 * b.s, a.e20 * b.s, a.e12 * b.s);
 }
 
-// wedge_point_translator = wedge(a, b)
+// wedge_point_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -770,7 +770,7 @@ pga2d_point pga2d_wedge_point_translator(pga2d_point a, pga2d_translator b)
     return pga2d_point(a.e01 * b.s, a.e20 * b.s, a.e12 * b.s);
 }
 
-// wedge_point_motor = wedge(a, b)
+// wedge_point_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -779,7 +779,7 @@ pga2d_point pga2d_wedge_point_motor(pga2d_point a, pga2d_motor b)
     return pga2d_point(a.e01 * b.s, a.e20 * b.s, a.e12 * b.s);
 }
 
-// wedge_direction_line = wedge(a, b)
+// wedge_direction_line = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -788,7 +788,7 @@ pga2d_pseudoscalar pga2d_wedge_direction_line(pga2d_direction a, pga2d_line b)
     return pga2d_pseudoscalar(a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// wedge_direction_rotor = wedge(a, b)
+// wedge_direction_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -797,7 +797,7 @@ pga2d_direction pga2d_wedge_direction_rotor(pga2d_direction a, pga2d_rotor b)
     return pga2d_direction(a.e01 * b.s, a.e20 * b.s);
 }
 
-// wedge_direction_translator = wedge(a, b)
+// wedge_direction_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -806,7 +806,7 @@ pga2d_direction pga2d_wedge_direction_translator(pga2d_direction a, pga2d_transl
     return pga2d_direction(a.e01 * b.s, a.e20 * b.s);
 }
 
-// wedge_direction_motor = wedge(a, b)
+// wedge_direction_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -815,7 +815,7 @@ pga2d_direction pga2d_wedge_direction_motor(pga2d_direction a, pga2d_motor b)
     return pga2d_direction(a.e01 * b.s, a.e20 * b.s);
 }
 
-// wedge_rotor_line = wedge(a, b)
+// wedge_rotor_line = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -824,7 +824,7 @@ pga2d_flector pga2d_wedge_rotor_line(pga2d_rotor a, pga2d_line b)
     return pga2d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.e12 * b.e0);
 }
 
-// wedge_rotor_point = wedge(a, b)
+// wedge_rotor_point = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -833,7 +833,7 @@ pga2d_point pga2d_wedge_rotor_point(pga2d_rotor a, pga2d_point b)
     return pga2d_point(a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// wedge_rotor_direction = wedge(a, b)
+// wedge_rotor_direction = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -842,7 +842,7 @@ pga2d_direction pga2d_wedge_rotor_direction(pga2d_rotor a, pga2d_direction b)
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// wedge_rotor_rotor = wedge(a, b)
+// wedge_rotor_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul, 1 add
@@ -851,7 +851,7 @@ pga2d_rotor pga2d_wedge_rotor_rotor(pga2d_rotor a, pga2d_rotor b)
     return pga2d_rotor(a.s * b.s, a.e12 * b.s + a.s * b.e12);
 }
 
-// wedge_rotor_translator = wedge(a, b)
+// wedge_rotor_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -860,7 +860,7 @@ pga2d_motor pga2d_wedge_rotor_translator(pga2d_rotor a, pga2d_translator b)
     return pga2d_motor(a.s * b.s, a.s * b.e01, a.s * b.e20, a.e12 * b.s);
 }
 
-// wedge_rotor_motor = wedge(a, b)
+// wedge_rotor_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul, 1 add
@@ -869,7 +869,7 @@ pga2d_motor pga2d_wedge_rotor_motor(pga2d_rotor a, pga2d_motor b)
     return pga2d_motor(a.s * b.s, a.s * b.e01, a.s * b.e20, a.e12 * b.s + a.s * b.e12);
 }
 
-// wedge_translator_line = wedge(a, b)
+// wedge_translator_line = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul, 1 add
@@ -878,7 +878,7 @@ pga2d_flector pga2d_wedge_translator_line(pga2d_translator a, pga2d_line b)
     return pga2d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// wedge_translator_point = wedge(a, b)
+// wedge_translator_point = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -887,7 +887,7 @@ pga2d_point pga2d_wedge_translator_point(pga2d_translator a, pga2d_point b)
     return pga2d_point(a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// wedge_translator_direction = wedge(a, b)
+// wedge_translator_direction = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -896,7 +896,7 @@ pga2d_direction pga2d_wedge_translator_direction(pga2d_translator a, pga2d_direc
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// wedge_translator_rotor = wedge(a, b)
+// wedge_translator_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -905,7 +905,7 @@ pga2d_motor pga2d_wedge_translator_rotor(pga2d_translator a, pga2d_rotor b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s, a.e20 * b.s, a.s * b.e12);
 }
 
-// wedge_translator_translator = wedge(a, b)
+// wedge_translator_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul, 2 add
@@ -914,7 +914,7 @@ pga2d_translator pga2d_wedge_translator_translator(pga2d_translator a, pga2d_tra
     return pga2d_translator(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e20 * b.s + a.s * b.e20);
 }
 
-// wedge_translator_motor = wedge(a, b)
+// wedge_translator_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -923,7 +923,7 @@ pga2d_motor pga2d_wedge_translator_motor(pga2d_translator a, pga2d_motor b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e20 * b.s + a.s * b.e20, a.s * b.e12);
 }
 
-// wedge_motor_line = wedge(a, b)
+// wedge_motor_line = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -932,7 +932,7 @@ pga2d_flector pga2d_wedge_motor_line(pga2d_motor a, pga2d_line b)
     return pga2d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// wedge_motor_point = wedge(a, b)
+// wedge_motor_point = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -941,7 +941,7 @@ pga2d_point pga2d_wedge_motor_point(pga2d_motor a, pga2d_point b)
     return pga2d_point(a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// wedge_motor_direction = wedge(a, b)
+// wedge_motor_direction = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -950,7 +950,7 @@ pga2d_direction pga2d_wedge_motor_direction(pga2d_motor a, pga2d_direction b)
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// wedge_motor_rotor = wedge(a, b)
+// wedge_motor_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul, 1 add
@@ -959,7 +959,7 @@ pga2d_motor pga2d_wedge_motor_rotor(pga2d_motor a, pga2d_rotor b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s, a.e20 * b.s, a.e12 * b.s + a.s * b.e12);
 }
 
-// wedge_motor_translator = wedge(a, b)
+// wedge_motor_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -968,7 +968,7 @@ pga2d_motor pga2d_wedge_motor_translator(pga2d_motor a, pga2d_translator b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e20 * b.s + a.s * b.e20, a.e12 * b.s);
 }
 
-// wedge_motor_motor = wedge(a, b)
+// wedge_motor_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -977,7 +977,7 @@ pga2d_motor pga2d_wedge_motor_motor(pga2d_motor a, pga2d_motor b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e20 * b.s + a.s * b.e20, a.e12 * b.s + a.s * b.e12);
 }
 
-// join_line_point = join(a, b)
+// join_line_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -986,7 +986,7 @@ double pga2d_join_line_point(pga2d_line a, pga2d_point b)
     return a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12;
 }
 
-// join_line_direction = join(a, b)
+// join_line_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -995,7 +995,7 @@ double pga2d_join_line_direction(pga2d_line a, pga2d_direction b)
     return a.e2 * b.e01 + a.e1 * b.e20;
 }
 
-// join_line_rotor = join(a, b)
+// join_line_rotor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 1 mul
@@ -1004,7 +1004,7 @@ double pga2d_join_line_rotor(pga2d_line a, pga2d_rotor b)
     return a.e0 * b.e12;
 }
 
-// join_line_translator = join(a, b)
+// join_line_translator = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1013,7 +1013,7 @@ double pga2d_join_line_translator(pga2d_line a, pga2d_translator b)
     return a.e2 * b.e01 + a.e1 * b.e20;
 }
 
-// join_line_motor = join(a, b)
+// join_line_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1022,7 +1022,7 @@ double pga2d_join_line_motor(pga2d_line a, pga2d_motor b)
     return a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12;
 }
 
-// join_point_line = join(a, b)
+// join_point_line = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1031,7 +1031,7 @@ double pga2d_join_point_line(pga2d_point a, pga2d_line b)
     return a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2;
 }
 
-// join_point_point = join(a, b)
+// join_point_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -1040,7 +1040,7 @@ pga2d_line pga2d_join_point_point(pga2d_point a, pga2d_point b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12 - a.e12 * b.e01, a.e12 * b.e20 - a.e20 * b.e12);
 }
 
-// join_point_direction = join(a, b)
+// join_point_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1049,7 +1049,7 @@ pga2d_line pga2d_join_point_direction(pga2d_point a, pga2d_direction b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_point_rotor = join(a, b)
+// join_point_rotor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1058,7 +1058,7 @@ pga2d_line pga2d_join_point_rotor(pga2d_point a, pga2d_rotor b)
     return pga2d_line(0.0lf, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_point_translator = join(a, b)
+// join_point_translator = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1067,7 +1067,7 @@ pga2d_line pga2d_join_point_translator(pga2d_point a, pga2d_translator b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_point_motor = join(a, b)
+// join_point_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -1076,7 +1076,7 @@ pga2d_line pga2d_join_point_motor(pga2d_point a, pga2d_motor b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12 - a.e12 * b.e01, a.e12 * b.e20 - a.e20 * b.e12);
 }
 
-// join_direction_line = join(a, b)
+// join_direction_line = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1085,7 +1085,7 @@ double pga2d_join_direction_line(pga2d_direction a, pga2d_line b)
     return a.e20 * b.e1 + a.e01 * b.e2;
 }
 
-// join_direction_point = join(a, b)
+// join_direction_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1094,7 +1094,7 @@ pga2d_line pga2d_join_direction_point(pga2d_direction a, pga2d_point b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_direction_direction = join(a, b)
+// join_direction_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1103,7 +1103,7 @@ pga2d_line pga2d_join_direction_direction(pga2d_direction a, pga2d_direction b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, 0.0lf, 0.0lf);
 }
 
-// join_direction_rotor = join(a, b)
+// join_direction_rotor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1112,7 +1112,7 @@ pga2d_line pga2d_join_direction_rotor(pga2d_direction a, pga2d_rotor b)
     return pga2d_line(0.0lf, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_direction_translator = join(a, b)
+// join_direction_translator = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1121,7 +1121,7 @@ pga2d_line pga2d_join_direction_translator(pga2d_direction a, pga2d_translator b
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, 0.0lf, 0.0lf);
 }
 
-// join_direction_motor = join(a, b)
+// join_direction_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1130,7 +1130,7 @@ pga2d_line pga2d_join_direction_motor(pga2d_direction a, pga2d_motor b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_rotor_line = join(a, b)
+// join_rotor_line = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 1 mul
@@ -1139,7 +1139,7 @@ double pga2d_join_rotor_line(pga2d_rotor a, pga2d_line b)
     return a.e12 * b.e0;
 }
 
-// join_rotor_point = join(a, b)
+// join_rotor_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1148,7 +1148,7 @@ pga2d_line pga2d_join_rotor_point(pga2d_rotor a, pga2d_point b)
     return pga2d_line(0.0lf, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_rotor_direction = join(a, b)
+// join_rotor_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1157,7 +1157,7 @@ pga2d_line pga2d_join_rotor_direction(pga2d_rotor a, pga2d_direction b)
     return pga2d_line(0.0lf, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_rotor_translator = join(a, b)
+// join_rotor_translator = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1166,7 +1166,7 @@ pga2d_line pga2d_join_rotor_translator(pga2d_rotor a, pga2d_translator b)
     return pga2d_line(0.0lf, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_rotor_motor = join(a, b)
+// join_rotor_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1175,7 +1175,7 @@ pga2d_line pga2d_join_rotor_motor(pga2d_rotor a, pga2d_motor b)
     return pga2d_line(0.0lf, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_translator_line = join(a, b)
+// join_translator_line = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1184,7 +1184,7 @@ double pga2d_join_translator_line(pga2d_translator a, pga2d_line b)
     return a.e20 * b.e1 + a.e01 * b.e2;
 }
 
-// join_translator_point = join(a, b)
+// join_translator_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1193,7 +1193,7 @@ pga2d_line pga2d_join_translator_point(pga2d_translator a, pga2d_point b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_translator_direction = join(a, b)
+// join_translator_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1202,7 +1202,7 @@ pga2d_line pga2d_join_translator_direction(pga2d_translator a, pga2d_direction b
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, 0.0lf, 0.0lf);
 }
 
-// join_translator_rotor = join(a, b)
+// join_translator_rotor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1211,7 +1211,7 @@ pga2d_line pga2d_join_translator_rotor(pga2d_translator a, pga2d_rotor b)
     return pga2d_line(0.0lf, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_translator_translator = join(a, b)
+// join_translator_translator = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1220,7 +1220,7 @@ pga2d_line pga2d_join_translator_translator(pga2d_translator a, pga2d_translator
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, 0.0lf, 0.0lf);
 }
 
-// join_translator_motor = join(a, b)
+// join_translator_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1229,7 +1229,7 @@ pga2d_line pga2d_join_translator_motor(pga2d_translator a, pga2d_motor b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_motor_line = join(a, b)
+// join_motor_line = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1238,7 +1238,7 @@ double pga2d_join_motor_line(pga2d_motor a, pga2d_line b)
     return a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2;
 }
 
-// join_motor_point = join(a, b)
+// join_motor_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -1247,7 +1247,7 @@ pga2d_line pga2d_join_motor_point(pga2d_motor a, pga2d_point b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12 - a.e12 * b.e01, a.e12 * b.e20 - a.e20 * b.e12);
 }
 
-// join_motor_direction = join(a, b)
+// join_motor_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1256,7 +1256,7 @@ pga2d_line pga2d_join_motor_direction(pga2d_motor a, pga2d_direction b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_motor_rotor = join(a, b)
+// join_motor_rotor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1265,7 +1265,7 @@ pga2d_line pga2d_join_motor_rotor(pga2d_motor a, pga2d_rotor b)
     return pga2d_line(0.0lf, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_motor_translator = join(a, b)
+// join_motor_translator = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1274,7 +1274,7 @@ pga2d_line pga2d_join_motor_translator(pga2d_motor a, pga2d_translator b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_motor_motor = join(a, b)
+// join_motor_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -1283,7 +1283,7 @@ pga2d_line pga2d_join_motor_motor(pga2d_motor a, pga2d_motor b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12 - a.e12 * b.e01, a.e12 * b.e20 - a.e20 * b.e12);
 }
 
-// lc_line_line = lc(a, b)
+// lc_line_line = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1292,7 +1292,7 @@ double pga2d_lc_line_line(pga2d_line a, pga2d_line b)
     return a.e1 * b.e1 + a.e2 * b.e2;
 }
 
-// lc_line_point = lc(a, b)
+// lc_line_point = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1301,7 +1301,7 @@ pga2d_line pga2d_lc_line_point(pga2d_line a, pga2d_point b)
     return pga2d_line(a.e2 * b.e20 - a.e1 * b.e01, -(a.e2 * b.e12), a.e1 * b.e12);
 }
 
-// lc_line_direction = lc(a, b)
+// lc_line_direction = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1310,7 +1310,7 @@ pga2d_line pga2d_lc_line_direction(pga2d_line a, pga2d_direction b)
     return pga2d_line(a.e2 * b.e20 - a.e1 * b.e01, 0.0lf, 0.0lf);
 }
 
-// lc_line_rotor = lc(a, b)
+// lc_line_rotor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1319,7 +1319,7 @@ pga2d_line pga2d_lc_line_rotor(pga2d_line a, pga2d_rotor b)
     return pga2d_line(0.0lf, -(a.e2 * b.e12), a.e1 * b.e12);
 }
 
-// lc_line_translator = lc(a, b)
+// lc_line_translator = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1328,7 +1328,7 @@ pga2d_line pga2d_lc_line_translator(pga2d_line a, pga2d_translator b)
     return pga2d_line(a.e2 * b.e20 - a.e1 * b.e01, 0.0lf, 0.0lf);
 }
 
-// lc_line_motor = lc(a, b)
+// lc_line_motor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1337,7 +1337,7 @@ pga2d_line pga2d_lc_line_motor(pga2d_line a, pga2d_motor b)
     return pga2d_line(a.e2 * b.e20 - a.e1 * b.e01, -(a.e2 * b.e12), a.e1 * b.e12);
 }
 
-// lc_point_point = lc(a, b)
+// lc_point_point = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 1 mul, 1 neg
@@ -1346,7 +1346,7 @@ double pga2d_lc_point_point(pga2d_point a, pga2d_point b)
     return -(a.e12 * b.e12);
 }
 
-// lc_point_rotor = lc(a, b)
+// lc_point_rotor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 1 mul, 1 neg
@@ -1355,7 +1355,7 @@ double pga2d_lc_point_rotor(pga2d_point a, pga2d_rotor b)
     return -(a.e12 * b.e12);
 }
 
-// lc_point_motor = lc(a, b)
+// lc_point_motor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 1 mul, 1 neg
@@ -1364,7 +1364,7 @@ double pga2d_lc_point_motor(pga2d_point a, pga2d_motor b)
     return -(a.e12 * b.e12);
 }
 
-// lc_rotor_line = lc(a, b)
+// lc_rotor_line = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1373,7 +1373,7 @@ pga2d_line pga2d_lc_rotor_line(pga2d_rotor a, pga2d_line b)
     return pga2d_line(a.s * b.e0, a.s * b.e1, a.s * b.e2);
 }
 
-// lc_rotor_point = lc(a, b)
+// lc_rotor_point = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 neg
@@ -1382,7 +1382,7 @@ pga2d_motor pga2d_lc_rotor_point(pga2d_rotor a, pga2d_point b)
     return pga2d_motor(-(a.e12 * b.e12), a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// lc_rotor_direction = lc(a, b)
+// lc_rotor_direction = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1391,7 +1391,7 @@ pga2d_direction pga2d_lc_rotor_direction(pga2d_rotor a, pga2d_direction b)
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// lc_rotor_rotor = lc(a, b)
+// lc_rotor_rotor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul, 1 add
@@ -1400,7 +1400,7 @@ pga2d_rotor pga2d_lc_rotor_rotor(pga2d_rotor a, pga2d_rotor b)
     return pga2d_rotor(a.s * b.s - a.e12 * b.e12, a.s * b.e12);
 }
 
-// lc_rotor_translator = lc(a, b)
+// lc_rotor_translator = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1409,7 +1409,7 @@ pga2d_translator pga2d_lc_rotor_translator(pga2d_rotor a, pga2d_translator b)
     return pga2d_translator(a.s * b.s, a.s * b.e01, a.s * b.e20);
 }
 
-// lc_rotor_motor = lc(a, b)
+// lc_rotor_motor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 5 mul, 1 add
@@ -1418,7 +1418,7 @@ pga2d_motor pga2d_lc_rotor_motor(pga2d_rotor a, pga2d_motor b)
     return pga2d_motor(a.s * b.s - a.e12 * b.e12, a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// lc_translator_line = lc(a, b)
+// lc_translator_line = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1427,7 +1427,7 @@ pga2d_line pga2d_lc_translator_line(pga2d_translator a, pga2d_line b)
     return pga2d_line(a.s * b.e0, a.s * b.e1, a.s * b.e2);
 }
 
-// lc_translator_point = lc(a, b)
+// lc_translator_point = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1436,7 +1436,7 @@ pga2d_point pga2d_lc_translator_point(pga2d_translator a, pga2d_point b)
     return pga2d_point(a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// lc_translator_direction = lc(a, b)
+// lc_translator_direction = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1445,7 +1445,7 @@ pga2d_direction pga2d_lc_translator_direction(pga2d_translator a, pga2d_directio
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// lc_translator_rotor = lc(a, b)
+// lc_translator_rotor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1454,7 +1454,7 @@ pga2d_rotor pga2d_lc_translator_rotor(pga2d_translator a, pga2d_rotor b)
     return pga2d_rotor(a.s * b.s, a.s * b.e12);
 }
 
-// lc_translator_translator = lc(a, b)
+// lc_translator_translator = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1463,7 +1463,7 @@ pga2d_translator pga2d_lc_translator_translator(pga2d_translator a, pga2d_transl
     return pga2d_translator(a.s * b.s, a.s * b.e01, a.s * b.e20);
 }
 
-// lc_translator_motor = lc(a, b)
+// lc_translator_motor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1472,7 +1472,7 @@ pga2d_motor pga2d_lc_translator_motor(pga2d_translator a, pga2d_motor b)
     return pga2d_motor(a.s * b.s, a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// lc_motor_line = lc(a, b)
+// lc_motor_line = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1481,7 +1481,7 @@ pga2d_line pga2d_lc_motor_line(pga2d_motor a, pga2d_line b)
     return pga2d_line(a.s * b.e0, a.s * b.e1, a.s * b.e2);
 }
 
-// lc_motor_point = lc(a, b)
+// lc_motor_point = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 neg
@@ -1490,7 +1490,7 @@ pga2d_motor pga2d_lc_motor_point(pga2d_motor a, pga2d_point b)
     return pga2d_motor(-(a.e12 * b.e12), a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// lc_motor_direction = lc(a, b)
+// lc_motor_direction = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1499,7 +1499,7 @@ pga2d_direction pga2d_lc_motor_direction(pga2d_motor a, pga2d_direction b)
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// lc_motor_rotor = lc(a, b)
+// lc_motor_rotor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul, 1 add
@@ -1508,7 +1508,7 @@ pga2d_rotor pga2d_lc_motor_rotor(pga2d_motor a, pga2d_rotor b)
     return pga2d_rotor(a.s * b.s - a.e12 * b.e12, a.s * b.e12);
 }
 
-// lc_motor_translator = lc(a, b)
+// lc_motor_translator = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1517,7 +1517,7 @@ pga2d_translator pga2d_lc_motor_translator(pga2d_motor a, pga2d_translator b)
     return pga2d_translator(a.s * b.s, a.s * b.e01, a.s * b.e20);
 }
 
-// lc_motor_motor = lc(a, b)
+// lc_motor_motor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 5 mul, 1 add
@@ -2008,7 +2008,7 @@ dvec4 pga2d_motor_on_unit_point_vec4(dvec4 M, dvec4 P)
     return _v;
 }
 
-// gp_rotor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 2 swizzles or constructors
+// gp_rotor_rotor_vec4: a * b on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 2 swizzles or constructors
 dvec4 pga2d_gp_rotor_rotor_vec4(dvec4 a, dvec4 b)
 {
     dvec4 _t2 = a.xyzz;
@@ -2018,7 +2018,7 @@ dvec4 pga2d_gp_rotor_rotor_vec4(dvec4 a, dvec4 b)
     return _r7;
 }
 
-// gp_rotor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 4 vec4 mul (signs included), 2 vec4 add, 3 swizzles or constructors
+// gp_rotor_translator_vec4: a * b on vec4 blocks (product of two versors): 4 vec4 mul (signs included), 2 vec4 add, 3 swizzles or constructors
 dvec4 pga2d_gp_rotor_translator_vec4(dvec4 a, dvec4 b)
 {
     dvec4 _t2 = a.xzzy;
@@ -2029,7 +2029,7 @@ dvec4 pga2d_gp_rotor_translator_vec4(dvec4 a, dvec4 b)
     return _r9;
 }
 
-// gp_rotor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 6 vec4 mul (signs included), 3 vec4 add, 4 swizzles or constructors
+// gp_rotor_motor_vec4: a * b on vec4 blocks (product of two versors): 6 vec4 mul (signs included), 3 vec4 add, 4 swizzles or constructors
 dvec4 pga2d_gp_rotor_motor_vec4(dvec4 a, dvec4 b)
 {
     dvec4 _t2 = a.xzzy;
@@ -2042,7 +2042,7 @@ dvec4 pga2d_gp_rotor_motor_vec4(dvec4 a, dvec4 b)
     return _r12;
 }
 
-// gp_translator_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 1 swizzles or constructors
+// gp_translator_rotor_vec4: a * b on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 1 swizzles or constructors
 dvec4 pga2d_gp_translator_rotor_vec4(dvec4 a, dvec4 b)
 {
     dvec4 _t3 = a.wzyx;
@@ -2051,7 +2051,7 @@ dvec4 pga2d_gp_translator_rotor_vec4(dvec4 a, dvec4 b)
     return _r6;
 }
 
-// gp_translator_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 2 vec4 add, 2 swizzles or constructors
+// gp_translator_translator_vec4: a * b on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 2 vec4 add, 2 swizzles or constructors
 dvec4 pga2d_gp_translator_translator_vec4(dvec4 a, dvec4 b)
 {
     dvec4 _t3 = a.wxww;
@@ -2060,7 +2060,7 @@ dvec4 pga2d_gp_translator_translator_vec4(dvec4 a, dvec4 b)
     return _r7;
 }
 
-// gp_translator_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 5 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
+// gp_translator_motor_vec4: a * b on vec4 blocks (product of two versors): 5 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
 dvec4 pga2d_gp_translator_motor_vec4(dvec4 a, dvec4 b)
 {
     dvec4 _t3 = a.wxww;
@@ -2071,7 +2071,7 @@ dvec4 pga2d_gp_translator_motor_vec4(dvec4 a, dvec4 b)
     return _r10;
 }
 
-// gp_motor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 1 swizzles or constructors
+// gp_motor_rotor_vec4: a * b on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 1 swizzles or constructors
 dvec4 pga2d_gp_motor_rotor_vec4(dvec4 a, dvec4 b)
 {
     dvec4 _t3 = a.wzyx;
@@ -2080,7 +2080,7 @@ dvec4 pga2d_gp_motor_rotor_vec4(dvec4 a, dvec4 b)
     return _r6;
 }
 
-// gp_motor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 5 vec4 mul (signs included), 2 vec4 add, 2 swizzles or constructors
+// gp_motor_translator_vec4: a * b on vec4 blocks (product of two versors): 5 vec4 mul (signs included), 2 vec4 add, 2 swizzles or constructors
 dvec4 pga2d_gp_motor_translator_vec4(dvec4 a, dvec4 b)
 {
     dvec4 _t3 = a.xxwx;
@@ -2091,7 +2091,7 @@ dvec4 pga2d_gp_motor_translator_vec4(dvec4 a, dvec4 b)
     return _r9;
 }
 
-// gp_motor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
+// gp_motor_motor_vec4: a * b on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
 dvec4 pga2d_gp_motor_motor_vec4(dvec4 a, dvec4 b)
 {
     dvec4 _t3 = a.xxwx;

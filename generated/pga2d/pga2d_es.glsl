@@ -208,7 +208,7 @@ pga2d_multivector pga2d_translator_to_multivector(pga2d_translator a)
     return pga2d_multivector(a.s, 0.0, 0.0, 0.0, a.e01, a.e20, 0.0, 0.0);
 }
 
-// point_from_coords = e12 + x*e20 + y*e01
+// point_from_coords = e12 + x * e20 + y * e01
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: none
@@ -217,7 +217,7 @@ pga2d_point pga2d_point_from_coords(float x, float y)
     return pga2d_point(y, x, 1.0);
 }
 
-// direction_from_coords = x*e20 + y*e01
+// direction_from_coords = x * e20 + y * e01
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: none
@@ -226,7 +226,7 @@ pga2d_direction pga2d_direction_from_coords(float x, float y)
     return pga2d_direction(y, x);
 }
 
-// line_from_normal_distance = nx*e1 + ny*e2 - delta*e0
+// line_from_normal_distance = nx * e1 + ny * e2 - delta * e0
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 1 neg
@@ -235,7 +235,7 @@ pga2d_line pga2d_line_from_normal_distance(float nx, float ny, float delta)
     return pga2d_line(-delta, nx, ny);
 }
 
-// rotor_from_point_angle = cos(phi/2) - sin(phi/2)*P  [assuming P:unit]
+// rotor_from_point_angle = cos(phi / 2) - sin(phi / 2) * P  [assuming P:unit]
 // seed: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 3 mul, 3 neg, 1 cos, 1 sin
@@ -247,7 +247,7 @@ pga2d_motor pga2d_rotor_from_point_angle(pga2d_point P, float phi)
     return pga2d_motor(_d3, -(P.e01 * _d4), -(P.e20 * _d4), -_d4);
 }
 
-// translator_from_vector = 1 - (x*e01 - y*e20)/2
+// translator_from_vector = 1 - (x * e01 - y * e20) / 2
 // seed: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -593,7 +593,7 @@ pga2d_motor pga2d_sqrt_squared(pga2d_motor M)
     return pga2d_motor(_d8 * (_d8 * (_d6 * _d6 - _t0)), 2.0 * (M.e01 * _d6 * _d8 * _d8), 2.0 * (M.e20 * _d6 * _d8 * _d8), 2.0 * (M.e12 * _d6 * _d8 * _d8));
 }
 
-// gp_line_line = gp(a, b)
+// gp_line_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add
@@ -602,7 +602,7 @@ pga2d_motor pga2d_gp_line_line(pga2d_line a, pga2d_line b)
     return pga2d_motor(a.e1 * b.e1 + a.e2 * b.e2, a.e0 * b.e1 - a.e1 * b.e0, a.e2 * b.e0 - a.e0 * b.e2, a.e1 * b.e2 - a.e2 * b.e1);
 }
 
-// gp_line_point = gp(a, b)
+// gp_line_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add, 1 neg
@@ -611,7 +611,7 @@ pga2d_flector pga2d_gp_line_point(pga2d_line a, pga2d_point b)
     return pga2d_flector(a.e2 * b.e20 - a.e1 * b.e01, -(a.e2 * b.e12), a.e1 * b.e12, a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12);
 }
 
-// gp_line_direction = gp(a, b)
+// gp_line_direction = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -620,7 +620,7 @@ pga2d_flector pga2d_gp_line_direction(pga2d_line a, pga2d_direction b)
     return pga2d_flector(a.e2 * b.e20 - a.e1 * b.e01, 0.0, 0.0, a.e2 * b.e01 + a.e1 * b.e20);
 }
 
-// gp_line_rotor = gp(a, b)
+// gp_line_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -629,7 +629,7 @@ pga2d_flector pga2d_gp_line_rotor(pga2d_line a, pga2d_rotor b)
     return pga2d_flector(a.e0 * b.s, a.e1 * b.s - a.e2 * b.e12, a.e2 * b.s + a.e1 * b.e12, a.e0 * b.e12);
 }
 
-// gp_line_translator = gp(a, b)
+// gp_line_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -638,7 +638,7 @@ pga2d_flector pga2d_gp_line_translator(pga2d_line a, pga2d_translator b)
     return pga2d_flector(a.e0 * b.s + a.e2 * b.e20 - a.e1 * b.e01, a.e1 * b.s, a.e2 * b.s, a.e2 * b.e01 + a.e1 * b.e20);
 }
 
-// gp_line_motor = gp(a, b)
+// gp_line_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 10 mul, 6 add
@@ -647,7 +647,7 @@ pga2d_flector pga2d_gp_line_motor(pga2d_line a, pga2d_motor b)
     return pga2d_flector(a.e0 * b.s + a.e2 * b.e20 - a.e1 * b.e01, a.e1 * b.s - a.e2 * b.e12, a.e2 * b.s + a.e1 * b.e12, a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12);
 }
 
-// gp_point_line = gp(a, b)
+// gp_point_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add, 1 neg
@@ -656,7 +656,7 @@ pga2d_flector pga2d_gp_point_line(pga2d_point a, pga2d_line b)
     return pga2d_flector(a.e01 * b.e1 - a.e20 * b.e2, a.e12 * b.e2, -(a.e12 * b.e1), a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// gp_point_point = gp(a, b)
+// gp_point_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 5 mul, 2 add, 1 neg
@@ -665,7 +665,7 @@ pga2d_translator pga2d_gp_point_point(pga2d_point a, pga2d_point b)
     return pga2d_translator(-(a.e12 * b.e12), a.e20 * b.e12 - a.e12 * b.e20, a.e12 * b.e01 - a.e01 * b.e12);
 }
 
-// gp_point_direction = gp(a, b)
+// gp_point_direction = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -674,7 +674,7 @@ pga2d_direction pga2d_gp_point_direction(pga2d_point a, pga2d_direction b)
     return pga2d_direction(-(a.e12 * b.e20), a.e12 * b.e01);
 }
 
-// gp_point_rotor = gp(a, b)
+// gp_point_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add, 1 neg
@@ -683,7 +683,7 @@ pga2d_motor pga2d_gp_point_rotor(pga2d_point a, pga2d_rotor b)
     return pga2d_motor(-(a.e12 * b.e12), a.e01 * b.s + a.e20 * b.e12, a.e20 * b.s - a.e01 * b.e12, a.e12 * b.s);
 }
 
-// gp_point_translator = gp(a, b)
+// gp_point_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 5 mul, 2 add
@@ -692,7 +692,7 @@ pga2d_point pga2d_gp_point_translator(pga2d_point a, pga2d_translator b)
     return pga2d_point(a.e01 * b.s - a.e12 * b.e20, a.e20 * b.s + a.e12 * b.e01, a.e12 * b.s);
 }
 
-// gp_point_motor = gp(a, b)
+// gp_point_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add, 1 neg
@@ -701,7 +701,7 @@ pga2d_motor pga2d_gp_point_motor(pga2d_point a, pga2d_motor b)
     return pga2d_motor(-(a.e12 * b.e12), a.e01 * b.s + a.e20 * b.e12 - a.e12 * b.e20, a.e20 * b.s + a.e12 * b.e01 - a.e01 * b.e12, a.e12 * b.s);
 }
 
-// gp_direction_line = gp(a, b)
+// gp_direction_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -710,7 +710,7 @@ pga2d_flector pga2d_gp_direction_line(pga2d_direction a, pga2d_line b)
     return pga2d_flector(a.e01 * b.e1 - a.e20 * b.e2, 0.0, 0.0, a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// gp_direction_point = gp(a, b)
+// gp_direction_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -719,7 +719,7 @@ pga2d_direction pga2d_gp_direction_point(pga2d_direction a, pga2d_point b)
     return pga2d_direction(a.e20 * b.e12, -(a.e01 * b.e12));
 }
 
-// gp_direction_rotor = gp(a, b)
+// gp_direction_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -728,7 +728,7 @@ pga2d_direction pga2d_gp_direction_rotor(pga2d_direction a, pga2d_rotor b)
     return pga2d_direction(a.e01 * b.s + a.e20 * b.e12, a.e20 * b.s - a.e01 * b.e12);
 }
 
-// gp_direction_translator = gp(a, b)
+// gp_direction_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -737,7 +737,7 @@ pga2d_direction pga2d_gp_direction_translator(pga2d_direction a, pga2d_translato
     return pga2d_direction(a.e01 * b.s, a.e20 * b.s);
 }
 
-// gp_direction_motor = gp(a, b)
+// gp_direction_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -746,7 +746,7 @@ pga2d_direction pga2d_gp_direction_motor(pga2d_direction a, pga2d_motor b)
     return pga2d_direction(a.e01 * b.s + a.e20 * b.e12, a.e20 * b.s - a.e01 * b.e12);
 }
 
-// gp_rotor_line = gp(a, b)
+// gp_rotor_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -755,7 +755,7 @@ pga2d_flector pga2d_gp_rotor_line(pga2d_rotor a, pga2d_line b)
     return pga2d_flector(a.s * b.e0, a.s * b.e1 + a.e12 * b.e2, a.s * b.e2 - a.e12 * b.e1, a.e12 * b.e0);
 }
 
-// gp_rotor_point = gp(a, b)
+// gp_rotor_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add, 1 neg
@@ -764,7 +764,7 @@ pga2d_motor pga2d_gp_rotor_point(pga2d_rotor a, pga2d_point b)
     return pga2d_motor(-(a.e12 * b.e12), a.s * b.e01 - a.e12 * b.e20, a.e12 * b.e01 + a.s * b.e20, a.s * b.e12);
 }
 
-// gp_rotor_direction = gp(a, b)
+// gp_rotor_direction = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -773,7 +773,7 @@ pga2d_direction pga2d_gp_rotor_direction(pga2d_rotor a, pga2d_direction b)
     return pga2d_direction(a.s * b.e01 - a.e12 * b.e20, a.e12 * b.e01 + a.s * b.e20);
 }
 
-// gp_rotor_rotor = gp(a, b)
+// gp_rotor_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -782,7 +782,7 @@ pga2d_rotor pga2d_gp_rotor_rotor(pga2d_rotor a, pga2d_rotor b)
     return pga2d_rotor(a.s * b.s - a.e12 * b.e12, a.e12 * b.s + a.s * b.e12);
 }
 
-// gp_rotor_translator = gp(a, b)
+// gp_rotor_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -791,7 +791,7 @@ pga2d_motor pga2d_gp_rotor_translator(pga2d_rotor a, pga2d_translator b)
     return pga2d_motor(a.s * b.s, a.s * b.e01 - a.e12 * b.e20, a.e12 * b.e01 + a.s * b.e20, a.e12 * b.s);
 }
 
-// gp_rotor_motor = gp(a, b)
+// gp_rotor_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add
@@ -800,7 +800,7 @@ pga2d_motor pga2d_gp_rotor_motor(pga2d_rotor a, pga2d_motor b)
     return pga2d_motor(a.s * b.s - a.e12 * b.e12, a.s * b.e01 - a.e12 * b.e20, a.e12 * b.e01 + a.s * b.e20, a.e12 * b.s + a.s * b.e12);
 }
 
-// gp_translator_line = gp(a, b)
+// gp_translator_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -809,7 +809,7 @@ pga2d_flector pga2d_gp_translator_line(pga2d_translator a, pga2d_line b)
     return pga2d_flector(a.s * b.e0 + a.e01 * b.e1 - a.e20 * b.e2, a.s * b.e1, a.s * b.e2, a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// gp_translator_point = gp(a, b)
+// gp_translator_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 5 mul, 2 add
@@ -818,7 +818,7 @@ pga2d_point pga2d_gp_translator_point(pga2d_translator a, pga2d_point b)
     return pga2d_point(a.s * b.e01 + a.e20 * b.e12, a.s * b.e20 - a.e01 * b.e12, a.s * b.e12);
 }
 
-// gp_translator_direction = gp(a, b)
+// gp_translator_direction = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -827,7 +827,7 @@ pga2d_direction pga2d_gp_translator_direction(pga2d_translator a, pga2d_directio
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// gp_translator_rotor = gp(a, b)
+// gp_translator_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -836,7 +836,7 @@ pga2d_motor pga2d_gp_translator_rotor(pga2d_translator a, pga2d_rotor b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s + a.e20 * b.e12, a.e20 * b.s - a.e01 * b.e12, a.s * b.e12);
 }
 
-// gp_translator_translator = gp(a, b)
+// gp_translator_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 5 mul, 2 add
@@ -845,7 +845,7 @@ pga2d_translator pga2d_gp_translator_translator(pga2d_translator a, pga2d_transl
     return pga2d_translator(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e20 * b.s + a.s * b.e20);
 }
 
-// gp_translator_motor = gp(a, b)
+// gp_translator_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add
@@ -854,7 +854,7 @@ pga2d_motor pga2d_gp_translator_motor(pga2d_translator a, pga2d_motor b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01 + a.e20 * b.e12, a.e20 * b.s + a.s * b.e20 - a.e01 * b.e12, a.s * b.e12);
 }
 
-// gp_motor_line = gp(a, b)
+// gp_motor_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 10 mul, 6 add
@@ -863,7 +863,7 @@ pga2d_flector pga2d_gp_motor_line(pga2d_motor a, pga2d_line b)
     return pga2d_flector(a.s * b.e0 + a.e01 * b.e1 - a.e20 * b.e2, a.s * b.e1 + a.e12 * b.e2, a.s * b.e2 - a.e12 * b.e1, a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// gp_motor_point = gp(a, b)
+// gp_motor_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add, 1 neg
@@ -872,7 +872,7 @@ pga2d_motor pga2d_gp_motor_point(pga2d_motor a, pga2d_point b)
     return pga2d_motor(-(a.e12 * b.e12), a.s * b.e01 + a.e20 * b.e12 - a.e12 * b.e20, a.e12 * b.e01 + a.s * b.e20 - a.e01 * b.e12, a.s * b.e12);
 }
 
-// gp_motor_direction = gp(a, b)
+// gp_motor_direction = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -881,7 +881,7 @@ pga2d_direction pga2d_gp_motor_direction(pga2d_motor a, pga2d_direction b)
     return pga2d_direction(a.s * b.e01 - a.e12 * b.e20, a.e12 * b.e01 + a.s * b.e20);
 }
 
-// gp_motor_rotor = gp(a, b)
+// gp_motor_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add
@@ -890,7 +890,7 @@ pga2d_motor pga2d_gp_motor_rotor(pga2d_motor a, pga2d_rotor b)
     return pga2d_motor(a.s * b.s - a.e12 * b.e12, a.e01 * b.s + a.e20 * b.e12, a.e20 * b.s - a.e01 * b.e12, a.e12 * b.s + a.s * b.e12);
 }
 
-// gp_motor_translator = gp(a, b)
+// gp_motor_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add
@@ -899,7 +899,7 @@ pga2d_motor pga2d_gp_motor_translator(pga2d_motor a, pga2d_translator b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01 - a.e12 * b.e20, a.e20 * b.s + a.e12 * b.e01 + a.s * b.e20, a.e12 * b.s);
 }
 
-// gp_motor_motor = gp(a, b)
+// gp_motor_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add
@@ -908,7 +908,7 @@ pga2d_motor pga2d_gp_motor_motor(pga2d_motor a, pga2d_motor b)
     return pga2d_motor(a.s * b.s - a.e12 * b.e12, a.e01 * b.s + a.s * b.e01 + a.e20 * b.e12 - a.e12 * b.e20, a.e20 * b.s + a.e12 * b.e01 + a.s * b.e20 - a.e01 * b.e12, a.e12 * b.s + a.s * b.e12);
 }
 
-// wedge_line_line = wedge(a, b)
+// wedge_line_line = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -917,7 +917,7 @@ pga2d_point pga2d_wedge_line_line(pga2d_line a, pga2d_line b)
     return pga2d_point(a.e0 * b.e1 - a.e1 * b.e0, a.e2 * b.e0 - a.e0 * b.e2, a.e1 * b.e2 - a.e2 * b.e1);
 }
 
-// wedge_line_point = wedge(a, b)
+// wedge_line_point = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -926,7 +926,7 @@ pga2d_pseudoscalar pga2d_wedge_line_point(pga2d_line a, pga2d_point b)
     return pga2d_pseudoscalar(a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12);
 }
 
-// wedge_line_direction = wedge(a, b)
+// wedge_line_direction = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -935,7 +935,7 @@ pga2d_pseudoscalar pga2d_wedge_line_direction(pga2d_line a, pga2d_direction b)
     return pga2d_pseudoscalar(a.e2 * b.e01 + a.e1 * b.e20);
 }
 
-// wedge_line_rotor = wedge(a, b)
+// wedge_line_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -944,7 +944,7 @@ pga2d_flector pga2d_wedge_line_rotor(pga2d_line a, pga2d_rotor b)
     return pga2d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e0 * b.e12);
 }
 
-// wedge_line_translator = wedge(a, b)
+// wedge_line_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul, 1 add
@@ -953,7 +953,7 @@ pga2d_flector pga2d_wedge_line_translator(pga2d_line a, pga2d_translator b)
     return pga2d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e2 * b.e01 + a.e1 * b.e20);
 }
 
-// wedge_line_motor = wedge(a, b)
+// wedge_line_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -962,7 +962,7 @@ pga2d_flector pga2d_wedge_line_motor(pga2d_line a, pga2d_motor b)
     return pga2d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12);
 }
 
-// wedge_point_line = wedge(a, b)
+// wedge_point_line = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -971,7 +971,7 @@ pga2d_pseudoscalar pga2d_wedge_point_line(pga2d_point a, pga2d_line b)
     return pga2d_pseudoscalar(a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// wedge_point_rotor = wedge(a, b)
+// wedge_point_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -980,7 +980,7 @@ pga2d_point pga2d_wedge_point_rotor(pga2d_point a, pga2d_rotor b)
     return pga2d_point(a.e01 * b.s, a.e20 * b.s, a.e12 * b.s);
 }
 
-// wedge_point_translator = wedge(a, b)
+// wedge_point_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -989,7 +989,7 @@ pga2d_point pga2d_wedge_point_translator(pga2d_point a, pga2d_translator b)
     return pga2d_point(a.e01 * b.s, a.e20 * b.s, a.e12 * b.s);
 }
 
-// wedge_point_motor = wedge(a, b)
+// wedge_point_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -998,7 +998,7 @@ pga2d_point pga2d_wedge_point_motor(pga2d_point a, pga2d_motor b)
     return pga2d_point(a.e01 * b.s, a.e20 * b.s, a.e12 * b.s);
 }
 
-// wedge_direction_line = wedge(a, b)
+// wedge_direction_line = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1007,7 +1007,7 @@ pga2d_pseudoscalar pga2d_wedge_direction_line(pga2d_direction a, pga2d_line b)
     return pga2d_pseudoscalar(a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// wedge_direction_rotor = wedge(a, b)
+// wedge_direction_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1016,7 +1016,7 @@ pga2d_direction pga2d_wedge_direction_rotor(pga2d_direction a, pga2d_rotor b)
     return pga2d_direction(a.e01 * b.s, a.e20 * b.s);
 }
 
-// wedge_direction_translator = wedge(a, b)
+// wedge_direction_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1025,7 +1025,7 @@ pga2d_direction pga2d_wedge_direction_translator(pga2d_direction a, pga2d_transl
     return pga2d_direction(a.e01 * b.s, a.e20 * b.s);
 }
 
-// wedge_direction_motor = wedge(a, b)
+// wedge_direction_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1034,7 +1034,7 @@ pga2d_direction pga2d_wedge_direction_motor(pga2d_direction a, pga2d_motor b)
     return pga2d_direction(a.e01 * b.s, a.e20 * b.s);
 }
 
-// wedge_rotor_line = wedge(a, b)
+// wedge_rotor_line = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1043,7 +1043,7 @@ pga2d_flector pga2d_wedge_rotor_line(pga2d_rotor a, pga2d_line b)
     return pga2d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.e12 * b.e0);
 }
 
-// wedge_rotor_point = wedge(a, b)
+// wedge_rotor_point = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1052,7 +1052,7 @@ pga2d_point pga2d_wedge_rotor_point(pga2d_rotor a, pga2d_point b)
     return pga2d_point(a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// wedge_rotor_direction = wedge(a, b)
+// wedge_rotor_direction = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1061,7 +1061,7 @@ pga2d_direction pga2d_wedge_rotor_direction(pga2d_rotor a, pga2d_direction b)
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// wedge_rotor_rotor = wedge(a, b)
+// wedge_rotor_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul, 1 add
@@ -1070,7 +1070,7 @@ pga2d_rotor pga2d_wedge_rotor_rotor(pga2d_rotor a, pga2d_rotor b)
     return pga2d_rotor(a.s * b.s, a.e12 * b.s + a.s * b.e12);
 }
 
-// wedge_rotor_translator = wedge(a, b)
+// wedge_rotor_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1079,7 +1079,7 @@ pga2d_motor pga2d_wedge_rotor_translator(pga2d_rotor a, pga2d_translator b)
     return pga2d_motor(a.s * b.s, a.s * b.e01, a.s * b.e20, a.e12 * b.s);
 }
 
-// wedge_rotor_motor = wedge(a, b)
+// wedge_rotor_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul, 1 add
@@ -1088,7 +1088,7 @@ pga2d_motor pga2d_wedge_rotor_motor(pga2d_rotor a, pga2d_motor b)
     return pga2d_motor(a.s * b.s, a.s * b.e01, a.s * b.e20, a.e12 * b.s + a.s * b.e12);
 }
 
-// wedge_translator_line = wedge(a, b)
+// wedge_translator_line = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul, 1 add
@@ -1097,7 +1097,7 @@ pga2d_flector pga2d_wedge_translator_line(pga2d_translator a, pga2d_line b)
     return pga2d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// wedge_translator_point = wedge(a, b)
+// wedge_translator_point = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1106,7 +1106,7 @@ pga2d_point pga2d_wedge_translator_point(pga2d_translator a, pga2d_point b)
     return pga2d_point(a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// wedge_translator_direction = wedge(a, b)
+// wedge_translator_direction = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1115,7 +1115,7 @@ pga2d_direction pga2d_wedge_translator_direction(pga2d_translator a, pga2d_direc
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// wedge_translator_rotor = wedge(a, b)
+// wedge_translator_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1124,7 +1124,7 @@ pga2d_motor pga2d_wedge_translator_rotor(pga2d_translator a, pga2d_rotor b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s, a.e20 * b.s, a.s * b.e12);
 }
 
-// wedge_translator_translator = wedge(a, b)
+// wedge_translator_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul, 2 add
@@ -1133,7 +1133,7 @@ pga2d_translator pga2d_wedge_translator_translator(pga2d_translator a, pga2d_tra
     return pga2d_translator(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e20 * b.s + a.s * b.e20);
 }
 
-// wedge_translator_motor = wedge(a, b)
+// wedge_translator_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -1142,7 +1142,7 @@ pga2d_motor pga2d_wedge_translator_motor(pga2d_translator a, pga2d_motor b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e20 * b.s + a.s * b.e20, a.s * b.e12);
 }
 
-// wedge_motor_line = wedge(a, b)
+// wedge_motor_line = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -1151,7 +1151,7 @@ pga2d_flector pga2d_wedge_motor_line(pga2d_motor a, pga2d_line b)
     return pga2d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// wedge_motor_point = wedge(a, b)
+// wedge_motor_point = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1160,7 +1160,7 @@ pga2d_point pga2d_wedge_motor_point(pga2d_motor a, pga2d_point b)
     return pga2d_point(a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// wedge_motor_direction = wedge(a, b)
+// wedge_motor_direction = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1169,7 +1169,7 @@ pga2d_direction pga2d_wedge_motor_direction(pga2d_motor a, pga2d_direction b)
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// wedge_motor_rotor = wedge(a, b)
+// wedge_motor_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul, 1 add
@@ -1178,7 +1178,7 @@ pga2d_motor pga2d_wedge_motor_rotor(pga2d_motor a, pga2d_rotor b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s, a.e20 * b.s, a.e12 * b.s + a.s * b.e12);
 }
 
-// wedge_motor_translator = wedge(a, b)
+// wedge_motor_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -1187,7 +1187,7 @@ pga2d_motor pga2d_wedge_motor_translator(pga2d_motor a, pga2d_translator b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e20 * b.s + a.s * b.e20, a.e12 * b.s);
 }
 
-// wedge_motor_motor = wedge(a, b)
+// wedge_motor_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -1196,7 +1196,7 @@ pga2d_motor pga2d_wedge_motor_motor(pga2d_motor a, pga2d_motor b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e20 * b.s + a.s * b.e20, a.e12 * b.s + a.s * b.e12);
 }
 
-// join_line_point = join(a, b)
+// join_line_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1205,7 +1205,7 @@ float pga2d_join_line_point(pga2d_line a, pga2d_point b)
     return a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12;
 }
 
-// join_line_direction = join(a, b)
+// join_line_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1214,7 +1214,7 @@ float pga2d_join_line_direction(pga2d_line a, pga2d_direction b)
     return a.e2 * b.e01 + a.e1 * b.e20;
 }
 
-// join_line_rotor = join(a, b)
+// join_line_rotor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 1 mul
@@ -1223,7 +1223,7 @@ float pga2d_join_line_rotor(pga2d_line a, pga2d_rotor b)
     return a.e0 * b.e12;
 }
 
-// join_line_translator = join(a, b)
+// join_line_translator = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1232,7 +1232,7 @@ float pga2d_join_line_translator(pga2d_line a, pga2d_translator b)
     return a.e2 * b.e01 + a.e1 * b.e20;
 }
 
-// join_line_motor = join(a, b)
+// join_line_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1241,7 +1241,7 @@ float pga2d_join_line_motor(pga2d_line a, pga2d_motor b)
     return a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12;
 }
 
-// join_point_line = join(a, b)
+// join_point_line = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1250,7 +1250,7 @@ float pga2d_join_point_line(pga2d_point a, pga2d_line b)
     return a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2;
 }
 
-// join_point_point = join(a, b)
+// join_point_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -1259,7 +1259,7 @@ pga2d_line pga2d_join_point_point(pga2d_point a, pga2d_point b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12 - a.e12 * b.e01, a.e12 * b.e20 - a.e20 * b.e12);
 }
 
-// join_point_direction = join(a, b)
+// join_point_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1268,7 +1268,7 @@ pga2d_line pga2d_join_point_direction(pga2d_point a, pga2d_direction b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_point_rotor = join(a, b)
+// join_point_rotor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1277,7 +1277,7 @@ pga2d_line pga2d_join_point_rotor(pga2d_point a, pga2d_rotor b)
     return pga2d_line(0.0, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_point_translator = join(a, b)
+// join_point_translator = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1286,7 +1286,7 @@ pga2d_line pga2d_join_point_translator(pga2d_point a, pga2d_translator b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_point_motor = join(a, b)
+// join_point_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -1295,7 +1295,7 @@ pga2d_line pga2d_join_point_motor(pga2d_point a, pga2d_motor b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12 - a.e12 * b.e01, a.e12 * b.e20 - a.e20 * b.e12);
 }
 
-// join_direction_line = join(a, b)
+// join_direction_line = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1304,7 +1304,7 @@ float pga2d_join_direction_line(pga2d_direction a, pga2d_line b)
     return a.e20 * b.e1 + a.e01 * b.e2;
 }
 
-// join_direction_point = join(a, b)
+// join_direction_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1313,7 +1313,7 @@ pga2d_line pga2d_join_direction_point(pga2d_direction a, pga2d_point b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_direction_direction = join(a, b)
+// join_direction_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1322,7 +1322,7 @@ pga2d_line pga2d_join_direction_direction(pga2d_direction a, pga2d_direction b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, 0.0, 0.0);
 }
 
-// join_direction_rotor = join(a, b)
+// join_direction_rotor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1331,7 +1331,7 @@ pga2d_line pga2d_join_direction_rotor(pga2d_direction a, pga2d_rotor b)
     return pga2d_line(0.0, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_direction_translator = join(a, b)
+// join_direction_translator = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1340,7 +1340,7 @@ pga2d_line pga2d_join_direction_translator(pga2d_direction a, pga2d_translator b
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, 0.0, 0.0);
 }
 
-// join_direction_motor = join(a, b)
+// join_direction_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1349,7 +1349,7 @@ pga2d_line pga2d_join_direction_motor(pga2d_direction a, pga2d_motor b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_rotor_line = join(a, b)
+// join_rotor_line = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 1 mul
@@ -1358,7 +1358,7 @@ float pga2d_join_rotor_line(pga2d_rotor a, pga2d_line b)
     return a.e12 * b.e0;
 }
 
-// join_rotor_point = join(a, b)
+// join_rotor_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1367,7 +1367,7 @@ pga2d_line pga2d_join_rotor_point(pga2d_rotor a, pga2d_point b)
     return pga2d_line(0.0, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_rotor_direction = join(a, b)
+// join_rotor_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1376,7 +1376,7 @@ pga2d_line pga2d_join_rotor_direction(pga2d_rotor a, pga2d_direction b)
     return pga2d_line(0.0, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_rotor_translator = join(a, b)
+// join_rotor_translator = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1385,7 +1385,7 @@ pga2d_line pga2d_join_rotor_translator(pga2d_rotor a, pga2d_translator b)
     return pga2d_line(0.0, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_rotor_motor = join(a, b)
+// join_rotor_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1394,7 +1394,7 @@ pga2d_line pga2d_join_rotor_motor(pga2d_rotor a, pga2d_motor b)
     return pga2d_line(0.0, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_translator_line = join(a, b)
+// join_translator_line = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1403,7 +1403,7 @@ float pga2d_join_translator_line(pga2d_translator a, pga2d_line b)
     return a.e20 * b.e1 + a.e01 * b.e2;
 }
 
-// join_translator_point = join(a, b)
+// join_translator_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1412,7 +1412,7 @@ pga2d_line pga2d_join_translator_point(pga2d_translator a, pga2d_point b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_translator_direction = join(a, b)
+// join_translator_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1421,7 +1421,7 @@ pga2d_line pga2d_join_translator_direction(pga2d_translator a, pga2d_direction b
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, 0.0, 0.0);
 }
 
-// join_translator_rotor = join(a, b)
+// join_translator_rotor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1430,7 +1430,7 @@ pga2d_line pga2d_join_translator_rotor(pga2d_translator a, pga2d_rotor b)
     return pga2d_line(0.0, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_translator_translator = join(a, b)
+// join_translator_translator = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1439,7 +1439,7 @@ pga2d_line pga2d_join_translator_translator(pga2d_translator a, pga2d_translator
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, 0.0, 0.0);
 }
 
-// join_translator_motor = join(a, b)
+// join_translator_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1448,7 +1448,7 @@ pga2d_line pga2d_join_translator_motor(pga2d_translator a, pga2d_motor b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_motor_line = join(a, b)
+// join_motor_line = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1457,7 +1457,7 @@ float pga2d_join_motor_line(pga2d_motor a, pga2d_line b)
     return a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2;
 }
 
-// join_motor_point = join(a, b)
+// join_motor_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -1466,7 +1466,7 @@ pga2d_line pga2d_join_motor_point(pga2d_motor a, pga2d_point b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12 - a.e12 * b.e01, a.e12 * b.e20 - a.e20 * b.e12);
 }
 
-// join_motor_direction = join(a, b)
+// join_motor_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1475,7 +1475,7 @@ pga2d_line pga2d_join_motor_direction(pga2d_motor a, pga2d_direction b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_motor_rotor = join(a, b)
+// join_motor_rotor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1484,7 +1484,7 @@ pga2d_line pga2d_join_motor_rotor(pga2d_motor a, pga2d_rotor b)
     return pga2d_line(0.0, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_motor_translator = join(a, b)
+// join_motor_translator = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1493,7 +1493,7 @@ pga2d_line pga2d_join_motor_translator(pga2d_motor a, pga2d_translator b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_motor_motor = join(a, b)
+// join_motor_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -1502,7 +1502,7 @@ pga2d_line pga2d_join_motor_motor(pga2d_motor a, pga2d_motor b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12 - a.e12 * b.e01, a.e12 * b.e20 - a.e20 * b.e12);
 }
 
-// lc_line_line = lc(a, b)
+// lc_line_line = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1511,7 +1511,7 @@ float pga2d_lc_line_line(pga2d_line a, pga2d_line b)
     return a.e1 * b.e1 + a.e2 * b.e2;
 }
 
-// lc_line_point = lc(a, b)
+// lc_line_point = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1520,7 +1520,7 @@ pga2d_line pga2d_lc_line_point(pga2d_line a, pga2d_point b)
     return pga2d_line(a.e2 * b.e20 - a.e1 * b.e01, -(a.e2 * b.e12), a.e1 * b.e12);
 }
 
-// lc_line_direction = lc(a, b)
+// lc_line_direction = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1529,7 +1529,7 @@ pga2d_line pga2d_lc_line_direction(pga2d_line a, pga2d_direction b)
     return pga2d_line(a.e2 * b.e20 - a.e1 * b.e01, 0.0, 0.0);
 }
 
-// lc_line_rotor = lc(a, b)
+// lc_line_rotor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1538,7 +1538,7 @@ pga2d_line pga2d_lc_line_rotor(pga2d_line a, pga2d_rotor b)
     return pga2d_line(0.0, -(a.e2 * b.e12), a.e1 * b.e12);
 }
 
-// lc_line_translator = lc(a, b)
+// lc_line_translator = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1547,7 +1547,7 @@ pga2d_line pga2d_lc_line_translator(pga2d_line a, pga2d_translator b)
     return pga2d_line(a.e2 * b.e20 - a.e1 * b.e01, 0.0, 0.0);
 }
 
-// lc_line_motor = lc(a, b)
+// lc_line_motor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1556,7 +1556,7 @@ pga2d_line pga2d_lc_line_motor(pga2d_line a, pga2d_motor b)
     return pga2d_line(a.e2 * b.e20 - a.e1 * b.e01, -(a.e2 * b.e12), a.e1 * b.e12);
 }
 
-// lc_point_point = lc(a, b)
+// lc_point_point = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 1 mul, 1 neg
@@ -1565,7 +1565,7 @@ float pga2d_lc_point_point(pga2d_point a, pga2d_point b)
     return -(a.e12 * b.e12);
 }
 
-// lc_point_rotor = lc(a, b)
+// lc_point_rotor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 1 mul, 1 neg
@@ -1574,7 +1574,7 @@ float pga2d_lc_point_rotor(pga2d_point a, pga2d_rotor b)
     return -(a.e12 * b.e12);
 }
 
-// lc_point_motor = lc(a, b)
+// lc_point_motor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 1 mul, 1 neg
@@ -1583,7 +1583,7 @@ float pga2d_lc_point_motor(pga2d_point a, pga2d_motor b)
     return -(a.e12 * b.e12);
 }
 
-// lc_rotor_line = lc(a, b)
+// lc_rotor_line = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1592,7 +1592,7 @@ pga2d_line pga2d_lc_rotor_line(pga2d_rotor a, pga2d_line b)
     return pga2d_line(a.s * b.e0, a.s * b.e1, a.s * b.e2);
 }
 
-// lc_rotor_point = lc(a, b)
+// lc_rotor_point = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 neg
@@ -1601,7 +1601,7 @@ pga2d_motor pga2d_lc_rotor_point(pga2d_rotor a, pga2d_point b)
     return pga2d_motor(-(a.e12 * b.e12), a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// lc_rotor_direction = lc(a, b)
+// lc_rotor_direction = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1610,7 +1610,7 @@ pga2d_direction pga2d_lc_rotor_direction(pga2d_rotor a, pga2d_direction b)
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// lc_rotor_rotor = lc(a, b)
+// lc_rotor_rotor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul, 1 add
@@ -1619,7 +1619,7 @@ pga2d_rotor pga2d_lc_rotor_rotor(pga2d_rotor a, pga2d_rotor b)
     return pga2d_rotor(a.s * b.s - a.e12 * b.e12, a.s * b.e12);
 }
 
-// lc_rotor_translator = lc(a, b)
+// lc_rotor_translator = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1628,7 +1628,7 @@ pga2d_translator pga2d_lc_rotor_translator(pga2d_rotor a, pga2d_translator b)
     return pga2d_translator(a.s * b.s, a.s * b.e01, a.s * b.e20);
 }
 
-// lc_rotor_motor = lc(a, b)
+// lc_rotor_motor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 5 mul, 1 add
@@ -1637,7 +1637,7 @@ pga2d_motor pga2d_lc_rotor_motor(pga2d_rotor a, pga2d_motor b)
     return pga2d_motor(a.s * b.s - a.e12 * b.e12, a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// lc_translator_line = lc(a, b)
+// lc_translator_line = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1646,7 +1646,7 @@ pga2d_line pga2d_lc_translator_line(pga2d_translator a, pga2d_line b)
     return pga2d_line(a.s * b.e0, a.s * b.e1, a.s * b.e2);
 }
 
-// lc_translator_point = lc(a, b)
+// lc_translator_point = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1655,7 +1655,7 @@ pga2d_point pga2d_lc_translator_point(pga2d_translator a, pga2d_point b)
     return pga2d_point(a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// lc_translator_direction = lc(a, b)
+// lc_translator_direction = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1664,7 +1664,7 @@ pga2d_direction pga2d_lc_translator_direction(pga2d_translator a, pga2d_directio
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// lc_translator_rotor = lc(a, b)
+// lc_translator_rotor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1673,7 +1673,7 @@ pga2d_rotor pga2d_lc_translator_rotor(pga2d_translator a, pga2d_rotor b)
     return pga2d_rotor(a.s * b.s, a.s * b.e12);
 }
 
-// lc_translator_translator = lc(a, b)
+// lc_translator_translator = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1682,7 +1682,7 @@ pga2d_translator pga2d_lc_translator_translator(pga2d_translator a, pga2d_transl
     return pga2d_translator(a.s * b.s, a.s * b.e01, a.s * b.e20);
 }
 
-// lc_translator_motor = lc(a, b)
+// lc_translator_motor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1691,7 +1691,7 @@ pga2d_motor pga2d_lc_translator_motor(pga2d_translator a, pga2d_motor b)
     return pga2d_motor(a.s * b.s, a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// lc_motor_line = lc(a, b)
+// lc_motor_line = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1700,7 +1700,7 @@ pga2d_line pga2d_lc_motor_line(pga2d_motor a, pga2d_line b)
     return pga2d_line(a.s * b.e0, a.s * b.e1, a.s * b.e2);
 }
 
-// lc_motor_point = lc(a, b)
+// lc_motor_point = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 neg
@@ -1709,7 +1709,7 @@ pga2d_motor pga2d_lc_motor_point(pga2d_motor a, pga2d_point b)
     return pga2d_motor(-(a.e12 * b.e12), a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// lc_motor_direction = lc(a, b)
+// lc_motor_direction = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1718,7 +1718,7 @@ pga2d_direction pga2d_lc_motor_direction(pga2d_motor a, pga2d_direction b)
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// lc_motor_rotor = lc(a, b)
+// lc_motor_rotor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul, 1 add
@@ -1727,7 +1727,7 @@ pga2d_rotor pga2d_lc_motor_rotor(pga2d_motor a, pga2d_rotor b)
     return pga2d_rotor(a.s * b.s - a.e12 * b.e12, a.s * b.e12);
 }
 
-// lc_motor_translator = lc(a, b)
+// lc_motor_translator = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1736,7 +1736,7 @@ pga2d_translator pga2d_lc_motor_translator(pga2d_motor a, pga2d_translator b)
     return pga2d_translator(a.s * b.s, a.s * b.e01, a.s * b.e20);
 }
 
-// lc_motor_motor = lc(a, b)
+// lc_motor_motor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 5 mul, 1 add
@@ -2227,7 +2227,7 @@ vec4 pga2d_motor_on_unit_point_vec4(vec4 M, vec4 P)
     return _v;
 }
 
-// gp_rotor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 2 swizzles or constructors
+// gp_rotor_rotor_vec4: a * b on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 2 swizzles or constructors
 vec4 pga2d_gp_rotor_rotor_vec4(vec4 a, vec4 b)
 {
     vec4 _t2 = a.xyzz;
@@ -2237,7 +2237,7 @@ vec4 pga2d_gp_rotor_rotor_vec4(vec4 a, vec4 b)
     return _r7;
 }
 
-// gp_rotor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 4 vec4 mul (signs included), 2 vec4 add, 3 swizzles or constructors
+// gp_rotor_translator_vec4: a * b on vec4 blocks (product of two versors): 4 vec4 mul (signs included), 2 vec4 add, 3 swizzles or constructors
 vec4 pga2d_gp_rotor_translator_vec4(vec4 a, vec4 b)
 {
     vec4 _t2 = a.xzzy;
@@ -2248,7 +2248,7 @@ vec4 pga2d_gp_rotor_translator_vec4(vec4 a, vec4 b)
     return _r9;
 }
 
-// gp_rotor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 6 vec4 mul (signs included), 3 vec4 add, 4 swizzles or constructors
+// gp_rotor_motor_vec4: a * b on vec4 blocks (product of two versors): 6 vec4 mul (signs included), 3 vec4 add, 4 swizzles or constructors
 vec4 pga2d_gp_rotor_motor_vec4(vec4 a, vec4 b)
 {
     vec4 _t2 = a.xzzy;
@@ -2261,7 +2261,7 @@ vec4 pga2d_gp_rotor_motor_vec4(vec4 a, vec4 b)
     return _r12;
 }
 
-// gp_translator_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 1 swizzles or constructors
+// gp_translator_rotor_vec4: a * b on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 1 swizzles or constructors
 vec4 pga2d_gp_translator_rotor_vec4(vec4 a, vec4 b)
 {
     vec4 _t3 = a.wzyx;
@@ -2270,7 +2270,7 @@ vec4 pga2d_gp_translator_rotor_vec4(vec4 a, vec4 b)
     return _r6;
 }
 
-// gp_translator_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 2 vec4 add, 2 swizzles or constructors
+// gp_translator_translator_vec4: a * b on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 2 vec4 add, 2 swizzles or constructors
 vec4 pga2d_gp_translator_translator_vec4(vec4 a, vec4 b)
 {
     vec4 _t3 = a.wxww;
@@ -2279,7 +2279,7 @@ vec4 pga2d_gp_translator_translator_vec4(vec4 a, vec4 b)
     return _r7;
 }
 
-// gp_translator_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 5 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
+// gp_translator_motor_vec4: a * b on vec4 blocks (product of two versors): 5 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
 vec4 pga2d_gp_translator_motor_vec4(vec4 a, vec4 b)
 {
     vec4 _t3 = a.wxww;
@@ -2290,7 +2290,7 @@ vec4 pga2d_gp_translator_motor_vec4(vec4 a, vec4 b)
     return _r10;
 }
 
-// gp_motor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 1 swizzles or constructors
+// gp_motor_rotor_vec4: a * b on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 1 swizzles or constructors
 vec4 pga2d_gp_motor_rotor_vec4(vec4 a, vec4 b)
 {
     vec4 _t3 = a.wzyx;
@@ -2299,7 +2299,7 @@ vec4 pga2d_gp_motor_rotor_vec4(vec4 a, vec4 b)
     return _r6;
 }
 
-// gp_motor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 5 vec4 mul (signs included), 2 vec4 add, 2 swizzles or constructors
+// gp_motor_translator_vec4: a * b on vec4 blocks (product of two versors): 5 vec4 mul (signs included), 2 vec4 add, 2 swizzles or constructors
 vec4 pga2d_gp_motor_translator_vec4(vec4 a, vec4 b)
 {
     vec4 _t3 = a.xxwx;
@@ -2310,7 +2310,7 @@ vec4 pga2d_gp_motor_translator_vec4(vec4 a, vec4 b)
     return _r9;
 }
 
-// gp_motor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
+// gp_motor_motor_vec4: a * b on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
 vec4 pga2d_gp_motor_motor_vec4(vec4 a, vec4 b)
 {
     vec4 _t3 = a.xxwx;

@@ -206,7 +206,7 @@ pga2d_multivector pga2d_translator_to_multivector(pga2d_translator a)
     return pga2d_multivector(a.s, 0.0, 0.0, 0.0, a.e01, a.e20, 0.0, 0.0);
 }
 
-// point_from_coords = e12 + x*e20 + y*e01
+// point_from_coords = e12 + x * e20 + y * e01
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: none
@@ -215,7 +215,7 @@ pga2d_point pga2d_point_from_coords(float x, float y)
     return pga2d_point(y, x, 1.0);
 }
 
-// direction_from_coords = x*e20 + y*e01
+// direction_from_coords = x * e20 + y * e01
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: none
@@ -224,7 +224,7 @@ pga2d_direction pga2d_direction_from_coords(float x, float y)
     return pga2d_direction(y, x);
 }
 
-// line_from_normal_distance = nx*e1 + ny*e2 - delta*e0
+// line_from_normal_distance = nx * e1 + ny * e2 - delta * e0
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 1 neg
@@ -233,7 +233,7 @@ pga2d_line pga2d_line_from_normal_distance(float nx, float ny, float delta)
     return pga2d_line(-delta, nx, ny);
 }
 
-// rotor_from_point_angle = cos(phi/2) - sin(phi/2)*P  [assuming P:unit]
+// rotor_from_point_angle = cos(phi / 2) - sin(phi / 2) * P  [assuming P:unit]
 // seed: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 3 mul, 3 neg, 1 cos, 1 sin
@@ -245,7 +245,7 @@ pga2d_motor pga2d_rotor_from_point_angle(pga2d_point P, float phi)
     return pga2d_motor(_d3, -(P.e01 * _d4), -(P.e20 * _d4), -_d4);
 }
 
-// translator_from_vector = 1 - (x*e01 - y*e20)/2
+// translator_from_vector = 1 - (x * e01 - y * e20) / 2
 // seed: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -591,7 +591,7 @@ pga2d_motor pga2d_sqrt_squared(pga2d_motor M)
     return pga2d_motor(_d8 * (_d8 * (_d6 * _d6 - _t0)), 2.0 * (M.e01 * _d6 * _d8 * _d8), 2.0 * (M.e20 * _d6 * _d8 * _d8), 2.0 * (M.e12 * _d6 * _d8 * _d8));
 }
 
-// gp_line_line = gp(a, b)
+// gp_line_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add
@@ -600,7 +600,7 @@ pga2d_motor pga2d_gp_line_line(pga2d_line a, pga2d_line b)
     return pga2d_motor(a.e1 * b.e1 + a.e2 * b.e2, a.e0 * b.e1 - a.e1 * b.e0, a.e2 * b.e0 - a.e0 * b.e2, a.e1 * b.e2 - a.e2 * b.e1);
 }
 
-// gp_line_point = gp(a, b)
+// gp_line_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add, 1 neg
@@ -609,7 +609,7 @@ pga2d_flector pga2d_gp_line_point(pga2d_line a, pga2d_point b)
     return pga2d_flector(a.e2 * b.e20 - a.e1 * b.e01, -(a.e2 * b.e12), a.e1 * b.e12, a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12);
 }
 
-// gp_line_direction = gp(a, b)
+// gp_line_direction = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -618,7 +618,7 @@ pga2d_flector pga2d_gp_line_direction(pga2d_line a, pga2d_direction b)
     return pga2d_flector(a.e2 * b.e20 - a.e1 * b.e01, 0.0, 0.0, a.e2 * b.e01 + a.e1 * b.e20);
 }
 
-// gp_line_rotor = gp(a, b)
+// gp_line_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -627,7 +627,7 @@ pga2d_flector pga2d_gp_line_rotor(pga2d_line a, pga2d_rotor b)
     return pga2d_flector(a.e0 * b.s, a.e1 * b.s - a.e2 * b.e12, a.e2 * b.s + a.e1 * b.e12, a.e0 * b.e12);
 }
 
-// gp_line_translator = gp(a, b)
+// gp_line_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -636,7 +636,7 @@ pga2d_flector pga2d_gp_line_translator(pga2d_line a, pga2d_translator b)
     return pga2d_flector(a.e0 * b.s + a.e2 * b.e20 - a.e1 * b.e01, a.e1 * b.s, a.e2 * b.s, a.e2 * b.e01 + a.e1 * b.e20);
 }
 
-// gp_line_motor = gp(a, b)
+// gp_line_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 10 mul, 6 add
@@ -645,7 +645,7 @@ pga2d_flector pga2d_gp_line_motor(pga2d_line a, pga2d_motor b)
     return pga2d_flector(a.e0 * b.s + a.e2 * b.e20 - a.e1 * b.e01, a.e1 * b.s - a.e2 * b.e12, a.e2 * b.s + a.e1 * b.e12, a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12);
 }
 
-// gp_point_line = gp(a, b)
+// gp_point_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add, 1 neg
@@ -654,7 +654,7 @@ pga2d_flector pga2d_gp_point_line(pga2d_point a, pga2d_line b)
     return pga2d_flector(a.e01 * b.e1 - a.e20 * b.e2, a.e12 * b.e2, -(a.e12 * b.e1), a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// gp_point_point = gp(a, b)
+// gp_point_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 5 mul, 2 add, 1 neg
@@ -663,7 +663,7 @@ pga2d_translator pga2d_gp_point_point(pga2d_point a, pga2d_point b)
     return pga2d_translator(-(a.e12 * b.e12), a.e20 * b.e12 - a.e12 * b.e20, a.e12 * b.e01 - a.e01 * b.e12);
 }
 
-// gp_point_direction = gp(a, b)
+// gp_point_direction = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -672,7 +672,7 @@ pga2d_direction pga2d_gp_point_direction(pga2d_point a, pga2d_direction b)
     return pga2d_direction(-(a.e12 * b.e20), a.e12 * b.e01);
 }
 
-// gp_point_rotor = gp(a, b)
+// gp_point_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add, 1 neg
@@ -681,7 +681,7 @@ pga2d_motor pga2d_gp_point_rotor(pga2d_point a, pga2d_rotor b)
     return pga2d_motor(-(a.e12 * b.e12), a.e01 * b.s + a.e20 * b.e12, a.e20 * b.s - a.e01 * b.e12, a.e12 * b.s);
 }
 
-// gp_point_translator = gp(a, b)
+// gp_point_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 5 mul, 2 add
@@ -690,7 +690,7 @@ pga2d_point pga2d_gp_point_translator(pga2d_point a, pga2d_translator b)
     return pga2d_point(a.e01 * b.s - a.e12 * b.e20, a.e20 * b.s + a.e12 * b.e01, a.e12 * b.s);
 }
 
-// gp_point_motor = gp(a, b)
+// gp_point_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add, 1 neg
@@ -699,7 +699,7 @@ pga2d_motor pga2d_gp_point_motor(pga2d_point a, pga2d_motor b)
     return pga2d_motor(-(a.e12 * b.e12), a.e01 * b.s + a.e20 * b.e12 - a.e12 * b.e20, a.e20 * b.s + a.e12 * b.e01 - a.e01 * b.e12, a.e12 * b.s);
 }
 
-// gp_direction_line = gp(a, b)
+// gp_direction_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -708,7 +708,7 @@ pga2d_flector pga2d_gp_direction_line(pga2d_direction a, pga2d_line b)
     return pga2d_flector(a.e01 * b.e1 - a.e20 * b.e2, 0.0, 0.0, a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// gp_direction_point = gp(a, b)
+// gp_direction_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -717,7 +717,7 @@ pga2d_direction pga2d_gp_direction_point(pga2d_direction a, pga2d_point b)
     return pga2d_direction(a.e20 * b.e12, -(a.e01 * b.e12));
 }
 
-// gp_direction_rotor = gp(a, b)
+// gp_direction_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -726,7 +726,7 @@ pga2d_direction pga2d_gp_direction_rotor(pga2d_direction a, pga2d_rotor b)
     return pga2d_direction(a.e01 * b.s + a.e20 * b.e12, a.e20 * b.s - a.e01 * b.e12);
 }
 
-// gp_direction_translator = gp(a, b)
+// gp_direction_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -735,7 +735,7 @@ pga2d_direction pga2d_gp_direction_translator(pga2d_direction a, pga2d_translato
     return pga2d_direction(a.e01 * b.s, a.e20 * b.s);
 }
 
-// gp_direction_motor = gp(a, b)
+// gp_direction_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -744,7 +744,7 @@ pga2d_direction pga2d_gp_direction_motor(pga2d_direction a, pga2d_motor b)
     return pga2d_direction(a.e01 * b.s + a.e20 * b.e12, a.e20 * b.s - a.e01 * b.e12);
 }
 
-// gp_rotor_line = gp(a, b)
+// gp_rotor_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -753,7 +753,7 @@ pga2d_flector pga2d_gp_rotor_line(pga2d_rotor a, pga2d_line b)
     return pga2d_flector(a.s * b.e0, a.s * b.e1 + a.e12 * b.e2, a.s * b.e2 - a.e12 * b.e1, a.e12 * b.e0);
 }
 
-// gp_rotor_point = gp(a, b)
+// gp_rotor_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add, 1 neg
@@ -762,7 +762,7 @@ pga2d_motor pga2d_gp_rotor_point(pga2d_rotor a, pga2d_point b)
     return pga2d_motor(-(a.e12 * b.e12), a.s * b.e01 - a.e12 * b.e20, a.e12 * b.e01 + a.s * b.e20, a.s * b.e12);
 }
 
-// gp_rotor_direction = gp(a, b)
+// gp_rotor_direction = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -771,7 +771,7 @@ pga2d_direction pga2d_gp_rotor_direction(pga2d_rotor a, pga2d_direction b)
     return pga2d_direction(a.s * b.e01 - a.e12 * b.e20, a.e12 * b.e01 + a.s * b.e20);
 }
 
-// gp_rotor_rotor = gp(a, b)
+// gp_rotor_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -780,7 +780,7 @@ pga2d_rotor pga2d_gp_rotor_rotor(pga2d_rotor a, pga2d_rotor b)
     return pga2d_rotor(a.s * b.s - a.e12 * b.e12, a.e12 * b.s + a.s * b.e12);
 }
 
-// gp_rotor_translator = gp(a, b)
+// gp_rotor_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -789,7 +789,7 @@ pga2d_motor pga2d_gp_rotor_translator(pga2d_rotor a, pga2d_translator b)
     return pga2d_motor(a.s * b.s, a.s * b.e01 - a.e12 * b.e20, a.e12 * b.e01 + a.s * b.e20, a.e12 * b.s);
 }
 
-// gp_rotor_motor = gp(a, b)
+// gp_rotor_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add
@@ -798,7 +798,7 @@ pga2d_motor pga2d_gp_rotor_motor(pga2d_rotor a, pga2d_motor b)
     return pga2d_motor(a.s * b.s - a.e12 * b.e12, a.s * b.e01 - a.e12 * b.e20, a.e12 * b.e01 + a.s * b.e20, a.e12 * b.s + a.s * b.e12);
 }
 
-// gp_translator_line = gp(a, b)
+// gp_translator_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -807,7 +807,7 @@ pga2d_flector pga2d_gp_translator_line(pga2d_translator a, pga2d_line b)
     return pga2d_flector(a.s * b.e0 + a.e01 * b.e1 - a.e20 * b.e2, a.s * b.e1, a.s * b.e2, a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// gp_translator_point = gp(a, b)
+// gp_translator_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 5 mul, 2 add
@@ -816,7 +816,7 @@ pga2d_point pga2d_gp_translator_point(pga2d_translator a, pga2d_point b)
     return pga2d_point(a.s * b.e01 + a.e20 * b.e12, a.s * b.e20 - a.e01 * b.e12, a.s * b.e12);
 }
 
-// gp_translator_direction = gp(a, b)
+// gp_translator_direction = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -825,7 +825,7 @@ pga2d_direction pga2d_gp_translator_direction(pga2d_translator a, pga2d_directio
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// gp_translator_rotor = gp(a, b)
+// gp_translator_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -834,7 +834,7 @@ pga2d_motor pga2d_gp_translator_rotor(pga2d_translator a, pga2d_rotor b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s + a.e20 * b.e12, a.e20 * b.s - a.e01 * b.e12, a.s * b.e12);
 }
 
-// gp_translator_translator = gp(a, b)
+// gp_translator_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 5 mul, 2 add
@@ -843,7 +843,7 @@ pga2d_translator pga2d_gp_translator_translator(pga2d_translator a, pga2d_transl
     return pga2d_translator(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e20 * b.s + a.s * b.e20);
 }
 
-// gp_translator_motor = gp(a, b)
+// gp_translator_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add
@@ -852,7 +852,7 @@ pga2d_motor pga2d_gp_translator_motor(pga2d_translator a, pga2d_motor b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01 + a.e20 * b.e12, a.e20 * b.s + a.s * b.e20 - a.e01 * b.e12, a.s * b.e12);
 }
 
-// gp_motor_line = gp(a, b)
+// gp_motor_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 10 mul, 6 add
@@ -861,7 +861,7 @@ pga2d_flector pga2d_gp_motor_line(pga2d_motor a, pga2d_line b)
     return pga2d_flector(a.s * b.e0 + a.e01 * b.e1 - a.e20 * b.e2, a.s * b.e1 + a.e12 * b.e2, a.s * b.e2 - a.e12 * b.e1, a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// gp_motor_point = gp(a, b)
+// gp_motor_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add, 1 neg
@@ -870,7 +870,7 @@ pga2d_motor pga2d_gp_motor_point(pga2d_motor a, pga2d_point b)
     return pga2d_motor(-(a.e12 * b.e12), a.s * b.e01 + a.e20 * b.e12 - a.e12 * b.e20, a.e12 * b.e01 + a.s * b.e20 - a.e01 * b.e12, a.s * b.e12);
 }
 
-// gp_motor_direction = gp(a, b)
+// gp_motor_direction = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -879,7 +879,7 @@ pga2d_direction pga2d_gp_motor_direction(pga2d_motor a, pga2d_direction b)
     return pga2d_direction(a.s * b.e01 - a.e12 * b.e20, a.e12 * b.e01 + a.s * b.e20);
 }
 
-// gp_motor_rotor = gp(a, b)
+// gp_motor_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add
@@ -888,7 +888,7 @@ pga2d_motor pga2d_gp_motor_rotor(pga2d_motor a, pga2d_rotor b)
     return pga2d_motor(a.s * b.s - a.e12 * b.e12, a.e01 * b.s + a.e20 * b.e12, a.e20 * b.s - a.e01 * b.e12, a.e12 * b.s + a.s * b.e12);
 }
 
-// gp_motor_translator = gp(a, b)
+// gp_motor_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add
@@ -897,7 +897,7 @@ pga2d_motor pga2d_gp_motor_translator(pga2d_motor a, pga2d_translator b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01 - a.e12 * b.e20, a.e20 * b.s + a.e12 * b.e01 + a.s * b.e20, a.e12 * b.s);
 }
 
-// gp_motor_motor = gp(a, b)
+// gp_motor_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add
@@ -906,7 +906,7 @@ pga2d_motor pga2d_gp_motor_motor(pga2d_motor a, pga2d_motor b)
     return pga2d_motor(a.s * b.s - a.e12 * b.e12, a.e01 * b.s + a.s * b.e01 + a.e20 * b.e12 - a.e12 * b.e20, a.e20 * b.s + a.e12 * b.e01 + a.s * b.e20 - a.e01 * b.e12, a.e12 * b.s + a.s * b.e12);
 }
 
-// wedge_line_line = wedge(a, b)
+// wedge_line_line = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -915,7 +915,7 @@ pga2d_point pga2d_wedge_line_line(pga2d_line a, pga2d_line b)
     return pga2d_point(a.e0 * b.e1 - a.e1 * b.e0, a.e2 * b.e0 - a.e0 * b.e2, a.e1 * b.e2 - a.e2 * b.e1);
 }
 
-// wedge_line_point = wedge(a, b)
+// wedge_line_point = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -924,7 +924,7 @@ pga2d_pseudoscalar pga2d_wedge_line_point(pga2d_line a, pga2d_point b)
     return pga2d_pseudoscalar(a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12);
 }
 
-// wedge_line_direction = wedge(a, b)
+// wedge_line_direction = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -933,7 +933,7 @@ pga2d_pseudoscalar pga2d_wedge_line_direction(pga2d_line a, pga2d_direction b)
     return pga2d_pseudoscalar(a.e2 * b.e01 + a.e1 * b.e20);
 }
 
-// wedge_line_rotor = wedge(a, b)
+// wedge_line_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -942,7 +942,7 @@ pga2d_flector pga2d_wedge_line_rotor(pga2d_line a, pga2d_rotor b)
     return pga2d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e0 * b.e12);
 }
 
-// wedge_line_translator = wedge(a, b)
+// wedge_line_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul, 1 add
@@ -951,7 +951,7 @@ pga2d_flector pga2d_wedge_line_translator(pga2d_line a, pga2d_translator b)
     return pga2d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e2 * b.e01 + a.e1 * b.e20);
 }
 
-// wedge_line_motor = wedge(a, b)
+// wedge_line_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -960,7 +960,7 @@ pga2d_flector pga2d_wedge_line_motor(pga2d_line a, pga2d_motor b)
     return pga2d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12);
 }
 
-// wedge_point_line = wedge(a, b)
+// wedge_point_line = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -969,7 +969,7 @@ pga2d_pseudoscalar pga2d_wedge_point_line(pga2d_point a, pga2d_line b)
     return pga2d_pseudoscalar(a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// wedge_point_rotor = wedge(a, b)
+// wedge_point_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -978,7 +978,7 @@ pga2d_point pga2d_wedge_point_rotor(pga2d_point a, pga2d_rotor b)
     return pga2d_point(a.e01 * b.s, a.e20 * b.s, a.e12 * b.s);
 }
 
-// wedge_point_translator = wedge(a, b)
+// wedge_point_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -987,7 +987,7 @@ pga2d_point pga2d_wedge_point_translator(pga2d_point a, pga2d_translator b)
     return pga2d_point(a.e01 * b.s, a.e20 * b.s, a.e12 * b.s);
 }
 
-// wedge_point_motor = wedge(a, b)
+// wedge_point_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -996,7 +996,7 @@ pga2d_point pga2d_wedge_point_motor(pga2d_point a, pga2d_motor b)
     return pga2d_point(a.e01 * b.s, a.e20 * b.s, a.e12 * b.s);
 }
 
-// wedge_direction_line = wedge(a, b)
+// wedge_direction_line = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1005,7 +1005,7 @@ pga2d_pseudoscalar pga2d_wedge_direction_line(pga2d_direction a, pga2d_line b)
     return pga2d_pseudoscalar(a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// wedge_direction_rotor = wedge(a, b)
+// wedge_direction_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1014,7 +1014,7 @@ pga2d_direction pga2d_wedge_direction_rotor(pga2d_direction a, pga2d_rotor b)
     return pga2d_direction(a.e01 * b.s, a.e20 * b.s);
 }
 
-// wedge_direction_translator = wedge(a, b)
+// wedge_direction_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1023,7 +1023,7 @@ pga2d_direction pga2d_wedge_direction_translator(pga2d_direction a, pga2d_transl
     return pga2d_direction(a.e01 * b.s, a.e20 * b.s);
 }
 
-// wedge_direction_motor = wedge(a, b)
+// wedge_direction_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1032,7 +1032,7 @@ pga2d_direction pga2d_wedge_direction_motor(pga2d_direction a, pga2d_motor b)
     return pga2d_direction(a.e01 * b.s, a.e20 * b.s);
 }
 
-// wedge_rotor_line = wedge(a, b)
+// wedge_rotor_line = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1041,7 +1041,7 @@ pga2d_flector pga2d_wedge_rotor_line(pga2d_rotor a, pga2d_line b)
     return pga2d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.e12 * b.e0);
 }
 
-// wedge_rotor_point = wedge(a, b)
+// wedge_rotor_point = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1050,7 +1050,7 @@ pga2d_point pga2d_wedge_rotor_point(pga2d_rotor a, pga2d_point b)
     return pga2d_point(a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// wedge_rotor_direction = wedge(a, b)
+// wedge_rotor_direction = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1059,7 +1059,7 @@ pga2d_direction pga2d_wedge_rotor_direction(pga2d_rotor a, pga2d_direction b)
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// wedge_rotor_rotor = wedge(a, b)
+// wedge_rotor_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul, 1 add
@@ -1068,7 +1068,7 @@ pga2d_rotor pga2d_wedge_rotor_rotor(pga2d_rotor a, pga2d_rotor b)
     return pga2d_rotor(a.s * b.s, a.e12 * b.s + a.s * b.e12);
 }
 
-// wedge_rotor_translator = wedge(a, b)
+// wedge_rotor_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1077,7 +1077,7 @@ pga2d_motor pga2d_wedge_rotor_translator(pga2d_rotor a, pga2d_translator b)
     return pga2d_motor(a.s * b.s, a.s * b.e01, a.s * b.e20, a.e12 * b.s);
 }
 
-// wedge_rotor_motor = wedge(a, b)
+// wedge_rotor_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul, 1 add
@@ -1086,7 +1086,7 @@ pga2d_motor pga2d_wedge_rotor_motor(pga2d_rotor a, pga2d_motor b)
     return pga2d_motor(a.s * b.s, a.s * b.e01, a.s * b.e20, a.e12 * b.s + a.s * b.e12);
 }
 
-// wedge_translator_line = wedge(a, b)
+// wedge_translator_line = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul, 1 add
@@ -1095,7 +1095,7 @@ pga2d_flector pga2d_wedge_translator_line(pga2d_translator a, pga2d_line b)
     return pga2d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// wedge_translator_point = wedge(a, b)
+// wedge_translator_point = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1104,7 +1104,7 @@ pga2d_point pga2d_wedge_translator_point(pga2d_translator a, pga2d_point b)
     return pga2d_point(a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// wedge_translator_direction = wedge(a, b)
+// wedge_translator_direction = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1113,7 +1113,7 @@ pga2d_direction pga2d_wedge_translator_direction(pga2d_translator a, pga2d_direc
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// wedge_translator_rotor = wedge(a, b)
+// wedge_translator_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1122,7 +1122,7 @@ pga2d_motor pga2d_wedge_translator_rotor(pga2d_translator a, pga2d_rotor b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s, a.e20 * b.s, a.s * b.e12);
 }
 
-// wedge_translator_translator = wedge(a, b)
+// wedge_translator_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul, 2 add
@@ -1131,7 +1131,7 @@ pga2d_translator pga2d_wedge_translator_translator(pga2d_translator a, pga2d_tra
     return pga2d_translator(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e20 * b.s + a.s * b.e20);
 }
 
-// wedge_translator_motor = wedge(a, b)
+// wedge_translator_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -1140,7 +1140,7 @@ pga2d_motor pga2d_wedge_translator_motor(pga2d_translator a, pga2d_motor b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e20 * b.s + a.s * b.e20, a.s * b.e12);
 }
 
-// wedge_motor_line = wedge(a, b)
+// wedge_motor_line = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -1149,7 +1149,7 @@ pga2d_flector pga2d_wedge_motor_line(pga2d_motor a, pga2d_line b)
     return pga2d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// wedge_motor_point = wedge(a, b)
+// wedge_motor_point = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1158,7 +1158,7 @@ pga2d_point pga2d_wedge_motor_point(pga2d_motor a, pga2d_point b)
     return pga2d_point(a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// wedge_motor_direction = wedge(a, b)
+// wedge_motor_direction = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1167,7 +1167,7 @@ pga2d_direction pga2d_wedge_motor_direction(pga2d_motor a, pga2d_direction b)
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// wedge_motor_rotor = wedge(a, b)
+// wedge_motor_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul, 1 add
@@ -1176,7 +1176,7 @@ pga2d_motor pga2d_wedge_motor_rotor(pga2d_motor a, pga2d_rotor b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s, a.e20 * b.s, a.e12 * b.s + a.s * b.e12);
 }
 
-// wedge_motor_translator = wedge(a, b)
+// wedge_motor_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -1185,7 +1185,7 @@ pga2d_motor pga2d_wedge_motor_translator(pga2d_motor a, pga2d_translator b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e20 * b.s + a.s * b.e20, a.e12 * b.s);
 }
 
-// wedge_motor_motor = wedge(a, b)
+// wedge_motor_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -1194,7 +1194,7 @@ pga2d_motor pga2d_wedge_motor_motor(pga2d_motor a, pga2d_motor b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e20 * b.s + a.s * b.e20, a.e12 * b.s + a.s * b.e12);
 }
 
-// join_line_point = join(a, b)
+// join_line_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1203,7 +1203,7 @@ float pga2d_join_line_point(pga2d_line a, pga2d_point b)
     return a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12;
 }
 
-// join_line_direction = join(a, b)
+// join_line_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1212,7 +1212,7 @@ float pga2d_join_line_direction(pga2d_line a, pga2d_direction b)
     return a.e2 * b.e01 + a.e1 * b.e20;
 }
 
-// join_line_rotor = join(a, b)
+// join_line_rotor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 1 mul
@@ -1221,7 +1221,7 @@ float pga2d_join_line_rotor(pga2d_line a, pga2d_rotor b)
     return a.e0 * b.e12;
 }
 
-// join_line_translator = join(a, b)
+// join_line_translator = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1230,7 +1230,7 @@ float pga2d_join_line_translator(pga2d_line a, pga2d_translator b)
     return a.e2 * b.e01 + a.e1 * b.e20;
 }
 
-// join_line_motor = join(a, b)
+// join_line_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1239,7 +1239,7 @@ float pga2d_join_line_motor(pga2d_line a, pga2d_motor b)
     return a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12;
 }
 
-// join_point_line = join(a, b)
+// join_point_line = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1248,7 +1248,7 @@ float pga2d_join_point_line(pga2d_point a, pga2d_line b)
     return a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2;
 }
 
-// join_point_point = join(a, b)
+// join_point_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -1257,7 +1257,7 @@ pga2d_line pga2d_join_point_point(pga2d_point a, pga2d_point b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12 - a.e12 * b.e01, a.e12 * b.e20 - a.e20 * b.e12);
 }
 
-// join_point_direction = join(a, b)
+// join_point_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1266,7 +1266,7 @@ pga2d_line pga2d_join_point_direction(pga2d_point a, pga2d_direction b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_point_rotor = join(a, b)
+// join_point_rotor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1275,7 +1275,7 @@ pga2d_line pga2d_join_point_rotor(pga2d_point a, pga2d_rotor b)
     return pga2d_line(0.0, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_point_translator = join(a, b)
+// join_point_translator = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1284,7 +1284,7 @@ pga2d_line pga2d_join_point_translator(pga2d_point a, pga2d_translator b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_point_motor = join(a, b)
+// join_point_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -1293,7 +1293,7 @@ pga2d_line pga2d_join_point_motor(pga2d_point a, pga2d_motor b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12 - a.e12 * b.e01, a.e12 * b.e20 - a.e20 * b.e12);
 }
 
-// join_direction_line = join(a, b)
+// join_direction_line = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1302,7 +1302,7 @@ float pga2d_join_direction_line(pga2d_direction a, pga2d_line b)
     return a.e20 * b.e1 + a.e01 * b.e2;
 }
 
-// join_direction_point = join(a, b)
+// join_direction_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1311,7 +1311,7 @@ pga2d_line pga2d_join_direction_point(pga2d_direction a, pga2d_point b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_direction_direction = join(a, b)
+// join_direction_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1320,7 +1320,7 @@ pga2d_line pga2d_join_direction_direction(pga2d_direction a, pga2d_direction b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, 0.0, 0.0);
 }
 
-// join_direction_rotor = join(a, b)
+// join_direction_rotor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1329,7 +1329,7 @@ pga2d_line pga2d_join_direction_rotor(pga2d_direction a, pga2d_rotor b)
     return pga2d_line(0.0, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_direction_translator = join(a, b)
+// join_direction_translator = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1338,7 +1338,7 @@ pga2d_line pga2d_join_direction_translator(pga2d_direction a, pga2d_translator b
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, 0.0, 0.0);
 }
 
-// join_direction_motor = join(a, b)
+// join_direction_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1347,7 +1347,7 @@ pga2d_line pga2d_join_direction_motor(pga2d_direction a, pga2d_motor b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_rotor_line = join(a, b)
+// join_rotor_line = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 1 mul
@@ -1356,7 +1356,7 @@ float pga2d_join_rotor_line(pga2d_rotor a, pga2d_line b)
     return a.e12 * b.e0;
 }
 
-// join_rotor_point = join(a, b)
+// join_rotor_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1365,7 +1365,7 @@ pga2d_line pga2d_join_rotor_point(pga2d_rotor a, pga2d_point b)
     return pga2d_line(0.0, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_rotor_direction = join(a, b)
+// join_rotor_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1374,7 +1374,7 @@ pga2d_line pga2d_join_rotor_direction(pga2d_rotor a, pga2d_direction b)
     return pga2d_line(0.0, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_rotor_translator = join(a, b)
+// join_rotor_translator = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1383,7 +1383,7 @@ pga2d_line pga2d_join_rotor_translator(pga2d_rotor a, pga2d_translator b)
     return pga2d_line(0.0, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_rotor_motor = join(a, b)
+// join_rotor_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1392,7 +1392,7 @@ pga2d_line pga2d_join_rotor_motor(pga2d_rotor a, pga2d_motor b)
     return pga2d_line(0.0, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_translator_line = join(a, b)
+// join_translator_line = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1401,7 +1401,7 @@ float pga2d_join_translator_line(pga2d_translator a, pga2d_line b)
     return a.e20 * b.e1 + a.e01 * b.e2;
 }
 
-// join_translator_point = join(a, b)
+// join_translator_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1410,7 +1410,7 @@ pga2d_line pga2d_join_translator_point(pga2d_translator a, pga2d_point b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_translator_direction = join(a, b)
+// join_translator_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1419,7 +1419,7 @@ pga2d_line pga2d_join_translator_direction(pga2d_translator a, pga2d_direction b
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, 0.0, 0.0);
 }
 
-// join_translator_rotor = join(a, b)
+// join_translator_rotor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1428,7 +1428,7 @@ pga2d_line pga2d_join_translator_rotor(pga2d_translator a, pga2d_rotor b)
     return pga2d_line(0.0, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_translator_translator = join(a, b)
+// join_translator_translator = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1437,7 +1437,7 @@ pga2d_line pga2d_join_translator_translator(pga2d_translator a, pga2d_translator
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, 0.0, 0.0);
 }
 
-// join_translator_motor = join(a, b)
+// join_translator_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1446,7 +1446,7 @@ pga2d_line pga2d_join_translator_motor(pga2d_translator a, pga2d_motor b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_motor_line = join(a, b)
+// join_motor_line = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1455,7 +1455,7 @@ float pga2d_join_motor_line(pga2d_motor a, pga2d_line b)
     return a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2;
 }
 
-// join_motor_point = join(a, b)
+// join_motor_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -1464,7 +1464,7 @@ pga2d_line pga2d_join_motor_point(pga2d_motor a, pga2d_point b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12 - a.e12 * b.e01, a.e12 * b.e20 - a.e20 * b.e12);
 }
 
-// join_motor_direction = join(a, b)
+// join_motor_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1473,7 +1473,7 @@ pga2d_line pga2d_join_motor_direction(pga2d_motor a, pga2d_direction b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_motor_rotor = join(a, b)
+// join_motor_rotor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1482,7 +1482,7 @@ pga2d_line pga2d_join_motor_rotor(pga2d_motor a, pga2d_rotor b)
     return pga2d_line(0.0, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_motor_translator = join(a, b)
+// join_motor_translator = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1491,7 +1491,7 @@ pga2d_line pga2d_join_motor_translator(pga2d_motor a, pga2d_translator b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_motor_motor = join(a, b)
+// join_motor_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -1500,7 +1500,7 @@ pga2d_line pga2d_join_motor_motor(pga2d_motor a, pga2d_motor b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12 - a.e12 * b.e01, a.e12 * b.e20 - a.e20 * b.e12);
 }
 
-// lc_line_line = lc(a, b)
+// lc_line_line = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1509,7 +1509,7 @@ float pga2d_lc_line_line(pga2d_line a, pga2d_line b)
     return a.e1 * b.e1 + a.e2 * b.e2;
 }
 
-// lc_line_point = lc(a, b)
+// lc_line_point = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1518,7 +1518,7 @@ pga2d_line pga2d_lc_line_point(pga2d_line a, pga2d_point b)
     return pga2d_line(a.e2 * b.e20 - a.e1 * b.e01, -(a.e2 * b.e12), a.e1 * b.e12);
 }
 
-// lc_line_direction = lc(a, b)
+// lc_line_direction = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1527,7 +1527,7 @@ pga2d_line pga2d_lc_line_direction(pga2d_line a, pga2d_direction b)
     return pga2d_line(a.e2 * b.e20 - a.e1 * b.e01, 0.0, 0.0);
 }
 
-// lc_line_rotor = lc(a, b)
+// lc_line_rotor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1536,7 +1536,7 @@ pga2d_line pga2d_lc_line_rotor(pga2d_line a, pga2d_rotor b)
     return pga2d_line(0.0, -(a.e2 * b.e12), a.e1 * b.e12);
 }
 
-// lc_line_translator = lc(a, b)
+// lc_line_translator = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1545,7 +1545,7 @@ pga2d_line pga2d_lc_line_translator(pga2d_line a, pga2d_translator b)
     return pga2d_line(a.e2 * b.e20 - a.e1 * b.e01, 0.0, 0.0);
 }
 
-// lc_line_motor = lc(a, b)
+// lc_line_motor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1554,7 +1554,7 @@ pga2d_line pga2d_lc_line_motor(pga2d_line a, pga2d_motor b)
     return pga2d_line(a.e2 * b.e20 - a.e1 * b.e01, -(a.e2 * b.e12), a.e1 * b.e12);
 }
 
-// lc_point_point = lc(a, b)
+// lc_point_point = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 1 mul, 1 neg
@@ -1563,7 +1563,7 @@ float pga2d_lc_point_point(pga2d_point a, pga2d_point b)
     return -(a.e12 * b.e12);
 }
 
-// lc_point_rotor = lc(a, b)
+// lc_point_rotor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 1 mul, 1 neg
@@ -1572,7 +1572,7 @@ float pga2d_lc_point_rotor(pga2d_point a, pga2d_rotor b)
     return -(a.e12 * b.e12);
 }
 
-// lc_point_motor = lc(a, b)
+// lc_point_motor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 1 mul, 1 neg
@@ -1581,7 +1581,7 @@ float pga2d_lc_point_motor(pga2d_point a, pga2d_motor b)
     return -(a.e12 * b.e12);
 }
 
-// lc_rotor_line = lc(a, b)
+// lc_rotor_line = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1590,7 +1590,7 @@ pga2d_line pga2d_lc_rotor_line(pga2d_rotor a, pga2d_line b)
     return pga2d_line(a.s * b.e0, a.s * b.e1, a.s * b.e2);
 }
 
-// lc_rotor_point = lc(a, b)
+// lc_rotor_point = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 neg
@@ -1599,7 +1599,7 @@ pga2d_motor pga2d_lc_rotor_point(pga2d_rotor a, pga2d_point b)
     return pga2d_motor(-(a.e12 * b.e12), a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// lc_rotor_direction = lc(a, b)
+// lc_rotor_direction = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1608,7 +1608,7 @@ pga2d_direction pga2d_lc_rotor_direction(pga2d_rotor a, pga2d_direction b)
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// lc_rotor_rotor = lc(a, b)
+// lc_rotor_rotor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul, 1 add
@@ -1617,7 +1617,7 @@ pga2d_rotor pga2d_lc_rotor_rotor(pga2d_rotor a, pga2d_rotor b)
     return pga2d_rotor(a.s * b.s - a.e12 * b.e12, a.s * b.e12);
 }
 
-// lc_rotor_translator = lc(a, b)
+// lc_rotor_translator = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1626,7 +1626,7 @@ pga2d_translator pga2d_lc_rotor_translator(pga2d_rotor a, pga2d_translator b)
     return pga2d_translator(a.s * b.s, a.s * b.e01, a.s * b.e20);
 }
 
-// lc_rotor_motor = lc(a, b)
+// lc_rotor_motor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 5 mul, 1 add
@@ -1635,7 +1635,7 @@ pga2d_motor pga2d_lc_rotor_motor(pga2d_rotor a, pga2d_motor b)
     return pga2d_motor(a.s * b.s - a.e12 * b.e12, a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// lc_translator_line = lc(a, b)
+// lc_translator_line = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1644,7 +1644,7 @@ pga2d_line pga2d_lc_translator_line(pga2d_translator a, pga2d_line b)
     return pga2d_line(a.s * b.e0, a.s * b.e1, a.s * b.e2);
 }
 
-// lc_translator_point = lc(a, b)
+// lc_translator_point = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1653,7 +1653,7 @@ pga2d_point pga2d_lc_translator_point(pga2d_translator a, pga2d_point b)
     return pga2d_point(a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// lc_translator_direction = lc(a, b)
+// lc_translator_direction = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1662,7 +1662,7 @@ pga2d_direction pga2d_lc_translator_direction(pga2d_translator a, pga2d_directio
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// lc_translator_rotor = lc(a, b)
+// lc_translator_rotor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1671,7 +1671,7 @@ pga2d_rotor pga2d_lc_translator_rotor(pga2d_translator a, pga2d_rotor b)
     return pga2d_rotor(a.s * b.s, a.s * b.e12);
 }
 
-// lc_translator_translator = lc(a, b)
+// lc_translator_translator = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1680,7 +1680,7 @@ pga2d_translator pga2d_lc_translator_translator(pga2d_translator a, pga2d_transl
     return pga2d_translator(a.s * b.s, a.s * b.e01, a.s * b.e20);
 }
 
-// lc_translator_motor = lc(a, b)
+// lc_translator_motor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1689,7 +1689,7 @@ pga2d_motor pga2d_lc_translator_motor(pga2d_translator a, pga2d_motor b)
     return pga2d_motor(a.s * b.s, a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// lc_motor_line = lc(a, b)
+// lc_motor_line = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1698,7 +1698,7 @@ pga2d_line pga2d_lc_motor_line(pga2d_motor a, pga2d_line b)
     return pga2d_line(a.s * b.e0, a.s * b.e1, a.s * b.e2);
 }
 
-// lc_motor_point = lc(a, b)
+// lc_motor_point = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 neg
@@ -1707,7 +1707,7 @@ pga2d_motor pga2d_lc_motor_point(pga2d_motor a, pga2d_point b)
     return pga2d_motor(-(a.e12 * b.e12), a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// lc_motor_direction = lc(a, b)
+// lc_motor_direction = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1716,7 +1716,7 @@ pga2d_direction pga2d_lc_motor_direction(pga2d_motor a, pga2d_direction b)
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// lc_motor_rotor = lc(a, b)
+// lc_motor_rotor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul, 1 add
@@ -1725,7 +1725,7 @@ pga2d_rotor pga2d_lc_motor_rotor(pga2d_motor a, pga2d_rotor b)
     return pga2d_rotor(a.s * b.s - a.e12 * b.e12, a.s * b.e12);
 }
 
-// lc_motor_translator = lc(a, b)
+// lc_motor_translator = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1734,7 +1734,7 @@ pga2d_translator pga2d_lc_motor_translator(pga2d_motor a, pga2d_translator b)
     return pga2d_translator(a.s * b.s, a.s * b.e01, a.s * b.e20);
 }
 
-// lc_motor_motor = lc(a, b)
+// lc_motor_motor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 5 mul, 1 add
@@ -2225,7 +2225,7 @@ vec4 pga2d_motor_on_unit_point_vec4(vec4 M, vec4 P)
     return _v;
 }
 
-// gp_rotor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 2 swizzles or constructors
+// gp_rotor_rotor_vec4: a * b on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 2 swizzles or constructors
 vec4 pga2d_gp_rotor_rotor_vec4(vec4 a, vec4 b)
 {
     vec4 _t2 = a.xyzz;
@@ -2235,7 +2235,7 @@ vec4 pga2d_gp_rotor_rotor_vec4(vec4 a, vec4 b)
     return _r7;
 }
 
-// gp_rotor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 4 vec4 mul (signs included), 2 vec4 add, 3 swizzles or constructors
+// gp_rotor_translator_vec4: a * b on vec4 blocks (product of two versors): 4 vec4 mul (signs included), 2 vec4 add, 3 swizzles or constructors
 vec4 pga2d_gp_rotor_translator_vec4(vec4 a, vec4 b)
 {
     vec4 _t2 = a.xzzy;
@@ -2246,7 +2246,7 @@ vec4 pga2d_gp_rotor_translator_vec4(vec4 a, vec4 b)
     return _r9;
 }
 
-// gp_rotor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 6 vec4 mul (signs included), 3 vec4 add, 4 swizzles or constructors
+// gp_rotor_motor_vec4: a * b on vec4 blocks (product of two versors): 6 vec4 mul (signs included), 3 vec4 add, 4 swizzles or constructors
 vec4 pga2d_gp_rotor_motor_vec4(vec4 a, vec4 b)
 {
     vec4 _t2 = a.xzzy;
@@ -2259,7 +2259,7 @@ vec4 pga2d_gp_rotor_motor_vec4(vec4 a, vec4 b)
     return _r12;
 }
 
-// gp_translator_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 1 swizzles or constructors
+// gp_translator_rotor_vec4: a * b on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 1 swizzles or constructors
 vec4 pga2d_gp_translator_rotor_vec4(vec4 a, vec4 b)
 {
     vec4 _t3 = a.wzyx;
@@ -2268,7 +2268,7 @@ vec4 pga2d_gp_translator_rotor_vec4(vec4 a, vec4 b)
     return _r6;
 }
 
-// gp_translator_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 2 vec4 add, 2 swizzles or constructors
+// gp_translator_translator_vec4: a * b on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 2 vec4 add, 2 swizzles or constructors
 vec4 pga2d_gp_translator_translator_vec4(vec4 a, vec4 b)
 {
     vec4 _t3 = a.wxww;
@@ -2277,7 +2277,7 @@ vec4 pga2d_gp_translator_translator_vec4(vec4 a, vec4 b)
     return _r7;
 }
 
-// gp_translator_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 5 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
+// gp_translator_motor_vec4: a * b on vec4 blocks (product of two versors): 5 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
 vec4 pga2d_gp_translator_motor_vec4(vec4 a, vec4 b)
 {
     vec4 _t3 = a.wxww;
@@ -2288,7 +2288,7 @@ vec4 pga2d_gp_translator_motor_vec4(vec4 a, vec4 b)
     return _r10;
 }
 
-// gp_motor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 1 swizzles or constructors
+// gp_motor_rotor_vec4: a * b on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 1 swizzles or constructors
 vec4 pga2d_gp_motor_rotor_vec4(vec4 a, vec4 b)
 {
     vec4 _t3 = a.wzyx;
@@ -2297,7 +2297,7 @@ vec4 pga2d_gp_motor_rotor_vec4(vec4 a, vec4 b)
     return _r6;
 }
 
-// gp_motor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 5 vec4 mul (signs included), 2 vec4 add, 2 swizzles or constructors
+// gp_motor_translator_vec4: a * b on vec4 blocks (product of two versors): 5 vec4 mul (signs included), 2 vec4 add, 2 swizzles or constructors
 vec4 pga2d_gp_motor_translator_vec4(vec4 a, vec4 b)
 {
     vec4 _t3 = a.xxwx;
@@ -2308,7 +2308,7 @@ vec4 pga2d_gp_motor_translator_vec4(vec4 a, vec4 b)
     return _r9;
 }
 
-// gp_motor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
+// gp_motor_motor_vec4: a * b on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
 vec4 pga2d_gp_motor_motor_vec4(vec4 a, vec4 b)
 {
     vec4 _t3 = a.xxwx;

@@ -48,7 +48,7 @@ static inline pga2d_point pga2d_motor_on_unit_point_simd(pga2d_motor M, pga2d_po
 #endif
 }
 
-/* gp_rotor_rotor_simd: gp(a, b) on 4-lane vectors (product of two versors): 2 vector multiply-adds, 1 sign multiplies, 2 shuffles, 2 broadcasts of struct fields */
+/* gp_rotor_rotor_simd: a * b on 4-lane vectors (product of two versors): 2 vector multiply-adds, 1 sign multiplies, 2 shuffles, 2 broadcasts of struct fields */
 static inline pga2d_rotor pga2d_gp_rotor_rotor_simd(pga2d_rotor a, pga2d_rotor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -95,7 +95,7 @@ static inline pga2d_rotor pga2d_gp_rotor_rotor_fold_simd(pga2d_rotor a, const pg
 #endif
 }
 
-/* gp_rotor_translator_simd: gp(a, b) on 4-lane vectors (product of two versors): 3 vector multiply-adds, 1 sign multiplies, 3 shuffles, 3 broadcasts of struct fields */
+/* gp_rotor_translator_simd: a * b on 4-lane vectors (product of two versors): 3 vector multiply-adds, 1 sign multiplies, 3 shuffles, 3 broadcasts of struct fields */
 static inline pga2d_motor pga2d_gp_rotor_translator_simd(pga2d_rotor a, pga2d_translator b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -119,7 +119,7 @@ static inline pga2d_motor pga2d_gp_rotor_translator_simd(pga2d_rotor a, pga2d_tr
 #endif
 }
 
-/* gp_rotor_motor_simd: gp(a, b) on 4-lane vectors (product of two versors): 4 vector multiply-adds, 2 sign multiplies, 4 shuffles, 4 broadcasts of struct fields */
+/* gp_rotor_motor_simd: a * b on 4-lane vectors (product of two versors): 4 vector multiply-adds, 2 sign multiplies, 4 shuffles, 4 broadcasts of struct fields */
 static inline pga2d_motor pga2d_gp_rotor_motor_simd(pga2d_rotor a, pga2d_motor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -146,7 +146,7 @@ static inline pga2d_motor pga2d_gp_rotor_motor_simd(pga2d_rotor a, pga2d_motor b
 #endif
 }
 
-/* gp_translator_rotor_simd: gp(a, b) on 4-lane vectors (product of two versors): 2 vector multiply-adds, 1 sign multiplies, 1 shuffles, 2 broadcasts of struct fields */
+/* gp_translator_rotor_simd: a * b on 4-lane vectors (product of two versors): 2 vector multiply-adds, 1 sign multiplies, 1 shuffles, 2 broadcasts of struct fields */
 static inline pga2d_motor pga2d_gp_translator_rotor_simd(pga2d_translator a, pga2d_rotor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -167,7 +167,7 @@ static inline pga2d_motor pga2d_gp_translator_rotor_simd(pga2d_translator a, pga
 #endif
 }
 
-/* gp_translator_translator_simd: gp(a, b) on 4-lane vectors (product of two versors): 3 vector multiply-adds, 0 sign multiplies, 2 shuffles, 3 broadcasts of struct fields */
+/* gp_translator_translator_simd: a * b on 4-lane vectors (product of two versors): 3 vector multiply-adds, 0 sign multiplies, 2 shuffles, 3 broadcasts of struct fields */
 static inline pga2d_translator pga2d_gp_translator_translator_simd(pga2d_translator a, pga2d_translator b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -216,7 +216,7 @@ static inline pga2d_translator pga2d_gp_translator_translator_fold_simd(pga2d_tr
 #endif
 }
 
-/* gp_translator_motor_simd: gp(a, b) on 4-lane vectors (product of two versors): 4 vector multiply-adds, 1 sign multiplies, 3 shuffles, 4 broadcasts of struct fields */
+/* gp_translator_motor_simd: a * b on 4-lane vectors (product of two versors): 4 vector multiply-adds, 1 sign multiplies, 3 shuffles, 4 broadcasts of struct fields */
 static inline pga2d_motor pga2d_gp_translator_motor_simd(pga2d_translator a, pga2d_motor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -241,7 +241,7 @@ static inline pga2d_motor pga2d_gp_translator_motor_simd(pga2d_translator a, pga
 #endif
 }
 
-/* gp_motor_rotor_simd: gp(a, b) on 4-lane vectors (product of two versors): 2 vector multiply-adds, 1 sign multiplies, 1 shuffles, 2 broadcasts of struct fields */
+/* gp_motor_rotor_simd: a * b on 4-lane vectors (product of two versors): 2 vector multiply-adds, 1 sign multiplies, 1 shuffles, 2 broadcasts of struct fields */
 static inline pga2d_motor pga2d_gp_motor_rotor_simd(pga2d_motor a, pga2d_rotor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -262,7 +262,7 @@ static inline pga2d_motor pga2d_gp_motor_rotor_simd(pga2d_motor a, pga2d_rotor b
 #endif
 }
 
-/* gp_motor_translator_simd: gp(a, b) on 4-lane vectors (product of two versors): 3 vector multiply-adds, 2 sign multiplies, 2 shuffles, 3 broadcasts of struct fields */
+/* gp_motor_translator_simd: a * b on 4-lane vectors (product of two versors): 3 vector multiply-adds, 2 sign multiplies, 2 shuffles, 3 broadcasts of struct fields */
 static inline pga2d_motor pga2d_gp_motor_translator_simd(pga2d_motor a, pga2d_translator b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -286,7 +286,7 @@ static inline pga2d_motor pga2d_gp_motor_translator_simd(pga2d_motor a, pga2d_tr
 #endif
 }
 
-/* gp_motor_motor_simd: gp(a, b) on 4-lane vectors (product of two versors): 4 vector multiply-adds, 3 sign multiplies, 3 shuffles, 4 broadcasts of struct fields */
+/* gp_motor_motor_simd: a * b on 4-lane vectors (product of two versors): 4 vector multiply-adds, 3 sign multiplies, 3 shuffles, 4 broadcasts of struct fields */
 static inline pga2d_motor pga2d_gp_motor_motor_simd(pga2d_motor a, pga2d_motor b)
 {
 #if defined(__GNUC__) || defined(__clang__)

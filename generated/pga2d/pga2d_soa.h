@@ -62,7 +62,7 @@ static inline void pga2d_motor_on_unit_point_batch_soa(pga2d_motor M, size_t n, 
     }
 }
 
-/* gp_rotor_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+/* gp_rotor_rotor_soa: a * b over arrays of fields, n independent elements
  * ops per element: 4/2 */
 static inline void pga2d_gp_rotor_rotor_soa(size_t n, const double *PGA2D_RESTRICT a_s, const double *PGA2D_RESTRICT a_e12, const double *PGA2D_RESTRICT b_s, const double *PGA2D_RESTRICT b_e12, double *PGA2D_RESTRICT r_s, double *PGA2D_RESTRICT r_e12)
 {
@@ -80,7 +80,7 @@ static inline void pga2d_gp_rotor_rotor_soa(size_t n, const double *PGA2D_RESTRI
     }
 }
 
-/* gp_rotor_translator_soa: gp(a, b) over arrays of fields, n independent elements
+/* gp_rotor_translator_soa: a * b over arrays of fields, n independent elements
  * ops per element: 6/2 */
 static inline void pga2d_gp_rotor_translator_soa(size_t n, const double *PGA2D_RESTRICT a_s, const double *PGA2D_RESTRICT a_e12, const double *PGA2D_RESTRICT b_s, const double *PGA2D_RESTRICT b_e01, const double *PGA2D_RESTRICT b_e20, double *PGA2D_RESTRICT r_s, double *PGA2D_RESTRICT r_e01, double *PGA2D_RESTRICT r_e20, double *PGA2D_RESTRICT r_e12)
 {
@@ -101,7 +101,7 @@ static inline void pga2d_gp_rotor_translator_soa(size_t n, const double *PGA2D_R
     }
 }
 
-/* gp_rotor_motor_soa: gp(a, b) over arrays of fields, n independent elements
+/* gp_rotor_motor_soa: a * b over arrays of fields, n independent elements
  * ops per element: 8/4 */
 static inline void pga2d_gp_rotor_motor_soa(size_t n, const double *PGA2D_RESTRICT a_s, const double *PGA2D_RESTRICT a_e12, const double *PGA2D_RESTRICT b_s, const double *PGA2D_RESTRICT b_e01, const double *PGA2D_RESTRICT b_e20, const double *PGA2D_RESTRICT b_e12, double *PGA2D_RESTRICT r_s, double *PGA2D_RESTRICT r_e01, double *PGA2D_RESTRICT r_e20, double *PGA2D_RESTRICT r_e12)
 {
@@ -123,7 +123,7 @@ static inline void pga2d_gp_rotor_motor_soa(size_t n, const double *PGA2D_RESTRI
     }
 }
 
-/* gp_translator_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+/* gp_translator_rotor_soa: a * b over arrays of fields, n independent elements
  * ops per element: 6/2 */
 static inline void pga2d_gp_translator_rotor_soa(size_t n, const double *PGA2D_RESTRICT a_s, const double *PGA2D_RESTRICT a_e01, const double *PGA2D_RESTRICT a_e20, const double *PGA2D_RESTRICT b_s, const double *PGA2D_RESTRICT b_e12, double *PGA2D_RESTRICT r_s, double *PGA2D_RESTRICT r_e01, double *PGA2D_RESTRICT r_e20, double *PGA2D_RESTRICT r_e12)
 {
@@ -144,7 +144,7 @@ static inline void pga2d_gp_translator_rotor_soa(size_t n, const double *PGA2D_R
     }
 }
 
-/* gp_translator_translator_soa: gp(a, b) over arrays of fields, n independent elements
+/* gp_translator_translator_soa: a * b over arrays of fields, n independent elements
  * ops per element: 5/2 */
 static inline void pga2d_gp_translator_translator_soa(size_t n, const double *PGA2D_RESTRICT a_s, const double *PGA2D_RESTRICT a_e01, const double *PGA2D_RESTRICT a_e20, const double *PGA2D_RESTRICT b_s, const double *PGA2D_RESTRICT b_e01, const double *PGA2D_RESTRICT b_e20, double *PGA2D_RESTRICT r_s, double *PGA2D_RESTRICT r_e01, double *PGA2D_RESTRICT r_e20)
 {
@@ -165,7 +165,7 @@ static inline void pga2d_gp_translator_translator_soa(size_t n, const double *PG
     }
 }
 
-/* gp_translator_motor_soa: gp(a, b) over arrays of fields, n independent elements
+/* gp_translator_motor_soa: a * b over arrays of fields, n independent elements
  * ops per element: 8/4 */
 static inline void pga2d_gp_translator_motor_soa(size_t n, const double *PGA2D_RESTRICT a_s, const double *PGA2D_RESTRICT a_e01, const double *PGA2D_RESTRICT a_e20, const double *PGA2D_RESTRICT b_s, const double *PGA2D_RESTRICT b_e01, const double *PGA2D_RESTRICT b_e20, const double *PGA2D_RESTRICT b_e12, double *PGA2D_RESTRICT r_s, double *PGA2D_RESTRICT r_e01, double *PGA2D_RESTRICT r_e20, double *PGA2D_RESTRICT r_e12)
 {
@@ -188,7 +188,7 @@ static inline void pga2d_gp_translator_motor_soa(size_t n, const double *PGA2D_R
     }
 }
 
-/* gp_motor_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+/* gp_motor_rotor_soa: a * b over arrays of fields, n independent elements
  * ops per element: 8/4 */
 static inline void pga2d_gp_motor_rotor_soa(size_t n, const double *PGA2D_RESTRICT a_s, const double *PGA2D_RESTRICT a_e01, const double *PGA2D_RESTRICT a_e20, const double *PGA2D_RESTRICT a_e12, const double *PGA2D_RESTRICT b_s, const double *PGA2D_RESTRICT b_e12, double *PGA2D_RESTRICT r_s, double *PGA2D_RESTRICT r_e01, double *PGA2D_RESTRICT r_e20, double *PGA2D_RESTRICT r_e12)
 {
@@ -210,7 +210,7 @@ static inline void pga2d_gp_motor_rotor_soa(size_t n, const double *PGA2D_RESTRI
     }
 }
 
-/* gp_motor_translator_soa: gp(a, b) over arrays of fields, n independent elements
+/* gp_motor_translator_soa: a * b over arrays of fields, n independent elements
  * ops per element: 8/4 */
 static inline void pga2d_gp_motor_translator_soa(size_t n, const double *PGA2D_RESTRICT a_s, const double *PGA2D_RESTRICT a_e01, const double *PGA2D_RESTRICT a_e20, const double *PGA2D_RESTRICT a_e12, const double *PGA2D_RESTRICT b_s, const double *PGA2D_RESTRICT b_e01, const double *PGA2D_RESTRICT b_e20, double *PGA2D_RESTRICT r_s, double *PGA2D_RESTRICT r_e01, double *PGA2D_RESTRICT r_e20, double *PGA2D_RESTRICT r_e12)
 {
@@ -233,7 +233,7 @@ static inline void pga2d_gp_motor_translator_soa(size_t n, const double *PGA2D_R
     }
 }
 
-/* gp_motor_motor_soa: gp(a, b) over arrays of fields, n independent elements
+/* gp_motor_motor_soa: a * b over arrays of fields, n independent elements
  * ops per element: 12/8 */
 static inline void pga2d_gp_motor_motor_soa(size_t n, const double *PGA2D_RESTRICT a_s, const double *PGA2D_RESTRICT a_e01, const double *PGA2D_RESTRICT a_e20, const double *PGA2D_RESTRICT a_e12, const double *PGA2D_RESTRICT b_s, const double *PGA2D_RESTRICT b_e01, const double *PGA2D_RESTRICT b_e20, const double *PGA2D_RESTRICT b_e12, double *PGA2D_RESTRICT r_s, double *PGA2D_RESTRICT r_e01, double *PGA2D_RESTRICT r_e20, double *PGA2D_RESTRICT r_e12)
 {

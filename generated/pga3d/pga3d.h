@@ -557,7 +557,7 @@ static inline pga3d_multivector pga3d_translator_to_multivector(const pga3d_tran
     return r;
 }
 
-/* point_from_coords = e123 + x*e032 + y*e013 + z*e021
+/* point_from_coords = e123 + x * e032 + y * e013 + z * e021
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: none
@@ -572,7 +572,7 @@ static inline pga3d_point pga3d_point_from_coords(double x, double y, double z)
     return r;
 }
 
-/* direction_from_coords = x*e032 + y*e013 + z*e021
+/* direction_from_coords = x * e032 + y * e013 + z * e021
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: none
@@ -586,7 +586,7 @@ static inline pga3d_direction pga3d_direction_from_coords(double x, double y, do
     return r;
 }
 
-/* plane_from_normal_distance = nx*e1 + ny*e2 + nz*e3 - delta*e0
+/* plane_from_normal_distance = nx * e1 + ny * e2 + nz * e3 - delta * e0
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 1 neg
@@ -601,7 +601,7 @@ static inline pga3d_plane pga3d_plane_from_normal_distance(double nx, double ny,
     return r;
 }
 
-/* rotor_from_line_angle = cos(phi/2) - sin(phi/2)*L  [assuming L:normalized]
+/* rotor_from_line_angle = cos(phi / 2) - sin(phi / 2) * L  [assuming L:normalized]
  * seed: division by a versor, eq. (59); geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 7 mul, 6 neg, 1 cos, 1 sin
@@ -623,7 +623,7 @@ static inline pga3d_motor pga3d_rotor_from_line_angle(pga3d_line L, double phi)
     return r;
 }
 
-/* translator_from_vector = 1 - (x*e01 + y*e02 + z*e03)/2
+/* translator_from_vector = 1 - (x * e01 + y * e02 + z * e03) / 2
  * seed: division by a versor, eq. (59); geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 3 mul, 3 neg
@@ -1454,7 +1454,7 @@ static inline pga3d_translator pga3d_split_vanishing_line(pga3d_line B)
     return r;
 }
 
-/* motor_from_points = normalize(1 + (A2 & B2 & C2)/(A2 & B2 & (normalize(1 + (A2 & B2)/(A2 & (normalize(1 + A2/A) >> B))) >> (normalize(1 + A2/A) >> C)))) * normalize(1 + (A2 & B2)/(A2 & (normalize(1 + A2/A) >> B))) * normalize(1 + A2/A)  [assuming A:unit, B:unit, C:unit, A2:unit, B2:unit, C2:unit]
+/* motor_from_points = normalize(1 + (A2 & B2 & C2) / (A2 & B2 & normalize(1 + (A2 & B2) / (A2 & normalize(1 + A2 / A) >> B)) >> (normalize(1 + A2 / A) >> C))) * normalize(1 + (A2 & B2) / (A2 & normalize(1 + A2 / A) >> B)) * normalize(1 + A2 / A)  [assuming A:unit, B:unit, C:unit, A2:unit, B2:unit, C2:unit]
  * seed: geometric product, eq. (27); normalization, eq. (66)-(69); division by a versor, eq. (59); join, eq. (37)-(38); sandwich, eq. (76)-(77)
  * strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
  * ops: 231 mul, 168 add, 13 neg, 4 div, 2 sqrt
@@ -1565,7 +1565,7 @@ static inline pga3d_motor pga3d_motor_from_points(pga3d_point A, pga3d_point B, 
     return r;
 }
 
-/* gp_plane_plane = gp(a, b)
+/* gp_plane_plane = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 15 mul, 8 add
@@ -1584,7 +1584,7 @@ static inline pga3d_motor pga3d_gp_plane_plane(pga3d_plane a, pga3d_plane b)
     return r;
 }
 
-/* gp_plane_line = gp(a, b)
+/* gp_plane_line = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 21 mul, 13 add, 1 neg
@@ -1603,7 +1603,7 @@ static inline pga3d_flector pga3d_gp_plane_line(pga3d_plane a, pga3d_line b)
     return r;
 }
 
-/* gp_plane_point = gp(a, b)
+/* gp_plane_point = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 13 mul, 6 add
@@ -1622,7 +1622,7 @@ static inline pga3d_motor pga3d_gp_plane_point(pga3d_plane a, pga3d_point b)
     return r;
 }
 
-/* gp_plane_direction = gp(a, b)
+/* gp_plane_direction = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 9 mul, 5 add
@@ -1641,7 +1641,7 @@ static inline pga3d_motor pga3d_gp_plane_direction(pga3d_plane a, pga3d_directio
     return r;
 }
 
-/* gp_plane_rotor = gp(a, b)
+/* gp_plane_rotor = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 16 mul, 8 add, 3 neg
@@ -1660,7 +1660,7 @@ static inline pga3d_flector pga3d_gp_plane_rotor(pga3d_plane a, pga3d_rotor b)
     return r;
 }
 
-/* gp_plane_translator = gp(a, b)
+/* gp_plane_translator = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 13 mul, 6 add
@@ -1679,7 +1679,7 @@ static inline pga3d_flector pga3d_gp_plane_translator(pga3d_plane a, pga3d_trans
     return r;
 }
 
-/* gp_plane_motor = gp(a, b)
+/* gp_plane_motor = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 28 mul, 20 add
@@ -1698,7 +1698,7 @@ static inline pga3d_flector pga3d_gp_plane_motor(pga3d_plane a, pga3d_motor b)
     return r;
 }
 
-/* gp_line_plane = gp(a, b)
+/* gp_line_plane = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 21 mul, 13 add
@@ -1717,7 +1717,7 @@ static inline pga3d_flector pga3d_gp_line_plane(pga3d_line a, pga3d_plane b)
     return r;
 }
 
-/* gp_line_line = gp(a, b)
+/* gp_line_line = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 27 mul, 19 add, 1 neg
@@ -1736,7 +1736,7 @@ static inline pga3d_motor pga3d_gp_line_line(pga3d_line a, pga3d_line b)
     return r;
 }
 
-/* gp_line_point = gp(a, b)
+/* gp_line_point = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 15 mul, 8 add, 3 neg
@@ -1755,7 +1755,7 @@ static inline pga3d_flector pga3d_gp_line_point(pga3d_line a, pga3d_point b)
     return r;
 }
 
-/* gp_line_direction = gp(a, b)
+/* gp_line_direction = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 9 mul, 5 add
@@ -1774,7 +1774,7 @@ static inline pga3d_flector pga3d_gp_line_direction(pga3d_line a, pga3d_directio
     return r;
 }
 
-/* gp_line_rotor = gp(a, b)
+/* gp_line_rotor = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 24 mul, 16 add, 1 neg
@@ -1793,7 +1793,7 @@ static inline pga3d_motor pga3d_gp_line_rotor(pga3d_line a, pga3d_rotor b)
     return r;
 }
 
-/* gp_line_translator = gp(a, b)
+/* gp_line_translator = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 15 mul, 8 add
@@ -1812,7 +1812,7 @@ static inline pga3d_motor pga3d_gp_line_translator(pga3d_line a, pga3d_translato
     return r;
 }
 
-/* gp_line_motor = gp(a, b)
+/* gp_line_motor = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 36 mul, 28 add, 1 neg
@@ -1831,7 +1831,7 @@ static inline pga3d_motor pga3d_gp_line_motor(pga3d_line a, pga3d_motor b)
     return r;
 }
 
-/* gp_point_plane = gp(a, b)
+/* gp_point_plane = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 13 mul, 6 add, 1 neg
@@ -1850,7 +1850,7 @@ static inline pga3d_motor pga3d_gp_point_plane(pga3d_point a, pga3d_plane b)
     return r;
 }
 
-/* gp_point_line = gp(a, b)
+/* gp_point_line = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 15 mul, 8 add, 3 neg
@@ -1869,7 +1869,7 @@ static inline pga3d_flector pga3d_gp_point_line(pga3d_point a, pga3d_line b)
     return r;
 }
 
-/* gp_point_point = gp(a, b)
+/* gp_point_point = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add, 1 neg
@@ -1884,7 +1884,7 @@ static inline pga3d_translator pga3d_gp_point_point(pga3d_point a, pga3d_point b
     return r;
 }
 
-/* gp_point_direction = gp(a, b)
+/* gp_point_direction = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 3 mul, 3 neg
@@ -1899,7 +1899,7 @@ static inline pga3d_translator pga3d_gp_point_direction(pga3d_point a, pga3d_dir
     return r;
 }
 
-/* gp_point_rotor = gp(a, b)
+/* gp_point_rotor = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 16 mul, 8 add, 3 neg
@@ -1918,7 +1918,7 @@ static inline pga3d_flector pga3d_gp_point_rotor(pga3d_point a, pga3d_rotor b)
     return r;
 }
 
-/* gp_point_translator = gp(a, b)
+/* gp_point_translator = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add
@@ -1933,7 +1933,7 @@ static inline pga3d_point pga3d_gp_point_translator(pga3d_point a, pga3d_transla
     return r;
 }
 
-/* gp_point_motor = gp(a, b)
+/* gp_point_motor = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 20 mul, 12 add, 3 neg
@@ -1952,7 +1952,7 @@ static inline pga3d_flector pga3d_gp_point_motor(pga3d_point a, pga3d_motor b)
     return r;
 }
 
-/* gp_direction_plane = gp(a, b)
+/* gp_direction_plane = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 9 mul, 5 add, 1 neg
@@ -1971,7 +1971,7 @@ static inline pga3d_motor pga3d_gp_direction_plane(pga3d_direction a, pga3d_plan
     return r;
 }
 
-/* gp_direction_line = gp(a, b)
+/* gp_direction_line = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 9 mul, 5 add
@@ -1990,7 +1990,7 @@ static inline pga3d_flector pga3d_gp_direction_line(pga3d_direction a, pga3d_lin
     return r;
 }
 
-/* gp_direction_point = gp(a, b)
+/* gp_direction_point = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -2005,7 +2005,7 @@ static inline pga3d_translator pga3d_gp_direction_point(pga3d_direction a, pga3d
     return r;
 }
 
-/* gp_direction_rotor = gp(a, b)
+/* gp_direction_rotor = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 12 mul, 8 add
@@ -2024,7 +2024,7 @@ static inline pga3d_flector pga3d_gp_direction_rotor(pga3d_direction a, pga3d_ro
     return r;
 }
 
-/* gp_direction_translator = gp(a, b)
+/* gp_direction_translator = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -2038,7 +2038,7 @@ static inline pga3d_direction pga3d_gp_direction_translator(pga3d_direction a, p
     return r;
 }
 
-/* gp_direction_motor = gp(a, b)
+/* gp_direction_motor = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 12 mul, 8 add
@@ -2057,7 +2057,7 @@ static inline pga3d_flector pga3d_gp_direction_motor(pga3d_direction a, pga3d_mo
     return r;
 }
 
-/* gp_rotor_plane = gp(a, b)
+/* gp_rotor_plane = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 16 mul, 8 add, 3 neg
@@ -2076,7 +2076,7 @@ static inline pga3d_flector pga3d_gp_rotor_plane(pga3d_rotor a, pga3d_plane b)
     return r;
 }
 
-/* gp_rotor_line = gp(a, b)
+/* gp_rotor_line = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 24 mul, 16 add, 1 neg
@@ -2095,7 +2095,7 @@ static inline pga3d_motor pga3d_gp_rotor_line(pga3d_rotor a, pga3d_line b)
     return r;
 }
 
-/* gp_rotor_point = gp(a, b)
+/* gp_rotor_point = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 16 mul, 8 add, 3 neg
@@ -2114,7 +2114,7 @@ static inline pga3d_flector pga3d_gp_rotor_point(pga3d_rotor a, pga3d_point b)
     return r;
 }
 
-/* gp_rotor_direction = gp(a, b)
+/* gp_rotor_direction = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 12 mul, 8 add
@@ -2133,7 +2133,7 @@ static inline pga3d_flector pga3d_gp_rotor_direction(pga3d_rotor a, pga3d_direct
     return r;
 }
 
-/* gp_rotor_rotor = gp(a, b)
+/* gp_rotor_rotor = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 16 mul, 12 add
@@ -2148,7 +2148,7 @@ static inline pga3d_rotor pga3d_gp_rotor_rotor(pga3d_rotor a, pga3d_rotor b)
     return r;
 }
 
-/* gp_rotor_translator = gp(a, b)
+/* gp_rotor_translator = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 16 mul, 8 add
@@ -2167,7 +2167,7 @@ static inline pga3d_motor pga3d_gp_rotor_translator(pga3d_rotor a, pga3d_transla
     return r;
 }
 
-/* gp_rotor_motor = gp(a, b)
+/* gp_rotor_motor = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 32 mul, 24 add
@@ -2186,7 +2186,7 @@ static inline pga3d_motor pga3d_gp_rotor_motor(pga3d_rotor a, pga3d_motor b)
     return r;
 }
 
-/* gp_translator_plane = gp(a, b)
+/* gp_translator_plane = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 13 mul, 6 add
@@ -2205,7 +2205,7 @@ static inline pga3d_flector pga3d_gp_translator_plane(pga3d_translator a, pga3d_
     return r;
 }
 
-/* gp_translator_line = gp(a, b)
+/* gp_translator_line = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 15 mul, 8 add
@@ -2224,7 +2224,7 @@ static inline pga3d_motor pga3d_gp_translator_line(pga3d_translator a, pga3d_lin
     return r;
 }
 
-/* gp_translator_point = gp(a, b)
+/* gp_translator_point = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add
@@ -2239,7 +2239,7 @@ static inline pga3d_point pga3d_gp_translator_point(pga3d_translator a, pga3d_po
     return r;
 }
 
-/* gp_translator_direction = gp(a, b)
+/* gp_translator_direction = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -2253,7 +2253,7 @@ static inline pga3d_direction pga3d_gp_translator_direction(pga3d_translator a, 
     return r;
 }
 
-/* gp_translator_rotor = gp(a, b)
+/* gp_translator_rotor = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 16 mul, 8 add
@@ -2272,7 +2272,7 @@ static inline pga3d_motor pga3d_gp_translator_rotor(pga3d_translator a, pga3d_ro
     return r;
 }
 
-/* gp_translator_translator = gp(a, b)
+/* gp_translator_translator = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add
@@ -2287,7 +2287,7 @@ static inline pga3d_translator pga3d_gp_translator_translator(pga3d_translator a
     return r;
 }
 
-/* gp_translator_motor = gp(a, b)
+/* gp_translator_motor = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 20 mul, 12 add
@@ -2306,7 +2306,7 @@ static inline pga3d_motor pga3d_gp_translator_motor(pga3d_translator a, pga3d_mo
     return r;
 }
 
-/* gp_motor_plane = gp(a, b)
+/* gp_motor_plane = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 28 mul, 20 add
@@ -2325,7 +2325,7 @@ static inline pga3d_flector pga3d_gp_motor_plane(pga3d_motor a, pga3d_plane b)
     return r;
 }
 
-/* gp_motor_line = gp(a, b)
+/* gp_motor_line = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 36 mul, 28 add, 1 neg
@@ -2344,7 +2344,7 @@ static inline pga3d_motor pga3d_gp_motor_line(pga3d_motor a, pga3d_line b)
     return r;
 }
 
-/* gp_motor_point = gp(a, b)
+/* gp_motor_point = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 20 mul, 12 add, 3 neg
@@ -2363,7 +2363,7 @@ static inline pga3d_flector pga3d_gp_motor_point(pga3d_motor a, pga3d_point b)
     return r;
 }
 
-/* gp_motor_direction = gp(a, b)
+/* gp_motor_direction = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 12 mul, 8 add
@@ -2382,7 +2382,7 @@ static inline pga3d_flector pga3d_gp_motor_direction(pga3d_motor a, pga3d_direct
     return r;
 }
 
-/* gp_motor_rotor = gp(a, b)
+/* gp_motor_rotor = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 32 mul, 24 add
@@ -2401,7 +2401,7 @@ static inline pga3d_motor pga3d_gp_motor_rotor(pga3d_motor a, pga3d_rotor b)
     return r;
 }
 
-/* gp_motor_translator = gp(a, b)
+/* gp_motor_translator = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 20 mul, 12 add
@@ -2420,7 +2420,7 @@ static inline pga3d_motor pga3d_gp_motor_translator(pga3d_motor a, pga3d_transla
     return r;
 }
 
-/* gp_motor_motor = gp(a, b)
+/* gp_motor_motor = a * b
  * seed: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 48 mul, 40 add
@@ -2439,7 +2439,7 @@ static inline pga3d_motor pga3d_gp_motor_motor(pga3d_motor a, pga3d_motor b)
     return r;
 }
 
-/* wedge_plane_plane = wedge(a, b)
+/* wedge_plane_plane = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 12 mul, 6 add
@@ -2456,7 +2456,7 @@ static inline pga3d_line pga3d_wedge_plane_plane(pga3d_plane a, pga3d_plane b)
     return r;
 }
 
-/* wedge_plane_line = wedge(a, b)
+/* wedge_plane_line = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 12 mul, 8 add
@@ -2471,7 +2471,7 @@ static inline pga3d_point pga3d_wedge_plane_line(pga3d_plane a, pga3d_line b)
     return r;
 }
 
-/* wedge_plane_point = wedge(a, b)
+/* wedge_plane_point = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 4 mul, 3 add
@@ -2483,7 +2483,7 @@ static inline pga3d_pseudoscalar pga3d_wedge_plane_point(pga3d_plane a, pga3d_po
     return r;
 }
 
-/* wedge_plane_direction = wedge(a, b)
+/* wedge_plane_direction = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add
@@ -2495,7 +2495,7 @@ static inline pga3d_pseudoscalar pga3d_wedge_plane_direction(pga3d_plane a, pga3
     return r;
 }
 
-/* wedge_plane_rotor = wedge(a, b)
+/* wedge_plane_rotor = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 10 mul, 2 add, 3 neg
@@ -2514,7 +2514,7 @@ static inline pga3d_flector pga3d_wedge_plane_rotor(pga3d_plane a, pga3d_rotor b
     return r;
 }
 
-/* wedge_plane_translator = wedge(a, b)
+/* wedge_plane_translator = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 10 mul, 3 add
@@ -2533,7 +2533,7 @@ static inline pga3d_flector pga3d_wedge_plane_translator(pga3d_plane a, pga3d_tr
     return r;
 }
 
-/* wedge_plane_motor = wedge(a, b)
+/* wedge_plane_motor = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 16 mul, 8 add
@@ -2552,7 +2552,7 @@ static inline pga3d_flector pga3d_wedge_plane_motor(pga3d_plane a, pga3d_motor b
     return r;
 }
 
-/* wedge_line_plane = wedge(a, b)
+/* wedge_line_plane = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 12 mul, 8 add
@@ -2567,7 +2567,7 @@ static inline pga3d_point pga3d_wedge_line_plane(pga3d_line a, pga3d_plane b)
     return r;
 }
 
-/* wedge_line_line = wedge(a, b)
+/* wedge_line_line = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 6 mul, 5 add
@@ -2579,7 +2579,7 @@ static inline pga3d_pseudoscalar pga3d_wedge_line_line(pga3d_line a, pga3d_line 
     return r;
 }
 
-/* wedge_line_rotor = wedge(a, b)
+/* wedge_line_rotor = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 9 mul, 2 add
@@ -2598,7 +2598,7 @@ static inline pga3d_motor pga3d_wedge_line_rotor(pga3d_line a, pga3d_rotor b)
     return r;
 }
 
-/* wedge_line_translator = wedge(a, b)
+/* wedge_line_translator = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 9 mul, 2 add
@@ -2617,7 +2617,7 @@ static inline pga3d_motor pga3d_wedge_line_translator(pga3d_line a, pga3d_transl
     return r;
 }
 
-/* wedge_line_motor = wedge(a, b)
+/* wedge_line_motor = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 12 mul, 5 add
@@ -2636,7 +2636,7 @@ static inline pga3d_motor pga3d_wedge_line_motor(pga3d_line a, pga3d_motor b)
     return r;
 }
 
-/* wedge_point_plane = wedge(a, b)
+/* wedge_point_plane = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 4 mul, 3 add, 1 neg
@@ -2648,7 +2648,7 @@ static inline pga3d_pseudoscalar pga3d_wedge_point_plane(pga3d_point a, pga3d_pl
     return r;
 }
 
-/* wedge_point_rotor = wedge(a, b)
+/* wedge_point_rotor = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -2663,7 +2663,7 @@ static inline pga3d_point pga3d_wedge_point_rotor(pga3d_point a, pga3d_rotor b)
     return r;
 }
 
-/* wedge_point_translator = wedge(a, b)
+/* wedge_point_translator = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -2678,7 +2678,7 @@ static inline pga3d_point pga3d_wedge_point_translator(pga3d_point a, pga3d_tran
     return r;
 }
 
-/* wedge_point_motor = wedge(a, b)
+/* wedge_point_motor = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -2693,7 +2693,7 @@ static inline pga3d_point pga3d_wedge_point_motor(pga3d_point a, pga3d_motor b)
     return r;
 }
 
-/* wedge_direction_plane = wedge(a, b)
+/* wedge_direction_plane = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add, 1 neg
@@ -2705,7 +2705,7 @@ static inline pga3d_pseudoscalar pga3d_wedge_direction_plane(pga3d_direction a, 
     return r;
 }
 
-/* wedge_direction_rotor = wedge(a, b)
+/* wedge_direction_rotor = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -2719,7 +2719,7 @@ static inline pga3d_direction pga3d_wedge_direction_rotor(pga3d_direction a, pga
     return r;
 }
 
-/* wedge_direction_translator = wedge(a, b)
+/* wedge_direction_translator = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -2733,7 +2733,7 @@ static inline pga3d_direction pga3d_wedge_direction_translator(pga3d_direction a
     return r;
 }
 
-/* wedge_direction_motor = wedge(a, b)
+/* wedge_direction_motor = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -2747,7 +2747,7 @@ static inline pga3d_direction pga3d_wedge_direction_motor(pga3d_direction a, pga
     return r;
 }
 
-/* wedge_rotor_plane = wedge(a, b)
+/* wedge_rotor_plane = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 10 mul, 2 add, 3 neg
@@ -2766,7 +2766,7 @@ static inline pga3d_flector pga3d_wedge_rotor_plane(pga3d_rotor a, pga3d_plane b
     return r;
 }
 
-/* wedge_rotor_line = wedge(a, b)
+/* wedge_rotor_line = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 9 mul, 2 add
@@ -2785,7 +2785,7 @@ static inline pga3d_motor pga3d_wedge_rotor_line(pga3d_rotor a, pga3d_line b)
     return r;
 }
 
-/* wedge_rotor_point = wedge(a, b)
+/* wedge_rotor_point = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -2800,7 +2800,7 @@ static inline pga3d_point pga3d_wedge_rotor_point(pga3d_rotor a, pga3d_point b)
     return r;
 }
 
-/* wedge_rotor_direction = wedge(a, b)
+/* wedge_rotor_direction = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -2814,7 +2814,7 @@ static inline pga3d_direction pga3d_wedge_rotor_direction(pga3d_rotor a, pga3d_d
     return r;
 }
 
-/* wedge_rotor_rotor = wedge(a, b)
+/* wedge_rotor_rotor = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add
@@ -2829,7 +2829,7 @@ static inline pga3d_rotor pga3d_wedge_rotor_rotor(pga3d_rotor a, pga3d_rotor b)
     return r;
 }
 
-/* wedge_rotor_translator = wedge(a, b)
+/* wedge_rotor_translator = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 10 mul, 2 add
@@ -2848,7 +2848,7 @@ static inline pga3d_motor pga3d_wedge_rotor_translator(pga3d_rotor a, pga3d_tran
     return r;
 }
 
-/* wedge_rotor_motor = wedge(a, b)
+/* wedge_rotor_motor = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 14 mul, 6 add
@@ -2867,7 +2867,7 @@ static inline pga3d_motor pga3d_wedge_rotor_motor(pga3d_rotor a, pga3d_motor b)
     return r;
 }
 
-/* wedge_translator_plane = wedge(a, b)
+/* wedge_translator_plane = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 10 mul, 3 add
@@ -2886,7 +2886,7 @@ static inline pga3d_flector pga3d_wedge_translator_plane(pga3d_translator a, pga
     return r;
 }
 
-/* wedge_translator_line = wedge(a, b)
+/* wedge_translator_line = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 9 mul, 2 add
@@ -2905,7 +2905,7 @@ static inline pga3d_motor pga3d_wedge_translator_line(pga3d_translator a, pga3d_
     return r;
 }
 
-/* wedge_translator_point = wedge(a, b)
+/* wedge_translator_point = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -2920,7 +2920,7 @@ static inline pga3d_point pga3d_wedge_translator_point(pga3d_translator a, pga3d
     return r;
 }
 
-/* wedge_translator_direction = wedge(a, b)
+/* wedge_translator_direction = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -2934,7 +2934,7 @@ static inline pga3d_direction pga3d_wedge_translator_direction(pga3d_translator 
     return r;
 }
 
-/* wedge_translator_rotor = wedge(a, b)
+/* wedge_translator_rotor = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 10 mul, 2 add
@@ -2953,7 +2953,7 @@ static inline pga3d_motor pga3d_wedge_translator_rotor(pga3d_translator a, pga3d
     return r;
 }
 
-/* wedge_translator_translator = wedge(a, b)
+/* wedge_translator_translator = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add
@@ -2968,7 +2968,7 @@ static inline pga3d_translator pga3d_wedge_translator_translator(pga3d_translato
     return r;
 }
 
-/* wedge_translator_motor = wedge(a, b)
+/* wedge_translator_motor = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 14 mul, 6 add
@@ -2987,7 +2987,7 @@ static inline pga3d_motor pga3d_wedge_translator_motor(pga3d_translator a, pga3d
     return r;
 }
 
-/* wedge_motor_plane = wedge(a, b)
+/* wedge_motor_plane = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 16 mul, 8 add
@@ -3006,7 +3006,7 @@ static inline pga3d_flector pga3d_wedge_motor_plane(pga3d_motor a, pga3d_plane b
     return r;
 }
 
-/* wedge_motor_line = wedge(a, b)
+/* wedge_motor_line = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 12 mul, 5 add
@@ -3025,7 +3025,7 @@ static inline pga3d_motor pga3d_wedge_motor_line(pga3d_motor a, pga3d_line b)
     return r;
 }
 
-/* wedge_motor_point = wedge(a, b)
+/* wedge_motor_point = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -3040,7 +3040,7 @@ static inline pga3d_point pga3d_wedge_motor_point(pga3d_motor a, pga3d_point b)
     return r;
 }
 
-/* wedge_motor_direction = wedge(a, b)
+/* wedge_motor_direction = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -3054,7 +3054,7 @@ static inline pga3d_direction pga3d_wedge_motor_direction(pga3d_motor a, pga3d_d
     return r;
 }
 
-/* wedge_motor_rotor = wedge(a, b)
+/* wedge_motor_rotor = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 14 mul, 6 add
@@ -3073,7 +3073,7 @@ static inline pga3d_motor pga3d_wedge_motor_rotor(pga3d_motor a, pga3d_rotor b)
     return r;
 }
 
-/* wedge_motor_translator = wedge(a, b)
+/* wedge_motor_translator = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 14 mul, 6 add
@@ -3092,7 +3092,7 @@ static inline pga3d_motor pga3d_wedge_motor_translator(pga3d_motor a, pga3d_tran
     return r;
 }
 
-/* wedge_motor_motor = wedge(a, b)
+/* wedge_motor_motor = a ^ b
  * seed: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 21 mul, 13 add
@@ -3111,7 +3111,7 @@ static inline pga3d_motor pga3d_wedge_motor_motor(pga3d_motor a, pga3d_motor b)
     return r;
 }
 
-/* join_plane_point = join(a, b)
+/* join_plane_point = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul, 3 add
@@ -3121,7 +3121,7 @@ static inline double pga3d_join_plane_point(pga3d_plane a, pga3d_point b)
     return a.e0 * b.e123 + a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021;
 }
 
-/* join_plane_direction = join(a, b)
+/* join_plane_direction = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add
@@ -3131,7 +3131,7 @@ static inline double pga3d_join_plane_direction(pga3d_plane a, pga3d_direction b
     return a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021;
 }
 
-/* join_plane_motor = join(a, b)
+/* join_plane_motor = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -3146,7 +3146,7 @@ static inline pga3d_plane pga3d_join_plane_motor(pga3d_plane a, pga3d_motor b)
     return r;
 }
 
-/* join_line_line = join(a, b)
+/* join_line_line = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 6 mul, 5 add
@@ -3156,7 +3156,7 @@ static inline double pga3d_join_line_line(pga3d_line a, pga3d_line b)
     return a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03;
 }
 
-/* join_line_point = join(a, b)
+/* join_line_point = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 12 mul, 8 add, 1 neg
@@ -3171,7 +3171,7 @@ static inline pga3d_plane pga3d_join_line_point(pga3d_line a, pga3d_point b)
     return r;
 }
 
-/* join_line_direction = join(a, b)
+/* join_line_direction = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 9 mul, 5 add, 1 neg
@@ -3186,7 +3186,7 @@ static inline pga3d_plane pga3d_join_line_direction(pga3d_line a, pga3d_directio
     return r;
 }
 
-/* join_line_rotor = join(a, b)
+/* join_line_rotor = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add
@@ -3196,7 +3196,7 @@ static inline double pga3d_join_line_rotor(pga3d_line a, pga3d_rotor b)
     return a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12;
 }
 
-/* join_line_translator = join(a, b)
+/* join_line_translator = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add
@@ -3206,7 +3206,7 @@ static inline double pga3d_join_line_translator(pga3d_line a, pga3d_translator b
     return a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03;
 }
 
-/* join_line_motor = join(a, b)
+/* join_line_motor = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 12 mul, 5 add
@@ -3225,7 +3225,7 @@ static inline pga3d_motor pga3d_join_line_motor(pga3d_line a, pga3d_motor b)
     return r;
 }
 
-/* join_point_plane = join(a, b)
+/* join_point_plane = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul, 3 add, 1 neg
@@ -3235,7 +3235,7 @@ static inline double pga3d_join_point_plane(pga3d_point a, pga3d_plane b)
     return -(a.e123 * b.e0 + a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3);
 }
 
-/* join_point_line = join(a, b)
+/* join_point_line = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 12 mul, 8 add, 1 neg
@@ -3250,7 +3250,7 @@ static inline pga3d_plane pga3d_join_point_line(pga3d_point a, pga3d_line b)
     return r;
 }
 
-/* join_point_point = join(a, b)
+/* join_point_point = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 12 mul, 6 add
@@ -3267,7 +3267,7 @@ static inline pga3d_line pga3d_join_point_point(pga3d_point a, pga3d_point b)
     return r;
 }
 
-/* join_point_direction = join(a, b)
+/* join_point_direction = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 9 mul, 3 add
@@ -3284,7 +3284,7 @@ static inline pga3d_line pga3d_join_point_direction(pga3d_point a, pga3d_directi
     return r;
 }
 
-/* join_point_rotor = join(a, b)
+/* join_point_rotor = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 6 mul, 3 add
@@ -3299,7 +3299,7 @@ static inline pga3d_plane pga3d_join_point_rotor(pga3d_point a, pga3d_rotor b)
     return r;
 }
 
-/* join_point_translator = join(a, b)
+/* join_point_translator = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 6 mul, 2 add, 1 neg
@@ -3314,7 +3314,7 @@ static inline pga3d_plane pga3d_join_point_translator(pga3d_point a, pga3d_trans
     return r;
 }
 
-/* join_point_motor = join(a, b)
+/* join_point_motor = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 16 mul, 8 add, 1 neg
@@ -3333,7 +3333,7 @@ static inline pga3d_flector pga3d_join_point_motor(pga3d_point a, pga3d_motor b)
     return r;
 }
 
-/* join_direction_plane = join(a, b)
+/* join_direction_plane = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add, 1 neg
@@ -3343,7 +3343,7 @@ static inline double pga3d_join_direction_plane(pga3d_direction a, pga3d_plane b
     return -(a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3);
 }
 
-/* join_direction_line = join(a, b)
+/* join_direction_line = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 9 mul, 5 add, 1 neg
@@ -3358,7 +3358,7 @@ static inline pga3d_plane pga3d_join_direction_line(pga3d_direction a, pga3d_lin
     return r;
 }
 
-/* join_direction_point = join(a, b)
+/* join_direction_point = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 9 mul, 3 add, 3 neg
@@ -3375,7 +3375,7 @@ static inline pga3d_line pga3d_join_direction_point(pga3d_direction a, pga3d_poi
     return r;
 }
 
-/* join_direction_direction = join(a, b)
+/* join_direction_direction = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 6 mul, 3 add
@@ -3390,7 +3390,7 @@ static inline pga3d_translator pga3d_join_direction_direction(pga3d_direction a,
     return r;
 }
 
-/* join_direction_rotor = join(a, b)
+/* join_direction_rotor = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 6 mul, 3 add
@@ -3405,7 +3405,7 @@ static inline pga3d_plane pga3d_join_direction_rotor(pga3d_direction a, pga3d_ro
     return r;
 }
 
-/* join_direction_translator = join(a, b)
+/* join_direction_translator = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add, 1 neg
@@ -3420,7 +3420,7 @@ static inline pga3d_plane pga3d_join_direction_translator(pga3d_direction a, pga
     return r;
 }
 
-/* join_direction_motor = join(a, b)
+/* join_direction_motor = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 12 mul, 5 add, 1 neg
@@ -3439,7 +3439,7 @@ static inline pga3d_flector pga3d_join_direction_motor(pga3d_direction a, pga3d_
     return r;
 }
 
-/* join_rotor_line = join(a, b)
+/* join_rotor_line = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add
@@ -3449,7 +3449,7 @@ static inline double pga3d_join_rotor_line(pga3d_rotor a, pga3d_line b)
     return a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03;
 }
 
-/* join_rotor_point = join(a, b)
+/* join_rotor_point = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 6 mul, 3 add
@@ -3464,7 +3464,7 @@ static inline pga3d_plane pga3d_join_rotor_point(pga3d_rotor a, pga3d_point b)
     return r;
 }
 
-/* join_rotor_direction = join(a, b)
+/* join_rotor_direction = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 6 mul, 3 add
@@ -3479,7 +3479,7 @@ static inline pga3d_plane pga3d_join_rotor_direction(pga3d_rotor a, pga3d_direct
     return r;
 }
 
-/* join_rotor_translator = join(a, b)
+/* join_rotor_translator = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add
@@ -3489,7 +3489,7 @@ static inline double pga3d_join_rotor_translator(pga3d_rotor a, pga3d_translator
     return a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03;
 }
 
-/* join_rotor_motor = join(a, b)
+/* join_rotor_motor = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add
@@ -3504,7 +3504,7 @@ static inline pga3d_rotor pga3d_join_rotor_motor(pga3d_rotor a, pga3d_motor b)
     return r;
 }
 
-/* join_translator_line = join(a, b)
+/* join_translator_line = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add
@@ -3514,7 +3514,7 @@ static inline double pga3d_join_translator_line(pga3d_translator a, pga3d_line b
     return a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12;
 }
 
-/* join_translator_point = join(a, b)
+/* join_translator_point = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 6 mul, 2 add, 1 neg
@@ -3529,7 +3529,7 @@ static inline pga3d_plane pga3d_join_translator_point(pga3d_translator a, pga3d_
     return r;
 }
 
-/* join_translator_direction = join(a, b)
+/* join_translator_direction = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add, 1 neg
@@ -3544,7 +3544,7 @@ static inline pga3d_plane pga3d_join_translator_direction(pga3d_translator a, pg
     return r;
 }
 
-/* join_translator_rotor = join(a, b)
+/* join_translator_rotor = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add
@@ -3554,7 +3554,7 @@ static inline double pga3d_join_translator_rotor(pga3d_translator a, pga3d_rotor
     return a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12;
 }
 
-/* join_translator_motor = join(a, b)
+/* join_translator_motor = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add
@@ -3569,7 +3569,7 @@ static inline pga3d_translator pga3d_join_translator_motor(pga3d_translator a, p
     return r;
 }
 
-/* join_motor_plane = join(a, b)
+/* join_motor_plane = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -3584,7 +3584,7 @@ static inline pga3d_plane pga3d_join_motor_plane(pga3d_motor a, pga3d_plane b)
     return r;
 }
 
-/* join_motor_line = join(a, b)
+/* join_motor_line = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 12 mul, 5 add
@@ -3603,7 +3603,7 @@ static inline pga3d_motor pga3d_join_motor_line(pga3d_motor a, pga3d_line b)
     return r;
 }
 
-/* join_motor_point = join(a, b)
+/* join_motor_point = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 16 mul, 8 add, 1 neg
@@ -3622,7 +3622,7 @@ static inline pga3d_flector pga3d_join_motor_point(pga3d_motor a, pga3d_point b)
     return r;
 }
 
-/* join_motor_direction = join(a, b)
+/* join_motor_direction = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 12 mul, 5 add, 1 neg
@@ -3641,7 +3641,7 @@ static inline pga3d_flector pga3d_join_motor_direction(pga3d_motor a, pga3d_dire
     return r;
 }
 
-/* join_motor_rotor = join(a, b)
+/* join_motor_rotor = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add
@@ -3656,7 +3656,7 @@ static inline pga3d_rotor pga3d_join_motor_rotor(pga3d_motor a, pga3d_rotor b)
     return r;
 }
 
-/* join_motor_translator = join(a, b)
+/* join_motor_translator = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add
@@ -3671,7 +3671,7 @@ static inline pga3d_translator pga3d_join_motor_translator(pga3d_motor a, pga3d_
     return r;
 }
 
-/* join_motor_motor = join(a, b)
+/* join_motor_motor = a & b
  * seed: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 21 mul, 13 add
@@ -3690,7 +3690,7 @@ static inline pga3d_motor pga3d_join_motor_motor(pga3d_motor a, pga3d_motor b)
     return r;
 }
 
-/* lc_plane_plane = lc(a, b)
+/* lc_plane_plane = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add
@@ -3700,7 +3700,7 @@ static inline double pga3d_lc_plane_plane(pga3d_plane a, pga3d_plane b)
     return a.e1 * b.e1 + a.e2 * b.e2 + a.e3 * b.e3;
 }
 
-/* lc_plane_line = lc(a, b)
+/* lc_plane_line = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 9 mul, 5 add, 1 neg
@@ -3715,7 +3715,7 @@ static inline pga3d_plane pga3d_lc_plane_line(pga3d_plane a, pga3d_line b)
     return r;
 }
 
-/* lc_plane_point = lc(a, b)
+/* lc_plane_point = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 9 mul, 3 add
@@ -3732,7 +3732,7 @@ static inline pga3d_line pga3d_lc_plane_point(pga3d_plane a, pga3d_point b)
     return r;
 }
 
-/* lc_plane_direction = lc(a, b)
+/* lc_plane_direction = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 6 mul, 3 add
@@ -3747,7 +3747,7 @@ static inline pga3d_translator pga3d_lc_plane_direction(pga3d_plane a, pga3d_dir
     return r;
 }
 
-/* lc_plane_rotor = lc(a, b)
+/* lc_plane_rotor = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 6 mul, 3 add
@@ -3762,7 +3762,7 @@ static inline pga3d_plane pga3d_lc_plane_rotor(pga3d_plane a, pga3d_rotor b)
     return r;
 }
 
-/* lc_plane_translator = lc(a, b)
+/* lc_plane_translator = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add, 1 neg
@@ -3777,7 +3777,7 @@ static inline pga3d_plane pga3d_lc_plane_translator(pga3d_plane a, pga3d_transla
     return r;
 }
 
-/* lc_plane_motor = lc(a, b)
+/* lc_plane_motor = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 12 mul, 5 add, 1 neg
@@ -3796,7 +3796,7 @@ static inline pga3d_flector pga3d_lc_plane_motor(pga3d_plane a, pga3d_motor b)
     return r;
 }
 
-/* lc_line_line = lc(a, b)
+/* lc_line_line = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add, 1 neg
@@ -3806,7 +3806,7 @@ static inline double pga3d_lc_line_line(pga3d_line a, pga3d_line b)
     return -(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12);
 }
 
-/* lc_line_point = lc(a, b)
+/* lc_line_point = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 6 mul, 2 add, 3 neg
@@ -3821,7 +3821,7 @@ static inline pga3d_plane pga3d_lc_line_point(pga3d_line a, pga3d_point b)
     return r;
 }
 
-/* lc_line_direction = lc(a, b)
+/* lc_line_direction = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add
@@ -3836,7 +3836,7 @@ static inline pga3d_plane pga3d_lc_line_direction(pga3d_line a, pga3d_direction 
     return r;
 }
 
-/* lc_line_rotor = lc(a, b)
+/* lc_line_rotor = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add, 1 neg
@@ -3846,7 +3846,7 @@ static inline double pga3d_lc_line_rotor(pga3d_line a, pga3d_rotor b)
     return -(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12);
 }
 
-/* lc_line_motor = lc(a, b)
+/* lc_line_motor = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 6 mul, 2 add, 4 neg
@@ -3861,7 +3861,7 @@ static inline pga3d_translator pga3d_lc_line_motor(pga3d_line a, pga3d_motor b)
     return r;
 }
 
-/* lc_point_point = lc(a, b)
+/* lc_point_point = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 1 mul, 1 neg
@@ -3871,7 +3871,7 @@ static inline double pga3d_lc_point_point(pga3d_point a, pga3d_point b)
     return -(a.e123 * b.e123);
 }
 
-/* lc_point_motor = lc(a, b)
+/* lc_point_motor = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 1 mul
@@ -3886,7 +3886,7 @@ static inline pga3d_plane pga3d_lc_point_motor(pga3d_point a, pga3d_motor b)
     return r;
 }
 
-/* lc_rotor_plane = lc(a, b)
+/* lc_rotor_plane = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -3901,7 +3901,7 @@ static inline pga3d_plane pga3d_lc_rotor_plane(pga3d_rotor a, pga3d_plane b)
     return r;
 }
 
-/* lc_rotor_line = lc(a, b)
+/* lc_rotor_line = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 9 mul, 2 add, 1 neg
@@ -3920,7 +3920,7 @@ static inline pga3d_motor pga3d_lc_rotor_line(pga3d_rotor a, pga3d_line b)
     return r;
 }
 
-/* lc_rotor_point = lc(a, b)
+/* lc_rotor_point = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 10 mul, 2 add, 3 neg
@@ -3939,7 +3939,7 @@ static inline pga3d_flector pga3d_lc_rotor_point(pga3d_rotor a, pga3d_point b)
     return r;
 }
 
-/* lc_rotor_direction = lc(a, b)
+/* lc_rotor_direction = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 6 mul, 2 add
@@ -3958,7 +3958,7 @@ static inline pga3d_flector pga3d_lc_rotor_direction(pga3d_rotor a, pga3d_direct
     return r;
 }
 
-/* lc_rotor_rotor = lc(a, b)
+/* lc_rotor_rotor = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add
@@ -3973,7 +3973,7 @@ static inline pga3d_rotor pga3d_lc_rotor_rotor(pga3d_rotor a, pga3d_rotor b)
     return r;
 }
 
-/* lc_rotor_translator = lc(a, b)
+/* lc_rotor_translator = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -3988,7 +3988,7 @@ static inline pga3d_translator pga3d_lc_rotor_translator(pga3d_rotor a, pga3d_tr
     return r;
 }
 
-/* lc_rotor_motor = lc(a, b)
+/* lc_rotor_motor = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 14 mul, 6 add
@@ -4007,7 +4007,7 @@ static inline pga3d_motor pga3d_lc_rotor_motor(pga3d_rotor a, pga3d_motor b)
     return r;
 }
 
-/* lc_translator_plane = lc(a, b)
+/* lc_translator_plane = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -4022,7 +4022,7 @@ static inline pga3d_plane pga3d_lc_translator_plane(pga3d_translator a, pga3d_pl
     return r;
 }
 
-/* lc_translator_line = lc(a, b)
+/* lc_translator_line = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 6 mul
@@ -4039,7 +4039,7 @@ static inline pga3d_line pga3d_lc_translator_line(pga3d_translator a, pga3d_line
     return r;
 }
 
-/* lc_translator_point = lc(a, b)
+/* lc_translator_point = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -4054,7 +4054,7 @@ static inline pga3d_point pga3d_lc_translator_point(pga3d_translator a, pga3d_po
     return r;
 }
 
-/* lc_translator_direction = lc(a, b)
+/* lc_translator_direction = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -4068,7 +4068,7 @@ static inline pga3d_direction pga3d_lc_translator_direction(pga3d_translator a, 
     return r;
 }
 
-/* lc_translator_rotor = lc(a, b)
+/* lc_translator_rotor = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -4083,7 +4083,7 @@ static inline pga3d_rotor pga3d_lc_translator_rotor(pga3d_translator a, pga3d_ro
     return r;
 }
 
-/* lc_translator_translator = lc(a, b)
+/* lc_translator_translator = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -4098,7 +4098,7 @@ static inline pga3d_translator pga3d_lc_translator_translator(pga3d_translator a
     return r;
 }
 
-/* lc_translator_motor = lc(a, b)
+/* lc_translator_motor = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 8 mul
@@ -4117,7 +4117,7 @@ static inline pga3d_motor pga3d_lc_translator_motor(pga3d_translator a, pga3d_mo
     return r;
 }
 
-/* lc_motor_plane = lc(a, b)
+/* lc_motor_plane = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -4132,7 +4132,7 @@ static inline pga3d_plane pga3d_lc_motor_plane(pga3d_motor a, pga3d_plane b)
     return r;
 }
 
-/* lc_motor_line = lc(a, b)
+/* lc_motor_line = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 9 mul, 2 add, 1 neg
@@ -4151,7 +4151,7 @@ static inline pga3d_motor pga3d_lc_motor_line(pga3d_motor a, pga3d_line b)
     return r;
 }
 
-/* lc_motor_point = lc(a, b)
+/* lc_motor_point = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 10 mul, 2 add, 3 neg
@@ -4170,7 +4170,7 @@ static inline pga3d_flector pga3d_lc_motor_point(pga3d_motor a, pga3d_point b)
     return r;
 }
 
-/* lc_motor_direction = lc(a, b)
+/* lc_motor_direction = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 6 mul, 2 add
@@ -4189,7 +4189,7 @@ static inline pga3d_flector pga3d_lc_motor_direction(pga3d_motor a, pga3d_direct
     return r;
 }
 
-/* lc_motor_rotor = lc(a, b)
+/* lc_motor_rotor = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add
@@ -4204,7 +4204,7 @@ static inline pga3d_rotor pga3d_lc_motor_rotor(pga3d_motor a, pga3d_rotor b)
     return r;
 }
 
-/* lc_motor_translator = lc(a, b)
+/* lc_motor_translator = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -4219,7 +4219,7 @@ static inline pga3d_translator pga3d_lc_motor_translator(pga3d_motor a, pga3d_tr
     return r;
 }
 
-/* lc_motor_motor = lc(a, b)
+/* lc_motor_motor = a | b
  * seed: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 14 mul, 6 add

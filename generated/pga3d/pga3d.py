@@ -367,7 +367,7 @@ def _branch(cond, then, other, *args):
 
 
 def point_from_coords(x, y, z):
-    """point_from_coords = e123 + x*e032 + y*e013 + z*e021
+    """point_from_coords = e123 + x * e032 + y * e013 + z * e021
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -377,7 +377,7 @@ def point_from_coords(x, y, z):
 
 
 def direction_from_coords(x, y, z):
-    """direction_from_coords = x*e032 + y*e013 + z*e021
+    """direction_from_coords = x * e032 + y * e013 + z * e021
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -387,7 +387,7 @@ def direction_from_coords(x, y, z):
 
 
 def plane_from_normal_distance(nx, ny, nz, delta):
-    """plane_from_normal_distance = nx*e1 + ny*e2 + nz*e3 - delta*e0
+    """plane_from_normal_distance = nx * e1 + ny * e2 + nz * e3 - delta * e0
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -397,7 +397,7 @@ def plane_from_normal_distance(nx, ny, nz, delta):
 
 
 def rotor_from_line_angle(L, phi):
-    """rotor_from_line_angle = cos(phi/2) - sin(phi/2)*L  [assuming L:normalized]
+    """rotor_from_line_angle = cos(phi / 2) - sin(phi / 2) * L  [assuming L:normalized]
 
     seed: division by a versor, eq. (59); geometric product, eq. (27)
     strategy: shared subexpressions
@@ -410,7 +410,7 @@ def rotor_from_line_angle(L, phi):
 
 
 def translator_from_vector(x, y, z):
-    """translator_from_vector = 1 - (x*e01 + y*e02 + z*e03)/2
+    """translator_from_vector = 1 - (x * e01 + y * e02 + z * e03) / 2
 
     seed: division by a versor, eq. (59); geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1091,7 +1091,7 @@ def split_vanishing_line(B):
 
 
 def motor_from_points(A, B, C, A2, B2, C2):
-    """motor_from_points = normalize(1 + (A2 & B2 & C2)/(A2 & B2 & (normalize(1 + (A2 & B2)/(A2 & (normalize(1 + A2/A) >> B))) >> (normalize(1 + A2/A) >> C)))) * normalize(1 + (A2 & B2)/(A2 & (normalize(1 + A2/A) >> B))) * normalize(1 + A2/A)  [assuming A:unit, B:unit, C:unit, A2:unit, B2:unit, C2:unit]
+    """motor_from_points = normalize(1 + (A2 & B2 & C2) / (A2 & B2 & normalize(1 + (A2 & B2) / (A2 & normalize(1 + A2 / A) >> B)) >> (normalize(1 + A2 / A) >> C))) * normalize(1 + (A2 & B2) / (A2 & normalize(1 + A2 / A) >> B)) * normalize(1 + A2 / A)  [assuming A:unit, B:unit, C:unit, A2:unit, B2:unit, C2:unit]
 
     seed: geometric product, eq. (27); normalization, eq. (66)-(69); division by a versor, eq. (59); join, eq. (37)-(38); sandwich, eq. (76)-(77)
     strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
@@ -1200,7 +1200,7 @@ def motor_from_points(A, B, C, A2, B2, C2):
 
 
 def gp_plane_plane(a, b):
-    """gp_plane_plane = gp(a, b)
+    """gp_plane_plane = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1210,7 +1210,7 @@ def gp_plane_plane(a, b):
 
 
 def gp_plane_line(a, b):
-    """gp_plane_line = gp(a, b)
+    """gp_plane_line = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1220,7 +1220,7 @@ def gp_plane_line(a, b):
 
 
 def gp_plane_point(a, b):
-    """gp_plane_point = gp(a, b)
+    """gp_plane_point = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1230,7 +1230,7 @@ def gp_plane_point(a, b):
 
 
 def gp_plane_direction(a, b):
-    """gp_plane_direction = gp(a, b)
+    """gp_plane_direction = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1240,7 +1240,7 @@ def gp_plane_direction(a, b):
 
 
 def gp_plane_rotor(a, b):
-    """gp_plane_rotor = gp(a, b)
+    """gp_plane_rotor = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1250,7 +1250,7 @@ def gp_plane_rotor(a, b):
 
 
 def gp_plane_translator(a, b):
-    """gp_plane_translator = gp(a, b)
+    """gp_plane_translator = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1260,7 +1260,7 @@ def gp_plane_translator(a, b):
 
 
 def gp_plane_motor(a, b):
-    """gp_plane_motor = gp(a, b)
+    """gp_plane_motor = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1270,7 +1270,7 @@ def gp_plane_motor(a, b):
 
 
 def gp_line_plane(a, b):
-    """gp_line_plane = gp(a, b)
+    """gp_line_plane = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1280,7 +1280,7 @@ def gp_line_plane(a, b):
 
 
 def gp_line_line(a, b):
-    """gp_line_line = gp(a, b)
+    """gp_line_line = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1290,7 +1290,7 @@ def gp_line_line(a, b):
 
 
 def gp_line_point(a, b):
-    """gp_line_point = gp(a, b)
+    """gp_line_point = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1300,7 +1300,7 @@ def gp_line_point(a, b):
 
 
 def gp_line_direction(a, b):
-    """gp_line_direction = gp(a, b)
+    """gp_line_direction = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1310,7 +1310,7 @@ def gp_line_direction(a, b):
 
 
 def gp_line_rotor(a, b):
-    """gp_line_rotor = gp(a, b)
+    """gp_line_rotor = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1320,7 +1320,7 @@ def gp_line_rotor(a, b):
 
 
 def gp_line_translator(a, b):
-    """gp_line_translator = gp(a, b)
+    """gp_line_translator = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1330,7 +1330,7 @@ def gp_line_translator(a, b):
 
 
 def gp_line_motor(a, b):
-    """gp_line_motor = gp(a, b)
+    """gp_line_motor = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1340,7 +1340,7 @@ def gp_line_motor(a, b):
 
 
 def gp_point_plane(a, b):
-    """gp_point_plane = gp(a, b)
+    """gp_point_plane = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1350,7 +1350,7 @@ def gp_point_plane(a, b):
 
 
 def gp_point_line(a, b):
-    """gp_point_line = gp(a, b)
+    """gp_point_line = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1360,7 +1360,7 @@ def gp_point_line(a, b):
 
 
 def gp_point_point(a, b):
-    """gp_point_point = gp(a, b)
+    """gp_point_point = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1370,7 +1370,7 @@ def gp_point_point(a, b):
 
 
 def gp_point_direction(a, b):
-    """gp_point_direction = gp(a, b)
+    """gp_point_direction = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1380,7 +1380,7 @@ def gp_point_direction(a, b):
 
 
 def gp_point_rotor(a, b):
-    """gp_point_rotor = gp(a, b)
+    """gp_point_rotor = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1390,7 +1390,7 @@ def gp_point_rotor(a, b):
 
 
 def gp_point_translator(a, b):
-    """gp_point_translator = gp(a, b)
+    """gp_point_translator = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1400,7 +1400,7 @@ def gp_point_translator(a, b):
 
 
 def gp_point_motor(a, b):
-    """gp_point_motor = gp(a, b)
+    """gp_point_motor = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1410,7 +1410,7 @@ def gp_point_motor(a, b):
 
 
 def gp_direction_plane(a, b):
-    """gp_direction_plane = gp(a, b)
+    """gp_direction_plane = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1420,7 +1420,7 @@ def gp_direction_plane(a, b):
 
 
 def gp_direction_line(a, b):
-    """gp_direction_line = gp(a, b)
+    """gp_direction_line = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1430,7 +1430,7 @@ def gp_direction_line(a, b):
 
 
 def gp_direction_point(a, b):
-    """gp_direction_point = gp(a, b)
+    """gp_direction_point = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1440,7 +1440,7 @@ def gp_direction_point(a, b):
 
 
 def gp_direction_rotor(a, b):
-    """gp_direction_rotor = gp(a, b)
+    """gp_direction_rotor = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1450,7 +1450,7 @@ def gp_direction_rotor(a, b):
 
 
 def gp_direction_translator(a, b):
-    """gp_direction_translator = gp(a, b)
+    """gp_direction_translator = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1460,7 +1460,7 @@ def gp_direction_translator(a, b):
 
 
 def gp_direction_motor(a, b):
-    """gp_direction_motor = gp(a, b)
+    """gp_direction_motor = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1470,7 +1470,7 @@ def gp_direction_motor(a, b):
 
 
 def gp_rotor_plane(a, b):
-    """gp_rotor_plane = gp(a, b)
+    """gp_rotor_plane = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1480,7 +1480,7 @@ def gp_rotor_plane(a, b):
 
 
 def gp_rotor_line(a, b):
-    """gp_rotor_line = gp(a, b)
+    """gp_rotor_line = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1490,7 +1490,7 @@ def gp_rotor_line(a, b):
 
 
 def gp_rotor_point(a, b):
-    """gp_rotor_point = gp(a, b)
+    """gp_rotor_point = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1500,7 +1500,7 @@ def gp_rotor_point(a, b):
 
 
 def gp_rotor_direction(a, b):
-    """gp_rotor_direction = gp(a, b)
+    """gp_rotor_direction = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1510,7 +1510,7 @@ def gp_rotor_direction(a, b):
 
 
 def gp_rotor_rotor(a, b):
-    """gp_rotor_rotor = gp(a, b)
+    """gp_rotor_rotor = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1520,7 +1520,7 @@ def gp_rotor_rotor(a, b):
 
 
 def gp_rotor_translator(a, b):
-    """gp_rotor_translator = gp(a, b)
+    """gp_rotor_translator = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1530,7 +1530,7 @@ def gp_rotor_translator(a, b):
 
 
 def gp_rotor_motor(a, b):
-    """gp_rotor_motor = gp(a, b)
+    """gp_rotor_motor = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1540,7 +1540,7 @@ def gp_rotor_motor(a, b):
 
 
 def gp_translator_plane(a, b):
-    """gp_translator_plane = gp(a, b)
+    """gp_translator_plane = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1550,7 +1550,7 @@ def gp_translator_plane(a, b):
 
 
 def gp_translator_line(a, b):
-    """gp_translator_line = gp(a, b)
+    """gp_translator_line = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1560,7 +1560,7 @@ def gp_translator_line(a, b):
 
 
 def gp_translator_point(a, b):
-    """gp_translator_point = gp(a, b)
+    """gp_translator_point = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1570,7 +1570,7 @@ def gp_translator_point(a, b):
 
 
 def gp_translator_direction(a, b):
-    """gp_translator_direction = gp(a, b)
+    """gp_translator_direction = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1580,7 +1580,7 @@ def gp_translator_direction(a, b):
 
 
 def gp_translator_rotor(a, b):
-    """gp_translator_rotor = gp(a, b)
+    """gp_translator_rotor = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1590,7 +1590,7 @@ def gp_translator_rotor(a, b):
 
 
 def gp_translator_translator(a, b):
-    """gp_translator_translator = gp(a, b)
+    """gp_translator_translator = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1600,7 +1600,7 @@ def gp_translator_translator(a, b):
 
 
 def gp_translator_motor(a, b):
-    """gp_translator_motor = gp(a, b)
+    """gp_translator_motor = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1610,7 +1610,7 @@ def gp_translator_motor(a, b):
 
 
 def gp_motor_plane(a, b):
-    """gp_motor_plane = gp(a, b)
+    """gp_motor_plane = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1620,7 +1620,7 @@ def gp_motor_plane(a, b):
 
 
 def gp_motor_line(a, b):
-    """gp_motor_line = gp(a, b)
+    """gp_motor_line = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1630,7 +1630,7 @@ def gp_motor_line(a, b):
 
 
 def gp_motor_point(a, b):
-    """gp_motor_point = gp(a, b)
+    """gp_motor_point = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1640,7 +1640,7 @@ def gp_motor_point(a, b):
 
 
 def gp_motor_direction(a, b):
-    """gp_motor_direction = gp(a, b)
+    """gp_motor_direction = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1650,7 +1650,7 @@ def gp_motor_direction(a, b):
 
 
 def gp_motor_rotor(a, b):
-    """gp_motor_rotor = gp(a, b)
+    """gp_motor_rotor = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1660,7 +1660,7 @@ def gp_motor_rotor(a, b):
 
 
 def gp_motor_translator(a, b):
-    """gp_motor_translator = gp(a, b)
+    """gp_motor_translator = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1670,7 +1670,7 @@ def gp_motor_translator(a, b):
 
 
 def gp_motor_motor(a, b):
-    """gp_motor_motor = gp(a, b)
+    """gp_motor_motor = a * b
 
     seed: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1680,7 +1680,7 @@ def gp_motor_motor(a, b):
 
 
 def wedge_plane_plane(a, b):
-    """wedge_plane_plane = wedge(a, b)
+    """wedge_plane_plane = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1690,7 +1690,7 @@ def wedge_plane_plane(a, b):
 
 
 def wedge_plane_line(a, b):
-    """wedge_plane_line = wedge(a, b)
+    """wedge_plane_line = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1700,7 +1700,7 @@ def wedge_plane_line(a, b):
 
 
 def wedge_plane_point(a, b):
-    """wedge_plane_point = wedge(a, b)
+    """wedge_plane_point = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1710,7 +1710,7 @@ def wedge_plane_point(a, b):
 
 
 def wedge_plane_direction(a, b):
-    """wedge_plane_direction = wedge(a, b)
+    """wedge_plane_direction = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1720,7 +1720,7 @@ def wedge_plane_direction(a, b):
 
 
 def wedge_plane_rotor(a, b):
-    """wedge_plane_rotor = wedge(a, b)
+    """wedge_plane_rotor = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1730,7 +1730,7 @@ def wedge_plane_rotor(a, b):
 
 
 def wedge_plane_translator(a, b):
-    """wedge_plane_translator = wedge(a, b)
+    """wedge_plane_translator = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1740,7 +1740,7 @@ def wedge_plane_translator(a, b):
 
 
 def wedge_plane_motor(a, b):
-    """wedge_plane_motor = wedge(a, b)
+    """wedge_plane_motor = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1750,7 +1750,7 @@ def wedge_plane_motor(a, b):
 
 
 def wedge_line_plane(a, b):
-    """wedge_line_plane = wedge(a, b)
+    """wedge_line_plane = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1760,7 +1760,7 @@ def wedge_line_plane(a, b):
 
 
 def wedge_line_line(a, b):
-    """wedge_line_line = wedge(a, b)
+    """wedge_line_line = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1770,7 +1770,7 @@ def wedge_line_line(a, b):
 
 
 def wedge_line_rotor(a, b):
-    """wedge_line_rotor = wedge(a, b)
+    """wedge_line_rotor = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1780,7 +1780,7 @@ def wedge_line_rotor(a, b):
 
 
 def wedge_line_translator(a, b):
-    """wedge_line_translator = wedge(a, b)
+    """wedge_line_translator = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1790,7 +1790,7 @@ def wedge_line_translator(a, b):
 
 
 def wedge_line_motor(a, b):
-    """wedge_line_motor = wedge(a, b)
+    """wedge_line_motor = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1800,7 +1800,7 @@ def wedge_line_motor(a, b):
 
 
 def wedge_point_plane(a, b):
-    """wedge_point_plane = wedge(a, b)
+    """wedge_point_plane = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1810,7 +1810,7 @@ def wedge_point_plane(a, b):
 
 
 def wedge_point_rotor(a, b):
-    """wedge_point_rotor = wedge(a, b)
+    """wedge_point_rotor = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1820,7 +1820,7 @@ def wedge_point_rotor(a, b):
 
 
 def wedge_point_translator(a, b):
-    """wedge_point_translator = wedge(a, b)
+    """wedge_point_translator = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1830,7 +1830,7 @@ def wedge_point_translator(a, b):
 
 
 def wedge_point_motor(a, b):
-    """wedge_point_motor = wedge(a, b)
+    """wedge_point_motor = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1840,7 +1840,7 @@ def wedge_point_motor(a, b):
 
 
 def wedge_direction_plane(a, b):
-    """wedge_direction_plane = wedge(a, b)
+    """wedge_direction_plane = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1850,7 +1850,7 @@ def wedge_direction_plane(a, b):
 
 
 def wedge_direction_rotor(a, b):
-    """wedge_direction_rotor = wedge(a, b)
+    """wedge_direction_rotor = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1860,7 +1860,7 @@ def wedge_direction_rotor(a, b):
 
 
 def wedge_direction_translator(a, b):
-    """wedge_direction_translator = wedge(a, b)
+    """wedge_direction_translator = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1870,7 +1870,7 @@ def wedge_direction_translator(a, b):
 
 
 def wedge_direction_motor(a, b):
-    """wedge_direction_motor = wedge(a, b)
+    """wedge_direction_motor = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1880,7 +1880,7 @@ def wedge_direction_motor(a, b):
 
 
 def wedge_rotor_plane(a, b):
-    """wedge_rotor_plane = wedge(a, b)
+    """wedge_rotor_plane = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1890,7 +1890,7 @@ def wedge_rotor_plane(a, b):
 
 
 def wedge_rotor_line(a, b):
-    """wedge_rotor_line = wedge(a, b)
+    """wedge_rotor_line = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1900,7 +1900,7 @@ def wedge_rotor_line(a, b):
 
 
 def wedge_rotor_point(a, b):
-    """wedge_rotor_point = wedge(a, b)
+    """wedge_rotor_point = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1910,7 +1910,7 @@ def wedge_rotor_point(a, b):
 
 
 def wedge_rotor_direction(a, b):
-    """wedge_rotor_direction = wedge(a, b)
+    """wedge_rotor_direction = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1920,7 +1920,7 @@ def wedge_rotor_direction(a, b):
 
 
 def wedge_rotor_rotor(a, b):
-    """wedge_rotor_rotor = wedge(a, b)
+    """wedge_rotor_rotor = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1930,7 +1930,7 @@ def wedge_rotor_rotor(a, b):
 
 
 def wedge_rotor_translator(a, b):
-    """wedge_rotor_translator = wedge(a, b)
+    """wedge_rotor_translator = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1940,7 +1940,7 @@ def wedge_rotor_translator(a, b):
 
 
 def wedge_rotor_motor(a, b):
-    """wedge_rotor_motor = wedge(a, b)
+    """wedge_rotor_motor = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1950,7 +1950,7 @@ def wedge_rotor_motor(a, b):
 
 
 def wedge_translator_plane(a, b):
-    """wedge_translator_plane = wedge(a, b)
+    """wedge_translator_plane = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1960,7 +1960,7 @@ def wedge_translator_plane(a, b):
 
 
 def wedge_translator_line(a, b):
-    """wedge_translator_line = wedge(a, b)
+    """wedge_translator_line = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1970,7 +1970,7 @@ def wedge_translator_line(a, b):
 
 
 def wedge_translator_point(a, b):
-    """wedge_translator_point = wedge(a, b)
+    """wedge_translator_point = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1980,7 +1980,7 @@ def wedge_translator_point(a, b):
 
 
 def wedge_translator_direction(a, b):
-    """wedge_translator_direction = wedge(a, b)
+    """wedge_translator_direction = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -1990,7 +1990,7 @@ def wedge_translator_direction(a, b):
 
 
 def wedge_translator_rotor(a, b):
-    """wedge_translator_rotor = wedge(a, b)
+    """wedge_translator_rotor = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -2000,7 +2000,7 @@ def wedge_translator_rotor(a, b):
 
 
 def wedge_translator_translator(a, b):
-    """wedge_translator_translator = wedge(a, b)
+    """wedge_translator_translator = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -2010,7 +2010,7 @@ def wedge_translator_translator(a, b):
 
 
 def wedge_translator_motor(a, b):
-    """wedge_translator_motor = wedge(a, b)
+    """wedge_translator_motor = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -2020,7 +2020,7 @@ def wedge_translator_motor(a, b):
 
 
 def wedge_motor_plane(a, b):
-    """wedge_motor_plane = wedge(a, b)
+    """wedge_motor_plane = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -2030,7 +2030,7 @@ def wedge_motor_plane(a, b):
 
 
 def wedge_motor_line(a, b):
-    """wedge_motor_line = wedge(a, b)
+    """wedge_motor_line = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -2040,7 +2040,7 @@ def wedge_motor_line(a, b):
 
 
 def wedge_motor_point(a, b):
-    """wedge_motor_point = wedge(a, b)
+    """wedge_motor_point = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -2050,7 +2050,7 @@ def wedge_motor_point(a, b):
 
 
 def wedge_motor_direction(a, b):
-    """wedge_motor_direction = wedge(a, b)
+    """wedge_motor_direction = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -2060,7 +2060,7 @@ def wedge_motor_direction(a, b):
 
 
 def wedge_motor_rotor(a, b):
-    """wedge_motor_rotor = wedge(a, b)
+    """wedge_motor_rotor = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -2070,7 +2070,7 @@ def wedge_motor_rotor(a, b):
 
 
 def wedge_motor_translator(a, b):
-    """wedge_motor_translator = wedge(a, b)
+    """wedge_motor_translator = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -2080,7 +2080,7 @@ def wedge_motor_translator(a, b):
 
 
 def wedge_motor_motor(a, b):
-    """wedge_motor_motor = wedge(a, b)
+    """wedge_motor_motor = a ^ b
 
     seed: meet, eq. (5)
     strategy: shared subexpressions
@@ -2090,7 +2090,7 @@ def wedge_motor_motor(a, b):
 
 
 def join_plane_point(a, b):
-    """join_plane_point = join(a, b)
+    """join_plane_point = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2100,7 +2100,7 @@ def join_plane_point(a, b):
 
 
 def join_plane_direction(a, b):
-    """join_plane_direction = join(a, b)
+    """join_plane_direction = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2110,7 +2110,7 @@ def join_plane_direction(a, b):
 
 
 def join_plane_motor(a, b):
-    """join_plane_motor = join(a, b)
+    """join_plane_motor = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2120,7 +2120,7 @@ def join_plane_motor(a, b):
 
 
 def join_line_line(a, b):
-    """join_line_line = join(a, b)
+    """join_line_line = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2130,7 +2130,7 @@ def join_line_line(a, b):
 
 
 def join_line_point(a, b):
-    """join_line_point = join(a, b)
+    """join_line_point = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2140,7 +2140,7 @@ def join_line_point(a, b):
 
 
 def join_line_direction(a, b):
-    """join_line_direction = join(a, b)
+    """join_line_direction = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2150,7 +2150,7 @@ def join_line_direction(a, b):
 
 
 def join_line_rotor(a, b):
-    """join_line_rotor = join(a, b)
+    """join_line_rotor = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2160,7 +2160,7 @@ def join_line_rotor(a, b):
 
 
 def join_line_translator(a, b):
-    """join_line_translator = join(a, b)
+    """join_line_translator = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2170,7 +2170,7 @@ def join_line_translator(a, b):
 
 
 def join_line_motor(a, b):
-    """join_line_motor = join(a, b)
+    """join_line_motor = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2180,7 +2180,7 @@ def join_line_motor(a, b):
 
 
 def join_point_plane(a, b):
-    """join_point_plane = join(a, b)
+    """join_point_plane = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2190,7 +2190,7 @@ def join_point_plane(a, b):
 
 
 def join_point_line(a, b):
-    """join_point_line = join(a, b)
+    """join_point_line = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2200,7 +2200,7 @@ def join_point_line(a, b):
 
 
 def join_point_point(a, b):
-    """join_point_point = join(a, b)
+    """join_point_point = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2210,7 +2210,7 @@ def join_point_point(a, b):
 
 
 def join_point_direction(a, b):
-    """join_point_direction = join(a, b)
+    """join_point_direction = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2220,7 +2220,7 @@ def join_point_direction(a, b):
 
 
 def join_point_rotor(a, b):
-    """join_point_rotor = join(a, b)
+    """join_point_rotor = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2230,7 +2230,7 @@ def join_point_rotor(a, b):
 
 
 def join_point_translator(a, b):
-    """join_point_translator = join(a, b)
+    """join_point_translator = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2240,7 +2240,7 @@ def join_point_translator(a, b):
 
 
 def join_point_motor(a, b):
-    """join_point_motor = join(a, b)
+    """join_point_motor = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2250,7 +2250,7 @@ def join_point_motor(a, b):
 
 
 def join_direction_plane(a, b):
-    """join_direction_plane = join(a, b)
+    """join_direction_plane = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2260,7 +2260,7 @@ def join_direction_plane(a, b):
 
 
 def join_direction_line(a, b):
-    """join_direction_line = join(a, b)
+    """join_direction_line = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2270,7 +2270,7 @@ def join_direction_line(a, b):
 
 
 def join_direction_point(a, b):
-    """join_direction_point = join(a, b)
+    """join_direction_point = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2280,7 +2280,7 @@ def join_direction_point(a, b):
 
 
 def join_direction_direction(a, b):
-    """join_direction_direction = join(a, b)
+    """join_direction_direction = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2290,7 +2290,7 @@ def join_direction_direction(a, b):
 
 
 def join_direction_rotor(a, b):
-    """join_direction_rotor = join(a, b)
+    """join_direction_rotor = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2300,7 +2300,7 @@ def join_direction_rotor(a, b):
 
 
 def join_direction_translator(a, b):
-    """join_direction_translator = join(a, b)
+    """join_direction_translator = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2310,7 +2310,7 @@ def join_direction_translator(a, b):
 
 
 def join_direction_motor(a, b):
-    """join_direction_motor = join(a, b)
+    """join_direction_motor = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2320,7 +2320,7 @@ def join_direction_motor(a, b):
 
 
 def join_rotor_line(a, b):
-    """join_rotor_line = join(a, b)
+    """join_rotor_line = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2330,7 +2330,7 @@ def join_rotor_line(a, b):
 
 
 def join_rotor_point(a, b):
-    """join_rotor_point = join(a, b)
+    """join_rotor_point = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2340,7 +2340,7 @@ def join_rotor_point(a, b):
 
 
 def join_rotor_direction(a, b):
-    """join_rotor_direction = join(a, b)
+    """join_rotor_direction = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2350,7 +2350,7 @@ def join_rotor_direction(a, b):
 
 
 def join_rotor_translator(a, b):
-    """join_rotor_translator = join(a, b)
+    """join_rotor_translator = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2360,7 +2360,7 @@ def join_rotor_translator(a, b):
 
 
 def join_rotor_motor(a, b):
-    """join_rotor_motor = join(a, b)
+    """join_rotor_motor = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2370,7 +2370,7 @@ def join_rotor_motor(a, b):
 
 
 def join_translator_line(a, b):
-    """join_translator_line = join(a, b)
+    """join_translator_line = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2380,7 +2380,7 @@ def join_translator_line(a, b):
 
 
 def join_translator_point(a, b):
-    """join_translator_point = join(a, b)
+    """join_translator_point = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2390,7 +2390,7 @@ def join_translator_point(a, b):
 
 
 def join_translator_direction(a, b):
-    """join_translator_direction = join(a, b)
+    """join_translator_direction = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2400,7 +2400,7 @@ def join_translator_direction(a, b):
 
 
 def join_translator_rotor(a, b):
-    """join_translator_rotor = join(a, b)
+    """join_translator_rotor = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2410,7 +2410,7 @@ def join_translator_rotor(a, b):
 
 
 def join_translator_motor(a, b):
-    """join_translator_motor = join(a, b)
+    """join_translator_motor = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2420,7 +2420,7 @@ def join_translator_motor(a, b):
 
 
 def join_motor_plane(a, b):
-    """join_motor_plane = join(a, b)
+    """join_motor_plane = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2430,7 +2430,7 @@ def join_motor_plane(a, b):
 
 
 def join_motor_line(a, b):
-    """join_motor_line = join(a, b)
+    """join_motor_line = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2440,7 +2440,7 @@ def join_motor_line(a, b):
 
 
 def join_motor_point(a, b):
-    """join_motor_point = join(a, b)
+    """join_motor_point = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2450,7 +2450,7 @@ def join_motor_point(a, b):
 
 
 def join_motor_direction(a, b):
-    """join_motor_direction = join(a, b)
+    """join_motor_direction = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2460,7 +2460,7 @@ def join_motor_direction(a, b):
 
 
 def join_motor_rotor(a, b):
-    """join_motor_rotor = join(a, b)
+    """join_motor_rotor = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2470,7 +2470,7 @@ def join_motor_rotor(a, b):
 
 
 def join_motor_translator(a, b):
-    """join_motor_translator = join(a, b)
+    """join_motor_translator = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2480,7 +2480,7 @@ def join_motor_translator(a, b):
 
 
 def join_motor_motor(a, b):
-    """join_motor_motor = join(a, b)
+    """join_motor_motor = a & b
 
     seed: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2490,7 +2490,7 @@ def join_motor_motor(a, b):
 
 
 def lc_plane_plane(a, b):
-    """lc_plane_plane = lc(a, b)
+    """lc_plane_plane = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2500,7 +2500,7 @@ def lc_plane_plane(a, b):
 
 
 def lc_plane_line(a, b):
-    """lc_plane_line = lc(a, b)
+    """lc_plane_line = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2510,7 +2510,7 @@ def lc_plane_line(a, b):
 
 
 def lc_plane_point(a, b):
-    """lc_plane_point = lc(a, b)
+    """lc_plane_point = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2520,7 +2520,7 @@ def lc_plane_point(a, b):
 
 
 def lc_plane_direction(a, b):
-    """lc_plane_direction = lc(a, b)
+    """lc_plane_direction = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2530,7 +2530,7 @@ def lc_plane_direction(a, b):
 
 
 def lc_plane_rotor(a, b):
-    """lc_plane_rotor = lc(a, b)
+    """lc_plane_rotor = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2540,7 +2540,7 @@ def lc_plane_rotor(a, b):
 
 
 def lc_plane_translator(a, b):
-    """lc_plane_translator = lc(a, b)
+    """lc_plane_translator = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2550,7 +2550,7 @@ def lc_plane_translator(a, b):
 
 
 def lc_plane_motor(a, b):
-    """lc_plane_motor = lc(a, b)
+    """lc_plane_motor = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2560,7 +2560,7 @@ def lc_plane_motor(a, b):
 
 
 def lc_line_line(a, b):
-    """lc_line_line = lc(a, b)
+    """lc_line_line = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2570,7 +2570,7 @@ def lc_line_line(a, b):
 
 
 def lc_line_point(a, b):
-    """lc_line_point = lc(a, b)
+    """lc_line_point = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2580,7 +2580,7 @@ def lc_line_point(a, b):
 
 
 def lc_line_direction(a, b):
-    """lc_line_direction = lc(a, b)
+    """lc_line_direction = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2590,7 +2590,7 @@ def lc_line_direction(a, b):
 
 
 def lc_line_rotor(a, b):
-    """lc_line_rotor = lc(a, b)
+    """lc_line_rotor = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2600,7 +2600,7 @@ def lc_line_rotor(a, b):
 
 
 def lc_line_motor(a, b):
-    """lc_line_motor = lc(a, b)
+    """lc_line_motor = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2610,7 +2610,7 @@ def lc_line_motor(a, b):
 
 
 def lc_point_point(a, b):
-    """lc_point_point = lc(a, b)
+    """lc_point_point = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2620,7 +2620,7 @@ def lc_point_point(a, b):
 
 
 def lc_point_motor(a, b):
-    """lc_point_motor = lc(a, b)
+    """lc_point_motor = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2630,7 +2630,7 @@ def lc_point_motor(a, b):
 
 
 def lc_rotor_plane(a, b):
-    """lc_rotor_plane = lc(a, b)
+    """lc_rotor_plane = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2640,7 +2640,7 @@ def lc_rotor_plane(a, b):
 
 
 def lc_rotor_line(a, b):
-    """lc_rotor_line = lc(a, b)
+    """lc_rotor_line = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2650,7 +2650,7 @@ def lc_rotor_line(a, b):
 
 
 def lc_rotor_point(a, b):
-    """lc_rotor_point = lc(a, b)
+    """lc_rotor_point = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2660,7 +2660,7 @@ def lc_rotor_point(a, b):
 
 
 def lc_rotor_direction(a, b):
-    """lc_rotor_direction = lc(a, b)
+    """lc_rotor_direction = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2670,7 +2670,7 @@ def lc_rotor_direction(a, b):
 
 
 def lc_rotor_rotor(a, b):
-    """lc_rotor_rotor = lc(a, b)
+    """lc_rotor_rotor = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2680,7 +2680,7 @@ def lc_rotor_rotor(a, b):
 
 
 def lc_rotor_translator(a, b):
-    """lc_rotor_translator = lc(a, b)
+    """lc_rotor_translator = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2690,7 +2690,7 @@ def lc_rotor_translator(a, b):
 
 
 def lc_rotor_motor(a, b):
-    """lc_rotor_motor = lc(a, b)
+    """lc_rotor_motor = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2700,7 +2700,7 @@ def lc_rotor_motor(a, b):
 
 
 def lc_translator_plane(a, b):
-    """lc_translator_plane = lc(a, b)
+    """lc_translator_plane = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2710,7 +2710,7 @@ def lc_translator_plane(a, b):
 
 
 def lc_translator_line(a, b):
-    """lc_translator_line = lc(a, b)
+    """lc_translator_line = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2720,7 +2720,7 @@ def lc_translator_line(a, b):
 
 
 def lc_translator_point(a, b):
-    """lc_translator_point = lc(a, b)
+    """lc_translator_point = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2730,7 +2730,7 @@ def lc_translator_point(a, b):
 
 
 def lc_translator_direction(a, b):
-    """lc_translator_direction = lc(a, b)
+    """lc_translator_direction = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2740,7 +2740,7 @@ def lc_translator_direction(a, b):
 
 
 def lc_translator_rotor(a, b):
-    """lc_translator_rotor = lc(a, b)
+    """lc_translator_rotor = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2750,7 +2750,7 @@ def lc_translator_rotor(a, b):
 
 
 def lc_translator_translator(a, b):
-    """lc_translator_translator = lc(a, b)
+    """lc_translator_translator = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2760,7 +2760,7 @@ def lc_translator_translator(a, b):
 
 
 def lc_translator_motor(a, b):
-    """lc_translator_motor = lc(a, b)
+    """lc_translator_motor = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2770,7 +2770,7 @@ def lc_translator_motor(a, b):
 
 
 def lc_motor_plane(a, b):
-    """lc_motor_plane = lc(a, b)
+    """lc_motor_plane = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2780,7 +2780,7 @@ def lc_motor_plane(a, b):
 
 
 def lc_motor_line(a, b):
-    """lc_motor_line = lc(a, b)
+    """lc_motor_line = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2790,7 +2790,7 @@ def lc_motor_line(a, b):
 
 
 def lc_motor_point(a, b):
-    """lc_motor_point = lc(a, b)
+    """lc_motor_point = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2800,7 +2800,7 @@ def lc_motor_point(a, b):
 
 
 def lc_motor_direction(a, b):
-    """lc_motor_direction = lc(a, b)
+    """lc_motor_direction = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2810,7 +2810,7 @@ def lc_motor_direction(a, b):
 
 
 def lc_motor_rotor(a, b):
-    """lc_motor_rotor = lc(a, b)
+    """lc_motor_rotor = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2820,7 +2820,7 @@ def lc_motor_rotor(a, b):
 
 
 def lc_motor_translator(a, b):
-    """lc_motor_translator = lc(a, b)
+    """lc_motor_translator = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2830,7 +2830,7 @@ def lc_motor_translator(a, b):
 
 
 def lc_motor_motor(a, b):
-    """lc_motor_motor = lc(a, b)
+    """lc_motor_motor = a | b
 
     seed: left contraction, eq. (52)
     strategy: shared subexpressions

@@ -3045,7 +3045,7 @@ impl core::ops::Shr<Direction> for Point {
     }
 }
 
-/// point_from_coords = e123 + x*e032 + y*e013 + z*e021
+/// point_from_coords = e123 + x * e032 + y * e013 + z * e021
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: none
@@ -3060,7 +3060,7 @@ pub fn point_from_coords(x: f64, y: f64, z: f64) -> Point {
     }
 }
 
-/// direction_from_coords = x*e032 + y*e013 + z*e021
+/// direction_from_coords = x * e032 + y * e013 + z * e021
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: none
@@ -3074,7 +3074,7 @@ pub fn direction_from_coords(x: f64, y: f64, z: f64) -> Direction {
     }
 }
 
-/// plane_from_normal_distance = nx*e1 + ny*e2 + nz*e3 - delta*e0
+/// plane_from_normal_distance = nx * e1 + ny * e2 + nz * e3 - delta * e0
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 1 neg
@@ -3089,7 +3089,7 @@ pub fn plane_from_normal_distance(nx: f64, ny: f64, nz: f64, delta: f64) -> Plan
     }
 }
 
-/// rotor_from_line_angle = cos(phi/2) - sin(phi/2)*L  [assuming L:normalized]
+/// rotor_from_line_angle = cos(phi / 2) - sin(phi / 2) * L  [assuming L:normalized]
 /// seed: division by a versor, eq. (59); geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 6 neg, 1 cos, 1 sin
@@ -3111,7 +3111,7 @@ pub fn rotor_from_line_angle(l: Line, phi: f64) -> Motor {
     }
 }
 
-/// translator_from_vector = 1 - (x*e01 + y*e02 + z*e03)/2
+/// translator_from_vector = 1 - (x * e01 + y * e02 + z * e03) / 2
 /// seed: division by a versor, eq. (59); geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 3 neg
@@ -3851,7 +3851,7 @@ pub fn chirality_lines(l: Line, m: Line) -> Pseudoscalar {
 /// seed: exp, eq. (103), (108)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 17 mul, 8 add, 2 div, 1 sqrt, 1 cos, 1 select, 1 sin (general path)
-/// ops when _d6 < 0.01: 34 mul, 19 add, 1 sqrt, 1 cos, 1 select
+/// ops when _d6 &lt; 0.01: 34 mul, 19 add, 1 sqrt, 1 cos, 1 select
 #[inline]
 #[must_use]
 pub fn exp_bivector(b: Line) -> Motor {
@@ -3923,8 +3923,8 @@ pub fn exp_bivector(b: Line) -> Motor {
 /// seed: log, eq. (109)-(114)
 /// strategy: reduced modulo the normalization ideal, shared subexpressions, special cases in branches
 /// ops: 14 mul, 5 add, 1 div, 1 sqrt, 1 acos, 2 select (general path)
-/// ops when M.s < 0.0: 14 mul, 6 add, 1 div, 1 sqrt, 1 acos, 2 select
-/// ops when _d8 < 0.01: 34 mul, 16 add, 1 neg, 1 acos, 2 select
+/// ops when M.s &lt; 0.0: 14 mul, 6 add, 1 div, 1 sqrt, 1 acos, 2 select
+/// ops when _d8 &lt; 0.01: 34 mul, 16 add, 1 neg, 1 acos, 2 select
 #[inline]
 #[must_use]
 pub fn log_motor(m: Motor) -> Line {
@@ -3994,7 +3994,7 @@ pub fn log_motor(m: Motor) -> Line {
 /// seed: sqrt, eq. (90)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 18 mul, 5 add, 1 div, 1 sqrt, 1 select (general path)
-/// ops when M.s < 0.0: 21 mul, 7 add, 2 div, 1 sqrt, 1 select
+/// ops when M.s &lt; 0.0: 21 mul, 7 add, 2 div, 1 sqrt, 1 select
 #[inline]
 #[must_use]
 pub fn sqrt_motor(m: Motor) -> Motor {
@@ -4023,9 +4023,9 @@ pub fn sqrt_motor(m: Motor) -> Motor {
 /// seed: M^t = exp(t log M), eq. (103), (109)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 44 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
-/// ops when M.s < 0.0: 44 mul, 12 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-/// ops when _d9 < 0.01: 54 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-/// ops when _d20 < 0.01: 56 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+/// ops when M.s &lt; 0.0: 44 mul, 12 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+/// ops when _d9 &lt; 0.01: 54 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+/// ops when _d20 &lt; 0.01: 56 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
 #[inline]
 #[must_use]
 pub fn interpolate_motor(m: Motor, t: f64) -> Motor {
@@ -4152,9 +4152,9 @@ pub fn interpolate_motor(m: Motor, t: f64) -> Motor {
 /// seed: log, eq. (109)-(114); exp, eq. (103), (108)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 31 mul, 10 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
-/// ops when _d6 < 0.01: 43 mul, 21 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
-/// ops when _d9 < 0.0: 31 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-/// ops when _d16 < 0.01: 41 mul, 21 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+/// ops when _d6 &lt; 0.01: 43 mul, 21 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+/// ops when _d9 &lt; 0.0: 31 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+/// ops when _d16 &lt; 0.01: 41 mul, 21 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 #[inline]
 #[must_use]
 pub fn log_of_exp(b: Line) -> Line {
@@ -4273,9 +4273,9 @@ pub fn log_of_exp(b: Line) -> Line {
 /// seed: exp, eq. (103), (108); log, eq. (109)-(114)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 34 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
-/// ops when M.s < 0.0: 34 mul, 12 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-/// ops when _d8 < 0.01: 44 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-/// ops when _d19 < 0.01: 46 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+/// ops when M.s &lt; 0.0: 34 mul, 12 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+/// ops when _d8 &lt; 0.01: 44 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+/// ops when _d19 &lt; 0.01: 46 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
 #[inline]
 #[must_use]
 pub fn exp_of_log(m: Motor) -> Motor {
@@ -4401,7 +4401,7 @@ pub fn exp_of_log(m: Motor) -> Motor {
 /// seed: geometric product, eq. (27); sqrt, eq. (90)
 /// strategy: reduced modulo the normalization ideal, shared subexpressions, special cases in branches
 /// ops: 45 mul, 10 add, 1 neg, 1 div, 1 sqrt, 1 select (general path)
-/// ops when M.s < 0.0: 45 mul, 12 add, 1 neg, 2 div, 1 sqrt, 1 select
+/// ops when M.s &lt; 0.0: 45 mul, 12 add, 1 neg, 2 div, 1 sqrt, 1 select
 #[inline]
 #[must_use]
 pub fn sqrt_squared(m: Motor) -> Motor {
@@ -4436,7 +4436,7 @@ pub fn sqrt_squared(m: Motor) -> Motor {
 /// seed: bivector split, eq. (71)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 9 mul, 7 add, 4 neg, 1 div, 1 select (general path)
-/// ops when _d6 < 1e-30: 3 mul, 5 add, 1 select
+/// ops when _d6 &lt; 1e-30: 3 mul, 5 add, 1 select
 #[inline]
 #[must_use]
 pub fn split_euclidean_line(b: Line) -> Line {
@@ -4468,7 +4468,7 @@ pub fn split_euclidean_line(b: Line) -> Line {
 /// seed: bivector split, eq. (71)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 9 mul, 4 add, 4 neg, 1 div, 1 select (general path)
-/// ops when _d6 < 1e-30: 3 mul, 2 add, 1 select
+/// ops when _d6 &lt; 1e-30: 3 mul, 2 add, 1 select
 #[inline]
 #[must_use]
 pub fn split_vanishing_line(b: Line) -> Translator {
@@ -4494,7 +4494,7 @@ pub fn split_vanishing_line(b: Line) -> Translator {
     }
 }
 
-/// motor_from_points = normalize(1 + (A2 & B2 & C2)/(A2 & B2 & (normalize(1 + (A2 & B2)/(A2 & (normalize(1 + A2/A) >> B))) >> (normalize(1 + A2/A) >> C)))) * normalize(1 + (A2 & B2)/(A2 & (normalize(1 + A2/A) >> B))) * normalize(1 + A2/A)  [assuming A:unit, B:unit, C:unit, A2:unit, B2:unit, C2:unit]
+/// motor_from_points = normalize(1 + (A2 & B2 & C2) / (A2 & B2 & normalize(1 + (A2 & B2) / (A2 & normalize(1 + A2 / A) >> B)) >> (normalize(1 + A2 / A) >> C))) * normalize(1 + (A2 & B2) / (A2 & normalize(1 + A2 / A) >> B)) * normalize(1 + A2 / A)  [assuming A:unit, B:unit, C:unit, A2:unit, B2:unit, C2:unit]
 /// seed: geometric product, eq. (27); normalization, eq. (66)-(69); division by a versor, eq. (59); join, eq. (37)-(38); sandwich, eq. (76)-(77)
 /// strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
 /// ops: 231 mul, 168 add, 13 neg, 4 div, 2 sqrt
@@ -4675,7 +4675,7 @@ pub fn motor_from_points(a: Point, b: Point, c: Point, a2: Point, b2: Point, c2:
     }
 }
 
-/// gp_plane_plane = gp(a, b)
+/// gp_plane_plane = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 15 mul, 8 add
@@ -4694,7 +4694,7 @@ pub fn gp_plane_plane(a: Plane, b: Plane) -> Motor {
     }
 }
 
-/// gp_plane_line = gp(a, b)
+/// gp_plane_line = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 21 mul, 13 add, 1 neg
@@ -4713,7 +4713,7 @@ pub fn gp_plane_line(a: Plane, b: Line) -> Flector {
     }
 }
 
-/// gp_plane_point = gp(a, b)
+/// gp_plane_point = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 13 mul, 6 add
@@ -4736,7 +4736,7 @@ pub fn gp_plane_point(a: Plane, b: Point) -> Motor {
     }
 }
 
-/// gp_plane_direction = gp(a, b)
+/// gp_plane_direction = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 5 add
@@ -4755,7 +4755,7 @@ pub fn gp_plane_direction(a: Plane, b: Direction) -> Motor {
     }
 }
 
-/// gp_plane_rotor = gp(a, b)
+/// gp_plane_rotor = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 8 add, 3 neg
@@ -4774,7 +4774,7 @@ pub fn gp_plane_rotor(a: Plane, b: Rotor) -> Flector {
     }
 }
 
-/// gp_plane_translator = gp(a, b)
+/// gp_plane_translator = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 13 mul, 6 add
@@ -4797,7 +4797,7 @@ pub fn gp_plane_translator(a: Plane, b: Translator) -> Flector {
     }
 }
 
-/// gp_plane_motor = gp(a, b)
+/// gp_plane_motor = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 28 mul, 20 add
@@ -4832,7 +4832,7 @@ pub fn gp_plane_motor(a: Plane, b: Motor) -> Flector {
     }
 }
 
-/// gp_line_plane = gp(a, b)
+/// gp_line_plane = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 21 mul, 13 add
@@ -4851,7 +4851,7 @@ pub fn gp_line_plane(a: Line, b: Plane) -> Flector {
     }
 }
 
-/// gp_line_line = gp(a, b)
+/// gp_line_line = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 27 mul, 19 add, 1 neg
@@ -4883,7 +4883,7 @@ pub fn gp_line_line(a: Line, b: Line) -> Motor {
     }
 }
 
-/// gp_line_point = gp(a, b)
+/// gp_line_point = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 15 mul, 8 add, 3 neg
@@ -4902,7 +4902,7 @@ pub fn gp_line_point(a: Line, b: Point) -> Flector {
     }
 }
 
-/// gp_line_direction = gp(a, b)
+/// gp_line_direction = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 5 add
@@ -4921,7 +4921,7 @@ pub fn gp_line_direction(a: Line, b: Direction) -> Flector {
     }
 }
 
-/// gp_line_rotor = gp(a, b)
+/// gp_line_rotor = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 24 mul, 16 add, 1 neg
@@ -4940,7 +4940,7 @@ pub fn gp_line_rotor(a: Line, b: Rotor) -> Motor {
     }
 }
 
-/// gp_line_translator = gp(a, b)
+/// gp_line_translator = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 15 mul, 8 add
@@ -4959,7 +4959,7 @@ pub fn gp_line_translator(a: Line, b: Translator) -> Motor {
     }
 }
 
-/// gp_line_motor = gp(a, b)
+/// gp_line_motor = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 36 mul, 28 add, 1 neg
@@ -4982,7 +4982,7 @@ pub fn gp_line_motor(a: Line, b: Motor) -> Motor {
     }
 }
 
-/// gp_point_plane = gp(a, b)
+/// gp_point_plane = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 13 mul, 6 add, 1 neg
@@ -5005,7 +5005,7 @@ pub fn gp_point_plane(a: Point, b: Plane) -> Motor {
     }
 }
 
-/// gp_point_line = gp(a, b)
+/// gp_point_line = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 15 mul, 8 add, 3 neg
@@ -5024,7 +5024,7 @@ pub fn gp_point_line(a: Point, b: Line) -> Flector {
     }
 }
 
-/// gp_point_point = gp(a, b)
+/// gp_point_point = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add, 1 neg
@@ -5039,7 +5039,7 @@ pub fn gp_point_point(a: Point, b: Point) -> Translator {
     }
 }
 
-/// gp_point_direction = gp(a, b)
+/// gp_point_direction = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 3 neg
@@ -5054,7 +5054,7 @@ pub fn gp_point_direction(a: Point, b: Direction) -> Translator {
     }
 }
 
-/// gp_point_rotor = gp(a, b)
+/// gp_point_rotor = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 8 add, 3 neg
@@ -5073,7 +5073,7 @@ pub fn gp_point_rotor(a: Point, b: Rotor) -> Flector {
     }
 }
 
-/// gp_point_translator = gp(a, b)
+/// gp_point_translator = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add
@@ -5088,7 +5088,7 @@ pub fn gp_point_translator(a: Point, b: Translator) -> Point {
     }
 }
 
-/// gp_point_motor = gp(a, b)
+/// gp_point_motor = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 20 mul, 12 add, 3 neg
@@ -5123,7 +5123,7 @@ pub fn gp_point_motor(a: Point, b: Motor) -> Flector {
     }
 }
 
-/// gp_direction_plane = gp(a, b)
+/// gp_direction_plane = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 5 add, 1 neg
@@ -5142,7 +5142,7 @@ pub fn gp_direction_plane(a: Direction, b: Plane) -> Motor {
     }
 }
 
-/// gp_direction_line = gp(a, b)
+/// gp_direction_line = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 5 add
@@ -5161,7 +5161,7 @@ pub fn gp_direction_line(a: Direction, b: Line) -> Flector {
     }
 }
 
-/// gp_direction_point = gp(a, b)
+/// gp_direction_point = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -5176,7 +5176,7 @@ pub fn gp_direction_point(a: Direction, b: Point) -> Translator {
     }
 }
 
-/// gp_direction_rotor = gp(a, b)
+/// gp_direction_rotor = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 8 add
@@ -5195,7 +5195,7 @@ pub fn gp_direction_rotor(a: Direction, b: Rotor) -> Flector {
     }
 }
 
-/// gp_direction_translator = gp(a, b)
+/// gp_direction_translator = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -5209,7 +5209,7 @@ pub fn gp_direction_translator(a: Direction, b: Translator) -> Direction {
     }
 }
 
-/// gp_direction_motor = gp(a, b)
+/// gp_direction_motor = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 8 add
@@ -5228,7 +5228,7 @@ pub fn gp_direction_motor(a: Direction, b: Motor) -> Flector {
     }
 }
 
-/// gp_rotor_plane = gp(a, b)
+/// gp_rotor_plane = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 8 add, 3 neg
@@ -5247,7 +5247,7 @@ pub fn gp_rotor_plane(a: Rotor, b: Plane) -> Flector {
     }
 }
 
-/// gp_rotor_line = gp(a, b)
+/// gp_rotor_line = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 24 mul, 16 add, 1 neg
@@ -5266,7 +5266,7 @@ pub fn gp_rotor_line(a: Rotor, b: Line) -> Motor {
     }
 }
 
-/// gp_rotor_point = gp(a, b)
+/// gp_rotor_point = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 8 add, 3 neg
@@ -5285,7 +5285,7 @@ pub fn gp_rotor_point(a: Rotor, b: Point) -> Flector {
     }
 }
 
-/// gp_rotor_direction = gp(a, b)
+/// gp_rotor_direction = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 8 add
@@ -5304,7 +5304,7 @@ pub fn gp_rotor_direction(a: Rotor, b: Direction) -> Flector {
     }
 }
 
-/// gp_rotor_rotor = gp(a, b)
+/// gp_rotor_rotor = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 12 add
@@ -5335,7 +5335,7 @@ pub fn gp_rotor_rotor(a: Rotor, b: Rotor) -> Rotor {
     }
 }
 
-/// gp_rotor_translator = gp(a, b)
+/// gp_rotor_translator = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 8 add
@@ -5354,7 +5354,7 @@ pub fn gp_rotor_translator(a: Rotor, b: Translator) -> Motor {
     }
 }
 
-/// gp_rotor_motor = gp(a, b)
+/// gp_rotor_motor = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 32 mul, 24 add
@@ -5405,7 +5405,7 @@ pub fn gp_rotor_motor(a: Rotor, b: Motor) -> Motor {
     }
 }
 
-/// gp_translator_plane = gp(a, b)
+/// gp_translator_plane = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 13 mul, 6 add
@@ -5428,7 +5428,7 @@ pub fn gp_translator_plane(a: Translator, b: Plane) -> Flector {
     }
 }
 
-/// gp_translator_line = gp(a, b)
+/// gp_translator_line = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 15 mul, 8 add
@@ -5447,7 +5447,7 @@ pub fn gp_translator_line(a: Translator, b: Line) -> Motor {
     }
 }
 
-/// gp_translator_point = gp(a, b)
+/// gp_translator_point = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add
@@ -5462,7 +5462,7 @@ pub fn gp_translator_point(a: Translator, b: Point) -> Point {
     }
 }
 
-/// gp_translator_direction = gp(a, b)
+/// gp_translator_direction = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -5476,7 +5476,7 @@ pub fn gp_translator_direction(a: Translator, b: Direction) -> Direction {
     }
 }
 
-/// gp_translator_rotor = gp(a, b)
+/// gp_translator_rotor = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 8 add
@@ -5495,7 +5495,7 @@ pub fn gp_translator_rotor(a: Translator, b: Rotor) -> Motor {
     }
 }
 
-/// gp_translator_translator = gp(a, b)
+/// gp_translator_translator = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add
@@ -5510,7 +5510,7 @@ pub fn gp_translator_translator(a: Translator, b: Translator) -> Translator {
     }
 }
 
-/// gp_translator_motor = gp(a, b)
+/// gp_translator_motor = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 20 mul, 12 add
@@ -5545,7 +5545,7 @@ pub fn gp_translator_motor(a: Translator, b: Motor) -> Motor {
     }
 }
 
-/// gp_motor_plane = gp(a, b)
+/// gp_motor_plane = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 28 mul, 20 add
@@ -5580,7 +5580,7 @@ pub fn gp_motor_plane(a: Motor, b: Plane) -> Flector {
     }
 }
 
-/// gp_motor_line = gp(a, b)
+/// gp_motor_line = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 36 mul, 28 add, 1 neg
@@ -5603,7 +5603,7 @@ pub fn gp_motor_line(a: Motor, b: Line) -> Motor {
     }
 }
 
-/// gp_motor_point = gp(a, b)
+/// gp_motor_point = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 20 mul, 12 add, 3 neg
@@ -5638,7 +5638,7 @@ pub fn gp_motor_point(a: Motor, b: Point) -> Flector {
     }
 }
 
-/// gp_motor_direction = gp(a, b)
+/// gp_motor_direction = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 8 add
@@ -5657,7 +5657,7 @@ pub fn gp_motor_direction(a: Motor, b: Direction) -> Flector {
     }
 }
 
-/// gp_motor_rotor = gp(a, b)
+/// gp_motor_rotor = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 32 mul, 24 add
@@ -5708,7 +5708,7 @@ pub fn gp_motor_rotor(a: Motor, b: Rotor) -> Motor {
     }
 }
 
-/// gp_motor_translator = gp(a, b)
+/// gp_motor_translator = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 20 mul, 12 add
@@ -5743,7 +5743,7 @@ pub fn gp_motor_translator(a: Motor, b: Translator) -> Motor {
     }
 }
 
-/// gp_motor_motor = gp(a, b)
+/// gp_motor_motor = a * b
 /// seed: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 48 mul, 40 add
@@ -5810,7 +5810,7 @@ pub fn gp_motor_motor(a: Motor, b: Motor) -> Motor {
     }
 }
 
-/// wedge_plane_plane = wedge(a, b)
+/// wedge_plane_plane = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 6 add
@@ -5827,7 +5827,7 @@ pub fn wedge_plane_plane(a: Plane, b: Plane) -> Line {
     }
 }
 
-/// wedge_plane_line = wedge(a, b)
+/// wedge_plane_line = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 8 add
@@ -5842,7 +5842,7 @@ pub fn wedge_plane_line(a: Plane, b: Line) -> Point {
     }
 }
 
-/// wedge_plane_point = wedge(a, b)
+/// wedge_plane_point = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 3 add
@@ -5858,7 +5858,7 @@ pub fn wedge_plane_point(a: Plane, b: Point) -> Pseudoscalar {
     }
 }
 
-/// wedge_plane_direction = wedge(a, b)
+/// wedge_plane_direction = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add
@@ -5870,7 +5870,7 @@ pub fn wedge_plane_direction(a: Plane, b: Direction) -> Pseudoscalar {
     }
 }
 
-/// wedge_plane_rotor = wedge(a, b)
+/// wedge_plane_rotor = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 10 mul, 2 add, 3 neg
@@ -5889,7 +5889,7 @@ pub fn wedge_plane_rotor(a: Plane, b: Rotor) -> Flector {
     }
 }
 
-/// wedge_plane_translator = wedge(a, b)
+/// wedge_plane_translator = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 10 mul, 3 add
@@ -5908,7 +5908,7 @@ pub fn wedge_plane_translator(a: Plane, b: Translator) -> Flector {
     }
 }
 
-/// wedge_plane_motor = wedge(a, b)
+/// wedge_plane_motor = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 8 add
@@ -5927,7 +5927,7 @@ pub fn wedge_plane_motor(a: Plane, b: Motor) -> Flector {
     }
 }
 
-/// wedge_line_plane = wedge(a, b)
+/// wedge_line_plane = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 8 add
@@ -5942,7 +5942,7 @@ pub fn wedge_line_plane(a: Line, b: Plane) -> Point {
     }
 }
 
-/// wedge_line_line = wedge(a, b)
+/// wedge_line_line = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 5 add
@@ -5955,7 +5955,7 @@ pub fn wedge_line_line(a: Line, b: Line) -> Pseudoscalar {
     }
 }
 
-/// wedge_line_rotor = wedge(a, b)
+/// wedge_line_rotor = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 2 add
@@ -5974,7 +5974,7 @@ pub fn wedge_line_rotor(a: Line, b: Rotor) -> Motor {
     }
 }
 
-/// wedge_line_translator = wedge(a, b)
+/// wedge_line_translator = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 2 add
@@ -5993,7 +5993,7 @@ pub fn wedge_line_translator(a: Line, b: Translator) -> Motor {
     }
 }
 
-/// wedge_line_motor = wedge(a, b)
+/// wedge_line_motor = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 5 add
@@ -6013,7 +6013,7 @@ pub fn wedge_line_motor(a: Line, b: Motor) -> Motor {
     }
 }
 
-/// wedge_point_plane = wedge(a, b)
+/// wedge_point_plane = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 3 add, 1 neg
@@ -6029,7 +6029,7 @@ pub fn wedge_point_plane(a: Point, b: Plane) -> Pseudoscalar {
     }
 }
 
-/// wedge_point_rotor = wedge(a, b)
+/// wedge_point_rotor = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -6044,7 +6044,7 @@ pub fn wedge_point_rotor(a: Point, b: Rotor) -> Point {
     }
 }
 
-/// wedge_point_translator = wedge(a, b)
+/// wedge_point_translator = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -6059,7 +6059,7 @@ pub fn wedge_point_translator(a: Point, b: Translator) -> Point {
     }
 }
 
-/// wedge_point_motor = wedge(a, b)
+/// wedge_point_motor = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -6074,7 +6074,7 @@ pub fn wedge_point_motor(a: Point, b: Motor) -> Point {
     }
 }
 
-/// wedge_direction_plane = wedge(a, b)
+/// wedge_direction_plane = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add, 1 neg
@@ -6086,7 +6086,7 @@ pub fn wedge_direction_plane(a: Direction, b: Plane) -> Pseudoscalar {
     }
 }
 
-/// wedge_direction_rotor = wedge(a, b)
+/// wedge_direction_rotor = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -6100,7 +6100,7 @@ pub fn wedge_direction_rotor(a: Direction, b: Rotor) -> Direction {
     }
 }
 
-/// wedge_direction_translator = wedge(a, b)
+/// wedge_direction_translator = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -6114,7 +6114,7 @@ pub fn wedge_direction_translator(a: Direction, b: Translator) -> Direction {
     }
 }
 
-/// wedge_direction_motor = wedge(a, b)
+/// wedge_direction_motor = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -6128,7 +6128,7 @@ pub fn wedge_direction_motor(a: Direction, b: Motor) -> Direction {
     }
 }
 
-/// wedge_rotor_plane = wedge(a, b)
+/// wedge_rotor_plane = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 10 mul, 2 add, 3 neg
@@ -6147,7 +6147,7 @@ pub fn wedge_rotor_plane(a: Rotor, b: Plane) -> Flector {
     }
 }
 
-/// wedge_rotor_line = wedge(a, b)
+/// wedge_rotor_line = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 2 add
@@ -6166,7 +6166,7 @@ pub fn wedge_rotor_line(a: Rotor, b: Line) -> Motor {
     }
 }
 
-/// wedge_rotor_point = wedge(a, b)
+/// wedge_rotor_point = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -6181,7 +6181,7 @@ pub fn wedge_rotor_point(a: Rotor, b: Point) -> Point {
     }
 }
 
-/// wedge_rotor_direction = wedge(a, b)
+/// wedge_rotor_direction = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -6195,7 +6195,7 @@ pub fn wedge_rotor_direction(a: Rotor, b: Direction) -> Direction {
     }
 }
 
-/// wedge_rotor_rotor = wedge(a, b)
+/// wedge_rotor_rotor = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add
@@ -6210,7 +6210,7 @@ pub fn wedge_rotor_rotor(a: Rotor, b: Rotor) -> Rotor {
     }
 }
 
-/// wedge_rotor_translator = wedge(a, b)
+/// wedge_rotor_translator = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 10 mul, 2 add
@@ -6229,7 +6229,7 @@ pub fn wedge_rotor_translator(a: Rotor, b: Translator) -> Motor {
     }
 }
 
-/// wedge_rotor_motor = wedge(a, b)
+/// wedge_rotor_motor = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 14 mul, 6 add
@@ -6252,7 +6252,7 @@ pub fn wedge_rotor_motor(a: Rotor, b: Motor) -> Motor {
     }
 }
 
-/// wedge_translator_plane = wedge(a, b)
+/// wedge_translator_plane = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 10 mul, 3 add
@@ -6271,7 +6271,7 @@ pub fn wedge_translator_plane(a: Translator, b: Plane) -> Flector {
     }
 }
 
-/// wedge_translator_line = wedge(a, b)
+/// wedge_translator_line = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 2 add
@@ -6290,7 +6290,7 @@ pub fn wedge_translator_line(a: Translator, b: Line) -> Motor {
     }
 }
 
-/// wedge_translator_point = wedge(a, b)
+/// wedge_translator_point = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -6305,7 +6305,7 @@ pub fn wedge_translator_point(a: Translator, b: Point) -> Point {
     }
 }
 
-/// wedge_translator_direction = wedge(a, b)
+/// wedge_translator_direction = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -6319,7 +6319,7 @@ pub fn wedge_translator_direction(a: Translator, b: Direction) -> Direction {
     }
 }
 
-/// wedge_translator_rotor = wedge(a, b)
+/// wedge_translator_rotor = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 10 mul, 2 add
@@ -6338,7 +6338,7 @@ pub fn wedge_translator_rotor(a: Translator, b: Rotor) -> Motor {
     }
 }
 
-/// wedge_translator_translator = wedge(a, b)
+/// wedge_translator_translator = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add
@@ -6353,7 +6353,7 @@ pub fn wedge_translator_translator(a: Translator, b: Translator) -> Translator {
     }
 }
 
-/// wedge_translator_motor = wedge(a, b)
+/// wedge_translator_motor = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 14 mul, 6 add
@@ -6376,7 +6376,7 @@ pub fn wedge_translator_motor(a: Translator, b: Motor) -> Motor {
     }
 }
 
-/// wedge_motor_plane = wedge(a, b)
+/// wedge_motor_plane = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 8 add
@@ -6395,7 +6395,7 @@ pub fn wedge_motor_plane(a: Motor, b: Plane) -> Flector {
     }
 }
 
-/// wedge_motor_line = wedge(a, b)
+/// wedge_motor_line = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 5 add
@@ -6415,7 +6415,7 @@ pub fn wedge_motor_line(a: Motor, b: Line) -> Motor {
     }
 }
 
-/// wedge_motor_point = wedge(a, b)
+/// wedge_motor_point = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -6430,7 +6430,7 @@ pub fn wedge_motor_point(a: Motor, b: Point) -> Point {
     }
 }
 
-/// wedge_motor_direction = wedge(a, b)
+/// wedge_motor_direction = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -6444,7 +6444,7 @@ pub fn wedge_motor_direction(a: Motor, b: Direction) -> Direction {
     }
 }
 
-/// wedge_motor_rotor = wedge(a, b)
+/// wedge_motor_rotor = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 14 mul, 6 add
@@ -6467,7 +6467,7 @@ pub fn wedge_motor_rotor(a: Motor, b: Rotor) -> Motor {
     }
 }
 
-/// wedge_motor_translator = wedge(a, b)
+/// wedge_motor_translator = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 14 mul, 6 add
@@ -6490,7 +6490,7 @@ pub fn wedge_motor_translator(a: Motor, b: Translator) -> Motor {
     }
 }
 
-/// wedge_motor_motor = wedge(a, b)
+/// wedge_motor_motor = a ^ b
 /// seed: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 21 mul, 13 add
@@ -6517,7 +6517,7 @@ pub fn wedge_motor_motor(a: Motor, b: Motor) -> Motor {
     }
 }
 
-/// join_plane_point = join(a, b)
+/// join_plane_point = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 3 add
@@ -6531,7 +6531,7 @@ pub fn join_plane_point(a: Plane, b: Point) -> f64 {
     )
 }
 
-/// join_plane_direction = join(a, b)
+/// join_plane_direction = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add
@@ -6541,7 +6541,7 @@ pub fn join_plane_direction(a: Plane, b: Direction) -> f64 {
     _fma(a.e3, b.e021, _fma(a.e2, b.e013, a.e1 * b.e032))
 }
 
-/// join_plane_motor = join(a, b)
+/// join_plane_motor = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -6556,7 +6556,7 @@ pub fn join_plane_motor(a: Plane, b: Motor) -> Plane {
     }
 }
 
-/// join_line_line = join(a, b)
+/// join_line_line = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 5 add
@@ -6567,7 +6567,7 @@ pub fn join_line_line(a: Line, b: Line) -> f64 {
         + _fma(a.e12, b.e03, _fma(a.e23, b.e01, a.e02 * b.e31))
 }
 
-/// join_line_point = join(a, b)
+/// join_line_point = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 8 add, 1 neg
@@ -6582,7 +6582,7 @@ pub fn join_line_point(a: Line, b: Point) -> Plane {
     }
 }
 
-/// join_line_direction = join(a, b)
+/// join_line_direction = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 5 add, 1 neg
@@ -6597,7 +6597,7 @@ pub fn join_line_direction(a: Line, b: Direction) -> Plane {
     }
 }
 
-/// join_line_rotor = join(a, b)
+/// join_line_rotor = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add
@@ -6607,7 +6607,7 @@ pub fn join_line_rotor(a: Line, b: Rotor) -> f64 {
     _fma(a.e03, b.e12, _fma(a.e02, b.e31, a.e01 * b.e23))
 }
 
-/// join_line_translator = join(a, b)
+/// join_line_translator = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add
@@ -6617,7 +6617,7 @@ pub fn join_line_translator(a: Line, b: Translator) -> f64 {
     _fma(a.e12, b.e03, _fma(a.e31, b.e02, a.e23 * b.e01))
 }
 
-/// join_line_motor = join(a, b)
+/// join_line_motor = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 5 add
@@ -6637,7 +6637,7 @@ pub fn join_line_motor(a: Line, b: Motor) -> Motor {
     }
 }
 
-/// join_point_plane = join(a, b)
+/// join_point_plane = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 3 add, 1 neg
@@ -6651,7 +6651,7 @@ pub fn join_point_plane(a: Point, b: Plane) -> f64 {
     )
 }
 
-/// join_point_line = join(a, b)
+/// join_point_line = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 8 add, 1 neg
@@ -6666,7 +6666,7 @@ pub fn join_point_line(a: Point, b: Line) -> Plane {
     }
 }
 
-/// join_point_point = join(a, b)
+/// join_point_point = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 6 add
@@ -6683,7 +6683,7 @@ pub fn join_point_point(a: Point, b: Point) -> Line {
     }
 }
 
-/// join_point_direction = join(a, b)
+/// join_point_direction = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 3 add
@@ -6700,7 +6700,7 @@ pub fn join_point_direction(a: Point, b: Direction) -> Line {
     }
 }
 
-/// join_point_rotor = join(a, b)
+/// join_point_rotor = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 3 add
@@ -6715,7 +6715,7 @@ pub fn join_point_rotor(a: Point, b: Rotor) -> Plane {
     }
 }
 
-/// join_point_translator = join(a, b)
+/// join_point_translator = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 2 add, 1 neg
@@ -6730,7 +6730,7 @@ pub fn join_point_translator(a: Point, b: Translator) -> Plane {
     }
 }
 
-/// join_point_motor = join(a, b)
+/// join_point_motor = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 8 add, 1 neg
@@ -6749,7 +6749,7 @@ pub fn join_point_motor(a: Point, b: Motor) -> Flector {
     }
 }
 
-/// join_direction_plane = join(a, b)
+/// join_direction_plane = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add, 1 neg
@@ -6759,7 +6759,7 @@ pub fn join_direction_plane(a: Direction, b: Plane) -> f64 {
     -_fma(a.e021, b.e3, _fma(a.e013, b.e2, a.e032 * b.e1))
 }
 
-/// join_direction_line = join(a, b)
+/// join_direction_line = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 5 add, 1 neg
@@ -6774,7 +6774,7 @@ pub fn join_direction_line(a: Direction, b: Line) -> Plane {
     }
 }
 
-/// join_direction_point = join(a, b)
+/// join_direction_point = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 3 add, 3 neg
@@ -6791,7 +6791,7 @@ pub fn join_direction_point(a: Direction, b: Point) -> Line {
     }
 }
 
-/// join_direction_direction = join(a, b)
+/// join_direction_direction = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 3 add
@@ -6806,7 +6806,7 @@ pub fn join_direction_direction(a: Direction, b: Direction) -> Translator {
     }
 }
 
-/// join_direction_rotor = join(a, b)
+/// join_direction_rotor = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 3 add
@@ -6821,7 +6821,7 @@ pub fn join_direction_rotor(a: Direction, b: Rotor) -> Plane {
     }
 }
 
-/// join_direction_translator = join(a, b)
+/// join_direction_translator = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add, 1 neg
@@ -6836,7 +6836,7 @@ pub fn join_direction_translator(a: Direction, b: Translator) -> Plane {
     }
 }
 
-/// join_direction_motor = join(a, b)
+/// join_direction_motor = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 5 add, 1 neg
@@ -6855,7 +6855,7 @@ pub fn join_direction_motor(a: Direction, b: Motor) -> Flector {
     }
 }
 
-/// join_rotor_line = join(a, b)
+/// join_rotor_line = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add
@@ -6865,7 +6865,7 @@ pub fn join_rotor_line(a: Rotor, b: Line) -> f64 {
     _fma(a.e12, b.e03, _fma(a.e31, b.e02, a.e23 * b.e01))
 }
 
-/// join_rotor_point = join(a, b)
+/// join_rotor_point = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 3 add
@@ -6880,7 +6880,7 @@ pub fn join_rotor_point(a: Rotor, b: Point) -> Plane {
     }
 }
 
-/// join_rotor_direction = join(a, b)
+/// join_rotor_direction = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 3 add
@@ -6895,7 +6895,7 @@ pub fn join_rotor_direction(a: Rotor, b: Direction) -> Plane {
     }
 }
 
-/// join_rotor_translator = join(a, b)
+/// join_rotor_translator = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add
@@ -6905,7 +6905,7 @@ pub fn join_rotor_translator(a: Rotor, b: Translator) -> f64 {
     _fma(a.e12, b.e03, _fma(a.e31, b.e02, a.e23 * b.e01))
 }
 
-/// join_rotor_motor = join(a, b)
+/// join_rotor_motor = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add
@@ -6924,7 +6924,7 @@ pub fn join_rotor_motor(a: Rotor, b: Motor) -> Rotor {
     }
 }
 
-/// join_translator_line = join(a, b)
+/// join_translator_line = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add
@@ -6934,7 +6934,7 @@ pub fn join_translator_line(a: Translator, b: Line) -> f64 {
     _fma(a.e03, b.e12, _fma(a.e02, b.e31, a.e01 * b.e23))
 }
 
-/// join_translator_point = join(a, b)
+/// join_translator_point = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 2 add, 1 neg
@@ -6949,7 +6949,7 @@ pub fn join_translator_point(a: Translator, b: Point) -> Plane {
     }
 }
 
-/// join_translator_direction = join(a, b)
+/// join_translator_direction = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add, 1 neg
@@ -6964,7 +6964,7 @@ pub fn join_translator_direction(a: Translator, b: Direction) -> Plane {
     }
 }
 
-/// join_translator_rotor = join(a, b)
+/// join_translator_rotor = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add
@@ -6974,7 +6974,7 @@ pub fn join_translator_rotor(a: Translator, b: Rotor) -> f64 {
     _fma(a.e03, b.e12, _fma(a.e02, b.e31, a.e01 * b.e23))
 }
 
-/// join_translator_motor = join(a, b)
+/// join_translator_motor = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add
@@ -6993,7 +6993,7 @@ pub fn join_translator_motor(a: Translator, b: Motor) -> Translator {
     }
 }
 
-/// join_motor_plane = join(a, b)
+/// join_motor_plane = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -7008,7 +7008,7 @@ pub fn join_motor_plane(a: Motor, b: Plane) -> Plane {
     }
 }
 
-/// join_motor_line = join(a, b)
+/// join_motor_line = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 5 add
@@ -7028,7 +7028,7 @@ pub fn join_motor_line(a: Motor, b: Line) -> Motor {
     }
 }
 
-/// join_motor_point = join(a, b)
+/// join_motor_point = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 8 add, 1 neg
@@ -7047,7 +7047,7 @@ pub fn join_motor_point(a: Motor, b: Point) -> Flector {
     }
 }
 
-/// join_motor_direction = join(a, b)
+/// join_motor_direction = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 5 add, 1 neg
@@ -7066,7 +7066,7 @@ pub fn join_motor_direction(a: Motor, b: Direction) -> Flector {
     }
 }
 
-/// join_motor_rotor = join(a, b)
+/// join_motor_rotor = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add
@@ -7085,7 +7085,7 @@ pub fn join_motor_rotor(a: Motor, b: Rotor) -> Rotor {
     }
 }
 
-/// join_motor_translator = join(a, b)
+/// join_motor_translator = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add
@@ -7104,7 +7104,7 @@ pub fn join_motor_translator(a: Motor, b: Translator) -> Translator {
     }
 }
 
-/// join_motor_motor = join(a, b)
+/// join_motor_motor = a & b
 /// seed: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 21 mul, 13 add
@@ -7131,7 +7131,7 @@ pub fn join_motor_motor(a: Motor, b: Motor) -> Motor {
     }
 }
 
-/// lc_plane_plane = lc(a, b)
+/// lc_plane_plane = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add
@@ -7141,7 +7141,7 @@ pub fn lc_plane_plane(a: Plane, b: Plane) -> f64 {
     _fma(a.e3, b.e3, _fma(a.e2, b.e2, a.e1 * b.e1))
 }
 
-/// lc_plane_line = lc(a, b)
+/// lc_plane_line = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 5 add, 1 neg
@@ -7156,7 +7156,7 @@ pub fn lc_plane_line(a: Plane, b: Line) -> Plane {
     }
 }
 
-/// lc_plane_point = lc(a, b)
+/// lc_plane_point = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 3 add
@@ -7173,7 +7173,7 @@ pub fn lc_plane_point(a: Plane, b: Point) -> Line {
     }
 }
 
-/// lc_plane_direction = lc(a, b)
+/// lc_plane_direction = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 3 add
@@ -7188,7 +7188,7 @@ pub fn lc_plane_direction(a: Plane, b: Direction) -> Translator {
     }
 }
 
-/// lc_plane_rotor = lc(a, b)
+/// lc_plane_rotor = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 3 add
@@ -7203,7 +7203,7 @@ pub fn lc_plane_rotor(a: Plane, b: Rotor) -> Plane {
     }
 }
 
-/// lc_plane_translator = lc(a, b)
+/// lc_plane_translator = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add, 1 neg
@@ -7218,7 +7218,7 @@ pub fn lc_plane_translator(a: Plane, b: Translator) -> Plane {
     }
 }
 
-/// lc_plane_motor = lc(a, b)
+/// lc_plane_motor = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 5 add, 1 neg
@@ -7237,7 +7237,7 @@ pub fn lc_plane_motor(a: Plane, b: Motor) -> Flector {
     }
 }
 
-/// lc_line_line = lc(a, b)
+/// lc_line_line = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add, 1 neg
@@ -7247,7 +7247,7 @@ pub fn lc_line_line(a: Line, b: Line) -> f64 {
     -_fma(a.e12, b.e12, _fma(a.e31, b.e31, a.e23 * b.e23))
 }
 
-/// lc_line_point = lc(a, b)
+/// lc_line_point = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 2 add, 3 neg
@@ -7262,7 +7262,7 @@ pub fn lc_line_point(a: Line, b: Point) -> Plane {
     }
 }
 
-/// lc_line_direction = lc(a, b)
+/// lc_line_direction = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add
@@ -7277,7 +7277,7 @@ pub fn lc_line_direction(a: Line, b: Direction) -> Plane {
     }
 }
 
-/// lc_line_rotor = lc(a, b)
+/// lc_line_rotor = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add, 1 neg
@@ -7287,7 +7287,7 @@ pub fn lc_line_rotor(a: Line, b: Rotor) -> f64 {
     -_fma(a.e12, b.e12, _fma(a.e31, b.e31, a.e23 * b.e23))
 }
 
-/// lc_line_motor = lc(a, b)
+/// lc_line_motor = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 2 add, 4 neg
@@ -7302,7 +7302,7 @@ pub fn lc_line_motor(a: Line, b: Motor) -> Translator {
     }
 }
 
-/// lc_point_point = lc(a, b)
+/// lc_point_point = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 1 mul, 1 neg
@@ -7312,7 +7312,7 @@ pub fn lc_point_point(a: Point, b: Point) -> f64 {
     -(a.e123 * b.e123)
 }
 
-/// lc_point_motor = lc(a, b)
+/// lc_point_motor = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 1 mul
@@ -7327,7 +7327,7 @@ pub fn lc_point_motor(a: Point, b: Motor) -> Plane {
     }
 }
 
-/// lc_rotor_plane = lc(a, b)
+/// lc_rotor_plane = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -7342,7 +7342,7 @@ pub fn lc_rotor_plane(a: Rotor, b: Plane) -> Plane {
     }
 }
 
-/// lc_rotor_line = lc(a, b)
+/// lc_rotor_line = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 2 add, 1 neg
@@ -7361,7 +7361,7 @@ pub fn lc_rotor_line(a: Rotor, b: Line) -> Motor {
     }
 }
 
-/// lc_rotor_point = lc(a, b)
+/// lc_rotor_point = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 10 mul, 2 add, 3 neg
@@ -7380,7 +7380,7 @@ pub fn lc_rotor_point(a: Rotor, b: Point) -> Flector {
     }
 }
 
-/// lc_rotor_direction = lc(a, b)
+/// lc_rotor_direction = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 2 add
@@ -7399,7 +7399,7 @@ pub fn lc_rotor_direction(a: Rotor, b: Direction) -> Flector {
     }
 }
 
-/// lc_rotor_rotor = lc(a, b)
+/// lc_rotor_rotor = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add
@@ -7418,7 +7418,7 @@ pub fn lc_rotor_rotor(a: Rotor, b: Rotor) -> Rotor {
     }
 }
 
-/// lc_rotor_translator = lc(a, b)
+/// lc_rotor_translator = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -7433,7 +7433,7 @@ pub fn lc_rotor_translator(a: Rotor, b: Translator) -> Translator {
     }
 }
 
-/// lc_rotor_motor = lc(a, b)
+/// lc_rotor_motor = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 14 mul, 6 add
@@ -7456,7 +7456,7 @@ pub fn lc_rotor_motor(a: Rotor, b: Motor) -> Motor {
     }
 }
 
-/// lc_translator_plane = lc(a, b)
+/// lc_translator_plane = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -7471,7 +7471,7 @@ pub fn lc_translator_plane(a: Translator, b: Plane) -> Plane {
     }
 }
 
-/// lc_translator_line = lc(a, b)
+/// lc_translator_line = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 6 mul
@@ -7488,7 +7488,7 @@ pub fn lc_translator_line(a: Translator, b: Line) -> Line {
     }
 }
 
-/// lc_translator_point = lc(a, b)
+/// lc_translator_point = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -7503,7 +7503,7 @@ pub fn lc_translator_point(a: Translator, b: Point) -> Point {
     }
 }
 
-/// lc_translator_direction = lc(a, b)
+/// lc_translator_direction = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -7517,7 +7517,7 @@ pub fn lc_translator_direction(a: Translator, b: Direction) -> Direction {
     }
 }
 
-/// lc_translator_rotor = lc(a, b)
+/// lc_translator_rotor = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -7532,7 +7532,7 @@ pub fn lc_translator_rotor(a: Translator, b: Rotor) -> Rotor {
     }
 }
 
-/// lc_translator_translator = lc(a, b)
+/// lc_translator_translator = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -7547,7 +7547,7 @@ pub fn lc_translator_translator(a: Translator, b: Translator) -> Translator {
     }
 }
 
-/// lc_translator_motor = lc(a, b)
+/// lc_translator_motor = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 8 mul
@@ -7566,7 +7566,7 @@ pub fn lc_translator_motor(a: Translator, b: Motor) -> Motor {
     }
 }
 
-/// lc_motor_plane = lc(a, b)
+/// lc_motor_plane = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -7581,7 +7581,7 @@ pub fn lc_motor_plane(a: Motor, b: Plane) -> Plane {
     }
 }
 
-/// lc_motor_line = lc(a, b)
+/// lc_motor_line = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 2 add, 1 neg
@@ -7600,7 +7600,7 @@ pub fn lc_motor_line(a: Motor, b: Line) -> Motor {
     }
 }
 
-/// lc_motor_point = lc(a, b)
+/// lc_motor_point = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 10 mul, 2 add, 3 neg
@@ -7619,7 +7619,7 @@ pub fn lc_motor_point(a: Motor, b: Point) -> Flector {
     }
 }
 
-/// lc_motor_direction = lc(a, b)
+/// lc_motor_direction = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 2 add
@@ -7638,7 +7638,7 @@ pub fn lc_motor_direction(a: Motor, b: Direction) -> Flector {
     }
 }
 
-/// lc_motor_rotor = lc(a, b)
+/// lc_motor_rotor = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add
@@ -7657,7 +7657,7 @@ pub fn lc_motor_rotor(a: Motor, b: Rotor) -> Rotor {
     }
 }
 
-/// lc_motor_translator = lc(a, b)
+/// lc_motor_translator = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -7672,7 +7672,7 @@ pub fn lc_motor_translator(a: Motor, b: Translator) -> Translator {
     }
 }
 
-/// lc_motor_motor = lc(a, b)
+/// lc_motor_motor = a | b
 /// seed: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 14 mul, 6 add
@@ -9114,7 +9114,7 @@ pub fn motor_on_unit_point_batch_soa(
         r_e021[i] = r.e021;
     }
 }
-/// gp_rotor_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_rotor_rotor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 16/12.
@@ -9165,7 +9165,7 @@ pub fn gp_rotor_rotor_soa(
         r_e12[i] = r.e12;
     }
 }
-/// gp_rotor_translator_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_rotor_translator_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 16/8.
@@ -9228,7 +9228,7 @@ pub fn gp_rotor_translator_soa(
         r_e0123[i] = r.e0123;
     }
 }
-/// gp_rotor_motor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_rotor_motor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 32/24.
@@ -9303,7 +9303,7 @@ pub fn gp_rotor_motor_soa(
         r_e0123[i] = r.e0123;
     }
 }
-/// gp_translator_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_translator_rotor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 16/8.
@@ -9366,7 +9366,7 @@ pub fn gp_translator_rotor_soa(
         r_e0123[i] = r.e0123;
     }
 }
-/// gp_translator_translator_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_translator_translator_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 7/3.
@@ -9417,7 +9417,7 @@ pub fn gp_translator_translator_soa(
         r_e03[i] = r.e03;
     }
 }
-/// gp_translator_motor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_translator_motor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 20/12.
@@ -9492,7 +9492,7 @@ pub fn gp_translator_motor_soa(
         r_e0123[i] = r.e0123;
     }
 }
-/// gp_motor_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_motor_rotor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 32/24.
@@ -9567,7 +9567,7 @@ pub fn gp_motor_rotor_soa(
         r_e0123[i] = r.e0123;
     }
 }
-/// gp_motor_translator_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_motor_translator_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 20/12.
@@ -9642,7 +9642,7 @@ pub fn gp_motor_translator_soa(
         r_e0123[i] = r.e0123;
     }
 }
-/// gp_motor_motor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_motor_motor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 48/40.

@@ -296,7 +296,7 @@ pga3d_multivector pga3d_translator_to_multivector(pga3d_translator a)
     return pga3d_multivector(0.0lf, 0.0lf, 0.0lf, 0.0lf, a.s, 0.0lf, 0.0lf, 0.0lf, a.e01, a.e02, a.e03, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf);
 }
 
-// point_from_coords = e123 + x*e032 + y*e013 + z*e021
+// point_from_coords = e123 + x * e032 + y * e013 + z * e021
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: none
@@ -305,7 +305,7 @@ pga3d_point pga3d_point_from_coords(double x, double y, double z)
     return pga3d_point(1.0lf, x, y, z);
 }
 
-// direction_from_coords = x*e032 + y*e013 + z*e021
+// direction_from_coords = x * e032 + y * e013 + z * e021
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: none
@@ -314,7 +314,7 @@ pga3d_direction pga3d_direction_from_coords(double x, double y, double z)
     return pga3d_direction(x, y, z);
 }
 
-// plane_from_normal_distance = nx*e1 + ny*e2 + nz*e3 - delta*e0
+// plane_from_normal_distance = nx * e1 + ny * e2 + nz * e3 - delta * e0
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 1 neg
@@ -323,7 +323,7 @@ pga3d_plane pga3d_plane_from_normal_distance(double nx, double ny, double nz, do
     return pga3d_plane(-delta, nx, ny, nz);
 }
 
-// translator_from_vector = 1 - (x*e01 + y*e02 + z*e03)/2
+// translator_from_vector = 1 - (x * e01 + y * e02 + z * e03) / 2
 // seed: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 3 mul, 3 neg
@@ -700,7 +700,7 @@ pga3d_translator pga3d_split_vanishing_line(pga3d_line B)
     return pga3d_translator(0.0lf, _d9, _d10, _d11);
 }
 
-// motor_from_points = normalize(1 + (A2 & B2 & C2)/(A2 & B2 & (normalize(1 + (A2 & B2)/(A2 & (normalize(1 + A2/A) >> B))) >> (normalize(1 + A2/A) >> C)))) * normalize(1 + (A2 & B2)/(A2 & (normalize(1 + A2/A) >> B))) * normalize(1 + A2/A)  [assuming A:unit, B:unit, C:unit, A2:unit, B2:unit, C2:unit]
+// motor_from_points = normalize(1 + (A2 & B2 & C2) / (A2 & B2 & normalize(1 + (A2 & B2) / (A2 & normalize(1 + A2 / A) >> B)) >> (normalize(1 + A2 / A) >> C))) * normalize(1 + (A2 & B2) / (A2 & normalize(1 + A2 / A) >> B)) * normalize(1 + A2 / A)  [assuming A:unit, B:unit, C:unit, A2:unit, B2:unit, C2:unit]
 // seed: geometric product, eq. (27); normalization, eq. (66)-(69); division by a versor, eq. (59); join, eq. (37)-(38); sandwich, eq. (76)-(77)
 // strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
 // ops: 231 mul, 168 add, 13 neg, 4 div, 2 sqrt
@@ -801,7 +801,7 @@ pga3d_motor pga3d_motor_from_points(pga3d_point A, pga3d_point B, pga3d_point C,
     return pga3d_motor(_d93, _d96, -_d95, _d94, 0.5lf * (_d18 * _d93 + _d19 * _d94 + _d20 * _d95) + _d55 * _d84 + _d51 * _d86 + _d53 * _d88 + _d48 * _d90 - _d49 * _d85 - _d52 * _d87 - _d50 * _d89 - _d54 * _d91, 0.5lf * (_d19 * _d93 + _d20 * _d96 - _d18 * _d94) + _d53 * _d84 + _d51 * _d85 + _d49 * _d86 + _d48 * _d89 + _d50 * _d90 + _d52 * _d91 - _d54 * _d87 - _d55 * _d88, 0.5lf * (_d20 * _d93 - _d18 * _d95 - _d19 * _d96) + _d51 * _d84 + _d48 * _d87 + _d54 * _d89 + _d52 * _d90 - _d53 * _d85 - _d55 * _d86 - _d49 * _d88 - _d50 * _d91, 0.5lf * (_d20 * _d94 + _d18 * _d96 - _d19 * _d95) + _d49 * _d84 + _d55 * _d85 + _d50 * _d87 + _d51 * _d88 + _d54 * _d90 + _d48 * _d91 - _d53 * _d86 - _d52 * _d89);
 }
 
-// gp_plane_plane = gp(a, b)
+// gp_plane_plane = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 15 mul, 8 add
@@ -810,7 +810,7 @@ pga3d_motor pga3d_gp_plane_plane(pga3d_plane a, pga3d_plane b)
     return pga3d_motor(a.e1 * b.e1 + a.e2 * b.e2 + a.e3 * b.e3, a.e2 * b.e3 - a.e3 * b.e2, a.e3 * b.e1 - a.e1 * b.e3, a.e1 * b.e2 - a.e2 * b.e1, a.e0 * b.e1 - a.e1 * b.e0, a.e0 * b.e2 - a.e2 * b.e0, a.e0 * b.e3 - a.e3 * b.e0, 0.0lf);
 }
 
-// gp_plane_line = gp(a, b)
+// gp_plane_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 21 mul, 13 add, 1 neg
@@ -819,7 +819,7 @@ pga3d_flector pga3d_gp_plane_line(pga3d_plane a, pga3d_line b)
     return pga3d_flector(-(a.e1 * b.e01 + a.e2 * b.e02 + a.e3 * b.e03), a.e3 * b.e31 - a.e2 * b.e12, a.e1 * b.e12 - a.e3 * b.e23, a.e2 * b.e23 - a.e1 * b.e31, a.e1 * b.e23 + a.e2 * b.e31 + a.e3 * b.e12, a.e2 * b.e03 - a.e0 * b.e23 - a.e3 * b.e02, a.e3 * b.e01 - a.e0 * b.e31 - a.e1 * b.e03, a.e1 * b.e02 - a.e0 * b.e12 - a.e2 * b.e01);
 }
 
-// gp_plane_point = gp(a, b)
+// gp_plane_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 13 mul, 6 add
@@ -828,7 +828,7 @@ pga3d_motor pga3d_gp_plane_point(pga3d_plane a, pga3d_point b)
     return pga3d_motor(0.0lf, a.e1 * b.e123, a.e2 * b.e123, a.e3 * b.e123, a.e3 * b.e013 - a.e2 * b.e021, a.e1 * b.e021 - a.e3 * b.e032, a.e2 * b.e032 - a.e1 * b.e013, a.e0 * b.e123 + a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021);
 }
 
-// gp_plane_direction = gp(a, b)
+// gp_plane_direction = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 9 mul, 5 add
@@ -837,7 +837,7 @@ pga3d_motor pga3d_gp_plane_direction(pga3d_plane a, pga3d_direction b)
     return pga3d_motor(0.0lf, 0.0lf, 0.0lf, 0.0lf, a.e3 * b.e013 - a.e2 * b.e021, a.e1 * b.e021 - a.e3 * b.e032, a.e2 * b.e032 - a.e1 * b.e013, a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021);
 }
 
-// gp_plane_rotor = gp(a, b)
+// gp_plane_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 3 neg
@@ -846,7 +846,7 @@ pga3d_flector pga3d_gp_plane_rotor(pga3d_plane a, pga3d_rotor b)
     return pga3d_flector(a.e0 * b.s, a.e1 * b.s + a.e3 * b.e31 - a.e2 * b.e12, a.e2 * b.s + a.e1 * b.e12 - a.e3 * b.e23, a.e3 * b.s + a.e2 * b.e23 - a.e1 * b.e31, a.e1 * b.e23 + a.e2 * b.e31 + a.e3 * b.e12, -(a.e0 * b.e23), -(a.e0 * b.e31), -(a.e0 * b.e12));
 }
 
-// gp_plane_translator = gp(a, b)
+// gp_plane_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 13 mul, 6 add
@@ -855,7 +855,7 @@ pga3d_flector pga3d_gp_plane_translator(pga3d_plane a, pga3d_translator b)
     return pga3d_flector(a.e0 * b.s - a.e1 * b.e01 - a.e2 * b.e02 - a.e3 * b.e03, a.e1 * b.s, a.e2 * b.s, a.e3 * b.s, 0.0lf, a.e2 * b.e03 - a.e3 * b.e02, a.e3 * b.e01 - a.e1 * b.e03, a.e1 * b.e02 - a.e2 * b.e01);
 }
 
-// gp_plane_motor = gp(a, b)
+// gp_plane_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 28 mul, 20 add
@@ -864,7 +864,7 @@ pga3d_flector pga3d_gp_plane_motor(pga3d_plane a, pga3d_motor b)
     return pga3d_flector(a.e0 * b.s - a.e1 * b.e01 - a.e2 * b.e02 - a.e3 * b.e03, a.e1 * b.s + a.e3 * b.e31 - a.e2 * b.e12, a.e2 * b.s + a.e1 * b.e12 - a.e3 * b.e23, a.e3 * b.s + a.e2 * b.e23 - a.e1 * b.e31, a.e1 * b.e23 + a.e2 * b.e31 + a.e3 * b.e12, a.e2 * b.e03 + a.e1 * b.e0123 - a.e0 * b.e23 - a.e3 * b.e02, a.e3 * b.e01 + a.e2 * b.e0123 - a.e0 * b.e31 - a.e1 * b.e03, a.e1 * b.e02 + a.e3 * b.e0123 - a.e0 * b.e12 - a.e2 * b.e01);
 }
 
-// gp_line_plane = gp(a, b)
+// gp_line_plane = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 21 mul, 13 add
@@ -873,7 +873,7 @@ pga3d_flector pga3d_gp_line_plane(pga3d_line a, pga3d_plane b)
     return pga3d_flector(a.e01 * b.e1 + a.e02 * b.e2 + a.e03 * b.e3, a.e12 * b.e2 - a.e31 * b.e3, a.e23 * b.e3 - a.e12 * b.e1, a.e31 * b.e1 - a.e23 * b.e2, a.e23 * b.e1 + a.e31 * b.e2 + a.e12 * b.e3, a.e03 * b.e2 - a.e23 * b.e0 - a.e02 * b.e3, a.e01 * b.e3 - a.e31 * b.e0 - a.e03 * b.e1, a.e02 * b.e1 - a.e12 * b.e0 - a.e01 * b.e2);
 }
 
-// gp_line_line = gp(a, b)
+// gp_line_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 27 mul, 19 add, 1 neg
@@ -882,7 +882,7 @@ pga3d_motor pga3d_gp_line_line(pga3d_line a, pga3d_line b)
     return pga3d_motor(-(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12), a.e12 * b.e31 - a.e31 * b.e12, a.e23 * b.e12 - a.e12 * b.e23, a.e31 * b.e23 - a.e23 * b.e31, a.e03 * b.e31 + a.e12 * b.e02 - a.e02 * b.e12 - a.e31 * b.e03, a.e01 * b.e12 + a.e23 * b.e03 - a.e03 * b.e23 - a.e12 * b.e01, a.e02 * b.e23 + a.e31 * b.e01 - a.e01 * b.e31 - a.e23 * b.e02, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// gp_line_point = gp(a, b)
+// gp_line_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 15 mul, 8 add, 3 neg
@@ -891,7 +891,7 @@ pga3d_flector pga3d_gp_line_point(pga3d_line a, pga3d_point b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, -(a.e23 * b.e123), -(a.e31 * b.e123), -(a.e12 * b.e123), 0.0lf, a.e12 * b.e013 - a.e01 * b.e123 - a.e31 * b.e021, a.e23 * b.e021 - a.e02 * b.e123 - a.e12 * b.e032, a.e31 * b.e032 - a.e03 * b.e123 - a.e23 * b.e013);
 }
 
-// gp_line_direction = gp(a, b)
+// gp_line_direction = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 9 mul, 5 add
@@ -900,7 +900,7 @@ pga3d_flector pga3d_gp_line_direction(pga3d_line a, pga3d_direction b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.e12 * b.e013 - a.e31 * b.e021, a.e23 * b.e021 - a.e12 * b.e032, a.e31 * b.e032 - a.e23 * b.e013);
 }
 
-// gp_line_rotor = gp(a, b)
+// gp_line_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 24 mul, 16 add, 1 neg
@@ -909,7 +909,7 @@ pga3d_motor pga3d_gp_line_rotor(pga3d_line a, pga3d_rotor b)
     return pga3d_motor(-(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12), a.e23 * b.s + a.e12 * b.e31 - a.e31 * b.e12, a.e31 * b.s + a.e23 * b.e12 - a.e12 * b.e23, a.e12 * b.s + a.e31 * b.e23 - a.e23 * b.e31, a.e01 * b.s + a.e03 * b.e31 - a.e02 * b.e12, a.e02 * b.s + a.e01 * b.e12 - a.e03 * b.e23, a.e03 * b.s + a.e02 * b.e23 - a.e01 * b.e31, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12);
 }
 
-// gp_line_translator = gp(a, b)
+// gp_line_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 15 mul, 8 add
@@ -918,7 +918,7 @@ pga3d_motor pga3d_gp_line_translator(pga3d_line a, pga3d_translator b)
     return pga3d_motor(0.0lf, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.e01 * b.s + a.e12 * b.e02 - a.e31 * b.e03, a.e02 * b.s + a.e23 * b.e03 - a.e12 * b.e01, a.e03 * b.s + a.e31 * b.e01 - a.e23 * b.e02, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// gp_line_motor = gp(a, b)
+// gp_line_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 36 mul, 28 add, 1 neg
@@ -927,7 +927,7 @@ pga3d_motor pga3d_gp_line_motor(pga3d_line a, pga3d_motor b)
     return pga3d_motor(-(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12), a.e23 * b.s + a.e12 * b.e31 - a.e31 * b.e12, a.e31 * b.s + a.e23 * b.e12 - a.e12 * b.e23, a.e12 * b.s + a.e31 * b.e23 - a.e23 * b.e31, a.e01 * b.s + a.e03 * b.e31 + a.e12 * b.e02 - a.e02 * b.e12 - a.e31 * b.e03 - a.e23 * b.e0123, a.e02 * b.s + a.e01 * b.e12 + a.e23 * b.e03 - a.e03 * b.e23 - a.e12 * b.e01 - a.e31 * b.e0123, a.e03 * b.s + a.e02 * b.e23 + a.e31 * b.e01 - a.e01 * b.e31 - a.e23 * b.e02 - a.e12 * b.e0123, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// gp_point_plane = gp(a, b)
+// gp_point_plane = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 13 mul, 6 add, 1 neg
@@ -936,7 +936,7 @@ pga3d_motor pga3d_gp_point_plane(pga3d_point a, pga3d_plane b)
     return pga3d_motor(0.0lf, a.e123 * b.e1, a.e123 * b.e2, a.e123 * b.e3, a.e013 * b.e3 - a.e021 * b.e2, a.e021 * b.e1 - a.e032 * b.e3, a.e032 * b.e2 - a.e013 * b.e1, -(a.e123 * b.e0 + a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3));
 }
 
-// gp_point_line = gp(a, b)
+// gp_point_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 15 mul, 8 add, 3 neg
@@ -945,7 +945,7 @@ pga3d_flector pga3d_gp_point_line(pga3d_point a, pga3d_line b)
     return pga3d_flector(a.e032 * b.e23 + a.e013 * b.e31 + a.e021 * b.e12, -(a.e123 * b.e23), -(a.e123 * b.e31), -(a.e123 * b.e12), 0.0lf, a.e021 * b.e31 + a.e123 * b.e01 - a.e013 * b.e12, a.e032 * b.e12 + a.e123 * b.e02 - a.e021 * b.e23, a.e013 * b.e23 + a.e123 * b.e03 - a.e032 * b.e31);
 }
 
-// gp_point_point = gp(a, b)
+// gp_point_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add, 1 neg
@@ -954,7 +954,7 @@ pga3d_translator pga3d_gp_point_point(pga3d_point a, pga3d_point b)
     return pga3d_translator(-(a.e123 * b.e123), a.e032 * b.e123 - a.e123 * b.e032, a.e013 * b.e123 - a.e123 * b.e013, a.e021 * b.e123 - a.e123 * b.e021);
 }
 
-// gp_point_direction = gp(a, b)
+// gp_point_direction = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 3 mul, 3 neg
@@ -963,7 +963,7 @@ pga3d_translator pga3d_gp_point_direction(pga3d_point a, pga3d_direction b)
     return pga3d_translator(0.0lf, -(a.e123 * b.e032), -(a.e123 * b.e013), -(a.e123 * b.e021));
 }
 
-// gp_point_rotor = gp(a, b)
+// gp_point_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 3 neg
@@ -972,7 +972,7 @@ pga3d_flector pga3d_gp_point_rotor(pga3d_point a, pga3d_rotor b)
     return pga3d_flector(a.e032 * b.e23 + a.e013 * b.e31 + a.e021 * b.e12, -(a.e123 * b.e23), -(a.e123 * b.e31), -(a.e123 * b.e12), a.e123 * b.s, a.e032 * b.s + a.e021 * b.e31 - a.e013 * b.e12, a.e013 * b.s + a.e032 * b.e12 - a.e021 * b.e23, a.e021 * b.s + a.e013 * b.e23 - a.e032 * b.e31);
 }
 
-// gp_point_translator = gp(a, b)
+// gp_point_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -981,7 +981,7 @@ pga3d_point pga3d_gp_point_translator(pga3d_point a, pga3d_translator b)
     return pga3d_point(a.e123 * b.s, a.e032 * b.s + a.e123 * b.e01, a.e013 * b.s + a.e123 * b.e02, a.e021 * b.s + a.e123 * b.e03);
 }
 
-// gp_point_motor = gp(a, b)
+// gp_point_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 20 mul, 12 add, 3 neg
@@ -990,7 +990,7 @@ pga3d_flector pga3d_gp_point_motor(pga3d_point a, pga3d_motor b)
     return pga3d_flector(a.e032 * b.e23 + a.e013 * b.e31 + a.e021 * b.e12 + a.e123 * b.e0123, -(a.e123 * b.e23), -(a.e123 * b.e31), -(a.e123 * b.e12), a.e123 * b.s, a.e032 * b.s + a.e021 * b.e31 + a.e123 * b.e01 - a.e013 * b.e12, a.e013 * b.s + a.e032 * b.e12 + a.e123 * b.e02 - a.e021 * b.e23, a.e021 * b.s + a.e013 * b.e23 + a.e123 * b.e03 - a.e032 * b.e31);
 }
 
-// gp_direction_plane = gp(a, b)
+// gp_direction_plane = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 9 mul, 5 add, 1 neg
@@ -999,7 +999,7 @@ pga3d_motor pga3d_gp_direction_plane(pga3d_direction a, pga3d_plane b)
     return pga3d_motor(0.0lf, 0.0lf, 0.0lf, 0.0lf, a.e013 * b.e3 - a.e021 * b.e2, a.e021 * b.e1 - a.e032 * b.e3, a.e032 * b.e2 - a.e013 * b.e1, -(a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3));
 }
 
-// gp_direction_line = gp(a, b)
+// gp_direction_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 9 mul, 5 add
@@ -1008,7 +1008,7 @@ pga3d_flector pga3d_gp_direction_line(pga3d_direction a, pga3d_line b)
     return pga3d_flector(a.e032 * b.e23 + a.e013 * b.e31 + a.e021 * b.e12, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.e021 * b.e31 - a.e013 * b.e12, a.e032 * b.e12 - a.e021 * b.e23, a.e013 * b.e23 - a.e032 * b.e31);
 }
 
-// gp_direction_point = gp(a, b)
+// gp_direction_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1017,7 +1017,7 @@ pga3d_translator pga3d_gp_direction_point(pga3d_direction a, pga3d_point b)
     return pga3d_translator(0.0lf, a.e032 * b.e123, a.e013 * b.e123, a.e021 * b.e123);
 }
 
-// gp_direction_rotor = gp(a, b)
+// gp_direction_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add
@@ -1026,7 +1026,7 @@ pga3d_flector pga3d_gp_direction_rotor(pga3d_direction a, pga3d_rotor b)
     return pga3d_flector(a.e032 * b.e23 + a.e013 * b.e31 + a.e021 * b.e12, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.e032 * b.s + a.e021 * b.e31 - a.e013 * b.e12, a.e013 * b.s + a.e032 * b.e12 - a.e021 * b.e23, a.e021 * b.s + a.e013 * b.e23 - a.e032 * b.e31);
 }
 
-// gp_direction_translator = gp(a, b)
+// gp_direction_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1035,7 +1035,7 @@ pga3d_direction pga3d_gp_direction_translator(pga3d_direction a, pga3d_translato
     return pga3d_direction(a.e032 * b.s, a.e013 * b.s, a.e021 * b.s);
 }
 
-// gp_direction_motor = gp(a, b)
+// gp_direction_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add
@@ -1044,7 +1044,7 @@ pga3d_flector pga3d_gp_direction_motor(pga3d_direction a, pga3d_motor b)
     return pga3d_flector(a.e032 * b.e23 + a.e013 * b.e31 + a.e021 * b.e12, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.e032 * b.s + a.e021 * b.e31 - a.e013 * b.e12, a.e013 * b.s + a.e032 * b.e12 - a.e021 * b.e23, a.e021 * b.s + a.e013 * b.e23 - a.e032 * b.e31);
 }
 
-// gp_rotor_plane = gp(a, b)
+// gp_rotor_plane = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 3 neg
@@ -1053,7 +1053,7 @@ pga3d_flector pga3d_gp_rotor_plane(pga3d_rotor a, pga3d_plane b)
     return pga3d_flector(a.s * b.e0, a.s * b.e1 + a.e12 * b.e2 - a.e31 * b.e3, a.s * b.e2 + a.e23 * b.e3 - a.e12 * b.e1, a.e31 * b.e1 + a.s * b.e3 - a.e23 * b.e2, a.e23 * b.e1 + a.e31 * b.e2 + a.e12 * b.e3, -(a.e23 * b.e0), -(a.e31 * b.e0), -(a.e12 * b.e0));
 }
 
-// gp_rotor_line = gp(a, b)
+// gp_rotor_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 24 mul, 16 add, 1 neg
@@ -1062,7 +1062,7 @@ pga3d_motor pga3d_gp_rotor_line(pga3d_rotor a, pga3d_line b)
     return pga3d_motor(-(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12), a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12, a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23, a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31, a.s * b.e01 + a.e12 * b.e02 - a.e31 * b.e03, a.s * b.e02 + a.e23 * b.e03 - a.e12 * b.e01, a.e31 * b.e01 + a.s * b.e03 - a.e23 * b.e02, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// gp_rotor_point = gp(a, b)
+// gp_rotor_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 3 neg
@@ -1071,7 +1071,7 @@ pga3d_flector pga3d_gp_rotor_point(pga3d_rotor a, pga3d_point b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, -(a.e23 * b.e123), -(a.e31 * b.e123), -(a.e12 * b.e123), a.s * b.e123, a.s * b.e032 + a.e12 * b.e013 - a.e31 * b.e021, a.s * b.e013 + a.e23 * b.e021 - a.e12 * b.e032, a.e31 * b.e032 + a.s * b.e021 - a.e23 * b.e013);
 }
 
-// gp_rotor_direction = gp(a, b)
+// gp_rotor_direction = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add
@@ -1080,7 +1080,7 @@ pga3d_flector pga3d_gp_rotor_direction(pga3d_rotor a, pga3d_direction b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.s * b.e032 + a.e12 * b.e013 - a.e31 * b.e021, a.s * b.e013 + a.e23 * b.e021 - a.e12 * b.e032, a.e31 * b.e032 + a.s * b.e021 - a.e23 * b.e013);
 }
 
-// gp_rotor_rotor = gp(a, b)
+// gp_rotor_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 12 add
@@ -1089,7 +1089,7 @@ pga3d_rotor pga3d_gp_rotor_rotor(pga3d_rotor a, pga3d_rotor b)
     return pga3d_rotor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.e23 * b.s + a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12, a.e31 * b.s + a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23, a.e12 * b.s + a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31);
 }
 
-// gp_rotor_translator = gp(a, b)
+// gp_rotor_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add
@@ -1098,7 +1098,7 @@ pga3d_motor pga3d_gp_rotor_translator(pga3d_rotor a, pga3d_translator b)
     return pga3d_motor(a.s * b.s, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.s * b.e01 + a.e12 * b.e02 - a.e31 * b.e03, a.s * b.e02 + a.e23 * b.e03 - a.e12 * b.e01, a.e31 * b.e01 + a.s * b.e03 - a.e23 * b.e02, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// gp_rotor_motor = gp(a, b)
+// gp_rotor_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 32 mul, 24 add
@@ -1107,7 +1107,7 @@ pga3d_motor pga3d_gp_rotor_motor(pga3d_rotor a, pga3d_motor b)
     return pga3d_motor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.e23 * b.s + a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12, a.e31 * b.s + a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23, a.e12 * b.s + a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31, a.s * b.e01 + a.e12 * b.e02 - a.e31 * b.e03 - a.e23 * b.e0123, a.s * b.e02 + a.e23 * b.e03 - a.e12 * b.e01 - a.e31 * b.e0123, a.e31 * b.e01 + a.s * b.e03 - a.e23 * b.e02 - a.e12 * b.e0123, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03 + a.s * b.e0123);
 }
 
-// gp_translator_plane = gp(a, b)
+// gp_translator_plane = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 13 mul, 6 add
@@ -1116,7 +1116,7 @@ pga3d_flector pga3d_gp_translator_plane(pga3d_translator a, pga3d_plane b)
     return pga3d_flector(a.s * b.e0 + a.e01 * b.e1 + a.e02 * b.e2 + a.e03 * b.e3, a.s * b.e1, a.s * b.e2, a.s * b.e3, 0.0lf, a.e03 * b.e2 - a.e02 * b.e3, a.e01 * b.e3 - a.e03 * b.e1, a.e02 * b.e1 - a.e01 * b.e2);
 }
 
-// gp_translator_line = gp(a, b)
+// gp_translator_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 15 mul, 8 add
@@ -1125,7 +1125,7 @@ pga3d_motor pga3d_gp_translator_line(pga3d_translator a, pga3d_line b)
     return pga3d_motor(0.0lf, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.e03 * b.e31 + a.s * b.e01 - a.e02 * b.e12, a.e01 * b.e12 + a.s * b.e02 - a.e03 * b.e23, a.e02 * b.e23 + a.s * b.e03 - a.e01 * b.e31, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12);
 }
 
-// gp_translator_point = gp(a, b)
+// gp_translator_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -1134,7 +1134,7 @@ pga3d_point pga3d_gp_translator_point(pga3d_translator a, pga3d_point b)
     return pga3d_point(a.s * b.e123, a.s * b.e032 - a.e01 * b.e123, a.s * b.e013 - a.e02 * b.e123, a.s * b.e021 - a.e03 * b.e123);
 }
 
-// gp_translator_direction = gp(a, b)
+// gp_translator_direction = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1143,7 +1143,7 @@ pga3d_direction pga3d_gp_translator_direction(pga3d_translator a, pga3d_directio
     return pga3d_direction(a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// gp_translator_rotor = gp(a, b)
+// gp_translator_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add
@@ -1152,7 +1152,7 @@ pga3d_motor pga3d_gp_translator_rotor(pga3d_translator a, pga3d_rotor b)
     return pga3d_motor(a.s * b.s, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.e01 * b.s + a.e03 * b.e31 - a.e02 * b.e12, a.e02 * b.s + a.e01 * b.e12 - a.e03 * b.e23, a.e03 * b.s + a.e02 * b.e23 - a.e01 * b.e31, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12);
 }
 
-// gp_translator_translator = gp(a, b)
+// gp_translator_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -1161,7 +1161,7 @@ pga3d_translator pga3d_gp_translator_translator(pga3d_translator a, pga3d_transl
     return pga3d_translator(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03);
 }
 
-// gp_translator_motor = gp(a, b)
+// gp_translator_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 20 mul, 12 add
@@ -1170,7 +1170,7 @@ pga3d_motor pga3d_gp_translator_motor(pga3d_translator a, pga3d_motor b)
     return pga3d_motor(a.s * b.s, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.e01 * b.s + a.e03 * b.e31 + a.s * b.e01 - a.e02 * b.e12, a.e02 * b.s + a.e01 * b.e12 + a.s * b.e02 - a.e03 * b.e23, a.e03 * b.s + a.e02 * b.e23 + a.s * b.e03 - a.e01 * b.e31, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.s * b.e0123);
 }
 
-// gp_motor_plane = gp(a, b)
+// gp_motor_plane = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 28 mul, 20 add
@@ -1179,7 +1179,7 @@ pga3d_flector pga3d_gp_motor_plane(pga3d_motor a, pga3d_plane b)
     return pga3d_flector(a.s * b.e0 + a.e01 * b.e1 + a.e02 * b.e2 + a.e03 * b.e3, a.s * b.e1 + a.e12 * b.e2 - a.e31 * b.e3, a.s * b.e2 + a.e23 * b.e3 - a.e12 * b.e1, a.e31 * b.e1 + a.s * b.e3 - a.e23 * b.e2, a.e23 * b.e1 + a.e31 * b.e2 + a.e12 * b.e3, a.e03 * b.e2 - a.e23 * b.e0 - a.e0123 * b.e1 - a.e02 * b.e3, a.e01 * b.e3 - a.e31 * b.e0 - a.e03 * b.e1 - a.e0123 * b.e2, a.e02 * b.e1 - a.e12 * b.e0 - a.e01 * b.e2 - a.e0123 * b.e3);
 }
 
-// gp_motor_line = gp(a, b)
+// gp_motor_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 36 mul, 28 add, 1 neg
@@ -1188,7 +1188,7 @@ pga3d_motor pga3d_gp_motor_line(pga3d_motor a, pga3d_line b)
     return pga3d_motor(-(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12), a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12, a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23, a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31, a.e03 * b.e31 + a.s * b.e01 + a.e12 * b.e02 - a.e0123 * b.e23 - a.e02 * b.e12 - a.e31 * b.e03, a.e01 * b.e12 + a.s * b.e02 + a.e23 * b.e03 - a.e03 * b.e23 - a.e0123 * b.e31 - a.e12 * b.e01, a.e02 * b.e23 + a.e31 * b.e01 + a.s * b.e03 - a.e01 * b.e31 - a.e0123 * b.e12 - a.e23 * b.e02, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// gp_motor_point = gp(a, b)
+// gp_motor_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 20 mul, 12 add, 3 neg
@@ -1197,7 +1197,7 @@ pga3d_flector pga3d_gp_motor_point(pga3d_motor a, pga3d_point b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021 - a.e0123 * b.e123, -(a.e23 * b.e123), -(a.e31 * b.e123), -(a.e12 * b.e123), a.s * b.e123, a.s * b.e032 + a.e12 * b.e013 - a.e01 * b.e123 - a.e31 * b.e021, a.s * b.e013 + a.e23 * b.e021 - a.e02 * b.e123 - a.e12 * b.e032, a.e31 * b.e032 + a.s * b.e021 - a.e03 * b.e123 - a.e23 * b.e013);
 }
 
-// gp_motor_direction = gp(a, b)
+// gp_motor_direction = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add
@@ -1206,7 +1206,7 @@ pga3d_flector pga3d_gp_motor_direction(pga3d_motor a, pga3d_direction b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.s * b.e032 + a.e12 * b.e013 - a.e31 * b.e021, a.s * b.e013 + a.e23 * b.e021 - a.e12 * b.e032, a.e31 * b.e032 + a.s * b.e021 - a.e23 * b.e013);
 }
 
-// gp_motor_rotor = gp(a, b)
+// gp_motor_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 32 mul, 24 add
@@ -1215,7 +1215,7 @@ pga3d_motor pga3d_gp_motor_rotor(pga3d_motor a, pga3d_rotor b)
     return pga3d_motor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.e23 * b.s + a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12, a.e31 * b.s + a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23, a.e12 * b.s + a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31, a.e01 * b.s + a.e03 * b.e31 - a.e0123 * b.e23 - a.e02 * b.e12, a.e02 * b.s + a.e01 * b.e12 - a.e03 * b.e23 - a.e0123 * b.e31, a.e03 * b.s + a.e02 * b.e23 - a.e01 * b.e31 - a.e0123 * b.e12, a.e0123 * b.s + a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12);
 }
 
-// gp_motor_translator = gp(a, b)
+// gp_motor_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 20 mul, 12 add
@@ -1224,7 +1224,7 @@ pga3d_motor pga3d_gp_motor_translator(pga3d_motor a, pga3d_translator b)
     return pga3d_motor(a.s * b.s, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.e01 * b.s + a.s * b.e01 + a.e12 * b.e02 - a.e31 * b.e03, a.e02 * b.s + a.s * b.e02 + a.e23 * b.e03 - a.e12 * b.e01, a.e03 * b.s + a.e31 * b.e01 + a.s * b.e03 - a.e23 * b.e02, a.e0123 * b.s + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// gp_motor_motor = gp(a, b)
+// gp_motor_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 48 mul, 40 add
@@ -1233,7 +1233,7 @@ pga3d_motor pga3d_gp_motor_motor(pga3d_motor a, pga3d_motor b)
     return pga3d_motor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.e23 * b.s + a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12, a.e31 * b.s + a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23, a.e12 * b.s + a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31, a.e01 * b.s + a.e03 * b.e31 + a.s * b.e01 + a.e12 * b.e02 - a.e0123 * b.e23 - a.e02 * b.e12 - a.e31 * b.e03 - a.e23 * b.e0123, a.e02 * b.s + a.e01 * b.e12 + a.s * b.e02 + a.e23 * b.e03 - a.e03 * b.e23 - a.e0123 * b.e31 - a.e12 * b.e01 - a.e31 * b.e0123, a.e03 * b.s + a.e02 * b.e23 + a.e31 * b.e01 + a.s * b.e03 - a.e01 * b.e31 - a.e0123 * b.e12 - a.e23 * b.e02 - a.e12 * b.e0123, a.e0123 * b.s + a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03 + a.s * b.e0123);
 }
 
-// wedge_plane_plane = wedge(a, b)
+// wedge_plane_plane = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 12 mul, 6 add
@@ -1242,7 +1242,7 @@ pga3d_line pga3d_wedge_plane_plane(pga3d_plane a, pga3d_plane b)
     return pga3d_line(a.e2 * b.e3 - a.e3 * b.e2, a.e3 * b.e1 - a.e1 * b.e3, a.e1 * b.e2 - a.e2 * b.e1, a.e0 * b.e1 - a.e1 * b.e0, a.e0 * b.e2 - a.e2 * b.e0, a.e0 * b.e3 - a.e3 * b.e0);
 }
 
-// wedge_plane_line = wedge(a, b)
+// wedge_plane_line = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add
@@ -1251,7 +1251,7 @@ pga3d_point pga3d_wedge_plane_line(pga3d_plane a, pga3d_line b)
     return pga3d_point(a.e1 * b.e23 + a.e2 * b.e31 + a.e3 * b.e12, a.e2 * b.e03 - a.e0 * b.e23 - a.e3 * b.e02, a.e3 * b.e01 - a.e0 * b.e31 - a.e1 * b.e03, a.e1 * b.e02 - a.e0 * b.e12 - a.e2 * b.e01);
 }
 
-// wedge_plane_point = wedge(a, b)
+// wedge_plane_point = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add
@@ -1260,7 +1260,7 @@ pga3d_pseudoscalar pga3d_wedge_plane_point(pga3d_plane a, pga3d_point b)
     return pga3d_pseudoscalar(a.e0 * b.e123 + a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021);
 }
 
-// wedge_plane_direction = wedge(a, b)
+// wedge_plane_direction = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1269,7 +1269,7 @@ pga3d_pseudoscalar pga3d_wedge_plane_direction(pga3d_plane a, pga3d_direction b)
     return pga3d_pseudoscalar(a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021);
 }
 
-// wedge_plane_rotor = wedge(a, b)
+// wedge_plane_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 10 mul, 2 add, 3 neg
@@ -1278,7 +1278,7 @@ pga3d_flector pga3d_wedge_plane_rotor(pga3d_plane a, pga3d_rotor b)
     return pga3d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e3 * b.s, a.e1 * b.e23 + a.e2 * b.e31 + a.e3 * b.e12, -(a.e0 * b.e23), -(a.e0 * b.e31), -(a.e0 * b.e12));
 }
 
-// wedge_plane_translator = wedge(a, b)
+// wedge_plane_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 10 mul, 3 add
@@ -1287,7 +1287,7 @@ pga3d_flector pga3d_wedge_plane_translator(pga3d_plane a, pga3d_translator b)
     return pga3d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e3 * b.s, 0.0lf, a.e2 * b.e03 - a.e3 * b.e02, a.e3 * b.e01 - a.e1 * b.e03, a.e1 * b.e02 - a.e2 * b.e01);
 }
 
-// wedge_plane_motor = wedge(a, b)
+// wedge_plane_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add
@@ -1296,7 +1296,7 @@ pga3d_flector pga3d_wedge_plane_motor(pga3d_plane a, pga3d_motor b)
     return pga3d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e3 * b.s, a.e1 * b.e23 + a.e2 * b.e31 + a.e3 * b.e12, a.e2 * b.e03 - a.e0 * b.e23 - a.e3 * b.e02, a.e3 * b.e01 - a.e0 * b.e31 - a.e1 * b.e03, a.e1 * b.e02 - a.e0 * b.e12 - a.e2 * b.e01);
 }
 
-// wedge_line_plane = wedge(a, b)
+// wedge_line_plane = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add
@@ -1305,7 +1305,7 @@ pga3d_point pga3d_wedge_line_plane(pga3d_line a, pga3d_plane b)
     return pga3d_point(a.e23 * b.e1 + a.e31 * b.e2 + a.e12 * b.e3, a.e03 * b.e2 - a.e23 * b.e0 - a.e02 * b.e3, a.e01 * b.e3 - a.e31 * b.e0 - a.e03 * b.e1, a.e02 * b.e1 - a.e12 * b.e0 - a.e01 * b.e2);
 }
 
-// wedge_line_line = wedge(a, b)
+// wedge_line_line = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul, 5 add
@@ -1314,7 +1314,7 @@ pga3d_pseudoscalar pga3d_wedge_line_line(pga3d_line a, pga3d_line b)
     return pga3d_pseudoscalar(a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// wedge_line_rotor = wedge(a, b)
+// wedge_line_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 9 mul, 2 add
@@ -1323,7 +1323,7 @@ pga3d_motor pga3d_wedge_line_rotor(pga3d_line a, pga3d_rotor b)
     return pga3d_motor(0.0lf, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12);
 }
 
-// wedge_line_translator = wedge(a, b)
+// wedge_line_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 9 mul, 2 add
@@ -1332,7 +1332,7 @@ pga3d_motor pga3d_wedge_line_translator(pga3d_line a, pga3d_translator b)
     return pga3d_motor(0.0lf, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// wedge_line_motor = wedge(a, b)
+// wedge_line_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add
@@ -1341,7 +1341,7 @@ pga3d_motor pga3d_wedge_line_motor(pga3d_line a, pga3d_motor b)
     return pga3d_motor(0.0lf, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// wedge_point_plane = wedge(a, b)
+// wedge_point_plane = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add, 1 neg
@@ -1350,7 +1350,7 @@ pga3d_pseudoscalar pga3d_wedge_point_plane(pga3d_point a, pga3d_plane b)
     return pga3d_pseudoscalar(-(a.e123 * b.e0 + a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3));
 }
 
-// wedge_point_rotor = wedge(a, b)
+// wedge_point_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1359,7 +1359,7 @@ pga3d_point pga3d_wedge_point_rotor(pga3d_point a, pga3d_rotor b)
     return pga3d_point(a.e123 * b.s, a.e032 * b.s, a.e013 * b.s, a.e021 * b.s);
 }
 
-// wedge_point_translator = wedge(a, b)
+// wedge_point_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1368,7 +1368,7 @@ pga3d_point pga3d_wedge_point_translator(pga3d_point a, pga3d_translator b)
     return pga3d_point(a.e123 * b.s, a.e032 * b.s, a.e013 * b.s, a.e021 * b.s);
 }
 
-// wedge_point_motor = wedge(a, b)
+// wedge_point_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1377,7 +1377,7 @@ pga3d_point pga3d_wedge_point_motor(pga3d_point a, pga3d_motor b)
     return pga3d_point(a.e123 * b.s, a.e032 * b.s, a.e013 * b.s, a.e021 * b.s);
 }
 
-// wedge_direction_plane = wedge(a, b)
+// wedge_direction_plane = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add, 1 neg
@@ -1386,7 +1386,7 @@ pga3d_pseudoscalar pga3d_wedge_direction_plane(pga3d_direction a, pga3d_plane b)
     return pga3d_pseudoscalar(-(a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3));
 }
 
-// wedge_direction_rotor = wedge(a, b)
+// wedge_direction_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1395,7 +1395,7 @@ pga3d_direction pga3d_wedge_direction_rotor(pga3d_direction a, pga3d_rotor b)
     return pga3d_direction(a.e032 * b.s, a.e013 * b.s, a.e021 * b.s);
 }
 
-// wedge_direction_translator = wedge(a, b)
+// wedge_direction_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1404,7 +1404,7 @@ pga3d_direction pga3d_wedge_direction_translator(pga3d_direction a, pga3d_transl
     return pga3d_direction(a.e032 * b.s, a.e013 * b.s, a.e021 * b.s);
 }
 
-// wedge_direction_motor = wedge(a, b)
+// wedge_direction_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1413,7 +1413,7 @@ pga3d_direction pga3d_wedge_direction_motor(pga3d_direction a, pga3d_motor b)
     return pga3d_direction(a.e032 * b.s, a.e013 * b.s, a.e021 * b.s);
 }
 
-// wedge_rotor_plane = wedge(a, b)
+// wedge_rotor_plane = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 10 mul, 2 add, 3 neg
@@ -1422,7 +1422,7 @@ pga3d_flector pga3d_wedge_rotor_plane(pga3d_rotor a, pga3d_plane b)
     return pga3d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3, a.e23 * b.e1 + a.e31 * b.e2 + a.e12 * b.e3, -(a.e23 * b.e0), -(a.e31 * b.e0), -(a.e12 * b.e0));
 }
 
-// wedge_rotor_line = wedge(a, b)
+// wedge_rotor_line = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 9 mul, 2 add
@@ -1431,7 +1431,7 @@ pga3d_motor pga3d_wedge_rotor_line(pga3d_rotor a, pga3d_line b)
     return pga3d_motor(0.0lf, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// wedge_rotor_point = wedge(a, b)
+// wedge_rotor_point = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1440,7 +1440,7 @@ pga3d_point pga3d_wedge_rotor_point(pga3d_rotor a, pga3d_point b)
     return pga3d_point(a.s * b.e123, a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// wedge_rotor_direction = wedge(a, b)
+// wedge_rotor_direction = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1449,7 +1449,7 @@ pga3d_direction pga3d_wedge_rotor_direction(pga3d_rotor a, pga3d_direction b)
     return pga3d_direction(a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// wedge_rotor_rotor = wedge(a, b)
+// wedge_rotor_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -1458,7 +1458,7 @@ pga3d_rotor pga3d_wedge_rotor_rotor(pga3d_rotor a, pga3d_rotor b)
     return pga3d_rotor(a.s * b.s, a.e23 * b.s + a.s * b.e23, a.e31 * b.s + a.s * b.e31, a.e12 * b.s + a.s * b.e12);
 }
 
-// wedge_rotor_translator = wedge(a, b)
+// wedge_rotor_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 10 mul, 2 add
@@ -1467,7 +1467,7 @@ pga3d_motor pga3d_wedge_rotor_translator(pga3d_rotor a, pga3d_translator b)
     return pga3d_motor(a.s * b.s, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// wedge_rotor_motor = wedge(a, b)
+// wedge_rotor_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 14 mul, 6 add
@@ -1476,7 +1476,7 @@ pga3d_motor pga3d_wedge_rotor_motor(pga3d_rotor a, pga3d_motor b)
     return pga3d_motor(a.s * b.s, a.e23 * b.s + a.s * b.e23, a.e31 * b.s + a.s * b.e31, a.e12 * b.s + a.s * b.e12, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03 + a.s * b.e0123);
 }
 
-// wedge_translator_plane = wedge(a, b)
+// wedge_translator_plane = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 10 mul, 3 add
@@ -1485,7 +1485,7 @@ pga3d_flector pga3d_wedge_translator_plane(pga3d_translator a, pga3d_plane b)
     return pga3d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3, 0.0lf, a.e03 * b.e2 - a.e02 * b.e3, a.e01 * b.e3 - a.e03 * b.e1, a.e02 * b.e1 - a.e01 * b.e2);
 }
 
-// wedge_translator_line = wedge(a, b)
+// wedge_translator_line = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 9 mul, 2 add
@@ -1494,7 +1494,7 @@ pga3d_motor pga3d_wedge_translator_line(pga3d_translator a, pga3d_line b)
     return pga3d_motor(0.0lf, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12);
 }
 
-// wedge_translator_point = wedge(a, b)
+// wedge_translator_point = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1503,7 +1503,7 @@ pga3d_point pga3d_wedge_translator_point(pga3d_translator a, pga3d_point b)
     return pga3d_point(a.s * b.e123, a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// wedge_translator_direction = wedge(a, b)
+// wedge_translator_direction = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1512,7 +1512,7 @@ pga3d_direction pga3d_wedge_translator_direction(pga3d_translator a, pga3d_direc
     return pga3d_direction(a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// wedge_translator_rotor = wedge(a, b)
+// wedge_translator_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 10 mul, 2 add
@@ -1521,7 +1521,7 @@ pga3d_motor pga3d_wedge_translator_rotor(pga3d_translator a, pga3d_rotor b)
     return pga3d_motor(a.s * b.s, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12);
 }
 
-// wedge_translator_translator = wedge(a, b)
+// wedge_translator_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -1530,7 +1530,7 @@ pga3d_translator pga3d_wedge_translator_translator(pga3d_translator a, pga3d_tra
     return pga3d_translator(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03);
 }
 
-// wedge_translator_motor = wedge(a, b)
+// wedge_translator_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 14 mul, 6 add
@@ -1539,7 +1539,7 @@ pga3d_motor pga3d_wedge_translator_motor(pga3d_translator a, pga3d_motor b)
     return pga3d_motor(a.s * b.s, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.s * b.e0123);
 }
 
-// wedge_motor_plane = wedge(a, b)
+// wedge_motor_plane = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add
@@ -1548,7 +1548,7 @@ pga3d_flector pga3d_wedge_motor_plane(pga3d_motor a, pga3d_plane b)
     return pga3d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3, a.e23 * b.e1 + a.e31 * b.e2 + a.e12 * b.e3, a.e03 * b.e2 - a.e23 * b.e0 - a.e02 * b.e3, a.e01 * b.e3 - a.e31 * b.e0 - a.e03 * b.e1, a.e02 * b.e1 - a.e12 * b.e0 - a.e01 * b.e2);
 }
 
-// wedge_motor_line = wedge(a, b)
+// wedge_motor_line = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add
@@ -1557,7 +1557,7 @@ pga3d_motor pga3d_wedge_motor_line(pga3d_motor a, pga3d_line b)
     return pga3d_motor(0.0lf, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// wedge_motor_point = wedge(a, b)
+// wedge_motor_point = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1566,7 +1566,7 @@ pga3d_point pga3d_wedge_motor_point(pga3d_motor a, pga3d_point b)
     return pga3d_point(a.s * b.e123, a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// wedge_motor_direction = wedge(a, b)
+// wedge_motor_direction = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1575,7 +1575,7 @@ pga3d_direction pga3d_wedge_motor_direction(pga3d_motor a, pga3d_direction b)
     return pga3d_direction(a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// wedge_motor_rotor = wedge(a, b)
+// wedge_motor_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 14 mul, 6 add
@@ -1584,7 +1584,7 @@ pga3d_motor pga3d_wedge_motor_rotor(pga3d_motor a, pga3d_rotor b)
     return pga3d_motor(a.s * b.s, a.e23 * b.s + a.s * b.e23, a.e31 * b.s + a.s * b.e31, a.e12 * b.s + a.s * b.e12, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e0123 * b.s + a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12);
 }
 
-// wedge_motor_translator = wedge(a, b)
+// wedge_motor_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 14 mul, 6 add
@@ -1593,7 +1593,7 @@ pga3d_motor pga3d_wedge_motor_translator(pga3d_motor a, pga3d_translator b)
     return pga3d_motor(a.s * b.s, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03, a.e0123 * b.s + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// wedge_motor_motor = wedge(a, b)
+// wedge_motor_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 21 mul, 13 add
@@ -1602,7 +1602,7 @@ pga3d_motor pga3d_wedge_motor_motor(pga3d_motor a, pga3d_motor b)
     return pga3d_motor(a.s * b.s, a.e23 * b.s + a.s * b.e23, a.e31 * b.s + a.s * b.e31, a.e12 * b.s + a.s * b.e12, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03, a.e0123 * b.s + a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03 + a.s * b.e0123);
 }
 
-// join_plane_point = join(a, b)
+// join_plane_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add
@@ -1611,7 +1611,7 @@ double pga3d_join_plane_point(pga3d_plane a, pga3d_point b)
     return a.e0 * b.e123 + a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021;
 }
 
-// join_plane_direction = join(a, b)
+// join_plane_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1620,7 +1620,7 @@ double pga3d_join_plane_direction(pga3d_plane a, pga3d_direction b)
     return a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021;
 }
 
-// join_plane_motor = join(a, b)
+// join_plane_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1629,7 +1629,7 @@ pga3d_plane pga3d_join_plane_motor(pga3d_plane a, pga3d_motor b)
     return pga3d_plane(a.e0 * b.e0123, a.e1 * b.e0123, a.e2 * b.e0123, a.e3 * b.e0123);
 }
 
-// join_line_line = join(a, b)
+// join_line_line = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 5 add
@@ -1638,7 +1638,7 @@ double pga3d_join_line_line(pga3d_line a, pga3d_line b)
     return a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03;
 }
 
-// join_line_point = join(a, b)
+// join_line_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add, 1 neg
@@ -1647,7 +1647,7 @@ pga3d_plane pga3d_join_line_point(pga3d_line a, pga3d_point b)
     return pga3d_plane(-(a.e01 * b.e032 + a.e02 * b.e013 + a.e03 * b.e021), a.e01 * b.e123 + a.e31 * b.e021 - a.e12 * b.e013, a.e02 * b.e123 + a.e12 * b.e032 - a.e23 * b.e021, a.e03 * b.e123 + a.e23 * b.e013 - a.e31 * b.e032);
 }
 
-// join_line_direction = join(a, b)
+// join_line_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 9 mul, 5 add, 1 neg
@@ -1656,7 +1656,7 @@ pga3d_plane pga3d_join_line_direction(pga3d_line a, pga3d_direction b)
     return pga3d_plane(-(a.e01 * b.e032 + a.e02 * b.e013 + a.e03 * b.e021), a.e31 * b.e021 - a.e12 * b.e013, a.e12 * b.e032 - a.e23 * b.e021, a.e23 * b.e013 - a.e31 * b.e032);
 }
 
-// join_line_rotor = join(a, b)
+// join_line_rotor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1665,7 +1665,7 @@ double pga3d_join_line_rotor(pga3d_line a, pga3d_rotor b)
     return a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12;
 }
 
-// join_line_translator = join(a, b)
+// join_line_translator = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1674,7 +1674,7 @@ double pga3d_join_line_translator(pga3d_line a, pga3d_translator b)
     return a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03;
 }
 
-// join_line_motor = join(a, b)
+// join_line_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add
@@ -1683,7 +1683,7 @@ pga3d_motor pga3d_join_line_motor(pga3d_line a, pga3d_motor b)
     return pga3d_motor(a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03, a.e23 * b.e0123, a.e31 * b.e0123, a.e12 * b.e0123, a.e01 * b.e0123, a.e02 * b.e0123, a.e03 * b.e0123, 0.0lf);
 }
 
-// join_point_plane = join(a, b)
+// join_point_plane = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add, 1 neg
@@ -1692,7 +1692,7 @@ double pga3d_join_point_plane(pga3d_point a, pga3d_plane b)
     return -(a.e123 * b.e0 + a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3);
 }
 
-// join_point_line = join(a, b)
+// join_point_line = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add, 1 neg
@@ -1701,7 +1701,7 @@ pga3d_plane pga3d_join_point_line(pga3d_point a, pga3d_line b)
     return pga3d_plane(-(a.e032 * b.e01 + a.e013 * b.e02 + a.e021 * b.e03), a.e021 * b.e31 + a.e123 * b.e01 - a.e013 * b.e12, a.e032 * b.e12 + a.e123 * b.e02 - a.e021 * b.e23, a.e013 * b.e23 + a.e123 * b.e03 - a.e032 * b.e31);
 }
 
-// join_point_point = join(a, b)
+// join_point_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 6 add
@@ -1710,7 +1710,7 @@ pga3d_line pga3d_join_point_point(pga3d_point a, pga3d_point b)
     return pga3d_line(a.e123 * b.e032 - a.e032 * b.e123, a.e123 * b.e013 - a.e013 * b.e123, a.e123 * b.e021 - a.e021 * b.e123, a.e013 * b.e021 - a.e021 * b.e013, a.e021 * b.e032 - a.e032 * b.e021, a.e032 * b.e013 - a.e013 * b.e032);
 }
 
-// join_point_direction = join(a, b)
+// join_point_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 9 mul, 3 add
@@ -1719,7 +1719,7 @@ pga3d_line pga3d_join_point_direction(pga3d_point a, pga3d_direction b)
     return pga3d_line(a.e123 * b.e032, a.e123 * b.e013, a.e123 * b.e021, a.e013 * b.e021 - a.e021 * b.e013, a.e021 * b.e032 - a.e032 * b.e021, a.e032 * b.e013 - a.e013 * b.e032);
 }
 
-// join_point_rotor = join(a, b)
+// join_point_rotor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -1728,7 +1728,7 @@ pga3d_plane pga3d_join_point_rotor(pga3d_point a, pga3d_rotor b)
     return pga3d_plane(0.0lf, a.e021 * b.e31 - a.e013 * b.e12, a.e032 * b.e12 - a.e021 * b.e23, a.e013 * b.e23 - a.e032 * b.e31);
 }
 
-// join_point_translator = join(a, b)
+// join_point_translator = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add, 1 neg
@@ -1737,7 +1737,7 @@ pga3d_plane pga3d_join_point_translator(pga3d_point a, pga3d_translator b)
     return pga3d_plane(-(a.e032 * b.e01 + a.e013 * b.e02 + a.e021 * b.e03), a.e123 * b.e01, a.e123 * b.e02, a.e123 * b.e03);
 }
 
-// join_point_motor = join(a, b)
+// join_point_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 1 neg
@@ -1746,7 +1746,7 @@ pga3d_flector pga3d_join_point_motor(pga3d_point a, pga3d_motor b)
     return pga3d_flector(-(a.e032 * b.e01 + a.e013 * b.e02 + a.e021 * b.e03), a.e021 * b.e31 + a.e123 * b.e01 - a.e013 * b.e12, a.e032 * b.e12 + a.e123 * b.e02 - a.e021 * b.e23, a.e013 * b.e23 + a.e123 * b.e03 - a.e032 * b.e31, a.e123 * b.e0123, a.e032 * b.e0123, a.e013 * b.e0123, a.e021 * b.e0123);
 }
 
-// join_direction_plane = join(a, b)
+// join_direction_plane = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add, 1 neg
@@ -1755,7 +1755,7 @@ double pga3d_join_direction_plane(pga3d_direction a, pga3d_plane b)
     return -(a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3);
 }
 
-// join_direction_line = join(a, b)
+// join_direction_line = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 9 mul, 5 add, 1 neg
@@ -1764,7 +1764,7 @@ pga3d_plane pga3d_join_direction_line(pga3d_direction a, pga3d_line b)
     return pga3d_plane(-(a.e032 * b.e01 + a.e013 * b.e02 + a.e021 * b.e03), a.e021 * b.e31 - a.e013 * b.e12, a.e032 * b.e12 - a.e021 * b.e23, a.e013 * b.e23 - a.e032 * b.e31);
 }
 
-// join_direction_point = join(a, b)
+// join_direction_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 9 mul, 3 add, 3 neg
@@ -1773,7 +1773,7 @@ pga3d_line pga3d_join_direction_point(pga3d_direction a, pga3d_point b)
     return pga3d_line(-(a.e032 * b.e123), -(a.e013 * b.e123), -(a.e021 * b.e123), a.e013 * b.e021 - a.e021 * b.e013, a.e021 * b.e032 - a.e032 * b.e021, a.e032 * b.e013 - a.e013 * b.e032);
 }
 
-// join_direction_direction = join(a, b)
+// join_direction_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -1782,7 +1782,7 @@ pga3d_translator pga3d_join_direction_direction(pga3d_direction a, pga3d_directi
     return pga3d_translator(0.0lf, a.e013 * b.e021 - a.e021 * b.e013, a.e021 * b.e032 - a.e032 * b.e021, a.e032 * b.e013 - a.e013 * b.e032);
 }
 
-// join_direction_rotor = join(a, b)
+// join_direction_rotor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -1791,7 +1791,7 @@ pga3d_plane pga3d_join_direction_rotor(pga3d_direction a, pga3d_rotor b)
     return pga3d_plane(0.0lf, a.e021 * b.e31 - a.e013 * b.e12, a.e032 * b.e12 - a.e021 * b.e23, a.e013 * b.e23 - a.e032 * b.e31);
 }
 
-// join_direction_translator = join(a, b)
+// join_direction_translator = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add, 1 neg
@@ -1800,7 +1800,7 @@ pga3d_plane pga3d_join_direction_translator(pga3d_direction a, pga3d_translator 
     return pga3d_plane(-(a.e032 * b.e01 + a.e013 * b.e02 + a.e021 * b.e03), 0.0lf, 0.0lf, 0.0lf);
 }
 
-// join_direction_motor = join(a, b)
+// join_direction_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add, 1 neg
@@ -1809,7 +1809,7 @@ pga3d_flector pga3d_join_direction_motor(pga3d_direction a, pga3d_motor b)
     return pga3d_flector(-(a.e032 * b.e01 + a.e013 * b.e02 + a.e021 * b.e03), a.e021 * b.e31 - a.e013 * b.e12, a.e032 * b.e12 - a.e021 * b.e23, a.e013 * b.e23 - a.e032 * b.e31, 0.0lf, a.e032 * b.e0123, a.e013 * b.e0123, a.e021 * b.e0123);
 }
 
-// join_rotor_line = join(a, b)
+// join_rotor_line = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1818,7 +1818,7 @@ double pga3d_join_rotor_line(pga3d_rotor a, pga3d_line b)
     return a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03;
 }
 
-// join_rotor_point = join(a, b)
+// join_rotor_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -1827,7 +1827,7 @@ pga3d_plane pga3d_join_rotor_point(pga3d_rotor a, pga3d_point b)
     return pga3d_plane(0.0lf, a.e31 * b.e021 - a.e12 * b.e013, a.e12 * b.e032 - a.e23 * b.e021, a.e23 * b.e013 - a.e31 * b.e032);
 }
 
-// join_rotor_direction = join(a, b)
+// join_rotor_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -1836,7 +1836,7 @@ pga3d_plane pga3d_join_rotor_direction(pga3d_rotor a, pga3d_direction b)
     return pga3d_plane(0.0lf, a.e31 * b.e021 - a.e12 * b.e013, a.e12 * b.e032 - a.e23 * b.e021, a.e23 * b.e013 - a.e31 * b.e032);
 }
 
-// join_rotor_translator = join(a, b)
+// join_rotor_translator = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1845,7 +1845,7 @@ double pga3d_join_rotor_translator(pga3d_rotor a, pga3d_translator b)
     return a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03;
 }
 
-// join_rotor_motor = join(a, b)
+// join_rotor_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -1854,7 +1854,7 @@ pga3d_rotor pga3d_join_rotor_motor(pga3d_rotor a, pga3d_motor b)
     return pga3d_rotor(a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03 + a.s * b.e0123, a.e23 * b.e0123, a.e31 * b.e0123, a.e12 * b.e0123);
 }
 
-// join_translator_line = join(a, b)
+// join_translator_line = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1863,7 +1863,7 @@ double pga3d_join_translator_line(pga3d_translator a, pga3d_line b)
     return a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12;
 }
 
-// join_translator_point = join(a, b)
+// join_translator_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add, 1 neg
@@ -1872,7 +1872,7 @@ pga3d_plane pga3d_join_translator_point(pga3d_translator a, pga3d_point b)
     return pga3d_plane(-(a.e01 * b.e032 + a.e02 * b.e013 + a.e03 * b.e021), a.e01 * b.e123, a.e02 * b.e123, a.e03 * b.e123);
 }
 
-// join_translator_direction = join(a, b)
+// join_translator_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add, 1 neg
@@ -1881,7 +1881,7 @@ pga3d_plane pga3d_join_translator_direction(pga3d_translator a, pga3d_direction 
     return pga3d_plane(-(a.e01 * b.e032 + a.e02 * b.e013 + a.e03 * b.e021), 0.0lf, 0.0lf, 0.0lf);
 }
 
-// join_translator_rotor = join(a, b)
+// join_translator_rotor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1890,7 +1890,7 @@ double pga3d_join_translator_rotor(pga3d_translator a, pga3d_rotor b)
     return a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12;
 }
 
-// join_translator_motor = join(a, b)
+// join_translator_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -1899,7 +1899,7 @@ pga3d_translator pga3d_join_translator_motor(pga3d_translator a, pga3d_motor b)
     return pga3d_translator(a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.s * b.e0123, a.e01 * b.e0123, a.e02 * b.e0123, a.e03 * b.e0123);
 }
 
-// join_motor_plane = join(a, b)
+// join_motor_plane = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1908,7 +1908,7 @@ pga3d_plane pga3d_join_motor_plane(pga3d_motor a, pga3d_plane b)
     return pga3d_plane(a.e0123 * b.e0, a.e0123 * b.e1, a.e0123 * b.e2, a.e0123 * b.e3);
 }
 
-// join_motor_line = join(a, b)
+// join_motor_line = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add
@@ -1917,7 +1917,7 @@ pga3d_motor pga3d_join_motor_line(pga3d_motor a, pga3d_line b)
     return pga3d_motor(a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03, a.e0123 * b.e23, a.e0123 * b.e31, a.e0123 * b.e12, a.e0123 * b.e01, a.e0123 * b.e02, a.e0123 * b.e03, 0.0lf);
 }
 
-// join_motor_point = join(a, b)
+// join_motor_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 1 neg
@@ -1926,7 +1926,7 @@ pga3d_flector pga3d_join_motor_point(pga3d_motor a, pga3d_point b)
     return pga3d_flector(-(a.e01 * b.e032 + a.e02 * b.e013 + a.e03 * b.e021), a.e01 * b.e123 + a.e31 * b.e021 - a.e12 * b.e013, a.e02 * b.e123 + a.e12 * b.e032 - a.e23 * b.e021, a.e03 * b.e123 + a.e23 * b.e013 - a.e31 * b.e032, a.e0123 * b.e123, a.e0123 * b.e032, a.e0123 * b.e013, a.e0123 * b.e021);
 }
 
-// join_motor_direction = join(a, b)
+// join_motor_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add, 1 neg
@@ -1935,7 +1935,7 @@ pga3d_flector pga3d_join_motor_direction(pga3d_motor a, pga3d_direction b)
     return pga3d_flector(-(a.e01 * b.e032 + a.e02 * b.e013 + a.e03 * b.e021), a.e31 * b.e021 - a.e12 * b.e013, a.e12 * b.e032 - a.e23 * b.e021, a.e23 * b.e013 - a.e31 * b.e032, 0.0lf, a.e0123 * b.e032, a.e0123 * b.e013, a.e0123 * b.e021);
 }
 
-// join_motor_rotor = join(a, b)
+// join_motor_rotor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -1944,7 +1944,7 @@ pga3d_rotor pga3d_join_motor_rotor(pga3d_motor a, pga3d_rotor b)
     return pga3d_rotor(a.e0123 * b.s + a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12, a.e0123 * b.e23, a.e0123 * b.e31, a.e0123 * b.e12);
 }
 
-// join_motor_translator = join(a, b)
+// join_motor_translator = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -1953,7 +1953,7 @@ pga3d_translator pga3d_join_motor_translator(pga3d_motor a, pga3d_translator b)
     return pga3d_translator(a.e0123 * b.s + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03, a.e0123 * b.e01, a.e0123 * b.e02, a.e0123 * b.e03);
 }
 
-// join_motor_motor = join(a, b)
+// join_motor_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 21 mul, 13 add
@@ -1962,7 +1962,7 @@ pga3d_motor pga3d_join_motor_motor(pga3d_motor a, pga3d_motor b)
     return pga3d_motor(a.e0123 * b.s + a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03 + a.s * b.e0123, a.e0123 * b.e23 + a.e23 * b.e0123, a.e0123 * b.e31 + a.e31 * b.e0123, a.e0123 * b.e12 + a.e12 * b.e0123, a.e0123 * b.e01 + a.e01 * b.e0123, a.e0123 * b.e02 + a.e02 * b.e0123, a.e0123 * b.e03 + a.e03 * b.e0123, a.e0123 * b.e0123);
 }
 
-// lc_plane_plane = lc(a, b)
+// lc_plane_plane = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1971,7 +1971,7 @@ double pga3d_lc_plane_plane(pga3d_plane a, pga3d_plane b)
     return a.e1 * b.e1 + a.e2 * b.e2 + a.e3 * b.e3;
 }
 
-// lc_plane_line = lc(a, b)
+// lc_plane_line = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 9 mul, 5 add, 1 neg
@@ -1980,7 +1980,7 @@ pga3d_plane pga3d_lc_plane_line(pga3d_plane a, pga3d_line b)
     return pga3d_plane(-(a.e1 * b.e01 + a.e2 * b.e02 + a.e3 * b.e03), a.e3 * b.e31 - a.e2 * b.e12, a.e1 * b.e12 - a.e3 * b.e23, a.e2 * b.e23 - a.e1 * b.e31);
 }
 
-// lc_plane_point = lc(a, b)
+// lc_plane_point = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 9 mul, 3 add
@@ -1989,7 +1989,7 @@ pga3d_line pga3d_lc_plane_point(pga3d_plane a, pga3d_point b)
     return pga3d_line(a.e1 * b.e123, a.e2 * b.e123, a.e3 * b.e123, a.e3 * b.e013 - a.e2 * b.e021, a.e1 * b.e021 - a.e3 * b.e032, a.e2 * b.e032 - a.e1 * b.e013);
 }
 
-// lc_plane_direction = lc(a, b)
+// lc_plane_direction = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -1998,7 +1998,7 @@ pga3d_translator pga3d_lc_plane_direction(pga3d_plane a, pga3d_direction b)
     return pga3d_translator(0.0lf, a.e3 * b.e013 - a.e2 * b.e021, a.e1 * b.e021 - a.e3 * b.e032, a.e2 * b.e032 - a.e1 * b.e013);
 }
 
-// lc_plane_rotor = lc(a, b)
+// lc_plane_rotor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -2007,7 +2007,7 @@ pga3d_plane pga3d_lc_plane_rotor(pga3d_plane a, pga3d_rotor b)
     return pga3d_plane(0.0lf, a.e3 * b.e31 - a.e2 * b.e12, a.e1 * b.e12 - a.e3 * b.e23, a.e2 * b.e23 - a.e1 * b.e31);
 }
 
-// lc_plane_translator = lc(a, b)
+// lc_plane_translator = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add, 1 neg
@@ -2016,7 +2016,7 @@ pga3d_plane pga3d_lc_plane_translator(pga3d_plane a, pga3d_translator b)
     return pga3d_plane(-(a.e1 * b.e01 + a.e2 * b.e02 + a.e3 * b.e03), 0.0lf, 0.0lf, 0.0lf);
 }
 
-// lc_plane_motor = lc(a, b)
+// lc_plane_motor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add, 1 neg
@@ -2025,7 +2025,7 @@ pga3d_flector pga3d_lc_plane_motor(pga3d_plane a, pga3d_motor b)
     return pga3d_flector(-(a.e1 * b.e01 + a.e2 * b.e02 + a.e3 * b.e03), a.e3 * b.e31 - a.e2 * b.e12, a.e1 * b.e12 - a.e3 * b.e23, a.e2 * b.e23 - a.e1 * b.e31, 0.0lf, a.e1 * b.e0123, a.e2 * b.e0123, a.e3 * b.e0123);
 }
 
-// lc_line_line = lc(a, b)
+// lc_line_line = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add, 1 neg
@@ -2034,7 +2034,7 @@ double pga3d_lc_line_line(pga3d_line a, pga3d_line b)
     return -(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12);
 }
 
-// lc_line_point = lc(a, b)
+// lc_line_point = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add, 3 neg
@@ -2043,7 +2043,7 @@ pga3d_plane pga3d_lc_line_point(pga3d_line a, pga3d_point b)
     return pga3d_plane(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, -(a.e23 * b.e123), -(a.e31 * b.e123), -(a.e12 * b.e123));
 }
 
-// lc_line_direction = lc(a, b)
+// lc_line_direction = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -2052,7 +2052,7 @@ pga3d_plane pga3d_lc_line_direction(pga3d_line a, pga3d_direction b)
     return pga3d_plane(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, 0.0lf, 0.0lf, 0.0lf);
 }
 
-// lc_line_rotor = lc(a, b)
+// lc_line_rotor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add, 1 neg
@@ -2061,7 +2061,7 @@ double pga3d_lc_line_rotor(pga3d_line a, pga3d_rotor b)
     return -(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12);
 }
 
-// lc_line_motor = lc(a, b)
+// lc_line_motor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add, 4 neg
@@ -2070,7 +2070,7 @@ pga3d_translator pga3d_lc_line_motor(pga3d_line a, pga3d_motor b)
     return pga3d_translator(-(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12), -(a.e23 * b.e0123), -(a.e31 * b.e0123), -(a.e12 * b.e0123));
 }
 
-// lc_point_point = lc(a, b)
+// lc_point_point = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 1 mul, 1 neg
@@ -2079,7 +2079,7 @@ double pga3d_lc_point_point(pga3d_point a, pga3d_point b)
     return -(a.e123 * b.e123);
 }
 
-// lc_point_motor = lc(a, b)
+// lc_point_motor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 1 mul
@@ -2088,7 +2088,7 @@ pga3d_plane pga3d_lc_point_motor(pga3d_point a, pga3d_motor b)
     return pga3d_plane(a.e123 * b.e0123, 0.0lf, 0.0lf, 0.0lf);
 }
 
-// lc_rotor_plane = lc(a, b)
+// lc_rotor_plane = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2097,7 +2097,7 @@ pga3d_plane pga3d_lc_rotor_plane(pga3d_rotor a, pga3d_plane b)
     return pga3d_plane(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3);
 }
 
-// lc_rotor_line = lc(a, b)
+// lc_rotor_line = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 9 mul, 2 add, 1 neg
@@ -2106,7 +2106,7 @@ pga3d_motor pga3d_lc_rotor_line(pga3d_rotor a, pga3d_line b)
     return pga3d_motor(-(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12), a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01, a.s * b.e02, a.s * b.e03, 0.0lf);
 }
 
-// lc_rotor_point = lc(a, b)
+// lc_rotor_point = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 10 mul, 2 add, 3 neg
@@ -2115,7 +2115,7 @@ pga3d_flector pga3d_lc_rotor_point(pga3d_rotor a, pga3d_point b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, -(a.e23 * b.e123), -(a.e31 * b.e123), -(a.e12 * b.e123), a.s * b.e123, a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// lc_rotor_direction = lc(a, b)
+// lc_rotor_direction = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -2124,7 +2124,7 @@ pga3d_flector pga3d_lc_rotor_direction(pga3d_rotor a, pga3d_direction b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// lc_rotor_rotor = lc(a, b)
+// lc_rotor_rotor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -2133,7 +2133,7 @@ pga3d_rotor pga3d_lc_rotor_rotor(pga3d_rotor a, pga3d_rotor b)
     return pga3d_rotor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.s * b.e23, a.s * b.e31, a.s * b.e12);
 }
 
-// lc_rotor_translator = lc(a, b)
+// lc_rotor_translator = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2142,7 +2142,7 @@ pga3d_translator pga3d_lc_rotor_translator(pga3d_rotor a, pga3d_translator b)
     return pga3d_translator(a.s * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03);
 }
 
-// lc_rotor_motor = lc(a, b)
+// lc_rotor_motor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 14 mul, 6 add
@@ -2151,7 +2151,7 @@ pga3d_motor pga3d_lc_rotor_motor(pga3d_rotor a, pga3d_motor b)
     return pga3d_motor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01 - a.e23 * b.e0123, a.s * b.e02 - a.e31 * b.e0123, a.s * b.e03 - a.e12 * b.e0123, a.s * b.e0123);
 }
 
-// lc_translator_plane = lc(a, b)
+// lc_translator_plane = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2160,7 +2160,7 @@ pga3d_plane pga3d_lc_translator_plane(pga3d_translator a, pga3d_plane b)
     return pga3d_plane(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3);
 }
 
-// lc_translator_line = lc(a, b)
+// lc_translator_line = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul
@@ -2169,7 +2169,7 @@ pga3d_line pga3d_lc_translator_line(pga3d_translator a, pga3d_line b)
     return pga3d_line(a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01, a.s * b.e02, a.s * b.e03);
 }
 
-// lc_translator_point = lc(a, b)
+// lc_translator_point = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2178,7 +2178,7 @@ pga3d_point pga3d_lc_translator_point(pga3d_translator a, pga3d_point b)
     return pga3d_point(a.s * b.e123, a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// lc_translator_direction = lc(a, b)
+// lc_translator_direction = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -2187,7 +2187,7 @@ pga3d_direction pga3d_lc_translator_direction(pga3d_translator a, pga3d_directio
     return pga3d_direction(a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// lc_translator_rotor = lc(a, b)
+// lc_translator_rotor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2196,7 +2196,7 @@ pga3d_rotor pga3d_lc_translator_rotor(pga3d_translator a, pga3d_rotor b)
     return pga3d_rotor(a.s * b.s, a.s * b.e23, a.s * b.e31, a.s * b.e12);
 }
 
-// lc_translator_translator = lc(a, b)
+// lc_translator_translator = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2205,7 +2205,7 @@ pga3d_translator pga3d_lc_translator_translator(pga3d_translator a, pga3d_transl
     return pga3d_translator(a.s * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03);
 }
 
-// lc_translator_motor = lc(a, b)
+// lc_translator_motor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 8 mul
@@ -2214,7 +2214,7 @@ pga3d_motor pga3d_lc_translator_motor(pga3d_translator a, pga3d_motor b)
     return pga3d_motor(a.s * b.s, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e0123);
 }
 
-// lc_motor_plane = lc(a, b)
+// lc_motor_plane = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2223,7 +2223,7 @@ pga3d_plane pga3d_lc_motor_plane(pga3d_motor a, pga3d_plane b)
     return pga3d_plane(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3);
 }
 
-// lc_motor_line = lc(a, b)
+// lc_motor_line = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 9 mul, 2 add, 1 neg
@@ -2232,7 +2232,7 @@ pga3d_motor pga3d_lc_motor_line(pga3d_motor a, pga3d_line b)
     return pga3d_motor(-(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12), a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01, a.s * b.e02, a.s * b.e03, 0.0lf);
 }
 
-// lc_motor_point = lc(a, b)
+// lc_motor_point = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 10 mul, 2 add, 3 neg
@@ -2241,7 +2241,7 @@ pga3d_flector pga3d_lc_motor_point(pga3d_motor a, pga3d_point b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, -(a.e23 * b.e123), -(a.e31 * b.e123), -(a.e12 * b.e123), a.s * b.e123, a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// lc_motor_direction = lc(a, b)
+// lc_motor_direction = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -2250,7 +2250,7 @@ pga3d_flector pga3d_lc_motor_direction(pga3d_motor a, pga3d_direction b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// lc_motor_rotor = lc(a, b)
+// lc_motor_rotor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -2259,7 +2259,7 @@ pga3d_rotor pga3d_lc_motor_rotor(pga3d_motor a, pga3d_rotor b)
     return pga3d_rotor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.s * b.e23, a.s * b.e31, a.s * b.e12);
 }
 
-// lc_motor_translator = lc(a, b)
+// lc_motor_translator = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2268,7 +2268,7 @@ pga3d_translator pga3d_lc_motor_translator(pga3d_motor a, pga3d_translator b)
     return pga3d_translator(a.s * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03);
 }
 
-// lc_motor_motor = lc(a, b)
+// lc_motor_motor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 14 mul, 6 add
@@ -3001,7 +3001,7 @@ dvec4 pga3d_motor_on_unit_point_vec4(dmat2x4 M, dvec4 P)
     return _v;
 }
 
-// gp_rotor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
+// gp_rotor_rotor_vec4: a * b on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
 dvec4 pga3d_gp_rotor_rotor_vec4(dvec4 a, dvec4 b)
 {
     dvec4 _t3 = a.yxwz;
@@ -3014,7 +3014,7 @@ dvec4 pga3d_gp_rotor_rotor_vec4(dvec4 a, dvec4 b)
     return _r12;
 }
 
-// gp_rotor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 2 vec4 add, 3 swizzles or constructors
+// gp_rotor_translator_vec4: a * b on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 2 vec4 add, 3 swizzles or constructors
 dmat2x4 pga3d_gp_rotor_translator_vec4(dvec4 a, dvec4 b)
 {
     dvec4 _t3 = a.yxwz;
@@ -3028,7 +3028,7 @@ dmat2x4 pga3d_gp_rotor_translator_vec4(dvec4 a, dvec4 b)
     return dmat2x4(_r12, _r13);
 }
 
-// gp_rotor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 15 vec4 mul (signs included), 6 vec4 add, 3 swizzles or constructors
+// gp_rotor_motor_vec4: a * b on vec4 blocks (product of two versors): 15 vec4 mul (signs included), 6 vec4 add, 3 swizzles or constructors
 dmat2x4 pga3d_gp_rotor_motor_vec4(dvec4 a, dmat2x4 b)
 {
     dvec4 _t4 = a.yxwz;
@@ -3046,7 +3046,7 @@ dmat2x4 pga3d_gp_rotor_motor_vec4(dvec4 a, dmat2x4 b)
     return dmat2x4(_r21, _r22);
 }
 
-// gp_translator_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 16 vec4 mul (signs included), 6 vec4 add, 4 swizzles or constructors
+// gp_translator_rotor_vec4: a * b on vec4 blocks (product of two versors): 16 vec4 mul (signs included), 6 vec4 add, 4 swizzles or constructors
 dmat2x4 pga3d_gp_translator_rotor_vec4(dvec4 a, dvec4 b)
 {
     dvec4 _t2 = a.xxxx;
@@ -3066,7 +3066,7 @@ dmat2x4 pga3d_gp_translator_rotor_vec4(dvec4 a, dvec4 b)
     return dmat2x4(_r18, _r19);
 }
 
-// gp_translator_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 3 vec4 add, 1 swizzles or constructors
+// gp_translator_translator_vec4: a * b on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 3 vec4 add, 1 swizzles or constructors
 dvec4 pga3d_gp_translator_translator_vec4(dvec4 a, dvec4 b)
 {
     dvec4 _t3 = a.xxxx;
@@ -3077,7 +3077,7 @@ dvec4 pga3d_gp_translator_translator_vec4(dvec4 a, dvec4 b)
     return _r10;
 }
 
-// gp_translator_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 24 vec4 mul (signs included), 10 vec4 add, 4 swizzles or constructors
+// gp_translator_motor_vec4: a * b on vec4 blocks (product of two versors): 24 vec4 mul (signs included), 10 vec4 add, 4 swizzles or constructors
 dmat2x4 pga3d_gp_translator_motor_vec4(dvec4 a, dmat2x4 b)
 {
     dvec4 _t3 = a.xxxx;
@@ -3101,7 +3101,7 @@ dmat2x4 pga3d_gp_translator_motor_vec4(dvec4 a, dmat2x4 b)
     return dmat2x4(_r27, _r28);
 }
 
-// gp_motor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 14 vec4 mul (signs included), 6 vec4 add, 6 swizzles or constructors
+// gp_motor_rotor_vec4: a * b on vec4 blocks (product of two versors): 14 vec4 mul (signs included), 6 vec4 add, 6 swizzles or constructors
 dmat2x4 pga3d_gp_motor_rotor_vec4(dmat2x4 a, dvec4 b)
 {
     dvec4 _t4 = a[0].yxwz;
@@ -3121,7 +3121,7 @@ dmat2x4 pga3d_gp_motor_rotor_vec4(dmat2x4 a, dvec4 b)
     return dmat2x4(_r19, _r20);
 }
 
-// gp_motor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 8 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
+// gp_motor_translator_vec4: a * b on vec4 blocks (product of two versors): 8 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
 dmat2x4 pga3d_gp_motor_translator_vec4(dmat2x4 a, dvec4 b)
 {
     dvec4 _t4 = a[0].yxwz;
@@ -3135,7 +3135,7 @@ dmat2x4 pga3d_gp_motor_translator_vec4(dmat2x4 a, dvec4 b)
     return dmat2x4(_r13, _r14);
 }
 
-// gp_motor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 22 vec4 mul (signs included), 10 vec4 add, 6 swizzles or constructors
+// gp_motor_motor_vec4: a * b on vec4 blocks (product of two versors): 22 vec4 mul (signs included), 10 vec4 add, 6 swizzles or constructors
 dmat2x4 pga3d_gp_motor_motor_vec4(dmat2x4 a, dmat2x4 b)
 {
     dvec4 _t5 = a[0].yxwz;

@@ -299,7 +299,7 @@ pga3d_multivector pga3d_translator_to_multivector(pga3d_translator a)
     return pga3d_multivector(0.0, 0.0, 0.0, 0.0, a.s, 0.0, 0.0, 0.0, a.e01, a.e02, a.e03, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// point_from_coords = e123 + x*e032 + y*e013 + z*e021
+// point_from_coords = e123 + x * e032 + y * e013 + z * e021
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: none
@@ -308,7 +308,7 @@ pga3d_point pga3d_point_from_coords(float x, float y, float z)
     return pga3d_point(1.0, x, y, z);
 }
 
-// direction_from_coords = x*e032 + y*e013 + z*e021
+// direction_from_coords = x * e032 + y * e013 + z * e021
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: none
@@ -317,7 +317,7 @@ pga3d_direction pga3d_direction_from_coords(float x, float y, float z)
     return pga3d_direction(x, y, z);
 }
 
-// plane_from_normal_distance = nx*e1 + ny*e2 + nz*e3 - delta*e0
+// plane_from_normal_distance = nx * e1 + ny * e2 + nz * e3 - delta * e0
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 1 neg
@@ -326,7 +326,7 @@ pga3d_plane pga3d_plane_from_normal_distance(float nx, float ny, float nz, float
     return pga3d_plane(-delta, nx, ny, nz);
 }
 
-// rotor_from_line_angle = cos(phi/2) - sin(phi/2)*L  [assuming L:normalized]
+// rotor_from_line_angle = cos(phi / 2) - sin(phi / 2) * L  [assuming L:normalized]
 // seed: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 6 neg, 1 cos, 1 sin
@@ -338,7 +338,7 @@ pga3d_motor pga3d_rotor_from_line_angle(pga3d_line L, float phi)
     return pga3d_motor(_d7, -(L.e23 * _d8), -(L.e31 * _d8), -(L.e12 * _d8), -(L.e01 * _d8), -(L.e02 * _d8), -(L.e03 * _d8), 0.0);
 }
 
-// translator_from_vector = 1 - (x*e01 + y*e02 + z*e03)/2
+// translator_from_vector = 1 - (x * e01 + y * e02 + z * e03) / 2
 // seed: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 3 mul, 3 neg
@@ -928,7 +928,7 @@ pga3d_translator pga3d_split_vanishing_line(pga3d_line B)
     return pga3d_translator(0.0, _d9, _d10, _d11);
 }
 
-// motor_from_points = normalize(1 + (A2 & B2 & C2)/(A2 & B2 & (normalize(1 + (A2 & B2)/(A2 & (normalize(1 + A2/A) >> B))) >> (normalize(1 + A2/A) >> C)))) * normalize(1 + (A2 & B2)/(A2 & (normalize(1 + A2/A) >> B))) * normalize(1 + A2/A)  [assuming A:unit, B:unit, C:unit, A2:unit, B2:unit, C2:unit]
+// motor_from_points = normalize(1 + (A2 & B2 & C2) / (A2 & B2 & normalize(1 + (A2 & B2) / (A2 & normalize(1 + A2 / A) >> B)) >> (normalize(1 + A2 / A) >> C))) * normalize(1 + (A2 & B2) / (A2 & normalize(1 + A2 / A) >> B)) * normalize(1 + A2 / A)  [assuming A:unit, B:unit, C:unit, A2:unit, B2:unit, C2:unit]
 // seed: geometric product, eq. (27); normalization, eq. (66)-(69); division by a versor, eq. (59); join, eq. (37)-(38); sandwich, eq. (76)-(77)
 // strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
 // ops: 231 mul, 168 add, 13 neg, 4 div, 2 sqrt
@@ -1029,7 +1029,7 @@ pga3d_motor pga3d_motor_from_points(pga3d_point A, pga3d_point B, pga3d_point C,
     return pga3d_motor(_d93, _d96, -_d95, _d94, 0.5 * (_d18 * _d93 + _d19 * _d94 + _d20 * _d95) + _d55 * _d84 + _d51 * _d86 + _d53 * _d88 + _d48 * _d90 - _d49 * _d85 - _d52 * _d87 - _d50 * _d89 - _d54 * _d91, 0.5 * (_d19 * _d93 + _d20 * _d96 - _d18 * _d94) + _d53 * _d84 + _d51 * _d85 + _d49 * _d86 + _d48 * _d89 + _d50 * _d90 + _d52 * _d91 - _d54 * _d87 - _d55 * _d88, 0.5 * (_d20 * _d93 - _d18 * _d95 - _d19 * _d96) + _d51 * _d84 + _d48 * _d87 + _d54 * _d89 + _d52 * _d90 - _d53 * _d85 - _d55 * _d86 - _d49 * _d88 - _d50 * _d91, 0.5 * (_d20 * _d94 + _d18 * _d96 - _d19 * _d95) + _d49 * _d84 + _d55 * _d85 + _d50 * _d87 + _d51 * _d88 + _d54 * _d90 + _d48 * _d91 - _d53 * _d86 - _d52 * _d89);
 }
 
-// gp_plane_plane = gp(a, b)
+// gp_plane_plane = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 15 mul, 8 add
@@ -1038,7 +1038,7 @@ pga3d_motor pga3d_gp_plane_plane(pga3d_plane a, pga3d_plane b)
     return pga3d_motor(a.e1 * b.e1 + a.e2 * b.e2 + a.e3 * b.e3, a.e2 * b.e3 - a.e3 * b.e2, a.e3 * b.e1 - a.e1 * b.e3, a.e1 * b.e2 - a.e2 * b.e1, a.e0 * b.e1 - a.e1 * b.e0, a.e0 * b.e2 - a.e2 * b.e0, a.e0 * b.e3 - a.e3 * b.e0, 0.0);
 }
 
-// gp_plane_line = gp(a, b)
+// gp_plane_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 21 mul, 13 add, 1 neg
@@ -1047,7 +1047,7 @@ pga3d_flector pga3d_gp_plane_line(pga3d_plane a, pga3d_line b)
     return pga3d_flector(-(a.e1 * b.e01 + a.e2 * b.e02 + a.e3 * b.e03), a.e3 * b.e31 - a.e2 * b.e12, a.e1 * b.e12 - a.e3 * b.e23, a.e2 * b.e23 - a.e1 * b.e31, a.e1 * b.e23 + a.e2 * b.e31 + a.e3 * b.e12, a.e2 * b.e03 - a.e0 * b.e23 - a.e3 * b.e02, a.e3 * b.e01 - a.e0 * b.e31 - a.e1 * b.e03, a.e1 * b.e02 - a.e0 * b.e12 - a.e2 * b.e01);
 }
 
-// gp_plane_point = gp(a, b)
+// gp_plane_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 13 mul, 6 add
@@ -1056,7 +1056,7 @@ pga3d_motor pga3d_gp_plane_point(pga3d_plane a, pga3d_point b)
     return pga3d_motor(0.0, a.e1 * b.e123, a.e2 * b.e123, a.e3 * b.e123, a.e3 * b.e013 - a.e2 * b.e021, a.e1 * b.e021 - a.e3 * b.e032, a.e2 * b.e032 - a.e1 * b.e013, a.e0 * b.e123 + a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021);
 }
 
-// gp_plane_direction = gp(a, b)
+// gp_plane_direction = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 9 mul, 5 add
@@ -1065,7 +1065,7 @@ pga3d_motor pga3d_gp_plane_direction(pga3d_plane a, pga3d_direction b)
     return pga3d_motor(0.0, 0.0, 0.0, 0.0, a.e3 * b.e013 - a.e2 * b.e021, a.e1 * b.e021 - a.e3 * b.e032, a.e2 * b.e032 - a.e1 * b.e013, a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021);
 }
 
-// gp_plane_rotor = gp(a, b)
+// gp_plane_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 3 neg
@@ -1074,7 +1074,7 @@ pga3d_flector pga3d_gp_plane_rotor(pga3d_plane a, pga3d_rotor b)
     return pga3d_flector(a.e0 * b.s, a.e1 * b.s + a.e3 * b.e31 - a.e2 * b.e12, a.e2 * b.s + a.e1 * b.e12 - a.e3 * b.e23, a.e3 * b.s + a.e2 * b.e23 - a.e1 * b.e31, a.e1 * b.e23 + a.e2 * b.e31 + a.e3 * b.e12, -(a.e0 * b.e23), -(a.e0 * b.e31), -(a.e0 * b.e12));
 }
 
-// gp_plane_translator = gp(a, b)
+// gp_plane_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 13 mul, 6 add
@@ -1083,7 +1083,7 @@ pga3d_flector pga3d_gp_plane_translator(pga3d_plane a, pga3d_translator b)
     return pga3d_flector(a.e0 * b.s - a.e1 * b.e01 - a.e2 * b.e02 - a.e3 * b.e03, a.e1 * b.s, a.e2 * b.s, a.e3 * b.s, 0.0, a.e2 * b.e03 - a.e3 * b.e02, a.e3 * b.e01 - a.e1 * b.e03, a.e1 * b.e02 - a.e2 * b.e01);
 }
 
-// gp_plane_motor = gp(a, b)
+// gp_plane_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 28 mul, 20 add
@@ -1092,7 +1092,7 @@ pga3d_flector pga3d_gp_plane_motor(pga3d_plane a, pga3d_motor b)
     return pga3d_flector(a.e0 * b.s - a.e1 * b.e01 - a.e2 * b.e02 - a.e3 * b.e03, a.e1 * b.s + a.e3 * b.e31 - a.e2 * b.e12, a.e2 * b.s + a.e1 * b.e12 - a.e3 * b.e23, a.e3 * b.s + a.e2 * b.e23 - a.e1 * b.e31, a.e1 * b.e23 + a.e2 * b.e31 + a.e3 * b.e12, a.e2 * b.e03 + a.e1 * b.e0123 - a.e0 * b.e23 - a.e3 * b.e02, a.e3 * b.e01 + a.e2 * b.e0123 - a.e0 * b.e31 - a.e1 * b.e03, a.e1 * b.e02 + a.e3 * b.e0123 - a.e0 * b.e12 - a.e2 * b.e01);
 }
 
-// gp_line_plane = gp(a, b)
+// gp_line_plane = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 21 mul, 13 add
@@ -1101,7 +1101,7 @@ pga3d_flector pga3d_gp_line_plane(pga3d_line a, pga3d_plane b)
     return pga3d_flector(a.e01 * b.e1 + a.e02 * b.e2 + a.e03 * b.e3, a.e12 * b.e2 - a.e31 * b.e3, a.e23 * b.e3 - a.e12 * b.e1, a.e31 * b.e1 - a.e23 * b.e2, a.e23 * b.e1 + a.e31 * b.e2 + a.e12 * b.e3, a.e03 * b.e2 - a.e23 * b.e0 - a.e02 * b.e3, a.e01 * b.e3 - a.e31 * b.e0 - a.e03 * b.e1, a.e02 * b.e1 - a.e12 * b.e0 - a.e01 * b.e2);
 }
 
-// gp_line_line = gp(a, b)
+// gp_line_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 27 mul, 19 add, 1 neg
@@ -1110,7 +1110,7 @@ pga3d_motor pga3d_gp_line_line(pga3d_line a, pga3d_line b)
     return pga3d_motor(-(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12), a.e12 * b.e31 - a.e31 * b.e12, a.e23 * b.e12 - a.e12 * b.e23, a.e31 * b.e23 - a.e23 * b.e31, a.e03 * b.e31 + a.e12 * b.e02 - a.e02 * b.e12 - a.e31 * b.e03, a.e01 * b.e12 + a.e23 * b.e03 - a.e03 * b.e23 - a.e12 * b.e01, a.e02 * b.e23 + a.e31 * b.e01 - a.e01 * b.e31 - a.e23 * b.e02, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// gp_line_point = gp(a, b)
+// gp_line_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 15 mul, 8 add, 3 neg
@@ -1119,7 +1119,7 @@ pga3d_flector pga3d_gp_line_point(pga3d_line a, pga3d_point b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, -(a.e23 * b.e123), -(a.e31 * b.e123), -(a.e12 * b.e123), 0.0, a.e12 * b.e013 - a.e01 * b.e123 - a.e31 * b.e021, a.e23 * b.e021 - a.e02 * b.e123 - a.e12 * b.e032, a.e31 * b.e032 - a.e03 * b.e123 - a.e23 * b.e013);
 }
 
-// gp_line_direction = gp(a, b)
+// gp_line_direction = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 9 mul, 5 add
@@ -1128,7 +1128,7 @@ pga3d_flector pga3d_gp_line_direction(pga3d_line a, pga3d_direction b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, 0.0, 0.0, 0.0, 0.0, a.e12 * b.e013 - a.e31 * b.e021, a.e23 * b.e021 - a.e12 * b.e032, a.e31 * b.e032 - a.e23 * b.e013);
 }
 
-// gp_line_rotor = gp(a, b)
+// gp_line_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 24 mul, 16 add, 1 neg
@@ -1137,7 +1137,7 @@ pga3d_motor pga3d_gp_line_rotor(pga3d_line a, pga3d_rotor b)
     return pga3d_motor(-(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12), a.e23 * b.s + a.e12 * b.e31 - a.e31 * b.e12, a.e31 * b.s + a.e23 * b.e12 - a.e12 * b.e23, a.e12 * b.s + a.e31 * b.e23 - a.e23 * b.e31, a.e01 * b.s + a.e03 * b.e31 - a.e02 * b.e12, a.e02 * b.s + a.e01 * b.e12 - a.e03 * b.e23, a.e03 * b.s + a.e02 * b.e23 - a.e01 * b.e31, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12);
 }
 
-// gp_line_translator = gp(a, b)
+// gp_line_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 15 mul, 8 add
@@ -1146,7 +1146,7 @@ pga3d_motor pga3d_gp_line_translator(pga3d_line a, pga3d_translator b)
     return pga3d_motor(0.0, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.e01 * b.s + a.e12 * b.e02 - a.e31 * b.e03, a.e02 * b.s + a.e23 * b.e03 - a.e12 * b.e01, a.e03 * b.s + a.e31 * b.e01 - a.e23 * b.e02, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// gp_line_motor = gp(a, b)
+// gp_line_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 36 mul, 28 add, 1 neg
@@ -1155,7 +1155,7 @@ pga3d_motor pga3d_gp_line_motor(pga3d_line a, pga3d_motor b)
     return pga3d_motor(-(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12), a.e23 * b.s + a.e12 * b.e31 - a.e31 * b.e12, a.e31 * b.s + a.e23 * b.e12 - a.e12 * b.e23, a.e12 * b.s + a.e31 * b.e23 - a.e23 * b.e31, a.e01 * b.s + a.e03 * b.e31 + a.e12 * b.e02 - a.e02 * b.e12 - a.e31 * b.e03 - a.e23 * b.e0123, a.e02 * b.s + a.e01 * b.e12 + a.e23 * b.e03 - a.e03 * b.e23 - a.e12 * b.e01 - a.e31 * b.e0123, a.e03 * b.s + a.e02 * b.e23 + a.e31 * b.e01 - a.e01 * b.e31 - a.e23 * b.e02 - a.e12 * b.e0123, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// gp_point_plane = gp(a, b)
+// gp_point_plane = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 13 mul, 6 add, 1 neg
@@ -1164,7 +1164,7 @@ pga3d_motor pga3d_gp_point_plane(pga3d_point a, pga3d_plane b)
     return pga3d_motor(0.0, a.e123 * b.e1, a.e123 * b.e2, a.e123 * b.e3, a.e013 * b.e3 - a.e021 * b.e2, a.e021 * b.e1 - a.e032 * b.e3, a.e032 * b.e2 - a.e013 * b.e1, -(a.e123 * b.e0 + a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3));
 }
 
-// gp_point_line = gp(a, b)
+// gp_point_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 15 mul, 8 add, 3 neg
@@ -1173,7 +1173,7 @@ pga3d_flector pga3d_gp_point_line(pga3d_point a, pga3d_line b)
     return pga3d_flector(a.e032 * b.e23 + a.e013 * b.e31 + a.e021 * b.e12, -(a.e123 * b.e23), -(a.e123 * b.e31), -(a.e123 * b.e12), 0.0, a.e021 * b.e31 + a.e123 * b.e01 - a.e013 * b.e12, a.e032 * b.e12 + a.e123 * b.e02 - a.e021 * b.e23, a.e013 * b.e23 + a.e123 * b.e03 - a.e032 * b.e31);
 }
 
-// gp_point_point = gp(a, b)
+// gp_point_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add, 1 neg
@@ -1182,7 +1182,7 @@ pga3d_translator pga3d_gp_point_point(pga3d_point a, pga3d_point b)
     return pga3d_translator(-(a.e123 * b.e123), a.e032 * b.e123 - a.e123 * b.e032, a.e013 * b.e123 - a.e123 * b.e013, a.e021 * b.e123 - a.e123 * b.e021);
 }
 
-// gp_point_direction = gp(a, b)
+// gp_point_direction = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 3 mul, 3 neg
@@ -1191,7 +1191,7 @@ pga3d_translator pga3d_gp_point_direction(pga3d_point a, pga3d_direction b)
     return pga3d_translator(0.0, -(a.e123 * b.e032), -(a.e123 * b.e013), -(a.e123 * b.e021));
 }
 
-// gp_point_rotor = gp(a, b)
+// gp_point_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 3 neg
@@ -1200,7 +1200,7 @@ pga3d_flector pga3d_gp_point_rotor(pga3d_point a, pga3d_rotor b)
     return pga3d_flector(a.e032 * b.e23 + a.e013 * b.e31 + a.e021 * b.e12, -(a.e123 * b.e23), -(a.e123 * b.e31), -(a.e123 * b.e12), a.e123 * b.s, a.e032 * b.s + a.e021 * b.e31 - a.e013 * b.e12, a.e013 * b.s + a.e032 * b.e12 - a.e021 * b.e23, a.e021 * b.s + a.e013 * b.e23 - a.e032 * b.e31);
 }
 
-// gp_point_translator = gp(a, b)
+// gp_point_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -1209,7 +1209,7 @@ pga3d_point pga3d_gp_point_translator(pga3d_point a, pga3d_translator b)
     return pga3d_point(a.e123 * b.s, a.e032 * b.s + a.e123 * b.e01, a.e013 * b.s + a.e123 * b.e02, a.e021 * b.s + a.e123 * b.e03);
 }
 
-// gp_point_motor = gp(a, b)
+// gp_point_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 20 mul, 12 add, 3 neg
@@ -1218,7 +1218,7 @@ pga3d_flector pga3d_gp_point_motor(pga3d_point a, pga3d_motor b)
     return pga3d_flector(a.e032 * b.e23 + a.e013 * b.e31 + a.e021 * b.e12 + a.e123 * b.e0123, -(a.e123 * b.e23), -(a.e123 * b.e31), -(a.e123 * b.e12), a.e123 * b.s, a.e032 * b.s + a.e021 * b.e31 + a.e123 * b.e01 - a.e013 * b.e12, a.e013 * b.s + a.e032 * b.e12 + a.e123 * b.e02 - a.e021 * b.e23, a.e021 * b.s + a.e013 * b.e23 + a.e123 * b.e03 - a.e032 * b.e31);
 }
 
-// gp_direction_plane = gp(a, b)
+// gp_direction_plane = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 9 mul, 5 add, 1 neg
@@ -1227,7 +1227,7 @@ pga3d_motor pga3d_gp_direction_plane(pga3d_direction a, pga3d_plane b)
     return pga3d_motor(0.0, 0.0, 0.0, 0.0, a.e013 * b.e3 - a.e021 * b.e2, a.e021 * b.e1 - a.e032 * b.e3, a.e032 * b.e2 - a.e013 * b.e1, -(a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3));
 }
 
-// gp_direction_line = gp(a, b)
+// gp_direction_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 9 mul, 5 add
@@ -1236,7 +1236,7 @@ pga3d_flector pga3d_gp_direction_line(pga3d_direction a, pga3d_line b)
     return pga3d_flector(a.e032 * b.e23 + a.e013 * b.e31 + a.e021 * b.e12, 0.0, 0.0, 0.0, 0.0, a.e021 * b.e31 - a.e013 * b.e12, a.e032 * b.e12 - a.e021 * b.e23, a.e013 * b.e23 - a.e032 * b.e31);
 }
 
-// gp_direction_point = gp(a, b)
+// gp_direction_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1245,7 +1245,7 @@ pga3d_translator pga3d_gp_direction_point(pga3d_direction a, pga3d_point b)
     return pga3d_translator(0.0, a.e032 * b.e123, a.e013 * b.e123, a.e021 * b.e123);
 }
 
-// gp_direction_rotor = gp(a, b)
+// gp_direction_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add
@@ -1254,7 +1254,7 @@ pga3d_flector pga3d_gp_direction_rotor(pga3d_direction a, pga3d_rotor b)
     return pga3d_flector(a.e032 * b.e23 + a.e013 * b.e31 + a.e021 * b.e12, 0.0, 0.0, 0.0, 0.0, a.e032 * b.s + a.e021 * b.e31 - a.e013 * b.e12, a.e013 * b.s + a.e032 * b.e12 - a.e021 * b.e23, a.e021 * b.s + a.e013 * b.e23 - a.e032 * b.e31);
 }
 
-// gp_direction_translator = gp(a, b)
+// gp_direction_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1263,7 +1263,7 @@ pga3d_direction pga3d_gp_direction_translator(pga3d_direction a, pga3d_translato
     return pga3d_direction(a.e032 * b.s, a.e013 * b.s, a.e021 * b.s);
 }
 
-// gp_direction_motor = gp(a, b)
+// gp_direction_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add
@@ -1272,7 +1272,7 @@ pga3d_flector pga3d_gp_direction_motor(pga3d_direction a, pga3d_motor b)
     return pga3d_flector(a.e032 * b.e23 + a.e013 * b.e31 + a.e021 * b.e12, 0.0, 0.0, 0.0, 0.0, a.e032 * b.s + a.e021 * b.e31 - a.e013 * b.e12, a.e013 * b.s + a.e032 * b.e12 - a.e021 * b.e23, a.e021 * b.s + a.e013 * b.e23 - a.e032 * b.e31);
 }
 
-// gp_rotor_plane = gp(a, b)
+// gp_rotor_plane = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 3 neg
@@ -1281,7 +1281,7 @@ pga3d_flector pga3d_gp_rotor_plane(pga3d_rotor a, pga3d_plane b)
     return pga3d_flector(a.s * b.e0, a.s * b.e1 + a.e12 * b.e2 - a.e31 * b.e3, a.s * b.e2 + a.e23 * b.e3 - a.e12 * b.e1, a.e31 * b.e1 + a.s * b.e3 - a.e23 * b.e2, a.e23 * b.e1 + a.e31 * b.e2 + a.e12 * b.e3, -(a.e23 * b.e0), -(a.e31 * b.e0), -(a.e12 * b.e0));
 }
 
-// gp_rotor_line = gp(a, b)
+// gp_rotor_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 24 mul, 16 add, 1 neg
@@ -1290,7 +1290,7 @@ pga3d_motor pga3d_gp_rotor_line(pga3d_rotor a, pga3d_line b)
     return pga3d_motor(-(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12), a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12, a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23, a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31, a.s * b.e01 + a.e12 * b.e02 - a.e31 * b.e03, a.s * b.e02 + a.e23 * b.e03 - a.e12 * b.e01, a.e31 * b.e01 + a.s * b.e03 - a.e23 * b.e02, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// gp_rotor_point = gp(a, b)
+// gp_rotor_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 3 neg
@@ -1299,7 +1299,7 @@ pga3d_flector pga3d_gp_rotor_point(pga3d_rotor a, pga3d_point b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, -(a.e23 * b.e123), -(a.e31 * b.e123), -(a.e12 * b.e123), a.s * b.e123, a.s * b.e032 + a.e12 * b.e013 - a.e31 * b.e021, a.s * b.e013 + a.e23 * b.e021 - a.e12 * b.e032, a.e31 * b.e032 + a.s * b.e021 - a.e23 * b.e013);
 }
 
-// gp_rotor_direction = gp(a, b)
+// gp_rotor_direction = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add
@@ -1308,7 +1308,7 @@ pga3d_flector pga3d_gp_rotor_direction(pga3d_rotor a, pga3d_direction b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, 0.0, 0.0, 0.0, 0.0, a.s * b.e032 + a.e12 * b.e013 - a.e31 * b.e021, a.s * b.e013 + a.e23 * b.e021 - a.e12 * b.e032, a.e31 * b.e032 + a.s * b.e021 - a.e23 * b.e013);
 }
 
-// gp_rotor_rotor = gp(a, b)
+// gp_rotor_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 12 add
@@ -1317,7 +1317,7 @@ pga3d_rotor pga3d_gp_rotor_rotor(pga3d_rotor a, pga3d_rotor b)
     return pga3d_rotor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.e23 * b.s + a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12, a.e31 * b.s + a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23, a.e12 * b.s + a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31);
 }
 
-// gp_rotor_translator = gp(a, b)
+// gp_rotor_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add
@@ -1326,7 +1326,7 @@ pga3d_motor pga3d_gp_rotor_translator(pga3d_rotor a, pga3d_translator b)
     return pga3d_motor(a.s * b.s, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.s * b.e01 + a.e12 * b.e02 - a.e31 * b.e03, a.s * b.e02 + a.e23 * b.e03 - a.e12 * b.e01, a.e31 * b.e01 + a.s * b.e03 - a.e23 * b.e02, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// gp_rotor_motor = gp(a, b)
+// gp_rotor_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 32 mul, 24 add
@@ -1335,7 +1335,7 @@ pga3d_motor pga3d_gp_rotor_motor(pga3d_rotor a, pga3d_motor b)
     return pga3d_motor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.e23 * b.s + a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12, a.e31 * b.s + a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23, a.e12 * b.s + a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31, a.s * b.e01 + a.e12 * b.e02 - a.e31 * b.e03 - a.e23 * b.e0123, a.s * b.e02 + a.e23 * b.e03 - a.e12 * b.e01 - a.e31 * b.e0123, a.e31 * b.e01 + a.s * b.e03 - a.e23 * b.e02 - a.e12 * b.e0123, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03 + a.s * b.e0123);
 }
 
-// gp_translator_plane = gp(a, b)
+// gp_translator_plane = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 13 mul, 6 add
@@ -1344,7 +1344,7 @@ pga3d_flector pga3d_gp_translator_plane(pga3d_translator a, pga3d_plane b)
     return pga3d_flector(a.s * b.e0 + a.e01 * b.e1 + a.e02 * b.e2 + a.e03 * b.e3, a.s * b.e1, a.s * b.e2, a.s * b.e3, 0.0, a.e03 * b.e2 - a.e02 * b.e3, a.e01 * b.e3 - a.e03 * b.e1, a.e02 * b.e1 - a.e01 * b.e2);
 }
 
-// gp_translator_line = gp(a, b)
+// gp_translator_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 15 mul, 8 add
@@ -1353,7 +1353,7 @@ pga3d_motor pga3d_gp_translator_line(pga3d_translator a, pga3d_line b)
     return pga3d_motor(0.0, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.e03 * b.e31 + a.s * b.e01 - a.e02 * b.e12, a.e01 * b.e12 + a.s * b.e02 - a.e03 * b.e23, a.e02 * b.e23 + a.s * b.e03 - a.e01 * b.e31, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12);
 }
 
-// gp_translator_point = gp(a, b)
+// gp_translator_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -1362,7 +1362,7 @@ pga3d_point pga3d_gp_translator_point(pga3d_translator a, pga3d_point b)
     return pga3d_point(a.s * b.e123, a.s * b.e032 - a.e01 * b.e123, a.s * b.e013 - a.e02 * b.e123, a.s * b.e021 - a.e03 * b.e123);
 }
 
-// gp_translator_direction = gp(a, b)
+// gp_translator_direction = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1371,7 +1371,7 @@ pga3d_direction pga3d_gp_translator_direction(pga3d_translator a, pga3d_directio
     return pga3d_direction(a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// gp_translator_rotor = gp(a, b)
+// gp_translator_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add
@@ -1380,7 +1380,7 @@ pga3d_motor pga3d_gp_translator_rotor(pga3d_translator a, pga3d_rotor b)
     return pga3d_motor(a.s * b.s, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.e01 * b.s + a.e03 * b.e31 - a.e02 * b.e12, a.e02 * b.s + a.e01 * b.e12 - a.e03 * b.e23, a.e03 * b.s + a.e02 * b.e23 - a.e01 * b.e31, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12);
 }
 
-// gp_translator_translator = gp(a, b)
+// gp_translator_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -1389,7 +1389,7 @@ pga3d_translator pga3d_gp_translator_translator(pga3d_translator a, pga3d_transl
     return pga3d_translator(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03);
 }
 
-// gp_translator_motor = gp(a, b)
+// gp_translator_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 20 mul, 12 add
@@ -1398,7 +1398,7 @@ pga3d_motor pga3d_gp_translator_motor(pga3d_translator a, pga3d_motor b)
     return pga3d_motor(a.s * b.s, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.e01 * b.s + a.e03 * b.e31 + a.s * b.e01 - a.e02 * b.e12, a.e02 * b.s + a.e01 * b.e12 + a.s * b.e02 - a.e03 * b.e23, a.e03 * b.s + a.e02 * b.e23 + a.s * b.e03 - a.e01 * b.e31, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.s * b.e0123);
 }
 
-// gp_motor_plane = gp(a, b)
+// gp_motor_plane = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 28 mul, 20 add
@@ -1407,7 +1407,7 @@ pga3d_flector pga3d_gp_motor_plane(pga3d_motor a, pga3d_plane b)
     return pga3d_flector(a.s * b.e0 + a.e01 * b.e1 + a.e02 * b.e2 + a.e03 * b.e3, a.s * b.e1 + a.e12 * b.e2 - a.e31 * b.e3, a.s * b.e2 + a.e23 * b.e3 - a.e12 * b.e1, a.e31 * b.e1 + a.s * b.e3 - a.e23 * b.e2, a.e23 * b.e1 + a.e31 * b.e2 + a.e12 * b.e3, a.e03 * b.e2 - a.e23 * b.e0 - a.e0123 * b.e1 - a.e02 * b.e3, a.e01 * b.e3 - a.e31 * b.e0 - a.e03 * b.e1 - a.e0123 * b.e2, a.e02 * b.e1 - a.e12 * b.e0 - a.e01 * b.e2 - a.e0123 * b.e3);
 }
 
-// gp_motor_line = gp(a, b)
+// gp_motor_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 36 mul, 28 add, 1 neg
@@ -1416,7 +1416,7 @@ pga3d_motor pga3d_gp_motor_line(pga3d_motor a, pga3d_line b)
     return pga3d_motor(-(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12), a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12, a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23, a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31, a.e03 * b.e31 + a.s * b.e01 + a.e12 * b.e02 - a.e0123 * b.e23 - a.e02 * b.e12 - a.e31 * b.e03, a.e01 * b.e12 + a.s * b.e02 + a.e23 * b.e03 - a.e03 * b.e23 - a.e0123 * b.e31 - a.e12 * b.e01, a.e02 * b.e23 + a.e31 * b.e01 + a.s * b.e03 - a.e01 * b.e31 - a.e0123 * b.e12 - a.e23 * b.e02, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// gp_motor_point = gp(a, b)
+// gp_motor_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 20 mul, 12 add, 3 neg
@@ -1425,7 +1425,7 @@ pga3d_flector pga3d_gp_motor_point(pga3d_motor a, pga3d_point b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021 - a.e0123 * b.e123, -(a.e23 * b.e123), -(a.e31 * b.e123), -(a.e12 * b.e123), a.s * b.e123, a.s * b.e032 + a.e12 * b.e013 - a.e01 * b.e123 - a.e31 * b.e021, a.s * b.e013 + a.e23 * b.e021 - a.e02 * b.e123 - a.e12 * b.e032, a.e31 * b.e032 + a.s * b.e021 - a.e03 * b.e123 - a.e23 * b.e013);
 }
 
-// gp_motor_direction = gp(a, b)
+// gp_motor_direction = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add
@@ -1434,7 +1434,7 @@ pga3d_flector pga3d_gp_motor_direction(pga3d_motor a, pga3d_direction b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, 0.0, 0.0, 0.0, 0.0, a.s * b.e032 + a.e12 * b.e013 - a.e31 * b.e021, a.s * b.e013 + a.e23 * b.e021 - a.e12 * b.e032, a.e31 * b.e032 + a.s * b.e021 - a.e23 * b.e013);
 }
 
-// gp_motor_rotor = gp(a, b)
+// gp_motor_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 32 mul, 24 add
@@ -1443,7 +1443,7 @@ pga3d_motor pga3d_gp_motor_rotor(pga3d_motor a, pga3d_rotor b)
     return pga3d_motor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.e23 * b.s + a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12, a.e31 * b.s + a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23, a.e12 * b.s + a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31, a.e01 * b.s + a.e03 * b.e31 - a.e0123 * b.e23 - a.e02 * b.e12, a.e02 * b.s + a.e01 * b.e12 - a.e03 * b.e23 - a.e0123 * b.e31, a.e03 * b.s + a.e02 * b.e23 - a.e01 * b.e31 - a.e0123 * b.e12, a.e0123 * b.s + a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12);
 }
 
-// gp_motor_translator = gp(a, b)
+// gp_motor_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 20 mul, 12 add
@@ -1452,7 +1452,7 @@ pga3d_motor pga3d_gp_motor_translator(pga3d_motor a, pga3d_translator b)
     return pga3d_motor(a.s * b.s, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.e01 * b.s + a.s * b.e01 + a.e12 * b.e02 - a.e31 * b.e03, a.e02 * b.s + a.s * b.e02 + a.e23 * b.e03 - a.e12 * b.e01, a.e03 * b.s + a.e31 * b.e01 + a.s * b.e03 - a.e23 * b.e02, a.e0123 * b.s + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// gp_motor_motor = gp(a, b)
+// gp_motor_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 48 mul, 40 add
@@ -1461,7 +1461,7 @@ pga3d_motor pga3d_gp_motor_motor(pga3d_motor a, pga3d_motor b)
     return pga3d_motor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.e23 * b.s + a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12, a.e31 * b.s + a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23, a.e12 * b.s + a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31, a.e01 * b.s + a.e03 * b.e31 + a.s * b.e01 + a.e12 * b.e02 - a.e0123 * b.e23 - a.e02 * b.e12 - a.e31 * b.e03 - a.e23 * b.e0123, a.e02 * b.s + a.e01 * b.e12 + a.s * b.e02 + a.e23 * b.e03 - a.e03 * b.e23 - a.e0123 * b.e31 - a.e12 * b.e01 - a.e31 * b.e0123, a.e03 * b.s + a.e02 * b.e23 + a.e31 * b.e01 + a.s * b.e03 - a.e01 * b.e31 - a.e0123 * b.e12 - a.e23 * b.e02 - a.e12 * b.e0123, a.e0123 * b.s + a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03 + a.s * b.e0123);
 }
 
-// wedge_plane_plane = wedge(a, b)
+// wedge_plane_plane = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 12 mul, 6 add
@@ -1470,7 +1470,7 @@ pga3d_line pga3d_wedge_plane_plane(pga3d_plane a, pga3d_plane b)
     return pga3d_line(a.e2 * b.e3 - a.e3 * b.e2, a.e3 * b.e1 - a.e1 * b.e3, a.e1 * b.e2 - a.e2 * b.e1, a.e0 * b.e1 - a.e1 * b.e0, a.e0 * b.e2 - a.e2 * b.e0, a.e0 * b.e3 - a.e3 * b.e0);
 }
 
-// wedge_plane_line = wedge(a, b)
+// wedge_plane_line = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add
@@ -1479,7 +1479,7 @@ pga3d_point pga3d_wedge_plane_line(pga3d_plane a, pga3d_line b)
     return pga3d_point(a.e1 * b.e23 + a.e2 * b.e31 + a.e3 * b.e12, a.e2 * b.e03 - a.e0 * b.e23 - a.e3 * b.e02, a.e3 * b.e01 - a.e0 * b.e31 - a.e1 * b.e03, a.e1 * b.e02 - a.e0 * b.e12 - a.e2 * b.e01);
 }
 
-// wedge_plane_point = wedge(a, b)
+// wedge_plane_point = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add
@@ -1488,7 +1488,7 @@ pga3d_pseudoscalar pga3d_wedge_plane_point(pga3d_plane a, pga3d_point b)
     return pga3d_pseudoscalar(a.e0 * b.e123 + a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021);
 }
 
-// wedge_plane_direction = wedge(a, b)
+// wedge_plane_direction = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1497,7 +1497,7 @@ pga3d_pseudoscalar pga3d_wedge_plane_direction(pga3d_plane a, pga3d_direction b)
     return pga3d_pseudoscalar(a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021);
 }
 
-// wedge_plane_rotor = wedge(a, b)
+// wedge_plane_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 10 mul, 2 add, 3 neg
@@ -1506,7 +1506,7 @@ pga3d_flector pga3d_wedge_plane_rotor(pga3d_plane a, pga3d_rotor b)
     return pga3d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e3 * b.s, a.e1 * b.e23 + a.e2 * b.e31 + a.e3 * b.e12, -(a.e0 * b.e23), -(a.e0 * b.e31), -(a.e0 * b.e12));
 }
 
-// wedge_plane_translator = wedge(a, b)
+// wedge_plane_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 10 mul, 3 add
@@ -1515,7 +1515,7 @@ pga3d_flector pga3d_wedge_plane_translator(pga3d_plane a, pga3d_translator b)
     return pga3d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e3 * b.s, 0.0, a.e2 * b.e03 - a.e3 * b.e02, a.e3 * b.e01 - a.e1 * b.e03, a.e1 * b.e02 - a.e2 * b.e01);
 }
 
-// wedge_plane_motor = wedge(a, b)
+// wedge_plane_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add
@@ -1524,7 +1524,7 @@ pga3d_flector pga3d_wedge_plane_motor(pga3d_plane a, pga3d_motor b)
     return pga3d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e3 * b.s, a.e1 * b.e23 + a.e2 * b.e31 + a.e3 * b.e12, a.e2 * b.e03 - a.e0 * b.e23 - a.e3 * b.e02, a.e3 * b.e01 - a.e0 * b.e31 - a.e1 * b.e03, a.e1 * b.e02 - a.e0 * b.e12 - a.e2 * b.e01);
 }
 
-// wedge_line_plane = wedge(a, b)
+// wedge_line_plane = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add
@@ -1533,7 +1533,7 @@ pga3d_point pga3d_wedge_line_plane(pga3d_line a, pga3d_plane b)
     return pga3d_point(a.e23 * b.e1 + a.e31 * b.e2 + a.e12 * b.e3, a.e03 * b.e2 - a.e23 * b.e0 - a.e02 * b.e3, a.e01 * b.e3 - a.e31 * b.e0 - a.e03 * b.e1, a.e02 * b.e1 - a.e12 * b.e0 - a.e01 * b.e2);
 }
 
-// wedge_line_line = wedge(a, b)
+// wedge_line_line = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul, 5 add
@@ -1542,7 +1542,7 @@ pga3d_pseudoscalar pga3d_wedge_line_line(pga3d_line a, pga3d_line b)
     return pga3d_pseudoscalar(a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// wedge_line_rotor = wedge(a, b)
+// wedge_line_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 9 mul, 2 add
@@ -1551,7 +1551,7 @@ pga3d_motor pga3d_wedge_line_rotor(pga3d_line a, pga3d_rotor b)
     return pga3d_motor(0.0, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12);
 }
 
-// wedge_line_translator = wedge(a, b)
+// wedge_line_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 9 mul, 2 add
@@ -1560,7 +1560,7 @@ pga3d_motor pga3d_wedge_line_translator(pga3d_line a, pga3d_translator b)
     return pga3d_motor(0.0, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// wedge_line_motor = wedge(a, b)
+// wedge_line_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add
@@ -1569,7 +1569,7 @@ pga3d_motor pga3d_wedge_line_motor(pga3d_line a, pga3d_motor b)
     return pga3d_motor(0.0, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// wedge_point_plane = wedge(a, b)
+// wedge_point_plane = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add, 1 neg
@@ -1578,7 +1578,7 @@ pga3d_pseudoscalar pga3d_wedge_point_plane(pga3d_point a, pga3d_plane b)
     return pga3d_pseudoscalar(-(a.e123 * b.e0 + a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3));
 }
 
-// wedge_point_rotor = wedge(a, b)
+// wedge_point_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1587,7 +1587,7 @@ pga3d_point pga3d_wedge_point_rotor(pga3d_point a, pga3d_rotor b)
     return pga3d_point(a.e123 * b.s, a.e032 * b.s, a.e013 * b.s, a.e021 * b.s);
 }
 
-// wedge_point_translator = wedge(a, b)
+// wedge_point_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1596,7 +1596,7 @@ pga3d_point pga3d_wedge_point_translator(pga3d_point a, pga3d_translator b)
     return pga3d_point(a.e123 * b.s, a.e032 * b.s, a.e013 * b.s, a.e021 * b.s);
 }
 
-// wedge_point_motor = wedge(a, b)
+// wedge_point_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1605,7 +1605,7 @@ pga3d_point pga3d_wedge_point_motor(pga3d_point a, pga3d_motor b)
     return pga3d_point(a.e123 * b.s, a.e032 * b.s, a.e013 * b.s, a.e021 * b.s);
 }
 
-// wedge_direction_plane = wedge(a, b)
+// wedge_direction_plane = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add, 1 neg
@@ -1614,7 +1614,7 @@ pga3d_pseudoscalar pga3d_wedge_direction_plane(pga3d_direction a, pga3d_plane b)
     return pga3d_pseudoscalar(-(a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3));
 }
 
-// wedge_direction_rotor = wedge(a, b)
+// wedge_direction_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1623,7 +1623,7 @@ pga3d_direction pga3d_wedge_direction_rotor(pga3d_direction a, pga3d_rotor b)
     return pga3d_direction(a.e032 * b.s, a.e013 * b.s, a.e021 * b.s);
 }
 
-// wedge_direction_translator = wedge(a, b)
+// wedge_direction_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1632,7 +1632,7 @@ pga3d_direction pga3d_wedge_direction_translator(pga3d_direction a, pga3d_transl
     return pga3d_direction(a.e032 * b.s, a.e013 * b.s, a.e021 * b.s);
 }
 
-// wedge_direction_motor = wedge(a, b)
+// wedge_direction_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1641,7 +1641,7 @@ pga3d_direction pga3d_wedge_direction_motor(pga3d_direction a, pga3d_motor b)
     return pga3d_direction(a.e032 * b.s, a.e013 * b.s, a.e021 * b.s);
 }
 
-// wedge_rotor_plane = wedge(a, b)
+// wedge_rotor_plane = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 10 mul, 2 add, 3 neg
@@ -1650,7 +1650,7 @@ pga3d_flector pga3d_wedge_rotor_plane(pga3d_rotor a, pga3d_plane b)
     return pga3d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3, a.e23 * b.e1 + a.e31 * b.e2 + a.e12 * b.e3, -(a.e23 * b.e0), -(a.e31 * b.e0), -(a.e12 * b.e0));
 }
 
-// wedge_rotor_line = wedge(a, b)
+// wedge_rotor_line = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 9 mul, 2 add
@@ -1659,7 +1659,7 @@ pga3d_motor pga3d_wedge_rotor_line(pga3d_rotor a, pga3d_line b)
     return pga3d_motor(0.0, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// wedge_rotor_point = wedge(a, b)
+// wedge_rotor_point = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1668,7 +1668,7 @@ pga3d_point pga3d_wedge_rotor_point(pga3d_rotor a, pga3d_point b)
     return pga3d_point(a.s * b.e123, a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// wedge_rotor_direction = wedge(a, b)
+// wedge_rotor_direction = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1677,7 +1677,7 @@ pga3d_direction pga3d_wedge_rotor_direction(pga3d_rotor a, pga3d_direction b)
     return pga3d_direction(a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// wedge_rotor_rotor = wedge(a, b)
+// wedge_rotor_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -1686,7 +1686,7 @@ pga3d_rotor pga3d_wedge_rotor_rotor(pga3d_rotor a, pga3d_rotor b)
     return pga3d_rotor(a.s * b.s, a.e23 * b.s + a.s * b.e23, a.e31 * b.s + a.s * b.e31, a.e12 * b.s + a.s * b.e12);
 }
 
-// wedge_rotor_translator = wedge(a, b)
+// wedge_rotor_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 10 mul, 2 add
@@ -1695,7 +1695,7 @@ pga3d_motor pga3d_wedge_rotor_translator(pga3d_rotor a, pga3d_translator b)
     return pga3d_motor(a.s * b.s, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// wedge_rotor_motor = wedge(a, b)
+// wedge_rotor_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 14 mul, 6 add
@@ -1704,7 +1704,7 @@ pga3d_motor pga3d_wedge_rotor_motor(pga3d_rotor a, pga3d_motor b)
     return pga3d_motor(a.s * b.s, a.e23 * b.s + a.s * b.e23, a.e31 * b.s + a.s * b.e31, a.e12 * b.s + a.s * b.e12, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03 + a.s * b.e0123);
 }
 
-// wedge_translator_plane = wedge(a, b)
+// wedge_translator_plane = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 10 mul, 3 add
@@ -1713,7 +1713,7 @@ pga3d_flector pga3d_wedge_translator_plane(pga3d_translator a, pga3d_plane b)
     return pga3d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3, 0.0, a.e03 * b.e2 - a.e02 * b.e3, a.e01 * b.e3 - a.e03 * b.e1, a.e02 * b.e1 - a.e01 * b.e2);
 }
 
-// wedge_translator_line = wedge(a, b)
+// wedge_translator_line = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 9 mul, 2 add
@@ -1722,7 +1722,7 @@ pga3d_motor pga3d_wedge_translator_line(pga3d_translator a, pga3d_line b)
     return pga3d_motor(0.0, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12);
 }
 
-// wedge_translator_point = wedge(a, b)
+// wedge_translator_point = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1731,7 +1731,7 @@ pga3d_point pga3d_wedge_translator_point(pga3d_translator a, pga3d_point b)
     return pga3d_point(a.s * b.e123, a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// wedge_translator_direction = wedge(a, b)
+// wedge_translator_direction = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1740,7 +1740,7 @@ pga3d_direction pga3d_wedge_translator_direction(pga3d_translator a, pga3d_direc
     return pga3d_direction(a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// wedge_translator_rotor = wedge(a, b)
+// wedge_translator_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 10 mul, 2 add
@@ -1749,7 +1749,7 @@ pga3d_motor pga3d_wedge_translator_rotor(pga3d_translator a, pga3d_rotor b)
     return pga3d_motor(a.s * b.s, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12);
 }
 
-// wedge_translator_translator = wedge(a, b)
+// wedge_translator_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -1758,7 +1758,7 @@ pga3d_translator pga3d_wedge_translator_translator(pga3d_translator a, pga3d_tra
     return pga3d_translator(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03);
 }
 
-// wedge_translator_motor = wedge(a, b)
+// wedge_translator_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 14 mul, 6 add
@@ -1767,7 +1767,7 @@ pga3d_motor pga3d_wedge_translator_motor(pga3d_translator a, pga3d_motor b)
     return pga3d_motor(a.s * b.s, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.s * b.e0123);
 }
 
-// wedge_motor_plane = wedge(a, b)
+// wedge_motor_plane = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add
@@ -1776,7 +1776,7 @@ pga3d_flector pga3d_wedge_motor_plane(pga3d_motor a, pga3d_plane b)
     return pga3d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3, a.e23 * b.e1 + a.e31 * b.e2 + a.e12 * b.e3, a.e03 * b.e2 - a.e23 * b.e0 - a.e02 * b.e3, a.e01 * b.e3 - a.e31 * b.e0 - a.e03 * b.e1, a.e02 * b.e1 - a.e12 * b.e0 - a.e01 * b.e2);
 }
 
-// wedge_motor_line = wedge(a, b)
+// wedge_motor_line = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add
@@ -1785,7 +1785,7 @@ pga3d_motor pga3d_wedge_motor_line(pga3d_motor a, pga3d_line b)
     return pga3d_motor(0.0, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// wedge_motor_point = wedge(a, b)
+// wedge_motor_point = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1794,7 +1794,7 @@ pga3d_point pga3d_wedge_motor_point(pga3d_motor a, pga3d_point b)
     return pga3d_point(a.s * b.e123, a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// wedge_motor_direction = wedge(a, b)
+// wedge_motor_direction = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1803,7 +1803,7 @@ pga3d_direction pga3d_wedge_motor_direction(pga3d_motor a, pga3d_direction b)
     return pga3d_direction(a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// wedge_motor_rotor = wedge(a, b)
+// wedge_motor_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 14 mul, 6 add
@@ -1812,7 +1812,7 @@ pga3d_motor pga3d_wedge_motor_rotor(pga3d_motor a, pga3d_rotor b)
     return pga3d_motor(a.s * b.s, a.e23 * b.s + a.s * b.e23, a.e31 * b.s + a.s * b.e31, a.e12 * b.s + a.s * b.e12, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e0123 * b.s + a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12);
 }
 
-// wedge_motor_translator = wedge(a, b)
+// wedge_motor_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 14 mul, 6 add
@@ -1821,7 +1821,7 @@ pga3d_motor pga3d_wedge_motor_translator(pga3d_motor a, pga3d_translator b)
     return pga3d_motor(a.s * b.s, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03, a.e0123 * b.s + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// wedge_motor_motor = wedge(a, b)
+// wedge_motor_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 21 mul, 13 add
@@ -1830,7 +1830,7 @@ pga3d_motor pga3d_wedge_motor_motor(pga3d_motor a, pga3d_motor b)
     return pga3d_motor(a.s * b.s, a.e23 * b.s + a.s * b.e23, a.e31 * b.s + a.s * b.e31, a.e12 * b.s + a.s * b.e12, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03, a.e0123 * b.s + a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03 + a.s * b.e0123);
 }
 
-// join_plane_point = join(a, b)
+// join_plane_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add
@@ -1839,7 +1839,7 @@ float pga3d_join_plane_point(pga3d_plane a, pga3d_point b)
     return a.e0 * b.e123 + a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021;
 }
 
-// join_plane_direction = join(a, b)
+// join_plane_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1848,7 +1848,7 @@ float pga3d_join_plane_direction(pga3d_plane a, pga3d_direction b)
     return a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021;
 }
 
-// join_plane_motor = join(a, b)
+// join_plane_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1857,7 +1857,7 @@ pga3d_plane pga3d_join_plane_motor(pga3d_plane a, pga3d_motor b)
     return pga3d_plane(a.e0 * b.e0123, a.e1 * b.e0123, a.e2 * b.e0123, a.e3 * b.e0123);
 }
 
-// join_line_line = join(a, b)
+// join_line_line = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 5 add
@@ -1866,7 +1866,7 @@ float pga3d_join_line_line(pga3d_line a, pga3d_line b)
     return a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03;
 }
 
-// join_line_point = join(a, b)
+// join_line_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add, 1 neg
@@ -1875,7 +1875,7 @@ pga3d_plane pga3d_join_line_point(pga3d_line a, pga3d_point b)
     return pga3d_plane(-(a.e01 * b.e032 + a.e02 * b.e013 + a.e03 * b.e021), a.e01 * b.e123 + a.e31 * b.e021 - a.e12 * b.e013, a.e02 * b.e123 + a.e12 * b.e032 - a.e23 * b.e021, a.e03 * b.e123 + a.e23 * b.e013 - a.e31 * b.e032);
 }
 
-// join_line_direction = join(a, b)
+// join_line_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 9 mul, 5 add, 1 neg
@@ -1884,7 +1884,7 @@ pga3d_plane pga3d_join_line_direction(pga3d_line a, pga3d_direction b)
     return pga3d_plane(-(a.e01 * b.e032 + a.e02 * b.e013 + a.e03 * b.e021), a.e31 * b.e021 - a.e12 * b.e013, a.e12 * b.e032 - a.e23 * b.e021, a.e23 * b.e013 - a.e31 * b.e032);
 }
 
-// join_line_rotor = join(a, b)
+// join_line_rotor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1893,7 +1893,7 @@ float pga3d_join_line_rotor(pga3d_line a, pga3d_rotor b)
     return a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12;
 }
 
-// join_line_translator = join(a, b)
+// join_line_translator = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1902,7 +1902,7 @@ float pga3d_join_line_translator(pga3d_line a, pga3d_translator b)
     return a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03;
 }
 
-// join_line_motor = join(a, b)
+// join_line_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add
@@ -1911,7 +1911,7 @@ pga3d_motor pga3d_join_line_motor(pga3d_line a, pga3d_motor b)
     return pga3d_motor(a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03, a.e23 * b.e0123, a.e31 * b.e0123, a.e12 * b.e0123, a.e01 * b.e0123, a.e02 * b.e0123, a.e03 * b.e0123, 0.0);
 }
 
-// join_point_plane = join(a, b)
+// join_point_plane = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add, 1 neg
@@ -1920,7 +1920,7 @@ float pga3d_join_point_plane(pga3d_point a, pga3d_plane b)
     return -(a.e123 * b.e0 + a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3);
 }
 
-// join_point_line = join(a, b)
+// join_point_line = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add, 1 neg
@@ -1929,7 +1929,7 @@ pga3d_plane pga3d_join_point_line(pga3d_point a, pga3d_line b)
     return pga3d_plane(-(a.e032 * b.e01 + a.e013 * b.e02 + a.e021 * b.e03), a.e021 * b.e31 + a.e123 * b.e01 - a.e013 * b.e12, a.e032 * b.e12 + a.e123 * b.e02 - a.e021 * b.e23, a.e013 * b.e23 + a.e123 * b.e03 - a.e032 * b.e31);
 }
 
-// join_point_point = join(a, b)
+// join_point_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 6 add
@@ -1938,7 +1938,7 @@ pga3d_line pga3d_join_point_point(pga3d_point a, pga3d_point b)
     return pga3d_line(a.e123 * b.e032 - a.e032 * b.e123, a.e123 * b.e013 - a.e013 * b.e123, a.e123 * b.e021 - a.e021 * b.e123, a.e013 * b.e021 - a.e021 * b.e013, a.e021 * b.e032 - a.e032 * b.e021, a.e032 * b.e013 - a.e013 * b.e032);
 }
 
-// join_point_direction = join(a, b)
+// join_point_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 9 mul, 3 add
@@ -1947,7 +1947,7 @@ pga3d_line pga3d_join_point_direction(pga3d_point a, pga3d_direction b)
     return pga3d_line(a.e123 * b.e032, a.e123 * b.e013, a.e123 * b.e021, a.e013 * b.e021 - a.e021 * b.e013, a.e021 * b.e032 - a.e032 * b.e021, a.e032 * b.e013 - a.e013 * b.e032);
 }
 
-// join_point_rotor = join(a, b)
+// join_point_rotor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -1956,7 +1956,7 @@ pga3d_plane pga3d_join_point_rotor(pga3d_point a, pga3d_rotor b)
     return pga3d_plane(0.0, a.e021 * b.e31 - a.e013 * b.e12, a.e032 * b.e12 - a.e021 * b.e23, a.e013 * b.e23 - a.e032 * b.e31);
 }
 
-// join_point_translator = join(a, b)
+// join_point_translator = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add, 1 neg
@@ -1965,7 +1965,7 @@ pga3d_plane pga3d_join_point_translator(pga3d_point a, pga3d_translator b)
     return pga3d_plane(-(a.e032 * b.e01 + a.e013 * b.e02 + a.e021 * b.e03), a.e123 * b.e01, a.e123 * b.e02, a.e123 * b.e03);
 }
 
-// join_point_motor = join(a, b)
+// join_point_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 1 neg
@@ -1974,7 +1974,7 @@ pga3d_flector pga3d_join_point_motor(pga3d_point a, pga3d_motor b)
     return pga3d_flector(-(a.e032 * b.e01 + a.e013 * b.e02 + a.e021 * b.e03), a.e021 * b.e31 + a.e123 * b.e01 - a.e013 * b.e12, a.e032 * b.e12 + a.e123 * b.e02 - a.e021 * b.e23, a.e013 * b.e23 + a.e123 * b.e03 - a.e032 * b.e31, a.e123 * b.e0123, a.e032 * b.e0123, a.e013 * b.e0123, a.e021 * b.e0123);
 }
 
-// join_direction_plane = join(a, b)
+// join_direction_plane = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add, 1 neg
@@ -1983,7 +1983,7 @@ float pga3d_join_direction_plane(pga3d_direction a, pga3d_plane b)
     return -(a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3);
 }
 
-// join_direction_line = join(a, b)
+// join_direction_line = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 9 mul, 5 add, 1 neg
@@ -1992,7 +1992,7 @@ pga3d_plane pga3d_join_direction_line(pga3d_direction a, pga3d_line b)
     return pga3d_plane(-(a.e032 * b.e01 + a.e013 * b.e02 + a.e021 * b.e03), a.e021 * b.e31 - a.e013 * b.e12, a.e032 * b.e12 - a.e021 * b.e23, a.e013 * b.e23 - a.e032 * b.e31);
 }
 
-// join_direction_point = join(a, b)
+// join_direction_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 9 mul, 3 add, 3 neg
@@ -2001,7 +2001,7 @@ pga3d_line pga3d_join_direction_point(pga3d_direction a, pga3d_point b)
     return pga3d_line(-(a.e032 * b.e123), -(a.e013 * b.e123), -(a.e021 * b.e123), a.e013 * b.e021 - a.e021 * b.e013, a.e021 * b.e032 - a.e032 * b.e021, a.e032 * b.e013 - a.e013 * b.e032);
 }
 
-// join_direction_direction = join(a, b)
+// join_direction_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -2010,7 +2010,7 @@ pga3d_translator pga3d_join_direction_direction(pga3d_direction a, pga3d_directi
     return pga3d_translator(0.0, a.e013 * b.e021 - a.e021 * b.e013, a.e021 * b.e032 - a.e032 * b.e021, a.e032 * b.e013 - a.e013 * b.e032);
 }
 
-// join_direction_rotor = join(a, b)
+// join_direction_rotor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -2019,7 +2019,7 @@ pga3d_plane pga3d_join_direction_rotor(pga3d_direction a, pga3d_rotor b)
     return pga3d_plane(0.0, a.e021 * b.e31 - a.e013 * b.e12, a.e032 * b.e12 - a.e021 * b.e23, a.e013 * b.e23 - a.e032 * b.e31);
 }
 
-// join_direction_translator = join(a, b)
+// join_direction_translator = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add, 1 neg
@@ -2028,7 +2028,7 @@ pga3d_plane pga3d_join_direction_translator(pga3d_direction a, pga3d_translator 
     return pga3d_plane(-(a.e032 * b.e01 + a.e013 * b.e02 + a.e021 * b.e03), 0.0, 0.0, 0.0);
 }
 
-// join_direction_motor = join(a, b)
+// join_direction_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add, 1 neg
@@ -2037,7 +2037,7 @@ pga3d_flector pga3d_join_direction_motor(pga3d_direction a, pga3d_motor b)
     return pga3d_flector(-(a.e032 * b.e01 + a.e013 * b.e02 + a.e021 * b.e03), a.e021 * b.e31 - a.e013 * b.e12, a.e032 * b.e12 - a.e021 * b.e23, a.e013 * b.e23 - a.e032 * b.e31, 0.0, a.e032 * b.e0123, a.e013 * b.e0123, a.e021 * b.e0123);
 }
 
-// join_rotor_line = join(a, b)
+// join_rotor_line = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -2046,7 +2046,7 @@ float pga3d_join_rotor_line(pga3d_rotor a, pga3d_line b)
     return a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03;
 }
 
-// join_rotor_point = join(a, b)
+// join_rotor_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -2055,7 +2055,7 @@ pga3d_plane pga3d_join_rotor_point(pga3d_rotor a, pga3d_point b)
     return pga3d_plane(0.0, a.e31 * b.e021 - a.e12 * b.e013, a.e12 * b.e032 - a.e23 * b.e021, a.e23 * b.e013 - a.e31 * b.e032);
 }
 
-// join_rotor_direction = join(a, b)
+// join_rotor_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -2064,7 +2064,7 @@ pga3d_plane pga3d_join_rotor_direction(pga3d_rotor a, pga3d_direction b)
     return pga3d_plane(0.0, a.e31 * b.e021 - a.e12 * b.e013, a.e12 * b.e032 - a.e23 * b.e021, a.e23 * b.e013 - a.e31 * b.e032);
 }
 
-// join_rotor_translator = join(a, b)
+// join_rotor_translator = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -2073,7 +2073,7 @@ float pga3d_join_rotor_translator(pga3d_rotor a, pga3d_translator b)
     return a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03;
 }
 
-// join_rotor_motor = join(a, b)
+// join_rotor_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -2082,7 +2082,7 @@ pga3d_rotor pga3d_join_rotor_motor(pga3d_rotor a, pga3d_motor b)
     return pga3d_rotor(a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03 + a.s * b.e0123, a.e23 * b.e0123, a.e31 * b.e0123, a.e12 * b.e0123);
 }
 
-// join_translator_line = join(a, b)
+// join_translator_line = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -2091,7 +2091,7 @@ float pga3d_join_translator_line(pga3d_translator a, pga3d_line b)
     return a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12;
 }
 
-// join_translator_point = join(a, b)
+// join_translator_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add, 1 neg
@@ -2100,7 +2100,7 @@ pga3d_plane pga3d_join_translator_point(pga3d_translator a, pga3d_point b)
     return pga3d_plane(-(a.e01 * b.e032 + a.e02 * b.e013 + a.e03 * b.e021), a.e01 * b.e123, a.e02 * b.e123, a.e03 * b.e123);
 }
 
-// join_translator_direction = join(a, b)
+// join_translator_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add, 1 neg
@@ -2109,7 +2109,7 @@ pga3d_plane pga3d_join_translator_direction(pga3d_translator a, pga3d_direction 
     return pga3d_plane(-(a.e01 * b.e032 + a.e02 * b.e013 + a.e03 * b.e021), 0.0, 0.0, 0.0);
 }
 
-// join_translator_rotor = join(a, b)
+// join_translator_rotor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -2118,7 +2118,7 @@ float pga3d_join_translator_rotor(pga3d_translator a, pga3d_rotor b)
     return a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12;
 }
 
-// join_translator_motor = join(a, b)
+// join_translator_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -2127,7 +2127,7 @@ pga3d_translator pga3d_join_translator_motor(pga3d_translator a, pga3d_motor b)
     return pga3d_translator(a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.s * b.e0123, a.e01 * b.e0123, a.e02 * b.e0123, a.e03 * b.e0123);
 }
 
-// join_motor_plane = join(a, b)
+// join_motor_plane = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2136,7 +2136,7 @@ pga3d_plane pga3d_join_motor_plane(pga3d_motor a, pga3d_plane b)
     return pga3d_plane(a.e0123 * b.e0, a.e0123 * b.e1, a.e0123 * b.e2, a.e0123 * b.e3);
 }
 
-// join_motor_line = join(a, b)
+// join_motor_line = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add
@@ -2145,7 +2145,7 @@ pga3d_motor pga3d_join_motor_line(pga3d_motor a, pga3d_line b)
     return pga3d_motor(a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03, a.e0123 * b.e23, a.e0123 * b.e31, a.e0123 * b.e12, a.e0123 * b.e01, a.e0123 * b.e02, a.e0123 * b.e03, 0.0);
 }
 
-// join_motor_point = join(a, b)
+// join_motor_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 1 neg
@@ -2154,7 +2154,7 @@ pga3d_flector pga3d_join_motor_point(pga3d_motor a, pga3d_point b)
     return pga3d_flector(-(a.e01 * b.e032 + a.e02 * b.e013 + a.e03 * b.e021), a.e01 * b.e123 + a.e31 * b.e021 - a.e12 * b.e013, a.e02 * b.e123 + a.e12 * b.e032 - a.e23 * b.e021, a.e03 * b.e123 + a.e23 * b.e013 - a.e31 * b.e032, a.e0123 * b.e123, a.e0123 * b.e032, a.e0123 * b.e013, a.e0123 * b.e021);
 }
 
-// join_motor_direction = join(a, b)
+// join_motor_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add, 1 neg
@@ -2163,7 +2163,7 @@ pga3d_flector pga3d_join_motor_direction(pga3d_motor a, pga3d_direction b)
     return pga3d_flector(-(a.e01 * b.e032 + a.e02 * b.e013 + a.e03 * b.e021), a.e31 * b.e021 - a.e12 * b.e013, a.e12 * b.e032 - a.e23 * b.e021, a.e23 * b.e013 - a.e31 * b.e032, 0.0, a.e0123 * b.e032, a.e0123 * b.e013, a.e0123 * b.e021);
 }
 
-// join_motor_rotor = join(a, b)
+// join_motor_rotor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -2172,7 +2172,7 @@ pga3d_rotor pga3d_join_motor_rotor(pga3d_motor a, pga3d_rotor b)
     return pga3d_rotor(a.e0123 * b.s + a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12, a.e0123 * b.e23, a.e0123 * b.e31, a.e0123 * b.e12);
 }
 
-// join_motor_translator = join(a, b)
+// join_motor_translator = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -2181,7 +2181,7 @@ pga3d_translator pga3d_join_motor_translator(pga3d_motor a, pga3d_translator b)
     return pga3d_translator(a.e0123 * b.s + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03, a.e0123 * b.e01, a.e0123 * b.e02, a.e0123 * b.e03);
 }
 
-// join_motor_motor = join(a, b)
+// join_motor_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 21 mul, 13 add
@@ -2190,7 +2190,7 @@ pga3d_motor pga3d_join_motor_motor(pga3d_motor a, pga3d_motor b)
     return pga3d_motor(a.e0123 * b.s + a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03 + a.s * b.e0123, a.e0123 * b.e23 + a.e23 * b.e0123, a.e0123 * b.e31 + a.e31 * b.e0123, a.e0123 * b.e12 + a.e12 * b.e0123, a.e0123 * b.e01 + a.e01 * b.e0123, a.e0123 * b.e02 + a.e02 * b.e0123, a.e0123 * b.e03 + a.e03 * b.e0123, a.e0123 * b.e0123);
 }
 
-// lc_plane_plane = lc(a, b)
+// lc_plane_plane = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -2199,7 +2199,7 @@ float pga3d_lc_plane_plane(pga3d_plane a, pga3d_plane b)
     return a.e1 * b.e1 + a.e2 * b.e2 + a.e3 * b.e3;
 }
 
-// lc_plane_line = lc(a, b)
+// lc_plane_line = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 9 mul, 5 add, 1 neg
@@ -2208,7 +2208,7 @@ pga3d_plane pga3d_lc_plane_line(pga3d_plane a, pga3d_line b)
     return pga3d_plane(-(a.e1 * b.e01 + a.e2 * b.e02 + a.e3 * b.e03), a.e3 * b.e31 - a.e2 * b.e12, a.e1 * b.e12 - a.e3 * b.e23, a.e2 * b.e23 - a.e1 * b.e31);
 }
 
-// lc_plane_point = lc(a, b)
+// lc_plane_point = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 9 mul, 3 add
@@ -2217,7 +2217,7 @@ pga3d_line pga3d_lc_plane_point(pga3d_plane a, pga3d_point b)
     return pga3d_line(a.e1 * b.e123, a.e2 * b.e123, a.e3 * b.e123, a.e3 * b.e013 - a.e2 * b.e021, a.e1 * b.e021 - a.e3 * b.e032, a.e2 * b.e032 - a.e1 * b.e013);
 }
 
-// lc_plane_direction = lc(a, b)
+// lc_plane_direction = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -2226,7 +2226,7 @@ pga3d_translator pga3d_lc_plane_direction(pga3d_plane a, pga3d_direction b)
     return pga3d_translator(0.0, a.e3 * b.e013 - a.e2 * b.e021, a.e1 * b.e021 - a.e3 * b.e032, a.e2 * b.e032 - a.e1 * b.e013);
 }
 
-// lc_plane_rotor = lc(a, b)
+// lc_plane_rotor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -2235,7 +2235,7 @@ pga3d_plane pga3d_lc_plane_rotor(pga3d_plane a, pga3d_rotor b)
     return pga3d_plane(0.0, a.e3 * b.e31 - a.e2 * b.e12, a.e1 * b.e12 - a.e3 * b.e23, a.e2 * b.e23 - a.e1 * b.e31);
 }
 
-// lc_plane_translator = lc(a, b)
+// lc_plane_translator = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add, 1 neg
@@ -2244,7 +2244,7 @@ pga3d_plane pga3d_lc_plane_translator(pga3d_plane a, pga3d_translator b)
     return pga3d_plane(-(a.e1 * b.e01 + a.e2 * b.e02 + a.e3 * b.e03), 0.0, 0.0, 0.0);
 }
 
-// lc_plane_motor = lc(a, b)
+// lc_plane_motor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add, 1 neg
@@ -2253,7 +2253,7 @@ pga3d_flector pga3d_lc_plane_motor(pga3d_plane a, pga3d_motor b)
     return pga3d_flector(-(a.e1 * b.e01 + a.e2 * b.e02 + a.e3 * b.e03), a.e3 * b.e31 - a.e2 * b.e12, a.e1 * b.e12 - a.e3 * b.e23, a.e2 * b.e23 - a.e1 * b.e31, 0.0, a.e1 * b.e0123, a.e2 * b.e0123, a.e3 * b.e0123);
 }
 
-// lc_line_line = lc(a, b)
+// lc_line_line = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add, 1 neg
@@ -2262,7 +2262,7 @@ float pga3d_lc_line_line(pga3d_line a, pga3d_line b)
     return -(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12);
 }
 
-// lc_line_point = lc(a, b)
+// lc_line_point = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add, 3 neg
@@ -2271,7 +2271,7 @@ pga3d_plane pga3d_lc_line_point(pga3d_line a, pga3d_point b)
     return pga3d_plane(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, -(a.e23 * b.e123), -(a.e31 * b.e123), -(a.e12 * b.e123));
 }
 
-// lc_line_direction = lc(a, b)
+// lc_line_direction = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -2280,7 +2280,7 @@ pga3d_plane pga3d_lc_line_direction(pga3d_line a, pga3d_direction b)
     return pga3d_plane(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, 0.0, 0.0, 0.0);
 }
 
-// lc_line_rotor = lc(a, b)
+// lc_line_rotor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add, 1 neg
@@ -2289,7 +2289,7 @@ float pga3d_lc_line_rotor(pga3d_line a, pga3d_rotor b)
     return -(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12);
 }
 
-// lc_line_motor = lc(a, b)
+// lc_line_motor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add, 4 neg
@@ -2298,7 +2298,7 @@ pga3d_translator pga3d_lc_line_motor(pga3d_line a, pga3d_motor b)
     return pga3d_translator(-(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12), -(a.e23 * b.e0123), -(a.e31 * b.e0123), -(a.e12 * b.e0123));
 }
 
-// lc_point_point = lc(a, b)
+// lc_point_point = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 1 mul, 1 neg
@@ -2307,7 +2307,7 @@ float pga3d_lc_point_point(pga3d_point a, pga3d_point b)
     return -(a.e123 * b.e123);
 }
 
-// lc_point_motor = lc(a, b)
+// lc_point_motor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 1 mul
@@ -2316,7 +2316,7 @@ pga3d_plane pga3d_lc_point_motor(pga3d_point a, pga3d_motor b)
     return pga3d_plane(a.e123 * b.e0123, 0.0, 0.0, 0.0);
 }
 
-// lc_rotor_plane = lc(a, b)
+// lc_rotor_plane = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2325,7 +2325,7 @@ pga3d_plane pga3d_lc_rotor_plane(pga3d_rotor a, pga3d_plane b)
     return pga3d_plane(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3);
 }
 
-// lc_rotor_line = lc(a, b)
+// lc_rotor_line = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 9 mul, 2 add, 1 neg
@@ -2334,7 +2334,7 @@ pga3d_motor pga3d_lc_rotor_line(pga3d_rotor a, pga3d_line b)
     return pga3d_motor(-(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12), a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01, a.s * b.e02, a.s * b.e03, 0.0);
 }
 
-// lc_rotor_point = lc(a, b)
+// lc_rotor_point = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 10 mul, 2 add, 3 neg
@@ -2343,7 +2343,7 @@ pga3d_flector pga3d_lc_rotor_point(pga3d_rotor a, pga3d_point b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, -(a.e23 * b.e123), -(a.e31 * b.e123), -(a.e12 * b.e123), a.s * b.e123, a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// lc_rotor_direction = lc(a, b)
+// lc_rotor_direction = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -2352,7 +2352,7 @@ pga3d_flector pga3d_lc_rotor_direction(pga3d_rotor a, pga3d_direction b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, 0.0, 0.0, 0.0, 0.0, a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// lc_rotor_rotor = lc(a, b)
+// lc_rotor_rotor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -2361,7 +2361,7 @@ pga3d_rotor pga3d_lc_rotor_rotor(pga3d_rotor a, pga3d_rotor b)
     return pga3d_rotor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.s * b.e23, a.s * b.e31, a.s * b.e12);
 }
 
-// lc_rotor_translator = lc(a, b)
+// lc_rotor_translator = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2370,7 +2370,7 @@ pga3d_translator pga3d_lc_rotor_translator(pga3d_rotor a, pga3d_translator b)
     return pga3d_translator(a.s * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03);
 }
 
-// lc_rotor_motor = lc(a, b)
+// lc_rotor_motor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 14 mul, 6 add
@@ -2379,7 +2379,7 @@ pga3d_motor pga3d_lc_rotor_motor(pga3d_rotor a, pga3d_motor b)
     return pga3d_motor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01 - a.e23 * b.e0123, a.s * b.e02 - a.e31 * b.e0123, a.s * b.e03 - a.e12 * b.e0123, a.s * b.e0123);
 }
 
-// lc_translator_plane = lc(a, b)
+// lc_translator_plane = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2388,7 +2388,7 @@ pga3d_plane pga3d_lc_translator_plane(pga3d_translator a, pga3d_plane b)
     return pga3d_plane(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3);
 }
 
-// lc_translator_line = lc(a, b)
+// lc_translator_line = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul
@@ -2397,7 +2397,7 @@ pga3d_line pga3d_lc_translator_line(pga3d_translator a, pga3d_line b)
     return pga3d_line(a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01, a.s * b.e02, a.s * b.e03);
 }
 
-// lc_translator_point = lc(a, b)
+// lc_translator_point = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2406,7 +2406,7 @@ pga3d_point pga3d_lc_translator_point(pga3d_translator a, pga3d_point b)
     return pga3d_point(a.s * b.e123, a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// lc_translator_direction = lc(a, b)
+// lc_translator_direction = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -2415,7 +2415,7 @@ pga3d_direction pga3d_lc_translator_direction(pga3d_translator a, pga3d_directio
     return pga3d_direction(a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// lc_translator_rotor = lc(a, b)
+// lc_translator_rotor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2424,7 +2424,7 @@ pga3d_rotor pga3d_lc_translator_rotor(pga3d_translator a, pga3d_rotor b)
     return pga3d_rotor(a.s * b.s, a.s * b.e23, a.s * b.e31, a.s * b.e12);
 }
 
-// lc_translator_translator = lc(a, b)
+// lc_translator_translator = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2433,7 +2433,7 @@ pga3d_translator pga3d_lc_translator_translator(pga3d_translator a, pga3d_transl
     return pga3d_translator(a.s * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03);
 }
 
-// lc_translator_motor = lc(a, b)
+// lc_translator_motor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 8 mul
@@ -2442,7 +2442,7 @@ pga3d_motor pga3d_lc_translator_motor(pga3d_translator a, pga3d_motor b)
     return pga3d_motor(a.s * b.s, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e0123);
 }
 
-// lc_motor_plane = lc(a, b)
+// lc_motor_plane = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2451,7 +2451,7 @@ pga3d_plane pga3d_lc_motor_plane(pga3d_motor a, pga3d_plane b)
     return pga3d_plane(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3);
 }
 
-// lc_motor_line = lc(a, b)
+// lc_motor_line = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 9 mul, 2 add, 1 neg
@@ -2460,7 +2460,7 @@ pga3d_motor pga3d_lc_motor_line(pga3d_motor a, pga3d_line b)
     return pga3d_motor(-(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12), a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01, a.s * b.e02, a.s * b.e03, 0.0);
 }
 
-// lc_motor_point = lc(a, b)
+// lc_motor_point = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 10 mul, 2 add, 3 neg
@@ -2469,7 +2469,7 @@ pga3d_flector pga3d_lc_motor_point(pga3d_motor a, pga3d_point b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, -(a.e23 * b.e123), -(a.e31 * b.e123), -(a.e12 * b.e123), a.s * b.e123, a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// lc_motor_direction = lc(a, b)
+// lc_motor_direction = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -2478,7 +2478,7 @@ pga3d_flector pga3d_lc_motor_direction(pga3d_motor a, pga3d_direction b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, 0.0, 0.0, 0.0, 0.0, a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// lc_motor_rotor = lc(a, b)
+// lc_motor_rotor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -2487,7 +2487,7 @@ pga3d_rotor pga3d_lc_motor_rotor(pga3d_motor a, pga3d_rotor b)
     return pga3d_rotor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.s * b.e23, a.s * b.e31, a.s * b.e12);
 }
 
-// lc_motor_translator = lc(a, b)
+// lc_motor_translator = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2496,7 +2496,7 @@ pga3d_translator pga3d_lc_motor_translator(pga3d_motor a, pga3d_translator b)
     return pga3d_translator(a.s * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03);
 }
 
-// lc_motor_motor = lc(a, b)
+// lc_motor_motor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 14 mul, 6 add
@@ -3229,7 +3229,7 @@ vec4 pga3d_motor_on_unit_point_vec4(mat2x4 M, vec4 P)
     return _v;
 }
 
-// gp_rotor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
+// gp_rotor_rotor_vec4: a * b on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
 vec4 pga3d_gp_rotor_rotor_vec4(vec4 a, vec4 b)
 {
     vec4 _t3 = a.yxwz;
@@ -3242,7 +3242,7 @@ vec4 pga3d_gp_rotor_rotor_vec4(vec4 a, vec4 b)
     return _r12;
 }
 
-// gp_rotor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 2 vec4 add, 3 swizzles or constructors
+// gp_rotor_translator_vec4: a * b on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 2 vec4 add, 3 swizzles or constructors
 mat2x4 pga3d_gp_rotor_translator_vec4(vec4 a, vec4 b)
 {
     vec4 _t3 = a.yxwz;
@@ -3256,7 +3256,7 @@ mat2x4 pga3d_gp_rotor_translator_vec4(vec4 a, vec4 b)
     return mat2x4(_r12, _r13);
 }
 
-// gp_rotor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 15 vec4 mul (signs included), 6 vec4 add, 3 swizzles or constructors
+// gp_rotor_motor_vec4: a * b on vec4 blocks (product of two versors): 15 vec4 mul (signs included), 6 vec4 add, 3 swizzles or constructors
 mat2x4 pga3d_gp_rotor_motor_vec4(vec4 a, mat2x4 b)
 {
     vec4 _t4 = a.yxwz;
@@ -3274,7 +3274,7 @@ mat2x4 pga3d_gp_rotor_motor_vec4(vec4 a, mat2x4 b)
     return mat2x4(_r21, _r22);
 }
 
-// gp_translator_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 16 vec4 mul (signs included), 6 vec4 add, 4 swizzles or constructors
+// gp_translator_rotor_vec4: a * b on vec4 blocks (product of two versors): 16 vec4 mul (signs included), 6 vec4 add, 4 swizzles or constructors
 mat2x4 pga3d_gp_translator_rotor_vec4(vec4 a, vec4 b)
 {
     vec4 _t2 = a.xxxx;
@@ -3294,7 +3294,7 @@ mat2x4 pga3d_gp_translator_rotor_vec4(vec4 a, vec4 b)
     return mat2x4(_r18, _r19);
 }
 
-// gp_translator_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 3 vec4 add, 1 swizzles or constructors
+// gp_translator_translator_vec4: a * b on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 3 vec4 add, 1 swizzles or constructors
 vec4 pga3d_gp_translator_translator_vec4(vec4 a, vec4 b)
 {
     vec4 _t3 = a.xxxx;
@@ -3305,7 +3305,7 @@ vec4 pga3d_gp_translator_translator_vec4(vec4 a, vec4 b)
     return _r10;
 }
 
-// gp_translator_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 24 vec4 mul (signs included), 10 vec4 add, 4 swizzles or constructors
+// gp_translator_motor_vec4: a * b on vec4 blocks (product of two versors): 24 vec4 mul (signs included), 10 vec4 add, 4 swizzles or constructors
 mat2x4 pga3d_gp_translator_motor_vec4(vec4 a, mat2x4 b)
 {
     vec4 _t3 = a.xxxx;
@@ -3329,7 +3329,7 @@ mat2x4 pga3d_gp_translator_motor_vec4(vec4 a, mat2x4 b)
     return mat2x4(_r27, _r28);
 }
 
-// gp_motor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 14 vec4 mul (signs included), 6 vec4 add, 6 swizzles or constructors
+// gp_motor_rotor_vec4: a * b on vec4 blocks (product of two versors): 14 vec4 mul (signs included), 6 vec4 add, 6 swizzles or constructors
 mat2x4 pga3d_gp_motor_rotor_vec4(mat2x4 a, vec4 b)
 {
     vec4 _t4 = a[0].yxwz;
@@ -3349,7 +3349,7 @@ mat2x4 pga3d_gp_motor_rotor_vec4(mat2x4 a, vec4 b)
     return mat2x4(_r19, _r20);
 }
 
-// gp_motor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 8 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
+// gp_motor_translator_vec4: a * b on vec4 blocks (product of two versors): 8 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
 mat2x4 pga3d_gp_motor_translator_vec4(mat2x4 a, vec4 b)
 {
     vec4 _t4 = a[0].yxwz;
@@ -3363,7 +3363,7 @@ mat2x4 pga3d_gp_motor_translator_vec4(mat2x4 a, vec4 b)
     return mat2x4(_r13, _r14);
 }
 
-// gp_motor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 22 vec4 mul (signs included), 10 vec4 add, 6 swizzles or constructors
+// gp_motor_motor_vec4: a * b on vec4 blocks (product of two versors): 22 vec4 mul (signs included), 10 vec4 add, 6 swizzles or constructors
 mat2x4 pga3d_gp_motor_motor_vec4(mat2x4 a, mat2x4 b)
 {
     vec4 _t5 = a[0].yxwz;

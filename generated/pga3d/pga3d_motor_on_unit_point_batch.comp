@@ -297,7 +297,7 @@ pga3d_multivector pga3d_translator_to_multivector(pga3d_translator a)
     return pga3d_multivector(0.0, 0.0, 0.0, 0.0, a.s, 0.0, 0.0, 0.0, a.e01, a.e02, a.e03, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// point_from_coords = e123 + x*e032 + y*e013 + z*e021
+// point_from_coords = e123 + x * e032 + y * e013 + z * e021
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: none
@@ -306,7 +306,7 @@ pga3d_point pga3d_point_from_coords(float x, float y, float z)
     return pga3d_point(1.0, x, y, z);
 }
 
-// direction_from_coords = x*e032 + y*e013 + z*e021
+// direction_from_coords = x * e032 + y * e013 + z * e021
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: none
@@ -315,7 +315,7 @@ pga3d_direction pga3d_direction_from_coords(float x, float y, float z)
     return pga3d_direction(x, y, z);
 }
 
-// plane_from_normal_distance = nx*e1 + ny*e2 + nz*e3 - delta*e0
+// plane_from_normal_distance = nx * e1 + ny * e2 + nz * e3 - delta * e0
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 1 neg
@@ -324,7 +324,7 @@ pga3d_plane pga3d_plane_from_normal_distance(float nx, float ny, float nz, float
     return pga3d_plane(-delta, nx, ny, nz);
 }
 
-// rotor_from_line_angle = cos(phi/2) - sin(phi/2)*L  [assuming L:normalized]
+// rotor_from_line_angle = cos(phi / 2) - sin(phi / 2) * L  [assuming L:normalized]
 // seed: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 6 neg, 1 cos, 1 sin
@@ -336,7 +336,7 @@ pga3d_motor pga3d_rotor_from_line_angle(pga3d_line L, float phi)
     return pga3d_motor(_d7, -(L.e23 * _d8), -(L.e31 * _d8), -(L.e12 * _d8), -(L.e01 * _d8), -(L.e02 * _d8), -(L.e03 * _d8), 0.0);
 }
 
-// translator_from_vector = 1 - (x*e01 + y*e02 + z*e03)/2
+// translator_from_vector = 1 - (x * e01 + y * e02 + z * e03) / 2
 // seed: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 3 mul, 3 neg
@@ -926,7 +926,7 @@ pga3d_translator pga3d_split_vanishing_line(pga3d_line B)
     return pga3d_translator(0.0, _d9, _d10, _d11);
 }
 
-// motor_from_points = normalize(1 + (A2 & B2 & C2)/(A2 & B2 & (normalize(1 + (A2 & B2)/(A2 & (normalize(1 + A2/A) >> B))) >> (normalize(1 + A2/A) >> C)))) * normalize(1 + (A2 & B2)/(A2 & (normalize(1 + A2/A) >> B))) * normalize(1 + A2/A)  [assuming A:unit, B:unit, C:unit, A2:unit, B2:unit, C2:unit]
+// motor_from_points = normalize(1 + (A2 & B2 & C2) / (A2 & B2 & normalize(1 + (A2 & B2) / (A2 & normalize(1 + A2 / A) >> B)) >> (normalize(1 + A2 / A) >> C))) * normalize(1 + (A2 & B2) / (A2 & normalize(1 + A2 / A) >> B)) * normalize(1 + A2 / A)  [assuming A:unit, B:unit, C:unit, A2:unit, B2:unit, C2:unit]
 // seed: geometric product, eq. (27); normalization, eq. (66)-(69); division by a versor, eq. (59); join, eq. (37)-(38); sandwich, eq. (76)-(77)
 // strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
 // ops: 231 mul, 168 add, 13 neg, 4 div, 2 sqrt
@@ -1027,7 +1027,7 @@ pga3d_motor pga3d_motor_from_points(pga3d_point A, pga3d_point B, pga3d_point C,
     return pga3d_motor(_d93, _d96, -_d95, _d94, 0.5 * (_d18 * _d93 + _d19 * _d94 + _d20 * _d95) + _d55 * _d84 + _d51 * _d86 + _d53 * _d88 + _d48 * _d90 - _d49 * _d85 - _d52 * _d87 - _d50 * _d89 - _d54 * _d91, 0.5 * (_d19 * _d93 + _d20 * _d96 - _d18 * _d94) + _d53 * _d84 + _d51 * _d85 + _d49 * _d86 + _d48 * _d89 + _d50 * _d90 + _d52 * _d91 - _d54 * _d87 - _d55 * _d88, 0.5 * (_d20 * _d93 - _d18 * _d95 - _d19 * _d96) + _d51 * _d84 + _d48 * _d87 + _d54 * _d89 + _d52 * _d90 - _d53 * _d85 - _d55 * _d86 - _d49 * _d88 - _d50 * _d91, 0.5 * (_d20 * _d94 + _d18 * _d96 - _d19 * _d95) + _d49 * _d84 + _d55 * _d85 + _d50 * _d87 + _d51 * _d88 + _d54 * _d90 + _d48 * _d91 - _d53 * _d86 - _d52 * _d89);
 }
 
-// gp_plane_plane = gp(a, b)
+// gp_plane_plane = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 15 mul, 8 add
@@ -1036,7 +1036,7 @@ pga3d_motor pga3d_gp_plane_plane(pga3d_plane a, pga3d_plane b)
     return pga3d_motor(a.e1 * b.e1 + a.e2 * b.e2 + a.e3 * b.e3, a.e2 * b.e3 - a.e3 * b.e2, a.e3 * b.e1 - a.e1 * b.e3, a.e1 * b.e2 - a.e2 * b.e1, a.e0 * b.e1 - a.e1 * b.e0, a.e0 * b.e2 - a.e2 * b.e0, a.e0 * b.e3 - a.e3 * b.e0, 0.0);
 }
 
-// gp_plane_line = gp(a, b)
+// gp_plane_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 21 mul, 13 add, 1 neg
@@ -1045,7 +1045,7 @@ pga3d_flector pga3d_gp_plane_line(pga3d_plane a, pga3d_line b)
     return pga3d_flector(-(a.e1 * b.e01 + a.e2 * b.e02 + a.e3 * b.e03), a.e3 * b.e31 - a.e2 * b.e12, a.e1 * b.e12 - a.e3 * b.e23, a.e2 * b.e23 - a.e1 * b.e31, a.e1 * b.e23 + a.e2 * b.e31 + a.e3 * b.e12, a.e2 * b.e03 - a.e0 * b.e23 - a.e3 * b.e02, a.e3 * b.e01 - a.e0 * b.e31 - a.e1 * b.e03, a.e1 * b.e02 - a.e0 * b.e12 - a.e2 * b.e01);
 }
 
-// gp_plane_point = gp(a, b)
+// gp_plane_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 13 mul, 6 add
@@ -1054,7 +1054,7 @@ pga3d_motor pga3d_gp_plane_point(pga3d_plane a, pga3d_point b)
     return pga3d_motor(0.0, a.e1 * b.e123, a.e2 * b.e123, a.e3 * b.e123, a.e3 * b.e013 - a.e2 * b.e021, a.e1 * b.e021 - a.e3 * b.e032, a.e2 * b.e032 - a.e1 * b.e013, a.e0 * b.e123 + a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021);
 }
 
-// gp_plane_direction = gp(a, b)
+// gp_plane_direction = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 9 mul, 5 add
@@ -1063,7 +1063,7 @@ pga3d_motor pga3d_gp_plane_direction(pga3d_plane a, pga3d_direction b)
     return pga3d_motor(0.0, 0.0, 0.0, 0.0, a.e3 * b.e013 - a.e2 * b.e021, a.e1 * b.e021 - a.e3 * b.e032, a.e2 * b.e032 - a.e1 * b.e013, a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021);
 }
 
-// gp_plane_rotor = gp(a, b)
+// gp_plane_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 3 neg
@@ -1072,7 +1072,7 @@ pga3d_flector pga3d_gp_plane_rotor(pga3d_plane a, pga3d_rotor b)
     return pga3d_flector(a.e0 * b.s, a.e1 * b.s + a.e3 * b.e31 - a.e2 * b.e12, a.e2 * b.s + a.e1 * b.e12 - a.e3 * b.e23, a.e3 * b.s + a.e2 * b.e23 - a.e1 * b.e31, a.e1 * b.e23 + a.e2 * b.e31 + a.e3 * b.e12, -(a.e0 * b.e23), -(a.e0 * b.e31), -(a.e0 * b.e12));
 }
 
-// gp_plane_translator = gp(a, b)
+// gp_plane_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 13 mul, 6 add
@@ -1081,7 +1081,7 @@ pga3d_flector pga3d_gp_plane_translator(pga3d_plane a, pga3d_translator b)
     return pga3d_flector(a.e0 * b.s - a.e1 * b.e01 - a.e2 * b.e02 - a.e3 * b.e03, a.e1 * b.s, a.e2 * b.s, a.e3 * b.s, 0.0, a.e2 * b.e03 - a.e3 * b.e02, a.e3 * b.e01 - a.e1 * b.e03, a.e1 * b.e02 - a.e2 * b.e01);
 }
 
-// gp_plane_motor = gp(a, b)
+// gp_plane_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 28 mul, 20 add
@@ -1090,7 +1090,7 @@ pga3d_flector pga3d_gp_plane_motor(pga3d_plane a, pga3d_motor b)
     return pga3d_flector(a.e0 * b.s - a.e1 * b.e01 - a.e2 * b.e02 - a.e3 * b.e03, a.e1 * b.s + a.e3 * b.e31 - a.e2 * b.e12, a.e2 * b.s + a.e1 * b.e12 - a.e3 * b.e23, a.e3 * b.s + a.e2 * b.e23 - a.e1 * b.e31, a.e1 * b.e23 + a.e2 * b.e31 + a.e3 * b.e12, a.e2 * b.e03 + a.e1 * b.e0123 - a.e0 * b.e23 - a.e3 * b.e02, a.e3 * b.e01 + a.e2 * b.e0123 - a.e0 * b.e31 - a.e1 * b.e03, a.e1 * b.e02 + a.e3 * b.e0123 - a.e0 * b.e12 - a.e2 * b.e01);
 }
 
-// gp_line_plane = gp(a, b)
+// gp_line_plane = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 21 mul, 13 add
@@ -1099,7 +1099,7 @@ pga3d_flector pga3d_gp_line_plane(pga3d_line a, pga3d_plane b)
     return pga3d_flector(a.e01 * b.e1 + a.e02 * b.e2 + a.e03 * b.e3, a.e12 * b.e2 - a.e31 * b.e3, a.e23 * b.e3 - a.e12 * b.e1, a.e31 * b.e1 - a.e23 * b.e2, a.e23 * b.e1 + a.e31 * b.e2 + a.e12 * b.e3, a.e03 * b.e2 - a.e23 * b.e0 - a.e02 * b.e3, a.e01 * b.e3 - a.e31 * b.e0 - a.e03 * b.e1, a.e02 * b.e1 - a.e12 * b.e0 - a.e01 * b.e2);
 }
 
-// gp_line_line = gp(a, b)
+// gp_line_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 27 mul, 19 add, 1 neg
@@ -1108,7 +1108,7 @@ pga3d_motor pga3d_gp_line_line(pga3d_line a, pga3d_line b)
     return pga3d_motor(-(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12), a.e12 * b.e31 - a.e31 * b.e12, a.e23 * b.e12 - a.e12 * b.e23, a.e31 * b.e23 - a.e23 * b.e31, a.e03 * b.e31 + a.e12 * b.e02 - a.e02 * b.e12 - a.e31 * b.e03, a.e01 * b.e12 + a.e23 * b.e03 - a.e03 * b.e23 - a.e12 * b.e01, a.e02 * b.e23 + a.e31 * b.e01 - a.e01 * b.e31 - a.e23 * b.e02, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// gp_line_point = gp(a, b)
+// gp_line_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 15 mul, 8 add, 3 neg
@@ -1117,7 +1117,7 @@ pga3d_flector pga3d_gp_line_point(pga3d_line a, pga3d_point b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, -(a.e23 * b.e123), -(a.e31 * b.e123), -(a.e12 * b.e123), 0.0, a.e12 * b.e013 - a.e01 * b.e123 - a.e31 * b.e021, a.e23 * b.e021 - a.e02 * b.e123 - a.e12 * b.e032, a.e31 * b.e032 - a.e03 * b.e123 - a.e23 * b.e013);
 }
 
-// gp_line_direction = gp(a, b)
+// gp_line_direction = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 9 mul, 5 add
@@ -1126,7 +1126,7 @@ pga3d_flector pga3d_gp_line_direction(pga3d_line a, pga3d_direction b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, 0.0, 0.0, 0.0, 0.0, a.e12 * b.e013 - a.e31 * b.e021, a.e23 * b.e021 - a.e12 * b.e032, a.e31 * b.e032 - a.e23 * b.e013);
 }
 
-// gp_line_rotor = gp(a, b)
+// gp_line_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 24 mul, 16 add, 1 neg
@@ -1135,7 +1135,7 @@ pga3d_motor pga3d_gp_line_rotor(pga3d_line a, pga3d_rotor b)
     return pga3d_motor(-(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12), a.e23 * b.s + a.e12 * b.e31 - a.e31 * b.e12, a.e31 * b.s + a.e23 * b.e12 - a.e12 * b.e23, a.e12 * b.s + a.e31 * b.e23 - a.e23 * b.e31, a.e01 * b.s + a.e03 * b.e31 - a.e02 * b.e12, a.e02 * b.s + a.e01 * b.e12 - a.e03 * b.e23, a.e03 * b.s + a.e02 * b.e23 - a.e01 * b.e31, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12);
 }
 
-// gp_line_translator = gp(a, b)
+// gp_line_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 15 mul, 8 add
@@ -1144,7 +1144,7 @@ pga3d_motor pga3d_gp_line_translator(pga3d_line a, pga3d_translator b)
     return pga3d_motor(0.0, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.e01 * b.s + a.e12 * b.e02 - a.e31 * b.e03, a.e02 * b.s + a.e23 * b.e03 - a.e12 * b.e01, a.e03 * b.s + a.e31 * b.e01 - a.e23 * b.e02, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// gp_line_motor = gp(a, b)
+// gp_line_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 36 mul, 28 add, 1 neg
@@ -1153,7 +1153,7 @@ pga3d_motor pga3d_gp_line_motor(pga3d_line a, pga3d_motor b)
     return pga3d_motor(-(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12), a.e23 * b.s + a.e12 * b.e31 - a.e31 * b.e12, a.e31 * b.s + a.e23 * b.e12 - a.e12 * b.e23, a.e12 * b.s + a.e31 * b.e23 - a.e23 * b.e31, a.e01 * b.s + a.e03 * b.e31 + a.e12 * b.e02 - a.e02 * b.e12 - a.e31 * b.e03 - a.e23 * b.e0123, a.e02 * b.s + a.e01 * b.e12 + a.e23 * b.e03 - a.e03 * b.e23 - a.e12 * b.e01 - a.e31 * b.e0123, a.e03 * b.s + a.e02 * b.e23 + a.e31 * b.e01 - a.e01 * b.e31 - a.e23 * b.e02 - a.e12 * b.e0123, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// gp_point_plane = gp(a, b)
+// gp_point_plane = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 13 mul, 6 add, 1 neg
@@ -1162,7 +1162,7 @@ pga3d_motor pga3d_gp_point_plane(pga3d_point a, pga3d_plane b)
     return pga3d_motor(0.0, a.e123 * b.e1, a.e123 * b.e2, a.e123 * b.e3, a.e013 * b.e3 - a.e021 * b.e2, a.e021 * b.e1 - a.e032 * b.e3, a.e032 * b.e2 - a.e013 * b.e1, -(a.e123 * b.e0 + a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3));
 }
 
-// gp_point_line = gp(a, b)
+// gp_point_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 15 mul, 8 add, 3 neg
@@ -1171,7 +1171,7 @@ pga3d_flector pga3d_gp_point_line(pga3d_point a, pga3d_line b)
     return pga3d_flector(a.e032 * b.e23 + a.e013 * b.e31 + a.e021 * b.e12, -(a.e123 * b.e23), -(a.e123 * b.e31), -(a.e123 * b.e12), 0.0, a.e021 * b.e31 + a.e123 * b.e01 - a.e013 * b.e12, a.e032 * b.e12 + a.e123 * b.e02 - a.e021 * b.e23, a.e013 * b.e23 + a.e123 * b.e03 - a.e032 * b.e31);
 }
 
-// gp_point_point = gp(a, b)
+// gp_point_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add, 1 neg
@@ -1180,7 +1180,7 @@ pga3d_translator pga3d_gp_point_point(pga3d_point a, pga3d_point b)
     return pga3d_translator(-(a.e123 * b.e123), a.e032 * b.e123 - a.e123 * b.e032, a.e013 * b.e123 - a.e123 * b.e013, a.e021 * b.e123 - a.e123 * b.e021);
 }
 
-// gp_point_direction = gp(a, b)
+// gp_point_direction = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 3 mul, 3 neg
@@ -1189,7 +1189,7 @@ pga3d_translator pga3d_gp_point_direction(pga3d_point a, pga3d_direction b)
     return pga3d_translator(0.0, -(a.e123 * b.e032), -(a.e123 * b.e013), -(a.e123 * b.e021));
 }
 
-// gp_point_rotor = gp(a, b)
+// gp_point_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 3 neg
@@ -1198,7 +1198,7 @@ pga3d_flector pga3d_gp_point_rotor(pga3d_point a, pga3d_rotor b)
     return pga3d_flector(a.e032 * b.e23 + a.e013 * b.e31 + a.e021 * b.e12, -(a.e123 * b.e23), -(a.e123 * b.e31), -(a.e123 * b.e12), a.e123 * b.s, a.e032 * b.s + a.e021 * b.e31 - a.e013 * b.e12, a.e013 * b.s + a.e032 * b.e12 - a.e021 * b.e23, a.e021 * b.s + a.e013 * b.e23 - a.e032 * b.e31);
 }
 
-// gp_point_translator = gp(a, b)
+// gp_point_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -1207,7 +1207,7 @@ pga3d_point pga3d_gp_point_translator(pga3d_point a, pga3d_translator b)
     return pga3d_point(a.e123 * b.s, a.e032 * b.s + a.e123 * b.e01, a.e013 * b.s + a.e123 * b.e02, a.e021 * b.s + a.e123 * b.e03);
 }
 
-// gp_point_motor = gp(a, b)
+// gp_point_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 20 mul, 12 add, 3 neg
@@ -1216,7 +1216,7 @@ pga3d_flector pga3d_gp_point_motor(pga3d_point a, pga3d_motor b)
     return pga3d_flector(a.e032 * b.e23 + a.e013 * b.e31 + a.e021 * b.e12 + a.e123 * b.e0123, -(a.e123 * b.e23), -(a.e123 * b.e31), -(a.e123 * b.e12), a.e123 * b.s, a.e032 * b.s + a.e021 * b.e31 + a.e123 * b.e01 - a.e013 * b.e12, a.e013 * b.s + a.e032 * b.e12 + a.e123 * b.e02 - a.e021 * b.e23, a.e021 * b.s + a.e013 * b.e23 + a.e123 * b.e03 - a.e032 * b.e31);
 }
 
-// gp_direction_plane = gp(a, b)
+// gp_direction_plane = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 9 mul, 5 add, 1 neg
@@ -1225,7 +1225,7 @@ pga3d_motor pga3d_gp_direction_plane(pga3d_direction a, pga3d_plane b)
     return pga3d_motor(0.0, 0.0, 0.0, 0.0, a.e013 * b.e3 - a.e021 * b.e2, a.e021 * b.e1 - a.e032 * b.e3, a.e032 * b.e2 - a.e013 * b.e1, -(a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3));
 }
 
-// gp_direction_line = gp(a, b)
+// gp_direction_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 9 mul, 5 add
@@ -1234,7 +1234,7 @@ pga3d_flector pga3d_gp_direction_line(pga3d_direction a, pga3d_line b)
     return pga3d_flector(a.e032 * b.e23 + a.e013 * b.e31 + a.e021 * b.e12, 0.0, 0.0, 0.0, 0.0, a.e021 * b.e31 - a.e013 * b.e12, a.e032 * b.e12 - a.e021 * b.e23, a.e013 * b.e23 - a.e032 * b.e31);
 }
 
-// gp_direction_point = gp(a, b)
+// gp_direction_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1243,7 +1243,7 @@ pga3d_translator pga3d_gp_direction_point(pga3d_direction a, pga3d_point b)
     return pga3d_translator(0.0, a.e032 * b.e123, a.e013 * b.e123, a.e021 * b.e123);
 }
 
-// gp_direction_rotor = gp(a, b)
+// gp_direction_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add
@@ -1252,7 +1252,7 @@ pga3d_flector pga3d_gp_direction_rotor(pga3d_direction a, pga3d_rotor b)
     return pga3d_flector(a.e032 * b.e23 + a.e013 * b.e31 + a.e021 * b.e12, 0.0, 0.0, 0.0, 0.0, a.e032 * b.s + a.e021 * b.e31 - a.e013 * b.e12, a.e013 * b.s + a.e032 * b.e12 - a.e021 * b.e23, a.e021 * b.s + a.e013 * b.e23 - a.e032 * b.e31);
 }
 
-// gp_direction_translator = gp(a, b)
+// gp_direction_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1261,7 +1261,7 @@ pga3d_direction pga3d_gp_direction_translator(pga3d_direction a, pga3d_translato
     return pga3d_direction(a.e032 * b.s, a.e013 * b.s, a.e021 * b.s);
 }
 
-// gp_direction_motor = gp(a, b)
+// gp_direction_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add
@@ -1270,7 +1270,7 @@ pga3d_flector pga3d_gp_direction_motor(pga3d_direction a, pga3d_motor b)
     return pga3d_flector(a.e032 * b.e23 + a.e013 * b.e31 + a.e021 * b.e12, 0.0, 0.0, 0.0, 0.0, a.e032 * b.s + a.e021 * b.e31 - a.e013 * b.e12, a.e013 * b.s + a.e032 * b.e12 - a.e021 * b.e23, a.e021 * b.s + a.e013 * b.e23 - a.e032 * b.e31);
 }
 
-// gp_rotor_plane = gp(a, b)
+// gp_rotor_plane = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 3 neg
@@ -1279,7 +1279,7 @@ pga3d_flector pga3d_gp_rotor_plane(pga3d_rotor a, pga3d_plane b)
     return pga3d_flector(a.s * b.e0, a.s * b.e1 + a.e12 * b.e2 - a.e31 * b.e3, a.s * b.e2 + a.e23 * b.e3 - a.e12 * b.e1, a.e31 * b.e1 + a.s * b.e3 - a.e23 * b.e2, a.e23 * b.e1 + a.e31 * b.e2 + a.e12 * b.e3, -(a.e23 * b.e0), -(a.e31 * b.e0), -(a.e12 * b.e0));
 }
 
-// gp_rotor_line = gp(a, b)
+// gp_rotor_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 24 mul, 16 add, 1 neg
@@ -1288,7 +1288,7 @@ pga3d_motor pga3d_gp_rotor_line(pga3d_rotor a, pga3d_line b)
     return pga3d_motor(-(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12), a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12, a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23, a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31, a.s * b.e01 + a.e12 * b.e02 - a.e31 * b.e03, a.s * b.e02 + a.e23 * b.e03 - a.e12 * b.e01, a.e31 * b.e01 + a.s * b.e03 - a.e23 * b.e02, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// gp_rotor_point = gp(a, b)
+// gp_rotor_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 3 neg
@@ -1297,7 +1297,7 @@ pga3d_flector pga3d_gp_rotor_point(pga3d_rotor a, pga3d_point b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, -(a.e23 * b.e123), -(a.e31 * b.e123), -(a.e12 * b.e123), a.s * b.e123, a.s * b.e032 + a.e12 * b.e013 - a.e31 * b.e021, a.s * b.e013 + a.e23 * b.e021 - a.e12 * b.e032, a.e31 * b.e032 + a.s * b.e021 - a.e23 * b.e013);
 }
 
-// gp_rotor_direction = gp(a, b)
+// gp_rotor_direction = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add
@@ -1306,7 +1306,7 @@ pga3d_flector pga3d_gp_rotor_direction(pga3d_rotor a, pga3d_direction b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, 0.0, 0.0, 0.0, 0.0, a.s * b.e032 + a.e12 * b.e013 - a.e31 * b.e021, a.s * b.e013 + a.e23 * b.e021 - a.e12 * b.e032, a.e31 * b.e032 + a.s * b.e021 - a.e23 * b.e013);
 }
 
-// gp_rotor_rotor = gp(a, b)
+// gp_rotor_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 12 add
@@ -1315,7 +1315,7 @@ pga3d_rotor pga3d_gp_rotor_rotor(pga3d_rotor a, pga3d_rotor b)
     return pga3d_rotor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.e23 * b.s + a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12, a.e31 * b.s + a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23, a.e12 * b.s + a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31);
 }
 
-// gp_rotor_translator = gp(a, b)
+// gp_rotor_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add
@@ -1324,7 +1324,7 @@ pga3d_motor pga3d_gp_rotor_translator(pga3d_rotor a, pga3d_translator b)
     return pga3d_motor(a.s * b.s, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.s * b.e01 + a.e12 * b.e02 - a.e31 * b.e03, a.s * b.e02 + a.e23 * b.e03 - a.e12 * b.e01, a.e31 * b.e01 + a.s * b.e03 - a.e23 * b.e02, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// gp_rotor_motor = gp(a, b)
+// gp_rotor_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 32 mul, 24 add
@@ -1333,7 +1333,7 @@ pga3d_motor pga3d_gp_rotor_motor(pga3d_rotor a, pga3d_motor b)
     return pga3d_motor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.e23 * b.s + a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12, a.e31 * b.s + a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23, a.e12 * b.s + a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31, a.s * b.e01 + a.e12 * b.e02 - a.e31 * b.e03 - a.e23 * b.e0123, a.s * b.e02 + a.e23 * b.e03 - a.e12 * b.e01 - a.e31 * b.e0123, a.e31 * b.e01 + a.s * b.e03 - a.e23 * b.e02 - a.e12 * b.e0123, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03 + a.s * b.e0123);
 }
 
-// gp_translator_plane = gp(a, b)
+// gp_translator_plane = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 13 mul, 6 add
@@ -1342,7 +1342,7 @@ pga3d_flector pga3d_gp_translator_plane(pga3d_translator a, pga3d_plane b)
     return pga3d_flector(a.s * b.e0 + a.e01 * b.e1 + a.e02 * b.e2 + a.e03 * b.e3, a.s * b.e1, a.s * b.e2, a.s * b.e3, 0.0, a.e03 * b.e2 - a.e02 * b.e3, a.e01 * b.e3 - a.e03 * b.e1, a.e02 * b.e1 - a.e01 * b.e2);
 }
 
-// gp_translator_line = gp(a, b)
+// gp_translator_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 15 mul, 8 add
@@ -1351,7 +1351,7 @@ pga3d_motor pga3d_gp_translator_line(pga3d_translator a, pga3d_line b)
     return pga3d_motor(0.0, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.e03 * b.e31 + a.s * b.e01 - a.e02 * b.e12, a.e01 * b.e12 + a.s * b.e02 - a.e03 * b.e23, a.e02 * b.e23 + a.s * b.e03 - a.e01 * b.e31, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12);
 }
 
-// gp_translator_point = gp(a, b)
+// gp_translator_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -1360,7 +1360,7 @@ pga3d_point pga3d_gp_translator_point(pga3d_translator a, pga3d_point b)
     return pga3d_point(a.s * b.e123, a.s * b.e032 - a.e01 * b.e123, a.s * b.e013 - a.e02 * b.e123, a.s * b.e021 - a.e03 * b.e123);
 }
 
-// gp_translator_direction = gp(a, b)
+// gp_translator_direction = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1369,7 +1369,7 @@ pga3d_direction pga3d_gp_translator_direction(pga3d_translator a, pga3d_directio
     return pga3d_direction(a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// gp_translator_rotor = gp(a, b)
+// gp_translator_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add
@@ -1378,7 +1378,7 @@ pga3d_motor pga3d_gp_translator_rotor(pga3d_translator a, pga3d_rotor b)
     return pga3d_motor(a.s * b.s, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.e01 * b.s + a.e03 * b.e31 - a.e02 * b.e12, a.e02 * b.s + a.e01 * b.e12 - a.e03 * b.e23, a.e03 * b.s + a.e02 * b.e23 - a.e01 * b.e31, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12);
 }
 
-// gp_translator_translator = gp(a, b)
+// gp_translator_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -1387,7 +1387,7 @@ pga3d_translator pga3d_gp_translator_translator(pga3d_translator a, pga3d_transl
     return pga3d_translator(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03);
 }
 
-// gp_translator_motor = gp(a, b)
+// gp_translator_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 20 mul, 12 add
@@ -1396,7 +1396,7 @@ pga3d_motor pga3d_gp_translator_motor(pga3d_translator a, pga3d_motor b)
     return pga3d_motor(a.s * b.s, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.e01 * b.s + a.e03 * b.e31 + a.s * b.e01 - a.e02 * b.e12, a.e02 * b.s + a.e01 * b.e12 + a.s * b.e02 - a.e03 * b.e23, a.e03 * b.s + a.e02 * b.e23 + a.s * b.e03 - a.e01 * b.e31, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.s * b.e0123);
 }
 
-// gp_motor_plane = gp(a, b)
+// gp_motor_plane = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 28 mul, 20 add
@@ -1405,7 +1405,7 @@ pga3d_flector pga3d_gp_motor_plane(pga3d_motor a, pga3d_plane b)
     return pga3d_flector(a.s * b.e0 + a.e01 * b.e1 + a.e02 * b.e2 + a.e03 * b.e3, a.s * b.e1 + a.e12 * b.e2 - a.e31 * b.e3, a.s * b.e2 + a.e23 * b.e3 - a.e12 * b.e1, a.e31 * b.e1 + a.s * b.e3 - a.e23 * b.e2, a.e23 * b.e1 + a.e31 * b.e2 + a.e12 * b.e3, a.e03 * b.e2 - a.e23 * b.e0 - a.e0123 * b.e1 - a.e02 * b.e3, a.e01 * b.e3 - a.e31 * b.e0 - a.e03 * b.e1 - a.e0123 * b.e2, a.e02 * b.e1 - a.e12 * b.e0 - a.e01 * b.e2 - a.e0123 * b.e3);
 }
 
-// gp_motor_line = gp(a, b)
+// gp_motor_line = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 36 mul, 28 add, 1 neg
@@ -1414,7 +1414,7 @@ pga3d_motor pga3d_gp_motor_line(pga3d_motor a, pga3d_line b)
     return pga3d_motor(-(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12), a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12, a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23, a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31, a.e03 * b.e31 + a.s * b.e01 + a.e12 * b.e02 - a.e0123 * b.e23 - a.e02 * b.e12 - a.e31 * b.e03, a.e01 * b.e12 + a.s * b.e02 + a.e23 * b.e03 - a.e03 * b.e23 - a.e0123 * b.e31 - a.e12 * b.e01, a.e02 * b.e23 + a.e31 * b.e01 + a.s * b.e03 - a.e01 * b.e31 - a.e0123 * b.e12 - a.e23 * b.e02, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// gp_motor_point = gp(a, b)
+// gp_motor_point = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 20 mul, 12 add, 3 neg
@@ -1423,7 +1423,7 @@ pga3d_flector pga3d_gp_motor_point(pga3d_motor a, pga3d_point b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021 - a.e0123 * b.e123, -(a.e23 * b.e123), -(a.e31 * b.e123), -(a.e12 * b.e123), a.s * b.e123, a.s * b.e032 + a.e12 * b.e013 - a.e01 * b.e123 - a.e31 * b.e021, a.s * b.e013 + a.e23 * b.e021 - a.e02 * b.e123 - a.e12 * b.e032, a.e31 * b.e032 + a.s * b.e021 - a.e03 * b.e123 - a.e23 * b.e013);
 }
 
-// gp_motor_direction = gp(a, b)
+// gp_motor_direction = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add
@@ -1432,7 +1432,7 @@ pga3d_flector pga3d_gp_motor_direction(pga3d_motor a, pga3d_direction b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, 0.0, 0.0, 0.0, 0.0, a.s * b.e032 + a.e12 * b.e013 - a.e31 * b.e021, a.s * b.e013 + a.e23 * b.e021 - a.e12 * b.e032, a.e31 * b.e032 + a.s * b.e021 - a.e23 * b.e013);
 }
 
-// gp_motor_rotor = gp(a, b)
+// gp_motor_rotor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 32 mul, 24 add
@@ -1441,7 +1441,7 @@ pga3d_motor pga3d_gp_motor_rotor(pga3d_motor a, pga3d_rotor b)
     return pga3d_motor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.e23 * b.s + a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12, a.e31 * b.s + a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23, a.e12 * b.s + a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31, a.e01 * b.s + a.e03 * b.e31 - a.e0123 * b.e23 - a.e02 * b.e12, a.e02 * b.s + a.e01 * b.e12 - a.e03 * b.e23 - a.e0123 * b.e31, a.e03 * b.s + a.e02 * b.e23 - a.e01 * b.e31 - a.e0123 * b.e12, a.e0123 * b.s + a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12);
 }
 
-// gp_motor_translator = gp(a, b)
+// gp_motor_translator = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 20 mul, 12 add
@@ -1450,7 +1450,7 @@ pga3d_motor pga3d_gp_motor_translator(pga3d_motor a, pga3d_translator b)
     return pga3d_motor(a.s * b.s, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.e01 * b.s + a.s * b.e01 + a.e12 * b.e02 - a.e31 * b.e03, a.e02 * b.s + a.s * b.e02 + a.e23 * b.e03 - a.e12 * b.e01, a.e03 * b.s + a.e31 * b.e01 + a.s * b.e03 - a.e23 * b.e02, a.e0123 * b.s + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// gp_motor_motor = gp(a, b)
+// gp_motor_motor = a * b
 // seed: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 48 mul, 40 add
@@ -1459,7 +1459,7 @@ pga3d_motor pga3d_gp_motor_motor(pga3d_motor a, pga3d_motor b)
     return pga3d_motor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.e23 * b.s + a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12, a.e31 * b.s + a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23, a.e12 * b.s + a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31, a.e01 * b.s + a.e03 * b.e31 + a.s * b.e01 + a.e12 * b.e02 - a.e0123 * b.e23 - a.e02 * b.e12 - a.e31 * b.e03 - a.e23 * b.e0123, a.e02 * b.s + a.e01 * b.e12 + a.s * b.e02 + a.e23 * b.e03 - a.e03 * b.e23 - a.e0123 * b.e31 - a.e12 * b.e01 - a.e31 * b.e0123, a.e03 * b.s + a.e02 * b.e23 + a.e31 * b.e01 + a.s * b.e03 - a.e01 * b.e31 - a.e0123 * b.e12 - a.e23 * b.e02 - a.e12 * b.e0123, a.e0123 * b.s + a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03 + a.s * b.e0123);
 }
 
-// wedge_plane_plane = wedge(a, b)
+// wedge_plane_plane = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 12 mul, 6 add
@@ -1468,7 +1468,7 @@ pga3d_line pga3d_wedge_plane_plane(pga3d_plane a, pga3d_plane b)
     return pga3d_line(a.e2 * b.e3 - a.e3 * b.e2, a.e3 * b.e1 - a.e1 * b.e3, a.e1 * b.e2 - a.e2 * b.e1, a.e0 * b.e1 - a.e1 * b.e0, a.e0 * b.e2 - a.e2 * b.e0, a.e0 * b.e3 - a.e3 * b.e0);
 }
 
-// wedge_plane_line = wedge(a, b)
+// wedge_plane_line = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add
@@ -1477,7 +1477,7 @@ pga3d_point pga3d_wedge_plane_line(pga3d_plane a, pga3d_line b)
     return pga3d_point(a.e1 * b.e23 + a.e2 * b.e31 + a.e3 * b.e12, a.e2 * b.e03 - a.e0 * b.e23 - a.e3 * b.e02, a.e3 * b.e01 - a.e0 * b.e31 - a.e1 * b.e03, a.e1 * b.e02 - a.e0 * b.e12 - a.e2 * b.e01);
 }
 
-// wedge_plane_point = wedge(a, b)
+// wedge_plane_point = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add
@@ -1486,7 +1486,7 @@ pga3d_pseudoscalar pga3d_wedge_plane_point(pga3d_plane a, pga3d_point b)
     return pga3d_pseudoscalar(a.e0 * b.e123 + a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021);
 }
 
-// wedge_plane_direction = wedge(a, b)
+// wedge_plane_direction = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1495,7 +1495,7 @@ pga3d_pseudoscalar pga3d_wedge_plane_direction(pga3d_plane a, pga3d_direction b)
     return pga3d_pseudoscalar(a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021);
 }
 
-// wedge_plane_rotor = wedge(a, b)
+// wedge_plane_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 10 mul, 2 add, 3 neg
@@ -1504,7 +1504,7 @@ pga3d_flector pga3d_wedge_plane_rotor(pga3d_plane a, pga3d_rotor b)
     return pga3d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e3 * b.s, a.e1 * b.e23 + a.e2 * b.e31 + a.e3 * b.e12, -(a.e0 * b.e23), -(a.e0 * b.e31), -(a.e0 * b.e12));
 }
 
-// wedge_plane_translator = wedge(a, b)
+// wedge_plane_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 10 mul, 3 add
@@ -1513,7 +1513,7 @@ pga3d_flector pga3d_wedge_plane_translator(pga3d_plane a, pga3d_translator b)
     return pga3d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e3 * b.s, 0.0, a.e2 * b.e03 - a.e3 * b.e02, a.e3 * b.e01 - a.e1 * b.e03, a.e1 * b.e02 - a.e2 * b.e01);
 }
 
-// wedge_plane_motor = wedge(a, b)
+// wedge_plane_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add
@@ -1522,7 +1522,7 @@ pga3d_flector pga3d_wedge_plane_motor(pga3d_plane a, pga3d_motor b)
     return pga3d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e3 * b.s, a.e1 * b.e23 + a.e2 * b.e31 + a.e3 * b.e12, a.e2 * b.e03 - a.e0 * b.e23 - a.e3 * b.e02, a.e3 * b.e01 - a.e0 * b.e31 - a.e1 * b.e03, a.e1 * b.e02 - a.e0 * b.e12 - a.e2 * b.e01);
 }
 
-// wedge_line_plane = wedge(a, b)
+// wedge_line_plane = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add
@@ -1531,7 +1531,7 @@ pga3d_point pga3d_wedge_line_plane(pga3d_line a, pga3d_plane b)
     return pga3d_point(a.e23 * b.e1 + a.e31 * b.e2 + a.e12 * b.e3, a.e03 * b.e2 - a.e23 * b.e0 - a.e02 * b.e3, a.e01 * b.e3 - a.e31 * b.e0 - a.e03 * b.e1, a.e02 * b.e1 - a.e12 * b.e0 - a.e01 * b.e2);
 }
 
-// wedge_line_line = wedge(a, b)
+// wedge_line_line = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul, 5 add
@@ -1540,7 +1540,7 @@ pga3d_pseudoscalar pga3d_wedge_line_line(pga3d_line a, pga3d_line b)
     return pga3d_pseudoscalar(a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// wedge_line_rotor = wedge(a, b)
+// wedge_line_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 9 mul, 2 add
@@ -1549,7 +1549,7 @@ pga3d_motor pga3d_wedge_line_rotor(pga3d_line a, pga3d_rotor b)
     return pga3d_motor(0.0, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12);
 }
 
-// wedge_line_translator = wedge(a, b)
+// wedge_line_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 9 mul, 2 add
@@ -1558,7 +1558,7 @@ pga3d_motor pga3d_wedge_line_translator(pga3d_line a, pga3d_translator b)
     return pga3d_motor(0.0, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// wedge_line_motor = wedge(a, b)
+// wedge_line_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add
@@ -1567,7 +1567,7 @@ pga3d_motor pga3d_wedge_line_motor(pga3d_line a, pga3d_motor b)
     return pga3d_motor(0.0, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// wedge_point_plane = wedge(a, b)
+// wedge_point_plane = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add, 1 neg
@@ -1576,7 +1576,7 @@ pga3d_pseudoscalar pga3d_wedge_point_plane(pga3d_point a, pga3d_plane b)
     return pga3d_pseudoscalar(-(a.e123 * b.e0 + a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3));
 }
 
-// wedge_point_rotor = wedge(a, b)
+// wedge_point_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1585,7 +1585,7 @@ pga3d_point pga3d_wedge_point_rotor(pga3d_point a, pga3d_rotor b)
     return pga3d_point(a.e123 * b.s, a.e032 * b.s, a.e013 * b.s, a.e021 * b.s);
 }
 
-// wedge_point_translator = wedge(a, b)
+// wedge_point_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1594,7 +1594,7 @@ pga3d_point pga3d_wedge_point_translator(pga3d_point a, pga3d_translator b)
     return pga3d_point(a.e123 * b.s, a.e032 * b.s, a.e013 * b.s, a.e021 * b.s);
 }
 
-// wedge_point_motor = wedge(a, b)
+// wedge_point_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1603,7 +1603,7 @@ pga3d_point pga3d_wedge_point_motor(pga3d_point a, pga3d_motor b)
     return pga3d_point(a.e123 * b.s, a.e032 * b.s, a.e013 * b.s, a.e021 * b.s);
 }
 
-// wedge_direction_plane = wedge(a, b)
+// wedge_direction_plane = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add, 1 neg
@@ -1612,7 +1612,7 @@ pga3d_pseudoscalar pga3d_wedge_direction_plane(pga3d_direction a, pga3d_plane b)
     return pga3d_pseudoscalar(-(a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3));
 }
 
-// wedge_direction_rotor = wedge(a, b)
+// wedge_direction_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1621,7 +1621,7 @@ pga3d_direction pga3d_wedge_direction_rotor(pga3d_direction a, pga3d_rotor b)
     return pga3d_direction(a.e032 * b.s, a.e013 * b.s, a.e021 * b.s);
 }
 
-// wedge_direction_translator = wedge(a, b)
+// wedge_direction_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1630,7 +1630,7 @@ pga3d_direction pga3d_wedge_direction_translator(pga3d_direction a, pga3d_transl
     return pga3d_direction(a.e032 * b.s, a.e013 * b.s, a.e021 * b.s);
 }
 
-// wedge_direction_motor = wedge(a, b)
+// wedge_direction_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1639,7 +1639,7 @@ pga3d_direction pga3d_wedge_direction_motor(pga3d_direction a, pga3d_motor b)
     return pga3d_direction(a.e032 * b.s, a.e013 * b.s, a.e021 * b.s);
 }
 
-// wedge_rotor_plane = wedge(a, b)
+// wedge_rotor_plane = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 10 mul, 2 add, 3 neg
@@ -1648,7 +1648,7 @@ pga3d_flector pga3d_wedge_rotor_plane(pga3d_rotor a, pga3d_plane b)
     return pga3d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3, a.e23 * b.e1 + a.e31 * b.e2 + a.e12 * b.e3, -(a.e23 * b.e0), -(a.e31 * b.e0), -(a.e12 * b.e0));
 }
 
-// wedge_rotor_line = wedge(a, b)
+// wedge_rotor_line = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 9 mul, 2 add
@@ -1657,7 +1657,7 @@ pga3d_motor pga3d_wedge_rotor_line(pga3d_rotor a, pga3d_line b)
     return pga3d_motor(0.0, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// wedge_rotor_point = wedge(a, b)
+// wedge_rotor_point = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1666,7 +1666,7 @@ pga3d_point pga3d_wedge_rotor_point(pga3d_rotor a, pga3d_point b)
     return pga3d_point(a.s * b.e123, a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// wedge_rotor_direction = wedge(a, b)
+// wedge_rotor_direction = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1675,7 +1675,7 @@ pga3d_direction pga3d_wedge_rotor_direction(pga3d_rotor a, pga3d_direction b)
     return pga3d_direction(a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// wedge_rotor_rotor = wedge(a, b)
+// wedge_rotor_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -1684,7 +1684,7 @@ pga3d_rotor pga3d_wedge_rotor_rotor(pga3d_rotor a, pga3d_rotor b)
     return pga3d_rotor(a.s * b.s, a.e23 * b.s + a.s * b.e23, a.e31 * b.s + a.s * b.e31, a.e12 * b.s + a.s * b.e12);
 }
 
-// wedge_rotor_translator = wedge(a, b)
+// wedge_rotor_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 10 mul, 2 add
@@ -1693,7 +1693,7 @@ pga3d_motor pga3d_wedge_rotor_translator(pga3d_rotor a, pga3d_translator b)
     return pga3d_motor(a.s * b.s, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// wedge_rotor_motor = wedge(a, b)
+// wedge_rotor_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 14 mul, 6 add
@@ -1702,7 +1702,7 @@ pga3d_motor pga3d_wedge_rotor_motor(pga3d_rotor a, pga3d_motor b)
     return pga3d_motor(a.s * b.s, a.e23 * b.s + a.s * b.e23, a.e31 * b.s + a.s * b.e31, a.e12 * b.s + a.s * b.e12, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03 + a.s * b.e0123);
 }
 
-// wedge_translator_plane = wedge(a, b)
+// wedge_translator_plane = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 10 mul, 3 add
@@ -1711,7 +1711,7 @@ pga3d_flector pga3d_wedge_translator_plane(pga3d_translator a, pga3d_plane b)
     return pga3d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3, 0.0, a.e03 * b.e2 - a.e02 * b.e3, a.e01 * b.e3 - a.e03 * b.e1, a.e02 * b.e1 - a.e01 * b.e2);
 }
 
-// wedge_translator_line = wedge(a, b)
+// wedge_translator_line = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 9 mul, 2 add
@@ -1720,7 +1720,7 @@ pga3d_motor pga3d_wedge_translator_line(pga3d_translator a, pga3d_line b)
     return pga3d_motor(0.0, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12);
 }
 
-// wedge_translator_point = wedge(a, b)
+// wedge_translator_point = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1729,7 +1729,7 @@ pga3d_point pga3d_wedge_translator_point(pga3d_translator a, pga3d_point b)
     return pga3d_point(a.s * b.e123, a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// wedge_translator_direction = wedge(a, b)
+// wedge_translator_direction = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1738,7 +1738,7 @@ pga3d_direction pga3d_wedge_translator_direction(pga3d_translator a, pga3d_direc
     return pga3d_direction(a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// wedge_translator_rotor = wedge(a, b)
+// wedge_translator_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 10 mul, 2 add
@@ -1747,7 +1747,7 @@ pga3d_motor pga3d_wedge_translator_rotor(pga3d_translator a, pga3d_rotor b)
     return pga3d_motor(a.s * b.s, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12);
 }
 
-// wedge_translator_translator = wedge(a, b)
+// wedge_translator_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -1756,7 +1756,7 @@ pga3d_translator pga3d_wedge_translator_translator(pga3d_translator a, pga3d_tra
     return pga3d_translator(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03);
 }
 
-// wedge_translator_motor = wedge(a, b)
+// wedge_translator_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 14 mul, 6 add
@@ -1765,7 +1765,7 @@ pga3d_motor pga3d_wedge_translator_motor(pga3d_translator a, pga3d_motor b)
     return pga3d_motor(a.s * b.s, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.s * b.e0123);
 }
 
-// wedge_motor_plane = wedge(a, b)
+// wedge_motor_plane = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add
@@ -1774,7 +1774,7 @@ pga3d_flector pga3d_wedge_motor_plane(pga3d_motor a, pga3d_plane b)
     return pga3d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3, a.e23 * b.e1 + a.e31 * b.e2 + a.e12 * b.e3, a.e03 * b.e2 - a.e23 * b.e0 - a.e02 * b.e3, a.e01 * b.e3 - a.e31 * b.e0 - a.e03 * b.e1, a.e02 * b.e1 - a.e12 * b.e0 - a.e01 * b.e2);
 }
 
-// wedge_motor_line = wedge(a, b)
+// wedge_motor_line = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add
@@ -1783,7 +1783,7 @@ pga3d_motor pga3d_wedge_motor_line(pga3d_motor a, pga3d_line b)
     return pga3d_motor(0.0, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// wedge_motor_point = wedge(a, b)
+// wedge_motor_point = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1792,7 +1792,7 @@ pga3d_point pga3d_wedge_motor_point(pga3d_motor a, pga3d_point b)
     return pga3d_point(a.s * b.e123, a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// wedge_motor_direction = wedge(a, b)
+// wedge_motor_direction = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1801,7 +1801,7 @@ pga3d_direction pga3d_wedge_motor_direction(pga3d_motor a, pga3d_direction b)
     return pga3d_direction(a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// wedge_motor_rotor = wedge(a, b)
+// wedge_motor_rotor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 14 mul, 6 add
@@ -1810,7 +1810,7 @@ pga3d_motor pga3d_wedge_motor_rotor(pga3d_motor a, pga3d_rotor b)
     return pga3d_motor(a.s * b.s, a.e23 * b.s + a.s * b.e23, a.e31 * b.s + a.s * b.e31, a.e12 * b.s + a.s * b.e12, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e0123 * b.s + a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12);
 }
 
-// wedge_motor_translator = wedge(a, b)
+// wedge_motor_translator = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 14 mul, 6 add
@@ -1819,7 +1819,7 @@ pga3d_motor pga3d_wedge_motor_translator(pga3d_motor a, pga3d_translator b)
     return pga3d_motor(a.s * b.s, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03, a.e0123 * b.s + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// wedge_motor_motor = wedge(a, b)
+// wedge_motor_motor = a ^ b
 // seed: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 21 mul, 13 add
@@ -1828,7 +1828,7 @@ pga3d_motor pga3d_wedge_motor_motor(pga3d_motor a, pga3d_motor b)
     return pga3d_motor(a.s * b.s, a.e23 * b.s + a.s * b.e23, a.e31 * b.s + a.s * b.e31, a.e12 * b.s + a.s * b.e12, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03, a.e0123 * b.s + a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03 + a.s * b.e0123);
 }
 
-// join_plane_point = join(a, b)
+// join_plane_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add
@@ -1837,7 +1837,7 @@ float pga3d_join_plane_point(pga3d_plane a, pga3d_point b)
     return a.e0 * b.e123 + a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021;
 }
 
-// join_plane_direction = join(a, b)
+// join_plane_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1846,7 +1846,7 @@ float pga3d_join_plane_direction(pga3d_plane a, pga3d_direction b)
     return a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021;
 }
 
-// join_plane_motor = join(a, b)
+// join_plane_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1855,7 +1855,7 @@ pga3d_plane pga3d_join_plane_motor(pga3d_plane a, pga3d_motor b)
     return pga3d_plane(a.e0 * b.e0123, a.e1 * b.e0123, a.e2 * b.e0123, a.e3 * b.e0123);
 }
 
-// join_line_line = join(a, b)
+// join_line_line = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 5 add
@@ -1864,7 +1864,7 @@ float pga3d_join_line_line(pga3d_line a, pga3d_line b)
     return a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03;
 }
 
-// join_line_point = join(a, b)
+// join_line_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add, 1 neg
@@ -1873,7 +1873,7 @@ pga3d_plane pga3d_join_line_point(pga3d_line a, pga3d_point b)
     return pga3d_plane(-(a.e01 * b.e032 + a.e02 * b.e013 + a.e03 * b.e021), a.e01 * b.e123 + a.e31 * b.e021 - a.e12 * b.e013, a.e02 * b.e123 + a.e12 * b.e032 - a.e23 * b.e021, a.e03 * b.e123 + a.e23 * b.e013 - a.e31 * b.e032);
 }
 
-// join_line_direction = join(a, b)
+// join_line_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 9 mul, 5 add, 1 neg
@@ -1882,7 +1882,7 @@ pga3d_plane pga3d_join_line_direction(pga3d_line a, pga3d_direction b)
     return pga3d_plane(-(a.e01 * b.e032 + a.e02 * b.e013 + a.e03 * b.e021), a.e31 * b.e021 - a.e12 * b.e013, a.e12 * b.e032 - a.e23 * b.e021, a.e23 * b.e013 - a.e31 * b.e032);
 }
 
-// join_line_rotor = join(a, b)
+// join_line_rotor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1891,7 +1891,7 @@ float pga3d_join_line_rotor(pga3d_line a, pga3d_rotor b)
     return a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12;
 }
 
-// join_line_translator = join(a, b)
+// join_line_translator = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1900,7 +1900,7 @@ float pga3d_join_line_translator(pga3d_line a, pga3d_translator b)
     return a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03;
 }
 
-// join_line_motor = join(a, b)
+// join_line_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add
@@ -1909,7 +1909,7 @@ pga3d_motor pga3d_join_line_motor(pga3d_line a, pga3d_motor b)
     return pga3d_motor(a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03, a.e23 * b.e0123, a.e31 * b.e0123, a.e12 * b.e0123, a.e01 * b.e0123, a.e02 * b.e0123, a.e03 * b.e0123, 0.0);
 }
 
-// join_point_plane = join(a, b)
+// join_point_plane = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add, 1 neg
@@ -1918,7 +1918,7 @@ float pga3d_join_point_plane(pga3d_point a, pga3d_plane b)
     return -(a.e123 * b.e0 + a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3);
 }
 
-// join_point_line = join(a, b)
+// join_point_line = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add, 1 neg
@@ -1927,7 +1927,7 @@ pga3d_plane pga3d_join_point_line(pga3d_point a, pga3d_line b)
     return pga3d_plane(-(a.e032 * b.e01 + a.e013 * b.e02 + a.e021 * b.e03), a.e021 * b.e31 + a.e123 * b.e01 - a.e013 * b.e12, a.e032 * b.e12 + a.e123 * b.e02 - a.e021 * b.e23, a.e013 * b.e23 + a.e123 * b.e03 - a.e032 * b.e31);
 }
 
-// join_point_point = join(a, b)
+// join_point_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 6 add
@@ -1936,7 +1936,7 @@ pga3d_line pga3d_join_point_point(pga3d_point a, pga3d_point b)
     return pga3d_line(a.e123 * b.e032 - a.e032 * b.e123, a.e123 * b.e013 - a.e013 * b.e123, a.e123 * b.e021 - a.e021 * b.e123, a.e013 * b.e021 - a.e021 * b.e013, a.e021 * b.e032 - a.e032 * b.e021, a.e032 * b.e013 - a.e013 * b.e032);
 }
 
-// join_point_direction = join(a, b)
+// join_point_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 9 mul, 3 add
@@ -1945,7 +1945,7 @@ pga3d_line pga3d_join_point_direction(pga3d_point a, pga3d_direction b)
     return pga3d_line(a.e123 * b.e032, a.e123 * b.e013, a.e123 * b.e021, a.e013 * b.e021 - a.e021 * b.e013, a.e021 * b.e032 - a.e032 * b.e021, a.e032 * b.e013 - a.e013 * b.e032);
 }
 
-// join_point_rotor = join(a, b)
+// join_point_rotor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -1954,7 +1954,7 @@ pga3d_plane pga3d_join_point_rotor(pga3d_point a, pga3d_rotor b)
     return pga3d_plane(0.0, a.e021 * b.e31 - a.e013 * b.e12, a.e032 * b.e12 - a.e021 * b.e23, a.e013 * b.e23 - a.e032 * b.e31);
 }
 
-// join_point_translator = join(a, b)
+// join_point_translator = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add, 1 neg
@@ -1963,7 +1963,7 @@ pga3d_plane pga3d_join_point_translator(pga3d_point a, pga3d_translator b)
     return pga3d_plane(-(a.e032 * b.e01 + a.e013 * b.e02 + a.e021 * b.e03), a.e123 * b.e01, a.e123 * b.e02, a.e123 * b.e03);
 }
 
-// join_point_motor = join(a, b)
+// join_point_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 1 neg
@@ -1972,7 +1972,7 @@ pga3d_flector pga3d_join_point_motor(pga3d_point a, pga3d_motor b)
     return pga3d_flector(-(a.e032 * b.e01 + a.e013 * b.e02 + a.e021 * b.e03), a.e021 * b.e31 + a.e123 * b.e01 - a.e013 * b.e12, a.e032 * b.e12 + a.e123 * b.e02 - a.e021 * b.e23, a.e013 * b.e23 + a.e123 * b.e03 - a.e032 * b.e31, a.e123 * b.e0123, a.e032 * b.e0123, a.e013 * b.e0123, a.e021 * b.e0123);
 }
 
-// join_direction_plane = join(a, b)
+// join_direction_plane = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add, 1 neg
@@ -1981,7 +1981,7 @@ float pga3d_join_direction_plane(pga3d_direction a, pga3d_plane b)
     return -(a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3);
 }
 
-// join_direction_line = join(a, b)
+// join_direction_line = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 9 mul, 5 add, 1 neg
@@ -1990,7 +1990,7 @@ pga3d_plane pga3d_join_direction_line(pga3d_direction a, pga3d_line b)
     return pga3d_plane(-(a.e032 * b.e01 + a.e013 * b.e02 + a.e021 * b.e03), a.e021 * b.e31 - a.e013 * b.e12, a.e032 * b.e12 - a.e021 * b.e23, a.e013 * b.e23 - a.e032 * b.e31);
 }
 
-// join_direction_point = join(a, b)
+// join_direction_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 9 mul, 3 add, 3 neg
@@ -1999,7 +1999,7 @@ pga3d_line pga3d_join_direction_point(pga3d_direction a, pga3d_point b)
     return pga3d_line(-(a.e032 * b.e123), -(a.e013 * b.e123), -(a.e021 * b.e123), a.e013 * b.e021 - a.e021 * b.e013, a.e021 * b.e032 - a.e032 * b.e021, a.e032 * b.e013 - a.e013 * b.e032);
 }
 
-// join_direction_direction = join(a, b)
+// join_direction_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -2008,7 +2008,7 @@ pga3d_translator pga3d_join_direction_direction(pga3d_direction a, pga3d_directi
     return pga3d_translator(0.0, a.e013 * b.e021 - a.e021 * b.e013, a.e021 * b.e032 - a.e032 * b.e021, a.e032 * b.e013 - a.e013 * b.e032);
 }
 
-// join_direction_rotor = join(a, b)
+// join_direction_rotor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -2017,7 +2017,7 @@ pga3d_plane pga3d_join_direction_rotor(pga3d_direction a, pga3d_rotor b)
     return pga3d_plane(0.0, a.e021 * b.e31 - a.e013 * b.e12, a.e032 * b.e12 - a.e021 * b.e23, a.e013 * b.e23 - a.e032 * b.e31);
 }
 
-// join_direction_translator = join(a, b)
+// join_direction_translator = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add, 1 neg
@@ -2026,7 +2026,7 @@ pga3d_plane pga3d_join_direction_translator(pga3d_direction a, pga3d_translator 
     return pga3d_plane(-(a.e032 * b.e01 + a.e013 * b.e02 + a.e021 * b.e03), 0.0, 0.0, 0.0);
 }
 
-// join_direction_motor = join(a, b)
+// join_direction_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add, 1 neg
@@ -2035,7 +2035,7 @@ pga3d_flector pga3d_join_direction_motor(pga3d_direction a, pga3d_motor b)
     return pga3d_flector(-(a.e032 * b.e01 + a.e013 * b.e02 + a.e021 * b.e03), a.e021 * b.e31 - a.e013 * b.e12, a.e032 * b.e12 - a.e021 * b.e23, a.e013 * b.e23 - a.e032 * b.e31, 0.0, a.e032 * b.e0123, a.e013 * b.e0123, a.e021 * b.e0123);
 }
 
-// join_rotor_line = join(a, b)
+// join_rotor_line = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -2044,7 +2044,7 @@ float pga3d_join_rotor_line(pga3d_rotor a, pga3d_line b)
     return a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03;
 }
 
-// join_rotor_point = join(a, b)
+// join_rotor_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -2053,7 +2053,7 @@ pga3d_plane pga3d_join_rotor_point(pga3d_rotor a, pga3d_point b)
     return pga3d_plane(0.0, a.e31 * b.e021 - a.e12 * b.e013, a.e12 * b.e032 - a.e23 * b.e021, a.e23 * b.e013 - a.e31 * b.e032);
 }
 
-// join_rotor_direction = join(a, b)
+// join_rotor_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -2062,7 +2062,7 @@ pga3d_plane pga3d_join_rotor_direction(pga3d_rotor a, pga3d_direction b)
     return pga3d_plane(0.0, a.e31 * b.e021 - a.e12 * b.e013, a.e12 * b.e032 - a.e23 * b.e021, a.e23 * b.e013 - a.e31 * b.e032);
 }
 
-// join_rotor_translator = join(a, b)
+// join_rotor_translator = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -2071,7 +2071,7 @@ float pga3d_join_rotor_translator(pga3d_rotor a, pga3d_translator b)
     return a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03;
 }
 
-// join_rotor_motor = join(a, b)
+// join_rotor_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -2080,7 +2080,7 @@ pga3d_rotor pga3d_join_rotor_motor(pga3d_rotor a, pga3d_motor b)
     return pga3d_rotor(a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03 + a.s * b.e0123, a.e23 * b.e0123, a.e31 * b.e0123, a.e12 * b.e0123);
 }
 
-// join_translator_line = join(a, b)
+// join_translator_line = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -2089,7 +2089,7 @@ float pga3d_join_translator_line(pga3d_translator a, pga3d_line b)
     return a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12;
 }
 
-// join_translator_point = join(a, b)
+// join_translator_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add, 1 neg
@@ -2098,7 +2098,7 @@ pga3d_plane pga3d_join_translator_point(pga3d_translator a, pga3d_point b)
     return pga3d_plane(-(a.e01 * b.e032 + a.e02 * b.e013 + a.e03 * b.e021), a.e01 * b.e123, a.e02 * b.e123, a.e03 * b.e123);
 }
 
-// join_translator_direction = join(a, b)
+// join_translator_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add, 1 neg
@@ -2107,7 +2107,7 @@ pga3d_plane pga3d_join_translator_direction(pga3d_translator a, pga3d_direction 
     return pga3d_plane(-(a.e01 * b.e032 + a.e02 * b.e013 + a.e03 * b.e021), 0.0, 0.0, 0.0);
 }
 
-// join_translator_rotor = join(a, b)
+// join_translator_rotor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -2116,7 +2116,7 @@ float pga3d_join_translator_rotor(pga3d_translator a, pga3d_rotor b)
     return a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12;
 }
 
-// join_translator_motor = join(a, b)
+// join_translator_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -2125,7 +2125,7 @@ pga3d_translator pga3d_join_translator_motor(pga3d_translator a, pga3d_motor b)
     return pga3d_translator(a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.s * b.e0123, a.e01 * b.e0123, a.e02 * b.e0123, a.e03 * b.e0123);
 }
 
-// join_motor_plane = join(a, b)
+// join_motor_plane = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2134,7 +2134,7 @@ pga3d_plane pga3d_join_motor_plane(pga3d_motor a, pga3d_plane b)
     return pga3d_plane(a.e0123 * b.e0, a.e0123 * b.e1, a.e0123 * b.e2, a.e0123 * b.e3);
 }
 
-// join_motor_line = join(a, b)
+// join_motor_line = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add
@@ -2143,7 +2143,7 @@ pga3d_motor pga3d_join_motor_line(pga3d_motor a, pga3d_line b)
     return pga3d_motor(a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03, a.e0123 * b.e23, a.e0123 * b.e31, a.e0123 * b.e12, a.e0123 * b.e01, a.e0123 * b.e02, a.e0123 * b.e03, 0.0);
 }
 
-// join_motor_point = join(a, b)
+// join_motor_point = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 1 neg
@@ -2152,7 +2152,7 @@ pga3d_flector pga3d_join_motor_point(pga3d_motor a, pga3d_point b)
     return pga3d_flector(-(a.e01 * b.e032 + a.e02 * b.e013 + a.e03 * b.e021), a.e01 * b.e123 + a.e31 * b.e021 - a.e12 * b.e013, a.e02 * b.e123 + a.e12 * b.e032 - a.e23 * b.e021, a.e03 * b.e123 + a.e23 * b.e013 - a.e31 * b.e032, a.e0123 * b.e123, a.e0123 * b.e032, a.e0123 * b.e013, a.e0123 * b.e021);
 }
 
-// join_motor_direction = join(a, b)
+// join_motor_direction = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add, 1 neg
@@ -2161,7 +2161,7 @@ pga3d_flector pga3d_join_motor_direction(pga3d_motor a, pga3d_direction b)
     return pga3d_flector(-(a.e01 * b.e032 + a.e02 * b.e013 + a.e03 * b.e021), a.e31 * b.e021 - a.e12 * b.e013, a.e12 * b.e032 - a.e23 * b.e021, a.e23 * b.e013 - a.e31 * b.e032, 0.0, a.e0123 * b.e032, a.e0123 * b.e013, a.e0123 * b.e021);
 }
 
-// join_motor_rotor = join(a, b)
+// join_motor_rotor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -2170,7 +2170,7 @@ pga3d_rotor pga3d_join_motor_rotor(pga3d_motor a, pga3d_rotor b)
     return pga3d_rotor(a.e0123 * b.s + a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12, a.e0123 * b.e23, a.e0123 * b.e31, a.e0123 * b.e12);
 }
 
-// join_motor_translator = join(a, b)
+// join_motor_translator = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -2179,7 +2179,7 @@ pga3d_translator pga3d_join_motor_translator(pga3d_motor a, pga3d_translator b)
     return pga3d_translator(a.e0123 * b.s + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03, a.e0123 * b.e01, a.e0123 * b.e02, a.e0123 * b.e03);
 }
 
-// join_motor_motor = join(a, b)
+// join_motor_motor = a & b
 // seed: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 21 mul, 13 add
@@ -2188,7 +2188,7 @@ pga3d_motor pga3d_join_motor_motor(pga3d_motor a, pga3d_motor b)
     return pga3d_motor(a.e0123 * b.s + a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03 + a.s * b.e0123, a.e0123 * b.e23 + a.e23 * b.e0123, a.e0123 * b.e31 + a.e31 * b.e0123, a.e0123 * b.e12 + a.e12 * b.e0123, a.e0123 * b.e01 + a.e01 * b.e0123, a.e0123 * b.e02 + a.e02 * b.e0123, a.e0123 * b.e03 + a.e03 * b.e0123, a.e0123 * b.e0123);
 }
 
-// lc_plane_plane = lc(a, b)
+// lc_plane_plane = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -2197,7 +2197,7 @@ float pga3d_lc_plane_plane(pga3d_plane a, pga3d_plane b)
     return a.e1 * b.e1 + a.e2 * b.e2 + a.e3 * b.e3;
 }
 
-// lc_plane_line = lc(a, b)
+// lc_plane_line = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 9 mul, 5 add, 1 neg
@@ -2206,7 +2206,7 @@ pga3d_plane pga3d_lc_plane_line(pga3d_plane a, pga3d_line b)
     return pga3d_plane(-(a.e1 * b.e01 + a.e2 * b.e02 + a.e3 * b.e03), a.e3 * b.e31 - a.e2 * b.e12, a.e1 * b.e12 - a.e3 * b.e23, a.e2 * b.e23 - a.e1 * b.e31);
 }
 
-// lc_plane_point = lc(a, b)
+// lc_plane_point = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 9 mul, 3 add
@@ -2215,7 +2215,7 @@ pga3d_line pga3d_lc_plane_point(pga3d_plane a, pga3d_point b)
     return pga3d_line(a.e1 * b.e123, a.e2 * b.e123, a.e3 * b.e123, a.e3 * b.e013 - a.e2 * b.e021, a.e1 * b.e021 - a.e3 * b.e032, a.e2 * b.e032 - a.e1 * b.e013);
 }
 
-// lc_plane_direction = lc(a, b)
+// lc_plane_direction = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -2224,7 +2224,7 @@ pga3d_translator pga3d_lc_plane_direction(pga3d_plane a, pga3d_direction b)
     return pga3d_translator(0.0, a.e3 * b.e013 - a.e2 * b.e021, a.e1 * b.e021 - a.e3 * b.e032, a.e2 * b.e032 - a.e1 * b.e013);
 }
 
-// lc_plane_rotor = lc(a, b)
+// lc_plane_rotor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -2233,7 +2233,7 @@ pga3d_plane pga3d_lc_plane_rotor(pga3d_plane a, pga3d_rotor b)
     return pga3d_plane(0.0, a.e3 * b.e31 - a.e2 * b.e12, a.e1 * b.e12 - a.e3 * b.e23, a.e2 * b.e23 - a.e1 * b.e31);
 }
 
-// lc_plane_translator = lc(a, b)
+// lc_plane_translator = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add, 1 neg
@@ -2242,7 +2242,7 @@ pga3d_plane pga3d_lc_plane_translator(pga3d_plane a, pga3d_translator b)
     return pga3d_plane(-(a.e1 * b.e01 + a.e2 * b.e02 + a.e3 * b.e03), 0.0, 0.0, 0.0);
 }
 
-// lc_plane_motor = lc(a, b)
+// lc_plane_motor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add, 1 neg
@@ -2251,7 +2251,7 @@ pga3d_flector pga3d_lc_plane_motor(pga3d_plane a, pga3d_motor b)
     return pga3d_flector(-(a.e1 * b.e01 + a.e2 * b.e02 + a.e3 * b.e03), a.e3 * b.e31 - a.e2 * b.e12, a.e1 * b.e12 - a.e3 * b.e23, a.e2 * b.e23 - a.e1 * b.e31, 0.0, a.e1 * b.e0123, a.e2 * b.e0123, a.e3 * b.e0123);
 }
 
-// lc_line_line = lc(a, b)
+// lc_line_line = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add, 1 neg
@@ -2260,7 +2260,7 @@ float pga3d_lc_line_line(pga3d_line a, pga3d_line b)
     return -(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12);
 }
 
-// lc_line_point = lc(a, b)
+// lc_line_point = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add, 3 neg
@@ -2269,7 +2269,7 @@ pga3d_plane pga3d_lc_line_point(pga3d_line a, pga3d_point b)
     return pga3d_plane(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, -(a.e23 * b.e123), -(a.e31 * b.e123), -(a.e12 * b.e123));
 }
 
-// lc_line_direction = lc(a, b)
+// lc_line_direction = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -2278,7 +2278,7 @@ pga3d_plane pga3d_lc_line_direction(pga3d_line a, pga3d_direction b)
     return pga3d_plane(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, 0.0, 0.0, 0.0);
 }
 
-// lc_line_rotor = lc(a, b)
+// lc_line_rotor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add, 1 neg
@@ -2287,7 +2287,7 @@ float pga3d_lc_line_rotor(pga3d_line a, pga3d_rotor b)
     return -(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12);
 }
 
-// lc_line_motor = lc(a, b)
+// lc_line_motor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add, 4 neg
@@ -2296,7 +2296,7 @@ pga3d_translator pga3d_lc_line_motor(pga3d_line a, pga3d_motor b)
     return pga3d_translator(-(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12), -(a.e23 * b.e0123), -(a.e31 * b.e0123), -(a.e12 * b.e0123));
 }
 
-// lc_point_point = lc(a, b)
+// lc_point_point = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 1 mul, 1 neg
@@ -2305,7 +2305,7 @@ float pga3d_lc_point_point(pga3d_point a, pga3d_point b)
     return -(a.e123 * b.e123);
 }
 
-// lc_point_motor = lc(a, b)
+// lc_point_motor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 1 mul
@@ -2314,7 +2314,7 @@ pga3d_plane pga3d_lc_point_motor(pga3d_point a, pga3d_motor b)
     return pga3d_plane(a.e123 * b.e0123, 0.0, 0.0, 0.0);
 }
 
-// lc_rotor_plane = lc(a, b)
+// lc_rotor_plane = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2323,7 +2323,7 @@ pga3d_plane pga3d_lc_rotor_plane(pga3d_rotor a, pga3d_plane b)
     return pga3d_plane(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3);
 }
 
-// lc_rotor_line = lc(a, b)
+// lc_rotor_line = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 9 mul, 2 add, 1 neg
@@ -2332,7 +2332,7 @@ pga3d_motor pga3d_lc_rotor_line(pga3d_rotor a, pga3d_line b)
     return pga3d_motor(-(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12), a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01, a.s * b.e02, a.s * b.e03, 0.0);
 }
 
-// lc_rotor_point = lc(a, b)
+// lc_rotor_point = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 10 mul, 2 add, 3 neg
@@ -2341,7 +2341,7 @@ pga3d_flector pga3d_lc_rotor_point(pga3d_rotor a, pga3d_point b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, -(a.e23 * b.e123), -(a.e31 * b.e123), -(a.e12 * b.e123), a.s * b.e123, a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// lc_rotor_direction = lc(a, b)
+// lc_rotor_direction = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -2350,7 +2350,7 @@ pga3d_flector pga3d_lc_rotor_direction(pga3d_rotor a, pga3d_direction b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, 0.0, 0.0, 0.0, 0.0, a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// lc_rotor_rotor = lc(a, b)
+// lc_rotor_rotor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -2359,7 +2359,7 @@ pga3d_rotor pga3d_lc_rotor_rotor(pga3d_rotor a, pga3d_rotor b)
     return pga3d_rotor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.s * b.e23, a.s * b.e31, a.s * b.e12);
 }
 
-// lc_rotor_translator = lc(a, b)
+// lc_rotor_translator = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2368,7 +2368,7 @@ pga3d_translator pga3d_lc_rotor_translator(pga3d_rotor a, pga3d_translator b)
     return pga3d_translator(a.s * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03);
 }
 
-// lc_rotor_motor = lc(a, b)
+// lc_rotor_motor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 14 mul, 6 add
@@ -2377,7 +2377,7 @@ pga3d_motor pga3d_lc_rotor_motor(pga3d_rotor a, pga3d_motor b)
     return pga3d_motor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01 - a.e23 * b.e0123, a.s * b.e02 - a.e31 * b.e0123, a.s * b.e03 - a.e12 * b.e0123, a.s * b.e0123);
 }
 
-// lc_translator_plane = lc(a, b)
+// lc_translator_plane = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2386,7 +2386,7 @@ pga3d_plane pga3d_lc_translator_plane(pga3d_translator a, pga3d_plane b)
     return pga3d_plane(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3);
 }
 
-// lc_translator_line = lc(a, b)
+// lc_translator_line = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul
@@ -2395,7 +2395,7 @@ pga3d_line pga3d_lc_translator_line(pga3d_translator a, pga3d_line b)
     return pga3d_line(a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01, a.s * b.e02, a.s * b.e03);
 }
 
-// lc_translator_point = lc(a, b)
+// lc_translator_point = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2404,7 +2404,7 @@ pga3d_point pga3d_lc_translator_point(pga3d_translator a, pga3d_point b)
     return pga3d_point(a.s * b.e123, a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// lc_translator_direction = lc(a, b)
+// lc_translator_direction = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -2413,7 +2413,7 @@ pga3d_direction pga3d_lc_translator_direction(pga3d_translator a, pga3d_directio
     return pga3d_direction(a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// lc_translator_rotor = lc(a, b)
+// lc_translator_rotor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2422,7 +2422,7 @@ pga3d_rotor pga3d_lc_translator_rotor(pga3d_translator a, pga3d_rotor b)
     return pga3d_rotor(a.s * b.s, a.s * b.e23, a.s * b.e31, a.s * b.e12);
 }
 
-// lc_translator_translator = lc(a, b)
+// lc_translator_translator = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2431,7 +2431,7 @@ pga3d_translator pga3d_lc_translator_translator(pga3d_translator a, pga3d_transl
     return pga3d_translator(a.s * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03);
 }
 
-// lc_translator_motor = lc(a, b)
+// lc_translator_motor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 8 mul
@@ -2440,7 +2440,7 @@ pga3d_motor pga3d_lc_translator_motor(pga3d_translator a, pga3d_motor b)
     return pga3d_motor(a.s * b.s, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e0123);
 }
 
-// lc_motor_plane = lc(a, b)
+// lc_motor_plane = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2449,7 +2449,7 @@ pga3d_plane pga3d_lc_motor_plane(pga3d_motor a, pga3d_plane b)
     return pga3d_plane(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3);
 }
 
-// lc_motor_line = lc(a, b)
+// lc_motor_line = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 9 mul, 2 add, 1 neg
@@ -2458,7 +2458,7 @@ pga3d_motor pga3d_lc_motor_line(pga3d_motor a, pga3d_line b)
     return pga3d_motor(-(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12), a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01, a.s * b.e02, a.s * b.e03, 0.0);
 }
 
-// lc_motor_point = lc(a, b)
+// lc_motor_point = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 10 mul, 2 add, 3 neg
@@ -2467,7 +2467,7 @@ pga3d_flector pga3d_lc_motor_point(pga3d_motor a, pga3d_point b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, -(a.e23 * b.e123), -(a.e31 * b.e123), -(a.e12 * b.e123), a.s * b.e123, a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// lc_motor_direction = lc(a, b)
+// lc_motor_direction = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -2476,7 +2476,7 @@ pga3d_flector pga3d_lc_motor_direction(pga3d_motor a, pga3d_direction b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, 0.0, 0.0, 0.0, 0.0, a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// lc_motor_rotor = lc(a, b)
+// lc_motor_rotor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -2485,7 +2485,7 @@ pga3d_rotor pga3d_lc_motor_rotor(pga3d_motor a, pga3d_rotor b)
     return pga3d_rotor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.s * b.e23, a.s * b.e31, a.s * b.e12);
 }
 
-// lc_motor_translator = lc(a, b)
+// lc_motor_translator = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2494,7 +2494,7 @@ pga3d_translator pga3d_lc_motor_translator(pga3d_motor a, pga3d_translator b)
     return pga3d_translator(a.s * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03);
 }
 
-// lc_motor_motor = lc(a, b)
+// lc_motor_motor = a | b
 // seed: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 14 mul, 6 add
@@ -3227,7 +3227,7 @@ vec4 pga3d_motor_on_unit_point_vec4(mat2x4 M, vec4 P)
     return _v;
 }
 
-// gp_rotor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
+// gp_rotor_rotor_vec4: a * b on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
 vec4 pga3d_gp_rotor_rotor_vec4(vec4 a, vec4 b)
 {
     vec4 _t3 = a.yxwz;
@@ -3240,7 +3240,7 @@ vec4 pga3d_gp_rotor_rotor_vec4(vec4 a, vec4 b)
     return _r12;
 }
 
-// gp_rotor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 2 vec4 add, 3 swizzles or constructors
+// gp_rotor_translator_vec4: a * b on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 2 vec4 add, 3 swizzles or constructors
 mat2x4 pga3d_gp_rotor_translator_vec4(vec4 a, vec4 b)
 {
     vec4 _t3 = a.yxwz;
@@ -3254,7 +3254,7 @@ mat2x4 pga3d_gp_rotor_translator_vec4(vec4 a, vec4 b)
     return mat2x4(_r12, _r13);
 }
 
-// gp_rotor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 15 vec4 mul (signs included), 6 vec4 add, 3 swizzles or constructors
+// gp_rotor_motor_vec4: a * b on vec4 blocks (product of two versors): 15 vec4 mul (signs included), 6 vec4 add, 3 swizzles or constructors
 mat2x4 pga3d_gp_rotor_motor_vec4(vec4 a, mat2x4 b)
 {
     vec4 _t4 = a.yxwz;
@@ -3272,7 +3272,7 @@ mat2x4 pga3d_gp_rotor_motor_vec4(vec4 a, mat2x4 b)
     return mat2x4(_r21, _r22);
 }
 
-// gp_translator_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 16 vec4 mul (signs included), 6 vec4 add, 4 swizzles or constructors
+// gp_translator_rotor_vec4: a * b on vec4 blocks (product of two versors): 16 vec4 mul (signs included), 6 vec4 add, 4 swizzles or constructors
 mat2x4 pga3d_gp_translator_rotor_vec4(vec4 a, vec4 b)
 {
     vec4 _t2 = a.xxxx;
@@ -3292,7 +3292,7 @@ mat2x4 pga3d_gp_translator_rotor_vec4(vec4 a, vec4 b)
     return mat2x4(_r18, _r19);
 }
 
-// gp_translator_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 3 vec4 add, 1 swizzles or constructors
+// gp_translator_translator_vec4: a * b on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 3 vec4 add, 1 swizzles or constructors
 vec4 pga3d_gp_translator_translator_vec4(vec4 a, vec4 b)
 {
     vec4 _t3 = a.xxxx;
@@ -3303,7 +3303,7 @@ vec4 pga3d_gp_translator_translator_vec4(vec4 a, vec4 b)
     return _r10;
 }
 
-// gp_translator_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 24 vec4 mul (signs included), 10 vec4 add, 4 swizzles or constructors
+// gp_translator_motor_vec4: a * b on vec4 blocks (product of two versors): 24 vec4 mul (signs included), 10 vec4 add, 4 swizzles or constructors
 mat2x4 pga3d_gp_translator_motor_vec4(vec4 a, mat2x4 b)
 {
     vec4 _t3 = a.xxxx;
@@ -3327,7 +3327,7 @@ mat2x4 pga3d_gp_translator_motor_vec4(vec4 a, mat2x4 b)
     return mat2x4(_r27, _r28);
 }
 
-// gp_motor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 14 vec4 mul (signs included), 6 vec4 add, 6 swizzles or constructors
+// gp_motor_rotor_vec4: a * b on vec4 blocks (product of two versors): 14 vec4 mul (signs included), 6 vec4 add, 6 swizzles or constructors
 mat2x4 pga3d_gp_motor_rotor_vec4(mat2x4 a, vec4 b)
 {
     vec4 _t4 = a[0].yxwz;
@@ -3347,7 +3347,7 @@ mat2x4 pga3d_gp_motor_rotor_vec4(mat2x4 a, vec4 b)
     return mat2x4(_r19, _r20);
 }
 
-// gp_motor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 8 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
+// gp_motor_translator_vec4: a * b on vec4 blocks (product of two versors): 8 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
 mat2x4 pga3d_gp_motor_translator_vec4(mat2x4 a, vec4 b)
 {
     vec4 _t4 = a[0].yxwz;
@@ -3361,7 +3361,7 @@ mat2x4 pga3d_gp_motor_translator_vec4(mat2x4 a, vec4 b)
     return mat2x4(_r13, _r14);
 }
 
-// gp_motor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 22 vec4 mul (signs included), 10 vec4 add, 6 swizzles or constructors
+// gp_motor_motor_vec4: a * b on vec4 blocks (product of two versors): 22 vec4 mul (signs included), 10 vec4 add, 6 swizzles or constructors
 mat2x4 pga3d_gp_motor_motor_vec4(mat2x4 a, mat2x4 b)
 {
     vec4 _t5 = a[0].yxwz;

@@ -79,7 +79,7 @@ static inline void pga3d_motor_on_unit_point_batch_simd(pga3d_motor M, const pga
 #endif
 }
 
-/* gp_rotor_rotor_simd: gp(a, b) on 4-lane vectors (product of two versors): 4 vector multiply-adds, 3 sign multiplies, 3 shuffles, 4 broadcasts of struct fields */
+/* gp_rotor_rotor_simd: a * b on 4-lane vectors (product of two versors): 4 vector multiply-adds, 3 sign multiplies, 3 shuffles, 4 broadcasts of struct fields */
 static inline pga3d_rotor pga3d_gp_rotor_rotor_simd(pga3d_rotor a, pga3d_rotor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -140,7 +140,7 @@ static inline pga3d_rotor pga3d_gp_rotor_rotor_fold_simd(pga3d_rotor a, const pg
 #endif
 }
 
-/* gp_rotor_translator_simd: gp(a, b) on 4-lane vectors (product of two versors): 4 vector multiply-adds, 3 sign multiplies, 3 shuffles, 4 broadcasts of struct fields */
+/* gp_rotor_translator_simd: a * b on 4-lane vectors (product of two versors): 4 vector multiply-adds, 3 sign multiplies, 3 shuffles, 4 broadcasts of struct fields */
 static inline pga3d_motor pga3d_gp_rotor_translator_simd(pga3d_rotor a, pga3d_translator b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -172,7 +172,7 @@ static inline pga3d_motor pga3d_gp_rotor_translator_simd(pga3d_rotor a, pga3d_tr
 #endif
 }
 
-/* gp_rotor_motor_simd: gp(a, b) on 4-lane vectors (product of two versors): 8 vector multiply-adds, 7 sign multiplies, 3 shuffles, 8 broadcasts of struct fields */
+/* gp_rotor_motor_simd: a * b on 4-lane vectors (product of two versors): 8 vector multiply-adds, 7 sign multiplies, 3 shuffles, 8 broadcasts of struct fields */
 static inline pga3d_motor pga3d_gp_rotor_motor_simd(pga3d_rotor a, pga3d_motor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -212,7 +212,7 @@ static inline pga3d_motor pga3d_gp_rotor_motor_simd(pga3d_rotor a, pga3d_motor b
 #endif
 }
 
-/* gp_translator_rotor_simd: gp(a, b) on 4-lane vectors (product of two versors): 8 vector multiply-adds, 8 sign multiplies, 4 shuffles, 4 broadcasts of struct fields */
+/* gp_translator_rotor_simd: a * b on 4-lane vectors (product of two versors): 8 vector multiply-adds, 8 sign multiplies, 4 shuffles, 4 broadcasts of struct fields */
 static inline pga3d_motor pga3d_gp_translator_rotor_simd(pga3d_translator a, pga3d_rotor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -250,7 +250,7 @@ static inline pga3d_motor pga3d_gp_translator_rotor_simd(pga3d_translator a, pga
 #endif
 }
 
-/* gp_translator_translator_simd: gp(a, b) on 4-lane vectors (product of two versors): 4 vector multiply-adds, 3 sign multiplies, 1 shuffles, 4 broadcasts of struct fields */
+/* gp_translator_translator_simd: a * b on 4-lane vectors (product of two versors): 4 vector multiply-adds, 3 sign multiplies, 1 shuffles, 4 broadcasts of struct fields */
 static inline pga3d_translator pga3d_gp_translator_translator_simd(pga3d_translator a, pga3d_translator b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -307,7 +307,7 @@ static inline pga3d_translator pga3d_gp_translator_translator_fold_simd(pga3d_tr
 #endif
 }
 
-/* gp_translator_motor_simd: gp(a, b) on 4-lane vectors (product of two versors): 12 vector multiply-adds, 12 sign multiplies, 4 shuffles, 8 broadcasts of struct fields */
+/* gp_translator_motor_simd: a * b on 4-lane vectors (product of two versors): 12 vector multiply-adds, 12 sign multiplies, 4 shuffles, 8 broadcasts of struct fields */
 static inline pga3d_motor pga3d_gp_translator_motor_simd(pga3d_translator a, pga3d_motor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -353,7 +353,7 @@ static inline pga3d_motor pga3d_gp_translator_motor_simd(pga3d_translator a, pga
 #endif
 }
 
-/* gp_motor_rotor_simd: gp(a, b) on 4-lane vectors (product of two versors): 8 vector multiply-adds, 6 sign multiplies, 6 shuffles, 4 broadcasts of struct fields */
+/* gp_motor_rotor_simd: a * b on 4-lane vectors (product of two versors): 8 vector multiply-adds, 6 sign multiplies, 6 shuffles, 4 broadcasts of struct fields */
 static inline pga3d_motor pga3d_gp_motor_rotor_simd(pga3d_motor a, pga3d_rotor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -392,7 +392,7 @@ static inline pga3d_motor pga3d_gp_motor_rotor_simd(pga3d_motor a, pga3d_rotor b
 #endif
 }
 
-/* gp_motor_translator_simd: gp(a, b) on 4-lane vectors (product of two versors): 5 vector multiply-adds, 3 sign multiplies, 3 shuffles, 4 broadcasts of struct fields */
+/* gp_motor_translator_simd: a * b on 4-lane vectors (product of two versors): 5 vector multiply-adds, 3 sign multiplies, 3 shuffles, 4 broadcasts of struct fields */
 static inline pga3d_motor pga3d_gp_motor_translator_simd(pga3d_motor a, pga3d_translator b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -425,7 +425,7 @@ static inline pga3d_motor pga3d_gp_motor_translator_simd(pga3d_motor a, pga3d_tr
 #endif
 }
 
-/* gp_motor_motor_simd: gp(a, b) on 4-lane vectors (product of two versors): 12 vector multiply-adds, 10 sign multiplies, 6 shuffles, 8 broadcasts of struct fields */
+/* gp_motor_motor_simd: a * b on 4-lane vectors (product of two versors): 12 vector multiply-adds, 10 sign multiplies, 6 shuffles, 8 broadcasts of struct fields */
 static inline pga3d_motor pga3d_gp_motor_motor_simd(pga3d_motor a, pga3d_motor b)
 {
 #if defined(__GNUC__) || defined(__clang__)

@@ -70,7 +70,7 @@ static inline void pga3d_motor_on_unit_point_batch_soa(pga3d_motor M, size_t n, 
     }
 }
 
-/* gp_rotor_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+/* gp_rotor_rotor_soa: a * b over arrays of fields, n independent elements
  * ops per element: 16/12 */
 static inline void pga3d_gp_rotor_rotor_soa(size_t n, const double *PGA3D_RESTRICT a_s, const double *PGA3D_RESTRICT a_e23, const double *PGA3D_RESTRICT a_e31, const double *PGA3D_RESTRICT a_e12, const double *PGA3D_RESTRICT b_s, const double *PGA3D_RESTRICT b_e23, const double *PGA3D_RESTRICT b_e31, const double *PGA3D_RESTRICT b_e12, double *PGA3D_RESTRICT r_s, double *PGA3D_RESTRICT r_e23, double *PGA3D_RESTRICT r_e31, double *PGA3D_RESTRICT r_e12)
 {
@@ -94,7 +94,7 @@ static inline void pga3d_gp_rotor_rotor_soa(size_t n, const double *PGA3D_RESTRI
     }
 }
 
-/* gp_rotor_translator_soa: gp(a, b) over arrays of fields, n independent elements
+/* gp_rotor_translator_soa: a * b over arrays of fields, n independent elements
  * ops per element: 16/8 */
 static inline void pga3d_gp_rotor_translator_soa(size_t n, const double *PGA3D_RESTRICT a_s, const double *PGA3D_RESTRICT a_e23, const double *PGA3D_RESTRICT a_e31, const double *PGA3D_RESTRICT a_e12, const double *PGA3D_RESTRICT b_s, const double *PGA3D_RESTRICT b_e01, const double *PGA3D_RESTRICT b_e02, const double *PGA3D_RESTRICT b_e03, double *PGA3D_RESTRICT r_s, double *PGA3D_RESTRICT r_e23, double *PGA3D_RESTRICT r_e31, double *PGA3D_RESTRICT r_e12, double *PGA3D_RESTRICT r_e01, double *PGA3D_RESTRICT r_e02, double *PGA3D_RESTRICT r_e03, double *PGA3D_RESTRICT r_e0123)
 {
@@ -122,7 +122,7 @@ static inline void pga3d_gp_rotor_translator_soa(size_t n, const double *PGA3D_R
     }
 }
 
-/* gp_rotor_motor_soa: gp(a, b) over arrays of fields, n independent elements
+/* gp_rotor_motor_soa: a * b over arrays of fields, n independent elements
  * ops per element: 32/24 */
 static inline void pga3d_gp_rotor_motor_soa(size_t n, const double *PGA3D_RESTRICT a_s, const double *PGA3D_RESTRICT a_e23, const double *PGA3D_RESTRICT a_e31, const double *PGA3D_RESTRICT a_e12, const double *PGA3D_RESTRICT b_s, const double *PGA3D_RESTRICT b_e23, const double *PGA3D_RESTRICT b_e31, const double *PGA3D_RESTRICT b_e12, const double *PGA3D_RESTRICT b_e01, const double *PGA3D_RESTRICT b_e02, const double *PGA3D_RESTRICT b_e03, const double *PGA3D_RESTRICT b_e0123, double *PGA3D_RESTRICT r_s, double *PGA3D_RESTRICT r_e23, double *PGA3D_RESTRICT r_e31, double *PGA3D_RESTRICT r_e12, double *PGA3D_RESTRICT r_e01, double *PGA3D_RESTRICT r_e02, double *PGA3D_RESTRICT r_e03, double *PGA3D_RESTRICT r_e0123)
 {
@@ -154,7 +154,7 @@ static inline void pga3d_gp_rotor_motor_soa(size_t n, const double *PGA3D_RESTRI
     }
 }
 
-/* gp_translator_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+/* gp_translator_rotor_soa: a * b over arrays of fields, n independent elements
  * ops per element: 16/8 */
 static inline void pga3d_gp_translator_rotor_soa(size_t n, const double *PGA3D_RESTRICT a_s, const double *PGA3D_RESTRICT a_e01, const double *PGA3D_RESTRICT a_e02, const double *PGA3D_RESTRICT a_e03, const double *PGA3D_RESTRICT b_s, const double *PGA3D_RESTRICT b_e23, const double *PGA3D_RESTRICT b_e31, const double *PGA3D_RESTRICT b_e12, double *PGA3D_RESTRICT r_s, double *PGA3D_RESTRICT r_e23, double *PGA3D_RESTRICT r_e31, double *PGA3D_RESTRICT r_e12, double *PGA3D_RESTRICT r_e01, double *PGA3D_RESTRICT r_e02, double *PGA3D_RESTRICT r_e03, double *PGA3D_RESTRICT r_e0123)
 {
@@ -182,7 +182,7 @@ static inline void pga3d_gp_translator_rotor_soa(size_t n, const double *PGA3D_R
     }
 }
 
-/* gp_translator_translator_soa: gp(a, b) over arrays of fields, n independent elements
+/* gp_translator_translator_soa: a * b over arrays of fields, n independent elements
  * ops per element: 7/3 */
 static inline void pga3d_gp_translator_translator_soa(size_t n, const double *PGA3D_RESTRICT a_s, const double *PGA3D_RESTRICT a_e01, const double *PGA3D_RESTRICT a_e02, const double *PGA3D_RESTRICT a_e03, const double *PGA3D_RESTRICT b_s, const double *PGA3D_RESTRICT b_e01, const double *PGA3D_RESTRICT b_e02, const double *PGA3D_RESTRICT b_e03, double *PGA3D_RESTRICT r_s, double *PGA3D_RESTRICT r_e01, double *PGA3D_RESTRICT r_e02, double *PGA3D_RESTRICT r_e03)
 {
@@ -206,7 +206,7 @@ static inline void pga3d_gp_translator_translator_soa(size_t n, const double *PG
     }
 }
 
-/* gp_translator_motor_soa: gp(a, b) over arrays of fields, n independent elements
+/* gp_translator_motor_soa: a * b over arrays of fields, n independent elements
  * ops per element: 20/12 */
 static inline void pga3d_gp_translator_motor_soa(size_t n, const double *PGA3D_RESTRICT a_s, const double *PGA3D_RESTRICT a_e01, const double *PGA3D_RESTRICT a_e02, const double *PGA3D_RESTRICT a_e03, const double *PGA3D_RESTRICT b_s, const double *PGA3D_RESTRICT b_e23, const double *PGA3D_RESTRICT b_e31, const double *PGA3D_RESTRICT b_e12, const double *PGA3D_RESTRICT b_e01, const double *PGA3D_RESTRICT b_e02, const double *PGA3D_RESTRICT b_e03, const double *PGA3D_RESTRICT b_e0123, double *PGA3D_RESTRICT r_s, double *PGA3D_RESTRICT r_e23, double *PGA3D_RESTRICT r_e31, double *PGA3D_RESTRICT r_e12, double *PGA3D_RESTRICT r_e01, double *PGA3D_RESTRICT r_e02, double *PGA3D_RESTRICT r_e03, double *PGA3D_RESTRICT r_e0123)
 {
@@ -238,7 +238,7 @@ static inline void pga3d_gp_translator_motor_soa(size_t n, const double *PGA3D_R
     }
 }
 
-/* gp_motor_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+/* gp_motor_rotor_soa: a * b over arrays of fields, n independent elements
  * ops per element: 32/24 */
 static inline void pga3d_gp_motor_rotor_soa(size_t n, const double *PGA3D_RESTRICT a_s, const double *PGA3D_RESTRICT a_e23, const double *PGA3D_RESTRICT a_e31, const double *PGA3D_RESTRICT a_e12, const double *PGA3D_RESTRICT a_e01, const double *PGA3D_RESTRICT a_e02, const double *PGA3D_RESTRICT a_e03, const double *PGA3D_RESTRICT a_e0123, const double *PGA3D_RESTRICT b_s, const double *PGA3D_RESTRICT b_e23, const double *PGA3D_RESTRICT b_e31, const double *PGA3D_RESTRICT b_e12, double *PGA3D_RESTRICT r_s, double *PGA3D_RESTRICT r_e23, double *PGA3D_RESTRICT r_e31, double *PGA3D_RESTRICT r_e12, double *PGA3D_RESTRICT r_e01, double *PGA3D_RESTRICT r_e02, double *PGA3D_RESTRICT r_e03, double *PGA3D_RESTRICT r_e0123)
 {
@@ -270,7 +270,7 @@ static inline void pga3d_gp_motor_rotor_soa(size_t n, const double *PGA3D_RESTRI
     }
 }
 
-/* gp_motor_translator_soa: gp(a, b) over arrays of fields, n independent elements
+/* gp_motor_translator_soa: a * b over arrays of fields, n independent elements
  * ops per element: 20/12 */
 static inline void pga3d_gp_motor_translator_soa(size_t n, const double *PGA3D_RESTRICT a_s, const double *PGA3D_RESTRICT a_e23, const double *PGA3D_RESTRICT a_e31, const double *PGA3D_RESTRICT a_e12, const double *PGA3D_RESTRICT a_e01, const double *PGA3D_RESTRICT a_e02, const double *PGA3D_RESTRICT a_e03, const double *PGA3D_RESTRICT a_e0123, const double *PGA3D_RESTRICT b_s, const double *PGA3D_RESTRICT b_e01, const double *PGA3D_RESTRICT b_e02, const double *PGA3D_RESTRICT b_e03, double *PGA3D_RESTRICT r_s, double *PGA3D_RESTRICT r_e23, double *PGA3D_RESTRICT r_e31, double *PGA3D_RESTRICT r_e12, double *PGA3D_RESTRICT r_e01, double *PGA3D_RESTRICT r_e02, double *PGA3D_RESTRICT r_e03, double *PGA3D_RESTRICT r_e0123)
 {
@@ -302,7 +302,7 @@ static inline void pga3d_gp_motor_translator_soa(size_t n, const double *PGA3D_R
     }
 }
 
-/* gp_motor_motor_soa: gp(a, b) over arrays of fields, n independent elements
+/* gp_motor_motor_soa: a * b over arrays of fields, n independent elements
  * ops per element: 48/40 */
 static inline void pga3d_gp_motor_motor_soa(size_t n, const double *PGA3D_RESTRICT a_s, const double *PGA3D_RESTRICT a_e23, const double *PGA3D_RESTRICT a_e31, const double *PGA3D_RESTRICT a_e12, const double *PGA3D_RESTRICT a_e01, const double *PGA3D_RESTRICT a_e02, const double *PGA3D_RESTRICT a_e03, const double *PGA3D_RESTRICT a_e0123, const double *PGA3D_RESTRICT b_s, const double *PGA3D_RESTRICT b_e23, const double *PGA3D_RESTRICT b_e31, const double *PGA3D_RESTRICT b_e12, const double *PGA3D_RESTRICT b_e01, const double *PGA3D_RESTRICT b_e02, const double *PGA3D_RESTRICT b_e03, const double *PGA3D_RESTRICT b_e0123, double *PGA3D_RESTRICT r_s, double *PGA3D_RESTRICT r_e23, double *PGA3D_RESTRICT r_e31, double *PGA3D_RESTRICT r_e12, double *PGA3D_RESTRICT r_e01, double *PGA3D_RESTRICT r_e02, double *PGA3D_RESTRICT r_e03, double *PGA3D_RESTRICT r_e0123)
 {
