@@ -219,8 +219,7 @@ function render(d, req) {
   for (const lang of langs) {
     const file = d.primary[lang];
     const text = d.files[file];
-    const code = el("code");
-    code.innerHTML = d.highlighted[file];         // Pygments output: escaped by the server
+    const code = highlighted(d.highlighted[file], text);
     const copy = el("button", { type: "button", class: "copy", text: "Copy" });
     copy.addEventListener("click", () => copyText(text, copy));
     const dl = el("button", { type: "button", class: "download", text: "Download" });
@@ -237,6 +236,29 @@ function render(d, req) {
                  el("span", { class: "muted", text: "what `pgagen build` writes for this kernel" })));
   $("verify").textContent = "";
   $("verify").append(el("div", { class: "box muted", text: "verifying against the reference…" }));
+}
+
+// The server's Pygments HTML, rebuilt as DOM nodes: only <span class> elements and text
+// are kept (parsed in an inert document: nothing in it runs or loads), so no string the
+// server returns is ever inserted as HTML; without it, the plain text.
+function highlighted(html, plain) {
+  const code = el("code");
+  if (typeof html !== "string") { code.textContent = plain; return code; }
+  const doc = new DOMParser().parseFromString(`<pre>${html}</pre>`, "text/html");
+  const copy = (from, to) => {
+    for (const n of from.childNodes) {
+      if (n.nodeType === Node.ELEMENT_NODE && n.tagName === "SPAN") {
+        const cls = (n.getAttribute("class") || "").replace(/[^A-Za-z0-9_ -]/g, "");
+        const span = el("span", cls ? { class: cls } : {});
+        copy(n, span);
+        to.append(span);
+      } else {
+        to.append(n.textContent);
+      }
+    }
+  };
+  copy(doc.body.firstChild || doc.body, code);
+  return code;
 }
 
 async function downloadZip(req, button) {
@@ -385,6 +407,9 @@ async function start() {
     box.addEventListener("change", changed);
     $("lang-boxes").append(el("label", { class: "check" }, box, ` ${LANG_LABEL[l] || l}`));
   }
+  // no inline handlers in the page (a Content-Security-Policy without 'unsafe-inline')
+  for (const f of document.querySelectorAll("form"))
+    f.addEventListener("submit", (e) => e.preventDefault());
   fromURL();
   for (const id of ["expr"]) $(id).addEventListener("input", changed);
   for (const id of ["dim", "profile", "scalar", "batch"]) $(id).addEventListener("change", changed);
