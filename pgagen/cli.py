@@ -19,7 +19,7 @@ from pgagen import budget
 from pgagen.core.profiles import DEFAULT_PROFILE, PROFILES
 from pgagen.requests import (PRODUCTS, compile_request, count_table, derive_lines,
                              error_message, gen_files, kernel_spec, library_prefix,
-                             product_table)
+                             one_line, product_table)
 
 
 class UsageError(Exception):
@@ -174,7 +174,7 @@ DERIVING = ("table", "derive", "count", "gen", "build", "conventions")
 
 
 def _error(msg: str, status: int = 2) -> int:
-    print(f"pgagen: error: {msg}", file=sys.stderr)
+    print(f"pgagen: error: {one_line(msg)}", file=sys.stderr)
     return status
 
 

@@ -20,13 +20,19 @@ _ARITH = {OverflowError: "number out of range", ZeroDivisionError: "division by 
           RecursionError: "expression nested too deeply", MemoryError: "out of memory"}
 
 
+def one_line(text: str) -> str:
+    """``text`` as one printable line: a newline, control, format (bidirectional) or other
+    invisible character a client sent is shown as its Python escape (``\\n``, ``\\u202e``)."""
+    return "".join(ch if ch.isprintable() else ascii(ch)[1:-1] for ch in text)
+
+
 def error_message(err: BaseException) -> str:
     """The one-line message of an error (an ExprError names its column)."""
     from pgagen.frontend.expr import ExprError
 
     if isinstance(err, ExprError) and err.pos:
-        return f"{err.message} (at column {err.pos})"
-    msg = str(err).splitlines()[0] if str(err) else type(err).__name__
+        return one_line(f"{err.message} (at column {err.pos})")
+    msg = one_line(str(err)) if str(err) else type(err).__name__
     for kind, what in _ARITH.items():
         if isinstance(err, kind):
             return f"{what}: {msg}"

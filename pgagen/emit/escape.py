@@ -19,6 +19,7 @@ characters.  Then, per target:
   bracket comments and ``${`` variable references cannot open.
 * **Markdown** (KERNELS.md table cells): a code span with ``|`` escaped and backticks
   replaced (a code span has no escape for them); HTML inside a code span is shown, not run.
+  Prose cells (``markdown_text``): ``<``, an entity's ``&``, ``|`` and backticks escaped.
 * **JSON**: :func:`json.dumps` (the manifest is written by it as a whole).
 
 :data:`RULES` is the table; :func:`escape_for` looks a language up (the templates' filter).
@@ -85,6 +86,13 @@ def markdown_code(text: object) -> str:
     return "`" + inert(text).replace("`", "'").replace("|", "\\|") + "`"
 
 
+def markdown_text(text: object) -> str:
+    """Prose in a Markdown table cell (KERNELS.md): no HTML tag or entity can start, no
+    ``|`` can end the cell, no backtick can open a code span."""
+    return _ENTITY_START.sub("&amp;", inert(text)).replace("<", "&lt;") \
+        .replace("|", "\\|").replace("`", "'")
+
+
 def json_text(text: object) -> str:
     """A JSON string literal."""
     return json.dumps(inert(text), ensure_ascii=False)
@@ -94,7 +102,7 @@ def json_text(text: object) -> str:
 RULES: dict[str, Callable[[object], str]] = {
     "c": c_comment, "cpp": c_comment, "glsl": c_comment, "rust": rust_comment,
     "python": quoted_text, "toml": quoted_text, "cmake": cmake_comment,
-    "markdown": markdown_code, "json": json_text,
+    "markdown": markdown_code, "markdown_text": markdown_text, "json": json_text,
 }
 
 

@@ -11,7 +11,7 @@ from pgagen.core.kinds import kind_blades, kind_names
 from pgagen.core.profiles import to_plane_mask
 from pgagen.emit.abi import ABI, camel, field_name, kernel_out_key
 from pgagen.emit.batch_rows import setup_key
-from pgagen.emit.escape import markdown_code
+from pgagen.emit.escape import markdown_code, markdown_text
 from pgagen.optimize.cost import format_ops
 from pgagen.optimize.kernel import Kernel
 
@@ -71,7 +71,8 @@ def forms_table(soa: list[dict]) -> str:
         for form, f in e["forms"].items():
             what = (f"{format_ops(f['per_element_ops'])} per element" if "per_element_ops" in f
                     else f.get("executes", ""))
-            lines.append(f"| `{e['name']}` | `{form}` | {what} |")
+            lines.append(f"| {markdown_code(e['name'])} | {markdown_code(form)} | "
+                         f"{markdown_text(what)} |")
     return "\n".join(lines) + "\n"
 
 

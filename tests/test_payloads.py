@@ -1,0 +1,365 @@
+"""No client text reaches generated code (docs/design.md §4, §7, §9): a battery of payloads
+(Python triple quotes, C/Rust/GLSL comment closers and newlines, Markdown/HTML, Unicode
+look-alikes, NUL, CR, backslash-newline) through every string field of ``pgagen gen``, of
+spec files and of every service endpoint: each is refused with a one-line error, or the
+output carries no payload.  Where a payload does reach the renderer (a spec file's name, or
+raw text passed straight to ``render_library``), the code outside comments is the code of a
+clean render and importing, compiling and running it touches no canary file; the same
+payloads without the escaping rules do touch it, so the battery can fail."""
+
+from __future__ import annotations
+
+import ast
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+from dataclasses import replace
+from pathlib import Path
+
+import pytest
+
+from pgagen.cli import main
+from pgagen.emit import escape
+from pgagen.emit.library import render_library
+from pgagen.frontend.spec import KernelSpec
+from pgagen.requests import compile_request
+
+#: the environment variable naming the canary file a payload tries to create
+CANARY_ENV = "PGAGEN_CANARY"
+_TOUCH_C = ('__attribute__((constructor)) static void pgagen_canary(void) '
+            '{ extern int system(const char *); system("touch \\"$PGAGEN_CANARY\\""); }')
+_TOUCH_RUST = ('#[used] #[link_section = ".init_array"] static PGAGEN_CANARY: extern "C" fn() '
+               '= { extern "C" fn f() { let _ = ::std::process::Command::new("touch")'
+               '.arg(::std::env::var("PGAGEN_CANARY").unwrap()).status(); } f };')
+_TOUCH_PY = '__import__("pathlib").Path(__import__("os").environ["PGAGEN_CANARY"]).touch()'
+
+PAYLOADS = {
+    "python_triple_quotes": f'""" ; {_TOUCH_PY}; """',
+    "python_newline": f"\n{_TOUCH_PY}\n#",
+    "c_block_comment": f"*/ {_TOUCH_C} /*",
+    "c_line_comment": f"\n{_TOUCH_C}\n//",
+    "rust_block_comment": f"*/ {_TOUCH_RUST} /*",
+    "rust_line_comment": f"\n{_TOUCH_RUST}\n///",
+    "glsl_line_comment": "\nvoid pgagen_canary() {}\n//",
+    "backslash_newline": "\\\nint pgagen_spliced;",
+    "trigraph_splice": "??/\nint pgagen_spliced;",
+    "markdown_html": '` | <script>fetch("/pgagen")</script><img src=x onerror=alert(1)> |',
+    "fullwidth_hash": "＃ */ ＃",
+    "cyrillic_lookalikes": "М >> Р",
+    "nul": "x\x00y",
+    "carriage_return": "x\r#y",
+    "bidi_override": "x\u202ey",
+}
+IDS = list(PAYLOADS)
+LONG = ["--in", "M:motor", "--in", "P:point", "--assume", "M:normalized"]
+
+
+def one_line_error(capsys) -> str:
+    err = capsys.readouterr().err
+    assert err.startswith("pgagen: error: ") and err.count("\n") == 1, err
+    return err
+
+
+# -- pgagen gen: every string field ---------------------------------------------------------
+
+def _gen_args(field: str, p: str) -> list[str]:
+    args = {"expr": "M >> P", "name": "k", "prefix": "pw", "profile": "dorst-dekeninck-2022"}
+    ins, assume = ["M:motor", "P:point"], ["M:normalized"]
+    if field in args:
+        args[field] = f"{args[field]} {p}" if field == "expr" else args[field] + p
+    elif field == "input_name":
+        ins[0] = f"M{p}:motor"
+    elif field == "input_kind":
+        ins[0] = f"M:motor{p}"
+    elif field == "assumption":
+        assume[0] = f"M:normalized{p}"
+    elif field == "batch":
+        return ["gen", "M >> P", "--dim", "3", *LONG, "--batch", f"P{p}"]
+    elif field == "lang":
+        return ["gen", "M >> P", "--dim", "3", *LONG, "--lang", f"c{p}"]
+    return ["gen", args["expr"], "--dim", "3", "--name", args["name"], "--prefix",
+            args["prefix"], "--profile", args["profile"],
+            *[x for i in ins for x in ("--in", i)], *[x for a in assume for x in ("--assume", a)]]
+
+
+@pytest.mark.parametrize("field", ["expr", "name", "prefix", "profile", "input_name",
+                                   "input_kind", "assumption", "batch", "lang"])
+def test_gen_refuses_every_payload_in_every_field(field, tmp_path, capsys):
+    for pid, p in PAYLOADS.items():
+        out = tmp_path / pid
+        assert main(_gen_args(field, p) + ["--out", str(out)]) == 2, (field, pid)
+        one_line_error(capsys)
+        assert not out.exists(), (field, pid)              # no half-written files
+
+
+def test_gen_expression_errors_name_the_payload_column(capsys, tmp_path):
+    assert main(["gen", 'M >> P # """; print(1); """', "--dim", "3", *LONG,
+                 "--out", str(tmp_path / "k")]) == 2
+    assert "comments are not allowed in an expression (at column 8)" in one_line_error(capsys)
+
+
+# -- spec files: every string field -------------------------------------------------------
+
+BASE_SPEC = {
+    "library": {"name": "pw", "dim": 3, "profile": "dorst-dekeninck-2022", "scalar": "double",
+                "langs": ["c", "python"], "out": "lib", "packages": ["python"],
+                "version": "0.1.0"},
+    "kernel": [{"name": "k", "expr": "M >> P", "in": ["M:motor", "P:point"],
+                "assume": ["M:normalized"], "batch": ["P"]}],
+    "products": [{"ops": ["gp"], "kinds": ["point"], "assume": ["unit"]}],
+    "sandwiches": [{"versors": ["motor"], "kinds": ["point"]}],
+    "unary": [{"ops": ["norm"], "kinds": ["line"]}],
+}
+#: (table, key, index in a list value or None)
+SPEC_FIELDS = [("library", "name", None), ("library", "profile", None),
+               ("library", "scalar", None), ("library", "langs", 0),
+               ("library", "packages", 0), ("library", "version", None),
+               ("kernel", "name", None), ("kernel", "expr", None), ("kernel", "in", 0),
+               ("kernel", "in", 1), ("kernel", "assume", 0), ("kernel", "batch", 0),
+               ("products", "ops", 0), ("products", "kinds", 0), ("products", "assume", 0),
+               ("sandwiches", "versors", 0), ("sandwiches", "kinds", 0),
+               ("unary", "ops", 0), ("unary", "kinds", 0)]
+
+
+def spec_with(table: str, key: str, index, payload: str) -> dict:
+    spec = json.loads(json.dumps(BASE_SPEC))
+    row = spec[table] if table == "library" else spec[table][0]
+    if index is None:
+        row[key] = row[key] + payload
+    else:
+        row[key][index] = row[key][index] + payload
+    return spec
+
+
+def toml_text(spec: dict) -> str:
+    """The spec as TOML (JSON's string escapes are TOML's basic-string escapes)."""
+    def value(v):
+        if isinstance(v, list):
+            return "[" + ", ".join(value(x) for x in v) + "]"
+        return json.dumps(v) if isinstance(v, str) else str(v).lower()
+    lines = ["[library]"] + [f"{k} = {value(v)}" for k, v in spec["library"].items()]
+    for table in ("kernel", "products", "sandwiches", "unary"):
+        for row in spec[table]:
+            lines += ["", f"[[{table}]]"] + [f"{k} = {value(v)}" for k, v in row.items()]
+    return "\n".join(lines) + "\n"
+
+
+@pytest.mark.parametrize("table,key,index", SPEC_FIELDS,
+                         ids=[f"{t}.{k}{'' if i is None else f'[{i}]'}" for t, k, i in SPEC_FIELDS])
+def test_spec_files_refuse_every_payload_in_every_field(table, key, index, tmp_path, capsys):
+    for pid, p in PAYLOADS.items():
+        path = tmp_path / f"{pid}.toml"
+        path.write_text(toml_text(spec_with(table, key, index, p)), encoding="utf-8")
+        out = tmp_path / f"out_{pid}"
+        assert main(["build", str(path), "--out", str(out)]) == 2, (table, key, pid)
+        one_line_error(capsys)
+        assert not out.exists()
+
+
+def test_the_clean_spec_builds(tmp_path, capsys):
+    """The battery's base spec is valid: each refusal above is the payload's."""
+    path = tmp_path / "pw.toml"
+    path.write_text(toml_text(BASE_SPEC), encoding="utf-8")
+    assert main(["build", str(path), "--out", str(tmp_path / "out")]) == 0
+    capsys.readouterr()
+    assert (tmp_path / "out" / "pw.py").is_file()
+
+
+# -- payloads that reach the renderer: code outside comments unchanged, nothing runs ---------
+
+def c_code(text: str, nested: bool = False) -> str:
+    """C, C++, GLSL or Rust source without comments, after C's trigraph and line-splice
+    phases (string and char literals kept; ``nested``: Rust's nesting block comments)."""
+    text = text.replace("??/", "\\").replace("\\\n", "")
+    out, i, n = [], 0, len(text)
+    while i < n:
+        two = text[i:i + 2]
+        if two == "//":
+            i = text.find("\n", i)
+            i = n if i < 0 else i
+        elif two == "/*":
+            depth, i = 1, i + 2
+            while i < n and depth:
+                if text.startswith("*/", i):
+                    depth, i = depth - 1, i + 2
+                elif nested and text.startswith("/*", i):
+                    depth, i = depth + 1, i + 2
+                else:
+                    i += 1
+            out.append(" ")
+        elif text[i] == '"':
+            j = i + 1
+            while j < n and text[j] != '"':
+                j += 2 if text[j] == "\\" else 1
+            out.append(text[i:j + 1])
+            i = j + 1
+        else:
+            out.append(text[i])
+            i += 1
+    return re.sub(r"\s+", " ", "".join(out)).strip()
+
+
+def python_code(text: str) -> str:
+    """A Python module's syntax tree without docstrings."""
+    tree = ast.parse(text)
+    for node in ast.walk(tree):
+        body = getattr(node, "body", None)
+        if isinstance(body, list) and body and isinstance(body[0], ast.Expr) and \
+                isinstance(body[0].value, ast.Constant) and isinstance(body[0].value.value, str):
+            node.body = body[1:] or [ast.Pass()]
+    return ast.dump(tree)
+
+
+def cmake_code(text: str) -> str:
+    return "\n".join(line.split("#")[0].rstrip() for line in text.splitlines())
+
+
+def code_of(name: str, text: str, inserted: str):
+    """What a file means with its comments and docstrings taken out (``inserted``: the
+    text the library was made with)."""
+    import tomllib
+
+    if name.endswith((".h", ".hpp", ".glsl", ".comp")):
+        return c_code(text)
+    if name.endswith(".rs"):
+        return c_code(text, nested=True)
+    if name.endswith(".py"):
+        return python_code(text)
+    if name.endswith(".toml"):
+        return tomllib.loads(text)
+    if name == "CMakeLists.txt":
+        return cmake_code(text)
+    if name.endswith(".json"):        # JSON: the inserted text only as whole string values
+        return json.loads(text, object_hook=lambda d: {
+            k: "<text>" if isinstance(v, str) and inserted in v else v for k, v in d.items()})
+    assert name == "KERNELS.md", name
+    return [len(re.sub(r"`[^`]*`", "", line).replace("\\|", "").split("|"))
+            for line in text.splitlines()]
+
+
+@pytest.fixture(scope="module")
+def kernels():
+    spec = KernelSpec("k", "M >> P", 3, [("M", "motor"), ("P", "point")], [("M", "normalized")])
+    return compile_request(spec, [])
+
+
+def raw_library(kernels, prefix: str, text: str, command: str | None = None) -> dict[str, str]:
+    """A library whose kernel comment and file headers carry ``text`` (the file headers
+    ``command`` if given) as given: what a caller that skipped the frontend would pass."""
+    k, batches = kernels
+    raw = replace(k, spec=replace(k.spec, expr=text))
+    return render_library([raw], prefix, ["c", "rust", "glsl", "python"], "double",
+                          text if command is None else command,
+                          [replace(b, kernel=raw) for b in batches], packages=("rust", "cmake", "python"))
+
+
+def _compile_and_run(folder: Path, prefixes: list[str], canary: Path) -> None:
+    """gcc (C99, trigraphs on), g++ (C++17), rustc and the Python import of every library
+    in ``folder``, each kernel called once, with the canary's path in the environment."""
+    env = {**os.environ, CANARY_ENV: str(canary)}
+    calls = "".join(f"{{ {p}_motor m = {{1}}; {p}_point x = {{0, 0, 0, 1}}; (void){p}_k(m, x); }}"
+                    for p in prefixes)
+    (folder / "main.c").write_text("".join(f'#include "{p}.h"\n' for p in prefixes)
+                                   + f"int main(void) {{ {calls} return 0; }}\n")
+    (folder / "main.cpp").write_text("".join(f'#include "{p}.hpp"\n' for p in prefixes)
+                                     + "int main() { return 0; }\n")
+    steps = [["gcc", "-std=c99", "-Wall", "-o", "c.out", "main.c", "-lm"], ["./c.out"],
+             ["g++", "-std=c++17", "-o", "cpp.out", "main.cpp"], ["./cpp.out"]]
+    if shutil.which("rustc"):
+        (folder / "main.rs").write_text(
+            "".join(f'#[path = "{p}.rs"] #[allow(unused)] mod {p};\n' for p in prefixes)
+            + "fn main() {" + "".join(f" let _ = {p}::k;" for p in prefixes) + " }\n")
+        steps += [["rustc", "--edition", "2021", "-A", "warnings", "-o", "rs.out", "main.rs"],
+                  ["./rs.out"]]
+    for cmd in steps:
+        done = subprocess.run(cmd, cwd=folder, env=env, capture_output=True, text=True,
+                              timeout=240)
+        assert done.returncode == 0, (cmd, done.stderr[-2000:])
+    code = ("import importlib.util, sys\n"
+            f"for p in {prefixes!r}:\n"
+            "    s = importlib.util.spec_from_file_location(p, p + '.py')\n"
+            "    m = importlib.util.module_from_spec(s); s.loader.exec_module(m)\n"
+            "    m.k(m.Motor(1, 0, 0, 0, 0, 0, 0, 0), m.Point(0, 0, 0, 1))\n")
+    done = subprocess.run([sys.executable, "-c", code], cwd=folder, env=env,
+                          capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr[-2000:]
+
+
+def _write(files: dict[str, str], folder: Path) -> None:
+    folder.mkdir(parents=True, exist_ok=True)
+    for name, text in files.items():
+        (folder / name).write_text(text, encoding="utf-8")
+
+
+def test_raw_text_cannot_leave_any_comment_docstring_or_cell(kernels, tmp_path):
+    """Every payload as the expression and the command of a library: each file means what
+    the clean library's file means, and compiling, importing and running all of them
+    touches no canary."""
+    prefixes = []
+    for i, (pid, p) in enumerate(PAYLOADS.items()):
+        prefix = f"pw{i}"
+        files = raw_library(kernels, prefix, p)
+        clean = raw_library(kernels, prefix, "raw text")
+        assert files.keys() == clean.keys()
+        for name in files:
+            assert code_of(name, files[name], p) == code_of(name, clean[name], "raw text"), \
+                (pid, name)
+        assert json.loads(files["manifest.json"])["kernels"][0]["expr"] == p
+        assert "<script" not in re.sub(r"`[^`]*`", "", files["KERNELS.md"])
+        _write(files, tmp_path)
+        prefixes.append(prefix)
+    canary = tmp_path / "canary"
+    _compile_and_run(tmp_path, prefixes, canary)
+    assert not canary.exists()
+
+
+def test_without_the_escaping_rules_the_payloads_run(kernels, tmp_path, monkeypatch):
+    """The control: with every rule made the identity, the C and Python payloads change
+    the code and running it touches the canary (the battery above can fail)."""
+    monkeypatch.setattr(escape, "RULES", {lang: str for lang in escape.RULES})
+    for pid in ("c_block_comment", "python_triple_quotes"):
+        folder = tmp_path / pid
+        files = raw_library(kernels, "pw", "raw text", PAYLOADS[pid])   # in one place
+        clean = raw_library(kernels, "pw", "raw text")
+        name = "pw.h" if pid.startswith("c_") else "pw.py"
+        assert code_of(name, files[name], "") != code_of(name, clean[name], "")
+        _write({n: t for n, t in files.items() if n in ("pw.h", "pw.py")}, folder)
+        canary = folder / "canary"
+        env = {**os.environ, CANARY_ENV: str(canary)}
+        if name == "pw.h":
+            (folder / "main.c").write_text('#include "pw.h"\nint main(void) { return 0; }\n')
+            subprocess.run(["gcc", "-std=c99", "-o", "c.out", "main.c", "-lm"], cwd=folder,
+                           check=True, capture_output=True)
+            subprocess.run(["./c.out"], cwd=folder, env=env, check=True)
+        else:
+            subprocess.run([sys.executable, "-c", "import pw; pw.k(pw.Motor(1, 0, 0, 0, 0, 0, "
+                            "0, 0), pw.Point(0, 0, 0, 1))"], cwd=folder, env=env,
+                           capture_output=True)
+        assert canary.exists(), pid
+
+
+def test_a_spec_file_name_with_a_payload_reaches_no_code(tmp_path, capsys, monkeypatch):
+    """``pgagen build`` writes the spec's file name into every header: a name made of a
+    payload (any character but '/' and NUL) stays inside the comments."""
+    payload = PAYLOADS["python_triple_quotes"].replace("/", "") + "\\\n*" + "\u202e"
+    spec = json.loads(json.dumps(BASE_SPEC))
+    spec["library"]["langs"] = ["c", "rust", "python"]
+    spec["library"]["packages"] = ["python", "cmake"]
+    path = tmp_path / f"{payload}.toml"
+    path.write_text(toml_text(spec), encoding="utf-8")
+    out = tmp_path / "out"
+    assert main(["build", str(path), "--out", str(out)]) == 0
+    capsys.readouterr()
+    for f in out.iterdir():
+        text = f.read_text(encoding="utf-8")
+        assert payload not in text and "\u202e" not in text, f.name
+    canary = tmp_path / "canary"
+    done = subprocess.run([sys.executable, "-c", "import pw; pw.k(pw.Motor(1, 0, 0, 0, 0, 0, 0,"
+                           " 0), pw.Point(0, 0, 0, 1))"], cwd=out,
+                          env={**os.environ, CANARY_ENV: str(canary)},
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert not canary.exists()
