@@ -363,3 +363,196 @@ def test_a_spec_file_name_with_a_payload_reaches_no_code(tmp_path, capsys, monke
                           capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     assert not canary.exists()
+
+
+# -- the service: every endpoint, every string field ----------------------------------------
+
+GEN = {"expr": "M >> P", "dim": 3, "inputs": ["M:motor", "P:point"],
+       "assumptions": ["M:normalized"], "langs": ["c", "python"], "verify": True,
+       "name": "k", "prefix": "pw", "profile": "dorst-dekeninck-2022"}
+#: (endpoint, field, index in a list value or None)
+BODY_FIELDS = [(ep, f, i) for ep in ("/v1/count", "/v1/derive", "/v1/gen")
+               for f, i in (("expr", None), ("inputs", 0), ("inputs", 1), ("assumptions", 0),
+                            ("profile", None), ("batch", 0))] + \
+              [("/v1/gen", f, i) for f, i in (("name", None), ("prefix", None), ("langs", 0))]
+QUERIES = [("/v1/table", {"dim": "3", "product": "gp", "profile": "dorst-dekeninck-2022"}),
+           ("/v1/conventions", {"dims": "3", "profile": "klein"}),
+           ("/v1/conventions/compare", {"to": "klein", "from": "ganja", "dims": "3"})]
+
+
+@pytest.fixture(scope="module")
+def client():
+    pytest.importorskip("fastapi", reason="the serve extra is not installed")
+    pytest.importorskip("httpx", reason="httpx (FastAPI's TestClient) is not installed")
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        from fastapi.testclient import TestClient
+    from pgagen.serve.app import ServeConfig, create_app
+
+    with TestClient(create_app(ServeConfig(workers=2, timeout=60, warm=False))) as c:
+        yield c
+
+
+def refused(r, what) -> None:
+    """A 4xx whose body is a one-line error message (it may quote the request: the
+    playground shows it as text) and no files."""
+    assert 400 <= r.status_code < 500, (what, r.status_code, r.text[:300])
+    err = r.json()["error"]
+    assert err["message"].isprintable() and "files" not in r.json(), (what, err)
+
+
+def body_with(field: str, index, payload: str) -> dict:
+    body = json.loads(json.dumps(GEN))
+    if field == "batch":
+        body["batch"] = ["P" + payload]
+    elif index is None:
+        body[field] = body[field] + payload
+    else:
+        body[field][index] = body[field][index] + payload
+    return body
+
+
+@pytest.mark.parametrize("endpoint,field,index", BODY_FIELDS,
+                         ids=[f"{e}:{f}{'' if i is None else f'[{i}]'}" for e, f, i in BODY_FIELDS])
+def test_kernel_endpoints_refuse_every_payload(client, endpoint, field, index, tmp_path,
+                                               monkeypatch):
+    monkeypatch.setenv(CANARY_ENV, str(tmp_path / "canary"))
+    keys = {"expr", "dim", "inputs", "assumptions", "profile", "batch"}
+    keys |= set(GEN) if endpoint == "/v1/gen" else set()
+    for pid, p in PAYLOADS.items():
+        body = {k: v for k, v in body_with(field, index, p).items() if k in keys}
+        refused(client.post(endpoint, json=body), (endpoint, field, pid))
+    assert not (tmp_path / "canary").exists()
+
+
+def test_the_clean_requests_succeed(client):
+    """The battery's base requests are valid: each refusal above is the payload's."""
+    for endpoint in ("/v1/count", "/v1/derive"):
+        body = {k: GEN[k] for k in ("expr", "dim", "inputs", "assumptions", "profile")}
+        assert client.post(endpoint, json={**body, "batch": ["P"]}).status_code == 200
+    r = client.post("/v1/gen", json={**GEN, "batch": ["P"]})
+    assert r.status_code == 200 and r.json()["verify"]["ok"], r.text[:300]
+    assert client.post("/v1/build", json={"spec": BASE_SPEC}).status_code == 200
+    for path, params in QUERIES:
+        assert client.get(path, params=params).status_code == 200, path
+
+
+@pytest.mark.parametrize("table,key,index", SPEC_FIELDS,
+                         ids=[f"{t}.{k}{'' if i is None else f'[{i}]'}" for t, k, i in SPEC_FIELDS])
+def test_build_refuses_every_payload_in_a_spec(client, table, key, index):
+    for pid, p in PAYLOADS.items():
+        spec = spec_with(table, key, index, p)
+        refused(client.post("/v1/build", json={"spec": spec}), (table, key, pid, "json"))
+        refused(client.post("/v1/build", json={"spec": toml_text(spec)}), (table, key, pid))
+
+
+def test_build_refuses_payload_file_names(client):
+    for pid, p in PAYLOADS.items():
+        refused(client.post("/v1/build", json={"spec": BASE_SPEC, "filename": f"a{p}.toml"}),
+                pid)
+        refused(client.post("/v1/build", params={"filename": f"a{p}.toml"},
+                            content=toml_text(BASE_SPEC).encode(),
+                            headers={"Content-Type": "application/toml"}), pid)
+
+
+@pytest.mark.parametrize("path,params", QUERIES, ids=[q[0] for q in QUERIES])
+def test_query_endpoints_refuse_every_payload(client, path, params):
+    for key in params:
+        for pid, p in PAYLOADS.items():
+            refused(client.get(path, params={**params, key: params[key] + p}), (path, key, pid))
+
+
+# -- the playground: a share URL with payloads runs nothing ---------------------------------
+
+HTML_PAYLOAD = ('"><img src=x onerror="window.pgagenPwned=1">'
+                '<script>window.pgagenPwned=1</script>')
+
+
+@pytest.fixture(scope="module")
+def browser(tmp_path_factory):
+    """(driver, server base URL, canary path): headless Chromium and a real `pgagen serve`
+    whose workers have the canary's path in their environment."""
+    pytest.importorskip("fastapi", reason="the serve extra is not installed")
+    webdriver = pytest.importorskip("selenium.webdriver", reason="selenium is not installed")
+    chromium = shutil.which("chromium") or shutil.which("chromium-browser")
+    driver_exe = shutil.which("chromedriver") or "/usr/bin/chromedriver"
+    if chromium is None or not Path(driver_exe).exists():
+        pytest.skip("needs chromium and chromedriver (.ci/install installs them)")
+    from pgagen.serve import launch
+
+    canary = tmp_path_factory.mktemp("browser") / "canary"
+    old = os.environ.get(CANARY_ENV)
+    os.environ[CANARY_ENV] = str(canary)
+    proc, base = launch.start("--workers", "2")
+    opts = webdriver.ChromeOptions()
+    for a in ("--headless=new", "--no-sandbox", "--disable-dev-shm-usage", "--disable-gpu"):
+        opts.add_argument(a)
+    opts.binary_location = chromium
+    drv = webdriver.Chrome(service=webdriver.ChromeService(driver_exe), options=opts)
+    drv.set_page_load_timeout(90)
+    yield drv, base, canary
+    drv.quit()
+    launch.stop(proc)
+    if old is None:
+        os.environ.pop(CANARY_ENV, None)
+    else:
+        os.environ[CANARY_ENV] = old
+
+
+def _settled(drv, states=("ok", "error")) -> str:
+    from selenium.webdriver.support.ui import WebDriverWait
+
+    WebDriverWait(drv, 90, poll_frequency=0.1).until(
+        lambda d: d.find_element("tag name", "body").get_attribute("data-state") in states)
+    return drv.find_element("tag name", "body").get_attribute("data-state")
+
+
+def _nothing_ran(drv) -> None:
+    assert drv.execute_script("return window.pgagenPwned") is None
+    assert drv.execute_script("return document.querySelectorAll('img').length") == 0
+    assert drv.execute_script("return [...document.scripts].map(s => s.src)") == [
+        drv.execute_script("return location.origin") + s
+        for s in ("/static/dom.js", "/static/playground.js")]
+
+
+@pytest.mark.parametrize("params", [
+    {"expr": PAYLOADS["python_triple_quotes"] + HTML_PAYLOAD},
+    {"expr": "M >> P # " + PAYLOADS["c_block_comment"] + HTML_PAYLOAD},
+    {"expr": "M >> P", "in": ["M:motor" + HTML_PAYLOAD, "P:point"],
+     "assume": ["M:normalized" + HTML_PAYLOAD], "profile": HTML_PAYLOAD,
+     "lang": "c," + HTML_PAYLOAD, "batch": HTML_PAYLOAD, "dim": HTML_PAYLOAD},
+], ids=["python", "c", "every_parameter"])
+def test_share_url_with_payloads_runs_nothing(browser, params):
+    from urllib.parse import urlencode
+
+    drv, base, canary = browser
+    drv.get(base + "/?" + urlencode(params, doseq=True))
+    state = _settled(drv)
+    drv.execute_script("return new Promise(ok => setTimeout(ok, 1500))")   # a verify call
+    _nothing_ran(drv)
+    assert not canary.exists()
+    error = drv.find_element("id", "expr-error")          # the server's message, as text
+    assert state == "error" and error.is_displayed() and error.text.strip()
+    assert not error.find_elements("css selector", "img, script")
+
+
+def test_highlighted_code_is_rebuilt_as_spans_and_text(browser):
+    drv, base, canary = browser
+    drv.get(base + "/?expr=M%20%3E%3E%20P&dim=3&in=M:motor&in=P:point&lang=c,python")
+    assert _settled(drv) == "ok"
+    tags = drv.execute_script(
+        "return [...new Set([...document.querySelectorAll('#code pre.hl code *')]"
+        ".map(e => e.tagName))]")
+    assert tags == ["SPAN"]
+    c = drv.find_element("css selector", 'article.panel[data-lang="c"] pre').text
+    assert "kernel = M >> P" in c and "static inline" in c
+    # the rebuild itself, on HTML a server must never send: text and spans come through
+    built = drv.execute_script(
+        "const c = highlighted(arguments[0], 'plain'); document.body.append(c);"
+        "return new Promise(ok => setTimeout(() => ok([c.textContent, c.innerHTML]), 500));",
+        '<span class="k" onclick="x()">int</span>' + HTML_PAYLOAD + "<b>x</b>")
+    assert built == ['int">window.pgagenPwned=1x',        # a script's text stays text
+                     '<span class="k">int</span>"&gt;window.pgagenPwned=1x']
+    _nothing_ran(drv)
