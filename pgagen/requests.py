@@ -32,7 +32,7 @@ def error_message(err: BaseException) -> str:
 
     if isinstance(err, ExprError) and err.pos:
         return one_line(f"{err.message} (at column {err.pos})")
-    msg = one_line(str(err)) if str(err) else type(err).__name__
+    msg = one_line(str(err).splitlines()[0]) if str(err) else type(err).__name__
     for kind, what in _ARITH.items():
         if isinstance(err, kind):
             return f"{what}: {msg}"

@@ -16,10 +16,13 @@ import re
 import shutil
 import subprocess
 import sys
+import tomllib
+import unicodedata
 from dataclasses import replace
 from pathlib import Path
 
 import pytest
+from hypothesis import given, settings, strategies as st
 
 from pgagen.cli import main
 from pgagen.emit import escape
@@ -220,8 +223,6 @@ def cmake_code(text: str) -> str:
 def code_of(name: str, text: str, inserted: str):
     """What a file means with its comments and docstrings taken out (``inserted``: the
     text the library was made with)."""
-    import tomllib
-
     if name.endswith((".h", ".hpp", ".glsl", ".comp")):
         return c_code(text)
     if name.endswith(".rs"):
@@ -556,3 +557,35 @@ def test_highlighted_code_is_rebuilt_as_spans_and_text(browser):
     assert built == ['int">window.pgagenPwned=1x',        # a script's text stays text
                      '<span class="k">int</span>"&gt;window.pgagenPwned=1x']
     _nothing_ran(drv)
+
+
+# -- the rules themselves, on any text ------------------------------------------------------
+
+def test_every_rule_is_keyed_by_a_target():
+    assert set(escape.RULES) == {"c", "cpp", "glsl", "rust", "python", "toml", "cmake",
+                                 "markdown", "markdown_text", "json"}
+
+_texts = st.text(alphabet=st.sampled_from(
+    list("*/\\?\"'`|<>&#[]{}$=\n\r\t\x00 aZ9") + ["\u202e", "\u2028", "\ufeff", "＃", "\ud800",
+                                                 "М"]), max_size=30) | st.text(max_size=30)
+
+
+@settings(max_examples=300, deadline=None)
+@given(_texts)
+def test_no_rule_lets_text_end_its_comment_or_string(text):
+    line = escape.inert(text)
+    assert len(line) == len(text) and not [c for c in line if unicodedata.category(c)[0] == "C"
+                                           or unicodedata.category(c) in ("Zl", "Zp")]
+    for lang in ("c", "cpp", "glsl", "rust"):          # a comment with nothing after it
+        assert c_code(f"/* {escape.escape_for(text, lang)} */x") == "x"
+        assert c_code(f"// {escape.escape_for(text, lang)}\nx", nested=lang == "rust") == "x"
+    py = escape.escape_for(text, "python")
+    assert ast.literal_eval(f'"""{py}"""') == line == ast.literal_eval(f'"""{py}\\n"""')[:-1]
+    assert tomllib.loads(f'a = "{escape.escape_for(text, "toml")}"  # {py}')["a"] == line
+    assert json.loads(escape.escape_for(text, "json")) == line
+    cell = escape.escape_for(text, "markdown")
+    assert cell.count("`") == 2 and "|" not in cell.replace("\\|", "")
+    prose = escape.escape_for(text, "markdown_text")
+    assert "<" not in prose and "`" not in prose and "|" not in prose.replace("\\|", "")
+    assert not re.search(r"&[A-Za-z#]", prose.replace("&amp;", "").replace("&lt;", ""))
+    assert not re.search(r"\[\[|\]\]|\$\{|\[=", escape.escape_for(text, "cmake"))

@@ -52,7 +52,7 @@ def check_packages(packages, langs) -> list[str]:
 def check_version(version: object) -> str:
     """A package version: dot-separated numbers (valid for Cargo, CMake and pip alike)."""
     parts = version.split(".") if isinstance(version, str) else []
-    if not 1 <= len(parts) <= 4 or not all(p.isdigit() for p in parts):
+    if not 1 <= len(parts) <= 4 or not all(p.isascii() and p.isdigit() for p in parts):
         raise ValueError(f"version must be numbers separated by dots, like \"0.1.0\"; "
                          f"got {version!r}")
     return version
