@@ -63,10 +63,14 @@ def c_comment(text: object) -> str:
                       {"*/": "* /", "/*": "/ *", "??": "? ?"})
 
 
+def _no_html(text: object) -> str:
+    """Inert text in which no HTML tag or entity can start (``<`` and an entity's ``&``)."""
+    return _ENTITY_START.sub("&amp;", inert(text)).replace("<", "&lt;")
+
+
 def rust_comment(text: object) -> str:
-    """Inside a Rust comment or doc comment (Markdown that rustdoc renders as HTML: no tag
-    or entity may start)."""
-    return c_comment(_ENTITY_START.sub("&amp;", inert(text)).replace("<", "&lt;"))
+    """Inside a Rust comment or doc comment (Markdown that rustdoc renders as HTML)."""
+    return c_comment(_no_html(text))
 
 
 def quoted_text(text: object) -> str:
@@ -83,14 +87,13 @@ def cmake_comment(text: object) -> str:
 def markdown_code(text: object) -> str:
     """A Markdown code span of ``text`` (a KERNELS.md table cell): no backtick can close
     it, ``|`` is escaped for the table; inside a code span HTML is shown, never run."""
-    return "`" + inert(text).replace("`", "'").replace("|", "\\|") + "`"
+    return "`" + (inert(text) or " ").replace("`", "'").replace("|", "\\|") + "`"
 
 
 def markdown_text(text: object) -> str:
     """Prose in a Markdown table cell (KERNELS.md): no HTML tag or entity can start, no
     ``|`` can end the cell, no backtick can open a code span."""
-    return _ENTITY_START.sub("&amp;", inert(text)).replace("<", "&lt;") \
-        .replace("|", "\\|").replace("`", "'")
+    return _no_html(text).replace("|", "\\|").replace("`", "'")
 
 
 def json_text(text: object) -> str:

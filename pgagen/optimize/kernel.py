@@ -8,7 +8,7 @@ keeps the cheapest program.  ``naive`` is the direct expansion (no rewriting, no
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from pgagen import budget
 from pgagen.core import ops
@@ -16,7 +16,7 @@ from pgagen.optimize import program as prog_mod
 from pgagen.optimize.cost import MODEL
 from pgagen.core.algebra import Blade
 from pgagen.derive.evaluate import Derivation, derive
-from pgagen.frontend.expr import Call, parse
+from pgagen.frontend.expr import Call, parse, unparse
 from pgagen.frontend.names import check_identifier
 from pgagen.frontend.spec import KernelSpec  # noqa: F401  (the request; defined there)
 from pgagen.core.kinds import kind_blades, smallest_kind
@@ -167,4 +167,6 @@ def compile_kernel(spec: KernelSpec) -> Kernel:
     masks = {b.mask for b in blades}
     kind = smallest_kind(alg, masks)
     fields = kind_blades(alg, kind) if kind else blades
+    # the kernel carries the canonical text, however its spec was made (docs/design.md §4)
+    spec = replace(spec, expr=unparse(tree), source=spec.source or spec.expr)
     return Kernel(spec, d, prog, blades, kind, fields, ops, naive, strat)
