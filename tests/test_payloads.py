@@ -549,6 +549,12 @@ def test_highlighted_code_is_rebuilt_as_spans_and_text(browser):
     assert tags == ["SPAN"]
     c = drv.find_element("css selector", 'article.panel[data-lang="c"] pre').text
     assert "kernel = M >> P" in c and "static inline" in c
+    shown, sent = drv.execute_script(
+        "return (async () => { const d = await (await fetch('/v1/gen', {method: 'POST', "
+        "headers: {'Content-Type': 'application/json'}, body: JSON.stringify(request())}))"
+        ".json(); return [document.querySelector('article.panel[data-lang=\"c\"] code')"
+        ".textContent, d.files[d.primary.c]]; })()")
+    assert shown == sent                              # every character of the file, as text
     # the rebuild itself, on HTML a server must never send: text and spans come through
     built = drv.execute_script(
         "const c = highlighted(arguments[0], 'plain'); document.body.append(c);"

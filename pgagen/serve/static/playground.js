@@ -244,7 +244,8 @@ function render(d, req) {
 function highlighted(html, plain) {
   const code = el("code");
   if (typeof html !== "string") { code.textContent = plain; return code; }
-  const doc = new DOMParser().parseFromString(`<pre>${html}</pre>`, "text/html");
+  // (the parser drops one newline right after <pre>: the one written here)
+  const doc = new DOMParser().parseFromString(`<pre>\n${html}</pre>`, "text/html");
   const copy = (from, to) => {
     for (const n of from.childNodes) {
       if (n.nodeType === Node.ELEMENT_NODE && n.tagName === "SPAN") {
