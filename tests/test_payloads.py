@@ -568,8 +568,8 @@ def test_highlighted_code_is_rebuilt_as_spans_and_text(browser):
 # -- the rules themselves, on any text ------------------------------------------------------
 
 def test_every_rule_is_keyed_by_a_target():
-    assert set(escape.RULES) == {"c", "cpp", "glsl", "rust", "python", "toml", "cmake",
-                                 "markdown", "markdown_text", "json"}
+    assert set(escape.RULES) == {"c_comment", "rust_comment", "python_string", "toml_string",
+                                 "cmake_comment", "markdown_code", "markdown_text", "json_string"}
 
 _texts = st.text(alphabet=st.sampled_from(
     list("*/\\?\"'`|<>&#[]{}$=\n\r\t\x00 aZ9") + ["\u202e", "\u2028", "\ufeff", "＃", "\ud800",
@@ -582,16 +582,17 @@ def test_no_rule_lets_text_end_its_comment_or_string(text):
     line = escape.inert(text)
     assert len(line) == len(text) and not [c for c in line if unicodedata.category(c)[0] == "C"
                                            or unicodedata.category(c) in ("Zl", "Zp")]
-    for lang in ("c", "cpp", "glsl", "rust"):          # a comment with nothing after it
-        assert c_code(f"/* {escape.escape_for(text, lang)} */x") == "x"
-        assert c_code(f"// {escape.escape_for(text, lang)}\nx", nested=lang == "rust") == "x"
-    py = escape.escape_for(text, "python")
+    for syntax in ("c_comment", "rust_comment"):       # a comment with nothing after it
+        nested = syntax == "rust_comment"
+        assert c_code(f"/* {escape.escape_for(text, syntax)} */x", nested) == "x"
+        assert c_code(f"// {escape.escape_for(text, syntax)}\nx", nested) == "x"
+    py = escape.escape_for(text, "python_string")
     assert ast.literal_eval(f'"""{py}"""') == line == ast.literal_eval(f'"""{py}\\n"""')[:-1]
-    assert tomllib.loads(f'a = "{escape.escape_for(text, "toml")}"  # {py}')["a"] == line
-    assert json.loads(escape.escape_for(text, "json")) == line
-    cell = escape.escape_for(text, "markdown")
+    assert tomllib.loads(f'a = "{escape.escape_for(text, "toml_string")}"  # {py}')["a"] == line
+    assert json.loads(escape.escape_for(text, "json_string")) == line
+    cell = escape.escape_for(text, "markdown_code")
     assert cell.count("`") == 2 and "|" not in cell.replace("\\|", "")
     prose = escape.escape_for(text, "markdown_text")
     assert "<" not in prose and "`" not in prose and "|" not in prose.replace("\\|", "")
     assert not re.search(r"&[A-Za-z#]", prose.replace("&amp;", "").replace("&lt;", ""))
-    assert not re.search(r"\[\[|\]\]|\$\{|\[=", escape.escape_for(text, "cmake"))
+    assert not re.search(r"\[\[|\]\]|\$\{|\[=", escape.escape_for(text, "cmake_comment"))

@@ -1,5 +1,5 @@
 """Emit: the escaping rule of every string a template inserts into a comment, a docstring,
-KERNELS.md or a package file, one rule per target language (docs/design.md §7).
+KERNELS.md or a package file, one rule per target syntax (docs/design.md §7).
 
 Outputs carry only canonical text (the expression printed back from its tree, names that
 passed the identifier policy), so these rules change nothing in what pgagen writes today;
@@ -22,7 +22,8 @@ characters.  Then, per target:
   Prose cells (``markdown_text``): ``<``, an entity's ``&``, ``|`` and backticks escaped.
 * **JSON**: :func:`json.dumps` (the manifest is written by it as a whole).
 
-:data:`RULES` is the table; :func:`escape_for` looks a language up (the templates' filter).
+:data:`RULES` is the table, keyed by the syntax of the insertion point; :func:`escape_for`
+looks one up (the templates' filter: ``{{ line | escape_for("c_comment") }}``).
 """
 
 from __future__ import annotations
@@ -101,14 +102,15 @@ def json_text(text: object) -> str:
     return json.dumps(inert(text), ensure_ascii=False)
 
 
-#: target language -> its rule (the C++ header, the GLSL libraries and shaders share C's)
+#: the syntax a string is inserted into -> its rule; a target names the syntax of its
+#: comments (C, C++ and GLSL share ``c_comment``), so this module names no language
 RULES: dict[str, Callable[[object], str]] = {
-    "c": c_comment, "cpp": c_comment, "glsl": c_comment, "rust": rust_comment,
-    "python": quoted_text, "toml": quoted_text, "cmake": cmake_comment,
-    "markdown": markdown_code, "markdown_text": markdown_text, "json": json_text,
+    "c_comment": c_comment, "rust_comment": rust_comment, "python_string": quoted_text,
+    "toml_string": quoted_text, "cmake_comment": cmake_comment,
+    "markdown_code": markdown_code, "markdown_text": markdown_text, "json_string": json_text,
 }
 
 
-def escape_for(text: object, lang: str) -> str:
-    """``text`` made inert for ``lang`` (a key of :data:`RULES`; KeyError otherwise)."""
-    return RULES[lang](text)
+def escape_for(text: object, syntax: str) -> str:
+    """``text`` made inert for ``syntax`` (a key of :data:`RULES`; KeyError otherwise)."""
+    return RULES[syntax](text)

@@ -51,7 +51,7 @@ PAPER_REFS = {
 def _environment() -> jinja2.Environment:
     """One environment per process: it keeps the compiled templates (50 ms each render
     otherwise; it still reloads a template whose file changed).  Templates pass every
-    string they insert into a comment or docstring through ``escape_for(lang)``."""
+    string they insert into a comment or docstring through ``escape_for(syntax)``."""
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(template_dir())),
                              trim_blocks=True, lstrip_blocks=True, keep_trailing_newline=True,
                              undefined=jinja2.StrictUndefined, autoescape=False)
