@@ -7,8 +7,8 @@ identical requests in flight share one job.  The app process itself never derive
 from __future__ import annotations
 
 import asyncio
+import json
 import threading
-import time
 from contextlib import asynccontextmanager
 from dataclasses import dataclass
 from pathlib import Path
@@ -18,19 +18,25 @@ from fastapi import FastAPI, Query, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import HTMLResponse, JSONResponse, Response
 from fastapi.staticfiles import StaticFiles
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic_core import PydanticCustomError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from pgagen import __version__
-from pgagen.budget import DEFAULT_MAX_TERMS
+from pgagen.budget import DEFAULT_MAX_TERMS, check_dim
+from pgagen.conventions.report import parse_dims
+from pgagen.frontend.spec import check_text
 from pgagen.core.profiles import DEFAULT_PROFILE, PROFILES
 from pgagen.core.targets import LANGUAGES
 from pgagen.serve.cache import Cache, cache_key, engine_id
+from pgagen.serve.guard import JSON_BODY, LOOPBACK_HOSTS, Guard
 from pgagen.serve.jobs import Reply, error_reply
 from pgagen.serve.pool import QueueFull, WorkerPool
 
 STATIC = Path(__file__).resolve().parent / "static"
 MAX_EXPR = 4000
+#: lists and tables in a request body (a spec's tables nest three deep)
+MAX_NESTING = 16
 #: queued behind interactive requests (counts, derives, emits, tables)
 SLOW_OPS = {"build", "conventions"}
 
@@ -49,6 +55,10 @@ class ServeConfig:
     cache_dir: str | None = None
     cache_disk_mb: int = 512
     warm: bool = True
+    allow_hosts: tuple[str, ...] = LOOPBACK_HOSTS   # Host names served (421 otherwise)
+    read_timeout: float = 10.0       # seconds to receive a whole request (then 408, closed)
+    keep_alive: float = 5.0          # seconds an idle connection stays open
+    max_connections: int | None = 1000   # open connections before 503
 
 
 def emitter_langs() -> tuple[str, ...]:
@@ -58,9 +68,41 @@ def emitter_langs() -> tuple[str, ...]:
 
 # -- request models (field names mirror the CLI flags) ---------------------------------------
 
-class KernelRequest(BaseModel):
+def nesting(data: Any) -> int:
+    """How deep lists and tables nest in a JSON value (counted without recursion)."""
+    deepest, todo = 0, [(data, 0)]
+    while todo:
+        x, depth = todo.pop()
+        deepest = max(deepest, depth)
+        if isinstance(x, dict):
+            todo.extend((v, depth + 1) for v in x.values())
+        elif isinstance(x, list):
+            todo.extend((v, depth + 1) for v in x)
+    return deepest
+
+
+class ApiRequest(BaseModel):
+    """A request body: no unknown keys, no coercion (``true`` is not a number, ``1`` not a
+    flag), at most :data:`MAX_NESTING` levels deep, and every string Unicode text (no lone
+    surrogate); checked before anything else."""
+    model_config = ConfigDict(extra="forbid", strict=True)
+
+    @model_validator(mode="before")
+    @classmethod
+    def _shape_and_text(cls, data: Any) -> Any:
+        if nesting(data) > MAX_NESTING:
+            raise PydanticCustomError("nesting", f"the body nests lists and tables deeper "
+                                      f"than {MAX_NESTING} levels")
+        try:
+            check_text(data, "")
+        except ValueError as err:
+            raise PydanticCustomError("text", str(err)) from None
+        return data
+
+
+class KernelRequest(ApiRequest):
     """One expression with typed inputs: what `pgagen count/derive` take."""
-    model_config = ConfigDict(extra="forbid", json_schema_extra={"examples": [{
+    model_config = ConfigDict(extra="forbid", strict=True, json_schema_extra={"examples": [{
         "expr": "M >> P", "dim": 3, "inputs": ["M:motor", "P:point"],
         "assumptions": ["M:normalized", "P:unit"]}]})
     expr: str = Field(max_length=MAX_EXPR, description="expression, e.g. 'M >> P'")
@@ -77,7 +119,7 @@ class KernelRequest(BaseModel):
 
 class GenRequest(KernelRequest):
     """What `pgagen gen` takes, plus server-side verification and highlighting."""
-    model_config = ConfigDict(extra="forbid", json_schema_extra={"examples": [{
+    model_config = ConfigDict(extra="forbid", strict=True, json_schema_extra={"examples": [{
         "expr": "M >> P", "dim": 3, "inputs": ["M:motor", "P:point"],
         "assumptions": ["M:normalized", "P:unit"], "langs": ["c", "python"], "verify": True}]})
     langs: list[str] = Field(default_factory=lambda: list(emitter_langs()), max_length=16)
@@ -89,9 +131,8 @@ class GenRequest(KernelRequest):
     highlight: bool = Field(default=False, description="add Pygments HTML of each file")
 
 
-class BuildRequest(BaseModel):
+class BuildRequest(ApiRequest):
     """A spec as TOML text or as its tables (the JSON form of the same TOML)."""
-    model_config = ConfigDict(extra="forbid")
     spec: str | dict[str, Any]
     filename: str = Field(default="spec.toml", max_length=64,
                           description="the spec's file name, as `pgagen build NAME` shows it")
@@ -101,59 +142,6 @@ class BuildRequest(BaseModel):
 def canonical(model: BaseModel) -> dict:
     """The request with every default filled in, without the budget (not part of the key)."""
     return model.model_dump(exclude={"timeout"})
-
-
-# -- the body limit and server timing (plain ASGI, outermost) ---------------------------------
-
-class Guard:
-    """413 for a request body over `max_bytes` (declared or streamed); a `Server-Timing`
-    header with the time the app spent on the request."""
-
-    def __init__(self, app, max_bytes: int):
-        self.app, self.max_bytes = app, max_bytes
-
-    async def __call__(self, scope, receive, send):
-        if scope["type"] != "http":
-            return await self.app(scope, receive, send)
-        t0 = time.perf_counter()
-        started = False
-        for k, v in scope.get("headers", []):
-            if k == b"content-length" and v.isdigit() and int(v) > self.max_bytes:
-                return await self._too_large(send)
-        seen = 0
-        refused = False
-
-        async def limited_receive():
-            nonlocal seen, refused, started
-            msg = await receive()
-            if msg["type"] == "http.request":
-                seen += len(msg.get("body", b""))
-                if seen > self.max_bytes:     # answer 413 now; the app sees a disconnect
-                    if not started:
-                        started = refused = True
-                        await self._too_large(send)
-                    return {"type": "http.disconnect"}
-            return msg
-
-        async def timed_send(msg):
-            nonlocal started
-            if refused:
-                return
-            if msg["type"] == "http.response.start":
-                started = True
-                ms = (time.perf_counter() - t0) * 1000
-                msg = dict(msg, headers=list(msg.get("headers", [])) + [
-                    (b"server-timing", f"app;dur={ms:.3f}".encode())])
-            await send(msg)
-
-        await self.app(scope, limited_receive, timed_send)
-
-    async def _too_large(self, send):
-        r = error_reply(413, "too_large", f"request body over {self.max_bytes // 1024} KiB")
-        await send({"type": "http.response.start", "status": 413,
-                    "headers": [(b"content-type", r.content_type.encode()),
-                                (b"content-length", str(len(r.body)).encode())]})
-        await send({"type": "http.response.body", "body": r.body})
 
 
 # -- the app ----------------------------------------------------------------------------------
@@ -213,9 +201,33 @@ def _first_error(errors: list) -> str:
     return f"{where}: {first['msg']}" if where else first["msg"]
 
 
-def _error(status: int, code: str, message: str) -> JSONResponse:
+def _error(status: int, code: str, message: str, headers: dict | None = None) -> JSONResponse:
     return JSONResponse({"error": {"code": code, "message": message, "column": None}},
-                        status_code=status)
+                        status_code=status, headers=headers)
+
+
+class ErrorDetail(BaseModel):
+    """What went wrong, on one line (``column``: where, in an expression)."""
+    code: str
+    message: str
+    column: int | None
+
+
+class ErrorReply(BaseModel):
+    """Every error the service answers."""
+    error: ErrorDetail
+
+
+#: the errors any route may answer, documented in the OpenAPI schema
+ERROR_RESPONSES: dict[int | str, dict[str, Any]] = {status: {
+    "model": ErrorReply, "description": what} for status, what in (
+    (400, "a bad request: the command line's one-line message"),
+    (405, "a method the route does not take"),
+    (413, "a body over the server's limit"),
+    (415, "a POST body that is not JSON (or TOML where a route takes it)"),
+    (421, "a Host name this server does not answer to"),
+    (422, "a request over the time, size or memory budget"),
+    (503, "no worker free: the queue is full, or the server is starting or stopping"))}
 
 
 def create_app(cfg: ServeConfig | None = None) -> FastAPI:
@@ -235,16 +247,27 @@ def create_app(cfg: ServeConfig | None = None) -> FastAPI:
 
     app = FastAPI(title="pgagen", version=__version__, lifespan=lifespan,
                   openapi_url="/v1/openapi.json", docs_url=None, redoc_url=None,
+                  responses=ERROR_RESPONSES,
                   description="Derive, count, emit and verify PGA kernels (docs/design.md §9). "
                               "Errors are {\"error\": {\"code\", \"message\", \"column\"}}.")
     app.state.service = svc
-    app.add_middleware(Guard, max_bytes=cfg.max_body_kb * 1024)
+    app.add_middleware(Guard, max_bytes=cfg.max_body_kb * 1024, hosts=cfg.allow_hosts,
+                       body_types={"/v1/build": JSON_BODY + ("application/toml",)})
     _error_handlers(app)
     _kernel_routes(app, svc)
     _algebra_routes(app, svc)
     _service_routes(app, svc, opts)
     _pages(app)
     return app
+
+
+def _refused(check, *args) -> JSONResponse | None:
+    """The 400 of a cheap check that fails in the app, before any job is queued."""
+    try:
+        check(*args)
+    except ValueError as err:
+        return _error(400, "bad_request", str(err))
+    return None
 
 
 def _error_handlers(app: FastAPI) -> None:
@@ -255,7 +278,7 @@ def _error_handlers(app: FastAPI) -> None:
     @app.exception_handler(StarletteHTTPException)
     async def _http(request, exc: StarletteHTTPException):
         code = {404: "not_found", 405: "method_not_allowed"}.get(exc.status_code, "http")
-        return _error(exc.status_code, code, str(exc.detail))
+        return _error(exc.status_code, code, str(exc.detail), getattr(exc, "headers", None))
 
 
 def _kernel_routes(app: FastAPI, svc: Service) -> None:
@@ -288,10 +311,14 @@ def _kernel_routes(app: FastAPI, svc: Service) -> None:
         `application/toml`) -> a zip of the files `pgagen build` writes (same bytes)."""
         raw = await request.body()
         if request.headers.get("content-type", "").split(";")[0].strip() == "application/json":
-            try:
-                body = BuildRequest.model_validate_json(raw)
+            try:            # parsed as the other routes are (a lone surrogate: one message)
+                body = BuildRequest.model_validate(json.loads(raw))
             except ValidationError as err:
                 return _error(400, "invalid_request", _first_error(err.errors()))
+            except ValueError as err:           # not JSON, not UTF-8
+                return _error(400, "invalid_request", f"invalid JSON: {err}")
+            except RecursionError:
+                return _error(400, "invalid_request", "invalid JSON: nested too deeply")
         else:
             try:
                 body = BuildRequest(spec=raw.decode("utf-8"), filename=filename)
@@ -305,6 +332,8 @@ def _algebra_routes(app: FastAPI, svc: Service) -> None:
     @app.get("/v1/table", tags=["algebra"])
     async def table(dim: int, product: str = "gp", profile: str = DEFAULT_PROFILE):
         """`pgagen table --format json`: basis in grade order and product cells."""
+        if (refused := _refused(check_dim, dim)) is not None:
+            return refused
         return await svc.run("table", {"dim": dim, "product": product, "profile": profile},
                              None)
 
@@ -312,6 +341,8 @@ def _algebra_routes(app: FastAPI, svc: Service) -> None:
     async def conventions(dims: str = "1-6", profile: list[str] = Query(default=[]),
                           check: list[str] = Query(default=[])):
         """`pgagen conventions --format json`: identity checks per profile and dimension."""
+        if (refused := _refused(parse_dims, dims)) is not None:
+            return refused
         return await svc.run("conventions", {"dims": dims, "profiles": profile,
                                              "checks": check}, None)
 
@@ -320,6 +351,8 @@ def _algebra_routes(app: FastAPI, svc: Service) -> None:
                       dims: str = "3"):
         """`pgagen conventions --compare FROM TO --format json`: sign differences of
         `to` relative to `from` and the coefficient map per kind."""
+        if (refused := _refused(parse_dims, dims)) is not None:
+            return refused
         return await svc.run("compare", {"from": from_, "to": to, "dims": dims}, None)
 
 
