@@ -392,14 +392,15 @@ def client():
         from fastapi.testclient import TestClient
     from pgagen.serve.app import ServeConfig, create_app
 
-    with TestClient(create_app(ServeConfig(workers=2, timeout=60, warm=False))) as c:
+    with TestClient(create_app(ServeConfig(workers=2, timeout=60, warm=False)),
+                    base_url="http://localhost") as c:        # a Host the service serves
         yield c
 
 
 def refused(r, what) -> None:
     """A 4xx whose body is a one-line error message (it may quote the request: the
     playground shows it as text) and no files."""
-    assert 400 <= r.status_code < 500, (what, r.status_code, r.text[:300])
+    assert r.status_code in (400, 422), (what, r.status_code, r.text[:300])   # not 415/421
     err = r.json()["error"]
     assert err["message"].isprintable() and "files" not in r.json(), (what, err)
 
@@ -594,5 +595,5 @@ def test_no_rule_lets_text_end_its_comment_or_string(text):
     assert cell.count("`") == 2 and "|" not in cell.replace("\\|", "")
     prose = escape.escape_for(text, "markdown_text")
     assert "<" not in prose and "`" not in prose and "|" not in prose.replace("\\|", "")
-    assert not re.search(r"&[A-Za-z#]", prose.replace("&amp;", "").replace("&lt;", ""))
+    assert not re.search(r"&(?!amp;|lt;)[A-Za-z#]", prose)   # only the rule's entities
     assert not re.search(r"\[\[|\]\]|\$\{|\[=", escape.escape_for(text, "cmake_comment"))

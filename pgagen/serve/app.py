@@ -27,6 +27,7 @@ from pgagen.budget import DEFAULT_MAX_TERMS, check_dim
 from pgagen.conventions.report import parse_dims
 from pgagen.frontend.spec import check_text
 from pgagen.core.profiles import DEFAULT_PROFILE, PROFILES
+from pgagen.requests import one_line
 from pgagen.core.targets import LANGUAGES
 from pgagen.serve.cache import Cache, cache_key, engine_id
 from pgagen.serve.guard import JSON_BODY, LOOPBACK_HOSTS, Guard
@@ -202,7 +203,7 @@ def _first_error(errors: list) -> str:
 
 
 def _error(status: int, code: str, message: str, headers: dict | None = None) -> JSONResponse:
-    return JSONResponse({"error": {"code": code, "message": message, "column": None}},
+    return JSONResponse({"error": {"code": code, "message": one_line(message), "column": None}},
                         status_code=status, headers=headers)
 
 
