@@ -586,7 +586,7 @@ static inline pga4d_motor pga4d_translator_to_motor(const pga4d_translator a)
     return r;
 }
 
-/* point_from_coords = e1234 - x*e0234 + y*e0134 - z*e0124 + w*e0123
+/* point_from_coords = e1234 - x * e0234 + y * e0134 - z * e0124 + w * e0123
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 2 neg
@@ -602,7 +602,7 @@ static inline pga4d_point pga4d_point_from_coords(double x, double y, double z, 
     return r;
 }
 
-/* direction_from_coords = -x*e0234 + y*e0134 - z*e0124 + w*e0123
+/* direction_from_coords = -x * e0234 + y * e0134 - z * e0124 + w * e0123
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 2 neg
@@ -617,7 +617,7 @@ static inline pga4d_direction pga4d_direction_from_coords(double x, double y, do
     return r;
 }
 
-/* hyperplane_from_normal_distance = nx*e1 + ny*e2 + nz*e3 + nw*e4 - delta*e0
+/* hyperplane_from_normal_distance = nx * e1 + ny * e2 + nz * e3 + nw * e4 - delta * e0
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 1 neg
@@ -633,7 +633,7 @@ static inline pga4d_hyperplane pga4d_hyperplane_from_normal_distance(double nx, 
     return r;
 }
 
-/* translator_from_vector = 1 - (x*e01 + y*e02 + z*e03 + w*e04)/2
+/* translator_from_vector = 1 - (x * e01 + y * e02 + z * e03 + w * e04) / 2
  * PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 4 mul, 4 neg
@@ -941,7 +941,7 @@ static inline pga4d_motor pga4d_sqrt_motor(pga4d_motor M)
     return r;
 }
 
-/* rotor_from_bivector = exp(e12*a + e34*b)
+/* rotor_from_bivector = exp(e12 * a + e34 * b)
  * PGA guided tour: exp, eq. (103), (108); geometric product, eq. (27)
  * strategy: shared subexpressions, special cases in branches
  * ops: 33 mul, 14 add, 5 div, 5 sqrt, 2 cos, 6 select, 4 sin (general path)
@@ -1046,7 +1046,7 @@ static inline pga4d_rotor pga4d_rotor_from_bivector(double a, double b)
     return r;
 }
 
-/* gp_hyperplane_hyperplane = gp(a, b)
+/* gp_hyperplane_hyperplane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 24 mul, 13 add
@@ -1073,7 +1073,7 @@ static inline pga4d_motor pga4d_gp_hyperplane_hyperplane(pga4d_hyperplane a, pga
     return r;
 }
 
-/* gp_hyperplane_plane = gp(a, b)
+/* gp_hyperplane_plane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 46 mul, 31 add, 2 neg
@@ -1100,7 +1100,7 @@ static inline pga4d_flector pga4d_gp_hyperplane_plane(pga4d_hyperplane a, pga4d_
     return r;
 }
 
-/* gp_hyperplane_line = gp(a, b)
+/* gp_hyperplane_line = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 44 mul, 29 add, 2 neg
@@ -1127,7 +1127,7 @@ static inline pga4d_motor pga4d_gp_hyperplane_line(pga4d_hyperplane a, pga4d_lin
     return r;
 }
 
-/* gp_hyperplane_point = gp(a, b)
+/* gp_hyperplane_point = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 21 mul, 10 add, 5 neg
@@ -1154,7 +1154,7 @@ static inline pga4d_flector pga4d_gp_hyperplane_point(pga4d_hyperplane a, pga4d_
     return r;
 }
 
-/* gp_hyperplane_direction = gp(a, b)
+/* gp_hyperplane_direction = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 16 mul, 9 add, 3 neg
@@ -1181,7 +1181,7 @@ static inline pga4d_flector pga4d_gp_hyperplane_direction(pga4d_hyperplane a, pg
     return r;
 }
 
-/* gp_hyperplane_rotor = gp(a, b)
+/* gp_hyperplane_rotor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 40 mul, 24 add
@@ -1208,7 +1208,7 @@ static inline pga4d_flector pga4d_gp_hyperplane_rotor(pga4d_hyperplane a, pga4d_
     return r;
 }
 
-/* gp_hyperplane_translator = gp(a, b)
+/* gp_hyperplane_translator = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 21 mul, 10 add
@@ -1235,7 +1235,7 @@ static inline pga4d_flector pga4d_gp_hyperplane_translator(pga4d_hyperplane a, p
     return r;
 }
 
-/* gp_hyperplane_motor = gp(a, b)
+/* gp_hyperplane_motor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 72 mul, 56 add
@@ -1262,7 +1262,7 @@ static inline pga4d_flector pga4d_gp_hyperplane_motor(pga4d_hyperplane a, pga4d_
     return r;
 }
 
-/* gp_plane_hyperplane = gp(a, b)
+/* gp_plane_hyperplane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 46 mul, 31 add, 1 neg
@@ -1289,7 +1289,7 @@ static inline pga4d_flector pga4d_gp_plane_hyperplane(pga4d_plane a, pga4d_hyper
     return r;
 }
 
-/* gp_plane_plane = gp(a, b)
+/* gp_plane_plane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 84 mul, 68 add, 1 neg
@@ -1316,7 +1316,7 @@ static inline pga4d_motor pga4d_gp_plane_plane(pga4d_plane a, pga4d_plane b)
     return r;
 }
 
-/* gp_plane_line = gp(a, b)
+/* gp_plane_line = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 76 mul, 60 add, 3 neg
@@ -1343,7 +1343,7 @@ static inline pga4d_flector pga4d_gp_plane_line(pga4d_plane a, pga4d_line b)
     return r;
 }
 
-/* gp_plane_point = gp(a, b)
+/* gp_plane_point = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 34 mul, 20 add, 6 neg
@@ -1370,7 +1370,7 @@ static inline pga4d_motor pga4d_gp_plane_point(pga4d_plane a, pga4d_point b)
     return r;
 }
 
-/* gp_plane_direction = gp(a, b)
+/* gp_plane_direction = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 24 mul, 16 add, 2 neg
@@ -1397,7 +1397,7 @@ static inline pga4d_motor pga4d_gp_plane_direction(pga4d_plane a, pga4d_directio
     return r;
 }
 
-/* gp_plane_rotor = gp(a, b)
+/* gp_plane_rotor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 80 mul, 64 add, 1 neg
@@ -1424,7 +1424,7 @@ static inline pga4d_motor pga4d_gp_plane_rotor(pga4d_plane a, pga4d_rotor b)
     return r;
 }
 
-/* gp_plane_translator = gp(a, b)
+/* gp_plane_translator = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 34 mul, 20 add
@@ -1451,7 +1451,7 @@ static inline pga4d_motor pga4d_gp_plane_translator(pga4d_plane a, pga4d_transla
     return r;
 }
 
-/* gp_plane_motor = gp(a, b)
+/* gp_plane_motor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 128 mul, 112 add, 1 neg
@@ -1478,7 +1478,7 @@ static inline pga4d_motor pga4d_gp_plane_motor(pga4d_plane a, pga4d_motor b)
     return r;
 }
 
-/* gp_line_hyperplane = gp(a, b)
+/* gp_line_hyperplane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 44 mul, 29 add, 2 neg
@@ -1505,7 +1505,7 @@ static inline pga4d_motor pga4d_gp_line_hyperplane(pga4d_line a, pga4d_hyperplan
     return r;
 }
 
-/* gp_line_plane = gp(a, b)
+/* gp_line_plane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 76 mul, 60 add, 3 neg
@@ -1532,7 +1532,7 @@ static inline pga4d_flector pga4d_gp_line_plane(pga4d_line a, pga4d_plane b)
     return r;
 }
 
-/* gp_line_line = gp(a, b)
+/* gp_line_line = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 64 mul, 49 add, 1 neg
@@ -1559,7 +1559,7 @@ static inline pga4d_motor pga4d_gp_line_line(pga4d_line a, pga4d_line b)
     return r;
 }
 
-/* gp_line_point = gp(a, b)
+/* gp_line_point = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 26 mul, 15 add, 2 neg
@@ -1586,7 +1586,7 @@ static inline pga4d_flector pga4d_gp_line_point(pga4d_line a, pga4d_point b)
     return r;
 }
 
-/* gp_line_direction = gp(a, b)
+/* gp_line_direction = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 16 mul, 9 add
@@ -1613,7 +1613,7 @@ static inline pga4d_flector pga4d_gp_line_direction(pga4d_line a, pga4d_directio
     return r;
 }
 
-/* gp_line_rotor = gp(a, b)
+/* gp_line_rotor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 80 mul, 64 add, 2 neg
@@ -1640,7 +1640,7 @@ static inline pga4d_flector pga4d_gp_line_rotor(pga4d_line a, pga4d_rotor b)
     return r;
 }
 
-/* gp_line_translator = gp(a, b)
+/* gp_line_translator = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 26 mul, 15 add
@@ -1667,7 +1667,7 @@ static inline pga4d_flector pga4d_gp_line_translator(pga4d_line a, pga4d_transla
     return r;
 }
 
-/* gp_line_motor = gp(a, b)
+/* gp_line_motor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 112 mul, 96 add, 1 neg
@@ -1694,7 +1694,7 @@ static inline pga4d_flector pga4d_gp_line_motor(pga4d_line a, pga4d_motor b)
     return r;
 }
 
-/* gp_point_hyperplane = gp(a, b)
+/* gp_point_hyperplane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 21 mul, 10 add, 3 neg
@@ -1721,7 +1721,7 @@ static inline pga4d_flector pga4d_gp_point_hyperplane(pga4d_point a, pga4d_hyper
     return r;
 }
 
-/* gp_point_plane = gp(a, b)
+/* gp_point_plane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 34 mul, 20 add, 6 neg
@@ -1748,7 +1748,7 @@ static inline pga4d_motor pga4d_gp_point_plane(pga4d_point a, pga4d_plane b)
     return r;
 }
 
-/* gp_point_line = gp(a, b)
+/* gp_point_line = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 26 mul, 15 add, 3 neg
@@ -1775,7 +1775,7 @@ static inline pga4d_flector pga4d_gp_point_line(pga4d_point a, pga4d_line b)
     return r;
 }
 
-/* gp_point_point = gp(a, b)
+/* gp_point_point = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 9 mul, 4 add
@@ -1791,7 +1791,7 @@ static inline pga4d_translator pga4d_gp_point_point(pga4d_point a, pga4d_point b
     return r;
 }
 
-/* gp_point_direction = gp(a, b)
+/* gp_point_direction = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 4 mul, 2 neg
@@ -1807,7 +1807,7 @@ static inline pga4d_translator pga4d_gp_point_direction(pga4d_point a, pga4d_dir
     return r;
 }
 
-/* gp_point_rotor = gp(a, b)
+/* gp_point_rotor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 40 mul, 24 add, 5 neg
@@ -1834,7 +1834,7 @@ static inline pga4d_motor pga4d_gp_point_rotor(pga4d_point a, pga4d_rotor b)
     return r;
 }
 
-/* gp_point_translator = gp(a, b)
+/* gp_point_translator = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 9 mul, 4 add
@@ -1850,7 +1850,7 @@ static inline pga4d_point pga4d_gp_point_translator(pga4d_point a, pga4d_transla
     return r;
 }
 
-/* gp_point_motor = gp(a, b)
+/* gp_point_motor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 48 mul, 32 add, 4 neg
@@ -1877,7 +1877,7 @@ static inline pga4d_motor pga4d_gp_point_motor(pga4d_point a, pga4d_motor b)
     return r;
 }
 
-/* gp_direction_hyperplane = gp(a, b)
+/* gp_direction_hyperplane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 16 mul, 9 add, 1 neg
@@ -1904,7 +1904,7 @@ static inline pga4d_flector pga4d_gp_direction_hyperplane(pga4d_direction a, pga
     return r;
 }
 
-/* gp_direction_plane = gp(a, b)
+/* gp_direction_plane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 24 mul, 16 add, 2 neg
@@ -1931,7 +1931,7 @@ static inline pga4d_motor pga4d_gp_direction_plane(pga4d_direction a, pga4d_plan
     return r;
 }
 
-/* gp_direction_line = gp(a, b)
+/* gp_direction_line = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 16 mul, 9 add, 1 neg
@@ -1958,7 +1958,7 @@ static inline pga4d_flector pga4d_gp_direction_line(pga4d_direction a, pga4d_lin
     return r;
 }
 
-/* gp_direction_point = gp(a, b)
+/* gp_direction_point = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 4 mul, 2 neg
@@ -1974,7 +1974,7 @@ static inline pga4d_translator pga4d_gp_direction_point(pga4d_direction a, pga4d
     return r;
 }
 
-/* gp_direction_rotor = gp(a, b)
+/* gp_direction_rotor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 32 mul, 24 add, 1 neg
@@ -2001,7 +2001,7 @@ static inline pga4d_motor pga4d_gp_direction_rotor(pga4d_direction a, pga4d_roto
     return r;
 }
 
-/* gp_direction_translator = gp(a, b)
+/* gp_direction_translator = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -2016,7 +2016,7 @@ static inline pga4d_direction pga4d_gp_direction_translator(pga4d_direction a, p
     return r;
 }
 
-/* gp_direction_motor = gp(a, b)
+/* gp_direction_motor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 32 mul, 24 add, 1 neg
@@ -2043,7 +2043,7 @@ static inline pga4d_motor pga4d_gp_direction_motor(pga4d_direction a, pga4d_moto
     return r;
 }
 
-/* gp_rotor_hyperplane = gp(a, b)
+/* gp_rotor_hyperplane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 40 mul, 24 add
@@ -2070,7 +2070,7 @@ static inline pga4d_flector pga4d_gp_rotor_hyperplane(pga4d_rotor a, pga4d_hyper
     return r;
 }
 
-/* gp_rotor_plane = gp(a, b)
+/* gp_rotor_plane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 80 mul, 64 add, 1 neg
@@ -2097,7 +2097,7 @@ static inline pga4d_motor pga4d_gp_rotor_plane(pga4d_rotor a, pga4d_plane b)
     return r;
 }
 
-/* gp_rotor_line = gp(a, b)
+/* gp_rotor_line = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 80 mul, 64 add, 2 neg
@@ -2124,7 +2124,7 @@ static inline pga4d_flector pga4d_gp_rotor_line(pga4d_rotor a, pga4d_line b)
     return r;
 }
 
-/* gp_rotor_point = gp(a, b)
+/* gp_rotor_point = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 40 mul, 24 add, 5 neg
@@ -2151,7 +2151,7 @@ static inline pga4d_motor pga4d_gp_rotor_point(pga4d_rotor a, pga4d_point b)
     return r;
 }
 
-/* gp_rotor_direction = gp(a, b)
+/* gp_rotor_direction = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 32 mul, 24 add, 1 neg
@@ -2178,7 +2178,7 @@ static inline pga4d_motor pga4d_gp_rotor_direction(pga4d_rotor a, pga4d_directio
     return r;
 }
 
-/* gp_rotor_rotor = gp(a, b)
+/* gp_rotor_rotor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 64 mul, 56 add
@@ -2197,7 +2197,7 @@ static inline pga4d_rotor pga4d_gp_rotor_rotor(pga4d_rotor a, pga4d_rotor b)
     return r;
 }
 
-/* gp_rotor_translator = gp(a, b)
+/* gp_rotor_translator = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 40 mul, 24 add
@@ -2224,7 +2224,7 @@ static inline pga4d_motor pga4d_gp_rotor_translator(pga4d_rotor a, pga4d_transla
     return r;
 }
 
-/* gp_rotor_motor = gp(a, b)
+/* gp_rotor_motor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 128 mul, 112 add
@@ -2251,7 +2251,7 @@ static inline pga4d_motor pga4d_gp_rotor_motor(pga4d_rotor a, pga4d_motor b)
     return r;
 }
 
-/* gp_translator_hyperplane = gp(a, b)
+/* gp_translator_hyperplane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 21 mul, 10 add
@@ -2278,7 +2278,7 @@ static inline pga4d_flector pga4d_gp_translator_hyperplane(pga4d_translator a, p
     return r;
 }
 
-/* gp_translator_plane = gp(a, b)
+/* gp_translator_plane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 34 mul, 20 add
@@ -2305,7 +2305,7 @@ static inline pga4d_motor pga4d_gp_translator_plane(pga4d_translator a, pga4d_pl
     return r;
 }
 
-/* gp_translator_line = gp(a, b)
+/* gp_translator_line = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 26 mul, 15 add
@@ -2332,7 +2332,7 @@ static inline pga4d_flector pga4d_gp_translator_line(pga4d_translator a, pga4d_l
     return r;
 }
 
-/* gp_translator_point = gp(a, b)
+/* gp_translator_point = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 9 mul, 4 add
@@ -2348,7 +2348,7 @@ static inline pga4d_point pga4d_gp_translator_point(pga4d_translator a, pga4d_po
     return r;
 }
 
-/* gp_translator_direction = gp(a, b)
+/* gp_translator_direction = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -2363,7 +2363,7 @@ static inline pga4d_direction pga4d_gp_translator_direction(pga4d_translator a, 
     return r;
 }
 
-/* gp_translator_rotor = gp(a, b)
+/* gp_translator_rotor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 40 mul, 24 add
@@ -2390,7 +2390,7 @@ static inline pga4d_motor pga4d_gp_translator_rotor(pga4d_translator a, pga4d_ro
     return r;
 }
 
-/* gp_translator_translator = gp(a, b)
+/* gp_translator_translator = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 9 mul, 4 add
@@ -2406,7 +2406,7 @@ static inline pga4d_translator pga4d_gp_translator_translator(pga4d_translator a
     return r;
 }
 
-/* gp_translator_motor = gp(a, b)
+/* gp_translator_motor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 48 mul, 32 add
@@ -2433,7 +2433,7 @@ static inline pga4d_motor pga4d_gp_translator_motor(pga4d_translator a, pga4d_mo
     return r;
 }
 
-/* gp_motor_hyperplane = gp(a, b)
+/* gp_motor_hyperplane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 72 mul, 56 add
@@ -2460,7 +2460,7 @@ static inline pga4d_flector pga4d_gp_motor_hyperplane(pga4d_motor a, pga4d_hyper
     return r;
 }
 
-/* gp_motor_plane = gp(a, b)
+/* gp_motor_plane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 128 mul, 112 add, 1 neg
@@ -2487,7 +2487,7 @@ static inline pga4d_motor pga4d_gp_motor_plane(pga4d_motor a, pga4d_plane b)
     return r;
 }
 
-/* gp_motor_line = gp(a, b)
+/* gp_motor_line = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 112 mul, 96 add, 2 neg
@@ -2514,7 +2514,7 @@ static inline pga4d_flector pga4d_gp_motor_line(pga4d_motor a, pga4d_line b)
     return r;
 }
 
-/* gp_motor_point = gp(a, b)
+/* gp_motor_point = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 48 mul, 32 add, 4 neg
@@ -2541,7 +2541,7 @@ static inline pga4d_motor pga4d_gp_motor_point(pga4d_motor a, pga4d_point b)
     return r;
 }
 
-/* gp_motor_direction = gp(a, b)
+/* gp_motor_direction = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 32 mul, 24 add, 1 neg
@@ -2568,7 +2568,7 @@ static inline pga4d_motor pga4d_gp_motor_direction(pga4d_motor a, pga4d_directio
     return r;
 }
 
-/* gp_motor_rotor = gp(a, b)
+/* gp_motor_rotor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 128 mul, 112 add
@@ -2595,7 +2595,7 @@ static inline pga4d_motor pga4d_gp_motor_rotor(pga4d_motor a, pga4d_rotor b)
     return r;
 }
 
-/* gp_motor_translator = gp(a, b)
+/* gp_motor_translator = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 48 mul, 32 add
@@ -2622,7 +2622,7 @@ static inline pga4d_motor pga4d_gp_motor_translator(pga4d_motor a, pga4d_transla
     return r;
 }
 
-/* gp_motor_motor = gp(a, b)
+/* gp_motor_motor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 192 mul, 176 add
@@ -2649,7 +2649,7 @@ static inline pga4d_motor pga4d_gp_motor_motor(pga4d_motor a, pga4d_motor b)
     return r;
 }
 
-/* wedge_hyperplane_hyperplane = wedge(a, b)
+/* wedge_hyperplane_hyperplane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 20 mul, 10 add
@@ -2670,7 +2670,7 @@ static inline pga4d_plane pga4d_wedge_hyperplane_hyperplane(pga4d_hyperplane a, 
     return r;
 }
 
-/* wedge_hyperplane_plane = wedge(a, b)
+/* wedge_hyperplane_plane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 30 mul, 20 add
@@ -2691,7 +2691,7 @@ static inline pga4d_line pga4d_wedge_hyperplane_plane(pga4d_hyperplane a, pga4d_
     return r;
 }
 
-/* wedge_hyperplane_line = wedge(a, b)
+/* wedge_hyperplane_line = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 20 mul, 15 add
@@ -2707,7 +2707,7 @@ static inline pga4d_point pga4d_wedge_hyperplane_line(pga4d_hyperplane a, pga4d_
     return r;
 }
 
-/* wedge_hyperplane_point = wedge(a, b)
+/* wedge_hyperplane_point = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 5 mul, 4 add
@@ -2719,7 +2719,7 @@ static inline pga4d_pseudoscalar pga4d_wedge_hyperplane_point(pga4d_hyperplane a
     return r;
 }
 
-/* wedge_hyperplane_direction = wedge(a, b)
+/* wedge_hyperplane_direction = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 4 mul, 3 add
@@ -2731,7 +2731,7 @@ static inline pga4d_pseudoscalar pga4d_wedge_hyperplane_direction(pga4d_hyperpla
     return r;
 }
 
-/* wedge_hyperplane_rotor = wedge(a, b)
+/* wedge_hyperplane_rotor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 24 mul, 8 add
@@ -2758,7 +2758,7 @@ static inline pga4d_flector pga4d_wedge_hyperplane_rotor(pga4d_hyperplane a, pga
     return r;
 }
 
-/* wedge_hyperplane_translator = wedge(a, b)
+/* wedge_hyperplane_translator = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 17 mul, 6 add
@@ -2785,7 +2785,7 @@ static inline pga4d_flector pga4d_wedge_hyperplane_translator(pga4d_hyperplane a
     return r;
 }
 
-/* wedge_hyperplane_motor = wedge(a, b)
+/* wedge_hyperplane_motor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 40 mul, 24 add
@@ -2812,7 +2812,7 @@ static inline pga4d_flector pga4d_wedge_hyperplane_motor(pga4d_hyperplane a, pga
     return r;
 }
 
-/* wedge_plane_hyperplane = wedge(a, b)
+/* wedge_plane_hyperplane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 30 mul, 20 add
@@ -2833,7 +2833,7 @@ static inline pga4d_line pga4d_wedge_plane_hyperplane(pga4d_plane a, pga4d_hyper
     return r;
 }
 
-/* wedge_plane_plane = wedge(a, b)
+/* wedge_plane_plane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 30 mul, 25 add
@@ -2849,7 +2849,7 @@ static inline pga4d_point pga4d_wedge_plane_plane(pga4d_plane a, pga4d_plane b)
     return r;
 }
 
-/* wedge_plane_line = wedge(a, b)
+/* wedge_plane_line = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 10 mul, 9 add
@@ -2861,7 +2861,7 @@ static inline pga4d_pseudoscalar pga4d_wedge_plane_line(pga4d_plane a, pga4d_lin
     return r;
 }
 
-/* wedge_plane_rotor = wedge(a, b)
+/* wedge_plane_rotor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 28 mul, 13 add
@@ -2888,7 +2888,7 @@ static inline pga4d_motor pga4d_wedge_plane_rotor(pga4d_plane a, pga4d_rotor b)
     return r;
 }
 
-/* wedge_plane_translator = wedge(a, b)
+/* wedge_plane_translator = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 22 mul, 8 add
@@ -2915,7 +2915,7 @@ static inline pga4d_motor pga4d_wedge_plane_translator(pga4d_plane a, pga4d_tran
     return r;
 }
 
-/* wedge_plane_motor = wedge(a, b)
+/* wedge_plane_motor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 40 mul, 25 add
@@ -2942,7 +2942,7 @@ static inline pga4d_motor pga4d_wedge_plane_motor(pga4d_plane a, pga4d_motor b)
     return r;
 }
 
-/* wedge_line_hyperplane = wedge(a, b)
+/* wedge_line_hyperplane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 20 mul, 15 add
@@ -2958,7 +2958,7 @@ static inline pga4d_point pga4d_wedge_line_hyperplane(pga4d_line a, pga4d_hyperp
     return r;
 }
 
-/* wedge_line_plane = wedge(a, b)
+/* wedge_line_plane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 10 mul, 9 add
@@ -2970,7 +2970,7 @@ static inline pga4d_pseudoscalar pga4d_wedge_line_plane(pga4d_line a, pga4d_plan
     return r;
 }
 
-/* wedge_line_rotor = wedge(a, b)
+/* wedge_line_rotor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 16 mul, 5 add
@@ -2997,7 +2997,7 @@ static inline pga4d_flector pga4d_wedge_line_rotor(pga4d_line a, pga4d_rotor b)
     return r;
 }
 
-/* wedge_line_translator = wedge(a, b)
+/* wedge_line_translator = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 14 mul, 3 add
@@ -3024,7 +3024,7 @@ static inline pga4d_flector pga4d_wedge_line_translator(pga4d_line a, pga4d_tran
     return r;
 }
 
-/* wedge_line_motor = wedge(a, b)
+/* wedge_line_motor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 20 mul, 9 add
@@ -3051,7 +3051,7 @@ static inline pga4d_flector pga4d_wedge_line_motor(pga4d_line a, pga4d_motor b)
     return r;
 }
 
-/* wedge_point_hyperplane = wedge(a, b)
+/* wedge_point_hyperplane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 5 mul, 4 add
@@ -3063,7 +3063,7 @@ static inline pga4d_pseudoscalar pga4d_wedge_point_hyperplane(pga4d_point a, pga
     return r;
 }
 
-/* wedge_point_rotor = wedge(a, b)
+/* wedge_point_rotor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 5 mul
@@ -3079,7 +3079,7 @@ static inline pga4d_point pga4d_wedge_point_rotor(pga4d_point a, pga4d_rotor b)
     return r;
 }
 
-/* wedge_point_translator = wedge(a, b)
+/* wedge_point_translator = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 5 mul
@@ -3095,7 +3095,7 @@ static inline pga4d_point pga4d_wedge_point_translator(pga4d_point a, pga4d_tran
     return r;
 }
 
-/* wedge_point_motor = wedge(a, b)
+/* wedge_point_motor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 5 mul
@@ -3111,7 +3111,7 @@ static inline pga4d_point pga4d_wedge_point_motor(pga4d_point a, pga4d_motor b)
     return r;
 }
 
-/* wedge_direction_hyperplane = wedge(a, b)
+/* wedge_direction_hyperplane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 4 mul, 3 add
@@ -3123,7 +3123,7 @@ static inline pga4d_pseudoscalar pga4d_wedge_direction_hyperplane(pga4d_directio
     return r;
 }
 
-/* wedge_direction_rotor = wedge(a, b)
+/* wedge_direction_rotor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -3138,7 +3138,7 @@ static inline pga4d_direction pga4d_wedge_direction_rotor(pga4d_direction a, pga
     return r;
 }
 
-/* wedge_direction_translator = wedge(a, b)
+/* wedge_direction_translator = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -3153,7 +3153,7 @@ static inline pga4d_direction pga4d_wedge_direction_translator(pga4d_direction a
     return r;
 }
 
-/* wedge_direction_motor = wedge(a, b)
+/* wedge_direction_motor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -3168,7 +3168,7 @@ static inline pga4d_direction pga4d_wedge_direction_motor(pga4d_direction a, pga
     return r;
 }
 
-/* wedge_rotor_hyperplane = wedge(a, b)
+/* wedge_rotor_hyperplane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 24 mul, 8 add
@@ -3195,7 +3195,7 @@ static inline pga4d_flector pga4d_wedge_rotor_hyperplane(pga4d_rotor a, pga4d_hy
     return r;
 }
 
-/* wedge_rotor_plane = wedge(a, b)
+/* wedge_rotor_plane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 28 mul, 13 add
@@ -3222,7 +3222,7 @@ static inline pga4d_motor pga4d_wedge_rotor_plane(pga4d_rotor a, pga4d_plane b)
     return r;
 }
 
-/* wedge_rotor_line = wedge(a, b)
+/* wedge_rotor_line = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 16 mul, 5 add
@@ -3249,7 +3249,7 @@ static inline pga4d_flector pga4d_wedge_rotor_line(pga4d_rotor a, pga4d_line b)
     return r;
 }
 
-/* wedge_rotor_point = wedge(a, b)
+/* wedge_rotor_point = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 5 mul
@@ -3265,7 +3265,7 @@ static inline pga4d_point pga4d_wedge_rotor_point(pga4d_rotor a, pga4d_point b)
     return r;
 }
 
-/* wedge_rotor_direction = wedge(a, b)
+/* wedge_rotor_direction = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -3280,7 +3280,7 @@ static inline pga4d_direction pga4d_wedge_rotor_direction(pga4d_rotor a, pga4d_d
     return r;
 }
 
-/* wedge_rotor_rotor = wedge(a, b)
+/* wedge_rotor_rotor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 21 mul, 13 add
@@ -3299,7 +3299,7 @@ static inline pga4d_rotor pga4d_wedge_rotor_rotor(pga4d_rotor a, pga4d_rotor b)
     return r;
 }
 
-/* wedge_rotor_translator = wedge(a, b)
+/* wedge_rotor_translator = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 24 mul, 8 add
@@ -3326,7 +3326,7 @@ static inline pga4d_motor pga4d_wedge_rotor_translator(pga4d_rotor a, pga4d_tran
     return r;
 }
 
-/* wedge_rotor_motor = wedge(a, b)
+/* wedge_rotor_motor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 41 mul, 25 add
@@ -3353,7 +3353,7 @@ static inline pga4d_motor pga4d_wedge_rotor_motor(pga4d_rotor a, pga4d_motor b)
     return r;
 }
 
-/* wedge_translator_hyperplane = wedge(a, b)
+/* wedge_translator_hyperplane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 17 mul, 6 add
@@ -3380,7 +3380,7 @@ static inline pga4d_flector pga4d_wedge_translator_hyperplane(pga4d_translator a
     return r;
 }
 
-/* wedge_translator_plane = wedge(a, b)
+/* wedge_translator_plane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 22 mul, 8 add
@@ -3407,7 +3407,7 @@ static inline pga4d_motor pga4d_wedge_translator_plane(pga4d_translator a, pga4d
     return r;
 }
 
-/* wedge_translator_line = wedge(a, b)
+/* wedge_translator_line = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 14 mul, 3 add
@@ -3434,7 +3434,7 @@ static inline pga4d_flector pga4d_wedge_translator_line(pga4d_translator a, pga4
     return r;
 }
 
-/* wedge_translator_point = wedge(a, b)
+/* wedge_translator_point = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 5 mul
@@ -3450,7 +3450,7 @@ static inline pga4d_point pga4d_wedge_translator_point(pga4d_translator a, pga4d
     return r;
 }
 
-/* wedge_translator_direction = wedge(a, b)
+/* wedge_translator_direction = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -3465,7 +3465,7 @@ static inline pga4d_direction pga4d_wedge_translator_direction(pga4d_translator 
     return r;
 }
 
-/* wedge_translator_rotor = wedge(a, b)
+/* wedge_translator_rotor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 24 mul, 8 add
@@ -3492,7 +3492,7 @@ static inline pga4d_motor pga4d_wedge_translator_rotor(pga4d_translator a, pga4d
     return r;
 }
 
-/* wedge_translator_translator = wedge(a, b)
+/* wedge_translator_translator = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 9 mul, 4 add
@@ -3508,7 +3508,7 @@ static inline pga4d_translator pga4d_wedge_translator_translator(pga4d_translato
     return r;
 }
 
-/* wedge_translator_motor = wedge(a, b)
+/* wedge_translator_motor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 32 mul, 16 add
@@ -3535,7 +3535,7 @@ static inline pga4d_motor pga4d_wedge_translator_motor(pga4d_translator a, pga4d
     return r;
 }
 
-/* wedge_motor_hyperplane = wedge(a, b)
+/* wedge_motor_hyperplane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 40 mul, 24 add
@@ -3562,7 +3562,7 @@ static inline pga4d_flector pga4d_wedge_motor_hyperplane(pga4d_motor a, pga4d_hy
     return r;
 }
 
-/* wedge_motor_plane = wedge(a, b)
+/* wedge_motor_plane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 40 mul, 25 add
@@ -3589,7 +3589,7 @@ static inline pga4d_motor pga4d_wedge_motor_plane(pga4d_motor a, pga4d_plane b)
     return r;
 }
 
-/* wedge_motor_line = wedge(a, b)
+/* wedge_motor_line = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 20 mul, 9 add
@@ -3616,7 +3616,7 @@ static inline pga4d_flector pga4d_wedge_motor_line(pga4d_motor a, pga4d_line b)
     return r;
 }
 
-/* wedge_motor_point = wedge(a, b)
+/* wedge_motor_point = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 5 mul
@@ -3632,7 +3632,7 @@ static inline pga4d_point pga4d_wedge_motor_point(pga4d_motor a, pga4d_point b)
     return r;
 }
 
-/* wedge_motor_direction = wedge(a, b)
+/* wedge_motor_direction = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -3647,7 +3647,7 @@ static inline pga4d_direction pga4d_wedge_motor_direction(pga4d_motor a, pga4d_d
     return r;
 }
 
-/* wedge_motor_rotor = wedge(a, b)
+/* wedge_motor_rotor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 41 mul, 25 add
@@ -3674,7 +3674,7 @@ static inline pga4d_motor pga4d_wedge_motor_rotor(pga4d_motor a, pga4d_rotor b)
     return r;
 }
 
-/* wedge_motor_translator = wedge(a, b)
+/* wedge_motor_translator = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 32 mul, 16 add
@@ -3701,7 +3701,7 @@ static inline pga4d_motor pga4d_wedge_motor_translator(pga4d_motor a, pga4d_tran
     return r;
 }
 
-/* wedge_motor_motor = wedge(a, b)
+/* wedge_motor_motor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 61 mul, 45 add
@@ -3728,7 +3728,7 @@ static inline pga4d_motor pga4d_wedge_motor_motor(pga4d_motor a, pga4d_motor b)
     return r;
 }
 
-/* join_hyperplane_point = join(a, b)
+/* join_hyperplane_point = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 5 mul, 4 add
@@ -3738,7 +3738,7 @@ static inline double pga4d_join_hyperplane_point(pga4d_hyperplane a, pga4d_point
     return a.e4 * b.e0123 + a.e2 * b.e0134 + a.e0 * b.e1234 - a.e3 * b.e0124 - a.e1 * b.e0234;
 }
 
-/* join_hyperplane_direction = join(a, b)
+/* join_hyperplane_direction = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul, 3 add
@@ -3748,7 +3748,7 @@ static inline double pga4d_join_hyperplane_direction(pga4d_hyperplane a, pga4d_d
     return a.e4 * b.e0123 + a.e2 * b.e0134 - a.e3 * b.e0124 - a.e1 * b.e0234;
 }
 
-/* join_hyperplane_rotor = join(a, b)
+/* join_hyperplane_rotor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 1 mul
@@ -3758,7 +3758,7 @@ static inline double pga4d_join_hyperplane_rotor(pga4d_hyperplane a, pga4d_rotor
     return a.e0 * b.e1234;
 }
 
-/* join_hyperplane_motor = join(a, b)
+/* join_hyperplane_motor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 5 mul, 4 add
@@ -3768,7 +3768,7 @@ static inline double pga4d_join_hyperplane_motor(pga4d_hyperplane a, pga4d_motor
     return a.e4 * b.e0123 + a.e2 * b.e0134 + a.e0 * b.e1234 - a.e3 * b.e0124 - a.e1 * b.e0234;
 }
 
-/* join_plane_line = join(a, b)
+/* join_plane_line = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 10 mul, 9 add
@@ -3778,7 +3778,7 @@ static inline double pga4d_join_plane_line(pga4d_plane a, pga4d_line b)
     return a.e34 * b.e012 + a.e23 * b.e014 + a.e14 * b.e023 + a.e12 * b.e034 + a.e03 * b.e124 + a.e01 * b.e234 - a.e24 * b.e013 - a.e13 * b.e024 - a.e04 * b.e123 - a.e02 * b.e134;
 }
 
-/* join_plane_point = join(a, b)
+/* join_plane_point = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 20 mul, 15 add
@@ -3794,7 +3794,7 @@ static inline pga4d_hyperplane pga4d_join_plane_point(pga4d_plane a, pga4d_point
     return r;
 }
 
-/* join_plane_direction = join(a, b)
+/* join_plane_direction = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 16 mul, 11 add
@@ -3810,7 +3810,7 @@ static inline pga4d_hyperplane pga4d_join_plane_direction(pga4d_plane a, pga4d_d
     return r;
 }
 
-/* join_plane_rotor = join(a, b)
+/* join_plane_rotor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -3826,7 +3826,7 @@ static inline pga4d_hyperplane pga4d_join_plane_rotor(pga4d_plane a, pga4d_rotor
     return r;
 }
 
-/* join_plane_motor = join(a, b)
+/* join_plane_motor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 20 mul, 15 add
@@ -3842,7 +3842,7 @@ static inline pga4d_hyperplane pga4d_join_plane_motor(pga4d_plane a, pga4d_motor
     return r;
 }
 
-/* join_line_plane = join(a, b)
+/* join_line_plane = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 10 mul, 9 add
@@ -3852,7 +3852,7 @@ static inline double pga4d_join_line_plane(pga4d_line a, pga4d_plane b)
     return a.e234 * b.e01 + a.e124 * b.e03 + a.e034 * b.e12 + a.e023 * b.e14 + a.e014 * b.e23 + a.e012 * b.e34 - a.e134 * b.e02 - a.e123 * b.e04 - a.e024 * b.e13 - a.e013 * b.e24;
 }
 
-/* join_line_line = join(a, b)
+/* join_line_line = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 30 mul, 25 add
@@ -3868,7 +3868,7 @@ static inline pga4d_hyperplane pga4d_join_line_line(pga4d_line a, pga4d_line b)
     return r;
 }
 
-/* join_line_point = join(a, b)
+/* join_line_point = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 30 mul, 20 add
@@ -3889,7 +3889,7 @@ static inline pga4d_plane pga4d_join_line_point(pga4d_line a, pga4d_point b)
     return r;
 }
 
-/* join_line_direction = join(a, b)
+/* join_line_direction = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 24 mul, 14 add
@@ -3910,7 +3910,7 @@ static inline pga4d_plane pga4d_join_line_direction(pga4d_line a, pga4d_directio
     return r;
 }
 
-/* join_line_rotor = join(a, b)
+/* join_line_rotor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 12 mul, 5 add
@@ -3929,7 +3929,7 @@ static inline pga4d_rotor pga4d_join_line_rotor(pga4d_line a, pga4d_rotor b)
     return r;
 }
 
-/* join_line_translator = join(a, b)
+/* join_line_translator = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul, 3 add
@@ -3939,7 +3939,7 @@ static inline double pga4d_join_line_translator(pga4d_line a, pga4d_translator b
     return a.e234 * b.e01 + a.e124 * b.e03 - a.e134 * b.e02 - a.e123 * b.e04;
 }
 
-/* join_line_motor = join(a, b)
+/* join_line_motor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 40 mul, 29 add
@@ -3966,7 +3966,7 @@ static inline pga4d_motor pga4d_join_line_motor(pga4d_line a, pga4d_motor b)
     return r;
 }
 
-/* join_point_hyperplane = join(a, b)
+/* join_point_hyperplane = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 5 mul, 4 add
@@ -3976,7 +3976,7 @@ static inline double pga4d_join_point_hyperplane(pga4d_point a, pga4d_hyperplane
     return a.e1234 * b.e0 + a.e0134 * b.e2 + a.e0123 * b.e4 - a.e0234 * b.e1 - a.e0124 * b.e3;
 }
 
-/* join_point_plane = join(a, b)
+/* join_point_plane = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 20 mul, 15 add
@@ -3992,7 +3992,7 @@ static inline pga4d_hyperplane pga4d_join_point_plane(pga4d_point a, pga4d_plane
     return r;
 }
 
-/* join_point_line = join(a, b)
+/* join_point_line = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 30 mul, 20 add
@@ -4013,7 +4013,7 @@ static inline pga4d_plane pga4d_join_point_line(pga4d_point a, pga4d_line b)
     return r;
 }
 
-/* join_point_point = join(a, b)
+/* join_point_point = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 20 mul, 10 add
@@ -4034,7 +4034,7 @@ static inline pga4d_line pga4d_join_point_point(pga4d_point a, pga4d_point b)
     return r;
 }
 
-/* join_point_direction = join(a, b)
+/* join_point_direction = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 16 mul, 6 add, 4 neg
@@ -4055,7 +4055,7 @@ static inline pga4d_line pga4d_join_point_direction(pga4d_point a, pga4d_directi
     return r;
 }
 
-/* join_point_rotor = join(a, b)
+/* join_point_rotor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 16 mul, 8 add
@@ -4082,7 +4082,7 @@ static inline pga4d_flector pga4d_join_point_rotor(pga4d_point a, pga4d_rotor b)
     return r;
 }
 
-/* join_point_translator = join(a, b)
+/* join_point_translator = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 8 mul, 3 add, 4 neg
@@ -4098,7 +4098,7 @@ static inline pga4d_hyperplane pga4d_join_point_translator(pga4d_point a, pga4d_
     return r;
 }
 
-/* join_point_motor = join(a, b)
+/* join_point_motor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 40 mul, 25 add
@@ -4125,7 +4125,7 @@ static inline pga4d_flector pga4d_join_point_motor(pga4d_point a, pga4d_motor b)
     return r;
 }
 
-/* join_direction_hyperplane = join(a, b)
+/* join_direction_hyperplane = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul, 3 add
@@ -4135,7 +4135,7 @@ static inline double pga4d_join_direction_hyperplane(pga4d_direction a, pga4d_hy
     return a.e0134 * b.e2 + a.e0123 * b.e4 - a.e0234 * b.e1 - a.e0124 * b.e3;
 }
 
-/* join_direction_plane = join(a, b)
+/* join_direction_plane = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 16 mul, 11 add
@@ -4151,7 +4151,7 @@ static inline pga4d_hyperplane pga4d_join_direction_plane(pga4d_direction a, pga
     return r;
 }
 
-/* join_direction_line = join(a, b)
+/* join_direction_line = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 24 mul, 14 add
@@ -4172,7 +4172,7 @@ static inline pga4d_plane pga4d_join_direction_line(pga4d_direction a, pga4d_lin
     return r;
 }
 
-/* join_direction_point = join(a, b)
+/* join_direction_point = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 16 mul, 6 add
@@ -4193,7 +4193,7 @@ static inline pga4d_line pga4d_join_direction_point(pga4d_direction a, pga4d_poi
     return r;
 }
 
-/* join_direction_direction = join(a, b)
+/* join_direction_direction = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 12 mul, 6 add
@@ -4214,7 +4214,7 @@ static inline pga4d_line pga4d_join_direction_direction(pga4d_direction a, pga4d
     return r;
 }
 
-/* join_direction_rotor = join(a, b)
+/* join_direction_rotor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 16 mul, 8 add
@@ -4241,7 +4241,7 @@ static inline pga4d_flector pga4d_join_direction_rotor(pga4d_direction a, pga4d_
     return r;
 }
 
-/* join_direction_translator = join(a, b)
+/* join_direction_translator = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul, 3 add
@@ -4257,7 +4257,7 @@ static inline pga4d_hyperplane pga4d_join_direction_translator(pga4d_direction a
     return r;
 }
 
-/* join_direction_motor = join(a, b)
+/* join_direction_motor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 32 mul, 17 add
@@ -4284,7 +4284,7 @@ static inline pga4d_flector pga4d_join_direction_motor(pga4d_direction a, pga4d_
     return r;
 }
 
-/* join_rotor_hyperplane = join(a, b)
+/* join_rotor_hyperplane = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 1 mul
@@ -4294,7 +4294,7 @@ static inline double pga4d_join_rotor_hyperplane(pga4d_rotor a, pga4d_hyperplane
     return a.e1234 * b.e0;
 }
 
-/* join_rotor_plane = join(a, b)
+/* join_rotor_plane = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul, 4 neg
@@ -4310,7 +4310,7 @@ static inline pga4d_hyperplane pga4d_join_rotor_plane(pga4d_rotor a, pga4d_plane
     return r;
 }
 
-/* join_rotor_line = join(a, b)
+/* join_rotor_line = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 12 mul, 5 add
@@ -4329,7 +4329,7 @@ static inline pga4d_rotor pga4d_join_rotor_line(pga4d_rotor a, pga4d_line b)
     return r;
 }
 
-/* join_rotor_point = join(a, b)
+/* join_rotor_point = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 16 mul, 8 add, 4 neg
@@ -4356,7 +4356,7 @@ static inline pga4d_flector pga4d_join_rotor_point(pga4d_rotor a, pga4d_point b)
     return r;
 }
 
-/* join_rotor_direction = join(a, b)
+/* join_rotor_direction = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 16 mul, 8 add, 4 neg
@@ -4383,7 +4383,7 @@ static inline pga4d_flector pga4d_join_rotor_direction(pga4d_rotor a, pga4d_dire
     return r;
 }
 
-/* join_rotor_translator = join(a, b)
+/* join_rotor_translator = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul, 4 neg
@@ -4399,7 +4399,7 @@ static inline pga4d_hyperplane pga4d_join_rotor_translator(pga4d_rotor a, pga4d_
     return r;
 }
 
-/* join_rotor_motor = join(a, b)
+/* join_rotor_motor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 20 mul, 12 add, 4 neg
@@ -4426,7 +4426,7 @@ static inline pga4d_flector pga4d_join_rotor_motor(pga4d_rotor a, pga4d_motor b)
     return r;
 }
 
-/* join_translator_line = join(a, b)
+/* join_translator_line = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul, 3 add
@@ -4436,7 +4436,7 @@ static inline double pga4d_join_translator_line(pga4d_translator a, pga4d_line b
     return a.e03 * b.e124 + a.e01 * b.e234 - a.e04 * b.e123 - a.e02 * b.e134;
 }
 
-/* join_translator_point = join(a, b)
+/* join_translator_point = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 8 mul, 3 add
@@ -4452,7 +4452,7 @@ static inline pga4d_hyperplane pga4d_join_translator_point(pga4d_translator a, p
     return r;
 }
 
-/* join_translator_direction = join(a, b)
+/* join_translator_direction = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul, 3 add
@@ -4468,7 +4468,7 @@ static inline pga4d_hyperplane pga4d_join_translator_direction(pga4d_translator 
     return r;
 }
 
-/* join_translator_rotor = join(a, b)
+/* join_translator_rotor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -4484,7 +4484,7 @@ static inline pga4d_hyperplane pga4d_join_translator_rotor(pga4d_translator a, p
     return r;
 }
 
-/* join_translator_motor = join(a, b)
+/* join_translator_motor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 8 mul, 3 add
@@ -4500,7 +4500,7 @@ static inline pga4d_hyperplane pga4d_join_translator_motor(pga4d_translator a, p
     return r;
 }
 
-/* join_motor_hyperplane = join(a, b)
+/* join_motor_hyperplane = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 5 mul, 4 add
@@ -4510,7 +4510,7 @@ static inline double pga4d_join_motor_hyperplane(pga4d_motor a, pga4d_hyperplane
     return a.e1234 * b.e0 + a.e0134 * b.e2 + a.e0123 * b.e4 - a.e0234 * b.e1 - a.e0124 * b.e3;
 }
 
-/* join_motor_plane = join(a, b)
+/* join_motor_plane = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 20 mul, 15 add
@@ -4526,7 +4526,7 @@ static inline pga4d_hyperplane pga4d_join_motor_plane(pga4d_motor a, pga4d_plane
     return r;
 }
 
-/* join_motor_line = join(a, b)
+/* join_motor_line = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 40 mul, 29 add
@@ -4553,7 +4553,7 @@ static inline pga4d_motor pga4d_join_motor_line(pga4d_motor a, pga4d_line b)
     return r;
 }
 
-/* join_motor_point = join(a, b)
+/* join_motor_point = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 40 mul, 25 add
@@ -4580,7 +4580,7 @@ static inline pga4d_flector pga4d_join_motor_point(pga4d_motor a, pga4d_point b)
     return r;
 }
 
-/* join_motor_direction = join(a, b)
+/* join_motor_direction = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 32 mul, 17 add, 4 neg
@@ -4607,7 +4607,7 @@ static inline pga4d_flector pga4d_join_motor_direction(pga4d_motor a, pga4d_dire
     return r;
 }
 
-/* join_motor_rotor = join(a, b)
+/* join_motor_rotor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 20 mul, 12 add
@@ -4634,7 +4634,7 @@ static inline pga4d_flector pga4d_join_motor_rotor(pga4d_motor a, pga4d_rotor b)
     return r;
 }
 
-/* join_motor_translator = join(a, b)
+/* join_motor_translator = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 8 mul, 3 add, 4 neg
@@ -4650,7 +4650,7 @@ static inline pga4d_hyperplane pga4d_join_motor_translator(pga4d_motor a, pga4d_
     return r;
 }
 
-/* join_motor_motor = join(a, b)
+/* join_motor_motor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 60 mul, 45 add
@@ -4677,7 +4677,7 @@ static inline pga4d_flector pga4d_join_motor_motor(pga4d_motor a, pga4d_motor b)
     return r;
 }
 
-/* lc_hyperplane_hyperplane = lc(a, b)
+/* lc_hyperplane_hyperplane = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 4 mul, 3 add
@@ -4687,7 +4687,7 @@ static inline double pga4d_lc_hyperplane_hyperplane(pga4d_hyperplane a, pga4d_hy
     return a.e1 * b.e1 + a.e2 * b.e2 + a.e3 * b.e3 + a.e4 * b.e4;
 }
 
-/* lc_hyperplane_plane = lc(a, b)
+/* lc_hyperplane_plane = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 16 mul, 11 add, 2 neg
@@ -4703,7 +4703,7 @@ static inline pga4d_hyperplane pga4d_lc_hyperplane_plane(pga4d_hyperplane a, pga
     return r;
 }
 
-/* lc_hyperplane_line = lc(a, b)
+/* lc_hyperplane_line = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 24 mul, 14 add, 2 neg
@@ -4724,7 +4724,7 @@ static inline pga4d_plane pga4d_lc_hyperplane_line(pga4d_hyperplane a, pga4d_lin
     return r;
 }
 
-/* lc_hyperplane_point = lc(a, b)
+/* lc_hyperplane_point = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 16 mul, 6 add, 5 neg
@@ -4745,7 +4745,7 @@ static inline pga4d_line pga4d_lc_hyperplane_point(pga4d_hyperplane a, pga4d_poi
     return r;
 }
 
-/* lc_hyperplane_direction = lc(a, b)
+/* lc_hyperplane_direction = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 12 mul, 6 add, 3 neg
@@ -4766,7 +4766,7 @@ static inline pga4d_line pga4d_lc_hyperplane_direction(pga4d_hyperplane a, pga4d
     return r;
 }
 
-/* lc_hyperplane_rotor = lc(a, b)
+/* lc_hyperplane_rotor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 16 mul, 8 add, 3 neg
@@ -4793,7 +4793,7 @@ static inline pga4d_flector pga4d_lc_hyperplane_rotor(pga4d_hyperplane a, pga4d_
     return r;
 }
 
-/* lc_hyperplane_translator = lc(a, b)
+/* lc_hyperplane_translator = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 4 mul, 3 add, 1 neg
@@ -4809,7 +4809,7 @@ static inline pga4d_hyperplane pga4d_lc_hyperplane_translator(pga4d_hyperplane a
     return r;
 }
 
-/* lc_hyperplane_motor = lc(a, b)
+/* lc_hyperplane_motor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 32 mul, 17 add, 7 neg
@@ -4836,7 +4836,7 @@ static inline pga4d_flector pga4d_lc_hyperplane_motor(pga4d_hyperplane a, pga4d_
     return r;
 }
 
-/* lc_plane_plane = lc(a, b)
+/* lc_plane_plane = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 6 mul, 5 add, 1 neg
@@ -4846,7 +4846,7 @@ static inline double pga4d_lc_plane_plane(pga4d_plane a, pga4d_plane b)
     return -(a.e12 * b.e12 + a.e13 * b.e13 + a.e14 * b.e14 + a.e23 * b.e23 + a.e24 * b.e24 + a.e34 * b.e34);
 }
 
-/* lc_plane_line = lc(a, b)
+/* lc_plane_line = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 18 mul, 13 add, 3 neg
@@ -4862,7 +4862,7 @@ static inline pga4d_hyperplane pga4d_lc_plane_line(pga4d_plane a, pga4d_line b)
     return r;
 }
 
-/* lc_plane_point = lc(a, b)
+/* lc_plane_point = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 18 mul, 8 add, 6 neg
@@ -4883,7 +4883,7 @@ static inline pga4d_plane pga4d_lc_plane_point(pga4d_plane a, pga4d_point b)
     return r;
 }
 
-/* lc_plane_direction = lc(a, b)
+/* lc_plane_direction = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 12 mul, 8 add, 2 neg
@@ -4899,7 +4899,7 @@ static inline pga4d_translator pga4d_lc_plane_direction(pga4d_plane a, pga4d_dir
     return r;
 }
 
-/* lc_plane_rotor = lc(a, b)
+/* lc_plane_rotor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 12 mul, 5 add, 5 neg
@@ -4918,7 +4918,7 @@ static inline pga4d_rotor pga4d_lc_plane_rotor(pga4d_plane a, pga4d_rotor b)
     return r;
 }
 
-/* lc_plane_motor = lc(a, b)
+/* lc_plane_motor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 24 mul, 13 add, 7 neg
@@ -4945,7 +4945,7 @@ static inline pga4d_motor pga4d_lc_plane_motor(pga4d_plane a, pga4d_motor b)
     return r;
 }
 
-/* lc_line_line = lc(a, b)
+/* lc_line_line = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 4 mul, 3 add, 1 neg
@@ -4955,7 +4955,7 @@ static inline double pga4d_lc_line_line(pga4d_line a, pga4d_line b)
     return -(a.e123 * b.e123 + a.e124 * b.e124 + a.e134 * b.e134 + a.e234 * b.e234);
 }
 
-/* lc_line_point = lc(a, b)
+/* lc_line_point = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 8 mul, 3 add, 2 neg
@@ -4971,7 +4971,7 @@ static inline pga4d_hyperplane pga4d_lc_line_point(pga4d_line a, pga4d_point b)
     return r;
 }
 
-/* lc_line_direction = lc(a, b)
+/* lc_line_direction = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 4 mul, 3 add
@@ -4987,7 +4987,7 @@ static inline pga4d_hyperplane pga4d_lc_line_direction(pga4d_line a, pga4d_direc
     return r;
 }
 
-/* lc_line_rotor = lc(a, b)
+/* lc_line_rotor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 4 mul, 2 neg
@@ -5003,7 +5003,7 @@ static inline pga4d_hyperplane pga4d_lc_line_rotor(pga4d_line a, pga4d_rotor b)
     return r;
 }
 
-/* lc_line_motor = lc(a, b)
+/* lc_line_motor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 8 mul, 3 add, 2 neg
@@ -5019,7 +5019,7 @@ static inline pga4d_hyperplane pga4d_lc_line_motor(pga4d_line a, pga4d_motor b)
     return r;
 }
 
-/* lc_point_point = lc(a, b)
+/* lc_point_point = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 1 mul
@@ -5029,7 +5029,7 @@ static inline double pga4d_lc_point_point(pga4d_point a, pga4d_point b)
     return a.e1234 * b.e1234;
 }
 
-/* lc_point_rotor = lc(a, b)
+/* lc_point_rotor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 1 mul
@@ -5039,7 +5039,7 @@ static inline double pga4d_lc_point_rotor(pga4d_point a, pga4d_rotor b)
     return a.e1234 * b.e1234;
 }
 
-/* lc_point_motor = lc(a, b)
+/* lc_point_motor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 1 mul
@@ -5049,7 +5049,7 @@ static inline double pga4d_lc_point_motor(pga4d_point a, pga4d_motor b)
     return a.e1234 * b.e1234;
 }
 
-/* lc_rotor_hyperplane = lc(a, b)
+/* lc_rotor_hyperplane = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 5 mul
@@ -5065,7 +5065,7 @@ static inline pga4d_hyperplane pga4d_lc_rotor_hyperplane(pga4d_rotor a, pga4d_hy
     return r;
 }
 
-/* lc_rotor_plane = lc(a, b)
+/* lc_rotor_plane = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 16 mul, 5 add, 1 neg
@@ -5092,7 +5092,7 @@ static inline pga4d_motor pga4d_lc_rotor_plane(pga4d_rotor a, pga4d_plane b)
     return r;
 }
 
-/* lc_rotor_line = lc(a, b)
+/* lc_rotor_line = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 28 mul, 13 add, 3 neg
@@ -5119,7 +5119,7 @@ static inline pga4d_flector pga4d_lc_rotor_line(pga4d_rotor a, pga4d_line b)
     return r;
 }
 
-/* lc_rotor_point = lc(a, b)
+/* lc_rotor_point = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 24 mul, 8 add, 6 neg
@@ -5146,7 +5146,7 @@ static inline pga4d_motor pga4d_lc_rotor_point(pga4d_rotor a, pga4d_point b)
     return r;
 }
 
-/* lc_rotor_direction = lc(a, b)
+/* lc_rotor_direction = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 16 mul, 8 add, 2 neg
@@ -5173,7 +5173,7 @@ static inline pga4d_motor pga4d_lc_rotor_direction(pga4d_rotor a, pga4d_directio
     return r;
 }
 
-/* lc_rotor_rotor = lc(a, b)
+/* lc_rotor_rotor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 21 mul, 13 add
@@ -5192,7 +5192,7 @@ static inline pga4d_rotor pga4d_lc_rotor_rotor(pga4d_rotor a, pga4d_rotor b)
     return r;
 }
 
-/* lc_rotor_translator = lc(a, b)
+/* lc_rotor_translator = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 5 mul
@@ -5208,7 +5208,7 @@ static inline pga4d_translator pga4d_lc_rotor_translator(pga4d_rotor a, pga4d_tr
     return r;
 }
 
-/* lc_rotor_motor = lc(a, b)
+/* lc_rotor_motor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 41 mul, 25 add
@@ -5235,7 +5235,7 @@ static inline pga4d_motor pga4d_lc_rotor_motor(pga4d_rotor a, pga4d_motor b)
     return r;
 }
 
-/* lc_translator_hyperplane = lc(a, b)
+/* lc_translator_hyperplane = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 5 mul
@@ -5251,7 +5251,7 @@ static inline pga4d_hyperplane pga4d_lc_translator_hyperplane(pga4d_translator a
     return r;
 }
 
-/* lc_translator_plane = lc(a, b)
+/* lc_translator_plane = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 10 mul
@@ -5272,7 +5272,7 @@ static inline pga4d_plane pga4d_lc_translator_plane(pga4d_translator a, pga4d_pl
     return r;
 }
 
-/* lc_translator_line = lc(a, b)
+/* lc_translator_line = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 10 mul
@@ -5293,7 +5293,7 @@ static inline pga4d_line pga4d_lc_translator_line(pga4d_translator a, pga4d_line
     return r;
 }
 
-/* lc_translator_point = lc(a, b)
+/* lc_translator_point = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 5 mul
@@ -5309,7 +5309,7 @@ static inline pga4d_point pga4d_lc_translator_point(pga4d_translator a, pga4d_po
     return r;
 }
 
-/* lc_translator_direction = lc(a, b)
+/* lc_translator_direction = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -5324,7 +5324,7 @@ static inline pga4d_direction pga4d_lc_translator_direction(pga4d_translator a, 
     return r;
 }
 
-/* lc_translator_rotor = lc(a, b)
+/* lc_translator_rotor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 8 mul
@@ -5343,7 +5343,7 @@ static inline pga4d_rotor pga4d_lc_translator_rotor(pga4d_translator a, pga4d_ro
     return r;
 }
 
-/* lc_translator_translator = lc(a, b)
+/* lc_translator_translator = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 5 mul
@@ -5359,7 +5359,7 @@ static inline pga4d_translator pga4d_lc_translator_translator(pga4d_translator a
     return r;
 }
 
-/* lc_translator_motor = lc(a, b)
+/* lc_translator_motor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 16 mul
@@ -5386,7 +5386,7 @@ static inline pga4d_motor pga4d_lc_translator_motor(pga4d_translator a, pga4d_mo
     return r;
 }
 
-/* lc_motor_hyperplane = lc(a, b)
+/* lc_motor_hyperplane = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 5 mul
@@ -5402,7 +5402,7 @@ static inline pga4d_hyperplane pga4d_lc_motor_hyperplane(pga4d_motor a, pga4d_hy
     return r;
 }
 
-/* lc_motor_plane = lc(a, b)
+/* lc_motor_plane = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 16 mul, 5 add, 1 neg
@@ -5429,7 +5429,7 @@ static inline pga4d_motor pga4d_lc_motor_plane(pga4d_motor a, pga4d_plane b)
     return r;
 }
 
-/* lc_motor_line = lc(a, b)
+/* lc_motor_line = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 28 mul, 13 add, 3 neg
@@ -5456,7 +5456,7 @@ static inline pga4d_flector pga4d_lc_motor_line(pga4d_motor a, pga4d_line b)
     return r;
 }
 
-/* lc_motor_point = lc(a, b)
+/* lc_motor_point = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 24 mul, 8 add, 6 neg
@@ -5483,7 +5483,7 @@ static inline pga4d_motor pga4d_lc_motor_point(pga4d_motor a, pga4d_point b)
     return r;
 }
 
-/* lc_motor_direction = lc(a, b)
+/* lc_motor_direction = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 16 mul, 8 add, 2 neg
@@ -5510,7 +5510,7 @@ static inline pga4d_motor pga4d_lc_motor_direction(pga4d_motor a, pga4d_directio
     return r;
 }
 
-/* lc_motor_rotor = lc(a, b)
+/* lc_motor_rotor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 21 mul, 13 add
@@ -5529,7 +5529,7 @@ static inline pga4d_rotor pga4d_lc_motor_rotor(pga4d_motor a, pga4d_rotor b)
     return r;
 }
 
-/* lc_motor_translator = lc(a, b)
+/* lc_motor_translator = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 5 mul
@@ -5545,7 +5545,7 @@ static inline pga4d_translator pga4d_lc_motor_translator(pga4d_motor a, pga4d_tr
     return r;
 }
 
-/* lc_motor_motor = lc(a, b)
+/* lc_motor_motor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 41 mul, 25 add

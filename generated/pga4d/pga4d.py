@@ -481,7 +481,7 @@ def _branch(cond, then, other, *args):
 
 
 def point_from_coords(x, y, z, w):
-    """point_from_coords = e1234 - x*e0234 + y*e0134 - z*e0124 + w*e0123
+    """point_from_coords = e1234 - x * e0234 + y * e0134 - z * e0124 + w * e0123
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -491,7 +491,7 @@ def point_from_coords(x, y, z, w):
 
 
 def direction_from_coords(x, y, z, w):
-    """direction_from_coords = -x*e0234 + y*e0134 - z*e0124 + w*e0123
+    """direction_from_coords = -x * e0234 + y * e0134 - z * e0124 + w * e0123
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -501,7 +501,7 @@ def direction_from_coords(x, y, z, w):
 
 
 def hyperplane_from_normal_distance(nx, ny, nz, nw, delta):
-    """hyperplane_from_normal_distance = nx*e1 + ny*e2 + nz*e3 + nw*e4 - delta*e0
+    """hyperplane_from_normal_distance = nx * e1 + ny * e2 + nz * e3 + nw * e4 - delta * e0
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -511,7 +511,7 @@ def hyperplane_from_normal_distance(nx, ny, nz, nw, delta):
 
 
 def translator_from_vector(x, y, z, w):
-    """translator_from_vector = 1 - (x*e01 + y*e02 + z*e03 + w*e04)/2
+    """translator_from_vector = 1 - (x * e01 + y * e02 + z * e03 + w * e04) / 2
 
     PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
     strategy: shared subexpressions
@@ -770,7 +770,7 @@ def sqrt_motor(M):
 
 
 def rotor_from_bivector(a, b):
-    """rotor_from_bivector = exp(e12*a + e34*b)
+    """rotor_from_bivector = exp(e12 * a + e34 * b)
 
     PGA guided tour: exp, eq. (103), (108); geometric product, eq. (27)
     strategy: shared subexpressions, special cases in branches
@@ -875,7 +875,7 @@ def rotor_from_bivector(a, b):
 
 
 def gp_hyperplane_hyperplane(a, b):
-    """gp_hyperplane_hyperplane = gp(a, b)
+    """gp_hyperplane_hyperplane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -885,7 +885,7 @@ def gp_hyperplane_hyperplane(a, b):
 
 
 def gp_hyperplane_plane(a, b):
-    """gp_hyperplane_plane = gp(a, b)
+    """gp_hyperplane_plane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -895,7 +895,7 @@ def gp_hyperplane_plane(a, b):
 
 
 def gp_hyperplane_line(a, b):
-    """gp_hyperplane_line = gp(a, b)
+    """gp_hyperplane_line = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -905,7 +905,7 @@ def gp_hyperplane_line(a, b):
 
 
 def gp_hyperplane_point(a, b):
-    """gp_hyperplane_point = gp(a, b)
+    """gp_hyperplane_point = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -915,7 +915,7 @@ def gp_hyperplane_point(a, b):
 
 
 def gp_hyperplane_direction(a, b):
-    """gp_hyperplane_direction = gp(a, b)
+    """gp_hyperplane_direction = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -925,7 +925,7 @@ def gp_hyperplane_direction(a, b):
 
 
 def gp_hyperplane_rotor(a, b):
-    """gp_hyperplane_rotor = gp(a, b)
+    """gp_hyperplane_rotor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -935,7 +935,7 @@ def gp_hyperplane_rotor(a, b):
 
 
 def gp_hyperplane_translator(a, b):
-    """gp_hyperplane_translator = gp(a, b)
+    """gp_hyperplane_translator = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -945,7 +945,7 @@ def gp_hyperplane_translator(a, b):
 
 
 def gp_hyperplane_motor(a, b):
-    """gp_hyperplane_motor = gp(a, b)
+    """gp_hyperplane_motor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -955,7 +955,7 @@ def gp_hyperplane_motor(a, b):
 
 
 def gp_plane_hyperplane(a, b):
-    """gp_plane_hyperplane = gp(a, b)
+    """gp_plane_hyperplane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -965,7 +965,7 @@ def gp_plane_hyperplane(a, b):
 
 
 def gp_plane_plane(a, b):
-    """gp_plane_plane = gp(a, b)
+    """gp_plane_plane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -975,7 +975,7 @@ def gp_plane_plane(a, b):
 
 
 def gp_plane_line(a, b):
-    """gp_plane_line = gp(a, b)
+    """gp_plane_line = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -985,7 +985,7 @@ def gp_plane_line(a, b):
 
 
 def gp_plane_point(a, b):
-    """gp_plane_point = gp(a, b)
+    """gp_plane_point = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -995,7 +995,7 @@ def gp_plane_point(a, b):
 
 
 def gp_plane_direction(a, b):
-    """gp_plane_direction = gp(a, b)
+    """gp_plane_direction = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1005,7 +1005,7 @@ def gp_plane_direction(a, b):
 
 
 def gp_plane_rotor(a, b):
-    """gp_plane_rotor = gp(a, b)
+    """gp_plane_rotor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1015,7 +1015,7 @@ def gp_plane_rotor(a, b):
 
 
 def gp_plane_translator(a, b):
-    """gp_plane_translator = gp(a, b)
+    """gp_plane_translator = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1025,7 +1025,7 @@ def gp_plane_translator(a, b):
 
 
 def gp_plane_motor(a, b):
-    """gp_plane_motor = gp(a, b)
+    """gp_plane_motor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1035,7 +1035,7 @@ def gp_plane_motor(a, b):
 
 
 def gp_line_hyperplane(a, b):
-    """gp_line_hyperplane = gp(a, b)
+    """gp_line_hyperplane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1045,7 +1045,7 @@ def gp_line_hyperplane(a, b):
 
 
 def gp_line_plane(a, b):
-    """gp_line_plane = gp(a, b)
+    """gp_line_plane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1055,7 +1055,7 @@ def gp_line_plane(a, b):
 
 
 def gp_line_line(a, b):
-    """gp_line_line = gp(a, b)
+    """gp_line_line = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1065,7 +1065,7 @@ def gp_line_line(a, b):
 
 
 def gp_line_point(a, b):
-    """gp_line_point = gp(a, b)
+    """gp_line_point = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1075,7 +1075,7 @@ def gp_line_point(a, b):
 
 
 def gp_line_direction(a, b):
-    """gp_line_direction = gp(a, b)
+    """gp_line_direction = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1085,7 +1085,7 @@ def gp_line_direction(a, b):
 
 
 def gp_line_rotor(a, b):
-    """gp_line_rotor = gp(a, b)
+    """gp_line_rotor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1095,7 +1095,7 @@ def gp_line_rotor(a, b):
 
 
 def gp_line_translator(a, b):
-    """gp_line_translator = gp(a, b)
+    """gp_line_translator = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1105,7 +1105,7 @@ def gp_line_translator(a, b):
 
 
 def gp_line_motor(a, b):
-    """gp_line_motor = gp(a, b)
+    """gp_line_motor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1115,7 +1115,7 @@ def gp_line_motor(a, b):
 
 
 def gp_point_hyperplane(a, b):
-    """gp_point_hyperplane = gp(a, b)
+    """gp_point_hyperplane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1125,7 +1125,7 @@ def gp_point_hyperplane(a, b):
 
 
 def gp_point_plane(a, b):
-    """gp_point_plane = gp(a, b)
+    """gp_point_plane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1135,7 +1135,7 @@ def gp_point_plane(a, b):
 
 
 def gp_point_line(a, b):
-    """gp_point_line = gp(a, b)
+    """gp_point_line = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1145,7 +1145,7 @@ def gp_point_line(a, b):
 
 
 def gp_point_point(a, b):
-    """gp_point_point = gp(a, b)
+    """gp_point_point = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1155,7 +1155,7 @@ def gp_point_point(a, b):
 
 
 def gp_point_direction(a, b):
-    """gp_point_direction = gp(a, b)
+    """gp_point_direction = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1165,7 +1165,7 @@ def gp_point_direction(a, b):
 
 
 def gp_point_rotor(a, b):
-    """gp_point_rotor = gp(a, b)
+    """gp_point_rotor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1175,7 +1175,7 @@ def gp_point_rotor(a, b):
 
 
 def gp_point_translator(a, b):
-    """gp_point_translator = gp(a, b)
+    """gp_point_translator = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1185,7 +1185,7 @@ def gp_point_translator(a, b):
 
 
 def gp_point_motor(a, b):
-    """gp_point_motor = gp(a, b)
+    """gp_point_motor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1195,7 +1195,7 @@ def gp_point_motor(a, b):
 
 
 def gp_direction_hyperplane(a, b):
-    """gp_direction_hyperplane = gp(a, b)
+    """gp_direction_hyperplane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1205,7 +1205,7 @@ def gp_direction_hyperplane(a, b):
 
 
 def gp_direction_plane(a, b):
-    """gp_direction_plane = gp(a, b)
+    """gp_direction_plane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1215,7 +1215,7 @@ def gp_direction_plane(a, b):
 
 
 def gp_direction_line(a, b):
-    """gp_direction_line = gp(a, b)
+    """gp_direction_line = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1225,7 +1225,7 @@ def gp_direction_line(a, b):
 
 
 def gp_direction_point(a, b):
-    """gp_direction_point = gp(a, b)
+    """gp_direction_point = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1235,7 +1235,7 @@ def gp_direction_point(a, b):
 
 
 def gp_direction_rotor(a, b):
-    """gp_direction_rotor = gp(a, b)
+    """gp_direction_rotor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1245,7 +1245,7 @@ def gp_direction_rotor(a, b):
 
 
 def gp_direction_translator(a, b):
-    """gp_direction_translator = gp(a, b)
+    """gp_direction_translator = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1255,7 +1255,7 @@ def gp_direction_translator(a, b):
 
 
 def gp_direction_motor(a, b):
-    """gp_direction_motor = gp(a, b)
+    """gp_direction_motor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1265,7 +1265,7 @@ def gp_direction_motor(a, b):
 
 
 def gp_rotor_hyperplane(a, b):
-    """gp_rotor_hyperplane = gp(a, b)
+    """gp_rotor_hyperplane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1275,7 +1275,7 @@ def gp_rotor_hyperplane(a, b):
 
 
 def gp_rotor_plane(a, b):
-    """gp_rotor_plane = gp(a, b)
+    """gp_rotor_plane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1285,7 +1285,7 @@ def gp_rotor_plane(a, b):
 
 
 def gp_rotor_line(a, b):
-    """gp_rotor_line = gp(a, b)
+    """gp_rotor_line = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1295,7 +1295,7 @@ def gp_rotor_line(a, b):
 
 
 def gp_rotor_point(a, b):
-    """gp_rotor_point = gp(a, b)
+    """gp_rotor_point = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1305,7 +1305,7 @@ def gp_rotor_point(a, b):
 
 
 def gp_rotor_direction(a, b):
-    """gp_rotor_direction = gp(a, b)
+    """gp_rotor_direction = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1315,7 +1315,7 @@ def gp_rotor_direction(a, b):
 
 
 def gp_rotor_rotor(a, b):
-    """gp_rotor_rotor = gp(a, b)
+    """gp_rotor_rotor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1325,7 +1325,7 @@ def gp_rotor_rotor(a, b):
 
 
 def gp_rotor_translator(a, b):
-    """gp_rotor_translator = gp(a, b)
+    """gp_rotor_translator = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1335,7 +1335,7 @@ def gp_rotor_translator(a, b):
 
 
 def gp_rotor_motor(a, b):
-    """gp_rotor_motor = gp(a, b)
+    """gp_rotor_motor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1345,7 +1345,7 @@ def gp_rotor_motor(a, b):
 
 
 def gp_translator_hyperplane(a, b):
-    """gp_translator_hyperplane = gp(a, b)
+    """gp_translator_hyperplane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1355,7 +1355,7 @@ def gp_translator_hyperplane(a, b):
 
 
 def gp_translator_plane(a, b):
-    """gp_translator_plane = gp(a, b)
+    """gp_translator_plane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1365,7 +1365,7 @@ def gp_translator_plane(a, b):
 
 
 def gp_translator_line(a, b):
-    """gp_translator_line = gp(a, b)
+    """gp_translator_line = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1375,7 +1375,7 @@ def gp_translator_line(a, b):
 
 
 def gp_translator_point(a, b):
-    """gp_translator_point = gp(a, b)
+    """gp_translator_point = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1385,7 +1385,7 @@ def gp_translator_point(a, b):
 
 
 def gp_translator_direction(a, b):
-    """gp_translator_direction = gp(a, b)
+    """gp_translator_direction = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1395,7 +1395,7 @@ def gp_translator_direction(a, b):
 
 
 def gp_translator_rotor(a, b):
-    """gp_translator_rotor = gp(a, b)
+    """gp_translator_rotor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1405,7 +1405,7 @@ def gp_translator_rotor(a, b):
 
 
 def gp_translator_translator(a, b):
-    """gp_translator_translator = gp(a, b)
+    """gp_translator_translator = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1415,7 +1415,7 @@ def gp_translator_translator(a, b):
 
 
 def gp_translator_motor(a, b):
-    """gp_translator_motor = gp(a, b)
+    """gp_translator_motor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1425,7 +1425,7 @@ def gp_translator_motor(a, b):
 
 
 def gp_motor_hyperplane(a, b):
-    """gp_motor_hyperplane = gp(a, b)
+    """gp_motor_hyperplane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1435,7 +1435,7 @@ def gp_motor_hyperplane(a, b):
 
 
 def gp_motor_plane(a, b):
-    """gp_motor_plane = gp(a, b)
+    """gp_motor_plane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1445,7 +1445,7 @@ def gp_motor_plane(a, b):
 
 
 def gp_motor_line(a, b):
-    """gp_motor_line = gp(a, b)
+    """gp_motor_line = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1455,7 +1455,7 @@ def gp_motor_line(a, b):
 
 
 def gp_motor_point(a, b):
-    """gp_motor_point = gp(a, b)
+    """gp_motor_point = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1465,7 +1465,7 @@ def gp_motor_point(a, b):
 
 
 def gp_motor_direction(a, b):
-    """gp_motor_direction = gp(a, b)
+    """gp_motor_direction = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1475,7 +1475,7 @@ def gp_motor_direction(a, b):
 
 
 def gp_motor_rotor(a, b):
-    """gp_motor_rotor = gp(a, b)
+    """gp_motor_rotor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1485,7 +1485,7 @@ def gp_motor_rotor(a, b):
 
 
 def gp_motor_translator(a, b):
-    """gp_motor_translator = gp(a, b)
+    """gp_motor_translator = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1495,7 +1495,7 @@ def gp_motor_translator(a, b):
 
 
 def gp_motor_motor(a, b):
-    """gp_motor_motor = gp(a, b)
+    """gp_motor_motor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1505,7 +1505,7 @@ def gp_motor_motor(a, b):
 
 
 def wedge_hyperplane_hyperplane(a, b):
-    """wedge_hyperplane_hyperplane = wedge(a, b)
+    """wedge_hyperplane_hyperplane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1515,7 +1515,7 @@ def wedge_hyperplane_hyperplane(a, b):
 
 
 def wedge_hyperplane_plane(a, b):
-    """wedge_hyperplane_plane = wedge(a, b)
+    """wedge_hyperplane_plane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1525,7 +1525,7 @@ def wedge_hyperplane_plane(a, b):
 
 
 def wedge_hyperplane_line(a, b):
-    """wedge_hyperplane_line = wedge(a, b)
+    """wedge_hyperplane_line = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1535,7 +1535,7 @@ def wedge_hyperplane_line(a, b):
 
 
 def wedge_hyperplane_point(a, b):
-    """wedge_hyperplane_point = wedge(a, b)
+    """wedge_hyperplane_point = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1545,7 +1545,7 @@ def wedge_hyperplane_point(a, b):
 
 
 def wedge_hyperplane_direction(a, b):
-    """wedge_hyperplane_direction = wedge(a, b)
+    """wedge_hyperplane_direction = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1555,7 +1555,7 @@ def wedge_hyperplane_direction(a, b):
 
 
 def wedge_hyperplane_rotor(a, b):
-    """wedge_hyperplane_rotor = wedge(a, b)
+    """wedge_hyperplane_rotor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1565,7 +1565,7 @@ def wedge_hyperplane_rotor(a, b):
 
 
 def wedge_hyperplane_translator(a, b):
-    """wedge_hyperplane_translator = wedge(a, b)
+    """wedge_hyperplane_translator = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1575,7 +1575,7 @@ def wedge_hyperplane_translator(a, b):
 
 
 def wedge_hyperplane_motor(a, b):
-    """wedge_hyperplane_motor = wedge(a, b)
+    """wedge_hyperplane_motor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1585,7 +1585,7 @@ def wedge_hyperplane_motor(a, b):
 
 
 def wedge_plane_hyperplane(a, b):
-    """wedge_plane_hyperplane = wedge(a, b)
+    """wedge_plane_hyperplane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1595,7 +1595,7 @@ def wedge_plane_hyperplane(a, b):
 
 
 def wedge_plane_plane(a, b):
-    """wedge_plane_plane = wedge(a, b)
+    """wedge_plane_plane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1605,7 +1605,7 @@ def wedge_plane_plane(a, b):
 
 
 def wedge_plane_line(a, b):
-    """wedge_plane_line = wedge(a, b)
+    """wedge_plane_line = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1615,7 +1615,7 @@ def wedge_plane_line(a, b):
 
 
 def wedge_plane_rotor(a, b):
-    """wedge_plane_rotor = wedge(a, b)
+    """wedge_plane_rotor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1625,7 +1625,7 @@ def wedge_plane_rotor(a, b):
 
 
 def wedge_plane_translator(a, b):
-    """wedge_plane_translator = wedge(a, b)
+    """wedge_plane_translator = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1635,7 +1635,7 @@ def wedge_plane_translator(a, b):
 
 
 def wedge_plane_motor(a, b):
-    """wedge_plane_motor = wedge(a, b)
+    """wedge_plane_motor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1645,7 +1645,7 @@ def wedge_plane_motor(a, b):
 
 
 def wedge_line_hyperplane(a, b):
-    """wedge_line_hyperplane = wedge(a, b)
+    """wedge_line_hyperplane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1655,7 +1655,7 @@ def wedge_line_hyperplane(a, b):
 
 
 def wedge_line_plane(a, b):
-    """wedge_line_plane = wedge(a, b)
+    """wedge_line_plane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1665,7 +1665,7 @@ def wedge_line_plane(a, b):
 
 
 def wedge_line_rotor(a, b):
-    """wedge_line_rotor = wedge(a, b)
+    """wedge_line_rotor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1675,7 +1675,7 @@ def wedge_line_rotor(a, b):
 
 
 def wedge_line_translator(a, b):
-    """wedge_line_translator = wedge(a, b)
+    """wedge_line_translator = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1685,7 +1685,7 @@ def wedge_line_translator(a, b):
 
 
 def wedge_line_motor(a, b):
-    """wedge_line_motor = wedge(a, b)
+    """wedge_line_motor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1695,7 +1695,7 @@ def wedge_line_motor(a, b):
 
 
 def wedge_point_hyperplane(a, b):
-    """wedge_point_hyperplane = wedge(a, b)
+    """wedge_point_hyperplane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1705,7 +1705,7 @@ def wedge_point_hyperplane(a, b):
 
 
 def wedge_point_rotor(a, b):
-    """wedge_point_rotor = wedge(a, b)
+    """wedge_point_rotor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1715,7 +1715,7 @@ def wedge_point_rotor(a, b):
 
 
 def wedge_point_translator(a, b):
-    """wedge_point_translator = wedge(a, b)
+    """wedge_point_translator = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1725,7 +1725,7 @@ def wedge_point_translator(a, b):
 
 
 def wedge_point_motor(a, b):
-    """wedge_point_motor = wedge(a, b)
+    """wedge_point_motor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1735,7 +1735,7 @@ def wedge_point_motor(a, b):
 
 
 def wedge_direction_hyperplane(a, b):
-    """wedge_direction_hyperplane = wedge(a, b)
+    """wedge_direction_hyperplane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1745,7 +1745,7 @@ def wedge_direction_hyperplane(a, b):
 
 
 def wedge_direction_rotor(a, b):
-    """wedge_direction_rotor = wedge(a, b)
+    """wedge_direction_rotor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1755,7 +1755,7 @@ def wedge_direction_rotor(a, b):
 
 
 def wedge_direction_translator(a, b):
-    """wedge_direction_translator = wedge(a, b)
+    """wedge_direction_translator = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1765,7 +1765,7 @@ def wedge_direction_translator(a, b):
 
 
 def wedge_direction_motor(a, b):
-    """wedge_direction_motor = wedge(a, b)
+    """wedge_direction_motor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1775,7 +1775,7 @@ def wedge_direction_motor(a, b):
 
 
 def wedge_rotor_hyperplane(a, b):
-    """wedge_rotor_hyperplane = wedge(a, b)
+    """wedge_rotor_hyperplane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1785,7 +1785,7 @@ def wedge_rotor_hyperplane(a, b):
 
 
 def wedge_rotor_plane(a, b):
-    """wedge_rotor_plane = wedge(a, b)
+    """wedge_rotor_plane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1795,7 +1795,7 @@ def wedge_rotor_plane(a, b):
 
 
 def wedge_rotor_line(a, b):
-    """wedge_rotor_line = wedge(a, b)
+    """wedge_rotor_line = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1805,7 +1805,7 @@ def wedge_rotor_line(a, b):
 
 
 def wedge_rotor_point(a, b):
-    """wedge_rotor_point = wedge(a, b)
+    """wedge_rotor_point = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1815,7 +1815,7 @@ def wedge_rotor_point(a, b):
 
 
 def wedge_rotor_direction(a, b):
-    """wedge_rotor_direction = wedge(a, b)
+    """wedge_rotor_direction = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1825,7 +1825,7 @@ def wedge_rotor_direction(a, b):
 
 
 def wedge_rotor_rotor(a, b):
-    """wedge_rotor_rotor = wedge(a, b)
+    """wedge_rotor_rotor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1835,7 +1835,7 @@ def wedge_rotor_rotor(a, b):
 
 
 def wedge_rotor_translator(a, b):
-    """wedge_rotor_translator = wedge(a, b)
+    """wedge_rotor_translator = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1845,7 +1845,7 @@ def wedge_rotor_translator(a, b):
 
 
 def wedge_rotor_motor(a, b):
-    """wedge_rotor_motor = wedge(a, b)
+    """wedge_rotor_motor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1855,7 +1855,7 @@ def wedge_rotor_motor(a, b):
 
 
 def wedge_translator_hyperplane(a, b):
-    """wedge_translator_hyperplane = wedge(a, b)
+    """wedge_translator_hyperplane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1865,7 +1865,7 @@ def wedge_translator_hyperplane(a, b):
 
 
 def wedge_translator_plane(a, b):
-    """wedge_translator_plane = wedge(a, b)
+    """wedge_translator_plane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1875,7 +1875,7 @@ def wedge_translator_plane(a, b):
 
 
 def wedge_translator_line(a, b):
-    """wedge_translator_line = wedge(a, b)
+    """wedge_translator_line = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1885,7 +1885,7 @@ def wedge_translator_line(a, b):
 
 
 def wedge_translator_point(a, b):
-    """wedge_translator_point = wedge(a, b)
+    """wedge_translator_point = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1895,7 +1895,7 @@ def wedge_translator_point(a, b):
 
 
 def wedge_translator_direction(a, b):
-    """wedge_translator_direction = wedge(a, b)
+    """wedge_translator_direction = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1905,7 +1905,7 @@ def wedge_translator_direction(a, b):
 
 
 def wedge_translator_rotor(a, b):
-    """wedge_translator_rotor = wedge(a, b)
+    """wedge_translator_rotor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1915,7 +1915,7 @@ def wedge_translator_rotor(a, b):
 
 
 def wedge_translator_translator(a, b):
-    """wedge_translator_translator = wedge(a, b)
+    """wedge_translator_translator = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1925,7 +1925,7 @@ def wedge_translator_translator(a, b):
 
 
 def wedge_translator_motor(a, b):
-    """wedge_translator_motor = wedge(a, b)
+    """wedge_translator_motor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1935,7 +1935,7 @@ def wedge_translator_motor(a, b):
 
 
 def wedge_motor_hyperplane(a, b):
-    """wedge_motor_hyperplane = wedge(a, b)
+    """wedge_motor_hyperplane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1945,7 +1945,7 @@ def wedge_motor_hyperplane(a, b):
 
 
 def wedge_motor_plane(a, b):
-    """wedge_motor_plane = wedge(a, b)
+    """wedge_motor_plane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1955,7 +1955,7 @@ def wedge_motor_plane(a, b):
 
 
 def wedge_motor_line(a, b):
-    """wedge_motor_line = wedge(a, b)
+    """wedge_motor_line = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1965,7 +1965,7 @@ def wedge_motor_line(a, b):
 
 
 def wedge_motor_point(a, b):
-    """wedge_motor_point = wedge(a, b)
+    """wedge_motor_point = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1975,7 +1975,7 @@ def wedge_motor_point(a, b):
 
 
 def wedge_motor_direction(a, b):
-    """wedge_motor_direction = wedge(a, b)
+    """wedge_motor_direction = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1985,7 +1985,7 @@ def wedge_motor_direction(a, b):
 
 
 def wedge_motor_rotor(a, b):
-    """wedge_motor_rotor = wedge(a, b)
+    """wedge_motor_rotor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1995,7 +1995,7 @@ def wedge_motor_rotor(a, b):
 
 
 def wedge_motor_translator(a, b):
-    """wedge_motor_translator = wedge(a, b)
+    """wedge_motor_translator = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2005,7 +2005,7 @@ def wedge_motor_translator(a, b):
 
 
 def wedge_motor_motor(a, b):
-    """wedge_motor_motor = wedge(a, b)
+    """wedge_motor_motor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2015,7 +2015,7 @@ def wedge_motor_motor(a, b):
 
 
 def join_hyperplane_point(a, b):
-    """join_hyperplane_point = join(a, b)
+    """join_hyperplane_point = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2025,7 +2025,7 @@ def join_hyperplane_point(a, b):
 
 
 def join_hyperplane_direction(a, b):
-    """join_hyperplane_direction = join(a, b)
+    """join_hyperplane_direction = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2035,7 +2035,7 @@ def join_hyperplane_direction(a, b):
 
 
 def join_hyperplane_rotor(a, b):
-    """join_hyperplane_rotor = join(a, b)
+    """join_hyperplane_rotor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2045,7 +2045,7 @@ def join_hyperplane_rotor(a, b):
 
 
 def join_hyperplane_motor(a, b):
-    """join_hyperplane_motor = join(a, b)
+    """join_hyperplane_motor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2055,7 +2055,7 @@ def join_hyperplane_motor(a, b):
 
 
 def join_plane_line(a, b):
-    """join_plane_line = join(a, b)
+    """join_plane_line = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2065,7 +2065,7 @@ def join_plane_line(a, b):
 
 
 def join_plane_point(a, b):
-    """join_plane_point = join(a, b)
+    """join_plane_point = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2075,7 +2075,7 @@ def join_plane_point(a, b):
 
 
 def join_plane_direction(a, b):
-    """join_plane_direction = join(a, b)
+    """join_plane_direction = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2085,7 +2085,7 @@ def join_plane_direction(a, b):
 
 
 def join_plane_rotor(a, b):
-    """join_plane_rotor = join(a, b)
+    """join_plane_rotor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2095,7 +2095,7 @@ def join_plane_rotor(a, b):
 
 
 def join_plane_motor(a, b):
-    """join_plane_motor = join(a, b)
+    """join_plane_motor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2105,7 +2105,7 @@ def join_plane_motor(a, b):
 
 
 def join_line_plane(a, b):
-    """join_line_plane = join(a, b)
+    """join_line_plane = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2115,7 +2115,7 @@ def join_line_plane(a, b):
 
 
 def join_line_line(a, b):
-    """join_line_line = join(a, b)
+    """join_line_line = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2125,7 +2125,7 @@ def join_line_line(a, b):
 
 
 def join_line_point(a, b):
-    """join_line_point = join(a, b)
+    """join_line_point = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2135,7 +2135,7 @@ def join_line_point(a, b):
 
 
 def join_line_direction(a, b):
-    """join_line_direction = join(a, b)
+    """join_line_direction = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2145,7 +2145,7 @@ def join_line_direction(a, b):
 
 
 def join_line_rotor(a, b):
-    """join_line_rotor = join(a, b)
+    """join_line_rotor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2155,7 +2155,7 @@ def join_line_rotor(a, b):
 
 
 def join_line_translator(a, b):
-    """join_line_translator = join(a, b)
+    """join_line_translator = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2165,7 +2165,7 @@ def join_line_translator(a, b):
 
 
 def join_line_motor(a, b):
-    """join_line_motor = join(a, b)
+    """join_line_motor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2175,7 +2175,7 @@ def join_line_motor(a, b):
 
 
 def join_point_hyperplane(a, b):
-    """join_point_hyperplane = join(a, b)
+    """join_point_hyperplane = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2185,7 +2185,7 @@ def join_point_hyperplane(a, b):
 
 
 def join_point_plane(a, b):
-    """join_point_plane = join(a, b)
+    """join_point_plane = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2195,7 +2195,7 @@ def join_point_plane(a, b):
 
 
 def join_point_line(a, b):
-    """join_point_line = join(a, b)
+    """join_point_line = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2205,7 +2205,7 @@ def join_point_line(a, b):
 
 
 def join_point_point(a, b):
-    """join_point_point = join(a, b)
+    """join_point_point = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2215,7 +2215,7 @@ def join_point_point(a, b):
 
 
 def join_point_direction(a, b):
-    """join_point_direction = join(a, b)
+    """join_point_direction = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2225,7 +2225,7 @@ def join_point_direction(a, b):
 
 
 def join_point_rotor(a, b):
-    """join_point_rotor = join(a, b)
+    """join_point_rotor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2235,7 +2235,7 @@ def join_point_rotor(a, b):
 
 
 def join_point_translator(a, b):
-    """join_point_translator = join(a, b)
+    """join_point_translator = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2245,7 +2245,7 @@ def join_point_translator(a, b):
 
 
 def join_point_motor(a, b):
-    """join_point_motor = join(a, b)
+    """join_point_motor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2255,7 +2255,7 @@ def join_point_motor(a, b):
 
 
 def join_direction_hyperplane(a, b):
-    """join_direction_hyperplane = join(a, b)
+    """join_direction_hyperplane = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2265,7 +2265,7 @@ def join_direction_hyperplane(a, b):
 
 
 def join_direction_plane(a, b):
-    """join_direction_plane = join(a, b)
+    """join_direction_plane = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2275,7 +2275,7 @@ def join_direction_plane(a, b):
 
 
 def join_direction_line(a, b):
-    """join_direction_line = join(a, b)
+    """join_direction_line = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2285,7 +2285,7 @@ def join_direction_line(a, b):
 
 
 def join_direction_point(a, b):
-    """join_direction_point = join(a, b)
+    """join_direction_point = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2295,7 +2295,7 @@ def join_direction_point(a, b):
 
 
 def join_direction_direction(a, b):
-    """join_direction_direction = join(a, b)
+    """join_direction_direction = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2305,7 +2305,7 @@ def join_direction_direction(a, b):
 
 
 def join_direction_rotor(a, b):
-    """join_direction_rotor = join(a, b)
+    """join_direction_rotor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2315,7 +2315,7 @@ def join_direction_rotor(a, b):
 
 
 def join_direction_translator(a, b):
-    """join_direction_translator = join(a, b)
+    """join_direction_translator = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2325,7 +2325,7 @@ def join_direction_translator(a, b):
 
 
 def join_direction_motor(a, b):
-    """join_direction_motor = join(a, b)
+    """join_direction_motor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2335,7 +2335,7 @@ def join_direction_motor(a, b):
 
 
 def join_rotor_hyperplane(a, b):
-    """join_rotor_hyperplane = join(a, b)
+    """join_rotor_hyperplane = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2345,7 +2345,7 @@ def join_rotor_hyperplane(a, b):
 
 
 def join_rotor_plane(a, b):
-    """join_rotor_plane = join(a, b)
+    """join_rotor_plane = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2355,7 +2355,7 @@ def join_rotor_plane(a, b):
 
 
 def join_rotor_line(a, b):
-    """join_rotor_line = join(a, b)
+    """join_rotor_line = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2365,7 +2365,7 @@ def join_rotor_line(a, b):
 
 
 def join_rotor_point(a, b):
-    """join_rotor_point = join(a, b)
+    """join_rotor_point = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2375,7 +2375,7 @@ def join_rotor_point(a, b):
 
 
 def join_rotor_direction(a, b):
-    """join_rotor_direction = join(a, b)
+    """join_rotor_direction = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2385,7 +2385,7 @@ def join_rotor_direction(a, b):
 
 
 def join_rotor_translator(a, b):
-    """join_rotor_translator = join(a, b)
+    """join_rotor_translator = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2395,7 +2395,7 @@ def join_rotor_translator(a, b):
 
 
 def join_rotor_motor(a, b):
-    """join_rotor_motor = join(a, b)
+    """join_rotor_motor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2405,7 +2405,7 @@ def join_rotor_motor(a, b):
 
 
 def join_translator_line(a, b):
-    """join_translator_line = join(a, b)
+    """join_translator_line = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2415,7 +2415,7 @@ def join_translator_line(a, b):
 
 
 def join_translator_point(a, b):
-    """join_translator_point = join(a, b)
+    """join_translator_point = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2425,7 +2425,7 @@ def join_translator_point(a, b):
 
 
 def join_translator_direction(a, b):
-    """join_translator_direction = join(a, b)
+    """join_translator_direction = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2435,7 +2435,7 @@ def join_translator_direction(a, b):
 
 
 def join_translator_rotor(a, b):
-    """join_translator_rotor = join(a, b)
+    """join_translator_rotor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2445,7 +2445,7 @@ def join_translator_rotor(a, b):
 
 
 def join_translator_motor(a, b):
-    """join_translator_motor = join(a, b)
+    """join_translator_motor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2455,7 +2455,7 @@ def join_translator_motor(a, b):
 
 
 def join_motor_hyperplane(a, b):
-    """join_motor_hyperplane = join(a, b)
+    """join_motor_hyperplane = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2465,7 +2465,7 @@ def join_motor_hyperplane(a, b):
 
 
 def join_motor_plane(a, b):
-    """join_motor_plane = join(a, b)
+    """join_motor_plane = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2475,7 +2475,7 @@ def join_motor_plane(a, b):
 
 
 def join_motor_line(a, b):
-    """join_motor_line = join(a, b)
+    """join_motor_line = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2485,7 +2485,7 @@ def join_motor_line(a, b):
 
 
 def join_motor_point(a, b):
-    """join_motor_point = join(a, b)
+    """join_motor_point = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2495,7 +2495,7 @@ def join_motor_point(a, b):
 
 
 def join_motor_direction(a, b):
-    """join_motor_direction = join(a, b)
+    """join_motor_direction = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2505,7 +2505,7 @@ def join_motor_direction(a, b):
 
 
 def join_motor_rotor(a, b):
-    """join_motor_rotor = join(a, b)
+    """join_motor_rotor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2515,7 +2515,7 @@ def join_motor_rotor(a, b):
 
 
 def join_motor_translator(a, b):
-    """join_motor_translator = join(a, b)
+    """join_motor_translator = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2525,7 +2525,7 @@ def join_motor_translator(a, b):
 
 
 def join_motor_motor(a, b):
-    """join_motor_motor = join(a, b)
+    """join_motor_motor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2535,7 +2535,7 @@ def join_motor_motor(a, b):
 
 
 def lc_hyperplane_hyperplane(a, b):
-    """lc_hyperplane_hyperplane = lc(a, b)
+    """lc_hyperplane_hyperplane = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2545,7 +2545,7 @@ def lc_hyperplane_hyperplane(a, b):
 
 
 def lc_hyperplane_plane(a, b):
-    """lc_hyperplane_plane = lc(a, b)
+    """lc_hyperplane_plane = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2555,7 +2555,7 @@ def lc_hyperplane_plane(a, b):
 
 
 def lc_hyperplane_line(a, b):
-    """lc_hyperplane_line = lc(a, b)
+    """lc_hyperplane_line = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2565,7 +2565,7 @@ def lc_hyperplane_line(a, b):
 
 
 def lc_hyperplane_point(a, b):
-    """lc_hyperplane_point = lc(a, b)
+    """lc_hyperplane_point = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2575,7 +2575,7 @@ def lc_hyperplane_point(a, b):
 
 
 def lc_hyperplane_direction(a, b):
-    """lc_hyperplane_direction = lc(a, b)
+    """lc_hyperplane_direction = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2585,7 +2585,7 @@ def lc_hyperplane_direction(a, b):
 
 
 def lc_hyperplane_rotor(a, b):
-    """lc_hyperplane_rotor = lc(a, b)
+    """lc_hyperplane_rotor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2595,7 +2595,7 @@ def lc_hyperplane_rotor(a, b):
 
 
 def lc_hyperplane_translator(a, b):
-    """lc_hyperplane_translator = lc(a, b)
+    """lc_hyperplane_translator = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2605,7 +2605,7 @@ def lc_hyperplane_translator(a, b):
 
 
 def lc_hyperplane_motor(a, b):
-    """lc_hyperplane_motor = lc(a, b)
+    """lc_hyperplane_motor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2615,7 +2615,7 @@ def lc_hyperplane_motor(a, b):
 
 
 def lc_plane_plane(a, b):
-    """lc_plane_plane = lc(a, b)
+    """lc_plane_plane = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2625,7 +2625,7 @@ def lc_plane_plane(a, b):
 
 
 def lc_plane_line(a, b):
-    """lc_plane_line = lc(a, b)
+    """lc_plane_line = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2635,7 +2635,7 @@ def lc_plane_line(a, b):
 
 
 def lc_plane_point(a, b):
-    """lc_plane_point = lc(a, b)
+    """lc_plane_point = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2645,7 +2645,7 @@ def lc_plane_point(a, b):
 
 
 def lc_plane_direction(a, b):
-    """lc_plane_direction = lc(a, b)
+    """lc_plane_direction = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2655,7 +2655,7 @@ def lc_plane_direction(a, b):
 
 
 def lc_plane_rotor(a, b):
-    """lc_plane_rotor = lc(a, b)
+    """lc_plane_rotor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2665,7 +2665,7 @@ def lc_plane_rotor(a, b):
 
 
 def lc_plane_motor(a, b):
-    """lc_plane_motor = lc(a, b)
+    """lc_plane_motor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2675,7 +2675,7 @@ def lc_plane_motor(a, b):
 
 
 def lc_line_line(a, b):
-    """lc_line_line = lc(a, b)
+    """lc_line_line = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2685,7 +2685,7 @@ def lc_line_line(a, b):
 
 
 def lc_line_point(a, b):
-    """lc_line_point = lc(a, b)
+    """lc_line_point = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2695,7 +2695,7 @@ def lc_line_point(a, b):
 
 
 def lc_line_direction(a, b):
-    """lc_line_direction = lc(a, b)
+    """lc_line_direction = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2705,7 +2705,7 @@ def lc_line_direction(a, b):
 
 
 def lc_line_rotor(a, b):
-    """lc_line_rotor = lc(a, b)
+    """lc_line_rotor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2715,7 +2715,7 @@ def lc_line_rotor(a, b):
 
 
 def lc_line_motor(a, b):
-    """lc_line_motor = lc(a, b)
+    """lc_line_motor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2725,7 +2725,7 @@ def lc_line_motor(a, b):
 
 
 def lc_point_point(a, b):
-    """lc_point_point = lc(a, b)
+    """lc_point_point = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2735,7 +2735,7 @@ def lc_point_point(a, b):
 
 
 def lc_point_rotor(a, b):
-    """lc_point_rotor = lc(a, b)
+    """lc_point_rotor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2745,7 +2745,7 @@ def lc_point_rotor(a, b):
 
 
 def lc_point_motor(a, b):
-    """lc_point_motor = lc(a, b)
+    """lc_point_motor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2755,7 +2755,7 @@ def lc_point_motor(a, b):
 
 
 def lc_rotor_hyperplane(a, b):
-    """lc_rotor_hyperplane = lc(a, b)
+    """lc_rotor_hyperplane = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2765,7 +2765,7 @@ def lc_rotor_hyperplane(a, b):
 
 
 def lc_rotor_plane(a, b):
-    """lc_rotor_plane = lc(a, b)
+    """lc_rotor_plane = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2775,7 +2775,7 @@ def lc_rotor_plane(a, b):
 
 
 def lc_rotor_line(a, b):
-    """lc_rotor_line = lc(a, b)
+    """lc_rotor_line = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2785,7 +2785,7 @@ def lc_rotor_line(a, b):
 
 
 def lc_rotor_point(a, b):
-    """lc_rotor_point = lc(a, b)
+    """lc_rotor_point = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2795,7 +2795,7 @@ def lc_rotor_point(a, b):
 
 
 def lc_rotor_direction(a, b):
-    """lc_rotor_direction = lc(a, b)
+    """lc_rotor_direction = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2805,7 +2805,7 @@ def lc_rotor_direction(a, b):
 
 
 def lc_rotor_rotor(a, b):
-    """lc_rotor_rotor = lc(a, b)
+    """lc_rotor_rotor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2815,7 +2815,7 @@ def lc_rotor_rotor(a, b):
 
 
 def lc_rotor_translator(a, b):
-    """lc_rotor_translator = lc(a, b)
+    """lc_rotor_translator = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2825,7 +2825,7 @@ def lc_rotor_translator(a, b):
 
 
 def lc_rotor_motor(a, b):
-    """lc_rotor_motor = lc(a, b)
+    """lc_rotor_motor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2835,7 +2835,7 @@ def lc_rotor_motor(a, b):
 
 
 def lc_translator_hyperplane(a, b):
-    """lc_translator_hyperplane = lc(a, b)
+    """lc_translator_hyperplane = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2845,7 +2845,7 @@ def lc_translator_hyperplane(a, b):
 
 
 def lc_translator_plane(a, b):
-    """lc_translator_plane = lc(a, b)
+    """lc_translator_plane = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2855,7 +2855,7 @@ def lc_translator_plane(a, b):
 
 
 def lc_translator_line(a, b):
-    """lc_translator_line = lc(a, b)
+    """lc_translator_line = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2865,7 +2865,7 @@ def lc_translator_line(a, b):
 
 
 def lc_translator_point(a, b):
-    """lc_translator_point = lc(a, b)
+    """lc_translator_point = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2875,7 +2875,7 @@ def lc_translator_point(a, b):
 
 
 def lc_translator_direction(a, b):
-    """lc_translator_direction = lc(a, b)
+    """lc_translator_direction = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2885,7 +2885,7 @@ def lc_translator_direction(a, b):
 
 
 def lc_translator_rotor(a, b):
-    """lc_translator_rotor = lc(a, b)
+    """lc_translator_rotor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2895,7 +2895,7 @@ def lc_translator_rotor(a, b):
 
 
 def lc_translator_translator(a, b):
-    """lc_translator_translator = lc(a, b)
+    """lc_translator_translator = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2905,7 +2905,7 @@ def lc_translator_translator(a, b):
 
 
 def lc_translator_motor(a, b):
-    """lc_translator_motor = lc(a, b)
+    """lc_translator_motor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2915,7 +2915,7 @@ def lc_translator_motor(a, b):
 
 
 def lc_motor_hyperplane(a, b):
-    """lc_motor_hyperplane = lc(a, b)
+    """lc_motor_hyperplane = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2925,7 +2925,7 @@ def lc_motor_hyperplane(a, b):
 
 
 def lc_motor_plane(a, b):
-    """lc_motor_plane = lc(a, b)
+    """lc_motor_plane = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2935,7 +2935,7 @@ def lc_motor_plane(a, b):
 
 
 def lc_motor_line(a, b):
-    """lc_motor_line = lc(a, b)
+    """lc_motor_line = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2945,7 +2945,7 @@ def lc_motor_line(a, b):
 
 
 def lc_motor_point(a, b):
-    """lc_motor_point = lc(a, b)
+    """lc_motor_point = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2955,7 +2955,7 @@ def lc_motor_point(a, b):
 
 
 def lc_motor_direction(a, b):
-    """lc_motor_direction = lc(a, b)
+    """lc_motor_direction = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2965,7 +2965,7 @@ def lc_motor_direction(a, b):
 
 
 def lc_motor_rotor(a, b):
-    """lc_motor_rotor = lc(a, b)
+    """lc_motor_rotor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2975,7 +2975,7 @@ def lc_motor_rotor(a, b):
 
 
 def lc_motor_translator(a, b):
-    """lc_motor_translator = lc(a, b)
+    """lc_motor_translator = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2985,7 +2985,7 @@ def lc_motor_translator(a, b):
 
 
 def lc_motor_motor(a, b):
-    """lc_motor_motor = lc(a, b)
+    """lc_motor_motor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions

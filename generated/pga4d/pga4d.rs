@@ -3568,7 +3568,7 @@ impl core::ops::Shr<Direction> for Point {
     }
 }
 
-/// point_from_coords = e1234 - x*e0234 + y*e0134 - z*e0124 + w*e0123
+/// point_from_coords = e1234 - x * e0234 + y * e0134 - z * e0124 + w * e0123
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 2 neg
@@ -3584,7 +3584,7 @@ pub fn point_from_coords(x: f64, y: f64, z: f64, w: f64) -> Point {
     }
 }
 
-/// direction_from_coords = -x*e0234 + y*e0134 - z*e0124 + w*e0123
+/// direction_from_coords = -x * e0234 + y * e0134 - z * e0124 + w * e0123
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 2 neg
@@ -3599,7 +3599,7 @@ pub fn direction_from_coords(x: f64, y: f64, z: f64, w: f64) -> Direction {
     }
 }
 
-/// hyperplane_from_normal_distance = nx*e1 + ny*e2 + nz*e3 + nw*e4 - delta*e0
+/// hyperplane_from_normal_distance = nx * e1 + ny * e2 + nz * e3 + nw * e4 - delta * e0
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 1 neg
@@ -3621,7 +3621,7 @@ pub fn hyperplane_from_normal_distance(
     }
 }
 
-/// translator_from_vector = 1 - (x*e01 + y*e02 + z*e03 + w*e04)/2
+/// translator_from_vector = 1 - (x * e01 + y * e02 + z * e03 + w * e04) / 2
 /// PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 4 neg
@@ -3783,12 +3783,12 @@ pub fn distance_point_hyperplane(p: Hyperplane, cap_p: Point) -> Pseudoscalar {
 /// PGA guided tour: exp, eq. (103), (108)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 109 mul, 58 add, 5 div, 5 sqrt, 2 cos, 6 select, 4 sin (general path)
-/// ops when _d23 < 0.01: 115 mul, 64 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
-/// ops when _d24 < 0.01: 115 mul, 64 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
-/// ops when _t7 < 0.01: 184 mul, 106 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
-/// ops when _t12 < 0.01: 120 mul, 64 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
-/// ops when _t13 < (expr): 106 mul, 58 add, 5 div, 4 sqrt, 2 cos, 6 select, 4 sin
-/// ops when _d10 < 0.01: 527 mul, 360 add, 5 div, 5 sqrt, 2 cos, 6 select, 4 sin
+/// ops when _d23 &lt; 0.01: 115 mul, 64 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
+/// ops when _d24 &lt; 0.01: 115 mul, 64 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
+/// ops when _t7 &lt; 0.01: 184 mul, 106 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
+/// ops when _t12 &lt; 0.01: 120 mul, 64 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
+/// ops when _t13 &lt; (expr): 106 mul, 58 add, 5 div, 4 sqrt, 2 cos, 6 select, 4 sin
+/// ops when _d10 &lt; 0.01: 527 mul, 360 add, 5 div, 5 sqrt, 2 cos, 6 select, 4 sin
 #[inline]
 #[must_use]
 pub fn exp_bivector(b: Plane) -> Motor {
@@ -4901,16 +4901,16 @@ pub fn sqrt_motor(m: Motor) -> Motor {
     }
 }
 
-/// rotor_from_bivector = exp(e12*a + e34*b)
+/// rotor_from_bivector = exp(e12 * a + e34 * b)
 /// PGA guided tour: exp, eq. (103), (108); geometric product, eq. (27)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 33 mul, 14 add, 5 div, 5 sqrt, 2 cos, 6 select, 4 sin (general path)
-/// ops when _d7 < 0.01: 39 mul, 20 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
-/// ops when _d8 < 0.01: 39 mul, 20 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
-/// ops when _t6 < 0.01: 108 mul, 62 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
-/// ops when _t11 < 0.01: 44 mul, 20 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
-/// ops when _t12 < (expr): 30 mul, 14 add, 5 div, 4 sqrt, 2 cos, 6 select, 4 sin
-/// ops when _d2 < 0.01: 117 mul, 65 add, 5 div, 5 sqrt, 2 cos, 6 select, 4 sin
+/// ops when _d7 &lt; 0.01: 39 mul, 20 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
+/// ops when _d8 &lt; 0.01: 39 mul, 20 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
+/// ops when _t6 &lt; 0.01: 108 mul, 62 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
+/// ops when _t11 &lt; 0.01: 44 mul, 20 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
+/// ops when _t12 &lt; (expr): 30 mul, 14 add, 5 div, 4 sqrt, 2 cos, 6 select, 4 sin
+/// ops when _d2 &lt; 0.01: 117 mul, 65 add, 5 div, 5 sqrt, 2 cos, 6 select, 4 sin
 #[inline]
 #[must_use]
 pub fn rotor_from_bivector(a: f64, b: f64) -> Rotor {
@@ -5302,7 +5302,7 @@ pub fn rotor_from_bivector(a: f64, b: f64) -> Rotor {
     }
 }
 
-/// gp_hyperplane_hyperplane = gp(a, b)
+/// gp_hyperplane_hyperplane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 24 mul, 13 add
@@ -5329,7 +5329,7 @@ pub fn gp_hyperplane_hyperplane(a: Hyperplane, b: Hyperplane) -> Motor {
     }
 }
 
-/// gp_hyperplane_plane = gp(a, b)
+/// gp_hyperplane_plane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 46 mul, 31 add, 2 neg
@@ -5360,7 +5360,7 @@ pub fn gp_hyperplane_plane(a: Hyperplane, b: Plane) -> Flector {
     }
 }
 
-/// gp_hyperplane_line = gp(a, b)
+/// gp_hyperplane_line = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 44 mul, 29 add, 2 neg
@@ -5407,7 +5407,7 @@ pub fn gp_hyperplane_line(a: Hyperplane, b: Line) -> Motor {
     }
 }
 
-/// gp_hyperplane_point = gp(a, b)
+/// gp_hyperplane_point = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 21 mul, 10 add, 5 neg
@@ -5435,7 +5435,7 @@ pub fn gp_hyperplane_point(a: Hyperplane, b: Point) -> Flector {
     }
 }
 
-/// gp_hyperplane_direction = gp(a, b)
+/// gp_hyperplane_direction = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 9 add, 3 neg
@@ -5466,7 +5466,7 @@ pub fn gp_hyperplane_direction(a: Hyperplane, b: Direction) -> Flector {
     }
 }
 
-/// gp_hyperplane_rotor = gp(a, b)
+/// gp_hyperplane_rotor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 40 mul, 24 add
@@ -5525,7 +5525,7 @@ pub fn gp_hyperplane_rotor(a: Hyperplane, b: Rotor) -> Flector {
     }
 }
 
-/// gp_hyperplane_translator = gp(a, b)
+/// gp_hyperplane_translator = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 21 mul, 10 add
@@ -5552,7 +5552,7 @@ pub fn gp_hyperplane_translator(a: Hyperplane, b: Translator) -> Flector {
     }
 }
 
-/// gp_hyperplane_motor = gp(a, b)
+/// gp_hyperplane_motor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 72 mul, 56 add
@@ -5618,7 +5618,7 @@ pub fn gp_hyperplane_motor(a: Hyperplane, b: Motor) -> Flector {
     }
 }
 
-/// gp_plane_hyperplane = gp(a, b)
+/// gp_plane_hyperplane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 46 mul, 31 add, 1 neg
@@ -5649,7 +5649,7 @@ pub fn gp_plane_hyperplane(a: Plane, b: Hyperplane) -> Flector {
     }
 }
 
-/// gp_plane_plane = gp(a, b)
+/// gp_plane_plane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 84 mul, 68 add, 1 neg
@@ -5710,7 +5710,7 @@ pub fn gp_plane_plane(a: Plane, b: Plane) -> Motor {
     }
 }
 
-/// gp_plane_line = gp(a, b)
+/// gp_plane_line = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 76 mul, 60 add, 3 neg
@@ -5749,7 +5749,7 @@ pub fn gp_plane_line(a: Plane, b: Line) -> Flector {
     }
 }
 
-/// gp_plane_point = gp(a, b)
+/// gp_plane_point = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 34 mul, 20 add, 6 neg
@@ -5792,7 +5792,7 @@ pub fn gp_plane_point(a: Plane, b: Point) -> Motor {
     }
 }
 
-/// gp_plane_direction = gp(a, b)
+/// gp_plane_direction = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 24 mul, 16 add, 2 neg
@@ -5819,7 +5819,7 @@ pub fn gp_plane_direction(a: Plane, b: Direction) -> Motor {
     }
 }
 
-/// gp_plane_rotor = gp(a, b)
+/// gp_plane_rotor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 80 mul, 64 add, 1 neg
@@ -5886,7 +5886,7 @@ pub fn gp_plane_rotor(a: Plane, b: Rotor) -> Motor {
     }
 }
 
-/// gp_plane_translator = gp(a, b)
+/// gp_plane_translator = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 34 mul, 20 add
@@ -5929,7 +5929,7 @@ pub fn gp_plane_translator(a: Plane, b: Translator) -> Motor {
     }
 }
 
-/// gp_plane_motor = gp(a, b)
+/// gp_plane_motor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 128 mul, 112 add, 1 neg
@@ -6004,7 +6004,7 @@ pub fn gp_plane_motor(a: Plane, b: Motor) -> Motor {
     }
 }
 
-/// gp_line_hyperplane = gp(a, b)
+/// gp_line_hyperplane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 44 mul, 29 add, 2 neg
@@ -6051,7 +6051,7 @@ pub fn gp_line_hyperplane(a: Line, b: Hyperplane) -> Motor {
     }
 }
 
-/// gp_line_plane = gp(a, b)
+/// gp_line_plane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 76 mul, 60 add, 3 neg
@@ -6090,7 +6090,7 @@ pub fn gp_line_plane(a: Line, b: Plane) -> Flector {
     }
 }
 
-/// gp_line_line = gp(a, b)
+/// gp_line_line = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 64 mul, 49 add, 1 neg
@@ -6129,7 +6129,7 @@ pub fn gp_line_line(a: Line, b: Line) -> Motor {
     }
 }
 
-/// gp_line_point = gp(a, b)
+/// gp_line_point = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 26 mul, 15 add, 2 neg
@@ -6160,7 +6160,7 @@ pub fn gp_line_point(a: Line, b: Point) -> Flector {
     }
 }
 
-/// gp_line_direction = gp(a, b)
+/// gp_line_direction = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 9 add
@@ -6191,7 +6191,7 @@ pub fn gp_line_direction(a: Line, b: Direction) -> Flector {
     }
 }
 
-/// gp_line_rotor = gp(a, b)
+/// gp_line_rotor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 80 mul, 64 add, 2 neg
@@ -6258,7 +6258,7 @@ pub fn gp_line_rotor(a: Line, b: Rotor) -> Flector {
     }
 }
 
-/// gp_line_translator = gp(a, b)
+/// gp_line_translator = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 26 mul, 15 add
@@ -6289,7 +6289,7 @@ pub fn gp_line_translator(a: Line, b: Translator) -> Flector {
     }
 }
 
-/// gp_line_motor = gp(a, b)
+/// gp_line_motor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 112 mul, 96 add, 1 neg
@@ -6388,7 +6388,7 @@ pub fn gp_line_motor(a: Line, b: Motor) -> Flector {
     }
 }
 
-/// gp_point_hyperplane = gp(a, b)
+/// gp_point_hyperplane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 21 mul, 10 add, 3 neg
@@ -6416,7 +6416,7 @@ pub fn gp_point_hyperplane(a: Point, b: Hyperplane) -> Flector {
     }
 }
 
-/// gp_point_plane = gp(a, b)
+/// gp_point_plane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 34 mul, 20 add, 6 neg
@@ -6459,7 +6459,7 @@ pub fn gp_point_plane(a: Point, b: Plane) -> Motor {
     }
 }
 
-/// gp_point_line = gp(a, b)
+/// gp_point_line = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 26 mul, 15 add, 3 neg
@@ -6490,7 +6490,7 @@ pub fn gp_point_line(a: Point, b: Line) -> Flector {
     }
 }
 
-/// gp_point_point = gp(a, b)
+/// gp_point_point = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 4 add
@@ -6506,7 +6506,7 @@ pub fn gp_point_point(a: Point, b: Point) -> Translator {
     }
 }
 
-/// gp_point_direction = gp(a, b)
+/// gp_point_direction = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 2 neg
@@ -6522,7 +6522,7 @@ pub fn gp_point_direction(a: Point, b: Direction) -> Translator {
     }
 }
 
-/// gp_point_rotor = gp(a, b)
+/// gp_point_rotor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 40 mul, 24 add, 5 neg
@@ -6581,7 +6581,7 @@ pub fn gp_point_rotor(a: Point, b: Rotor) -> Motor {
     }
 }
 
-/// gp_point_translator = gp(a, b)
+/// gp_point_translator = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 4 add
@@ -6597,7 +6597,7 @@ pub fn gp_point_translator(a: Point, b: Translator) -> Point {
     }
 }
 
-/// gp_point_motor = gp(a, b)
+/// gp_point_motor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 48 mul, 32 add, 4 neg
@@ -6632,7 +6632,7 @@ pub fn gp_point_motor(a: Point, b: Motor) -> Motor {
     }
 }
 
-/// gp_direction_hyperplane = gp(a, b)
+/// gp_direction_hyperplane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 9 add, 1 neg
@@ -6663,7 +6663,7 @@ pub fn gp_direction_hyperplane(a: Direction, b: Hyperplane) -> Flector {
     }
 }
 
-/// gp_direction_plane = gp(a, b)
+/// gp_direction_plane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 24 mul, 16 add, 2 neg
@@ -6690,7 +6690,7 @@ pub fn gp_direction_plane(a: Direction, b: Plane) -> Motor {
     }
 }
 
-/// gp_direction_line = gp(a, b)
+/// gp_direction_line = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 9 add, 1 neg
@@ -6721,7 +6721,7 @@ pub fn gp_direction_line(a: Direction, b: Line) -> Flector {
     }
 }
 
-/// gp_direction_point = gp(a, b)
+/// gp_direction_point = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 2 neg
@@ -6737,7 +6737,7 @@ pub fn gp_direction_point(a: Direction, b: Point) -> Translator {
     }
 }
 
-/// gp_direction_rotor = gp(a, b)
+/// gp_direction_rotor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 32 mul, 24 add, 1 neg
@@ -6796,7 +6796,7 @@ pub fn gp_direction_rotor(a: Direction, b: Rotor) -> Motor {
     }
 }
 
-/// gp_direction_translator = gp(a, b)
+/// gp_direction_translator = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -6811,7 +6811,7 @@ pub fn gp_direction_translator(a: Direction, b: Translator) -> Direction {
     }
 }
 
-/// gp_direction_motor = gp(a, b)
+/// gp_direction_motor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 32 mul, 24 add, 1 neg
@@ -6870,7 +6870,7 @@ pub fn gp_direction_motor(a: Direction, b: Motor) -> Motor {
     }
 }
 
-/// gp_rotor_hyperplane = gp(a, b)
+/// gp_rotor_hyperplane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 40 mul, 24 add
@@ -6929,7 +6929,7 @@ pub fn gp_rotor_hyperplane(a: Rotor, b: Hyperplane) -> Flector {
     }
 }
 
-/// gp_rotor_plane = gp(a, b)
+/// gp_rotor_plane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 80 mul, 64 add, 1 neg
@@ -6996,7 +6996,7 @@ pub fn gp_rotor_plane(a: Rotor, b: Plane) -> Motor {
     }
 }
 
-/// gp_rotor_line = gp(a, b)
+/// gp_rotor_line = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 80 mul, 64 add, 2 neg
@@ -7063,7 +7063,7 @@ pub fn gp_rotor_line(a: Rotor, b: Line) -> Flector {
     }
 }
 
-/// gp_rotor_point = gp(a, b)
+/// gp_rotor_point = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 40 mul, 24 add, 5 neg
@@ -7122,7 +7122,7 @@ pub fn gp_rotor_point(a: Rotor, b: Point) -> Motor {
     }
 }
 
-/// gp_rotor_direction = gp(a, b)
+/// gp_rotor_direction = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 32 mul, 24 add, 1 neg
@@ -7181,7 +7181,7 @@ pub fn gp_rotor_direction(a: Rotor, b: Direction) -> Motor {
     }
 }
 
-/// gp_rotor_rotor = gp(a, b)
+/// gp_rotor_rotor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 64 mul, 56 add
@@ -7264,7 +7264,7 @@ pub fn gp_rotor_rotor(a: Rotor, b: Rotor) -> Rotor {
     }
 }
 
-/// gp_rotor_translator = gp(a, b)
+/// gp_rotor_translator = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 40 mul, 24 add
@@ -7323,7 +7323,7 @@ pub fn gp_rotor_translator(a: Rotor, b: Translator) -> Motor {
     }
 }
 
-/// gp_rotor_motor = gp(a, b)
+/// gp_rotor_motor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 128 mul, 112 add
@@ -7478,7 +7478,7 @@ pub fn gp_rotor_motor(a: Rotor, b: Motor) -> Motor {
     }
 }
 
-/// gp_translator_hyperplane = gp(a, b)
+/// gp_translator_hyperplane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 21 mul, 10 add
@@ -7505,7 +7505,7 @@ pub fn gp_translator_hyperplane(a: Translator, b: Hyperplane) -> Flector {
     }
 }
 
-/// gp_translator_plane = gp(a, b)
+/// gp_translator_plane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 34 mul, 20 add
@@ -7548,7 +7548,7 @@ pub fn gp_translator_plane(a: Translator, b: Plane) -> Motor {
     }
 }
 
-/// gp_translator_line = gp(a, b)
+/// gp_translator_line = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 26 mul, 15 add
@@ -7579,7 +7579,7 @@ pub fn gp_translator_line(a: Translator, b: Line) -> Flector {
     }
 }
 
-/// gp_translator_point = gp(a, b)
+/// gp_translator_point = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 4 add
@@ -7595,7 +7595,7 @@ pub fn gp_translator_point(a: Translator, b: Point) -> Point {
     }
 }
 
-/// gp_translator_direction = gp(a, b)
+/// gp_translator_direction = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -7610,7 +7610,7 @@ pub fn gp_translator_direction(a: Translator, b: Direction) -> Direction {
     }
 }
 
-/// gp_translator_rotor = gp(a, b)
+/// gp_translator_rotor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 40 mul, 24 add
@@ -7669,7 +7669,7 @@ pub fn gp_translator_rotor(a: Translator, b: Rotor) -> Motor {
     }
 }
 
-/// gp_translator_translator = gp(a, b)
+/// gp_translator_translator = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 4 add
@@ -7685,7 +7685,7 @@ pub fn gp_translator_translator(a: Translator, b: Translator) -> Translator {
     }
 }
 
-/// gp_translator_motor = gp(a, b)
+/// gp_translator_motor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 48 mul, 32 add
@@ -7718,7 +7718,7 @@ pub fn gp_translator_motor(a: Translator, b: Motor) -> Motor {
     }
 }
 
-/// gp_motor_hyperplane = gp(a, b)
+/// gp_motor_hyperplane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 72 mul, 56 add
@@ -7784,7 +7784,7 @@ pub fn gp_motor_hyperplane(a: Motor, b: Hyperplane) -> Flector {
     }
 }
 
-/// gp_motor_plane = gp(a, b)
+/// gp_motor_plane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 128 mul, 112 add, 1 neg
@@ -7859,7 +7859,7 @@ pub fn gp_motor_plane(a: Motor, b: Plane) -> Motor {
     }
 }
 
-/// gp_motor_line = gp(a, b)
+/// gp_motor_line = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 112 mul, 96 add, 2 neg
@@ -7958,7 +7958,7 @@ pub fn gp_motor_line(a: Motor, b: Line) -> Flector {
     }
 }
 
-/// gp_motor_point = gp(a, b)
+/// gp_motor_point = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 48 mul, 32 add, 4 neg
@@ -7993,7 +7993,7 @@ pub fn gp_motor_point(a: Motor, b: Point) -> Motor {
     }
 }
 
-/// gp_motor_direction = gp(a, b)
+/// gp_motor_direction = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 32 mul, 24 add, 1 neg
@@ -8052,7 +8052,7 @@ pub fn gp_motor_direction(a: Motor, b: Direction) -> Motor {
     }
 }
 
-/// gp_motor_rotor = gp(a, b)
+/// gp_motor_rotor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 128 mul, 112 add
@@ -8207,7 +8207,7 @@ pub fn gp_motor_rotor(a: Motor, b: Rotor) -> Motor {
     }
 }
 
-/// gp_motor_translator = gp(a, b)
+/// gp_motor_translator = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 48 mul, 32 add
@@ -8240,7 +8240,7 @@ pub fn gp_motor_translator(a: Motor, b: Translator) -> Motor {
     }
 }
 
-/// gp_motor_motor = gp(a, b)
+/// gp_motor_motor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 192 mul, 176 add
@@ -8459,7 +8459,7 @@ pub fn gp_motor_motor(a: Motor, b: Motor) -> Motor {
     }
 }
 
-/// wedge_hyperplane_hyperplane = wedge(a, b)
+/// wedge_hyperplane_hyperplane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 20 mul, 10 add
@@ -8480,7 +8480,7 @@ pub fn wedge_hyperplane_hyperplane(a: Hyperplane, b: Hyperplane) -> Plane {
     }
 }
 
-/// wedge_hyperplane_plane = wedge(a, b)
+/// wedge_hyperplane_plane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 30 mul, 20 add
@@ -8501,7 +8501,7 @@ pub fn wedge_hyperplane_plane(a: Hyperplane, b: Plane) -> Line {
     }
 }
 
-/// wedge_hyperplane_line = wedge(a, b)
+/// wedge_hyperplane_line = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 20 mul, 15 add
@@ -8537,7 +8537,7 @@ pub fn wedge_hyperplane_line(a: Hyperplane, b: Line) -> Point {
     }
 }
 
-/// wedge_hyperplane_point = wedge(a, b)
+/// wedge_hyperplane_point = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 4 add
@@ -8550,7 +8550,7 @@ pub fn wedge_hyperplane_point(a: Hyperplane, b: Point) -> Pseudoscalar {
     }
 }
 
-/// wedge_hyperplane_direction = wedge(a, b)
+/// wedge_hyperplane_direction = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 3 add
@@ -8566,7 +8566,7 @@ pub fn wedge_hyperplane_direction(a: Hyperplane, b: Direction) -> Pseudoscalar {
     }
 }
 
-/// wedge_hyperplane_rotor = wedge(a, b)
+/// wedge_hyperplane_rotor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 24 mul, 8 add
@@ -8593,7 +8593,7 @@ pub fn wedge_hyperplane_rotor(a: Hyperplane, b: Rotor) -> Flector {
     }
 }
 
-/// wedge_hyperplane_translator = wedge(a, b)
+/// wedge_hyperplane_translator = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 17 mul, 6 add
@@ -8620,7 +8620,7 @@ pub fn wedge_hyperplane_translator(a: Hyperplane, b: Translator) -> Flector {
     }
 }
 
-/// wedge_hyperplane_motor = wedge(a, b)
+/// wedge_hyperplane_motor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 40 mul, 24 add
@@ -8648,7 +8648,7 @@ pub fn wedge_hyperplane_motor(a: Hyperplane, b: Motor) -> Flector {
     }
 }
 
-/// wedge_plane_hyperplane = wedge(a, b)
+/// wedge_plane_hyperplane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 30 mul, 20 add
@@ -8669,7 +8669,7 @@ pub fn wedge_plane_hyperplane(a: Plane, b: Hyperplane) -> Line {
     }
 }
 
-/// wedge_plane_plane = wedge(a, b)
+/// wedge_plane_plane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 30 mul, 25 add
@@ -8690,7 +8690,7 @@ pub fn wedge_plane_plane(a: Plane, b: Plane) -> Point {
     }
 }
 
-/// wedge_plane_line = wedge(a, b)
+/// wedge_plane_line = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 10 mul, 9 add
@@ -8707,7 +8707,7 @@ pub fn wedge_plane_line(a: Plane, b: Line) -> Pseudoscalar {
     }
 }
 
-/// wedge_plane_rotor = wedge(a, b)
+/// wedge_plane_rotor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 28 mul, 13 add
@@ -8735,7 +8735,7 @@ pub fn wedge_plane_rotor(a: Plane, b: Rotor) -> Motor {
     }
 }
 
-/// wedge_plane_translator = wedge(a, b)
+/// wedge_plane_translator = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 22 mul, 8 add
@@ -8762,7 +8762,7 @@ pub fn wedge_plane_translator(a: Plane, b: Translator) -> Motor {
     }
 }
 
-/// wedge_plane_motor = wedge(a, b)
+/// wedge_plane_motor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 40 mul, 25 add
@@ -8794,7 +8794,7 @@ pub fn wedge_plane_motor(a: Plane, b: Motor) -> Motor {
     }
 }
 
-/// wedge_line_hyperplane = wedge(a, b)
+/// wedge_line_hyperplane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 20 mul, 15 add
@@ -8830,7 +8830,7 @@ pub fn wedge_line_hyperplane(a: Line, b: Hyperplane) -> Point {
     }
 }
 
-/// wedge_line_plane = wedge(a, b)
+/// wedge_line_plane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 10 mul, 9 add
@@ -8847,7 +8847,7 @@ pub fn wedge_line_plane(a: Line, b: Plane) -> Pseudoscalar {
     }
 }
 
-/// wedge_line_rotor = wedge(a, b)
+/// wedge_line_rotor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 5 add
@@ -8875,7 +8875,7 @@ pub fn wedge_line_rotor(a: Line, b: Rotor) -> Flector {
     }
 }
 
-/// wedge_line_translator = wedge(a, b)
+/// wedge_line_translator = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 14 mul, 3 add
@@ -8906,7 +8906,7 @@ pub fn wedge_line_translator(a: Line, b: Translator) -> Flector {
     }
 }
 
-/// wedge_line_motor = wedge(a, b)
+/// wedge_line_motor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 20 mul, 9 add
@@ -8938,7 +8938,7 @@ pub fn wedge_line_motor(a: Line, b: Motor) -> Flector {
     }
 }
 
-/// wedge_point_hyperplane = wedge(a, b)
+/// wedge_point_hyperplane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 4 add
@@ -8951,7 +8951,7 @@ pub fn wedge_point_hyperplane(a: Point, b: Hyperplane) -> Pseudoscalar {
     }
 }
 
-/// wedge_point_rotor = wedge(a, b)
+/// wedge_point_rotor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 5 mul
@@ -8967,7 +8967,7 @@ pub fn wedge_point_rotor(a: Point, b: Rotor) -> Point {
     }
 }
 
-/// wedge_point_translator = wedge(a, b)
+/// wedge_point_translator = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 5 mul
@@ -8983,7 +8983,7 @@ pub fn wedge_point_translator(a: Point, b: Translator) -> Point {
     }
 }
 
-/// wedge_point_motor = wedge(a, b)
+/// wedge_point_motor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 5 mul
@@ -8999,7 +8999,7 @@ pub fn wedge_point_motor(a: Point, b: Motor) -> Point {
     }
 }
 
-/// wedge_direction_hyperplane = wedge(a, b)
+/// wedge_direction_hyperplane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 3 add
@@ -9015,7 +9015,7 @@ pub fn wedge_direction_hyperplane(a: Direction, b: Hyperplane) -> Pseudoscalar {
     }
 }
 
-/// wedge_direction_rotor = wedge(a, b)
+/// wedge_direction_rotor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -9030,7 +9030,7 @@ pub fn wedge_direction_rotor(a: Direction, b: Rotor) -> Direction {
     }
 }
 
-/// wedge_direction_translator = wedge(a, b)
+/// wedge_direction_translator = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -9045,7 +9045,7 @@ pub fn wedge_direction_translator(a: Direction, b: Translator) -> Direction {
     }
 }
 
-/// wedge_direction_motor = wedge(a, b)
+/// wedge_direction_motor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -9060,7 +9060,7 @@ pub fn wedge_direction_motor(a: Direction, b: Motor) -> Direction {
     }
 }
 
-/// wedge_rotor_hyperplane = wedge(a, b)
+/// wedge_rotor_hyperplane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 24 mul, 8 add
@@ -9087,7 +9087,7 @@ pub fn wedge_rotor_hyperplane(a: Rotor, b: Hyperplane) -> Flector {
     }
 }
 
-/// wedge_rotor_plane = wedge(a, b)
+/// wedge_rotor_plane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 28 mul, 13 add
@@ -9115,7 +9115,7 @@ pub fn wedge_rotor_plane(a: Rotor, b: Plane) -> Motor {
     }
 }
 
-/// wedge_rotor_line = wedge(a, b)
+/// wedge_rotor_line = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 5 add
@@ -9143,7 +9143,7 @@ pub fn wedge_rotor_line(a: Rotor, b: Line) -> Flector {
     }
 }
 
-/// wedge_rotor_point = wedge(a, b)
+/// wedge_rotor_point = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 5 mul
@@ -9159,7 +9159,7 @@ pub fn wedge_rotor_point(a: Rotor, b: Point) -> Point {
     }
 }
 
-/// wedge_rotor_direction = wedge(a, b)
+/// wedge_rotor_direction = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -9174,7 +9174,7 @@ pub fn wedge_rotor_direction(a: Rotor, b: Direction) -> Direction {
     }
 }
 
-/// wedge_rotor_rotor = wedge(a, b)
+/// wedge_rotor_rotor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 21 mul, 13 add
@@ -9201,7 +9201,7 @@ pub fn wedge_rotor_rotor(a: Rotor, b: Rotor) -> Rotor {
     }
 }
 
-/// wedge_rotor_translator = wedge(a, b)
+/// wedge_rotor_translator = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 24 mul, 8 add
@@ -9228,7 +9228,7 @@ pub fn wedge_rotor_translator(a: Rotor, b: Translator) -> Motor {
     }
 }
 
-/// wedge_rotor_motor = wedge(a, b)
+/// wedge_rotor_motor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 41 mul, 25 add
@@ -9279,7 +9279,7 @@ pub fn wedge_rotor_motor(a: Rotor, b: Motor) -> Motor {
     }
 }
 
-/// wedge_translator_hyperplane = wedge(a, b)
+/// wedge_translator_hyperplane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 17 mul, 6 add
@@ -9306,7 +9306,7 @@ pub fn wedge_translator_hyperplane(a: Translator, b: Hyperplane) -> Flector {
     }
 }
 
-/// wedge_translator_plane = wedge(a, b)
+/// wedge_translator_plane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 22 mul, 8 add
@@ -9333,7 +9333,7 @@ pub fn wedge_translator_plane(a: Translator, b: Plane) -> Motor {
     }
 }
 
-/// wedge_translator_line = wedge(a, b)
+/// wedge_translator_line = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 14 mul, 3 add
@@ -9364,7 +9364,7 @@ pub fn wedge_translator_line(a: Translator, b: Line) -> Flector {
     }
 }
 
-/// wedge_translator_point = wedge(a, b)
+/// wedge_translator_point = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 5 mul
@@ -9380,7 +9380,7 @@ pub fn wedge_translator_point(a: Translator, b: Point) -> Point {
     }
 }
 
-/// wedge_translator_direction = wedge(a, b)
+/// wedge_translator_direction = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -9395,7 +9395,7 @@ pub fn wedge_translator_direction(a: Translator, b: Direction) -> Direction {
     }
 }
 
-/// wedge_translator_rotor = wedge(a, b)
+/// wedge_translator_rotor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 24 mul, 8 add
@@ -9422,7 +9422,7 @@ pub fn wedge_translator_rotor(a: Translator, b: Rotor) -> Motor {
     }
 }
 
-/// wedge_translator_translator = wedge(a, b)
+/// wedge_translator_translator = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 4 add
@@ -9438,7 +9438,7 @@ pub fn wedge_translator_translator(a: Translator, b: Translator) -> Translator {
     }
 }
 
-/// wedge_translator_motor = wedge(a, b)
+/// wedge_translator_motor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 32 mul, 16 add
@@ -9481,7 +9481,7 @@ pub fn wedge_translator_motor(a: Translator, b: Motor) -> Motor {
     }
 }
 
-/// wedge_motor_hyperplane = wedge(a, b)
+/// wedge_motor_hyperplane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 40 mul, 24 add
@@ -9509,7 +9509,7 @@ pub fn wedge_motor_hyperplane(a: Motor, b: Hyperplane) -> Flector {
     }
 }
 
-/// wedge_motor_plane = wedge(a, b)
+/// wedge_motor_plane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 40 mul, 25 add
@@ -9541,7 +9541,7 @@ pub fn wedge_motor_plane(a: Motor, b: Plane) -> Motor {
     }
 }
 
-/// wedge_motor_line = wedge(a, b)
+/// wedge_motor_line = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 20 mul, 9 add
@@ -9573,7 +9573,7 @@ pub fn wedge_motor_line(a: Motor, b: Line) -> Flector {
     }
 }
 
-/// wedge_motor_point = wedge(a, b)
+/// wedge_motor_point = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 5 mul
@@ -9589,7 +9589,7 @@ pub fn wedge_motor_point(a: Motor, b: Point) -> Point {
     }
 }
 
-/// wedge_motor_direction = wedge(a, b)
+/// wedge_motor_direction = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -9604,7 +9604,7 @@ pub fn wedge_motor_direction(a: Motor, b: Direction) -> Direction {
     }
 }
 
-/// wedge_motor_rotor = wedge(a, b)
+/// wedge_motor_rotor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 41 mul, 25 add
@@ -9655,7 +9655,7 @@ pub fn wedge_motor_rotor(a: Motor, b: Rotor) -> Motor {
     }
 }
 
-/// wedge_motor_translator = wedge(a, b)
+/// wedge_motor_translator = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 32 mul, 16 add
@@ -9698,7 +9698,7 @@ pub fn wedge_motor_translator(a: Motor, b: Translator) -> Motor {
     }
 }
 
-/// wedge_motor_motor = wedge(a, b)
+/// wedge_motor_motor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 61 mul, 45 add
@@ -9765,7 +9765,7 @@ pub fn wedge_motor_motor(a: Motor, b: Motor) -> Motor {
     }
 }
 
-/// join_hyperplane_point = join(a, b)
+/// join_hyperplane_point = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 4 add
@@ -9775,7 +9775,7 @@ pub fn join_hyperplane_point(a: Hyperplane, b: Point) -> f64 {
     _fnma(a.e1, b.e0234, _fma(a.e0, b.e1234, a.e4 * b.e0123)) + _fnma(a.e3, b.e0124, a.e2 * b.e0134)
 }
 
-/// join_hyperplane_direction = join(a, b)
+/// join_hyperplane_direction = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 3 add
@@ -9789,7 +9789,7 @@ pub fn join_hyperplane_direction(a: Hyperplane, b: Direction) -> f64 {
     )
 }
 
-/// join_hyperplane_rotor = join(a, b)
+/// join_hyperplane_rotor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 1 mul
@@ -9799,7 +9799,7 @@ pub fn join_hyperplane_rotor(a: Hyperplane, b: Rotor) -> f64 {
     a.e0 * b.e1234
 }
 
-/// join_hyperplane_motor = join(a, b)
+/// join_hyperplane_motor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 4 add
@@ -9809,7 +9809,7 @@ pub fn join_hyperplane_motor(a: Hyperplane, b: Motor) -> f64 {
     _fnma(a.e1, b.e0234, _fma(a.e0, b.e1234, a.e4 * b.e0123)) + _fnma(a.e3, b.e0124, a.e2 * b.e0134)
 }
 
-/// join_plane_line = join(a, b)
+/// join_plane_line = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 10 mul, 9 add
@@ -9824,7 +9824,7 @@ pub fn join_plane_line(a: Plane, b: Line) -> f64 {
         + _fnma(a.e04, b.e123, _fma(a.e01, b.e234, a.e14 * b.e023)))
 }
 
-/// join_plane_point = join(a, b)
+/// join_plane_point = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 20 mul, 15 add
@@ -9860,7 +9860,7 @@ pub fn join_plane_point(a: Plane, b: Point) -> Hyperplane {
     }
 }
 
-/// join_plane_direction = join(a, b)
+/// join_plane_direction = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 11 add
@@ -9880,7 +9880,7 @@ pub fn join_plane_direction(a: Plane, b: Direction) -> Hyperplane {
     }
 }
 
-/// join_plane_rotor = join(a, b)
+/// join_plane_rotor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -9896,7 +9896,7 @@ pub fn join_plane_rotor(a: Plane, b: Rotor) -> Hyperplane {
     }
 }
 
-/// join_plane_motor = join(a, b)
+/// join_plane_motor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 20 mul, 15 add
@@ -9932,7 +9932,7 @@ pub fn join_plane_motor(a: Plane, b: Motor) -> Hyperplane {
     }
 }
 
-/// join_line_plane = join(a, b)
+/// join_line_plane = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 10 mul, 9 add
@@ -9947,7 +9947,7 @@ pub fn join_line_plane(a: Line, b: Plane) -> f64 {
         + _fnma(a.e024, b.e13, _fma(a.e012, b.e34, a.e034 * b.e12)))
 }
 
-/// join_line_line = join(a, b)
+/// join_line_line = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 30 mul, 25 add
@@ -9968,7 +9968,7 @@ pub fn join_line_line(a: Line, b: Line) -> Hyperplane {
     }
 }
 
-/// join_line_point = join(a, b)
+/// join_line_point = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 30 mul, 20 add
@@ -9989,7 +9989,7 @@ pub fn join_line_point(a: Line, b: Point) -> Plane {
     }
 }
 
-/// join_line_direction = join(a, b)
+/// join_line_direction = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 24 mul, 14 add
@@ -10010,7 +10010,7 @@ pub fn join_line_direction(a: Line, b: Direction) -> Plane {
     }
 }
 
-/// join_line_rotor = join(a, b)
+/// join_line_rotor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 5 add
@@ -10030,7 +10030,7 @@ pub fn join_line_rotor(a: Line, b: Rotor) -> Rotor {
     }
 }
 
-/// join_line_translator = join(a, b)
+/// join_line_translator = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 3 add
@@ -10044,7 +10044,7 @@ pub fn join_line_translator(a: Line, b: Translator) -> f64 {
     )
 }
 
-/// join_line_motor = join(a, b)
+/// join_line_motor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 40 mul, 29 add
@@ -10076,7 +10076,7 @@ pub fn join_line_motor(a: Line, b: Motor) -> Motor {
     }
 }
 
-/// join_point_hyperplane = join(a, b)
+/// join_point_hyperplane = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 4 add
@@ -10086,7 +10086,7 @@ pub fn join_point_hyperplane(a: Point, b: Hyperplane) -> f64 {
     _fnma(a.e0124, b.e3, _fma(a.e0123, b.e4, a.e1234 * b.e0)) + _fnma(a.e0234, b.e1, a.e0134 * b.e2)
 }
 
-/// join_point_plane = join(a, b)
+/// join_point_plane = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 20 mul, 15 add
@@ -10122,7 +10122,7 @@ pub fn join_point_plane(a: Point, b: Plane) -> Hyperplane {
     }
 }
 
-/// join_point_line = join(a, b)
+/// join_point_line = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 30 mul, 20 add
@@ -10143,7 +10143,7 @@ pub fn join_point_line(a: Point, b: Line) -> Plane {
     }
 }
 
-/// join_point_point = join(a, b)
+/// join_point_point = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 20 mul, 10 add
@@ -10164,7 +10164,7 @@ pub fn join_point_point(a: Point, b: Point) -> Line {
     }
 }
 
-/// join_point_direction = join(a, b)
+/// join_point_direction = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 6 add, 4 neg
@@ -10185,7 +10185,7 @@ pub fn join_point_direction(a: Point, b: Direction) -> Line {
     }
 }
 
-/// join_point_rotor = join(a, b)
+/// join_point_rotor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 8 add
@@ -10212,7 +10212,7 @@ pub fn join_point_rotor(a: Point, b: Rotor) -> Flector {
     }
 }
 
-/// join_point_translator = join(a, b)
+/// join_point_translator = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 8 mul, 3 add, 4 neg
@@ -10232,7 +10232,7 @@ pub fn join_point_translator(a: Point, b: Translator) -> Hyperplane {
     }
 }
 
-/// join_point_motor = join(a, b)
+/// join_point_motor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 40 mul, 25 add
@@ -10279,7 +10279,7 @@ pub fn join_point_motor(a: Point, b: Motor) -> Flector {
     }
 }
 
-/// join_direction_hyperplane = join(a, b)
+/// join_direction_hyperplane = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 3 add
@@ -10293,7 +10293,7 @@ pub fn join_direction_hyperplane(a: Direction, b: Hyperplane) -> f64 {
     )
 }
 
-/// join_direction_plane = join(a, b)
+/// join_direction_plane = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 11 add
@@ -10313,7 +10313,7 @@ pub fn join_direction_plane(a: Direction, b: Plane) -> Hyperplane {
     }
 }
 
-/// join_direction_line = join(a, b)
+/// join_direction_line = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 24 mul, 14 add
@@ -10334,7 +10334,7 @@ pub fn join_direction_line(a: Direction, b: Line) -> Plane {
     }
 }
 
-/// join_direction_point = join(a, b)
+/// join_direction_point = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 6 add
@@ -10355,7 +10355,7 @@ pub fn join_direction_point(a: Direction, b: Point) -> Line {
     }
 }
 
-/// join_direction_direction = join(a, b)
+/// join_direction_direction = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 6 add
@@ -10376,7 +10376,7 @@ pub fn join_direction_direction(a: Direction, b: Direction) -> Line {
     }
 }
 
-/// join_direction_rotor = join(a, b)
+/// join_direction_rotor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 8 add
@@ -10403,7 +10403,7 @@ pub fn join_direction_rotor(a: Direction, b: Rotor) -> Flector {
     }
 }
 
-/// join_direction_translator = join(a, b)
+/// join_direction_translator = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 3 add
@@ -10423,7 +10423,7 @@ pub fn join_direction_translator(a: Direction, b: Translator) -> Hyperplane {
     }
 }
 
-/// join_direction_motor = join(a, b)
+/// join_direction_motor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 32 mul, 17 add
@@ -10454,7 +10454,7 @@ pub fn join_direction_motor(a: Direction, b: Motor) -> Flector {
     }
 }
 
-/// join_rotor_hyperplane = join(a, b)
+/// join_rotor_hyperplane = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 1 mul
@@ -10464,7 +10464,7 @@ pub fn join_rotor_hyperplane(a: Rotor, b: Hyperplane) -> f64 {
     a.e1234 * b.e0
 }
 
-/// join_rotor_plane = join(a, b)
+/// join_rotor_plane = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 4 neg
@@ -10480,7 +10480,7 @@ pub fn join_rotor_plane(a: Rotor, b: Plane) -> Hyperplane {
     }
 }
 
-/// join_rotor_line = join(a, b)
+/// join_rotor_line = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 5 add
@@ -10500,7 +10500,7 @@ pub fn join_rotor_line(a: Rotor, b: Line) -> Rotor {
     }
 }
 
-/// join_rotor_point = join(a, b)
+/// join_rotor_point = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 8 add, 4 neg
@@ -10527,7 +10527,7 @@ pub fn join_rotor_point(a: Rotor, b: Point) -> Flector {
     }
 }
 
-/// join_rotor_direction = join(a, b)
+/// join_rotor_direction = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 8 add, 4 neg
@@ -10554,7 +10554,7 @@ pub fn join_rotor_direction(a: Rotor, b: Direction) -> Flector {
     }
 }
 
-/// join_rotor_translator = join(a, b)
+/// join_rotor_translator = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 4 neg
@@ -10570,7 +10570,7 @@ pub fn join_rotor_translator(a: Rotor, b: Translator) -> Hyperplane {
     }
 }
 
-/// join_rotor_motor = join(a, b)
+/// join_rotor_motor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 20 mul, 12 add, 4 neg
@@ -10613,7 +10613,7 @@ pub fn join_rotor_motor(a: Rotor, b: Motor) -> Flector {
     }
 }
 
-/// join_translator_line = join(a, b)
+/// join_translator_line = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 3 add
@@ -10627,7 +10627,7 @@ pub fn join_translator_line(a: Translator, b: Line) -> f64 {
     )
 }
 
-/// join_translator_point = join(a, b)
+/// join_translator_point = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 8 mul, 3 add
@@ -10647,7 +10647,7 @@ pub fn join_translator_point(a: Translator, b: Point) -> Hyperplane {
     }
 }
 
-/// join_translator_direction = join(a, b)
+/// join_translator_direction = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 3 add
@@ -10667,7 +10667,7 @@ pub fn join_translator_direction(a: Translator, b: Direction) -> Hyperplane {
     }
 }
 
-/// join_translator_rotor = join(a, b)
+/// join_translator_rotor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -10683,7 +10683,7 @@ pub fn join_translator_rotor(a: Translator, b: Rotor) -> Hyperplane {
     }
 }
 
-/// join_translator_motor = join(a, b)
+/// join_translator_motor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 8 mul, 3 add
@@ -10703,7 +10703,7 @@ pub fn join_translator_motor(a: Translator, b: Motor) -> Hyperplane {
     }
 }
 
-/// join_motor_hyperplane = join(a, b)
+/// join_motor_hyperplane = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 4 add
@@ -10713,7 +10713,7 @@ pub fn join_motor_hyperplane(a: Motor, b: Hyperplane) -> f64 {
     _fnma(a.e0124, b.e3, _fma(a.e0123, b.e4, a.e1234 * b.e0)) + _fnma(a.e0234, b.e1, a.e0134 * b.e2)
 }
 
-/// join_motor_plane = join(a, b)
+/// join_motor_plane = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 20 mul, 15 add
@@ -10749,7 +10749,7 @@ pub fn join_motor_plane(a: Motor, b: Plane) -> Hyperplane {
     }
 }
 
-/// join_motor_line = join(a, b)
+/// join_motor_line = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 40 mul, 29 add
@@ -10781,7 +10781,7 @@ pub fn join_motor_line(a: Motor, b: Line) -> Motor {
     }
 }
 
-/// join_motor_point = join(a, b)
+/// join_motor_point = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 40 mul, 25 add
@@ -10828,7 +10828,7 @@ pub fn join_motor_point(a: Motor, b: Point) -> Flector {
     }
 }
 
-/// join_motor_direction = join(a, b)
+/// join_motor_direction = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 32 mul, 17 add, 4 neg
@@ -10859,7 +10859,7 @@ pub fn join_motor_direction(a: Motor, b: Direction) -> Flector {
     }
 }
 
-/// join_motor_rotor = join(a, b)
+/// join_motor_rotor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 20 mul, 12 add
@@ -10902,7 +10902,7 @@ pub fn join_motor_rotor(a: Motor, b: Rotor) -> Flector {
     }
 }
 
-/// join_motor_translator = join(a, b)
+/// join_motor_translator = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 8 mul, 3 add, 4 neg
@@ -10922,7 +10922,7 @@ pub fn join_motor_translator(a: Motor, b: Translator) -> Hyperplane {
     }
 }
 
-/// join_motor_motor = join(a, b)
+/// join_motor_motor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 60 mul, 45 add
@@ -10989,7 +10989,7 @@ pub fn join_motor_motor(a: Motor, b: Motor) -> Flector {
     }
 }
 
-/// lc_hyperplane_hyperplane = lc(a, b)
+/// lc_hyperplane_hyperplane = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 3 add
@@ -10999,7 +10999,7 @@ pub fn lc_hyperplane_hyperplane(a: Hyperplane, b: Hyperplane) -> f64 {
     _fma(a.e4, b.e4, _fma(a.e3, b.e3, _fma(a.e2, b.e2, a.e1 * b.e1)))
 }
 
-/// lc_hyperplane_plane = lc(a, b)
+/// lc_hyperplane_plane = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 11 add, 2 neg
@@ -11019,7 +11019,7 @@ pub fn lc_hyperplane_plane(a: Hyperplane, b: Plane) -> Hyperplane {
     }
 }
 
-/// lc_hyperplane_line = lc(a, b)
+/// lc_hyperplane_line = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 24 mul, 14 add, 2 neg
@@ -11040,7 +11040,7 @@ pub fn lc_hyperplane_line(a: Hyperplane, b: Line) -> Plane {
     }
 }
 
-/// lc_hyperplane_point = lc(a, b)
+/// lc_hyperplane_point = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 6 add, 5 neg
@@ -11061,7 +11061,7 @@ pub fn lc_hyperplane_point(a: Hyperplane, b: Point) -> Line {
     }
 }
 
-/// lc_hyperplane_direction = lc(a, b)
+/// lc_hyperplane_direction = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 6 add, 3 neg
@@ -11082,7 +11082,7 @@ pub fn lc_hyperplane_direction(a: Hyperplane, b: Direction) -> Line {
     }
 }
 
-/// lc_hyperplane_rotor = lc(a, b)
+/// lc_hyperplane_rotor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 8 add, 3 neg
@@ -11109,7 +11109,7 @@ pub fn lc_hyperplane_rotor(a: Hyperplane, b: Rotor) -> Flector {
     }
 }
 
-/// lc_hyperplane_translator = lc(a, b)
+/// lc_hyperplane_translator = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 3 add, 1 neg
@@ -11129,7 +11129,7 @@ pub fn lc_hyperplane_translator(a: Hyperplane, b: Translator) -> Hyperplane {
     }
 }
 
-/// lc_hyperplane_motor = lc(a, b)
+/// lc_hyperplane_motor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 32 mul, 17 add, 7 neg
@@ -11160,7 +11160,7 @@ pub fn lc_hyperplane_motor(a: Hyperplane, b: Motor) -> Flector {
     }
 }
 
-/// lc_plane_plane = lc(a, b)
+/// lc_plane_plane = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 5 add, 1 neg
@@ -11171,7 +11171,7 @@ pub fn lc_plane_plane(a: Plane, b: Plane) -> f64 {
         + _fma(a.e34, b.e34, _fma(a.e23, b.e23, a.e13 * b.e13)))
 }
 
-/// lc_plane_line = lc(a, b)
+/// lc_plane_line = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 18 mul, 13 add, 3 neg
@@ -11188,7 +11188,7 @@ pub fn lc_plane_line(a: Plane, b: Line) -> Hyperplane {
     }
 }
 
-/// lc_plane_point = lc(a, b)
+/// lc_plane_point = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 18 mul, 8 add, 6 neg
@@ -11209,7 +11209,7 @@ pub fn lc_plane_point(a: Plane, b: Point) -> Plane {
     }
 }
 
-/// lc_plane_direction = lc(a, b)
+/// lc_plane_direction = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 8 add, 2 neg
@@ -11225,7 +11225,7 @@ pub fn lc_plane_direction(a: Plane, b: Direction) -> Translator {
     }
 }
 
-/// lc_plane_rotor = lc(a, b)
+/// lc_plane_rotor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 5 add, 5 neg
@@ -11245,7 +11245,7 @@ pub fn lc_plane_rotor(a: Plane, b: Rotor) -> Rotor {
     }
 }
 
-/// lc_plane_motor = lc(a, b)
+/// lc_plane_motor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 24 mul, 13 add, 7 neg
@@ -11273,7 +11273,7 @@ pub fn lc_plane_motor(a: Plane, b: Motor) -> Motor {
     }
 }
 
-/// lc_line_line = lc(a, b)
+/// lc_line_line = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 3 add, 1 neg
@@ -11287,7 +11287,7 @@ pub fn lc_line_line(a: Line, b: Line) -> f64 {
     )
 }
 
-/// lc_line_point = lc(a, b)
+/// lc_line_point = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 8 mul, 3 add, 2 neg
@@ -11307,7 +11307,7 @@ pub fn lc_line_point(a: Line, b: Point) -> Hyperplane {
     }
 }
 
-/// lc_line_direction = lc(a, b)
+/// lc_line_direction = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 3 add
@@ -11327,7 +11327,7 @@ pub fn lc_line_direction(a: Line, b: Direction) -> Hyperplane {
     }
 }
 
-/// lc_line_rotor = lc(a, b)
+/// lc_line_rotor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 2 neg
@@ -11343,7 +11343,7 @@ pub fn lc_line_rotor(a: Line, b: Rotor) -> Hyperplane {
     }
 }
 
-/// lc_line_motor = lc(a, b)
+/// lc_line_motor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 8 mul, 3 add, 2 neg
@@ -11363,7 +11363,7 @@ pub fn lc_line_motor(a: Line, b: Motor) -> Hyperplane {
     }
 }
 
-/// lc_point_point = lc(a, b)
+/// lc_point_point = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 1 mul
@@ -11373,7 +11373,7 @@ pub fn lc_point_point(a: Point, b: Point) -> f64 {
     a.e1234 * b.e1234
 }
 
-/// lc_point_rotor = lc(a, b)
+/// lc_point_rotor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 1 mul
@@ -11383,7 +11383,7 @@ pub fn lc_point_rotor(a: Point, b: Rotor) -> f64 {
     a.e1234 * b.e1234
 }
 
-/// lc_point_motor = lc(a, b)
+/// lc_point_motor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 1 mul
@@ -11393,7 +11393,7 @@ pub fn lc_point_motor(a: Point, b: Motor) -> f64 {
     a.e1234 * b.e1234
 }
 
-/// lc_rotor_hyperplane = lc(a, b)
+/// lc_rotor_hyperplane = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 5 mul
@@ -11409,7 +11409,7 @@ pub fn lc_rotor_hyperplane(a: Rotor, b: Hyperplane) -> Hyperplane {
     }
 }
 
-/// lc_rotor_plane = lc(a, b)
+/// lc_rotor_plane = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 5 add, 1 neg
@@ -11437,7 +11437,7 @@ pub fn lc_rotor_plane(a: Rotor, b: Plane) -> Motor {
     }
 }
 
-/// lc_rotor_line = lc(a, b)
+/// lc_rotor_line = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 28 mul, 13 add, 3 neg
@@ -11465,7 +11465,7 @@ pub fn lc_rotor_line(a: Rotor, b: Line) -> Flector {
     }
 }
 
-/// lc_rotor_point = lc(a, b)
+/// lc_rotor_point = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 24 mul, 8 add, 6 neg
@@ -11492,7 +11492,7 @@ pub fn lc_rotor_point(a: Rotor, b: Point) -> Motor {
     }
 }
 
-/// lc_rotor_direction = lc(a, b)
+/// lc_rotor_direction = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 8 add, 2 neg
@@ -11519,7 +11519,7 @@ pub fn lc_rotor_direction(a: Rotor, b: Direction) -> Motor {
     }
 }
 
-/// lc_rotor_rotor = lc(a, b)
+/// lc_rotor_rotor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 21 mul, 13 add
@@ -11546,7 +11546,7 @@ pub fn lc_rotor_rotor(a: Rotor, b: Rotor) -> Rotor {
     }
 }
 
-/// lc_rotor_translator = lc(a, b)
+/// lc_rotor_translator = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 5 mul
@@ -11562,7 +11562,7 @@ pub fn lc_rotor_translator(a: Rotor, b: Translator) -> Translator {
     }
 }
 
-/// lc_rotor_motor = lc(a, b)
+/// lc_rotor_motor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 41 mul, 25 add
@@ -11613,7 +11613,7 @@ pub fn lc_rotor_motor(a: Rotor, b: Motor) -> Motor {
     }
 }
 
-/// lc_translator_hyperplane = lc(a, b)
+/// lc_translator_hyperplane = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 5 mul
@@ -11629,7 +11629,7 @@ pub fn lc_translator_hyperplane(a: Translator, b: Hyperplane) -> Hyperplane {
     }
 }
 
-/// lc_translator_plane = lc(a, b)
+/// lc_translator_plane = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 10 mul
@@ -11650,7 +11650,7 @@ pub fn lc_translator_plane(a: Translator, b: Plane) -> Plane {
     }
 }
 
-/// lc_translator_line = lc(a, b)
+/// lc_translator_line = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 10 mul
@@ -11671,7 +11671,7 @@ pub fn lc_translator_line(a: Translator, b: Line) -> Line {
     }
 }
 
-/// lc_translator_point = lc(a, b)
+/// lc_translator_point = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 5 mul
@@ -11687,7 +11687,7 @@ pub fn lc_translator_point(a: Translator, b: Point) -> Point {
     }
 }
 
-/// lc_translator_direction = lc(a, b)
+/// lc_translator_direction = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -11702,7 +11702,7 @@ pub fn lc_translator_direction(a: Translator, b: Direction) -> Direction {
     }
 }
 
-/// lc_translator_rotor = lc(a, b)
+/// lc_translator_rotor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 8 mul
@@ -11721,7 +11721,7 @@ pub fn lc_translator_rotor(a: Translator, b: Rotor) -> Rotor {
     }
 }
 
-/// lc_translator_translator = lc(a, b)
+/// lc_translator_translator = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 5 mul
@@ -11737,7 +11737,7 @@ pub fn lc_translator_translator(a: Translator, b: Translator) -> Translator {
     }
 }
 
-/// lc_translator_motor = lc(a, b)
+/// lc_translator_motor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 16 mul
@@ -11764,7 +11764,7 @@ pub fn lc_translator_motor(a: Translator, b: Motor) -> Motor {
     }
 }
 
-/// lc_motor_hyperplane = lc(a, b)
+/// lc_motor_hyperplane = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 5 mul
@@ -11780,7 +11780,7 @@ pub fn lc_motor_hyperplane(a: Motor, b: Hyperplane) -> Hyperplane {
     }
 }
 
-/// lc_motor_plane = lc(a, b)
+/// lc_motor_plane = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 5 add, 1 neg
@@ -11808,7 +11808,7 @@ pub fn lc_motor_plane(a: Motor, b: Plane) -> Motor {
     }
 }
 
-/// lc_motor_line = lc(a, b)
+/// lc_motor_line = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 28 mul, 13 add, 3 neg
@@ -11836,7 +11836,7 @@ pub fn lc_motor_line(a: Motor, b: Line) -> Flector {
     }
 }
 
-/// lc_motor_point = lc(a, b)
+/// lc_motor_point = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 24 mul, 8 add, 6 neg
@@ -11863,7 +11863,7 @@ pub fn lc_motor_point(a: Motor, b: Point) -> Motor {
     }
 }
 
-/// lc_motor_direction = lc(a, b)
+/// lc_motor_direction = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 8 add, 2 neg
@@ -11890,7 +11890,7 @@ pub fn lc_motor_direction(a: Motor, b: Direction) -> Motor {
     }
 }
 
-/// lc_motor_rotor = lc(a, b)
+/// lc_motor_rotor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 21 mul, 13 add
@@ -11917,7 +11917,7 @@ pub fn lc_motor_rotor(a: Motor, b: Rotor) -> Rotor {
     }
 }
 
-/// lc_motor_translator = lc(a, b)
+/// lc_motor_translator = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 5 mul
@@ -11933,7 +11933,7 @@ pub fn lc_motor_translator(a: Motor, b: Translator) -> Translator {
     }
 }
 
-/// lc_motor_motor = lc(a, b)
+/// lc_motor_motor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 41 mul, 25 add
@@ -15653,7 +15653,7 @@ pub fn motor_on_unit_point_batch_soa(
         r_e0234[i] = r.e0234;
     }
 }
-/// gp_rotor_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_rotor_rotor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 64/56.
@@ -15740,7 +15740,7 @@ pub fn gp_rotor_rotor_soa(
         r_e1234[i] = r.e1234;
     }
 }
-/// gp_rotor_translator_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_rotor_translator_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 40/24.
@@ -15842,7 +15842,7 @@ pub fn gp_rotor_translator_soa(
         r_e1234[i] = r.e1234;
     }
 }
-/// gp_rotor_motor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_rotor_motor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 128/112.
@@ -15977,7 +15977,7 @@ pub fn gp_rotor_motor_soa(
         r_e1234[i] = r.e1234;
     }
 }
-/// gp_translator_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_translator_rotor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 40/24.
@@ -16079,7 +16079,7 @@ pub fn gp_translator_rotor_soa(
         r_e1234[i] = r.e1234;
     }
 }
-/// gp_translator_translator_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_translator_translator_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 9/4.
@@ -16139,7 +16139,7 @@ pub fn gp_translator_translator_soa(
         r_e04[i] = r.e04;
     }
 }
-/// gp_translator_motor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_translator_motor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 48/32.
@@ -16265,7 +16265,7 @@ pub fn gp_translator_motor_soa(
         r_e1234[i] = r.e1234;
     }
 }
-/// gp_motor_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_motor_rotor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 128/112.
@@ -16400,7 +16400,7 @@ pub fn gp_motor_rotor_soa(
         r_e1234[i] = r.e1234;
     }
 }
-/// gp_motor_translator_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_motor_translator_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 48/32.
@@ -16526,7 +16526,7 @@ pub fn gp_motor_translator_soa(
         r_e1234[i] = r.e1234;
     }
 }
-/// gp_motor_motor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_motor_motor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 192/176.

@@ -404,7 +404,7 @@ pga4d_motor pga4d_translator_to_motor(pga4d_translator a)
     return pga4d_motor(a.s, a.e01, a.e02, a.e03, a.e04, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf);
 }
 
-// point_from_coords = e1234 - x*e0234 + y*e0134 - z*e0124 + w*e0123
+// point_from_coords = e1234 - x * e0234 + y * e0134 - z * e0124 + w * e0123
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 neg
@@ -413,7 +413,7 @@ pga4d_point pga4d_point_from_coords(double x, double y, double z, double w)
     return pga4d_point(w, -z, y, -x, 1.0lf);
 }
 
-// direction_from_coords = -x*e0234 + y*e0134 - z*e0124 + w*e0123
+// direction_from_coords = -x * e0234 + y * e0134 - z * e0124 + w * e0123
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 neg
@@ -422,7 +422,7 @@ pga4d_direction pga4d_direction_from_coords(double x, double y, double z, double
     return pga4d_direction(w, -z, y, -x);
 }
 
-// hyperplane_from_normal_distance = nx*e1 + ny*e2 + nz*e3 + nw*e4 - delta*e0
+// hyperplane_from_normal_distance = nx * e1 + ny * e2 + nz * e3 + nw * e4 - delta * e0
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 1 neg
@@ -431,7 +431,7 @@ pga4d_hyperplane pga4d_hyperplane_from_normal_distance(double nx, double ny, dou
     return pga4d_hyperplane(-delta, nx, ny, nz, nw);
 }
 
-// translator_from_vector = 1 - (x*e01 + y*e02 + z*e03 + w*e04)/2
+// translator_from_vector = 1 - (x * e01 + y * e02 + z * e03 + w * e04) / 2
 // PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 4 neg
@@ -505,7 +505,7 @@ pga4d_motor pga4d_sqrt_motor(pga4d_motor M)
     return pga4d_motor(_t1 * _d21 - 2.0lf * (_t0 * _d19), 2.0lf * (_d19 * (M.e23 * M.e0123 + M.e24 * M.e0124 + M.e34 * M.e0134)) + M.e01 * _d17 * _d18, 2.0lf * (_d19 * (M.e34 * M.e0234 - M.e13 * M.e0123 - M.e14 * M.e0124)) + M.e02 * _d17 * _d18, 2.0lf * (_d19 * (M.e12 * M.e0123 - M.e14 * M.e0134 - M.e24 * M.e0234)) + M.e03 * _d17 * _d18, 2.0lf * (_d19 * (M.e12 * M.e0124 + M.e13 * M.e0134 + M.e23 * M.e0234)) + M.e04 * _d17 * _d18, M.e12 * _d17 * _d18 + 2.0lf * (M.e34 * M.e1234 * _d19), M.e13 * _d17 * _d18 - 2.0lf * (M.e24 * M.e1234 * _d19), M.e14 * _d17 * _d18 + 2.0lf * (M.e23 * M.e1234 * _d19), M.e23 * _d17 * _d18 + 2.0lf * (M.e14 * M.e1234 * _d19), M.e24 * _d17 * _d18 - 2.0lf * (M.e13 * M.e1234 * _d19), M.e34 * _d17 * _d18 + 2.0lf * (M.e12 * M.e1234 * _d19), M.e0123 * _d20, M.e0124 * _d20, M.e0134 * _d20, M.e0234 * _d20, M.e1234 * _d20);
 }
 
-// gp_hyperplane_hyperplane = gp(a, b)
+// gp_hyperplane_hyperplane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 24 mul, 13 add
@@ -514,7 +514,7 @@ pga4d_motor pga4d_gp_hyperplane_hyperplane(pga4d_hyperplane a, pga4d_hyperplane 
     return pga4d_motor(a.e1 * b.e1 + a.e2 * b.e2 + a.e3 * b.e3 + a.e4 * b.e4, a.e0 * b.e1 - a.e1 * b.e0, a.e0 * b.e2 - a.e2 * b.e0, a.e0 * b.e3 - a.e3 * b.e0, a.e0 * b.e4 - a.e4 * b.e0, a.e1 * b.e2 - a.e2 * b.e1, a.e1 * b.e3 - a.e3 * b.e1, a.e1 * b.e4 - a.e4 * b.e1, a.e2 * b.e3 - a.e3 * b.e2, a.e2 * b.e4 - a.e4 * b.e2, a.e3 * b.e4 - a.e4 * b.e3, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf);
 }
 
-// gp_hyperplane_plane = gp(a, b)
+// gp_hyperplane_plane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 46 mul, 31 add, 2 neg
@@ -523,7 +523,7 @@ pga4d_flector pga4d_gp_hyperplane_plane(pga4d_hyperplane a, pga4d_plane b)
     return pga4d_flector(-(a.e1 * b.e01 + a.e2 * b.e02 + a.e3 * b.e03 + a.e4 * b.e04), -(a.e2 * b.e12 + a.e3 * b.e13 + a.e4 * b.e14), a.e1 * b.e12 - a.e3 * b.e23 - a.e4 * b.e24, a.e1 * b.e13 + a.e2 * b.e23 - a.e4 * b.e34, a.e1 * b.e14 + a.e2 * b.e24 + a.e3 * b.e34, a.e2 * b.e01 + a.e0 * b.e12 - a.e1 * b.e02, a.e3 * b.e01 + a.e0 * b.e13 - a.e1 * b.e03, a.e4 * b.e01 + a.e0 * b.e14 - a.e1 * b.e04, a.e3 * b.e02 + a.e0 * b.e23 - a.e2 * b.e03, a.e4 * b.e02 + a.e0 * b.e24 - a.e2 * b.e04, a.e4 * b.e03 + a.e0 * b.e34 - a.e3 * b.e04, a.e3 * b.e12 + a.e1 * b.e23 - a.e2 * b.e13, a.e4 * b.e12 + a.e1 * b.e24 - a.e2 * b.e14, a.e4 * b.e13 + a.e1 * b.e34 - a.e3 * b.e14, a.e4 * b.e23 + a.e2 * b.e34 - a.e3 * b.e24, 0.0lf);
 }
 
-// gp_hyperplane_line = gp(a, b)
+// gp_hyperplane_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 44 mul, 29 add, 2 neg
@@ -532,7 +532,7 @@ pga4d_motor pga4d_gp_hyperplane_line(pga4d_hyperplane a, pga4d_line b)
     return pga4d_motor(0.0lf, a.e2 * b.e012 + a.e3 * b.e013 + a.e4 * b.e014, a.e3 * b.e023 + a.e4 * b.e024 - a.e1 * b.e012, a.e4 * b.e034 - a.e1 * b.e013 - a.e2 * b.e023, -(a.e1 * b.e014 + a.e2 * b.e024 + a.e3 * b.e034), a.e3 * b.e123 + a.e4 * b.e124, a.e4 * b.e134 - a.e2 * b.e123, -(a.e2 * b.e124 + a.e3 * b.e134), a.e1 * b.e123 + a.e4 * b.e234, a.e1 * b.e124 - a.e3 * b.e234, a.e1 * b.e134 + a.e2 * b.e234, a.e2 * b.e013 + a.e0 * b.e123 - a.e3 * b.e012 - a.e1 * b.e023, a.e2 * b.e014 + a.e0 * b.e124 - a.e4 * b.e012 - a.e1 * b.e024, a.e3 * b.e014 + a.e0 * b.e134 - a.e4 * b.e013 - a.e1 * b.e034, a.e3 * b.e024 + a.e0 * b.e234 - a.e4 * b.e023 - a.e2 * b.e034, a.e3 * b.e124 + a.e1 * b.e234 - a.e4 * b.e123 - a.e2 * b.e134);
 }
 
-// gp_hyperplane_point = gp(a, b)
+// gp_hyperplane_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 21 mul, 10 add, 5 neg
@@ -541,7 +541,7 @@ pga4d_flector pga4d_gp_hyperplane_point(pga4d_hyperplane a, pga4d_point b)
     return pga4d_flector(0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, -(a.e3 * b.e0123 + a.e4 * b.e0124), a.e2 * b.e0123 - a.e4 * b.e0134, a.e2 * b.e0124 + a.e3 * b.e0134, -(a.e1 * b.e0123 + a.e4 * b.e0234), a.e3 * b.e0234 - a.e1 * b.e0124, -(a.e1 * b.e0134 + a.e2 * b.e0234), -(a.e4 * b.e1234), a.e3 * b.e1234, -(a.e2 * b.e1234), a.e1 * b.e1234, a.e4 * b.e0123 + a.e2 * b.e0134 + a.e0 * b.e1234 - a.e3 * b.e0124 - a.e1 * b.e0234);
 }
 
-// gp_hyperplane_direction = gp(a, b)
+// gp_hyperplane_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 9 add, 3 neg
@@ -550,7 +550,7 @@ pga4d_flector pga4d_gp_hyperplane_direction(pga4d_hyperplane a, pga4d_direction 
     return pga4d_flector(0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, -(a.e3 * b.e0123 + a.e4 * b.e0124), a.e2 * b.e0123 - a.e4 * b.e0134, a.e2 * b.e0124 + a.e3 * b.e0134, -(a.e1 * b.e0123 + a.e4 * b.e0234), a.e3 * b.e0234 - a.e1 * b.e0124, -(a.e1 * b.e0134 + a.e2 * b.e0234), 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.e4 * b.e0123 + a.e2 * b.e0134 - a.e3 * b.e0124 - a.e1 * b.e0234);
 }
 
-// gp_hyperplane_rotor = gp(a, b)
+// gp_hyperplane_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 40 mul, 24 add
@@ -559,7 +559,7 @@ pga4d_flector pga4d_gp_hyperplane_rotor(pga4d_hyperplane a, pga4d_rotor b)
     return pga4d_flector(a.e0 * b.s, a.e1 * b.s - a.e2 * b.e12 - a.e3 * b.e13 - a.e4 * b.e14, a.e2 * b.s + a.e1 * b.e12 - a.e3 * b.e23 - a.e4 * b.e24, a.e3 * b.s + a.e1 * b.e13 + a.e2 * b.e23 - a.e4 * b.e34, a.e4 * b.s + a.e1 * b.e14 + a.e2 * b.e24 + a.e3 * b.e34, a.e0 * b.e12, a.e0 * b.e13, a.e0 * b.e14, a.e0 * b.e23, a.e0 * b.e24, a.e0 * b.e34, a.e3 * b.e12 + a.e1 * b.e23 - a.e2 * b.e13 - a.e4 * b.e1234, a.e4 * b.e12 + a.e1 * b.e24 + a.e3 * b.e1234 - a.e2 * b.e14, a.e4 * b.e13 + a.e1 * b.e34 - a.e3 * b.e14 - a.e2 * b.e1234, a.e4 * b.e23 + a.e2 * b.e34 + a.e1 * b.e1234 - a.e3 * b.e24, a.e0 * b.e1234);
 }
 
-// gp_hyperplane_translator = gp(a, b)
+// gp_hyperplane_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 21 mul, 10 add
@@ -568,7 +568,7 @@ pga4d_flector pga4d_gp_hyperplane_translator(pga4d_hyperplane a, pga4d_translato
     return pga4d_flector(a.e0 * b.s - a.e1 * b.e01 - a.e2 * b.e02 - a.e3 * b.e03 - a.e4 * b.e04, a.e1 * b.s, a.e2 * b.s, a.e3 * b.s, a.e4 * b.s, a.e2 * b.e01 - a.e1 * b.e02, a.e3 * b.e01 - a.e1 * b.e03, a.e4 * b.e01 - a.e1 * b.e04, a.e3 * b.e02 - a.e2 * b.e03, a.e4 * b.e02 - a.e2 * b.e04, a.e4 * b.e03 - a.e3 * b.e04, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf);
 }
 
-// gp_hyperplane_motor = gp(a, b)
+// gp_hyperplane_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 72 mul, 56 add
@@ -577,7 +577,7 @@ pga4d_flector pga4d_gp_hyperplane_motor(pga4d_hyperplane a, pga4d_motor b)
     return pga4d_flector(a.e0 * b.s - a.e1 * b.e01 - a.e2 * b.e02 - a.e3 * b.e03 - a.e4 * b.e04, a.e1 * b.s - a.e2 * b.e12 - a.e3 * b.e13 - a.e4 * b.e14, a.e2 * b.s + a.e1 * b.e12 - a.e3 * b.e23 - a.e4 * b.e24, a.e3 * b.s + a.e1 * b.e13 + a.e2 * b.e23 - a.e4 * b.e34, a.e4 * b.s + a.e1 * b.e14 + a.e2 * b.e24 + a.e3 * b.e34, a.e2 * b.e01 + a.e0 * b.e12 - a.e1 * b.e02 - a.e3 * b.e0123 - a.e4 * b.e0124, a.e3 * b.e01 + a.e0 * b.e13 + a.e2 * b.e0123 - a.e1 * b.e03 - a.e4 * b.e0134, a.e4 * b.e01 + a.e0 * b.e14 + a.e2 * b.e0124 + a.e3 * b.e0134 - a.e1 * b.e04, a.e3 * b.e02 + a.e0 * b.e23 - a.e2 * b.e03 - a.e1 * b.e0123 - a.e4 * b.e0234, a.e4 * b.e02 + a.e0 * b.e24 + a.e3 * b.e0234 - a.e2 * b.e04 - a.e1 * b.e0124, a.e4 * b.e03 + a.e0 * b.e34 - a.e3 * b.e04 - a.e1 * b.e0134 - a.e2 * b.e0234, a.e3 * b.e12 + a.e1 * b.e23 - a.e2 * b.e13 - a.e4 * b.e1234, a.e4 * b.e12 + a.e1 * b.e24 + a.e3 * b.e1234 - a.e2 * b.e14, a.e4 * b.e13 + a.e1 * b.e34 - a.e3 * b.e14 - a.e2 * b.e1234, a.e4 * b.e23 + a.e2 * b.e34 + a.e1 * b.e1234 - a.e3 * b.e24, a.e4 * b.e0123 + a.e2 * b.e0134 + a.e0 * b.e1234 - a.e3 * b.e0124 - a.e1 * b.e0234);
 }
 
-// gp_plane_hyperplane = gp(a, b)
+// gp_plane_hyperplane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 46 mul, 31 add, 1 neg
@@ -586,7 +586,7 @@ pga4d_flector pga4d_gp_plane_hyperplane(pga4d_plane a, pga4d_hyperplane b)
     return pga4d_flector(a.e01 * b.e1 + a.e02 * b.e2 + a.e03 * b.e3 + a.e04 * b.e4, a.e12 * b.e2 + a.e13 * b.e3 + a.e14 * b.e4, a.e23 * b.e3 + a.e24 * b.e4 - a.e12 * b.e1, a.e34 * b.e4 - a.e13 * b.e1 - a.e23 * b.e2, -(a.e14 * b.e1 + a.e24 * b.e2 + a.e34 * b.e3), a.e12 * b.e0 + a.e01 * b.e2 - a.e02 * b.e1, a.e13 * b.e0 + a.e01 * b.e3 - a.e03 * b.e1, a.e14 * b.e0 + a.e01 * b.e4 - a.e04 * b.e1, a.e23 * b.e0 + a.e02 * b.e3 - a.e03 * b.e2, a.e24 * b.e0 + a.e02 * b.e4 - a.e04 * b.e2, a.e34 * b.e0 + a.e03 * b.e4 - a.e04 * b.e3, a.e23 * b.e1 + a.e12 * b.e3 - a.e13 * b.e2, a.e24 * b.e1 + a.e12 * b.e4 - a.e14 * b.e2, a.e34 * b.e1 + a.e13 * b.e4 - a.e14 * b.e3, a.e34 * b.e2 + a.e23 * b.e4 - a.e24 * b.e3, 0.0lf);
 }
 
-// gp_plane_plane = gp(a, b)
+// gp_plane_plane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 84 mul, 68 add, 1 neg
@@ -595,7 +595,7 @@ pga4d_motor pga4d_gp_plane_plane(pga4d_plane a, pga4d_plane b)
     return pga4d_motor(-(a.e12 * b.e12 + a.e13 * b.e13 + a.e14 * b.e14 + a.e23 * b.e23 + a.e24 * b.e24 + a.e34 * b.e34), a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04 - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14, a.e23 * b.e03 + a.e24 * b.e04 + a.e01 * b.e12 - a.e12 * b.e01 - a.e03 * b.e23 - a.e04 * b.e24, a.e34 * b.e04 + a.e01 * b.e13 + a.e02 * b.e23 - a.e13 * b.e01 - a.e23 * b.e02 - a.e04 * b.e34, a.e01 * b.e14 + a.e02 * b.e24 + a.e03 * b.e34 - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03, a.e23 * b.e13 + a.e24 * b.e14 - a.e13 * b.e23 - a.e14 * b.e24, a.e34 * b.e14 + a.e12 * b.e23 - a.e23 * b.e12 - a.e14 * b.e34, a.e12 * b.e24 + a.e13 * b.e34 - a.e24 * b.e12 - a.e34 * b.e13, a.e13 * b.e12 + a.e34 * b.e24 - a.e12 * b.e13 - a.e24 * b.e34, a.e14 * b.e12 + a.e23 * b.e34 - a.e12 * b.e14 - a.e34 * b.e23, a.e14 * b.e13 + a.e24 * b.e23 - a.e13 * b.e14 - a.e23 * b.e24, a.e23 * b.e01 + a.e12 * b.e03 + a.e03 * b.e12 + a.e01 * b.e23 - a.e13 * b.e02 - a.e02 * b.e13, a.e24 * b.e01 + a.e12 * b.e04 + a.e04 * b.e12 + a.e01 * b.e24 - a.e14 * b.e02 - a.e02 * b.e14, a.e34 * b.e01 + a.e13 * b.e04 + a.e04 * b.e13 + a.e01 * b.e34 - a.e14 * b.e03 - a.e03 * b.e14, a.e34 * b.e02 + a.e23 * b.e04 + a.e04 * b.e23 + a.e02 * b.e34 - a.e24 * b.e03 - a.e03 * b.e24, a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// gp_plane_line = gp(a, b)
+// gp_plane_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 76 mul, 60 add, 3 neg
@@ -604,7 +604,7 @@ pga4d_flector pga4d_gp_plane_line(pga4d_plane a, pga4d_line b)
     return pga4d_flector(-(a.e12 * b.e012 + a.e13 * b.e013 + a.e14 * b.e014 + a.e23 * b.e023 + a.e24 * b.e024 + a.e34 * b.e034), -(a.e23 * b.e123 + a.e24 * b.e124 + a.e34 * b.e134), a.e13 * b.e123 + a.e14 * b.e124 - a.e34 * b.e234, a.e14 * b.e134 + a.e24 * b.e234 - a.e12 * b.e123, -(a.e12 * b.e124 + a.e13 * b.e134 + a.e23 * b.e234), a.e23 * b.e013 + a.e24 * b.e014 + a.e03 * b.e123 + a.e04 * b.e124 - a.e13 * b.e023 - a.e14 * b.e024, a.e34 * b.e014 + a.e12 * b.e023 + a.e04 * b.e134 - a.e23 * b.e012 - a.e14 * b.e034 - a.e02 * b.e123, a.e12 * b.e024 + a.e13 * b.e034 - a.e24 * b.e012 - a.e34 * b.e013 - a.e02 * b.e124 - a.e03 * b.e134, a.e13 * b.e012 + a.e34 * b.e024 + a.e01 * b.e123 + a.e04 * b.e234 - a.e12 * b.e013 - a.e24 * b.e034, a.e14 * b.e012 + a.e23 * b.e034 + a.e01 * b.e124 - a.e12 * b.e014 - a.e34 * b.e023 - a.e03 * b.e234, a.e14 * b.e013 + a.e24 * b.e023 + a.e01 * b.e134 + a.e02 * b.e234 - a.e13 * b.e014 - a.e23 * b.e024, a.e34 * b.e124 + a.e14 * b.e234 - a.e24 * b.e134, a.e23 * b.e134 - a.e34 * b.e123 - a.e13 * b.e234, a.e24 * b.e123 + a.e12 * b.e234 - a.e23 * b.e124, a.e13 * b.e124 - a.e14 * b.e123 - a.e12 * b.e134, a.e34 * b.e012 + a.e23 * b.e014 + a.e14 * b.e023 + a.e12 * b.e034 + a.e03 * b.e124 + a.e01 * b.e234 - a.e24 * b.e013 - a.e13 * b.e024 - a.e04 * b.e123 - a.e02 * b.e134);
 }
 
-// gp_plane_point = gp(a, b)
+// gp_plane_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 34 mul, 20 add, 6 neg
@@ -613,7 +613,7 @@ pga4d_motor pga4d_gp_plane_point(pga4d_plane a, pga4d_point b)
     return pga4d_motor(0.0lf, -(a.e23 * b.e0123 + a.e24 * b.e0124 + a.e34 * b.e0134), a.e13 * b.e0123 + a.e14 * b.e0124 - a.e34 * b.e0234, a.e14 * b.e0134 + a.e24 * b.e0234 - a.e12 * b.e0123, -(a.e12 * b.e0124 + a.e13 * b.e0134 + a.e23 * b.e0234), -(a.e34 * b.e1234), a.e24 * b.e1234, -(a.e23 * b.e1234), -(a.e14 * b.e1234), a.e13 * b.e1234, -(a.e12 * b.e1234), a.e34 * b.e0124 + a.e14 * b.e0234 - a.e24 * b.e0134 - a.e04 * b.e1234, a.e23 * b.e0134 + a.e03 * b.e1234 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e24 * b.e0123 + a.e12 * b.e0234 - a.e23 * b.e0124 - a.e02 * b.e1234, a.e13 * b.e0124 + a.e01 * b.e1234 - a.e14 * b.e0123 - a.e12 * b.e0134, 0.0lf);
 }
 
-// gp_plane_direction = gp(a, b)
+// gp_plane_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 24 mul, 16 add, 2 neg
@@ -622,7 +622,7 @@ pga4d_motor pga4d_gp_plane_direction(pga4d_plane a, pga4d_direction b)
     return pga4d_motor(0.0lf, -(a.e23 * b.e0123 + a.e24 * b.e0124 + a.e34 * b.e0134), a.e13 * b.e0123 + a.e14 * b.e0124 - a.e34 * b.e0234, a.e14 * b.e0134 + a.e24 * b.e0234 - a.e12 * b.e0123, -(a.e12 * b.e0124 + a.e13 * b.e0134 + a.e23 * b.e0234), 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.e34 * b.e0124 + a.e14 * b.e0234 - a.e24 * b.e0134, a.e23 * b.e0134 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e24 * b.e0123 + a.e12 * b.e0234 - a.e23 * b.e0124, a.e13 * b.e0124 - a.e14 * b.e0123 - a.e12 * b.e0134, 0.0lf);
 }
 
-// gp_plane_rotor = gp(a, b)
+// gp_plane_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 80 mul, 64 add, 1 neg
@@ -631,7 +631,7 @@ pga4d_motor pga4d_gp_plane_rotor(pga4d_plane a, pga4d_rotor b)
     return pga4d_motor(-(a.e12 * b.e12 + a.e13 * b.e13 + a.e14 * b.e14 + a.e23 * b.e23 + a.e24 * b.e24 + a.e34 * b.e34), a.e01 * b.s - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14, a.e02 * b.s + a.e01 * b.e12 - a.e03 * b.e23 - a.e04 * b.e24, a.e03 * b.s + a.e01 * b.e13 + a.e02 * b.e23 - a.e04 * b.e34, a.e04 * b.s + a.e01 * b.e14 + a.e02 * b.e24 + a.e03 * b.e34, a.e12 * b.s + a.e23 * b.e13 + a.e24 * b.e14 - a.e13 * b.e23 - a.e14 * b.e24 - a.e34 * b.e1234, a.e13 * b.s + a.e34 * b.e14 + a.e12 * b.e23 + a.e24 * b.e1234 - a.e23 * b.e12 - a.e14 * b.e34, a.e14 * b.s + a.e12 * b.e24 + a.e13 * b.e34 - a.e24 * b.e12 - a.e34 * b.e13 - a.e23 * b.e1234, a.e23 * b.s + a.e13 * b.e12 + a.e34 * b.e24 - a.e12 * b.e13 - a.e24 * b.e34 - a.e14 * b.e1234, a.e24 * b.s + a.e14 * b.e12 + a.e23 * b.e34 + a.e13 * b.e1234 - a.e12 * b.e14 - a.e34 * b.e23, a.e34 * b.s + a.e14 * b.e13 + a.e24 * b.e23 - a.e13 * b.e14 - a.e23 * b.e24 - a.e12 * b.e1234, a.e03 * b.e12 + a.e01 * b.e23 - a.e02 * b.e13 - a.e04 * b.e1234, a.e04 * b.e12 + a.e01 * b.e24 + a.e03 * b.e1234 - a.e02 * b.e14, a.e04 * b.e13 + a.e01 * b.e34 - a.e03 * b.e14 - a.e02 * b.e1234, a.e04 * b.e23 + a.e02 * b.e34 + a.e01 * b.e1234 - a.e03 * b.e24, a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// gp_plane_translator = gp(a, b)
+// gp_plane_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 34 mul, 20 add
@@ -640,7 +640,7 @@ pga4d_motor pga4d_gp_plane_translator(pga4d_plane a, pga4d_translator b)
     return pga4d_motor(0.0lf, a.e01 * b.s + a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04, a.e02 * b.s + a.e23 * b.e03 + a.e24 * b.e04 - a.e12 * b.e01, a.e03 * b.s + a.e34 * b.e04 - a.e13 * b.e01 - a.e23 * b.e02, a.e04 * b.s - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03, a.e12 * b.s, a.e13 * b.s, a.e14 * b.s, a.e23 * b.s, a.e24 * b.s, a.e34 * b.s, a.e23 * b.e01 + a.e12 * b.e03 - a.e13 * b.e02, a.e24 * b.e01 + a.e12 * b.e04 - a.e14 * b.e02, a.e34 * b.e01 + a.e13 * b.e04 - a.e14 * b.e03, a.e34 * b.e02 + a.e23 * b.e04 - a.e24 * b.e03, 0.0lf);
 }
 
-// gp_plane_motor = gp(a, b)
+// gp_plane_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 128 mul, 112 add, 1 neg
@@ -649,7 +649,7 @@ pga4d_motor pga4d_gp_plane_motor(pga4d_plane a, pga4d_motor b)
     return pga4d_motor(-(a.e12 * b.e12 + a.e13 * b.e13 + a.e14 * b.e14 + a.e23 * b.e23 + a.e24 * b.e24 + a.e34 * b.e34), a.e01 * b.s + a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04 - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14 - a.e23 * b.e0123 - a.e24 * b.e0124 - a.e34 * b.e0134, a.e02 * b.s + a.e23 * b.e03 + a.e24 * b.e04 + a.e01 * b.e12 + a.e13 * b.e0123 + a.e14 * b.e0124 - a.e12 * b.e01 - a.e03 * b.e23 - a.e04 * b.e24 - a.e34 * b.e0234, a.e03 * b.s + a.e34 * b.e04 + a.e01 * b.e13 + a.e02 * b.e23 + a.e14 * b.e0134 + a.e24 * b.e0234 - a.e13 * b.e01 - a.e23 * b.e02 - a.e04 * b.e34 - a.e12 * b.e0123, a.e04 * b.s + a.e01 * b.e14 + a.e02 * b.e24 + a.e03 * b.e34 - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03 - a.e12 * b.e0124 - a.e13 * b.e0134 - a.e23 * b.e0234, a.e12 * b.s + a.e23 * b.e13 + a.e24 * b.e14 - a.e13 * b.e23 - a.e14 * b.e24 - a.e34 * b.e1234, a.e13 * b.s + a.e34 * b.e14 + a.e12 * b.e23 + a.e24 * b.e1234 - a.e23 * b.e12 - a.e14 * b.e34, a.e14 * b.s + a.e12 * b.e24 + a.e13 * b.e34 - a.e24 * b.e12 - a.e34 * b.e13 - a.e23 * b.e1234, a.e23 * b.s + a.e13 * b.e12 + a.e34 * b.e24 - a.e12 * b.e13 - a.e24 * b.e34 - a.e14 * b.e1234, a.e24 * b.s + a.e14 * b.e12 + a.e23 * b.e34 + a.e13 * b.e1234 - a.e12 * b.e14 - a.e34 * b.e23, a.e34 * b.s + a.e14 * b.e13 + a.e24 * b.e23 - a.e13 * b.e14 - a.e23 * b.e24 - a.e12 * b.e1234, a.e23 * b.e01 + a.e12 * b.e03 + a.e03 * b.e12 + a.e01 * b.e23 + a.e34 * b.e0124 + a.e14 * b.e0234 - a.e13 * b.e02 - a.e02 * b.e13 - a.e24 * b.e0134 - a.e04 * b.e1234, a.e24 * b.e01 + a.e12 * b.e04 + a.e04 * b.e12 + a.e01 * b.e24 + a.e23 * b.e0134 + a.e03 * b.e1234 - a.e14 * b.e02 - a.e02 * b.e14 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e34 * b.e01 + a.e13 * b.e04 + a.e04 * b.e13 + a.e01 * b.e34 + a.e24 * b.e0123 + a.e12 * b.e0234 - a.e14 * b.e03 - a.e03 * b.e14 - a.e23 * b.e0124 - a.e02 * b.e1234, a.e34 * b.e02 + a.e23 * b.e04 + a.e04 * b.e23 + a.e02 * b.e34 + a.e13 * b.e0124 + a.e01 * b.e1234 - a.e24 * b.e03 - a.e03 * b.e24 - a.e14 * b.e0123 - a.e12 * b.e0134, a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// gp_line_hyperplane = gp(a, b)
+// gp_line_hyperplane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 44 mul, 29 add, 2 neg
@@ -658,7 +658,7 @@ pga4d_motor pga4d_gp_line_hyperplane(pga4d_line a, pga4d_hyperplane b)
     return pga4d_motor(0.0lf, a.e012 * b.e2 + a.e013 * b.e3 + a.e014 * b.e4, a.e023 * b.e3 + a.e024 * b.e4 - a.e012 * b.e1, a.e034 * b.e4 - a.e013 * b.e1 - a.e023 * b.e2, -(a.e014 * b.e1 + a.e024 * b.e2 + a.e034 * b.e3), a.e123 * b.e3 + a.e124 * b.e4, a.e134 * b.e4 - a.e123 * b.e2, -(a.e124 * b.e2 + a.e134 * b.e3), a.e123 * b.e1 + a.e234 * b.e4, a.e124 * b.e1 - a.e234 * b.e3, a.e134 * b.e1 + a.e234 * b.e2, a.e023 * b.e1 + a.e012 * b.e3 - a.e123 * b.e0 - a.e013 * b.e2, a.e024 * b.e1 + a.e012 * b.e4 - a.e124 * b.e0 - a.e014 * b.e2, a.e034 * b.e1 + a.e013 * b.e4 - a.e134 * b.e0 - a.e014 * b.e3, a.e034 * b.e2 + a.e023 * b.e4 - a.e234 * b.e0 - a.e024 * b.e3, a.e134 * b.e2 + a.e123 * b.e4 - a.e234 * b.e1 - a.e124 * b.e3);
 }
 
-// gp_line_plane = gp(a, b)
+// gp_line_plane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 76 mul, 60 add, 3 neg
@@ -667,7 +667,7 @@ pga4d_flector pga4d_gp_line_plane(pga4d_line a, pga4d_plane b)
     return pga4d_flector(-(a.e012 * b.e12 + a.e013 * b.e13 + a.e014 * b.e14 + a.e023 * b.e23 + a.e024 * b.e24 + a.e034 * b.e34), -(a.e123 * b.e23 + a.e124 * b.e24 + a.e134 * b.e34), a.e123 * b.e13 + a.e124 * b.e14 - a.e234 * b.e34, a.e134 * b.e14 + a.e234 * b.e24 - a.e123 * b.e12, -(a.e124 * b.e12 + a.e134 * b.e13 + a.e234 * b.e23), a.e023 * b.e13 + a.e024 * b.e14 - a.e123 * b.e03 - a.e124 * b.e04 - a.e013 * b.e23 - a.e014 * b.e24, a.e123 * b.e02 + a.e034 * b.e14 + a.e012 * b.e23 - a.e134 * b.e04 - a.e023 * b.e12 - a.e014 * b.e34, a.e124 * b.e02 + a.e134 * b.e03 + a.e012 * b.e24 + a.e013 * b.e34 - a.e024 * b.e12 - a.e034 * b.e13, a.e013 * b.e12 + a.e034 * b.e24 - a.e123 * b.e01 - a.e234 * b.e04 - a.e012 * b.e13 - a.e024 * b.e34, a.e234 * b.e03 + a.e014 * b.e12 + a.e023 * b.e34 - a.e124 * b.e01 - a.e012 * b.e14 - a.e034 * b.e23, a.e014 * b.e13 + a.e024 * b.e23 - a.e134 * b.e01 - a.e234 * b.e02 - a.e013 * b.e14 - a.e023 * b.e24, a.e134 * b.e24 - a.e234 * b.e14 - a.e124 * b.e34, a.e234 * b.e13 + a.e123 * b.e34 - a.e134 * b.e23, a.e124 * b.e23 - a.e234 * b.e12 - a.e123 * b.e24, a.e134 * b.e12 + a.e123 * b.e14 - a.e124 * b.e13, a.e234 * b.e01 + a.e124 * b.e03 + a.e034 * b.e12 + a.e023 * b.e14 + a.e014 * b.e23 + a.e012 * b.e34 - a.e134 * b.e02 - a.e123 * b.e04 - a.e024 * b.e13 - a.e013 * b.e24);
 }
 
-// gp_line_line = gp(a, b)
+// gp_line_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 64 mul, 49 add, 1 neg
@@ -676,7 +676,7 @@ pga4d_motor pga4d_gp_line_line(pga4d_line a, pga4d_line b)
     return pga4d_motor(-(a.e123 * b.e123 + a.e124 * b.e124 + a.e134 * b.e134 + a.e234 * b.e234), a.e123 * b.e023 + a.e124 * b.e024 + a.e134 * b.e034 - a.e023 * b.e123 - a.e024 * b.e124 - a.e034 * b.e134, a.e234 * b.e034 + a.e013 * b.e123 + a.e014 * b.e124 - a.e123 * b.e013 - a.e124 * b.e014 - a.e034 * b.e234, a.e123 * b.e012 + a.e014 * b.e134 + a.e024 * b.e234 - a.e134 * b.e014 - a.e234 * b.e024 - a.e012 * b.e123, a.e124 * b.e012 + a.e134 * b.e013 + a.e234 * b.e023 - a.e012 * b.e124 - a.e013 * b.e134 - a.e023 * b.e234, a.e234 * b.e134 - a.e134 * b.e234, a.e124 * b.e234 - a.e234 * b.e124, a.e234 * b.e123 - a.e123 * b.e234, a.e134 * b.e124 - a.e124 * b.e134, a.e123 * b.e134 - a.e134 * b.e123, a.e124 * b.e123 - a.e123 * b.e124, a.e234 * b.e014 + a.e124 * b.e034 + a.e034 * b.e124 + a.e014 * b.e234 - a.e134 * b.e024 - a.e024 * b.e134, a.e134 * b.e023 + a.e023 * b.e134 - a.e234 * b.e013 - a.e123 * b.e034 - a.e034 * b.e123 - a.e013 * b.e234, a.e234 * b.e012 + a.e123 * b.e024 + a.e024 * b.e123 + a.e012 * b.e234 - a.e124 * b.e023 - a.e023 * b.e124, a.e124 * b.e013 + a.e013 * b.e124 - a.e134 * b.e012 - a.e123 * b.e014 - a.e014 * b.e123 - a.e012 * b.e134, 0.0lf);
 }
 
-// gp_line_point = gp(a, b)
+// gp_line_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 26 mul, 15 add, 2 neg
@@ -685,7 +685,7 @@ pga4d_flector pga4d_gp_line_point(pga4d_line a, pga4d_point b)
     return pga4d_flector(a.e123 * b.e0123 + a.e124 * b.e0124 + a.e134 * b.e0134 + a.e234 * b.e0234, a.e234 * b.e1234, -(a.e134 * b.e1234), a.e124 * b.e1234, -(a.e123 * b.e1234), a.e134 * b.e0234 - a.e234 * b.e0134 - a.e034 * b.e1234, a.e234 * b.e0124 + a.e024 * b.e1234 - a.e124 * b.e0234, a.e123 * b.e0234 - a.e234 * b.e0123 - a.e023 * b.e1234, a.e124 * b.e0134 - a.e134 * b.e0124 - a.e014 * b.e1234, a.e134 * b.e0123 + a.e013 * b.e1234 - a.e123 * b.e0134, a.e123 * b.e0124 - a.e124 * b.e0123 - a.e012 * b.e1234, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf);
 }
 
-// gp_line_direction = gp(a, b)
+// gp_line_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 9 add
@@ -694,7 +694,7 @@ pga4d_flector pga4d_gp_line_direction(pga4d_line a, pga4d_direction b)
     return pga4d_flector(a.e123 * b.e0123 + a.e124 * b.e0124 + a.e134 * b.e0134 + a.e234 * b.e0234, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.e134 * b.e0234 - a.e234 * b.e0134, a.e234 * b.e0124 - a.e124 * b.e0234, a.e123 * b.e0234 - a.e234 * b.e0123, a.e124 * b.e0134 - a.e134 * b.e0124, a.e134 * b.e0123 - a.e123 * b.e0134, a.e123 * b.e0124 - a.e124 * b.e0123, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf);
 }
 
-// gp_line_rotor = gp(a, b)
+// gp_line_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 80 mul, 64 add, 2 neg
@@ -703,7 +703,7 @@ pga4d_flector pga4d_gp_line_rotor(pga4d_line a, pga4d_rotor b)
     return pga4d_flector(-(a.e012 * b.e12 + a.e013 * b.e13 + a.e014 * b.e14 + a.e023 * b.e23 + a.e024 * b.e24 + a.e034 * b.e34), a.e234 * b.e1234 - a.e123 * b.e23 - a.e124 * b.e24 - a.e134 * b.e34, a.e123 * b.e13 + a.e124 * b.e14 - a.e234 * b.e34 - a.e134 * b.e1234, a.e134 * b.e14 + a.e234 * b.e24 + a.e124 * b.e1234 - a.e123 * b.e12, -(a.e124 * b.e12 + a.e134 * b.e13 + a.e234 * b.e23 + a.e123 * b.e1234), a.e012 * b.s + a.e023 * b.e13 + a.e024 * b.e14 - a.e013 * b.e23 - a.e014 * b.e24 - a.e034 * b.e1234, a.e013 * b.s + a.e034 * b.e14 + a.e012 * b.e23 + a.e024 * b.e1234 - a.e023 * b.e12 - a.e014 * b.e34, a.e014 * b.s + a.e012 * b.e24 + a.e013 * b.e34 - a.e024 * b.e12 - a.e034 * b.e13 - a.e023 * b.e1234, a.e023 * b.s + a.e013 * b.e12 + a.e034 * b.e24 - a.e012 * b.e13 - a.e024 * b.e34 - a.e014 * b.e1234, a.e024 * b.s + a.e014 * b.e12 + a.e023 * b.e34 + a.e013 * b.e1234 - a.e012 * b.e14 - a.e034 * b.e23, a.e034 * b.s + a.e014 * b.e13 + a.e024 * b.e23 - a.e013 * b.e14 - a.e023 * b.e24 - a.e012 * b.e1234, a.e123 * b.s + a.e134 * b.e24 - a.e234 * b.e14 - a.e124 * b.e34, a.e124 * b.s + a.e234 * b.e13 + a.e123 * b.e34 - a.e134 * b.e23, a.e134 * b.s + a.e124 * b.e23 - a.e234 * b.e12 - a.e123 * b.e24, a.e234 * b.s + a.e134 * b.e12 + a.e123 * b.e14 - a.e124 * b.e13, a.e034 * b.e12 + a.e023 * b.e14 + a.e014 * b.e23 + a.e012 * b.e34 - a.e024 * b.e13 - a.e013 * b.e24);
 }
 
-// gp_line_translator = gp(a, b)
+// gp_line_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 26 mul, 15 add
@@ -712,7 +712,7 @@ pga4d_flector pga4d_gp_line_translator(pga4d_line a, pga4d_translator b)
     return pga4d_flector(0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.e012 * b.s - a.e123 * b.e03 - a.e124 * b.e04, a.e013 * b.s + a.e123 * b.e02 - a.e134 * b.e04, a.e014 * b.s + a.e124 * b.e02 + a.e134 * b.e03, a.e023 * b.s - a.e123 * b.e01 - a.e234 * b.e04, a.e024 * b.s + a.e234 * b.e03 - a.e124 * b.e01, a.e034 * b.s - a.e134 * b.e01 - a.e234 * b.e02, a.e123 * b.s, a.e124 * b.s, a.e134 * b.s, a.e234 * b.s, a.e234 * b.e01 + a.e124 * b.e03 - a.e134 * b.e02 - a.e123 * b.e04);
 }
 
-// gp_line_motor = gp(a, b)
+// gp_line_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 112 mul, 96 add, 1 neg
@@ -721,7 +721,7 @@ pga4d_flector pga4d_gp_line_motor(pga4d_line a, pga4d_motor b)
     return pga4d_flector(a.e123 * b.e0123 + a.e124 * b.e0124 + a.e134 * b.e0134 + a.e234 * b.e0234 - a.e012 * b.e12 - a.e013 * b.e13 - a.e014 * b.e14 - a.e023 * b.e23 - a.e024 * b.e24 - a.e034 * b.e34, a.e234 * b.e1234 - a.e123 * b.e23 - a.e124 * b.e24 - a.e134 * b.e34, a.e123 * b.e13 + a.e124 * b.e14 - a.e234 * b.e34 - a.e134 * b.e1234, a.e134 * b.e14 + a.e234 * b.e24 + a.e124 * b.e1234 - a.e123 * b.e12, -(a.e124 * b.e12 + a.e134 * b.e13 + a.e234 * b.e23 + a.e123 * b.e1234), a.e012 * b.s + a.e023 * b.e13 + a.e024 * b.e14 + a.e134 * b.e0234 - a.e123 * b.e03 - a.e124 * b.e04 - a.e013 * b.e23 - a.e014 * b.e24 - a.e234 * b.e0134 - a.e034 * b.e1234, a.e013 * b.s + a.e123 * b.e02 + a.e034 * b.e14 + a.e012 * b.e23 + a.e234 * b.e0124 + a.e024 * b.e1234 - a.e134 * b.e04 - a.e023 * b.e12 - a.e014 * b.e34 - a.e124 * b.e0234, a.e014 * b.s + a.e124 * b.e02 + a.e134 * b.e03 + a.e012 * b.e24 + a.e013 * b.e34 + a.e123 * b.e0234 - a.e024 * b.e12 - a.e034 * b.e13 - a.e234 * b.e0123 - a.e023 * b.e1234, a.e023 * b.s + a.e013 * b.e12 + a.e034 * b.e24 + a.e124 * b.e0134 - a.e123 * b.e01 - a.e234 * b.e04 - a.e012 * b.e13 - a.e024 * b.e34 - a.e134 * b.e0124 - a.e014 * b.e1234, a.e024 * b.s + a.e234 * b.e03 + a.e014 * b.e12 + a.e023 * b.e34 + a.e134 * b.e0123 + a.e013 * b.e1234 - a.e124 * b.e01 - a.e012 * b.e14 - a.e034 * b.e23 - a.e123 * b.e0134, a.e034 * b.s + a.e014 * b.e13 + a.e024 * b.e23 + a.e123 * b.e0124 - a.e134 * b.e01 - a.e234 * b.e02 - a.e013 * b.e14 - a.e023 * b.e24 - a.e124 * b.e0123 - a.e012 * b.e1234, a.e123 * b.s + a.e134 * b.e24 - a.e234 * b.e14 - a.e124 * b.e34, a.e124 * b.s + a.e234 * b.e13 + a.e123 * b.e34 - a.e134 * b.e23, a.e134 * b.s + a.e124 * b.e23 - a.e234 * b.e12 - a.e123 * b.e24, a.e234 * b.s + a.e134 * b.e12 + a.e123 * b.e14 - a.e124 * b.e13, a.e234 * b.e01 + a.e124 * b.e03 + a.e034 * b.e12 + a.e023 * b.e14 + a.e014 * b.e23 + a.e012 * b.e34 - a.e134 * b.e02 - a.e123 * b.e04 - a.e024 * b.e13 - a.e013 * b.e24);
 }
 
-// gp_point_hyperplane = gp(a, b)
+// gp_point_hyperplane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 21 mul, 10 add, 3 neg
@@ -730,7 +730,7 @@ pga4d_flector pga4d_gp_point_hyperplane(pga4d_point a, pga4d_hyperplane b)
     return pga4d_flector(0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.e0123 * b.e3 + a.e0124 * b.e4, a.e0134 * b.e4 - a.e0123 * b.e2, -(a.e0124 * b.e2 + a.e0134 * b.e3), a.e0123 * b.e1 + a.e0234 * b.e4, a.e0124 * b.e1 - a.e0234 * b.e3, a.e0134 * b.e1 + a.e0234 * b.e2, a.e1234 * b.e4, -(a.e1234 * b.e3), a.e1234 * b.e2, -(a.e1234 * b.e1), a.e1234 * b.e0 + a.e0134 * b.e2 + a.e0123 * b.e4 - a.e0234 * b.e1 - a.e0124 * b.e3);
 }
 
-// gp_point_plane = gp(a, b)
+// gp_point_plane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 34 mul, 20 add, 6 neg
@@ -739,7 +739,7 @@ pga4d_motor pga4d_gp_point_plane(pga4d_point a, pga4d_plane b)
     return pga4d_motor(0.0lf, -(a.e0123 * b.e23 + a.e0124 * b.e24 + a.e0134 * b.e34), a.e0123 * b.e13 + a.e0124 * b.e14 - a.e0234 * b.e34, a.e0134 * b.e14 + a.e0234 * b.e24 - a.e0123 * b.e12, -(a.e0124 * b.e12 + a.e0134 * b.e13 + a.e0234 * b.e23), -(a.e1234 * b.e34), a.e1234 * b.e24, -(a.e1234 * b.e23), -(a.e1234 * b.e14), a.e1234 * b.e13, -(a.e1234 * b.e12), a.e1234 * b.e04 + a.e0134 * b.e24 - a.e0234 * b.e14 - a.e0124 * b.e34, a.e0234 * b.e13 + a.e0123 * b.e34 - a.e1234 * b.e03 - a.e0134 * b.e23, a.e1234 * b.e02 + a.e0124 * b.e23 - a.e0234 * b.e12 - a.e0123 * b.e24, a.e0134 * b.e12 + a.e0123 * b.e14 - a.e1234 * b.e01 - a.e0124 * b.e13, 0.0lf);
 }
 
-// gp_point_line = gp(a, b)
+// gp_point_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 26 mul, 15 add, 3 neg
@@ -748,7 +748,7 @@ pga4d_flector pga4d_gp_point_line(pga4d_point a, pga4d_line b)
     return pga4d_flector(-(a.e0123 * b.e123 + a.e0124 * b.e124 + a.e0134 * b.e134 + a.e0234 * b.e234), -(a.e1234 * b.e234), a.e1234 * b.e134, -(a.e1234 * b.e124), a.e1234 * b.e123, a.e0234 * b.e134 - a.e1234 * b.e034 - a.e0134 * b.e234, a.e1234 * b.e024 + a.e0124 * b.e234 - a.e0234 * b.e124, a.e0234 * b.e123 - a.e1234 * b.e023 - a.e0123 * b.e234, a.e0134 * b.e124 - a.e1234 * b.e014 - a.e0124 * b.e134, a.e1234 * b.e013 + a.e0123 * b.e134 - a.e0134 * b.e123, a.e0124 * b.e123 - a.e1234 * b.e012 - a.e0123 * b.e124, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf);
 }
 
-// gp_point_point = gp(a, b)
+// gp_point_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 9 mul, 4 add
@@ -757,7 +757,7 @@ pga4d_translator pga4d_gp_point_point(pga4d_point a, pga4d_point b)
     return pga4d_translator(a.e1234 * b.e1234, a.e0234 * b.e1234 - a.e1234 * b.e0234, a.e1234 * b.e0134 - a.e0134 * b.e1234, a.e0124 * b.e1234 - a.e1234 * b.e0124, a.e1234 * b.e0123 - a.e0123 * b.e1234);
 }
 
-// gp_point_direction = gp(a, b)
+// gp_point_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 neg
@@ -766,7 +766,7 @@ pga4d_translator pga4d_gp_point_direction(pga4d_point a, pga4d_direction b)
     return pga4d_translator(0.0lf, -(a.e1234 * b.e0234), a.e1234 * b.e0134, -(a.e1234 * b.e0124), a.e1234 * b.e0123);
 }
 
-// gp_point_rotor = gp(a, b)
+// gp_point_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 40 mul, 24 add, 5 neg
@@ -775,7 +775,7 @@ pga4d_motor pga4d_gp_point_rotor(pga4d_point a, pga4d_rotor b)
     return pga4d_motor(a.e1234 * b.e1234, a.e0234 * b.e1234 - a.e0123 * b.e23 - a.e0124 * b.e24 - a.e0134 * b.e34, a.e0123 * b.e13 + a.e0124 * b.e14 - a.e0234 * b.e34 - a.e0134 * b.e1234, a.e0134 * b.e14 + a.e0234 * b.e24 + a.e0124 * b.e1234 - a.e0123 * b.e12, -(a.e0124 * b.e12 + a.e0134 * b.e13 + a.e0234 * b.e23 + a.e0123 * b.e1234), -(a.e1234 * b.e34), a.e1234 * b.e24, -(a.e1234 * b.e23), -(a.e1234 * b.e14), a.e1234 * b.e13, -(a.e1234 * b.e12), a.e0123 * b.s + a.e0134 * b.e24 - a.e0234 * b.e14 - a.e0124 * b.e34, a.e0124 * b.s + a.e0234 * b.e13 + a.e0123 * b.e34 - a.e0134 * b.e23, a.e0134 * b.s + a.e0124 * b.e23 - a.e0234 * b.e12 - a.e0123 * b.e24, a.e0234 * b.s + a.e0134 * b.e12 + a.e0123 * b.e14 - a.e0124 * b.e13, a.e1234 * b.s);
 }
 
-// gp_point_translator = gp(a, b)
+// gp_point_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 9 mul, 4 add
@@ -784,7 +784,7 @@ pga4d_point pga4d_gp_point_translator(pga4d_point a, pga4d_translator b)
     return pga4d_point(a.e0123 * b.s + a.e1234 * b.e04, a.e0124 * b.s - a.e1234 * b.e03, a.e0134 * b.s + a.e1234 * b.e02, a.e0234 * b.s - a.e1234 * b.e01, a.e1234 * b.s);
 }
 
-// gp_point_motor = gp(a, b)
+// gp_point_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 48 mul, 32 add, 4 neg
@@ -793,7 +793,7 @@ pga4d_motor pga4d_gp_point_motor(pga4d_point a, pga4d_motor b)
     return pga4d_motor(a.e1234 * b.e1234, a.e0234 * b.e1234 - a.e0123 * b.e23 - a.e0124 * b.e24 - a.e0134 * b.e34 - a.e1234 * b.e0234, a.e0123 * b.e13 + a.e0124 * b.e14 + a.e1234 * b.e0134 - a.e0234 * b.e34 - a.e0134 * b.e1234, a.e0134 * b.e14 + a.e0234 * b.e24 + a.e0124 * b.e1234 - a.e0123 * b.e12 - a.e1234 * b.e0124, a.e1234 * b.e0123 - a.e0124 * b.e12 - a.e0134 * b.e13 - a.e0234 * b.e23 - a.e0123 * b.e1234, -(a.e1234 * b.e34), a.e1234 * b.e24, -(a.e1234 * b.e23), -(a.e1234 * b.e14), a.e1234 * b.e13, -(a.e1234 * b.e12), a.e0123 * b.s + a.e1234 * b.e04 + a.e0134 * b.e24 - a.e0234 * b.e14 - a.e0124 * b.e34, a.e0124 * b.s + a.e0234 * b.e13 + a.e0123 * b.e34 - a.e1234 * b.e03 - a.e0134 * b.e23, a.e0134 * b.s + a.e1234 * b.e02 + a.e0124 * b.e23 - a.e0234 * b.e12 - a.e0123 * b.e24, a.e0234 * b.s + a.e0134 * b.e12 + a.e0123 * b.e14 - a.e1234 * b.e01 - a.e0124 * b.e13, a.e1234 * b.s);
 }
 
-// gp_direction_hyperplane = gp(a, b)
+// gp_direction_hyperplane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 9 add, 1 neg
@@ -802,7 +802,7 @@ pga4d_flector pga4d_gp_direction_hyperplane(pga4d_direction a, pga4d_hyperplane 
     return pga4d_flector(0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.e0123 * b.e3 + a.e0124 * b.e4, a.e0134 * b.e4 - a.e0123 * b.e2, -(a.e0124 * b.e2 + a.e0134 * b.e3), a.e0123 * b.e1 + a.e0234 * b.e4, a.e0124 * b.e1 - a.e0234 * b.e3, a.e0134 * b.e1 + a.e0234 * b.e2, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.e0134 * b.e2 + a.e0123 * b.e4 - a.e0234 * b.e1 - a.e0124 * b.e3);
 }
 
-// gp_direction_plane = gp(a, b)
+// gp_direction_plane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 24 mul, 16 add, 2 neg
@@ -811,7 +811,7 @@ pga4d_motor pga4d_gp_direction_plane(pga4d_direction a, pga4d_plane b)
     return pga4d_motor(0.0lf, -(a.e0123 * b.e23 + a.e0124 * b.e24 + a.e0134 * b.e34), a.e0123 * b.e13 + a.e0124 * b.e14 - a.e0234 * b.e34, a.e0134 * b.e14 + a.e0234 * b.e24 - a.e0123 * b.e12, -(a.e0124 * b.e12 + a.e0134 * b.e13 + a.e0234 * b.e23), 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.e0134 * b.e24 - a.e0234 * b.e14 - a.e0124 * b.e34, a.e0234 * b.e13 + a.e0123 * b.e34 - a.e0134 * b.e23, a.e0124 * b.e23 - a.e0234 * b.e12 - a.e0123 * b.e24, a.e0134 * b.e12 + a.e0123 * b.e14 - a.e0124 * b.e13, 0.0lf);
 }
 
-// gp_direction_line = gp(a, b)
+// gp_direction_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 9 add, 1 neg
@@ -820,7 +820,7 @@ pga4d_flector pga4d_gp_direction_line(pga4d_direction a, pga4d_line b)
     return pga4d_flector(-(a.e0123 * b.e123 + a.e0124 * b.e124 + a.e0134 * b.e134 + a.e0234 * b.e234), 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.e0234 * b.e134 - a.e0134 * b.e234, a.e0124 * b.e234 - a.e0234 * b.e124, a.e0234 * b.e123 - a.e0123 * b.e234, a.e0134 * b.e124 - a.e0124 * b.e134, a.e0123 * b.e134 - a.e0134 * b.e123, a.e0124 * b.e123 - a.e0123 * b.e124, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf);
 }
 
-// gp_direction_point = gp(a, b)
+// gp_direction_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 neg
@@ -829,7 +829,7 @@ pga4d_translator pga4d_gp_direction_point(pga4d_direction a, pga4d_point b)
     return pga4d_translator(0.0lf, a.e0234 * b.e1234, -(a.e0134 * b.e1234), a.e0124 * b.e1234, -(a.e0123 * b.e1234));
 }
 
-// gp_direction_rotor = gp(a, b)
+// gp_direction_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 32 mul, 24 add, 1 neg
@@ -838,7 +838,7 @@ pga4d_motor pga4d_gp_direction_rotor(pga4d_direction a, pga4d_rotor b)
     return pga4d_motor(0.0lf, a.e0234 * b.e1234 - a.e0123 * b.e23 - a.e0124 * b.e24 - a.e0134 * b.e34, a.e0123 * b.e13 + a.e0124 * b.e14 - a.e0234 * b.e34 - a.e0134 * b.e1234, a.e0134 * b.e14 + a.e0234 * b.e24 + a.e0124 * b.e1234 - a.e0123 * b.e12, -(a.e0124 * b.e12 + a.e0134 * b.e13 + a.e0234 * b.e23 + a.e0123 * b.e1234), 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.e0123 * b.s + a.e0134 * b.e24 - a.e0234 * b.e14 - a.e0124 * b.e34, a.e0124 * b.s + a.e0234 * b.e13 + a.e0123 * b.e34 - a.e0134 * b.e23, a.e0134 * b.s + a.e0124 * b.e23 - a.e0234 * b.e12 - a.e0123 * b.e24, a.e0234 * b.s + a.e0134 * b.e12 + a.e0123 * b.e14 - a.e0124 * b.e13, 0.0lf);
 }
 
-// gp_direction_translator = gp(a, b)
+// gp_direction_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -847,7 +847,7 @@ pga4d_direction pga4d_gp_direction_translator(pga4d_direction a, pga4d_translato
     return pga4d_direction(a.e0123 * b.s, a.e0124 * b.s, a.e0134 * b.s, a.e0234 * b.s);
 }
 
-// gp_direction_motor = gp(a, b)
+// gp_direction_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 32 mul, 24 add, 1 neg
@@ -856,7 +856,7 @@ pga4d_motor pga4d_gp_direction_motor(pga4d_direction a, pga4d_motor b)
     return pga4d_motor(0.0lf, a.e0234 * b.e1234 - a.e0123 * b.e23 - a.e0124 * b.e24 - a.e0134 * b.e34, a.e0123 * b.e13 + a.e0124 * b.e14 - a.e0234 * b.e34 - a.e0134 * b.e1234, a.e0134 * b.e14 + a.e0234 * b.e24 + a.e0124 * b.e1234 - a.e0123 * b.e12, -(a.e0124 * b.e12 + a.e0134 * b.e13 + a.e0234 * b.e23 + a.e0123 * b.e1234), 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.e0123 * b.s + a.e0134 * b.e24 - a.e0234 * b.e14 - a.e0124 * b.e34, a.e0124 * b.s + a.e0234 * b.e13 + a.e0123 * b.e34 - a.e0134 * b.e23, a.e0134 * b.s + a.e0124 * b.e23 - a.e0234 * b.e12 - a.e0123 * b.e24, a.e0234 * b.s + a.e0134 * b.e12 + a.e0123 * b.e14 - a.e0124 * b.e13, 0.0lf);
 }
 
-// gp_rotor_hyperplane = gp(a, b)
+// gp_rotor_hyperplane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 40 mul, 24 add
@@ -865,7 +865,7 @@ pga4d_flector pga4d_gp_rotor_hyperplane(pga4d_rotor a, pga4d_hyperplane b)
     return pga4d_flector(a.s * b.e0, a.s * b.e1 + a.e12 * b.e2 + a.e13 * b.e3 + a.e14 * b.e4, a.s * b.e2 + a.e23 * b.e3 + a.e24 * b.e4 - a.e12 * b.e1, a.s * b.e3 + a.e34 * b.e4 - a.e13 * b.e1 - a.e23 * b.e2, a.s * b.e4 - a.e14 * b.e1 - a.e24 * b.e2 - a.e34 * b.e3, a.e12 * b.e0, a.e13 * b.e0, a.e14 * b.e0, a.e23 * b.e0, a.e24 * b.e0, a.e34 * b.e0, a.e23 * b.e1 + a.e12 * b.e3 + a.e1234 * b.e4 - a.e13 * b.e2, a.e24 * b.e1 + a.e12 * b.e4 - a.e14 * b.e2 - a.e1234 * b.e3, a.e34 * b.e1 + a.e1234 * b.e2 + a.e13 * b.e4 - a.e14 * b.e3, a.e34 * b.e2 + a.e23 * b.e4 - a.e1234 * b.e1 - a.e24 * b.e3, a.e1234 * b.e0);
 }
 
-// gp_rotor_plane = gp(a, b)
+// gp_rotor_plane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 80 mul, 64 add, 1 neg
@@ -874,7 +874,7 @@ pga4d_motor pga4d_gp_rotor_plane(pga4d_rotor a, pga4d_plane b)
     return pga4d_motor(-(a.e12 * b.e12 + a.e13 * b.e13 + a.e14 * b.e14 + a.e23 * b.e23 + a.e24 * b.e24 + a.e34 * b.e34), a.s * b.e01 + a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04, a.s * b.e02 + a.e23 * b.e03 + a.e24 * b.e04 - a.e12 * b.e01, a.s * b.e03 + a.e34 * b.e04 - a.e13 * b.e01 - a.e23 * b.e02, a.s * b.e04 - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03, a.s * b.e12 + a.e23 * b.e13 + a.e24 * b.e14 - a.e13 * b.e23 - a.e14 * b.e24 - a.e1234 * b.e34, a.s * b.e13 + a.e34 * b.e14 + a.e12 * b.e23 + a.e1234 * b.e24 - a.e23 * b.e12 - a.e14 * b.e34, a.s * b.e14 + a.e12 * b.e24 + a.e13 * b.e34 - a.e24 * b.e12 - a.e34 * b.e13 - a.e1234 * b.e23, a.e13 * b.e12 + a.s * b.e23 + a.e34 * b.e24 - a.e12 * b.e13 - a.e1234 * b.e14 - a.e24 * b.e34, a.e14 * b.e12 + a.e1234 * b.e13 + a.s * b.e24 + a.e23 * b.e34 - a.e12 * b.e14 - a.e34 * b.e23, a.e14 * b.e13 + a.e24 * b.e23 + a.s * b.e34 - a.e1234 * b.e12 - a.e13 * b.e14 - a.e23 * b.e24, a.e23 * b.e01 + a.e12 * b.e03 + a.e1234 * b.e04 - a.e13 * b.e02, a.e24 * b.e01 + a.e12 * b.e04 - a.e14 * b.e02 - a.e1234 * b.e03, a.e34 * b.e01 + a.e1234 * b.e02 + a.e13 * b.e04 - a.e14 * b.e03, a.e34 * b.e02 + a.e23 * b.e04 - a.e1234 * b.e01 - a.e24 * b.e03, a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// gp_rotor_line = gp(a, b)
+// gp_rotor_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 80 mul, 64 add, 2 neg
@@ -883,7 +883,7 @@ pga4d_flector pga4d_gp_rotor_line(pga4d_rotor a, pga4d_line b)
     return pga4d_flector(-(a.e12 * b.e012 + a.e13 * b.e013 + a.e14 * b.e014 + a.e23 * b.e023 + a.e24 * b.e024 + a.e34 * b.e034), -(a.e23 * b.e123 + a.e24 * b.e124 + a.e34 * b.e134 + a.e1234 * b.e234), a.e13 * b.e123 + a.e14 * b.e124 + a.e1234 * b.e134 - a.e34 * b.e234, a.e14 * b.e134 + a.e24 * b.e234 - a.e12 * b.e123 - a.e1234 * b.e124, a.e1234 * b.e123 - a.e12 * b.e124 - a.e13 * b.e134 - a.e23 * b.e234, a.s * b.e012 + a.e23 * b.e013 + a.e24 * b.e014 - a.e13 * b.e023 - a.e14 * b.e024 - a.e1234 * b.e034, a.s * b.e013 + a.e34 * b.e014 + a.e12 * b.e023 + a.e1234 * b.e024 - a.e23 * b.e012 - a.e14 * b.e034, a.s * b.e014 + a.e12 * b.e024 + a.e13 * b.e034 - a.e24 * b.e012 - a.e34 * b.e013 - a.e1234 * b.e023, a.e13 * b.e012 + a.s * b.e023 + a.e34 * b.e024 - a.e12 * b.e013 - a.e1234 * b.e014 - a.e24 * b.e034, a.e14 * b.e012 + a.e1234 * b.e013 + a.s * b.e024 + a.e23 * b.e034 - a.e12 * b.e014 - a.e34 * b.e023, a.e14 * b.e013 + a.e24 * b.e023 + a.s * b.e034 - a.e1234 * b.e012 - a.e13 * b.e014 - a.e23 * b.e024, a.s * b.e123 + a.e34 * b.e124 + a.e14 * b.e234 - a.e24 * b.e134, a.s * b.e124 + a.e23 * b.e134 - a.e34 * b.e123 - a.e13 * b.e234, a.e24 * b.e123 + a.s * b.e134 + a.e12 * b.e234 - a.e23 * b.e124, a.e13 * b.e124 + a.s * b.e234 - a.e14 * b.e123 - a.e12 * b.e134, a.e34 * b.e012 + a.e23 * b.e014 + a.e14 * b.e023 + a.e12 * b.e034 - a.e24 * b.e013 - a.e13 * b.e024);
 }
 
-// gp_rotor_point = gp(a, b)
+// gp_rotor_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 40 mul, 24 add, 5 neg
@@ -892,7 +892,7 @@ pga4d_motor pga4d_gp_rotor_point(pga4d_rotor a, pga4d_point b)
     return pga4d_motor(a.e1234 * b.e1234, -(a.e23 * b.e0123 + a.e24 * b.e0124 + a.e34 * b.e0134 + a.e1234 * b.e0234), a.e13 * b.e0123 + a.e14 * b.e0124 + a.e1234 * b.e0134 - a.e34 * b.e0234, a.e14 * b.e0134 + a.e24 * b.e0234 - a.e12 * b.e0123 - a.e1234 * b.e0124, a.e1234 * b.e0123 - a.e12 * b.e0124 - a.e13 * b.e0134 - a.e23 * b.e0234, -(a.e34 * b.e1234), a.e24 * b.e1234, -(a.e23 * b.e1234), -(a.e14 * b.e1234), a.e13 * b.e1234, -(a.e12 * b.e1234), a.s * b.e0123 + a.e34 * b.e0124 + a.e14 * b.e0234 - a.e24 * b.e0134, a.s * b.e0124 + a.e23 * b.e0134 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e24 * b.e0123 + a.s * b.e0134 + a.e12 * b.e0234 - a.e23 * b.e0124, a.e13 * b.e0124 + a.s * b.e0234 - a.e14 * b.e0123 - a.e12 * b.e0134, a.s * b.e1234);
 }
 
-// gp_rotor_direction = gp(a, b)
+// gp_rotor_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 32 mul, 24 add, 1 neg
@@ -901,7 +901,7 @@ pga4d_motor pga4d_gp_rotor_direction(pga4d_rotor a, pga4d_direction b)
     return pga4d_motor(0.0lf, -(a.e23 * b.e0123 + a.e24 * b.e0124 + a.e34 * b.e0134 + a.e1234 * b.e0234), a.e13 * b.e0123 + a.e14 * b.e0124 + a.e1234 * b.e0134 - a.e34 * b.e0234, a.e14 * b.e0134 + a.e24 * b.e0234 - a.e12 * b.e0123 - a.e1234 * b.e0124, a.e1234 * b.e0123 - a.e12 * b.e0124 - a.e13 * b.e0134 - a.e23 * b.e0234, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.s * b.e0123 + a.e34 * b.e0124 + a.e14 * b.e0234 - a.e24 * b.e0134, a.s * b.e0124 + a.e23 * b.e0134 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e24 * b.e0123 + a.s * b.e0134 + a.e12 * b.e0234 - a.e23 * b.e0124, a.e13 * b.e0124 + a.s * b.e0234 - a.e14 * b.e0123 - a.e12 * b.e0134, 0.0lf);
 }
 
-// gp_rotor_rotor = gp(a, b)
+// gp_rotor_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 64 mul, 56 add
@@ -910,7 +910,7 @@ pga4d_rotor pga4d_gp_rotor_rotor(pga4d_rotor a, pga4d_rotor b)
     return pga4d_rotor(a.s * b.s + a.e1234 * b.e1234 - a.e12 * b.e12 - a.e13 * b.e13 - a.e14 * b.e14 - a.e23 * b.e23 - a.e24 * b.e24 - a.e34 * b.e34, a.e12 * b.s + a.s * b.e12 + a.e23 * b.e13 + a.e24 * b.e14 - a.e13 * b.e23 - a.e14 * b.e24 - a.e1234 * b.e34 - a.e34 * b.e1234, a.e13 * b.s + a.s * b.e13 + a.e34 * b.e14 + a.e12 * b.e23 + a.e1234 * b.e24 + a.e24 * b.e1234 - a.e23 * b.e12 - a.e14 * b.e34, a.e14 * b.s + a.s * b.e14 + a.e12 * b.e24 + a.e13 * b.e34 - a.e24 * b.e12 - a.e34 * b.e13 - a.e1234 * b.e23 - a.e23 * b.e1234, a.e23 * b.s + a.e13 * b.e12 + a.s * b.e23 + a.e34 * b.e24 - a.e12 * b.e13 - a.e1234 * b.e14 - a.e24 * b.e34 - a.e14 * b.e1234, a.e24 * b.s + a.e14 * b.e12 + a.e1234 * b.e13 + a.s * b.e24 + a.e23 * b.e34 + a.e13 * b.e1234 - a.e12 * b.e14 - a.e34 * b.e23, a.e34 * b.s + a.e14 * b.e13 + a.e24 * b.e23 + a.s * b.e34 - a.e1234 * b.e12 - a.e13 * b.e14 - a.e23 * b.e24 - a.e12 * b.e1234, a.e1234 * b.s + a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 + a.s * b.e1234 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// gp_rotor_translator = gp(a, b)
+// gp_rotor_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 40 mul, 24 add
@@ -919,7 +919,7 @@ pga4d_motor pga4d_gp_rotor_translator(pga4d_rotor a, pga4d_translator b)
     return pga4d_motor(a.s * b.s, a.s * b.e01 + a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04, a.s * b.e02 + a.e23 * b.e03 + a.e24 * b.e04 - a.e12 * b.e01, a.s * b.e03 + a.e34 * b.e04 - a.e13 * b.e01 - a.e23 * b.e02, a.s * b.e04 - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03, a.e12 * b.s, a.e13 * b.s, a.e14 * b.s, a.e23 * b.s, a.e24 * b.s, a.e34 * b.s, a.e23 * b.e01 + a.e12 * b.e03 + a.e1234 * b.e04 - a.e13 * b.e02, a.e24 * b.e01 + a.e12 * b.e04 - a.e14 * b.e02 - a.e1234 * b.e03, a.e34 * b.e01 + a.e1234 * b.e02 + a.e13 * b.e04 - a.e14 * b.e03, a.e34 * b.e02 + a.e23 * b.e04 - a.e1234 * b.e01 - a.e24 * b.e03, a.e1234 * b.s);
 }
 
-// gp_rotor_motor = gp(a, b)
+// gp_rotor_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 128 mul, 112 add
@@ -928,7 +928,7 @@ pga4d_motor pga4d_gp_rotor_motor(pga4d_rotor a, pga4d_motor b)
     return pga4d_motor(a.s * b.s + a.e1234 * b.e1234 - a.e12 * b.e12 - a.e13 * b.e13 - a.e14 * b.e14 - a.e23 * b.e23 - a.e24 * b.e24 - a.e34 * b.e34, a.s * b.e01 + a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04 - a.e23 * b.e0123 - a.e24 * b.e0124 - a.e34 * b.e0134 - a.e1234 * b.e0234, a.s * b.e02 + a.e23 * b.e03 + a.e24 * b.e04 + a.e13 * b.e0123 + a.e14 * b.e0124 + a.e1234 * b.e0134 - a.e12 * b.e01 - a.e34 * b.e0234, a.s * b.e03 + a.e34 * b.e04 + a.e14 * b.e0134 + a.e24 * b.e0234 - a.e13 * b.e01 - a.e23 * b.e02 - a.e12 * b.e0123 - a.e1234 * b.e0124, a.s * b.e04 + a.e1234 * b.e0123 - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03 - a.e12 * b.e0124 - a.e13 * b.e0134 - a.e23 * b.e0234, a.e12 * b.s + a.s * b.e12 + a.e23 * b.e13 + a.e24 * b.e14 - a.e13 * b.e23 - a.e14 * b.e24 - a.e1234 * b.e34 - a.e34 * b.e1234, a.e13 * b.s + a.s * b.e13 + a.e34 * b.e14 + a.e12 * b.e23 + a.e1234 * b.e24 + a.e24 * b.e1234 - a.e23 * b.e12 - a.e14 * b.e34, a.e14 * b.s + a.s * b.e14 + a.e12 * b.e24 + a.e13 * b.e34 - a.e24 * b.e12 - a.e34 * b.e13 - a.e1234 * b.e23 - a.e23 * b.e1234, a.e23 * b.s + a.e13 * b.e12 + a.s * b.e23 + a.e34 * b.e24 - a.e12 * b.e13 - a.e1234 * b.e14 - a.e24 * b.e34 - a.e14 * b.e1234, a.e24 * b.s + a.e14 * b.e12 + a.e1234 * b.e13 + a.s * b.e24 + a.e23 * b.e34 + a.e13 * b.e1234 - a.e12 * b.e14 - a.e34 * b.e23, a.e34 * b.s + a.e14 * b.e13 + a.e24 * b.e23 + a.s * b.e34 - a.e1234 * b.e12 - a.e13 * b.e14 - a.e23 * b.e24 - a.e12 * b.e1234, a.e23 * b.e01 + a.e12 * b.e03 + a.e1234 * b.e04 + a.s * b.e0123 + a.e34 * b.e0124 + a.e14 * b.e0234 - a.e13 * b.e02 - a.e24 * b.e0134, a.e24 * b.e01 + a.e12 * b.e04 + a.s * b.e0124 + a.e23 * b.e0134 - a.e14 * b.e02 - a.e1234 * b.e03 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e34 * b.e01 + a.e1234 * b.e02 + a.e13 * b.e04 + a.e24 * b.e0123 + a.s * b.e0134 + a.e12 * b.e0234 - a.e14 * b.e03 - a.e23 * b.e0124, a.e34 * b.e02 + a.e23 * b.e04 + a.e13 * b.e0124 + a.s * b.e0234 - a.e1234 * b.e01 - a.e24 * b.e03 - a.e14 * b.e0123 - a.e12 * b.e0134, a.e1234 * b.s + a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 + a.s * b.e1234 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// gp_translator_hyperplane = gp(a, b)
+// gp_translator_hyperplane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 21 mul, 10 add
@@ -937,7 +937,7 @@ pga4d_flector pga4d_gp_translator_hyperplane(pga4d_translator a, pga4d_hyperplan
     return pga4d_flector(a.s * b.e0 + a.e01 * b.e1 + a.e02 * b.e2 + a.e03 * b.e3 + a.e04 * b.e4, a.s * b.e1, a.s * b.e2, a.s * b.e3, a.s * b.e4, a.e01 * b.e2 - a.e02 * b.e1, a.e01 * b.e3 - a.e03 * b.e1, a.e01 * b.e4 - a.e04 * b.e1, a.e02 * b.e3 - a.e03 * b.e2, a.e02 * b.e4 - a.e04 * b.e2, a.e03 * b.e4 - a.e04 * b.e3, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf);
 }
 
-// gp_translator_plane = gp(a, b)
+// gp_translator_plane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 34 mul, 20 add
@@ -946,7 +946,7 @@ pga4d_motor pga4d_gp_translator_plane(pga4d_translator a, pga4d_plane b)
     return pga4d_motor(0.0lf, a.s * b.e01 - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14, a.s * b.e02 + a.e01 * b.e12 - a.e03 * b.e23 - a.e04 * b.e24, a.s * b.e03 + a.e01 * b.e13 + a.e02 * b.e23 - a.e04 * b.e34, a.s * b.e04 + a.e01 * b.e14 + a.e02 * b.e24 + a.e03 * b.e34, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e23, a.s * b.e24, a.s * b.e34, a.e03 * b.e12 + a.e01 * b.e23 - a.e02 * b.e13, a.e04 * b.e12 + a.e01 * b.e24 - a.e02 * b.e14, a.e04 * b.e13 + a.e01 * b.e34 - a.e03 * b.e14, a.e04 * b.e23 + a.e02 * b.e34 - a.e03 * b.e24, 0.0lf);
 }
 
-// gp_translator_line = gp(a, b)
+// gp_translator_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 26 mul, 15 add
@@ -955,7 +955,7 @@ pga4d_flector pga4d_gp_translator_line(pga4d_translator a, pga4d_line b)
     return pga4d_flector(0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.s * b.e012 + a.e03 * b.e123 + a.e04 * b.e124, a.s * b.e013 + a.e04 * b.e134 - a.e02 * b.e123, a.s * b.e014 - a.e02 * b.e124 - a.e03 * b.e134, a.s * b.e023 + a.e01 * b.e123 + a.e04 * b.e234, a.s * b.e024 + a.e01 * b.e124 - a.e03 * b.e234, a.s * b.e034 + a.e01 * b.e134 + a.e02 * b.e234, a.s * b.e123, a.s * b.e124, a.s * b.e134, a.s * b.e234, a.e03 * b.e124 + a.e01 * b.e234 - a.e04 * b.e123 - a.e02 * b.e134);
 }
 
-// gp_translator_point = gp(a, b)
+// gp_translator_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 9 mul, 4 add
@@ -964,7 +964,7 @@ pga4d_point pga4d_gp_translator_point(pga4d_translator a, pga4d_point b)
     return pga4d_point(a.s * b.e0123 - a.e04 * b.e1234, a.s * b.e0124 + a.e03 * b.e1234, a.s * b.e0134 - a.e02 * b.e1234, a.s * b.e0234 + a.e01 * b.e1234, a.s * b.e1234);
 }
 
-// gp_translator_direction = gp(a, b)
+// gp_translator_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -973,7 +973,7 @@ pga4d_direction pga4d_gp_translator_direction(pga4d_translator a, pga4d_directio
     return pga4d_direction(a.s * b.e0123, a.s * b.e0124, a.s * b.e0134, a.s * b.e0234);
 }
 
-// gp_translator_rotor = gp(a, b)
+// gp_translator_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 40 mul, 24 add
@@ -982,7 +982,7 @@ pga4d_motor pga4d_gp_translator_rotor(pga4d_translator a, pga4d_rotor b)
     return pga4d_motor(a.s * b.s, a.e01 * b.s - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14, a.e02 * b.s + a.e01 * b.e12 - a.e03 * b.e23 - a.e04 * b.e24, a.e03 * b.s + a.e01 * b.e13 + a.e02 * b.e23 - a.e04 * b.e34, a.e04 * b.s + a.e01 * b.e14 + a.e02 * b.e24 + a.e03 * b.e34, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e23, a.s * b.e24, a.s * b.e34, a.e03 * b.e12 + a.e01 * b.e23 - a.e02 * b.e13 - a.e04 * b.e1234, a.e04 * b.e12 + a.e01 * b.e24 + a.e03 * b.e1234 - a.e02 * b.e14, a.e04 * b.e13 + a.e01 * b.e34 - a.e03 * b.e14 - a.e02 * b.e1234, a.e04 * b.e23 + a.e02 * b.e34 + a.e01 * b.e1234 - a.e03 * b.e24, a.s * b.e1234);
 }
 
-// gp_translator_translator = gp(a, b)
+// gp_translator_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 9 mul, 4 add
@@ -991,7 +991,7 @@ pga4d_translator pga4d_gp_translator_translator(pga4d_translator a, pga4d_transl
     return pga4d_translator(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03, a.e04 * b.s + a.s * b.e04);
 }
 
-// gp_translator_motor = gp(a, b)
+// gp_translator_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 48 mul, 32 add
@@ -1000,7 +1000,7 @@ pga4d_motor pga4d_gp_translator_motor(pga4d_translator a, pga4d_motor b)
     return pga4d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01 - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14, a.e02 * b.s + a.s * b.e02 + a.e01 * b.e12 - a.e03 * b.e23 - a.e04 * b.e24, a.e03 * b.s + a.s * b.e03 + a.e01 * b.e13 + a.e02 * b.e23 - a.e04 * b.e34, a.e04 * b.s + a.s * b.e04 + a.e01 * b.e14 + a.e02 * b.e24 + a.e03 * b.e34, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e23, a.s * b.e24, a.s * b.e34, a.e03 * b.e12 + a.e01 * b.e23 + a.s * b.e0123 - a.e02 * b.e13 - a.e04 * b.e1234, a.e04 * b.e12 + a.e01 * b.e24 + a.s * b.e0124 + a.e03 * b.e1234 - a.e02 * b.e14, a.e04 * b.e13 + a.e01 * b.e34 + a.s * b.e0134 - a.e03 * b.e14 - a.e02 * b.e1234, a.e04 * b.e23 + a.e02 * b.e34 + a.s * b.e0234 + a.e01 * b.e1234 - a.e03 * b.e24, a.s * b.e1234);
 }
 
-// gp_motor_hyperplane = gp(a, b)
+// gp_motor_hyperplane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 72 mul, 56 add
@@ -1009,7 +1009,7 @@ pga4d_flector pga4d_gp_motor_hyperplane(pga4d_motor a, pga4d_hyperplane b)
     return pga4d_flector(a.s * b.e0 + a.e01 * b.e1 + a.e02 * b.e2 + a.e03 * b.e3 + a.e04 * b.e4, a.s * b.e1 + a.e12 * b.e2 + a.e13 * b.e3 + a.e14 * b.e4, a.s * b.e2 + a.e23 * b.e3 + a.e24 * b.e4 - a.e12 * b.e1, a.s * b.e3 + a.e34 * b.e4 - a.e13 * b.e1 - a.e23 * b.e2, a.s * b.e4 - a.e14 * b.e1 - a.e24 * b.e2 - a.e34 * b.e3, a.e12 * b.e0 + a.e01 * b.e2 + a.e0123 * b.e3 + a.e0124 * b.e4 - a.e02 * b.e1, a.e13 * b.e0 + a.e01 * b.e3 + a.e0134 * b.e4 - a.e03 * b.e1 - a.e0123 * b.e2, a.e14 * b.e0 + a.e01 * b.e4 - a.e04 * b.e1 - a.e0124 * b.e2 - a.e0134 * b.e3, a.e23 * b.e0 + a.e0123 * b.e1 + a.e02 * b.e3 + a.e0234 * b.e4 - a.e03 * b.e2, a.e24 * b.e0 + a.e0124 * b.e1 + a.e02 * b.e4 - a.e04 * b.e2 - a.e0234 * b.e3, a.e34 * b.e0 + a.e0134 * b.e1 + a.e0234 * b.e2 + a.e03 * b.e4 - a.e04 * b.e3, a.e23 * b.e1 + a.e12 * b.e3 + a.e1234 * b.e4 - a.e13 * b.e2, a.e24 * b.e1 + a.e12 * b.e4 - a.e14 * b.e2 - a.e1234 * b.e3, a.e34 * b.e1 + a.e1234 * b.e2 + a.e13 * b.e4 - a.e14 * b.e3, a.e34 * b.e2 + a.e23 * b.e4 - a.e1234 * b.e1 - a.e24 * b.e3, a.e1234 * b.e0 + a.e0134 * b.e2 + a.e0123 * b.e4 - a.e0234 * b.e1 - a.e0124 * b.e3);
 }
 
-// gp_motor_plane = gp(a, b)
+// gp_motor_plane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 128 mul, 112 add, 1 neg
@@ -1018,7 +1018,7 @@ pga4d_motor pga4d_gp_motor_plane(pga4d_motor a, pga4d_plane b)
     return pga4d_motor(-(a.e12 * b.e12 + a.e13 * b.e13 + a.e14 * b.e14 + a.e23 * b.e23 + a.e24 * b.e24 + a.e34 * b.e34), a.s * b.e01 + a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04 - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14 - a.e0123 * b.e23 - a.e0124 * b.e24 - a.e0134 * b.e34, a.s * b.e02 + a.e23 * b.e03 + a.e24 * b.e04 + a.e01 * b.e12 + a.e0123 * b.e13 + a.e0124 * b.e14 - a.e12 * b.e01 - a.e03 * b.e23 - a.e04 * b.e24 - a.e0234 * b.e34, a.s * b.e03 + a.e34 * b.e04 + a.e01 * b.e13 + a.e0134 * b.e14 + a.e02 * b.e23 + a.e0234 * b.e24 - a.e13 * b.e01 - a.e23 * b.e02 - a.e0123 * b.e12 - a.e04 * b.e34, a.s * b.e04 + a.e01 * b.e14 + a.e02 * b.e24 + a.e03 * b.e34 - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03 - a.e0124 * b.e12 - a.e0134 * b.e13 - a.e0234 * b.e23, a.s * b.e12 + a.e23 * b.e13 + a.e24 * b.e14 - a.e13 * b.e23 - a.e14 * b.e24 - a.e1234 * b.e34, a.s * b.e13 + a.e34 * b.e14 + a.e12 * b.e23 + a.e1234 * b.e24 - a.e23 * b.e12 - a.e14 * b.e34, a.s * b.e14 + a.e12 * b.e24 + a.e13 * b.e34 - a.e24 * b.e12 - a.e34 * b.e13 - a.e1234 * b.e23, a.e13 * b.e12 + a.s * b.e23 + a.e34 * b.e24 - a.e12 * b.e13 - a.e1234 * b.e14 - a.e24 * b.e34, a.e14 * b.e12 + a.e1234 * b.e13 + a.s * b.e24 + a.e23 * b.e34 - a.e12 * b.e14 - a.e34 * b.e23, a.e14 * b.e13 + a.e24 * b.e23 + a.s * b.e34 - a.e1234 * b.e12 - a.e13 * b.e14 - a.e23 * b.e24, a.e23 * b.e01 + a.e12 * b.e03 + a.e1234 * b.e04 + a.e03 * b.e12 + a.e01 * b.e23 + a.e0134 * b.e24 - a.e13 * b.e02 - a.e02 * b.e13 - a.e0234 * b.e14 - a.e0124 * b.e34, a.e24 * b.e01 + a.e12 * b.e04 + a.e04 * b.e12 + a.e0234 * b.e13 + a.e01 * b.e24 + a.e0123 * b.e34 - a.e14 * b.e02 - a.e1234 * b.e03 - a.e02 * b.e14 - a.e0134 * b.e23, a.e34 * b.e01 + a.e1234 * b.e02 + a.e13 * b.e04 + a.e04 * b.e13 + a.e0124 * b.e23 + a.e01 * b.e34 - a.e14 * b.e03 - a.e0234 * b.e12 - a.e03 * b.e14 - a.e0123 * b.e24, a.e34 * b.e02 + a.e23 * b.e04 + a.e0134 * b.e12 + a.e0123 * b.e14 + a.e04 * b.e23 + a.e02 * b.e34 - a.e1234 * b.e01 - a.e24 * b.e03 - a.e0124 * b.e13 - a.e03 * b.e24, a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// gp_motor_line = gp(a, b)
+// gp_motor_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 112 mul, 96 add, 2 neg
@@ -1027,7 +1027,7 @@ pga4d_flector pga4d_gp_motor_line(pga4d_motor a, pga4d_line b)
     return pga4d_flector(-(a.e12 * b.e012 + a.e13 * b.e013 + a.e14 * b.e014 + a.e23 * b.e023 + a.e24 * b.e024 + a.e34 * b.e034 + a.e0123 * b.e123 + a.e0124 * b.e124 + a.e0134 * b.e134 + a.e0234 * b.e234), -(a.e23 * b.e123 + a.e24 * b.e124 + a.e34 * b.e134 + a.e1234 * b.e234), a.e13 * b.e123 + a.e14 * b.e124 + a.e1234 * b.e134 - a.e34 * b.e234, a.e14 * b.e134 + a.e24 * b.e234 - a.e12 * b.e123 - a.e1234 * b.e124, a.e1234 * b.e123 - a.e12 * b.e124 - a.e13 * b.e134 - a.e23 * b.e234, a.s * b.e012 + a.e23 * b.e013 + a.e24 * b.e014 + a.e03 * b.e123 + a.e04 * b.e124 + a.e0234 * b.e134 - a.e13 * b.e023 - a.e14 * b.e024 - a.e1234 * b.e034 - a.e0134 * b.e234, a.s * b.e013 + a.e34 * b.e014 + a.e12 * b.e023 + a.e1234 * b.e024 + a.e04 * b.e134 + a.e0124 * b.e234 - a.e23 * b.e012 - a.e14 * b.e034 - a.e02 * b.e123 - a.e0234 * b.e124, a.s * b.e014 + a.e12 * b.e024 + a.e13 * b.e034 + a.e0234 * b.e123 - a.e24 * b.e012 - a.e34 * b.e013 - a.e1234 * b.e023 - a.e02 * b.e124 - a.e03 * b.e134 - a.e0123 * b.e234, a.e13 * b.e012 + a.s * b.e023 + a.e34 * b.e024 + a.e01 * b.e123 + a.e0134 * b.e124 + a.e04 * b.e234 - a.e12 * b.e013 - a.e1234 * b.e014 - a.e24 * b.e034 - a.e0124 * b.e134, a.e14 * b.e012 + a.e1234 * b.e013 + a.s * b.e024 + a.e23 * b.e034 + a.e01 * b.e124 + a.e0123 * b.e134 - a.e12 * b.e014 - a.e34 * b.e023 - a.e0134 * b.e123 - a.e03 * b.e234, a.e14 * b.e013 + a.e24 * b.e023 + a.s * b.e034 + a.e0124 * b.e123 + a.e01 * b.e134 + a.e02 * b.e234 - a.e1234 * b.e012 - a.e13 * b.e014 - a.e23 * b.e024 - a.e0123 * b.e124, a.s * b.e123 + a.e34 * b.e124 + a.e14 * b.e234 - a.e24 * b.e134, a.s * b.e124 + a.e23 * b.e134 - a.e34 * b.e123 - a.e13 * b.e234, a.e24 * b.e123 + a.s * b.e134 + a.e12 * b.e234 - a.e23 * b.e124, a.e13 * b.e124 + a.s * b.e234 - a.e14 * b.e123 - a.e12 * b.e134, a.e34 * b.e012 + a.e23 * b.e014 + a.e14 * b.e023 + a.e12 * b.e034 + a.e03 * b.e124 + a.e01 * b.e234 - a.e24 * b.e013 - a.e13 * b.e024 - a.e04 * b.e123 - a.e02 * b.e134);
 }
 
-// gp_motor_point = gp(a, b)
+// gp_motor_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 48 mul, 32 add, 4 neg
@@ -1036,7 +1036,7 @@ pga4d_motor pga4d_gp_motor_point(pga4d_motor a, pga4d_point b)
     return pga4d_motor(a.e1234 * b.e1234, a.e0234 * b.e1234 - a.e23 * b.e0123 - a.e24 * b.e0124 - a.e34 * b.e0134 - a.e1234 * b.e0234, a.e13 * b.e0123 + a.e14 * b.e0124 + a.e1234 * b.e0134 - a.e34 * b.e0234 - a.e0134 * b.e1234, a.e14 * b.e0134 + a.e24 * b.e0234 + a.e0124 * b.e1234 - a.e12 * b.e0123 - a.e1234 * b.e0124, a.e1234 * b.e0123 - a.e12 * b.e0124 - a.e13 * b.e0134 - a.e23 * b.e0234 - a.e0123 * b.e1234, -(a.e34 * b.e1234), a.e24 * b.e1234, -(a.e23 * b.e1234), -(a.e14 * b.e1234), a.e13 * b.e1234, -(a.e12 * b.e1234), a.s * b.e0123 + a.e34 * b.e0124 + a.e14 * b.e0234 - a.e24 * b.e0134 - a.e04 * b.e1234, a.s * b.e0124 + a.e23 * b.e0134 + a.e03 * b.e1234 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e24 * b.e0123 + a.s * b.e0134 + a.e12 * b.e0234 - a.e23 * b.e0124 - a.e02 * b.e1234, a.e13 * b.e0124 + a.s * b.e0234 + a.e01 * b.e1234 - a.e14 * b.e0123 - a.e12 * b.e0134, a.s * b.e1234);
 }
 
-// gp_motor_direction = gp(a, b)
+// gp_motor_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 32 mul, 24 add, 1 neg
@@ -1045,7 +1045,7 @@ pga4d_motor pga4d_gp_motor_direction(pga4d_motor a, pga4d_direction b)
     return pga4d_motor(0.0lf, -(a.e23 * b.e0123 + a.e24 * b.e0124 + a.e34 * b.e0134 + a.e1234 * b.e0234), a.e13 * b.e0123 + a.e14 * b.e0124 + a.e1234 * b.e0134 - a.e34 * b.e0234, a.e14 * b.e0134 + a.e24 * b.e0234 - a.e12 * b.e0123 - a.e1234 * b.e0124, a.e1234 * b.e0123 - a.e12 * b.e0124 - a.e13 * b.e0134 - a.e23 * b.e0234, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.s * b.e0123 + a.e34 * b.e0124 + a.e14 * b.e0234 - a.e24 * b.e0134, a.s * b.e0124 + a.e23 * b.e0134 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e24 * b.e0123 + a.s * b.e0134 + a.e12 * b.e0234 - a.e23 * b.e0124, a.e13 * b.e0124 + a.s * b.e0234 - a.e14 * b.e0123 - a.e12 * b.e0134, 0.0lf);
 }
 
-// gp_motor_rotor = gp(a, b)
+// gp_motor_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 128 mul, 112 add
@@ -1054,7 +1054,7 @@ pga4d_motor pga4d_gp_motor_rotor(pga4d_motor a, pga4d_rotor b)
     return pga4d_motor(a.s * b.s + a.e1234 * b.e1234 - a.e12 * b.e12 - a.e13 * b.e13 - a.e14 * b.e14 - a.e23 * b.e23 - a.e24 * b.e24 - a.e34 * b.e34, a.e01 * b.s + a.e0234 * b.e1234 - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14 - a.e0123 * b.e23 - a.e0124 * b.e24 - a.e0134 * b.e34, a.e02 * b.s + a.e01 * b.e12 + a.e0123 * b.e13 + a.e0124 * b.e14 - a.e03 * b.e23 - a.e04 * b.e24 - a.e0234 * b.e34 - a.e0134 * b.e1234, a.e03 * b.s + a.e01 * b.e13 + a.e0134 * b.e14 + a.e02 * b.e23 + a.e0234 * b.e24 + a.e0124 * b.e1234 - a.e0123 * b.e12 - a.e04 * b.e34, a.e04 * b.s + a.e01 * b.e14 + a.e02 * b.e24 + a.e03 * b.e34 - a.e0124 * b.e12 - a.e0134 * b.e13 - a.e0234 * b.e23 - a.e0123 * b.e1234, a.e12 * b.s + a.s * b.e12 + a.e23 * b.e13 + a.e24 * b.e14 - a.e13 * b.e23 - a.e14 * b.e24 - a.e1234 * b.e34 - a.e34 * b.e1234, a.e13 * b.s + a.s * b.e13 + a.e34 * b.e14 + a.e12 * b.e23 + a.e1234 * b.e24 + a.e24 * b.e1234 - a.e23 * b.e12 - a.e14 * b.e34, a.e14 * b.s + a.s * b.e14 + a.e12 * b.e24 + a.e13 * b.e34 - a.e24 * b.e12 - a.e34 * b.e13 - a.e1234 * b.e23 - a.e23 * b.e1234, a.e23 * b.s + a.e13 * b.e12 + a.s * b.e23 + a.e34 * b.e24 - a.e12 * b.e13 - a.e1234 * b.e14 - a.e24 * b.e34 - a.e14 * b.e1234, a.e24 * b.s + a.e14 * b.e12 + a.e1234 * b.e13 + a.s * b.e24 + a.e23 * b.e34 + a.e13 * b.e1234 - a.e12 * b.e14 - a.e34 * b.e23, a.e34 * b.s + a.e14 * b.e13 + a.e24 * b.e23 + a.s * b.e34 - a.e1234 * b.e12 - a.e13 * b.e14 - a.e23 * b.e24 - a.e12 * b.e1234, a.e0123 * b.s + a.e03 * b.e12 + a.e01 * b.e23 + a.e0134 * b.e24 - a.e02 * b.e13 - a.e0234 * b.e14 - a.e0124 * b.e34 - a.e04 * b.e1234, a.e0124 * b.s + a.e04 * b.e12 + a.e0234 * b.e13 + a.e01 * b.e24 + a.e0123 * b.e34 + a.e03 * b.e1234 - a.e02 * b.e14 - a.e0134 * b.e23, a.e0134 * b.s + a.e04 * b.e13 + a.e0124 * b.e23 + a.e01 * b.e34 - a.e0234 * b.e12 - a.e03 * b.e14 - a.e0123 * b.e24 - a.e02 * b.e1234, a.e0234 * b.s + a.e0134 * b.e12 + a.e0123 * b.e14 + a.e04 * b.e23 + a.e02 * b.e34 + a.e01 * b.e1234 - a.e0124 * b.e13 - a.e03 * b.e24, a.e1234 * b.s + a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 + a.s * b.e1234 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// gp_motor_translator = gp(a, b)
+// gp_motor_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 48 mul, 32 add
@@ -1063,7 +1063,7 @@ pga4d_motor pga4d_gp_motor_translator(pga4d_motor a, pga4d_translator b)
     return pga4d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01 + a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04, a.e02 * b.s + a.s * b.e02 + a.e23 * b.e03 + a.e24 * b.e04 - a.e12 * b.e01, a.e03 * b.s + a.s * b.e03 + a.e34 * b.e04 - a.e13 * b.e01 - a.e23 * b.e02, a.e04 * b.s + a.s * b.e04 - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03, a.e12 * b.s, a.e13 * b.s, a.e14 * b.s, a.e23 * b.s, a.e24 * b.s, a.e34 * b.s, a.e0123 * b.s + a.e23 * b.e01 + a.e12 * b.e03 + a.e1234 * b.e04 - a.e13 * b.e02, a.e0124 * b.s + a.e24 * b.e01 + a.e12 * b.e04 - a.e14 * b.e02 - a.e1234 * b.e03, a.e0134 * b.s + a.e34 * b.e01 + a.e1234 * b.e02 + a.e13 * b.e04 - a.e14 * b.e03, a.e0234 * b.s + a.e34 * b.e02 + a.e23 * b.e04 - a.e1234 * b.e01 - a.e24 * b.e03, a.e1234 * b.s);
 }
 
-// gp_motor_motor = gp(a, b)
+// gp_motor_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 192 mul, 176 add
@@ -1072,7 +1072,7 @@ pga4d_motor pga4d_gp_motor_motor(pga4d_motor a, pga4d_motor b)
     return pga4d_motor(a.s * b.s + a.e1234 * b.e1234 - a.e12 * b.e12 - a.e13 * b.e13 - a.e14 * b.e14 - a.e23 * b.e23 - a.e24 * b.e24 - a.e34 * b.e34, a.e01 * b.s + a.s * b.e01 + a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04 + a.e0234 * b.e1234 - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14 - a.e0123 * b.e23 - a.e0124 * b.e24 - a.e0134 * b.e34 - a.e23 * b.e0123 - a.e24 * b.e0124 - a.e34 * b.e0134 - a.e1234 * b.e0234, a.e02 * b.s + a.s * b.e02 + a.e23 * b.e03 + a.e24 * b.e04 + a.e01 * b.e12 + a.e0123 * b.e13 + a.e0124 * b.e14 + a.e13 * b.e0123 + a.e14 * b.e0124 + a.e1234 * b.e0134 - a.e12 * b.e01 - a.e03 * b.e23 - a.e04 * b.e24 - a.e0234 * b.e34 - a.e34 * b.e0234 - a.e0134 * b.e1234, a.e03 * b.s + a.s * b.e03 + a.e34 * b.e04 + a.e01 * b.e13 + a.e0134 * b.e14 + a.e02 * b.e23 + a.e0234 * b.e24 + a.e14 * b.e0134 + a.e24 * b.e0234 + a.e0124 * b.e1234 - a.e13 * b.e01 - a.e23 * b.e02 - a.e0123 * b.e12 - a.e04 * b.e34 - a.e12 * b.e0123 - a.e1234 * b.e0124, a.e04 * b.s + a.s * b.e04 + a.e01 * b.e14 + a.e02 * b.e24 + a.e03 * b.e34 + a.e1234 * b.e0123 - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03 - a.e0124 * b.e12 - a.e0134 * b.e13 - a.e0234 * b.e23 - a.e12 * b.e0124 - a.e13 * b.e0134 - a.e23 * b.e0234 - a.e0123 * b.e1234, a.e12 * b.s + a.s * b.e12 + a.e23 * b.e13 + a.e24 * b.e14 - a.e13 * b.e23 - a.e14 * b.e24 - a.e1234 * b.e34 - a.e34 * b.e1234, a.e13 * b.s + a.s * b.e13 + a.e34 * b.e14 + a.e12 * b.e23 + a.e1234 * b.e24 + a.e24 * b.e1234 - a.e23 * b.e12 - a.e14 * b.e34, a.e14 * b.s + a.s * b.e14 + a.e12 * b.e24 + a.e13 * b.e34 - a.e24 * b.e12 - a.e34 * b.e13 - a.e1234 * b.e23 - a.e23 * b.e1234, a.e23 * b.s + a.e13 * b.e12 + a.s * b.e23 + a.e34 * b.e24 - a.e12 * b.e13 - a.e1234 * b.e14 - a.e24 * b.e34 - a.e14 * b.e1234, a.e24 * b.s + a.e14 * b.e12 + a.e1234 * b.e13 + a.s * b.e24 + a.e23 * b.e34 + a.e13 * b.e1234 - a.e12 * b.e14 - a.e34 * b.e23, a.e34 * b.s + a.e14 * b.e13 + a.e24 * b.e23 + a.s * b.e34 - a.e1234 * b.e12 - a.e13 * b.e14 - a.e23 * b.e24 - a.e12 * b.e1234, a.e0123 * b.s + a.e23 * b.e01 + a.e12 * b.e03 + a.e1234 * b.e04 + a.e03 * b.e12 + a.e01 * b.e23 + a.e0134 * b.e24 + a.s * b.e0123 + a.e34 * b.e0124 + a.e14 * b.e0234 - a.e13 * b.e02 - a.e02 * b.e13 - a.e0234 * b.e14 - a.e0124 * b.e34 - a.e24 * b.e0134 - a.e04 * b.e1234, a.e0124 * b.s + a.e24 * b.e01 + a.e12 * b.e04 + a.e04 * b.e12 + a.e0234 * b.e13 + a.e01 * b.e24 + a.e0123 * b.e34 + a.s * b.e0124 + a.e23 * b.e0134 + a.e03 * b.e1234 - a.e14 * b.e02 - a.e1234 * b.e03 - a.e02 * b.e14 - a.e0134 * b.e23 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e0134 * b.s + a.e34 * b.e01 + a.e1234 * b.e02 + a.e13 * b.e04 + a.e04 * b.e13 + a.e0124 * b.e23 + a.e01 * b.e34 + a.e24 * b.e0123 + a.s * b.e0134 + a.e12 * b.e0234 - a.e14 * b.e03 - a.e0234 * b.e12 - a.e03 * b.e14 - a.e0123 * b.e24 - a.e23 * b.e0124 - a.e02 * b.e1234, a.e0234 * b.s + a.e34 * b.e02 + a.e23 * b.e04 + a.e0134 * b.e12 + a.e0123 * b.e14 + a.e04 * b.e23 + a.e02 * b.e34 + a.e13 * b.e0124 + a.s * b.e0234 + a.e01 * b.e1234 - a.e1234 * b.e01 - a.e24 * b.e03 - a.e0124 * b.e13 - a.e03 * b.e24 - a.e14 * b.e0123 - a.e12 * b.e0134, a.e1234 * b.s + a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 + a.s * b.e1234 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// wedge_hyperplane_hyperplane = wedge(a, b)
+// wedge_hyperplane_hyperplane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 20 mul, 10 add
@@ -1081,7 +1081,7 @@ pga4d_plane pga4d_wedge_hyperplane_hyperplane(pga4d_hyperplane a, pga4d_hyperpla
     return pga4d_plane(a.e0 * b.e1 - a.e1 * b.e0, a.e0 * b.e2 - a.e2 * b.e0, a.e0 * b.e3 - a.e3 * b.e0, a.e0 * b.e4 - a.e4 * b.e0, a.e1 * b.e2 - a.e2 * b.e1, a.e1 * b.e3 - a.e3 * b.e1, a.e1 * b.e4 - a.e4 * b.e1, a.e2 * b.e3 - a.e3 * b.e2, a.e2 * b.e4 - a.e4 * b.e2, a.e3 * b.e4 - a.e4 * b.e3);
 }
 
-// wedge_hyperplane_plane = wedge(a, b)
+// wedge_hyperplane_plane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 30 mul, 20 add
@@ -1090,7 +1090,7 @@ pga4d_line pga4d_wedge_hyperplane_plane(pga4d_hyperplane a, pga4d_plane b)
     return pga4d_line(a.e2 * b.e01 + a.e0 * b.e12 - a.e1 * b.e02, a.e3 * b.e01 + a.e0 * b.e13 - a.e1 * b.e03, a.e4 * b.e01 + a.e0 * b.e14 - a.e1 * b.e04, a.e3 * b.e02 + a.e0 * b.e23 - a.e2 * b.e03, a.e4 * b.e02 + a.e0 * b.e24 - a.e2 * b.e04, a.e4 * b.e03 + a.e0 * b.e34 - a.e3 * b.e04, a.e3 * b.e12 + a.e1 * b.e23 - a.e2 * b.e13, a.e4 * b.e12 + a.e1 * b.e24 - a.e2 * b.e14, a.e4 * b.e13 + a.e1 * b.e34 - a.e3 * b.e14, a.e4 * b.e23 + a.e2 * b.e34 - a.e3 * b.e24);
 }
 
-// wedge_hyperplane_line = wedge(a, b)
+// wedge_hyperplane_line = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 20 mul, 15 add
@@ -1099,7 +1099,7 @@ pga4d_point pga4d_wedge_hyperplane_line(pga4d_hyperplane a, pga4d_line b)
     return pga4d_point(a.e2 * b.e013 + a.e0 * b.e123 - a.e3 * b.e012 - a.e1 * b.e023, a.e2 * b.e014 + a.e0 * b.e124 - a.e4 * b.e012 - a.e1 * b.e024, a.e3 * b.e014 + a.e0 * b.e134 - a.e4 * b.e013 - a.e1 * b.e034, a.e3 * b.e024 + a.e0 * b.e234 - a.e4 * b.e023 - a.e2 * b.e034, a.e3 * b.e124 + a.e1 * b.e234 - a.e4 * b.e123 - a.e2 * b.e134);
 }
 
-// wedge_hyperplane_point = wedge(a, b)
+// wedge_hyperplane_point = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul, 4 add
@@ -1108,7 +1108,7 @@ pga4d_pseudoscalar pga4d_wedge_hyperplane_point(pga4d_hyperplane a, pga4d_point 
     return pga4d_pseudoscalar(a.e4 * b.e0123 + a.e2 * b.e0134 + a.e0 * b.e1234 - a.e3 * b.e0124 - a.e1 * b.e0234);
 }
 
-// wedge_hyperplane_direction = wedge(a, b)
+// wedge_hyperplane_direction = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add
@@ -1117,7 +1117,7 @@ pga4d_pseudoscalar pga4d_wedge_hyperplane_direction(pga4d_hyperplane a, pga4d_di
     return pga4d_pseudoscalar(a.e4 * b.e0123 + a.e2 * b.e0134 - a.e3 * b.e0124 - a.e1 * b.e0234);
 }
 
-// wedge_hyperplane_rotor = wedge(a, b)
+// wedge_hyperplane_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 24 mul, 8 add
@@ -1126,7 +1126,7 @@ pga4d_flector pga4d_wedge_hyperplane_rotor(pga4d_hyperplane a, pga4d_rotor b)
     return pga4d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e3 * b.s, a.e4 * b.s, a.e0 * b.e12, a.e0 * b.e13, a.e0 * b.e14, a.e0 * b.e23, a.e0 * b.e24, a.e0 * b.e34, a.e3 * b.e12 + a.e1 * b.e23 - a.e2 * b.e13, a.e4 * b.e12 + a.e1 * b.e24 - a.e2 * b.e14, a.e4 * b.e13 + a.e1 * b.e34 - a.e3 * b.e14, a.e4 * b.e23 + a.e2 * b.e34 - a.e3 * b.e24, a.e0 * b.e1234);
 }
 
-// wedge_hyperplane_translator = wedge(a, b)
+// wedge_hyperplane_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 17 mul, 6 add
@@ -1135,7 +1135,7 @@ pga4d_flector pga4d_wedge_hyperplane_translator(pga4d_hyperplane a, pga4d_transl
     return pga4d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e3 * b.s, a.e4 * b.s, a.e2 * b.e01 - a.e1 * b.e02, a.e3 * b.e01 - a.e1 * b.e03, a.e4 * b.e01 - a.e1 * b.e04, a.e3 * b.e02 - a.e2 * b.e03, a.e4 * b.e02 - a.e2 * b.e04, a.e4 * b.e03 - a.e3 * b.e04, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf);
 }
 
-// wedge_hyperplane_motor = wedge(a, b)
+// wedge_hyperplane_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 40 mul, 24 add
@@ -1144,7 +1144,7 @@ pga4d_flector pga4d_wedge_hyperplane_motor(pga4d_hyperplane a, pga4d_motor b)
     return pga4d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e3 * b.s, a.e4 * b.s, a.e2 * b.e01 + a.e0 * b.e12 - a.e1 * b.e02, a.e3 * b.e01 + a.e0 * b.e13 - a.e1 * b.e03, a.e4 * b.e01 + a.e0 * b.e14 - a.e1 * b.e04, a.e3 * b.e02 + a.e0 * b.e23 - a.e2 * b.e03, a.e4 * b.e02 + a.e0 * b.e24 - a.e2 * b.e04, a.e4 * b.e03 + a.e0 * b.e34 - a.e3 * b.e04, a.e3 * b.e12 + a.e1 * b.e23 - a.e2 * b.e13, a.e4 * b.e12 + a.e1 * b.e24 - a.e2 * b.e14, a.e4 * b.e13 + a.e1 * b.e34 - a.e3 * b.e14, a.e4 * b.e23 + a.e2 * b.e34 - a.e3 * b.e24, a.e4 * b.e0123 + a.e2 * b.e0134 + a.e0 * b.e1234 - a.e3 * b.e0124 - a.e1 * b.e0234);
 }
 
-// wedge_plane_hyperplane = wedge(a, b)
+// wedge_plane_hyperplane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 30 mul, 20 add
@@ -1153,7 +1153,7 @@ pga4d_line pga4d_wedge_plane_hyperplane(pga4d_plane a, pga4d_hyperplane b)
     return pga4d_line(a.e12 * b.e0 + a.e01 * b.e2 - a.e02 * b.e1, a.e13 * b.e0 + a.e01 * b.e3 - a.e03 * b.e1, a.e14 * b.e0 + a.e01 * b.e4 - a.e04 * b.e1, a.e23 * b.e0 + a.e02 * b.e3 - a.e03 * b.e2, a.e24 * b.e0 + a.e02 * b.e4 - a.e04 * b.e2, a.e34 * b.e0 + a.e03 * b.e4 - a.e04 * b.e3, a.e23 * b.e1 + a.e12 * b.e3 - a.e13 * b.e2, a.e24 * b.e1 + a.e12 * b.e4 - a.e14 * b.e2, a.e34 * b.e1 + a.e13 * b.e4 - a.e14 * b.e3, a.e34 * b.e2 + a.e23 * b.e4 - a.e24 * b.e3);
 }
 
-// wedge_plane_plane = wedge(a, b)
+// wedge_plane_plane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 30 mul, 25 add
@@ -1162,7 +1162,7 @@ pga4d_point pga4d_wedge_plane_plane(pga4d_plane a, pga4d_plane b)
     return pga4d_point(a.e23 * b.e01 + a.e12 * b.e03 + a.e03 * b.e12 + a.e01 * b.e23 - a.e13 * b.e02 - a.e02 * b.e13, a.e24 * b.e01 + a.e12 * b.e04 + a.e04 * b.e12 + a.e01 * b.e24 - a.e14 * b.e02 - a.e02 * b.e14, a.e34 * b.e01 + a.e13 * b.e04 + a.e04 * b.e13 + a.e01 * b.e34 - a.e14 * b.e03 - a.e03 * b.e14, a.e34 * b.e02 + a.e23 * b.e04 + a.e04 * b.e23 + a.e02 * b.e34 - a.e24 * b.e03 - a.e03 * b.e24, a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// wedge_plane_line = wedge(a, b)
+// wedge_plane_line = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 10 mul, 9 add
@@ -1171,7 +1171,7 @@ pga4d_pseudoscalar pga4d_wedge_plane_line(pga4d_plane a, pga4d_line b)
     return pga4d_pseudoscalar(a.e34 * b.e012 + a.e23 * b.e014 + a.e14 * b.e023 + a.e12 * b.e034 + a.e03 * b.e124 + a.e01 * b.e234 - a.e24 * b.e013 - a.e13 * b.e024 - a.e04 * b.e123 - a.e02 * b.e134);
 }
 
-// wedge_plane_rotor = wedge(a, b)
+// wedge_plane_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 28 mul, 13 add
@@ -1180,7 +1180,7 @@ pga4d_motor pga4d_wedge_plane_rotor(pga4d_plane a, pga4d_rotor b)
     return pga4d_motor(0.0lf, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e04 * b.s, a.e12 * b.s, a.e13 * b.s, a.e14 * b.s, a.e23 * b.s, a.e24 * b.s, a.e34 * b.s, a.e03 * b.e12 + a.e01 * b.e23 - a.e02 * b.e13, a.e04 * b.e12 + a.e01 * b.e24 - a.e02 * b.e14, a.e04 * b.e13 + a.e01 * b.e34 - a.e03 * b.e14, a.e04 * b.e23 + a.e02 * b.e34 - a.e03 * b.e24, a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// wedge_plane_translator = wedge(a, b)
+// wedge_plane_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 22 mul, 8 add
@@ -1189,7 +1189,7 @@ pga4d_motor pga4d_wedge_plane_translator(pga4d_plane a, pga4d_translator b)
     return pga4d_motor(0.0lf, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e04 * b.s, a.e12 * b.s, a.e13 * b.s, a.e14 * b.s, a.e23 * b.s, a.e24 * b.s, a.e34 * b.s, a.e23 * b.e01 + a.e12 * b.e03 - a.e13 * b.e02, a.e24 * b.e01 + a.e12 * b.e04 - a.e14 * b.e02, a.e34 * b.e01 + a.e13 * b.e04 - a.e14 * b.e03, a.e34 * b.e02 + a.e23 * b.e04 - a.e24 * b.e03, 0.0lf);
 }
 
-// wedge_plane_motor = wedge(a, b)
+// wedge_plane_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 40 mul, 25 add
@@ -1198,7 +1198,7 @@ pga4d_motor pga4d_wedge_plane_motor(pga4d_plane a, pga4d_motor b)
     return pga4d_motor(0.0lf, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e04 * b.s, a.e12 * b.s, a.e13 * b.s, a.e14 * b.s, a.e23 * b.s, a.e24 * b.s, a.e34 * b.s, a.e23 * b.e01 + a.e12 * b.e03 + a.e03 * b.e12 + a.e01 * b.e23 - a.e13 * b.e02 - a.e02 * b.e13, a.e24 * b.e01 + a.e12 * b.e04 + a.e04 * b.e12 + a.e01 * b.e24 - a.e14 * b.e02 - a.e02 * b.e14, a.e34 * b.e01 + a.e13 * b.e04 + a.e04 * b.e13 + a.e01 * b.e34 - a.e14 * b.e03 - a.e03 * b.e14, a.e34 * b.e02 + a.e23 * b.e04 + a.e04 * b.e23 + a.e02 * b.e34 - a.e24 * b.e03 - a.e03 * b.e24, a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// wedge_line_hyperplane = wedge(a, b)
+// wedge_line_hyperplane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 20 mul, 15 add
@@ -1207,7 +1207,7 @@ pga4d_point pga4d_wedge_line_hyperplane(pga4d_line a, pga4d_hyperplane b)
     return pga4d_point(a.e023 * b.e1 + a.e012 * b.e3 - a.e123 * b.e0 - a.e013 * b.e2, a.e024 * b.e1 + a.e012 * b.e4 - a.e124 * b.e0 - a.e014 * b.e2, a.e034 * b.e1 + a.e013 * b.e4 - a.e134 * b.e0 - a.e014 * b.e3, a.e034 * b.e2 + a.e023 * b.e4 - a.e234 * b.e0 - a.e024 * b.e3, a.e134 * b.e2 + a.e123 * b.e4 - a.e234 * b.e1 - a.e124 * b.e3);
 }
 
-// wedge_line_plane = wedge(a, b)
+// wedge_line_plane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 10 mul, 9 add
@@ -1216,7 +1216,7 @@ pga4d_pseudoscalar pga4d_wedge_line_plane(pga4d_line a, pga4d_plane b)
     return pga4d_pseudoscalar(a.e234 * b.e01 + a.e124 * b.e03 + a.e034 * b.e12 + a.e023 * b.e14 + a.e014 * b.e23 + a.e012 * b.e34 - a.e134 * b.e02 - a.e123 * b.e04 - a.e024 * b.e13 - a.e013 * b.e24);
 }
 
-// wedge_line_rotor = wedge(a, b)
+// wedge_line_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 16 mul, 5 add
@@ -1225,7 +1225,7 @@ pga4d_flector pga4d_wedge_line_rotor(pga4d_line a, pga4d_rotor b)
     return pga4d_flector(0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.e012 * b.s, a.e013 * b.s, a.e014 * b.s, a.e023 * b.s, a.e024 * b.s, a.e034 * b.s, a.e123 * b.s, a.e124 * b.s, a.e134 * b.s, a.e234 * b.s, a.e034 * b.e12 + a.e023 * b.e14 + a.e014 * b.e23 + a.e012 * b.e34 - a.e024 * b.e13 - a.e013 * b.e24);
 }
 
-// wedge_line_translator = wedge(a, b)
+// wedge_line_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 14 mul, 3 add
@@ -1234,7 +1234,7 @@ pga4d_flector pga4d_wedge_line_translator(pga4d_line a, pga4d_translator b)
     return pga4d_flector(0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.e012 * b.s, a.e013 * b.s, a.e014 * b.s, a.e023 * b.s, a.e024 * b.s, a.e034 * b.s, a.e123 * b.s, a.e124 * b.s, a.e134 * b.s, a.e234 * b.s, a.e234 * b.e01 + a.e124 * b.e03 - a.e134 * b.e02 - a.e123 * b.e04);
 }
 
-// wedge_line_motor = wedge(a, b)
+// wedge_line_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 20 mul, 9 add
@@ -1243,7 +1243,7 @@ pga4d_flector pga4d_wedge_line_motor(pga4d_line a, pga4d_motor b)
     return pga4d_flector(0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.e012 * b.s, a.e013 * b.s, a.e014 * b.s, a.e023 * b.s, a.e024 * b.s, a.e034 * b.s, a.e123 * b.s, a.e124 * b.s, a.e134 * b.s, a.e234 * b.s, a.e234 * b.e01 + a.e124 * b.e03 + a.e034 * b.e12 + a.e023 * b.e14 + a.e014 * b.e23 + a.e012 * b.e34 - a.e134 * b.e02 - a.e123 * b.e04 - a.e024 * b.e13 - a.e013 * b.e24);
 }
 
-// wedge_point_hyperplane = wedge(a, b)
+// wedge_point_hyperplane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul, 4 add
@@ -1252,7 +1252,7 @@ pga4d_pseudoscalar pga4d_wedge_point_hyperplane(pga4d_point a, pga4d_hyperplane 
     return pga4d_pseudoscalar(a.e1234 * b.e0 + a.e0134 * b.e2 + a.e0123 * b.e4 - a.e0234 * b.e1 - a.e0124 * b.e3);
 }
 
-// wedge_point_rotor = wedge(a, b)
+// wedge_point_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -1261,7 +1261,7 @@ pga4d_point pga4d_wedge_point_rotor(pga4d_point a, pga4d_rotor b)
     return pga4d_point(a.e0123 * b.s, a.e0124 * b.s, a.e0134 * b.s, a.e0234 * b.s, a.e1234 * b.s);
 }
 
-// wedge_point_translator = wedge(a, b)
+// wedge_point_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -1270,7 +1270,7 @@ pga4d_point pga4d_wedge_point_translator(pga4d_point a, pga4d_translator b)
     return pga4d_point(a.e0123 * b.s, a.e0124 * b.s, a.e0134 * b.s, a.e0234 * b.s, a.e1234 * b.s);
 }
 
-// wedge_point_motor = wedge(a, b)
+// wedge_point_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -1279,7 +1279,7 @@ pga4d_point pga4d_wedge_point_motor(pga4d_point a, pga4d_motor b)
     return pga4d_point(a.e0123 * b.s, a.e0124 * b.s, a.e0134 * b.s, a.e0234 * b.s, a.e1234 * b.s);
 }
 
-// wedge_direction_hyperplane = wedge(a, b)
+// wedge_direction_hyperplane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add
@@ -1288,7 +1288,7 @@ pga4d_pseudoscalar pga4d_wedge_direction_hyperplane(pga4d_direction a, pga4d_hyp
     return pga4d_pseudoscalar(a.e0134 * b.e2 + a.e0123 * b.e4 - a.e0234 * b.e1 - a.e0124 * b.e3);
 }
 
-// wedge_direction_rotor = wedge(a, b)
+// wedge_direction_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1297,7 +1297,7 @@ pga4d_direction pga4d_wedge_direction_rotor(pga4d_direction a, pga4d_rotor b)
     return pga4d_direction(a.e0123 * b.s, a.e0124 * b.s, a.e0134 * b.s, a.e0234 * b.s);
 }
 
-// wedge_direction_translator = wedge(a, b)
+// wedge_direction_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1306,7 +1306,7 @@ pga4d_direction pga4d_wedge_direction_translator(pga4d_direction a, pga4d_transl
     return pga4d_direction(a.e0123 * b.s, a.e0124 * b.s, a.e0134 * b.s, a.e0234 * b.s);
 }
 
-// wedge_direction_motor = wedge(a, b)
+// wedge_direction_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1315,7 +1315,7 @@ pga4d_direction pga4d_wedge_direction_motor(pga4d_direction a, pga4d_motor b)
     return pga4d_direction(a.e0123 * b.s, a.e0124 * b.s, a.e0134 * b.s, a.e0234 * b.s);
 }
 
-// wedge_rotor_hyperplane = wedge(a, b)
+// wedge_rotor_hyperplane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 24 mul, 8 add
@@ -1324,7 +1324,7 @@ pga4d_flector pga4d_wedge_rotor_hyperplane(pga4d_rotor a, pga4d_hyperplane b)
     return pga4d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3, a.s * b.e4, a.e12 * b.e0, a.e13 * b.e0, a.e14 * b.e0, a.e23 * b.e0, a.e24 * b.e0, a.e34 * b.e0, a.e23 * b.e1 + a.e12 * b.e3 - a.e13 * b.e2, a.e24 * b.e1 + a.e12 * b.e4 - a.e14 * b.e2, a.e34 * b.e1 + a.e13 * b.e4 - a.e14 * b.e3, a.e34 * b.e2 + a.e23 * b.e4 - a.e24 * b.e3, a.e1234 * b.e0);
 }
 
-// wedge_rotor_plane = wedge(a, b)
+// wedge_rotor_plane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 28 mul, 13 add
@@ -1333,7 +1333,7 @@ pga4d_motor pga4d_wedge_rotor_plane(pga4d_rotor a, pga4d_plane b)
     return pga4d_motor(0.0lf, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e23, a.s * b.e24, a.s * b.e34, a.e23 * b.e01 + a.e12 * b.e03 - a.e13 * b.e02, a.e24 * b.e01 + a.e12 * b.e04 - a.e14 * b.e02, a.e34 * b.e01 + a.e13 * b.e04 - a.e14 * b.e03, a.e34 * b.e02 + a.e23 * b.e04 - a.e24 * b.e03, a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// wedge_rotor_line = wedge(a, b)
+// wedge_rotor_line = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 16 mul, 5 add
@@ -1342,7 +1342,7 @@ pga4d_flector pga4d_wedge_rotor_line(pga4d_rotor a, pga4d_line b)
     return pga4d_flector(0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.s * b.e012, a.s * b.e013, a.s * b.e014, a.s * b.e023, a.s * b.e024, a.s * b.e034, a.s * b.e123, a.s * b.e124, a.s * b.e134, a.s * b.e234, a.e34 * b.e012 + a.e23 * b.e014 + a.e14 * b.e023 + a.e12 * b.e034 - a.e24 * b.e013 - a.e13 * b.e024);
 }
 
-// wedge_rotor_point = wedge(a, b)
+// wedge_rotor_point = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -1351,7 +1351,7 @@ pga4d_point pga4d_wedge_rotor_point(pga4d_rotor a, pga4d_point b)
     return pga4d_point(a.s * b.e0123, a.s * b.e0124, a.s * b.e0134, a.s * b.e0234, a.s * b.e1234);
 }
 
-// wedge_rotor_direction = wedge(a, b)
+// wedge_rotor_direction = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1360,7 +1360,7 @@ pga4d_direction pga4d_wedge_rotor_direction(pga4d_rotor a, pga4d_direction b)
     return pga4d_direction(a.s * b.e0123, a.s * b.e0124, a.s * b.e0134, a.s * b.e0234);
 }
 
-// wedge_rotor_rotor = wedge(a, b)
+// wedge_rotor_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 21 mul, 13 add
@@ -1369,7 +1369,7 @@ pga4d_rotor pga4d_wedge_rotor_rotor(pga4d_rotor a, pga4d_rotor b)
     return pga4d_rotor(a.s * b.s, a.e12 * b.s + a.s * b.e12, a.e13 * b.s + a.s * b.e13, a.e14 * b.s + a.s * b.e14, a.e23 * b.s + a.s * b.e23, a.e24 * b.s + a.s * b.e24, a.e34 * b.s + a.s * b.e34, a.e1234 * b.s + a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 + a.s * b.e1234 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// wedge_rotor_translator = wedge(a, b)
+// wedge_rotor_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 24 mul, 8 add
@@ -1378,7 +1378,7 @@ pga4d_motor pga4d_wedge_rotor_translator(pga4d_rotor a, pga4d_translator b)
     return pga4d_motor(a.s * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04, a.e12 * b.s, a.e13 * b.s, a.e14 * b.s, a.e23 * b.s, a.e24 * b.s, a.e34 * b.s, a.e23 * b.e01 + a.e12 * b.e03 - a.e13 * b.e02, a.e24 * b.e01 + a.e12 * b.e04 - a.e14 * b.e02, a.e34 * b.e01 + a.e13 * b.e04 - a.e14 * b.e03, a.e34 * b.e02 + a.e23 * b.e04 - a.e24 * b.e03, a.e1234 * b.s);
 }
 
-// wedge_rotor_motor = wedge(a, b)
+// wedge_rotor_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 41 mul, 25 add
@@ -1387,7 +1387,7 @@ pga4d_motor pga4d_wedge_rotor_motor(pga4d_rotor a, pga4d_motor b)
     return pga4d_motor(a.s * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04, a.e12 * b.s + a.s * b.e12, a.e13 * b.s + a.s * b.e13, a.e14 * b.s + a.s * b.e14, a.e23 * b.s + a.s * b.e23, a.e24 * b.s + a.s * b.e24, a.e34 * b.s + a.s * b.e34, a.e23 * b.e01 + a.e12 * b.e03 + a.s * b.e0123 - a.e13 * b.e02, a.e24 * b.e01 + a.e12 * b.e04 + a.s * b.e0124 - a.e14 * b.e02, a.e34 * b.e01 + a.e13 * b.e04 + a.s * b.e0134 - a.e14 * b.e03, a.e34 * b.e02 + a.e23 * b.e04 + a.s * b.e0234 - a.e24 * b.e03, a.e1234 * b.s + a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 + a.s * b.e1234 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// wedge_translator_hyperplane = wedge(a, b)
+// wedge_translator_hyperplane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 17 mul, 6 add
@@ -1396,7 +1396,7 @@ pga4d_flector pga4d_wedge_translator_hyperplane(pga4d_translator a, pga4d_hyperp
     return pga4d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3, a.s * b.e4, a.e01 * b.e2 - a.e02 * b.e1, a.e01 * b.e3 - a.e03 * b.e1, a.e01 * b.e4 - a.e04 * b.e1, a.e02 * b.e3 - a.e03 * b.e2, a.e02 * b.e4 - a.e04 * b.e2, a.e03 * b.e4 - a.e04 * b.e3, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf);
 }
 
-// wedge_translator_plane = wedge(a, b)
+// wedge_translator_plane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 22 mul, 8 add
@@ -1405,7 +1405,7 @@ pga4d_motor pga4d_wedge_translator_plane(pga4d_translator a, pga4d_plane b)
     return pga4d_motor(0.0lf, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e23, a.s * b.e24, a.s * b.e34, a.e03 * b.e12 + a.e01 * b.e23 - a.e02 * b.e13, a.e04 * b.e12 + a.e01 * b.e24 - a.e02 * b.e14, a.e04 * b.e13 + a.e01 * b.e34 - a.e03 * b.e14, a.e04 * b.e23 + a.e02 * b.e34 - a.e03 * b.e24, 0.0lf);
 }
 
-// wedge_translator_line = wedge(a, b)
+// wedge_translator_line = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 14 mul, 3 add
@@ -1414,7 +1414,7 @@ pga4d_flector pga4d_wedge_translator_line(pga4d_translator a, pga4d_line b)
     return pga4d_flector(0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.s * b.e012, a.s * b.e013, a.s * b.e014, a.s * b.e023, a.s * b.e024, a.s * b.e034, a.s * b.e123, a.s * b.e124, a.s * b.e134, a.s * b.e234, a.e03 * b.e124 + a.e01 * b.e234 - a.e04 * b.e123 - a.e02 * b.e134);
 }
 
-// wedge_translator_point = wedge(a, b)
+// wedge_translator_point = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -1423,7 +1423,7 @@ pga4d_point pga4d_wedge_translator_point(pga4d_translator a, pga4d_point b)
     return pga4d_point(a.s * b.e0123, a.s * b.e0124, a.s * b.e0134, a.s * b.e0234, a.s * b.e1234);
 }
 
-// wedge_translator_direction = wedge(a, b)
+// wedge_translator_direction = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1432,7 +1432,7 @@ pga4d_direction pga4d_wedge_translator_direction(pga4d_translator a, pga4d_direc
     return pga4d_direction(a.s * b.e0123, a.s * b.e0124, a.s * b.e0134, a.s * b.e0234);
 }
 
-// wedge_translator_rotor = wedge(a, b)
+// wedge_translator_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 24 mul, 8 add
@@ -1441,7 +1441,7 @@ pga4d_motor pga4d_wedge_translator_rotor(pga4d_translator a, pga4d_rotor b)
     return pga4d_motor(a.s * b.s, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e04 * b.s, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e23, a.s * b.e24, a.s * b.e34, a.e03 * b.e12 + a.e01 * b.e23 - a.e02 * b.e13, a.e04 * b.e12 + a.e01 * b.e24 - a.e02 * b.e14, a.e04 * b.e13 + a.e01 * b.e34 - a.e03 * b.e14, a.e04 * b.e23 + a.e02 * b.e34 - a.e03 * b.e24, a.s * b.e1234);
 }
 
-// wedge_translator_translator = wedge(a, b)
+// wedge_translator_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 9 mul, 4 add
@@ -1450,7 +1450,7 @@ pga4d_translator pga4d_wedge_translator_translator(pga4d_translator a, pga4d_tra
     return pga4d_translator(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03, a.e04 * b.s + a.s * b.e04);
 }
 
-// wedge_translator_motor = wedge(a, b)
+// wedge_translator_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 32 mul, 16 add
@@ -1459,7 +1459,7 @@ pga4d_motor pga4d_wedge_translator_motor(pga4d_translator a, pga4d_motor b)
     return pga4d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03, a.e04 * b.s + a.s * b.e04, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e23, a.s * b.e24, a.s * b.e34, a.e03 * b.e12 + a.e01 * b.e23 + a.s * b.e0123 - a.e02 * b.e13, a.e04 * b.e12 + a.e01 * b.e24 + a.s * b.e0124 - a.e02 * b.e14, a.e04 * b.e13 + a.e01 * b.e34 + a.s * b.e0134 - a.e03 * b.e14, a.e04 * b.e23 + a.e02 * b.e34 + a.s * b.e0234 - a.e03 * b.e24, a.s * b.e1234);
 }
 
-// wedge_motor_hyperplane = wedge(a, b)
+// wedge_motor_hyperplane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 40 mul, 24 add
@@ -1468,7 +1468,7 @@ pga4d_flector pga4d_wedge_motor_hyperplane(pga4d_motor a, pga4d_hyperplane b)
     return pga4d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3, a.s * b.e4, a.e12 * b.e0 + a.e01 * b.e2 - a.e02 * b.e1, a.e13 * b.e0 + a.e01 * b.e3 - a.e03 * b.e1, a.e14 * b.e0 + a.e01 * b.e4 - a.e04 * b.e1, a.e23 * b.e0 + a.e02 * b.e3 - a.e03 * b.e2, a.e24 * b.e0 + a.e02 * b.e4 - a.e04 * b.e2, a.e34 * b.e0 + a.e03 * b.e4 - a.e04 * b.e3, a.e23 * b.e1 + a.e12 * b.e3 - a.e13 * b.e2, a.e24 * b.e1 + a.e12 * b.e4 - a.e14 * b.e2, a.e34 * b.e1 + a.e13 * b.e4 - a.e14 * b.e3, a.e34 * b.e2 + a.e23 * b.e4 - a.e24 * b.e3, a.e1234 * b.e0 + a.e0134 * b.e2 + a.e0123 * b.e4 - a.e0234 * b.e1 - a.e0124 * b.e3);
 }
 
-// wedge_motor_plane = wedge(a, b)
+// wedge_motor_plane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 40 mul, 25 add
@@ -1477,7 +1477,7 @@ pga4d_motor pga4d_wedge_motor_plane(pga4d_motor a, pga4d_plane b)
     return pga4d_motor(0.0lf, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e23, a.s * b.e24, a.s * b.e34, a.e23 * b.e01 + a.e12 * b.e03 + a.e03 * b.e12 + a.e01 * b.e23 - a.e13 * b.e02 - a.e02 * b.e13, a.e24 * b.e01 + a.e12 * b.e04 + a.e04 * b.e12 + a.e01 * b.e24 - a.e14 * b.e02 - a.e02 * b.e14, a.e34 * b.e01 + a.e13 * b.e04 + a.e04 * b.e13 + a.e01 * b.e34 - a.e14 * b.e03 - a.e03 * b.e14, a.e34 * b.e02 + a.e23 * b.e04 + a.e04 * b.e23 + a.e02 * b.e34 - a.e24 * b.e03 - a.e03 * b.e24, a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// wedge_motor_line = wedge(a, b)
+// wedge_motor_line = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 20 mul, 9 add
@@ -1486,7 +1486,7 @@ pga4d_flector pga4d_wedge_motor_line(pga4d_motor a, pga4d_line b)
     return pga4d_flector(0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.s * b.e012, a.s * b.e013, a.s * b.e014, a.s * b.e023, a.s * b.e024, a.s * b.e034, a.s * b.e123, a.s * b.e124, a.s * b.e134, a.s * b.e234, a.e34 * b.e012 + a.e23 * b.e014 + a.e14 * b.e023 + a.e12 * b.e034 + a.e03 * b.e124 + a.e01 * b.e234 - a.e24 * b.e013 - a.e13 * b.e024 - a.e04 * b.e123 - a.e02 * b.e134);
 }
 
-// wedge_motor_point = wedge(a, b)
+// wedge_motor_point = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -1495,7 +1495,7 @@ pga4d_point pga4d_wedge_motor_point(pga4d_motor a, pga4d_point b)
     return pga4d_point(a.s * b.e0123, a.s * b.e0124, a.s * b.e0134, a.s * b.e0234, a.s * b.e1234);
 }
 
-// wedge_motor_direction = wedge(a, b)
+// wedge_motor_direction = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1504,7 +1504,7 @@ pga4d_direction pga4d_wedge_motor_direction(pga4d_motor a, pga4d_direction b)
     return pga4d_direction(a.s * b.e0123, a.s * b.e0124, a.s * b.e0134, a.s * b.e0234);
 }
 
-// wedge_motor_rotor = wedge(a, b)
+// wedge_motor_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 41 mul, 25 add
@@ -1513,7 +1513,7 @@ pga4d_motor pga4d_wedge_motor_rotor(pga4d_motor a, pga4d_rotor b)
     return pga4d_motor(a.s * b.s, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e04 * b.s, a.e12 * b.s + a.s * b.e12, a.e13 * b.s + a.s * b.e13, a.e14 * b.s + a.s * b.e14, a.e23 * b.s + a.s * b.e23, a.e24 * b.s + a.s * b.e24, a.e34 * b.s + a.s * b.e34, a.e0123 * b.s + a.e03 * b.e12 + a.e01 * b.e23 - a.e02 * b.e13, a.e0124 * b.s + a.e04 * b.e12 + a.e01 * b.e24 - a.e02 * b.e14, a.e0134 * b.s + a.e04 * b.e13 + a.e01 * b.e34 - a.e03 * b.e14, a.e0234 * b.s + a.e04 * b.e23 + a.e02 * b.e34 - a.e03 * b.e24, a.e1234 * b.s + a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 + a.s * b.e1234 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// wedge_motor_translator = wedge(a, b)
+// wedge_motor_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 32 mul, 16 add
@@ -1522,7 +1522,7 @@ pga4d_motor pga4d_wedge_motor_translator(pga4d_motor a, pga4d_translator b)
     return pga4d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03, a.e04 * b.s + a.s * b.e04, a.e12 * b.s, a.e13 * b.s, a.e14 * b.s, a.e23 * b.s, a.e24 * b.s, a.e34 * b.s, a.e0123 * b.s + a.e23 * b.e01 + a.e12 * b.e03 - a.e13 * b.e02, a.e0124 * b.s + a.e24 * b.e01 + a.e12 * b.e04 - a.e14 * b.e02, a.e0134 * b.s + a.e34 * b.e01 + a.e13 * b.e04 - a.e14 * b.e03, a.e0234 * b.s + a.e34 * b.e02 + a.e23 * b.e04 - a.e24 * b.e03, a.e1234 * b.s);
 }
 
-// wedge_motor_motor = wedge(a, b)
+// wedge_motor_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 61 mul, 45 add
@@ -1531,7 +1531,7 @@ pga4d_motor pga4d_wedge_motor_motor(pga4d_motor a, pga4d_motor b)
     return pga4d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03, a.e04 * b.s + a.s * b.e04, a.e12 * b.s + a.s * b.e12, a.e13 * b.s + a.s * b.e13, a.e14 * b.s + a.s * b.e14, a.e23 * b.s + a.s * b.e23, a.e24 * b.s + a.s * b.e24, a.e34 * b.s + a.s * b.e34, a.e0123 * b.s + a.e23 * b.e01 + a.e12 * b.e03 + a.e03 * b.e12 + a.e01 * b.e23 + a.s * b.e0123 - a.e13 * b.e02 - a.e02 * b.e13, a.e0124 * b.s + a.e24 * b.e01 + a.e12 * b.e04 + a.e04 * b.e12 + a.e01 * b.e24 + a.s * b.e0124 - a.e14 * b.e02 - a.e02 * b.e14, a.e0134 * b.s + a.e34 * b.e01 + a.e13 * b.e04 + a.e04 * b.e13 + a.e01 * b.e34 + a.s * b.e0134 - a.e14 * b.e03 - a.e03 * b.e14, a.e0234 * b.s + a.e34 * b.e02 + a.e23 * b.e04 + a.e04 * b.e23 + a.e02 * b.e34 + a.s * b.e0234 - a.e24 * b.e03 - a.e03 * b.e24, a.e1234 * b.s + a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 + a.s * b.e1234 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// join_hyperplane_point = join(a, b)
+// join_hyperplane_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 5 mul, 4 add
@@ -1540,7 +1540,7 @@ double pga4d_join_hyperplane_point(pga4d_hyperplane a, pga4d_point b)
     return a.e4 * b.e0123 + a.e2 * b.e0134 + a.e0 * b.e1234 - a.e3 * b.e0124 - a.e1 * b.e0234;
 }
 
-// join_hyperplane_direction = join(a, b)
+// join_hyperplane_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add
@@ -1549,7 +1549,7 @@ double pga4d_join_hyperplane_direction(pga4d_hyperplane a, pga4d_direction b)
     return a.e4 * b.e0123 + a.e2 * b.e0134 - a.e3 * b.e0124 - a.e1 * b.e0234;
 }
 
-// join_hyperplane_rotor = join(a, b)
+// join_hyperplane_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 1 mul
@@ -1558,7 +1558,7 @@ double pga4d_join_hyperplane_rotor(pga4d_hyperplane a, pga4d_rotor b)
     return a.e0 * b.e1234;
 }
 
-// join_hyperplane_motor = join(a, b)
+// join_hyperplane_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 5 mul, 4 add
@@ -1567,7 +1567,7 @@ double pga4d_join_hyperplane_motor(pga4d_hyperplane a, pga4d_motor b)
     return a.e4 * b.e0123 + a.e2 * b.e0134 + a.e0 * b.e1234 - a.e3 * b.e0124 - a.e1 * b.e0234;
 }
 
-// join_plane_line = join(a, b)
+// join_plane_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 10 mul, 9 add
@@ -1576,7 +1576,7 @@ double pga4d_join_plane_line(pga4d_plane a, pga4d_line b)
     return a.e34 * b.e012 + a.e23 * b.e014 + a.e14 * b.e023 + a.e12 * b.e034 + a.e03 * b.e124 + a.e01 * b.e234 - a.e24 * b.e013 - a.e13 * b.e024 - a.e04 * b.e123 - a.e02 * b.e134;
 }
 
-// join_plane_point = join(a, b)
+// join_plane_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 20 mul, 15 add
@@ -1585,7 +1585,7 @@ pga4d_hyperplane pga4d_join_plane_point(pga4d_plane a, pga4d_point b)
     return pga4d_hyperplane(a.e03 * b.e0124 + a.e01 * b.e0234 - a.e04 * b.e0123 - a.e02 * b.e0134, a.e13 * b.e0124 + a.e01 * b.e1234 - a.e14 * b.e0123 - a.e12 * b.e0134, a.e23 * b.e0124 + a.e02 * b.e1234 - a.e24 * b.e0123 - a.e12 * b.e0234, a.e23 * b.e0134 + a.e03 * b.e1234 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e24 * b.e0134 + a.e04 * b.e1234 - a.e34 * b.e0124 - a.e14 * b.e0234);
 }
 
-// join_plane_direction = join(a, b)
+// join_plane_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 16 mul, 11 add
@@ -1594,7 +1594,7 @@ pga4d_hyperplane pga4d_join_plane_direction(pga4d_plane a, pga4d_direction b)
     return pga4d_hyperplane(a.e03 * b.e0124 + a.e01 * b.e0234 - a.e04 * b.e0123 - a.e02 * b.e0134, a.e13 * b.e0124 - a.e14 * b.e0123 - a.e12 * b.e0134, a.e23 * b.e0124 - a.e24 * b.e0123 - a.e12 * b.e0234, a.e23 * b.e0134 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e24 * b.e0134 - a.e34 * b.e0124 - a.e14 * b.e0234);
 }
 
-// join_plane_rotor = join(a, b)
+// join_plane_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1603,7 +1603,7 @@ pga4d_hyperplane pga4d_join_plane_rotor(pga4d_plane a, pga4d_rotor b)
     return pga4d_hyperplane(0.0lf, a.e01 * b.e1234, a.e02 * b.e1234, a.e03 * b.e1234, a.e04 * b.e1234);
 }
 
-// join_plane_motor = join(a, b)
+// join_plane_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 20 mul, 15 add
@@ -1612,7 +1612,7 @@ pga4d_hyperplane pga4d_join_plane_motor(pga4d_plane a, pga4d_motor b)
     return pga4d_hyperplane(a.e03 * b.e0124 + a.e01 * b.e0234 - a.e04 * b.e0123 - a.e02 * b.e0134, a.e13 * b.e0124 + a.e01 * b.e1234 - a.e14 * b.e0123 - a.e12 * b.e0134, a.e23 * b.e0124 + a.e02 * b.e1234 - a.e24 * b.e0123 - a.e12 * b.e0234, a.e23 * b.e0134 + a.e03 * b.e1234 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e24 * b.e0134 + a.e04 * b.e1234 - a.e34 * b.e0124 - a.e14 * b.e0234);
 }
 
-// join_line_plane = join(a, b)
+// join_line_plane = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 10 mul, 9 add
@@ -1621,7 +1621,7 @@ double pga4d_join_line_plane(pga4d_line a, pga4d_plane b)
     return a.e234 * b.e01 + a.e124 * b.e03 + a.e034 * b.e12 + a.e023 * b.e14 + a.e014 * b.e23 + a.e012 * b.e34 - a.e134 * b.e02 - a.e123 * b.e04 - a.e024 * b.e13 - a.e013 * b.e24;
 }
 
-// join_line_line = join(a, b)
+// join_line_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 30 mul, 25 add
@@ -1630,7 +1630,7 @@ pga4d_hyperplane pga4d_join_line_line(pga4d_line a, pga4d_line b)
     return pga4d_hyperplane(a.e034 * b.e012 + a.e023 * b.e014 + a.e014 * b.e023 + a.e012 * b.e034 - a.e024 * b.e013 - a.e013 * b.e024, a.e134 * b.e012 + a.e123 * b.e014 + a.e014 * b.e123 + a.e012 * b.e134 - a.e124 * b.e013 - a.e013 * b.e124, a.e234 * b.e012 + a.e123 * b.e024 + a.e024 * b.e123 + a.e012 * b.e234 - a.e124 * b.e023 - a.e023 * b.e124, a.e234 * b.e013 + a.e123 * b.e034 + a.e034 * b.e123 + a.e013 * b.e234 - a.e134 * b.e023 - a.e023 * b.e134, a.e234 * b.e014 + a.e124 * b.e034 + a.e034 * b.e124 + a.e014 * b.e234 - a.e134 * b.e024 - a.e024 * b.e134);
 }
 
-// join_line_point = join(a, b)
+// join_line_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 30 mul, 20 add
@@ -1639,7 +1639,7 @@ pga4d_plane pga4d_join_line_point(pga4d_line a, pga4d_point b)
     return pga4d_plane(a.e014 * b.e0123 + a.e012 * b.e0134 - a.e013 * b.e0124, a.e024 * b.e0123 + a.e012 * b.e0234 - a.e023 * b.e0124, a.e034 * b.e0123 + a.e013 * b.e0234 - a.e023 * b.e0134, a.e034 * b.e0124 + a.e014 * b.e0234 - a.e024 * b.e0134, a.e124 * b.e0123 + a.e012 * b.e1234 - a.e123 * b.e0124, a.e134 * b.e0123 + a.e013 * b.e1234 - a.e123 * b.e0134, a.e134 * b.e0124 + a.e014 * b.e1234 - a.e124 * b.e0134, a.e234 * b.e0123 + a.e023 * b.e1234 - a.e123 * b.e0234, a.e234 * b.e0124 + a.e024 * b.e1234 - a.e124 * b.e0234, a.e234 * b.e0134 + a.e034 * b.e1234 - a.e134 * b.e0234);
 }
 
-// join_line_direction = join(a, b)
+// join_line_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 24 mul, 14 add
@@ -1648,7 +1648,7 @@ pga4d_plane pga4d_join_line_direction(pga4d_line a, pga4d_direction b)
     return pga4d_plane(a.e014 * b.e0123 + a.e012 * b.e0134 - a.e013 * b.e0124, a.e024 * b.e0123 + a.e012 * b.e0234 - a.e023 * b.e0124, a.e034 * b.e0123 + a.e013 * b.e0234 - a.e023 * b.e0134, a.e034 * b.e0124 + a.e014 * b.e0234 - a.e024 * b.e0134, a.e124 * b.e0123 - a.e123 * b.e0124, a.e134 * b.e0123 - a.e123 * b.e0134, a.e134 * b.e0124 - a.e124 * b.e0134, a.e234 * b.e0123 - a.e123 * b.e0234, a.e234 * b.e0124 - a.e124 * b.e0234, a.e234 * b.e0134 - a.e134 * b.e0234);
 }
 
-// join_line_rotor = join(a, b)
+// join_line_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add
@@ -1657,7 +1657,7 @@ pga4d_rotor pga4d_join_line_rotor(pga4d_line a, pga4d_rotor b)
     return pga4d_rotor(a.e034 * b.e12 + a.e023 * b.e14 + a.e014 * b.e23 + a.e012 * b.e34 - a.e024 * b.e13 - a.e013 * b.e24, a.e012 * b.e1234, a.e013 * b.e1234, a.e014 * b.e1234, a.e023 * b.e1234, a.e024 * b.e1234, a.e034 * b.e1234, 0.0lf);
 }
 
-// join_line_translator = join(a, b)
+// join_line_translator = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add
@@ -1666,7 +1666,7 @@ double pga4d_join_line_translator(pga4d_line a, pga4d_translator b)
     return a.e234 * b.e01 + a.e124 * b.e03 - a.e134 * b.e02 - a.e123 * b.e04;
 }
 
-// join_line_motor = join(a, b)
+// join_line_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 40 mul, 29 add
@@ -1675,7 +1675,7 @@ pga4d_motor pga4d_join_line_motor(pga4d_line a, pga4d_motor b)
     return pga4d_motor(a.e234 * b.e01 + a.e124 * b.e03 + a.e034 * b.e12 + a.e023 * b.e14 + a.e014 * b.e23 + a.e012 * b.e34 - a.e134 * b.e02 - a.e123 * b.e04 - a.e024 * b.e13 - a.e013 * b.e24, a.e014 * b.e0123 + a.e012 * b.e0134 - a.e013 * b.e0124, a.e024 * b.e0123 + a.e012 * b.e0234 - a.e023 * b.e0124, a.e034 * b.e0123 + a.e013 * b.e0234 - a.e023 * b.e0134, a.e034 * b.e0124 + a.e014 * b.e0234 - a.e024 * b.e0134, a.e124 * b.e0123 + a.e012 * b.e1234 - a.e123 * b.e0124, a.e134 * b.e0123 + a.e013 * b.e1234 - a.e123 * b.e0134, a.e134 * b.e0124 + a.e014 * b.e1234 - a.e124 * b.e0134, a.e234 * b.e0123 + a.e023 * b.e1234 - a.e123 * b.e0234, a.e234 * b.e0124 + a.e024 * b.e1234 - a.e124 * b.e0234, a.e234 * b.e0134 + a.e034 * b.e1234 - a.e134 * b.e0234, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf);
 }
 
-// join_point_hyperplane = join(a, b)
+// join_point_hyperplane = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 5 mul, 4 add
@@ -1684,7 +1684,7 @@ double pga4d_join_point_hyperplane(pga4d_point a, pga4d_hyperplane b)
     return a.e1234 * b.e0 + a.e0134 * b.e2 + a.e0123 * b.e4 - a.e0234 * b.e1 - a.e0124 * b.e3;
 }
 
-// join_point_plane = join(a, b)
+// join_point_plane = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 20 mul, 15 add
@@ -1693,7 +1693,7 @@ pga4d_hyperplane pga4d_join_point_plane(pga4d_point a, pga4d_plane b)
     return pga4d_hyperplane(a.e0134 * b.e02 + a.e0123 * b.e04 - a.e0234 * b.e01 - a.e0124 * b.e03, a.e0134 * b.e12 + a.e0123 * b.e14 - a.e1234 * b.e01 - a.e0124 * b.e13, a.e0234 * b.e12 + a.e0123 * b.e24 - a.e1234 * b.e02 - a.e0124 * b.e23, a.e0234 * b.e13 + a.e0123 * b.e34 - a.e1234 * b.e03 - a.e0134 * b.e23, a.e0234 * b.e14 + a.e0124 * b.e34 - a.e1234 * b.e04 - a.e0134 * b.e24);
 }
 
-// join_point_line = join(a, b)
+// join_point_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 30 mul, 20 add
@@ -1702,7 +1702,7 @@ pga4d_plane pga4d_join_point_line(pga4d_point a, pga4d_line b)
     return pga4d_plane(a.e0134 * b.e012 + a.e0123 * b.e014 - a.e0124 * b.e013, a.e0234 * b.e012 + a.e0123 * b.e024 - a.e0124 * b.e023, a.e0234 * b.e013 + a.e0123 * b.e034 - a.e0134 * b.e023, a.e0234 * b.e014 + a.e0124 * b.e034 - a.e0134 * b.e024, a.e1234 * b.e012 + a.e0123 * b.e124 - a.e0124 * b.e123, a.e1234 * b.e013 + a.e0123 * b.e134 - a.e0134 * b.e123, a.e1234 * b.e014 + a.e0124 * b.e134 - a.e0134 * b.e124, a.e1234 * b.e023 + a.e0123 * b.e234 - a.e0234 * b.e123, a.e1234 * b.e024 + a.e0124 * b.e234 - a.e0234 * b.e124, a.e1234 * b.e034 + a.e0134 * b.e234 - a.e0234 * b.e134);
 }
 
-// join_point_point = join(a, b)
+// join_point_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 20 mul, 10 add
@@ -1711,7 +1711,7 @@ pga4d_line pga4d_join_point_point(pga4d_point a, pga4d_point b)
     return pga4d_line(a.e0123 * b.e0124 - a.e0124 * b.e0123, a.e0123 * b.e0134 - a.e0134 * b.e0123, a.e0124 * b.e0134 - a.e0134 * b.e0124, a.e0123 * b.e0234 - a.e0234 * b.e0123, a.e0124 * b.e0234 - a.e0234 * b.e0124, a.e0134 * b.e0234 - a.e0234 * b.e0134, a.e0123 * b.e1234 - a.e1234 * b.e0123, a.e0124 * b.e1234 - a.e1234 * b.e0124, a.e0134 * b.e1234 - a.e1234 * b.e0134, a.e0234 * b.e1234 - a.e1234 * b.e0234);
 }
 
-// join_point_direction = join(a, b)
+// join_point_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 16 mul, 6 add, 4 neg
@@ -1720,7 +1720,7 @@ pga4d_line pga4d_join_point_direction(pga4d_point a, pga4d_direction b)
     return pga4d_line(a.e0123 * b.e0124 - a.e0124 * b.e0123, a.e0123 * b.e0134 - a.e0134 * b.e0123, a.e0124 * b.e0134 - a.e0134 * b.e0124, a.e0123 * b.e0234 - a.e0234 * b.e0123, a.e0124 * b.e0234 - a.e0234 * b.e0124, a.e0134 * b.e0234 - a.e0234 * b.e0134, -(a.e1234 * b.e0123), -(a.e1234 * b.e0124), -(a.e1234 * b.e0134), -(a.e1234 * b.e0234));
 }
 
-// join_point_rotor = join(a, b)
+// join_point_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add
@@ -1729,7 +1729,7 @@ pga4d_flector pga4d_join_point_rotor(pga4d_point a, pga4d_rotor b)
     return pga4d_flector(0.0lf, a.e0134 * b.e12 + a.e0123 * b.e14 - a.e0124 * b.e13, a.e0234 * b.e12 + a.e0123 * b.e24 - a.e0124 * b.e23, a.e0234 * b.e13 + a.e0123 * b.e34 - a.e0134 * b.e23, a.e0234 * b.e14 + a.e0124 * b.e34 - a.e0134 * b.e24, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.e0123 * b.e1234, a.e0124 * b.e1234, a.e0134 * b.e1234, a.e0234 * b.e1234, 0.0lf);
 }
 
-// join_point_translator = join(a, b)
+// join_point_translator = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 8 mul, 3 add, 4 neg
@@ -1738,7 +1738,7 @@ pga4d_hyperplane pga4d_join_point_translator(pga4d_point a, pga4d_translator b)
     return pga4d_hyperplane(a.e0134 * b.e02 + a.e0123 * b.e04 - a.e0234 * b.e01 - a.e0124 * b.e03, -(a.e1234 * b.e01), -(a.e1234 * b.e02), -(a.e1234 * b.e03), -(a.e1234 * b.e04));
 }
 
-// join_point_motor = join(a, b)
+// join_point_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 40 mul, 25 add
@@ -1747,7 +1747,7 @@ pga4d_flector pga4d_join_point_motor(pga4d_point a, pga4d_motor b)
     return pga4d_flector(a.e0134 * b.e02 + a.e0123 * b.e04 - a.e0234 * b.e01 - a.e0124 * b.e03, a.e0134 * b.e12 + a.e0123 * b.e14 - a.e1234 * b.e01 - a.e0124 * b.e13, a.e0234 * b.e12 + a.e0123 * b.e24 - a.e1234 * b.e02 - a.e0124 * b.e23, a.e0234 * b.e13 + a.e0123 * b.e34 - a.e1234 * b.e03 - a.e0134 * b.e23, a.e0234 * b.e14 + a.e0124 * b.e34 - a.e1234 * b.e04 - a.e0134 * b.e24, a.e0123 * b.e0124 - a.e0124 * b.e0123, a.e0123 * b.e0134 - a.e0134 * b.e0123, a.e0124 * b.e0134 - a.e0134 * b.e0124, a.e0123 * b.e0234 - a.e0234 * b.e0123, a.e0124 * b.e0234 - a.e0234 * b.e0124, a.e0134 * b.e0234 - a.e0234 * b.e0134, a.e0123 * b.e1234 - a.e1234 * b.e0123, a.e0124 * b.e1234 - a.e1234 * b.e0124, a.e0134 * b.e1234 - a.e1234 * b.e0134, a.e0234 * b.e1234 - a.e1234 * b.e0234, 0.0lf);
 }
 
-// join_direction_hyperplane = join(a, b)
+// join_direction_hyperplane = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add
@@ -1756,7 +1756,7 @@ double pga4d_join_direction_hyperplane(pga4d_direction a, pga4d_hyperplane b)
     return a.e0134 * b.e2 + a.e0123 * b.e4 - a.e0234 * b.e1 - a.e0124 * b.e3;
 }
 
-// join_direction_plane = join(a, b)
+// join_direction_plane = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 16 mul, 11 add
@@ -1765,7 +1765,7 @@ pga4d_hyperplane pga4d_join_direction_plane(pga4d_direction a, pga4d_plane b)
     return pga4d_hyperplane(a.e0134 * b.e02 + a.e0123 * b.e04 - a.e0234 * b.e01 - a.e0124 * b.e03, a.e0134 * b.e12 + a.e0123 * b.e14 - a.e0124 * b.e13, a.e0234 * b.e12 + a.e0123 * b.e24 - a.e0124 * b.e23, a.e0234 * b.e13 + a.e0123 * b.e34 - a.e0134 * b.e23, a.e0234 * b.e14 + a.e0124 * b.e34 - a.e0134 * b.e24);
 }
 
-// join_direction_line = join(a, b)
+// join_direction_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 24 mul, 14 add
@@ -1774,7 +1774,7 @@ pga4d_plane pga4d_join_direction_line(pga4d_direction a, pga4d_line b)
     return pga4d_plane(a.e0134 * b.e012 + a.e0123 * b.e014 - a.e0124 * b.e013, a.e0234 * b.e012 + a.e0123 * b.e024 - a.e0124 * b.e023, a.e0234 * b.e013 + a.e0123 * b.e034 - a.e0134 * b.e023, a.e0234 * b.e014 + a.e0124 * b.e034 - a.e0134 * b.e024, a.e0123 * b.e124 - a.e0124 * b.e123, a.e0123 * b.e134 - a.e0134 * b.e123, a.e0124 * b.e134 - a.e0134 * b.e124, a.e0123 * b.e234 - a.e0234 * b.e123, a.e0124 * b.e234 - a.e0234 * b.e124, a.e0134 * b.e234 - a.e0234 * b.e134);
 }
 
-// join_direction_point = join(a, b)
+// join_direction_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 16 mul, 6 add
@@ -1783,7 +1783,7 @@ pga4d_line pga4d_join_direction_point(pga4d_direction a, pga4d_point b)
     return pga4d_line(a.e0123 * b.e0124 - a.e0124 * b.e0123, a.e0123 * b.e0134 - a.e0134 * b.e0123, a.e0124 * b.e0134 - a.e0134 * b.e0124, a.e0123 * b.e0234 - a.e0234 * b.e0123, a.e0124 * b.e0234 - a.e0234 * b.e0124, a.e0134 * b.e0234 - a.e0234 * b.e0134, a.e0123 * b.e1234, a.e0124 * b.e1234, a.e0134 * b.e1234, a.e0234 * b.e1234);
 }
 
-// join_direction_direction = join(a, b)
+// join_direction_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 6 add
@@ -1792,7 +1792,7 @@ pga4d_line pga4d_join_direction_direction(pga4d_direction a, pga4d_direction b)
     return pga4d_line(a.e0123 * b.e0124 - a.e0124 * b.e0123, a.e0123 * b.e0134 - a.e0134 * b.e0123, a.e0124 * b.e0134 - a.e0134 * b.e0124, a.e0123 * b.e0234 - a.e0234 * b.e0123, a.e0124 * b.e0234 - a.e0234 * b.e0124, a.e0134 * b.e0234 - a.e0234 * b.e0134, 0.0lf, 0.0lf, 0.0lf, 0.0lf);
 }
 
-// join_direction_rotor = join(a, b)
+// join_direction_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add
@@ -1801,7 +1801,7 @@ pga4d_flector pga4d_join_direction_rotor(pga4d_direction a, pga4d_rotor b)
     return pga4d_flector(0.0lf, a.e0134 * b.e12 + a.e0123 * b.e14 - a.e0124 * b.e13, a.e0234 * b.e12 + a.e0123 * b.e24 - a.e0124 * b.e23, a.e0234 * b.e13 + a.e0123 * b.e34 - a.e0134 * b.e23, a.e0234 * b.e14 + a.e0124 * b.e34 - a.e0134 * b.e24, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.e0123 * b.e1234, a.e0124 * b.e1234, a.e0134 * b.e1234, a.e0234 * b.e1234, 0.0lf);
 }
 
-// join_direction_translator = join(a, b)
+// join_direction_translator = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add
@@ -1810,7 +1810,7 @@ pga4d_hyperplane pga4d_join_direction_translator(pga4d_direction a, pga4d_transl
     return pga4d_hyperplane(a.e0134 * b.e02 + a.e0123 * b.e04 - a.e0234 * b.e01 - a.e0124 * b.e03, 0.0lf, 0.0lf, 0.0lf, 0.0lf);
 }
 
-// join_direction_motor = join(a, b)
+// join_direction_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 32 mul, 17 add
@@ -1819,7 +1819,7 @@ pga4d_flector pga4d_join_direction_motor(pga4d_direction a, pga4d_motor b)
     return pga4d_flector(a.e0134 * b.e02 + a.e0123 * b.e04 - a.e0234 * b.e01 - a.e0124 * b.e03, a.e0134 * b.e12 + a.e0123 * b.e14 - a.e0124 * b.e13, a.e0234 * b.e12 + a.e0123 * b.e24 - a.e0124 * b.e23, a.e0234 * b.e13 + a.e0123 * b.e34 - a.e0134 * b.e23, a.e0234 * b.e14 + a.e0124 * b.e34 - a.e0134 * b.e24, a.e0123 * b.e0124 - a.e0124 * b.e0123, a.e0123 * b.e0134 - a.e0134 * b.e0123, a.e0124 * b.e0134 - a.e0134 * b.e0124, a.e0123 * b.e0234 - a.e0234 * b.e0123, a.e0124 * b.e0234 - a.e0234 * b.e0124, a.e0134 * b.e0234 - a.e0234 * b.e0134, a.e0123 * b.e1234, a.e0124 * b.e1234, a.e0134 * b.e1234, a.e0234 * b.e1234, 0.0lf);
 }
 
-// join_rotor_hyperplane = join(a, b)
+// join_rotor_hyperplane = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 1 mul
@@ -1828,7 +1828,7 @@ double pga4d_join_rotor_hyperplane(pga4d_rotor a, pga4d_hyperplane b)
     return a.e1234 * b.e0;
 }
 
-// join_rotor_plane = join(a, b)
+// join_rotor_plane = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 4 neg
@@ -1837,7 +1837,7 @@ pga4d_hyperplane pga4d_join_rotor_plane(pga4d_rotor a, pga4d_plane b)
     return pga4d_hyperplane(0.0lf, -(a.e1234 * b.e01), -(a.e1234 * b.e02), -(a.e1234 * b.e03), -(a.e1234 * b.e04));
 }
 
-// join_rotor_line = join(a, b)
+// join_rotor_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add
@@ -1846,7 +1846,7 @@ pga4d_rotor pga4d_join_rotor_line(pga4d_rotor a, pga4d_line b)
     return pga4d_rotor(a.e34 * b.e012 + a.e23 * b.e014 + a.e14 * b.e023 + a.e12 * b.e034 - a.e24 * b.e013 - a.e13 * b.e024, a.e1234 * b.e012, a.e1234 * b.e013, a.e1234 * b.e014, a.e1234 * b.e023, a.e1234 * b.e024, a.e1234 * b.e034, 0.0lf);
 }
 
-// join_rotor_point = join(a, b)
+// join_rotor_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 4 neg
@@ -1855,7 +1855,7 @@ pga4d_flector pga4d_join_rotor_point(pga4d_rotor a, pga4d_point b)
     return pga4d_flector(0.0lf, a.e13 * b.e0124 - a.e14 * b.e0123 - a.e12 * b.e0134, a.e23 * b.e0124 - a.e24 * b.e0123 - a.e12 * b.e0234, a.e23 * b.e0134 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e24 * b.e0134 - a.e34 * b.e0124 - a.e14 * b.e0234, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, -(a.e1234 * b.e0123), -(a.e1234 * b.e0124), -(a.e1234 * b.e0134), -(a.e1234 * b.e0234), 0.0lf);
 }
 
-// join_rotor_direction = join(a, b)
+// join_rotor_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 4 neg
@@ -1864,7 +1864,7 @@ pga4d_flector pga4d_join_rotor_direction(pga4d_rotor a, pga4d_direction b)
     return pga4d_flector(0.0lf, a.e13 * b.e0124 - a.e14 * b.e0123 - a.e12 * b.e0134, a.e23 * b.e0124 - a.e24 * b.e0123 - a.e12 * b.e0234, a.e23 * b.e0134 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e24 * b.e0134 - a.e34 * b.e0124 - a.e14 * b.e0234, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, -(a.e1234 * b.e0123), -(a.e1234 * b.e0124), -(a.e1234 * b.e0134), -(a.e1234 * b.e0234), 0.0lf);
 }
 
-// join_rotor_translator = join(a, b)
+// join_rotor_translator = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 4 neg
@@ -1873,7 +1873,7 @@ pga4d_hyperplane pga4d_join_rotor_translator(pga4d_rotor a, pga4d_translator b)
     return pga4d_hyperplane(0.0lf, -(a.e1234 * b.e01), -(a.e1234 * b.e02), -(a.e1234 * b.e03), -(a.e1234 * b.e04));
 }
 
-// join_rotor_motor = join(a, b)
+// join_rotor_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 20 mul, 12 add, 4 neg
@@ -1882,7 +1882,7 @@ pga4d_flector pga4d_join_rotor_motor(pga4d_rotor a, pga4d_motor b)
     return pga4d_flector(0.0lf, a.e13 * b.e0124 - a.e1234 * b.e01 - a.e14 * b.e0123 - a.e12 * b.e0134, a.e23 * b.e0124 - a.e1234 * b.e02 - a.e24 * b.e0123 - a.e12 * b.e0234, a.e23 * b.e0134 - a.e1234 * b.e03 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e24 * b.e0134 - a.e1234 * b.e04 - a.e34 * b.e0124 - a.e14 * b.e0234, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, -(a.e1234 * b.e0123), -(a.e1234 * b.e0124), -(a.e1234 * b.e0134), -(a.e1234 * b.e0234), 0.0lf);
 }
 
-// join_translator_line = join(a, b)
+// join_translator_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add
@@ -1891,7 +1891,7 @@ double pga4d_join_translator_line(pga4d_translator a, pga4d_line b)
     return a.e03 * b.e124 + a.e01 * b.e234 - a.e04 * b.e123 - a.e02 * b.e134;
 }
 
-// join_translator_point = join(a, b)
+// join_translator_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 8 mul, 3 add
@@ -1900,7 +1900,7 @@ pga4d_hyperplane pga4d_join_translator_point(pga4d_translator a, pga4d_point b)
     return pga4d_hyperplane(a.e03 * b.e0124 + a.e01 * b.e0234 - a.e04 * b.e0123 - a.e02 * b.e0134, a.e01 * b.e1234, a.e02 * b.e1234, a.e03 * b.e1234, a.e04 * b.e1234);
 }
 
-// join_translator_direction = join(a, b)
+// join_translator_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add
@@ -1909,7 +1909,7 @@ pga4d_hyperplane pga4d_join_translator_direction(pga4d_translator a, pga4d_direc
     return pga4d_hyperplane(a.e03 * b.e0124 + a.e01 * b.e0234 - a.e04 * b.e0123 - a.e02 * b.e0134, 0.0lf, 0.0lf, 0.0lf, 0.0lf);
 }
 
-// join_translator_rotor = join(a, b)
+// join_translator_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1918,7 +1918,7 @@ pga4d_hyperplane pga4d_join_translator_rotor(pga4d_translator a, pga4d_rotor b)
     return pga4d_hyperplane(0.0lf, a.e01 * b.e1234, a.e02 * b.e1234, a.e03 * b.e1234, a.e04 * b.e1234);
 }
 
-// join_translator_motor = join(a, b)
+// join_translator_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 8 mul, 3 add
@@ -1927,7 +1927,7 @@ pga4d_hyperplane pga4d_join_translator_motor(pga4d_translator a, pga4d_motor b)
     return pga4d_hyperplane(a.e03 * b.e0124 + a.e01 * b.e0234 - a.e04 * b.e0123 - a.e02 * b.e0134, a.e01 * b.e1234, a.e02 * b.e1234, a.e03 * b.e1234, a.e04 * b.e1234);
 }
 
-// join_motor_hyperplane = join(a, b)
+// join_motor_hyperplane = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 5 mul, 4 add
@@ -1936,7 +1936,7 @@ double pga4d_join_motor_hyperplane(pga4d_motor a, pga4d_hyperplane b)
     return a.e1234 * b.e0 + a.e0134 * b.e2 + a.e0123 * b.e4 - a.e0234 * b.e1 - a.e0124 * b.e3;
 }
 
-// join_motor_plane = join(a, b)
+// join_motor_plane = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 20 mul, 15 add
@@ -1945,7 +1945,7 @@ pga4d_hyperplane pga4d_join_motor_plane(pga4d_motor a, pga4d_plane b)
     return pga4d_hyperplane(a.e0134 * b.e02 + a.e0123 * b.e04 - a.e0234 * b.e01 - a.e0124 * b.e03, a.e0134 * b.e12 + a.e0123 * b.e14 - a.e1234 * b.e01 - a.e0124 * b.e13, a.e0234 * b.e12 + a.e0123 * b.e24 - a.e1234 * b.e02 - a.e0124 * b.e23, a.e0234 * b.e13 + a.e0123 * b.e34 - a.e1234 * b.e03 - a.e0134 * b.e23, a.e0234 * b.e14 + a.e0124 * b.e34 - a.e1234 * b.e04 - a.e0134 * b.e24);
 }
 
-// join_motor_line = join(a, b)
+// join_motor_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 40 mul, 29 add
@@ -1954,7 +1954,7 @@ pga4d_motor pga4d_join_motor_line(pga4d_motor a, pga4d_line b)
     return pga4d_motor(a.e34 * b.e012 + a.e23 * b.e014 + a.e14 * b.e023 + a.e12 * b.e034 + a.e03 * b.e124 + a.e01 * b.e234 - a.e24 * b.e013 - a.e13 * b.e024 - a.e04 * b.e123 - a.e02 * b.e134, a.e0134 * b.e012 + a.e0123 * b.e014 - a.e0124 * b.e013, a.e0234 * b.e012 + a.e0123 * b.e024 - a.e0124 * b.e023, a.e0234 * b.e013 + a.e0123 * b.e034 - a.e0134 * b.e023, a.e0234 * b.e014 + a.e0124 * b.e034 - a.e0134 * b.e024, a.e1234 * b.e012 + a.e0123 * b.e124 - a.e0124 * b.e123, a.e1234 * b.e013 + a.e0123 * b.e134 - a.e0134 * b.e123, a.e1234 * b.e014 + a.e0124 * b.e134 - a.e0134 * b.e124, a.e1234 * b.e023 + a.e0123 * b.e234 - a.e0234 * b.e123, a.e1234 * b.e024 + a.e0124 * b.e234 - a.e0234 * b.e124, a.e1234 * b.e034 + a.e0134 * b.e234 - a.e0234 * b.e134, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf);
 }
 
-// join_motor_point = join(a, b)
+// join_motor_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 40 mul, 25 add
@@ -1963,7 +1963,7 @@ pga4d_flector pga4d_join_motor_point(pga4d_motor a, pga4d_point b)
     return pga4d_flector(a.e03 * b.e0124 + a.e01 * b.e0234 - a.e04 * b.e0123 - a.e02 * b.e0134, a.e13 * b.e0124 + a.e01 * b.e1234 - a.e14 * b.e0123 - a.e12 * b.e0134, a.e23 * b.e0124 + a.e02 * b.e1234 - a.e24 * b.e0123 - a.e12 * b.e0234, a.e23 * b.e0134 + a.e03 * b.e1234 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e24 * b.e0134 + a.e04 * b.e1234 - a.e34 * b.e0124 - a.e14 * b.e0234, a.e0123 * b.e0124 - a.e0124 * b.e0123, a.e0123 * b.e0134 - a.e0134 * b.e0123, a.e0124 * b.e0134 - a.e0134 * b.e0124, a.e0123 * b.e0234 - a.e0234 * b.e0123, a.e0124 * b.e0234 - a.e0234 * b.e0124, a.e0134 * b.e0234 - a.e0234 * b.e0134, a.e0123 * b.e1234 - a.e1234 * b.e0123, a.e0124 * b.e1234 - a.e1234 * b.e0124, a.e0134 * b.e1234 - a.e1234 * b.e0134, a.e0234 * b.e1234 - a.e1234 * b.e0234, 0.0lf);
 }
 
-// join_motor_direction = join(a, b)
+// join_motor_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 32 mul, 17 add, 4 neg
@@ -1972,7 +1972,7 @@ pga4d_flector pga4d_join_motor_direction(pga4d_motor a, pga4d_direction b)
     return pga4d_flector(a.e03 * b.e0124 + a.e01 * b.e0234 - a.e04 * b.e0123 - a.e02 * b.e0134, a.e13 * b.e0124 - a.e14 * b.e0123 - a.e12 * b.e0134, a.e23 * b.e0124 - a.e24 * b.e0123 - a.e12 * b.e0234, a.e23 * b.e0134 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e24 * b.e0134 - a.e34 * b.e0124 - a.e14 * b.e0234, a.e0123 * b.e0124 - a.e0124 * b.e0123, a.e0123 * b.e0134 - a.e0134 * b.e0123, a.e0124 * b.e0134 - a.e0134 * b.e0124, a.e0123 * b.e0234 - a.e0234 * b.e0123, a.e0124 * b.e0234 - a.e0234 * b.e0124, a.e0134 * b.e0234 - a.e0234 * b.e0134, -(a.e1234 * b.e0123), -(a.e1234 * b.e0124), -(a.e1234 * b.e0134), -(a.e1234 * b.e0234), 0.0lf);
 }
 
-// join_motor_rotor = join(a, b)
+// join_motor_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 20 mul, 12 add
@@ -1981,7 +1981,7 @@ pga4d_flector pga4d_join_motor_rotor(pga4d_motor a, pga4d_rotor b)
     return pga4d_flector(0.0lf, a.e0134 * b.e12 + a.e0123 * b.e14 + a.e01 * b.e1234 - a.e0124 * b.e13, a.e0234 * b.e12 + a.e0123 * b.e24 + a.e02 * b.e1234 - a.e0124 * b.e23, a.e0234 * b.e13 + a.e0123 * b.e34 + a.e03 * b.e1234 - a.e0134 * b.e23, a.e0234 * b.e14 + a.e0124 * b.e34 + a.e04 * b.e1234 - a.e0134 * b.e24, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.e0123 * b.e1234, a.e0124 * b.e1234, a.e0134 * b.e1234, a.e0234 * b.e1234, 0.0lf);
 }
 
-// join_motor_translator = join(a, b)
+// join_motor_translator = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 8 mul, 3 add, 4 neg
@@ -1990,7 +1990,7 @@ pga4d_hyperplane pga4d_join_motor_translator(pga4d_motor a, pga4d_translator b)
     return pga4d_hyperplane(a.e0134 * b.e02 + a.e0123 * b.e04 - a.e0234 * b.e01 - a.e0124 * b.e03, -(a.e1234 * b.e01), -(a.e1234 * b.e02), -(a.e1234 * b.e03), -(a.e1234 * b.e04));
 }
 
-// join_motor_motor = join(a, b)
+// join_motor_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 60 mul, 45 add
@@ -1999,7 +1999,7 @@ pga4d_flector pga4d_join_motor_motor(pga4d_motor a, pga4d_motor b)
     return pga4d_flector(a.e0134 * b.e02 + a.e0123 * b.e04 + a.e03 * b.e0124 + a.e01 * b.e0234 - a.e0234 * b.e01 - a.e0124 * b.e03 - a.e04 * b.e0123 - a.e02 * b.e0134, a.e0134 * b.e12 + a.e0123 * b.e14 + a.e13 * b.e0124 + a.e01 * b.e1234 - a.e1234 * b.e01 - a.e0124 * b.e13 - a.e14 * b.e0123 - a.e12 * b.e0134, a.e0234 * b.e12 + a.e0123 * b.e24 + a.e23 * b.e0124 + a.e02 * b.e1234 - a.e1234 * b.e02 - a.e0124 * b.e23 - a.e24 * b.e0123 - a.e12 * b.e0234, a.e0234 * b.e13 + a.e0123 * b.e34 + a.e23 * b.e0134 + a.e03 * b.e1234 - a.e1234 * b.e03 - a.e0134 * b.e23 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e0234 * b.e14 + a.e0124 * b.e34 + a.e24 * b.e0134 + a.e04 * b.e1234 - a.e1234 * b.e04 - a.e0134 * b.e24 - a.e34 * b.e0124 - a.e14 * b.e0234, a.e0123 * b.e0124 - a.e0124 * b.e0123, a.e0123 * b.e0134 - a.e0134 * b.e0123, a.e0124 * b.e0134 - a.e0134 * b.e0124, a.e0123 * b.e0234 - a.e0234 * b.e0123, a.e0124 * b.e0234 - a.e0234 * b.e0124, a.e0134 * b.e0234 - a.e0234 * b.e0134, a.e0123 * b.e1234 - a.e1234 * b.e0123, a.e0124 * b.e1234 - a.e1234 * b.e0124, a.e0134 * b.e1234 - a.e1234 * b.e0134, a.e0234 * b.e1234 - a.e1234 * b.e0234, 0.0lf);
 }
 
-// lc_hyperplane_hyperplane = lc(a, b)
+// lc_hyperplane_hyperplane = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add
@@ -2008,7 +2008,7 @@ double pga4d_lc_hyperplane_hyperplane(pga4d_hyperplane a, pga4d_hyperplane b)
     return a.e1 * b.e1 + a.e2 * b.e2 + a.e3 * b.e3 + a.e4 * b.e4;
 }
 
-// lc_hyperplane_plane = lc(a, b)
+// lc_hyperplane_plane = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 16 mul, 11 add, 2 neg
@@ -2017,7 +2017,7 @@ pga4d_hyperplane pga4d_lc_hyperplane_plane(pga4d_hyperplane a, pga4d_plane b)
     return pga4d_hyperplane(-(a.e1 * b.e01 + a.e2 * b.e02 + a.e3 * b.e03 + a.e4 * b.e04), -(a.e2 * b.e12 + a.e3 * b.e13 + a.e4 * b.e14), a.e1 * b.e12 - a.e3 * b.e23 - a.e4 * b.e24, a.e1 * b.e13 + a.e2 * b.e23 - a.e4 * b.e34, a.e1 * b.e14 + a.e2 * b.e24 + a.e3 * b.e34);
 }
 
-// lc_hyperplane_line = lc(a, b)
+// lc_hyperplane_line = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 24 mul, 14 add, 2 neg
@@ -2026,7 +2026,7 @@ pga4d_plane pga4d_lc_hyperplane_line(pga4d_hyperplane a, pga4d_line b)
     return pga4d_plane(a.e2 * b.e012 + a.e3 * b.e013 + a.e4 * b.e014, a.e3 * b.e023 + a.e4 * b.e024 - a.e1 * b.e012, a.e4 * b.e034 - a.e1 * b.e013 - a.e2 * b.e023, -(a.e1 * b.e014 + a.e2 * b.e024 + a.e3 * b.e034), a.e3 * b.e123 + a.e4 * b.e124, a.e4 * b.e134 - a.e2 * b.e123, -(a.e2 * b.e124 + a.e3 * b.e134), a.e1 * b.e123 + a.e4 * b.e234, a.e1 * b.e124 - a.e3 * b.e234, a.e1 * b.e134 + a.e2 * b.e234);
 }
 
-// lc_hyperplane_point = lc(a, b)
+// lc_hyperplane_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 16 mul, 6 add, 5 neg
@@ -2035,7 +2035,7 @@ pga4d_line pga4d_lc_hyperplane_point(pga4d_hyperplane a, pga4d_point b)
     return pga4d_line(-(a.e3 * b.e0123 + a.e4 * b.e0124), a.e2 * b.e0123 - a.e4 * b.e0134, a.e2 * b.e0124 + a.e3 * b.e0134, -(a.e1 * b.e0123 + a.e4 * b.e0234), a.e3 * b.e0234 - a.e1 * b.e0124, -(a.e1 * b.e0134 + a.e2 * b.e0234), -(a.e4 * b.e1234), a.e3 * b.e1234, -(a.e2 * b.e1234), a.e1 * b.e1234);
 }
 
-// lc_hyperplane_direction = lc(a, b)
+// lc_hyperplane_direction = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 12 mul, 6 add, 3 neg
@@ -2044,7 +2044,7 @@ pga4d_line pga4d_lc_hyperplane_direction(pga4d_hyperplane a, pga4d_direction b)
     return pga4d_line(-(a.e3 * b.e0123 + a.e4 * b.e0124), a.e2 * b.e0123 - a.e4 * b.e0134, a.e2 * b.e0124 + a.e3 * b.e0134, -(a.e1 * b.e0123 + a.e4 * b.e0234), a.e3 * b.e0234 - a.e1 * b.e0124, -(a.e1 * b.e0134 + a.e2 * b.e0234), 0.0lf, 0.0lf, 0.0lf, 0.0lf);
 }
 
-// lc_hyperplane_rotor = lc(a, b)
+// lc_hyperplane_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 3 neg
@@ -2053,7 +2053,7 @@ pga4d_flector pga4d_lc_hyperplane_rotor(pga4d_hyperplane a, pga4d_rotor b)
     return pga4d_flector(0.0lf, -(a.e2 * b.e12 + a.e3 * b.e13 + a.e4 * b.e14), a.e1 * b.e12 - a.e3 * b.e23 - a.e4 * b.e24, a.e1 * b.e13 + a.e2 * b.e23 - a.e4 * b.e34, a.e1 * b.e14 + a.e2 * b.e24 + a.e3 * b.e34, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, -(a.e4 * b.e1234), a.e3 * b.e1234, -(a.e2 * b.e1234), a.e1 * b.e1234, 0.0lf);
 }
 
-// lc_hyperplane_translator = lc(a, b)
+// lc_hyperplane_translator = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add, 1 neg
@@ -2062,7 +2062,7 @@ pga4d_hyperplane pga4d_lc_hyperplane_translator(pga4d_hyperplane a, pga4d_transl
     return pga4d_hyperplane(-(a.e1 * b.e01 + a.e2 * b.e02 + a.e3 * b.e03 + a.e4 * b.e04), 0.0lf, 0.0lf, 0.0lf, 0.0lf);
 }
 
-// lc_hyperplane_motor = lc(a, b)
+// lc_hyperplane_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 32 mul, 17 add, 7 neg
@@ -2071,7 +2071,7 @@ pga4d_flector pga4d_lc_hyperplane_motor(pga4d_hyperplane a, pga4d_motor b)
     return pga4d_flector(-(a.e1 * b.e01 + a.e2 * b.e02 + a.e3 * b.e03 + a.e4 * b.e04), -(a.e2 * b.e12 + a.e3 * b.e13 + a.e4 * b.e14), a.e1 * b.e12 - a.e3 * b.e23 - a.e4 * b.e24, a.e1 * b.e13 + a.e2 * b.e23 - a.e4 * b.e34, a.e1 * b.e14 + a.e2 * b.e24 + a.e3 * b.e34, -(a.e3 * b.e0123 + a.e4 * b.e0124), a.e2 * b.e0123 - a.e4 * b.e0134, a.e2 * b.e0124 + a.e3 * b.e0134, -(a.e1 * b.e0123 + a.e4 * b.e0234), a.e3 * b.e0234 - a.e1 * b.e0124, -(a.e1 * b.e0134 + a.e2 * b.e0234), -(a.e4 * b.e1234), a.e3 * b.e1234, -(a.e2 * b.e1234), a.e1 * b.e1234, 0.0lf);
 }
 
-// lc_plane_plane = lc(a, b)
+// lc_plane_plane = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul, 5 add, 1 neg
@@ -2080,7 +2080,7 @@ double pga4d_lc_plane_plane(pga4d_plane a, pga4d_plane b)
     return -(a.e12 * b.e12 + a.e13 * b.e13 + a.e14 * b.e14 + a.e23 * b.e23 + a.e24 * b.e24 + a.e34 * b.e34);
 }
 
-// lc_plane_line = lc(a, b)
+// lc_plane_line = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 18 mul, 13 add, 3 neg
@@ -2089,7 +2089,7 @@ pga4d_hyperplane pga4d_lc_plane_line(pga4d_plane a, pga4d_line b)
     return pga4d_hyperplane(-(a.e12 * b.e012 + a.e13 * b.e013 + a.e14 * b.e014 + a.e23 * b.e023 + a.e24 * b.e024 + a.e34 * b.e034), -(a.e23 * b.e123 + a.e24 * b.e124 + a.e34 * b.e134), a.e13 * b.e123 + a.e14 * b.e124 - a.e34 * b.e234, a.e14 * b.e134 + a.e24 * b.e234 - a.e12 * b.e123, -(a.e12 * b.e124 + a.e13 * b.e134 + a.e23 * b.e234));
 }
 
-// lc_plane_point = lc(a, b)
+// lc_plane_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 18 mul, 8 add, 6 neg
@@ -2098,7 +2098,7 @@ pga4d_plane pga4d_lc_plane_point(pga4d_plane a, pga4d_point b)
     return pga4d_plane(-(a.e23 * b.e0123 + a.e24 * b.e0124 + a.e34 * b.e0134), a.e13 * b.e0123 + a.e14 * b.e0124 - a.e34 * b.e0234, a.e14 * b.e0134 + a.e24 * b.e0234 - a.e12 * b.e0123, -(a.e12 * b.e0124 + a.e13 * b.e0134 + a.e23 * b.e0234), -(a.e34 * b.e1234), a.e24 * b.e1234, -(a.e23 * b.e1234), -(a.e14 * b.e1234), a.e13 * b.e1234, -(a.e12 * b.e1234));
 }
 
-// lc_plane_direction = lc(a, b)
+// lc_plane_direction = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add, 2 neg
@@ -2107,7 +2107,7 @@ pga4d_translator pga4d_lc_plane_direction(pga4d_plane a, pga4d_direction b)
     return pga4d_translator(0.0lf, -(a.e23 * b.e0123 + a.e24 * b.e0124 + a.e34 * b.e0134), a.e13 * b.e0123 + a.e14 * b.e0124 - a.e34 * b.e0234, a.e14 * b.e0134 + a.e24 * b.e0234 - a.e12 * b.e0123, -(a.e12 * b.e0124 + a.e13 * b.e0134 + a.e23 * b.e0234));
 }
 
-// lc_plane_rotor = lc(a, b)
+// lc_plane_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add, 5 neg
@@ -2116,7 +2116,7 @@ pga4d_rotor pga4d_lc_plane_rotor(pga4d_plane a, pga4d_rotor b)
     return pga4d_rotor(-(a.e12 * b.e12 + a.e13 * b.e13 + a.e14 * b.e14 + a.e23 * b.e23 + a.e24 * b.e24 + a.e34 * b.e34), -(a.e34 * b.e1234), a.e24 * b.e1234, -(a.e23 * b.e1234), -(a.e14 * b.e1234), a.e13 * b.e1234, -(a.e12 * b.e1234), 0.0lf);
 }
 
-// lc_plane_motor = lc(a, b)
+// lc_plane_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 24 mul, 13 add, 7 neg
@@ -2125,7 +2125,7 @@ pga4d_motor pga4d_lc_plane_motor(pga4d_plane a, pga4d_motor b)
     return pga4d_motor(-(a.e12 * b.e12 + a.e13 * b.e13 + a.e14 * b.e14 + a.e23 * b.e23 + a.e24 * b.e24 + a.e34 * b.e34), -(a.e23 * b.e0123 + a.e24 * b.e0124 + a.e34 * b.e0134), a.e13 * b.e0123 + a.e14 * b.e0124 - a.e34 * b.e0234, a.e14 * b.e0134 + a.e24 * b.e0234 - a.e12 * b.e0123, -(a.e12 * b.e0124 + a.e13 * b.e0134 + a.e23 * b.e0234), -(a.e34 * b.e1234), a.e24 * b.e1234, -(a.e23 * b.e1234), -(a.e14 * b.e1234), a.e13 * b.e1234, -(a.e12 * b.e1234), 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf);
 }
 
-// lc_line_line = lc(a, b)
+// lc_line_line = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add, 1 neg
@@ -2134,7 +2134,7 @@ double pga4d_lc_line_line(pga4d_line a, pga4d_line b)
     return -(a.e123 * b.e123 + a.e124 * b.e124 + a.e134 * b.e134 + a.e234 * b.e234);
 }
 
-// lc_line_point = lc(a, b)
+// lc_line_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 8 mul, 3 add, 2 neg
@@ -2143,7 +2143,7 @@ pga4d_hyperplane pga4d_lc_line_point(pga4d_line a, pga4d_point b)
     return pga4d_hyperplane(a.e123 * b.e0123 + a.e124 * b.e0124 + a.e134 * b.e0134 + a.e234 * b.e0234, a.e234 * b.e1234, -(a.e134 * b.e1234), a.e124 * b.e1234, -(a.e123 * b.e1234));
 }
 
-// lc_line_direction = lc(a, b)
+// lc_line_direction = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add
@@ -2152,7 +2152,7 @@ pga4d_hyperplane pga4d_lc_line_direction(pga4d_line a, pga4d_direction b)
     return pga4d_hyperplane(a.e123 * b.e0123 + a.e124 * b.e0124 + a.e134 * b.e0134 + a.e234 * b.e0234, 0.0lf, 0.0lf, 0.0lf, 0.0lf);
 }
 
-// lc_line_rotor = lc(a, b)
+// lc_line_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 neg
@@ -2161,7 +2161,7 @@ pga4d_hyperplane pga4d_lc_line_rotor(pga4d_line a, pga4d_rotor b)
     return pga4d_hyperplane(0.0lf, a.e234 * b.e1234, -(a.e134 * b.e1234), a.e124 * b.e1234, -(a.e123 * b.e1234));
 }
 
-// lc_line_motor = lc(a, b)
+// lc_line_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 8 mul, 3 add, 2 neg
@@ -2170,7 +2170,7 @@ pga4d_hyperplane pga4d_lc_line_motor(pga4d_line a, pga4d_motor b)
     return pga4d_hyperplane(a.e123 * b.e0123 + a.e124 * b.e0124 + a.e134 * b.e0134 + a.e234 * b.e0234, a.e234 * b.e1234, -(a.e134 * b.e1234), a.e124 * b.e1234, -(a.e123 * b.e1234));
 }
 
-// lc_point_point = lc(a, b)
+// lc_point_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 1 mul
@@ -2179,7 +2179,7 @@ double pga4d_lc_point_point(pga4d_point a, pga4d_point b)
     return a.e1234 * b.e1234;
 }
 
-// lc_point_rotor = lc(a, b)
+// lc_point_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 1 mul
@@ -2188,7 +2188,7 @@ double pga4d_lc_point_rotor(pga4d_point a, pga4d_rotor b)
     return a.e1234 * b.e1234;
 }
 
-// lc_point_motor = lc(a, b)
+// lc_point_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 1 mul
@@ -2197,7 +2197,7 @@ double pga4d_lc_point_motor(pga4d_point a, pga4d_motor b)
     return a.e1234 * b.e1234;
 }
 
-// lc_rotor_hyperplane = lc(a, b)
+// lc_rotor_hyperplane = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -2206,7 +2206,7 @@ pga4d_hyperplane pga4d_lc_rotor_hyperplane(pga4d_rotor a, pga4d_hyperplane b)
     return pga4d_hyperplane(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3, a.s * b.e4);
 }
 
-// lc_rotor_plane = lc(a, b)
+// lc_rotor_plane = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 16 mul, 5 add, 1 neg
@@ -2215,7 +2215,7 @@ pga4d_motor pga4d_lc_rotor_plane(pga4d_rotor a, pga4d_plane b)
     return pga4d_motor(-(a.e12 * b.e12 + a.e13 * b.e13 + a.e14 * b.e14 + a.e23 * b.e23 + a.e24 * b.e24 + a.e34 * b.e34), a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e23, a.s * b.e24, a.s * b.e34, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf);
 }
 
-// lc_rotor_line = lc(a, b)
+// lc_rotor_line = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 28 mul, 13 add, 3 neg
@@ -2224,7 +2224,7 @@ pga4d_flector pga4d_lc_rotor_line(pga4d_rotor a, pga4d_line b)
     return pga4d_flector(-(a.e12 * b.e012 + a.e13 * b.e013 + a.e14 * b.e014 + a.e23 * b.e023 + a.e24 * b.e024 + a.e34 * b.e034), -(a.e23 * b.e123 + a.e24 * b.e124 + a.e34 * b.e134), a.e13 * b.e123 + a.e14 * b.e124 - a.e34 * b.e234, a.e14 * b.e134 + a.e24 * b.e234 - a.e12 * b.e123, -(a.e12 * b.e124 + a.e13 * b.e134 + a.e23 * b.e234), a.s * b.e012, a.s * b.e013, a.s * b.e014, a.s * b.e023, a.s * b.e024, a.s * b.e034, a.s * b.e123, a.s * b.e124, a.s * b.e134, a.s * b.e234, 0.0lf);
 }
 
-// lc_rotor_point = lc(a, b)
+// lc_rotor_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 24 mul, 8 add, 6 neg
@@ -2233,7 +2233,7 @@ pga4d_motor pga4d_lc_rotor_point(pga4d_rotor a, pga4d_point b)
     return pga4d_motor(a.e1234 * b.e1234, -(a.e23 * b.e0123 + a.e24 * b.e0124 + a.e34 * b.e0134), a.e13 * b.e0123 + a.e14 * b.e0124 - a.e34 * b.e0234, a.e14 * b.e0134 + a.e24 * b.e0234 - a.e12 * b.e0123, -(a.e12 * b.e0124 + a.e13 * b.e0134 + a.e23 * b.e0234), -(a.e34 * b.e1234), a.e24 * b.e1234, -(a.e23 * b.e1234), -(a.e14 * b.e1234), a.e13 * b.e1234, -(a.e12 * b.e1234), a.s * b.e0123, a.s * b.e0124, a.s * b.e0134, a.s * b.e0234, a.s * b.e1234);
 }
 
-// lc_rotor_direction = lc(a, b)
+// lc_rotor_direction = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 2 neg
@@ -2242,7 +2242,7 @@ pga4d_motor pga4d_lc_rotor_direction(pga4d_rotor a, pga4d_direction b)
     return pga4d_motor(0.0lf, -(a.e23 * b.e0123 + a.e24 * b.e0124 + a.e34 * b.e0134), a.e13 * b.e0123 + a.e14 * b.e0124 - a.e34 * b.e0234, a.e14 * b.e0134 + a.e24 * b.e0234 - a.e12 * b.e0123, -(a.e12 * b.e0124 + a.e13 * b.e0134 + a.e23 * b.e0234), 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.s * b.e0123, a.s * b.e0124, a.s * b.e0134, a.s * b.e0234, 0.0lf);
 }
 
-// lc_rotor_rotor = lc(a, b)
+// lc_rotor_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 21 mul, 13 add
@@ -2251,7 +2251,7 @@ pga4d_rotor pga4d_lc_rotor_rotor(pga4d_rotor a, pga4d_rotor b)
     return pga4d_rotor(a.s * b.s + a.e1234 * b.e1234 - a.e12 * b.e12 - a.e13 * b.e13 - a.e14 * b.e14 - a.e23 * b.e23 - a.e24 * b.e24 - a.e34 * b.e34, a.s * b.e12 - a.e34 * b.e1234, a.s * b.e13 + a.e24 * b.e1234, a.s * b.e14 - a.e23 * b.e1234, a.s * b.e23 - a.e14 * b.e1234, a.s * b.e24 + a.e13 * b.e1234, a.s * b.e34 - a.e12 * b.e1234, a.s * b.e1234);
 }
 
-// lc_rotor_translator = lc(a, b)
+// lc_rotor_translator = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -2260,7 +2260,7 @@ pga4d_translator pga4d_lc_rotor_translator(pga4d_rotor a, pga4d_translator b)
     return pga4d_translator(a.s * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04);
 }
 
-// lc_rotor_motor = lc(a, b)
+// lc_rotor_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 41 mul, 25 add
@@ -2269,7 +2269,7 @@ pga4d_motor pga4d_lc_rotor_motor(pga4d_rotor a, pga4d_motor b)
     return pga4d_motor(a.s * b.s + a.e1234 * b.e1234 - a.e12 * b.e12 - a.e13 * b.e13 - a.e14 * b.e14 - a.e23 * b.e23 - a.e24 * b.e24 - a.e34 * b.e34, a.s * b.e01 - a.e23 * b.e0123 - a.e24 * b.e0124 - a.e34 * b.e0134, a.s * b.e02 + a.e13 * b.e0123 + a.e14 * b.e0124 - a.e34 * b.e0234, a.s * b.e03 + a.e14 * b.e0134 + a.e24 * b.e0234 - a.e12 * b.e0123, a.s * b.e04 - a.e12 * b.e0124 - a.e13 * b.e0134 - a.e23 * b.e0234, a.s * b.e12 - a.e34 * b.e1234, a.s * b.e13 + a.e24 * b.e1234, a.s * b.e14 - a.e23 * b.e1234, a.s * b.e23 - a.e14 * b.e1234, a.s * b.e24 + a.e13 * b.e1234, a.s * b.e34 - a.e12 * b.e1234, a.s * b.e0123, a.s * b.e0124, a.s * b.e0134, a.s * b.e0234, a.s * b.e1234);
 }
 
-// lc_translator_hyperplane = lc(a, b)
+// lc_translator_hyperplane = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -2278,7 +2278,7 @@ pga4d_hyperplane pga4d_lc_translator_hyperplane(pga4d_translator a, pga4d_hyperp
     return pga4d_hyperplane(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3, a.s * b.e4);
 }
 
-// lc_translator_plane = lc(a, b)
+// lc_translator_plane = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 10 mul
@@ -2287,7 +2287,7 @@ pga4d_plane pga4d_lc_translator_plane(pga4d_translator a, pga4d_plane b)
     return pga4d_plane(a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e23, a.s * b.e24, a.s * b.e34);
 }
 
-// lc_translator_line = lc(a, b)
+// lc_translator_line = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 10 mul
@@ -2296,7 +2296,7 @@ pga4d_line pga4d_lc_translator_line(pga4d_translator a, pga4d_line b)
     return pga4d_line(a.s * b.e012, a.s * b.e013, a.s * b.e014, a.s * b.e023, a.s * b.e024, a.s * b.e034, a.s * b.e123, a.s * b.e124, a.s * b.e134, a.s * b.e234);
 }
 
-// lc_translator_point = lc(a, b)
+// lc_translator_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -2305,7 +2305,7 @@ pga4d_point pga4d_lc_translator_point(pga4d_translator a, pga4d_point b)
     return pga4d_point(a.s * b.e0123, a.s * b.e0124, a.s * b.e0134, a.s * b.e0234, a.s * b.e1234);
 }
 
-// lc_translator_direction = lc(a, b)
+// lc_translator_direction = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2314,7 +2314,7 @@ pga4d_direction pga4d_lc_translator_direction(pga4d_translator a, pga4d_directio
     return pga4d_direction(a.s * b.e0123, a.s * b.e0124, a.s * b.e0134, a.s * b.e0234);
 }
 
-// lc_translator_rotor = lc(a, b)
+// lc_translator_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 8 mul
@@ -2323,7 +2323,7 @@ pga4d_rotor pga4d_lc_translator_rotor(pga4d_translator a, pga4d_rotor b)
     return pga4d_rotor(a.s * b.s, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e23, a.s * b.e24, a.s * b.e34, a.s * b.e1234);
 }
 
-// lc_translator_translator = lc(a, b)
+// lc_translator_translator = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -2332,7 +2332,7 @@ pga4d_translator pga4d_lc_translator_translator(pga4d_translator a, pga4d_transl
     return pga4d_translator(a.s * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04);
 }
 
-// lc_translator_motor = lc(a, b)
+// lc_translator_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 16 mul
@@ -2341,7 +2341,7 @@ pga4d_motor pga4d_lc_translator_motor(pga4d_translator a, pga4d_motor b)
     return pga4d_motor(a.s * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e23, a.s * b.e24, a.s * b.e34, a.s * b.e0123, a.s * b.e0124, a.s * b.e0134, a.s * b.e0234, a.s * b.e1234);
 }
 
-// lc_motor_hyperplane = lc(a, b)
+// lc_motor_hyperplane = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -2350,7 +2350,7 @@ pga4d_hyperplane pga4d_lc_motor_hyperplane(pga4d_motor a, pga4d_hyperplane b)
     return pga4d_hyperplane(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3, a.s * b.e4);
 }
 
-// lc_motor_plane = lc(a, b)
+// lc_motor_plane = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 16 mul, 5 add, 1 neg
@@ -2359,7 +2359,7 @@ pga4d_motor pga4d_lc_motor_plane(pga4d_motor a, pga4d_plane b)
     return pga4d_motor(-(a.e12 * b.e12 + a.e13 * b.e13 + a.e14 * b.e14 + a.e23 * b.e23 + a.e24 * b.e24 + a.e34 * b.e34), a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e23, a.s * b.e24, a.s * b.e34, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf);
 }
 
-// lc_motor_line = lc(a, b)
+// lc_motor_line = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 28 mul, 13 add, 3 neg
@@ -2368,7 +2368,7 @@ pga4d_flector pga4d_lc_motor_line(pga4d_motor a, pga4d_line b)
     return pga4d_flector(-(a.e12 * b.e012 + a.e13 * b.e013 + a.e14 * b.e014 + a.e23 * b.e023 + a.e24 * b.e024 + a.e34 * b.e034), -(a.e23 * b.e123 + a.e24 * b.e124 + a.e34 * b.e134), a.e13 * b.e123 + a.e14 * b.e124 - a.e34 * b.e234, a.e14 * b.e134 + a.e24 * b.e234 - a.e12 * b.e123, -(a.e12 * b.e124 + a.e13 * b.e134 + a.e23 * b.e234), a.s * b.e012, a.s * b.e013, a.s * b.e014, a.s * b.e023, a.s * b.e024, a.s * b.e034, a.s * b.e123, a.s * b.e124, a.s * b.e134, a.s * b.e234, 0.0lf);
 }
 
-// lc_motor_point = lc(a, b)
+// lc_motor_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 24 mul, 8 add, 6 neg
@@ -2377,7 +2377,7 @@ pga4d_motor pga4d_lc_motor_point(pga4d_motor a, pga4d_point b)
     return pga4d_motor(a.e1234 * b.e1234, -(a.e23 * b.e0123 + a.e24 * b.e0124 + a.e34 * b.e0134), a.e13 * b.e0123 + a.e14 * b.e0124 - a.e34 * b.e0234, a.e14 * b.e0134 + a.e24 * b.e0234 - a.e12 * b.e0123, -(a.e12 * b.e0124 + a.e13 * b.e0134 + a.e23 * b.e0234), -(a.e34 * b.e1234), a.e24 * b.e1234, -(a.e23 * b.e1234), -(a.e14 * b.e1234), a.e13 * b.e1234, -(a.e12 * b.e1234), a.s * b.e0123, a.s * b.e0124, a.s * b.e0134, a.s * b.e0234, a.s * b.e1234);
 }
 
-// lc_motor_direction = lc(a, b)
+// lc_motor_direction = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 2 neg
@@ -2386,7 +2386,7 @@ pga4d_motor pga4d_lc_motor_direction(pga4d_motor a, pga4d_direction b)
     return pga4d_motor(0.0lf, -(a.e23 * b.e0123 + a.e24 * b.e0124 + a.e34 * b.e0134), a.e13 * b.e0123 + a.e14 * b.e0124 - a.e34 * b.e0234, a.e14 * b.e0134 + a.e24 * b.e0234 - a.e12 * b.e0123, -(a.e12 * b.e0124 + a.e13 * b.e0134 + a.e23 * b.e0234), 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.s * b.e0123, a.s * b.e0124, a.s * b.e0134, a.s * b.e0234, 0.0lf);
 }
 
-// lc_motor_rotor = lc(a, b)
+// lc_motor_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 21 mul, 13 add
@@ -2395,7 +2395,7 @@ pga4d_rotor pga4d_lc_motor_rotor(pga4d_motor a, pga4d_rotor b)
     return pga4d_rotor(a.s * b.s + a.e1234 * b.e1234 - a.e12 * b.e12 - a.e13 * b.e13 - a.e14 * b.e14 - a.e23 * b.e23 - a.e24 * b.e24 - a.e34 * b.e34, a.s * b.e12 - a.e34 * b.e1234, a.s * b.e13 + a.e24 * b.e1234, a.s * b.e14 - a.e23 * b.e1234, a.s * b.e23 - a.e14 * b.e1234, a.s * b.e24 + a.e13 * b.e1234, a.s * b.e34 - a.e12 * b.e1234, a.s * b.e1234);
 }
 
-// lc_motor_translator = lc(a, b)
+// lc_motor_translator = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -2404,7 +2404,7 @@ pga4d_translator pga4d_lc_motor_translator(pga4d_motor a, pga4d_translator b)
     return pga4d_translator(a.s * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04);
 }
 
-// lc_motor_motor = lc(a, b)
+// lc_motor_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 41 mul, 25 add
@@ -3558,7 +3558,7 @@ pga4d_translator pga4d_translator_from_vec4(dmat2x4 m)
     return pga4d_translator(m[0].x, m[1].x, m[1].y, m[1].z, m[1].w);
 }
 
-// gp_rotor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 29 vec4 mul (signs included), 14 vec4 add, 14 swizzles or constructors
+// gp_rotor_rotor_vec4: a * b on vec4 blocks (product of two versors): 29 vec4 mul (signs included), 14 vec4 add, 14 swizzles or constructors
 dmat2x4 pga4d_gp_rotor_rotor_vec4(dmat2x4 a, dmat2x4 b)
 {
     dvec4 _t5 = dvec4(a[0].y, a[0].x, a[1].x, a[1].y);
@@ -3593,7 +3593,7 @@ dmat2x4 pga4d_gp_rotor_rotor_vec4(dmat2x4 a, dmat2x4 b)
     return dmat2x4(_r39, _r40);
 }
 
-// gp_translator_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 6 vec4 mul (signs included), 4 vec4 add, 4 swizzles or constructors
+// gp_translator_translator_vec4: a * b on vec4 blocks (product of two versors): 6 vec4 mul (signs included), 4 vec4 add, 4 swizzles or constructors
 dmat2x4 pga4d_gp_translator_translator_vec4(dmat2x4 a, dmat2x4 b)
 {
     dvec4 _t4 = a[0].xyyy;

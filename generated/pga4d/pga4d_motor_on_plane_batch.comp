@@ -405,7 +405,7 @@ pga4d_motor pga4d_translator_to_motor(pga4d_translator a)
     return pga4d_motor(a.s, a.e01, a.e02, a.e03, a.e04, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// point_from_coords = e1234 - x*e0234 + y*e0134 - z*e0124 + w*e0123
+// point_from_coords = e1234 - x * e0234 + y * e0134 - z * e0124 + w * e0123
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 neg
@@ -414,7 +414,7 @@ pga4d_point pga4d_point_from_coords(float x, float y, float z, float w)
     return pga4d_point(w, -z, y, -x, 1.0);
 }
 
-// direction_from_coords = -x*e0234 + y*e0134 - z*e0124 + w*e0123
+// direction_from_coords = -x * e0234 + y * e0134 - z * e0124 + w * e0123
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 neg
@@ -423,7 +423,7 @@ pga4d_direction pga4d_direction_from_coords(float x, float y, float z, float w)
     return pga4d_direction(w, -z, y, -x);
 }
 
-// hyperplane_from_normal_distance = nx*e1 + ny*e2 + nz*e3 + nw*e4 - delta*e0
+// hyperplane_from_normal_distance = nx * e1 + ny * e2 + nz * e3 + nw * e4 - delta * e0
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 1 neg
@@ -432,7 +432,7 @@ pga4d_hyperplane pga4d_hyperplane_from_normal_distance(float nx, float ny, float
     return pga4d_hyperplane(-delta, nx, ny, nz, nw);
 }
 
-// translator_from_vector = 1 - (x*e01 + y*e02 + z*e03 + w*e04)/2
+// translator_from_vector = 1 - (x * e01 + y * e02 + z * e03 + w * e04) / 2
 // PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 4 neg
@@ -674,7 +674,7 @@ pga4d_motor pga4d_sqrt_motor(pga4d_motor M)
     return pga4d_motor(_t1 * _d21 - 2.0 * (_t0 * _d19), 2.0 * (_d19 * (M.e23 * M.e0123 + M.e24 * M.e0124 + M.e34 * M.e0134)) + M.e01 * _d17 * _d18, 2.0 * (_d19 * (M.e34 * M.e0234 - M.e13 * M.e0123 - M.e14 * M.e0124)) + M.e02 * _d17 * _d18, 2.0 * (_d19 * (M.e12 * M.e0123 - M.e14 * M.e0134 - M.e24 * M.e0234)) + M.e03 * _d17 * _d18, 2.0 * (_d19 * (M.e12 * M.e0124 + M.e13 * M.e0134 + M.e23 * M.e0234)) + M.e04 * _d17 * _d18, M.e12 * _d17 * _d18 + 2.0 * (M.e34 * M.e1234 * _d19), M.e13 * _d17 * _d18 - 2.0 * (M.e24 * M.e1234 * _d19), M.e14 * _d17 * _d18 + 2.0 * (M.e23 * M.e1234 * _d19), M.e23 * _d17 * _d18 + 2.0 * (M.e14 * M.e1234 * _d19), M.e24 * _d17 * _d18 - 2.0 * (M.e13 * M.e1234 * _d19), M.e34 * _d17 * _d18 + 2.0 * (M.e12 * M.e1234 * _d19), M.e0123 * _d20, M.e0124 * _d20, M.e0134 * _d20, M.e0234 * _d20, M.e1234 * _d20);
 }
 
-// rotor_from_bivector = exp(e12*a + e34*b)
+// rotor_from_bivector = exp(e12 * a + e34 * b)
 // PGA guided tour: exp, eq. (103), (108); geometric product, eq. (27)
 // strategy: shared subexpressions, special cases in branches
 // ops: 33 mul, 14 add, 5 div, 5 sqrt, 2 cos, 6 select, 4 sin (general path)
@@ -769,7 +769,7 @@ pga4d_rotor pga4d_rotor_from_bivector(float a, float b)
     return pga4d_rotor(_d37, a * (_d39 - 2.0 * (_t1 * _d40)), 0.0, 0.0, 0.0, 0.0, b * (_d39 - 2.0 * (_t0 * _d40)), 2.0 * (a * b * _d38));
 }
 
-// gp_hyperplane_hyperplane = gp(a, b)
+// gp_hyperplane_hyperplane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 24 mul, 13 add
@@ -778,7 +778,7 @@ pga4d_motor pga4d_gp_hyperplane_hyperplane(pga4d_hyperplane a, pga4d_hyperplane 
     return pga4d_motor(a.e1 * b.e1 + a.e2 * b.e2 + a.e3 * b.e3 + a.e4 * b.e4, a.e0 * b.e1 - a.e1 * b.e0, a.e0 * b.e2 - a.e2 * b.e0, a.e0 * b.e3 - a.e3 * b.e0, a.e0 * b.e4 - a.e4 * b.e0, a.e1 * b.e2 - a.e2 * b.e1, a.e1 * b.e3 - a.e3 * b.e1, a.e1 * b.e4 - a.e4 * b.e1, a.e2 * b.e3 - a.e3 * b.e2, a.e2 * b.e4 - a.e4 * b.e2, a.e3 * b.e4 - a.e4 * b.e3, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// gp_hyperplane_plane = gp(a, b)
+// gp_hyperplane_plane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 46 mul, 31 add, 2 neg
@@ -787,7 +787,7 @@ pga4d_flector pga4d_gp_hyperplane_plane(pga4d_hyperplane a, pga4d_plane b)
     return pga4d_flector(-(a.e1 * b.e01 + a.e2 * b.e02 + a.e3 * b.e03 + a.e4 * b.e04), -(a.e2 * b.e12 + a.e3 * b.e13 + a.e4 * b.e14), a.e1 * b.e12 - a.e3 * b.e23 - a.e4 * b.e24, a.e1 * b.e13 + a.e2 * b.e23 - a.e4 * b.e34, a.e1 * b.e14 + a.e2 * b.e24 + a.e3 * b.e34, a.e2 * b.e01 + a.e0 * b.e12 - a.e1 * b.e02, a.e3 * b.e01 + a.e0 * b.e13 - a.e1 * b.e03, a.e4 * b.e01 + a.e0 * b.e14 - a.e1 * b.e04, a.e3 * b.e02 + a.e0 * b.e23 - a.e2 * b.e03, a.e4 * b.e02 + a.e0 * b.e24 - a.e2 * b.e04, a.e4 * b.e03 + a.e0 * b.e34 - a.e3 * b.e04, a.e3 * b.e12 + a.e1 * b.e23 - a.e2 * b.e13, a.e4 * b.e12 + a.e1 * b.e24 - a.e2 * b.e14, a.e4 * b.e13 + a.e1 * b.e34 - a.e3 * b.e14, a.e4 * b.e23 + a.e2 * b.e34 - a.e3 * b.e24, 0.0);
 }
 
-// gp_hyperplane_line = gp(a, b)
+// gp_hyperplane_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 44 mul, 29 add, 2 neg
@@ -796,7 +796,7 @@ pga4d_motor pga4d_gp_hyperplane_line(pga4d_hyperplane a, pga4d_line b)
     return pga4d_motor(0.0, a.e2 * b.e012 + a.e3 * b.e013 + a.e4 * b.e014, a.e3 * b.e023 + a.e4 * b.e024 - a.e1 * b.e012, a.e4 * b.e034 - a.e1 * b.e013 - a.e2 * b.e023, -(a.e1 * b.e014 + a.e2 * b.e024 + a.e3 * b.e034), a.e3 * b.e123 + a.e4 * b.e124, a.e4 * b.e134 - a.e2 * b.e123, -(a.e2 * b.e124 + a.e3 * b.e134), a.e1 * b.e123 + a.e4 * b.e234, a.e1 * b.e124 - a.e3 * b.e234, a.e1 * b.e134 + a.e2 * b.e234, a.e2 * b.e013 + a.e0 * b.e123 - a.e3 * b.e012 - a.e1 * b.e023, a.e2 * b.e014 + a.e0 * b.e124 - a.e4 * b.e012 - a.e1 * b.e024, a.e3 * b.e014 + a.e0 * b.e134 - a.e4 * b.e013 - a.e1 * b.e034, a.e3 * b.e024 + a.e0 * b.e234 - a.e4 * b.e023 - a.e2 * b.e034, a.e3 * b.e124 + a.e1 * b.e234 - a.e4 * b.e123 - a.e2 * b.e134);
 }
 
-// gp_hyperplane_point = gp(a, b)
+// gp_hyperplane_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 21 mul, 10 add, 5 neg
@@ -805,7 +805,7 @@ pga4d_flector pga4d_gp_hyperplane_point(pga4d_hyperplane a, pga4d_point b)
     return pga4d_flector(0.0, 0.0, 0.0, 0.0, 0.0, -(a.e3 * b.e0123 + a.e4 * b.e0124), a.e2 * b.e0123 - a.e4 * b.e0134, a.e2 * b.e0124 + a.e3 * b.e0134, -(a.e1 * b.e0123 + a.e4 * b.e0234), a.e3 * b.e0234 - a.e1 * b.e0124, -(a.e1 * b.e0134 + a.e2 * b.e0234), -(a.e4 * b.e1234), a.e3 * b.e1234, -(a.e2 * b.e1234), a.e1 * b.e1234, a.e4 * b.e0123 + a.e2 * b.e0134 + a.e0 * b.e1234 - a.e3 * b.e0124 - a.e1 * b.e0234);
 }
 
-// gp_hyperplane_direction = gp(a, b)
+// gp_hyperplane_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 9 add, 3 neg
@@ -814,7 +814,7 @@ pga4d_flector pga4d_gp_hyperplane_direction(pga4d_hyperplane a, pga4d_direction 
     return pga4d_flector(0.0, 0.0, 0.0, 0.0, 0.0, -(a.e3 * b.e0123 + a.e4 * b.e0124), a.e2 * b.e0123 - a.e4 * b.e0134, a.e2 * b.e0124 + a.e3 * b.e0134, -(a.e1 * b.e0123 + a.e4 * b.e0234), a.e3 * b.e0234 - a.e1 * b.e0124, -(a.e1 * b.e0134 + a.e2 * b.e0234), 0.0, 0.0, 0.0, 0.0, a.e4 * b.e0123 + a.e2 * b.e0134 - a.e3 * b.e0124 - a.e1 * b.e0234);
 }
 
-// gp_hyperplane_rotor = gp(a, b)
+// gp_hyperplane_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 40 mul, 24 add
@@ -823,7 +823,7 @@ pga4d_flector pga4d_gp_hyperplane_rotor(pga4d_hyperplane a, pga4d_rotor b)
     return pga4d_flector(a.e0 * b.s, a.e1 * b.s - a.e2 * b.e12 - a.e3 * b.e13 - a.e4 * b.e14, a.e2 * b.s + a.e1 * b.e12 - a.e3 * b.e23 - a.e4 * b.e24, a.e3 * b.s + a.e1 * b.e13 + a.e2 * b.e23 - a.e4 * b.e34, a.e4 * b.s + a.e1 * b.e14 + a.e2 * b.e24 + a.e3 * b.e34, a.e0 * b.e12, a.e0 * b.e13, a.e0 * b.e14, a.e0 * b.e23, a.e0 * b.e24, a.e0 * b.e34, a.e3 * b.e12 + a.e1 * b.e23 - a.e2 * b.e13 - a.e4 * b.e1234, a.e4 * b.e12 + a.e1 * b.e24 + a.e3 * b.e1234 - a.e2 * b.e14, a.e4 * b.e13 + a.e1 * b.e34 - a.e3 * b.e14 - a.e2 * b.e1234, a.e4 * b.e23 + a.e2 * b.e34 + a.e1 * b.e1234 - a.e3 * b.e24, a.e0 * b.e1234);
 }
 
-// gp_hyperplane_translator = gp(a, b)
+// gp_hyperplane_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 21 mul, 10 add
@@ -832,7 +832,7 @@ pga4d_flector pga4d_gp_hyperplane_translator(pga4d_hyperplane a, pga4d_translato
     return pga4d_flector(a.e0 * b.s - a.e1 * b.e01 - a.e2 * b.e02 - a.e3 * b.e03 - a.e4 * b.e04, a.e1 * b.s, a.e2 * b.s, a.e3 * b.s, a.e4 * b.s, a.e2 * b.e01 - a.e1 * b.e02, a.e3 * b.e01 - a.e1 * b.e03, a.e4 * b.e01 - a.e1 * b.e04, a.e3 * b.e02 - a.e2 * b.e03, a.e4 * b.e02 - a.e2 * b.e04, a.e4 * b.e03 - a.e3 * b.e04, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// gp_hyperplane_motor = gp(a, b)
+// gp_hyperplane_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 72 mul, 56 add
@@ -841,7 +841,7 @@ pga4d_flector pga4d_gp_hyperplane_motor(pga4d_hyperplane a, pga4d_motor b)
     return pga4d_flector(a.e0 * b.s - a.e1 * b.e01 - a.e2 * b.e02 - a.e3 * b.e03 - a.e4 * b.e04, a.e1 * b.s - a.e2 * b.e12 - a.e3 * b.e13 - a.e4 * b.e14, a.e2 * b.s + a.e1 * b.e12 - a.e3 * b.e23 - a.e4 * b.e24, a.e3 * b.s + a.e1 * b.e13 + a.e2 * b.e23 - a.e4 * b.e34, a.e4 * b.s + a.e1 * b.e14 + a.e2 * b.e24 + a.e3 * b.e34, a.e2 * b.e01 + a.e0 * b.e12 - a.e1 * b.e02 - a.e3 * b.e0123 - a.e4 * b.e0124, a.e3 * b.e01 + a.e0 * b.e13 + a.e2 * b.e0123 - a.e1 * b.e03 - a.e4 * b.e0134, a.e4 * b.e01 + a.e0 * b.e14 + a.e2 * b.e0124 + a.e3 * b.e0134 - a.e1 * b.e04, a.e3 * b.e02 + a.e0 * b.e23 - a.e2 * b.e03 - a.e1 * b.e0123 - a.e4 * b.e0234, a.e4 * b.e02 + a.e0 * b.e24 + a.e3 * b.e0234 - a.e2 * b.e04 - a.e1 * b.e0124, a.e4 * b.e03 + a.e0 * b.e34 - a.e3 * b.e04 - a.e1 * b.e0134 - a.e2 * b.e0234, a.e3 * b.e12 + a.e1 * b.e23 - a.e2 * b.e13 - a.e4 * b.e1234, a.e4 * b.e12 + a.e1 * b.e24 + a.e3 * b.e1234 - a.e2 * b.e14, a.e4 * b.e13 + a.e1 * b.e34 - a.e3 * b.e14 - a.e2 * b.e1234, a.e4 * b.e23 + a.e2 * b.e34 + a.e1 * b.e1234 - a.e3 * b.e24, a.e4 * b.e0123 + a.e2 * b.e0134 + a.e0 * b.e1234 - a.e3 * b.e0124 - a.e1 * b.e0234);
 }
 
-// gp_plane_hyperplane = gp(a, b)
+// gp_plane_hyperplane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 46 mul, 31 add, 1 neg
@@ -850,7 +850,7 @@ pga4d_flector pga4d_gp_plane_hyperplane(pga4d_plane a, pga4d_hyperplane b)
     return pga4d_flector(a.e01 * b.e1 + a.e02 * b.e2 + a.e03 * b.e3 + a.e04 * b.e4, a.e12 * b.e2 + a.e13 * b.e3 + a.e14 * b.e4, a.e23 * b.e3 + a.e24 * b.e4 - a.e12 * b.e1, a.e34 * b.e4 - a.e13 * b.e1 - a.e23 * b.e2, -(a.e14 * b.e1 + a.e24 * b.e2 + a.e34 * b.e3), a.e12 * b.e0 + a.e01 * b.e2 - a.e02 * b.e1, a.e13 * b.e0 + a.e01 * b.e3 - a.e03 * b.e1, a.e14 * b.e0 + a.e01 * b.e4 - a.e04 * b.e1, a.e23 * b.e0 + a.e02 * b.e3 - a.e03 * b.e2, a.e24 * b.e0 + a.e02 * b.e4 - a.e04 * b.e2, a.e34 * b.e0 + a.e03 * b.e4 - a.e04 * b.e3, a.e23 * b.e1 + a.e12 * b.e3 - a.e13 * b.e2, a.e24 * b.e1 + a.e12 * b.e4 - a.e14 * b.e2, a.e34 * b.e1 + a.e13 * b.e4 - a.e14 * b.e3, a.e34 * b.e2 + a.e23 * b.e4 - a.e24 * b.e3, 0.0);
 }
 
-// gp_plane_plane = gp(a, b)
+// gp_plane_plane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 84 mul, 68 add, 1 neg
@@ -859,7 +859,7 @@ pga4d_motor pga4d_gp_plane_plane(pga4d_plane a, pga4d_plane b)
     return pga4d_motor(-(a.e12 * b.e12 + a.e13 * b.e13 + a.e14 * b.e14 + a.e23 * b.e23 + a.e24 * b.e24 + a.e34 * b.e34), a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04 - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14, a.e23 * b.e03 + a.e24 * b.e04 + a.e01 * b.e12 - a.e12 * b.e01 - a.e03 * b.e23 - a.e04 * b.e24, a.e34 * b.e04 + a.e01 * b.e13 + a.e02 * b.e23 - a.e13 * b.e01 - a.e23 * b.e02 - a.e04 * b.e34, a.e01 * b.e14 + a.e02 * b.e24 + a.e03 * b.e34 - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03, a.e23 * b.e13 + a.e24 * b.e14 - a.e13 * b.e23 - a.e14 * b.e24, a.e34 * b.e14 + a.e12 * b.e23 - a.e23 * b.e12 - a.e14 * b.e34, a.e12 * b.e24 + a.e13 * b.e34 - a.e24 * b.e12 - a.e34 * b.e13, a.e13 * b.e12 + a.e34 * b.e24 - a.e12 * b.e13 - a.e24 * b.e34, a.e14 * b.e12 + a.e23 * b.e34 - a.e12 * b.e14 - a.e34 * b.e23, a.e14 * b.e13 + a.e24 * b.e23 - a.e13 * b.e14 - a.e23 * b.e24, a.e23 * b.e01 + a.e12 * b.e03 + a.e03 * b.e12 + a.e01 * b.e23 - a.e13 * b.e02 - a.e02 * b.e13, a.e24 * b.e01 + a.e12 * b.e04 + a.e04 * b.e12 + a.e01 * b.e24 - a.e14 * b.e02 - a.e02 * b.e14, a.e34 * b.e01 + a.e13 * b.e04 + a.e04 * b.e13 + a.e01 * b.e34 - a.e14 * b.e03 - a.e03 * b.e14, a.e34 * b.e02 + a.e23 * b.e04 + a.e04 * b.e23 + a.e02 * b.e34 - a.e24 * b.e03 - a.e03 * b.e24, a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// gp_plane_line = gp(a, b)
+// gp_plane_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 76 mul, 60 add, 3 neg
@@ -868,7 +868,7 @@ pga4d_flector pga4d_gp_plane_line(pga4d_plane a, pga4d_line b)
     return pga4d_flector(-(a.e12 * b.e012 + a.e13 * b.e013 + a.e14 * b.e014 + a.e23 * b.e023 + a.e24 * b.e024 + a.e34 * b.e034), -(a.e23 * b.e123 + a.e24 * b.e124 + a.e34 * b.e134), a.e13 * b.e123 + a.e14 * b.e124 - a.e34 * b.e234, a.e14 * b.e134 + a.e24 * b.e234 - a.e12 * b.e123, -(a.e12 * b.e124 + a.e13 * b.e134 + a.e23 * b.e234), a.e23 * b.e013 + a.e24 * b.e014 + a.e03 * b.e123 + a.e04 * b.e124 - a.e13 * b.e023 - a.e14 * b.e024, a.e34 * b.e014 + a.e12 * b.e023 + a.e04 * b.e134 - a.e23 * b.e012 - a.e14 * b.e034 - a.e02 * b.e123, a.e12 * b.e024 + a.e13 * b.e034 - a.e24 * b.e012 - a.e34 * b.e013 - a.e02 * b.e124 - a.e03 * b.e134, a.e13 * b.e012 + a.e34 * b.e024 + a.e01 * b.e123 + a.e04 * b.e234 - a.e12 * b.e013 - a.e24 * b.e034, a.e14 * b.e012 + a.e23 * b.e034 + a.e01 * b.e124 - a.e12 * b.e014 - a.e34 * b.e023 - a.e03 * b.e234, a.e14 * b.e013 + a.e24 * b.e023 + a.e01 * b.e134 + a.e02 * b.e234 - a.e13 * b.e014 - a.e23 * b.e024, a.e34 * b.e124 + a.e14 * b.e234 - a.e24 * b.e134, a.e23 * b.e134 - a.e34 * b.e123 - a.e13 * b.e234, a.e24 * b.e123 + a.e12 * b.e234 - a.e23 * b.e124, a.e13 * b.e124 - a.e14 * b.e123 - a.e12 * b.e134, a.e34 * b.e012 + a.e23 * b.e014 + a.e14 * b.e023 + a.e12 * b.e034 + a.e03 * b.e124 + a.e01 * b.e234 - a.e24 * b.e013 - a.e13 * b.e024 - a.e04 * b.e123 - a.e02 * b.e134);
 }
 
-// gp_plane_point = gp(a, b)
+// gp_plane_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 34 mul, 20 add, 6 neg
@@ -877,7 +877,7 @@ pga4d_motor pga4d_gp_plane_point(pga4d_plane a, pga4d_point b)
     return pga4d_motor(0.0, -(a.e23 * b.e0123 + a.e24 * b.e0124 + a.e34 * b.e0134), a.e13 * b.e0123 + a.e14 * b.e0124 - a.e34 * b.e0234, a.e14 * b.e0134 + a.e24 * b.e0234 - a.e12 * b.e0123, -(a.e12 * b.e0124 + a.e13 * b.e0134 + a.e23 * b.e0234), -(a.e34 * b.e1234), a.e24 * b.e1234, -(a.e23 * b.e1234), -(a.e14 * b.e1234), a.e13 * b.e1234, -(a.e12 * b.e1234), a.e34 * b.e0124 + a.e14 * b.e0234 - a.e24 * b.e0134 - a.e04 * b.e1234, a.e23 * b.e0134 + a.e03 * b.e1234 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e24 * b.e0123 + a.e12 * b.e0234 - a.e23 * b.e0124 - a.e02 * b.e1234, a.e13 * b.e0124 + a.e01 * b.e1234 - a.e14 * b.e0123 - a.e12 * b.e0134, 0.0);
 }
 
-// gp_plane_direction = gp(a, b)
+// gp_plane_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 24 mul, 16 add, 2 neg
@@ -886,7 +886,7 @@ pga4d_motor pga4d_gp_plane_direction(pga4d_plane a, pga4d_direction b)
     return pga4d_motor(0.0, -(a.e23 * b.e0123 + a.e24 * b.e0124 + a.e34 * b.e0134), a.e13 * b.e0123 + a.e14 * b.e0124 - a.e34 * b.e0234, a.e14 * b.e0134 + a.e24 * b.e0234 - a.e12 * b.e0123, -(a.e12 * b.e0124 + a.e13 * b.e0134 + a.e23 * b.e0234), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e34 * b.e0124 + a.e14 * b.e0234 - a.e24 * b.e0134, a.e23 * b.e0134 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e24 * b.e0123 + a.e12 * b.e0234 - a.e23 * b.e0124, a.e13 * b.e0124 - a.e14 * b.e0123 - a.e12 * b.e0134, 0.0);
 }
 
-// gp_plane_rotor = gp(a, b)
+// gp_plane_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 80 mul, 64 add, 1 neg
@@ -895,7 +895,7 @@ pga4d_motor pga4d_gp_plane_rotor(pga4d_plane a, pga4d_rotor b)
     return pga4d_motor(-(a.e12 * b.e12 + a.e13 * b.e13 + a.e14 * b.e14 + a.e23 * b.e23 + a.e24 * b.e24 + a.e34 * b.e34), a.e01 * b.s - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14, a.e02 * b.s + a.e01 * b.e12 - a.e03 * b.e23 - a.e04 * b.e24, a.e03 * b.s + a.e01 * b.e13 + a.e02 * b.e23 - a.e04 * b.e34, a.e04 * b.s + a.e01 * b.e14 + a.e02 * b.e24 + a.e03 * b.e34, a.e12 * b.s + a.e23 * b.e13 + a.e24 * b.e14 - a.e13 * b.e23 - a.e14 * b.e24 - a.e34 * b.e1234, a.e13 * b.s + a.e34 * b.e14 + a.e12 * b.e23 + a.e24 * b.e1234 - a.e23 * b.e12 - a.e14 * b.e34, a.e14 * b.s + a.e12 * b.e24 + a.e13 * b.e34 - a.e24 * b.e12 - a.e34 * b.e13 - a.e23 * b.e1234, a.e23 * b.s + a.e13 * b.e12 + a.e34 * b.e24 - a.e12 * b.e13 - a.e24 * b.e34 - a.e14 * b.e1234, a.e24 * b.s + a.e14 * b.e12 + a.e23 * b.e34 + a.e13 * b.e1234 - a.e12 * b.e14 - a.e34 * b.e23, a.e34 * b.s + a.e14 * b.e13 + a.e24 * b.e23 - a.e13 * b.e14 - a.e23 * b.e24 - a.e12 * b.e1234, a.e03 * b.e12 + a.e01 * b.e23 - a.e02 * b.e13 - a.e04 * b.e1234, a.e04 * b.e12 + a.e01 * b.e24 + a.e03 * b.e1234 - a.e02 * b.e14, a.e04 * b.e13 + a.e01 * b.e34 - a.e03 * b.e14 - a.e02 * b.e1234, a.e04 * b.e23 + a.e02 * b.e34 + a.e01 * b.e1234 - a.e03 * b.e24, a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// gp_plane_translator = gp(a, b)
+// gp_plane_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 34 mul, 20 add
@@ -904,7 +904,7 @@ pga4d_motor pga4d_gp_plane_translator(pga4d_plane a, pga4d_translator b)
     return pga4d_motor(0.0, a.e01 * b.s + a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04, a.e02 * b.s + a.e23 * b.e03 + a.e24 * b.e04 - a.e12 * b.e01, a.e03 * b.s + a.e34 * b.e04 - a.e13 * b.e01 - a.e23 * b.e02, a.e04 * b.s - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03, a.e12 * b.s, a.e13 * b.s, a.e14 * b.s, a.e23 * b.s, a.e24 * b.s, a.e34 * b.s, a.e23 * b.e01 + a.e12 * b.e03 - a.e13 * b.e02, a.e24 * b.e01 + a.e12 * b.e04 - a.e14 * b.e02, a.e34 * b.e01 + a.e13 * b.e04 - a.e14 * b.e03, a.e34 * b.e02 + a.e23 * b.e04 - a.e24 * b.e03, 0.0);
 }
 
-// gp_plane_motor = gp(a, b)
+// gp_plane_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 128 mul, 112 add, 1 neg
@@ -913,7 +913,7 @@ pga4d_motor pga4d_gp_plane_motor(pga4d_plane a, pga4d_motor b)
     return pga4d_motor(-(a.e12 * b.e12 + a.e13 * b.e13 + a.e14 * b.e14 + a.e23 * b.e23 + a.e24 * b.e24 + a.e34 * b.e34), a.e01 * b.s + a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04 - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14 - a.e23 * b.e0123 - a.e24 * b.e0124 - a.e34 * b.e0134, a.e02 * b.s + a.e23 * b.e03 + a.e24 * b.e04 + a.e01 * b.e12 + a.e13 * b.e0123 + a.e14 * b.e0124 - a.e12 * b.e01 - a.e03 * b.e23 - a.e04 * b.e24 - a.e34 * b.e0234, a.e03 * b.s + a.e34 * b.e04 + a.e01 * b.e13 + a.e02 * b.e23 + a.e14 * b.e0134 + a.e24 * b.e0234 - a.e13 * b.e01 - a.e23 * b.e02 - a.e04 * b.e34 - a.e12 * b.e0123, a.e04 * b.s + a.e01 * b.e14 + a.e02 * b.e24 + a.e03 * b.e34 - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03 - a.e12 * b.e0124 - a.e13 * b.e0134 - a.e23 * b.e0234, a.e12 * b.s + a.e23 * b.e13 + a.e24 * b.e14 - a.e13 * b.e23 - a.e14 * b.e24 - a.e34 * b.e1234, a.e13 * b.s + a.e34 * b.e14 + a.e12 * b.e23 + a.e24 * b.e1234 - a.e23 * b.e12 - a.e14 * b.e34, a.e14 * b.s + a.e12 * b.e24 + a.e13 * b.e34 - a.e24 * b.e12 - a.e34 * b.e13 - a.e23 * b.e1234, a.e23 * b.s + a.e13 * b.e12 + a.e34 * b.e24 - a.e12 * b.e13 - a.e24 * b.e34 - a.e14 * b.e1234, a.e24 * b.s + a.e14 * b.e12 + a.e23 * b.e34 + a.e13 * b.e1234 - a.e12 * b.e14 - a.e34 * b.e23, a.e34 * b.s + a.e14 * b.e13 + a.e24 * b.e23 - a.e13 * b.e14 - a.e23 * b.e24 - a.e12 * b.e1234, a.e23 * b.e01 + a.e12 * b.e03 + a.e03 * b.e12 + a.e01 * b.e23 + a.e34 * b.e0124 + a.e14 * b.e0234 - a.e13 * b.e02 - a.e02 * b.e13 - a.e24 * b.e0134 - a.e04 * b.e1234, a.e24 * b.e01 + a.e12 * b.e04 + a.e04 * b.e12 + a.e01 * b.e24 + a.e23 * b.e0134 + a.e03 * b.e1234 - a.e14 * b.e02 - a.e02 * b.e14 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e34 * b.e01 + a.e13 * b.e04 + a.e04 * b.e13 + a.e01 * b.e34 + a.e24 * b.e0123 + a.e12 * b.e0234 - a.e14 * b.e03 - a.e03 * b.e14 - a.e23 * b.e0124 - a.e02 * b.e1234, a.e34 * b.e02 + a.e23 * b.e04 + a.e04 * b.e23 + a.e02 * b.e34 + a.e13 * b.e0124 + a.e01 * b.e1234 - a.e24 * b.e03 - a.e03 * b.e24 - a.e14 * b.e0123 - a.e12 * b.e0134, a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// gp_line_hyperplane = gp(a, b)
+// gp_line_hyperplane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 44 mul, 29 add, 2 neg
@@ -922,7 +922,7 @@ pga4d_motor pga4d_gp_line_hyperplane(pga4d_line a, pga4d_hyperplane b)
     return pga4d_motor(0.0, a.e012 * b.e2 + a.e013 * b.e3 + a.e014 * b.e4, a.e023 * b.e3 + a.e024 * b.e4 - a.e012 * b.e1, a.e034 * b.e4 - a.e013 * b.e1 - a.e023 * b.e2, -(a.e014 * b.e1 + a.e024 * b.e2 + a.e034 * b.e3), a.e123 * b.e3 + a.e124 * b.e4, a.e134 * b.e4 - a.e123 * b.e2, -(a.e124 * b.e2 + a.e134 * b.e3), a.e123 * b.e1 + a.e234 * b.e4, a.e124 * b.e1 - a.e234 * b.e3, a.e134 * b.e1 + a.e234 * b.e2, a.e023 * b.e1 + a.e012 * b.e3 - a.e123 * b.e0 - a.e013 * b.e2, a.e024 * b.e1 + a.e012 * b.e4 - a.e124 * b.e0 - a.e014 * b.e2, a.e034 * b.e1 + a.e013 * b.e4 - a.e134 * b.e0 - a.e014 * b.e3, a.e034 * b.e2 + a.e023 * b.e4 - a.e234 * b.e0 - a.e024 * b.e3, a.e134 * b.e2 + a.e123 * b.e4 - a.e234 * b.e1 - a.e124 * b.e3);
 }
 
-// gp_line_plane = gp(a, b)
+// gp_line_plane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 76 mul, 60 add, 3 neg
@@ -931,7 +931,7 @@ pga4d_flector pga4d_gp_line_plane(pga4d_line a, pga4d_plane b)
     return pga4d_flector(-(a.e012 * b.e12 + a.e013 * b.e13 + a.e014 * b.e14 + a.e023 * b.e23 + a.e024 * b.e24 + a.e034 * b.e34), -(a.e123 * b.e23 + a.e124 * b.e24 + a.e134 * b.e34), a.e123 * b.e13 + a.e124 * b.e14 - a.e234 * b.e34, a.e134 * b.e14 + a.e234 * b.e24 - a.e123 * b.e12, -(a.e124 * b.e12 + a.e134 * b.e13 + a.e234 * b.e23), a.e023 * b.e13 + a.e024 * b.e14 - a.e123 * b.e03 - a.e124 * b.e04 - a.e013 * b.e23 - a.e014 * b.e24, a.e123 * b.e02 + a.e034 * b.e14 + a.e012 * b.e23 - a.e134 * b.e04 - a.e023 * b.e12 - a.e014 * b.e34, a.e124 * b.e02 + a.e134 * b.e03 + a.e012 * b.e24 + a.e013 * b.e34 - a.e024 * b.e12 - a.e034 * b.e13, a.e013 * b.e12 + a.e034 * b.e24 - a.e123 * b.e01 - a.e234 * b.e04 - a.e012 * b.e13 - a.e024 * b.e34, a.e234 * b.e03 + a.e014 * b.e12 + a.e023 * b.e34 - a.e124 * b.e01 - a.e012 * b.e14 - a.e034 * b.e23, a.e014 * b.e13 + a.e024 * b.e23 - a.e134 * b.e01 - a.e234 * b.e02 - a.e013 * b.e14 - a.e023 * b.e24, a.e134 * b.e24 - a.e234 * b.e14 - a.e124 * b.e34, a.e234 * b.e13 + a.e123 * b.e34 - a.e134 * b.e23, a.e124 * b.e23 - a.e234 * b.e12 - a.e123 * b.e24, a.e134 * b.e12 + a.e123 * b.e14 - a.e124 * b.e13, a.e234 * b.e01 + a.e124 * b.e03 + a.e034 * b.e12 + a.e023 * b.e14 + a.e014 * b.e23 + a.e012 * b.e34 - a.e134 * b.e02 - a.e123 * b.e04 - a.e024 * b.e13 - a.e013 * b.e24);
 }
 
-// gp_line_line = gp(a, b)
+// gp_line_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 64 mul, 49 add, 1 neg
@@ -940,7 +940,7 @@ pga4d_motor pga4d_gp_line_line(pga4d_line a, pga4d_line b)
     return pga4d_motor(-(a.e123 * b.e123 + a.e124 * b.e124 + a.e134 * b.e134 + a.e234 * b.e234), a.e123 * b.e023 + a.e124 * b.e024 + a.e134 * b.e034 - a.e023 * b.e123 - a.e024 * b.e124 - a.e034 * b.e134, a.e234 * b.e034 + a.e013 * b.e123 + a.e014 * b.e124 - a.e123 * b.e013 - a.e124 * b.e014 - a.e034 * b.e234, a.e123 * b.e012 + a.e014 * b.e134 + a.e024 * b.e234 - a.e134 * b.e014 - a.e234 * b.e024 - a.e012 * b.e123, a.e124 * b.e012 + a.e134 * b.e013 + a.e234 * b.e023 - a.e012 * b.e124 - a.e013 * b.e134 - a.e023 * b.e234, a.e234 * b.e134 - a.e134 * b.e234, a.e124 * b.e234 - a.e234 * b.e124, a.e234 * b.e123 - a.e123 * b.e234, a.e134 * b.e124 - a.e124 * b.e134, a.e123 * b.e134 - a.e134 * b.e123, a.e124 * b.e123 - a.e123 * b.e124, a.e234 * b.e014 + a.e124 * b.e034 + a.e034 * b.e124 + a.e014 * b.e234 - a.e134 * b.e024 - a.e024 * b.e134, a.e134 * b.e023 + a.e023 * b.e134 - a.e234 * b.e013 - a.e123 * b.e034 - a.e034 * b.e123 - a.e013 * b.e234, a.e234 * b.e012 + a.e123 * b.e024 + a.e024 * b.e123 + a.e012 * b.e234 - a.e124 * b.e023 - a.e023 * b.e124, a.e124 * b.e013 + a.e013 * b.e124 - a.e134 * b.e012 - a.e123 * b.e014 - a.e014 * b.e123 - a.e012 * b.e134, 0.0);
 }
 
-// gp_line_point = gp(a, b)
+// gp_line_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 26 mul, 15 add, 2 neg
@@ -949,7 +949,7 @@ pga4d_flector pga4d_gp_line_point(pga4d_line a, pga4d_point b)
     return pga4d_flector(a.e123 * b.e0123 + a.e124 * b.e0124 + a.e134 * b.e0134 + a.e234 * b.e0234, a.e234 * b.e1234, -(a.e134 * b.e1234), a.e124 * b.e1234, -(a.e123 * b.e1234), a.e134 * b.e0234 - a.e234 * b.e0134 - a.e034 * b.e1234, a.e234 * b.e0124 + a.e024 * b.e1234 - a.e124 * b.e0234, a.e123 * b.e0234 - a.e234 * b.e0123 - a.e023 * b.e1234, a.e124 * b.e0134 - a.e134 * b.e0124 - a.e014 * b.e1234, a.e134 * b.e0123 + a.e013 * b.e1234 - a.e123 * b.e0134, a.e123 * b.e0124 - a.e124 * b.e0123 - a.e012 * b.e1234, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// gp_line_direction = gp(a, b)
+// gp_line_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 9 add
@@ -958,7 +958,7 @@ pga4d_flector pga4d_gp_line_direction(pga4d_line a, pga4d_direction b)
     return pga4d_flector(a.e123 * b.e0123 + a.e124 * b.e0124 + a.e134 * b.e0134 + a.e234 * b.e0234, 0.0, 0.0, 0.0, 0.0, a.e134 * b.e0234 - a.e234 * b.e0134, a.e234 * b.e0124 - a.e124 * b.e0234, a.e123 * b.e0234 - a.e234 * b.e0123, a.e124 * b.e0134 - a.e134 * b.e0124, a.e134 * b.e0123 - a.e123 * b.e0134, a.e123 * b.e0124 - a.e124 * b.e0123, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// gp_line_rotor = gp(a, b)
+// gp_line_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 80 mul, 64 add, 2 neg
@@ -967,7 +967,7 @@ pga4d_flector pga4d_gp_line_rotor(pga4d_line a, pga4d_rotor b)
     return pga4d_flector(-(a.e012 * b.e12 + a.e013 * b.e13 + a.e014 * b.e14 + a.e023 * b.e23 + a.e024 * b.e24 + a.e034 * b.e34), a.e234 * b.e1234 - a.e123 * b.e23 - a.e124 * b.e24 - a.e134 * b.e34, a.e123 * b.e13 + a.e124 * b.e14 - a.e234 * b.e34 - a.e134 * b.e1234, a.e134 * b.e14 + a.e234 * b.e24 + a.e124 * b.e1234 - a.e123 * b.e12, -(a.e124 * b.e12 + a.e134 * b.e13 + a.e234 * b.e23 + a.e123 * b.e1234), a.e012 * b.s + a.e023 * b.e13 + a.e024 * b.e14 - a.e013 * b.e23 - a.e014 * b.e24 - a.e034 * b.e1234, a.e013 * b.s + a.e034 * b.e14 + a.e012 * b.e23 + a.e024 * b.e1234 - a.e023 * b.e12 - a.e014 * b.e34, a.e014 * b.s + a.e012 * b.e24 + a.e013 * b.e34 - a.e024 * b.e12 - a.e034 * b.e13 - a.e023 * b.e1234, a.e023 * b.s + a.e013 * b.e12 + a.e034 * b.e24 - a.e012 * b.e13 - a.e024 * b.e34 - a.e014 * b.e1234, a.e024 * b.s + a.e014 * b.e12 + a.e023 * b.e34 + a.e013 * b.e1234 - a.e012 * b.e14 - a.e034 * b.e23, a.e034 * b.s + a.e014 * b.e13 + a.e024 * b.e23 - a.e013 * b.e14 - a.e023 * b.e24 - a.e012 * b.e1234, a.e123 * b.s + a.e134 * b.e24 - a.e234 * b.e14 - a.e124 * b.e34, a.e124 * b.s + a.e234 * b.e13 + a.e123 * b.e34 - a.e134 * b.e23, a.e134 * b.s + a.e124 * b.e23 - a.e234 * b.e12 - a.e123 * b.e24, a.e234 * b.s + a.e134 * b.e12 + a.e123 * b.e14 - a.e124 * b.e13, a.e034 * b.e12 + a.e023 * b.e14 + a.e014 * b.e23 + a.e012 * b.e34 - a.e024 * b.e13 - a.e013 * b.e24);
 }
 
-// gp_line_translator = gp(a, b)
+// gp_line_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 26 mul, 15 add
@@ -976,7 +976,7 @@ pga4d_flector pga4d_gp_line_translator(pga4d_line a, pga4d_translator b)
     return pga4d_flector(0.0, 0.0, 0.0, 0.0, 0.0, a.e012 * b.s - a.e123 * b.e03 - a.e124 * b.e04, a.e013 * b.s + a.e123 * b.e02 - a.e134 * b.e04, a.e014 * b.s + a.e124 * b.e02 + a.e134 * b.e03, a.e023 * b.s - a.e123 * b.e01 - a.e234 * b.e04, a.e024 * b.s + a.e234 * b.e03 - a.e124 * b.e01, a.e034 * b.s - a.e134 * b.e01 - a.e234 * b.e02, a.e123 * b.s, a.e124 * b.s, a.e134 * b.s, a.e234 * b.s, a.e234 * b.e01 + a.e124 * b.e03 - a.e134 * b.e02 - a.e123 * b.e04);
 }
 
-// gp_line_motor = gp(a, b)
+// gp_line_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 112 mul, 96 add, 1 neg
@@ -985,7 +985,7 @@ pga4d_flector pga4d_gp_line_motor(pga4d_line a, pga4d_motor b)
     return pga4d_flector(a.e123 * b.e0123 + a.e124 * b.e0124 + a.e134 * b.e0134 + a.e234 * b.e0234 - a.e012 * b.e12 - a.e013 * b.e13 - a.e014 * b.e14 - a.e023 * b.e23 - a.e024 * b.e24 - a.e034 * b.e34, a.e234 * b.e1234 - a.e123 * b.e23 - a.e124 * b.e24 - a.e134 * b.e34, a.e123 * b.e13 + a.e124 * b.e14 - a.e234 * b.e34 - a.e134 * b.e1234, a.e134 * b.e14 + a.e234 * b.e24 + a.e124 * b.e1234 - a.e123 * b.e12, -(a.e124 * b.e12 + a.e134 * b.e13 + a.e234 * b.e23 + a.e123 * b.e1234), a.e012 * b.s + a.e023 * b.e13 + a.e024 * b.e14 + a.e134 * b.e0234 - a.e123 * b.e03 - a.e124 * b.e04 - a.e013 * b.e23 - a.e014 * b.e24 - a.e234 * b.e0134 - a.e034 * b.e1234, a.e013 * b.s + a.e123 * b.e02 + a.e034 * b.e14 + a.e012 * b.e23 + a.e234 * b.e0124 + a.e024 * b.e1234 - a.e134 * b.e04 - a.e023 * b.e12 - a.e014 * b.e34 - a.e124 * b.e0234, a.e014 * b.s + a.e124 * b.e02 + a.e134 * b.e03 + a.e012 * b.e24 + a.e013 * b.e34 + a.e123 * b.e0234 - a.e024 * b.e12 - a.e034 * b.e13 - a.e234 * b.e0123 - a.e023 * b.e1234, a.e023 * b.s + a.e013 * b.e12 + a.e034 * b.e24 + a.e124 * b.e0134 - a.e123 * b.e01 - a.e234 * b.e04 - a.e012 * b.e13 - a.e024 * b.e34 - a.e134 * b.e0124 - a.e014 * b.e1234, a.e024 * b.s + a.e234 * b.e03 + a.e014 * b.e12 + a.e023 * b.e34 + a.e134 * b.e0123 + a.e013 * b.e1234 - a.e124 * b.e01 - a.e012 * b.e14 - a.e034 * b.e23 - a.e123 * b.e0134, a.e034 * b.s + a.e014 * b.e13 + a.e024 * b.e23 + a.e123 * b.e0124 - a.e134 * b.e01 - a.e234 * b.e02 - a.e013 * b.e14 - a.e023 * b.e24 - a.e124 * b.e0123 - a.e012 * b.e1234, a.e123 * b.s + a.e134 * b.e24 - a.e234 * b.e14 - a.e124 * b.e34, a.e124 * b.s + a.e234 * b.e13 + a.e123 * b.e34 - a.e134 * b.e23, a.e134 * b.s + a.e124 * b.e23 - a.e234 * b.e12 - a.e123 * b.e24, a.e234 * b.s + a.e134 * b.e12 + a.e123 * b.e14 - a.e124 * b.e13, a.e234 * b.e01 + a.e124 * b.e03 + a.e034 * b.e12 + a.e023 * b.e14 + a.e014 * b.e23 + a.e012 * b.e34 - a.e134 * b.e02 - a.e123 * b.e04 - a.e024 * b.e13 - a.e013 * b.e24);
 }
 
-// gp_point_hyperplane = gp(a, b)
+// gp_point_hyperplane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 21 mul, 10 add, 3 neg
@@ -994,7 +994,7 @@ pga4d_flector pga4d_gp_point_hyperplane(pga4d_point a, pga4d_hyperplane b)
     return pga4d_flector(0.0, 0.0, 0.0, 0.0, 0.0, a.e0123 * b.e3 + a.e0124 * b.e4, a.e0134 * b.e4 - a.e0123 * b.e2, -(a.e0124 * b.e2 + a.e0134 * b.e3), a.e0123 * b.e1 + a.e0234 * b.e4, a.e0124 * b.e1 - a.e0234 * b.e3, a.e0134 * b.e1 + a.e0234 * b.e2, a.e1234 * b.e4, -(a.e1234 * b.e3), a.e1234 * b.e2, -(a.e1234 * b.e1), a.e1234 * b.e0 + a.e0134 * b.e2 + a.e0123 * b.e4 - a.e0234 * b.e1 - a.e0124 * b.e3);
 }
 
-// gp_point_plane = gp(a, b)
+// gp_point_plane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 34 mul, 20 add, 6 neg
@@ -1003,7 +1003,7 @@ pga4d_motor pga4d_gp_point_plane(pga4d_point a, pga4d_plane b)
     return pga4d_motor(0.0, -(a.e0123 * b.e23 + a.e0124 * b.e24 + a.e0134 * b.e34), a.e0123 * b.e13 + a.e0124 * b.e14 - a.e0234 * b.e34, a.e0134 * b.e14 + a.e0234 * b.e24 - a.e0123 * b.e12, -(a.e0124 * b.e12 + a.e0134 * b.e13 + a.e0234 * b.e23), -(a.e1234 * b.e34), a.e1234 * b.e24, -(a.e1234 * b.e23), -(a.e1234 * b.e14), a.e1234 * b.e13, -(a.e1234 * b.e12), a.e1234 * b.e04 + a.e0134 * b.e24 - a.e0234 * b.e14 - a.e0124 * b.e34, a.e0234 * b.e13 + a.e0123 * b.e34 - a.e1234 * b.e03 - a.e0134 * b.e23, a.e1234 * b.e02 + a.e0124 * b.e23 - a.e0234 * b.e12 - a.e0123 * b.e24, a.e0134 * b.e12 + a.e0123 * b.e14 - a.e1234 * b.e01 - a.e0124 * b.e13, 0.0);
 }
 
-// gp_point_line = gp(a, b)
+// gp_point_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 26 mul, 15 add, 3 neg
@@ -1012,7 +1012,7 @@ pga4d_flector pga4d_gp_point_line(pga4d_point a, pga4d_line b)
     return pga4d_flector(-(a.e0123 * b.e123 + a.e0124 * b.e124 + a.e0134 * b.e134 + a.e0234 * b.e234), -(a.e1234 * b.e234), a.e1234 * b.e134, -(a.e1234 * b.e124), a.e1234 * b.e123, a.e0234 * b.e134 - a.e1234 * b.e034 - a.e0134 * b.e234, a.e1234 * b.e024 + a.e0124 * b.e234 - a.e0234 * b.e124, a.e0234 * b.e123 - a.e1234 * b.e023 - a.e0123 * b.e234, a.e0134 * b.e124 - a.e1234 * b.e014 - a.e0124 * b.e134, a.e1234 * b.e013 + a.e0123 * b.e134 - a.e0134 * b.e123, a.e0124 * b.e123 - a.e1234 * b.e012 - a.e0123 * b.e124, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// gp_point_point = gp(a, b)
+// gp_point_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 9 mul, 4 add
@@ -1021,7 +1021,7 @@ pga4d_translator pga4d_gp_point_point(pga4d_point a, pga4d_point b)
     return pga4d_translator(a.e1234 * b.e1234, a.e0234 * b.e1234 - a.e1234 * b.e0234, a.e1234 * b.e0134 - a.e0134 * b.e1234, a.e0124 * b.e1234 - a.e1234 * b.e0124, a.e1234 * b.e0123 - a.e0123 * b.e1234);
 }
 
-// gp_point_direction = gp(a, b)
+// gp_point_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 neg
@@ -1030,7 +1030,7 @@ pga4d_translator pga4d_gp_point_direction(pga4d_point a, pga4d_direction b)
     return pga4d_translator(0.0, -(a.e1234 * b.e0234), a.e1234 * b.e0134, -(a.e1234 * b.e0124), a.e1234 * b.e0123);
 }
 
-// gp_point_rotor = gp(a, b)
+// gp_point_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 40 mul, 24 add, 5 neg
@@ -1039,7 +1039,7 @@ pga4d_motor pga4d_gp_point_rotor(pga4d_point a, pga4d_rotor b)
     return pga4d_motor(a.e1234 * b.e1234, a.e0234 * b.e1234 - a.e0123 * b.e23 - a.e0124 * b.e24 - a.e0134 * b.e34, a.e0123 * b.e13 + a.e0124 * b.e14 - a.e0234 * b.e34 - a.e0134 * b.e1234, a.e0134 * b.e14 + a.e0234 * b.e24 + a.e0124 * b.e1234 - a.e0123 * b.e12, -(a.e0124 * b.e12 + a.e0134 * b.e13 + a.e0234 * b.e23 + a.e0123 * b.e1234), -(a.e1234 * b.e34), a.e1234 * b.e24, -(a.e1234 * b.e23), -(a.e1234 * b.e14), a.e1234 * b.e13, -(a.e1234 * b.e12), a.e0123 * b.s + a.e0134 * b.e24 - a.e0234 * b.e14 - a.e0124 * b.e34, a.e0124 * b.s + a.e0234 * b.e13 + a.e0123 * b.e34 - a.e0134 * b.e23, a.e0134 * b.s + a.e0124 * b.e23 - a.e0234 * b.e12 - a.e0123 * b.e24, a.e0234 * b.s + a.e0134 * b.e12 + a.e0123 * b.e14 - a.e0124 * b.e13, a.e1234 * b.s);
 }
 
-// gp_point_translator = gp(a, b)
+// gp_point_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 9 mul, 4 add
@@ -1048,7 +1048,7 @@ pga4d_point pga4d_gp_point_translator(pga4d_point a, pga4d_translator b)
     return pga4d_point(a.e0123 * b.s + a.e1234 * b.e04, a.e0124 * b.s - a.e1234 * b.e03, a.e0134 * b.s + a.e1234 * b.e02, a.e0234 * b.s - a.e1234 * b.e01, a.e1234 * b.s);
 }
 
-// gp_point_motor = gp(a, b)
+// gp_point_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 48 mul, 32 add, 4 neg
@@ -1057,7 +1057,7 @@ pga4d_motor pga4d_gp_point_motor(pga4d_point a, pga4d_motor b)
     return pga4d_motor(a.e1234 * b.e1234, a.e0234 * b.e1234 - a.e0123 * b.e23 - a.e0124 * b.e24 - a.e0134 * b.e34 - a.e1234 * b.e0234, a.e0123 * b.e13 + a.e0124 * b.e14 + a.e1234 * b.e0134 - a.e0234 * b.e34 - a.e0134 * b.e1234, a.e0134 * b.e14 + a.e0234 * b.e24 + a.e0124 * b.e1234 - a.e0123 * b.e12 - a.e1234 * b.e0124, a.e1234 * b.e0123 - a.e0124 * b.e12 - a.e0134 * b.e13 - a.e0234 * b.e23 - a.e0123 * b.e1234, -(a.e1234 * b.e34), a.e1234 * b.e24, -(a.e1234 * b.e23), -(a.e1234 * b.e14), a.e1234 * b.e13, -(a.e1234 * b.e12), a.e0123 * b.s + a.e1234 * b.e04 + a.e0134 * b.e24 - a.e0234 * b.e14 - a.e0124 * b.e34, a.e0124 * b.s + a.e0234 * b.e13 + a.e0123 * b.e34 - a.e1234 * b.e03 - a.e0134 * b.e23, a.e0134 * b.s + a.e1234 * b.e02 + a.e0124 * b.e23 - a.e0234 * b.e12 - a.e0123 * b.e24, a.e0234 * b.s + a.e0134 * b.e12 + a.e0123 * b.e14 - a.e1234 * b.e01 - a.e0124 * b.e13, a.e1234 * b.s);
 }
 
-// gp_direction_hyperplane = gp(a, b)
+// gp_direction_hyperplane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 9 add, 1 neg
@@ -1066,7 +1066,7 @@ pga4d_flector pga4d_gp_direction_hyperplane(pga4d_direction a, pga4d_hyperplane 
     return pga4d_flector(0.0, 0.0, 0.0, 0.0, 0.0, a.e0123 * b.e3 + a.e0124 * b.e4, a.e0134 * b.e4 - a.e0123 * b.e2, -(a.e0124 * b.e2 + a.e0134 * b.e3), a.e0123 * b.e1 + a.e0234 * b.e4, a.e0124 * b.e1 - a.e0234 * b.e3, a.e0134 * b.e1 + a.e0234 * b.e2, 0.0, 0.0, 0.0, 0.0, a.e0134 * b.e2 + a.e0123 * b.e4 - a.e0234 * b.e1 - a.e0124 * b.e3);
 }
 
-// gp_direction_plane = gp(a, b)
+// gp_direction_plane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 24 mul, 16 add, 2 neg
@@ -1075,7 +1075,7 @@ pga4d_motor pga4d_gp_direction_plane(pga4d_direction a, pga4d_plane b)
     return pga4d_motor(0.0, -(a.e0123 * b.e23 + a.e0124 * b.e24 + a.e0134 * b.e34), a.e0123 * b.e13 + a.e0124 * b.e14 - a.e0234 * b.e34, a.e0134 * b.e14 + a.e0234 * b.e24 - a.e0123 * b.e12, -(a.e0124 * b.e12 + a.e0134 * b.e13 + a.e0234 * b.e23), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e0134 * b.e24 - a.e0234 * b.e14 - a.e0124 * b.e34, a.e0234 * b.e13 + a.e0123 * b.e34 - a.e0134 * b.e23, a.e0124 * b.e23 - a.e0234 * b.e12 - a.e0123 * b.e24, a.e0134 * b.e12 + a.e0123 * b.e14 - a.e0124 * b.e13, 0.0);
 }
 
-// gp_direction_line = gp(a, b)
+// gp_direction_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 9 add, 1 neg
@@ -1084,7 +1084,7 @@ pga4d_flector pga4d_gp_direction_line(pga4d_direction a, pga4d_line b)
     return pga4d_flector(-(a.e0123 * b.e123 + a.e0124 * b.e124 + a.e0134 * b.e134 + a.e0234 * b.e234), 0.0, 0.0, 0.0, 0.0, a.e0234 * b.e134 - a.e0134 * b.e234, a.e0124 * b.e234 - a.e0234 * b.e124, a.e0234 * b.e123 - a.e0123 * b.e234, a.e0134 * b.e124 - a.e0124 * b.e134, a.e0123 * b.e134 - a.e0134 * b.e123, a.e0124 * b.e123 - a.e0123 * b.e124, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// gp_direction_point = gp(a, b)
+// gp_direction_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 neg
@@ -1093,7 +1093,7 @@ pga4d_translator pga4d_gp_direction_point(pga4d_direction a, pga4d_point b)
     return pga4d_translator(0.0, a.e0234 * b.e1234, -(a.e0134 * b.e1234), a.e0124 * b.e1234, -(a.e0123 * b.e1234));
 }
 
-// gp_direction_rotor = gp(a, b)
+// gp_direction_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 32 mul, 24 add, 1 neg
@@ -1102,7 +1102,7 @@ pga4d_motor pga4d_gp_direction_rotor(pga4d_direction a, pga4d_rotor b)
     return pga4d_motor(0.0, a.e0234 * b.e1234 - a.e0123 * b.e23 - a.e0124 * b.e24 - a.e0134 * b.e34, a.e0123 * b.e13 + a.e0124 * b.e14 - a.e0234 * b.e34 - a.e0134 * b.e1234, a.e0134 * b.e14 + a.e0234 * b.e24 + a.e0124 * b.e1234 - a.e0123 * b.e12, -(a.e0124 * b.e12 + a.e0134 * b.e13 + a.e0234 * b.e23 + a.e0123 * b.e1234), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e0123 * b.s + a.e0134 * b.e24 - a.e0234 * b.e14 - a.e0124 * b.e34, a.e0124 * b.s + a.e0234 * b.e13 + a.e0123 * b.e34 - a.e0134 * b.e23, a.e0134 * b.s + a.e0124 * b.e23 - a.e0234 * b.e12 - a.e0123 * b.e24, a.e0234 * b.s + a.e0134 * b.e12 + a.e0123 * b.e14 - a.e0124 * b.e13, 0.0);
 }
 
-// gp_direction_translator = gp(a, b)
+// gp_direction_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1111,7 +1111,7 @@ pga4d_direction pga4d_gp_direction_translator(pga4d_direction a, pga4d_translato
     return pga4d_direction(a.e0123 * b.s, a.e0124 * b.s, a.e0134 * b.s, a.e0234 * b.s);
 }
 
-// gp_direction_motor = gp(a, b)
+// gp_direction_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 32 mul, 24 add, 1 neg
@@ -1120,7 +1120,7 @@ pga4d_motor pga4d_gp_direction_motor(pga4d_direction a, pga4d_motor b)
     return pga4d_motor(0.0, a.e0234 * b.e1234 - a.e0123 * b.e23 - a.e0124 * b.e24 - a.e0134 * b.e34, a.e0123 * b.e13 + a.e0124 * b.e14 - a.e0234 * b.e34 - a.e0134 * b.e1234, a.e0134 * b.e14 + a.e0234 * b.e24 + a.e0124 * b.e1234 - a.e0123 * b.e12, -(a.e0124 * b.e12 + a.e0134 * b.e13 + a.e0234 * b.e23 + a.e0123 * b.e1234), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e0123 * b.s + a.e0134 * b.e24 - a.e0234 * b.e14 - a.e0124 * b.e34, a.e0124 * b.s + a.e0234 * b.e13 + a.e0123 * b.e34 - a.e0134 * b.e23, a.e0134 * b.s + a.e0124 * b.e23 - a.e0234 * b.e12 - a.e0123 * b.e24, a.e0234 * b.s + a.e0134 * b.e12 + a.e0123 * b.e14 - a.e0124 * b.e13, 0.0);
 }
 
-// gp_rotor_hyperplane = gp(a, b)
+// gp_rotor_hyperplane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 40 mul, 24 add
@@ -1129,7 +1129,7 @@ pga4d_flector pga4d_gp_rotor_hyperplane(pga4d_rotor a, pga4d_hyperplane b)
     return pga4d_flector(a.s * b.e0, a.s * b.e1 + a.e12 * b.e2 + a.e13 * b.e3 + a.e14 * b.e4, a.s * b.e2 + a.e23 * b.e3 + a.e24 * b.e4 - a.e12 * b.e1, a.s * b.e3 + a.e34 * b.e4 - a.e13 * b.e1 - a.e23 * b.e2, a.s * b.e4 - a.e14 * b.e1 - a.e24 * b.e2 - a.e34 * b.e3, a.e12 * b.e0, a.e13 * b.e0, a.e14 * b.e0, a.e23 * b.e0, a.e24 * b.e0, a.e34 * b.e0, a.e23 * b.e1 + a.e12 * b.e3 + a.e1234 * b.e4 - a.e13 * b.e2, a.e24 * b.e1 + a.e12 * b.e4 - a.e14 * b.e2 - a.e1234 * b.e3, a.e34 * b.e1 + a.e1234 * b.e2 + a.e13 * b.e4 - a.e14 * b.e3, a.e34 * b.e2 + a.e23 * b.e4 - a.e1234 * b.e1 - a.e24 * b.e3, a.e1234 * b.e0);
 }
 
-// gp_rotor_plane = gp(a, b)
+// gp_rotor_plane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 80 mul, 64 add, 1 neg
@@ -1138,7 +1138,7 @@ pga4d_motor pga4d_gp_rotor_plane(pga4d_rotor a, pga4d_plane b)
     return pga4d_motor(-(a.e12 * b.e12 + a.e13 * b.e13 + a.e14 * b.e14 + a.e23 * b.e23 + a.e24 * b.e24 + a.e34 * b.e34), a.s * b.e01 + a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04, a.s * b.e02 + a.e23 * b.e03 + a.e24 * b.e04 - a.e12 * b.e01, a.s * b.e03 + a.e34 * b.e04 - a.e13 * b.e01 - a.e23 * b.e02, a.s * b.e04 - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03, a.s * b.e12 + a.e23 * b.e13 + a.e24 * b.e14 - a.e13 * b.e23 - a.e14 * b.e24 - a.e1234 * b.e34, a.s * b.e13 + a.e34 * b.e14 + a.e12 * b.e23 + a.e1234 * b.e24 - a.e23 * b.e12 - a.e14 * b.e34, a.s * b.e14 + a.e12 * b.e24 + a.e13 * b.e34 - a.e24 * b.e12 - a.e34 * b.e13 - a.e1234 * b.e23, a.e13 * b.e12 + a.s * b.e23 + a.e34 * b.e24 - a.e12 * b.e13 - a.e1234 * b.e14 - a.e24 * b.e34, a.e14 * b.e12 + a.e1234 * b.e13 + a.s * b.e24 + a.e23 * b.e34 - a.e12 * b.e14 - a.e34 * b.e23, a.e14 * b.e13 + a.e24 * b.e23 + a.s * b.e34 - a.e1234 * b.e12 - a.e13 * b.e14 - a.e23 * b.e24, a.e23 * b.e01 + a.e12 * b.e03 + a.e1234 * b.e04 - a.e13 * b.e02, a.e24 * b.e01 + a.e12 * b.e04 - a.e14 * b.e02 - a.e1234 * b.e03, a.e34 * b.e01 + a.e1234 * b.e02 + a.e13 * b.e04 - a.e14 * b.e03, a.e34 * b.e02 + a.e23 * b.e04 - a.e1234 * b.e01 - a.e24 * b.e03, a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// gp_rotor_line = gp(a, b)
+// gp_rotor_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 80 mul, 64 add, 2 neg
@@ -1147,7 +1147,7 @@ pga4d_flector pga4d_gp_rotor_line(pga4d_rotor a, pga4d_line b)
     return pga4d_flector(-(a.e12 * b.e012 + a.e13 * b.e013 + a.e14 * b.e014 + a.e23 * b.e023 + a.e24 * b.e024 + a.e34 * b.e034), -(a.e23 * b.e123 + a.e24 * b.e124 + a.e34 * b.e134 + a.e1234 * b.e234), a.e13 * b.e123 + a.e14 * b.e124 + a.e1234 * b.e134 - a.e34 * b.e234, a.e14 * b.e134 + a.e24 * b.e234 - a.e12 * b.e123 - a.e1234 * b.e124, a.e1234 * b.e123 - a.e12 * b.e124 - a.e13 * b.e134 - a.e23 * b.e234, a.s * b.e012 + a.e23 * b.e013 + a.e24 * b.e014 - a.e13 * b.e023 - a.e14 * b.e024 - a.e1234 * b.e034, a.s * b.e013 + a.e34 * b.e014 + a.e12 * b.e023 + a.e1234 * b.e024 - a.e23 * b.e012 - a.e14 * b.e034, a.s * b.e014 + a.e12 * b.e024 + a.e13 * b.e034 - a.e24 * b.e012 - a.e34 * b.e013 - a.e1234 * b.e023, a.e13 * b.e012 + a.s * b.e023 + a.e34 * b.e024 - a.e12 * b.e013 - a.e1234 * b.e014 - a.e24 * b.e034, a.e14 * b.e012 + a.e1234 * b.e013 + a.s * b.e024 + a.e23 * b.e034 - a.e12 * b.e014 - a.e34 * b.e023, a.e14 * b.e013 + a.e24 * b.e023 + a.s * b.e034 - a.e1234 * b.e012 - a.e13 * b.e014 - a.e23 * b.e024, a.s * b.e123 + a.e34 * b.e124 + a.e14 * b.e234 - a.e24 * b.e134, a.s * b.e124 + a.e23 * b.e134 - a.e34 * b.e123 - a.e13 * b.e234, a.e24 * b.e123 + a.s * b.e134 + a.e12 * b.e234 - a.e23 * b.e124, a.e13 * b.e124 + a.s * b.e234 - a.e14 * b.e123 - a.e12 * b.e134, a.e34 * b.e012 + a.e23 * b.e014 + a.e14 * b.e023 + a.e12 * b.e034 - a.e24 * b.e013 - a.e13 * b.e024);
 }
 
-// gp_rotor_point = gp(a, b)
+// gp_rotor_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 40 mul, 24 add, 5 neg
@@ -1156,7 +1156,7 @@ pga4d_motor pga4d_gp_rotor_point(pga4d_rotor a, pga4d_point b)
     return pga4d_motor(a.e1234 * b.e1234, -(a.e23 * b.e0123 + a.e24 * b.e0124 + a.e34 * b.e0134 + a.e1234 * b.e0234), a.e13 * b.e0123 + a.e14 * b.e0124 + a.e1234 * b.e0134 - a.e34 * b.e0234, a.e14 * b.e0134 + a.e24 * b.e0234 - a.e12 * b.e0123 - a.e1234 * b.e0124, a.e1234 * b.e0123 - a.e12 * b.e0124 - a.e13 * b.e0134 - a.e23 * b.e0234, -(a.e34 * b.e1234), a.e24 * b.e1234, -(a.e23 * b.e1234), -(a.e14 * b.e1234), a.e13 * b.e1234, -(a.e12 * b.e1234), a.s * b.e0123 + a.e34 * b.e0124 + a.e14 * b.e0234 - a.e24 * b.e0134, a.s * b.e0124 + a.e23 * b.e0134 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e24 * b.e0123 + a.s * b.e0134 + a.e12 * b.e0234 - a.e23 * b.e0124, a.e13 * b.e0124 + a.s * b.e0234 - a.e14 * b.e0123 - a.e12 * b.e0134, a.s * b.e1234);
 }
 
-// gp_rotor_direction = gp(a, b)
+// gp_rotor_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 32 mul, 24 add, 1 neg
@@ -1165,7 +1165,7 @@ pga4d_motor pga4d_gp_rotor_direction(pga4d_rotor a, pga4d_direction b)
     return pga4d_motor(0.0, -(a.e23 * b.e0123 + a.e24 * b.e0124 + a.e34 * b.e0134 + a.e1234 * b.e0234), a.e13 * b.e0123 + a.e14 * b.e0124 + a.e1234 * b.e0134 - a.e34 * b.e0234, a.e14 * b.e0134 + a.e24 * b.e0234 - a.e12 * b.e0123 - a.e1234 * b.e0124, a.e1234 * b.e0123 - a.e12 * b.e0124 - a.e13 * b.e0134 - a.e23 * b.e0234, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.s * b.e0123 + a.e34 * b.e0124 + a.e14 * b.e0234 - a.e24 * b.e0134, a.s * b.e0124 + a.e23 * b.e0134 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e24 * b.e0123 + a.s * b.e0134 + a.e12 * b.e0234 - a.e23 * b.e0124, a.e13 * b.e0124 + a.s * b.e0234 - a.e14 * b.e0123 - a.e12 * b.e0134, 0.0);
 }
 
-// gp_rotor_rotor = gp(a, b)
+// gp_rotor_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 64 mul, 56 add
@@ -1174,7 +1174,7 @@ pga4d_rotor pga4d_gp_rotor_rotor(pga4d_rotor a, pga4d_rotor b)
     return pga4d_rotor(a.s * b.s + a.e1234 * b.e1234 - a.e12 * b.e12 - a.e13 * b.e13 - a.e14 * b.e14 - a.e23 * b.e23 - a.e24 * b.e24 - a.e34 * b.e34, a.e12 * b.s + a.s * b.e12 + a.e23 * b.e13 + a.e24 * b.e14 - a.e13 * b.e23 - a.e14 * b.e24 - a.e1234 * b.e34 - a.e34 * b.e1234, a.e13 * b.s + a.s * b.e13 + a.e34 * b.e14 + a.e12 * b.e23 + a.e1234 * b.e24 + a.e24 * b.e1234 - a.e23 * b.e12 - a.e14 * b.e34, a.e14 * b.s + a.s * b.e14 + a.e12 * b.e24 + a.e13 * b.e34 - a.e24 * b.e12 - a.e34 * b.e13 - a.e1234 * b.e23 - a.e23 * b.e1234, a.e23 * b.s + a.e13 * b.e12 + a.s * b.e23 + a.e34 * b.e24 - a.e12 * b.e13 - a.e1234 * b.e14 - a.e24 * b.e34 - a.e14 * b.e1234, a.e24 * b.s + a.e14 * b.e12 + a.e1234 * b.e13 + a.s * b.e24 + a.e23 * b.e34 + a.e13 * b.e1234 - a.e12 * b.e14 - a.e34 * b.e23, a.e34 * b.s + a.e14 * b.e13 + a.e24 * b.e23 + a.s * b.e34 - a.e1234 * b.e12 - a.e13 * b.e14 - a.e23 * b.e24 - a.e12 * b.e1234, a.e1234 * b.s + a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 + a.s * b.e1234 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// gp_rotor_translator = gp(a, b)
+// gp_rotor_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 40 mul, 24 add
@@ -1183,7 +1183,7 @@ pga4d_motor pga4d_gp_rotor_translator(pga4d_rotor a, pga4d_translator b)
     return pga4d_motor(a.s * b.s, a.s * b.e01 + a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04, a.s * b.e02 + a.e23 * b.e03 + a.e24 * b.e04 - a.e12 * b.e01, a.s * b.e03 + a.e34 * b.e04 - a.e13 * b.e01 - a.e23 * b.e02, a.s * b.e04 - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03, a.e12 * b.s, a.e13 * b.s, a.e14 * b.s, a.e23 * b.s, a.e24 * b.s, a.e34 * b.s, a.e23 * b.e01 + a.e12 * b.e03 + a.e1234 * b.e04 - a.e13 * b.e02, a.e24 * b.e01 + a.e12 * b.e04 - a.e14 * b.e02 - a.e1234 * b.e03, a.e34 * b.e01 + a.e1234 * b.e02 + a.e13 * b.e04 - a.e14 * b.e03, a.e34 * b.e02 + a.e23 * b.e04 - a.e1234 * b.e01 - a.e24 * b.e03, a.e1234 * b.s);
 }
 
-// gp_rotor_motor = gp(a, b)
+// gp_rotor_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 128 mul, 112 add
@@ -1192,7 +1192,7 @@ pga4d_motor pga4d_gp_rotor_motor(pga4d_rotor a, pga4d_motor b)
     return pga4d_motor(a.s * b.s + a.e1234 * b.e1234 - a.e12 * b.e12 - a.e13 * b.e13 - a.e14 * b.e14 - a.e23 * b.e23 - a.e24 * b.e24 - a.e34 * b.e34, a.s * b.e01 + a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04 - a.e23 * b.e0123 - a.e24 * b.e0124 - a.e34 * b.e0134 - a.e1234 * b.e0234, a.s * b.e02 + a.e23 * b.e03 + a.e24 * b.e04 + a.e13 * b.e0123 + a.e14 * b.e0124 + a.e1234 * b.e0134 - a.e12 * b.e01 - a.e34 * b.e0234, a.s * b.e03 + a.e34 * b.e04 + a.e14 * b.e0134 + a.e24 * b.e0234 - a.e13 * b.e01 - a.e23 * b.e02 - a.e12 * b.e0123 - a.e1234 * b.e0124, a.s * b.e04 + a.e1234 * b.e0123 - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03 - a.e12 * b.e0124 - a.e13 * b.e0134 - a.e23 * b.e0234, a.e12 * b.s + a.s * b.e12 + a.e23 * b.e13 + a.e24 * b.e14 - a.e13 * b.e23 - a.e14 * b.e24 - a.e1234 * b.e34 - a.e34 * b.e1234, a.e13 * b.s + a.s * b.e13 + a.e34 * b.e14 + a.e12 * b.e23 + a.e1234 * b.e24 + a.e24 * b.e1234 - a.e23 * b.e12 - a.e14 * b.e34, a.e14 * b.s + a.s * b.e14 + a.e12 * b.e24 + a.e13 * b.e34 - a.e24 * b.e12 - a.e34 * b.e13 - a.e1234 * b.e23 - a.e23 * b.e1234, a.e23 * b.s + a.e13 * b.e12 + a.s * b.e23 + a.e34 * b.e24 - a.e12 * b.e13 - a.e1234 * b.e14 - a.e24 * b.e34 - a.e14 * b.e1234, a.e24 * b.s + a.e14 * b.e12 + a.e1234 * b.e13 + a.s * b.e24 + a.e23 * b.e34 + a.e13 * b.e1234 - a.e12 * b.e14 - a.e34 * b.e23, a.e34 * b.s + a.e14 * b.e13 + a.e24 * b.e23 + a.s * b.e34 - a.e1234 * b.e12 - a.e13 * b.e14 - a.e23 * b.e24 - a.e12 * b.e1234, a.e23 * b.e01 + a.e12 * b.e03 + a.e1234 * b.e04 + a.s * b.e0123 + a.e34 * b.e0124 + a.e14 * b.e0234 - a.e13 * b.e02 - a.e24 * b.e0134, a.e24 * b.e01 + a.e12 * b.e04 + a.s * b.e0124 + a.e23 * b.e0134 - a.e14 * b.e02 - a.e1234 * b.e03 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e34 * b.e01 + a.e1234 * b.e02 + a.e13 * b.e04 + a.e24 * b.e0123 + a.s * b.e0134 + a.e12 * b.e0234 - a.e14 * b.e03 - a.e23 * b.e0124, a.e34 * b.e02 + a.e23 * b.e04 + a.e13 * b.e0124 + a.s * b.e0234 - a.e1234 * b.e01 - a.e24 * b.e03 - a.e14 * b.e0123 - a.e12 * b.e0134, a.e1234 * b.s + a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 + a.s * b.e1234 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// gp_translator_hyperplane = gp(a, b)
+// gp_translator_hyperplane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 21 mul, 10 add
@@ -1201,7 +1201,7 @@ pga4d_flector pga4d_gp_translator_hyperplane(pga4d_translator a, pga4d_hyperplan
     return pga4d_flector(a.s * b.e0 + a.e01 * b.e1 + a.e02 * b.e2 + a.e03 * b.e3 + a.e04 * b.e4, a.s * b.e1, a.s * b.e2, a.s * b.e3, a.s * b.e4, a.e01 * b.e2 - a.e02 * b.e1, a.e01 * b.e3 - a.e03 * b.e1, a.e01 * b.e4 - a.e04 * b.e1, a.e02 * b.e3 - a.e03 * b.e2, a.e02 * b.e4 - a.e04 * b.e2, a.e03 * b.e4 - a.e04 * b.e3, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// gp_translator_plane = gp(a, b)
+// gp_translator_plane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 34 mul, 20 add
@@ -1210,7 +1210,7 @@ pga4d_motor pga4d_gp_translator_plane(pga4d_translator a, pga4d_plane b)
     return pga4d_motor(0.0, a.s * b.e01 - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14, a.s * b.e02 + a.e01 * b.e12 - a.e03 * b.e23 - a.e04 * b.e24, a.s * b.e03 + a.e01 * b.e13 + a.e02 * b.e23 - a.e04 * b.e34, a.s * b.e04 + a.e01 * b.e14 + a.e02 * b.e24 + a.e03 * b.e34, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e23, a.s * b.e24, a.s * b.e34, a.e03 * b.e12 + a.e01 * b.e23 - a.e02 * b.e13, a.e04 * b.e12 + a.e01 * b.e24 - a.e02 * b.e14, a.e04 * b.e13 + a.e01 * b.e34 - a.e03 * b.e14, a.e04 * b.e23 + a.e02 * b.e34 - a.e03 * b.e24, 0.0);
 }
 
-// gp_translator_line = gp(a, b)
+// gp_translator_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 26 mul, 15 add
@@ -1219,7 +1219,7 @@ pga4d_flector pga4d_gp_translator_line(pga4d_translator a, pga4d_line b)
     return pga4d_flector(0.0, 0.0, 0.0, 0.0, 0.0, a.s * b.e012 + a.e03 * b.e123 + a.e04 * b.e124, a.s * b.e013 + a.e04 * b.e134 - a.e02 * b.e123, a.s * b.e014 - a.e02 * b.e124 - a.e03 * b.e134, a.s * b.e023 + a.e01 * b.e123 + a.e04 * b.e234, a.s * b.e024 + a.e01 * b.e124 - a.e03 * b.e234, a.s * b.e034 + a.e01 * b.e134 + a.e02 * b.e234, a.s * b.e123, a.s * b.e124, a.s * b.e134, a.s * b.e234, a.e03 * b.e124 + a.e01 * b.e234 - a.e04 * b.e123 - a.e02 * b.e134);
 }
 
-// gp_translator_point = gp(a, b)
+// gp_translator_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 9 mul, 4 add
@@ -1228,7 +1228,7 @@ pga4d_point pga4d_gp_translator_point(pga4d_translator a, pga4d_point b)
     return pga4d_point(a.s * b.e0123 - a.e04 * b.e1234, a.s * b.e0124 + a.e03 * b.e1234, a.s * b.e0134 - a.e02 * b.e1234, a.s * b.e0234 + a.e01 * b.e1234, a.s * b.e1234);
 }
 
-// gp_translator_direction = gp(a, b)
+// gp_translator_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1237,7 +1237,7 @@ pga4d_direction pga4d_gp_translator_direction(pga4d_translator a, pga4d_directio
     return pga4d_direction(a.s * b.e0123, a.s * b.e0124, a.s * b.e0134, a.s * b.e0234);
 }
 
-// gp_translator_rotor = gp(a, b)
+// gp_translator_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 40 mul, 24 add
@@ -1246,7 +1246,7 @@ pga4d_motor pga4d_gp_translator_rotor(pga4d_translator a, pga4d_rotor b)
     return pga4d_motor(a.s * b.s, a.e01 * b.s - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14, a.e02 * b.s + a.e01 * b.e12 - a.e03 * b.e23 - a.e04 * b.e24, a.e03 * b.s + a.e01 * b.e13 + a.e02 * b.e23 - a.e04 * b.e34, a.e04 * b.s + a.e01 * b.e14 + a.e02 * b.e24 + a.e03 * b.e34, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e23, a.s * b.e24, a.s * b.e34, a.e03 * b.e12 + a.e01 * b.e23 - a.e02 * b.e13 - a.e04 * b.e1234, a.e04 * b.e12 + a.e01 * b.e24 + a.e03 * b.e1234 - a.e02 * b.e14, a.e04 * b.e13 + a.e01 * b.e34 - a.e03 * b.e14 - a.e02 * b.e1234, a.e04 * b.e23 + a.e02 * b.e34 + a.e01 * b.e1234 - a.e03 * b.e24, a.s * b.e1234);
 }
 
-// gp_translator_translator = gp(a, b)
+// gp_translator_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 9 mul, 4 add
@@ -1255,7 +1255,7 @@ pga4d_translator pga4d_gp_translator_translator(pga4d_translator a, pga4d_transl
     return pga4d_translator(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03, a.e04 * b.s + a.s * b.e04);
 }
 
-// gp_translator_motor = gp(a, b)
+// gp_translator_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 48 mul, 32 add
@@ -1264,7 +1264,7 @@ pga4d_motor pga4d_gp_translator_motor(pga4d_translator a, pga4d_motor b)
     return pga4d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01 - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14, a.e02 * b.s + a.s * b.e02 + a.e01 * b.e12 - a.e03 * b.e23 - a.e04 * b.e24, a.e03 * b.s + a.s * b.e03 + a.e01 * b.e13 + a.e02 * b.e23 - a.e04 * b.e34, a.e04 * b.s + a.s * b.e04 + a.e01 * b.e14 + a.e02 * b.e24 + a.e03 * b.e34, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e23, a.s * b.e24, a.s * b.e34, a.e03 * b.e12 + a.e01 * b.e23 + a.s * b.e0123 - a.e02 * b.e13 - a.e04 * b.e1234, a.e04 * b.e12 + a.e01 * b.e24 + a.s * b.e0124 + a.e03 * b.e1234 - a.e02 * b.e14, a.e04 * b.e13 + a.e01 * b.e34 + a.s * b.e0134 - a.e03 * b.e14 - a.e02 * b.e1234, a.e04 * b.e23 + a.e02 * b.e34 + a.s * b.e0234 + a.e01 * b.e1234 - a.e03 * b.e24, a.s * b.e1234);
 }
 
-// gp_motor_hyperplane = gp(a, b)
+// gp_motor_hyperplane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 72 mul, 56 add
@@ -1273,7 +1273,7 @@ pga4d_flector pga4d_gp_motor_hyperplane(pga4d_motor a, pga4d_hyperplane b)
     return pga4d_flector(a.s * b.e0 + a.e01 * b.e1 + a.e02 * b.e2 + a.e03 * b.e3 + a.e04 * b.e4, a.s * b.e1 + a.e12 * b.e2 + a.e13 * b.e3 + a.e14 * b.e4, a.s * b.e2 + a.e23 * b.e3 + a.e24 * b.e4 - a.e12 * b.e1, a.s * b.e3 + a.e34 * b.e4 - a.e13 * b.e1 - a.e23 * b.e2, a.s * b.e4 - a.e14 * b.e1 - a.e24 * b.e2 - a.e34 * b.e3, a.e12 * b.e0 + a.e01 * b.e2 + a.e0123 * b.e3 + a.e0124 * b.e4 - a.e02 * b.e1, a.e13 * b.e0 + a.e01 * b.e3 + a.e0134 * b.e4 - a.e03 * b.e1 - a.e0123 * b.e2, a.e14 * b.e0 + a.e01 * b.e4 - a.e04 * b.e1 - a.e0124 * b.e2 - a.e0134 * b.e3, a.e23 * b.e0 + a.e0123 * b.e1 + a.e02 * b.e3 + a.e0234 * b.e4 - a.e03 * b.e2, a.e24 * b.e0 + a.e0124 * b.e1 + a.e02 * b.e4 - a.e04 * b.e2 - a.e0234 * b.e3, a.e34 * b.e0 + a.e0134 * b.e1 + a.e0234 * b.e2 + a.e03 * b.e4 - a.e04 * b.e3, a.e23 * b.e1 + a.e12 * b.e3 + a.e1234 * b.e4 - a.e13 * b.e2, a.e24 * b.e1 + a.e12 * b.e4 - a.e14 * b.e2 - a.e1234 * b.e3, a.e34 * b.e1 + a.e1234 * b.e2 + a.e13 * b.e4 - a.e14 * b.e3, a.e34 * b.e2 + a.e23 * b.e4 - a.e1234 * b.e1 - a.e24 * b.e3, a.e1234 * b.e0 + a.e0134 * b.e2 + a.e0123 * b.e4 - a.e0234 * b.e1 - a.e0124 * b.e3);
 }
 
-// gp_motor_plane = gp(a, b)
+// gp_motor_plane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 128 mul, 112 add, 1 neg
@@ -1282,7 +1282,7 @@ pga4d_motor pga4d_gp_motor_plane(pga4d_motor a, pga4d_plane b)
     return pga4d_motor(-(a.e12 * b.e12 + a.e13 * b.e13 + a.e14 * b.e14 + a.e23 * b.e23 + a.e24 * b.e24 + a.e34 * b.e34), a.s * b.e01 + a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04 - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14 - a.e0123 * b.e23 - a.e0124 * b.e24 - a.e0134 * b.e34, a.s * b.e02 + a.e23 * b.e03 + a.e24 * b.e04 + a.e01 * b.e12 + a.e0123 * b.e13 + a.e0124 * b.e14 - a.e12 * b.e01 - a.e03 * b.e23 - a.e04 * b.e24 - a.e0234 * b.e34, a.s * b.e03 + a.e34 * b.e04 + a.e01 * b.e13 + a.e0134 * b.e14 + a.e02 * b.e23 + a.e0234 * b.e24 - a.e13 * b.e01 - a.e23 * b.e02 - a.e0123 * b.e12 - a.e04 * b.e34, a.s * b.e04 + a.e01 * b.e14 + a.e02 * b.e24 + a.e03 * b.e34 - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03 - a.e0124 * b.e12 - a.e0134 * b.e13 - a.e0234 * b.e23, a.s * b.e12 + a.e23 * b.e13 + a.e24 * b.e14 - a.e13 * b.e23 - a.e14 * b.e24 - a.e1234 * b.e34, a.s * b.e13 + a.e34 * b.e14 + a.e12 * b.e23 + a.e1234 * b.e24 - a.e23 * b.e12 - a.e14 * b.e34, a.s * b.e14 + a.e12 * b.e24 + a.e13 * b.e34 - a.e24 * b.e12 - a.e34 * b.e13 - a.e1234 * b.e23, a.e13 * b.e12 + a.s * b.e23 + a.e34 * b.e24 - a.e12 * b.e13 - a.e1234 * b.e14 - a.e24 * b.e34, a.e14 * b.e12 + a.e1234 * b.e13 + a.s * b.e24 + a.e23 * b.e34 - a.e12 * b.e14 - a.e34 * b.e23, a.e14 * b.e13 + a.e24 * b.e23 + a.s * b.e34 - a.e1234 * b.e12 - a.e13 * b.e14 - a.e23 * b.e24, a.e23 * b.e01 + a.e12 * b.e03 + a.e1234 * b.e04 + a.e03 * b.e12 + a.e01 * b.e23 + a.e0134 * b.e24 - a.e13 * b.e02 - a.e02 * b.e13 - a.e0234 * b.e14 - a.e0124 * b.e34, a.e24 * b.e01 + a.e12 * b.e04 + a.e04 * b.e12 + a.e0234 * b.e13 + a.e01 * b.e24 + a.e0123 * b.e34 - a.e14 * b.e02 - a.e1234 * b.e03 - a.e02 * b.e14 - a.e0134 * b.e23, a.e34 * b.e01 + a.e1234 * b.e02 + a.e13 * b.e04 + a.e04 * b.e13 + a.e0124 * b.e23 + a.e01 * b.e34 - a.e14 * b.e03 - a.e0234 * b.e12 - a.e03 * b.e14 - a.e0123 * b.e24, a.e34 * b.e02 + a.e23 * b.e04 + a.e0134 * b.e12 + a.e0123 * b.e14 + a.e04 * b.e23 + a.e02 * b.e34 - a.e1234 * b.e01 - a.e24 * b.e03 - a.e0124 * b.e13 - a.e03 * b.e24, a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// gp_motor_line = gp(a, b)
+// gp_motor_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 112 mul, 96 add, 2 neg
@@ -1291,7 +1291,7 @@ pga4d_flector pga4d_gp_motor_line(pga4d_motor a, pga4d_line b)
     return pga4d_flector(-(a.e12 * b.e012 + a.e13 * b.e013 + a.e14 * b.e014 + a.e23 * b.e023 + a.e24 * b.e024 + a.e34 * b.e034 + a.e0123 * b.e123 + a.e0124 * b.e124 + a.e0134 * b.e134 + a.e0234 * b.e234), -(a.e23 * b.e123 + a.e24 * b.e124 + a.e34 * b.e134 + a.e1234 * b.e234), a.e13 * b.e123 + a.e14 * b.e124 + a.e1234 * b.e134 - a.e34 * b.e234, a.e14 * b.e134 + a.e24 * b.e234 - a.e12 * b.e123 - a.e1234 * b.e124, a.e1234 * b.e123 - a.e12 * b.e124 - a.e13 * b.e134 - a.e23 * b.e234, a.s * b.e012 + a.e23 * b.e013 + a.e24 * b.e014 + a.e03 * b.e123 + a.e04 * b.e124 + a.e0234 * b.e134 - a.e13 * b.e023 - a.e14 * b.e024 - a.e1234 * b.e034 - a.e0134 * b.e234, a.s * b.e013 + a.e34 * b.e014 + a.e12 * b.e023 + a.e1234 * b.e024 + a.e04 * b.e134 + a.e0124 * b.e234 - a.e23 * b.e012 - a.e14 * b.e034 - a.e02 * b.e123 - a.e0234 * b.e124, a.s * b.e014 + a.e12 * b.e024 + a.e13 * b.e034 + a.e0234 * b.e123 - a.e24 * b.e012 - a.e34 * b.e013 - a.e1234 * b.e023 - a.e02 * b.e124 - a.e03 * b.e134 - a.e0123 * b.e234, a.e13 * b.e012 + a.s * b.e023 + a.e34 * b.e024 + a.e01 * b.e123 + a.e0134 * b.e124 + a.e04 * b.e234 - a.e12 * b.e013 - a.e1234 * b.e014 - a.e24 * b.e034 - a.e0124 * b.e134, a.e14 * b.e012 + a.e1234 * b.e013 + a.s * b.e024 + a.e23 * b.e034 + a.e01 * b.e124 + a.e0123 * b.e134 - a.e12 * b.e014 - a.e34 * b.e023 - a.e0134 * b.e123 - a.e03 * b.e234, a.e14 * b.e013 + a.e24 * b.e023 + a.s * b.e034 + a.e0124 * b.e123 + a.e01 * b.e134 + a.e02 * b.e234 - a.e1234 * b.e012 - a.e13 * b.e014 - a.e23 * b.e024 - a.e0123 * b.e124, a.s * b.e123 + a.e34 * b.e124 + a.e14 * b.e234 - a.e24 * b.e134, a.s * b.e124 + a.e23 * b.e134 - a.e34 * b.e123 - a.e13 * b.e234, a.e24 * b.e123 + a.s * b.e134 + a.e12 * b.e234 - a.e23 * b.e124, a.e13 * b.e124 + a.s * b.e234 - a.e14 * b.e123 - a.e12 * b.e134, a.e34 * b.e012 + a.e23 * b.e014 + a.e14 * b.e023 + a.e12 * b.e034 + a.e03 * b.e124 + a.e01 * b.e234 - a.e24 * b.e013 - a.e13 * b.e024 - a.e04 * b.e123 - a.e02 * b.e134);
 }
 
-// gp_motor_point = gp(a, b)
+// gp_motor_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 48 mul, 32 add, 4 neg
@@ -1300,7 +1300,7 @@ pga4d_motor pga4d_gp_motor_point(pga4d_motor a, pga4d_point b)
     return pga4d_motor(a.e1234 * b.e1234, a.e0234 * b.e1234 - a.e23 * b.e0123 - a.e24 * b.e0124 - a.e34 * b.e0134 - a.e1234 * b.e0234, a.e13 * b.e0123 + a.e14 * b.e0124 + a.e1234 * b.e0134 - a.e34 * b.e0234 - a.e0134 * b.e1234, a.e14 * b.e0134 + a.e24 * b.e0234 + a.e0124 * b.e1234 - a.e12 * b.e0123 - a.e1234 * b.e0124, a.e1234 * b.e0123 - a.e12 * b.e0124 - a.e13 * b.e0134 - a.e23 * b.e0234 - a.e0123 * b.e1234, -(a.e34 * b.e1234), a.e24 * b.e1234, -(a.e23 * b.e1234), -(a.e14 * b.e1234), a.e13 * b.e1234, -(a.e12 * b.e1234), a.s * b.e0123 + a.e34 * b.e0124 + a.e14 * b.e0234 - a.e24 * b.e0134 - a.e04 * b.e1234, a.s * b.e0124 + a.e23 * b.e0134 + a.e03 * b.e1234 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e24 * b.e0123 + a.s * b.e0134 + a.e12 * b.e0234 - a.e23 * b.e0124 - a.e02 * b.e1234, a.e13 * b.e0124 + a.s * b.e0234 + a.e01 * b.e1234 - a.e14 * b.e0123 - a.e12 * b.e0134, a.s * b.e1234);
 }
 
-// gp_motor_direction = gp(a, b)
+// gp_motor_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 32 mul, 24 add, 1 neg
@@ -1309,7 +1309,7 @@ pga4d_motor pga4d_gp_motor_direction(pga4d_motor a, pga4d_direction b)
     return pga4d_motor(0.0, -(a.e23 * b.e0123 + a.e24 * b.e0124 + a.e34 * b.e0134 + a.e1234 * b.e0234), a.e13 * b.e0123 + a.e14 * b.e0124 + a.e1234 * b.e0134 - a.e34 * b.e0234, a.e14 * b.e0134 + a.e24 * b.e0234 - a.e12 * b.e0123 - a.e1234 * b.e0124, a.e1234 * b.e0123 - a.e12 * b.e0124 - a.e13 * b.e0134 - a.e23 * b.e0234, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.s * b.e0123 + a.e34 * b.e0124 + a.e14 * b.e0234 - a.e24 * b.e0134, a.s * b.e0124 + a.e23 * b.e0134 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e24 * b.e0123 + a.s * b.e0134 + a.e12 * b.e0234 - a.e23 * b.e0124, a.e13 * b.e0124 + a.s * b.e0234 - a.e14 * b.e0123 - a.e12 * b.e0134, 0.0);
 }
 
-// gp_motor_rotor = gp(a, b)
+// gp_motor_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 128 mul, 112 add
@@ -1318,7 +1318,7 @@ pga4d_motor pga4d_gp_motor_rotor(pga4d_motor a, pga4d_rotor b)
     return pga4d_motor(a.s * b.s + a.e1234 * b.e1234 - a.e12 * b.e12 - a.e13 * b.e13 - a.e14 * b.e14 - a.e23 * b.e23 - a.e24 * b.e24 - a.e34 * b.e34, a.e01 * b.s + a.e0234 * b.e1234 - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14 - a.e0123 * b.e23 - a.e0124 * b.e24 - a.e0134 * b.e34, a.e02 * b.s + a.e01 * b.e12 + a.e0123 * b.e13 + a.e0124 * b.e14 - a.e03 * b.e23 - a.e04 * b.e24 - a.e0234 * b.e34 - a.e0134 * b.e1234, a.e03 * b.s + a.e01 * b.e13 + a.e0134 * b.e14 + a.e02 * b.e23 + a.e0234 * b.e24 + a.e0124 * b.e1234 - a.e0123 * b.e12 - a.e04 * b.e34, a.e04 * b.s + a.e01 * b.e14 + a.e02 * b.e24 + a.e03 * b.e34 - a.e0124 * b.e12 - a.e0134 * b.e13 - a.e0234 * b.e23 - a.e0123 * b.e1234, a.e12 * b.s + a.s * b.e12 + a.e23 * b.e13 + a.e24 * b.e14 - a.e13 * b.e23 - a.e14 * b.e24 - a.e1234 * b.e34 - a.e34 * b.e1234, a.e13 * b.s + a.s * b.e13 + a.e34 * b.e14 + a.e12 * b.e23 + a.e1234 * b.e24 + a.e24 * b.e1234 - a.e23 * b.e12 - a.e14 * b.e34, a.e14 * b.s + a.s * b.e14 + a.e12 * b.e24 + a.e13 * b.e34 - a.e24 * b.e12 - a.e34 * b.e13 - a.e1234 * b.e23 - a.e23 * b.e1234, a.e23 * b.s + a.e13 * b.e12 + a.s * b.e23 + a.e34 * b.e24 - a.e12 * b.e13 - a.e1234 * b.e14 - a.e24 * b.e34 - a.e14 * b.e1234, a.e24 * b.s + a.e14 * b.e12 + a.e1234 * b.e13 + a.s * b.e24 + a.e23 * b.e34 + a.e13 * b.e1234 - a.e12 * b.e14 - a.e34 * b.e23, a.e34 * b.s + a.e14 * b.e13 + a.e24 * b.e23 + a.s * b.e34 - a.e1234 * b.e12 - a.e13 * b.e14 - a.e23 * b.e24 - a.e12 * b.e1234, a.e0123 * b.s + a.e03 * b.e12 + a.e01 * b.e23 + a.e0134 * b.e24 - a.e02 * b.e13 - a.e0234 * b.e14 - a.e0124 * b.e34 - a.e04 * b.e1234, a.e0124 * b.s + a.e04 * b.e12 + a.e0234 * b.e13 + a.e01 * b.e24 + a.e0123 * b.e34 + a.e03 * b.e1234 - a.e02 * b.e14 - a.e0134 * b.e23, a.e0134 * b.s + a.e04 * b.e13 + a.e0124 * b.e23 + a.e01 * b.e34 - a.e0234 * b.e12 - a.e03 * b.e14 - a.e0123 * b.e24 - a.e02 * b.e1234, a.e0234 * b.s + a.e0134 * b.e12 + a.e0123 * b.e14 + a.e04 * b.e23 + a.e02 * b.e34 + a.e01 * b.e1234 - a.e0124 * b.e13 - a.e03 * b.e24, a.e1234 * b.s + a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 + a.s * b.e1234 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// gp_motor_translator = gp(a, b)
+// gp_motor_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 48 mul, 32 add
@@ -1327,7 +1327,7 @@ pga4d_motor pga4d_gp_motor_translator(pga4d_motor a, pga4d_translator b)
     return pga4d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01 + a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04, a.e02 * b.s + a.s * b.e02 + a.e23 * b.e03 + a.e24 * b.e04 - a.e12 * b.e01, a.e03 * b.s + a.s * b.e03 + a.e34 * b.e04 - a.e13 * b.e01 - a.e23 * b.e02, a.e04 * b.s + a.s * b.e04 - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03, a.e12 * b.s, a.e13 * b.s, a.e14 * b.s, a.e23 * b.s, a.e24 * b.s, a.e34 * b.s, a.e0123 * b.s + a.e23 * b.e01 + a.e12 * b.e03 + a.e1234 * b.e04 - a.e13 * b.e02, a.e0124 * b.s + a.e24 * b.e01 + a.e12 * b.e04 - a.e14 * b.e02 - a.e1234 * b.e03, a.e0134 * b.s + a.e34 * b.e01 + a.e1234 * b.e02 + a.e13 * b.e04 - a.e14 * b.e03, a.e0234 * b.s + a.e34 * b.e02 + a.e23 * b.e04 - a.e1234 * b.e01 - a.e24 * b.e03, a.e1234 * b.s);
 }
 
-// gp_motor_motor = gp(a, b)
+// gp_motor_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 192 mul, 176 add
@@ -1336,7 +1336,7 @@ pga4d_motor pga4d_gp_motor_motor(pga4d_motor a, pga4d_motor b)
     return pga4d_motor(a.s * b.s + a.e1234 * b.e1234 - a.e12 * b.e12 - a.e13 * b.e13 - a.e14 * b.e14 - a.e23 * b.e23 - a.e24 * b.e24 - a.e34 * b.e34, a.e01 * b.s + a.s * b.e01 + a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04 + a.e0234 * b.e1234 - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14 - a.e0123 * b.e23 - a.e0124 * b.e24 - a.e0134 * b.e34 - a.e23 * b.e0123 - a.e24 * b.e0124 - a.e34 * b.e0134 - a.e1234 * b.e0234, a.e02 * b.s + a.s * b.e02 + a.e23 * b.e03 + a.e24 * b.e04 + a.e01 * b.e12 + a.e0123 * b.e13 + a.e0124 * b.e14 + a.e13 * b.e0123 + a.e14 * b.e0124 + a.e1234 * b.e0134 - a.e12 * b.e01 - a.e03 * b.e23 - a.e04 * b.e24 - a.e0234 * b.e34 - a.e34 * b.e0234 - a.e0134 * b.e1234, a.e03 * b.s + a.s * b.e03 + a.e34 * b.e04 + a.e01 * b.e13 + a.e0134 * b.e14 + a.e02 * b.e23 + a.e0234 * b.e24 + a.e14 * b.e0134 + a.e24 * b.e0234 + a.e0124 * b.e1234 - a.e13 * b.e01 - a.e23 * b.e02 - a.e0123 * b.e12 - a.e04 * b.e34 - a.e12 * b.e0123 - a.e1234 * b.e0124, a.e04 * b.s + a.s * b.e04 + a.e01 * b.e14 + a.e02 * b.e24 + a.e03 * b.e34 + a.e1234 * b.e0123 - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03 - a.e0124 * b.e12 - a.e0134 * b.e13 - a.e0234 * b.e23 - a.e12 * b.e0124 - a.e13 * b.e0134 - a.e23 * b.e0234 - a.e0123 * b.e1234, a.e12 * b.s + a.s * b.e12 + a.e23 * b.e13 + a.e24 * b.e14 - a.e13 * b.e23 - a.e14 * b.e24 - a.e1234 * b.e34 - a.e34 * b.e1234, a.e13 * b.s + a.s * b.e13 + a.e34 * b.e14 + a.e12 * b.e23 + a.e1234 * b.e24 + a.e24 * b.e1234 - a.e23 * b.e12 - a.e14 * b.e34, a.e14 * b.s + a.s * b.e14 + a.e12 * b.e24 + a.e13 * b.e34 - a.e24 * b.e12 - a.e34 * b.e13 - a.e1234 * b.e23 - a.e23 * b.e1234, a.e23 * b.s + a.e13 * b.e12 + a.s * b.e23 + a.e34 * b.e24 - a.e12 * b.e13 - a.e1234 * b.e14 - a.e24 * b.e34 - a.e14 * b.e1234, a.e24 * b.s + a.e14 * b.e12 + a.e1234 * b.e13 + a.s * b.e24 + a.e23 * b.e34 + a.e13 * b.e1234 - a.e12 * b.e14 - a.e34 * b.e23, a.e34 * b.s + a.e14 * b.e13 + a.e24 * b.e23 + a.s * b.e34 - a.e1234 * b.e12 - a.e13 * b.e14 - a.e23 * b.e24 - a.e12 * b.e1234, a.e0123 * b.s + a.e23 * b.e01 + a.e12 * b.e03 + a.e1234 * b.e04 + a.e03 * b.e12 + a.e01 * b.e23 + a.e0134 * b.e24 + a.s * b.e0123 + a.e34 * b.e0124 + a.e14 * b.e0234 - a.e13 * b.e02 - a.e02 * b.e13 - a.e0234 * b.e14 - a.e0124 * b.e34 - a.e24 * b.e0134 - a.e04 * b.e1234, a.e0124 * b.s + a.e24 * b.e01 + a.e12 * b.e04 + a.e04 * b.e12 + a.e0234 * b.e13 + a.e01 * b.e24 + a.e0123 * b.e34 + a.s * b.e0124 + a.e23 * b.e0134 + a.e03 * b.e1234 - a.e14 * b.e02 - a.e1234 * b.e03 - a.e02 * b.e14 - a.e0134 * b.e23 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e0134 * b.s + a.e34 * b.e01 + a.e1234 * b.e02 + a.e13 * b.e04 + a.e04 * b.e13 + a.e0124 * b.e23 + a.e01 * b.e34 + a.e24 * b.e0123 + a.s * b.e0134 + a.e12 * b.e0234 - a.e14 * b.e03 - a.e0234 * b.e12 - a.e03 * b.e14 - a.e0123 * b.e24 - a.e23 * b.e0124 - a.e02 * b.e1234, a.e0234 * b.s + a.e34 * b.e02 + a.e23 * b.e04 + a.e0134 * b.e12 + a.e0123 * b.e14 + a.e04 * b.e23 + a.e02 * b.e34 + a.e13 * b.e0124 + a.s * b.e0234 + a.e01 * b.e1234 - a.e1234 * b.e01 - a.e24 * b.e03 - a.e0124 * b.e13 - a.e03 * b.e24 - a.e14 * b.e0123 - a.e12 * b.e0134, a.e1234 * b.s + a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 + a.s * b.e1234 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// wedge_hyperplane_hyperplane = wedge(a, b)
+// wedge_hyperplane_hyperplane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 20 mul, 10 add
@@ -1345,7 +1345,7 @@ pga4d_plane pga4d_wedge_hyperplane_hyperplane(pga4d_hyperplane a, pga4d_hyperpla
     return pga4d_plane(a.e0 * b.e1 - a.e1 * b.e0, a.e0 * b.e2 - a.e2 * b.e0, a.e0 * b.e3 - a.e3 * b.e0, a.e0 * b.e4 - a.e4 * b.e0, a.e1 * b.e2 - a.e2 * b.e1, a.e1 * b.e3 - a.e3 * b.e1, a.e1 * b.e4 - a.e4 * b.e1, a.e2 * b.e3 - a.e3 * b.e2, a.e2 * b.e4 - a.e4 * b.e2, a.e3 * b.e4 - a.e4 * b.e3);
 }
 
-// wedge_hyperplane_plane = wedge(a, b)
+// wedge_hyperplane_plane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 30 mul, 20 add
@@ -1354,7 +1354,7 @@ pga4d_line pga4d_wedge_hyperplane_plane(pga4d_hyperplane a, pga4d_plane b)
     return pga4d_line(a.e2 * b.e01 + a.e0 * b.e12 - a.e1 * b.e02, a.e3 * b.e01 + a.e0 * b.e13 - a.e1 * b.e03, a.e4 * b.e01 + a.e0 * b.e14 - a.e1 * b.e04, a.e3 * b.e02 + a.e0 * b.e23 - a.e2 * b.e03, a.e4 * b.e02 + a.e0 * b.e24 - a.e2 * b.e04, a.e4 * b.e03 + a.e0 * b.e34 - a.e3 * b.e04, a.e3 * b.e12 + a.e1 * b.e23 - a.e2 * b.e13, a.e4 * b.e12 + a.e1 * b.e24 - a.e2 * b.e14, a.e4 * b.e13 + a.e1 * b.e34 - a.e3 * b.e14, a.e4 * b.e23 + a.e2 * b.e34 - a.e3 * b.e24);
 }
 
-// wedge_hyperplane_line = wedge(a, b)
+// wedge_hyperplane_line = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 20 mul, 15 add
@@ -1363,7 +1363,7 @@ pga4d_point pga4d_wedge_hyperplane_line(pga4d_hyperplane a, pga4d_line b)
     return pga4d_point(a.e2 * b.e013 + a.e0 * b.e123 - a.e3 * b.e012 - a.e1 * b.e023, a.e2 * b.e014 + a.e0 * b.e124 - a.e4 * b.e012 - a.e1 * b.e024, a.e3 * b.e014 + a.e0 * b.e134 - a.e4 * b.e013 - a.e1 * b.e034, a.e3 * b.e024 + a.e0 * b.e234 - a.e4 * b.e023 - a.e2 * b.e034, a.e3 * b.e124 + a.e1 * b.e234 - a.e4 * b.e123 - a.e2 * b.e134);
 }
 
-// wedge_hyperplane_point = wedge(a, b)
+// wedge_hyperplane_point = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul, 4 add
@@ -1372,7 +1372,7 @@ pga4d_pseudoscalar pga4d_wedge_hyperplane_point(pga4d_hyperplane a, pga4d_point 
     return pga4d_pseudoscalar(a.e4 * b.e0123 + a.e2 * b.e0134 + a.e0 * b.e1234 - a.e3 * b.e0124 - a.e1 * b.e0234);
 }
 
-// wedge_hyperplane_direction = wedge(a, b)
+// wedge_hyperplane_direction = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add
@@ -1381,7 +1381,7 @@ pga4d_pseudoscalar pga4d_wedge_hyperplane_direction(pga4d_hyperplane a, pga4d_di
     return pga4d_pseudoscalar(a.e4 * b.e0123 + a.e2 * b.e0134 - a.e3 * b.e0124 - a.e1 * b.e0234);
 }
 
-// wedge_hyperplane_rotor = wedge(a, b)
+// wedge_hyperplane_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 24 mul, 8 add
@@ -1390,7 +1390,7 @@ pga4d_flector pga4d_wedge_hyperplane_rotor(pga4d_hyperplane a, pga4d_rotor b)
     return pga4d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e3 * b.s, a.e4 * b.s, a.e0 * b.e12, a.e0 * b.e13, a.e0 * b.e14, a.e0 * b.e23, a.e0 * b.e24, a.e0 * b.e34, a.e3 * b.e12 + a.e1 * b.e23 - a.e2 * b.e13, a.e4 * b.e12 + a.e1 * b.e24 - a.e2 * b.e14, a.e4 * b.e13 + a.e1 * b.e34 - a.e3 * b.e14, a.e4 * b.e23 + a.e2 * b.e34 - a.e3 * b.e24, a.e0 * b.e1234);
 }
 
-// wedge_hyperplane_translator = wedge(a, b)
+// wedge_hyperplane_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 17 mul, 6 add
@@ -1399,7 +1399,7 @@ pga4d_flector pga4d_wedge_hyperplane_translator(pga4d_hyperplane a, pga4d_transl
     return pga4d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e3 * b.s, a.e4 * b.s, a.e2 * b.e01 - a.e1 * b.e02, a.e3 * b.e01 - a.e1 * b.e03, a.e4 * b.e01 - a.e1 * b.e04, a.e3 * b.e02 - a.e2 * b.e03, a.e4 * b.e02 - a.e2 * b.e04, a.e4 * b.e03 - a.e3 * b.e04, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// wedge_hyperplane_motor = wedge(a, b)
+// wedge_hyperplane_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 40 mul, 24 add
@@ -1408,7 +1408,7 @@ pga4d_flector pga4d_wedge_hyperplane_motor(pga4d_hyperplane a, pga4d_motor b)
     return pga4d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e3 * b.s, a.e4 * b.s, a.e2 * b.e01 + a.e0 * b.e12 - a.e1 * b.e02, a.e3 * b.e01 + a.e0 * b.e13 - a.e1 * b.e03, a.e4 * b.e01 + a.e0 * b.e14 - a.e1 * b.e04, a.e3 * b.e02 + a.e0 * b.e23 - a.e2 * b.e03, a.e4 * b.e02 + a.e0 * b.e24 - a.e2 * b.e04, a.e4 * b.e03 + a.e0 * b.e34 - a.e3 * b.e04, a.e3 * b.e12 + a.e1 * b.e23 - a.e2 * b.e13, a.e4 * b.e12 + a.e1 * b.e24 - a.e2 * b.e14, a.e4 * b.e13 + a.e1 * b.e34 - a.e3 * b.e14, a.e4 * b.e23 + a.e2 * b.e34 - a.e3 * b.e24, a.e4 * b.e0123 + a.e2 * b.e0134 + a.e0 * b.e1234 - a.e3 * b.e0124 - a.e1 * b.e0234);
 }
 
-// wedge_plane_hyperplane = wedge(a, b)
+// wedge_plane_hyperplane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 30 mul, 20 add
@@ -1417,7 +1417,7 @@ pga4d_line pga4d_wedge_plane_hyperplane(pga4d_plane a, pga4d_hyperplane b)
     return pga4d_line(a.e12 * b.e0 + a.e01 * b.e2 - a.e02 * b.e1, a.e13 * b.e0 + a.e01 * b.e3 - a.e03 * b.e1, a.e14 * b.e0 + a.e01 * b.e4 - a.e04 * b.e1, a.e23 * b.e0 + a.e02 * b.e3 - a.e03 * b.e2, a.e24 * b.e0 + a.e02 * b.e4 - a.e04 * b.e2, a.e34 * b.e0 + a.e03 * b.e4 - a.e04 * b.e3, a.e23 * b.e1 + a.e12 * b.e3 - a.e13 * b.e2, a.e24 * b.e1 + a.e12 * b.e4 - a.e14 * b.e2, a.e34 * b.e1 + a.e13 * b.e4 - a.e14 * b.e3, a.e34 * b.e2 + a.e23 * b.e4 - a.e24 * b.e3);
 }
 
-// wedge_plane_plane = wedge(a, b)
+// wedge_plane_plane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 30 mul, 25 add
@@ -1426,7 +1426,7 @@ pga4d_point pga4d_wedge_plane_plane(pga4d_plane a, pga4d_plane b)
     return pga4d_point(a.e23 * b.e01 + a.e12 * b.e03 + a.e03 * b.e12 + a.e01 * b.e23 - a.e13 * b.e02 - a.e02 * b.e13, a.e24 * b.e01 + a.e12 * b.e04 + a.e04 * b.e12 + a.e01 * b.e24 - a.e14 * b.e02 - a.e02 * b.e14, a.e34 * b.e01 + a.e13 * b.e04 + a.e04 * b.e13 + a.e01 * b.e34 - a.e14 * b.e03 - a.e03 * b.e14, a.e34 * b.e02 + a.e23 * b.e04 + a.e04 * b.e23 + a.e02 * b.e34 - a.e24 * b.e03 - a.e03 * b.e24, a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// wedge_plane_line = wedge(a, b)
+// wedge_plane_line = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 10 mul, 9 add
@@ -1435,7 +1435,7 @@ pga4d_pseudoscalar pga4d_wedge_plane_line(pga4d_plane a, pga4d_line b)
     return pga4d_pseudoscalar(a.e34 * b.e012 + a.e23 * b.e014 + a.e14 * b.e023 + a.e12 * b.e034 + a.e03 * b.e124 + a.e01 * b.e234 - a.e24 * b.e013 - a.e13 * b.e024 - a.e04 * b.e123 - a.e02 * b.e134);
 }
 
-// wedge_plane_rotor = wedge(a, b)
+// wedge_plane_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 28 mul, 13 add
@@ -1444,7 +1444,7 @@ pga4d_motor pga4d_wedge_plane_rotor(pga4d_plane a, pga4d_rotor b)
     return pga4d_motor(0.0, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e04 * b.s, a.e12 * b.s, a.e13 * b.s, a.e14 * b.s, a.e23 * b.s, a.e24 * b.s, a.e34 * b.s, a.e03 * b.e12 + a.e01 * b.e23 - a.e02 * b.e13, a.e04 * b.e12 + a.e01 * b.e24 - a.e02 * b.e14, a.e04 * b.e13 + a.e01 * b.e34 - a.e03 * b.e14, a.e04 * b.e23 + a.e02 * b.e34 - a.e03 * b.e24, a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// wedge_plane_translator = wedge(a, b)
+// wedge_plane_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 22 mul, 8 add
@@ -1453,7 +1453,7 @@ pga4d_motor pga4d_wedge_plane_translator(pga4d_plane a, pga4d_translator b)
     return pga4d_motor(0.0, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e04 * b.s, a.e12 * b.s, a.e13 * b.s, a.e14 * b.s, a.e23 * b.s, a.e24 * b.s, a.e34 * b.s, a.e23 * b.e01 + a.e12 * b.e03 - a.e13 * b.e02, a.e24 * b.e01 + a.e12 * b.e04 - a.e14 * b.e02, a.e34 * b.e01 + a.e13 * b.e04 - a.e14 * b.e03, a.e34 * b.e02 + a.e23 * b.e04 - a.e24 * b.e03, 0.0);
 }
 
-// wedge_plane_motor = wedge(a, b)
+// wedge_plane_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 40 mul, 25 add
@@ -1462,7 +1462,7 @@ pga4d_motor pga4d_wedge_plane_motor(pga4d_plane a, pga4d_motor b)
     return pga4d_motor(0.0, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e04 * b.s, a.e12 * b.s, a.e13 * b.s, a.e14 * b.s, a.e23 * b.s, a.e24 * b.s, a.e34 * b.s, a.e23 * b.e01 + a.e12 * b.e03 + a.e03 * b.e12 + a.e01 * b.e23 - a.e13 * b.e02 - a.e02 * b.e13, a.e24 * b.e01 + a.e12 * b.e04 + a.e04 * b.e12 + a.e01 * b.e24 - a.e14 * b.e02 - a.e02 * b.e14, a.e34 * b.e01 + a.e13 * b.e04 + a.e04 * b.e13 + a.e01 * b.e34 - a.e14 * b.e03 - a.e03 * b.e14, a.e34 * b.e02 + a.e23 * b.e04 + a.e04 * b.e23 + a.e02 * b.e34 - a.e24 * b.e03 - a.e03 * b.e24, a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// wedge_line_hyperplane = wedge(a, b)
+// wedge_line_hyperplane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 20 mul, 15 add
@@ -1471,7 +1471,7 @@ pga4d_point pga4d_wedge_line_hyperplane(pga4d_line a, pga4d_hyperplane b)
     return pga4d_point(a.e023 * b.e1 + a.e012 * b.e3 - a.e123 * b.e0 - a.e013 * b.e2, a.e024 * b.e1 + a.e012 * b.e4 - a.e124 * b.e0 - a.e014 * b.e2, a.e034 * b.e1 + a.e013 * b.e4 - a.e134 * b.e0 - a.e014 * b.e3, a.e034 * b.e2 + a.e023 * b.e4 - a.e234 * b.e0 - a.e024 * b.e3, a.e134 * b.e2 + a.e123 * b.e4 - a.e234 * b.e1 - a.e124 * b.e3);
 }
 
-// wedge_line_plane = wedge(a, b)
+// wedge_line_plane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 10 mul, 9 add
@@ -1480,7 +1480,7 @@ pga4d_pseudoscalar pga4d_wedge_line_plane(pga4d_line a, pga4d_plane b)
     return pga4d_pseudoscalar(a.e234 * b.e01 + a.e124 * b.e03 + a.e034 * b.e12 + a.e023 * b.e14 + a.e014 * b.e23 + a.e012 * b.e34 - a.e134 * b.e02 - a.e123 * b.e04 - a.e024 * b.e13 - a.e013 * b.e24);
 }
 
-// wedge_line_rotor = wedge(a, b)
+// wedge_line_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 16 mul, 5 add
@@ -1489,7 +1489,7 @@ pga4d_flector pga4d_wedge_line_rotor(pga4d_line a, pga4d_rotor b)
     return pga4d_flector(0.0, 0.0, 0.0, 0.0, 0.0, a.e012 * b.s, a.e013 * b.s, a.e014 * b.s, a.e023 * b.s, a.e024 * b.s, a.e034 * b.s, a.e123 * b.s, a.e124 * b.s, a.e134 * b.s, a.e234 * b.s, a.e034 * b.e12 + a.e023 * b.e14 + a.e014 * b.e23 + a.e012 * b.e34 - a.e024 * b.e13 - a.e013 * b.e24);
 }
 
-// wedge_line_translator = wedge(a, b)
+// wedge_line_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 14 mul, 3 add
@@ -1498,7 +1498,7 @@ pga4d_flector pga4d_wedge_line_translator(pga4d_line a, pga4d_translator b)
     return pga4d_flector(0.0, 0.0, 0.0, 0.0, 0.0, a.e012 * b.s, a.e013 * b.s, a.e014 * b.s, a.e023 * b.s, a.e024 * b.s, a.e034 * b.s, a.e123 * b.s, a.e124 * b.s, a.e134 * b.s, a.e234 * b.s, a.e234 * b.e01 + a.e124 * b.e03 - a.e134 * b.e02 - a.e123 * b.e04);
 }
 
-// wedge_line_motor = wedge(a, b)
+// wedge_line_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 20 mul, 9 add
@@ -1507,7 +1507,7 @@ pga4d_flector pga4d_wedge_line_motor(pga4d_line a, pga4d_motor b)
     return pga4d_flector(0.0, 0.0, 0.0, 0.0, 0.0, a.e012 * b.s, a.e013 * b.s, a.e014 * b.s, a.e023 * b.s, a.e024 * b.s, a.e034 * b.s, a.e123 * b.s, a.e124 * b.s, a.e134 * b.s, a.e234 * b.s, a.e234 * b.e01 + a.e124 * b.e03 + a.e034 * b.e12 + a.e023 * b.e14 + a.e014 * b.e23 + a.e012 * b.e34 - a.e134 * b.e02 - a.e123 * b.e04 - a.e024 * b.e13 - a.e013 * b.e24);
 }
 
-// wedge_point_hyperplane = wedge(a, b)
+// wedge_point_hyperplane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul, 4 add
@@ -1516,7 +1516,7 @@ pga4d_pseudoscalar pga4d_wedge_point_hyperplane(pga4d_point a, pga4d_hyperplane 
     return pga4d_pseudoscalar(a.e1234 * b.e0 + a.e0134 * b.e2 + a.e0123 * b.e4 - a.e0234 * b.e1 - a.e0124 * b.e3);
 }
 
-// wedge_point_rotor = wedge(a, b)
+// wedge_point_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -1525,7 +1525,7 @@ pga4d_point pga4d_wedge_point_rotor(pga4d_point a, pga4d_rotor b)
     return pga4d_point(a.e0123 * b.s, a.e0124 * b.s, a.e0134 * b.s, a.e0234 * b.s, a.e1234 * b.s);
 }
 
-// wedge_point_translator = wedge(a, b)
+// wedge_point_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -1534,7 +1534,7 @@ pga4d_point pga4d_wedge_point_translator(pga4d_point a, pga4d_translator b)
     return pga4d_point(a.e0123 * b.s, a.e0124 * b.s, a.e0134 * b.s, a.e0234 * b.s, a.e1234 * b.s);
 }
 
-// wedge_point_motor = wedge(a, b)
+// wedge_point_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -1543,7 +1543,7 @@ pga4d_point pga4d_wedge_point_motor(pga4d_point a, pga4d_motor b)
     return pga4d_point(a.e0123 * b.s, a.e0124 * b.s, a.e0134 * b.s, a.e0234 * b.s, a.e1234 * b.s);
 }
 
-// wedge_direction_hyperplane = wedge(a, b)
+// wedge_direction_hyperplane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add
@@ -1552,7 +1552,7 @@ pga4d_pseudoscalar pga4d_wedge_direction_hyperplane(pga4d_direction a, pga4d_hyp
     return pga4d_pseudoscalar(a.e0134 * b.e2 + a.e0123 * b.e4 - a.e0234 * b.e1 - a.e0124 * b.e3);
 }
 
-// wedge_direction_rotor = wedge(a, b)
+// wedge_direction_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1561,7 +1561,7 @@ pga4d_direction pga4d_wedge_direction_rotor(pga4d_direction a, pga4d_rotor b)
     return pga4d_direction(a.e0123 * b.s, a.e0124 * b.s, a.e0134 * b.s, a.e0234 * b.s);
 }
 
-// wedge_direction_translator = wedge(a, b)
+// wedge_direction_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1570,7 +1570,7 @@ pga4d_direction pga4d_wedge_direction_translator(pga4d_direction a, pga4d_transl
     return pga4d_direction(a.e0123 * b.s, a.e0124 * b.s, a.e0134 * b.s, a.e0234 * b.s);
 }
 
-// wedge_direction_motor = wedge(a, b)
+// wedge_direction_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1579,7 +1579,7 @@ pga4d_direction pga4d_wedge_direction_motor(pga4d_direction a, pga4d_motor b)
     return pga4d_direction(a.e0123 * b.s, a.e0124 * b.s, a.e0134 * b.s, a.e0234 * b.s);
 }
 
-// wedge_rotor_hyperplane = wedge(a, b)
+// wedge_rotor_hyperplane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 24 mul, 8 add
@@ -1588,7 +1588,7 @@ pga4d_flector pga4d_wedge_rotor_hyperplane(pga4d_rotor a, pga4d_hyperplane b)
     return pga4d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3, a.s * b.e4, a.e12 * b.e0, a.e13 * b.e0, a.e14 * b.e0, a.e23 * b.e0, a.e24 * b.e0, a.e34 * b.e0, a.e23 * b.e1 + a.e12 * b.e3 - a.e13 * b.e2, a.e24 * b.e1 + a.e12 * b.e4 - a.e14 * b.e2, a.e34 * b.e1 + a.e13 * b.e4 - a.e14 * b.e3, a.e34 * b.e2 + a.e23 * b.e4 - a.e24 * b.e3, a.e1234 * b.e0);
 }
 
-// wedge_rotor_plane = wedge(a, b)
+// wedge_rotor_plane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 28 mul, 13 add
@@ -1597,7 +1597,7 @@ pga4d_motor pga4d_wedge_rotor_plane(pga4d_rotor a, pga4d_plane b)
     return pga4d_motor(0.0, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e23, a.s * b.e24, a.s * b.e34, a.e23 * b.e01 + a.e12 * b.e03 - a.e13 * b.e02, a.e24 * b.e01 + a.e12 * b.e04 - a.e14 * b.e02, a.e34 * b.e01 + a.e13 * b.e04 - a.e14 * b.e03, a.e34 * b.e02 + a.e23 * b.e04 - a.e24 * b.e03, a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// wedge_rotor_line = wedge(a, b)
+// wedge_rotor_line = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 16 mul, 5 add
@@ -1606,7 +1606,7 @@ pga4d_flector pga4d_wedge_rotor_line(pga4d_rotor a, pga4d_line b)
     return pga4d_flector(0.0, 0.0, 0.0, 0.0, 0.0, a.s * b.e012, a.s * b.e013, a.s * b.e014, a.s * b.e023, a.s * b.e024, a.s * b.e034, a.s * b.e123, a.s * b.e124, a.s * b.e134, a.s * b.e234, a.e34 * b.e012 + a.e23 * b.e014 + a.e14 * b.e023 + a.e12 * b.e034 - a.e24 * b.e013 - a.e13 * b.e024);
 }
 
-// wedge_rotor_point = wedge(a, b)
+// wedge_rotor_point = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -1615,7 +1615,7 @@ pga4d_point pga4d_wedge_rotor_point(pga4d_rotor a, pga4d_point b)
     return pga4d_point(a.s * b.e0123, a.s * b.e0124, a.s * b.e0134, a.s * b.e0234, a.s * b.e1234);
 }
 
-// wedge_rotor_direction = wedge(a, b)
+// wedge_rotor_direction = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1624,7 +1624,7 @@ pga4d_direction pga4d_wedge_rotor_direction(pga4d_rotor a, pga4d_direction b)
     return pga4d_direction(a.s * b.e0123, a.s * b.e0124, a.s * b.e0134, a.s * b.e0234);
 }
 
-// wedge_rotor_rotor = wedge(a, b)
+// wedge_rotor_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 21 mul, 13 add
@@ -1633,7 +1633,7 @@ pga4d_rotor pga4d_wedge_rotor_rotor(pga4d_rotor a, pga4d_rotor b)
     return pga4d_rotor(a.s * b.s, a.e12 * b.s + a.s * b.e12, a.e13 * b.s + a.s * b.e13, a.e14 * b.s + a.s * b.e14, a.e23 * b.s + a.s * b.e23, a.e24 * b.s + a.s * b.e24, a.e34 * b.s + a.s * b.e34, a.e1234 * b.s + a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 + a.s * b.e1234 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// wedge_rotor_translator = wedge(a, b)
+// wedge_rotor_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 24 mul, 8 add
@@ -1642,7 +1642,7 @@ pga4d_motor pga4d_wedge_rotor_translator(pga4d_rotor a, pga4d_translator b)
     return pga4d_motor(a.s * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04, a.e12 * b.s, a.e13 * b.s, a.e14 * b.s, a.e23 * b.s, a.e24 * b.s, a.e34 * b.s, a.e23 * b.e01 + a.e12 * b.e03 - a.e13 * b.e02, a.e24 * b.e01 + a.e12 * b.e04 - a.e14 * b.e02, a.e34 * b.e01 + a.e13 * b.e04 - a.e14 * b.e03, a.e34 * b.e02 + a.e23 * b.e04 - a.e24 * b.e03, a.e1234 * b.s);
 }
 
-// wedge_rotor_motor = wedge(a, b)
+// wedge_rotor_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 41 mul, 25 add
@@ -1651,7 +1651,7 @@ pga4d_motor pga4d_wedge_rotor_motor(pga4d_rotor a, pga4d_motor b)
     return pga4d_motor(a.s * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04, a.e12 * b.s + a.s * b.e12, a.e13 * b.s + a.s * b.e13, a.e14 * b.s + a.s * b.e14, a.e23 * b.s + a.s * b.e23, a.e24 * b.s + a.s * b.e24, a.e34 * b.s + a.s * b.e34, a.e23 * b.e01 + a.e12 * b.e03 + a.s * b.e0123 - a.e13 * b.e02, a.e24 * b.e01 + a.e12 * b.e04 + a.s * b.e0124 - a.e14 * b.e02, a.e34 * b.e01 + a.e13 * b.e04 + a.s * b.e0134 - a.e14 * b.e03, a.e34 * b.e02 + a.e23 * b.e04 + a.s * b.e0234 - a.e24 * b.e03, a.e1234 * b.s + a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 + a.s * b.e1234 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// wedge_translator_hyperplane = wedge(a, b)
+// wedge_translator_hyperplane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 17 mul, 6 add
@@ -1660,7 +1660,7 @@ pga4d_flector pga4d_wedge_translator_hyperplane(pga4d_translator a, pga4d_hyperp
     return pga4d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3, a.s * b.e4, a.e01 * b.e2 - a.e02 * b.e1, a.e01 * b.e3 - a.e03 * b.e1, a.e01 * b.e4 - a.e04 * b.e1, a.e02 * b.e3 - a.e03 * b.e2, a.e02 * b.e4 - a.e04 * b.e2, a.e03 * b.e4 - a.e04 * b.e3, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// wedge_translator_plane = wedge(a, b)
+// wedge_translator_plane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 22 mul, 8 add
@@ -1669,7 +1669,7 @@ pga4d_motor pga4d_wedge_translator_plane(pga4d_translator a, pga4d_plane b)
     return pga4d_motor(0.0, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e23, a.s * b.e24, a.s * b.e34, a.e03 * b.e12 + a.e01 * b.e23 - a.e02 * b.e13, a.e04 * b.e12 + a.e01 * b.e24 - a.e02 * b.e14, a.e04 * b.e13 + a.e01 * b.e34 - a.e03 * b.e14, a.e04 * b.e23 + a.e02 * b.e34 - a.e03 * b.e24, 0.0);
 }
 
-// wedge_translator_line = wedge(a, b)
+// wedge_translator_line = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 14 mul, 3 add
@@ -1678,7 +1678,7 @@ pga4d_flector pga4d_wedge_translator_line(pga4d_translator a, pga4d_line b)
     return pga4d_flector(0.0, 0.0, 0.0, 0.0, 0.0, a.s * b.e012, a.s * b.e013, a.s * b.e014, a.s * b.e023, a.s * b.e024, a.s * b.e034, a.s * b.e123, a.s * b.e124, a.s * b.e134, a.s * b.e234, a.e03 * b.e124 + a.e01 * b.e234 - a.e04 * b.e123 - a.e02 * b.e134);
 }
 
-// wedge_translator_point = wedge(a, b)
+// wedge_translator_point = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -1687,7 +1687,7 @@ pga4d_point pga4d_wedge_translator_point(pga4d_translator a, pga4d_point b)
     return pga4d_point(a.s * b.e0123, a.s * b.e0124, a.s * b.e0134, a.s * b.e0234, a.s * b.e1234);
 }
 
-// wedge_translator_direction = wedge(a, b)
+// wedge_translator_direction = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1696,7 +1696,7 @@ pga4d_direction pga4d_wedge_translator_direction(pga4d_translator a, pga4d_direc
     return pga4d_direction(a.s * b.e0123, a.s * b.e0124, a.s * b.e0134, a.s * b.e0234);
 }
 
-// wedge_translator_rotor = wedge(a, b)
+// wedge_translator_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 24 mul, 8 add
@@ -1705,7 +1705,7 @@ pga4d_motor pga4d_wedge_translator_rotor(pga4d_translator a, pga4d_rotor b)
     return pga4d_motor(a.s * b.s, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e04 * b.s, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e23, a.s * b.e24, a.s * b.e34, a.e03 * b.e12 + a.e01 * b.e23 - a.e02 * b.e13, a.e04 * b.e12 + a.e01 * b.e24 - a.e02 * b.e14, a.e04 * b.e13 + a.e01 * b.e34 - a.e03 * b.e14, a.e04 * b.e23 + a.e02 * b.e34 - a.e03 * b.e24, a.s * b.e1234);
 }
 
-// wedge_translator_translator = wedge(a, b)
+// wedge_translator_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 9 mul, 4 add
@@ -1714,7 +1714,7 @@ pga4d_translator pga4d_wedge_translator_translator(pga4d_translator a, pga4d_tra
     return pga4d_translator(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03, a.e04 * b.s + a.s * b.e04);
 }
 
-// wedge_translator_motor = wedge(a, b)
+// wedge_translator_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 32 mul, 16 add
@@ -1723,7 +1723,7 @@ pga4d_motor pga4d_wedge_translator_motor(pga4d_translator a, pga4d_motor b)
     return pga4d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03, a.e04 * b.s + a.s * b.e04, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e23, a.s * b.e24, a.s * b.e34, a.e03 * b.e12 + a.e01 * b.e23 + a.s * b.e0123 - a.e02 * b.e13, a.e04 * b.e12 + a.e01 * b.e24 + a.s * b.e0124 - a.e02 * b.e14, a.e04 * b.e13 + a.e01 * b.e34 + a.s * b.e0134 - a.e03 * b.e14, a.e04 * b.e23 + a.e02 * b.e34 + a.s * b.e0234 - a.e03 * b.e24, a.s * b.e1234);
 }
 
-// wedge_motor_hyperplane = wedge(a, b)
+// wedge_motor_hyperplane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 40 mul, 24 add
@@ -1732,7 +1732,7 @@ pga4d_flector pga4d_wedge_motor_hyperplane(pga4d_motor a, pga4d_hyperplane b)
     return pga4d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3, a.s * b.e4, a.e12 * b.e0 + a.e01 * b.e2 - a.e02 * b.e1, a.e13 * b.e0 + a.e01 * b.e3 - a.e03 * b.e1, a.e14 * b.e0 + a.e01 * b.e4 - a.e04 * b.e1, a.e23 * b.e0 + a.e02 * b.e3 - a.e03 * b.e2, a.e24 * b.e0 + a.e02 * b.e4 - a.e04 * b.e2, a.e34 * b.e0 + a.e03 * b.e4 - a.e04 * b.e3, a.e23 * b.e1 + a.e12 * b.e3 - a.e13 * b.e2, a.e24 * b.e1 + a.e12 * b.e4 - a.e14 * b.e2, a.e34 * b.e1 + a.e13 * b.e4 - a.e14 * b.e3, a.e34 * b.e2 + a.e23 * b.e4 - a.e24 * b.e3, a.e1234 * b.e0 + a.e0134 * b.e2 + a.e0123 * b.e4 - a.e0234 * b.e1 - a.e0124 * b.e3);
 }
 
-// wedge_motor_plane = wedge(a, b)
+// wedge_motor_plane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 40 mul, 25 add
@@ -1741,7 +1741,7 @@ pga4d_motor pga4d_wedge_motor_plane(pga4d_motor a, pga4d_plane b)
     return pga4d_motor(0.0, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e23, a.s * b.e24, a.s * b.e34, a.e23 * b.e01 + a.e12 * b.e03 + a.e03 * b.e12 + a.e01 * b.e23 - a.e13 * b.e02 - a.e02 * b.e13, a.e24 * b.e01 + a.e12 * b.e04 + a.e04 * b.e12 + a.e01 * b.e24 - a.e14 * b.e02 - a.e02 * b.e14, a.e34 * b.e01 + a.e13 * b.e04 + a.e04 * b.e13 + a.e01 * b.e34 - a.e14 * b.e03 - a.e03 * b.e14, a.e34 * b.e02 + a.e23 * b.e04 + a.e04 * b.e23 + a.e02 * b.e34 - a.e24 * b.e03 - a.e03 * b.e24, a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// wedge_motor_line = wedge(a, b)
+// wedge_motor_line = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 20 mul, 9 add
@@ -1750,7 +1750,7 @@ pga4d_flector pga4d_wedge_motor_line(pga4d_motor a, pga4d_line b)
     return pga4d_flector(0.0, 0.0, 0.0, 0.0, 0.0, a.s * b.e012, a.s * b.e013, a.s * b.e014, a.s * b.e023, a.s * b.e024, a.s * b.e034, a.s * b.e123, a.s * b.e124, a.s * b.e134, a.s * b.e234, a.e34 * b.e012 + a.e23 * b.e014 + a.e14 * b.e023 + a.e12 * b.e034 + a.e03 * b.e124 + a.e01 * b.e234 - a.e24 * b.e013 - a.e13 * b.e024 - a.e04 * b.e123 - a.e02 * b.e134);
 }
 
-// wedge_motor_point = wedge(a, b)
+// wedge_motor_point = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -1759,7 +1759,7 @@ pga4d_point pga4d_wedge_motor_point(pga4d_motor a, pga4d_point b)
     return pga4d_point(a.s * b.e0123, a.s * b.e0124, a.s * b.e0134, a.s * b.e0234, a.s * b.e1234);
 }
 
-// wedge_motor_direction = wedge(a, b)
+// wedge_motor_direction = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1768,7 +1768,7 @@ pga4d_direction pga4d_wedge_motor_direction(pga4d_motor a, pga4d_direction b)
     return pga4d_direction(a.s * b.e0123, a.s * b.e0124, a.s * b.e0134, a.s * b.e0234);
 }
 
-// wedge_motor_rotor = wedge(a, b)
+// wedge_motor_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 41 mul, 25 add
@@ -1777,7 +1777,7 @@ pga4d_motor pga4d_wedge_motor_rotor(pga4d_motor a, pga4d_rotor b)
     return pga4d_motor(a.s * b.s, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e04 * b.s, a.e12 * b.s + a.s * b.e12, a.e13 * b.s + a.s * b.e13, a.e14 * b.s + a.s * b.e14, a.e23 * b.s + a.s * b.e23, a.e24 * b.s + a.s * b.e24, a.e34 * b.s + a.s * b.e34, a.e0123 * b.s + a.e03 * b.e12 + a.e01 * b.e23 - a.e02 * b.e13, a.e0124 * b.s + a.e04 * b.e12 + a.e01 * b.e24 - a.e02 * b.e14, a.e0134 * b.s + a.e04 * b.e13 + a.e01 * b.e34 - a.e03 * b.e14, a.e0234 * b.s + a.e04 * b.e23 + a.e02 * b.e34 - a.e03 * b.e24, a.e1234 * b.s + a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 + a.s * b.e1234 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// wedge_motor_translator = wedge(a, b)
+// wedge_motor_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 32 mul, 16 add
@@ -1786,7 +1786,7 @@ pga4d_motor pga4d_wedge_motor_translator(pga4d_motor a, pga4d_translator b)
     return pga4d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03, a.e04 * b.s + a.s * b.e04, a.e12 * b.s, a.e13 * b.s, a.e14 * b.s, a.e23 * b.s, a.e24 * b.s, a.e34 * b.s, a.e0123 * b.s + a.e23 * b.e01 + a.e12 * b.e03 - a.e13 * b.e02, a.e0124 * b.s + a.e24 * b.e01 + a.e12 * b.e04 - a.e14 * b.e02, a.e0134 * b.s + a.e34 * b.e01 + a.e13 * b.e04 - a.e14 * b.e03, a.e0234 * b.s + a.e34 * b.e02 + a.e23 * b.e04 - a.e24 * b.e03, a.e1234 * b.s);
 }
 
-// wedge_motor_motor = wedge(a, b)
+// wedge_motor_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 61 mul, 45 add
@@ -1795,7 +1795,7 @@ pga4d_motor pga4d_wedge_motor_motor(pga4d_motor a, pga4d_motor b)
     return pga4d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03, a.e04 * b.s + a.s * b.e04, a.e12 * b.s + a.s * b.e12, a.e13 * b.s + a.s * b.e13, a.e14 * b.s + a.s * b.e14, a.e23 * b.s + a.s * b.e23, a.e24 * b.s + a.s * b.e24, a.e34 * b.s + a.s * b.e34, a.e0123 * b.s + a.e23 * b.e01 + a.e12 * b.e03 + a.e03 * b.e12 + a.e01 * b.e23 + a.s * b.e0123 - a.e13 * b.e02 - a.e02 * b.e13, a.e0124 * b.s + a.e24 * b.e01 + a.e12 * b.e04 + a.e04 * b.e12 + a.e01 * b.e24 + a.s * b.e0124 - a.e14 * b.e02 - a.e02 * b.e14, a.e0134 * b.s + a.e34 * b.e01 + a.e13 * b.e04 + a.e04 * b.e13 + a.e01 * b.e34 + a.s * b.e0134 - a.e14 * b.e03 - a.e03 * b.e14, a.e0234 * b.s + a.e34 * b.e02 + a.e23 * b.e04 + a.e04 * b.e23 + a.e02 * b.e34 + a.s * b.e0234 - a.e24 * b.e03 - a.e03 * b.e24, a.e1234 * b.s + a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 + a.s * b.e1234 - a.e24 * b.e13 - a.e13 * b.e24);
 }
 
-// join_hyperplane_point = join(a, b)
+// join_hyperplane_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 5 mul, 4 add
@@ -1804,7 +1804,7 @@ float pga4d_join_hyperplane_point(pga4d_hyperplane a, pga4d_point b)
     return a.e4 * b.e0123 + a.e2 * b.e0134 + a.e0 * b.e1234 - a.e3 * b.e0124 - a.e1 * b.e0234;
 }
 
-// join_hyperplane_direction = join(a, b)
+// join_hyperplane_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add
@@ -1813,7 +1813,7 @@ float pga4d_join_hyperplane_direction(pga4d_hyperplane a, pga4d_direction b)
     return a.e4 * b.e0123 + a.e2 * b.e0134 - a.e3 * b.e0124 - a.e1 * b.e0234;
 }
 
-// join_hyperplane_rotor = join(a, b)
+// join_hyperplane_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 1 mul
@@ -1822,7 +1822,7 @@ float pga4d_join_hyperplane_rotor(pga4d_hyperplane a, pga4d_rotor b)
     return a.e0 * b.e1234;
 }
 
-// join_hyperplane_motor = join(a, b)
+// join_hyperplane_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 5 mul, 4 add
@@ -1831,7 +1831,7 @@ float pga4d_join_hyperplane_motor(pga4d_hyperplane a, pga4d_motor b)
     return a.e4 * b.e0123 + a.e2 * b.e0134 + a.e0 * b.e1234 - a.e3 * b.e0124 - a.e1 * b.e0234;
 }
 
-// join_plane_line = join(a, b)
+// join_plane_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 10 mul, 9 add
@@ -1840,7 +1840,7 @@ float pga4d_join_plane_line(pga4d_plane a, pga4d_line b)
     return a.e34 * b.e012 + a.e23 * b.e014 + a.e14 * b.e023 + a.e12 * b.e034 + a.e03 * b.e124 + a.e01 * b.e234 - a.e24 * b.e013 - a.e13 * b.e024 - a.e04 * b.e123 - a.e02 * b.e134;
 }
 
-// join_plane_point = join(a, b)
+// join_plane_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 20 mul, 15 add
@@ -1849,7 +1849,7 @@ pga4d_hyperplane pga4d_join_plane_point(pga4d_plane a, pga4d_point b)
     return pga4d_hyperplane(a.e03 * b.e0124 + a.e01 * b.e0234 - a.e04 * b.e0123 - a.e02 * b.e0134, a.e13 * b.e0124 + a.e01 * b.e1234 - a.e14 * b.e0123 - a.e12 * b.e0134, a.e23 * b.e0124 + a.e02 * b.e1234 - a.e24 * b.e0123 - a.e12 * b.e0234, a.e23 * b.e0134 + a.e03 * b.e1234 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e24 * b.e0134 + a.e04 * b.e1234 - a.e34 * b.e0124 - a.e14 * b.e0234);
 }
 
-// join_plane_direction = join(a, b)
+// join_plane_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 16 mul, 11 add
@@ -1858,7 +1858,7 @@ pga4d_hyperplane pga4d_join_plane_direction(pga4d_plane a, pga4d_direction b)
     return pga4d_hyperplane(a.e03 * b.e0124 + a.e01 * b.e0234 - a.e04 * b.e0123 - a.e02 * b.e0134, a.e13 * b.e0124 - a.e14 * b.e0123 - a.e12 * b.e0134, a.e23 * b.e0124 - a.e24 * b.e0123 - a.e12 * b.e0234, a.e23 * b.e0134 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e24 * b.e0134 - a.e34 * b.e0124 - a.e14 * b.e0234);
 }
 
-// join_plane_rotor = join(a, b)
+// join_plane_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1867,7 +1867,7 @@ pga4d_hyperplane pga4d_join_plane_rotor(pga4d_plane a, pga4d_rotor b)
     return pga4d_hyperplane(0.0, a.e01 * b.e1234, a.e02 * b.e1234, a.e03 * b.e1234, a.e04 * b.e1234);
 }
 
-// join_plane_motor = join(a, b)
+// join_plane_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 20 mul, 15 add
@@ -1876,7 +1876,7 @@ pga4d_hyperplane pga4d_join_plane_motor(pga4d_plane a, pga4d_motor b)
     return pga4d_hyperplane(a.e03 * b.e0124 + a.e01 * b.e0234 - a.e04 * b.e0123 - a.e02 * b.e0134, a.e13 * b.e0124 + a.e01 * b.e1234 - a.e14 * b.e0123 - a.e12 * b.e0134, a.e23 * b.e0124 + a.e02 * b.e1234 - a.e24 * b.e0123 - a.e12 * b.e0234, a.e23 * b.e0134 + a.e03 * b.e1234 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e24 * b.e0134 + a.e04 * b.e1234 - a.e34 * b.e0124 - a.e14 * b.e0234);
 }
 
-// join_line_plane = join(a, b)
+// join_line_plane = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 10 mul, 9 add
@@ -1885,7 +1885,7 @@ float pga4d_join_line_plane(pga4d_line a, pga4d_plane b)
     return a.e234 * b.e01 + a.e124 * b.e03 + a.e034 * b.e12 + a.e023 * b.e14 + a.e014 * b.e23 + a.e012 * b.e34 - a.e134 * b.e02 - a.e123 * b.e04 - a.e024 * b.e13 - a.e013 * b.e24;
 }
 
-// join_line_line = join(a, b)
+// join_line_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 30 mul, 25 add
@@ -1894,7 +1894,7 @@ pga4d_hyperplane pga4d_join_line_line(pga4d_line a, pga4d_line b)
     return pga4d_hyperplane(a.e034 * b.e012 + a.e023 * b.e014 + a.e014 * b.e023 + a.e012 * b.e034 - a.e024 * b.e013 - a.e013 * b.e024, a.e134 * b.e012 + a.e123 * b.e014 + a.e014 * b.e123 + a.e012 * b.e134 - a.e124 * b.e013 - a.e013 * b.e124, a.e234 * b.e012 + a.e123 * b.e024 + a.e024 * b.e123 + a.e012 * b.e234 - a.e124 * b.e023 - a.e023 * b.e124, a.e234 * b.e013 + a.e123 * b.e034 + a.e034 * b.e123 + a.e013 * b.e234 - a.e134 * b.e023 - a.e023 * b.e134, a.e234 * b.e014 + a.e124 * b.e034 + a.e034 * b.e124 + a.e014 * b.e234 - a.e134 * b.e024 - a.e024 * b.e134);
 }
 
-// join_line_point = join(a, b)
+// join_line_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 30 mul, 20 add
@@ -1903,7 +1903,7 @@ pga4d_plane pga4d_join_line_point(pga4d_line a, pga4d_point b)
     return pga4d_plane(a.e014 * b.e0123 + a.e012 * b.e0134 - a.e013 * b.e0124, a.e024 * b.e0123 + a.e012 * b.e0234 - a.e023 * b.e0124, a.e034 * b.e0123 + a.e013 * b.e0234 - a.e023 * b.e0134, a.e034 * b.e0124 + a.e014 * b.e0234 - a.e024 * b.e0134, a.e124 * b.e0123 + a.e012 * b.e1234 - a.e123 * b.e0124, a.e134 * b.e0123 + a.e013 * b.e1234 - a.e123 * b.e0134, a.e134 * b.e0124 + a.e014 * b.e1234 - a.e124 * b.e0134, a.e234 * b.e0123 + a.e023 * b.e1234 - a.e123 * b.e0234, a.e234 * b.e0124 + a.e024 * b.e1234 - a.e124 * b.e0234, a.e234 * b.e0134 + a.e034 * b.e1234 - a.e134 * b.e0234);
 }
 
-// join_line_direction = join(a, b)
+// join_line_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 24 mul, 14 add
@@ -1912,7 +1912,7 @@ pga4d_plane pga4d_join_line_direction(pga4d_line a, pga4d_direction b)
     return pga4d_plane(a.e014 * b.e0123 + a.e012 * b.e0134 - a.e013 * b.e0124, a.e024 * b.e0123 + a.e012 * b.e0234 - a.e023 * b.e0124, a.e034 * b.e0123 + a.e013 * b.e0234 - a.e023 * b.e0134, a.e034 * b.e0124 + a.e014 * b.e0234 - a.e024 * b.e0134, a.e124 * b.e0123 - a.e123 * b.e0124, a.e134 * b.e0123 - a.e123 * b.e0134, a.e134 * b.e0124 - a.e124 * b.e0134, a.e234 * b.e0123 - a.e123 * b.e0234, a.e234 * b.e0124 - a.e124 * b.e0234, a.e234 * b.e0134 - a.e134 * b.e0234);
 }
 
-// join_line_rotor = join(a, b)
+// join_line_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add
@@ -1921,7 +1921,7 @@ pga4d_rotor pga4d_join_line_rotor(pga4d_line a, pga4d_rotor b)
     return pga4d_rotor(a.e034 * b.e12 + a.e023 * b.e14 + a.e014 * b.e23 + a.e012 * b.e34 - a.e024 * b.e13 - a.e013 * b.e24, a.e012 * b.e1234, a.e013 * b.e1234, a.e014 * b.e1234, a.e023 * b.e1234, a.e024 * b.e1234, a.e034 * b.e1234, 0.0);
 }
 
-// join_line_translator = join(a, b)
+// join_line_translator = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add
@@ -1930,7 +1930,7 @@ float pga4d_join_line_translator(pga4d_line a, pga4d_translator b)
     return a.e234 * b.e01 + a.e124 * b.e03 - a.e134 * b.e02 - a.e123 * b.e04;
 }
 
-// join_line_motor = join(a, b)
+// join_line_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 40 mul, 29 add
@@ -1939,7 +1939,7 @@ pga4d_motor pga4d_join_line_motor(pga4d_line a, pga4d_motor b)
     return pga4d_motor(a.e234 * b.e01 + a.e124 * b.e03 + a.e034 * b.e12 + a.e023 * b.e14 + a.e014 * b.e23 + a.e012 * b.e34 - a.e134 * b.e02 - a.e123 * b.e04 - a.e024 * b.e13 - a.e013 * b.e24, a.e014 * b.e0123 + a.e012 * b.e0134 - a.e013 * b.e0124, a.e024 * b.e0123 + a.e012 * b.e0234 - a.e023 * b.e0124, a.e034 * b.e0123 + a.e013 * b.e0234 - a.e023 * b.e0134, a.e034 * b.e0124 + a.e014 * b.e0234 - a.e024 * b.e0134, a.e124 * b.e0123 + a.e012 * b.e1234 - a.e123 * b.e0124, a.e134 * b.e0123 + a.e013 * b.e1234 - a.e123 * b.e0134, a.e134 * b.e0124 + a.e014 * b.e1234 - a.e124 * b.e0134, a.e234 * b.e0123 + a.e023 * b.e1234 - a.e123 * b.e0234, a.e234 * b.e0124 + a.e024 * b.e1234 - a.e124 * b.e0234, a.e234 * b.e0134 + a.e034 * b.e1234 - a.e134 * b.e0234, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// join_point_hyperplane = join(a, b)
+// join_point_hyperplane = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 5 mul, 4 add
@@ -1948,7 +1948,7 @@ float pga4d_join_point_hyperplane(pga4d_point a, pga4d_hyperplane b)
     return a.e1234 * b.e0 + a.e0134 * b.e2 + a.e0123 * b.e4 - a.e0234 * b.e1 - a.e0124 * b.e3;
 }
 
-// join_point_plane = join(a, b)
+// join_point_plane = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 20 mul, 15 add
@@ -1957,7 +1957,7 @@ pga4d_hyperplane pga4d_join_point_plane(pga4d_point a, pga4d_plane b)
     return pga4d_hyperplane(a.e0134 * b.e02 + a.e0123 * b.e04 - a.e0234 * b.e01 - a.e0124 * b.e03, a.e0134 * b.e12 + a.e0123 * b.e14 - a.e1234 * b.e01 - a.e0124 * b.e13, a.e0234 * b.e12 + a.e0123 * b.e24 - a.e1234 * b.e02 - a.e0124 * b.e23, a.e0234 * b.e13 + a.e0123 * b.e34 - a.e1234 * b.e03 - a.e0134 * b.e23, a.e0234 * b.e14 + a.e0124 * b.e34 - a.e1234 * b.e04 - a.e0134 * b.e24);
 }
 
-// join_point_line = join(a, b)
+// join_point_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 30 mul, 20 add
@@ -1966,7 +1966,7 @@ pga4d_plane pga4d_join_point_line(pga4d_point a, pga4d_line b)
     return pga4d_plane(a.e0134 * b.e012 + a.e0123 * b.e014 - a.e0124 * b.e013, a.e0234 * b.e012 + a.e0123 * b.e024 - a.e0124 * b.e023, a.e0234 * b.e013 + a.e0123 * b.e034 - a.e0134 * b.e023, a.e0234 * b.e014 + a.e0124 * b.e034 - a.e0134 * b.e024, a.e1234 * b.e012 + a.e0123 * b.e124 - a.e0124 * b.e123, a.e1234 * b.e013 + a.e0123 * b.e134 - a.e0134 * b.e123, a.e1234 * b.e014 + a.e0124 * b.e134 - a.e0134 * b.e124, a.e1234 * b.e023 + a.e0123 * b.e234 - a.e0234 * b.e123, a.e1234 * b.e024 + a.e0124 * b.e234 - a.e0234 * b.e124, a.e1234 * b.e034 + a.e0134 * b.e234 - a.e0234 * b.e134);
 }
 
-// join_point_point = join(a, b)
+// join_point_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 20 mul, 10 add
@@ -1975,7 +1975,7 @@ pga4d_line pga4d_join_point_point(pga4d_point a, pga4d_point b)
     return pga4d_line(a.e0123 * b.e0124 - a.e0124 * b.e0123, a.e0123 * b.e0134 - a.e0134 * b.e0123, a.e0124 * b.e0134 - a.e0134 * b.e0124, a.e0123 * b.e0234 - a.e0234 * b.e0123, a.e0124 * b.e0234 - a.e0234 * b.e0124, a.e0134 * b.e0234 - a.e0234 * b.e0134, a.e0123 * b.e1234 - a.e1234 * b.e0123, a.e0124 * b.e1234 - a.e1234 * b.e0124, a.e0134 * b.e1234 - a.e1234 * b.e0134, a.e0234 * b.e1234 - a.e1234 * b.e0234);
 }
 
-// join_point_direction = join(a, b)
+// join_point_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 16 mul, 6 add, 4 neg
@@ -1984,7 +1984,7 @@ pga4d_line pga4d_join_point_direction(pga4d_point a, pga4d_direction b)
     return pga4d_line(a.e0123 * b.e0124 - a.e0124 * b.e0123, a.e0123 * b.e0134 - a.e0134 * b.e0123, a.e0124 * b.e0134 - a.e0134 * b.e0124, a.e0123 * b.e0234 - a.e0234 * b.e0123, a.e0124 * b.e0234 - a.e0234 * b.e0124, a.e0134 * b.e0234 - a.e0234 * b.e0134, -(a.e1234 * b.e0123), -(a.e1234 * b.e0124), -(a.e1234 * b.e0134), -(a.e1234 * b.e0234));
 }
 
-// join_point_rotor = join(a, b)
+// join_point_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add
@@ -1993,7 +1993,7 @@ pga4d_flector pga4d_join_point_rotor(pga4d_point a, pga4d_rotor b)
     return pga4d_flector(0.0, a.e0134 * b.e12 + a.e0123 * b.e14 - a.e0124 * b.e13, a.e0234 * b.e12 + a.e0123 * b.e24 - a.e0124 * b.e23, a.e0234 * b.e13 + a.e0123 * b.e34 - a.e0134 * b.e23, a.e0234 * b.e14 + a.e0124 * b.e34 - a.e0134 * b.e24, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e0123 * b.e1234, a.e0124 * b.e1234, a.e0134 * b.e1234, a.e0234 * b.e1234, 0.0);
 }
 
-// join_point_translator = join(a, b)
+// join_point_translator = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 8 mul, 3 add, 4 neg
@@ -2002,7 +2002,7 @@ pga4d_hyperplane pga4d_join_point_translator(pga4d_point a, pga4d_translator b)
     return pga4d_hyperplane(a.e0134 * b.e02 + a.e0123 * b.e04 - a.e0234 * b.e01 - a.e0124 * b.e03, -(a.e1234 * b.e01), -(a.e1234 * b.e02), -(a.e1234 * b.e03), -(a.e1234 * b.e04));
 }
 
-// join_point_motor = join(a, b)
+// join_point_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 40 mul, 25 add
@@ -2011,7 +2011,7 @@ pga4d_flector pga4d_join_point_motor(pga4d_point a, pga4d_motor b)
     return pga4d_flector(a.e0134 * b.e02 + a.e0123 * b.e04 - a.e0234 * b.e01 - a.e0124 * b.e03, a.e0134 * b.e12 + a.e0123 * b.e14 - a.e1234 * b.e01 - a.e0124 * b.e13, a.e0234 * b.e12 + a.e0123 * b.e24 - a.e1234 * b.e02 - a.e0124 * b.e23, a.e0234 * b.e13 + a.e0123 * b.e34 - a.e1234 * b.e03 - a.e0134 * b.e23, a.e0234 * b.e14 + a.e0124 * b.e34 - a.e1234 * b.e04 - a.e0134 * b.e24, a.e0123 * b.e0124 - a.e0124 * b.e0123, a.e0123 * b.e0134 - a.e0134 * b.e0123, a.e0124 * b.e0134 - a.e0134 * b.e0124, a.e0123 * b.e0234 - a.e0234 * b.e0123, a.e0124 * b.e0234 - a.e0234 * b.e0124, a.e0134 * b.e0234 - a.e0234 * b.e0134, a.e0123 * b.e1234 - a.e1234 * b.e0123, a.e0124 * b.e1234 - a.e1234 * b.e0124, a.e0134 * b.e1234 - a.e1234 * b.e0134, a.e0234 * b.e1234 - a.e1234 * b.e0234, 0.0);
 }
 
-// join_direction_hyperplane = join(a, b)
+// join_direction_hyperplane = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add
@@ -2020,7 +2020,7 @@ float pga4d_join_direction_hyperplane(pga4d_direction a, pga4d_hyperplane b)
     return a.e0134 * b.e2 + a.e0123 * b.e4 - a.e0234 * b.e1 - a.e0124 * b.e3;
 }
 
-// join_direction_plane = join(a, b)
+// join_direction_plane = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 16 mul, 11 add
@@ -2029,7 +2029,7 @@ pga4d_hyperplane pga4d_join_direction_plane(pga4d_direction a, pga4d_plane b)
     return pga4d_hyperplane(a.e0134 * b.e02 + a.e0123 * b.e04 - a.e0234 * b.e01 - a.e0124 * b.e03, a.e0134 * b.e12 + a.e0123 * b.e14 - a.e0124 * b.e13, a.e0234 * b.e12 + a.e0123 * b.e24 - a.e0124 * b.e23, a.e0234 * b.e13 + a.e0123 * b.e34 - a.e0134 * b.e23, a.e0234 * b.e14 + a.e0124 * b.e34 - a.e0134 * b.e24);
 }
 
-// join_direction_line = join(a, b)
+// join_direction_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 24 mul, 14 add
@@ -2038,7 +2038,7 @@ pga4d_plane pga4d_join_direction_line(pga4d_direction a, pga4d_line b)
     return pga4d_plane(a.e0134 * b.e012 + a.e0123 * b.e014 - a.e0124 * b.e013, a.e0234 * b.e012 + a.e0123 * b.e024 - a.e0124 * b.e023, a.e0234 * b.e013 + a.e0123 * b.e034 - a.e0134 * b.e023, a.e0234 * b.e014 + a.e0124 * b.e034 - a.e0134 * b.e024, a.e0123 * b.e124 - a.e0124 * b.e123, a.e0123 * b.e134 - a.e0134 * b.e123, a.e0124 * b.e134 - a.e0134 * b.e124, a.e0123 * b.e234 - a.e0234 * b.e123, a.e0124 * b.e234 - a.e0234 * b.e124, a.e0134 * b.e234 - a.e0234 * b.e134);
 }
 
-// join_direction_point = join(a, b)
+// join_direction_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 16 mul, 6 add
@@ -2047,7 +2047,7 @@ pga4d_line pga4d_join_direction_point(pga4d_direction a, pga4d_point b)
     return pga4d_line(a.e0123 * b.e0124 - a.e0124 * b.e0123, a.e0123 * b.e0134 - a.e0134 * b.e0123, a.e0124 * b.e0134 - a.e0134 * b.e0124, a.e0123 * b.e0234 - a.e0234 * b.e0123, a.e0124 * b.e0234 - a.e0234 * b.e0124, a.e0134 * b.e0234 - a.e0234 * b.e0134, a.e0123 * b.e1234, a.e0124 * b.e1234, a.e0134 * b.e1234, a.e0234 * b.e1234);
 }
 
-// join_direction_direction = join(a, b)
+// join_direction_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 6 add
@@ -2056,7 +2056,7 @@ pga4d_line pga4d_join_direction_direction(pga4d_direction a, pga4d_direction b)
     return pga4d_line(a.e0123 * b.e0124 - a.e0124 * b.e0123, a.e0123 * b.e0134 - a.e0134 * b.e0123, a.e0124 * b.e0134 - a.e0134 * b.e0124, a.e0123 * b.e0234 - a.e0234 * b.e0123, a.e0124 * b.e0234 - a.e0234 * b.e0124, a.e0134 * b.e0234 - a.e0234 * b.e0134, 0.0, 0.0, 0.0, 0.0);
 }
 
-// join_direction_rotor = join(a, b)
+// join_direction_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add
@@ -2065,7 +2065,7 @@ pga4d_flector pga4d_join_direction_rotor(pga4d_direction a, pga4d_rotor b)
     return pga4d_flector(0.0, a.e0134 * b.e12 + a.e0123 * b.e14 - a.e0124 * b.e13, a.e0234 * b.e12 + a.e0123 * b.e24 - a.e0124 * b.e23, a.e0234 * b.e13 + a.e0123 * b.e34 - a.e0134 * b.e23, a.e0234 * b.e14 + a.e0124 * b.e34 - a.e0134 * b.e24, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e0123 * b.e1234, a.e0124 * b.e1234, a.e0134 * b.e1234, a.e0234 * b.e1234, 0.0);
 }
 
-// join_direction_translator = join(a, b)
+// join_direction_translator = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add
@@ -2074,7 +2074,7 @@ pga4d_hyperplane pga4d_join_direction_translator(pga4d_direction a, pga4d_transl
     return pga4d_hyperplane(a.e0134 * b.e02 + a.e0123 * b.e04 - a.e0234 * b.e01 - a.e0124 * b.e03, 0.0, 0.0, 0.0, 0.0);
 }
 
-// join_direction_motor = join(a, b)
+// join_direction_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 32 mul, 17 add
@@ -2083,7 +2083,7 @@ pga4d_flector pga4d_join_direction_motor(pga4d_direction a, pga4d_motor b)
     return pga4d_flector(a.e0134 * b.e02 + a.e0123 * b.e04 - a.e0234 * b.e01 - a.e0124 * b.e03, a.e0134 * b.e12 + a.e0123 * b.e14 - a.e0124 * b.e13, a.e0234 * b.e12 + a.e0123 * b.e24 - a.e0124 * b.e23, a.e0234 * b.e13 + a.e0123 * b.e34 - a.e0134 * b.e23, a.e0234 * b.e14 + a.e0124 * b.e34 - a.e0134 * b.e24, a.e0123 * b.e0124 - a.e0124 * b.e0123, a.e0123 * b.e0134 - a.e0134 * b.e0123, a.e0124 * b.e0134 - a.e0134 * b.e0124, a.e0123 * b.e0234 - a.e0234 * b.e0123, a.e0124 * b.e0234 - a.e0234 * b.e0124, a.e0134 * b.e0234 - a.e0234 * b.e0134, a.e0123 * b.e1234, a.e0124 * b.e1234, a.e0134 * b.e1234, a.e0234 * b.e1234, 0.0);
 }
 
-// join_rotor_hyperplane = join(a, b)
+// join_rotor_hyperplane = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 1 mul
@@ -2092,7 +2092,7 @@ float pga4d_join_rotor_hyperplane(pga4d_rotor a, pga4d_hyperplane b)
     return a.e1234 * b.e0;
 }
 
-// join_rotor_plane = join(a, b)
+// join_rotor_plane = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 4 neg
@@ -2101,7 +2101,7 @@ pga4d_hyperplane pga4d_join_rotor_plane(pga4d_rotor a, pga4d_plane b)
     return pga4d_hyperplane(0.0, -(a.e1234 * b.e01), -(a.e1234 * b.e02), -(a.e1234 * b.e03), -(a.e1234 * b.e04));
 }
 
-// join_rotor_line = join(a, b)
+// join_rotor_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add
@@ -2110,7 +2110,7 @@ pga4d_rotor pga4d_join_rotor_line(pga4d_rotor a, pga4d_line b)
     return pga4d_rotor(a.e34 * b.e012 + a.e23 * b.e014 + a.e14 * b.e023 + a.e12 * b.e034 - a.e24 * b.e013 - a.e13 * b.e024, a.e1234 * b.e012, a.e1234 * b.e013, a.e1234 * b.e014, a.e1234 * b.e023, a.e1234 * b.e024, a.e1234 * b.e034, 0.0);
 }
 
-// join_rotor_point = join(a, b)
+// join_rotor_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 4 neg
@@ -2119,7 +2119,7 @@ pga4d_flector pga4d_join_rotor_point(pga4d_rotor a, pga4d_point b)
     return pga4d_flector(0.0, a.e13 * b.e0124 - a.e14 * b.e0123 - a.e12 * b.e0134, a.e23 * b.e0124 - a.e24 * b.e0123 - a.e12 * b.e0234, a.e23 * b.e0134 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e24 * b.e0134 - a.e34 * b.e0124 - a.e14 * b.e0234, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -(a.e1234 * b.e0123), -(a.e1234 * b.e0124), -(a.e1234 * b.e0134), -(a.e1234 * b.e0234), 0.0);
 }
 
-// join_rotor_direction = join(a, b)
+// join_rotor_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 4 neg
@@ -2128,7 +2128,7 @@ pga4d_flector pga4d_join_rotor_direction(pga4d_rotor a, pga4d_direction b)
     return pga4d_flector(0.0, a.e13 * b.e0124 - a.e14 * b.e0123 - a.e12 * b.e0134, a.e23 * b.e0124 - a.e24 * b.e0123 - a.e12 * b.e0234, a.e23 * b.e0134 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e24 * b.e0134 - a.e34 * b.e0124 - a.e14 * b.e0234, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -(a.e1234 * b.e0123), -(a.e1234 * b.e0124), -(a.e1234 * b.e0134), -(a.e1234 * b.e0234), 0.0);
 }
 
-// join_rotor_translator = join(a, b)
+// join_rotor_translator = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 4 neg
@@ -2137,7 +2137,7 @@ pga4d_hyperplane pga4d_join_rotor_translator(pga4d_rotor a, pga4d_translator b)
     return pga4d_hyperplane(0.0, -(a.e1234 * b.e01), -(a.e1234 * b.e02), -(a.e1234 * b.e03), -(a.e1234 * b.e04));
 }
 
-// join_rotor_motor = join(a, b)
+// join_rotor_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 20 mul, 12 add, 4 neg
@@ -2146,7 +2146,7 @@ pga4d_flector pga4d_join_rotor_motor(pga4d_rotor a, pga4d_motor b)
     return pga4d_flector(0.0, a.e13 * b.e0124 - a.e1234 * b.e01 - a.e14 * b.e0123 - a.e12 * b.e0134, a.e23 * b.e0124 - a.e1234 * b.e02 - a.e24 * b.e0123 - a.e12 * b.e0234, a.e23 * b.e0134 - a.e1234 * b.e03 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e24 * b.e0134 - a.e1234 * b.e04 - a.e34 * b.e0124 - a.e14 * b.e0234, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -(a.e1234 * b.e0123), -(a.e1234 * b.e0124), -(a.e1234 * b.e0134), -(a.e1234 * b.e0234), 0.0);
 }
 
-// join_translator_line = join(a, b)
+// join_translator_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add
@@ -2155,7 +2155,7 @@ float pga4d_join_translator_line(pga4d_translator a, pga4d_line b)
     return a.e03 * b.e124 + a.e01 * b.e234 - a.e04 * b.e123 - a.e02 * b.e134;
 }
 
-// join_translator_point = join(a, b)
+// join_translator_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 8 mul, 3 add
@@ -2164,7 +2164,7 @@ pga4d_hyperplane pga4d_join_translator_point(pga4d_translator a, pga4d_point b)
     return pga4d_hyperplane(a.e03 * b.e0124 + a.e01 * b.e0234 - a.e04 * b.e0123 - a.e02 * b.e0134, a.e01 * b.e1234, a.e02 * b.e1234, a.e03 * b.e1234, a.e04 * b.e1234);
 }
 
-// join_translator_direction = join(a, b)
+// join_translator_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add
@@ -2173,7 +2173,7 @@ pga4d_hyperplane pga4d_join_translator_direction(pga4d_translator a, pga4d_direc
     return pga4d_hyperplane(a.e03 * b.e0124 + a.e01 * b.e0234 - a.e04 * b.e0123 - a.e02 * b.e0134, 0.0, 0.0, 0.0, 0.0);
 }
 
-// join_translator_rotor = join(a, b)
+// join_translator_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2182,7 +2182,7 @@ pga4d_hyperplane pga4d_join_translator_rotor(pga4d_translator a, pga4d_rotor b)
     return pga4d_hyperplane(0.0, a.e01 * b.e1234, a.e02 * b.e1234, a.e03 * b.e1234, a.e04 * b.e1234);
 }
 
-// join_translator_motor = join(a, b)
+// join_translator_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 8 mul, 3 add
@@ -2191,7 +2191,7 @@ pga4d_hyperplane pga4d_join_translator_motor(pga4d_translator a, pga4d_motor b)
     return pga4d_hyperplane(a.e03 * b.e0124 + a.e01 * b.e0234 - a.e04 * b.e0123 - a.e02 * b.e0134, a.e01 * b.e1234, a.e02 * b.e1234, a.e03 * b.e1234, a.e04 * b.e1234);
 }
 
-// join_motor_hyperplane = join(a, b)
+// join_motor_hyperplane = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 5 mul, 4 add
@@ -2200,7 +2200,7 @@ float pga4d_join_motor_hyperplane(pga4d_motor a, pga4d_hyperplane b)
     return a.e1234 * b.e0 + a.e0134 * b.e2 + a.e0123 * b.e4 - a.e0234 * b.e1 - a.e0124 * b.e3;
 }
 
-// join_motor_plane = join(a, b)
+// join_motor_plane = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 20 mul, 15 add
@@ -2209,7 +2209,7 @@ pga4d_hyperplane pga4d_join_motor_plane(pga4d_motor a, pga4d_plane b)
     return pga4d_hyperplane(a.e0134 * b.e02 + a.e0123 * b.e04 - a.e0234 * b.e01 - a.e0124 * b.e03, a.e0134 * b.e12 + a.e0123 * b.e14 - a.e1234 * b.e01 - a.e0124 * b.e13, a.e0234 * b.e12 + a.e0123 * b.e24 - a.e1234 * b.e02 - a.e0124 * b.e23, a.e0234 * b.e13 + a.e0123 * b.e34 - a.e1234 * b.e03 - a.e0134 * b.e23, a.e0234 * b.e14 + a.e0124 * b.e34 - a.e1234 * b.e04 - a.e0134 * b.e24);
 }
 
-// join_motor_line = join(a, b)
+// join_motor_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 40 mul, 29 add
@@ -2218,7 +2218,7 @@ pga4d_motor pga4d_join_motor_line(pga4d_motor a, pga4d_line b)
     return pga4d_motor(a.e34 * b.e012 + a.e23 * b.e014 + a.e14 * b.e023 + a.e12 * b.e034 + a.e03 * b.e124 + a.e01 * b.e234 - a.e24 * b.e013 - a.e13 * b.e024 - a.e04 * b.e123 - a.e02 * b.e134, a.e0134 * b.e012 + a.e0123 * b.e014 - a.e0124 * b.e013, a.e0234 * b.e012 + a.e0123 * b.e024 - a.e0124 * b.e023, a.e0234 * b.e013 + a.e0123 * b.e034 - a.e0134 * b.e023, a.e0234 * b.e014 + a.e0124 * b.e034 - a.e0134 * b.e024, a.e1234 * b.e012 + a.e0123 * b.e124 - a.e0124 * b.e123, a.e1234 * b.e013 + a.e0123 * b.e134 - a.e0134 * b.e123, a.e1234 * b.e014 + a.e0124 * b.e134 - a.e0134 * b.e124, a.e1234 * b.e023 + a.e0123 * b.e234 - a.e0234 * b.e123, a.e1234 * b.e024 + a.e0124 * b.e234 - a.e0234 * b.e124, a.e1234 * b.e034 + a.e0134 * b.e234 - a.e0234 * b.e134, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// join_motor_point = join(a, b)
+// join_motor_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 40 mul, 25 add
@@ -2227,7 +2227,7 @@ pga4d_flector pga4d_join_motor_point(pga4d_motor a, pga4d_point b)
     return pga4d_flector(a.e03 * b.e0124 + a.e01 * b.e0234 - a.e04 * b.e0123 - a.e02 * b.e0134, a.e13 * b.e0124 + a.e01 * b.e1234 - a.e14 * b.e0123 - a.e12 * b.e0134, a.e23 * b.e0124 + a.e02 * b.e1234 - a.e24 * b.e0123 - a.e12 * b.e0234, a.e23 * b.e0134 + a.e03 * b.e1234 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e24 * b.e0134 + a.e04 * b.e1234 - a.e34 * b.e0124 - a.e14 * b.e0234, a.e0123 * b.e0124 - a.e0124 * b.e0123, a.e0123 * b.e0134 - a.e0134 * b.e0123, a.e0124 * b.e0134 - a.e0134 * b.e0124, a.e0123 * b.e0234 - a.e0234 * b.e0123, a.e0124 * b.e0234 - a.e0234 * b.e0124, a.e0134 * b.e0234 - a.e0234 * b.e0134, a.e0123 * b.e1234 - a.e1234 * b.e0123, a.e0124 * b.e1234 - a.e1234 * b.e0124, a.e0134 * b.e1234 - a.e1234 * b.e0134, a.e0234 * b.e1234 - a.e1234 * b.e0234, 0.0);
 }
 
-// join_motor_direction = join(a, b)
+// join_motor_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 32 mul, 17 add, 4 neg
@@ -2236,7 +2236,7 @@ pga4d_flector pga4d_join_motor_direction(pga4d_motor a, pga4d_direction b)
     return pga4d_flector(a.e03 * b.e0124 + a.e01 * b.e0234 - a.e04 * b.e0123 - a.e02 * b.e0134, a.e13 * b.e0124 - a.e14 * b.e0123 - a.e12 * b.e0134, a.e23 * b.e0124 - a.e24 * b.e0123 - a.e12 * b.e0234, a.e23 * b.e0134 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e24 * b.e0134 - a.e34 * b.e0124 - a.e14 * b.e0234, a.e0123 * b.e0124 - a.e0124 * b.e0123, a.e0123 * b.e0134 - a.e0134 * b.e0123, a.e0124 * b.e0134 - a.e0134 * b.e0124, a.e0123 * b.e0234 - a.e0234 * b.e0123, a.e0124 * b.e0234 - a.e0234 * b.e0124, a.e0134 * b.e0234 - a.e0234 * b.e0134, -(a.e1234 * b.e0123), -(a.e1234 * b.e0124), -(a.e1234 * b.e0134), -(a.e1234 * b.e0234), 0.0);
 }
 
-// join_motor_rotor = join(a, b)
+// join_motor_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 20 mul, 12 add
@@ -2245,7 +2245,7 @@ pga4d_flector pga4d_join_motor_rotor(pga4d_motor a, pga4d_rotor b)
     return pga4d_flector(0.0, a.e0134 * b.e12 + a.e0123 * b.e14 + a.e01 * b.e1234 - a.e0124 * b.e13, a.e0234 * b.e12 + a.e0123 * b.e24 + a.e02 * b.e1234 - a.e0124 * b.e23, a.e0234 * b.e13 + a.e0123 * b.e34 + a.e03 * b.e1234 - a.e0134 * b.e23, a.e0234 * b.e14 + a.e0124 * b.e34 + a.e04 * b.e1234 - a.e0134 * b.e24, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e0123 * b.e1234, a.e0124 * b.e1234, a.e0134 * b.e1234, a.e0234 * b.e1234, 0.0);
 }
 
-// join_motor_translator = join(a, b)
+// join_motor_translator = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 8 mul, 3 add, 4 neg
@@ -2254,7 +2254,7 @@ pga4d_hyperplane pga4d_join_motor_translator(pga4d_motor a, pga4d_translator b)
     return pga4d_hyperplane(a.e0134 * b.e02 + a.e0123 * b.e04 - a.e0234 * b.e01 - a.e0124 * b.e03, -(a.e1234 * b.e01), -(a.e1234 * b.e02), -(a.e1234 * b.e03), -(a.e1234 * b.e04));
 }
 
-// join_motor_motor = join(a, b)
+// join_motor_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 60 mul, 45 add
@@ -2263,7 +2263,7 @@ pga4d_flector pga4d_join_motor_motor(pga4d_motor a, pga4d_motor b)
     return pga4d_flector(a.e0134 * b.e02 + a.e0123 * b.e04 + a.e03 * b.e0124 + a.e01 * b.e0234 - a.e0234 * b.e01 - a.e0124 * b.e03 - a.e04 * b.e0123 - a.e02 * b.e0134, a.e0134 * b.e12 + a.e0123 * b.e14 + a.e13 * b.e0124 + a.e01 * b.e1234 - a.e1234 * b.e01 - a.e0124 * b.e13 - a.e14 * b.e0123 - a.e12 * b.e0134, a.e0234 * b.e12 + a.e0123 * b.e24 + a.e23 * b.e0124 + a.e02 * b.e1234 - a.e1234 * b.e02 - a.e0124 * b.e23 - a.e24 * b.e0123 - a.e12 * b.e0234, a.e0234 * b.e13 + a.e0123 * b.e34 + a.e23 * b.e0134 + a.e03 * b.e1234 - a.e1234 * b.e03 - a.e0134 * b.e23 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e0234 * b.e14 + a.e0124 * b.e34 + a.e24 * b.e0134 + a.e04 * b.e1234 - a.e1234 * b.e04 - a.e0134 * b.e24 - a.e34 * b.e0124 - a.e14 * b.e0234, a.e0123 * b.e0124 - a.e0124 * b.e0123, a.e0123 * b.e0134 - a.e0134 * b.e0123, a.e0124 * b.e0134 - a.e0134 * b.e0124, a.e0123 * b.e0234 - a.e0234 * b.e0123, a.e0124 * b.e0234 - a.e0234 * b.e0124, a.e0134 * b.e0234 - a.e0234 * b.e0134, a.e0123 * b.e1234 - a.e1234 * b.e0123, a.e0124 * b.e1234 - a.e1234 * b.e0124, a.e0134 * b.e1234 - a.e1234 * b.e0134, a.e0234 * b.e1234 - a.e1234 * b.e0234, 0.0);
 }
 
-// lc_hyperplane_hyperplane = lc(a, b)
+// lc_hyperplane_hyperplane = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add
@@ -2272,7 +2272,7 @@ float pga4d_lc_hyperplane_hyperplane(pga4d_hyperplane a, pga4d_hyperplane b)
     return a.e1 * b.e1 + a.e2 * b.e2 + a.e3 * b.e3 + a.e4 * b.e4;
 }
 
-// lc_hyperplane_plane = lc(a, b)
+// lc_hyperplane_plane = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 16 mul, 11 add, 2 neg
@@ -2281,7 +2281,7 @@ pga4d_hyperplane pga4d_lc_hyperplane_plane(pga4d_hyperplane a, pga4d_plane b)
     return pga4d_hyperplane(-(a.e1 * b.e01 + a.e2 * b.e02 + a.e3 * b.e03 + a.e4 * b.e04), -(a.e2 * b.e12 + a.e3 * b.e13 + a.e4 * b.e14), a.e1 * b.e12 - a.e3 * b.e23 - a.e4 * b.e24, a.e1 * b.e13 + a.e2 * b.e23 - a.e4 * b.e34, a.e1 * b.e14 + a.e2 * b.e24 + a.e3 * b.e34);
 }
 
-// lc_hyperplane_line = lc(a, b)
+// lc_hyperplane_line = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 24 mul, 14 add, 2 neg
@@ -2290,7 +2290,7 @@ pga4d_plane pga4d_lc_hyperplane_line(pga4d_hyperplane a, pga4d_line b)
     return pga4d_plane(a.e2 * b.e012 + a.e3 * b.e013 + a.e4 * b.e014, a.e3 * b.e023 + a.e4 * b.e024 - a.e1 * b.e012, a.e4 * b.e034 - a.e1 * b.e013 - a.e2 * b.e023, -(a.e1 * b.e014 + a.e2 * b.e024 + a.e3 * b.e034), a.e3 * b.e123 + a.e4 * b.e124, a.e4 * b.e134 - a.e2 * b.e123, -(a.e2 * b.e124 + a.e3 * b.e134), a.e1 * b.e123 + a.e4 * b.e234, a.e1 * b.e124 - a.e3 * b.e234, a.e1 * b.e134 + a.e2 * b.e234);
 }
 
-// lc_hyperplane_point = lc(a, b)
+// lc_hyperplane_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 16 mul, 6 add, 5 neg
@@ -2299,7 +2299,7 @@ pga4d_line pga4d_lc_hyperplane_point(pga4d_hyperplane a, pga4d_point b)
     return pga4d_line(-(a.e3 * b.e0123 + a.e4 * b.e0124), a.e2 * b.e0123 - a.e4 * b.e0134, a.e2 * b.e0124 + a.e3 * b.e0134, -(a.e1 * b.e0123 + a.e4 * b.e0234), a.e3 * b.e0234 - a.e1 * b.e0124, -(a.e1 * b.e0134 + a.e2 * b.e0234), -(a.e4 * b.e1234), a.e3 * b.e1234, -(a.e2 * b.e1234), a.e1 * b.e1234);
 }
 
-// lc_hyperplane_direction = lc(a, b)
+// lc_hyperplane_direction = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 12 mul, 6 add, 3 neg
@@ -2308,7 +2308,7 @@ pga4d_line pga4d_lc_hyperplane_direction(pga4d_hyperplane a, pga4d_direction b)
     return pga4d_line(-(a.e3 * b.e0123 + a.e4 * b.e0124), a.e2 * b.e0123 - a.e4 * b.e0134, a.e2 * b.e0124 + a.e3 * b.e0134, -(a.e1 * b.e0123 + a.e4 * b.e0234), a.e3 * b.e0234 - a.e1 * b.e0124, -(a.e1 * b.e0134 + a.e2 * b.e0234), 0.0, 0.0, 0.0, 0.0);
 }
 
-// lc_hyperplane_rotor = lc(a, b)
+// lc_hyperplane_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 3 neg
@@ -2317,7 +2317,7 @@ pga4d_flector pga4d_lc_hyperplane_rotor(pga4d_hyperplane a, pga4d_rotor b)
     return pga4d_flector(0.0, -(a.e2 * b.e12 + a.e3 * b.e13 + a.e4 * b.e14), a.e1 * b.e12 - a.e3 * b.e23 - a.e4 * b.e24, a.e1 * b.e13 + a.e2 * b.e23 - a.e4 * b.e34, a.e1 * b.e14 + a.e2 * b.e24 + a.e3 * b.e34, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -(a.e4 * b.e1234), a.e3 * b.e1234, -(a.e2 * b.e1234), a.e1 * b.e1234, 0.0);
 }
 
-// lc_hyperplane_translator = lc(a, b)
+// lc_hyperplane_translator = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add, 1 neg
@@ -2326,7 +2326,7 @@ pga4d_hyperplane pga4d_lc_hyperplane_translator(pga4d_hyperplane a, pga4d_transl
     return pga4d_hyperplane(-(a.e1 * b.e01 + a.e2 * b.e02 + a.e3 * b.e03 + a.e4 * b.e04), 0.0, 0.0, 0.0, 0.0);
 }
 
-// lc_hyperplane_motor = lc(a, b)
+// lc_hyperplane_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 32 mul, 17 add, 7 neg
@@ -2335,7 +2335,7 @@ pga4d_flector pga4d_lc_hyperplane_motor(pga4d_hyperplane a, pga4d_motor b)
     return pga4d_flector(-(a.e1 * b.e01 + a.e2 * b.e02 + a.e3 * b.e03 + a.e4 * b.e04), -(a.e2 * b.e12 + a.e3 * b.e13 + a.e4 * b.e14), a.e1 * b.e12 - a.e3 * b.e23 - a.e4 * b.e24, a.e1 * b.e13 + a.e2 * b.e23 - a.e4 * b.e34, a.e1 * b.e14 + a.e2 * b.e24 + a.e3 * b.e34, -(a.e3 * b.e0123 + a.e4 * b.e0124), a.e2 * b.e0123 - a.e4 * b.e0134, a.e2 * b.e0124 + a.e3 * b.e0134, -(a.e1 * b.e0123 + a.e4 * b.e0234), a.e3 * b.e0234 - a.e1 * b.e0124, -(a.e1 * b.e0134 + a.e2 * b.e0234), -(a.e4 * b.e1234), a.e3 * b.e1234, -(a.e2 * b.e1234), a.e1 * b.e1234, 0.0);
 }
 
-// lc_plane_plane = lc(a, b)
+// lc_plane_plane = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul, 5 add, 1 neg
@@ -2344,7 +2344,7 @@ float pga4d_lc_plane_plane(pga4d_plane a, pga4d_plane b)
     return -(a.e12 * b.e12 + a.e13 * b.e13 + a.e14 * b.e14 + a.e23 * b.e23 + a.e24 * b.e24 + a.e34 * b.e34);
 }
 
-// lc_plane_line = lc(a, b)
+// lc_plane_line = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 18 mul, 13 add, 3 neg
@@ -2353,7 +2353,7 @@ pga4d_hyperplane pga4d_lc_plane_line(pga4d_plane a, pga4d_line b)
     return pga4d_hyperplane(-(a.e12 * b.e012 + a.e13 * b.e013 + a.e14 * b.e014 + a.e23 * b.e023 + a.e24 * b.e024 + a.e34 * b.e034), -(a.e23 * b.e123 + a.e24 * b.e124 + a.e34 * b.e134), a.e13 * b.e123 + a.e14 * b.e124 - a.e34 * b.e234, a.e14 * b.e134 + a.e24 * b.e234 - a.e12 * b.e123, -(a.e12 * b.e124 + a.e13 * b.e134 + a.e23 * b.e234));
 }
 
-// lc_plane_point = lc(a, b)
+// lc_plane_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 18 mul, 8 add, 6 neg
@@ -2362,7 +2362,7 @@ pga4d_plane pga4d_lc_plane_point(pga4d_plane a, pga4d_point b)
     return pga4d_plane(-(a.e23 * b.e0123 + a.e24 * b.e0124 + a.e34 * b.e0134), a.e13 * b.e0123 + a.e14 * b.e0124 - a.e34 * b.e0234, a.e14 * b.e0134 + a.e24 * b.e0234 - a.e12 * b.e0123, -(a.e12 * b.e0124 + a.e13 * b.e0134 + a.e23 * b.e0234), -(a.e34 * b.e1234), a.e24 * b.e1234, -(a.e23 * b.e1234), -(a.e14 * b.e1234), a.e13 * b.e1234, -(a.e12 * b.e1234));
 }
 
-// lc_plane_direction = lc(a, b)
+// lc_plane_direction = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add, 2 neg
@@ -2371,7 +2371,7 @@ pga4d_translator pga4d_lc_plane_direction(pga4d_plane a, pga4d_direction b)
     return pga4d_translator(0.0, -(a.e23 * b.e0123 + a.e24 * b.e0124 + a.e34 * b.e0134), a.e13 * b.e0123 + a.e14 * b.e0124 - a.e34 * b.e0234, a.e14 * b.e0134 + a.e24 * b.e0234 - a.e12 * b.e0123, -(a.e12 * b.e0124 + a.e13 * b.e0134 + a.e23 * b.e0234));
 }
 
-// lc_plane_rotor = lc(a, b)
+// lc_plane_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add, 5 neg
@@ -2380,7 +2380,7 @@ pga4d_rotor pga4d_lc_plane_rotor(pga4d_plane a, pga4d_rotor b)
     return pga4d_rotor(-(a.e12 * b.e12 + a.e13 * b.e13 + a.e14 * b.e14 + a.e23 * b.e23 + a.e24 * b.e24 + a.e34 * b.e34), -(a.e34 * b.e1234), a.e24 * b.e1234, -(a.e23 * b.e1234), -(a.e14 * b.e1234), a.e13 * b.e1234, -(a.e12 * b.e1234), 0.0);
 }
 
-// lc_plane_motor = lc(a, b)
+// lc_plane_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 24 mul, 13 add, 7 neg
@@ -2389,7 +2389,7 @@ pga4d_motor pga4d_lc_plane_motor(pga4d_plane a, pga4d_motor b)
     return pga4d_motor(-(a.e12 * b.e12 + a.e13 * b.e13 + a.e14 * b.e14 + a.e23 * b.e23 + a.e24 * b.e24 + a.e34 * b.e34), -(a.e23 * b.e0123 + a.e24 * b.e0124 + a.e34 * b.e0134), a.e13 * b.e0123 + a.e14 * b.e0124 - a.e34 * b.e0234, a.e14 * b.e0134 + a.e24 * b.e0234 - a.e12 * b.e0123, -(a.e12 * b.e0124 + a.e13 * b.e0134 + a.e23 * b.e0234), -(a.e34 * b.e1234), a.e24 * b.e1234, -(a.e23 * b.e1234), -(a.e14 * b.e1234), a.e13 * b.e1234, -(a.e12 * b.e1234), 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// lc_line_line = lc(a, b)
+// lc_line_line = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add, 1 neg
@@ -2398,7 +2398,7 @@ float pga4d_lc_line_line(pga4d_line a, pga4d_line b)
     return -(a.e123 * b.e123 + a.e124 * b.e124 + a.e134 * b.e134 + a.e234 * b.e234);
 }
 
-// lc_line_point = lc(a, b)
+// lc_line_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 8 mul, 3 add, 2 neg
@@ -2407,7 +2407,7 @@ pga4d_hyperplane pga4d_lc_line_point(pga4d_line a, pga4d_point b)
     return pga4d_hyperplane(a.e123 * b.e0123 + a.e124 * b.e0124 + a.e134 * b.e0134 + a.e234 * b.e0234, a.e234 * b.e1234, -(a.e134 * b.e1234), a.e124 * b.e1234, -(a.e123 * b.e1234));
 }
 
-// lc_line_direction = lc(a, b)
+// lc_line_direction = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add
@@ -2416,7 +2416,7 @@ pga4d_hyperplane pga4d_lc_line_direction(pga4d_line a, pga4d_direction b)
     return pga4d_hyperplane(a.e123 * b.e0123 + a.e124 * b.e0124 + a.e134 * b.e0134 + a.e234 * b.e0234, 0.0, 0.0, 0.0, 0.0);
 }
 
-// lc_line_rotor = lc(a, b)
+// lc_line_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 neg
@@ -2425,7 +2425,7 @@ pga4d_hyperplane pga4d_lc_line_rotor(pga4d_line a, pga4d_rotor b)
     return pga4d_hyperplane(0.0, a.e234 * b.e1234, -(a.e134 * b.e1234), a.e124 * b.e1234, -(a.e123 * b.e1234));
 }
 
-// lc_line_motor = lc(a, b)
+// lc_line_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 8 mul, 3 add, 2 neg
@@ -2434,7 +2434,7 @@ pga4d_hyperplane pga4d_lc_line_motor(pga4d_line a, pga4d_motor b)
     return pga4d_hyperplane(a.e123 * b.e0123 + a.e124 * b.e0124 + a.e134 * b.e0134 + a.e234 * b.e0234, a.e234 * b.e1234, -(a.e134 * b.e1234), a.e124 * b.e1234, -(a.e123 * b.e1234));
 }
 
-// lc_point_point = lc(a, b)
+// lc_point_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 1 mul
@@ -2443,7 +2443,7 @@ float pga4d_lc_point_point(pga4d_point a, pga4d_point b)
     return a.e1234 * b.e1234;
 }
 
-// lc_point_rotor = lc(a, b)
+// lc_point_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 1 mul
@@ -2452,7 +2452,7 @@ float pga4d_lc_point_rotor(pga4d_point a, pga4d_rotor b)
     return a.e1234 * b.e1234;
 }
 
-// lc_point_motor = lc(a, b)
+// lc_point_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 1 mul
@@ -2461,7 +2461,7 @@ float pga4d_lc_point_motor(pga4d_point a, pga4d_motor b)
     return a.e1234 * b.e1234;
 }
 
-// lc_rotor_hyperplane = lc(a, b)
+// lc_rotor_hyperplane = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -2470,7 +2470,7 @@ pga4d_hyperplane pga4d_lc_rotor_hyperplane(pga4d_rotor a, pga4d_hyperplane b)
     return pga4d_hyperplane(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3, a.s * b.e4);
 }
 
-// lc_rotor_plane = lc(a, b)
+// lc_rotor_plane = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 16 mul, 5 add, 1 neg
@@ -2479,7 +2479,7 @@ pga4d_motor pga4d_lc_rotor_plane(pga4d_rotor a, pga4d_plane b)
     return pga4d_motor(-(a.e12 * b.e12 + a.e13 * b.e13 + a.e14 * b.e14 + a.e23 * b.e23 + a.e24 * b.e24 + a.e34 * b.e34), a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e23, a.s * b.e24, a.s * b.e34, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// lc_rotor_line = lc(a, b)
+// lc_rotor_line = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 28 mul, 13 add, 3 neg
@@ -2488,7 +2488,7 @@ pga4d_flector pga4d_lc_rotor_line(pga4d_rotor a, pga4d_line b)
     return pga4d_flector(-(a.e12 * b.e012 + a.e13 * b.e013 + a.e14 * b.e014 + a.e23 * b.e023 + a.e24 * b.e024 + a.e34 * b.e034), -(a.e23 * b.e123 + a.e24 * b.e124 + a.e34 * b.e134), a.e13 * b.e123 + a.e14 * b.e124 - a.e34 * b.e234, a.e14 * b.e134 + a.e24 * b.e234 - a.e12 * b.e123, -(a.e12 * b.e124 + a.e13 * b.e134 + a.e23 * b.e234), a.s * b.e012, a.s * b.e013, a.s * b.e014, a.s * b.e023, a.s * b.e024, a.s * b.e034, a.s * b.e123, a.s * b.e124, a.s * b.e134, a.s * b.e234, 0.0);
 }
 
-// lc_rotor_point = lc(a, b)
+// lc_rotor_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 24 mul, 8 add, 6 neg
@@ -2497,7 +2497,7 @@ pga4d_motor pga4d_lc_rotor_point(pga4d_rotor a, pga4d_point b)
     return pga4d_motor(a.e1234 * b.e1234, -(a.e23 * b.e0123 + a.e24 * b.e0124 + a.e34 * b.e0134), a.e13 * b.e0123 + a.e14 * b.e0124 - a.e34 * b.e0234, a.e14 * b.e0134 + a.e24 * b.e0234 - a.e12 * b.e0123, -(a.e12 * b.e0124 + a.e13 * b.e0134 + a.e23 * b.e0234), -(a.e34 * b.e1234), a.e24 * b.e1234, -(a.e23 * b.e1234), -(a.e14 * b.e1234), a.e13 * b.e1234, -(a.e12 * b.e1234), a.s * b.e0123, a.s * b.e0124, a.s * b.e0134, a.s * b.e0234, a.s * b.e1234);
 }
 
-// lc_rotor_direction = lc(a, b)
+// lc_rotor_direction = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 2 neg
@@ -2506,7 +2506,7 @@ pga4d_motor pga4d_lc_rotor_direction(pga4d_rotor a, pga4d_direction b)
     return pga4d_motor(0.0, -(a.e23 * b.e0123 + a.e24 * b.e0124 + a.e34 * b.e0134), a.e13 * b.e0123 + a.e14 * b.e0124 - a.e34 * b.e0234, a.e14 * b.e0134 + a.e24 * b.e0234 - a.e12 * b.e0123, -(a.e12 * b.e0124 + a.e13 * b.e0134 + a.e23 * b.e0234), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.s * b.e0123, a.s * b.e0124, a.s * b.e0134, a.s * b.e0234, 0.0);
 }
 
-// lc_rotor_rotor = lc(a, b)
+// lc_rotor_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 21 mul, 13 add
@@ -2515,7 +2515,7 @@ pga4d_rotor pga4d_lc_rotor_rotor(pga4d_rotor a, pga4d_rotor b)
     return pga4d_rotor(a.s * b.s + a.e1234 * b.e1234 - a.e12 * b.e12 - a.e13 * b.e13 - a.e14 * b.e14 - a.e23 * b.e23 - a.e24 * b.e24 - a.e34 * b.e34, a.s * b.e12 - a.e34 * b.e1234, a.s * b.e13 + a.e24 * b.e1234, a.s * b.e14 - a.e23 * b.e1234, a.s * b.e23 - a.e14 * b.e1234, a.s * b.e24 + a.e13 * b.e1234, a.s * b.e34 - a.e12 * b.e1234, a.s * b.e1234);
 }
 
-// lc_rotor_translator = lc(a, b)
+// lc_rotor_translator = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -2524,7 +2524,7 @@ pga4d_translator pga4d_lc_rotor_translator(pga4d_rotor a, pga4d_translator b)
     return pga4d_translator(a.s * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04);
 }
 
-// lc_rotor_motor = lc(a, b)
+// lc_rotor_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 41 mul, 25 add
@@ -2533,7 +2533,7 @@ pga4d_motor pga4d_lc_rotor_motor(pga4d_rotor a, pga4d_motor b)
     return pga4d_motor(a.s * b.s + a.e1234 * b.e1234 - a.e12 * b.e12 - a.e13 * b.e13 - a.e14 * b.e14 - a.e23 * b.e23 - a.e24 * b.e24 - a.e34 * b.e34, a.s * b.e01 - a.e23 * b.e0123 - a.e24 * b.e0124 - a.e34 * b.e0134, a.s * b.e02 + a.e13 * b.e0123 + a.e14 * b.e0124 - a.e34 * b.e0234, a.s * b.e03 + a.e14 * b.e0134 + a.e24 * b.e0234 - a.e12 * b.e0123, a.s * b.e04 - a.e12 * b.e0124 - a.e13 * b.e0134 - a.e23 * b.e0234, a.s * b.e12 - a.e34 * b.e1234, a.s * b.e13 + a.e24 * b.e1234, a.s * b.e14 - a.e23 * b.e1234, a.s * b.e23 - a.e14 * b.e1234, a.s * b.e24 + a.e13 * b.e1234, a.s * b.e34 - a.e12 * b.e1234, a.s * b.e0123, a.s * b.e0124, a.s * b.e0134, a.s * b.e0234, a.s * b.e1234);
 }
 
-// lc_translator_hyperplane = lc(a, b)
+// lc_translator_hyperplane = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -2542,7 +2542,7 @@ pga4d_hyperplane pga4d_lc_translator_hyperplane(pga4d_translator a, pga4d_hyperp
     return pga4d_hyperplane(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3, a.s * b.e4);
 }
 
-// lc_translator_plane = lc(a, b)
+// lc_translator_plane = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 10 mul
@@ -2551,7 +2551,7 @@ pga4d_plane pga4d_lc_translator_plane(pga4d_translator a, pga4d_plane b)
     return pga4d_plane(a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e23, a.s * b.e24, a.s * b.e34);
 }
 
-// lc_translator_line = lc(a, b)
+// lc_translator_line = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 10 mul
@@ -2560,7 +2560,7 @@ pga4d_line pga4d_lc_translator_line(pga4d_translator a, pga4d_line b)
     return pga4d_line(a.s * b.e012, a.s * b.e013, a.s * b.e014, a.s * b.e023, a.s * b.e024, a.s * b.e034, a.s * b.e123, a.s * b.e124, a.s * b.e134, a.s * b.e234);
 }
 
-// lc_translator_point = lc(a, b)
+// lc_translator_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -2569,7 +2569,7 @@ pga4d_point pga4d_lc_translator_point(pga4d_translator a, pga4d_point b)
     return pga4d_point(a.s * b.e0123, a.s * b.e0124, a.s * b.e0134, a.s * b.e0234, a.s * b.e1234);
 }
 
-// lc_translator_direction = lc(a, b)
+// lc_translator_direction = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2578,7 +2578,7 @@ pga4d_direction pga4d_lc_translator_direction(pga4d_translator a, pga4d_directio
     return pga4d_direction(a.s * b.e0123, a.s * b.e0124, a.s * b.e0134, a.s * b.e0234);
 }
 
-// lc_translator_rotor = lc(a, b)
+// lc_translator_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 8 mul
@@ -2587,7 +2587,7 @@ pga4d_rotor pga4d_lc_translator_rotor(pga4d_translator a, pga4d_rotor b)
     return pga4d_rotor(a.s * b.s, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e23, a.s * b.e24, a.s * b.e34, a.s * b.e1234);
 }
 
-// lc_translator_translator = lc(a, b)
+// lc_translator_translator = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -2596,7 +2596,7 @@ pga4d_translator pga4d_lc_translator_translator(pga4d_translator a, pga4d_transl
     return pga4d_translator(a.s * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04);
 }
 
-// lc_translator_motor = lc(a, b)
+// lc_translator_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 16 mul
@@ -2605,7 +2605,7 @@ pga4d_motor pga4d_lc_translator_motor(pga4d_translator a, pga4d_motor b)
     return pga4d_motor(a.s * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e23, a.s * b.e24, a.s * b.e34, a.s * b.e0123, a.s * b.e0124, a.s * b.e0134, a.s * b.e0234, a.s * b.e1234);
 }
 
-// lc_motor_hyperplane = lc(a, b)
+// lc_motor_hyperplane = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -2614,7 +2614,7 @@ pga4d_hyperplane pga4d_lc_motor_hyperplane(pga4d_motor a, pga4d_hyperplane b)
     return pga4d_hyperplane(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3, a.s * b.e4);
 }
 
-// lc_motor_plane = lc(a, b)
+// lc_motor_plane = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 16 mul, 5 add, 1 neg
@@ -2623,7 +2623,7 @@ pga4d_motor pga4d_lc_motor_plane(pga4d_motor a, pga4d_plane b)
     return pga4d_motor(-(a.e12 * b.e12 + a.e13 * b.e13 + a.e14 * b.e14 + a.e23 * b.e23 + a.e24 * b.e24 + a.e34 * b.e34), a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e23, a.s * b.e24, a.s * b.e34, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// lc_motor_line = lc(a, b)
+// lc_motor_line = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 28 mul, 13 add, 3 neg
@@ -2632,7 +2632,7 @@ pga4d_flector pga4d_lc_motor_line(pga4d_motor a, pga4d_line b)
     return pga4d_flector(-(a.e12 * b.e012 + a.e13 * b.e013 + a.e14 * b.e014 + a.e23 * b.e023 + a.e24 * b.e024 + a.e34 * b.e034), -(a.e23 * b.e123 + a.e24 * b.e124 + a.e34 * b.e134), a.e13 * b.e123 + a.e14 * b.e124 - a.e34 * b.e234, a.e14 * b.e134 + a.e24 * b.e234 - a.e12 * b.e123, -(a.e12 * b.e124 + a.e13 * b.e134 + a.e23 * b.e234), a.s * b.e012, a.s * b.e013, a.s * b.e014, a.s * b.e023, a.s * b.e024, a.s * b.e034, a.s * b.e123, a.s * b.e124, a.s * b.e134, a.s * b.e234, 0.0);
 }
 
-// lc_motor_point = lc(a, b)
+// lc_motor_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 24 mul, 8 add, 6 neg
@@ -2641,7 +2641,7 @@ pga4d_motor pga4d_lc_motor_point(pga4d_motor a, pga4d_point b)
     return pga4d_motor(a.e1234 * b.e1234, -(a.e23 * b.e0123 + a.e24 * b.e0124 + a.e34 * b.e0134), a.e13 * b.e0123 + a.e14 * b.e0124 - a.e34 * b.e0234, a.e14 * b.e0134 + a.e24 * b.e0234 - a.e12 * b.e0123, -(a.e12 * b.e0124 + a.e13 * b.e0134 + a.e23 * b.e0234), -(a.e34 * b.e1234), a.e24 * b.e1234, -(a.e23 * b.e1234), -(a.e14 * b.e1234), a.e13 * b.e1234, -(a.e12 * b.e1234), a.s * b.e0123, a.s * b.e0124, a.s * b.e0134, a.s * b.e0234, a.s * b.e1234);
 }
 
-// lc_motor_direction = lc(a, b)
+// lc_motor_direction = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 2 neg
@@ -2650,7 +2650,7 @@ pga4d_motor pga4d_lc_motor_direction(pga4d_motor a, pga4d_direction b)
     return pga4d_motor(0.0, -(a.e23 * b.e0123 + a.e24 * b.e0124 + a.e34 * b.e0134), a.e13 * b.e0123 + a.e14 * b.e0124 - a.e34 * b.e0234, a.e14 * b.e0134 + a.e24 * b.e0234 - a.e12 * b.e0123, -(a.e12 * b.e0124 + a.e13 * b.e0134 + a.e23 * b.e0234), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.s * b.e0123, a.s * b.e0124, a.s * b.e0134, a.s * b.e0234, 0.0);
 }
 
-// lc_motor_rotor = lc(a, b)
+// lc_motor_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 21 mul, 13 add
@@ -2659,7 +2659,7 @@ pga4d_rotor pga4d_lc_motor_rotor(pga4d_motor a, pga4d_rotor b)
     return pga4d_rotor(a.s * b.s + a.e1234 * b.e1234 - a.e12 * b.e12 - a.e13 * b.e13 - a.e14 * b.e14 - a.e23 * b.e23 - a.e24 * b.e24 - a.e34 * b.e34, a.s * b.e12 - a.e34 * b.e1234, a.s * b.e13 + a.e24 * b.e1234, a.s * b.e14 - a.e23 * b.e1234, a.s * b.e23 - a.e14 * b.e1234, a.s * b.e24 + a.e13 * b.e1234, a.s * b.e34 - a.e12 * b.e1234, a.s * b.e1234);
 }
 
-// lc_motor_translator = lc(a, b)
+// lc_motor_translator = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -2668,7 +2668,7 @@ pga4d_translator pga4d_lc_motor_translator(pga4d_motor a, pga4d_translator b)
     return pga4d_translator(a.s * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04);
 }
 
-// lc_motor_motor = lc(a, b)
+// lc_motor_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 41 mul, 25 add
@@ -3822,7 +3822,7 @@ pga4d_translator pga4d_translator_from_vec4(mat2x4 m)
     return pga4d_translator(m[0].x, m[1].x, m[1].y, m[1].z, m[1].w);
 }
 
-// gp_rotor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 29 vec4 mul (signs included), 14 vec4 add, 14 swizzles or constructors
+// gp_rotor_rotor_vec4: a * b on vec4 blocks (product of two versors): 29 vec4 mul (signs included), 14 vec4 add, 14 swizzles or constructors
 mat2x4 pga4d_gp_rotor_rotor_vec4(mat2x4 a, mat2x4 b)
 {
     vec4 _t5 = vec4(a[0].y, a[0].x, a[1].x, a[1].y);
@@ -3857,7 +3857,7 @@ mat2x4 pga4d_gp_rotor_rotor_vec4(mat2x4 a, mat2x4 b)
     return mat2x4(_r39, _r40);
 }
 
-// gp_translator_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 6 vec4 mul (signs included), 4 vec4 add, 4 swizzles or constructors
+// gp_translator_translator_vec4: a * b on vec4 blocks (product of two versors): 6 vec4 mul (signs included), 4 vec4 add, 4 swizzles or constructors
 mat2x4 pga4d_gp_translator_translator_vec4(mat2x4 a, mat2x4 b)
 {
     vec4 _t4 = a[0].xyyy;

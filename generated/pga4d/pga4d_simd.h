@@ -56,7 +56,7 @@ static inline pga4d_point pga4d_motor_on_unit_point_simd(pga4d_motor M, pga4d_po
 #endif
 }
 
-/* gp_rotor_rotor_simd: gp(a, b) on 4-lane vectors (product of two versors): 16 vector multiply-adds, 13 sign multiplies, 14 shuffles, 8 broadcasts of struct fields */
+/* gp_rotor_rotor_simd: a * b on 4-lane vectors (product of two versors): 16 vector multiply-adds, 13 sign multiplies, 14 shuffles, 8 broadcasts of struct fields */
 static inline pga4d_rotor pga4d_gp_rotor_rotor_simd(pga4d_rotor a, pga4d_rotor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -180,7 +180,7 @@ static inline pga4d_rotor pga4d_gp_rotor_rotor_fold_simd(pga4d_rotor a, const pg
 #endif
 }
 
-/* gp_rotor_translator_simd: gp(a, b) on 4-lane vectors (product of two versors): 10 vector multiply-adds, 6 sign multiplies, 6 shuffles, 5 broadcasts of struct fields */
+/* gp_rotor_translator_simd: a * b on 4-lane vectors (product of two versors): 10 vector multiply-adds, 6 sign multiplies, 6 shuffles, 5 broadcasts of struct fields */
 static inline pga4d_motor pga4d_gp_rotor_translator_simd(pga4d_rotor a, pga4d_translator b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -230,7 +230,7 @@ static inline pga4d_motor pga4d_gp_rotor_translator_simd(pga4d_rotor a, pga4d_tr
 #endif
 }
 
-/* gp_translator_rotor_simd: gp(a, b) on 4-lane vectors (product of two versors): 22 vector multiply-adds, 9 sign multiplies, 17 shuffles, 8 broadcasts of struct fields */
+/* gp_translator_rotor_simd: a * b on 4-lane vectors (product of two versors): 22 vector multiply-adds, 9 sign multiplies, 17 shuffles, 8 broadcasts of struct fields */
 static inline pga4d_motor pga4d_gp_translator_rotor_simd(pga4d_translator a, pga4d_rotor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -297,7 +297,7 @@ static inline pga4d_motor pga4d_gp_translator_rotor_simd(pga4d_translator a, pga
 #endif
 }
 
-/* gp_translator_translator_simd: gp(a, b) on 4-lane vectors (product of two versors): 6 vector multiply-adds, 0 sign multiplies, 4 shuffles, 5 broadcasts of struct fields */
+/* gp_translator_translator_simd: a * b on 4-lane vectors (product of two versors): 6 vector multiply-adds, 0 sign multiplies, 4 shuffles, 5 broadcasts of struct fields */
 static inline pga4d_translator pga4d_gp_translator_translator_simd(pga4d_translator a, pga4d_translator b)
 {
 #if defined(__GNUC__) || defined(__clang__)

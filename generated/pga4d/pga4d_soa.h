@@ -82,7 +82,7 @@ static inline void pga4d_motor_on_unit_point_batch_soa(pga4d_motor M, size_t n, 
     }
 }
 
-/* gp_rotor_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+/* gp_rotor_rotor_soa: a * b over arrays of fields, n independent elements
  * ops per element: 64/56 */
 static inline void pga4d_gp_rotor_rotor_soa(size_t n, const double *PGA4D_RESTRICT a_s, const double *PGA4D_RESTRICT a_e12, const double *PGA4D_RESTRICT a_e13, const double *PGA4D_RESTRICT a_e14, const double *PGA4D_RESTRICT a_e23, const double *PGA4D_RESTRICT a_e24, const double *PGA4D_RESTRICT a_e34, const double *PGA4D_RESTRICT a_e1234, const double *PGA4D_RESTRICT b_s, const double *PGA4D_RESTRICT b_e12, const double *PGA4D_RESTRICT b_e13, const double *PGA4D_RESTRICT b_e14, const double *PGA4D_RESTRICT b_e23, const double *PGA4D_RESTRICT b_e24, const double *PGA4D_RESTRICT b_e34, const double *PGA4D_RESTRICT b_e1234, double *PGA4D_RESTRICT r_s, double *PGA4D_RESTRICT r_e12, double *PGA4D_RESTRICT r_e13, double *PGA4D_RESTRICT r_e14, double *PGA4D_RESTRICT r_e23, double *PGA4D_RESTRICT r_e24, double *PGA4D_RESTRICT r_e34, double *PGA4D_RESTRICT r_e1234)
 {
@@ -118,7 +118,7 @@ static inline void pga4d_gp_rotor_rotor_soa(size_t n, const double *PGA4D_RESTRI
     }
 }
 
-/* gp_rotor_translator_soa: gp(a, b) over arrays of fields, n independent elements
+/* gp_rotor_translator_soa: a * b over arrays of fields, n independent elements
  * ops per element: 40/24 */
 static inline void pga4d_gp_rotor_translator_soa(size_t n, const double *PGA4D_RESTRICT a_s, const double *PGA4D_RESTRICT a_e12, const double *PGA4D_RESTRICT a_e13, const double *PGA4D_RESTRICT a_e14, const double *PGA4D_RESTRICT a_e23, const double *PGA4D_RESTRICT a_e24, const double *PGA4D_RESTRICT a_e34, const double *PGA4D_RESTRICT a_e1234, const double *PGA4D_RESTRICT b_s, const double *PGA4D_RESTRICT b_e01, const double *PGA4D_RESTRICT b_e02, const double *PGA4D_RESTRICT b_e03, const double *PGA4D_RESTRICT b_e04, double *PGA4D_RESTRICT r_s, double *PGA4D_RESTRICT r_e01, double *PGA4D_RESTRICT r_e02, double *PGA4D_RESTRICT r_e03, double *PGA4D_RESTRICT r_e04, double *PGA4D_RESTRICT r_e12, double *PGA4D_RESTRICT r_e13, double *PGA4D_RESTRICT r_e14, double *PGA4D_RESTRICT r_e23, double *PGA4D_RESTRICT r_e24, double *PGA4D_RESTRICT r_e34, double *PGA4D_RESTRICT r_e0123, double *PGA4D_RESTRICT r_e0124, double *PGA4D_RESTRICT r_e0134, double *PGA4D_RESTRICT r_e0234, double *PGA4D_RESTRICT r_e1234)
 {
@@ -159,7 +159,7 @@ static inline void pga4d_gp_rotor_translator_soa(size_t n, const double *PGA4D_R
     }
 }
 
-/* gp_rotor_motor_soa: gp(a, b) over arrays of fields, n independent elements
+/* gp_rotor_motor_soa: a * b over arrays of fields, n independent elements
  * ops per element: 128/112 */
 static inline void pga4d_gp_rotor_motor_soa(size_t n, const double *PGA4D_RESTRICT a_s, const double *PGA4D_RESTRICT a_e12, const double *PGA4D_RESTRICT a_e13, const double *PGA4D_RESTRICT a_e14, const double *PGA4D_RESTRICT a_e23, const double *PGA4D_RESTRICT a_e24, const double *PGA4D_RESTRICT a_e34, const double *PGA4D_RESTRICT a_e1234, const double *PGA4D_RESTRICT b_s, const double *PGA4D_RESTRICT b_e01, const double *PGA4D_RESTRICT b_e02, const double *PGA4D_RESTRICT b_e03, const double *PGA4D_RESTRICT b_e04, const double *PGA4D_RESTRICT b_e12, const double *PGA4D_RESTRICT b_e13, const double *PGA4D_RESTRICT b_e14, const double *PGA4D_RESTRICT b_e23, const double *PGA4D_RESTRICT b_e24, const double *PGA4D_RESTRICT b_e34, const double *PGA4D_RESTRICT b_e0123, const double *PGA4D_RESTRICT b_e0124, const double *PGA4D_RESTRICT b_e0134, const double *PGA4D_RESTRICT b_e0234, const double *PGA4D_RESTRICT b_e1234, double *PGA4D_RESTRICT r_s, double *PGA4D_RESTRICT r_e01, double *PGA4D_RESTRICT r_e02, double *PGA4D_RESTRICT r_e03, double *PGA4D_RESTRICT r_e04, double *PGA4D_RESTRICT r_e12, double *PGA4D_RESTRICT r_e13, double *PGA4D_RESTRICT r_e14, double *PGA4D_RESTRICT r_e23, double *PGA4D_RESTRICT r_e24, double *PGA4D_RESTRICT r_e34, double *PGA4D_RESTRICT r_e0123, double *PGA4D_RESTRICT r_e0124, double *PGA4D_RESTRICT r_e0134, double *PGA4D_RESTRICT r_e0234, double *PGA4D_RESTRICT r_e1234)
 {
@@ -211,7 +211,7 @@ static inline void pga4d_gp_rotor_motor_soa(size_t n, const double *PGA4D_RESTRI
     }
 }
 
-/* gp_translator_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+/* gp_translator_rotor_soa: a * b over arrays of fields, n independent elements
  * ops per element: 40/24 */
 static inline void pga4d_gp_translator_rotor_soa(size_t n, const double *PGA4D_RESTRICT a_s, const double *PGA4D_RESTRICT a_e01, const double *PGA4D_RESTRICT a_e02, const double *PGA4D_RESTRICT a_e03, const double *PGA4D_RESTRICT a_e04, const double *PGA4D_RESTRICT b_s, const double *PGA4D_RESTRICT b_e12, const double *PGA4D_RESTRICT b_e13, const double *PGA4D_RESTRICT b_e14, const double *PGA4D_RESTRICT b_e23, const double *PGA4D_RESTRICT b_e24, const double *PGA4D_RESTRICT b_e34, const double *PGA4D_RESTRICT b_e1234, double *PGA4D_RESTRICT r_s, double *PGA4D_RESTRICT r_e01, double *PGA4D_RESTRICT r_e02, double *PGA4D_RESTRICT r_e03, double *PGA4D_RESTRICT r_e04, double *PGA4D_RESTRICT r_e12, double *PGA4D_RESTRICT r_e13, double *PGA4D_RESTRICT r_e14, double *PGA4D_RESTRICT r_e23, double *PGA4D_RESTRICT r_e24, double *PGA4D_RESTRICT r_e34, double *PGA4D_RESTRICT r_e0123, double *PGA4D_RESTRICT r_e0124, double *PGA4D_RESTRICT r_e0134, double *PGA4D_RESTRICT r_e0234, double *PGA4D_RESTRICT r_e1234)
 {
@@ -252,7 +252,7 @@ static inline void pga4d_gp_translator_rotor_soa(size_t n, const double *PGA4D_R
     }
 }
 
-/* gp_translator_translator_soa: gp(a, b) over arrays of fields, n independent elements
+/* gp_translator_translator_soa: a * b over arrays of fields, n independent elements
  * ops per element: 9/4 */
 static inline void pga4d_gp_translator_translator_soa(size_t n, const double *PGA4D_RESTRICT a_s, const double *PGA4D_RESTRICT a_e01, const double *PGA4D_RESTRICT a_e02, const double *PGA4D_RESTRICT a_e03, const double *PGA4D_RESTRICT a_e04, const double *PGA4D_RESTRICT b_s, const double *PGA4D_RESTRICT b_e01, const double *PGA4D_RESTRICT b_e02, const double *PGA4D_RESTRICT b_e03, const double *PGA4D_RESTRICT b_e04, double *PGA4D_RESTRICT r_s, double *PGA4D_RESTRICT r_e01, double *PGA4D_RESTRICT r_e02, double *PGA4D_RESTRICT r_e03, double *PGA4D_RESTRICT r_e04)
 {
@@ -279,7 +279,7 @@ static inline void pga4d_gp_translator_translator_soa(size_t n, const double *PG
     }
 }
 
-/* gp_translator_motor_soa: gp(a, b) over arrays of fields, n independent elements
+/* gp_translator_motor_soa: a * b over arrays of fields, n independent elements
  * ops per element: 48/32 */
 static inline void pga4d_gp_translator_motor_soa(size_t n, const double *PGA4D_RESTRICT a_s, const double *PGA4D_RESTRICT a_e01, const double *PGA4D_RESTRICT a_e02, const double *PGA4D_RESTRICT a_e03, const double *PGA4D_RESTRICT a_e04, const double *PGA4D_RESTRICT b_s, const double *PGA4D_RESTRICT b_e01, const double *PGA4D_RESTRICT b_e02, const double *PGA4D_RESTRICT b_e03, const double *PGA4D_RESTRICT b_e04, const double *PGA4D_RESTRICT b_e12, const double *PGA4D_RESTRICT b_e13, const double *PGA4D_RESTRICT b_e14, const double *PGA4D_RESTRICT b_e23, const double *PGA4D_RESTRICT b_e24, const double *PGA4D_RESTRICT b_e34, const double *PGA4D_RESTRICT b_e0123, const double *PGA4D_RESTRICT b_e0124, const double *PGA4D_RESTRICT b_e0134, const double *PGA4D_RESTRICT b_e0234, const double *PGA4D_RESTRICT b_e1234, double *PGA4D_RESTRICT r_s, double *PGA4D_RESTRICT r_e01, double *PGA4D_RESTRICT r_e02, double *PGA4D_RESTRICT r_e03, double *PGA4D_RESTRICT r_e04, double *PGA4D_RESTRICT r_e12, double *PGA4D_RESTRICT r_e13, double *PGA4D_RESTRICT r_e14, double *PGA4D_RESTRICT r_e23, double *PGA4D_RESTRICT r_e24, double *PGA4D_RESTRICT r_e34, double *PGA4D_RESTRICT r_e0123, double *PGA4D_RESTRICT r_e0124, double *PGA4D_RESTRICT r_e0134, double *PGA4D_RESTRICT r_e0234, double *PGA4D_RESTRICT r_e1234)
 {
@@ -328,7 +328,7 @@ static inline void pga4d_gp_translator_motor_soa(size_t n, const double *PGA4D_R
     }
 }
 
-/* gp_motor_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+/* gp_motor_rotor_soa: a * b over arrays of fields, n independent elements
  * ops per element: 128/112 */
 static inline void pga4d_gp_motor_rotor_soa(size_t n, const double *PGA4D_RESTRICT a_s, const double *PGA4D_RESTRICT a_e01, const double *PGA4D_RESTRICT a_e02, const double *PGA4D_RESTRICT a_e03, const double *PGA4D_RESTRICT a_e04, const double *PGA4D_RESTRICT a_e12, const double *PGA4D_RESTRICT a_e13, const double *PGA4D_RESTRICT a_e14, const double *PGA4D_RESTRICT a_e23, const double *PGA4D_RESTRICT a_e24, const double *PGA4D_RESTRICT a_e34, const double *PGA4D_RESTRICT a_e0123, const double *PGA4D_RESTRICT a_e0124, const double *PGA4D_RESTRICT a_e0134, const double *PGA4D_RESTRICT a_e0234, const double *PGA4D_RESTRICT a_e1234, const double *PGA4D_RESTRICT b_s, const double *PGA4D_RESTRICT b_e12, const double *PGA4D_RESTRICT b_e13, const double *PGA4D_RESTRICT b_e14, const double *PGA4D_RESTRICT b_e23, const double *PGA4D_RESTRICT b_e24, const double *PGA4D_RESTRICT b_e34, const double *PGA4D_RESTRICT b_e1234, double *PGA4D_RESTRICT r_s, double *PGA4D_RESTRICT r_e01, double *PGA4D_RESTRICT r_e02, double *PGA4D_RESTRICT r_e03, double *PGA4D_RESTRICT r_e04, double *PGA4D_RESTRICT r_e12, double *PGA4D_RESTRICT r_e13, double *PGA4D_RESTRICT r_e14, double *PGA4D_RESTRICT r_e23, double *PGA4D_RESTRICT r_e24, double *PGA4D_RESTRICT r_e34, double *PGA4D_RESTRICT r_e0123, double *PGA4D_RESTRICT r_e0124, double *PGA4D_RESTRICT r_e0134, double *PGA4D_RESTRICT r_e0234, double *PGA4D_RESTRICT r_e1234)
 {
@@ -380,7 +380,7 @@ static inline void pga4d_gp_motor_rotor_soa(size_t n, const double *PGA4D_RESTRI
     }
 }
 
-/* gp_motor_translator_soa: gp(a, b) over arrays of fields, n independent elements
+/* gp_motor_translator_soa: a * b over arrays of fields, n independent elements
  * ops per element: 48/32 */
 static inline void pga4d_gp_motor_translator_soa(size_t n, const double *PGA4D_RESTRICT a_s, const double *PGA4D_RESTRICT a_e01, const double *PGA4D_RESTRICT a_e02, const double *PGA4D_RESTRICT a_e03, const double *PGA4D_RESTRICT a_e04, const double *PGA4D_RESTRICT a_e12, const double *PGA4D_RESTRICT a_e13, const double *PGA4D_RESTRICT a_e14, const double *PGA4D_RESTRICT a_e23, const double *PGA4D_RESTRICT a_e24, const double *PGA4D_RESTRICT a_e34, const double *PGA4D_RESTRICT a_e0123, const double *PGA4D_RESTRICT a_e0124, const double *PGA4D_RESTRICT a_e0134, const double *PGA4D_RESTRICT a_e0234, const double *PGA4D_RESTRICT a_e1234, const double *PGA4D_RESTRICT b_s, const double *PGA4D_RESTRICT b_e01, const double *PGA4D_RESTRICT b_e02, const double *PGA4D_RESTRICT b_e03, const double *PGA4D_RESTRICT b_e04, double *PGA4D_RESTRICT r_s, double *PGA4D_RESTRICT r_e01, double *PGA4D_RESTRICT r_e02, double *PGA4D_RESTRICT r_e03, double *PGA4D_RESTRICT r_e04, double *PGA4D_RESTRICT r_e12, double *PGA4D_RESTRICT r_e13, double *PGA4D_RESTRICT r_e14, double *PGA4D_RESTRICT r_e23, double *PGA4D_RESTRICT r_e24, double *PGA4D_RESTRICT r_e34, double *PGA4D_RESTRICT r_e0123, double *PGA4D_RESTRICT r_e0124, double *PGA4D_RESTRICT r_e0134, double *PGA4D_RESTRICT r_e0234, double *PGA4D_RESTRICT r_e1234)
 {
@@ -429,7 +429,7 @@ static inline void pga4d_gp_motor_translator_soa(size_t n, const double *PGA4D_R
     }
 }
 
-/* gp_motor_motor_soa: gp(a, b) over arrays of fields, n independent elements
+/* gp_motor_motor_soa: a * b over arrays of fields, n independent elements
  * ops per element: 192/176 */
 static inline void pga4d_gp_motor_motor_soa(size_t n, const double *PGA4D_RESTRICT a_s, const double *PGA4D_RESTRICT a_e01, const double *PGA4D_RESTRICT a_e02, const double *PGA4D_RESTRICT a_e03, const double *PGA4D_RESTRICT a_e04, const double *PGA4D_RESTRICT a_e12, const double *PGA4D_RESTRICT a_e13, const double *PGA4D_RESTRICT a_e14, const double *PGA4D_RESTRICT a_e23, const double *PGA4D_RESTRICT a_e24, const double *PGA4D_RESTRICT a_e34, const double *PGA4D_RESTRICT a_e0123, const double *PGA4D_RESTRICT a_e0124, const double *PGA4D_RESTRICT a_e0134, const double *PGA4D_RESTRICT a_e0234, const double *PGA4D_RESTRICT a_e1234, const double *PGA4D_RESTRICT b_s, const double *PGA4D_RESTRICT b_e01, const double *PGA4D_RESTRICT b_e02, const double *PGA4D_RESTRICT b_e03, const double *PGA4D_RESTRICT b_e04, const double *PGA4D_RESTRICT b_e12, const double *PGA4D_RESTRICT b_e13, const double *PGA4D_RESTRICT b_e14, const double *PGA4D_RESTRICT b_e23, const double *PGA4D_RESTRICT b_e24, const double *PGA4D_RESTRICT b_e34, const double *PGA4D_RESTRICT b_e0123, const double *PGA4D_RESTRICT b_e0124, const double *PGA4D_RESTRICT b_e0134, const double *PGA4D_RESTRICT b_e0234, const double *PGA4D_RESTRICT b_e1234, double *PGA4D_RESTRICT r_s, double *PGA4D_RESTRICT r_e01, double *PGA4D_RESTRICT r_e02, double *PGA4D_RESTRICT r_e03, double *PGA4D_RESTRICT r_e04, double *PGA4D_RESTRICT r_e12, double *PGA4D_RESTRICT r_e13, double *PGA4D_RESTRICT r_e14, double *PGA4D_RESTRICT r_e23, double *PGA4D_RESTRICT r_e24, double *PGA4D_RESTRICT r_e34, double *PGA4D_RESTRICT r_e0123, double *PGA4D_RESTRICT r_e0124, double *PGA4D_RESTRICT r_e0134, double *PGA4D_RESTRICT r_e0234, double *PGA4D_RESTRICT r_e1234)
 {

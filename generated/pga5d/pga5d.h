@@ -1309,7 +1309,7 @@ static inline pga5d_motor pga5d_translator_to_motor(const pga5d_translator a)
     return r;
 }
 
-/* point_from_coords = e12345 - x*e02345 + y*e01345 - z*e01245 + w*e01235 - v*e01234
+/* point_from_coords = e12345 - x * e02345 + y * e01345 - z * e01245 + w * e01235 - v * e01234
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 3 neg
@@ -1326,7 +1326,7 @@ static inline pga5d_point pga5d_point_from_coords(double x, double y, double z, 
     return r;
 }
 
-/* direction_from_coords = -x*e02345 + y*e01345 - z*e01245 + w*e01235 - v*e01234
+/* direction_from_coords = -x * e02345 + y * e01345 - z * e01245 + w * e01235 - v * e01234
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 3 neg
@@ -1342,7 +1342,7 @@ static inline pga5d_direction pga5d_direction_from_coords(double x, double y, do
     return r;
 }
 
-/* hyperplane_from_normal_distance = n1*e1 + n2*e2 + n3*e3 + n4*e4 + n5*e5 - delta*e0
+/* hyperplane_from_normal_distance = n1 * e1 + n2 * e2 + n3 * e3 + n4 * e4 + n5 * e5 - delta * e0
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 1 neg
@@ -1359,7 +1359,7 @@ static inline pga5d_hyperplane pga5d_hyperplane_from_normal_distance(double n1, 
     return r;
 }
 
-/* translator_from_vector = 1 - (x*e01 + y*e02 + z*e03 + w*e04 + v*e05)/2
+/* translator_from_vector = 1 - (x * e01 + y * e02 + z * e03 + w * e04 + v * e05) / 2
  * PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 5 mul, 5 neg
@@ -1449,7 +1449,7 @@ static inline double pga5d_distance_points(pga5d_point P, pga5d_point Q)
     return sqrt(P.e01234 * P.e01234 + P.e01235 * P.e01235 + P.e01245 * P.e01245 + P.e01345 * P.e01345 + P.e02345 * P.e02345 + Q.e01234 * Q.e01234 + Q.e01235 * Q.e01235 + Q.e01245 * Q.e01245 + Q.e01345 * Q.e01345 + Q.e02345 * Q.e02345 - 2.0 * (P.e01234 * Q.e01234 + P.e01235 * Q.e01235 + P.e01245 * Q.e01245 + P.e01345 * Q.e01345 + P.e02345 * Q.e02345));
 }
 
-/* gp_hyperplane_hyperplane = gp(a, b)
+/* gp_hyperplane_hyperplane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 35 mul, 19 add
@@ -1492,7 +1492,7 @@ static inline pga5d_motor pga5d_gp_hyperplane_hyperplane(pga5d_hyperplane a, pga
     return r;
 }
 
-/* gp_hyperplane_space = gp(a, b)
+/* gp_hyperplane_space = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 85 mul, 59 add, 2 neg
@@ -1535,7 +1535,7 @@ static inline pga5d_flector pga5d_gp_hyperplane_space(pga5d_hyperplane a, pga5d_
     return r;
 }
 
-/* gp_hyperplane_plane = gp(a, b)
+/* gp_hyperplane_plane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 110 mul, 80 add, 2 neg
@@ -1578,7 +1578,7 @@ static inline pga5d_motor pga5d_gp_hyperplane_plane(pga5d_hyperplane a, pga5d_pl
     return r;
 }
 
-/* gp_hyperplane_line = gp(a, b)
+/* gp_hyperplane_line = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 80 mul, 54 add, 7 neg
@@ -1621,7 +1621,7 @@ static inline pga5d_flector pga5d_gp_hyperplane_line(pga5d_hyperplane a, pga5d_l
     return r;
 }
 
-/* gp_hyperplane_point = gp(a, b)
+/* gp_hyperplane_point = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 31 mul, 15 add, 5 neg
@@ -1664,7 +1664,7 @@ static inline pga5d_motor pga5d_gp_hyperplane_point(pga5d_hyperplane a, pga5d_po
     return r;
 }
 
-/* gp_hyperplane_direction = gp(a, b)
+/* gp_hyperplane_direction = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 25 mul, 14 add, 3 neg
@@ -1707,7 +1707,7 @@ static inline pga5d_motor pga5d_gp_hyperplane_direction(pga5d_hyperplane a, pga5
     return r;
 }
 
-/* gp_hyperplane_rotor = gp(a, b)
+/* gp_hyperplane_rotor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 96 mul, 64 add
@@ -1750,7 +1750,7 @@ static inline pga5d_flector pga5d_gp_hyperplane_rotor(pga5d_hyperplane a, pga5d_
     return r;
 }
 
-/* gp_hyperplane_translator = gp(a, b)
+/* gp_hyperplane_translator = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 31 mul, 15 add
@@ -1793,7 +1793,7 @@ static inline pga5d_flector pga5d_gp_hyperplane_translator(pga5d_hyperplane a, p
     return r;
 }
 
-/* gp_hyperplane_motor = gp(a, b)
+/* gp_hyperplane_motor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 176 mul, 144 add
@@ -1836,7 +1836,7 @@ static inline pga5d_flector pga5d_gp_hyperplane_motor(pga5d_hyperplane a, pga5d_
     return r;
 }
 
-/* gp_space_hyperplane = gp(a, b)
+/* gp_space_hyperplane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 85 mul, 59 add, 1 neg
@@ -1879,7 +1879,7 @@ static inline pga5d_flector pga5d_gp_space_hyperplane(pga5d_space a, pga5d_hyper
     return r;
 }
 
-/* gp_space_space = gp(a, b)
+/* gp_space_space = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 200 mul, 169 add, 1 neg
@@ -1922,7 +1922,7 @@ static inline pga5d_motor pga5d_gp_space_space(pga5d_space a, pga5d_space b)
     return r;
 }
 
-/* gp_space_plane = gp(a, b)
+/* gp_space_plane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 250 mul, 218 add, 3 neg
@@ -1965,7 +1965,7 @@ static inline pga5d_flector pga5d_gp_space_plane(pga5d_space a, pga5d_plane b)
     return r;
 }
 
-/* gp_space_line = gp(a, b)
+/* gp_space_line = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 175 mul, 144 add, 7 neg
@@ -2008,7 +2008,7 @@ static inline pga5d_motor pga5d_gp_space_line(pga5d_space a, pga5d_line b)
     return r;
 }
 
-/* gp_space_point = gp(a, b)
+/* gp_space_point = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 65 mul, 40 add, 11 neg
@@ -2051,7 +2051,7 @@ static inline pga5d_flector pga5d_gp_space_point(pga5d_space a, pga5d_point b)
     return r;
 }
 
-/* gp_space_direction = gp(a, b)
+/* gp_space_direction = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 50 mul, 35 add, 5 neg
@@ -2094,7 +2094,7 @@ static inline pga5d_flector pga5d_gp_space_direction(pga5d_space a, pga5d_direct
     return r;
 }
 
-/* gp_space_rotor = gp(a, b)
+/* gp_space_rotor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 240 mul, 208 add, 1 neg
@@ -2137,7 +2137,7 @@ static inline pga5d_motor pga5d_gp_space_rotor(pga5d_space a, pga5d_rotor b)
     return r;
 }
 
-/* gp_space_translator = gp(a, b)
+/* gp_space_translator = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 65 mul, 40 add
@@ -2180,7 +2180,7 @@ static inline pga5d_motor pga5d_gp_space_translator(pga5d_space a, pga5d_transla
     return r;
 }
 
-/* gp_space_motor = gp(a, b)
+/* gp_space_motor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 400 mul, 368 add, 1 neg
@@ -2223,7 +2223,7 @@ static inline pga5d_motor pga5d_gp_space_motor(pga5d_space a, pga5d_motor b)
     return r;
 }
 
-/* gp_plane_hyperplane = gp(a, b)
+/* gp_plane_hyperplane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 110 mul, 80 add, 2 neg
@@ -2266,7 +2266,7 @@ static inline pga5d_motor pga5d_gp_plane_hyperplane(pga5d_plane a, pga5d_hyperpl
     return r;
 }
 
-/* gp_plane_space = gp(a, b)
+/* gp_plane_space = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 250 mul, 218 add, 3 neg
@@ -2309,7 +2309,7 @@ static inline pga5d_flector pga5d_gp_plane_space(pga5d_plane a, pga5d_space b)
     return r;
 }
 
-/* gp_plane_plane = gp(a, b)
+/* gp_plane_plane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 300 mul, 268 add, 1 neg
@@ -2352,7 +2352,7 @@ static inline pga5d_motor pga5d_gp_plane_plane(pga5d_plane a, pga5d_plane b)
     return r;
 }
 
-/* gp_plane_line = gp(a, b)
+/* gp_plane_line = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 200 mul, 169 add, 1 neg
@@ -2395,7 +2395,7 @@ static inline pga5d_flector pga5d_gp_plane_line(pga5d_plane a, pga5d_line b)
     return r;
 }
 
-/* gp_plane_point = gp(a, b)
+/* gp_plane_point = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 70 mul, 45 add, 7 neg
@@ -2438,7 +2438,7 @@ static inline pga5d_motor pga5d_gp_plane_point(pga5d_plane a, pga5d_point b)
     return r;
 }
 
-/* gp_plane_direction = gp(a, b)
+/* gp_plane_direction = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 50 mul, 35 add, 1 neg
@@ -2481,7 +2481,7 @@ static inline pga5d_motor pga5d_gp_plane_direction(pga5d_plane a, pga5d_directio
     return r;
 }
 
-/* gp_plane_rotor = gp(a, b)
+/* gp_plane_rotor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 320 mul, 288 add, 2 neg
@@ -2524,7 +2524,7 @@ static inline pga5d_flector pga5d_gp_plane_rotor(pga5d_plane a, pga5d_rotor b)
     return r;
 }
 
-/* gp_plane_translator = gp(a, b)
+/* gp_plane_translator = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 70 mul, 45 add
@@ -2567,7 +2567,7 @@ static inline pga5d_flector pga5d_gp_plane_translator(pga5d_plane a, pga5d_trans
     return r;
 }
 
-/* gp_plane_motor = gp(a, b)
+/* gp_plane_motor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 480 mul, 448 add, 1 neg
@@ -2610,7 +2610,7 @@ static inline pga5d_flector pga5d_gp_plane_motor(pga5d_plane a, pga5d_motor b)
     return r;
 }
 
-/* gp_line_hyperplane = gp(a, b)
+/* gp_line_hyperplane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 80 mul, 54 add, 4 neg
@@ -2653,7 +2653,7 @@ static inline pga5d_flector pga5d_gp_line_hyperplane(pga5d_line a, pga5d_hyperpl
     return r;
 }
 
-/* gp_line_space = gp(a, b)
+/* gp_line_space = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 175 mul, 144 add, 7 neg
@@ -2696,7 +2696,7 @@ static inline pga5d_motor pga5d_gp_line_space(pga5d_line a, pga5d_space b)
     return r;
 }
 
-/* gp_line_plane = gp(a, b)
+/* gp_line_plane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 200 mul, 169 add, 2 neg
@@ -2739,7 +2739,7 @@ static inline pga5d_flector pga5d_gp_line_plane(pga5d_line a, pga5d_plane b)
     return r;
 }
 
-/* gp_line_line = gp(a, b)
+/* gp_line_line = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 125 mul, 99 add
@@ -2782,7 +2782,7 @@ static inline pga5d_motor pga5d_gp_line_line(pga5d_line a, pga5d_line b)
     return r;
 }
 
-/* gp_line_point = gp(a, b)
+/* gp_line_point = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 40 mul, 24 add, 2 neg
@@ -2825,7 +2825,7 @@ static inline pga5d_flector pga5d_gp_line_point(pga5d_line a, pga5d_point b)
     return r;
 }
 
-/* gp_line_direction = gp(a, b)
+/* gp_line_direction = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 25 mul, 14 add
@@ -2868,7 +2868,7 @@ static inline pga5d_flector pga5d_gp_line_direction(pga5d_line a, pga5d_directio
     return r;
 }
 
-/* gp_line_rotor = gp(a, b)
+/* gp_line_rotor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 240 mul, 208 add, 1 neg
@@ -2911,7 +2911,7 @@ static inline pga5d_motor pga5d_gp_line_rotor(pga5d_line a, pga5d_rotor b)
     return r;
 }
 
-/* gp_line_translator = gp(a, b)
+/* gp_line_translator = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 40 mul, 24 add
@@ -2954,7 +2954,7 @@ static inline pga5d_motor pga5d_gp_line_translator(pga5d_line a, pga5d_translato
     return r;
 }
 
-/* gp_line_motor = gp(a, b)
+/* gp_line_motor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 320 mul, 288 add
@@ -2997,7 +2997,7 @@ static inline pga5d_motor pga5d_gp_line_motor(pga5d_line a, pga5d_motor b)
     return r;
 }
 
-/* gp_point_hyperplane = gp(a, b)
+/* gp_point_hyperplane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 31 mul, 15 add, 5 neg
@@ -3040,7 +3040,7 @@ static inline pga5d_motor pga5d_gp_point_hyperplane(pga5d_point a, pga5d_hyperpl
     return r;
 }
 
-/* gp_point_space = gp(a, b)
+/* gp_point_space = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 65 mul, 40 add, 11 neg
@@ -3083,7 +3083,7 @@ static inline pga5d_flector pga5d_gp_point_space(pga5d_point a, pga5d_space b)
     return r;
 }
 
-/* gp_point_plane = gp(a, b)
+/* gp_point_plane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 70 mul, 45 add, 7 neg
@@ -3126,7 +3126,7 @@ static inline pga5d_motor pga5d_gp_point_plane(pga5d_point a, pga5d_plane b)
     return r;
 }
 
-/* gp_point_line = gp(a, b)
+/* gp_point_line = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 40 mul, 24 add, 2 neg
@@ -3169,7 +3169,7 @@ static inline pga5d_flector pga5d_gp_point_line(pga5d_point a, pga5d_line b)
     return r;
 }
 
-/* gp_point_point = gp(a, b)
+/* gp_point_point = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 11 mul, 5 add
@@ -3186,7 +3186,7 @@ static inline pga5d_translator pga5d_gp_point_point(pga5d_point a, pga5d_point b
     return r;
 }
 
-/* gp_point_direction = gp(a, b)
+/* gp_point_direction = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 5 mul, 3 neg
@@ -3203,7 +3203,7 @@ static inline pga5d_translator pga5d_gp_point_direction(pga5d_point a, pga5d_dir
     return r;
 }
 
-/* gp_point_rotor = gp(a, b)
+/* gp_point_rotor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 96 mul, 64 add, 8 neg
@@ -3246,7 +3246,7 @@ static inline pga5d_flector pga5d_gp_point_rotor(pga5d_point a, pga5d_rotor b)
     return r;
 }
 
-/* gp_point_translator = gp(a, b)
+/* gp_point_translator = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 11 mul, 5 add
@@ -3263,7 +3263,7 @@ static inline pga5d_point pga5d_gp_point_translator(pga5d_point a, pga5d_transla
     return r;
 }
 
-/* gp_point_motor = gp(a, b)
+/* gp_point_motor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 112 mul, 80 add, 8 neg
@@ -3306,7 +3306,7 @@ static inline pga5d_flector pga5d_gp_point_motor(pga5d_point a, pga5d_motor b)
     return r;
 }
 
-/* gp_direction_hyperplane = gp(a, b)
+/* gp_direction_hyperplane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 25 mul, 14 add, 3 neg
@@ -3349,7 +3349,7 @@ static inline pga5d_motor pga5d_gp_direction_hyperplane(pga5d_direction a, pga5d
     return r;
 }
 
-/* gp_direction_space = gp(a, b)
+/* gp_direction_space = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 50 mul, 35 add, 5 neg
@@ -3392,7 +3392,7 @@ static inline pga5d_flector pga5d_gp_direction_space(pga5d_direction a, pga5d_sp
     return r;
 }
 
-/* gp_direction_plane = gp(a, b)
+/* gp_direction_plane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 50 mul, 35 add, 1 neg
@@ -3435,7 +3435,7 @@ static inline pga5d_motor pga5d_gp_direction_plane(pga5d_direction a, pga5d_plan
     return r;
 }
 
-/* gp_direction_line = gp(a, b)
+/* gp_direction_line = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 25 mul, 14 add
@@ -3478,7 +3478,7 @@ static inline pga5d_flector pga5d_gp_direction_line(pga5d_direction a, pga5d_lin
     return r;
 }
 
-/* gp_direction_point = gp(a, b)
+/* gp_direction_point = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 5 mul, 2 neg
@@ -3495,7 +3495,7 @@ static inline pga5d_translator pga5d_gp_direction_point(pga5d_direction a, pga5d
     return r;
 }
 
-/* gp_direction_rotor = gp(a, b)
+/* gp_direction_rotor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 80 mul, 64 add
@@ -3538,7 +3538,7 @@ static inline pga5d_flector pga5d_gp_direction_rotor(pga5d_direction a, pga5d_ro
     return r;
 }
 
-/* gp_direction_translator = gp(a, b)
+/* gp_direction_translator = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 5 mul
@@ -3554,7 +3554,7 @@ static inline pga5d_direction pga5d_gp_direction_translator(pga5d_direction a, p
     return r;
 }
 
-/* gp_direction_motor = gp(a, b)
+/* gp_direction_motor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 80 mul, 64 add
@@ -3597,7 +3597,7 @@ static inline pga5d_flector pga5d_gp_direction_motor(pga5d_direction a, pga5d_mo
     return r;
 }
 
-/* gp_rotor_hyperplane = gp(a, b)
+/* gp_rotor_hyperplane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 96 mul, 64 add
@@ -3640,7 +3640,7 @@ static inline pga5d_flector pga5d_gp_rotor_hyperplane(pga5d_rotor a, pga5d_hyper
     return r;
 }
 
-/* gp_rotor_space = gp(a, b)
+/* gp_rotor_space = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 240 mul, 208 add, 1 neg
@@ -3683,7 +3683,7 @@ static inline pga5d_motor pga5d_gp_rotor_space(pga5d_rotor a, pga5d_space b)
     return r;
 }
 
-/* gp_rotor_plane = gp(a, b)
+/* gp_rotor_plane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 320 mul, 288 add, 2 neg
@@ -3726,7 +3726,7 @@ static inline pga5d_flector pga5d_gp_rotor_plane(pga5d_rotor a, pga5d_plane b)
     return r;
 }
 
-/* gp_rotor_line = gp(a, b)
+/* gp_rotor_line = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 240 mul, 208 add, 1 neg
@@ -3769,7 +3769,7 @@ static inline pga5d_motor pga5d_gp_rotor_line(pga5d_rotor a, pga5d_line b)
     return r;
 }
 
-/* gp_rotor_point = gp(a, b)
+/* gp_rotor_point = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 96 mul, 64 add, 8 neg
@@ -3812,7 +3812,7 @@ static inline pga5d_flector pga5d_gp_rotor_point(pga5d_rotor a, pga5d_point b)
     return r;
 }
 
-/* gp_rotor_direction = gp(a, b)
+/* gp_rotor_direction = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 80 mul, 64 add
@@ -3855,7 +3855,7 @@ static inline pga5d_flector pga5d_gp_rotor_direction(pga5d_rotor a, pga5d_direct
     return r;
 }
 
-/* gp_rotor_rotor = gp(a, b)
+/* gp_rotor_rotor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 256 mul, 240 add
@@ -3882,7 +3882,7 @@ static inline pga5d_rotor pga5d_gp_rotor_rotor(pga5d_rotor a, pga5d_rotor b)
     return r;
 }
 
-/* gp_rotor_translator = gp(a, b)
+/* gp_rotor_translator = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 96 mul, 64 add
@@ -3925,7 +3925,7 @@ static inline pga5d_motor pga5d_gp_rotor_translator(pga5d_rotor a, pga5d_transla
     return r;
 }
 
-/* gp_rotor_motor = gp(a, b)
+/* gp_rotor_motor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 512 mul, 480 add
@@ -3968,7 +3968,7 @@ static inline pga5d_motor pga5d_gp_rotor_motor(pga5d_rotor a, pga5d_motor b)
     return r;
 }
 
-/* gp_translator_hyperplane = gp(a, b)
+/* gp_translator_hyperplane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 31 mul, 15 add
@@ -4011,7 +4011,7 @@ static inline pga5d_flector pga5d_gp_translator_hyperplane(pga5d_translator a, p
     return r;
 }
 
-/* gp_translator_space = gp(a, b)
+/* gp_translator_space = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 65 mul, 40 add
@@ -4054,7 +4054,7 @@ static inline pga5d_motor pga5d_gp_translator_space(pga5d_translator a, pga5d_sp
     return r;
 }
 
-/* gp_translator_plane = gp(a, b)
+/* gp_translator_plane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 70 mul, 45 add
@@ -4097,7 +4097,7 @@ static inline pga5d_flector pga5d_gp_translator_plane(pga5d_translator a, pga5d_
     return r;
 }
 
-/* gp_translator_line = gp(a, b)
+/* gp_translator_line = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 40 mul, 24 add
@@ -4140,7 +4140,7 @@ static inline pga5d_motor pga5d_gp_translator_line(pga5d_translator a, pga5d_lin
     return r;
 }
 
-/* gp_translator_point = gp(a, b)
+/* gp_translator_point = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 11 mul, 5 add
@@ -4157,7 +4157,7 @@ static inline pga5d_point pga5d_gp_translator_point(pga5d_translator a, pga5d_po
     return r;
 }
 
-/* gp_translator_direction = gp(a, b)
+/* gp_translator_direction = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 5 mul
@@ -4173,7 +4173,7 @@ static inline pga5d_direction pga5d_gp_translator_direction(pga5d_translator a, 
     return r;
 }
 
-/* gp_translator_rotor = gp(a, b)
+/* gp_translator_rotor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 96 mul, 64 add
@@ -4216,7 +4216,7 @@ static inline pga5d_motor pga5d_gp_translator_rotor(pga5d_translator a, pga5d_ro
     return r;
 }
 
-/* gp_translator_translator = gp(a, b)
+/* gp_translator_translator = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 11 mul, 5 add
@@ -4233,7 +4233,7 @@ static inline pga5d_translator pga5d_gp_translator_translator(pga5d_translator a
     return r;
 }
 
-/* gp_translator_motor = gp(a, b)
+/* gp_translator_motor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 112 mul, 80 add
@@ -4276,7 +4276,7 @@ static inline pga5d_motor pga5d_gp_translator_motor(pga5d_translator a, pga5d_mo
     return r;
 }
 
-/* gp_motor_hyperplane = gp(a, b)
+/* gp_motor_hyperplane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 176 mul, 144 add
@@ -4319,7 +4319,7 @@ static inline pga5d_flector pga5d_gp_motor_hyperplane(pga5d_motor a, pga5d_hyper
     return r;
 }
 
-/* gp_motor_space = gp(a, b)
+/* gp_motor_space = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 400 mul, 368 add, 1 neg
@@ -4362,7 +4362,7 @@ static inline pga5d_motor pga5d_gp_motor_space(pga5d_motor a, pga5d_space b)
     return r;
 }
 
-/* gp_motor_plane = gp(a, b)
+/* gp_motor_plane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 480 mul, 448 add, 2 neg
@@ -4405,7 +4405,7 @@ static inline pga5d_flector pga5d_gp_motor_plane(pga5d_motor a, pga5d_plane b)
     return r;
 }
 
-/* gp_motor_line = gp(a, b)
+/* gp_motor_line = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 320 mul, 288 add
@@ -4448,7 +4448,7 @@ static inline pga5d_motor pga5d_gp_motor_line(pga5d_motor a, pga5d_line b)
     return r;
 }
 
-/* gp_motor_point = gp(a, b)
+/* gp_motor_point = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 112 mul, 80 add, 8 neg
@@ -4491,7 +4491,7 @@ static inline pga5d_flector pga5d_gp_motor_point(pga5d_motor a, pga5d_point b)
     return r;
 }
 
-/* gp_motor_direction = gp(a, b)
+/* gp_motor_direction = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 80 mul, 64 add
@@ -4534,7 +4534,7 @@ static inline pga5d_flector pga5d_gp_motor_direction(pga5d_motor a, pga5d_direct
     return r;
 }
 
-/* gp_motor_rotor = gp(a, b)
+/* gp_motor_rotor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 512 mul, 480 add
@@ -4577,7 +4577,7 @@ static inline pga5d_motor pga5d_gp_motor_rotor(pga5d_motor a, pga5d_rotor b)
     return r;
 }
 
-/* gp_motor_translator = gp(a, b)
+/* gp_motor_translator = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 112 mul, 80 add
@@ -4620,7 +4620,7 @@ static inline pga5d_motor pga5d_gp_motor_translator(pga5d_motor a, pga5d_transla
     return r;
 }
 
-/* gp_motor_motor = gp(a, b)
+/* gp_motor_motor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 768 mul, 736 add
@@ -4663,7 +4663,7 @@ static inline pga5d_motor pga5d_gp_motor_motor(pga5d_motor a, pga5d_motor b)
     return r;
 }
 
-/* wedge_hyperplane_hyperplane = wedge(a, b)
+/* wedge_hyperplane_hyperplane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 30 mul, 15 add
@@ -4689,7 +4689,7 @@ static inline pga5d_space pga5d_wedge_hyperplane_hyperplane(pga5d_hyperplane a, 
     return r;
 }
 
-/* wedge_hyperplane_space = wedge(a, b)
+/* wedge_hyperplane_space = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 60 mul, 40 add
@@ -4720,7 +4720,7 @@ static inline pga5d_plane pga5d_wedge_hyperplane_space(pga5d_hyperplane a, pga5d
     return r;
 }
 
-/* wedge_hyperplane_plane = wedge(a, b)
+/* wedge_hyperplane_plane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 60 mul, 45 add
@@ -4746,7 +4746,7 @@ static inline pga5d_line pga5d_wedge_hyperplane_plane(pga5d_hyperplane a, pga5d_
     return r;
 }
 
-/* wedge_hyperplane_line = wedge(a, b)
+/* wedge_hyperplane_line = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 30 mul, 24 add
@@ -4763,7 +4763,7 @@ static inline pga5d_point pga5d_wedge_hyperplane_line(pga5d_hyperplane a, pga5d_
     return r;
 }
 
-/* wedge_hyperplane_point = wedge(a, b)
+/* wedge_hyperplane_point = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 6 mul, 5 add
@@ -4775,7 +4775,7 @@ static inline pga5d_pseudoscalar pga5d_wedge_hyperplane_point(pga5d_hyperplane a
     return r;
 }
 
-/* wedge_hyperplane_direction = wedge(a, b)
+/* wedge_hyperplane_direction = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 5 mul, 4 add
@@ -4787,7 +4787,7 @@ static inline pga5d_pseudoscalar pga5d_wedge_hyperplane_direction(pga5d_hyperpla
     return r;
 }
 
-/* wedge_hyperplane_rotor = wedge(a, b)
+/* wedge_hyperplane_rotor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 56 mul, 24 add
@@ -4830,7 +4830,7 @@ static inline pga5d_flector pga5d_wedge_hyperplane_rotor(pga5d_hyperplane a, pga
     return r;
 }
 
-/* wedge_hyperplane_translator = wedge(a, b)
+/* wedge_hyperplane_translator = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 26 mul, 10 add
@@ -4873,7 +4873,7 @@ static inline pga5d_flector pga5d_wedge_hyperplane_translator(pga5d_hyperplane a
     return r;
 }
 
-/* wedge_hyperplane_motor = wedge(a, b)
+/* wedge_hyperplane_motor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 96 mul, 64 add
@@ -4916,7 +4916,7 @@ static inline pga5d_flector pga5d_wedge_hyperplane_motor(pga5d_hyperplane a, pga
     return r;
 }
 
-/* wedge_space_hyperplane = wedge(a, b)
+/* wedge_space_hyperplane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 60 mul, 40 add
@@ -4947,7 +4947,7 @@ static inline pga5d_plane pga5d_wedge_space_hyperplane(pga5d_space a, pga5d_hype
     return r;
 }
 
-/* wedge_space_space = wedge(a, b)
+/* wedge_space_space = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 90 mul, 75 add
@@ -4973,7 +4973,7 @@ static inline pga5d_line pga5d_wedge_space_space(pga5d_space a, pga5d_space b)
     return r;
 }
 
-/* wedge_space_plane = wedge(a, b)
+/* wedge_space_plane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 60 mul, 54 add
@@ -4990,7 +4990,7 @@ static inline pga5d_point pga5d_wedge_space_plane(pga5d_space a, pga5d_plane b)
     return r;
 }
 
-/* wedge_space_line = wedge(a, b)
+/* wedge_space_line = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 15 mul, 14 add
@@ -5002,7 +5002,7 @@ static inline pga5d_pseudoscalar pga5d_wedge_space_line(pga5d_space a, pga5d_lin
     return r;
 }
 
-/* wedge_space_rotor = wedge(a, b)
+/* wedge_space_rotor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 80 mul, 49 add
@@ -5045,7 +5045,7 @@ static inline pga5d_motor pga5d_wedge_space_rotor(pga5d_space a, pga5d_rotor b)
     return r;
 }
 
-/* wedge_space_translator = wedge(a, b)
+/* wedge_space_translator = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 45 mul, 20 add
@@ -5088,7 +5088,7 @@ static inline pga5d_motor pga5d_wedge_space_translator(pga5d_space a, pga5d_tran
     return r;
 }
 
-/* wedge_space_motor = wedge(a, b)
+/* wedge_space_motor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 120 mul, 89 add
@@ -5131,7 +5131,7 @@ static inline pga5d_motor pga5d_wedge_space_motor(pga5d_space a, pga5d_motor b)
     return r;
 }
 
-/* wedge_plane_hyperplane = wedge(a, b)
+/* wedge_plane_hyperplane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 60 mul, 45 add
@@ -5157,7 +5157,7 @@ static inline pga5d_line pga5d_wedge_plane_hyperplane(pga5d_plane a, pga5d_hyper
     return r;
 }
 
-/* wedge_plane_space = wedge(a, b)
+/* wedge_plane_space = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 60 mul, 54 add
@@ -5174,7 +5174,7 @@ static inline pga5d_point pga5d_wedge_plane_space(pga5d_plane a, pga5d_space b)
     return r;
 }
 
-/* wedge_plane_plane = wedge(a, b)
+/* wedge_plane_plane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 20 mul, 19 add
@@ -5186,7 +5186,7 @@ static inline pga5d_pseudoscalar pga5d_wedge_plane_plane(pga5d_plane a, pga5d_pl
     return r;
 }
 
-/* wedge_plane_rotor = wedge(a, b)
+/* wedge_plane_rotor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 60 mul, 34 add
@@ -5229,7 +5229,7 @@ static inline pga5d_flector pga5d_wedge_plane_rotor(pga5d_plane a, pga5d_rotor b
     return r;
 }
 
-/* wedge_plane_translator = wedge(a, b)
+/* wedge_plane_translator = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 40 mul, 15 add
@@ -5272,7 +5272,7 @@ static inline pga5d_flector pga5d_wedge_plane_translator(pga5d_plane a, pga5d_tr
     return r;
 }
 
-/* wedge_plane_motor = wedge(a, b)
+/* wedge_plane_motor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 80 mul, 54 add
@@ -5315,7 +5315,7 @@ static inline pga5d_flector pga5d_wedge_plane_motor(pga5d_plane a, pga5d_motor b
     return r;
 }
 
-/* wedge_line_hyperplane = wedge(a, b)
+/* wedge_line_hyperplane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 30 mul, 24 add
@@ -5332,7 +5332,7 @@ static inline pga5d_point pga5d_wedge_line_hyperplane(pga5d_line a, pga5d_hyperp
     return r;
 }
 
-/* wedge_line_space = wedge(a, b)
+/* wedge_line_space = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 15 mul, 14 add
@@ -5344,7 +5344,7 @@ static inline pga5d_pseudoscalar pga5d_wedge_line_space(pga5d_line a, pga5d_spac
     return r;
 }
 
-/* wedge_line_rotor = wedge(a, b)
+/* wedge_line_rotor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 25 mul, 9 add
@@ -5387,7 +5387,7 @@ static inline pga5d_motor pga5d_wedge_line_rotor(pga5d_line a, pga5d_rotor b)
     return r;
 }
 
-/* wedge_line_translator = wedge(a, b)
+/* wedge_line_translator = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 20 mul, 4 add
@@ -5430,7 +5430,7 @@ static inline pga5d_motor pga5d_wedge_line_translator(pga5d_line a, pga5d_transl
     return r;
 }
 
-/* wedge_line_motor = wedge(a, b)
+/* wedge_line_motor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 30 mul, 14 add
@@ -5473,7 +5473,7 @@ static inline pga5d_motor pga5d_wedge_line_motor(pga5d_line a, pga5d_motor b)
     return r;
 }
 
-/* wedge_point_hyperplane = wedge(a, b)
+/* wedge_point_hyperplane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 6 mul, 5 add
@@ -5485,7 +5485,7 @@ static inline pga5d_pseudoscalar pga5d_wedge_point_hyperplane(pga5d_point a, pga
     return r;
 }
 
-/* wedge_point_rotor = wedge(a, b)
+/* wedge_point_rotor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 6 mul
@@ -5502,7 +5502,7 @@ static inline pga5d_point pga5d_wedge_point_rotor(pga5d_point a, pga5d_rotor b)
     return r;
 }
 
-/* wedge_point_translator = wedge(a, b)
+/* wedge_point_translator = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 6 mul
@@ -5519,7 +5519,7 @@ static inline pga5d_point pga5d_wedge_point_translator(pga5d_point a, pga5d_tran
     return r;
 }
 
-/* wedge_point_motor = wedge(a, b)
+/* wedge_point_motor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 6 mul
@@ -5536,7 +5536,7 @@ static inline pga5d_point pga5d_wedge_point_motor(pga5d_point a, pga5d_motor b)
     return r;
 }
 
-/* wedge_direction_hyperplane = wedge(a, b)
+/* wedge_direction_hyperplane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 5 mul, 4 add
@@ -5548,7 +5548,7 @@ static inline pga5d_pseudoscalar pga5d_wedge_direction_hyperplane(pga5d_directio
     return r;
 }
 
-/* wedge_direction_rotor = wedge(a, b)
+/* wedge_direction_rotor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 5 mul
@@ -5564,7 +5564,7 @@ static inline pga5d_direction pga5d_wedge_direction_rotor(pga5d_direction a, pga
     return r;
 }
 
-/* wedge_direction_translator = wedge(a, b)
+/* wedge_direction_translator = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 5 mul
@@ -5580,7 +5580,7 @@ static inline pga5d_direction pga5d_wedge_direction_translator(pga5d_direction a
     return r;
 }
 
-/* wedge_direction_motor = wedge(a, b)
+/* wedge_direction_motor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 5 mul
@@ -5596,7 +5596,7 @@ static inline pga5d_direction pga5d_wedge_direction_motor(pga5d_direction a, pga
     return r;
 }
 
-/* wedge_rotor_hyperplane = wedge(a, b)
+/* wedge_rotor_hyperplane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 56 mul, 24 add
@@ -5639,7 +5639,7 @@ static inline pga5d_flector pga5d_wedge_rotor_hyperplane(pga5d_rotor a, pga5d_hy
     return r;
 }
 
-/* wedge_rotor_space = wedge(a, b)
+/* wedge_rotor_space = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 80 mul, 49 add
@@ -5682,7 +5682,7 @@ static inline pga5d_motor pga5d_wedge_rotor_space(pga5d_rotor a, pga5d_space b)
     return r;
 }
 
-/* wedge_rotor_plane = wedge(a, b)
+/* wedge_rotor_plane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 60 mul, 34 add
@@ -5725,7 +5725,7 @@ static inline pga5d_flector pga5d_wedge_rotor_plane(pga5d_rotor a, pga5d_plane b
     return r;
 }
 
-/* wedge_rotor_line = wedge(a, b)
+/* wedge_rotor_line = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 25 mul, 9 add
@@ -5768,7 +5768,7 @@ static inline pga5d_motor pga5d_wedge_rotor_line(pga5d_rotor a, pga5d_line b)
     return r;
 }
 
-/* wedge_rotor_point = wedge(a, b)
+/* wedge_rotor_point = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 6 mul
@@ -5785,7 +5785,7 @@ static inline pga5d_point pga5d_wedge_rotor_point(pga5d_rotor a, pga5d_point b)
     return r;
 }
 
-/* wedge_rotor_direction = wedge(a, b)
+/* wedge_rotor_direction = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 5 mul
@@ -5801,7 +5801,7 @@ static inline pga5d_direction pga5d_wedge_rotor_direction(pga5d_rotor a, pga5d_d
     return r;
 }
 
-/* wedge_rotor_rotor = wedge(a, b)
+/* wedge_rotor_rotor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 61 mul, 45 add
@@ -5828,7 +5828,7 @@ static inline pga5d_rotor pga5d_wedge_rotor_rotor(pga5d_rotor a, pga5d_rotor b)
     return r;
 }
 
-/* wedge_rotor_translator = wedge(a, b)
+/* wedge_rotor_translator = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 56 mul, 24 add
@@ -5871,7 +5871,7 @@ static inline pga5d_motor pga5d_wedge_rotor_translator(pga5d_rotor a, pga5d_tran
     return r;
 }
 
-/* wedge_rotor_motor = wedge(a, b)
+/* wedge_rotor_motor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 122 mul, 90 add
@@ -5914,7 +5914,7 @@ static inline pga5d_motor pga5d_wedge_rotor_motor(pga5d_rotor a, pga5d_motor b)
     return r;
 }
 
-/* wedge_translator_hyperplane = wedge(a, b)
+/* wedge_translator_hyperplane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 26 mul, 10 add
@@ -5957,7 +5957,7 @@ static inline pga5d_flector pga5d_wedge_translator_hyperplane(pga5d_translator a
     return r;
 }
 
-/* wedge_translator_space = wedge(a, b)
+/* wedge_translator_space = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 45 mul, 20 add
@@ -6000,7 +6000,7 @@ static inline pga5d_motor pga5d_wedge_translator_space(pga5d_translator a, pga5d
     return r;
 }
 
-/* wedge_translator_plane = wedge(a, b)
+/* wedge_translator_plane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 40 mul, 15 add
@@ -6043,7 +6043,7 @@ static inline pga5d_flector pga5d_wedge_translator_plane(pga5d_translator a, pga
     return r;
 }
 
-/* wedge_translator_line = wedge(a, b)
+/* wedge_translator_line = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 20 mul, 4 add
@@ -6086,7 +6086,7 @@ static inline pga5d_motor pga5d_wedge_translator_line(pga5d_translator a, pga5d_
     return r;
 }
 
-/* wedge_translator_point = wedge(a, b)
+/* wedge_translator_point = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 6 mul
@@ -6103,7 +6103,7 @@ static inline pga5d_point pga5d_wedge_translator_point(pga5d_translator a, pga5d
     return r;
 }
 
-/* wedge_translator_direction = wedge(a, b)
+/* wedge_translator_direction = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 5 mul
@@ -6119,7 +6119,7 @@ static inline pga5d_direction pga5d_wedge_translator_direction(pga5d_translator 
     return r;
 }
 
-/* wedge_translator_rotor = wedge(a, b)
+/* wedge_translator_rotor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 56 mul, 24 add
@@ -6162,7 +6162,7 @@ static inline pga5d_motor pga5d_wedge_translator_rotor(pga5d_translator a, pga5d
     return r;
 }
 
-/* wedge_translator_translator = wedge(a, b)
+/* wedge_translator_translator = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 11 mul, 5 add
@@ -6179,7 +6179,7 @@ static inline pga5d_translator pga5d_wedge_translator_translator(pga5d_translato
     return r;
 }
 
-/* wedge_translator_motor = wedge(a, b)
+/* wedge_translator_motor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 72 mul, 40 add
@@ -6222,7 +6222,7 @@ static inline pga5d_motor pga5d_wedge_translator_motor(pga5d_translator a, pga5d
     return r;
 }
 
-/* wedge_motor_hyperplane = wedge(a, b)
+/* wedge_motor_hyperplane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 96 mul, 64 add
@@ -6265,7 +6265,7 @@ static inline pga5d_flector pga5d_wedge_motor_hyperplane(pga5d_motor a, pga5d_hy
     return r;
 }
 
-/* wedge_motor_space = wedge(a, b)
+/* wedge_motor_space = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 120 mul, 89 add
@@ -6308,7 +6308,7 @@ static inline pga5d_motor pga5d_wedge_motor_space(pga5d_motor a, pga5d_space b)
     return r;
 }
 
-/* wedge_motor_plane = wedge(a, b)
+/* wedge_motor_plane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 80 mul, 54 add
@@ -6351,7 +6351,7 @@ static inline pga5d_flector pga5d_wedge_motor_plane(pga5d_motor a, pga5d_plane b
     return r;
 }
 
-/* wedge_motor_line = wedge(a, b)
+/* wedge_motor_line = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 30 mul, 14 add
@@ -6394,7 +6394,7 @@ static inline pga5d_motor pga5d_wedge_motor_line(pga5d_motor a, pga5d_line b)
     return r;
 }
 
-/* wedge_motor_point = wedge(a, b)
+/* wedge_motor_point = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 6 mul
@@ -6411,7 +6411,7 @@ static inline pga5d_point pga5d_wedge_motor_point(pga5d_motor a, pga5d_point b)
     return r;
 }
 
-/* wedge_motor_direction = wedge(a, b)
+/* wedge_motor_direction = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 5 mul
@@ -6427,7 +6427,7 @@ static inline pga5d_direction pga5d_wedge_motor_direction(pga5d_motor a, pga5d_d
     return r;
 }
 
-/* wedge_motor_rotor = wedge(a, b)
+/* wedge_motor_rotor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 122 mul, 90 add
@@ -6470,7 +6470,7 @@ static inline pga5d_motor pga5d_wedge_motor_rotor(pga5d_motor a, pga5d_rotor b)
     return r;
 }
 
-/* wedge_motor_translator = wedge(a, b)
+/* wedge_motor_translator = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 72 mul, 40 add
@@ -6513,7 +6513,7 @@ static inline pga5d_motor pga5d_wedge_motor_translator(pga5d_motor a, pga5d_tran
     return r;
 }
 
-/* wedge_motor_motor = wedge(a, b)
+/* wedge_motor_motor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 183 mul, 151 add
@@ -6556,7 +6556,7 @@ static inline pga5d_motor pga5d_wedge_motor_motor(pga5d_motor a, pga5d_motor b)
     return r;
 }
 
-/* join_hyperplane_point = join(a, b)
+/* join_hyperplane_point = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 6 mul, 5 add
@@ -6566,7 +6566,7 @@ static inline double pga5d_join_hyperplane_point(pga5d_hyperplane a, pga5d_point
     return a.e4 * b.e01235 + a.e2 * b.e01345 + a.e0 * b.e12345 - a.e5 * b.e01234 - a.e3 * b.e01245 - a.e1 * b.e02345;
 }
 
-/* join_hyperplane_direction = join(a, b)
+/* join_hyperplane_direction = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 5 mul, 4 add
@@ -6576,7 +6576,7 @@ static inline double pga5d_join_hyperplane_direction(pga5d_hyperplane a, pga5d_d
     return a.e4 * b.e01235 + a.e2 * b.e01345 - a.e5 * b.e01234 - a.e3 * b.e01245 - a.e1 * b.e02345;
 }
 
-/* join_hyperplane_motor = join(a, b)
+/* join_hyperplane_motor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 6 mul
@@ -6593,7 +6593,7 @@ static inline pga5d_hyperplane pga5d_join_hyperplane_motor(pga5d_hyperplane a, p
     return r;
 }
 
-/* join_space_line = join(a, b)
+/* join_space_line = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 15 mul, 14 add
@@ -6603,7 +6603,7 @@ static inline double pga5d_join_space_line(pga5d_space a, pga5d_line b)
     return a.e45 * b.e0123 + a.e34 * b.e0125 + a.e25 * b.e0134 + a.e23 * b.e0145 + a.e14 * b.e0235 + a.e12 * b.e0345 + a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 - a.e35 * b.e0124 - a.e24 * b.e0135 - a.e15 * b.e0234 - a.e13 * b.e0245 - a.e04 * b.e1235 - a.e02 * b.e1345;
 }
 
-/* join_space_point = join(a, b)
+/* join_space_point = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 30 mul, 24 add
@@ -6620,7 +6620,7 @@ static inline pga5d_hyperplane pga5d_join_space_point(pga5d_space a, pga5d_point
     return r;
 }
 
-/* join_space_direction = join(a, b)
+/* join_space_direction = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 25 mul, 19 add
@@ -6637,7 +6637,7 @@ static inline pga5d_hyperplane pga5d_join_space_direction(pga5d_space a, pga5d_d
     return r;
 }
 
-/* join_space_rotor = join(a, b)
+/* join_space_rotor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 5 mul, 4 add
@@ -6647,7 +6647,7 @@ static inline double pga5d_join_space_rotor(pga5d_space a, pga5d_rotor b)
     return a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 - a.e04 * b.e1235 - a.e02 * b.e1345;
 }
 
-/* join_space_motor = join(a, b)
+/* join_space_motor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 30 mul, 14 add
@@ -6690,7 +6690,7 @@ static inline pga5d_motor pga5d_join_space_motor(pga5d_space a, pga5d_motor b)
     return r;
 }
 
-/* join_plane_plane = join(a, b)
+/* join_plane_plane = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 20 mul, 19 add
@@ -6700,7 +6700,7 @@ static inline double pga5d_join_plane_plane(pga5d_plane a, pga5d_plane b)
     return a.e245 * b.e013 + a.e234 * b.e015 + a.e135 * b.e024 + a.e124 * b.e035 + a.e045 * b.e123 + a.e034 * b.e125 + a.e025 * b.e134 + a.e023 * b.e145 + a.e014 * b.e235 + a.e012 * b.e345 - a.e345 * b.e012 - a.e235 * b.e014 - a.e145 * b.e023 - a.e134 * b.e025 - a.e125 * b.e034 - a.e123 * b.e045 - a.e035 * b.e124 - a.e024 * b.e135 - a.e015 * b.e234 - a.e013 * b.e245;
 }
 
-/* join_plane_line = join(a, b)
+/* join_plane_line = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 60 mul, 54 add
@@ -6717,7 +6717,7 @@ static inline pga5d_hyperplane pga5d_join_plane_line(pga5d_plane a, pga5d_line b
     return r;
 }
 
-/* join_plane_point = join(a, b)
+/* join_plane_point = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 60 mul, 45 add
@@ -6743,7 +6743,7 @@ static inline pga5d_space pga5d_join_plane_point(pga5d_plane a, pga5d_point b)
     return r;
 }
 
-/* join_plane_direction = join(a, b)
+/* join_plane_direction = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 50 mul, 35 add
@@ -6769,7 +6769,7 @@ static inline pga5d_space pga5d_join_plane_direction(pga5d_plane a, pga5d_direct
     return r;
 }
 
-/* join_plane_rotor = join(a, b)
+/* join_plane_rotor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 20 mul, 15 add
@@ -6786,7 +6786,7 @@ static inline pga5d_hyperplane pga5d_join_plane_rotor(pga5d_plane a, pga5d_rotor
     return r;
 }
 
-/* join_plane_motor = join(a, b)
+/* join_plane_motor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 80 mul, 54 add
@@ -6829,7 +6829,7 @@ static inline pga5d_flector pga5d_join_plane_motor(pga5d_plane a, pga5d_motor b)
     return r;
 }
 
-/* join_line_space = join(a, b)
+/* join_line_space = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 15 mul, 14 add
@@ -6839,7 +6839,7 @@ static inline double pga5d_join_line_space(pga5d_line a, pga5d_space b)
     return a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 + a.e0345 * b.e12 + a.e0235 * b.e14 + a.e0145 * b.e23 + a.e0134 * b.e25 + a.e0125 * b.e34 + a.e0123 * b.e45 - a.e1345 * b.e02 - a.e1235 * b.e04 - a.e0245 * b.e13 - a.e0234 * b.e15 - a.e0135 * b.e24 - a.e0124 * b.e35;
 }
 
-/* join_line_plane = join(a, b)
+/* join_line_plane = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 60 mul, 54 add
@@ -6856,7 +6856,7 @@ static inline pga5d_hyperplane pga5d_join_line_plane(pga5d_line a, pga5d_plane b
     return r;
 }
 
-/* join_line_line = join(a, b)
+/* join_line_line = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 90 mul, 75 add
@@ -6882,7 +6882,7 @@ static inline pga5d_space pga5d_join_line_line(pga5d_line a, pga5d_line b)
     return r;
 }
 
-/* join_line_point = join(a, b)
+/* join_line_point = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 60 mul, 40 add
@@ -6913,7 +6913,7 @@ static inline pga5d_plane pga5d_join_line_point(pga5d_line a, pga5d_point b)
     return r;
 }
 
-/* join_line_direction = join(a, b)
+/* join_line_direction = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 50 mul, 30 add
@@ -6944,7 +6944,7 @@ static inline pga5d_plane pga5d_join_line_direction(pga5d_line a, pga5d_directio
     return r;
 }
 
-/* join_line_rotor = join(a, b)
+/* join_line_rotor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 40 mul, 29 add
@@ -6971,7 +6971,7 @@ static inline pga5d_rotor pga5d_join_line_rotor(pga5d_line a, pga5d_rotor b)
     return r;
 }
 
-/* join_line_translator = join(a, b)
+/* join_line_translator = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 5 mul, 4 add
@@ -6981,7 +6981,7 @@ static inline double pga5d_join_line_translator(pga5d_line a, pga5d_translator b
     return a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 - a.e1345 * b.e02 - a.e1235 * b.e04;
 }
 
-/* join_line_motor = join(a, b)
+/* join_line_motor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 120 mul, 89 add
@@ -7024,7 +7024,7 @@ static inline pga5d_motor pga5d_join_line_motor(pga5d_line a, pga5d_motor b)
     return r;
 }
 
-/* join_point_hyperplane = join(a, b)
+/* join_point_hyperplane = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 6 mul, 5 add
@@ -7034,7 +7034,7 @@ static inline double pga5d_join_point_hyperplane(pga5d_point a, pga5d_hyperplane
     return a.e02345 * b.e1 + a.e01245 * b.e3 + a.e01234 * b.e5 - a.e12345 * b.e0 - a.e01345 * b.e2 - a.e01235 * b.e4;
 }
 
-/* join_point_space = join(a, b)
+/* join_point_space = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 30 mul, 24 add
@@ -7051,7 +7051,7 @@ static inline pga5d_hyperplane pga5d_join_point_space(pga5d_point a, pga5d_space
     return r;
 }
 
-/* join_point_plane = join(a, b)
+/* join_point_plane = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 60 mul, 45 add
@@ -7077,7 +7077,7 @@ static inline pga5d_space pga5d_join_point_plane(pga5d_point a, pga5d_plane b)
     return r;
 }
 
-/* join_point_line = join(a, b)
+/* join_point_line = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 60 mul, 40 add
@@ -7108,7 +7108,7 @@ static inline pga5d_plane pga5d_join_point_line(pga5d_point a, pga5d_line b)
     return r;
 }
 
-/* join_point_point = join(a, b)
+/* join_point_point = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 30 mul, 15 add
@@ -7134,7 +7134,7 @@ static inline pga5d_line pga5d_join_point_point(pga5d_point a, pga5d_point b)
     return r;
 }
 
-/* join_point_direction = join(a, b)
+/* join_point_direction = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 25 mul, 10 add, 5 neg
@@ -7160,7 +7160,7 @@ static inline pga5d_line pga5d_join_point_direction(pga5d_point a, pga5d_directi
     return r;
 }
 
-/* join_point_rotor = join(a, b)
+/* join_point_rotor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 40 mul, 25 add
@@ -7203,7 +7203,7 @@ static inline pga5d_flector pga5d_join_point_rotor(pga5d_point a, pga5d_rotor b)
     return r;
 }
 
-/* join_point_translator = join(a, b)
+/* join_point_translator = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 10 mul, 4 add
@@ -7220,7 +7220,7 @@ static inline pga5d_hyperplane pga5d_join_point_translator(pga5d_point a, pga5d_
     return r;
 }
 
-/* join_point_motor = join(a, b)
+/* join_point_motor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 96 mul, 64 add
@@ -7263,7 +7263,7 @@ static inline pga5d_flector pga5d_join_point_motor(pga5d_point a, pga5d_motor b)
     return r;
 }
 
-/* join_direction_hyperplane = join(a, b)
+/* join_direction_hyperplane = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 5 mul, 4 add
@@ -7273,7 +7273,7 @@ static inline double pga5d_join_direction_hyperplane(pga5d_direction a, pga5d_hy
     return a.e02345 * b.e1 + a.e01245 * b.e3 + a.e01234 * b.e5 - a.e01345 * b.e2 - a.e01235 * b.e4;
 }
 
-/* join_direction_space = join(a, b)
+/* join_direction_space = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 25 mul, 19 add
@@ -7290,7 +7290,7 @@ static inline pga5d_hyperplane pga5d_join_direction_space(pga5d_direction a, pga
     return r;
 }
 
-/* join_direction_plane = join(a, b)
+/* join_direction_plane = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 50 mul, 35 add
@@ -7316,7 +7316,7 @@ static inline pga5d_space pga5d_join_direction_plane(pga5d_direction a, pga5d_pl
     return r;
 }
 
-/* join_direction_line = join(a, b)
+/* join_direction_line = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 50 mul, 30 add
@@ -7347,7 +7347,7 @@ static inline pga5d_plane pga5d_join_direction_line(pga5d_direction a, pga5d_lin
     return r;
 }
 
-/* join_direction_point = join(a, b)
+/* join_direction_point = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 25 mul, 10 add
@@ -7373,7 +7373,7 @@ static inline pga5d_line pga5d_join_direction_point(pga5d_direction a, pga5d_poi
     return r;
 }
 
-/* join_direction_direction = join(a, b)
+/* join_direction_direction = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 20 mul, 10 add
@@ -7399,7 +7399,7 @@ static inline pga5d_line pga5d_join_direction_direction(pga5d_direction a, pga5d
     return r;
 }
 
-/* join_direction_rotor = join(a, b)
+/* join_direction_rotor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 40 mul, 25 add
@@ -7442,7 +7442,7 @@ static inline pga5d_flector pga5d_join_direction_rotor(pga5d_direction a, pga5d_
     return r;
 }
 
-/* join_direction_translator = join(a, b)
+/* join_direction_translator = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 5 mul, 4 add
@@ -7459,7 +7459,7 @@ static inline pga5d_hyperplane pga5d_join_direction_translator(pga5d_direction a
     return r;
 }
 
-/* join_direction_motor = join(a, b)
+/* join_direction_motor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 80 mul, 49 add
@@ -7502,7 +7502,7 @@ static inline pga5d_flector pga5d_join_direction_motor(pga5d_direction a, pga5d_
     return r;
 }
 
-/* join_rotor_space = join(a, b)
+/* join_rotor_space = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 5 mul, 4 add
@@ -7512,7 +7512,7 @@ static inline double pga5d_join_rotor_space(pga5d_rotor a, pga5d_space b)
     return a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 - a.e1345 * b.e02 - a.e1235 * b.e04;
 }
 
-/* join_rotor_plane = join(a, b)
+/* join_rotor_plane = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 20 mul, 15 add
@@ -7529,7 +7529,7 @@ static inline pga5d_hyperplane pga5d_join_rotor_plane(pga5d_rotor a, pga5d_plane
     return r;
 }
 
-/* join_rotor_line = join(a, b)
+/* join_rotor_line = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 40 mul, 29 add
@@ -7556,7 +7556,7 @@ static inline pga5d_rotor pga5d_join_rotor_line(pga5d_rotor a, pga5d_line b)
     return r;
 }
 
-/* join_rotor_point = join(a, b)
+/* join_rotor_point = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 40 mul, 25 add
@@ -7599,7 +7599,7 @@ static inline pga5d_flector pga5d_join_rotor_point(pga5d_rotor a, pga5d_point b)
     return r;
 }
 
-/* join_rotor_direction = join(a, b)
+/* join_rotor_direction = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 40 mul, 25 add
@@ -7642,7 +7642,7 @@ static inline pga5d_flector pga5d_join_rotor_direction(pga5d_rotor a, pga5d_dire
     return r;
 }
 
-/* join_rotor_translator = join(a, b)
+/* join_rotor_translator = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 5 mul, 4 add
@@ -7652,7 +7652,7 @@ static inline double pga5d_join_rotor_translator(pga5d_rotor a, pga5d_translator
     return a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 - a.e1345 * b.e02 - a.e1235 * b.e04;
 }
 
-/* join_rotor_motor = join(a, b)
+/* join_rotor_motor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 61 mul, 45 add
@@ -7679,7 +7679,7 @@ static inline pga5d_rotor pga5d_join_rotor_motor(pga5d_rotor a, pga5d_motor b)
     return r;
 }
 
-/* join_translator_line = join(a, b)
+/* join_translator_line = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 5 mul, 4 add
@@ -7689,7 +7689,7 @@ static inline double pga5d_join_translator_line(pga5d_translator a, pga5d_line b
     return a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 - a.e04 * b.e1235 - a.e02 * b.e1345;
 }
 
-/* join_translator_point = join(a, b)
+/* join_translator_point = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 10 mul, 4 add
@@ -7706,7 +7706,7 @@ static inline pga5d_hyperplane pga5d_join_translator_point(pga5d_translator a, p
     return r;
 }
 
-/* join_translator_direction = join(a, b)
+/* join_translator_direction = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 5 mul, 4 add
@@ -7723,7 +7723,7 @@ static inline pga5d_hyperplane pga5d_join_translator_direction(pga5d_translator 
     return r;
 }
 
-/* join_translator_rotor = join(a, b)
+/* join_translator_rotor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 5 mul, 4 add
@@ -7733,7 +7733,7 @@ static inline double pga5d_join_translator_rotor(pga5d_translator a, pga5d_rotor
     return a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 - a.e04 * b.e1235 - a.e02 * b.e1345;
 }
 
-/* join_translator_motor = join(a, b)
+/* join_translator_motor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 11 mul, 5 add
@@ -7750,7 +7750,7 @@ static inline pga5d_translator pga5d_join_translator_motor(pga5d_translator a, p
     return r;
 }
 
-/* join_motor_hyperplane = join(a, b)
+/* join_motor_hyperplane = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 6 mul
@@ -7767,7 +7767,7 @@ static inline pga5d_hyperplane pga5d_join_motor_hyperplane(pga5d_motor a, pga5d_
     return r;
 }
 
-/* join_motor_space = join(a, b)
+/* join_motor_space = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 30 mul, 14 add
@@ -7810,7 +7810,7 @@ static inline pga5d_motor pga5d_join_motor_space(pga5d_motor a, pga5d_space b)
     return r;
 }
 
-/* join_motor_plane = join(a, b)
+/* join_motor_plane = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 80 mul, 54 add
@@ -7853,7 +7853,7 @@ static inline pga5d_flector pga5d_join_motor_plane(pga5d_motor a, pga5d_plane b)
     return r;
 }
 
-/* join_motor_line = join(a, b)
+/* join_motor_line = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 120 mul, 89 add
@@ -7896,7 +7896,7 @@ static inline pga5d_motor pga5d_join_motor_line(pga5d_motor a, pga5d_line b)
     return r;
 }
 
-/* join_motor_point = join(a, b)
+/* join_motor_point = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 96 mul, 64 add
@@ -7939,7 +7939,7 @@ static inline pga5d_flector pga5d_join_motor_point(pga5d_motor a, pga5d_point b)
     return r;
 }
 
-/* join_motor_direction = join(a, b)
+/* join_motor_direction = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 80 mul, 49 add
@@ -7982,7 +7982,7 @@ static inline pga5d_flector pga5d_join_motor_direction(pga5d_motor a, pga5d_dire
     return r;
 }
 
-/* join_motor_rotor = join(a, b)
+/* join_motor_rotor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 61 mul, 45 add
@@ -8009,7 +8009,7 @@ static inline pga5d_rotor pga5d_join_motor_rotor(pga5d_motor a, pga5d_rotor b)
     return r;
 }
 
-/* join_motor_translator = join(a, b)
+/* join_motor_translator = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 11 mul, 5 add
@@ -8026,7 +8026,7 @@ static inline pga5d_translator pga5d_join_motor_translator(pga5d_motor a, pga5d_
     return r;
 }
 
-/* join_motor_motor = join(a, b)
+/* join_motor_motor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 183 mul, 151 add
@@ -8069,7 +8069,7 @@ static inline pga5d_motor pga5d_join_motor_motor(pga5d_motor a, pga5d_motor b)
     return r;
 }
 
-/* lc_hyperplane_hyperplane = lc(a, b)
+/* lc_hyperplane_hyperplane = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 5 mul, 4 add
@@ -8079,7 +8079,7 @@ static inline double pga5d_lc_hyperplane_hyperplane(pga5d_hyperplane a, pga5d_hy
     return a.e1 * b.e1 + a.e2 * b.e2 + a.e3 * b.e3 + a.e4 * b.e4 + a.e5 * b.e5;
 }
 
-/* lc_hyperplane_space = lc(a, b)
+/* lc_hyperplane_space = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 25 mul, 19 add, 2 neg
@@ -8096,7 +8096,7 @@ static inline pga5d_hyperplane pga5d_lc_hyperplane_space(pga5d_hyperplane a, pga
     return r;
 }
 
-/* lc_hyperplane_plane = lc(a, b)
+/* lc_hyperplane_plane = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 50 mul, 35 add, 2 neg
@@ -8122,7 +8122,7 @@ static inline pga5d_space pga5d_lc_hyperplane_plane(pga5d_hyperplane a, pga5d_pl
     return r;
 }
 
-/* lc_hyperplane_line = lc(a, b)
+/* lc_hyperplane_line = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 50 mul, 30 add, 7 neg
@@ -8153,7 +8153,7 @@ static inline pga5d_plane pga5d_lc_hyperplane_line(pga5d_hyperplane a, pga5d_lin
     return r;
 }
 
-/* lc_hyperplane_point = lc(a, b)
+/* lc_hyperplane_point = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 25 mul, 10 add, 5 neg
@@ -8179,7 +8179,7 @@ static inline pga5d_line pga5d_lc_hyperplane_point(pga5d_hyperplane a, pga5d_poi
     return r;
 }
 
-/* lc_hyperplane_direction = lc(a, b)
+/* lc_hyperplane_direction = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 20 mul, 10 add, 3 neg
@@ -8205,7 +8205,7 @@ static inline pga5d_line pga5d_lc_hyperplane_direction(pga5d_hyperplane a, pga5d
     return r;
 }
 
-/* lc_hyperplane_rotor = lc(a, b)
+/* lc_hyperplane_rotor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 40 mul, 25 add, 4 neg
@@ -8248,7 +8248,7 @@ static inline pga5d_flector pga5d_lc_hyperplane_rotor(pga5d_hyperplane a, pga5d_
     return r;
 }
 
-/* lc_hyperplane_translator = lc(a, b)
+/* lc_hyperplane_translator = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 5 mul, 4 add, 1 neg
@@ -8265,7 +8265,7 @@ static inline pga5d_hyperplane pga5d_lc_hyperplane_translator(pga5d_hyperplane a
     return r;
 }
 
-/* lc_hyperplane_motor = lc(a, b)
+/* lc_hyperplane_motor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 80 mul, 49 add, 12 neg
@@ -8308,7 +8308,7 @@ static inline pga5d_flector pga5d_lc_hyperplane_motor(pga5d_hyperplane a, pga5d_
     return r;
 }
 
-/* lc_space_space = lc(a, b)
+/* lc_space_space = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 10 mul, 9 add, 1 neg
@@ -8318,7 +8318,7 @@ static inline double pga5d_lc_space_space(pga5d_space a, pga5d_space b)
     return -(a.e12 * b.e12 + a.e13 * b.e13 + a.e14 * b.e14 + a.e15 * b.e15 + a.e23 * b.e23 + a.e24 * b.e24 + a.e25 * b.e25 + a.e34 * b.e34 + a.e35 * b.e35 + a.e45 * b.e45);
 }
 
-/* lc_space_plane = lc(a, b)
+/* lc_space_plane = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 40 mul, 34 add, 3 neg
@@ -8335,7 +8335,7 @@ static inline pga5d_hyperplane pga5d_lc_space_plane(pga5d_space a, pga5d_plane b
     return r;
 }
 
-/* lc_space_line = lc(a, b)
+/* lc_space_line = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 60 mul, 45 add, 7 neg
@@ -8361,7 +8361,7 @@ static inline pga5d_space pga5d_lc_space_line(pga5d_space a, pga5d_line b)
     return r;
 }
 
-/* lc_space_point = lc(a, b)
+/* lc_space_point = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 40 mul, 20 add, 11 neg
@@ -8392,7 +8392,7 @@ static inline pga5d_plane pga5d_lc_space_point(pga5d_space a, pga5d_point b)
     return r;
 }
 
-/* lc_space_direction = lc(a, b)
+/* lc_space_direction = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 30 mul, 20 add, 5 neg
@@ -8423,7 +8423,7 @@ static inline pga5d_plane pga5d_lc_space_direction(pga5d_space a, pga5d_directio
     return r;
 }
 
-/* lc_space_rotor = lc(a, b)
+/* lc_space_rotor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 40 mul, 29 add, 6 neg
@@ -8450,7 +8450,7 @@ static inline pga5d_rotor pga5d_lc_space_rotor(pga5d_space a, pga5d_rotor b)
     return r;
 }
 
-/* lc_space_motor = lc(a, b)
+/* lc_space_motor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 80 mul, 54 add, 14 neg
@@ -8493,7 +8493,7 @@ static inline pga5d_motor pga5d_lc_space_motor(pga5d_space a, pga5d_motor b)
     return r;
 }
 
-/* lc_plane_plane = lc(a, b)
+/* lc_plane_plane = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 10 mul, 9 add, 1 neg
@@ -8503,7 +8503,7 @@ static inline double pga5d_lc_plane_plane(pga5d_plane a, pga5d_plane b)
     return -(a.e123 * b.e123 + a.e124 * b.e124 + a.e125 * b.e125 + a.e134 * b.e134 + a.e135 * b.e135 + a.e145 * b.e145 + a.e234 * b.e234 + a.e235 * b.e235 + a.e245 * b.e245 + a.e345 * b.e345);
 }
 
-/* lc_plane_line = lc(a, b)
+/* lc_plane_line = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 30 mul, 24 add, 1 neg
@@ -8520,7 +8520,7 @@ static inline pga5d_hyperplane pga5d_lc_plane_line(pga5d_plane a, pga5d_line b)
     return r;
 }
 
-/* lc_plane_point = lc(a, b)
+/* lc_plane_point = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 30 mul, 15 add, 7 neg
@@ -8546,7 +8546,7 @@ static inline pga5d_space pga5d_lc_plane_point(pga5d_plane a, pga5d_point b)
     return r;
 }
 
-/* lc_plane_direction = lc(a, b)
+/* lc_plane_direction = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 20 mul, 15 add, 1 neg
@@ -8563,7 +8563,7 @@ static inline pga5d_translator pga5d_lc_plane_direction(pga5d_plane a, pga5d_dir
     return r;
 }
 
-/* lc_plane_rotor = lc(a, b)
+/* lc_plane_rotor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 20 mul, 15 add, 1 neg
@@ -8580,7 +8580,7 @@ static inline pga5d_hyperplane pga5d_lc_plane_rotor(pga5d_plane a, pga5d_rotor b
     return r;
 }
 
-/* lc_plane_motor = lc(a, b)
+/* lc_plane_motor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 40 mul, 24 add, 5 neg
@@ -8623,7 +8623,7 @@ static inline pga5d_flector pga5d_lc_plane_motor(pga5d_plane a, pga5d_motor b)
     return r;
 }
 
-/* lc_line_line = lc(a, b)
+/* lc_line_line = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 5 mul, 4 add
@@ -8633,7 +8633,7 @@ static inline double pga5d_lc_line_line(pga5d_line a, pga5d_line b)
     return a.e1234 * b.e1234 + a.e1235 * b.e1235 + a.e1245 * b.e1245 + a.e1345 * b.e1345 + a.e2345 * b.e2345;
 }
 
-/* lc_line_point = lc(a, b)
+/* lc_line_point = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 10 mul, 4 add, 2 neg
@@ -8650,7 +8650,7 @@ static inline pga5d_hyperplane pga5d_lc_line_point(pga5d_line a, pga5d_point b)
     return r;
 }
 
-/* lc_line_direction = lc(a, b)
+/* lc_line_direction = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 5 mul, 4 add
@@ -8667,7 +8667,7 @@ static inline pga5d_hyperplane pga5d_lc_line_direction(pga5d_line a, pga5d_direc
     return r;
 }
 
-/* lc_line_rotor = lc(a, b)
+/* lc_line_rotor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 5 mul, 4 add
@@ -8677,7 +8677,7 @@ static inline double pga5d_lc_line_rotor(pga5d_line a, pga5d_rotor b)
     return a.e1234 * b.e1234 + a.e1235 * b.e1235 + a.e1245 * b.e1245 + a.e1345 * b.e1345 + a.e2345 * b.e2345;
 }
 
-/* lc_line_motor = lc(a, b)
+/* lc_line_motor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 10 mul, 4 add, 2 neg
@@ -8694,7 +8694,7 @@ static inline pga5d_translator pga5d_lc_line_motor(pga5d_line a, pga5d_motor b)
     return r;
 }
 
-/* lc_point_point = lc(a, b)
+/* lc_point_point = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 1 mul
@@ -8704,7 +8704,7 @@ static inline double pga5d_lc_point_point(pga5d_point a, pga5d_point b)
     return a.e12345 * b.e12345;
 }
 
-/* lc_point_motor = lc(a, b)
+/* lc_point_motor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 1 mul, 1 neg
@@ -8721,7 +8721,7 @@ static inline pga5d_hyperplane pga5d_lc_point_motor(pga5d_point a, pga5d_motor b
     return r;
 }
 
-/* lc_rotor_hyperplane = lc(a, b)
+/* lc_rotor_hyperplane = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 6 mul
@@ -8738,7 +8738,7 @@ static inline pga5d_hyperplane pga5d_lc_rotor_hyperplane(pga5d_rotor a, pga5d_hy
     return r;
 }
 
-/* lc_rotor_space = lc(a, b)
+/* lc_rotor_space = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 25 mul, 9 add, 1 neg
@@ -8781,7 +8781,7 @@ static inline pga5d_motor pga5d_lc_rotor_space(pga5d_rotor a, pga5d_space b)
     return r;
 }
 
-/* lc_rotor_plane = lc(a, b)
+/* lc_rotor_plane = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 60 mul, 34 add, 3 neg
@@ -8824,7 +8824,7 @@ static inline pga5d_flector pga5d_lc_rotor_plane(pga5d_rotor a, pga5d_plane b)
     return r;
 }
 
-/* lc_rotor_line = lc(a, b)
+/* lc_rotor_line = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 80 mul, 49 add, 7 neg
@@ -8867,7 +8867,7 @@ static inline pga5d_motor pga5d_lc_rotor_line(pga5d_rotor a, pga5d_line b)
     return r;
 }
 
-/* lc_rotor_point = lc(a, b)
+/* lc_rotor_point = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 56 mul, 24 add, 13 neg
@@ -8910,7 +8910,7 @@ static inline pga5d_flector pga5d_lc_rotor_point(pga5d_rotor a, pga5d_point b)
     return r;
 }
 
-/* lc_rotor_direction = lc(a, b)
+/* lc_rotor_direction = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 40 mul, 24 add, 5 neg
@@ -8953,7 +8953,7 @@ static inline pga5d_flector pga5d_lc_rotor_direction(pga5d_rotor a, pga5d_direct
     return r;
 }
 
-/* lc_rotor_rotor = lc(a, b)
+/* lc_rotor_rotor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 61 mul, 45 add
@@ -8980,7 +8980,7 @@ static inline pga5d_rotor pga5d_lc_rotor_rotor(pga5d_rotor a, pga5d_rotor b)
     return r;
 }
 
-/* lc_rotor_translator = lc(a, b)
+/* lc_rotor_translator = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 6 mul
@@ -8997,7 +8997,7 @@ static inline pga5d_translator pga5d_lc_rotor_translator(pga5d_rotor a, pga5d_tr
     return r;
 }
 
-/* lc_rotor_motor = lc(a, b)
+/* lc_rotor_motor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 122 mul, 90 add
@@ -9040,7 +9040,7 @@ static inline pga5d_motor pga5d_lc_rotor_motor(pga5d_rotor a, pga5d_motor b)
     return r;
 }
 
-/* lc_translator_hyperplane = lc(a, b)
+/* lc_translator_hyperplane = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 6 mul
@@ -9057,7 +9057,7 @@ static inline pga5d_hyperplane pga5d_lc_translator_hyperplane(pga5d_translator a
     return r;
 }
 
-/* lc_translator_space = lc(a, b)
+/* lc_translator_space = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 15 mul
@@ -9083,7 +9083,7 @@ static inline pga5d_space pga5d_lc_translator_space(pga5d_translator a, pga5d_sp
     return r;
 }
 
-/* lc_translator_plane = lc(a, b)
+/* lc_translator_plane = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 20 mul
@@ -9114,7 +9114,7 @@ static inline pga5d_plane pga5d_lc_translator_plane(pga5d_translator a, pga5d_pl
     return r;
 }
 
-/* lc_translator_line = lc(a, b)
+/* lc_translator_line = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 15 mul
@@ -9140,7 +9140,7 @@ static inline pga5d_line pga5d_lc_translator_line(pga5d_translator a, pga5d_line
     return r;
 }
 
-/* lc_translator_point = lc(a, b)
+/* lc_translator_point = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 6 mul
@@ -9157,7 +9157,7 @@ static inline pga5d_point pga5d_lc_translator_point(pga5d_translator a, pga5d_po
     return r;
 }
 
-/* lc_translator_direction = lc(a, b)
+/* lc_translator_direction = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 5 mul
@@ -9173,7 +9173,7 @@ static inline pga5d_direction pga5d_lc_translator_direction(pga5d_translator a, 
     return r;
 }
 
-/* lc_translator_rotor = lc(a, b)
+/* lc_translator_rotor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 16 mul
@@ -9200,7 +9200,7 @@ static inline pga5d_rotor pga5d_lc_translator_rotor(pga5d_translator a, pga5d_ro
     return r;
 }
 
-/* lc_translator_translator = lc(a, b)
+/* lc_translator_translator = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 6 mul
@@ -9217,7 +9217,7 @@ static inline pga5d_translator pga5d_lc_translator_translator(pga5d_translator a
     return r;
 }
 
-/* lc_translator_motor = lc(a, b)
+/* lc_translator_motor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 32 mul
@@ -9260,7 +9260,7 @@ static inline pga5d_motor pga5d_lc_translator_motor(pga5d_translator a, pga5d_mo
     return r;
 }
 
-/* lc_motor_hyperplane = lc(a, b)
+/* lc_motor_hyperplane = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 6 mul
@@ -9277,7 +9277,7 @@ static inline pga5d_hyperplane pga5d_lc_motor_hyperplane(pga5d_motor a, pga5d_hy
     return r;
 }
 
-/* lc_motor_space = lc(a, b)
+/* lc_motor_space = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 25 mul, 9 add, 1 neg
@@ -9320,7 +9320,7 @@ static inline pga5d_motor pga5d_lc_motor_space(pga5d_motor a, pga5d_space b)
     return r;
 }
 
-/* lc_motor_plane = lc(a, b)
+/* lc_motor_plane = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 60 mul, 34 add, 3 neg
@@ -9363,7 +9363,7 @@ static inline pga5d_flector pga5d_lc_motor_plane(pga5d_motor a, pga5d_plane b)
     return r;
 }
 
-/* lc_motor_line = lc(a, b)
+/* lc_motor_line = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 80 mul, 49 add, 7 neg
@@ -9406,7 +9406,7 @@ static inline pga5d_motor pga5d_lc_motor_line(pga5d_motor a, pga5d_line b)
     return r;
 }
 
-/* lc_motor_point = lc(a, b)
+/* lc_motor_point = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 56 mul, 24 add, 13 neg
@@ -9449,7 +9449,7 @@ static inline pga5d_flector pga5d_lc_motor_point(pga5d_motor a, pga5d_point b)
     return r;
 }
 
-/* lc_motor_direction = lc(a, b)
+/* lc_motor_direction = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 40 mul, 24 add, 5 neg
@@ -9492,7 +9492,7 @@ static inline pga5d_flector pga5d_lc_motor_direction(pga5d_motor a, pga5d_direct
     return r;
 }
 
-/* lc_motor_rotor = lc(a, b)
+/* lc_motor_rotor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 61 mul, 45 add
@@ -9519,7 +9519,7 @@ static inline pga5d_rotor pga5d_lc_motor_rotor(pga5d_motor a, pga5d_rotor b)
     return r;
 }
 
-/* lc_motor_translator = lc(a, b)
+/* lc_motor_translator = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 6 mul
@@ -9536,7 +9536,7 @@ static inline pga5d_translator pga5d_lc_motor_translator(pga5d_motor a, pga5d_tr
     return r;
 }
 
-/* lc_motor_motor = lc(a, b)
+/* lc_motor_motor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 122 mul, 90 add

@@ -1043,7 +1043,7 @@ def _branch(cond, then, other, *args):
 
 
 def point_from_coords(x, y, z, w, v):
-    """point_from_coords = e12345 - x*e02345 + y*e01345 - z*e01245 + w*e01235 - v*e01234
+    """point_from_coords = e12345 - x * e02345 + y * e01345 - z * e01245 + w * e01235 - v * e01234
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1053,7 +1053,7 @@ def point_from_coords(x, y, z, w, v):
 
 
 def direction_from_coords(x, y, z, w, v):
-    """direction_from_coords = -x*e02345 + y*e01345 - z*e01245 + w*e01235 - v*e01234
+    """direction_from_coords = -x * e02345 + y * e01345 - z * e01245 + w * e01235 - v * e01234
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1063,7 +1063,7 @@ def direction_from_coords(x, y, z, w, v):
 
 
 def hyperplane_from_normal_distance(n1, n2, n3, n4, n5, delta):
-    """hyperplane_from_normal_distance = n1*e1 + n2*e2 + n3*e3 + n4*e4 + n5*e5 - delta*e0
+    """hyperplane_from_normal_distance = n1 * e1 + n2 * e2 + n3 * e3 + n4 * e4 + n5 * e5 - delta * e0
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1073,7 +1073,7 @@ def hyperplane_from_normal_distance(n1, n2, n3, n4, n5, delta):
 
 
 def translator_from_vector(x, y, z, w, v):
-    """translator_from_vector = 1 - (x*e01 + y*e02 + z*e03 + w*e04 + v*e05)/2
+    """translator_from_vector = 1 - (x * e01 + y * e02 + z * e03 + w * e04 + v * e05) / 2
 
     PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1133,7 +1133,7 @@ def distance_points(P, Q):
 
 
 def gp_hyperplane_hyperplane(a, b):
-    """gp_hyperplane_hyperplane = gp(a, b)
+    """gp_hyperplane_hyperplane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1143,7 +1143,7 @@ def gp_hyperplane_hyperplane(a, b):
 
 
 def gp_hyperplane_space(a, b):
-    """gp_hyperplane_space = gp(a, b)
+    """gp_hyperplane_space = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1153,7 +1153,7 @@ def gp_hyperplane_space(a, b):
 
 
 def gp_hyperplane_plane(a, b):
-    """gp_hyperplane_plane = gp(a, b)
+    """gp_hyperplane_plane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1163,7 +1163,7 @@ def gp_hyperplane_plane(a, b):
 
 
 def gp_hyperplane_line(a, b):
-    """gp_hyperplane_line = gp(a, b)
+    """gp_hyperplane_line = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1173,7 +1173,7 @@ def gp_hyperplane_line(a, b):
 
 
 def gp_hyperplane_point(a, b):
-    """gp_hyperplane_point = gp(a, b)
+    """gp_hyperplane_point = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1183,7 +1183,7 @@ def gp_hyperplane_point(a, b):
 
 
 def gp_hyperplane_direction(a, b):
-    """gp_hyperplane_direction = gp(a, b)
+    """gp_hyperplane_direction = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1193,7 +1193,7 @@ def gp_hyperplane_direction(a, b):
 
 
 def gp_hyperplane_rotor(a, b):
-    """gp_hyperplane_rotor = gp(a, b)
+    """gp_hyperplane_rotor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1203,7 +1203,7 @@ def gp_hyperplane_rotor(a, b):
 
 
 def gp_hyperplane_translator(a, b):
-    """gp_hyperplane_translator = gp(a, b)
+    """gp_hyperplane_translator = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1213,7 +1213,7 @@ def gp_hyperplane_translator(a, b):
 
 
 def gp_hyperplane_motor(a, b):
-    """gp_hyperplane_motor = gp(a, b)
+    """gp_hyperplane_motor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1223,7 +1223,7 @@ def gp_hyperplane_motor(a, b):
 
 
 def gp_space_hyperplane(a, b):
-    """gp_space_hyperplane = gp(a, b)
+    """gp_space_hyperplane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1233,7 +1233,7 @@ def gp_space_hyperplane(a, b):
 
 
 def gp_space_space(a, b):
-    """gp_space_space = gp(a, b)
+    """gp_space_space = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1243,7 +1243,7 @@ def gp_space_space(a, b):
 
 
 def gp_space_plane(a, b):
-    """gp_space_plane = gp(a, b)
+    """gp_space_plane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1253,7 +1253,7 @@ def gp_space_plane(a, b):
 
 
 def gp_space_line(a, b):
-    """gp_space_line = gp(a, b)
+    """gp_space_line = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1263,7 +1263,7 @@ def gp_space_line(a, b):
 
 
 def gp_space_point(a, b):
-    """gp_space_point = gp(a, b)
+    """gp_space_point = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1273,7 +1273,7 @@ def gp_space_point(a, b):
 
 
 def gp_space_direction(a, b):
-    """gp_space_direction = gp(a, b)
+    """gp_space_direction = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1283,7 +1283,7 @@ def gp_space_direction(a, b):
 
 
 def gp_space_rotor(a, b):
-    """gp_space_rotor = gp(a, b)
+    """gp_space_rotor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1293,7 +1293,7 @@ def gp_space_rotor(a, b):
 
 
 def gp_space_translator(a, b):
-    """gp_space_translator = gp(a, b)
+    """gp_space_translator = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1303,7 +1303,7 @@ def gp_space_translator(a, b):
 
 
 def gp_space_motor(a, b):
-    """gp_space_motor = gp(a, b)
+    """gp_space_motor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1313,7 +1313,7 @@ def gp_space_motor(a, b):
 
 
 def gp_plane_hyperplane(a, b):
-    """gp_plane_hyperplane = gp(a, b)
+    """gp_plane_hyperplane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1323,7 +1323,7 @@ def gp_plane_hyperplane(a, b):
 
 
 def gp_plane_space(a, b):
-    """gp_plane_space = gp(a, b)
+    """gp_plane_space = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1333,7 +1333,7 @@ def gp_plane_space(a, b):
 
 
 def gp_plane_plane(a, b):
-    """gp_plane_plane = gp(a, b)
+    """gp_plane_plane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1343,7 +1343,7 @@ def gp_plane_plane(a, b):
 
 
 def gp_plane_line(a, b):
-    """gp_plane_line = gp(a, b)
+    """gp_plane_line = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1353,7 +1353,7 @@ def gp_plane_line(a, b):
 
 
 def gp_plane_point(a, b):
-    """gp_plane_point = gp(a, b)
+    """gp_plane_point = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1363,7 +1363,7 @@ def gp_plane_point(a, b):
 
 
 def gp_plane_direction(a, b):
-    """gp_plane_direction = gp(a, b)
+    """gp_plane_direction = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1373,7 +1373,7 @@ def gp_plane_direction(a, b):
 
 
 def gp_plane_rotor(a, b):
-    """gp_plane_rotor = gp(a, b)
+    """gp_plane_rotor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1383,7 +1383,7 @@ def gp_plane_rotor(a, b):
 
 
 def gp_plane_translator(a, b):
-    """gp_plane_translator = gp(a, b)
+    """gp_plane_translator = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1393,7 +1393,7 @@ def gp_plane_translator(a, b):
 
 
 def gp_plane_motor(a, b):
-    """gp_plane_motor = gp(a, b)
+    """gp_plane_motor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1403,7 +1403,7 @@ def gp_plane_motor(a, b):
 
 
 def gp_line_hyperplane(a, b):
-    """gp_line_hyperplane = gp(a, b)
+    """gp_line_hyperplane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1413,7 +1413,7 @@ def gp_line_hyperplane(a, b):
 
 
 def gp_line_space(a, b):
-    """gp_line_space = gp(a, b)
+    """gp_line_space = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1423,7 +1423,7 @@ def gp_line_space(a, b):
 
 
 def gp_line_plane(a, b):
-    """gp_line_plane = gp(a, b)
+    """gp_line_plane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1433,7 +1433,7 @@ def gp_line_plane(a, b):
 
 
 def gp_line_line(a, b):
-    """gp_line_line = gp(a, b)
+    """gp_line_line = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1443,7 +1443,7 @@ def gp_line_line(a, b):
 
 
 def gp_line_point(a, b):
-    """gp_line_point = gp(a, b)
+    """gp_line_point = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1453,7 +1453,7 @@ def gp_line_point(a, b):
 
 
 def gp_line_direction(a, b):
-    """gp_line_direction = gp(a, b)
+    """gp_line_direction = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1463,7 +1463,7 @@ def gp_line_direction(a, b):
 
 
 def gp_line_rotor(a, b):
-    """gp_line_rotor = gp(a, b)
+    """gp_line_rotor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1473,7 +1473,7 @@ def gp_line_rotor(a, b):
 
 
 def gp_line_translator(a, b):
-    """gp_line_translator = gp(a, b)
+    """gp_line_translator = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1483,7 +1483,7 @@ def gp_line_translator(a, b):
 
 
 def gp_line_motor(a, b):
-    """gp_line_motor = gp(a, b)
+    """gp_line_motor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1493,7 +1493,7 @@ def gp_line_motor(a, b):
 
 
 def gp_point_hyperplane(a, b):
-    """gp_point_hyperplane = gp(a, b)
+    """gp_point_hyperplane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1503,7 +1503,7 @@ def gp_point_hyperplane(a, b):
 
 
 def gp_point_space(a, b):
-    """gp_point_space = gp(a, b)
+    """gp_point_space = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1513,7 +1513,7 @@ def gp_point_space(a, b):
 
 
 def gp_point_plane(a, b):
-    """gp_point_plane = gp(a, b)
+    """gp_point_plane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1523,7 +1523,7 @@ def gp_point_plane(a, b):
 
 
 def gp_point_line(a, b):
-    """gp_point_line = gp(a, b)
+    """gp_point_line = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1533,7 +1533,7 @@ def gp_point_line(a, b):
 
 
 def gp_point_point(a, b):
-    """gp_point_point = gp(a, b)
+    """gp_point_point = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1543,7 +1543,7 @@ def gp_point_point(a, b):
 
 
 def gp_point_direction(a, b):
-    """gp_point_direction = gp(a, b)
+    """gp_point_direction = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1553,7 +1553,7 @@ def gp_point_direction(a, b):
 
 
 def gp_point_rotor(a, b):
-    """gp_point_rotor = gp(a, b)
+    """gp_point_rotor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1563,7 +1563,7 @@ def gp_point_rotor(a, b):
 
 
 def gp_point_translator(a, b):
-    """gp_point_translator = gp(a, b)
+    """gp_point_translator = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1573,7 +1573,7 @@ def gp_point_translator(a, b):
 
 
 def gp_point_motor(a, b):
-    """gp_point_motor = gp(a, b)
+    """gp_point_motor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1583,7 +1583,7 @@ def gp_point_motor(a, b):
 
 
 def gp_direction_hyperplane(a, b):
-    """gp_direction_hyperplane = gp(a, b)
+    """gp_direction_hyperplane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1593,7 +1593,7 @@ def gp_direction_hyperplane(a, b):
 
 
 def gp_direction_space(a, b):
-    """gp_direction_space = gp(a, b)
+    """gp_direction_space = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1603,7 +1603,7 @@ def gp_direction_space(a, b):
 
 
 def gp_direction_plane(a, b):
-    """gp_direction_plane = gp(a, b)
+    """gp_direction_plane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1613,7 +1613,7 @@ def gp_direction_plane(a, b):
 
 
 def gp_direction_line(a, b):
-    """gp_direction_line = gp(a, b)
+    """gp_direction_line = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1623,7 +1623,7 @@ def gp_direction_line(a, b):
 
 
 def gp_direction_point(a, b):
-    """gp_direction_point = gp(a, b)
+    """gp_direction_point = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1633,7 +1633,7 @@ def gp_direction_point(a, b):
 
 
 def gp_direction_rotor(a, b):
-    """gp_direction_rotor = gp(a, b)
+    """gp_direction_rotor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1643,7 +1643,7 @@ def gp_direction_rotor(a, b):
 
 
 def gp_direction_translator(a, b):
-    """gp_direction_translator = gp(a, b)
+    """gp_direction_translator = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1653,7 +1653,7 @@ def gp_direction_translator(a, b):
 
 
 def gp_direction_motor(a, b):
-    """gp_direction_motor = gp(a, b)
+    """gp_direction_motor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1663,7 +1663,7 @@ def gp_direction_motor(a, b):
 
 
 def gp_rotor_hyperplane(a, b):
-    """gp_rotor_hyperplane = gp(a, b)
+    """gp_rotor_hyperplane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1673,7 +1673,7 @@ def gp_rotor_hyperplane(a, b):
 
 
 def gp_rotor_space(a, b):
-    """gp_rotor_space = gp(a, b)
+    """gp_rotor_space = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1683,7 +1683,7 @@ def gp_rotor_space(a, b):
 
 
 def gp_rotor_plane(a, b):
-    """gp_rotor_plane = gp(a, b)
+    """gp_rotor_plane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1693,7 +1693,7 @@ def gp_rotor_plane(a, b):
 
 
 def gp_rotor_line(a, b):
-    """gp_rotor_line = gp(a, b)
+    """gp_rotor_line = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1703,7 +1703,7 @@ def gp_rotor_line(a, b):
 
 
 def gp_rotor_point(a, b):
-    """gp_rotor_point = gp(a, b)
+    """gp_rotor_point = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1713,7 +1713,7 @@ def gp_rotor_point(a, b):
 
 
 def gp_rotor_direction(a, b):
-    """gp_rotor_direction = gp(a, b)
+    """gp_rotor_direction = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1723,7 +1723,7 @@ def gp_rotor_direction(a, b):
 
 
 def gp_rotor_rotor(a, b):
-    """gp_rotor_rotor = gp(a, b)
+    """gp_rotor_rotor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1733,7 +1733,7 @@ def gp_rotor_rotor(a, b):
 
 
 def gp_rotor_translator(a, b):
-    """gp_rotor_translator = gp(a, b)
+    """gp_rotor_translator = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1743,7 +1743,7 @@ def gp_rotor_translator(a, b):
 
 
 def gp_rotor_motor(a, b):
-    """gp_rotor_motor = gp(a, b)
+    """gp_rotor_motor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1753,7 +1753,7 @@ def gp_rotor_motor(a, b):
 
 
 def gp_translator_hyperplane(a, b):
-    """gp_translator_hyperplane = gp(a, b)
+    """gp_translator_hyperplane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1763,7 +1763,7 @@ def gp_translator_hyperplane(a, b):
 
 
 def gp_translator_space(a, b):
-    """gp_translator_space = gp(a, b)
+    """gp_translator_space = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1773,7 +1773,7 @@ def gp_translator_space(a, b):
 
 
 def gp_translator_plane(a, b):
-    """gp_translator_plane = gp(a, b)
+    """gp_translator_plane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1783,7 +1783,7 @@ def gp_translator_plane(a, b):
 
 
 def gp_translator_line(a, b):
-    """gp_translator_line = gp(a, b)
+    """gp_translator_line = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1793,7 +1793,7 @@ def gp_translator_line(a, b):
 
 
 def gp_translator_point(a, b):
-    """gp_translator_point = gp(a, b)
+    """gp_translator_point = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1803,7 +1803,7 @@ def gp_translator_point(a, b):
 
 
 def gp_translator_direction(a, b):
-    """gp_translator_direction = gp(a, b)
+    """gp_translator_direction = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1813,7 +1813,7 @@ def gp_translator_direction(a, b):
 
 
 def gp_translator_rotor(a, b):
-    """gp_translator_rotor = gp(a, b)
+    """gp_translator_rotor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1823,7 +1823,7 @@ def gp_translator_rotor(a, b):
 
 
 def gp_translator_translator(a, b):
-    """gp_translator_translator = gp(a, b)
+    """gp_translator_translator = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1833,7 +1833,7 @@ def gp_translator_translator(a, b):
 
 
 def gp_translator_motor(a, b):
-    """gp_translator_motor = gp(a, b)
+    """gp_translator_motor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1843,7 +1843,7 @@ def gp_translator_motor(a, b):
 
 
 def gp_motor_hyperplane(a, b):
-    """gp_motor_hyperplane = gp(a, b)
+    """gp_motor_hyperplane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1853,7 +1853,7 @@ def gp_motor_hyperplane(a, b):
 
 
 def gp_motor_space(a, b):
-    """gp_motor_space = gp(a, b)
+    """gp_motor_space = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1863,7 +1863,7 @@ def gp_motor_space(a, b):
 
 
 def gp_motor_plane(a, b):
-    """gp_motor_plane = gp(a, b)
+    """gp_motor_plane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1873,7 +1873,7 @@ def gp_motor_plane(a, b):
 
 
 def gp_motor_line(a, b):
-    """gp_motor_line = gp(a, b)
+    """gp_motor_line = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1883,7 +1883,7 @@ def gp_motor_line(a, b):
 
 
 def gp_motor_point(a, b):
-    """gp_motor_point = gp(a, b)
+    """gp_motor_point = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1893,7 +1893,7 @@ def gp_motor_point(a, b):
 
 
 def gp_motor_direction(a, b):
-    """gp_motor_direction = gp(a, b)
+    """gp_motor_direction = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1903,7 +1903,7 @@ def gp_motor_direction(a, b):
 
 
 def gp_motor_rotor(a, b):
-    """gp_motor_rotor = gp(a, b)
+    """gp_motor_rotor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1913,7 +1913,7 @@ def gp_motor_rotor(a, b):
 
 
 def gp_motor_translator(a, b):
-    """gp_motor_translator = gp(a, b)
+    """gp_motor_translator = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1923,7 +1923,7 @@ def gp_motor_translator(a, b):
 
 
 def gp_motor_motor(a, b):
-    """gp_motor_motor = gp(a, b)
+    """gp_motor_motor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1933,7 +1933,7 @@ def gp_motor_motor(a, b):
 
 
 def wedge_hyperplane_hyperplane(a, b):
-    """wedge_hyperplane_hyperplane = wedge(a, b)
+    """wedge_hyperplane_hyperplane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1943,7 +1943,7 @@ def wedge_hyperplane_hyperplane(a, b):
 
 
 def wedge_hyperplane_space(a, b):
-    """wedge_hyperplane_space = wedge(a, b)
+    """wedge_hyperplane_space = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1953,7 +1953,7 @@ def wedge_hyperplane_space(a, b):
 
 
 def wedge_hyperplane_plane(a, b):
-    """wedge_hyperplane_plane = wedge(a, b)
+    """wedge_hyperplane_plane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1963,7 +1963,7 @@ def wedge_hyperplane_plane(a, b):
 
 
 def wedge_hyperplane_line(a, b):
-    """wedge_hyperplane_line = wedge(a, b)
+    """wedge_hyperplane_line = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1973,7 +1973,7 @@ def wedge_hyperplane_line(a, b):
 
 
 def wedge_hyperplane_point(a, b):
-    """wedge_hyperplane_point = wedge(a, b)
+    """wedge_hyperplane_point = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1983,7 +1983,7 @@ def wedge_hyperplane_point(a, b):
 
 
 def wedge_hyperplane_direction(a, b):
-    """wedge_hyperplane_direction = wedge(a, b)
+    """wedge_hyperplane_direction = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1993,7 +1993,7 @@ def wedge_hyperplane_direction(a, b):
 
 
 def wedge_hyperplane_rotor(a, b):
-    """wedge_hyperplane_rotor = wedge(a, b)
+    """wedge_hyperplane_rotor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2003,7 +2003,7 @@ def wedge_hyperplane_rotor(a, b):
 
 
 def wedge_hyperplane_translator(a, b):
-    """wedge_hyperplane_translator = wedge(a, b)
+    """wedge_hyperplane_translator = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2013,7 +2013,7 @@ def wedge_hyperplane_translator(a, b):
 
 
 def wedge_hyperplane_motor(a, b):
-    """wedge_hyperplane_motor = wedge(a, b)
+    """wedge_hyperplane_motor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2023,7 +2023,7 @@ def wedge_hyperplane_motor(a, b):
 
 
 def wedge_space_hyperplane(a, b):
-    """wedge_space_hyperplane = wedge(a, b)
+    """wedge_space_hyperplane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2033,7 +2033,7 @@ def wedge_space_hyperplane(a, b):
 
 
 def wedge_space_space(a, b):
-    """wedge_space_space = wedge(a, b)
+    """wedge_space_space = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2043,7 +2043,7 @@ def wedge_space_space(a, b):
 
 
 def wedge_space_plane(a, b):
-    """wedge_space_plane = wedge(a, b)
+    """wedge_space_plane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2053,7 +2053,7 @@ def wedge_space_plane(a, b):
 
 
 def wedge_space_line(a, b):
-    """wedge_space_line = wedge(a, b)
+    """wedge_space_line = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2063,7 +2063,7 @@ def wedge_space_line(a, b):
 
 
 def wedge_space_rotor(a, b):
-    """wedge_space_rotor = wedge(a, b)
+    """wedge_space_rotor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2073,7 +2073,7 @@ def wedge_space_rotor(a, b):
 
 
 def wedge_space_translator(a, b):
-    """wedge_space_translator = wedge(a, b)
+    """wedge_space_translator = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2083,7 +2083,7 @@ def wedge_space_translator(a, b):
 
 
 def wedge_space_motor(a, b):
-    """wedge_space_motor = wedge(a, b)
+    """wedge_space_motor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2093,7 +2093,7 @@ def wedge_space_motor(a, b):
 
 
 def wedge_plane_hyperplane(a, b):
-    """wedge_plane_hyperplane = wedge(a, b)
+    """wedge_plane_hyperplane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2103,7 +2103,7 @@ def wedge_plane_hyperplane(a, b):
 
 
 def wedge_plane_space(a, b):
-    """wedge_plane_space = wedge(a, b)
+    """wedge_plane_space = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2113,7 +2113,7 @@ def wedge_plane_space(a, b):
 
 
 def wedge_plane_plane(a, b):
-    """wedge_plane_plane = wedge(a, b)
+    """wedge_plane_plane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2123,7 +2123,7 @@ def wedge_plane_plane(a, b):
 
 
 def wedge_plane_rotor(a, b):
-    """wedge_plane_rotor = wedge(a, b)
+    """wedge_plane_rotor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2133,7 +2133,7 @@ def wedge_plane_rotor(a, b):
 
 
 def wedge_plane_translator(a, b):
-    """wedge_plane_translator = wedge(a, b)
+    """wedge_plane_translator = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2143,7 +2143,7 @@ def wedge_plane_translator(a, b):
 
 
 def wedge_plane_motor(a, b):
-    """wedge_plane_motor = wedge(a, b)
+    """wedge_plane_motor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2153,7 +2153,7 @@ def wedge_plane_motor(a, b):
 
 
 def wedge_line_hyperplane(a, b):
-    """wedge_line_hyperplane = wedge(a, b)
+    """wedge_line_hyperplane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2163,7 +2163,7 @@ def wedge_line_hyperplane(a, b):
 
 
 def wedge_line_space(a, b):
-    """wedge_line_space = wedge(a, b)
+    """wedge_line_space = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2173,7 +2173,7 @@ def wedge_line_space(a, b):
 
 
 def wedge_line_rotor(a, b):
-    """wedge_line_rotor = wedge(a, b)
+    """wedge_line_rotor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2183,7 +2183,7 @@ def wedge_line_rotor(a, b):
 
 
 def wedge_line_translator(a, b):
-    """wedge_line_translator = wedge(a, b)
+    """wedge_line_translator = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2193,7 +2193,7 @@ def wedge_line_translator(a, b):
 
 
 def wedge_line_motor(a, b):
-    """wedge_line_motor = wedge(a, b)
+    """wedge_line_motor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2203,7 +2203,7 @@ def wedge_line_motor(a, b):
 
 
 def wedge_point_hyperplane(a, b):
-    """wedge_point_hyperplane = wedge(a, b)
+    """wedge_point_hyperplane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2213,7 +2213,7 @@ def wedge_point_hyperplane(a, b):
 
 
 def wedge_point_rotor(a, b):
-    """wedge_point_rotor = wedge(a, b)
+    """wedge_point_rotor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2223,7 +2223,7 @@ def wedge_point_rotor(a, b):
 
 
 def wedge_point_translator(a, b):
-    """wedge_point_translator = wedge(a, b)
+    """wedge_point_translator = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2233,7 +2233,7 @@ def wedge_point_translator(a, b):
 
 
 def wedge_point_motor(a, b):
-    """wedge_point_motor = wedge(a, b)
+    """wedge_point_motor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2243,7 +2243,7 @@ def wedge_point_motor(a, b):
 
 
 def wedge_direction_hyperplane(a, b):
-    """wedge_direction_hyperplane = wedge(a, b)
+    """wedge_direction_hyperplane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2253,7 +2253,7 @@ def wedge_direction_hyperplane(a, b):
 
 
 def wedge_direction_rotor(a, b):
-    """wedge_direction_rotor = wedge(a, b)
+    """wedge_direction_rotor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2263,7 +2263,7 @@ def wedge_direction_rotor(a, b):
 
 
 def wedge_direction_translator(a, b):
-    """wedge_direction_translator = wedge(a, b)
+    """wedge_direction_translator = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2273,7 +2273,7 @@ def wedge_direction_translator(a, b):
 
 
 def wedge_direction_motor(a, b):
-    """wedge_direction_motor = wedge(a, b)
+    """wedge_direction_motor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2283,7 +2283,7 @@ def wedge_direction_motor(a, b):
 
 
 def wedge_rotor_hyperplane(a, b):
-    """wedge_rotor_hyperplane = wedge(a, b)
+    """wedge_rotor_hyperplane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2293,7 +2293,7 @@ def wedge_rotor_hyperplane(a, b):
 
 
 def wedge_rotor_space(a, b):
-    """wedge_rotor_space = wedge(a, b)
+    """wedge_rotor_space = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2303,7 +2303,7 @@ def wedge_rotor_space(a, b):
 
 
 def wedge_rotor_plane(a, b):
-    """wedge_rotor_plane = wedge(a, b)
+    """wedge_rotor_plane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2313,7 +2313,7 @@ def wedge_rotor_plane(a, b):
 
 
 def wedge_rotor_line(a, b):
-    """wedge_rotor_line = wedge(a, b)
+    """wedge_rotor_line = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2323,7 +2323,7 @@ def wedge_rotor_line(a, b):
 
 
 def wedge_rotor_point(a, b):
-    """wedge_rotor_point = wedge(a, b)
+    """wedge_rotor_point = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2333,7 +2333,7 @@ def wedge_rotor_point(a, b):
 
 
 def wedge_rotor_direction(a, b):
-    """wedge_rotor_direction = wedge(a, b)
+    """wedge_rotor_direction = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2343,7 +2343,7 @@ def wedge_rotor_direction(a, b):
 
 
 def wedge_rotor_rotor(a, b):
-    """wedge_rotor_rotor = wedge(a, b)
+    """wedge_rotor_rotor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2353,7 +2353,7 @@ def wedge_rotor_rotor(a, b):
 
 
 def wedge_rotor_translator(a, b):
-    """wedge_rotor_translator = wedge(a, b)
+    """wedge_rotor_translator = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2363,7 +2363,7 @@ def wedge_rotor_translator(a, b):
 
 
 def wedge_rotor_motor(a, b):
-    """wedge_rotor_motor = wedge(a, b)
+    """wedge_rotor_motor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2373,7 +2373,7 @@ def wedge_rotor_motor(a, b):
 
 
 def wedge_translator_hyperplane(a, b):
-    """wedge_translator_hyperplane = wedge(a, b)
+    """wedge_translator_hyperplane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2383,7 +2383,7 @@ def wedge_translator_hyperplane(a, b):
 
 
 def wedge_translator_space(a, b):
-    """wedge_translator_space = wedge(a, b)
+    """wedge_translator_space = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2393,7 +2393,7 @@ def wedge_translator_space(a, b):
 
 
 def wedge_translator_plane(a, b):
-    """wedge_translator_plane = wedge(a, b)
+    """wedge_translator_plane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2403,7 +2403,7 @@ def wedge_translator_plane(a, b):
 
 
 def wedge_translator_line(a, b):
-    """wedge_translator_line = wedge(a, b)
+    """wedge_translator_line = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2413,7 +2413,7 @@ def wedge_translator_line(a, b):
 
 
 def wedge_translator_point(a, b):
-    """wedge_translator_point = wedge(a, b)
+    """wedge_translator_point = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2423,7 +2423,7 @@ def wedge_translator_point(a, b):
 
 
 def wedge_translator_direction(a, b):
-    """wedge_translator_direction = wedge(a, b)
+    """wedge_translator_direction = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2433,7 +2433,7 @@ def wedge_translator_direction(a, b):
 
 
 def wedge_translator_rotor(a, b):
-    """wedge_translator_rotor = wedge(a, b)
+    """wedge_translator_rotor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2443,7 +2443,7 @@ def wedge_translator_rotor(a, b):
 
 
 def wedge_translator_translator(a, b):
-    """wedge_translator_translator = wedge(a, b)
+    """wedge_translator_translator = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2453,7 +2453,7 @@ def wedge_translator_translator(a, b):
 
 
 def wedge_translator_motor(a, b):
-    """wedge_translator_motor = wedge(a, b)
+    """wedge_translator_motor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2463,7 +2463,7 @@ def wedge_translator_motor(a, b):
 
 
 def wedge_motor_hyperplane(a, b):
-    """wedge_motor_hyperplane = wedge(a, b)
+    """wedge_motor_hyperplane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2473,7 +2473,7 @@ def wedge_motor_hyperplane(a, b):
 
 
 def wedge_motor_space(a, b):
-    """wedge_motor_space = wedge(a, b)
+    """wedge_motor_space = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2483,7 +2483,7 @@ def wedge_motor_space(a, b):
 
 
 def wedge_motor_plane(a, b):
-    """wedge_motor_plane = wedge(a, b)
+    """wedge_motor_plane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2493,7 +2493,7 @@ def wedge_motor_plane(a, b):
 
 
 def wedge_motor_line(a, b):
-    """wedge_motor_line = wedge(a, b)
+    """wedge_motor_line = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2503,7 +2503,7 @@ def wedge_motor_line(a, b):
 
 
 def wedge_motor_point(a, b):
-    """wedge_motor_point = wedge(a, b)
+    """wedge_motor_point = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2513,7 +2513,7 @@ def wedge_motor_point(a, b):
 
 
 def wedge_motor_direction(a, b):
-    """wedge_motor_direction = wedge(a, b)
+    """wedge_motor_direction = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2523,7 +2523,7 @@ def wedge_motor_direction(a, b):
 
 
 def wedge_motor_rotor(a, b):
-    """wedge_motor_rotor = wedge(a, b)
+    """wedge_motor_rotor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2533,7 +2533,7 @@ def wedge_motor_rotor(a, b):
 
 
 def wedge_motor_translator(a, b):
-    """wedge_motor_translator = wedge(a, b)
+    """wedge_motor_translator = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2543,7 +2543,7 @@ def wedge_motor_translator(a, b):
 
 
 def wedge_motor_motor(a, b):
-    """wedge_motor_motor = wedge(a, b)
+    """wedge_motor_motor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2553,7 +2553,7 @@ def wedge_motor_motor(a, b):
 
 
 def join_hyperplane_point(a, b):
-    """join_hyperplane_point = join(a, b)
+    """join_hyperplane_point = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2563,7 +2563,7 @@ def join_hyperplane_point(a, b):
 
 
 def join_hyperplane_direction(a, b):
-    """join_hyperplane_direction = join(a, b)
+    """join_hyperplane_direction = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2573,7 +2573,7 @@ def join_hyperplane_direction(a, b):
 
 
 def join_hyperplane_motor(a, b):
-    """join_hyperplane_motor = join(a, b)
+    """join_hyperplane_motor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2583,7 +2583,7 @@ def join_hyperplane_motor(a, b):
 
 
 def join_space_line(a, b):
-    """join_space_line = join(a, b)
+    """join_space_line = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2593,7 +2593,7 @@ def join_space_line(a, b):
 
 
 def join_space_point(a, b):
-    """join_space_point = join(a, b)
+    """join_space_point = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2603,7 +2603,7 @@ def join_space_point(a, b):
 
 
 def join_space_direction(a, b):
-    """join_space_direction = join(a, b)
+    """join_space_direction = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2613,7 +2613,7 @@ def join_space_direction(a, b):
 
 
 def join_space_rotor(a, b):
-    """join_space_rotor = join(a, b)
+    """join_space_rotor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2623,7 +2623,7 @@ def join_space_rotor(a, b):
 
 
 def join_space_motor(a, b):
-    """join_space_motor = join(a, b)
+    """join_space_motor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2633,7 +2633,7 @@ def join_space_motor(a, b):
 
 
 def join_plane_plane(a, b):
-    """join_plane_plane = join(a, b)
+    """join_plane_plane = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2643,7 +2643,7 @@ def join_plane_plane(a, b):
 
 
 def join_plane_line(a, b):
-    """join_plane_line = join(a, b)
+    """join_plane_line = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2653,7 +2653,7 @@ def join_plane_line(a, b):
 
 
 def join_plane_point(a, b):
-    """join_plane_point = join(a, b)
+    """join_plane_point = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2663,7 +2663,7 @@ def join_plane_point(a, b):
 
 
 def join_plane_direction(a, b):
-    """join_plane_direction = join(a, b)
+    """join_plane_direction = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2673,7 +2673,7 @@ def join_plane_direction(a, b):
 
 
 def join_plane_rotor(a, b):
-    """join_plane_rotor = join(a, b)
+    """join_plane_rotor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2683,7 +2683,7 @@ def join_plane_rotor(a, b):
 
 
 def join_plane_motor(a, b):
-    """join_plane_motor = join(a, b)
+    """join_plane_motor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2693,7 +2693,7 @@ def join_plane_motor(a, b):
 
 
 def join_line_space(a, b):
-    """join_line_space = join(a, b)
+    """join_line_space = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2703,7 +2703,7 @@ def join_line_space(a, b):
 
 
 def join_line_plane(a, b):
-    """join_line_plane = join(a, b)
+    """join_line_plane = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2713,7 +2713,7 @@ def join_line_plane(a, b):
 
 
 def join_line_line(a, b):
-    """join_line_line = join(a, b)
+    """join_line_line = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2723,7 +2723,7 @@ def join_line_line(a, b):
 
 
 def join_line_point(a, b):
-    """join_line_point = join(a, b)
+    """join_line_point = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2733,7 +2733,7 @@ def join_line_point(a, b):
 
 
 def join_line_direction(a, b):
-    """join_line_direction = join(a, b)
+    """join_line_direction = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2743,7 +2743,7 @@ def join_line_direction(a, b):
 
 
 def join_line_rotor(a, b):
-    """join_line_rotor = join(a, b)
+    """join_line_rotor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2753,7 +2753,7 @@ def join_line_rotor(a, b):
 
 
 def join_line_translator(a, b):
-    """join_line_translator = join(a, b)
+    """join_line_translator = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2763,7 +2763,7 @@ def join_line_translator(a, b):
 
 
 def join_line_motor(a, b):
-    """join_line_motor = join(a, b)
+    """join_line_motor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2773,7 +2773,7 @@ def join_line_motor(a, b):
 
 
 def join_point_hyperplane(a, b):
-    """join_point_hyperplane = join(a, b)
+    """join_point_hyperplane = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2783,7 +2783,7 @@ def join_point_hyperplane(a, b):
 
 
 def join_point_space(a, b):
-    """join_point_space = join(a, b)
+    """join_point_space = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2793,7 +2793,7 @@ def join_point_space(a, b):
 
 
 def join_point_plane(a, b):
-    """join_point_plane = join(a, b)
+    """join_point_plane = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2803,7 +2803,7 @@ def join_point_plane(a, b):
 
 
 def join_point_line(a, b):
-    """join_point_line = join(a, b)
+    """join_point_line = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2813,7 +2813,7 @@ def join_point_line(a, b):
 
 
 def join_point_point(a, b):
-    """join_point_point = join(a, b)
+    """join_point_point = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2823,7 +2823,7 @@ def join_point_point(a, b):
 
 
 def join_point_direction(a, b):
-    """join_point_direction = join(a, b)
+    """join_point_direction = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2833,7 +2833,7 @@ def join_point_direction(a, b):
 
 
 def join_point_rotor(a, b):
-    """join_point_rotor = join(a, b)
+    """join_point_rotor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2843,7 +2843,7 @@ def join_point_rotor(a, b):
 
 
 def join_point_translator(a, b):
-    """join_point_translator = join(a, b)
+    """join_point_translator = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2853,7 +2853,7 @@ def join_point_translator(a, b):
 
 
 def join_point_motor(a, b):
-    """join_point_motor = join(a, b)
+    """join_point_motor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2863,7 +2863,7 @@ def join_point_motor(a, b):
 
 
 def join_direction_hyperplane(a, b):
-    """join_direction_hyperplane = join(a, b)
+    """join_direction_hyperplane = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2873,7 +2873,7 @@ def join_direction_hyperplane(a, b):
 
 
 def join_direction_space(a, b):
-    """join_direction_space = join(a, b)
+    """join_direction_space = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2883,7 +2883,7 @@ def join_direction_space(a, b):
 
 
 def join_direction_plane(a, b):
-    """join_direction_plane = join(a, b)
+    """join_direction_plane = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2893,7 +2893,7 @@ def join_direction_plane(a, b):
 
 
 def join_direction_line(a, b):
-    """join_direction_line = join(a, b)
+    """join_direction_line = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2903,7 +2903,7 @@ def join_direction_line(a, b):
 
 
 def join_direction_point(a, b):
-    """join_direction_point = join(a, b)
+    """join_direction_point = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2913,7 +2913,7 @@ def join_direction_point(a, b):
 
 
 def join_direction_direction(a, b):
-    """join_direction_direction = join(a, b)
+    """join_direction_direction = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2923,7 +2923,7 @@ def join_direction_direction(a, b):
 
 
 def join_direction_rotor(a, b):
-    """join_direction_rotor = join(a, b)
+    """join_direction_rotor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2933,7 +2933,7 @@ def join_direction_rotor(a, b):
 
 
 def join_direction_translator(a, b):
-    """join_direction_translator = join(a, b)
+    """join_direction_translator = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2943,7 +2943,7 @@ def join_direction_translator(a, b):
 
 
 def join_direction_motor(a, b):
-    """join_direction_motor = join(a, b)
+    """join_direction_motor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2953,7 +2953,7 @@ def join_direction_motor(a, b):
 
 
 def join_rotor_space(a, b):
-    """join_rotor_space = join(a, b)
+    """join_rotor_space = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2963,7 +2963,7 @@ def join_rotor_space(a, b):
 
 
 def join_rotor_plane(a, b):
-    """join_rotor_plane = join(a, b)
+    """join_rotor_plane = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2973,7 +2973,7 @@ def join_rotor_plane(a, b):
 
 
 def join_rotor_line(a, b):
-    """join_rotor_line = join(a, b)
+    """join_rotor_line = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2983,7 +2983,7 @@ def join_rotor_line(a, b):
 
 
 def join_rotor_point(a, b):
-    """join_rotor_point = join(a, b)
+    """join_rotor_point = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2993,7 +2993,7 @@ def join_rotor_point(a, b):
 
 
 def join_rotor_direction(a, b):
-    """join_rotor_direction = join(a, b)
+    """join_rotor_direction = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -3003,7 +3003,7 @@ def join_rotor_direction(a, b):
 
 
 def join_rotor_translator(a, b):
-    """join_rotor_translator = join(a, b)
+    """join_rotor_translator = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -3013,7 +3013,7 @@ def join_rotor_translator(a, b):
 
 
 def join_rotor_motor(a, b):
-    """join_rotor_motor = join(a, b)
+    """join_rotor_motor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -3023,7 +3023,7 @@ def join_rotor_motor(a, b):
 
 
 def join_translator_line(a, b):
-    """join_translator_line = join(a, b)
+    """join_translator_line = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -3033,7 +3033,7 @@ def join_translator_line(a, b):
 
 
 def join_translator_point(a, b):
-    """join_translator_point = join(a, b)
+    """join_translator_point = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -3043,7 +3043,7 @@ def join_translator_point(a, b):
 
 
 def join_translator_direction(a, b):
-    """join_translator_direction = join(a, b)
+    """join_translator_direction = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -3053,7 +3053,7 @@ def join_translator_direction(a, b):
 
 
 def join_translator_rotor(a, b):
-    """join_translator_rotor = join(a, b)
+    """join_translator_rotor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -3063,7 +3063,7 @@ def join_translator_rotor(a, b):
 
 
 def join_translator_motor(a, b):
-    """join_translator_motor = join(a, b)
+    """join_translator_motor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -3073,7 +3073,7 @@ def join_translator_motor(a, b):
 
 
 def join_motor_hyperplane(a, b):
-    """join_motor_hyperplane = join(a, b)
+    """join_motor_hyperplane = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -3083,7 +3083,7 @@ def join_motor_hyperplane(a, b):
 
 
 def join_motor_space(a, b):
-    """join_motor_space = join(a, b)
+    """join_motor_space = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -3093,7 +3093,7 @@ def join_motor_space(a, b):
 
 
 def join_motor_plane(a, b):
-    """join_motor_plane = join(a, b)
+    """join_motor_plane = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -3103,7 +3103,7 @@ def join_motor_plane(a, b):
 
 
 def join_motor_line(a, b):
-    """join_motor_line = join(a, b)
+    """join_motor_line = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -3113,7 +3113,7 @@ def join_motor_line(a, b):
 
 
 def join_motor_point(a, b):
-    """join_motor_point = join(a, b)
+    """join_motor_point = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -3123,7 +3123,7 @@ def join_motor_point(a, b):
 
 
 def join_motor_direction(a, b):
-    """join_motor_direction = join(a, b)
+    """join_motor_direction = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -3133,7 +3133,7 @@ def join_motor_direction(a, b):
 
 
 def join_motor_rotor(a, b):
-    """join_motor_rotor = join(a, b)
+    """join_motor_rotor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -3143,7 +3143,7 @@ def join_motor_rotor(a, b):
 
 
 def join_motor_translator(a, b):
-    """join_motor_translator = join(a, b)
+    """join_motor_translator = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -3153,7 +3153,7 @@ def join_motor_translator(a, b):
 
 
 def join_motor_motor(a, b):
-    """join_motor_motor = join(a, b)
+    """join_motor_motor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -3163,7 +3163,7 @@ def join_motor_motor(a, b):
 
 
 def lc_hyperplane_hyperplane(a, b):
-    """lc_hyperplane_hyperplane = lc(a, b)
+    """lc_hyperplane_hyperplane = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3173,7 +3173,7 @@ def lc_hyperplane_hyperplane(a, b):
 
 
 def lc_hyperplane_space(a, b):
-    """lc_hyperplane_space = lc(a, b)
+    """lc_hyperplane_space = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3183,7 +3183,7 @@ def lc_hyperplane_space(a, b):
 
 
 def lc_hyperplane_plane(a, b):
-    """lc_hyperplane_plane = lc(a, b)
+    """lc_hyperplane_plane = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3193,7 +3193,7 @@ def lc_hyperplane_plane(a, b):
 
 
 def lc_hyperplane_line(a, b):
-    """lc_hyperplane_line = lc(a, b)
+    """lc_hyperplane_line = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3203,7 +3203,7 @@ def lc_hyperplane_line(a, b):
 
 
 def lc_hyperplane_point(a, b):
-    """lc_hyperplane_point = lc(a, b)
+    """lc_hyperplane_point = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3213,7 +3213,7 @@ def lc_hyperplane_point(a, b):
 
 
 def lc_hyperplane_direction(a, b):
-    """lc_hyperplane_direction = lc(a, b)
+    """lc_hyperplane_direction = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3223,7 +3223,7 @@ def lc_hyperplane_direction(a, b):
 
 
 def lc_hyperplane_rotor(a, b):
-    """lc_hyperplane_rotor = lc(a, b)
+    """lc_hyperplane_rotor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3233,7 +3233,7 @@ def lc_hyperplane_rotor(a, b):
 
 
 def lc_hyperplane_translator(a, b):
-    """lc_hyperplane_translator = lc(a, b)
+    """lc_hyperplane_translator = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3243,7 +3243,7 @@ def lc_hyperplane_translator(a, b):
 
 
 def lc_hyperplane_motor(a, b):
-    """lc_hyperplane_motor = lc(a, b)
+    """lc_hyperplane_motor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3253,7 +3253,7 @@ def lc_hyperplane_motor(a, b):
 
 
 def lc_space_space(a, b):
-    """lc_space_space = lc(a, b)
+    """lc_space_space = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3263,7 +3263,7 @@ def lc_space_space(a, b):
 
 
 def lc_space_plane(a, b):
-    """lc_space_plane = lc(a, b)
+    """lc_space_plane = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3273,7 +3273,7 @@ def lc_space_plane(a, b):
 
 
 def lc_space_line(a, b):
-    """lc_space_line = lc(a, b)
+    """lc_space_line = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3283,7 +3283,7 @@ def lc_space_line(a, b):
 
 
 def lc_space_point(a, b):
-    """lc_space_point = lc(a, b)
+    """lc_space_point = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3293,7 +3293,7 @@ def lc_space_point(a, b):
 
 
 def lc_space_direction(a, b):
-    """lc_space_direction = lc(a, b)
+    """lc_space_direction = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3303,7 +3303,7 @@ def lc_space_direction(a, b):
 
 
 def lc_space_rotor(a, b):
-    """lc_space_rotor = lc(a, b)
+    """lc_space_rotor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3313,7 +3313,7 @@ def lc_space_rotor(a, b):
 
 
 def lc_space_motor(a, b):
-    """lc_space_motor = lc(a, b)
+    """lc_space_motor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3323,7 +3323,7 @@ def lc_space_motor(a, b):
 
 
 def lc_plane_plane(a, b):
-    """lc_plane_plane = lc(a, b)
+    """lc_plane_plane = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3333,7 +3333,7 @@ def lc_plane_plane(a, b):
 
 
 def lc_plane_line(a, b):
-    """lc_plane_line = lc(a, b)
+    """lc_plane_line = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3343,7 +3343,7 @@ def lc_plane_line(a, b):
 
 
 def lc_plane_point(a, b):
-    """lc_plane_point = lc(a, b)
+    """lc_plane_point = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3353,7 +3353,7 @@ def lc_plane_point(a, b):
 
 
 def lc_plane_direction(a, b):
-    """lc_plane_direction = lc(a, b)
+    """lc_plane_direction = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3363,7 +3363,7 @@ def lc_plane_direction(a, b):
 
 
 def lc_plane_rotor(a, b):
-    """lc_plane_rotor = lc(a, b)
+    """lc_plane_rotor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3373,7 +3373,7 @@ def lc_plane_rotor(a, b):
 
 
 def lc_plane_motor(a, b):
-    """lc_plane_motor = lc(a, b)
+    """lc_plane_motor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3383,7 +3383,7 @@ def lc_plane_motor(a, b):
 
 
 def lc_line_line(a, b):
-    """lc_line_line = lc(a, b)
+    """lc_line_line = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3393,7 +3393,7 @@ def lc_line_line(a, b):
 
 
 def lc_line_point(a, b):
-    """lc_line_point = lc(a, b)
+    """lc_line_point = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3403,7 +3403,7 @@ def lc_line_point(a, b):
 
 
 def lc_line_direction(a, b):
-    """lc_line_direction = lc(a, b)
+    """lc_line_direction = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3413,7 +3413,7 @@ def lc_line_direction(a, b):
 
 
 def lc_line_rotor(a, b):
-    """lc_line_rotor = lc(a, b)
+    """lc_line_rotor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3423,7 +3423,7 @@ def lc_line_rotor(a, b):
 
 
 def lc_line_motor(a, b):
-    """lc_line_motor = lc(a, b)
+    """lc_line_motor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3433,7 +3433,7 @@ def lc_line_motor(a, b):
 
 
 def lc_point_point(a, b):
-    """lc_point_point = lc(a, b)
+    """lc_point_point = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3443,7 +3443,7 @@ def lc_point_point(a, b):
 
 
 def lc_point_motor(a, b):
-    """lc_point_motor = lc(a, b)
+    """lc_point_motor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3453,7 +3453,7 @@ def lc_point_motor(a, b):
 
 
 def lc_rotor_hyperplane(a, b):
-    """lc_rotor_hyperplane = lc(a, b)
+    """lc_rotor_hyperplane = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3463,7 +3463,7 @@ def lc_rotor_hyperplane(a, b):
 
 
 def lc_rotor_space(a, b):
-    """lc_rotor_space = lc(a, b)
+    """lc_rotor_space = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3473,7 +3473,7 @@ def lc_rotor_space(a, b):
 
 
 def lc_rotor_plane(a, b):
-    """lc_rotor_plane = lc(a, b)
+    """lc_rotor_plane = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3483,7 +3483,7 @@ def lc_rotor_plane(a, b):
 
 
 def lc_rotor_line(a, b):
-    """lc_rotor_line = lc(a, b)
+    """lc_rotor_line = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3493,7 +3493,7 @@ def lc_rotor_line(a, b):
 
 
 def lc_rotor_point(a, b):
-    """lc_rotor_point = lc(a, b)
+    """lc_rotor_point = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3503,7 +3503,7 @@ def lc_rotor_point(a, b):
 
 
 def lc_rotor_direction(a, b):
-    """lc_rotor_direction = lc(a, b)
+    """lc_rotor_direction = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3513,7 +3513,7 @@ def lc_rotor_direction(a, b):
 
 
 def lc_rotor_rotor(a, b):
-    """lc_rotor_rotor = lc(a, b)
+    """lc_rotor_rotor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3523,7 +3523,7 @@ def lc_rotor_rotor(a, b):
 
 
 def lc_rotor_translator(a, b):
-    """lc_rotor_translator = lc(a, b)
+    """lc_rotor_translator = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3533,7 +3533,7 @@ def lc_rotor_translator(a, b):
 
 
 def lc_rotor_motor(a, b):
-    """lc_rotor_motor = lc(a, b)
+    """lc_rotor_motor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3543,7 +3543,7 @@ def lc_rotor_motor(a, b):
 
 
 def lc_translator_hyperplane(a, b):
-    """lc_translator_hyperplane = lc(a, b)
+    """lc_translator_hyperplane = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3553,7 +3553,7 @@ def lc_translator_hyperplane(a, b):
 
 
 def lc_translator_space(a, b):
-    """lc_translator_space = lc(a, b)
+    """lc_translator_space = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3563,7 +3563,7 @@ def lc_translator_space(a, b):
 
 
 def lc_translator_plane(a, b):
-    """lc_translator_plane = lc(a, b)
+    """lc_translator_plane = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3573,7 +3573,7 @@ def lc_translator_plane(a, b):
 
 
 def lc_translator_line(a, b):
-    """lc_translator_line = lc(a, b)
+    """lc_translator_line = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3583,7 +3583,7 @@ def lc_translator_line(a, b):
 
 
 def lc_translator_point(a, b):
-    """lc_translator_point = lc(a, b)
+    """lc_translator_point = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3593,7 +3593,7 @@ def lc_translator_point(a, b):
 
 
 def lc_translator_direction(a, b):
-    """lc_translator_direction = lc(a, b)
+    """lc_translator_direction = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3603,7 +3603,7 @@ def lc_translator_direction(a, b):
 
 
 def lc_translator_rotor(a, b):
-    """lc_translator_rotor = lc(a, b)
+    """lc_translator_rotor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3613,7 +3613,7 @@ def lc_translator_rotor(a, b):
 
 
 def lc_translator_translator(a, b):
-    """lc_translator_translator = lc(a, b)
+    """lc_translator_translator = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3623,7 +3623,7 @@ def lc_translator_translator(a, b):
 
 
 def lc_translator_motor(a, b):
-    """lc_translator_motor = lc(a, b)
+    """lc_translator_motor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3633,7 +3633,7 @@ def lc_translator_motor(a, b):
 
 
 def lc_motor_hyperplane(a, b):
-    """lc_motor_hyperplane = lc(a, b)
+    """lc_motor_hyperplane = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3643,7 +3643,7 @@ def lc_motor_hyperplane(a, b):
 
 
 def lc_motor_space(a, b):
-    """lc_motor_space = lc(a, b)
+    """lc_motor_space = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3653,7 +3653,7 @@ def lc_motor_space(a, b):
 
 
 def lc_motor_plane(a, b):
-    """lc_motor_plane = lc(a, b)
+    """lc_motor_plane = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3663,7 +3663,7 @@ def lc_motor_plane(a, b):
 
 
 def lc_motor_line(a, b):
-    """lc_motor_line = lc(a, b)
+    """lc_motor_line = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3673,7 +3673,7 @@ def lc_motor_line(a, b):
 
 
 def lc_motor_point(a, b):
-    """lc_motor_point = lc(a, b)
+    """lc_motor_point = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3683,7 +3683,7 @@ def lc_motor_point(a, b):
 
 
 def lc_motor_direction(a, b):
-    """lc_motor_direction = lc(a, b)
+    """lc_motor_direction = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3693,7 +3693,7 @@ def lc_motor_direction(a, b):
 
 
 def lc_motor_rotor(a, b):
-    """lc_motor_rotor = lc(a, b)
+    """lc_motor_rotor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3703,7 +3703,7 @@ def lc_motor_rotor(a, b):
 
 
 def lc_motor_translator(a, b):
-    """lc_motor_translator = lc(a, b)
+    """lc_motor_translator = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -3713,7 +3713,7 @@ def lc_motor_translator(a, b):
 
 
 def lc_motor_motor(a, b):
-    """lc_motor_motor = lc(a, b)
+    """lc_motor_motor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions

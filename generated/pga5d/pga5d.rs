@@ -4975,7 +4975,7 @@ impl core::ops::Shr<Direction> for Point {
     }
 }
 
-/// point_from_coords = e12345 - x*e02345 + y*e01345 - z*e01245 + w*e01235 - v*e01234
+/// point_from_coords = e12345 - x * e02345 + y * e01345 - z * e01245 + w * e01235 - v * e01234
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 3 neg
@@ -4992,7 +4992,7 @@ pub fn point_from_coords(x: f64, y: f64, z: f64, w: f64, v: f64) -> Point {
     }
 }
 
-/// direction_from_coords = -x*e02345 + y*e01345 - z*e01245 + w*e01235 - v*e01234
+/// direction_from_coords = -x * e02345 + y * e01345 - z * e01245 + w * e01235 - v * e01234
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 3 neg
@@ -5008,7 +5008,7 @@ pub fn direction_from_coords(x: f64, y: f64, z: f64, w: f64, v: f64) -> Directio
     }
 }
 
-/// hyperplane_from_normal_distance = n1*e1 + n2*e2 + n3*e3 + n4*e4 + n5*e5 - delta*e0
+/// hyperplane_from_normal_distance = n1 * e1 + n2 * e2 + n3 * e3 + n4 * e4 + n5 * e5 - delta * e0
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 1 neg
@@ -5032,7 +5032,7 @@ pub fn hyperplane_from_normal_distance(
     }
 }
 
-/// translator_from_vector = 1 - (x*e01 + y*e02 + z*e03 + w*e04 + v*e05)/2
+/// translator_from_vector = 1 - (x * e01 + y * e02 + z * e03 + w * e04 + v * e05) / 2
 /// PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 5 neg
@@ -5252,7 +5252,7 @@ pub fn distance_points(p: Point, q: Point) -> f64 {
     .sqrt()
 }
 
-/// gp_hyperplane_hyperplane = gp(a, b)
+/// gp_hyperplane_hyperplane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 35 mul, 19 add
@@ -5295,7 +5295,7 @@ pub fn gp_hyperplane_hyperplane(a: Hyperplane, b: Hyperplane) -> Motor {
     }
 }
 
-/// gp_hyperplane_space = gp(a, b)
+/// gp_hyperplane_space = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 85 mul, 59 add, 2 neg
@@ -5358,7 +5358,7 @@ pub fn gp_hyperplane_space(a: Hyperplane, b: Space) -> Flector {
     }
 }
 
-/// gp_hyperplane_plane = gp(a, b)
+/// gp_hyperplane_plane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 110 mul, 80 add, 2 neg
@@ -5481,7 +5481,7 @@ pub fn gp_hyperplane_plane(a: Hyperplane, b: Plane) -> Motor {
     }
 }
 
-/// gp_hyperplane_line = gp(a, b)
+/// gp_hyperplane_line = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 80 mul, 54 add, 7 neg
@@ -5530,7 +5530,7 @@ pub fn gp_hyperplane_line(a: Hyperplane, b: Line) -> Flector {
     }
 }
 
-/// gp_hyperplane_point = gp(a, b)
+/// gp_hyperplane_point = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 31 mul, 15 add, 5 neg
@@ -5574,7 +5574,7 @@ pub fn gp_hyperplane_point(a: Hyperplane, b: Point) -> Motor {
     }
 }
 
-/// gp_hyperplane_direction = gp(a, b)
+/// gp_hyperplane_direction = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 25 mul, 14 add, 3 neg
@@ -5618,7 +5618,7 @@ pub fn gp_hyperplane_direction(a: Hyperplane, b: Direction) -> Motor {
     }
 }
 
-/// gp_hyperplane_rotor = gp(a, b)
+/// gp_hyperplane_rotor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 96 mul, 64 add
@@ -5672,7 +5672,7 @@ pub fn gp_hyperplane_rotor(a: Hyperplane, b: Rotor) -> Flector {
     }
 }
 
-/// gp_hyperplane_translator = gp(a, b)
+/// gp_hyperplane_translator = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 31 mul, 15 add
@@ -5716,7 +5716,7 @@ pub fn gp_hyperplane_translator(a: Hyperplane, b: Translator) -> Flector {
     }
 }
 
-/// gp_hyperplane_motor = gp(a, b)
+/// gp_hyperplane_motor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 176 mul, 144 add
@@ -5786,7 +5786,7 @@ pub fn gp_hyperplane_motor(a: Hyperplane, b: Motor) -> Flector {
     }
 }
 
-/// gp_space_hyperplane = gp(a, b)
+/// gp_space_hyperplane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 85 mul, 59 add, 1 neg
@@ -5849,7 +5849,7 @@ pub fn gp_space_hyperplane(a: Space, b: Hyperplane) -> Flector {
     }
 }
 
-/// gp_space_space = gp(a, b)
+/// gp_space_space = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 200 mul, 169 add, 1 neg
@@ -5962,7 +5962,7 @@ pub fn gp_space_space(a: Space, b: Space) -> Motor {
     }
 }
 
-/// gp_space_plane = gp(a, b)
+/// gp_space_plane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 250 mul, 218 add, 3 neg
@@ -6075,7 +6075,7 @@ pub fn gp_space_plane(a: Space, b: Plane) -> Flector {
     }
 }
 
-/// gp_space_line = gp(a, b)
+/// gp_space_line = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 175 mul, 144 add, 7 neg
@@ -6235,7 +6235,7 @@ pub fn gp_space_line(a: Space, b: Line) -> Motor {
     }
 }
 
-/// gp_space_point = gp(a, b)
+/// gp_space_point = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 65 mul, 40 add, 11 neg
@@ -6283,7 +6283,7 @@ pub fn gp_space_point(a: Space, b: Point) -> Flector {
     }
 }
 
-/// gp_space_direction = gp(a, b)
+/// gp_space_direction = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 50 mul, 35 add, 5 neg
@@ -6346,7 +6346,7 @@ pub fn gp_space_direction(a: Space, b: Direction) -> Flector {
     }
 }
 
-/// gp_space_rotor = gp(a, b)
+/// gp_space_rotor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 240 mul, 208 add, 1 neg
@@ -6485,7 +6485,7 @@ pub fn gp_space_rotor(a: Space, b: Rotor) -> Motor {
     }
 }
 
-/// gp_space_translator = gp(a, b)
+/// gp_space_translator = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 65 mul, 40 add
@@ -6533,7 +6533,7 @@ pub fn gp_space_translator(a: Space, b: Translator) -> Motor {
     }
 }
 
-/// gp_space_motor = gp(a, b)
+/// gp_space_motor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 400 mul, 368 add, 1 neg
@@ -6848,7 +6848,7 @@ pub fn gp_space_motor(a: Space, b: Motor) -> Motor {
     }
 }
 
-/// gp_plane_hyperplane = gp(a, b)
+/// gp_plane_hyperplane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 110 mul, 80 add, 2 neg
@@ -6971,7 +6971,7 @@ pub fn gp_plane_hyperplane(a: Plane, b: Hyperplane) -> Motor {
     }
 }
 
-/// gp_plane_space = gp(a, b)
+/// gp_plane_space = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 250 mul, 218 add, 3 neg
@@ -7084,7 +7084,7 @@ pub fn gp_plane_space(a: Plane, b: Space) -> Flector {
     }
 }
 
-/// gp_plane_plane = gp(a, b)
+/// gp_plane_plane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 300 mul, 268 add, 1 neg
@@ -7347,7 +7347,7 @@ pub fn gp_plane_plane(a: Plane, b: Plane) -> Motor {
     }
 }
 
-/// gp_plane_line = gp(a, b)
+/// gp_plane_line = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 200 mul, 169 add, 1 neg
@@ -7460,7 +7460,7 @@ pub fn gp_plane_line(a: Plane, b: Line) -> Flector {
     }
 }
 
-/// gp_plane_point = gp(a, b)
+/// gp_plane_point = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 70 mul, 45 add, 7 neg
@@ -7563,7 +7563,7 @@ pub fn gp_plane_point(a: Plane, b: Point) -> Motor {
     }
 }
 
-/// gp_plane_direction = gp(a, b)
+/// gp_plane_direction = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 50 mul, 35 add, 1 neg
@@ -7626,7 +7626,7 @@ pub fn gp_plane_direction(a: Plane, b: Direction) -> Motor {
     }
 }
 
-/// gp_plane_rotor = gp(a, b)
+/// gp_plane_rotor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 320 mul, 288 add, 2 neg
@@ -7829,7 +7829,7 @@ pub fn gp_plane_rotor(a: Plane, b: Rotor) -> Flector {
     }
 }
 
-/// gp_plane_translator = gp(a, b)
+/// gp_plane_translator = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 70 mul, 45 add
@@ -7932,7 +7932,7 @@ pub fn gp_plane_translator(a: Plane, b: Translator) -> Flector {
     }
 }
 
-/// gp_plane_motor = gp(a, b)
+/// gp_plane_motor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 480 mul, 448 add, 1 neg
@@ -8375,7 +8375,7 @@ pub fn gp_plane_motor(a: Plane, b: Motor) -> Flector {
     }
 }
 
-/// gp_line_hyperplane = gp(a, b)
+/// gp_line_hyperplane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 80 mul, 54 add, 4 neg
@@ -8424,7 +8424,7 @@ pub fn gp_line_hyperplane(a: Line, b: Hyperplane) -> Flector {
     }
 }
 
-/// gp_line_space = gp(a, b)
+/// gp_line_space = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 175 mul, 144 add, 7 neg
@@ -8584,7 +8584,7 @@ pub fn gp_line_space(a: Line, b: Space) -> Motor {
     }
 }
 
-/// gp_line_plane = gp(a, b)
+/// gp_line_plane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 200 mul, 169 add, 2 neg
@@ -8697,7 +8697,7 @@ pub fn gp_line_plane(a: Line, b: Plane) -> Flector {
     }
 }
 
-/// gp_line_line = gp(a, b)
+/// gp_line_line = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 125 mul, 99 add
@@ -8791,7 +8791,7 @@ pub fn gp_line_line(a: Line, b: Line) -> Motor {
     }
 }
 
-/// gp_line_point = gp(a, b)
+/// gp_line_point = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 40 mul, 24 add, 2 neg
@@ -8878,7 +8878,7 @@ pub fn gp_line_point(a: Line, b: Point) -> Flector {
     }
 }
 
-/// gp_line_direction = gp(a, b)
+/// gp_line_direction = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 25 mul, 14 add
@@ -8925,7 +8925,7 @@ pub fn gp_line_direction(a: Line, b: Direction) -> Flector {
     }
 }
 
-/// gp_line_rotor = gp(a, b)
+/// gp_line_rotor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 240 mul, 208 add, 1 neg
@@ -9064,7 +9064,7 @@ pub fn gp_line_rotor(a: Line, b: Rotor) -> Motor {
     }
 }
 
-/// gp_line_translator = gp(a, b)
+/// gp_line_translator = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 40 mul, 24 add
@@ -9108,7 +9108,7 @@ pub fn gp_line_translator(a: Line, b: Translator) -> Motor {
     }
 }
 
-/// gp_line_motor = gp(a, b)
+/// gp_line_motor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 320 mul, 288 add
@@ -9359,7 +9359,7 @@ pub fn gp_line_motor(a: Line, b: Motor) -> Motor {
     }
 }
 
-/// gp_point_hyperplane = gp(a, b)
+/// gp_point_hyperplane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 31 mul, 15 add, 5 neg
@@ -9403,7 +9403,7 @@ pub fn gp_point_hyperplane(a: Point, b: Hyperplane) -> Motor {
     }
 }
 
-/// gp_point_space = gp(a, b)
+/// gp_point_space = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 65 mul, 40 add, 11 neg
@@ -9451,7 +9451,7 @@ pub fn gp_point_space(a: Point, b: Space) -> Flector {
     }
 }
 
-/// gp_point_plane = gp(a, b)
+/// gp_point_plane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 70 mul, 45 add, 7 neg
@@ -9554,7 +9554,7 @@ pub fn gp_point_plane(a: Point, b: Plane) -> Motor {
     }
 }
 
-/// gp_point_line = gp(a, b)
+/// gp_point_line = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 40 mul, 24 add, 2 neg
@@ -9641,7 +9641,7 @@ pub fn gp_point_line(a: Point, b: Line) -> Flector {
     }
 }
 
-/// gp_point_point = gp(a, b)
+/// gp_point_point = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 11 mul, 5 add
@@ -9658,7 +9658,7 @@ pub fn gp_point_point(a: Point, b: Point) -> Translator {
     }
 }
 
-/// gp_point_direction = gp(a, b)
+/// gp_point_direction = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 3 neg
@@ -9675,7 +9675,7 @@ pub fn gp_point_direction(a: Point, b: Direction) -> Translator {
     }
 }
 
-/// gp_point_rotor = gp(a, b)
+/// gp_point_rotor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 96 mul, 64 add, 8 neg
@@ -9752,7 +9752,7 @@ pub fn gp_point_rotor(a: Point, b: Rotor) -> Flector {
     }
 }
 
-/// gp_point_translator = gp(a, b)
+/// gp_point_translator = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 11 mul, 5 add
@@ -9769,7 +9769,7 @@ pub fn gp_point_translator(a: Point, b: Translator) -> Point {
     }
 }
 
-/// gp_point_motor = gp(a, b)
+/// gp_point_motor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 112 mul, 80 add, 8 neg
@@ -9854,7 +9854,7 @@ pub fn gp_point_motor(a: Point, b: Motor) -> Flector {
     }
 }
 
-/// gp_direction_hyperplane = gp(a, b)
+/// gp_direction_hyperplane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 25 mul, 14 add, 3 neg
@@ -9898,7 +9898,7 @@ pub fn gp_direction_hyperplane(a: Direction, b: Hyperplane) -> Motor {
     }
 }
 
-/// gp_direction_space = gp(a, b)
+/// gp_direction_space = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 50 mul, 35 add, 5 neg
@@ -9961,7 +9961,7 @@ pub fn gp_direction_space(a: Direction, b: Space) -> Flector {
     }
 }
 
-/// gp_direction_plane = gp(a, b)
+/// gp_direction_plane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 50 mul, 35 add, 1 neg
@@ -10024,7 +10024,7 @@ pub fn gp_direction_plane(a: Direction, b: Plane) -> Motor {
     }
 }
 
-/// gp_direction_line = gp(a, b)
+/// gp_direction_line = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 25 mul, 14 add
@@ -10071,7 +10071,7 @@ pub fn gp_direction_line(a: Direction, b: Line) -> Flector {
     }
 }
 
-/// gp_direction_point = gp(a, b)
+/// gp_direction_point = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 2 neg
@@ -10088,7 +10088,7 @@ pub fn gp_direction_point(a: Direction, b: Point) -> Translator {
     }
 }
 
-/// gp_direction_rotor = gp(a, b)
+/// gp_direction_rotor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 80 mul, 64 add
@@ -10165,7 +10165,7 @@ pub fn gp_direction_rotor(a: Direction, b: Rotor) -> Flector {
     }
 }
 
-/// gp_direction_translator = gp(a, b)
+/// gp_direction_translator = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 5 mul
@@ -10181,7 +10181,7 @@ pub fn gp_direction_translator(a: Direction, b: Translator) -> Direction {
     }
 }
 
-/// gp_direction_motor = gp(a, b)
+/// gp_direction_motor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 80 mul, 64 add
@@ -10258,7 +10258,7 @@ pub fn gp_direction_motor(a: Direction, b: Motor) -> Flector {
     }
 }
 
-/// gp_rotor_hyperplane = gp(a, b)
+/// gp_rotor_hyperplane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 96 mul, 64 add
@@ -10312,7 +10312,7 @@ pub fn gp_rotor_hyperplane(a: Rotor, b: Hyperplane) -> Flector {
     }
 }
 
-/// gp_rotor_space = gp(a, b)
+/// gp_rotor_space = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 240 mul, 208 add, 1 neg
@@ -10451,7 +10451,7 @@ pub fn gp_rotor_space(a: Rotor, b: Space) -> Motor {
     }
 }
 
-/// gp_rotor_plane = gp(a, b)
+/// gp_rotor_plane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 320 mul, 288 add, 2 neg
@@ -10654,7 +10654,7 @@ pub fn gp_rotor_plane(a: Rotor, b: Plane) -> Flector {
     }
 }
 
-/// gp_rotor_line = gp(a, b)
+/// gp_rotor_line = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 240 mul, 208 add, 1 neg
@@ -10793,7 +10793,7 @@ pub fn gp_rotor_line(a: Rotor, b: Line) -> Motor {
     }
 }
 
-/// gp_rotor_point = gp(a, b)
+/// gp_rotor_point = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 96 mul, 64 add, 8 neg
@@ -10864,7 +10864,7 @@ pub fn gp_rotor_point(a: Rotor, b: Point) -> Flector {
     }
 }
 
-/// gp_rotor_direction = gp(a, b)
+/// gp_rotor_direction = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 80 mul, 64 add
@@ -10935,7 +10935,7 @@ pub fn gp_rotor_direction(a: Rotor, b: Direction) -> Flector {
     }
 }
 
-/// gp_rotor_rotor = gp(a, b)
+/// gp_rotor_rotor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 256 mul, 240 add
@@ -11218,7 +11218,7 @@ pub fn gp_rotor_rotor(a: Rotor, b: Rotor) -> Rotor {
     }
 }
 
-/// gp_rotor_translator = gp(a, b)
+/// gp_rotor_translator = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 96 mul, 64 add
@@ -11277,7 +11277,7 @@ pub fn gp_rotor_translator(a: Rotor, b: Translator) -> Motor {
     }
 }
 
-/// gp_rotor_motor = gp(a, b)
+/// gp_rotor_motor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 512 mul, 480 add
@@ -11832,7 +11832,7 @@ pub fn gp_rotor_motor(a: Rotor, b: Motor) -> Motor {
     }
 }
 
-/// gp_translator_hyperplane = gp(a, b)
+/// gp_translator_hyperplane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 31 mul, 15 add
@@ -11876,7 +11876,7 @@ pub fn gp_translator_hyperplane(a: Translator, b: Hyperplane) -> Flector {
     }
 }
 
-/// gp_translator_space = gp(a, b)
+/// gp_translator_space = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 65 mul, 40 add
@@ -11924,7 +11924,7 @@ pub fn gp_translator_space(a: Translator, b: Space) -> Motor {
     }
 }
 
-/// gp_translator_plane = gp(a, b)
+/// gp_translator_plane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 70 mul, 45 add
@@ -12027,7 +12027,7 @@ pub fn gp_translator_plane(a: Translator, b: Plane) -> Flector {
     }
 }
 
-/// gp_translator_line = gp(a, b)
+/// gp_translator_line = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 40 mul, 24 add
@@ -12071,7 +12071,7 @@ pub fn gp_translator_line(a: Translator, b: Line) -> Motor {
     }
 }
 
-/// gp_translator_point = gp(a, b)
+/// gp_translator_point = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 11 mul, 5 add
@@ -12088,7 +12088,7 @@ pub fn gp_translator_point(a: Translator, b: Point) -> Point {
     }
 }
 
-/// gp_translator_direction = gp(a, b)
+/// gp_translator_direction = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 5 mul
@@ -12104,7 +12104,7 @@ pub fn gp_translator_direction(a: Translator, b: Direction) -> Direction {
     }
 }
 
-/// gp_translator_rotor = gp(a, b)
+/// gp_translator_rotor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 96 mul, 64 add
@@ -12163,7 +12163,7 @@ pub fn gp_translator_rotor(a: Translator, b: Rotor) -> Motor {
     }
 }
 
-/// gp_translator_translator = gp(a, b)
+/// gp_translator_translator = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 11 mul, 5 add
@@ -12180,7 +12180,7 @@ pub fn gp_translator_translator(a: Translator, b: Translator) -> Translator {
     }
 }
 
-/// gp_translator_motor = gp(a, b)
+/// gp_translator_motor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 112 mul, 80 add
@@ -12239,7 +12239,7 @@ pub fn gp_translator_motor(a: Translator, b: Motor) -> Motor {
     }
 }
 
-/// gp_motor_hyperplane = gp(a, b)
+/// gp_motor_hyperplane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 176 mul, 144 add
@@ -12309,7 +12309,7 @@ pub fn gp_motor_hyperplane(a: Motor, b: Hyperplane) -> Flector {
     }
 }
 
-/// gp_motor_space = gp(a, b)
+/// gp_motor_space = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 400 mul, 368 add, 1 neg
@@ -12624,7 +12624,7 @@ pub fn gp_motor_space(a: Motor, b: Space) -> Motor {
     }
 }
 
-/// gp_motor_plane = gp(a, b)
+/// gp_motor_plane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 480 mul, 448 add, 2 neg
@@ -13067,7 +13067,7 @@ pub fn gp_motor_plane(a: Motor, b: Plane) -> Flector {
     }
 }
 
-/// gp_motor_line = gp(a, b)
+/// gp_motor_line = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 320 mul, 288 add
@@ -13318,7 +13318,7 @@ pub fn gp_motor_line(a: Motor, b: Line) -> Motor {
     }
 }
 
-/// gp_motor_point = gp(a, b)
+/// gp_motor_point = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 112 mul, 80 add, 8 neg
@@ -13402,7 +13402,7 @@ pub fn gp_motor_point(a: Motor, b: Point) -> Flector {
     }
 }
 
-/// gp_motor_direction = gp(a, b)
+/// gp_motor_direction = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 80 mul, 64 add
@@ -13473,7 +13473,7 @@ pub fn gp_motor_direction(a: Motor, b: Direction) -> Flector {
     }
 }
 
-/// gp_motor_rotor = gp(a, b)
+/// gp_motor_rotor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 512 mul, 480 add
@@ -14028,7 +14028,7 @@ pub fn gp_motor_rotor(a: Motor, b: Rotor) -> Motor {
     }
 }
 
-/// gp_motor_translator = gp(a, b)
+/// gp_motor_translator = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 112 mul, 80 add
@@ -14087,7 +14087,7 @@ pub fn gp_motor_translator(a: Motor, b: Translator) -> Motor {
     }
 }
 
-/// gp_motor_motor = gp(a, b)
+/// gp_motor_motor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 768 mul, 736 add
@@ -14898,7 +14898,7 @@ pub fn gp_motor_motor(a: Motor, b: Motor) -> Motor {
     }
 }
 
-/// wedge_hyperplane_hyperplane = wedge(a, b)
+/// wedge_hyperplane_hyperplane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 30 mul, 15 add
@@ -14924,7 +14924,7 @@ pub fn wedge_hyperplane_hyperplane(a: Hyperplane, b: Hyperplane) -> Space {
     }
 }
 
-/// wedge_hyperplane_space = wedge(a, b)
+/// wedge_hyperplane_space = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 60 mul, 40 add
@@ -14955,7 +14955,7 @@ pub fn wedge_hyperplane_space(a: Hyperplane, b: Space) -> Plane {
     }
 }
 
-/// wedge_hyperplane_plane = wedge(a, b)
+/// wedge_hyperplane_plane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 60 mul, 45 add
@@ -15041,7 +15041,7 @@ pub fn wedge_hyperplane_plane(a: Hyperplane, b: Plane) -> Line {
     }
 }
 
-/// wedge_hyperplane_line = wedge(a, b)
+/// wedge_hyperplane_line = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 30 mul, 24 add
@@ -15064,7 +15064,7 @@ pub fn wedge_hyperplane_line(a: Hyperplane, b: Line) -> Point {
     }
 }
 
-/// wedge_hyperplane_point = wedge(a, b)
+/// wedge_hyperplane_point = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 5 add
@@ -15077,7 +15077,7 @@ pub fn wedge_hyperplane_point(a: Hyperplane, b: Point) -> Pseudoscalar {
     }
 }
 
-/// wedge_hyperplane_direction = wedge(a, b)
+/// wedge_hyperplane_direction = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 4 add
@@ -15090,7 +15090,7 @@ pub fn wedge_hyperplane_direction(a: Hyperplane, b: Direction) -> Pseudoscalar {
     }
 }
 
-/// wedge_hyperplane_rotor = wedge(a, b)
+/// wedge_hyperplane_rotor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 56 mul, 24 add
@@ -15134,7 +15134,7 @@ pub fn wedge_hyperplane_rotor(a: Hyperplane, b: Rotor) -> Flector {
     }
 }
 
-/// wedge_hyperplane_translator = wedge(a, b)
+/// wedge_hyperplane_translator = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 26 mul, 10 add
@@ -15177,7 +15177,7 @@ pub fn wedge_hyperplane_translator(a: Hyperplane, b: Translator) -> Flector {
     }
 }
 
-/// wedge_hyperplane_motor = wedge(a, b)
+/// wedge_hyperplane_motor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 96 mul, 64 add
@@ -15226,7 +15226,7 @@ pub fn wedge_hyperplane_motor(a: Hyperplane, b: Motor) -> Flector {
     }
 }
 
-/// wedge_space_hyperplane = wedge(a, b)
+/// wedge_space_hyperplane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 60 mul, 40 add
@@ -15257,7 +15257,7 @@ pub fn wedge_space_hyperplane(a: Space, b: Hyperplane) -> Plane {
     }
 }
 
-/// wedge_space_space = wedge(a, b)
+/// wedge_space_space = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 90 mul, 75 add
@@ -15298,7 +15298,7 @@ pub fn wedge_space_space(a: Space, b: Space) -> Line {
     }
 }
 
-/// wedge_space_plane = wedge(a, b)
+/// wedge_space_plane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 60 mul, 54 add
@@ -15345,7 +15345,7 @@ pub fn wedge_space_plane(a: Space, b: Plane) -> Point {
     }
 }
 
-/// wedge_space_line = wedge(a, b)
+/// wedge_space_line = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 15 mul, 14 add
@@ -15369,7 +15369,7 @@ pub fn wedge_space_line(a: Space, b: Line) -> Pseudoscalar {
     }
 }
 
-/// wedge_space_rotor = wedge(a, b)
+/// wedge_space_rotor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 80 mul, 49 add
@@ -15418,7 +15418,7 @@ pub fn wedge_space_rotor(a: Space, b: Rotor) -> Motor {
     }
 }
 
-/// wedge_space_translator = wedge(a, b)
+/// wedge_space_translator = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 45 mul, 20 add
@@ -15461,7 +15461,7 @@ pub fn wedge_space_translator(a: Space, b: Translator) -> Motor {
     }
 }
 
-/// wedge_space_motor = wedge(a, b)
+/// wedge_space_motor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 120 mul, 89 add
@@ -15531,7 +15531,7 @@ pub fn wedge_space_motor(a: Space, b: Motor) -> Motor {
     }
 }
 
-/// wedge_plane_hyperplane = wedge(a, b)
+/// wedge_plane_hyperplane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 60 mul, 45 add
@@ -15617,7 +15617,7 @@ pub fn wedge_plane_hyperplane(a: Plane, b: Hyperplane) -> Line {
     }
 }
 
-/// wedge_plane_space = wedge(a, b)
+/// wedge_plane_space = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 60 mul, 54 add
@@ -15664,7 +15664,7 @@ pub fn wedge_plane_space(a: Plane, b: Space) -> Point {
     }
 }
 
-/// wedge_plane_plane = wedge(a, b)
+/// wedge_plane_plane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 20 mul, 19 add
@@ -15696,7 +15696,7 @@ pub fn wedge_plane_plane(a: Plane, b: Plane) -> Pseudoscalar {
     }
 }
 
-/// wedge_plane_rotor = wedge(a, b)
+/// wedge_plane_rotor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 60 mul, 34 add
@@ -15749,7 +15749,7 @@ pub fn wedge_plane_rotor(a: Plane, b: Rotor) -> Flector {
     }
 }
 
-/// wedge_plane_translator = wedge(a, b)
+/// wedge_plane_translator = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 40 mul, 15 add
@@ -15812,7 +15812,7 @@ pub fn wedge_plane_translator(a: Plane, b: Translator) -> Flector {
     }
 }
 
-/// wedge_plane_motor = wedge(a, b)
+/// wedge_plane_motor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 80 mul, 54 add
@@ -15885,7 +15885,7 @@ pub fn wedge_plane_motor(a: Plane, b: Motor) -> Flector {
     }
 }
 
-/// wedge_line_hyperplane = wedge(a, b)
+/// wedge_line_hyperplane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 30 mul, 24 add
@@ -15908,7 +15908,7 @@ pub fn wedge_line_hyperplane(a: Line, b: Hyperplane) -> Point {
     }
 }
 
-/// wedge_line_space = wedge(a, b)
+/// wedge_line_space = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 15 mul, 14 add
@@ -15932,7 +15932,7 @@ pub fn wedge_line_space(a: Line, b: Space) -> Pseudoscalar {
     }
 }
 
-/// wedge_line_rotor = wedge(a, b)
+/// wedge_line_rotor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 25 mul, 9 add
@@ -15980,7 +15980,7 @@ pub fn wedge_line_rotor(a: Line, b: Rotor) -> Motor {
     }
 }
 
-/// wedge_line_translator = wedge(a, b)
+/// wedge_line_translator = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 20 mul, 4 add
@@ -16024,7 +16024,7 @@ pub fn wedge_line_translator(a: Line, b: Translator) -> Motor {
     }
 }
 
-/// wedge_line_motor = wedge(a, b)
+/// wedge_line_motor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 30 mul, 14 add
@@ -16079,7 +16079,7 @@ pub fn wedge_line_motor(a: Line, b: Motor) -> Motor {
     }
 }
 
-/// wedge_point_hyperplane = wedge(a, b)
+/// wedge_point_hyperplane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 5 add
@@ -16092,7 +16092,7 @@ pub fn wedge_point_hyperplane(a: Point, b: Hyperplane) -> Pseudoscalar {
     }
 }
 
-/// wedge_point_rotor = wedge(a, b)
+/// wedge_point_rotor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 6 mul
@@ -16109,7 +16109,7 @@ pub fn wedge_point_rotor(a: Point, b: Rotor) -> Point {
     }
 }
 
-/// wedge_point_translator = wedge(a, b)
+/// wedge_point_translator = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 6 mul
@@ -16126,7 +16126,7 @@ pub fn wedge_point_translator(a: Point, b: Translator) -> Point {
     }
 }
 
-/// wedge_point_motor = wedge(a, b)
+/// wedge_point_motor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 6 mul
@@ -16143,7 +16143,7 @@ pub fn wedge_point_motor(a: Point, b: Motor) -> Point {
     }
 }
 
-/// wedge_direction_hyperplane = wedge(a, b)
+/// wedge_direction_hyperplane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 4 add
@@ -16156,7 +16156,7 @@ pub fn wedge_direction_hyperplane(a: Direction, b: Hyperplane) -> Pseudoscalar {
     }
 }
 
-/// wedge_direction_rotor = wedge(a, b)
+/// wedge_direction_rotor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 5 mul
@@ -16172,7 +16172,7 @@ pub fn wedge_direction_rotor(a: Direction, b: Rotor) -> Direction {
     }
 }
 
-/// wedge_direction_translator = wedge(a, b)
+/// wedge_direction_translator = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 5 mul
@@ -16188,7 +16188,7 @@ pub fn wedge_direction_translator(a: Direction, b: Translator) -> Direction {
     }
 }
 
-/// wedge_direction_motor = wedge(a, b)
+/// wedge_direction_motor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 5 mul
@@ -16204,7 +16204,7 @@ pub fn wedge_direction_motor(a: Direction, b: Motor) -> Direction {
     }
 }
 
-/// wedge_rotor_hyperplane = wedge(a, b)
+/// wedge_rotor_hyperplane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 56 mul, 24 add
@@ -16248,7 +16248,7 @@ pub fn wedge_rotor_hyperplane(a: Rotor, b: Hyperplane) -> Flector {
     }
 }
 
-/// wedge_rotor_space = wedge(a, b)
+/// wedge_rotor_space = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 80 mul, 49 add
@@ -16297,7 +16297,7 @@ pub fn wedge_rotor_space(a: Rotor, b: Space) -> Motor {
     }
 }
 
-/// wedge_rotor_plane = wedge(a, b)
+/// wedge_rotor_plane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 60 mul, 34 add
@@ -16350,7 +16350,7 @@ pub fn wedge_rotor_plane(a: Rotor, b: Plane) -> Flector {
     }
 }
 
-/// wedge_rotor_line = wedge(a, b)
+/// wedge_rotor_line = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 25 mul, 9 add
@@ -16398,7 +16398,7 @@ pub fn wedge_rotor_line(a: Rotor, b: Line) -> Motor {
     }
 }
 
-/// wedge_rotor_point = wedge(a, b)
+/// wedge_rotor_point = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 6 mul
@@ -16415,7 +16415,7 @@ pub fn wedge_rotor_point(a: Rotor, b: Point) -> Point {
     }
 }
 
-/// wedge_rotor_direction = wedge(a, b)
+/// wedge_rotor_direction = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 5 mul
@@ -16431,7 +16431,7 @@ pub fn wedge_rotor_direction(a: Rotor, b: Direction) -> Direction {
     }
 }
 
-/// wedge_rotor_rotor = wedge(a, b)
+/// wedge_rotor_rotor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 61 mul, 45 add
@@ -16498,7 +16498,7 @@ pub fn wedge_rotor_rotor(a: Rotor, b: Rotor) -> Rotor {
     }
 }
 
-/// wedge_rotor_translator = wedge(a, b)
+/// wedge_rotor_translator = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 56 mul, 24 add
@@ -16542,7 +16542,7 @@ pub fn wedge_rotor_translator(a: Rotor, b: Translator) -> Motor {
     }
 }
 
-/// wedge_rotor_motor = wedge(a, b)
+/// wedge_rotor_motor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 122 mul, 90 add
@@ -16681,7 +16681,7 @@ pub fn wedge_rotor_motor(a: Rotor, b: Motor) -> Motor {
     }
 }
 
-/// wedge_translator_hyperplane = wedge(a, b)
+/// wedge_translator_hyperplane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 26 mul, 10 add
@@ -16724,7 +16724,7 @@ pub fn wedge_translator_hyperplane(a: Translator, b: Hyperplane) -> Flector {
     }
 }
 
-/// wedge_translator_space = wedge(a, b)
+/// wedge_translator_space = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 45 mul, 20 add
@@ -16767,7 +16767,7 @@ pub fn wedge_translator_space(a: Translator, b: Space) -> Motor {
     }
 }
 
-/// wedge_translator_plane = wedge(a, b)
+/// wedge_translator_plane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 40 mul, 15 add
@@ -16830,7 +16830,7 @@ pub fn wedge_translator_plane(a: Translator, b: Plane) -> Flector {
     }
 }
 
-/// wedge_translator_line = wedge(a, b)
+/// wedge_translator_line = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 20 mul, 4 add
@@ -16874,7 +16874,7 @@ pub fn wedge_translator_line(a: Translator, b: Line) -> Motor {
     }
 }
 
-/// wedge_translator_point = wedge(a, b)
+/// wedge_translator_point = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 6 mul
@@ -16891,7 +16891,7 @@ pub fn wedge_translator_point(a: Translator, b: Point) -> Point {
     }
 }
 
-/// wedge_translator_direction = wedge(a, b)
+/// wedge_translator_direction = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 5 mul
@@ -16907,7 +16907,7 @@ pub fn wedge_translator_direction(a: Translator, b: Direction) -> Direction {
     }
 }
 
-/// wedge_translator_rotor = wedge(a, b)
+/// wedge_translator_rotor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 56 mul, 24 add
@@ -16951,7 +16951,7 @@ pub fn wedge_translator_rotor(a: Translator, b: Rotor) -> Motor {
     }
 }
 
-/// wedge_translator_translator = wedge(a, b)
+/// wedge_translator_translator = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 11 mul, 5 add
@@ -16968,7 +16968,7 @@ pub fn wedge_translator_translator(a: Translator, b: Translator) -> Translator {
     }
 }
 
-/// wedge_translator_motor = wedge(a, b)
+/// wedge_translator_motor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 72 mul, 40 add
@@ -17052,7 +17052,7 @@ pub fn wedge_translator_motor(a: Translator, b: Motor) -> Motor {
     }
 }
 
-/// wedge_motor_hyperplane = wedge(a, b)
+/// wedge_motor_hyperplane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 96 mul, 64 add
@@ -17101,7 +17101,7 @@ pub fn wedge_motor_hyperplane(a: Motor, b: Hyperplane) -> Flector {
     }
 }
 
-/// wedge_motor_space = wedge(a, b)
+/// wedge_motor_space = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 120 mul, 89 add
@@ -17171,7 +17171,7 @@ pub fn wedge_motor_space(a: Motor, b: Space) -> Motor {
     }
 }
 
-/// wedge_motor_plane = wedge(a, b)
+/// wedge_motor_plane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 80 mul, 54 add
@@ -17244,7 +17244,7 @@ pub fn wedge_motor_plane(a: Motor, b: Plane) -> Flector {
     }
 }
 
-/// wedge_motor_line = wedge(a, b)
+/// wedge_motor_line = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 30 mul, 14 add
@@ -17299,7 +17299,7 @@ pub fn wedge_motor_line(a: Motor, b: Line) -> Motor {
     }
 }
 
-/// wedge_motor_point = wedge(a, b)
+/// wedge_motor_point = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 6 mul
@@ -17316,7 +17316,7 @@ pub fn wedge_motor_point(a: Motor, b: Point) -> Point {
     }
 }
 
-/// wedge_motor_direction = wedge(a, b)
+/// wedge_motor_direction = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 5 mul
@@ -17332,7 +17332,7 @@ pub fn wedge_motor_direction(a: Motor, b: Direction) -> Direction {
     }
 }
 
-/// wedge_motor_rotor = wedge(a, b)
+/// wedge_motor_rotor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 122 mul, 90 add
@@ -17471,7 +17471,7 @@ pub fn wedge_motor_rotor(a: Motor, b: Rotor) -> Motor {
     }
 }
 
-/// wedge_motor_translator = wedge(a, b)
+/// wedge_motor_translator = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 72 mul, 40 add
@@ -17555,7 +17555,7 @@ pub fn wedge_motor_translator(a: Motor, b: Translator) -> Motor {
     }
 }
 
-/// wedge_motor_motor = wedge(a, b)
+/// wedge_motor_motor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 183 mul, 151 add
@@ -17750,7 +17750,7 @@ pub fn wedge_motor_motor(a: Motor, b: Motor) -> Motor {
     }
 }
 
-/// join_hyperplane_point = join(a, b)
+/// join_hyperplane_point = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 5 add
@@ -17761,7 +17761,7 @@ pub fn join_hyperplane_point(a: Hyperplane, b: Point) -> f64 {
         + _fnma(a.e1, b.e02345, _fnma(a.e5, b.e01234, a.e2 * b.e01345))
 }
 
-/// join_hyperplane_direction = join(a, b)
+/// join_hyperplane_direction = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 4 add
@@ -17772,7 +17772,7 @@ pub fn join_hyperplane_direction(a: Hyperplane, b: Direction) -> f64 {
         + _fnma(a.e3, b.e01245, a.e2 * b.e01345)
 }
 
-/// join_hyperplane_motor = join(a, b)
+/// join_hyperplane_motor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 6 mul
@@ -17789,7 +17789,7 @@ pub fn join_hyperplane_motor(a: Hyperplane, b: Motor) -> Hyperplane {
     }
 }
 
-/// join_space_line = join(a, b)
+/// join_space_line = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 15 mul, 14 add
@@ -17811,7 +17811,7 @@ pub fn join_space_line(a: Space, b: Line) -> f64 {
     ) + _fnma(a.e15, b.e0234, _fma(a.e03, b.e1245, a.e23 * b.e0145)))
 }
 
-/// join_space_point = join(a, b)
+/// join_space_point = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 30 mul, 24 add
@@ -17834,7 +17834,7 @@ pub fn join_space_point(a: Space, b: Point) -> Hyperplane {
     }
 }
 
-/// join_space_direction = join(a, b)
+/// join_space_direction = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 25 mul, 19 add
@@ -17872,7 +17872,7 @@ pub fn join_space_direction(a: Space, b: Direction) -> Hyperplane {
     }
 }
 
-/// join_space_rotor = join(a, b)
+/// join_space_rotor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 4 add
@@ -17883,7 +17883,7 @@ pub fn join_space_rotor(a: Space, b: Rotor) -> f64 {
         + _fnma(a.e04, b.e1235, a.e03 * b.e1245)
 }
 
-/// join_space_motor = join(a, b)
+/// join_space_motor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 30 mul, 14 add
@@ -17938,7 +17938,7 @@ pub fn join_space_motor(a: Space, b: Motor) -> Motor {
     }
 }
 
-/// join_plane_plane = join(a, b)
+/// join_plane_plane = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 20 mul, 19 add
@@ -17968,7 +17968,7 @@ pub fn join_plane_plane(a: Plane, b: Plane) -> f64 {
     )))
 }
 
-/// join_plane_line = join(a, b)
+/// join_plane_line = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 60 mul, 54 add
@@ -18015,7 +18015,7 @@ pub fn join_plane_line(a: Plane, b: Line) -> Hyperplane {
     }
 }
 
-/// join_plane_point = join(a, b)
+/// join_plane_point = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 60 mul, 45 add
@@ -18101,7 +18101,7 @@ pub fn join_plane_point(a: Plane, b: Point) -> Space {
     }
 }
 
-/// join_plane_direction = join(a, b)
+/// join_plane_direction = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 50 mul, 35 add
@@ -18147,7 +18147,7 @@ pub fn join_plane_direction(a: Plane, b: Direction) -> Space {
     }
 }
 
-/// join_plane_rotor = join(a, b)
+/// join_plane_rotor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 20 mul, 15 add
@@ -18184,7 +18184,7 @@ pub fn join_plane_rotor(a: Plane, b: Rotor) -> Hyperplane {
     }
 }
 
-/// join_plane_motor = join(a, b)
+/// join_plane_motor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 80 mul, 54 add
@@ -18257,7 +18257,7 @@ pub fn join_plane_motor(a: Plane, b: Motor) -> Flector {
     }
 }
 
-/// join_line_space = join(a, b)
+/// join_line_space = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 15 mul, 14 add
@@ -18279,7 +18279,7 @@ pub fn join_line_space(a: Line, b: Space) -> f64 {
     ) + _fnma(a.e0245, b.e13, _fma(a.e0125, b.e34, a.e0345 * b.e12)))
 }
 
-/// join_line_plane = join(a, b)
+/// join_line_plane = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 60 mul, 54 add
@@ -18326,7 +18326,7 @@ pub fn join_line_plane(a: Line, b: Plane) -> Hyperplane {
     }
 }
 
-/// join_line_line = join(a, b)
+/// join_line_line = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 90 mul, 75 add
@@ -18367,7 +18367,7 @@ pub fn join_line_line(a: Line, b: Line) -> Space {
     }
 }
 
-/// join_line_point = join(a, b)
+/// join_line_point = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 60 mul, 40 add
@@ -18478,7 +18478,7 @@ pub fn join_line_point(a: Line, b: Point) -> Plane {
     }
 }
 
-/// join_line_direction = join(a, b)
+/// join_line_direction = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 50 mul, 30 add
@@ -18549,7 +18549,7 @@ pub fn join_line_direction(a: Line, b: Direction) -> Plane {
     }
 }
 
-/// join_line_rotor = join(a, b)
+/// join_line_rotor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 40 mul, 29 add
@@ -18581,7 +18581,7 @@ pub fn join_line_rotor(a: Line, b: Rotor) -> Rotor {
     }
 }
 
-/// join_line_translator = join(a, b)
+/// join_line_translator = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 4 add
@@ -18592,7 +18592,7 @@ pub fn join_line_translator(a: Line, b: Translator) -> f64 {
         + _fnma(a.e1345, b.e02, a.e1245 * b.e03)
 }
 
-/// join_line_motor = join(a, b)
+/// join_line_motor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 120 mul, 89 add
@@ -18662,7 +18662,7 @@ pub fn join_line_motor(a: Line, b: Motor) -> Motor {
     }
 }
 
-/// join_point_hyperplane = join(a, b)
+/// join_point_hyperplane = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 5 add
@@ -18673,7 +18673,7 @@ pub fn join_point_hyperplane(a: Point, b: Hyperplane) -> f64 {
         + _fnma(a.e01235, b.e4, _fnma(a.e12345, b.e0, a.e01245 * b.e3))
 }
 
-/// join_point_space = join(a, b)
+/// join_point_space = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 30 mul, 24 add
@@ -18696,7 +18696,7 @@ pub fn join_point_space(a: Point, b: Space) -> Hyperplane {
     }
 }
 
-/// join_point_plane = join(a, b)
+/// join_point_plane = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 60 mul, 45 add
@@ -18782,7 +18782,7 @@ pub fn join_point_plane(a: Point, b: Plane) -> Space {
     }
 }
 
-/// join_point_line = join(a, b)
+/// join_point_line = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 60 mul, 40 add
@@ -18893,7 +18893,7 @@ pub fn join_point_line(a: Point, b: Line) -> Plane {
     }
 }
 
-/// join_point_point = join(a, b)
+/// join_point_point = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 30 mul, 15 add
@@ -18919,7 +18919,7 @@ pub fn join_point_point(a: Point, b: Point) -> Line {
     }
 }
 
-/// join_point_direction = join(a, b)
+/// join_point_direction = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 25 mul, 10 add, 5 neg
@@ -18945,7 +18945,7 @@ pub fn join_point_direction(a: Point, b: Direction) -> Line {
     }
 }
 
-/// join_point_rotor = join(a, b)
+/// join_point_rotor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 40 mul, 25 add
@@ -19008,7 +19008,7 @@ pub fn join_point_rotor(a: Point, b: Rotor) -> Flector {
     }
 }
 
-/// join_point_translator = join(a, b)
+/// join_point_translator = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 10 mul, 4 add
@@ -19026,7 +19026,7 @@ pub fn join_point_translator(a: Point, b: Translator) -> Hyperplane {
     }
 }
 
-/// join_point_motor = join(a, b)
+/// join_point_motor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 96 mul, 64 add
@@ -19155,7 +19155,7 @@ pub fn join_point_motor(a: Point, b: Motor) -> Flector {
     }
 }
 
-/// join_direction_hyperplane = join(a, b)
+/// join_direction_hyperplane = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 4 add
@@ -19166,7 +19166,7 @@ pub fn join_direction_hyperplane(a: Direction, b: Hyperplane) -> f64 {
         + _fnma(a.e01345, b.e2, a.e01245 * b.e3)
 }
 
-/// join_direction_space = join(a, b)
+/// join_direction_space = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 25 mul, 19 add
@@ -19204,7 +19204,7 @@ pub fn join_direction_space(a: Direction, b: Space) -> Hyperplane {
     }
 }
 
-/// join_direction_plane = join(a, b)
+/// join_direction_plane = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 50 mul, 35 add
@@ -19250,7 +19250,7 @@ pub fn join_direction_plane(a: Direction, b: Plane) -> Space {
     }
 }
 
-/// join_direction_line = join(a, b)
+/// join_direction_line = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 50 mul, 30 add
@@ -19321,7 +19321,7 @@ pub fn join_direction_line(a: Direction, b: Line) -> Plane {
     }
 }
 
-/// join_direction_point = join(a, b)
+/// join_direction_point = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 25 mul, 10 add
@@ -19347,7 +19347,7 @@ pub fn join_direction_point(a: Direction, b: Point) -> Line {
     }
 }
 
-/// join_direction_direction = join(a, b)
+/// join_direction_direction = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 20 mul, 10 add
@@ -19373,7 +19373,7 @@ pub fn join_direction_direction(a: Direction, b: Direction) -> Line {
     }
 }
 
-/// join_direction_rotor = join(a, b)
+/// join_direction_rotor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 40 mul, 25 add
@@ -19436,7 +19436,7 @@ pub fn join_direction_rotor(a: Direction, b: Rotor) -> Flector {
     }
 }
 
-/// join_direction_translator = join(a, b)
+/// join_direction_translator = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 4 add
@@ -19454,7 +19454,7 @@ pub fn join_direction_translator(a: Direction, b: Translator) -> Hyperplane {
     }
 }
 
-/// join_direction_motor = join(a, b)
+/// join_direction_motor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 80 mul, 49 add
@@ -19558,7 +19558,7 @@ pub fn join_direction_motor(a: Direction, b: Motor) -> Flector {
     }
 }
 
-/// join_rotor_space = join(a, b)
+/// join_rotor_space = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 4 add
@@ -19569,7 +19569,7 @@ pub fn join_rotor_space(a: Rotor, b: Space) -> f64 {
         + _fnma(a.e1345, b.e02, a.e1245 * b.e03)
 }
 
-/// join_rotor_plane = join(a, b)
+/// join_rotor_plane = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 20 mul, 15 add
@@ -19606,7 +19606,7 @@ pub fn join_rotor_plane(a: Rotor, b: Plane) -> Hyperplane {
     }
 }
 
-/// join_rotor_line = join(a, b)
+/// join_rotor_line = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 40 mul, 29 add
@@ -19638,7 +19638,7 @@ pub fn join_rotor_line(a: Rotor, b: Line) -> Rotor {
     }
 }
 
-/// join_rotor_point = join(a, b)
+/// join_rotor_point = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 40 mul, 25 add
@@ -19701,7 +19701,7 @@ pub fn join_rotor_point(a: Rotor, b: Point) -> Flector {
     }
 }
 
-/// join_rotor_direction = join(a, b)
+/// join_rotor_direction = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 40 mul, 25 add
@@ -19764,7 +19764,7 @@ pub fn join_rotor_direction(a: Rotor, b: Direction) -> Flector {
     }
 }
 
-/// join_rotor_translator = join(a, b)
+/// join_rotor_translator = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 4 add
@@ -19775,7 +19775,7 @@ pub fn join_rotor_translator(a: Rotor, b: Translator) -> f64 {
         + _fnma(a.e1345, b.e02, a.e1245 * b.e03)
 }
 
-/// join_rotor_motor = join(a, b)
+/// join_rotor_motor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 61 mul, 45 add
@@ -19858,7 +19858,7 @@ pub fn join_rotor_motor(a: Rotor, b: Motor) -> Rotor {
     }
 }
 
-/// join_translator_line = join(a, b)
+/// join_translator_line = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 4 add
@@ -19869,7 +19869,7 @@ pub fn join_translator_line(a: Translator, b: Line) -> f64 {
         + _fnma(a.e04, b.e1235, a.e03 * b.e1245)
 }
 
-/// join_translator_point = join(a, b)
+/// join_translator_point = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 10 mul, 4 add
@@ -19887,7 +19887,7 @@ pub fn join_translator_point(a: Translator, b: Point) -> Hyperplane {
     }
 }
 
-/// join_translator_direction = join(a, b)
+/// join_translator_direction = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 4 add
@@ -19905,7 +19905,7 @@ pub fn join_translator_direction(a: Translator, b: Direction) -> Hyperplane {
     }
 }
 
-/// join_translator_rotor = join(a, b)
+/// join_translator_rotor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 4 add
@@ -19916,7 +19916,7 @@ pub fn join_translator_rotor(a: Translator, b: Rotor) -> f64 {
         + _fnma(a.e04, b.e1235, a.e03 * b.e1245)
 }
 
-/// join_translator_motor = join(a, b)
+/// join_translator_motor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 11 mul, 5 add
@@ -19934,7 +19934,7 @@ pub fn join_translator_motor(a: Translator, b: Motor) -> Translator {
     }
 }
 
-/// join_motor_hyperplane = join(a, b)
+/// join_motor_hyperplane = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 6 mul
@@ -19951,7 +19951,7 @@ pub fn join_motor_hyperplane(a: Motor, b: Hyperplane) -> Hyperplane {
     }
 }
 
-/// join_motor_space = join(a, b)
+/// join_motor_space = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 30 mul, 14 add
@@ -20006,7 +20006,7 @@ pub fn join_motor_space(a: Motor, b: Space) -> Motor {
     }
 }
 
-/// join_motor_plane = join(a, b)
+/// join_motor_plane = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 80 mul, 54 add
@@ -20079,7 +20079,7 @@ pub fn join_motor_plane(a: Motor, b: Plane) -> Flector {
     }
 }
 
-/// join_motor_line = join(a, b)
+/// join_motor_line = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 120 mul, 89 add
@@ -20149,7 +20149,7 @@ pub fn join_motor_line(a: Motor, b: Line) -> Motor {
     }
 }
 
-/// join_motor_point = join(a, b)
+/// join_motor_point = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 96 mul, 64 add
@@ -20278,7 +20278,7 @@ pub fn join_motor_point(a: Motor, b: Point) -> Flector {
     }
 }
 
-/// join_motor_direction = join(a, b)
+/// join_motor_direction = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 80 mul, 49 add
@@ -20382,7 +20382,7 @@ pub fn join_motor_direction(a: Motor, b: Direction) -> Flector {
     }
 }
 
-/// join_motor_rotor = join(a, b)
+/// join_motor_rotor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 61 mul, 45 add
@@ -20465,7 +20465,7 @@ pub fn join_motor_rotor(a: Motor, b: Rotor) -> Rotor {
     }
 }
 
-/// join_motor_translator = join(a, b)
+/// join_motor_translator = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 11 mul, 5 add
@@ -20483,7 +20483,7 @@ pub fn join_motor_translator(a: Motor, b: Translator) -> Translator {
     }
 }
 
-/// join_motor_motor = join(a, b)
+/// join_motor_motor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 183 mul, 151 add
@@ -20678,7 +20678,7 @@ pub fn join_motor_motor(a: Motor, b: Motor) -> Motor {
     }
 }
 
-/// lc_hyperplane_hyperplane = lc(a, b)
+/// lc_hyperplane_hyperplane = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 4 add
@@ -20688,7 +20688,7 @@ pub fn lc_hyperplane_hyperplane(a: Hyperplane, b: Hyperplane) -> f64 {
     _fma(a.e5, b.e5, _fma(a.e3, b.e3, a.e1 * b.e1)) + _fma(a.e4, b.e4, a.e2 * b.e2)
 }
 
-/// lc_hyperplane_space = lc(a, b)
+/// lc_hyperplane_space = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 25 mul, 19 add, 2 neg
@@ -20725,7 +20725,7 @@ pub fn lc_hyperplane_space(a: Hyperplane, b: Space) -> Hyperplane {
     }
 }
 
-/// lc_hyperplane_plane = lc(a, b)
+/// lc_hyperplane_plane = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 50 mul, 35 add, 2 neg
@@ -20771,7 +20771,7 @@ pub fn lc_hyperplane_plane(a: Hyperplane, b: Plane) -> Space {
     }
 }
 
-/// lc_hyperplane_line = lc(a, b)
+/// lc_hyperplane_line = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 50 mul, 30 add, 7 neg
@@ -20802,7 +20802,7 @@ pub fn lc_hyperplane_line(a: Hyperplane, b: Line) -> Plane {
     }
 }
 
-/// lc_hyperplane_point = lc(a, b)
+/// lc_hyperplane_point = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 25 mul, 10 add, 5 neg
@@ -20828,7 +20828,7 @@ pub fn lc_hyperplane_point(a: Hyperplane, b: Point) -> Line {
     }
 }
 
-/// lc_hyperplane_direction = lc(a, b)
+/// lc_hyperplane_direction = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 20 mul, 10 add, 3 neg
@@ -20854,7 +20854,7 @@ pub fn lc_hyperplane_direction(a: Hyperplane, b: Direction) -> Line {
     }
 }
 
-/// lc_hyperplane_rotor = lc(a, b)
+/// lc_hyperplane_rotor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 40 mul, 25 add, 4 neg
@@ -20917,7 +20917,7 @@ pub fn lc_hyperplane_rotor(a: Hyperplane, b: Rotor) -> Flector {
     }
 }
 
-/// lc_hyperplane_translator = lc(a, b)
+/// lc_hyperplane_translator = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 4 add, 1 neg
@@ -20934,7 +20934,7 @@ pub fn lc_hyperplane_translator(a: Hyperplane, b: Translator) -> Hyperplane {
     }
 }
 
-/// lc_hyperplane_motor = lc(a, b)
+/// lc_hyperplane_motor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 80 mul, 49 add, 12 neg
@@ -20997,7 +20997,7 @@ pub fn lc_hyperplane_motor(a: Hyperplane, b: Motor) -> Flector {
     }
 }
 
-/// lc_space_space = lc(a, b)
+/// lc_space_space = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 10 mul, 9 add, 1 neg
@@ -21012,7 +21012,7 @@ pub fn lc_space_space(a: Space, b: Space) -> f64 {
         + _fma(a.e35, b.e35, _fma(a.e24, b.e24, a.e14 * b.e14))))
 }
 
-/// lc_space_plane = lc(a, b)
+/// lc_space_plane = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 40 mul, 34 add, 3 neg
@@ -21039,7 +21039,7 @@ pub fn lc_space_plane(a: Space, b: Plane) -> Hyperplane {
     }
 }
 
-/// lc_space_line = lc(a, b)
+/// lc_space_line = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 60 mul, 45 add, 7 neg
@@ -21070,7 +21070,7 @@ pub fn lc_space_line(a: Space, b: Line) -> Space {
     }
 }
 
-/// lc_space_point = lc(a, b)
+/// lc_space_point = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 40 mul, 20 add, 11 neg
@@ -21101,7 +21101,7 @@ pub fn lc_space_point(a: Space, b: Point) -> Plane {
     }
 }
 
-/// lc_space_direction = lc(a, b)
+/// lc_space_direction = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 30 mul, 20 add, 5 neg
@@ -21132,7 +21132,7 @@ pub fn lc_space_direction(a: Space, b: Direction) -> Plane {
     }
 }
 
-/// lc_space_rotor = lc(a, b)
+/// lc_space_rotor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 40 mul, 29 add, 6 neg
@@ -21164,7 +21164,7 @@ pub fn lc_space_rotor(a: Space, b: Rotor) -> Rotor {
     }
 }
 
-/// lc_space_motor = lc(a, b)
+/// lc_space_motor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 80 mul, 54 add, 14 neg
@@ -21217,7 +21217,7 @@ pub fn lc_space_motor(a: Space, b: Motor) -> Motor {
     }
 }
 
-/// lc_plane_plane = lc(a, b)
+/// lc_plane_plane = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 10 mul, 9 add, 1 neg
@@ -21232,7 +21232,7 @@ pub fn lc_plane_plane(a: Plane, b: Plane) -> f64 {
         + _fma(a.e245, b.e245, _fma(a.e145, b.e145, a.e125 * b.e125))))
 }
 
-/// lc_plane_line = lc(a, b)
+/// lc_plane_line = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 30 mul, 24 add, 1 neg
@@ -21274,7 +21274,7 @@ pub fn lc_plane_line(a: Plane, b: Line) -> Hyperplane {
     }
 }
 
-/// lc_plane_point = lc(a, b)
+/// lc_plane_point = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 30 mul, 15 add, 7 neg
@@ -21320,7 +21320,7 @@ pub fn lc_plane_point(a: Plane, b: Point) -> Space {
     }
 }
 
-/// lc_plane_direction = lc(a, b)
+/// lc_plane_direction = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 20 mul, 15 add, 1 neg
@@ -21357,7 +21357,7 @@ pub fn lc_plane_direction(a: Plane, b: Direction) -> Translator {
     }
 }
 
-/// lc_plane_rotor = lc(a, b)
+/// lc_plane_rotor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 20 mul, 15 add, 1 neg
@@ -21394,7 +21394,7 @@ pub fn lc_plane_rotor(a: Plane, b: Rotor) -> Hyperplane {
     }
 }
 
-/// lc_plane_motor = lc(a, b)
+/// lc_plane_motor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 40 mul, 24 add, 5 neg
@@ -21462,7 +21462,7 @@ pub fn lc_plane_motor(a: Plane, b: Motor) -> Flector {
     }
 }
 
-/// lc_line_line = lc(a, b)
+/// lc_line_line = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 4 add
@@ -21473,7 +21473,7 @@ pub fn lc_line_line(a: Line, b: Line) -> f64 {
         + _fma(a.e1345, b.e1345, a.e1235 * b.e1235)
 }
 
-/// lc_line_point = lc(a, b)
+/// lc_line_point = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 10 mul, 4 add, 2 neg
@@ -21494,7 +21494,7 @@ pub fn lc_line_point(a: Line, b: Point) -> Hyperplane {
     }
 }
 
-/// lc_line_direction = lc(a, b)
+/// lc_line_direction = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 4 add
@@ -21515,7 +21515,7 @@ pub fn lc_line_direction(a: Line, b: Direction) -> Hyperplane {
     }
 }
 
-/// lc_line_rotor = lc(a, b)
+/// lc_line_rotor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 4 add
@@ -21526,7 +21526,7 @@ pub fn lc_line_rotor(a: Line, b: Rotor) -> f64 {
         + _fma(a.e1345, b.e1345, a.e1235 * b.e1235)
 }
 
-/// lc_line_motor = lc(a, b)
+/// lc_line_motor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 10 mul, 4 add, 2 neg
@@ -21544,7 +21544,7 @@ pub fn lc_line_motor(a: Line, b: Motor) -> Translator {
     }
 }
 
-/// lc_point_point = lc(a, b)
+/// lc_point_point = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 1 mul
@@ -21554,7 +21554,7 @@ pub fn lc_point_point(a: Point, b: Point) -> f64 {
     a.e12345 * b.e12345
 }
 
-/// lc_point_motor = lc(a, b)
+/// lc_point_motor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 1 mul, 1 neg
@@ -21571,7 +21571,7 @@ pub fn lc_point_motor(a: Point, b: Motor) -> Hyperplane {
     }
 }
 
-/// lc_rotor_hyperplane = lc(a, b)
+/// lc_rotor_hyperplane = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 6 mul
@@ -21588,7 +21588,7 @@ pub fn lc_rotor_hyperplane(a: Rotor, b: Hyperplane) -> Hyperplane {
     }
 }
 
-/// lc_rotor_space = lc(a, b)
+/// lc_rotor_space = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 25 mul, 9 add, 1 neg
@@ -21636,7 +21636,7 @@ pub fn lc_rotor_space(a: Rotor, b: Space) -> Motor {
     }
 }
 
-/// lc_rotor_plane = lc(a, b)
+/// lc_rotor_plane = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 60 mul, 34 add, 3 neg
@@ -21689,7 +21689,7 @@ pub fn lc_rotor_plane(a: Rotor, b: Plane) -> Flector {
     }
 }
 
-/// lc_rotor_line = lc(a, b)
+/// lc_rotor_line = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 80 mul, 49 add, 7 neg
@@ -21738,7 +21738,7 @@ pub fn lc_rotor_line(a: Rotor, b: Line) -> Motor {
     }
 }
 
-/// lc_rotor_point = lc(a, b)
+/// lc_rotor_point = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 56 mul, 24 add, 13 neg
@@ -21785,7 +21785,7 @@ pub fn lc_rotor_point(a: Rotor, b: Point) -> Flector {
     }
 }
 
-/// lc_rotor_direction = lc(a, b)
+/// lc_rotor_direction = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 40 mul, 24 add, 5 neg
@@ -21832,7 +21832,7 @@ pub fn lc_rotor_direction(a: Rotor, b: Direction) -> Flector {
     }
 }
 
-/// lc_rotor_rotor = lc(a, b)
+/// lc_rotor_rotor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 61 mul, 45 add
@@ -21915,7 +21915,7 @@ pub fn lc_rotor_rotor(a: Rotor, b: Rotor) -> Rotor {
     }
 }
 
-/// lc_rotor_translator = lc(a, b)
+/// lc_rotor_translator = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 6 mul
@@ -21932,7 +21932,7 @@ pub fn lc_rotor_translator(a: Rotor, b: Translator) -> Translator {
     }
 }
 
-/// lc_rotor_motor = lc(a, b)
+/// lc_rotor_motor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 122 mul, 90 add
@@ -22071,7 +22071,7 @@ pub fn lc_rotor_motor(a: Rotor, b: Motor) -> Motor {
     }
 }
 
-/// lc_translator_hyperplane = lc(a, b)
+/// lc_translator_hyperplane = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 6 mul
@@ -22088,7 +22088,7 @@ pub fn lc_translator_hyperplane(a: Translator, b: Hyperplane) -> Hyperplane {
     }
 }
 
-/// lc_translator_space = lc(a, b)
+/// lc_translator_space = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 15 mul
@@ -22114,7 +22114,7 @@ pub fn lc_translator_space(a: Translator, b: Space) -> Space {
     }
 }
 
-/// lc_translator_plane = lc(a, b)
+/// lc_translator_plane = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 20 mul
@@ -22145,7 +22145,7 @@ pub fn lc_translator_plane(a: Translator, b: Plane) -> Plane {
     }
 }
 
-/// lc_translator_line = lc(a, b)
+/// lc_translator_line = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 15 mul
@@ -22171,7 +22171,7 @@ pub fn lc_translator_line(a: Translator, b: Line) -> Line {
     }
 }
 
-/// lc_translator_point = lc(a, b)
+/// lc_translator_point = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 6 mul
@@ -22188,7 +22188,7 @@ pub fn lc_translator_point(a: Translator, b: Point) -> Point {
     }
 }
 
-/// lc_translator_direction = lc(a, b)
+/// lc_translator_direction = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 5 mul
@@ -22204,7 +22204,7 @@ pub fn lc_translator_direction(a: Translator, b: Direction) -> Direction {
     }
 }
 
-/// lc_translator_rotor = lc(a, b)
+/// lc_translator_rotor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 16 mul
@@ -22231,7 +22231,7 @@ pub fn lc_translator_rotor(a: Translator, b: Rotor) -> Rotor {
     }
 }
 
-/// lc_translator_translator = lc(a, b)
+/// lc_translator_translator = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 6 mul
@@ -22248,7 +22248,7 @@ pub fn lc_translator_translator(a: Translator, b: Translator) -> Translator {
     }
 }
 
-/// lc_translator_motor = lc(a, b)
+/// lc_translator_motor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 32 mul
@@ -22291,7 +22291,7 @@ pub fn lc_translator_motor(a: Translator, b: Motor) -> Motor {
     }
 }
 
-/// lc_motor_hyperplane = lc(a, b)
+/// lc_motor_hyperplane = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 6 mul
@@ -22308,7 +22308,7 @@ pub fn lc_motor_hyperplane(a: Motor, b: Hyperplane) -> Hyperplane {
     }
 }
 
-/// lc_motor_space = lc(a, b)
+/// lc_motor_space = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 25 mul, 9 add, 1 neg
@@ -22356,7 +22356,7 @@ pub fn lc_motor_space(a: Motor, b: Space) -> Motor {
     }
 }
 
-/// lc_motor_plane = lc(a, b)
+/// lc_motor_plane = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 60 mul, 34 add, 3 neg
@@ -22409,7 +22409,7 @@ pub fn lc_motor_plane(a: Motor, b: Plane) -> Flector {
     }
 }
 
-/// lc_motor_line = lc(a, b)
+/// lc_motor_line = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 80 mul, 49 add, 7 neg
@@ -22458,7 +22458,7 @@ pub fn lc_motor_line(a: Motor, b: Line) -> Motor {
     }
 }
 
-/// lc_motor_point = lc(a, b)
+/// lc_motor_point = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 56 mul, 24 add, 13 neg
@@ -22505,7 +22505,7 @@ pub fn lc_motor_point(a: Motor, b: Point) -> Flector {
     }
 }
 
-/// lc_motor_direction = lc(a, b)
+/// lc_motor_direction = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 40 mul, 24 add, 5 neg
@@ -22552,7 +22552,7 @@ pub fn lc_motor_direction(a: Motor, b: Direction) -> Flector {
     }
 }
 
-/// lc_motor_rotor = lc(a, b)
+/// lc_motor_rotor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 61 mul, 45 add
@@ -22635,7 +22635,7 @@ pub fn lc_motor_rotor(a: Motor, b: Rotor) -> Rotor {
     }
 }
 
-/// lc_motor_translator = lc(a, b)
+/// lc_motor_translator = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 6 mul
@@ -22652,7 +22652,7 @@ pub fn lc_motor_translator(a: Motor, b: Translator) -> Translator {
     }
 }
 
-/// lc_motor_motor = lc(a, b)
+/// lc_motor_motor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 122 mul, 90 add
@@ -33190,7 +33190,7 @@ pub fn motor_on_unit_point_batch_soa(
         r_e02345[i] = r.e02345;
     }
 }
-/// gp_rotor_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_rotor_rotor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 256/240.
@@ -33349,7 +33349,7 @@ pub fn gp_rotor_rotor_soa(
         r_e2345[i] = r.e2345;
     }
 }
-/// gp_rotor_translator_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_rotor_translator_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 96/64.
@@ -33526,7 +33526,7 @@ pub fn gp_rotor_translator_soa(
         r_e012345[i] = r.e012345;
     }
 }
-/// gp_rotor_motor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_rotor_motor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 512/480.
@@ -33781,7 +33781,7 @@ pub fn gp_rotor_motor_soa(
         r_e012345[i] = r.e012345;
     }
 }
-/// gp_translator_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_translator_rotor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 96/64.
@@ -33958,7 +33958,7 @@ pub fn gp_translator_rotor_soa(
         r_e012345[i] = r.e012345;
     }
 }
-/// gp_translator_translator_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_translator_translator_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 11/5.
@@ -34027,7 +34027,7 @@ pub fn gp_translator_translator_soa(
         r_e05[i] = r.e05;
     }
 }
-/// gp_translator_motor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_translator_motor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 112/80.
@@ -34252,7 +34252,7 @@ pub fn gp_translator_motor_soa(
         r_e012345[i] = r.e012345;
     }
 }
-/// gp_motor_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_motor_rotor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 512/480.
@@ -34507,7 +34507,7 @@ pub fn gp_motor_rotor_soa(
         r_e012345[i] = r.e012345;
     }
 }
-/// gp_motor_translator_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_motor_translator_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 112/80.
@@ -34732,7 +34732,7 @@ pub fn gp_motor_translator_soa(
         r_e012345[i] = r.e012345;
     }
 }
-/// gp_motor_motor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_motor_motor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 768/736.

@@ -966,7 +966,7 @@ pga5d_motor pga5d_translator_to_motor(pga5d_translator a)
     return pga5d_motor(a.s, a.e01, a.e02, a.e03, a.e04, a.e05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// point_from_coords = e12345 - x*e02345 + y*e01345 - z*e01245 + w*e01235 - v*e01234
+// point_from_coords = e12345 - x * e02345 + y * e01345 - z * e01245 + w * e01235 - v * e01234
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 3 neg
@@ -975,7 +975,7 @@ pga5d_point pga5d_point_from_coords(float x, float y, float z, float w, float v)
     return pga5d_point(-v, w, -z, y, -x, 1.0);
 }
 
-// direction_from_coords = -x*e02345 + y*e01345 - z*e01245 + w*e01235 - v*e01234
+// direction_from_coords = -x * e02345 + y * e01345 - z * e01245 + w * e01235 - v * e01234
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 3 neg
@@ -984,7 +984,7 @@ pga5d_direction pga5d_direction_from_coords(float x, float y, float z, float w, 
     return pga5d_direction(-v, w, -z, y, -x);
 }
 
-// hyperplane_from_normal_distance = n1*e1 + n2*e2 + n3*e3 + n4*e4 + n5*e5 - delta*e0
+// hyperplane_from_normal_distance = n1 * e1 + n2 * e2 + n3 * e3 + n4 * e4 + n5 * e5 - delta * e0
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 1 neg
@@ -993,7 +993,7 @@ pga5d_hyperplane pga5d_hyperplane_from_normal_distance(float n1, float n2, float
     return pga5d_hyperplane(-delta, n1, n2, n3, n4, n5);
 }
 
-// translator_from_vector = 1 - (x*e01 + y*e02 + z*e03 + w*e04 + v*e05)/2
+// translator_from_vector = 1 - (x * e01 + y * e02 + z * e03 + w * e04 + v * e05) / 2
 // PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 5 mul, 5 neg
@@ -1049,7 +1049,7 @@ float pga5d_distance_points(pga5d_point P, pga5d_point Q)
     return sqrt(P.e01234 * P.e01234 + P.e01235 * P.e01235 + P.e01245 * P.e01245 + P.e01345 * P.e01345 + P.e02345 * P.e02345 + Q.e01234 * Q.e01234 + Q.e01235 * Q.e01235 + Q.e01245 * Q.e01245 + Q.e01345 * Q.e01345 + Q.e02345 * Q.e02345 - 2.0 * (P.e01234 * Q.e01234 + P.e01235 * Q.e01235 + P.e01245 * Q.e01245 + P.e01345 * Q.e01345 + P.e02345 * Q.e02345));
 }
 
-// gp_hyperplane_hyperplane = gp(a, b)
+// gp_hyperplane_hyperplane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 35 mul, 19 add
@@ -1058,7 +1058,7 @@ pga5d_motor pga5d_gp_hyperplane_hyperplane(pga5d_hyperplane a, pga5d_hyperplane 
     return pga5d_motor(a.e1 * b.e1 + a.e2 * b.e2 + a.e3 * b.e3 + a.e4 * b.e4 + a.e5 * b.e5, a.e0 * b.e1 - a.e1 * b.e0, a.e0 * b.e2 - a.e2 * b.e0, a.e0 * b.e3 - a.e3 * b.e0, a.e0 * b.e4 - a.e4 * b.e0, a.e0 * b.e5 - a.e5 * b.e0, a.e1 * b.e2 - a.e2 * b.e1, a.e1 * b.e3 - a.e3 * b.e1, a.e1 * b.e4 - a.e4 * b.e1, a.e1 * b.e5 - a.e5 * b.e1, a.e2 * b.e3 - a.e3 * b.e2, a.e2 * b.e4 - a.e4 * b.e2, a.e2 * b.e5 - a.e5 * b.e2, a.e3 * b.e4 - a.e4 * b.e3, a.e3 * b.e5 - a.e5 * b.e3, a.e4 * b.e5 - a.e5 * b.e4, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// gp_hyperplane_space = gp(a, b)
+// gp_hyperplane_space = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 85 mul, 59 add, 2 neg
@@ -1067,7 +1067,7 @@ pga5d_flector pga5d_gp_hyperplane_space(pga5d_hyperplane a, pga5d_space b)
     return pga5d_flector(-(a.e1 * b.e01 + a.e2 * b.e02 + a.e3 * b.e03 + a.e4 * b.e04 + a.e5 * b.e05), -(a.e2 * b.e12 + a.e3 * b.e13 + a.e4 * b.e14 + a.e5 * b.e15), a.e1 * b.e12 - a.e3 * b.e23 - a.e4 * b.e24 - a.e5 * b.e25, a.e1 * b.e13 + a.e2 * b.e23 - a.e4 * b.e34 - a.e5 * b.e35, a.e1 * b.e14 + a.e2 * b.e24 + a.e3 * b.e34 - a.e5 * b.e45, a.e1 * b.e15 + a.e2 * b.e25 + a.e3 * b.e35 + a.e4 * b.e45, a.e2 * b.e01 + a.e0 * b.e12 - a.e1 * b.e02, a.e3 * b.e01 + a.e0 * b.e13 - a.e1 * b.e03, a.e4 * b.e01 + a.e0 * b.e14 - a.e1 * b.e04, a.e5 * b.e01 + a.e0 * b.e15 - a.e1 * b.e05, a.e3 * b.e02 + a.e0 * b.e23 - a.e2 * b.e03, a.e4 * b.e02 + a.e0 * b.e24 - a.e2 * b.e04, a.e5 * b.e02 + a.e0 * b.e25 - a.e2 * b.e05, a.e4 * b.e03 + a.e0 * b.e34 - a.e3 * b.e04, a.e5 * b.e03 + a.e0 * b.e35 - a.e3 * b.e05, a.e5 * b.e04 + a.e0 * b.e45 - a.e4 * b.e05, a.e3 * b.e12 + a.e1 * b.e23 - a.e2 * b.e13, a.e4 * b.e12 + a.e1 * b.e24 - a.e2 * b.e14, a.e5 * b.e12 + a.e1 * b.e25 - a.e2 * b.e15, a.e4 * b.e13 + a.e1 * b.e34 - a.e3 * b.e14, a.e5 * b.e13 + a.e1 * b.e35 - a.e3 * b.e15, a.e5 * b.e14 + a.e1 * b.e45 - a.e4 * b.e15, a.e4 * b.e23 + a.e2 * b.e34 - a.e3 * b.e24, a.e5 * b.e23 + a.e2 * b.e35 - a.e3 * b.e25, a.e5 * b.e24 + a.e2 * b.e45 - a.e4 * b.e25, a.e5 * b.e34 + a.e3 * b.e45 - a.e4 * b.e35, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// gp_hyperplane_plane = gp(a, b)
+// gp_hyperplane_plane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 110 mul, 80 add, 2 neg
@@ -1076,7 +1076,7 @@ pga5d_motor pga5d_gp_hyperplane_plane(pga5d_hyperplane a, pga5d_plane b)
     return pga5d_motor(0.0, a.e2 * b.e012 + a.e3 * b.e013 + a.e4 * b.e014 + a.e5 * b.e015, a.e3 * b.e023 + a.e4 * b.e024 + a.e5 * b.e025 - a.e1 * b.e012, a.e4 * b.e034 + a.e5 * b.e035 - a.e1 * b.e013 - a.e2 * b.e023, a.e5 * b.e045 - a.e1 * b.e014 - a.e2 * b.e024 - a.e3 * b.e034, -(a.e1 * b.e015 + a.e2 * b.e025 + a.e3 * b.e035 + a.e4 * b.e045), a.e3 * b.e123 + a.e4 * b.e124 + a.e5 * b.e125, a.e4 * b.e134 + a.e5 * b.e135 - a.e2 * b.e123, a.e5 * b.e145 - a.e2 * b.e124 - a.e3 * b.e134, -(a.e2 * b.e125 + a.e3 * b.e135 + a.e4 * b.e145), a.e1 * b.e123 + a.e4 * b.e234 + a.e5 * b.e235, a.e1 * b.e124 + a.e5 * b.e245 - a.e3 * b.e234, a.e1 * b.e125 - a.e3 * b.e235 - a.e4 * b.e245, a.e1 * b.e134 + a.e2 * b.e234 + a.e5 * b.e345, a.e1 * b.e135 + a.e2 * b.e235 - a.e4 * b.e345, a.e1 * b.e145 + a.e2 * b.e245 + a.e3 * b.e345, a.e2 * b.e013 + a.e0 * b.e123 - a.e3 * b.e012 - a.e1 * b.e023, a.e2 * b.e014 + a.e0 * b.e124 - a.e4 * b.e012 - a.e1 * b.e024, a.e2 * b.e015 + a.e0 * b.e125 - a.e5 * b.e012 - a.e1 * b.e025, a.e3 * b.e014 + a.e0 * b.e134 - a.e4 * b.e013 - a.e1 * b.e034, a.e3 * b.e015 + a.e0 * b.e135 - a.e5 * b.e013 - a.e1 * b.e035, a.e4 * b.e015 + a.e0 * b.e145 - a.e5 * b.e014 - a.e1 * b.e045, a.e3 * b.e024 + a.e0 * b.e234 - a.e4 * b.e023 - a.e2 * b.e034, a.e3 * b.e025 + a.e0 * b.e235 - a.e5 * b.e023 - a.e2 * b.e035, a.e4 * b.e025 + a.e0 * b.e245 - a.e5 * b.e024 - a.e2 * b.e045, a.e4 * b.e035 + a.e0 * b.e345 - a.e5 * b.e034 - a.e3 * b.e045, a.e3 * b.e124 + a.e1 * b.e234 - a.e4 * b.e123 - a.e2 * b.e134, a.e3 * b.e125 + a.e1 * b.e235 - a.e5 * b.e123 - a.e2 * b.e135, a.e4 * b.e125 + a.e1 * b.e245 - a.e5 * b.e124 - a.e2 * b.e145, a.e4 * b.e135 + a.e1 * b.e345 - a.e5 * b.e134 - a.e3 * b.e145, a.e4 * b.e235 + a.e2 * b.e345 - a.e5 * b.e234 - a.e3 * b.e245, 0.0);
 }
 
-// gp_hyperplane_line = gp(a, b)
+// gp_hyperplane_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 80 mul, 54 add, 7 neg
@@ -1085,7 +1085,7 @@ pga5d_flector pga5d_gp_hyperplane_line(pga5d_hyperplane a, pga5d_line b)
     return pga5d_flector(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -(a.e3 * b.e0123 + a.e4 * b.e0124 + a.e5 * b.e0125), a.e2 * b.e0123 - a.e4 * b.e0134 - a.e5 * b.e0135, a.e2 * b.e0124 + a.e3 * b.e0134 - a.e5 * b.e0145, a.e2 * b.e0125 + a.e3 * b.e0135 + a.e4 * b.e0145, -(a.e1 * b.e0123 + a.e4 * b.e0234 + a.e5 * b.e0235), a.e3 * b.e0234 - a.e1 * b.e0124 - a.e5 * b.e0245, a.e3 * b.e0235 + a.e4 * b.e0245 - a.e1 * b.e0125, -(a.e1 * b.e0134 + a.e2 * b.e0234 + a.e5 * b.e0345), a.e4 * b.e0345 - a.e1 * b.e0135 - a.e2 * b.e0235, -(a.e1 * b.e0145 + a.e2 * b.e0245 + a.e3 * b.e0345), -(a.e4 * b.e1234 + a.e5 * b.e1235), a.e3 * b.e1234 - a.e5 * b.e1245, a.e3 * b.e1235 + a.e4 * b.e1245, -(a.e2 * b.e1234 + a.e5 * b.e1345), a.e4 * b.e1345 - a.e2 * b.e1235, -(a.e2 * b.e1245 + a.e3 * b.e1345), a.e1 * b.e1234 - a.e5 * b.e2345, a.e1 * b.e1235 + a.e4 * b.e2345, a.e1 * b.e1245 - a.e3 * b.e2345, a.e1 * b.e1345 + a.e2 * b.e2345, a.e4 * b.e0123 + a.e2 * b.e0134 + a.e0 * b.e1234 - a.e3 * b.e0124 - a.e1 * b.e0234, a.e5 * b.e0123 + a.e2 * b.e0135 + a.e0 * b.e1235 - a.e3 * b.e0125 - a.e1 * b.e0235, a.e5 * b.e0124 + a.e2 * b.e0145 + a.e0 * b.e1245 - a.e4 * b.e0125 - a.e1 * b.e0245, a.e5 * b.e0134 + a.e3 * b.e0145 + a.e0 * b.e1345 - a.e4 * b.e0135 - a.e1 * b.e0345, a.e5 * b.e0234 + a.e3 * b.e0245 + a.e0 * b.e2345 - a.e4 * b.e0235 - a.e2 * b.e0345, a.e5 * b.e1234 + a.e3 * b.e1245 + a.e1 * b.e2345 - a.e4 * b.e1235 - a.e2 * b.e1345);
 }
 
-// gp_hyperplane_point = gp(a, b)
+// gp_hyperplane_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 31 mul, 15 add, 5 neg
@@ -1094,7 +1094,7 @@ pga5d_motor pga5d_gp_hyperplane_point(pga5d_hyperplane a, pga5d_point b)
     return pga5d_motor(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e4 * b.e01234 + a.e5 * b.e01235, a.e5 * b.e01245 - a.e3 * b.e01234, -(a.e3 * b.e01235 + a.e4 * b.e01245), a.e2 * b.e01234 + a.e5 * b.e01345, a.e2 * b.e01235 - a.e4 * b.e01345, a.e2 * b.e01245 + a.e3 * b.e01345, a.e5 * b.e02345 - a.e1 * b.e01234, -(a.e1 * b.e01235 + a.e4 * b.e02345), a.e3 * b.e02345 - a.e1 * b.e01245, -(a.e1 * b.e01345 + a.e2 * b.e02345), a.e5 * b.e12345, -(a.e4 * b.e12345), a.e3 * b.e12345, -(a.e2 * b.e12345), a.e1 * b.e12345, a.e4 * b.e01235 + a.e2 * b.e01345 + a.e0 * b.e12345 - a.e5 * b.e01234 - a.e3 * b.e01245 - a.e1 * b.e02345);
 }
 
-// gp_hyperplane_direction = gp(a, b)
+// gp_hyperplane_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 25 mul, 14 add, 3 neg
@@ -1103,7 +1103,7 @@ pga5d_motor pga5d_gp_hyperplane_direction(pga5d_hyperplane a, pga5d_direction b)
     return pga5d_motor(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e4 * b.e01234 + a.e5 * b.e01235, a.e5 * b.e01245 - a.e3 * b.e01234, -(a.e3 * b.e01235 + a.e4 * b.e01245), a.e2 * b.e01234 + a.e5 * b.e01345, a.e2 * b.e01235 - a.e4 * b.e01345, a.e2 * b.e01245 + a.e3 * b.e01345, a.e5 * b.e02345 - a.e1 * b.e01234, -(a.e1 * b.e01235 + a.e4 * b.e02345), a.e3 * b.e02345 - a.e1 * b.e01245, -(a.e1 * b.e01345 + a.e2 * b.e02345), 0.0, 0.0, 0.0, 0.0, 0.0, a.e4 * b.e01235 + a.e2 * b.e01345 - a.e5 * b.e01234 - a.e3 * b.e01245 - a.e1 * b.e02345);
 }
 
-// gp_hyperplane_rotor = gp(a, b)
+// gp_hyperplane_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 96 mul, 64 add
@@ -1112,7 +1112,7 @@ pga5d_flector pga5d_gp_hyperplane_rotor(pga5d_hyperplane a, pga5d_rotor b)
     return pga5d_flector(a.e0 * b.s, a.e1 * b.s - a.e2 * b.e12 - a.e3 * b.e13 - a.e4 * b.e14 - a.e5 * b.e15, a.e2 * b.s + a.e1 * b.e12 - a.e3 * b.e23 - a.e4 * b.e24 - a.e5 * b.e25, a.e3 * b.s + a.e1 * b.e13 + a.e2 * b.e23 - a.e4 * b.e34 - a.e5 * b.e35, a.e4 * b.s + a.e1 * b.e14 + a.e2 * b.e24 + a.e3 * b.e34 - a.e5 * b.e45, a.e5 * b.s + a.e1 * b.e15 + a.e2 * b.e25 + a.e3 * b.e35 + a.e4 * b.e45, a.e0 * b.e12, a.e0 * b.e13, a.e0 * b.e14, a.e0 * b.e15, a.e0 * b.e23, a.e0 * b.e24, a.e0 * b.e25, a.e0 * b.e34, a.e0 * b.e35, a.e0 * b.e45, a.e3 * b.e12 + a.e1 * b.e23 - a.e2 * b.e13 - a.e4 * b.e1234 - a.e5 * b.e1235, a.e4 * b.e12 + a.e1 * b.e24 + a.e3 * b.e1234 - a.e2 * b.e14 - a.e5 * b.e1245, a.e5 * b.e12 + a.e1 * b.e25 + a.e3 * b.e1235 + a.e4 * b.e1245 - a.e2 * b.e15, a.e4 * b.e13 + a.e1 * b.e34 - a.e3 * b.e14 - a.e2 * b.e1234 - a.e5 * b.e1345, a.e5 * b.e13 + a.e1 * b.e35 + a.e4 * b.e1345 - a.e3 * b.e15 - a.e2 * b.e1235, a.e5 * b.e14 + a.e1 * b.e45 - a.e4 * b.e15 - a.e2 * b.e1245 - a.e3 * b.e1345, a.e4 * b.e23 + a.e2 * b.e34 + a.e1 * b.e1234 - a.e3 * b.e24 - a.e5 * b.e2345, a.e5 * b.e23 + a.e2 * b.e35 + a.e1 * b.e1235 + a.e4 * b.e2345 - a.e3 * b.e25, a.e5 * b.e24 + a.e2 * b.e45 + a.e1 * b.e1245 - a.e4 * b.e25 - a.e3 * b.e2345, a.e5 * b.e34 + a.e3 * b.e45 + a.e1 * b.e1345 + a.e2 * b.e2345 - a.e4 * b.e35, a.e0 * b.e1234, a.e0 * b.e1235, a.e0 * b.e1245, a.e0 * b.e1345, a.e0 * b.e2345, a.e5 * b.e1234 + a.e3 * b.e1245 + a.e1 * b.e2345 - a.e4 * b.e1235 - a.e2 * b.e1345);
 }
 
-// gp_hyperplane_translator = gp(a, b)
+// gp_hyperplane_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 31 mul, 15 add
@@ -1121,7 +1121,7 @@ pga5d_flector pga5d_gp_hyperplane_translator(pga5d_hyperplane a, pga5d_translato
     return pga5d_flector(a.e0 * b.s - a.e1 * b.e01 - a.e2 * b.e02 - a.e3 * b.e03 - a.e4 * b.e04 - a.e5 * b.e05, a.e1 * b.s, a.e2 * b.s, a.e3 * b.s, a.e4 * b.s, a.e5 * b.s, a.e2 * b.e01 - a.e1 * b.e02, a.e3 * b.e01 - a.e1 * b.e03, a.e4 * b.e01 - a.e1 * b.e04, a.e5 * b.e01 - a.e1 * b.e05, a.e3 * b.e02 - a.e2 * b.e03, a.e4 * b.e02 - a.e2 * b.e04, a.e5 * b.e02 - a.e2 * b.e05, a.e4 * b.e03 - a.e3 * b.e04, a.e5 * b.e03 - a.e3 * b.e05, a.e5 * b.e04 - a.e4 * b.e05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// gp_hyperplane_motor = gp(a, b)
+// gp_hyperplane_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 176 mul, 144 add
@@ -1130,7 +1130,7 @@ pga5d_flector pga5d_gp_hyperplane_motor(pga5d_hyperplane a, pga5d_motor b)
     return pga5d_flector(a.e0 * b.s - a.e1 * b.e01 - a.e2 * b.e02 - a.e3 * b.e03 - a.e4 * b.e04 - a.e5 * b.e05, a.e1 * b.s - a.e2 * b.e12 - a.e3 * b.e13 - a.e4 * b.e14 - a.e5 * b.e15, a.e2 * b.s + a.e1 * b.e12 - a.e3 * b.e23 - a.e4 * b.e24 - a.e5 * b.e25, a.e3 * b.s + a.e1 * b.e13 + a.e2 * b.e23 - a.e4 * b.e34 - a.e5 * b.e35, a.e4 * b.s + a.e1 * b.e14 + a.e2 * b.e24 + a.e3 * b.e34 - a.e5 * b.e45, a.e5 * b.s + a.e1 * b.e15 + a.e2 * b.e25 + a.e3 * b.e35 + a.e4 * b.e45, a.e2 * b.e01 + a.e0 * b.e12 - a.e1 * b.e02 - a.e3 * b.e0123 - a.e4 * b.e0124 - a.e5 * b.e0125, a.e3 * b.e01 + a.e0 * b.e13 + a.e2 * b.e0123 - a.e1 * b.e03 - a.e4 * b.e0134 - a.e5 * b.e0135, a.e4 * b.e01 + a.e0 * b.e14 + a.e2 * b.e0124 + a.e3 * b.e0134 - a.e1 * b.e04 - a.e5 * b.e0145, a.e5 * b.e01 + a.e0 * b.e15 + a.e2 * b.e0125 + a.e3 * b.e0135 + a.e4 * b.e0145 - a.e1 * b.e05, a.e3 * b.e02 + a.e0 * b.e23 - a.e2 * b.e03 - a.e1 * b.e0123 - a.e4 * b.e0234 - a.e5 * b.e0235, a.e4 * b.e02 + a.e0 * b.e24 + a.e3 * b.e0234 - a.e2 * b.e04 - a.e1 * b.e0124 - a.e5 * b.e0245, a.e5 * b.e02 + a.e0 * b.e25 + a.e3 * b.e0235 + a.e4 * b.e0245 - a.e2 * b.e05 - a.e1 * b.e0125, a.e4 * b.e03 + a.e0 * b.e34 - a.e3 * b.e04 - a.e1 * b.e0134 - a.e2 * b.e0234 - a.e5 * b.e0345, a.e5 * b.e03 + a.e0 * b.e35 + a.e4 * b.e0345 - a.e3 * b.e05 - a.e1 * b.e0135 - a.e2 * b.e0235, a.e5 * b.e04 + a.e0 * b.e45 - a.e4 * b.e05 - a.e1 * b.e0145 - a.e2 * b.e0245 - a.e3 * b.e0345, a.e3 * b.e12 + a.e1 * b.e23 - a.e2 * b.e13 - a.e4 * b.e1234 - a.e5 * b.e1235, a.e4 * b.e12 + a.e1 * b.e24 + a.e3 * b.e1234 - a.e2 * b.e14 - a.e5 * b.e1245, a.e5 * b.e12 + a.e1 * b.e25 + a.e3 * b.e1235 + a.e4 * b.e1245 - a.e2 * b.e15, a.e4 * b.e13 + a.e1 * b.e34 - a.e3 * b.e14 - a.e2 * b.e1234 - a.e5 * b.e1345, a.e5 * b.e13 + a.e1 * b.e35 + a.e4 * b.e1345 - a.e3 * b.e15 - a.e2 * b.e1235, a.e5 * b.e14 + a.e1 * b.e45 - a.e4 * b.e15 - a.e2 * b.e1245 - a.e3 * b.e1345, a.e4 * b.e23 + a.e2 * b.e34 + a.e1 * b.e1234 - a.e3 * b.e24 - a.e5 * b.e2345, a.e5 * b.e23 + a.e2 * b.e35 + a.e1 * b.e1235 + a.e4 * b.e2345 - a.e3 * b.e25, a.e5 * b.e24 + a.e2 * b.e45 + a.e1 * b.e1245 - a.e4 * b.e25 - a.e3 * b.e2345, a.e5 * b.e34 + a.e3 * b.e45 + a.e1 * b.e1345 + a.e2 * b.e2345 - a.e4 * b.e35, a.e4 * b.e0123 + a.e2 * b.e0134 + a.e0 * b.e1234 - a.e3 * b.e0124 - a.e1 * b.e0234 - a.e5 * b.e012345, a.e5 * b.e0123 + a.e2 * b.e0135 + a.e0 * b.e1235 + a.e4 * b.e012345 - a.e3 * b.e0125 - a.e1 * b.e0235, a.e5 * b.e0124 + a.e2 * b.e0145 + a.e0 * b.e1245 - a.e4 * b.e0125 - a.e1 * b.e0245 - a.e3 * b.e012345, a.e5 * b.e0134 + a.e3 * b.e0145 + a.e0 * b.e1345 + a.e2 * b.e012345 - a.e4 * b.e0135 - a.e1 * b.e0345, a.e5 * b.e0234 + a.e3 * b.e0245 + a.e0 * b.e2345 - a.e4 * b.e0235 - a.e2 * b.e0345 - a.e1 * b.e012345, a.e5 * b.e1234 + a.e3 * b.e1245 + a.e1 * b.e2345 - a.e4 * b.e1235 - a.e2 * b.e1345);
 }
 
-// gp_space_hyperplane = gp(a, b)
+// gp_space_hyperplane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 85 mul, 59 add, 1 neg
@@ -1139,7 +1139,7 @@ pga5d_flector pga5d_gp_space_hyperplane(pga5d_space a, pga5d_hyperplane b)
     return pga5d_flector(a.e01 * b.e1 + a.e02 * b.e2 + a.e03 * b.e3 + a.e04 * b.e4 + a.e05 * b.e5, a.e12 * b.e2 + a.e13 * b.e3 + a.e14 * b.e4 + a.e15 * b.e5, a.e23 * b.e3 + a.e24 * b.e4 + a.e25 * b.e5 - a.e12 * b.e1, a.e34 * b.e4 + a.e35 * b.e5 - a.e13 * b.e1 - a.e23 * b.e2, a.e45 * b.e5 - a.e14 * b.e1 - a.e24 * b.e2 - a.e34 * b.e3, -(a.e15 * b.e1 + a.e25 * b.e2 + a.e35 * b.e3 + a.e45 * b.e4), a.e12 * b.e0 + a.e01 * b.e2 - a.e02 * b.e1, a.e13 * b.e0 + a.e01 * b.e3 - a.e03 * b.e1, a.e14 * b.e0 + a.e01 * b.e4 - a.e04 * b.e1, a.e15 * b.e0 + a.e01 * b.e5 - a.e05 * b.e1, a.e23 * b.e0 + a.e02 * b.e3 - a.e03 * b.e2, a.e24 * b.e0 + a.e02 * b.e4 - a.e04 * b.e2, a.e25 * b.e0 + a.e02 * b.e5 - a.e05 * b.e2, a.e34 * b.e0 + a.e03 * b.e4 - a.e04 * b.e3, a.e35 * b.e0 + a.e03 * b.e5 - a.e05 * b.e3, a.e45 * b.e0 + a.e04 * b.e5 - a.e05 * b.e4, a.e23 * b.e1 + a.e12 * b.e3 - a.e13 * b.e2, a.e24 * b.e1 + a.e12 * b.e4 - a.e14 * b.e2, a.e25 * b.e1 + a.e12 * b.e5 - a.e15 * b.e2, a.e34 * b.e1 + a.e13 * b.e4 - a.e14 * b.e3, a.e35 * b.e1 + a.e13 * b.e5 - a.e15 * b.e3, a.e45 * b.e1 + a.e14 * b.e5 - a.e15 * b.e4, a.e34 * b.e2 + a.e23 * b.e4 - a.e24 * b.e3, a.e35 * b.e2 + a.e23 * b.e5 - a.e25 * b.e3, a.e45 * b.e2 + a.e24 * b.e5 - a.e25 * b.e4, a.e45 * b.e3 + a.e34 * b.e5 - a.e35 * b.e4, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// gp_space_space = gp(a, b)
+// gp_space_space = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 200 mul, 169 add, 1 neg
@@ -1148,7 +1148,7 @@ pga5d_motor pga5d_gp_space_space(pga5d_space a, pga5d_space b)
     return pga5d_motor(-(a.e12 * b.e12 + a.e13 * b.e13 + a.e14 * b.e14 + a.e15 * b.e15 + a.e23 * b.e23 + a.e24 * b.e24 + a.e25 * b.e25 + a.e34 * b.e34 + a.e35 * b.e35 + a.e45 * b.e45), a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04 + a.e15 * b.e05 - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14 - a.e05 * b.e15, a.e23 * b.e03 + a.e24 * b.e04 + a.e25 * b.e05 + a.e01 * b.e12 - a.e12 * b.e01 - a.e03 * b.e23 - a.e04 * b.e24 - a.e05 * b.e25, a.e34 * b.e04 + a.e35 * b.e05 + a.e01 * b.e13 + a.e02 * b.e23 - a.e13 * b.e01 - a.e23 * b.e02 - a.e04 * b.e34 - a.e05 * b.e35, a.e45 * b.e05 + a.e01 * b.e14 + a.e02 * b.e24 + a.e03 * b.e34 - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03 - a.e05 * b.e45, a.e01 * b.e15 + a.e02 * b.e25 + a.e03 * b.e35 + a.e04 * b.e45 - a.e15 * b.e01 - a.e25 * b.e02 - a.e35 * b.e03 - a.e45 * b.e04, a.e23 * b.e13 + a.e24 * b.e14 + a.e25 * b.e15 - a.e13 * b.e23 - a.e14 * b.e24 - a.e15 * b.e25, a.e34 * b.e14 + a.e35 * b.e15 + a.e12 * b.e23 - a.e23 * b.e12 - a.e14 * b.e34 - a.e15 * b.e35, a.e45 * b.e15 + a.e12 * b.e24 + a.e13 * b.e34 - a.e24 * b.e12 - a.e34 * b.e13 - a.e15 * b.e45, a.e12 * b.e25 + a.e13 * b.e35 + a.e14 * b.e45 - a.e25 * b.e12 - a.e35 * b.e13 - a.e45 * b.e14, a.e13 * b.e12 + a.e34 * b.e24 + a.e35 * b.e25 - a.e12 * b.e13 - a.e24 * b.e34 - a.e25 * b.e35, a.e14 * b.e12 + a.e45 * b.e25 + a.e23 * b.e34 - a.e12 * b.e14 - a.e34 * b.e23 - a.e25 * b.e45, a.e15 * b.e12 + a.e23 * b.e35 + a.e24 * b.e45 - a.e12 * b.e15 - a.e35 * b.e23 - a.e45 * b.e24, a.e14 * b.e13 + a.e24 * b.e23 + a.e45 * b.e35 - a.e13 * b.e14 - a.e23 * b.e24 - a.e35 * b.e45, a.e15 * b.e13 + a.e25 * b.e23 + a.e34 * b.e45 - a.e13 * b.e15 - a.e23 * b.e25 - a.e45 * b.e34, a.e15 * b.e14 + a.e25 * b.e24 + a.e35 * b.e34 - a.e14 * b.e15 - a.e24 * b.e25 - a.e34 * b.e35, a.e23 * b.e01 + a.e12 * b.e03 + a.e03 * b.e12 + a.e01 * b.e23 - a.e13 * b.e02 - a.e02 * b.e13, a.e24 * b.e01 + a.e12 * b.e04 + a.e04 * b.e12 + a.e01 * b.e24 - a.e14 * b.e02 - a.e02 * b.e14, a.e25 * b.e01 + a.e12 * b.e05 + a.e05 * b.e12 + a.e01 * b.e25 - a.e15 * b.e02 - a.e02 * b.e15, a.e34 * b.e01 + a.e13 * b.e04 + a.e04 * b.e13 + a.e01 * b.e34 - a.e14 * b.e03 - a.e03 * b.e14, a.e35 * b.e01 + a.e13 * b.e05 + a.e05 * b.e13 + a.e01 * b.e35 - a.e15 * b.e03 - a.e03 * b.e15, a.e45 * b.e01 + a.e14 * b.e05 + a.e05 * b.e14 + a.e01 * b.e45 - a.e15 * b.e04 - a.e04 * b.e15, a.e34 * b.e02 + a.e23 * b.e04 + a.e04 * b.e23 + a.e02 * b.e34 - a.e24 * b.e03 - a.e03 * b.e24, a.e35 * b.e02 + a.e23 * b.e05 + a.e05 * b.e23 + a.e02 * b.e35 - a.e25 * b.e03 - a.e03 * b.e25, a.e45 * b.e02 + a.e24 * b.e05 + a.e05 * b.e24 + a.e02 * b.e45 - a.e25 * b.e04 - a.e04 * b.e25, a.e45 * b.e03 + a.e34 * b.e05 + a.e05 * b.e34 + a.e03 * b.e45 - a.e35 * b.e04 - a.e04 * b.e35, a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 - a.e24 * b.e13 - a.e13 * b.e24, a.e35 * b.e12 + a.e23 * b.e15 + a.e15 * b.e23 + a.e12 * b.e35 - a.e25 * b.e13 - a.e13 * b.e25, a.e45 * b.e12 + a.e24 * b.e15 + a.e15 * b.e24 + a.e12 * b.e45 - a.e25 * b.e14 - a.e14 * b.e25, a.e45 * b.e13 + a.e34 * b.e15 + a.e15 * b.e34 + a.e13 * b.e45 - a.e35 * b.e14 - a.e14 * b.e35, a.e45 * b.e23 + a.e34 * b.e25 + a.e25 * b.e34 + a.e23 * b.e45 - a.e35 * b.e24 - a.e24 * b.e35, 0.0);
 }
 
-// gp_space_plane = gp(a, b)
+// gp_space_plane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 250 mul, 218 add, 3 neg
@@ -1157,7 +1157,7 @@ pga5d_flector pga5d_gp_space_plane(pga5d_space a, pga5d_plane b)
     return pga5d_flector(-(a.e12 * b.e012 + a.e13 * b.e013 + a.e14 * b.e014 + a.e15 * b.e015 + a.e23 * b.e023 + a.e24 * b.e024 + a.e25 * b.e025 + a.e34 * b.e034 + a.e35 * b.e035 + a.e45 * b.e045), -(a.e23 * b.e123 + a.e24 * b.e124 + a.e25 * b.e125 + a.e34 * b.e134 + a.e35 * b.e135 + a.e45 * b.e145), a.e13 * b.e123 + a.e14 * b.e124 + a.e15 * b.e125 - a.e34 * b.e234 - a.e35 * b.e235 - a.e45 * b.e245, a.e14 * b.e134 + a.e15 * b.e135 + a.e24 * b.e234 + a.e25 * b.e235 - a.e12 * b.e123 - a.e45 * b.e345, a.e15 * b.e145 + a.e25 * b.e245 + a.e35 * b.e345 - a.e12 * b.e124 - a.e13 * b.e134 - a.e23 * b.e234, -(a.e12 * b.e125 + a.e13 * b.e135 + a.e14 * b.e145 + a.e23 * b.e235 + a.e24 * b.e245 + a.e34 * b.e345), a.e23 * b.e013 + a.e24 * b.e014 + a.e25 * b.e015 + a.e03 * b.e123 + a.e04 * b.e124 + a.e05 * b.e125 - a.e13 * b.e023 - a.e14 * b.e024 - a.e15 * b.e025, a.e34 * b.e014 + a.e35 * b.e015 + a.e12 * b.e023 + a.e04 * b.e134 + a.e05 * b.e135 - a.e23 * b.e012 - a.e14 * b.e034 - a.e15 * b.e035 - a.e02 * b.e123, a.e45 * b.e015 + a.e12 * b.e024 + a.e13 * b.e034 + a.e05 * b.e145 - a.e24 * b.e012 - a.e34 * b.e013 - a.e15 * b.e045 - a.e02 * b.e124 - a.e03 * b.e134, a.e12 * b.e025 + a.e13 * b.e035 + a.e14 * b.e045 - a.e25 * b.e012 - a.e35 * b.e013 - a.e45 * b.e014 - a.e02 * b.e125 - a.e03 * b.e135 - a.e04 * b.e145, a.e13 * b.e012 + a.e34 * b.e024 + a.e35 * b.e025 + a.e01 * b.e123 + a.e04 * b.e234 + a.e05 * b.e235 - a.e12 * b.e013 - a.e24 * b.e034 - a.e25 * b.e035, a.e14 * b.e012 + a.e45 * b.e025 + a.e23 * b.e034 + a.e01 * b.e124 + a.e05 * b.e245 - a.e12 * b.e014 - a.e34 * b.e023 - a.e25 * b.e045 - a.e03 * b.e234, a.e15 * b.e012 + a.e23 * b.e035 + a.e24 * b.e045 + a.e01 * b.e125 - a.e12 * b.e015 - a.e35 * b.e023 - a.e45 * b.e024 - a.e03 * b.e235 - a.e04 * b.e245, a.e14 * b.e013 + a.e24 * b.e023 + a.e45 * b.e035 + a.e01 * b.e134 + a.e02 * b.e234 + a.e05 * b.e345 - a.e13 * b.e014 - a.e23 * b.e024 - a.e35 * b.e045, a.e15 * b.e013 + a.e25 * b.e023 + a.e34 * b.e045 + a.e01 * b.e135 + a.e02 * b.e235 - a.e13 * b.e015 - a.e23 * b.e025 - a.e45 * b.e034 - a.e04 * b.e345, a.e15 * b.e014 + a.e25 * b.e024 + a.e35 * b.e034 + a.e01 * b.e145 + a.e02 * b.e245 + a.e03 * b.e345 - a.e14 * b.e015 - a.e24 * b.e025 - a.e34 * b.e035, a.e34 * b.e124 + a.e35 * b.e125 + a.e14 * b.e234 + a.e15 * b.e235 - a.e24 * b.e134 - a.e25 * b.e135, a.e45 * b.e125 + a.e23 * b.e134 + a.e15 * b.e245 - a.e34 * b.e123 - a.e25 * b.e145 - a.e13 * b.e234, a.e23 * b.e135 + a.e24 * b.e145 - a.e35 * b.e123 - a.e45 * b.e124 - a.e13 * b.e235 - a.e14 * b.e245, a.e24 * b.e123 + a.e45 * b.e135 + a.e12 * b.e234 + a.e15 * b.e345 - a.e23 * b.e124 - a.e35 * b.e145, a.e25 * b.e123 + a.e34 * b.e145 + a.e12 * b.e235 - a.e23 * b.e125 - a.e45 * b.e134 - a.e14 * b.e345, a.e25 * b.e124 + a.e35 * b.e134 + a.e12 * b.e245 + a.e13 * b.e345 - a.e24 * b.e125 - a.e34 * b.e135, a.e13 * b.e124 + a.e45 * b.e235 + a.e25 * b.e345 - a.e14 * b.e123 - a.e12 * b.e134 - a.e35 * b.e245, a.e13 * b.e125 + a.e34 * b.e245 - a.e15 * b.e123 - a.e12 * b.e135 - a.e45 * b.e234 - a.e24 * b.e345, a.e14 * b.e125 + a.e35 * b.e234 + a.e23 * b.e345 - a.e15 * b.e124 - a.e12 * b.e145 - a.e34 * b.e235, a.e14 * b.e135 + a.e24 * b.e235 - a.e15 * b.e134 - a.e13 * b.e145 - a.e25 * b.e234 - a.e23 * b.e245, a.e34 * b.e012 + a.e23 * b.e014 + a.e14 * b.e023 + a.e12 * b.e034 + a.e03 * b.e124 + a.e01 * b.e234 - a.e24 * b.e013 - a.e13 * b.e024 - a.e04 * b.e123 - a.e02 * b.e134, a.e35 * b.e012 + a.e23 * b.e015 + a.e15 * b.e023 + a.e12 * b.e035 + a.e03 * b.e125 + a.e01 * b.e235 - a.e25 * b.e013 - a.e13 * b.e025 - a.e05 * b.e123 - a.e02 * b.e135, a.e45 * b.e012 + a.e24 * b.e015 + a.e15 * b.e024 + a.e12 * b.e045 + a.e04 * b.e125 + a.e01 * b.e245 - a.e25 * b.e014 - a.e14 * b.e025 - a.e05 * b.e124 - a.e02 * b.e145, a.e45 * b.e013 + a.e34 * b.e015 + a.e15 * b.e034 + a.e13 * b.e045 + a.e04 * b.e135 + a.e01 * b.e345 - a.e35 * b.e014 - a.e14 * b.e035 - a.e05 * b.e134 - a.e03 * b.e145, a.e45 * b.e023 + a.e34 * b.e025 + a.e25 * b.e034 + a.e23 * b.e045 + a.e04 * b.e235 + a.e02 * b.e345 - a.e35 * b.e024 - a.e24 * b.e035 - a.e05 * b.e234 - a.e03 * b.e245, a.e45 * b.e123 + a.e34 * b.e125 + a.e25 * b.e134 + a.e23 * b.e145 + a.e14 * b.e235 + a.e12 * b.e345 - a.e35 * b.e124 - a.e24 * b.e135 - a.e15 * b.e234 - a.e13 * b.e245);
 }
 
-// gp_space_line = gp(a, b)
+// gp_space_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 175 mul, 144 add, 7 neg
@@ -1166,7 +1166,7 @@ pga5d_motor pga5d_gp_space_line(pga5d_space a, pga5d_line b)
     return pga5d_motor(0.0, -(a.e23 * b.e0123 + a.e24 * b.e0124 + a.e25 * b.e0125 + a.e34 * b.e0134 + a.e35 * b.e0135 + a.e45 * b.e0145), a.e13 * b.e0123 + a.e14 * b.e0124 + a.e15 * b.e0125 - a.e34 * b.e0234 - a.e35 * b.e0235 - a.e45 * b.e0245, a.e14 * b.e0134 + a.e15 * b.e0135 + a.e24 * b.e0234 + a.e25 * b.e0235 - a.e12 * b.e0123 - a.e45 * b.e0345, a.e15 * b.e0145 + a.e25 * b.e0245 + a.e35 * b.e0345 - a.e12 * b.e0124 - a.e13 * b.e0134 - a.e23 * b.e0234, -(a.e12 * b.e0125 + a.e13 * b.e0135 + a.e14 * b.e0145 + a.e23 * b.e0235 + a.e24 * b.e0245 + a.e34 * b.e0345), -(a.e34 * b.e1234 + a.e35 * b.e1235 + a.e45 * b.e1245), a.e24 * b.e1234 + a.e25 * b.e1235 - a.e45 * b.e1345, a.e25 * b.e1245 + a.e35 * b.e1345 - a.e23 * b.e1234, -(a.e23 * b.e1235 + a.e24 * b.e1245 + a.e34 * b.e1345), -(a.e14 * b.e1234 + a.e15 * b.e1235 + a.e45 * b.e2345), a.e13 * b.e1234 + a.e35 * b.e2345 - a.e15 * b.e1245, a.e13 * b.e1235 + a.e14 * b.e1245 - a.e34 * b.e2345, -(a.e12 * b.e1234 + a.e15 * b.e1345 + a.e25 * b.e2345), a.e14 * b.e1345 + a.e24 * b.e2345 - a.e12 * b.e1235, -(a.e12 * b.e1245 + a.e13 * b.e1345 + a.e23 * b.e2345), a.e34 * b.e0124 + a.e35 * b.e0125 + a.e14 * b.e0234 + a.e15 * b.e0235 - a.e24 * b.e0134 - a.e25 * b.e0135 - a.e04 * b.e1234 - a.e05 * b.e1235, a.e45 * b.e0125 + a.e23 * b.e0134 + a.e15 * b.e0245 + a.e03 * b.e1234 - a.e34 * b.e0123 - a.e25 * b.e0145 - a.e13 * b.e0234 - a.e05 * b.e1245, a.e23 * b.e0135 + a.e24 * b.e0145 + a.e03 * b.e1235 + a.e04 * b.e1245 - a.e35 * b.e0123 - a.e45 * b.e0124 - a.e13 * b.e0235 - a.e14 * b.e0245, a.e24 * b.e0123 + a.e45 * b.e0135 + a.e12 * b.e0234 + a.e15 * b.e0345 - a.e23 * b.e0124 - a.e35 * b.e0145 - a.e02 * b.e1234 - a.e05 * b.e1345, a.e25 * b.e0123 + a.e34 * b.e0145 + a.e12 * b.e0235 + a.e04 * b.e1345 - a.e23 * b.e0125 - a.e45 * b.e0134 - a.e14 * b.e0345 - a.e02 * b.e1235, a.e25 * b.e0124 + a.e35 * b.e0134 + a.e12 * b.e0245 + a.e13 * b.e0345 - a.e24 * b.e0125 - a.e34 * b.e0135 - a.e02 * b.e1245 - a.e03 * b.e1345, a.e13 * b.e0124 + a.e45 * b.e0235 + a.e25 * b.e0345 + a.e01 * b.e1234 - a.e14 * b.e0123 - a.e12 * b.e0134 - a.e35 * b.e0245 - a.e05 * b.e2345, a.e13 * b.e0125 + a.e34 * b.e0245 + a.e01 * b.e1235 + a.e04 * b.e2345 - a.e15 * b.e0123 - a.e12 * b.e0135 - a.e45 * b.e0234 - a.e24 * b.e0345, a.e14 * b.e0125 + a.e35 * b.e0234 + a.e23 * b.e0345 + a.e01 * b.e1245 - a.e15 * b.e0124 - a.e12 * b.e0145 - a.e34 * b.e0235 - a.e03 * b.e2345, a.e14 * b.e0135 + a.e24 * b.e0235 + a.e01 * b.e1345 + a.e02 * b.e2345 - a.e15 * b.e0134 - a.e13 * b.e0145 - a.e25 * b.e0234 - a.e23 * b.e0245, a.e45 * b.e1235 + a.e25 * b.e1345 - a.e35 * b.e1245 - a.e15 * b.e2345, a.e34 * b.e1245 + a.e14 * b.e2345 - a.e45 * b.e1234 - a.e24 * b.e1345, a.e35 * b.e1234 + a.e23 * b.e1345 - a.e34 * b.e1235 - a.e13 * b.e2345, a.e24 * b.e1235 + a.e12 * b.e2345 - a.e25 * b.e1234 - a.e23 * b.e1245, a.e15 * b.e1234 + a.e13 * b.e1245 - a.e14 * b.e1235 - a.e12 * b.e1345, a.e45 * b.e0123 + a.e34 * b.e0125 + a.e25 * b.e0134 + a.e23 * b.e0145 + a.e14 * b.e0235 + a.e12 * b.e0345 + a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 - a.e35 * b.e0124 - a.e24 * b.e0135 - a.e15 * b.e0234 - a.e13 * b.e0245 - a.e04 * b.e1235 - a.e02 * b.e1345);
 }
 
-// gp_space_point = gp(a, b)
+// gp_space_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 65 mul, 40 add, 11 neg
@@ -1175,7 +1175,7 @@ pga5d_flector pga5d_gp_space_point(pga5d_space a, pga5d_point b)
     return pga5d_flector(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -(a.e34 * b.e01234 + a.e35 * b.e01235 + a.e45 * b.e01245), a.e24 * b.e01234 + a.e25 * b.e01235 - a.e45 * b.e01345, a.e25 * b.e01245 + a.e35 * b.e01345 - a.e23 * b.e01234, -(a.e23 * b.e01235 + a.e24 * b.e01245 + a.e34 * b.e01345), -(a.e14 * b.e01234 + a.e15 * b.e01235 + a.e45 * b.e02345), a.e13 * b.e01234 + a.e35 * b.e02345 - a.e15 * b.e01245, a.e13 * b.e01235 + a.e14 * b.e01245 - a.e34 * b.e02345, -(a.e12 * b.e01234 + a.e15 * b.e01345 + a.e25 * b.e02345), a.e14 * b.e01345 + a.e24 * b.e02345 - a.e12 * b.e01235, -(a.e12 * b.e01245 + a.e13 * b.e01345 + a.e23 * b.e02345), -(a.e45 * b.e12345), a.e35 * b.e12345, -(a.e34 * b.e12345), -(a.e25 * b.e12345), a.e24 * b.e12345, -(a.e23 * b.e12345), a.e15 * b.e12345, -(a.e14 * b.e12345), a.e13 * b.e12345, -(a.e12 * b.e12345), a.e45 * b.e01235 + a.e25 * b.e01345 + a.e05 * b.e12345 - a.e35 * b.e01245 - a.e15 * b.e02345, a.e34 * b.e01245 + a.e14 * b.e02345 - a.e45 * b.e01234 - a.e24 * b.e01345 - a.e04 * b.e12345, a.e35 * b.e01234 + a.e23 * b.e01345 + a.e03 * b.e12345 - a.e34 * b.e01235 - a.e13 * b.e02345, a.e24 * b.e01235 + a.e12 * b.e02345 - a.e25 * b.e01234 - a.e23 * b.e01245 - a.e02 * b.e12345, a.e15 * b.e01234 + a.e13 * b.e01245 + a.e01 * b.e12345 - a.e14 * b.e01235 - a.e12 * b.e01345, 0.0);
 }
 
-// gp_space_direction = gp(a, b)
+// gp_space_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 50 mul, 35 add, 5 neg
@@ -1184,7 +1184,7 @@ pga5d_flector pga5d_gp_space_direction(pga5d_space a, pga5d_direction b)
     return pga5d_flector(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -(a.e34 * b.e01234 + a.e35 * b.e01235 + a.e45 * b.e01245), a.e24 * b.e01234 + a.e25 * b.e01235 - a.e45 * b.e01345, a.e25 * b.e01245 + a.e35 * b.e01345 - a.e23 * b.e01234, -(a.e23 * b.e01235 + a.e24 * b.e01245 + a.e34 * b.e01345), -(a.e14 * b.e01234 + a.e15 * b.e01235 + a.e45 * b.e02345), a.e13 * b.e01234 + a.e35 * b.e02345 - a.e15 * b.e01245, a.e13 * b.e01235 + a.e14 * b.e01245 - a.e34 * b.e02345, -(a.e12 * b.e01234 + a.e15 * b.e01345 + a.e25 * b.e02345), a.e14 * b.e01345 + a.e24 * b.e02345 - a.e12 * b.e01235, -(a.e12 * b.e01245 + a.e13 * b.e01345 + a.e23 * b.e02345), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e45 * b.e01235 + a.e25 * b.e01345 - a.e35 * b.e01245 - a.e15 * b.e02345, a.e34 * b.e01245 + a.e14 * b.e02345 - a.e45 * b.e01234 - a.e24 * b.e01345, a.e35 * b.e01234 + a.e23 * b.e01345 - a.e34 * b.e01235 - a.e13 * b.e02345, a.e24 * b.e01235 + a.e12 * b.e02345 - a.e25 * b.e01234 - a.e23 * b.e01245, a.e15 * b.e01234 + a.e13 * b.e01245 - a.e14 * b.e01235 - a.e12 * b.e01345, 0.0);
 }
 
-// gp_space_rotor = gp(a, b)
+// gp_space_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 240 mul, 208 add, 1 neg
@@ -1193,7 +1193,7 @@ pga5d_motor pga5d_gp_space_rotor(pga5d_space a, pga5d_rotor b)
     return pga5d_motor(-(a.e12 * b.e12 + a.e13 * b.e13 + a.e14 * b.e14 + a.e15 * b.e15 + a.e23 * b.e23 + a.e24 * b.e24 + a.e25 * b.e25 + a.e34 * b.e34 + a.e35 * b.e35 + a.e45 * b.e45), a.e01 * b.s - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14 - a.e05 * b.e15, a.e02 * b.s + a.e01 * b.e12 - a.e03 * b.e23 - a.e04 * b.e24 - a.e05 * b.e25, a.e03 * b.s + a.e01 * b.e13 + a.e02 * b.e23 - a.e04 * b.e34 - a.e05 * b.e35, a.e04 * b.s + a.e01 * b.e14 + a.e02 * b.e24 + a.e03 * b.e34 - a.e05 * b.e45, a.e05 * b.s + a.e01 * b.e15 + a.e02 * b.e25 + a.e03 * b.e35 + a.e04 * b.e45, a.e12 * b.s + a.e23 * b.e13 + a.e24 * b.e14 + a.e25 * b.e15 - a.e13 * b.e23 - a.e14 * b.e24 - a.e15 * b.e25 - a.e34 * b.e1234 - a.e35 * b.e1235 - a.e45 * b.e1245, a.e13 * b.s + a.e34 * b.e14 + a.e35 * b.e15 + a.e12 * b.e23 + a.e24 * b.e1234 + a.e25 * b.e1235 - a.e23 * b.e12 - a.e14 * b.e34 - a.e15 * b.e35 - a.e45 * b.e1345, a.e14 * b.s + a.e45 * b.e15 + a.e12 * b.e24 + a.e13 * b.e34 + a.e25 * b.e1245 + a.e35 * b.e1345 - a.e24 * b.e12 - a.e34 * b.e13 - a.e15 * b.e45 - a.e23 * b.e1234, a.e15 * b.s + a.e12 * b.e25 + a.e13 * b.e35 + a.e14 * b.e45 - a.e25 * b.e12 - a.e35 * b.e13 - a.e45 * b.e14 - a.e23 * b.e1235 - a.e24 * b.e1245 - a.e34 * b.e1345, a.e23 * b.s + a.e13 * b.e12 + a.e34 * b.e24 + a.e35 * b.e25 - a.e12 * b.e13 - a.e24 * b.e34 - a.e25 * b.e35 - a.e14 * b.e1234 - a.e15 * b.e1235 - a.e45 * b.e2345, a.e24 * b.s + a.e14 * b.e12 + a.e45 * b.e25 + a.e23 * b.e34 + a.e13 * b.e1234 + a.e35 * b.e2345 - a.e12 * b.e14 - a.e34 * b.e23 - a.e25 * b.e45 - a.e15 * b.e1245, a.e25 * b.s + a.e15 * b.e12 + a.e23 * b.e35 + a.e24 * b.e45 + a.e13 * b.e1235 + a.e14 * b.e1245 - a.e12 * b.e15 - a.e35 * b.e23 - a.e45 * b.e24 - a.e34 * b.e2345, a.e34 * b.s + a.e14 * b.e13 + a.e24 * b.e23 + a.e45 * b.e35 - a.e13 * b.e14 - a.e23 * b.e24 - a.e35 * b.e45 - a.e12 * b.e1234 - a.e15 * b.e1345 - a.e25 * b.e2345, a.e35 * b.s + a.e15 * b.e13 + a.e25 * b.e23 + a.e34 * b.e45 + a.e14 * b.e1345 + a.e24 * b.e2345 - a.e13 * b.e15 - a.e23 * b.e25 - a.e45 * b.e34 - a.e12 * b.e1235, a.e45 * b.s + a.e15 * b.e14 + a.e25 * b.e24 + a.e35 * b.e34 - a.e14 * b.e15 - a.e24 * b.e25 - a.e34 * b.e35 - a.e12 * b.e1245 - a.e13 * b.e1345 - a.e23 * b.e2345, a.e03 * b.e12 + a.e01 * b.e23 - a.e02 * b.e13 - a.e04 * b.e1234 - a.e05 * b.e1235, a.e04 * b.e12 + a.e01 * b.e24 + a.e03 * b.e1234 - a.e02 * b.e14 - a.e05 * b.e1245, a.e05 * b.e12 + a.e01 * b.e25 + a.e03 * b.e1235 + a.e04 * b.e1245 - a.e02 * b.e15, a.e04 * b.e13 + a.e01 * b.e34 - a.e03 * b.e14 - a.e02 * b.e1234 - a.e05 * b.e1345, a.e05 * b.e13 + a.e01 * b.e35 + a.e04 * b.e1345 - a.e03 * b.e15 - a.e02 * b.e1235, a.e05 * b.e14 + a.e01 * b.e45 - a.e04 * b.e15 - a.e02 * b.e1245 - a.e03 * b.e1345, a.e04 * b.e23 + a.e02 * b.e34 + a.e01 * b.e1234 - a.e03 * b.e24 - a.e05 * b.e2345, a.e05 * b.e23 + a.e02 * b.e35 + a.e01 * b.e1235 + a.e04 * b.e2345 - a.e03 * b.e25, a.e05 * b.e24 + a.e02 * b.e45 + a.e01 * b.e1245 - a.e04 * b.e25 - a.e03 * b.e2345, a.e05 * b.e34 + a.e03 * b.e45 + a.e01 * b.e1345 + a.e02 * b.e2345 - a.e04 * b.e35, a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 + a.e45 * b.e1235 + a.e25 * b.e1345 - a.e24 * b.e13 - a.e13 * b.e24 - a.e35 * b.e1245 - a.e15 * b.e2345, a.e35 * b.e12 + a.e23 * b.e15 + a.e15 * b.e23 + a.e12 * b.e35 + a.e34 * b.e1245 + a.e14 * b.e2345 - a.e25 * b.e13 - a.e13 * b.e25 - a.e45 * b.e1234 - a.e24 * b.e1345, a.e45 * b.e12 + a.e24 * b.e15 + a.e15 * b.e24 + a.e12 * b.e45 + a.e35 * b.e1234 + a.e23 * b.e1345 - a.e25 * b.e14 - a.e14 * b.e25 - a.e34 * b.e1235 - a.e13 * b.e2345, a.e45 * b.e13 + a.e34 * b.e15 + a.e15 * b.e34 + a.e13 * b.e45 + a.e24 * b.e1235 + a.e12 * b.e2345 - a.e35 * b.e14 - a.e14 * b.e35 - a.e25 * b.e1234 - a.e23 * b.e1245, a.e45 * b.e23 + a.e34 * b.e25 + a.e25 * b.e34 + a.e23 * b.e45 + a.e15 * b.e1234 + a.e13 * b.e1245 - a.e35 * b.e24 - a.e24 * b.e35 - a.e14 * b.e1235 - a.e12 * b.e1345, a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 - a.e04 * b.e1235 - a.e02 * b.e1345);
 }
 
-// gp_space_translator = gp(a, b)
+// gp_space_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 65 mul, 40 add
@@ -1202,7 +1202,7 @@ pga5d_motor pga5d_gp_space_translator(pga5d_space a, pga5d_translator b)
     return pga5d_motor(0.0, a.e01 * b.s + a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04 + a.e15 * b.e05, a.e02 * b.s + a.e23 * b.e03 + a.e24 * b.e04 + a.e25 * b.e05 - a.e12 * b.e01, a.e03 * b.s + a.e34 * b.e04 + a.e35 * b.e05 - a.e13 * b.e01 - a.e23 * b.e02, a.e04 * b.s + a.e45 * b.e05 - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03, a.e05 * b.s - a.e15 * b.e01 - a.e25 * b.e02 - a.e35 * b.e03 - a.e45 * b.e04, a.e12 * b.s, a.e13 * b.s, a.e14 * b.s, a.e15 * b.s, a.e23 * b.s, a.e24 * b.s, a.e25 * b.s, a.e34 * b.s, a.e35 * b.s, a.e45 * b.s, a.e23 * b.e01 + a.e12 * b.e03 - a.e13 * b.e02, a.e24 * b.e01 + a.e12 * b.e04 - a.e14 * b.e02, a.e25 * b.e01 + a.e12 * b.e05 - a.e15 * b.e02, a.e34 * b.e01 + a.e13 * b.e04 - a.e14 * b.e03, a.e35 * b.e01 + a.e13 * b.e05 - a.e15 * b.e03, a.e45 * b.e01 + a.e14 * b.e05 - a.e15 * b.e04, a.e34 * b.e02 + a.e23 * b.e04 - a.e24 * b.e03, a.e35 * b.e02 + a.e23 * b.e05 - a.e25 * b.e03, a.e45 * b.e02 + a.e24 * b.e05 - a.e25 * b.e04, a.e45 * b.e03 + a.e34 * b.e05 - a.e35 * b.e04, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// gp_space_motor = gp(a, b)
+// gp_space_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 400 mul, 368 add, 1 neg
@@ -1211,7 +1211,7 @@ pga5d_motor pga5d_gp_space_motor(pga5d_space a, pga5d_motor b)
     return pga5d_motor(-(a.e12 * b.e12 + a.e13 * b.e13 + a.e14 * b.e14 + a.e15 * b.e15 + a.e23 * b.e23 + a.e24 * b.e24 + a.e25 * b.e25 + a.e34 * b.e34 + a.e35 * b.e35 + a.e45 * b.e45), a.e01 * b.s + a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04 + a.e15 * b.e05 - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14 - a.e05 * b.e15 - a.e23 * b.e0123 - a.e24 * b.e0124 - a.e25 * b.e0125 - a.e34 * b.e0134 - a.e35 * b.e0135 - a.e45 * b.e0145, a.e02 * b.s + a.e23 * b.e03 + a.e24 * b.e04 + a.e25 * b.e05 + a.e01 * b.e12 + a.e13 * b.e0123 + a.e14 * b.e0124 + a.e15 * b.e0125 - a.e12 * b.e01 - a.e03 * b.e23 - a.e04 * b.e24 - a.e05 * b.e25 - a.e34 * b.e0234 - a.e35 * b.e0235 - a.e45 * b.e0245, a.e03 * b.s + a.e34 * b.e04 + a.e35 * b.e05 + a.e01 * b.e13 + a.e02 * b.e23 + a.e14 * b.e0134 + a.e15 * b.e0135 + a.e24 * b.e0234 + a.e25 * b.e0235 - a.e13 * b.e01 - a.e23 * b.e02 - a.e04 * b.e34 - a.e05 * b.e35 - a.e12 * b.e0123 - a.e45 * b.e0345, a.e04 * b.s + a.e45 * b.e05 + a.e01 * b.e14 + a.e02 * b.e24 + a.e03 * b.e34 + a.e15 * b.e0145 + a.e25 * b.e0245 + a.e35 * b.e0345 - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03 - a.e05 * b.e45 - a.e12 * b.e0124 - a.e13 * b.e0134 - a.e23 * b.e0234, a.e05 * b.s + a.e01 * b.e15 + a.e02 * b.e25 + a.e03 * b.e35 + a.e04 * b.e45 - a.e15 * b.e01 - a.e25 * b.e02 - a.e35 * b.e03 - a.e45 * b.e04 - a.e12 * b.e0125 - a.e13 * b.e0135 - a.e14 * b.e0145 - a.e23 * b.e0235 - a.e24 * b.e0245 - a.e34 * b.e0345, a.e12 * b.s + a.e23 * b.e13 + a.e24 * b.e14 + a.e25 * b.e15 - a.e13 * b.e23 - a.e14 * b.e24 - a.e15 * b.e25 - a.e34 * b.e1234 - a.e35 * b.e1235 - a.e45 * b.e1245, a.e13 * b.s + a.e34 * b.e14 + a.e35 * b.e15 + a.e12 * b.e23 + a.e24 * b.e1234 + a.e25 * b.e1235 - a.e23 * b.e12 - a.e14 * b.e34 - a.e15 * b.e35 - a.e45 * b.e1345, a.e14 * b.s + a.e45 * b.e15 + a.e12 * b.e24 + a.e13 * b.e34 + a.e25 * b.e1245 + a.e35 * b.e1345 - a.e24 * b.e12 - a.e34 * b.e13 - a.e15 * b.e45 - a.e23 * b.e1234, a.e15 * b.s + a.e12 * b.e25 + a.e13 * b.e35 + a.e14 * b.e45 - a.e25 * b.e12 - a.e35 * b.e13 - a.e45 * b.e14 - a.e23 * b.e1235 - a.e24 * b.e1245 - a.e34 * b.e1345, a.e23 * b.s + a.e13 * b.e12 + a.e34 * b.e24 + a.e35 * b.e25 - a.e12 * b.e13 - a.e24 * b.e34 - a.e25 * b.e35 - a.e14 * b.e1234 - a.e15 * b.e1235 - a.e45 * b.e2345, a.e24 * b.s + a.e14 * b.e12 + a.e45 * b.e25 + a.e23 * b.e34 + a.e13 * b.e1234 + a.e35 * b.e2345 - a.e12 * b.e14 - a.e34 * b.e23 - a.e25 * b.e45 - a.e15 * b.e1245, a.e25 * b.s + a.e15 * b.e12 + a.e23 * b.e35 + a.e24 * b.e45 + a.e13 * b.e1235 + a.e14 * b.e1245 - a.e12 * b.e15 - a.e35 * b.e23 - a.e45 * b.e24 - a.e34 * b.e2345, a.e34 * b.s + a.e14 * b.e13 + a.e24 * b.e23 + a.e45 * b.e35 - a.e13 * b.e14 - a.e23 * b.e24 - a.e35 * b.e45 - a.e12 * b.e1234 - a.e15 * b.e1345 - a.e25 * b.e2345, a.e35 * b.s + a.e15 * b.e13 + a.e25 * b.e23 + a.e34 * b.e45 + a.e14 * b.e1345 + a.e24 * b.e2345 - a.e13 * b.e15 - a.e23 * b.e25 - a.e45 * b.e34 - a.e12 * b.e1235, a.e45 * b.s + a.e15 * b.e14 + a.e25 * b.e24 + a.e35 * b.e34 - a.e14 * b.e15 - a.e24 * b.e25 - a.e34 * b.e35 - a.e12 * b.e1245 - a.e13 * b.e1345 - a.e23 * b.e2345, a.e23 * b.e01 + a.e12 * b.e03 + a.e03 * b.e12 + a.e01 * b.e23 + a.e34 * b.e0124 + a.e35 * b.e0125 + a.e14 * b.e0234 + a.e15 * b.e0235 - a.e13 * b.e02 - a.e02 * b.e13 - a.e24 * b.e0134 - a.e25 * b.e0135 - a.e04 * b.e1234 - a.e05 * b.e1235 - a.e45 * b.e012345, a.e24 * b.e01 + a.e12 * b.e04 + a.e04 * b.e12 + a.e01 * b.e24 + a.e45 * b.e0125 + a.e23 * b.e0134 + a.e15 * b.e0245 + a.e03 * b.e1234 + a.e35 * b.e012345 - a.e14 * b.e02 - a.e02 * b.e14 - a.e34 * b.e0123 - a.e25 * b.e0145 - a.e13 * b.e0234 - a.e05 * b.e1245, a.e25 * b.e01 + a.e12 * b.e05 + a.e05 * b.e12 + a.e01 * b.e25 + a.e23 * b.e0135 + a.e24 * b.e0145 + a.e03 * b.e1235 + a.e04 * b.e1245 - a.e15 * b.e02 - a.e02 * b.e15 - a.e35 * b.e0123 - a.e45 * b.e0124 - a.e13 * b.e0235 - a.e14 * b.e0245 - a.e34 * b.e012345, a.e34 * b.e01 + a.e13 * b.e04 + a.e04 * b.e13 + a.e01 * b.e34 + a.e24 * b.e0123 + a.e45 * b.e0135 + a.e12 * b.e0234 + a.e15 * b.e0345 - a.e14 * b.e03 - a.e03 * b.e14 - a.e23 * b.e0124 - a.e35 * b.e0145 - a.e02 * b.e1234 - a.e05 * b.e1345 - a.e25 * b.e012345, a.e35 * b.e01 + a.e13 * b.e05 + a.e05 * b.e13 + a.e01 * b.e35 + a.e25 * b.e0123 + a.e34 * b.e0145 + a.e12 * b.e0235 + a.e04 * b.e1345 + a.e24 * b.e012345 - a.e15 * b.e03 - a.e03 * b.e15 - a.e23 * b.e0125 - a.e45 * b.e0134 - a.e14 * b.e0345 - a.e02 * b.e1235, a.e45 * b.e01 + a.e14 * b.e05 + a.e05 * b.e14 + a.e01 * b.e45 + a.e25 * b.e0124 + a.e35 * b.e0134 + a.e12 * b.e0245 + a.e13 * b.e0345 - a.e15 * b.e04 - a.e04 * b.e15 - a.e24 * b.e0125 - a.e34 * b.e0135 - a.e02 * b.e1245 - a.e03 * b.e1345 - a.e23 * b.e012345, a.e34 * b.e02 + a.e23 * b.e04 + a.e04 * b.e23 + a.e02 * b.e34 + a.e13 * b.e0124 + a.e45 * b.e0235 + a.e25 * b.e0345 + a.e01 * b.e1234 + a.e15 * b.e012345 - a.e24 * b.e03 - a.e03 * b.e24 - a.e14 * b.e0123 - a.e12 * b.e0134 - a.e35 * b.e0245 - a.e05 * b.e2345, a.e35 * b.e02 + a.e23 * b.e05 + a.e05 * b.e23 + a.e02 * b.e35 + a.e13 * b.e0125 + a.e34 * b.e0245 + a.e01 * b.e1235 + a.e04 * b.e2345 - a.e25 * b.e03 - a.e03 * b.e25 - a.e15 * b.e0123 - a.e12 * b.e0135 - a.e45 * b.e0234 - a.e24 * b.e0345 - a.e14 * b.e012345, a.e45 * b.e02 + a.e24 * b.e05 + a.e05 * b.e24 + a.e02 * b.e45 + a.e14 * b.e0125 + a.e35 * b.e0234 + a.e23 * b.e0345 + a.e01 * b.e1245 + a.e13 * b.e012345 - a.e25 * b.e04 - a.e04 * b.e25 - a.e15 * b.e0124 - a.e12 * b.e0145 - a.e34 * b.e0235 - a.e03 * b.e2345, a.e45 * b.e03 + a.e34 * b.e05 + a.e05 * b.e34 + a.e03 * b.e45 + a.e14 * b.e0135 + a.e24 * b.e0235 + a.e01 * b.e1345 + a.e02 * b.e2345 - a.e35 * b.e04 - a.e04 * b.e35 - a.e15 * b.e0134 - a.e13 * b.e0145 - a.e25 * b.e0234 - a.e23 * b.e0245 - a.e12 * b.e012345, a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 + a.e45 * b.e1235 + a.e25 * b.e1345 - a.e24 * b.e13 - a.e13 * b.e24 - a.e35 * b.e1245 - a.e15 * b.e2345, a.e35 * b.e12 + a.e23 * b.e15 + a.e15 * b.e23 + a.e12 * b.e35 + a.e34 * b.e1245 + a.e14 * b.e2345 - a.e25 * b.e13 - a.e13 * b.e25 - a.e45 * b.e1234 - a.e24 * b.e1345, a.e45 * b.e12 + a.e24 * b.e15 + a.e15 * b.e24 + a.e12 * b.e45 + a.e35 * b.e1234 + a.e23 * b.e1345 - a.e25 * b.e14 - a.e14 * b.e25 - a.e34 * b.e1235 - a.e13 * b.e2345, a.e45 * b.e13 + a.e34 * b.e15 + a.e15 * b.e34 + a.e13 * b.e45 + a.e24 * b.e1235 + a.e12 * b.e2345 - a.e35 * b.e14 - a.e14 * b.e35 - a.e25 * b.e1234 - a.e23 * b.e1245, a.e45 * b.e23 + a.e34 * b.e25 + a.e25 * b.e34 + a.e23 * b.e45 + a.e15 * b.e1234 + a.e13 * b.e1245 - a.e35 * b.e24 - a.e24 * b.e35 - a.e14 * b.e1235 - a.e12 * b.e1345, a.e45 * b.e0123 + a.e34 * b.e0125 + a.e25 * b.e0134 + a.e23 * b.e0145 + a.e14 * b.e0235 + a.e12 * b.e0345 + a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 - a.e35 * b.e0124 - a.e24 * b.e0135 - a.e15 * b.e0234 - a.e13 * b.e0245 - a.e04 * b.e1235 - a.e02 * b.e1345);
 }
 
-// gp_plane_hyperplane = gp(a, b)
+// gp_plane_hyperplane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 110 mul, 80 add, 2 neg
@@ -1220,7 +1220,7 @@ pga5d_motor pga5d_gp_plane_hyperplane(pga5d_plane a, pga5d_hyperplane b)
     return pga5d_motor(0.0, a.e012 * b.e2 + a.e013 * b.e3 + a.e014 * b.e4 + a.e015 * b.e5, a.e023 * b.e3 + a.e024 * b.e4 + a.e025 * b.e5 - a.e012 * b.e1, a.e034 * b.e4 + a.e035 * b.e5 - a.e013 * b.e1 - a.e023 * b.e2, a.e045 * b.e5 - a.e014 * b.e1 - a.e024 * b.e2 - a.e034 * b.e3, -(a.e015 * b.e1 + a.e025 * b.e2 + a.e035 * b.e3 + a.e045 * b.e4), a.e123 * b.e3 + a.e124 * b.e4 + a.e125 * b.e5, a.e134 * b.e4 + a.e135 * b.e5 - a.e123 * b.e2, a.e145 * b.e5 - a.e124 * b.e2 - a.e134 * b.e3, -(a.e125 * b.e2 + a.e135 * b.e3 + a.e145 * b.e4), a.e123 * b.e1 + a.e234 * b.e4 + a.e235 * b.e5, a.e124 * b.e1 + a.e245 * b.e5 - a.e234 * b.e3, a.e125 * b.e1 - a.e235 * b.e3 - a.e245 * b.e4, a.e134 * b.e1 + a.e234 * b.e2 + a.e345 * b.e5, a.e135 * b.e1 + a.e235 * b.e2 - a.e345 * b.e4, a.e145 * b.e1 + a.e245 * b.e2 + a.e345 * b.e3, a.e023 * b.e1 + a.e012 * b.e3 - a.e123 * b.e0 - a.e013 * b.e2, a.e024 * b.e1 + a.e012 * b.e4 - a.e124 * b.e0 - a.e014 * b.e2, a.e025 * b.e1 + a.e012 * b.e5 - a.e125 * b.e0 - a.e015 * b.e2, a.e034 * b.e1 + a.e013 * b.e4 - a.e134 * b.e0 - a.e014 * b.e3, a.e035 * b.e1 + a.e013 * b.e5 - a.e135 * b.e0 - a.e015 * b.e3, a.e045 * b.e1 + a.e014 * b.e5 - a.e145 * b.e0 - a.e015 * b.e4, a.e034 * b.e2 + a.e023 * b.e4 - a.e234 * b.e0 - a.e024 * b.e3, a.e035 * b.e2 + a.e023 * b.e5 - a.e235 * b.e0 - a.e025 * b.e3, a.e045 * b.e2 + a.e024 * b.e5 - a.e245 * b.e0 - a.e025 * b.e4, a.e045 * b.e3 + a.e034 * b.e5 - a.e345 * b.e0 - a.e035 * b.e4, a.e134 * b.e2 + a.e123 * b.e4 - a.e234 * b.e1 - a.e124 * b.e3, a.e135 * b.e2 + a.e123 * b.e5 - a.e235 * b.e1 - a.e125 * b.e3, a.e145 * b.e2 + a.e124 * b.e5 - a.e245 * b.e1 - a.e125 * b.e4, a.e145 * b.e3 + a.e134 * b.e5 - a.e345 * b.e1 - a.e135 * b.e4, a.e245 * b.e3 + a.e234 * b.e5 - a.e345 * b.e2 - a.e235 * b.e4, 0.0);
 }
 
-// gp_plane_space = gp(a, b)
+// gp_plane_space = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 250 mul, 218 add, 3 neg
@@ -1229,7 +1229,7 @@ pga5d_flector pga5d_gp_plane_space(pga5d_plane a, pga5d_space b)
     return pga5d_flector(-(a.e012 * b.e12 + a.e013 * b.e13 + a.e014 * b.e14 + a.e015 * b.e15 + a.e023 * b.e23 + a.e024 * b.e24 + a.e025 * b.e25 + a.e034 * b.e34 + a.e035 * b.e35 + a.e045 * b.e45), -(a.e123 * b.e23 + a.e124 * b.e24 + a.e125 * b.e25 + a.e134 * b.e34 + a.e135 * b.e35 + a.e145 * b.e45), a.e123 * b.e13 + a.e124 * b.e14 + a.e125 * b.e15 - a.e234 * b.e34 - a.e235 * b.e35 - a.e245 * b.e45, a.e134 * b.e14 + a.e135 * b.e15 + a.e234 * b.e24 + a.e235 * b.e25 - a.e123 * b.e12 - a.e345 * b.e45, a.e145 * b.e15 + a.e245 * b.e25 + a.e345 * b.e35 - a.e124 * b.e12 - a.e134 * b.e13 - a.e234 * b.e23, -(a.e125 * b.e12 + a.e135 * b.e13 + a.e145 * b.e14 + a.e235 * b.e23 + a.e245 * b.e24 + a.e345 * b.e34), a.e023 * b.e13 + a.e024 * b.e14 + a.e025 * b.e15 - a.e123 * b.e03 - a.e124 * b.e04 - a.e125 * b.e05 - a.e013 * b.e23 - a.e014 * b.e24 - a.e015 * b.e25, a.e123 * b.e02 + a.e034 * b.e14 + a.e035 * b.e15 + a.e012 * b.e23 - a.e134 * b.e04 - a.e135 * b.e05 - a.e023 * b.e12 - a.e014 * b.e34 - a.e015 * b.e35, a.e124 * b.e02 + a.e134 * b.e03 + a.e045 * b.e15 + a.e012 * b.e24 + a.e013 * b.e34 - a.e145 * b.e05 - a.e024 * b.e12 - a.e034 * b.e13 - a.e015 * b.e45, a.e125 * b.e02 + a.e135 * b.e03 + a.e145 * b.e04 + a.e012 * b.e25 + a.e013 * b.e35 + a.e014 * b.e45 - a.e025 * b.e12 - a.e035 * b.e13 - a.e045 * b.e14, a.e013 * b.e12 + a.e034 * b.e24 + a.e035 * b.e25 - a.e123 * b.e01 - a.e234 * b.e04 - a.e235 * b.e05 - a.e012 * b.e13 - a.e024 * b.e34 - a.e025 * b.e35, a.e234 * b.e03 + a.e014 * b.e12 + a.e045 * b.e25 + a.e023 * b.e34 - a.e124 * b.e01 - a.e245 * b.e05 - a.e012 * b.e14 - a.e034 * b.e23 - a.e025 * b.e45, a.e235 * b.e03 + a.e245 * b.e04 + a.e015 * b.e12 + a.e023 * b.e35 + a.e024 * b.e45 - a.e125 * b.e01 - a.e012 * b.e15 - a.e035 * b.e23 - a.e045 * b.e24, a.e014 * b.e13 + a.e024 * b.e23 + a.e045 * b.e35 - a.e134 * b.e01 - a.e234 * b.e02 - a.e345 * b.e05 - a.e013 * b.e14 - a.e023 * b.e24 - a.e035 * b.e45, a.e345 * b.e04 + a.e015 * b.e13 + a.e025 * b.e23 + a.e034 * b.e45 - a.e135 * b.e01 - a.e235 * b.e02 - a.e013 * b.e15 - a.e023 * b.e25 - a.e045 * b.e34, a.e015 * b.e14 + a.e025 * b.e24 + a.e035 * b.e34 - a.e145 * b.e01 - a.e245 * b.e02 - a.e345 * b.e03 - a.e014 * b.e15 - a.e024 * b.e25 - a.e034 * b.e35, a.e134 * b.e24 + a.e135 * b.e25 - a.e234 * b.e14 - a.e235 * b.e15 - a.e124 * b.e34 - a.e125 * b.e35, a.e234 * b.e13 + a.e145 * b.e25 + a.e123 * b.e34 - a.e245 * b.e15 - a.e134 * b.e23 - a.e125 * b.e45, a.e235 * b.e13 + a.e245 * b.e14 + a.e123 * b.e35 + a.e124 * b.e45 - a.e135 * b.e23 - a.e145 * b.e24, a.e124 * b.e23 + a.e145 * b.e35 - a.e234 * b.e12 - a.e345 * b.e15 - a.e123 * b.e24 - a.e135 * b.e45, a.e345 * b.e14 + a.e125 * b.e23 + a.e134 * b.e45 - a.e235 * b.e12 - a.e123 * b.e25 - a.e145 * b.e34, a.e125 * b.e24 + a.e135 * b.e34 - a.e245 * b.e12 - a.e345 * b.e13 - a.e124 * b.e25 - a.e134 * b.e35, a.e134 * b.e12 + a.e123 * b.e14 + a.e245 * b.e35 - a.e124 * b.e13 - a.e345 * b.e25 - a.e235 * b.e45, a.e135 * b.e12 + a.e123 * b.e15 + a.e345 * b.e24 + a.e234 * b.e45 - a.e125 * b.e13 - a.e245 * b.e34, a.e145 * b.e12 + a.e124 * b.e15 + a.e235 * b.e34 - a.e125 * b.e14 - a.e345 * b.e23 - a.e234 * b.e35, a.e145 * b.e13 + a.e134 * b.e15 + a.e245 * b.e23 + a.e234 * b.e25 - a.e135 * b.e14 - a.e235 * b.e24, a.e234 * b.e01 + a.e124 * b.e03 + a.e034 * b.e12 + a.e023 * b.e14 + a.e014 * b.e23 + a.e012 * b.e34 - a.e134 * b.e02 - a.e123 * b.e04 - a.e024 * b.e13 - a.e013 * b.e24, a.e235 * b.e01 + a.e125 * b.e03 + a.e035 * b.e12 + a.e023 * b.e15 + a.e015 * b.e23 + a.e012 * b.e35 - a.e135 * b.e02 - a.e123 * b.e05 - a.e025 * b.e13 - a.e013 * b.e25, a.e245 * b.e01 + a.e125 * b.e04 + a.e045 * b.e12 + a.e024 * b.e15 + a.e015 * b.e24 + a.e012 * b.e45 - a.e145 * b.e02 - a.e124 * b.e05 - a.e025 * b.e14 - a.e014 * b.e25, a.e345 * b.e01 + a.e135 * b.e04 + a.e045 * b.e13 + a.e034 * b.e15 + a.e015 * b.e34 + a.e013 * b.e45 - a.e145 * b.e03 - a.e134 * b.e05 - a.e035 * b.e14 - a.e014 * b.e35, a.e345 * b.e02 + a.e235 * b.e04 + a.e045 * b.e23 + a.e034 * b.e25 + a.e025 * b.e34 + a.e023 * b.e45 - a.e245 * b.e03 - a.e234 * b.e05 - a.e035 * b.e24 - a.e024 * b.e35, a.e345 * b.e12 + a.e235 * b.e14 + a.e145 * b.e23 + a.e134 * b.e25 + a.e125 * b.e34 + a.e123 * b.e45 - a.e245 * b.e13 - a.e234 * b.e15 - a.e135 * b.e24 - a.e124 * b.e35);
 }
 
-// gp_plane_plane = gp(a, b)
+// gp_plane_plane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 300 mul, 268 add, 1 neg
@@ -1238,7 +1238,7 @@ pga5d_motor pga5d_gp_plane_plane(pga5d_plane a, pga5d_plane b)
     return pga5d_motor(-(a.e123 * b.e123 + a.e124 * b.e124 + a.e125 * b.e125 + a.e134 * b.e134 + a.e135 * b.e135 + a.e145 * b.e145 + a.e234 * b.e234 + a.e235 * b.e235 + a.e245 * b.e245 + a.e345 * b.e345), a.e123 * b.e023 + a.e124 * b.e024 + a.e125 * b.e025 + a.e134 * b.e034 + a.e135 * b.e035 + a.e145 * b.e045 - a.e023 * b.e123 - a.e024 * b.e124 - a.e025 * b.e125 - a.e034 * b.e134 - a.e035 * b.e135 - a.e045 * b.e145, a.e234 * b.e034 + a.e235 * b.e035 + a.e245 * b.e045 + a.e013 * b.e123 + a.e014 * b.e124 + a.e015 * b.e125 - a.e123 * b.e013 - a.e124 * b.e014 - a.e125 * b.e015 - a.e034 * b.e234 - a.e035 * b.e235 - a.e045 * b.e245, a.e123 * b.e012 + a.e345 * b.e045 + a.e014 * b.e134 + a.e015 * b.e135 + a.e024 * b.e234 + a.e025 * b.e235 - a.e134 * b.e014 - a.e135 * b.e015 - a.e234 * b.e024 - a.e235 * b.e025 - a.e012 * b.e123 - a.e045 * b.e345, a.e124 * b.e012 + a.e134 * b.e013 + a.e234 * b.e023 + a.e015 * b.e145 + a.e025 * b.e245 + a.e035 * b.e345 - a.e145 * b.e015 - a.e245 * b.e025 - a.e345 * b.e035 - a.e012 * b.e124 - a.e013 * b.e134 - a.e023 * b.e234, a.e125 * b.e012 + a.e135 * b.e013 + a.e145 * b.e014 + a.e235 * b.e023 + a.e245 * b.e024 + a.e345 * b.e034 - a.e012 * b.e125 - a.e013 * b.e135 - a.e014 * b.e145 - a.e023 * b.e235 - a.e024 * b.e245 - a.e034 * b.e345, a.e234 * b.e134 + a.e235 * b.e135 + a.e245 * b.e145 - a.e134 * b.e234 - a.e135 * b.e235 - a.e145 * b.e245, a.e345 * b.e145 + a.e124 * b.e234 + a.e125 * b.e235 - a.e234 * b.e124 - a.e235 * b.e125 - a.e145 * b.e345, a.e234 * b.e123 + a.e125 * b.e245 + a.e135 * b.e345 - a.e245 * b.e125 - a.e345 * b.e135 - a.e123 * b.e234, a.e235 * b.e123 + a.e245 * b.e124 + a.e345 * b.e134 - a.e123 * b.e235 - a.e124 * b.e245 - a.e134 * b.e345, a.e134 * b.e124 + a.e135 * b.e125 + a.e345 * b.e245 - a.e124 * b.e134 - a.e125 * b.e135 - a.e245 * b.e345, a.e145 * b.e125 + a.e123 * b.e134 + a.e235 * b.e345 - a.e134 * b.e123 - a.e125 * b.e145 - a.e345 * b.e235, a.e123 * b.e135 + a.e124 * b.e145 + a.e345 * b.e234 - a.e135 * b.e123 - a.e145 * b.e124 - a.e234 * b.e345, a.e124 * b.e123 + a.e145 * b.e135 + a.e245 * b.e235 - a.e123 * b.e124 - a.e135 * b.e145 - a.e235 * b.e245, a.e125 * b.e123 + a.e134 * b.e145 + a.e234 * b.e245 - a.e123 * b.e125 - a.e145 * b.e134 - a.e245 * b.e234, a.e125 * b.e124 + a.e135 * b.e134 + a.e235 * b.e234 - a.e124 * b.e125 - a.e134 * b.e135 - a.e234 * b.e235, a.e234 * b.e014 + a.e235 * b.e015 + a.e124 * b.e034 + a.e125 * b.e035 + a.e034 * b.e124 + a.e035 * b.e125 + a.e014 * b.e234 + a.e015 * b.e235 - a.e134 * b.e024 - a.e135 * b.e025 - a.e024 * b.e134 - a.e025 * b.e135, a.e245 * b.e015 + a.e134 * b.e023 + a.e125 * b.e045 + a.e045 * b.e125 + a.e023 * b.e134 + a.e015 * b.e245 - a.e234 * b.e013 - a.e145 * b.e025 - a.e123 * b.e034 - a.e034 * b.e123 - a.e025 * b.e145 - a.e013 * b.e234, a.e135 * b.e023 + a.e145 * b.e024 + a.e023 * b.e135 + a.e024 * b.e145 - a.e235 * b.e013 - a.e245 * b.e014 - a.e123 * b.e035 - a.e124 * b.e045 - a.e035 * b.e123 - a.e045 * b.e124 - a.e013 * b.e235 - a.e014 * b.e245, a.e234 * b.e012 + a.e345 * b.e015 + a.e123 * b.e024 + a.e135 * b.e045 + a.e024 * b.e123 + a.e045 * b.e135 + a.e012 * b.e234 + a.e015 * b.e345 - a.e124 * b.e023 - a.e145 * b.e035 - a.e023 * b.e124 - a.e035 * b.e145, a.e235 * b.e012 + a.e123 * b.e025 + a.e145 * b.e034 + a.e025 * b.e123 + a.e034 * b.e145 + a.e012 * b.e235 - a.e345 * b.e014 - a.e125 * b.e023 - a.e134 * b.e045 - a.e023 * b.e125 - a.e045 * b.e134 - a.e014 * b.e345, a.e245 * b.e012 + a.e345 * b.e013 + a.e124 * b.e025 + a.e134 * b.e035 + a.e025 * b.e124 + a.e035 * b.e134 + a.e012 * b.e245 + a.e013 * b.e345 - a.e125 * b.e024 - a.e135 * b.e034 - a.e024 * b.e125 - a.e034 * b.e135, a.e124 * b.e013 + a.e345 * b.e025 + a.e235 * b.e045 + a.e013 * b.e124 + a.e045 * b.e235 + a.e025 * b.e345 - a.e134 * b.e012 - a.e123 * b.e014 - a.e245 * b.e035 - a.e014 * b.e123 - a.e012 * b.e134 - a.e035 * b.e245, a.e125 * b.e013 + a.e245 * b.e034 + a.e013 * b.e125 + a.e034 * b.e245 - a.e135 * b.e012 - a.e123 * b.e015 - a.e345 * b.e024 - a.e234 * b.e045 - a.e015 * b.e123 - a.e012 * b.e135 - a.e045 * b.e234 - a.e024 * b.e345, a.e125 * b.e014 + a.e345 * b.e023 + a.e234 * b.e035 + a.e014 * b.e125 + a.e035 * b.e234 + a.e023 * b.e345 - a.e145 * b.e012 - a.e124 * b.e015 - a.e235 * b.e034 - a.e015 * b.e124 - a.e012 * b.e145 - a.e034 * b.e235, a.e135 * b.e014 + a.e235 * b.e024 + a.e014 * b.e135 + a.e024 * b.e235 - a.e145 * b.e013 - a.e134 * b.e015 - a.e245 * b.e023 - a.e234 * b.e025 - a.e015 * b.e134 - a.e013 * b.e145 - a.e025 * b.e234 - a.e023 * b.e245, a.e345 * b.e125 + a.e235 * b.e145 + a.e145 * b.e235 + a.e125 * b.e345 - a.e245 * b.e135 - a.e135 * b.e245, a.e245 * b.e134 + a.e134 * b.e245 - a.e345 * b.e124 - a.e234 * b.e145 - a.e145 * b.e234 - a.e124 * b.e345, a.e345 * b.e123 + a.e234 * b.e135 + a.e135 * b.e234 + a.e123 * b.e345 - a.e235 * b.e134 - a.e134 * b.e235, a.e235 * b.e124 + a.e124 * b.e235 - a.e245 * b.e123 - a.e234 * b.e125 - a.e125 * b.e234 - a.e123 * b.e245, a.e145 * b.e123 + a.e134 * b.e125 + a.e125 * b.e134 + a.e123 * b.e145 - a.e135 * b.e124 - a.e124 * b.e135, a.e245 * b.e013 + a.e234 * b.e015 + a.e135 * b.e024 + a.e124 * b.e035 + a.e045 * b.e123 + a.e034 * b.e125 + a.e025 * b.e134 + a.e023 * b.e145 + a.e014 * b.e235 + a.e012 * b.e345 - a.e345 * b.e012 - a.e235 * b.e014 - a.e145 * b.e023 - a.e134 * b.e025 - a.e125 * b.e034 - a.e123 * b.e045 - a.e035 * b.e124 - a.e024 * b.e135 - a.e015 * b.e234 - a.e013 * b.e245);
 }
 
-// gp_plane_line = gp(a, b)
+// gp_plane_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 200 mul, 169 add, 1 neg
@@ -1247,7 +1247,7 @@ pga5d_flector pga5d_gp_plane_line(pga5d_plane a, pga5d_line b)
     return pga5d_flector(a.e123 * b.e0123 + a.e124 * b.e0124 + a.e125 * b.e0125 + a.e134 * b.e0134 + a.e135 * b.e0135 + a.e145 * b.e0145 + a.e234 * b.e0234 + a.e235 * b.e0235 + a.e245 * b.e0245 + a.e345 * b.e0345, a.e234 * b.e1234 + a.e235 * b.e1235 + a.e245 * b.e1245 + a.e345 * b.e1345, a.e345 * b.e2345 - a.e134 * b.e1234 - a.e135 * b.e1235 - a.e145 * b.e1245, a.e124 * b.e1234 + a.e125 * b.e1235 - a.e145 * b.e1345 - a.e245 * b.e2345, a.e125 * b.e1245 + a.e135 * b.e1345 + a.e235 * b.e2345 - a.e123 * b.e1234, -(a.e123 * b.e1235 + a.e124 * b.e1245 + a.e134 * b.e1345 + a.e234 * b.e2345), a.e134 * b.e0234 + a.e135 * b.e0235 + a.e145 * b.e0245 - a.e234 * b.e0134 - a.e235 * b.e0135 - a.e245 * b.e0145 - a.e034 * b.e1234 - a.e035 * b.e1235 - a.e045 * b.e1245, a.e234 * b.e0124 + a.e235 * b.e0125 + a.e145 * b.e0345 + a.e024 * b.e1234 + a.e025 * b.e1235 - a.e345 * b.e0145 - a.e124 * b.e0234 - a.e125 * b.e0235 - a.e045 * b.e1345, a.e245 * b.e0125 + a.e345 * b.e0135 + a.e123 * b.e0234 + a.e025 * b.e1245 + a.e035 * b.e1345 - a.e234 * b.e0123 - a.e125 * b.e0245 - a.e135 * b.e0345 - a.e023 * b.e1234, a.e123 * b.e0235 + a.e124 * b.e0245 + a.e134 * b.e0345 - a.e235 * b.e0123 - a.e245 * b.e0124 - a.e345 * b.e0134 - a.e023 * b.e1235 - a.e024 * b.e1245 - a.e034 * b.e1345, a.e124 * b.e0134 + a.e125 * b.e0135 + a.e245 * b.e0345 - a.e134 * b.e0124 - a.e135 * b.e0125 - a.e345 * b.e0245 - a.e014 * b.e1234 - a.e015 * b.e1235 - a.e045 * b.e2345, a.e134 * b.e0123 + a.e125 * b.e0145 + a.e345 * b.e0235 + a.e013 * b.e1234 + a.e035 * b.e2345 - a.e145 * b.e0125 - a.e123 * b.e0134 - a.e235 * b.e0345 - a.e015 * b.e1245, a.e135 * b.e0123 + a.e145 * b.e0124 + a.e234 * b.e0345 + a.e013 * b.e1235 + a.e014 * b.e1245 - a.e123 * b.e0135 - a.e124 * b.e0145 - a.e345 * b.e0234 - a.e034 * b.e2345, a.e123 * b.e0124 + a.e135 * b.e0145 + a.e235 * b.e0245 - a.e124 * b.e0123 - a.e145 * b.e0135 - a.e245 * b.e0235 - a.e012 * b.e1234 - a.e015 * b.e1345 - a.e025 * b.e2345, a.e123 * b.e0125 + a.e145 * b.e0134 + a.e245 * b.e0234 + a.e014 * b.e1345 + a.e024 * b.e2345 - a.e125 * b.e0123 - a.e134 * b.e0145 - a.e234 * b.e0245 - a.e012 * b.e1235, a.e124 * b.e0125 + a.e134 * b.e0135 + a.e234 * b.e0235 - a.e125 * b.e0124 - a.e135 * b.e0134 - a.e235 * b.e0234 - a.e012 * b.e1245 - a.e013 * b.e1345 - a.e023 * b.e2345, a.e245 * b.e1345 - a.e345 * b.e1245 - a.e145 * b.e2345, a.e345 * b.e1235 + a.e135 * b.e2345 - a.e235 * b.e1345, a.e234 * b.e1345 - a.e345 * b.e1234 - a.e134 * b.e2345, a.e235 * b.e1245 - a.e245 * b.e1235 - a.e125 * b.e2345, a.e245 * b.e1234 + a.e124 * b.e2345 - a.e234 * b.e1245, a.e234 * b.e1235 - a.e235 * b.e1234 - a.e123 * b.e2345, a.e145 * b.e1235 + a.e125 * b.e1345 - a.e135 * b.e1245, a.e134 * b.e1245 - a.e145 * b.e1234 - a.e124 * b.e1345, a.e135 * b.e1234 + a.e123 * b.e1345 - a.e134 * b.e1235, a.e124 * b.e1235 - a.e125 * b.e1234 - a.e123 * b.e1245, a.e245 * b.e0135 + a.e135 * b.e0245 + a.e045 * b.e1235 + a.e025 * b.e1345 - a.e345 * b.e0125 - a.e235 * b.e0145 - a.e145 * b.e0235 - a.e125 * b.e0345 - a.e035 * b.e1245 - a.e015 * b.e2345, a.e345 * b.e0124 + a.e234 * b.e0145 + a.e145 * b.e0234 + a.e124 * b.e0345 + a.e034 * b.e1245 + a.e014 * b.e2345 - a.e245 * b.e0134 - a.e134 * b.e0245 - a.e045 * b.e1234 - a.e024 * b.e1345, a.e235 * b.e0134 + a.e134 * b.e0235 + a.e035 * b.e1234 + a.e023 * b.e1345 - a.e345 * b.e0123 - a.e234 * b.e0135 - a.e135 * b.e0234 - a.e123 * b.e0345 - a.e034 * b.e1235 - a.e013 * b.e2345, a.e245 * b.e0123 + a.e234 * b.e0125 + a.e125 * b.e0234 + a.e123 * b.e0245 + a.e024 * b.e1235 + a.e012 * b.e2345 - a.e235 * b.e0124 - a.e124 * b.e0235 - a.e025 * b.e1234 - a.e023 * b.e1245, a.e135 * b.e0124 + a.e124 * b.e0135 + a.e015 * b.e1234 + a.e013 * b.e1245 - a.e145 * b.e0123 - a.e134 * b.e0125 - a.e125 * b.e0134 - a.e123 * b.e0145 - a.e014 * b.e1235 - a.e012 * b.e1345, 0.0);
 }
 
-// gp_plane_point = gp(a, b)
+// gp_plane_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 70 mul, 45 add, 7 neg
@@ -1256,7 +1256,7 @@ pga5d_motor pga5d_gp_plane_point(pga5d_plane a, pga5d_point b)
     return pga5d_motor(0.0, -(a.e234 * b.e01234 + a.e235 * b.e01235 + a.e245 * b.e01245 + a.e345 * b.e01345), a.e134 * b.e01234 + a.e135 * b.e01235 + a.e145 * b.e01245 - a.e345 * b.e02345, a.e145 * b.e01345 + a.e245 * b.e02345 - a.e124 * b.e01234 - a.e125 * b.e01235, a.e123 * b.e01234 - a.e125 * b.e01245 - a.e135 * b.e01345 - a.e235 * b.e02345, a.e123 * b.e01235 + a.e124 * b.e01245 + a.e134 * b.e01345 + a.e234 * b.e02345, -(a.e345 * b.e12345), a.e245 * b.e12345, -(a.e235 * b.e12345), a.e234 * b.e12345, -(a.e145 * b.e12345), a.e135 * b.e12345, -(a.e134 * b.e12345), -(a.e125 * b.e12345), a.e124 * b.e12345, -(a.e123 * b.e12345), a.e345 * b.e01245 + a.e145 * b.e02345 - a.e245 * b.e01345 - a.e045 * b.e12345, a.e235 * b.e01345 + a.e035 * b.e12345 - a.e345 * b.e01235 - a.e135 * b.e02345, a.e345 * b.e01234 + a.e134 * b.e02345 - a.e234 * b.e01345 - a.e034 * b.e12345, a.e245 * b.e01235 + a.e125 * b.e02345 - a.e235 * b.e01245 - a.e025 * b.e12345, a.e234 * b.e01245 + a.e024 * b.e12345 - a.e245 * b.e01234 - a.e124 * b.e02345, a.e235 * b.e01234 + a.e123 * b.e02345 - a.e234 * b.e01235 - a.e023 * b.e12345, a.e135 * b.e01245 + a.e015 * b.e12345 - a.e145 * b.e01235 - a.e125 * b.e01345, a.e145 * b.e01234 + a.e124 * b.e01345 - a.e134 * b.e01245 - a.e014 * b.e12345, a.e134 * b.e01235 + a.e013 * b.e12345 - a.e135 * b.e01234 - a.e123 * b.e01345, a.e125 * b.e01234 + a.e123 * b.e01245 - a.e124 * b.e01235 - a.e012 * b.e12345, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// gp_plane_direction = gp(a, b)
+// gp_plane_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 50 mul, 35 add, 1 neg
@@ -1265,7 +1265,7 @@ pga5d_motor pga5d_gp_plane_direction(pga5d_plane a, pga5d_direction b)
     return pga5d_motor(0.0, -(a.e234 * b.e01234 + a.e235 * b.e01235 + a.e245 * b.e01245 + a.e345 * b.e01345), a.e134 * b.e01234 + a.e135 * b.e01235 + a.e145 * b.e01245 - a.e345 * b.e02345, a.e145 * b.e01345 + a.e245 * b.e02345 - a.e124 * b.e01234 - a.e125 * b.e01235, a.e123 * b.e01234 - a.e125 * b.e01245 - a.e135 * b.e01345 - a.e235 * b.e02345, a.e123 * b.e01235 + a.e124 * b.e01245 + a.e134 * b.e01345 + a.e234 * b.e02345, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e345 * b.e01245 + a.e145 * b.e02345 - a.e245 * b.e01345, a.e235 * b.e01345 - a.e345 * b.e01235 - a.e135 * b.e02345, a.e345 * b.e01234 + a.e134 * b.e02345 - a.e234 * b.e01345, a.e245 * b.e01235 + a.e125 * b.e02345 - a.e235 * b.e01245, a.e234 * b.e01245 - a.e245 * b.e01234 - a.e124 * b.e02345, a.e235 * b.e01234 + a.e123 * b.e02345 - a.e234 * b.e01235, a.e135 * b.e01245 - a.e145 * b.e01235 - a.e125 * b.e01345, a.e145 * b.e01234 + a.e124 * b.e01345 - a.e134 * b.e01245, a.e134 * b.e01235 - a.e135 * b.e01234 - a.e123 * b.e01345, a.e125 * b.e01234 + a.e123 * b.e01245 - a.e124 * b.e01235, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// gp_plane_rotor = gp(a, b)
+// gp_plane_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 320 mul, 288 add, 2 neg
@@ -1274,7 +1274,7 @@ pga5d_flector pga5d_gp_plane_rotor(pga5d_plane a, pga5d_rotor b)
     return pga5d_flector(-(a.e012 * b.e12 + a.e013 * b.e13 + a.e014 * b.e14 + a.e015 * b.e15 + a.e023 * b.e23 + a.e024 * b.e24 + a.e025 * b.e25 + a.e034 * b.e34 + a.e035 * b.e35 + a.e045 * b.e45), a.e234 * b.e1234 + a.e235 * b.e1235 + a.e245 * b.e1245 + a.e345 * b.e1345 - a.e123 * b.e23 - a.e124 * b.e24 - a.e125 * b.e25 - a.e134 * b.e34 - a.e135 * b.e35 - a.e145 * b.e45, a.e123 * b.e13 + a.e124 * b.e14 + a.e125 * b.e15 + a.e345 * b.e2345 - a.e234 * b.e34 - a.e235 * b.e35 - a.e245 * b.e45 - a.e134 * b.e1234 - a.e135 * b.e1235 - a.e145 * b.e1245, a.e134 * b.e14 + a.e135 * b.e15 + a.e234 * b.e24 + a.e235 * b.e25 + a.e124 * b.e1234 + a.e125 * b.e1235 - a.e123 * b.e12 - a.e345 * b.e45 - a.e145 * b.e1345 - a.e245 * b.e2345, a.e145 * b.e15 + a.e245 * b.e25 + a.e345 * b.e35 + a.e125 * b.e1245 + a.e135 * b.e1345 + a.e235 * b.e2345 - a.e124 * b.e12 - a.e134 * b.e13 - a.e234 * b.e23 - a.e123 * b.e1234, -(a.e125 * b.e12 + a.e135 * b.e13 + a.e145 * b.e14 + a.e235 * b.e23 + a.e245 * b.e24 + a.e345 * b.e34 + a.e123 * b.e1235 + a.e124 * b.e1245 + a.e134 * b.e1345 + a.e234 * b.e2345), a.e012 * b.s + a.e023 * b.e13 + a.e024 * b.e14 + a.e025 * b.e15 - a.e013 * b.e23 - a.e014 * b.e24 - a.e015 * b.e25 - a.e034 * b.e1234 - a.e035 * b.e1235 - a.e045 * b.e1245, a.e013 * b.s + a.e034 * b.e14 + a.e035 * b.e15 + a.e012 * b.e23 + a.e024 * b.e1234 + a.e025 * b.e1235 - a.e023 * b.e12 - a.e014 * b.e34 - a.e015 * b.e35 - a.e045 * b.e1345, a.e014 * b.s + a.e045 * b.e15 + a.e012 * b.e24 + a.e013 * b.e34 + a.e025 * b.e1245 + a.e035 * b.e1345 - a.e024 * b.e12 - a.e034 * b.e13 - a.e015 * b.e45 - a.e023 * b.e1234, a.e015 * b.s + a.e012 * b.e25 + a.e013 * b.e35 + a.e014 * b.e45 - a.e025 * b.e12 - a.e035 * b.e13 - a.e045 * b.e14 - a.e023 * b.e1235 - a.e024 * b.e1245 - a.e034 * b.e1345, a.e023 * b.s + a.e013 * b.e12 + a.e034 * b.e24 + a.e035 * b.e25 - a.e012 * b.e13 - a.e024 * b.e34 - a.e025 * b.e35 - a.e014 * b.e1234 - a.e015 * b.e1235 - a.e045 * b.e2345, a.e024 * b.s + a.e014 * b.e12 + a.e045 * b.e25 + a.e023 * b.e34 + a.e013 * b.e1234 + a.e035 * b.e2345 - a.e012 * b.e14 - a.e034 * b.e23 - a.e025 * b.e45 - a.e015 * b.e1245, a.e025 * b.s + a.e015 * b.e12 + a.e023 * b.e35 + a.e024 * b.e45 + a.e013 * b.e1235 + a.e014 * b.e1245 - a.e012 * b.e15 - a.e035 * b.e23 - a.e045 * b.e24 - a.e034 * b.e2345, a.e034 * b.s + a.e014 * b.e13 + a.e024 * b.e23 + a.e045 * b.e35 - a.e013 * b.e14 - a.e023 * b.e24 - a.e035 * b.e45 - a.e012 * b.e1234 - a.e015 * b.e1345 - a.e025 * b.e2345, a.e035 * b.s + a.e015 * b.e13 + a.e025 * b.e23 + a.e034 * b.e45 + a.e014 * b.e1345 + a.e024 * b.e2345 - a.e013 * b.e15 - a.e023 * b.e25 - a.e045 * b.e34 - a.e012 * b.e1235, a.e045 * b.s + a.e015 * b.e14 + a.e025 * b.e24 + a.e035 * b.e34 - a.e014 * b.e15 - a.e024 * b.e25 - a.e034 * b.e35 - a.e012 * b.e1245 - a.e013 * b.e1345 - a.e023 * b.e2345, a.e123 * b.s + a.e134 * b.e24 + a.e135 * b.e25 + a.e245 * b.e1345 - a.e234 * b.e14 - a.e235 * b.e15 - a.e124 * b.e34 - a.e125 * b.e35 - a.e345 * b.e1245 - a.e145 * b.e2345, a.e124 * b.s + a.e234 * b.e13 + a.e145 * b.e25 + a.e123 * b.e34 + a.e345 * b.e1235 + a.e135 * b.e2345 - a.e245 * b.e15 - a.e134 * b.e23 - a.e125 * b.e45 - a.e235 * b.e1345, a.e125 * b.s + a.e235 * b.e13 + a.e245 * b.e14 + a.e123 * b.e35 + a.e124 * b.e45 + a.e234 * b.e1345 - a.e135 * b.e23 - a.e145 * b.e24 - a.e345 * b.e1234 - a.e134 * b.e2345, a.e134 * b.s + a.e124 * b.e23 + a.e145 * b.e35 + a.e235 * b.e1245 - a.e234 * b.e12 - a.e345 * b.e15 - a.e123 * b.e24 - a.e135 * b.e45 - a.e245 * b.e1235 - a.e125 * b.e2345, a.e135 * b.s + a.e345 * b.e14 + a.e125 * b.e23 + a.e134 * b.e45 + a.e245 * b.e1234 + a.e124 * b.e2345 - a.e235 * b.e12 - a.e123 * b.e25 - a.e145 * b.e34 - a.e234 * b.e1245, a.e145 * b.s + a.e125 * b.e24 + a.e135 * b.e34 + a.e234 * b.e1235 - a.e245 * b.e12 - a.e345 * b.e13 - a.e124 * b.e25 - a.e134 * b.e35 - a.e235 * b.e1234 - a.e123 * b.e2345, a.e234 * b.s + a.e134 * b.e12 + a.e123 * b.e14 + a.e245 * b.e35 + a.e145 * b.e1235 + a.e125 * b.e1345 - a.e124 * b.e13 - a.e345 * b.e25 - a.e235 * b.e45 - a.e135 * b.e1245, a.e235 * b.s + a.e135 * b.e12 + a.e123 * b.e15 + a.e345 * b.e24 + a.e234 * b.e45 + a.e134 * b.e1245 - a.e125 * b.e13 - a.e245 * b.e34 - a.e145 * b.e1234 - a.e124 * b.e1345, a.e245 * b.s + a.e145 * b.e12 + a.e124 * b.e15 + a.e235 * b.e34 + a.e135 * b.e1234 + a.e123 * b.e1345 - a.e125 * b.e14 - a.e345 * b.e23 - a.e234 * b.e35 - a.e134 * b.e1235, a.e345 * b.s + a.e145 * b.e13 + a.e134 * b.e15 + a.e245 * b.e23 + a.e234 * b.e25 + a.e124 * b.e1235 - a.e135 * b.e14 - a.e235 * b.e24 - a.e125 * b.e1234 - a.e123 * b.e1245, a.e034 * b.e12 + a.e023 * b.e14 + a.e014 * b.e23 + a.e012 * b.e34 + a.e045 * b.e1235 + a.e025 * b.e1345 - a.e024 * b.e13 - a.e013 * b.e24 - a.e035 * b.e1245 - a.e015 * b.e2345, a.e035 * b.e12 + a.e023 * b.e15 + a.e015 * b.e23 + a.e012 * b.e35 + a.e034 * b.e1245 + a.e014 * b.e2345 - a.e025 * b.e13 - a.e013 * b.e25 - a.e045 * b.e1234 - a.e024 * b.e1345, a.e045 * b.e12 + a.e024 * b.e15 + a.e015 * b.e24 + a.e012 * b.e45 + a.e035 * b.e1234 + a.e023 * b.e1345 - a.e025 * b.e14 - a.e014 * b.e25 - a.e034 * b.e1235 - a.e013 * b.e2345, a.e045 * b.e13 + a.e034 * b.e15 + a.e015 * b.e34 + a.e013 * b.e45 + a.e024 * b.e1235 + a.e012 * b.e2345 - a.e035 * b.e14 - a.e014 * b.e35 - a.e025 * b.e1234 - a.e023 * b.e1245, a.e045 * b.e23 + a.e034 * b.e25 + a.e025 * b.e34 + a.e023 * b.e45 + a.e015 * b.e1234 + a.e013 * b.e1245 - a.e035 * b.e24 - a.e024 * b.e35 - a.e014 * b.e1235 - a.e012 * b.e1345, a.e345 * b.e12 + a.e235 * b.e14 + a.e145 * b.e23 + a.e134 * b.e25 + a.e125 * b.e34 + a.e123 * b.e45 - a.e245 * b.e13 - a.e234 * b.e15 - a.e135 * b.e24 - a.e124 * b.e35);
 }
 
-// gp_plane_translator = gp(a, b)
+// gp_plane_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 70 mul, 45 add
@@ -1283,7 +1283,7 @@ pga5d_flector pga5d_gp_plane_translator(pga5d_plane a, pga5d_translator b)
     return pga5d_flector(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e012 * b.s - a.e123 * b.e03 - a.e124 * b.e04 - a.e125 * b.e05, a.e013 * b.s + a.e123 * b.e02 - a.e134 * b.e04 - a.e135 * b.e05, a.e014 * b.s + a.e124 * b.e02 + a.e134 * b.e03 - a.e145 * b.e05, a.e015 * b.s + a.e125 * b.e02 + a.e135 * b.e03 + a.e145 * b.e04, a.e023 * b.s - a.e123 * b.e01 - a.e234 * b.e04 - a.e235 * b.e05, a.e024 * b.s + a.e234 * b.e03 - a.e124 * b.e01 - a.e245 * b.e05, a.e025 * b.s + a.e235 * b.e03 + a.e245 * b.e04 - a.e125 * b.e01, a.e034 * b.s - a.e134 * b.e01 - a.e234 * b.e02 - a.e345 * b.e05, a.e035 * b.s + a.e345 * b.e04 - a.e135 * b.e01 - a.e235 * b.e02, a.e045 * b.s - a.e145 * b.e01 - a.e245 * b.e02 - a.e345 * b.e03, a.e123 * b.s, a.e124 * b.s, a.e125 * b.s, a.e134 * b.s, a.e135 * b.s, a.e145 * b.s, a.e234 * b.s, a.e235 * b.s, a.e245 * b.s, a.e345 * b.s, a.e234 * b.e01 + a.e124 * b.e03 - a.e134 * b.e02 - a.e123 * b.e04, a.e235 * b.e01 + a.e125 * b.e03 - a.e135 * b.e02 - a.e123 * b.e05, a.e245 * b.e01 + a.e125 * b.e04 - a.e145 * b.e02 - a.e124 * b.e05, a.e345 * b.e01 + a.e135 * b.e04 - a.e145 * b.e03 - a.e134 * b.e05, a.e345 * b.e02 + a.e235 * b.e04 - a.e245 * b.e03 - a.e234 * b.e05, 0.0);
 }
 
-// gp_plane_motor = gp(a, b)
+// gp_plane_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 480 mul, 448 add, 1 neg
@@ -1292,7 +1292,7 @@ pga5d_flector pga5d_gp_plane_motor(pga5d_plane a, pga5d_motor b)
     return pga5d_flector(a.e123 * b.e0123 + a.e124 * b.e0124 + a.e125 * b.e0125 + a.e134 * b.e0134 + a.e135 * b.e0135 + a.e145 * b.e0145 + a.e234 * b.e0234 + a.e235 * b.e0235 + a.e245 * b.e0245 + a.e345 * b.e0345 - a.e012 * b.e12 - a.e013 * b.e13 - a.e014 * b.e14 - a.e015 * b.e15 - a.e023 * b.e23 - a.e024 * b.e24 - a.e025 * b.e25 - a.e034 * b.e34 - a.e035 * b.e35 - a.e045 * b.e45, a.e234 * b.e1234 + a.e235 * b.e1235 + a.e245 * b.e1245 + a.e345 * b.e1345 - a.e123 * b.e23 - a.e124 * b.e24 - a.e125 * b.e25 - a.e134 * b.e34 - a.e135 * b.e35 - a.e145 * b.e45, a.e123 * b.e13 + a.e124 * b.e14 + a.e125 * b.e15 + a.e345 * b.e2345 - a.e234 * b.e34 - a.e235 * b.e35 - a.e245 * b.e45 - a.e134 * b.e1234 - a.e135 * b.e1235 - a.e145 * b.e1245, a.e134 * b.e14 + a.e135 * b.e15 + a.e234 * b.e24 + a.e235 * b.e25 + a.e124 * b.e1234 + a.e125 * b.e1235 - a.e123 * b.e12 - a.e345 * b.e45 - a.e145 * b.e1345 - a.e245 * b.e2345, a.e145 * b.e15 + a.e245 * b.e25 + a.e345 * b.e35 + a.e125 * b.e1245 + a.e135 * b.e1345 + a.e235 * b.e2345 - a.e124 * b.e12 - a.e134 * b.e13 - a.e234 * b.e23 - a.e123 * b.e1234, -(a.e125 * b.e12 + a.e135 * b.e13 + a.e145 * b.e14 + a.e235 * b.e23 + a.e245 * b.e24 + a.e345 * b.e34 + a.e123 * b.e1235 + a.e124 * b.e1245 + a.e134 * b.e1345 + a.e234 * b.e2345), a.e012 * b.s + a.e023 * b.e13 + a.e024 * b.e14 + a.e025 * b.e15 + a.e134 * b.e0234 + a.e135 * b.e0235 + a.e145 * b.e0245 + a.e345 * b.e012345 - a.e123 * b.e03 - a.e124 * b.e04 - a.e125 * b.e05 - a.e013 * b.e23 - a.e014 * b.e24 - a.e015 * b.e25 - a.e234 * b.e0134 - a.e235 * b.e0135 - a.e245 * b.e0145 - a.e034 * b.e1234 - a.e035 * b.e1235 - a.e045 * b.e1245, a.e013 * b.s + a.e123 * b.e02 + a.e034 * b.e14 + a.e035 * b.e15 + a.e012 * b.e23 + a.e234 * b.e0124 + a.e235 * b.e0125 + a.e145 * b.e0345 + a.e024 * b.e1234 + a.e025 * b.e1235 - a.e134 * b.e04 - a.e135 * b.e05 - a.e023 * b.e12 - a.e014 * b.e34 - a.e015 * b.e35 - a.e345 * b.e0145 - a.e124 * b.e0234 - a.e125 * b.e0235 - a.e045 * b.e1345 - a.e245 * b.e012345, a.e014 * b.s + a.e124 * b.e02 + a.e134 * b.e03 + a.e045 * b.e15 + a.e012 * b.e24 + a.e013 * b.e34 + a.e245 * b.e0125 + a.e345 * b.e0135 + a.e123 * b.e0234 + a.e025 * b.e1245 + a.e035 * b.e1345 + a.e235 * b.e012345 - a.e145 * b.e05 - a.e024 * b.e12 - a.e034 * b.e13 - a.e015 * b.e45 - a.e234 * b.e0123 - a.e125 * b.e0245 - a.e135 * b.e0345 - a.e023 * b.e1234, a.e015 * b.s + a.e125 * b.e02 + a.e135 * b.e03 + a.e145 * b.e04 + a.e012 * b.e25 + a.e013 * b.e35 + a.e014 * b.e45 + a.e123 * b.e0235 + a.e124 * b.e0245 + a.e134 * b.e0345 - a.e025 * b.e12 - a.e035 * b.e13 - a.e045 * b.e14 - a.e235 * b.e0123 - a.e245 * b.e0124 - a.e345 * b.e0134 - a.e023 * b.e1235 - a.e024 * b.e1245 - a.e034 * b.e1345 - a.e234 * b.e012345, a.e023 * b.s + a.e013 * b.e12 + a.e034 * b.e24 + a.e035 * b.e25 + a.e124 * b.e0134 + a.e125 * b.e0135 + a.e245 * b.e0345 + a.e145 * b.e012345 - a.e123 * b.e01 - a.e234 * b.e04 - a.e235 * b.e05 - a.e012 * b.e13 - a.e024 * b.e34 - a.e025 * b.e35 - a.e134 * b.e0124 - a.e135 * b.e0125 - a.e345 * b.e0245 - a.e014 * b.e1234 - a.e015 * b.e1235 - a.e045 * b.e2345, a.e024 * b.s + a.e234 * b.e03 + a.e014 * b.e12 + a.e045 * b.e25 + a.e023 * b.e34 + a.e134 * b.e0123 + a.e125 * b.e0145 + a.e345 * b.e0235 + a.e013 * b.e1234 + a.e035 * b.e2345 - a.e124 * b.e01 - a.e245 * b.e05 - a.e012 * b.e14 - a.e034 * b.e23 - a.e025 * b.e45 - a.e145 * b.e0125 - a.e123 * b.e0134 - a.e235 * b.e0345 - a.e015 * b.e1245 - a.e135 * b.e012345, a.e025 * b.s + a.e235 * b.e03 + a.e245 * b.e04 + a.e015 * b.e12 + a.e023 * b.e35 + a.e024 * b.e45 + a.e135 * b.e0123 + a.e145 * b.e0124 + a.e234 * b.e0345 + a.e013 * b.e1235 + a.e014 * b.e1245 + a.e134 * b.e012345 - a.e125 * b.e01 - a.e012 * b.e15 - a.e035 * b.e23 - a.e045 * b.e24 - a.e123 * b.e0135 - a.e124 * b.e0145 - a.e345 * b.e0234 - a.e034 * b.e2345, a.e034 * b.s + a.e014 * b.e13 + a.e024 * b.e23 + a.e045 * b.e35 + a.e123 * b.e0124 + a.e135 * b.e0145 + a.e235 * b.e0245 + a.e125 * b.e012345 - a.e134 * b.e01 - a.e234 * b.e02 - a.e345 * b.e05 - a.e013 * b.e14 - a.e023 * b.e24 - a.e035 * b.e45 - a.e124 * b.e0123 - a.e145 * b.e0135 - a.e245 * b.e0235 - a.e012 * b.e1234 - a.e015 * b.e1345 - a.e025 * b.e2345, a.e035 * b.s + a.e345 * b.e04 + a.e015 * b.e13 + a.e025 * b.e23 + a.e034 * b.e45 + a.e123 * b.e0125 + a.e145 * b.e0134 + a.e245 * b.e0234 + a.e014 * b.e1345 + a.e024 * b.e2345 - a.e135 * b.e01 - a.e235 * b.e02 - a.e013 * b.e15 - a.e023 * b.e25 - a.e045 * b.e34 - a.e125 * b.e0123 - a.e134 * b.e0145 - a.e234 * b.e0245 - a.e012 * b.e1235 - a.e124 * b.e012345, a.e045 * b.s + a.e015 * b.e14 + a.e025 * b.e24 + a.e035 * b.e34 + a.e124 * b.e0125 + a.e134 * b.e0135 + a.e234 * b.e0235 + a.e123 * b.e012345 - a.e145 * b.e01 - a.e245 * b.e02 - a.e345 * b.e03 - a.e014 * b.e15 - a.e024 * b.e25 - a.e034 * b.e35 - a.e125 * b.e0124 - a.e135 * b.e0134 - a.e235 * b.e0234 - a.e012 * b.e1245 - a.e013 * b.e1345 - a.e023 * b.e2345, a.e123 * b.s + a.e134 * b.e24 + a.e135 * b.e25 + a.e245 * b.e1345 - a.e234 * b.e14 - a.e235 * b.e15 - a.e124 * b.e34 - a.e125 * b.e35 - a.e345 * b.e1245 - a.e145 * b.e2345, a.e124 * b.s + a.e234 * b.e13 + a.e145 * b.e25 + a.e123 * b.e34 + a.e345 * b.e1235 + a.e135 * b.e2345 - a.e245 * b.e15 - a.e134 * b.e23 - a.e125 * b.e45 - a.e235 * b.e1345, a.e125 * b.s + a.e235 * b.e13 + a.e245 * b.e14 + a.e123 * b.e35 + a.e124 * b.e45 + a.e234 * b.e1345 - a.e135 * b.e23 - a.e145 * b.e24 - a.e345 * b.e1234 - a.e134 * b.e2345, a.e134 * b.s + a.e124 * b.e23 + a.e145 * b.e35 + a.e235 * b.e1245 - a.e234 * b.e12 - a.e345 * b.e15 - a.e123 * b.e24 - a.e135 * b.e45 - a.e245 * b.e1235 - a.e125 * b.e2345, a.e135 * b.s + a.e345 * b.e14 + a.e125 * b.e23 + a.e134 * b.e45 + a.e245 * b.e1234 + a.e124 * b.e2345 - a.e235 * b.e12 - a.e123 * b.e25 - a.e145 * b.e34 - a.e234 * b.e1245, a.e145 * b.s + a.e125 * b.e24 + a.e135 * b.e34 + a.e234 * b.e1235 - a.e245 * b.e12 - a.e345 * b.e13 - a.e124 * b.e25 - a.e134 * b.e35 - a.e235 * b.e1234 - a.e123 * b.e2345, a.e234 * b.s + a.e134 * b.e12 + a.e123 * b.e14 + a.e245 * b.e35 + a.e145 * b.e1235 + a.e125 * b.e1345 - a.e124 * b.e13 - a.e345 * b.e25 - a.e235 * b.e45 - a.e135 * b.e1245, a.e235 * b.s + a.e135 * b.e12 + a.e123 * b.e15 + a.e345 * b.e24 + a.e234 * b.e45 + a.e134 * b.e1245 - a.e125 * b.e13 - a.e245 * b.e34 - a.e145 * b.e1234 - a.e124 * b.e1345, a.e245 * b.s + a.e145 * b.e12 + a.e124 * b.e15 + a.e235 * b.e34 + a.e135 * b.e1234 + a.e123 * b.e1345 - a.e125 * b.e14 - a.e345 * b.e23 - a.e234 * b.e35 - a.e134 * b.e1235, a.e345 * b.s + a.e145 * b.e13 + a.e134 * b.e15 + a.e245 * b.e23 + a.e234 * b.e25 + a.e124 * b.e1235 - a.e135 * b.e14 - a.e235 * b.e24 - a.e125 * b.e1234 - a.e123 * b.e1245, a.e234 * b.e01 + a.e124 * b.e03 + a.e034 * b.e12 + a.e023 * b.e14 + a.e014 * b.e23 + a.e012 * b.e34 + a.e245 * b.e0135 + a.e135 * b.e0245 + a.e045 * b.e1235 + a.e025 * b.e1345 - a.e134 * b.e02 - a.e123 * b.e04 - a.e024 * b.e13 - a.e013 * b.e24 - a.e345 * b.e0125 - a.e235 * b.e0145 - a.e145 * b.e0235 - a.e125 * b.e0345 - a.e035 * b.e1245 - a.e015 * b.e2345, a.e235 * b.e01 + a.e125 * b.e03 + a.e035 * b.e12 + a.e023 * b.e15 + a.e015 * b.e23 + a.e012 * b.e35 + a.e345 * b.e0124 + a.e234 * b.e0145 + a.e145 * b.e0234 + a.e124 * b.e0345 + a.e034 * b.e1245 + a.e014 * b.e2345 - a.e135 * b.e02 - a.e123 * b.e05 - a.e025 * b.e13 - a.e013 * b.e25 - a.e245 * b.e0134 - a.e134 * b.e0245 - a.e045 * b.e1234 - a.e024 * b.e1345, a.e245 * b.e01 + a.e125 * b.e04 + a.e045 * b.e12 + a.e024 * b.e15 + a.e015 * b.e24 + a.e012 * b.e45 + a.e235 * b.e0134 + a.e134 * b.e0235 + a.e035 * b.e1234 + a.e023 * b.e1345 - a.e145 * b.e02 - a.e124 * b.e05 - a.e025 * b.e14 - a.e014 * b.e25 - a.e345 * b.e0123 - a.e234 * b.e0135 - a.e135 * b.e0234 - a.e123 * b.e0345 - a.e034 * b.e1235 - a.e013 * b.e2345, a.e345 * b.e01 + a.e135 * b.e04 + a.e045 * b.e13 + a.e034 * b.e15 + a.e015 * b.e34 + a.e013 * b.e45 + a.e245 * b.e0123 + a.e234 * b.e0125 + a.e125 * b.e0234 + a.e123 * b.e0245 + a.e024 * b.e1235 + a.e012 * b.e2345 - a.e145 * b.e03 - a.e134 * b.e05 - a.e035 * b.e14 - a.e014 * b.e35 - a.e235 * b.e0124 - a.e124 * b.e0235 - a.e025 * b.e1234 - a.e023 * b.e1245, a.e345 * b.e02 + a.e235 * b.e04 + a.e045 * b.e23 + a.e034 * b.e25 + a.e025 * b.e34 + a.e023 * b.e45 + a.e135 * b.e0124 + a.e124 * b.e0135 + a.e015 * b.e1234 + a.e013 * b.e1245 - a.e245 * b.e03 - a.e234 * b.e05 - a.e035 * b.e24 - a.e024 * b.e35 - a.e145 * b.e0123 - a.e134 * b.e0125 - a.e125 * b.e0134 - a.e123 * b.e0145 - a.e014 * b.e1235 - a.e012 * b.e1345, a.e345 * b.e12 + a.e235 * b.e14 + a.e145 * b.e23 + a.e134 * b.e25 + a.e125 * b.e34 + a.e123 * b.e45 - a.e245 * b.e13 - a.e234 * b.e15 - a.e135 * b.e24 - a.e124 * b.e35);
 }
 
-// gp_line_hyperplane = gp(a, b)
+// gp_line_hyperplane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 80 mul, 54 add, 4 neg
@@ -1301,7 +1301,7 @@ pga5d_flector pga5d_gp_line_hyperplane(pga5d_line a, pga5d_hyperplane b)
     return pga5d_flector(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e0123 * b.e3 + a.e0124 * b.e4 + a.e0125 * b.e5, a.e0134 * b.e4 + a.e0135 * b.e5 - a.e0123 * b.e2, a.e0145 * b.e5 - a.e0124 * b.e2 - a.e0134 * b.e3, -(a.e0125 * b.e2 + a.e0135 * b.e3 + a.e0145 * b.e4), a.e0123 * b.e1 + a.e0234 * b.e4 + a.e0235 * b.e5, a.e0124 * b.e1 + a.e0245 * b.e5 - a.e0234 * b.e3, a.e0125 * b.e1 - a.e0235 * b.e3 - a.e0245 * b.e4, a.e0134 * b.e1 + a.e0234 * b.e2 + a.e0345 * b.e5, a.e0135 * b.e1 + a.e0235 * b.e2 - a.e0345 * b.e4, a.e0145 * b.e1 + a.e0245 * b.e2 + a.e0345 * b.e3, a.e1234 * b.e4 + a.e1235 * b.e5, a.e1245 * b.e5 - a.e1234 * b.e3, -(a.e1235 * b.e3 + a.e1245 * b.e4), a.e1234 * b.e2 + a.e1345 * b.e5, a.e1235 * b.e2 - a.e1345 * b.e4, a.e1245 * b.e2 + a.e1345 * b.e3, a.e2345 * b.e5 - a.e1234 * b.e1, -(a.e1235 * b.e1 + a.e2345 * b.e4), a.e2345 * b.e3 - a.e1245 * b.e1, -(a.e1345 * b.e1 + a.e2345 * b.e2), a.e1234 * b.e0 + a.e0134 * b.e2 + a.e0123 * b.e4 - a.e0234 * b.e1 - a.e0124 * b.e3, a.e1235 * b.e0 + a.e0135 * b.e2 + a.e0123 * b.e5 - a.e0235 * b.e1 - a.e0125 * b.e3, a.e1245 * b.e0 + a.e0145 * b.e2 + a.e0124 * b.e5 - a.e0245 * b.e1 - a.e0125 * b.e4, a.e1345 * b.e0 + a.e0145 * b.e3 + a.e0134 * b.e5 - a.e0345 * b.e1 - a.e0135 * b.e4, a.e2345 * b.e0 + a.e0245 * b.e3 + a.e0234 * b.e5 - a.e0345 * b.e2 - a.e0235 * b.e4, a.e2345 * b.e1 + a.e1245 * b.e3 + a.e1234 * b.e5 - a.e1345 * b.e2 - a.e1235 * b.e4);
 }
 
-// gp_line_space = gp(a, b)
+// gp_line_space = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 175 mul, 144 add, 7 neg
@@ -1310,7 +1310,7 @@ pga5d_motor pga5d_gp_line_space(pga5d_line a, pga5d_space b)
     return pga5d_motor(0.0, -(a.e0123 * b.e23 + a.e0124 * b.e24 + a.e0125 * b.e25 + a.e0134 * b.e34 + a.e0135 * b.e35 + a.e0145 * b.e45), a.e0123 * b.e13 + a.e0124 * b.e14 + a.e0125 * b.e15 - a.e0234 * b.e34 - a.e0235 * b.e35 - a.e0245 * b.e45, a.e0134 * b.e14 + a.e0135 * b.e15 + a.e0234 * b.e24 + a.e0235 * b.e25 - a.e0123 * b.e12 - a.e0345 * b.e45, a.e0145 * b.e15 + a.e0245 * b.e25 + a.e0345 * b.e35 - a.e0124 * b.e12 - a.e0134 * b.e13 - a.e0234 * b.e23, -(a.e0125 * b.e12 + a.e0135 * b.e13 + a.e0145 * b.e14 + a.e0235 * b.e23 + a.e0245 * b.e24 + a.e0345 * b.e34), -(a.e1234 * b.e34 + a.e1235 * b.e35 + a.e1245 * b.e45), a.e1234 * b.e24 + a.e1235 * b.e25 - a.e1345 * b.e45, a.e1245 * b.e25 + a.e1345 * b.e35 - a.e1234 * b.e23, -(a.e1235 * b.e23 + a.e1245 * b.e24 + a.e1345 * b.e34), -(a.e1234 * b.e14 + a.e1235 * b.e15 + a.e2345 * b.e45), a.e1234 * b.e13 + a.e2345 * b.e35 - a.e1245 * b.e15, a.e1235 * b.e13 + a.e1245 * b.e14 - a.e2345 * b.e34, -(a.e1234 * b.e12 + a.e1345 * b.e15 + a.e2345 * b.e25), a.e1345 * b.e14 + a.e2345 * b.e24 - a.e1235 * b.e12, -(a.e1245 * b.e12 + a.e1345 * b.e13 + a.e2345 * b.e23), a.e1234 * b.e04 + a.e1235 * b.e05 + a.e0134 * b.e24 + a.e0135 * b.e25 - a.e0234 * b.e14 - a.e0235 * b.e15 - a.e0124 * b.e34 - a.e0125 * b.e35, a.e1245 * b.e05 + a.e0234 * b.e13 + a.e0145 * b.e25 + a.e0123 * b.e34 - a.e1234 * b.e03 - a.e0245 * b.e15 - a.e0134 * b.e23 - a.e0125 * b.e45, a.e0235 * b.e13 + a.e0245 * b.e14 + a.e0123 * b.e35 + a.e0124 * b.e45 - a.e1235 * b.e03 - a.e1245 * b.e04 - a.e0135 * b.e23 - a.e0145 * b.e24, a.e1234 * b.e02 + a.e1345 * b.e05 + a.e0124 * b.e23 + a.e0145 * b.e35 - a.e0234 * b.e12 - a.e0345 * b.e15 - a.e0123 * b.e24 - a.e0135 * b.e45, a.e1235 * b.e02 + a.e0345 * b.e14 + a.e0125 * b.e23 + a.e0134 * b.e45 - a.e1345 * b.e04 - a.e0235 * b.e12 - a.e0123 * b.e25 - a.e0145 * b.e34, a.e1245 * b.e02 + a.e1345 * b.e03 + a.e0125 * b.e24 + a.e0135 * b.e34 - a.e0245 * b.e12 - a.e0345 * b.e13 - a.e0124 * b.e25 - a.e0134 * b.e35, a.e2345 * b.e05 + a.e0134 * b.e12 + a.e0123 * b.e14 + a.e0245 * b.e35 - a.e1234 * b.e01 - a.e0124 * b.e13 - a.e0345 * b.e25 - a.e0235 * b.e45, a.e0135 * b.e12 + a.e0123 * b.e15 + a.e0345 * b.e24 + a.e0234 * b.e45 - a.e1235 * b.e01 - a.e2345 * b.e04 - a.e0125 * b.e13 - a.e0245 * b.e34, a.e2345 * b.e03 + a.e0145 * b.e12 + a.e0124 * b.e15 + a.e0235 * b.e34 - a.e1245 * b.e01 - a.e0125 * b.e14 - a.e0345 * b.e23 - a.e0234 * b.e35, a.e0145 * b.e13 + a.e0134 * b.e15 + a.e0245 * b.e23 + a.e0234 * b.e25 - a.e1345 * b.e01 - a.e2345 * b.e02 - a.e0135 * b.e14 - a.e0235 * b.e24, a.e2345 * b.e15 + a.e1245 * b.e35 - a.e1345 * b.e25 - a.e1235 * b.e45, a.e1345 * b.e24 + a.e1234 * b.e45 - a.e2345 * b.e14 - a.e1245 * b.e34, a.e2345 * b.e13 + a.e1235 * b.e34 - a.e1345 * b.e23 - a.e1234 * b.e35, a.e1245 * b.e23 + a.e1234 * b.e25 - a.e2345 * b.e12 - a.e1235 * b.e24, a.e1345 * b.e12 + a.e1235 * b.e14 - a.e1245 * b.e13 - a.e1234 * b.e15, a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 + a.e0345 * b.e12 + a.e0235 * b.e14 + a.e0145 * b.e23 + a.e0134 * b.e25 + a.e0125 * b.e34 + a.e0123 * b.e45 - a.e1345 * b.e02 - a.e1235 * b.e04 - a.e0245 * b.e13 - a.e0234 * b.e15 - a.e0135 * b.e24 - a.e0124 * b.e35);
 }
 
-// gp_line_plane = gp(a, b)
+// gp_line_plane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 200 mul, 169 add, 2 neg
@@ -1319,7 +1319,7 @@ pga5d_flector pga5d_gp_line_plane(pga5d_line a, pga5d_plane b)
     return pga5d_flector(-(a.e0123 * b.e123 + a.e0124 * b.e124 + a.e0125 * b.e125 + a.e0134 * b.e134 + a.e0135 * b.e135 + a.e0145 * b.e145 + a.e0234 * b.e234 + a.e0235 * b.e235 + a.e0245 * b.e245 + a.e0345 * b.e345), -(a.e1234 * b.e234 + a.e1235 * b.e235 + a.e1245 * b.e245 + a.e1345 * b.e345), a.e1234 * b.e134 + a.e1235 * b.e135 + a.e1245 * b.e145 - a.e2345 * b.e345, a.e1345 * b.e145 + a.e2345 * b.e245 - a.e1234 * b.e124 - a.e1235 * b.e125, a.e1234 * b.e123 - a.e1245 * b.e125 - a.e1345 * b.e135 - a.e2345 * b.e235, a.e1235 * b.e123 + a.e1245 * b.e124 + a.e1345 * b.e134 + a.e2345 * b.e234, a.e0234 * b.e134 + a.e0235 * b.e135 + a.e0245 * b.e145 - a.e1234 * b.e034 - a.e1235 * b.e035 - a.e1245 * b.e045 - a.e0134 * b.e234 - a.e0135 * b.e235 - a.e0145 * b.e245, a.e1234 * b.e024 + a.e1235 * b.e025 + a.e0345 * b.e145 + a.e0124 * b.e234 + a.e0125 * b.e235 - a.e1345 * b.e045 - a.e0234 * b.e124 - a.e0235 * b.e125 - a.e0145 * b.e345, a.e1245 * b.e025 + a.e1345 * b.e035 + a.e0234 * b.e123 + a.e0125 * b.e245 + a.e0135 * b.e345 - a.e1234 * b.e023 - a.e0245 * b.e125 - a.e0345 * b.e135 - a.e0123 * b.e234, a.e0235 * b.e123 + a.e0245 * b.e124 + a.e0345 * b.e134 - a.e1235 * b.e023 - a.e1245 * b.e024 - a.e1345 * b.e034 - a.e0123 * b.e235 - a.e0124 * b.e245 - a.e0134 * b.e345, a.e0134 * b.e124 + a.e0135 * b.e125 + a.e0345 * b.e245 - a.e1234 * b.e014 - a.e1235 * b.e015 - a.e2345 * b.e045 - a.e0124 * b.e134 - a.e0125 * b.e135 - a.e0245 * b.e345, a.e1234 * b.e013 + a.e2345 * b.e035 + a.e0145 * b.e125 + a.e0123 * b.e134 + a.e0235 * b.e345 - a.e1245 * b.e015 - a.e0134 * b.e123 - a.e0125 * b.e145 - a.e0345 * b.e235, a.e1235 * b.e013 + a.e1245 * b.e014 + a.e0123 * b.e135 + a.e0124 * b.e145 + a.e0345 * b.e234 - a.e2345 * b.e034 - a.e0135 * b.e123 - a.e0145 * b.e124 - a.e0234 * b.e345, a.e0124 * b.e123 + a.e0145 * b.e135 + a.e0245 * b.e235 - a.e1234 * b.e012 - a.e1345 * b.e015 - a.e2345 * b.e025 - a.e0123 * b.e124 - a.e0135 * b.e145 - a.e0235 * b.e245, a.e1345 * b.e014 + a.e2345 * b.e024 + a.e0125 * b.e123 + a.e0134 * b.e145 + a.e0234 * b.e245 - a.e1235 * b.e012 - a.e0123 * b.e125 - a.e0145 * b.e134 - a.e0245 * b.e234, a.e0125 * b.e124 + a.e0135 * b.e134 + a.e0235 * b.e234 - a.e1245 * b.e012 - a.e1345 * b.e013 - a.e2345 * b.e023 - a.e0124 * b.e125 - a.e0134 * b.e135 - a.e0234 * b.e235, a.e1345 * b.e245 - a.e2345 * b.e145 - a.e1245 * b.e345, a.e2345 * b.e135 + a.e1235 * b.e345 - a.e1345 * b.e235, a.e1345 * b.e234 - a.e2345 * b.e134 - a.e1234 * b.e345, a.e1245 * b.e235 - a.e2345 * b.e125 - a.e1235 * b.e245, a.e2345 * b.e124 + a.e1234 * b.e245 - a.e1245 * b.e234, a.e1235 * b.e234 - a.e2345 * b.e123 - a.e1234 * b.e235, a.e1345 * b.e125 + a.e1235 * b.e145 - a.e1245 * b.e135, a.e1245 * b.e134 - a.e1345 * b.e124 - a.e1234 * b.e145, a.e1345 * b.e123 + a.e1234 * b.e135 - a.e1235 * b.e134, a.e1235 * b.e124 - a.e1245 * b.e123 - a.e1234 * b.e125, a.e2345 * b.e015 + a.e1245 * b.e035 + a.e0345 * b.e125 + a.e0235 * b.e145 + a.e0145 * b.e235 + a.e0125 * b.e345 - a.e1345 * b.e025 - a.e1235 * b.e045 - a.e0245 * b.e135 - a.e0135 * b.e245, a.e1345 * b.e024 + a.e1234 * b.e045 + a.e0245 * b.e134 + a.e0134 * b.e245 - a.e2345 * b.e014 - a.e1245 * b.e034 - a.e0345 * b.e124 - a.e0234 * b.e145 - a.e0145 * b.e234 - a.e0124 * b.e345, a.e2345 * b.e013 + a.e1235 * b.e034 + a.e0345 * b.e123 + a.e0234 * b.e135 + a.e0135 * b.e234 + a.e0123 * b.e345 - a.e1345 * b.e023 - a.e1234 * b.e035 - a.e0235 * b.e134 - a.e0134 * b.e235, a.e1245 * b.e023 + a.e1234 * b.e025 + a.e0235 * b.e124 + a.e0124 * b.e235 - a.e2345 * b.e012 - a.e1235 * b.e024 - a.e0245 * b.e123 - a.e0234 * b.e125 - a.e0125 * b.e234 - a.e0123 * b.e245, a.e1345 * b.e012 + a.e1235 * b.e014 + a.e0145 * b.e123 + a.e0134 * b.e125 + a.e0125 * b.e134 + a.e0123 * b.e145 - a.e1245 * b.e013 - a.e1234 * b.e015 - a.e0135 * b.e124 - a.e0124 * b.e135, 0.0);
 }
 
-// gp_line_line = gp(a, b)
+// gp_line_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 125 mul, 99 add
@@ -1328,7 +1328,7 @@ pga5d_motor pga5d_gp_line_line(pga5d_line a, pga5d_line b)
     return pga5d_motor(a.e1234 * b.e1234 + a.e1235 * b.e1235 + a.e1245 * b.e1245 + a.e1345 * b.e1345 + a.e2345 * b.e2345, a.e0234 * b.e1234 + a.e0235 * b.e1235 + a.e0245 * b.e1245 + a.e0345 * b.e1345 - a.e1234 * b.e0234 - a.e1235 * b.e0235 - a.e1245 * b.e0245 - a.e1345 * b.e0345, a.e1234 * b.e0134 + a.e1235 * b.e0135 + a.e1245 * b.e0145 + a.e0345 * b.e2345 - a.e2345 * b.e0345 - a.e0134 * b.e1234 - a.e0135 * b.e1235 - a.e0145 * b.e1245, a.e1345 * b.e0145 + a.e2345 * b.e0245 + a.e0124 * b.e1234 + a.e0125 * b.e1235 - a.e1234 * b.e0124 - a.e1235 * b.e0125 - a.e0145 * b.e1345 - a.e0245 * b.e2345, a.e1234 * b.e0123 + a.e0125 * b.e1245 + a.e0135 * b.e1345 + a.e0235 * b.e2345 - a.e1245 * b.e0125 - a.e1345 * b.e0135 - a.e2345 * b.e0235 - a.e0123 * b.e1234, a.e1235 * b.e0123 + a.e1245 * b.e0124 + a.e1345 * b.e0134 + a.e2345 * b.e0234 - a.e0123 * b.e1235 - a.e0124 * b.e1245 - a.e0134 * b.e1345 - a.e0234 * b.e2345, a.e1345 * b.e2345 - a.e2345 * b.e1345, a.e2345 * b.e1245 - a.e1245 * b.e2345, a.e1235 * b.e2345 - a.e2345 * b.e1235, a.e2345 * b.e1234 - a.e1234 * b.e2345, a.e1245 * b.e1345 - a.e1345 * b.e1245, a.e1345 * b.e1235 - a.e1235 * b.e1345, a.e1234 * b.e1345 - a.e1345 * b.e1234, a.e1235 * b.e1245 - a.e1245 * b.e1235, a.e1245 * b.e1234 - a.e1234 * b.e1245, a.e1234 * b.e1235 - a.e1235 * b.e1234, a.e1345 * b.e0245 + a.e0245 * b.e1345 - a.e2345 * b.e0145 - a.e1245 * b.e0345 - a.e0345 * b.e1245 - a.e0145 * b.e2345, a.e2345 * b.e0135 + a.e1235 * b.e0345 + a.e0345 * b.e1235 + a.e0135 * b.e2345 - a.e1345 * b.e0235 - a.e0235 * b.e1345, a.e1345 * b.e0234 + a.e0234 * b.e1345 - a.e2345 * b.e0134 - a.e1234 * b.e0345 - a.e0345 * b.e1234 - a.e0134 * b.e2345, a.e1245 * b.e0235 + a.e0235 * b.e1245 - a.e2345 * b.e0125 - a.e1235 * b.e0245 - a.e0245 * b.e1235 - a.e0125 * b.e2345, a.e2345 * b.e0124 + a.e1234 * b.e0245 + a.e0245 * b.e1234 + a.e0124 * b.e2345 - a.e1245 * b.e0234 - a.e0234 * b.e1245, a.e1235 * b.e0234 + a.e0234 * b.e1235 - a.e2345 * b.e0123 - a.e1234 * b.e0235 - a.e0235 * b.e1234 - a.e0123 * b.e2345, a.e1345 * b.e0125 + a.e1235 * b.e0145 + a.e0145 * b.e1235 + a.e0125 * b.e1345 - a.e1245 * b.e0135 - a.e0135 * b.e1245, a.e1245 * b.e0134 + a.e0134 * b.e1245 - a.e1345 * b.e0124 - a.e1234 * b.e0145 - a.e0145 * b.e1234 - a.e0124 * b.e1345, a.e1345 * b.e0123 + a.e1234 * b.e0135 + a.e0135 * b.e1234 + a.e0123 * b.e1345 - a.e1235 * b.e0134 - a.e0134 * b.e1235, a.e1235 * b.e0124 + a.e0124 * b.e1235 - a.e1245 * b.e0123 - a.e1234 * b.e0125 - a.e0125 * b.e1234 - a.e0123 * b.e1245, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// gp_line_point = gp(a, b)
+// gp_line_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 40 mul, 24 add, 2 neg
@@ -1337,7 +1337,7 @@ pga5d_flector pga5d_gp_line_point(pga5d_line a, pga5d_point b)
     return pga5d_flector(a.e1234 * b.e01234 + a.e1235 * b.e01235 + a.e1245 * b.e01245 + a.e1345 * b.e01345 + a.e2345 * b.e02345, a.e2345 * b.e12345, -(a.e1345 * b.e12345), a.e1245 * b.e12345, -(a.e1235 * b.e12345), a.e1234 * b.e12345, a.e1345 * b.e02345 - a.e2345 * b.e01345 - a.e0345 * b.e12345, a.e2345 * b.e01245 + a.e0245 * b.e12345 - a.e1245 * b.e02345, a.e1235 * b.e02345 - a.e2345 * b.e01235 - a.e0235 * b.e12345, a.e2345 * b.e01234 + a.e0234 * b.e12345 - a.e1234 * b.e02345, a.e1245 * b.e01345 - a.e1345 * b.e01245 - a.e0145 * b.e12345, a.e1345 * b.e01235 + a.e0135 * b.e12345 - a.e1235 * b.e01345, a.e1234 * b.e01345 - a.e1345 * b.e01234 - a.e0134 * b.e12345, a.e1235 * b.e01245 - a.e1245 * b.e01235 - a.e0125 * b.e12345, a.e1245 * b.e01234 + a.e0124 * b.e12345 - a.e1234 * b.e01245, a.e1234 * b.e01235 - a.e1235 * b.e01234 - a.e0123 * b.e12345, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// gp_line_direction = gp(a, b)
+// gp_line_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 25 mul, 14 add
@@ -1346,7 +1346,7 @@ pga5d_flector pga5d_gp_line_direction(pga5d_line a, pga5d_direction b)
     return pga5d_flector(a.e1234 * b.e01234 + a.e1235 * b.e01235 + a.e1245 * b.e01245 + a.e1345 * b.e01345 + a.e2345 * b.e02345, 0.0, 0.0, 0.0, 0.0, 0.0, a.e1345 * b.e02345 - a.e2345 * b.e01345, a.e2345 * b.e01245 - a.e1245 * b.e02345, a.e1235 * b.e02345 - a.e2345 * b.e01235, a.e2345 * b.e01234 - a.e1234 * b.e02345, a.e1245 * b.e01345 - a.e1345 * b.e01245, a.e1345 * b.e01235 - a.e1235 * b.e01345, a.e1234 * b.e01345 - a.e1345 * b.e01234, a.e1235 * b.e01245 - a.e1245 * b.e01235, a.e1245 * b.e01234 - a.e1234 * b.e01245, a.e1234 * b.e01235 - a.e1235 * b.e01234, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// gp_line_rotor = gp(a, b)
+// gp_line_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 240 mul, 208 add, 1 neg
@@ -1355,7 +1355,7 @@ pga5d_motor pga5d_gp_line_rotor(pga5d_line a, pga5d_rotor b)
     return pga5d_motor(a.e1234 * b.e1234 + a.e1235 * b.e1235 + a.e1245 * b.e1245 + a.e1345 * b.e1345 + a.e2345 * b.e2345, a.e0234 * b.e1234 + a.e0235 * b.e1235 + a.e0245 * b.e1245 + a.e0345 * b.e1345 - a.e0123 * b.e23 - a.e0124 * b.e24 - a.e0125 * b.e25 - a.e0134 * b.e34 - a.e0135 * b.e35 - a.e0145 * b.e45, a.e0123 * b.e13 + a.e0124 * b.e14 + a.e0125 * b.e15 + a.e0345 * b.e2345 - a.e0234 * b.e34 - a.e0235 * b.e35 - a.e0245 * b.e45 - a.e0134 * b.e1234 - a.e0135 * b.e1235 - a.e0145 * b.e1245, a.e0134 * b.e14 + a.e0135 * b.e15 + a.e0234 * b.e24 + a.e0235 * b.e25 + a.e0124 * b.e1234 + a.e0125 * b.e1235 - a.e0123 * b.e12 - a.e0345 * b.e45 - a.e0145 * b.e1345 - a.e0245 * b.e2345, a.e0145 * b.e15 + a.e0245 * b.e25 + a.e0345 * b.e35 + a.e0125 * b.e1245 + a.e0135 * b.e1345 + a.e0235 * b.e2345 - a.e0124 * b.e12 - a.e0134 * b.e13 - a.e0234 * b.e23 - a.e0123 * b.e1234, -(a.e0125 * b.e12 + a.e0135 * b.e13 + a.e0145 * b.e14 + a.e0235 * b.e23 + a.e0245 * b.e24 + a.e0345 * b.e34 + a.e0123 * b.e1235 + a.e0124 * b.e1245 + a.e0134 * b.e1345 + a.e0234 * b.e2345), a.e1345 * b.e2345 - a.e1234 * b.e34 - a.e1235 * b.e35 - a.e1245 * b.e45 - a.e2345 * b.e1345, a.e1234 * b.e24 + a.e1235 * b.e25 + a.e2345 * b.e1245 - a.e1345 * b.e45 - a.e1245 * b.e2345, a.e1245 * b.e25 + a.e1345 * b.e35 + a.e1235 * b.e2345 - a.e1234 * b.e23 - a.e2345 * b.e1235, a.e2345 * b.e1234 - a.e1235 * b.e23 - a.e1245 * b.e24 - a.e1345 * b.e34 - a.e1234 * b.e2345, a.e1245 * b.e1345 - a.e1234 * b.e14 - a.e1235 * b.e15 - a.e2345 * b.e45 - a.e1345 * b.e1245, a.e1234 * b.e13 + a.e2345 * b.e35 + a.e1345 * b.e1235 - a.e1245 * b.e15 - a.e1235 * b.e1345, a.e1235 * b.e13 + a.e1245 * b.e14 + a.e1234 * b.e1345 - a.e2345 * b.e34 - a.e1345 * b.e1234, a.e1235 * b.e1245 - a.e1234 * b.e12 - a.e1345 * b.e15 - a.e2345 * b.e25 - a.e1245 * b.e1235, a.e1345 * b.e14 + a.e2345 * b.e24 + a.e1245 * b.e1234 - a.e1235 * b.e12 - a.e1234 * b.e1245, a.e1234 * b.e1235 - a.e1245 * b.e12 - a.e1345 * b.e13 - a.e2345 * b.e23 - a.e1235 * b.e1234, a.e0123 * b.s + a.e0134 * b.e24 + a.e0135 * b.e25 + a.e0245 * b.e1345 - a.e0234 * b.e14 - a.e0235 * b.e15 - a.e0124 * b.e34 - a.e0125 * b.e35 - a.e0345 * b.e1245 - a.e0145 * b.e2345, a.e0124 * b.s + a.e0234 * b.e13 + a.e0145 * b.e25 + a.e0123 * b.e34 + a.e0345 * b.e1235 + a.e0135 * b.e2345 - a.e0245 * b.e15 - a.e0134 * b.e23 - a.e0125 * b.e45 - a.e0235 * b.e1345, a.e0125 * b.s + a.e0235 * b.e13 + a.e0245 * b.e14 + a.e0123 * b.e35 + a.e0124 * b.e45 + a.e0234 * b.e1345 - a.e0135 * b.e23 - a.e0145 * b.e24 - a.e0345 * b.e1234 - a.e0134 * b.e2345, a.e0134 * b.s + a.e0124 * b.e23 + a.e0145 * b.e35 + a.e0235 * b.e1245 - a.e0234 * b.e12 - a.e0345 * b.e15 - a.e0123 * b.e24 - a.e0135 * b.e45 - a.e0245 * b.e1235 - a.e0125 * b.e2345, a.e0135 * b.s + a.e0345 * b.e14 + a.e0125 * b.e23 + a.e0134 * b.e45 + a.e0245 * b.e1234 + a.e0124 * b.e2345 - a.e0235 * b.e12 - a.e0123 * b.e25 - a.e0145 * b.e34 - a.e0234 * b.e1245, a.e0145 * b.s + a.e0125 * b.e24 + a.e0135 * b.e34 + a.e0234 * b.e1235 - a.e0245 * b.e12 - a.e0345 * b.e13 - a.e0124 * b.e25 - a.e0134 * b.e35 - a.e0235 * b.e1234 - a.e0123 * b.e2345, a.e0234 * b.s + a.e0134 * b.e12 + a.e0123 * b.e14 + a.e0245 * b.e35 + a.e0145 * b.e1235 + a.e0125 * b.e1345 - a.e0124 * b.e13 - a.e0345 * b.e25 - a.e0235 * b.e45 - a.e0135 * b.e1245, a.e0235 * b.s + a.e0135 * b.e12 + a.e0123 * b.e15 + a.e0345 * b.e24 + a.e0234 * b.e45 + a.e0134 * b.e1245 - a.e0125 * b.e13 - a.e0245 * b.e34 - a.e0145 * b.e1234 - a.e0124 * b.e1345, a.e0245 * b.s + a.e0145 * b.e12 + a.e0124 * b.e15 + a.e0235 * b.e34 + a.e0135 * b.e1234 + a.e0123 * b.e1345 - a.e0125 * b.e14 - a.e0345 * b.e23 - a.e0234 * b.e35 - a.e0134 * b.e1235, a.e0345 * b.s + a.e0145 * b.e13 + a.e0134 * b.e15 + a.e0245 * b.e23 + a.e0234 * b.e25 + a.e0124 * b.e1235 - a.e0135 * b.e14 - a.e0235 * b.e24 - a.e0125 * b.e1234 - a.e0123 * b.e1245, a.e1234 * b.s + a.e2345 * b.e15 + a.e1245 * b.e35 - a.e1345 * b.e25 - a.e1235 * b.e45, a.e1235 * b.s + a.e1345 * b.e24 + a.e1234 * b.e45 - a.e2345 * b.e14 - a.e1245 * b.e34, a.e1245 * b.s + a.e2345 * b.e13 + a.e1235 * b.e34 - a.e1345 * b.e23 - a.e1234 * b.e35, a.e1345 * b.s + a.e1245 * b.e23 + a.e1234 * b.e25 - a.e2345 * b.e12 - a.e1235 * b.e24, a.e2345 * b.s + a.e1345 * b.e12 + a.e1235 * b.e14 - a.e1245 * b.e13 - a.e1234 * b.e15, a.e0345 * b.e12 + a.e0235 * b.e14 + a.e0145 * b.e23 + a.e0134 * b.e25 + a.e0125 * b.e34 + a.e0123 * b.e45 - a.e0245 * b.e13 - a.e0234 * b.e15 - a.e0135 * b.e24 - a.e0124 * b.e35);
 }
 
-// gp_line_translator = gp(a, b)
+// gp_line_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 40 mul, 24 add
@@ -1364,7 +1364,7 @@ pga5d_motor pga5d_gp_line_translator(pga5d_line a, pga5d_translator b)
     return pga5d_motor(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e0123 * b.s + a.e1234 * b.e04 + a.e1235 * b.e05, a.e0124 * b.s + a.e1245 * b.e05 - a.e1234 * b.e03, a.e0125 * b.s - a.e1235 * b.e03 - a.e1245 * b.e04, a.e0134 * b.s + a.e1234 * b.e02 + a.e1345 * b.e05, a.e0135 * b.s + a.e1235 * b.e02 - a.e1345 * b.e04, a.e0145 * b.s + a.e1245 * b.e02 + a.e1345 * b.e03, a.e0234 * b.s + a.e2345 * b.e05 - a.e1234 * b.e01, a.e0235 * b.s - a.e1235 * b.e01 - a.e2345 * b.e04, a.e0245 * b.s + a.e2345 * b.e03 - a.e1245 * b.e01, a.e0345 * b.s - a.e1345 * b.e01 - a.e2345 * b.e02, a.e1234 * b.s, a.e1235 * b.s, a.e1245 * b.s, a.e1345 * b.s, a.e2345 * b.s, a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 - a.e1345 * b.e02 - a.e1235 * b.e04);
 }
 
-// gp_line_motor = gp(a, b)
+// gp_line_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 320 mul, 288 add
@@ -1373,7 +1373,7 @@ pga5d_motor pga5d_gp_line_motor(pga5d_line a, pga5d_motor b)
     return pga5d_motor(a.e1234 * b.e1234 + a.e1235 * b.e1235 + a.e1245 * b.e1245 + a.e1345 * b.e1345 + a.e2345 * b.e2345, a.e0234 * b.e1234 + a.e0235 * b.e1235 + a.e0245 * b.e1245 + a.e0345 * b.e1345 + a.e2345 * b.e012345 - a.e0123 * b.e23 - a.e0124 * b.e24 - a.e0125 * b.e25 - a.e0134 * b.e34 - a.e0135 * b.e35 - a.e0145 * b.e45 - a.e1234 * b.e0234 - a.e1235 * b.e0235 - a.e1245 * b.e0245 - a.e1345 * b.e0345, a.e0123 * b.e13 + a.e0124 * b.e14 + a.e0125 * b.e15 + a.e1234 * b.e0134 + a.e1235 * b.e0135 + a.e1245 * b.e0145 + a.e0345 * b.e2345 - a.e0234 * b.e34 - a.e0235 * b.e35 - a.e0245 * b.e45 - a.e2345 * b.e0345 - a.e0134 * b.e1234 - a.e0135 * b.e1235 - a.e0145 * b.e1245 - a.e1345 * b.e012345, a.e0134 * b.e14 + a.e0135 * b.e15 + a.e0234 * b.e24 + a.e0235 * b.e25 + a.e1345 * b.e0145 + a.e2345 * b.e0245 + a.e0124 * b.e1234 + a.e0125 * b.e1235 + a.e1245 * b.e012345 - a.e0123 * b.e12 - a.e0345 * b.e45 - a.e1234 * b.e0124 - a.e1235 * b.e0125 - a.e0145 * b.e1345 - a.e0245 * b.e2345, a.e0145 * b.e15 + a.e0245 * b.e25 + a.e0345 * b.e35 + a.e1234 * b.e0123 + a.e0125 * b.e1245 + a.e0135 * b.e1345 + a.e0235 * b.e2345 - a.e0124 * b.e12 - a.e0134 * b.e13 - a.e0234 * b.e23 - a.e1245 * b.e0125 - a.e1345 * b.e0135 - a.e2345 * b.e0235 - a.e0123 * b.e1234 - a.e1235 * b.e012345, a.e1235 * b.e0123 + a.e1245 * b.e0124 + a.e1345 * b.e0134 + a.e2345 * b.e0234 + a.e1234 * b.e012345 - a.e0125 * b.e12 - a.e0135 * b.e13 - a.e0145 * b.e14 - a.e0235 * b.e23 - a.e0245 * b.e24 - a.e0345 * b.e34 - a.e0123 * b.e1235 - a.e0124 * b.e1245 - a.e0134 * b.e1345 - a.e0234 * b.e2345, a.e1345 * b.e2345 - a.e1234 * b.e34 - a.e1235 * b.e35 - a.e1245 * b.e45 - a.e2345 * b.e1345, a.e1234 * b.e24 + a.e1235 * b.e25 + a.e2345 * b.e1245 - a.e1345 * b.e45 - a.e1245 * b.e2345, a.e1245 * b.e25 + a.e1345 * b.e35 + a.e1235 * b.e2345 - a.e1234 * b.e23 - a.e2345 * b.e1235, a.e2345 * b.e1234 - a.e1235 * b.e23 - a.e1245 * b.e24 - a.e1345 * b.e34 - a.e1234 * b.e2345, a.e1245 * b.e1345 - a.e1234 * b.e14 - a.e1235 * b.e15 - a.e2345 * b.e45 - a.e1345 * b.e1245, a.e1234 * b.e13 + a.e2345 * b.e35 + a.e1345 * b.e1235 - a.e1245 * b.e15 - a.e1235 * b.e1345, a.e1235 * b.e13 + a.e1245 * b.e14 + a.e1234 * b.e1345 - a.e2345 * b.e34 - a.e1345 * b.e1234, a.e1235 * b.e1245 - a.e1234 * b.e12 - a.e1345 * b.e15 - a.e2345 * b.e25 - a.e1245 * b.e1235, a.e1345 * b.e14 + a.e2345 * b.e24 + a.e1245 * b.e1234 - a.e1235 * b.e12 - a.e1234 * b.e1245, a.e1234 * b.e1235 - a.e1245 * b.e12 - a.e1345 * b.e13 - a.e2345 * b.e23 - a.e1235 * b.e1234, a.e0123 * b.s + a.e1234 * b.e04 + a.e1235 * b.e05 + a.e0134 * b.e24 + a.e0135 * b.e25 + a.e1345 * b.e0245 + a.e0245 * b.e1345 - a.e0234 * b.e14 - a.e0235 * b.e15 - a.e0124 * b.e34 - a.e0125 * b.e35 - a.e2345 * b.e0145 - a.e1245 * b.e0345 - a.e0345 * b.e1245 - a.e0145 * b.e2345, a.e0124 * b.s + a.e1245 * b.e05 + a.e0234 * b.e13 + a.e0145 * b.e25 + a.e0123 * b.e34 + a.e2345 * b.e0135 + a.e1235 * b.e0345 + a.e0345 * b.e1235 + a.e0135 * b.e2345 - a.e1234 * b.e03 - a.e0245 * b.e15 - a.e0134 * b.e23 - a.e0125 * b.e45 - a.e1345 * b.e0235 - a.e0235 * b.e1345, a.e0125 * b.s + a.e0235 * b.e13 + a.e0245 * b.e14 + a.e0123 * b.e35 + a.e0124 * b.e45 + a.e1345 * b.e0234 + a.e0234 * b.e1345 - a.e1235 * b.e03 - a.e1245 * b.e04 - a.e0135 * b.e23 - a.e0145 * b.e24 - a.e2345 * b.e0134 - a.e1234 * b.e0345 - a.e0345 * b.e1234 - a.e0134 * b.e2345, a.e0134 * b.s + a.e1234 * b.e02 + a.e1345 * b.e05 + a.e0124 * b.e23 + a.e0145 * b.e35 + a.e1245 * b.e0235 + a.e0235 * b.e1245 - a.e0234 * b.e12 - a.e0345 * b.e15 - a.e0123 * b.e24 - a.e0135 * b.e45 - a.e2345 * b.e0125 - a.e1235 * b.e0245 - a.e0245 * b.e1235 - a.e0125 * b.e2345, a.e0135 * b.s + a.e1235 * b.e02 + a.e0345 * b.e14 + a.e0125 * b.e23 + a.e0134 * b.e45 + a.e2345 * b.e0124 + a.e1234 * b.e0245 + a.e0245 * b.e1234 + a.e0124 * b.e2345 - a.e1345 * b.e04 - a.e0235 * b.e12 - a.e0123 * b.e25 - a.e0145 * b.e34 - a.e1245 * b.e0234 - a.e0234 * b.e1245, a.e0145 * b.s + a.e1245 * b.e02 + a.e1345 * b.e03 + a.e0125 * b.e24 + a.e0135 * b.e34 + a.e1235 * b.e0234 + a.e0234 * b.e1235 - a.e0245 * b.e12 - a.e0345 * b.e13 - a.e0124 * b.e25 - a.e0134 * b.e35 - a.e2345 * b.e0123 - a.e1234 * b.e0235 - a.e0235 * b.e1234 - a.e0123 * b.e2345, a.e0234 * b.s + a.e2345 * b.e05 + a.e0134 * b.e12 + a.e0123 * b.e14 + a.e0245 * b.e35 + a.e1345 * b.e0125 + a.e1235 * b.e0145 + a.e0145 * b.e1235 + a.e0125 * b.e1345 - a.e1234 * b.e01 - a.e0124 * b.e13 - a.e0345 * b.e25 - a.e0235 * b.e45 - a.e1245 * b.e0135 - a.e0135 * b.e1245, a.e0235 * b.s + a.e0135 * b.e12 + a.e0123 * b.e15 + a.e0345 * b.e24 + a.e0234 * b.e45 + a.e1245 * b.e0134 + a.e0134 * b.e1245 - a.e1235 * b.e01 - a.e2345 * b.e04 - a.e0125 * b.e13 - a.e0245 * b.e34 - a.e1345 * b.e0124 - a.e1234 * b.e0145 - a.e0145 * b.e1234 - a.e0124 * b.e1345, a.e0245 * b.s + a.e2345 * b.e03 + a.e0145 * b.e12 + a.e0124 * b.e15 + a.e0235 * b.e34 + a.e1345 * b.e0123 + a.e1234 * b.e0135 + a.e0135 * b.e1234 + a.e0123 * b.e1345 - a.e1245 * b.e01 - a.e0125 * b.e14 - a.e0345 * b.e23 - a.e0234 * b.e35 - a.e1235 * b.e0134 - a.e0134 * b.e1235, a.e0345 * b.s + a.e0145 * b.e13 + a.e0134 * b.e15 + a.e0245 * b.e23 + a.e0234 * b.e25 + a.e1235 * b.e0124 + a.e0124 * b.e1235 - a.e1345 * b.e01 - a.e2345 * b.e02 - a.e0135 * b.e14 - a.e0235 * b.e24 - a.e1245 * b.e0123 - a.e1234 * b.e0125 - a.e0125 * b.e1234 - a.e0123 * b.e1245, a.e1234 * b.s + a.e2345 * b.e15 + a.e1245 * b.e35 - a.e1345 * b.e25 - a.e1235 * b.e45, a.e1235 * b.s + a.e1345 * b.e24 + a.e1234 * b.e45 - a.e2345 * b.e14 - a.e1245 * b.e34, a.e1245 * b.s + a.e2345 * b.e13 + a.e1235 * b.e34 - a.e1345 * b.e23 - a.e1234 * b.e35, a.e1345 * b.s + a.e1245 * b.e23 + a.e1234 * b.e25 - a.e2345 * b.e12 - a.e1235 * b.e24, a.e2345 * b.s + a.e1345 * b.e12 + a.e1235 * b.e14 - a.e1245 * b.e13 - a.e1234 * b.e15, a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 + a.e0345 * b.e12 + a.e0235 * b.e14 + a.e0145 * b.e23 + a.e0134 * b.e25 + a.e0125 * b.e34 + a.e0123 * b.e45 - a.e1345 * b.e02 - a.e1235 * b.e04 - a.e0245 * b.e13 - a.e0234 * b.e15 - a.e0135 * b.e24 - a.e0124 * b.e35);
 }
 
-// gp_point_hyperplane = gp(a, b)
+// gp_point_hyperplane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 31 mul, 15 add, 5 neg
@@ -1382,7 +1382,7 @@ pga5d_motor pga5d_gp_point_hyperplane(pga5d_point a, pga5d_hyperplane b)
     return pga5d_motor(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e01234 * b.e4 + a.e01235 * b.e5, a.e01245 * b.e5 - a.e01234 * b.e3, -(a.e01235 * b.e3 + a.e01245 * b.e4), a.e01234 * b.e2 + a.e01345 * b.e5, a.e01235 * b.e2 - a.e01345 * b.e4, a.e01245 * b.e2 + a.e01345 * b.e3, a.e02345 * b.e5 - a.e01234 * b.e1, -(a.e01235 * b.e1 + a.e02345 * b.e4), a.e02345 * b.e3 - a.e01245 * b.e1, -(a.e01345 * b.e1 + a.e02345 * b.e2), a.e12345 * b.e5, -(a.e12345 * b.e4), a.e12345 * b.e3, -(a.e12345 * b.e2), a.e12345 * b.e1, a.e02345 * b.e1 + a.e01245 * b.e3 + a.e01234 * b.e5 - a.e12345 * b.e0 - a.e01345 * b.e2 - a.e01235 * b.e4);
 }
 
-// gp_point_space = gp(a, b)
+// gp_point_space = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 65 mul, 40 add, 11 neg
@@ -1391,7 +1391,7 @@ pga5d_flector pga5d_gp_point_space(pga5d_point a, pga5d_space b)
     return pga5d_flector(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -(a.e01234 * b.e34 + a.e01235 * b.e35 + a.e01245 * b.e45), a.e01234 * b.e24 + a.e01235 * b.e25 - a.e01345 * b.e45, a.e01245 * b.e25 + a.e01345 * b.e35 - a.e01234 * b.e23, -(a.e01235 * b.e23 + a.e01245 * b.e24 + a.e01345 * b.e34), -(a.e01234 * b.e14 + a.e01235 * b.e15 + a.e02345 * b.e45), a.e01234 * b.e13 + a.e02345 * b.e35 - a.e01245 * b.e15, a.e01235 * b.e13 + a.e01245 * b.e14 - a.e02345 * b.e34, -(a.e01234 * b.e12 + a.e01345 * b.e15 + a.e02345 * b.e25), a.e01345 * b.e14 + a.e02345 * b.e24 - a.e01235 * b.e12, -(a.e01245 * b.e12 + a.e01345 * b.e13 + a.e02345 * b.e23), -(a.e12345 * b.e45), a.e12345 * b.e35, -(a.e12345 * b.e34), -(a.e12345 * b.e25), a.e12345 * b.e24, -(a.e12345 * b.e23), a.e12345 * b.e15, -(a.e12345 * b.e14), a.e12345 * b.e13, -(a.e12345 * b.e12), a.e02345 * b.e15 + a.e01245 * b.e35 - a.e12345 * b.e05 - a.e01345 * b.e25 - a.e01235 * b.e45, a.e12345 * b.e04 + a.e01345 * b.e24 + a.e01234 * b.e45 - a.e02345 * b.e14 - a.e01245 * b.e34, a.e02345 * b.e13 + a.e01235 * b.e34 - a.e12345 * b.e03 - a.e01345 * b.e23 - a.e01234 * b.e35, a.e12345 * b.e02 + a.e01245 * b.e23 + a.e01234 * b.e25 - a.e02345 * b.e12 - a.e01235 * b.e24, a.e01345 * b.e12 + a.e01235 * b.e14 - a.e12345 * b.e01 - a.e01245 * b.e13 - a.e01234 * b.e15, 0.0);
 }
 
-// gp_point_plane = gp(a, b)
+// gp_point_plane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 70 mul, 45 add, 7 neg
@@ -1400,7 +1400,7 @@ pga5d_motor pga5d_gp_point_plane(pga5d_point a, pga5d_plane b)
     return pga5d_motor(0.0, -(a.e01234 * b.e234 + a.e01235 * b.e235 + a.e01245 * b.e245 + a.e01345 * b.e345), a.e01234 * b.e134 + a.e01235 * b.e135 + a.e01245 * b.e145 - a.e02345 * b.e345, a.e01345 * b.e145 + a.e02345 * b.e245 - a.e01234 * b.e124 - a.e01235 * b.e125, a.e01234 * b.e123 - a.e01245 * b.e125 - a.e01345 * b.e135 - a.e02345 * b.e235, a.e01235 * b.e123 + a.e01245 * b.e124 + a.e01345 * b.e134 + a.e02345 * b.e234, -(a.e12345 * b.e345), a.e12345 * b.e245, -(a.e12345 * b.e235), a.e12345 * b.e234, -(a.e12345 * b.e145), a.e12345 * b.e135, -(a.e12345 * b.e134), -(a.e12345 * b.e125), a.e12345 * b.e124, -(a.e12345 * b.e123), a.e12345 * b.e045 + a.e01345 * b.e245 - a.e02345 * b.e145 - a.e01245 * b.e345, a.e02345 * b.e135 + a.e01235 * b.e345 - a.e12345 * b.e035 - a.e01345 * b.e235, a.e12345 * b.e034 + a.e01345 * b.e234 - a.e02345 * b.e134 - a.e01234 * b.e345, a.e12345 * b.e025 + a.e01245 * b.e235 - a.e02345 * b.e125 - a.e01235 * b.e245, a.e02345 * b.e124 + a.e01234 * b.e245 - a.e12345 * b.e024 - a.e01245 * b.e234, a.e12345 * b.e023 + a.e01235 * b.e234 - a.e02345 * b.e123 - a.e01234 * b.e235, a.e01345 * b.e125 + a.e01235 * b.e145 - a.e12345 * b.e015 - a.e01245 * b.e135, a.e12345 * b.e014 + a.e01245 * b.e134 - a.e01345 * b.e124 - a.e01234 * b.e145, a.e01345 * b.e123 + a.e01234 * b.e135 - a.e12345 * b.e013 - a.e01235 * b.e134, a.e12345 * b.e012 + a.e01235 * b.e124 - a.e01245 * b.e123 - a.e01234 * b.e125, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// gp_point_line = gp(a, b)
+// gp_point_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 40 mul, 24 add, 2 neg
@@ -1409,7 +1409,7 @@ pga5d_flector pga5d_gp_point_line(pga5d_point a, pga5d_line b)
     return pga5d_flector(a.e01234 * b.e1234 + a.e01235 * b.e1235 + a.e01245 * b.e1245 + a.e01345 * b.e1345 + a.e02345 * b.e2345, a.e12345 * b.e2345, -(a.e12345 * b.e1345), a.e12345 * b.e1245, -(a.e12345 * b.e1235), a.e12345 * b.e1234, a.e12345 * b.e0345 + a.e01345 * b.e2345 - a.e02345 * b.e1345, a.e02345 * b.e1245 - a.e12345 * b.e0245 - a.e01245 * b.e2345, a.e12345 * b.e0235 + a.e01235 * b.e2345 - a.e02345 * b.e1235, a.e02345 * b.e1234 - a.e12345 * b.e0234 - a.e01234 * b.e2345, a.e12345 * b.e0145 + a.e01245 * b.e1345 - a.e01345 * b.e1245, a.e01345 * b.e1235 - a.e12345 * b.e0135 - a.e01235 * b.e1345, a.e12345 * b.e0134 + a.e01234 * b.e1345 - a.e01345 * b.e1234, a.e12345 * b.e0125 + a.e01235 * b.e1245 - a.e01245 * b.e1235, a.e01245 * b.e1234 - a.e12345 * b.e0124 - a.e01234 * b.e1245, a.e12345 * b.e0123 + a.e01234 * b.e1235 - a.e01235 * b.e1234, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// gp_point_point = gp(a, b)
+// gp_point_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 11 mul, 5 add
@@ -1418,7 +1418,7 @@ pga5d_translator pga5d_gp_point_point(pga5d_point a, pga5d_point b)
     return pga5d_translator(a.e12345 * b.e12345, a.e02345 * b.e12345 - a.e12345 * b.e02345, a.e12345 * b.e01345 - a.e01345 * b.e12345, a.e01245 * b.e12345 - a.e12345 * b.e01245, a.e12345 * b.e01235 - a.e01235 * b.e12345, a.e01234 * b.e12345 - a.e12345 * b.e01234);
 }
 
-// gp_point_direction = gp(a, b)
+// gp_point_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 5 mul, 3 neg
@@ -1427,7 +1427,7 @@ pga5d_translator pga5d_gp_point_direction(pga5d_point a, pga5d_direction b)
     return pga5d_translator(0.0, -(a.e12345 * b.e02345), a.e12345 * b.e01345, -(a.e12345 * b.e01245), a.e12345 * b.e01235, -(a.e12345 * b.e01234));
 }
 
-// gp_point_rotor = gp(a, b)
+// gp_point_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 96 mul, 64 add, 8 neg
@@ -1436,7 +1436,7 @@ pga5d_flector pga5d_gp_point_rotor(pga5d_point a, pga5d_rotor b)
     return pga5d_flector(a.e01234 * b.e1234 + a.e01235 * b.e1235 + a.e01245 * b.e1245 + a.e01345 * b.e1345 + a.e02345 * b.e2345, a.e12345 * b.e2345, -(a.e12345 * b.e1345), a.e12345 * b.e1245, -(a.e12345 * b.e1235), a.e12345 * b.e1234, a.e01345 * b.e2345 - a.e01234 * b.e34 - a.e01235 * b.e35 - a.e01245 * b.e45 - a.e02345 * b.e1345, a.e01234 * b.e24 + a.e01235 * b.e25 + a.e02345 * b.e1245 - a.e01345 * b.e45 - a.e01245 * b.e2345, a.e01245 * b.e25 + a.e01345 * b.e35 + a.e01235 * b.e2345 - a.e01234 * b.e23 - a.e02345 * b.e1235, a.e02345 * b.e1234 - a.e01235 * b.e23 - a.e01245 * b.e24 - a.e01345 * b.e34 - a.e01234 * b.e2345, a.e01245 * b.e1345 - a.e01234 * b.e14 - a.e01235 * b.e15 - a.e02345 * b.e45 - a.e01345 * b.e1245, a.e01234 * b.e13 + a.e02345 * b.e35 + a.e01345 * b.e1235 - a.e01245 * b.e15 - a.e01235 * b.e1345, a.e01235 * b.e13 + a.e01245 * b.e14 + a.e01234 * b.e1345 - a.e02345 * b.e34 - a.e01345 * b.e1234, a.e01235 * b.e1245 - a.e01234 * b.e12 - a.e01345 * b.e15 - a.e02345 * b.e25 - a.e01245 * b.e1235, a.e01345 * b.e14 + a.e02345 * b.e24 + a.e01245 * b.e1234 - a.e01235 * b.e12 - a.e01234 * b.e1245, a.e01234 * b.e1235 - a.e01245 * b.e12 - a.e01345 * b.e13 - a.e02345 * b.e23 - a.e01235 * b.e1234, -(a.e12345 * b.e45), a.e12345 * b.e35, -(a.e12345 * b.e34), -(a.e12345 * b.e25), a.e12345 * b.e24, -(a.e12345 * b.e23), a.e12345 * b.e15, -(a.e12345 * b.e14), a.e12345 * b.e13, -(a.e12345 * b.e12), a.e01234 * b.s + a.e02345 * b.e15 + a.e01245 * b.e35 - a.e01345 * b.e25 - a.e01235 * b.e45, a.e01235 * b.s + a.e01345 * b.e24 + a.e01234 * b.e45 - a.e02345 * b.e14 - a.e01245 * b.e34, a.e01245 * b.s + a.e02345 * b.e13 + a.e01235 * b.e34 - a.e01345 * b.e23 - a.e01234 * b.e35, a.e01345 * b.s + a.e01245 * b.e23 + a.e01234 * b.e25 - a.e02345 * b.e12 - a.e01235 * b.e24, a.e02345 * b.s + a.e01345 * b.e12 + a.e01235 * b.e14 - a.e01245 * b.e13 - a.e01234 * b.e15, a.e12345 * b.s);
 }
 
-// gp_point_translator = gp(a, b)
+// gp_point_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 11 mul, 5 add
@@ -1445,7 +1445,7 @@ pga5d_point pga5d_gp_point_translator(pga5d_point a, pga5d_translator b)
     return pga5d_point(a.e01234 * b.s - a.e12345 * b.e05, a.e01235 * b.s + a.e12345 * b.e04, a.e01245 * b.s - a.e12345 * b.e03, a.e01345 * b.s + a.e12345 * b.e02, a.e02345 * b.s - a.e12345 * b.e01, a.e12345 * b.s);
 }
 
-// gp_point_motor = gp(a, b)
+// gp_point_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 112 mul, 80 add, 8 neg
@@ -1454,7 +1454,7 @@ pga5d_flector pga5d_gp_point_motor(pga5d_point a, pga5d_motor b)
     return pga5d_flector(a.e01234 * b.e1234 + a.e01235 * b.e1235 + a.e01245 * b.e1245 + a.e01345 * b.e1345 + a.e02345 * b.e2345 - a.e12345 * b.e012345, a.e12345 * b.e2345, -(a.e12345 * b.e1345), a.e12345 * b.e1245, -(a.e12345 * b.e1235), a.e12345 * b.e1234, a.e12345 * b.e0345 + a.e01345 * b.e2345 - a.e01234 * b.e34 - a.e01235 * b.e35 - a.e01245 * b.e45 - a.e02345 * b.e1345, a.e01234 * b.e24 + a.e01235 * b.e25 + a.e02345 * b.e1245 - a.e01345 * b.e45 - a.e12345 * b.e0245 - a.e01245 * b.e2345, a.e01245 * b.e25 + a.e01345 * b.e35 + a.e12345 * b.e0235 + a.e01235 * b.e2345 - a.e01234 * b.e23 - a.e02345 * b.e1235, a.e02345 * b.e1234 - a.e01235 * b.e23 - a.e01245 * b.e24 - a.e01345 * b.e34 - a.e12345 * b.e0234 - a.e01234 * b.e2345, a.e12345 * b.e0145 + a.e01245 * b.e1345 - a.e01234 * b.e14 - a.e01235 * b.e15 - a.e02345 * b.e45 - a.e01345 * b.e1245, a.e01234 * b.e13 + a.e02345 * b.e35 + a.e01345 * b.e1235 - a.e01245 * b.e15 - a.e12345 * b.e0135 - a.e01235 * b.e1345, a.e01235 * b.e13 + a.e01245 * b.e14 + a.e12345 * b.e0134 + a.e01234 * b.e1345 - a.e02345 * b.e34 - a.e01345 * b.e1234, a.e12345 * b.e0125 + a.e01235 * b.e1245 - a.e01234 * b.e12 - a.e01345 * b.e15 - a.e02345 * b.e25 - a.e01245 * b.e1235, a.e01345 * b.e14 + a.e02345 * b.e24 + a.e01245 * b.e1234 - a.e01235 * b.e12 - a.e12345 * b.e0124 - a.e01234 * b.e1245, a.e12345 * b.e0123 + a.e01234 * b.e1235 - a.e01245 * b.e12 - a.e01345 * b.e13 - a.e02345 * b.e23 - a.e01235 * b.e1234, -(a.e12345 * b.e45), a.e12345 * b.e35, -(a.e12345 * b.e34), -(a.e12345 * b.e25), a.e12345 * b.e24, -(a.e12345 * b.e23), a.e12345 * b.e15, -(a.e12345 * b.e14), a.e12345 * b.e13, -(a.e12345 * b.e12), a.e01234 * b.s + a.e02345 * b.e15 + a.e01245 * b.e35 - a.e12345 * b.e05 - a.e01345 * b.e25 - a.e01235 * b.e45, a.e01235 * b.s + a.e12345 * b.e04 + a.e01345 * b.e24 + a.e01234 * b.e45 - a.e02345 * b.e14 - a.e01245 * b.e34, a.e01245 * b.s + a.e02345 * b.e13 + a.e01235 * b.e34 - a.e12345 * b.e03 - a.e01345 * b.e23 - a.e01234 * b.e35, a.e01345 * b.s + a.e12345 * b.e02 + a.e01245 * b.e23 + a.e01234 * b.e25 - a.e02345 * b.e12 - a.e01235 * b.e24, a.e02345 * b.s + a.e01345 * b.e12 + a.e01235 * b.e14 - a.e12345 * b.e01 - a.e01245 * b.e13 - a.e01234 * b.e15, a.e12345 * b.s);
 }
 
-// gp_direction_hyperplane = gp(a, b)
+// gp_direction_hyperplane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 25 mul, 14 add, 3 neg
@@ -1463,7 +1463,7 @@ pga5d_motor pga5d_gp_direction_hyperplane(pga5d_direction a, pga5d_hyperplane b)
     return pga5d_motor(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e01234 * b.e4 + a.e01235 * b.e5, a.e01245 * b.e5 - a.e01234 * b.e3, -(a.e01235 * b.e3 + a.e01245 * b.e4), a.e01234 * b.e2 + a.e01345 * b.e5, a.e01235 * b.e2 - a.e01345 * b.e4, a.e01245 * b.e2 + a.e01345 * b.e3, a.e02345 * b.e5 - a.e01234 * b.e1, -(a.e01235 * b.e1 + a.e02345 * b.e4), a.e02345 * b.e3 - a.e01245 * b.e1, -(a.e01345 * b.e1 + a.e02345 * b.e2), 0.0, 0.0, 0.0, 0.0, 0.0, a.e02345 * b.e1 + a.e01245 * b.e3 + a.e01234 * b.e5 - a.e01345 * b.e2 - a.e01235 * b.e4);
 }
 
-// gp_direction_space = gp(a, b)
+// gp_direction_space = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 50 mul, 35 add, 5 neg
@@ -1472,7 +1472,7 @@ pga5d_flector pga5d_gp_direction_space(pga5d_direction a, pga5d_space b)
     return pga5d_flector(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -(a.e01234 * b.e34 + a.e01235 * b.e35 + a.e01245 * b.e45), a.e01234 * b.e24 + a.e01235 * b.e25 - a.e01345 * b.e45, a.e01245 * b.e25 + a.e01345 * b.e35 - a.e01234 * b.e23, -(a.e01235 * b.e23 + a.e01245 * b.e24 + a.e01345 * b.e34), -(a.e01234 * b.e14 + a.e01235 * b.e15 + a.e02345 * b.e45), a.e01234 * b.e13 + a.e02345 * b.e35 - a.e01245 * b.e15, a.e01235 * b.e13 + a.e01245 * b.e14 - a.e02345 * b.e34, -(a.e01234 * b.e12 + a.e01345 * b.e15 + a.e02345 * b.e25), a.e01345 * b.e14 + a.e02345 * b.e24 - a.e01235 * b.e12, -(a.e01245 * b.e12 + a.e01345 * b.e13 + a.e02345 * b.e23), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e02345 * b.e15 + a.e01245 * b.e35 - a.e01345 * b.e25 - a.e01235 * b.e45, a.e01345 * b.e24 + a.e01234 * b.e45 - a.e02345 * b.e14 - a.e01245 * b.e34, a.e02345 * b.e13 + a.e01235 * b.e34 - a.e01345 * b.e23 - a.e01234 * b.e35, a.e01245 * b.e23 + a.e01234 * b.e25 - a.e02345 * b.e12 - a.e01235 * b.e24, a.e01345 * b.e12 + a.e01235 * b.e14 - a.e01245 * b.e13 - a.e01234 * b.e15, 0.0);
 }
 
-// gp_direction_plane = gp(a, b)
+// gp_direction_plane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 50 mul, 35 add, 1 neg
@@ -1481,7 +1481,7 @@ pga5d_motor pga5d_gp_direction_plane(pga5d_direction a, pga5d_plane b)
     return pga5d_motor(0.0, -(a.e01234 * b.e234 + a.e01235 * b.e235 + a.e01245 * b.e245 + a.e01345 * b.e345), a.e01234 * b.e134 + a.e01235 * b.e135 + a.e01245 * b.e145 - a.e02345 * b.e345, a.e01345 * b.e145 + a.e02345 * b.e245 - a.e01234 * b.e124 - a.e01235 * b.e125, a.e01234 * b.e123 - a.e01245 * b.e125 - a.e01345 * b.e135 - a.e02345 * b.e235, a.e01235 * b.e123 + a.e01245 * b.e124 + a.e01345 * b.e134 + a.e02345 * b.e234, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e01345 * b.e245 - a.e02345 * b.e145 - a.e01245 * b.e345, a.e02345 * b.e135 + a.e01235 * b.e345 - a.e01345 * b.e235, a.e01345 * b.e234 - a.e02345 * b.e134 - a.e01234 * b.e345, a.e01245 * b.e235 - a.e02345 * b.e125 - a.e01235 * b.e245, a.e02345 * b.e124 + a.e01234 * b.e245 - a.e01245 * b.e234, a.e01235 * b.e234 - a.e02345 * b.e123 - a.e01234 * b.e235, a.e01345 * b.e125 + a.e01235 * b.e145 - a.e01245 * b.e135, a.e01245 * b.e134 - a.e01345 * b.e124 - a.e01234 * b.e145, a.e01345 * b.e123 + a.e01234 * b.e135 - a.e01235 * b.e134, a.e01235 * b.e124 - a.e01245 * b.e123 - a.e01234 * b.e125, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// gp_direction_line = gp(a, b)
+// gp_direction_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 25 mul, 14 add
@@ -1490,7 +1490,7 @@ pga5d_flector pga5d_gp_direction_line(pga5d_direction a, pga5d_line b)
     return pga5d_flector(a.e01234 * b.e1234 + a.e01235 * b.e1235 + a.e01245 * b.e1245 + a.e01345 * b.e1345 + a.e02345 * b.e2345, 0.0, 0.0, 0.0, 0.0, 0.0, a.e01345 * b.e2345 - a.e02345 * b.e1345, a.e02345 * b.e1245 - a.e01245 * b.e2345, a.e01235 * b.e2345 - a.e02345 * b.e1235, a.e02345 * b.e1234 - a.e01234 * b.e2345, a.e01245 * b.e1345 - a.e01345 * b.e1245, a.e01345 * b.e1235 - a.e01235 * b.e1345, a.e01234 * b.e1345 - a.e01345 * b.e1234, a.e01235 * b.e1245 - a.e01245 * b.e1235, a.e01245 * b.e1234 - a.e01234 * b.e1245, a.e01234 * b.e1235 - a.e01235 * b.e1234, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// gp_direction_point = gp(a, b)
+// gp_direction_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 5 mul, 2 neg
@@ -1499,7 +1499,7 @@ pga5d_translator pga5d_gp_direction_point(pga5d_direction a, pga5d_point b)
     return pga5d_translator(0.0, a.e02345 * b.e12345, -(a.e01345 * b.e12345), a.e01245 * b.e12345, -(a.e01235 * b.e12345), a.e01234 * b.e12345);
 }
 
-// gp_direction_rotor = gp(a, b)
+// gp_direction_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 80 mul, 64 add
@@ -1508,7 +1508,7 @@ pga5d_flector pga5d_gp_direction_rotor(pga5d_direction a, pga5d_rotor b)
     return pga5d_flector(a.e01234 * b.e1234 + a.e01235 * b.e1235 + a.e01245 * b.e1245 + a.e01345 * b.e1345 + a.e02345 * b.e2345, 0.0, 0.0, 0.0, 0.0, 0.0, a.e01345 * b.e2345 - a.e01234 * b.e34 - a.e01235 * b.e35 - a.e01245 * b.e45 - a.e02345 * b.e1345, a.e01234 * b.e24 + a.e01235 * b.e25 + a.e02345 * b.e1245 - a.e01345 * b.e45 - a.e01245 * b.e2345, a.e01245 * b.e25 + a.e01345 * b.e35 + a.e01235 * b.e2345 - a.e01234 * b.e23 - a.e02345 * b.e1235, a.e02345 * b.e1234 - a.e01235 * b.e23 - a.e01245 * b.e24 - a.e01345 * b.e34 - a.e01234 * b.e2345, a.e01245 * b.e1345 - a.e01234 * b.e14 - a.e01235 * b.e15 - a.e02345 * b.e45 - a.e01345 * b.e1245, a.e01234 * b.e13 + a.e02345 * b.e35 + a.e01345 * b.e1235 - a.e01245 * b.e15 - a.e01235 * b.e1345, a.e01235 * b.e13 + a.e01245 * b.e14 + a.e01234 * b.e1345 - a.e02345 * b.e34 - a.e01345 * b.e1234, a.e01235 * b.e1245 - a.e01234 * b.e12 - a.e01345 * b.e15 - a.e02345 * b.e25 - a.e01245 * b.e1235, a.e01345 * b.e14 + a.e02345 * b.e24 + a.e01245 * b.e1234 - a.e01235 * b.e12 - a.e01234 * b.e1245, a.e01234 * b.e1235 - a.e01245 * b.e12 - a.e01345 * b.e13 - a.e02345 * b.e23 - a.e01235 * b.e1234, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e01234 * b.s + a.e02345 * b.e15 + a.e01245 * b.e35 - a.e01345 * b.e25 - a.e01235 * b.e45, a.e01235 * b.s + a.e01345 * b.e24 + a.e01234 * b.e45 - a.e02345 * b.e14 - a.e01245 * b.e34, a.e01245 * b.s + a.e02345 * b.e13 + a.e01235 * b.e34 - a.e01345 * b.e23 - a.e01234 * b.e35, a.e01345 * b.s + a.e01245 * b.e23 + a.e01234 * b.e25 - a.e02345 * b.e12 - a.e01235 * b.e24, a.e02345 * b.s + a.e01345 * b.e12 + a.e01235 * b.e14 - a.e01245 * b.e13 - a.e01234 * b.e15, 0.0);
 }
 
-// gp_direction_translator = gp(a, b)
+// gp_direction_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -1517,7 +1517,7 @@ pga5d_direction pga5d_gp_direction_translator(pga5d_direction a, pga5d_translato
     return pga5d_direction(a.e01234 * b.s, a.e01235 * b.s, a.e01245 * b.s, a.e01345 * b.s, a.e02345 * b.s);
 }
 
-// gp_direction_motor = gp(a, b)
+// gp_direction_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 80 mul, 64 add
@@ -1526,7 +1526,7 @@ pga5d_flector pga5d_gp_direction_motor(pga5d_direction a, pga5d_motor b)
     return pga5d_flector(a.e01234 * b.e1234 + a.e01235 * b.e1235 + a.e01245 * b.e1245 + a.e01345 * b.e1345 + a.e02345 * b.e2345, 0.0, 0.0, 0.0, 0.0, 0.0, a.e01345 * b.e2345 - a.e01234 * b.e34 - a.e01235 * b.e35 - a.e01245 * b.e45 - a.e02345 * b.e1345, a.e01234 * b.e24 + a.e01235 * b.e25 + a.e02345 * b.e1245 - a.e01345 * b.e45 - a.e01245 * b.e2345, a.e01245 * b.e25 + a.e01345 * b.e35 + a.e01235 * b.e2345 - a.e01234 * b.e23 - a.e02345 * b.e1235, a.e02345 * b.e1234 - a.e01235 * b.e23 - a.e01245 * b.e24 - a.e01345 * b.e34 - a.e01234 * b.e2345, a.e01245 * b.e1345 - a.e01234 * b.e14 - a.e01235 * b.e15 - a.e02345 * b.e45 - a.e01345 * b.e1245, a.e01234 * b.e13 + a.e02345 * b.e35 + a.e01345 * b.e1235 - a.e01245 * b.e15 - a.e01235 * b.e1345, a.e01235 * b.e13 + a.e01245 * b.e14 + a.e01234 * b.e1345 - a.e02345 * b.e34 - a.e01345 * b.e1234, a.e01235 * b.e1245 - a.e01234 * b.e12 - a.e01345 * b.e15 - a.e02345 * b.e25 - a.e01245 * b.e1235, a.e01345 * b.e14 + a.e02345 * b.e24 + a.e01245 * b.e1234 - a.e01235 * b.e12 - a.e01234 * b.e1245, a.e01234 * b.e1235 - a.e01245 * b.e12 - a.e01345 * b.e13 - a.e02345 * b.e23 - a.e01235 * b.e1234, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e01234 * b.s + a.e02345 * b.e15 + a.e01245 * b.e35 - a.e01345 * b.e25 - a.e01235 * b.e45, a.e01235 * b.s + a.e01345 * b.e24 + a.e01234 * b.e45 - a.e02345 * b.e14 - a.e01245 * b.e34, a.e01245 * b.s + a.e02345 * b.e13 + a.e01235 * b.e34 - a.e01345 * b.e23 - a.e01234 * b.e35, a.e01345 * b.s + a.e01245 * b.e23 + a.e01234 * b.e25 - a.e02345 * b.e12 - a.e01235 * b.e24, a.e02345 * b.s + a.e01345 * b.e12 + a.e01235 * b.e14 - a.e01245 * b.e13 - a.e01234 * b.e15, 0.0);
 }
 
-// gp_rotor_hyperplane = gp(a, b)
+// gp_rotor_hyperplane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 96 mul, 64 add
@@ -1535,7 +1535,7 @@ pga5d_flector pga5d_gp_rotor_hyperplane(pga5d_rotor a, pga5d_hyperplane b)
     return pga5d_flector(a.s * b.e0, a.s * b.e1 + a.e12 * b.e2 + a.e13 * b.e3 + a.e14 * b.e4 + a.e15 * b.e5, a.s * b.e2 + a.e23 * b.e3 + a.e24 * b.e4 + a.e25 * b.e5 - a.e12 * b.e1, a.s * b.e3 + a.e34 * b.e4 + a.e35 * b.e5 - a.e13 * b.e1 - a.e23 * b.e2, a.s * b.e4 + a.e45 * b.e5 - a.e14 * b.e1 - a.e24 * b.e2 - a.e34 * b.e3, a.s * b.e5 - a.e15 * b.e1 - a.e25 * b.e2 - a.e35 * b.e3 - a.e45 * b.e4, a.e12 * b.e0, a.e13 * b.e0, a.e14 * b.e0, a.e15 * b.e0, a.e23 * b.e0, a.e24 * b.e0, a.e25 * b.e0, a.e34 * b.e0, a.e35 * b.e0, a.e45 * b.e0, a.e23 * b.e1 + a.e12 * b.e3 + a.e1234 * b.e4 + a.e1235 * b.e5 - a.e13 * b.e2, a.e24 * b.e1 + a.e12 * b.e4 + a.e1245 * b.e5 - a.e14 * b.e2 - a.e1234 * b.e3, a.e25 * b.e1 + a.e12 * b.e5 - a.e15 * b.e2 - a.e1235 * b.e3 - a.e1245 * b.e4, a.e34 * b.e1 + a.e1234 * b.e2 + a.e13 * b.e4 + a.e1345 * b.e5 - a.e14 * b.e3, a.e35 * b.e1 + a.e1235 * b.e2 + a.e13 * b.e5 - a.e15 * b.e3 - a.e1345 * b.e4, a.e45 * b.e1 + a.e1245 * b.e2 + a.e1345 * b.e3 + a.e14 * b.e5 - a.e15 * b.e4, a.e34 * b.e2 + a.e23 * b.e4 + a.e2345 * b.e5 - a.e1234 * b.e1 - a.e24 * b.e3, a.e35 * b.e2 + a.e23 * b.e5 - a.e1235 * b.e1 - a.e25 * b.e3 - a.e2345 * b.e4, a.e45 * b.e2 + a.e2345 * b.e3 + a.e24 * b.e5 - a.e1245 * b.e1 - a.e25 * b.e4, a.e45 * b.e3 + a.e34 * b.e5 - a.e1345 * b.e1 - a.e2345 * b.e2 - a.e35 * b.e4, a.e1234 * b.e0, a.e1235 * b.e0, a.e1245 * b.e0, a.e1345 * b.e0, a.e2345 * b.e0, a.e2345 * b.e1 + a.e1245 * b.e3 + a.e1234 * b.e5 - a.e1345 * b.e2 - a.e1235 * b.e4);
 }
 
-// gp_rotor_space = gp(a, b)
+// gp_rotor_space = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 240 mul, 208 add, 1 neg
@@ -1544,7 +1544,7 @@ pga5d_motor pga5d_gp_rotor_space(pga5d_rotor a, pga5d_space b)
     return pga5d_motor(-(a.e12 * b.e12 + a.e13 * b.e13 + a.e14 * b.e14 + a.e15 * b.e15 + a.e23 * b.e23 + a.e24 * b.e24 + a.e25 * b.e25 + a.e34 * b.e34 + a.e35 * b.e35 + a.e45 * b.e45), a.s * b.e01 + a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04 + a.e15 * b.e05, a.s * b.e02 + a.e23 * b.e03 + a.e24 * b.e04 + a.e25 * b.e05 - a.e12 * b.e01, a.s * b.e03 + a.e34 * b.e04 + a.e35 * b.e05 - a.e13 * b.e01 - a.e23 * b.e02, a.s * b.e04 + a.e45 * b.e05 - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03, a.s * b.e05 - a.e15 * b.e01 - a.e25 * b.e02 - a.e35 * b.e03 - a.e45 * b.e04, a.s * b.e12 + a.e23 * b.e13 + a.e24 * b.e14 + a.e25 * b.e15 - a.e13 * b.e23 - a.e14 * b.e24 - a.e15 * b.e25 - a.e1234 * b.e34 - a.e1235 * b.e35 - a.e1245 * b.e45, a.s * b.e13 + a.e34 * b.e14 + a.e35 * b.e15 + a.e12 * b.e23 + a.e1234 * b.e24 + a.e1235 * b.e25 - a.e23 * b.e12 - a.e14 * b.e34 - a.e15 * b.e35 - a.e1345 * b.e45, a.s * b.e14 + a.e45 * b.e15 + a.e12 * b.e24 + a.e1245 * b.e25 + a.e13 * b.e34 + a.e1345 * b.e35 - a.e24 * b.e12 - a.e34 * b.e13 - a.e1234 * b.e23 - a.e15 * b.e45, a.s * b.e15 + a.e12 * b.e25 + a.e13 * b.e35 + a.e14 * b.e45 - a.e25 * b.e12 - a.e35 * b.e13 - a.e45 * b.e14 - a.e1235 * b.e23 - a.e1245 * b.e24 - a.e1345 * b.e34, a.e13 * b.e12 + a.s * b.e23 + a.e34 * b.e24 + a.e35 * b.e25 - a.e12 * b.e13 - a.e1234 * b.e14 - a.e1235 * b.e15 - a.e24 * b.e34 - a.e25 * b.e35 - a.e2345 * b.e45, a.e14 * b.e12 + a.e1234 * b.e13 + a.s * b.e24 + a.e45 * b.e25 + a.e23 * b.e34 + a.e2345 * b.e35 - a.e12 * b.e14 - a.e1245 * b.e15 - a.e34 * b.e23 - a.e25 * b.e45, a.e15 * b.e12 + a.e1235 * b.e13 + a.e1245 * b.e14 + a.s * b.e25 + a.e23 * b.e35 + a.e24 * b.e45 - a.e12 * b.e15 - a.e35 * b.e23 - a.e45 * b.e24 - a.e2345 * b.e34, a.e14 * b.e13 + a.e24 * b.e23 + a.s * b.e34 + a.e45 * b.e35 - a.e1234 * b.e12 - a.e13 * b.e14 - a.e1345 * b.e15 - a.e23 * b.e24 - a.e2345 * b.e25 - a.e35 * b.e45, a.e15 * b.e13 + a.e1345 * b.e14 + a.e25 * b.e23 + a.e2345 * b.e24 + a.s * b.e35 + a.e34 * b.e45 - a.e1235 * b.e12 - a.e13 * b.e15 - a.e23 * b.e25 - a.e45 * b.e34, a.e15 * b.e14 + a.e25 * b.e24 + a.e35 * b.e34 + a.s * b.e45 - a.e1245 * b.e12 - a.e1345 * b.e13 - a.e14 * b.e15 - a.e2345 * b.e23 - a.e24 * b.e25 - a.e34 * b.e35, a.e23 * b.e01 + a.e12 * b.e03 + a.e1234 * b.e04 + a.e1235 * b.e05 - a.e13 * b.e02, a.e24 * b.e01 + a.e12 * b.e04 + a.e1245 * b.e05 - a.e14 * b.e02 - a.e1234 * b.e03, a.e25 * b.e01 + a.e12 * b.e05 - a.e15 * b.e02 - a.e1235 * b.e03 - a.e1245 * b.e04, a.e34 * b.e01 + a.e1234 * b.e02 + a.e13 * b.e04 + a.e1345 * b.e05 - a.e14 * b.e03, a.e35 * b.e01 + a.e1235 * b.e02 + a.e13 * b.e05 - a.e15 * b.e03 - a.e1345 * b.e04, a.e45 * b.e01 + a.e1245 * b.e02 + a.e1345 * b.e03 + a.e14 * b.e05 - a.e15 * b.e04, a.e34 * b.e02 + a.e23 * b.e04 + a.e2345 * b.e05 - a.e1234 * b.e01 - a.e24 * b.e03, a.e35 * b.e02 + a.e23 * b.e05 - a.e1235 * b.e01 - a.e25 * b.e03 - a.e2345 * b.e04, a.e45 * b.e02 + a.e2345 * b.e03 + a.e24 * b.e05 - a.e1245 * b.e01 - a.e25 * b.e04, a.e45 * b.e03 + a.e34 * b.e05 - a.e1345 * b.e01 - a.e2345 * b.e02 - a.e35 * b.e04, a.e34 * b.e12 + a.e23 * b.e14 + a.e2345 * b.e15 + a.e14 * b.e23 + a.e12 * b.e34 + a.e1245 * b.e35 - a.e24 * b.e13 - a.e13 * b.e24 - a.e1345 * b.e25 - a.e1235 * b.e45, a.e35 * b.e12 + a.e23 * b.e15 + a.e15 * b.e23 + a.e1345 * b.e24 + a.e12 * b.e35 + a.e1234 * b.e45 - a.e25 * b.e13 - a.e2345 * b.e14 - a.e13 * b.e25 - a.e1245 * b.e34, a.e45 * b.e12 + a.e2345 * b.e13 + a.e24 * b.e15 + a.e15 * b.e24 + a.e1235 * b.e34 + a.e12 * b.e45 - a.e25 * b.e14 - a.e1345 * b.e23 - a.e14 * b.e25 - a.e1234 * b.e35, a.e45 * b.e13 + a.e34 * b.e15 + a.e1245 * b.e23 + a.e1234 * b.e25 + a.e15 * b.e34 + a.e13 * b.e45 - a.e2345 * b.e12 - a.e35 * b.e14 - a.e1235 * b.e24 - a.e14 * b.e35, a.e1345 * b.e12 + a.e1235 * b.e14 + a.e45 * b.e23 + a.e34 * b.e25 + a.e25 * b.e34 + a.e23 * b.e45 - a.e1245 * b.e13 - a.e1234 * b.e15 - a.e35 * b.e24 - a.e24 * b.e35, a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 - a.e1345 * b.e02 - a.e1235 * b.e04);
 }
 
-// gp_rotor_plane = gp(a, b)
+// gp_rotor_plane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 320 mul, 288 add, 2 neg
@@ -1553,7 +1553,7 @@ pga5d_flector pga5d_gp_rotor_plane(pga5d_rotor a, pga5d_plane b)
     return pga5d_flector(-(a.e12 * b.e012 + a.e13 * b.e013 + a.e14 * b.e014 + a.e15 * b.e015 + a.e23 * b.e023 + a.e24 * b.e024 + a.e25 * b.e025 + a.e34 * b.e034 + a.e35 * b.e035 + a.e45 * b.e045), -(a.e23 * b.e123 + a.e24 * b.e124 + a.e25 * b.e125 + a.e34 * b.e134 + a.e35 * b.e135 + a.e45 * b.e145 + a.e1234 * b.e234 + a.e1235 * b.e235 + a.e1245 * b.e245 + a.e1345 * b.e345), a.e13 * b.e123 + a.e14 * b.e124 + a.e15 * b.e125 + a.e1234 * b.e134 + a.e1235 * b.e135 + a.e1245 * b.e145 - a.e34 * b.e234 - a.e35 * b.e235 - a.e45 * b.e245 - a.e2345 * b.e345, a.e14 * b.e134 + a.e15 * b.e135 + a.e1345 * b.e145 + a.e24 * b.e234 + a.e25 * b.e235 + a.e2345 * b.e245 - a.e12 * b.e123 - a.e1234 * b.e124 - a.e1235 * b.e125 - a.e45 * b.e345, a.e1234 * b.e123 + a.e15 * b.e145 + a.e25 * b.e245 + a.e35 * b.e345 - a.e12 * b.e124 - a.e1245 * b.e125 - a.e13 * b.e134 - a.e1345 * b.e135 - a.e23 * b.e234 - a.e2345 * b.e235, a.e1235 * b.e123 + a.e1245 * b.e124 + a.e1345 * b.e134 + a.e2345 * b.e234 - a.e12 * b.e125 - a.e13 * b.e135 - a.e14 * b.e145 - a.e23 * b.e235 - a.e24 * b.e245 - a.e34 * b.e345, a.s * b.e012 + a.e23 * b.e013 + a.e24 * b.e014 + a.e25 * b.e015 - a.e13 * b.e023 - a.e14 * b.e024 - a.e15 * b.e025 - a.e1234 * b.e034 - a.e1235 * b.e035 - a.e1245 * b.e045, a.s * b.e013 + a.e34 * b.e014 + a.e35 * b.e015 + a.e12 * b.e023 + a.e1234 * b.e024 + a.e1235 * b.e025 - a.e23 * b.e012 - a.e14 * b.e034 - a.e15 * b.e035 - a.e1345 * b.e045, a.s * b.e014 + a.e45 * b.e015 + a.e12 * b.e024 + a.e1245 * b.e025 + a.e13 * b.e034 + a.e1345 * b.e035 - a.e24 * b.e012 - a.e34 * b.e013 - a.e1234 * b.e023 - a.e15 * b.e045, a.s * b.e015 + a.e12 * b.e025 + a.e13 * b.e035 + a.e14 * b.e045 - a.e25 * b.e012 - a.e35 * b.e013 - a.e45 * b.e014 - a.e1235 * b.e023 - a.e1245 * b.e024 - a.e1345 * b.e034, a.e13 * b.e012 + a.s * b.e023 + a.e34 * b.e024 + a.e35 * b.e025 - a.e12 * b.e013 - a.e1234 * b.e014 - a.e1235 * b.e015 - a.e24 * b.e034 - a.e25 * b.e035 - a.e2345 * b.e045, a.e14 * b.e012 + a.e1234 * b.e013 + a.s * b.e024 + a.e45 * b.e025 + a.e23 * b.e034 + a.e2345 * b.e035 - a.e12 * b.e014 - a.e1245 * b.e015 - a.e34 * b.e023 - a.e25 * b.e045, a.e15 * b.e012 + a.e1235 * b.e013 + a.e1245 * b.e014 + a.s * b.e025 + a.e23 * b.e035 + a.e24 * b.e045 - a.e12 * b.e015 - a.e35 * b.e023 - a.e45 * b.e024 - a.e2345 * b.e034, a.e14 * b.e013 + a.e24 * b.e023 + a.s * b.e034 + a.e45 * b.e035 - a.e1234 * b.e012 - a.e13 * b.e014 - a.e1345 * b.e015 - a.e23 * b.e024 - a.e2345 * b.e025 - a.e35 * b.e045, a.e15 * b.e013 + a.e1345 * b.e014 + a.e25 * b.e023 + a.e2345 * b.e024 + a.s * b.e035 + a.e34 * b.e045 - a.e1235 * b.e012 - a.e13 * b.e015 - a.e23 * b.e025 - a.e45 * b.e034, a.e15 * b.e014 + a.e25 * b.e024 + a.e35 * b.e034 + a.s * b.e045 - a.e1245 * b.e012 - a.e1345 * b.e013 - a.e14 * b.e015 - a.e2345 * b.e023 - a.e24 * b.e025 - a.e34 * b.e035, a.s * b.e123 + a.e34 * b.e124 + a.e35 * b.e125 + a.e14 * b.e234 + a.e15 * b.e235 + a.e1345 * b.e245 - a.e24 * b.e134 - a.e25 * b.e135 - a.e2345 * b.e145 - a.e1245 * b.e345, a.s * b.e124 + a.e45 * b.e125 + a.e23 * b.e134 + a.e2345 * b.e135 + a.e15 * b.e245 + a.e1235 * b.e345 - a.e34 * b.e123 - a.e25 * b.e145 - a.e13 * b.e234 - a.e1345 * b.e235, a.s * b.e125 + a.e23 * b.e135 + a.e24 * b.e145 + a.e1345 * b.e234 - a.e35 * b.e123 - a.e45 * b.e124 - a.e2345 * b.e134 - a.e13 * b.e235 - a.e14 * b.e245 - a.e1234 * b.e345, a.e24 * b.e123 + a.s * b.e134 + a.e45 * b.e135 + a.e12 * b.e234 + a.e1245 * b.e235 + a.e15 * b.e345 - a.e23 * b.e124 - a.e2345 * b.e125 - a.e35 * b.e145 - a.e1235 * b.e245, a.e25 * b.e123 + a.e2345 * b.e124 + a.s * b.e135 + a.e34 * b.e145 + a.e12 * b.e235 + a.e1234 * b.e245 - a.e23 * b.e125 - a.e45 * b.e134 - a.e1245 * b.e234 - a.e14 * b.e345, a.e25 * b.e124 + a.e35 * b.e134 + a.s * b.e145 + a.e1235 * b.e234 + a.e12 * b.e245 + a.e13 * b.e345 - a.e2345 * b.e123 - a.e24 * b.e125 - a.e34 * b.e135 - a.e1234 * b.e235, a.e13 * b.e124 + a.e1345 * b.e125 + a.e1235 * b.e145 + a.s * b.e234 + a.e45 * b.e235 + a.e25 * b.e345 - a.e14 * b.e123 - a.e12 * b.e134 - a.e1245 * b.e135 - a.e35 * b.e245, a.e13 * b.e125 + a.e1245 * b.e134 + a.s * b.e235 + a.e34 * b.e245 - a.e15 * b.e123 - a.e1345 * b.e124 - a.e12 * b.e135 - a.e1234 * b.e145 - a.e45 * b.e234 - a.e24 * b.e345, a.e1345 * b.e123 + a.e14 * b.e125 + a.e1234 * b.e135 + a.e35 * b.e234 + a.s * b.e245 + a.e23 * b.e345 - a.e15 * b.e124 - a.e1235 * b.e134 - a.e12 * b.e145 - a.e34 * b.e235, a.e1235 * b.e124 + a.e14 * b.e135 + a.e24 * b.e235 + a.s * b.e345 - a.e1245 * b.e123 - a.e1234 * b.e125 - a.e15 * b.e134 - a.e13 * b.e145 - a.e25 * b.e234 - a.e23 * b.e245, a.e34 * b.e012 + a.e23 * b.e014 + a.e2345 * b.e015 + a.e14 * b.e023 + a.e12 * b.e034 + a.e1245 * b.e035 - a.e24 * b.e013 - a.e13 * b.e024 - a.e1345 * b.e025 - a.e1235 * b.e045, a.e35 * b.e012 + a.e23 * b.e015 + a.e15 * b.e023 + a.e1345 * b.e024 + a.e12 * b.e035 + a.e1234 * b.e045 - a.e25 * b.e013 - a.e2345 * b.e014 - a.e13 * b.e025 - a.e1245 * b.e034, a.e45 * b.e012 + a.e2345 * b.e013 + a.e24 * b.e015 + a.e15 * b.e024 + a.e1235 * b.e034 + a.e12 * b.e045 - a.e25 * b.e014 - a.e1345 * b.e023 - a.e14 * b.e025 - a.e1234 * b.e035, a.e45 * b.e013 + a.e34 * b.e015 + a.e1245 * b.e023 + a.e1234 * b.e025 + a.e15 * b.e034 + a.e13 * b.e045 - a.e2345 * b.e012 - a.e35 * b.e014 - a.e1235 * b.e024 - a.e14 * b.e035, a.e1345 * b.e012 + a.e1235 * b.e014 + a.e45 * b.e023 + a.e34 * b.e025 + a.e25 * b.e034 + a.e23 * b.e045 - a.e1245 * b.e013 - a.e1234 * b.e015 - a.e35 * b.e024 - a.e24 * b.e035, a.e45 * b.e123 + a.e34 * b.e125 + a.e25 * b.e134 + a.e23 * b.e145 + a.e14 * b.e235 + a.e12 * b.e345 - a.e35 * b.e124 - a.e24 * b.e135 - a.e15 * b.e234 - a.e13 * b.e245);
 }
 
-// gp_rotor_line = gp(a, b)
+// gp_rotor_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 240 mul, 208 add, 1 neg
@@ -1562,7 +1562,7 @@ pga5d_motor pga5d_gp_rotor_line(pga5d_rotor a, pga5d_line b)
     return pga5d_motor(a.e1234 * b.e1234 + a.e1235 * b.e1235 + a.e1245 * b.e1245 + a.e1345 * b.e1345 + a.e2345 * b.e2345, -(a.e23 * b.e0123 + a.e24 * b.e0124 + a.e25 * b.e0125 + a.e34 * b.e0134 + a.e35 * b.e0135 + a.e45 * b.e0145 + a.e1234 * b.e0234 + a.e1235 * b.e0235 + a.e1245 * b.e0245 + a.e1345 * b.e0345), a.e13 * b.e0123 + a.e14 * b.e0124 + a.e15 * b.e0125 + a.e1234 * b.e0134 + a.e1235 * b.e0135 + a.e1245 * b.e0145 - a.e34 * b.e0234 - a.e35 * b.e0235 - a.e45 * b.e0245 - a.e2345 * b.e0345, a.e14 * b.e0134 + a.e15 * b.e0135 + a.e1345 * b.e0145 + a.e24 * b.e0234 + a.e25 * b.e0235 + a.e2345 * b.e0245 - a.e12 * b.e0123 - a.e1234 * b.e0124 - a.e1235 * b.e0125 - a.e45 * b.e0345, a.e1234 * b.e0123 + a.e15 * b.e0145 + a.e25 * b.e0245 + a.e35 * b.e0345 - a.e12 * b.e0124 - a.e1245 * b.e0125 - a.e13 * b.e0134 - a.e1345 * b.e0135 - a.e23 * b.e0234 - a.e2345 * b.e0235, a.e1235 * b.e0123 + a.e1245 * b.e0124 + a.e1345 * b.e0134 + a.e2345 * b.e0234 - a.e12 * b.e0125 - a.e13 * b.e0135 - a.e14 * b.e0145 - a.e23 * b.e0235 - a.e24 * b.e0245 - a.e34 * b.e0345, a.e1345 * b.e2345 - a.e34 * b.e1234 - a.e35 * b.e1235 - a.e45 * b.e1245 - a.e2345 * b.e1345, a.e24 * b.e1234 + a.e25 * b.e1235 + a.e2345 * b.e1245 - a.e45 * b.e1345 - a.e1245 * b.e2345, a.e25 * b.e1245 + a.e35 * b.e1345 + a.e1235 * b.e2345 - a.e23 * b.e1234 - a.e2345 * b.e1235, a.e2345 * b.e1234 - a.e23 * b.e1235 - a.e24 * b.e1245 - a.e34 * b.e1345 - a.e1234 * b.e2345, a.e1245 * b.e1345 - a.e14 * b.e1234 - a.e15 * b.e1235 - a.e1345 * b.e1245 - a.e45 * b.e2345, a.e13 * b.e1234 + a.e1345 * b.e1235 + a.e35 * b.e2345 - a.e15 * b.e1245 - a.e1235 * b.e1345, a.e13 * b.e1235 + a.e14 * b.e1245 + a.e1234 * b.e1345 - a.e1345 * b.e1234 - a.e34 * b.e2345, a.e1235 * b.e1245 - a.e12 * b.e1234 - a.e1245 * b.e1235 - a.e15 * b.e1345 - a.e25 * b.e2345, a.e1245 * b.e1234 + a.e14 * b.e1345 + a.e24 * b.e2345 - a.e12 * b.e1235 - a.e1234 * b.e1245, a.e1234 * b.e1235 - a.e1235 * b.e1234 - a.e12 * b.e1245 - a.e13 * b.e1345 - a.e23 * b.e2345, a.s * b.e0123 + a.e34 * b.e0124 + a.e35 * b.e0125 + a.e14 * b.e0234 + a.e15 * b.e0235 + a.e1345 * b.e0245 - a.e24 * b.e0134 - a.e25 * b.e0135 - a.e2345 * b.e0145 - a.e1245 * b.e0345, a.s * b.e0124 + a.e45 * b.e0125 + a.e23 * b.e0134 + a.e2345 * b.e0135 + a.e15 * b.e0245 + a.e1235 * b.e0345 - a.e34 * b.e0123 - a.e25 * b.e0145 - a.e13 * b.e0234 - a.e1345 * b.e0235, a.s * b.e0125 + a.e23 * b.e0135 + a.e24 * b.e0145 + a.e1345 * b.e0234 - a.e35 * b.e0123 - a.e45 * b.e0124 - a.e2345 * b.e0134 - a.e13 * b.e0235 - a.e14 * b.e0245 - a.e1234 * b.e0345, a.e24 * b.e0123 + a.s * b.e0134 + a.e45 * b.e0135 + a.e12 * b.e0234 + a.e1245 * b.e0235 + a.e15 * b.e0345 - a.e23 * b.e0124 - a.e2345 * b.e0125 - a.e35 * b.e0145 - a.e1235 * b.e0245, a.e25 * b.e0123 + a.e2345 * b.e0124 + a.s * b.e0135 + a.e34 * b.e0145 + a.e12 * b.e0235 + a.e1234 * b.e0245 - a.e23 * b.e0125 - a.e45 * b.e0134 - a.e1245 * b.e0234 - a.e14 * b.e0345, a.e25 * b.e0124 + a.e35 * b.e0134 + a.s * b.e0145 + a.e1235 * b.e0234 + a.e12 * b.e0245 + a.e13 * b.e0345 - a.e2345 * b.e0123 - a.e24 * b.e0125 - a.e34 * b.e0135 - a.e1234 * b.e0235, a.e13 * b.e0124 + a.e1345 * b.e0125 + a.e1235 * b.e0145 + a.s * b.e0234 + a.e45 * b.e0235 + a.e25 * b.e0345 - a.e14 * b.e0123 - a.e12 * b.e0134 - a.e1245 * b.e0135 - a.e35 * b.e0245, a.e13 * b.e0125 + a.e1245 * b.e0134 + a.s * b.e0235 + a.e34 * b.e0245 - a.e15 * b.e0123 - a.e1345 * b.e0124 - a.e12 * b.e0135 - a.e1234 * b.e0145 - a.e45 * b.e0234 - a.e24 * b.e0345, a.e1345 * b.e0123 + a.e14 * b.e0125 + a.e1234 * b.e0135 + a.e35 * b.e0234 + a.s * b.e0245 + a.e23 * b.e0345 - a.e15 * b.e0124 - a.e1235 * b.e0134 - a.e12 * b.e0145 - a.e34 * b.e0235, a.e1235 * b.e0124 + a.e14 * b.e0135 + a.e24 * b.e0235 + a.s * b.e0345 - a.e1245 * b.e0123 - a.e1234 * b.e0125 - a.e15 * b.e0134 - a.e13 * b.e0145 - a.e25 * b.e0234 - a.e23 * b.e0245, a.s * b.e1234 + a.e45 * b.e1235 + a.e25 * b.e1345 - a.e35 * b.e1245 - a.e15 * b.e2345, a.s * b.e1235 + a.e34 * b.e1245 + a.e14 * b.e2345 - a.e45 * b.e1234 - a.e24 * b.e1345, a.e35 * b.e1234 + a.s * b.e1245 + a.e23 * b.e1345 - a.e34 * b.e1235 - a.e13 * b.e2345, a.e24 * b.e1235 + a.s * b.e1345 + a.e12 * b.e2345 - a.e25 * b.e1234 - a.e23 * b.e1245, a.e15 * b.e1234 + a.e13 * b.e1245 + a.s * b.e2345 - a.e14 * b.e1235 - a.e12 * b.e1345, a.e45 * b.e0123 + a.e34 * b.e0125 + a.e25 * b.e0134 + a.e23 * b.e0145 + a.e14 * b.e0235 + a.e12 * b.e0345 - a.e35 * b.e0124 - a.e24 * b.e0135 - a.e15 * b.e0234 - a.e13 * b.e0245);
 }
 
-// gp_rotor_point = gp(a, b)
+// gp_rotor_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 96 mul, 64 add, 8 neg
@@ -1571,7 +1571,7 @@ pga5d_flector pga5d_gp_rotor_point(pga5d_rotor a, pga5d_point b)
     return pga5d_flector(a.e1234 * b.e01234 + a.e1235 * b.e01235 + a.e1245 * b.e01245 + a.e1345 * b.e01345 + a.e2345 * b.e02345, a.e2345 * b.e12345, -(a.e1345 * b.e12345), a.e1245 * b.e12345, -(a.e1235 * b.e12345), a.e1234 * b.e12345, a.e1345 * b.e02345 - a.e34 * b.e01234 - a.e35 * b.e01235 - a.e45 * b.e01245 - a.e2345 * b.e01345, a.e24 * b.e01234 + a.e25 * b.e01235 + a.e2345 * b.e01245 - a.e45 * b.e01345 - a.e1245 * b.e02345, a.e25 * b.e01245 + a.e35 * b.e01345 + a.e1235 * b.e02345 - a.e23 * b.e01234 - a.e2345 * b.e01235, a.e2345 * b.e01234 - a.e23 * b.e01235 - a.e24 * b.e01245 - a.e34 * b.e01345 - a.e1234 * b.e02345, a.e1245 * b.e01345 - a.e14 * b.e01234 - a.e15 * b.e01235 - a.e1345 * b.e01245 - a.e45 * b.e02345, a.e13 * b.e01234 + a.e1345 * b.e01235 + a.e35 * b.e02345 - a.e15 * b.e01245 - a.e1235 * b.e01345, a.e13 * b.e01235 + a.e14 * b.e01245 + a.e1234 * b.e01345 - a.e1345 * b.e01234 - a.e34 * b.e02345, a.e1235 * b.e01245 - a.e12 * b.e01234 - a.e1245 * b.e01235 - a.e15 * b.e01345 - a.e25 * b.e02345, a.e1245 * b.e01234 + a.e14 * b.e01345 + a.e24 * b.e02345 - a.e12 * b.e01235 - a.e1234 * b.e01245, a.e1234 * b.e01235 - a.e1235 * b.e01234 - a.e12 * b.e01245 - a.e13 * b.e01345 - a.e23 * b.e02345, -(a.e45 * b.e12345), a.e35 * b.e12345, -(a.e34 * b.e12345), -(a.e25 * b.e12345), a.e24 * b.e12345, -(a.e23 * b.e12345), a.e15 * b.e12345, -(a.e14 * b.e12345), a.e13 * b.e12345, -(a.e12 * b.e12345), a.s * b.e01234 + a.e45 * b.e01235 + a.e25 * b.e01345 - a.e35 * b.e01245 - a.e15 * b.e02345, a.s * b.e01235 + a.e34 * b.e01245 + a.e14 * b.e02345 - a.e45 * b.e01234 - a.e24 * b.e01345, a.e35 * b.e01234 + a.s * b.e01245 + a.e23 * b.e01345 - a.e34 * b.e01235 - a.e13 * b.e02345, a.e24 * b.e01235 + a.s * b.e01345 + a.e12 * b.e02345 - a.e25 * b.e01234 - a.e23 * b.e01245, a.e15 * b.e01234 + a.e13 * b.e01245 + a.s * b.e02345 - a.e14 * b.e01235 - a.e12 * b.e01345, a.s * b.e12345);
 }
 
-// gp_rotor_direction = gp(a, b)
+// gp_rotor_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 80 mul, 64 add
@@ -1580,7 +1580,7 @@ pga5d_flector pga5d_gp_rotor_direction(pga5d_rotor a, pga5d_direction b)
     return pga5d_flector(a.e1234 * b.e01234 + a.e1235 * b.e01235 + a.e1245 * b.e01245 + a.e1345 * b.e01345 + a.e2345 * b.e02345, 0.0, 0.0, 0.0, 0.0, 0.0, a.e1345 * b.e02345 - a.e34 * b.e01234 - a.e35 * b.e01235 - a.e45 * b.e01245 - a.e2345 * b.e01345, a.e24 * b.e01234 + a.e25 * b.e01235 + a.e2345 * b.e01245 - a.e45 * b.e01345 - a.e1245 * b.e02345, a.e25 * b.e01245 + a.e35 * b.e01345 + a.e1235 * b.e02345 - a.e23 * b.e01234 - a.e2345 * b.e01235, a.e2345 * b.e01234 - a.e23 * b.e01235 - a.e24 * b.e01245 - a.e34 * b.e01345 - a.e1234 * b.e02345, a.e1245 * b.e01345 - a.e14 * b.e01234 - a.e15 * b.e01235 - a.e1345 * b.e01245 - a.e45 * b.e02345, a.e13 * b.e01234 + a.e1345 * b.e01235 + a.e35 * b.e02345 - a.e15 * b.e01245 - a.e1235 * b.e01345, a.e13 * b.e01235 + a.e14 * b.e01245 + a.e1234 * b.e01345 - a.e1345 * b.e01234 - a.e34 * b.e02345, a.e1235 * b.e01245 - a.e12 * b.e01234 - a.e1245 * b.e01235 - a.e15 * b.e01345 - a.e25 * b.e02345, a.e1245 * b.e01234 + a.e14 * b.e01345 + a.e24 * b.e02345 - a.e12 * b.e01235 - a.e1234 * b.e01245, a.e1234 * b.e01235 - a.e1235 * b.e01234 - a.e12 * b.e01245 - a.e13 * b.e01345 - a.e23 * b.e02345, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.s * b.e01234 + a.e45 * b.e01235 + a.e25 * b.e01345 - a.e35 * b.e01245 - a.e15 * b.e02345, a.s * b.e01235 + a.e34 * b.e01245 + a.e14 * b.e02345 - a.e45 * b.e01234 - a.e24 * b.e01345, a.e35 * b.e01234 + a.s * b.e01245 + a.e23 * b.e01345 - a.e34 * b.e01235 - a.e13 * b.e02345, a.e24 * b.e01235 + a.s * b.e01345 + a.e12 * b.e02345 - a.e25 * b.e01234 - a.e23 * b.e01245, a.e15 * b.e01234 + a.e13 * b.e01245 + a.s * b.e02345 - a.e14 * b.e01235 - a.e12 * b.e01345, 0.0);
 }
 
-// gp_rotor_rotor = gp(a, b)
+// gp_rotor_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 256 mul, 240 add
@@ -1589,7 +1589,7 @@ pga5d_rotor pga5d_gp_rotor_rotor(pga5d_rotor a, pga5d_rotor b)
     return pga5d_rotor(a.s * b.s + a.e1234 * b.e1234 + a.e1235 * b.e1235 + a.e1245 * b.e1245 + a.e1345 * b.e1345 + a.e2345 * b.e2345 - a.e12 * b.e12 - a.e13 * b.e13 - a.e14 * b.e14 - a.e15 * b.e15 - a.e23 * b.e23 - a.e24 * b.e24 - a.e25 * b.e25 - a.e34 * b.e34 - a.e35 * b.e35 - a.e45 * b.e45, a.e12 * b.s + a.s * b.e12 + a.e23 * b.e13 + a.e24 * b.e14 + a.e25 * b.e15 + a.e1345 * b.e2345 - a.e13 * b.e23 - a.e14 * b.e24 - a.e15 * b.e25 - a.e1234 * b.e34 - a.e1235 * b.e35 - a.e1245 * b.e45 - a.e34 * b.e1234 - a.e35 * b.e1235 - a.e45 * b.e1245 - a.e2345 * b.e1345, a.e13 * b.s + a.s * b.e13 + a.e34 * b.e14 + a.e35 * b.e15 + a.e12 * b.e23 + a.e1234 * b.e24 + a.e1235 * b.e25 + a.e24 * b.e1234 + a.e25 * b.e1235 + a.e2345 * b.e1245 - a.e23 * b.e12 - a.e14 * b.e34 - a.e15 * b.e35 - a.e1345 * b.e45 - a.e45 * b.e1345 - a.e1245 * b.e2345, a.e14 * b.s + a.s * b.e14 + a.e45 * b.e15 + a.e12 * b.e24 + a.e1245 * b.e25 + a.e13 * b.e34 + a.e1345 * b.e35 + a.e25 * b.e1245 + a.e35 * b.e1345 + a.e1235 * b.e2345 - a.e24 * b.e12 - a.e34 * b.e13 - a.e1234 * b.e23 - a.e15 * b.e45 - a.e23 * b.e1234 - a.e2345 * b.e1235, a.e15 * b.s + a.s * b.e15 + a.e12 * b.e25 + a.e13 * b.e35 + a.e14 * b.e45 + a.e2345 * b.e1234 - a.e25 * b.e12 - a.e35 * b.e13 - a.e45 * b.e14 - a.e1235 * b.e23 - a.e1245 * b.e24 - a.e1345 * b.e34 - a.e23 * b.e1235 - a.e24 * b.e1245 - a.e34 * b.e1345 - a.e1234 * b.e2345, a.e23 * b.s + a.e13 * b.e12 + a.s * b.e23 + a.e34 * b.e24 + a.e35 * b.e25 + a.e1245 * b.e1345 - a.e12 * b.e13 - a.e1234 * b.e14 - a.e1235 * b.e15 - a.e24 * b.e34 - a.e25 * b.e35 - a.e2345 * b.e45 - a.e14 * b.e1234 - a.e15 * b.e1235 - a.e1345 * b.e1245 - a.e45 * b.e2345, a.e24 * b.s + a.e14 * b.e12 + a.e1234 * b.e13 + a.s * b.e24 + a.e45 * b.e25 + a.e23 * b.e34 + a.e2345 * b.e35 + a.e13 * b.e1234 + a.e1345 * b.e1235 + a.e35 * b.e2345 - a.e12 * b.e14 - a.e1245 * b.e15 - a.e34 * b.e23 - a.e25 * b.e45 - a.e15 * b.e1245 - a.e1235 * b.e1345, a.e25 * b.s + a.e15 * b.e12 + a.e1235 * b.e13 + a.e1245 * b.e14 + a.s * b.e25 + a.e23 * b.e35 + a.e24 * b.e45 + a.e13 * b.e1235 + a.e14 * b.e1245 + a.e1234 * b.e1345 - a.e12 * b.e15 - a.e35 * b.e23 - a.e45 * b.e24 - a.e2345 * b.e34 - a.e1345 * b.e1234 - a.e34 * b.e2345, a.e34 * b.s + a.e14 * b.e13 + a.e24 * b.e23 + a.s * b.e34 + a.e45 * b.e35 + a.e1235 * b.e1245 - a.e1234 * b.e12 - a.e13 * b.e14 - a.e1345 * b.e15 - a.e23 * b.e24 - a.e2345 * b.e25 - a.e35 * b.e45 - a.e12 * b.e1234 - a.e1245 * b.e1235 - a.e15 * b.e1345 - a.e25 * b.e2345, a.e35 * b.s + a.e15 * b.e13 + a.e1345 * b.e14 + a.e25 * b.e23 + a.e2345 * b.e24 + a.s * b.e35 + a.e34 * b.e45 + a.e1245 * b.e1234 + a.e14 * b.e1345 + a.e24 * b.e2345 - a.e1235 * b.e12 - a.e13 * b.e15 - a.e23 * b.e25 - a.e45 * b.e34 - a.e12 * b.e1235 - a.e1234 * b.e1245, a.e45 * b.s + a.e15 * b.e14 + a.e25 * b.e24 + a.e35 * b.e34 + a.s * b.e45 + a.e1234 * b.e1235 - a.e1245 * b.e12 - a.e1345 * b.e13 - a.e14 * b.e15 - a.e2345 * b.e23 - a.e24 * b.e25 - a.e34 * b.e35 - a.e1235 * b.e1234 - a.e12 * b.e1245 - a.e13 * b.e1345 - a.e23 * b.e2345, a.e1234 * b.s + a.e34 * b.e12 + a.e23 * b.e14 + a.e2345 * b.e15 + a.e14 * b.e23 + a.e12 * b.e34 + a.e1245 * b.e35 + a.s * b.e1234 + a.e45 * b.e1235 + a.e25 * b.e1345 - a.e24 * b.e13 - a.e13 * b.e24 - a.e1345 * b.e25 - a.e1235 * b.e45 - a.e35 * b.e1245 - a.e15 * b.e2345, a.e1235 * b.s + a.e35 * b.e12 + a.e23 * b.e15 + a.e15 * b.e23 + a.e1345 * b.e24 + a.e12 * b.e35 + a.e1234 * b.e45 + a.s * b.e1235 + a.e34 * b.e1245 + a.e14 * b.e2345 - a.e25 * b.e13 - a.e2345 * b.e14 - a.e13 * b.e25 - a.e1245 * b.e34 - a.e45 * b.e1234 - a.e24 * b.e1345, a.e1245 * b.s + a.e45 * b.e12 + a.e2345 * b.e13 + a.e24 * b.e15 + a.e15 * b.e24 + a.e1235 * b.e34 + a.e12 * b.e45 + a.e35 * b.e1234 + a.s * b.e1245 + a.e23 * b.e1345 - a.e25 * b.e14 - a.e1345 * b.e23 - a.e14 * b.e25 - a.e1234 * b.e35 - a.e34 * b.e1235 - a.e13 * b.e2345, a.e1345 * b.s + a.e45 * b.e13 + a.e34 * b.e15 + a.e1245 * b.e23 + a.e1234 * b.e25 + a.e15 * b.e34 + a.e13 * b.e45 + a.e24 * b.e1235 + a.s * b.e1345 + a.e12 * b.e2345 - a.e2345 * b.e12 - a.e35 * b.e14 - a.e1235 * b.e24 - a.e14 * b.e35 - a.e25 * b.e1234 - a.e23 * b.e1245, a.e2345 * b.s + a.e1345 * b.e12 + a.e1235 * b.e14 + a.e45 * b.e23 + a.e34 * b.e25 + a.e25 * b.e34 + a.e23 * b.e45 + a.e15 * b.e1234 + a.e13 * b.e1245 + a.s * b.e2345 - a.e1245 * b.e13 - a.e1234 * b.e15 - a.e35 * b.e24 - a.e24 * b.e35 - a.e14 * b.e1235 - a.e12 * b.e1345);
 }
 
-// gp_rotor_translator = gp(a, b)
+// gp_rotor_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 96 mul, 64 add
@@ -1598,7 +1598,7 @@ pga5d_motor pga5d_gp_rotor_translator(pga5d_rotor a, pga5d_translator b)
     return pga5d_motor(a.s * b.s, a.s * b.e01 + a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04 + a.e15 * b.e05, a.s * b.e02 + a.e23 * b.e03 + a.e24 * b.e04 + a.e25 * b.e05 - a.e12 * b.e01, a.s * b.e03 + a.e34 * b.e04 + a.e35 * b.e05 - a.e13 * b.e01 - a.e23 * b.e02, a.s * b.e04 + a.e45 * b.e05 - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03, a.s * b.e05 - a.e15 * b.e01 - a.e25 * b.e02 - a.e35 * b.e03 - a.e45 * b.e04, a.e12 * b.s, a.e13 * b.s, a.e14 * b.s, a.e15 * b.s, a.e23 * b.s, a.e24 * b.s, a.e25 * b.s, a.e34 * b.s, a.e35 * b.s, a.e45 * b.s, a.e23 * b.e01 + a.e12 * b.e03 + a.e1234 * b.e04 + a.e1235 * b.e05 - a.e13 * b.e02, a.e24 * b.e01 + a.e12 * b.e04 + a.e1245 * b.e05 - a.e14 * b.e02 - a.e1234 * b.e03, a.e25 * b.e01 + a.e12 * b.e05 - a.e15 * b.e02 - a.e1235 * b.e03 - a.e1245 * b.e04, a.e34 * b.e01 + a.e1234 * b.e02 + a.e13 * b.e04 + a.e1345 * b.e05 - a.e14 * b.e03, a.e35 * b.e01 + a.e1235 * b.e02 + a.e13 * b.e05 - a.e15 * b.e03 - a.e1345 * b.e04, a.e45 * b.e01 + a.e1245 * b.e02 + a.e1345 * b.e03 + a.e14 * b.e05 - a.e15 * b.e04, a.e34 * b.e02 + a.e23 * b.e04 + a.e2345 * b.e05 - a.e1234 * b.e01 - a.e24 * b.e03, a.e35 * b.e02 + a.e23 * b.e05 - a.e1235 * b.e01 - a.e25 * b.e03 - a.e2345 * b.e04, a.e45 * b.e02 + a.e2345 * b.e03 + a.e24 * b.e05 - a.e1245 * b.e01 - a.e25 * b.e04, a.e45 * b.e03 + a.e34 * b.e05 - a.e1345 * b.e01 - a.e2345 * b.e02 - a.e35 * b.e04, a.e1234 * b.s, a.e1235 * b.s, a.e1245 * b.s, a.e1345 * b.s, a.e2345 * b.s, a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 - a.e1345 * b.e02 - a.e1235 * b.e04);
 }
 
-// gp_rotor_motor = gp(a, b)
+// gp_rotor_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 512 mul, 480 add
@@ -1607,7 +1607,7 @@ pga5d_motor pga5d_gp_rotor_motor(pga5d_rotor a, pga5d_motor b)
     return pga5d_motor(a.s * b.s + a.e1234 * b.e1234 + a.e1235 * b.e1235 + a.e1245 * b.e1245 + a.e1345 * b.e1345 + a.e2345 * b.e2345 - a.e12 * b.e12 - a.e13 * b.e13 - a.e14 * b.e14 - a.e15 * b.e15 - a.e23 * b.e23 - a.e24 * b.e24 - a.e25 * b.e25 - a.e34 * b.e34 - a.e35 * b.e35 - a.e45 * b.e45, a.s * b.e01 + a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04 + a.e15 * b.e05 + a.e2345 * b.e012345 - a.e23 * b.e0123 - a.e24 * b.e0124 - a.e25 * b.e0125 - a.e34 * b.e0134 - a.e35 * b.e0135 - a.e45 * b.e0145 - a.e1234 * b.e0234 - a.e1235 * b.e0235 - a.e1245 * b.e0245 - a.e1345 * b.e0345, a.s * b.e02 + a.e23 * b.e03 + a.e24 * b.e04 + a.e25 * b.e05 + a.e13 * b.e0123 + a.e14 * b.e0124 + a.e15 * b.e0125 + a.e1234 * b.e0134 + a.e1235 * b.e0135 + a.e1245 * b.e0145 - a.e12 * b.e01 - a.e34 * b.e0234 - a.e35 * b.e0235 - a.e45 * b.e0245 - a.e2345 * b.e0345 - a.e1345 * b.e012345, a.s * b.e03 + a.e34 * b.e04 + a.e35 * b.e05 + a.e14 * b.e0134 + a.e15 * b.e0135 + a.e1345 * b.e0145 + a.e24 * b.e0234 + a.e25 * b.e0235 + a.e2345 * b.e0245 + a.e1245 * b.e012345 - a.e13 * b.e01 - a.e23 * b.e02 - a.e12 * b.e0123 - a.e1234 * b.e0124 - a.e1235 * b.e0125 - a.e45 * b.e0345, a.s * b.e04 + a.e45 * b.e05 + a.e1234 * b.e0123 + a.e15 * b.e0145 + a.e25 * b.e0245 + a.e35 * b.e0345 - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03 - a.e12 * b.e0124 - a.e1245 * b.e0125 - a.e13 * b.e0134 - a.e1345 * b.e0135 - a.e23 * b.e0234 - a.e2345 * b.e0235 - a.e1235 * b.e012345, a.s * b.e05 + a.e1235 * b.e0123 + a.e1245 * b.e0124 + a.e1345 * b.e0134 + a.e2345 * b.e0234 + a.e1234 * b.e012345 - a.e15 * b.e01 - a.e25 * b.e02 - a.e35 * b.e03 - a.e45 * b.e04 - a.e12 * b.e0125 - a.e13 * b.e0135 - a.e14 * b.e0145 - a.e23 * b.e0235 - a.e24 * b.e0245 - a.e34 * b.e0345, a.e12 * b.s + a.s * b.e12 + a.e23 * b.e13 + a.e24 * b.e14 + a.e25 * b.e15 + a.e1345 * b.e2345 - a.e13 * b.e23 - a.e14 * b.e24 - a.e15 * b.e25 - a.e1234 * b.e34 - a.e1235 * b.e35 - a.e1245 * b.e45 - a.e34 * b.e1234 - a.e35 * b.e1235 - a.e45 * b.e1245 - a.e2345 * b.e1345, a.e13 * b.s + a.s * b.e13 + a.e34 * b.e14 + a.e35 * b.e15 + a.e12 * b.e23 + a.e1234 * b.e24 + a.e1235 * b.e25 + a.e24 * b.e1234 + a.e25 * b.e1235 + a.e2345 * b.e1245 - a.e23 * b.e12 - a.e14 * b.e34 - a.e15 * b.e35 - a.e1345 * b.e45 - a.e45 * b.e1345 - a.e1245 * b.e2345, a.e14 * b.s + a.s * b.e14 + a.e45 * b.e15 + a.e12 * b.e24 + a.e1245 * b.e25 + a.e13 * b.e34 + a.e1345 * b.e35 + a.e25 * b.e1245 + a.e35 * b.e1345 + a.e1235 * b.e2345 - a.e24 * b.e12 - a.e34 * b.e13 - a.e1234 * b.e23 - a.e15 * b.e45 - a.e23 * b.e1234 - a.e2345 * b.e1235, a.e15 * b.s + a.s * b.e15 + a.e12 * b.e25 + a.e13 * b.e35 + a.e14 * b.e45 + a.e2345 * b.e1234 - a.e25 * b.e12 - a.e35 * b.e13 - a.e45 * b.e14 - a.e1235 * b.e23 - a.e1245 * b.e24 - a.e1345 * b.e34 - a.e23 * b.e1235 - a.e24 * b.e1245 - a.e34 * b.e1345 - a.e1234 * b.e2345, a.e23 * b.s + a.e13 * b.e12 + a.s * b.e23 + a.e34 * b.e24 + a.e35 * b.e25 + a.e1245 * b.e1345 - a.e12 * b.e13 - a.e1234 * b.e14 - a.e1235 * b.e15 - a.e24 * b.e34 - a.e25 * b.e35 - a.e2345 * b.e45 - a.e14 * b.e1234 - a.e15 * b.e1235 - a.e1345 * b.e1245 - a.e45 * b.e2345, a.e24 * b.s + a.e14 * b.e12 + a.e1234 * b.e13 + a.s * b.e24 + a.e45 * b.e25 + a.e23 * b.e34 + a.e2345 * b.e35 + a.e13 * b.e1234 + a.e1345 * b.e1235 + a.e35 * b.e2345 - a.e12 * b.e14 - a.e1245 * b.e15 - a.e34 * b.e23 - a.e25 * b.e45 - a.e15 * b.e1245 - a.e1235 * b.e1345, a.e25 * b.s + a.e15 * b.e12 + a.e1235 * b.e13 + a.e1245 * b.e14 + a.s * b.e25 + a.e23 * b.e35 + a.e24 * b.e45 + a.e13 * b.e1235 + a.e14 * b.e1245 + a.e1234 * b.e1345 - a.e12 * b.e15 - a.e35 * b.e23 - a.e45 * b.e24 - a.e2345 * b.e34 - a.e1345 * b.e1234 - a.e34 * b.e2345, a.e34 * b.s + a.e14 * b.e13 + a.e24 * b.e23 + a.s * b.e34 + a.e45 * b.e35 + a.e1235 * b.e1245 - a.e1234 * b.e12 - a.e13 * b.e14 - a.e1345 * b.e15 - a.e23 * b.e24 - a.e2345 * b.e25 - a.e35 * b.e45 - a.e12 * b.e1234 - a.e1245 * b.e1235 - a.e15 * b.e1345 - a.e25 * b.e2345, a.e35 * b.s + a.e15 * b.e13 + a.e1345 * b.e14 + a.e25 * b.e23 + a.e2345 * b.e24 + a.s * b.e35 + a.e34 * b.e45 + a.e1245 * b.e1234 + a.e14 * b.e1345 + a.e24 * b.e2345 - a.e1235 * b.e12 - a.e13 * b.e15 - a.e23 * b.e25 - a.e45 * b.e34 - a.e12 * b.e1235 - a.e1234 * b.e1245, a.e45 * b.s + a.e15 * b.e14 + a.e25 * b.e24 + a.e35 * b.e34 + a.s * b.e45 + a.e1234 * b.e1235 - a.e1245 * b.e12 - a.e1345 * b.e13 - a.e14 * b.e15 - a.e2345 * b.e23 - a.e24 * b.e25 - a.e34 * b.e35 - a.e1235 * b.e1234 - a.e12 * b.e1245 - a.e13 * b.e1345 - a.e23 * b.e2345, a.e23 * b.e01 + a.e12 * b.e03 + a.e1234 * b.e04 + a.e1235 * b.e05 + a.s * b.e0123 + a.e34 * b.e0124 + a.e35 * b.e0125 + a.e14 * b.e0234 + a.e15 * b.e0235 + a.e1345 * b.e0245 - a.e13 * b.e02 - a.e24 * b.e0134 - a.e25 * b.e0135 - a.e2345 * b.e0145 - a.e1245 * b.e0345 - a.e45 * b.e012345, a.e24 * b.e01 + a.e12 * b.e04 + a.e1245 * b.e05 + a.s * b.e0124 + a.e45 * b.e0125 + a.e23 * b.e0134 + a.e2345 * b.e0135 + a.e15 * b.e0245 + a.e1235 * b.e0345 + a.e35 * b.e012345 - a.e14 * b.e02 - a.e1234 * b.e03 - a.e34 * b.e0123 - a.e25 * b.e0145 - a.e13 * b.e0234 - a.e1345 * b.e0235, a.e25 * b.e01 + a.e12 * b.e05 + a.s * b.e0125 + a.e23 * b.e0135 + a.e24 * b.e0145 + a.e1345 * b.e0234 - a.e15 * b.e02 - a.e1235 * b.e03 - a.e1245 * b.e04 - a.e35 * b.e0123 - a.e45 * b.e0124 - a.e2345 * b.e0134 - a.e13 * b.e0235 - a.e14 * b.e0245 - a.e1234 * b.e0345 - a.e34 * b.e012345, a.e34 * b.e01 + a.e1234 * b.e02 + a.e13 * b.e04 + a.e1345 * b.e05 + a.e24 * b.e0123 + a.s * b.e0134 + a.e45 * b.e0135 + a.e12 * b.e0234 + a.e1245 * b.e0235 + a.e15 * b.e0345 - a.e14 * b.e03 - a.e23 * b.e0124 - a.e2345 * b.e0125 - a.e35 * b.e0145 - a.e1235 * b.e0245 - a.e25 * b.e012345, a.e35 * b.e01 + a.e1235 * b.e02 + a.e13 * b.e05 + a.e25 * b.e0123 + a.e2345 * b.e0124 + a.s * b.e0135 + a.e34 * b.e0145 + a.e12 * b.e0235 + a.e1234 * b.e0245 + a.e24 * b.e012345 - a.e15 * b.e03 - a.e1345 * b.e04 - a.e23 * b.e0125 - a.e45 * b.e0134 - a.e1245 * b.e0234 - a.e14 * b.e0345, a.e45 * b.e01 + a.e1245 * b.e02 + a.e1345 * b.e03 + a.e14 * b.e05 + a.e25 * b.e0124 + a.e35 * b.e0134 + a.s * b.e0145 + a.e1235 * b.e0234 + a.e12 * b.e0245 + a.e13 * b.e0345 - a.e15 * b.e04 - a.e2345 * b.e0123 - a.e24 * b.e0125 - a.e34 * b.e0135 - a.e1234 * b.e0235 - a.e23 * b.e012345, a.e34 * b.e02 + a.e23 * b.e04 + a.e2345 * b.e05 + a.e13 * b.e0124 + a.e1345 * b.e0125 + a.e1235 * b.e0145 + a.s * b.e0234 + a.e45 * b.e0235 + a.e25 * b.e0345 + a.e15 * b.e012345 - a.e1234 * b.e01 - a.e24 * b.e03 - a.e14 * b.e0123 - a.e12 * b.e0134 - a.e1245 * b.e0135 - a.e35 * b.e0245, a.e35 * b.e02 + a.e23 * b.e05 + a.e13 * b.e0125 + a.e1245 * b.e0134 + a.s * b.e0235 + a.e34 * b.e0245 - a.e1235 * b.e01 - a.e25 * b.e03 - a.e2345 * b.e04 - a.e15 * b.e0123 - a.e1345 * b.e0124 - a.e12 * b.e0135 - a.e1234 * b.e0145 - a.e45 * b.e0234 - a.e24 * b.e0345 - a.e14 * b.e012345, a.e45 * b.e02 + a.e2345 * b.e03 + a.e24 * b.e05 + a.e1345 * b.e0123 + a.e14 * b.e0125 + a.e1234 * b.e0135 + a.e35 * b.e0234 + a.s * b.e0245 + a.e23 * b.e0345 + a.e13 * b.e012345 - a.e1245 * b.e01 - a.e25 * b.e04 - a.e15 * b.e0124 - a.e1235 * b.e0134 - a.e12 * b.e0145 - a.e34 * b.e0235, a.e45 * b.e03 + a.e34 * b.e05 + a.e1235 * b.e0124 + a.e14 * b.e0135 + a.e24 * b.e0235 + a.s * b.e0345 - a.e1345 * b.e01 - a.e2345 * b.e02 - a.e35 * b.e04 - a.e1245 * b.e0123 - a.e1234 * b.e0125 - a.e15 * b.e0134 - a.e13 * b.e0145 - a.e25 * b.e0234 - a.e23 * b.e0245 - a.e12 * b.e012345, a.e1234 * b.s + a.e34 * b.e12 + a.e23 * b.e14 + a.e2345 * b.e15 + a.e14 * b.e23 + a.e12 * b.e34 + a.e1245 * b.e35 + a.s * b.e1234 + a.e45 * b.e1235 + a.e25 * b.e1345 - a.e24 * b.e13 - a.e13 * b.e24 - a.e1345 * b.e25 - a.e1235 * b.e45 - a.e35 * b.e1245 - a.e15 * b.e2345, a.e1235 * b.s + a.e35 * b.e12 + a.e23 * b.e15 + a.e15 * b.e23 + a.e1345 * b.e24 + a.e12 * b.e35 + a.e1234 * b.e45 + a.s * b.e1235 + a.e34 * b.e1245 + a.e14 * b.e2345 - a.e25 * b.e13 - a.e2345 * b.e14 - a.e13 * b.e25 - a.e1245 * b.e34 - a.e45 * b.e1234 - a.e24 * b.e1345, a.e1245 * b.s + a.e45 * b.e12 + a.e2345 * b.e13 + a.e24 * b.e15 + a.e15 * b.e24 + a.e1235 * b.e34 + a.e12 * b.e45 + a.e35 * b.e1234 + a.s * b.e1245 + a.e23 * b.e1345 - a.e25 * b.e14 - a.e1345 * b.e23 - a.e14 * b.e25 - a.e1234 * b.e35 - a.e34 * b.e1235 - a.e13 * b.e2345, a.e1345 * b.s + a.e45 * b.e13 + a.e34 * b.e15 + a.e1245 * b.e23 + a.e1234 * b.e25 + a.e15 * b.e34 + a.e13 * b.e45 + a.e24 * b.e1235 + a.s * b.e1345 + a.e12 * b.e2345 - a.e2345 * b.e12 - a.e35 * b.e14 - a.e1235 * b.e24 - a.e14 * b.e35 - a.e25 * b.e1234 - a.e23 * b.e1245, a.e2345 * b.s + a.e1345 * b.e12 + a.e1235 * b.e14 + a.e45 * b.e23 + a.e34 * b.e25 + a.e25 * b.e34 + a.e23 * b.e45 + a.e15 * b.e1234 + a.e13 * b.e1245 + a.s * b.e2345 - a.e1245 * b.e13 - a.e1234 * b.e15 - a.e35 * b.e24 - a.e24 * b.e35 - a.e14 * b.e1235 - a.e12 * b.e1345, a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 + a.e45 * b.e0123 + a.e34 * b.e0125 + a.e25 * b.e0134 + a.e23 * b.e0145 + a.e14 * b.e0235 + a.e12 * b.e0345 + a.s * b.e012345 - a.e1345 * b.e02 - a.e1235 * b.e04 - a.e35 * b.e0124 - a.e24 * b.e0135 - a.e15 * b.e0234 - a.e13 * b.e0245);
 }
 
-// gp_translator_hyperplane = gp(a, b)
+// gp_translator_hyperplane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 31 mul, 15 add
@@ -1616,7 +1616,7 @@ pga5d_flector pga5d_gp_translator_hyperplane(pga5d_translator a, pga5d_hyperplan
     return pga5d_flector(a.s * b.e0 + a.e01 * b.e1 + a.e02 * b.e2 + a.e03 * b.e3 + a.e04 * b.e4 + a.e05 * b.e5, a.s * b.e1, a.s * b.e2, a.s * b.e3, a.s * b.e4, a.s * b.e5, a.e01 * b.e2 - a.e02 * b.e1, a.e01 * b.e3 - a.e03 * b.e1, a.e01 * b.e4 - a.e04 * b.e1, a.e01 * b.e5 - a.e05 * b.e1, a.e02 * b.e3 - a.e03 * b.e2, a.e02 * b.e4 - a.e04 * b.e2, a.e02 * b.e5 - a.e05 * b.e2, a.e03 * b.e4 - a.e04 * b.e3, a.e03 * b.e5 - a.e05 * b.e3, a.e04 * b.e5 - a.e05 * b.e4, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// gp_translator_space = gp(a, b)
+// gp_translator_space = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 65 mul, 40 add
@@ -1625,7 +1625,7 @@ pga5d_motor pga5d_gp_translator_space(pga5d_translator a, pga5d_space b)
     return pga5d_motor(0.0, a.s * b.e01 - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14 - a.e05 * b.e15, a.s * b.e02 + a.e01 * b.e12 - a.e03 * b.e23 - a.e04 * b.e24 - a.e05 * b.e25, a.s * b.e03 + a.e01 * b.e13 + a.e02 * b.e23 - a.e04 * b.e34 - a.e05 * b.e35, a.s * b.e04 + a.e01 * b.e14 + a.e02 * b.e24 + a.e03 * b.e34 - a.e05 * b.e45, a.s * b.e05 + a.e01 * b.e15 + a.e02 * b.e25 + a.e03 * b.e35 + a.e04 * b.e45, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e15, a.s * b.e23, a.s * b.e24, a.s * b.e25, a.s * b.e34, a.s * b.e35, a.s * b.e45, a.e03 * b.e12 + a.e01 * b.e23 - a.e02 * b.e13, a.e04 * b.e12 + a.e01 * b.e24 - a.e02 * b.e14, a.e05 * b.e12 + a.e01 * b.e25 - a.e02 * b.e15, a.e04 * b.e13 + a.e01 * b.e34 - a.e03 * b.e14, a.e05 * b.e13 + a.e01 * b.e35 - a.e03 * b.e15, a.e05 * b.e14 + a.e01 * b.e45 - a.e04 * b.e15, a.e04 * b.e23 + a.e02 * b.e34 - a.e03 * b.e24, a.e05 * b.e23 + a.e02 * b.e35 - a.e03 * b.e25, a.e05 * b.e24 + a.e02 * b.e45 - a.e04 * b.e25, a.e05 * b.e34 + a.e03 * b.e45 - a.e04 * b.e35, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// gp_translator_plane = gp(a, b)
+// gp_translator_plane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 70 mul, 45 add
@@ -1634,7 +1634,7 @@ pga5d_flector pga5d_gp_translator_plane(pga5d_translator a, pga5d_plane b)
     return pga5d_flector(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.s * b.e012 + a.e03 * b.e123 + a.e04 * b.e124 + a.e05 * b.e125, a.s * b.e013 + a.e04 * b.e134 + a.e05 * b.e135 - a.e02 * b.e123, a.s * b.e014 + a.e05 * b.e145 - a.e02 * b.e124 - a.e03 * b.e134, a.s * b.e015 - a.e02 * b.e125 - a.e03 * b.e135 - a.e04 * b.e145, a.s * b.e023 + a.e01 * b.e123 + a.e04 * b.e234 + a.e05 * b.e235, a.s * b.e024 + a.e01 * b.e124 + a.e05 * b.e245 - a.e03 * b.e234, a.s * b.e025 + a.e01 * b.e125 - a.e03 * b.e235 - a.e04 * b.e245, a.s * b.e034 + a.e01 * b.e134 + a.e02 * b.e234 + a.e05 * b.e345, a.s * b.e035 + a.e01 * b.e135 + a.e02 * b.e235 - a.e04 * b.e345, a.s * b.e045 + a.e01 * b.e145 + a.e02 * b.e245 + a.e03 * b.e345, a.s * b.e123, a.s * b.e124, a.s * b.e125, a.s * b.e134, a.s * b.e135, a.s * b.e145, a.s * b.e234, a.s * b.e235, a.s * b.e245, a.s * b.e345, a.e03 * b.e124 + a.e01 * b.e234 - a.e04 * b.e123 - a.e02 * b.e134, a.e03 * b.e125 + a.e01 * b.e235 - a.e05 * b.e123 - a.e02 * b.e135, a.e04 * b.e125 + a.e01 * b.e245 - a.e05 * b.e124 - a.e02 * b.e145, a.e04 * b.e135 + a.e01 * b.e345 - a.e05 * b.e134 - a.e03 * b.e145, a.e04 * b.e235 + a.e02 * b.e345 - a.e05 * b.e234 - a.e03 * b.e245, 0.0);
 }
 
-// gp_translator_line = gp(a, b)
+// gp_translator_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 40 mul, 24 add
@@ -1643,7 +1643,7 @@ pga5d_motor pga5d_gp_translator_line(pga5d_translator a, pga5d_line b)
     return pga5d_motor(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.s * b.e0123 - a.e04 * b.e1234 - a.e05 * b.e1235, a.s * b.e0124 + a.e03 * b.e1234 - a.e05 * b.e1245, a.s * b.e0125 + a.e03 * b.e1235 + a.e04 * b.e1245, a.s * b.e0134 - a.e02 * b.e1234 - a.e05 * b.e1345, a.s * b.e0135 + a.e04 * b.e1345 - a.e02 * b.e1235, a.s * b.e0145 - a.e02 * b.e1245 - a.e03 * b.e1345, a.s * b.e0234 + a.e01 * b.e1234 - a.e05 * b.e2345, a.s * b.e0235 + a.e01 * b.e1235 + a.e04 * b.e2345, a.s * b.e0245 + a.e01 * b.e1245 - a.e03 * b.e2345, a.s * b.e0345 + a.e01 * b.e1345 + a.e02 * b.e2345, a.s * b.e1234, a.s * b.e1235, a.s * b.e1245, a.s * b.e1345, a.s * b.e2345, a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 - a.e04 * b.e1235 - a.e02 * b.e1345);
 }
 
-// gp_translator_point = gp(a, b)
+// gp_translator_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 11 mul, 5 add
@@ -1652,7 +1652,7 @@ pga5d_point pga5d_gp_translator_point(pga5d_translator a, pga5d_point b)
     return pga5d_point(a.s * b.e01234 + a.e05 * b.e12345, a.s * b.e01235 - a.e04 * b.e12345, a.s * b.e01245 + a.e03 * b.e12345, a.s * b.e01345 - a.e02 * b.e12345, a.s * b.e02345 + a.e01 * b.e12345, a.s * b.e12345);
 }
 
-// gp_translator_direction = gp(a, b)
+// gp_translator_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -1661,7 +1661,7 @@ pga5d_direction pga5d_gp_translator_direction(pga5d_translator a, pga5d_directio
     return pga5d_direction(a.s * b.e01234, a.s * b.e01235, a.s * b.e01245, a.s * b.e01345, a.s * b.e02345);
 }
 
-// gp_translator_rotor = gp(a, b)
+// gp_translator_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 96 mul, 64 add
@@ -1670,7 +1670,7 @@ pga5d_motor pga5d_gp_translator_rotor(pga5d_translator a, pga5d_rotor b)
     return pga5d_motor(a.s * b.s, a.e01 * b.s - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14 - a.e05 * b.e15, a.e02 * b.s + a.e01 * b.e12 - a.e03 * b.e23 - a.e04 * b.e24 - a.e05 * b.e25, a.e03 * b.s + a.e01 * b.e13 + a.e02 * b.e23 - a.e04 * b.e34 - a.e05 * b.e35, a.e04 * b.s + a.e01 * b.e14 + a.e02 * b.e24 + a.e03 * b.e34 - a.e05 * b.e45, a.e05 * b.s + a.e01 * b.e15 + a.e02 * b.e25 + a.e03 * b.e35 + a.e04 * b.e45, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e15, a.s * b.e23, a.s * b.e24, a.s * b.e25, a.s * b.e34, a.s * b.e35, a.s * b.e45, a.e03 * b.e12 + a.e01 * b.e23 - a.e02 * b.e13 - a.e04 * b.e1234 - a.e05 * b.e1235, a.e04 * b.e12 + a.e01 * b.e24 + a.e03 * b.e1234 - a.e02 * b.e14 - a.e05 * b.e1245, a.e05 * b.e12 + a.e01 * b.e25 + a.e03 * b.e1235 + a.e04 * b.e1245 - a.e02 * b.e15, a.e04 * b.e13 + a.e01 * b.e34 - a.e03 * b.e14 - a.e02 * b.e1234 - a.e05 * b.e1345, a.e05 * b.e13 + a.e01 * b.e35 + a.e04 * b.e1345 - a.e03 * b.e15 - a.e02 * b.e1235, a.e05 * b.e14 + a.e01 * b.e45 - a.e04 * b.e15 - a.e02 * b.e1245 - a.e03 * b.e1345, a.e04 * b.e23 + a.e02 * b.e34 + a.e01 * b.e1234 - a.e03 * b.e24 - a.e05 * b.e2345, a.e05 * b.e23 + a.e02 * b.e35 + a.e01 * b.e1235 + a.e04 * b.e2345 - a.e03 * b.e25, a.e05 * b.e24 + a.e02 * b.e45 + a.e01 * b.e1245 - a.e04 * b.e25 - a.e03 * b.e2345, a.e05 * b.e34 + a.e03 * b.e45 + a.e01 * b.e1345 + a.e02 * b.e2345 - a.e04 * b.e35, a.s * b.e1234, a.s * b.e1235, a.s * b.e1245, a.s * b.e1345, a.s * b.e2345, a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 - a.e04 * b.e1235 - a.e02 * b.e1345);
 }
 
-// gp_translator_translator = gp(a, b)
+// gp_translator_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 11 mul, 5 add
@@ -1679,7 +1679,7 @@ pga5d_translator pga5d_gp_translator_translator(pga5d_translator a, pga5d_transl
     return pga5d_translator(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03, a.e04 * b.s + a.s * b.e04, a.e05 * b.s + a.s * b.e05);
 }
 
-// gp_translator_motor = gp(a, b)
+// gp_translator_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 112 mul, 80 add
@@ -1688,7 +1688,7 @@ pga5d_motor pga5d_gp_translator_motor(pga5d_translator a, pga5d_motor b)
     return pga5d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01 - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14 - a.e05 * b.e15, a.e02 * b.s + a.s * b.e02 + a.e01 * b.e12 - a.e03 * b.e23 - a.e04 * b.e24 - a.e05 * b.e25, a.e03 * b.s + a.s * b.e03 + a.e01 * b.e13 + a.e02 * b.e23 - a.e04 * b.e34 - a.e05 * b.e35, a.e04 * b.s + a.s * b.e04 + a.e01 * b.e14 + a.e02 * b.e24 + a.e03 * b.e34 - a.e05 * b.e45, a.e05 * b.s + a.s * b.e05 + a.e01 * b.e15 + a.e02 * b.e25 + a.e03 * b.e35 + a.e04 * b.e45, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e15, a.s * b.e23, a.s * b.e24, a.s * b.e25, a.s * b.e34, a.s * b.e35, a.s * b.e45, a.e03 * b.e12 + a.e01 * b.e23 + a.s * b.e0123 - a.e02 * b.e13 - a.e04 * b.e1234 - a.e05 * b.e1235, a.e04 * b.e12 + a.e01 * b.e24 + a.s * b.e0124 + a.e03 * b.e1234 - a.e02 * b.e14 - a.e05 * b.e1245, a.e05 * b.e12 + a.e01 * b.e25 + a.s * b.e0125 + a.e03 * b.e1235 + a.e04 * b.e1245 - a.e02 * b.e15, a.e04 * b.e13 + a.e01 * b.e34 + a.s * b.e0134 - a.e03 * b.e14 - a.e02 * b.e1234 - a.e05 * b.e1345, a.e05 * b.e13 + a.e01 * b.e35 + a.s * b.e0135 + a.e04 * b.e1345 - a.e03 * b.e15 - a.e02 * b.e1235, a.e05 * b.e14 + a.e01 * b.e45 + a.s * b.e0145 - a.e04 * b.e15 - a.e02 * b.e1245 - a.e03 * b.e1345, a.e04 * b.e23 + a.e02 * b.e34 + a.s * b.e0234 + a.e01 * b.e1234 - a.e03 * b.e24 - a.e05 * b.e2345, a.e05 * b.e23 + a.e02 * b.e35 + a.s * b.e0235 + a.e01 * b.e1235 + a.e04 * b.e2345 - a.e03 * b.e25, a.e05 * b.e24 + a.e02 * b.e45 + a.s * b.e0245 + a.e01 * b.e1245 - a.e04 * b.e25 - a.e03 * b.e2345, a.e05 * b.e34 + a.e03 * b.e45 + a.s * b.e0345 + a.e01 * b.e1345 + a.e02 * b.e2345 - a.e04 * b.e35, a.s * b.e1234, a.s * b.e1235, a.s * b.e1245, a.s * b.e1345, a.s * b.e2345, a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 + a.s * b.e012345 - a.e04 * b.e1235 - a.e02 * b.e1345);
 }
 
-// gp_motor_hyperplane = gp(a, b)
+// gp_motor_hyperplane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 176 mul, 144 add
@@ -1697,7 +1697,7 @@ pga5d_flector pga5d_gp_motor_hyperplane(pga5d_motor a, pga5d_hyperplane b)
     return pga5d_flector(a.s * b.e0 + a.e01 * b.e1 + a.e02 * b.e2 + a.e03 * b.e3 + a.e04 * b.e4 + a.e05 * b.e5, a.s * b.e1 + a.e12 * b.e2 + a.e13 * b.e3 + a.e14 * b.e4 + a.e15 * b.e5, a.s * b.e2 + a.e23 * b.e3 + a.e24 * b.e4 + a.e25 * b.e5 - a.e12 * b.e1, a.s * b.e3 + a.e34 * b.e4 + a.e35 * b.e5 - a.e13 * b.e1 - a.e23 * b.e2, a.s * b.e4 + a.e45 * b.e5 - a.e14 * b.e1 - a.e24 * b.e2 - a.e34 * b.e3, a.s * b.e5 - a.e15 * b.e1 - a.e25 * b.e2 - a.e35 * b.e3 - a.e45 * b.e4, a.e12 * b.e0 + a.e01 * b.e2 + a.e0123 * b.e3 + a.e0124 * b.e4 + a.e0125 * b.e5 - a.e02 * b.e1, a.e13 * b.e0 + a.e01 * b.e3 + a.e0134 * b.e4 + a.e0135 * b.e5 - a.e03 * b.e1 - a.e0123 * b.e2, a.e14 * b.e0 + a.e01 * b.e4 + a.e0145 * b.e5 - a.e04 * b.e1 - a.e0124 * b.e2 - a.e0134 * b.e3, a.e15 * b.e0 + a.e01 * b.e5 - a.e05 * b.e1 - a.e0125 * b.e2 - a.e0135 * b.e3 - a.e0145 * b.e4, a.e23 * b.e0 + a.e0123 * b.e1 + a.e02 * b.e3 + a.e0234 * b.e4 + a.e0235 * b.e5 - a.e03 * b.e2, a.e24 * b.e0 + a.e0124 * b.e1 + a.e02 * b.e4 + a.e0245 * b.e5 - a.e04 * b.e2 - a.e0234 * b.e3, a.e25 * b.e0 + a.e0125 * b.e1 + a.e02 * b.e5 - a.e05 * b.e2 - a.e0235 * b.e3 - a.e0245 * b.e4, a.e34 * b.e0 + a.e0134 * b.e1 + a.e0234 * b.e2 + a.e03 * b.e4 + a.e0345 * b.e5 - a.e04 * b.e3, a.e35 * b.e0 + a.e0135 * b.e1 + a.e0235 * b.e2 + a.e03 * b.e5 - a.e05 * b.e3 - a.e0345 * b.e4, a.e45 * b.e0 + a.e0145 * b.e1 + a.e0245 * b.e2 + a.e0345 * b.e3 + a.e04 * b.e5 - a.e05 * b.e4, a.e23 * b.e1 + a.e12 * b.e3 + a.e1234 * b.e4 + a.e1235 * b.e5 - a.e13 * b.e2, a.e24 * b.e1 + a.e12 * b.e4 + a.e1245 * b.e5 - a.e14 * b.e2 - a.e1234 * b.e3, a.e25 * b.e1 + a.e12 * b.e5 - a.e15 * b.e2 - a.e1235 * b.e3 - a.e1245 * b.e4, a.e34 * b.e1 + a.e1234 * b.e2 + a.e13 * b.e4 + a.e1345 * b.e5 - a.e14 * b.e3, a.e35 * b.e1 + a.e1235 * b.e2 + a.e13 * b.e5 - a.e15 * b.e3 - a.e1345 * b.e4, a.e45 * b.e1 + a.e1245 * b.e2 + a.e1345 * b.e3 + a.e14 * b.e5 - a.e15 * b.e4, a.e34 * b.e2 + a.e23 * b.e4 + a.e2345 * b.e5 - a.e1234 * b.e1 - a.e24 * b.e3, a.e35 * b.e2 + a.e23 * b.e5 - a.e1235 * b.e1 - a.e25 * b.e3 - a.e2345 * b.e4, a.e45 * b.e2 + a.e2345 * b.e3 + a.e24 * b.e5 - a.e1245 * b.e1 - a.e25 * b.e4, a.e45 * b.e3 + a.e34 * b.e5 - a.e1345 * b.e1 - a.e2345 * b.e2 - a.e35 * b.e4, a.e1234 * b.e0 + a.e0134 * b.e2 + a.e0123 * b.e4 + a.e012345 * b.e5 - a.e0234 * b.e1 - a.e0124 * b.e3, a.e1235 * b.e0 + a.e0135 * b.e2 + a.e0123 * b.e5 - a.e0235 * b.e1 - a.e0125 * b.e3 - a.e012345 * b.e4, a.e1245 * b.e0 + a.e0145 * b.e2 + a.e012345 * b.e3 + a.e0124 * b.e5 - a.e0245 * b.e1 - a.e0125 * b.e4, a.e1345 * b.e0 + a.e0145 * b.e3 + a.e0134 * b.e5 - a.e0345 * b.e1 - a.e012345 * b.e2 - a.e0135 * b.e4, a.e2345 * b.e0 + a.e012345 * b.e1 + a.e0245 * b.e3 + a.e0234 * b.e5 - a.e0345 * b.e2 - a.e0235 * b.e4, a.e2345 * b.e1 + a.e1245 * b.e3 + a.e1234 * b.e5 - a.e1345 * b.e2 - a.e1235 * b.e4);
 }
 
-// gp_motor_space = gp(a, b)
+// gp_motor_space = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 400 mul, 368 add, 1 neg
@@ -1706,7 +1706,7 @@ pga5d_motor pga5d_gp_motor_space(pga5d_motor a, pga5d_space b)
     return pga5d_motor(-(a.e12 * b.e12 + a.e13 * b.e13 + a.e14 * b.e14 + a.e15 * b.e15 + a.e23 * b.e23 + a.e24 * b.e24 + a.e25 * b.e25 + a.e34 * b.e34 + a.e35 * b.e35 + a.e45 * b.e45), a.s * b.e01 + a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04 + a.e15 * b.e05 - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14 - a.e05 * b.e15 - a.e0123 * b.e23 - a.e0124 * b.e24 - a.e0125 * b.e25 - a.e0134 * b.e34 - a.e0135 * b.e35 - a.e0145 * b.e45, a.s * b.e02 + a.e23 * b.e03 + a.e24 * b.e04 + a.e25 * b.e05 + a.e01 * b.e12 + a.e0123 * b.e13 + a.e0124 * b.e14 + a.e0125 * b.e15 - a.e12 * b.e01 - a.e03 * b.e23 - a.e04 * b.e24 - a.e05 * b.e25 - a.e0234 * b.e34 - a.e0235 * b.e35 - a.e0245 * b.e45, a.s * b.e03 + a.e34 * b.e04 + a.e35 * b.e05 + a.e01 * b.e13 + a.e0134 * b.e14 + a.e0135 * b.e15 + a.e02 * b.e23 + a.e0234 * b.e24 + a.e0235 * b.e25 - a.e13 * b.e01 - a.e23 * b.e02 - a.e0123 * b.e12 - a.e04 * b.e34 - a.e05 * b.e35 - a.e0345 * b.e45, a.s * b.e04 + a.e45 * b.e05 + a.e01 * b.e14 + a.e0145 * b.e15 + a.e02 * b.e24 + a.e0245 * b.e25 + a.e03 * b.e34 + a.e0345 * b.e35 - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03 - a.e0124 * b.e12 - a.e0134 * b.e13 - a.e0234 * b.e23 - a.e05 * b.e45, a.s * b.e05 + a.e01 * b.e15 + a.e02 * b.e25 + a.e03 * b.e35 + a.e04 * b.e45 - a.e15 * b.e01 - a.e25 * b.e02 - a.e35 * b.e03 - a.e45 * b.e04 - a.e0125 * b.e12 - a.e0135 * b.e13 - a.e0145 * b.e14 - a.e0235 * b.e23 - a.e0245 * b.e24 - a.e0345 * b.e34, a.s * b.e12 + a.e23 * b.e13 + a.e24 * b.e14 + a.e25 * b.e15 - a.e13 * b.e23 - a.e14 * b.e24 - a.e15 * b.e25 - a.e1234 * b.e34 - a.e1235 * b.e35 - a.e1245 * b.e45, a.s * b.e13 + a.e34 * b.e14 + a.e35 * b.e15 + a.e12 * b.e23 + a.e1234 * b.e24 + a.e1235 * b.e25 - a.e23 * b.e12 - a.e14 * b.e34 - a.e15 * b.e35 - a.e1345 * b.e45, a.s * b.e14 + a.e45 * b.e15 + a.e12 * b.e24 + a.e1245 * b.e25 + a.e13 * b.e34 + a.e1345 * b.e35 - a.e24 * b.e12 - a.e34 * b.e13 - a.e1234 * b.e23 - a.e15 * b.e45, a.s * b.e15 + a.e12 * b.e25 + a.e13 * b.e35 + a.e14 * b.e45 - a.e25 * b.e12 - a.e35 * b.e13 - a.e45 * b.e14 - a.e1235 * b.e23 - a.e1245 * b.e24 - a.e1345 * b.e34, a.e13 * b.e12 + a.s * b.e23 + a.e34 * b.e24 + a.e35 * b.e25 - a.e12 * b.e13 - a.e1234 * b.e14 - a.e1235 * b.e15 - a.e24 * b.e34 - a.e25 * b.e35 - a.e2345 * b.e45, a.e14 * b.e12 + a.e1234 * b.e13 + a.s * b.e24 + a.e45 * b.e25 + a.e23 * b.e34 + a.e2345 * b.e35 - a.e12 * b.e14 - a.e1245 * b.e15 - a.e34 * b.e23 - a.e25 * b.e45, a.e15 * b.e12 + a.e1235 * b.e13 + a.e1245 * b.e14 + a.s * b.e25 + a.e23 * b.e35 + a.e24 * b.e45 - a.e12 * b.e15 - a.e35 * b.e23 - a.e45 * b.e24 - a.e2345 * b.e34, a.e14 * b.e13 + a.e24 * b.e23 + a.s * b.e34 + a.e45 * b.e35 - a.e1234 * b.e12 - a.e13 * b.e14 - a.e1345 * b.e15 - a.e23 * b.e24 - a.e2345 * b.e25 - a.e35 * b.e45, a.e15 * b.e13 + a.e1345 * b.e14 + a.e25 * b.e23 + a.e2345 * b.e24 + a.s * b.e35 + a.e34 * b.e45 - a.e1235 * b.e12 - a.e13 * b.e15 - a.e23 * b.e25 - a.e45 * b.e34, a.e15 * b.e14 + a.e25 * b.e24 + a.e35 * b.e34 + a.s * b.e45 - a.e1245 * b.e12 - a.e1345 * b.e13 - a.e14 * b.e15 - a.e2345 * b.e23 - a.e24 * b.e25 - a.e34 * b.e35, a.e23 * b.e01 + a.e12 * b.e03 + a.e1234 * b.e04 + a.e1235 * b.e05 + a.e03 * b.e12 + a.e01 * b.e23 + a.e0134 * b.e24 + a.e0135 * b.e25 - a.e13 * b.e02 - a.e02 * b.e13 - a.e0234 * b.e14 - a.e0235 * b.e15 - a.e0124 * b.e34 - a.e0125 * b.e35 - a.e012345 * b.e45, a.e24 * b.e01 + a.e12 * b.e04 + a.e1245 * b.e05 + a.e04 * b.e12 + a.e0234 * b.e13 + a.e01 * b.e24 + a.e0145 * b.e25 + a.e0123 * b.e34 + a.e012345 * b.e35 - a.e14 * b.e02 - a.e1234 * b.e03 - a.e02 * b.e14 - a.e0245 * b.e15 - a.e0134 * b.e23 - a.e0125 * b.e45, a.e25 * b.e01 + a.e12 * b.e05 + a.e05 * b.e12 + a.e0235 * b.e13 + a.e0245 * b.e14 + a.e01 * b.e25 + a.e0123 * b.e35 + a.e0124 * b.e45 - a.e15 * b.e02 - a.e1235 * b.e03 - a.e1245 * b.e04 - a.e02 * b.e15 - a.e0135 * b.e23 - a.e0145 * b.e24 - a.e012345 * b.e34, a.e34 * b.e01 + a.e1234 * b.e02 + a.e13 * b.e04 + a.e1345 * b.e05 + a.e04 * b.e13 + a.e0124 * b.e23 + a.e01 * b.e34 + a.e0145 * b.e35 - a.e14 * b.e03 - a.e0234 * b.e12 - a.e03 * b.e14 - a.e0345 * b.e15 - a.e0123 * b.e24 - a.e012345 * b.e25 - a.e0135 * b.e45, a.e35 * b.e01 + a.e1235 * b.e02 + a.e13 * b.e05 + a.e05 * b.e13 + a.e0345 * b.e14 + a.e0125 * b.e23 + a.e012345 * b.e24 + a.e01 * b.e35 + a.e0134 * b.e45 - a.e15 * b.e03 - a.e1345 * b.e04 - a.e0235 * b.e12 - a.e03 * b.e15 - a.e0123 * b.e25 - a.e0145 * b.e34, a.e45 * b.e01 + a.e1245 * b.e02 + a.e1345 * b.e03 + a.e14 * b.e05 + a.e05 * b.e14 + a.e0125 * b.e24 + a.e0135 * b.e34 + a.e01 * b.e45 - a.e15 * b.e04 - a.e0245 * b.e12 - a.e0345 * b.e13 - a.e04 * b.e15 - a.e012345 * b.e23 - a.e0124 * b.e25 - a.e0134 * b.e35, a.e34 * b.e02 + a.e23 * b.e04 + a.e2345 * b.e05 + a.e0134 * b.e12 + a.e0123 * b.e14 + a.e012345 * b.e15 + a.e04 * b.e23 + a.e02 * b.e34 + a.e0245 * b.e35 - a.e1234 * b.e01 - a.e24 * b.e03 - a.e0124 * b.e13 - a.e03 * b.e24 - a.e0345 * b.e25 - a.e0235 * b.e45, a.e35 * b.e02 + a.e23 * b.e05 + a.e0135 * b.e12 + a.e0123 * b.e15 + a.e05 * b.e23 + a.e0345 * b.e24 + a.e02 * b.e35 + a.e0234 * b.e45 - a.e1235 * b.e01 - a.e25 * b.e03 - a.e2345 * b.e04 - a.e0125 * b.e13 - a.e012345 * b.e14 - a.e03 * b.e25 - a.e0245 * b.e34, a.e45 * b.e02 + a.e2345 * b.e03 + a.e24 * b.e05 + a.e0145 * b.e12 + a.e012345 * b.e13 + a.e0124 * b.e15 + a.e05 * b.e24 + a.e0235 * b.e34 + a.e02 * b.e45 - a.e1245 * b.e01 - a.e25 * b.e04 - a.e0125 * b.e14 - a.e0345 * b.e23 - a.e04 * b.e25 - a.e0234 * b.e35, a.e45 * b.e03 + a.e34 * b.e05 + a.e0145 * b.e13 + a.e0134 * b.e15 + a.e0245 * b.e23 + a.e0234 * b.e25 + a.e05 * b.e34 + a.e03 * b.e45 - a.e1345 * b.e01 - a.e2345 * b.e02 - a.e35 * b.e04 - a.e012345 * b.e12 - a.e0135 * b.e14 - a.e0235 * b.e24 - a.e04 * b.e35, a.e34 * b.e12 + a.e23 * b.e14 + a.e2345 * b.e15 + a.e14 * b.e23 + a.e12 * b.e34 + a.e1245 * b.e35 - a.e24 * b.e13 - a.e13 * b.e24 - a.e1345 * b.e25 - a.e1235 * b.e45, a.e35 * b.e12 + a.e23 * b.e15 + a.e15 * b.e23 + a.e1345 * b.e24 + a.e12 * b.e35 + a.e1234 * b.e45 - a.e25 * b.e13 - a.e2345 * b.e14 - a.e13 * b.e25 - a.e1245 * b.e34, a.e45 * b.e12 + a.e2345 * b.e13 + a.e24 * b.e15 + a.e15 * b.e24 + a.e1235 * b.e34 + a.e12 * b.e45 - a.e25 * b.e14 - a.e1345 * b.e23 - a.e14 * b.e25 - a.e1234 * b.e35, a.e45 * b.e13 + a.e34 * b.e15 + a.e1245 * b.e23 + a.e1234 * b.e25 + a.e15 * b.e34 + a.e13 * b.e45 - a.e2345 * b.e12 - a.e35 * b.e14 - a.e1235 * b.e24 - a.e14 * b.e35, a.e1345 * b.e12 + a.e1235 * b.e14 + a.e45 * b.e23 + a.e34 * b.e25 + a.e25 * b.e34 + a.e23 * b.e45 - a.e1245 * b.e13 - a.e1234 * b.e15 - a.e35 * b.e24 - a.e24 * b.e35, a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 + a.e0345 * b.e12 + a.e0235 * b.e14 + a.e0145 * b.e23 + a.e0134 * b.e25 + a.e0125 * b.e34 + a.e0123 * b.e45 - a.e1345 * b.e02 - a.e1235 * b.e04 - a.e0245 * b.e13 - a.e0234 * b.e15 - a.e0135 * b.e24 - a.e0124 * b.e35);
 }
 
-// gp_motor_plane = gp(a, b)
+// gp_motor_plane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 480 mul, 448 add, 2 neg
@@ -1715,7 +1715,7 @@ pga5d_flector pga5d_gp_motor_plane(pga5d_motor a, pga5d_plane b)
     return pga5d_flector(-(a.e12 * b.e012 + a.e13 * b.e013 + a.e14 * b.e014 + a.e15 * b.e015 + a.e23 * b.e023 + a.e24 * b.e024 + a.e25 * b.e025 + a.e34 * b.e034 + a.e35 * b.e035 + a.e45 * b.e045 + a.e0123 * b.e123 + a.e0124 * b.e124 + a.e0125 * b.e125 + a.e0134 * b.e134 + a.e0135 * b.e135 + a.e0145 * b.e145 + a.e0234 * b.e234 + a.e0235 * b.e235 + a.e0245 * b.e245 + a.e0345 * b.e345), -(a.e23 * b.e123 + a.e24 * b.e124 + a.e25 * b.e125 + a.e34 * b.e134 + a.e35 * b.e135 + a.e45 * b.e145 + a.e1234 * b.e234 + a.e1235 * b.e235 + a.e1245 * b.e245 + a.e1345 * b.e345), a.e13 * b.e123 + a.e14 * b.e124 + a.e15 * b.e125 + a.e1234 * b.e134 + a.e1235 * b.e135 + a.e1245 * b.e145 - a.e34 * b.e234 - a.e35 * b.e235 - a.e45 * b.e245 - a.e2345 * b.e345, a.e14 * b.e134 + a.e15 * b.e135 + a.e1345 * b.e145 + a.e24 * b.e234 + a.e25 * b.e235 + a.e2345 * b.e245 - a.e12 * b.e123 - a.e1234 * b.e124 - a.e1235 * b.e125 - a.e45 * b.e345, a.e1234 * b.e123 + a.e15 * b.e145 + a.e25 * b.e245 + a.e35 * b.e345 - a.e12 * b.e124 - a.e1245 * b.e125 - a.e13 * b.e134 - a.e1345 * b.e135 - a.e23 * b.e234 - a.e2345 * b.e235, a.e1235 * b.e123 + a.e1245 * b.e124 + a.e1345 * b.e134 + a.e2345 * b.e234 - a.e12 * b.e125 - a.e13 * b.e135 - a.e14 * b.e145 - a.e23 * b.e235 - a.e24 * b.e245 - a.e34 * b.e345, a.s * b.e012 + a.e23 * b.e013 + a.e24 * b.e014 + a.e25 * b.e015 + a.e03 * b.e123 + a.e04 * b.e124 + a.e05 * b.e125 + a.e0234 * b.e134 + a.e0235 * b.e135 + a.e0245 * b.e145 - a.e13 * b.e023 - a.e14 * b.e024 - a.e15 * b.e025 - a.e1234 * b.e034 - a.e1235 * b.e035 - a.e1245 * b.e045 - a.e0134 * b.e234 - a.e0135 * b.e235 - a.e0145 * b.e245 - a.e012345 * b.e345, a.s * b.e013 + a.e34 * b.e014 + a.e35 * b.e015 + a.e12 * b.e023 + a.e1234 * b.e024 + a.e1235 * b.e025 + a.e04 * b.e134 + a.e05 * b.e135 + a.e0345 * b.e145 + a.e0124 * b.e234 + a.e0125 * b.e235 + a.e012345 * b.e245 - a.e23 * b.e012 - a.e14 * b.e034 - a.e15 * b.e035 - a.e1345 * b.e045 - a.e02 * b.e123 - a.e0234 * b.e124 - a.e0235 * b.e125 - a.e0145 * b.e345, a.s * b.e014 + a.e45 * b.e015 + a.e12 * b.e024 + a.e1245 * b.e025 + a.e13 * b.e034 + a.e1345 * b.e035 + a.e0234 * b.e123 + a.e05 * b.e145 + a.e0125 * b.e245 + a.e0135 * b.e345 - a.e24 * b.e012 - a.e34 * b.e013 - a.e1234 * b.e023 - a.e15 * b.e045 - a.e02 * b.e124 - a.e0245 * b.e125 - a.e03 * b.e134 - a.e0345 * b.e135 - a.e0123 * b.e234 - a.e012345 * b.e235, a.s * b.e015 + a.e12 * b.e025 + a.e13 * b.e035 + a.e14 * b.e045 + a.e0235 * b.e123 + a.e0245 * b.e124 + a.e0345 * b.e134 + a.e012345 * b.e234 - a.e25 * b.e012 - a.e35 * b.e013 - a.e45 * b.e014 - a.e1235 * b.e023 - a.e1245 * b.e024 - a.e1345 * b.e034 - a.e02 * b.e125 - a.e03 * b.e135 - a.e04 * b.e145 - a.e0123 * b.e235 - a.e0124 * b.e245 - a.e0134 * b.e345, a.e13 * b.e012 + a.s * b.e023 + a.e34 * b.e024 + a.e35 * b.e025 + a.e01 * b.e123 + a.e0134 * b.e124 + a.e0135 * b.e125 + a.e04 * b.e234 + a.e05 * b.e235 + a.e0345 * b.e245 - a.e12 * b.e013 - a.e1234 * b.e014 - a.e1235 * b.e015 - a.e24 * b.e034 - a.e25 * b.e035 - a.e2345 * b.e045 - a.e0124 * b.e134 - a.e0125 * b.e135 - a.e012345 * b.e145 - a.e0245 * b.e345, a.e14 * b.e012 + a.e1234 * b.e013 + a.s * b.e024 + a.e45 * b.e025 + a.e23 * b.e034 + a.e2345 * b.e035 + a.e01 * b.e124 + a.e0145 * b.e125 + a.e0123 * b.e134 + a.e012345 * b.e135 + a.e05 * b.e245 + a.e0235 * b.e345 - a.e12 * b.e014 - a.e1245 * b.e015 - a.e34 * b.e023 - a.e25 * b.e045 - a.e0134 * b.e123 - a.e0125 * b.e145 - a.e03 * b.e234 - a.e0345 * b.e235, a.e15 * b.e012 + a.e1235 * b.e013 + a.e1245 * b.e014 + a.s * b.e025 + a.e23 * b.e035 + a.e24 * b.e045 + a.e01 * b.e125 + a.e0123 * b.e135 + a.e0124 * b.e145 + a.e0345 * b.e234 - a.e12 * b.e015 - a.e35 * b.e023 - a.e45 * b.e024 - a.e2345 * b.e034 - a.e0135 * b.e123 - a.e0145 * b.e124 - a.e012345 * b.e134 - a.e03 * b.e235 - a.e04 * b.e245 - a.e0234 * b.e345, a.e14 * b.e013 + a.e24 * b.e023 + a.s * b.e034 + a.e45 * b.e035 + a.e0124 * b.e123 + a.e01 * b.e134 + a.e0145 * b.e135 + a.e02 * b.e234 + a.e0245 * b.e235 + a.e05 * b.e345 - a.e1234 * b.e012 - a.e13 * b.e014 - a.e1345 * b.e015 - a.e23 * b.e024 - a.e2345 * b.e025 - a.e35 * b.e045 - a.e0123 * b.e124 - a.e012345 * b.e125 - a.e0135 * b.e145 - a.e0235 * b.e245, a.e15 * b.e013 + a.e1345 * b.e014 + a.e25 * b.e023 + a.e2345 * b.e024 + a.s * b.e035 + a.e34 * b.e045 + a.e0125 * b.e123 + a.e012345 * b.e124 + a.e01 * b.e135 + a.e0134 * b.e145 + a.e02 * b.e235 + a.e0234 * b.e245 - a.e1235 * b.e012 - a.e13 * b.e015 - a.e23 * b.e025 - a.e45 * b.e034 - a.e0123 * b.e125 - a.e0145 * b.e134 - a.e0245 * b.e234 - a.e04 * b.e345, a.e15 * b.e014 + a.e25 * b.e024 + a.e35 * b.e034 + a.s * b.e045 + a.e0125 * b.e124 + a.e0135 * b.e134 + a.e01 * b.e145 + a.e0235 * b.e234 + a.e02 * b.e245 + a.e03 * b.e345 - a.e1245 * b.e012 - a.e1345 * b.e013 - a.e14 * b.e015 - a.e2345 * b.e023 - a.e24 * b.e025 - a.e34 * b.e035 - a.e012345 * b.e123 - a.e0124 * b.e125 - a.e0134 * b.e135 - a.e0234 * b.e235, a.s * b.e123 + a.e34 * b.e124 + a.e35 * b.e125 + a.e14 * b.e234 + a.e15 * b.e235 + a.e1345 * b.e245 - a.e24 * b.e134 - a.e25 * b.e135 - a.e2345 * b.e145 - a.e1245 * b.e345, a.s * b.e124 + a.e45 * b.e125 + a.e23 * b.e134 + a.e2345 * b.e135 + a.e15 * b.e245 + a.e1235 * b.e345 - a.e34 * b.e123 - a.e25 * b.e145 - a.e13 * b.e234 - a.e1345 * b.e235, a.s * b.e125 + a.e23 * b.e135 + a.e24 * b.e145 + a.e1345 * b.e234 - a.e35 * b.e123 - a.e45 * b.e124 - a.e2345 * b.e134 - a.e13 * b.e235 - a.e14 * b.e245 - a.e1234 * b.e345, a.e24 * b.e123 + a.s * b.e134 + a.e45 * b.e135 + a.e12 * b.e234 + a.e1245 * b.e235 + a.e15 * b.e345 - a.e23 * b.e124 - a.e2345 * b.e125 - a.e35 * b.e145 - a.e1235 * b.e245, a.e25 * b.e123 + a.e2345 * b.e124 + a.s * b.e135 + a.e34 * b.e145 + a.e12 * b.e235 + a.e1234 * b.e245 - a.e23 * b.e125 - a.e45 * b.e134 - a.e1245 * b.e234 - a.e14 * b.e345, a.e25 * b.e124 + a.e35 * b.e134 + a.s * b.e145 + a.e1235 * b.e234 + a.e12 * b.e245 + a.e13 * b.e345 - a.e2345 * b.e123 - a.e24 * b.e125 - a.e34 * b.e135 - a.e1234 * b.e235, a.e13 * b.e124 + a.e1345 * b.e125 + a.e1235 * b.e145 + a.s * b.e234 + a.e45 * b.e235 + a.e25 * b.e345 - a.e14 * b.e123 - a.e12 * b.e134 - a.e1245 * b.e135 - a.e35 * b.e245, a.e13 * b.e125 + a.e1245 * b.e134 + a.s * b.e235 + a.e34 * b.e245 - a.e15 * b.e123 - a.e1345 * b.e124 - a.e12 * b.e135 - a.e1234 * b.e145 - a.e45 * b.e234 - a.e24 * b.e345, a.e1345 * b.e123 + a.e14 * b.e125 + a.e1234 * b.e135 + a.e35 * b.e234 + a.s * b.e245 + a.e23 * b.e345 - a.e15 * b.e124 - a.e1235 * b.e134 - a.e12 * b.e145 - a.e34 * b.e235, a.e1235 * b.e124 + a.e14 * b.e135 + a.e24 * b.e235 + a.s * b.e345 - a.e1245 * b.e123 - a.e1234 * b.e125 - a.e15 * b.e134 - a.e13 * b.e145 - a.e25 * b.e234 - a.e23 * b.e245, a.e34 * b.e012 + a.e23 * b.e014 + a.e2345 * b.e015 + a.e14 * b.e023 + a.e12 * b.e034 + a.e1245 * b.e035 + a.e03 * b.e124 + a.e0345 * b.e125 + a.e0235 * b.e145 + a.e01 * b.e234 + a.e0145 * b.e235 + a.e0125 * b.e345 - a.e24 * b.e013 - a.e13 * b.e024 - a.e1345 * b.e025 - a.e1235 * b.e045 - a.e04 * b.e123 - a.e02 * b.e134 - a.e0245 * b.e135 - a.e0135 * b.e245, a.e35 * b.e012 + a.e23 * b.e015 + a.e15 * b.e023 + a.e1345 * b.e024 + a.e12 * b.e035 + a.e1234 * b.e045 + a.e03 * b.e125 + a.e0245 * b.e134 + a.e01 * b.e235 + a.e0134 * b.e245 - a.e25 * b.e013 - a.e2345 * b.e014 - a.e13 * b.e025 - a.e1245 * b.e034 - a.e05 * b.e123 - a.e0345 * b.e124 - a.e02 * b.e135 - a.e0234 * b.e145 - a.e0145 * b.e234 - a.e0124 * b.e345, a.e45 * b.e012 + a.e2345 * b.e013 + a.e24 * b.e015 + a.e15 * b.e024 + a.e1235 * b.e034 + a.e12 * b.e045 + a.e0345 * b.e123 + a.e04 * b.e125 + a.e0234 * b.e135 + a.e0135 * b.e234 + a.e01 * b.e245 + a.e0123 * b.e345 - a.e25 * b.e014 - a.e1345 * b.e023 - a.e14 * b.e025 - a.e1234 * b.e035 - a.e05 * b.e124 - a.e0235 * b.e134 - a.e02 * b.e145 - a.e0134 * b.e235, a.e45 * b.e013 + a.e34 * b.e015 + a.e1245 * b.e023 + a.e1234 * b.e025 + a.e15 * b.e034 + a.e13 * b.e045 + a.e0235 * b.e124 + a.e04 * b.e135 + a.e0124 * b.e235 + a.e01 * b.e345 - a.e2345 * b.e012 - a.e35 * b.e014 - a.e1235 * b.e024 - a.e14 * b.e035 - a.e0245 * b.e123 - a.e0234 * b.e125 - a.e05 * b.e134 - a.e03 * b.e145 - a.e0125 * b.e234 - a.e0123 * b.e245, a.e1345 * b.e012 + a.e1235 * b.e014 + a.e45 * b.e023 + a.e34 * b.e025 + a.e25 * b.e034 + a.e23 * b.e045 + a.e0145 * b.e123 + a.e0134 * b.e125 + a.e0125 * b.e134 + a.e0123 * b.e145 + a.e04 * b.e235 + a.e02 * b.e345 - a.e1245 * b.e013 - a.e1234 * b.e015 - a.e35 * b.e024 - a.e24 * b.e035 - a.e0135 * b.e124 - a.e0124 * b.e135 - a.e05 * b.e234 - a.e03 * b.e245, a.e45 * b.e123 + a.e34 * b.e125 + a.e25 * b.e134 + a.e23 * b.e145 + a.e14 * b.e235 + a.e12 * b.e345 - a.e35 * b.e124 - a.e24 * b.e135 - a.e15 * b.e234 - a.e13 * b.e245);
 }
 
-// gp_motor_line = gp(a, b)
+// gp_motor_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 320 mul, 288 add
@@ -1724,7 +1724,7 @@ pga5d_motor pga5d_gp_motor_line(pga5d_motor a, pga5d_line b)
     return pga5d_motor(a.e1234 * b.e1234 + a.e1235 * b.e1235 + a.e1245 * b.e1245 + a.e1345 * b.e1345 + a.e2345 * b.e2345, a.e0234 * b.e1234 + a.e0235 * b.e1235 + a.e0245 * b.e1245 + a.e0345 * b.e1345 + a.e012345 * b.e2345 - a.e23 * b.e0123 - a.e24 * b.e0124 - a.e25 * b.e0125 - a.e34 * b.e0134 - a.e35 * b.e0135 - a.e45 * b.e0145 - a.e1234 * b.e0234 - a.e1235 * b.e0235 - a.e1245 * b.e0245 - a.e1345 * b.e0345, a.e13 * b.e0123 + a.e14 * b.e0124 + a.e15 * b.e0125 + a.e1234 * b.e0134 + a.e1235 * b.e0135 + a.e1245 * b.e0145 + a.e0345 * b.e2345 - a.e34 * b.e0234 - a.e35 * b.e0235 - a.e45 * b.e0245 - a.e2345 * b.e0345 - a.e0134 * b.e1234 - a.e0135 * b.e1235 - a.e0145 * b.e1245 - a.e012345 * b.e1345, a.e14 * b.e0134 + a.e15 * b.e0135 + a.e1345 * b.e0145 + a.e24 * b.e0234 + a.e25 * b.e0235 + a.e2345 * b.e0245 + a.e0124 * b.e1234 + a.e0125 * b.e1235 + a.e012345 * b.e1245 - a.e12 * b.e0123 - a.e1234 * b.e0124 - a.e1235 * b.e0125 - a.e45 * b.e0345 - a.e0145 * b.e1345 - a.e0245 * b.e2345, a.e1234 * b.e0123 + a.e15 * b.e0145 + a.e25 * b.e0245 + a.e35 * b.e0345 + a.e0125 * b.e1245 + a.e0135 * b.e1345 + a.e0235 * b.e2345 - a.e12 * b.e0124 - a.e1245 * b.e0125 - a.e13 * b.e0134 - a.e1345 * b.e0135 - a.e23 * b.e0234 - a.e2345 * b.e0235 - a.e0123 * b.e1234 - a.e012345 * b.e1235, a.e1235 * b.e0123 + a.e1245 * b.e0124 + a.e1345 * b.e0134 + a.e2345 * b.e0234 + a.e012345 * b.e1234 - a.e12 * b.e0125 - a.e13 * b.e0135 - a.e14 * b.e0145 - a.e23 * b.e0235 - a.e24 * b.e0245 - a.e34 * b.e0345 - a.e0123 * b.e1235 - a.e0124 * b.e1245 - a.e0134 * b.e1345 - a.e0234 * b.e2345, a.e1345 * b.e2345 - a.e34 * b.e1234 - a.e35 * b.e1235 - a.e45 * b.e1245 - a.e2345 * b.e1345, a.e24 * b.e1234 + a.e25 * b.e1235 + a.e2345 * b.e1245 - a.e45 * b.e1345 - a.e1245 * b.e2345, a.e25 * b.e1245 + a.e35 * b.e1345 + a.e1235 * b.e2345 - a.e23 * b.e1234 - a.e2345 * b.e1235, a.e2345 * b.e1234 - a.e23 * b.e1235 - a.e24 * b.e1245 - a.e34 * b.e1345 - a.e1234 * b.e2345, a.e1245 * b.e1345 - a.e14 * b.e1234 - a.e15 * b.e1235 - a.e1345 * b.e1245 - a.e45 * b.e2345, a.e13 * b.e1234 + a.e1345 * b.e1235 + a.e35 * b.e2345 - a.e15 * b.e1245 - a.e1235 * b.e1345, a.e13 * b.e1235 + a.e14 * b.e1245 + a.e1234 * b.e1345 - a.e1345 * b.e1234 - a.e34 * b.e2345, a.e1235 * b.e1245 - a.e12 * b.e1234 - a.e1245 * b.e1235 - a.e15 * b.e1345 - a.e25 * b.e2345, a.e1245 * b.e1234 + a.e14 * b.e1345 + a.e24 * b.e2345 - a.e12 * b.e1235 - a.e1234 * b.e1245, a.e1234 * b.e1235 - a.e1235 * b.e1234 - a.e12 * b.e1245 - a.e13 * b.e1345 - a.e23 * b.e2345, a.s * b.e0123 + a.e34 * b.e0124 + a.e35 * b.e0125 + a.e14 * b.e0234 + a.e15 * b.e0235 + a.e1345 * b.e0245 + a.e0245 * b.e1345 - a.e24 * b.e0134 - a.e25 * b.e0135 - a.e2345 * b.e0145 - a.e1245 * b.e0345 - a.e04 * b.e1234 - a.e05 * b.e1235 - a.e0345 * b.e1245 - a.e0145 * b.e2345, a.s * b.e0124 + a.e45 * b.e0125 + a.e23 * b.e0134 + a.e2345 * b.e0135 + a.e15 * b.e0245 + a.e1235 * b.e0345 + a.e03 * b.e1234 + a.e0345 * b.e1235 + a.e0135 * b.e2345 - a.e34 * b.e0123 - a.e25 * b.e0145 - a.e13 * b.e0234 - a.e1345 * b.e0235 - a.e05 * b.e1245 - a.e0235 * b.e1345, a.s * b.e0125 + a.e23 * b.e0135 + a.e24 * b.e0145 + a.e1345 * b.e0234 + a.e03 * b.e1235 + a.e04 * b.e1245 + a.e0234 * b.e1345 - a.e35 * b.e0123 - a.e45 * b.e0124 - a.e2345 * b.e0134 - a.e13 * b.e0235 - a.e14 * b.e0245 - a.e1234 * b.e0345 - a.e0345 * b.e1234 - a.e0134 * b.e2345, a.e24 * b.e0123 + a.s * b.e0134 + a.e45 * b.e0135 + a.e12 * b.e0234 + a.e1245 * b.e0235 + a.e15 * b.e0345 + a.e0235 * b.e1245 - a.e23 * b.e0124 - a.e2345 * b.e0125 - a.e35 * b.e0145 - a.e1235 * b.e0245 - a.e02 * b.e1234 - a.e0245 * b.e1235 - a.e05 * b.e1345 - a.e0125 * b.e2345, a.e25 * b.e0123 + a.e2345 * b.e0124 + a.s * b.e0135 + a.e34 * b.e0145 + a.e12 * b.e0235 + a.e1234 * b.e0245 + a.e0245 * b.e1234 + a.e04 * b.e1345 + a.e0124 * b.e2345 - a.e23 * b.e0125 - a.e45 * b.e0134 - a.e1245 * b.e0234 - a.e14 * b.e0345 - a.e02 * b.e1235 - a.e0234 * b.e1245, a.e25 * b.e0124 + a.e35 * b.e0134 + a.s * b.e0145 + a.e1235 * b.e0234 + a.e12 * b.e0245 + a.e13 * b.e0345 + a.e0234 * b.e1235 - a.e2345 * b.e0123 - a.e24 * b.e0125 - a.e34 * b.e0135 - a.e1234 * b.e0235 - a.e0235 * b.e1234 - a.e02 * b.e1245 - a.e03 * b.e1345 - a.e0123 * b.e2345, a.e13 * b.e0124 + a.e1345 * b.e0125 + a.e1235 * b.e0145 + a.s * b.e0234 + a.e45 * b.e0235 + a.e25 * b.e0345 + a.e01 * b.e1234 + a.e0145 * b.e1235 + a.e0125 * b.e1345 - a.e14 * b.e0123 - a.e12 * b.e0134 - a.e1245 * b.e0135 - a.e35 * b.e0245 - a.e0135 * b.e1245 - a.e05 * b.e2345, a.e13 * b.e0125 + a.e1245 * b.e0134 + a.s * b.e0235 + a.e34 * b.e0245 + a.e01 * b.e1235 + a.e0134 * b.e1245 + a.e04 * b.e2345 - a.e15 * b.e0123 - a.e1345 * b.e0124 - a.e12 * b.e0135 - a.e1234 * b.e0145 - a.e45 * b.e0234 - a.e24 * b.e0345 - a.e0145 * b.e1234 - a.e0124 * b.e1345, a.e1345 * b.e0123 + a.e14 * b.e0125 + a.e1234 * b.e0135 + a.e35 * b.e0234 + a.s * b.e0245 + a.e23 * b.e0345 + a.e0135 * b.e1234 + a.e01 * b.e1245 + a.e0123 * b.e1345 - a.e15 * b.e0124 - a.e1235 * b.e0134 - a.e12 * b.e0145 - a.e34 * b.e0235 - a.e0134 * b.e1235 - a.e03 * b.e2345, a.e1235 * b.e0124 + a.e14 * b.e0135 + a.e24 * b.e0235 + a.s * b.e0345 + a.e0124 * b.e1235 + a.e01 * b.e1345 + a.e02 * b.e2345 - a.e1245 * b.e0123 - a.e1234 * b.e0125 - a.e15 * b.e0134 - a.e13 * b.e0145 - a.e25 * b.e0234 - a.e23 * b.e0245 - a.e0125 * b.e1234 - a.e0123 * b.e1245, a.s * b.e1234 + a.e45 * b.e1235 + a.e25 * b.e1345 - a.e35 * b.e1245 - a.e15 * b.e2345, a.s * b.e1235 + a.e34 * b.e1245 + a.e14 * b.e2345 - a.e45 * b.e1234 - a.e24 * b.e1345, a.e35 * b.e1234 + a.s * b.e1245 + a.e23 * b.e1345 - a.e34 * b.e1235 - a.e13 * b.e2345, a.e24 * b.e1235 + a.s * b.e1345 + a.e12 * b.e2345 - a.e25 * b.e1234 - a.e23 * b.e1245, a.e15 * b.e1234 + a.e13 * b.e1245 + a.s * b.e2345 - a.e14 * b.e1235 - a.e12 * b.e1345, a.e45 * b.e0123 + a.e34 * b.e0125 + a.e25 * b.e0134 + a.e23 * b.e0145 + a.e14 * b.e0235 + a.e12 * b.e0345 + a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 - a.e35 * b.e0124 - a.e24 * b.e0135 - a.e15 * b.e0234 - a.e13 * b.e0245 - a.e04 * b.e1235 - a.e02 * b.e1345);
 }
 
-// gp_motor_point = gp(a, b)
+// gp_motor_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 112 mul, 80 add, 8 neg
@@ -1733,7 +1733,7 @@ pga5d_flector pga5d_gp_motor_point(pga5d_motor a, pga5d_point b)
     return pga5d_flector(a.e1234 * b.e01234 + a.e1235 * b.e01235 + a.e1245 * b.e01245 + a.e1345 * b.e01345 + a.e2345 * b.e02345 + a.e012345 * b.e12345, a.e2345 * b.e12345, -(a.e1345 * b.e12345), a.e1245 * b.e12345, -(a.e1235 * b.e12345), a.e1234 * b.e12345, a.e1345 * b.e02345 - a.e34 * b.e01234 - a.e35 * b.e01235 - a.e45 * b.e01245 - a.e2345 * b.e01345 - a.e0345 * b.e12345, a.e24 * b.e01234 + a.e25 * b.e01235 + a.e2345 * b.e01245 + a.e0245 * b.e12345 - a.e45 * b.e01345 - a.e1245 * b.e02345, a.e25 * b.e01245 + a.e35 * b.e01345 + a.e1235 * b.e02345 - a.e23 * b.e01234 - a.e2345 * b.e01235 - a.e0235 * b.e12345, a.e2345 * b.e01234 + a.e0234 * b.e12345 - a.e23 * b.e01235 - a.e24 * b.e01245 - a.e34 * b.e01345 - a.e1234 * b.e02345, a.e1245 * b.e01345 - a.e14 * b.e01234 - a.e15 * b.e01235 - a.e1345 * b.e01245 - a.e45 * b.e02345 - a.e0145 * b.e12345, a.e13 * b.e01234 + a.e1345 * b.e01235 + a.e35 * b.e02345 + a.e0135 * b.e12345 - a.e15 * b.e01245 - a.e1235 * b.e01345, a.e13 * b.e01235 + a.e14 * b.e01245 + a.e1234 * b.e01345 - a.e1345 * b.e01234 - a.e34 * b.e02345 - a.e0134 * b.e12345, a.e1235 * b.e01245 - a.e12 * b.e01234 - a.e1245 * b.e01235 - a.e15 * b.e01345 - a.e25 * b.e02345 - a.e0125 * b.e12345, a.e1245 * b.e01234 + a.e14 * b.e01345 + a.e24 * b.e02345 + a.e0124 * b.e12345 - a.e12 * b.e01235 - a.e1234 * b.e01245, a.e1234 * b.e01235 - a.e1235 * b.e01234 - a.e12 * b.e01245 - a.e13 * b.e01345 - a.e23 * b.e02345 - a.e0123 * b.e12345, -(a.e45 * b.e12345), a.e35 * b.e12345, -(a.e34 * b.e12345), -(a.e25 * b.e12345), a.e24 * b.e12345, -(a.e23 * b.e12345), a.e15 * b.e12345, -(a.e14 * b.e12345), a.e13 * b.e12345, -(a.e12 * b.e12345), a.s * b.e01234 + a.e45 * b.e01235 + a.e25 * b.e01345 + a.e05 * b.e12345 - a.e35 * b.e01245 - a.e15 * b.e02345, a.s * b.e01235 + a.e34 * b.e01245 + a.e14 * b.e02345 - a.e45 * b.e01234 - a.e24 * b.e01345 - a.e04 * b.e12345, a.e35 * b.e01234 + a.s * b.e01245 + a.e23 * b.e01345 + a.e03 * b.e12345 - a.e34 * b.e01235 - a.e13 * b.e02345, a.e24 * b.e01235 + a.s * b.e01345 + a.e12 * b.e02345 - a.e25 * b.e01234 - a.e23 * b.e01245 - a.e02 * b.e12345, a.e15 * b.e01234 + a.e13 * b.e01245 + a.s * b.e02345 + a.e01 * b.e12345 - a.e14 * b.e01235 - a.e12 * b.e01345, a.s * b.e12345);
 }
 
-// gp_motor_direction = gp(a, b)
+// gp_motor_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 80 mul, 64 add
@@ -1742,7 +1742,7 @@ pga5d_flector pga5d_gp_motor_direction(pga5d_motor a, pga5d_direction b)
     return pga5d_flector(a.e1234 * b.e01234 + a.e1235 * b.e01235 + a.e1245 * b.e01245 + a.e1345 * b.e01345 + a.e2345 * b.e02345, 0.0, 0.0, 0.0, 0.0, 0.0, a.e1345 * b.e02345 - a.e34 * b.e01234 - a.e35 * b.e01235 - a.e45 * b.e01245 - a.e2345 * b.e01345, a.e24 * b.e01234 + a.e25 * b.e01235 + a.e2345 * b.e01245 - a.e45 * b.e01345 - a.e1245 * b.e02345, a.e25 * b.e01245 + a.e35 * b.e01345 + a.e1235 * b.e02345 - a.e23 * b.e01234 - a.e2345 * b.e01235, a.e2345 * b.e01234 - a.e23 * b.e01235 - a.e24 * b.e01245 - a.e34 * b.e01345 - a.e1234 * b.e02345, a.e1245 * b.e01345 - a.e14 * b.e01234 - a.e15 * b.e01235 - a.e1345 * b.e01245 - a.e45 * b.e02345, a.e13 * b.e01234 + a.e1345 * b.e01235 + a.e35 * b.e02345 - a.e15 * b.e01245 - a.e1235 * b.e01345, a.e13 * b.e01235 + a.e14 * b.e01245 + a.e1234 * b.e01345 - a.e1345 * b.e01234 - a.e34 * b.e02345, a.e1235 * b.e01245 - a.e12 * b.e01234 - a.e1245 * b.e01235 - a.e15 * b.e01345 - a.e25 * b.e02345, a.e1245 * b.e01234 + a.e14 * b.e01345 + a.e24 * b.e02345 - a.e12 * b.e01235 - a.e1234 * b.e01245, a.e1234 * b.e01235 - a.e1235 * b.e01234 - a.e12 * b.e01245 - a.e13 * b.e01345 - a.e23 * b.e02345, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.s * b.e01234 + a.e45 * b.e01235 + a.e25 * b.e01345 - a.e35 * b.e01245 - a.e15 * b.e02345, a.s * b.e01235 + a.e34 * b.e01245 + a.e14 * b.e02345 - a.e45 * b.e01234 - a.e24 * b.e01345, a.e35 * b.e01234 + a.s * b.e01245 + a.e23 * b.e01345 - a.e34 * b.e01235 - a.e13 * b.e02345, a.e24 * b.e01235 + a.s * b.e01345 + a.e12 * b.e02345 - a.e25 * b.e01234 - a.e23 * b.e01245, a.e15 * b.e01234 + a.e13 * b.e01245 + a.s * b.e02345 - a.e14 * b.e01235 - a.e12 * b.e01345, 0.0);
 }
 
-// gp_motor_rotor = gp(a, b)
+// gp_motor_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 512 mul, 480 add
@@ -1751,7 +1751,7 @@ pga5d_motor pga5d_gp_motor_rotor(pga5d_motor a, pga5d_rotor b)
     return pga5d_motor(a.s * b.s + a.e1234 * b.e1234 + a.e1235 * b.e1235 + a.e1245 * b.e1245 + a.e1345 * b.e1345 + a.e2345 * b.e2345 - a.e12 * b.e12 - a.e13 * b.e13 - a.e14 * b.e14 - a.e15 * b.e15 - a.e23 * b.e23 - a.e24 * b.e24 - a.e25 * b.e25 - a.e34 * b.e34 - a.e35 * b.e35 - a.e45 * b.e45, a.e01 * b.s + a.e0234 * b.e1234 + a.e0235 * b.e1235 + a.e0245 * b.e1245 + a.e0345 * b.e1345 + a.e012345 * b.e2345 - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14 - a.e05 * b.e15 - a.e0123 * b.e23 - a.e0124 * b.e24 - a.e0125 * b.e25 - a.e0134 * b.e34 - a.e0135 * b.e35 - a.e0145 * b.e45, a.e02 * b.s + a.e01 * b.e12 + a.e0123 * b.e13 + a.e0124 * b.e14 + a.e0125 * b.e15 + a.e0345 * b.e2345 - a.e03 * b.e23 - a.e04 * b.e24 - a.e05 * b.e25 - a.e0234 * b.e34 - a.e0235 * b.e35 - a.e0245 * b.e45 - a.e0134 * b.e1234 - a.e0135 * b.e1235 - a.e0145 * b.e1245 - a.e012345 * b.e1345, a.e03 * b.s + a.e01 * b.e13 + a.e0134 * b.e14 + a.e0135 * b.e15 + a.e02 * b.e23 + a.e0234 * b.e24 + a.e0235 * b.e25 + a.e0124 * b.e1234 + a.e0125 * b.e1235 + a.e012345 * b.e1245 - a.e0123 * b.e12 - a.e04 * b.e34 - a.e05 * b.e35 - a.e0345 * b.e45 - a.e0145 * b.e1345 - a.e0245 * b.e2345, a.e04 * b.s + a.e01 * b.e14 + a.e0145 * b.e15 + a.e02 * b.e24 + a.e0245 * b.e25 + a.e03 * b.e34 + a.e0345 * b.e35 + a.e0125 * b.e1245 + a.e0135 * b.e1345 + a.e0235 * b.e2345 - a.e0124 * b.e12 - a.e0134 * b.e13 - a.e0234 * b.e23 - a.e05 * b.e45 - a.e0123 * b.e1234 - a.e012345 * b.e1235, a.e05 * b.s + a.e01 * b.e15 + a.e02 * b.e25 + a.e03 * b.e35 + a.e04 * b.e45 + a.e012345 * b.e1234 - a.e0125 * b.e12 - a.e0135 * b.e13 - a.e0145 * b.e14 - a.e0235 * b.e23 - a.e0245 * b.e24 - a.e0345 * b.e34 - a.e0123 * b.e1235 - a.e0124 * b.e1245 - a.e0134 * b.e1345 - a.e0234 * b.e2345, a.e12 * b.s + a.s * b.e12 + a.e23 * b.e13 + a.e24 * b.e14 + a.e25 * b.e15 + a.e1345 * b.e2345 - a.e13 * b.e23 - a.e14 * b.e24 - a.e15 * b.e25 - a.e1234 * b.e34 - a.e1235 * b.e35 - a.e1245 * b.e45 - a.e34 * b.e1234 - a.e35 * b.e1235 - a.e45 * b.e1245 - a.e2345 * b.e1345, a.e13 * b.s + a.s * b.e13 + a.e34 * b.e14 + a.e35 * b.e15 + a.e12 * b.e23 + a.e1234 * b.e24 + a.e1235 * b.e25 + a.e24 * b.e1234 + a.e25 * b.e1235 + a.e2345 * b.e1245 - a.e23 * b.e12 - a.e14 * b.e34 - a.e15 * b.e35 - a.e1345 * b.e45 - a.e45 * b.e1345 - a.e1245 * b.e2345, a.e14 * b.s + a.s * b.e14 + a.e45 * b.e15 + a.e12 * b.e24 + a.e1245 * b.e25 + a.e13 * b.e34 + a.e1345 * b.e35 + a.e25 * b.e1245 + a.e35 * b.e1345 + a.e1235 * b.e2345 - a.e24 * b.e12 - a.e34 * b.e13 - a.e1234 * b.e23 - a.e15 * b.e45 - a.e23 * b.e1234 - a.e2345 * b.e1235, a.e15 * b.s + a.s * b.e15 + a.e12 * b.e25 + a.e13 * b.e35 + a.e14 * b.e45 + a.e2345 * b.e1234 - a.e25 * b.e12 - a.e35 * b.e13 - a.e45 * b.e14 - a.e1235 * b.e23 - a.e1245 * b.e24 - a.e1345 * b.e34 - a.e23 * b.e1235 - a.e24 * b.e1245 - a.e34 * b.e1345 - a.e1234 * b.e2345, a.e23 * b.s + a.e13 * b.e12 + a.s * b.e23 + a.e34 * b.e24 + a.e35 * b.e25 + a.e1245 * b.e1345 - a.e12 * b.e13 - a.e1234 * b.e14 - a.e1235 * b.e15 - a.e24 * b.e34 - a.e25 * b.e35 - a.e2345 * b.e45 - a.e14 * b.e1234 - a.e15 * b.e1235 - a.e1345 * b.e1245 - a.e45 * b.e2345, a.e24 * b.s + a.e14 * b.e12 + a.e1234 * b.e13 + a.s * b.e24 + a.e45 * b.e25 + a.e23 * b.e34 + a.e2345 * b.e35 + a.e13 * b.e1234 + a.e1345 * b.e1235 + a.e35 * b.e2345 - a.e12 * b.e14 - a.e1245 * b.e15 - a.e34 * b.e23 - a.e25 * b.e45 - a.e15 * b.e1245 - a.e1235 * b.e1345, a.e25 * b.s + a.e15 * b.e12 + a.e1235 * b.e13 + a.e1245 * b.e14 + a.s * b.e25 + a.e23 * b.e35 + a.e24 * b.e45 + a.e13 * b.e1235 + a.e14 * b.e1245 + a.e1234 * b.e1345 - a.e12 * b.e15 - a.e35 * b.e23 - a.e45 * b.e24 - a.e2345 * b.e34 - a.e1345 * b.e1234 - a.e34 * b.e2345, a.e34 * b.s + a.e14 * b.e13 + a.e24 * b.e23 + a.s * b.e34 + a.e45 * b.e35 + a.e1235 * b.e1245 - a.e1234 * b.e12 - a.e13 * b.e14 - a.e1345 * b.e15 - a.e23 * b.e24 - a.e2345 * b.e25 - a.e35 * b.e45 - a.e12 * b.e1234 - a.e1245 * b.e1235 - a.e15 * b.e1345 - a.e25 * b.e2345, a.e35 * b.s + a.e15 * b.e13 + a.e1345 * b.e14 + a.e25 * b.e23 + a.e2345 * b.e24 + a.s * b.e35 + a.e34 * b.e45 + a.e1245 * b.e1234 + a.e14 * b.e1345 + a.e24 * b.e2345 - a.e1235 * b.e12 - a.e13 * b.e15 - a.e23 * b.e25 - a.e45 * b.e34 - a.e12 * b.e1235 - a.e1234 * b.e1245, a.e45 * b.s + a.e15 * b.e14 + a.e25 * b.e24 + a.e35 * b.e34 + a.s * b.e45 + a.e1234 * b.e1235 - a.e1245 * b.e12 - a.e1345 * b.e13 - a.e14 * b.e15 - a.e2345 * b.e23 - a.e24 * b.e25 - a.e34 * b.e35 - a.e1235 * b.e1234 - a.e12 * b.e1245 - a.e13 * b.e1345 - a.e23 * b.e2345, a.e0123 * b.s + a.e03 * b.e12 + a.e01 * b.e23 + a.e0134 * b.e24 + a.e0135 * b.e25 + a.e0245 * b.e1345 - a.e02 * b.e13 - a.e0234 * b.e14 - a.e0235 * b.e15 - a.e0124 * b.e34 - a.e0125 * b.e35 - a.e012345 * b.e45 - a.e04 * b.e1234 - a.e05 * b.e1235 - a.e0345 * b.e1245 - a.e0145 * b.e2345, a.e0124 * b.s + a.e04 * b.e12 + a.e0234 * b.e13 + a.e01 * b.e24 + a.e0145 * b.e25 + a.e0123 * b.e34 + a.e012345 * b.e35 + a.e03 * b.e1234 + a.e0345 * b.e1235 + a.e0135 * b.e2345 - a.e02 * b.e14 - a.e0245 * b.e15 - a.e0134 * b.e23 - a.e0125 * b.e45 - a.e05 * b.e1245 - a.e0235 * b.e1345, a.e0125 * b.s + a.e05 * b.e12 + a.e0235 * b.e13 + a.e0245 * b.e14 + a.e01 * b.e25 + a.e0123 * b.e35 + a.e0124 * b.e45 + a.e03 * b.e1235 + a.e04 * b.e1245 + a.e0234 * b.e1345 - a.e02 * b.e15 - a.e0135 * b.e23 - a.e0145 * b.e24 - a.e012345 * b.e34 - a.e0345 * b.e1234 - a.e0134 * b.e2345, a.e0134 * b.s + a.e04 * b.e13 + a.e0124 * b.e23 + a.e01 * b.e34 + a.e0145 * b.e35 + a.e0235 * b.e1245 - a.e0234 * b.e12 - a.e03 * b.e14 - a.e0345 * b.e15 - a.e0123 * b.e24 - a.e012345 * b.e25 - a.e0135 * b.e45 - a.e02 * b.e1234 - a.e0245 * b.e1235 - a.e05 * b.e1345 - a.e0125 * b.e2345, a.e0135 * b.s + a.e05 * b.e13 + a.e0345 * b.e14 + a.e0125 * b.e23 + a.e012345 * b.e24 + a.e01 * b.e35 + a.e0134 * b.e45 + a.e0245 * b.e1234 + a.e04 * b.e1345 + a.e0124 * b.e2345 - a.e0235 * b.e12 - a.e03 * b.e15 - a.e0123 * b.e25 - a.e0145 * b.e34 - a.e02 * b.e1235 - a.e0234 * b.e1245, a.e0145 * b.s + a.e05 * b.e14 + a.e0125 * b.e24 + a.e0135 * b.e34 + a.e01 * b.e45 + a.e0234 * b.e1235 - a.e0245 * b.e12 - a.e0345 * b.e13 - a.e04 * b.e15 - a.e012345 * b.e23 - a.e0124 * b.e25 - a.e0134 * b.e35 - a.e0235 * b.e1234 - a.e02 * b.e1245 - a.e03 * b.e1345 - a.e0123 * b.e2345, a.e0234 * b.s + a.e0134 * b.e12 + a.e0123 * b.e14 + a.e012345 * b.e15 + a.e04 * b.e23 + a.e02 * b.e34 + a.e0245 * b.e35 + a.e01 * b.e1234 + a.e0145 * b.e1235 + a.e0125 * b.e1345 - a.e0124 * b.e13 - a.e03 * b.e24 - a.e0345 * b.e25 - a.e0235 * b.e45 - a.e0135 * b.e1245 - a.e05 * b.e2345, a.e0235 * b.s + a.e0135 * b.e12 + a.e0123 * b.e15 + a.e05 * b.e23 + a.e0345 * b.e24 + a.e02 * b.e35 + a.e0234 * b.e45 + a.e01 * b.e1235 + a.e0134 * b.e1245 + a.e04 * b.e2345 - a.e0125 * b.e13 - a.e012345 * b.e14 - a.e03 * b.e25 - a.e0245 * b.e34 - a.e0145 * b.e1234 - a.e0124 * b.e1345, a.e0245 * b.s + a.e0145 * b.e12 + a.e012345 * b.e13 + a.e0124 * b.e15 + a.e05 * b.e24 + a.e0235 * b.e34 + a.e02 * b.e45 + a.e0135 * b.e1234 + a.e01 * b.e1245 + a.e0123 * b.e1345 - a.e0125 * b.e14 - a.e0345 * b.e23 - a.e04 * b.e25 - a.e0234 * b.e35 - a.e0134 * b.e1235 - a.e03 * b.e2345, a.e0345 * b.s + a.e0145 * b.e13 + a.e0134 * b.e15 + a.e0245 * b.e23 + a.e0234 * b.e25 + a.e05 * b.e34 + a.e03 * b.e45 + a.e0124 * b.e1235 + a.e01 * b.e1345 + a.e02 * b.e2345 - a.e012345 * b.e12 - a.e0135 * b.e14 - a.e0235 * b.e24 - a.e04 * b.e35 - a.e0125 * b.e1234 - a.e0123 * b.e1245, a.e1234 * b.s + a.e34 * b.e12 + a.e23 * b.e14 + a.e2345 * b.e15 + a.e14 * b.e23 + a.e12 * b.e34 + a.e1245 * b.e35 + a.s * b.e1234 + a.e45 * b.e1235 + a.e25 * b.e1345 - a.e24 * b.e13 - a.e13 * b.e24 - a.e1345 * b.e25 - a.e1235 * b.e45 - a.e35 * b.e1245 - a.e15 * b.e2345, a.e1235 * b.s + a.e35 * b.e12 + a.e23 * b.e15 + a.e15 * b.e23 + a.e1345 * b.e24 + a.e12 * b.e35 + a.e1234 * b.e45 + a.s * b.e1235 + a.e34 * b.e1245 + a.e14 * b.e2345 - a.e25 * b.e13 - a.e2345 * b.e14 - a.e13 * b.e25 - a.e1245 * b.e34 - a.e45 * b.e1234 - a.e24 * b.e1345, a.e1245 * b.s + a.e45 * b.e12 + a.e2345 * b.e13 + a.e24 * b.e15 + a.e15 * b.e24 + a.e1235 * b.e34 + a.e12 * b.e45 + a.e35 * b.e1234 + a.s * b.e1245 + a.e23 * b.e1345 - a.e25 * b.e14 - a.e1345 * b.e23 - a.e14 * b.e25 - a.e1234 * b.e35 - a.e34 * b.e1235 - a.e13 * b.e2345, a.e1345 * b.s + a.e45 * b.e13 + a.e34 * b.e15 + a.e1245 * b.e23 + a.e1234 * b.e25 + a.e15 * b.e34 + a.e13 * b.e45 + a.e24 * b.e1235 + a.s * b.e1345 + a.e12 * b.e2345 - a.e2345 * b.e12 - a.e35 * b.e14 - a.e1235 * b.e24 - a.e14 * b.e35 - a.e25 * b.e1234 - a.e23 * b.e1245, a.e2345 * b.s + a.e1345 * b.e12 + a.e1235 * b.e14 + a.e45 * b.e23 + a.e34 * b.e25 + a.e25 * b.e34 + a.e23 * b.e45 + a.e15 * b.e1234 + a.e13 * b.e1245 + a.s * b.e2345 - a.e1245 * b.e13 - a.e1234 * b.e15 - a.e35 * b.e24 - a.e24 * b.e35 - a.e14 * b.e1235 - a.e12 * b.e1345, a.e012345 * b.s + a.e0345 * b.e12 + a.e0235 * b.e14 + a.e0145 * b.e23 + a.e0134 * b.e25 + a.e0125 * b.e34 + a.e0123 * b.e45 + a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 - a.e0245 * b.e13 - a.e0234 * b.e15 - a.e0135 * b.e24 - a.e0124 * b.e35 - a.e04 * b.e1235 - a.e02 * b.e1345);
 }
 
-// gp_motor_translator = gp(a, b)
+// gp_motor_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 112 mul, 80 add
@@ -1760,7 +1760,7 @@ pga5d_motor pga5d_gp_motor_translator(pga5d_motor a, pga5d_translator b)
     return pga5d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01 + a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04 + a.e15 * b.e05, a.e02 * b.s + a.s * b.e02 + a.e23 * b.e03 + a.e24 * b.e04 + a.e25 * b.e05 - a.e12 * b.e01, a.e03 * b.s + a.s * b.e03 + a.e34 * b.e04 + a.e35 * b.e05 - a.e13 * b.e01 - a.e23 * b.e02, a.e04 * b.s + a.s * b.e04 + a.e45 * b.e05 - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03, a.e05 * b.s + a.s * b.e05 - a.e15 * b.e01 - a.e25 * b.e02 - a.e35 * b.e03 - a.e45 * b.e04, a.e12 * b.s, a.e13 * b.s, a.e14 * b.s, a.e15 * b.s, a.e23 * b.s, a.e24 * b.s, a.e25 * b.s, a.e34 * b.s, a.e35 * b.s, a.e45 * b.s, a.e0123 * b.s + a.e23 * b.e01 + a.e12 * b.e03 + a.e1234 * b.e04 + a.e1235 * b.e05 - a.e13 * b.e02, a.e0124 * b.s + a.e24 * b.e01 + a.e12 * b.e04 + a.e1245 * b.e05 - a.e14 * b.e02 - a.e1234 * b.e03, a.e0125 * b.s + a.e25 * b.e01 + a.e12 * b.e05 - a.e15 * b.e02 - a.e1235 * b.e03 - a.e1245 * b.e04, a.e0134 * b.s + a.e34 * b.e01 + a.e1234 * b.e02 + a.e13 * b.e04 + a.e1345 * b.e05 - a.e14 * b.e03, a.e0135 * b.s + a.e35 * b.e01 + a.e1235 * b.e02 + a.e13 * b.e05 - a.e15 * b.e03 - a.e1345 * b.e04, a.e0145 * b.s + a.e45 * b.e01 + a.e1245 * b.e02 + a.e1345 * b.e03 + a.e14 * b.e05 - a.e15 * b.e04, a.e0234 * b.s + a.e34 * b.e02 + a.e23 * b.e04 + a.e2345 * b.e05 - a.e1234 * b.e01 - a.e24 * b.e03, a.e0235 * b.s + a.e35 * b.e02 + a.e23 * b.e05 - a.e1235 * b.e01 - a.e25 * b.e03 - a.e2345 * b.e04, a.e0245 * b.s + a.e45 * b.e02 + a.e2345 * b.e03 + a.e24 * b.e05 - a.e1245 * b.e01 - a.e25 * b.e04, a.e0345 * b.s + a.e45 * b.e03 + a.e34 * b.e05 - a.e1345 * b.e01 - a.e2345 * b.e02 - a.e35 * b.e04, a.e1234 * b.s, a.e1235 * b.s, a.e1245 * b.s, a.e1345 * b.s, a.e2345 * b.s, a.e012345 * b.s + a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 - a.e1345 * b.e02 - a.e1235 * b.e04);
 }
 
-// gp_motor_motor = gp(a, b)
+// gp_motor_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 768 mul, 736 add
@@ -1769,7 +1769,7 @@ pga5d_motor pga5d_gp_motor_motor(pga5d_motor a, pga5d_motor b)
     return pga5d_motor(a.s * b.s + a.e1234 * b.e1234 + a.e1235 * b.e1235 + a.e1245 * b.e1245 + a.e1345 * b.e1345 + a.e2345 * b.e2345 - a.e12 * b.e12 - a.e13 * b.e13 - a.e14 * b.e14 - a.e15 * b.e15 - a.e23 * b.e23 - a.e24 * b.e24 - a.e25 * b.e25 - a.e34 * b.e34 - a.e35 * b.e35 - a.e45 * b.e45, a.e01 * b.s + a.s * b.e01 + a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04 + a.e15 * b.e05 + a.e0234 * b.e1234 + a.e0235 * b.e1235 + a.e0245 * b.e1245 + a.e0345 * b.e1345 + a.e012345 * b.e2345 + a.e2345 * b.e012345 - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14 - a.e05 * b.e15 - a.e0123 * b.e23 - a.e0124 * b.e24 - a.e0125 * b.e25 - a.e0134 * b.e34 - a.e0135 * b.e35 - a.e0145 * b.e45 - a.e23 * b.e0123 - a.e24 * b.e0124 - a.e25 * b.e0125 - a.e34 * b.e0134 - a.e35 * b.e0135 - a.e45 * b.e0145 - a.e1234 * b.e0234 - a.e1235 * b.e0235 - a.e1245 * b.e0245 - a.e1345 * b.e0345, a.e02 * b.s + a.s * b.e02 + a.e23 * b.e03 + a.e24 * b.e04 + a.e25 * b.e05 + a.e01 * b.e12 + a.e0123 * b.e13 + a.e0124 * b.e14 + a.e0125 * b.e15 + a.e13 * b.e0123 + a.e14 * b.e0124 + a.e15 * b.e0125 + a.e1234 * b.e0134 + a.e1235 * b.e0135 + a.e1245 * b.e0145 + a.e0345 * b.e2345 - a.e12 * b.e01 - a.e03 * b.e23 - a.e04 * b.e24 - a.e05 * b.e25 - a.e0234 * b.e34 - a.e0235 * b.e35 - a.e0245 * b.e45 - a.e34 * b.e0234 - a.e35 * b.e0235 - a.e45 * b.e0245 - a.e2345 * b.e0345 - a.e0134 * b.e1234 - a.e0135 * b.e1235 - a.e0145 * b.e1245 - a.e012345 * b.e1345 - a.e1345 * b.e012345, a.e03 * b.s + a.s * b.e03 + a.e34 * b.e04 + a.e35 * b.e05 + a.e01 * b.e13 + a.e0134 * b.e14 + a.e0135 * b.e15 + a.e02 * b.e23 + a.e0234 * b.e24 + a.e0235 * b.e25 + a.e14 * b.e0134 + a.e15 * b.e0135 + a.e1345 * b.e0145 + a.e24 * b.e0234 + a.e25 * b.e0235 + a.e2345 * b.e0245 + a.e0124 * b.e1234 + a.e0125 * b.e1235 + a.e012345 * b.e1245 + a.e1245 * b.e012345 - a.e13 * b.e01 - a.e23 * b.e02 - a.e0123 * b.e12 - a.e04 * b.e34 - a.e05 * b.e35 - a.e0345 * b.e45 - a.e12 * b.e0123 - a.e1234 * b.e0124 - a.e1235 * b.e0125 - a.e45 * b.e0345 - a.e0145 * b.e1345 - a.e0245 * b.e2345, a.e04 * b.s + a.s * b.e04 + a.e45 * b.e05 + a.e01 * b.e14 + a.e0145 * b.e15 + a.e02 * b.e24 + a.e0245 * b.e25 + a.e03 * b.e34 + a.e0345 * b.e35 + a.e1234 * b.e0123 + a.e15 * b.e0145 + a.e25 * b.e0245 + a.e35 * b.e0345 + a.e0125 * b.e1245 + a.e0135 * b.e1345 + a.e0235 * b.e2345 - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03 - a.e0124 * b.e12 - a.e0134 * b.e13 - a.e0234 * b.e23 - a.e05 * b.e45 - a.e12 * b.e0124 - a.e1245 * b.e0125 - a.e13 * b.e0134 - a.e1345 * b.e0135 - a.e23 * b.e0234 - a.e2345 * b.e0235 - a.e0123 * b.e1234 - a.e012345 * b.e1235 - a.e1235 * b.e012345, a.e05 * b.s + a.s * b.e05 + a.e01 * b.e15 + a.e02 * b.e25 + a.e03 * b.e35 + a.e04 * b.e45 + a.e1235 * b.e0123 + a.e1245 * b.e0124 + a.e1345 * b.e0134 + a.e2345 * b.e0234 + a.e012345 * b.e1234 + a.e1234 * b.e012345 - a.e15 * b.e01 - a.e25 * b.e02 - a.e35 * b.e03 - a.e45 * b.e04 - a.e0125 * b.e12 - a.e0135 * b.e13 - a.e0145 * b.e14 - a.e0235 * b.e23 - a.e0245 * b.e24 - a.e0345 * b.e34 - a.e12 * b.e0125 - a.e13 * b.e0135 - a.e14 * b.e0145 - a.e23 * b.e0235 - a.e24 * b.e0245 - a.e34 * b.e0345 - a.e0123 * b.e1235 - a.e0124 * b.e1245 - a.e0134 * b.e1345 - a.e0234 * b.e2345, a.e12 * b.s + a.s * b.e12 + a.e23 * b.e13 + a.e24 * b.e14 + a.e25 * b.e15 + a.e1345 * b.e2345 - a.e13 * b.e23 - a.e14 * b.e24 - a.e15 * b.e25 - a.e1234 * b.e34 - a.e1235 * b.e35 - a.e1245 * b.e45 - a.e34 * b.e1234 - a.e35 * b.e1235 - a.e45 * b.e1245 - a.e2345 * b.e1345, a.e13 * b.s + a.s * b.e13 + a.e34 * b.e14 + a.e35 * b.e15 + a.e12 * b.e23 + a.e1234 * b.e24 + a.e1235 * b.e25 + a.e24 * b.e1234 + a.e25 * b.e1235 + a.e2345 * b.e1245 - a.e23 * b.e12 - a.e14 * b.e34 - a.e15 * b.e35 - a.e1345 * b.e45 - a.e45 * b.e1345 - a.e1245 * b.e2345, a.e14 * b.s + a.s * b.e14 + a.e45 * b.e15 + a.e12 * b.e24 + a.e1245 * b.e25 + a.e13 * b.e34 + a.e1345 * b.e35 + a.e25 * b.e1245 + a.e35 * b.e1345 + a.e1235 * b.e2345 - a.e24 * b.e12 - a.e34 * b.e13 - a.e1234 * b.e23 - a.e15 * b.e45 - a.e23 * b.e1234 - a.e2345 * b.e1235, a.e15 * b.s + a.s * b.e15 + a.e12 * b.e25 + a.e13 * b.e35 + a.e14 * b.e45 + a.e2345 * b.e1234 - a.e25 * b.e12 - a.e35 * b.e13 - a.e45 * b.e14 - a.e1235 * b.e23 - a.e1245 * b.e24 - a.e1345 * b.e34 - a.e23 * b.e1235 - a.e24 * b.e1245 - a.e34 * b.e1345 - a.e1234 * b.e2345, a.e23 * b.s + a.e13 * b.e12 + a.s * b.e23 + a.e34 * b.e24 + a.e35 * b.e25 + a.e1245 * b.e1345 - a.e12 * b.e13 - a.e1234 * b.e14 - a.e1235 * b.e15 - a.e24 * b.e34 - a.e25 * b.e35 - a.e2345 * b.e45 - a.e14 * b.e1234 - a.e15 * b.e1235 - a.e1345 * b.e1245 - a.e45 * b.e2345, a.e24 * b.s + a.e14 * b.e12 + a.e1234 * b.e13 + a.s * b.e24 + a.e45 * b.e25 + a.e23 * b.e34 + a.e2345 * b.e35 + a.e13 * b.e1234 + a.e1345 * b.e1235 + a.e35 * b.e2345 - a.e12 * b.e14 - a.e1245 * b.e15 - a.e34 * b.e23 - a.e25 * b.e45 - a.e15 * b.e1245 - a.e1235 * b.e1345, a.e25 * b.s + a.e15 * b.e12 + a.e1235 * b.e13 + a.e1245 * b.e14 + a.s * b.e25 + a.e23 * b.e35 + a.e24 * b.e45 + a.e13 * b.e1235 + a.e14 * b.e1245 + a.e1234 * b.e1345 - a.e12 * b.e15 - a.e35 * b.e23 - a.e45 * b.e24 - a.e2345 * b.e34 - a.e1345 * b.e1234 - a.e34 * b.e2345, a.e34 * b.s + a.e14 * b.e13 + a.e24 * b.e23 + a.s * b.e34 + a.e45 * b.e35 + a.e1235 * b.e1245 - a.e1234 * b.e12 - a.e13 * b.e14 - a.e1345 * b.e15 - a.e23 * b.e24 - a.e2345 * b.e25 - a.e35 * b.e45 - a.e12 * b.e1234 - a.e1245 * b.e1235 - a.e15 * b.e1345 - a.e25 * b.e2345, a.e35 * b.s + a.e15 * b.e13 + a.e1345 * b.e14 + a.e25 * b.e23 + a.e2345 * b.e24 + a.s * b.e35 + a.e34 * b.e45 + a.e1245 * b.e1234 + a.e14 * b.e1345 + a.e24 * b.e2345 - a.e1235 * b.e12 - a.e13 * b.e15 - a.e23 * b.e25 - a.e45 * b.e34 - a.e12 * b.e1235 - a.e1234 * b.e1245, a.e45 * b.s + a.e15 * b.e14 + a.e25 * b.e24 + a.e35 * b.e34 + a.s * b.e45 + a.e1234 * b.e1235 - a.e1245 * b.e12 - a.e1345 * b.e13 - a.e14 * b.e15 - a.e2345 * b.e23 - a.e24 * b.e25 - a.e34 * b.e35 - a.e1235 * b.e1234 - a.e12 * b.e1245 - a.e13 * b.e1345 - a.e23 * b.e2345, a.e0123 * b.s + a.e23 * b.e01 + a.e12 * b.e03 + a.e1234 * b.e04 + a.e1235 * b.e05 + a.e03 * b.e12 + a.e01 * b.e23 + a.e0134 * b.e24 + a.e0135 * b.e25 + a.s * b.e0123 + a.e34 * b.e0124 + a.e35 * b.e0125 + a.e14 * b.e0234 + a.e15 * b.e0235 + a.e1345 * b.e0245 + a.e0245 * b.e1345 - a.e13 * b.e02 - a.e02 * b.e13 - a.e0234 * b.e14 - a.e0235 * b.e15 - a.e0124 * b.e34 - a.e0125 * b.e35 - a.e012345 * b.e45 - a.e24 * b.e0134 - a.e25 * b.e0135 - a.e2345 * b.e0145 - a.e1245 * b.e0345 - a.e04 * b.e1234 - a.e05 * b.e1235 - a.e0345 * b.e1245 - a.e0145 * b.e2345 - a.e45 * b.e012345, a.e0124 * b.s + a.e24 * b.e01 + a.e12 * b.e04 + a.e1245 * b.e05 + a.e04 * b.e12 + a.e0234 * b.e13 + a.e01 * b.e24 + a.e0145 * b.e25 + a.e0123 * b.e34 + a.e012345 * b.e35 + a.s * b.e0124 + a.e45 * b.e0125 + a.e23 * b.e0134 + a.e2345 * b.e0135 + a.e15 * b.e0245 + a.e1235 * b.e0345 + a.e03 * b.e1234 + a.e0345 * b.e1235 + a.e0135 * b.e2345 + a.e35 * b.e012345 - a.e14 * b.e02 - a.e1234 * b.e03 - a.e02 * b.e14 - a.e0245 * b.e15 - a.e0134 * b.e23 - a.e0125 * b.e45 - a.e34 * b.e0123 - a.e25 * b.e0145 - a.e13 * b.e0234 - a.e1345 * b.e0235 - a.e05 * b.e1245 - a.e0235 * b.e1345, a.e0125 * b.s + a.e25 * b.e01 + a.e12 * b.e05 + a.e05 * b.e12 + a.e0235 * b.e13 + a.e0245 * b.e14 + a.e01 * b.e25 + a.e0123 * b.e35 + a.e0124 * b.e45 + a.s * b.e0125 + a.e23 * b.e0135 + a.e24 * b.e0145 + a.e1345 * b.e0234 + a.e03 * b.e1235 + a.e04 * b.e1245 + a.e0234 * b.e1345 - a.e15 * b.e02 - a.e1235 * b.e03 - a.e1245 * b.e04 - a.e02 * b.e15 - a.e0135 * b.e23 - a.e0145 * b.e24 - a.e012345 * b.e34 - a.e35 * b.e0123 - a.e45 * b.e0124 - a.e2345 * b.e0134 - a.e13 * b.e0235 - a.e14 * b.e0245 - a.e1234 * b.e0345 - a.e0345 * b.e1234 - a.e0134 * b.e2345 - a.e34 * b.e012345, a.e0134 * b.s + a.e34 * b.e01 + a.e1234 * b.e02 + a.e13 * b.e04 + a.e1345 * b.e05 + a.e04 * b.e13 + a.e0124 * b.e23 + a.e01 * b.e34 + a.e0145 * b.e35 + a.e24 * b.e0123 + a.s * b.e0134 + a.e45 * b.e0135 + a.e12 * b.e0234 + a.e1245 * b.e0235 + a.e15 * b.e0345 + a.e0235 * b.e1245 - a.e14 * b.e03 - a.e0234 * b.e12 - a.e03 * b.e14 - a.e0345 * b.e15 - a.e0123 * b.e24 - a.e012345 * b.e25 - a.e0135 * b.e45 - a.e23 * b.e0124 - a.e2345 * b.e0125 - a.e35 * b.e0145 - a.e1235 * b.e0245 - a.e02 * b.e1234 - a.e0245 * b.e1235 - a.e05 * b.e1345 - a.e0125 * b.e2345 - a.e25 * b.e012345, a.e0135 * b.s + a.e35 * b.e01 + a.e1235 * b.e02 + a.e13 * b.e05 + a.e05 * b.e13 + a.e0345 * b.e14 + a.e0125 * b.e23 + a.e012345 * b.e24 + a.e01 * b.e35 + a.e0134 * b.e45 + a.e25 * b.e0123 + a.e2345 * b.e0124 + a.s * b.e0135 + a.e34 * b.e0145 + a.e12 * b.e0235 + a.e1234 * b.e0245 + a.e0245 * b.e1234 + a.e04 * b.e1345 + a.e0124 * b.e2345 + a.e24 * b.e012345 - a.e15 * b.e03 - a.e1345 * b.e04 - a.e0235 * b.e12 - a.e03 * b.e15 - a.e0123 * b.e25 - a.e0145 * b.e34 - a.e23 * b.e0125 - a.e45 * b.e0134 - a.e1245 * b.e0234 - a.e14 * b.e0345 - a.e02 * b.e1235 - a.e0234 * b.e1245, a.e0145 * b.s + a.e45 * b.e01 + a.e1245 * b.e02 + a.e1345 * b.e03 + a.e14 * b.e05 + a.e05 * b.e14 + a.e0125 * b.e24 + a.e0135 * b.e34 + a.e01 * b.e45 + a.e25 * b.e0124 + a.e35 * b.e0134 + a.s * b.e0145 + a.e1235 * b.e0234 + a.e12 * b.e0245 + a.e13 * b.e0345 + a.e0234 * b.e1235 - a.e15 * b.e04 - a.e0245 * b.e12 - a.e0345 * b.e13 - a.e04 * b.e15 - a.e012345 * b.e23 - a.e0124 * b.e25 - a.e0134 * b.e35 - a.e2345 * b.e0123 - a.e24 * b.e0125 - a.e34 * b.e0135 - a.e1234 * b.e0235 - a.e0235 * b.e1234 - a.e02 * b.e1245 - a.e03 * b.e1345 - a.e0123 * b.e2345 - a.e23 * b.e012345, a.e0234 * b.s + a.e34 * b.e02 + a.e23 * b.e04 + a.e2345 * b.e05 + a.e0134 * b.e12 + a.e0123 * b.e14 + a.e012345 * b.e15 + a.e04 * b.e23 + a.e02 * b.e34 + a.e0245 * b.e35 + a.e13 * b.e0124 + a.e1345 * b.e0125 + a.e1235 * b.e0145 + a.s * b.e0234 + a.e45 * b.e0235 + a.e25 * b.e0345 + a.e01 * b.e1234 + a.e0145 * b.e1235 + a.e0125 * b.e1345 + a.e15 * b.e012345 - a.e1234 * b.e01 - a.e24 * b.e03 - a.e0124 * b.e13 - a.e03 * b.e24 - a.e0345 * b.e25 - a.e0235 * b.e45 - a.e14 * b.e0123 - a.e12 * b.e0134 - a.e1245 * b.e0135 - a.e35 * b.e0245 - a.e0135 * b.e1245 - a.e05 * b.e2345, a.e0235 * b.s + a.e35 * b.e02 + a.e23 * b.e05 + a.e0135 * b.e12 + a.e0123 * b.e15 + a.e05 * b.e23 + a.e0345 * b.e24 + a.e02 * b.e35 + a.e0234 * b.e45 + a.e13 * b.e0125 + a.e1245 * b.e0134 + a.s * b.e0235 + a.e34 * b.e0245 + a.e01 * b.e1235 + a.e0134 * b.e1245 + a.e04 * b.e2345 - a.e1235 * b.e01 - a.e25 * b.e03 - a.e2345 * b.e04 - a.e0125 * b.e13 - a.e012345 * b.e14 - a.e03 * b.e25 - a.e0245 * b.e34 - a.e15 * b.e0123 - a.e1345 * b.e0124 - a.e12 * b.e0135 - a.e1234 * b.e0145 - a.e45 * b.e0234 - a.e24 * b.e0345 - a.e0145 * b.e1234 - a.e0124 * b.e1345 - a.e14 * b.e012345, a.e0245 * b.s + a.e45 * b.e02 + a.e2345 * b.e03 + a.e24 * b.e05 + a.e0145 * b.e12 + a.e012345 * b.e13 + a.e0124 * b.e15 + a.e05 * b.e24 + a.e0235 * b.e34 + a.e02 * b.e45 + a.e1345 * b.e0123 + a.e14 * b.e0125 + a.e1234 * b.e0135 + a.e35 * b.e0234 + a.s * b.e0245 + a.e23 * b.e0345 + a.e0135 * b.e1234 + a.e01 * b.e1245 + a.e0123 * b.e1345 + a.e13 * b.e012345 - a.e1245 * b.e01 - a.e25 * b.e04 - a.e0125 * b.e14 - a.e0345 * b.e23 - a.e04 * b.e25 - a.e0234 * b.e35 - a.e15 * b.e0124 - a.e1235 * b.e0134 - a.e12 * b.e0145 - a.e34 * b.e0235 - a.e0134 * b.e1235 - a.e03 * b.e2345, a.e0345 * b.s + a.e45 * b.e03 + a.e34 * b.e05 + a.e0145 * b.e13 + a.e0134 * b.e15 + a.e0245 * b.e23 + a.e0234 * b.e25 + a.e05 * b.e34 + a.e03 * b.e45 + a.e1235 * b.e0124 + a.e14 * b.e0135 + a.e24 * b.e0235 + a.s * b.e0345 + a.e0124 * b.e1235 + a.e01 * b.e1345 + a.e02 * b.e2345 - a.e1345 * b.e01 - a.e2345 * b.e02 - a.e35 * b.e04 - a.e012345 * b.e12 - a.e0135 * b.e14 - a.e0235 * b.e24 - a.e04 * b.e35 - a.e1245 * b.e0123 - a.e1234 * b.e0125 - a.e15 * b.e0134 - a.e13 * b.e0145 - a.e25 * b.e0234 - a.e23 * b.e0245 - a.e0125 * b.e1234 - a.e0123 * b.e1245 - a.e12 * b.e012345, a.e1234 * b.s + a.e34 * b.e12 + a.e23 * b.e14 + a.e2345 * b.e15 + a.e14 * b.e23 + a.e12 * b.e34 + a.e1245 * b.e35 + a.s * b.e1234 + a.e45 * b.e1235 + a.e25 * b.e1345 - a.e24 * b.e13 - a.e13 * b.e24 - a.e1345 * b.e25 - a.e1235 * b.e45 - a.e35 * b.e1245 - a.e15 * b.e2345, a.e1235 * b.s + a.e35 * b.e12 + a.e23 * b.e15 + a.e15 * b.e23 + a.e1345 * b.e24 + a.e12 * b.e35 + a.e1234 * b.e45 + a.s * b.e1235 + a.e34 * b.e1245 + a.e14 * b.e2345 - a.e25 * b.e13 - a.e2345 * b.e14 - a.e13 * b.e25 - a.e1245 * b.e34 - a.e45 * b.e1234 - a.e24 * b.e1345, a.e1245 * b.s + a.e45 * b.e12 + a.e2345 * b.e13 + a.e24 * b.e15 + a.e15 * b.e24 + a.e1235 * b.e34 + a.e12 * b.e45 + a.e35 * b.e1234 + a.s * b.e1245 + a.e23 * b.e1345 - a.e25 * b.e14 - a.e1345 * b.e23 - a.e14 * b.e25 - a.e1234 * b.e35 - a.e34 * b.e1235 - a.e13 * b.e2345, a.e1345 * b.s + a.e45 * b.e13 + a.e34 * b.e15 + a.e1245 * b.e23 + a.e1234 * b.e25 + a.e15 * b.e34 + a.e13 * b.e45 + a.e24 * b.e1235 + a.s * b.e1345 + a.e12 * b.e2345 - a.e2345 * b.e12 - a.e35 * b.e14 - a.e1235 * b.e24 - a.e14 * b.e35 - a.e25 * b.e1234 - a.e23 * b.e1245, a.e2345 * b.s + a.e1345 * b.e12 + a.e1235 * b.e14 + a.e45 * b.e23 + a.e34 * b.e25 + a.e25 * b.e34 + a.e23 * b.e45 + a.e15 * b.e1234 + a.e13 * b.e1245 + a.s * b.e2345 - a.e1245 * b.e13 - a.e1234 * b.e15 - a.e35 * b.e24 - a.e24 * b.e35 - a.e14 * b.e1235 - a.e12 * b.e1345, a.e012345 * b.s + a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 + a.e0345 * b.e12 + a.e0235 * b.e14 + a.e0145 * b.e23 + a.e0134 * b.e25 + a.e0125 * b.e34 + a.e0123 * b.e45 + a.e45 * b.e0123 + a.e34 * b.e0125 + a.e25 * b.e0134 + a.e23 * b.e0145 + a.e14 * b.e0235 + a.e12 * b.e0345 + a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 + a.s * b.e012345 - a.e1345 * b.e02 - a.e1235 * b.e04 - a.e0245 * b.e13 - a.e0234 * b.e15 - a.e0135 * b.e24 - a.e0124 * b.e35 - a.e35 * b.e0124 - a.e24 * b.e0135 - a.e15 * b.e0234 - a.e13 * b.e0245 - a.e04 * b.e1235 - a.e02 * b.e1345);
 }
 
-// wedge_hyperplane_hyperplane = wedge(a, b)
+// wedge_hyperplane_hyperplane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 30 mul, 15 add
@@ -1778,7 +1778,7 @@ pga5d_space pga5d_wedge_hyperplane_hyperplane(pga5d_hyperplane a, pga5d_hyperpla
     return pga5d_space(a.e0 * b.e1 - a.e1 * b.e0, a.e0 * b.e2 - a.e2 * b.e0, a.e0 * b.e3 - a.e3 * b.e0, a.e0 * b.e4 - a.e4 * b.e0, a.e0 * b.e5 - a.e5 * b.e0, a.e1 * b.e2 - a.e2 * b.e1, a.e1 * b.e3 - a.e3 * b.e1, a.e1 * b.e4 - a.e4 * b.e1, a.e1 * b.e5 - a.e5 * b.e1, a.e2 * b.e3 - a.e3 * b.e2, a.e2 * b.e4 - a.e4 * b.e2, a.e2 * b.e5 - a.e5 * b.e2, a.e3 * b.e4 - a.e4 * b.e3, a.e3 * b.e5 - a.e5 * b.e3, a.e4 * b.e5 - a.e5 * b.e4);
 }
 
-// wedge_hyperplane_space = wedge(a, b)
+// wedge_hyperplane_space = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 60 mul, 40 add
@@ -1787,7 +1787,7 @@ pga5d_plane pga5d_wedge_hyperplane_space(pga5d_hyperplane a, pga5d_space b)
     return pga5d_plane(a.e2 * b.e01 + a.e0 * b.e12 - a.e1 * b.e02, a.e3 * b.e01 + a.e0 * b.e13 - a.e1 * b.e03, a.e4 * b.e01 + a.e0 * b.e14 - a.e1 * b.e04, a.e5 * b.e01 + a.e0 * b.e15 - a.e1 * b.e05, a.e3 * b.e02 + a.e0 * b.e23 - a.e2 * b.e03, a.e4 * b.e02 + a.e0 * b.e24 - a.e2 * b.e04, a.e5 * b.e02 + a.e0 * b.e25 - a.e2 * b.e05, a.e4 * b.e03 + a.e0 * b.e34 - a.e3 * b.e04, a.e5 * b.e03 + a.e0 * b.e35 - a.e3 * b.e05, a.e5 * b.e04 + a.e0 * b.e45 - a.e4 * b.e05, a.e3 * b.e12 + a.e1 * b.e23 - a.e2 * b.e13, a.e4 * b.e12 + a.e1 * b.e24 - a.e2 * b.e14, a.e5 * b.e12 + a.e1 * b.e25 - a.e2 * b.e15, a.e4 * b.e13 + a.e1 * b.e34 - a.e3 * b.e14, a.e5 * b.e13 + a.e1 * b.e35 - a.e3 * b.e15, a.e5 * b.e14 + a.e1 * b.e45 - a.e4 * b.e15, a.e4 * b.e23 + a.e2 * b.e34 - a.e3 * b.e24, a.e5 * b.e23 + a.e2 * b.e35 - a.e3 * b.e25, a.e5 * b.e24 + a.e2 * b.e45 - a.e4 * b.e25, a.e5 * b.e34 + a.e3 * b.e45 - a.e4 * b.e35);
 }
 
-// wedge_hyperplane_plane = wedge(a, b)
+// wedge_hyperplane_plane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 60 mul, 45 add
@@ -1796,7 +1796,7 @@ pga5d_line pga5d_wedge_hyperplane_plane(pga5d_hyperplane a, pga5d_plane b)
     return pga5d_line(a.e2 * b.e013 + a.e0 * b.e123 - a.e3 * b.e012 - a.e1 * b.e023, a.e2 * b.e014 + a.e0 * b.e124 - a.e4 * b.e012 - a.e1 * b.e024, a.e2 * b.e015 + a.e0 * b.e125 - a.e5 * b.e012 - a.e1 * b.e025, a.e3 * b.e014 + a.e0 * b.e134 - a.e4 * b.e013 - a.e1 * b.e034, a.e3 * b.e015 + a.e0 * b.e135 - a.e5 * b.e013 - a.e1 * b.e035, a.e4 * b.e015 + a.e0 * b.e145 - a.e5 * b.e014 - a.e1 * b.e045, a.e3 * b.e024 + a.e0 * b.e234 - a.e4 * b.e023 - a.e2 * b.e034, a.e3 * b.e025 + a.e0 * b.e235 - a.e5 * b.e023 - a.e2 * b.e035, a.e4 * b.e025 + a.e0 * b.e245 - a.e5 * b.e024 - a.e2 * b.e045, a.e4 * b.e035 + a.e0 * b.e345 - a.e5 * b.e034 - a.e3 * b.e045, a.e3 * b.e124 + a.e1 * b.e234 - a.e4 * b.e123 - a.e2 * b.e134, a.e3 * b.e125 + a.e1 * b.e235 - a.e5 * b.e123 - a.e2 * b.e135, a.e4 * b.e125 + a.e1 * b.e245 - a.e5 * b.e124 - a.e2 * b.e145, a.e4 * b.e135 + a.e1 * b.e345 - a.e5 * b.e134 - a.e3 * b.e145, a.e4 * b.e235 + a.e2 * b.e345 - a.e5 * b.e234 - a.e3 * b.e245);
 }
 
-// wedge_hyperplane_line = wedge(a, b)
+// wedge_hyperplane_line = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 30 mul, 24 add
@@ -1805,7 +1805,7 @@ pga5d_point pga5d_wedge_hyperplane_line(pga5d_hyperplane a, pga5d_line b)
     return pga5d_point(a.e4 * b.e0123 + a.e2 * b.e0134 + a.e0 * b.e1234 - a.e3 * b.e0124 - a.e1 * b.e0234, a.e5 * b.e0123 + a.e2 * b.e0135 + a.e0 * b.e1235 - a.e3 * b.e0125 - a.e1 * b.e0235, a.e5 * b.e0124 + a.e2 * b.e0145 + a.e0 * b.e1245 - a.e4 * b.e0125 - a.e1 * b.e0245, a.e5 * b.e0134 + a.e3 * b.e0145 + a.e0 * b.e1345 - a.e4 * b.e0135 - a.e1 * b.e0345, a.e5 * b.e0234 + a.e3 * b.e0245 + a.e0 * b.e2345 - a.e4 * b.e0235 - a.e2 * b.e0345, a.e5 * b.e1234 + a.e3 * b.e1245 + a.e1 * b.e2345 - a.e4 * b.e1235 - a.e2 * b.e1345);
 }
 
-// wedge_hyperplane_point = wedge(a, b)
+// wedge_hyperplane_point = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul, 5 add
@@ -1814,7 +1814,7 @@ pga5d_pseudoscalar pga5d_wedge_hyperplane_point(pga5d_hyperplane a, pga5d_point 
     return pga5d_pseudoscalar(a.e4 * b.e01235 + a.e2 * b.e01345 + a.e0 * b.e12345 - a.e5 * b.e01234 - a.e3 * b.e01245 - a.e1 * b.e02345);
 }
 
-// wedge_hyperplane_direction = wedge(a, b)
+// wedge_hyperplane_direction = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul, 4 add
@@ -1823,7 +1823,7 @@ pga5d_pseudoscalar pga5d_wedge_hyperplane_direction(pga5d_hyperplane a, pga5d_di
     return pga5d_pseudoscalar(a.e4 * b.e01235 + a.e2 * b.e01345 - a.e5 * b.e01234 - a.e3 * b.e01245 - a.e1 * b.e02345);
 }
 
-// wedge_hyperplane_rotor = wedge(a, b)
+// wedge_hyperplane_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 56 mul, 24 add
@@ -1832,7 +1832,7 @@ pga5d_flector pga5d_wedge_hyperplane_rotor(pga5d_hyperplane a, pga5d_rotor b)
     return pga5d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e3 * b.s, a.e4 * b.s, a.e5 * b.s, a.e0 * b.e12, a.e0 * b.e13, a.e0 * b.e14, a.e0 * b.e15, a.e0 * b.e23, a.e0 * b.e24, a.e0 * b.e25, a.e0 * b.e34, a.e0 * b.e35, a.e0 * b.e45, a.e3 * b.e12 + a.e1 * b.e23 - a.e2 * b.e13, a.e4 * b.e12 + a.e1 * b.e24 - a.e2 * b.e14, a.e5 * b.e12 + a.e1 * b.e25 - a.e2 * b.e15, a.e4 * b.e13 + a.e1 * b.e34 - a.e3 * b.e14, a.e5 * b.e13 + a.e1 * b.e35 - a.e3 * b.e15, a.e5 * b.e14 + a.e1 * b.e45 - a.e4 * b.e15, a.e4 * b.e23 + a.e2 * b.e34 - a.e3 * b.e24, a.e5 * b.e23 + a.e2 * b.e35 - a.e3 * b.e25, a.e5 * b.e24 + a.e2 * b.e45 - a.e4 * b.e25, a.e5 * b.e34 + a.e3 * b.e45 - a.e4 * b.e35, a.e0 * b.e1234, a.e0 * b.e1235, a.e0 * b.e1245, a.e0 * b.e1345, a.e0 * b.e2345, a.e5 * b.e1234 + a.e3 * b.e1245 + a.e1 * b.e2345 - a.e4 * b.e1235 - a.e2 * b.e1345);
 }
 
-// wedge_hyperplane_translator = wedge(a, b)
+// wedge_hyperplane_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 26 mul, 10 add
@@ -1841,7 +1841,7 @@ pga5d_flector pga5d_wedge_hyperplane_translator(pga5d_hyperplane a, pga5d_transl
     return pga5d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e3 * b.s, a.e4 * b.s, a.e5 * b.s, a.e2 * b.e01 - a.e1 * b.e02, a.e3 * b.e01 - a.e1 * b.e03, a.e4 * b.e01 - a.e1 * b.e04, a.e5 * b.e01 - a.e1 * b.e05, a.e3 * b.e02 - a.e2 * b.e03, a.e4 * b.e02 - a.e2 * b.e04, a.e5 * b.e02 - a.e2 * b.e05, a.e4 * b.e03 - a.e3 * b.e04, a.e5 * b.e03 - a.e3 * b.e05, a.e5 * b.e04 - a.e4 * b.e05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// wedge_hyperplane_motor = wedge(a, b)
+// wedge_hyperplane_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 96 mul, 64 add
@@ -1850,7 +1850,7 @@ pga5d_flector pga5d_wedge_hyperplane_motor(pga5d_hyperplane a, pga5d_motor b)
     return pga5d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e3 * b.s, a.e4 * b.s, a.e5 * b.s, a.e2 * b.e01 + a.e0 * b.e12 - a.e1 * b.e02, a.e3 * b.e01 + a.e0 * b.e13 - a.e1 * b.e03, a.e4 * b.e01 + a.e0 * b.e14 - a.e1 * b.e04, a.e5 * b.e01 + a.e0 * b.e15 - a.e1 * b.e05, a.e3 * b.e02 + a.e0 * b.e23 - a.e2 * b.e03, a.e4 * b.e02 + a.e0 * b.e24 - a.e2 * b.e04, a.e5 * b.e02 + a.e0 * b.e25 - a.e2 * b.e05, a.e4 * b.e03 + a.e0 * b.e34 - a.e3 * b.e04, a.e5 * b.e03 + a.e0 * b.e35 - a.e3 * b.e05, a.e5 * b.e04 + a.e0 * b.e45 - a.e4 * b.e05, a.e3 * b.e12 + a.e1 * b.e23 - a.e2 * b.e13, a.e4 * b.e12 + a.e1 * b.e24 - a.e2 * b.e14, a.e5 * b.e12 + a.e1 * b.e25 - a.e2 * b.e15, a.e4 * b.e13 + a.e1 * b.e34 - a.e3 * b.e14, a.e5 * b.e13 + a.e1 * b.e35 - a.e3 * b.e15, a.e5 * b.e14 + a.e1 * b.e45 - a.e4 * b.e15, a.e4 * b.e23 + a.e2 * b.e34 - a.e3 * b.e24, a.e5 * b.e23 + a.e2 * b.e35 - a.e3 * b.e25, a.e5 * b.e24 + a.e2 * b.e45 - a.e4 * b.e25, a.e5 * b.e34 + a.e3 * b.e45 - a.e4 * b.e35, a.e4 * b.e0123 + a.e2 * b.e0134 + a.e0 * b.e1234 - a.e3 * b.e0124 - a.e1 * b.e0234, a.e5 * b.e0123 + a.e2 * b.e0135 + a.e0 * b.e1235 - a.e3 * b.e0125 - a.e1 * b.e0235, a.e5 * b.e0124 + a.e2 * b.e0145 + a.e0 * b.e1245 - a.e4 * b.e0125 - a.e1 * b.e0245, a.e5 * b.e0134 + a.e3 * b.e0145 + a.e0 * b.e1345 - a.e4 * b.e0135 - a.e1 * b.e0345, a.e5 * b.e0234 + a.e3 * b.e0245 + a.e0 * b.e2345 - a.e4 * b.e0235 - a.e2 * b.e0345, a.e5 * b.e1234 + a.e3 * b.e1245 + a.e1 * b.e2345 - a.e4 * b.e1235 - a.e2 * b.e1345);
 }
 
-// wedge_space_hyperplane = wedge(a, b)
+// wedge_space_hyperplane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 60 mul, 40 add
@@ -1859,7 +1859,7 @@ pga5d_plane pga5d_wedge_space_hyperplane(pga5d_space a, pga5d_hyperplane b)
     return pga5d_plane(a.e12 * b.e0 + a.e01 * b.e2 - a.e02 * b.e1, a.e13 * b.e0 + a.e01 * b.e3 - a.e03 * b.e1, a.e14 * b.e0 + a.e01 * b.e4 - a.e04 * b.e1, a.e15 * b.e0 + a.e01 * b.e5 - a.e05 * b.e1, a.e23 * b.e0 + a.e02 * b.e3 - a.e03 * b.e2, a.e24 * b.e0 + a.e02 * b.e4 - a.e04 * b.e2, a.e25 * b.e0 + a.e02 * b.e5 - a.e05 * b.e2, a.e34 * b.e0 + a.e03 * b.e4 - a.e04 * b.e3, a.e35 * b.e0 + a.e03 * b.e5 - a.e05 * b.e3, a.e45 * b.e0 + a.e04 * b.e5 - a.e05 * b.e4, a.e23 * b.e1 + a.e12 * b.e3 - a.e13 * b.e2, a.e24 * b.e1 + a.e12 * b.e4 - a.e14 * b.e2, a.e25 * b.e1 + a.e12 * b.e5 - a.e15 * b.e2, a.e34 * b.e1 + a.e13 * b.e4 - a.e14 * b.e3, a.e35 * b.e1 + a.e13 * b.e5 - a.e15 * b.e3, a.e45 * b.e1 + a.e14 * b.e5 - a.e15 * b.e4, a.e34 * b.e2 + a.e23 * b.e4 - a.e24 * b.e3, a.e35 * b.e2 + a.e23 * b.e5 - a.e25 * b.e3, a.e45 * b.e2 + a.e24 * b.e5 - a.e25 * b.e4, a.e45 * b.e3 + a.e34 * b.e5 - a.e35 * b.e4);
 }
 
-// wedge_space_space = wedge(a, b)
+// wedge_space_space = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 90 mul, 75 add
@@ -1868,7 +1868,7 @@ pga5d_line pga5d_wedge_space_space(pga5d_space a, pga5d_space b)
     return pga5d_line(a.e23 * b.e01 + a.e12 * b.e03 + a.e03 * b.e12 + a.e01 * b.e23 - a.e13 * b.e02 - a.e02 * b.e13, a.e24 * b.e01 + a.e12 * b.e04 + a.e04 * b.e12 + a.e01 * b.e24 - a.e14 * b.e02 - a.e02 * b.e14, a.e25 * b.e01 + a.e12 * b.e05 + a.e05 * b.e12 + a.e01 * b.e25 - a.e15 * b.e02 - a.e02 * b.e15, a.e34 * b.e01 + a.e13 * b.e04 + a.e04 * b.e13 + a.e01 * b.e34 - a.e14 * b.e03 - a.e03 * b.e14, a.e35 * b.e01 + a.e13 * b.e05 + a.e05 * b.e13 + a.e01 * b.e35 - a.e15 * b.e03 - a.e03 * b.e15, a.e45 * b.e01 + a.e14 * b.e05 + a.e05 * b.e14 + a.e01 * b.e45 - a.e15 * b.e04 - a.e04 * b.e15, a.e34 * b.e02 + a.e23 * b.e04 + a.e04 * b.e23 + a.e02 * b.e34 - a.e24 * b.e03 - a.e03 * b.e24, a.e35 * b.e02 + a.e23 * b.e05 + a.e05 * b.e23 + a.e02 * b.e35 - a.e25 * b.e03 - a.e03 * b.e25, a.e45 * b.e02 + a.e24 * b.e05 + a.e05 * b.e24 + a.e02 * b.e45 - a.e25 * b.e04 - a.e04 * b.e25, a.e45 * b.e03 + a.e34 * b.e05 + a.e05 * b.e34 + a.e03 * b.e45 - a.e35 * b.e04 - a.e04 * b.e35, a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 - a.e24 * b.e13 - a.e13 * b.e24, a.e35 * b.e12 + a.e23 * b.e15 + a.e15 * b.e23 + a.e12 * b.e35 - a.e25 * b.e13 - a.e13 * b.e25, a.e45 * b.e12 + a.e24 * b.e15 + a.e15 * b.e24 + a.e12 * b.e45 - a.e25 * b.e14 - a.e14 * b.e25, a.e45 * b.e13 + a.e34 * b.e15 + a.e15 * b.e34 + a.e13 * b.e45 - a.e35 * b.e14 - a.e14 * b.e35, a.e45 * b.e23 + a.e34 * b.e25 + a.e25 * b.e34 + a.e23 * b.e45 - a.e35 * b.e24 - a.e24 * b.e35);
 }
 
-// wedge_space_plane = wedge(a, b)
+// wedge_space_plane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 60 mul, 54 add
@@ -1877,7 +1877,7 @@ pga5d_point pga5d_wedge_space_plane(pga5d_space a, pga5d_plane b)
     return pga5d_point(a.e34 * b.e012 + a.e23 * b.e014 + a.e14 * b.e023 + a.e12 * b.e034 + a.e03 * b.e124 + a.e01 * b.e234 - a.e24 * b.e013 - a.e13 * b.e024 - a.e04 * b.e123 - a.e02 * b.e134, a.e35 * b.e012 + a.e23 * b.e015 + a.e15 * b.e023 + a.e12 * b.e035 + a.e03 * b.e125 + a.e01 * b.e235 - a.e25 * b.e013 - a.e13 * b.e025 - a.e05 * b.e123 - a.e02 * b.e135, a.e45 * b.e012 + a.e24 * b.e015 + a.e15 * b.e024 + a.e12 * b.e045 + a.e04 * b.e125 + a.e01 * b.e245 - a.e25 * b.e014 - a.e14 * b.e025 - a.e05 * b.e124 - a.e02 * b.e145, a.e45 * b.e013 + a.e34 * b.e015 + a.e15 * b.e034 + a.e13 * b.e045 + a.e04 * b.e135 + a.e01 * b.e345 - a.e35 * b.e014 - a.e14 * b.e035 - a.e05 * b.e134 - a.e03 * b.e145, a.e45 * b.e023 + a.e34 * b.e025 + a.e25 * b.e034 + a.e23 * b.e045 + a.e04 * b.e235 + a.e02 * b.e345 - a.e35 * b.e024 - a.e24 * b.e035 - a.e05 * b.e234 - a.e03 * b.e245, a.e45 * b.e123 + a.e34 * b.e125 + a.e25 * b.e134 + a.e23 * b.e145 + a.e14 * b.e235 + a.e12 * b.e345 - a.e35 * b.e124 - a.e24 * b.e135 - a.e15 * b.e234 - a.e13 * b.e245);
 }
 
-// wedge_space_line = wedge(a, b)
+// wedge_space_line = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 15 mul, 14 add
@@ -1886,7 +1886,7 @@ pga5d_pseudoscalar pga5d_wedge_space_line(pga5d_space a, pga5d_line b)
     return pga5d_pseudoscalar(a.e45 * b.e0123 + a.e34 * b.e0125 + a.e25 * b.e0134 + a.e23 * b.e0145 + a.e14 * b.e0235 + a.e12 * b.e0345 + a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 - a.e35 * b.e0124 - a.e24 * b.e0135 - a.e15 * b.e0234 - a.e13 * b.e0245 - a.e04 * b.e1235 - a.e02 * b.e1345);
 }
 
-// wedge_space_rotor = wedge(a, b)
+// wedge_space_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 80 mul, 49 add
@@ -1895,7 +1895,7 @@ pga5d_motor pga5d_wedge_space_rotor(pga5d_space a, pga5d_rotor b)
     return pga5d_motor(0.0, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e04 * b.s, a.e05 * b.s, a.e12 * b.s, a.e13 * b.s, a.e14 * b.s, a.e15 * b.s, a.e23 * b.s, a.e24 * b.s, a.e25 * b.s, a.e34 * b.s, a.e35 * b.s, a.e45 * b.s, a.e03 * b.e12 + a.e01 * b.e23 - a.e02 * b.e13, a.e04 * b.e12 + a.e01 * b.e24 - a.e02 * b.e14, a.e05 * b.e12 + a.e01 * b.e25 - a.e02 * b.e15, a.e04 * b.e13 + a.e01 * b.e34 - a.e03 * b.e14, a.e05 * b.e13 + a.e01 * b.e35 - a.e03 * b.e15, a.e05 * b.e14 + a.e01 * b.e45 - a.e04 * b.e15, a.e04 * b.e23 + a.e02 * b.e34 - a.e03 * b.e24, a.e05 * b.e23 + a.e02 * b.e35 - a.e03 * b.e25, a.e05 * b.e24 + a.e02 * b.e45 - a.e04 * b.e25, a.e05 * b.e34 + a.e03 * b.e45 - a.e04 * b.e35, a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 - a.e24 * b.e13 - a.e13 * b.e24, a.e35 * b.e12 + a.e23 * b.e15 + a.e15 * b.e23 + a.e12 * b.e35 - a.e25 * b.e13 - a.e13 * b.e25, a.e45 * b.e12 + a.e24 * b.e15 + a.e15 * b.e24 + a.e12 * b.e45 - a.e25 * b.e14 - a.e14 * b.e25, a.e45 * b.e13 + a.e34 * b.e15 + a.e15 * b.e34 + a.e13 * b.e45 - a.e35 * b.e14 - a.e14 * b.e35, a.e45 * b.e23 + a.e34 * b.e25 + a.e25 * b.e34 + a.e23 * b.e45 - a.e35 * b.e24 - a.e24 * b.e35, a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 - a.e04 * b.e1235 - a.e02 * b.e1345);
 }
 
-// wedge_space_translator = wedge(a, b)
+// wedge_space_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 45 mul, 20 add
@@ -1904,7 +1904,7 @@ pga5d_motor pga5d_wedge_space_translator(pga5d_space a, pga5d_translator b)
     return pga5d_motor(0.0, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e04 * b.s, a.e05 * b.s, a.e12 * b.s, a.e13 * b.s, a.e14 * b.s, a.e15 * b.s, a.e23 * b.s, a.e24 * b.s, a.e25 * b.s, a.e34 * b.s, a.e35 * b.s, a.e45 * b.s, a.e23 * b.e01 + a.e12 * b.e03 - a.e13 * b.e02, a.e24 * b.e01 + a.e12 * b.e04 - a.e14 * b.e02, a.e25 * b.e01 + a.e12 * b.e05 - a.e15 * b.e02, a.e34 * b.e01 + a.e13 * b.e04 - a.e14 * b.e03, a.e35 * b.e01 + a.e13 * b.e05 - a.e15 * b.e03, a.e45 * b.e01 + a.e14 * b.e05 - a.e15 * b.e04, a.e34 * b.e02 + a.e23 * b.e04 - a.e24 * b.e03, a.e35 * b.e02 + a.e23 * b.e05 - a.e25 * b.e03, a.e45 * b.e02 + a.e24 * b.e05 - a.e25 * b.e04, a.e45 * b.e03 + a.e34 * b.e05 - a.e35 * b.e04, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// wedge_space_motor = wedge(a, b)
+// wedge_space_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 120 mul, 89 add
@@ -1913,7 +1913,7 @@ pga5d_motor pga5d_wedge_space_motor(pga5d_space a, pga5d_motor b)
     return pga5d_motor(0.0, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e04 * b.s, a.e05 * b.s, a.e12 * b.s, a.e13 * b.s, a.e14 * b.s, a.e15 * b.s, a.e23 * b.s, a.e24 * b.s, a.e25 * b.s, a.e34 * b.s, a.e35 * b.s, a.e45 * b.s, a.e23 * b.e01 + a.e12 * b.e03 + a.e03 * b.e12 + a.e01 * b.e23 - a.e13 * b.e02 - a.e02 * b.e13, a.e24 * b.e01 + a.e12 * b.e04 + a.e04 * b.e12 + a.e01 * b.e24 - a.e14 * b.e02 - a.e02 * b.e14, a.e25 * b.e01 + a.e12 * b.e05 + a.e05 * b.e12 + a.e01 * b.e25 - a.e15 * b.e02 - a.e02 * b.e15, a.e34 * b.e01 + a.e13 * b.e04 + a.e04 * b.e13 + a.e01 * b.e34 - a.e14 * b.e03 - a.e03 * b.e14, a.e35 * b.e01 + a.e13 * b.e05 + a.e05 * b.e13 + a.e01 * b.e35 - a.e15 * b.e03 - a.e03 * b.e15, a.e45 * b.e01 + a.e14 * b.e05 + a.e05 * b.e14 + a.e01 * b.e45 - a.e15 * b.e04 - a.e04 * b.e15, a.e34 * b.e02 + a.e23 * b.e04 + a.e04 * b.e23 + a.e02 * b.e34 - a.e24 * b.e03 - a.e03 * b.e24, a.e35 * b.e02 + a.e23 * b.e05 + a.e05 * b.e23 + a.e02 * b.e35 - a.e25 * b.e03 - a.e03 * b.e25, a.e45 * b.e02 + a.e24 * b.e05 + a.e05 * b.e24 + a.e02 * b.e45 - a.e25 * b.e04 - a.e04 * b.e25, a.e45 * b.e03 + a.e34 * b.e05 + a.e05 * b.e34 + a.e03 * b.e45 - a.e35 * b.e04 - a.e04 * b.e35, a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 - a.e24 * b.e13 - a.e13 * b.e24, a.e35 * b.e12 + a.e23 * b.e15 + a.e15 * b.e23 + a.e12 * b.e35 - a.e25 * b.e13 - a.e13 * b.e25, a.e45 * b.e12 + a.e24 * b.e15 + a.e15 * b.e24 + a.e12 * b.e45 - a.e25 * b.e14 - a.e14 * b.e25, a.e45 * b.e13 + a.e34 * b.e15 + a.e15 * b.e34 + a.e13 * b.e45 - a.e35 * b.e14 - a.e14 * b.e35, a.e45 * b.e23 + a.e34 * b.e25 + a.e25 * b.e34 + a.e23 * b.e45 - a.e35 * b.e24 - a.e24 * b.e35, a.e45 * b.e0123 + a.e34 * b.e0125 + a.e25 * b.e0134 + a.e23 * b.e0145 + a.e14 * b.e0235 + a.e12 * b.e0345 + a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 - a.e35 * b.e0124 - a.e24 * b.e0135 - a.e15 * b.e0234 - a.e13 * b.e0245 - a.e04 * b.e1235 - a.e02 * b.e1345);
 }
 
-// wedge_plane_hyperplane = wedge(a, b)
+// wedge_plane_hyperplane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 60 mul, 45 add
@@ -1922,7 +1922,7 @@ pga5d_line pga5d_wedge_plane_hyperplane(pga5d_plane a, pga5d_hyperplane b)
     return pga5d_line(a.e023 * b.e1 + a.e012 * b.e3 - a.e123 * b.e0 - a.e013 * b.e2, a.e024 * b.e1 + a.e012 * b.e4 - a.e124 * b.e0 - a.e014 * b.e2, a.e025 * b.e1 + a.e012 * b.e5 - a.e125 * b.e0 - a.e015 * b.e2, a.e034 * b.e1 + a.e013 * b.e4 - a.e134 * b.e0 - a.e014 * b.e3, a.e035 * b.e1 + a.e013 * b.e5 - a.e135 * b.e0 - a.e015 * b.e3, a.e045 * b.e1 + a.e014 * b.e5 - a.e145 * b.e0 - a.e015 * b.e4, a.e034 * b.e2 + a.e023 * b.e4 - a.e234 * b.e0 - a.e024 * b.e3, a.e035 * b.e2 + a.e023 * b.e5 - a.e235 * b.e0 - a.e025 * b.e3, a.e045 * b.e2 + a.e024 * b.e5 - a.e245 * b.e0 - a.e025 * b.e4, a.e045 * b.e3 + a.e034 * b.e5 - a.e345 * b.e0 - a.e035 * b.e4, a.e134 * b.e2 + a.e123 * b.e4 - a.e234 * b.e1 - a.e124 * b.e3, a.e135 * b.e2 + a.e123 * b.e5 - a.e235 * b.e1 - a.e125 * b.e3, a.e145 * b.e2 + a.e124 * b.e5 - a.e245 * b.e1 - a.e125 * b.e4, a.e145 * b.e3 + a.e134 * b.e5 - a.e345 * b.e1 - a.e135 * b.e4, a.e245 * b.e3 + a.e234 * b.e5 - a.e345 * b.e2 - a.e235 * b.e4);
 }
 
-// wedge_plane_space = wedge(a, b)
+// wedge_plane_space = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 60 mul, 54 add
@@ -1931,7 +1931,7 @@ pga5d_point pga5d_wedge_plane_space(pga5d_plane a, pga5d_space b)
     return pga5d_point(a.e234 * b.e01 + a.e124 * b.e03 + a.e034 * b.e12 + a.e023 * b.e14 + a.e014 * b.e23 + a.e012 * b.e34 - a.e134 * b.e02 - a.e123 * b.e04 - a.e024 * b.e13 - a.e013 * b.e24, a.e235 * b.e01 + a.e125 * b.e03 + a.e035 * b.e12 + a.e023 * b.e15 + a.e015 * b.e23 + a.e012 * b.e35 - a.e135 * b.e02 - a.e123 * b.e05 - a.e025 * b.e13 - a.e013 * b.e25, a.e245 * b.e01 + a.e125 * b.e04 + a.e045 * b.e12 + a.e024 * b.e15 + a.e015 * b.e24 + a.e012 * b.e45 - a.e145 * b.e02 - a.e124 * b.e05 - a.e025 * b.e14 - a.e014 * b.e25, a.e345 * b.e01 + a.e135 * b.e04 + a.e045 * b.e13 + a.e034 * b.e15 + a.e015 * b.e34 + a.e013 * b.e45 - a.e145 * b.e03 - a.e134 * b.e05 - a.e035 * b.e14 - a.e014 * b.e35, a.e345 * b.e02 + a.e235 * b.e04 + a.e045 * b.e23 + a.e034 * b.e25 + a.e025 * b.e34 + a.e023 * b.e45 - a.e245 * b.e03 - a.e234 * b.e05 - a.e035 * b.e24 - a.e024 * b.e35, a.e345 * b.e12 + a.e235 * b.e14 + a.e145 * b.e23 + a.e134 * b.e25 + a.e125 * b.e34 + a.e123 * b.e45 - a.e245 * b.e13 - a.e234 * b.e15 - a.e135 * b.e24 - a.e124 * b.e35);
 }
 
-// wedge_plane_plane = wedge(a, b)
+// wedge_plane_plane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 20 mul, 19 add
@@ -1940,7 +1940,7 @@ pga5d_pseudoscalar pga5d_wedge_plane_plane(pga5d_plane a, pga5d_plane b)
     return pga5d_pseudoscalar(a.e245 * b.e013 + a.e234 * b.e015 + a.e135 * b.e024 + a.e124 * b.e035 + a.e045 * b.e123 + a.e034 * b.e125 + a.e025 * b.e134 + a.e023 * b.e145 + a.e014 * b.e235 + a.e012 * b.e345 - a.e345 * b.e012 - a.e235 * b.e014 - a.e145 * b.e023 - a.e134 * b.e025 - a.e125 * b.e034 - a.e123 * b.e045 - a.e035 * b.e124 - a.e024 * b.e135 - a.e015 * b.e234 - a.e013 * b.e245);
 }
 
-// wedge_plane_rotor = wedge(a, b)
+// wedge_plane_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 60 mul, 34 add
@@ -1949,7 +1949,7 @@ pga5d_flector pga5d_wedge_plane_rotor(pga5d_plane a, pga5d_rotor b)
     return pga5d_flector(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e012 * b.s, a.e013 * b.s, a.e014 * b.s, a.e015 * b.s, a.e023 * b.s, a.e024 * b.s, a.e025 * b.s, a.e034 * b.s, a.e035 * b.s, a.e045 * b.s, a.e123 * b.s, a.e124 * b.s, a.e125 * b.s, a.e134 * b.s, a.e135 * b.s, a.e145 * b.s, a.e234 * b.s, a.e235 * b.s, a.e245 * b.s, a.e345 * b.s, a.e034 * b.e12 + a.e023 * b.e14 + a.e014 * b.e23 + a.e012 * b.e34 - a.e024 * b.e13 - a.e013 * b.e24, a.e035 * b.e12 + a.e023 * b.e15 + a.e015 * b.e23 + a.e012 * b.e35 - a.e025 * b.e13 - a.e013 * b.e25, a.e045 * b.e12 + a.e024 * b.e15 + a.e015 * b.e24 + a.e012 * b.e45 - a.e025 * b.e14 - a.e014 * b.e25, a.e045 * b.e13 + a.e034 * b.e15 + a.e015 * b.e34 + a.e013 * b.e45 - a.e035 * b.e14 - a.e014 * b.e35, a.e045 * b.e23 + a.e034 * b.e25 + a.e025 * b.e34 + a.e023 * b.e45 - a.e035 * b.e24 - a.e024 * b.e35, a.e345 * b.e12 + a.e235 * b.e14 + a.e145 * b.e23 + a.e134 * b.e25 + a.e125 * b.e34 + a.e123 * b.e45 - a.e245 * b.e13 - a.e234 * b.e15 - a.e135 * b.e24 - a.e124 * b.e35);
 }
 
-// wedge_plane_translator = wedge(a, b)
+// wedge_plane_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 40 mul, 15 add
@@ -1958,7 +1958,7 @@ pga5d_flector pga5d_wedge_plane_translator(pga5d_plane a, pga5d_translator b)
     return pga5d_flector(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e012 * b.s, a.e013 * b.s, a.e014 * b.s, a.e015 * b.s, a.e023 * b.s, a.e024 * b.s, a.e025 * b.s, a.e034 * b.s, a.e035 * b.s, a.e045 * b.s, a.e123 * b.s, a.e124 * b.s, a.e125 * b.s, a.e134 * b.s, a.e135 * b.s, a.e145 * b.s, a.e234 * b.s, a.e235 * b.s, a.e245 * b.s, a.e345 * b.s, a.e234 * b.e01 + a.e124 * b.e03 - a.e134 * b.e02 - a.e123 * b.e04, a.e235 * b.e01 + a.e125 * b.e03 - a.e135 * b.e02 - a.e123 * b.e05, a.e245 * b.e01 + a.e125 * b.e04 - a.e145 * b.e02 - a.e124 * b.e05, a.e345 * b.e01 + a.e135 * b.e04 - a.e145 * b.e03 - a.e134 * b.e05, a.e345 * b.e02 + a.e235 * b.e04 - a.e245 * b.e03 - a.e234 * b.e05, 0.0);
 }
 
-// wedge_plane_motor = wedge(a, b)
+// wedge_plane_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 80 mul, 54 add
@@ -1967,7 +1967,7 @@ pga5d_flector pga5d_wedge_plane_motor(pga5d_plane a, pga5d_motor b)
     return pga5d_flector(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e012 * b.s, a.e013 * b.s, a.e014 * b.s, a.e015 * b.s, a.e023 * b.s, a.e024 * b.s, a.e025 * b.s, a.e034 * b.s, a.e035 * b.s, a.e045 * b.s, a.e123 * b.s, a.e124 * b.s, a.e125 * b.s, a.e134 * b.s, a.e135 * b.s, a.e145 * b.s, a.e234 * b.s, a.e235 * b.s, a.e245 * b.s, a.e345 * b.s, a.e234 * b.e01 + a.e124 * b.e03 + a.e034 * b.e12 + a.e023 * b.e14 + a.e014 * b.e23 + a.e012 * b.e34 - a.e134 * b.e02 - a.e123 * b.e04 - a.e024 * b.e13 - a.e013 * b.e24, a.e235 * b.e01 + a.e125 * b.e03 + a.e035 * b.e12 + a.e023 * b.e15 + a.e015 * b.e23 + a.e012 * b.e35 - a.e135 * b.e02 - a.e123 * b.e05 - a.e025 * b.e13 - a.e013 * b.e25, a.e245 * b.e01 + a.e125 * b.e04 + a.e045 * b.e12 + a.e024 * b.e15 + a.e015 * b.e24 + a.e012 * b.e45 - a.e145 * b.e02 - a.e124 * b.e05 - a.e025 * b.e14 - a.e014 * b.e25, a.e345 * b.e01 + a.e135 * b.e04 + a.e045 * b.e13 + a.e034 * b.e15 + a.e015 * b.e34 + a.e013 * b.e45 - a.e145 * b.e03 - a.e134 * b.e05 - a.e035 * b.e14 - a.e014 * b.e35, a.e345 * b.e02 + a.e235 * b.e04 + a.e045 * b.e23 + a.e034 * b.e25 + a.e025 * b.e34 + a.e023 * b.e45 - a.e245 * b.e03 - a.e234 * b.e05 - a.e035 * b.e24 - a.e024 * b.e35, a.e345 * b.e12 + a.e235 * b.e14 + a.e145 * b.e23 + a.e134 * b.e25 + a.e125 * b.e34 + a.e123 * b.e45 - a.e245 * b.e13 - a.e234 * b.e15 - a.e135 * b.e24 - a.e124 * b.e35);
 }
 
-// wedge_line_hyperplane = wedge(a, b)
+// wedge_line_hyperplane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 30 mul, 24 add
@@ -1976,7 +1976,7 @@ pga5d_point pga5d_wedge_line_hyperplane(pga5d_line a, pga5d_hyperplane b)
     return pga5d_point(a.e1234 * b.e0 + a.e0134 * b.e2 + a.e0123 * b.e4 - a.e0234 * b.e1 - a.e0124 * b.e3, a.e1235 * b.e0 + a.e0135 * b.e2 + a.e0123 * b.e5 - a.e0235 * b.e1 - a.e0125 * b.e3, a.e1245 * b.e0 + a.e0145 * b.e2 + a.e0124 * b.e5 - a.e0245 * b.e1 - a.e0125 * b.e4, a.e1345 * b.e0 + a.e0145 * b.e3 + a.e0134 * b.e5 - a.e0345 * b.e1 - a.e0135 * b.e4, a.e2345 * b.e0 + a.e0245 * b.e3 + a.e0234 * b.e5 - a.e0345 * b.e2 - a.e0235 * b.e4, a.e2345 * b.e1 + a.e1245 * b.e3 + a.e1234 * b.e5 - a.e1345 * b.e2 - a.e1235 * b.e4);
 }
 
-// wedge_line_space = wedge(a, b)
+// wedge_line_space = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 15 mul, 14 add
@@ -1985,7 +1985,7 @@ pga5d_pseudoscalar pga5d_wedge_line_space(pga5d_line a, pga5d_space b)
     return pga5d_pseudoscalar(a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 + a.e0345 * b.e12 + a.e0235 * b.e14 + a.e0145 * b.e23 + a.e0134 * b.e25 + a.e0125 * b.e34 + a.e0123 * b.e45 - a.e1345 * b.e02 - a.e1235 * b.e04 - a.e0245 * b.e13 - a.e0234 * b.e15 - a.e0135 * b.e24 - a.e0124 * b.e35);
 }
 
-// wedge_line_rotor = wedge(a, b)
+// wedge_line_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 25 mul, 9 add
@@ -1994,7 +1994,7 @@ pga5d_motor pga5d_wedge_line_rotor(pga5d_line a, pga5d_rotor b)
     return pga5d_motor(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e0123 * b.s, a.e0124 * b.s, a.e0125 * b.s, a.e0134 * b.s, a.e0135 * b.s, a.e0145 * b.s, a.e0234 * b.s, a.e0235 * b.s, a.e0245 * b.s, a.e0345 * b.s, a.e1234 * b.s, a.e1235 * b.s, a.e1245 * b.s, a.e1345 * b.s, a.e2345 * b.s, a.e0345 * b.e12 + a.e0235 * b.e14 + a.e0145 * b.e23 + a.e0134 * b.e25 + a.e0125 * b.e34 + a.e0123 * b.e45 - a.e0245 * b.e13 - a.e0234 * b.e15 - a.e0135 * b.e24 - a.e0124 * b.e35);
 }
 
-// wedge_line_translator = wedge(a, b)
+// wedge_line_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 20 mul, 4 add
@@ -2003,7 +2003,7 @@ pga5d_motor pga5d_wedge_line_translator(pga5d_line a, pga5d_translator b)
     return pga5d_motor(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e0123 * b.s, a.e0124 * b.s, a.e0125 * b.s, a.e0134 * b.s, a.e0135 * b.s, a.e0145 * b.s, a.e0234 * b.s, a.e0235 * b.s, a.e0245 * b.s, a.e0345 * b.s, a.e1234 * b.s, a.e1235 * b.s, a.e1245 * b.s, a.e1345 * b.s, a.e2345 * b.s, a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 - a.e1345 * b.e02 - a.e1235 * b.e04);
 }
 
-// wedge_line_motor = wedge(a, b)
+// wedge_line_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 30 mul, 14 add
@@ -2012,7 +2012,7 @@ pga5d_motor pga5d_wedge_line_motor(pga5d_line a, pga5d_motor b)
     return pga5d_motor(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e0123 * b.s, a.e0124 * b.s, a.e0125 * b.s, a.e0134 * b.s, a.e0135 * b.s, a.e0145 * b.s, a.e0234 * b.s, a.e0235 * b.s, a.e0245 * b.s, a.e0345 * b.s, a.e1234 * b.s, a.e1235 * b.s, a.e1245 * b.s, a.e1345 * b.s, a.e2345 * b.s, a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 + a.e0345 * b.e12 + a.e0235 * b.e14 + a.e0145 * b.e23 + a.e0134 * b.e25 + a.e0125 * b.e34 + a.e0123 * b.e45 - a.e1345 * b.e02 - a.e1235 * b.e04 - a.e0245 * b.e13 - a.e0234 * b.e15 - a.e0135 * b.e24 - a.e0124 * b.e35);
 }
 
-// wedge_point_hyperplane = wedge(a, b)
+// wedge_point_hyperplane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul, 5 add
@@ -2021,7 +2021,7 @@ pga5d_pseudoscalar pga5d_wedge_point_hyperplane(pga5d_point a, pga5d_hyperplane 
     return pga5d_pseudoscalar(a.e02345 * b.e1 + a.e01245 * b.e3 + a.e01234 * b.e5 - a.e12345 * b.e0 - a.e01345 * b.e2 - a.e01235 * b.e4);
 }
 
-// wedge_point_rotor = wedge(a, b)
+// wedge_point_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul
@@ -2030,7 +2030,7 @@ pga5d_point pga5d_wedge_point_rotor(pga5d_point a, pga5d_rotor b)
     return pga5d_point(a.e01234 * b.s, a.e01235 * b.s, a.e01245 * b.s, a.e01345 * b.s, a.e02345 * b.s, a.e12345 * b.s);
 }
 
-// wedge_point_translator = wedge(a, b)
+// wedge_point_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul
@@ -2039,7 +2039,7 @@ pga5d_point pga5d_wedge_point_translator(pga5d_point a, pga5d_translator b)
     return pga5d_point(a.e01234 * b.s, a.e01235 * b.s, a.e01245 * b.s, a.e01345 * b.s, a.e02345 * b.s, a.e12345 * b.s);
 }
 
-// wedge_point_motor = wedge(a, b)
+// wedge_point_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul
@@ -2048,7 +2048,7 @@ pga5d_point pga5d_wedge_point_motor(pga5d_point a, pga5d_motor b)
     return pga5d_point(a.e01234 * b.s, a.e01235 * b.s, a.e01245 * b.s, a.e01345 * b.s, a.e02345 * b.s, a.e12345 * b.s);
 }
 
-// wedge_direction_hyperplane = wedge(a, b)
+// wedge_direction_hyperplane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul, 4 add
@@ -2057,7 +2057,7 @@ pga5d_pseudoscalar pga5d_wedge_direction_hyperplane(pga5d_direction a, pga5d_hyp
     return pga5d_pseudoscalar(a.e02345 * b.e1 + a.e01245 * b.e3 + a.e01234 * b.e5 - a.e01345 * b.e2 - a.e01235 * b.e4);
 }
 
-// wedge_direction_rotor = wedge(a, b)
+// wedge_direction_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -2066,7 +2066,7 @@ pga5d_direction pga5d_wedge_direction_rotor(pga5d_direction a, pga5d_rotor b)
     return pga5d_direction(a.e01234 * b.s, a.e01235 * b.s, a.e01245 * b.s, a.e01345 * b.s, a.e02345 * b.s);
 }
 
-// wedge_direction_translator = wedge(a, b)
+// wedge_direction_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -2075,7 +2075,7 @@ pga5d_direction pga5d_wedge_direction_translator(pga5d_direction a, pga5d_transl
     return pga5d_direction(a.e01234 * b.s, a.e01235 * b.s, a.e01245 * b.s, a.e01345 * b.s, a.e02345 * b.s);
 }
 
-// wedge_direction_motor = wedge(a, b)
+// wedge_direction_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -2084,7 +2084,7 @@ pga5d_direction pga5d_wedge_direction_motor(pga5d_direction a, pga5d_motor b)
     return pga5d_direction(a.e01234 * b.s, a.e01235 * b.s, a.e01245 * b.s, a.e01345 * b.s, a.e02345 * b.s);
 }
 
-// wedge_rotor_hyperplane = wedge(a, b)
+// wedge_rotor_hyperplane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 56 mul, 24 add
@@ -2093,7 +2093,7 @@ pga5d_flector pga5d_wedge_rotor_hyperplane(pga5d_rotor a, pga5d_hyperplane b)
     return pga5d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3, a.s * b.e4, a.s * b.e5, a.e12 * b.e0, a.e13 * b.e0, a.e14 * b.e0, a.e15 * b.e0, a.e23 * b.e0, a.e24 * b.e0, a.e25 * b.e0, a.e34 * b.e0, a.e35 * b.e0, a.e45 * b.e0, a.e23 * b.e1 + a.e12 * b.e3 - a.e13 * b.e2, a.e24 * b.e1 + a.e12 * b.e4 - a.e14 * b.e2, a.e25 * b.e1 + a.e12 * b.e5 - a.e15 * b.e2, a.e34 * b.e1 + a.e13 * b.e4 - a.e14 * b.e3, a.e35 * b.e1 + a.e13 * b.e5 - a.e15 * b.e3, a.e45 * b.e1 + a.e14 * b.e5 - a.e15 * b.e4, a.e34 * b.e2 + a.e23 * b.e4 - a.e24 * b.e3, a.e35 * b.e2 + a.e23 * b.e5 - a.e25 * b.e3, a.e45 * b.e2 + a.e24 * b.e5 - a.e25 * b.e4, a.e45 * b.e3 + a.e34 * b.e5 - a.e35 * b.e4, a.e1234 * b.e0, a.e1235 * b.e0, a.e1245 * b.e0, a.e1345 * b.e0, a.e2345 * b.e0, a.e2345 * b.e1 + a.e1245 * b.e3 + a.e1234 * b.e5 - a.e1345 * b.e2 - a.e1235 * b.e4);
 }
 
-// wedge_rotor_space = wedge(a, b)
+// wedge_rotor_space = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 80 mul, 49 add
@@ -2102,7 +2102,7 @@ pga5d_motor pga5d_wedge_rotor_space(pga5d_rotor a, pga5d_space b)
     return pga5d_motor(0.0, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04, a.s * b.e05, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e15, a.s * b.e23, a.s * b.e24, a.s * b.e25, a.s * b.e34, a.s * b.e35, a.s * b.e45, a.e23 * b.e01 + a.e12 * b.e03 - a.e13 * b.e02, a.e24 * b.e01 + a.e12 * b.e04 - a.e14 * b.e02, a.e25 * b.e01 + a.e12 * b.e05 - a.e15 * b.e02, a.e34 * b.e01 + a.e13 * b.e04 - a.e14 * b.e03, a.e35 * b.e01 + a.e13 * b.e05 - a.e15 * b.e03, a.e45 * b.e01 + a.e14 * b.e05 - a.e15 * b.e04, a.e34 * b.e02 + a.e23 * b.e04 - a.e24 * b.e03, a.e35 * b.e02 + a.e23 * b.e05 - a.e25 * b.e03, a.e45 * b.e02 + a.e24 * b.e05 - a.e25 * b.e04, a.e45 * b.e03 + a.e34 * b.e05 - a.e35 * b.e04, a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 - a.e24 * b.e13 - a.e13 * b.e24, a.e35 * b.e12 + a.e23 * b.e15 + a.e15 * b.e23 + a.e12 * b.e35 - a.e25 * b.e13 - a.e13 * b.e25, a.e45 * b.e12 + a.e24 * b.e15 + a.e15 * b.e24 + a.e12 * b.e45 - a.e25 * b.e14 - a.e14 * b.e25, a.e45 * b.e13 + a.e34 * b.e15 + a.e15 * b.e34 + a.e13 * b.e45 - a.e35 * b.e14 - a.e14 * b.e35, a.e45 * b.e23 + a.e34 * b.e25 + a.e25 * b.e34 + a.e23 * b.e45 - a.e35 * b.e24 - a.e24 * b.e35, a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 - a.e1345 * b.e02 - a.e1235 * b.e04);
 }
 
-// wedge_rotor_plane = wedge(a, b)
+// wedge_rotor_plane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 60 mul, 34 add
@@ -2111,7 +2111,7 @@ pga5d_flector pga5d_wedge_rotor_plane(pga5d_rotor a, pga5d_plane b)
     return pga5d_flector(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.s * b.e012, a.s * b.e013, a.s * b.e014, a.s * b.e015, a.s * b.e023, a.s * b.e024, a.s * b.e025, a.s * b.e034, a.s * b.e035, a.s * b.e045, a.s * b.e123, a.s * b.e124, a.s * b.e125, a.s * b.e134, a.s * b.e135, a.s * b.e145, a.s * b.e234, a.s * b.e235, a.s * b.e245, a.s * b.e345, a.e34 * b.e012 + a.e23 * b.e014 + a.e14 * b.e023 + a.e12 * b.e034 - a.e24 * b.e013 - a.e13 * b.e024, a.e35 * b.e012 + a.e23 * b.e015 + a.e15 * b.e023 + a.e12 * b.e035 - a.e25 * b.e013 - a.e13 * b.e025, a.e45 * b.e012 + a.e24 * b.e015 + a.e15 * b.e024 + a.e12 * b.e045 - a.e25 * b.e014 - a.e14 * b.e025, a.e45 * b.e013 + a.e34 * b.e015 + a.e15 * b.e034 + a.e13 * b.e045 - a.e35 * b.e014 - a.e14 * b.e035, a.e45 * b.e023 + a.e34 * b.e025 + a.e25 * b.e034 + a.e23 * b.e045 - a.e35 * b.e024 - a.e24 * b.e035, a.e45 * b.e123 + a.e34 * b.e125 + a.e25 * b.e134 + a.e23 * b.e145 + a.e14 * b.e235 + a.e12 * b.e345 - a.e35 * b.e124 - a.e24 * b.e135 - a.e15 * b.e234 - a.e13 * b.e245);
 }
 
-// wedge_rotor_line = wedge(a, b)
+// wedge_rotor_line = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 25 mul, 9 add
@@ -2120,7 +2120,7 @@ pga5d_motor pga5d_wedge_rotor_line(pga5d_rotor a, pga5d_line b)
     return pga5d_motor(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.s * b.e0123, a.s * b.e0124, a.s * b.e0125, a.s * b.e0134, a.s * b.e0135, a.s * b.e0145, a.s * b.e0234, a.s * b.e0235, a.s * b.e0245, a.s * b.e0345, a.s * b.e1234, a.s * b.e1235, a.s * b.e1245, a.s * b.e1345, a.s * b.e2345, a.e45 * b.e0123 + a.e34 * b.e0125 + a.e25 * b.e0134 + a.e23 * b.e0145 + a.e14 * b.e0235 + a.e12 * b.e0345 - a.e35 * b.e0124 - a.e24 * b.e0135 - a.e15 * b.e0234 - a.e13 * b.e0245);
 }
 
-// wedge_rotor_point = wedge(a, b)
+// wedge_rotor_point = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul
@@ -2129,7 +2129,7 @@ pga5d_point pga5d_wedge_rotor_point(pga5d_rotor a, pga5d_point b)
     return pga5d_point(a.s * b.e01234, a.s * b.e01235, a.s * b.e01245, a.s * b.e01345, a.s * b.e02345, a.s * b.e12345);
 }
 
-// wedge_rotor_direction = wedge(a, b)
+// wedge_rotor_direction = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -2138,7 +2138,7 @@ pga5d_direction pga5d_wedge_rotor_direction(pga5d_rotor a, pga5d_direction b)
     return pga5d_direction(a.s * b.e01234, a.s * b.e01235, a.s * b.e01245, a.s * b.e01345, a.s * b.e02345);
 }
 
-// wedge_rotor_rotor = wedge(a, b)
+// wedge_rotor_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 61 mul, 45 add
@@ -2147,7 +2147,7 @@ pga5d_rotor pga5d_wedge_rotor_rotor(pga5d_rotor a, pga5d_rotor b)
     return pga5d_rotor(a.s * b.s, a.e12 * b.s + a.s * b.e12, a.e13 * b.s + a.s * b.e13, a.e14 * b.s + a.s * b.e14, a.e15 * b.s + a.s * b.e15, a.e23 * b.s + a.s * b.e23, a.e24 * b.s + a.s * b.e24, a.e25 * b.s + a.s * b.e25, a.e34 * b.s + a.s * b.e34, a.e35 * b.s + a.s * b.e35, a.e45 * b.s + a.s * b.e45, a.e1234 * b.s + a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 + a.s * b.e1234 - a.e24 * b.e13 - a.e13 * b.e24, a.e1235 * b.s + a.e35 * b.e12 + a.e23 * b.e15 + a.e15 * b.e23 + a.e12 * b.e35 + a.s * b.e1235 - a.e25 * b.e13 - a.e13 * b.e25, a.e1245 * b.s + a.e45 * b.e12 + a.e24 * b.e15 + a.e15 * b.e24 + a.e12 * b.e45 + a.s * b.e1245 - a.e25 * b.e14 - a.e14 * b.e25, a.e1345 * b.s + a.e45 * b.e13 + a.e34 * b.e15 + a.e15 * b.e34 + a.e13 * b.e45 + a.s * b.e1345 - a.e35 * b.e14 - a.e14 * b.e35, a.e2345 * b.s + a.e45 * b.e23 + a.e34 * b.e25 + a.e25 * b.e34 + a.e23 * b.e45 + a.s * b.e2345 - a.e35 * b.e24 - a.e24 * b.e35);
 }
 
-// wedge_rotor_translator = wedge(a, b)
+// wedge_rotor_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 56 mul, 24 add
@@ -2156,7 +2156,7 @@ pga5d_motor pga5d_wedge_rotor_translator(pga5d_rotor a, pga5d_translator b)
     return pga5d_motor(a.s * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04, a.s * b.e05, a.e12 * b.s, a.e13 * b.s, a.e14 * b.s, a.e15 * b.s, a.e23 * b.s, a.e24 * b.s, a.e25 * b.s, a.e34 * b.s, a.e35 * b.s, a.e45 * b.s, a.e23 * b.e01 + a.e12 * b.e03 - a.e13 * b.e02, a.e24 * b.e01 + a.e12 * b.e04 - a.e14 * b.e02, a.e25 * b.e01 + a.e12 * b.e05 - a.e15 * b.e02, a.e34 * b.e01 + a.e13 * b.e04 - a.e14 * b.e03, a.e35 * b.e01 + a.e13 * b.e05 - a.e15 * b.e03, a.e45 * b.e01 + a.e14 * b.e05 - a.e15 * b.e04, a.e34 * b.e02 + a.e23 * b.e04 - a.e24 * b.e03, a.e35 * b.e02 + a.e23 * b.e05 - a.e25 * b.e03, a.e45 * b.e02 + a.e24 * b.e05 - a.e25 * b.e04, a.e45 * b.e03 + a.e34 * b.e05 - a.e35 * b.e04, a.e1234 * b.s, a.e1235 * b.s, a.e1245 * b.s, a.e1345 * b.s, a.e2345 * b.s, a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 - a.e1345 * b.e02 - a.e1235 * b.e04);
 }
 
-// wedge_rotor_motor = wedge(a, b)
+// wedge_rotor_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 122 mul, 90 add
@@ -2165,7 +2165,7 @@ pga5d_motor pga5d_wedge_rotor_motor(pga5d_rotor a, pga5d_motor b)
     return pga5d_motor(a.s * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04, a.s * b.e05, a.e12 * b.s + a.s * b.e12, a.e13 * b.s + a.s * b.e13, a.e14 * b.s + a.s * b.e14, a.e15 * b.s + a.s * b.e15, a.e23 * b.s + a.s * b.e23, a.e24 * b.s + a.s * b.e24, a.e25 * b.s + a.s * b.e25, a.e34 * b.s + a.s * b.e34, a.e35 * b.s + a.s * b.e35, a.e45 * b.s + a.s * b.e45, a.e23 * b.e01 + a.e12 * b.e03 + a.s * b.e0123 - a.e13 * b.e02, a.e24 * b.e01 + a.e12 * b.e04 + a.s * b.e0124 - a.e14 * b.e02, a.e25 * b.e01 + a.e12 * b.e05 + a.s * b.e0125 - a.e15 * b.e02, a.e34 * b.e01 + a.e13 * b.e04 + a.s * b.e0134 - a.e14 * b.e03, a.e35 * b.e01 + a.e13 * b.e05 + a.s * b.e0135 - a.e15 * b.e03, a.e45 * b.e01 + a.e14 * b.e05 + a.s * b.e0145 - a.e15 * b.e04, a.e34 * b.e02 + a.e23 * b.e04 + a.s * b.e0234 - a.e24 * b.e03, a.e35 * b.e02 + a.e23 * b.e05 + a.s * b.e0235 - a.e25 * b.e03, a.e45 * b.e02 + a.e24 * b.e05 + a.s * b.e0245 - a.e25 * b.e04, a.e45 * b.e03 + a.e34 * b.e05 + a.s * b.e0345 - a.e35 * b.e04, a.e1234 * b.s + a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 + a.s * b.e1234 - a.e24 * b.e13 - a.e13 * b.e24, a.e1235 * b.s + a.e35 * b.e12 + a.e23 * b.e15 + a.e15 * b.e23 + a.e12 * b.e35 + a.s * b.e1235 - a.e25 * b.e13 - a.e13 * b.e25, a.e1245 * b.s + a.e45 * b.e12 + a.e24 * b.e15 + a.e15 * b.e24 + a.e12 * b.e45 + a.s * b.e1245 - a.e25 * b.e14 - a.e14 * b.e25, a.e1345 * b.s + a.e45 * b.e13 + a.e34 * b.e15 + a.e15 * b.e34 + a.e13 * b.e45 + a.s * b.e1345 - a.e35 * b.e14 - a.e14 * b.e35, a.e2345 * b.s + a.e45 * b.e23 + a.e34 * b.e25 + a.e25 * b.e34 + a.e23 * b.e45 + a.s * b.e2345 - a.e35 * b.e24 - a.e24 * b.e35, a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 + a.e45 * b.e0123 + a.e34 * b.e0125 + a.e25 * b.e0134 + a.e23 * b.e0145 + a.e14 * b.e0235 + a.e12 * b.e0345 + a.s * b.e012345 - a.e1345 * b.e02 - a.e1235 * b.e04 - a.e35 * b.e0124 - a.e24 * b.e0135 - a.e15 * b.e0234 - a.e13 * b.e0245);
 }
 
-// wedge_translator_hyperplane = wedge(a, b)
+// wedge_translator_hyperplane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 26 mul, 10 add
@@ -2174,7 +2174,7 @@ pga5d_flector pga5d_wedge_translator_hyperplane(pga5d_translator a, pga5d_hyperp
     return pga5d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3, a.s * b.e4, a.s * b.e5, a.e01 * b.e2 - a.e02 * b.e1, a.e01 * b.e3 - a.e03 * b.e1, a.e01 * b.e4 - a.e04 * b.e1, a.e01 * b.e5 - a.e05 * b.e1, a.e02 * b.e3 - a.e03 * b.e2, a.e02 * b.e4 - a.e04 * b.e2, a.e02 * b.e5 - a.e05 * b.e2, a.e03 * b.e4 - a.e04 * b.e3, a.e03 * b.e5 - a.e05 * b.e3, a.e04 * b.e5 - a.e05 * b.e4, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// wedge_translator_space = wedge(a, b)
+// wedge_translator_space = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 45 mul, 20 add
@@ -2183,7 +2183,7 @@ pga5d_motor pga5d_wedge_translator_space(pga5d_translator a, pga5d_space b)
     return pga5d_motor(0.0, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04, a.s * b.e05, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e15, a.s * b.e23, a.s * b.e24, a.s * b.e25, a.s * b.e34, a.s * b.e35, a.s * b.e45, a.e03 * b.e12 + a.e01 * b.e23 - a.e02 * b.e13, a.e04 * b.e12 + a.e01 * b.e24 - a.e02 * b.e14, a.e05 * b.e12 + a.e01 * b.e25 - a.e02 * b.e15, a.e04 * b.e13 + a.e01 * b.e34 - a.e03 * b.e14, a.e05 * b.e13 + a.e01 * b.e35 - a.e03 * b.e15, a.e05 * b.e14 + a.e01 * b.e45 - a.e04 * b.e15, a.e04 * b.e23 + a.e02 * b.e34 - a.e03 * b.e24, a.e05 * b.e23 + a.e02 * b.e35 - a.e03 * b.e25, a.e05 * b.e24 + a.e02 * b.e45 - a.e04 * b.e25, a.e05 * b.e34 + a.e03 * b.e45 - a.e04 * b.e35, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// wedge_translator_plane = wedge(a, b)
+// wedge_translator_plane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 40 mul, 15 add
@@ -2192,7 +2192,7 @@ pga5d_flector pga5d_wedge_translator_plane(pga5d_translator a, pga5d_plane b)
     return pga5d_flector(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.s * b.e012, a.s * b.e013, a.s * b.e014, a.s * b.e015, a.s * b.e023, a.s * b.e024, a.s * b.e025, a.s * b.e034, a.s * b.e035, a.s * b.e045, a.s * b.e123, a.s * b.e124, a.s * b.e125, a.s * b.e134, a.s * b.e135, a.s * b.e145, a.s * b.e234, a.s * b.e235, a.s * b.e245, a.s * b.e345, a.e03 * b.e124 + a.e01 * b.e234 - a.e04 * b.e123 - a.e02 * b.e134, a.e03 * b.e125 + a.e01 * b.e235 - a.e05 * b.e123 - a.e02 * b.e135, a.e04 * b.e125 + a.e01 * b.e245 - a.e05 * b.e124 - a.e02 * b.e145, a.e04 * b.e135 + a.e01 * b.e345 - a.e05 * b.e134 - a.e03 * b.e145, a.e04 * b.e235 + a.e02 * b.e345 - a.e05 * b.e234 - a.e03 * b.e245, 0.0);
 }
 
-// wedge_translator_line = wedge(a, b)
+// wedge_translator_line = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 20 mul, 4 add
@@ -2201,7 +2201,7 @@ pga5d_motor pga5d_wedge_translator_line(pga5d_translator a, pga5d_line b)
     return pga5d_motor(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.s * b.e0123, a.s * b.e0124, a.s * b.e0125, a.s * b.e0134, a.s * b.e0135, a.s * b.e0145, a.s * b.e0234, a.s * b.e0235, a.s * b.e0245, a.s * b.e0345, a.s * b.e1234, a.s * b.e1235, a.s * b.e1245, a.s * b.e1345, a.s * b.e2345, a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 - a.e04 * b.e1235 - a.e02 * b.e1345);
 }
 
-// wedge_translator_point = wedge(a, b)
+// wedge_translator_point = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul
@@ -2210,7 +2210,7 @@ pga5d_point pga5d_wedge_translator_point(pga5d_translator a, pga5d_point b)
     return pga5d_point(a.s * b.e01234, a.s * b.e01235, a.s * b.e01245, a.s * b.e01345, a.s * b.e02345, a.s * b.e12345);
 }
 
-// wedge_translator_direction = wedge(a, b)
+// wedge_translator_direction = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -2219,7 +2219,7 @@ pga5d_direction pga5d_wedge_translator_direction(pga5d_translator a, pga5d_direc
     return pga5d_direction(a.s * b.e01234, a.s * b.e01235, a.s * b.e01245, a.s * b.e01345, a.s * b.e02345);
 }
 
-// wedge_translator_rotor = wedge(a, b)
+// wedge_translator_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 56 mul, 24 add
@@ -2228,7 +2228,7 @@ pga5d_motor pga5d_wedge_translator_rotor(pga5d_translator a, pga5d_rotor b)
     return pga5d_motor(a.s * b.s, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e04 * b.s, a.e05 * b.s, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e15, a.s * b.e23, a.s * b.e24, a.s * b.e25, a.s * b.e34, a.s * b.e35, a.s * b.e45, a.e03 * b.e12 + a.e01 * b.e23 - a.e02 * b.e13, a.e04 * b.e12 + a.e01 * b.e24 - a.e02 * b.e14, a.e05 * b.e12 + a.e01 * b.e25 - a.e02 * b.e15, a.e04 * b.e13 + a.e01 * b.e34 - a.e03 * b.e14, a.e05 * b.e13 + a.e01 * b.e35 - a.e03 * b.e15, a.e05 * b.e14 + a.e01 * b.e45 - a.e04 * b.e15, a.e04 * b.e23 + a.e02 * b.e34 - a.e03 * b.e24, a.e05 * b.e23 + a.e02 * b.e35 - a.e03 * b.e25, a.e05 * b.e24 + a.e02 * b.e45 - a.e04 * b.e25, a.e05 * b.e34 + a.e03 * b.e45 - a.e04 * b.e35, a.s * b.e1234, a.s * b.e1235, a.s * b.e1245, a.s * b.e1345, a.s * b.e2345, a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 - a.e04 * b.e1235 - a.e02 * b.e1345);
 }
 
-// wedge_translator_translator = wedge(a, b)
+// wedge_translator_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 11 mul, 5 add
@@ -2237,7 +2237,7 @@ pga5d_translator pga5d_wedge_translator_translator(pga5d_translator a, pga5d_tra
     return pga5d_translator(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03, a.e04 * b.s + a.s * b.e04, a.e05 * b.s + a.s * b.e05);
 }
 
-// wedge_translator_motor = wedge(a, b)
+// wedge_translator_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 72 mul, 40 add
@@ -2246,7 +2246,7 @@ pga5d_motor pga5d_wedge_translator_motor(pga5d_translator a, pga5d_motor b)
     return pga5d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03, a.e04 * b.s + a.s * b.e04, a.e05 * b.s + a.s * b.e05, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e15, a.s * b.e23, a.s * b.e24, a.s * b.e25, a.s * b.e34, a.s * b.e35, a.s * b.e45, a.e03 * b.e12 + a.e01 * b.e23 + a.s * b.e0123 - a.e02 * b.e13, a.e04 * b.e12 + a.e01 * b.e24 + a.s * b.e0124 - a.e02 * b.e14, a.e05 * b.e12 + a.e01 * b.e25 + a.s * b.e0125 - a.e02 * b.e15, a.e04 * b.e13 + a.e01 * b.e34 + a.s * b.e0134 - a.e03 * b.e14, a.e05 * b.e13 + a.e01 * b.e35 + a.s * b.e0135 - a.e03 * b.e15, a.e05 * b.e14 + a.e01 * b.e45 + a.s * b.e0145 - a.e04 * b.e15, a.e04 * b.e23 + a.e02 * b.e34 + a.s * b.e0234 - a.e03 * b.e24, a.e05 * b.e23 + a.e02 * b.e35 + a.s * b.e0235 - a.e03 * b.e25, a.e05 * b.e24 + a.e02 * b.e45 + a.s * b.e0245 - a.e04 * b.e25, a.e05 * b.e34 + a.e03 * b.e45 + a.s * b.e0345 - a.e04 * b.e35, a.s * b.e1234, a.s * b.e1235, a.s * b.e1245, a.s * b.e1345, a.s * b.e2345, a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 + a.s * b.e012345 - a.e04 * b.e1235 - a.e02 * b.e1345);
 }
 
-// wedge_motor_hyperplane = wedge(a, b)
+// wedge_motor_hyperplane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 96 mul, 64 add
@@ -2255,7 +2255,7 @@ pga5d_flector pga5d_wedge_motor_hyperplane(pga5d_motor a, pga5d_hyperplane b)
     return pga5d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3, a.s * b.e4, a.s * b.e5, a.e12 * b.e0 + a.e01 * b.e2 - a.e02 * b.e1, a.e13 * b.e0 + a.e01 * b.e3 - a.e03 * b.e1, a.e14 * b.e0 + a.e01 * b.e4 - a.e04 * b.e1, a.e15 * b.e0 + a.e01 * b.e5 - a.e05 * b.e1, a.e23 * b.e0 + a.e02 * b.e3 - a.e03 * b.e2, a.e24 * b.e0 + a.e02 * b.e4 - a.e04 * b.e2, a.e25 * b.e0 + a.e02 * b.e5 - a.e05 * b.e2, a.e34 * b.e0 + a.e03 * b.e4 - a.e04 * b.e3, a.e35 * b.e0 + a.e03 * b.e5 - a.e05 * b.e3, a.e45 * b.e0 + a.e04 * b.e5 - a.e05 * b.e4, a.e23 * b.e1 + a.e12 * b.e3 - a.e13 * b.e2, a.e24 * b.e1 + a.e12 * b.e4 - a.e14 * b.e2, a.e25 * b.e1 + a.e12 * b.e5 - a.e15 * b.e2, a.e34 * b.e1 + a.e13 * b.e4 - a.e14 * b.e3, a.e35 * b.e1 + a.e13 * b.e5 - a.e15 * b.e3, a.e45 * b.e1 + a.e14 * b.e5 - a.e15 * b.e4, a.e34 * b.e2 + a.e23 * b.e4 - a.e24 * b.e3, a.e35 * b.e2 + a.e23 * b.e5 - a.e25 * b.e3, a.e45 * b.e2 + a.e24 * b.e5 - a.e25 * b.e4, a.e45 * b.e3 + a.e34 * b.e5 - a.e35 * b.e4, a.e1234 * b.e0 + a.e0134 * b.e2 + a.e0123 * b.e4 - a.e0234 * b.e1 - a.e0124 * b.e3, a.e1235 * b.e0 + a.e0135 * b.e2 + a.e0123 * b.e5 - a.e0235 * b.e1 - a.e0125 * b.e3, a.e1245 * b.e0 + a.e0145 * b.e2 + a.e0124 * b.e5 - a.e0245 * b.e1 - a.e0125 * b.e4, a.e1345 * b.e0 + a.e0145 * b.e3 + a.e0134 * b.e5 - a.e0345 * b.e1 - a.e0135 * b.e4, a.e2345 * b.e0 + a.e0245 * b.e3 + a.e0234 * b.e5 - a.e0345 * b.e2 - a.e0235 * b.e4, a.e2345 * b.e1 + a.e1245 * b.e3 + a.e1234 * b.e5 - a.e1345 * b.e2 - a.e1235 * b.e4);
 }
 
-// wedge_motor_space = wedge(a, b)
+// wedge_motor_space = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 120 mul, 89 add
@@ -2264,7 +2264,7 @@ pga5d_motor pga5d_wedge_motor_space(pga5d_motor a, pga5d_space b)
     return pga5d_motor(0.0, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04, a.s * b.e05, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e15, a.s * b.e23, a.s * b.e24, a.s * b.e25, a.s * b.e34, a.s * b.e35, a.s * b.e45, a.e23 * b.e01 + a.e12 * b.e03 + a.e03 * b.e12 + a.e01 * b.e23 - a.e13 * b.e02 - a.e02 * b.e13, a.e24 * b.e01 + a.e12 * b.e04 + a.e04 * b.e12 + a.e01 * b.e24 - a.e14 * b.e02 - a.e02 * b.e14, a.e25 * b.e01 + a.e12 * b.e05 + a.e05 * b.e12 + a.e01 * b.e25 - a.e15 * b.e02 - a.e02 * b.e15, a.e34 * b.e01 + a.e13 * b.e04 + a.e04 * b.e13 + a.e01 * b.e34 - a.e14 * b.e03 - a.e03 * b.e14, a.e35 * b.e01 + a.e13 * b.e05 + a.e05 * b.e13 + a.e01 * b.e35 - a.e15 * b.e03 - a.e03 * b.e15, a.e45 * b.e01 + a.e14 * b.e05 + a.e05 * b.e14 + a.e01 * b.e45 - a.e15 * b.e04 - a.e04 * b.e15, a.e34 * b.e02 + a.e23 * b.e04 + a.e04 * b.e23 + a.e02 * b.e34 - a.e24 * b.e03 - a.e03 * b.e24, a.e35 * b.e02 + a.e23 * b.e05 + a.e05 * b.e23 + a.e02 * b.e35 - a.e25 * b.e03 - a.e03 * b.e25, a.e45 * b.e02 + a.e24 * b.e05 + a.e05 * b.e24 + a.e02 * b.e45 - a.e25 * b.e04 - a.e04 * b.e25, a.e45 * b.e03 + a.e34 * b.e05 + a.e05 * b.e34 + a.e03 * b.e45 - a.e35 * b.e04 - a.e04 * b.e35, a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 - a.e24 * b.e13 - a.e13 * b.e24, a.e35 * b.e12 + a.e23 * b.e15 + a.e15 * b.e23 + a.e12 * b.e35 - a.e25 * b.e13 - a.e13 * b.e25, a.e45 * b.e12 + a.e24 * b.e15 + a.e15 * b.e24 + a.e12 * b.e45 - a.e25 * b.e14 - a.e14 * b.e25, a.e45 * b.e13 + a.e34 * b.e15 + a.e15 * b.e34 + a.e13 * b.e45 - a.e35 * b.e14 - a.e14 * b.e35, a.e45 * b.e23 + a.e34 * b.e25 + a.e25 * b.e34 + a.e23 * b.e45 - a.e35 * b.e24 - a.e24 * b.e35, a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 + a.e0345 * b.e12 + a.e0235 * b.e14 + a.e0145 * b.e23 + a.e0134 * b.e25 + a.e0125 * b.e34 + a.e0123 * b.e45 - a.e1345 * b.e02 - a.e1235 * b.e04 - a.e0245 * b.e13 - a.e0234 * b.e15 - a.e0135 * b.e24 - a.e0124 * b.e35);
 }
 
-// wedge_motor_plane = wedge(a, b)
+// wedge_motor_plane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 80 mul, 54 add
@@ -2273,7 +2273,7 @@ pga5d_flector pga5d_wedge_motor_plane(pga5d_motor a, pga5d_plane b)
     return pga5d_flector(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.s * b.e012, a.s * b.e013, a.s * b.e014, a.s * b.e015, a.s * b.e023, a.s * b.e024, a.s * b.e025, a.s * b.e034, a.s * b.e035, a.s * b.e045, a.s * b.e123, a.s * b.e124, a.s * b.e125, a.s * b.e134, a.s * b.e135, a.s * b.e145, a.s * b.e234, a.s * b.e235, a.s * b.e245, a.s * b.e345, a.e34 * b.e012 + a.e23 * b.e014 + a.e14 * b.e023 + a.e12 * b.e034 + a.e03 * b.e124 + a.e01 * b.e234 - a.e24 * b.e013 - a.e13 * b.e024 - a.e04 * b.e123 - a.e02 * b.e134, a.e35 * b.e012 + a.e23 * b.e015 + a.e15 * b.e023 + a.e12 * b.e035 + a.e03 * b.e125 + a.e01 * b.e235 - a.e25 * b.e013 - a.e13 * b.e025 - a.e05 * b.e123 - a.e02 * b.e135, a.e45 * b.e012 + a.e24 * b.e015 + a.e15 * b.e024 + a.e12 * b.e045 + a.e04 * b.e125 + a.e01 * b.e245 - a.e25 * b.e014 - a.e14 * b.e025 - a.e05 * b.e124 - a.e02 * b.e145, a.e45 * b.e013 + a.e34 * b.e015 + a.e15 * b.e034 + a.e13 * b.e045 + a.e04 * b.e135 + a.e01 * b.e345 - a.e35 * b.e014 - a.e14 * b.e035 - a.e05 * b.e134 - a.e03 * b.e145, a.e45 * b.e023 + a.e34 * b.e025 + a.e25 * b.e034 + a.e23 * b.e045 + a.e04 * b.e235 + a.e02 * b.e345 - a.e35 * b.e024 - a.e24 * b.e035 - a.e05 * b.e234 - a.e03 * b.e245, a.e45 * b.e123 + a.e34 * b.e125 + a.e25 * b.e134 + a.e23 * b.e145 + a.e14 * b.e235 + a.e12 * b.e345 - a.e35 * b.e124 - a.e24 * b.e135 - a.e15 * b.e234 - a.e13 * b.e245);
 }
 
-// wedge_motor_line = wedge(a, b)
+// wedge_motor_line = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 30 mul, 14 add
@@ -2282,7 +2282,7 @@ pga5d_motor pga5d_wedge_motor_line(pga5d_motor a, pga5d_line b)
     return pga5d_motor(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.s * b.e0123, a.s * b.e0124, a.s * b.e0125, a.s * b.e0134, a.s * b.e0135, a.s * b.e0145, a.s * b.e0234, a.s * b.e0235, a.s * b.e0245, a.s * b.e0345, a.s * b.e1234, a.s * b.e1235, a.s * b.e1245, a.s * b.e1345, a.s * b.e2345, a.e45 * b.e0123 + a.e34 * b.e0125 + a.e25 * b.e0134 + a.e23 * b.e0145 + a.e14 * b.e0235 + a.e12 * b.e0345 + a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 - a.e35 * b.e0124 - a.e24 * b.e0135 - a.e15 * b.e0234 - a.e13 * b.e0245 - a.e04 * b.e1235 - a.e02 * b.e1345);
 }
 
-// wedge_motor_point = wedge(a, b)
+// wedge_motor_point = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul
@@ -2291,7 +2291,7 @@ pga5d_point pga5d_wedge_motor_point(pga5d_motor a, pga5d_point b)
     return pga5d_point(a.s * b.e01234, a.s * b.e01235, a.s * b.e01245, a.s * b.e01345, a.s * b.e02345, a.s * b.e12345);
 }
 
-// wedge_motor_direction = wedge(a, b)
+// wedge_motor_direction = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -2300,7 +2300,7 @@ pga5d_direction pga5d_wedge_motor_direction(pga5d_motor a, pga5d_direction b)
     return pga5d_direction(a.s * b.e01234, a.s * b.e01235, a.s * b.e01245, a.s * b.e01345, a.s * b.e02345);
 }
 
-// wedge_motor_rotor = wedge(a, b)
+// wedge_motor_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 122 mul, 90 add
@@ -2309,7 +2309,7 @@ pga5d_motor pga5d_wedge_motor_rotor(pga5d_motor a, pga5d_rotor b)
     return pga5d_motor(a.s * b.s, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e04 * b.s, a.e05 * b.s, a.e12 * b.s + a.s * b.e12, a.e13 * b.s + a.s * b.e13, a.e14 * b.s + a.s * b.e14, a.e15 * b.s + a.s * b.e15, a.e23 * b.s + a.s * b.e23, a.e24 * b.s + a.s * b.e24, a.e25 * b.s + a.s * b.e25, a.e34 * b.s + a.s * b.e34, a.e35 * b.s + a.s * b.e35, a.e45 * b.s + a.s * b.e45, a.e0123 * b.s + a.e03 * b.e12 + a.e01 * b.e23 - a.e02 * b.e13, a.e0124 * b.s + a.e04 * b.e12 + a.e01 * b.e24 - a.e02 * b.e14, a.e0125 * b.s + a.e05 * b.e12 + a.e01 * b.e25 - a.e02 * b.e15, a.e0134 * b.s + a.e04 * b.e13 + a.e01 * b.e34 - a.e03 * b.e14, a.e0135 * b.s + a.e05 * b.e13 + a.e01 * b.e35 - a.e03 * b.e15, a.e0145 * b.s + a.e05 * b.e14 + a.e01 * b.e45 - a.e04 * b.e15, a.e0234 * b.s + a.e04 * b.e23 + a.e02 * b.e34 - a.e03 * b.e24, a.e0235 * b.s + a.e05 * b.e23 + a.e02 * b.e35 - a.e03 * b.e25, a.e0245 * b.s + a.e05 * b.e24 + a.e02 * b.e45 - a.e04 * b.e25, a.e0345 * b.s + a.e05 * b.e34 + a.e03 * b.e45 - a.e04 * b.e35, a.e1234 * b.s + a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 + a.s * b.e1234 - a.e24 * b.e13 - a.e13 * b.e24, a.e1235 * b.s + a.e35 * b.e12 + a.e23 * b.e15 + a.e15 * b.e23 + a.e12 * b.e35 + a.s * b.e1235 - a.e25 * b.e13 - a.e13 * b.e25, a.e1245 * b.s + a.e45 * b.e12 + a.e24 * b.e15 + a.e15 * b.e24 + a.e12 * b.e45 + a.s * b.e1245 - a.e25 * b.e14 - a.e14 * b.e25, a.e1345 * b.s + a.e45 * b.e13 + a.e34 * b.e15 + a.e15 * b.e34 + a.e13 * b.e45 + a.s * b.e1345 - a.e35 * b.e14 - a.e14 * b.e35, a.e2345 * b.s + a.e45 * b.e23 + a.e34 * b.e25 + a.e25 * b.e34 + a.e23 * b.e45 + a.s * b.e2345 - a.e35 * b.e24 - a.e24 * b.e35, a.e012345 * b.s + a.e0345 * b.e12 + a.e0235 * b.e14 + a.e0145 * b.e23 + a.e0134 * b.e25 + a.e0125 * b.e34 + a.e0123 * b.e45 + a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 - a.e0245 * b.e13 - a.e0234 * b.e15 - a.e0135 * b.e24 - a.e0124 * b.e35 - a.e04 * b.e1235 - a.e02 * b.e1345);
 }
 
-// wedge_motor_translator = wedge(a, b)
+// wedge_motor_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 72 mul, 40 add
@@ -2318,7 +2318,7 @@ pga5d_motor pga5d_wedge_motor_translator(pga5d_motor a, pga5d_translator b)
     return pga5d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03, a.e04 * b.s + a.s * b.e04, a.e05 * b.s + a.s * b.e05, a.e12 * b.s, a.e13 * b.s, a.e14 * b.s, a.e15 * b.s, a.e23 * b.s, a.e24 * b.s, a.e25 * b.s, a.e34 * b.s, a.e35 * b.s, a.e45 * b.s, a.e0123 * b.s + a.e23 * b.e01 + a.e12 * b.e03 - a.e13 * b.e02, a.e0124 * b.s + a.e24 * b.e01 + a.e12 * b.e04 - a.e14 * b.e02, a.e0125 * b.s + a.e25 * b.e01 + a.e12 * b.e05 - a.e15 * b.e02, a.e0134 * b.s + a.e34 * b.e01 + a.e13 * b.e04 - a.e14 * b.e03, a.e0135 * b.s + a.e35 * b.e01 + a.e13 * b.e05 - a.e15 * b.e03, a.e0145 * b.s + a.e45 * b.e01 + a.e14 * b.e05 - a.e15 * b.e04, a.e0234 * b.s + a.e34 * b.e02 + a.e23 * b.e04 - a.e24 * b.e03, a.e0235 * b.s + a.e35 * b.e02 + a.e23 * b.e05 - a.e25 * b.e03, a.e0245 * b.s + a.e45 * b.e02 + a.e24 * b.e05 - a.e25 * b.e04, a.e0345 * b.s + a.e45 * b.e03 + a.e34 * b.e05 - a.e35 * b.e04, a.e1234 * b.s, a.e1235 * b.s, a.e1245 * b.s, a.e1345 * b.s, a.e2345 * b.s, a.e012345 * b.s + a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 - a.e1345 * b.e02 - a.e1235 * b.e04);
 }
 
-// wedge_motor_motor = wedge(a, b)
+// wedge_motor_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 183 mul, 151 add
@@ -2327,7 +2327,7 @@ pga5d_motor pga5d_wedge_motor_motor(pga5d_motor a, pga5d_motor b)
     return pga5d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03, a.e04 * b.s + a.s * b.e04, a.e05 * b.s + a.s * b.e05, a.e12 * b.s + a.s * b.e12, a.e13 * b.s + a.s * b.e13, a.e14 * b.s + a.s * b.e14, a.e15 * b.s + a.s * b.e15, a.e23 * b.s + a.s * b.e23, a.e24 * b.s + a.s * b.e24, a.e25 * b.s + a.s * b.e25, a.e34 * b.s + a.s * b.e34, a.e35 * b.s + a.s * b.e35, a.e45 * b.s + a.s * b.e45, a.e0123 * b.s + a.e23 * b.e01 + a.e12 * b.e03 + a.e03 * b.e12 + a.e01 * b.e23 + a.s * b.e0123 - a.e13 * b.e02 - a.e02 * b.e13, a.e0124 * b.s + a.e24 * b.e01 + a.e12 * b.e04 + a.e04 * b.e12 + a.e01 * b.e24 + a.s * b.e0124 - a.e14 * b.e02 - a.e02 * b.e14, a.e0125 * b.s + a.e25 * b.e01 + a.e12 * b.e05 + a.e05 * b.e12 + a.e01 * b.e25 + a.s * b.e0125 - a.e15 * b.e02 - a.e02 * b.e15, a.e0134 * b.s + a.e34 * b.e01 + a.e13 * b.e04 + a.e04 * b.e13 + a.e01 * b.e34 + a.s * b.e0134 - a.e14 * b.e03 - a.e03 * b.e14, a.e0135 * b.s + a.e35 * b.e01 + a.e13 * b.e05 + a.e05 * b.e13 + a.e01 * b.e35 + a.s * b.e0135 - a.e15 * b.e03 - a.e03 * b.e15, a.e0145 * b.s + a.e45 * b.e01 + a.e14 * b.e05 + a.e05 * b.e14 + a.e01 * b.e45 + a.s * b.e0145 - a.e15 * b.e04 - a.e04 * b.e15, a.e0234 * b.s + a.e34 * b.e02 + a.e23 * b.e04 + a.e04 * b.e23 + a.e02 * b.e34 + a.s * b.e0234 - a.e24 * b.e03 - a.e03 * b.e24, a.e0235 * b.s + a.e35 * b.e02 + a.e23 * b.e05 + a.e05 * b.e23 + a.e02 * b.e35 + a.s * b.e0235 - a.e25 * b.e03 - a.e03 * b.e25, a.e0245 * b.s + a.e45 * b.e02 + a.e24 * b.e05 + a.e05 * b.e24 + a.e02 * b.e45 + a.s * b.e0245 - a.e25 * b.e04 - a.e04 * b.e25, a.e0345 * b.s + a.e45 * b.e03 + a.e34 * b.e05 + a.e05 * b.e34 + a.e03 * b.e45 + a.s * b.e0345 - a.e35 * b.e04 - a.e04 * b.e35, a.e1234 * b.s + a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 + a.s * b.e1234 - a.e24 * b.e13 - a.e13 * b.e24, a.e1235 * b.s + a.e35 * b.e12 + a.e23 * b.e15 + a.e15 * b.e23 + a.e12 * b.e35 + a.s * b.e1235 - a.e25 * b.e13 - a.e13 * b.e25, a.e1245 * b.s + a.e45 * b.e12 + a.e24 * b.e15 + a.e15 * b.e24 + a.e12 * b.e45 + a.s * b.e1245 - a.e25 * b.e14 - a.e14 * b.e25, a.e1345 * b.s + a.e45 * b.e13 + a.e34 * b.e15 + a.e15 * b.e34 + a.e13 * b.e45 + a.s * b.e1345 - a.e35 * b.e14 - a.e14 * b.e35, a.e2345 * b.s + a.e45 * b.e23 + a.e34 * b.e25 + a.e25 * b.e34 + a.e23 * b.e45 + a.s * b.e2345 - a.e35 * b.e24 - a.e24 * b.e35, a.e012345 * b.s + a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 + a.e0345 * b.e12 + a.e0235 * b.e14 + a.e0145 * b.e23 + a.e0134 * b.e25 + a.e0125 * b.e34 + a.e0123 * b.e45 + a.e45 * b.e0123 + a.e34 * b.e0125 + a.e25 * b.e0134 + a.e23 * b.e0145 + a.e14 * b.e0235 + a.e12 * b.e0345 + a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 + a.s * b.e012345 - a.e1345 * b.e02 - a.e1235 * b.e04 - a.e0245 * b.e13 - a.e0234 * b.e15 - a.e0135 * b.e24 - a.e0124 * b.e35 - a.e35 * b.e0124 - a.e24 * b.e0135 - a.e15 * b.e0234 - a.e13 * b.e0245 - a.e04 * b.e1235 - a.e02 * b.e1345);
 }
 
-// join_hyperplane_point = join(a, b)
+// join_hyperplane_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 5 add
@@ -2336,7 +2336,7 @@ float pga5d_join_hyperplane_point(pga5d_hyperplane a, pga5d_point b)
     return a.e4 * b.e01235 + a.e2 * b.e01345 + a.e0 * b.e12345 - a.e5 * b.e01234 - a.e3 * b.e01245 - a.e1 * b.e02345;
 }
 
-// join_hyperplane_direction = join(a, b)
+// join_hyperplane_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 5 mul, 4 add
@@ -2345,7 +2345,7 @@ float pga5d_join_hyperplane_direction(pga5d_hyperplane a, pga5d_direction b)
     return a.e4 * b.e01235 + a.e2 * b.e01345 - a.e5 * b.e01234 - a.e3 * b.e01245 - a.e1 * b.e02345;
 }
 
-// join_hyperplane_motor = join(a, b)
+// join_hyperplane_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul
@@ -2354,7 +2354,7 @@ pga5d_hyperplane pga5d_join_hyperplane_motor(pga5d_hyperplane a, pga5d_motor b)
     return pga5d_hyperplane(a.e0 * b.e012345, a.e1 * b.e012345, a.e2 * b.e012345, a.e3 * b.e012345, a.e4 * b.e012345, a.e5 * b.e012345);
 }
 
-// join_space_line = join(a, b)
+// join_space_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 15 mul, 14 add
@@ -2363,7 +2363,7 @@ float pga5d_join_space_line(pga5d_space a, pga5d_line b)
     return a.e45 * b.e0123 + a.e34 * b.e0125 + a.e25 * b.e0134 + a.e23 * b.e0145 + a.e14 * b.e0235 + a.e12 * b.e0345 + a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 - a.e35 * b.e0124 - a.e24 * b.e0135 - a.e15 * b.e0234 - a.e13 * b.e0245 - a.e04 * b.e1235 - a.e02 * b.e1345;
 }
 
-// join_space_point = join(a, b)
+// join_space_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 30 mul, 24 add
@@ -2372,7 +2372,7 @@ pga5d_hyperplane pga5d_join_space_point(pga5d_space a, pga5d_point b)
     return pga5d_hyperplane(a.e05 * b.e01234 + a.e03 * b.e01245 + a.e01 * b.e02345 - a.e04 * b.e01235 - a.e02 * b.e01345, a.e15 * b.e01234 + a.e13 * b.e01245 + a.e01 * b.e12345 - a.e14 * b.e01235 - a.e12 * b.e01345, a.e25 * b.e01234 + a.e23 * b.e01245 + a.e02 * b.e12345 - a.e24 * b.e01235 - a.e12 * b.e02345, a.e35 * b.e01234 + a.e23 * b.e01345 + a.e03 * b.e12345 - a.e34 * b.e01235 - a.e13 * b.e02345, a.e45 * b.e01234 + a.e24 * b.e01345 + a.e04 * b.e12345 - a.e34 * b.e01245 - a.e14 * b.e02345, a.e45 * b.e01235 + a.e25 * b.e01345 + a.e05 * b.e12345 - a.e35 * b.e01245 - a.e15 * b.e02345);
 }
 
-// join_space_direction = join(a, b)
+// join_space_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 25 mul, 19 add
@@ -2381,7 +2381,7 @@ pga5d_hyperplane pga5d_join_space_direction(pga5d_space a, pga5d_direction b)
     return pga5d_hyperplane(a.e05 * b.e01234 + a.e03 * b.e01245 + a.e01 * b.e02345 - a.e04 * b.e01235 - a.e02 * b.e01345, a.e15 * b.e01234 + a.e13 * b.e01245 - a.e14 * b.e01235 - a.e12 * b.e01345, a.e25 * b.e01234 + a.e23 * b.e01245 - a.e24 * b.e01235 - a.e12 * b.e02345, a.e35 * b.e01234 + a.e23 * b.e01345 - a.e34 * b.e01235 - a.e13 * b.e02345, a.e45 * b.e01234 + a.e24 * b.e01345 - a.e34 * b.e01245 - a.e14 * b.e02345, a.e45 * b.e01235 + a.e25 * b.e01345 - a.e35 * b.e01245 - a.e15 * b.e02345);
 }
 
-// join_space_rotor = join(a, b)
+// join_space_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 5 mul, 4 add
@@ -2390,7 +2390,7 @@ float pga5d_join_space_rotor(pga5d_space a, pga5d_rotor b)
     return a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 - a.e04 * b.e1235 - a.e02 * b.e1345;
 }
 
-// join_space_motor = join(a, b)
+// join_space_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 30 mul, 14 add
@@ -2399,7 +2399,7 @@ pga5d_motor pga5d_join_space_motor(pga5d_space a, pga5d_motor b)
     return pga5d_motor(a.e45 * b.e0123 + a.e34 * b.e0125 + a.e25 * b.e0134 + a.e23 * b.e0145 + a.e14 * b.e0235 + a.e12 * b.e0345 + a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 - a.e35 * b.e0124 - a.e24 * b.e0135 - a.e15 * b.e0234 - a.e13 * b.e0245 - a.e04 * b.e1235 - a.e02 * b.e1345, a.e01 * b.e012345, a.e02 * b.e012345, a.e03 * b.e012345, a.e04 * b.e012345, a.e05 * b.e012345, a.e12 * b.e012345, a.e13 * b.e012345, a.e14 * b.e012345, a.e15 * b.e012345, a.e23 * b.e012345, a.e24 * b.e012345, a.e25 * b.e012345, a.e34 * b.e012345, a.e35 * b.e012345, a.e45 * b.e012345, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// join_plane_plane = join(a, b)
+// join_plane_plane = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 20 mul, 19 add
@@ -2408,7 +2408,7 @@ float pga5d_join_plane_plane(pga5d_plane a, pga5d_plane b)
     return a.e245 * b.e013 + a.e234 * b.e015 + a.e135 * b.e024 + a.e124 * b.e035 + a.e045 * b.e123 + a.e034 * b.e125 + a.e025 * b.e134 + a.e023 * b.e145 + a.e014 * b.e235 + a.e012 * b.e345 - a.e345 * b.e012 - a.e235 * b.e014 - a.e145 * b.e023 - a.e134 * b.e025 - a.e125 * b.e034 - a.e123 * b.e045 - a.e035 * b.e124 - a.e024 * b.e135 - a.e015 * b.e234 - a.e013 * b.e245;
 }
 
-// join_plane_line = join(a, b)
+// join_plane_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 60 mul, 54 add
@@ -2417,7 +2417,7 @@ pga5d_hyperplane pga5d_join_plane_line(pga5d_plane a, pga5d_line b)
     return pga5d_hyperplane(a.e045 * b.e0123 + a.e034 * b.e0125 + a.e025 * b.e0134 + a.e023 * b.e0145 + a.e014 * b.e0235 + a.e012 * b.e0345 - a.e035 * b.e0124 - a.e024 * b.e0135 - a.e015 * b.e0234 - a.e013 * b.e0245, a.e145 * b.e0123 + a.e134 * b.e0125 + a.e125 * b.e0134 + a.e123 * b.e0145 + a.e014 * b.e1235 + a.e012 * b.e1345 - a.e135 * b.e0124 - a.e124 * b.e0135 - a.e015 * b.e1234 - a.e013 * b.e1245, a.e245 * b.e0123 + a.e234 * b.e0125 + a.e125 * b.e0234 + a.e123 * b.e0245 + a.e024 * b.e1235 + a.e012 * b.e2345 - a.e235 * b.e0124 - a.e124 * b.e0235 - a.e025 * b.e1234 - a.e023 * b.e1245, a.e345 * b.e0123 + a.e234 * b.e0135 + a.e135 * b.e0234 + a.e123 * b.e0345 + a.e034 * b.e1235 + a.e013 * b.e2345 - a.e235 * b.e0134 - a.e134 * b.e0235 - a.e035 * b.e1234 - a.e023 * b.e1345, a.e345 * b.e0124 + a.e234 * b.e0145 + a.e145 * b.e0234 + a.e124 * b.e0345 + a.e034 * b.e1245 + a.e014 * b.e2345 - a.e245 * b.e0134 - a.e134 * b.e0245 - a.e045 * b.e1234 - a.e024 * b.e1345, a.e345 * b.e0125 + a.e235 * b.e0145 + a.e145 * b.e0235 + a.e125 * b.e0345 + a.e035 * b.e1245 + a.e015 * b.e2345 - a.e245 * b.e0135 - a.e135 * b.e0245 - a.e045 * b.e1235 - a.e025 * b.e1345);
 }
 
-// join_plane_point = join(a, b)
+// join_plane_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 60 mul, 45 add
@@ -2426,7 +2426,7 @@ pga5d_space pga5d_join_plane_point(pga5d_plane a, pga5d_point b)
     return pga5d_space(a.e014 * b.e01235 + a.e012 * b.e01345 - a.e015 * b.e01234 - a.e013 * b.e01245, a.e024 * b.e01235 + a.e012 * b.e02345 - a.e025 * b.e01234 - a.e023 * b.e01245, a.e034 * b.e01235 + a.e013 * b.e02345 - a.e035 * b.e01234 - a.e023 * b.e01345, a.e034 * b.e01245 + a.e014 * b.e02345 - a.e045 * b.e01234 - a.e024 * b.e01345, a.e035 * b.e01245 + a.e015 * b.e02345 - a.e045 * b.e01235 - a.e025 * b.e01345, a.e124 * b.e01235 + a.e012 * b.e12345 - a.e125 * b.e01234 - a.e123 * b.e01245, a.e134 * b.e01235 + a.e013 * b.e12345 - a.e135 * b.e01234 - a.e123 * b.e01345, a.e134 * b.e01245 + a.e014 * b.e12345 - a.e145 * b.e01234 - a.e124 * b.e01345, a.e135 * b.e01245 + a.e015 * b.e12345 - a.e145 * b.e01235 - a.e125 * b.e01345, a.e234 * b.e01235 + a.e023 * b.e12345 - a.e235 * b.e01234 - a.e123 * b.e02345, a.e234 * b.e01245 + a.e024 * b.e12345 - a.e245 * b.e01234 - a.e124 * b.e02345, a.e235 * b.e01245 + a.e025 * b.e12345 - a.e245 * b.e01235 - a.e125 * b.e02345, a.e234 * b.e01345 + a.e034 * b.e12345 - a.e345 * b.e01234 - a.e134 * b.e02345, a.e235 * b.e01345 + a.e035 * b.e12345 - a.e345 * b.e01235 - a.e135 * b.e02345, a.e245 * b.e01345 + a.e045 * b.e12345 - a.e345 * b.e01245 - a.e145 * b.e02345);
 }
 
-// join_plane_direction = join(a, b)
+// join_plane_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 50 mul, 35 add
@@ -2435,7 +2435,7 @@ pga5d_space pga5d_join_plane_direction(pga5d_plane a, pga5d_direction b)
     return pga5d_space(a.e014 * b.e01235 + a.e012 * b.e01345 - a.e015 * b.e01234 - a.e013 * b.e01245, a.e024 * b.e01235 + a.e012 * b.e02345 - a.e025 * b.e01234 - a.e023 * b.e01245, a.e034 * b.e01235 + a.e013 * b.e02345 - a.e035 * b.e01234 - a.e023 * b.e01345, a.e034 * b.e01245 + a.e014 * b.e02345 - a.e045 * b.e01234 - a.e024 * b.e01345, a.e035 * b.e01245 + a.e015 * b.e02345 - a.e045 * b.e01235 - a.e025 * b.e01345, a.e124 * b.e01235 - a.e125 * b.e01234 - a.e123 * b.e01245, a.e134 * b.e01235 - a.e135 * b.e01234 - a.e123 * b.e01345, a.e134 * b.e01245 - a.e145 * b.e01234 - a.e124 * b.e01345, a.e135 * b.e01245 - a.e145 * b.e01235 - a.e125 * b.e01345, a.e234 * b.e01235 - a.e235 * b.e01234 - a.e123 * b.e02345, a.e234 * b.e01245 - a.e245 * b.e01234 - a.e124 * b.e02345, a.e235 * b.e01245 - a.e245 * b.e01235 - a.e125 * b.e02345, a.e234 * b.e01345 - a.e345 * b.e01234 - a.e134 * b.e02345, a.e235 * b.e01345 - a.e345 * b.e01235 - a.e135 * b.e02345, a.e245 * b.e01345 - a.e345 * b.e01245 - a.e145 * b.e02345);
 }
 
-// join_plane_rotor = join(a, b)
+// join_plane_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 20 mul, 15 add
@@ -2444,7 +2444,7 @@ pga5d_hyperplane pga5d_join_plane_rotor(pga5d_plane a, pga5d_rotor b)
     return pga5d_hyperplane(0.0, a.e014 * b.e1235 + a.e012 * b.e1345 - a.e015 * b.e1234 - a.e013 * b.e1245, a.e024 * b.e1235 + a.e012 * b.e2345 - a.e025 * b.e1234 - a.e023 * b.e1245, a.e034 * b.e1235 + a.e013 * b.e2345 - a.e035 * b.e1234 - a.e023 * b.e1345, a.e034 * b.e1245 + a.e014 * b.e2345 - a.e045 * b.e1234 - a.e024 * b.e1345, a.e035 * b.e1245 + a.e015 * b.e2345 - a.e045 * b.e1235 - a.e025 * b.e1345);
 }
 
-// join_plane_motor = join(a, b)
+// join_plane_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 80 mul, 54 add
@@ -2453,7 +2453,7 @@ pga5d_flector pga5d_join_plane_motor(pga5d_plane a, pga5d_motor b)
     return pga5d_flector(a.e045 * b.e0123 + a.e034 * b.e0125 + a.e025 * b.e0134 + a.e023 * b.e0145 + a.e014 * b.e0235 + a.e012 * b.e0345 - a.e035 * b.e0124 - a.e024 * b.e0135 - a.e015 * b.e0234 - a.e013 * b.e0245, a.e145 * b.e0123 + a.e134 * b.e0125 + a.e125 * b.e0134 + a.e123 * b.e0145 + a.e014 * b.e1235 + a.e012 * b.e1345 - a.e135 * b.e0124 - a.e124 * b.e0135 - a.e015 * b.e1234 - a.e013 * b.e1245, a.e245 * b.e0123 + a.e234 * b.e0125 + a.e125 * b.e0234 + a.e123 * b.e0245 + a.e024 * b.e1235 + a.e012 * b.e2345 - a.e235 * b.e0124 - a.e124 * b.e0235 - a.e025 * b.e1234 - a.e023 * b.e1245, a.e345 * b.e0123 + a.e234 * b.e0135 + a.e135 * b.e0234 + a.e123 * b.e0345 + a.e034 * b.e1235 + a.e013 * b.e2345 - a.e235 * b.e0134 - a.e134 * b.e0235 - a.e035 * b.e1234 - a.e023 * b.e1345, a.e345 * b.e0124 + a.e234 * b.e0145 + a.e145 * b.e0234 + a.e124 * b.e0345 + a.e034 * b.e1245 + a.e014 * b.e2345 - a.e245 * b.e0134 - a.e134 * b.e0245 - a.e045 * b.e1234 - a.e024 * b.e1345, a.e345 * b.e0125 + a.e235 * b.e0145 + a.e145 * b.e0235 + a.e125 * b.e0345 + a.e035 * b.e1245 + a.e015 * b.e2345 - a.e245 * b.e0135 - a.e135 * b.e0245 - a.e045 * b.e1235 - a.e025 * b.e1345, a.e012 * b.e012345, a.e013 * b.e012345, a.e014 * b.e012345, a.e015 * b.e012345, a.e023 * b.e012345, a.e024 * b.e012345, a.e025 * b.e012345, a.e034 * b.e012345, a.e035 * b.e012345, a.e045 * b.e012345, a.e123 * b.e012345, a.e124 * b.e012345, a.e125 * b.e012345, a.e134 * b.e012345, a.e135 * b.e012345, a.e145 * b.e012345, a.e234 * b.e012345, a.e235 * b.e012345, a.e245 * b.e012345, a.e345 * b.e012345, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// join_line_space = join(a, b)
+// join_line_space = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 15 mul, 14 add
@@ -2462,7 +2462,7 @@ float pga5d_join_line_space(pga5d_line a, pga5d_space b)
     return a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 + a.e0345 * b.e12 + a.e0235 * b.e14 + a.e0145 * b.e23 + a.e0134 * b.e25 + a.e0125 * b.e34 + a.e0123 * b.e45 - a.e1345 * b.e02 - a.e1235 * b.e04 - a.e0245 * b.e13 - a.e0234 * b.e15 - a.e0135 * b.e24 - a.e0124 * b.e35;
 }
 
-// join_line_plane = join(a, b)
+// join_line_plane = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 60 mul, 54 add
@@ -2471,7 +2471,7 @@ pga5d_hyperplane pga5d_join_line_plane(pga5d_line a, pga5d_plane b)
     return pga5d_hyperplane(a.e0345 * b.e012 + a.e0235 * b.e014 + a.e0145 * b.e023 + a.e0134 * b.e025 + a.e0125 * b.e034 + a.e0123 * b.e045 - a.e0245 * b.e013 - a.e0234 * b.e015 - a.e0135 * b.e024 - a.e0124 * b.e035, a.e1345 * b.e012 + a.e1235 * b.e014 + a.e0145 * b.e123 + a.e0134 * b.e125 + a.e0125 * b.e134 + a.e0123 * b.e145 - a.e1245 * b.e013 - a.e1234 * b.e015 - a.e0135 * b.e124 - a.e0124 * b.e135, a.e2345 * b.e012 + a.e1235 * b.e024 + a.e0245 * b.e123 + a.e0234 * b.e125 + a.e0125 * b.e234 + a.e0123 * b.e245 - a.e1245 * b.e023 - a.e1234 * b.e025 - a.e0235 * b.e124 - a.e0124 * b.e235, a.e2345 * b.e013 + a.e1235 * b.e034 + a.e0345 * b.e123 + a.e0234 * b.e135 + a.e0135 * b.e234 + a.e0123 * b.e345 - a.e1345 * b.e023 - a.e1234 * b.e035 - a.e0235 * b.e134 - a.e0134 * b.e235, a.e2345 * b.e014 + a.e1245 * b.e034 + a.e0345 * b.e124 + a.e0234 * b.e145 + a.e0145 * b.e234 + a.e0124 * b.e345 - a.e1345 * b.e024 - a.e1234 * b.e045 - a.e0245 * b.e134 - a.e0134 * b.e245, a.e2345 * b.e015 + a.e1245 * b.e035 + a.e0345 * b.e125 + a.e0235 * b.e145 + a.e0145 * b.e235 + a.e0125 * b.e345 - a.e1345 * b.e025 - a.e1235 * b.e045 - a.e0245 * b.e135 - a.e0135 * b.e245);
 }
 
-// join_line_line = join(a, b)
+// join_line_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 90 mul, 75 add
@@ -2480,7 +2480,7 @@ pga5d_space pga5d_join_line_line(pga5d_line a, pga5d_line b)
     return pga5d_space(a.e0145 * b.e0123 + a.e0134 * b.e0125 + a.e0125 * b.e0134 + a.e0123 * b.e0145 - a.e0135 * b.e0124 - a.e0124 * b.e0135, a.e0245 * b.e0123 + a.e0234 * b.e0125 + a.e0125 * b.e0234 + a.e0123 * b.e0245 - a.e0235 * b.e0124 - a.e0124 * b.e0235, a.e0345 * b.e0123 + a.e0234 * b.e0135 + a.e0135 * b.e0234 + a.e0123 * b.e0345 - a.e0235 * b.e0134 - a.e0134 * b.e0235, a.e0345 * b.e0124 + a.e0234 * b.e0145 + a.e0145 * b.e0234 + a.e0124 * b.e0345 - a.e0245 * b.e0134 - a.e0134 * b.e0245, a.e0345 * b.e0125 + a.e0235 * b.e0145 + a.e0145 * b.e0235 + a.e0125 * b.e0345 - a.e0245 * b.e0135 - a.e0135 * b.e0245, a.e1245 * b.e0123 + a.e1234 * b.e0125 + a.e0125 * b.e1234 + a.e0123 * b.e1245 - a.e1235 * b.e0124 - a.e0124 * b.e1235, a.e1345 * b.e0123 + a.e1234 * b.e0135 + a.e0135 * b.e1234 + a.e0123 * b.e1345 - a.e1235 * b.e0134 - a.e0134 * b.e1235, a.e1345 * b.e0124 + a.e1234 * b.e0145 + a.e0145 * b.e1234 + a.e0124 * b.e1345 - a.e1245 * b.e0134 - a.e0134 * b.e1245, a.e1345 * b.e0125 + a.e1235 * b.e0145 + a.e0145 * b.e1235 + a.e0125 * b.e1345 - a.e1245 * b.e0135 - a.e0135 * b.e1245, a.e2345 * b.e0123 + a.e1234 * b.e0235 + a.e0235 * b.e1234 + a.e0123 * b.e2345 - a.e1235 * b.e0234 - a.e0234 * b.e1235, a.e2345 * b.e0124 + a.e1234 * b.e0245 + a.e0245 * b.e1234 + a.e0124 * b.e2345 - a.e1245 * b.e0234 - a.e0234 * b.e1245, a.e2345 * b.e0125 + a.e1235 * b.e0245 + a.e0245 * b.e1235 + a.e0125 * b.e2345 - a.e1245 * b.e0235 - a.e0235 * b.e1245, a.e2345 * b.e0134 + a.e1234 * b.e0345 + a.e0345 * b.e1234 + a.e0134 * b.e2345 - a.e1345 * b.e0234 - a.e0234 * b.e1345, a.e2345 * b.e0135 + a.e1235 * b.e0345 + a.e0345 * b.e1235 + a.e0135 * b.e2345 - a.e1345 * b.e0235 - a.e0235 * b.e1345, a.e2345 * b.e0145 + a.e1245 * b.e0345 + a.e0345 * b.e1245 + a.e0145 * b.e2345 - a.e1345 * b.e0245 - a.e0245 * b.e1345);
 }
 
-// join_line_point = join(a, b)
+// join_line_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 60 mul, 40 add
@@ -2489,7 +2489,7 @@ pga5d_plane pga5d_join_line_point(pga5d_line a, pga5d_point b)
     return pga5d_plane(a.e0125 * b.e01234 + a.e0123 * b.e01245 - a.e0124 * b.e01235, a.e0135 * b.e01234 + a.e0123 * b.e01345 - a.e0134 * b.e01235, a.e0145 * b.e01234 + a.e0124 * b.e01345 - a.e0134 * b.e01245, a.e0145 * b.e01235 + a.e0125 * b.e01345 - a.e0135 * b.e01245, a.e0235 * b.e01234 + a.e0123 * b.e02345 - a.e0234 * b.e01235, a.e0245 * b.e01234 + a.e0124 * b.e02345 - a.e0234 * b.e01245, a.e0245 * b.e01235 + a.e0125 * b.e02345 - a.e0235 * b.e01245, a.e0345 * b.e01234 + a.e0134 * b.e02345 - a.e0234 * b.e01345, a.e0345 * b.e01235 + a.e0135 * b.e02345 - a.e0235 * b.e01345, a.e0345 * b.e01245 + a.e0145 * b.e02345 - a.e0245 * b.e01345, a.e1235 * b.e01234 + a.e0123 * b.e12345 - a.e1234 * b.e01235, a.e1245 * b.e01234 + a.e0124 * b.e12345 - a.e1234 * b.e01245, a.e1245 * b.e01235 + a.e0125 * b.e12345 - a.e1235 * b.e01245, a.e1345 * b.e01234 + a.e0134 * b.e12345 - a.e1234 * b.e01345, a.e1345 * b.e01235 + a.e0135 * b.e12345 - a.e1235 * b.e01345, a.e1345 * b.e01245 + a.e0145 * b.e12345 - a.e1245 * b.e01345, a.e2345 * b.e01234 + a.e0234 * b.e12345 - a.e1234 * b.e02345, a.e2345 * b.e01235 + a.e0235 * b.e12345 - a.e1235 * b.e02345, a.e2345 * b.e01245 + a.e0245 * b.e12345 - a.e1245 * b.e02345, a.e2345 * b.e01345 + a.e0345 * b.e12345 - a.e1345 * b.e02345);
 }
 
-// join_line_direction = join(a, b)
+// join_line_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 50 mul, 30 add
@@ -2498,7 +2498,7 @@ pga5d_plane pga5d_join_line_direction(pga5d_line a, pga5d_direction b)
     return pga5d_plane(a.e0125 * b.e01234 + a.e0123 * b.e01245 - a.e0124 * b.e01235, a.e0135 * b.e01234 + a.e0123 * b.e01345 - a.e0134 * b.e01235, a.e0145 * b.e01234 + a.e0124 * b.e01345 - a.e0134 * b.e01245, a.e0145 * b.e01235 + a.e0125 * b.e01345 - a.e0135 * b.e01245, a.e0235 * b.e01234 + a.e0123 * b.e02345 - a.e0234 * b.e01235, a.e0245 * b.e01234 + a.e0124 * b.e02345 - a.e0234 * b.e01245, a.e0245 * b.e01235 + a.e0125 * b.e02345 - a.e0235 * b.e01245, a.e0345 * b.e01234 + a.e0134 * b.e02345 - a.e0234 * b.e01345, a.e0345 * b.e01235 + a.e0135 * b.e02345 - a.e0235 * b.e01345, a.e0345 * b.e01245 + a.e0145 * b.e02345 - a.e0245 * b.e01345, a.e1235 * b.e01234 - a.e1234 * b.e01235, a.e1245 * b.e01234 - a.e1234 * b.e01245, a.e1245 * b.e01235 - a.e1235 * b.e01245, a.e1345 * b.e01234 - a.e1234 * b.e01345, a.e1345 * b.e01235 - a.e1235 * b.e01345, a.e1345 * b.e01245 - a.e1245 * b.e01345, a.e2345 * b.e01234 - a.e1234 * b.e02345, a.e2345 * b.e01235 - a.e1235 * b.e02345, a.e2345 * b.e01245 - a.e1245 * b.e02345, a.e2345 * b.e01345 - a.e1345 * b.e02345);
 }
 
-// join_line_rotor = join(a, b)
+// join_line_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 40 mul, 29 add
@@ -2507,7 +2507,7 @@ pga5d_rotor pga5d_join_line_rotor(pga5d_line a, pga5d_rotor b)
     return pga5d_rotor(a.e0345 * b.e12 + a.e0235 * b.e14 + a.e0145 * b.e23 + a.e0134 * b.e25 + a.e0125 * b.e34 + a.e0123 * b.e45 - a.e0245 * b.e13 - a.e0234 * b.e15 - a.e0135 * b.e24 - a.e0124 * b.e35, a.e0125 * b.e1234 + a.e0123 * b.e1245 - a.e0124 * b.e1235, a.e0135 * b.e1234 + a.e0123 * b.e1345 - a.e0134 * b.e1235, a.e0145 * b.e1234 + a.e0124 * b.e1345 - a.e0134 * b.e1245, a.e0145 * b.e1235 + a.e0125 * b.e1345 - a.e0135 * b.e1245, a.e0235 * b.e1234 + a.e0123 * b.e2345 - a.e0234 * b.e1235, a.e0245 * b.e1234 + a.e0124 * b.e2345 - a.e0234 * b.e1245, a.e0245 * b.e1235 + a.e0125 * b.e2345 - a.e0235 * b.e1245, a.e0345 * b.e1234 + a.e0134 * b.e2345 - a.e0234 * b.e1345, a.e0345 * b.e1235 + a.e0135 * b.e2345 - a.e0235 * b.e1345, a.e0345 * b.e1245 + a.e0145 * b.e2345 - a.e0245 * b.e1345, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// join_line_translator = join(a, b)
+// join_line_translator = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 5 mul, 4 add
@@ -2516,7 +2516,7 @@ float pga5d_join_line_translator(pga5d_line a, pga5d_translator b)
     return a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 - a.e1345 * b.e02 - a.e1235 * b.e04;
 }
 
-// join_line_motor = join(a, b)
+// join_line_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 120 mul, 89 add
@@ -2525,7 +2525,7 @@ pga5d_motor pga5d_join_line_motor(pga5d_line a, pga5d_motor b)
     return pga5d_motor(a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 + a.e0345 * b.e12 + a.e0235 * b.e14 + a.e0145 * b.e23 + a.e0134 * b.e25 + a.e0125 * b.e34 + a.e0123 * b.e45 - a.e1345 * b.e02 - a.e1235 * b.e04 - a.e0245 * b.e13 - a.e0234 * b.e15 - a.e0135 * b.e24 - a.e0124 * b.e35, a.e0145 * b.e0123 + a.e0134 * b.e0125 + a.e0125 * b.e0134 + a.e0123 * b.e0145 - a.e0135 * b.e0124 - a.e0124 * b.e0135, a.e0245 * b.e0123 + a.e0234 * b.e0125 + a.e0125 * b.e0234 + a.e0123 * b.e0245 - a.e0235 * b.e0124 - a.e0124 * b.e0235, a.e0345 * b.e0123 + a.e0234 * b.e0135 + a.e0135 * b.e0234 + a.e0123 * b.e0345 - a.e0235 * b.e0134 - a.e0134 * b.e0235, a.e0345 * b.e0124 + a.e0234 * b.e0145 + a.e0145 * b.e0234 + a.e0124 * b.e0345 - a.e0245 * b.e0134 - a.e0134 * b.e0245, a.e0345 * b.e0125 + a.e0235 * b.e0145 + a.e0145 * b.e0235 + a.e0125 * b.e0345 - a.e0245 * b.e0135 - a.e0135 * b.e0245, a.e1245 * b.e0123 + a.e1234 * b.e0125 + a.e0125 * b.e1234 + a.e0123 * b.e1245 - a.e1235 * b.e0124 - a.e0124 * b.e1235, a.e1345 * b.e0123 + a.e1234 * b.e0135 + a.e0135 * b.e1234 + a.e0123 * b.e1345 - a.e1235 * b.e0134 - a.e0134 * b.e1235, a.e1345 * b.e0124 + a.e1234 * b.e0145 + a.e0145 * b.e1234 + a.e0124 * b.e1345 - a.e1245 * b.e0134 - a.e0134 * b.e1245, a.e1345 * b.e0125 + a.e1235 * b.e0145 + a.e0145 * b.e1235 + a.e0125 * b.e1345 - a.e1245 * b.e0135 - a.e0135 * b.e1245, a.e2345 * b.e0123 + a.e1234 * b.e0235 + a.e0235 * b.e1234 + a.e0123 * b.e2345 - a.e1235 * b.e0234 - a.e0234 * b.e1235, a.e2345 * b.e0124 + a.e1234 * b.e0245 + a.e0245 * b.e1234 + a.e0124 * b.e2345 - a.e1245 * b.e0234 - a.e0234 * b.e1245, a.e2345 * b.e0125 + a.e1235 * b.e0245 + a.e0245 * b.e1235 + a.e0125 * b.e2345 - a.e1245 * b.e0235 - a.e0235 * b.e1245, a.e2345 * b.e0134 + a.e1234 * b.e0345 + a.e0345 * b.e1234 + a.e0134 * b.e2345 - a.e1345 * b.e0234 - a.e0234 * b.e1345, a.e2345 * b.e0135 + a.e1235 * b.e0345 + a.e0345 * b.e1235 + a.e0135 * b.e2345 - a.e1345 * b.e0235 - a.e0235 * b.e1345, a.e2345 * b.e0145 + a.e1245 * b.e0345 + a.e0345 * b.e1245 + a.e0145 * b.e2345 - a.e1345 * b.e0245 - a.e0245 * b.e1345, a.e0123 * b.e012345, a.e0124 * b.e012345, a.e0125 * b.e012345, a.e0134 * b.e012345, a.e0135 * b.e012345, a.e0145 * b.e012345, a.e0234 * b.e012345, a.e0235 * b.e012345, a.e0245 * b.e012345, a.e0345 * b.e012345, a.e1234 * b.e012345, a.e1235 * b.e012345, a.e1245 * b.e012345, a.e1345 * b.e012345, a.e2345 * b.e012345, 0.0);
 }
 
-// join_point_hyperplane = join(a, b)
+// join_point_hyperplane = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 5 add
@@ -2534,7 +2534,7 @@ float pga5d_join_point_hyperplane(pga5d_point a, pga5d_hyperplane b)
     return a.e02345 * b.e1 + a.e01245 * b.e3 + a.e01234 * b.e5 - a.e12345 * b.e0 - a.e01345 * b.e2 - a.e01235 * b.e4;
 }
 
-// join_point_space = join(a, b)
+// join_point_space = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 30 mul, 24 add
@@ -2543,7 +2543,7 @@ pga5d_hyperplane pga5d_join_point_space(pga5d_point a, pga5d_space b)
     return pga5d_hyperplane(a.e02345 * b.e01 + a.e01245 * b.e03 + a.e01234 * b.e05 - a.e01345 * b.e02 - a.e01235 * b.e04, a.e12345 * b.e01 + a.e01245 * b.e13 + a.e01234 * b.e15 - a.e01345 * b.e12 - a.e01235 * b.e14, a.e12345 * b.e02 + a.e01245 * b.e23 + a.e01234 * b.e25 - a.e02345 * b.e12 - a.e01235 * b.e24, a.e12345 * b.e03 + a.e01345 * b.e23 + a.e01234 * b.e35 - a.e02345 * b.e13 - a.e01235 * b.e34, a.e12345 * b.e04 + a.e01345 * b.e24 + a.e01234 * b.e45 - a.e02345 * b.e14 - a.e01245 * b.e34, a.e12345 * b.e05 + a.e01345 * b.e25 + a.e01235 * b.e45 - a.e02345 * b.e15 - a.e01245 * b.e35);
 }
 
-// join_point_plane = join(a, b)
+// join_point_plane = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 60 mul, 45 add
@@ -2552,7 +2552,7 @@ pga5d_space pga5d_join_point_plane(pga5d_point a, pga5d_plane b)
     return pga5d_space(a.e01245 * b.e013 + a.e01234 * b.e015 - a.e01345 * b.e012 - a.e01235 * b.e014, a.e01245 * b.e023 + a.e01234 * b.e025 - a.e02345 * b.e012 - a.e01235 * b.e024, a.e01345 * b.e023 + a.e01234 * b.e035 - a.e02345 * b.e013 - a.e01235 * b.e034, a.e01345 * b.e024 + a.e01234 * b.e045 - a.e02345 * b.e014 - a.e01245 * b.e034, a.e01345 * b.e025 + a.e01235 * b.e045 - a.e02345 * b.e015 - a.e01245 * b.e035, a.e01245 * b.e123 + a.e01234 * b.e125 - a.e12345 * b.e012 - a.e01235 * b.e124, a.e01345 * b.e123 + a.e01234 * b.e135 - a.e12345 * b.e013 - a.e01235 * b.e134, a.e01345 * b.e124 + a.e01234 * b.e145 - a.e12345 * b.e014 - a.e01245 * b.e134, a.e01345 * b.e125 + a.e01235 * b.e145 - a.e12345 * b.e015 - a.e01245 * b.e135, a.e02345 * b.e123 + a.e01234 * b.e235 - a.e12345 * b.e023 - a.e01235 * b.e234, a.e02345 * b.e124 + a.e01234 * b.e245 - a.e12345 * b.e024 - a.e01245 * b.e234, a.e02345 * b.e125 + a.e01235 * b.e245 - a.e12345 * b.e025 - a.e01245 * b.e235, a.e02345 * b.e134 + a.e01234 * b.e345 - a.e12345 * b.e034 - a.e01345 * b.e234, a.e02345 * b.e135 + a.e01235 * b.e345 - a.e12345 * b.e035 - a.e01345 * b.e235, a.e02345 * b.e145 + a.e01245 * b.e345 - a.e12345 * b.e045 - a.e01345 * b.e245);
 }
 
-// join_point_line = join(a, b)
+// join_point_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 60 mul, 40 add
@@ -2561,7 +2561,7 @@ pga5d_plane pga5d_join_point_line(pga5d_point a, pga5d_line b)
     return pga5d_plane(a.e01245 * b.e0123 + a.e01234 * b.e0125 - a.e01235 * b.e0124, a.e01345 * b.e0123 + a.e01234 * b.e0135 - a.e01235 * b.e0134, a.e01345 * b.e0124 + a.e01234 * b.e0145 - a.e01245 * b.e0134, a.e01345 * b.e0125 + a.e01235 * b.e0145 - a.e01245 * b.e0135, a.e02345 * b.e0123 + a.e01234 * b.e0235 - a.e01235 * b.e0234, a.e02345 * b.e0124 + a.e01234 * b.e0245 - a.e01245 * b.e0234, a.e02345 * b.e0125 + a.e01235 * b.e0245 - a.e01245 * b.e0235, a.e02345 * b.e0134 + a.e01234 * b.e0345 - a.e01345 * b.e0234, a.e02345 * b.e0135 + a.e01235 * b.e0345 - a.e01345 * b.e0235, a.e02345 * b.e0145 + a.e01245 * b.e0345 - a.e01345 * b.e0245, a.e12345 * b.e0123 + a.e01234 * b.e1235 - a.e01235 * b.e1234, a.e12345 * b.e0124 + a.e01234 * b.e1245 - a.e01245 * b.e1234, a.e12345 * b.e0125 + a.e01235 * b.e1245 - a.e01245 * b.e1235, a.e12345 * b.e0134 + a.e01234 * b.e1345 - a.e01345 * b.e1234, a.e12345 * b.e0135 + a.e01235 * b.e1345 - a.e01345 * b.e1235, a.e12345 * b.e0145 + a.e01245 * b.e1345 - a.e01345 * b.e1245, a.e12345 * b.e0234 + a.e01234 * b.e2345 - a.e02345 * b.e1234, a.e12345 * b.e0235 + a.e01235 * b.e2345 - a.e02345 * b.e1235, a.e12345 * b.e0245 + a.e01245 * b.e2345 - a.e02345 * b.e1245, a.e12345 * b.e0345 + a.e01345 * b.e2345 - a.e02345 * b.e1345);
 }
 
-// join_point_point = join(a, b)
+// join_point_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 30 mul, 15 add
@@ -2570,7 +2570,7 @@ pga5d_line pga5d_join_point_point(pga5d_point a, pga5d_point b)
     return pga5d_line(a.e01234 * b.e01235 - a.e01235 * b.e01234, a.e01234 * b.e01245 - a.e01245 * b.e01234, a.e01235 * b.e01245 - a.e01245 * b.e01235, a.e01234 * b.e01345 - a.e01345 * b.e01234, a.e01235 * b.e01345 - a.e01345 * b.e01235, a.e01245 * b.e01345 - a.e01345 * b.e01245, a.e01234 * b.e02345 - a.e02345 * b.e01234, a.e01235 * b.e02345 - a.e02345 * b.e01235, a.e01245 * b.e02345 - a.e02345 * b.e01245, a.e01345 * b.e02345 - a.e02345 * b.e01345, a.e01234 * b.e12345 - a.e12345 * b.e01234, a.e01235 * b.e12345 - a.e12345 * b.e01235, a.e01245 * b.e12345 - a.e12345 * b.e01245, a.e01345 * b.e12345 - a.e12345 * b.e01345, a.e02345 * b.e12345 - a.e12345 * b.e02345);
 }
 
-// join_point_direction = join(a, b)
+// join_point_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 25 mul, 10 add, 5 neg
@@ -2579,7 +2579,7 @@ pga5d_line pga5d_join_point_direction(pga5d_point a, pga5d_direction b)
     return pga5d_line(a.e01234 * b.e01235 - a.e01235 * b.e01234, a.e01234 * b.e01245 - a.e01245 * b.e01234, a.e01235 * b.e01245 - a.e01245 * b.e01235, a.e01234 * b.e01345 - a.e01345 * b.e01234, a.e01235 * b.e01345 - a.e01345 * b.e01235, a.e01245 * b.e01345 - a.e01345 * b.e01245, a.e01234 * b.e02345 - a.e02345 * b.e01234, a.e01235 * b.e02345 - a.e02345 * b.e01235, a.e01245 * b.e02345 - a.e02345 * b.e01245, a.e01345 * b.e02345 - a.e02345 * b.e01345, -(a.e12345 * b.e01234), -(a.e12345 * b.e01235), -(a.e12345 * b.e01245), -(a.e12345 * b.e01345), -(a.e12345 * b.e02345));
 }
 
-// join_point_rotor = join(a, b)
+// join_point_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 40 mul, 25 add
@@ -2588,7 +2588,7 @@ pga5d_flector pga5d_join_point_rotor(pga5d_point a, pga5d_rotor b)
     return pga5d_flector(0.0, a.e01245 * b.e13 + a.e01234 * b.e15 - a.e01345 * b.e12 - a.e01235 * b.e14, a.e01245 * b.e23 + a.e01234 * b.e25 - a.e02345 * b.e12 - a.e01235 * b.e24, a.e01345 * b.e23 + a.e01234 * b.e35 - a.e02345 * b.e13 - a.e01235 * b.e34, a.e01345 * b.e24 + a.e01234 * b.e45 - a.e02345 * b.e14 - a.e01245 * b.e34, a.e01345 * b.e25 + a.e01235 * b.e45 - a.e02345 * b.e15 - a.e01245 * b.e35, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e01234 * b.e1235 - a.e01235 * b.e1234, a.e01234 * b.e1245 - a.e01245 * b.e1234, a.e01235 * b.e1245 - a.e01245 * b.e1235, a.e01234 * b.e1345 - a.e01345 * b.e1234, a.e01235 * b.e1345 - a.e01345 * b.e1235, a.e01245 * b.e1345 - a.e01345 * b.e1245, a.e01234 * b.e2345 - a.e02345 * b.e1234, a.e01235 * b.e2345 - a.e02345 * b.e1235, a.e01245 * b.e2345 - a.e02345 * b.e1245, a.e01345 * b.e2345 - a.e02345 * b.e1345, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// join_point_translator = join(a, b)
+// join_point_translator = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 10 mul, 4 add
@@ -2597,7 +2597,7 @@ pga5d_hyperplane pga5d_join_point_translator(pga5d_point a, pga5d_translator b)
     return pga5d_hyperplane(a.e02345 * b.e01 + a.e01245 * b.e03 + a.e01234 * b.e05 - a.e01345 * b.e02 - a.e01235 * b.e04, a.e12345 * b.e01, a.e12345 * b.e02, a.e12345 * b.e03, a.e12345 * b.e04, a.e12345 * b.e05);
 }
 
-// join_point_motor = join(a, b)
+// join_point_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 96 mul, 64 add
@@ -2606,7 +2606,7 @@ pga5d_flector pga5d_join_point_motor(pga5d_point a, pga5d_motor b)
     return pga5d_flector(a.e02345 * b.e01 + a.e01245 * b.e03 + a.e01234 * b.e05 - a.e01345 * b.e02 - a.e01235 * b.e04, a.e12345 * b.e01 + a.e01245 * b.e13 + a.e01234 * b.e15 - a.e01345 * b.e12 - a.e01235 * b.e14, a.e12345 * b.e02 + a.e01245 * b.e23 + a.e01234 * b.e25 - a.e02345 * b.e12 - a.e01235 * b.e24, a.e12345 * b.e03 + a.e01345 * b.e23 + a.e01234 * b.e35 - a.e02345 * b.e13 - a.e01235 * b.e34, a.e12345 * b.e04 + a.e01345 * b.e24 + a.e01234 * b.e45 - a.e02345 * b.e14 - a.e01245 * b.e34, a.e12345 * b.e05 + a.e01345 * b.e25 + a.e01235 * b.e45 - a.e02345 * b.e15 - a.e01245 * b.e35, a.e01245 * b.e0123 + a.e01234 * b.e0125 - a.e01235 * b.e0124, a.e01345 * b.e0123 + a.e01234 * b.e0135 - a.e01235 * b.e0134, a.e01345 * b.e0124 + a.e01234 * b.e0145 - a.e01245 * b.e0134, a.e01345 * b.e0125 + a.e01235 * b.e0145 - a.e01245 * b.e0135, a.e02345 * b.e0123 + a.e01234 * b.e0235 - a.e01235 * b.e0234, a.e02345 * b.e0124 + a.e01234 * b.e0245 - a.e01245 * b.e0234, a.e02345 * b.e0125 + a.e01235 * b.e0245 - a.e01245 * b.e0235, a.e02345 * b.e0134 + a.e01234 * b.e0345 - a.e01345 * b.e0234, a.e02345 * b.e0135 + a.e01235 * b.e0345 - a.e01345 * b.e0235, a.e02345 * b.e0145 + a.e01245 * b.e0345 - a.e01345 * b.e0245, a.e12345 * b.e0123 + a.e01234 * b.e1235 - a.e01235 * b.e1234, a.e12345 * b.e0124 + a.e01234 * b.e1245 - a.e01245 * b.e1234, a.e12345 * b.e0125 + a.e01235 * b.e1245 - a.e01245 * b.e1235, a.e12345 * b.e0134 + a.e01234 * b.e1345 - a.e01345 * b.e1234, a.e12345 * b.e0135 + a.e01235 * b.e1345 - a.e01345 * b.e1235, a.e12345 * b.e0145 + a.e01245 * b.e1345 - a.e01345 * b.e1245, a.e12345 * b.e0234 + a.e01234 * b.e2345 - a.e02345 * b.e1234, a.e12345 * b.e0235 + a.e01235 * b.e2345 - a.e02345 * b.e1235, a.e12345 * b.e0245 + a.e01245 * b.e2345 - a.e02345 * b.e1245, a.e12345 * b.e0345 + a.e01345 * b.e2345 - a.e02345 * b.e1345, a.e01234 * b.e012345, a.e01235 * b.e012345, a.e01245 * b.e012345, a.e01345 * b.e012345, a.e02345 * b.e012345, a.e12345 * b.e012345);
 }
 
-// join_direction_hyperplane = join(a, b)
+// join_direction_hyperplane = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 5 mul, 4 add
@@ -2615,7 +2615,7 @@ float pga5d_join_direction_hyperplane(pga5d_direction a, pga5d_hyperplane b)
     return a.e02345 * b.e1 + a.e01245 * b.e3 + a.e01234 * b.e5 - a.e01345 * b.e2 - a.e01235 * b.e4;
 }
 
-// join_direction_space = join(a, b)
+// join_direction_space = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 25 mul, 19 add
@@ -2624,7 +2624,7 @@ pga5d_hyperplane pga5d_join_direction_space(pga5d_direction a, pga5d_space b)
     return pga5d_hyperplane(a.e02345 * b.e01 + a.e01245 * b.e03 + a.e01234 * b.e05 - a.e01345 * b.e02 - a.e01235 * b.e04, a.e01245 * b.e13 + a.e01234 * b.e15 - a.e01345 * b.e12 - a.e01235 * b.e14, a.e01245 * b.e23 + a.e01234 * b.e25 - a.e02345 * b.e12 - a.e01235 * b.e24, a.e01345 * b.e23 + a.e01234 * b.e35 - a.e02345 * b.e13 - a.e01235 * b.e34, a.e01345 * b.e24 + a.e01234 * b.e45 - a.e02345 * b.e14 - a.e01245 * b.e34, a.e01345 * b.e25 + a.e01235 * b.e45 - a.e02345 * b.e15 - a.e01245 * b.e35);
 }
 
-// join_direction_plane = join(a, b)
+// join_direction_plane = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 50 mul, 35 add
@@ -2633,7 +2633,7 @@ pga5d_space pga5d_join_direction_plane(pga5d_direction a, pga5d_plane b)
     return pga5d_space(a.e01245 * b.e013 + a.e01234 * b.e015 - a.e01345 * b.e012 - a.e01235 * b.e014, a.e01245 * b.e023 + a.e01234 * b.e025 - a.e02345 * b.e012 - a.e01235 * b.e024, a.e01345 * b.e023 + a.e01234 * b.e035 - a.e02345 * b.e013 - a.e01235 * b.e034, a.e01345 * b.e024 + a.e01234 * b.e045 - a.e02345 * b.e014 - a.e01245 * b.e034, a.e01345 * b.e025 + a.e01235 * b.e045 - a.e02345 * b.e015 - a.e01245 * b.e035, a.e01245 * b.e123 + a.e01234 * b.e125 - a.e01235 * b.e124, a.e01345 * b.e123 + a.e01234 * b.e135 - a.e01235 * b.e134, a.e01345 * b.e124 + a.e01234 * b.e145 - a.e01245 * b.e134, a.e01345 * b.e125 + a.e01235 * b.e145 - a.e01245 * b.e135, a.e02345 * b.e123 + a.e01234 * b.e235 - a.e01235 * b.e234, a.e02345 * b.e124 + a.e01234 * b.e245 - a.e01245 * b.e234, a.e02345 * b.e125 + a.e01235 * b.e245 - a.e01245 * b.e235, a.e02345 * b.e134 + a.e01234 * b.e345 - a.e01345 * b.e234, a.e02345 * b.e135 + a.e01235 * b.e345 - a.e01345 * b.e235, a.e02345 * b.e145 + a.e01245 * b.e345 - a.e01345 * b.e245);
 }
 
-// join_direction_line = join(a, b)
+// join_direction_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 50 mul, 30 add
@@ -2642,7 +2642,7 @@ pga5d_plane pga5d_join_direction_line(pga5d_direction a, pga5d_line b)
     return pga5d_plane(a.e01245 * b.e0123 + a.e01234 * b.e0125 - a.e01235 * b.e0124, a.e01345 * b.e0123 + a.e01234 * b.e0135 - a.e01235 * b.e0134, a.e01345 * b.e0124 + a.e01234 * b.e0145 - a.e01245 * b.e0134, a.e01345 * b.e0125 + a.e01235 * b.e0145 - a.e01245 * b.e0135, a.e02345 * b.e0123 + a.e01234 * b.e0235 - a.e01235 * b.e0234, a.e02345 * b.e0124 + a.e01234 * b.e0245 - a.e01245 * b.e0234, a.e02345 * b.e0125 + a.e01235 * b.e0245 - a.e01245 * b.e0235, a.e02345 * b.e0134 + a.e01234 * b.e0345 - a.e01345 * b.e0234, a.e02345 * b.e0135 + a.e01235 * b.e0345 - a.e01345 * b.e0235, a.e02345 * b.e0145 + a.e01245 * b.e0345 - a.e01345 * b.e0245, a.e01234 * b.e1235 - a.e01235 * b.e1234, a.e01234 * b.e1245 - a.e01245 * b.e1234, a.e01235 * b.e1245 - a.e01245 * b.e1235, a.e01234 * b.e1345 - a.e01345 * b.e1234, a.e01235 * b.e1345 - a.e01345 * b.e1235, a.e01245 * b.e1345 - a.e01345 * b.e1245, a.e01234 * b.e2345 - a.e02345 * b.e1234, a.e01235 * b.e2345 - a.e02345 * b.e1235, a.e01245 * b.e2345 - a.e02345 * b.e1245, a.e01345 * b.e2345 - a.e02345 * b.e1345);
 }
 
-// join_direction_point = join(a, b)
+// join_direction_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 25 mul, 10 add
@@ -2651,7 +2651,7 @@ pga5d_line pga5d_join_direction_point(pga5d_direction a, pga5d_point b)
     return pga5d_line(a.e01234 * b.e01235 - a.e01235 * b.e01234, a.e01234 * b.e01245 - a.e01245 * b.e01234, a.e01235 * b.e01245 - a.e01245 * b.e01235, a.e01234 * b.e01345 - a.e01345 * b.e01234, a.e01235 * b.e01345 - a.e01345 * b.e01235, a.e01245 * b.e01345 - a.e01345 * b.e01245, a.e01234 * b.e02345 - a.e02345 * b.e01234, a.e01235 * b.e02345 - a.e02345 * b.e01235, a.e01245 * b.e02345 - a.e02345 * b.e01245, a.e01345 * b.e02345 - a.e02345 * b.e01345, a.e01234 * b.e12345, a.e01235 * b.e12345, a.e01245 * b.e12345, a.e01345 * b.e12345, a.e02345 * b.e12345);
 }
 
-// join_direction_direction = join(a, b)
+// join_direction_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 20 mul, 10 add
@@ -2660,7 +2660,7 @@ pga5d_line pga5d_join_direction_direction(pga5d_direction a, pga5d_direction b)
     return pga5d_line(a.e01234 * b.e01235 - a.e01235 * b.e01234, a.e01234 * b.e01245 - a.e01245 * b.e01234, a.e01235 * b.e01245 - a.e01245 * b.e01235, a.e01234 * b.e01345 - a.e01345 * b.e01234, a.e01235 * b.e01345 - a.e01345 * b.e01235, a.e01245 * b.e01345 - a.e01345 * b.e01245, a.e01234 * b.e02345 - a.e02345 * b.e01234, a.e01235 * b.e02345 - a.e02345 * b.e01235, a.e01245 * b.e02345 - a.e02345 * b.e01245, a.e01345 * b.e02345 - a.e02345 * b.e01345, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// join_direction_rotor = join(a, b)
+// join_direction_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 40 mul, 25 add
@@ -2669,7 +2669,7 @@ pga5d_flector pga5d_join_direction_rotor(pga5d_direction a, pga5d_rotor b)
     return pga5d_flector(0.0, a.e01245 * b.e13 + a.e01234 * b.e15 - a.e01345 * b.e12 - a.e01235 * b.e14, a.e01245 * b.e23 + a.e01234 * b.e25 - a.e02345 * b.e12 - a.e01235 * b.e24, a.e01345 * b.e23 + a.e01234 * b.e35 - a.e02345 * b.e13 - a.e01235 * b.e34, a.e01345 * b.e24 + a.e01234 * b.e45 - a.e02345 * b.e14 - a.e01245 * b.e34, a.e01345 * b.e25 + a.e01235 * b.e45 - a.e02345 * b.e15 - a.e01245 * b.e35, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e01234 * b.e1235 - a.e01235 * b.e1234, a.e01234 * b.e1245 - a.e01245 * b.e1234, a.e01235 * b.e1245 - a.e01245 * b.e1235, a.e01234 * b.e1345 - a.e01345 * b.e1234, a.e01235 * b.e1345 - a.e01345 * b.e1235, a.e01245 * b.e1345 - a.e01345 * b.e1245, a.e01234 * b.e2345 - a.e02345 * b.e1234, a.e01235 * b.e2345 - a.e02345 * b.e1235, a.e01245 * b.e2345 - a.e02345 * b.e1245, a.e01345 * b.e2345 - a.e02345 * b.e1345, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// join_direction_translator = join(a, b)
+// join_direction_translator = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 5 mul, 4 add
@@ -2678,7 +2678,7 @@ pga5d_hyperplane pga5d_join_direction_translator(pga5d_direction a, pga5d_transl
     return pga5d_hyperplane(a.e02345 * b.e01 + a.e01245 * b.e03 + a.e01234 * b.e05 - a.e01345 * b.e02 - a.e01235 * b.e04, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// join_direction_motor = join(a, b)
+// join_direction_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 80 mul, 49 add
@@ -2687,7 +2687,7 @@ pga5d_flector pga5d_join_direction_motor(pga5d_direction a, pga5d_motor b)
     return pga5d_flector(a.e02345 * b.e01 + a.e01245 * b.e03 + a.e01234 * b.e05 - a.e01345 * b.e02 - a.e01235 * b.e04, a.e01245 * b.e13 + a.e01234 * b.e15 - a.e01345 * b.e12 - a.e01235 * b.e14, a.e01245 * b.e23 + a.e01234 * b.e25 - a.e02345 * b.e12 - a.e01235 * b.e24, a.e01345 * b.e23 + a.e01234 * b.e35 - a.e02345 * b.e13 - a.e01235 * b.e34, a.e01345 * b.e24 + a.e01234 * b.e45 - a.e02345 * b.e14 - a.e01245 * b.e34, a.e01345 * b.e25 + a.e01235 * b.e45 - a.e02345 * b.e15 - a.e01245 * b.e35, a.e01245 * b.e0123 + a.e01234 * b.e0125 - a.e01235 * b.e0124, a.e01345 * b.e0123 + a.e01234 * b.e0135 - a.e01235 * b.e0134, a.e01345 * b.e0124 + a.e01234 * b.e0145 - a.e01245 * b.e0134, a.e01345 * b.e0125 + a.e01235 * b.e0145 - a.e01245 * b.e0135, a.e02345 * b.e0123 + a.e01234 * b.e0235 - a.e01235 * b.e0234, a.e02345 * b.e0124 + a.e01234 * b.e0245 - a.e01245 * b.e0234, a.e02345 * b.e0125 + a.e01235 * b.e0245 - a.e01245 * b.e0235, a.e02345 * b.e0134 + a.e01234 * b.e0345 - a.e01345 * b.e0234, a.e02345 * b.e0135 + a.e01235 * b.e0345 - a.e01345 * b.e0235, a.e02345 * b.e0145 + a.e01245 * b.e0345 - a.e01345 * b.e0245, a.e01234 * b.e1235 - a.e01235 * b.e1234, a.e01234 * b.e1245 - a.e01245 * b.e1234, a.e01235 * b.e1245 - a.e01245 * b.e1235, a.e01234 * b.e1345 - a.e01345 * b.e1234, a.e01235 * b.e1345 - a.e01345 * b.e1235, a.e01245 * b.e1345 - a.e01345 * b.e1245, a.e01234 * b.e2345 - a.e02345 * b.e1234, a.e01235 * b.e2345 - a.e02345 * b.e1235, a.e01245 * b.e2345 - a.e02345 * b.e1245, a.e01345 * b.e2345 - a.e02345 * b.e1345, a.e01234 * b.e012345, a.e01235 * b.e012345, a.e01245 * b.e012345, a.e01345 * b.e012345, a.e02345 * b.e012345, 0.0);
 }
 
-// join_rotor_space = join(a, b)
+// join_rotor_space = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 5 mul, 4 add
@@ -2696,7 +2696,7 @@ float pga5d_join_rotor_space(pga5d_rotor a, pga5d_space b)
     return a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 - a.e1345 * b.e02 - a.e1235 * b.e04;
 }
 
-// join_rotor_plane = join(a, b)
+// join_rotor_plane = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 20 mul, 15 add
@@ -2705,7 +2705,7 @@ pga5d_hyperplane pga5d_join_rotor_plane(pga5d_rotor a, pga5d_plane b)
     return pga5d_hyperplane(0.0, a.e1345 * b.e012 + a.e1235 * b.e014 - a.e1245 * b.e013 - a.e1234 * b.e015, a.e2345 * b.e012 + a.e1235 * b.e024 - a.e1245 * b.e023 - a.e1234 * b.e025, a.e2345 * b.e013 + a.e1235 * b.e034 - a.e1345 * b.e023 - a.e1234 * b.e035, a.e2345 * b.e014 + a.e1245 * b.e034 - a.e1345 * b.e024 - a.e1234 * b.e045, a.e2345 * b.e015 + a.e1245 * b.e035 - a.e1345 * b.e025 - a.e1235 * b.e045);
 }
 
-// join_rotor_line = join(a, b)
+// join_rotor_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 40 mul, 29 add
@@ -2714,7 +2714,7 @@ pga5d_rotor pga5d_join_rotor_line(pga5d_rotor a, pga5d_line b)
     return pga5d_rotor(a.e45 * b.e0123 + a.e34 * b.e0125 + a.e25 * b.e0134 + a.e23 * b.e0145 + a.e14 * b.e0235 + a.e12 * b.e0345 - a.e35 * b.e0124 - a.e24 * b.e0135 - a.e15 * b.e0234 - a.e13 * b.e0245, a.e1245 * b.e0123 + a.e1234 * b.e0125 - a.e1235 * b.e0124, a.e1345 * b.e0123 + a.e1234 * b.e0135 - a.e1235 * b.e0134, a.e1345 * b.e0124 + a.e1234 * b.e0145 - a.e1245 * b.e0134, a.e1345 * b.e0125 + a.e1235 * b.e0145 - a.e1245 * b.e0135, a.e2345 * b.e0123 + a.e1234 * b.e0235 - a.e1235 * b.e0234, a.e2345 * b.e0124 + a.e1234 * b.e0245 - a.e1245 * b.e0234, a.e2345 * b.e0125 + a.e1235 * b.e0245 - a.e1245 * b.e0235, a.e2345 * b.e0134 + a.e1234 * b.e0345 - a.e1345 * b.e0234, a.e2345 * b.e0135 + a.e1235 * b.e0345 - a.e1345 * b.e0235, a.e2345 * b.e0145 + a.e1245 * b.e0345 - a.e1345 * b.e0245, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// join_rotor_point = join(a, b)
+// join_rotor_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 40 mul, 25 add
@@ -2723,7 +2723,7 @@ pga5d_flector pga5d_join_rotor_point(pga5d_rotor a, pga5d_point b)
     return pga5d_flector(0.0, a.e15 * b.e01234 + a.e13 * b.e01245 - a.e14 * b.e01235 - a.e12 * b.e01345, a.e25 * b.e01234 + a.e23 * b.e01245 - a.e24 * b.e01235 - a.e12 * b.e02345, a.e35 * b.e01234 + a.e23 * b.e01345 - a.e34 * b.e01235 - a.e13 * b.e02345, a.e45 * b.e01234 + a.e24 * b.e01345 - a.e34 * b.e01245 - a.e14 * b.e02345, a.e45 * b.e01235 + a.e25 * b.e01345 - a.e35 * b.e01245 - a.e15 * b.e02345, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e1235 * b.e01234 - a.e1234 * b.e01235, a.e1245 * b.e01234 - a.e1234 * b.e01245, a.e1245 * b.e01235 - a.e1235 * b.e01245, a.e1345 * b.e01234 - a.e1234 * b.e01345, a.e1345 * b.e01235 - a.e1235 * b.e01345, a.e1345 * b.e01245 - a.e1245 * b.e01345, a.e2345 * b.e01234 - a.e1234 * b.e02345, a.e2345 * b.e01235 - a.e1235 * b.e02345, a.e2345 * b.e01245 - a.e1245 * b.e02345, a.e2345 * b.e01345 - a.e1345 * b.e02345, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// join_rotor_direction = join(a, b)
+// join_rotor_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 40 mul, 25 add
@@ -2732,7 +2732,7 @@ pga5d_flector pga5d_join_rotor_direction(pga5d_rotor a, pga5d_direction b)
     return pga5d_flector(0.0, a.e15 * b.e01234 + a.e13 * b.e01245 - a.e14 * b.e01235 - a.e12 * b.e01345, a.e25 * b.e01234 + a.e23 * b.e01245 - a.e24 * b.e01235 - a.e12 * b.e02345, a.e35 * b.e01234 + a.e23 * b.e01345 - a.e34 * b.e01235 - a.e13 * b.e02345, a.e45 * b.e01234 + a.e24 * b.e01345 - a.e34 * b.e01245 - a.e14 * b.e02345, a.e45 * b.e01235 + a.e25 * b.e01345 - a.e35 * b.e01245 - a.e15 * b.e02345, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.e1235 * b.e01234 - a.e1234 * b.e01235, a.e1245 * b.e01234 - a.e1234 * b.e01245, a.e1245 * b.e01235 - a.e1235 * b.e01245, a.e1345 * b.e01234 - a.e1234 * b.e01345, a.e1345 * b.e01235 - a.e1235 * b.e01345, a.e1345 * b.e01245 - a.e1245 * b.e01345, a.e2345 * b.e01234 - a.e1234 * b.e02345, a.e2345 * b.e01235 - a.e1235 * b.e02345, a.e2345 * b.e01245 - a.e1245 * b.e02345, a.e2345 * b.e01345 - a.e1345 * b.e02345, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// join_rotor_translator = join(a, b)
+// join_rotor_translator = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 5 mul, 4 add
@@ -2741,7 +2741,7 @@ float pga5d_join_rotor_translator(pga5d_rotor a, pga5d_translator b)
     return a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 - a.e1345 * b.e02 - a.e1235 * b.e04;
 }
 
-// join_rotor_motor = join(a, b)
+// join_rotor_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 61 mul, 45 add
@@ -2750,7 +2750,7 @@ pga5d_rotor pga5d_join_rotor_motor(pga5d_rotor a, pga5d_motor b)
     return pga5d_rotor(a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 + a.e45 * b.e0123 + a.e34 * b.e0125 + a.e25 * b.e0134 + a.e23 * b.e0145 + a.e14 * b.e0235 + a.e12 * b.e0345 + a.s * b.e012345 - a.e1345 * b.e02 - a.e1235 * b.e04 - a.e35 * b.e0124 - a.e24 * b.e0135 - a.e15 * b.e0234 - a.e13 * b.e0245, a.e1245 * b.e0123 + a.e1234 * b.e0125 + a.e12 * b.e012345 - a.e1235 * b.e0124, a.e1345 * b.e0123 + a.e1234 * b.e0135 + a.e13 * b.e012345 - a.e1235 * b.e0134, a.e1345 * b.e0124 + a.e1234 * b.e0145 + a.e14 * b.e012345 - a.e1245 * b.e0134, a.e1345 * b.e0125 + a.e1235 * b.e0145 + a.e15 * b.e012345 - a.e1245 * b.e0135, a.e2345 * b.e0123 + a.e1234 * b.e0235 + a.e23 * b.e012345 - a.e1235 * b.e0234, a.e2345 * b.e0124 + a.e1234 * b.e0245 + a.e24 * b.e012345 - a.e1245 * b.e0234, a.e2345 * b.e0125 + a.e1235 * b.e0245 + a.e25 * b.e012345 - a.e1245 * b.e0235, a.e2345 * b.e0134 + a.e1234 * b.e0345 + a.e34 * b.e012345 - a.e1345 * b.e0234, a.e2345 * b.e0135 + a.e1235 * b.e0345 + a.e35 * b.e012345 - a.e1345 * b.e0235, a.e2345 * b.e0145 + a.e1245 * b.e0345 + a.e45 * b.e012345 - a.e1345 * b.e0245, a.e1234 * b.e012345, a.e1235 * b.e012345, a.e1245 * b.e012345, a.e1345 * b.e012345, a.e2345 * b.e012345);
 }
 
-// join_translator_line = join(a, b)
+// join_translator_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 5 mul, 4 add
@@ -2759,7 +2759,7 @@ float pga5d_join_translator_line(pga5d_translator a, pga5d_line b)
     return a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 - a.e04 * b.e1235 - a.e02 * b.e1345;
 }
 
-// join_translator_point = join(a, b)
+// join_translator_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 10 mul, 4 add
@@ -2768,7 +2768,7 @@ pga5d_hyperplane pga5d_join_translator_point(pga5d_translator a, pga5d_point b)
     return pga5d_hyperplane(a.e05 * b.e01234 + a.e03 * b.e01245 + a.e01 * b.e02345 - a.e04 * b.e01235 - a.e02 * b.e01345, a.e01 * b.e12345, a.e02 * b.e12345, a.e03 * b.e12345, a.e04 * b.e12345, a.e05 * b.e12345);
 }
 
-// join_translator_direction = join(a, b)
+// join_translator_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 5 mul, 4 add
@@ -2777,7 +2777,7 @@ pga5d_hyperplane pga5d_join_translator_direction(pga5d_translator a, pga5d_direc
     return pga5d_hyperplane(a.e05 * b.e01234 + a.e03 * b.e01245 + a.e01 * b.e02345 - a.e04 * b.e01235 - a.e02 * b.e01345, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// join_translator_rotor = join(a, b)
+// join_translator_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 5 mul, 4 add
@@ -2786,7 +2786,7 @@ float pga5d_join_translator_rotor(pga5d_translator a, pga5d_rotor b)
     return a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 - a.e04 * b.e1235 - a.e02 * b.e1345;
 }
 
-// join_translator_motor = join(a, b)
+// join_translator_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 11 mul, 5 add
@@ -2795,7 +2795,7 @@ pga5d_translator pga5d_join_translator_motor(pga5d_translator a, pga5d_motor b)
     return pga5d_translator(a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 + a.s * b.e012345 - a.e04 * b.e1235 - a.e02 * b.e1345, a.e01 * b.e012345, a.e02 * b.e012345, a.e03 * b.e012345, a.e04 * b.e012345, a.e05 * b.e012345);
 }
 
-// join_motor_hyperplane = join(a, b)
+// join_motor_hyperplane = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul
@@ -2804,7 +2804,7 @@ pga5d_hyperplane pga5d_join_motor_hyperplane(pga5d_motor a, pga5d_hyperplane b)
     return pga5d_hyperplane(a.e012345 * b.e0, a.e012345 * b.e1, a.e012345 * b.e2, a.e012345 * b.e3, a.e012345 * b.e4, a.e012345 * b.e5);
 }
 
-// join_motor_space = join(a, b)
+// join_motor_space = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 30 mul, 14 add
@@ -2813,7 +2813,7 @@ pga5d_motor pga5d_join_motor_space(pga5d_motor a, pga5d_space b)
     return pga5d_motor(a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 + a.e0345 * b.e12 + a.e0235 * b.e14 + a.e0145 * b.e23 + a.e0134 * b.e25 + a.e0125 * b.e34 + a.e0123 * b.e45 - a.e1345 * b.e02 - a.e1235 * b.e04 - a.e0245 * b.e13 - a.e0234 * b.e15 - a.e0135 * b.e24 - a.e0124 * b.e35, a.e012345 * b.e01, a.e012345 * b.e02, a.e012345 * b.e03, a.e012345 * b.e04, a.e012345 * b.e05, a.e012345 * b.e12, a.e012345 * b.e13, a.e012345 * b.e14, a.e012345 * b.e15, a.e012345 * b.e23, a.e012345 * b.e24, a.e012345 * b.e25, a.e012345 * b.e34, a.e012345 * b.e35, a.e012345 * b.e45, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// join_motor_plane = join(a, b)
+// join_motor_plane = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 80 mul, 54 add
@@ -2822,7 +2822,7 @@ pga5d_flector pga5d_join_motor_plane(pga5d_motor a, pga5d_plane b)
     return pga5d_flector(a.e0345 * b.e012 + a.e0235 * b.e014 + a.e0145 * b.e023 + a.e0134 * b.e025 + a.e0125 * b.e034 + a.e0123 * b.e045 - a.e0245 * b.e013 - a.e0234 * b.e015 - a.e0135 * b.e024 - a.e0124 * b.e035, a.e1345 * b.e012 + a.e1235 * b.e014 + a.e0145 * b.e123 + a.e0134 * b.e125 + a.e0125 * b.e134 + a.e0123 * b.e145 - a.e1245 * b.e013 - a.e1234 * b.e015 - a.e0135 * b.e124 - a.e0124 * b.e135, a.e2345 * b.e012 + a.e1235 * b.e024 + a.e0245 * b.e123 + a.e0234 * b.e125 + a.e0125 * b.e234 + a.e0123 * b.e245 - a.e1245 * b.e023 - a.e1234 * b.e025 - a.e0235 * b.e124 - a.e0124 * b.e235, a.e2345 * b.e013 + a.e1235 * b.e034 + a.e0345 * b.e123 + a.e0234 * b.e135 + a.e0135 * b.e234 + a.e0123 * b.e345 - a.e1345 * b.e023 - a.e1234 * b.e035 - a.e0235 * b.e134 - a.e0134 * b.e235, a.e2345 * b.e014 + a.e1245 * b.e034 + a.e0345 * b.e124 + a.e0234 * b.e145 + a.e0145 * b.e234 + a.e0124 * b.e345 - a.e1345 * b.e024 - a.e1234 * b.e045 - a.e0245 * b.e134 - a.e0134 * b.e245, a.e2345 * b.e015 + a.e1245 * b.e035 + a.e0345 * b.e125 + a.e0235 * b.e145 + a.e0145 * b.e235 + a.e0125 * b.e345 - a.e1345 * b.e025 - a.e1235 * b.e045 - a.e0245 * b.e135 - a.e0135 * b.e245, a.e012345 * b.e012, a.e012345 * b.e013, a.e012345 * b.e014, a.e012345 * b.e015, a.e012345 * b.e023, a.e012345 * b.e024, a.e012345 * b.e025, a.e012345 * b.e034, a.e012345 * b.e035, a.e012345 * b.e045, a.e012345 * b.e123, a.e012345 * b.e124, a.e012345 * b.e125, a.e012345 * b.e134, a.e012345 * b.e135, a.e012345 * b.e145, a.e012345 * b.e234, a.e012345 * b.e235, a.e012345 * b.e245, a.e012345 * b.e345, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// join_motor_line = join(a, b)
+// join_motor_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 120 mul, 89 add
@@ -2831,7 +2831,7 @@ pga5d_motor pga5d_join_motor_line(pga5d_motor a, pga5d_line b)
     return pga5d_motor(a.e45 * b.e0123 + a.e34 * b.e0125 + a.e25 * b.e0134 + a.e23 * b.e0145 + a.e14 * b.e0235 + a.e12 * b.e0345 + a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 - a.e35 * b.e0124 - a.e24 * b.e0135 - a.e15 * b.e0234 - a.e13 * b.e0245 - a.e04 * b.e1235 - a.e02 * b.e1345, a.e0145 * b.e0123 + a.e0134 * b.e0125 + a.e0125 * b.e0134 + a.e0123 * b.e0145 - a.e0135 * b.e0124 - a.e0124 * b.e0135, a.e0245 * b.e0123 + a.e0234 * b.e0125 + a.e0125 * b.e0234 + a.e0123 * b.e0245 - a.e0235 * b.e0124 - a.e0124 * b.e0235, a.e0345 * b.e0123 + a.e0234 * b.e0135 + a.e0135 * b.e0234 + a.e0123 * b.e0345 - a.e0235 * b.e0134 - a.e0134 * b.e0235, a.e0345 * b.e0124 + a.e0234 * b.e0145 + a.e0145 * b.e0234 + a.e0124 * b.e0345 - a.e0245 * b.e0134 - a.e0134 * b.e0245, a.e0345 * b.e0125 + a.e0235 * b.e0145 + a.e0145 * b.e0235 + a.e0125 * b.e0345 - a.e0245 * b.e0135 - a.e0135 * b.e0245, a.e1245 * b.e0123 + a.e1234 * b.e0125 + a.e0125 * b.e1234 + a.e0123 * b.e1245 - a.e1235 * b.e0124 - a.e0124 * b.e1235, a.e1345 * b.e0123 + a.e1234 * b.e0135 + a.e0135 * b.e1234 + a.e0123 * b.e1345 - a.e1235 * b.e0134 - a.e0134 * b.e1235, a.e1345 * b.e0124 + a.e1234 * b.e0145 + a.e0145 * b.e1234 + a.e0124 * b.e1345 - a.e1245 * b.e0134 - a.e0134 * b.e1245, a.e1345 * b.e0125 + a.e1235 * b.e0145 + a.e0145 * b.e1235 + a.e0125 * b.e1345 - a.e1245 * b.e0135 - a.e0135 * b.e1245, a.e2345 * b.e0123 + a.e1234 * b.e0235 + a.e0235 * b.e1234 + a.e0123 * b.e2345 - a.e1235 * b.e0234 - a.e0234 * b.e1235, a.e2345 * b.e0124 + a.e1234 * b.e0245 + a.e0245 * b.e1234 + a.e0124 * b.e2345 - a.e1245 * b.e0234 - a.e0234 * b.e1245, a.e2345 * b.e0125 + a.e1235 * b.e0245 + a.e0245 * b.e1235 + a.e0125 * b.e2345 - a.e1245 * b.e0235 - a.e0235 * b.e1245, a.e2345 * b.e0134 + a.e1234 * b.e0345 + a.e0345 * b.e1234 + a.e0134 * b.e2345 - a.e1345 * b.e0234 - a.e0234 * b.e1345, a.e2345 * b.e0135 + a.e1235 * b.e0345 + a.e0345 * b.e1235 + a.e0135 * b.e2345 - a.e1345 * b.e0235 - a.e0235 * b.e1345, a.e2345 * b.e0145 + a.e1245 * b.e0345 + a.e0345 * b.e1245 + a.e0145 * b.e2345 - a.e1345 * b.e0245 - a.e0245 * b.e1345, a.e012345 * b.e0123, a.e012345 * b.e0124, a.e012345 * b.e0125, a.e012345 * b.e0134, a.e012345 * b.e0135, a.e012345 * b.e0145, a.e012345 * b.e0234, a.e012345 * b.e0235, a.e012345 * b.e0245, a.e012345 * b.e0345, a.e012345 * b.e1234, a.e012345 * b.e1235, a.e012345 * b.e1245, a.e012345 * b.e1345, a.e012345 * b.e2345, 0.0);
 }
 
-// join_motor_point = join(a, b)
+// join_motor_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 96 mul, 64 add
@@ -2840,7 +2840,7 @@ pga5d_flector pga5d_join_motor_point(pga5d_motor a, pga5d_point b)
     return pga5d_flector(a.e05 * b.e01234 + a.e03 * b.e01245 + a.e01 * b.e02345 - a.e04 * b.e01235 - a.e02 * b.e01345, a.e15 * b.e01234 + a.e13 * b.e01245 + a.e01 * b.e12345 - a.e14 * b.e01235 - a.e12 * b.e01345, a.e25 * b.e01234 + a.e23 * b.e01245 + a.e02 * b.e12345 - a.e24 * b.e01235 - a.e12 * b.e02345, a.e35 * b.e01234 + a.e23 * b.e01345 + a.e03 * b.e12345 - a.e34 * b.e01235 - a.e13 * b.e02345, a.e45 * b.e01234 + a.e24 * b.e01345 + a.e04 * b.e12345 - a.e34 * b.e01245 - a.e14 * b.e02345, a.e45 * b.e01235 + a.e25 * b.e01345 + a.e05 * b.e12345 - a.e35 * b.e01245 - a.e15 * b.e02345, a.e0125 * b.e01234 + a.e0123 * b.e01245 - a.e0124 * b.e01235, a.e0135 * b.e01234 + a.e0123 * b.e01345 - a.e0134 * b.e01235, a.e0145 * b.e01234 + a.e0124 * b.e01345 - a.e0134 * b.e01245, a.e0145 * b.e01235 + a.e0125 * b.e01345 - a.e0135 * b.e01245, a.e0235 * b.e01234 + a.e0123 * b.e02345 - a.e0234 * b.e01235, a.e0245 * b.e01234 + a.e0124 * b.e02345 - a.e0234 * b.e01245, a.e0245 * b.e01235 + a.e0125 * b.e02345 - a.e0235 * b.e01245, a.e0345 * b.e01234 + a.e0134 * b.e02345 - a.e0234 * b.e01345, a.e0345 * b.e01235 + a.e0135 * b.e02345 - a.e0235 * b.e01345, a.e0345 * b.e01245 + a.e0145 * b.e02345 - a.e0245 * b.e01345, a.e1235 * b.e01234 + a.e0123 * b.e12345 - a.e1234 * b.e01235, a.e1245 * b.e01234 + a.e0124 * b.e12345 - a.e1234 * b.e01245, a.e1245 * b.e01235 + a.e0125 * b.e12345 - a.e1235 * b.e01245, a.e1345 * b.e01234 + a.e0134 * b.e12345 - a.e1234 * b.e01345, a.e1345 * b.e01235 + a.e0135 * b.e12345 - a.e1235 * b.e01345, a.e1345 * b.e01245 + a.e0145 * b.e12345 - a.e1245 * b.e01345, a.e2345 * b.e01234 + a.e0234 * b.e12345 - a.e1234 * b.e02345, a.e2345 * b.e01235 + a.e0235 * b.e12345 - a.e1235 * b.e02345, a.e2345 * b.e01245 + a.e0245 * b.e12345 - a.e1245 * b.e02345, a.e2345 * b.e01345 + a.e0345 * b.e12345 - a.e1345 * b.e02345, a.e012345 * b.e01234, a.e012345 * b.e01235, a.e012345 * b.e01245, a.e012345 * b.e01345, a.e012345 * b.e02345, a.e012345 * b.e12345);
 }
 
-// join_motor_direction = join(a, b)
+// join_motor_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 80 mul, 49 add
@@ -2849,7 +2849,7 @@ pga5d_flector pga5d_join_motor_direction(pga5d_motor a, pga5d_direction b)
     return pga5d_flector(a.e05 * b.e01234 + a.e03 * b.e01245 + a.e01 * b.e02345 - a.e04 * b.e01235 - a.e02 * b.e01345, a.e15 * b.e01234 + a.e13 * b.e01245 - a.e14 * b.e01235 - a.e12 * b.e01345, a.e25 * b.e01234 + a.e23 * b.e01245 - a.e24 * b.e01235 - a.e12 * b.e02345, a.e35 * b.e01234 + a.e23 * b.e01345 - a.e34 * b.e01235 - a.e13 * b.e02345, a.e45 * b.e01234 + a.e24 * b.e01345 - a.e34 * b.e01245 - a.e14 * b.e02345, a.e45 * b.e01235 + a.e25 * b.e01345 - a.e35 * b.e01245 - a.e15 * b.e02345, a.e0125 * b.e01234 + a.e0123 * b.e01245 - a.e0124 * b.e01235, a.e0135 * b.e01234 + a.e0123 * b.e01345 - a.e0134 * b.e01235, a.e0145 * b.e01234 + a.e0124 * b.e01345 - a.e0134 * b.e01245, a.e0145 * b.e01235 + a.e0125 * b.e01345 - a.e0135 * b.e01245, a.e0235 * b.e01234 + a.e0123 * b.e02345 - a.e0234 * b.e01235, a.e0245 * b.e01234 + a.e0124 * b.e02345 - a.e0234 * b.e01245, a.e0245 * b.e01235 + a.e0125 * b.e02345 - a.e0235 * b.e01245, a.e0345 * b.e01234 + a.e0134 * b.e02345 - a.e0234 * b.e01345, a.e0345 * b.e01235 + a.e0135 * b.e02345 - a.e0235 * b.e01345, a.e0345 * b.e01245 + a.e0145 * b.e02345 - a.e0245 * b.e01345, a.e1235 * b.e01234 - a.e1234 * b.e01235, a.e1245 * b.e01234 - a.e1234 * b.e01245, a.e1245 * b.e01235 - a.e1235 * b.e01245, a.e1345 * b.e01234 - a.e1234 * b.e01345, a.e1345 * b.e01235 - a.e1235 * b.e01345, a.e1345 * b.e01245 - a.e1245 * b.e01345, a.e2345 * b.e01234 - a.e1234 * b.e02345, a.e2345 * b.e01235 - a.e1235 * b.e02345, a.e2345 * b.e01245 - a.e1245 * b.e02345, a.e2345 * b.e01345 - a.e1345 * b.e02345, a.e012345 * b.e01234, a.e012345 * b.e01235, a.e012345 * b.e01245, a.e012345 * b.e01345, a.e012345 * b.e02345, 0.0);
 }
 
-// join_motor_rotor = join(a, b)
+// join_motor_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 61 mul, 45 add
@@ -2858,7 +2858,7 @@ pga5d_rotor pga5d_join_motor_rotor(pga5d_motor a, pga5d_rotor b)
     return pga5d_rotor(a.e012345 * b.s + a.e0345 * b.e12 + a.e0235 * b.e14 + a.e0145 * b.e23 + a.e0134 * b.e25 + a.e0125 * b.e34 + a.e0123 * b.e45 + a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 - a.e0245 * b.e13 - a.e0234 * b.e15 - a.e0135 * b.e24 - a.e0124 * b.e35 - a.e04 * b.e1235 - a.e02 * b.e1345, a.e012345 * b.e12 + a.e0125 * b.e1234 + a.e0123 * b.e1245 - a.e0124 * b.e1235, a.e012345 * b.e13 + a.e0135 * b.e1234 + a.e0123 * b.e1345 - a.e0134 * b.e1235, a.e012345 * b.e14 + a.e0145 * b.e1234 + a.e0124 * b.e1345 - a.e0134 * b.e1245, a.e012345 * b.e15 + a.e0145 * b.e1235 + a.e0125 * b.e1345 - a.e0135 * b.e1245, a.e012345 * b.e23 + a.e0235 * b.e1234 + a.e0123 * b.e2345 - a.e0234 * b.e1235, a.e012345 * b.e24 + a.e0245 * b.e1234 + a.e0124 * b.e2345 - a.e0234 * b.e1245, a.e012345 * b.e25 + a.e0245 * b.e1235 + a.e0125 * b.e2345 - a.e0235 * b.e1245, a.e012345 * b.e34 + a.e0345 * b.e1234 + a.e0134 * b.e2345 - a.e0234 * b.e1345, a.e012345 * b.e35 + a.e0345 * b.e1235 + a.e0135 * b.e2345 - a.e0235 * b.e1345, a.e012345 * b.e45 + a.e0345 * b.e1245 + a.e0145 * b.e2345 - a.e0245 * b.e1345, a.e012345 * b.e1234, a.e012345 * b.e1235, a.e012345 * b.e1245, a.e012345 * b.e1345, a.e012345 * b.e2345);
 }
 
-// join_motor_translator = join(a, b)
+// join_motor_translator = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 11 mul, 5 add
@@ -2867,7 +2867,7 @@ pga5d_translator pga5d_join_motor_translator(pga5d_motor a, pga5d_translator b)
     return pga5d_translator(a.e012345 * b.s + a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 - a.e1345 * b.e02 - a.e1235 * b.e04, a.e012345 * b.e01, a.e012345 * b.e02, a.e012345 * b.e03, a.e012345 * b.e04, a.e012345 * b.e05);
 }
 
-// join_motor_motor = join(a, b)
+// join_motor_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 183 mul, 151 add
@@ -2876,7 +2876,7 @@ pga5d_motor pga5d_join_motor_motor(pga5d_motor a, pga5d_motor b)
     return pga5d_motor(a.e012345 * b.s + a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 + a.e0345 * b.e12 + a.e0235 * b.e14 + a.e0145 * b.e23 + a.e0134 * b.e25 + a.e0125 * b.e34 + a.e0123 * b.e45 + a.e45 * b.e0123 + a.e34 * b.e0125 + a.e25 * b.e0134 + a.e23 * b.e0145 + a.e14 * b.e0235 + a.e12 * b.e0345 + a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 + a.s * b.e012345 - a.e1345 * b.e02 - a.e1235 * b.e04 - a.e0245 * b.e13 - a.e0234 * b.e15 - a.e0135 * b.e24 - a.e0124 * b.e35 - a.e35 * b.e0124 - a.e24 * b.e0135 - a.e15 * b.e0234 - a.e13 * b.e0245 - a.e04 * b.e1235 - a.e02 * b.e1345, a.e012345 * b.e01 + a.e0145 * b.e0123 + a.e0134 * b.e0125 + a.e0125 * b.e0134 + a.e0123 * b.e0145 + a.e01 * b.e012345 - a.e0135 * b.e0124 - a.e0124 * b.e0135, a.e012345 * b.e02 + a.e0245 * b.e0123 + a.e0234 * b.e0125 + a.e0125 * b.e0234 + a.e0123 * b.e0245 + a.e02 * b.e012345 - a.e0235 * b.e0124 - a.e0124 * b.e0235, a.e012345 * b.e03 + a.e0345 * b.e0123 + a.e0234 * b.e0135 + a.e0135 * b.e0234 + a.e0123 * b.e0345 + a.e03 * b.e012345 - a.e0235 * b.e0134 - a.e0134 * b.e0235, a.e012345 * b.e04 + a.e0345 * b.e0124 + a.e0234 * b.e0145 + a.e0145 * b.e0234 + a.e0124 * b.e0345 + a.e04 * b.e012345 - a.e0245 * b.e0134 - a.e0134 * b.e0245, a.e012345 * b.e05 + a.e0345 * b.e0125 + a.e0235 * b.e0145 + a.e0145 * b.e0235 + a.e0125 * b.e0345 + a.e05 * b.e012345 - a.e0245 * b.e0135 - a.e0135 * b.e0245, a.e012345 * b.e12 + a.e1245 * b.e0123 + a.e1234 * b.e0125 + a.e0125 * b.e1234 + a.e0123 * b.e1245 + a.e12 * b.e012345 - a.e1235 * b.e0124 - a.e0124 * b.e1235, a.e012345 * b.e13 + a.e1345 * b.e0123 + a.e1234 * b.e0135 + a.e0135 * b.e1234 + a.e0123 * b.e1345 + a.e13 * b.e012345 - a.e1235 * b.e0134 - a.e0134 * b.e1235, a.e012345 * b.e14 + a.e1345 * b.e0124 + a.e1234 * b.e0145 + a.e0145 * b.e1234 + a.e0124 * b.e1345 + a.e14 * b.e012345 - a.e1245 * b.e0134 - a.e0134 * b.e1245, a.e012345 * b.e15 + a.e1345 * b.e0125 + a.e1235 * b.e0145 + a.e0145 * b.e1235 + a.e0125 * b.e1345 + a.e15 * b.e012345 - a.e1245 * b.e0135 - a.e0135 * b.e1245, a.e012345 * b.e23 + a.e2345 * b.e0123 + a.e1234 * b.e0235 + a.e0235 * b.e1234 + a.e0123 * b.e2345 + a.e23 * b.e012345 - a.e1235 * b.e0234 - a.e0234 * b.e1235, a.e012345 * b.e24 + a.e2345 * b.e0124 + a.e1234 * b.e0245 + a.e0245 * b.e1234 + a.e0124 * b.e2345 + a.e24 * b.e012345 - a.e1245 * b.e0234 - a.e0234 * b.e1245, a.e012345 * b.e25 + a.e2345 * b.e0125 + a.e1235 * b.e0245 + a.e0245 * b.e1235 + a.e0125 * b.e2345 + a.e25 * b.e012345 - a.e1245 * b.e0235 - a.e0235 * b.e1245, a.e012345 * b.e34 + a.e2345 * b.e0134 + a.e1234 * b.e0345 + a.e0345 * b.e1234 + a.e0134 * b.e2345 + a.e34 * b.e012345 - a.e1345 * b.e0234 - a.e0234 * b.e1345, a.e012345 * b.e35 + a.e2345 * b.e0135 + a.e1235 * b.e0345 + a.e0345 * b.e1235 + a.e0135 * b.e2345 + a.e35 * b.e012345 - a.e1345 * b.e0235 - a.e0235 * b.e1345, a.e012345 * b.e45 + a.e2345 * b.e0145 + a.e1245 * b.e0345 + a.e0345 * b.e1245 + a.e0145 * b.e2345 + a.e45 * b.e012345 - a.e1345 * b.e0245 - a.e0245 * b.e1345, a.e012345 * b.e0123 + a.e0123 * b.e012345, a.e012345 * b.e0124 + a.e0124 * b.e012345, a.e012345 * b.e0125 + a.e0125 * b.e012345, a.e012345 * b.e0134 + a.e0134 * b.e012345, a.e012345 * b.e0135 + a.e0135 * b.e012345, a.e012345 * b.e0145 + a.e0145 * b.e012345, a.e012345 * b.e0234 + a.e0234 * b.e012345, a.e012345 * b.e0235 + a.e0235 * b.e012345, a.e012345 * b.e0245 + a.e0245 * b.e012345, a.e012345 * b.e0345 + a.e0345 * b.e012345, a.e012345 * b.e1234 + a.e1234 * b.e012345, a.e012345 * b.e1235 + a.e1235 * b.e012345, a.e012345 * b.e1245 + a.e1245 * b.e012345, a.e012345 * b.e1345 + a.e1345 * b.e012345, a.e012345 * b.e2345 + a.e2345 * b.e012345, a.e012345 * b.e012345);
 }
 
-// lc_hyperplane_hyperplane = lc(a, b)
+// lc_hyperplane_hyperplane = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 5 mul, 4 add
@@ -2885,7 +2885,7 @@ float pga5d_lc_hyperplane_hyperplane(pga5d_hyperplane a, pga5d_hyperplane b)
     return a.e1 * b.e1 + a.e2 * b.e2 + a.e3 * b.e3 + a.e4 * b.e4 + a.e5 * b.e5;
 }
 
-// lc_hyperplane_space = lc(a, b)
+// lc_hyperplane_space = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 25 mul, 19 add, 2 neg
@@ -2894,7 +2894,7 @@ pga5d_hyperplane pga5d_lc_hyperplane_space(pga5d_hyperplane a, pga5d_space b)
     return pga5d_hyperplane(-(a.e1 * b.e01 + a.e2 * b.e02 + a.e3 * b.e03 + a.e4 * b.e04 + a.e5 * b.e05), -(a.e2 * b.e12 + a.e3 * b.e13 + a.e4 * b.e14 + a.e5 * b.e15), a.e1 * b.e12 - a.e3 * b.e23 - a.e4 * b.e24 - a.e5 * b.e25, a.e1 * b.e13 + a.e2 * b.e23 - a.e4 * b.e34 - a.e5 * b.e35, a.e1 * b.e14 + a.e2 * b.e24 + a.e3 * b.e34 - a.e5 * b.e45, a.e1 * b.e15 + a.e2 * b.e25 + a.e3 * b.e35 + a.e4 * b.e45);
 }
 
-// lc_hyperplane_plane = lc(a, b)
+// lc_hyperplane_plane = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 50 mul, 35 add, 2 neg
@@ -2903,7 +2903,7 @@ pga5d_space pga5d_lc_hyperplane_plane(pga5d_hyperplane a, pga5d_plane b)
     return pga5d_space(a.e2 * b.e012 + a.e3 * b.e013 + a.e4 * b.e014 + a.e5 * b.e015, a.e3 * b.e023 + a.e4 * b.e024 + a.e5 * b.e025 - a.e1 * b.e012, a.e4 * b.e034 + a.e5 * b.e035 - a.e1 * b.e013 - a.e2 * b.e023, a.e5 * b.e045 - a.e1 * b.e014 - a.e2 * b.e024 - a.e3 * b.e034, -(a.e1 * b.e015 + a.e2 * b.e025 + a.e3 * b.e035 + a.e4 * b.e045), a.e3 * b.e123 + a.e4 * b.e124 + a.e5 * b.e125, a.e4 * b.e134 + a.e5 * b.e135 - a.e2 * b.e123, a.e5 * b.e145 - a.e2 * b.e124 - a.e3 * b.e134, -(a.e2 * b.e125 + a.e3 * b.e135 + a.e4 * b.e145), a.e1 * b.e123 + a.e4 * b.e234 + a.e5 * b.e235, a.e1 * b.e124 + a.e5 * b.e245 - a.e3 * b.e234, a.e1 * b.e125 - a.e3 * b.e235 - a.e4 * b.e245, a.e1 * b.e134 + a.e2 * b.e234 + a.e5 * b.e345, a.e1 * b.e135 + a.e2 * b.e235 - a.e4 * b.e345, a.e1 * b.e145 + a.e2 * b.e245 + a.e3 * b.e345);
 }
 
-// lc_hyperplane_line = lc(a, b)
+// lc_hyperplane_line = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 50 mul, 30 add, 7 neg
@@ -2912,7 +2912,7 @@ pga5d_plane pga5d_lc_hyperplane_line(pga5d_hyperplane a, pga5d_line b)
     return pga5d_plane(-(a.e3 * b.e0123 + a.e4 * b.e0124 + a.e5 * b.e0125), a.e2 * b.e0123 - a.e4 * b.e0134 - a.e5 * b.e0135, a.e2 * b.e0124 + a.e3 * b.e0134 - a.e5 * b.e0145, a.e2 * b.e0125 + a.e3 * b.e0135 + a.e4 * b.e0145, -(a.e1 * b.e0123 + a.e4 * b.e0234 + a.e5 * b.e0235), a.e3 * b.e0234 - a.e1 * b.e0124 - a.e5 * b.e0245, a.e3 * b.e0235 + a.e4 * b.e0245 - a.e1 * b.e0125, -(a.e1 * b.e0134 + a.e2 * b.e0234 + a.e5 * b.e0345), a.e4 * b.e0345 - a.e1 * b.e0135 - a.e2 * b.e0235, -(a.e1 * b.e0145 + a.e2 * b.e0245 + a.e3 * b.e0345), -(a.e4 * b.e1234 + a.e5 * b.e1235), a.e3 * b.e1234 - a.e5 * b.e1245, a.e3 * b.e1235 + a.e4 * b.e1245, -(a.e2 * b.e1234 + a.e5 * b.e1345), a.e4 * b.e1345 - a.e2 * b.e1235, -(a.e2 * b.e1245 + a.e3 * b.e1345), a.e1 * b.e1234 - a.e5 * b.e2345, a.e1 * b.e1235 + a.e4 * b.e2345, a.e1 * b.e1245 - a.e3 * b.e2345, a.e1 * b.e1345 + a.e2 * b.e2345);
 }
 
-// lc_hyperplane_point = lc(a, b)
+// lc_hyperplane_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 25 mul, 10 add, 5 neg
@@ -2921,7 +2921,7 @@ pga5d_line pga5d_lc_hyperplane_point(pga5d_hyperplane a, pga5d_point b)
     return pga5d_line(a.e4 * b.e01234 + a.e5 * b.e01235, a.e5 * b.e01245 - a.e3 * b.e01234, -(a.e3 * b.e01235 + a.e4 * b.e01245), a.e2 * b.e01234 + a.e5 * b.e01345, a.e2 * b.e01235 - a.e4 * b.e01345, a.e2 * b.e01245 + a.e3 * b.e01345, a.e5 * b.e02345 - a.e1 * b.e01234, -(a.e1 * b.e01235 + a.e4 * b.e02345), a.e3 * b.e02345 - a.e1 * b.e01245, -(a.e1 * b.e01345 + a.e2 * b.e02345), a.e5 * b.e12345, -(a.e4 * b.e12345), a.e3 * b.e12345, -(a.e2 * b.e12345), a.e1 * b.e12345);
 }
 
-// lc_hyperplane_direction = lc(a, b)
+// lc_hyperplane_direction = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 20 mul, 10 add, 3 neg
@@ -2930,7 +2930,7 @@ pga5d_line pga5d_lc_hyperplane_direction(pga5d_hyperplane a, pga5d_direction b)
     return pga5d_line(a.e4 * b.e01234 + a.e5 * b.e01235, a.e5 * b.e01245 - a.e3 * b.e01234, -(a.e3 * b.e01235 + a.e4 * b.e01245), a.e2 * b.e01234 + a.e5 * b.e01345, a.e2 * b.e01235 - a.e4 * b.e01345, a.e2 * b.e01245 + a.e3 * b.e01345, a.e5 * b.e02345 - a.e1 * b.e01234, -(a.e1 * b.e01235 + a.e4 * b.e02345), a.e3 * b.e02345 - a.e1 * b.e01245, -(a.e1 * b.e01345 + a.e2 * b.e02345), 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// lc_hyperplane_rotor = lc(a, b)
+// lc_hyperplane_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 40 mul, 25 add, 4 neg
@@ -2939,7 +2939,7 @@ pga5d_flector pga5d_lc_hyperplane_rotor(pga5d_hyperplane a, pga5d_rotor b)
     return pga5d_flector(0.0, -(a.e2 * b.e12 + a.e3 * b.e13 + a.e4 * b.e14 + a.e5 * b.e15), a.e1 * b.e12 - a.e3 * b.e23 - a.e4 * b.e24 - a.e5 * b.e25, a.e1 * b.e13 + a.e2 * b.e23 - a.e4 * b.e34 - a.e5 * b.e35, a.e1 * b.e14 + a.e2 * b.e24 + a.e3 * b.e34 - a.e5 * b.e45, a.e1 * b.e15 + a.e2 * b.e25 + a.e3 * b.e35 + a.e4 * b.e45, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -(a.e4 * b.e1234 + a.e5 * b.e1235), a.e3 * b.e1234 - a.e5 * b.e1245, a.e3 * b.e1235 + a.e4 * b.e1245, -(a.e2 * b.e1234 + a.e5 * b.e1345), a.e4 * b.e1345 - a.e2 * b.e1235, -(a.e2 * b.e1245 + a.e3 * b.e1345), a.e1 * b.e1234 - a.e5 * b.e2345, a.e1 * b.e1235 + a.e4 * b.e2345, a.e1 * b.e1245 - a.e3 * b.e2345, a.e1 * b.e1345 + a.e2 * b.e2345, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// lc_hyperplane_translator = lc(a, b)
+// lc_hyperplane_translator = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 5 mul, 4 add, 1 neg
@@ -2948,7 +2948,7 @@ pga5d_hyperplane pga5d_lc_hyperplane_translator(pga5d_hyperplane a, pga5d_transl
     return pga5d_hyperplane(-(a.e1 * b.e01 + a.e2 * b.e02 + a.e3 * b.e03 + a.e4 * b.e04 + a.e5 * b.e05), 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// lc_hyperplane_motor = lc(a, b)
+// lc_hyperplane_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 80 mul, 49 add, 12 neg
@@ -2957,7 +2957,7 @@ pga5d_flector pga5d_lc_hyperplane_motor(pga5d_hyperplane a, pga5d_motor b)
     return pga5d_flector(-(a.e1 * b.e01 + a.e2 * b.e02 + a.e3 * b.e03 + a.e4 * b.e04 + a.e5 * b.e05), -(a.e2 * b.e12 + a.e3 * b.e13 + a.e4 * b.e14 + a.e5 * b.e15), a.e1 * b.e12 - a.e3 * b.e23 - a.e4 * b.e24 - a.e5 * b.e25, a.e1 * b.e13 + a.e2 * b.e23 - a.e4 * b.e34 - a.e5 * b.e35, a.e1 * b.e14 + a.e2 * b.e24 + a.e3 * b.e34 - a.e5 * b.e45, a.e1 * b.e15 + a.e2 * b.e25 + a.e3 * b.e35 + a.e4 * b.e45, -(a.e3 * b.e0123 + a.e4 * b.e0124 + a.e5 * b.e0125), a.e2 * b.e0123 - a.e4 * b.e0134 - a.e5 * b.e0135, a.e2 * b.e0124 + a.e3 * b.e0134 - a.e5 * b.e0145, a.e2 * b.e0125 + a.e3 * b.e0135 + a.e4 * b.e0145, -(a.e1 * b.e0123 + a.e4 * b.e0234 + a.e5 * b.e0235), a.e3 * b.e0234 - a.e1 * b.e0124 - a.e5 * b.e0245, a.e3 * b.e0235 + a.e4 * b.e0245 - a.e1 * b.e0125, -(a.e1 * b.e0134 + a.e2 * b.e0234 + a.e5 * b.e0345), a.e4 * b.e0345 - a.e1 * b.e0135 - a.e2 * b.e0235, -(a.e1 * b.e0145 + a.e2 * b.e0245 + a.e3 * b.e0345), -(a.e4 * b.e1234 + a.e5 * b.e1235), a.e3 * b.e1234 - a.e5 * b.e1245, a.e3 * b.e1235 + a.e4 * b.e1245, -(a.e2 * b.e1234 + a.e5 * b.e1345), a.e4 * b.e1345 - a.e2 * b.e1235, -(a.e2 * b.e1245 + a.e3 * b.e1345), a.e1 * b.e1234 - a.e5 * b.e2345, a.e1 * b.e1235 + a.e4 * b.e2345, a.e1 * b.e1245 - a.e3 * b.e2345, a.e1 * b.e1345 + a.e2 * b.e2345, -(a.e5 * b.e012345), a.e4 * b.e012345, -(a.e3 * b.e012345), a.e2 * b.e012345, -(a.e1 * b.e012345), 0.0);
 }
 
-// lc_space_space = lc(a, b)
+// lc_space_space = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 10 mul, 9 add, 1 neg
@@ -2966,7 +2966,7 @@ float pga5d_lc_space_space(pga5d_space a, pga5d_space b)
     return -(a.e12 * b.e12 + a.e13 * b.e13 + a.e14 * b.e14 + a.e15 * b.e15 + a.e23 * b.e23 + a.e24 * b.e24 + a.e25 * b.e25 + a.e34 * b.e34 + a.e35 * b.e35 + a.e45 * b.e45);
 }
 
-// lc_space_plane = lc(a, b)
+// lc_space_plane = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 40 mul, 34 add, 3 neg
@@ -2975,7 +2975,7 @@ pga5d_hyperplane pga5d_lc_space_plane(pga5d_space a, pga5d_plane b)
     return pga5d_hyperplane(-(a.e12 * b.e012 + a.e13 * b.e013 + a.e14 * b.e014 + a.e15 * b.e015 + a.e23 * b.e023 + a.e24 * b.e024 + a.e25 * b.e025 + a.e34 * b.e034 + a.e35 * b.e035 + a.e45 * b.e045), -(a.e23 * b.e123 + a.e24 * b.e124 + a.e25 * b.e125 + a.e34 * b.e134 + a.e35 * b.e135 + a.e45 * b.e145), a.e13 * b.e123 + a.e14 * b.e124 + a.e15 * b.e125 - a.e34 * b.e234 - a.e35 * b.e235 - a.e45 * b.e245, a.e14 * b.e134 + a.e15 * b.e135 + a.e24 * b.e234 + a.e25 * b.e235 - a.e12 * b.e123 - a.e45 * b.e345, a.e15 * b.e145 + a.e25 * b.e245 + a.e35 * b.e345 - a.e12 * b.e124 - a.e13 * b.e134 - a.e23 * b.e234, -(a.e12 * b.e125 + a.e13 * b.e135 + a.e14 * b.e145 + a.e23 * b.e235 + a.e24 * b.e245 + a.e34 * b.e345));
 }
 
-// lc_space_line = lc(a, b)
+// lc_space_line = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 60 mul, 45 add, 7 neg
@@ -2984,7 +2984,7 @@ pga5d_space pga5d_lc_space_line(pga5d_space a, pga5d_line b)
     return pga5d_space(-(a.e23 * b.e0123 + a.e24 * b.e0124 + a.e25 * b.e0125 + a.e34 * b.e0134 + a.e35 * b.e0135 + a.e45 * b.e0145), a.e13 * b.e0123 + a.e14 * b.e0124 + a.e15 * b.e0125 - a.e34 * b.e0234 - a.e35 * b.e0235 - a.e45 * b.e0245, a.e14 * b.e0134 + a.e15 * b.e0135 + a.e24 * b.e0234 + a.e25 * b.e0235 - a.e12 * b.e0123 - a.e45 * b.e0345, a.e15 * b.e0145 + a.e25 * b.e0245 + a.e35 * b.e0345 - a.e12 * b.e0124 - a.e13 * b.e0134 - a.e23 * b.e0234, -(a.e12 * b.e0125 + a.e13 * b.e0135 + a.e14 * b.e0145 + a.e23 * b.e0235 + a.e24 * b.e0245 + a.e34 * b.e0345), -(a.e34 * b.e1234 + a.e35 * b.e1235 + a.e45 * b.e1245), a.e24 * b.e1234 + a.e25 * b.e1235 - a.e45 * b.e1345, a.e25 * b.e1245 + a.e35 * b.e1345 - a.e23 * b.e1234, -(a.e23 * b.e1235 + a.e24 * b.e1245 + a.e34 * b.e1345), -(a.e14 * b.e1234 + a.e15 * b.e1235 + a.e45 * b.e2345), a.e13 * b.e1234 + a.e35 * b.e2345 - a.e15 * b.e1245, a.e13 * b.e1235 + a.e14 * b.e1245 - a.e34 * b.e2345, -(a.e12 * b.e1234 + a.e15 * b.e1345 + a.e25 * b.e2345), a.e14 * b.e1345 + a.e24 * b.e2345 - a.e12 * b.e1235, -(a.e12 * b.e1245 + a.e13 * b.e1345 + a.e23 * b.e2345));
 }
 
-// lc_space_point = lc(a, b)
+// lc_space_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 40 mul, 20 add, 11 neg
@@ -2993,7 +2993,7 @@ pga5d_plane pga5d_lc_space_point(pga5d_space a, pga5d_point b)
     return pga5d_plane(-(a.e34 * b.e01234 + a.e35 * b.e01235 + a.e45 * b.e01245), a.e24 * b.e01234 + a.e25 * b.e01235 - a.e45 * b.e01345, a.e25 * b.e01245 + a.e35 * b.e01345 - a.e23 * b.e01234, -(a.e23 * b.e01235 + a.e24 * b.e01245 + a.e34 * b.e01345), -(a.e14 * b.e01234 + a.e15 * b.e01235 + a.e45 * b.e02345), a.e13 * b.e01234 + a.e35 * b.e02345 - a.e15 * b.e01245, a.e13 * b.e01235 + a.e14 * b.e01245 - a.e34 * b.e02345, -(a.e12 * b.e01234 + a.e15 * b.e01345 + a.e25 * b.e02345), a.e14 * b.e01345 + a.e24 * b.e02345 - a.e12 * b.e01235, -(a.e12 * b.e01245 + a.e13 * b.e01345 + a.e23 * b.e02345), -(a.e45 * b.e12345), a.e35 * b.e12345, -(a.e34 * b.e12345), -(a.e25 * b.e12345), a.e24 * b.e12345, -(a.e23 * b.e12345), a.e15 * b.e12345, -(a.e14 * b.e12345), a.e13 * b.e12345, -(a.e12 * b.e12345));
 }
 
-// lc_space_direction = lc(a, b)
+// lc_space_direction = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 30 mul, 20 add, 5 neg
@@ -3002,7 +3002,7 @@ pga5d_plane pga5d_lc_space_direction(pga5d_space a, pga5d_direction b)
     return pga5d_plane(-(a.e34 * b.e01234 + a.e35 * b.e01235 + a.e45 * b.e01245), a.e24 * b.e01234 + a.e25 * b.e01235 - a.e45 * b.e01345, a.e25 * b.e01245 + a.e35 * b.e01345 - a.e23 * b.e01234, -(a.e23 * b.e01235 + a.e24 * b.e01245 + a.e34 * b.e01345), -(a.e14 * b.e01234 + a.e15 * b.e01235 + a.e45 * b.e02345), a.e13 * b.e01234 + a.e35 * b.e02345 - a.e15 * b.e01245, a.e13 * b.e01235 + a.e14 * b.e01245 - a.e34 * b.e02345, -(a.e12 * b.e01234 + a.e15 * b.e01345 + a.e25 * b.e02345), a.e14 * b.e01345 + a.e24 * b.e02345 - a.e12 * b.e01235, -(a.e12 * b.e01245 + a.e13 * b.e01345 + a.e23 * b.e02345), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// lc_space_rotor = lc(a, b)
+// lc_space_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 40 mul, 29 add, 6 neg
@@ -3011,7 +3011,7 @@ pga5d_rotor pga5d_lc_space_rotor(pga5d_space a, pga5d_rotor b)
     return pga5d_rotor(-(a.e12 * b.e12 + a.e13 * b.e13 + a.e14 * b.e14 + a.e15 * b.e15 + a.e23 * b.e23 + a.e24 * b.e24 + a.e25 * b.e25 + a.e34 * b.e34 + a.e35 * b.e35 + a.e45 * b.e45), -(a.e34 * b.e1234 + a.e35 * b.e1235 + a.e45 * b.e1245), a.e24 * b.e1234 + a.e25 * b.e1235 - a.e45 * b.e1345, a.e25 * b.e1245 + a.e35 * b.e1345 - a.e23 * b.e1234, -(a.e23 * b.e1235 + a.e24 * b.e1245 + a.e34 * b.e1345), -(a.e14 * b.e1234 + a.e15 * b.e1235 + a.e45 * b.e2345), a.e13 * b.e1234 + a.e35 * b.e2345 - a.e15 * b.e1245, a.e13 * b.e1235 + a.e14 * b.e1245 - a.e34 * b.e2345, -(a.e12 * b.e1234 + a.e15 * b.e1345 + a.e25 * b.e2345), a.e14 * b.e1345 + a.e24 * b.e2345 - a.e12 * b.e1235, -(a.e12 * b.e1245 + a.e13 * b.e1345 + a.e23 * b.e2345), 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// lc_space_motor = lc(a, b)
+// lc_space_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 80 mul, 54 add, 14 neg
@@ -3020,7 +3020,7 @@ pga5d_motor pga5d_lc_space_motor(pga5d_space a, pga5d_motor b)
     return pga5d_motor(-(a.e12 * b.e12 + a.e13 * b.e13 + a.e14 * b.e14 + a.e15 * b.e15 + a.e23 * b.e23 + a.e24 * b.e24 + a.e25 * b.e25 + a.e34 * b.e34 + a.e35 * b.e35 + a.e45 * b.e45), -(a.e23 * b.e0123 + a.e24 * b.e0124 + a.e25 * b.e0125 + a.e34 * b.e0134 + a.e35 * b.e0135 + a.e45 * b.e0145), a.e13 * b.e0123 + a.e14 * b.e0124 + a.e15 * b.e0125 - a.e34 * b.e0234 - a.e35 * b.e0235 - a.e45 * b.e0245, a.e14 * b.e0134 + a.e15 * b.e0135 + a.e24 * b.e0234 + a.e25 * b.e0235 - a.e12 * b.e0123 - a.e45 * b.e0345, a.e15 * b.e0145 + a.e25 * b.e0245 + a.e35 * b.e0345 - a.e12 * b.e0124 - a.e13 * b.e0134 - a.e23 * b.e0234, -(a.e12 * b.e0125 + a.e13 * b.e0135 + a.e14 * b.e0145 + a.e23 * b.e0235 + a.e24 * b.e0245 + a.e34 * b.e0345), -(a.e34 * b.e1234 + a.e35 * b.e1235 + a.e45 * b.e1245), a.e24 * b.e1234 + a.e25 * b.e1235 - a.e45 * b.e1345, a.e25 * b.e1245 + a.e35 * b.e1345 - a.e23 * b.e1234, -(a.e23 * b.e1235 + a.e24 * b.e1245 + a.e34 * b.e1345), -(a.e14 * b.e1234 + a.e15 * b.e1235 + a.e45 * b.e2345), a.e13 * b.e1234 + a.e35 * b.e2345 - a.e15 * b.e1245, a.e13 * b.e1235 + a.e14 * b.e1245 - a.e34 * b.e2345, -(a.e12 * b.e1234 + a.e15 * b.e1345 + a.e25 * b.e2345), a.e14 * b.e1345 + a.e24 * b.e2345 - a.e12 * b.e1235, -(a.e12 * b.e1245 + a.e13 * b.e1345 + a.e23 * b.e2345), -(a.e45 * b.e012345), a.e35 * b.e012345, -(a.e34 * b.e012345), -(a.e25 * b.e012345), a.e24 * b.e012345, -(a.e23 * b.e012345), a.e15 * b.e012345, -(a.e14 * b.e012345), a.e13 * b.e012345, -(a.e12 * b.e012345), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// lc_plane_plane = lc(a, b)
+// lc_plane_plane = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 10 mul, 9 add, 1 neg
@@ -3029,7 +3029,7 @@ float pga5d_lc_plane_plane(pga5d_plane a, pga5d_plane b)
     return -(a.e123 * b.e123 + a.e124 * b.e124 + a.e125 * b.e125 + a.e134 * b.e134 + a.e135 * b.e135 + a.e145 * b.e145 + a.e234 * b.e234 + a.e235 * b.e235 + a.e245 * b.e245 + a.e345 * b.e345);
 }
 
-// lc_plane_line = lc(a, b)
+// lc_plane_line = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 30 mul, 24 add, 1 neg
@@ -3038,7 +3038,7 @@ pga5d_hyperplane pga5d_lc_plane_line(pga5d_plane a, pga5d_line b)
     return pga5d_hyperplane(a.e123 * b.e0123 + a.e124 * b.e0124 + a.e125 * b.e0125 + a.e134 * b.e0134 + a.e135 * b.e0135 + a.e145 * b.e0145 + a.e234 * b.e0234 + a.e235 * b.e0235 + a.e245 * b.e0245 + a.e345 * b.e0345, a.e234 * b.e1234 + a.e235 * b.e1235 + a.e245 * b.e1245 + a.e345 * b.e1345, a.e345 * b.e2345 - a.e134 * b.e1234 - a.e135 * b.e1235 - a.e145 * b.e1245, a.e124 * b.e1234 + a.e125 * b.e1235 - a.e145 * b.e1345 - a.e245 * b.e2345, a.e125 * b.e1245 + a.e135 * b.e1345 + a.e235 * b.e2345 - a.e123 * b.e1234, -(a.e123 * b.e1235 + a.e124 * b.e1245 + a.e134 * b.e1345 + a.e234 * b.e2345));
 }
 
-// lc_plane_point = lc(a, b)
+// lc_plane_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 30 mul, 15 add, 7 neg
@@ -3047,7 +3047,7 @@ pga5d_space pga5d_lc_plane_point(pga5d_plane a, pga5d_point b)
     return pga5d_space(-(a.e234 * b.e01234 + a.e235 * b.e01235 + a.e245 * b.e01245 + a.e345 * b.e01345), a.e134 * b.e01234 + a.e135 * b.e01235 + a.e145 * b.e01245 - a.e345 * b.e02345, a.e145 * b.e01345 + a.e245 * b.e02345 - a.e124 * b.e01234 - a.e125 * b.e01235, a.e123 * b.e01234 - a.e125 * b.e01245 - a.e135 * b.e01345 - a.e235 * b.e02345, a.e123 * b.e01235 + a.e124 * b.e01245 + a.e134 * b.e01345 + a.e234 * b.e02345, -(a.e345 * b.e12345), a.e245 * b.e12345, -(a.e235 * b.e12345), a.e234 * b.e12345, -(a.e145 * b.e12345), a.e135 * b.e12345, -(a.e134 * b.e12345), -(a.e125 * b.e12345), a.e124 * b.e12345, -(a.e123 * b.e12345));
 }
 
-// lc_plane_direction = lc(a, b)
+// lc_plane_direction = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 20 mul, 15 add, 1 neg
@@ -3056,7 +3056,7 @@ pga5d_translator pga5d_lc_plane_direction(pga5d_plane a, pga5d_direction b)
     return pga5d_translator(0.0, -(a.e234 * b.e01234 + a.e235 * b.e01235 + a.e245 * b.e01245 + a.e345 * b.e01345), a.e134 * b.e01234 + a.e135 * b.e01235 + a.e145 * b.e01245 - a.e345 * b.e02345, a.e145 * b.e01345 + a.e245 * b.e02345 - a.e124 * b.e01234 - a.e125 * b.e01235, a.e123 * b.e01234 - a.e125 * b.e01245 - a.e135 * b.e01345 - a.e235 * b.e02345, a.e123 * b.e01235 + a.e124 * b.e01245 + a.e134 * b.e01345 + a.e234 * b.e02345);
 }
 
-// lc_plane_rotor = lc(a, b)
+// lc_plane_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 20 mul, 15 add, 1 neg
@@ -3065,7 +3065,7 @@ pga5d_hyperplane pga5d_lc_plane_rotor(pga5d_plane a, pga5d_rotor b)
     return pga5d_hyperplane(0.0, a.e234 * b.e1234 + a.e235 * b.e1235 + a.e245 * b.e1245 + a.e345 * b.e1345, a.e345 * b.e2345 - a.e134 * b.e1234 - a.e135 * b.e1235 - a.e145 * b.e1245, a.e124 * b.e1234 + a.e125 * b.e1235 - a.e145 * b.e1345 - a.e245 * b.e2345, a.e125 * b.e1245 + a.e135 * b.e1345 + a.e235 * b.e2345 - a.e123 * b.e1234, -(a.e123 * b.e1235 + a.e124 * b.e1245 + a.e134 * b.e1345 + a.e234 * b.e2345));
 }
 
-// lc_plane_motor = lc(a, b)
+// lc_plane_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 40 mul, 24 add, 5 neg
@@ -3074,7 +3074,7 @@ pga5d_flector pga5d_lc_plane_motor(pga5d_plane a, pga5d_motor b)
     return pga5d_flector(a.e123 * b.e0123 + a.e124 * b.e0124 + a.e125 * b.e0125 + a.e134 * b.e0134 + a.e135 * b.e0135 + a.e145 * b.e0145 + a.e234 * b.e0234 + a.e235 * b.e0235 + a.e245 * b.e0245 + a.e345 * b.e0345, a.e234 * b.e1234 + a.e235 * b.e1235 + a.e245 * b.e1245 + a.e345 * b.e1345, a.e345 * b.e2345 - a.e134 * b.e1234 - a.e135 * b.e1235 - a.e145 * b.e1245, a.e124 * b.e1234 + a.e125 * b.e1235 - a.e145 * b.e1345 - a.e245 * b.e2345, a.e125 * b.e1245 + a.e135 * b.e1345 + a.e235 * b.e2345 - a.e123 * b.e1234, -(a.e123 * b.e1235 + a.e124 * b.e1245 + a.e134 * b.e1345 + a.e234 * b.e2345), a.e345 * b.e012345, -(a.e245 * b.e012345), a.e235 * b.e012345, -(a.e234 * b.e012345), a.e145 * b.e012345, -(a.e135 * b.e012345), a.e134 * b.e012345, a.e125 * b.e012345, -(a.e124 * b.e012345), a.e123 * b.e012345, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// lc_line_line = lc(a, b)
+// lc_line_line = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 5 mul, 4 add
@@ -3083,7 +3083,7 @@ float pga5d_lc_line_line(pga5d_line a, pga5d_line b)
     return a.e1234 * b.e1234 + a.e1235 * b.e1235 + a.e1245 * b.e1245 + a.e1345 * b.e1345 + a.e2345 * b.e2345;
 }
 
-// lc_line_point = lc(a, b)
+// lc_line_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 10 mul, 4 add, 2 neg
@@ -3092,7 +3092,7 @@ pga5d_hyperplane pga5d_lc_line_point(pga5d_line a, pga5d_point b)
     return pga5d_hyperplane(a.e1234 * b.e01234 + a.e1235 * b.e01235 + a.e1245 * b.e01245 + a.e1345 * b.e01345 + a.e2345 * b.e02345, a.e2345 * b.e12345, -(a.e1345 * b.e12345), a.e1245 * b.e12345, -(a.e1235 * b.e12345), a.e1234 * b.e12345);
 }
 
-// lc_line_direction = lc(a, b)
+// lc_line_direction = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 5 mul, 4 add
@@ -3101,7 +3101,7 @@ pga5d_hyperplane pga5d_lc_line_direction(pga5d_line a, pga5d_direction b)
     return pga5d_hyperplane(a.e1234 * b.e01234 + a.e1235 * b.e01235 + a.e1245 * b.e01245 + a.e1345 * b.e01345 + a.e2345 * b.e02345, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// lc_line_rotor = lc(a, b)
+// lc_line_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 5 mul, 4 add
@@ -3110,7 +3110,7 @@ float pga5d_lc_line_rotor(pga5d_line a, pga5d_rotor b)
     return a.e1234 * b.e1234 + a.e1235 * b.e1235 + a.e1245 * b.e1245 + a.e1345 * b.e1345 + a.e2345 * b.e2345;
 }
 
-// lc_line_motor = lc(a, b)
+// lc_line_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 10 mul, 4 add, 2 neg
@@ -3119,7 +3119,7 @@ pga5d_translator pga5d_lc_line_motor(pga5d_line a, pga5d_motor b)
     return pga5d_translator(a.e1234 * b.e1234 + a.e1235 * b.e1235 + a.e1245 * b.e1245 + a.e1345 * b.e1345 + a.e2345 * b.e2345, a.e2345 * b.e012345, -(a.e1345 * b.e012345), a.e1245 * b.e012345, -(a.e1235 * b.e012345), a.e1234 * b.e012345);
 }
 
-// lc_point_point = lc(a, b)
+// lc_point_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 1 mul
@@ -3128,7 +3128,7 @@ float pga5d_lc_point_point(pga5d_point a, pga5d_point b)
     return a.e12345 * b.e12345;
 }
 
-// lc_point_motor = lc(a, b)
+// lc_point_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 1 mul, 1 neg
@@ -3137,7 +3137,7 @@ pga5d_hyperplane pga5d_lc_point_motor(pga5d_point a, pga5d_motor b)
     return pga5d_hyperplane(-(a.e12345 * b.e012345), 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// lc_rotor_hyperplane = lc(a, b)
+// lc_rotor_hyperplane = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul
@@ -3146,7 +3146,7 @@ pga5d_hyperplane pga5d_lc_rotor_hyperplane(pga5d_rotor a, pga5d_hyperplane b)
     return pga5d_hyperplane(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3, a.s * b.e4, a.s * b.e5);
 }
 
-// lc_rotor_space = lc(a, b)
+// lc_rotor_space = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 25 mul, 9 add, 1 neg
@@ -3155,7 +3155,7 @@ pga5d_motor pga5d_lc_rotor_space(pga5d_rotor a, pga5d_space b)
     return pga5d_motor(-(a.e12 * b.e12 + a.e13 * b.e13 + a.e14 * b.e14 + a.e15 * b.e15 + a.e23 * b.e23 + a.e24 * b.e24 + a.e25 * b.e25 + a.e34 * b.e34 + a.e35 * b.e35 + a.e45 * b.e45), a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04, a.s * b.e05, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e15, a.s * b.e23, a.s * b.e24, a.s * b.e25, a.s * b.e34, a.s * b.e35, a.s * b.e45, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// lc_rotor_plane = lc(a, b)
+// lc_rotor_plane = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 60 mul, 34 add, 3 neg
@@ -3164,7 +3164,7 @@ pga5d_flector pga5d_lc_rotor_plane(pga5d_rotor a, pga5d_plane b)
     return pga5d_flector(-(a.e12 * b.e012 + a.e13 * b.e013 + a.e14 * b.e014 + a.e15 * b.e015 + a.e23 * b.e023 + a.e24 * b.e024 + a.e25 * b.e025 + a.e34 * b.e034 + a.e35 * b.e035 + a.e45 * b.e045), -(a.e23 * b.e123 + a.e24 * b.e124 + a.e25 * b.e125 + a.e34 * b.e134 + a.e35 * b.e135 + a.e45 * b.e145), a.e13 * b.e123 + a.e14 * b.e124 + a.e15 * b.e125 - a.e34 * b.e234 - a.e35 * b.e235 - a.e45 * b.e245, a.e14 * b.e134 + a.e15 * b.e135 + a.e24 * b.e234 + a.e25 * b.e235 - a.e12 * b.e123 - a.e45 * b.e345, a.e15 * b.e145 + a.e25 * b.e245 + a.e35 * b.e345 - a.e12 * b.e124 - a.e13 * b.e134 - a.e23 * b.e234, -(a.e12 * b.e125 + a.e13 * b.e135 + a.e14 * b.e145 + a.e23 * b.e235 + a.e24 * b.e245 + a.e34 * b.e345), a.s * b.e012, a.s * b.e013, a.s * b.e014, a.s * b.e015, a.s * b.e023, a.s * b.e024, a.s * b.e025, a.s * b.e034, a.s * b.e035, a.s * b.e045, a.s * b.e123, a.s * b.e124, a.s * b.e125, a.s * b.e134, a.s * b.e135, a.s * b.e145, a.s * b.e234, a.s * b.e235, a.s * b.e245, a.s * b.e345, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// lc_rotor_line = lc(a, b)
+// lc_rotor_line = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 80 mul, 49 add, 7 neg
@@ -3173,7 +3173,7 @@ pga5d_motor pga5d_lc_rotor_line(pga5d_rotor a, pga5d_line b)
     return pga5d_motor(a.e1234 * b.e1234 + a.e1235 * b.e1235 + a.e1245 * b.e1245 + a.e1345 * b.e1345 + a.e2345 * b.e2345, -(a.e23 * b.e0123 + a.e24 * b.e0124 + a.e25 * b.e0125 + a.e34 * b.e0134 + a.e35 * b.e0135 + a.e45 * b.e0145), a.e13 * b.e0123 + a.e14 * b.e0124 + a.e15 * b.e0125 - a.e34 * b.e0234 - a.e35 * b.e0235 - a.e45 * b.e0245, a.e14 * b.e0134 + a.e15 * b.e0135 + a.e24 * b.e0234 + a.e25 * b.e0235 - a.e12 * b.e0123 - a.e45 * b.e0345, a.e15 * b.e0145 + a.e25 * b.e0245 + a.e35 * b.e0345 - a.e12 * b.e0124 - a.e13 * b.e0134 - a.e23 * b.e0234, -(a.e12 * b.e0125 + a.e13 * b.e0135 + a.e14 * b.e0145 + a.e23 * b.e0235 + a.e24 * b.e0245 + a.e34 * b.e0345), -(a.e34 * b.e1234 + a.e35 * b.e1235 + a.e45 * b.e1245), a.e24 * b.e1234 + a.e25 * b.e1235 - a.e45 * b.e1345, a.e25 * b.e1245 + a.e35 * b.e1345 - a.e23 * b.e1234, -(a.e23 * b.e1235 + a.e24 * b.e1245 + a.e34 * b.e1345), -(a.e14 * b.e1234 + a.e15 * b.e1235 + a.e45 * b.e2345), a.e13 * b.e1234 + a.e35 * b.e2345 - a.e15 * b.e1245, a.e13 * b.e1235 + a.e14 * b.e1245 - a.e34 * b.e2345, -(a.e12 * b.e1234 + a.e15 * b.e1345 + a.e25 * b.e2345), a.e14 * b.e1345 + a.e24 * b.e2345 - a.e12 * b.e1235, -(a.e12 * b.e1245 + a.e13 * b.e1345 + a.e23 * b.e2345), a.s * b.e0123, a.s * b.e0124, a.s * b.e0125, a.s * b.e0134, a.s * b.e0135, a.s * b.e0145, a.s * b.e0234, a.s * b.e0235, a.s * b.e0245, a.s * b.e0345, a.s * b.e1234, a.s * b.e1235, a.s * b.e1245, a.s * b.e1345, a.s * b.e2345, 0.0);
 }
 
-// lc_rotor_point = lc(a, b)
+// lc_rotor_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 56 mul, 24 add, 13 neg
@@ -3182,7 +3182,7 @@ pga5d_flector pga5d_lc_rotor_point(pga5d_rotor a, pga5d_point b)
     return pga5d_flector(a.e1234 * b.e01234 + a.e1235 * b.e01235 + a.e1245 * b.e01245 + a.e1345 * b.e01345 + a.e2345 * b.e02345, a.e2345 * b.e12345, -(a.e1345 * b.e12345), a.e1245 * b.e12345, -(a.e1235 * b.e12345), a.e1234 * b.e12345, -(a.e34 * b.e01234 + a.e35 * b.e01235 + a.e45 * b.e01245), a.e24 * b.e01234 + a.e25 * b.e01235 - a.e45 * b.e01345, a.e25 * b.e01245 + a.e35 * b.e01345 - a.e23 * b.e01234, -(a.e23 * b.e01235 + a.e24 * b.e01245 + a.e34 * b.e01345), -(a.e14 * b.e01234 + a.e15 * b.e01235 + a.e45 * b.e02345), a.e13 * b.e01234 + a.e35 * b.e02345 - a.e15 * b.e01245, a.e13 * b.e01235 + a.e14 * b.e01245 - a.e34 * b.e02345, -(a.e12 * b.e01234 + a.e15 * b.e01345 + a.e25 * b.e02345), a.e14 * b.e01345 + a.e24 * b.e02345 - a.e12 * b.e01235, -(a.e12 * b.e01245 + a.e13 * b.e01345 + a.e23 * b.e02345), -(a.e45 * b.e12345), a.e35 * b.e12345, -(a.e34 * b.e12345), -(a.e25 * b.e12345), a.e24 * b.e12345, -(a.e23 * b.e12345), a.e15 * b.e12345, -(a.e14 * b.e12345), a.e13 * b.e12345, -(a.e12 * b.e12345), a.s * b.e01234, a.s * b.e01235, a.s * b.e01245, a.s * b.e01345, a.s * b.e02345, a.s * b.e12345);
 }
 
-// lc_rotor_direction = lc(a, b)
+// lc_rotor_direction = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 40 mul, 24 add, 5 neg
@@ -3191,7 +3191,7 @@ pga5d_flector pga5d_lc_rotor_direction(pga5d_rotor a, pga5d_direction b)
     return pga5d_flector(a.e1234 * b.e01234 + a.e1235 * b.e01235 + a.e1245 * b.e01245 + a.e1345 * b.e01345 + a.e2345 * b.e02345, 0.0, 0.0, 0.0, 0.0, 0.0, -(a.e34 * b.e01234 + a.e35 * b.e01235 + a.e45 * b.e01245), a.e24 * b.e01234 + a.e25 * b.e01235 - a.e45 * b.e01345, a.e25 * b.e01245 + a.e35 * b.e01345 - a.e23 * b.e01234, -(a.e23 * b.e01235 + a.e24 * b.e01245 + a.e34 * b.e01345), -(a.e14 * b.e01234 + a.e15 * b.e01235 + a.e45 * b.e02345), a.e13 * b.e01234 + a.e35 * b.e02345 - a.e15 * b.e01245, a.e13 * b.e01235 + a.e14 * b.e01245 - a.e34 * b.e02345, -(a.e12 * b.e01234 + a.e15 * b.e01345 + a.e25 * b.e02345), a.e14 * b.e01345 + a.e24 * b.e02345 - a.e12 * b.e01235, -(a.e12 * b.e01245 + a.e13 * b.e01345 + a.e23 * b.e02345), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.s * b.e01234, a.s * b.e01235, a.s * b.e01245, a.s * b.e01345, a.s * b.e02345, 0.0);
 }
 
-// lc_rotor_rotor = lc(a, b)
+// lc_rotor_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 61 mul, 45 add
@@ -3200,7 +3200,7 @@ pga5d_rotor pga5d_lc_rotor_rotor(pga5d_rotor a, pga5d_rotor b)
     return pga5d_rotor(a.s * b.s + a.e1234 * b.e1234 + a.e1235 * b.e1235 + a.e1245 * b.e1245 + a.e1345 * b.e1345 + a.e2345 * b.e2345 - a.e12 * b.e12 - a.e13 * b.e13 - a.e14 * b.e14 - a.e15 * b.e15 - a.e23 * b.e23 - a.e24 * b.e24 - a.e25 * b.e25 - a.e34 * b.e34 - a.e35 * b.e35 - a.e45 * b.e45, a.s * b.e12 - a.e34 * b.e1234 - a.e35 * b.e1235 - a.e45 * b.e1245, a.s * b.e13 + a.e24 * b.e1234 + a.e25 * b.e1235 - a.e45 * b.e1345, a.s * b.e14 + a.e25 * b.e1245 + a.e35 * b.e1345 - a.e23 * b.e1234, a.s * b.e15 - a.e23 * b.e1235 - a.e24 * b.e1245 - a.e34 * b.e1345, a.s * b.e23 - a.e14 * b.e1234 - a.e15 * b.e1235 - a.e45 * b.e2345, a.s * b.e24 + a.e13 * b.e1234 + a.e35 * b.e2345 - a.e15 * b.e1245, a.s * b.e25 + a.e13 * b.e1235 + a.e14 * b.e1245 - a.e34 * b.e2345, a.s * b.e34 - a.e12 * b.e1234 - a.e15 * b.e1345 - a.e25 * b.e2345, a.s * b.e35 + a.e14 * b.e1345 + a.e24 * b.e2345 - a.e12 * b.e1235, a.s * b.e45 - a.e12 * b.e1245 - a.e13 * b.e1345 - a.e23 * b.e2345, a.s * b.e1234, a.s * b.e1235, a.s * b.e1245, a.s * b.e1345, a.s * b.e2345);
 }
 
-// lc_rotor_translator = lc(a, b)
+// lc_rotor_translator = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul
@@ -3209,7 +3209,7 @@ pga5d_translator pga5d_lc_rotor_translator(pga5d_rotor a, pga5d_translator b)
     return pga5d_translator(a.s * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04, a.s * b.e05);
 }
 
-// lc_rotor_motor = lc(a, b)
+// lc_rotor_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 122 mul, 90 add
@@ -3218,7 +3218,7 @@ pga5d_motor pga5d_lc_rotor_motor(pga5d_rotor a, pga5d_motor b)
     return pga5d_motor(a.s * b.s + a.e1234 * b.e1234 + a.e1235 * b.e1235 + a.e1245 * b.e1245 + a.e1345 * b.e1345 + a.e2345 * b.e2345 - a.e12 * b.e12 - a.e13 * b.e13 - a.e14 * b.e14 - a.e15 * b.e15 - a.e23 * b.e23 - a.e24 * b.e24 - a.e25 * b.e25 - a.e34 * b.e34 - a.e35 * b.e35 - a.e45 * b.e45, a.s * b.e01 + a.e2345 * b.e012345 - a.e23 * b.e0123 - a.e24 * b.e0124 - a.e25 * b.e0125 - a.e34 * b.e0134 - a.e35 * b.e0135 - a.e45 * b.e0145, a.s * b.e02 + a.e13 * b.e0123 + a.e14 * b.e0124 + a.e15 * b.e0125 - a.e34 * b.e0234 - a.e35 * b.e0235 - a.e45 * b.e0245 - a.e1345 * b.e012345, a.s * b.e03 + a.e14 * b.e0134 + a.e15 * b.e0135 + a.e24 * b.e0234 + a.e25 * b.e0235 + a.e1245 * b.e012345 - a.e12 * b.e0123 - a.e45 * b.e0345, a.s * b.e04 + a.e15 * b.e0145 + a.e25 * b.e0245 + a.e35 * b.e0345 - a.e12 * b.e0124 - a.e13 * b.e0134 - a.e23 * b.e0234 - a.e1235 * b.e012345, a.s * b.e05 + a.e1234 * b.e012345 - a.e12 * b.e0125 - a.e13 * b.e0135 - a.e14 * b.e0145 - a.e23 * b.e0235 - a.e24 * b.e0245 - a.e34 * b.e0345, a.s * b.e12 - a.e34 * b.e1234 - a.e35 * b.e1235 - a.e45 * b.e1245, a.s * b.e13 + a.e24 * b.e1234 + a.e25 * b.e1235 - a.e45 * b.e1345, a.s * b.e14 + a.e25 * b.e1245 + a.e35 * b.e1345 - a.e23 * b.e1234, a.s * b.e15 - a.e23 * b.e1235 - a.e24 * b.e1245 - a.e34 * b.e1345, a.s * b.e23 - a.e14 * b.e1234 - a.e15 * b.e1235 - a.e45 * b.e2345, a.s * b.e24 + a.e13 * b.e1234 + a.e35 * b.e2345 - a.e15 * b.e1245, a.s * b.e25 + a.e13 * b.e1235 + a.e14 * b.e1245 - a.e34 * b.e2345, a.s * b.e34 - a.e12 * b.e1234 - a.e15 * b.e1345 - a.e25 * b.e2345, a.s * b.e35 + a.e14 * b.e1345 + a.e24 * b.e2345 - a.e12 * b.e1235, a.s * b.e45 - a.e12 * b.e1245 - a.e13 * b.e1345 - a.e23 * b.e2345, a.s * b.e0123 - a.e45 * b.e012345, a.s * b.e0124 + a.e35 * b.e012345, a.s * b.e0125 - a.e34 * b.e012345, a.s * b.e0134 - a.e25 * b.e012345, a.s * b.e0135 + a.e24 * b.e012345, a.s * b.e0145 - a.e23 * b.e012345, a.s * b.e0234 + a.e15 * b.e012345, a.s * b.e0235 - a.e14 * b.e012345, a.s * b.e0245 + a.e13 * b.e012345, a.s * b.e0345 - a.e12 * b.e012345, a.s * b.e1234, a.s * b.e1235, a.s * b.e1245, a.s * b.e1345, a.s * b.e2345, a.s * b.e012345);
 }
 
-// lc_translator_hyperplane = lc(a, b)
+// lc_translator_hyperplane = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul
@@ -3227,7 +3227,7 @@ pga5d_hyperplane pga5d_lc_translator_hyperplane(pga5d_translator a, pga5d_hyperp
     return pga5d_hyperplane(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3, a.s * b.e4, a.s * b.e5);
 }
 
-// lc_translator_space = lc(a, b)
+// lc_translator_space = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 15 mul
@@ -3236,7 +3236,7 @@ pga5d_space pga5d_lc_translator_space(pga5d_translator a, pga5d_space b)
     return pga5d_space(a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04, a.s * b.e05, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e15, a.s * b.e23, a.s * b.e24, a.s * b.e25, a.s * b.e34, a.s * b.e35, a.s * b.e45);
 }
 
-// lc_translator_plane = lc(a, b)
+// lc_translator_plane = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 20 mul
@@ -3245,7 +3245,7 @@ pga5d_plane pga5d_lc_translator_plane(pga5d_translator a, pga5d_plane b)
     return pga5d_plane(a.s * b.e012, a.s * b.e013, a.s * b.e014, a.s * b.e015, a.s * b.e023, a.s * b.e024, a.s * b.e025, a.s * b.e034, a.s * b.e035, a.s * b.e045, a.s * b.e123, a.s * b.e124, a.s * b.e125, a.s * b.e134, a.s * b.e135, a.s * b.e145, a.s * b.e234, a.s * b.e235, a.s * b.e245, a.s * b.e345);
 }
 
-// lc_translator_line = lc(a, b)
+// lc_translator_line = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 15 mul
@@ -3254,7 +3254,7 @@ pga5d_line pga5d_lc_translator_line(pga5d_translator a, pga5d_line b)
     return pga5d_line(a.s * b.e0123, a.s * b.e0124, a.s * b.e0125, a.s * b.e0134, a.s * b.e0135, a.s * b.e0145, a.s * b.e0234, a.s * b.e0235, a.s * b.e0245, a.s * b.e0345, a.s * b.e1234, a.s * b.e1235, a.s * b.e1245, a.s * b.e1345, a.s * b.e2345);
 }
 
-// lc_translator_point = lc(a, b)
+// lc_translator_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul
@@ -3263,7 +3263,7 @@ pga5d_point pga5d_lc_translator_point(pga5d_translator a, pga5d_point b)
     return pga5d_point(a.s * b.e01234, a.s * b.e01235, a.s * b.e01245, a.s * b.e01345, a.s * b.e02345, a.s * b.e12345);
 }
 
-// lc_translator_direction = lc(a, b)
+// lc_translator_direction = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 5 mul
@@ -3272,7 +3272,7 @@ pga5d_direction pga5d_lc_translator_direction(pga5d_translator a, pga5d_directio
     return pga5d_direction(a.s * b.e01234, a.s * b.e01235, a.s * b.e01245, a.s * b.e01345, a.s * b.e02345);
 }
 
-// lc_translator_rotor = lc(a, b)
+// lc_translator_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 16 mul
@@ -3281,7 +3281,7 @@ pga5d_rotor pga5d_lc_translator_rotor(pga5d_translator a, pga5d_rotor b)
     return pga5d_rotor(a.s * b.s, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e15, a.s * b.e23, a.s * b.e24, a.s * b.e25, a.s * b.e34, a.s * b.e35, a.s * b.e45, a.s * b.e1234, a.s * b.e1235, a.s * b.e1245, a.s * b.e1345, a.s * b.e2345);
 }
 
-// lc_translator_translator = lc(a, b)
+// lc_translator_translator = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul
@@ -3290,7 +3290,7 @@ pga5d_translator pga5d_lc_translator_translator(pga5d_translator a, pga5d_transl
     return pga5d_translator(a.s * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04, a.s * b.e05);
 }
 
-// lc_translator_motor = lc(a, b)
+// lc_translator_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 32 mul
@@ -3299,7 +3299,7 @@ pga5d_motor pga5d_lc_translator_motor(pga5d_translator a, pga5d_motor b)
     return pga5d_motor(a.s * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04, a.s * b.e05, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e15, a.s * b.e23, a.s * b.e24, a.s * b.e25, a.s * b.e34, a.s * b.e35, a.s * b.e45, a.s * b.e0123, a.s * b.e0124, a.s * b.e0125, a.s * b.e0134, a.s * b.e0135, a.s * b.e0145, a.s * b.e0234, a.s * b.e0235, a.s * b.e0245, a.s * b.e0345, a.s * b.e1234, a.s * b.e1235, a.s * b.e1245, a.s * b.e1345, a.s * b.e2345, a.s * b.e012345);
 }
 
-// lc_motor_hyperplane = lc(a, b)
+// lc_motor_hyperplane = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul
@@ -3308,7 +3308,7 @@ pga5d_hyperplane pga5d_lc_motor_hyperplane(pga5d_motor a, pga5d_hyperplane b)
     return pga5d_hyperplane(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3, a.s * b.e4, a.s * b.e5);
 }
 
-// lc_motor_space = lc(a, b)
+// lc_motor_space = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 25 mul, 9 add, 1 neg
@@ -3317,7 +3317,7 @@ pga5d_motor pga5d_lc_motor_space(pga5d_motor a, pga5d_space b)
     return pga5d_motor(-(a.e12 * b.e12 + a.e13 * b.e13 + a.e14 * b.e14 + a.e15 * b.e15 + a.e23 * b.e23 + a.e24 * b.e24 + a.e25 * b.e25 + a.e34 * b.e34 + a.e35 * b.e35 + a.e45 * b.e45), a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04, a.s * b.e05, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e15, a.s * b.e23, a.s * b.e24, a.s * b.e25, a.s * b.e34, a.s * b.e35, a.s * b.e45, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// lc_motor_plane = lc(a, b)
+// lc_motor_plane = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 60 mul, 34 add, 3 neg
@@ -3326,7 +3326,7 @@ pga5d_flector pga5d_lc_motor_plane(pga5d_motor a, pga5d_plane b)
     return pga5d_flector(-(a.e12 * b.e012 + a.e13 * b.e013 + a.e14 * b.e014 + a.e15 * b.e015 + a.e23 * b.e023 + a.e24 * b.e024 + a.e25 * b.e025 + a.e34 * b.e034 + a.e35 * b.e035 + a.e45 * b.e045), -(a.e23 * b.e123 + a.e24 * b.e124 + a.e25 * b.e125 + a.e34 * b.e134 + a.e35 * b.e135 + a.e45 * b.e145), a.e13 * b.e123 + a.e14 * b.e124 + a.e15 * b.e125 - a.e34 * b.e234 - a.e35 * b.e235 - a.e45 * b.e245, a.e14 * b.e134 + a.e15 * b.e135 + a.e24 * b.e234 + a.e25 * b.e235 - a.e12 * b.e123 - a.e45 * b.e345, a.e15 * b.e145 + a.e25 * b.e245 + a.e35 * b.e345 - a.e12 * b.e124 - a.e13 * b.e134 - a.e23 * b.e234, -(a.e12 * b.e125 + a.e13 * b.e135 + a.e14 * b.e145 + a.e23 * b.e235 + a.e24 * b.e245 + a.e34 * b.e345), a.s * b.e012, a.s * b.e013, a.s * b.e014, a.s * b.e015, a.s * b.e023, a.s * b.e024, a.s * b.e025, a.s * b.e034, a.s * b.e035, a.s * b.e045, a.s * b.e123, a.s * b.e124, a.s * b.e125, a.s * b.e134, a.s * b.e135, a.s * b.e145, a.s * b.e234, a.s * b.e235, a.s * b.e245, a.s * b.e345, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
-// lc_motor_line = lc(a, b)
+// lc_motor_line = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 80 mul, 49 add, 7 neg
@@ -3335,7 +3335,7 @@ pga5d_motor pga5d_lc_motor_line(pga5d_motor a, pga5d_line b)
     return pga5d_motor(a.e1234 * b.e1234 + a.e1235 * b.e1235 + a.e1245 * b.e1245 + a.e1345 * b.e1345 + a.e2345 * b.e2345, -(a.e23 * b.e0123 + a.e24 * b.e0124 + a.e25 * b.e0125 + a.e34 * b.e0134 + a.e35 * b.e0135 + a.e45 * b.e0145), a.e13 * b.e0123 + a.e14 * b.e0124 + a.e15 * b.e0125 - a.e34 * b.e0234 - a.e35 * b.e0235 - a.e45 * b.e0245, a.e14 * b.e0134 + a.e15 * b.e0135 + a.e24 * b.e0234 + a.e25 * b.e0235 - a.e12 * b.e0123 - a.e45 * b.e0345, a.e15 * b.e0145 + a.e25 * b.e0245 + a.e35 * b.e0345 - a.e12 * b.e0124 - a.e13 * b.e0134 - a.e23 * b.e0234, -(a.e12 * b.e0125 + a.e13 * b.e0135 + a.e14 * b.e0145 + a.e23 * b.e0235 + a.e24 * b.e0245 + a.e34 * b.e0345), -(a.e34 * b.e1234 + a.e35 * b.e1235 + a.e45 * b.e1245), a.e24 * b.e1234 + a.e25 * b.e1235 - a.e45 * b.e1345, a.e25 * b.e1245 + a.e35 * b.e1345 - a.e23 * b.e1234, -(a.e23 * b.e1235 + a.e24 * b.e1245 + a.e34 * b.e1345), -(a.e14 * b.e1234 + a.e15 * b.e1235 + a.e45 * b.e2345), a.e13 * b.e1234 + a.e35 * b.e2345 - a.e15 * b.e1245, a.e13 * b.e1235 + a.e14 * b.e1245 - a.e34 * b.e2345, -(a.e12 * b.e1234 + a.e15 * b.e1345 + a.e25 * b.e2345), a.e14 * b.e1345 + a.e24 * b.e2345 - a.e12 * b.e1235, -(a.e12 * b.e1245 + a.e13 * b.e1345 + a.e23 * b.e2345), a.s * b.e0123, a.s * b.e0124, a.s * b.e0125, a.s * b.e0134, a.s * b.e0135, a.s * b.e0145, a.s * b.e0234, a.s * b.e0235, a.s * b.e0245, a.s * b.e0345, a.s * b.e1234, a.s * b.e1235, a.s * b.e1245, a.s * b.e1345, a.s * b.e2345, 0.0);
 }
 
-// lc_motor_point = lc(a, b)
+// lc_motor_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 56 mul, 24 add, 13 neg
@@ -3344,7 +3344,7 @@ pga5d_flector pga5d_lc_motor_point(pga5d_motor a, pga5d_point b)
     return pga5d_flector(a.e1234 * b.e01234 + a.e1235 * b.e01235 + a.e1245 * b.e01245 + a.e1345 * b.e01345 + a.e2345 * b.e02345, a.e2345 * b.e12345, -(a.e1345 * b.e12345), a.e1245 * b.e12345, -(a.e1235 * b.e12345), a.e1234 * b.e12345, -(a.e34 * b.e01234 + a.e35 * b.e01235 + a.e45 * b.e01245), a.e24 * b.e01234 + a.e25 * b.e01235 - a.e45 * b.e01345, a.e25 * b.e01245 + a.e35 * b.e01345 - a.e23 * b.e01234, -(a.e23 * b.e01235 + a.e24 * b.e01245 + a.e34 * b.e01345), -(a.e14 * b.e01234 + a.e15 * b.e01235 + a.e45 * b.e02345), a.e13 * b.e01234 + a.e35 * b.e02345 - a.e15 * b.e01245, a.e13 * b.e01235 + a.e14 * b.e01245 - a.e34 * b.e02345, -(a.e12 * b.e01234 + a.e15 * b.e01345 + a.e25 * b.e02345), a.e14 * b.e01345 + a.e24 * b.e02345 - a.e12 * b.e01235, -(a.e12 * b.e01245 + a.e13 * b.e01345 + a.e23 * b.e02345), -(a.e45 * b.e12345), a.e35 * b.e12345, -(a.e34 * b.e12345), -(a.e25 * b.e12345), a.e24 * b.e12345, -(a.e23 * b.e12345), a.e15 * b.e12345, -(a.e14 * b.e12345), a.e13 * b.e12345, -(a.e12 * b.e12345), a.s * b.e01234, a.s * b.e01235, a.s * b.e01245, a.s * b.e01345, a.s * b.e02345, a.s * b.e12345);
 }
 
-// lc_motor_direction = lc(a, b)
+// lc_motor_direction = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 40 mul, 24 add, 5 neg
@@ -3353,7 +3353,7 @@ pga5d_flector pga5d_lc_motor_direction(pga5d_motor a, pga5d_direction b)
     return pga5d_flector(a.e1234 * b.e01234 + a.e1235 * b.e01235 + a.e1245 * b.e01245 + a.e1345 * b.e01345 + a.e2345 * b.e02345, 0.0, 0.0, 0.0, 0.0, 0.0, -(a.e34 * b.e01234 + a.e35 * b.e01235 + a.e45 * b.e01245), a.e24 * b.e01234 + a.e25 * b.e01235 - a.e45 * b.e01345, a.e25 * b.e01245 + a.e35 * b.e01345 - a.e23 * b.e01234, -(a.e23 * b.e01235 + a.e24 * b.e01245 + a.e34 * b.e01345), -(a.e14 * b.e01234 + a.e15 * b.e01235 + a.e45 * b.e02345), a.e13 * b.e01234 + a.e35 * b.e02345 - a.e15 * b.e01245, a.e13 * b.e01235 + a.e14 * b.e01245 - a.e34 * b.e02345, -(a.e12 * b.e01234 + a.e15 * b.e01345 + a.e25 * b.e02345), a.e14 * b.e01345 + a.e24 * b.e02345 - a.e12 * b.e01235, -(a.e12 * b.e01245 + a.e13 * b.e01345 + a.e23 * b.e02345), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, a.s * b.e01234, a.s * b.e01235, a.s * b.e01245, a.s * b.e01345, a.s * b.e02345, 0.0);
 }
 
-// lc_motor_rotor = lc(a, b)
+// lc_motor_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 61 mul, 45 add
@@ -3362,7 +3362,7 @@ pga5d_rotor pga5d_lc_motor_rotor(pga5d_motor a, pga5d_rotor b)
     return pga5d_rotor(a.s * b.s + a.e1234 * b.e1234 + a.e1235 * b.e1235 + a.e1245 * b.e1245 + a.e1345 * b.e1345 + a.e2345 * b.e2345 - a.e12 * b.e12 - a.e13 * b.e13 - a.e14 * b.e14 - a.e15 * b.e15 - a.e23 * b.e23 - a.e24 * b.e24 - a.e25 * b.e25 - a.e34 * b.e34 - a.e35 * b.e35 - a.e45 * b.e45, a.s * b.e12 - a.e34 * b.e1234 - a.e35 * b.e1235 - a.e45 * b.e1245, a.s * b.e13 + a.e24 * b.e1234 + a.e25 * b.e1235 - a.e45 * b.e1345, a.s * b.e14 + a.e25 * b.e1245 + a.e35 * b.e1345 - a.e23 * b.e1234, a.s * b.e15 - a.e23 * b.e1235 - a.e24 * b.e1245 - a.e34 * b.e1345, a.s * b.e23 - a.e14 * b.e1234 - a.e15 * b.e1235 - a.e45 * b.e2345, a.s * b.e24 + a.e13 * b.e1234 + a.e35 * b.e2345 - a.e15 * b.e1245, a.s * b.e25 + a.e13 * b.e1235 + a.e14 * b.e1245 - a.e34 * b.e2345, a.s * b.e34 - a.e12 * b.e1234 - a.e15 * b.e1345 - a.e25 * b.e2345, a.s * b.e35 + a.e14 * b.e1345 + a.e24 * b.e2345 - a.e12 * b.e1235, a.s * b.e45 - a.e12 * b.e1245 - a.e13 * b.e1345 - a.e23 * b.e2345, a.s * b.e1234, a.s * b.e1235, a.s * b.e1245, a.s * b.e1345, a.s * b.e2345);
 }
 
-// lc_motor_translator = lc(a, b)
+// lc_motor_translator = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul
@@ -3371,7 +3371,7 @@ pga5d_translator pga5d_lc_motor_translator(pga5d_motor a, pga5d_translator b)
     return pga5d_translator(a.s * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e04, a.s * b.e05);
 }
 
-// lc_motor_motor = lc(a, b)
+// lc_motor_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 122 mul, 90 add
@@ -5991,7 +5991,7 @@ pga5d_translator pga5d_translator_from_vec4(mat2x4 m)
     return pga5d_translator(m[0].x, m[0].y, m[0].z, m[0].w, m[1].x, m[1].y);
 }
 
-// gp_translator_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 5 vec4 add, 5 swizzles or constructors
+// gp_translator_translator_vec4: a * b on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 5 vec4 add, 5 swizzles or constructors
 mat2x4 pga5d_gp_translator_translator_vec4(mat2x4 a, mat2x4 b)
 {
     vec4 _t5 = vec4(a[1].z, a[0].x, a[1].z, a[1].z);

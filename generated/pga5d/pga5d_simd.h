@@ -58,7 +58,7 @@ static inline pga5d_point pga5d_motor_on_unit_point_simd(pga5d_motor M, pga5d_po
 #endif
 }
 
-/* gp_translator_translator_simd: gp(a, b) on 4-lane vectors (product of two versors): 7 vector multiply-adds, 0 sign multiplies, 5 shuffles, 6 broadcasts of struct fields */
+/* gp_translator_translator_simd: a * b on 4-lane vectors (product of two versors): 7 vector multiply-adds, 0 sign multiplies, 5 shuffles, 6 broadcasts of struct fields */
 static inline pga5d_translator pga5d_gp_translator_translator_simd(pga5d_translator a, pga5d_translator b)
 {
 #if defined(__GNUC__) || defined(__clang__)
