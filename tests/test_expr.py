@@ -281,8 +281,8 @@ def test_sandwich_by_mixed_parity():
 
 
 def test_unsupported_closed_form_names_its_position():
-    e = derr("A + normalize(B)", 3, [("A", "point"), ("B", "multivector")])
-    assert e.pos == 5
+    e = derr("A + log(B)", 3, [("A", "point"), ("B", "multivector")])
+    assert e.pos == 5 and "log needs a motor" in e.message
 
 
 def test_bad_kinds_and_assumptions():
