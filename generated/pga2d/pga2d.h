@@ -357,7 +357,7 @@ static inline pga2d_multivector pga2d_translator_to_multivector(const pga2d_tran
     return r;
 }
 
-/* point_from_coords = e12 + x*e20 + y*e01
+/* point_from_coords = e12 + x * e20 + y * e01
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: none
@@ -371,7 +371,7 @@ static inline pga2d_point pga2d_point_from_coords(double x, double y)
     return r;
 }
 
-/* direction_from_coords = x*e20 + y*e01
+/* direction_from_coords = x * e20 + y * e01
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: none
@@ -384,7 +384,7 @@ static inline pga2d_direction pga2d_direction_from_coords(double x, double y)
     return r;
 }
 
-/* line_from_normal_distance = nx*e1 + ny*e2 - delta*e0
+/* line_from_normal_distance = nx * e1 + ny * e2 - delta * e0
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 1 neg
@@ -398,7 +398,7 @@ static inline pga2d_line pga2d_line_from_normal_distance(double nx, double ny, d
     return r;
 }
 
-/* rotor_from_point_angle = cos(phi/2) - sin(phi/2)*P  [assuming P:unit]
+/* rotor_from_point_angle = cos(phi / 2) - sin(phi / 2) * P  [assuming P:unit]
  * PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 3 mul, 3 neg, 1 cos, 1 sin
@@ -416,7 +416,7 @@ static inline pga2d_motor pga2d_rotor_from_point_angle(pga2d_point P, double phi
     return r;
 }
 
-/* translator_from_vector = 1 - (x*e01 - y*e20)/2
+/* translator_from_vector = 1 - (x * e01 - y * e20) / 2
  * PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 neg
@@ -849,7 +849,7 @@ static inline pga2d_motor pga2d_sqrt_squared(pga2d_motor M)
     return r;
 }
 
-/* gp_line_line = gp(a, b)
+/* gp_line_line = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 8 mul, 4 add
@@ -864,7 +864,7 @@ static inline pga2d_motor pga2d_gp_line_line(pga2d_line a, pga2d_line b)
     return r;
 }
 
-/* gp_line_point = gp(a, b)
+/* gp_line_point = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add, 1 neg
@@ -879,7 +879,7 @@ static inline pga2d_flector pga2d_gp_line_point(pga2d_line a, pga2d_point b)
     return r;
 }
 
-/* gp_line_direction = gp(a, b)
+/* gp_line_direction = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 4 mul, 2 add
@@ -894,7 +894,7 @@ static inline pga2d_flector pga2d_gp_line_direction(pga2d_line a, pga2d_directio
     return r;
 }
 
-/* gp_line_rotor = gp(a, b)
+/* gp_line_rotor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 6 mul, 2 add
@@ -909,7 +909,7 @@ static inline pga2d_flector pga2d_gp_line_rotor(pga2d_line a, pga2d_rotor b)
     return r;
 }
 
-/* gp_line_translator = gp(a, b)
+/* gp_line_translator = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add
@@ -924,7 +924,7 @@ static inline pga2d_flector pga2d_gp_line_translator(pga2d_line a, pga2d_transla
     return r;
 }
 
-/* gp_line_motor = gp(a, b)
+/* gp_line_motor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 10 mul, 6 add
@@ -939,7 +939,7 @@ static inline pga2d_flector pga2d_gp_line_motor(pga2d_line a, pga2d_motor b)
     return r;
 }
 
-/* gp_point_line = gp(a, b)
+/* gp_point_line = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add, 1 neg
@@ -954,7 +954,7 @@ static inline pga2d_flector pga2d_gp_point_line(pga2d_point a, pga2d_line b)
     return r;
 }
 
-/* gp_point_point = gp(a, b)
+/* gp_point_point = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 5 mul, 2 add, 1 neg
@@ -968,7 +968,7 @@ static inline pga2d_translator pga2d_gp_point_point(pga2d_point a, pga2d_point b
     return r;
 }
 
-/* gp_point_direction = gp(a, b)
+/* gp_point_direction = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 neg
@@ -981,7 +981,7 @@ static inline pga2d_direction pga2d_gp_point_direction(pga2d_point a, pga2d_dire
     return r;
 }
 
-/* gp_point_rotor = gp(a, b)
+/* gp_point_rotor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 6 mul, 2 add, 1 neg
@@ -996,7 +996,7 @@ static inline pga2d_motor pga2d_gp_point_rotor(pga2d_point a, pga2d_rotor b)
     return r;
 }
 
-/* gp_point_translator = gp(a, b)
+/* gp_point_translator = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 5 mul, 2 add
@@ -1010,7 +1010,7 @@ static inline pga2d_point pga2d_gp_point_translator(pga2d_point a, pga2d_transla
     return r;
 }
 
-/* gp_point_motor = gp(a, b)
+/* gp_point_motor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 8 mul, 4 add, 1 neg
@@ -1025,7 +1025,7 @@ static inline pga2d_motor pga2d_gp_point_motor(pga2d_point a, pga2d_motor b)
     return r;
 }
 
-/* gp_direction_line = gp(a, b)
+/* gp_direction_line = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 4 mul, 2 add
@@ -1040,7 +1040,7 @@ static inline pga2d_flector pga2d_gp_direction_line(pga2d_direction a, pga2d_lin
     return r;
 }
 
-/* gp_direction_point = gp(a, b)
+/* gp_direction_point = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 neg
@@ -1053,7 +1053,7 @@ static inline pga2d_direction pga2d_gp_direction_point(pga2d_direction a, pga2d_
     return r;
 }
 
-/* gp_direction_rotor = gp(a, b)
+/* gp_direction_rotor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 4 mul, 2 add
@@ -1066,7 +1066,7 @@ static inline pga2d_direction pga2d_gp_direction_rotor(pga2d_direction a, pga2d_
     return r;
 }
 
-/* gp_direction_translator = gp(a, b)
+/* gp_direction_translator = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 2 mul
@@ -1079,7 +1079,7 @@ static inline pga2d_direction pga2d_gp_direction_translator(pga2d_direction a, p
     return r;
 }
 
-/* gp_direction_motor = gp(a, b)
+/* gp_direction_motor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 4 mul, 2 add
@@ -1092,7 +1092,7 @@ static inline pga2d_direction pga2d_gp_direction_motor(pga2d_direction a, pga2d_
     return r;
 }
 
-/* gp_rotor_line = gp(a, b)
+/* gp_rotor_line = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 6 mul, 2 add
@@ -1107,7 +1107,7 @@ static inline pga2d_flector pga2d_gp_rotor_line(pga2d_rotor a, pga2d_line b)
     return r;
 }
 
-/* gp_rotor_point = gp(a, b)
+/* gp_rotor_point = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 6 mul, 2 add, 1 neg
@@ -1122,7 +1122,7 @@ static inline pga2d_motor pga2d_gp_rotor_point(pga2d_rotor a, pga2d_point b)
     return r;
 }
 
-/* gp_rotor_direction = gp(a, b)
+/* gp_rotor_direction = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 4 mul, 2 add
@@ -1135,7 +1135,7 @@ static inline pga2d_direction pga2d_gp_rotor_direction(pga2d_rotor a, pga2d_dire
     return r;
 }
 
-/* gp_rotor_rotor = gp(a, b)
+/* gp_rotor_rotor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 4 mul, 2 add
@@ -1148,7 +1148,7 @@ static inline pga2d_rotor pga2d_gp_rotor_rotor(pga2d_rotor a, pga2d_rotor b)
     return r;
 }
 
-/* gp_rotor_translator = gp(a, b)
+/* gp_rotor_translator = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 6 mul, 2 add
@@ -1163,7 +1163,7 @@ static inline pga2d_motor pga2d_gp_rotor_translator(pga2d_rotor a, pga2d_transla
     return r;
 }
 
-/* gp_rotor_motor = gp(a, b)
+/* gp_rotor_motor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 8 mul, 4 add
@@ -1178,7 +1178,7 @@ static inline pga2d_motor pga2d_gp_rotor_motor(pga2d_rotor a, pga2d_motor b)
     return r;
 }
 
-/* gp_translator_line = gp(a, b)
+/* gp_translator_line = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add
@@ -1193,7 +1193,7 @@ static inline pga2d_flector pga2d_gp_translator_line(pga2d_translator a, pga2d_l
     return r;
 }
 
-/* gp_translator_point = gp(a, b)
+/* gp_translator_point = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 5 mul, 2 add
@@ -1207,7 +1207,7 @@ static inline pga2d_point pga2d_gp_translator_point(pga2d_translator a, pga2d_po
     return r;
 }
 
-/* gp_translator_direction = gp(a, b)
+/* gp_translator_direction = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 2 mul
@@ -1220,7 +1220,7 @@ static inline pga2d_direction pga2d_gp_translator_direction(pga2d_translator a, 
     return r;
 }
 
-/* gp_translator_rotor = gp(a, b)
+/* gp_translator_rotor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 6 mul, 2 add
@@ -1235,7 +1235,7 @@ static inline pga2d_motor pga2d_gp_translator_rotor(pga2d_translator a, pga2d_ro
     return r;
 }
 
-/* gp_translator_translator = gp(a, b)
+/* gp_translator_translator = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 5 mul, 2 add
@@ -1249,7 +1249,7 @@ static inline pga2d_translator pga2d_gp_translator_translator(pga2d_translator a
     return r;
 }
 
-/* gp_translator_motor = gp(a, b)
+/* gp_translator_motor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 8 mul, 4 add
@@ -1264,7 +1264,7 @@ static inline pga2d_motor pga2d_gp_translator_motor(pga2d_translator a, pga2d_mo
     return r;
 }
 
-/* gp_motor_line = gp(a, b)
+/* gp_motor_line = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 10 mul, 6 add
@@ -1279,7 +1279,7 @@ static inline pga2d_flector pga2d_gp_motor_line(pga2d_motor a, pga2d_line b)
     return r;
 }
 
-/* gp_motor_point = gp(a, b)
+/* gp_motor_point = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 8 mul, 4 add, 1 neg
@@ -1294,7 +1294,7 @@ static inline pga2d_motor pga2d_gp_motor_point(pga2d_motor a, pga2d_point b)
     return r;
 }
 
-/* gp_motor_direction = gp(a, b)
+/* gp_motor_direction = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 4 mul, 2 add
@@ -1307,7 +1307,7 @@ static inline pga2d_direction pga2d_gp_motor_direction(pga2d_motor a, pga2d_dire
     return r;
 }
 
-/* gp_motor_rotor = gp(a, b)
+/* gp_motor_rotor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 8 mul, 4 add
@@ -1322,7 +1322,7 @@ static inline pga2d_motor pga2d_gp_motor_rotor(pga2d_motor a, pga2d_rotor b)
     return r;
 }
 
-/* gp_motor_translator = gp(a, b)
+/* gp_motor_translator = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 8 mul, 4 add
@@ -1337,7 +1337,7 @@ static inline pga2d_motor pga2d_gp_motor_translator(pga2d_motor a, pga2d_transla
     return r;
 }
 
-/* gp_motor_motor = gp(a, b)
+/* gp_motor_motor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 12 mul, 8 add
@@ -1352,7 +1352,7 @@ static inline pga2d_motor pga2d_gp_motor_motor(pga2d_motor a, pga2d_motor b)
     return r;
 }
 
-/* wedge_line_line = wedge(a, b)
+/* wedge_line_line = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 6 mul, 3 add
@@ -1366,7 +1366,7 @@ static inline pga2d_point pga2d_wedge_line_line(pga2d_line a, pga2d_line b)
     return r;
 }
 
-/* wedge_line_point = wedge(a, b)
+/* wedge_line_point = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add
@@ -1378,7 +1378,7 @@ static inline pga2d_pseudoscalar pga2d_wedge_line_point(pga2d_line a, pga2d_poin
     return r;
 }
 
-/* wedge_line_direction = wedge(a, b)
+/* wedge_line_direction = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 add
@@ -1390,7 +1390,7 @@ static inline pga2d_pseudoscalar pga2d_wedge_line_direction(pga2d_line a, pga2d_
     return r;
 }
 
-/* wedge_line_rotor = wedge(a, b)
+/* wedge_line_rotor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -1405,7 +1405,7 @@ static inline pga2d_flector pga2d_wedge_line_rotor(pga2d_line a, pga2d_rotor b)
     return r;
 }
 
-/* wedge_line_translator = wedge(a, b)
+/* wedge_line_translator = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 5 mul, 1 add
@@ -1420,7 +1420,7 @@ static inline pga2d_flector pga2d_wedge_line_translator(pga2d_line a, pga2d_tran
     return r;
 }
 
-/* wedge_line_motor = wedge(a, b)
+/* wedge_line_motor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 6 mul, 2 add
@@ -1435,7 +1435,7 @@ static inline pga2d_flector pga2d_wedge_line_motor(pga2d_line a, pga2d_motor b)
     return r;
 }
 
-/* wedge_point_line = wedge(a, b)
+/* wedge_point_line = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add
@@ -1447,7 +1447,7 @@ static inline pga2d_pseudoscalar pga2d_wedge_point_line(pga2d_point a, pga2d_lin
     return r;
 }
 
-/* wedge_point_rotor = wedge(a, b)
+/* wedge_point_rotor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -1461,7 +1461,7 @@ static inline pga2d_point pga2d_wedge_point_rotor(pga2d_point a, pga2d_rotor b)
     return r;
 }
 
-/* wedge_point_translator = wedge(a, b)
+/* wedge_point_translator = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -1475,7 +1475,7 @@ static inline pga2d_point pga2d_wedge_point_translator(pga2d_point a, pga2d_tran
     return r;
 }
 
-/* wedge_point_motor = wedge(a, b)
+/* wedge_point_motor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -1489,7 +1489,7 @@ static inline pga2d_point pga2d_wedge_point_motor(pga2d_point a, pga2d_motor b)
     return r;
 }
 
-/* wedge_direction_line = wedge(a, b)
+/* wedge_direction_line = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 add
@@ -1501,7 +1501,7 @@ static inline pga2d_pseudoscalar pga2d_wedge_direction_line(pga2d_direction a, p
     return r;
 }
 
-/* wedge_direction_rotor = wedge(a, b)
+/* wedge_direction_rotor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 2 mul
@@ -1514,7 +1514,7 @@ static inline pga2d_direction pga2d_wedge_direction_rotor(pga2d_direction a, pga
     return r;
 }
 
-/* wedge_direction_translator = wedge(a, b)
+/* wedge_direction_translator = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 2 mul
@@ -1527,7 +1527,7 @@ static inline pga2d_direction pga2d_wedge_direction_translator(pga2d_direction a
     return r;
 }
 
-/* wedge_direction_motor = wedge(a, b)
+/* wedge_direction_motor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 2 mul
@@ -1540,7 +1540,7 @@ static inline pga2d_direction pga2d_wedge_direction_motor(pga2d_direction a, pga
     return r;
 }
 
-/* wedge_rotor_line = wedge(a, b)
+/* wedge_rotor_line = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -1555,7 +1555,7 @@ static inline pga2d_flector pga2d_wedge_rotor_line(pga2d_rotor a, pga2d_line b)
     return r;
 }
 
-/* wedge_rotor_point = wedge(a, b)
+/* wedge_rotor_point = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -1569,7 +1569,7 @@ static inline pga2d_point pga2d_wedge_rotor_point(pga2d_rotor a, pga2d_point b)
     return r;
 }
 
-/* wedge_rotor_direction = wedge(a, b)
+/* wedge_rotor_direction = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 2 mul
@@ -1582,7 +1582,7 @@ static inline pga2d_direction pga2d_wedge_rotor_direction(pga2d_rotor a, pga2d_d
     return r;
 }
 
-/* wedge_rotor_rotor = wedge(a, b)
+/* wedge_rotor_rotor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul, 1 add
@@ -1595,7 +1595,7 @@ static inline pga2d_rotor pga2d_wedge_rotor_rotor(pga2d_rotor a, pga2d_rotor b)
     return r;
 }
 
-/* wedge_rotor_translator = wedge(a, b)
+/* wedge_rotor_translator = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -1610,7 +1610,7 @@ static inline pga2d_motor pga2d_wedge_rotor_translator(pga2d_rotor a, pga2d_tran
     return r;
 }
 
-/* wedge_rotor_motor = wedge(a, b)
+/* wedge_rotor_motor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 5 mul, 1 add
@@ -1625,7 +1625,7 @@ static inline pga2d_motor pga2d_wedge_rotor_motor(pga2d_rotor a, pga2d_motor b)
     return r;
 }
 
-/* wedge_translator_line = wedge(a, b)
+/* wedge_translator_line = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 5 mul, 1 add
@@ -1640,7 +1640,7 @@ static inline pga2d_flector pga2d_wedge_translator_line(pga2d_translator a, pga2
     return r;
 }
 
-/* wedge_translator_point = wedge(a, b)
+/* wedge_translator_point = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -1654,7 +1654,7 @@ static inline pga2d_point pga2d_wedge_translator_point(pga2d_translator a, pga2d
     return r;
 }
 
-/* wedge_translator_direction = wedge(a, b)
+/* wedge_translator_direction = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 2 mul
@@ -1667,7 +1667,7 @@ static inline pga2d_direction pga2d_wedge_translator_direction(pga2d_translator 
     return r;
 }
 
-/* wedge_translator_rotor = wedge(a, b)
+/* wedge_translator_rotor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -1682,7 +1682,7 @@ static inline pga2d_motor pga2d_wedge_translator_rotor(pga2d_translator a, pga2d
     return r;
 }
 
-/* wedge_translator_translator = wedge(a, b)
+/* wedge_translator_translator = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 5 mul, 2 add
@@ -1696,7 +1696,7 @@ static inline pga2d_translator pga2d_wedge_translator_translator(pga2d_translato
     return r;
 }
 
-/* wedge_translator_motor = wedge(a, b)
+/* wedge_translator_motor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 6 mul, 2 add
@@ -1711,7 +1711,7 @@ static inline pga2d_motor pga2d_wedge_translator_motor(pga2d_translator a, pga2d
     return r;
 }
 
-/* wedge_motor_line = wedge(a, b)
+/* wedge_motor_line = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 6 mul, 2 add
@@ -1726,7 +1726,7 @@ static inline pga2d_flector pga2d_wedge_motor_line(pga2d_motor a, pga2d_line b)
     return r;
 }
 
-/* wedge_motor_point = wedge(a, b)
+/* wedge_motor_point = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -1740,7 +1740,7 @@ static inline pga2d_point pga2d_wedge_motor_point(pga2d_motor a, pga2d_point b)
     return r;
 }
 
-/* wedge_motor_direction = wedge(a, b)
+/* wedge_motor_direction = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 2 mul
@@ -1753,7 +1753,7 @@ static inline pga2d_direction pga2d_wedge_motor_direction(pga2d_motor a, pga2d_d
     return r;
 }
 
-/* wedge_motor_rotor = wedge(a, b)
+/* wedge_motor_rotor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 5 mul, 1 add
@@ -1768,7 +1768,7 @@ static inline pga2d_motor pga2d_wedge_motor_rotor(pga2d_motor a, pga2d_rotor b)
     return r;
 }
 
-/* wedge_motor_translator = wedge(a, b)
+/* wedge_motor_translator = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 6 mul, 2 add
@@ -1783,7 +1783,7 @@ static inline pga2d_motor pga2d_wedge_motor_translator(pga2d_motor a, pga2d_tran
     return r;
 }
 
-/* wedge_motor_motor = wedge(a, b)
+/* wedge_motor_motor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add
@@ -1798,7 +1798,7 @@ static inline pga2d_motor pga2d_wedge_motor_motor(pga2d_motor a, pga2d_motor b)
     return r;
 }
 
-/* join_line_point = join(a, b)
+/* join_line_point = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add
@@ -1808,7 +1808,7 @@ static inline double pga2d_join_line_point(pga2d_line a, pga2d_point b)
     return a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12;
 }
 
-/* join_line_direction = join(a, b)
+/* join_line_direction = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 add
@@ -1818,7 +1818,7 @@ static inline double pga2d_join_line_direction(pga2d_line a, pga2d_direction b)
     return a.e2 * b.e01 + a.e1 * b.e20;
 }
 
-/* join_line_rotor = join(a, b)
+/* join_line_rotor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 1 mul
@@ -1828,7 +1828,7 @@ static inline double pga2d_join_line_rotor(pga2d_line a, pga2d_rotor b)
     return a.e0 * b.e12;
 }
 
-/* join_line_translator = join(a, b)
+/* join_line_translator = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 add
@@ -1838,7 +1838,7 @@ static inline double pga2d_join_line_translator(pga2d_line a, pga2d_translator b
     return a.e2 * b.e01 + a.e1 * b.e20;
 }
 
-/* join_line_motor = join(a, b)
+/* join_line_motor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add
@@ -1848,7 +1848,7 @@ static inline double pga2d_join_line_motor(pga2d_line a, pga2d_motor b)
     return a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12;
 }
 
-/* join_point_line = join(a, b)
+/* join_point_line = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add
@@ -1858,7 +1858,7 @@ static inline double pga2d_join_point_line(pga2d_point a, pga2d_line b)
     return a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2;
 }
 
-/* join_point_point = join(a, b)
+/* join_point_point = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 6 mul, 3 add
@@ -1872,7 +1872,7 @@ static inline pga2d_line pga2d_join_point_point(pga2d_point a, pga2d_point b)
     return r;
 }
 
-/* join_point_direction = join(a, b)
+/* join_point_direction = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul, 1 add, 1 neg
@@ -1886,7 +1886,7 @@ static inline pga2d_line pga2d_join_point_direction(pga2d_point a, pga2d_directi
     return r;
 }
 
-/* join_point_rotor = join(a, b)
+/* join_point_rotor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 neg
@@ -1900,7 +1900,7 @@ static inline pga2d_line pga2d_join_point_rotor(pga2d_point a, pga2d_rotor b)
     return r;
 }
 
-/* join_point_translator = join(a, b)
+/* join_point_translator = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul, 1 add, 1 neg
@@ -1914,7 +1914,7 @@ static inline pga2d_line pga2d_join_point_translator(pga2d_point a, pga2d_transl
     return r;
 }
 
-/* join_point_motor = join(a, b)
+/* join_point_motor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 6 mul, 3 add
@@ -1928,7 +1928,7 @@ static inline pga2d_line pga2d_join_point_motor(pga2d_point a, pga2d_motor b)
     return r;
 }
 
-/* join_direction_line = join(a, b)
+/* join_direction_line = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 add
@@ -1938,7 +1938,7 @@ static inline double pga2d_join_direction_line(pga2d_direction a, pga2d_line b)
     return a.e20 * b.e1 + a.e01 * b.e2;
 }
 
-/* join_direction_point = join(a, b)
+/* join_direction_point = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul, 1 add, 1 neg
@@ -1952,7 +1952,7 @@ static inline pga2d_line pga2d_join_direction_point(pga2d_direction a, pga2d_poi
     return r;
 }
 
-/* join_direction_direction = join(a, b)
+/* join_direction_direction = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 add
@@ -1966,7 +1966,7 @@ static inline pga2d_line pga2d_join_direction_direction(pga2d_direction a, pga2d
     return r;
 }
 
-/* join_direction_rotor = join(a, b)
+/* join_direction_rotor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 neg
@@ -1980,7 +1980,7 @@ static inline pga2d_line pga2d_join_direction_rotor(pga2d_direction a, pga2d_rot
     return r;
 }
 
-/* join_direction_translator = join(a, b)
+/* join_direction_translator = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 add
@@ -1994,7 +1994,7 @@ static inline pga2d_line pga2d_join_direction_translator(pga2d_direction a, pga2
     return r;
 }
 
-/* join_direction_motor = join(a, b)
+/* join_direction_motor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul, 1 add, 1 neg
@@ -2008,7 +2008,7 @@ static inline pga2d_line pga2d_join_direction_motor(pga2d_direction a, pga2d_mot
     return r;
 }
 
-/* join_rotor_line = join(a, b)
+/* join_rotor_line = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 1 mul
@@ -2018,7 +2018,7 @@ static inline double pga2d_join_rotor_line(pga2d_rotor a, pga2d_line b)
     return a.e12 * b.e0;
 }
 
-/* join_rotor_point = join(a, b)
+/* join_rotor_point = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 neg
@@ -2032,7 +2032,7 @@ static inline pga2d_line pga2d_join_rotor_point(pga2d_rotor a, pga2d_point b)
     return r;
 }
 
-/* join_rotor_direction = join(a, b)
+/* join_rotor_direction = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 neg
@@ -2046,7 +2046,7 @@ static inline pga2d_line pga2d_join_rotor_direction(pga2d_rotor a, pga2d_directi
     return r;
 }
 
-/* join_rotor_translator = join(a, b)
+/* join_rotor_translator = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 neg
@@ -2060,7 +2060,7 @@ static inline pga2d_line pga2d_join_rotor_translator(pga2d_rotor a, pga2d_transl
     return r;
 }
 
-/* join_rotor_motor = join(a, b)
+/* join_rotor_motor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 neg
@@ -2074,7 +2074,7 @@ static inline pga2d_line pga2d_join_rotor_motor(pga2d_rotor a, pga2d_motor b)
     return r;
 }
 
-/* join_translator_line = join(a, b)
+/* join_translator_line = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 add
@@ -2084,7 +2084,7 @@ static inline double pga2d_join_translator_line(pga2d_translator a, pga2d_line b
     return a.e20 * b.e1 + a.e01 * b.e2;
 }
 
-/* join_translator_point = join(a, b)
+/* join_translator_point = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul, 1 add, 1 neg
@@ -2098,7 +2098,7 @@ static inline pga2d_line pga2d_join_translator_point(pga2d_translator a, pga2d_p
     return r;
 }
 
-/* join_translator_direction = join(a, b)
+/* join_translator_direction = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 add
@@ -2112,7 +2112,7 @@ static inline pga2d_line pga2d_join_translator_direction(pga2d_translator a, pga
     return r;
 }
 
-/* join_translator_rotor = join(a, b)
+/* join_translator_rotor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 neg
@@ -2126,7 +2126,7 @@ static inline pga2d_line pga2d_join_translator_rotor(pga2d_translator a, pga2d_r
     return r;
 }
 
-/* join_translator_translator = join(a, b)
+/* join_translator_translator = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 add
@@ -2140,7 +2140,7 @@ static inline pga2d_line pga2d_join_translator_translator(pga2d_translator a, pg
     return r;
 }
 
-/* join_translator_motor = join(a, b)
+/* join_translator_motor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul, 1 add, 1 neg
@@ -2154,7 +2154,7 @@ static inline pga2d_line pga2d_join_translator_motor(pga2d_translator a, pga2d_m
     return r;
 }
 
-/* join_motor_line = join(a, b)
+/* join_motor_line = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add
@@ -2164,7 +2164,7 @@ static inline double pga2d_join_motor_line(pga2d_motor a, pga2d_line b)
     return a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2;
 }
 
-/* join_motor_point = join(a, b)
+/* join_motor_point = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 6 mul, 3 add
@@ -2178,7 +2178,7 @@ static inline pga2d_line pga2d_join_motor_point(pga2d_motor a, pga2d_point b)
     return r;
 }
 
-/* join_motor_direction = join(a, b)
+/* join_motor_direction = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul, 1 add, 1 neg
@@ -2192,7 +2192,7 @@ static inline pga2d_line pga2d_join_motor_direction(pga2d_motor a, pga2d_directi
     return r;
 }
 
-/* join_motor_rotor = join(a, b)
+/* join_motor_rotor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 neg
@@ -2206,7 +2206,7 @@ static inline pga2d_line pga2d_join_motor_rotor(pga2d_motor a, pga2d_rotor b)
     return r;
 }
 
-/* join_motor_translator = join(a, b)
+/* join_motor_translator = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul, 1 add, 1 neg
@@ -2220,7 +2220,7 @@ static inline pga2d_line pga2d_join_motor_translator(pga2d_motor a, pga2d_transl
     return r;
 }
 
-/* join_motor_motor = join(a, b)
+/* join_motor_motor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 6 mul, 3 add
@@ -2234,7 +2234,7 @@ static inline pga2d_line pga2d_join_motor_motor(pga2d_motor a, pga2d_motor b)
     return r;
 }
 
-/* lc_line_line = lc(a, b)
+/* lc_line_line = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 add
@@ -2244,7 +2244,7 @@ static inline double pga2d_lc_line_line(pga2d_line a, pga2d_line b)
     return a.e1 * b.e1 + a.e2 * b.e2;
 }
 
-/* lc_line_point = lc(a, b)
+/* lc_line_point = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 4 mul, 1 add, 1 neg
@@ -2258,7 +2258,7 @@ static inline pga2d_line pga2d_lc_line_point(pga2d_line a, pga2d_point b)
     return r;
 }
 
-/* lc_line_direction = lc(a, b)
+/* lc_line_direction = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 add
@@ -2272,7 +2272,7 @@ static inline pga2d_line pga2d_lc_line_direction(pga2d_line a, pga2d_direction b
     return r;
 }
 
-/* lc_line_rotor = lc(a, b)
+/* lc_line_rotor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 neg
@@ -2286,7 +2286,7 @@ static inline pga2d_line pga2d_lc_line_rotor(pga2d_line a, pga2d_rotor b)
     return r;
 }
 
-/* lc_line_translator = lc(a, b)
+/* lc_line_translator = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 add
@@ -2300,7 +2300,7 @@ static inline pga2d_line pga2d_lc_line_translator(pga2d_line a, pga2d_translator
     return r;
 }
 
-/* lc_line_motor = lc(a, b)
+/* lc_line_motor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 4 mul, 1 add, 1 neg
@@ -2314,7 +2314,7 @@ static inline pga2d_line pga2d_lc_line_motor(pga2d_line a, pga2d_motor b)
     return r;
 }
 
-/* lc_point_point = lc(a, b)
+/* lc_point_point = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 1 mul, 1 neg
@@ -2324,7 +2324,7 @@ static inline double pga2d_lc_point_point(pga2d_point a, pga2d_point b)
     return -(a.e12 * b.e12);
 }
 
-/* lc_point_rotor = lc(a, b)
+/* lc_point_rotor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 1 mul, 1 neg
@@ -2334,7 +2334,7 @@ static inline double pga2d_lc_point_rotor(pga2d_point a, pga2d_rotor b)
     return -(a.e12 * b.e12);
 }
 
-/* lc_point_motor = lc(a, b)
+/* lc_point_motor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 1 mul, 1 neg
@@ -2344,7 +2344,7 @@ static inline double pga2d_lc_point_motor(pga2d_point a, pga2d_motor b)
     return -(a.e12 * b.e12);
 }
 
-/* lc_rotor_line = lc(a, b)
+/* lc_rotor_line = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -2358,7 +2358,7 @@ static inline pga2d_line pga2d_lc_rotor_line(pga2d_rotor a, pga2d_line b)
     return r;
 }
 
-/* lc_rotor_point = lc(a, b)
+/* lc_rotor_point = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 4 mul, 1 neg
@@ -2373,7 +2373,7 @@ static inline pga2d_motor pga2d_lc_rotor_point(pga2d_rotor a, pga2d_point b)
     return r;
 }
 
-/* lc_rotor_direction = lc(a, b)
+/* lc_rotor_direction = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 2 mul
@@ -2386,7 +2386,7 @@ static inline pga2d_direction pga2d_lc_rotor_direction(pga2d_rotor a, pga2d_dire
     return r;
 }
 
-/* lc_rotor_rotor = lc(a, b)
+/* lc_rotor_rotor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 3 mul, 1 add
@@ -2399,7 +2399,7 @@ static inline pga2d_rotor pga2d_lc_rotor_rotor(pga2d_rotor a, pga2d_rotor b)
     return r;
 }
 
-/* lc_rotor_translator = lc(a, b)
+/* lc_rotor_translator = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -2413,7 +2413,7 @@ static inline pga2d_translator pga2d_lc_rotor_translator(pga2d_rotor a, pga2d_tr
     return r;
 }
 
-/* lc_rotor_motor = lc(a, b)
+/* lc_rotor_motor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 5 mul, 1 add
@@ -2428,7 +2428,7 @@ static inline pga2d_motor pga2d_lc_rotor_motor(pga2d_rotor a, pga2d_motor b)
     return r;
 }
 
-/* lc_translator_line = lc(a, b)
+/* lc_translator_line = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -2442,7 +2442,7 @@ static inline pga2d_line pga2d_lc_translator_line(pga2d_translator a, pga2d_line
     return r;
 }
 
-/* lc_translator_point = lc(a, b)
+/* lc_translator_point = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -2456,7 +2456,7 @@ static inline pga2d_point pga2d_lc_translator_point(pga2d_translator a, pga2d_po
     return r;
 }
 
-/* lc_translator_direction = lc(a, b)
+/* lc_translator_direction = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 2 mul
@@ -2469,7 +2469,7 @@ static inline pga2d_direction pga2d_lc_translator_direction(pga2d_translator a, 
     return r;
 }
 
-/* lc_translator_rotor = lc(a, b)
+/* lc_translator_rotor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 2 mul
@@ -2482,7 +2482,7 @@ static inline pga2d_rotor pga2d_lc_translator_rotor(pga2d_translator a, pga2d_ro
     return r;
 }
 
-/* lc_translator_translator = lc(a, b)
+/* lc_translator_translator = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -2496,7 +2496,7 @@ static inline pga2d_translator pga2d_lc_translator_translator(pga2d_translator a
     return r;
 }
 
-/* lc_translator_motor = lc(a, b)
+/* lc_translator_motor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -2511,7 +2511,7 @@ static inline pga2d_motor pga2d_lc_translator_motor(pga2d_translator a, pga2d_mo
     return r;
 }
 
-/* lc_motor_line = lc(a, b)
+/* lc_motor_line = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -2525,7 +2525,7 @@ static inline pga2d_line pga2d_lc_motor_line(pga2d_motor a, pga2d_line b)
     return r;
 }
 
-/* lc_motor_point = lc(a, b)
+/* lc_motor_point = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 4 mul, 1 neg
@@ -2540,7 +2540,7 @@ static inline pga2d_motor pga2d_lc_motor_point(pga2d_motor a, pga2d_point b)
     return r;
 }
 
-/* lc_motor_direction = lc(a, b)
+/* lc_motor_direction = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 2 mul
@@ -2553,7 +2553,7 @@ static inline pga2d_direction pga2d_lc_motor_direction(pga2d_motor a, pga2d_dire
     return r;
 }
 
-/* lc_motor_rotor = lc(a, b)
+/* lc_motor_rotor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 3 mul, 1 add
@@ -2566,7 +2566,7 @@ static inline pga2d_rotor pga2d_lc_motor_rotor(pga2d_motor a, pga2d_rotor b)
     return r;
 }
 
-/* lc_motor_translator = lc(a, b)
+/* lc_motor_translator = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -2580,7 +2580,7 @@ static inline pga2d_translator pga2d_lc_motor_translator(pga2d_motor a, pga2d_tr
     return r;
 }
 
-/* lc_motor_motor = lc(a, b)
+/* lc_motor_motor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 5 mul, 1 add

@@ -276,7 +276,7 @@ def _branch(cond, then, other, *args):
 
 
 def point_from_coords(x, y):
-    """point_from_coords = e12 + x*e20 + y*e01
+    """point_from_coords = e12 + x * e20 + y * e01
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -286,7 +286,7 @@ def point_from_coords(x, y):
 
 
 def direction_from_coords(x, y):
-    """direction_from_coords = x*e20 + y*e01
+    """direction_from_coords = x * e20 + y * e01
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -296,7 +296,7 @@ def direction_from_coords(x, y):
 
 
 def line_from_normal_distance(nx, ny, delta):
-    """line_from_normal_distance = nx*e1 + ny*e2 - delta*e0
+    """line_from_normal_distance = nx * e1 + ny * e2 - delta * e0
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -306,7 +306,7 @@ def line_from_normal_distance(nx, ny, delta):
 
 
 def rotor_from_point_angle(P, phi):
-    """rotor_from_point_angle = cos(phi/2) - sin(phi/2)*P  [assuming P:unit]
+    """rotor_from_point_angle = cos(phi / 2) - sin(phi / 2) * P  [assuming P:unit]
 
     PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
     strategy: shared subexpressions
@@ -319,7 +319,7 @@ def rotor_from_point_angle(P, phi):
 
 
 def translator_from_vector(x, y):
-    """translator_from_vector = 1 - (x*e01 - y*e20)/2
+    """translator_from_vector = 1 - (x * e01 - y * e20) / 2
 
     PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
     strategy: shared subexpressions
@@ -713,7 +713,7 @@ def sqrt_squared(M):
 
 
 def gp_line_line(a, b):
-    """gp_line_line = gp(a, b)
+    """gp_line_line = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -723,7 +723,7 @@ def gp_line_line(a, b):
 
 
 def gp_line_point(a, b):
-    """gp_line_point = gp(a, b)
+    """gp_line_point = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -733,7 +733,7 @@ def gp_line_point(a, b):
 
 
 def gp_line_direction(a, b):
-    """gp_line_direction = gp(a, b)
+    """gp_line_direction = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -743,7 +743,7 @@ def gp_line_direction(a, b):
 
 
 def gp_line_rotor(a, b):
-    """gp_line_rotor = gp(a, b)
+    """gp_line_rotor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -753,7 +753,7 @@ def gp_line_rotor(a, b):
 
 
 def gp_line_translator(a, b):
-    """gp_line_translator = gp(a, b)
+    """gp_line_translator = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -763,7 +763,7 @@ def gp_line_translator(a, b):
 
 
 def gp_line_motor(a, b):
-    """gp_line_motor = gp(a, b)
+    """gp_line_motor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -773,7 +773,7 @@ def gp_line_motor(a, b):
 
 
 def gp_point_line(a, b):
-    """gp_point_line = gp(a, b)
+    """gp_point_line = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -783,7 +783,7 @@ def gp_point_line(a, b):
 
 
 def gp_point_point(a, b):
-    """gp_point_point = gp(a, b)
+    """gp_point_point = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -793,7 +793,7 @@ def gp_point_point(a, b):
 
 
 def gp_point_direction(a, b):
-    """gp_point_direction = gp(a, b)
+    """gp_point_direction = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -803,7 +803,7 @@ def gp_point_direction(a, b):
 
 
 def gp_point_rotor(a, b):
-    """gp_point_rotor = gp(a, b)
+    """gp_point_rotor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -813,7 +813,7 @@ def gp_point_rotor(a, b):
 
 
 def gp_point_translator(a, b):
-    """gp_point_translator = gp(a, b)
+    """gp_point_translator = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -823,7 +823,7 @@ def gp_point_translator(a, b):
 
 
 def gp_point_motor(a, b):
-    """gp_point_motor = gp(a, b)
+    """gp_point_motor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -833,7 +833,7 @@ def gp_point_motor(a, b):
 
 
 def gp_direction_line(a, b):
-    """gp_direction_line = gp(a, b)
+    """gp_direction_line = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -843,7 +843,7 @@ def gp_direction_line(a, b):
 
 
 def gp_direction_point(a, b):
-    """gp_direction_point = gp(a, b)
+    """gp_direction_point = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -853,7 +853,7 @@ def gp_direction_point(a, b):
 
 
 def gp_direction_rotor(a, b):
-    """gp_direction_rotor = gp(a, b)
+    """gp_direction_rotor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -863,7 +863,7 @@ def gp_direction_rotor(a, b):
 
 
 def gp_direction_translator(a, b):
-    """gp_direction_translator = gp(a, b)
+    """gp_direction_translator = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -873,7 +873,7 @@ def gp_direction_translator(a, b):
 
 
 def gp_direction_motor(a, b):
-    """gp_direction_motor = gp(a, b)
+    """gp_direction_motor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -883,7 +883,7 @@ def gp_direction_motor(a, b):
 
 
 def gp_rotor_line(a, b):
-    """gp_rotor_line = gp(a, b)
+    """gp_rotor_line = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -893,7 +893,7 @@ def gp_rotor_line(a, b):
 
 
 def gp_rotor_point(a, b):
-    """gp_rotor_point = gp(a, b)
+    """gp_rotor_point = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -903,7 +903,7 @@ def gp_rotor_point(a, b):
 
 
 def gp_rotor_direction(a, b):
-    """gp_rotor_direction = gp(a, b)
+    """gp_rotor_direction = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -913,7 +913,7 @@ def gp_rotor_direction(a, b):
 
 
 def gp_rotor_rotor(a, b):
-    """gp_rotor_rotor = gp(a, b)
+    """gp_rotor_rotor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -923,7 +923,7 @@ def gp_rotor_rotor(a, b):
 
 
 def gp_rotor_translator(a, b):
-    """gp_rotor_translator = gp(a, b)
+    """gp_rotor_translator = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -933,7 +933,7 @@ def gp_rotor_translator(a, b):
 
 
 def gp_rotor_motor(a, b):
-    """gp_rotor_motor = gp(a, b)
+    """gp_rotor_motor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -943,7 +943,7 @@ def gp_rotor_motor(a, b):
 
 
 def gp_translator_line(a, b):
-    """gp_translator_line = gp(a, b)
+    """gp_translator_line = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -953,7 +953,7 @@ def gp_translator_line(a, b):
 
 
 def gp_translator_point(a, b):
-    """gp_translator_point = gp(a, b)
+    """gp_translator_point = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -963,7 +963,7 @@ def gp_translator_point(a, b):
 
 
 def gp_translator_direction(a, b):
-    """gp_translator_direction = gp(a, b)
+    """gp_translator_direction = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -973,7 +973,7 @@ def gp_translator_direction(a, b):
 
 
 def gp_translator_rotor(a, b):
-    """gp_translator_rotor = gp(a, b)
+    """gp_translator_rotor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -983,7 +983,7 @@ def gp_translator_rotor(a, b):
 
 
 def gp_translator_translator(a, b):
-    """gp_translator_translator = gp(a, b)
+    """gp_translator_translator = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -993,7 +993,7 @@ def gp_translator_translator(a, b):
 
 
 def gp_translator_motor(a, b):
-    """gp_translator_motor = gp(a, b)
+    """gp_translator_motor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1003,7 +1003,7 @@ def gp_translator_motor(a, b):
 
 
 def gp_motor_line(a, b):
-    """gp_motor_line = gp(a, b)
+    """gp_motor_line = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1013,7 +1013,7 @@ def gp_motor_line(a, b):
 
 
 def gp_motor_point(a, b):
-    """gp_motor_point = gp(a, b)
+    """gp_motor_point = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1023,7 +1023,7 @@ def gp_motor_point(a, b):
 
 
 def gp_motor_direction(a, b):
-    """gp_motor_direction = gp(a, b)
+    """gp_motor_direction = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1033,7 +1033,7 @@ def gp_motor_direction(a, b):
 
 
 def gp_motor_rotor(a, b):
-    """gp_motor_rotor = gp(a, b)
+    """gp_motor_rotor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1043,7 +1043,7 @@ def gp_motor_rotor(a, b):
 
 
 def gp_motor_translator(a, b):
-    """gp_motor_translator = gp(a, b)
+    """gp_motor_translator = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1053,7 +1053,7 @@ def gp_motor_translator(a, b):
 
 
 def gp_motor_motor(a, b):
-    """gp_motor_motor = gp(a, b)
+    """gp_motor_motor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1063,7 +1063,7 @@ def gp_motor_motor(a, b):
 
 
 def wedge_line_line(a, b):
-    """wedge_line_line = wedge(a, b)
+    """wedge_line_line = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1073,7 +1073,7 @@ def wedge_line_line(a, b):
 
 
 def wedge_line_point(a, b):
-    """wedge_line_point = wedge(a, b)
+    """wedge_line_point = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1083,7 +1083,7 @@ def wedge_line_point(a, b):
 
 
 def wedge_line_direction(a, b):
-    """wedge_line_direction = wedge(a, b)
+    """wedge_line_direction = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1093,7 +1093,7 @@ def wedge_line_direction(a, b):
 
 
 def wedge_line_rotor(a, b):
-    """wedge_line_rotor = wedge(a, b)
+    """wedge_line_rotor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1103,7 +1103,7 @@ def wedge_line_rotor(a, b):
 
 
 def wedge_line_translator(a, b):
-    """wedge_line_translator = wedge(a, b)
+    """wedge_line_translator = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1113,7 +1113,7 @@ def wedge_line_translator(a, b):
 
 
 def wedge_line_motor(a, b):
-    """wedge_line_motor = wedge(a, b)
+    """wedge_line_motor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1123,7 +1123,7 @@ def wedge_line_motor(a, b):
 
 
 def wedge_point_line(a, b):
-    """wedge_point_line = wedge(a, b)
+    """wedge_point_line = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1133,7 +1133,7 @@ def wedge_point_line(a, b):
 
 
 def wedge_point_rotor(a, b):
-    """wedge_point_rotor = wedge(a, b)
+    """wedge_point_rotor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1143,7 +1143,7 @@ def wedge_point_rotor(a, b):
 
 
 def wedge_point_translator(a, b):
-    """wedge_point_translator = wedge(a, b)
+    """wedge_point_translator = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1153,7 +1153,7 @@ def wedge_point_translator(a, b):
 
 
 def wedge_point_motor(a, b):
-    """wedge_point_motor = wedge(a, b)
+    """wedge_point_motor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1163,7 +1163,7 @@ def wedge_point_motor(a, b):
 
 
 def wedge_direction_line(a, b):
-    """wedge_direction_line = wedge(a, b)
+    """wedge_direction_line = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1173,7 +1173,7 @@ def wedge_direction_line(a, b):
 
 
 def wedge_direction_rotor(a, b):
-    """wedge_direction_rotor = wedge(a, b)
+    """wedge_direction_rotor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1183,7 +1183,7 @@ def wedge_direction_rotor(a, b):
 
 
 def wedge_direction_translator(a, b):
-    """wedge_direction_translator = wedge(a, b)
+    """wedge_direction_translator = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1193,7 +1193,7 @@ def wedge_direction_translator(a, b):
 
 
 def wedge_direction_motor(a, b):
-    """wedge_direction_motor = wedge(a, b)
+    """wedge_direction_motor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1203,7 +1203,7 @@ def wedge_direction_motor(a, b):
 
 
 def wedge_rotor_line(a, b):
-    """wedge_rotor_line = wedge(a, b)
+    """wedge_rotor_line = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1213,7 +1213,7 @@ def wedge_rotor_line(a, b):
 
 
 def wedge_rotor_point(a, b):
-    """wedge_rotor_point = wedge(a, b)
+    """wedge_rotor_point = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1223,7 +1223,7 @@ def wedge_rotor_point(a, b):
 
 
 def wedge_rotor_direction(a, b):
-    """wedge_rotor_direction = wedge(a, b)
+    """wedge_rotor_direction = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1233,7 +1233,7 @@ def wedge_rotor_direction(a, b):
 
 
 def wedge_rotor_rotor(a, b):
-    """wedge_rotor_rotor = wedge(a, b)
+    """wedge_rotor_rotor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1243,7 +1243,7 @@ def wedge_rotor_rotor(a, b):
 
 
 def wedge_rotor_translator(a, b):
-    """wedge_rotor_translator = wedge(a, b)
+    """wedge_rotor_translator = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1253,7 +1253,7 @@ def wedge_rotor_translator(a, b):
 
 
 def wedge_rotor_motor(a, b):
-    """wedge_rotor_motor = wedge(a, b)
+    """wedge_rotor_motor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1263,7 +1263,7 @@ def wedge_rotor_motor(a, b):
 
 
 def wedge_translator_line(a, b):
-    """wedge_translator_line = wedge(a, b)
+    """wedge_translator_line = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1273,7 +1273,7 @@ def wedge_translator_line(a, b):
 
 
 def wedge_translator_point(a, b):
-    """wedge_translator_point = wedge(a, b)
+    """wedge_translator_point = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1283,7 +1283,7 @@ def wedge_translator_point(a, b):
 
 
 def wedge_translator_direction(a, b):
-    """wedge_translator_direction = wedge(a, b)
+    """wedge_translator_direction = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1293,7 +1293,7 @@ def wedge_translator_direction(a, b):
 
 
 def wedge_translator_rotor(a, b):
-    """wedge_translator_rotor = wedge(a, b)
+    """wedge_translator_rotor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1303,7 +1303,7 @@ def wedge_translator_rotor(a, b):
 
 
 def wedge_translator_translator(a, b):
-    """wedge_translator_translator = wedge(a, b)
+    """wedge_translator_translator = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1313,7 +1313,7 @@ def wedge_translator_translator(a, b):
 
 
 def wedge_translator_motor(a, b):
-    """wedge_translator_motor = wedge(a, b)
+    """wedge_translator_motor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1323,7 +1323,7 @@ def wedge_translator_motor(a, b):
 
 
 def wedge_motor_line(a, b):
-    """wedge_motor_line = wedge(a, b)
+    """wedge_motor_line = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1333,7 +1333,7 @@ def wedge_motor_line(a, b):
 
 
 def wedge_motor_point(a, b):
-    """wedge_motor_point = wedge(a, b)
+    """wedge_motor_point = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1343,7 +1343,7 @@ def wedge_motor_point(a, b):
 
 
 def wedge_motor_direction(a, b):
-    """wedge_motor_direction = wedge(a, b)
+    """wedge_motor_direction = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1353,7 +1353,7 @@ def wedge_motor_direction(a, b):
 
 
 def wedge_motor_rotor(a, b):
-    """wedge_motor_rotor = wedge(a, b)
+    """wedge_motor_rotor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1363,7 +1363,7 @@ def wedge_motor_rotor(a, b):
 
 
 def wedge_motor_translator(a, b):
-    """wedge_motor_translator = wedge(a, b)
+    """wedge_motor_translator = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1373,7 +1373,7 @@ def wedge_motor_translator(a, b):
 
 
 def wedge_motor_motor(a, b):
-    """wedge_motor_motor = wedge(a, b)
+    """wedge_motor_motor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1383,7 +1383,7 @@ def wedge_motor_motor(a, b):
 
 
 def join_line_point(a, b):
-    """join_line_point = join(a, b)
+    """join_line_point = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1393,7 +1393,7 @@ def join_line_point(a, b):
 
 
 def join_line_direction(a, b):
-    """join_line_direction = join(a, b)
+    """join_line_direction = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1403,7 +1403,7 @@ def join_line_direction(a, b):
 
 
 def join_line_rotor(a, b):
-    """join_line_rotor = join(a, b)
+    """join_line_rotor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1413,7 +1413,7 @@ def join_line_rotor(a, b):
 
 
 def join_line_translator(a, b):
-    """join_line_translator = join(a, b)
+    """join_line_translator = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1423,7 +1423,7 @@ def join_line_translator(a, b):
 
 
 def join_line_motor(a, b):
-    """join_line_motor = join(a, b)
+    """join_line_motor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1433,7 +1433,7 @@ def join_line_motor(a, b):
 
 
 def join_point_line(a, b):
-    """join_point_line = join(a, b)
+    """join_point_line = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1443,7 +1443,7 @@ def join_point_line(a, b):
 
 
 def join_point_point(a, b):
-    """join_point_point = join(a, b)
+    """join_point_point = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1453,7 +1453,7 @@ def join_point_point(a, b):
 
 
 def join_point_direction(a, b):
-    """join_point_direction = join(a, b)
+    """join_point_direction = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1463,7 +1463,7 @@ def join_point_direction(a, b):
 
 
 def join_point_rotor(a, b):
-    """join_point_rotor = join(a, b)
+    """join_point_rotor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1473,7 +1473,7 @@ def join_point_rotor(a, b):
 
 
 def join_point_translator(a, b):
-    """join_point_translator = join(a, b)
+    """join_point_translator = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1483,7 +1483,7 @@ def join_point_translator(a, b):
 
 
 def join_point_motor(a, b):
-    """join_point_motor = join(a, b)
+    """join_point_motor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1493,7 +1493,7 @@ def join_point_motor(a, b):
 
 
 def join_direction_line(a, b):
-    """join_direction_line = join(a, b)
+    """join_direction_line = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1503,7 +1503,7 @@ def join_direction_line(a, b):
 
 
 def join_direction_point(a, b):
-    """join_direction_point = join(a, b)
+    """join_direction_point = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1513,7 +1513,7 @@ def join_direction_point(a, b):
 
 
 def join_direction_direction(a, b):
-    """join_direction_direction = join(a, b)
+    """join_direction_direction = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1523,7 +1523,7 @@ def join_direction_direction(a, b):
 
 
 def join_direction_rotor(a, b):
-    """join_direction_rotor = join(a, b)
+    """join_direction_rotor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1533,7 +1533,7 @@ def join_direction_rotor(a, b):
 
 
 def join_direction_translator(a, b):
-    """join_direction_translator = join(a, b)
+    """join_direction_translator = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1543,7 +1543,7 @@ def join_direction_translator(a, b):
 
 
 def join_direction_motor(a, b):
-    """join_direction_motor = join(a, b)
+    """join_direction_motor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1553,7 +1553,7 @@ def join_direction_motor(a, b):
 
 
 def join_rotor_line(a, b):
-    """join_rotor_line = join(a, b)
+    """join_rotor_line = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1563,7 +1563,7 @@ def join_rotor_line(a, b):
 
 
 def join_rotor_point(a, b):
-    """join_rotor_point = join(a, b)
+    """join_rotor_point = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1573,7 +1573,7 @@ def join_rotor_point(a, b):
 
 
 def join_rotor_direction(a, b):
-    """join_rotor_direction = join(a, b)
+    """join_rotor_direction = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1583,7 +1583,7 @@ def join_rotor_direction(a, b):
 
 
 def join_rotor_translator(a, b):
-    """join_rotor_translator = join(a, b)
+    """join_rotor_translator = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1593,7 +1593,7 @@ def join_rotor_translator(a, b):
 
 
 def join_rotor_motor(a, b):
-    """join_rotor_motor = join(a, b)
+    """join_rotor_motor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1603,7 +1603,7 @@ def join_rotor_motor(a, b):
 
 
 def join_translator_line(a, b):
-    """join_translator_line = join(a, b)
+    """join_translator_line = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1613,7 +1613,7 @@ def join_translator_line(a, b):
 
 
 def join_translator_point(a, b):
-    """join_translator_point = join(a, b)
+    """join_translator_point = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1623,7 +1623,7 @@ def join_translator_point(a, b):
 
 
 def join_translator_direction(a, b):
-    """join_translator_direction = join(a, b)
+    """join_translator_direction = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1633,7 +1633,7 @@ def join_translator_direction(a, b):
 
 
 def join_translator_rotor(a, b):
-    """join_translator_rotor = join(a, b)
+    """join_translator_rotor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1643,7 +1643,7 @@ def join_translator_rotor(a, b):
 
 
 def join_translator_translator(a, b):
-    """join_translator_translator = join(a, b)
+    """join_translator_translator = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1653,7 +1653,7 @@ def join_translator_translator(a, b):
 
 
 def join_translator_motor(a, b):
-    """join_translator_motor = join(a, b)
+    """join_translator_motor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1663,7 +1663,7 @@ def join_translator_motor(a, b):
 
 
 def join_motor_line(a, b):
-    """join_motor_line = join(a, b)
+    """join_motor_line = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1673,7 +1673,7 @@ def join_motor_line(a, b):
 
 
 def join_motor_point(a, b):
-    """join_motor_point = join(a, b)
+    """join_motor_point = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1683,7 +1683,7 @@ def join_motor_point(a, b):
 
 
 def join_motor_direction(a, b):
-    """join_motor_direction = join(a, b)
+    """join_motor_direction = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1693,7 +1693,7 @@ def join_motor_direction(a, b):
 
 
 def join_motor_rotor(a, b):
-    """join_motor_rotor = join(a, b)
+    """join_motor_rotor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1703,7 +1703,7 @@ def join_motor_rotor(a, b):
 
 
 def join_motor_translator(a, b):
-    """join_motor_translator = join(a, b)
+    """join_motor_translator = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1713,7 +1713,7 @@ def join_motor_translator(a, b):
 
 
 def join_motor_motor(a, b):
-    """join_motor_motor = join(a, b)
+    """join_motor_motor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -1723,7 +1723,7 @@ def join_motor_motor(a, b):
 
 
 def lc_line_line(a, b):
-    """lc_line_line = lc(a, b)
+    """lc_line_line = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1733,7 +1733,7 @@ def lc_line_line(a, b):
 
 
 def lc_line_point(a, b):
-    """lc_line_point = lc(a, b)
+    """lc_line_point = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1743,7 +1743,7 @@ def lc_line_point(a, b):
 
 
 def lc_line_direction(a, b):
-    """lc_line_direction = lc(a, b)
+    """lc_line_direction = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1753,7 +1753,7 @@ def lc_line_direction(a, b):
 
 
 def lc_line_rotor(a, b):
-    """lc_line_rotor = lc(a, b)
+    """lc_line_rotor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1763,7 +1763,7 @@ def lc_line_rotor(a, b):
 
 
 def lc_line_translator(a, b):
-    """lc_line_translator = lc(a, b)
+    """lc_line_translator = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1773,7 +1773,7 @@ def lc_line_translator(a, b):
 
 
 def lc_line_motor(a, b):
-    """lc_line_motor = lc(a, b)
+    """lc_line_motor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1783,7 +1783,7 @@ def lc_line_motor(a, b):
 
 
 def lc_point_point(a, b):
-    """lc_point_point = lc(a, b)
+    """lc_point_point = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1793,7 +1793,7 @@ def lc_point_point(a, b):
 
 
 def lc_point_rotor(a, b):
-    """lc_point_rotor = lc(a, b)
+    """lc_point_rotor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1803,7 +1803,7 @@ def lc_point_rotor(a, b):
 
 
 def lc_point_motor(a, b):
-    """lc_point_motor = lc(a, b)
+    """lc_point_motor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1813,7 +1813,7 @@ def lc_point_motor(a, b):
 
 
 def lc_rotor_line(a, b):
-    """lc_rotor_line = lc(a, b)
+    """lc_rotor_line = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1823,7 +1823,7 @@ def lc_rotor_line(a, b):
 
 
 def lc_rotor_point(a, b):
-    """lc_rotor_point = lc(a, b)
+    """lc_rotor_point = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1833,7 +1833,7 @@ def lc_rotor_point(a, b):
 
 
 def lc_rotor_direction(a, b):
-    """lc_rotor_direction = lc(a, b)
+    """lc_rotor_direction = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1843,7 +1843,7 @@ def lc_rotor_direction(a, b):
 
 
 def lc_rotor_rotor(a, b):
-    """lc_rotor_rotor = lc(a, b)
+    """lc_rotor_rotor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1853,7 +1853,7 @@ def lc_rotor_rotor(a, b):
 
 
 def lc_rotor_translator(a, b):
-    """lc_rotor_translator = lc(a, b)
+    """lc_rotor_translator = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1863,7 +1863,7 @@ def lc_rotor_translator(a, b):
 
 
 def lc_rotor_motor(a, b):
-    """lc_rotor_motor = lc(a, b)
+    """lc_rotor_motor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1873,7 +1873,7 @@ def lc_rotor_motor(a, b):
 
 
 def lc_translator_line(a, b):
-    """lc_translator_line = lc(a, b)
+    """lc_translator_line = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1883,7 +1883,7 @@ def lc_translator_line(a, b):
 
 
 def lc_translator_point(a, b):
-    """lc_translator_point = lc(a, b)
+    """lc_translator_point = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1893,7 +1893,7 @@ def lc_translator_point(a, b):
 
 
 def lc_translator_direction(a, b):
-    """lc_translator_direction = lc(a, b)
+    """lc_translator_direction = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1903,7 +1903,7 @@ def lc_translator_direction(a, b):
 
 
 def lc_translator_rotor(a, b):
-    """lc_translator_rotor = lc(a, b)
+    """lc_translator_rotor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1913,7 +1913,7 @@ def lc_translator_rotor(a, b):
 
 
 def lc_translator_translator(a, b):
-    """lc_translator_translator = lc(a, b)
+    """lc_translator_translator = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1923,7 +1923,7 @@ def lc_translator_translator(a, b):
 
 
 def lc_translator_motor(a, b):
-    """lc_translator_motor = lc(a, b)
+    """lc_translator_motor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1933,7 +1933,7 @@ def lc_translator_motor(a, b):
 
 
 def lc_motor_line(a, b):
-    """lc_motor_line = lc(a, b)
+    """lc_motor_line = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1943,7 +1943,7 @@ def lc_motor_line(a, b):
 
 
 def lc_motor_point(a, b):
-    """lc_motor_point = lc(a, b)
+    """lc_motor_point = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1953,7 +1953,7 @@ def lc_motor_point(a, b):
 
 
 def lc_motor_direction(a, b):
-    """lc_motor_direction = lc(a, b)
+    """lc_motor_direction = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1963,7 +1963,7 @@ def lc_motor_direction(a, b):
 
 
 def lc_motor_rotor(a, b):
-    """lc_motor_rotor = lc(a, b)
+    """lc_motor_rotor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1973,7 +1973,7 @@ def lc_motor_rotor(a, b):
 
 
 def lc_motor_translator(a, b):
-    """lc_motor_translator = lc(a, b)
+    """lc_motor_translator = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -1983,7 +1983,7 @@ def lc_motor_translator(a, b):
 
 
 def lc_motor_motor(a, b):
-    """lc_motor_motor = lc(a, b)
+    """lc_motor_motor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions

@@ -2280,7 +2280,7 @@ impl core::ops::Shr<Direction> for Point {
     }
 }
 
-/// point_from_coords = e12 + x*e20 + y*e01
+/// point_from_coords = e12 + x * e20 + y * e01
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: none
@@ -2294,7 +2294,7 @@ pub fn point_from_coords(x: f64, y: f64) -> Point {
     }
 }
 
-/// direction_from_coords = x*e20 + y*e01
+/// direction_from_coords = x * e20 + y * e01
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: none
@@ -2304,7 +2304,7 @@ pub fn direction_from_coords(x: f64, y: f64) -> Direction {
     Direction { e01: y, e20: x }
 }
 
-/// line_from_normal_distance = nx*e1 + ny*e2 - delta*e0
+/// line_from_normal_distance = nx * e1 + ny * e2 - delta * e0
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 1 neg
@@ -2318,7 +2318,7 @@ pub fn line_from_normal_distance(nx: f64, ny: f64, delta: f64) -> Line {
     }
 }
 
-/// rotor_from_point_angle = cos(phi/2) - sin(phi/2)*P  [assuming P:unit]
+/// rotor_from_point_angle = cos(phi / 2) - sin(phi / 2) * P  [assuming P:unit]
 /// PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 3 neg, 1 cos, 1 sin
@@ -2336,7 +2336,7 @@ pub fn rotor_from_point_angle(p: Point, phi: f64) -> Motor {
     }
 }
 
-/// translator_from_vector = 1 - (x*e01 - y*e20)/2
+/// translator_from_vector = 1 - (x * e01 - y * e20) / 2
 /// PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 neg
@@ -2539,7 +2539,7 @@ pub fn distance_points(p: Point, q: Point) -> f64 {
 /// PGA guided tour: exp, eq. (103), (108)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 4 mul, 1 div, 1 sqrt, 1 cos, 1 select, 1 sin (general path)
-/// ops when _d3 < 0.01: 15 mul, 6 add, 1 sqrt, 1 cos, 1 select
+/// ops when _d3 &lt; 0.01: 15 mul, 6 add, 1 sqrt, 1 cos, 1 select
 #[inline]
 #[must_use]
 pub fn exp_bivector(b: Point) -> Motor {
@@ -2584,8 +2584,8 @@ pub fn exp_bivector(b: Point) -> Motor {
 /// PGA guided tour: log, eq. (109)-(114)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 5 mul, 1 div, 1 sqrt, 1 acos, 2 select (general path)
-/// ops when M.s < 0.0: 5 mul, 1 add, 1 div, 1 sqrt, 1 acos, 2 select
-/// ops when _d4 < 0.01: 16 mul, 6 add, 1 acos, 2 select
+/// ops when M.s &lt; 0.0: 5 mul, 1 add, 1 div, 1 sqrt, 1 acos, 2 select
+/// ops when _d4 &lt; 0.01: 16 mul, 6 add, 1 acos, 2 select
 #[inline]
 #[must_use]
 pub fn log_motor(m: Motor) -> Point {
@@ -2631,7 +2631,7 @@ pub fn log_motor(m: Motor) -> Point {
 /// PGA guided tour: sqrt, eq. (90)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 5 mul, 1 add, 1 div, 1 sqrt, 1 select (general path)
-/// ops when M.s < 0.0: 6 mul, 1 add, 2 div, 1 sqrt, 1 select
+/// ops when M.s &lt; 0.0: 6 mul, 1 add, 2 div, 1 sqrt, 1 select
 #[inline]
 #[must_use]
 pub fn sqrt_motor(m: Motor) -> Motor {
@@ -2655,9 +2655,9 @@ pub fn sqrt_motor(m: Motor) -> Motor {
 /// PGA guided tour: M^t = exp(t log M), eq. (103), (109)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 15 mul, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
-/// ops when M.s < 0.0: 15 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-/// ops when _d5 < 0.01: 26 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-/// ops when _d12 < 0.01: 26 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+/// ops when M.s &lt; 0.0: 15 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+/// ops when _d5 &lt; 0.01: 26 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+/// ops when _d12 &lt; 0.01: 26 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
 #[inline]
 #[must_use]
 pub fn interpolate_motor(m: Motor, t: f64) -> Motor {
@@ -2734,9 +2734,9 @@ pub fn interpolate_motor(m: Motor, t: f64) -> Motor {
 /// PGA guided tour: log, eq. (109)-(114); exp, eq. (103), (108)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 10 mul, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
-/// ops when _d3 < 0.01: 21 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
-/// ops when _d5 < 0.0: 10 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-/// ops when _d9 < 0.01: 21 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+/// ops when _d3 &lt; 0.01: 21 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+/// ops when _d5 &lt; 0.0: 10 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+/// ops when _d9 &lt; 0.01: 21 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 #[inline]
 #[must_use]
 pub fn log_of_exp(b: Point) -> Point {
@@ -2812,9 +2812,9 @@ pub fn log_of_exp(b: Point) -> Point {
 /// PGA guided tour: exp, eq. (103), (108); log, eq. (109)-(114)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 10 mul, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
-/// ops when M.s < 0.0: 10 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-/// ops when _d4 < 0.01: 21 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-/// ops when _d11 < 0.01: 21 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+/// ops when M.s &lt; 0.0: 10 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+/// ops when _d4 &lt; 0.01: 21 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+/// ops when _d11 &lt; 0.01: 21 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
 #[inline]
 #[must_use]
 pub fn exp_of_log(m: Motor) -> Motor {
@@ -2891,7 +2891,7 @@ pub fn exp_of_log(m: Motor) -> Motor {
 /// PGA guided tour: geometric product, eq. (27); sqrt, eq. (90)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 17 mul, 2 add, 1 div, 1 sqrt, 1 select (general path)
-/// ops when M.s < 0.0: 17 mul, 2 add, 2 div, 1 sqrt, 1 select
+/// ops when M.s &lt; 0.0: 17 mul, 2 add, 2 div, 1 sqrt, 1 select
 #[inline]
 #[must_use]
 pub fn sqrt_squared(m: Motor) -> Motor {
@@ -2912,7 +2912,7 @@ pub fn sqrt_squared(m: Motor) -> Motor {
     }
 }
 
-/// gp_line_line = gp(a, b)
+/// gp_line_line = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 8 mul, 4 add
@@ -2927,7 +2927,7 @@ pub fn gp_line_line(a: Line, b: Line) -> Motor {
     }
 }
 
-/// gp_line_point = gp(a, b)
+/// gp_line_point = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add, 1 neg
@@ -2942,7 +2942,7 @@ pub fn gp_line_point(a: Line, b: Point) -> Flector {
     }
 }
 
-/// gp_line_direction = gp(a, b)
+/// gp_line_direction = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 2 add
@@ -2957,7 +2957,7 @@ pub fn gp_line_direction(a: Line, b: Direction) -> Flector {
     }
 }
 
-/// gp_line_rotor = gp(a, b)
+/// gp_line_rotor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 2 add
@@ -2972,7 +2972,7 @@ pub fn gp_line_rotor(a: Line, b: Rotor) -> Flector {
     }
 }
 
-/// gp_line_translator = gp(a, b)
+/// gp_line_translator = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add
@@ -2987,7 +2987,7 @@ pub fn gp_line_translator(a: Line, b: Translator) -> Flector {
     }
 }
 
-/// gp_line_motor = gp(a, b)
+/// gp_line_motor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 10 mul, 6 add
@@ -3002,7 +3002,7 @@ pub fn gp_line_motor(a: Line, b: Motor) -> Flector {
     }
 }
 
-/// gp_point_line = gp(a, b)
+/// gp_point_line = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add, 1 neg
@@ -3017,7 +3017,7 @@ pub fn gp_point_line(a: Point, b: Line) -> Flector {
     }
 }
 
-/// gp_point_point = gp(a, b)
+/// gp_point_point = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 2 add, 1 neg
@@ -3031,7 +3031,7 @@ pub fn gp_point_point(a: Point, b: Point) -> Translator {
     }
 }
 
-/// gp_point_direction = gp(a, b)
+/// gp_point_direction = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 neg
@@ -3044,7 +3044,7 @@ pub fn gp_point_direction(a: Point, b: Direction) -> Direction {
     }
 }
 
-/// gp_point_rotor = gp(a, b)
+/// gp_point_rotor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 2 add, 1 neg
@@ -3059,7 +3059,7 @@ pub fn gp_point_rotor(a: Point, b: Rotor) -> Motor {
     }
 }
 
-/// gp_point_translator = gp(a, b)
+/// gp_point_translator = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 2 add
@@ -3073,7 +3073,7 @@ pub fn gp_point_translator(a: Point, b: Translator) -> Point {
     }
 }
 
-/// gp_point_motor = gp(a, b)
+/// gp_point_motor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 8 mul, 4 add, 1 neg
@@ -3088,7 +3088,7 @@ pub fn gp_point_motor(a: Point, b: Motor) -> Motor {
     }
 }
 
-/// gp_direction_line = gp(a, b)
+/// gp_direction_line = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 2 add
@@ -3103,7 +3103,7 @@ pub fn gp_direction_line(a: Direction, b: Line) -> Flector {
     }
 }
 
-/// gp_direction_point = gp(a, b)
+/// gp_direction_point = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 neg
@@ -3116,7 +3116,7 @@ pub fn gp_direction_point(a: Direction, b: Point) -> Direction {
     }
 }
 
-/// gp_direction_rotor = gp(a, b)
+/// gp_direction_rotor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 2 add
@@ -3129,7 +3129,7 @@ pub fn gp_direction_rotor(a: Direction, b: Rotor) -> Direction {
     }
 }
 
-/// gp_direction_translator = gp(a, b)
+/// gp_direction_translator = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 2 mul
@@ -3142,7 +3142,7 @@ pub fn gp_direction_translator(a: Direction, b: Translator) -> Direction {
     }
 }
 
-/// gp_direction_motor = gp(a, b)
+/// gp_direction_motor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 2 add
@@ -3155,7 +3155,7 @@ pub fn gp_direction_motor(a: Direction, b: Motor) -> Direction {
     }
 }
 
-/// gp_rotor_line = gp(a, b)
+/// gp_rotor_line = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 2 add
@@ -3170,7 +3170,7 @@ pub fn gp_rotor_line(a: Rotor, b: Line) -> Flector {
     }
 }
 
-/// gp_rotor_point = gp(a, b)
+/// gp_rotor_point = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 2 add, 1 neg
@@ -3185,7 +3185,7 @@ pub fn gp_rotor_point(a: Rotor, b: Point) -> Motor {
     }
 }
 
-/// gp_rotor_direction = gp(a, b)
+/// gp_rotor_direction = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 2 add
@@ -3198,7 +3198,7 @@ pub fn gp_rotor_direction(a: Rotor, b: Direction) -> Direction {
     }
 }
 
-/// gp_rotor_rotor = gp(a, b)
+/// gp_rotor_rotor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 2 add
@@ -3211,7 +3211,7 @@ pub fn gp_rotor_rotor(a: Rotor, b: Rotor) -> Rotor {
     }
 }
 
-/// gp_rotor_translator = gp(a, b)
+/// gp_rotor_translator = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 2 add
@@ -3226,7 +3226,7 @@ pub fn gp_rotor_translator(a: Rotor, b: Translator) -> Motor {
     }
 }
 
-/// gp_rotor_motor = gp(a, b)
+/// gp_rotor_motor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 8 mul, 4 add
@@ -3241,7 +3241,7 @@ pub fn gp_rotor_motor(a: Rotor, b: Motor) -> Motor {
     }
 }
 
-/// gp_translator_line = gp(a, b)
+/// gp_translator_line = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add
@@ -3256,7 +3256,7 @@ pub fn gp_translator_line(a: Translator, b: Line) -> Flector {
     }
 }
 
-/// gp_translator_point = gp(a, b)
+/// gp_translator_point = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 2 add
@@ -3270,7 +3270,7 @@ pub fn gp_translator_point(a: Translator, b: Point) -> Point {
     }
 }
 
-/// gp_translator_direction = gp(a, b)
+/// gp_translator_direction = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 2 mul
@@ -3283,7 +3283,7 @@ pub fn gp_translator_direction(a: Translator, b: Direction) -> Direction {
     }
 }
 
-/// gp_translator_rotor = gp(a, b)
+/// gp_translator_rotor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 2 add
@@ -3298,7 +3298,7 @@ pub fn gp_translator_rotor(a: Translator, b: Rotor) -> Motor {
     }
 }
 
-/// gp_translator_translator = gp(a, b)
+/// gp_translator_translator = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 2 add
@@ -3312,7 +3312,7 @@ pub fn gp_translator_translator(a: Translator, b: Translator) -> Translator {
     }
 }
 
-/// gp_translator_motor = gp(a, b)
+/// gp_translator_motor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 8 mul, 4 add
@@ -3327,7 +3327,7 @@ pub fn gp_translator_motor(a: Translator, b: Motor) -> Motor {
     }
 }
 
-/// gp_motor_line = gp(a, b)
+/// gp_motor_line = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 10 mul, 6 add
@@ -3342,7 +3342,7 @@ pub fn gp_motor_line(a: Motor, b: Line) -> Flector {
     }
 }
 
-/// gp_motor_point = gp(a, b)
+/// gp_motor_point = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 8 mul, 4 add, 1 neg
@@ -3357,7 +3357,7 @@ pub fn gp_motor_point(a: Motor, b: Point) -> Motor {
     }
 }
 
-/// gp_motor_direction = gp(a, b)
+/// gp_motor_direction = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 2 add
@@ -3370,7 +3370,7 @@ pub fn gp_motor_direction(a: Motor, b: Direction) -> Direction {
     }
 }
 
-/// gp_motor_rotor = gp(a, b)
+/// gp_motor_rotor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 8 mul, 4 add
@@ -3385,7 +3385,7 @@ pub fn gp_motor_rotor(a: Motor, b: Rotor) -> Motor {
     }
 }
 
-/// gp_motor_translator = gp(a, b)
+/// gp_motor_translator = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 8 mul, 4 add
@@ -3400,7 +3400,7 @@ pub fn gp_motor_translator(a: Motor, b: Translator) -> Motor {
     }
 }
 
-/// gp_motor_motor = gp(a, b)
+/// gp_motor_motor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 8 add
@@ -3423,7 +3423,7 @@ pub fn gp_motor_motor(a: Motor, b: Motor) -> Motor {
     }
 }
 
-/// wedge_line_line = wedge(a, b)
+/// wedge_line_line = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 3 add
@@ -3437,7 +3437,7 @@ pub fn wedge_line_line(a: Line, b: Line) -> Point {
     }
 }
 
-/// wedge_line_point = wedge(a, b)
+/// wedge_line_point = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add
@@ -3449,7 +3449,7 @@ pub fn wedge_line_point(a: Line, b: Point) -> Pseudoscalar {
     }
 }
 
-/// wedge_line_direction = wedge(a, b)
+/// wedge_line_direction = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 add
@@ -3461,7 +3461,7 @@ pub fn wedge_line_direction(a: Line, b: Direction) -> Pseudoscalar {
     }
 }
 
-/// wedge_line_rotor = wedge(a, b)
+/// wedge_line_rotor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -3476,7 +3476,7 @@ pub fn wedge_line_rotor(a: Line, b: Rotor) -> Flector {
     }
 }
 
-/// wedge_line_translator = wedge(a, b)
+/// wedge_line_translator = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 1 add
@@ -3491,7 +3491,7 @@ pub fn wedge_line_translator(a: Line, b: Translator) -> Flector {
     }
 }
 
-/// wedge_line_motor = wedge(a, b)
+/// wedge_line_motor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 2 add
@@ -3506,7 +3506,7 @@ pub fn wedge_line_motor(a: Line, b: Motor) -> Flector {
     }
 }
 
-/// wedge_point_line = wedge(a, b)
+/// wedge_point_line = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add
@@ -3518,7 +3518,7 @@ pub fn wedge_point_line(a: Point, b: Line) -> Pseudoscalar {
     }
 }
 
-/// wedge_point_rotor = wedge(a, b)
+/// wedge_point_rotor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -3532,7 +3532,7 @@ pub fn wedge_point_rotor(a: Point, b: Rotor) -> Point {
     }
 }
 
-/// wedge_point_translator = wedge(a, b)
+/// wedge_point_translator = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -3546,7 +3546,7 @@ pub fn wedge_point_translator(a: Point, b: Translator) -> Point {
     }
 }
 
-/// wedge_point_motor = wedge(a, b)
+/// wedge_point_motor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -3560,7 +3560,7 @@ pub fn wedge_point_motor(a: Point, b: Motor) -> Point {
     }
 }
 
-/// wedge_direction_line = wedge(a, b)
+/// wedge_direction_line = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 add
@@ -3572,7 +3572,7 @@ pub fn wedge_direction_line(a: Direction, b: Line) -> Pseudoscalar {
     }
 }
 
-/// wedge_direction_rotor = wedge(a, b)
+/// wedge_direction_rotor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 2 mul
@@ -3585,7 +3585,7 @@ pub fn wedge_direction_rotor(a: Direction, b: Rotor) -> Direction {
     }
 }
 
-/// wedge_direction_translator = wedge(a, b)
+/// wedge_direction_translator = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 2 mul
@@ -3598,7 +3598,7 @@ pub fn wedge_direction_translator(a: Direction, b: Translator) -> Direction {
     }
 }
 
-/// wedge_direction_motor = wedge(a, b)
+/// wedge_direction_motor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 2 mul
@@ -3611,7 +3611,7 @@ pub fn wedge_direction_motor(a: Direction, b: Motor) -> Direction {
     }
 }
 
-/// wedge_rotor_line = wedge(a, b)
+/// wedge_rotor_line = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -3626,7 +3626,7 @@ pub fn wedge_rotor_line(a: Rotor, b: Line) -> Flector {
     }
 }
 
-/// wedge_rotor_point = wedge(a, b)
+/// wedge_rotor_point = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -3640,7 +3640,7 @@ pub fn wedge_rotor_point(a: Rotor, b: Point) -> Point {
     }
 }
 
-/// wedge_rotor_direction = wedge(a, b)
+/// wedge_rotor_direction = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 2 mul
@@ -3653,7 +3653,7 @@ pub fn wedge_rotor_direction(a: Rotor, b: Direction) -> Direction {
     }
 }
 
-/// wedge_rotor_rotor = wedge(a, b)
+/// wedge_rotor_rotor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 1 add
@@ -3666,7 +3666,7 @@ pub fn wedge_rotor_rotor(a: Rotor, b: Rotor) -> Rotor {
     }
 }
 
-/// wedge_rotor_translator = wedge(a, b)
+/// wedge_rotor_translator = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -3681,7 +3681,7 @@ pub fn wedge_rotor_translator(a: Rotor, b: Translator) -> Motor {
     }
 }
 
-/// wedge_rotor_motor = wedge(a, b)
+/// wedge_rotor_motor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 1 add
@@ -3696,7 +3696,7 @@ pub fn wedge_rotor_motor(a: Rotor, b: Motor) -> Motor {
     }
 }
 
-/// wedge_translator_line = wedge(a, b)
+/// wedge_translator_line = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 1 add
@@ -3711,7 +3711,7 @@ pub fn wedge_translator_line(a: Translator, b: Line) -> Flector {
     }
 }
 
-/// wedge_translator_point = wedge(a, b)
+/// wedge_translator_point = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -3725,7 +3725,7 @@ pub fn wedge_translator_point(a: Translator, b: Point) -> Point {
     }
 }
 
-/// wedge_translator_direction = wedge(a, b)
+/// wedge_translator_direction = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 2 mul
@@ -3738,7 +3738,7 @@ pub fn wedge_translator_direction(a: Translator, b: Direction) -> Direction {
     }
 }
 
-/// wedge_translator_rotor = wedge(a, b)
+/// wedge_translator_rotor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -3753,7 +3753,7 @@ pub fn wedge_translator_rotor(a: Translator, b: Rotor) -> Motor {
     }
 }
 
-/// wedge_translator_translator = wedge(a, b)
+/// wedge_translator_translator = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 2 add
@@ -3767,7 +3767,7 @@ pub fn wedge_translator_translator(a: Translator, b: Translator) -> Translator {
     }
 }
 
-/// wedge_translator_motor = wedge(a, b)
+/// wedge_translator_motor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 2 add
@@ -3782,7 +3782,7 @@ pub fn wedge_translator_motor(a: Translator, b: Motor) -> Motor {
     }
 }
 
-/// wedge_motor_line = wedge(a, b)
+/// wedge_motor_line = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 2 add
@@ -3797,7 +3797,7 @@ pub fn wedge_motor_line(a: Motor, b: Line) -> Flector {
     }
 }
 
-/// wedge_motor_point = wedge(a, b)
+/// wedge_motor_point = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -3811,7 +3811,7 @@ pub fn wedge_motor_point(a: Motor, b: Point) -> Point {
     }
 }
 
-/// wedge_motor_direction = wedge(a, b)
+/// wedge_motor_direction = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 2 mul
@@ -3824,7 +3824,7 @@ pub fn wedge_motor_direction(a: Motor, b: Direction) -> Direction {
     }
 }
 
-/// wedge_motor_rotor = wedge(a, b)
+/// wedge_motor_rotor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 1 add
@@ -3839,7 +3839,7 @@ pub fn wedge_motor_rotor(a: Motor, b: Rotor) -> Motor {
     }
 }
 
-/// wedge_motor_translator = wedge(a, b)
+/// wedge_motor_translator = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 2 add
@@ -3854,7 +3854,7 @@ pub fn wedge_motor_translator(a: Motor, b: Translator) -> Motor {
     }
 }
 
-/// wedge_motor_motor = wedge(a, b)
+/// wedge_motor_motor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add
@@ -3869,7 +3869,7 @@ pub fn wedge_motor_motor(a: Motor, b: Motor) -> Motor {
     }
 }
 
-/// join_line_point = join(a, b)
+/// join_line_point = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add
@@ -3879,7 +3879,7 @@ pub fn join_line_point(a: Line, b: Point) -> f64 {
     _fma(a.e0, b.e12, _fma(a.e1, b.e20, a.e2 * b.e01))
 }
 
-/// join_line_direction = join(a, b)
+/// join_line_direction = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 add
@@ -3889,7 +3889,7 @@ pub fn join_line_direction(a: Line, b: Direction) -> f64 {
     _fma(a.e1, b.e20, a.e2 * b.e01)
 }
 
-/// join_line_rotor = join(a, b)
+/// join_line_rotor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 1 mul
@@ -3899,7 +3899,7 @@ pub fn join_line_rotor(a: Line, b: Rotor) -> f64 {
     a.e0 * b.e12
 }
 
-/// join_line_translator = join(a, b)
+/// join_line_translator = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 add
@@ -3909,7 +3909,7 @@ pub fn join_line_translator(a: Line, b: Translator) -> f64 {
     _fma(a.e1, b.e20, a.e2 * b.e01)
 }
 
-/// join_line_motor = join(a, b)
+/// join_line_motor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add
@@ -3919,7 +3919,7 @@ pub fn join_line_motor(a: Line, b: Motor) -> f64 {
     _fma(a.e0, b.e12, _fma(a.e1, b.e20, a.e2 * b.e01))
 }
 
-/// join_point_line = join(a, b)
+/// join_point_line = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add
@@ -3929,7 +3929,7 @@ pub fn join_point_line(a: Point, b: Line) -> f64 {
     _fma(a.e01, b.e2, _fma(a.e20, b.e1, a.e12 * b.e0))
 }
 
-/// join_point_point = join(a, b)
+/// join_point_point = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 3 add
@@ -3943,7 +3943,7 @@ pub fn join_point_point(a: Point, b: Point) -> Line {
     }
 }
 
-/// join_point_direction = join(a, b)
+/// join_point_direction = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 1 add, 1 neg
@@ -3957,7 +3957,7 @@ pub fn join_point_direction(a: Point, b: Direction) -> Line {
     }
 }
 
-/// join_point_rotor = join(a, b)
+/// join_point_rotor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 neg
@@ -3971,7 +3971,7 @@ pub fn join_point_rotor(a: Point, b: Rotor) -> Line {
     }
 }
 
-/// join_point_translator = join(a, b)
+/// join_point_translator = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 1 add, 1 neg
@@ -3985,7 +3985,7 @@ pub fn join_point_translator(a: Point, b: Translator) -> Line {
     }
 }
 
-/// join_point_motor = join(a, b)
+/// join_point_motor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 3 add
@@ -3999,7 +3999,7 @@ pub fn join_point_motor(a: Point, b: Motor) -> Line {
     }
 }
 
-/// join_direction_line = join(a, b)
+/// join_direction_line = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 add
@@ -4009,7 +4009,7 @@ pub fn join_direction_line(a: Direction, b: Line) -> f64 {
     _fma(a.e01, b.e2, a.e20 * b.e1)
 }
 
-/// join_direction_point = join(a, b)
+/// join_direction_point = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 1 add, 1 neg
@@ -4023,7 +4023,7 @@ pub fn join_direction_point(a: Direction, b: Point) -> Line {
     }
 }
 
-/// join_direction_direction = join(a, b)
+/// join_direction_direction = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 add
@@ -4037,7 +4037,7 @@ pub fn join_direction_direction(a: Direction, b: Direction) -> Line {
     }
 }
 
-/// join_direction_rotor = join(a, b)
+/// join_direction_rotor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 neg
@@ -4051,7 +4051,7 @@ pub fn join_direction_rotor(a: Direction, b: Rotor) -> Line {
     }
 }
 
-/// join_direction_translator = join(a, b)
+/// join_direction_translator = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 add
@@ -4065,7 +4065,7 @@ pub fn join_direction_translator(a: Direction, b: Translator) -> Line {
     }
 }
 
-/// join_direction_motor = join(a, b)
+/// join_direction_motor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 1 add, 1 neg
@@ -4079,7 +4079,7 @@ pub fn join_direction_motor(a: Direction, b: Motor) -> Line {
     }
 }
 
-/// join_rotor_line = join(a, b)
+/// join_rotor_line = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 1 mul
@@ -4089,7 +4089,7 @@ pub fn join_rotor_line(a: Rotor, b: Line) -> f64 {
     a.e12 * b.e0
 }
 
-/// join_rotor_point = join(a, b)
+/// join_rotor_point = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 neg
@@ -4103,7 +4103,7 @@ pub fn join_rotor_point(a: Rotor, b: Point) -> Line {
     }
 }
 
-/// join_rotor_direction = join(a, b)
+/// join_rotor_direction = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 neg
@@ -4117,7 +4117,7 @@ pub fn join_rotor_direction(a: Rotor, b: Direction) -> Line {
     }
 }
 
-/// join_rotor_translator = join(a, b)
+/// join_rotor_translator = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 neg
@@ -4131,7 +4131,7 @@ pub fn join_rotor_translator(a: Rotor, b: Translator) -> Line {
     }
 }
 
-/// join_rotor_motor = join(a, b)
+/// join_rotor_motor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 neg
@@ -4145,7 +4145,7 @@ pub fn join_rotor_motor(a: Rotor, b: Motor) -> Line {
     }
 }
 
-/// join_translator_line = join(a, b)
+/// join_translator_line = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 add
@@ -4155,7 +4155,7 @@ pub fn join_translator_line(a: Translator, b: Line) -> f64 {
     _fma(a.e01, b.e2, a.e20 * b.e1)
 }
 
-/// join_translator_point = join(a, b)
+/// join_translator_point = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 1 add, 1 neg
@@ -4169,7 +4169,7 @@ pub fn join_translator_point(a: Translator, b: Point) -> Line {
     }
 }
 
-/// join_translator_direction = join(a, b)
+/// join_translator_direction = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 add
@@ -4183,7 +4183,7 @@ pub fn join_translator_direction(a: Translator, b: Direction) -> Line {
     }
 }
 
-/// join_translator_rotor = join(a, b)
+/// join_translator_rotor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 neg
@@ -4197,7 +4197,7 @@ pub fn join_translator_rotor(a: Translator, b: Rotor) -> Line {
     }
 }
 
-/// join_translator_translator = join(a, b)
+/// join_translator_translator = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 add
@@ -4211,7 +4211,7 @@ pub fn join_translator_translator(a: Translator, b: Translator) -> Line {
     }
 }
 
-/// join_translator_motor = join(a, b)
+/// join_translator_motor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 1 add, 1 neg
@@ -4225,7 +4225,7 @@ pub fn join_translator_motor(a: Translator, b: Motor) -> Line {
     }
 }
 
-/// join_motor_line = join(a, b)
+/// join_motor_line = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add
@@ -4235,7 +4235,7 @@ pub fn join_motor_line(a: Motor, b: Line) -> f64 {
     _fma(a.e01, b.e2, _fma(a.e20, b.e1, a.e12 * b.e0))
 }
 
-/// join_motor_point = join(a, b)
+/// join_motor_point = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 3 add
@@ -4249,7 +4249,7 @@ pub fn join_motor_point(a: Motor, b: Point) -> Line {
     }
 }
 
-/// join_motor_direction = join(a, b)
+/// join_motor_direction = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 1 add, 1 neg
@@ -4263,7 +4263,7 @@ pub fn join_motor_direction(a: Motor, b: Direction) -> Line {
     }
 }
 
-/// join_motor_rotor = join(a, b)
+/// join_motor_rotor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 neg
@@ -4277,7 +4277,7 @@ pub fn join_motor_rotor(a: Motor, b: Rotor) -> Line {
     }
 }
 
-/// join_motor_translator = join(a, b)
+/// join_motor_translator = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 1 add, 1 neg
@@ -4291,7 +4291,7 @@ pub fn join_motor_translator(a: Motor, b: Translator) -> Line {
     }
 }
 
-/// join_motor_motor = join(a, b)
+/// join_motor_motor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 3 add
@@ -4305,7 +4305,7 @@ pub fn join_motor_motor(a: Motor, b: Motor) -> Line {
     }
 }
 
-/// lc_line_line = lc(a, b)
+/// lc_line_line = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 add
@@ -4315,7 +4315,7 @@ pub fn lc_line_line(a: Line, b: Line) -> f64 {
     _fma(a.e2, b.e2, a.e1 * b.e1)
 }
 
-/// lc_line_point = lc(a, b)
+/// lc_line_point = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 1 add, 1 neg
@@ -4329,7 +4329,7 @@ pub fn lc_line_point(a: Line, b: Point) -> Line {
     }
 }
 
-/// lc_line_direction = lc(a, b)
+/// lc_line_direction = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 add
@@ -4343,7 +4343,7 @@ pub fn lc_line_direction(a: Line, b: Direction) -> Line {
     }
 }
 
-/// lc_line_rotor = lc(a, b)
+/// lc_line_rotor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 neg
@@ -4357,7 +4357,7 @@ pub fn lc_line_rotor(a: Line, b: Rotor) -> Line {
     }
 }
 
-/// lc_line_translator = lc(a, b)
+/// lc_line_translator = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 add
@@ -4371,7 +4371,7 @@ pub fn lc_line_translator(a: Line, b: Translator) -> Line {
     }
 }
 
-/// lc_line_motor = lc(a, b)
+/// lc_line_motor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 1 add, 1 neg
@@ -4385,7 +4385,7 @@ pub fn lc_line_motor(a: Line, b: Motor) -> Line {
     }
 }
 
-/// lc_point_point = lc(a, b)
+/// lc_point_point = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 1 mul, 1 neg
@@ -4395,7 +4395,7 @@ pub fn lc_point_point(a: Point, b: Point) -> f64 {
     -(a.e12 * b.e12)
 }
 
-/// lc_point_rotor = lc(a, b)
+/// lc_point_rotor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 1 mul, 1 neg
@@ -4405,7 +4405,7 @@ pub fn lc_point_rotor(a: Point, b: Rotor) -> f64 {
     -(a.e12 * b.e12)
 }
 
-/// lc_point_motor = lc(a, b)
+/// lc_point_motor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 1 mul, 1 neg
@@ -4415,7 +4415,7 @@ pub fn lc_point_motor(a: Point, b: Motor) -> f64 {
     -(a.e12 * b.e12)
 }
 
-/// lc_rotor_line = lc(a, b)
+/// lc_rotor_line = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -4429,7 +4429,7 @@ pub fn lc_rotor_line(a: Rotor, b: Line) -> Line {
     }
 }
 
-/// lc_rotor_point = lc(a, b)
+/// lc_rotor_point = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 1 neg
@@ -4444,7 +4444,7 @@ pub fn lc_rotor_point(a: Rotor, b: Point) -> Motor {
     }
 }
 
-/// lc_rotor_direction = lc(a, b)
+/// lc_rotor_direction = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 2 mul
@@ -4457,7 +4457,7 @@ pub fn lc_rotor_direction(a: Rotor, b: Direction) -> Direction {
     }
 }
 
-/// lc_rotor_rotor = lc(a, b)
+/// lc_rotor_rotor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 1 add
@@ -4470,7 +4470,7 @@ pub fn lc_rotor_rotor(a: Rotor, b: Rotor) -> Rotor {
     }
 }
 
-/// lc_rotor_translator = lc(a, b)
+/// lc_rotor_translator = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -4484,7 +4484,7 @@ pub fn lc_rotor_translator(a: Rotor, b: Translator) -> Translator {
     }
 }
 
-/// lc_rotor_motor = lc(a, b)
+/// lc_rotor_motor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 1 add
@@ -4499,7 +4499,7 @@ pub fn lc_rotor_motor(a: Rotor, b: Motor) -> Motor {
     }
 }
 
-/// lc_translator_line = lc(a, b)
+/// lc_translator_line = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -4513,7 +4513,7 @@ pub fn lc_translator_line(a: Translator, b: Line) -> Line {
     }
 }
 
-/// lc_translator_point = lc(a, b)
+/// lc_translator_point = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -4527,7 +4527,7 @@ pub fn lc_translator_point(a: Translator, b: Point) -> Point {
     }
 }
 
-/// lc_translator_direction = lc(a, b)
+/// lc_translator_direction = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 2 mul
@@ -4540,7 +4540,7 @@ pub fn lc_translator_direction(a: Translator, b: Direction) -> Direction {
     }
 }
 
-/// lc_translator_rotor = lc(a, b)
+/// lc_translator_rotor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 2 mul
@@ -4553,7 +4553,7 @@ pub fn lc_translator_rotor(a: Translator, b: Rotor) -> Rotor {
     }
 }
 
-/// lc_translator_translator = lc(a, b)
+/// lc_translator_translator = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -4567,7 +4567,7 @@ pub fn lc_translator_translator(a: Translator, b: Translator) -> Translator {
     }
 }
 
-/// lc_translator_motor = lc(a, b)
+/// lc_translator_motor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -4582,7 +4582,7 @@ pub fn lc_translator_motor(a: Translator, b: Motor) -> Motor {
     }
 }
 
-/// lc_motor_line = lc(a, b)
+/// lc_motor_line = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -4596,7 +4596,7 @@ pub fn lc_motor_line(a: Motor, b: Line) -> Line {
     }
 }
 
-/// lc_motor_point = lc(a, b)
+/// lc_motor_point = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 1 neg
@@ -4611,7 +4611,7 @@ pub fn lc_motor_point(a: Motor, b: Point) -> Motor {
     }
 }
 
-/// lc_motor_direction = lc(a, b)
+/// lc_motor_direction = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 2 mul
@@ -4624,7 +4624,7 @@ pub fn lc_motor_direction(a: Motor, b: Direction) -> Direction {
     }
 }
 
-/// lc_motor_rotor = lc(a, b)
+/// lc_motor_rotor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 1 add
@@ -4637,7 +4637,7 @@ pub fn lc_motor_rotor(a: Motor, b: Rotor) -> Rotor {
     }
 }
 
-/// lc_motor_translator = lc(a, b)
+/// lc_motor_translator = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -4651,7 +4651,7 @@ pub fn lc_motor_translator(a: Motor, b: Translator) -> Translator {
     }
 }
 
-/// lc_motor_motor = lc(a, b)
+/// lc_motor_motor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 1 add
@@ -5369,7 +5369,7 @@ pub fn motor_on_unit_point_batch_soa(
         r_e20[i] = r.e20;
     }
 }
-/// gp_rotor_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_rotor_rotor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 4/2.
@@ -5402,7 +5402,7 @@ pub fn gp_rotor_rotor_soa(
         r_e12[i] = r.e12;
     }
 }
-/// gp_rotor_translator_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_rotor_translator_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 6/2.
@@ -5444,7 +5444,7 @@ pub fn gp_rotor_translator_soa(
         r_e12[i] = r.e12;
     }
 }
-/// gp_rotor_motor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_rotor_motor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 8/4.
@@ -5489,7 +5489,7 @@ pub fn gp_rotor_motor_soa(
         r_e12[i] = r.e12;
     }
 }
-/// gp_translator_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_translator_rotor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 6/2.
@@ -5531,7 +5531,7 @@ pub fn gp_translator_rotor_soa(
         r_e12[i] = r.e12;
     }
 }
-/// gp_translator_translator_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_translator_translator_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 5/2.
@@ -5573,7 +5573,7 @@ pub fn gp_translator_translator_soa(
         r_e20[i] = r.e20;
     }
 }
-/// gp_translator_motor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_translator_motor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 8/4.
@@ -5621,7 +5621,7 @@ pub fn gp_translator_motor_soa(
         r_e12[i] = r.e12;
     }
 }
-/// gp_motor_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_motor_rotor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 8/4.
@@ -5666,7 +5666,7 @@ pub fn gp_motor_rotor_soa(
         r_e12[i] = r.e12;
     }
 }
-/// gp_motor_translator_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_motor_translator_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 8/4.
@@ -5714,7 +5714,7 @@ pub fn gp_motor_translator_soa(
         r_e12[i] = r.e12;
     }
 }
-/// gp_motor_motor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_motor_motor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 12/8.

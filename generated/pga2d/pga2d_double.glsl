@@ -207,7 +207,7 @@ pga2d_multivector pga2d_translator_to_multivector(pga2d_translator a)
     return pga2d_multivector(a.s, 0.0lf, 0.0lf, 0.0lf, a.e01, a.e20, 0.0lf, 0.0lf);
 }
 
-// point_from_coords = e12 + x*e20 + y*e01
+// point_from_coords = e12 + x * e20 + y * e01
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: none
@@ -216,7 +216,7 @@ pga2d_point pga2d_point_from_coords(double x, double y)
     return pga2d_point(y, x, 1.0lf);
 }
 
-// direction_from_coords = x*e20 + y*e01
+// direction_from_coords = x * e20 + y * e01
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: none
@@ -225,7 +225,7 @@ pga2d_direction pga2d_direction_from_coords(double x, double y)
     return pga2d_direction(y, x);
 }
 
-// line_from_normal_distance = nx*e1 + ny*e2 - delta*e0
+// line_from_normal_distance = nx * e1 + ny * e2 - delta * e0
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 1 neg
@@ -234,7 +234,7 @@ pga2d_line pga2d_line_from_normal_distance(double nx, double ny, double delta)
     return pga2d_line(-delta, nx, ny);
 }
 
-// translator_from_vector = 1 - (x*e01 - y*e20)/2
+// translator_from_vector = 1 - (x * e01 - y * e20) / 2
 // PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -376,7 +376,7 @@ pga2d_motor pga2d_sqrt_squared(pga2d_motor M)
     return pga2d_motor(_d8 * (_d8 * (_d6 * _d6 - _t0)), 2.0lf * (M.e01 * _d6 * _d8 * _d8), 2.0lf * (M.e20 * _d6 * _d8 * _d8), 2.0lf * (M.e12 * _d6 * _d8 * _d8));
 }
 
-// gp_line_line = gp(a, b)
+// gp_line_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add
@@ -385,7 +385,7 @@ pga2d_motor pga2d_gp_line_line(pga2d_line a, pga2d_line b)
     return pga2d_motor(a.e1 * b.e1 + a.e2 * b.e2, a.e0 * b.e1 - a.e1 * b.e0, a.e2 * b.e0 - a.e0 * b.e2, a.e1 * b.e2 - a.e2 * b.e1);
 }
 
-// gp_line_point = gp(a, b)
+// gp_line_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add, 1 neg
@@ -394,7 +394,7 @@ pga2d_flector pga2d_gp_line_point(pga2d_line a, pga2d_point b)
     return pga2d_flector(a.e2 * b.e20 - a.e1 * b.e01, -(a.e2 * b.e12), a.e1 * b.e12, a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12);
 }
 
-// gp_line_direction = gp(a, b)
+// gp_line_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -403,7 +403,7 @@ pga2d_flector pga2d_gp_line_direction(pga2d_line a, pga2d_direction b)
     return pga2d_flector(a.e2 * b.e20 - a.e1 * b.e01, 0.0lf, 0.0lf, a.e2 * b.e01 + a.e1 * b.e20);
 }
 
-// gp_line_rotor = gp(a, b)
+// gp_line_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -412,7 +412,7 @@ pga2d_flector pga2d_gp_line_rotor(pga2d_line a, pga2d_rotor b)
     return pga2d_flector(a.e0 * b.s, a.e1 * b.s - a.e2 * b.e12, a.e2 * b.s + a.e1 * b.e12, a.e0 * b.e12);
 }
 
-// gp_line_translator = gp(a, b)
+// gp_line_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -421,7 +421,7 @@ pga2d_flector pga2d_gp_line_translator(pga2d_line a, pga2d_translator b)
     return pga2d_flector(a.e0 * b.s + a.e2 * b.e20 - a.e1 * b.e01, a.e1 * b.s, a.e2 * b.s, a.e2 * b.e01 + a.e1 * b.e20);
 }
 
-// gp_line_motor = gp(a, b)
+// gp_line_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 10 mul, 6 add
@@ -430,7 +430,7 @@ pga2d_flector pga2d_gp_line_motor(pga2d_line a, pga2d_motor b)
     return pga2d_flector(a.e0 * b.s + a.e2 * b.e20 - a.e1 * b.e01, a.e1 * b.s - a.e2 * b.e12, a.e2 * b.s + a.e1 * b.e12, a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12);
 }
 
-// gp_point_line = gp(a, b)
+// gp_point_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add, 1 neg
@@ -439,7 +439,7 @@ pga2d_flector pga2d_gp_point_line(pga2d_point a, pga2d_line b)
     return pga2d_flector(a.e01 * b.e1 - a.e20 * b.e2, a.e12 * b.e2, -(a.e12 * b.e1), a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// gp_point_point = gp(a, b)
+// gp_point_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 5 mul, 2 add, 1 neg
@@ -448,7 +448,7 @@ pga2d_translator pga2d_gp_point_point(pga2d_point a, pga2d_point b)
     return pga2d_translator(-(a.e12 * b.e12), a.e20 * b.e12 - a.e12 * b.e20, a.e12 * b.e01 - a.e01 * b.e12);
 }
 
-// gp_point_direction = gp(a, b)
+// gp_point_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -457,7 +457,7 @@ pga2d_direction pga2d_gp_point_direction(pga2d_point a, pga2d_direction b)
     return pga2d_direction(-(a.e12 * b.e20), a.e12 * b.e01);
 }
 
-// gp_point_rotor = gp(a, b)
+// gp_point_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add, 1 neg
@@ -466,7 +466,7 @@ pga2d_motor pga2d_gp_point_rotor(pga2d_point a, pga2d_rotor b)
     return pga2d_motor(-(a.e12 * b.e12), a.e01 * b.s + a.e20 * b.e12, a.e20 * b.s - a.e01 * b.e12, a.e12 * b.s);
 }
 
-// gp_point_translator = gp(a, b)
+// gp_point_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 5 mul, 2 add
@@ -475,7 +475,7 @@ pga2d_point pga2d_gp_point_translator(pga2d_point a, pga2d_translator b)
     return pga2d_point(a.e01 * b.s - a.e12 * b.e20, a.e20 * b.s + a.e12 * b.e01, a.e12 * b.s);
 }
 
-// gp_point_motor = gp(a, b)
+// gp_point_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add, 1 neg
@@ -484,7 +484,7 @@ pga2d_motor pga2d_gp_point_motor(pga2d_point a, pga2d_motor b)
     return pga2d_motor(-(a.e12 * b.e12), a.e01 * b.s + a.e20 * b.e12 - a.e12 * b.e20, a.e20 * b.s + a.e12 * b.e01 - a.e01 * b.e12, a.e12 * b.s);
 }
 
-// gp_direction_line = gp(a, b)
+// gp_direction_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -493,7 +493,7 @@ pga2d_flector pga2d_gp_direction_line(pga2d_direction a, pga2d_line b)
     return pga2d_flector(a.e01 * b.e1 - a.e20 * b.e2, 0.0lf, 0.0lf, a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// gp_direction_point = gp(a, b)
+// gp_direction_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -502,7 +502,7 @@ pga2d_direction pga2d_gp_direction_point(pga2d_direction a, pga2d_point b)
     return pga2d_direction(a.e20 * b.e12, -(a.e01 * b.e12));
 }
 
-// gp_direction_rotor = gp(a, b)
+// gp_direction_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -511,7 +511,7 @@ pga2d_direction pga2d_gp_direction_rotor(pga2d_direction a, pga2d_rotor b)
     return pga2d_direction(a.e01 * b.s + a.e20 * b.e12, a.e20 * b.s - a.e01 * b.e12);
 }
 
-// gp_direction_translator = gp(a, b)
+// gp_direction_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -520,7 +520,7 @@ pga2d_direction pga2d_gp_direction_translator(pga2d_direction a, pga2d_translato
     return pga2d_direction(a.e01 * b.s, a.e20 * b.s);
 }
 
-// gp_direction_motor = gp(a, b)
+// gp_direction_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -529,7 +529,7 @@ pga2d_direction pga2d_gp_direction_motor(pga2d_direction a, pga2d_motor b)
     return pga2d_direction(a.e01 * b.s + a.e20 * b.e12, a.e20 * b.s - a.e01 * b.e12);
 }
 
-// gp_rotor_line = gp(a, b)
+// gp_rotor_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -538,7 +538,7 @@ pga2d_flector pga2d_gp_rotor_line(pga2d_rotor a, pga2d_line b)
     return pga2d_flector(a.s * b.e0, a.s * b.e1 + a.e12 * b.e2, a.s * b.e2 - a.e12 * b.e1, a.e12 * b.e0);
 }
 
-// gp_rotor_point = gp(a, b)
+// gp_rotor_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add, 1 neg
@@ -547,7 +547,7 @@ pga2d_motor pga2d_gp_rotor_point(pga2d_rotor a, pga2d_point b)
     return pga2d_motor(-(a.e12 * b.e12), a.s * b.e01 - a.e12 * b.e20, a.e12 * b.e01 + a.s * b.e20, a.s * b.e12);
 }
 
-// gp_rotor_direction = gp(a, b)
+// gp_rotor_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -556,7 +556,7 @@ pga2d_direction pga2d_gp_rotor_direction(pga2d_rotor a, pga2d_direction b)
     return pga2d_direction(a.s * b.e01 - a.e12 * b.e20, a.e12 * b.e01 + a.s * b.e20);
 }
 
-// gp_rotor_rotor = gp(a, b)
+// gp_rotor_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -565,7 +565,7 @@ pga2d_rotor pga2d_gp_rotor_rotor(pga2d_rotor a, pga2d_rotor b)
     return pga2d_rotor(a.s * b.s - a.e12 * b.e12, a.e12 * b.s + a.s * b.e12);
 }
 
-// gp_rotor_translator = gp(a, b)
+// gp_rotor_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -574,7 +574,7 @@ pga2d_motor pga2d_gp_rotor_translator(pga2d_rotor a, pga2d_translator b)
     return pga2d_motor(a.s * b.s, a.s * b.e01 - a.e12 * b.e20, a.e12 * b.e01 + a.s * b.e20, a.e12 * b.s);
 }
 
-// gp_rotor_motor = gp(a, b)
+// gp_rotor_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add
@@ -583,7 +583,7 @@ pga2d_motor pga2d_gp_rotor_motor(pga2d_rotor a, pga2d_motor b)
     return pga2d_motor(a.s * b.s - a.e12 * b.e12, a.s * b.e01 - a.e12 * b.e20, a.e12 * b.e01 + a.s * b.e20, a.e12 * b.s + a.s * b.e12);
 }
 
-// gp_translator_line = gp(a, b)
+// gp_translator_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -592,7 +592,7 @@ pga2d_flector pga2d_gp_translator_line(pga2d_translator a, pga2d_line b)
     return pga2d_flector(a.s * b.e0 + a.e01 * b.e1 - a.e20 * b.e2, a.s * b.e1, a.s * b.e2, a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// gp_translator_point = gp(a, b)
+// gp_translator_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 5 mul, 2 add
@@ -601,7 +601,7 @@ pga2d_point pga2d_gp_translator_point(pga2d_translator a, pga2d_point b)
     return pga2d_point(a.s * b.e01 + a.e20 * b.e12, a.s * b.e20 - a.e01 * b.e12, a.s * b.e12);
 }
 
-// gp_translator_direction = gp(a, b)
+// gp_translator_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -610,7 +610,7 @@ pga2d_direction pga2d_gp_translator_direction(pga2d_translator a, pga2d_directio
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// gp_translator_rotor = gp(a, b)
+// gp_translator_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -619,7 +619,7 @@ pga2d_motor pga2d_gp_translator_rotor(pga2d_translator a, pga2d_rotor b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s + a.e20 * b.e12, a.e20 * b.s - a.e01 * b.e12, a.s * b.e12);
 }
 
-// gp_translator_translator = gp(a, b)
+// gp_translator_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 5 mul, 2 add
@@ -628,7 +628,7 @@ pga2d_translator pga2d_gp_translator_translator(pga2d_translator a, pga2d_transl
     return pga2d_translator(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e20 * b.s + a.s * b.e20);
 }
 
-// gp_translator_motor = gp(a, b)
+// gp_translator_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add
@@ -637,7 +637,7 @@ pga2d_motor pga2d_gp_translator_motor(pga2d_translator a, pga2d_motor b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01 + a.e20 * b.e12, a.e20 * b.s + a.s * b.e20 - a.e01 * b.e12, a.s * b.e12);
 }
 
-// gp_motor_line = gp(a, b)
+// gp_motor_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 10 mul, 6 add
@@ -646,7 +646,7 @@ pga2d_flector pga2d_gp_motor_line(pga2d_motor a, pga2d_line b)
     return pga2d_flector(a.s * b.e0 + a.e01 * b.e1 - a.e20 * b.e2, a.s * b.e1 + a.e12 * b.e2, a.s * b.e2 - a.e12 * b.e1, a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// gp_motor_point = gp(a, b)
+// gp_motor_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add, 1 neg
@@ -655,7 +655,7 @@ pga2d_motor pga2d_gp_motor_point(pga2d_motor a, pga2d_point b)
     return pga2d_motor(-(a.e12 * b.e12), a.s * b.e01 + a.e20 * b.e12 - a.e12 * b.e20, a.e12 * b.e01 + a.s * b.e20 - a.e01 * b.e12, a.s * b.e12);
 }
 
-// gp_motor_direction = gp(a, b)
+// gp_motor_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -664,7 +664,7 @@ pga2d_direction pga2d_gp_motor_direction(pga2d_motor a, pga2d_direction b)
     return pga2d_direction(a.s * b.e01 - a.e12 * b.e20, a.e12 * b.e01 + a.s * b.e20);
 }
 
-// gp_motor_rotor = gp(a, b)
+// gp_motor_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add
@@ -673,7 +673,7 @@ pga2d_motor pga2d_gp_motor_rotor(pga2d_motor a, pga2d_rotor b)
     return pga2d_motor(a.s * b.s - a.e12 * b.e12, a.e01 * b.s + a.e20 * b.e12, a.e20 * b.s - a.e01 * b.e12, a.e12 * b.s + a.s * b.e12);
 }
 
-// gp_motor_translator = gp(a, b)
+// gp_motor_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add
@@ -682,7 +682,7 @@ pga2d_motor pga2d_gp_motor_translator(pga2d_motor a, pga2d_translator b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01 - a.e12 * b.e20, a.e20 * b.s + a.e12 * b.e01 + a.s * b.e20, a.e12 * b.s);
 }
 
-// gp_motor_motor = gp(a, b)
+// gp_motor_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add
@@ -691,7 +691,7 @@ pga2d_motor pga2d_gp_motor_motor(pga2d_motor a, pga2d_motor b)
     return pga2d_motor(a.s * b.s - a.e12 * b.e12, a.e01 * b.s + a.s * b.e01 + a.e20 * b.e12 - a.e12 * b.e20, a.e20 * b.s + a.e12 * b.e01 + a.s * b.e20 - a.e01 * b.e12, a.e12 * b.s + a.s * b.e12);
 }
 
-// wedge_line_line = wedge(a, b)
+// wedge_line_line = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -700,7 +700,7 @@ pga2d_point pga2d_wedge_line_line(pga2d_line a, pga2d_line b)
     return pga2d_point(a.e0 * b.e1 - a.e1 * b.e0, a.e2 * b.e0 - a.e0 * b.e2, a.e1 * b.e2 - a.e2 * b.e1);
 }
 
-// wedge_line_point = wedge(a, b)
+// wedge_line_point = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -709,7 +709,7 @@ pga2d_pseudoscalar pga2d_wedge_line_point(pga2d_line a, pga2d_point b)
     return pga2d_pseudoscalar(a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12);
 }
 
-// wedge_line_direction = wedge(a, b)
+// wedge_line_direction = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -718,7 +718,7 @@ pga2d_pseudoscalar pga2d_wedge_line_direction(pga2d_line a, pga2d_direction b)
     return pga2d_pseudoscalar(a.e2 * b.e01 + a.e1 * b.e20);
 }
 
-// wedge_line_rotor = wedge(a, b)
+// wedge_line_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -727,7 +727,7 @@ pga2d_flector pga2d_wedge_line_rotor(pga2d_line a, pga2d_rotor b)
     return pga2d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e0 * b.e12);
 }
 
-// wedge_line_translator = wedge(a, b)
+// wedge_line_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul, 1 add
@@ -736,7 +736,7 @@ pga2d_flector pga2d_wedge_line_translator(pga2d_line a, pga2d_translator b)
     return pga2d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e2 * b.e01 + a.e1 * b.e20);
 }
 
-// wedge_line_motor = wedge(a, b)
+// wedge_line_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -745,7 +745,7 @@ pga2d_flector pga2d_wedge_line_motor(pga2d_line a, pga2d_motor b)
     return pga2d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12);
 }
 
-// wedge_point_line = wedge(a, b)
+// wedge_point_line = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -754,7 +754,7 @@ pga2d_pseudoscalar pga2d_wedge_point_line(pga2d_point a, pga2d_line b)
     return pga2d_pseudoscalar(a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// wedge_point_rotor = wedge(a, b)
+// wedge_point_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -763,7 +763,7 @@ pga2d_point pga2d_wedge_point_rotor(pga2d_point a, pga2d_rotor b)
     return pga2d_point(a.e01 * b.s, a.e20 * b.s, a.e12 * b.s);
 }
 
-// wedge_point_translator = wedge(a, b)
+// wedge_point_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -772,7 +772,7 @@ pga2d_point pga2d_wedge_point_translator(pga2d_point a, pga2d_translator b)
     return pga2d_point(a.e01 * b.s, a.e20 * b.s, a.e12 * b.s);
 }
 
-// wedge_point_motor = wedge(a, b)
+// wedge_point_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -781,7 +781,7 @@ pga2d_point pga2d_wedge_point_motor(pga2d_point a, pga2d_motor b)
     return pga2d_point(a.e01 * b.s, a.e20 * b.s, a.e12 * b.s);
 }
 
-// wedge_direction_line = wedge(a, b)
+// wedge_direction_line = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -790,7 +790,7 @@ pga2d_pseudoscalar pga2d_wedge_direction_line(pga2d_direction a, pga2d_line b)
     return pga2d_pseudoscalar(a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// wedge_direction_rotor = wedge(a, b)
+// wedge_direction_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -799,7 +799,7 @@ pga2d_direction pga2d_wedge_direction_rotor(pga2d_direction a, pga2d_rotor b)
     return pga2d_direction(a.e01 * b.s, a.e20 * b.s);
 }
 
-// wedge_direction_translator = wedge(a, b)
+// wedge_direction_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -808,7 +808,7 @@ pga2d_direction pga2d_wedge_direction_translator(pga2d_direction a, pga2d_transl
     return pga2d_direction(a.e01 * b.s, a.e20 * b.s);
 }
 
-// wedge_direction_motor = wedge(a, b)
+// wedge_direction_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -817,7 +817,7 @@ pga2d_direction pga2d_wedge_direction_motor(pga2d_direction a, pga2d_motor b)
     return pga2d_direction(a.e01 * b.s, a.e20 * b.s);
 }
 
-// wedge_rotor_line = wedge(a, b)
+// wedge_rotor_line = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -826,7 +826,7 @@ pga2d_flector pga2d_wedge_rotor_line(pga2d_rotor a, pga2d_line b)
     return pga2d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.e12 * b.e0);
 }
 
-// wedge_rotor_point = wedge(a, b)
+// wedge_rotor_point = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -835,7 +835,7 @@ pga2d_point pga2d_wedge_rotor_point(pga2d_rotor a, pga2d_point b)
     return pga2d_point(a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// wedge_rotor_direction = wedge(a, b)
+// wedge_rotor_direction = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -844,7 +844,7 @@ pga2d_direction pga2d_wedge_rotor_direction(pga2d_rotor a, pga2d_direction b)
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// wedge_rotor_rotor = wedge(a, b)
+// wedge_rotor_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul, 1 add
@@ -853,7 +853,7 @@ pga2d_rotor pga2d_wedge_rotor_rotor(pga2d_rotor a, pga2d_rotor b)
     return pga2d_rotor(a.s * b.s, a.e12 * b.s + a.s * b.e12);
 }
 
-// wedge_rotor_translator = wedge(a, b)
+// wedge_rotor_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -862,7 +862,7 @@ pga2d_motor pga2d_wedge_rotor_translator(pga2d_rotor a, pga2d_translator b)
     return pga2d_motor(a.s * b.s, a.s * b.e01, a.s * b.e20, a.e12 * b.s);
 }
 
-// wedge_rotor_motor = wedge(a, b)
+// wedge_rotor_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul, 1 add
@@ -871,7 +871,7 @@ pga2d_motor pga2d_wedge_rotor_motor(pga2d_rotor a, pga2d_motor b)
     return pga2d_motor(a.s * b.s, a.s * b.e01, a.s * b.e20, a.e12 * b.s + a.s * b.e12);
 }
 
-// wedge_translator_line = wedge(a, b)
+// wedge_translator_line = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul, 1 add
@@ -880,7 +880,7 @@ pga2d_flector pga2d_wedge_translator_line(pga2d_translator a, pga2d_line b)
     return pga2d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// wedge_translator_point = wedge(a, b)
+// wedge_translator_point = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -889,7 +889,7 @@ pga2d_point pga2d_wedge_translator_point(pga2d_translator a, pga2d_point b)
     return pga2d_point(a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// wedge_translator_direction = wedge(a, b)
+// wedge_translator_direction = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -898,7 +898,7 @@ pga2d_direction pga2d_wedge_translator_direction(pga2d_translator a, pga2d_direc
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// wedge_translator_rotor = wedge(a, b)
+// wedge_translator_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -907,7 +907,7 @@ pga2d_motor pga2d_wedge_translator_rotor(pga2d_translator a, pga2d_rotor b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s, a.e20 * b.s, a.s * b.e12);
 }
 
-// wedge_translator_translator = wedge(a, b)
+// wedge_translator_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul, 2 add
@@ -916,7 +916,7 @@ pga2d_translator pga2d_wedge_translator_translator(pga2d_translator a, pga2d_tra
     return pga2d_translator(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e20 * b.s + a.s * b.e20);
 }
 
-// wedge_translator_motor = wedge(a, b)
+// wedge_translator_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -925,7 +925,7 @@ pga2d_motor pga2d_wedge_translator_motor(pga2d_translator a, pga2d_motor b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e20 * b.s + a.s * b.e20, a.s * b.e12);
 }
 
-// wedge_motor_line = wedge(a, b)
+// wedge_motor_line = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -934,7 +934,7 @@ pga2d_flector pga2d_wedge_motor_line(pga2d_motor a, pga2d_line b)
     return pga2d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// wedge_motor_point = wedge(a, b)
+// wedge_motor_point = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -943,7 +943,7 @@ pga2d_point pga2d_wedge_motor_point(pga2d_motor a, pga2d_point b)
     return pga2d_point(a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// wedge_motor_direction = wedge(a, b)
+// wedge_motor_direction = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -952,7 +952,7 @@ pga2d_direction pga2d_wedge_motor_direction(pga2d_motor a, pga2d_direction b)
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// wedge_motor_rotor = wedge(a, b)
+// wedge_motor_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul, 1 add
@@ -961,7 +961,7 @@ pga2d_motor pga2d_wedge_motor_rotor(pga2d_motor a, pga2d_rotor b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s, a.e20 * b.s, a.e12 * b.s + a.s * b.e12);
 }
 
-// wedge_motor_translator = wedge(a, b)
+// wedge_motor_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -970,7 +970,7 @@ pga2d_motor pga2d_wedge_motor_translator(pga2d_motor a, pga2d_translator b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e20 * b.s + a.s * b.e20, a.e12 * b.s);
 }
 
-// wedge_motor_motor = wedge(a, b)
+// wedge_motor_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -979,7 +979,7 @@ pga2d_motor pga2d_wedge_motor_motor(pga2d_motor a, pga2d_motor b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e20 * b.s + a.s * b.e20, a.e12 * b.s + a.s * b.e12);
 }
 
-// join_line_point = join(a, b)
+// join_line_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -988,7 +988,7 @@ double pga2d_join_line_point(pga2d_line a, pga2d_point b)
     return a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12;
 }
 
-// join_line_direction = join(a, b)
+// join_line_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -997,7 +997,7 @@ double pga2d_join_line_direction(pga2d_line a, pga2d_direction b)
     return a.e2 * b.e01 + a.e1 * b.e20;
 }
 
-// join_line_rotor = join(a, b)
+// join_line_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 1 mul
@@ -1006,7 +1006,7 @@ double pga2d_join_line_rotor(pga2d_line a, pga2d_rotor b)
     return a.e0 * b.e12;
 }
 
-// join_line_translator = join(a, b)
+// join_line_translator = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1015,7 +1015,7 @@ double pga2d_join_line_translator(pga2d_line a, pga2d_translator b)
     return a.e2 * b.e01 + a.e1 * b.e20;
 }
 
-// join_line_motor = join(a, b)
+// join_line_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1024,7 +1024,7 @@ double pga2d_join_line_motor(pga2d_line a, pga2d_motor b)
     return a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12;
 }
 
-// join_point_line = join(a, b)
+// join_point_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1033,7 +1033,7 @@ double pga2d_join_point_line(pga2d_point a, pga2d_line b)
     return a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2;
 }
 
-// join_point_point = join(a, b)
+// join_point_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -1042,7 +1042,7 @@ pga2d_line pga2d_join_point_point(pga2d_point a, pga2d_point b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12 - a.e12 * b.e01, a.e12 * b.e20 - a.e20 * b.e12);
 }
 
-// join_point_direction = join(a, b)
+// join_point_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1051,7 +1051,7 @@ pga2d_line pga2d_join_point_direction(pga2d_point a, pga2d_direction b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_point_rotor = join(a, b)
+// join_point_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1060,7 +1060,7 @@ pga2d_line pga2d_join_point_rotor(pga2d_point a, pga2d_rotor b)
     return pga2d_line(0.0lf, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_point_translator = join(a, b)
+// join_point_translator = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1069,7 +1069,7 @@ pga2d_line pga2d_join_point_translator(pga2d_point a, pga2d_translator b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_point_motor = join(a, b)
+// join_point_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -1078,7 +1078,7 @@ pga2d_line pga2d_join_point_motor(pga2d_point a, pga2d_motor b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12 - a.e12 * b.e01, a.e12 * b.e20 - a.e20 * b.e12);
 }
 
-// join_direction_line = join(a, b)
+// join_direction_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1087,7 +1087,7 @@ double pga2d_join_direction_line(pga2d_direction a, pga2d_line b)
     return a.e20 * b.e1 + a.e01 * b.e2;
 }
 
-// join_direction_point = join(a, b)
+// join_direction_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1096,7 +1096,7 @@ pga2d_line pga2d_join_direction_point(pga2d_direction a, pga2d_point b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_direction_direction = join(a, b)
+// join_direction_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1105,7 +1105,7 @@ pga2d_line pga2d_join_direction_direction(pga2d_direction a, pga2d_direction b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, 0.0lf, 0.0lf);
 }
 
-// join_direction_rotor = join(a, b)
+// join_direction_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1114,7 +1114,7 @@ pga2d_line pga2d_join_direction_rotor(pga2d_direction a, pga2d_rotor b)
     return pga2d_line(0.0lf, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_direction_translator = join(a, b)
+// join_direction_translator = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1123,7 +1123,7 @@ pga2d_line pga2d_join_direction_translator(pga2d_direction a, pga2d_translator b
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, 0.0lf, 0.0lf);
 }
 
-// join_direction_motor = join(a, b)
+// join_direction_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1132,7 +1132,7 @@ pga2d_line pga2d_join_direction_motor(pga2d_direction a, pga2d_motor b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_rotor_line = join(a, b)
+// join_rotor_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 1 mul
@@ -1141,7 +1141,7 @@ double pga2d_join_rotor_line(pga2d_rotor a, pga2d_line b)
     return a.e12 * b.e0;
 }
 
-// join_rotor_point = join(a, b)
+// join_rotor_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1150,7 +1150,7 @@ pga2d_line pga2d_join_rotor_point(pga2d_rotor a, pga2d_point b)
     return pga2d_line(0.0lf, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_rotor_direction = join(a, b)
+// join_rotor_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1159,7 +1159,7 @@ pga2d_line pga2d_join_rotor_direction(pga2d_rotor a, pga2d_direction b)
     return pga2d_line(0.0lf, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_rotor_translator = join(a, b)
+// join_rotor_translator = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1168,7 +1168,7 @@ pga2d_line pga2d_join_rotor_translator(pga2d_rotor a, pga2d_translator b)
     return pga2d_line(0.0lf, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_rotor_motor = join(a, b)
+// join_rotor_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1177,7 +1177,7 @@ pga2d_line pga2d_join_rotor_motor(pga2d_rotor a, pga2d_motor b)
     return pga2d_line(0.0lf, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_translator_line = join(a, b)
+// join_translator_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1186,7 +1186,7 @@ double pga2d_join_translator_line(pga2d_translator a, pga2d_line b)
     return a.e20 * b.e1 + a.e01 * b.e2;
 }
 
-// join_translator_point = join(a, b)
+// join_translator_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1195,7 +1195,7 @@ pga2d_line pga2d_join_translator_point(pga2d_translator a, pga2d_point b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_translator_direction = join(a, b)
+// join_translator_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1204,7 +1204,7 @@ pga2d_line pga2d_join_translator_direction(pga2d_translator a, pga2d_direction b
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, 0.0lf, 0.0lf);
 }
 
-// join_translator_rotor = join(a, b)
+// join_translator_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1213,7 +1213,7 @@ pga2d_line pga2d_join_translator_rotor(pga2d_translator a, pga2d_rotor b)
     return pga2d_line(0.0lf, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_translator_translator = join(a, b)
+// join_translator_translator = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1222,7 +1222,7 @@ pga2d_line pga2d_join_translator_translator(pga2d_translator a, pga2d_translator
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, 0.0lf, 0.0lf);
 }
 
-// join_translator_motor = join(a, b)
+// join_translator_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1231,7 +1231,7 @@ pga2d_line pga2d_join_translator_motor(pga2d_translator a, pga2d_motor b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_motor_line = join(a, b)
+// join_motor_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1240,7 +1240,7 @@ double pga2d_join_motor_line(pga2d_motor a, pga2d_line b)
     return a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2;
 }
 
-// join_motor_point = join(a, b)
+// join_motor_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -1249,7 +1249,7 @@ pga2d_line pga2d_join_motor_point(pga2d_motor a, pga2d_point b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12 - a.e12 * b.e01, a.e12 * b.e20 - a.e20 * b.e12);
 }
 
-// join_motor_direction = join(a, b)
+// join_motor_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1258,7 +1258,7 @@ pga2d_line pga2d_join_motor_direction(pga2d_motor a, pga2d_direction b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_motor_rotor = join(a, b)
+// join_motor_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1267,7 +1267,7 @@ pga2d_line pga2d_join_motor_rotor(pga2d_motor a, pga2d_rotor b)
     return pga2d_line(0.0lf, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_motor_translator = join(a, b)
+// join_motor_translator = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1276,7 +1276,7 @@ pga2d_line pga2d_join_motor_translator(pga2d_motor a, pga2d_translator b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_motor_motor = join(a, b)
+// join_motor_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -1285,7 +1285,7 @@ pga2d_line pga2d_join_motor_motor(pga2d_motor a, pga2d_motor b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12 - a.e12 * b.e01, a.e12 * b.e20 - a.e20 * b.e12);
 }
 
-// lc_line_line = lc(a, b)
+// lc_line_line = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1294,7 +1294,7 @@ double pga2d_lc_line_line(pga2d_line a, pga2d_line b)
     return a.e1 * b.e1 + a.e2 * b.e2;
 }
 
-// lc_line_point = lc(a, b)
+// lc_line_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1303,7 +1303,7 @@ pga2d_line pga2d_lc_line_point(pga2d_line a, pga2d_point b)
     return pga2d_line(a.e2 * b.e20 - a.e1 * b.e01, -(a.e2 * b.e12), a.e1 * b.e12);
 }
 
-// lc_line_direction = lc(a, b)
+// lc_line_direction = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1312,7 +1312,7 @@ pga2d_line pga2d_lc_line_direction(pga2d_line a, pga2d_direction b)
     return pga2d_line(a.e2 * b.e20 - a.e1 * b.e01, 0.0lf, 0.0lf);
 }
 
-// lc_line_rotor = lc(a, b)
+// lc_line_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1321,7 +1321,7 @@ pga2d_line pga2d_lc_line_rotor(pga2d_line a, pga2d_rotor b)
     return pga2d_line(0.0lf, -(a.e2 * b.e12), a.e1 * b.e12);
 }
 
-// lc_line_translator = lc(a, b)
+// lc_line_translator = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1330,7 +1330,7 @@ pga2d_line pga2d_lc_line_translator(pga2d_line a, pga2d_translator b)
     return pga2d_line(a.e2 * b.e20 - a.e1 * b.e01, 0.0lf, 0.0lf);
 }
 
-// lc_line_motor = lc(a, b)
+// lc_line_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1339,7 +1339,7 @@ pga2d_line pga2d_lc_line_motor(pga2d_line a, pga2d_motor b)
     return pga2d_line(a.e2 * b.e20 - a.e1 * b.e01, -(a.e2 * b.e12), a.e1 * b.e12);
 }
 
-// lc_point_point = lc(a, b)
+// lc_point_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 1 mul, 1 neg
@@ -1348,7 +1348,7 @@ double pga2d_lc_point_point(pga2d_point a, pga2d_point b)
     return -(a.e12 * b.e12);
 }
 
-// lc_point_rotor = lc(a, b)
+// lc_point_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 1 mul, 1 neg
@@ -1357,7 +1357,7 @@ double pga2d_lc_point_rotor(pga2d_point a, pga2d_rotor b)
     return -(a.e12 * b.e12);
 }
 
-// lc_point_motor = lc(a, b)
+// lc_point_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 1 mul, 1 neg
@@ -1366,7 +1366,7 @@ double pga2d_lc_point_motor(pga2d_point a, pga2d_motor b)
     return -(a.e12 * b.e12);
 }
 
-// lc_rotor_line = lc(a, b)
+// lc_rotor_line = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1375,7 +1375,7 @@ pga2d_line pga2d_lc_rotor_line(pga2d_rotor a, pga2d_line b)
     return pga2d_line(a.s * b.e0, a.s * b.e1, a.s * b.e2);
 }
 
-// lc_rotor_point = lc(a, b)
+// lc_rotor_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 neg
@@ -1384,7 +1384,7 @@ pga2d_motor pga2d_lc_rotor_point(pga2d_rotor a, pga2d_point b)
     return pga2d_motor(-(a.e12 * b.e12), a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// lc_rotor_direction = lc(a, b)
+// lc_rotor_direction = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1393,7 +1393,7 @@ pga2d_direction pga2d_lc_rotor_direction(pga2d_rotor a, pga2d_direction b)
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// lc_rotor_rotor = lc(a, b)
+// lc_rotor_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul, 1 add
@@ -1402,7 +1402,7 @@ pga2d_rotor pga2d_lc_rotor_rotor(pga2d_rotor a, pga2d_rotor b)
     return pga2d_rotor(a.s * b.s - a.e12 * b.e12, a.s * b.e12);
 }
 
-// lc_rotor_translator = lc(a, b)
+// lc_rotor_translator = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1411,7 +1411,7 @@ pga2d_translator pga2d_lc_rotor_translator(pga2d_rotor a, pga2d_translator b)
     return pga2d_translator(a.s * b.s, a.s * b.e01, a.s * b.e20);
 }
 
-// lc_rotor_motor = lc(a, b)
+// lc_rotor_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 5 mul, 1 add
@@ -1420,7 +1420,7 @@ pga2d_motor pga2d_lc_rotor_motor(pga2d_rotor a, pga2d_motor b)
     return pga2d_motor(a.s * b.s - a.e12 * b.e12, a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// lc_translator_line = lc(a, b)
+// lc_translator_line = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1429,7 +1429,7 @@ pga2d_line pga2d_lc_translator_line(pga2d_translator a, pga2d_line b)
     return pga2d_line(a.s * b.e0, a.s * b.e1, a.s * b.e2);
 }
 
-// lc_translator_point = lc(a, b)
+// lc_translator_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1438,7 +1438,7 @@ pga2d_point pga2d_lc_translator_point(pga2d_translator a, pga2d_point b)
     return pga2d_point(a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// lc_translator_direction = lc(a, b)
+// lc_translator_direction = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1447,7 +1447,7 @@ pga2d_direction pga2d_lc_translator_direction(pga2d_translator a, pga2d_directio
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// lc_translator_rotor = lc(a, b)
+// lc_translator_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1456,7 +1456,7 @@ pga2d_rotor pga2d_lc_translator_rotor(pga2d_translator a, pga2d_rotor b)
     return pga2d_rotor(a.s * b.s, a.s * b.e12);
 }
 
-// lc_translator_translator = lc(a, b)
+// lc_translator_translator = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1465,7 +1465,7 @@ pga2d_translator pga2d_lc_translator_translator(pga2d_translator a, pga2d_transl
     return pga2d_translator(a.s * b.s, a.s * b.e01, a.s * b.e20);
 }
 
-// lc_translator_motor = lc(a, b)
+// lc_translator_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1474,7 +1474,7 @@ pga2d_motor pga2d_lc_translator_motor(pga2d_translator a, pga2d_motor b)
     return pga2d_motor(a.s * b.s, a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// lc_motor_line = lc(a, b)
+// lc_motor_line = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1483,7 +1483,7 @@ pga2d_line pga2d_lc_motor_line(pga2d_motor a, pga2d_line b)
     return pga2d_line(a.s * b.e0, a.s * b.e1, a.s * b.e2);
 }
 
-// lc_motor_point = lc(a, b)
+// lc_motor_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 neg
@@ -1492,7 +1492,7 @@ pga2d_motor pga2d_lc_motor_point(pga2d_motor a, pga2d_point b)
     return pga2d_motor(-(a.e12 * b.e12), a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// lc_motor_direction = lc(a, b)
+// lc_motor_direction = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1501,7 +1501,7 @@ pga2d_direction pga2d_lc_motor_direction(pga2d_motor a, pga2d_direction b)
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// lc_motor_rotor = lc(a, b)
+// lc_motor_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul, 1 add
@@ -1510,7 +1510,7 @@ pga2d_rotor pga2d_lc_motor_rotor(pga2d_motor a, pga2d_rotor b)
     return pga2d_rotor(a.s * b.s - a.e12 * b.e12, a.s * b.e12);
 }
 
-// lc_motor_translator = lc(a, b)
+// lc_motor_translator = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1519,7 +1519,7 @@ pga2d_translator pga2d_lc_motor_translator(pga2d_motor a, pga2d_translator b)
     return pga2d_translator(a.s * b.s, a.s * b.e01, a.s * b.e20);
 }
 
-// lc_motor_motor = lc(a, b)
+// lc_motor_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 5 mul, 1 add
@@ -2010,7 +2010,7 @@ dvec4 pga2d_motor_on_unit_point_vec4(dvec4 M, dvec4 P)
     return _v;
 }
 
-// gp_rotor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 2 swizzles or constructors
+// gp_rotor_rotor_vec4: a * b on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 2 swizzles or constructors
 dvec4 pga2d_gp_rotor_rotor_vec4(dvec4 a, dvec4 b)
 {
     dvec4 _t2 = a.xyzz;
@@ -2020,7 +2020,7 @@ dvec4 pga2d_gp_rotor_rotor_vec4(dvec4 a, dvec4 b)
     return _r7;
 }
 
-// gp_rotor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 4 vec4 mul (signs included), 2 vec4 add, 3 swizzles or constructors
+// gp_rotor_translator_vec4: a * b on vec4 blocks (product of two versors): 4 vec4 mul (signs included), 2 vec4 add, 3 swizzles or constructors
 dvec4 pga2d_gp_rotor_translator_vec4(dvec4 a, dvec4 b)
 {
     dvec4 _t2 = a.xzzy;
@@ -2031,7 +2031,7 @@ dvec4 pga2d_gp_rotor_translator_vec4(dvec4 a, dvec4 b)
     return _r9;
 }
 
-// gp_rotor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 6 vec4 mul (signs included), 3 vec4 add, 4 swizzles or constructors
+// gp_rotor_motor_vec4: a * b on vec4 blocks (product of two versors): 6 vec4 mul (signs included), 3 vec4 add, 4 swizzles or constructors
 dvec4 pga2d_gp_rotor_motor_vec4(dvec4 a, dvec4 b)
 {
     dvec4 _t2 = a.xzzy;
@@ -2044,7 +2044,7 @@ dvec4 pga2d_gp_rotor_motor_vec4(dvec4 a, dvec4 b)
     return _r12;
 }
 
-// gp_translator_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 1 swizzles or constructors
+// gp_translator_rotor_vec4: a * b on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 1 swizzles or constructors
 dvec4 pga2d_gp_translator_rotor_vec4(dvec4 a, dvec4 b)
 {
     dvec4 _t3 = a.wzyx;
@@ -2053,7 +2053,7 @@ dvec4 pga2d_gp_translator_rotor_vec4(dvec4 a, dvec4 b)
     return _r6;
 }
 
-// gp_translator_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 2 vec4 add, 2 swizzles or constructors
+// gp_translator_translator_vec4: a * b on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 2 vec4 add, 2 swizzles or constructors
 dvec4 pga2d_gp_translator_translator_vec4(dvec4 a, dvec4 b)
 {
     dvec4 _t3 = a.wxww;
@@ -2062,7 +2062,7 @@ dvec4 pga2d_gp_translator_translator_vec4(dvec4 a, dvec4 b)
     return _r7;
 }
 
-// gp_translator_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 5 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
+// gp_translator_motor_vec4: a * b on vec4 blocks (product of two versors): 5 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
 dvec4 pga2d_gp_translator_motor_vec4(dvec4 a, dvec4 b)
 {
     dvec4 _t3 = a.wxww;
@@ -2073,7 +2073,7 @@ dvec4 pga2d_gp_translator_motor_vec4(dvec4 a, dvec4 b)
     return _r10;
 }
 
-// gp_motor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 1 swizzles or constructors
+// gp_motor_rotor_vec4: a * b on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 1 swizzles or constructors
 dvec4 pga2d_gp_motor_rotor_vec4(dvec4 a, dvec4 b)
 {
     dvec4 _t3 = a.wzyx;
@@ -2082,7 +2082,7 @@ dvec4 pga2d_gp_motor_rotor_vec4(dvec4 a, dvec4 b)
     return _r6;
 }
 
-// gp_motor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 5 vec4 mul (signs included), 2 vec4 add, 2 swizzles or constructors
+// gp_motor_translator_vec4: a * b on vec4 blocks (product of two versors): 5 vec4 mul (signs included), 2 vec4 add, 2 swizzles or constructors
 dvec4 pga2d_gp_motor_translator_vec4(dvec4 a, dvec4 b)
 {
     dvec4 _t3 = a.xxwx;
@@ -2093,7 +2093,7 @@ dvec4 pga2d_gp_motor_translator_vec4(dvec4 a, dvec4 b)
     return _r9;
 }
 
-// gp_motor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
+// gp_motor_motor_vec4: a * b on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
 dvec4 pga2d_gp_motor_motor_vec4(dvec4 a, dvec4 b)
 {
     dvec4 _t3 = a.xxwx;

@@ -210,7 +210,7 @@ pga2d_multivector pga2d_translator_to_multivector(pga2d_translator a)
     return pga2d_multivector(a.s, 0.0, 0.0, 0.0, a.e01, a.e20, 0.0, 0.0);
 }
 
-// point_from_coords = e12 + x*e20 + y*e01
+// point_from_coords = e12 + x * e20 + y * e01
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: none
@@ -219,7 +219,7 @@ pga2d_point pga2d_point_from_coords(float x, float y)
     return pga2d_point(y, x, 1.0);
 }
 
-// direction_from_coords = x*e20 + y*e01
+// direction_from_coords = x * e20 + y * e01
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: none
@@ -228,7 +228,7 @@ pga2d_direction pga2d_direction_from_coords(float x, float y)
     return pga2d_direction(y, x);
 }
 
-// line_from_normal_distance = nx*e1 + ny*e2 - delta*e0
+// line_from_normal_distance = nx * e1 + ny * e2 - delta * e0
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 1 neg
@@ -237,7 +237,7 @@ pga2d_line pga2d_line_from_normal_distance(float nx, float ny, float delta)
     return pga2d_line(-delta, nx, ny);
 }
 
-// rotor_from_point_angle = cos(phi/2) - sin(phi/2)*P  [assuming P:unit]
+// rotor_from_point_angle = cos(phi / 2) - sin(phi / 2) * P  [assuming P:unit]
 // PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 3 mul, 3 neg, 1 cos, 1 sin
@@ -249,7 +249,7 @@ pga2d_motor pga2d_rotor_from_point_angle(pga2d_point P, float phi)
     return pga2d_motor(_d3, -(P.e01 * _d4), -(P.e20 * _d4), -_d4);
 }
 
-// translator_from_vector = 1 - (x*e01 - y*e20)/2
+// translator_from_vector = 1 - (x * e01 - y * e20) / 2
 // PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -595,7 +595,7 @@ pga2d_motor pga2d_sqrt_squared(pga2d_motor M)
     return pga2d_motor(_d8 * (_d8 * (_d6 * _d6 - _t0)), 2.0 * (M.e01 * _d6 * _d8 * _d8), 2.0 * (M.e20 * _d6 * _d8 * _d8), 2.0 * (M.e12 * _d6 * _d8 * _d8));
 }
 
-// gp_line_line = gp(a, b)
+// gp_line_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add
@@ -604,7 +604,7 @@ pga2d_motor pga2d_gp_line_line(pga2d_line a, pga2d_line b)
     return pga2d_motor(a.e1 * b.e1 + a.e2 * b.e2, a.e0 * b.e1 - a.e1 * b.e0, a.e2 * b.e0 - a.e0 * b.e2, a.e1 * b.e2 - a.e2 * b.e1);
 }
 
-// gp_line_point = gp(a, b)
+// gp_line_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add, 1 neg
@@ -613,7 +613,7 @@ pga2d_flector pga2d_gp_line_point(pga2d_line a, pga2d_point b)
     return pga2d_flector(a.e2 * b.e20 - a.e1 * b.e01, -(a.e2 * b.e12), a.e1 * b.e12, a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12);
 }
 
-// gp_line_direction = gp(a, b)
+// gp_line_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -622,7 +622,7 @@ pga2d_flector pga2d_gp_line_direction(pga2d_line a, pga2d_direction b)
     return pga2d_flector(a.e2 * b.e20 - a.e1 * b.e01, 0.0, 0.0, a.e2 * b.e01 + a.e1 * b.e20);
 }
 
-// gp_line_rotor = gp(a, b)
+// gp_line_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -631,7 +631,7 @@ pga2d_flector pga2d_gp_line_rotor(pga2d_line a, pga2d_rotor b)
     return pga2d_flector(a.e0 * b.s, a.e1 * b.s - a.e2 * b.e12, a.e2 * b.s + a.e1 * b.e12, a.e0 * b.e12);
 }
 
-// gp_line_translator = gp(a, b)
+// gp_line_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -640,7 +640,7 @@ pga2d_flector pga2d_gp_line_translator(pga2d_line a, pga2d_translator b)
     return pga2d_flector(a.e0 * b.s + a.e2 * b.e20 - a.e1 * b.e01, a.e1 * b.s, a.e2 * b.s, a.e2 * b.e01 + a.e1 * b.e20);
 }
 
-// gp_line_motor = gp(a, b)
+// gp_line_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 10 mul, 6 add
@@ -649,7 +649,7 @@ pga2d_flector pga2d_gp_line_motor(pga2d_line a, pga2d_motor b)
     return pga2d_flector(a.e0 * b.s + a.e2 * b.e20 - a.e1 * b.e01, a.e1 * b.s - a.e2 * b.e12, a.e2 * b.s + a.e1 * b.e12, a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12);
 }
 
-// gp_point_line = gp(a, b)
+// gp_point_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add, 1 neg
@@ -658,7 +658,7 @@ pga2d_flector pga2d_gp_point_line(pga2d_point a, pga2d_line b)
     return pga2d_flector(a.e01 * b.e1 - a.e20 * b.e2, a.e12 * b.e2, -(a.e12 * b.e1), a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// gp_point_point = gp(a, b)
+// gp_point_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 5 mul, 2 add, 1 neg
@@ -667,7 +667,7 @@ pga2d_translator pga2d_gp_point_point(pga2d_point a, pga2d_point b)
     return pga2d_translator(-(a.e12 * b.e12), a.e20 * b.e12 - a.e12 * b.e20, a.e12 * b.e01 - a.e01 * b.e12);
 }
 
-// gp_point_direction = gp(a, b)
+// gp_point_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -676,7 +676,7 @@ pga2d_direction pga2d_gp_point_direction(pga2d_point a, pga2d_direction b)
     return pga2d_direction(-(a.e12 * b.e20), a.e12 * b.e01);
 }
 
-// gp_point_rotor = gp(a, b)
+// gp_point_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add, 1 neg
@@ -685,7 +685,7 @@ pga2d_motor pga2d_gp_point_rotor(pga2d_point a, pga2d_rotor b)
     return pga2d_motor(-(a.e12 * b.e12), a.e01 * b.s + a.e20 * b.e12, a.e20 * b.s - a.e01 * b.e12, a.e12 * b.s);
 }
 
-// gp_point_translator = gp(a, b)
+// gp_point_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 5 mul, 2 add
@@ -694,7 +694,7 @@ pga2d_point pga2d_gp_point_translator(pga2d_point a, pga2d_translator b)
     return pga2d_point(a.e01 * b.s - a.e12 * b.e20, a.e20 * b.s + a.e12 * b.e01, a.e12 * b.s);
 }
 
-// gp_point_motor = gp(a, b)
+// gp_point_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add, 1 neg
@@ -703,7 +703,7 @@ pga2d_motor pga2d_gp_point_motor(pga2d_point a, pga2d_motor b)
     return pga2d_motor(-(a.e12 * b.e12), a.e01 * b.s + a.e20 * b.e12 - a.e12 * b.e20, a.e20 * b.s + a.e12 * b.e01 - a.e01 * b.e12, a.e12 * b.s);
 }
 
-// gp_direction_line = gp(a, b)
+// gp_direction_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -712,7 +712,7 @@ pga2d_flector pga2d_gp_direction_line(pga2d_direction a, pga2d_line b)
     return pga2d_flector(a.e01 * b.e1 - a.e20 * b.e2, 0.0, 0.0, a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// gp_direction_point = gp(a, b)
+// gp_direction_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -721,7 +721,7 @@ pga2d_direction pga2d_gp_direction_point(pga2d_direction a, pga2d_point b)
     return pga2d_direction(a.e20 * b.e12, -(a.e01 * b.e12));
 }
 
-// gp_direction_rotor = gp(a, b)
+// gp_direction_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -730,7 +730,7 @@ pga2d_direction pga2d_gp_direction_rotor(pga2d_direction a, pga2d_rotor b)
     return pga2d_direction(a.e01 * b.s + a.e20 * b.e12, a.e20 * b.s - a.e01 * b.e12);
 }
 
-// gp_direction_translator = gp(a, b)
+// gp_direction_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -739,7 +739,7 @@ pga2d_direction pga2d_gp_direction_translator(pga2d_direction a, pga2d_translato
     return pga2d_direction(a.e01 * b.s, a.e20 * b.s);
 }
 
-// gp_direction_motor = gp(a, b)
+// gp_direction_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -748,7 +748,7 @@ pga2d_direction pga2d_gp_direction_motor(pga2d_direction a, pga2d_motor b)
     return pga2d_direction(a.e01 * b.s + a.e20 * b.e12, a.e20 * b.s - a.e01 * b.e12);
 }
 
-// gp_rotor_line = gp(a, b)
+// gp_rotor_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -757,7 +757,7 @@ pga2d_flector pga2d_gp_rotor_line(pga2d_rotor a, pga2d_line b)
     return pga2d_flector(a.s * b.e0, a.s * b.e1 + a.e12 * b.e2, a.s * b.e2 - a.e12 * b.e1, a.e12 * b.e0);
 }
 
-// gp_rotor_point = gp(a, b)
+// gp_rotor_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add, 1 neg
@@ -766,7 +766,7 @@ pga2d_motor pga2d_gp_rotor_point(pga2d_rotor a, pga2d_point b)
     return pga2d_motor(-(a.e12 * b.e12), a.s * b.e01 - a.e12 * b.e20, a.e12 * b.e01 + a.s * b.e20, a.s * b.e12);
 }
 
-// gp_rotor_direction = gp(a, b)
+// gp_rotor_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -775,7 +775,7 @@ pga2d_direction pga2d_gp_rotor_direction(pga2d_rotor a, pga2d_direction b)
     return pga2d_direction(a.s * b.e01 - a.e12 * b.e20, a.e12 * b.e01 + a.s * b.e20);
 }
 
-// gp_rotor_rotor = gp(a, b)
+// gp_rotor_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -784,7 +784,7 @@ pga2d_rotor pga2d_gp_rotor_rotor(pga2d_rotor a, pga2d_rotor b)
     return pga2d_rotor(a.s * b.s - a.e12 * b.e12, a.e12 * b.s + a.s * b.e12);
 }
 
-// gp_rotor_translator = gp(a, b)
+// gp_rotor_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -793,7 +793,7 @@ pga2d_motor pga2d_gp_rotor_translator(pga2d_rotor a, pga2d_translator b)
     return pga2d_motor(a.s * b.s, a.s * b.e01 - a.e12 * b.e20, a.e12 * b.e01 + a.s * b.e20, a.e12 * b.s);
 }
 
-// gp_rotor_motor = gp(a, b)
+// gp_rotor_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add
@@ -802,7 +802,7 @@ pga2d_motor pga2d_gp_rotor_motor(pga2d_rotor a, pga2d_motor b)
     return pga2d_motor(a.s * b.s - a.e12 * b.e12, a.s * b.e01 - a.e12 * b.e20, a.e12 * b.e01 + a.s * b.e20, a.e12 * b.s + a.s * b.e12);
 }
 
-// gp_translator_line = gp(a, b)
+// gp_translator_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -811,7 +811,7 @@ pga2d_flector pga2d_gp_translator_line(pga2d_translator a, pga2d_line b)
     return pga2d_flector(a.s * b.e0 + a.e01 * b.e1 - a.e20 * b.e2, a.s * b.e1, a.s * b.e2, a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// gp_translator_point = gp(a, b)
+// gp_translator_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 5 mul, 2 add
@@ -820,7 +820,7 @@ pga2d_point pga2d_gp_translator_point(pga2d_translator a, pga2d_point b)
     return pga2d_point(a.s * b.e01 + a.e20 * b.e12, a.s * b.e20 - a.e01 * b.e12, a.s * b.e12);
 }
 
-// gp_translator_direction = gp(a, b)
+// gp_translator_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -829,7 +829,7 @@ pga2d_direction pga2d_gp_translator_direction(pga2d_translator a, pga2d_directio
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// gp_translator_rotor = gp(a, b)
+// gp_translator_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -838,7 +838,7 @@ pga2d_motor pga2d_gp_translator_rotor(pga2d_translator a, pga2d_rotor b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s + a.e20 * b.e12, a.e20 * b.s - a.e01 * b.e12, a.s * b.e12);
 }
 
-// gp_translator_translator = gp(a, b)
+// gp_translator_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 5 mul, 2 add
@@ -847,7 +847,7 @@ pga2d_translator pga2d_gp_translator_translator(pga2d_translator a, pga2d_transl
     return pga2d_translator(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e20 * b.s + a.s * b.e20);
 }
 
-// gp_translator_motor = gp(a, b)
+// gp_translator_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add
@@ -856,7 +856,7 @@ pga2d_motor pga2d_gp_translator_motor(pga2d_translator a, pga2d_motor b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01 + a.e20 * b.e12, a.e20 * b.s + a.s * b.e20 - a.e01 * b.e12, a.s * b.e12);
 }
 
-// gp_motor_line = gp(a, b)
+// gp_motor_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 10 mul, 6 add
@@ -865,7 +865,7 @@ pga2d_flector pga2d_gp_motor_line(pga2d_motor a, pga2d_line b)
     return pga2d_flector(a.s * b.e0 + a.e01 * b.e1 - a.e20 * b.e2, a.s * b.e1 + a.e12 * b.e2, a.s * b.e2 - a.e12 * b.e1, a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// gp_motor_point = gp(a, b)
+// gp_motor_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add, 1 neg
@@ -874,7 +874,7 @@ pga2d_motor pga2d_gp_motor_point(pga2d_motor a, pga2d_point b)
     return pga2d_motor(-(a.e12 * b.e12), a.s * b.e01 + a.e20 * b.e12 - a.e12 * b.e20, a.e12 * b.e01 + a.s * b.e20 - a.e01 * b.e12, a.s * b.e12);
 }
 
-// gp_motor_direction = gp(a, b)
+// gp_motor_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 2 add
@@ -883,7 +883,7 @@ pga2d_direction pga2d_gp_motor_direction(pga2d_motor a, pga2d_direction b)
     return pga2d_direction(a.s * b.e01 - a.e12 * b.e20, a.e12 * b.e01 + a.s * b.e20);
 }
 
-// gp_motor_rotor = gp(a, b)
+// gp_motor_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add
@@ -892,7 +892,7 @@ pga2d_motor pga2d_gp_motor_rotor(pga2d_motor a, pga2d_rotor b)
     return pga2d_motor(a.s * b.s - a.e12 * b.e12, a.e01 * b.s + a.e20 * b.e12, a.e20 * b.s - a.e01 * b.e12, a.e12 * b.s + a.s * b.e12);
 }
 
-// gp_motor_translator = gp(a, b)
+// gp_motor_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 8 mul, 4 add
@@ -901,7 +901,7 @@ pga2d_motor pga2d_gp_motor_translator(pga2d_motor a, pga2d_translator b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01 - a.e12 * b.e20, a.e20 * b.s + a.e12 * b.e01 + a.s * b.e20, a.e12 * b.s);
 }
 
-// gp_motor_motor = gp(a, b)
+// gp_motor_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add
@@ -910,7 +910,7 @@ pga2d_motor pga2d_gp_motor_motor(pga2d_motor a, pga2d_motor b)
     return pga2d_motor(a.s * b.s - a.e12 * b.e12, a.e01 * b.s + a.s * b.e01 + a.e20 * b.e12 - a.e12 * b.e20, a.e20 * b.s + a.e12 * b.e01 + a.s * b.e20 - a.e01 * b.e12, a.e12 * b.s + a.s * b.e12);
 }
 
-// wedge_line_line = wedge(a, b)
+// wedge_line_line = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -919,7 +919,7 @@ pga2d_point pga2d_wedge_line_line(pga2d_line a, pga2d_line b)
     return pga2d_point(a.e0 * b.e1 - a.e1 * b.e0, a.e2 * b.e0 - a.e0 * b.e2, a.e1 * b.e2 - a.e2 * b.e1);
 }
 
-// wedge_line_point = wedge(a, b)
+// wedge_line_point = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -928,7 +928,7 @@ pga2d_pseudoscalar pga2d_wedge_line_point(pga2d_line a, pga2d_point b)
     return pga2d_pseudoscalar(a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12);
 }
 
-// wedge_line_direction = wedge(a, b)
+// wedge_line_direction = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -937,7 +937,7 @@ pga2d_pseudoscalar pga2d_wedge_line_direction(pga2d_line a, pga2d_direction b)
     return pga2d_pseudoscalar(a.e2 * b.e01 + a.e1 * b.e20);
 }
 
-// wedge_line_rotor = wedge(a, b)
+// wedge_line_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -946,7 +946,7 @@ pga2d_flector pga2d_wedge_line_rotor(pga2d_line a, pga2d_rotor b)
     return pga2d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e0 * b.e12);
 }
 
-// wedge_line_translator = wedge(a, b)
+// wedge_line_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul, 1 add
@@ -955,7 +955,7 @@ pga2d_flector pga2d_wedge_line_translator(pga2d_line a, pga2d_translator b)
     return pga2d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e2 * b.e01 + a.e1 * b.e20);
 }
 
-// wedge_line_motor = wedge(a, b)
+// wedge_line_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -964,7 +964,7 @@ pga2d_flector pga2d_wedge_line_motor(pga2d_line a, pga2d_motor b)
     return pga2d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12);
 }
 
-// wedge_point_line = wedge(a, b)
+// wedge_point_line = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -973,7 +973,7 @@ pga2d_pseudoscalar pga2d_wedge_point_line(pga2d_point a, pga2d_line b)
     return pga2d_pseudoscalar(a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// wedge_point_rotor = wedge(a, b)
+// wedge_point_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -982,7 +982,7 @@ pga2d_point pga2d_wedge_point_rotor(pga2d_point a, pga2d_rotor b)
     return pga2d_point(a.e01 * b.s, a.e20 * b.s, a.e12 * b.s);
 }
 
-// wedge_point_translator = wedge(a, b)
+// wedge_point_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -991,7 +991,7 @@ pga2d_point pga2d_wedge_point_translator(pga2d_point a, pga2d_translator b)
     return pga2d_point(a.e01 * b.s, a.e20 * b.s, a.e12 * b.s);
 }
 
-// wedge_point_motor = wedge(a, b)
+// wedge_point_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1000,7 +1000,7 @@ pga2d_point pga2d_wedge_point_motor(pga2d_point a, pga2d_motor b)
     return pga2d_point(a.e01 * b.s, a.e20 * b.s, a.e12 * b.s);
 }
 
-// wedge_direction_line = wedge(a, b)
+// wedge_direction_line = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1009,7 +1009,7 @@ pga2d_pseudoscalar pga2d_wedge_direction_line(pga2d_direction a, pga2d_line b)
     return pga2d_pseudoscalar(a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// wedge_direction_rotor = wedge(a, b)
+// wedge_direction_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1018,7 +1018,7 @@ pga2d_direction pga2d_wedge_direction_rotor(pga2d_direction a, pga2d_rotor b)
     return pga2d_direction(a.e01 * b.s, a.e20 * b.s);
 }
 
-// wedge_direction_translator = wedge(a, b)
+// wedge_direction_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1027,7 +1027,7 @@ pga2d_direction pga2d_wedge_direction_translator(pga2d_direction a, pga2d_transl
     return pga2d_direction(a.e01 * b.s, a.e20 * b.s);
 }
 
-// wedge_direction_motor = wedge(a, b)
+// wedge_direction_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1036,7 +1036,7 @@ pga2d_direction pga2d_wedge_direction_motor(pga2d_direction a, pga2d_motor b)
     return pga2d_direction(a.e01 * b.s, a.e20 * b.s);
 }
 
-// wedge_rotor_line = wedge(a, b)
+// wedge_rotor_line = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1045,7 +1045,7 @@ pga2d_flector pga2d_wedge_rotor_line(pga2d_rotor a, pga2d_line b)
     return pga2d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.e12 * b.e0);
 }
 
-// wedge_rotor_point = wedge(a, b)
+// wedge_rotor_point = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1054,7 +1054,7 @@ pga2d_point pga2d_wedge_rotor_point(pga2d_rotor a, pga2d_point b)
     return pga2d_point(a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// wedge_rotor_direction = wedge(a, b)
+// wedge_rotor_direction = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1063,7 +1063,7 @@ pga2d_direction pga2d_wedge_rotor_direction(pga2d_rotor a, pga2d_direction b)
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// wedge_rotor_rotor = wedge(a, b)
+// wedge_rotor_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul, 1 add
@@ -1072,7 +1072,7 @@ pga2d_rotor pga2d_wedge_rotor_rotor(pga2d_rotor a, pga2d_rotor b)
     return pga2d_rotor(a.s * b.s, a.e12 * b.s + a.s * b.e12);
 }
 
-// wedge_rotor_translator = wedge(a, b)
+// wedge_rotor_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1081,7 +1081,7 @@ pga2d_motor pga2d_wedge_rotor_translator(pga2d_rotor a, pga2d_translator b)
     return pga2d_motor(a.s * b.s, a.s * b.e01, a.s * b.e20, a.e12 * b.s);
 }
 
-// wedge_rotor_motor = wedge(a, b)
+// wedge_rotor_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul, 1 add
@@ -1090,7 +1090,7 @@ pga2d_motor pga2d_wedge_rotor_motor(pga2d_rotor a, pga2d_motor b)
     return pga2d_motor(a.s * b.s, a.s * b.e01, a.s * b.e20, a.e12 * b.s + a.s * b.e12);
 }
 
-// wedge_translator_line = wedge(a, b)
+// wedge_translator_line = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul, 1 add
@@ -1099,7 +1099,7 @@ pga2d_flector pga2d_wedge_translator_line(pga2d_translator a, pga2d_line b)
     return pga2d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// wedge_translator_point = wedge(a, b)
+// wedge_translator_point = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1108,7 +1108,7 @@ pga2d_point pga2d_wedge_translator_point(pga2d_translator a, pga2d_point b)
     return pga2d_point(a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// wedge_translator_direction = wedge(a, b)
+// wedge_translator_direction = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1117,7 +1117,7 @@ pga2d_direction pga2d_wedge_translator_direction(pga2d_translator a, pga2d_direc
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// wedge_translator_rotor = wedge(a, b)
+// wedge_translator_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1126,7 +1126,7 @@ pga2d_motor pga2d_wedge_translator_rotor(pga2d_translator a, pga2d_rotor b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s, a.e20 * b.s, a.s * b.e12);
 }
 
-// wedge_translator_translator = wedge(a, b)
+// wedge_translator_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul, 2 add
@@ -1135,7 +1135,7 @@ pga2d_translator pga2d_wedge_translator_translator(pga2d_translator a, pga2d_tra
     return pga2d_translator(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e20 * b.s + a.s * b.e20);
 }
 
-// wedge_translator_motor = wedge(a, b)
+// wedge_translator_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -1144,7 +1144,7 @@ pga2d_motor pga2d_wedge_translator_motor(pga2d_translator a, pga2d_motor b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e20 * b.s + a.s * b.e20, a.s * b.e12);
 }
 
-// wedge_motor_line = wedge(a, b)
+// wedge_motor_line = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -1153,7 +1153,7 @@ pga2d_flector pga2d_wedge_motor_line(pga2d_motor a, pga2d_line b)
     return pga2d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2);
 }
 
-// wedge_motor_point = wedge(a, b)
+// wedge_motor_point = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1162,7 +1162,7 @@ pga2d_point pga2d_wedge_motor_point(pga2d_motor a, pga2d_point b)
     return pga2d_point(a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// wedge_motor_direction = wedge(a, b)
+// wedge_motor_direction = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1171,7 +1171,7 @@ pga2d_direction pga2d_wedge_motor_direction(pga2d_motor a, pga2d_direction b)
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// wedge_motor_rotor = wedge(a, b)
+// wedge_motor_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 5 mul, 1 add
@@ -1180,7 +1180,7 @@ pga2d_motor pga2d_wedge_motor_rotor(pga2d_motor a, pga2d_rotor b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s, a.e20 * b.s, a.e12 * b.s + a.s * b.e12);
 }
 
-// wedge_motor_translator = wedge(a, b)
+// wedge_motor_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -1189,7 +1189,7 @@ pga2d_motor pga2d_wedge_motor_translator(pga2d_motor a, pga2d_translator b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e20 * b.s + a.s * b.e20, a.e12 * b.s);
 }
 
-// wedge_motor_motor = wedge(a, b)
+// wedge_motor_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -1198,7 +1198,7 @@ pga2d_motor pga2d_wedge_motor_motor(pga2d_motor a, pga2d_motor b)
     return pga2d_motor(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e20 * b.s + a.s * b.e20, a.e12 * b.s + a.s * b.e12);
 }
 
-// join_line_point = join(a, b)
+// join_line_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1207,7 +1207,7 @@ float pga2d_join_line_point(pga2d_line a, pga2d_point b)
     return a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12;
 }
 
-// join_line_direction = join(a, b)
+// join_line_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1216,7 +1216,7 @@ float pga2d_join_line_direction(pga2d_line a, pga2d_direction b)
     return a.e2 * b.e01 + a.e1 * b.e20;
 }
 
-// join_line_rotor = join(a, b)
+// join_line_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 1 mul
@@ -1225,7 +1225,7 @@ float pga2d_join_line_rotor(pga2d_line a, pga2d_rotor b)
     return a.e0 * b.e12;
 }
 
-// join_line_translator = join(a, b)
+// join_line_translator = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1234,7 +1234,7 @@ float pga2d_join_line_translator(pga2d_line a, pga2d_translator b)
     return a.e2 * b.e01 + a.e1 * b.e20;
 }
 
-// join_line_motor = join(a, b)
+// join_line_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1243,7 +1243,7 @@ float pga2d_join_line_motor(pga2d_line a, pga2d_motor b)
     return a.e2 * b.e01 + a.e1 * b.e20 + a.e0 * b.e12;
 }
 
-// join_point_line = join(a, b)
+// join_point_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1252,7 +1252,7 @@ float pga2d_join_point_line(pga2d_point a, pga2d_line b)
     return a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2;
 }
 
-// join_point_point = join(a, b)
+// join_point_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -1261,7 +1261,7 @@ pga2d_line pga2d_join_point_point(pga2d_point a, pga2d_point b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12 - a.e12 * b.e01, a.e12 * b.e20 - a.e20 * b.e12);
 }
 
-// join_point_direction = join(a, b)
+// join_point_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1270,7 +1270,7 @@ pga2d_line pga2d_join_point_direction(pga2d_point a, pga2d_direction b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_point_rotor = join(a, b)
+// join_point_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1279,7 +1279,7 @@ pga2d_line pga2d_join_point_rotor(pga2d_point a, pga2d_rotor b)
     return pga2d_line(0.0, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_point_translator = join(a, b)
+// join_point_translator = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1288,7 +1288,7 @@ pga2d_line pga2d_join_point_translator(pga2d_point a, pga2d_translator b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_point_motor = join(a, b)
+// join_point_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -1297,7 +1297,7 @@ pga2d_line pga2d_join_point_motor(pga2d_point a, pga2d_motor b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12 - a.e12 * b.e01, a.e12 * b.e20 - a.e20 * b.e12);
 }
 
-// join_direction_line = join(a, b)
+// join_direction_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1306,7 +1306,7 @@ float pga2d_join_direction_line(pga2d_direction a, pga2d_line b)
     return a.e20 * b.e1 + a.e01 * b.e2;
 }
 
-// join_direction_point = join(a, b)
+// join_direction_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1315,7 +1315,7 @@ pga2d_line pga2d_join_direction_point(pga2d_direction a, pga2d_point b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_direction_direction = join(a, b)
+// join_direction_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1324,7 +1324,7 @@ pga2d_line pga2d_join_direction_direction(pga2d_direction a, pga2d_direction b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, 0.0, 0.0);
 }
 
-// join_direction_rotor = join(a, b)
+// join_direction_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1333,7 +1333,7 @@ pga2d_line pga2d_join_direction_rotor(pga2d_direction a, pga2d_rotor b)
     return pga2d_line(0.0, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_direction_translator = join(a, b)
+// join_direction_translator = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1342,7 +1342,7 @@ pga2d_line pga2d_join_direction_translator(pga2d_direction a, pga2d_translator b
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, 0.0, 0.0);
 }
 
-// join_direction_motor = join(a, b)
+// join_direction_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1351,7 +1351,7 @@ pga2d_line pga2d_join_direction_motor(pga2d_direction a, pga2d_motor b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_rotor_line = join(a, b)
+// join_rotor_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 1 mul
@@ -1360,7 +1360,7 @@ float pga2d_join_rotor_line(pga2d_rotor a, pga2d_line b)
     return a.e12 * b.e0;
 }
 
-// join_rotor_point = join(a, b)
+// join_rotor_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1369,7 +1369,7 @@ pga2d_line pga2d_join_rotor_point(pga2d_rotor a, pga2d_point b)
     return pga2d_line(0.0, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_rotor_direction = join(a, b)
+// join_rotor_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1378,7 +1378,7 @@ pga2d_line pga2d_join_rotor_direction(pga2d_rotor a, pga2d_direction b)
     return pga2d_line(0.0, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_rotor_translator = join(a, b)
+// join_rotor_translator = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1387,7 +1387,7 @@ pga2d_line pga2d_join_rotor_translator(pga2d_rotor a, pga2d_translator b)
     return pga2d_line(0.0, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_rotor_motor = join(a, b)
+// join_rotor_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1396,7 +1396,7 @@ pga2d_line pga2d_join_rotor_motor(pga2d_rotor a, pga2d_motor b)
     return pga2d_line(0.0, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_translator_line = join(a, b)
+// join_translator_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1405,7 +1405,7 @@ float pga2d_join_translator_line(pga2d_translator a, pga2d_line b)
     return a.e20 * b.e1 + a.e01 * b.e2;
 }
 
-// join_translator_point = join(a, b)
+// join_translator_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1414,7 +1414,7 @@ pga2d_line pga2d_join_translator_point(pga2d_translator a, pga2d_point b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_translator_direction = join(a, b)
+// join_translator_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1423,7 +1423,7 @@ pga2d_line pga2d_join_translator_direction(pga2d_translator a, pga2d_direction b
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, 0.0, 0.0);
 }
 
-// join_translator_rotor = join(a, b)
+// join_translator_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1432,7 +1432,7 @@ pga2d_line pga2d_join_translator_rotor(pga2d_translator a, pga2d_rotor b)
     return pga2d_line(0.0, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_translator_translator = join(a, b)
+// join_translator_translator = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1441,7 +1441,7 @@ pga2d_line pga2d_join_translator_translator(pga2d_translator a, pga2d_translator
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, 0.0, 0.0);
 }
 
-// join_translator_motor = join(a, b)
+// join_translator_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1450,7 +1450,7 @@ pga2d_line pga2d_join_translator_motor(pga2d_translator a, pga2d_motor b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_motor_line = join(a, b)
+// join_motor_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1459,7 +1459,7 @@ float pga2d_join_motor_line(pga2d_motor a, pga2d_line b)
     return a.e12 * b.e0 + a.e20 * b.e1 + a.e01 * b.e2;
 }
 
-// join_motor_point = join(a, b)
+// join_motor_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -1468,7 +1468,7 @@ pga2d_line pga2d_join_motor_point(pga2d_motor a, pga2d_point b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12 - a.e12 * b.e01, a.e12 * b.e20 - a.e20 * b.e12);
 }
 
-// join_motor_direction = join(a, b)
+// join_motor_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1477,7 +1477,7 @@ pga2d_line pga2d_join_motor_direction(pga2d_motor a, pga2d_direction b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_motor_rotor = join(a, b)
+// join_motor_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1486,7 +1486,7 @@ pga2d_line pga2d_join_motor_rotor(pga2d_motor a, pga2d_rotor b)
     return pga2d_line(0.0, a.e01 * b.e12, -(a.e20 * b.e12));
 }
 
-// join_motor_translator = join(a, b)
+// join_motor_translator = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1495,7 +1495,7 @@ pga2d_line pga2d_join_motor_translator(pga2d_motor a, pga2d_translator b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, -(a.e12 * b.e01), a.e12 * b.e20);
 }
 
-// join_motor_motor = join(a, b)
+// join_motor_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -1504,7 +1504,7 @@ pga2d_line pga2d_join_motor_motor(pga2d_motor a, pga2d_motor b)
     return pga2d_line(a.e20 * b.e01 - a.e01 * b.e20, a.e01 * b.e12 - a.e12 * b.e01, a.e12 * b.e20 - a.e20 * b.e12);
 }
 
-// lc_line_line = lc(a, b)
+// lc_line_line = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1513,7 +1513,7 @@ float pga2d_lc_line_line(pga2d_line a, pga2d_line b)
     return a.e1 * b.e1 + a.e2 * b.e2;
 }
 
-// lc_line_point = lc(a, b)
+// lc_line_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1522,7 +1522,7 @@ pga2d_line pga2d_lc_line_point(pga2d_line a, pga2d_point b)
     return pga2d_line(a.e2 * b.e20 - a.e1 * b.e01, -(a.e2 * b.e12), a.e1 * b.e12);
 }
 
-// lc_line_direction = lc(a, b)
+// lc_line_direction = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1531,7 +1531,7 @@ pga2d_line pga2d_lc_line_direction(pga2d_line a, pga2d_direction b)
     return pga2d_line(a.e2 * b.e20 - a.e1 * b.e01, 0.0, 0.0);
 }
 
-// lc_line_rotor = lc(a, b)
+// lc_line_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
@@ -1540,7 +1540,7 @@ pga2d_line pga2d_lc_line_rotor(pga2d_line a, pga2d_rotor b)
     return pga2d_line(0.0, -(a.e2 * b.e12), a.e1 * b.e12);
 }
 
-// lc_line_translator = lc(a, b)
+// lc_line_translator = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 add
@@ -1549,7 +1549,7 @@ pga2d_line pga2d_lc_line_translator(pga2d_line a, pga2d_translator b)
     return pga2d_line(a.e2 * b.e20 - a.e1 * b.e01, 0.0, 0.0);
 }
 
-// lc_line_motor = lc(a, b)
+// lc_line_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 add, 1 neg
@@ -1558,7 +1558,7 @@ pga2d_line pga2d_lc_line_motor(pga2d_line a, pga2d_motor b)
     return pga2d_line(a.e2 * b.e20 - a.e1 * b.e01, -(a.e2 * b.e12), a.e1 * b.e12);
 }
 
-// lc_point_point = lc(a, b)
+// lc_point_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 1 mul, 1 neg
@@ -1567,7 +1567,7 @@ float pga2d_lc_point_point(pga2d_point a, pga2d_point b)
     return -(a.e12 * b.e12);
 }
 
-// lc_point_rotor = lc(a, b)
+// lc_point_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 1 mul, 1 neg
@@ -1576,7 +1576,7 @@ float pga2d_lc_point_rotor(pga2d_point a, pga2d_rotor b)
     return -(a.e12 * b.e12);
 }
 
-// lc_point_motor = lc(a, b)
+// lc_point_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 1 mul, 1 neg
@@ -1585,7 +1585,7 @@ float pga2d_lc_point_motor(pga2d_point a, pga2d_motor b)
     return -(a.e12 * b.e12);
 }
 
-// lc_rotor_line = lc(a, b)
+// lc_rotor_line = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1594,7 +1594,7 @@ pga2d_line pga2d_lc_rotor_line(pga2d_rotor a, pga2d_line b)
     return pga2d_line(a.s * b.e0, a.s * b.e1, a.s * b.e2);
 }
 
-// lc_rotor_point = lc(a, b)
+// lc_rotor_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 neg
@@ -1603,7 +1603,7 @@ pga2d_motor pga2d_lc_rotor_point(pga2d_rotor a, pga2d_point b)
     return pga2d_motor(-(a.e12 * b.e12), a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// lc_rotor_direction = lc(a, b)
+// lc_rotor_direction = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1612,7 +1612,7 @@ pga2d_direction pga2d_lc_rotor_direction(pga2d_rotor a, pga2d_direction b)
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// lc_rotor_rotor = lc(a, b)
+// lc_rotor_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul, 1 add
@@ -1621,7 +1621,7 @@ pga2d_rotor pga2d_lc_rotor_rotor(pga2d_rotor a, pga2d_rotor b)
     return pga2d_rotor(a.s * b.s - a.e12 * b.e12, a.s * b.e12);
 }
 
-// lc_rotor_translator = lc(a, b)
+// lc_rotor_translator = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1630,7 +1630,7 @@ pga2d_translator pga2d_lc_rotor_translator(pga2d_rotor a, pga2d_translator b)
     return pga2d_translator(a.s * b.s, a.s * b.e01, a.s * b.e20);
 }
 
-// lc_rotor_motor = lc(a, b)
+// lc_rotor_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 5 mul, 1 add
@@ -1639,7 +1639,7 @@ pga2d_motor pga2d_lc_rotor_motor(pga2d_rotor a, pga2d_motor b)
     return pga2d_motor(a.s * b.s - a.e12 * b.e12, a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// lc_translator_line = lc(a, b)
+// lc_translator_line = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1648,7 +1648,7 @@ pga2d_line pga2d_lc_translator_line(pga2d_translator a, pga2d_line b)
     return pga2d_line(a.s * b.e0, a.s * b.e1, a.s * b.e2);
 }
 
-// lc_translator_point = lc(a, b)
+// lc_translator_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1657,7 +1657,7 @@ pga2d_point pga2d_lc_translator_point(pga2d_translator a, pga2d_point b)
     return pga2d_point(a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// lc_translator_direction = lc(a, b)
+// lc_translator_direction = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1666,7 +1666,7 @@ pga2d_direction pga2d_lc_translator_direction(pga2d_translator a, pga2d_directio
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// lc_translator_rotor = lc(a, b)
+// lc_translator_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1675,7 +1675,7 @@ pga2d_rotor pga2d_lc_translator_rotor(pga2d_translator a, pga2d_rotor b)
     return pga2d_rotor(a.s * b.s, a.s * b.e12);
 }
 
-// lc_translator_translator = lc(a, b)
+// lc_translator_translator = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1684,7 +1684,7 @@ pga2d_translator pga2d_lc_translator_translator(pga2d_translator a, pga2d_transl
     return pga2d_translator(a.s * b.s, a.s * b.e01, a.s * b.e20);
 }
 
-// lc_translator_motor = lc(a, b)
+// lc_translator_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1693,7 +1693,7 @@ pga2d_motor pga2d_lc_translator_motor(pga2d_translator a, pga2d_motor b)
     return pga2d_motor(a.s * b.s, a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// lc_motor_line = lc(a, b)
+// lc_motor_line = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1702,7 +1702,7 @@ pga2d_line pga2d_lc_motor_line(pga2d_motor a, pga2d_line b)
     return pga2d_line(a.s * b.e0, a.s * b.e1, a.s * b.e2);
 }
 
-// lc_motor_point = lc(a, b)
+// lc_motor_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul, 1 neg
@@ -1711,7 +1711,7 @@ pga2d_motor pga2d_lc_motor_point(pga2d_motor a, pga2d_point b)
     return pga2d_motor(-(a.e12 * b.e12), a.s * b.e01, a.s * b.e20, a.s * b.e12);
 }
 
-// lc_motor_direction = lc(a, b)
+// lc_motor_direction = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 2 mul
@@ -1720,7 +1720,7 @@ pga2d_direction pga2d_lc_motor_direction(pga2d_motor a, pga2d_direction b)
     return pga2d_direction(a.s * b.e01, a.s * b.e20);
 }
 
-// lc_motor_rotor = lc(a, b)
+// lc_motor_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul, 1 add
@@ -1729,7 +1729,7 @@ pga2d_rotor pga2d_lc_motor_rotor(pga2d_motor a, pga2d_rotor b)
     return pga2d_rotor(a.s * b.s - a.e12 * b.e12, a.s * b.e12);
 }
 
-// lc_motor_translator = lc(a, b)
+// lc_motor_translator = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1738,7 +1738,7 @@ pga2d_translator pga2d_lc_motor_translator(pga2d_motor a, pga2d_translator b)
     return pga2d_translator(a.s * b.s, a.s * b.e01, a.s * b.e20);
 }
 
-// lc_motor_motor = lc(a, b)
+// lc_motor_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 5 mul, 1 add
@@ -2229,7 +2229,7 @@ vec4 pga2d_motor_on_unit_point_vec4(vec4 M, vec4 P)
     return _v;
 }
 
-// gp_rotor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 2 swizzles or constructors
+// gp_rotor_rotor_vec4: a * b on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 2 swizzles or constructors
 vec4 pga2d_gp_rotor_rotor_vec4(vec4 a, vec4 b)
 {
     vec4 _t2 = a.xyzz;
@@ -2239,7 +2239,7 @@ vec4 pga2d_gp_rotor_rotor_vec4(vec4 a, vec4 b)
     return _r7;
 }
 
-// gp_rotor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 4 vec4 mul (signs included), 2 vec4 add, 3 swizzles or constructors
+// gp_rotor_translator_vec4: a * b on vec4 blocks (product of two versors): 4 vec4 mul (signs included), 2 vec4 add, 3 swizzles or constructors
 vec4 pga2d_gp_rotor_translator_vec4(vec4 a, vec4 b)
 {
     vec4 _t2 = a.xzzy;
@@ -2250,7 +2250,7 @@ vec4 pga2d_gp_rotor_translator_vec4(vec4 a, vec4 b)
     return _r9;
 }
 
-// gp_rotor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 6 vec4 mul (signs included), 3 vec4 add, 4 swizzles or constructors
+// gp_rotor_motor_vec4: a * b on vec4 blocks (product of two versors): 6 vec4 mul (signs included), 3 vec4 add, 4 swizzles or constructors
 vec4 pga2d_gp_rotor_motor_vec4(vec4 a, vec4 b)
 {
     vec4 _t2 = a.xzzy;
@@ -2263,7 +2263,7 @@ vec4 pga2d_gp_rotor_motor_vec4(vec4 a, vec4 b)
     return _r12;
 }
 
-// gp_translator_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 1 swizzles or constructors
+// gp_translator_rotor_vec4: a * b on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 1 swizzles or constructors
 vec4 pga2d_gp_translator_rotor_vec4(vec4 a, vec4 b)
 {
     vec4 _t3 = a.wzyx;
@@ -2272,7 +2272,7 @@ vec4 pga2d_gp_translator_rotor_vec4(vec4 a, vec4 b)
     return _r6;
 }
 
-// gp_translator_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 2 vec4 add, 2 swizzles or constructors
+// gp_translator_translator_vec4: a * b on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 2 vec4 add, 2 swizzles or constructors
 vec4 pga2d_gp_translator_translator_vec4(vec4 a, vec4 b)
 {
     vec4 _t3 = a.wxww;
@@ -2281,7 +2281,7 @@ vec4 pga2d_gp_translator_translator_vec4(vec4 a, vec4 b)
     return _r7;
 }
 
-// gp_translator_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 5 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
+// gp_translator_motor_vec4: a * b on vec4 blocks (product of two versors): 5 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
 vec4 pga2d_gp_translator_motor_vec4(vec4 a, vec4 b)
 {
     vec4 _t3 = a.wxww;
@@ -2292,7 +2292,7 @@ vec4 pga2d_gp_translator_motor_vec4(vec4 a, vec4 b)
     return _r10;
 }
 
-// gp_motor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 1 swizzles or constructors
+// gp_motor_rotor_vec4: a * b on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 1 swizzles or constructors
 vec4 pga2d_gp_motor_rotor_vec4(vec4 a, vec4 b)
 {
     vec4 _t3 = a.wzyx;
@@ -2301,7 +2301,7 @@ vec4 pga2d_gp_motor_rotor_vec4(vec4 a, vec4 b)
     return _r6;
 }
 
-// gp_motor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 5 vec4 mul (signs included), 2 vec4 add, 2 swizzles or constructors
+// gp_motor_translator_vec4: a * b on vec4 blocks (product of two versors): 5 vec4 mul (signs included), 2 vec4 add, 2 swizzles or constructors
 vec4 pga2d_gp_motor_translator_vec4(vec4 a, vec4 b)
 {
     vec4 _t3 = a.xxwx;
@@ -2312,7 +2312,7 @@ vec4 pga2d_gp_motor_translator_vec4(vec4 a, vec4 b)
     return _r9;
 }
 
-// gp_motor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
+// gp_motor_motor_vec4: a * b on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
 vec4 pga2d_gp_motor_motor_vec4(vec4 a, vec4 b)
 {
     vec4 _t3 = a.xxwx;

@@ -559,7 +559,7 @@ static inline pga3d_multivector pga3d_translator_to_multivector(const pga3d_tran
     return r;
 }
 
-/* point_from_coords = e123 + x*e032 + y*e013 + z*e021
+/* point_from_coords = e123 + x * e032 + y * e013 + z * e021
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: none
@@ -574,7 +574,7 @@ static inline pga3d_point pga3d_point_from_coords(double x, double y, double z)
     return r;
 }
 
-/* direction_from_coords = x*e032 + y*e013 + z*e021
+/* direction_from_coords = x * e032 + y * e013 + z * e021
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: none
@@ -588,7 +588,7 @@ static inline pga3d_direction pga3d_direction_from_coords(double x, double y, do
     return r;
 }
 
-/* plane_from_normal_distance = nx*e1 + ny*e2 + nz*e3 - delta*e0
+/* plane_from_normal_distance = nx * e1 + ny * e2 + nz * e3 - delta * e0
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 1 neg
@@ -603,7 +603,7 @@ static inline pga3d_plane pga3d_plane_from_normal_distance(double nx, double ny,
     return r;
 }
 
-/* rotor_from_line_angle = cos(phi/2) - sin(phi/2)*L  [assuming L:normalized]
+/* rotor_from_line_angle = cos(phi / 2) - sin(phi / 2) * L  [assuming L:normalized]
  * PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 7 mul, 6 neg, 1 cos, 1 sin
@@ -625,7 +625,7 @@ static inline pga3d_motor pga3d_rotor_from_line_angle(pga3d_line L, double phi)
     return r;
 }
 
-/* translator_from_vector = 1 - (x*e01 + y*e02 + z*e03)/2
+/* translator_from_vector = 1 - (x * e01 + y * e02 + z * e03) / 2
  * PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 3 mul, 3 neg
@@ -1456,7 +1456,7 @@ static inline pga3d_translator pga3d_split_vanishing_line(pga3d_line B)
     return r;
 }
 
-/* motor_from_points = normalize(1 + (A2 & B2 & C2)/(A2 & B2 & (normalize(1 + (A2 & B2)/(A2 & (normalize(1 + A2/A) >> B))) >> (normalize(1 + A2/A) >> C)))) * normalize(1 + (A2 & B2)/(A2 & (normalize(1 + A2/A) >> B))) * normalize(1 + A2/A)  [assuming A:unit, B:unit, C:unit, A2:unit, B2:unit, C2:unit]
+/* motor_from_points = normalize(1 + (A2 & B2 & C2) / (A2 & B2 & normalize(1 + (A2 & B2) / (A2 & normalize(1 + A2 / A) >> B)) >> (normalize(1 + A2 / A) >> C))) * normalize(1 + (A2 & B2) / (A2 & normalize(1 + A2 / A) >> B)) * normalize(1 + A2 / A)  [assuming A:unit, B:unit, C:unit, A2:unit, B2:unit, C2:unit]
  * PGA guided tour: geometric product, eq. (27); normalization, eq. (66)-(69); division by a versor, eq. (59); join, eq. (37)-(38); sandwich, eq. (76)-(77)
  * strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
  * ops: 231 mul, 168 add, 13 neg, 4 div, 2 sqrt
@@ -1567,7 +1567,7 @@ static inline pga3d_motor pga3d_motor_from_points(pga3d_point A, pga3d_point B, 
     return r;
 }
 
-/* gp_plane_plane = gp(a, b)
+/* gp_plane_plane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 15 mul, 8 add
@@ -1586,7 +1586,7 @@ static inline pga3d_motor pga3d_gp_plane_plane(pga3d_plane a, pga3d_plane b)
     return r;
 }
 
-/* gp_plane_line = gp(a, b)
+/* gp_plane_line = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 21 mul, 13 add, 1 neg
@@ -1605,7 +1605,7 @@ static inline pga3d_flector pga3d_gp_plane_line(pga3d_plane a, pga3d_line b)
     return r;
 }
 
-/* gp_plane_point = gp(a, b)
+/* gp_plane_point = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 13 mul, 6 add
@@ -1624,7 +1624,7 @@ static inline pga3d_motor pga3d_gp_plane_point(pga3d_plane a, pga3d_point b)
     return r;
 }
 
-/* gp_plane_direction = gp(a, b)
+/* gp_plane_direction = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 9 mul, 5 add
@@ -1643,7 +1643,7 @@ static inline pga3d_motor pga3d_gp_plane_direction(pga3d_plane a, pga3d_directio
     return r;
 }
 
-/* gp_plane_rotor = gp(a, b)
+/* gp_plane_rotor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 16 mul, 8 add, 3 neg
@@ -1662,7 +1662,7 @@ static inline pga3d_flector pga3d_gp_plane_rotor(pga3d_plane a, pga3d_rotor b)
     return r;
 }
 
-/* gp_plane_translator = gp(a, b)
+/* gp_plane_translator = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 13 mul, 6 add
@@ -1681,7 +1681,7 @@ static inline pga3d_flector pga3d_gp_plane_translator(pga3d_plane a, pga3d_trans
     return r;
 }
 
-/* gp_plane_motor = gp(a, b)
+/* gp_plane_motor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 28 mul, 20 add
@@ -1700,7 +1700,7 @@ static inline pga3d_flector pga3d_gp_plane_motor(pga3d_plane a, pga3d_motor b)
     return r;
 }
 
-/* gp_line_plane = gp(a, b)
+/* gp_line_plane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 21 mul, 13 add
@@ -1719,7 +1719,7 @@ static inline pga3d_flector pga3d_gp_line_plane(pga3d_line a, pga3d_plane b)
     return r;
 }
 
-/* gp_line_line = gp(a, b)
+/* gp_line_line = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 27 mul, 19 add, 1 neg
@@ -1738,7 +1738,7 @@ static inline pga3d_motor pga3d_gp_line_line(pga3d_line a, pga3d_line b)
     return r;
 }
 
-/* gp_line_point = gp(a, b)
+/* gp_line_point = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 15 mul, 8 add, 3 neg
@@ -1757,7 +1757,7 @@ static inline pga3d_flector pga3d_gp_line_point(pga3d_line a, pga3d_point b)
     return r;
 }
 
-/* gp_line_direction = gp(a, b)
+/* gp_line_direction = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 9 mul, 5 add
@@ -1776,7 +1776,7 @@ static inline pga3d_flector pga3d_gp_line_direction(pga3d_line a, pga3d_directio
     return r;
 }
 
-/* gp_line_rotor = gp(a, b)
+/* gp_line_rotor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 24 mul, 16 add, 1 neg
@@ -1795,7 +1795,7 @@ static inline pga3d_motor pga3d_gp_line_rotor(pga3d_line a, pga3d_rotor b)
     return r;
 }
 
-/* gp_line_translator = gp(a, b)
+/* gp_line_translator = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 15 mul, 8 add
@@ -1814,7 +1814,7 @@ static inline pga3d_motor pga3d_gp_line_translator(pga3d_line a, pga3d_translato
     return r;
 }
 
-/* gp_line_motor = gp(a, b)
+/* gp_line_motor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 36 mul, 28 add, 1 neg
@@ -1833,7 +1833,7 @@ static inline pga3d_motor pga3d_gp_line_motor(pga3d_line a, pga3d_motor b)
     return r;
 }
 
-/* gp_point_plane = gp(a, b)
+/* gp_point_plane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 13 mul, 6 add, 1 neg
@@ -1852,7 +1852,7 @@ static inline pga3d_motor pga3d_gp_point_plane(pga3d_point a, pga3d_plane b)
     return r;
 }
 
-/* gp_point_line = gp(a, b)
+/* gp_point_line = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 15 mul, 8 add, 3 neg
@@ -1871,7 +1871,7 @@ static inline pga3d_flector pga3d_gp_point_line(pga3d_point a, pga3d_line b)
     return r;
 }
 
-/* gp_point_point = gp(a, b)
+/* gp_point_point = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add, 1 neg
@@ -1886,7 +1886,7 @@ static inline pga3d_translator pga3d_gp_point_point(pga3d_point a, pga3d_point b
     return r;
 }
 
-/* gp_point_direction = gp(a, b)
+/* gp_point_direction = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 3 mul, 3 neg
@@ -1901,7 +1901,7 @@ static inline pga3d_translator pga3d_gp_point_direction(pga3d_point a, pga3d_dir
     return r;
 }
 
-/* gp_point_rotor = gp(a, b)
+/* gp_point_rotor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 16 mul, 8 add, 3 neg
@@ -1920,7 +1920,7 @@ static inline pga3d_flector pga3d_gp_point_rotor(pga3d_point a, pga3d_rotor b)
     return r;
 }
 
-/* gp_point_translator = gp(a, b)
+/* gp_point_translator = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add
@@ -1935,7 +1935,7 @@ static inline pga3d_point pga3d_gp_point_translator(pga3d_point a, pga3d_transla
     return r;
 }
 
-/* gp_point_motor = gp(a, b)
+/* gp_point_motor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 20 mul, 12 add, 3 neg
@@ -1954,7 +1954,7 @@ static inline pga3d_flector pga3d_gp_point_motor(pga3d_point a, pga3d_motor b)
     return r;
 }
 
-/* gp_direction_plane = gp(a, b)
+/* gp_direction_plane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 9 mul, 5 add, 1 neg
@@ -1973,7 +1973,7 @@ static inline pga3d_motor pga3d_gp_direction_plane(pga3d_direction a, pga3d_plan
     return r;
 }
 
-/* gp_direction_line = gp(a, b)
+/* gp_direction_line = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 9 mul, 5 add
@@ -1992,7 +1992,7 @@ static inline pga3d_flector pga3d_gp_direction_line(pga3d_direction a, pga3d_lin
     return r;
 }
 
-/* gp_direction_point = gp(a, b)
+/* gp_direction_point = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -2007,7 +2007,7 @@ static inline pga3d_translator pga3d_gp_direction_point(pga3d_direction a, pga3d
     return r;
 }
 
-/* gp_direction_rotor = gp(a, b)
+/* gp_direction_rotor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 12 mul, 8 add
@@ -2026,7 +2026,7 @@ static inline pga3d_flector pga3d_gp_direction_rotor(pga3d_direction a, pga3d_ro
     return r;
 }
 
-/* gp_direction_translator = gp(a, b)
+/* gp_direction_translator = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -2040,7 +2040,7 @@ static inline pga3d_direction pga3d_gp_direction_translator(pga3d_direction a, p
     return r;
 }
 
-/* gp_direction_motor = gp(a, b)
+/* gp_direction_motor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 12 mul, 8 add
@@ -2059,7 +2059,7 @@ static inline pga3d_flector pga3d_gp_direction_motor(pga3d_direction a, pga3d_mo
     return r;
 }
 
-/* gp_rotor_plane = gp(a, b)
+/* gp_rotor_plane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 16 mul, 8 add, 3 neg
@@ -2078,7 +2078,7 @@ static inline pga3d_flector pga3d_gp_rotor_plane(pga3d_rotor a, pga3d_plane b)
     return r;
 }
 
-/* gp_rotor_line = gp(a, b)
+/* gp_rotor_line = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 24 mul, 16 add, 1 neg
@@ -2097,7 +2097,7 @@ static inline pga3d_motor pga3d_gp_rotor_line(pga3d_rotor a, pga3d_line b)
     return r;
 }
 
-/* gp_rotor_point = gp(a, b)
+/* gp_rotor_point = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 16 mul, 8 add, 3 neg
@@ -2116,7 +2116,7 @@ static inline pga3d_flector pga3d_gp_rotor_point(pga3d_rotor a, pga3d_point b)
     return r;
 }
 
-/* gp_rotor_direction = gp(a, b)
+/* gp_rotor_direction = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 12 mul, 8 add
@@ -2135,7 +2135,7 @@ static inline pga3d_flector pga3d_gp_rotor_direction(pga3d_rotor a, pga3d_direct
     return r;
 }
 
-/* gp_rotor_rotor = gp(a, b)
+/* gp_rotor_rotor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 16 mul, 12 add
@@ -2150,7 +2150,7 @@ static inline pga3d_rotor pga3d_gp_rotor_rotor(pga3d_rotor a, pga3d_rotor b)
     return r;
 }
 
-/* gp_rotor_translator = gp(a, b)
+/* gp_rotor_translator = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 16 mul, 8 add
@@ -2169,7 +2169,7 @@ static inline pga3d_motor pga3d_gp_rotor_translator(pga3d_rotor a, pga3d_transla
     return r;
 }
 
-/* gp_rotor_motor = gp(a, b)
+/* gp_rotor_motor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 32 mul, 24 add
@@ -2188,7 +2188,7 @@ static inline pga3d_motor pga3d_gp_rotor_motor(pga3d_rotor a, pga3d_motor b)
     return r;
 }
 
-/* gp_translator_plane = gp(a, b)
+/* gp_translator_plane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 13 mul, 6 add
@@ -2207,7 +2207,7 @@ static inline pga3d_flector pga3d_gp_translator_plane(pga3d_translator a, pga3d_
     return r;
 }
 
-/* gp_translator_line = gp(a, b)
+/* gp_translator_line = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 15 mul, 8 add
@@ -2226,7 +2226,7 @@ static inline pga3d_motor pga3d_gp_translator_line(pga3d_translator a, pga3d_lin
     return r;
 }
 
-/* gp_translator_point = gp(a, b)
+/* gp_translator_point = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add
@@ -2241,7 +2241,7 @@ static inline pga3d_point pga3d_gp_translator_point(pga3d_translator a, pga3d_po
     return r;
 }
 
-/* gp_translator_direction = gp(a, b)
+/* gp_translator_direction = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -2255,7 +2255,7 @@ static inline pga3d_direction pga3d_gp_translator_direction(pga3d_translator a, 
     return r;
 }
 
-/* gp_translator_rotor = gp(a, b)
+/* gp_translator_rotor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 16 mul, 8 add
@@ -2274,7 +2274,7 @@ static inline pga3d_motor pga3d_gp_translator_rotor(pga3d_translator a, pga3d_ro
     return r;
 }
 
-/* gp_translator_translator = gp(a, b)
+/* gp_translator_translator = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add
@@ -2289,7 +2289,7 @@ static inline pga3d_translator pga3d_gp_translator_translator(pga3d_translator a
     return r;
 }
 
-/* gp_translator_motor = gp(a, b)
+/* gp_translator_motor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 20 mul, 12 add
@@ -2308,7 +2308,7 @@ static inline pga3d_motor pga3d_gp_translator_motor(pga3d_translator a, pga3d_mo
     return r;
 }
 
-/* gp_motor_plane = gp(a, b)
+/* gp_motor_plane = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 28 mul, 20 add
@@ -2327,7 +2327,7 @@ static inline pga3d_flector pga3d_gp_motor_plane(pga3d_motor a, pga3d_plane b)
     return r;
 }
 
-/* gp_motor_line = gp(a, b)
+/* gp_motor_line = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 36 mul, 28 add, 1 neg
@@ -2346,7 +2346,7 @@ static inline pga3d_motor pga3d_gp_motor_line(pga3d_motor a, pga3d_line b)
     return r;
 }
 
-/* gp_motor_point = gp(a, b)
+/* gp_motor_point = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 20 mul, 12 add, 3 neg
@@ -2365,7 +2365,7 @@ static inline pga3d_flector pga3d_gp_motor_point(pga3d_motor a, pga3d_point b)
     return r;
 }
 
-/* gp_motor_direction = gp(a, b)
+/* gp_motor_direction = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 12 mul, 8 add
@@ -2384,7 +2384,7 @@ static inline pga3d_flector pga3d_gp_motor_direction(pga3d_motor a, pga3d_direct
     return r;
 }
 
-/* gp_motor_rotor = gp(a, b)
+/* gp_motor_rotor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 32 mul, 24 add
@@ -2403,7 +2403,7 @@ static inline pga3d_motor pga3d_gp_motor_rotor(pga3d_motor a, pga3d_rotor b)
     return r;
 }
 
-/* gp_motor_translator = gp(a, b)
+/* gp_motor_translator = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 20 mul, 12 add
@@ -2422,7 +2422,7 @@ static inline pga3d_motor pga3d_gp_motor_translator(pga3d_motor a, pga3d_transla
     return r;
 }
 
-/* gp_motor_motor = gp(a, b)
+/* gp_motor_motor = a * b
  * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 48 mul, 40 add
@@ -2441,7 +2441,7 @@ static inline pga3d_motor pga3d_gp_motor_motor(pga3d_motor a, pga3d_motor b)
     return r;
 }
 
-/* wedge_plane_plane = wedge(a, b)
+/* wedge_plane_plane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 12 mul, 6 add
@@ -2458,7 +2458,7 @@ static inline pga3d_line pga3d_wedge_plane_plane(pga3d_plane a, pga3d_plane b)
     return r;
 }
 
-/* wedge_plane_line = wedge(a, b)
+/* wedge_plane_line = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 12 mul, 8 add
@@ -2473,7 +2473,7 @@ static inline pga3d_point pga3d_wedge_plane_line(pga3d_plane a, pga3d_line b)
     return r;
 }
 
-/* wedge_plane_point = wedge(a, b)
+/* wedge_plane_point = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 4 mul, 3 add
@@ -2485,7 +2485,7 @@ static inline pga3d_pseudoscalar pga3d_wedge_plane_point(pga3d_plane a, pga3d_po
     return r;
 }
 
-/* wedge_plane_direction = wedge(a, b)
+/* wedge_plane_direction = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add
@@ -2497,7 +2497,7 @@ static inline pga3d_pseudoscalar pga3d_wedge_plane_direction(pga3d_plane a, pga3
     return r;
 }
 
-/* wedge_plane_rotor = wedge(a, b)
+/* wedge_plane_rotor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 10 mul, 2 add, 3 neg
@@ -2516,7 +2516,7 @@ static inline pga3d_flector pga3d_wedge_plane_rotor(pga3d_plane a, pga3d_rotor b
     return r;
 }
 
-/* wedge_plane_translator = wedge(a, b)
+/* wedge_plane_translator = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 10 mul, 3 add
@@ -2535,7 +2535,7 @@ static inline pga3d_flector pga3d_wedge_plane_translator(pga3d_plane a, pga3d_tr
     return r;
 }
 
-/* wedge_plane_motor = wedge(a, b)
+/* wedge_plane_motor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 16 mul, 8 add
@@ -2554,7 +2554,7 @@ static inline pga3d_flector pga3d_wedge_plane_motor(pga3d_plane a, pga3d_motor b
     return r;
 }
 
-/* wedge_line_plane = wedge(a, b)
+/* wedge_line_plane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 12 mul, 8 add
@@ -2569,7 +2569,7 @@ static inline pga3d_point pga3d_wedge_line_plane(pga3d_line a, pga3d_plane b)
     return r;
 }
 
-/* wedge_line_line = wedge(a, b)
+/* wedge_line_line = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 6 mul, 5 add
@@ -2581,7 +2581,7 @@ static inline pga3d_pseudoscalar pga3d_wedge_line_line(pga3d_line a, pga3d_line 
     return r;
 }
 
-/* wedge_line_rotor = wedge(a, b)
+/* wedge_line_rotor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 9 mul, 2 add
@@ -2600,7 +2600,7 @@ static inline pga3d_motor pga3d_wedge_line_rotor(pga3d_line a, pga3d_rotor b)
     return r;
 }
 
-/* wedge_line_translator = wedge(a, b)
+/* wedge_line_translator = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 9 mul, 2 add
@@ -2619,7 +2619,7 @@ static inline pga3d_motor pga3d_wedge_line_translator(pga3d_line a, pga3d_transl
     return r;
 }
 
-/* wedge_line_motor = wedge(a, b)
+/* wedge_line_motor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 12 mul, 5 add
@@ -2638,7 +2638,7 @@ static inline pga3d_motor pga3d_wedge_line_motor(pga3d_line a, pga3d_motor b)
     return r;
 }
 
-/* wedge_point_plane = wedge(a, b)
+/* wedge_point_plane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 4 mul, 3 add, 1 neg
@@ -2650,7 +2650,7 @@ static inline pga3d_pseudoscalar pga3d_wedge_point_plane(pga3d_point a, pga3d_pl
     return r;
 }
 
-/* wedge_point_rotor = wedge(a, b)
+/* wedge_point_rotor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -2665,7 +2665,7 @@ static inline pga3d_point pga3d_wedge_point_rotor(pga3d_point a, pga3d_rotor b)
     return r;
 }
 
-/* wedge_point_translator = wedge(a, b)
+/* wedge_point_translator = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -2680,7 +2680,7 @@ static inline pga3d_point pga3d_wedge_point_translator(pga3d_point a, pga3d_tran
     return r;
 }
 
-/* wedge_point_motor = wedge(a, b)
+/* wedge_point_motor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -2695,7 +2695,7 @@ static inline pga3d_point pga3d_wedge_point_motor(pga3d_point a, pga3d_motor b)
     return r;
 }
 
-/* wedge_direction_plane = wedge(a, b)
+/* wedge_direction_plane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add, 1 neg
@@ -2707,7 +2707,7 @@ static inline pga3d_pseudoscalar pga3d_wedge_direction_plane(pga3d_direction a, 
     return r;
 }
 
-/* wedge_direction_rotor = wedge(a, b)
+/* wedge_direction_rotor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -2721,7 +2721,7 @@ static inline pga3d_direction pga3d_wedge_direction_rotor(pga3d_direction a, pga
     return r;
 }
 
-/* wedge_direction_translator = wedge(a, b)
+/* wedge_direction_translator = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -2735,7 +2735,7 @@ static inline pga3d_direction pga3d_wedge_direction_translator(pga3d_direction a
     return r;
 }
 
-/* wedge_direction_motor = wedge(a, b)
+/* wedge_direction_motor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -2749,7 +2749,7 @@ static inline pga3d_direction pga3d_wedge_direction_motor(pga3d_direction a, pga
     return r;
 }
 
-/* wedge_rotor_plane = wedge(a, b)
+/* wedge_rotor_plane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 10 mul, 2 add, 3 neg
@@ -2768,7 +2768,7 @@ static inline pga3d_flector pga3d_wedge_rotor_plane(pga3d_rotor a, pga3d_plane b
     return r;
 }
 
-/* wedge_rotor_line = wedge(a, b)
+/* wedge_rotor_line = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 9 mul, 2 add
@@ -2787,7 +2787,7 @@ static inline pga3d_motor pga3d_wedge_rotor_line(pga3d_rotor a, pga3d_line b)
     return r;
 }
 
-/* wedge_rotor_point = wedge(a, b)
+/* wedge_rotor_point = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -2802,7 +2802,7 @@ static inline pga3d_point pga3d_wedge_rotor_point(pga3d_rotor a, pga3d_point b)
     return r;
 }
 
-/* wedge_rotor_direction = wedge(a, b)
+/* wedge_rotor_direction = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -2816,7 +2816,7 @@ static inline pga3d_direction pga3d_wedge_rotor_direction(pga3d_rotor a, pga3d_d
     return r;
 }
 
-/* wedge_rotor_rotor = wedge(a, b)
+/* wedge_rotor_rotor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add
@@ -2831,7 +2831,7 @@ static inline pga3d_rotor pga3d_wedge_rotor_rotor(pga3d_rotor a, pga3d_rotor b)
     return r;
 }
 
-/* wedge_rotor_translator = wedge(a, b)
+/* wedge_rotor_translator = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 10 mul, 2 add
@@ -2850,7 +2850,7 @@ static inline pga3d_motor pga3d_wedge_rotor_translator(pga3d_rotor a, pga3d_tran
     return r;
 }
 
-/* wedge_rotor_motor = wedge(a, b)
+/* wedge_rotor_motor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 14 mul, 6 add
@@ -2869,7 +2869,7 @@ static inline pga3d_motor pga3d_wedge_rotor_motor(pga3d_rotor a, pga3d_motor b)
     return r;
 }
 
-/* wedge_translator_plane = wedge(a, b)
+/* wedge_translator_plane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 10 mul, 3 add
@@ -2888,7 +2888,7 @@ static inline pga3d_flector pga3d_wedge_translator_plane(pga3d_translator a, pga
     return r;
 }
 
-/* wedge_translator_line = wedge(a, b)
+/* wedge_translator_line = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 9 mul, 2 add
@@ -2907,7 +2907,7 @@ static inline pga3d_motor pga3d_wedge_translator_line(pga3d_translator a, pga3d_
     return r;
 }
 
-/* wedge_translator_point = wedge(a, b)
+/* wedge_translator_point = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -2922,7 +2922,7 @@ static inline pga3d_point pga3d_wedge_translator_point(pga3d_translator a, pga3d
     return r;
 }
 
-/* wedge_translator_direction = wedge(a, b)
+/* wedge_translator_direction = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -2936,7 +2936,7 @@ static inline pga3d_direction pga3d_wedge_translator_direction(pga3d_translator 
     return r;
 }
 
-/* wedge_translator_rotor = wedge(a, b)
+/* wedge_translator_rotor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 10 mul, 2 add
@@ -2955,7 +2955,7 @@ static inline pga3d_motor pga3d_wedge_translator_rotor(pga3d_translator a, pga3d
     return r;
 }
 
-/* wedge_translator_translator = wedge(a, b)
+/* wedge_translator_translator = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add
@@ -2970,7 +2970,7 @@ static inline pga3d_translator pga3d_wedge_translator_translator(pga3d_translato
     return r;
 }
 
-/* wedge_translator_motor = wedge(a, b)
+/* wedge_translator_motor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 14 mul, 6 add
@@ -2989,7 +2989,7 @@ static inline pga3d_motor pga3d_wedge_translator_motor(pga3d_translator a, pga3d
     return r;
 }
 
-/* wedge_motor_plane = wedge(a, b)
+/* wedge_motor_plane = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 16 mul, 8 add
@@ -3008,7 +3008,7 @@ static inline pga3d_flector pga3d_wedge_motor_plane(pga3d_motor a, pga3d_plane b
     return r;
 }
 
-/* wedge_motor_line = wedge(a, b)
+/* wedge_motor_line = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 12 mul, 5 add
@@ -3027,7 +3027,7 @@ static inline pga3d_motor pga3d_wedge_motor_line(pga3d_motor a, pga3d_line b)
     return r;
 }
 
-/* wedge_motor_point = wedge(a, b)
+/* wedge_motor_point = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -3042,7 +3042,7 @@ static inline pga3d_point pga3d_wedge_motor_point(pga3d_motor a, pga3d_point b)
     return r;
 }
 
-/* wedge_motor_direction = wedge(a, b)
+/* wedge_motor_direction = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -3056,7 +3056,7 @@ static inline pga3d_direction pga3d_wedge_motor_direction(pga3d_motor a, pga3d_d
     return r;
 }
 
-/* wedge_motor_rotor = wedge(a, b)
+/* wedge_motor_rotor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 14 mul, 6 add
@@ -3075,7 +3075,7 @@ static inline pga3d_motor pga3d_wedge_motor_rotor(pga3d_motor a, pga3d_rotor b)
     return r;
 }
 
-/* wedge_motor_translator = wedge(a, b)
+/* wedge_motor_translator = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 14 mul, 6 add
@@ -3094,7 +3094,7 @@ static inline pga3d_motor pga3d_wedge_motor_translator(pga3d_motor a, pga3d_tran
     return r;
 }
 
-/* wedge_motor_motor = wedge(a, b)
+/* wedge_motor_motor = a ^ b
  * PGA guided tour: meet, eq. (5)
  * strategy: shared subexpressions
  * ops: 21 mul, 13 add
@@ -3113,7 +3113,7 @@ static inline pga3d_motor pga3d_wedge_motor_motor(pga3d_motor a, pga3d_motor b)
     return r;
 }
 
-/* join_plane_point = join(a, b)
+/* join_plane_point = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul, 3 add
@@ -3123,7 +3123,7 @@ static inline double pga3d_join_plane_point(pga3d_plane a, pga3d_point b)
     return a.e0 * b.e123 + a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021;
 }
 
-/* join_plane_direction = join(a, b)
+/* join_plane_direction = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add
@@ -3133,7 +3133,7 @@ static inline double pga3d_join_plane_direction(pga3d_plane a, pga3d_direction b
     return a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021;
 }
 
-/* join_plane_motor = join(a, b)
+/* join_plane_motor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -3148,7 +3148,7 @@ static inline pga3d_plane pga3d_join_plane_motor(pga3d_plane a, pga3d_motor b)
     return r;
 }
 
-/* join_line_line = join(a, b)
+/* join_line_line = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 6 mul, 5 add
@@ -3158,7 +3158,7 @@ static inline double pga3d_join_line_line(pga3d_line a, pga3d_line b)
     return a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03;
 }
 
-/* join_line_point = join(a, b)
+/* join_line_point = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 12 mul, 8 add, 1 neg
@@ -3173,7 +3173,7 @@ static inline pga3d_plane pga3d_join_line_point(pga3d_line a, pga3d_point b)
     return r;
 }
 
-/* join_line_direction = join(a, b)
+/* join_line_direction = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 9 mul, 5 add, 1 neg
@@ -3188,7 +3188,7 @@ static inline pga3d_plane pga3d_join_line_direction(pga3d_line a, pga3d_directio
     return r;
 }
 
-/* join_line_rotor = join(a, b)
+/* join_line_rotor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add
@@ -3198,7 +3198,7 @@ static inline double pga3d_join_line_rotor(pga3d_line a, pga3d_rotor b)
     return a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12;
 }
 
-/* join_line_translator = join(a, b)
+/* join_line_translator = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add
@@ -3208,7 +3208,7 @@ static inline double pga3d_join_line_translator(pga3d_line a, pga3d_translator b
     return a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03;
 }
 
-/* join_line_motor = join(a, b)
+/* join_line_motor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 12 mul, 5 add
@@ -3227,7 +3227,7 @@ static inline pga3d_motor pga3d_join_line_motor(pga3d_line a, pga3d_motor b)
     return r;
 }
 
-/* join_point_plane = join(a, b)
+/* join_point_plane = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul, 3 add, 1 neg
@@ -3237,7 +3237,7 @@ static inline double pga3d_join_point_plane(pga3d_point a, pga3d_plane b)
     return -(a.e123 * b.e0 + a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3);
 }
 
-/* join_point_line = join(a, b)
+/* join_point_line = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 12 mul, 8 add, 1 neg
@@ -3252,7 +3252,7 @@ static inline pga3d_plane pga3d_join_point_line(pga3d_point a, pga3d_line b)
     return r;
 }
 
-/* join_point_point = join(a, b)
+/* join_point_point = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 12 mul, 6 add
@@ -3269,7 +3269,7 @@ static inline pga3d_line pga3d_join_point_point(pga3d_point a, pga3d_point b)
     return r;
 }
 
-/* join_point_direction = join(a, b)
+/* join_point_direction = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 9 mul, 3 add
@@ -3286,7 +3286,7 @@ static inline pga3d_line pga3d_join_point_direction(pga3d_point a, pga3d_directi
     return r;
 }
 
-/* join_point_rotor = join(a, b)
+/* join_point_rotor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 6 mul, 3 add
@@ -3301,7 +3301,7 @@ static inline pga3d_plane pga3d_join_point_rotor(pga3d_point a, pga3d_rotor b)
     return r;
 }
 
-/* join_point_translator = join(a, b)
+/* join_point_translator = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 6 mul, 2 add, 1 neg
@@ -3316,7 +3316,7 @@ static inline pga3d_plane pga3d_join_point_translator(pga3d_point a, pga3d_trans
     return r;
 }
 
-/* join_point_motor = join(a, b)
+/* join_point_motor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 16 mul, 8 add, 1 neg
@@ -3335,7 +3335,7 @@ static inline pga3d_flector pga3d_join_point_motor(pga3d_point a, pga3d_motor b)
     return r;
 }
 
-/* join_direction_plane = join(a, b)
+/* join_direction_plane = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add, 1 neg
@@ -3345,7 +3345,7 @@ static inline double pga3d_join_direction_plane(pga3d_direction a, pga3d_plane b
     return -(a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3);
 }
 
-/* join_direction_line = join(a, b)
+/* join_direction_line = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 9 mul, 5 add, 1 neg
@@ -3360,7 +3360,7 @@ static inline pga3d_plane pga3d_join_direction_line(pga3d_direction a, pga3d_lin
     return r;
 }
 
-/* join_direction_point = join(a, b)
+/* join_direction_point = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 9 mul, 3 add, 3 neg
@@ -3377,7 +3377,7 @@ static inline pga3d_line pga3d_join_direction_point(pga3d_direction a, pga3d_poi
     return r;
 }
 
-/* join_direction_direction = join(a, b)
+/* join_direction_direction = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 6 mul, 3 add
@@ -3392,7 +3392,7 @@ static inline pga3d_translator pga3d_join_direction_direction(pga3d_direction a,
     return r;
 }
 
-/* join_direction_rotor = join(a, b)
+/* join_direction_rotor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 6 mul, 3 add
@@ -3407,7 +3407,7 @@ static inline pga3d_plane pga3d_join_direction_rotor(pga3d_direction a, pga3d_ro
     return r;
 }
 
-/* join_direction_translator = join(a, b)
+/* join_direction_translator = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add, 1 neg
@@ -3422,7 +3422,7 @@ static inline pga3d_plane pga3d_join_direction_translator(pga3d_direction a, pga
     return r;
 }
 
-/* join_direction_motor = join(a, b)
+/* join_direction_motor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 12 mul, 5 add, 1 neg
@@ -3441,7 +3441,7 @@ static inline pga3d_flector pga3d_join_direction_motor(pga3d_direction a, pga3d_
     return r;
 }
 
-/* join_rotor_line = join(a, b)
+/* join_rotor_line = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add
@@ -3451,7 +3451,7 @@ static inline double pga3d_join_rotor_line(pga3d_rotor a, pga3d_line b)
     return a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03;
 }
 
-/* join_rotor_point = join(a, b)
+/* join_rotor_point = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 6 mul, 3 add
@@ -3466,7 +3466,7 @@ static inline pga3d_plane pga3d_join_rotor_point(pga3d_rotor a, pga3d_point b)
     return r;
 }
 
-/* join_rotor_direction = join(a, b)
+/* join_rotor_direction = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 6 mul, 3 add
@@ -3481,7 +3481,7 @@ static inline pga3d_plane pga3d_join_rotor_direction(pga3d_rotor a, pga3d_direct
     return r;
 }
 
-/* join_rotor_translator = join(a, b)
+/* join_rotor_translator = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add
@@ -3491,7 +3491,7 @@ static inline double pga3d_join_rotor_translator(pga3d_rotor a, pga3d_translator
     return a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03;
 }
 
-/* join_rotor_motor = join(a, b)
+/* join_rotor_motor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add
@@ -3506,7 +3506,7 @@ static inline pga3d_rotor pga3d_join_rotor_motor(pga3d_rotor a, pga3d_motor b)
     return r;
 }
 
-/* join_translator_line = join(a, b)
+/* join_translator_line = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add
@@ -3516,7 +3516,7 @@ static inline double pga3d_join_translator_line(pga3d_translator a, pga3d_line b
     return a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12;
 }
 
-/* join_translator_point = join(a, b)
+/* join_translator_point = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 6 mul, 2 add, 1 neg
@@ -3531,7 +3531,7 @@ static inline pga3d_plane pga3d_join_translator_point(pga3d_translator a, pga3d_
     return r;
 }
 
-/* join_translator_direction = join(a, b)
+/* join_translator_direction = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add, 1 neg
@@ -3546,7 +3546,7 @@ static inline pga3d_plane pga3d_join_translator_direction(pga3d_translator a, pg
     return r;
 }
 
-/* join_translator_rotor = join(a, b)
+/* join_translator_rotor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add
@@ -3556,7 +3556,7 @@ static inline double pga3d_join_translator_rotor(pga3d_translator a, pga3d_rotor
     return a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12;
 }
 
-/* join_translator_motor = join(a, b)
+/* join_translator_motor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add
@@ -3571,7 +3571,7 @@ static inline pga3d_translator pga3d_join_translator_motor(pga3d_translator a, p
     return r;
 }
 
-/* join_motor_plane = join(a, b)
+/* join_motor_plane = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -3586,7 +3586,7 @@ static inline pga3d_plane pga3d_join_motor_plane(pga3d_motor a, pga3d_plane b)
     return r;
 }
 
-/* join_motor_line = join(a, b)
+/* join_motor_line = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 12 mul, 5 add
@@ -3605,7 +3605,7 @@ static inline pga3d_motor pga3d_join_motor_line(pga3d_motor a, pga3d_line b)
     return r;
 }
 
-/* join_motor_point = join(a, b)
+/* join_motor_point = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 16 mul, 8 add, 1 neg
@@ -3624,7 +3624,7 @@ static inline pga3d_flector pga3d_join_motor_point(pga3d_motor a, pga3d_point b)
     return r;
 }
 
-/* join_motor_direction = join(a, b)
+/* join_motor_direction = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 12 mul, 5 add, 1 neg
@@ -3643,7 +3643,7 @@ static inline pga3d_flector pga3d_join_motor_direction(pga3d_motor a, pga3d_dire
     return r;
 }
 
-/* join_motor_rotor = join(a, b)
+/* join_motor_rotor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add
@@ -3658,7 +3658,7 @@ static inline pga3d_rotor pga3d_join_motor_rotor(pga3d_motor a, pga3d_rotor b)
     return r;
 }
 
-/* join_motor_translator = join(a, b)
+/* join_motor_translator = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add
@@ -3673,7 +3673,7 @@ static inline pga3d_translator pga3d_join_motor_translator(pga3d_motor a, pga3d_
     return r;
 }
 
-/* join_motor_motor = join(a, b)
+/* join_motor_motor = a & b
  * PGA guided tour: join, eq. (37)-(38)
  * strategy: shared subexpressions
  * ops: 21 mul, 13 add
@@ -3692,7 +3692,7 @@ static inline pga3d_motor pga3d_join_motor_motor(pga3d_motor a, pga3d_motor b)
     return r;
 }
 
-/* lc_plane_plane = lc(a, b)
+/* lc_plane_plane = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add
@@ -3702,7 +3702,7 @@ static inline double pga3d_lc_plane_plane(pga3d_plane a, pga3d_plane b)
     return a.e1 * b.e1 + a.e2 * b.e2 + a.e3 * b.e3;
 }
 
-/* lc_plane_line = lc(a, b)
+/* lc_plane_line = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 9 mul, 5 add, 1 neg
@@ -3717,7 +3717,7 @@ static inline pga3d_plane pga3d_lc_plane_line(pga3d_plane a, pga3d_line b)
     return r;
 }
 
-/* lc_plane_point = lc(a, b)
+/* lc_plane_point = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 9 mul, 3 add
@@ -3734,7 +3734,7 @@ static inline pga3d_line pga3d_lc_plane_point(pga3d_plane a, pga3d_point b)
     return r;
 }
 
-/* lc_plane_direction = lc(a, b)
+/* lc_plane_direction = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 6 mul, 3 add
@@ -3749,7 +3749,7 @@ static inline pga3d_translator pga3d_lc_plane_direction(pga3d_plane a, pga3d_dir
     return r;
 }
 
-/* lc_plane_rotor = lc(a, b)
+/* lc_plane_rotor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 6 mul, 3 add
@@ -3764,7 +3764,7 @@ static inline pga3d_plane pga3d_lc_plane_rotor(pga3d_plane a, pga3d_rotor b)
     return r;
 }
 
-/* lc_plane_translator = lc(a, b)
+/* lc_plane_translator = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add, 1 neg
@@ -3779,7 +3779,7 @@ static inline pga3d_plane pga3d_lc_plane_translator(pga3d_plane a, pga3d_transla
     return r;
 }
 
-/* lc_plane_motor = lc(a, b)
+/* lc_plane_motor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 12 mul, 5 add, 1 neg
@@ -3798,7 +3798,7 @@ static inline pga3d_flector pga3d_lc_plane_motor(pga3d_plane a, pga3d_motor b)
     return r;
 }
 
-/* lc_line_line = lc(a, b)
+/* lc_line_line = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add, 1 neg
@@ -3808,7 +3808,7 @@ static inline double pga3d_lc_line_line(pga3d_line a, pga3d_line b)
     return -(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12);
 }
 
-/* lc_line_point = lc(a, b)
+/* lc_line_point = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 6 mul, 2 add, 3 neg
@@ -3823,7 +3823,7 @@ static inline pga3d_plane pga3d_lc_line_point(pga3d_line a, pga3d_point b)
     return r;
 }
 
-/* lc_line_direction = lc(a, b)
+/* lc_line_direction = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add
@@ -3838,7 +3838,7 @@ static inline pga3d_plane pga3d_lc_line_direction(pga3d_line a, pga3d_direction 
     return r;
 }
 
-/* lc_line_rotor = lc(a, b)
+/* lc_line_rotor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 3 mul, 2 add, 1 neg
@@ -3848,7 +3848,7 @@ static inline double pga3d_lc_line_rotor(pga3d_line a, pga3d_rotor b)
     return -(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12);
 }
 
-/* lc_line_motor = lc(a, b)
+/* lc_line_motor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 6 mul, 2 add, 4 neg
@@ -3863,7 +3863,7 @@ static inline pga3d_translator pga3d_lc_line_motor(pga3d_line a, pga3d_motor b)
     return r;
 }
 
-/* lc_point_point = lc(a, b)
+/* lc_point_point = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 1 mul, 1 neg
@@ -3873,7 +3873,7 @@ static inline double pga3d_lc_point_point(pga3d_point a, pga3d_point b)
     return -(a.e123 * b.e123);
 }
 
-/* lc_point_motor = lc(a, b)
+/* lc_point_motor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 1 mul
@@ -3888,7 +3888,7 @@ static inline pga3d_plane pga3d_lc_point_motor(pga3d_point a, pga3d_motor b)
     return r;
 }
 
-/* lc_rotor_plane = lc(a, b)
+/* lc_rotor_plane = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -3903,7 +3903,7 @@ static inline pga3d_plane pga3d_lc_rotor_plane(pga3d_rotor a, pga3d_plane b)
     return r;
 }
 
-/* lc_rotor_line = lc(a, b)
+/* lc_rotor_line = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 9 mul, 2 add, 1 neg
@@ -3922,7 +3922,7 @@ static inline pga3d_motor pga3d_lc_rotor_line(pga3d_rotor a, pga3d_line b)
     return r;
 }
 
-/* lc_rotor_point = lc(a, b)
+/* lc_rotor_point = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 10 mul, 2 add, 3 neg
@@ -3941,7 +3941,7 @@ static inline pga3d_flector pga3d_lc_rotor_point(pga3d_rotor a, pga3d_point b)
     return r;
 }
 
-/* lc_rotor_direction = lc(a, b)
+/* lc_rotor_direction = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 6 mul, 2 add
@@ -3960,7 +3960,7 @@ static inline pga3d_flector pga3d_lc_rotor_direction(pga3d_rotor a, pga3d_direct
     return r;
 }
 
-/* lc_rotor_rotor = lc(a, b)
+/* lc_rotor_rotor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add
@@ -3975,7 +3975,7 @@ static inline pga3d_rotor pga3d_lc_rotor_rotor(pga3d_rotor a, pga3d_rotor b)
     return r;
 }
 
-/* lc_rotor_translator = lc(a, b)
+/* lc_rotor_translator = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -3990,7 +3990,7 @@ static inline pga3d_translator pga3d_lc_rotor_translator(pga3d_rotor a, pga3d_tr
     return r;
 }
 
-/* lc_rotor_motor = lc(a, b)
+/* lc_rotor_motor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 14 mul, 6 add
@@ -4009,7 +4009,7 @@ static inline pga3d_motor pga3d_lc_rotor_motor(pga3d_rotor a, pga3d_motor b)
     return r;
 }
 
-/* lc_translator_plane = lc(a, b)
+/* lc_translator_plane = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -4024,7 +4024,7 @@ static inline pga3d_plane pga3d_lc_translator_plane(pga3d_translator a, pga3d_pl
     return r;
 }
 
-/* lc_translator_line = lc(a, b)
+/* lc_translator_line = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 6 mul
@@ -4041,7 +4041,7 @@ static inline pga3d_line pga3d_lc_translator_line(pga3d_translator a, pga3d_line
     return r;
 }
 
-/* lc_translator_point = lc(a, b)
+/* lc_translator_point = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -4056,7 +4056,7 @@ static inline pga3d_point pga3d_lc_translator_point(pga3d_translator a, pga3d_po
     return r;
 }
 
-/* lc_translator_direction = lc(a, b)
+/* lc_translator_direction = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 3 mul
@@ -4070,7 +4070,7 @@ static inline pga3d_direction pga3d_lc_translator_direction(pga3d_translator a, 
     return r;
 }
 
-/* lc_translator_rotor = lc(a, b)
+/* lc_translator_rotor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -4085,7 +4085,7 @@ static inline pga3d_rotor pga3d_lc_translator_rotor(pga3d_translator a, pga3d_ro
     return r;
 }
 
-/* lc_translator_translator = lc(a, b)
+/* lc_translator_translator = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -4100,7 +4100,7 @@ static inline pga3d_translator pga3d_lc_translator_translator(pga3d_translator a
     return r;
 }
 
-/* lc_translator_motor = lc(a, b)
+/* lc_translator_motor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 8 mul
@@ -4119,7 +4119,7 @@ static inline pga3d_motor pga3d_lc_translator_motor(pga3d_translator a, pga3d_mo
     return r;
 }
 
-/* lc_motor_plane = lc(a, b)
+/* lc_motor_plane = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -4134,7 +4134,7 @@ static inline pga3d_plane pga3d_lc_motor_plane(pga3d_motor a, pga3d_plane b)
     return r;
 }
 
-/* lc_motor_line = lc(a, b)
+/* lc_motor_line = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 9 mul, 2 add, 1 neg
@@ -4153,7 +4153,7 @@ static inline pga3d_motor pga3d_lc_motor_line(pga3d_motor a, pga3d_line b)
     return r;
 }
 
-/* lc_motor_point = lc(a, b)
+/* lc_motor_point = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 10 mul, 2 add, 3 neg
@@ -4172,7 +4172,7 @@ static inline pga3d_flector pga3d_lc_motor_point(pga3d_motor a, pga3d_point b)
     return r;
 }
 
-/* lc_motor_direction = lc(a, b)
+/* lc_motor_direction = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 6 mul, 2 add
@@ -4191,7 +4191,7 @@ static inline pga3d_flector pga3d_lc_motor_direction(pga3d_motor a, pga3d_direct
     return r;
 }
 
-/* lc_motor_rotor = lc(a, b)
+/* lc_motor_rotor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 7 mul, 3 add
@@ -4206,7 +4206,7 @@ static inline pga3d_rotor pga3d_lc_motor_rotor(pga3d_motor a, pga3d_rotor b)
     return r;
 }
 
-/* lc_motor_translator = lc(a, b)
+/* lc_motor_translator = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 4 mul
@@ -4221,7 +4221,7 @@ static inline pga3d_translator pga3d_lc_motor_translator(pga3d_motor a, pga3d_tr
     return r;
 }
 
-/* lc_motor_motor = lc(a, b)
+/* lc_motor_motor = a | b
  * PGA guided tour: left contraction, eq. (52)
  * strategy: shared subexpressions
  * ops: 14 mul, 6 add

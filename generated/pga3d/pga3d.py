@@ -368,7 +368,7 @@ def _branch(cond, then, other, *args):
 
 
 def point_from_coords(x, y, z):
-    """point_from_coords = e123 + x*e032 + y*e013 + z*e021
+    """point_from_coords = e123 + x * e032 + y * e013 + z * e021
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -378,7 +378,7 @@ def point_from_coords(x, y, z):
 
 
 def direction_from_coords(x, y, z):
-    """direction_from_coords = x*e032 + y*e013 + z*e021
+    """direction_from_coords = x * e032 + y * e013 + z * e021
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -388,7 +388,7 @@ def direction_from_coords(x, y, z):
 
 
 def plane_from_normal_distance(nx, ny, nz, delta):
-    """plane_from_normal_distance = nx*e1 + ny*e2 + nz*e3 - delta*e0
+    """plane_from_normal_distance = nx * e1 + ny * e2 + nz * e3 - delta * e0
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -398,7 +398,7 @@ def plane_from_normal_distance(nx, ny, nz, delta):
 
 
 def rotor_from_line_angle(L, phi):
-    """rotor_from_line_angle = cos(phi/2) - sin(phi/2)*L  [assuming L:normalized]
+    """rotor_from_line_angle = cos(phi / 2) - sin(phi / 2) * L  [assuming L:normalized]
 
     PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
     strategy: shared subexpressions
@@ -411,7 +411,7 @@ def rotor_from_line_angle(L, phi):
 
 
 def translator_from_vector(x, y, z):
-    """translator_from_vector = 1 - (x*e01 + y*e02 + z*e03)/2
+    """translator_from_vector = 1 - (x * e01 + y * e02 + z * e03) / 2
 
     PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1092,7 +1092,7 @@ def split_vanishing_line(B):
 
 
 def motor_from_points(A, B, C, A2, B2, C2):
-    """motor_from_points = normalize(1 + (A2 & B2 & C2)/(A2 & B2 & (normalize(1 + (A2 & B2)/(A2 & (normalize(1 + A2/A) >> B))) >> (normalize(1 + A2/A) >> C)))) * normalize(1 + (A2 & B2)/(A2 & (normalize(1 + A2/A) >> B))) * normalize(1 + A2/A)  [assuming A:unit, B:unit, C:unit, A2:unit, B2:unit, C2:unit]
+    """motor_from_points = normalize(1 + (A2 & B2 & C2) / (A2 & B2 & normalize(1 + (A2 & B2) / (A2 & normalize(1 + A2 / A) >> B)) >> (normalize(1 + A2 / A) >> C))) * normalize(1 + (A2 & B2) / (A2 & normalize(1 + A2 / A) >> B)) * normalize(1 + A2 / A)  [assuming A:unit, B:unit, C:unit, A2:unit, B2:unit, C2:unit]
 
     PGA guided tour: geometric product, eq. (27); normalization, eq. (66)-(69); division by a versor, eq. (59); join, eq. (37)-(38); sandwich, eq. (76)-(77)
     strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
@@ -1201,7 +1201,7 @@ def motor_from_points(A, B, C, A2, B2, C2):
 
 
 def gp_plane_plane(a, b):
-    """gp_plane_plane = gp(a, b)
+    """gp_plane_plane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1211,7 +1211,7 @@ def gp_plane_plane(a, b):
 
 
 def gp_plane_line(a, b):
-    """gp_plane_line = gp(a, b)
+    """gp_plane_line = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1221,7 +1221,7 @@ def gp_plane_line(a, b):
 
 
 def gp_plane_point(a, b):
-    """gp_plane_point = gp(a, b)
+    """gp_plane_point = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1231,7 +1231,7 @@ def gp_plane_point(a, b):
 
 
 def gp_plane_direction(a, b):
-    """gp_plane_direction = gp(a, b)
+    """gp_plane_direction = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1241,7 +1241,7 @@ def gp_plane_direction(a, b):
 
 
 def gp_plane_rotor(a, b):
-    """gp_plane_rotor = gp(a, b)
+    """gp_plane_rotor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1251,7 +1251,7 @@ def gp_plane_rotor(a, b):
 
 
 def gp_plane_translator(a, b):
-    """gp_plane_translator = gp(a, b)
+    """gp_plane_translator = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1261,7 +1261,7 @@ def gp_plane_translator(a, b):
 
 
 def gp_plane_motor(a, b):
-    """gp_plane_motor = gp(a, b)
+    """gp_plane_motor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1271,7 +1271,7 @@ def gp_plane_motor(a, b):
 
 
 def gp_line_plane(a, b):
-    """gp_line_plane = gp(a, b)
+    """gp_line_plane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1281,7 +1281,7 @@ def gp_line_plane(a, b):
 
 
 def gp_line_line(a, b):
-    """gp_line_line = gp(a, b)
+    """gp_line_line = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1291,7 +1291,7 @@ def gp_line_line(a, b):
 
 
 def gp_line_point(a, b):
-    """gp_line_point = gp(a, b)
+    """gp_line_point = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1301,7 +1301,7 @@ def gp_line_point(a, b):
 
 
 def gp_line_direction(a, b):
-    """gp_line_direction = gp(a, b)
+    """gp_line_direction = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1311,7 +1311,7 @@ def gp_line_direction(a, b):
 
 
 def gp_line_rotor(a, b):
-    """gp_line_rotor = gp(a, b)
+    """gp_line_rotor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1321,7 +1321,7 @@ def gp_line_rotor(a, b):
 
 
 def gp_line_translator(a, b):
-    """gp_line_translator = gp(a, b)
+    """gp_line_translator = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1331,7 +1331,7 @@ def gp_line_translator(a, b):
 
 
 def gp_line_motor(a, b):
-    """gp_line_motor = gp(a, b)
+    """gp_line_motor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1341,7 +1341,7 @@ def gp_line_motor(a, b):
 
 
 def gp_point_plane(a, b):
-    """gp_point_plane = gp(a, b)
+    """gp_point_plane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1351,7 +1351,7 @@ def gp_point_plane(a, b):
 
 
 def gp_point_line(a, b):
-    """gp_point_line = gp(a, b)
+    """gp_point_line = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1361,7 +1361,7 @@ def gp_point_line(a, b):
 
 
 def gp_point_point(a, b):
-    """gp_point_point = gp(a, b)
+    """gp_point_point = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1371,7 +1371,7 @@ def gp_point_point(a, b):
 
 
 def gp_point_direction(a, b):
-    """gp_point_direction = gp(a, b)
+    """gp_point_direction = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1381,7 +1381,7 @@ def gp_point_direction(a, b):
 
 
 def gp_point_rotor(a, b):
-    """gp_point_rotor = gp(a, b)
+    """gp_point_rotor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1391,7 +1391,7 @@ def gp_point_rotor(a, b):
 
 
 def gp_point_translator(a, b):
-    """gp_point_translator = gp(a, b)
+    """gp_point_translator = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1401,7 +1401,7 @@ def gp_point_translator(a, b):
 
 
 def gp_point_motor(a, b):
-    """gp_point_motor = gp(a, b)
+    """gp_point_motor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1411,7 +1411,7 @@ def gp_point_motor(a, b):
 
 
 def gp_direction_plane(a, b):
-    """gp_direction_plane = gp(a, b)
+    """gp_direction_plane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1421,7 +1421,7 @@ def gp_direction_plane(a, b):
 
 
 def gp_direction_line(a, b):
-    """gp_direction_line = gp(a, b)
+    """gp_direction_line = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1431,7 +1431,7 @@ def gp_direction_line(a, b):
 
 
 def gp_direction_point(a, b):
-    """gp_direction_point = gp(a, b)
+    """gp_direction_point = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1441,7 +1441,7 @@ def gp_direction_point(a, b):
 
 
 def gp_direction_rotor(a, b):
-    """gp_direction_rotor = gp(a, b)
+    """gp_direction_rotor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1451,7 +1451,7 @@ def gp_direction_rotor(a, b):
 
 
 def gp_direction_translator(a, b):
-    """gp_direction_translator = gp(a, b)
+    """gp_direction_translator = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1461,7 +1461,7 @@ def gp_direction_translator(a, b):
 
 
 def gp_direction_motor(a, b):
-    """gp_direction_motor = gp(a, b)
+    """gp_direction_motor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1471,7 +1471,7 @@ def gp_direction_motor(a, b):
 
 
 def gp_rotor_plane(a, b):
-    """gp_rotor_plane = gp(a, b)
+    """gp_rotor_plane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1481,7 +1481,7 @@ def gp_rotor_plane(a, b):
 
 
 def gp_rotor_line(a, b):
-    """gp_rotor_line = gp(a, b)
+    """gp_rotor_line = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1491,7 +1491,7 @@ def gp_rotor_line(a, b):
 
 
 def gp_rotor_point(a, b):
-    """gp_rotor_point = gp(a, b)
+    """gp_rotor_point = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1501,7 +1501,7 @@ def gp_rotor_point(a, b):
 
 
 def gp_rotor_direction(a, b):
-    """gp_rotor_direction = gp(a, b)
+    """gp_rotor_direction = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1511,7 +1511,7 @@ def gp_rotor_direction(a, b):
 
 
 def gp_rotor_rotor(a, b):
-    """gp_rotor_rotor = gp(a, b)
+    """gp_rotor_rotor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1521,7 +1521,7 @@ def gp_rotor_rotor(a, b):
 
 
 def gp_rotor_translator(a, b):
-    """gp_rotor_translator = gp(a, b)
+    """gp_rotor_translator = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1531,7 +1531,7 @@ def gp_rotor_translator(a, b):
 
 
 def gp_rotor_motor(a, b):
-    """gp_rotor_motor = gp(a, b)
+    """gp_rotor_motor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1541,7 +1541,7 @@ def gp_rotor_motor(a, b):
 
 
 def gp_translator_plane(a, b):
-    """gp_translator_plane = gp(a, b)
+    """gp_translator_plane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1551,7 +1551,7 @@ def gp_translator_plane(a, b):
 
 
 def gp_translator_line(a, b):
-    """gp_translator_line = gp(a, b)
+    """gp_translator_line = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1561,7 +1561,7 @@ def gp_translator_line(a, b):
 
 
 def gp_translator_point(a, b):
-    """gp_translator_point = gp(a, b)
+    """gp_translator_point = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1571,7 +1571,7 @@ def gp_translator_point(a, b):
 
 
 def gp_translator_direction(a, b):
-    """gp_translator_direction = gp(a, b)
+    """gp_translator_direction = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1581,7 +1581,7 @@ def gp_translator_direction(a, b):
 
 
 def gp_translator_rotor(a, b):
-    """gp_translator_rotor = gp(a, b)
+    """gp_translator_rotor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1591,7 +1591,7 @@ def gp_translator_rotor(a, b):
 
 
 def gp_translator_translator(a, b):
-    """gp_translator_translator = gp(a, b)
+    """gp_translator_translator = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1601,7 +1601,7 @@ def gp_translator_translator(a, b):
 
 
 def gp_translator_motor(a, b):
-    """gp_translator_motor = gp(a, b)
+    """gp_translator_motor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1611,7 +1611,7 @@ def gp_translator_motor(a, b):
 
 
 def gp_motor_plane(a, b):
-    """gp_motor_plane = gp(a, b)
+    """gp_motor_plane = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1621,7 +1621,7 @@ def gp_motor_plane(a, b):
 
 
 def gp_motor_line(a, b):
-    """gp_motor_line = gp(a, b)
+    """gp_motor_line = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1631,7 +1631,7 @@ def gp_motor_line(a, b):
 
 
 def gp_motor_point(a, b):
-    """gp_motor_point = gp(a, b)
+    """gp_motor_point = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1641,7 +1641,7 @@ def gp_motor_point(a, b):
 
 
 def gp_motor_direction(a, b):
-    """gp_motor_direction = gp(a, b)
+    """gp_motor_direction = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1651,7 +1651,7 @@ def gp_motor_direction(a, b):
 
 
 def gp_motor_rotor(a, b):
-    """gp_motor_rotor = gp(a, b)
+    """gp_motor_rotor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1661,7 +1661,7 @@ def gp_motor_rotor(a, b):
 
 
 def gp_motor_translator(a, b):
-    """gp_motor_translator = gp(a, b)
+    """gp_motor_translator = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1671,7 +1671,7 @@ def gp_motor_translator(a, b):
 
 
 def gp_motor_motor(a, b):
-    """gp_motor_motor = gp(a, b)
+    """gp_motor_motor = a * b
 
     PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
@@ -1681,7 +1681,7 @@ def gp_motor_motor(a, b):
 
 
 def wedge_plane_plane(a, b):
-    """wedge_plane_plane = wedge(a, b)
+    """wedge_plane_plane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1691,7 +1691,7 @@ def wedge_plane_plane(a, b):
 
 
 def wedge_plane_line(a, b):
-    """wedge_plane_line = wedge(a, b)
+    """wedge_plane_line = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1701,7 +1701,7 @@ def wedge_plane_line(a, b):
 
 
 def wedge_plane_point(a, b):
-    """wedge_plane_point = wedge(a, b)
+    """wedge_plane_point = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1711,7 +1711,7 @@ def wedge_plane_point(a, b):
 
 
 def wedge_plane_direction(a, b):
-    """wedge_plane_direction = wedge(a, b)
+    """wedge_plane_direction = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1721,7 +1721,7 @@ def wedge_plane_direction(a, b):
 
 
 def wedge_plane_rotor(a, b):
-    """wedge_plane_rotor = wedge(a, b)
+    """wedge_plane_rotor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1731,7 +1731,7 @@ def wedge_plane_rotor(a, b):
 
 
 def wedge_plane_translator(a, b):
-    """wedge_plane_translator = wedge(a, b)
+    """wedge_plane_translator = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1741,7 +1741,7 @@ def wedge_plane_translator(a, b):
 
 
 def wedge_plane_motor(a, b):
-    """wedge_plane_motor = wedge(a, b)
+    """wedge_plane_motor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1751,7 +1751,7 @@ def wedge_plane_motor(a, b):
 
 
 def wedge_line_plane(a, b):
-    """wedge_line_plane = wedge(a, b)
+    """wedge_line_plane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1761,7 +1761,7 @@ def wedge_line_plane(a, b):
 
 
 def wedge_line_line(a, b):
-    """wedge_line_line = wedge(a, b)
+    """wedge_line_line = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1771,7 +1771,7 @@ def wedge_line_line(a, b):
 
 
 def wedge_line_rotor(a, b):
-    """wedge_line_rotor = wedge(a, b)
+    """wedge_line_rotor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1781,7 +1781,7 @@ def wedge_line_rotor(a, b):
 
 
 def wedge_line_translator(a, b):
-    """wedge_line_translator = wedge(a, b)
+    """wedge_line_translator = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1791,7 +1791,7 @@ def wedge_line_translator(a, b):
 
 
 def wedge_line_motor(a, b):
-    """wedge_line_motor = wedge(a, b)
+    """wedge_line_motor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1801,7 +1801,7 @@ def wedge_line_motor(a, b):
 
 
 def wedge_point_plane(a, b):
-    """wedge_point_plane = wedge(a, b)
+    """wedge_point_plane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1811,7 +1811,7 @@ def wedge_point_plane(a, b):
 
 
 def wedge_point_rotor(a, b):
-    """wedge_point_rotor = wedge(a, b)
+    """wedge_point_rotor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1821,7 +1821,7 @@ def wedge_point_rotor(a, b):
 
 
 def wedge_point_translator(a, b):
-    """wedge_point_translator = wedge(a, b)
+    """wedge_point_translator = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1831,7 +1831,7 @@ def wedge_point_translator(a, b):
 
 
 def wedge_point_motor(a, b):
-    """wedge_point_motor = wedge(a, b)
+    """wedge_point_motor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1841,7 +1841,7 @@ def wedge_point_motor(a, b):
 
 
 def wedge_direction_plane(a, b):
-    """wedge_direction_plane = wedge(a, b)
+    """wedge_direction_plane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1851,7 +1851,7 @@ def wedge_direction_plane(a, b):
 
 
 def wedge_direction_rotor(a, b):
-    """wedge_direction_rotor = wedge(a, b)
+    """wedge_direction_rotor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1861,7 +1861,7 @@ def wedge_direction_rotor(a, b):
 
 
 def wedge_direction_translator(a, b):
-    """wedge_direction_translator = wedge(a, b)
+    """wedge_direction_translator = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1871,7 +1871,7 @@ def wedge_direction_translator(a, b):
 
 
 def wedge_direction_motor(a, b):
-    """wedge_direction_motor = wedge(a, b)
+    """wedge_direction_motor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1881,7 +1881,7 @@ def wedge_direction_motor(a, b):
 
 
 def wedge_rotor_plane(a, b):
-    """wedge_rotor_plane = wedge(a, b)
+    """wedge_rotor_plane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1891,7 +1891,7 @@ def wedge_rotor_plane(a, b):
 
 
 def wedge_rotor_line(a, b):
-    """wedge_rotor_line = wedge(a, b)
+    """wedge_rotor_line = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1901,7 +1901,7 @@ def wedge_rotor_line(a, b):
 
 
 def wedge_rotor_point(a, b):
-    """wedge_rotor_point = wedge(a, b)
+    """wedge_rotor_point = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1911,7 +1911,7 @@ def wedge_rotor_point(a, b):
 
 
 def wedge_rotor_direction(a, b):
-    """wedge_rotor_direction = wedge(a, b)
+    """wedge_rotor_direction = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1921,7 +1921,7 @@ def wedge_rotor_direction(a, b):
 
 
 def wedge_rotor_rotor(a, b):
-    """wedge_rotor_rotor = wedge(a, b)
+    """wedge_rotor_rotor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1931,7 +1931,7 @@ def wedge_rotor_rotor(a, b):
 
 
 def wedge_rotor_translator(a, b):
-    """wedge_rotor_translator = wedge(a, b)
+    """wedge_rotor_translator = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1941,7 +1941,7 @@ def wedge_rotor_translator(a, b):
 
 
 def wedge_rotor_motor(a, b):
-    """wedge_rotor_motor = wedge(a, b)
+    """wedge_rotor_motor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1951,7 +1951,7 @@ def wedge_rotor_motor(a, b):
 
 
 def wedge_translator_plane(a, b):
-    """wedge_translator_plane = wedge(a, b)
+    """wedge_translator_plane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1961,7 +1961,7 @@ def wedge_translator_plane(a, b):
 
 
 def wedge_translator_line(a, b):
-    """wedge_translator_line = wedge(a, b)
+    """wedge_translator_line = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1971,7 +1971,7 @@ def wedge_translator_line(a, b):
 
 
 def wedge_translator_point(a, b):
-    """wedge_translator_point = wedge(a, b)
+    """wedge_translator_point = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1981,7 +1981,7 @@ def wedge_translator_point(a, b):
 
 
 def wedge_translator_direction(a, b):
-    """wedge_translator_direction = wedge(a, b)
+    """wedge_translator_direction = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -1991,7 +1991,7 @@ def wedge_translator_direction(a, b):
 
 
 def wedge_translator_rotor(a, b):
-    """wedge_translator_rotor = wedge(a, b)
+    """wedge_translator_rotor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2001,7 +2001,7 @@ def wedge_translator_rotor(a, b):
 
 
 def wedge_translator_translator(a, b):
-    """wedge_translator_translator = wedge(a, b)
+    """wedge_translator_translator = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2011,7 +2011,7 @@ def wedge_translator_translator(a, b):
 
 
 def wedge_translator_motor(a, b):
-    """wedge_translator_motor = wedge(a, b)
+    """wedge_translator_motor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2021,7 +2021,7 @@ def wedge_translator_motor(a, b):
 
 
 def wedge_motor_plane(a, b):
-    """wedge_motor_plane = wedge(a, b)
+    """wedge_motor_plane = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2031,7 +2031,7 @@ def wedge_motor_plane(a, b):
 
 
 def wedge_motor_line(a, b):
-    """wedge_motor_line = wedge(a, b)
+    """wedge_motor_line = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2041,7 +2041,7 @@ def wedge_motor_line(a, b):
 
 
 def wedge_motor_point(a, b):
-    """wedge_motor_point = wedge(a, b)
+    """wedge_motor_point = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2051,7 +2051,7 @@ def wedge_motor_point(a, b):
 
 
 def wedge_motor_direction(a, b):
-    """wedge_motor_direction = wedge(a, b)
+    """wedge_motor_direction = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2061,7 +2061,7 @@ def wedge_motor_direction(a, b):
 
 
 def wedge_motor_rotor(a, b):
-    """wedge_motor_rotor = wedge(a, b)
+    """wedge_motor_rotor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2071,7 +2071,7 @@ def wedge_motor_rotor(a, b):
 
 
 def wedge_motor_translator(a, b):
-    """wedge_motor_translator = wedge(a, b)
+    """wedge_motor_translator = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2081,7 +2081,7 @@ def wedge_motor_translator(a, b):
 
 
 def wedge_motor_motor(a, b):
-    """wedge_motor_motor = wedge(a, b)
+    """wedge_motor_motor = a ^ b
 
     PGA guided tour: meet, eq. (5)
     strategy: shared subexpressions
@@ -2091,7 +2091,7 @@ def wedge_motor_motor(a, b):
 
 
 def join_plane_point(a, b):
-    """join_plane_point = join(a, b)
+    """join_plane_point = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2101,7 +2101,7 @@ def join_plane_point(a, b):
 
 
 def join_plane_direction(a, b):
-    """join_plane_direction = join(a, b)
+    """join_plane_direction = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2111,7 +2111,7 @@ def join_plane_direction(a, b):
 
 
 def join_plane_motor(a, b):
-    """join_plane_motor = join(a, b)
+    """join_plane_motor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2121,7 +2121,7 @@ def join_plane_motor(a, b):
 
 
 def join_line_line(a, b):
-    """join_line_line = join(a, b)
+    """join_line_line = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2131,7 +2131,7 @@ def join_line_line(a, b):
 
 
 def join_line_point(a, b):
-    """join_line_point = join(a, b)
+    """join_line_point = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2141,7 +2141,7 @@ def join_line_point(a, b):
 
 
 def join_line_direction(a, b):
-    """join_line_direction = join(a, b)
+    """join_line_direction = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2151,7 +2151,7 @@ def join_line_direction(a, b):
 
 
 def join_line_rotor(a, b):
-    """join_line_rotor = join(a, b)
+    """join_line_rotor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2161,7 +2161,7 @@ def join_line_rotor(a, b):
 
 
 def join_line_translator(a, b):
-    """join_line_translator = join(a, b)
+    """join_line_translator = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2171,7 +2171,7 @@ def join_line_translator(a, b):
 
 
 def join_line_motor(a, b):
-    """join_line_motor = join(a, b)
+    """join_line_motor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2181,7 +2181,7 @@ def join_line_motor(a, b):
 
 
 def join_point_plane(a, b):
-    """join_point_plane = join(a, b)
+    """join_point_plane = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2191,7 +2191,7 @@ def join_point_plane(a, b):
 
 
 def join_point_line(a, b):
-    """join_point_line = join(a, b)
+    """join_point_line = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2201,7 +2201,7 @@ def join_point_line(a, b):
 
 
 def join_point_point(a, b):
-    """join_point_point = join(a, b)
+    """join_point_point = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2211,7 +2211,7 @@ def join_point_point(a, b):
 
 
 def join_point_direction(a, b):
-    """join_point_direction = join(a, b)
+    """join_point_direction = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2221,7 +2221,7 @@ def join_point_direction(a, b):
 
 
 def join_point_rotor(a, b):
-    """join_point_rotor = join(a, b)
+    """join_point_rotor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2231,7 +2231,7 @@ def join_point_rotor(a, b):
 
 
 def join_point_translator(a, b):
-    """join_point_translator = join(a, b)
+    """join_point_translator = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2241,7 +2241,7 @@ def join_point_translator(a, b):
 
 
 def join_point_motor(a, b):
-    """join_point_motor = join(a, b)
+    """join_point_motor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2251,7 +2251,7 @@ def join_point_motor(a, b):
 
 
 def join_direction_plane(a, b):
-    """join_direction_plane = join(a, b)
+    """join_direction_plane = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2261,7 +2261,7 @@ def join_direction_plane(a, b):
 
 
 def join_direction_line(a, b):
-    """join_direction_line = join(a, b)
+    """join_direction_line = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2271,7 +2271,7 @@ def join_direction_line(a, b):
 
 
 def join_direction_point(a, b):
-    """join_direction_point = join(a, b)
+    """join_direction_point = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2281,7 +2281,7 @@ def join_direction_point(a, b):
 
 
 def join_direction_direction(a, b):
-    """join_direction_direction = join(a, b)
+    """join_direction_direction = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2291,7 +2291,7 @@ def join_direction_direction(a, b):
 
 
 def join_direction_rotor(a, b):
-    """join_direction_rotor = join(a, b)
+    """join_direction_rotor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2301,7 +2301,7 @@ def join_direction_rotor(a, b):
 
 
 def join_direction_translator(a, b):
-    """join_direction_translator = join(a, b)
+    """join_direction_translator = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2311,7 +2311,7 @@ def join_direction_translator(a, b):
 
 
 def join_direction_motor(a, b):
-    """join_direction_motor = join(a, b)
+    """join_direction_motor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2321,7 +2321,7 @@ def join_direction_motor(a, b):
 
 
 def join_rotor_line(a, b):
-    """join_rotor_line = join(a, b)
+    """join_rotor_line = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2331,7 +2331,7 @@ def join_rotor_line(a, b):
 
 
 def join_rotor_point(a, b):
-    """join_rotor_point = join(a, b)
+    """join_rotor_point = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2341,7 +2341,7 @@ def join_rotor_point(a, b):
 
 
 def join_rotor_direction(a, b):
-    """join_rotor_direction = join(a, b)
+    """join_rotor_direction = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2351,7 +2351,7 @@ def join_rotor_direction(a, b):
 
 
 def join_rotor_translator(a, b):
-    """join_rotor_translator = join(a, b)
+    """join_rotor_translator = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2361,7 +2361,7 @@ def join_rotor_translator(a, b):
 
 
 def join_rotor_motor(a, b):
-    """join_rotor_motor = join(a, b)
+    """join_rotor_motor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2371,7 +2371,7 @@ def join_rotor_motor(a, b):
 
 
 def join_translator_line(a, b):
-    """join_translator_line = join(a, b)
+    """join_translator_line = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2381,7 +2381,7 @@ def join_translator_line(a, b):
 
 
 def join_translator_point(a, b):
-    """join_translator_point = join(a, b)
+    """join_translator_point = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2391,7 +2391,7 @@ def join_translator_point(a, b):
 
 
 def join_translator_direction(a, b):
-    """join_translator_direction = join(a, b)
+    """join_translator_direction = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2401,7 +2401,7 @@ def join_translator_direction(a, b):
 
 
 def join_translator_rotor(a, b):
-    """join_translator_rotor = join(a, b)
+    """join_translator_rotor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2411,7 +2411,7 @@ def join_translator_rotor(a, b):
 
 
 def join_translator_motor(a, b):
-    """join_translator_motor = join(a, b)
+    """join_translator_motor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2421,7 +2421,7 @@ def join_translator_motor(a, b):
 
 
 def join_motor_plane(a, b):
-    """join_motor_plane = join(a, b)
+    """join_motor_plane = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2431,7 +2431,7 @@ def join_motor_plane(a, b):
 
 
 def join_motor_line(a, b):
-    """join_motor_line = join(a, b)
+    """join_motor_line = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2441,7 +2441,7 @@ def join_motor_line(a, b):
 
 
 def join_motor_point(a, b):
-    """join_motor_point = join(a, b)
+    """join_motor_point = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2451,7 +2451,7 @@ def join_motor_point(a, b):
 
 
 def join_motor_direction(a, b):
-    """join_motor_direction = join(a, b)
+    """join_motor_direction = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2461,7 +2461,7 @@ def join_motor_direction(a, b):
 
 
 def join_motor_rotor(a, b):
-    """join_motor_rotor = join(a, b)
+    """join_motor_rotor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2471,7 +2471,7 @@ def join_motor_rotor(a, b):
 
 
 def join_motor_translator(a, b):
-    """join_motor_translator = join(a, b)
+    """join_motor_translator = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2481,7 +2481,7 @@ def join_motor_translator(a, b):
 
 
 def join_motor_motor(a, b):
-    """join_motor_motor = join(a, b)
+    """join_motor_motor = a & b
 
     PGA guided tour: join, eq. (37)-(38)
     strategy: shared subexpressions
@@ -2491,7 +2491,7 @@ def join_motor_motor(a, b):
 
 
 def lc_plane_plane(a, b):
-    """lc_plane_plane = lc(a, b)
+    """lc_plane_plane = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2501,7 +2501,7 @@ def lc_plane_plane(a, b):
 
 
 def lc_plane_line(a, b):
-    """lc_plane_line = lc(a, b)
+    """lc_plane_line = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2511,7 +2511,7 @@ def lc_plane_line(a, b):
 
 
 def lc_plane_point(a, b):
-    """lc_plane_point = lc(a, b)
+    """lc_plane_point = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2521,7 +2521,7 @@ def lc_plane_point(a, b):
 
 
 def lc_plane_direction(a, b):
-    """lc_plane_direction = lc(a, b)
+    """lc_plane_direction = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2531,7 +2531,7 @@ def lc_plane_direction(a, b):
 
 
 def lc_plane_rotor(a, b):
-    """lc_plane_rotor = lc(a, b)
+    """lc_plane_rotor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2541,7 +2541,7 @@ def lc_plane_rotor(a, b):
 
 
 def lc_plane_translator(a, b):
-    """lc_plane_translator = lc(a, b)
+    """lc_plane_translator = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2551,7 +2551,7 @@ def lc_plane_translator(a, b):
 
 
 def lc_plane_motor(a, b):
-    """lc_plane_motor = lc(a, b)
+    """lc_plane_motor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2561,7 +2561,7 @@ def lc_plane_motor(a, b):
 
 
 def lc_line_line(a, b):
-    """lc_line_line = lc(a, b)
+    """lc_line_line = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2571,7 +2571,7 @@ def lc_line_line(a, b):
 
 
 def lc_line_point(a, b):
-    """lc_line_point = lc(a, b)
+    """lc_line_point = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2581,7 +2581,7 @@ def lc_line_point(a, b):
 
 
 def lc_line_direction(a, b):
-    """lc_line_direction = lc(a, b)
+    """lc_line_direction = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2591,7 +2591,7 @@ def lc_line_direction(a, b):
 
 
 def lc_line_rotor(a, b):
-    """lc_line_rotor = lc(a, b)
+    """lc_line_rotor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2601,7 +2601,7 @@ def lc_line_rotor(a, b):
 
 
 def lc_line_motor(a, b):
-    """lc_line_motor = lc(a, b)
+    """lc_line_motor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2611,7 +2611,7 @@ def lc_line_motor(a, b):
 
 
 def lc_point_point(a, b):
-    """lc_point_point = lc(a, b)
+    """lc_point_point = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2621,7 +2621,7 @@ def lc_point_point(a, b):
 
 
 def lc_point_motor(a, b):
-    """lc_point_motor = lc(a, b)
+    """lc_point_motor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2631,7 +2631,7 @@ def lc_point_motor(a, b):
 
 
 def lc_rotor_plane(a, b):
-    """lc_rotor_plane = lc(a, b)
+    """lc_rotor_plane = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2641,7 +2641,7 @@ def lc_rotor_plane(a, b):
 
 
 def lc_rotor_line(a, b):
-    """lc_rotor_line = lc(a, b)
+    """lc_rotor_line = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2651,7 +2651,7 @@ def lc_rotor_line(a, b):
 
 
 def lc_rotor_point(a, b):
-    """lc_rotor_point = lc(a, b)
+    """lc_rotor_point = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2661,7 +2661,7 @@ def lc_rotor_point(a, b):
 
 
 def lc_rotor_direction(a, b):
-    """lc_rotor_direction = lc(a, b)
+    """lc_rotor_direction = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2671,7 +2671,7 @@ def lc_rotor_direction(a, b):
 
 
 def lc_rotor_rotor(a, b):
-    """lc_rotor_rotor = lc(a, b)
+    """lc_rotor_rotor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2681,7 +2681,7 @@ def lc_rotor_rotor(a, b):
 
 
 def lc_rotor_translator(a, b):
-    """lc_rotor_translator = lc(a, b)
+    """lc_rotor_translator = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2691,7 +2691,7 @@ def lc_rotor_translator(a, b):
 
 
 def lc_rotor_motor(a, b):
-    """lc_rotor_motor = lc(a, b)
+    """lc_rotor_motor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2701,7 +2701,7 @@ def lc_rotor_motor(a, b):
 
 
 def lc_translator_plane(a, b):
-    """lc_translator_plane = lc(a, b)
+    """lc_translator_plane = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2711,7 +2711,7 @@ def lc_translator_plane(a, b):
 
 
 def lc_translator_line(a, b):
-    """lc_translator_line = lc(a, b)
+    """lc_translator_line = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2721,7 +2721,7 @@ def lc_translator_line(a, b):
 
 
 def lc_translator_point(a, b):
-    """lc_translator_point = lc(a, b)
+    """lc_translator_point = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2731,7 +2731,7 @@ def lc_translator_point(a, b):
 
 
 def lc_translator_direction(a, b):
-    """lc_translator_direction = lc(a, b)
+    """lc_translator_direction = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2741,7 +2741,7 @@ def lc_translator_direction(a, b):
 
 
 def lc_translator_rotor(a, b):
-    """lc_translator_rotor = lc(a, b)
+    """lc_translator_rotor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2751,7 +2751,7 @@ def lc_translator_rotor(a, b):
 
 
 def lc_translator_translator(a, b):
-    """lc_translator_translator = lc(a, b)
+    """lc_translator_translator = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2761,7 +2761,7 @@ def lc_translator_translator(a, b):
 
 
 def lc_translator_motor(a, b):
-    """lc_translator_motor = lc(a, b)
+    """lc_translator_motor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2771,7 +2771,7 @@ def lc_translator_motor(a, b):
 
 
 def lc_motor_plane(a, b):
-    """lc_motor_plane = lc(a, b)
+    """lc_motor_plane = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2781,7 +2781,7 @@ def lc_motor_plane(a, b):
 
 
 def lc_motor_line(a, b):
-    """lc_motor_line = lc(a, b)
+    """lc_motor_line = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2791,7 +2791,7 @@ def lc_motor_line(a, b):
 
 
 def lc_motor_point(a, b):
-    """lc_motor_point = lc(a, b)
+    """lc_motor_point = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2801,7 +2801,7 @@ def lc_motor_point(a, b):
 
 
 def lc_motor_direction(a, b):
-    """lc_motor_direction = lc(a, b)
+    """lc_motor_direction = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2811,7 +2811,7 @@ def lc_motor_direction(a, b):
 
 
 def lc_motor_rotor(a, b):
-    """lc_motor_rotor = lc(a, b)
+    """lc_motor_rotor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2821,7 +2821,7 @@ def lc_motor_rotor(a, b):
 
 
 def lc_motor_translator(a, b):
-    """lc_motor_translator = lc(a, b)
+    """lc_motor_translator = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions
@@ -2831,7 +2831,7 @@ def lc_motor_translator(a, b):
 
 
 def lc_motor_motor(a, b):
-    """lc_motor_motor = lc(a, b)
+    """lc_motor_motor = a | b
 
     PGA guided tour: left contraction, eq. (52)
     strategy: shared subexpressions

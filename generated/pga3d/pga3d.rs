@@ -3047,7 +3047,7 @@ impl core::ops::Shr<Direction> for Point {
     }
 }
 
-/// point_from_coords = e123 + x*e032 + y*e013 + z*e021
+/// point_from_coords = e123 + x * e032 + y * e013 + z * e021
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: none
@@ -3062,7 +3062,7 @@ pub fn point_from_coords(x: f64, y: f64, z: f64) -> Point {
     }
 }
 
-/// direction_from_coords = x*e032 + y*e013 + z*e021
+/// direction_from_coords = x * e032 + y * e013 + z * e021
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: none
@@ -3076,7 +3076,7 @@ pub fn direction_from_coords(x: f64, y: f64, z: f64) -> Direction {
     }
 }
 
-/// plane_from_normal_distance = nx*e1 + ny*e2 + nz*e3 - delta*e0
+/// plane_from_normal_distance = nx * e1 + ny * e2 + nz * e3 - delta * e0
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 1 neg
@@ -3091,7 +3091,7 @@ pub fn plane_from_normal_distance(nx: f64, ny: f64, nz: f64, delta: f64) -> Plan
     }
 }
 
-/// rotor_from_line_angle = cos(phi/2) - sin(phi/2)*L  [assuming L:normalized]
+/// rotor_from_line_angle = cos(phi / 2) - sin(phi / 2) * L  [assuming L:normalized]
 /// PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 6 neg, 1 cos, 1 sin
@@ -3113,7 +3113,7 @@ pub fn rotor_from_line_angle(l: Line, phi: f64) -> Motor {
     }
 }
 
-/// translator_from_vector = 1 - (x*e01 + y*e02 + z*e03)/2
+/// translator_from_vector = 1 - (x * e01 + y * e02 + z * e03) / 2
 /// PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 3 neg
@@ -3853,7 +3853,7 @@ pub fn chirality_lines(l: Line, m: Line) -> Pseudoscalar {
 /// PGA guided tour: exp, eq. (103), (108)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 17 mul, 8 add, 2 div, 1 sqrt, 1 cos, 1 select, 1 sin (general path)
-/// ops when _d6 < 0.01: 34 mul, 19 add, 1 sqrt, 1 cos, 1 select
+/// ops when _d6 &lt; 0.01: 34 mul, 19 add, 1 sqrt, 1 cos, 1 select
 #[inline]
 #[must_use]
 pub fn exp_bivector(b: Line) -> Motor {
@@ -3925,8 +3925,8 @@ pub fn exp_bivector(b: Line) -> Motor {
 /// PGA guided tour: log, eq. (109)-(114)
 /// strategy: reduced modulo the normalization ideal, shared subexpressions, special cases in branches
 /// ops: 14 mul, 5 add, 1 div, 1 sqrt, 1 acos, 2 select (general path)
-/// ops when M.s < 0.0: 14 mul, 6 add, 1 div, 1 sqrt, 1 acos, 2 select
-/// ops when _d8 < 0.01: 34 mul, 16 add, 1 neg, 1 acos, 2 select
+/// ops when M.s &lt; 0.0: 14 mul, 6 add, 1 div, 1 sqrt, 1 acos, 2 select
+/// ops when _d8 &lt; 0.01: 34 mul, 16 add, 1 neg, 1 acos, 2 select
 #[inline]
 #[must_use]
 pub fn log_motor(m: Motor) -> Line {
@@ -3996,7 +3996,7 @@ pub fn log_motor(m: Motor) -> Line {
 /// PGA guided tour: sqrt, eq. (90)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 18 mul, 5 add, 1 div, 1 sqrt, 1 select (general path)
-/// ops when M.s < 0.0: 21 mul, 7 add, 2 div, 1 sqrt, 1 select
+/// ops when M.s &lt; 0.0: 21 mul, 7 add, 2 div, 1 sqrt, 1 select
 #[inline]
 #[must_use]
 pub fn sqrt_motor(m: Motor) -> Motor {
@@ -4025,9 +4025,9 @@ pub fn sqrt_motor(m: Motor) -> Motor {
 /// PGA guided tour: M^t = exp(t log M), eq. (103), (109)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 44 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
-/// ops when M.s < 0.0: 44 mul, 12 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-/// ops when _d9 < 0.01: 54 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-/// ops when _d20 < 0.01: 56 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+/// ops when M.s &lt; 0.0: 44 mul, 12 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+/// ops when _d9 &lt; 0.01: 54 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+/// ops when _d20 &lt; 0.01: 56 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
 #[inline]
 #[must_use]
 pub fn interpolate_motor(m: Motor, t: f64) -> Motor {
@@ -4154,9 +4154,9 @@ pub fn interpolate_motor(m: Motor, t: f64) -> Motor {
 /// PGA guided tour: log, eq. (109)-(114); exp, eq. (103), (108)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 31 mul, 10 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
-/// ops when _d6 < 0.01: 43 mul, 21 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
-/// ops when _d9 < 0.0: 31 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-/// ops when _d16 < 0.01: 41 mul, 21 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+/// ops when _d6 &lt; 0.01: 43 mul, 21 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+/// ops when _d9 &lt; 0.0: 31 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+/// ops when _d16 &lt; 0.01: 41 mul, 21 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 #[inline]
 #[must_use]
 pub fn log_of_exp(b: Line) -> Line {
@@ -4275,9 +4275,9 @@ pub fn log_of_exp(b: Line) -> Line {
 /// PGA guided tour: exp, eq. (103), (108); log, eq. (109)-(114)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 34 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
-/// ops when M.s < 0.0: 34 mul, 12 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-/// ops when _d8 < 0.01: 44 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-/// ops when _d19 < 0.01: 46 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+/// ops when M.s &lt; 0.0: 34 mul, 12 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+/// ops when _d8 &lt; 0.01: 44 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+/// ops when _d19 &lt; 0.01: 46 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
 #[inline]
 #[must_use]
 pub fn exp_of_log(m: Motor) -> Motor {
@@ -4403,7 +4403,7 @@ pub fn exp_of_log(m: Motor) -> Motor {
 /// PGA guided tour: geometric product, eq. (27); sqrt, eq. (90)
 /// strategy: reduced modulo the normalization ideal, shared subexpressions, special cases in branches
 /// ops: 45 mul, 10 add, 1 neg, 1 div, 1 sqrt, 1 select (general path)
-/// ops when M.s < 0.0: 45 mul, 12 add, 1 neg, 2 div, 1 sqrt, 1 select
+/// ops when M.s &lt; 0.0: 45 mul, 12 add, 1 neg, 2 div, 1 sqrt, 1 select
 #[inline]
 #[must_use]
 pub fn sqrt_squared(m: Motor) -> Motor {
@@ -4438,7 +4438,7 @@ pub fn sqrt_squared(m: Motor) -> Motor {
 /// PGA guided tour: bivector split, eq. (71)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 9 mul, 7 add, 4 neg, 1 div, 1 select (general path)
-/// ops when _d6 < 1e-30: 3 mul, 5 add, 1 select
+/// ops when _d6 &lt; 1e-30: 3 mul, 5 add, 1 select
 #[inline]
 #[must_use]
 pub fn split_euclidean_line(b: Line) -> Line {
@@ -4470,7 +4470,7 @@ pub fn split_euclidean_line(b: Line) -> Line {
 /// PGA guided tour: bivector split, eq. (71)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 9 mul, 4 add, 4 neg, 1 div, 1 select (general path)
-/// ops when _d6 < 1e-30: 3 mul, 2 add, 1 select
+/// ops when _d6 &lt; 1e-30: 3 mul, 2 add, 1 select
 #[inline]
 #[must_use]
 pub fn split_vanishing_line(b: Line) -> Translator {
@@ -4496,7 +4496,7 @@ pub fn split_vanishing_line(b: Line) -> Translator {
     }
 }
 
-/// motor_from_points = normalize(1 + (A2 & B2 & C2)/(A2 & B2 & (normalize(1 + (A2 & B2)/(A2 & (normalize(1 + A2/A) >> B))) >> (normalize(1 + A2/A) >> C)))) * normalize(1 + (A2 & B2)/(A2 & (normalize(1 + A2/A) >> B))) * normalize(1 + A2/A)  [assuming A:unit, B:unit, C:unit, A2:unit, B2:unit, C2:unit]
+/// motor_from_points = normalize(1 + (A2 & B2 & C2) / (A2 & B2 & normalize(1 + (A2 & B2) / (A2 & normalize(1 + A2 / A) >> B)) >> (normalize(1 + A2 / A) >> C))) * normalize(1 + (A2 & B2) / (A2 & normalize(1 + A2 / A) >> B)) * normalize(1 + A2 / A)  [assuming A:unit, B:unit, C:unit, A2:unit, B2:unit, C2:unit]
 /// PGA guided tour: geometric product, eq. (27); normalization, eq. (66)-(69); division by a versor, eq. (59); join, eq. (37)-(38); sandwich, eq. (76)-(77)
 /// strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
 /// ops: 231 mul, 168 add, 13 neg, 4 div, 2 sqrt
@@ -4677,7 +4677,7 @@ pub fn motor_from_points(a: Point, b: Point, c: Point, a2: Point, b2: Point, c2:
     }
 }
 
-/// gp_plane_plane = gp(a, b)
+/// gp_plane_plane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 15 mul, 8 add
@@ -4696,7 +4696,7 @@ pub fn gp_plane_plane(a: Plane, b: Plane) -> Motor {
     }
 }
 
-/// gp_plane_line = gp(a, b)
+/// gp_plane_line = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 21 mul, 13 add, 1 neg
@@ -4715,7 +4715,7 @@ pub fn gp_plane_line(a: Plane, b: Line) -> Flector {
     }
 }
 
-/// gp_plane_point = gp(a, b)
+/// gp_plane_point = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 13 mul, 6 add
@@ -4738,7 +4738,7 @@ pub fn gp_plane_point(a: Plane, b: Point) -> Motor {
     }
 }
 
-/// gp_plane_direction = gp(a, b)
+/// gp_plane_direction = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 5 add
@@ -4757,7 +4757,7 @@ pub fn gp_plane_direction(a: Plane, b: Direction) -> Motor {
     }
 }
 
-/// gp_plane_rotor = gp(a, b)
+/// gp_plane_rotor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 8 add, 3 neg
@@ -4776,7 +4776,7 @@ pub fn gp_plane_rotor(a: Plane, b: Rotor) -> Flector {
     }
 }
 
-/// gp_plane_translator = gp(a, b)
+/// gp_plane_translator = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 13 mul, 6 add
@@ -4799,7 +4799,7 @@ pub fn gp_plane_translator(a: Plane, b: Translator) -> Flector {
     }
 }
 
-/// gp_plane_motor = gp(a, b)
+/// gp_plane_motor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 28 mul, 20 add
@@ -4834,7 +4834,7 @@ pub fn gp_plane_motor(a: Plane, b: Motor) -> Flector {
     }
 }
 
-/// gp_line_plane = gp(a, b)
+/// gp_line_plane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 21 mul, 13 add
@@ -4853,7 +4853,7 @@ pub fn gp_line_plane(a: Line, b: Plane) -> Flector {
     }
 }
 
-/// gp_line_line = gp(a, b)
+/// gp_line_line = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 27 mul, 19 add, 1 neg
@@ -4885,7 +4885,7 @@ pub fn gp_line_line(a: Line, b: Line) -> Motor {
     }
 }
 
-/// gp_line_point = gp(a, b)
+/// gp_line_point = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 15 mul, 8 add, 3 neg
@@ -4904,7 +4904,7 @@ pub fn gp_line_point(a: Line, b: Point) -> Flector {
     }
 }
 
-/// gp_line_direction = gp(a, b)
+/// gp_line_direction = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 5 add
@@ -4923,7 +4923,7 @@ pub fn gp_line_direction(a: Line, b: Direction) -> Flector {
     }
 }
 
-/// gp_line_rotor = gp(a, b)
+/// gp_line_rotor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 24 mul, 16 add, 1 neg
@@ -4942,7 +4942,7 @@ pub fn gp_line_rotor(a: Line, b: Rotor) -> Motor {
     }
 }
 
-/// gp_line_translator = gp(a, b)
+/// gp_line_translator = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 15 mul, 8 add
@@ -4961,7 +4961,7 @@ pub fn gp_line_translator(a: Line, b: Translator) -> Motor {
     }
 }
 
-/// gp_line_motor = gp(a, b)
+/// gp_line_motor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 36 mul, 28 add, 1 neg
@@ -4984,7 +4984,7 @@ pub fn gp_line_motor(a: Line, b: Motor) -> Motor {
     }
 }
 
-/// gp_point_plane = gp(a, b)
+/// gp_point_plane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 13 mul, 6 add, 1 neg
@@ -5007,7 +5007,7 @@ pub fn gp_point_plane(a: Point, b: Plane) -> Motor {
     }
 }
 
-/// gp_point_line = gp(a, b)
+/// gp_point_line = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 15 mul, 8 add, 3 neg
@@ -5026,7 +5026,7 @@ pub fn gp_point_line(a: Point, b: Line) -> Flector {
     }
 }
 
-/// gp_point_point = gp(a, b)
+/// gp_point_point = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add, 1 neg
@@ -5041,7 +5041,7 @@ pub fn gp_point_point(a: Point, b: Point) -> Translator {
     }
 }
 
-/// gp_point_direction = gp(a, b)
+/// gp_point_direction = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 3 neg
@@ -5056,7 +5056,7 @@ pub fn gp_point_direction(a: Point, b: Direction) -> Translator {
     }
 }
 
-/// gp_point_rotor = gp(a, b)
+/// gp_point_rotor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 8 add, 3 neg
@@ -5075,7 +5075,7 @@ pub fn gp_point_rotor(a: Point, b: Rotor) -> Flector {
     }
 }
 
-/// gp_point_translator = gp(a, b)
+/// gp_point_translator = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add
@@ -5090,7 +5090,7 @@ pub fn gp_point_translator(a: Point, b: Translator) -> Point {
     }
 }
 
-/// gp_point_motor = gp(a, b)
+/// gp_point_motor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 20 mul, 12 add, 3 neg
@@ -5125,7 +5125,7 @@ pub fn gp_point_motor(a: Point, b: Motor) -> Flector {
     }
 }
 
-/// gp_direction_plane = gp(a, b)
+/// gp_direction_plane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 5 add, 1 neg
@@ -5144,7 +5144,7 @@ pub fn gp_direction_plane(a: Direction, b: Plane) -> Motor {
     }
 }
 
-/// gp_direction_line = gp(a, b)
+/// gp_direction_line = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 5 add
@@ -5163,7 +5163,7 @@ pub fn gp_direction_line(a: Direction, b: Line) -> Flector {
     }
 }
 
-/// gp_direction_point = gp(a, b)
+/// gp_direction_point = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -5178,7 +5178,7 @@ pub fn gp_direction_point(a: Direction, b: Point) -> Translator {
     }
 }
 
-/// gp_direction_rotor = gp(a, b)
+/// gp_direction_rotor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 8 add
@@ -5197,7 +5197,7 @@ pub fn gp_direction_rotor(a: Direction, b: Rotor) -> Flector {
     }
 }
 
-/// gp_direction_translator = gp(a, b)
+/// gp_direction_translator = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -5211,7 +5211,7 @@ pub fn gp_direction_translator(a: Direction, b: Translator) -> Direction {
     }
 }
 
-/// gp_direction_motor = gp(a, b)
+/// gp_direction_motor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 8 add
@@ -5230,7 +5230,7 @@ pub fn gp_direction_motor(a: Direction, b: Motor) -> Flector {
     }
 }
 
-/// gp_rotor_plane = gp(a, b)
+/// gp_rotor_plane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 8 add, 3 neg
@@ -5249,7 +5249,7 @@ pub fn gp_rotor_plane(a: Rotor, b: Plane) -> Flector {
     }
 }
 
-/// gp_rotor_line = gp(a, b)
+/// gp_rotor_line = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 24 mul, 16 add, 1 neg
@@ -5268,7 +5268,7 @@ pub fn gp_rotor_line(a: Rotor, b: Line) -> Motor {
     }
 }
 
-/// gp_rotor_point = gp(a, b)
+/// gp_rotor_point = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 8 add, 3 neg
@@ -5287,7 +5287,7 @@ pub fn gp_rotor_point(a: Rotor, b: Point) -> Flector {
     }
 }
 
-/// gp_rotor_direction = gp(a, b)
+/// gp_rotor_direction = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 8 add
@@ -5306,7 +5306,7 @@ pub fn gp_rotor_direction(a: Rotor, b: Direction) -> Flector {
     }
 }
 
-/// gp_rotor_rotor = gp(a, b)
+/// gp_rotor_rotor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 12 add
@@ -5337,7 +5337,7 @@ pub fn gp_rotor_rotor(a: Rotor, b: Rotor) -> Rotor {
     }
 }
 
-/// gp_rotor_translator = gp(a, b)
+/// gp_rotor_translator = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 8 add
@@ -5356,7 +5356,7 @@ pub fn gp_rotor_translator(a: Rotor, b: Translator) -> Motor {
     }
 }
 
-/// gp_rotor_motor = gp(a, b)
+/// gp_rotor_motor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 32 mul, 24 add
@@ -5407,7 +5407,7 @@ pub fn gp_rotor_motor(a: Rotor, b: Motor) -> Motor {
     }
 }
 
-/// gp_translator_plane = gp(a, b)
+/// gp_translator_plane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 13 mul, 6 add
@@ -5430,7 +5430,7 @@ pub fn gp_translator_plane(a: Translator, b: Plane) -> Flector {
     }
 }
 
-/// gp_translator_line = gp(a, b)
+/// gp_translator_line = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 15 mul, 8 add
@@ -5449,7 +5449,7 @@ pub fn gp_translator_line(a: Translator, b: Line) -> Motor {
     }
 }
 
-/// gp_translator_point = gp(a, b)
+/// gp_translator_point = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add
@@ -5464,7 +5464,7 @@ pub fn gp_translator_point(a: Translator, b: Point) -> Point {
     }
 }
 
-/// gp_translator_direction = gp(a, b)
+/// gp_translator_direction = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -5478,7 +5478,7 @@ pub fn gp_translator_direction(a: Translator, b: Direction) -> Direction {
     }
 }
 
-/// gp_translator_rotor = gp(a, b)
+/// gp_translator_rotor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 8 add
@@ -5497,7 +5497,7 @@ pub fn gp_translator_rotor(a: Translator, b: Rotor) -> Motor {
     }
 }
 
-/// gp_translator_translator = gp(a, b)
+/// gp_translator_translator = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add
@@ -5512,7 +5512,7 @@ pub fn gp_translator_translator(a: Translator, b: Translator) -> Translator {
     }
 }
 
-/// gp_translator_motor = gp(a, b)
+/// gp_translator_motor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 20 mul, 12 add
@@ -5547,7 +5547,7 @@ pub fn gp_translator_motor(a: Translator, b: Motor) -> Motor {
     }
 }
 
-/// gp_motor_plane = gp(a, b)
+/// gp_motor_plane = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 28 mul, 20 add
@@ -5582,7 +5582,7 @@ pub fn gp_motor_plane(a: Motor, b: Plane) -> Flector {
     }
 }
 
-/// gp_motor_line = gp(a, b)
+/// gp_motor_line = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 36 mul, 28 add, 1 neg
@@ -5605,7 +5605,7 @@ pub fn gp_motor_line(a: Motor, b: Line) -> Motor {
     }
 }
 
-/// gp_motor_point = gp(a, b)
+/// gp_motor_point = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 20 mul, 12 add, 3 neg
@@ -5640,7 +5640,7 @@ pub fn gp_motor_point(a: Motor, b: Point) -> Flector {
     }
 }
 
-/// gp_motor_direction = gp(a, b)
+/// gp_motor_direction = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 8 add
@@ -5659,7 +5659,7 @@ pub fn gp_motor_direction(a: Motor, b: Direction) -> Flector {
     }
 }
 
-/// gp_motor_rotor = gp(a, b)
+/// gp_motor_rotor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 32 mul, 24 add
@@ -5710,7 +5710,7 @@ pub fn gp_motor_rotor(a: Motor, b: Rotor) -> Motor {
     }
 }
 
-/// gp_motor_translator = gp(a, b)
+/// gp_motor_translator = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 20 mul, 12 add
@@ -5745,7 +5745,7 @@ pub fn gp_motor_translator(a: Motor, b: Translator) -> Motor {
     }
 }
 
-/// gp_motor_motor = gp(a, b)
+/// gp_motor_motor = a * b
 /// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 48 mul, 40 add
@@ -5812,7 +5812,7 @@ pub fn gp_motor_motor(a: Motor, b: Motor) -> Motor {
     }
 }
 
-/// wedge_plane_plane = wedge(a, b)
+/// wedge_plane_plane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 6 add
@@ -5829,7 +5829,7 @@ pub fn wedge_plane_plane(a: Plane, b: Plane) -> Line {
     }
 }
 
-/// wedge_plane_line = wedge(a, b)
+/// wedge_plane_line = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 8 add
@@ -5844,7 +5844,7 @@ pub fn wedge_plane_line(a: Plane, b: Line) -> Point {
     }
 }
 
-/// wedge_plane_point = wedge(a, b)
+/// wedge_plane_point = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 3 add
@@ -5860,7 +5860,7 @@ pub fn wedge_plane_point(a: Plane, b: Point) -> Pseudoscalar {
     }
 }
 
-/// wedge_plane_direction = wedge(a, b)
+/// wedge_plane_direction = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add
@@ -5872,7 +5872,7 @@ pub fn wedge_plane_direction(a: Plane, b: Direction) -> Pseudoscalar {
     }
 }
 
-/// wedge_plane_rotor = wedge(a, b)
+/// wedge_plane_rotor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 10 mul, 2 add, 3 neg
@@ -5891,7 +5891,7 @@ pub fn wedge_plane_rotor(a: Plane, b: Rotor) -> Flector {
     }
 }
 
-/// wedge_plane_translator = wedge(a, b)
+/// wedge_plane_translator = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 10 mul, 3 add
@@ -5910,7 +5910,7 @@ pub fn wedge_plane_translator(a: Plane, b: Translator) -> Flector {
     }
 }
 
-/// wedge_plane_motor = wedge(a, b)
+/// wedge_plane_motor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 8 add
@@ -5929,7 +5929,7 @@ pub fn wedge_plane_motor(a: Plane, b: Motor) -> Flector {
     }
 }
 
-/// wedge_line_plane = wedge(a, b)
+/// wedge_line_plane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 8 add
@@ -5944,7 +5944,7 @@ pub fn wedge_line_plane(a: Line, b: Plane) -> Point {
     }
 }
 
-/// wedge_line_line = wedge(a, b)
+/// wedge_line_line = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 5 add
@@ -5957,7 +5957,7 @@ pub fn wedge_line_line(a: Line, b: Line) -> Pseudoscalar {
     }
 }
 
-/// wedge_line_rotor = wedge(a, b)
+/// wedge_line_rotor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 2 add
@@ -5976,7 +5976,7 @@ pub fn wedge_line_rotor(a: Line, b: Rotor) -> Motor {
     }
 }
 
-/// wedge_line_translator = wedge(a, b)
+/// wedge_line_translator = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 2 add
@@ -5995,7 +5995,7 @@ pub fn wedge_line_translator(a: Line, b: Translator) -> Motor {
     }
 }
 
-/// wedge_line_motor = wedge(a, b)
+/// wedge_line_motor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 5 add
@@ -6015,7 +6015,7 @@ pub fn wedge_line_motor(a: Line, b: Motor) -> Motor {
     }
 }
 
-/// wedge_point_plane = wedge(a, b)
+/// wedge_point_plane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 3 add, 1 neg
@@ -6031,7 +6031,7 @@ pub fn wedge_point_plane(a: Point, b: Plane) -> Pseudoscalar {
     }
 }
 
-/// wedge_point_rotor = wedge(a, b)
+/// wedge_point_rotor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -6046,7 +6046,7 @@ pub fn wedge_point_rotor(a: Point, b: Rotor) -> Point {
     }
 }
 
-/// wedge_point_translator = wedge(a, b)
+/// wedge_point_translator = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -6061,7 +6061,7 @@ pub fn wedge_point_translator(a: Point, b: Translator) -> Point {
     }
 }
 
-/// wedge_point_motor = wedge(a, b)
+/// wedge_point_motor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -6076,7 +6076,7 @@ pub fn wedge_point_motor(a: Point, b: Motor) -> Point {
     }
 }
 
-/// wedge_direction_plane = wedge(a, b)
+/// wedge_direction_plane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add, 1 neg
@@ -6088,7 +6088,7 @@ pub fn wedge_direction_plane(a: Direction, b: Plane) -> Pseudoscalar {
     }
 }
 
-/// wedge_direction_rotor = wedge(a, b)
+/// wedge_direction_rotor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -6102,7 +6102,7 @@ pub fn wedge_direction_rotor(a: Direction, b: Rotor) -> Direction {
     }
 }
 
-/// wedge_direction_translator = wedge(a, b)
+/// wedge_direction_translator = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -6116,7 +6116,7 @@ pub fn wedge_direction_translator(a: Direction, b: Translator) -> Direction {
     }
 }
 
-/// wedge_direction_motor = wedge(a, b)
+/// wedge_direction_motor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -6130,7 +6130,7 @@ pub fn wedge_direction_motor(a: Direction, b: Motor) -> Direction {
     }
 }
 
-/// wedge_rotor_plane = wedge(a, b)
+/// wedge_rotor_plane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 10 mul, 2 add, 3 neg
@@ -6149,7 +6149,7 @@ pub fn wedge_rotor_plane(a: Rotor, b: Plane) -> Flector {
     }
 }
 
-/// wedge_rotor_line = wedge(a, b)
+/// wedge_rotor_line = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 2 add
@@ -6168,7 +6168,7 @@ pub fn wedge_rotor_line(a: Rotor, b: Line) -> Motor {
     }
 }
 
-/// wedge_rotor_point = wedge(a, b)
+/// wedge_rotor_point = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -6183,7 +6183,7 @@ pub fn wedge_rotor_point(a: Rotor, b: Point) -> Point {
     }
 }
 
-/// wedge_rotor_direction = wedge(a, b)
+/// wedge_rotor_direction = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -6197,7 +6197,7 @@ pub fn wedge_rotor_direction(a: Rotor, b: Direction) -> Direction {
     }
 }
 
-/// wedge_rotor_rotor = wedge(a, b)
+/// wedge_rotor_rotor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add
@@ -6212,7 +6212,7 @@ pub fn wedge_rotor_rotor(a: Rotor, b: Rotor) -> Rotor {
     }
 }
 
-/// wedge_rotor_translator = wedge(a, b)
+/// wedge_rotor_translator = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 10 mul, 2 add
@@ -6231,7 +6231,7 @@ pub fn wedge_rotor_translator(a: Rotor, b: Translator) -> Motor {
     }
 }
 
-/// wedge_rotor_motor = wedge(a, b)
+/// wedge_rotor_motor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 14 mul, 6 add
@@ -6254,7 +6254,7 @@ pub fn wedge_rotor_motor(a: Rotor, b: Motor) -> Motor {
     }
 }
 
-/// wedge_translator_plane = wedge(a, b)
+/// wedge_translator_plane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 10 mul, 3 add
@@ -6273,7 +6273,7 @@ pub fn wedge_translator_plane(a: Translator, b: Plane) -> Flector {
     }
 }
 
-/// wedge_translator_line = wedge(a, b)
+/// wedge_translator_line = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 2 add
@@ -6292,7 +6292,7 @@ pub fn wedge_translator_line(a: Translator, b: Line) -> Motor {
     }
 }
 
-/// wedge_translator_point = wedge(a, b)
+/// wedge_translator_point = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -6307,7 +6307,7 @@ pub fn wedge_translator_point(a: Translator, b: Point) -> Point {
     }
 }
 
-/// wedge_translator_direction = wedge(a, b)
+/// wedge_translator_direction = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -6321,7 +6321,7 @@ pub fn wedge_translator_direction(a: Translator, b: Direction) -> Direction {
     }
 }
 
-/// wedge_translator_rotor = wedge(a, b)
+/// wedge_translator_rotor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 10 mul, 2 add
@@ -6340,7 +6340,7 @@ pub fn wedge_translator_rotor(a: Translator, b: Rotor) -> Motor {
     }
 }
 
-/// wedge_translator_translator = wedge(a, b)
+/// wedge_translator_translator = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add
@@ -6355,7 +6355,7 @@ pub fn wedge_translator_translator(a: Translator, b: Translator) -> Translator {
     }
 }
 
-/// wedge_translator_motor = wedge(a, b)
+/// wedge_translator_motor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 14 mul, 6 add
@@ -6378,7 +6378,7 @@ pub fn wedge_translator_motor(a: Translator, b: Motor) -> Motor {
     }
 }
 
-/// wedge_motor_plane = wedge(a, b)
+/// wedge_motor_plane = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 8 add
@@ -6397,7 +6397,7 @@ pub fn wedge_motor_plane(a: Motor, b: Plane) -> Flector {
     }
 }
 
-/// wedge_motor_line = wedge(a, b)
+/// wedge_motor_line = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 5 add
@@ -6417,7 +6417,7 @@ pub fn wedge_motor_line(a: Motor, b: Line) -> Motor {
     }
 }
 
-/// wedge_motor_point = wedge(a, b)
+/// wedge_motor_point = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -6432,7 +6432,7 @@ pub fn wedge_motor_point(a: Motor, b: Point) -> Point {
     }
 }
 
-/// wedge_motor_direction = wedge(a, b)
+/// wedge_motor_direction = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -6446,7 +6446,7 @@ pub fn wedge_motor_direction(a: Motor, b: Direction) -> Direction {
     }
 }
 
-/// wedge_motor_rotor = wedge(a, b)
+/// wedge_motor_rotor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 14 mul, 6 add
@@ -6469,7 +6469,7 @@ pub fn wedge_motor_rotor(a: Motor, b: Rotor) -> Motor {
     }
 }
 
-/// wedge_motor_translator = wedge(a, b)
+/// wedge_motor_translator = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 14 mul, 6 add
@@ -6492,7 +6492,7 @@ pub fn wedge_motor_translator(a: Motor, b: Translator) -> Motor {
     }
 }
 
-/// wedge_motor_motor = wedge(a, b)
+/// wedge_motor_motor = a ^ b
 /// PGA guided tour: meet, eq. (5)
 /// strategy: shared subexpressions
 /// ops: 21 mul, 13 add
@@ -6519,7 +6519,7 @@ pub fn wedge_motor_motor(a: Motor, b: Motor) -> Motor {
     }
 }
 
-/// join_plane_point = join(a, b)
+/// join_plane_point = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 3 add
@@ -6533,7 +6533,7 @@ pub fn join_plane_point(a: Plane, b: Point) -> f64 {
     )
 }
 
-/// join_plane_direction = join(a, b)
+/// join_plane_direction = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add
@@ -6543,7 +6543,7 @@ pub fn join_plane_direction(a: Plane, b: Direction) -> f64 {
     _fma(a.e3, b.e021, _fma(a.e2, b.e013, a.e1 * b.e032))
 }
 
-/// join_plane_motor = join(a, b)
+/// join_plane_motor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -6558,7 +6558,7 @@ pub fn join_plane_motor(a: Plane, b: Motor) -> Plane {
     }
 }
 
-/// join_line_line = join(a, b)
+/// join_line_line = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 5 add
@@ -6569,7 +6569,7 @@ pub fn join_line_line(a: Line, b: Line) -> f64 {
         + _fma(a.e12, b.e03, _fma(a.e23, b.e01, a.e02 * b.e31))
 }
 
-/// join_line_point = join(a, b)
+/// join_line_point = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 8 add, 1 neg
@@ -6584,7 +6584,7 @@ pub fn join_line_point(a: Line, b: Point) -> Plane {
     }
 }
 
-/// join_line_direction = join(a, b)
+/// join_line_direction = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 5 add, 1 neg
@@ -6599,7 +6599,7 @@ pub fn join_line_direction(a: Line, b: Direction) -> Plane {
     }
 }
 
-/// join_line_rotor = join(a, b)
+/// join_line_rotor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add
@@ -6609,7 +6609,7 @@ pub fn join_line_rotor(a: Line, b: Rotor) -> f64 {
     _fma(a.e03, b.e12, _fma(a.e02, b.e31, a.e01 * b.e23))
 }
 
-/// join_line_translator = join(a, b)
+/// join_line_translator = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add
@@ -6619,7 +6619,7 @@ pub fn join_line_translator(a: Line, b: Translator) -> f64 {
     _fma(a.e12, b.e03, _fma(a.e31, b.e02, a.e23 * b.e01))
 }
 
-/// join_line_motor = join(a, b)
+/// join_line_motor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 5 add
@@ -6639,7 +6639,7 @@ pub fn join_line_motor(a: Line, b: Motor) -> Motor {
     }
 }
 
-/// join_point_plane = join(a, b)
+/// join_point_plane = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 3 add, 1 neg
@@ -6653,7 +6653,7 @@ pub fn join_point_plane(a: Point, b: Plane) -> f64 {
     )
 }
 
-/// join_point_line = join(a, b)
+/// join_point_line = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 8 add, 1 neg
@@ -6668,7 +6668,7 @@ pub fn join_point_line(a: Point, b: Line) -> Plane {
     }
 }
 
-/// join_point_point = join(a, b)
+/// join_point_point = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 6 add
@@ -6685,7 +6685,7 @@ pub fn join_point_point(a: Point, b: Point) -> Line {
     }
 }
 
-/// join_point_direction = join(a, b)
+/// join_point_direction = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 3 add
@@ -6702,7 +6702,7 @@ pub fn join_point_direction(a: Point, b: Direction) -> Line {
     }
 }
 
-/// join_point_rotor = join(a, b)
+/// join_point_rotor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 3 add
@@ -6717,7 +6717,7 @@ pub fn join_point_rotor(a: Point, b: Rotor) -> Plane {
     }
 }
 
-/// join_point_translator = join(a, b)
+/// join_point_translator = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 2 add, 1 neg
@@ -6732,7 +6732,7 @@ pub fn join_point_translator(a: Point, b: Translator) -> Plane {
     }
 }
 
-/// join_point_motor = join(a, b)
+/// join_point_motor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 8 add, 1 neg
@@ -6751,7 +6751,7 @@ pub fn join_point_motor(a: Point, b: Motor) -> Flector {
     }
 }
 
-/// join_direction_plane = join(a, b)
+/// join_direction_plane = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add, 1 neg
@@ -6761,7 +6761,7 @@ pub fn join_direction_plane(a: Direction, b: Plane) -> f64 {
     -_fma(a.e021, b.e3, _fma(a.e013, b.e2, a.e032 * b.e1))
 }
 
-/// join_direction_line = join(a, b)
+/// join_direction_line = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 5 add, 1 neg
@@ -6776,7 +6776,7 @@ pub fn join_direction_line(a: Direction, b: Line) -> Plane {
     }
 }
 
-/// join_direction_point = join(a, b)
+/// join_direction_point = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 3 add, 3 neg
@@ -6793,7 +6793,7 @@ pub fn join_direction_point(a: Direction, b: Point) -> Line {
     }
 }
 
-/// join_direction_direction = join(a, b)
+/// join_direction_direction = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 3 add
@@ -6808,7 +6808,7 @@ pub fn join_direction_direction(a: Direction, b: Direction) -> Translator {
     }
 }
 
-/// join_direction_rotor = join(a, b)
+/// join_direction_rotor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 3 add
@@ -6823,7 +6823,7 @@ pub fn join_direction_rotor(a: Direction, b: Rotor) -> Plane {
     }
 }
 
-/// join_direction_translator = join(a, b)
+/// join_direction_translator = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add, 1 neg
@@ -6838,7 +6838,7 @@ pub fn join_direction_translator(a: Direction, b: Translator) -> Plane {
     }
 }
 
-/// join_direction_motor = join(a, b)
+/// join_direction_motor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 5 add, 1 neg
@@ -6857,7 +6857,7 @@ pub fn join_direction_motor(a: Direction, b: Motor) -> Flector {
     }
 }
 
-/// join_rotor_line = join(a, b)
+/// join_rotor_line = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add
@@ -6867,7 +6867,7 @@ pub fn join_rotor_line(a: Rotor, b: Line) -> f64 {
     _fma(a.e12, b.e03, _fma(a.e31, b.e02, a.e23 * b.e01))
 }
 
-/// join_rotor_point = join(a, b)
+/// join_rotor_point = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 3 add
@@ -6882,7 +6882,7 @@ pub fn join_rotor_point(a: Rotor, b: Point) -> Plane {
     }
 }
 
-/// join_rotor_direction = join(a, b)
+/// join_rotor_direction = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 3 add
@@ -6897,7 +6897,7 @@ pub fn join_rotor_direction(a: Rotor, b: Direction) -> Plane {
     }
 }
 
-/// join_rotor_translator = join(a, b)
+/// join_rotor_translator = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add
@@ -6907,7 +6907,7 @@ pub fn join_rotor_translator(a: Rotor, b: Translator) -> f64 {
     _fma(a.e12, b.e03, _fma(a.e31, b.e02, a.e23 * b.e01))
 }
 
-/// join_rotor_motor = join(a, b)
+/// join_rotor_motor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add
@@ -6926,7 +6926,7 @@ pub fn join_rotor_motor(a: Rotor, b: Motor) -> Rotor {
     }
 }
 
-/// join_translator_line = join(a, b)
+/// join_translator_line = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add
@@ -6936,7 +6936,7 @@ pub fn join_translator_line(a: Translator, b: Line) -> f64 {
     _fma(a.e03, b.e12, _fma(a.e02, b.e31, a.e01 * b.e23))
 }
 
-/// join_translator_point = join(a, b)
+/// join_translator_point = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 2 add, 1 neg
@@ -6951,7 +6951,7 @@ pub fn join_translator_point(a: Translator, b: Point) -> Plane {
     }
 }
 
-/// join_translator_direction = join(a, b)
+/// join_translator_direction = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add, 1 neg
@@ -6966,7 +6966,7 @@ pub fn join_translator_direction(a: Translator, b: Direction) -> Plane {
     }
 }
 
-/// join_translator_rotor = join(a, b)
+/// join_translator_rotor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add
@@ -6976,7 +6976,7 @@ pub fn join_translator_rotor(a: Translator, b: Rotor) -> f64 {
     _fma(a.e03, b.e12, _fma(a.e02, b.e31, a.e01 * b.e23))
 }
 
-/// join_translator_motor = join(a, b)
+/// join_translator_motor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add
@@ -6995,7 +6995,7 @@ pub fn join_translator_motor(a: Translator, b: Motor) -> Translator {
     }
 }
 
-/// join_motor_plane = join(a, b)
+/// join_motor_plane = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -7010,7 +7010,7 @@ pub fn join_motor_plane(a: Motor, b: Plane) -> Plane {
     }
 }
 
-/// join_motor_line = join(a, b)
+/// join_motor_line = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 5 add
@@ -7030,7 +7030,7 @@ pub fn join_motor_line(a: Motor, b: Line) -> Motor {
     }
 }
 
-/// join_motor_point = join(a, b)
+/// join_motor_point = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 16 mul, 8 add, 1 neg
@@ -7049,7 +7049,7 @@ pub fn join_motor_point(a: Motor, b: Point) -> Flector {
     }
 }
 
-/// join_motor_direction = join(a, b)
+/// join_motor_direction = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 5 add, 1 neg
@@ -7068,7 +7068,7 @@ pub fn join_motor_direction(a: Motor, b: Direction) -> Flector {
     }
 }
 
-/// join_motor_rotor = join(a, b)
+/// join_motor_rotor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add
@@ -7087,7 +7087,7 @@ pub fn join_motor_rotor(a: Motor, b: Rotor) -> Rotor {
     }
 }
 
-/// join_motor_translator = join(a, b)
+/// join_motor_translator = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add
@@ -7106,7 +7106,7 @@ pub fn join_motor_translator(a: Motor, b: Translator) -> Translator {
     }
 }
 
-/// join_motor_motor = join(a, b)
+/// join_motor_motor = a & b
 /// PGA guided tour: join, eq. (37)-(38)
 /// strategy: shared subexpressions
 /// ops: 21 mul, 13 add
@@ -7133,7 +7133,7 @@ pub fn join_motor_motor(a: Motor, b: Motor) -> Motor {
     }
 }
 
-/// lc_plane_plane = lc(a, b)
+/// lc_plane_plane = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add
@@ -7143,7 +7143,7 @@ pub fn lc_plane_plane(a: Plane, b: Plane) -> f64 {
     _fma(a.e3, b.e3, _fma(a.e2, b.e2, a.e1 * b.e1))
 }
 
-/// lc_plane_line = lc(a, b)
+/// lc_plane_line = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 5 add, 1 neg
@@ -7158,7 +7158,7 @@ pub fn lc_plane_line(a: Plane, b: Line) -> Plane {
     }
 }
 
-/// lc_plane_point = lc(a, b)
+/// lc_plane_point = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 3 add
@@ -7175,7 +7175,7 @@ pub fn lc_plane_point(a: Plane, b: Point) -> Line {
     }
 }
 
-/// lc_plane_direction = lc(a, b)
+/// lc_plane_direction = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 3 add
@@ -7190,7 +7190,7 @@ pub fn lc_plane_direction(a: Plane, b: Direction) -> Translator {
     }
 }
 
-/// lc_plane_rotor = lc(a, b)
+/// lc_plane_rotor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 3 add
@@ -7205,7 +7205,7 @@ pub fn lc_plane_rotor(a: Plane, b: Rotor) -> Plane {
     }
 }
 
-/// lc_plane_translator = lc(a, b)
+/// lc_plane_translator = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add, 1 neg
@@ -7220,7 +7220,7 @@ pub fn lc_plane_translator(a: Plane, b: Translator) -> Plane {
     }
 }
 
-/// lc_plane_motor = lc(a, b)
+/// lc_plane_motor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 12 mul, 5 add, 1 neg
@@ -7239,7 +7239,7 @@ pub fn lc_plane_motor(a: Plane, b: Motor) -> Flector {
     }
 }
 
-/// lc_line_line = lc(a, b)
+/// lc_line_line = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add, 1 neg
@@ -7249,7 +7249,7 @@ pub fn lc_line_line(a: Line, b: Line) -> f64 {
     -_fma(a.e12, b.e12, _fma(a.e31, b.e31, a.e23 * b.e23))
 }
 
-/// lc_line_point = lc(a, b)
+/// lc_line_point = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 2 add, 3 neg
@@ -7264,7 +7264,7 @@ pub fn lc_line_point(a: Line, b: Point) -> Plane {
     }
 }
 
-/// lc_line_direction = lc(a, b)
+/// lc_line_direction = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add
@@ -7279,7 +7279,7 @@ pub fn lc_line_direction(a: Line, b: Direction) -> Plane {
     }
 }
 
-/// lc_line_rotor = lc(a, b)
+/// lc_line_rotor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 2 add, 1 neg
@@ -7289,7 +7289,7 @@ pub fn lc_line_rotor(a: Line, b: Rotor) -> f64 {
     -_fma(a.e12, b.e12, _fma(a.e31, b.e31, a.e23 * b.e23))
 }
 
-/// lc_line_motor = lc(a, b)
+/// lc_line_motor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 2 add, 4 neg
@@ -7304,7 +7304,7 @@ pub fn lc_line_motor(a: Line, b: Motor) -> Translator {
     }
 }
 
-/// lc_point_point = lc(a, b)
+/// lc_point_point = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 1 mul, 1 neg
@@ -7314,7 +7314,7 @@ pub fn lc_point_point(a: Point, b: Point) -> f64 {
     -(a.e123 * b.e123)
 }
 
-/// lc_point_motor = lc(a, b)
+/// lc_point_motor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 1 mul
@@ -7329,7 +7329,7 @@ pub fn lc_point_motor(a: Point, b: Motor) -> Plane {
     }
 }
 
-/// lc_rotor_plane = lc(a, b)
+/// lc_rotor_plane = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -7344,7 +7344,7 @@ pub fn lc_rotor_plane(a: Rotor, b: Plane) -> Plane {
     }
 }
 
-/// lc_rotor_line = lc(a, b)
+/// lc_rotor_line = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 2 add, 1 neg
@@ -7363,7 +7363,7 @@ pub fn lc_rotor_line(a: Rotor, b: Line) -> Motor {
     }
 }
 
-/// lc_rotor_point = lc(a, b)
+/// lc_rotor_point = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 10 mul, 2 add, 3 neg
@@ -7382,7 +7382,7 @@ pub fn lc_rotor_point(a: Rotor, b: Point) -> Flector {
     }
 }
 
-/// lc_rotor_direction = lc(a, b)
+/// lc_rotor_direction = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 2 add
@@ -7401,7 +7401,7 @@ pub fn lc_rotor_direction(a: Rotor, b: Direction) -> Flector {
     }
 }
 
-/// lc_rotor_rotor = lc(a, b)
+/// lc_rotor_rotor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add
@@ -7420,7 +7420,7 @@ pub fn lc_rotor_rotor(a: Rotor, b: Rotor) -> Rotor {
     }
 }
 
-/// lc_rotor_translator = lc(a, b)
+/// lc_rotor_translator = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -7435,7 +7435,7 @@ pub fn lc_rotor_translator(a: Rotor, b: Translator) -> Translator {
     }
 }
 
-/// lc_rotor_motor = lc(a, b)
+/// lc_rotor_motor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 14 mul, 6 add
@@ -7458,7 +7458,7 @@ pub fn lc_rotor_motor(a: Rotor, b: Motor) -> Motor {
     }
 }
 
-/// lc_translator_plane = lc(a, b)
+/// lc_translator_plane = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -7473,7 +7473,7 @@ pub fn lc_translator_plane(a: Translator, b: Plane) -> Plane {
     }
 }
 
-/// lc_translator_line = lc(a, b)
+/// lc_translator_line = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 6 mul
@@ -7490,7 +7490,7 @@ pub fn lc_translator_line(a: Translator, b: Line) -> Line {
     }
 }
 
-/// lc_translator_point = lc(a, b)
+/// lc_translator_point = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -7505,7 +7505,7 @@ pub fn lc_translator_point(a: Translator, b: Point) -> Point {
     }
 }
 
-/// lc_translator_direction = lc(a, b)
+/// lc_translator_direction = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 3 mul
@@ -7519,7 +7519,7 @@ pub fn lc_translator_direction(a: Translator, b: Direction) -> Direction {
     }
 }
 
-/// lc_translator_rotor = lc(a, b)
+/// lc_translator_rotor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -7534,7 +7534,7 @@ pub fn lc_translator_rotor(a: Translator, b: Rotor) -> Rotor {
     }
 }
 
-/// lc_translator_translator = lc(a, b)
+/// lc_translator_translator = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -7549,7 +7549,7 @@ pub fn lc_translator_translator(a: Translator, b: Translator) -> Translator {
     }
 }
 
-/// lc_translator_motor = lc(a, b)
+/// lc_translator_motor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 8 mul
@@ -7568,7 +7568,7 @@ pub fn lc_translator_motor(a: Translator, b: Motor) -> Motor {
     }
 }
 
-/// lc_motor_plane = lc(a, b)
+/// lc_motor_plane = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -7583,7 +7583,7 @@ pub fn lc_motor_plane(a: Motor, b: Plane) -> Plane {
     }
 }
 
-/// lc_motor_line = lc(a, b)
+/// lc_motor_line = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 9 mul, 2 add, 1 neg
@@ -7602,7 +7602,7 @@ pub fn lc_motor_line(a: Motor, b: Line) -> Motor {
     }
 }
 
-/// lc_motor_point = lc(a, b)
+/// lc_motor_point = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 10 mul, 2 add, 3 neg
@@ -7621,7 +7621,7 @@ pub fn lc_motor_point(a: Motor, b: Point) -> Flector {
     }
 }
 
-/// lc_motor_direction = lc(a, b)
+/// lc_motor_direction = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 6 mul, 2 add
@@ -7640,7 +7640,7 @@ pub fn lc_motor_direction(a: Motor, b: Direction) -> Flector {
     }
 }
 
-/// lc_motor_rotor = lc(a, b)
+/// lc_motor_rotor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 3 add
@@ -7659,7 +7659,7 @@ pub fn lc_motor_rotor(a: Motor, b: Rotor) -> Rotor {
     }
 }
 
-/// lc_motor_translator = lc(a, b)
+/// lc_motor_translator = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 4 mul
@@ -7674,7 +7674,7 @@ pub fn lc_motor_translator(a: Motor, b: Translator) -> Translator {
     }
 }
 
-/// lc_motor_motor = lc(a, b)
+/// lc_motor_motor = a | b
 /// PGA guided tour: left contraction, eq. (52)
 /// strategy: shared subexpressions
 /// ops: 14 mul, 6 add
@@ -9116,7 +9116,7 @@ pub fn motor_on_unit_point_batch_soa(
         r_e021[i] = r.e021;
     }
 }
-/// gp_rotor_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_rotor_rotor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 16/12.
@@ -9167,7 +9167,7 @@ pub fn gp_rotor_rotor_soa(
         r_e12[i] = r.e12;
     }
 }
-/// gp_rotor_translator_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_rotor_translator_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 16/8.
@@ -9230,7 +9230,7 @@ pub fn gp_rotor_translator_soa(
         r_e0123[i] = r.e0123;
     }
 }
-/// gp_rotor_motor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_rotor_motor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 32/24.
@@ -9305,7 +9305,7 @@ pub fn gp_rotor_motor_soa(
         r_e0123[i] = r.e0123;
     }
 }
-/// gp_translator_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_translator_rotor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 16/8.
@@ -9368,7 +9368,7 @@ pub fn gp_translator_rotor_soa(
         r_e0123[i] = r.e0123;
     }
 }
-/// gp_translator_translator_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_translator_translator_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 7/3.
@@ -9419,7 +9419,7 @@ pub fn gp_translator_translator_soa(
         r_e03[i] = r.e03;
     }
 }
-/// gp_translator_motor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_translator_motor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 20/12.
@@ -9494,7 +9494,7 @@ pub fn gp_translator_motor_soa(
         r_e0123[i] = r.e0123;
     }
 }
-/// gp_motor_rotor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_motor_rotor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 32/24.
@@ -9569,7 +9569,7 @@ pub fn gp_motor_rotor_soa(
         r_e0123[i] = r.e0123;
     }
 }
-/// gp_motor_translator_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_motor_translator_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 20/12.
@@ -9644,7 +9644,7 @@ pub fn gp_motor_translator_soa(
         r_e0123[i] = r.e0123;
     }
 }
-/// gp_motor_motor_soa: gp(a, b) over arrays of fields, n independent elements
+/// gp_motor_motor_soa: a * b over arrays of fields, n independent elements
 ///
 /// Structure of arrays: one slice per field; n = the length of the first output slice (every
 /// slice must be at least that long). ops per element: 48/40.

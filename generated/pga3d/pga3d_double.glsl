@@ -298,7 +298,7 @@ pga3d_multivector pga3d_translator_to_multivector(pga3d_translator a)
     return pga3d_multivector(0.0lf, 0.0lf, 0.0lf, 0.0lf, a.s, 0.0lf, 0.0lf, 0.0lf, a.e01, a.e02, a.e03, 0.0lf, 0.0lf, 0.0lf, 0.0lf, 0.0lf);
 }
 
-// point_from_coords = e123 + x*e032 + y*e013 + z*e021
+// point_from_coords = e123 + x * e032 + y * e013 + z * e021
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: none
@@ -307,7 +307,7 @@ pga3d_point pga3d_point_from_coords(double x, double y, double z)
     return pga3d_point(1.0lf, x, y, z);
 }
 
-// direction_from_coords = x*e032 + y*e013 + z*e021
+// direction_from_coords = x * e032 + y * e013 + z * e021
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: none
@@ -316,7 +316,7 @@ pga3d_direction pga3d_direction_from_coords(double x, double y, double z)
     return pga3d_direction(x, y, z);
 }
 
-// plane_from_normal_distance = nx*e1 + ny*e2 + nz*e3 - delta*e0
+// plane_from_normal_distance = nx * e1 + ny * e2 + nz * e3 - delta * e0
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 1 neg
@@ -325,7 +325,7 @@ pga3d_plane pga3d_plane_from_normal_distance(double nx, double ny, double nz, do
     return pga3d_plane(-delta, nx, ny, nz);
 }
 
-// translator_from_vector = 1 - (x*e01 + y*e02 + z*e03)/2
+// translator_from_vector = 1 - (x * e01 + y * e02 + z * e03) / 2
 // PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 3 mul, 3 neg
@@ -702,7 +702,7 @@ pga3d_translator pga3d_split_vanishing_line(pga3d_line B)
     return pga3d_translator(0.0lf, _d9, _d10, _d11);
 }
 
-// motor_from_points = normalize(1 + (A2 & B2 & C2)/(A2 & B2 & (normalize(1 + (A2 & B2)/(A2 & (normalize(1 + A2/A) >> B))) >> (normalize(1 + A2/A) >> C)))) * normalize(1 + (A2 & B2)/(A2 & (normalize(1 + A2/A) >> B))) * normalize(1 + A2/A)  [assuming A:unit, B:unit, C:unit, A2:unit, B2:unit, C2:unit]
+// motor_from_points = normalize(1 + (A2 & B2 & C2) / (A2 & B2 & normalize(1 + (A2 & B2) / (A2 & normalize(1 + A2 / A) >> B)) >> (normalize(1 + A2 / A) >> C))) * normalize(1 + (A2 & B2) / (A2 & normalize(1 + A2 / A) >> B)) * normalize(1 + A2 / A)  [assuming A:unit, B:unit, C:unit, A2:unit, B2:unit, C2:unit]
 // PGA guided tour: geometric product, eq. (27); normalization, eq. (66)-(69); division by a versor, eq. (59); join, eq. (37)-(38); sandwich, eq. (76)-(77)
 // strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
 // ops: 231 mul, 168 add, 13 neg, 4 div, 2 sqrt
@@ -803,7 +803,7 @@ pga3d_motor pga3d_motor_from_points(pga3d_point A, pga3d_point B, pga3d_point C,
     return pga3d_motor(_d93, _d96, -_d95, _d94, 0.5lf * (_d18 * _d93 + _d19 * _d94 + _d20 * _d95) + _d55 * _d84 + _d51 * _d86 + _d53 * _d88 + _d48 * _d90 - _d49 * _d85 - _d52 * _d87 - _d50 * _d89 - _d54 * _d91, 0.5lf * (_d19 * _d93 + _d20 * _d96 - _d18 * _d94) + _d53 * _d84 + _d51 * _d85 + _d49 * _d86 + _d48 * _d89 + _d50 * _d90 + _d52 * _d91 - _d54 * _d87 - _d55 * _d88, 0.5lf * (_d20 * _d93 - _d18 * _d95 - _d19 * _d96) + _d51 * _d84 + _d48 * _d87 + _d54 * _d89 + _d52 * _d90 - _d53 * _d85 - _d55 * _d86 - _d49 * _d88 - _d50 * _d91, 0.5lf * (_d20 * _d94 + _d18 * _d96 - _d19 * _d95) + _d49 * _d84 + _d55 * _d85 + _d50 * _d87 + _d51 * _d88 + _d54 * _d90 + _d48 * _d91 - _d53 * _d86 - _d52 * _d89);
 }
 
-// gp_plane_plane = gp(a, b)
+// gp_plane_plane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 15 mul, 8 add
@@ -812,7 +812,7 @@ pga3d_motor pga3d_gp_plane_plane(pga3d_plane a, pga3d_plane b)
     return pga3d_motor(a.e1 * b.e1 + a.e2 * b.e2 + a.e3 * b.e3, a.e2 * b.e3 - a.e3 * b.e2, a.e3 * b.e1 - a.e1 * b.e3, a.e1 * b.e2 - a.e2 * b.e1, a.e0 * b.e1 - a.e1 * b.e0, a.e0 * b.e2 - a.e2 * b.e0, a.e0 * b.e3 - a.e3 * b.e0, 0.0lf);
 }
 
-// gp_plane_line = gp(a, b)
+// gp_plane_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 21 mul, 13 add, 1 neg
@@ -821,7 +821,7 @@ pga3d_flector pga3d_gp_plane_line(pga3d_plane a, pga3d_line b)
     return pga3d_flector(-(a.e1 * b.e01 + a.e2 * b.e02 + a.e3 * b.e03), a.e3 * b.e31 - a.e2 * b.e12, a.e1 * b.e12 - a.e3 * b.e23, a.e2 * b.e23 - a.e1 * b.e31, a.e1 * b.e23 + a.e2 * b.e31 + a.e3 * b.e12, a.e2 * b.e03 - a.e0 * b.e23 - a.e3 * b.e02, a.e3 * b.e01 - a.e0 * b.e31 - a.e1 * b.e03, a.e1 * b.e02 - a.e0 * b.e12 - a.e2 * b.e01);
 }
 
-// gp_plane_point = gp(a, b)
+// gp_plane_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 13 mul, 6 add
@@ -830,7 +830,7 @@ pga3d_motor pga3d_gp_plane_point(pga3d_plane a, pga3d_point b)
     return pga3d_motor(0.0lf, a.e1 * b.e123, a.e2 * b.e123, a.e3 * b.e123, a.e3 * b.e013 - a.e2 * b.e021, a.e1 * b.e021 - a.e3 * b.e032, a.e2 * b.e032 - a.e1 * b.e013, a.e0 * b.e123 + a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021);
 }
 
-// gp_plane_direction = gp(a, b)
+// gp_plane_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 9 mul, 5 add
@@ -839,7 +839,7 @@ pga3d_motor pga3d_gp_plane_direction(pga3d_plane a, pga3d_direction b)
     return pga3d_motor(0.0lf, 0.0lf, 0.0lf, 0.0lf, a.e3 * b.e013 - a.e2 * b.e021, a.e1 * b.e021 - a.e3 * b.e032, a.e2 * b.e032 - a.e1 * b.e013, a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021);
 }
 
-// gp_plane_rotor = gp(a, b)
+// gp_plane_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 3 neg
@@ -848,7 +848,7 @@ pga3d_flector pga3d_gp_plane_rotor(pga3d_plane a, pga3d_rotor b)
     return pga3d_flector(a.e0 * b.s, a.e1 * b.s + a.e3 * b.e31 - a.e2 * b.e12, a.e2 * b.s + a.e1 * b.e12 - a.e3 * b.e23, a.e3 * b.s + a.e2 * b.e23 - a.e1 * b.e31, a.e1 * b.e23 + a.e2 * b.e31 + a.e3 * b.e12, -(a.e0 * b.e23), -(a.e0 * b.e31), -(a.e0 * b.e12));
 }
 
-// gp_plane_translator = gp(a, b)
+// gp_plane_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 13 mul, 6 add
@@ -857,7 +857,7 @@ pga3d_flector pga3d_gp_plane_translator(pga3d_plane a, pga3d_translator b)
     return pga3d_flector(a.e0 * b.s - a.e1 * b.e01 - a.e2 * b.e02 - a.e3 * b.e03, a.e1 * b.s, a.e2 * b.s, a.e3 * b.s, 0.0lf, a.e2 * b.e03 - a.e3 * b.e02, a.e3 * b.e01 - a.e1 * b.e03, a.e1 * b.e02 - a.e2 * b.e01);
 }
 
-// gp_plane_motor = gp(a, b)
+// gp_plane_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 28 mul, 20 add
@@ -866,7 +866,7 @@ pga3d_flector pga3d_gp_plane_motor(pga3d_plane a, pga3d_motor b)
     return pga3d_flector(a.e0 * b.s - a.e1 * b.e01 - a.e2 * b.e02 - a.e3 * b.e03, a.e1 * b.s + a.e3 * b.e31 - a.e2 * b.e12, a.e2 * b.s + a.e1 * b.e12 - a.e3 * b.e23, a.e3 * b.s + a.e2 * b.e23 - a.e1 * b.e31, a.e1 * b.e23 + a.e2 * b.e31 + a.e3 * b.e12, a.e2 * b.e03 + a.e1 * b.e0123 - a.e0 * b.e23 - a.e3 * b.e02, a.e3 * b.e01 + a.e2 * b.e0123 - a.e0 * b.e31 - a.e1 * b.e03, a.e1 * b.e02 + a.e3 * b.e0123 - a.e0 * b.e12 - a.e2 * b.e01);
 }
 
-// gp_line_plane = gp(a, b)
+// gp_line_plane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 21 mul, 13 add
@@ -875,7 +875,7 @@ pga3d_flector pga3d_gp_line_plane(pga3d_line a, pga3d_plane b)
     return pga3d_flector(a.e01 * b.e1 + a.e02 * b.e2 + a.e03 * b.e3, a.e12 * b.e2 - a.e31 * b.e3, a.e23 * b.e3 - a.e12 * b.e1, a.e31 * b.e1 - a.e23 * b.e2, a.e23 * b.e1 + a.e31 * b.e2 + a.e12 * b.e3, a.e03 * b.e2 - a.e23 * b.e0 - a.e02 * b.e3, a.e01 * b.e3 - a.e31 * b.e0 - a.e03 * b.e1, a.e02 * b.e1 - a.e12 * b.e0 - a.e01 * b.e2);
 }
 
-// gp_line_line = gp(a, b)
+// gp_line_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 27 mul, 19 add, 1 neg
@@ -884,7 +884,7 @@ pga3d_motor pga3d_gp_line_line(pga3d_line a, pga3d_line b)
     return pga3d_motor(-(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12), a.e12 * b.e31 - a.e31 * b.e12, a.e23 * b.e12 - a.e12 * b.e23, a.e31 * b.e23 - a.e23 * b.e31, a.e03 * b.e31 + a.e12 * b.e02 - a.e02 * b.e12 - a.e31 * b.e03, a.e01 * b.e12 + a.e23 * b.e03 - a.e03 * b.e23 - a.e12 * b.e01, a.e02 * b.e23 + a.e31 * b.e01 - a.e01 * b.e31 - a.e23 * b.e02, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// gp_line_point = gp(a, b)
+// gp_line_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 15 mul, 8 add, 3 neg
@@ -893,7 +893,7 @@ pga3d_flector pga3d_gp_line_point(pga3d_line a, pga3d_point b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, -(a.e23 * b.e123), -(a.e31 * b.e123), -(a.e12 * b.e123), 0.0lf, a.e12 * b.e013 - a.e01 * b.e123 - a.e31 * b.e021, a.e23 * b.e021 - a.e02 * b.e123 - a.e12 * b.e032, a.e31 * b.e032 - a.e03 * b.e123 - a.e23 * b.e013);
 }
 
-// gp_line_direction = gp(a, b)
+// gp_line_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 9 mul, 5 add
@@ -902,7 +902,7 @@ pga3d_flector pga3d_gp_line_direction(pga3d_line a, pga3d_direction b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.e12 * b.e013 - a.e31 * b.e021, a.e23 * b.e021 - a.e12 * b.e032, a.e31 * b.e032 - a.e23 * b.e013);
 }
 
-// gp_line_rotor = gp(a, b)
+// gp_line_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 24 mul, 16 add, 1 neg
@@ -911,7 +911,7 @@ pga3d_motor pga3d_gp_line_rotor(pga3d_line a, pga3d_rotor b)
     return pga3d_motor(-(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12), a.e23 * b.s + a.e12 * b.e31 - a.e31 * b.e12, a.e31 * b.s + a.e23 * b.e12 - a.e12 * b.e23, a.e12 * b.s + a.e31 * b.e23 - a.e23 * b.e31, a.e01 * b.s + a.e03 * b.e31 - a.e02 * b.e12, a.e02 * b.s + a.e01 * b.e12 - a.e03 * b.e23, a.e03 * b.s + a.e02 * b.e23 - a.e01 * b.e31, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12);
 }
 
-// gp_line_translator = gp(a, b)
+// gp_line_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 15 mul, 8 add
@@ -920,7 +920,7 @@ pga3d_motor pga3d_gp_line_translator(pga3d_line a, pga3d_translator b)
     return pga3d_motor(0.0lf, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.e01 * b.s + a.e12 * b.e02 - a.e31 * b.e03, a.e02 * b.s + a.e23 * b.e03 - a.e12 * b.e01, a.e03 * b.s + a.e31 * b.e01 - a.e23 * b.e02, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// gp_line_motor = gp(a, b)
+// gp_line_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 36 mul, 28 add, 1 neg
@@ -929,7 +929,7 @@ pga3d_motor pga3d_gp_line_motor(pga3d_line a, pga3d_motor b)
     return pga3d_motor(-(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12), a.e23 * b.s + a.e12 * b.e31 - a.e31 * b.e12, a.e31 * b.s + a.e23 * b.e12 - a.e12 * b.e23, a.e12 * b.s + a.e31 * b.e23 - a.e23 * b.e31, a.e01 * b.s + a.e03 * b.e31 + a.e12 * b.e02 - a.e02 * b.e12 - a.e31 * b.e03 - a.e23 * b.e0123, a.e02 * b.s + a.e01 * b.e12 + a.e23 * b.e03 - a.e03 * b.e23 - a.e12 * b.e01 - a.e31 * b.e0123, a.e03 * b.s + a.e02 * b.e23 + a.e31 * b.e01 - a.e01 * b.e31 - a.e23 * b.e02 - a.e12 * b.e0123, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// gp_point_plane = gp(a, b)
+// gp_point_plane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 13 mul, 6 add, 1 neg
@@ -938,7 +938,7 @@ pga3d_motor pga3d_gp_point_plane(pga3d_point a, pga3d_plane b)
     return pga3d_motor(0.0lf, a.e123 * b.e1, a.e123 * b.e2, a.e123 * b.e3, a.e013 * b.e3 - a.e021 * b.e2, a.e021 * b.e1 - a.e032 * b.e3, a.e032 * b.e2 - a.e013 * b.e1, -(a.e123 * b.e0 + a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3));
 }
 
-// gp_point_line = gp(a, b)
+// gp_point_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 15 mul, 8 add, 3 neg
@@ -947,7 +947,7 @@ pga3d_flector pga3d_gp_point_line(pga3d_point a, pga3d_line b)
     return pga3d_flector(a.e032 * b.e23 + a.e013 * b.e31 + a.e021 * b.e12, -(a.e123 * b.e23), -(a.e123 * b.e31), -(a.e123 * b.e12), 0.0lf, a.e021 * b.e31 + a.e123 * b.e01 - a.e013 * b.e12, a.e032 * b.e12 + a.e123 * b.e02 - a.e021 * b.e23, a.e013 * b.e23 + a.e123 * b.e03 - a.e032 * b.e31);
 }
 
-// gp_point_point = gp(a, b)
+// gp_point_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add, 1 neg
@@ -956,7 +956,7 @@ pga3d_translator pga3d_gp_point_point(pga3d_point a, pga3d_point b)
     return pga3d_translator(-(a.e123 * b.e123), a.e032 * b.e123 - a.e123 * b.e032, a.e013 * b.e123 - a.e123 * b.e013, a.e021 * b.e123 - a.e123 * b.e021);
 }
 
-// gp_point_direction = gp(a, b)
+// gp_point_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 3 mul, 3 neg
@@ -965,7 +965,7 @@ pga3d_translator pga3d_gp_point_direction(pga3d_point a, pga3d_direction b)
     return pga3d_translator(0.0lf, -(a.e123 * b.e032), -(a.e123 * b.e013), -(a.e123 * b.e021));
 }
 
-// gp_point_rotor = gp(a, b)
+// gp_point_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 3 neg
@@ -974,7 +974,7 @@ pga3d_flector pga3d_gp_point_rotor(pga3d_point a, pga3d_rotor b)
     return pga3d_flector(a.e032 * b.e23 + a.e013 * b.e31 + a.e021 * b.e12, -(a.e123 * b.e23), -(a.e123 * b.e31), -(a.e123 * b.e12), a.e123 * b.s, a.e032 * b.s + a.e021 * b.e31 - a.e013 * b.e12, a.e013 * b.s + a.e032 * b.e12 - a.e021 * b.e23, a.e021 * b.s + a.e013 * b.e23 - a.e032 * b.e31);
 }
 
-// gp_point_translator = gp(a, b)
+// gp_point_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -983,7 +983,7 @@ pga3d_point pga3d_gp_point_translator(pga3d_point a, pga3d_translator b)
     return pga3d_point(a.e123 * b.s, a.e032 * b.s + a.e123 * b.e01, a.e013 * b.s + a.e123 * b.e02, a.e021 * b.s + a.e123 * b.e03);
 }
 
-// gp_point_motor = gp(a, b)
+// gp_point_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 20 mul, 12 add, 3 neg
@@ -992,7 +992,7 @@ pga3d_flector pga3d_gp_point_motor(pga3d_point a, pga3d_motor b)
     return pga3d_flector(a.e032 * b.e23 + a.e013 * b.e31 + a.e021 * b.e12 + a.e123 * b.e0123, -(a.e123 * b.e23), -(a.e123 * b.e31), -(a.e123 * b.e12), a.e123 * b.s, a.e032 * b.s + a.e021 * b.e31 + a.e123 * b.e01 - a.e013 * b.e12, a.e013 * b.s + a.e032 * b.e12 + a.e123 * b.e02 - a.e021 * b.e23, a.e021 * b.s + a.e013 * b.e23 + a.e123 * b.e03 - a.e032 * b.e31);
 }
 
-// gp_direction_plane = gp(a, b)
+// gp_direction_plane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 9 mul, 5 add, 1 neg
@@ -1001,7 +1001,7 @@ pga3d_motor pga3d_gp_direction_plane(pga3d_direction a, pga3d_plane b)
     return pga3d_motor(0.0lf, 0.0lf, 0.0lf, 0.0lf, a.e013 * b.e3 - a.e021 * b.e2, a.e021 * b.e1 - a.e032 * b.e3, a.e032 * b.e2 - a.e013 * b.e1, -(a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3));
 }
 
-// gp_direction_line = gp(a, b)
+// gp_direction_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 9 mul, 5 add
@@ -1010,7 +1010,7 @@ pga3d_flector pga3d_gp_direction_line(pga3d_direction a, pga3d_line b)
     return pga3d_flector(a.e032 * b.e23 + a.e013 * b.e31 + a.e021 * b.e12, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.e021 * b.e31 - a.e013 * b.e12, a.e032 * b.e12 - a.e021 * b.e23, a.e013 * b.e23 - a.e032 * b.e31);
 }
 
-// gp_direction_point = gp(a, b)
+// gp_direction_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1019,7 +1019,7 @@ pga3d_translator pga3d_gp_direction_point(pga3d_direction a, pga3d_point b)
     return pga3d_translator(0.0lf, a.e032 * b.e123, a.e013 * b.e123, a.e021 * b.e123);
 }
 
-// gp_direction_rotor = gp(a, b)
+// gp_direction_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add
@@ -1028,7 +1028,7 @@ pga3d_flector pga3d_gp_direction_rotor(pga3d_direction a, pga3d_rotor b)
     return pga3d_flector(a.e032 * b.e23 + a.e013 * b.e31 + a.e021 * b.e12, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.e032 * b.s + a.e021 * b.e31 - a.e013 * b.e12, a.e013 * b.s + a.e032 * b.e12 - a.e021 * b.e23, a.e021 * b.s + a.e013 * b.e23 - a.e032 * b.e31);
 }
 
-// gp_direction_translator = gp(a, b)
+// gp_direction_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1037,7 +1037,7 @@ pga3d_direction pga3d_gp_direction_translator(pga3d_direction a, pga3d_translato
     return pga3d_direction(a.e032 * b.s, a.e013 * b.s, a.e021 * b.s);
 }
 
-// gp_direction_motor = gp(a, b)
+// gp_direction_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add
@@ -1046,7 +1046,7 @@ pga3d_flector pga3d_gp_direction_motor(pga3d_direction a, pga3d_motor b)
     return pga3d_flector(a.e032 * b.e23 + a.e013 * b.e31 + a.e021 * b.e12, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.e032 * b.s + a.e021 * b.e31 - a.e013 * b.e12, a.e013 * b.s + a.e032 * b.e12 - a.e021 * b.e23, a.e021 * b.s + a.e013 * b.e23 - a.e032 * b.e31);
 }
 
-// gp_rotor_plane = gp(a, b)
+// gp_rotor_plane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 3 neg
@@ -1055,7 +1055,7 @@ pga3d_flector pga3d_gp_rotor_plane(pga3d_rotor a, pga3d_plane b)
     return pga3d_flector(a.s * b.e0, a.s * b.e1 + a.e12 * b.e2 - a.e31 * b.e3, a.s * b.e2 + a.e23 * b.e3 - a.e12 * b.e1, a.e31 * b.e1 + a.s * b.e3 - a.e23 * b.e2, a.e23 * b.e1 + a.e31 * b.e2 + a.e12 * b.e3, -(a.e23 * b.e0), -(a.e31 * b.e0), -(a.e12 * b.e0));
 }
 
-// gp_rotor_line = gp(a, b)
+// gp_rotor_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 24 mul, 16 add, 1 neg
@@ -1064,7 +1064,7 @@ pga3d_motor pga3d_gp_rotor_line(pga3d_rotor a, pga3d_line b)
     return pga3d_motor(-(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12), a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12, a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23, a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31, a.s * b.e01 + a.e12 * b.e02 - a.e31 * b.e03, a.s * b.e02 + a.e23 * b.e03 - a.e12 * b.e01, a.e31 * b.e01 + a.s * b.e03 - a.e23 * b.e02, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// gp_rotor_point = gp(a, b)
+// gp_rotor_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 3 neg
@@ -1073,7 +1073,7 @@ pga3d_flector pga3d_gp_rotor_point(pga3d_rotor a, pga3d_point b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, -(a.e23 * b.e123), -(a.e31 * b.e123), -(a.e12 * b.e123), a.s * b.e123, a.s * b.e032 + a.e12 * b.e013 - a.e31 * b.e021, a.s * b.e013 + a.e23 * b.e021 - a.e12 * b.e032, a.e31 * b.e032 + a.s * b.e021 - a.e23 * b.e013);
 }
 
-// gp_rotor_direction = gp(a, b)
+// gp_rotor_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add
@@ -1082,7 +1082,7 @@ pga3d_flector pga3d_gp_rotor_direction(pga3d_rotor a, pga3d_direction b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.s * b.e032 + a.e12 * b.e013 - a.e31 * b.e021, a.s * b.e013 + a.e23 * b.e021 - a.e12 * b.e032, a.e31 * b.e032 + a.s * b.e021 - a.e23 * b.e013);
 }
 
-// gp_rotor_rotor = gp(a, b)
+// gp_rotor_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 12 add
@@ -1091,7 +1091,7 @@ pga3d_rotor pga3d_gp_rotor_rotor(pga3d_rotor a, pga3d_rotor b)
     return pga3d_rotor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.e23 * b.s + a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12, a.e31 * b.s + a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23, a.e12 * b.s + a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31);
 }
 
-// gp_rotor_translator = gp(a, b)
+// gp_rotor_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add
@@ -1100,7 +1100,7 @@ pga3d_motor pga3d_gp_rotor_translator(pga3d_rotor a, pga3d_translator b)
     return pga3d_motor(a.s * b.s, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.s * b.e01 + a.e12 * b.e02 - a.e31 * b.e03, a.s * b.e02 + a.e23 * b.e03 - a.e12 * b.e01, a.e31 * b.e01 + a.s * b.e03 - a.e23 * b.e02, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// gp_rotor_motor = gp(a, b)
+// gp_rotor_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 32 mul, 24 add
@@ -1109,7 +1109,7 @@ pga3d_motor pga3d_gp_rotor_motor(pga3d_rotor a, pga3d_motor b)
     return pga3d_motor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.e23 * b.s + a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12, a.e31 * b.s + a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23, a.e12 * b.s + a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31, a.s * b.e01 + a.e12 * b.e02 - a.e31 * b.e03 - a.e23 * b.e0123, a.s * b.e02 + a.e23 * b.e03 - a.e12 * b.e01 - a.e31 * b.e0123, a.e31 * b.e01 + a.s * b.e03 - a.e23 * b.e02 - a.e12 * b.e0123, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03 + a.s * b.e0123);
 }
 
-// gp_translator_plane = gp(a, b)
+// gp_translator_plane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 13 mul, 6 add
@@ -1118,7 +1118,7 @@ pga3d_flector pga3d_gp_translator_plane(pga3d_translator a, pga3d_plane b)
     return pga3d_flector(a.s * b.e0 + a.e01 * b.e1 + a.e02 * b.e2 + a.e03 * b.e3, a.s * b.e1, a.s * b.e2, a.s * b.e3, 0.0lf, a.e03 * b.e2 - a.e02 * b.e3, a.e01 * b.e3 - a.e03 * b.e1, a.e02 * b.e1 - a.e01 * b.e2);
 }
 
-// gp_translator_line = gp(a, b)
+// gp_translator_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 15 mul, 8 add
@@ -1127,7 +1127,7 @@ pga3d_motor pga3d_gp_translator_line(pga3d_translator a, pga3d_line b)
     return pga3d_motor(0.0lf, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.e03 * b.e31 + a.s * b.e01 - a.e02 * b.e12, a.e01 * b.e12 + a.s * b.e02 - a.e03 * b.e23, a.e02 * b.e23 + a.s * b.e03 - a.e01 * b.e31, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12);
 }
 
-// gp_translator_point = gp(a, b)
+// gp_translator_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -1136,7 +1136,7 @@ pga3d_point pga3d_gp_translator_point(pga3d_translator a, pga3d_point b)
     return pga3d_point(a.s * b.e123, a.s * b.e032 - a.e01 * b.e123, a.s * b.e013 - a.e02 * b.e123, a.s * b.e021 - a.e03 * b.e123);
 }
 
-// gp_translator_direction = gp(a, b)
+// gp_translator_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1145,7 +1145,7 @@ pga3d_direction pga3d_gp_translator_direction(pga3d_translator a, pga3d_directio
     return pga3d_direction(a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// gp_translator_rotor = gp(a, b)
+// gp_translator_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add
@@ -1154,7 +1154,7 @@ pga3d_motor pga3d_gp_translator_rotor(pga3d_translator a, pga3d_rotor b)
     return pga3d_motor(a.s * b.s, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.e01 * b.s + a.e03 * b.e31 - a.e02 * b.e12, a.e02 * b.s + a.e01 * b.e12 - a.e03 * b.e23, a.e03 * b.s + a.e02 * b.e23 - a.e01 * b.e31, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12);
 }
 
-// gp_translator_translator = gp(a, b)
+// gp_translator_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -1163,7 +1163,7 @@ pga3d_translator pga3d_gp_translator_translator(pga3d_translator a, pga3d_transl
     return pga3d_translator(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03);
 }
 
-// gp_translator_motor = gp(a, b)
+// gp_translator_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 20 mul, 12 add
@@ -1172,7 +1172,7 @@ pga3d_motor pga3d_gp_translator_motor(pga3d_translator a, pga3d_motor b)
     return pga3d_motor(a.s * b.s, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.e01 * b.s + a.e03 * b.e31 + a.s * b.e01 - a.e02 * b.e12, a.e02 * b.s + a.e01 * b.e12 + a.s * b.e02 - a.e03 * b.e23, a.e03 * b.s + a.e02 * b.e23 + a.s * b.e03 - a.e01 * b.e31, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.s * b.e0123);
 }
 
-// gp_motor_plane = gp(a, b)
+// gp_motor_plane = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 28 mul, 20 add
@@ -1181,7 +1181,7 @@ pga3d_flector pga3d_gp_motor_plane(pga3d_motor a, pga3d_plane b)
     return pga3d_flector(a.s * b.e0 + a.e01 * b.e1 + a.e02 * b.e2 + a.e03 * b.e3, a.s * b.e1 + a.e12 * b.e2 - a.e31 * b.e3, a.s * b.e2 + a.e23 * b.e3 - a.e12 * b.e1, a.e31 * b.e1 + a.s * b.e3 - a.e23 * b.e2, a.e23 * b.e1 + a.e31 * b.e2 + a.e12 * b.e3, a.e03 * b.e2 - a.e23 * b.e0 - a.e0123 * b.e1 - a.e02 * b.e3, a.e01 * b.e3 - a.e31 * b.e0 - a.e03 * b.e1 - a.e0123 * b.e2, a.e02 * b.e1 - a.e12 * b.e0 - a.e01 * b.e2 - a.e0123 * b.e3);
 }
 
-// gp_motor_line = gp(a, b)
+// gp_motor_line = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 36 mul, 28 add, 1 neg
@@ -1190,7 +1190,7 @@ pga3d_motor pga3d_gp_motor_line(pga3d_motor a, pga3d_line b)
     return pga3d_motor(-(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12), a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12, a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23, a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31, a.e03 * b.e31 + a.s * b.e01 + a.e12 * b.e02 - a.e0123 * b.e23 - a.e02 * b.e12 - a.e31 * b.e03, a.e01 * b.e12 + a.s * b.e02 + a.e23 * b.e03 - a.e03 * b.e23 - a.e0123 * b.e31 - a.e12 * b.e01, a.e02 * b.e23 + a.e31 * b.e01 + a.s * b.e03 - a.e01 * b.e31 - a.e0123 * b.e12 - a.e23 * b.e02, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// gp_motor_point = gp(a, b)
+// gp_motor_point = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 20 mul, 12 add, 3 neg
@@ -1199,7 +1199,7 @@ pga3d_flector pga3d_gp_motor_point(pga3d_motor a, pga3d_point b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021 - a.e0123 * b.e123, -(a.e23 * b.e123), -(a.e31 * b.e123), -(a.e12 * b.e123), a.s * b.e123, a.s * b.e032 + a.e12 * b.e013 - a.e01 * b.e123 - a.e31 * b.e021, a.s * b.e013 + a.e23 * b.e021 - a.e02 * b.e123 - a.e12 * b.e032, a.e31 * b.e032 + a.s * b.e021 - a.e03 * b.e123 - a.e23 * b.e013);
 }
 
-// gp_motor_direction = gp(a, b)
+// gp_motor_direction = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add
@@ -1208,7 +1208,7 @@ pga3d_flector pga3d_gp_motor_direction(pga3d_motor a, pga3d_direction b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.s * b.e032 + a.e12 * b.e013 - a.e31 * b.e021, a.s * b.e013 + a.e23 * b.e021 - a.e12 * b.e032, a.e31 * b.e032 + a.s * b.e021 - a.e23 * b.e013);
 }
 
-// gp_motor_rotor = gp(a, b)
+// gp_motor_rotor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 32 mul, 24 add
@@ -1217,7 +1217,7 @@ pga3d_motor pga3d_gp_motor_rotor(pga3d_motor a, pga3d_rotor b)
     return pga3d_motor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.e23 * b.s + a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12, a.e31 * b.s + a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23, a.e12 * b.s + a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31, a.e01 * b.s + a.e03 * b.e31 - a.e0123 * b.e23 - a.e02 * b.e12, a.e02 * b.s + a.e01 * b.e12 - a.e03 * b.e23 - a.e0123 * b.e31, a.e03 * b.s + a.e02 * b.e23 - a.e01 * b.e31 - a.e0123 * b.e12, a.e0123 * b.s + a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12);
 }
 
-// gp_motor_translator = gp(a, b)
+// gp_motor_translator = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 20 mul, 12 add
@@ -1226,7 +1226,7 @@ pga3d_motor pga3d_gp_motor_translator(pga3d_motor a, pga3d_translator b)
     return pga3d_motor(a.s * b.s, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.e01 * b.s + a.s * b.e01 + a.e12 * b.e02 - a.e31 * b.e03, a.e02 * b.s + a.s * b.e02 + a.e23 * b.e03 - a.e12 * b.e01, a.e03 * b.s + a.e31 * b.e01 + a.s * b.e03 - a.e23 * b.e02, a.e0123 * b.s + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// gp_motor_motor = gp(a, b)
+// gp_motor_motor = a * b
 // PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 48 mul, 40 add
@@ -1235,7 +1235,7 @@ pga3d_motor pga3d_gp_motor_motor(pga3d_motor a, pga3d_motor b)
     return pga3d_motor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.e23 * b.s + a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12, a.e31 * b.s + a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23, a.e12 * b.s + a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31, a.e01 * b.s + a.e03 * b.e31 + a.s * b.e01 + a.e12 * b.e02 - a.e0123 * b.e23 - a.e02 * b.e12 - a.e31 * b.e03 - a.e23 * b.e0123, a.e02 * b.s + a.e01 * b.e12 + a.s * b.e02 + a.e23 * b.e03 - a.e03 * b.e23 - a.e0123 * b.e31 - a.e12 * b.e01 - a.e31 * b.e0123, a.e03 * b.s + a.e02 * b.e23 + a.e31 * b.e01 + a.s * b.e03 - a.e01 * b.e31 - a.e0123 * b.e12 - a.e23 * b.e02 - a.e12 * b.e0123, a.e0123 * b.s + a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03 + a.s * b.e0123);
 }
 
-// wedge_plane_plane = wedge(a, b)
+// wedge_plane_plane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 12 mul, 6 add
@@ -1244,7 +1244,7 @@ pga3d_line pga3d_wedge_plane_plane(pga3d_plane a, pga3d_plane b)
     return pga3d_line(a.e2 * b.e3 - a.e3 * b.e2, a.e3 * b.e1 - a.e1 * b.e3, a.e1 * b.e2 - a.e2 * b.e1, a.e0 * b.e1 - a.e1 * b.e0, a.e0 * b.e2 - a.e2 * b.e0, a.e0 * b.e3 - a.e3 * b.e0);
 }
 
-// wedge_plane_line = wedge(a, b)
+// wedge_plane_line = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add
@@ -1253,7 +1253,7 @@ pga3d_point pga3d_wedge_plane_line(pga3d_plane a, pga3d_line b)
     return pga3d_point(a.e1 * b.e23 + a.e2 * b.e31 + a.e3 * b.e12, a.e2 * b.e03 - a.e0 * b.e23 - a.e3 * b.e02, a.e3 * b.e01 - a.e0 * b.e31 - a.e1 * b.e03, a.e1 * b.e02 - a.e0 * b.e12 - a.e2 * b.e01);
 }
 
-// wedge_plane_point = wedge(a, b)
+// wedge_plane_point = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add
@@ -1262,7 +1262,7 @@ pga3d_pseudoscalar pga3d_wedge_plane_point(pga3d_plane a, pga3d_point b)
     return pga3d_pseudoscalar(a.e0 * b.e123 + a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021);
 }
 
-// wedge_plane_direction = wedge(a, b)
+// wedge_plane_direction = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1271,7 +1271,7 @@ pga3d_pseudoscalar pga3d_wedge_plane_direction(pga3d_plane a, pga3d_direction b)
     return pga3d_pseudoscalar(a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021);
 }
 
-// wedge_plane_rotor = wedge(a, b)
+// wedge_plane_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 10 mul, 2 add, 3 neg
@@ -1280,7 +1280,7 @@ pga3d_flector pga3d_wedge_plane_rotor(pga3d_plane a, pga3d_rotor b)
     return pga3d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e3 * b.s, a.e1 * b.e23 + a.e2 * b.e31 + a.e3 * b.e12, -(a.e0 * b.e23), -(a.e0 * b.e31), -(a.e0 * b.e12));
 }
 
-// wedge_plane_translator = wedge(a, b)
+// wedge_plane_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 10 mul, 3 add
@@ -1289,7 +1289,7 @@ pga3d_flector pga3d_wedge_plane_translator(pga3d_plane a, pga3d_translator b)
     return pga3d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e3 * b.s, 0.0lf, a.e2 * b.e03 - a.e3 * b.e02, a.e3 * b.e01 - a.e1 * b.e03, a.e1 * b.e02 - a.e2 * b.e01);
 }
 
-// wedge_plane_motor = wedge(a, b)
+// wedge_plane_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add
@@ -1298,7 +1298,7 @@ pga3d_flector pga3d_wedge_plane_motor(pga3d_plane a, pga3d_motor b)
     return pga3d_flector(a.e0 * b.s, a.e1 * b.s, a.e2 * b.s, a.e3 * b.s, a.e1 * b.e23 + a.e2 * b.e31 + a.e3 * b.e12, a.e2 * b.e03 - a.e0 * b.e23 - a.e3 * b.e02, a.e3 * b.e01 - a.e0 * b.e31 - a.e1 * b.e03, a.e1 * b.e02 - a.e0 * b.e12 - a.e2 * b.e01);
 }
 
-// wedge_line_plane = wedge(a, b)
+// wedge_line_plane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add
@@ -1307,7 +1307,7 @@ pga3d_point pga3d_wedge_line_plane(pga3d_line a, pga3d_plane b)
     return pga3d_point(a.e23 * b.e1 + a.e31 * b.e2 + a.e12 * b.e3, a.e03 * b.e2 - a.e23 * b.e0 - a.e02 * b.e3, a.e01 * b.e3 - a.e31 * b.e0 - a.e03 * b.e1, a.e02 * b.e1 - a.e12 * b.e0 - a.e01 * b.e2);
 }
 
-// wedge_line_line = wedge(a, b)
+// wedge_line_line = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 6 mul, 5 add
@@ -1316,7 +1316,7 @@ pga3d_pseudoscalar pga3d_wedge_line_line(pga3d_line a, pga3d_line b)
     return pga3d_pseudoscalar(a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// wedge_line_rotor = wedge(a, b)
+// wedge_line_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 9 mul, 2 add
@@ -1325,7 +1325,7 @@ pga3d_motor pga3d_wedge_line_rotor(pga3d_line a, pga3d_rotor b)
     return pga3d_motor(0.0lf, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12);
 }
 
-// wedge_line_translator = wedge(a, b)
+// wedge_line_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 9 mul, 2 add
@@ -1334,7 +1334,7 @@ pga3d_motor pga3d_wedge_line_translator(pga3d_line a, pga3d_translator b)
     return pga3d_motor(0.0lf, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// wedge_line_motor = wedge(a, b)
+// wedge_line_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add
@@ -1343,7 +1343,7 @@ pga3d_motor pga3d_wedge_line_motor(pga3d_line a, pga3d_motor b)
     return pga3d_motor(0.0lf, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// wedge_point_plane = wedge(a, b)
+// wedge_point_plane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add, 1 neg
@@ -1352,7 +1352,7 @@ pga3d_pseudoscalar pga3d_wedge_point_plane(pga3d_point a, pga3d_plane b)
     return pga3d_pseudoscalar(-(a.e123 * b.e0 + a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3));
 }
 
-// wedge_point_rotor = wedge(a, b)
+// wedge_point_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1361,7 +1361,7 @@ pga3d_point pga3d_wedge_point_rotor(pga3d_point a, pga3d_rotor b)
     return pga3d_point(a.e123 * b.s, a.e032 * b.s, a.e013 * b.s, a.e021 * b.s);
 }
 
-// wedge_point_translator = wedge(a, b)
+// wedge_point_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1370,7 +1370,7 @@ pga3d_point pga3d_wedge_point_translator(pga3d_point a, pga3d_translator b)
     return pga3d_point(a.e123 * b.s, a.e032 * b.s, a.e013 * b.s, a.e021 * b.s);
 }
 
-// wedge_point_motor = wedge(a, b)
+// wedge_point_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1379,7 +1379,7 @@ pga3d_point pga3d_wedge_point_motor(pga3d_point a, pga3d_motor b)
     return pga3d_point(a.e123 * b.s, a.e032 * b.s, a.e013 * b.s, a.e021 * b.s);
 }
 
-// wedge_direction_plane = wedge(a, b)
+// wedge_direction_plane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add, 1 neg
@@ -1388,7 +1388,7 @@ pga3d_pseudoscalar pga3d_wedge_direction_plane(pga3d_direction a, pga3d_plane b)
     return pga3d_pseudoscalar(-(a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3));
 }
 
-// wedge_direction_rotor = wedge(a, b)
+// wedge_direction_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1397,7 +1397,7 @@ pga3d_direction pga3d_wedge_direction_rotor(pga3d_direction a, pga3d_rotor b)
     return pga3d_direction(a.e032 * b.s, a.e013 * b.s, a.e021 * b.s);
 }
 
-// wedge_direction_translator = wedge(a, b)
+// wedge_direction_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1406,7 +1406,7 @@ pga3d_direction pga3d_wedge_direction_translator(pga3d_direction a, pga3d_transl
     return pga3d_direction(a.e032 * b.s, a.e013 * b.s, a.e021 * b.s);
 }
 
-// wedge_direction_motor = wedge(a, b)
+// wedge_direction_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1415,7 +1415,7 @@ pga3d_direction pga3d_wedge_direction_motor(pga3d_direction a, pga3d_motor b)
     return pga3d_direction(a.e032 * b.s, a.e013 * b.s, a.e021 * b.s);
 }
 
-// wedge_rotor_plane = wedge(a, b)
+// wedge_rotor_plane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 10 mul, 2 add, 3 neg
@@ -1424,7 +1424,7 @@ pga3d_flector pga3d_wedge_rotor_plane(pga3d_rotor a, pga3d_plane b)
     return pga3d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3, a.e23 * b.e1 + a.e31 * b.e2 + a.e12 * b.e3, -(a.e23 * b.e0), -(a.e31 * b.e0), -(a.e12 * b.e0));
 }
 
-// wedge_rotor_line = wedge(a, b)
+// wedge_rotor_line = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 9 mul, 2 add
@@ -1433,7 +1433,7 @@ pga3d_motor pga3d_wedge_rotor_line(pga3d_rotor a, pga3d_line b)
     return pga3d_motor(0.0lf, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// wedge_rotor_point = wedge(a, b)
+// wedge_rotor_point = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1442,7 +1442,7 @@ pga3d_point pga3d_wedge_rotor_point(pga3d_rotor a, pga3d_point b)
     return pga3d_point(a.s * b.e123, a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// wedge_rotor_direction = wedge(a, b)
+// wedge_rotor_direction = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1451,7 +1451,7 @@ pga3d_direction pga3d_wedge_rotor_direction(pga3d_rotor a, pga3d_direction b)
     return pga3d_direction(a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// wedge_rotor_rotor = wedge(a, b)
+// wedge_rotor_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -1460,7 +1460,7 @@ pga3d_rotor pga3d_wedge_rotor_rotor(pga3d_rotor a, pga3d_rotor b)
     return pga3d_rotor(a.s * b.s, a.e23 * b.s + a.s * b.e23, a.e31 * b.s + a.s * b.e31, a.e12 * b.s + a.s * b.e12);
 }
 
-// wedge_rotor_translator = wedge(a, b)
+// wedge_rotor_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 10 mul, 2 add
@@ -1469,7 +1469,7 @@ pga3d_motor pga3d_wedge_rotor_translator(pga3d_rotor a, pga3d_translator b)
     return pga3d_motor(a.s * b.s, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// wedge_rotor_motor = wedge(a, b)
+// wedge_rotor_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 14 mul, 6 add
@@ -1478,7 +1478,7 @@ pga3d_motor pga3d_wedge_rotor_motor(pga3d_rotor a, pga3d_motor b)
     return pga3d_motor(a.s * b.s, a.e23 * b.s + a.s * b.e23, a.e31 * b.s + a.s * b.e31, a.e12 * b.s + a.s * b.e12, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03 + a.s * b.e0123);
 }
 
-// wedge_translator_plane = wedge(a, b)
+// wedge_translator_plane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 10 mul, 3 add
@@ -1487,7 +1487,7 @@ pga3d_flector pga3d_wedge_translator_plane(pga3d_translator a, pga3d_plane b)
     return pga3d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3, 0.0lf, a.e03 * b.e2 - a.e02 * b.e3, a.e01 * b.e3 - a.e03 * b.e1, a.e02 * b.e1 - a.e01 * b.e2);
 }
 
-// wedge_translator_line = wedge(a, b)
+// wedge_translator_line = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 9 mul, 2 add
@@ -1496,7 +1496,7 @@ pga3d_motor pga3d_wedge_translator_line(pga3d_translator a, pga3d_line b)
     return pga3d_motor(0.0lf, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12);
 }
 
-// wedge_translator_point = wedge(a, b)
+// wedge_translator_point = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1505,7 +1505,7 @@ pga3d_point pga3d_wedge_translator_point(pga3d_translator a, pga3d_point b)
     return pga3d_point(a.s * b.e123, a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// wedge_translator_direction = wedge(a, b)
+// wedge_translator_direction = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1514,7 +1514,7 @@ pga3d_direction pga3d_wedge_translator_direction(pga3d_translator a, pga3d_direc
     return pga3d_direction(a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// wedge_translator_rotor = wedge(a, b)
+// wedge_translator_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 10 mul, 2 add
@@ -1523,7 +1523,7 @@ pga3d_motor pga3d_wedge_translator_rotor(pga3d_translator a, pga3d_rotor b)
     return pga3d_motor(a.s * b.s, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12);
 }
 
-// wedge_translator_translator = wedge(a, b)
+// wedge_translator_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -1532,7 +1532,7 @@ pga3d_translator pga3d_wedge_translator_translator(pga3d_translator a, pga3d_tra
     return pga3d_translator(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03);
 }
 
-// wedge_translator_motor = wedge(a, b)
+// wedge_translator_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 14 mul, 6 add
@@ -1541,7 +1541,7 @@ pga3d_motor pga3d_wedge_translator_motor(pga3d_translator a, pga3d_motor b)
     return pga3d_motor(a.s * b.s, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.s * b.e0123);
 }
 
-// wedge_motor_plane = wedge(a, b)
+// wedge_motor_plane = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add
@@ -1550,7 +1550,7 @@ pga3d_flector pga3d_wedge_motor_plane(pga3d_motor a, pga3d_plane b)
     return pga3d_flector(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3, a.e23 * b.e1 + a.e31 * b.e2 + a.e12 * b.e3, a.e03 * b.e2 - a.e23 * b.e0 - a.e02 * b.e3, a.e01 * b.e3 - a.e31 * b.e0 - a.e03 * b.e1, a.e02 * b.e1 - a.e12 * b.e0 - a.e01 * b.e2);
 }
 
-// wedge_motor_line = wedge(a, b)
+// wedge_motor_line = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add
@@ -1559,7 +1559,7 @@ pga3d_motor pga3d_wedge_motor_line(pga3d_motor a, pga3d_line b)
     return pga3d_motor(0.0lf, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// wedge_motor_point = wedge(a, b)
+// wedge_motor_point = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1568,7 +1568,7 @@ pga3d_point pga3d_wedge_motor_point(pga3d_motor a, pga3d_point b)
     return pga3d_point(a.s * b.e123, a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// wedge_motor_direction = wedge(a, b)
+// wedge_motor_direction = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -1577,7 +1577,7 @@ pga3d_direction pga3d_wedge_motor_direction(pga3d_motor a, pga3d_direction b)
     return pga3d_direction(a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// wedge_motor_rotor = wedge(a, b)
+// wedge_motor_rotor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 14 mul, 6 add
@@ -1586,7 +1586,7 @@ pga3d_motor pga3d_wedge_motor_rotor(pga3d_motor a, pga3d_rotor b)
     return pga3d_motor(a.s * b.s, a.e23 * b.s + a.s * b.e23, a.e31 * b.s + a.s * b.e31, a.e12 * b.s + a.s * b.e12, a.e01 * b.s, a.e02 * b.s, a.e03 * b.s, a.e0123 * b.s + a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12);
 }
 
-// wedge_motor_translator = wedge(a, b)
+// wedge_motor_translator = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 14 mul, 6 add
@@ -1595,7 +1595,7 @@ pga3d_motor pga3d_wedge_motor_translator(pga3d_motor a, pga3d_translator b)
     return pga3d_motor(a.s * b.s, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03, a.e0123 * b.s + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03);
 }
 
-// wedge_motor_motor = wedge(a, b)
+// wedge_motor_motor = a ^ b
 // PGA guided tour: meet, eq. (5)
 // strategy: shared subexpressions
 // ops: 21 mul, 13 add
@@ -1604,7 +1604,7 @@ pga3d_motor pga3d_wedge_motor_motor(pga3d_motor a, pga3d_motor b)
     return pga3d_motor(a.s * b.s, a.e23 * b.s + a.s * b.e23, a.e31 * b.s + a.s * b.e31, a.e12 * b.s + a.s * b.e12, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03, a.e0123 * b.s + a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03 + a.s * b.e0123);
 }
 
-// join_plane_point = join(a, b)
+// join_plane_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add
@@ -1613,7 +1613,7 @@ double pga3d_join_plane_point(pga3d_plane a, pga3d_point b)
     return a.e0 * b.e123 + a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021;
 }
 
-// join_plane_direction = join(a, b)
+// join_plane_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1622,7 +1622,7 @@ double pga3d_join_plane_direction(pga3d_plane a, pga3d_direction b)
     return a.e1 * b.e032 + a.e2 * b.e013 + a.e3 * b.e021;
 }
 
-// join_plane_motor = join(a, b)
+// join_plane_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1631,7 +1631,7 @@ pga3d_plane pga3d_join_plane_motor(pga3d_plane a, pga3d_motor b)
     return pga3d_plane(a.e0 * b.e0123, a.e1 * b.e0123, a.e2 * b.e0123, a.e3 * b.e0123);
 }
 
-// join_line_line = join(a, b)
+// join_line_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 5 add
@@ -1640,7 +1640,7 @@ double pga3d_join_line_line(pga3d_line a, pga3d_line b)
     return a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03;
 }
 
-// join_line_point = join(a, b)
+// join_line_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add, 1 neg
@@ -1649,7 +1649,7 @@ pga3d_plane pga3d_join_line_point(pga3d_line a, pga3d_point b)
     return pga3d_plane(-(a.e01 * b.e032 + a.e02 * b.e013 + a.e03 * b.e021), a.e01 * b.e123 + a.e31 * b.e021 - a.e12 * b.e013, a.e02 * b.e123 + a.e12 * b.e032 - a.e23 * b.e021, a.e03 * b.e123 + a.e23 * b.e013 - a.e31 * b.e032);
 }
 
-// join_line_direction = join(a, b)
+// join_line_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 9 mul, 5 add, 1 neg
@@ -1658,7 +1658,7 @@ pga3d_plane pga3d_join_line_direction(pga3d_line a, pga3d_direction b)
     return pga3d_plane(-(a.e01 * b.e032 + a.e02 * b.e013 + a.e03 * b.e021), a.e31 * b.e021 - a.e12 * b.e013, a.e12 * b.e032 - a.e23 * b.e021, a.e23 * b.e013 - a.e31 * b.e032);
 }
 
-// join_line_rotor = join(a, b)
+// join_line_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1667,7 +1667,7 @@ double pga3d_join_line_rotor(pga3d_line a, pga3d_rotor b)
     return a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12;
 }
 
-// join_line_translator = join(a, b)
+// join_line_translator = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1676,7 +1676,7 @@ double pga3d_join_line_translator(pga3d_line a, pga3d_translator b)
     return a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03;
 }
 
-// join_line_motor = join(a, b)
+// join_line_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add
@@ -1685,7 +1685,7 @@ pga3d_motor pga3d_join_line_motor(pga3d_line a, pga3d_motor b)
     return pga3d_motor(a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03, a.e23 * b.e0123, a.e31 * b.e0123, a.e12 * b.e0123, a.e01 * b.e0123, a.e02 * b.e0123, a.e03 * b.e0123, 0.0lf);
 }
 
-// join_point_plane = join(a, b)
+// join_point_plane = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul, 3 add, 1 neg
@@ -1694,7 +1694,7 @@ double pga3d_join_point_plane(pga3d_point a, pga3d_plane b)
     return -(a.e123 * b.e0 + a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3);
 }
 
-// join_point_line = join(a, b)
+// join_point_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 8 add, 1 neg
@@ -1703,7 +1703,7 @@ pga3d_plane pga3d_join_point_line(pga3d_point a, pga3d_line b)
     return pga3d_plane(-(a.e032 * b.e01 + a.e013 * b.e02 + a.e021 * b.e03), a.e021 * b.e31 + a.e123 * b.e01 - a.e013 * b.e12, a.e032 * b.e12 + a.e123 * b.e02 - a.e021 * b.e23, a.e013 * b.e23 + a.e123 * b.e03 - a.e032 * b.e31);
 }
 
-// join_point_point = join(a, b)
+// join_point_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 6 add
@@ -1712,7 +1712,7 @@ pga3d_line pga3d_join_point_point(pga3d_point a, pga3d_point b)
     return pga3d_line(a.e123 * b.e032 - a.e032 * b.e123, a.e123 * b.e013 - a.e013 * b.e123, a.e123 * b.e021 - a.e021 * b.e123, a.e013 * b.e021 - a.e021 * b.e013, a.e021 * b.e032 - a.e032 * b.e021, a.e032 * b.e013 - a.e013 * b.e032);
 }
 
-// join_point_direction = join(a, b)
+// join_point_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 9 mul, 3 add
@@ -1721,7 +1721,7 @@ pga3d_line pga3d_join_point_direction(pga3d_point a, pga3d_direction b)
     return pga3d_line(a.e123 * b.e032, a.e123 * b.e013, a.e123 * b.e021, a.e013 * b.e021 - a.e021 * b.e013, a.e021 * b.e032 - a.e032 * b.e021, a.e032 * b.e013 - a.e013 * b.e032);
 }
 
-// join_point_rotor = join(a, b)
+// join_point_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -1730,7 +1730,7 @@ pga3d_plane pga3d_join_point_rotor(pga3d_point a, pga3d_rotor b)
     return pga3d_plane(0.0lf, a.e021 * b.e31 - a.e013 * b.e12, a.e032 * b.e12 - a.e021 * b.e23, a.e013 * b.e23 - a.e032 * b.e31);
 }
 
-// join_point_translator = join(a, b)
+// join_point_translator = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add, 1 neg
@@ -1739,7 +1739,7 @@ pga3d_plane pga3d_join_point_translator(pga3d_point a, pga3d_translator b)
     return pga3d_plane(-(a.e032 * b.e01 + a.e013 * b.e02 + a.e021 * b.e03), a.e123 * b.e01, a.e123 * b.e02, a.e123 * b.e03);
 }
 
-// join_point_motor = join(a, b)
+// join_point_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 1 neg
@@ -1748,7 +1748,7 @@ pga3d_flector pga3d_join_point_motor(pga3d_point a, pga3d_motor b)
     return pga3d_flector(-(a.e032 * b.e01 + a.e013 * b.e02 + a.e021 * b.e03), a.e021 * b.e31 + a.e123 * b.e01 - a.e013 * b.e12, a.e032 * b.e12 + a.e123 * b.e02 - a.e021 * b.e23, a.e013 * b.e23 + a.e123 * b.e03 - a.e032 * b.e31, a.e123 * b.e0123, a.e032 * b.e0123, a.e013 * b.e0123, a.e021 * b.e0123);
 }
 
-// join_direction_plane = join(a, b)
+// join_direction_plane = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add, 1 neg
@@ -1757,7 +1757,7 @@ double pga3d_join_direction_plane(pga3d_direction a, pga3d_plane b)
     return -(a.e032 * b.e1 + a.e013 * b.e2 + a.e021 * b.e3);
 }
 
-// join_direction_line = join(a, b)
+// join_direction_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 9 mul, 5 add, 1 neg
@@ -1766,7 +1766,7 @@ pga3d_plane pga3d_join_direction_line(pga3d_direction a, pga3d_line b)
     return pga3d_plane(-(a.e032 * b.e01 + a.e013 * b.e02 + a.e021 * b.e03), a.e021 * b.e31 - a.e013 * b.e12, a.e032 * b.e12 - a.e021 * b.e23, a.e013 * b.e23 - a.e032 * b.e31);
 }
 
-// join_direction_point = join(a, b)
+// join_direction_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 9 mul, 3 add, 3 neg
@@ -1775,7 +1775,7 @@ pga3d_line pga3d_join_direction_point(pga3d_direction a, pga3d_point b)
     return pga3d_line(-(a.e032 * b.e123), -(a.e013 * b.e123), -(a.e021 * b.e123), a.e013 * b.e021 - a.e021 * b.e013, a.e021 * b.e032 - a.e032 * b.e021, a.e032 * b.e013 - a.e013 * b.e032);
 }
 
-// join_direction_direction = join(a, b)
+// join_direction_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -1784,7 +1784,7 @@ pga3d_translator pga3d_join_direction_direction(pga3d_direction a, pga3d_directi
     return pga3d_translator(0.0lf, a.e013 * b.e021 - a.e021 * b.e013, a.e021 * b.e032 - a.e032 * b.e021, a.e032 * b.e013 - a.e013 * b.e032);
 }
 
-// join_direction_rotor = join(a, b)
+// join_direction_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -1793,7 +1793,7 @@ pga3d_plane pga3d_join_direction_rotor(pga3d_direction a, pga3d_rotor b)
     return pga3d_plane(0.0lf, a.e021 * b.e31 - a.e013 * b.e12, a.e032 * b.e12 - a.e021 * b.e23, a.e013 * b.e23 - a.e032 * b.e31);
 }
 
-// join_direction_translator = join(a, b)
+// join_direction_translator = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add, 1 neg
@@ -1802,7 +1802,7 @@ pga3d_plane pga3d_join_direction_translator(pga3d_direction a, pga3d_translator 
     return pga3d_plane(-(a.e032 * b.e01 + a.e013 * b.e02 + a.e021 * b.e03), 0.0lf, 0.0lf, 0.0lf);
 }
 
-// join_direction_motor = join(a, b)
+// join_direction_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add, 1 neg
@@ -1811,7 +1811,7 @@ pga3d_flector pga3d_join_direction_motor(pga3d_direction a, pga3d_motor b)
     return pga3d_flector(-(a.e032 * b.e01 + a.e013 * b.e02 + a.e021 * b.e03), a.e021 * b.e31 - a.e013 * b.e12, a.e032 * b.e12 - a.e021 * b.e23, a.e013 * b.e23 - a.e032 * b.e31, 0.0lf, a.e032 * b.e0123, a.e013 * b.e0123, a.e021 * b.e0123);
 }
 
-// join_rotor_line = join(a, b)
+// join_rotor_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1820,7 +1820,7 @@ double pga3d_join_rotor_line(pga3d_rotor a, pga3d_line b)
     return a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03;
 }
 
-// join_rotor_point = join(a, b)
+// join_rotor_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -1829,7 +1829,7 @@ pga3d_plane pga3d_join_rotor_point(pga3d_rotor a, pga3d_point b)
     return pga3d_plane(0.0lf, a.e31 * b.e021 - a.e12 * b.e013, a.e12 * b.e032 - a.e23 * b.e021, a.e23 * b.e013 - a.e31 * b.e032);
 }
 
-// join_rotor_direction = join(a, b)
+// join_rotor_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -1838,7 +1838,7 @@ pga3d_plane pga3d_join_rotor_direction(pga3d_rotor a, pga3d_direction b)
     return pga3d_plane(0.0lf, a.e31 * b.e021 - a.e12 * b.e013, a.e12 * b.e032 - a.e23 * b.e021, a.e23 * b.e013 - a.e31 * b.e032);
 }
 
-// join_rotor_translator = join(a, b)
+// join_rotor_translator = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1847,7 +1847,7 @@ double pga3d_join_rotor_translator(pga3d_rotor a, pga3d_translator b)
     return a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03;
 }
 
-// join_rotor_motor = join(a, b)
+// join_rotor_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -1856,7 +1856,7 @@ pga3d_rotor pga3d_join_rotor_motor(pga3d_rotor a, pga3d_motor b)
     return pga3d_rotor(a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03 + a.s * b.e0123, a.e23 * b.e0123, a.e31 * b.e0123, a.e12 * b.e0123);
 }
 
-// join_translator_line = join(a, b)
+// join_translator_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1865,7 +1865,7 @@ double pga3d_join_translator_line(pga3d_translator a, pga3d_line b)
     return a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12;
 }
 
-// join_translator_point = join(a, b)
+// join_translator_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add, 1 neg
@@ -1874,7 +1874,7 @@ pga3d_plane pga3d_join_translator_point(pga3d_translator a, pga3d_point b)
     return pga3d_plane(-(a.e01 * b.e032 + a.e02 * b.e013 + a.e03 * b.e021), a.e01 * b.e123, a.e02 * b.e123, a.e03 * b.e123);
 }
 
-// join_translator_direction = join(a, b)
+// join_translator_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add, 1 neg
@@ -1883,7 +1883,7 @@ pga3d_plane pga3d_join_translator_direction(pga3d_translator a, pga3d_direction 
     return pga3d_plane(-(a.e01 * b.e032 + a.e02 * b.e013 + a.e03 * b.e021), 0.0lf, 0.0lf, 0.0lf);
 }
 
-// join_translator_rotor = join(a, b)
+// join_translator_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1892,7 +1892,7 @@ double pga3d_join_translator_rotor(pga3d_translator a, pga3d_rotor b)
     return a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12;
 }
 
-// join_translator_motor = join(a, b)
+// join_translator_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -1901,7 +1901,7 @@ pga3d_translator pga3d_join_translator_motor(pga3d_translator a, pga3d_motor b)
     return pga3d_translator(a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.s * b.e0123, a.e01 * b.e0123, a.e02 * b.e0123, a.e03 * b.e0123);
 }
 
-// join_motor_plane = join(a, b)
+// join_motor_plane = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -1910,7 +1910,7 @@ pga3d_plane pga3d_join_motor_plane(pga3d_motor a, pga3d_plane b)
     return pga3d_plane(a.e0123 * b.e0, a.e0123 * b.e1, a.e0123 * b.e2, a.e0123 * b.e3);
 }
 
-// join_motor_line = join(a, b)
+// join_motor_line = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add
@@ -1919,7 +1919,7 @@ pga3d_motor pga3d_join_motor_line(pga3d_motor a, pga3d_line b)
     return pga3d_motor(a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03, a.e0123 * b.e23, a.e0123 * b.e31, a.e0123 * b.e12, a.e0123 * b.e01, a.e0123 * b.e02, a.e0123 * b.e03, 0.0lf);
 }
 
-// join_motor_point = join(a, b)
+// join_motor_point = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 16 mul, 8 add, 1 neg
@@ -1928,7 +1928,7 @@ pga3d_flector pga3d_join_motor_point(pga3d_motor a, pga3d_point b)
     return pga3d_flector(-(a.e01 * b.e032 + a.e02 * b.e013 + a.e03 * b.e021), a.e01 * b.e123 + a.e31 * b.e021 - a.e12 * b.e013, a.e02 * b.e123 + a.e12 * b.e032 - a.e23 * b.e021, a.e03 * b.e123 + a.e23 * b.e013 - a.e31 * b.e032, a.e0123 * b.e123, a.e0123 * b.e032, a.e0123 * b.e013, a.e0123 * b.e021);
 }
 
-// join_motor_direction = join(a, b)
+// join_motor_direction = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add, 1 neg
@@ -1937,7 +1937,7 @@ pga3d_flector pga3d_join_motor_direction(pga3d_motor a, pga3d_direction b)
     return pga3d_flector(-(a.e01 * b.e032 + a.e02 * b.e013 + a.e03 * b.e021), a.e31 * b.e021 - a.e12 * b.e013, a.e12 * b.e032 - a.e23 * b.e021, a.e23 * b.e013 - a.e31 * b.e032, 0.0lf, a.e0123 * b.e032, a.e0123 * b.e013, a.e0123 * b.e021);
 }
 
-// join_motor_rotor = join(a, b)
+// join_motor_rotor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -1946,7 +1946,7 @@ pga3d_rotor pga3d_join_motor_rotor(pga3d_motor a, pga3d_rotor b)
     return pga3d_rotor(a.e0123 * b.s + a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12, a.e0123 * b.e23, a.e0123 * b.e31, a.e0123 * b.e12);
 }
 
-// join_motor_translator = join(a, b)
+// join_motor_translator = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -1955,7 +1955,7 @@ pga3d_translator pga3d_join_motor_translator(pga3d_motor a, pga3d_translator b)
     return pga3d_translator(a.e0123 * b.s + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03, a.e0123 * b.e01, a.e0123 * b.e02, a.e0123 * b.e03);
 }
 
-// join_motor_motor = join(a, b)
+// join_motor_motor = a & b
 // PGA guided tour: join, eq. (37)-(38)
 // strategy: shared subexpressions
 // ops: 21 mul, 13 add
@@ -1964,7 +1964,7 @@ pga3d_motor pga3d_join_motor_motor(pga3d_motor a, pga3d_motor b)
     return pga3d_motor(a.e0123 * b.s + a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03 + a.s * b.e0123, a.e0123 * b.e23 + a.e23 * b.e0123, a.e0123 * b.e31 + a.e31 * b.e0123, a.e0123 * b.e12 + a.e12 * b.e0123, a.e0123 * b.e01 + a.e01 * b.e0123, a.e0123 * b.e02 + a.e02 * b.e0123, a.e0123 * b.e03 + a.e03 * b.e0123, a.e0123 * b.e0123);
 }
 
-// lc_plane_plane = lc(a, b)
+// lc_plane_plane = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -1973,7 +1973,7 @@ double pga3d_lc_plane_plane(pga3d_plane a, pga3d_plane b)
     return a.e1 * b.e1 + a.e2 * b.e2 + a.e3 * b.e3;
 }
 
-// lc_plane_line = lc(a, b)
+// lc_plane_line = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 9 mul, 5 add, 1 neg
@@ -1982,7 +1982,7 @@ pga3d_plane pga3d_lc_plane_line(pga3d_plane a, pga3d_line b)
     return pga3d_plane(-(a.e1 * b.e01 + a.e2 * b.e02 + a.e3 * b.e03), a.e3 * b.e31 - a.e2 * b.e12, a.e1 * b.e12 - a.e3 * b.e23, a.e2 * b.e23 - a.e1 * b.e31);
 }
 
-// lc_plane_point = lc(a, b)
+// lc_plane_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 9 mul, 3 add
@@ -1991,7 +1991,7 @@ pga3d_line pga3d_lc_plane_point(pga3d_plane a, pga3d_point b)
     return pga3d_line(a.e1 * b.e123, a.e2 * b.e123, a.e3 * b.e123, a.e3 * b.e013 - a.e2 * b.e021, a.e1 * b.e021 - a.e3 * b.e032, a.e2 * b.e032 - a.e1 * b.e013);
 }
 
-// lc_plane_direction = lc(a, b)
+// lc_plane_direction = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -2000,7 +2000,7 @@ pga3d_translator pga3d_lc_plane_direction(pga3d_plane a, pga3d_direction b)
     return pga3d_translator(0.0lf, a.e3 * b.e013 - a.e2 * b.e021, a.e1 * b.e021 - a.e3 * b.e032, a.e2 * b.e032 - a.e1 * b.e013);
 }
 
-// lc_plane_rotor = lc(a, b)
+// lc_plane_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul, 3 add
@@ -2009,7 +2009,7 @@ pga3d_plane pga3d_lc_plane_rotor(pga3d_plane a, pga3d_rotor b)
     return pga3d_plane(0.0lf, a.e3 * b.e31 - a.e2 * b.e12, a.e1 * b.e12 - a.e3 * b.e23, a.e2 * b.e23 - a.e1 * b.e31);
 }
 
-// lc_plane_translator = lc(a, b)
+// lc_plane_translator = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add, 1 neg
@@ -2018,7 +2018,7 @@ pga3d_plane pga3d_lc_plane_translator(pga3d_plane a, pga3d_translator b)
     return pga3d_plane(-(a.e1 * b.e01 + a.e2 * b.e02 + a.e3 * b.e03), 0.0lf, 0.0lf, 0.0lf);
 }
 
-// lc_plane_motor = lc(a, b)
+// lc_plane_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 12 mul, 5 add, 1 neg
@@ -2027,7 +2027,7 @@ pga3d_flector pga3d_lc_plane_motor(pga3d_plane a, pga3d_motor b)
     return pga3d_flector(-(a.e1 * b.e01 + a.e2 * b.e02 + a.e3 * b.e03), a.e3 * b.e31 - a.e2 * b.e12, a.e1 * b.e12 - a.e3 * b.e23, a.e2 * b.e23 - a.e1 * b.e31, 0.0lf, a.e1 * b.e0123, a.e2 * b.e0123, a.e3 * b.e0123);
 }
 
-// lc_line_line = lc(a, b)
+// lc_line_line = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add, 1 neg
@@ -2036,7 +2036,7 @@ double pga3d_lc_line_line(pga3d_line a, pga3d_line b)
     return -(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12);
 }
 
-// lc_line_point = lc(a, b)
+// lc_line_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add, 3 neg
@@ -2045,7 +2045,7 @@ pga3d_plane pga3d_lc_line_point(pga3d_line a, pga3d_point b)
     return pga3d_plane(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, -(a.e23 * b.e123), -(a.e31 * b.e123), -(a.e12 * b.e123));
 }
 
-// lc_line_direction = lc(a, b)
+// lc_line_direction = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add
@@ -2054,7 +2054,7 @@ pga3d_plane pga3d_lc_line_direction(pga3d_line a, pga3d_direction b)
     return pga3d_plane(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, 0.0lf, 0.0lf, 0.0lf);
 }
 
-// lc_line_rotor = lc(a, b)
+// lc_line_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul, 2 add, 1 neg
@@ -2063,7 +2063,7 @@ double pga3d_lc_line_rotor(pga3d_line a, pga3d_rotor b)
     return -(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12);
 }
 
-// lc_line_motor = lc(a, b)
+// lc_line_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add, 4 neg
@@ -2072,7 +2072,7 @@ pga3d_translator pga3d_lc_line_motor(pga3d_line a, pga3d_motor b)
     return pga3d_translator(-(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12), -(a.e23 * b.e0123), -(a.e31 * b.e0123), -(a.e12 * b.e0123));
 }
 
-// lc_point_point = lc(a, b)
+// lc_point_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 1 mul, 1 neg
@@ -2081,7 +2081,7 @@ double pga3d_lc_point_point(pga3d_point a, pga3d_point b)
     return -(a.e123 * b.e123);
 }
 
-// lc_point_motor = lc(a, b)
+// lc_point_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 1 mul
@@ -2090,7 +2090,7 @@ pga3d_plane pga3d_lc_point_motor(pga3d_point a, pga3d_motor b)
     return pga3d_plane(a.e123 * b.e0123, 0.0lf, 0.0lf, 0.0lf);
 }
 
-// lc_rotor_plane = lc(a, b)
+// lc_rotor_plane = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2099,7 +2099,7 @@ pga3d_plane pga3d_lc_rotor_plane(pga3d_rotor a, pga3d_plane b)
     return pga3d_plane(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3);
 }
 
-// lc_rotor_line = lc(a, b)
+// lc_rotor_line = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 9 mul, 2 add, 1 neg
@@ -2108,7 +2108,7 @@ pga3d_motor pga3d_lc_rotor_line(pga3d_rotor a, pga3d_line b)
     return pga3d_motor(-(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12), a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01, a.s * b.e02, a.s * b.e03, 0.0lf);
 }
 
-// lc_rotor_point = lc(a, b)
+// lc_rotor_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 10 mul, 2 add, 3 neg
@@ -2117,7 +2117,7 @@ pga3d_flector pga3d_lc_rotor_point(pga3d_rotor a, pga3d_point b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, -(a.e23 * b.e123), -(a.e31 * b.e123), -(a.e12 * b.e123), a.s * b.e123, a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// lc_rotor_direction = lc(a, b)
+// lc_rotor_direction = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -2126,7 +2126,7 @@ pga3d_flector pga3d_lc_rotor_direction(pga3d_rotor a, pga3d_direction b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// lc_rotor_rotor = lc(a, b)
+// lc_rotor_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -2135,7 +2135,7 @@ pga3d_rotor pga3d_lc_rotor_rotor(pga3d_rotor a, pga3d_rotor b)
     return pga3d_rotor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.s * b.e23, a.s * b.e31, a.s * b.e12);
 }
 
-// lc_rotor_translator = lc(a, b)
+// lc_rotor_translator = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2144,7 +2144,7 @@ pga3d_translator pga3d_lc_rotor_translator(pga3d_rotor a, pga3d_translator b)
     return pga3d_translator(a.s * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03);
 }
 
-// lc_rotor_motor = lc(a, b)
+// lc_rotor_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 14 mul, 6 add
@@ -2153,7 +2153,7 @@ pga3d_motor pga3d_lc_rotor_motor(pga3d_rotor a, pga3d_motor b)
     return pga3d_motor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01 - a.e23 * b.e0123, a.s * b.e02 - a.e31 * b.e0123, a.s * b.e03 - a.e12 * b.e0123, a.s * b.e0123);
 }
 
-// lc_translator_plane = lc(a, b)
+// lc_translator_plane = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2162,7 +2162,7 @@ pga3d_plane pga3d_lc_translator_plane(pga3d_translator a, pga3d_plane b)
     return pga3d_plane(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3);
 }
 
-// lc_translator_line = lc(a, b)
+// lc_translator_line = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul
@@ -2171,7 +2171,7 @@ pga3d_line pga3d_lc_translator_line(pga3d_translator a, pga3d_line b)
     return pga3d_line(a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01, a.s * b.e02, a.s * b.e03);
 }
 
-// lc_translator_point = lc(a, b)
+// lc_translator_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2180,7 +2180,7 @@ pga3d_point pga3d_lc_translator_point(pga3d_translator a, pga3d_point b)
     return pga3d_point(a.s * b.e123, a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// lc_translator_direction = lc(a, b)
+// lc_translator_direction = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 3 mul
@@ -2189,7 +2189,7 @@ pga3d_direction pga3d_lc_translator_direction(pga3d_translator a, pga3d_directio
     return pga3d_direction(a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// lc_translator_rotor = lc(a, b)
+// lc_translator_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2198,7 +2198,7 @@ pga3d_rotor pga3d_lc_translator_rotor(pga3d_translator a, pga3d_rotor b)
     return pga3d_rotor(a.s * b.s, a.s * b.e23, a.s * b.e31, a.s * b.e12);
 }
 
-// lc_translator_translator = lc(a, b)
+// lc_translator_translator = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2207,7 +2207,7 @@ pga3d_translator pga3d_lc_translator_translator(pga3d_translator a, pga3d_transl
     return pga3d_translator(a.s * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03);
 }
 
-// lc_translator_motor = lc(a, b)
+// lc_translator_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 8 mul
@@ -2216,7 +2216,7 @@ pga3d_motor pga3d_lc_translator_motor(pga3d_translator a, pga3d_motor b)
     return pga3d_motor(a.s * b.s, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01, a.s * b.e02, a.s * b.e03, a.s * b.e0123);
 }
 
-// lc_motor_plane = lc(a, b)
+// lc_motor_plane = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2225,7 +2225,7 @@ pga3d_plane pga3d_lc_motor_plane(pga3d_motor a, pga3d_plane b)
     return pga3d_plane(a.s * b.e0, a.s * b.e1, a.s * b.e2, a.s * b.e3);
 }
 
-// lc_motor_line = lc(a, b)
+// lc_motor_line = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 9 mul, 2 add, 1 neg
@@ -2234,7 +2234,7 @@ pga3d_motor pga3d_lc_motor_line(pga3d_motor a, pga3d_line b)
     return pga3d_motor(-(a.e23 * b.e23 + a.e31 * b.e31 + a.e12 * b.e12), a.s * b.e23, a.s * b.e31, a.s * b.e12, a.s * b.e01, a.s * b.e02, a.s * b.e03, 0.0lf);
 }
 
-// lc_motor_point = lc(a, b)
+// lc_motor_point = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 10 mul, 2 add, 3 neg
@@ -2243,7 +2243,7 @@ pga3d_flector pga3d_lc_motor_point(pga3d_motor a, pga3d_point b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, -(a.e23 * b.e123), -(a.e31 * b.e123), -(a.e12 * b.e123), a.s * b.e123, a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// lc_motor_direction = lc(a, b)
+// lc_motor_direction = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 6 mul, 2 add
@@ -2252,7 +2252,7 @@ pga3d_flector pga3d_lc_motor_direction(pga3d_motor a, pga3d_direction b)
     return pga3d_flector(a.e23 * b.e032 + a.e31 * b.e013 + a.e12 * b.e021, 0.0lf, 0.0lf, 0.0lf, 0.0lf, a.s * b.e032, a.s * b.e013, a.s * b.e021);
 }
 
-// lc_motor_rotor = lc(a, b)
+// lc_motor_rotor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 7 mul, 3 add
@@ -2261,7 +2261,7 @@ pga3d_rotor pga3d_lc_motor_rotor(pga3d_motor a, pga3d_rotor b)
     return pga3d_rotor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.s * b.e23, a.s * b.e31, a.s * b.e12);
 }
 
-// lc_motor_translator = lc(a, b)
+// lc_motor_translator = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 4 mul
@@ -2270,7 +2270,7 @@ pga3d_translator pga3d_lc_motor_translator(pga3d_motor a, pga3d_translator b)
     return pga3d_translator(a.s * b.s, a.s * b.e01, a.s * b.e02, a.s * b.e03);
 }
 
-// lc_motor_motor = lc(a, b)
+// lc_motor_motor = a | b
 // PGA guided tour: left contraction, eq. (52)
 // strategy: shared subexpressions
 // ops: 14 mul, 6 add
@@ -3003,7 +3003,7 @@ dvec4 pga3d_motor_on_unit_point_vec4(dmat2x4 M, dvec4 P)
     return _v;
 }
 
-// gp_rotor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
+// gp_rotor_rotor_vec4: a * b on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
 dvec4 pga3d_gp_rotor_rotor_vec4(dvec4 a, dvec4 b)
 {
     dvec4 _t3 = a.yxwz;
@@ -3016,7 +3016,7 @@ dvec4 pga3d_gp_rotor_rotor_vec4(dvec4 a, dvec4 b)
     return _r12;
 }
 
-// gp_rotor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 2 vec4 add, 3 swizzles or constructors
+// gp_rotor_translator_vec4: a * b on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 2 vec4 add, 3 swizzles or constructors
 dmat2x4 pga3d_gp_rotor_translator_vec4(dvec4 a, dvec4 b)
 {
     dvec4 _t3 = a.yxwz;
@@ -3030,7 +3030,7 @@ dmat2x4 pga3d_gp_rotor_translator_vec4(dvec4 a, dvec4 b)
     return dmat2x4(_r12, _r13);
 }
 
-// gp_rotor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 15 vec4 mul (signs included), 6 vec4 add, 3 swizzles or constructors
+// gp_rotor_motor_vec4: a * b on vec4 blocks (product of two versors): 15 vec4 mul (signs included), 6 vec4 add, 3 swizzles or constructors
 dmat2x4 pga3d_gp_rotor_motor_vec4(dvec4 a, dmat2x4 b)
 {
     dvec4 _t4 = a.yxwz;
@@ -3048,7 +3048,7 @@ dmat2x4 pga3d_gp_rotor_motor_vec4(dvec4 a, dmat2x4 b)
     return dmat2x4(_r21, _r22);
 }
 
-// gp_translator_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 16 vec4 mul (signs included), 6 vec4 add, 4 swizzles or constructors
+// gp_translator_rotor_vec4: a * b on vec4 blocks (product of two versors): 16 vec4 mul (signs included), 6 vec4 add, 4 swizzles or constructors
 dmat2x4 pga3d_gp_translator_rotor_vec4(dvec4 a, dvec4 b)
 {
     dvec4 _t2 = a.xxxx;
@@ -3068,7 +3068,7 @@ dmat2x4 pga3d_gp_translator_rotor_vec4(dvec4 a, dvec4 b)
     return dmat2x4(_r18, _r19);
 }
 
-// gp_translator_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 3 vec4 add, 1 swizzles or constructors
+// gp_translator_translator_vec4: a * b on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 3 vec4 add, 1 swizzles or constructors
 dvec4 pga3d_gp_translator_translator_vec4(dvec4 a, dvec4 b)
 {
     dvec4 _t3 = a.xxxx;
@@ -3079,7 +3079,7 @@ dvec4 pga3d_gp_translator_translator_vec4(dvec4 a, dvec4 b)
     return _r10;
 }
 
-// gp_translator_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 24 vec4 mul (signs included), 10 vec4 add, 4 swizzles or constructors
+// gp_translator_motor_vec4: a * b on vec4 blocks (product of two versors): 24 vec4 mul (signs included), 10 vec4 add, 4 swizzles or constructors
 dmat2x4 pga3d_gp_translator_motor_vec4(dvec4 a, dmat2x4 b)
 {
     dvec4 _t3 = a.xxxx;
@@ -3103,7 +3103,7 @@ dmat2x4 pga3d_gp_translator_motor_vec4(dvec4 a, dmat2x4 b)
     return dmat2x4(_r27, _r28);
 }
 
-// gp_motor_rotor_vec4: gp(a, b) on vec4 blocks (product of two versors): 14 vec4 mul (signs included), 6 vec4 add, 6 swizzles or constructors
+// gp_motor_rotor_vec4: a * b on vec4 blocks (product of two versors): 14 vec4 mul (signs included), 6 vec4 add, 6 swizzles or constructors
 dmat2x4 pga3d_gp_motor_rotor_vec4(dmat2x4 a, dvec4 b)
 {
     dvec4 _t4 = a[0].yxwz;
@@ -3123,7 +3123,7 @@ dmat2x4 pga3d_gp_motor_rotor_vec4(dmat2x4 a, dvec4 b)
     return dmat2x4(_r19, _r20);
 }
 
-// gp_motor_translator_vec4: gp(a, b) on vec4 blocks (product of two versors): 8 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
+// gp_motor_translator_vec4: a * b on vec4 blocks (product of two versors): 8 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
 dmat2x4 pga3d_gp_motor_translator_vec4(dmat2x4 a, dvec4 b)
 {
     dvec4 _t4 = a[0].yxwz;
@@ -3137,7 +3137,7 @@ dmat2x4 pga3d_gp_motor_translator_vec4(dmat2x4 a, dvec4 b)
     return dmat2x4(_r13, _r14);
 }
 
-// gp_motor_motor_vec4: gp(a, b) on vec4 blocks (product of two versors): 22 vec4 mul (signs included), 10 vec4 add, 6 swizzles or constructors
+// gp_motor_motor_vec4: a * b on vec4 blocks (product of two versors): 22 vec4 mul (signs included), 10 vec4 add, 6 swizzles or constructors
 dmat2x4 pga3d_gp_motor_motor_vec4(dmat2x4 a, dmat2x4 b)
 {
     dvec4 _t5 = a[0].yxwz;

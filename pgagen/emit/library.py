@@ -22,6 +22,7 @@ from pgagen import __version__
 from pgagen.core.targets import DOUBLE_CALLS, SCALARS, camel
 from pgagen.emit.abi import ABI, build_abi, kernel_out_key
 from pgagen.emit.batch_rows import batch_parts, loop_row
+from pgagen.emit.escape import escape_for
 from pgagen.emit.forms.registry import FORMS
 from pgagen.emit.manifest import forms_table, kernel_table, manifest
 from pgagen.emit.packages import check_packages, package_files
@@ -49,10 +50,13 @@ PAPER_REFS = {
 @lru_cache(maxsize=1)
 def _environment() -> jinja2.Environment:
     """One environment per process: it keeps the compiled templates (50 ms each render
-    otherwise; it still reloads a template whose file changed)."""
-    return jinja2.Environment(loader=jinja2.FileSystemLoader(str(template_dir())),
-                              trim_blocks=True, lstrip_blocks=True, keep_trailing_newline=True,
-                              undefined=jinja2.StrictUndefined, autoescape=False)
+    otherwise; it still reloads a template whose file changed).  Templates pass every
+    string they insert into a comment or docstring through ``escape_for(syntax)``."""
+    env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(template_dir())),
+                             trim_blocks=True, lstrip_blocks=True, keep_trailing_newline=True,
+                             undefined=jinja2.StrictUndefined, autoescape=False)
+    env.filters["escape_for"] = escape_for      # every inserted string (emit/escape.py)
+    return env
 
 
 def template_dir() -> Path:
@@ -98,7 +102,8 @@ def _strategy_text(k: Kernel) -> str:
 
 
 def _doc_lines(k: Kernel) -> list[str]:
-    """The kernel comment: expression, strategy, the paper's equations, counts (per path)."""
+    """The kernel comment: expression (the spec's canonical text, docs/design.md §4),
+    strategy, the paper's equations, counts (per path); the templates escape each line."""
     ass = (f"  [assuming {', '.join(f'{n}:{w}' for n, w in k.spec.assumptions)}]"
            if k.spec.assumptions else "")
     lines = [f"{k.spec.name} = {k.spec.expr}{ass}"]
