@@ -1,11 +1,7 @@
-"""Shared test settings: the guided tour's transcribed tables live in the repository (tests/data/).
+"""The test suite, one folder per pipeline stage (tests/<stage>/test_*.py).
 
-Figure 1 (the 3D Cayley table) and Table 4 (the 3D Hodge duals) of Dorst & De Keninck (2022)
-are facts from the paper, transcribed as JSON; the tests read nothing outside the checkout.
+pytest imports this file first and puts its folder on ``sys.path``, so every test module can
+import the shared pieces of ``helpers`` (the checkout's folders, the guided tour's transcribed
+tables in tests/data/, toolchain probes, one-kernel generation); the tests read nothing
+outside the checkout.
 """
-
-from __future__ import annotations
-
-from pathlib import Path
-
-PAPER_DATA = Path(__file__).resolve().parent / "data"

@@ -1,5 +1,5 @@
 """Optimize stage, batch form: a kernel split into a per-versor setup and a per-element
-apply (issue 5).
+apply.
 
 A kernel's outputs are polynomials in the coefficients of its *element* inputs (by default
 the last input, e.g. the points P of ``M >> P``) whose coefficients depend only on the other
@@ -113,7 +113,7 @@ def compile_batch(spec: KernelSpec, element: list[str] | None = None,
 
     Long: one pass from the derivation to both programs (separability, the split of every
     output into setup fields times element monomials, the apply context); the typed-IR and
-    cost-model rework (issue 12, OUTPUTS) changes its middle."""
+    cost-model rework (OUTPUTS) changes its middle."""
     kernel = kernel or compile_kernel(spec)
     names = [n for n, _ in spec.inputs]
     element = element or names[-1:]
