@@ -12,6 +12,7 @@ import shutil
 import subprocess
 
 from pgagen.core.targets import RESERVED, camel, file_name
+from pgagen.emit import lanes as L
 from pgagen.emit.abi import ABI, ParamNames, field_name, kernel_out_key
 from pgagen.emit.batch_rows import loop_inputs, setup_key
 from pgagen.emit.forms.base import FormPrint
@@ -164,12 +165,41 @@ def _is_product(node: ir.Node) -> bool:
 
 
 
+class RustLanePrinter(L.LanePrinter):
+    """Rust text of the linear form's lane program: an element field times a column lane
+    added to the running lane, one fused multiply-add (:attr:`RustPrinter.FMA`, the file's
+    helper) where ``fuse``."""
+
+    def __init__(self, fuse: bool = True):
+        self.fuse = fuse
+        #: the helpers the printed code calls (the file defines only those)
+        self.helpers: set[str] = set()
+
+    def visit_Field(self, x: L.Field) -> str:
+        """One field of the element input (``var``: its parameter name)."""
+        return f"{x.var}.{field_name(x.blade)}"
+
+    def visit_Add(self, x: L.Add) -> str:
+        """l + a * b as ``_fma(a, b, l)`` where fused, else l + a * b."""
+        if not self.fuse or not isinstance(x.r, L.LaneMul):
+            return super().visit_Add(x)
+        self.helpers.add(RustPrinter.FMA)
+        return f"{RustPrinter.FMA}({self.expr(x.r.a)}, {self.expr(x.r.b)}, {self.expr(x.l)})"
+
+
+def linear_step(param: str, blade: str) -> L.Add:
+    """One lane step of the Rust linear form: ``*r + x * k``, x the element field ``blade``
+    of the parameter ``param``, k the column's lane, r the running lane."""
+    return L.Add("*r", L.LaneMul(L.Field(param, blade, 0, 0, 1), "k"))
+
+
 class RustTarget(Target):
     """Rust: ``pub fn`` on ``Copy`` structs, ``no_std`` unless a kernel calls a float
     method."""
 
     language = "rust"
     printer = RustPrinter
+    lane_printer = RustLanePrinter
     package = "rust"
 
     def type_name(self, abi, key):
@@ -287,10 +317,6 @@ def rustfmt(text: str) -> str:
     return done.stdout if done.returncode == 0 and done.stdout else text
 
 
-#: one lane step of the Rust form, *r + x * k (variables 0, 1, 2)
-_STEP = ir.Sum(((1, ir.Var(0)), (1, ir.Mul(ir.Var(1), ir.Var(2)))))
-
-
 def _soa_row(r: dict, rt: str, abi: ABI) -> dict:
     """The Rust keys of one SoA form row: slices re-sliced to n (no bounds checks in the
     loop); snake_case names (the kernel's ``M`` is ``m``)."""
@@ -358,13 +384,12 @@ def rust_form(bk, abi, rust_scalar: str) -> dict | None:
     xs = [None if f is None else f"{names[elem.name]}.{field_name(f)}" for f, _ in rows]
     first = "_k0" if xs[0] is None else f"_k0.map(|k| {xs[0]} * k)"
     lanes = [f"r{i}" for i in range(len(outs))] + ["_"] * (width - len(outs))
-    # each step *r + x * k through the Rust printer: its fused multiply-add (_fma)
-    helpers: set[str] = set()
-    rest = []
-    for j, x in enumerate(xs[1:], 1):
-        printer = RustPrinter(abi.scalar, ["*r", x, "k"].__getitem__, str)
-        rest.append({"col": j, "x": x, "step": printer.expr(_STEP)})
-        helpers |= printer.helpers
+    # each step *r + x * k through the Rust lane printer: its fused multiply-add (_fma)
+    printer = RustLanePrinter()
+    rest = [{"col": j, "x": x,
+             "step": printer.expr(linear_step(names[elem.name], f))}
+            for j, ((f, _), x) in enumerate(zip(rows[1:], xs[1:]), 1)]
+    helpers = printer.helpers
     out = abi.rust(kernel_out_key(k))
     return {"name": symbol("rust", f"{k.spec.name}_simd"),
             "setup": symbol("rust", f"{k.spec.name}_setup"),
