@@ -6,8 +6,13 @@ verify, serve and the command line read the language list from here.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 #: the target languages, in emission order
 LANGUAGES = ("c", "rust", "glsl", "python")
+#: the ready packages ``pgagen build`` can write beside the sources (a target's
+#: ``package``, :mod:`pgagen.emit.packages`)
+PACKAGES = ("rust", "cmake", "python")
 #: the scalar types a library may use
 SCALARS = ("float", "double")
 #: language -> its title in messages
@@ -28,6 +33,44 @@ PRIMARY_SUFFIXES = tuple((s, o) for o, s in FILE_SUFFIXES.items() if s.startswit
 
 #: the calls every GLSL double library has (a kernel calling others is in the float ones only)
 DOUBLE_CALLS = frozenset({"sqrt", "abs"})
+
+
+#: the languages whose kernel symbols are the bare kernel name (``pub fn k``, ``def k``),
+#: renamed where reserved there; the others carry the library's prefix (``<prefix>_k``)
+BARE_KERNEL_NAMES = ("rust", "python")
+
+
+@dataclass(frozen=True)
+class Namespace:
+    """One namespace of generated names (docs/design.md §8): the languages whose reserved
+    words it excludes, its title in messages, whether its names carry the library's prefix
+    (else bare: a kernel's symbol, a type's CamelCase)."""
+    languages: tuple[str, ...]
+    title: str
+    prefixed: bool
+
+
+#: the namespaces the collision check fills: C and GLSL types and functions (one namespace,
+#: GLSL sharing C's), Rust types, Rust functions, Python functions
+NAMESPACES = {"c": Namespace(("c", "glsl"), "C/GLSL", True),
+              "rust_type": Namespace(("rust",), "rust", False),
+              "rust_fn": Namespace(("rust",), "rust", False),
+              "python": Namespace(("python",), "python", False)}
+#: the namespaces of a kernel's functions (and its batch parts) and of the library's types
+FUNCTION_NAMESPACES = ("c", "rust_fn", "python")
+TYPE_NAMESPACES = ("c", "rust_type")
+#: the namespace of the C header's macros (its include guard ``<PREFIX>_H``)
+MACRO_NAMESPACE = "c"
+#: language -> the prefix its built-in names take (none may start a generated name)
+RESERVED_PREFIXES = {"glsl": "gl_"}
+#: the vectorizing forms a kernel may get (the form registry, emit/forms) and the
+#: namespaces they take a name in
+VECTOR_FORMS = {"soa": ("c", "rust_fn"), "batch_soa": ("c", "rust_fn", "python"),
+                "simd": ("c", "rust_fn"), "batch_simd": ("c",), "fold_simd": ("c",),
+                "vec4": ("c",), "affine": ("python",)}
+#: block type -> the namespace of each kind's conversions ``<prefix>_<kind>_{to,from}_<block>``
+#: (the GLSL vec4 blocks)
+CONVERSIONS = {"vec4": "c"}
 
 
 def file_name(output: str, prefix: str) -> str:

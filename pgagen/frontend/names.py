@@ -38,7 +38,9 @@ import re
 import sys
 from dataclasses import dataclass
 
-from pgagen.core.targets import GLSL, RESERVED, TITLES, camel, words
+from pgagen.core.targets import (BARE_KERNEL_NAMES, CONVERSIONS, FUNCTION_NAMESPACES,
+                                 MACRO_NAMESPACE, NAMESPACES, RESERVED, RESERVED_PREFIXES,
+                                 TITLES, TYPE_NAMESPACES, VECTOR_FORMS, camel, words)
 from pgagen.frontend.expr import ALIASES, FUNCTIONS
 
 IDENT_RE = re.compile(r"[A-Za-z][A-Za-z0-9]*(?:_[A-Za-z0-9]+)*\Z")
@@ -62,13 +64,6 @@ class NameError_(ValueError):
 #: temporary (``_t12``, ``_d12``) and helper (``_np``, ``_out``, ``_ieee``) starts with an
 #: underscore, which the rule excludes from user names
 GENERATOR = words("r S i n o out pga_in pga_out PgaIn PgaOut")
-
-
-#: the vectorizing forms a kernel may get (the form registry, emit/forms)
-#: and the namespaces they take a name in
-VECTOR_FORMS = {"soa": ("c", "rust_fn"), "batch_soa": ("c", "rust_fn", "python"),
-                "simd": ("c", "rust_fn"), "batch_simd": ("c",), "fold_simd": ("c",),
-                "vec4": ("c",), "affine": ("python",)}
 
 
 def _is_temporary(name: str) -> bool:
@@ -106,16 +101,17 @@ _PY_MODULES = frozenset(getattr(sys, "stdlib_module_names", ())) | {"numpy", "pg
 
 
 def symbol(lang: str, name: str) -> str:
-    """The symbol of a bare kernel name in Rust or Python: a trailing underscore if the name
-    is reserved there (C and GLSL symbols carry the prefix and are used unchanged)."""
-    if lang in ("rust", "python") and name in RESERVED[lang]:
+    """The symbol of a bare kernel name in a language that emits it bare (Rust, Python:
+    :data:`BARE_KERNEL_NAMES`): a trailing underscore if the name is reserved there (C and
+    GLSL symbols carry the prefix and are used unchanged)."""
+    if lang in BARE_KERNEL_NAMES and name in RESERVED[lang]:
         return name + "_"
     return name
 
 
 def renamed(name: str) -> dict[str, str]:
     """{language: symbol} for the languages where kernel ``name`` is renamed."""
-    return {lang: symbol(lang, name) for lang in ("rust", "python")
+    return {lang: symbol(lang, name) for lang in BARE_KERNEL_NAMES
             if symbol(lang, name) != name}
 
 
@@ -148,53 +144,75 @@ class KernelNames:
     batch: tuple[tuple[str, ...], tuple[str, ...]] | None = None   # (setup, element) inputs
 
 
+def function_name(space: str, prefix: str, name: str) -> str:
+    """A generated function's name in a namespace: ``<prefix>_<name>`` where its names
+    carry the prefix, else the name itself."""
+    return f"{prefix}_{name}" if NAMESPACES[space].prefixed else name
+
+
+def type_name(space: str, prefix: str, key: str) -> str:
+    """A generated type's name in a namespace: ``<prefix>_<key>`` where its names carry the
+    prefix, else the key's CamelCase."""
+    return f"{prefix}_{key}" if NAMESPACES[space].prefixed else camel(key)
+
+
+def kernel_symbol(space: str, prefix: str, name: str) -> str:
+    """A kernel's own function in a namespace: prefixed, or bare and renamed where reserved
+    in the namespace's language (:func:`symbol`)."""
+    if NAMESPACES[space].prefixed:
+        return function_name(space, prefix, name)
+    return symbol(NAMESPACES[space].languages[0], name)
+
+
 def _kernel_names(prefix: str, k: "KernelNames") -> list[tuple[str, str, str]]:
     """(namespace, name, origin) of every name kernel k generates: its function, output
     type, vectorizing forms and batch parts."""
     origin = f"kernel '{k.name}'"
-    out = [("c", f"{prefix}_{k.name}", origin), ("rust_fn", symbol("rust", k.name), origin),
-           ("python", symbol("python", k.name), origin)]
+    out = [(space, kernel_symbol(space, prefix, k.name), origin)
+           for space in FUNCTION_NAMESPACES]
     if k.out_key is not None:
         what = f"the output type of {origin}" if k.out_key.endswith("_out") \
             else f"kind {k.out_key}"
-        out += [("c", f"{prefix}_{k.out_key}", what), ("rust_type", camel(k.out_key), what)]
+        out += [(space, type_name(space, prefix, k.out_key), what)
+                for space in TYPE_NAMESPACES]
     for form, spaces_of in VECTOR_FORMS.items():        # emitted where the kernel has them
-        out += [(space, f"{prefix}_{k.name}_{form}" if space == "c" else f"{k.name}_{form}",
+        out += [(space, function_name(space, prefix, f"{k.name}_{form}"),
                  f"the {form} form of {origin}") for space in spaces_of]
     if k.batch is not None:
         for part in ("setup", "apply", "batch"):
-            out += [(space, f"{prefix}_{k.name}_{part}" if space == "c" else f"{k.name}_{part}",
-                     f"the {part} form of {origin}") for space in ("c", "rust_fn", "python")]
-        out += [("c", f"{prefix}_{k.name}_coefs", f"the setup type of {origin}"),
-                ("rust_type", camel(f"{k.name}_coefs"), f"the setup type of {origin}")]
+            out += [(space, function_name(space, prefix, f"{k.name}_{part}"),
+                     f"the {part} form of {origin}") for space in FUNCTION_NAMESPACES]
+        out += [(space, type_name(space, prefix, f"{k.name}_coefs"),
+                 f"the setup type of {origin}") for space in TYPE_NAMESPACES]
     return out
 
 
 def library_names(prefix: str, kernels: list[KernelNames]) -> dict[str, dict[str, str]]:
     """namespace -> {generated name: its origin} for the whole library; raises NameError_
     on any collision or reserved generated name."""
-    spaces: dict[str, dict[str, str]] = {"c": {}, "rust_type": {}, "rust_fn": {},
-                                         "python": {}}
-    lang_of = {"c": "c", "rust_type": "rust", "rust_fn": "rust", "python": "python"}
+    spaces: dict[str, dict[str, str]] = {space: {} for space in NAMESPACES}
 
     def add(space: str, name: str, origin: str) -> None:
-        have = spaces[space]
+        have, ns = spaces[space], NAMESPACES[space]
         if name in have and have[name] != origin:
             raise NameError_(f"generated name '{name}' of {origin} collides with "
                              f"{have[name]}: rename one of them")
-        taken = RESERVED[lang_of[space]] | (GLSL if space == "c" else frozenset())
-        if name in taken or (space == "c" and name.startswith("gl_")):
+        taken = frozenset().union(*(RESERVED[lang] for lang in ns.languages))
+        if name in taken or any(name.startswith(RESERVED_PREFIXES[lang])
+                                for lang in ns.languages if lang in RESERVED_PREFIXES):
             raise NameError_(f"generated name '{name}' of {origin} is reserved in "
-                             f"{'C/GLSL' if space == 'c' else lang_of[space]}: rename it")
+                             f"{ns.title}: rename it")
         have[name] = origin
 
-    add("c", f"{prefix.upper()}_H", "the C include guard")
+    add(MACRO_NAMESPACE, f"{prefix.upper()}_H", "the C include guard")
     for k in kernels:
         for kind in k.kinds:
-            add("c", f"{prefix}_{kind}", f"kind {kind}")
-            add("rust_type", camel(kind), f"kind {kind}")
-            for way in ("to", "from"):      # the GLSL vec4 blocks' conversions
-                add("c", f"{prefix}_{kind}_{way}_vec4", f"the vec4 conversion of kind {kind}")
+            for space in TYPE_NAMESPACES:
+                add(space, type_name(space, prefix, kind), f"kind {kind}")
+            for block, space in CONVERSIONS.items():     # the GLSL vec4 blocks' conversions
+                for way in ("to", "from"):
+                    add(space, function_name(space, prefix, f"{kind}_{way}_{block}"),
+                        f"the {block} conversion of kind {kind}")
     for k in kernels:
         for space, name, origin in _kernel_names(prefix, k):
             add(space, name, origin)

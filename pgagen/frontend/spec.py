@@ -60,12 +60,10 @@ from pgagen.budget import check_dim
 from pgagen.core.kinds import BASE_KINDS, check_kind, kind_names, lookup
 from pgagen.core.ops import OPS
 from pgagen.core.profiles import DEFAULT_PROFILE, PROFILES, algebra
-from pgagen.core.targets import LANGUAGES, SCALARS
+from pgagen.core.targets import LANGUAGES, PACKAGES, SCALARS
 from pgagen.frontend import names as N
 from pgagen.frontend.expr import canonical
 
-#: the ready packages ``pgagen build`` can write beside the sources (emit/packages.py)
-PACKAGES = ("rust", "cmake", "python")
 ASSUMPTIONS = ("normalized", "unit")
 #: the operations a [[products]] / [[unary]] table may name (the registry, aliases included)
 BINARY_OPS = tuple(n for op in OPS if op.arity[0] <= 2 <= op.arity[1] and op.name != "grade"

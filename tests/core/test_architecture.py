@@ -199,7 +199,7 @@ LANGUAGE_NAMES = {"c", "cpp", "rust", "glsl", "glsl_double", "glsl_es", "python"
 #: where a language may be named as a string: the core list, its target, its verify runner
 LANGUAGE_HOMES = ("core.targets", "emit.targets.", "verify.run_", "verify.runner")
 #: the stages the rule covers
-LANGUAGE_STAGES = ("emit", "verify")
+LANGUAGE_STAGES = ("frontend", "emit", "verify")
 #: modules that still name languages (none: every module reads the registries)
 PENDING_LANGUAGE_NAMES: set[str] = set()
 
