@@ -1,6 +1,7 @@
 """Core: the target languages of the emitter, in one place (docs/design.md §7): their names,
-titles, output variants (the GLSL float, double and ES libraries), scalar types and reserved
-words.  The frontend (identifier policy), the emitter's targets (:mod:`pgagen.emit.targets`),
+titles, output variants (the GLSL float, double and ES libraries), scalar types, reserved
+words, and the namespaces of generated names the identifier policy checks (docs/design.md
+§8).  The frontend (identifier policy), the emitter's targets (:mod:`pgagen.emit.targets`),
 verify, serve and the command line read the language list from here.
 """
 

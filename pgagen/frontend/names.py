@@ -30,6 +30,9 @@ name is never a path.  Then, per kind of name:
   (:data:`VECTOR_FORMS`: ``<k>_soa``, ``<k>_simd``, ``<k>_vec4``, …) and the batch loops' locals
   — is collected per language before anything is written; two equal names, or a generated
   name that is reserved in its language, are refused with both origins named.
+
+The languages' data (which emit kernel names bare, the namespaces and which languages share
+one, the forms' namespaces) is in :mod:`pgagen.core.targets`; this module holds the rule.
 """
 
 from __future__ import annotations
