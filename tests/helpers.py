@@ -74,6 +74,15 @@ def normalized_motor(d: int, rng, n: int = 3, scale: float = 0.7) -> dict:
     return {nm: rows[i] for i, nm in enumerate(names)}
 
 
+def vm_mb() -> int:
+    """This process's address space now in MiB: a forked sandbox child starts with it, so a
+    test's memory limit is set above it (late in a long run the test process is large)."""
+    for line in Path("/proc/self/status").read_text().splitlines():
+        if line.startswith("VmSize:"):
+            return int(line.split()[1]) >> 10
+    raise AssertionError("no VmSize")
+
+
 #: samples per kernel of the executed-count harnesses (C and Rust)
 COUNT_SAMPLES = 12
 

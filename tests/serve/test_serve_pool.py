@@ -29,6 +29,8 @@ from pgagen.serve.cache import Cache, cache_key, cacheable, source_digest  # noq
 from pgagen.serve.jobs import Reply, execute, json_reply  # noqa: E402
 from pgagen.verify import sandbox  # noqa: E402
 
+from helpers import vm_mb  # noqa: E402
+
 MP = {"expr": "M >> P", "dim": 3, "inputs": ["M:motor", "P:point"],
       "assumptions": ["M:normalized", "P:unit"]}
 #: three general 7D multivectors: runs far past any budget (with the size budget off)
@@ -146,7 +148,7 @@ def test_an_environment_failure_is_not_cached(tmp_path, monkeypatch):
     monkeypatch.setattr(sandbox, "SANDBOX_PATH", str(tmp_path))
     monkeypatch.setenv("PATH", str(tmp_path))
     try:
-        sandbox.configure(sandbox.service_policy(2048, 60))
+        sandbox.configure(sandbox.service_policy(vm_mb() + 2048, 60))
         failed = execute("gen", req)
         monkeypatch.undo()
         passed = execute("gen", req)

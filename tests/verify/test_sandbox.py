@@ -20,6 +20,8 @@ from pgagen.serve.jobs import execute, verify_files
 from pgagen.verify import landlock, sandbox
 from pgagen.verify.sandbox import Policy, Sandbox, sandbox_user
 
+from helpers import vm_mb
+
 SECRET = "PGAGEN_TEST_SECRET"
 ROOT = os.geteuid() == 0
 needs_root = pytest.mark.skipif(not ROOT, reason="switching users needs a root test run")
@@ -27,14 +29,6 @@ MP = {"expr": "M >> P", "dim": 3, "inputs": ["M:motor", "P:point"],
       "assumptions": ["M:normalized", "P:unit"], "profile": "dorst-dekeninck-2022",
       "batch": None, "name": "kernel", "langs": ["c", "python"], "scalar": "double",
       "prefix": None, "highlight": False, "samples": 8}
-
-
-def vm_mb() -> int:
-    """This process's address space now (a forked child starts with it)."""
-    for line in Path("/proc/self/status").read_text().splitlines():
-        if line.startswith("VmSize:"):
-            return int(line.split()[1]) >> 10
-    raise AssertionError("no VmSize")
 
 
 def service(**kw) -> Policy:
