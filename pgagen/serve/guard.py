@@ -14,8 +14,6 @@ Every response carries the security headers of :data:`SECURITY_HEADERS` and a
 
 from __future__ import annotations
 
-import base64
-import hashlib
 import time
 
 from pgagen.serve.jobs import Reply, error_reply
@@ -25,18 +23,11 @@ LOOPBACK_HOSTS = ("localhost", "127.0.0.1", "::1")
 #: an allow-list entry that lets every Host through (behind a proxy that checks it)
 ANY_HOST = "*"
 JSON_BODY = ("application/json",)
-#: the inline event handlers of the package's own pages (static/*.html), allowed by hash
-INLINE_HANDLERS = ("return false",)
-
-
-def _script_hash(text: str) -> str:
-    return "'sha256-" + base64.b64encode(hashlib.sha256(text.encode()).digest()).decode() + "'"
-
 
 #: the pages load scripts, styles and data from this server only; no framing, no plugins
 CONTENT_SECURITY_POLICY = "; ".join([
     "default-src 'self'",
-    "script-src 'self' 'unsafe-hashes' " + " ".join(_script_hash(h) for h in INLINE_HANDLERS),
+    "script-src 'self'",             # the pages have no inline script or event handler
     "connect-src 'self' blob:",      # blob: the library zip the page itself made
     "style-src 'self'", "img-src 'self' data:", "object-src 'none'", "base-uri 'none'",
     "form-action 'none'", "frame-ancestors 'none'"])

@@ -4,8 +4,6 @@ connections on a live server, and request values refused with one-line 400s befo
 
 from __future__ import annotations
 
-import base64
-import hashlib
 import json
 import re
 import socket
@@ -160,20 +158,19 @@ def _inline_handlers(html: str) -> list[str]:
     return re.findall(r'\son[a-z]+="([^"]*)"', html)
 
 
-def test_page_policy_allows_exactly_the_pages_inline_handlers():
-    """The pages run only the package's scripts: no inline <script>, no style attribute, and
-    each inline event handler is allowed by its own hash (CSP 'unsafe-hashes')."""
+def test_page_policy_allows_only_the_packages_scripts():
+    """The pages run only the package's scripts: no inline <script>, no style attribute, no
+    inline event handler, and the policy allows scripts from this server alone."""
     pages = sorted(STATIC.glob("*.html"))
     assert pages
     for page in pages:
         html = page.read_text(encoding="utf-8")
         assert not re.search(r"<script(?![^>]*\bsrc=)[^>]*>", html), page.name
         assert " style=" not in html, page.name
-        for handler in _inline_handlers(html):
-            digest = base64.b64encode(hashlib.sha256(handler.encode()).digest()).decode()
-            assert f"'sha256-{digest}'" in CONTENT_SECURITY_POLICY, (page.name, handler)
+        assert not _inline_handlers(html), page.name
     directives = dict(d.strip().split(" ", 1) for d in CONTENT_SECURITY_POLICY.split(";"))
     assert directives["default-src"] == "'self'"
+    assert directives["script-src"] == "'self'"
     assert directives["frame-ancestors"] == "'none'"
     assert "'unsafe-inline'" not in CONTENT_SECURITY_POLICY
     assert "http" not in CONTENT_SECURITY_POLICY          # no outside origin anywhere
