@@ -19,7 +19,13 @@ from helpers import COUNT_SAMPLES as SAMPLES, expected_ops as _expected
 
 ROOT = Path(__file__).resolve().parents[2]
 GENERATED = ROOT / "generated"
-LIBS = ["pga2d", "pga3d"]
+#: every committed library (executed = reported is checked in all of them)
+LIBS = sorted(p.parent.name for p in GENERATED.glob("*/manifest.json"))
+#: the libraries whose kinds the special inputs of SPECIAL cover (the FP-exception check)
+SPECIAL_LIBS = ["pga2d", "pga3d"]
+#: kernels whose random samples always take one of their branches: their counts are checked
+#: on every path they take, but their general path is not reached by the sampler
+BRANCH_ONLY = {("pga4d", "rotor_from_bivector")}
 
 pytestmark = pytest.mark.skipif(shutil.which("g++") is None or shutil.which("gcc") is None,
                                 reason="gcc/g++ not installed")
@@ -190,7 +196,8 @@ def test_executed_ops_equal_reported(tmp_path, lib):
             mismatches.append((run["name"], row["taken"], exp, got))
     assert mismatches == []
     # every kernel ran its general path at least once (the claim under test)
-    assert {r["name"] for r in runs} - general_seen == set()
+    assert {r["name"] for r in runs} - general_seen == {
+        name for lib_, name in BRANCH_ONLY if lib_ == lib}
     assert checked >= len(runs) * SAMPLES // 2
 
 
@@ -251,7 +258,7 @@ def _fpe_calls(manifest: dict) -> list[str]:
     return calls
 
 
-@pytest.mark.parametrize("lib", LIBS)
+@pytest.mark.parametrize("lib", SPECIAL_LIBS)
 def test_no_fp_exception_on_special_inputs(tmp_path, lib):
     """exp(0) used to divide 0/0 on its discarded series path; now the series and the
     general formula are branches, so with FE_DIVBYZERO | FE_INVALID trapping every closed
