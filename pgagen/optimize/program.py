@@ -76,10 +76,13 @@ class Program:
 
 
 def describe_condition(prog: Program, cond: ir.Compare) -> str:
-    """A comparison in neutral source form: '_d6 < 0.01', 'M.s < 0.0'."""
+    """A comparison in neutral source form: 'M.s < 0.0', a derived quantity by the label
+    its closed form gave it ('1 - M.s - M.e1234 < 0.005'), else '_d6 < 0.01'."""
     def name(node):
         if isinstance(node, Var):
             v = prog.ctx.vars[node.index]
+            if v.label:
+                return v.label
             return f"{v.input}.{'s' if v.blade == '1' else v.blade}" if v.input else \
                 f"_d{node.index}"
         if isinstance(node, Temp):

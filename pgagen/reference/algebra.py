@@ -449,8 +449,11 @@ class RefAlgebra:
         """Split a bivector into (Euclidean line, vanishing line), guided tour eq. (66)-(71):
 
         B = B(1 − ½ B∧B̃ / B·B̃) + ½ B (B∧B̃ / B·B̃); when B·B̃ = 0, B is already a vanishing
-        line and (0, B) is returned.  (Complete for d <= 3, where eq. 71 holds.)"""
+        line and (0, B) is returned.  (Complete for d <= 3, where eq. 71 holds; in 4D
+        :meth:`_split4`.)"""
         b = self.as_mv(b)
+        if self.d == 4:
+            return self._split4(b)
         br = self.reverse(b)
         w = self.wedge(b, br)           # grade 4, eq. (72)
         s = self.lc(b, br)[0]           # scalar, eq. (73)
@@ -461,3 +464,17 @@ class RefAlgebra:
         van = np.where(zero, b, van)
         euc = b - van
         return euc, van
+
+    def _split4(self, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The commuting simple parts (B₁, B₂) of a 4D bivector, the larger angle first:
+        with x = B·B̃ and W = B∧B, Bᵢ² = λᵢ are the roots of λ² + xλ + ⟨WW⟩₀/4, and
+        B₁ = (α₁² B + ½ B W)/(α₁² − α₂²) (De Keninck and Roelfs 2022, the invariant
+        decomposition); an ideal B (x = 0) is (0, B)."""
+        x = self.lc(b, self.reverse(b))[0]
+        w = self.wedge(b, b)
+        disc = np.sqrt(np.maximum(x * x - self.gp(w, w)[0], 0.0))
+        zero = np.abs(x) <= 1e-30
+        big = self.scale(b, (x + disc) / 2) + 0.5 * self.gp(b, w)
+        first = np.where(zero, 0.0, big / np.where(zero, 1.0, disc))
+        return first, b - first
+

@@ -35,6 +35,7 @@ class Var:
     blade: str | None = None
     op: str | None = None            # 'poly', 'sqrt', 'recip', 'sin', 'cos', 'acos', 'atan2', ...
     args: tuple = ()                 # polynomials the op applies to
+    label: str | None = None         # how a branch condition on it reads (field names)
 
 
 @dataclass

@@ -243,8 +243,10 @@ def test_low_dimensions_match_reference(d):
 def test_higher_dimensions_are_a_clear_error():
     with pytest.raises(ExprError, match="d ≤ 4"):
         kernel("exp(B)", 5, [("B", "bivector")])
-    with pytest.raises(ExprError, match="d ≤ 3"):
-        kernel("log(M)", 4, [("M", "motor")], [("M", "normalized")])
+    with pytest.raises(ExprError, match="d ≤ 4"):
+        kernel("log(M)", 5, [("M", "motor")], [("M", "normalized")])
+    with pytest.raises(ExprError, match="d ≤ 4"):
+        kernel("split(B, 0)", 5, [("B", "bivector")])
 
 
 # -- 4D: the invariant decomposition (De Keninck and Roelfs 2022, Study numbers) ----------
