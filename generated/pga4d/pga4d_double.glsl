@@ -490,19 +490,256 @@ pga4d_pseudoscalar pga4d_distance_point_hyperplane(pga4d_hyperplane p, pga4d_poi
 
 // sqrt_motor = sqrt(M)  [assuming M:normalized]
 // PGA guided tour: sqrt, eq. (90)
-// strategy: reduced modulo the normalization ideal, shared subexpressions
-// ops: 76 mul, 26 add, 2 div, 2 sqrt
+// strategy: reduced modulo the normalization ideal, shared subexpressions, special cases in branches
+// ops: 67 mul, 27 add, 1 neg, 3 div, 2 sqrt, 2 select (general path)
+// ops when M.s + M.e1234 < -0.5: 74 mul, 37 add, 1 neg, 4 div, 2 sqrt, 2 select
+// ops when M.s - M.e1234 < -0.5: 74 mul, 36 add, 1 neg, 4 div, 2 sqrt, 2 select
 pga4d_motor pga4d_sqrt_motor(pga4d_motor M)
 {
-    double _t0 = M.e1234 * M.e1234;
-    double _d16 = sqrt(4.0lf * (1.0lf + M.s * M.s - _t0) + 8.0lf * M.s);
-    double _d17 = sqrt(1.0lf + M.s + 0.5lf * _d16);
-    double _d18 = 1.0lf / _d16;
-    double _t1 = _d17 * _d18;
-    double _d21 = 1.0lf + M.s;
-    double _d19 = 1.0lf / (2.0lf * (_d16 * _d17));
-    double _d20 = _t1 - 2.0lf * (_d19 * _d21);
-    return pga4d_motor(_t1 * _d21 - 2.0lf * (_t0 * _d19), 2.0lf * (_d19 * (M.e23 * M.e0123 + M.e24 * M.e0124 + M.e34 * M.e0134)) + M.e01 * _d17 * _d18, 2.0lf * (_d19 * (M.e34 * M.e0234 - M.e13 * M.e0123 - M.e14 * M.e0124)) + M.e02 * _d17 * _d18, 2.0lf * (_d19 * (M.e12 * M.e0123 - M.e14 * M.e0134 - M.e24 * M.e0234)) + M.e03 * _d17 * _d18, 2.0lf * (_d19 * (M.e12 * M.e0124 + M.e13 * M.e0134 + M.e23 * M.e0234)) + M.e04 * _d17 * _d18, M.e12 * _d17 * _d18 + 2.0lf * (M.e34 * M.e1234 * _d19), M.e13 * _d17 * _d18 - 2.0lf * (M.e24 * M.e1234 * _d19), M.e14 * _d17 * _d18 + 2.0lf * (M.e23 * M.e1234 * _d19), M.e23 * _d17 * _d18 + 2.0lf * (M.e14 * M.e1234 * _d19), M.e24 * _d17 * _d18 - 2.0lf * (M.e13 * M.e1234 * _d19), M.e34 * _d17 * _d18 + 2.0lf * (M.e12 * M.e1234 * _d19), M.e0123 * _d20, M.e0124 * _d20, M.e0134 * _d20, M.e0234 * _d20, M.e1234 * _d20);
+    double _d30 = M.s + M.e1234;
+    double _d32;
+    if (_d30 < -0.5lf) {
+        double _d16 = M.e12 - M.e34;
+        double _t0 = M.e13 + M.e24;
+        double _d17 = _t0;
+        double _d18 = M.e14 - M.e23;
+        double _d19 = M.e23 - M.e14;
+        double _d20 = _t0;
+        double _d21 = M.e34 - M.e12;
+        double _d28 = 0.5lf * (_d16 * _d16 + _d17 * _d17 + _d18 * _d18 + _d19 * _d19 + _d20 * _d20 + _d21 * _d21);
+        _d32 = _d28 / (1.0lf - _d30);
+    } else {
+        _d32 = 1.0lf + _d30;
+    }
+    double _d36 = sqrt(2.0lf * _d32);
+    double _d38 = 1.0lf / _d36;
+    double _d33 = M.s - M.e1234;
+    double _d35;
+    if (_d33 < -0.5lf) {
+        double _t1 = M.e12 + M.e34;
+        double _d22 = _t1;
+        double _d23 = M.e13 - M.e24;
+        double _t2 = M.e14 + M.e23;
+        double _d24 = _t2;
+        double _d25 = _t2;
+        double _d26 = M.e24 - M.e13;
+        double _d27 = _t1;
+        double _d29 = 0.5lf * (_d22 * _d22 + _d23 * _d23 + _d24 * _d24 + _d25 * _d25 + _d26 * _d26 + _d27 * _d27);
+        _d35 = _d29 / (1.0lf - _d33);
+    } else {
+        _d35 = 1.0lf + _d33;
+    }
+    double _d37 = sqrt(2.0lf * _d35);
+    double _d39 = 1.0lf / _d37;
+    double _d40 = -(2.0lf * (_d38 * _d39)) / (_d36 + _d37);
+    double _d41 = _d38 + _d39;
+    double _d43 = _d32 + _d35;
+    double _d42 = _d41 + _d40 * _d43;
+    return pga4d_motor(M.e1234 * M.e1234 * _d40 + 0.25lf * (_d41 * _d43), 0.5lf * (M.e01 * _d41) - _d40 * (M.e23 * M.e0123 + M.e24 * M.e0124 + M.e34 * M.e0134), _d40 * (M.e13 * M.e0123 + M.e14 * M.e0124 - M.e34 * M.e0234) + 0.5lf * (M.e02 * _d41), _d40 * (M.e14 * M.e0134 + M.e24 * M.e0234 - M.e12 * M.e0123) + 0.5lf * (M.e03 * _d41), 0.5lf * (M.e04 * _d41) - _d40 * (M.e12 * M.e0124 + M.e13 * M.e0134 + M.e23 * M.e0234), 0.5lf * (M.e12 * _d41) - M.e34 * M.e1234 * _d40, M.e24 * M.e1234 * _d40 + 0.5lf * (M.e13 * _d41), 0.5lf * (M.e14 * _d41) - M.e23 * M.e1234 * _d40, 0.5lf * (M.e23 * _d41) - M.e14 * M.e1234 * _d40, M.e13 * M.e1234 * _d40 + 0.5lf * (M.e24 * _d41), 0.5lf * (M.e34 * _d41) - M.e12 * M.e1234 * _d40, 0.5lf * (M.e0123 * _d42), 0.5lf * (M.e0124 * _d42), 0.5lf * (M.e0134 * _d42), 0.5lf * (M.e0234 * _d42), 0.5lf * (M.e1234 * _d42));
+}
+
+// split_larger_angle = split(B, 0)
+// PGA guided tour: bivector split, eq. (71)
+// strategy: shared subexpressions, special cases in branches
+// ops: 100 mul, 72 add, 1 div, 1 sqrt, 2 select (general path)
+// ops when (α₁² - α₂²)² < 1e-20 x²: 62 mul, 33 add, 1 div, 2 select
+// ops when B.e12^2 + B.e13^2 + B.e14^2 + B.e23^2 + B.e24^2 + B.e34^2 < 1e-30: 100 mul, 72 add, 1 div, 1 sqrt, 2 select
+pga4d_plane pga4d_split_larger_angle(pga4d_plane B)
+{
+    double _t0 = B.e12 * B.e12;
+    double _t1 = B.e13 * B.e13;
+    double _t2 = B.e14 * B.e14;
+    double _t3 = B.e23 * B.e23;
+    double _t4 = B.e24 * B.e24;
+    double _t5 = B.e34 * B.e34;
+    double _d10 = _t0 + _t1 + _t2 + _t3 + _t4 + _t5;
+    double _d11 = B.e12 - B.e34;
+    double _t6 = B.e13 + B.e24;
+    double _d12 = _t6;
+    double _d13 = B.e14 - B.e23;
+    double _d14 = B.e23 - B.e14;
+    double _d15 = _t6;
+    double _d16 = B.e34 - B.e12;
+    double _d23 = 0.5lf * (_d11 * _d11 + _d12 * _d12 + _d13 * _d13 + _d14 * _d14 + _d15 * _d15 + _d16 * _d16);
+    double _t7 = B.e12 + B.e34;
+    double _d17 = _t7;
+    double _d18 = B.e13 - B.e24;
+    double _t8 = B.e14 + B.e23;
+    double _d19 = _t8;
+    double _d20 = _t8;
+    double _d21 = B.e24 - B.e13;
+    double _d22 = _t7;
+    double _d24 = 0.5lf * (_d17 * _d17 + _d18 * _d18 + _d19 * _d19 + _d20 * _d20 + _d21 * _d21 + _d22 * _d22);
+    double _t9 = _d23 * _d24;
+    double _d30 = _t9;
+    double _d31 = 1e-20lf * (_d10 * _d10);
+    double _t10 = B.e12 * B.e34 - B.e13 * B.e24 + B.e14 * B.e23;
+    double _d32; double _d34; double _d38; double _d44; double _d36; double _d40; double _d46; double _d42; double _d48; double _d50;
+    if (_d30 < _d31) {
+        double _d27 = 2.0lf * _t10;
+        double _t11 = _d27 * _d27;
+        double _d29 = 1.0lf / _t11;
+        double _t12 = _t11 * _d29;
+        double _t13 = 1.0lf + _t12;
+        _d32 = 0.5lf * (B.e01 * _t13);
+        double _t17 = 1.0lf - _t12;
+        double _d28 = 2.0lf * (B.e02 * B.e34 - B.e03 * B.e24 + B.e04 * B.e23);
+        _d34 = 0.5lf * (B.e02 * _t17) + B.e12 * _d27 * _d28 * _d29;
+        _d38 = 0.5lf * (B.e03 * _t17) + B.e13 * _d27 * _d28 * _d29;
+        _d44 = 0.5lf * (B.e04 * _t17) + B.e14 * _d27 * _d28 * _d29;
+        _d36 = 0.5lf * (B.e12 * _t13);
+        _d40 = 0.5lf * (B.e13 * _t13);
+        _d46 = 0.5lf * (B.e14 * _t13);
+        _d42 = 0.5lf * (B.e23 * _t17);
+        _d48 = 0.5lf * (B.e24 * _t17);
+        _d50 = 0.5lf * (B.e34 * _t17);
+    } else {
+        double _d25 = sqrt(_t9);
+        double _d26 = 0.5lf / _d25;
+        double _t14 = B.e13 * B.e23 + B.e14 * B.e24;
+        double _t15 = B.e12 * B.e23 - B.e14 * B.e34;
+        double _t16 = B.e12 * B.e24 + B.e13 * B.e34;
+        _d32 = _d26 * (B.e01 * _d10 - 2.0lf * (B.e01 * (_t3 + _t4 + _t5) - B.e02 * _t14 + B.e03 * _t15 + B.e04 * _t16)) + 0.5lf * B.e01;
+        double _t18 = B.e12 * B.e13 + B.e24 * B.e34;
+        double _t19 = B.e12 * B.e14 - B.e23 * B.e34;
+        _d34 = _d26 * (B.e02 * _d10 + 2.0lf * (B.e01 * _t14 - B.e02 * (_t1 + _t2 + _t5) + B.e03 * _t18 + B.e04 * _t19)) + 0.5lf * B.e02;
+        double _t20 = B.e13 * B.e14 + B.e23 * B.e24;
+        _d38 = _d26 * (B.e03 * _d10 - 2.0lf * (B.e01 * _t15 - B.e02 * _t18 + B.e03 * (_t0 + _t2 + _t4) - B.e04 * _t20)) + 0.5lf * B.e03;
+        _d44 = _d26 * (B.e04 * _d10 - 2.0lf * (B.e01 * _t16 - B.e02 * _t19 - B.e03 * _t20 + B.e04 * (_t0 + _t1 + _t3))) + 0.5lf * B.e04;
+        _d36 = _d26 * (B.e12 * _d10 - 2.0lf * (B.e34 * _t10)) + 0.5lf * B.e12;
+        _d40 = _d26 * (B.e13 * _d10 + 2.0lf * (B.e24 * _t10)) + 0.5lf * B.e13;
+        _d46 = _d26 * (B.e14 * _d10 - 2.0lf * (B.e23 * _t10)) + 0.5lf * B.e14;
+        _d42 = _d26 * (B.e23 * _d10 - 2.0lf * (B.e14 * _t10)) + 0.5lf * B.e23;
+        _d48 = _d26 * (B.e24 * _d10 + 2.0lf * (B.e13 * _t10)) + 0.5lf * B.e24;
+        _d50 = _d26 * (B.e34 * _d10 - 2.0lf * (B.e12 * _t10)) + 0.5lf * B.e34;
+    }
+    double _d33; double _d35; double _d39; double _d45; double _d37; double _d41; double _d47; double _d43; double _d49; double _d51;
+    if (_d10 < 1e-30lf) {
+        _d33 = 0.0lf;
+        _d35 = 0.0lf;
+        _d39 = 0.0lf;
+        _d45 = 0.0lf;
+        _d37 = 0.0lf;
+        _d41 = 0.0lf;
+        _d47 = 0.0lf;
+        _d43 = 0.0lf;
+        _d49 = 0.0lf;
+        _d51 = 0.0lf;
+    } else {
+        _d33 = _d32;
+        _d35 = _d34;
+        _d39 = _d38;
+        _d45 = _d44;
+        _d37 = _d36;
+        _d41 = _d40;
+        _d47 = _d46;
+        _d43 = _d42;
+        _d49 = _d48;
+        _d51 = _d50;
+    }
+    return pga4d_plane(_d33, _d35, _d39, _d45, _d37, _d41, _d47, _d43, _d49, _d51);
+}
+
+// split_smaller_angle = split(B, 1)
+// PGA guided tour: bivector split, eq. (71)
+// strategy: shared subexpressions, special cases in branches
+// ops: 100 mul, 72 add, 1 div, 1 sqrt, 2 select (general path)
+// ops when (α₁² - α₂²)² < 1e-20 x²: 62 mul, 33 add, 1 div, 2 select
+// ops when B.e12^2 + B.e13^2 + B.e14^2 + B.e23^2 + B.e24^2 + B.e34^2 < 1e-30: 100 mul, 72 add, 1 div, 1 sqrt, 2 select
+pga4d_plane pga4d_split_smaller_angle(pga4d_plane B)
+{
+    double _t0 = B.e12 * B.e12;
+    double _t1 = B.e13 * B.e13;
+    double _t2 = B.e14 * B.e14;
+    double _t3 = B.e23 * B.e23;
+    double _t4 = B.e24 * B.e24;
+    double _t5 = B.e34 * B.e34;
+    double _d10 = _t0 + _t1 + _t2 + _t3 + _t4 + _t5;
+    double _d11 = B.e12 - B.e34;
+    double _t6 = B.e13 + B.e24;
+    double _d12 = _t6;
+    double _d13 = B.e14 - B.e23;
+    double _d14 = B.e23 - B.e14;
+    double _d15 = _t6;
+    double _d16 = B.e34 - B.e12;
+    double _d23 = 0.5lf * (_d11 * _d11 + _d12 * _d12 + _d13 * _d13 + _d14 * _d14 + _d15 * _d15 + _d16 * _d16);
+    double _t7 = B.e12 + B.e34;
+    double _d17 = _t7;
+    double _d18 = B.e13 - B.e24;
+    double _t8 = B.e14 + B.e23;
+    double _d19 = _t8;
+    double _d20 = _t8;
+    double _d21 = B.e24 - B.e13;
+    double _d22 = _t7;
+    double _d24 = 0.5lf * (_d17 * _d17 + _d18 * _d18 + _d19 * _d19 + _d20 * _d20 + _d21 * _d21 + _d22 * _d22);
+    double _t9 = _d23 * _d24;
+    double _d30 = _t9;
+    double _d31 = 1e-20lf * (_d10 * _d10);
+    double _t10 = B.e12 * B.e34 - B.e13 * B.e24 + B.e14 * B.e23;
+    double _d32; double _d34; double _d38; double _d44; double _d36; double _d40; double _d46; double _d42; double _d48; double _d50;
+    if (_d30 < _d31) {
+        double _d27 = 2.0lf * _t10;
+        double _t11 = _d27 * _d27;
+        double _d29 = 1.0lf / _t11;
+        double _t12 = _t11 * _d29;
+        double _t13 = 1.0lf - _t12;
+        _d32 = 0.5lf * (B.e01 * _t13);
+        double _t17 = 1.0lf + _t12;
+        double _d28 = 2.0lf * (B.e02 * B.e34 - B.e03 * B.e24 + B.e04 * B.e23);
+        _d34 = 0.5lf * (B.e02 * _t17) - B.e12 * _d27 * _d28 * _d29;
+        _d38 = 0.5lf * (B.e03 * _t17) - B.e13 * _d27 * _d28 * _d29;
+        _d44 = 0.5lf * (B.e04 * _t17) - B.e14 * _d27 * _d28 * _d29;
+        _d36 = 0.5lf * (B.e12 * _t13);
+        _d40 = 0.5lf * (B.e13 * _t13);
+        _d46 = 0.5lf * (B.e14 * _t13);
+        _d42 = 0.5lf * (B.e23 * _t17);
+        _d48 = 0.5lf * (B.e24 * _t17);
+        _d50 = 0.5lf * (B.e34 * _t17);
+    } else {
+        double _d25 = sqrt(_t9);
+        double _d26 = 0.5lf / _d25;
+        double _t14 = B.e13 * B.e23 + B.e14 * B.e24;
+        double _t15 = B.e12 * B.e23 - B.e14 * B.e34;
+        double _t16 = B.e12 * B.e24 + B.e13 * B.e34;
+        _d32 = 0.5lf * B.e01 - _d26 * (B.e01 * _d10 - 2.0lf * (B.e01 * (_t3 + _t4 + _t5) - B.e02 * _t14 + B.e03 * _t15 + B.e04 * _t16));
+        double _t18 = B.e12 * B.e13 + B.e24 * B.e34;
+        double _t19 = B.e12 * B.e14 - B.e23 * B.e34;
+        _d34 = 0.5lf * B.e02 - _d26 * (B.e02 * _d10 + 2.0lf * (B.e01 * _t14 - B.e02 * (_t1 + _t2 + _t5) + B.e03 * _t18 + B.e04 * _t19));
+        double _t20 = B.e13 * B.e14 + B.e23 * B.e24;
+        _d38 = 0.5lf * B.e03 - _d26 * (B.e03 * _d10 - 2.0lf * (B.e01 * _t15 - B.e02 * _t18 + B.e03 * (_t0 + _t2 + _t4) - B.e04 * _t20));
+        _d44 = 0.5lf * B.e04 - _d26 * (B.e04 * _d10 - 2.0lf * (B.e01 * _t16 - B.e02 * _t19 - B.e03 * _t20 + B.e04 * (_t0 + _t1 + _t3)));
+        _d36 = 0.5lf * B.e12 - _d26 * (B.e12 * _d10 - 2.0lf * (B.e34 * _t10));
+        _d40 = 0.5lf * B.e13 - _d26 * (B.e13 * _d10 + 2.0lf * (B.e24 * _t10));
+        _d46 = 0.5lf * B.e14 - _d26 * (B.e14 * _d10 - 2.0lf * (B.e23 * _t10));
+        _d42 = 0.5lf * B.e23 - _d26 * (B.e23 * _d10 - 2.0lf * (B.e14 * _t10));
+        _d48 = 0.5lf * B.e24 - _d26 * (B.e24 * _d10 + 2.0lf * (B.e13 * _t10));
+        _d50 = 0.5lf * B.e34 - _d26 * (B.e34 * _d10 - 2.0lf * (B.e12 * _t10));
+    }
+    double _d33; double _d35; double _d39; double _d45; double _d37; double _d41; double _d47; double _d43; double _d49; double _d51;
+    if (_d10 < 1e-30lf) {
+        _d33 = B.e01;
+        _d35 = B.e02;
+        _d39 = B.e03;
+        _d45 = B.e04;
+        _d37 = B.e12;
+        _d41 = B.e13;
+        _d47 = B.e14;
+        _d43 = B.e23;
+        _d49 = B.e24;
+        _d51 = B.e34;
+    } else {
+        _d33 = _d32;
+        _d35 = _d34;
+        _d39 = _d38;
+        _d45 = _d44;
+        _d37 = _d36;
+        _d41 = _d40;
+        _d47 = _d46;
+        _d43 = _d42;
+        _d49 = _d48;
+        _d51 = _d50;
+    }
+    return pga4d_plane(_d33, _d35, _d39, _d45, _d37, _d41, _d47, _d43, _d49, _d51);
 }
 
 // gp_hyperplane_hyperplane = a * b

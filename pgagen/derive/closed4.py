@@ -26,7 +26,8 @@ from pgagen.derive.closed_series import (ASIN_OVER, SERIES_EPS, SIN_OVER, ZERO_E
 from pgagen.symbolic import multivector as S
 from pgagen.symbolic.multivector import MV
 
-NEAR_ONE = Q(1, 200)        # 1 − c below which θ/sin θ is its series (σ < 1e-2)
+NEAR_ONE = Q(-99, 100)      # sin² θ − cos θ below which θ/sin θ is its series: for a
+                            # quaternion cos θ > 0.9966, sin² θ < 0.0067
 NEAR_SIMPLE = Q(1, 10 ** 4)  # ⟨M⟩_e1234² below which the log's divided difference is the
                              # near-simple form
 #: x cot x in x²: 2²ⁿ B₂ₙ x²ⁿ/(2n)! (truncation below 1e-17 for x² < 0.0101)
@@ -43,14 +44,13 @@ def _euclidean(mv: MV) -> MV:
     return MV(mv.ctx, {m: p for m, p in mv.terms.items() if not m & (1 << mv.alg.degenerate)})
 
 
-def _half_norms(e: MV, what: str) -> tuple[P.Poly, P.Poly]:
+def _half_norms(e: MV, plus: str, minus: str) -> tuple[P.Poly, P.Poly]:
     """(σ₊, σ₋) = ½‖E ± E e1234‖² of a Euclidean bivector E: the squared norms of its
-    self-dual and anti-self-dual parts, sums of squares."""
+    self-dual and anti-self-dual parts, sums of squares (labelled ``plus``, ``minus``)."""
     ctx = e.ctx
     dual = S.gp(e, MV(ctx, {_e1234(e.alg): P.const(1)}))
-    return tuple(labelled(ctx, P.scale(S.gp(h, h).terms.get(0, {}), Q(-1, 2)),
-                          f"{what}{sign}", "p")
-                 for h, sign in ((materialized(e + dual), "₊"), (materialized(e - dual), "₋")))
+    return tuple(labelled(ctx, P.scale(S.gp(h, h).terms.get(0, {}), Q(-1, 2)), what, "p")
+                 for h, what in ((materialized(e + dual), plus), (materialized(e - dual), minus)))
 
 
 def exp4(b: MV) -> MV:
@@ -69,7 +69,7 @@ def exp4(b: MV) -> MV:
     big = S.grade(bb, 4)
     if not x:                                  # an ideal bivector: B² = 0
         return MV.scalar(ctx, 1) + b
-    q2, p2 = _half_norms(_euclidean(b), "(α₁ ∓ α₂)²")
+    q2, p2 = _half_norms(_euclidean(b), "(α₁ - α₂)²", "(α₁ + α₂)²")
     p_, q_ = S.sqrt_of(ctx, p2), S.sqrt_of(ctx, q2)
     a1 = P.scale(P.add(p_, q_), Q(1, 2))
     a2 = ctx.define("poly", P.scale(P.add(p_, q_, -1), Q(1, 2)), hint="a")
@@ -80,8 +80,8 @@ def exp4(b: MV) -> MV:
     iso = ctx.define("div", P.add(sq_, sp_, -1), diff, hint="s")
     simple = ctx.define("div", P.scale(P.add(P.mul(ca2, sa1), P.mul(ca1, sa2), -1), Q(1, 2)),
                         S.sqrt_of(ctx, P.mul(p2, q2)), hint="s")
-    s4 = ctx.define("select<", labelled(ctx, P.mul(p2, q2), "(α₁² − α₂²)²", "s"),
-                    labelled(ctx, P.mul(diff, diff), "(2 w)²", "s"), iso, simple, hint="s")
+    s4 = ctx.define("select<", labelled(ctx, P.mul(diff, diff), "(2 w)², w = (B∧B).e1234", "s"),
+                    labelled(ctx, P.mul(p2, q2), "(α₁² - α₂²)²", "s"), simple, iso, hint="s")
     c = S.gp(big, big).terms.get(0, {})
     (c0s, c4s), (s0s, s4s) = (_study_series(P.scale(x, -1), c, f) for f in (0, 1))
     c0 = select_below(ctx, x, SERIES_EPS, c0s, P.mul(ca1, ca2), "c")
@@ -118,7 +118,7 @@ def _power(p: P.Poly, n: int) -> P.Poly:
 def _motor_eigen(m: MV) -> tuple[P.Poly, P.Poly, P.Poly, P.Poly]:
     """(⟨M⟩₀, ⟨M⟩_e1234, σ₊, σ₋) of a normalized 4D motor (the module docstring)."""
     mu = m.terms.get(_e1234(m.alg), {})
-    sp, sm = _half_norms(_euclidean(S.grade(m, 2)), "sin²θ")
+    sp, sm = _half_norms(_euclidean(S.grade(m, 2)), "sin²θ+", "sin²θ-")
     return m.scalar_part(), mu, sp, sm
 
 
@@ -127,15 +127,15 @@ def sqrt4(m: MV) -> MV:
     square root, eq. 90 of the guided tour in 3D): the Study number's inverse square root
     is n₀ + n₄ ⟨M⟩₄ with r± = √(2(1 + c±)), n₀ = (1/r₊ + 1/r₋)/2 and
     n₄ = −2/(r₊ r₋ (r₊ + r₋)) (its divided difference, which does not cancel).  Branch:
-    1 + c± is σ±/(1 − c±) where c± < 0, so it keeps its precision near a half turn
+    1 + c± is σ±/(1 − c±) where c± < −½, so it keeps its precision near a half turn
     (M = −1 and a turn by π in one plane pair are excluded, as in 3D)."""
     ctx = m.ctx
     a0, mu, sp, sm = _motor_eigen(m)
     qs = []
     for c, s, sign in ((P.add(a0, mu), sp, "+"), (P.add(a0, mu, -1), sm, "-")):
         c = labelled(ctx, c, f"M.s {sign} M.e1234", "c")
-        qs.append(ctx.define("select<", c, {}, ctx.define("div", s, P.add(P.const(1), c, -1),
-                                                          hint="q"),
+        qs.append(ctx.define("select<", c, P.const(Q(-1, 2)),
+                             ctx.define("div", s, P.add(P.const(1), c, -1), hint="q"),
                              P.add(P.const(1), c), hint="q"))
     rp, rm = (S.sqrt_of(ctx, P.scale(q, 2)) for q in qs)
     ip, im = (S.scalar_inverse(ctx, r, "1 + ⟨M⟩") for r in (rp, rm))
@@ -151,10 +151,11 @@ def sqrt4(m: MV) -> MV:
 def log4(m: MV, principal: bool) -> MV:
     """log M of a normalized 4D motor: B = k₀ G + d ⟨M⟩₄ G with G = ⟨M⟩₂, the inverse of
     :func:`exp4`.  θ± = atan2(√σ±, c±) are the angles of M's two quaternions, k± = θ±/sin θ±
-    (the series in σ± where 1 − c± < 0.005), k₀ = (k₊ + k₋)/2 and d = (k₊ − k₋)/(c₊ − c₋),
-    which is (A cot A − D cot D)/(sin θ₊ sin θ₋) with A, D = (θ₊ ± θ₋)/2 where
-    ⟨M⟩_e1234² < 1e-4 (near-simple motors), and −(c₊ + c₋) Σ Kₙ (σ₊ⁿ − σ₋ⁿ)/(σ₊ − σ₋) where
-    1 − ⟨M⟩₀ < 0.0025 (near the identity and near pure translations, where log M = ⟨M⟩₂).
+    (the series in σ± where σ± − c± < −0.99, i.e. θ± < 0.082), k₀ = (k₊ + k₋)/2 and
+    d = (k₊ − k₋)/(c₊ − c₋), which is (A cot A − D cot D)/(sin θ₊ sin θ₋) with
+    A, D = (θ₊ ± θ₋)/2 where ⟨M⟩_e1234² < 1e-4 (near-simple motors), and
+    −(c₊ + c₋) Σ Kₙ (σ₊ⁿ − σ₋ⁿ)/(σ₊ − σ₋) where both θ± are that small (near the identity and
+    near pure translations, where log M = ⟨M⟩₂).
     Without ``principal`` (the default profile) it is the log of whichever of ±M has
     ⟨M⟩₀ ≥ 0.  Excluded: a turn by 2π of one quaternion (θ± = π), where no log is unique."""
     ctx = m.ctx
@@ -163,15 +164,15 @@ def log4(m: MV, principal: bool) -> MV:
     if not g.terms:
         return MV(ctx)
     sgn = P.const(1) if principal else \
-        ctx.define("select<", a0, {}, P.const(-1), P.const(1), hint="g")
+        ctx.define("select<", labelled(ctx, a0, "⟨M⟩₀", "a"), {}, P.const(-1), P.const(1),
+                   hint="g")
     cp = labelled(ctx, P.mul(sgn, P.add(a0, mu)), "±(M.s + M.e1234)", "c")
     cm = labelled(ctx, P.mul(sgn, P.add(a0, mu, -1)), "±(M.s - M.e1234)", "c")
     thetas, ks = [], []
     for c, s, sign in ((cp, sp, "+"), (cm, sm, "-")):
         theta = ctx.define("atan2", S.sqrt_of(ctx, s), c, hint="t")
         general = ctx.define("div", theta, S.sqrt_of(ctx, s), hint="k")
-        near = labelled(ctx, P.add(P.const(1), c, -1),
-                        f"1 - |M.s| {'-' if sign == '+' else '+'} sgn(M.s) M.e1234", "c")
+        near = labelled(ctx, P.add(s, c, -1), f"sin²θ{sign} - cos θ{sign}", "c")
         ks.append(select_below(ctx, near, NEAR_ONE, series(s, ASIN_OVER), general, "k"))
         thetas.append(theta)
     k0 = P.scale(P.mul(sgn, P.add(ks[0], ks[1])), Q(1, 2))
@@ -179,11 +180,13 @@ def log4(m: MV, principal: bool) -> MV:
                       _near_simple(ctx, thetas, sp, sm),
                       ctx.define("div", P.add(ks[0], ks[1], -1), P.add(cp, cm, -1), hint="d"),
                       "d")
-    near_id = labelled(ctx, P.add(P.const(1), P.scale(P.add(cp, cm), Q(1, 2)), -1),
-                       "1 - |M.s|", "c")
-    dd = select_below(ctx, near_id, NEAR_ONE / 2, _identity_series(cp, cm, sp, sm), dd, "d")
-    out = g.scale(k0) + S.gp(S.grade(m, 4), g).scale(dd)
-    return out
+    near_id = labelled(ctx, P.scale(P.add(P.add(sp, sm), P.add(cp, cm), -1), Q(1, 2)),
+                       "mean of sin²θ± - cos θ±", "c")
+    dd = select_below(ctx, near_id, NEAR_ONE - Q(1, 200), _identity_series(cp, cm, sp, sm),
+                      dd, "d")                  # then both are below NEAR_ONE
+    # ⟨M⟩₄ G is a bivector for a normalized M (its grade-4 part vanishes on the Study
+    # condition), so only its grade 2 is kept
+    return g.scale(k0) + S.grade(S.gp(S.grade(m, 4), g), 2).scale(dd)
 
 
 def _near_simple(ctx: S.Context, thetas: list[P.Poly], sp: P.Poly, sm: P.Poly) -> P.Poly:
@@ -222,13 +225,13 @@ def split4(b: MV, larger: bool) -> MV:
     if not x:
         return MV(ctx) if larger else b
     w = S.grade(bb, 4)
-    q2, p2 = _half_norms(_euclidean(b), "(α₁ ∓ α₂)²")
+    q2, p2 = _half_norms(_euclidean(b), "(α₁ - α₂)²", "(α₁ + α₂)²")
     pq = S.sqrt_of(ctx, P.mul(p2, q2))
     ratio = ctx.define("div", P.const(Q(1, 2)), pq, hint="r")
     general = (S.gp(b, w) + b.scale(x)).scale(ratio)
     iso = _isoclinic_half(b, w)
     half = b.scale(P.const(Q(1, 2)))
-    cond = labelled(ctx, P.mul(p2, q2), "(α₁² − α₂²)²", "i")
+    cond = labelled(ctx, P.mul(p2, q2), "(α₁² - α₂²)²", "i")
     bound = labelled(ctx, P.scale(P.mul(x, x), ISOCLINIC), "1e-20 x²", "i")
     terms: dict[int, P.Poly] = {}
     for mask in sorted(set(b.terms) | set(general.terms) | set(iso.terms)):

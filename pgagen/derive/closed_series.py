@@ -49,7 +49,8 @@ def field_text(ctx: S.Context, p: P.Poly) -> str | None:
             var = ctx.vars[i]
             if var.input is None:
                 return None
-            field = f"{var.input}.{'s' if var.blade == '1' else var.blade}"
+            field = var.input if ctx.inputs[var.input].kind == "scalar" else \
+                f"{var.input}.{'s' if var.blade == '1' else var.blade}"
             names.append(field + ("" if e == 1 else f"^{e}"))
         mag = abs(coef)
         body = "*".join(names) if names else repr(float(mag))

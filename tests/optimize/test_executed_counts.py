@@ -24,8 +24,9 @@ LIBS = sorted(p.parent.name for p in GENERATED.glob("*/manifest.json"))
 #: the libraries whose kinds the special inputs of SPECIAL cover (the FP-exception check)
 SPECIAL_LIBS = ["pga2d", "pga3d"]
 #: kernels whose random samples always take one of their branches: their counts are checked
-#: on every path they take, but their general path is not reached by the sampler
-BRANCH_ONLY = {("pga4d", "rotor_from_bivector")}
+#: on every path they take, but their general path is not reached by the sampler (none: the
+#: closed forms' general paths are the ones random inputs take)
+BRANCH_ONLY: set[tuple[str, str]] = set()
 
 pytestmark = pytest.mark.skipif(shutil.which("g++") is None or shutil.which("gcc") is None,
                                 reason="gcc/g++ not installed")
