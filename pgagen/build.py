@@ -10,7 +10,6 @@ every generated name is checked for collisions; only then is anything rendered a
 
 from __future__ import annotations
 
-import json
 import os
 import signal
 import sys
@@ -141,22 +140,20 @@ def library_text(kernels, batches, prefix: str, langs: list[str], scalar: str,
     """File name -> text of a library (manifest ``files.all`` included), after the
     collision check of every generated name; ``packages`` as in the spec."""
     from pgagen.frontend import names
-    from pgagen.emit.library import render_library
-    from pgagen.emit.writer import record_files
+    from pgagen.emit.library import render_model
 
     names.check_kernels(prefix, kernels, batches)
-    files = render_library(kernels, prefix, langs, scalar, command, batches, packages, version)
+    library = render_model(kernels, prefix, langs, scalar, command, batches, packages, version)
     if "rust" in packages:      # the crate's reference test: sampled inputs, exact values
         from pgagen.emit.targets.rust import rustfmt
         from pgagen.emit.packages import (CRATE_SAMPLES, CRATE_SEED, add_reference_tests,
                                           exact_cases)
         from pgagen.verify.cases import reference_cases
 
-        cases, tolerances = reference_cases(json.loads(files["manifest.json"]), CRATE_SAMPLES,
-                                            CRATE_SEED)
-        files = add_reference_tests(files, exact_cases(kernels, cases, tolerances, scalar),
-                                    tolerances, fmt=rustfmt)
-    return record_files(files)
+        cases, tolerances = reference_cases(library.manifest, CRATE_SAMPLES, CRATE_SEED)
+        add_reference_tests(library, exact_cases(kernels, cases, tolerances, scalar),
+                            tolerances, fmt=rustfmt)
+    return library.texts()
 
 
 def emit(kernels, batches, prefix: str, langs: list[str], scalar: str, command: str,

@@ -13,6 +13,7 @@ Output is deterministic (sorted, no timestamps).
 from __future__ import annotations
 
 import json
+from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 
@@ -28,7 +29,7 @@ from pgagen.emit.manifest import forms_table, kernel_table, manifest
 from pgagen.emit.packages import check_packages, package_files
 from pgagen.emit.targets.registry import TARGETS, targets_for
 from pgagen.emit.targets.base import Emission, Target
-from pgagen.emit.writer import write_atomically  # noqa: F401  (re-export)
+from pgagen.emit.writer import MANIFEST, write_atomically  # noqa: F401  (re-export)
 from pgagen.frontend.expr import Call
 from pgagen.optimize.cost import ops_text
 from pgagen.optimize.kernel import Kernel
@@ -202,12 +203,35 @@ def _conversion_rows(abi: ABI) -> list[dict]:
     return rows
 
 
+@dataclass
+class Library:
+    """A rendered library (docs/design.md §7): its files (name -> text, without
+    manifest.json) and the one manifest model, which later build steps (the crate's
+    reference test) complete and :meth:`texts` serializes, once."""
+    files: dict[str, str]
+    manifest: dict
+
+    def texts(self) -> dict[str, str]:
+        """File name -> text, manifest.json included, its ``files.all`` naming every file."""
+        listed = sorted([*self.files, MANIFEST])
+        data = {**self.manifest, "files": {**self.manifest["files"], "all": listed}}
+        return {**self.files, MANIFEST: json.dumps(data, indent=1) + "\n"}
+
+
 def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar: str,
                    command: str, batches: list | None = None, packages=(),
                    version: str | None = None) -> dict[str, str]:
-    """File name -> text for every requested language (each a registered target,
-    :mod:`pgagen.emit.targets`) plus manifest.json, and the ``packages`` (rust, cmake,
-    python: :mod:`pgagen.emit.packages`) at ``version``."""
+    """File name -> text of :func:`render_model`'s library, manifest.json included."""
+    return render_model(kernels, prefix, langs, scalar, command, batches, packages,
+                        version).texts()
+
+
+def render_model(kernels: list[Kernel], prefix: str, langs: list[str], scalar: str,
+                 command: str, batches: list | None = None, packages=(),
+                 version: str | None = None) -> Library:
+    """Every requested language (each a registered target, :mod:`pgagen.emit.targets`),
+    KERNELS.md and the manifest model, and the ``packages`` (rust, cmake, python:
+    :mod:`pgagen.emit.packages`) at ``version``."""
     batches = batches or []
     _check(kernels, langs, scalar)
     targets = targets_for(langs)
@@ -226,16 +250,16 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
         em.form_rows[form.name] = form.rows(em)
     for target in targets:
         target.render(em)
-    _add_forms(em, langs, targets, packages, version)
+    data = _add_forms(em, langs, targets, packages, version)
     for target in targets:
         target.finish(em)
-    return em.files
+    return Library(em.files, data)
 
 
-def _add_forms(em: Emission, langs, targets, packages, version) -> None:
+def _add_forms(em: Emission, langs, targets, packages, version) -> dict:
     """The packages, the kernel forms (each registered form printed by every target that has
-    it, :mod:`pgagen.emit.forms`), KERNELS.md and manifest.json (built here as one dict,
-    serialized once)."""
+    it, :mod:`pgagen.emit.forms`) and KERNELS.md into ``em.files``; returns the manifest
+    model, built here as one dict."""
     files, file_names, abi = em.files, em.file_names, em.abi
     kernels, batches = em.kernels, em.batches
     files.update(package_files(em, check_packages(list(packages), langs), version))
@@ -246,5 +270,5 @@ def _add_forms(em: Emission, langs, targets, packages, version) -> None:
         own.update(form.add(em, data, targets))
     files["KERNELS.md"] = kernel_table(kernels, abi.prefix, em.common["dim"], batches) + \
         forms_table(data.get("forms") or [])
-    files["manifest.json"] = json.dumps(data, indent=1) + "\n"
     files.update(own)
+    return data

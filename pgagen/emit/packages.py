@@ -6,9 +6,9 @@ folder is at once a Rust crate, a CMake project and a Python project:
 * ``rust``: ``Cargo.toml`` (the crate's ``lib`` is ``<prefix>.rs``) with two tests:
   ``<prefix>_abi_test.rs`` (the ABI's sizes and offsets, the batch length checks) and
   ``<prefix>_tests.rs`` (every kernel on inputs drawn at generation time against baked
-  values, with the verifier's tolerance; the build adds it with
-  :func:`pgagen.emit.targets.rust_package.add_reference_tests` from
-  :func:`pgagen.verify.cases.reference_cases` and :func:`exact_cases`).
+  values, with the verifier's tolerance; :mod:`pgagen.build` draws the cases and completes
+  the rendered library with
+  :func:`pgagen.emit.targets.rust_package.add_reference_tests` and :func:`exact_cases`).
   ``cargo build --offline`` / ``cargo test --offline`` in the folder.
 * ``cmake``: ``CMakeLists.txt`` with an INTERFACE target ``<prefix>::<prefix>`` for the C
   and C++ headers, install rules and an exported ``<prefix>Config.cmake`` (+ version file)

@@ -91,16 +91,11 @@ def owned_files(folder: Path) -> set[str] | None:
     return {n for n in names if FILE_NAME_RE.match(n)}
 
 
-def record_files(files: dict[str, str]) -> dict[str, str]:
-    """files with manifest.json's ``files.all`` set to the sorted list of every file name."""
+def check_file_names(files: dict[str, str]) -> None:
+    """OutputError unless every name in files is a plain file name (no folder, no path)."""
     for name in files:
         if not FILE_NAME_RE.match(name):
             raise OutputError(f"refusing to write '{name}': not a plain file name")
-    if MANIFEST not in files:
-        return files
-    data = json.loads(files[MANIFEST])
-    data.setdefault("files", {})["all"] = sorted(files)
-    return {**files, MANIFEST: json.dumps(data, indent=1) + "\n"}
 
 
 @contextmanager
@@ -132,7 +127,7 @@ def _write_tmp(files: dict[str, str], parent: Path, stem: str) -> Path:
 def write_library(files: dict[str, str], out_dir: str | os.PathLike,
                   force: bool = False) -> Path:
     """Write files (name -> text) into out_dir under the ownership rule (module docstring)."""
-    files = record_files(files)
+    check_file_names(files)
     out = Path(out_dir).resolve()
     try:
         if out.is_symlink() or (out.exists() and not out.is_dir()):

@@ -5,7 +5,8 @@ the symbolic engine (it never imports ``pgagen.core.algebra``, ``pgagen.symbolic
 ``pgagen.core.kinds``); it only uses the expression tree of :mod:`pgagen.frontend.expr` and
 the operation registry's names and arities (:mod:`pgagen.core.ops`).
 
-Conventions (docs/design.md §2, seed = Dorst & De Keninck, "A Guided Tour to PGA"):
+Conventions (docs/design.md §2; Dorst & De Keninck, *A Guided Tour to the Plane-Based
+Geometric Algebra PGA*):
 
 * Basis vectors e0..ed; the vector with index ``degenerate`` squares to 0, the others to +1
   (guided tour Table 1, eq. 4-5).

@@ -102,7 +102,7 @@ class ProfiledRefAlgebra(RefAlgebra):
         return out
 
     def hodge(self, a: ArrayLike) -> np.ndarray:
-        """The profile's dual: complement with S ∧ dual(S) = the named pseudoscalar (seed ⋆,
+        """The profile's dual: complement with S ∧ dual(S) = the named pseudoscalar (the guided tour's ⋆,
         ganja Dual, Lengyel's right complement), or Klein's sign-free relabelling."""
         if self._dual == "relabel":
             return self._move(a, self._relabel_sign)

@@ -10,6 +10,8 @@ from pathlib import Path
 
 import pytest
 
+from pgagen.core import targets
+
 PKG = Path(__file__).resolve().parents[2] / "pgagen"
 
 #: the stages, lowest first; a module may import its own stage and the ones before it
@@ -194,8 +196,9 @@ def test_the_rules_can_fail():
 
 # -- one place per language ------------------------------------------------------------------
 
-#: the names of the target languages and their output variants (pgagen.core.targets)
-LANGUAGE_NAMES = {"c", "cpp", "rust", "glsl", "glsl_double", "glsl_es", "python"}
+#: the names of the target languages and their output variants, read from the core list
+LANGUAGE_NAMES = (set(targets.LANGUAGES) | set(targets.FILE_SUFFIXES)
+                  | {v for vs in targets.VARIANTS.values() for v in vs})
 #: where a language may be named as a string: the core list, its target, its verify runner
 LANGUAGE_HOMES = ("core.targets", "emit.targets.", "verify.run_", "verify.runner")
 #: the stages the rule covers
@@ -228,6 +231,27 @@ def test_the_pending_language_modules_still_name_languages():
     stale = [m for m in sorted(PENDING_LANGUAGE_NAMES)
              if m not in MODULES or not _language_literals(MODULES[m])]
     assert not stale, f"in line now, remove from PENDING_LANGUAGE_NAMES: {stale}"
+
+
+def test_the_language_names_include_every_variant():
+    """The rule's names come from the core list: the languages and every output variant."""
+    assert {"c", "cpp", "rust", "glsl", "glsl_es", "python"} <= LANGUAGE_NAMES
+
+
+def test_the_manifest_is_serialized_in_one_place():
+    """The manifest model is built once and serialized once (docs/design.md §7): no module of
+    emit or the build parses a rendered manifest back or writes one but the library's
+    :meth:`texts` (the writer reads the manifest of a folder already on disk)."""
+    found = []
+    for module, tree in MODULES.items():
+        if not (module.startswith("emit") or module == "build"):
+            continue
+        for n in ast.walk(tree):
+            if (isinstance(n, ast.Attribute) and isinstance(n.value, ast.Name)
+                    and n.value.id == "json" and n.attr in ("loads", "dumps")):
+                found.append(f"{module}: json.{n.attr}")
+    assert sorted(found) == ["emit.escape: json.dumps", "emit.library: json.dumps",
+                             "emit.writer: json.loads"], found
 
 
 def test_the_language_rule_can_fail():

@@ -16,7 +16,7 @@ SUFFIXES = {".py", ".j2", ".md", ".toml", ".h", ".hpp", ".rs", ".glsl", ".comp",
 CITATION = re.compile(r"docs/design\.md (?:section |§)(\d+)(?:-(\d+))?((?:, §\d+)*)")
 #: "seed" for the paper: "the seed", "seed's", "seed eq. / § / Table / Figure / section"
 SEED_PAPER = re.compile(r"\bthe seed\b(?![ -]?(?:value|of the|for|=))|\bseed's\b|"
-                        r"\bseed (?:§|eq\.|Table|Figure|section)", re.IGNORECASE)
+                        r"\bseed (?:§|eq\.|Table|Figure|section|= Dorst|⋆)", re.IGNORECASE)
 
 
 def _files():

@@ -148,7 +148,7 @@ def test_a_plugged_in_target_writes_only_its_files(toy_library):
     _, files, _ = toy_library
     assert sorted(files) == ["KERNELS.md", "manifest.json", "toyl_toy.py"]
     manifest = json.loads(files["manifest.json"])
-    assert manifest["files"] == {"toy": "toyl_toy.py"}
+    assert manifest["files"] == {"toy": "toyl_toy.py", "all": sorted(files)}
     assert [sorted(k["symbols"]) for k in manifest["kernels"]] == [["toy"]] * len(KERNELS)
     assert "toy" not in TARGETS and "pairs" not in FORMS     # the registries are as they were
 

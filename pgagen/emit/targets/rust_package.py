@@ -5,8 +5,6 @@
 
 from __future__ import annotations
 
-import json
-
 #: cases per kernel in the crate's reference test, and the sampler's seed for them
 CRATE_SAMPLES = 2
 CRATE_SEED = 13
@@ -33,13 +31,14 @@ fn check(kernel: &str, field: &str, got: {rtype}, want: f64, scale: f64) {{
 """
 
 
-def add_reference_tests(files: dict[str, str], cases: list, tolerances: tuple[float, float],
-                        fmt=lambda text: text) -> dict[str, str]:
-    """files (a library rendered with the ``rust`` package) plus the crate's reference test
-    ``<prefix>_tests.rs`` of ``cases`` (:class:`pgagen.verify.cases.Case`), declared in
-    ``Cargo.toml`` and listed in the manifest's ``files.packages``; ``fmt`` (rustfmt) lays
-    out the crate's two test files."""
-    manifest = json.loads(files["manifest.json"])
+def add_reference_tests(library, cases: list, tolerances: tuple[float, float],
+                        fmt=lambda text: text) -> None:
+    """Complete ``library`` (:class:`pgagen.emit.library.Library`, rendered with the ``rust``
+    package) with the crate's reference test ``<prefix>_tests.rs`` of ``cases``
+    (:class:`pgagen.verify.cases.Case`), declared in ``Cargo.toml`` and listed in the
+    manifest model's ``files.packages``; ``fmt`` (rustfmt) lays out the crate's two test
+    files."""
+    files, manifest = library.files, library.manifest
     prefix = manifest["prefix"]
     test_file = f"{prefix}_tests.rs"
     if test_file in files:
@@ -52,11 +51,10 @@ def add_reference_tests(files: dict[str, str], cases: list, tolerances: tuple[fl
     for kernel, function, body in rust_tests(manifest, cases):
         parts.append(f"\n#[test]\nfn {kernel}_matches_reference() {{\n{body}}}\n")
     manifest["files"]["packages"] = sorted([*manifest["files"].get("packages", []), test_file])
-    cargo = files["Cargo.toml"] + f'\n[[test]]\nname = "reference"\npath = "{test_file}"\n'
+    files["Cargo.toml"] += f'\n[[test]]\nname = "reference"\npath = "{test_file}"\n'
     abi_file = f"{prefix}_abi_test.rs"
-    return {**files, "Cargo.toml": cargo, test_file: fmt("".join(parts)),
-            abi_file: fmt(files[abi_file]),
-            "manifest.json": json.dumps(manifest, indent=1) + "\n"}
+    files[test_file] = fmt("".join(parts))
+    files[abi_file] = fmt(files[abi_file])
 
 
 def _literal(x: float) -> str:
