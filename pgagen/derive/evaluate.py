@@ -15,7 +15,7 @@ from pgagen.core import poly as P
 from pgagen.core.kinds import check_kind
 from pgagen.core.profiles import algebra
 from pgagen.derive import closed
-from pgagen.frontend.expr import Call, ExprError, Name, Node, Number, names, parse, to_text
+from pgagen.frontend.expr import FunctionCall, ExprError, Name, Node, Number, names, parse, to_text
 from pgagen.simplify import sandwich as simplify
 from pgagen.symbolic import multivector as S
 
@@ -86,7 +86,7 @@ def derive(text: str | Node, dim: int, inputs: list[tuple[str, str]],
 def _find_name(tree: Node, name: str) -> int:
     if isinstance(tree, Name):
         return tree.pos if tree.id == name else 0
-    if isinstance(tree, Call):
+    if isinstance(tree, FunctionCall):
         for a in tree.args:
             p = _find_name(a, name)
             if p:
@@ -96,7 +96,7 @@ def _find_name(tree: Node, name: str) -> int:
 
 def evaluate(node: Node, env: dict[str, S.MV], ctx: S.Context) -> S.MV:
     """Walk the tree; errors carry the column of the failing operation."""
-    if isinstance(node, Call):      # identical subexpressions are derived once
+    if isinstance(node, FunctionCall):      # identical subexpressions are derived once
         key = to_text(node)
         if key in ctx.memo:
             return ctx.memo[key]
@@ -134,7 +134,7 @@ def _evaluate(node: Node, env: dict[str, S.MV], ctx: S.Context) -> S.MV:
     raise ExprError(f"function '{f}' is not supported", node.pos)
 
 
-def _apply(op: ops.Op, node: Call, args: list[S.MV], ctx: S.Context) -> S.MV | None:
+def _apply(op: ops.Op, node: FunctionCall, args: list[S.MV], ctx: S.Context) -> S.MV | None:
     """The registry entry's derive rule on the evaluated arguments (None: not defined on
     these arguments, e.g. cos of a non-scalar)."""
     rule = op.derive

@@ -30,7 +30,7 @@ from pgagen.emit.packages import check_packages, package_files
 from pgagen.emit.targets.registry import TARGETS, targets_for
 from pgagen.emit.targets.base import Emission, Target
 from pgagen.emit.writer import MANIFEST, write_atomically  # noqa: F401  (re-export)
-from pgagen.frontend.expr import Call
+from pgagen.frontend.expr import FunctionCall
 from pgagen.optimize.cost import ops_text
 from pgagen.optimize.kernel import Kernel
 
@@ -76,7 +76,7 @@ def _paper_refs(tree) -> str:
     funcs: list[str] = []
 
     def walk(node):
-        if isinstance(node, Call):
+        if isinstance(node, FunctionCall):
             if node.func in PAPER_REFS and node.func not in funcs:
                 funcs.append(node.func)
             for a in node.args:
@@ -124,7 +124,7 @@ def _doc_lines(k: Kernel) -> list[str]:
 
 def _kernel_row(k: Kernel, abi: ABI, scalar: str, targets: list[Target]) -> dict:
     """Template context of one kernel: the shared keys, then each target's."""
-    calls = {n.name for n in k.program.subnodes() if type(n).__name__ == "Call"}
+    calls = {n.name for n in k.program.subnodes() if type(n).__name__ == "FunctionCall"}
     row = {"doc_lines": _doc_lines(k), "name": k.spec.name,
            "c_name": f"{abi.prefix}_{k.spec.name}", "calls": calls,
            "double_ok": k.program.uses_only(DOUBLE_CALLS)}

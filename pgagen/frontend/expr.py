@@ -2,8 +2,8 @@
 operation registry's whitelist (:mod:`pgagen.core.ops`); never eval.
 
 The parser turns text such as ``M >> P`` or ``(L | P) / P`` into a small tree of
-:class:`Name`, :class:`Number` and :class:`Call` nodes.  Every operator becomes a
-:class:`Call` with a canonical function name, so later stages see only one form:
+:class:`Name`, :class:`Number` and :class:`FunctionCall` nodes.  Every operator becomes a
+:class:`FunctionCall` with a canonical function name, so later stages see only one form:
 
 ==========  ============================================================
 operator    canonical call
@@ -67,7 +67,7 @@ class Number:
 
 
 @dataclass(frozen=True)
-class Call:
+class FunctionCall:
     """An operation of the registry on its arguments (every operator becomes one)."""
 
     func: str
@@ -75,7 +75,7 @@ class Call:
     pos: int = 0
 
 
-Node = Name | Number | Call
+Node = Name | Number | FunctionCall
 
 #: function name -> (min args, max args), from the operation registry (pgagen.core.ops)
 FUNCTIONS: dict[str, tuple[int, int]] = {op.name: op.arity for op in ops.OPS}
@@ -101,7 +101,7 @@ MAX_NUMBER = 2 ** 1024
 
 
 def parse(text: str) -> Node:
-    """Parse an expression into a tree of Name / Number / Call nodes.
+    """Parse an expression into a tree of Name / Number / FunctionCall nodes.
 
     Raises :class:`ExprError` with the column of the offending character or token for
     anything outside the language: a character outside :data:`ALPHABET` (comments, quotes,
@@ -163,7 +163,7 @@ class _Reader:
             op = _BINOPS.get(type(node.op))
             if op is None:
                 raise self.fail(f"operator {type(node.op).__name__} is not allowed", node)
-            return Call(op, (self.convert(node.left, depth + 1),
+            return FunctionCall(op, (self.convert(node.left, depth + 1),
                              self.convert(node.right, depth + 1)), self.pos(node))
         if isinstance(node, ast.UnaryOp):
             return self.unary(node, depth)
@@ -189,7 +189,7 @@ class _Reader:
         inner = self.convert(node.operand, depth + 1)
         if op == "neg" and isinstance(inner, Number):
             return Number(-inner.value, self.pos(node))
-        return Call(op, (inner,), self.pos(node))
+        return FunctionCall(op, (inner,), self.pos(node))
 
     def number(self, node: ast.Constant) -> Number:
         value = node.value
@@ -201,7 +201,7 @@ class _Reader:
         return Number(Fraction(repr(value)) if isinstance(value, float) else Fraction(value),
                       self.pos(node))
 
-    def call(self, node: ast.Call, depth: int) -> Call:
+    def call(self, node: ast.Call, depth: int) -> FunctionCall:
         if not isinstance(node.func, ast.Name):
             raise self.fail("only plain function names may be called", node)
         if node.keywords:
@@ -218,7 +218,7 @@ class _Reader:
         if name == "grade" and not (isinstance(args[1], Number)
                                     and args[1].value.denominator == 1):
             raise ExprError("grade(x, k) needs an integer k", args[1].pos)
-        return Call(name, args, self.pos(node))
+        return FunctionCall(name, args, self.pos(node))
 
 
 def names(node: Node) -> list[str]:
@@ -229,7 +229,7 @@ def names(node: Node) -> list[str]:
         if isinstance(n, Name):
             if n.id not in seen:
                 seen.append(n.id)
-        elif isinstance(n, Call):
+        elif isinstance(n, FunctionCall):
             for a in n.args:
                 walk(a)
 

@@ -26,7 +26,7 @@ from pgagen.optimize import program as prog_mod
 from pgagen.derive.evaluate import derive
 from pgagen.optimize.cost import MODEL
 from pgagen.optimize.kernel import Kernel, KernelSpec, compile_kernel
-from pgagen.symbolic.multivector import Context, Input, Strategy
+from pgagen.symbolic.multivector import Context, KernelInput, Strategy
 
 
 class BatchError(ValueError):
@@ -178,7 +178,7 @@ def compile_batch(spec: KernelSpec, element: list[str] | None = None,
             if v.input == name:
                 remap[i] = actx.new_var(v.name, input=name, blade=v.blade)
     field_vars = [actx.new_var(f"S.{f}", input="S", blade=f) for f in fields]
-    actx.inputs = {"S": Input("S", f"{spec.name}_coefs", fields, fields, [])} | actx.inputs
+    actx.inputs = {"S": KernelInput("S", f"{spec.name}_coefs", fields, fields, [])} | actx.inputs
     named: dict[str, P.Poly] = {}
     for bname, terms in apply_terms.items():
         out: P.Poly = {}

@@ -16,7 +16,7 @@ from pgagen.optimize import program as prog_mod
 from pgagen.optimize.cost import MODEL
 from pgagen.core.algebra import Blade
 from pgagen.derive.evaluate import Derivation, derive
-from pgagen.frontend.expr import Call, parse, unparse
+from pgagen.frontend.expr import FunctionCall, parse, unparse
 from pgagen.frontend.names import check_identifier
 from pgagen.frontend.spec import KernelSpec  # noqa: F401  (the request; defined there)
 from pgagen.core.kinds import kind_blades, smallest_kind
@@ -86,7 +86,7 @@ _HEAVY = ops.names_where(subkernel=True)
 
 
 def _funcs(n):
-    if isinstance(n, Call):
+    if isinstance(n, FunctionCall):
         yield n.func
         for a in n.args:
             yield from _funcs(a)

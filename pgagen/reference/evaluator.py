@@ -57,7 +57,7 @@ def evaluate(node_or_text: "_expr.Node | str", d: int,
                 except ValueError:
                     raise ValueError(f"no value for input '{n.id}'") from None
             return env[n.id]
-        if not isinstance(n, _expr.Call):
+        if not isinstance(n, _expr.FunctionCall):
             raise TypeError(f"not an expression node: {n!r}")
         f = n.func
         if f == "grade":

@@ -27,7 +27,7 @@ class DeriveError(ValueError):
 
 
 @dataclass
-class Var:
+class Quantity:
     """A variable: an input coefficient (``input``, ``blade``) or a defined quantity."""
 
     name: str
@@ -38,7 +38,7 @@ class Var:
 
 
 @dataclass
-class Input:
+class KernelInput:
     """A kernel input as the derivation sees it (docs/design.md §7's ``inputs`` entry)."""
 
     name: str
@@ -71,8 +71,8 @@ class Context:
     so that this stage does not import the ones above it); ``ideal`` is its cache."""
 
     alg: Algebra
-    vars: list[Var] = field(default_factory=list)
-    inputs: dict[str, Input] = field(default_factory=dict)
+    vars: list[Quantity] = field(default_factory=list)
+    inputs: dict[str, KernelInput] = field(default_factory=dict)
     strategy: Strategy = field(default_factory=Strategy)
     normalized: set[str] = field(default_factory=set)
     memo: dict = field(default_factory=dict)
@@ -81,7 +81,7 @@ class Context:
 
     def new_var(self, name: str, **kw) -> int:
         """Append a variable; its index."""
-        self.vars.append(Var(name, **kw))
+        self.vars.append(Quantity(name, **kw))
         return len(self.vars) - 1
 
     def define(self, op: str, *args: P.Poly, hint: str = "t") -> P.Poly:
@@ -114,7 +114,7 @@ class Context:
         if "normalized" in assumptions:
             self.normalized.add(name)
             mv.unit = True
-        self.inputs[name] = Input(name, kind, [b.name for b in fields], read, list(assumptions))
+        self.inputs[name] = KernelInput(name, kind, [b.name for b in fields], read, list(assumptions))
         return mv
 
     def reduce(self, p: P.Poly) -> P.Poly:

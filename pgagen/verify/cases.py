@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pgagen.verify.model import (AlgebraInfo, Kernel, TOLERANCES, inputs_of, output_of,
+from pgagen.verify.model import (AlgebraInfo, CheckedKernel, TOLERANCES, inputs_of, output_of,
                                  precision)
 from pgagen.verify.sampling import prepare
 
@@ -35,7 +35,7 @@ def reference_cases(manifest: dict, samples: int, seed: int) -> tuple[list[Case]
     kernels = []
     for i, raw in enumerate(manifest["kernels"]):
         blades, fields, _ = output_of(raw)
-        kernels.append(Kernel(i, raw["name"], raw["expr"], raw,
+        kernels.append(CheckedKernel(i, raw["name"], raw["expr"], raw,
                               inputs_of(raw, manifest.get("kinds")), blades, fields))
     prepare(kernels, alg, samples, seed, {prec}, manifest.get("kinds"))
     cases = []

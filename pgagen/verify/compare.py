@@ -8,10 +8,10 @@ import math
 
 import numpy as np
 
-from pgagen.verify.model import AlgebraInfo, Kernel, TOLERANCES, VerifyRow
+from pgagen.verify.model import AlgebraInfo, CheckedKernel, TOLERANCES, VerifyRow
 
 
-def compare(k: Kernel, lang: str, prec: str, got_fields: np.ndarray, fields: list[str],
+def compare(k: CheckedKernel, lang: str, prec: str, got_fields: np.ndarray, fields: list[str],
             alg: AlgebraInfo, extra_note: str = "", labels: list[str] | None = None,
             sample_index: np.ndarray | None = None) -> VerifyRow:
     """got_fields: (len(fields), m) values of the emitted code; sample_index maps its columns

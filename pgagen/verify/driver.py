@@ -16,7 +16,7 @@ from pathlib import Path
 
 from pgagen.core.targets import LANGUAGES, VARIANTS
 from pgagen.verify import run_c, run_glsl, run_python, run_rust  # noqa: F401 (their runners)
-from pgagen.verify.model import (AlgebraInfo, DEFAULT_SAMPLES, Kernel, VerifyError,
+from pgagen.verify.model import (AlgebraInfo, DEFAULT_SAMPLES, CheckedKernel, VerifyError,
                                  VerifyReport, VerifyRow, attach_batches, attach_forms,
                                  batch_sym, fail_row, inputs_of, output_of, precision)
 from pgagen.verify.manifest import ManifestError, check_manifest
@@ -114,19 +114,19 @@ def verify_dir(path, langs=None, samples: int = DEFAULT_SAMPLES, seed: int = 0,
     return report
 
 
-def _kernels_of(manifest: dict) -> list[Kernel]:
+def _kernels_of(manifest: dict) -> list[CheckedKernel]:
     kinds = manifest.get("kinds")
     kernels = []
     for i, raw in enumerate(manifest["kernels"]):
         if "name" not in raw or "expr" not in raw:
             raise VerifyError(f"kernel #{i} needs 'name' and 'expr'")
         blades, fields, _ = output_of(raw)
-        kernels.append(Kernel(i, raw["name"], raw["expr"], raw, inputs_of(raw, kinds),
+        kernels.append(CheckedKernel(i, raw["name"], raw["expr"], raw, inputs_of(raw, kinds),
                               blades, fields))
     return kernels
 
 
-def _plan(files: dict, selected: list[str] | None, kernels: list[Kernel]):
+def _plan(files: dict, selected: list[str] | None, kernels: list[CheckedKernel]):
     """The wanted (language group, variant) runs, and rows for requested but absent ones."""
     emitted = [x for x in LANGUAGES if any(files.get(v) for v in VARIANTS[x])]
     want_langs = emitted if selected is None else selected
@@ -190,7 +190,7 @@ def _run_all(run: Run, variants: list[tuple[str, str]], samples: int,
     return results
 
 
-def _run_variant(runner, run: Run, ks: list[Kernel], starts: dict, builts: dict,
+def _run_variant(runner, run: Run, ks: list[CheckedKernel], starts: dict, builts: dict,
                  gl: GLContext) -> dict[str, VerifyRow]:
     """Rows by kernel name of one variant on its sampled kernels (waits for its build)."""
     v = runner.variant
@@ -206,7 +206,7 @@ def _run_variant(runner, run: Run, ks: list[Kernel], starts: dict, builts: dict,
         return {k.name: fail_row(k, v, f"timed out: {exc.cmd[0]}") for k in runnable}
 
 
-def _order_rows(report: VerifyReport, kernels: list[Kernel]) -> None:
+def _order_rows(report: VerifyReport, kernels: list[CheckedKernel]) -> None:
     """Sort the rows by kernel (batch forms after their kernel), then language."""
     order = {k.name: k.index for k in kernels}
     order.update({f"{k.name}_batch": k.index + 0.5 for k in kernels if k.batch})
@@ -217,7 +217,7 @@ def _order_rows(report: VerifyReport, kernels: list[Kernel]) -> None:
                                      "nothing to verify (no kernels or no languages)"))
 
 
-def batch_results(ks: list[Kernel], v: str, rows: dict) -> list[VerifyRow]:
+def batch_results(ks: list[CheckedKernel], v: str, rows: dict) -> list[VerifyRow]:
     """The ``<kernel>_batch`` rows of language v (C, Rust, Python) for the kernels ks."""
     out = []
     for k in ks:

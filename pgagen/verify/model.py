@@ -167,7 +167,7 @@ class AlgebraInfo:
 
 
 @dataclass
-class Input:
+class CheckedInput:
     """One kernel input: its kind, the blades it reads, its struct fields, its assumptions."""
 
     name: str
@@ -177,7 +177,7 @@ class Input:
     assumptions: set[str]
 
 
-def inputs_of(kernel: dict, kinds: dict | None = None) -> list[Input]:
+def inputs_of(kernel: dict, kinds: dict | None = None) -> list[CheckedInput]:
     """The inputs of a manifest kernel (fields from the manifest's ``kinds`` where absent)."""
     assumptions = kernel.get("assumptions") or {}
     out = []
@@ -194,7 +194,7 @@ def inputs_of(kernel: dict, kinds: dict | None = None) -> list[Input]:
         assume = assumptions.get(spec["name"], [])
         if isinstance(assume, str):
             assume = [assume]
-        out.append(Input(spec["name"], spec.get("kind"), blades, fields, set(assume)))
+        out.append(CheckedInput(spec["name"], spec.get("kind"), blades, fields, set(assume)))
     return out
 
 
@@ -220,7 +220,7 @@ def member(kind: str | None, alg: "AlgebraInfo", blade: str) -> str:
     return "" if plain(kind) else f".{alg.field(blade)}"
 
 
-def fill_inputs(k: "Kernel", alg: "AlgebraInfo", types: list[str], var: str, src: str,
+def fill_inputs(k: "CheckedKernel", alg: "AlgebraInfo", types: list[str], var: str, src: str,
                 indent: str = "        ") -> tuple[list[str], str]:
     """C-like lines declaring the kernel's inputs ``<var>0, <var>1, …`` of ``types`` and
     filling their fields from consecutive ``src[col]`` (C and GLSL harnesses); returns the
@@ -235,14 +235,14 @@ def fill_inputs(k: "Kernel", alg: "AlgebraInfo", types: list[str], var: str, src
 
 
 @dataclass(eq=False)
-class Kernel:
+class CheckedKernel:
     """One manifest kernel with its samples and the reference results per precision."""
 
     index: int
     name: str
     expr: str
     raw: dict
-    inputs: list[Input]
+    inputs: list[CheckedInput]
     out_blades: list[str]
     out_fields: list[str]
     n: int = 0
@@ -286,7 +286,7 @@ class Batch:
         return (self.raw.get("symbols") or {}).get(lang)
 
 
-def attach_batches(manifest: dict, kernels: list[Kernel]) -> list[VerifyRow]:
+def attach_batches(manifest: dict, kernels: list[CheckedKernel]) -> list[VerifyRow]:
     """Attach every manifest batch entry to its kernel; rows for unusable entries."""
     by_name = {k.name: k for k in kernels}
     bad = []
@@ -310,30 +310,30 @@ def attach_batches(manifest: dict, kernels: list[Kernel]) -> list[VerifyRow]:
     return bad
 
 
-def batch_row(row: VerifyRow, k: Kernel) -> VerifyRow:
+def batch_row(row: VerifyRow, k: CheckedKernel) -> VerifyRow:
     """The row renamed to the kernel's batch form, ``<kernel>_batch``."""
     return row._replace(kernel=f"{k.name}_batch")
 
 
-def batch_inputs(k: Kernel, which: list[int], dtype) -> np.ndarray:
+def batch_inputs(k: CheckedKernel, which: list[int], dtype) -> np.ndarray:
     """(sum of fields, n) -> contiguous blocks: input a's (n, fields) array after another."""
     blocks = [np.stack([k.values[k.inputs[a].name][b] for b in k.inputs[a].fields], axis=1)
               for a in which]
     return np.ascontiguousarray(np.concatenate([b.ravel() for b in blocks]), dtype=dtype)
 
 
-def fail_row(k: Kernel, lang: str, message: str) -> VerifyRow:
+def fail_row(k: CheckedKernel, lang: str, message: str) -> VerifyRow:
     """A failing row of kernel ``k`` in ``lang`` with no error figures."""
     return VerifyRow(k.name, lang, math.nan, math.nan, False, message)
 
 
-def batch_sym(k: Kernel, lang: str, keys) -> dict | None:
+def batch_sym(k: CheckedKernel, lang: str, keys) -> dict | None:
     """The batch symbols of ``lang`` if they hold every key of ``keys``, else None."""
     sym = k.batch.sym(lang) if k.batch else None
     return sym if sym and all(x in sym for x in keys) else None
 
 
-def input_cols(k: Kernel) -> list[int]:
+def input_cols(k: CheckedKernel) -> list[int]:
     """The first column of each input in the packed sample rows."""
     cols, c = [], 0
     for inp in k.inputs:
@@ -348,7 +348,7 @@ def precision(manifest: dict) -> str:
     return "float" if s in ("float", "f32", "single") else "double"
 
 
-def attach_forms(manifest: dict, kernels: list[Kernel]) -> list[VerifyRow]:
+def attach_forms(manifest: dict, kernels: list[CheckedKernel]) -> list[VerifyRow]:
     """Attach the manifest's "forms" entries (the vectorizing forms: SoA, SIMD, vec4) to
     their kernels; rows for entries naming no kernel."""
     by_name = {k.name: k for k in kernels}

@@ -13,18 +13,18 @@ import numpy as np
 
 from pgagen.verify.compare import compare
 from pgagen.verify.runner import RUNNERS
-from pgagen.verify.model import (AlgebraInfo, Kernel, VerifyRow, batch_inputs,
+from pgagen.verify.model import (AlgebraInfo, CheckedKernel, VerifyRow, batch_inputs,
                                  batch_row, batch_sym, fail_row, plain)
 from pgagen.verify.toolchain import (Built, Clock, attributed_rows, build_attributed, first_lines,
                                      run_tool)
 
 
-def layout_len(k: Kernel) -> int:
+def layout_len(k: CheckedKernel) -> int:
     """Length of the layout array a wrapper's ``pgv_layout_<i>`` fills."""
     return sum(1 + len(i.fields) for i in k.inputs) + 1 + len(k.out_fields)
 
 
-def layout_lines(k: Kernel, alg: AlgebraInfo, types: list[str], otype: str,
+def layout_lines(k: CheckedKernel, alg: AlgebraInfo, types: list[str], otype: str,
                  size: Callable[[str], str], offset: Callable[[str, str], str]) -> list[str]:
     """The body of a wrapper's ``pgv_layout_<i>``: ``o[pos] = size(type)`` per struct, then
     ``offset(type, field)`` per field (0 for a plain scalar), inputs then output."""
@@ -40,7 +40,7 @@ def layout_lines(k: Kernel, alg: AlgebraInfo, types: list[str], otype: str,
     return lines
 
 
-def check_layout(k: Kernel, offsets: list[int], types: list[str], otype: str,
+def check_layout(k: CheckedKernel, offsets: list[int], types: list[str], otype: str,
                  size: int, lang: str) -> str | None:
     """An error if a struct is not the array of its fields in manifest order, else None."""
     pos = 0
@@ -54,7 +54,7 @@ def check_layout(k: Kernel, offsets: list[int], types: list[str], otype: str,
     return None
 
 
-def start_wrapper(pool, lang: str, kernels: list[Kernel], rows: dict, usable: list[Kernel],
+def start_wrapper(pool, lang: str, kernels: list[CheckedKernel], rows: dict, usable: list[CheckedKernel],
                   check_job, check_msg: str, command, tmp: Path, lib: Path,
                   clock: Clock) -> Callable[[], Built]:
     """Build the wrapper library (``command(kernels, check_only)`` writes its source and
@@ -62,7 +62,7 @@ def start_wrapper(pool, lang: str, kernels: list[Kernel], rows: dict, usable: li
     returned function waits for both.  A failing wrapper is narrowed down to the kernels
     that break it, unless the file's own check already explains the failure."""
 
-    def build(ks: list[Kernel], check_only: bool) -> str | None:
+    def build(ks: list[CheckedKernel], check_only: bool) -> str | None:
         r = run_tool(command(ks, check_only), clock=clock)
         if r.returncode == 0:
             return None
@@ -87,7 +87,7 @@ def start_wrapper(pool, lang: str, kernels: list[Kernel], rows: dict, usable: li
     return finish
 
 
-def run_native(lang: str, label: str, prec: str, built: Built, runnable: list[Kernel],
+def run_native(lang: str, label: str, prec: str, built: Built, runnable: list[CheckedKernel],
                alg: AlgebraInfo, clock: Clock) -> dict:
     """Call the built C or Rust wrapper library on the samples of the runnable kernels."""
     rows: dict[str, VerifyRow] = {}
@@ -125,7 +125,7 @@ def run_native(lang: str, label: str, prec: str, built: Built, runnable: list[Ke
     return rows
 
 
-def call_batch(fn, k: Kernel, dtype) -> np.ndarray:
+def call_batch(fn, k: CheckedKernel, dtype) -> np.ndarray:
     """pgv_batch_<i>(in, elements, tmp, out, n): output i of the batch with sample i's setup
     over all n elements."""
     fn.argtypes = [ctypes.c_void_p] * 4 + [ctypes.c_size_t]
@@ -139,7 +139,7 @@ def call_batch(fn, k: Kernel, dtype) -> np.ndarray:
     return out[:, :len(k.out_fields)].T.astype(np.float64)
 
 
-def call_ctypes(fn, k: Kernel, dtype) -> np.ndarray:
+def call_ctypes(fn, k: CheckedKernel, dtype) -> np.ndarray:
     """Call ``pgv_kernel_<i>(in, out, n)`` on the kernel's samples; (fields, n) outputs."""
     fn.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_size_t]
     fn.restype = None

@@ -12,7 +12,7 @@ from typing import Callable
 
 import numpy as np
 
-from pgagen.verify.model import (AlgebraInfo, Kernel, VerifyRow, batch_sym, fail_row,
+from pgagen.verify.model import (AlgebraInfo, CheckedKernel, VerifyRow, batch_sym, fail_row,
                                  input_cols, fill_inputs, member, precision)
 from pgagen.verify.native import layout_lines, run_native, start_wrapper
 from pgagen.verify.runner import Run, Runner, register_runner
@@ -22,7 +22,7 @@ from pgagen.verify.toolchain import Built, Clock, done, run_tool, usable_kernels
 C_STRICT_FLAGS = ["-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Werror"]
 
 
-def _c_source(kernels: list[Kernel], alg: AlgebraInfo, headers: list[str], ctype: str) -> str:
+def _c_source(kernels: list[CheckedKernel], alg: AlgebraInfo, headers: list[str], ctype: str) -> str:
     lines = ["#include <stddef.h>", "#include <stdlib.h>", "#include <string.h>"]
     lines += [f'#include "{h}"' for h in headers]
     lines.append("")
@@ -47,7 +47,7 @@ def _c_source(kernels: list[Kernel], alg: AlgebraInfo, headers: list[str], ctype
     return "\n".join(lines) + "\n"
 
 
-def _c_call_source(k: Kernel, alg: AlgebraInfo, name: str, fn: str, types: list[str],
+def _c_call_source(k: CheckedKernel, alg: AlgebraInfo, name: str, fn: str, types: list[str],
                    otype: str, ctype: str) -> list[str]:
     """<name>(in, out, n): ``fn`` (the kernel, or a form of its signature) on every sample."""
     lines = [f"void {name}(const {ctype} *in, {ctype} *out, size_t n);"]
@@ -69,7 +69,7 @@ def _c_call_source(k: Kernel, alg: AlgebraInfo, name: str, fn: str, types: list[
     return lines
 
 
-def _c_soa_source(k: Kernel, alg: AlgebraInfo, form: str, entry: dict, ctype: str) -> list[str]:
+def _c_soa_source(k: CheckedKernel, alg: AlgebraInfo, form: str, entry: dict, ctype: str) -> list[str]:
     """pgv_<form>_<i>(in, out, n), the signature of pgv_kernel_<i>: the samples transposed into
     one array per field, <k>_soa on all n (or, for <k>_batch_soa, per sample i the versor of
     sample i on all n elements, keeping output i), constant outputs from the manifest."""
@@ -124,7 +124,7 @@ def _c_soa_source(k: Kernel, alg: AlgebraInfo, form: str, entry: dict, ctype: st
     return lines
 
 
-def _c_batch_simd_source(k: Kernel, alg: AlgebraInfo, fn: str, ctype: str) -> list[str]:
+def _c_batch_simd_source(k: CheckedKernel, alg: AlgebraInfo, fn: str, ctype: str) -> list[str]:
     """pgv_batch_simd_<i>(in, out, n): per sample i, ``fn`` (an AoS batch of the batch split's
     signature) with sample i's setup inputs on every sample's element, keeping result i; the
     last sample's result comes from the run on elements 1..n-1, where it is the odd tail."""
@@ -154,7 +154,7 @@ def _c_batch_simd_source(k: Kernel, alg: AlgebraInfo, fn: str, ctype: str) -> li
     return lines + ["    }", "    free(el);", "    free(res);", "}", ""]
 
 
-def _c_fold_source(k: Kernel, alg: AlgebraInfo, fn: str, ctype: str) -> list[str]:
+def _c_fold_source(k: CheckedKernel, alg: AlgebraInfo, fn: str, ctype: str) -> list[str]:
     """pgv_fold_simd_<i>(in, out, n): per sample, ``fn(a, {1, b, 1}, 3)`` = a 1 b 1 (the
     identity is exact), so that a, a b and the result all go round the carried vectors."""
     sym = k.raw["symbols"]["c"]
@@ -175,7 +175,7 @@ def _c_fold_source(k: Kernel, alg: AlgebraInfo, fn: str, ctype: str) -> list[str
     return lines + ["    }", "}", ""]
 
 
-def _c_batch_source(k: Kernel, alg: AlgebraInfo, types: list[str], otype: str,
+def _c_batch_source(k: CheckedKernel, alg: AlgebraInfo, types: list[str], otype: str,
                     ctype: str) -> list[str]:
     """pgv_batch_<i>: per sample i, <k>_batch(setup of sample i, all n elements) into tmp,
     keeping output i; pgv_setup_<i>: the setup struct's fields per sample."""
@@ -221,7 +221,7 @@ def _c_batch_source(k: Kernel, alg: AlgebraInfo, types: list[str], otype: str,
     return lines
 
 
-def start_c(pool, folder: Path, manifest: dict, kernels: list[Kernel], alg: AlgebraInfo,
+def start_c(pool, folder: Path, manifest: dict, kernels: list[CheckedKernel], alg: AlgebraInfo,
             tmp: Path, clock: Clock) -> Callable[[], Built]:
     """Start the C builds (the header alone, the wrapper library) in ``pool``; returns the
     function that waits for them."""
@@ -251,7 +251,7 @@ def start_c(pool, folder: Path, manifest: dict, kernels: list[Kernel], alg: Alge
     counter = itertools.count()
     lib = tmp / "libpgv_c.so"
 
-    def command(ks: list[Kernel], syntax_only: bool) -> list[str]:
+    def command(ks: list[CheckedKernel], syntax_only: bool) -> list[str]:
         src = tmp / f"c_wrap_{next(counter)}.c"
         src.write_text(_c_source(ks, alg, headers, ctype))
         cmd = [gcc, *C_STRICT_FLAGS, "-O1", "-I", str(folder), str(src)]
@@ -263,7 +263,7 @@ def start_c(pool, folder: Path, manifest: dict, kernels: list[Kernel], alg: Alge
                           lib, clock)
 
 
-def c_setup_fields(lib_path, k: Kernel, dtype, rounded: dict) -> np.ndarray:
+def c_setup_fields(lib_path, k: CheckedKernel, dtype, rounded: dict) -> np.ndarray:
     """(fields, n) setup struct fields from the C wrapper's pgv_setup_<i>."""
     fn = getattr(ctypes.CDLL(str(lib_path)), f"pgv_setup_{k.index}")
     fn.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_size_t]
@@ -277,12 +277,12 @@ def c_setup_fields(lib_path, k: Kernel, dtype, rounded: dict) -> np.ndarray:
     return out[:, :nf].T.astype(np.float64)
 
 
-def _start(pool, run: Run, kernels: list[Kernel], tmp: Path) -> Callable[[], Built]:
+def _start(pool, run: Run, kernels: list[CheckedKernel], tmp: Path) -> Callable[[], Built]:
     """The C builds of this run (:func:`start_c`)."""
     return start_c(pool, run.folder, run.manifest, kernels, run.alg, tmp, run.clock)
 
 
-def _check(run: Run, kernels: list[Kernel], built: Built, gl) -> dict:
+def _check(run: Run, kernels: list[CheckedKernel], built: Built, gl) -> dict:
     """The C wrapper library called on the samples."""
     return run_native("c", "C", precision(run.manifest), built, kernels, run.alg, run.clock)
 

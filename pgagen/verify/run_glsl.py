@@ -15,7 +15,7 @@ import numpy as np
 
 from pgagen.core.targets import GLSL_VARIANTS, variant_scalar
 from pgagen.verify.compare import compare
-from pgagen.verify.model import (AlgebraInfo, Kernel, VerifyRow, batch_row, batch_sym, fail_row,
+from pgagen.verify.model import (AlgebraInfo, CheckedKernel, VerifyRow, batch_row, batch_sym, fail_row,
                                  fill_inputs, member, plain, precision)
 from pgagen.verify.run_c import RUNNER as C_RUNNER, c_setup_fields
 from pgagen.verify.run_python import python_setup_source
@@ -31,7 +31,7 @@ _GLSL_VERSION = {"glsl": "#version 430\n", "glsl_double": "#version 430\n",
 BATCH_KEYS = ("file",)
 
 
-def glsl_layout(kernels: list[Kernel]) -> tuple[int, int]:
+def glsl_layout(kernels: list[CheckedKernel]) -> tuple[int, int]:
     """(input stride, output stride) of the harness buffers: the largest over the kernels."""
     return (max([k.in_stride for k in kernels] + [1]),
             max([len(k.out_fields) for k in kernels] + [1]))
@@ -40,7 +40,7 @@ def glsl_layout(kernels: list[Kernel]) -> tuple[int, int]:
 _IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 
 
-def vec4_form(k: Kernel, variant: str) -> dict | None:
+def vec4_form(k: CheckedKernel, variant: str) -> dict | None:
     """The kernel's manifest ``vec4`` form (emit/targets/glsl_forms) if it has one for this GLSL
     variant and names a function and one to_vec4 conversion per input (identifiers only:
     they go into the shader's text), else None."""
@@ -54,7 +54,7 @@ def vec4_form(k: Kernel, variant: str) -> dict | None:
     return e
 
 
-def harness_slots(kernels: list[Kernel], variant: str) -> list[tuple[Kernel, str, dict | None]]:
+def harness_slots(kernels: list[CheckedKernel], variant: str) -> list[tuple[CheckedKernel, str, dict | None]]:
     """(kernel, row name, vec4 form or None) per dispatch row: each kernel, then its vec4
     form where the variant has one (rows ``<k>_vec4``)."""
     slots = []
@@ -66,7 +66,7 @@ def harness_slots(kernels: list[Kernel], variant: str) -> list[tuple[Kernel, str
     return slots
 
 
-def glsl_harness(kernels: list[Kernel], alg: AlgebraInfo, scalar: str,
+def glsl_harness(kernels: list[CheckedKernel], alg: AlgebraInfo, scalar: str,
                  variant: str = "glsl") -> str:
     """The compute shader main() that runs every kernel in ``kernels`` in one dispatch.
 
@@ -156,7 +156,7 @@ class GLContext:
             self.ctx = None
 
 
-def start_glsl(pool, variant: str, folder: Path, manifest: dict, kernels: list[Kernel],
+def start_glsl(pool, variant: str, folder: Path, manifest: dict, kernels: list[CheckedKernel],
                alg: AlgebraInfo, clock: Clock) -> Callable[[], Built]:
     """Start glslangValidator on the library alone and on library + harness (all kernels)
     in ``pool``; returns the function that waits for them."""
@@ -179,7 +179,7 @@ def start_glsl(pool, variant: str, folder: Path, manifest: dict, kernels: list[K
                             ["toolchain missing: glslangValidator not found"]))
     lib_job = pool.submit(_glslang, validator, header + library, clock)
 
-    def build(ks: list[Kernel], _syntax_only: bool) -> str | None:
+    def build(ks: list[CheckedKernel], _syntax_only: bool) -> str | None:
         return _glslang(validator, header + library + glsl_harness(ks, alg, scalar, variant),
                         clock)
 
@@ -204,7 +204,7 @@ def start_glsl(pool, variant: str, folder: Path, manifest: dict, kernels: list[K
     return finish
 
 
-def run_glsl(variant: str, built: Built, runnable: list[Kernel], alg: AlgebraInfo,
+def run_glsl(variant: str, built: Built, runnable: list[CheckedKernel], alg: AlgebraInfo,
              gl: "GLContext", clock: Clock) -> dict:
     """Run the validated harness (every kernel that passed glslangValidator, in one compute
     shader and one dispatch) under moderngl; compare the runnable kernels."""
@@ -243,7 +243,7 @@ def run_glsl(variant: str, built: Built, runnable: list[Kernel], alg: AlgebraInf
     return rows
 
 
-def _gl_dispatch(ctx, prefix: str, kernels: list[Kernel], alg: AlgebraInfo, scalar: str,
+def _gl_dispatch(ctx, prefix: str, kernels: list[CheckedKernel], alg: AlgebraInfo, scalar: str,
                  dtype, clock: Clock, variant: str = "glsl") -> tuple[dict, dict]:
     """Compile one compute shader holding ``kernels`` and run it once.  If the driver
     rejects it, the two halves are tried, down to single kernels, to name the culprits.
@@ -270,7 +270,7 @@ def _gl_dispatch(ctx, prefix: str, kernels: list[Kernel], alg: AlgebraInfo, scal
         shader.release()
 
 
-def _run_compute(ctx, shader, slots: list[tuple[Kernel, str, dict | None]], dtype) -> dict:
+def _run_compute(ctx, shader, slots: list[tuple[CheckedKernel, str, dict | None]], dtype) -> dict:
     """One dispatch of the harness: x = sample, y = dispatch row (:func:`harness_slots`)."""
     stride, ostride = glsl_layout([k for k, _, _ in slots])
     n = max([k.n for k, _, _ in slots] + [1])
@@ -295,7 +295,7 @@ def _run_compute(ctx, shader, slots: list[tuple[Kernel, str, dict | None]], dtyp
             for y, (k, name, _) in enumerate(slots)}
 
 
-def run_glsl_batch(folder: Path, kernels: list[Kernel], alg: AlgebraInfo, gl: "GLContext",
+def run_glsl_batch(folder: Path, kernels: list[CheckedKernel], alg: AlgebraInfo, gl: "GLContext",
                    setup_source, why_no_setup: str, clock: Clock) -> dict:
     """Run each batch compute shader (.comp) under moderngl: per sample i, the uniform
     setup struct from sample i's setup inputs (rounded to float) and all n elements in the
@@ -348,7 +348,7 @@ def run_glsl_batch(folder: Path, kernels: list[Kernel], alg: AlgebraInfo, gl: "G
     return rows
 
 
-def _run_batch_compute(ctx, shader, k: Kernel, setup: np.ndarray, fields: list[str],
+def _run_batch_compute(ctx, shader, k: CheckedKernel, setup: np.ndarray, fields: list[str],
                        uni: str, count: str, sym: dict) -> np.ndarray:
     n = k.n
     cols = [k.values[k.inputs[a].name][b] for a in k.batch.element for b in k.inputs[a].fields]
@@ -383,19 +383,19 @@ def _run_batch_compute(ctx, shader, k: Kernel, setup: np.ndarray, fields: list[s
 
 def _start(variant: str):
     """The glslangValidator runs of one variant (:func:`start_glsl`)."""
-    def start(pool, run: Run, kernels: list[Kernel], tmp: Path) -> Callable[[], Built]:
+    def start(pool, run: Run, kernels: list[CheckedKernel], tmp: Path) -> Callable[[], Built]:
         return start_glsl(pool, variant, run.folder, run.manifest, kernels, run.alg, run.clock)
     return start
 
 
 def _check(variant: str):
     """The harness of one variant run under moderngl (:func:`run_glsl`)."""
-    def check(run: Run, kernels: list[Kernel], built: Built, gl: GLContext) -> dict:
+    def check(run: Run, kernels: list[CheckedKernel], built: Built, gl: GLContext) -> dict:
         return run_glsl(variant, built, kernels, run.alg, gl, run.clock)
     return check
 
 
-def glsl_batch_results(folder: Path, manifest: dict, kernels: list[Kernel],
+def glsl_batch_results(folder: Path, manifest: dict, kernels: list[CheckedKernel],
                        alg: AlgebraInfo, gl: "GLContext", clock: Clock, builts: dict):
     """The GLSL ``<kernel>_batch`` rows; the uniform setup struct comes from the Python
     module's <k>_setup, else from the C library's (built by the C check)."""
@@ -430,12 +430,12 @@ def glsl_batch_results(folder: Path, manifest: dict, kernels: list[Kernel],
     return out
 
 
-def _has_batch(kernels: list[Kernel]) -> bool:
+def _has_batch(kernels: list[CheckedKernel]) -> bool:
     """Whether the manifest lists a compute-shader batch."""
     return any(batch_sym(k, "glsl", BATCH_KEYS) for k in kernels)
 
 
-def _batch_check(run: Run, kernels: list[Kernel], gl, builts: dict) -> list[VerifyRow]:
+def _batch_check(run: Run, kernels: list[CheckedKernel], gl, builts: dict) -> list[VerifyRow]:
     """The compute-shader batch rows (:func:`glsl_batch_results`)."""
     return glsl_batch_results(run.folder, run.manifest, kernels, run.alg, gl, run.clock, builts)
 

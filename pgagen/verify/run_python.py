@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from pgagen.verify.compare import compare
-from pgagen.verify.model import (AlgebraInfo, Kernel, VerifyRow, batch_row, batch_sym,
+from pgagen.verify.model import (AlgebraInfo, CheckedKernel, VerifyRow, batch_row, batch_sym,
                                  plain,
                                  fail_row)
 from pgagen.verify.runner import Run, Runner, register_runner
@@ -30,7 +30,7 @@ def python_setup_source(folder: Path, manifest: dict):
         return None
     state: dict = {}
 
-    def setup(k: Kernel, vals: dict) -> np.ndarray:
+    def setup(k: CheckedKernel, vals: dict) -> np.ndarray:
         if "mod" not in state:
             modname = f"_pgagen_verify_{next(_py_counter)}_{Path(rel).stem}"
             try:
@@ -53,7 +53,7 @@ def python_setup_source(folder: Path, manifest: dict):
 _py_counter = itertools.count()
 
 
-def run_python(folder: Path, manifest: dict, kernels: list[Kernel],
+def run_python(folder: Path, manifest: dict, kernels: list[CheckedKernel],
                alg: AlgebraInfo) -> list[VerifyRow]:
     """Import the emitted Python module and check every kernel (and batch form) in it."""
     lang = "python"
@@ -108,7 +108,7 @@ def run_python(folder: Path, manifest: dict, kernels: list[Kernel],
     return rows
 
 
-def _soa_adapter(k: Kernel, fn, form: dict):
+def _soa_adapter(k: CheckedKernel, fn, form: dict):
     """The batch form fn(V, X (fields, n)) called like the kernel: per sample its own versor
     on its own element; outputs in output.blades order, constants from the manifest."""
     consts = {c.split(" = ")[0]: float(c.split(" = ")[1]) for c in form.get("constants") or []}
@@ -143,13 +143,13 @@ def import_python(path: Path, modname: str):
     return mod
 
 
-def _py_typed(k: Kernel) -> bool:
+def _py_typed(k: CheckedKernel) -> bool:
     """True when the manifest gives Python types (the one ABI: NamedTuples of all fields,
     plain scalars); else the module takes and returns tuples in ``blades`` order."""
     return "input_types" in (k.raw.get("symbols", {}).get("python") or {})
 
 
-def _py_args(mod, k: Kernel, which, vals: dict) -> list:
+def _py_args(mod, k: CheckedKernel, which, vals: dict) -> list:
     """Python arguments: a plain value for a scalar, else the module's NamedTuple of the
     input's fields (types from the manifest's Python symbols)."""
     if not _py_typed(k):
@@ -165,7 +165,7 @@ def _py_args(mod, k: Kernel, which, vals: dict) -> list:
     return out
 
 
-def _python_kernel(k: Kernel, fn, alg: AlgebraInfo, mod=None) -> VerifyRow:
+def _python_kernel(k: CheckedKernel, fn, alg: AlgebraInfo, mod=None) -> VerifyRow:
     lang = "python"
     outs = k.out_fields if _py_typed(k) else k.out_blades
     nb = len(outs)
@@ -200,7 +200,7 @@ def _python_kernel(k: Kernel, fn, alg: AlgebraInfo, mod=None) -> VerifyRow:
                     sample_index=index)
 
 
-def _check(run: Run, kernels: list[Kernel], built, gl) -> dict:
+def _check(run: Run, kernels: list[CheckedKernel], built, gl) -> dict:
     """The emitted module imported and called (no build)."""
     with run.clock("python run"):
         return {r.kernel: r for r in run_python(run.folder, run.manifest, kernels, run.alg)}

@@ -9,7 +9,7 @@ import shutil
 from pathlib import Path
 from typing import Callable
 
-from pgagen.verify.model import (AlgebraInfo, Kernel, batch_sym, fail_row, input_cols,
+from pgagen.verify.model import (AlgebraInfo, CheckedKernel, batch_sym, fail_row, input_cols,
                                  member, plain,
                                  precision)
 from pgagen.verify.native import layout_len, layout_lines, run_native, start_wrapper
@@ -21,7 +21,7 @@ def _rust_str(s: str) -> str:
     return '"' + s.replace("\\", "\\\\").replace('"', '\\"') + '"'
 
 
-def _rust_source(kernels: list[Kernel], alg: AlgebraInfo, path: Path, rtype: str) -> str:
+def _rust_source(kernels: list[CheckedKernel], alg: AlgebraInfo, path: Path, rtype: str) -> str:
     lines = ["#![allow(non_snake_case, non_camel_case_types, unused, dead_code, "
              "unused_attributes, clippy::all)]",
              f"#[path = {_rust_str(str(path))}]",
@@ -51,7 +51,7 @@ def _rust_source(kernels: list[Kernel], alg: AlgebraInfo, path: Path, rtype: str
     return "\n".join(lines) + "\n"
 
 
-def _rust_call_source(k: Kernel, alg: AlgebraInfo, types: list[str], otype: str, rtype: str,
+def _rust_call_source(k: CheckedKernel, alg: AlgebraInfo, types: list[str], otype: str, rtype: str,
                       wrapper: str, function: str) -> list[str]:
     """wrapper(in, out, n): ``kernels::function`` on every sample (the kernel's signature)."""
     stride, nout = max(k.in_stride, 1), len(k.out_fields)
@@ -80,7 +80,7 @@ def _rust_call_source(k: Kernel, alg: AlgebraInfo, types: list[str], otype: str,
     return lines + ["    }", "}", ""]
 
 
-def _rust_soa_source(k: Kernel, alg: AlgebraInfo, form: str, entry: dict, types: list[str],
+def _rust_soa_source(k: CheckedKernel, alg: AlgebraInfo, form: str, entry: dict, types: list[str],
                      rtype: str) -> list[str]:
     """pgv_<form>_<i>(in, out, n) as run_c's: the samples as one slice per field, then
     <k>_soa on all n, or per sample i <k>_batch_soa with sample i's versor (output i kept)."""
@@ -125,7 +125,7 @@ def _rust_soa_source(k: Kernel, alg: AlgebraInfo, form: str, entry: dict, types:
     return lines
 
 
-def _rust_batch_source(k: Kernel, alg: AlgebraInfo, types: list[str], otype: str,
+def _rust_batch_source(k: CheckedKernel, alg: AlgebraInfo, types: list[str], otype: str,
                        rtype: str) -> list[str]:
     """pgv_batch_<i>: as the C one, through <k>_batch(setup..., &[Elem], &mut [Out])."""
     sym, bt, ki = k.batch.sym("rust"), k.batch, k.index
@@ -157,7 +157,7 @@ def _rust_batch_source(k: Kernel, alg: AlgebraInfo, types: list[str], otype: str
     return lines
 
 
-def start_rust(pool, folder: Path, manifest: dict, kernels: list[Kernel], alg: AlgebraInfo,
+def start_rust(pool, folder: Path, manifest: dict, kernels: list[CheckedKernel], alg: AlgebraInfo,
                tmp: Path, clock: Clock) -> Callable[[], Built]:
     """Start the Rust builds (the file as a crate, the wrapper cdylib) in ``pool``; returns
     the function that waits for them."""
@@ -186,7 +186,7 @@ def start_rust(pool, folder: Path, manifest: dict, kernels: list[Kernel], alg: A
     counter = itertools.count()
     lib = tmp / "libpgv_rust.so"
 
-    def command(ks: list[Kernel], check_only: bool) -> list[str]:
+    def command(ks: list[CheckedKernel], check_only: bool) -> list[str]:
         i = next(counter)
         src = tmp / f"rust_wrap_{i}.rs"
         src.write_text(_rust_source(ks, alg, path, rtype))
@@ -201,12 +201,12 @@ def start_rust(pool, folder: Path, manifest: dict, kernels: list[Kernel], alg: A
                           tmp, lib, clock)
 
 
-def _start(pool, run: Run, kernels: list[Kernel], tmp: Path) -> Callable[[], Built]:
+def _start(pool, run: Run, kernels: list[CheckedKernel], tmp: Path) -> Callable[[], Built]:
     """The Rust builds of this run (:func:`start_rust`)."""
     return start_rust(pool, run.folder, run.manifest, kernels, run.alg, tmp, run.clock)
 
 
-def _check(run: Run, kernels: list[Kernel], built: Built, gl) -> dict:
+def _check(run: Run, kernels: list[CheckedKernel], built: Built, gl) -> dict:
     """The Rust wrapper library called on the samples."""
     return run_native("rust", "Rust", precision(run.manifest), built, kernels, run.alg,
                       run.clock)

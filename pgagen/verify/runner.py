@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
 
-from pgagen.verify.model import AlgebraInfo, Kernel
+from pgagen.verify.model import AlgebraInfo, CheckedKernel
 from pgagen.verify.toolchain import Clock
 
 
@@ -22,7 +22,7 @@ class Run:
     folder: Path
     manifest: dict
     alg: AlgebraInfo
-    kernels: list[Kernel]
+    kernels: list[CheckedKernel]
     clock: Clock
 
 

@@ -12,10 +12,10 @@ import numpy as np
 
 from pgagen.core import ops
 from pgagen.core.kinds import lookup, sampling_rule
-from pgagen.frontend.expr import Call, ExprError, Node, parse
+from pgagen.frontend.expr import FunctionCall, ExprError, Node, parse
 from pgagen.frontend.expr import names as expr_names
 from pgagen.reference import evaluator as REFERENCE
-from pgagen.verify.model import (AlgebraInfo, IDEAL_BLADES, Input, Kernel, LARGE, TINY,
+from pgagen.verify.model import (AlgebraInfo, IDEAL_BLADES, CheckedInput, CheckedKernel, LARGE, TINY,
                                  blade_grade, inputs_of, is_ideal)
 from pgagen.verify.toolchain import Clock
 
@@ -33,7 +33,7 @@ def divided_inputs(expr: str, names: list[str]) -> set[str]:
     out: set[str] = set()
 
     def walk(node: Node) -> None:
-        if not isinstance(node, Call):
+        if not isinstance(node, FunctionCall):
             return
         how, args = ops.BY_NAME[node.func].divides, node.args
         divided = {"all": args, "first": args[:1], "second": args[1:2]}.get(how, ())
@@ -92,12 +92,12 @@ _BLADE_RULES = {"blade", "flat", "point", "scalar"}
 _EXP_RULES = {"motor", "rotor", "translator"}
 
 
-def _rule(inp: Input, d: int) -> str:
+def _rule(inp: CheckedInput, d: int) -> str:
     """The kind registry's sampling rule of an input (``general`` without a kind)."""
     return sampling_rule(inp.kind or "multivector", d)
 
 
-def _hard_modes(inp: Input, divided: set[str], d: int) -> list[str]:
+def _hard_modes(inp: CheckedInput, divided: set[str], d: int) -> list[str]:
     rule = _rule(inp, d)
     if "normalized" in inp.assumptions:
         if rule == "motor":
@@ -117,7 +117,7 @@ def _hard_modes(inp: Input, divided: set[str], d: int) -> list[str]:
     return modes
 
 
-def _case_plan(kernel: dict, inputs: list[Input], alg: AlgebraInfo, n: int):
+def _case_plan(kernel: dict, inputs: list[CheckedInput], alg: AlgebraInfo, n: int):
     """Per sample: (label, {input name: mode}); mode in random/zero/ideal/large/tiny."""
     divided = divided_inputs(kernel.get("expr", ""), [i.name for i in inputs])
     hard = []
@@ -143,7 +143,7 @@ def _case_plan(kernel: dict, inputs: list[Input], alg: AlgebraInfo, n: int):
     return plan
 
 
-def _weight_blades(inp: Input, alg: AlgebraInfo) -> list[str]:
+def _weight_blades(inp: CheckedInput, alg: AlgebraInfo) -> list[str]:
     """The blades a 'unit' input has fixed at 1: its Euclidean fields the kernel does not
     read, else the Euclidean blade of grade d (a point's weight, eq. 13)."""
     missing = [b for b in inp.fields if b not in inp.blades and not is_ideal(b)]
@@ -180,7 +180,7 @@ def _scale_ideal(vals: dict, mode: str) -> None:
             vals[b] = vals[b] * f
 
 
-def _sample_normalized(inp: Input, alg: AlgebraInfo, mode: str, m: int, rng, ref) -> dict:
+def _sample_normalized(inp: CheckedInput, alg: AlgebraInfo, mode: str, m: int, rng, ref) -> dict:
     """m samples of a normalized (or unit) input by its kind's sampling rule: versors as
     exp of a random bivector of the kind (:func:`_sample_versor`), flectors a unit
     hyperplane times such a motor, points of weight 1, scalars ±1, flats of grade k meets of
@@ -229,7 +229,7 @@ def _sample_normalized(inp: Input, alg: AlgebraInfo, mode: str, m: int, rng, ref
     return vals
 
 
-def _sample_versor(inp: Input, alg: AlgebraInfo, mode: str, m: int, rng, ref) -> dict:
+def _sample_versor(inp: CheckedInput, alg: AlgebraInfo, mode: str, m: int, rng, ref) -> dict:
     """m normalized versors of a kind, one rule for every d: exp of a random bivector made
     of the kind's own bivector blades (rotor: the Euclidean ones, translator: the ideal
     ones, motor: all), so each sample satisfies V Ṽ = 1 and lies in the kind; ValueError
@@ -253,7 +253,7 @@ def _sample_versor(inp: Input, alg: AlgebraInfo, mode: str, m: int, rng, ref) ->
     return {b: rows[b] for b in inp.fields}
 
 
-def _sample_one(inp: Input, alg: AlgebraInfo, mode: str, m: int, rng, ref,
+def _sample_one(inp: CheckedInput, alg: AlgebraInfo, mode: str, m: int, rng, ref,
                 divided: bool = False) -> dict:
     """m samples of one input (full struct fields) in one mode.  A general input the
     expression divides by keeps its Euclidean part away from 0 (well conditioned)."""
@@ -326,7 +326,7 @@ def _sample_inputs(manifest_kernel, alg, n, rng, return_labels, reference, kinds
     return values
 
 
-def prepare(kernels: list[Kernel], alg: AlgebraInfo, samples: int, seed: int,
+def prepare(kernels: list[CheckedKernel], alg: AlgebraInfo, samples: int, seed: int,
             precisions: set[str], kinds: dict | None, clock: Clock | None = None) -> None:
     """Draw every kernel's samples and evaluate the reference on them once per precision
     (float code is judged against the reference on the inputs rounded to float); a kernel
@@ -361,7 +361,7 @@ def prepare(kernels: list[Kernel], alg: AlgebraInfo, samples: int, seed: int,
                     k.ref_error = f"reference evaluator failed: {err}"
 
 
-def _reference_batch(ref, k: Kernel, alg: AlgebraInfo, vals: dict, m: int):
+def _reference_batch(ref, k: CheckedKernel, alg: AlgebraInfo, vals: dict, m: int):
     """The reference on ``m`` samples (every basis blade); if it raises, sample by sample."""
     basis = alg.basis
     err = None

@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
-from pgagen.verify.model import Kernel, VerifyRow, fail_row
+from pgagen.verify.model import CheckedKernel, VerifyRow, fail_row
 from pgagen.verify.sandbox import run_command
 
 
@@ -74,7 +74,7 @@ def run_tool(cmd: list[str], cwd: str | None = None, stdin: str | None = None,
 _NOT_BUILT = object()
 
 
-def build_attributed(kernels: list[Kernel], build: Callable[[list[Kernel], bool], str | None],
+def build_attributed(kernels: list[CheckedKernel], build: Callable[[list[CheckedKernel], bool], str | None],
                      first_error: Any = _NOT_BUILT):
     """Build all kernels; if that fails, find which kernels break it (syntax-only builds).
     ``first_error``: the result of ``build(kernels, False)`` where already known.
@@ -111,7 +111,7 @@ def done(built: Built) -> Callable[[], Built]:
     return lambda: built
 
 
-def usable_kernels(kernels: list[Kernel], sym_key: str, label: str, lang: str, extra=None):
+def usable_kernels(kernels: list[CheckedKernel], sym_key: str, label: str, lang: str, extra=None):
     """Kernels whose manifest symbol for ``sym_key`` is complete; rows for the others."""
     rows: dict[str, VerifyRow] = {}
     usable = []
@@ -128,8 +128,8 @@ def usable_kernels(kernels: list[Kernel], sym_key: str, label: str, lang: str, e
     return rows, usable
 
 
-def attributed_rows(rows: dict, usable: list[Kernel], lang: str, attributed, prefix: str = "",
-                    default: str = "wrapper does not build") -> list[Kernel]:
+def attributed_rows(rows: dict, usable: list[CheckedKernel], lang: str, attributed, prefix: str = "",
+                    default: str = "wrapper does not build") -> list[CheckedKernel]:
     """Fill failing rows from a :func:`build_attributed` result; returns the good kernels."""
     good, bad, whole = attributed
     good_names = {k.name for k in good}

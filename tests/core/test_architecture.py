@@ -254,6 +254,17 @@ def test_the_manifest_is_serialized_in_one_place():
                              "emit.writer: json.loads"], found
 
 
+def test_no_two_classes_share_a_name():
+    """One name, one class: a class name is defined in one module of the package only."""
+    homes: dict[str, list[str]] = {}
+    for module, tree in MODULES.items():
+        for n in tree.body:
+            if isinstance(n, ast.ClassDef):
+                homes.setdefault(n.name, []).append(module)
+    shared = {name: where for name, where in homes.items() if len(where) > 1}
+    assert not shared, shared
+
+
 def test_the_language_rule_can_fail():
     """The language rule sees a language named outside its target."""
     tree = ast.parse('def f(langs):\n    return "rust" in langs\n')

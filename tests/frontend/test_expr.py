@@ -13,12 +13,12 @@ from hypothesis import strategies as st
 from pgagen.core import ops
 
 from pgagen.derive.evaluate import derive
-from pgagen.frontend.expr import (ALPHABET, Call, ExprError, Name, Number, canonical, names, parse,
+from pgagen.frontend.expr import (ALPHABET, FunctionCall, ExprError, Name, Number, canonical, names, parse,
                                   to_text, unparse)
 
 
 def C(f, *args):
-    return Call(f, tuple(args))
+    return FunctionCall(f, tuple(args))
 
 
 def strip(node):
@@ -27,7 +27,7 @@ def strip(node):
         return Name(node.id)
     if isinstance(node, Number):
         return Number(node.value)
-    return Call(node.func, tuple(strip(a) for a in node.args))
+    return FunctionCall(node.func, tuple(strip(a) for a in node.args))
 
 
 a, b, c, d = Name("a"), Name("b"), Name("c"), Name("d")
@@ -347,7 +347,7 @@ def _calls(draw, children):
     args = [draw(children) for _ in range(n)]
     if op.name == "grade":
         args[1] = Number(Fraction(draw(st.integers(0, 4))))
-    return Call(op.name, tuple(args))
+    return FunctionCall(op.name, tuple(args))
 
 
 trees = st.recursive(_names | _numbers, _calls, max_leaves=24)

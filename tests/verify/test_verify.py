@@ -332,7 +332,7 @@ def _fixture_kernels():
     ks = []
     for i, raw in enumerate(man["kernels"]):
         blades, fields, _ = model.output_of(raw)
-        ks.append(model.Kernel(i, raw["name"], raw["expr"], raw, model.inputs_of(raw),
+        ks.append(model.CheckedKernel(i, raw["name"], raw["expr"], raw, model.inputs_of(raw),
                                  blades, fields))
     return ks, alg
 

@@ -22,7 +22,7 @@ from __future__ import annotations
 
 from pgagen.emit.forms.base import Form, take_files
 from pgagen.emit.manifest import form_entry
-from pgagen.frontend.expr import Call
+from pgagen.frontend.expr import FunctionCall
 from pgagen.optimize.cost import format_ops
 from pgagen.optimize.ir import Const
 from pgagen.optimize.kernel import Kernel
@@ -38,7 +38,7 @@ def form_kind(k: Kernel) -> str | None:
     if len(inputs) != 2 or not k.out_kind:
         return None
     tree = k.derivation.tree            # the kernel's parse tree (None: a batch part)
-    if not isinstance(tree, Call):
+    if not isinstance(tree, FunctionCall):
         return None
     a, b = inputs
     if tree.func == "sandwich" and a.kind in VERSORS and "normalized" in a.assumptions:

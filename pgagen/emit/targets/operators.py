@@ -6,7 +6,7 @@ method (``Point::from_coords``, ``m.on_unit_point(p)``) calls.
 from __future__ import annotations
 
 from pgagen.emit.abi import ABI, ParamNames, kernel_out_key
-from pgagen.frontend.expr import Call
+from pgagen.frontend.expr import FunctionCall
 from pgagen.frontend.names import symbol
 from pgagen.optimize.kernel import Kernel
 
@@ -27,7 +27,7 @@ def operator_rows(kernels: list[Kernel], abi: ABI) -> list[dict]:
     for k in kernels:
         tree = k.derivation.tree        # the kernel's parse tree
         ins = list(k.ctx.inputs.values())
-        if not (isinstance(tree, Call) and tree.func in ops and len(ins) == 2
+        if not (isinstance(tree, FunctionCall) and tree.func in ops and len(ins) == 2
                 and [getattr(a, "id", None) for a in tree.args] == [i.name for i in ins]):
             continue
         if any(i.kind == "scalar" for i in ins) or k.spec.assumptions and tree.func != "sandwich":
