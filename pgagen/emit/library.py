@@ -31,6 +31,7 @@ from pgagen.emit.targets.registry import TARGETS, targets_for
 from pgagen.emit.targets.base import Emission, Target
 from pgagen.emit.writer import MANIFEST, write_atomically  # noqa: F401  (re-export)
 from pgagen.frontend.expr import FunctionCall
+from pgagen.optimize import ir
 from pgagen.optimize.cost import ops_text
 from pgagen.optimize.kernel import Kernel
 
@@ -124,7 +125,7 @@ def _doc_lines(k: Kernel) -> list[str]:
 
 def _kernel_row(k: Kernel, abi: ABI, scalar: str, targets: list[Target]) -> dict:
     """Template context of one kernel: the shared keys, then each target's."""
-    calls = {n.name for n in k.program.subnodes() if type(n).__name__ == "FunctionCall"}
+    calls = {n.name for n in k.program.subnodes() if isinstance(n, ir.Call)}
     row = {"doc_lines": _doc_lines(k), "name": k.spec.name,
            "c_name": f"{abi.prefix}_{k.spec.name}", "calls": calls,
            "double_ok": k.program.uses_only(DOUBLE_CALLS)}
