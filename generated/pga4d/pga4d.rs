@@ -3793,7 +3793,7 @@ pub fn distance_point_hyperplane(p: Hyperplane, cap_p: Point) -> Pseudoscalar {
 /// ops when (α₁ - α₂)² &lt; 0.01: 112 mul, 64 add, 4 div, 4 sqrt, 2 cos, 6 select, 3 sin
 /// ops when α₁² &lt; 0.01: 112 mul, 64 add, 4 div, 4 sqrt, 2 cos, 6 select, 3 sin
 /// ops when α₂² &lt; 0.01: 112 mul, 64 add, 4 div, 4 sqrt, 2 cos, 6 select, 3 sin
-/// ops when (2 w)², w = (B∧B).e1234 &lt; (α₁² - α₂²)²: 109 mul, 58 add, 5 div, 5 sqrt, 2 cos, 6 select, 4 sin
+/// ops when (2 (B∧B).e1234)² &lt; (α₁² - α₂²)²: 109 mul, 58 add, 5 div, 5 sqrt, 2 cos, 6 select, 4 sin
 /// ops when B.e12^2 + B.e13^2 + B.e14^2 + B.e23^2 + B.e24^2 + B.e34^2 &lt; 0.01: 524 mul, 360 add, 5 div, 4 sqrt, 2 cos, 6 select, 4 sin
 #[inline]
 #[must_use]
@@ -5018,7 +5018,7 @@ pub fn log_motor(m: Motor) -> Plane {
 /// ops when α₂² &lt; 0.01: 151 mul, 90 add, 6 neg, 7 div, 6 sqrt, 2 atan2, 2 cos, 11 select, 3 sin
 /// ops when (α₁ - α₂)² &lt; 0.01: 151 mul, 90 add, 6 neg, 7 div, 6 sqrt, 2 atan2, 2 cos, 11 select, 3 sin
 /// ops when (α₁ + α₂)² &lt; 0.01: 151 mul, 90 add, 6 neg, 7 div, 6 sqrt, 2 atan2, 2 cos, 11 select, 3 sin
-/// ops when (2 w)², w = (B∧B).e1234 &lt; (α₁² - α₂²)²: 148 mul, 84 add, 6 neg, 8 div, 7 sqrt, 2 atan2, 2 cos, 11 select, 4 sin
+/// ops when (2 (B∧B).e1234)² &lt; (α₁² - α₂²)²: 148 mul, 84 add, 6 neg, 8 div, 7 sqrt, 2 atan2, 2 cos, 11 select, 4 sin
 /// ops when B.e12^2 + B.e13^2 + B.e14^2 + B.e23^2 + B.e24^2 + B.e34^2 &lt; 0.01: 561 mul, 385 add, 6 neg, 8 div, 6 sqrt, 2 atan2, 2 cos, 11 select, 4 sin
 /// ops when ⟨M⟩₀ &lt; 0.0: 145 mul, 84 add, 6 neg, 8 div, 6 sqrt, 2 atan2, 2 cos, 11 select, 4 sin
 /// ops when sin²θ+ - cos θ+ &lt; -0.99: 151 mul, 90 add, 6 neg, 7 div, 6 sqrt, 2 atan2, 2 cos, 11 select, 4 sin
@@ -6136,7 +6136,7 @@ pub fn log_of_exp(b: Plane) -> Plane {
 /// ops when (α₁ - α₂)² &lt; 0.01: 188 mul, 111 add, 7 div, 6 sqrt, 2 atan2, 2 cos, 11 select, 3 sin
 /// ops when α₁² &lt; 0.01: 188 mul, 111 add, 7 div, 6 sqrt, 2 atan2, 2 cos, 11 select, 3 sin
 /// ops when α₂² &lt; 0.01: 188 mul, 111 add, 7 div, 6 sqrt, 2 atan2, 2 cos, 11 select, 3 sin
-/// ops when (2 w)², w = (B∧B).e1234 &lt; (α₁² - α₂²)²: 185 mul, 105 add, 8 div, 7 sqrt, 2 atan2, 2 cos, 11 select, 4 sin
+/// ops when (2 (B∧B).e1234)² &lt; (α₁² - α₂²)²: 185 mul, 105 add, 8 div, 7 sqrt, 2 atan2, 2 cos, 11 select, 4 sin
 /// ops when x = ‖B‖² &lt; 0.01: 600 mul, 407 add, 8 div, 6 sqrt, 2 atan2, 2 cos, 11 select, 4 sin
 #[inline]
 #[must_use]
@@ -7546,7 +7546,7 @@ pub fn split_smaller_angle(b: Plane) -> Plane {
 /// ops when (α₁ - α₂)² &lt; 0.01: 36 mul, 20 add, 4 div, 4 sqrt, 2 cos, 6 select, 3 sin
 /// ops when α₁² &lt; 0.01: 36 mul, 20 add, 4 div, 4 sqrt, 2 cos, 6 select, 3 sin
 /// ops when α₂² &lt; 0.01: 36 mul, 20 add, 4 div, 4 sqrt, 2 cos, 6 select, 3 sin
-/// ops when (2 w)², w = (B∧B).e1234 &lt; (α₁² - α₂²)²: 33 mul, 14 add, 5 div, 5 sqrt, 2 cos, 6 select, 4 sin
+/// ops when (2 (B∧B).e1234)² &lt; (α₁² - α₂²)²: 33 mul, 14 add, 5 div, 5 sqrt, 2 cos, 6 select, 4 sin
 /// ops when a^2 + b^2 &lt; 0.01: 114 mul, 65 add, 5 div, 4 sqrt, 2 cos, 6 select, 4 sin
 #[inline]
 #[must_use]

@@ -497,7 +497,7 @@ pga4d_pseudoscalar pga4d_distance_point_hyperplane(pga4d_hyperplane p, pga4d_poi
 // ops when (α₁ - α₂)² < 0.01: 112 mul, 64 add, 4 div, 4 sqrt, 2 cos, 6 select, 3 sin
 // ops when α₁² < 0.01: 112 mul, 64 add, 4 div, 4 sqrt, 2 cos, 6 select, 3 sin
 // ops when α₂² < 0.01: 112 mul, 64 add, 4 div, 4 sqrt, 2 cos, 6 select, 3 sin
-// ops when (2 w)², w = (B∧B).e1234 < (α₁² - α₂²)²: 109 mul, 58 add, 5 div, 5 sqrt, 2 cos, 6 select, 4 sin
+// ops when (2 (B∧B).e1234)² < (α₁² - α₂²)²: 109 mul, 58 add, 5 div, 5 sqrt, 2 cos, 6 select, 4 sin
 // ops when B.e12^2 + B.e13^2 + B.e14^2 + B.e23^2 + B.e24^2 + B.e34^2 < 0.01: 524 mul, 360 add, 5 div, 4 sqrt, 2 cos, 6 select, 4 sin
 pga4d_motor pga4d_exp_bivector(pga4d_plane B)
 {
@@ -804,7 +804,7 @@ pga4d_plane pga4d_log_motor(pga4d_motor M)
 // ops when α₂² < 0.01: 151 mul, 90 add, 6 neg, 7 div, 6 sqrt, 2 atan2, 2 cos, 11 select, 3 sin
 // ops when (α₁ - α₂)² < 0.01: 151 mul, 90 add, 6 neg, 7 div, 6 sqrt, 2 atan2, 2 cos, 11 select, 3 sin
 // ops when (α₁ + α₂)² < 0.01: 151 mul, 90 add, 6 neg, 7 div, 6 sqrt, 2 atan2, 2 cos, 11 select, 3 sin
-// ops when (2 w)², w = (B∧B).e1234 < (α₁² - α₂²)²: 148 mul, 84 add, 6 neg, 8 div, 7 sqrt, 2 atan2, 2 cos, 11 select, 4 sin
+// ops when (2 (B∧B).e1234)² < (α₁² - α₂²)²: 148 mul, 84 add, 6 neg, 8 div, 7 sqrt, 2 atan2, 2 cos, 11 select, 4 sin
 // ops when B.e12^2 + B.e13^2 + B.e14^2 + B.e23^2 + B.e24^2 + B.e34^2 < 0.01: 561 mul, 385 add, 6 neg, 8 div, 6 sqrt, 2 atan2, 2 cos, 11 select, 4 sin
 // ops when ⟨M⟩₀ < 0.0: 145 mul, 84 add, 6 neg, 8 div, 6 sqrt, 2 atan2, 2 cos, 11 select, 4 sin
 // ops when sin²θ+ - cos θ+ < -0.99: 151 mul, 90 add, 6 neg, 7 div, 6 sqrt, 2 atan2, 2 cos, 11 select, 4 sin
@@ -1070,7 +1070,7 @@ pga4d_plane pga4d_log_of_exp(pga4d_plane B)
 // ops when (α₁ - α₂)² < 0.01: 188 mul, 111 add, 7 div, 6 sqrt, 2 atan2, 2 cos, 11 select, 3 sin
 // ops when α₁² < 0.01: 188 mul, 111 add, 7 div, 6 sqrt, 2 atan2, 2 cos, 11 select, 3 sin
 // ops when α₂² < 0.01: 188 mul, 111 add, 7 div, 6 sqrt, 2 atan2, 2 cos, 11 select, 3 sin
-// ops when (2 w)², w = (B∧B).e1234 < (α₁² - α₂²)²: 185 mul, 105 add, 8 div, 7 sqrt, 2 atan2, 2 cos, 11 select, 4 sin
+// ops when (2 (B∧B).e1234)² < (α₁² - α₂²)²: 185 mul, 105 add, 8 div, 7 sqrt, 2 atan2, 2 cos, 11 select, 4 sin
 // ops when x = ‖B‖² < 0.01: 600 mul, 407 add, 8 div, 6 sqrt, 2 atan2, 2 cos, 11 select, 4 sin
 pga4d_motor pga4d_exp_of_log(pga4d_motor M)
 {
@@ -1542,7 +1542,7 @@ pga4d_plane pga4d_split_smaller_angle(pga4d_plane B)
 // ops when (α₁ - α₂)² < 0.01: 36 mul, 20 add, 4 div, 4 sqrt, 2 cos, 6 select, 3 sin
 // ops when α₁² < 0.01: 36 mul, 20 add, 4 div, 4 sqrt, 2 cos, 6 select, 3 sin
 // ops when α₂² < 0.01: 36 mul, 20 add, 4 div, 4 sqrt, 2 cos, 6 select, 3 sin
-// ops when (2 w)², w = (B∧B).e1234 < (α₁² - α₂²)²: 33 mul, 14 add, 5 div, 5 sqrt, 2 cos, 6 select, 4 sin
+// ops when (2 (B∧B).e1234)² < (α₁² - α₂²)²: 33 mul, 14 add, 5 div, 5 sqrt, 2 cos, 6 select, 4 sin
 // ops when a^2 + b^2 < 0.01: 114 mul, 65 add, 5 div, 4 sqrt, 2 cos, 6 select, 4 sin
 pga4d_rotor pga4d_rotor_from_bivector(float a, float b)
 {

@@ -80,7 +80,7 @@ def exp4(b: MV) -> MV:
     iso = ctx.define("div", P.add(sq_, sp_, -1), diff, hint="s")
     simple = ctx.define("div", P.scale(P.add(P.mul(ca2, sa1), P.mul(ca1, sa2), -1), Q(1, 2)),
                         S.sqrt_of(ctx, P.mul(p2, q2)), hint="s")
-    s4 = ctx.define("select<", labelled(ctx, P.mul(diff, diff), "(2 w)², w = (B∧B).e1234", "s"),
+    s4 = ctx.define("select<", labelled(ctx, P.mul(diff, diff), "(2 (B∧B).e1234)²", "s"),
                     labelled(ctx, P.mul(p2, q2), "(α₁² - α₂²)²", "s"), simple, iso, hint="s")
     c = S.gp(big, big).terms.get(0, {})
     (c0s, c4s), (s0s, s4s) = (_study_series(P.scale(x, -1), c, f) for f in (0, 1))
