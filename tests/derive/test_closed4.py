@@ -12,7 +12,7 @@ import pytest
 
 from pgagen.core.kinds import kind_blades
 from pgagen.core.profiles import algebra as profile_algebra
-from pgagen.optimize import program
+from pgagen.optimize import ir, program
 from pgagen.optimize.kernel import KernelSpec, compile_kernel
 from pgagen.reference import evaluator as reference
 
@@ -191,3 +191,56 @@ def test_4d_branch_conditions_read_in_user_terms(expr, inputs, assume):
     assert paths
     for path in paths:
         assert "_d" not in path["when"] and "_t" not in path["when"], path["when"]
+
+
+def _key(target) -> tuple:
+    return ("t", target.index) if isinstance(target, ir.Temp) else ("v", target.index)
+
+
+def _taken(k, values: dict) -> set[str]:
+    """The conditions of ``k``'s special paths that some sample takes (the program run as
+    program.evaluate runs it, both blocks of each If, recording each comparison)."""
+    prog = k.program
+    env: dict = {}
+    for i, var in enumerate(prog.ctx.vars):
+        if var.input is not None and var.input in values:
+            env[("v", i)] = np.asarray(values[var.input][var.blade], dtype=float)
+    taken: set[str] = set()
+    with np.errstate(all="ignore"):
+        for st in prog.body:
+            ev = program.Evaluator(env)
+            if isinstance(st, ir.Let):
+                env[_key(st.target)] = ev.visit(st.expr)
+                continue
+            cond = ev.compare(st.cond)
+            if np.any(cond):
+                taken.add(program.describe_condition(prog, st.cond))
+            envs = []
+            for block in (st.then, st.other):
+                sub = dict(env)
+                for inner in block:
+                    inner_ev = program.Evaluator(sub)
+                    sub[_key(inner.target)] = inner_ev.visit(inner.expr)
+                envs.append(sub)
+            for t in st.results:
+                env[_key(t)] = np.where(cond, envs[0][_key(t)], envs[1][_key(t)])
+    return taken
+
+
+@pytest.mark.parametrize("expr, inputs, assume", [
+    ("log(M)", [("M", "motor")], [("M", "normalized")]),
+    ("sqrt(M)", [("M", "motor")], [("M", "normalized")]),
+    ("split(B, 0)", [("B", "bivector")], []),
+])
+def test_the_cases_take_every_special_path(expr, inputs, assume):
+    """CASES (and their negatives) take every special path of log, sqrt and split, so the
+    tests above check each branch, not only the general one."""
+    k = _kernel(expr, inputs, assume)
+    Bs = [R.from_named(_bivectors(c)) for c in CASES]
+    B = np.concatenate(Bs, axis=1)
+    if inputs[0][1] == "motor":
+        M = R.exp(B)
+        values = _motor_values(np.concatenate([M, -M], axis=1))
+    else:
+        values = {"B": dict(zip(BIV4, R.to_named(B, BIV4)))}
+    assert _taken(k, values) == {p["when"] for p in k.program.paths()}
