@@ -63,7 +63,8 @@ def exp4(b: MV) -> MV:
     (sums of squares, no cancellation).  Branches: x < 1e-2 the series in (−x, w²)
     (a vanishing B gives 1 + B); s₄ in whichever form has the larger denominator
     (2|w| for a near-isoclinic B, PQ for a near-simple one)."""
-    ctx, alg = b.ctx, b.alg
+    ctx = b.ctx
+    b = materialized(b)                        # a derived B (pow, exp of log) as variables
     bb = S.gp(b, b)
     x = labelled(ctx, P.scale(bb.terms.get(0, {}), -1), "x = ‖B‖²", "x")
     big = S.grade(bb, 4)
@@ -82,7 +83,7 @@ def exp4(b: MV) -> MV:
                         S.sqrt_of(ctx, P.mul(p2, q2)), hint="s")
     s4 = ctx.define("select<", labelled(ctx, P.mul(diff, diff), "(2 (B∧B).e1234)²", "s"),
                     labelled(ctx, P.mul(p2, q2), "(α₁² - α₂²)²", "s"), simple, iso, hint="s")
-    c = S.gp(big, big).terms.get(0, {})
+    c = ctx.define("poly", S.gp(big, big).terms.get(0, {}), hint="w")   # W² = w², a scalar
     (c0s, c4s), (s0s, s4s) = (_study_series(P.scale(x, -1), c, f) for f in (0, 1))
     c0 = select_below(ctx, x, SERIES_EPS, c0s, P.mul(ca1, ca2), "c")
     c4 = select_below(ctx, x, SERIES_EPS, c4s, P.scale(P.mul(sa1, sa2), Q(1, 2)), "c")

@@ -244,3 +244,24 @@ def test_the_cases_take_every_special_path(expr, inputs, assume):
     else:
         values = {"B": dict(zip(BIV4, R.to_named(B, BIV4)))}
     assert _taken(k, values) == {p["when"] for p in k.program.paths()}
+
+
+def test_pow_4d_interpolates_and_matches_reference():
+    """pow(M, t) = exp(t log M) in 4D: the reference's power on random t, M^0 = 1, and
+    M^½ M^½ = M (the two halves of the motion compose to it)."""
+    rng = np.random.default_rng(14)
+    M = R.exp(R.from_named({n: rng.normal(size=40) * 0.6 for n in BIV4}))
+    t = rng.uniform(-1.0, 2.0, size=40)
+    k = compile_kernel(KernelSpec("k", "pow(M, t)", 4, [("M", "motor"), ("t", "scalar")],
+                                  [("M", "normalized")]))
+
+    def power(ts):
+        got = program.evaluate(k.program, {**_motor_values(M), "t": {"1": ts}})
+        return R.from_named({b.name: np.asarray(got[b.name], dtype=float)
+                             for b in k.out_blades})
+
+    np.testing.assert_allclose(power(t), R.pow(M, R.scalar(t)), atol=1e-11)
+    np.testing.assert_allclose(power(np.zeros(40)), R.scalar(np.ones(40)), atol=1e-14)
+    half = power(np.full(40, 0.5))
+    np.testing.assert_allclose(R.gp(half, half), M * np.where(M[0] < 0, -1.0, 1.0),
+                               atol=1e-12)
