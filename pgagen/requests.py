@@ -91,10 +91,10 @@ def compile_request(spec, batch: list[str] | None = None):
     """(kernel, batches): the compiled kernel and, with ``batch`` (per-element input names,
     [] for the default), its setup/apply split as the one-element list ``render_library``
     takes."""
-    from pgagen.optimize.kernel import compile_kernel
+    from pgagen.optimize.jacobian import compile_any
 
     if batch is None:
-        return compile_kernel(spec), []
+        return compile_any(spec), []
     from pgagen.optimize.batch import compile_batch
 
     bk = compile_batch(spec, batch or None)
@@ -107,7 +107,10 @@ def count_table(kernel, batches=()) -> dict:
         from pgagen.optimize.batch import batch_counts
 
         return batch_counts(batches[0])
-    return {"naive": kernel.naive_ops, "optimized": kernel.ops}
+    # a derivative kernel adds its value kernel and the alternatives (docs/jacobians.md)
+    extra = {"value": kernel.value_ops, **kernel.alternatives} \
+        if hasattr(kernel, "alternatives") else {}
+    return {"naive": kernel.naive_ops, "optimized": kernel.ops, **extra}
 
 
 def derive_lines(k) -> list[str]:

@@ -28,6 +28,13 @@ the operator symbols): a comment, a quote, a backslash, a control or non-ASCII c
 refused at its column before Python's parser sees the text.  Outputs never carry the
 client's text: :func:`unparse` prints a tree back in canonical form (minimal parentheses),
 and ``parse(unparse(t)) == t``.
+
+A derivative kernel (docs/design.md §4, docs/jacobians.md) is one of the forms of
+:data:`DERIVATIVES` around the whole expression: ``diff(F, X)`` (the coefficient Jacobian of
+F with respect to input X), ``dleft(F, M)`` / ``dright(F, M)`` (the tangent Jacobians of F
+with M replaced by exp(δ) M / M exp(δ), at δ = 0), optionally wrapped in ``withvalue(...)``
+(the value of F and the Jacobian from one program).  They are not operations on values: they
+may stand only at the root, and their second argument is a plain input name.
 """
 
 from __future__ import annotations
@@ -83,6 +90,15 @@ FUNCTIONS: dict[str, tuple[int, int]] = {op.name: op.arity for op in ops.OPS}
 #: in every profile)
 ALIASES = dict(ops.ALIASES)
 
+#: the derivative forms (docs/jacobians.md): name -> its one-line meaning; each takes (F, X)
+DERIVATIVES: dict[str, str] = {
+    "diff": "the Jacobian of F's coefficients with respect to the coefficients of input X",
+    "dleft": "the tangent Jacobian of F with M replaced by exp(δ) M, at δ = 0",
+    "dright": "the tangent Jacobian of F with M replaced by M exp(δ), at δ = 0",
+}
+#: the wrapper of a derivative form that returns F's value with the Jacobian
+WITH_VALUE = "withvalue"
+
 #: the Python syntax of each operator symbol of the registry
 _AST_BINARY = {"*": ast.Mult, "^": ast.BitXor, "&": ast.BitAnd, "|": ast.BitOr, "/": ast.Div,
                ">>": ast.RShift, "+": ast.Add, "-": ast.Sub}
@@ -123,7 +139,8 @@ def parse(text: str) -> Node:
     except (RecursionError, MemoryError):
         raise ExprError("expression nested too deeply", lead + 1) from None
     try:
-        return _Reader(body, lead).convert(tree.body)
+        reader = _Reader(body, lead)
+        return reader.derivative(tree.body) or reader.convert(tree.body)
     except RecursionError:
         raise ExprError("expression nested too deeply", lead + 1) from None
 
@@ -155,6 +172,30 @@ class _Reader:
 
     def fail(self, message: str, node: ast.AST) -> ExprError:
         return ExprError(message, self.pos(node))
+
+    def derivative(self, node: ast.AST) -> Call | None:
+        """A derivative form at the root (``withvalue(diff(F, X))``, ``dleft(F, M)``, …),
+        None when the root is an ordinary expression."""
+        name = _called(node)
+        wrapped = name == WITH_VALUE
+        if wrapped:
+            if len(node.args) != 1 or node.keywords or _called(node.args[0]) not in DERIVATIVES:
+                raise self.fail(f"'{WITH_VALUE}' takes one derivative form, e.g. "
+                                f"{WITH_VALUE}(dleft(M >> P, M))", node)
+            inner = node.args[0]
+        elif name in DERIVATIVES:
+            inner = node
+        else:
+            return None
+        if len(inner.args) != 2 or inner.keywords:
+            raise self.fail(f"'{inner.func.id}' takes 2 argument(s): an expression and an "
+                            "input name", inner)
+        wrt = inner.args[1]
+        if not isinstance(wrt, ast.Name):
+            raise self.fail(f"the second argument of '{inner.func.id}' is an input name", wrt)
+        form = Call(inner.func.id, (self.convert(inner.args[0], 2), Name(wrt.id, self.pos(wrt))),
+                    self.pos(inner))
+        return Call(WITH_VALUE, (form,), self.pos(node)) if wrapped else form
 
     def convert(self, node: ast.AST, depth: int = 0) -> Node:
         if depth > MAX_DEPTH:
@@ -207,6 +248,8 @@ class _Reader:
         if node.keywords:
             raise self.fail("keyword arguments are not allowed", node)
         name = ALIASES.get(node.func.id, node.func.id)
+        if name in DERIVATIVES or name == WITH_VALUE:
+            raise self.fail(f"'{name}' stands only around the whole expression", node)
         if name not in FUNCTIONS:
             raise self.fail(f"unknown function '{node.func.id}'", node)
         lo, hi = FUNCTIONS[name]
@@ -219,6 +262,23 @@ class _Reader:
                                     and args[1].value.denominator == 1):
             raise ExprError("grade(x, k) needs an integer k", args[1].pos)
         return Call(name, args, self.pos(node))
+
+
+def _called(node: ast.AST) -> str | None:
+    """The plain function name an ast node calls (None: not a call of a plain name)."""
+    if isinstance(node, ast.Call) and isinstance(node.func, ast.Name):
+        return node.func.id
+    return None
+
+
+def derivative_form(tree: Node) -> tuple[str, Node, str, bool] | None:
+    """(form, F, X, with value) of a derivative tree (``withvalue(dleft(F, M))`` ->
+    ('dleft', F, 'M', True)); None for an ordinary expression."""
+    wrapped = isinstance(tree, Call) and tree.func == WITH_VALUE
+    inner = tree.args[0] if wrapped else tree
+    if not (isinstance(inner, Call) and inner.func in DERIVATIVES):
+        return None
+    return inner.func, inner.args[0], inner.args[1].id, wrapped
 
 
 def names(node: Node) -> list[str]:
