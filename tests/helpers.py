@@ -95,3 +95,17 @@ def expected_ops(run: dict, taken: list[int]) -> dict | None:
     if len(taken) == 1 and taken[0] < len(run["paths"]):
         return run["paths"][taken[0]]["ops"]
     return None
+
+
+def kernel_samples(k, rng, n: int = 5) -> dict:
+    """Random inputs of a compiled kernel k on its inputs' fields: a normalized motor as exp
+    of a random bivector, a unit point with weight 1, anything else normal."""
+    vals = {}
+    for name, inp in k.ctx.inputs.items():
+        if "normalized" in inp.assumptions:
+            m = normalized_motor(k.spec.dim, rng, n)
+            vals[name] = {b: m[b] for b in inp.fields}
+            continue
+        vals[name] = {b: rng.normal(size=n) if b in inp.blades else np.ones(n)
+                      for b in inp.fields}
+    return vals

@@ -57,3 +57,12 @@ def finite_difference(expr: str, d: int, form: str, wrt: str, inputs: dict, rows
                                    dtype=float))
         columns.append((ends[0] - ends[1]) / (2 * step))
     return np.stack(columns, axis=1)
+
+
+def worst_ratio(got: np.ndarray, want: np.ndarray, step: float = STEP) -> float:
+    """The largest |got − want| over its tolerance, tolerance(step) · max(1, max |want|) per
+    sample (last axis); ≤ 1 passes.  NaN in ``got`` fails."""
+    scale = np.maximum(1.0, np.max(np.abs(want.reshape(-1, want.shape[-1])), axis=0))
+    err = np.abs(got - want)
+    err = np.where(np.isnan(err), np.inf, err)
+    return float(np.max(err / (tolerance(step) * scale)))
