@@ -28,6 +28,7 @@ nav:
       - The command line: cli.md
       - Spec files: spec.md
       - The expression language: expressions.md
+      - Derivative kernels: jacobians.md
       - Kinds: kinds.md
       - Operations and functions: ops.md
       - Kernel forms: forms.md

@@ -7,11 +7,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from helpers import kernel_samples
+from helpers import ROOT, kernel_samples
 from pgagen.frontend.expr import derivative_form, parse, unparse
 from pgagen.frontend.spec import kernel_spec
 from pgagen.optimize import program as prog_mod
-from pgagen.optimize.cost import MODEL
+from pgagen.optimize.cost import MODEL, format_ops
 from pgagen.optimize.jacobian import compile_jacobian
 from pgagen.reference import evaluator as reference
 from pgagen.verify.jacobian import finite_difference, worst_ratio
@@ -114,3 +114,17 @@ def test_a_jacobian_of_a_linear_map_costs_no_multiplication():
     (the guided tour's Figure 1 signs), so nothing is multiplied and the naive count agrees."""
     k = _compiled("diff(A * B, A)", 3, ["A:motor", "B:motor"], [])
     assert k.ops["mul"] == 0 and k.shape == (8, 8)
+
+
+def test_the_docs_counts_table_is_what_the_search_finds():
+    """docs/jacobians.md's counts table, row by row, against fresh compilations."""
+    text = (ROOT / "docs" / "jacobians.md").read_text(encoding="utf-8")
+    rows = [ln for ln in text.splitlines() if ln.startswith("| `")
+            and ln.count("|") == 6 and "M >> P" in ln]
+    assert len(rows) == 6
+    for ln in rows:
+        cells = [c.strip() for c in ln.strip("|").split("|")]
+        k = _compiled(cells[0].strip("`"), 3, *MP)
+        chain = format_ops(k.alternatives["chain"]) if "chain" in k.alternatives else "—"
+        assert cells[1:] == [format_ops(k.value_ops), format_ops(k.ops),
+                             format_ops(k.alternatives["dual"]), chain], cells[0]
