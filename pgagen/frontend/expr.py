@@ -173,7 +173,7 @@ class _Reader:
     def fail(self, message: str, node: ast.AST) -> ExprError:
         return ExprError(message, self.pos(node))
 
-    def derivative(self, node: ast.AST) -> Call | None:
+    def derivative(self, node: ast.AST) -> FunctionCall | None:
         """A derivative form at the root (``withvalue(diff(F, X))``, ``dleft(F, M)``, …),
         None when the root is an ordinary expression."""
         name = _called(node)
@@ -193,9 +193,9 @@ class _Reader:
         wrt = inner.args[1]
         if not isinstance(wrt, ast.Name):
             raise self.fail(f"the second argument of '{inner.func.id}' is an input name", wrt)
-        form = Call(inner.func.id, (self.convert(inner.args[0], 2), Name(wrt.id, self.pos(wrt))),
+        form = FunctionCall(inner.func.id, (self.convert(inner.args[0], 2), Name(wrt.id, self.pos(wrt))),
                     self.pos(inner))
-        return Call(WITH_VALUE, (form,), self.pos(node)) if wrapped else form
+        return FunctionCall(WITH_VALUE, (form,), self.pos(node)) if wrapped else form
 
     def convert(self, node: ast.AST, depth: int = 0) -> Node:
         if depth > MAX_DEPTH:
@@ -274,9 +274,9 @@ def _called(node: ast.AST) -> str | None:
 def derivative_form(tree: Node) -> tuple[str, Node, str, bool] | None:
     """(form, F, X, with value) of a derivative tree (``withvalue(dleft(F, M))`` ->
     ('dleft', F, 'M', True)); None for an ordinary expression."""
-    wrapped = isinstance(tree, Call) and tree.func == WITH_VALUE
+    wrapped = isinstance(tree, FunctionCall) and tree.func == WITH_VALUE
     inner = tree.args[0] if wrapped else tree
-    if not (isinstance(inner, Call) and inner.func in DERIVATIVES):
+    if not (isinstance(inner, FunctionCall) and inner.func in DERIVATIVES):
         return None
     return inner.func, inner.args[0], inner.args[1].id, wrapped
 
