@@ -3,7 +3,7 @@ docs/jacobians.md) — coefficient Jacobians ``diff(F, X)`` and tangent Jacobian
 ``dleft(F, M)`` / ``dright(F, M)`` of normalized versors.
 
 Every entry is the directional derivative of one output coefficient of F's derivation,
-taken exactly on pgagen's polynomials: a *seed* gives the derivative of each input
+taken exactly on pgagen's polynomials: a *direction* gives the derivative of each input
 coefficient along one column (the unit vector of a coefficient of X for ``diff``; the
 coefficients of e_i M or M e_i for the tangent forms, since d/dt exp(t e_i) M = e_i M at
 t = 0), and the chain rule runs through the derivation's defined variables (sub-kernels,
@@ -26,11 +26,11 @@ TANGENT_KINDS = ("even", "rotor", "translator")
 
 
 class Differentiator:
-    """Directional derivatives along one seed (input variable -> its derivative), memoized
-    per defined variable; new derivatives are defined variables of ``ctx``."""
+    """Directional derivatives along one direction (input variable -> its derivative),
+    memoized per defined variable; new derivatives are defined variables of ``ctx``."""
 
-    def __init__(self, ctx: S.Context, seed: dict[int, P.Poly]):
-        self.ctx, self.seed, self.memo = ctx, seed, {}
+    def __init__(self, ctx: S.Context, direction: dict[int, P.Poly]):
+        self.ctx, self.direction, self.memo = ctx, direction, {}
 
     def poly(self, p: P.Poly) -> P.Poly:
         """The derivative of polynomial p: Σ over monomials and their variables of
@@ -45,11 +45,11 @@ class Differentiator:
         return out
 
     def var(self, i: int) -> P.Poly:
-        """The derivative of variable i: its seed for an input coefficient, else the chain
-        rule of its definition."""
+        """The derivative of variable i: its direction for an input coefficient, else the
+        chain rule of its definition."""
         var = self.ctx.vars[i]
         if var.op is None:
-            return self.seed.get(i, {})
+            return self.direction.get(i, {})
         if i not in self.memo:
             self.memo[i] = self._defined(i, var.op, var.args)
         return self.memo[i]
@@ -110,7 +110,7 @@ class Jacobian:
     rows: list[Blade]
     cols: list[str]
     entries: list[list[P.Poly]]
-    seeds: list[dict[int, P.Poly]]   # per column: input variable -> its derivative
+    directions: list[dict[int, P.Poly]]   # per column: input variable -> its derivative
 
 
 def jacobian(d: Derivation, form: str, wrt: str, rows: list[Blade]) -> Jacobian:
@@ -126,16 +126,16 @@ def jacobian(d: Derivation, form: str, wrt: str, rows: list[Blade]) -> Jacobian:
         if wrt in ctx.normalized and form == "diff":
             raise ValueError(f"diff: {wrt} is normalized, and its coefficients cannot move "
                              f"on their own; use dleft(F, {wrt}) or dright(F, {wrt})")
-        cols, seeds = _coefficient_seeds(ctx, wrt)
+        cols, directions = _coefficient_directions(ctx, wrt)
     else:
-        cols, seeds = _tangent_seeds(ctx, form, wrt)
+        cols, directions = _tangent_directions(ctx, form, wrt)
     values = [P.scale(d.result.terms.get(b.mask, {}), b.sign) for b in rows]
     columns = []
-    for seed in seeds:
-        diff = Differentiator(ctx, seed)
+    for direction in directions:
+        diff = Differentiator(ctx, direction)
         columns.append([diff.poly(p) for p in values])
     entries = [[columns[c][r] for c in range(len(cols))] for r in range(len(rows))]
-    return Jacobian(d, form, wrt, rows, cols, entries, seeds)
+    return Jacobian(d, form, wrt, rows, cols, entries, directions)
 
 
 def _input_vars(ctx: S.Context, name: str) -> dict[str, int]:
@@ -143,16 +143,17 @@ def _input_vars(ctx: S.Context, name: str) -> dict[str, int]:
     return {v.blade: i for i, v in enumerate(ctx.vars) if v.input == name}
 
 
-def _coefficient_seeds(ctx: S.Context, name: str) -> tuple[list[str], list[dict]]:
-    """One unit seed per coefficient X reads (a unit point's weight is no variable)."""
+def _coefficient_directions(ctx: S.Context, name: str) -> tuple[list[str], list[dict]]:
+    """One unit direction per coefficient X reads (a unit point's weight is no variable)."""
     index = _input_vars(ctx, name)
     cols = list(ctx.inputs[name].blades)
     return cols, [{index[b]: P.const(1)} for b in cols]
 
 
-def _tangent_seeds(ctx: S.Context, form: str, name: str) -> tuple[list[str], list[dict]]:
-    """Per bivector blade e_i of M's kind, the seed of M's coefficients along e_i M (dleft)
-    or M e_i (dright)."""
+def _tangent_directions(ctx: S.Context, form: str,
+                        name: str) -> tuple[list[str], list[dict]]:
+    """Per bivector blade e_i of M's kind, the direction of M's coefficients along e_i M
+    (dleft) or M e_i (dright)."""
     inp = ctx.inputs[name]
     if name not in ctx.normalized or canonical_kind(inp.kind) not in TANGENT_KINDS:
         raise ValueError(f"{form}: {name} must be a normalized motor, rotor or translator "
@@ -164,10 +165,10 @@ def _tangent_seeds(ctx: S.Context, form: str, name: str) -> tuple[list[str], lis
     m = S.MV(ctx, {alg.by_name[b].mask: P.scale(P.var(i), alg.by_name[b].sign)
                    for b, i in index.items()})
     bivectors = [b for b in kind_blades(alg, inp.kind) if b.grade == 2]
-    seeds = []
+    directions = []
     for b in bivectors:
         e = S.MV(ctx, {b.mask: P.const(b.sign)})
         t = S.gp(e, m) if form == "dleft" else S.gp(m, e)
-        seeds.append({i: P.scale(t.terms.get(alg.by_name[bl].mask, {}), alg.by_name[bl].sign)
-                      for bl, i in index.items()})
-    return [b.name for b in bivectors], seeds
+        directions.append({i: P.scale(t.terms.get(alg.by_name[bl].mask, {}),
+                                      alg.by_name[bl].sign) for bl, i in index.items()})
+    return [b.name for b in bivectors], directions

@@ -193,8 +193,8 @@ class _Reader:
         wrt = inner.args[1]
         if not isinstance(wrt, ast.Name):
             raise self.fail(f"the second argument of '{inner.func.id}' is an input name", wrt)
-        form = FunctionCall(inner.func.id, (self.convert(inner.args[0], 2), Name(wrt.id, self.pos(wrt))),
-                    self.pos(inner))
+        args = (self.convert(inner.args[0], 2), Name(wrt.id, self.pos(wrt)))
+        form = FunctionCall(inner.func.id, args, self.pos(inner))
         return FunctionCall(WITH_VALUE, (form,), self.pos(node)) if wrapped else form
 
     def convert(self, node: ast.AST, depth: int = 0) -> Node:

@@ -6,8 +6,8 @@ Dual numbers: every value of the value kernel's structured program (docs/design.
 carries one tangent per Jacobian column, and each statement gets its tangent statements
 by the rules of forward-mode differentiation (d(ab) = da b + a db, d(a/b) = (da − v db)/b
 with one reciprocal, d√a = da/(2√a), d sin a = cos a da, …).  Tangents are tracked
-structurally: zero (never computed), unit (a seed ±1: multiplying by it is free) or general;
-the count is the value program's own ops plus the tangent statements', counted like any
+structurally: zero (never computed), unit (a column direction ±1: multiplying by it is
+free) or general; the count is the value program's own ops plus the tangent statements', counted like any
 program (mul, add, neg, div, calls), the general path of each branch.
 """
 
@@ -33,7 +33,7 @@ class DualCount(ir.Visitor):
         return (ZERO,) * self.n
 
     def visit_Var(self, node):
-        """An input coefficient's seed or a definition's tangent."""
+        """An input coefficient's direction or a definition's tangent."""
         return self.env.get(("v", node.index), self.zeros())
 
     def visit_Temp(self, node):
@@ -98,21 +98,19 @@ class DualCount(ir.Visitor):
         return self._scaled(ts[0], once)
 
 
-def dual_ops(value, seeds: list[dict[int, P.Poly]], with_value: bool = True) \
-        -> dict[str, int]:
+def dual_ops(value, directions: list[dict[int, P.Poly]]) -> dict[str, int]:
     """The ops of forward-mode dual numbers on ``value``'s program (a compiled
-    :class:`pgagen.optimize.kernel.Kernel`) with one tangent per seed: the value's own ops
-    and the tangent statements'.  ``with_value`` is accepted for symmetry: dual numbers
-    always compute the value."""
+    :class:`pgagen.optimize.kernel.Kernel`) with one tangent per column direction: the
+    value's own ops (dual numbers always compute the value) and the tangent statements'."""
     env: dict = {}
-    for i in {i for s in seeds for i in s}:
-        env[("v", i)] = tuple(_seed_state(s.get(i, {})) for s in seeds)
+    for i in {i for s in directions for i in s}:
+        env[("v", i)] = tuple(_direction_state(s.get(i, {})) for s in directions)
     acc = Counter(value.ops)
-    _block(value.program.body, env, len(seeds), acc)
+    _block(value.program.body, env, len(directions), acc)
     return cost.ordered(acc)
 
 
-def _seed_state(p: P.Poly) -> int:
+def _direction_state(p: P.Poly) -> int:
     if not p:
         return ZERO
     return UNIT if P.is_const(p) and abs(P.const_value(p)) == 1 else GENERAL
@@ -139,11 +137,11 @@ def chain_product_ops(factor: list[list[P.Poly]], basis: list[dict[int, P.Poly]]
                       order: list[int]) -> dict[str, int]:
     """The ops of the matrix product A · T entry by entry over the nonzeros: A's entries
     ``factor`` (rows × coefficients, in the variable order ``order``), T's column c the
-    seed ``basis[c]`` (a unit entry ±1 costs no mul)."""
+    direction ``basis[c]`` (a unit entry ±1 costs no mul)."""
     acc = Counter()
     for row in factor:
-        for seed in basis:
-            terms = [(a, seed[v]) for a, v in zip(row, order) if a and seed.get(v)]
-            acc["mul"] += sum(_seed_state(t) == GENERAL for _, t in terms)
+        for direction in basis:
+            terms = [(a, direction[v]) for a, v in zip(row, order) if a and direction.get(v)]
+            acc["mul"] += sum(_direction_state(t) == GENERAL for _, t in terms)
             acc["add"] += max(len(terms) - 1, 0)
     return cost.ordered(acc)

@@ -87,7 +87,7 @@ def compile_jacobian(spec: KernelSpec) -> JacobianKernel:
     d, jac, prog, ops, strat = _cheapest(search, form)
     naive = prog_mod.count_ops(prog_mod.build_named(
         d.ctx, _named(jac, with_value, d.result, jac.entries), horner=False, cse=False))
-    alternatives = {"dual": dual.dual_ops(value, jac_seeds(value, form, wrt))}
+    alternatives = {"dual": dual.dual_ops(value, jac_directions(value, form, wrt))}
     if form != "diff":
         alternatives["chain"] = _chain_ops(search, value)
     out = replace(spec, expr=unparse(tree), source=spec.source or spec.expr)
@@ -112,10 +112,10 @@ def _cheapest(search: _Search, form: str, linear: bool = True):
     return best[1:]
 
 
-def jac_seeds(value: Kernel, form: str, wrt: str) -> list[dict[int, P.Poly]]:
+def jac_directions(value: Kernel, form: str, wrt: str) -> list[dict[int, P.Poly]]:
     """Per column, input variable -> its derivative, in the value kernel's context."""
     return jacobian(value.derivation, "coefficients" if form == "diff" else form, wrt,
-                    []).seeds
+                    []).directions
 
 
 def _linear(search: _Search) -> list | None:
@@ -192,10 +192,10 @@ def _chain_ops(search: _Search, value: Kernel) -> dict[str, int]:
     the tangent basis matrix (column i: the coefficients of e_i M or M e_i)."""
     plain = replace(search, form="coefficients", linear=None)
     d, jac, prog, ops, _ = _cheapest(plain, "coefficients", linear=False)
-    seeds = jacobian(d, search.form, search.wrt, []).seeds
+    directions = jacobian(d, search.form, search.wrt, []).directions
     order = [i for i, v in enumerate(d.ctx.vars)
              if v.input == search.wrt and v.blade in jac.cols]
-    product = dual.chain_product_ops(jac.entries, seeds, order)
+    product = dual.chain_product_ops(jac.entries, directions, order)
     return {k: ops.get(k, 0) + product.get(k, 0) for k in dict.fromkeys([*ops, *product])}
 
 
