@@ -20,7 +20,8 @@ from pathlib import Path
 
 from pgagen import budget
 from pgagen.frontend.spec import LibrarySpec, SpecError, load_spec
-from pgagen.optimize.kernel import KernelSpec, compile_kernel
+from pgagen.optimize.jacobian import compile_any
+from pgagen.optimize.kernel import KernelSpec
 
 
 def _init_worker(seconds: float | None, max_terms: int) -> None:
@@ -32,7 +33,7 @@ def _init_worker(seconds: float | None, max_terms: int) -> None:
 def _compile(item: tuple[KernelSpec, bool]):
     spec, required = item
     try:
-        return compile_kernel(spec), None
+        return compile_any(spec), None
     except ValueError as err:
         return None, str(err).splitlines()[0]
     except budget.BudgetExceeded as err:        # crosses the process boundary as a value

@@ -11,6 +11,7 @@ from pgagen.emit.abi import ABI, field_name
 from pgagen.emit.escape import markdown_code, markdown_text
 from pgagen.optimize.cost import format_ops
 from pgagen.optimize.kernel import Kernel
+from pgagen.emit.jacobians import jacobian_entry, jacobian_table
 
 
 def kernel_table(kernels: list[Kernel], prefix: str, dim: int, batches=()) -> str:
@@ -33,6 +34,7 @@ def kernel_table(kernels: list[Kernel], prefix: str, dim: int, batches=()) -> st
                      f"{format_ops(k.naive_ops)} | {format_ops(k.ops)} |")
         special += [f"| {name} | {markdown_code(p['when'])} | {format_ops(p['ops'])} |"
                     for p in k.program.paths()]
+    lines += jacobian_table(kernels)
     if special:
         lines += ["", "Special paths (the branch taken when the comparison holds):", "",
                   "| kernel | when | ops |", "|---|---|---|"] + special
@@ -131,7 +133,7 @@ def manifest(kernels, krows, alg, abi: ABI, file_names, targets, batches=(), kno
             "assumptions": ass, "ops": k.ops, "paths": k.program.paths(),
             "naive_ops": k.naive_ops, "double_ok": row["double_ok"],
             "symbols": {t.language: t.kernel_symbols(k, row, abi, file_names)
-                        for t in targets}})
+                        for t in targets}, **jacobian_entry(k)})
     if batches:
         out["batch"] = [batch_entry(bk, abi, file_names, targets) for bk in batches]
     return out

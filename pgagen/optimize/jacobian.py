@@ -19,6 +19,7 @@ from dataclasses import dataclass, field, replace
 
 from pgagen import budget
 from pgagen.core import poly as P
+from pgagen.core.algebra import Blade
 from pgagen.derive.evaluate import Derivation, derive
 from pgagen.derive.jacobian import Jacobian, jacobian
 from pgagen.frontend.expr import derivative_form, parse, unparse
@@ -30,6 +31,10 @@ from pgagen.optimize.cost import MODEL
 from pgagen.optimize.kernel import SHAPINGS, STRATEGIES, Kernel, compile_kernel
 from pgagen.optimize.linear import in_terms_of
 from pgagen.symbolic.multivector import Strategy
+
+
+#: the mask of a Jacobian entry's output field (no blade: entries are no coefficients)
+ENTRY_MASK = -1
 
 
 def entry_name(r: int, c: int) -> str:
@@ -91,9 +96,14 @@ def compile_jacobian(spec: KernelSpec) -> JacobianKernel:
     if form != "diff":
         alternatives["chain"] = _chain_ops(search, value)
     out = replace(spec, expr=unparse(tree), source=spec.source or spec.expr)
-    return JacobianKernel(out, d, prog, list(value.out_blades) if with_value else [], None,
-                          [], ops, naive, strat, form, wrt, [b.name for b in value.out_blades],
-                          jac.cols, with_value, value.ops, alternatives)
+    fields = (list(value.out_blades) if with_value else []) + [
+        Blade(entry_name(r, c), ENTRY_MASK, 1)
+        for r in range(len(value.out_blades)) for c in range(len(jac.cols))]
+    # the kernel's tree is the whole derivative form (F's operators are not its own)
+    d = replace(d, tree=tree)
+    return JacobianKernel(out, d, prog, fields, None, fields, ops, naive, strat, form, wrt,
+                          [b.name for b in value.out_blades], jac.cols, with_value, value.ops,
+                          alternatives)
 
 
 def _cheapest(search: _Search, form: str, linear: bool = True):
@@ -205,3 +215,14 @@ def compile_any(spec: KernelSpec) -> Kernel:
     if derivative_form(parse(spec.source or spec.expr)) is not None:
         return compile_jacobian(spec)
     return compile_kernel(spec)
+
+
+def is_derivative(k: Kernel) -> bool:
+    """Whether a compiled kernel is a derivative kernel (its outputs are matrix entries,
+    which no lane form of a product or sandwich computes)."""
+    return isinstance(k, JacobianKernel)
+
+
+def derivative_of(k: JacobianKernel) -> str:
+    """The canonical text of F, the expression a derivative kernel differentiates."""
+    return unparse(derivative_form(k.derivation.tree)[1])

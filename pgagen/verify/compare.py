@@ -8,7 +8,8 @@ import math
 
 import numpy as np
 
-from pgagen.verify.model import AlgebraInfo, CheckedKernel, TOLERANCES, VerifyRow
+from pgagen.verify.jacobian import tolerances
+from pgagen.verify.model import AlgebraInfo, CheckedKernel, VerifyRow
 
 
 def compare(k: CheckedKernel, lang: str, prec: str, got_fields: np.ndarray, fields: list[str],
@@ -16,7 +17,7 @@ def compare(k: CheckedKernel, lang: str, prec: str, got_fields: np.ndarray, fiel
             sample_index: np.ndarray | None = None) -> VerifyRow:
     """got_fields: (len(fields), m) values of the emitted code; sample_index maps its columns
     to samples (default: 0..n-1)."""
-    rtol, atol = TOLERANCES[prec]
+    rtol, atol = tolerances(k, prec)
     want_all = k.want[prec]
     valid_all = k.valid[prec]
     if sample_index is None:

@@ -19,6 +19,7 @@ from pgagen.verify import run_c, run_glsl, run_python, run_rust  # noqa: F401 (t
 from pgagen.verify.model import (AlgebraInfo, DEFAULT_SAMPLES, CheckedKernel, VerifyError,
                                  VerifyReport, VerifyRow, attach_batches, attach_forms,
                                  batch_sym, fail_row, inputs_of, output_of, precision)
+from pgagen.verify.jacobian import add_entries, checked_expr, with_entries, without_entries
 from pgagen.verify.manifest import ManifestError, check_manifest
 from pgagen.verify.run_glsl import GLContext
 from pgagen.verify.runner import RUNNERS, Run
@@ -88,7 +89,7 @@ def verify_dir(path, langs=None, samples: int = DEFAULT_SAMPLES, seed: int = 0,
     t_start = time.perf_counter()
     folder, manifest = load_manifest(path)
     selected = parse_langs(langs)
-    alg = AlgebraInfo.from_manifest(manifest["algebra"])
+    alg = with_entries(AlgebraInfo.from_manifest(manifest["algebra"]), manifest)
     if samples < 1:
         raise VerifyError("samples must be at least 1")
     kernels = _kernels_of(manifest)
@@ -121,7 +122,7 @@ def _kernels_of(manifest: dict) -> list[CheckedKernel]:
         if "name" not in raw or "expr" not in raw:
             raise VerifyError(f"kernel #{i} needs 'name' and 'expr'")
         blades, fields, _ = output_of(raw)
-        kernels.append(CheckedKernel(i, raw["name"], raw["expr"], raw, inputs_of(raw, kinds),
+        kernels.append(CheckedKernel(i, raw["name"], checked_expr(raw), raw, inputs_of(raw, kinds),
                               blades, fields))
     return kernels
 
@@ -169,7 +170,9 @@ def _run_all(run: Run, variants: list[tuple[str, str]], samples: int,
             starts = {v: r.start and r.start(pool, run, per_variant[v], tmp)
                       for v, r in sorted(runners.items(), key=lambda vr: vr[1].start_rank)}
             # 2. meanwhile, here: samples and the reference (shared by all languages)
-            prepare(kernels, run.alg, samples, seed, precisions, manifest.get("kinds"), clock)
+            prepare(kernels, without_entries(run.alg, manifest), samples, seed, precisions,
+                    manifest.get("kinds"), clock)
+            add_entries(kernels, run.alg, manifest)     # derivative kernels' differences
             # 3. the runs: in-process ones first, while the compilers finish
             for v in sorted(per_variant, key=lambda v: runners[v].run_rank):
                 ks = per_variant[v]

@@ -10,9 +10,12 @@ the step: :func:`tolerance`.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from pgagen.reference import evaluator as REFERENCE
+from pgagen.verify.model import AlgebraInfo, CheckedKernel, TOLERANCES
 
 #: the step of the central differences (relative to 1: inputs are drawn of order 1)
 STEP = 1e-5
@@ -41,16 +44,16 @@ def moved(form: str, d: int, value: dict, blade: str, h: float, fields: list[str
 
 
 def finite_difference(expr: str, d: int, form: str, wrt: str, inputs: dict, rows: list[str],
-                      cols: list[str], step: float = STEP,
-                      profile: str | None = None) -> np.ndarray:
+                      cols: list[str], step=STEP, profile: str | None = None) -> np.ndarray:
     """(len(rows), len(cols), n): the central differences of the reference's F (``expr``,
-    the kernel's F in canonical text) on ``inputs`` (input name -> {blade: values})."""
+    the kernel's F in canonical text) on ``inputs`` (input name -> {blade: values});
+    ``step`` a number or one per sample."""
     kw = {"profile": profile} if profile else {}
     fields = list(inputs[wrt])
     columns = []
     for c in cols:
         ends = []
-        for h in (step, -step):
+        for h in (step, -np.asarray(step)):
             env = dict(inputs)
             env[wrt] = moved(form, d, inputs[wrt], c, h, fields, profile)
             ends.append(np.asarray(REFERENCE.evaluate_named(expr, d, env, rows, **kw),
@@ -66,3 +69,78 @@ def worst_ratio(got: np.ndarray, want: np.ndarray, step: float = STEP) -> float:
     err = np.abs(got - want)
     err = np.where(np.isnan(err), np.inf, err)
     return float(np.max(err / (tolerance(step) * scale)))
+
+
+# -- pgagen verify: derivative kernels of a manifest ------------------------------------------
+
+def checked_expr(raw: dict) -> str:
+    """The expression the reference evaluates for a manifest kernel: F of a derivative
+    kernel (its ``jacobian.of``: the value rows), the kernel's own expression otherwise."""
+    jac = raw.get("jacobian")
+    return jac["of"] if isinstance(jac, dict) and "of" in jac else raw["expr"]
+
+
+def with_entries(alg: AlgebraInfo, manifest: dict) -> AlgebraInfo:
+    """The algebra of a run: the basis, then every derivative kernel's entry names (their
+    output fields), so the runners and the comparison treat entries as outputs."""
+    extra: list[str] = []
+    for raw in manifest.get("kernels", []):
+        for name in (raw.get("jacobian") or {}).get("entries", []):
+            if name not in extra and name not in alg.basis:
+                extra.append(name)
+    return replace(alg, basis=alg.basis + extra, field_names=alg.field_names + extra)
+
+
+def without_entries(alg: AlgebraInfo, manifest: dict) -> AlgebraInfo:
+    """The algebra itself (what the sampler and the reference see)."""
+    blades = len(manifest["algebra"]["basis"])
+    return replace(alg, basis=alg.basis[:blades], field_names=alg.field_names[:blades])
+
+
+def tolerances(k: CheckedKernel, prec: str) -> tuple[float, float]:
+    """(rtol, atol) of a kernel: the precision's, and for a derivative kernel no tighter
+    than the central differences allow (:func:`tolerance`)."""
+    rtol, atol = TOLERANCES[prec]
+    if k.raw.get("jacobian"):
+        return max(rtol, tolerance()), max(atol, tolerance())
+    return rtol, atol
+
+
+def add_entries(kernels: list[CheckedKernel], alg: AlgebraInfo, manifest: dict) -> None:
+    """Extend every kernel's reference results to the run's basis (:func:`with_entries`):
+    zero entries for ordinary kernels, the central differences for derivative kernels, on
+    the same inputs (rounded to float for float code) as their value rows."""
+    base = without_entries(alg, manifest)
+    for k in kernels:
+        jac = k.raw.get("jacobian")
+        for prec, want in list(k.want.items()):
+            full = np.zeros((len(alg.basis), want.shape[1]))
+            full[:len(base.basis)] = want
+            if jac:
+                vals = k.values if prec == "double" else {
+                    nm: {b: v.astype(np.float32).astype(np.float64) for b, v in d.items()}
+                    for nm, d in k.values.items()}
+                fd = _differences(base, jac, vals)
+                for r, row in enumerate(fd):
+                    for c, col in enumerate(row):
+                        full[alg.basis.index(entry(r, c, jac))] = col
+                k.valid[prec] = k.valid[prec] & np.all(np.isfinite(fd), axis=(0, 1))
+            k.want[prec] = full
+
+
+def entry(r: int, c: int, jac: dict) -> str:
+    """The output field of entry (r, c) of a manifest ``jacobian`` (row-major)."""
+    return jac["entries"][r * len(jac["cols"]) + c]
+
+
+def _differences(alg: AlgebraInfo, jac: dict, vals: dict) -> np.ndarray:
+    """The central differences of F at the samples; a ``diff`` step scaled by the largest
+    coefficient of X (a large input keeps its precision), a tangent step not (δ moves a
+    normalized motor by h whatever its translation)."""
+    step = STEP
+    if jac["form"] == "diff":
+        size = np.max(np.abs(np.stack(list(vals[jac["wrt"]].values()))), axis=0)
+        step = STEP * np.maximum(1.0, size)
+    with np.errstate(all="ignore"):
+        return finite_difference(jac["of"], alg.dim, jac["form"], jac["wrt"], vals,
+                                 jac["rows"], jac["cols"], step, alg.profile)

@@ -35,7 +35,8 @@ def divided_inputs(expr: str, names: list[str]) -> set[str]:
     def walk(node: Node) -> None:
         if not isinstance(node, FunctionCall):
             return
-        how, args = ops.BY_NAME[node.func].divides, node.args
+        op = ops.BY_NAME.get(node.func)            # None: a derivative form around F
+        how, args = (op.divides if op else ""), node.args
         divided = {"all": args, "first": args[:1], "second": args[1:2]}.get(how, ())
         for a in divided:
             out.update(expr_names(a))

@@ -43,6 +43,7 @@ from pgagen.emit.forms.linear import grid, setup_field
 from pgagen.emit.manifest import form_doc
 from pgagen.optimize.cost import ops_text
 from pgagen.optimize.kernel import Kernel
+from pgagen.optimize.jacobian import is_derivative
 
 SWIZZLE = "xyzw"
 #: the most vec4 blocks of one value (a mat2x4's columns)
@@ -178,6 +179,8 @@ def vec4_forms(kernels: list[Kernel], batches, abi: ABI, double_ok: set[str], pr
     entries = []
     by_key = {t.key: t for t in abi.types.values()}
     for k in kernels:
+        if is_derivative(k):                # entries, not blades: no vec4 blocks
+            continue
         alg, bk = k.ctx.alg, by_name.get(k.spec.name)
         keys = [i.kind for i in k.ctx.inputs.values()] + [kernel_out_key(k)]
         blades = [i.fields for i in k.ctx.inputs.values()] + [[b.name for b in k.out_fields]]
