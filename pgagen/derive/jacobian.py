@@ -18,6 +18,7 @@ from dataclasses import dataclass
 from pgagen.core import poly as P
 from pgagen.core.algebra import Blade
 from pgagen.core.kinds import canonical_kind, kind_blades
+from pgagen.derive import closed
 from pgagen.derive.evaluate import Derivation
 from pgagen.symbolic import multivector as S
 
@@ -78,6 +79,10 @@ class Differentiator:
         if op == "sin":
             return P.mul(self.function("cos", args[0]), d[0])
         if op == "cos":
+            root = self._root_of(args[0])
+            if root is not None:                   # d cos √x = -½ (sin √x / √x) dx
+                return P.scale(P.mul(self._sinc(args[0], root), self.poly(root)),
+                               P.normalize_coef("-1/2"))
             return P.scale(P.mul(self.function("sin", args[0]), d[0]), -1)
         if op == "acos":                           # -da / √(1 - a²)
             root = self.function("sqrt", P.add(P.const(1), P.mul(args[0], args[0]), -1))
@@ -91,12 +96,42 @@ class Differentiator:
             return P.mul(num, self.function("recip", P.add(P.mul(x, x), P.mul(y, y))))
         raise S.DeriveError(f"no derivative of '{op}' (the derivation of F uses it)")
 
+    def _root_of(self, a: P.Poly) -> P.Poly | None:
+        """x where ``a`` is the variable √x (its derivative is singular at x = 0)."""
+        if len(a) == 1:
+            (m, c), = a.items()
+            i = P.single_var(m)
+            if c == 1 and i is not None and self.ctx.vars[i].op == "sqrt":
+                return self.ctx.vars[i].args[0]
+        return None
+
+    def _sinc(self, alpha: P.Poly, x: P.Poly) -> P.Poly:
+        """sin α / α for α = √x, guarded below x = SERIES_EPS by its series (the
+        derivation's own where exp made one, :func:`pgagen.derive.closed.exp`)."""
+        ratio = (self.function("sin", alpha), alpha)
+        for j, var in enumerate(self.ctx.vars):
+            if var.op == "div" and var.args == ratio:
+                for k, sel in enumerate(self.ctx.vars):
+                    if sel.op == "select<" and sel.args[0] == x and sel.args[3] == P.var(j):
+                        return P.var(k)
+        return self.ctx.define("select<", x, P.const(closed.SERIES_EPS),
+                               _horner_series(x, closed.SIN_OVER),
+                               self.ctx.define("div", *ratio, hint="df"), hint="df")
+
     def function(self, op: str, arg: P.Poly) -> P.Poly:
         """The variable op(arg): the derivation's own where it has one, else a new one."""
         for j, var in enumerate(self.ctx.vars):
             if var.op == op and var.args == (arg,):
                 return P.var(j)
         return self.ctx.define(op, arg, hint="df")
+
+
+def _horner_series(x: P.Poly, coefs: list) -> P.Poly:
+    """Σ coefs[i] xⁱ, summed from the highest power down."""
+    out: P.Poly = {}
+    for c in reversed(coefs):
+        out = P.add(P.mul(out, x), P.const(c))
+    return out
 
 
 @dataclass

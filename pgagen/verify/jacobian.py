@@ -109,13 +109,15 @@ def tolerances(k: CheckedKernel, prec: str) -> tuple[float, float]:
 def add_entries(kernels: list[CheckedKernel], alg: AlgebraInfo, manifest: dict) -> None:
     """Extend every kernel's reference results to the run's basis (:func:`with_entries`):
     zero entries for ordinary kernels, the central differences for derivative kernels, on
-    the same inputs (rounded to float for float code) as their value rows."""
+    the same inputs (rounded to float for float code) as their value rows (zero where the
+    kernel returns the Jacobian alone)."""
     base = without_entries(alg, manifest)
     for k in kernels:
         jac = k.raw.get("jacobian")
         for prec, want in list(k.want.items()):
             full = np.zeros((len(alg.basis), want.shape[1]))
-            full[:len(base.basis)] = want
+            if not jac or jac.get("with_value"):   # a Jacobian alone returns no value
+                full[:len(base.basis)] = want
             if jac:
                 vals = k.values if prec == "double" else {
                     nm: {b: v.astype(np.float32).astype(np.float64) for b, v in d.items()}
