@@ -81,8 +81,7 @@ class Differentiator:
         if op == "cos":
             root = self._root_of(args[0])
             if root is not None:                   # d cos √x = -½ (sin √x / √x) dx
-                return P.scale(P.mul(self._sinc(args[0], root), self.poly(root)),
-                               P.normalize_coef("-1/2"))
+                return self._cos_of_root(args[0], root)
             return P.scale(P.mul(self.function("sin", args[0]), d[0]), -1)
         if op == "acos":                           # -da / √(1 - a²)
             root = self.function("sqrt", P.add(P.const(1), P.mul(args[0], args[0]), -1))
@@ -105,18 +104,18 @@ class Differentiator:
                 return self.ctx.vars[i].args[0]
         return None
 
-    def _sinc(self, alpha: P.Poly, x: P.Poly) -> P.Poly:
-        """sin α / α for α = √x, guarded below x = SERIES_EPS by its series (the
-        derivation's own where exp made one, :func:`pgagen.derive.closed.exp`)."""
+    def _cos_of_root(self, alpha: P.Poly, x: P.Poly) -> P.Poly:
+        """d cos α for α = √x: -½ (sin α / α) dx, below x = SERIES_EPS by the series of
+        sin α / α; one select of exp's own comparison, so its branches join exp's If."""
+        dx, half = self.poly(x), P.normalize_coef("-1/2")
         ratio = (self.function("sin", alpha), alpha)
-        for j, var in enumerate(self.ctx.vars):
-            if var.op == "div" and var.args == ratio:
-                for k, sel in enumerate(self.ctx.vars):
-                    if sel.op == "select<" and sel.args[0] == x and sel.args[3] == P.var(j):
-                        return P.var(k)
+        sinc = next((P.var(j) for j, v in enumerate(self.ctx.vars)
+                     if v.op == "div" and v.args == ratio), None)
+        if sinc is None:
+            sinc = self.ctx.define("div", *ratio, hint="df")
         return self.ctx.define("select<", x, P.const(closed.SERIES_EPS),
-                               _horner_series(x, closed.SIN_OVER),
-                               self.ctx.define("div", *ratio, hint="df"), hint="df")
+                               P.scale(P.mul(_horner_series(x, closed.SIN_OVER), dx), half),
+                               P.scale(P.mul(sinc, dx), half), hint="ds")
 
     def function(self, op: str, arg: P.Poly) -> P.Poly:
         """The variable op(arg): the derivation's own where it has one, else a new one."""

@@ -106,20 +106,49 @@ def compile_jacobian(spec: KernelSpec) -> JacobianKernel:
                           alternatives)
 
 
+#: how many of the best candidates without kernel extraction are tried with it
+FACTOR_TRIALS = 4
+
+
 def _cheapest(search: _Search, form: str, linear: bool = True):
-    """(derivation, jacobian, program, ops, strategy) of the cheapest candidate."""
-    best = None
+    """(derivation, jacobian, program, ops, strategy) of the cheapest candidate: every
+    distinct candidate in the shapings without kernel extraction, then the
+    :data:`FACTOR_TRIALS` best also with it (extraction is the slow step)."""
+    tried, seen = [], set()
     for strat in STRATEGIES:
         d = derive(search.tree, search.spec.dim, search.spec.inputs, search.spec.assumptions,
                    strat, search.spec.profile)
         jac = jacobian(d, form, search.wrt, search.rows)
         for named in _candidates(jac, search, strat, linear):
-            for horner, factor in SHAPINGS:
-                prog = prog_mod.build_named(d.ctx, named, horner=horner, factor=factor)
-                ops = prog.ops()
-                if best is None or MODEL.key(ops) < best[0]:
-                    best = (MODEL.key(ops), d, jac, prog, ops, strat)
-    return best[1:]
+            key = _signature(d, named)
+            if key in seen:                 # another strategy gave this program already
+                continue
+            seen.add(key)
+            tried += [_built(d, jac, named, strat, horner, factor)
+                      for horner, factor in SHAPINGS if not factor]
+    tried.sort(key=lambda t: t[0])
+    best = {}
+    for t in tried:                         # the best shaping of each candidate
+        best.setdefault(t[-1], t)
+    leaders = sorted(best.values(), key=lambda t: t[0])[:FACTOR_TRIALS]
+    tried += [_built(*t[1:3], t[6], t[5], horner, factor)
+              for t in leaders for horner, factor in SHAPINGS if factor]
+    return min(tried, key=lambda t: t[0])[1:6]
+
+
+def _built(d: Derivation, jac: Jacobian, named: dict, strat: Strategy, horner, factor: bool):
+    """(cost key, derivation, jacobian, program, ops, strategy, candidate, its key) of one
+    candidate in one shaping."""
+    prog = prog_mod.build_named(d.ctx, named, horner=horner, factor=factor)
+    ops = prog.ops()
+    return (MODEL.key(ops), d, jac, prog, ops, strat, named, id(named))
+
+
+def _signature(d: Derivation, named: dict) -> tuple:
+    """What a candidate's program is built from: the defined variables and the outputs."""
+    defs = tuple((v.input, v.blade, v.op, tuple(tuple(sorted(a.items())) for a in v.args))
+                 for v in d.ctx.vars)
+    return defs, tuple((k, tuple(sorted(p.items()))) for k, p in named.items())
 
 
 def jac_directions(value: Kernel, form: str, wrt: str) -> list[dict[int, P.Poly]]:
