@@ -24,9 +24,10 @@ EPS = float(np.finfo(float).eps)
 
 
 def tolerance(step: float = STEP) -> float:
-    """The relative tolerance of a central difference of step h: 10³ · (h² + ε/h), the
-    truncation and rounding errors with room for third derivatives of order 10²."""
-    return 1e3 * (step * step + EPS / step)
+    """The relative tolerance of a central difference of step h: 10⁴ · (h² + ε/h), the
+    truncation and rounding errors with room for third derivatives of order 10³ and for
+    the reference's own rounding on inputs of order 10³ (its exp of a large bivector)."""
+    return 1e4 * (step * step + EPS / step)
 
 
 def moved(form: str, d: int, value: dict, blade: str, h: float, fields: list[str],
@@ -136,13 +137,9 @@ def entry(r: int, c: int, jac: dict) -> str:
 
 
 def _differences(alg: AlgebraInfo, jac: dict, vals: dict) -> np.ndarray:
-    """The central differences of F at the samples; a ``diff`` step scaled by the largest
-    coefficient of X (a large input keeps its precision), a tangent step not (δ moves a
-    normalized motor by h whatever its translation)."""
-    step = STEP
-    if jac["form"] == "diff":
-        size = np.max(np.abs(np.stack(list(vals[jac["wrt"]].values()))), axis=0)
-        step = STEP * np.maximum(1.0, size)
+    """The central differences of F at the samples (one step for all: with inputs up to
+    10³ the rounding error ε·|x|/h stays below the tolerance, and an oscillating F such as
+    exp of a large bivector keeps its truncation error O(h²))."""
     with np.errstate(all="ignore"):
         return finite_difference(jac["of"], alg.dim, jac["form"], jac["wrt"], vals,
-                                 jac["rows"], jac["cols"], step, alg.profile)
+                                 jac["rows"], jac["cols"], STEP, alg.profile)
