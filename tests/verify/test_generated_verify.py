@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import io
+import json
 from pathlib import Path
 
 import pytest
@@ -23,5 +24,7 @@ def test_generated_library_verifies(lib):
     report = verify_dir(GENERATED / lib, samples=32, seed=1, out=out)
     text = out.getvalue()
     assert report.failed == 0, text[-4000:]
-    assert report.passed >= 4 * 100          # c, rust, python and the GLSL variants ran
+    kernels = len(json.loads((GENERATED / lib / "manifest.json").read_text())["kernels"])
+    # c, rust, python and the GLSL variants ran (a derivative library has no lane forms)
+    assert report.passed >= (6 * kernels if lib.endswith("_jacobians") else 4 * 100)
     assert text.rstrip().splitlines()[-1] == f"{report.passed} passed, 0 failed"
