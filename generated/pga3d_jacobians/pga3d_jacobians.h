@@ -2144,4 +2144,42 @@ static inline pga3d_jacobians_log_left_out pga3d_jacobians_log_left(pga3d_jacobi
     return r;
 }
 
+/* motor_update_left = exp(D) * M  [assuming M:normalized]
+ * PGA guided tour: geometric product, eq. (27); exp, eq. (103), (108)
+ * strategy: shared subexpressions, special cases in branches
+ * ops: 67 mul, 49 add, 2 div, 1 sqrt, 1 cos, 1 select, 1 sin (general path)
+ * ops when _d14 < 0.01: 79 mul, 60 add, 1 sqrt, 1 cos, 1 select
+ */
+static inline pga3d_jacobians_motor pga3d_jacobians_motor_update_left(pga3d_jacobians_line D, pga3d_jacobians_motor M)
+{
+    const double _d14 = D.e23 * D.e23 + D.e31 * D.e31 + D.e12 * D.e12;
+    const double _d16 = sqrt(_d14);
+    const double _d17 = cos(_d16);
+    double _d20, _d22;
+    if (_d14 < 0.01) {
+        _d20 = 1.0 - _d14 * (0.16666666666666666 - _d14 * (0.008333333333333333 - _d14 * (0.0001984126984126984 - _d14 * (2.7557319223985893e-06 - _d14 * (2.505210838544172e-08 - 1.6059043836821613e-10 * _d14)))));
+        _d22 = 0.3333333333333333 - _d14 * (0.03333333333333333 - _d14 * (0.0011904761904761906 - _d14 * (2.2045855379188714e-05 - _d14 * (2.505210838544172e-07 - _d14 * (1.9270852604185937e-09 - 1.0706029224547743e-11 * _d14)))));
+    } else {
+        const double _d18 = sin(_d16);
+        _d20 = _d18 / _d16;
+        _d22 = (_d20 - _d17) / _d14;
+    }
+    const double _t0 = D.e23 * M.e23 + D.e31 * M.e31 + D.e12 * M.e12;
+    const double _t1 = D.e23 * M.s - D.e31 * M.e12 + D.e12 * M.e31;
+    const double _t2 = D.e23 * M.e12 + D.e31 * M.s - D.e12 * M.e23;
+    const double _t3 = D.e23 * M.e31 - D.e31 * M.e23 - D.e12 * M.s;
+    const double _d15 = D.e23 * D.e01 + D.e31 * D.e02 + D.e12 * D.e03;
+    const double _d23 = _d15 * _d22;
+    pga3d_jacobians_motor r;
+    r.s = M.s * _d17 - _d20 * _t0;
+    r.e23 = _d20 * _t1 + M.e23 * _d17;
+    r.e31 = _d20 * _t2 + M.e31 * _d17;
+    r.e12 = M.e12 * _d17 - _d20 * _t3;
+    r.e01 = M.e01 * _d17 - _d20 * (D.e23 * M.e0123 + D.e31 * M.e03 - D.e12 * M.e02 - D.e01 * M.s + D.e02 * M.e12 - D.e03 * M.e31 + M.e23 * _d15) - _d23 * _t1;
+    r.e02 = _d20 * (D.e23 * M.e03 - D.e31 * M.e0123 - D.e12 * M.e01 + D.e01 * M.e12 + D.e02 * M.s - D.e03 * M.e23 - M.e31 * _d15) + M.e02 * _d17 - _d23 * _t2;
+    r.e03 = _d23 * _t3 + M.e03 * _d17 - _d20 * (D.e23 * M.e02 - D.e31 * M.e01 + D.e12 * M.e0123 + D.e01 * M.e31 - D.e02 * M.e23 - D.e03 * M.s + M.e12 * _d15);
+    r.e0123 = _d20 * (D.e23 * M.e01 + D.e31 * M.e02 + D.e12 * M.e03 + D.e01 * M.e23 + D.e02 * M.e31 + D.e03 * M.e12 + M.s * _d15) + M.e0123 * _d17 - _d23 * _t0;
+    return r;
+}
+
 #endif /* PGA3D_JACOBIANS_H */

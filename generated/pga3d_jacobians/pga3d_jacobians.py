@@ -1527,3 +1527,36 @@ def log_left(M):
         _d53 = M.e31 * _d17
         _d54 = M.e12 * _d17
         return _make(LogLeftOut, _t28, _t29, _t30, _t31 - _t32, _t33 - _t34, _t35 - _t36, _t17 + M.e23 * _d28, M.e23 * _d38 - _t30, _t29 + M.e23 * _d48, 0.0, 0.0, 0.0, _t30 + M.e31 * _d28, _t17 + M.e31 * _d38, M.e31 * _d48 - _t28, 0.0, 0.0, 0.0, M.e12 * _d28 - _t29, _t28 + M.e12 * _d38, _t17 + M.e12 * _d48, 0.0, 0.0, 0.0, M.e01 * _d28 - _t37 - _t38 - M.e23 * _d31, _t36 + M.e01 * _d38 - _t35 - M.e23 * _d41, _t33 + M.e01 * _d48 - _t34 - M.e23 * _d51, _t17 - M.e23 * _d52, -(_t30 + M.e23 * _d53), _t29 - M.e23 * _d54, _t35 + M.e02 * _d28 - _t36 - M.e31 * _d31, M.e02 * _d38 - _t37 - _t38 - M.e31 * _d41, _t32 + M.e02 * _d48 - _t31 - M.e31 * _d51, _t30 - M.e31 * _d52, _t17 - M.e31 * _d53, -(_t28 + M.e31 * _d54), _t34 + M.e03 * _d28 - _t33 - M.e12 * _d31, _t31 + M.e03 * _d38 - _t32 - M.e12 * _d41, M.e03 * _d48 - _t37 - _t38 - M.e12 * _d51, -(_t29 + M.e12 * _d52), _t28 - M.e12 * _d53, _t17 - M.e12 * _d54)
+
+
+def motor_update_left(D, M):
+    """motor_update_left = exp(D) * M  [assuming M:normalized]
+
+    PGA guided tour: geometric product, eq. (27); exp, eq. (103), (108)
+    strategy: shared subexpressions, special cases in branches
+    ops: 67 mul, 49 add, 2 div, 1 sqrt, 1 cos, 1 select, 1 sin (general path)
+    ops when _d14 < 0.01: 79 mul, 60 add, 1 sqrt, 1 cos, 1 select
+    """
+    D = _ieee(D)
+    M = _ieee(M)
+    with _np.errstate(divide='ignore', invalid='ignore'):
+        _d14 = D.e23 * D.e23 + D.e31 * D.e31 + D.e12 * D.e12
+        _d16 = _np.sqrt(_d14)
+        _d17 = _np.cos(_d16)
+        def _b0_then(_d14, _d16, _d17):
+            _d20 = 1.0 - _d14 * (0.16666666666666666 - _d14 * (0.008333333333333333 - _d14 * (0.0001984126984126984 - _d14 * (2.7557319223985893e-06 - _d14 * (2.505210838544172e-08 - 1.6059043836821613e-10 * _d14)))))
+            _d22 = 0.3333333333333333 - _d14 * (0.03333333333333333 - _d14 * (0.0011904761904761906 - _d14 * (2.2045855379188714e-05 - _d14 * (2.505210838544172e-07 - _d14 * (1.9270852604185937e-09 - 1.0706029224547743e-11 * _d14)))))
+            return _d20, _d22
+        def _b0_other(_d14, _d16, _d17):
+            _d18 = _np.sin(_d16)
+            _d20 = _d18 / _d16
+            _d22 = (_d20 - _d17) / _d14
+            return _d20, _d22
+        _d20, _d22 = _branch(_d14 < 0.01, _b0_then, _b0_other, _d14, _d16, _d17)
+        _t0 = D.e23 * M.e23 + D.e31 * M.e31 + D.e12 * M.e12
+        _t1 = D.e23 * M.s - D.e31 * M.e12 + D.e12 * M.e31
+        _t2 = D.e23 * M.e12 + D.e31 * M.s - D.e12 * M.e23
+        _t3 = D.e23 * M.e31 - D.e31 * M.e23 - D.e12 * M.s
+        _d15 = D.e23 * D.e01 + D.e31 * D.e02 + D.e12 * D.e03
+        _d23 = _d15 * _d22
+        return _make(Motor, M.s * _d17 - _d20 * _t0, _d20 * _t1 + M.e23 * _d17, _d20 * _t2 + M.e31 * _d17, M.e12 * _d17 - _d20 * _t3, M.e01 * _d17 - _d20 * (D.e23 * M.e0123 + D.e31 * M.e03 - D.e12 * M.e02 - D.e01 * M.s + D.e02 * M.e12 - D.e03 * M.e31 + M.e23 * _d15) - _d23 * _t1, _d20 * (D.e23 * M.e03 - D.e31 * M.e0123 - D.e12 * M.e01 + D.e01 * M.e12 + D.e02 * M.s - D.e03 * M.e23 - M.e31 * _d15) + M.e02 * _d17 - _d23 * _t2, _d23 * _t3 + M.e03 * _d17 - _d20 * (D.e23 * M.e02 - D.e31 * M.e01 + D.e12 * M.e0123 + D.e01 * M.e31 - D.e02 * M.e23 - D.e03 * M.s + M.e12 * _d15), _d20 * (D.e23 * M.e01 + D.e31 * M.e02 + D.e12 * M.e03 + D.e01 * M.e23 + D.e02 * M.e31 + D.e03 * M.e12 + M.s * _d15) + M.e0123 * _d17 - _d23 * _t0)

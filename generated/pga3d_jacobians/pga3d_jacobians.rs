@@ -2931,3 +2931,126 @@ pub fn log_left(m: Motor) -> LogLeftOut {
         j5_5: _fnma(m.e12, _d54, _t17),
     }
 }
+
+/// motor_update_left = exp(D) * M  [assuming M:normalized]
+/// PGA guided tour: geometric product, eq. (27); exp, eq. (103), (108)
+/// strategy: shared subexpressions, special cases in branches
+/// ops: 67 mul, 49 add, 2 div, 1 sqrt, 1 cos, 1 select, 1 sin (general path)
+/// ops when _d14 &lt; 0.01: 79 mul, 60 add, 1 sqrt, 1 cos, 1 select
+#[inline]
+#[must_use]
+pub fn motor_update_left(d: Line, m: Motor) -> Motor {
+    let _d14 = _fma(d.e12, d.e12, _fma(d.e31, d.e31, d.e23 * d.e23));
+    let _d16 = _d14.sqrt();
+    let _d17 = _d16.cos();
+    let (_d20, _d22) = if _d14 < 0.01_f64 {
+        let _d20 = _fnma(
+            _d14,
+            _fnma(
+                _d14,
+                _fnma(
+                    _d14,
+                    _fnma(
+                        _d14,
+                        _fnma(
+                            _d14,
+                            _fnma(1.6059043836821613e-10_f64, _d14, 2.505210838544172e-08_f64),
+                            2.7557319223985893e-06_f64,
+                        ),
+                        0.0001984126984126984_f64,
+                    ),
+                    0.008333333333333333_f64,
+                ),
+                0.16666666666666666_f64,
+            ),
+            1.0_f64,
+        );
+        let _d22 = _fnma(
+            _d14,
+            _fnma(
+                _d14,
+                _fnma(
+                    _d14,
+                    _fnma(
+                        _d14,
+                        _fnma(
+                            _d14,
+                            _fnma(1.0706029224547743e-11_f64, _d14, 1.9270852604185937e-09_f64),
+                            2.505210838544172e-07_f64,
+                        ),
+                        2.2045855379188714e-05_f64,
+                    ),
+                    0.0011904761904761906_f64,
+                ),
+                0.03333333333333333_f64,
+            ),
+            0.3333333333333333_f64,
+        );
+        (_d20, _d22)
+    } else {
+        let _d18 = _d16.sin();
+        let _d20 = _d18 / _d16;
+        let _d22 = (_d20 - _d17) / _d14;
+        (_d20, _d22)
+    };
+    let _t0 = _fma(d.e12, m.e12, _fma(d.e31, m.e31, d.e23 * m.e23));
+    let _t1 = _fma(d.e12, m.e31, _fnma(d.e31, m.e12, d.e23 * m.s));
+    let _t2 = _fnma(d.e12, m.e23, _fma(d.e31, m.s, d.e23 * m.e12));
+    let _t3 = _fnma(d.e12, m.s, _fnma(d.e31, m.e23, d.e23 * m.e31));
+    let _d15 = _fma(d.e12, d.e03, _fma(d.e31, d.e02, d.e23 * d.e01));
+    let _d23 = _d15 * _d22;
+    Motor {
+        s: _fnma(_d20, _t0, m.s * _d17),
+        e23: _fma(m.e23, _d17, _d20 * _t1),
+        e31: _fma(m.e31, _d17, _d20 * _t2),
+        e12: _fnma(_d20, _t3, m.e12 * _d17),
+        e01: _fnma(
+            _d23,
+            _t1,
+            _fnma(
+                _d20,
+                _fma(
+                    m.e23,
+                    _d15,
+                    _fma(d.e02, m.e12, _fnma(d.e12, m.e02, d.e23 * m.e0123)),
+                ) + _fnma(d.e03, m.e31, _fnma(d.e01, m.s, d.e31 * m.e03)),
+                m.e01 * _d17,
+            ),
+        ),
+        e02: _fnma(
+            _d23,
+            _t2,
+            _fma(
+                m.e02,
+                _d17,
+                _d20 * (_fnma(
+                    m.e31,
+                    _d15,
+                    _fma(d.e02, m.s, _fnma(d.e12, m.e01, d.e23 * m.e03)),
+                ) - _fma(d.e03, m.e23, _fnma(d.e01, m.e12, d.e31 * m.e0123))),
+            ),
+        ),
+        e03: _fnma(
+            _d20,
+            _fma(
+                m.e12,
+                _d15,
+                _fnma(d.e02, m.e23, _fma(d.e12, m.e0123, d.e23 * m.e02)),
+            ) - _fma(d.e03, m.s, _fnma(d.e01, m.e31, d.e31 * m.e01)),
+            _fma(m.e03, _d17, _d23 * _t3),
+        ),
+        e0123: _fnma(
+            _d23,
+            _t0,
+            _fma(
+                m.e0123,
+                _d17,
+                _d20 * (_fma(
+                    m.s,
+                    _d15,
+                    _fma(d.e02, m.e31, _fma(d.e12, m.e03, d.e23 * m.e01)),
+                ) + _fma(d.e03, m.e12, _fma(d.e01, m.e23, d.e31 * m.e02))),
+            ),
+        ),
+    }
+}

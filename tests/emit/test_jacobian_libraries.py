@@ -38,9 +38,9 @@ def test_derivative_library_is_up_to_date(tmp_path, lib):
 @pytest.mark.parametrize("lib", LIBS)
 def test_every_derivative_kernel_is_within_its_dual_number_count(lib):
     manifest = json.loads((GENERATED / lib / "manifest.json").read_text())
-    kinds = {k["jacobian"]["form"] for k in manifest["kernels"]}
-    assert kinds == {"diff", "dleft", "dright"}
-    for k in manifest["kernels"]:
+    derivatives = [k for k in manifest["kernels"] if "jacobian" in k]
+    assert {k["jacobian"]["form"] for k in derivatives} == {"diff", "dleft", "dright"}
+    for k in derivatives:
         dual = k["jacobian"]["alternatives"]["dual"]
         assert k["ops"]["mul"] <= dual["mul"] and k["ops"]["add"] <= dual["add"], k["name"]
         if k["name"] not in BRANCHY:
