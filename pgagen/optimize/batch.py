@@ -24,6 +24,7 @@ from pgagen.core import poly as P
 from pgagen.core.kinds import field_name
 from pgagen.optimize import program as prog_mod
 from pgagen.derive.evaluate import derive
+from pgagen.frontend.expr import derivative_form, parse
 from pgagen.optimize.cost import MODEL
 from pgagen.optimize.kernel import Kernel, KernelSpec, compile_kernel
 from pgagen.symbolic.multivector import Context, KernelInput, Strategy
@@ -114,6 +115,8 @@ def compile_batch(spec: KernelSpec, element: list[str] | None = None,
     Long: one pass from the derivation to both programs (separability, the split of every
     output into setup fields times element monomials, the apply context); the typed-IR and
     cost-model rework (OUTPUTS) changes its middle."""
+    if derivative_form(parse(spec.source or spec.expr)) is not None:
+        raise BatchError("--batch: a derivative kernel has no batch form")
     kernel = kernel or compile_kernel(spec)
     names = [n for n, _ in spec.inputs]
     element = element or names[-1:]

@@ -63,3 +63,9 @@ def test_bad_requests_exit_2_with_one_line(capsys, expr, ins, assume, words):
     assert main(args) == 2
     err = capsys.readouterr().err.strip()
     assert words in err and "\n" not in err and "Traceback" not in err
+
+
+def test_a_derivative_kernel_has_no_batch_form(capsys):
+    assert main(["count", "diff(M >> P, P)", "--dim", "3", "--in", "M:motor", "--in",
+                 "P:point", "--batch"]) == 2
+    assert "no batch form" in capsys.readouterr().err
