@@ -104,6 +104,17 @@ ROWS: tuple[Row, ...] = (
         ("M:normalized",)),
     Row("motor_hyperplane_4d", "4D normalized motor on hyperplane", "M >> p", 4,
         ("M:motor", "p:vector"), ("M:normalized",)),
+    # derivative kernels (docs/jacobians.md): their rows also carry the dual-number and
+    # chain-rule counts of the same Jacobian
+    Row("jacobian_left", "value + left tangent Jacobian of motor on unit point",
+        "withvalue(dleft(M >> P, M))", 3, *MOTOR_UNIT_POINT, {"mul": 27}, "≤ 21 + 6 mul",
+        source="docs/jacobians.md"),
+    Row("jacobian_right", "value + right tangent Jacobian of motor on unit point",
+        "withvalue(dright(M >> P, M))", 3, *MOTOR_UNIT_POINT, {"mul": 54}, "≤ 54 mul",
+        source="docs/jacobians.md"),
+    Row("jacobian_point", "Jacobian of motor on unit point by the point",
+        "diff(M >> P, P)", 3, *MOTOR_UNIT_POINT, {"mul": 21}, "≤ 21 mul",
+        source="docs/jacobians.md"),
 )
 
 
@@ -140,7 +151,7 @@ def _spec(row: Row):
 def count_rows(rows=ROWS) -> tuple[list[dict], dict]:
     """(json rows, {row id: compiled kernel or batch kernel}) — the numbers of `pgagen count`."""
     from pgagen.optimize.batch import batch_counts, compile_batch
-    from pgagen.optimize.kernel import compile_kernel
+    from pgagen.optimize.jacobian import compile_any
 
     compiled: dict[str, object] = {}
     singles: dict[tuple, object] = {}
@@ -153,9 +164,10 @@ def count_rows(rows=ROWS) -> tuple[list[dict], dict]:
             compiled[row.id], singles[key] = bk, bk.kernel
             counts[row.id] = batch_counts(bk)
         else:
-            k = singles.get(key) or compile_kernel(_spec(row))
+            k = singles.get(key) or compile_any(_spec(row))
             compiled[row.id], singles[key] = k, k
-            counts[row.id] = {"naive": k.naive_ops, "optimized": k.ops}
+            counts[row.id] = {"naive": k.naive_ops, "optimized": k.ops,
+                              **getattr(k, "alternatives", {})}
     out = []
     for row in rows:
         c = counts[row.id]
@@ -172,7 +184,8 @@ def count_rows(rows=ROWS) -> tuple[list[dict], dict]:
                     "naive": c["naive"], "optimized": c["optimized"],
                     "setup": c.get("setup"), "per_element": c.get("per_element"),
                     "target": target, "target_text": target_text, "source": row.source,
-                    "status": status(compared, target)})
+                    "status": status(compared, target),
+                    **{alt: c[alt] for alt in ("dual", "chain") if alt in c}})
     return out, compiled
 
 
@@ -185,6 +198,9 @@ def format_counts(rows: list[dict]) -> str:
         opt = ops_text(r["optimized"])
         if r["batch"]:
             opt = f"setup {ops_text(r['setup'])} + {ops_text(r['per_element'])} per point"
+        if "dual" in r:                     # a derivative kernel against its alternatives
+            opt += f" (dual numbers {ops_text(r['dual'])}" + (
+                f", chain rule {ops_text(r['chain'])})" if "chain" in r else ")")
         lines.append(f"| {r['kernel']} | {ops_text(r['naive'])} | {opt} | "
                      f"{r['target_text']} | {r['status']} |")
     return "\n".join(lines)

@@ -50,6 +50,9 @@ ANCHORS = {
 }
 OTHER = {"nested_sandwich", "motor_unit_point_2d", "motor_unit_point_4d", "motor_line_2d",
          "motor_hyperplane_4d"}
+#: the derivative kernels' rows (docs/jacobians.md) carry the counts of their alternatives
+JACOBIAN_ROWS = {"jacobian_left": {"mul": 27}, "jacobian_right": {"mul": 54},
+                 "jacobian_point": {"mul": 21}}
 ROW_KEYS = {"id", "kernel", "expr", "dim", "inputs", "assume", "batch", "count_args", "naive",
             "optimized", "setup", "per_element", "target", "target_text", "source", "status"}
 NOT_COMPARED = {"mul", "add", "neg", "div", "sqrt", "select"}
@@ -77,10 +80,14 @@ def test_count_rows_structure(result):
     rows = result["counts"]
     ids = [r["id"] for r in rows]
     assert len(ids) == len(set(ids))
-    assert set(ids) == set(ANCHORS) | OTHER
+    assert set(ids) == set(ANCHORS) | OTHER | set(JACOBIAN_ROWS)
     by_id = {r["id"]: r for r in rows}
     for r in rows:
-        assert set(r) == ROW_KEYS, r["id"]
+        extra = {"dual", "chain"} & set(r) if r["id"] in JACOBIAN_ROWS else set()
+        assert set(r) == ROW_KEYS | extra, r["id"]
+        if r["id"] in JACOBIAN_ROWS:
+            assert r["target"] == JACOBIAN_ROWS[r["id"]] and "dual" in r
+            assert r["optimized"]["mul"] <= r["dual"]["mul"], r["id"]
         assert r["status"] in STATUSES
         for key in ("naive", "optimized"):
             assert {"mul", "add", "neg", "div", "sqrt"} <= set(r[key])
