@@ -1,7 +1,8 @@
 """Core: the target languages of the emitter, in one place (docs/design.md §7): their names,
 titles, output variants (the GLSL float, double and ES libraries), scalar types, reserved
 words, and the namespaces of generated names the identifier policy checks (docs/design.md
-§8).  The frontend (identifier policy), the emitter's targets (:mod:`pgagen.emit.targets`),
+§8).  CUDA's header carries the C names (its structs and functions are the C header's, made
+``__host__ __device__``), so it shares C's namespace as GLSL does.  The frontend (identifier policy), the emitter's targets (:mod:`pgagen.emit.targets`),
 verify, serve and the command line read the language list from here.
 """
 
@@ -10,24 +11,25 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 #: the target languages, in emission order
-LANGUAGES = ("c", "rust", "glsl", "python")
+LANGUAGES = ("c", "rust", "glsl", "python", "cuda")
 #: the ready packages ``pgagen build`` can write beside the sources (a target's
 #: ``package``, :mod:`pgagen.emit.packages`)
 PACKAGES = ("rust", "cmake", "python")
 #: the scalar types a library may use
 SCALARS = ("float", "double")
 #: language -> its title in messages
-TITLES = {"c": "C/C++", "glsl": "GLSL", "rust": "Rust", "python": "Python"}
+TITLES = {"c": "C/C++", "glsl": "GLSL", "rust": "Rust", "python": "Python", "cuda": "CUDA"}
 #: language -> its output variants (the keys of the manifest's "files"); one per language
 #: except GLSL: float #version 430, double #version 430, float #version 310 es
 VARIANTS = {"c": ("c",), "rust": ("rust",), "glsl": ("glsl", "glsl_double", "glsl_es"),
-            "python": ("python",)}
+            "python": ("python",), "cuda": ("cuda",)}
 #: the GLSL variants (``glsl`` selects all three)
 GLSL_VARIANTS = VARIANTS["glsl"]
 #: output -> its file name after the library's prefix (``cpp``: the C++ operator header
 #: beside the C header; the GLSL batch compute shaders are ``_<kernel>_batch.comp``)
 FILE_SUFFIXES = {"c": ".h", "cpp": ".hpp", "rust": ".rs", "glsl": ".glsl",
-                 "glsl_double": "_double.glsl", "glsl_es": "_es.glsl", "python": ".py"}
+                 "glsl_double": "_double.glsl", "glsl_es": "_es.glsl", "python": ".py",
+                 "cuda": ".cuh"}
 #: (file suffix, output) of each output with a suffix of its own (a variant like the GLSL
 #: double library shares its language's), in the order of FILE_SUFFIXES
 PRIMARY_SUFFIXES = tuple((s, o) for o, s in FILE_SUFFIXES.items() if s.startswith("."))
@@ -51,9 +53,9 @@ class Namespace:
     prefixed: bool
 
 
-#: the namespaces the collision check fills: C and GLSL types and functions (one namespace,
-#: GLSL sharing C's), Rust types, Rust functions, Python functions
-NAMESPACES = {"c": Namespace(("c", "glsl"), "C/GLSL", True),
+#: the namespaces the collision check fills: C, GLSL and CUDA types and functions (one
+#: namespace, GLSL and CUDA sharing C's), Rust types, Rust functions, Python functions
+NAMESPACES = {"c": Namespace(("c", "glsl", "cuda"), "C/GLSL/CUDA", True),
               "rust_type": Namespace(("rust",), "rust", False),
               "rust_fn": Namespace(("rust",), "rust", False),
               "python": Namespace(("python",), "python", False)}
@@ -184,5 +186,26 @@ print property quit range repr reversed round set setattr slice sorted staticmet
 super tuple vars zip NotImplemented Ellipsis NamedTuple typing numpy np math
 """)
 
+#: CUDA C++ beyond C and C++: the execution space and memory qualifiers, the built-in
+#: variables and vector types, the device runtime's functions and intrinsics a kernel may
+#: meet (CUDA C++ Programming Guide, "C++ Language Extensions"; the math API's names)
+CUDA = C | words("""
+dim3 threadIdx blockIdx blockDim gridDim warpSize cudaError_t cudaStream_t cudaEvent_t
+char1 char2 char3 char4 uchar1 uchar2 uchar3 uchar4 short1 short2 short3 short4 ushort1
+ushort2 ushort3 ushort4 int1 int2 int3 int4 uint1 uint2 uint3 uint4 long1 long2 long3 long4
+ulong1 ulong2 ulong3 ulong4 longlong1 longlong2 longlong3 longlong4 ulonglong1 ulonglong2
+ulonglong3 ulonglong4 float1 float2 float3 float4 double1 double2 double3 double4 half half2
+nv_bfloat16 nv_bfloat162 make_float2 make_float3 make_float4 make_double2 make_double3
+make_double4 make_int2 make_int3 make_int4 make_uint2 make_uint3 make_uint4
+texture surface cudaTextureObject_t cudaSurfaceObject_t printf malloc free memcpy memset
+assert clock clock64 atomicAdd atomicSub atomicExch atomicMin atomicMax atomicInc atomicDec
+atomicCAS atomicAnd atomicOr atomicXor rsqrt rsqrtf rcbrt rcbrtf rhypot rhypotf sincos sincosf
+sincospi sincospif sinpi sinpif cospi cospif norm normf norm3d norm3df norm4d norm4df rnorm
+rnormf rnorm3d rnorm3df rnorm4d rnorm4df saturate min max umin umax llmin llmax fminf fmaxf
+fmaf fdividef normcdf normcdff erfinv erfinvf exp10 exp10f j0 j1 jn y0 y1 yn cyl_bessel_i0
+cyl_bessel_i1 isfinite signbit cudaMalloc cudaFree cudaMemcpy cudaDeviceSynchronize
+grid_group thread_block cooperative_groups cub thrust cuda nvcuda
+""")
+
 #: language -> the words an identifier must not be in it
-RESERVED = {"c": C, "glsl": GLSL, "rust": RUST, "python": PYTHON}
+RESERVED = {"c": C, "glsl": GLSL, "rust": RUST, "python": PYTHON, "cuda": CUDA}
