@@ -296,7 +296,7 @@ def print_simd(em) -> FormPrint | None:
                               for e in entries})
 
 
-def _soa_row(r: dict, prefix: str, scalar: str, restrict: str, abi: ABI) -> dict:
+def soa_row(r: dict, prefix: str, scalar: str, restrict: str, abi: ABI) -> dict:
     """The C keys of one SoA form row (:func:`pgagen.emit.forms.soa.soa_rows`): pointers per
     stream, loads into structs, the kernel's (or the split's setup and apply) call, stores."""
     k, inputs, by_value, split = r["kernel"], r["inputs"], r["by_value"], r["split"]
@@ -331,7 +331,7 @@ def print_soa(em) -> FormPrint | None:
     """The C SoA forms in ``<prefix>_soa.h`` (including the library's header)."""
     abi, prefix = em.abi, em.abi.prefix
     restrict = f"{prefix.upper()}_RESTRICT"
-    forms = [_soa_row(r, prefix, abi.scalar, restrict, abi) for r in em.form_rows["soa"]]
+    forms = [soa_row(r, prefix, abi.scalar, restrict, abi) for r in em.form_rows["soa"]]
     if not forms:
         return None
     text = em.env.get_template("c/soa.h.j2").render(
