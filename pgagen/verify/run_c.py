@@ -15,19 +15,23 @@ import numpy as np
 from pgagen.verify.model import (AlgebraInfo, Kernel, VerifyRow, batch_sym, fail_row,
                                  input_cols, fill_inputs, member, precision)
 from pgagen.verify.native import layout_lines, run_native, start_wrapper
-from pgagen.verify.runner import Run, Runner, register_runner
+from pgagen.verify.runner import RUNNERS, Run, Runner, register_runner
 from pgagen.verify.toolchain import Built, Clock, done, run_tool, usable_kernels
 
 
 C_STRICT_FLAGS = ["-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Werror"]
 
 
-def _c_source(kernels: list[Kernel], alg: AlgebraInfo, headers: list[str], ctype: str) -> str:
+def wrapper_source(kernels: list[Kernel], alg: AlgebraInfo, headers: list[str], ctype: str,
+                   lang: str = "c", cxx: bool = False) -> str:
+    """The ctypes wrapper of a C-family header (valid C99 and C++; ``cxx``: the wrappers
+    ``extern "C"``): per kernel ``pgv_layout_<i>``, ``pgv_kernel_<i>``, its batch loop and
+    SoA forms, calling the symbols of ``lang`` in the manifest."""
     lines = ["#include <stddef.h>", "#include <stdlib.h>", "#include <string.h>"]
     lines += [f'#include "{h}"' for h in headers]
-    lines.append("")
+    lines.append('extern "C" {' if cxx else "")
     for k in kernels:
-        sym = k.raw["symbols"]["c"]
+        sym = k.raw["symbols"][lang]
         types = list(sym["input_types"])
         fn = sym["function"]
         otype = sym["output_type"]
@@ -39,12 +43,12 @@ def _c_source(kernels: list[Kernel], alg: AlgebraInfo, headers: list[str], ctype
         lines.append("}")
         lines += _c_call_source(k, alg, f"pgv_kernel_{ki}", fn, types, otype, ctype)
         lines.append("")
-        if batch_sym(k, "c", RUNNER.batch_keys):
-            lines += _c_batch_source(k, alg, types, otype, ctype)
+        if batch_sym(k, lang, RUNNERS[lang].batch_keys):
+            lines += _c_batch_source(k, alg, types, otype, ctype, lang)
         for form, entry in k.forms.items():
-            if "c" in entry:
-                lines += _c_soa_source(k, alg, form, entry, ctype)
-    return "\n".join(lines) + "\n"
+            if lang in entry:
+                lines += _c_soa_source(k, alg, form, entry, ctype, lang)
+    return "\n".join(lines + (["}"] if cxx else [])) + "\n"
 
 
 def _c_call_source(k: Kernel, alg: AlgebraInfo, name: str, fn: str, types: list[str],
@@ -69,7 +73,8 @@ def _c_call_source(k: Kernel, alg: AlgebraInfo, name: str, fn: str, types: list[
     return lines
 
 
-def _c_soa_source(k: Kernel, alg: AlgebraInfo, form: str, entry: dict, ctype: str) -> list[str]:
+def _c_soa_source(k: Kernel, alg: AlgebraInfo, form: str, entry: dict, ctype: str,
+                  lang: str = "c") -> list[str]:
     """pgv_<form>_<i>(in, out, n), the signature of pgv_kernel_<i>: the samples transposed into
     one array per field, <k>_soa on all n (or, for <k>_batch_soa, per sample i the versor of
     sample i on all n elements, keeping output i), constant outputs from the manifest."""
@@ -91,7 +96,7 @@ def _c_soa_source(k: Kernel, alg: AlgebraInfo, form: str, entry: dict, ctype: st
     nbuf = len(streams) + len(outs)
     lines = [f"void pgv_{form}_{ki}(const {ctype} *in, {ctype} *out, size_t n);",
              f"void pgv_{form}_{ki}(const {ctype} *in, {ctype} *out, size_t n) {{",
-             f"    {ctype} *buf = malloc(sizeof *buf * n * {max(nbuf, 1)} + 1);",
+             f"    {ctype} *buf = ({ctype} *)malloc(sizeof *buf * n * {max(nbuf, 1)} + 1);",
              "    size_t i;",
              "    if (!buf) return;",
              "    for (i = 0; i < n; ++i) {"]
@@ -103,17 +108,17 @@ def _c_soa_source(k: Kernel, alg: AlgebraInfo, form: str, entry: dict, ctype: st
     if form == "batch_soa":
         (vname,) = entry["by_value"]
         a = [i.name for i in k.inputs].index(vname)
-        types = list(k.raw["symbols"]["c"]["input_types"])
+        types = list(k.raw["symbols"][lang]["input_types"])
         lines += ["    for (i = 0; i < n; ++i) {",
                   f"        {types[a]} v;"]
         for b in k.inputs[a].fields:
             lines.append(f"        v.{alg.field(b)} = in[i * {stride} + {cols[f'{vname}.{b}']}];")
-        lines.append(f"        {entry['c']}({', '.join(['v', 'n'] + ptrs + optrs)});")
+        lines.append(f"        {entry[lang]}({', '.join(['v', 'n'] + ptrs + optrs)});")
         for o, b in enumerate(outs):
             lines.append(f"        out[i * {nout} + {k.out_fields.index(b)}] = "
                          f"buf[{len(streams) + o} * n + i];")
     else:
-        lines.append(f"    {entry['c']}({', '.join(['n'] + ptrs + optrs)});")
+        lines.append(f"    {entry[lang]}({', '.join(['n'] + ptrs + optrs)});")
         lines.append("    for (i = 0; i < n; ++i) {")
         for o, b in enumerate(outs):
             lines.append(f"        out[i * {nout} + {k.out_fields.index(b)}] = "
@@ -176,10 +181,10 @@ def _c_fold_source(k: Kernel, alg: AlgebraInfo, fn: str, ctype: str) -> list[str
 
 
 def _c_batch_source(k: Kernel, alg: AlgebraInfo, types: list[str], otype: str,
-                    ctype: str) -> list[str]:
+                    ctype: str, lang: str = "c") -> list[str]:
     """pgv_batch_<i>: per sample i, <k>_batch(setup of sample i, all n elements) into tmp,
     keeping output i; pgv_setup_<i>: the setup struct's fields per sample."""
-    sym, bt, ki = k.batch.sym("c"), k.batch, k.index
+    sym, bt, ki = k.batch.sym(lang), k.batch, k.index
     cols = input_cols(k)
     stride, nout = max(k.in_stride, 1), len(k.out_fields)
     fields = list(bt.raw.get("setup_fields") or [])
@@ -253,7 +258,7 @@ def start_c(pool, folder: Path, manifest: dict, kernels: list[Kernel], alg: Alge
 
     def command(ks: list[Kernel], syntax_only: bool) -> list[str]:
         src = tmp / f"c_wrap_{next(counter)}.c"
-        src.write_text(_c_source(ks, alg, headers, ctype))
+        src.write_text(wrapper_source(ks, alg, headers, ctype))
         cmd = [gcc, *C_STRICT_FLAGS, "-O1", "-I", str(folder), str(src)]
         return cmd + (["-fsyntax-only"] if syntax_only
                       else ["-shared", "-fPIC", "-o", str(lib), "-lm"])
