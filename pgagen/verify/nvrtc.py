@@ -4,9 +4,9 @@ virtual architecture, ``ptxas`` (pip ``nvidia-cuda-nvcc-cu12``) assembles the PT
 one.  Warnings are errors: NVRTC has no flag for that, so a compile whose log is not empty
 fails.
 
-The compile runs as a command, ``python -m pgagen.verify.nvrtc SOURCE ARCH OUT.ptx
-[INCLUDE_DIR]`` (:func:`nvrtc_command`), so that it runs under the sandbox's limits like the
-other compilers (:func:`pgagen.verify.toolchain.run_tool`).
+The compile runs as a command, the Python interpreter calling :func:`main` with ``SOURCE ARCH
+OUT.ptx [INCLUDE_DIR]`` (:func:`nvrtc_command`), so that it runs under the sandbox's limits
+like the other compilers (:func:`pgagen.verify.toolchain.run_tool`).
 """
 
 from __future__ import annotations
@@ -22,6 +22,8 @@ from pathlib import Path
 ARCHITECTURES = (("compute_80", "sm_80"), ("compute_90", "sm_90"))
 #: the C++ standard of the compiles (the header's call operators need C++14)
 STANDARD = "--std=c++17"
+#: the program of the compile command
+MAIN = "import sys; from pgagen.verify.nvrtc import main; sys.exit(main(sys.argv[1:]))"
 
 
 def _nvidia_dirs() -> list[Path]:
@@ -87,7 +89,7 @@ def compile_ptx(library: str, source: str, arch: str, include: str | None = None
 
 def nvrtc_command(source: Path, arch: str, out: Path, include: Path | None = None) -> list[str]:
     """The command that compiles ``source`` to ``out`` (PTX) with NVRTC."""
-    return [sys.executable, "-m", "pgagen.verify.nvrtc", str(source), arch, str(out)] \
+    return [sys.executable, "-c", MAIN, str(source), arch, str(out)] \
         + ([str(include)] if include else [])
 
 
@@ -107,11 +109,7 @@ def main(argv: list[str]) -> int:
     ptx, log = compile_ptx(library, Path(source).read_text(), arch,
                            argv[3] if len(argv) > 3 else None)
     if ptx is None:
-        print(f"error: NVRTC {arch}: {log}", file=sys.stderr)
+        print(log, file=sys.stderr)
         return 1
     Path(out).write_text(ptx)
     return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
