@@ -17,7 +17,7 @@ import time
 
 from pgagen import budget
 from pgagen.core.profiles import DEFAULT_PROFILE, PROFILES
-from pgagen.core.targets import LANGUAGES
+from pgagen.core.targets import DEFAULT_LANGUAGES, LANGUAGES
 from pgagen.requests import (PRODUCTS, compile_request, count_table, derive_lines,
                              error_message, gen_files, kernel_spec, library_prefix,
                              one_line, product_table)
@@ -148,7 +148,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("gen", help="emit one kernel in C, Rust, GLSL and Python")
     _common(p)
     _batch_option(p)
-    p.add_argument("--lang", default=",".join(LANGUAGES))
+    p.add_argument("--lang", default=",".join(DEFAULT_LANGUAGES))
     p.add_argument("--scalar", default="double", choices=("float", "double"))
     p.add_argument("--out", required=True, metavar="DIR")
     p.add_argument("--name", default="kernel", help="kernel (function) name")

@@ -12,6 +12,10 @@ from dataclasses import dataclass
 
 #: the target languages, in emission order
 LANGUAGES = ("c", "rust", "glsl", "python", "cuda")
+#: the languages of a library that names none (``pgagen gen``, a spec without ``langs``, a
+#: service request): those whose verification needs no optional toolchain (CUDA's needs the
+#: NVRTC and ptxas wheels)
+DEFAULT_LANGUAGES = ("c", "rust", "glsl", "python")
 #: the ready packages ``pgagen build`` can write beside the sources (a target's
 #: ``package``, :mod:`pgagen.emit.packages`)
 PACKAGES = ("rust", "cmake", "python")

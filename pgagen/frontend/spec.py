@@ -12,7 +12,7 @@ by generator tables::
     dim = 3                   # integer 1..8
     profile = "dorst-dekeninck-2022"   # optional
     scalar = "double"         # float | double (C and Rust)
-    langs = ["c", "rust", "glsl", "python"]
+    langs = ["c", "rust", "glsl", "python"]   # optional (this default); also "cuda"
     out = "pga3d"             # output folder, relative, inside the spec's folder
     packages = ["rust", "cmake", "python"]   # optional: Cargo.toml (+ <name>_abi_test.rs),
                               # CMakeLists.txt (INTERFACE target), pyproject.toml
@@ -60,7 +60,7 @@ from pgagen.budget import check_dim
 from pgagen.core.kinds import BASE_KINDS, check_kind, kind_names, lookup
 from pgagen.core.ops import OPS
 from pgagen.core.profiles import DEFAULT_PROFILE, PROFILES, algebra
-from pgagen.core.targets import LANGUAGES, PACKAGES, SCALARS
+from pgagen.core.targets import DEFAULT_LANGUAGES, LANGUAGES, PACKAGES, SCALARS
 from pgagen.frontend import names as N
 from pgagen.frontend.expr import canonical
 
@@ -124,7 +124,7 @@ class LibrarySpec:
     dim: int
     profile: str = DEFAULT_PROFILE
     scalar: str = "double"
-    langs: list[str] = field(default_factory=lambda: list(LANGUAGES))
+    langs: list[str] = field(default_factory=lambda: list(DEFAULT_LANGUAGES))
     out: str | None = None                  # as written in the spec (relative)
     packages: list[str] = field(default_factory=list)   # ready packages (emit/packages.py)
     version: str | None = None              # the packages' version (None: pgagen's)

@@ -28,7 +28,7 @@ from pgagen.conventions.report import parse_dims
 from pgagen.frontend.spec import check_text
 from pgagen.core.profiles import DEFAULT_PROFILE, PROFILES
 from pgagen.requests import one_line
-from pgagen.core.targets import LANGUAGES
+from pgagen.core.targets import DEFAULT_LANGUAGES, LANGUAGES
 from pgagen.serve.cache import Cache, cache_key, engine_id
 from pgagen.serve.guard import JSON_BODY, LOOPBACK_HOSTS, Guard
 from pgagen.serve.jobs import Reply, error_reply, json_reply
@@ -126,7 +126,7 @@ class GenRequest(KernelRequest):
     model_config = ConfigDict(extra="forbid", strict=True, json_schema_extra={"examples": [{
         "expr": "M >> P", "dim": 3, "inputs": ["M:motor", "P:point"],
         "assumptions": ["M:normalized", "P:unit"], "langs": ["c", "python"], "verify": True}]})
-    langs: list[str] = Field(default_factory=lambda: list(emitter_langs()), max_length=16)
+    langs: list[str] = Field(default_factory=lambda: list(DEFAULT_LANGUAGES), max_length=16)
     scalar: Literal["float", "double"] = "double"
     name: str = Field(default="kernel", max_length=64, description="kernel name (--name)")
     prefix: str | None = Field(default=None, max_length=64, description="--prefix")

@@ -195,7 +195,7 @@ def test_the_rules_can_fail():
 # -- one place per language ------------------------------------------------------------------
 
 #: the names of the target languages and their output variants (pgagen.core.targets)
-LANGUAGE_NAMES = {"c", "cpp", "rust", "glsl", "glsl_double", "glsl_es", "python"}
+LANGUAGE_NAMES = {"c", "cpp", "rust", "glsl", "glsl_double", "glsl_es", "python", "cuda"}
 #: where a language may be named as a string: the core list, its target, its verify runner
 LANGUAGE_HOMES = ("core.targets", "emit.targets.", "verify.run_", "verify.runner")
 #: the stages the rule covers

@@ -28,6 +28,7 @@ from pgagen.emit.targets.base import Emission
 from pgagen.emit.targets.c import CTarget
 from pgagen.emit.targets.c_forms import soa_row
 from pgagen.emit.targets.operators import operator_rows, unary_rows
+from pgagen.optimize.cost import ops_text
 from pgagen.optimize.kernel import Kernel
 
 #: CUDA's restrict qualifier (nvcc, NVRTC, g++ and clang++ all have it)
@@ -69,7 +70,11 @@ class CudaTarget(CTarget):
                 f"for (size_t i = {m['first']}; i < n; i += {m['stride']}) {{",
                 f"    out[i] = {prefix}_{name}_apply(coefs, "
                 f"{', '.join(f'{i.name}[i]' for i in eins)});", "}"]
-        return {"cuda_params": params, "cuda_body": body}
+        doc = [f"{name}_batch: {name} over arrays of {', '.join(i.name for i in eins)}",
+               f"setup once per thread ({ops_text(bk.setup_ops)}), then "
+               f"{ops_text(bk.apply_ops)} per element"]
+        return {"cuda_name": f"{prefix}_{name}_batch", "cuda_params": params, "cuda_body": body,
+                "cuda_doc_lines": doc}
 
     def render(self, em: Emission) -> None:
         """``<prefix>.cuh`` up to its closing ``#endif`` (:meth:`finish`): the definitions,
