@@ -48,7 +48,7 @@ def _expected() -> list[str]:
 
 def test_readme_has_the_programs():
     blocks = _blocks()
-    assert set(blocks) == {"c", "cpp", "rust", "glsl", "glsl-host", "python"}
+    assert set(blocks) == {"c", "cpp", "rust", "glsl", "glsl-host", "python", "cuda"}
     for lang, code in blocks.items():
         assert len(code.splitlines()) <= 22, lang          # a short program
 
