@@ -20,12 +20,12 @@ runs on the CPU as it is: ``pgagen verify`` runs it so (:mod:`pgagen.verify.run_
 
 from __future__ import annotations
 
-from pgagen.core.targets import file_name
+from pgagen.core.targets import RESERVED, file_name
 from pgagen.emit.abi import ABI, kernel_out_key
 from pgagen.emit.batch_rows import loop_inputs, setup_key
 from pgagen.emit.forms.base import FormPrint
 from pgagen.emit.targets.base import Emission
-from pgagen.emit.targets.c import CTarget
+from pgagen.emit.targets.c import CPrinter, CTarget
 from pgagen.emit.targets.c_forms import soa_row
 from pgagen.emit.targets.operators import operator_rows, unary_rows
 from pgagen.optimize.cost import ops_text
@@ -43,11 +43,20 @@ def macros(prefix: str) -> dict[str, str]:
             "stride": f"{p}_STRIDE"}
 
 
+class CudaPrinter(CPrinter):
+    """C's printer (CUDA's device functions have C's names: ``sqrtf``, ``fabs``, ...) with
+    CUDA's reserved words."""
+
+    lang = "cuda"
+    reserved = RESERVED["cuda"]
+
+
 class CudaTarget(CTarget):
     """CUDA: the C kernels as host/device functions and ``__global__`` batch kernels in one
     header; the C target's rows, types and symbols, its own file."""
 
     language = "cuda"
+    printer = CudaPrinter
     lane_printer = None
     package = None
 
