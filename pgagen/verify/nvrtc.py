@@ -4,9 +4,10 @@ virtual architecture, ``ptxas`` (pip ``nvidia-cuda-nvcc-cu12``) assembles the PT
 one.  Warnings are errors: NVRTC has no flag for that, so a compile whose log is not empty
 fails.
 
-The compile runs as a command, the Python interpreter calling :func:`main` with ``SOURCE ARCH
-OUT.ptx [INCLUDE_DIR]`` (:func:`nvrtc_command`), so that it runs under the sandbox's limits
-like the other compilers (:func:`pgagen.verify.toolchain.run_tool`).
+The compile runs in the calling process (a worker thread of ``pgagen verify``; in the
+service, inside its sandboxed child), since the interpreter may not be one the sandbox's user
+can start; ``ptxas`` runs as a command under the sandbox's limits
+(:func:`pgagen.verify.toolchain.run_tool`).
 """
 
 from __future__ import annotations
@@ -14,7 +15,6 @@ from __future__ import annotations
 import ctypes
 import ctypes.util
 import shutil
-import sys
 from importlib.util import find_spec
 from pathlib import Path
 
@@ -22,8 +22,6 @@ from pathlib import Path
 ARCHITECTURES = (("compute_80", "sm_80"), ("compute_90", "sm_90"))
 #: the C++ standard of the compiles (the header's call operators need C++14)
 STANDARD = "--std=c++17"
-#: the program of the compile command
-MAIN = "import sys; from pgagen.verify.nvrtc import main; sys.exit(main(sys.argv[1:]))"
 
 
 def _nvidia_dirs() -> list[Path]:
@@ -87,29 +85,6 @@ def compile_ptx(library: str, source: str, arch: str, include: str | None = None
         lib.nvrtcDestroyProgram(ctypes.byref(prog))
 
 
-def nvrtc_command(source: Path, arch: str, out: Path, include: Path | None = None) -> list[str]:
-    """The command that compiles ``source`` to ``out`` (PTX) with NVRTC."""
-    return [sys.executable, "-c", MAIN, str(source), arch, str(out)] \
-        + ([str(include)] if include else [])
-
-
 def ptxas_command(ptxas: str, ptx: Path, sm: str, out: Path) -> list[str]:
     """The command that assembles ``ptx`` for ``sm`` into ``out``, warnings as errors."""
     return [ptxas, f"-arch={sm}", "--warning-as-error", "-o", str(out), str(ptx)]
-
-
-def main(argv: list[str]) -> int:
-    """``SOURCE ARCH OUT.ptx [INCLUDE_DIR]``: 0 and the PTX written, or 1 and the log on
-    stderr."""
-    library = find_nvrtc()
-    if library is None:
-        print("NVRTC not found (pip install nvidia-cuda-nvrtc-cu12)", file=sys.stderr)
-        return 1
-    source, arch, out = argv[0], argv[1], argv[2]
-    ptx, log = compile_ptx(library, Path(source).read_text(), arch,
-                           argv[3] if len(argv) > 3 else None)
-    if ptx is None:
-        print(log, file=sys.stderr)
-        return 1
-    Path(out).write_text(ptx)
-    return 0

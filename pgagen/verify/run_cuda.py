@@ -1,5 +1,5 @@
 """Verify stage, CUDA runner (docs/design.md §14): the header ``<prefix>.cuh`` compiled to PTX
-by NVRTC and assembled by ``ptxas`` for every architecture of
+by NVRTC (in this process) and assembled by ``ptxas`` for every architecture of
 :data:`pgagen.verify.nvrtc.ARCHITECTURES` (warnings are errors), checked alone under strict
 g++ flags as host C++, then run on the host: the C runner's ctypes wrapper
 (:func:`pgagen.verify.run_c.wrapper_source`, ``extern "C"``) over the CUDA symbols, so every
@@ -15,13 +15,14 @@ from __future__ import annotations
 import itertools
 import shutil
 import subprocess
+import time
 from pathlib import Path
 from typing import Callable
 
 from pgagen.verify import run_cuda_gpu
 from pgagen.verify.model import AlgebraInfo, Kernel, fail_row, precision
 from pgagen.verify.native import run_native, start_wrapper
-from pgagen.verify.nvrtc import (ARCHITECTURES, find_nvrtc, find_ptxas, nvrtc_command,
+from pgagen.verify.nvrtc import (ARCHITECTURES, compile_ptx, find_nvrtc, find_ptxas,
                                  ptxas_command)
 from pgagen.verify.run_c import wrapper_source
 from pgagen.verify.runner import FinalCheck, Run, Runner, register_runner
@@ -42,28 +43,46 @@ def missing_tool() -> str | None:
     return None
 
 
+def _nvrtc(folder: Path, header: str, arch: str, ptx: Path,
+           clock: Clock) -> subprocess.CompletedProcess:
+    """NVRTC on the header for ``arch`` (in this process), as a command's result; the PTX
+    written to ``ptx``."""
+    start = time.perf_counter()
+    try:
+        text, log = compile_ptx(find_nvrtc() or "", f'#include "{header}"\n', arch, str(folder))
+    except OSError as exc:              # the library cannot be loaded
+        text, log = None, str(exc)
+    finally:
+        clock.add("NVRTC", time.perf_counter() - start)
+    if text is not None:
+        ptx.write_text(text)
+    return subprocess.CompletedProcess(["NVRTC", arch], 0 if text is not None else 1, "",
+                                       log)
+
+
 def header_checks(folder: Path, header: str, tmp: Path,
                   clock: Clock) -> subprocess.CompletedProcess:
     """NVRTC and ptxas for each architecture, then g++ on the header alone: the first failing
-    command (its stderr led by what it was) or the last one."""
-    cu, cpp = tmp / "cuda_check.cu", tmp / "cuda_check.cpp"
-    cu.write_text(f'#include "{header}"\n')
-    cpp.write_text(f'#include "{header}"\nint pgv_dummy(void);\nint pgv_dummy(void) {{ return 0; }}\n')
+    step (its stderr led by what it was) or the last one."""
+    cpp = tmp / "cuda_check.cpp"
+    cpp.write_text(f'#include "{header}"\nint pgv_dummy(void);\n'
+                   "int pgv_dummy(void) { return 0; }\n")
     steps = []
     for arch, sm in ARCHITECTURES:
         ptx = tmp / f"cuda_{arch}.ptx"
-        steps.append((f"NVRTC {arch}", nvrtc_command(cu, arch, ptx, folder)))
-        steps.append((f"ptxas {sm}", ptxas_command(find_ptxas() or "ptxas", ptx, sm,
-                                                   tmp / f"cuda_{sm}.cubin")))
-    steps.append(("g++ " + " ".join(CXX_STRICT_FLAGS),
-                  [shutil.which("g++") or "g++", *CXX_STRICT_FLAGS, "-fsyntax-only", "-I",
-                   str(folder), str(cpp)]))
+        steps.append((f"NVRTC {arch}", lambda arch=arch, ptx=ptx: _nvrtc(folder, header, arch,
+                                                                         ptx, clock)))
+        cmd = ptxas_command(find_ptxas() or "ptxas", ptx, sm, tmp / f"cuda_{sm}.cubin")
+        steps.append((f"ptxas {sm}", lambda cmd=cmd: run_tool(cmd, clock=clock)))
+    cmd = [shutil.which("g++") or "g++", *CXX_STRICT_FLAGS, "-fsyntax-only", "-I", str(folder),
+           str(cpp)]
+    steps.append(("g++ " + " ".join(CXX_STRICT_FLAGS), lambda: run_tool(cmd, clock=clock)))
     result = None
-    for label, cmd in steps:
-        result = run_tool(cmd, clock=clock)
+    for label, step in steps:
+        result = step()
         if result.returncode != 0:
             text = (result.stderr or result.stdout).replace(str(tmp) + "/", "")
-            return subprocess.CompletedProcess(cmd, result.returncode, result.stdout,
+            return subprocess.CompletedProcess(result.args, result.returncode, result.stdout,
                                                f"{label}: error: {text}")
     return result
 

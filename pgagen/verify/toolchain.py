@@ -22,7 +22,8 @@ TOOL_WORKERS = 4
 #: the phases :func:`verify_dir` times (``timings``): seconds summed per phase; the tool
 #: phases run in worker threads and overlap the others
 PHASES = ("sampling", "reference", "gcc", "rustc", "glslangValidator", "GL context",
-          "GL compile", "GL run", "python run", "c run", "rust run")
+          "GL compile", "GL run", "python run", "c run", "rust run", "NVRTC", "ptxas", "g++",
+          "cuda run")
 
 
 #: per-command time limit for compilers (seconds)
