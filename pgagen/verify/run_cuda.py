@@ -20,7 +20,7 @@ from pathlib import Path
 from typing import Callable
 
 from pgagen.verify import run_cuda_gpu
-from pgagen.verify.model import AlgebraInfo, Kernel, fail_row, precision
+from pgagen.verify.model import AlgebraInfo, CheckedKernel, fail_row, precision
 from pgagen.verify.native import run_native, start_wrapper
 from pgagen.verify.nvrtc import (ARCHITECTURES, compile_ptx, find_nvrtc, find_ptxas,
                                  ptxas_command)
@@ -87,7 +87,7 @@ def header_checks(folder: Path, header: str, tmp: Path,
     return result
 
 
-def start_cuda(pool, folder: Path, manifest: dict, kernels: list[Kernel], alg: AlgebraInfo,
+def start_cuda(pool, folder: Path, manifest: dict, kernels: list[CheckedKernel], alg: AlgebraInfo,
                tmp: Path, clock: Clock) -> Callable[[], Built]:
     """Start the CUDA checks (the header under NVRTC, ptxas and g++; the host wrapper
     library) in ``pool``; returns the function that waits for them."""
@@ -106,7 +106,7 @@ def start_cuda(pool, folder: Path, manifest: dict, kernels: list[Kernel], alg: A
     counter = itertools.count()
     lib = tmp / "libpgv_cuda.so"
 
-    def command(ks: list[Kernel], syntax_only: bool) -> list[str]:
+    def command(ks: list[CheckedKernel], syntax_only: bool) -> list[str]:
         src = tmp / f"cuda_wrap_{next(counter)}.cpp"
         src.write_text(wrapper_source(ks, alg, [header], ctype, lang, cxx=True))
         cmd = [shutil.which("g++") or "g++", *CXX_STRICT_FLAGS, "-O1", "-I", str(folder),
@@ -118,12 +118,12 @@ def start_cuda(pool, folder: Path, manifest: dict, kernels: list[Kernel], alg: A
                          "header fails the CUDA checks: ", command, tmp, lib, clock)
 
 
-def _start(pool, run: Run, kernels: list[Kernel], tmp: Path) -> Callable[[], Built]:
+def _start(pool, run: Run, kernels: list[CheckedKernel], tmp: Path) -> Callable[[], Built]:
     """The CUDA builds of this run (:func:`start_cuda`)."""
     return start_cuda(pool, run.folder, run.manifest, kernels, run.alg, tmp, run.clock)
 
 
-def _check(run: Run, kernels: list[Kernel], built: Built, gl) -> dict:
+def _check(run: Run, kernels: list[CheckedKernel], built: Built, gl) -> dict:
     """The host wrapper library called on the samples."""
     return run_native("cuda", "CUDA", precision(run.manifest), built, kernels, run.alg,
                       run.clock)

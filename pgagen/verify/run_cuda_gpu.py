@@ -12,7 +12,7 @@ from fractions import Fraction
 import numpy as np
 
 from pgagen.verify.compare import compare
-from pgagen.verify.model import (Kernel, VerifyRow, batch_row, batch_sym, fail_row,
+from pgagen.verify.model import (CheckedKernel, VerifyRow, batch_row, batch_sym, fail_row,
                                  precision)
 
 #: the rows' language
@@ -32,7 +32,7 @@ def _cupy():
         return None
 
 
-def applies(kernels: list[Kernel]) -> bool:
+def applies(kernels: list[CheckedKernel]) -> bool:
     """Whether a device is there and a kernel has a CUDA batch kernel."""
     has = any("cuda" in e for k in kernels for e in k.forms.values()) or \
         any(batch_sym(k, "cuda", BATCH_KEYS) for k in kernels)
@@ -53,7 +53,7 @@ def _launch(cp, fn, n: int, args: list) -> None:
     cp.cuda.runtime.deviceSynchronize()
 
 
-def _outputs(k: Kernel, entry: dict, outs: list[np.ndarray], n: int) -> np.ndarray:
+def _outputs(k: CheckedKernel, entry: dict, outs: list[np.ndarray], n: int) -> np.ndarray:
     """(fields, n) of the stored outputs and the constants (rationals, ``e123 = 1``)."""
     got = np.zeros((len(k.out_fields), n))
     for b, arr in zip(entry["outputs"], outs):
@@ -64,7 +64,7 @@ def _outputs(k: Kernel, entry: dict, outs: list[np.ndarray], n: int) -> np.ndarr
     return got
 
 
-def soa_fields(cp, module, k: Kernel, form: str, entry: dict, dtype, alg) -> np.ndarray:
+def soa_fields(cp, module, k: CheckedKernel, form: str, entry: dict, dtype, alg) -> np.ndarray:
     """(fields, n) of ``<k>_soa`` on the samples, or of ``<k>_batch_soa`` with sample i's
     versor on all n elements, keeping output i."""
     n, fn = k.n, module.get_function(entry["cuda"])
@@ -85,7 +85,7 @@ def soa_fields(cp, module, k: Kernel, form: str, entry: dict, dtype, alg) -> np.
     return _outputs(k, entry, list(cols), n)
 
 
-def batch_fields(cp, module, k: Kernel, dtype, alg) -> np.ndarray:
+def batch_fields(cp, module, k: CheckedKernel, dtype, alg) -> np.ndarray:
     """(fields, n) of ``<k>_batch`` with sample i's setup inputs on all n elements, keeping
     output i (one element input: an array of its structs)."""
     n, fn = k.n, module.get_function(k.batch.sym("cuda")["batch"])
@@ -102,7 +102,7 @@ def batch_fields(cp, module, k: Kernel, dtype, alg) -> np.ndarray:
     return got
 
 
-def check(run, kernels: list[Kernel], gl, builts) -> list[VerifyRow]:
+def check(run, kernels: list[CheckedKernel], gl, builts) -> list[VerifyRow]:
     """The device rows of every CUDA batch kernel (a failure to build or launch is a failing
     row naming it)."""
     cp, prec = _cupy(), precision(run.manifest)
