@@ -2,8 +2,9 @@
 titles, output variants (the GLSL float, double and ES libraries), scalar types, reserved
 words, and the namespaces of generated names the identifier policy checks (docs/design.md
 §8).  CUDA's header carries the C names (its structs and functions are the C header's, made
-``__host__ __device__``), so it shares C's namespace as GLSL does.  The frontend (identifier policy), the emitter's targets (:mod:`pgagen.emit.targets`),
-verify, serve and the command line read the language list from here.
+``__host__ __device__``), so it shares C's namespace as GLSL does.  The frontend (identifier
+policy), the emitter's targets (:mod:`pgagen.emit.targets`), verify, serve and the command
+line read the language list from here.
 """
 
 from __future__ import annotations

@@ -18,7 +18,7 @@ from pgagen.verify.nvrtc import ARCHITECTURES, compile_ptx, find_nvrtc, find_ptx
     ptxas_command
 from pgagen.verify.run_cuda import missing_tool
 
-from helpers import ROOT
+from helpers import GENERATED, ROOT
 
 SPEC = """[library]
 name = "cq"
@@ -155,3 +155,20 @@ def test_cuda_words_are_reserved_input_names(tmp_path, word):
                         "--out", str(tmp_path / "o")], capture_output=True, text=True, cwd=ROOT)
     assert r.returncode == 2 and not (tmp_path / "o").exists()
     assert "CUDA" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+
+
+@pytest.mark.parametrize("name", ["pga2d", "pga3d", "pga4d", "pga5d"])
+def test_committed_cuda_kernels_are_the_counted_c_kernels(name):
+    """In every standard library each kernel and batch part of the .cuh is the C header's
+    text, whose executed operations tests/optimize/test_executed_counts.py counts: the CUDA
+    counts in the comments and the manifest are executed ones too."""
+    lib = GENERATED / name
+    man = _manifest(lib)
+    cuh, h = (lib / f"{name}.cuh").read_text(), (lib / f"{name}.h").read_text()
+    prefix = name.upper()
+    names = [k["symbols"]["cuda"]["function"] for k in man["kernels"]]
+    names += [b["symbols"]["cuda"][part] for b in man.get("batch", []) for part in
+              ("setup", "apply")]
+    assert len(names) > 100
+    for fn in names:
+        assert _function(cuh, f"{prefix}_HD inline", fn) == _function(h, "static inline", fn)

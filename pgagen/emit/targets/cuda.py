@@ -95,7 +95,8 @@ class CudaTarget(CTarget):
         em.files[em.file_names["cuda"]] = em.env.get_template("cuda/header.cuh.j2").render(
             **em.common, **macros(prefix), guard=f"{prefix.upper()}_CUH",
             needs_math=any(r["c_math"] for r in em.rows), kernels=em.rows,
-            loops=[r for r in em.loops if "cuda_params" in r], operators=operators, header=em.file_names["cuda"],
+            loops=[r for r in em.loops if "cuda_params" in r], operators=operators,
+            header=em.file_names["cuda"],
             callables=[t["c_name"] for t in em.common["types"] if t["c_name"] in versors],
             duals=unary_rows(em.kernels, abi, "hodge"), cpp_header=em.file_names["cuda"])
 
