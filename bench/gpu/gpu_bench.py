@@ -34,6 +34,7 @@ from pgagen.core.targets import LANGUAGES  # noqa: E402
 from pgagen.reference import evaluator as reference  # noqa: E402
 from pgagen.verify import verify_dir  # noqa: E402
 from pgagen.verify.nvrtc import compile_ptx, find_nvrtc  # noqa: E402
+from pgagen.verify.run_cuda_gpu import struct_value  # noqa: E402
 
 LIB = ROOT / "generated" / "pga3d"
 MOTOR = ["1", "e23", "e31", "e12", "e01", "e02", "e03", "e0123"]
@@ -159,13 +160,9 @@ def unit_motor() -> dict:
                                       float).ravel()))
 
 
-def struct_of(values: dict, dtype):
-    """A struct passed by value: a structured scalar of its fields (``s`` for the blade 1)."""
-    st = np.dtype([("s" if b == "1" else b, dtype) for b in values])
-    rec = np.zeros(1, dtype=st)
-    for b, v in values.items():
-        rec["s" if b == "1" else b] = v
-    return rec[0]
+def struct_of(values: dict, dtype) -> np.ndarray:
+    """A struct passed by value from its blades' values (field ``s`` for the blade 1)."""
+    return struct_value({("s" if b == "1" else b): v for b, v in values.items()}, dtype)
 
 
 def kernel_launch(cp, module, man: dict, kernel: str, form: str, n: int, dtype):

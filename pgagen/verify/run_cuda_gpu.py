@@ -39,13 +39,18 @@ def applies(kernels: list[CheckedKernel]) -> bool:
     return has and _cupy() is not None
 
 
-def struct_value(alg, fields: list[str], values: dict, i: int, dtype):
-    """Sample ``i`` of an input as a structured scalar (a struct passed by value)."""
-    st = np.dtype([(alg.field(b), dtype) for b in fields])
-    rec = np.zeros(1, dtype=st)
-    for b in fields:
-        rec[alg.field(b)] = values[b][i]
-    return rec[0]
+def struct_value(fields: dict[str, float], dtype) -> np.ndarray:
+    """A struct passed by value: a one-element array of a structured dtype with the struct's
+    fields in order (cupy passes its bytes as the argument)."""
+    rec = np.zeros(1, dtype=np.dtype([(f, dtype) for f in fields]))
+    for f, v in fields.items():
+        rec[f] = v
+    return rec
+
+
+def sample_struct(alg, fields: list[str], values: dict, i: int, dtype) -> np.ndarray:
+    """Sample ``i`` of an input (its blades ``fields``) as a struct passed by value."""
+    return struct_value({alg.field(b): values[b][i] for b in fields}, dtype)
 
 
 def _launch(cp, fn, n: int, args: list) -> None:
@@ -78,7 +83,7 @@ def soa_fields(cp, module, k: CheckedKernel, form: str, entry: dict, dtype, alg)
     inp = next(i for i in k.inputs if i.name == vname)
     rows = []
     for i in range(n):
-        _launch(cp, fn, n, [struct_value(alg, inp.fields, k.values[vname], i, dtype),
+        _launch(cp, fn, n, [sample_struct(alg, inp.fields, k.values[vname], i, dtype),
                             np.uint64(n), *ins, *outs])
         rows.append([cp.asnumpy(o)[i] for o in outs])
     cols = np.array(rows, dtype=np.float64).reshape(n, len(outs)).T
@@ -95,7 +100,8 @@ def batch_fields(cp, module, k: CheckedKernel, dtype, alg) -> np.ndarray:
     out = cp.zeros((n, len(k.out_fields)), dtype=dtype)
     got = np.zeros((len(k.out_fields), n))
     for i in range(n):
-        setup = [struct_value(alg, k.inputs[a].fields, k.values[k.inputs[a].name], i, dtype)
+        setup = [sample_struct(alg, k.inputs[a].fields,
+                               k.values[k.inputs[a].name], i, dtype)
                  for a in k.batch.setup]
         _launch(cp, fn, n, [*setup, aos, out, np.uint64(n)])
         got[:, i] = cp.asnumpy(out)[i]

@@ -74,8 +74,8 @@ def test_struct_argument_is_the_abi_layout():
     motor = bench.unit_motor()
     rec = bench.struct_of(motor, "f8")
     assert list(rec.dtype.names) == ["s", "e23", "e31", "e12", "e01", "e02", "e03", "e0123"]
-    assert rec.dtype.itemsize == 8 * 8
+    assert rec.shape == (1,) and rec.dtype.itemsize == 8 * 8
     s, b = motor["1"], [motor[k] for k in bench.MOTOR[1:]]
     norm = s * s + b[0] ** 2 + b[1] ** 2 + b[2] ** 2            # M ~M = 1 (normalized)
     assert abs(norm - 1) < 1e-12
-    assert rec["s"] == s and rec["e0123"] == motor["e0123"]
+    assert rec["s"][0] == s and rec["e0123"][0] == motor["e0123"]
