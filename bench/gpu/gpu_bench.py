@@ -109,7 +109,21 @@ def verify_rows() -> None:
             by_lang.setdefault(r.lang, [0, 0])[0 if r.ok else 1] += 1
         failures = [f"{r.kernel} {r.lang}: {r.message[:120]}" for r in report.rows if not r.ok]
         emit({"row": "verify", "lang": lang, "variants": by_lang, "passed": report.passed,
-              "failed": report.failed, "first_failures": failures[:5]})
+              "failed": report.failed, "first_failures": failures[:5],
+              **({"renderer": gl_renderer()} if lang == "glsl" else {})})
+
+
+def gl_renderer() -> str:
+    """The renderer of the GL context the GLSL check gets (EGL, as pgagen verify asks)."""
+    try:
+        import moderngl
+        ctx = moderngl.create_context(standalone=True, backend="egl", require=430)
+        try:
+            return str(ctx.info.get("GL_RENDERER"))
+        finally:
+            ctx.release()
+    except Exception as exc:             # no GL: the verify row says why
+        return f"none ({str(exc)[:100]})"
 
 
 def gpu():
