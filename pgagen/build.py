@@ -22,6 +22,7 @@ from pathlib import Path
 from pgagen import budget
 from pgagen.frontend.spec import LibrarySpec, SpecError, load_spec
 from pgagen.optimize.kernel import KernelSpec, compile_kernel
+from pgagen.optimize.kernel_cache import KernelCache
 
 
 def _init_worker(seconds: float | None, max_terms: int) -> None:
@@ -74,10 +75,24 @@ def _sigint_held():
         signal.pthread_sigmask(signal.SIG_SETMASK, old)
 
 
-def compile_all(specs: list[tuple[KernelSpec, bool]], progress=None, jobs: int | None = None):
+def compile_all(specs: list[tuple[KernelSpec, bool]], progress=None, jobs: int | None = None,
+                cache: KernelCache | None = None):
     """Compile kernels (in parallel on the machine's cores); order is the spec's order.
     Returns (kernels, names of skipped identically-zero kernels); every kernel is compiled
-    before a failing one is reported, all failures in one error (:func:`_collect`)."""
+    before a failing one is reported, all failures in one error (:func:`_collect`).  With a
+    ``cache`` (:mod:`pgagen.optimize.kernel_cache`) a kernel compiled before is read back
+    and only the others are compiled, then stored."""
+    results = [cache.load(s) if cache is not None else None for s, _ in specs]
+    todo = [i for i, r in enumerate(results) if r is None]
+    for i, result in zip(todo, _compile_many([specs[i] for i in todo], progress, jobs)):
+        results[i] = result
+        if cache is not None:
+            cache.store(specs[i][0], result)
+    return _collect(specs, results)
+
+
+def _compile_many(specs: list[tuple[KernelSpec, bool]], progress, jobs: int | None) -> list:
+    """The compile results of ``specs`` in their order, on a worker pool where it pays."""
     jobs = jobs or min(len(specs), os.cpu_count() or 1)
     results = []
     if jobs > 1 and len(specs) > 4:
@@ -100,9 +115,9 @@ def compile_all(specs: list[tuple[KernelSpec, bool]], progress=None, jobs: int |
         for i, s in enumerate(specs):
             results.append(_compile(s))
             _progress(progress, i + 1, len(specs), s[0].name)
-    if progress is not None and getattr(progress, "isatty", lambda: False)():
+    if specs and progress is not None and getattr(progress, "isatty", lambda: False)():
         progress.write("\n")
-    return _collect(specs, results)
+    return results
 
 
 def _collect(specs: list[tuple[KernelSpec, bool]], results: list) -> tuple[list, list[str]]:
@@ -168,8 +183,10 @@ def emit(kernels, batches, prefix: str, langs: list[str], scalar: str, command: 
                          out, force)
 
 
-def library_files(spec: LibrarySpec, command: str, progress=None, jobs: int | None = None):
-    """(file name -> text, skipped kernel names): what ``pgagen build`` writes for a spec."""
+def library_files(spec: LibrarySpec, command: str, progress=None, jobs: int | None = None,
+                  cache: KernelCache | None = None):
+    """(file name -> text, skipped kernel names): what ``pgagen build`` writes for a spec;
+    ``cache`` as in :func:`compile_all`."""
     from pgagen.emit.packages import check_packages, check_version
     from pgagen.optimize.batch import compile_batch
 
@@ -178,7 +195,7 @@ def library_files(spec: LibrarySpec, command: str, progress=None, jobs: int | No
         check_version(spec.version or "0.1.0")
     except ValueError as err:
         raise SpecError(f"{spec.path}: [library] {err}") from None
-    kernels, skipped = compile_all(spec.kernels, progress, jobs)
+    kernels, skipped = compile_all(spec.kernels, progress, jobs, cache)
     batches = [compile_batch(k.spec, spec.batch[k.spec.name], kernel=k)
                for k in kernels if k.spec.name in spec.batch]
     return library_text(kernels, batches, spec.name, spec.langs, spec.scalar,
@@ -189,14 +206,18 @@ def build_library(path: str | os.PathLike, out: str | None = None, progress=sys.
                   force: bool = False) -> tuple[Path, int]:
     """``pgagen build``: returns (output folder, number of kernels).  ``out`` (the command
     line's --out) may point anywhere the writer allows; a spec's own ``out`` stays inside
-    the spec's folder."""
+    the spec's folder.  Kernels compiled by an earlier build are read from the disk cache
+    (:class:`KernelCache`, off with ``PGAGEN_CACHE_DIR=off``)."""
     from pgagen.emit.writer import check_out_dir, write_library
 
     spec: LibrarySpec = load_spec(path)
     target = check_out_dir(out if out is not None else spec.out_dir(),
                            Path(path).resolve().parent)
-    files, skipped = library_files(spec, f"build {Path(path).name}", progress)
+    cache = KernelCache.default()
+    files, skipped = library_files(spec, f"build {Path(path).name}", progress, cache=cache)
     written = write_library(files, target, force)
+    if progress is not None and cache is not None and cache.hits:
+        progress.write(f"{cache.hits} of {len(spec.kernels)} kernels from the cache\n")
     if progress is not None and skipped:
         progress.write(f"skipped {len(skipped)} identically-zero kernels: "
                        f"{', '.join(skipped)}\n")

@@ -1,0 +1,91 @@
+"""Optimize stage: the disk cache of compiled kernels (docs/design.md §15).
+
+A kernel's compilation is a function of its request alone: the name, the canonical
+expression and the text as typed (error columns refer to it), the dimension, the inputs'
+kinds, the assumptions, the profile, the size budget, and pgagen's code
+(:func:`pgagen.core.cache.source_digest`, with the Python version).  The key hashes all of
+them, so an entry is either exactly what :func:`pgagen.optimize.kernel.compile_kernel`
+would return now or is never looked up.  An entry is the pickled result — the
+:class:`~pgagen.optimize.kernel.Kernel`, or the one-line error of a kernel that cannot be
+built — in the cache folder of :mod:`pgagen.core.cache` under ``kernels/``, with its
+checksum header; an entry that is missing, damaged or holds anything else is ignored and the
+kernel compiled again.  Budget errors (time, size) are never stored: they depend on the
+machine, not on the request.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import pickle
+from dataclasses import dataclass
+from pathlib import Path
+
+from pgagen import budget
+from pgagen.core import cache
+from pgagen.frontend.spec import KernelSpec
+from pgagen.optimize.kernel import Kernel
+
+NAMESPACE = "kernels"
+
+#: a compile result as build.py passes it on: (kernel, None) or (None, one-line error)
+Result = tuple
+
+
+@dataclass
+class KernelCache:
+    """Compiled kernels on disk in ``folder`` (None: the version's cache folder of
+    :func:`pgagen.core.cache.cache_dir`), with counts of this process's lookups."""
+
+    folder: Path | None = None
+    hits: int = 0
+    misses: int = 0
+
+    @classmethod
+    def default(cls) -> "KernelCache | None":
+        """The cache in pgagen's cache folder, or None when the disk cache is off."""
+        return cls() if cache.cache_dir() is not None else None
+
+    def load(self, spec: KernelSpec) -> Result | None:
+        """The stored result of compiling ``spec``, or None (then counted as a miss)."""
+        digest = request_key(spec)
+        payload = cache.load_bytes(NAMESPACE, digest, self.folder)
+        result = _decode(payload, digest, spec) if payload is not None else None
+        if result is None:
+            self.misses += 1
+        else:
+            self.hits += 1
+        return result
+
+    def store(self, spec: KernelSpec, result: Result) -> None:
+        """Keep a compile result (a kernel or its one-line error; budget errors are not
+        kept)."""
+        kernel, err = result
+        if kernel is None and (err is None or err.startswith("\0")):
+            return
+        digest = request_key(spec)
+        data = pickle.dumps((digest, kernel, err), protocol=pickle.HIGHEST_PROTOCOL)
+        cache.store_bytes(NAMESPACE, digest, data, self.folder)
+
+
+def request_key(spec: KernelSpec) -> str:
+    """The hex key of everything that determines a kernel's compilation."""
+    fields = (spec.name, spec.expr, spec.source, spec.dim, tuple(map(tuple, spec.inputs)),
+              tuple(map(tuple, spec.assumptions)), spec.profile, budget.STATE.max_terms,
+              cache.source_digest())
+    return hashlib.sha256(repr((NAMESPACE,) + fields).encode()).hexdigest()
+
+
+def _decode(payload: bytes, digest: str, spec: KernelSpec) -> Result | None:
+    """A stored (key, kernel, error) back as a compile result, or None where it is not one
+    for this request."""
+    try:
+        key, kernel, err = pickle.loads(payload)
+    except Exception:            # a damaged payload can raise anything while unpickling
+        return None
+    if key != digest:
+        return None
+    if isinstance(kernel, Kernel) and err is None and kernel.spec.name == spec.name:
+        return kernel, None
+    if kernel is None and isinstance(err, str) and err and not err.startswith("\0"):
+        return None, err
+    return None
