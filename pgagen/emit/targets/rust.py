@@ -8,8 +8,6 @@ form (the lane grid of :mod:`pgagen.emit.forms.linear`) (docs/design.md §7).
 from __future__ import annotations
 
 import math
-import shutil
-import subprocess
 
 from pgagen.core.targets import RESERVED, camel, file_name
 from pgagen.emit import lanes as L
@@ -18,6 +16,7 @@ from pgagen.emit.batch_rows import loop_inputs, setup_key
 from pgagen.emit.forms.base import FormPrint
 from pgagen.emit.forms.linear import grid, setup_field
 from pgagen.emit.manifest import form_doc
+from pgagen.emit.targets import rust_format
 from pgagen.emit.targets.operators import method_rows, operator_rows, unary_rows
 from pgagen.emit.targets.base import (ATOM, INDENT, SUM, UNARY, Emission, Printer, Target,
                                       float_literal)
@@ -308,13 +307,9 @@ def batch_package_row(bk, abi: ABI) -> dict:
 
 def rustfmt(text: str) -> str:
     """Rust source in rustfmt's layout (edition 2021) when rustfmt is on PATH; unchanged
-    otherwise (the source is valid either way)."""
-    exe = shutil.which("rustfmt")
-    if exe is None:
-        return text
-    done = subprocess.run([exe, "--edition", "2021", "--emit", "stdout", "--quiet"],
-                          input=text, capture_output=True, text=True, check=False)
-    return done.stdout if done.returncode == 0 and done.stdout else text
+    otherwise (the source is valid either way).  Item by item, cached on disk
+    (:mod:`pgagen.emit.targets.rust_format`)."""
+    return rust_format.formatted(text)
 
 
 def _soa_row(r: dict, rt: str, abi: ABI) -> dict:
