@@ -79,9 +79,18 @@ def compile_all(specs: list[tuple[KernelSpec, bool]], progress=None, jobs: int |
                 cache: KernelCache | None = None):
     """Compile kernels (in parallel on the machine's cores); order is the spec's order.
     Returns (kernels, names of skipped identically-zero kernels); every kernel is compiled
-    before a failing one is reported, all failures in one error (:func:`_collect`).  With a
-    ``cache`` (:mod:`pgagen.optimize.kernel_cache`) a kernel compiled before is read back
-    and only the others are compiled, then stored."""
+    before a failing one is reported, all failures in one error (:func:`check_failures`).
+    With a ``cache`` (:mod:`pgagen.optimize.kernel_cache`) a kernel compiled before is read
+    back and only the others are compiled, then stored."""
+    kernels, skipped, failed = compile_results(specs, progress, jobs, cache)
+    check_failures(failed)
+    return kernels, skipped
+
+
+def compile_results(specs: list[tuple[KernelSpec, bool]], progress=None,
+                    jobs: int | None = None, cache: KernelCache | None = None):
+    """(kernels, skipped identically-zero names, one line per failing kernel) of
+    :func:`compile_all`; a spent budget is raised at once."""
     results = [cache.load(s) if cache is not None else None for s, _ in specs]
     todo = [i for i, r in enumerate(results) if r is None]
     for i, result in zip(todo, _compile_many([specs[i] for i in todo], progress, jobs)):
@@ -89,6 +98,16 @@ def compile_all(specs: list[tuple[KernelSpec, bool]], progress=None, jobs: int |
         if cache is not None:
             cache.store(specs[i][0], result)
     return _collect(specs, results)
+
+
+def check_failures(failed: list[str]) -> None:
+    """One SpecError that names every failing kernel (one line: ``2 kernels cannot be
+    built: kernel 'a': …; kernel 'b': …``), so a build reports them together and writes
+    nothing."""
+    if len(failed) == 1:
+        raise SpecError(failed[0])
+    if failed:
+        raise SpecError(f"{len(failed)} kernels cannot be built: " + "; ".join(failed))
 
 
 def _compile_many(specs: list[tuple[KernelSpec, bool]], progress, jobs: int | None) -> list:
@@ -120,10 +139,8 @@ def _compile_many(specs: list[tuple[KernelSpec, bool]], progress, jobs: int | No
     return results
 
 
-def _collect(specs: list[tuple[KernelSpec, bool]], results: list) -> tuple[list, list[str]]:
-    """(kernels, skipped identically-zero names) of the compile results; one SpecError that
-    names every failing kernel (one line: ``2 kernels cannot be built: kernel 'a': …;
-    kernel 'b': …``), so a build reports them together and writes nothing."""
+def _collect(specs: list[tuple[KernelSpec, bool]], results: list):
+    """(kernels, skipped identically-zero names, failures) of the compile results."""
     kernels, skipped, failed = [], [], []
     for (spec, required), (kernel, err) in zip(specs, results):
         if kernel is not None:
@@ -134,11 +151,7 @@ def _collect(specs: list[tuple[KernelSpec, bool]], results: list) -> tuple[list,
             failed.append(f"kernel '{spec.name}': {err}")
         else:
             skipped.append(spec.name)
-    if len(failed) == 1:
-        raise SpecError(failed[0])
-    if failed:
-        raise SpecError(f"{len(failed)} kernels cannot be built: " + "; ".join(failed))
-    return kernels, skipped
+    return kernels, skipped, failed
 
 
 def _progress(stream, i: int, n: int, name: str) -> None:
@@ -195,11 +208,29 @@ def library_files(spec: LibrarySpec, command: str, progress=None, jobs: int | No
         check_version(spec.version or "0.1.0")
     except ValueError as err:
         raise SpecError(f"{spec.path}: [library] {err}") from None
-    kernels, skipped = compile_all(spec.kernels, progress, jobs, cache)
-    batches = [compile_batch(k.spec, spec.batch[k.spec.name], kernel=k)
-               for k in kernels if k.spec.name in spec.batch]
+    kernels, skipped, failed = compile_results(spec.kernels, progress, jobs, cache)
+    batches = []
+    for k in kernels:
+        if k.spec.name in spec.batch:
+            try:
+                batches.append(compile_batch(k.spec, spec.batch[k.spec.name], kernel=k))
+            except ValueError as err:
+                failed.append(f"kernel '{k.spec.name}': {str(err).splitlines()[0]}")
+    failed += _name_failures(spec.name, kernels, batches)
+    check_failures(failed)
     return library_text(kernels, batches, spec.name, spec.langs, spec.scalar,
                         command, spec.packages, spec.version), skipped
+
+
+def _name_failures(prefix: str, kernels, batches) -> list[str]:
+    """Every generated-name collision of the library, one line each (none: [])."""
+    from pgagen.frontend import names
+
+    try:
+        names.check_kernels(prefix, kernels, batches)
+    except names.NameError_ as err:
+        return err.problems
+    return []
 
 
 def build_library(path: str | os.PathLike, out: str | None = None, progress=sys.stderr,

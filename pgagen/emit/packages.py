@@ -88,12 +88,13 @@ def exact_cases(kernels, cases: list, tolerances: tuple[float, float],
     """``cases`` (:class:`pgagen.verify.cases.Case`) with every expected value and scale
     computed from the kernel's program in high precision on the case's inputs (rounded to
     float first for a ``float`` library), so that they are the same on every machine.
-    ValueError where the reference evaluator's value disagrees beyond the tolerance; a case
-    whose program divides by an exact zero is left out."""
+    One ValueError that names every kernel whose value the reference evaluator disagrees
+    with beyond the tolerance (its first such field); a case whose program divides by an
+    exact zero is left out."""
     by_name = {k.spec.name: k for k in kernels}
     rtol, atol = tolerances
     single = scalar == "float"
-    out = []
+    out, bad = [], {}
     for case in cases:
         inputs = {n: {f: float(np.float32(v)) if single else v for f, v in fields.items()}
                   for n, fields in case.inputs.items()}
@@ -105,8 +106,12 @@ def exact_cases(kernels, cases: list, tolerances: tuple[float, float],
         scale = max([1.0] + [abs(v) for v in want.values()])
         for f, v in want.items():
             if abs(v - case.want[f]) > atol + rtol * max(scale, case.scale):
-                raise ValueError(f"kernel {case.kernel}: the program gives {f} = {v!r}, the "
-                                 f"reference evaluator {case.want[f]!r}")
+                bad.setdefault(case.kernel, f"kernel {case.kernel}: the program gives {f} = "
+                                            f"{v!r}, the reference evaluator {case.want[f]!r}")
         want = {f: 0.0 if abs(v) < ZERO * scale else v for f, v in want.items()}
         out.append(replace(case, inputs=inputs, want=want, scale=scale))
+    if bad:
+        raise ValueError("; ".join(bad.values()) if len(bad) == 1 else
+                         f"{len(bad)} kernels disagree with the reference evaluator: "
+                         + "; ".join(bad.values()))
     return out

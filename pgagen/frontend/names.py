@@ -58,7 +58,12 @@ LOWER_RULE = ("lower-case letters, digits and single underscores between them, s
 
 
 class NameError_(ValueError):
-    """A name refused by the identifier policy (one line)."""
+    """A name refused by the identifier policy (one line); ``problems``: each refused name's
+    own line, where one error reports several."""
+
+    def __init__(self, message: str, problems: list[str] | None = None):
+        super().__init__(message)
+        self.problems = problems or [message]
 
 
 
@@ -191,20 +196,23 @@ def _kernel_names(prefix: str, k: "KernelNames") -> list[tuple[str, str, str]]:
 
 
 def library_names(prefix: str, kernels: list[KernelNames]) -> dict[str, dict[str, str]]:
-    """namespace -> {generated name: its origin} for the whole library; raises NameError_
-    on any collision or reserved generated name."""
+    """namespace -> {generated name: its origin} for the whole library; raises one
+    NameError_ that lists every collision and reserved generated name."""
     spaces: dict[str, dict[str, str]] = {space: {} for space in NAMESPACES}
+
+    problems: list[str] = []           # every refused name, reported together
 
     def add(space: str, name: str, origin: str) -> None:
         have, ns = spaces[space], NAMESPACES[space]
         if name in have and have[name] != origin:
-            raise NameError_(f"generated name '{name}' of {origin} collides with "
-                             f"{have[name]}: rename one of them")
+            problems.append(f"generated name '{name}' of {origin} collides with "
+                            f"{have[name]}: rename one of them")
+            return
         taken = frozenset().union(*(RESERVED[lang] for lang in ns.languages))
         if name in taken or any(name.startswith(RESERVED_PREFIXES[lang])
                                 for lang in ns.languages if lang in RESERVED_PREFIXES):
-            raise NameError_(f"generated name '{name}' of {origin} is reserved in "
-                             f"{ns.title}: rename it")
+            problems.append(f"generated name '{name}' of {origin} is reserved in "
+                            f"{ns.title}: rename it")
         have[name] = origin
 
     add(MACRO_NAMESPACE, f"{prefix.upper()}_H", "the C include guard")
@@ -221,19 +229,22 @@ def library_names(prefix: str, kernels: list[KernelNames]) -> dict[str, dict[str
             add(space, name, origin)
     globals_ = {n for space in spaces.values() for n in space}
     for k in kernels:
-        for inp in k.inputs:
-            if inp in globals_:
-                raise NameError_(f"input '{inp}' of kernel '{k.name}' is also a generated "
-                                 "name of the library: choose another")
+        problems += [f"input '{inp}' of kernel '{k.name}' is also a generated name of the "
+                     "library: choose another" for inp in k.inputs if inp in globals_]
         if k.batch is not None:             # the Rust loop binds <element>_i for each element
             locals_ = set(k.inputs) | GENERATOR
             for e in k.batch[1]:
                 loop_var = f"{e.lower()}_i"
                 if loop_var in locals_:
-                    raise NameError_(f"kernel '{k.name}': the batch loop variable "
-                                     f"'{loop_var}' of input '{e}' collides with another "
-                                     "name: rename the input")
+                    problems.append(f"kernel '{k.name}': the batch loop variable "
+                                    f"'{loop_var}' of input '{e}' collides with another "
+                                    "name: rename the input")
                 locals_.add(loop_var)
+    problems = list(dict.fromkeys(problems))      # one line per refusal, not per namespace
+    if problems:
+        head = problems[0] if len(problems) == 1 else \
+            f"{len(problems)} generated names are refused: " + "; ".join(problems)
+        raise NameError_(head, problems)
     return spaces
 
 
