@@ -139,6 +139,11 @@ def _compile_many(specs: list[tuple[KernelSpec, bool]], progress, jobs: int | No
     return results
 
 
+def kernel_line(name: str, err: str) -> str:
+    """A failing kernel's line of a build's report: the error, named by its kernel."""
+    return err if err.startswith(f"kernel '{name}'") else f"kernel '{name}': {err}"
+
+
 def _collect(specs: list[tuple[KernelSpec, bool]], results: list):
     """(kernels, skipped identically-zero names, failures) of the compile results."""
     kernels, skipped, failed = [], [], []
@@ -148,7 +153,7 @@ def _collect(specs: list[tuple[KernelSpec, bool]], results: list):
         elif err.startswith("\0"):
             raise budget.BudgetExceeded(f"kernel '{spec.name}': {err[1:]}")
         elif required or "identically zero" not in err:
-            failed.append(f"kernel '{spec.name}': {err}")
+            failed.append(kernel_line(spec.name, err))
         else:
             skipped.append(spec.name)
     return kernels, skipped, failed
@@ -215,7 +220,7 @@ def library_files(spec: LibrarySpec, command: str, progress=None, jobs: int | No
             try:
                 batches.append(compile_batch(k.spec, spec.batch[k.spec.name], kernel=k))
             except ValueError as err:
-                failed.append(f"kernel '{k.spec.name}': {str(err).splitlines()[0]}")
+                failed.append(kernel_line(k.spec.name, str(err).splitlines()[0]))
     failed += _name_failures(spec.name, kernels, batches)
     check_failures(failed)
     return library_text(kernels, batches, spec.name, spec.langs, spec.scalar,

@@ -201,12 +201,15 @@ def library_names(prefix: str, kernels: list[KernelNames]) -> dict[str, dict[str
     spaces: dict[str, dict[str, str]] = {space: {} for space in NAMESPACES}
 
     problems: list[str] = []           # every refused name, reported together
+    pairs: set[tuple[str, str]] = set()  # a colliding pair once, not once per namespace
 
     def add(space: str, name: str, origin: str) -> None:
         have, ns = spaces[space], NAMESPACES[space]
         if name in have and have[name] != origin:
-            problems.append(f"generated name '{name}' of {origin} collides with "
-                            f"{have[name]}: rename one of them")
+            if (origin, have[name]) not in pairs:
+                pairs.add((origin, have[name]))
+                problems.append(f"generated name '{name}' of {origin} collides with "
+                                f"{have[name]}: rename one of them")
             return
         taken = frozenset().union(*(RESERVED[lang] for lang in ns.languages))
         if name in taken or any(name.startswith(RESERVED_PREFIXES[lang])

@@ -19,6 +19,7 @@ import hashlib
 import os
 import shutil
 import subprocess
+import threading
 from concurrent.futures import ThreadPoolExecutor
 from functools import lru_cache
 
@@ -44,9 +45,7 @@ def formatted(text: str) -> str:
     out = [_load(k) for k in keys]
     todo = [i for i, o in enumerate(out) if o is None]
     runs = _runs(todo, pieces)
-    with ThreadPoolExecutor(max(1, min(len(runs), os.cpu_count() or 1))) as pool:
-        done = list(pool.map(lambda run: _format_run(exe, [pieces[i] for i in run]), runs))
-    for run, texts in zip(runs, done):
+    for run, texts in zip(runs, _format_runs(exe, [[pieces[i] for i in r] for r in runs])):
         if texts is None:
             return _run(exe, text) or text
         for i, t in zip(run, texts):
@@ -88,20 +87,57 @@ def _runs(todo: list[int], pieces: list[str]) -> list[list[int]]:
     return runs + [cur] if cur else runs
 
 
-def _format_run(exe: str, pieces: list[str]) -> list[str] | None:
-    """The layout of each piece, from one rustfmt process over all of them (None on a
-    failure or an output that does not cut into as many pieces)."""
-    out = _run(exe, "\n".join(pieces))
-    if out is None:
-        return None
-    texts = items(out)
-    return texts if len(texts) == len(pieces) else None
+class _Processes:
+    """The rustfmt processes of one formatting; :meth:`stop` kills them and starts no more
+    (a spent time budget or Ctrl-C in the main thread ends the build at once)."""
+
+    def __init__(self) -> None:
+        self.lock, self.running, self.stopped = threading.Lock(), [], False
+
+    def run(self, exe: str, text: str) -> str | None:
+        """rustfmt's layout of ``text`` (None on a failure or after :meth:`stop`)."""
+        with self.lock:
+            if self.stopped:
+                return None
+            proc = subprocess.Popen([exe, "--edition", EDITION, "--emit", "stdout", "--quiet"],
+                                    stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                                    stderr=subprocess.PIPE, text=True)
+            self.running.append(proc)
+        out, _ = proc.communicate(text)
+        return out if proc.returncode == 0 and out else None
+
+    def stop(self) -> None:
+        """Kill the running processes; later :meth:`run` calls do nothing."""
+        with self.lock:
+            self.stopped = True
+            for proc in self.running:
+                proc.kill()
+
+
+def _format_runs(exe: str, runs: list[list[str]]) -> list[list[str] | None]:
+    """Per run of pieces the layout of each piece, from one rustfmt process per run, a few
+    in parallel (None for a run whose process failed or whose output does not cut into as
+    many pieces)."""
+    procs = _Processes()
+
+    def one(pieces: list[str]) -> list[str] | None:
+        out = procs.run(exe, "\n".join(pieces))
+        texts = items(out) if out is not None else []
+        return texts if len(texts) == len(pieces) else None
+
+    pool = ThreadPoolExecutor(max(1, min(len(runs), os.cpu_count() or 1)))
+    try:
+        return list(pool.map(one, runs))
+    except BaseException:
+        procs.stop()
+        raise
+    finally:
+        pool.shutdown(wait=True, cancel_futures=True)
 
 
 def _run(exe: str, text: str) -> str | None:
-    done = subprocess.run([exe, "--edition", EDITION, "--emit", "stdout", "--quiet"],
-                          input=text, capture_output=True, text=True, check=False)
-    return done.stdout if done.returncode == 0 and done.stdout else None
+    """rustfmt's layout of a whole source (None on a failure)."""
+    return _Processes().run(exe, text)
 
 
 @lru_cache(maxsize=None)
