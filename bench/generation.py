@@ -7,8 +7,9 @@
   process (disk and memory caches warm), best of 5 (targets 50 ms and 150 ms);
 * ``build_s``: ``pgagen build generated/pga3d.toml`` into a temporary folder (target ≤ 5 s on
   the idle machine; not in --quick);
-* ``build_dims``: ``pgagen build generated/pga4d.toml`` and ``pga5d.toml`` cold (an empty disk
-  cache; targets ≤ 60 s and ≤ 5 min idle), then again with one kernel changed (target < 10 s);
+* ``build_dims``: ``pgagen build generated/pga{2,3,4,5}d.toml`` cold (an empty disk cache;
+  targets ≤ 5 s for pga3d, ≤ 60 s for pga4d and ≤ 5 min for pga5d idle), again with the cache
+  warm, and with one kernel changed (target < 10 s), with the load average;
 * ``by_dim``: a fresh ``pgagen count`` of the normalized motor on a unit point per dimension,
   with its counts (targets: ≤ 10 s for d = 5, within the default budget for d ≤ 8).
 """
@@ -78,8 +79,8 @@ def build() -> dict:
 
 
 #: cold-build targets of the standard libraries, seconds on the idle 2-core machine
-DIM_TARGETS = {"pga4d": 60.0, "pga5d": 300.0}
-#: rebuild after one changed kernel, seconds
+DIM_TARGETS = {"pga2d": None, "pga3d": 5.0, "pga4d": 60.0, "pga5d": 300.0}
+#: rebuild after one changed kernel (the disk cache warm), seconds
 REBUILD_TARGET = 10.0
 
 
@@ -87,29 +88,41 @@ def _build_into(spec: Path, out: Path, env: dict) -> float:
     """Wall seconds of one ``pgagen build`` of ``spec`` into ``out`` with ``env`` added."""
     t = time.perf_counter()
     done = subprocess.run([sys.executable, "-m", "pgagen", "build", str(spec), "--out", str(out),
-                           "--quiet", "--force", "--timeout", "900"], capture_output=True,
-                          text=True, timeout=1200, env={**os.environ, **env})
+                           "--quiet", "--force", "--timeout", "1800"], capture_output=True,
+                          text=True, timeout=2400, env={**os.environ, **env})
     t = time.perf_counter() - t
     if done.returncode != 0:
         raise RuntimeError(f"bench: pgagen build {spec.name} failed: {done.stderr.strip()}")
     return t
 
 
-def build_dims(libs=("pga4d", "pga5d")) -> list[dict]:
-    """Rows: the cold build of each standard library (an empty disk cache), then the rebuild
-    of the same spec with one kernel's expression changed (the cache now warm)."""
+def _one_changed(text: str) -> str:
+    """The spec with one kernel's expression changed (the join of two points swapped)."""
+    changed = text.replace('expr = "P & Q"', 'expr = "Q & P"', 1)
+    if changed == text:
+        raise RuntimeError("bench: the spec has no kernel 'P & Q' to change")
+    return changed
+
+
+def build_dims(libs=("pga2d", "pga3d", "pga4d", "pga5d")) -> list[dict]:
+    """Rows per standard library: the cold build (an empty disk cache), the same build again
+    (every kernel and Rust item from the cache), and the build of the spec with one kernel's
+    expression changed; with the load average before the cold build."""
     rows = []
     for lib in libs:
+        spec = ROOT / "generated" / f"{lib}.toml"
         with tempfile.TemporaryDirectory(prefix="pgagen-dims-") as tmp:
             env = {"PGAGEN_CACHE_DIR": str(Path(tmp) / "cache")}
-            cold = _build_into(ROOT / "generated" / f"{lib}.toml", Path(tmp) / "o", env)
-            text = (ROOT / "generated" / f"{lib}.toml").read_text()
+            load = os.getloadavg()[0] if hasattr(os, "getloadavg") else None
+            cold = _build_into(spec, Path(tmp) / "o", env)
+            warm_s = _build_into(spec, Path(tmp) / "o", env)
             changed = Path(tmp) / f"{lib}.toml"
-            changed.write_text(text.replace('expr = "P & Q"', 'expr = "Q & P"', 1))
+            changed.write_text(_one_changed(spec.read_text()))
             again = _build_into(changed, Path(tmp) / "o", env)
         rows.append({"library": lib, "cold_s": round(cold, 1), "target_s": DIM_TARGETS[lib],
-                     "rebuild_one_changed_s": round(again, 1),
-                     "rebuild_target_s": REBUILD_TARGET})
+                     "warm_s": round(warm_s, 1), "rebuild_one_changed_s": round(again, 1),
+                     "rebuild_target_s": REBUILD_TARGET,
+                     "load_1min": round(load, 2) if load is not None else None})
     return rows
 
 
@@ -146,9 +159,11 @@ def format_text(g: dict) -> str:
         lines.append(f"- `pgagen build generated/pga3d.toml`: {g['build']['seconds']:.2f} s "
                      f"(target ≤ {g['build']['target']} s idle)")
     for r in g.get("build_dims", []):
-        lines.append(f"- `pgagen build generated/{r['library']}.toml` cold: {r['cold_s']:.1f} s "
-                     f"(target ≤ {r['target_s']:.0f} s idle); after one changed kernel: "
-                     f"{r['rebuild_one_changed_s']:.1f} s (target < {r['rebuild_target_s']:.0f} s)")
+        target = f" (target ≤ {r['target_s']:.0f} s idle)" if r["target_s"] else ""
+        lines.append(f"- `pgagen build generated/{r['library']}.toml` cold: {r['cold_s']:.1f} s"
+                     f"{target}; warm cache: {r['warm_s']:.1f} s; after one changed kernel: "
+                     f"{r['rebuild_one_changed_s']:.1f} s (target < {r['rebuild_target_s']:.0f} s)"
+                     f"; load {r['load_1min']}")
     lines += ["", "| d | fresh `pgagen count` M >> P (normalized, unit), s | mul/add |",
               "|---|---|---|"]
     for r in g["by_dim"]:

@@ -2,10 +2,11 @@
 
 A kernel's compilation is a function of its request alone: the name, the canonical
 expression and the text as typed (error columns refer to it), the dimension, the inputs'
-kinds, the assumptions, the profile, the size budget, and pgagen's code
+kinds, the assumptions, the profile, and pgagen's code
 (:func:`pgagen.core.cache.source_digest`, with the Python version).  The key hashes all of
 them, so an entry is either exactly what :func:`pgagen.optimize.kernel.compile_kernel`
-would return now or is never looked up.  An entry is the pickled result — the
+would return now or is never looked up.  The budgets are not part of it: a budget only
+decides whether a compilation finishes, never what it gives.  An entry is the pickled result — the
 :class:`~pgagen.optimize.kernel.Kernel`, or the one-line error of a kernel that cannot be
 built — in the cache folder of :mod:`pgagen.core.cache` under ``kernels/``, with its
 checksum header; an entry that is missing, damaged or holds anything else is ignored and the
@@ -20,7 +21,6 @@ import pickle
 from dataclasses import dataclass
 from pathlib import Path
 
-from pgagen import budget
 from pgagen.core import cache
 from pgagen.frontend.spec import KernelSpec
 from pgagen.optimize.kernel import Kernel
@@ -70,8 +70,7 @@ class KernelCache:
 def request_key(spec: KernelSpec) -> str:
     """The hex key of everything that determines a kernel's compilation."""
     fields = (spec.name, spec.expr, spec.source, spec.dim, tuple(map(tuple, spec.inputs)),
-              tuple(map(tuple, spec.assumptions)), spec.profile, budget.STATE.max_terms,
-              cache.source_digest())
+              tuple(map(tuple, spec.assumptions)), spec.profile, cache.source_digest())
     return hashlib.sha256(repr((NAMESPACE,) + fields).encode()).hexdigest()
 
 
