@@ -85,11 +85,14 @@ def extract_kernels(polys: dict, define) -> dict:
     pool = {k: dict(p) for k, p in polys.items() if p}
     if sum(len(p) for p in pool.values()) > MAX_TERMS:
         return dict(polys)
+    search = _Search()
+    changed = set(pool)
     for _ in range(MAX_ROUNDS):
-        best = _best_kernel(pool)
+        best = search.best(pool, changed)
         if best is None:
             break
         kernel, occs = best
+        kernel = dict(kernel)          # its own copy: the pool's entry changes in later rounds
         var = define(kernel)
         step = 1 << (P.BITS * var)
         for key, cm, r in occs:
@@ -98,6 +101,7 @@ def extract_kernels(polys: dict, define) -> dict:
                 del p[km + cm]
             p[cm + step] = P.normalize_coef(r)
         pool[("kernel", var)] = kernel
+        changed = {key for key, _, _ in occs} | {("kernel", var)}
     _inline_single_uses(pool)
     return {**{k: pool.get(k, {}) for k in polys}, **{k: v for k, v in pool.items()
                                                       if k not in polys}}
@@ -124,40 +128,74 @@ def _inline_single_uses(pool: dict) -> None:
                 pool[key] = P.substitute(p, {i: kernel}, nvars)
 
 
-def _best_kernel(pool: dict):
-    """The candidate kernel (quotients seen twice, and common parts of quotients) with the
-    largest positive saving over flat evaluation, with its disjoint occurrences; or None."""
-    seen: dict[tuple, int] = {}
-    for p in pool.values():
-        for q in _quotients(p):
-            key = _canonical(q)
-            if key is not None:
+class _Search:
+    """The greedy rounds' choice of the best kernel, remembering across rounds what only the
+    polynomials changed since can alter: each polynomial's quotients, each candidate's
+    occurrences in each polynomial, the common parts of each pair of quotients.  The choice
+    is the one a fresh search of the whole pool makes, in the same order."""
+
+    def __init__(self) -> None:
+        self.quotients: dict = {}      # pool key -> canonical keys of its quotients
+        self.found: dict = {}          # pool key -> {candidate: (occurrences, gain)}
+        self.supports: dict = {}       # pool key -> its variable support
+        self.kernels: dict = {}        # candidate -> (kernel, first, need, cost)
+        self.common: dict = {}         # (quotient, quotient) -> their common parts
+
+    def best(self, pool: dict, changed: set):
+        """The candidate kernel (quotients seen twice, and common parts of quotients) with
+        the largest positive saving over flat evaluation, with its disjoint occurrences; or
+        None.  ``changed``: the pool keys whose polynomials changed since the last call."""
+        for pkey in changed:
+            p = pool[pkey]
+            self.quotients[pkey] = [k for k in map(_canonical, _quotients(p)) if k is not None]
+            self.found[pkey] = {}
+            self.supports[pkey] = P.poly_support(p)
+        seen: dict[tuple, int] = {}
+        for pkey in pool:
+            for key in self.quotients[pkey]:
                 seen[key] = seen.get(key, 0) + 1
-    candidates = dict.fromkeys(k for k, n in seen.items() if n > 1)
-    _add_intersections(list(seen), candidates)
-    best, best_gain = None, 0
-    supports = {pkey: P.poly_support(p) for pkey, p in pool.items()}
-    for key in candidates:
-        kernel = dict(key)
-        first = min(kernel)
-        need = P.poly_support(kernel)
-        cost_k = sum(MODEL.term(m, c) for m, c in kernel.items()) + len(kernel) - 1
-        occs, gain = [], -cost_k
-        for pkey, p in pool.items():
-            if len(p) < len(kernel) or supports[pkey] & need != need:
-                continue
-            for cm, r in _occurrences(kernel, first, p):
-                flat = sum(MODEL.term(km + cm, r * Fraction(c)) for km, c in kernel.items())
-                after = P.degree(cm) + (abs(r) != 1)
-                gain += flat + len(kernel) - after - 1
-                occs.append((pkey, cm, r))
-        if len(occs) >= 2 and gain > best_gain:
-            best, best_gain = (kernel, occs), gain
-    return best
+        candidates = dict.fromkeys(k for k, n in seen.items() if n > 1)
+        _add_intersections(list(seen), candidates, self.common)
+        best, best_gain = None, 0
+        for key in candidates:
+            kernel, first, need, cost_k = self._kernel(key)
+            occs, gain = [], -cost_k
+            for pkey, p in pool.items():
+                if len(p) < len(kernel) or self.supports[pkey] & need != need:
+                    continue
+                found = self.found[pkey].get(key)
+                if found is None:
+                    found = self.found[pkey][key] = _gain(kernel, first, p)
+                occs += [(pkey, cm, r) for cm, r in found[0]]
+                gain += found[1]
+            if len(occs) >= 2 and gain > best_gain:
+                best, best_gain = (kernel, occs), gain
+        return best
+
+    def _kernel(self, key: tuple) -> tuple:
+        info = self.kernels.get(key)
+        if info is None:
+            kernel = dict(key)
+            cost = sum(MODEL.term(m, c) for m, c in kernel.items()) + len(kernel) - 1
+            info = self.kernels[key] = (kernel, min(kernel), P.poly_support(kernel), cost)
+        return info
 
 
-def _add_intersections(keys: list[tuple], candidates: dict) -> None:
-    """Common parts (up to a constant factor) of pairs of quotients, into ``candidates``."""
+def _gain(kernel: P.Poly, first: int, p: P.Poly) -> tuple[list, int]:
+    """The disjoint occurrences (co-kernel, scale) of ``kernel`` in ``p`` and the operations
+    that computing it once saves there over their flat evaluation."""
+    occs, gain = [], 0
+    for cm, r in _occurrences(kernel, first, p):
+        flat = sum(MODEL.term(km + cm, r * Fraction(c)) for km, c in kernel.items())
+        after = P.degree(cm) + (abs(r) != 1)
+        gain += flat + len(kernel) - after - 1
+        occs.append((cm, r))
+    return occs, gain
+
+
+def _add_intersections(keys: list[tuple], candidates: dict, memo: dict) -> None:
+    """Common parts (up to a constant factor) of pairs of quotients, into ``candidates``;
+    ``memo`` keeps each pair's parts for later rounds."""
     by_mono: dict[int, list[int]] = {}
     for idx, key in enumerate(keys):
         for m, _ in key:
@@ -170,13 +208,24 @@ def _add_intersections(keys: list[tuple], candidates: dict) -> None:
             for b in range(a + 1, len(idxs)):
                 pairs.add((idxs[a], idxs[b]))
     for a, b in pairs:
-        ka, kb = dict(keys[a]), dict(keys[b])
-        ratios: dict[Fraction, list[int]] = {}
-        for m, c in ka.items():
-            if m in kb:
-                ratios.setdefault(Fraction(kb[m]) / Fraction(c), []).append(m)
-        for ms in ratios.values():
-            if 2 <= len(ms) < min(len(ka), len(kb)) + 1:
-                key = _canonical({m: ka[m] for m in ms})
-                if key is not None:
-                    candidates.setdefault(key, None)
+        parts = memo.get((keys[a], keys[b]))
+        if parts is None:
+            parts = memo[(keys[a], keys[b])] = _common_parts(keys[a], keys[b])
+        for key in parts:
+            candidates.setdefault(key, None)
+
+
+def _common_parts(a: tuple, b: tuple) -> list[tuple]:
+    """The canonical kernels of the parts that two quotients share up to a constant."""
+    ka, kb = dict(a), dict(b)
+    ratios: dict[Fraction, list[int]] = {}
+    for m, c in ka.items():
+        if m in kb:
+            ratios.setdefault(Fraction(kb[m]) / Fraction(c), []).append(m)
+    out = []
+    for ms in ratios.values():
+        if 2 <= len(ms) < min(len(ka), len(kb)) + 1:
+            key = _canonical({m: ka[m] for m in ms})
+            if key is not None:
+                out.append(key)
+    return out
