@@ -75,19 +75,22 @@ def _occurrences(kernel: P.Poly, first: int, p: P.Poly):
     return out
 
 
-def extract_kernels(polys: dict, define) -> dict:
+def extract_kernels(polys: dict, define, fresh: bool = False) -> dict:
     """Rewrite ``polys`` (key -> polynomial) with shared kernels factored out.
 
     ``define(kernel_poly) -> variable index`` introduces each kernel as a new variable; the
     kernels themselves join the pool, so kernels of kernels are found too.  Returns the new
-    pool: the input keys plus ``('kernel', var)`` for every variable introduced.
+    pool: the input keys plus ``('kernel', var)`` for every variable introduced.  ``fresh``:
+    search the whole pool anew every round (what the remembering search must equal).
     """
     pool = {k: dict(p) for k, p in polys.items() if p}
     if sum(len(p) for p in pool.values()) > MAX_TERMS:
         return dict(polys)
-    search = _Search()
+    search = KernelSearch()
     changed = set(pool)
     for _ in range(MAX_ROUNDS):
+        if fresh:
+            search, changed = KernelSearch(), set(pool)
         best = search.best(pool, changed)
         if best is None:
             break
@@ -128,7 +131,7 @@ def _inline_single_uses(pool: dict) -> None:
                 pool[key] = P.substitute(p, {i: kernel}, nvars)
 
 
-class _Search:
+class KernelSearch:
     """The greedy rounds' choice of the best kernel, remembering across rounds what only the
     polynomials changed since can alter: each polynomial's quotients, each candidate's
     occurrences in each polynomial, the common parts of each pair of quotients.  The choice
