@@ -215,7 +215,9 @@ def library_files(spec: LibrarySpec, command: str, progress=None, jobs: int | No
     for k in kernels:
         if k.spec.name in spec.batch:
             try:
-                batches.append(compile_batch(k.spec, spec.batch[k.spec.name], kernel=k))
+                element = spec.batch[k.spec.name]
+                batches.append(cache.batch(k, element) if cache is not None else
+                               compile_batch(k.spec, element, kernel=k))
             except ValueError as err:
                 failed.append(kernel_line(k.spec.name, str(err).splitlines()[0]))
     failed += _name_failures(spec.name, kernels, batches)

@@ -6,26 +6,30 @@ kinds, the assumptions, the profile, and pgagen's code
 (:func:`pgagen.core.cache.source_digest`, with the Python version).  The key hashes all of
 them, so an entry is either exactly what :func:`pgagen.optimize.kernel.compile_kernel`
 would return now or is never looked up.  The budgets are not part of it: a budget only
-decides whether a compilation finishes, never what it gives.  An entry is the pickled result — the
-:class:`~pgagen.optimize.kernel.Kernel`, or the one-line error of a kernel that cannot be
-built — in the cache folder of :mod:`pgagen.core.cache` under ``kernels/``, with its
-checksum header; an entry that is missing, damaged or holds anything else is ignored and the
-kernel compiled again.  Budget errors (time, size) are never stored: they depend on the
-machine, not on the request.
+decides whether a compilation finishes, never what it gives.  An entry is the pickled
+result — the :class:`~pgagen.optimize.kernel.Kernel`, or the one-line error of a kernel
+that cannot be built — in the cache folder of :mod:`pgagen.core.cache` under ``kernels/``,
+with its checksum header (a kernel's batch split likewise under ``batches/``); an entry
+that is missing, damaged or holds anything else is ignored and the kernel compiled again.
+Budget errors (time, size) are never stored: they depend on the machine, not on the
+request.
 """
 
 from __future__ import annotations
 
 import hashlib
 import pickle
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from pgagen.core import cache
 from pgagen.frontend.spec import KernelSpec
+from pgagen.optimize.batch import BatchKernel, compile_batch
 from pgagen.optimize.kernel import Kernel
 
 NAMESPACE = "kernels"
+#: the batch splits of compiled kernels (:func:`pgagen.optimize.batch.compile_batch`)
+BATCHES = "batches"
 
 #: a compile result as build.py passes it on: (kernel, None) or (None, one-line error)
 Result = tuple
@@ -65,6 +69,26 @@ class KernelCache:
         digest = request_key(spec)
         data = pickle.dumps((digest, kernel, err), protocol=pickle.HIGHEST_PROTOCOL)
         cache.store_bytes(NAMESPACE, digest, data, self.folder)
+
+
+    def batch(self, kernel: Kernel, element: list[str] | None) -> BatchKernel:
+        """The batch split of a compiled kernel (per-element inputs ``element``), read
+        back where an earlier build stored it, else compiled and stored (without its
+        kernel, which the caller holds)."""
+        digest = hashlib.sha256(repr((BATCHES, request_key(kernel.spec),
+                                      element and tuple(element))).encode()).hexdigest()
+        payload = cache.load_bytes(BATCHES, digest, self.folder)
+        try:
+            key, split = pickle.loads(payload) if payload is not None else (None, None)
+        except Exception:        # a damaged payload can raise anything while unpickling
+            key, split = None, None
+        if key == digest and isinstance(split, BatchKernel):
+            return replace(split, kernel=kernel)
+        split = compile_batch(kernel.spec, element, kernel=kernel)
+        data = pickle.dumps((digest, replace(split, kernel=None)),
+                            protocol=pickle.HIGHEST_PROTOCOL)
+        cache.store_bytes(BATCHES, digest, data, self.folder)
+        return split
 
 
 def request_key(spec: KernelSpec) -> str:

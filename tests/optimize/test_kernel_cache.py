@@ -13,6 +13,7 @@ import pytest
 from pgagen import build
 from pgagen.core import cache as disk
 from pgagen.frontend.spec import load_spec
+from pgagen.optimize import kernel_cache
 from pgagen.optimize.kernel_cache import NAMESPACE, KernelCache, request_key
 
 SPEC = """[library]
@@ -65,15 +66,24 @@ def _files(tmp_path, text: str, cache: KernelCache | None) -> dict[str, str]:
     return files
 
 
-def test_second_build_reads_every_kernel_back_with_the_same_bytes(tmp_path, derivations):
+def test_second_build_reads_every_kernel_back_with_the_same_bytes(tmp_path, derivations,
+                                                                monkeypatch):
+    splits: list[str] = []
+    split = kernel_cache.compile_batch
+
+    def counted(spec, *args, **kw):
+        splits.append(spec.name)
+        return split(spec, *args, **kw)
+    monkeypatch.setattr(kernel_cache, "compile_batch", counted)
     cache = KernelCache(tmp_path / "cache")
     first = _files(tmp_path, SPEC, cache)
     n = len(derivations)
     assert n == 7 and cache.misses == n and cache.hits == 0
     assert len(list((tmp_path / "cache" / NAMESPACE).glob("*.bin"))) == n
+    assert splits == ["motor_on_point"]
     second = _files(tmp_path, SPEC, cache)
     assert len(derivations) == n                       # nothing derived again
-    assert cache.hits == n
+    assert cache.hits == n and splits == ["motor_on_point"]    # the batch split read back
     assert second == first
     assert _files(tmp_path, SPEC, None) == first       # the cache changes no byte
 
