@@ -18,6 +18,7 @@ request.
 from __future__ import annotations
 
 import hashlib
+import io
 import pickle
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -67,9 +68,8 @@ class KernelCache:
         if kernel is None and (err is None or err.startswith("\0")):
             return
         digest = request_key(spec)
-        data = pickle.dumps((digest, kernel, err), protocol=pickle.HIGHEST_PROTOCOL)
-        cache.store_bytes(NAMESPACE, digest, data, self.folder)
-
+        cache.store_bytes(NAMESPACE, digest, _pickled((digest, kernel, err), kernel),
+                          self.folder)
 
     def batch(self, kernel: Kernel, element: list[str] | None) -> BatchKernel:
         """The batch split of a compiled kernel (per-element inputs ``element``), read
@@ -98,11 +98,47 @@ def request_key(spec: KernelSpec) -> str:
     return hashlib.sha256(repr((NAMESPACE,) + fields).encode()).hexdigest()
 
 
+#: what a stored kernel's derivation memos (the derivation's own working memory, which
+#: nothing reads once the kernel is compiled) are written as; they read back empty
+MEMO = "memo"
+
+
+class _KernelPickler(pickle.Pickler):
+    """Pickles a compile result with the memos of its contexts left out."""
+
+    def __init__(self, file, memos: set[int]):
+        super().__init__(file, protocol=pickle.HIGHEST_PROTOCOL)
+        self.memos = memos
+
+    def persistent_id(self, obj):
+        """The memos by name, everything else by value."""
+        return MEMO if type(obj) is dict and id(obj) in self.memos else None
+
+
+class _KernelUnpickler(pickle.Unpickler):
+    """Reads what :class:`_KernelPickler` wrote, each memo as a new empty one."""
+
+    def persistent_load(self, pid):
+        """A fresh memo; any other persistent id is a damaged entry."""
+        if pid != MEMO:
+            raise pickle.UnpicklingError("not a kernel cache entry")
+        return {}
+
+
+def _pickled(value, kernel: Kernel | None) -> bytes:
+    memos = set()
+    if kernel is not None:
+        memos = {id(kernel.derivation.ctx.memo), id(kernel.program.ctx.memo)}
+    out = io.BytesIO()
+    _KernelPickler(out, memos).dump(value)
+    return out.getvalue()
+
+
 def _decode(payload: bytes, digest: str, spec: KernelSpec) -> Result | None:
     """A stored (key, kernel, error) back as a compile result, or None where it is not one
     for this request."""
     try:
-        key, kernel, err = pickle.loads(payload)
+        key, kernel, err = _KernelUnpickler(io.BytesIO(payload)).load()
     except Exception:            # a damaged payload can raise anything while unpickling
         return None
     if key != digest:

@@ -85,6 +85,9 @@ def test_second_build_reads_every_kernel_back_with_the_same_bytes(tmp_path, deri
     assert len(derivations) == n                       # nothing derived again
     assert cache.hits == n and splits == ["motor_on_point"]    # the batch split read back
     assert second == first
+    spec = load_spec(_write(tmp_path, SPEC)).kernels[0][0]
+    kernel, _ = cache.load(spec)                  # the derivation's working memory left out
+    assert kernel.derivation.ctx.memo == {} and kernel.program.ctx.memo == {}
     assert _files(tmp_path, SPEC, None) == first       # the cache changes no byte
 
 
