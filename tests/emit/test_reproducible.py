@@ -63,7 +63,8 @@ def rebuilt(tmp_path_factory) -> dict[str, Path]:
     with OpenBLAS's generic kernels and another hash seed."""
     out = tmp_path_factory.mktemp("rebuilt")
     env = dict(os.environ, NPY_DISABLE_CPU_FEATURES=" ".join(_simd_targets()),
-               OPENBLAS_CORETYPE="Prescott", PYTHONHASHSEED="4021")
+               OPENBLAS_CORETYPE="Prescott", PYTHONHASHSEED="4021",
+               PGAGEN_CACHE_DIR="off")           # every kernel derived in this environment
     script = ("import sys\nfrom pgagen.cli import main\n"
               "sys.exit(max(main(['build', str(spec), '--out', str(out)]) "
               "for spec, out in zip(sys.argv[1::2], sys.argv[2::2])))\n")
