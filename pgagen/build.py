@@ -22,6 +22,7 @@ from pgagen import budget
 from pgagen.frontend.spec import LibrarySpec, SpecError, load_spec
 from pgagen.optimize.jacobian import compile_any
 from pgagen.optimize.kernel import KernelSpec
+from pgagen.optimize.kernel_cache import KernelCache
 
 
 def _init_worker(seconds: float | None, max_terms: int) -> None:
@@ -74,10 +75,43 @@ def _sigint_held():
         signal.pthread_sigmask(signal.SIG_SETMASK, old)
 
 
-def compile_all(specs: list[tuple[KernelSpec, bool]], progress=None, jobs: int | None = None):
+def compile_all(specs: list[tuple[KernelSpec, bool]], progress=None, jobs: int | None = None,
+                cache: KernelCache | None = None):
     """Compile kernels (in parallel on the machine's cores); order is the spec's order.
     Returns (kernels, names of skipped identically-zero kernels); every kernel is compiled
-    before a failing one is reported, all failures in one error (:func:`_collect`)."""
+    before a failing one is reported, all failures in one error (:func:`check_failures`).
+    With a ``cache`` (:mod:`pgagen.optimize.kernel_cache`) a kernel compiled before is read
+    back and only the others are compiled, then stored."""
+    kernels, skipped, failed = compile_results(specs, progress, jobs, cache)
+    check_failures(failed)
+    return kernels, skipped
+
+
+def compile_results(specs: list[tuple[KernelSpec, bool]], progress=None,
+                    jobs: int | None = None, cache: KernelCache | None = None):
+    """(kernels, skipped identically-zero names, one line per failing kernel) of
+    :func:`compile_all`; a spent budget is raised at once."""
+    results = [cache.load(s) if cache is not None else None for s, _ in specs]
+    todo = [i for i, r in enumerate(results) if r is None]
+    for i, result in zip(todo, _compile_many([specs[i] for i in todo], progress, jobs)):
+        results[i] = result
+        if cache is not None:
+            cache.store(specs[i][0], result)
+    return _collect(specs, results)
+
+
+def check_failures(failed: list[str]) -> None:
+    """One SpecError that names every failing kernel (one line: ``2 kernels cannot be
+    built: kernel 'a': …; kernel 'b': …``), so a build reports them together and writes
+    nothing."""
+    if len(failed) == 1:
+        raise SpecError(failed[0])
+    if failed:
+        raise SpecError(f"{len(failed)} kernels cannot be built: " + "; ".join(failed))
+
+
+def _compile_many(specs: list[tuple[KernelSpec, bool]], progress, jobs: int | None) -> list:
+    """The compile results of ``specs`` in their order, on a worker pool where it pays."""
     jobs = jobs or min(len(specs), os.cpu_count() or 1)
     results = []
     if jobs > 1 and len(specs) > 4:
@@ -100,15 +134,18 @@ def compile_all(specs: list[tuple[KernelSpec, bool]], progress=None, jobs: int |
         for i, s in enumerate(specs):
             results.append(_compile(s))
             _progress(progress, i + 1, len(specs), s[0].name)
-    if progress is not None and getattr(progress, "isatty", lambda: False)():
+    if specs and progress is not None and getattr(progress, "isatty", lambda: False)():
         progress.write("\n")
-    return _collect(specs, results)
+    return results
 
 
-def _collect(specs: list[tuple[KernelSpec, bool]], results: list) -> tuple[list, list[str]]:
-    """(kernels, skipped identically-zero names) of the compile results; one SpecError that
-    names every failing kernel (one line: ``2 kernels cannot be built: kernel 'a': …;
-    kernel 'b': …``), so a build reports them together and writes nothing."""
+def kernel_line(name: str, err: str) -> str:
+    """A failing kernel's line of a build's report: the error, named by its kernel."""
+    return err if err.startswith(f"kernel '{name}'") else f"kernel '{name}': {err}"
+
+
+def _collect(specs: list[tuple[KernelSpec, bool]], results: list):
+    """(kernels, skipped identically-zero names, failures) of the compile results."""
     kernels, skipped, failed = [], [], []
     for (spec, required), (kernel, err) in zip(specs, results):
         if kernel is not None:
@@ -116,14 +153,10 @@ def _collect(specs: list[tuple[KernelSpec, bool]], results: list) -> tuple[list,
         elif err.startswith("\0"):
             raise budget.BudgetExceeded(f"kernel '{spec.name}': {err[1:]}")
         elif required or "identically zero" not in err:
-            failed.append(f"kernel '{spec.name}': {err}")
+            failed.append(kernel_line(spec.name, err))
         else:
             skipped.append(spec.name)
-    if len(failed) == 1:
-        raise SpecError(failed[0])
-    if failed:
-        raise SpecError(f"{len(failed)} kernels cannot be built: " + "; ".join(failed))
-    return kernels, skipped
+    return kernels, skipped, failed
 
 
 def _progress(stream, i: int, n: int, name: str) -> None:
@@ -166,8 +199,10 @@ def emit(kernels, batches, prefix: str, langs: list[str], scalar: str, command: 
                          out, force)
 
 
-def library_files(spec: LibrarySpec, command: str, progress=None, jobs: int | None = None):
-    """(file name -> text, skipped kernel names): what ``pgagen build`` writes for a spec."""
+def library_files(spec: LibrarySpec, command: str, progress=None, jobs: int | None = None,
+                  cache: KernelCache | None = None):
+    """(file name -> text, skipped kernel names): what ``pgagen build`` writes for a spec;
+    ``cache`` as in :func:`compile_all`."""
     from pgagen.emit.packages import check_packages, check_version
     from pgagen.optimize.batch import compile_batch
 
@@ -176,25 +211,49 @@ def library_files(spec: LibrarySpec, command: str, progress=None, jobs: int | No
         check_version(spec.version or "0.1.0")
     except ValueError as err:
         raise SpecError(f"{spec.path}: [library] {err}") from None
-    kernels, skipped = compile_all(spec.kernels, progress, jobs)
-    batches = [compile_batch(k.spec, spec.batch[k.spec.name], kernel=k)
-               for k in kernels if k.spec.name in spec.batch]
+    kernels, skipped, failed = compile_results(spec.kernels, progress, jobs, cache)
+    batches = []
+    for k in kernels:
+        if k.spec.name in spec.batch:
+            try:
+                element = spec.batch[k.spec.name]
+                batches.append(cache.batch(k, element) if cache is not None else
+                               compile_batch(k.spec, element, kernel=k))
+            except ValueError as err:
+                failed.append(kernel_line(k.spec.name, str(err).splitlines()[0]))
+    failed += _name_failures(spec.name, kernels, batches)
+    check_failures(failed)
     return library_text(kernels, batches, spec.name, spec.langs, spec.scalar,
                         command, spec.packages, spec.version), skipped
+
+
+def _name_failures(prefix: str, kernels, batches) -> list[str]:
+    """Every generated-name collision of the library, one line each (none: [])."""
+    from pgagen.frontend import names
+
+    try:
+        names.check_kernels(prefix, kernels, batches)
+    except names.NameError_ as err:
+        return err.problems
+    return []
 
 
 def build_library(path: str | os.PathLike, out: str | None = None, progress=sys.stderr,
                   force: bool = False) -> tuple[Path, int]:
     """``pgagen build``: returns (output folder, number of kernels).  ``out`` (the command
     line's --out) may point anywhere the writer allows; a spec's own ``out`` stays inside
-    the spec's folder."""
+    the spec's folder.  Kernels compiled by an earlier build are read from the disk cache
+    (:class:`KernelCache`, off with ``PGAGEN_CACHE_DIR=off``)."""
     from pgagen.emit.writer import check_out_dir, write_library
 
     spec: LibrarySpec = load_spec(path)
     target = check_out_dir(out if out is not None else spec.out_dir(),
                            Path(path).resolve().parent)
-    files, skipped = library_files(spec, f"build {Path(path).name}", progress)
+    cache = KernelCache.default()
+    files, skipped = library_files(spec, f"build {Path(path).name}", progress, cache=cache)
     written = write_library(files, target, force)
+    if progress is not None and cache is not None and cache.hits:
+        progress.write(f"{cache.hits} of {len(spec.kernels)} kernels from the cache\n")
     if progress is not None and skipped:
         progress.write(f"skipped {len(skipped)} identically-zero kernels: "
                        f"{', '.join(skipped)}\n")
