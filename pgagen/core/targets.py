@@ -10,27 +10,33 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 #: the target languages, in emission order
-LANGUAGES = ("c", "rust", "glsl", "python")
+LANGUAGES = ("c", "rust", "glsl", "python", "wgsl")
 #: the ready packages ``pgagen build`` can write beside the sources (a target's
 #: ``package``, :mod:`pgagen.emit.packages`)
 PACKAGES = ("rust", "cmake", "python")
 #: the scalar types a library may use
 SCALARS = ("float", "double")
 #: language -> its title in messages
-TITLES = {"c": "C/C++", "glsl": "GLSL", "rust": "Rust", "python": "Python"}
+TITLES = {"c": "C/C++", "glsl": "GLSL", "rust": "Rust", "python": "Python", "wgsl": "WGSL"}
 #: language -> its output variants (the keys of the manifest's "files"); one per language
 #: except GLSL: float #version 430, double #version 430, float #version 310 es
 VARIANTS = {"c": ("c",), "rust": ("rust",), "glsl": ("glsl", "glsl_double", "glsl_es"),
-            "python": ("python",)}
+            "python": ("python",), "wgsl": ("wgsl",)}
 #: the GLSL variants (``glsl`` selects all three)
 GLSL_VARIANTS = VARIANTS["glsl"]
 #: output -> its file name after the library's prefix (``cpp``: the C++ operator header
 #: beside the C header; the GLSL batch compute shaders are ``_<kernel>_batch.comp``)
 FILE_SUFFIXES = {"c": ".h", "cpp": ".hpp", "rust": ".rs", "glsl": ".glsl",
-                 "glsl_double": "_double.glsl", "glsl_es": "_es.glsl", "python": ".py"}
+                 "glsl_double": "_double.glsl", "glsl_es": "_es.glsl", "python": ".py",
+                 "wgsl": ".wgsl", "wgsl_batch": "_batch.wgsl"}
 #: (file suffix, output) of each output with a suffix of its own (a variant like the GLSL
 #: double library shares its language's), in the order of FILE_SUFFIXES
 PRIMARY_SUFFIXES = tuple((s, o) for o, s in FILE_SUFFIXES.items() if s.startswith("."))
+
+#: output variant -> the scalar type it fixes whatever the library's (GLSL's variants; WGSL
+#: is f32: WebGPU has no f64)
+FIXED_SCALARS = {"glsl": "float", "glsl_double": "double", "glsl_es": "float",
+                 "wgsl": "float"}
 
 #: the calls every GLSL double library has (a kernel calling others is in the float ones only)
 DOUBLE_CALLS = frozenset({"sqrt", "abs"})
@@ -51,9 +57,9 @@ class Namespace:
     prefixed: bool
 
 
-#: the namespaces the collision check fills: C and GLSL types and functions (one namespace,
-#: GLSL sharing C's), Rust types, Rust functions, Python functions
-NAMESPACES = {"c": Namespace(("c", "glsl"), "C/GLSL", True),
+#: the namespaces the collision check fills: C, GLSL and WGSL types and functions (one
+#: namespace, GLSL and WGSL sharing C's), Rust types, Rust functions, Python functions
+NAMESPACES = {"c": Namespace(("c", "glsl", "wgsl"), "C/GLSL/WGSL", True),
               "rust_type": Namespace(("rust",), "rust", False),
               "rust_fn": Namespace(("rust",), "rust", False),
               "python": Namespace(("python",), "python", False)}
@@ -63,12 +69,13 @@ TYPE_NAMESPACES = ("c", "rust_type")
 #: the namespace of the C header's macros (its include guard ``<PREFIX>_H``)
 MACRO_NAMESPACE = "c"
 #: language -> the prefix its built-in names take (none may start a generated name)
-RESERVED_PREFIXES = {"glsl": "gl_"}
+RESERVED_PREFIXES = {"glsl": "gl_", "wgsl": "__"}
 #: the vectorizing forms a kernel may get (the form registry, emit/forms) and the
 #: namespaces they take a name in
 VECTOR_FORMS = {"soa": ("c", "rust_fn"), "batch_soa": ("c", "rust_fn", "python"),
                 "simd": ("c", "rust_fn"), "batch_simd": ("c",), "fold_simd": ("c",),
-                "vec4": ("c",), "affine": ("python",)}
+                "vec4": ("c",), "affine": ("python",),
+                "batch_setup": ("c",)}
 #: block type -> the namespace of each kind's conversions ``<prefix>_<kind>_{to,from}_<block>``
 #: (the GLSL vec4 blocks)
 CONVERSIONS = {"vec4": "c"}
@@ -85,11 +92,9 @@ def camel(name: str) -> str:
 
 
 def variant_scalar(variant: str, scalar: str) -> str:
-    """The scalar type of an output variant in a library of ``scalar`` (GLSL's variants fix
-    their own)."""
-    if variant in GLSL_VARIANTS:
-        return "double" if variant == "glsl_double" else "float"
-    return scalar
+    """The scalar type of an output variant in a library of ``scalar`` (GLSL's variants and
+    WGSL fix their own, :data:`FIXED_SCALARS`)."""
+    return FIXED_SCALARS.get(variant, scalar)
 
 
 def words(text: str) -> frozenset[str]:
@@ -184,5 +189,39 @@ print property quit range repr reversed round set setattr slice sorted staticmet
 super tuple vars zip NotImplemented Ellipsis NamedTuple typing numpy np math
 """)
 
+#: WGSL (W3C WebGPU Shading Language) keywords, reserved words, predeclared types, type
+#: generators, enumerants and built-in functions, and the entry point names the verifier uses
+WGSL = words("""
+alias break case const const_assert continue continuing default diagnostic discard else
+enable false fn for if let loop override requires return struct switch true var while
+NULL Self abstract active alignas alignof as asm asm_fragment async attribute auto await
+become binding_array cast catch class co_await co_return co_yield coherent column_major
+common compile compile_fragment concept const_cast consteval constexpr constinit crate
+debugger decltype delete demote demote_to_helper do dynamic_cast enum explicit export
+extends extern external fallthrough filter final finally friend from fxgroup get goto
+groupshared highp impl implements import inline instanceof interface layout lowp macro
+macro_rules match mediump meta mod module move mut mutable namespace new nil noexcept
+noinline nointerpolation noperspective null nullptr of operator package packoffset partition
+pass patch pixelfragment precise precision premerge priv protected pub public readonly ref
+regardless register reinterpret_cast require resource restrict self set shared sizeof smooth
+snorm static static_assert static_cast std subroutine super target template this
+thread_local throw trait try type typedef typeid typename typeof union unless unorm unsafe
+unsized use using varying virtual volatile wgsl where with writeonly yield
+bool f16 f32 i32 u32 vec2 vec3 vec4 mat2x2 mat2x3 mat2x4 mat3x2 mat3x3 mat3x4 mat4x2 mat4x3
+mat4x4 vec2f vec3f vec4f vec2i vec3i vec4i vec2u vec3u vec4u vec2h vec3h vec4h mat2x2f
+mat2x3f mat2x4f mat3x2f mat3x3f mat3x4f mat4x2f mat4x3f mat4x4f array atomic ptr sampler
+sampler_comparison texture_1d texture_2d texture_2d_array texture_3d texture_cube
+texture_cube_array texture_multisampled_2d texture_depth_2d texture_depth_2d_array
+texture_depth_cube texture_depth_cube_array texture_depth_multisampled_2d texture_external
+texture_storage_1d texture_storage_2d texture_storage_2d_array texture_storage_3d
+read write read_write function private workgroup uniform storage handle
+abs acos acosh all any arrayLength asin asinh atan atan2 atanh bitcast ceil clamp cos cosh
+countLeadingZeros countOneBits countTrailingZeros cross degrees determinant distance dot exp
+exp2 extractBits faceForward firstLeadingBit firstTrailingBit floor fma fract frexp
+insertBits inverseSqrt ldexp length log log2 max min mix modf normalize pow quantizeToF16
+radians reflect refract reverseBits round saturate select sign sin sinh smoothstep sqrt step
+tan tanh transpose trunc workgroupBarrier storageBarrier textureBarrier main
+""")
+
 #: language -> the words an identifier must not be in it
-RESERVED = {"c": C, "glsl": GLSL, "rust": RUST, "python": PYTHON}
+RESERVED = {"c": C, "glsl": GLSL, "rust": RUST, "python": PYTHON, "wgsl": WGSL}

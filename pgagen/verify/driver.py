@@ -15,7 +15,7 @@ from pathlib import Path
 
 
 from pgagen.core.targets import LANGUAGES, VARIANTS
-from pgagen.verify import run_c, run_glsl, run_python, run_rust  # noqa: F401 (their runners)
+from pgagen.verify import run_c, run_glsl, run_python, run_rust, run_wgsl  # noqa: F401 (runners)
 from pgagen.verify.model import (AlgebraInfo, DEFAULT_SAMPLES, Kernel, VerifyError,
                                  VerifyReport, VerifyRow, attach_batches, attach_forms,
                                  batch_sym, fail_row, inputs_of, output_of, precision)

@@ -5,7 +5,7 @@ to its :class:`~pgagen.emit.targets.base.Target`, in the order of
 
 from __future__ import annotations
 
-from pgagen.emit.targets import c, glsl, python, rust
+from pgagen.emit.targets import c, glsl, python, rust, wgsl
 from pgagen.emit.targets.base import Target
 
 #: language name -> its target, in emission order
@@ -21,7 +21,7 @@ def register(target: Target) -> Target:
     return target
 
 
-for _module in (c, rust, glsl, python):
+for _module in (c, rust, glsl, python, wgsl):
     register(_module.TARGET)
 
 

@@ -1,0 +1,317 @@
+"""Verify stage, WGSL runner (docs/design.md §14): naga, through the ``wgpu`` package, validates
+the library alone and with the batch file (``device.create_shader_module`` rejects invalid
+WGSL with naga's message); then every kernel runs in ONE compute shader and one dispatch, and
+every batch split's entry points (setup, array of structs, structure of arrays) run as
+compute shaders, on the CPU adapter (Mesa lavapipe, ``llvmpipe``), and again on every GPU
+adapter present; the outputs are compared with the reference in float precision.
+"""
+
+from __future__ import annotations
+
+import re
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+
+from pgagen.verify.compare import compare
+from pgagen.verify.model import (AlgebraInfo, Kernel, VerifyRow, batch_sym, fail_row,
+                                 member, plain)
+from pgagen.verify.runner import Run, Runner, register_runner
+from pgagen.verify.toolchain import attributed_rows, build_attributed, first_lines, usable_kernels
+
+#: the manifest's batch symbols the batch check needs
+BATCH_KEYS = ("file", "setup_entry", "batch_entry", "coefs_binding", "in_binding",
+              "out_binding", "setup_in_binding", "workgroup_size")
+#: invocations per workgroup of the harness
+GROUP = 64
+_IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+WGPU_MISSING = ("toolchain missing: the wgpu package (pip install 'pgagen[wgsl]') with a "
+                "Vulkan driver (Debian: mesa-vulkan-drivers, adapter llvmpipe)")
+
+
+@lru_cache(maxsize=1)
+def devices() -> tuple[list[tuple[str, object]], str | None]:
+    """([(adapter name, device)], error): the CPU adapter first, then every GPU adapter;
+    an error (and no devices) where wgpu or a CPU adapter is missing."""
+    try:
+        import wgpu  # noqa: PLC0415
+    except ImportError as exc:
+        return [], f"{WGPU_MISSING} ({exc})"
+    try:
+        adapters = wgpu.gpu.enumerate_adapters_sync()
+    except Exception as exc:  # noqa: BLE001
+        return [], f"{WGPU_MISSING}: {type(exc).__name__}: {exc}"
+    cpu = [a for a in adapters if a.info.get("adapter_type") == "CPU"]
+    gpus = [a for a in adapters if "GPU" in str(a.info.get("adapter_type"))]
+    if not cpu:
+        return [], f"{WGPU_MISSING}: no CPU adapter among {len(adapters)}"
+    out = []
+    for a in cpu[:1] + gpus:
+        try:
+            out.append((str(a.info.get("device") or a.info.get("vendor")),
+                        a.request_device_sync(required_limits={})))
+        except Exception as exc:  # noqa: BLE001
+            if a is cpu[0]:
+                return [], f"{WGPU_MISSING}: no device: {exc}"
+    return out, None
+
+
+def naga_error(device, source: str) -> str | None:
+    """naga's message where ``source`` is not valid WGSL (None: valid)."""
+    try:
+        device.create_shader_module(code=source)
+    except Exception as exc:  # noqa: BLE001
+        lines = [ln.strip() for ln in str(exc).splitlines() if ln.strip()]
+        where = [ln for ln in lines if "wgsl:" in ln][:1]
+        return first_lines("\n".join([ln for ln in lines if "rror" in ln] + where), 4)
+    return None
+
+
+def _ident(*names) -> bool:
+    return all(isinstance(n, str) and _IDENT.fullmatch(n) for n in names)
+
+
+def _symbols_ok(k: Kernel, sym: dict) -> str | None:
+    """Why the manifest's WGSL symbols cannot go into a shader (identifiers only), or None."""
+    if not _ident(sym["function"], sym["output_type"], *sym["input_types"]):
+        return "WGSL symbols in the manifest are not identifiers"
+    return None
+
+
+def harness(kernels: list[Kernel], alg: AlgebraInfo) -> str:
+    """The entry point running every kernel of ``kernels`` in one dispatch: invocation (x, y)
+    evaluates kernel y on sample x; per kernel a top-level ``if`` (depth 1 however many)."""
+    stride = max([k.in_stride for k in kernels] + [1])
+    ostride = max([len(k.out_fields) for k in kernels] + [1])
+    lines = ["", "// ---- pgagen verify harness ----",
+             "@group(0) @binding(0) var<storage, read> pgv__in: array<f32>;",
+             "@group(0) @binding(1) var<storage, read_write> pgv__out: array<f32>;",
+             f"@compute @workgroup_size({GROUP})",
+             "fn pgv__main(@builtin(global_invocation_id) gid: vec3<u32>) {",
+             f"    let n = arrayLength(&pgv__out) / {len(kernels) * ostride}u;",
+             "    if (gid.x >= n) {", "        return;", "    }",
+             f"    let b = (gid.y * n + gid.x) * {stride}u;",
+             f"    let o = (gid.y * n + gid.x) * {ostride}u;"]
+    for y, k in enumerate(kernels):
+        sym = k.raw["symbols"]["wgsl"]
+        lines.append(f"    if (gid.y == {y}u) {{  // {k.name}")
+        col, args = 0, []
+        for a, (t, inp) in enumerate(zip(sym["input_types"], k.inputs)):
+            reads = [f"pgv__in[b + {col + j}u]" for j in range(len(inp.fields))]
+            col += len(inp.fields)
+            value = reads[0] if plain(inp.kind) else f"{t}({', '.join(reads)})"
+            lines.append(f"        let a{a} = {value};")
+            args.append(f"a{a}")
+        lines.append(f"        let r = {sym['function']}({', '.join(args)});")
+        lines += [f"        pgv__out[o + {q}u] = r{member(k.out_kind, alg, f)};"
+                  for q, f in enumerate(k.out_fields)]
+        lines.append("    }")
+    return "\n".join(lines + ["}"]) + "\n"
+
+
+def dispatch(device, source: str, entry: str, bindings: dict, groups: tuple) -> None:
+    """One compute pass of ``entry`` with ``bindings`` (binding -> buffer), submitted; the
+    caller reads the buffers back."""
+    module = device.create_shader_module(code=source)
+    pipe = device.create_compute_pipeline(layout="auto",
+                                          compute={"module": module, "entry_point": entry})
+    group = device.create_bind_group(layout=pipe.get_bind_group_layout(0), entries=[
+        {"binding": b, "resource": {"buffer": buf}} for b, buf in bindings.items()])
+    enc = device.create_command_encoder()
+    cp = enc.begin_compute_pass()
+    cp.set_pipeline(pipe)
+    cp.set_bind_group(0, group)
+    cp.dispatch_workgroups(*groups)
+    cp.end()
+    device.queue.submit([enc.finish()])
+
+
+def storage(device, data: np.ndarray):
+    """A storage buffer holding ``data`` as f32 (at least 4 bytes), readable back."""
+    import wgpu  # noqa: PLC0415
+    data = np.ascontiguousarray(data, dtype=np.float32).ravel()
+    if data.size == 0:
+        data = np.zeros(1, dtype=np.float32)
+    return device.create_buffer_with_data(
+        data=data, usage=wgpu.BufferUsage.STORAGE | wgpu.BufferUsage.COPY_SRC |
+        wgpu.BufferUsage.COPY_DST)
+
+
+def read(device, buf, shape) -> np.ndarray:
+    """A buffer back as float64 of ``shape``."""
+    return np.frombuffer(device.queue.read_buffer(buf), dtype=np.float32).reshape(shape) \
+        .astype(np.float64)
+
+
+def run_kernels(device, library: str, kernels: list[Kernel], alg: AlgebraInfo) -> dict:
+    """{kernel name: (fields, n) outputs} of one harness dispatch."""
+    stride = max([k.in_stride for k in kernels] + [1])
+    ostride = max([len(k.out_fields) for k in kernels] + [1])
+    n = max([k.n for k in kernels] + [1])
+    inp = np.zeros((len(kernels), n, stride))
+    for y, k in enumerate(kernels):
+        if k.n and k.in_stride:
+            inp[y, :k.n, :k.in_stride] = k.packed_inputs()
+    bin_ = storage(device, inp)
+    bout = storage(device, np.full((len(kernels), n, ostride), np.nan))
+    dispatch(device, library + harness(kernels, alg), "pgv__main", {0: bin_, 1: bout},
+             ((n + GROUP - 1) // GROUP, len(kernels), 1))
+    res = read(device, bout, (len(kernels), n, ostride))
+    return {k.name: res[y, :k.n, :len(k.out_fields)].T for y, k in enumerate(kernels)}
+
+
+def check_kernels(device, library: str, kernels: list[Kernel], alg: AlgebraInfo) -> dict:
+    """Rows by kernel name: naga on library + harness (attributed to the kernels that break
+    it), then one dispatch of the kernels that validate."""
+    rows: dict[str, VerifyRow] = {}
+    usable_rows, usable = usable_kernels(kernels, "wgsl", "WGSL", "wgsl", _symbols_ok)
+    rows.update(usable_rows)
+
+    def build(ks: list[Kernel], _syntax_only: bool) -> str | None:
+        return naga_error(device, library + harness(ks, alg))
+
+    good = attributed_rows(rows, usable, "wgsl", build_attributed(usable, build),
+                           "harness fails naga: ")
+    if good:
+        try:
+            got = run_kernels(device, library, good, alg)
+        except Exception as exc:  # noqa: BLE001
+            return {**rows, **{k.name: fail_row(k, "wgsl", f"wgpu run failed: {exc}")
+                               for k in good}}
+        for k in good:
+            rows[k.name] = compare(k, "wgsl", "float", got[k.name], k.out_fields, alg)
+    return rows
+
+
+def _elements(k: Kernel, soa: dict | None) -> tuple[np.ndarray, int]:
+    """(element buffer, floats per output element): array of structs (every field of each
+    element input, per element), or the SoA form's streams, one after another."""
+    if soa is None:
+        cols = [k.values[k.inputs[a].name][b] for a in k.batch.element
+                for b in k.inputs[a].fields]
+        return np.stack(cols, axis=1), len(k.out_fields)
+    cols = [k.values[s.split(".", 1)[0]][s.split(".", 1)[1]] for s in soa["inputs"]]
+    return np.stack(cols, axis=0), len(soa["outputs"])
+
+
+def run_batch(device, source: str, k: Kernel, sym: dict, entry: str, soa: dict | None
+              ) -> np.ndarray:
+    """(output fields, n): per sample i, the setup entry point on sample i's setup inputs,
+    then ``entry`` on every sample's element; output i kept."""
+    n, module = k.n, device.create_shader_module(code=source)
+    pipes = [device.create_compute_pipeline(layout="auto", compute={
+        "module": module, "entry_point": e}) for e in (sym["setup_entry"], entry)]
+    elems, width = _elements(k, soa)
+    coefs = storage(device, np.zeros(len(k.batch.raw.get("setup_fields") or [1])))
+    bin_, bout = storage(device, elems), storage(device, np.full((n, width), np.nan))
+    keep = storage(device, np.full((n, width), np.nan))
+    main = device.create_bind_group(layout=pipes[1].get_bind_group_layout(0), entries=[
+        {"binding": int(sym[key]), "resource": {"buffer": buf}} for key, buf in
+        (("coefs_binding", coefs), ("in_binding", bin_), ("out_binding", bout))])
+    enc = device.create_command_encoder()
+    for i in range(n):
+        sin = storage(device, [k.values[k.inputs[a].name][b][i] for a in k.batch.setup
+                               for b in k.inputs[a].fields])
+        setup = device.create_bind_group(layout=pipes[0].get_bind_group_layout(0), entries=[
+            {"binding": int(sym["coefs_binding"]), "resource": {"buffer": coefs}},
+            {"binding": int(sym["setup_in_binding"]), "resource": {"buffer": sin}}])
+        for pipe, group, count in ((pipes[0], setup, 1), (pipes[1], main,
+                                                          -(-n // int(sym["workgroup_size"])))):
+            cp = enc.begin_compute_pass()
+            cp.set_pipeline(pipe)
+            cp.set_bind_group(0, group)
+            cp.dispatch_workgroups(count)
+            cp.end()
+        if soa is None:
+            enc.copy_buffer_to_buffer(bout, i * width * 4, keep, i * width * 4, width * 4)
+        else:
+            for q in range(width):
+                enc.copy_buffer_to_buffer(bout, (q * n + i) * 4, keep, (q * n + i) * 4, 4)
+    device.queue.submit([enc.finish()])
+    got = read(device, keep, (n, width) if soa is None else (width, n))
+    return got.T if soa is None else _with_constants(k, soa, got)
+
+
+def _with_constants(k: Kernel, soa: dict, got: np.ndarray) -> np.ndarray:
+    """The stored outputs of the SoA form in the kernel's output fields, the constants
+    (``e123 = 1``) filled in."""
+    consts = {c.split(" = ")[0]: float(c.split(" = ")[1]) for c in soa.get("constants") or []}
+    stored = list(soa["outputs"])
+    return np.stack([got[stored.index(b)] if b in stored else
+                     np.full(k.n, consts.get(b, 0.0)) for b in k.out_fields])
+
+
+def check_batches(device, folder: Path, library: str, kernels: list[Kernel],
+                  alg: AlgebraInfo) -> dict:
+    """Rows ``<k>_batch`` (array of structs) and ``<k>_batch_soa`` (the SoA form's entry)
+    of every kernel with WGSL batch symbols: naga on library + batch file, then the runs."""
+    rows: dict[str, VerifyRow] = {}
+    for k in kernels:
+        sym = batch_sym(k, "wgsl", BATCH_KEYS)
+        if not sym:
+            continue
+        soa = (k.forms.get("batch_soa") or {})
+        runs = [(f"{k.name}_batch", sym["batch_entry"], None)]
+        if soa.get("wgsl"):
+            runs.append((f"{k.name}_batch_soa", soa["wgsl"], soa))
+        path = folder / str(sym["file"])
+        text = path.read_text() if path.is_file() else None
+        err = (f"WGSL batch file {sym['file']} missing" if text is None else
+               "WGSL batch symbols are not identifiers" if not _ident(
+                   sym["setup_entry"], *[e for _, e, _ in runs]) else
+               naga_error(device, library + text))
+        for name, entry, form in runs:
+            if err is not None:
+                rows[name] = fail_row(k, "wgsl", err)._replace(kernel=name)
+                continue
+            try:
+                got = run_batch(device, library + text, k, sym, entry, form)
+                rows[name] = compare(k, "wgsl", "float", got, k.out_fields, alg
+                                     )._replace(kernel=name)
+            except Exception as exc:  # noqa: BLE001
+                rows[name] = fail_row(k, "wgsl", f"wgpu run of {entry} failed: "
+                                      f"{type(exc).__name__}: {exc}")._replace(kernel=name)
+    return rows
+
+
+def _merge(rows: dict, more: dict, adapter: str) -> dict:
+    """The CPU adapter's rows with a GPU adapter's: failing where either fails."""
+    out = dict(rows)
+    for name, row in more.items():
+        base = out.get(name)
+        if base is None or not base.ok:
+            continue
+        if row.ok:
+            out[name] = base._replace(message=f"{base.message}; also on {adapter}",
+                                      max_abs_err=max(base.max_abs_err, row.max_abs_err),
+                                      max_rel_err=max(base.max_rel_err, row.max_rel_err))
+        else:
+            out[name] = row._replace(message=f"on {adapter}: {row.message}")
+    return out
+
+
+def check(run: Run, kernels: list[Kernel], built, gl) -> dict:
+    """The WGSL rows of a folder: naga on the library, then the kernels and the batch entry
+    points on every adapter (:func:`devices`)."""
+    rel = (run.manifest.get("files") or {}).get("wgsl")
+    path = run.folder / str(rel)
+    if not path.is_file():
+        return {k.name: fail_row(k, "wgsl", f"WGSL file {rel} missing") for k in kernels}
+    found, error = devices()
+    if error:
+        return {k.name: fail_row(k, "wgsl", error) for k in kernels}
+    library = path.read_text()
+    err = naga_error(found[0][1], library)
+    if err:
+        return {k.name: fail_row(k, "wgsl", f"library fails naga: {err}") for k in kernels}
+    rows: dict = {}
+    for i, (adapter, device) in enumerate(found):
+        got = {**check_kernels(device, library, kernels, run.alg),
+               **check_batches(device, run.folder, library, kernels, run.alg)}
+        rows = got if i == 0 else _merge(rows, got, adapter)
+    return rows
+
+
+RUNNER = register_runner(Runner("wgsl", "wgsl", check, run_rank=5, precision="float",
+                                batch=True, batch_keys=BATCH_KEYS))
