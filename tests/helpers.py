@@ -37,12 +37,19 @@ def _have_moderngl_egl() -> bool:
         return False
 
 
+def _have_wgpu_cpu() -> bool:
+    from pgagen.verify.run_wgsl import devices
+
+    return devices()[1] is None
+
+
 #: which languages' toolchains this machine has (a missing one skips its rows)
 HAVE = {
     "c": shutil.which("gcc") is not None,
     "rust": shutil.which("rustc") is not None,
     "glsl": shutil.which("glslangValidator") is not None and _have_moderngl_egl(),
     "python": True,
+    "wgsl": _have_wgpu_cpu(),
 }
 
 

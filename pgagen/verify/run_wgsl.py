@@ -63,8 +63,10 @@ def naga_error(device, source: str) -> str | None:
         device.create_shader_module(code=source)
     except Exception as exc:  # noqa: BLE001
         lines = [ln.strip() for ln in str(exc).splitlines() if ln.strip()]
-        where = [ln for ln in lines if "wgsl:" in ln][:1]
-        return first_lines("\n".join([ln for ln in lines if "rror" in ln] + where), 4)
+        errors = [ln for ln in lines if "error" in ln and ln != "Validation Error"][:2]
+        where = [ln.lstrip("┌─ ") for ln in lines if "wgsl:" in ln][:1]
+        text = " | ".join(errors + where) or first_lines(str(exc))
+        return text if len(text) < 600 else text[:600] + "..."
     return None
 
 
@@ -291,20 +293,29 @@ def _merge(rows: dict, more: dict, adapter: str) -> dict:
     return out
 
 
+def _fail_all(kernels: list[Kernel], message: str) -> dict:
+    """The same failure for every kernel and its batch entry points."""
+    rows = {}
+    for k in kernels:
+        for name in (k.name, f"{k.name}_batch", f"{k.name}_batch_soa"):
+            rows[name] = fail_row(k, "wgsl", message)._replace(kernel=name)
+    return rows
+
+
 def check(run: Run, kernels: list[Kernel], built, gl) -> dict:
     """The WGSL rows of a folder: naga on the library, then the kernels and the batch entry
     points on every adapter (:func:`devices`)."""
     rel = (run.manifest.get("files") or {}).get("wgsl")
     path = run.folder / str(rel)
     if not path.is_file():
-        return {k.name: fail_row(k, "wgsl", f"WGSL file {rel} missing") for k in kernels}
+        return _fail_all(kernels, f"WGSL file {rel} missing")
     found, error = devices()
     if error:
-        return {k.name: fail_row(k, "wgsl", error) for k in kernels}
+        return _fail_all(kernels, error)
     library = path.read_text()
     err = naga_error(found[0][1], library)
     if err:
-        return {k.name: fail_row(k, "wgsl", f"library fails naga: {err}") for k in kernels}
+        return _fail_all(kernels, f"library fails naga: {err}")
     rows: dict = {}
     for i, (adapter, device) in enumerate(found):
         got = {**check_kernels(device, library, kernels, run.alg),
