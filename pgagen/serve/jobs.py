@@ -141,6 +141,10 @@ def preload_verifier() -> None:
         import glcontext.egl  # noqa: F401
     except ImportError:                            # no GL: verify says so per kernel
         pass
+    try:
+        import wgpu.backends.wgpu_native  # noqa: F401
+    except ImportError:                            # no wgpu: verify says so per kernel
+        pass
 
 
 def verify_files(files: dict[str, str], samples: int) -> dict:

@@ -7,7 +7,8 @@
 const $ = (id) => document.getElementById(id);
 const DEBOUNCE_MS = 120;
 const VERIFY_DELAY_MS = 400;
-const LANG_LABEL = { c: "C", cpp: "C++", rust: "Rust", glsl: "GLSL", python: "Python" };
+const LANG_LABEL = { c: "C", cpp: "C++", rust: "Rust", glsl: "GLSL", python: "Python",
+                     wgsl: "WGSL" };
 const GUESS = { M: "motor", V: "motor", R: "rotor", T: "translator", P: "point", Q: "point",
                 X: "point", L: "line", D: "direction", B: "bivector", F: "flector",
                 E: "plane", p: "plane", s: "scalar", a: "plane", b: "plane" };
@@ -214,7 +215,7 @@ function render(d, req) {
   $("program").textContent = d.program.join("\n");
   const grid = $("code");
   grid.textContent = "";
-  const order = ["c", "cpp", "rust", "glsl", "python"];
+  const order = ["c", "cpp", "rust", "glsl", "python", "wgsl"];
   const langs = Object.keys(d.primary).sort((a, b) => order.indexOf(a) - order.indexOf(b));
   for (const lang of langs) {
     const file = d.primary[lang];
