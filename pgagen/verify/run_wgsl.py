@@ -1,9 +1,10 @@
-"""Verify stage, WGSL runner (docs/design.md §14): naga, through the ``wgpu`` package, validates
-the library alone and with the batch file (``device.create_shader_module`` rejects invalid
-WGSL with naga's message); then every kernel runs in ONE compute shader and one dispatch, and
-every batch split's entry points (setup, array of structs, structure of arrays) run as
-compute shaders, on the CPU adapter (Mesa lavapipe, ``llvmpipe``), and again on every GPU
-adapter present; the outputs are compared with the reference in float precision.
+"""Verify stage, WGSL runner (docs/design.md §14): naga, through the ``wgpu`` package,
+validates the library alone, with the batch file and with the harness of every kernel
+(``device.create_shader_module`` rejects invalid WGSL with naga's message); then the kernels
+run, a few per compute shader (:data:`CHUNK`), and every batch split's entry points (setup,
+array of structs, structure of arrays) run as compute shaders, on the CPU adapter (Mesa
+lavapipe, ``llvmpipe``) and again on every GPU adapter present; the outputs are compared
+with the reference in float precision.
 """
 
 from __future__ import annotations
@@ -25,6 +26,9 @@ BATCH_KEYS = ("file", "setup_entry", "batch_entry", "coefs_binding", "in_binding
               "out_binding", "setup_in_binding", "workgroup_size")
 #: invocations per workgroup of the harness
 GROUP = 64
+#: kernels per harness shader: lavapipe's compile time grows faster than the shader's size
+#: (3D, under load: 8 kernels 1 s, 40 kernels 15 s, 80 kernels 66 s)
+CHUNK = 8
 _IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 WGPU_MISSING = ("toolchain missing: the wgpu package (pip install 'pgagen[wgsl]') with a "
                 "Vulkan driver (Debian: mesa-vulkan-drivers, adapter llvmpipe)")
@@ -175,13 +179,14 @@ def check_kernels(device, library: str, kernels: list[Kernel], alg: AlgebraInfo)
 
     good = attributed_rows(rows, usable, "wgsl", build_attributed(usable, build),
                            "harness fails naga: ")
-    if good:
+    for at in range(0, len(good), CHUNK):
+        chunk = good[at:at + CHUNK]
         try:
-            got = run_kernels(device, library, good, alg)
+            got = run_kernels(device, library, chunk, alg)
         except Exception as exc:  # noqa: BLE001
-            return {**rows, **{k.name: fail_row(k, "wgsl", f"wgpu run failed: {exc}")
-                               for k in good}}
-        for k in good:
+            rows.update({k.name: fail_row(k, "wgsl", f"wgpu run failed: {exc}") for k in chunk})
+            continue
+        for k in chunk:
             rows[k.name] = compare(k, "wgsl", "float", got[k.name], k.out_fields, alg)
     return rows
 

@@ -1,6 +1,6 @@
-"""The README's quick start: each program block (C, C++, Rust, GLSL with its host, Python)
-is compiled and run exactly as printed, against generated/pga3d, and they agree with each
-other and with the reference evaluator."""
+"""The README's quick start: each program block (C, C++, Rust, GLSL with its host, Python;
+WGSL in tests/docs/test_wgsl_quickstart.py) is compiled and run exactly as printed, against
+generated/pga3d, and they agree with each other and with the reference evaluator."""
 
 from __future__ import annotations
 
@@ -48,7 +48,7 @@ def _expected() -> list[str]:
 
 def test_readme_has_the_programs():
     blocks = _blocks()
-    assert set(blocks) == {"c", "cpp", "rust", "glsl", "glsl-host", "python"}
+    assert set(blocks) == {"c", "cpp", "rust", "glsl", "glsl-host", "python", "wgsl"}
     for lang, code in blocks.items():
         assert len(code.splitlines()) <= 22, lang          # a short program
 
