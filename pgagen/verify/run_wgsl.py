@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from pgagen.verify.compare import compare
-from pgagen.verify.model import (AlgebraInfo, Kernel, VerifyRow, batch_sym, fail_row,
+from pgagen.verify.model import (AlgebraInfo, CheckedKernel, VerifyRow, batch_sym, fail_row,
                                  member, plain)
 from pgagen.verify.runner import Run, Runner, register_runner
 from pgagen.verify.toolchain import attributed_rows, build_attributed, first_lines, usable_kernels
@@ -78,14 +78,14 @@ def _ident(*names) -> bool:
     return all(isinstance(n, str) and _IDENT.fullmatch(n) for n in names)
 
 
-def _symbols_ok(k: Kernel, sym: dict) -> str | None:
+def _symbols_ok(k: CheckedKernel, sym: dict) -> str | None:
     """Why the manifest's WGSL symbols cannot go into a shader (identifiers only), or None."""
     if not _ident(sym["function"], sym["output_type"], *sym["input_types"]):
         return "WGSL symbols in the manifest are not identifiers"
     return None
 
 
-def harness(kernels: list[Kernel], alg: AlgebraInfo) -> str:
+def harness(kernels: list[CheckedKernel], alg: AlgebraInfo) -> str:
     """The entry point running every kernel of ``kernels`` in one dispatch: invocation (x, y)
     evaluates kernel y on sample x; per kernel a top-level ``if`` (depth 1 however many)."""
     stride = max([k.in_stride for k in kernels] + [1])
@@ -150,7 +150,7 @@ def read(device, buf, shape) -> np.ndarray:
         .astype(np.float64)
 
 
-def run_kernels(device, library: str, kernels: list[Kernel], alg: AlgebraInfo) -> dict:
+def run_kernels(device, library: str, kernels: list[CheckedKernel], alg: AlgebraInfo) -> dict:
     """{kernel name: (fields, n) outputs} of one harness dispatch."""
     stride = max([k.in_stride for k in kernels] + [1])
     ostride = max([len(k.out_fields) for k in kernels] + [1])
@@ -167,14 +167,14 @@ def run_kernels(device, library: str, kernels: list[Kernel], alg: AlgebraInfo) -
     return {k.name: res[y, :k.n, :len(k.out_fields)].T for y, k in enumerate(kernels)}
 
 
-def check_kernels(device, library: str, kernels: list[Kernel], alg: AlgebraInfo) -> dict:
+def check_kernels(device, library: str, kernels: list[CheckedKernel], alg: AlgebraInfo) -> dict:
     """Rows by kernel name: naga on library + harness (attributed to the kernels that break
     it), then one dispatch of the kernels that validate."""
     rows: dict[str, VerifyRow] = {}
     usable_rows, usable = usable_kernels(kernels, "wgsl", "WGSL", "wgsl", _symbols_ok)
     rows.update(usable_rows)
 
-    def build(ks: list[Kernel], _syntax_only: bool) -> str | None:
+    def build(ks: list[CheckedKernel], _syntax_only: bool) -> str | None:
         return naga_error(device, library + harness(ks, alg))
 
     good = attributed_rows(rows, usable, "wgsl", build_attributed(usable, build),
@@ -191,7 +191,7 @@ def check_kernels(device, library: str, kernels: list[Kernel], alg: AlgebraInfo)
     return rows
 
 
-def _elements(k: Kernel, soa: dict | None) -> tuple[np.ndarray, int]:
+def _elements(k: CheckedKernel, soa: dict | None) -> tuple[np.ndarray, int]:
     """(element buffer, floats per output element): array of structs (every field of each
     element input, per element), or the SoA form's streams, one after another."""
     if soa is None:
@@ -202,7 +202,7 @@ def _elements(k: Kernel, soa: dict | None) -> tuple[np.ndarray, int]:
     return np.stack(cols, axis=0), len(soa["outputs"])
 
 
-def run_batch(device, source: str, k: Kernel, sym: dict, entry: str, soa: dict | None
+def run_batch(device, source: str, k: CheckedKernel, sym: dict, entry: str, soa: dict | None
               ) -> np.ndarray:
     """(output fields, n): per sample i, the setup entry point on sample i's setup inputs,
     then ``entry`` on every sample's element; output i kept."""
@@ -240,7 +240,7 @@ def run_batch(device, source: str, k: Kernel, sym: dict, entry: str, soa: dict |
     return got.T if soa is None else _with_constants(k, soa, got)
 
 
-def _with_constants(k: Kernel, soa: dict, got: np.ndarray) -> np.ndarray:
+def _with_constants(k: CheckedKernel, soa: dict, got: np.ndarray) -> np.ndarray:
     """The stored outputs of the SoA form in the kernel's output fields, the constants
     (``e123 = 1``) filled in."""
     consts = {c.split(" = ")[0]: float(c.split(" = ")[1]) for c in soa.get("constants") or []}
@@ -249,7 +249,7 @@ def _with_constants(k: Kernel, soa: dict, got: np.ndarray) -> np.ndarray:
                      np.full(k.n, consts.get(b, 0.0)) for b in k.out_fields])
 
 
-def check_batches(device, folder: Path, library: str, kernels: list[Kernel],
+def check_batches(device, folder: Path, library: str, kernels: list[CheckedKernel],
                   alg: AlgebraInfo) -> dict:
     """Rows ``<k>_batch`` (array of structs) and ``<k>_batch_soa`` (the SoA form's entry)
     of every kernel with WGSL batch symbols: naga on library + batch file, then the runs."""
@@ -298,7 +298,7 @@ def _merge(rows: dict, more: dict, adapter: str) -> dict:
     return out
 
 
-def _fail_all(kernels: list[Kernel], message: str) -> dict:
+def _fail_all(kernels: list[CheckedKernel], message: str) -> dict:
     """The same failure for every kernel and its batch entry points."""
     rows = {}
     for k in kernels:
@@ -307,7 +307,7 @@ def _fail_all(kernels: list[Kernel], message: str) -> dict:
     return rows
 
 
-def check(run: Run, kernels: list[Kernel], built, gl) -> dict:
+def check(run: Run, kernels: list[CheckedKernel], built, gl) -> dict:
     """The WGSL rows of a folder: naga on the library, then the kernels and the batch entry
     points on every adapter (:func:`devices`)."""
     rel = (run.manifest.get("files") or {}).get("wgsl")

@@ -78,8 +78,8 @@ def _entry(bk, abi: ABI, soa_row: dict | None) -> dict:
                    [b.name for b in k.out_fields])
     row = loop_row(bk)
     return {"name": name, "doc_lines": row["doc_lines"][1:], "coefs": coefs,
-            "coefs_type": f"{prefix}_{setup_key(bk)}", "setup_entry": f"{prefix}_{name}_batch_setup",
-            "setup_body": setup, "aos_entry": f"{prefix}_{name}_batch", "aos_body": aos,
+            "coefs_type": f"{prefix}_{setup_key(bk)}",
+            "setup_entry": f"{prefix}_{name}_batch_setup", "setup_body": setup, "aos_entry": f"{prefix}_{name}_batch", "aos_body": aos,
             "aos_doc": f"{stride} f32 per element in, {width} out",
             **_soa(bk, abi, soa_row, buf, coefs, call)}
 
