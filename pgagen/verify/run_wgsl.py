@@ -85,9 +85,32 @@ def _symbols_ok(k: CheckedKernel, sym: dict) -> str | None:
     return None
 
 
+def vec4_form(k: CheckedKernel) -> dict | None:
+    """The kernel's manifest ``vec4`` form if it names a WGSL function, from_vec4 and one
+    to_vec4 conversion per input, all identifiers (they go into the shader), else None."""
+    e = k.forms.get("vec4")
+    if not isinstance(e, dict) or "wgsl" not in e:
+        return None
+    names = [e.get("wgsl"), e.get("from_vec4")] + list(e.get("to_vec4") or [])
+    return e if len(names) == len(k.inputs) + 2 and _ident(*names) else None
+
+
+def slots(kernels: list[CheckedKernel]) -> list[tuple[CheckedKernel, str, dict | None]]:
+    """(kernel, row name, vec4 form or None) per harness row: each kernel, then its vec4
+    form where it has one (rows ``<k>_vec4``)."""
+    out = []
+    for k in kernels:
+        out.append((k, k.name, None))
+        if vec4_form(k) is not None:
+            out.append((k, f"{k.name}_vec4", vec4_form(k)))
+    return out
+
+
 def harness(kernels: list[CheckedKernel], alg: AlgebraInfo) -> str:
-    """The entry point running every kernel of ``kernels`` in one dispatch: invocation (x, y)
-    evaluates kernel y on sample x; per kernel a top-level ``if`` (depth 1 however many)."""
+    """The entry point running every row of :func:`slots` in one dispatch: invocation (x, y)
+    evaluates row y on sample x (a vec4 form on the inputs packed by the library's to_vec4,
+    the result unpacked by from_vec4); per row a top-level ``if`` (depth 1 however many)."""
+    rows = slots(kernels)
     stride = max([k.in_stride for k in kernels] + [1])
     ostride = max([len(k.out_fields) for k in kernels] + [1])
     lines = ["", "// ---- pgagen verify harness ----",
@@ -95,21 +118,23 @@ def harness(kernels: list[CheckedKernel], alg: AlgebraInfo) -> str:
              "@group(0) @binding(1) var<storage, read_write> pgv__out: array<f32>;",
              f"@compute @workgroup_size({GROUP})",
              "fn pgv__main(@builtin(global_invocation_id) gid: vec3<u32>) {",
-             f"    let n = arrayLength(&pgv__out) / {len(kernels) * ostride}u;",
+             f"    let n = arrayLength(&pgv__out) / {len(rows) * ostride}u;",
              "    if (gid.x >= n) {", "        return;", "    }",
              f"    let b = (gid.y * n + gid.x) * {stride}u;",
              f"    let o = (gid.y * n + gid.x) * {ostride}u;"]
-    for y, k in enumerate(kernels):
+    for y, (k, name, form) in enumerate(rows):
         sym = k.raw["symbols"]["wgsl"]
-        lines.append(f"    if (gid.y == {y}u) {{  // {k.name}")
+        lines.append(f"    if (gid.y == {y}u) {{  // {name}")
         col, args = 0, []
         for a, (t, inp) in enumerate(zip(sym["input_types"], k.inputs)):
             reads = [f"pgv__in[b + {col + j}u]" for j in range(len(inp.fields))]
             col += len(inp.fields)
             value = reads[0] if plain(inp.kind) else f"{t}({', '.join(reads)})"
             lines.append(f"        let a{a} = {value};")
-            args.append(f"a{a}")
-        lines.append(f"        let r = {sym['function']}({', '.join(args)});")
+            args.append(f"a{a}" if form is None else f"{form['to_vec4'][a]}(a{a})")
+        call = f"{sym['function']}({', '.join(args)})" if form is None else \
+            f"{form['from_vec4']}({form['wgsl']}({', '.join(args)}))"
+        lines.append(f"        let r = {call};")
         lines += [f"        pgv__out[o + {q}u] = r{member(k.out_kind, alg, f)};"
                   for q, f in enumerate(k.out_fields)]
         lines.append("    }")
@@ -151,20 +176,21 @@ def read(device, buf, shape) -> np.ndarray:
 
 
 def run_kernels(device, library: str, kernels: list[CheckedKernel], alg: AlgebraInfo) -> dict:
-    """{kernel name: (fields, n) outputs} of one harness dispatch."""
+    """{row name: (fields, n) outputs} of one harness dispatch (rows: :func:`slots`)."""
+    rows = slots(kernels)
     stride = max([k.in_stride for k in kernels] + [1])
     ostride = max([len(k.out_fields) for k in kernels] + [1])
     n = max([k.n for k in kernels] + [1])
-    inp = np.zeros((len(kernels), n, stride))
-    for y, k in enumerate(kernels):
+    inp = np.zeros((len(rows), n, stride))
+    for y, (k, _, _) in enumerate(rows):
         if k.n and k.in_stride:
             inp[y, :k.n, :k.in_stride] = k.packed_inputs()
     bin_ = storage(device, inp)
-    bout = storage(device, np.full((len(kernels), n, ostride), np.nan))
+    bout = storage(device, np.full((len(rows), n, ostride), np.nan))
     dispatch(device, library + harness(kernels, alg), "pgv__main", {0: bin_, 1: bout},
-             ((n + GROUP - 1) // GROUP, len(kernels), 1))
-    res = read(device, bout, (len(kernels), n, ostride))
-    return {k.name: res[y, :k.n, :len(k.out_fields)].T for y, k in enumerate(kernels)}
+             ((n + GROUP - 1) // GROUP, len(rows), 1))
+    res = read(device, bout, (len(rows), n, ostride))
+    return {name: res[y, :k.n, :len(k.out_fields)].T for y, (k, name, _) in enumerate(rows)}
 
 
 def check_kernels(device, library: str, kernels: list[CheckedKernel], alg: AlgebraInfo) -> dict:
@@ -184,10 +210,17 @@ def check_kernels(device, library: str, kernels: list[CheckedKernel], alg: Algeb
         try:
             got = run_kernels(device, library, chunk, alg)
         except Exception as exc:  # noqa: BLE001
-            rows.update({k.name: fail_row(k, "wgsl", f"wgpu run failed: {exc}") for k in chunk})
+            rows.update({name: fail_row(k, "wgsl", f"wgpu run failed: {exc}")._replace(
+                kernel=name) for k, name, _ in slots(chunk)})
             continue
-        for k in chunk:
-            rows[k.name] = compare(k, "wgsl", "float", got[k.name], k.out_fields, alg)
+        for k, name, _ in slots(chunk):
+            rows[name] = compare(k, "wgsl", "float", got[name], k.out_fields, alg
+                                 )._replace(kernel=name)
+    for k in kernels:
+        if "wgsl" in (k.forms.get("vec4") or {}) and vec4_form(k) is None:
+            rows[f"{k.name}_vec4"] = fail_row(k, "wgsl", "vec4 form: the manifest needs a "
+                                              "function, from_vec4 and one to_vec4 per input "
+                                              "(identifiers)")._replace(kernel=f"{k.name}_vec4")
     return rows
 
 
@@ -302,7 +335,7 @@ def _fail_all(kernels: list[CheckedKernel], message: str) -> dict:
     """The same failure for every kernel and its batch entry points."""
     rows = {}
     for k in kernels:
-        for name in (k.name, f"{k.name}_batch", f"{k.name}_batch_soa"):
+        for name in (k.name, f"{k.name}_batch", f"{k.name}_batch_soa", f"{k.name}_vec4"):
             rows[name] = fail_row(k, "wgsl", message)._replace(kernel=name)
     return rows
 

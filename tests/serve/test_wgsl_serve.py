@@ -55,7 +55,7 @@ def test_gen_wgsl_verified_in_the_sandbox(client):
     v = r.json()["verify"]
     assert v["ok"], v["text"]
     assert {row["kernel"] for row in v["rows"]} == {"kernel", "kernel_batch",
-                                                    "kernel_batch_soa"}
+                                                    "kernel_batch_soa", "kernel_vec4"}
 
 
 def test_playground_labels_wgsl():

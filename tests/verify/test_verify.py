@@ -501,16 +501,17 @@ def test_batch_rows_in_report(batch_lib):
     buf = io.StringIO()
     rep = verify_dir(batch_lib, samples=SAMPLES, out=buf)
     langs = {r.lang for r in rep.rows if r.kernel == "kernel_batch"}
-    assert langs == {"c", "rust", "glsl", "python"}
+    assert langs == {"c", "rust", "glsl", "python", "wgsl"}
     assert f"{rep.passed} passed, {rep.failed} failed" in buf.getvalue()
     # + C and Rust kernel_soa, _batch_soa, Python _batch_soa; the SIMD forms: C kernel_simd
-    # and kernel_batch_simd, Rust kernel_simd; GLSL kernel_vec4 in each of the 3 libraries
-    assert rep.passed + rep.failed == len(rep.rows) == 10 + 5 + 3 + 3
+    # and kernel_batch_simd, Rust kernel_simd; GLSL kernel_vec4 in each of the 3 libraries;
+    # WGSL kernel, kernel_batch, kernel_batch_soa and kernel_vec4
+    assert rep.passed + rep.failed == len(rep.rows) == 10 + 5 + 3 + 3 + 4
     assert {r.kernel for r in rep.rows if r.lang == "c"} >= {"kernel_soa", "kernel_batch_soa",
                                                              "kernel_simd", "kernel_batch_simd"}
     assert "kernel_simd" in {r.kernel for r in rep.rows if r.lang == "rust"}
     assert {r.lang for r in rep.rows if r.kernel == "kernel_vec4"} == \
-        {"glsl", "glsl_double", "glsl_es"}
+        {"glsl", "glsl_double", "glsl_es", "wgsl"}
 
 
 @pytest.mark.parametrize("lang", ["c", "rust", "glsl", "python"])

@@ -45,7 +45,7 @@ def _flip_first_plus(path: Path, function: str) -> None:
 def test_kernel_and_batch_entry_points_pass(batch_lib):
     rep = verify_dir(batch_lib, langs=["wgsl"], samples=SAMPLES, out=None)
     names = {r.kernel for r in rep.rows if r.lang == "wgsl"}
-    assert names == {"k", "k_batch", "k_batch_soa"}, rep.format()
+    assert names == {"k", "k_batch", "k_batch_soa", "k_vec4"}, rep.format()
     assert rep.ok, rep.format()
     assert all(f"{SAMPLES} samples" in r.message for r in rep.rows)
 
@@ -59,6 +59,7 @@ def test_mutated_kernel_fails(batch_lib, tmp_path):
     row = rep.row("k", "wgsl")
     assert not row.ok and "samples off; worst: sample" in row.message
     assert rep.row("k_batch", "wgsl").ok and rep.row("k_batch_soa", "wgsl").ok
+    assert rep.row("k_vec4", "wgsl").ok
     assert main_verify([str(folder), "--lang", "wgsl", "--samples", "8"]) == 1
 
 
@@ -70,6 +71,15 @@ def test_mutated_apply_fails_both_batch_layouts(batch_lib, tmp_path):
     for name in ("k_batch", "k_batch_soa"):
         assert not rep.row(name, "wgsl").ok
         assert "samples off" in rep.row(name, "wgsl").message
+
+
+def test_mutated_vec4_form_fails(batch_lib, tmp_path):
+    """A sign flipped in the vec4 form (GLSL's lane program, printed in WGSL): only it fails."""
+    folder = _copy(batch_lib, tmp_path)
+    _flip_first_plus(folder / "pga3d.wgsl", "pga3d_k_vec4")
+    rep = verify_dir(folder, langs=["wgsl"], samples=SAMPLES, out=None)
+    assert not rep.row("k_vec4", "wgsl").ok
+    assert all(rep.row(n, "wgsl").ok for n in ("k", "k_batch", "k_batch_soa"))
 
 
 def test_mutated_soa_stream_fails(batch_lib, tmp_path):

@@ -72,6 +72,16 @@ class Vec4Printer(L.LanePrinter):
         """An integer constant as a literal of the scalar type."""
         return f"{v}.0{self.suffix}"
 
+    @staticmethod
+    def declare(type_: str, name: str, value: str) -> str:
+        """A local's declaration (a language with other syntax overrides it)."""
+        return f"{type_} {name} = {value};"
+
+    @staticmethod
+    def param(type_: str, name: str) -> str:
+        """A parameter of a function."""
+        return f"{type_} {name}"
+
     def visit_Field(self, x: L.Field) -> str:
         """One field: a component of its block."""
         return f"{self.block(x.var, x.blk, x.nblocks)}.{SWIZZLE[x.lane]}"
@@ -122,7 +132,7 @@ class Vec4Printer(L.LanePrinter):
         self.ref = str
         ret = self._return(prog.result.vecs)
         kept = L.live(binds, ret)
-        return [f"{self.vt} {n} = {e};" for n, e in kept] + [ret], \
+        return [self.declare(self.vt, n, e) for n, e in kept] + [ret], \
             prog.counts({n for n, _ in kept})
 
     def linear(self, bk, alg, conv: dict[str, str]) -> tuple[list[str], dict] | None:
@@ -142,7 +152,8 @@ class Vec4Printer(L.LanePrinter):
         elay = L.layout(alg, elem.fields)
         epos = {elem.fields[f]: i for i, f in enumerate(elay) if f is not None}
         args = ", ".join(f"{conv[n]}({n})" for n in bk.setup_inputs)
-        lines = [f"{self.prefix}_{bk.name}_coefs S = {self.prefix}_{bk.name}_setup({args});"]
+        lines = [self.declare(f"{self.prefix}_{bk.name}_coefs", "S",
+                              f"{self.prefix}_{bk.name}_setup({args})")]
         cols: dict[tuple, str] = {}
         vecs, n = [], {"mul": 0, "add": 0, "perm": 0}
         for b in range(width // L.LANES):
@@ -153,24 +164,26 @@ class Vec4Printer(L.LanePrinter):
                     continue
                 if lanes not in cols:
                     cols[lanes] = f"_k{len(cols)}"
-                    lines.append(f"{self.vt} {cols[lanes]} = {self.vt}({', '.join(lanes)});")
+                    lines.append(self.declare(self.vt, cols[lanes],
+                                              f"{self.vt}({', '.join(lanes)})"))
                 x = None if f is None else self.block(elem.name, epos[f] // L.LANES,
                                                      len(elay) // L.LANES)
                 terms.append(cols[lanes] if x is None else
                              f"{x}.{SWIZZLE[epos[f] % L.LANES]} * {cols[lanes]}")
             vecs.append("_v" if width == L.LANES else f"_v{b}")
             total = " + ".join(terms) or f"{self.vt}({zero})"
-            lines.append(f"{self.vt} {vecs[-1]} = {total};")
+            lines.append(self.declare(self.vt, vecs[-1], total))
             n["mul"] += sum(" * " in t for t in terms)
             n["add"] += max(len(terms) - 1, 0)
         return lines + [self._return(vecs)], dict(n, cols=len(cols))
 
 
-def vec4_forms(kernels: list[Kernel], batches, abi: ABI, double_ok: set[str], programs: dict
+def vec4_forms(kernels: list[Kernel], batches, abi: ABI, double_ok: set[str], programs: dict,
+               printer: type = Vec4Printer
                ) -> tuple[dict[str, list[dict]], dict[str, list[dict]], list[dict]]:
     """({scalar: function rows}, {scalar: conversion rows}, manifest entries) of the vec4
     forms: the kernels that get ``<k>_simd`` in C, a form in the double library when its
-    kernel (and setup) are."""
+    kernel (and setup) are; printed by ``printer`` (a :class:`Vec4Printer`)."""
     prefix = abi.prefix
     by_name = {bk.name: bk for bk in batches}
     rows: dict[str, list[dict]] = {"float": [], "double": []}
@@ -197,7 +210,7 @@ def vec4_forms(kernels: list[Kernel], batches, abi: ABI, double_ok: set[str], pr
                                (bk is None or f"{bk.name}_setup" in double_ok) else [])
         made = []
         for scalar in scalars:
-            made.append(_function(k, bk, Vec4Printer(prefix, scalar), conv, types,
+            made.append(_function(k, bk, printer(prefix, scalar), conv, types,
                                   programs.get(k.spec.name)))
         if made[0] is None:
             continue
@@ -211,8 +224,8 @@ def vec4_forms(kernels: list[Kernel], batches, abi: ABI, double_ok: set[str], pr
                         "from_vec4": f"{prefix}_{types[-1].key}_from_vec4",
                         "executes": made[0]["executes"]})
     alg = kernels[0].ctx.alg if kernels else None
-    convs = {s: [_conversion(alg, prefix, key, blades, s) for key, blades in sorted(used.items())]
-             for s in ("float", "double")}
+    convs = {s: [_conversion(printer(prefix, s), alg, key, blades)
+                 for key, blades in sorted(used.items())] for s in ("float", "double")}
     return rows, convs, entries
 
 
@@ -231,9 +244,9 @@ def _function(k: Kernel, bk, pr: Vec4Printer, conv: dict[str, str], types, lanes
     body, n = got
     nb = [len(L.layout(alg, t.blades)) // L.LANES for t in types]
     return {"c_name": f"{pr.prefix}_{k.spec.name}_vec4", "body": body,
-            "glsl_out": pr.blocks_type(nb[-1]),
-            "glsl_params": ", ".join(f"{pr.blocks_type(b)} {i.name}"
-                                     for b, i in zip(nb, k.ctx.inputs.values())),
+            "out_type": pr.blocks_type(nb[-1]),
+            "params": ", ".join(pr.param(pr.blocks_type(b), i.name)
+                                for b, i in zip(nb, k.ctx.inputs.values())),
             **form_doc(f"{k.spec.name}_vec4", _executes(k, bk, pr.prefix, n))}
 
 
@@ -250,9 +263,9 @@ def _executes(k: Kernel, bk, prefix: str, n: dict) -> str:
             f"(signs included), {n['add']} vec4 add, {n['perm']} swizzles or constructors")
 
 
-def _conversion(alg, prefix: str, key: str, blades: list[str], scalar: str) -> dict:
-    """The to_vec4 / from_vec4 pair of one type."""
-    pr = Vec4Printer(prefix, scalar)
+def _conversion(pr: Vec4Printer, alg, key: str, blades: list[str]) -> dict:
+    """The to_vec4 / from_vec4 pair of one type, printed by ``pr``."""
+    prefix = pr.prefix
     lay = L.layout(alg, blades)
     nb = len(lay) // L.LANES
     names = [field_name(b) for b in blades]

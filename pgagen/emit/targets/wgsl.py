@@ -14,7 +14,7 @@ from __future__ import annotations
 from pgagen.core.targets import RESERVED, file_name
 from pgagen.emit.abi import ABI, kernel_out_key
 from pgagen.emit.forms.base import FormPrint
-from pgagen.emit.targets import wgsl_batch
+from pgagen.emit.targets import glsl_forms, wgsl_batch
 from pgagen.emit.targets.wgsl_batch import wgsl_type
 from pgagen.emit.targets.base import Emission, Printer, Target
 from pgagen.optimize.kernel import Kernel
@@ -55,11 +55,31 @@ class WgslPrinter(Printer):
                 + ["} else {"] + self.block(st.other, res) + ["}"])
 
 
+class WgslVec4Printer(glsl_forms.Vec4Printer):
+    """The GLSL vec4 forms' lane programs in WGSL: ``vec4f`` blocks, ``mat2x4f`` pairs (columns
+    = blocks), ``let`` locals, ``name: type`` parameters; f32 only."""
+
+    def __init__(self, prefix: str, scalar: str):
+        super().__init__(prefix, "float")
+        self.vt, self.mt = "vec4f", "mat2x4f"
+
+    @staticmethod
+    def declare(type_: str, name: str, value: str) -> str:
+        """``let name = value;``."""
+        return f"let {name} = {value};"
+
+    @staticmethod
+    def param(type_: str, name: str) -> str:
+        """``name: type``."""
+        return f"{name}: {type_}"
+
+
 class WgslTarget(Target):
     """WGSL: one f32 library of structs and functions, the batch entry points beside it."""
 
     language = "wgsl"
     printer = WgslPrinter
+    lane_printer = WgslVec4Printer
     abi_note = "f32 fields (WGSL has no f64); a scalar is a plain f32"
 
     def type_name(self, abi, key):
@@ -83,11 +103,14 @@ class WgslTarget(Target):
                 "wgsl_body": self.body(k, "float", abi, self.param_names(inputs))}
 
     def render(self, em: Emission) -> None:
-        """``<prefix>.wgsl`` and, where the library has batch splits, ``<prefix>_batch.wgsl``."""
+        """``<prefix>.wgsl`` (with the vec4 forms of GLSL's, in WGSL) and, where the library has
+        batch splits, ``<prefix>_batch.wgsl``."""
         prefix = em.abi.prefix
+        vec4, convs, em.printed["wgsl_vec4"] = glsl_forms.vec4_forms(
+            em.kernels, em.batches, em.abi, set(), em.form_rows["simd"], WgslVec4Printer)
         em.file_names["wgsl"] = file_name("wgsl", prefix)
         em.files[em.file_names["wgsl"]] = em.env.get_template("wgsl/lib.wgsl.j2").render(
-            **em.common, kernels=em.rows)
+            **em.common, kernels=em.rows, vec4=vec4["float"], vec4_types=convs["float"])
         em.file_names["wgsl_batch"] = None
         if em.batches:
             em.printed["wgsl_batch"] = wgsl_batch.entries(em)
@@ -103,6 +126,16 @@ class WgslTarget(Target):
         rows = em.printed.get("wgsl_batch") or []
         return FormPrint(symbols={(r["name"], "batch_soa"): {"wgsl": r["soa_entry"]}
                                   for r in rows if r["soa_entry"]})
+
+    def print_vec4(self, em: Emission) -> FormPrint | None:
+        """The manifest keys of the vec4 forms (printed into the library by :meth:`render`):
+        the function, the conversions; or ``offered: false`` and why."""
+        return FormPrint(symbols={
+            (e["name"], "vec4"): {"offered": False, "executes": e["not_offered"]}
+            if "not_offered" in e else
+            {"wgsl": e["function"], "to_vec4": e["to_vec4"], "from_vec4": e["from_vec4"],
+             "executes": e["executes"]}
+            for e in em.printed.get("wgsl_vec4", [])})
 
     def kernel_symbols(self, k: Kernel, row: dict, abi: ABI, file_names: dict) -> dict:
         """The library and function, its parameter and result types."""
