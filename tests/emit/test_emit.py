@@ -556,8 +556,8 @@ def test_manifest_schema(generated):
     assert k["assumptions"] in ({"M": ["normalized"], "P": ["unit"]},
                                 [["M", "normalized"], ["P", "unit"]])
     sym = k["symbols"]
-    assert set(sym) == {"c", "rust", "glsl", "python"}
-    for lang in ("c", "rust", "glsl"):
+    assert set(sym) == {"c", "rust", "glsl", "python", "wgsl"}
+    for lang in ("c", "rust", "glsl", "wgsl"):
         assert {"function", "input_types", "output_type"} <= set(sym[lang])
         assert len(sym[lang]["input_types"]) == 2
     assert sym["c"]["header"] == "pga3d.h" and (g.dir / sym["c"]["header"]).is_file()

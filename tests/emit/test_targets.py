@@ -179,7 +179,7 @@ def test_the_lane_forms_targets_name_their_lane_printers():
     """The targets that print lane programs own their lane printer (a Visitor of the lane
     IR); the others have none."""
     printers = {name: t.lane_printer for name, t in TARGETS.items()}
-    assert {n for n, p in printers.items() if p is not None} == {"c", "glsl", "rust"}
+    assert {n for n, p in printers.items() if p is not None} == {"c", "glsl", "rust", "wgsl"}
     assert all(issubclass(p, LanePrinter) for p in printers.values() if p is not None)
 
 
