@@ -1935,3 +1935,190 @@ fn pga2d_motor_on_direction_setup(V: pga2d_motor) -> pga2d_motor_on_direction_co
 fn pga2d_motor_on_direction_apply(S: pga2d_motor_on_direction_coefs, X: pga2d_direction) -> pga2d_direction {
     return pga2d_direction(X.e01 * S.c0 + X.e20 * S.c1, X.e20 * S.c0 - X.e01 * S.c1);
 }
+
+// ---- vec4 blocks (the GLSL library's vec4 forms, in WGSL) ----
+// Every kind below in vec4f blocks, zero-padded: the fields without e0, then those with e0 in
+// the order of their Euclidean duals (s | e0123, e23 | e01, ...) where that takes no more
+// blocks, else in struct order; one block a vec4f, two a mat2x4f (columns = blocks).
+// <k>_vec4 computes kernel <k> on the blocks: swizzles for permutations, a scalar times a
+// vector for a broadcast, plain a * b + c.
+
+// pga2d_direction in vec4 blocks: (e01, e20, 0, 0)
+fn pga2d_direction_to_vec4(x: pga2d_direction) -> vec4f {
+    return vec4f(x.e01, x.e20, 0.0, 0.0);
+}
+
+fn pga2d_direction_from_vec4(m: vec4f) -> pga2d_direction {
+    return pga2d_direction(m.x, m.y);
+}
+
+// pga2d_line in vec4 blocks: (e0, e1, e2, 0)
+fn pga2d_line_to_vec4(x: pga2d_line) -> vec4f {
+    return vec4f(x.e0, x.e1, x.e2, 0.0);
+}
+
+fn pga2d_line_from_vec4(m: vec4f) -> pga2d_line {
+    return pga2d_line(m.x, m.y, m.z);
+}
+
+// pga2d_motor in vec4 blocks: (s, e01, e20, e12)
+fn pga2d_motor_to_vec4(x: pga2d_motor) -> vec4f {
+    return vec4f(x.s, x.e01, x.e20, x.e12);
+}
+
+fn pga2d_motor_from_vec4(m: vec4f) -> pga2d_motor {
+    return pga2d_motor(m.x, m.y, m.z, m.w);
+}
+
+// pga2d_point in vec4 blocks: (e01, e20, e12, 0)
+fn pga2d_point_to_vec4(x: pga2d_point) -> vec4f {
+    return vec4f(x.e01, x.e20, x.e12, 0.0);
+}
+
+fn pga2d_point_from_vec4(m: vec4f) -> pga2d_point {
+    return pga2d_point(m.x, m.y, m.z);
+}
+
+// pga2d_rotor in vec4 blocks: (s, e12, 0, 0)
+fn pga2d_rotor_to_vec4(x: pga2d_rotor) -> vec4f {
+    return vec4f(x.s, x.e12, 0.0, 0.0);
+}
+
+fn pga2d_rotor_from_vec4(m: vec4f) -> pga2d_rotor {
+    return pga2d_rotor(m.x, m.y);
+}
+
+// pga2d_translator in vec4 blocks: (s, e01, e20, 0)
+fn pga2d_translator_to_vec4(x: pga2d_translator) -> vec4f {
+    return vec4f(x.s, x.e01, x.e20, 0.0);
+}
+
+fn pga2d_translator_from_vec4(m: vec4f) -> pga2d_translator {
+    return pga2d_translator(m.x, m.y, m.z);
+}
+
+// motor_on_unit_point_vec4: M >> P on vec4 blocks, linear form: the converted versor's pga2d_motor_on_unit_point_setup (10 mul, 3 add, 1 neg), its 3 columns as vec4, then 2 vec4 mul and 2 vec4 add (a multiply-add per element field and output block)
+fn pga2d_motor_on_unit_point_vec4(M: vec4f, P: vec4f) -> vec4f {
+    let S = pga2d_motor_on_unit_point_setup(pga2d_motor_from_vec4(M));
+    let _k0 = vec4f(S.e01_1, S.e20_1, 1.0, 0.0);
+    let _k1 = vec4f(S.c0, -S.c1, 0.0, 0.0);
+    let _k2 = vec4f(S.c1, S.c0, 0.0, 0.0);
+    let _v = _k0 + P.x * _k1 + P.y * _k2;
+    return _v;
+}
+
+// gp_rotor_rotor_vec4: a * b on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 2 swizzles or constructors
+fn pga2d_gp_rotor_rotor_vec4(a: vec4f, b: vec4f) -> vec4f {
+    let _t2 = a.xyzz;
+    let _t4 = a.yxzz;
+    let _t6 = vec4f(-1.0, 1.0, 1.0, 1.0) * b.y;
+    let _r7 = b.x * _t2 + _t6 * _t4;
+    return _r7;
+}
+
+// gp_rotor_translator_vec4: a * b on vec4 blocks (product of two versors): 4 vec4 mul (signs included), 2 vec4 add, 3 swizzles or constructors
+fn pga2d_gp_rotor_translator_vec4(a: vec4f, b: vec4f) -> vec4f {
+    let _t2 = a.xzzy;
+    let _t4 = a.zxyz;
+    let _t6 = a.zyxz;
+    let _t8 = vec4f(1.0, -1.0, 1.0, 1.0) * b.z;
+    let _r9 = (b.x * _t2 + b.y * _t4) + _t8 * _t6;
+    return _r9;
+}
+
+// gp_rotor_motor_vec4: a * b on vec4 blocks (product of two versors): 6 vec4 mul (signs included), 3 vec4 add, 4 swizzles or constructors
+fn pga2d_gp_rotor_motor_vec4(a: vec4f, b: vec4f) -> vec4f {
+    let _t2 = a.xzzy;
+    let _t4 = a.zxyz;
+    let _t6 = a.zyxz;
+    let _t8 = vec4f(1.0, -1.0, 1.0, 1.0) * b.z;
+    let _t9 = a.yzzx;
+    let _t11 = vec4f(-1.0, 1.0, 1.0, 1.0) * b.w;
+    let _r12 = (b.x * _t2 + b.y * _t4) + (_t8 * _t6 + _t11 * _t9);
+    return _r12;
+}
+
+// gp_translator_rotor_vec4: a * b on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 1 swizzles or constructors
+fn pga2d_gp_translator_rotor_vec4(a: vec4f, b: vec4f) -> vec4f {
+    let _t3 = a.wzyx;
+    let _t5 = vec4f(1.0, 1.0, -1.0, 1.0) * b.y;
+    let _r6 = b.x * a + _t5 * _t3;
+    return _r6;
+}
+
+// gp_translator_translator_vec4: a * b on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 2 vec4 add, 2 swizzles or constructors
+fn pga2d_gp_translator_translator_vec4(a: vec4f, b: vec4f) -> vec4f {
+    let _t3 = a.wxww;
+    let _t5 = a.wwxw;
+    let _r7 = (b.x * a + b.y * _t3) + b.z * _t5;
+    return _r7;
+}
+
+// gp_translator_motor_vec4: a * b on vec4 blocks (product of two versors): 5 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
+fn pga2d_gp_translator_motor_vec4(a: vec4f, b: vec4f) -> vec4f {
+    let _t3 = a.wxww;
+    let _t5 = a.wwxw;
+    let _t7 = a.wzyx;
+    let _t9 = vec4f(1.0, 1.0, -1.0, 1.0) * b.w;
+    let _r10 = (b.x * a + b.y * _t3) + (b.z * _t5 + _t9 * _t7);
+    return _r10;
+}
+
+// gp_motor_rotor_vec4: a * b on vec4 blocks (product of two versors): 3 vec4 mul (signs included), 1 vec4 add, 1 swizzles or constructors
+fn pga2d_gp_motor_rotor_vec4(a: vec4f, b: vec4f) -> vec4f {
+    let _t3 = a.wzyx;
+    let _t5 = vec4f(-1.0, 1.0, -1.0, 1.0) * b.y;
+    let _r6 = b.x * a + _t5 * _t3;
+    return _r6;
+}
+
+// gp_motor_translator_vec4: a * b on vec4 blocks (product of two versors): 5 vec4 mul (signs included), 2 vec4 add, 2 swizzles or constructors
+fn pga2d_gp_motor_translator_vec4(a: vec4f, b: vec4f) -> vec4f {
+    let _t3 = a.xxwx;
+    let _t5 = vec4f(0.0, 1.0, 1.0, 0.0) * b.y;
+    let _t6 = a.xwxx;
+    let _t8 = vec4f(0.0, -1.0, 1.0, 0.0) * b.z;
+    let _r9 = (b.x * a + _t5 * _t3) + _t8 * _t6;
+    return _r9;
+}
+
+// gp_motor_motor_vec4: a * b on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
+fn pga2d_gp_motor_motor_vec4(a: vec4f, b: vec4f) -> vec4f {
+    let _t3 = a.xxwx;
+    let _t5 = vec4f(0.0, 1.0, 1.0, 0.0) * b.y;
+    let _t6 = a.xwxx;
+    let _t8 = vec4f(0.0, -1.0, 1.0, 0.0) * b.z;
+    let _t9 = a.wzyx;
+    let _t11 = vec4f(-1.0, 1.0, -1.0, 1.0) * b.w;
+    let _r12 = (b.x * a + _t5 * _t3) + (_t8 * _t6 + _t11 * _t9);
+    return _r12;
+}
+
+// motor_on_line_vec4: V >> X on vec4 blocks, linear form: the converted versor's pga2d_motor_on_line_setup (10 mul, 3 add), its 3 columns as vec4, then 3 vec4 mul and 2 vec4 add (a multiply-add per element field and output block)
+fn pga2d_motor_on_line_vec4(V: vec4f, X: vec4f) -> vec4f {
+    let S = pga2d_motor_on_line_setup(pga2d_motor_from_vec4(V));
+    let _k0 = vec4f(1.0, 0.0, 0.0, 0.0);
+    let _k1 = vec4f(S.e0_e1, S.c2, -S.c3, 0.0);
+    let _k2 = vec4f(S.e0_e2, S.c3, S.c2, 0.0);
+    let _v = X.x * _k0 + X.y * _k1 + X.z * _k2;
+    return _v;
+}
+
+// motor_on_point_vec4: V >> X on vec4 blocks, linear form: the converted versor's pga2d_motor_on_point_setup (10 mul, 3 add, 1 neg), its 3 columns as vec4, then 3 vec4 mul and 2 vec4 add (a multiply-add per element field and output block)
+fn pga2d_motor_on_point_vec4(V: vec4f, X: vec4f) -> vec4f {
+    let S = pga2d_motor_on_point_setup(pga2d_motor_from_vec4(V));
+    let _k0 = vec4f(S.c0, -S.c1, 0.0, 0.0);
+    let _k1 = vec4f(S.c1, S.c0, 0.0, 0.0);
+    let _k2 = vec4f(S.e01_e12, S.e20_e12, 1.0, 0.0);
+    let _v = X.x * _k0 + X.y * _k1 + X.z * _k2;
+    return _v;
+}
+
+// motor_on_direction_vec4: V >> X on vec4 blocks, linear form: the converted versor's pga2d_motor_on_direction_setup (4 mul, 1 add, 1 neg), its 2 columns as vec4, then 2 vec4 mul and 1 vec4 add (a multiply-add per element field and output block)
+fn pga2d_motor_on_direction_vec4(V: vec4f, X: vec4f) -> vec4f {
+    let S = pga2d_motor_on_direction_setup(pga2d_motor_from_vec4(V));
+    let _k0 = vec4f(S.c0, -S.c1, 0.0, 0.0);
+    let _k1 = vec4f(S.c1, S.c0, 0.0, 0.0);
+    let _v = X.x * _k0 + X.y * _k1;
+    return _v;
+}

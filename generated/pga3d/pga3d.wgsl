@@ -2860,3 +2860,279 @@ fn pga3d_motor_on_direction_setup(V: pga3d_motor) -> pga3d_motor_on_direction_co
 fn pga3d_motor_on_direction_apply(S: pga3d_motor_on_direction_coefs, X: pga3d_direction) -> pga3d_direction {
     return pga3d_direction(X.e032 * S.e032_e032 + X.e013 * S.e032_e013 + X.e021 * S.e032_e021, X.e032 * S.e013_e032 + X.e013 * S.e013_e013 + X.e021 * S.e013_e021, X.e032 * S.e021_e032 + X.e013 * S.e021_e013 + X.e021 * S.e021_e021);
 }
+
+// ---- vec4 blocks (the GLSL library's vec4 forms, in WGSL) ----
+// Every kind below in vec4f blocks, zero-padded: the fields without e0, then those with e0 in
+// the order of their Euclidean duals (s | e0123, e23 | e01, ...) where that takes no more
+// blocks, else in struct order; one block a vec4f, two a mat2x4f (columns = blocks).
+// <k>_vec4 computes kernel <k> on the blocks: swizzles for permutations, a scalar times a
+// vector for a broadcast, plain a * b + c.
+
+// pga3d_direction in vec4 blocks: (e032, e013, e021, 0)
+fn pga3d_direction_to_vec4(x: pga3d_direction) -> vec4f {
+    return vec4f(x.e032, x.e013, x.e021, 0.0);
+}
+
+fn pga3d_direction_from_vec4(m: vec4f) -> pga3d_direction {
+    return pga3d_direction(m.x, m.y, m.z);
+}
+
+// pga3d_line in vec4 blocks: (e23, e31, e12, 0); (e01, e02, e03, 0)
+fn pga3d_line_to_vec4(x: pga3d_line) -> mat2x4f {
+    return mat2x4f(vec4f(x.e23, x.e31, x.e12, 0.0), vec4f(x.e01, x.e02, x.e03, 0.0));
+}
+
+fn pga3d_line_from_vec4(m: mat2x4f) -> pga3d_line {
+    return pga3d_line(m[0].x, m[0].y, m[0].z, m[1].x, m[1].y, m[1].z);
+}
+
+// pga3d_motor in vec4 blocks: (s, e23, e31, e12); (e0123, e01, e02, e03)
+fn pga3d_motor_to_vec4(x: pga3d_motor) -> mat2x4f {
+    return mat2x4f(vec4f(x.s, x.e23, x.e31, x.e12), vec4f(x.e0123, x.e01, x.e02, x.e03));
+}
+
+fn pga3d_motor_from_vec4(m: mat2x4f) -> pga3d_motor {
+    return pga3d_motor(m[0].x, m[0].y, m[0].z, m[0].w, m[1].y, m[1].z, m[1].w, m[1].x);
+}
+
+// pga3d_plane in vec4 blocks: (e0, e1, e2, e3)
+fn pga3d_plane_to_vec4(x: pga3d_plane) -> vec4f {
+    return vec4f(x.e0, x.e1, x.e2, x.e3);
+}
+
+fn pga3d_plane_from_vec4(m: vec4f) -> pga3d_plane {
+    return pga3d_plane(m.x, m.y, m.z, m.w);
+}
+
+// pga3d_point in vec4 blocks: (e123, e032, e013, e021)
+fn pga3d_point_to_vec4(x: pga3d_point) -> vec4f {
+    return vec4f(x.e123, x.e032, x.e013, x.e021);
+}
+
+fn pga3d_point_from_vec4(m: vec4f) -> pga3d_point {
+    return pga3d_point(m.x, m.y, m.z, m.w);
+}
+
+// pga3d_rotor in vec4 blocks: (s, e23, e31, e12)
+fn pga3d_rotor_to_vec4(x: pga3d_rotor) -> vec4f {
+    return vec4f(x.s, x.e23, x.e31, x.e12);
+}
+
+fn pga3d_rotor_from_vec4(m: vec4f) -> pga3d_rotor {
+    return pga3d_rotor(m.x, m.y, m.z, m.w);
+}
+
+// pga3d_translator in vec4 blocks: (s, e01, e02, e03)
+fn pga3d_translator_to_vec4(x: pga3d_translator) -> vec4f {
+    return vec4f(x.s, x.e01, x.e02, x.e03);
+}
+
+fn pga3d_translator_from_vec4(m: vec4f) -> pga3d_translator {
+    return pga3d_translator(m.x, m.y, m.z, m.w);
+}
+
+// motor_on_unit_point_vec4: M >> P on vec4 blocks, linear form: the converted versor's pga3d_motor_on_unit_point_setup (33 mul, 21 add), its 4 columns as vec4, then 3 vec4 mul and 3 vec4 add (a multiply-add per element field and output block)
+fn pga3d_motor_on_unit_point_vec4(M: mat2x4f, P: vec4f) -> vec4f {
+    let S = pga3d_motor_on_unit_point_setup(pga3d_motor_from_vec4(M));
+    let _k0 = vec4f(1.0, S.e032_1, S.e013_1, S.e021_1);
+    let _k1 = vec4f(0.0, S.e032_e032, S.e013_e032, S.e021_e032);
+    let _k2 = vec4f(0.0, S.e032_e013, S.e013_e013, S.e021_e013);
+    let _k3 = vec4f(0.0, S.e032_e021, S.e013_e021, S.e021_e021);
+    let _v = _k0 + P.y * _k1 + P.z * _k2 + P.w * _k3;
+    return _v;
+}
+
+// gp_rotor_rotor_vec4: a * b on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
+fn pga3d_gp_rotor_rotor_vec4(a: vec4f, b: vec4f) -> vec4f {
+    let _t3 = a.yxwz;
+    let _t5 = vec4f(-1.0, 1.0, -1.0, 1.0) * b.y;
+    let _t6 = a.zwxy;
+    let _t8 = vec4f(-1.0, 1.0, 1.0, -1.0) * b.z;
+    let _t9 = a.wzyx;
+    let _t11 = vec4f(-1.0, -1.0, 1.0, 1.0) * b.w;
+    let _r12 = (b.x * a + _t5 * _t3) + (_t8 * _t6 + _t11 * _t9);
+    return _r12;
+}
+
+// gp_rotor_translator_vec4: a * b on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 2 vec4 add, 3 swizzles or constructors
+fn pga3d_gp_rotor_translator_vec4(a: vec4f, b: vec4f) -> mat2x4f {
+    let _t3 = a.yxwz;
+    let _t5 = vec4f(1.0, 1.0, -1.0, 1.0) * b.y;
+    let _t6 = a.zwxy;
+    let _t8 = vec4f(1.0, 1.0, 1.0, -1.0) * b.z;
+    let _t9 = a.wzyx;
+    let _t11 = vec4f(1.0, -1.0, 1.0, 1.0) * b.w;
+    let _r12 = b.x * a;
+    let _r13 = (_t5 * _t3 + _t8 * _t6) + _t11 * _t9;
+    return mat2x4f(_r12, _r13);
+}
+
+// gp_rotor_motor_vec4: a * b on vec4 blocks (product of two versors): 15 vec4 mul (signs included), 6 vec4 add, 3 swizzles or constructors
+fn pga3d_gp_rotor_motor_vec4(a: vec4f, b: mat2x4f) -> mat2x4f {
+    let _t4 = a.yxwz;
+    let _t6 = vec4f(-1.0, 1.0, -1.0, 1.0) * b[0].y;
+    let _t7 = a.zwxy;
+    let _t9 = vec4f(-1.0, 1.0, 1.0, -1.0) * b[0].z;
+    let _t10 = a.wzyx;
+    let _t12 = vec4f(-1.0, -1.0, 1.0, 1.0) * b[0].w;
+    let _t14 = vec4f(1.0, 1.0, -1.0, 1.0) * b[1].y;
+    let _t16 = vec4f(1.0, 1.0, 1.0, -1.0) * b[1].z;
+    let _t18 = vec4f(1.0, -1.0, 1.0, 1.0) * b[1].w;
+    let _t20 = vec4f(1.0, -1.0, -1.0, -1.0) * b[1].x;
+    let _r21 = (b[0].x * a + _t6 * _t4) + (_t9 * _t7 + _t12 * _t10);
+    let _r22 = (_t14 * _t4 + _t16 * _t7) + (_t18 * _t10 + _t20 * a);
+    return mat2x4f(_r21, _r22);
+}
+
+// gp_translator_rotor_vec4: a * b on vec4 blocks (product of two versors): 16 vec4 mul (signs included), 6 vec4 add, 4 swizzles or constructors
+fn pga3d_gp_translator_rotor_vec4(a: vec4f, b: vec4f) -> mat2x4f {
+    let _t2 = a.xxxx;
+    let _t4 = vec4f(1.0, 0.0, 0.0, 0.0) * b.x;
+    let _t6 = vec4f(0.0, 1.0, 0.0, 0.0) * b.y;
+    let _t8 = vec4f(0.0, 0.0, 1.0, 0.0) * b.z;
+    let _t10 = vec4f(0.0, 0.0, 0.0, 1.0) * b.w;
+    let _t11 = vec4f(0.0, 1.0, 1.0, 1.0) * b.x;
+    let _t12 = a.yxwz;
+    let _t13 = vec4f(1.0, 0.0, -1.0, 1.0) * b.y;
+    let _t14 = a.zwxy;
+    let _t15 = vec4f(1.0, 1.0, 0.0, -1.0) * b.z;
+    let _t16 = a.wzyx;
+    let _t17 = vec4f(1.0, -1.0, 1.0, 0.0) * b.w;
+    let _r18 = (_t4 * _t2 + _t6 * _t2) + (_t8 * _t2 + _t10 * _t2);
+    let _r19 = (_t11 * a + _t13 * _t12) + (_t15 * _t14 + _t17 * _t16);
+    return mat2x4f(_r18, _r19);
+}
+
+// gp_translator_translator_vec4: a * b on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 3 vec4 add, 1 swizzles or constructors
+fn pga3d_gp_translator_translator_vec4(a: vec4f, b: vec4f) -> vec4f {
+    let _t3 = a.xxxx;
+    let _t5 = vec4f(0.0, 1.0, 0.0, 0.0) * b.y;
+    let _t7 = vec4f(0.0, 0.0, 1.0, 0.0) * b.z;
+    let _t9 = vec4f(0.0, 0.0, 0.0, 1.0) * b.w;
+    let _r10 = (b.x * a + _t5 * _t3) + (_t7 * _t3 + _t9 * _t3);
+    return _r10;
+}
+
+// gp_translator_motor_vec4: a * b on vec4 blocks (product of two versors): 24 vec4 mul (signs included), 10 vec4 add, 4 swizzles or constructors
+fn pga3d_gp_translator_motor_vec4(a: vec4f, b: mat2x4f) -> mat2x4f {
+    let _t3 = a.xxxx;
+    let _t5 = vec4f(1.0, 0.0, 0.0, 0.0) * b[0].x;
+    let _t7 = vec4f(0.0, 1.0, 0.0, 0.0) * b[0].y;
+    let _t9 = vec4f(0.0, 0.0, 1.0, 0.0) * b[0].z;
+    let _t11 = vec4f(0.0, 0.0, 0.0, 1.0) * b[0].w;
+    let _t12 = vec4f(0.0, 1.0, 1.0, 1.0) * b[0].x;
+    let _t13 = a.yxwz;
+    let _t14 = vec4f(1.0, 0.0, -1.0, 1.0) * b[0].y;
+    let _t15 = a.zwxy;
+    let _t16 = vec4f(1.0, 1.0, 0.0, -1.0) * b[0].z;
+    let _t17 = a.wzyx;
+    let _t18 = vec4f(1.0, -1.0, 1.0, 0.0) * b[0].w;
+    let _t20 = vec4f(0.0, 1.0, 0.0, 0.0) * b[1].y;
+    let _t22 = vec4f(0.0, 0.0, 1.0, 0.0) * b[1].z;
+    let _t24 = vec4f(0.0, 0.0, 0.0, 1.0) * b[1].w;
+    let _t26 = vec4f(1.0, 0.0, 0.0, 0.0) * b[1].x;
+    let _r27 = (_t5 * _t3 + _t7 * _t3) + (_t9 * _t3 + _t11 * _t3);
+    let _r28 = ((_t12 * a + _t14 * _t13) + (_t16 * _t15 + _t18 * _t17)) + ((_t20 * _t3 + _t22 * _t3) + (_t24 * _t3 + _t26 * _t3));
+    return mat2x4f(_r27, _r28);
+}
+
+// gp_motor_rotor_vec4: a * b on vec4 blocks (product of two versors): 14 vec4 mul (signs included), 6 vec4 add, 6 swizzles or constructors
+fn pga3d_gp_motor_rotor_vec4(a: mat2x4f, b: vec4f) -> mat2x4f {
+    let _t4 = a[0].yxwz;
+    let _t6 = vec4f(-1.0, 1.0, -1.0, 1.0) * b.y;
+    let _t7 = a[0].zwxy;
+    let _t9 = vec4f(-1.0, 1.0, 1.0, -1.0) * b.z;
+    let _t10 = a[0].wzyx;
+    let _t12 = vec4f(-1.0, -1.0, 1.0, 1.0) * b.w;
+    let _t13 = a[1].yxwz;
+    let _t14 = vec4f(1.0, -1.0, -1.0, 1.0) * b.y;
+    let _t15 = a[1].zwxy;
+    let _t16 = vec4f(1.0, 1.0, -1.0, -1.0) * b.z;
+    let _t17 = a[1].wzyx;
+    let _t18 = vec4f(1.0, -1.0, 1.0, -1.0) * b.w;
+    let _r19 = (b.x * a[0] + _t6 * _t4) + (_t9 * _t7 + _t12 * _t10);
+    let _r20 = (b.x * a[1] + _t14 * _t13) + (_t16 * _t15 + _t18 * _t17);
+    return mat2x4f(_r19, _r20);
+}
+
+// gp_motor_translator_vec4: a * b on vec4 blocks (product of two versors): 8 vec4 mul (signs included), 3 vec4 add, 3 swizzles or constructors
+fn pga3d_gp_motor_translator_vec4(a: mat2x4f, b: vec4f) -> mat2x4f {
+    let _t4 = a[0].yxwz;
+    let _t6 = vec4f(1.0, 1.0, -1.0, 1.0) * b.y;
+    let _t7 = a[0].zwxy;
+    let _t9 = vec4f(1.0, 1.0, 1.0, -1.0) * b.z;
+    let _t10 = a[0].wzyx;
+    let _t12 = vec4f(1.0, -1.0, 1.0, 1.0) * b.w;
+    let _r13 = b.x * a[0];
+    let _r14 = b.x * a[1] + ((_t6 * _t4 + _t9 * _t7) + _t12 * _t10);
+    return mat2x4f(_r13, _r14);
+}
+
+// gp_motor_motor_vec4: a * b on vec4 blocks (product of two versors): 22 vec4 mul (signs included), 10 vec4 add, 6 swizzles or constructors
+fn pga3d_gp_motor_motor_vec4(a: mat2x4f, b: mat2x4f) -> mat2x4f {
+    let _t5 = a[0].yxwz;
+    let _t7 = vec4f(-1.0, 1.0, -1.0, 1.0) * b[0].y;
+    let _t8 = a[0].zwxy;
+    let _t10 = vec4f(-1.0, 1.0, 1.0, -1.0) * b[0].z;
+    let _t11 = a[0].wzyx;
+    let _t13 = vec4f(-1.0, -1.0, 1.0, 1.0) * b[0].w;
+    let _t14 = a[1].yxwz;
+    let _t15 = vec4f(1.0, -1.0, -1.0, 1.0) * b[0].y;
+    let _t16 = a[1].zwxy;
+    let _t17 = vec4f(1.0, 1.0, -1.0, -1.0) * b[0].z;
+    let _t18 = a[1].wzyx;
+    let _t19 = vec4f(1.0, -1.0, 1.0, -1.0) * b[0].w;
+    let _t21 = vec4f(1.0, 1.0, -1.0, 1.0) * b[1].y;
+    let _t23 = vec4f(1.0, 1.0, 1.0, -1.0) * b[1].z;
+    let _t25 = vec4f(1.0, -1.0, 1.0, 1.0) * b[1].w;
+    let _t27 = vec4f(1.0, -1.0, -1.0, -1.0) * b[1].x;
+    let _r28 = (b[0].x * a[0] + _t7 * _t5) + (_t10 * _t8 + _t13 * _t11);
+    let _r29 = (b[0].x * a[1] + ((_t21 * _t5 + _t23 * _t8) + (_t25 * _t11 + _t27 * a[0])) + _t15 * _t14) + (_t17 * _t16 + _t19 * _t18);
+    return mat2x4f(_r28, _r29);
+}
+
+// motor_on_plane_vec4: V >> X on vec4 blocks, linear form: the converted versor's pga3d_motor_on_plane_setup (33 mul, 21 add), its 4 columns as vec4, then 4 vec4 mul and 3 vec4 add (a multiply-add per element field and output block)
+fn pga3d_motor_on_plane_vec4(V: mat2x4f, X: vec4f) -> vec4f {
+    let S = pga3d_motor_on_plane_setup(pga3d_motor_from_vec4(V));
+    let _k0 = vec4f(1.0, 0.0, 0.0, 0.0);
+    let _k1 = vec4f(S.e0_e1, S.e1_e1, S.e2_e1, S.e3_e1);
+    let _k2 = vec4f(S.e0_e2, S.e1_e2, S.e2_e2, S.e3_e2);
+    let _k3 = vec4f(S.e0_e3, S.e1_e3, S.e2_e3, S.e3_e3);
+    let _v = X.x * _k0 + X.y * _k1 + X.z * _k2 + X.w * _k3;
+    return _v;
+}
+
+// motor_on_line_vec4: V >> X on vec4 blocks, linear form: the converted versor's pga3d_motor_on_line_setup (42 mul, 33 add, 1 neg), its 6 columns as vec4, then 9 vec4 mul and 7 vec4 add (a multiply-add per element field and output block)
+fn pga3d_motor_on_line_vec4(V: mat2x4f, X: mat2x4f) -> mat2x4f {
+    let S = pga3d_motor_on_line_setup(pga3d_motor_from_vec4(V));
+    let _k0 = vec4f(S.c0, S.c3, S.c6, 0.0);
+    let _k1 = vec4f(S.c1, S.c4, S.c7, 0.0);
+    let _k2 = vec4f(S.c2, S.c5, S.c8, 0.0);
+    let _v0 = X[0].x * _k0 + X[0].y * _k1 + X[0].z * _k2;
+    let _k3 = vec4f(S.e01_e23, S.e02_e23, S.e03_e23, 0.0);
+    let _k4 = vec4f(S.e01_e31, S.e02_e31, S.e03_e31, 0.0);
+    let _k5 = vec4f(S.e01_e12, S.e02_e12, S.e03_e12, 0.0);
+    let _v1 = X[0].x * _k3 + X[0].y * _k4 + X[0].z * _k5 + X[1].x * _k0 + X[1].y * _k1 + X[1].z * _k2;
+    return mat2x4f(_v0, _v1);
+}
+
+// motor_on_point_vec4: V >> X on vec4 blocks, linear form: the converted versor's pga3d_motor_on_point_setup (33 mul, 21 add), its 4 columns as vec4, then 4 vec4 mul and 3 vec4 add (a multiply-add per element field and output block)
+fn pga3d_motor_on_point_vec4(V: mat2x4f, X: vec4f) -> vec4f {
+    let S = pga3d_motor_on_point_setup(pga3d_motor_from_vec4(V));
+    let _k0 = vec4f(1.0, S.e032_e123, S.e013_e123, S.e021_e123);
+    let _k1 = vec4f(0.0, S.e032_e032, S.e013_e032, S.e021_e032);
+    let _k2 = vec4f(0.0, S.e032_e013, S.e013_e013, S.e021_e013);
+    let _k3 = vec4f(0.0, S.e032_e021, S.e013_e021, S.e021_e021);
+    let _v = X.x * _k0 + X.y * _k1 + X.z * _k2 + X.w * _k3;
+    return _v;
+}
+
+// motor_on_direction_vec4: V >> X on vec4 blocks, linear form: the converted versor's pga3d_motor_on_direction_setup (18 mul, 12 add), its 3 columns as vec4, then 3 vec4 mul and 2 vec4 add (a multiply-add per element field and output block)
+fn pga3d_motor_on_direction_vec4(V: mat2x4f, X: vec4f) -> vec4f {
+    let S = pga3d_motor_on_direction_setup(pga3d_motor_from_vec4(V));
+    let _k0 = vec4f(S.e032_e032, S.e013_e032, S.e021_e032, 0.0);
+    let _k1 = vec4f(S.e032_e013, S.e013_e013, S.e021_e013, 0.0);
+    let _k2 = vec4f(S.e032_e021, S.e013_e021, S.e021_e021, 0.0);
+    let _v = X.x * _k0 + X.y * _k1 + X.z * _k2;
+    return _v;
+}

@@ -3496,3 +3496,73 @@ fn pga4d_motor_on_direction_setup(V: pga4d_motor) -> pga4d_motor_on_direction_co
 fn pga4d_motor_on_direction_apply(S: pga4d_motor_on_direction_coefs, X: pga4d_direction) -> pga4d_direction {
     return pga4d_direction(X.e0123 * S.e0123_e0123 + X.e0124 * S.e0123_e0124 + X.e0134 * S.e0123_e0134 + X.e0234 * S.e0123_e0234, X.e0123 * S.e0124_e0123 + X.e0124 * S.e0124_e0124 + X.e0134 * S.e0124_e0134 + X.e0234 * S.e0124_e0234, X.e0123 * S.e0134_e0123 + X.e0124 * S.e0134_e0124 + X.e0134 * S.e0134_e0134 + X.e0234 * S.e0134_e0234, X.e0123 * S.e0234_e0123 + X.e0124 * S.e0234_e0124 + X.e0134 * S.e0234_e0134 + X.e0234 * S.e0234_e0234);
 }
+
+// ---- vec4 blocks (the GLSL library's vec4 forms, in WGSL) ----
+// Every kind below in vec4f blocks, zero-padded: the fields without e0, then those with e0 in
+// the order of their Euclidean duals (s | e0123, e23 | e01, ...) where that takes no more
+// blocks, else in struct order; one block a vec4f, two a mat2x4f (columns = blocks).
+// <k>_vec4 computes kernel <k> on the blocks: swizzles for permutations, a scalar times a
+// vector for a broadcast, plain a * b + c.
+
+// pga4d_rotor in vec4 blocks: (s, e12, e13, e14); (e23, e24, e34, e1234)
+fn pga4d_rotor_to_vec4(x: pga4d_rotor) -> mat2x4f {
+    return mat2x4f(vec4f(x.s, x.e12, x.e13, x.e14), vec4f(x.e23, x.e24, x.e34, x.e1234));
+}
+
+fn pga4d_rotor_from_vec4(m: mat2x4f) -> pga4d_rotor {
+    return pga4d_rotor(m[0].x, m[0].y, m[0].z, m[0].w, m[1].x, m[1].y, m[1].z, m[1].w);
+}
+
+// pga4d_translator in vec4 blocks: (s, 0, 0, 0); (e01, e02, e03, e04)
+fn pga4d_translator_to_vec4(x: pga4d_translator) -> mat2x4f {
+    return mat2x4f(vec4f(x.s, 0.0, 0.0, 0.0), vec4f(x.e01, x.e02, x.e03, x.e04));
+}
+
+fn pga4d_translator_from_vec4(m: mat2x4f) -> pga4d_translator {
+    return pga4d_translator(m[0].x, m[1].x, m[1].y, m[1].z, m[1].w);
+}
+
+// gp_rotor_rotor_vec4: a * b on vec4 blocks (product of two versors): 29 vec4 mul (signs included), 14 vec4 add, 14 swizzles or constructors
+fn pga4d_gp_rotor_rotor_vec4(a: mat2x4f, b: mat2x4f) -> mat2x4f {
+    let _t5 = vec4f(a[0].y, a[0].x, a[1].x, a[1].y);
+    let _t7 = vec4f(-1.0, 1.0, -1.0, -1.0) * b[0].y;
+    let _t8 = vec4f(a[0].z, a[1].x, a[0].x, a[1].z);
+    let _t10 = vec4f(-1.0, 1.0, 1.0, -1.0) * b[0].z;
+    let _t11 = vec4f(a[0].w, a[1].y, a[1].z, a[0].x);
+    let _t13 = vec4f(-1.0, 1.0, 1.0, 1.0) * b[0].w;
+    let _t14 = vec4f(a[1].x, a[0].z, a[0].y, a[1].w);
+    let _t16 = vec4f(-1.0, -1.0, 1.0, -1.0) * b[1].x;
+    let _t17 = vec4f(a[1].y, a[0].w, a[1].w, a[0].y);
+    let _t19 = vec4f(-1.0, -1.0, 1.0, 1.0) * b[1].y;
+    let _t20 = vec4f(a[1].z, a[1].w, a[0].w, a[0].z);
+    let _t22 = vec4f(-1.0, -1.0, -1.0, 1.0) * b[1].z;
+    let _t23 = a[1].wzyx;
+    let _t25 = vec4f(1.0, -1.0, 1.0, -1.0) * b[1].w;
+    let _t26 = vec4f(a[0].z, a[0].w, a[1].w, a[1].z);
+    let _t27 = vec4f(1.0, 1.0, -1.0, 1.0) * b[0].y;
+    let _t28 = vec4f(a[0].y, a[1].w, a[0].w, a[1].y);
+    let _t29 = vec4f(a[1].w, a[0].y, a[0].z, a[1].x);
+    let _t30 = vec4f(-1.0, -1.0, -1.0, 1.0) * b[0].w;
+    let _t31 = vec4f(a[0].x, a[1].z, a[1].y, a[0].w);
+    let _t32 = vec4f(1.0, -1.0, 1.0, 1.0) * b[1].x;
+    let _t33 = vec4f(a[1].z, a[0].x, a[1].x, a[0].z);
+    let _t34 = vec4f(1.0, 1.0, -1.0, -1.0) * b[1].y;
+    let _t35 = vec4f(a[1].y, a[1].x, a[0].x, a[0].y);
+    let _t36 = vec4f(-1.0, 1.0, 1.0, 1.0) * b[1].z;
+    let _t37 = a[0].wzyx;
+    let _t38 = vec4f(-1.0, 1.0, -1.0, 1.0) * b[1].w;
+    let _r39 = ((b[0].x * a[0] + _t7 * _t5) + (_t10 * _t8 + _t13 * _t11)) + ((_t16 * _t14 + _t19 * _t17) + (_t22 * _t20 + _t25 * _t23));
+    let _r40 = ((b[0].x * a[1] + _t27 * _t26) + (_t10 * _t28 + _t30 * _t29)) + ((_t32 * _t31 + _t34 * _t33) + (_t36 * _t35 + _t38 * _t37));
+    return mat2x4f(_r39, _r40);
+}
+
+// gp_translator_translator_vec4: a * b on vec4 blocks (product of two versors): 6 vec4 mul (signs included), 4 vec4 add, 4 swizzles or constructors
+fn pga4d_gp_translator_translator_vec4(a: mat2x4f, b: mat2x4f) -> mat2x4f {
+    let _t4 = a[0].xyyy;
+    let _t7 = a[0].yxyy;
+    let _t9 = a[0].yyxy;
+    let _t11 = a[0].yyyx;
+    let _r13 = b[0].x * _t4;
+    let _r14 = b[0].x * a[1] + ((b[1].x * _t4 + b[1].y * _t7) + (b[1].z * _t9 + b[1].w * _t11));
+    return mat2x4f(_r13, _r14);
+}

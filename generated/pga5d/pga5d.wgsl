@@ -5622,3 +5622,31 @@ fn pga5d_motor_on_direction_setup(V: pga5d_motor) -> pga5d_motor_on_direction_co
 fn pga5d_motor_on_direction_apply(S: pga5d_motor_on_direction_coefs, X: pga5d_direction) -> pga5d_direction {
     return pga5d_direction(X.e01234 * S.e01234_e01234 + X.e01235 * S.e01234_e01235 + X.e01245 * S.e01234_e01245 + X.e01345 * S.e01234_e01345 + X.e02345 * S.e01234_e02345, X.e01234 * S.e01235_e01234 + X.e01235 * S.e01235_e01235 + X.e01245 * S.e01235_e01245 + X.e01345 * S.e01235_e01345 + X.e02345 * S.e01235_e02345, X.e01234 * S.e01245_e01234 + X.e01235 * S.e01245_e01235 + X.e01245 * S.e01245_e01245 + X.e01345 * S.e01245_e01345 + X.e02345 * S.e01245_e02345, X.e01234 * S.e01345_e01234 + X.e01235 * S.e01345_e01235 + X.e01245 * S.e01345_e01245 + X.e01345 * S.e01345_e01345 + X.e02345 * S.e01345_e02345, X.e01234 * S.e02345_e01234 + X.e01235 * S.e02345_e01235 + X.e01245 * S.e02345_e01245 + X.e01345 * S.e02345_e01345 + X.e02345 * S.e02345_e02345);
 }
+
+// ---- vec4 blocks (the GLSL library's vec4 forms, in WGSL) ----
+// Every kind below in vec4f blocks, zero-padded: the fields without e0, then those with e0 in
+// the order of their Euclidean duals (s | e0123, e23 | e01, ...) where that takes no more
+// blocks, else in struct order; one block a vec4f, two a mat2x4f (columns = blocks).
+// <k>_vec4 computes kernel <k> on the blocks: swizzles for permutations, a scalar times a
+// vector for a broadcast, plain a * b + c.
+
+// pga5d_translator in vec4 blocks: (s, e01, e02, e03); (e04, e05, 0, 0)
+fn pga5d_translator_to_vec4(x: pga5d_translator) -> mat2x4f {
+    return mat2x4f(vec4f(x.s, x.e01, x.e02, x.e03), vec4f(x.e04, x.e05, 0.0, 0.0));
+}
+
+fn pga5d_translator_from_vec4(m: mat2x4f) -> pga5d_translator {
+    return pga5d_translator(m[0].x, m[0].y, m[0].z, m[0].w, m[1].x, m[1].y);
+}
+
+// gp_translator_translator_vec4: a * b on vec4 blocks (product of two versors): 7 vec4 mul (signs included), 5 vec4 add, 5 swizzles or constructors
+fn pga5d_gp_translator_translator_vec4(a: mat2x4f, b: mat2x4f) -> mat2x4f {
+    let _t5 = vec4f(a[1].z, a[0].x, a[1].z, a[1].z);
+    let _t7 = vec4f(a[1].z, a[1].z, a[0].x, a[1].z);
+    let _t9 = vec4f(a[1].z, a[1].z, a[1].z, a[0].x);
+    let _t11 = a[1].xyzz;
+    let _t12 = vec4f(a[0].x, a[1].z, a[1].z, a[1].z);
+    let _r15 = (b[0].x * a[0] + b[0].y * _t5) + (b[0].z * _t7 + b[0].w * _t9);
+    let _r16 = (b[0].x * _t11 + b[1].x * _t12) + b[1].y * _t5;
+    return mat2x4f(_r15, _r16);
+}
