@@ -3,6 +3,7 @@ batch entry points, highlighted as WGSL, verified in the sandbox) and in the pla
 
 from __future__ import annotations
 
+import re
 import warnings
 from pathlib import Path
 
@@ -60,4 +61,4 @@ def test_gen_wgsl_verified_in_the_sandbox(client):
 
 def test_playground_labels_wgsl():
     js = (STATIC / "playground.js").read_text()
-    assert 'wgsl: "WGSL"' in js and '"python", "wgsl"]' in js
+    assert 'wgsl: "WGSL"' in js and re.search(r'const order = \[[^]]*"wgsl"\]', js)
