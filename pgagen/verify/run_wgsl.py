@@ -9,8 +9,9 @@ with the reference in float precision.
 
 from __future__ import annotations
 
+import concurrent.futures
+import functools
 import re
-from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -34,7 +35,19 @@ WGPU_MISSING = ("toolchain missing: the wgpu package (pip install 'pgagen[wgsl]'
                 "Vulkan driver (Debian: mesa-vulkan-drivers, adapter llvmpipe)")
 
 
-@lru_cache(maxsize=1)
+def in_own_thread(fn):
+    """``fn`` run in a thread of its own: Vulkan's start in wgpu leaves the calling thread's
+    EGL context (the GLSL runner's moderngl one) no longer current, so wgpu never runs on
+    the thread that runs GL."""
+    @functools.wraps(fn)
+    def run(*args, **kwargs):
+        with concurrent.futures.ThreadPoolExecutor(max_workers=1) as pool:
+            return pool.submit(fn, *args, **kwargs).result()
+    return run
+
+
+@functools.lru_cache(maxsize=1)
+@in_own_thread
 def devices() -> tuple[list[tuple[str, object]], str | None]:
     """([(adapter name, device)], error): the CPU adapter first, then every GPU adapter;
     an error (and no devices) where wgpu or a CPU adapter is missing."""
@@ -340,6 +353,7 @@ def _fail_all(kernels: list[CheckedKernel], message: str) -> dict:
     return rows
 
 
+@in_own_thread
 def check(run: Run, kernels: list[CheckedKernel], built, gl) -> dict:
     """The WGSL rows of a folder: naga on the library, then the kernels and the batch entry
     points on every adapter (:func:`devices`)."""

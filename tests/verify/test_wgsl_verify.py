@@ -157,3 +157,16 @@ def test_float_and_double_libraries_both_get_f32_wgsl(tmp_path):
     rep = verify_dir(out, samples=8, out=None)
     assert rep.ok, rep.format()
     assert {r.lang for r in rep.rows} >= {"c", "wgsl"}
+
+
+@pytest.mark.skipif(not HAVE["glsl"], reason="glslangValidator or an OpenGL 4.3 context missing")
+def test_glsl_and_wgsl_in_one_run(tmp_path):
+    """GLSL's batch shaders run after WGSL in the same process: wgpu's Vulkan start does not
+    take the GL context away from them."""
+    out = tmp_path / "lib"
+    assert main(["gen", "M >> P", "--dim", "2", "--in", "M:motor", "--in", "P:point",
+                 "--assume", "M:normalized", "--batch", "--name", "k",
+                 "--lang", "glsl,python,wgsl", "--out", str(out)]) == 0
+    rep = verify_dir(out, samples=8, out=None)
+    assert rep.ok, rep.format()
+    assert rep.row("k_batch", "glsl").ok and rep.row("k_batch", "wgsl").ok
