@@ -28,6 +28,10 @@ generated module's functions on numpy arrays (``lang: python``) beside numpy's `
 into preallocated arrays (``lang: numpy``); their target is ``vs_numpy`` (ns over the fastest
 numpy form of the same row, scalar and N) ≤ PYTHON_TARGET, not a ratio to the C loop.
 
+``insns``: instructions per element of the row's hot loop, counted from the compiled binary
+(bench/insns.py: ``objdump -d``, deterministic), with ``loop_insns`` per iteration and
+``loop_elems`` elements per iteration, on every C and Rust row whose loop was found.
+
 ``generation``: see bench/generation.py (fresh `pgagen gen` vs the bare imports, warm
 per-kernel times, `pgagen build`, and a fresh `pgagen count` per dimension); ``counts``: the
 op-count table of bench/counts.py.  ``--quick``: N = 4096 only, the C native build, d ≤ 5,
@@ -62,6 +66,12 @@ TARGETS = {"points_batch": (1.1, 2.2), "points_single": (1.5, 1.7),
            "motor_per_point": (1.6, 7.7), "motor_motor": (3.0, 8.4),
            "motor_motor_chain": (9.0, 11.7), "lines_batch": (2.0, 3.6),
            "lines_single": (3.0, 3.3), "planes_batch": (1.5, 3.0)}
+#: the largest struct each row walks, in scalars (its element size for the hot loop's stride;
+#: a structure-of-arrays form walks one scalar per stream)
+ELEMENT_FIELDS = {"affine_soa": 1, "points_batch": 4, "points_single": 4, "motor_per_point": 8,
+                  "motor_motor": 8, "motor_motor_chain": 8, "lines_batch": 6, "lines_single": 6,
+                  "planes_batch": 4}
+SCALAR_BYTES = {"float": 4, "double": 8}
 #: Python batch forms ≤ 1.1× numpy's A @ X + t into a preallocated array (vs_numpy)
 PYTHON_TARGET = 1.1
 
@@ -113,6 +123,22 @@ def _run(cmd: list[str], what: str, timeout: int = 600) -> str:
     return done.stdout
 
 
+def add_insns(exe: Path, rows: list[dict]) -> None:
+    """Each row's hot-loop instructions per element (bench/insns.py) from the binary ``exe``
+    that ran it: the row names its code by ``symbol`` (C) or ``mark`` (Rust), both removed."""
+    from .insns import count
+
+    where, unit = {}, {}
+    for k, r in enumerate(rows):
+        where[k] = ("symbol", r.pop("symbol")) if "symbol" in r else ("mark", r.pop("mark"))
+        fields = 1 if "soa" in r["form"] else ELEMENT_FIELDS[r["row"]]
+        unit[k] = fields * SCALAR_BYTES[r["scalar"]]
+    for k, loop in count(exe, where, unit).items():
+        if loop is not None:
+            rows[k].update(insns=round(loop.insns, 2), loop_insns=loop.per_iter,
+                           loop_elems=loop.elems)
+
+
 def c_rows(tmp: Path, ns: list[int], reps: int, flag_sets: list[str], cc: str) -> list[dict]:
     rows = []
     for name in flag_sets:
@@ -120,8 +146,9 @@ def c_rows(tmp: Path, ns: list[int], reps: int, flag_sets: list[str], cc: str) -
         _run([cc, *C_FLAGS[name], "-I", str(tmp), "-I", str(HERE / "c"), "-o", str(exe),
               str(HERE / "c" / "bench.c"), "-lm"], f"{cc} ({name})")
         for n in ns:
-            rows += _parse_rows(_run([str(exe), str(n), str(reps)], f"C bench ({name})"),
-                                "c", name)
+            got = _parse_rows(_run([str(exe), str(n), str(reps)], f"C bench ({name})"), "c", name)
+            add_insns(exe, got)
+            rows += got
     return rows
 
 
@@ -135,7 +162,9 @@ def rust_rows(tmp: Path, ns: list[int], reps: int) -> list[dict]:
     _run([rustc, *RUST_FLAGS, "-o", str(exe), str(tmp / "main.rs")], "rustc")
     rows = []
     for n in ns:
-        rows += _parse_rows(_run([str(exe), str(n), str(reps)], "Rust bench"), "rust", "native")
+        got = _parse_rows(_run([str(exe), str(n), str(reps)], "Rust bench"), "rust", "native")
+        add_insns(exe, got)
+        rows += got
     return rows
 
 
@@ -247,11 +276,12 @@ def run(quick: bool = False, reps: int | None = None, langs=("c", "rust", "pytho
 def format_text(result: dict) -> str:
     m = result["machine"]
     lines = [f"{m['platform']}, {m['cpus']} CPUs, load {m['load']} -> {m.get('load_after')}",
-             "ns per element (best of interleaved reps), ratio to the C float SoA affine loop",
+             "ns per element (best of interleaved reps), insns per element of the hot loop "
+             "(objdump), ratio to the C float SoA affine loop",
              "(native flags, same N); spread = median/best - 1; target [klein, measured "
              "earlier] at N = 4096", "",
-             "| row | lang | flags | scalar | N | form | ns | ratio | spread | target |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+             "| row | lang | flags | scalar | N | form | ns | insns | ratio | spread | target |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in result["rows"]:
         tgt = ""
         if "vs_numpy" in r:
@@ -260,8 +290,10 @@ def format_text(result: dict) -> str:
         elif "target" in r:
             tgt = f"≤ {r['target']} [{r['klein']}] {'met' if r['met'] else 'MISSED'}"
         ratio = f"{r['ratio']:.2f}" if r.get("ratio") is not None else "–"
+        insns = f"{r['insns']:g}" if "insns" in r else "–"
         lines.append(f"| {r['row']} | {r['lang']} | {r['flags']} | {r['scalar']} | {r['n']} | "
-                     f"{r['form']} | {r['ns']:.3f} | {ratio} | {r['spread']:.2f} | {tgt} |")
+                     f"{r['form']} | {r['ns']:.3f} | {insns} | {ratio} | {r['spread']:.2f} | "
+                     f"{tgt} |")
     from .report import summary
 
     lines += ["", "Summary (float, N = 4096 unless the table says; bench/report.py):", "",

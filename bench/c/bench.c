@@ -5,7 +5,7 @@
  * Every row of both scalar types runs once to warm up, then REPS times interleaved (row after
  * row, rep after rep); each timed sample repeats the row until at least 2^20 elements were
  * processed and reports ns per element (CLOCK_MONOTONIC).  Output: one JSON object per row
- * and line, {"row", "form", "scalar", "n", "ns": [per rep], "check"}.  */
+ * and line, {"row", "form", "scalar", "n", "symbol", "ns": [per rep], "check"}.  */
 #define _POSIX_C_SOURCE 200112L
 #include <math.h>
 #include <stdio.h>
@@ -19,7 +19,9 @@
 #include "pga3df_simd.h"
 #include "pga3dd_simd.h"
 
-typedef struct { const char *row, *form; double (*run)(void); } row_t;
+/* a row: its name, form, function and that function's symbol (bench/insns.py finds its hot
+ * loop in the binary by it) */
+typedef struct { const char *row, *form; double (*run)(void); const char *symbol; } row_t;
 
 static volatile double sink;
 static unsigned long long rng_state;
@@ -93,8 +95,8 @@ int main(int argc, char **argv)
         const row_t *row = k < nf ? &ROWS_float[k] : &ROWS_double[k - nf];
         check = row->run();
         printf("{\"row\": \"%s\", \"form\": \"%s\", \"scalar\": \"%s\", \"n\": %lu, "
-               "\"check\": %.9g, \"ns\": [", row->row, row->form, k < nf ? "float" : "double",
-               (unsigned long)n, check);
+               "\"symbol\": \"%s\", \"check\": %.9g, \"ns\": [", row->row, row->form,
+               k < nf ? "float" : "double", (unsigned long)n, row->symbol, check);
         for (r = 0; r < reps; ++r)
             printf("%s%.6g", r ? ", " : "", ns[k * (size_t)reps + (size_t)r]);
         printf("]}\n");

@@ -5,6 +5,10 @@
 #define CAT(a, b) CAT_(a, b)
 #define F(x) CAT(P, x)
 #define V(x) CAT(x, T)
+#define STR_(x) #x
+#define STR(x) STR_(x)
+/* a row table entry: its function and the function's symbol */
+#define ROW(row, form, fn) {row, form, V(fn), STR(V(fn))}
 
 typedef struct {
     F(motor) M, *ms, *ma, *mb, *mo;
@@ -172,15 +176,15 @@ __attribute__((noinline)) static double V(planes_single)(void)
 #include "rows_simd.h"
 
 static const row_t V(ROWS)[] = {
-    {"affine_soa", "hand-soa", V(affine_soa)},
-    {"points_batch", "aos", V(points_batch_aos)},
-    {"points_single", "aos", V(points_single)},
-    {"motor_per_point", "aos", V(motor_per_point_aos)},
-    {"motor_motor", "aos", V(motor_motor_aos)},
-    {"motor_motor_chain", "scalar", V(motor_motor_chain)},
-    {"lines_batch", "aos-loop", V(lines_single)},
-    {"lines_single", "aos", V(lines_single)},
-    {"planes_batch", "aos-loop", V(planes_single)},
+    ROW("affine_soa", "hand-soa", affine_soa),
+    ROW("points_batch", "aos", points_batch_aos),
+    ROW("points_single", "aos", points_single),
+    ROW("motor_per_point", "aos", motor_per_point_aos),
+    ROW("motor_motor", "aos", motor_motor_aos),
+    ROW("motor_motor_chain", "scalar", motor_motor_chain),
+    ROW("lines_batch", "aos-loop", lines_single),
+    ROW("lines_single", "aos", lines_single),
+    ROW("planes_batch", "aos-loop", planes_single),
     SOA_ROWS
     SIMD_ROWS
 };
@@ -189,6 +193,9 @@ static const row_t V(ROWS)[] = {
 #undef V
 #undef CAT
 #undef CAT_
+#undef STR
+#undef STR_
+#undef ROW
 #undef ALLOC
 #undef SOA_ROWS
 #undef SIMD_ROWS

@@ -68,12 +68,12 @@ __attribute__((noinline)) static double V(lines_single_simd)(void)
 }
 
 #define SIMD_ROWS \
-    {"points_batch", "simd-aos", V(points_batch_simd)}, \
-    {"planes_batch", "simd-aos", V(planes_batch_simd)}, \
-    {"points_single", "simd", V(points_single_simd)}, \
-    {"planes_batch", "simd-loop", V(planes_single_simd)}, \
-    {"lines_batch", "simd-loop", V(lines_single_simd)}, \
-    {"motor_motor", "simd", V(motor_motor_simd)}, \
-    {"motor_motor_chain", "simd", V(motor_motor_chain_simd)}, \
-    {"motor_motor_chain", "simd-fold", V(motor_motor_chain_fold)}, \
-    {"lines_single", "simd", V(lines_single_simd)},
+    ROW("points_batch", "simd-aos", points_batch_simd), \
+    ROW("planes_batch", "simd-aos", planes_batch_simd), \
+    ROW("points_single", "simd", points_single_simd), \
+    ROW("planes_batch", "simd-loop", planes_single_simd), \
+    ROW("lines_batch", "simd-loop", lines_single_simd), \
+    ROW("motor_motor", "simd", motor_motor_simd), \
+    ROW("motor_motor_chain", "simd", motor_motor_chain_simd), \
+    ROW("motor_motor_chain", "simd-fold", motor_motor_chain_fold), \
+    ROW("lines_single", "simd", lines_single_simd),

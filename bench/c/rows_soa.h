@@ -44,8 +44,8 @@ __attribute__((noinline)) static double V(planes_batch_soa)(void)
 }
 
 #define SOA_ROWS \
-    {"points_batch", "soa", V(points_batch_soa)}, \
-    {"motor_per_point", "soa", V(motor_per_point_soa)}, \
-    {"motor_motor", "soa", V(motor_motor_soa)}, \
-    {"lines_batch", "soa", V(lines_batch_soa)}, \
-    {"planes_batch", "soa", V(planes_batch_soa)},
+    ROW("points_batch", "soa", points_batch_soa), \
+    ROW("motor_per_point", "soa", motor_per_point_soa), \
+    ROW("motor_motor", "soa", motor_motor_soa), \
+    ROW("lines_batch", "soa", lines_batch_soa), \
+    ROW("planes_batch", "soa", planes_batch_soa),

@@ -161,6 +161,17 @@ def test_timing_rows(result):
         assert r["ratio"] == pytest.approx(r["ns"] / ref[0]["ns"])
 
 
+def test_compiled_rows_count_their_hot_loop(result):
+    """Every C and Rust row reports its hot loop's instructions per element (bench/insns.py),
+    = instructions per iteration over elements per iteration; Python rows have none."""
+    for r in result["rows"]:
+        if r["lang"] in ("c", "rust"):
+            assert r["loop_insns"] >= 2 and r["loop_elems"] >= 1, r
+            assert r["insns"] == pytest.approx(r["loop_insns"] / r["loop_elems"], abs=0.01)
+        else:
+            assert "insns" not in r
+
+
 def test_python_rows_against_numpy(result):
     """Python rows are ratios to the fastest numpy form of the same row, scalar and N (the
     target ≤ 1.1×), beside numpy's rows for points, lines and planes."""
@@ -219,7 +230,8 @@ def test_text_format(result):
     text = format_text(result)
     assert "| kernel | naive | optimized | published target | status |" in text
     assert "| normalized motor on unit point | " in text
-    assert "| row | lang | flags | scalar | N | form | ns | ratio | spread | target |" in text
+    assert "| row | lang | flags | scalar | N | form | ns | insns | ratio | spread | target |" \
+        in text
     assert "| affine_soa | c | native | float | 4096 | hand-soa |" in text
     for r in result["counts"]:
         assert f"| {r['kernel']} |" in text
