@@ -131,12 +131,14 @@ def _branch_target(i: Insn) -> int | None:
 
 def loops(insns: list[Insn], lo: int, hi: int) -> list[tuple[int, int]]:
     """The innermost loops of instructions lo..hi: (first, last) index ranges of the
-    backward branches that contain no other one."""
+    backward branches that contain no other one (and no return: a jump back to a shared
+    exit block is no loop)."""
     index = {x.addr: k for k, x in enumerate(insns)}
     found = []
     for k in range(lo, hi):
         t = _branch_target(insns[k])
-        if t is not None and t <= insns[k].addr and index.get(t, -1) >= lo:
+        if t is not None and t <= insns[k].addr and index.get(t, -1) >= lo and \
+                not any(x.op.startswith("ret") for x in insns[index[t]:k]):
             found.append((index[t], k))
     return [(a, b) for a, b in found
             if not any((a, b) != (c, d) and a <= c and d <= b for c, d in found)]

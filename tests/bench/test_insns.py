@@ -56,6 +56,24 @@ __attribute__((noinline)) void nested(double *p, size_t n, size_t m)
     __asm__ volatile("nopw 0x7123(%%rax)" ::: "memory");
 }
 
+/* a loop of 3 instructions, then a jump back to an exit block that returns (no loop) */
+__attribute__((noinline)) void exits(float *p, size_t n)
+{
+    __asm__ volatile(
+        "6:\n\t"
+        "add $8, %0\n\t"
+        "dec %1\n\t"
+        "jnz 6b\n\t"
+        "jmp 7f\n\t"
+        "8:\n\t"
+        "nop\n\tnop\n\tnop\n\tnop\n\t"
+        "ret\n\t"
+        "7:\n\t"
+        "test %1, %1\n\t"
+        "jmp 8b\n\t"
+        : "+r"(p), "+r"(n) :: "memory", "cc");
+}
+
 /* no loop of its own: calls walk (found through the call) */
 __attribute__((noinline)) void calls(float *p, float *q, size_t n) { walk(p, q, n); }
 
@@ -88,6 +106,11 @@ def test_marked_region_takes_the_inner_loop(exe):
 def test_loop_found_through_a_call(exe):
     got = insns.count(exe, {"c": ("symbol", "calls")}, {"c": 16})["c"]
     assert (got.per_iter, got.elems) == (6, 2)
+
+
+def test_a_jump_back_to_an_exit_block_is_no_loop(exe):
+    got = insns.count(exe, {"e": ("symbol", "exits")}, {"e": 8})["e"]
+    assert (got.per_iter, got.elems) == (3, 1)
 
 
 def test_missing_region_is_none(exe):
