@@ -4,11 +4,16 @@
  *
  * <k>_simd has the signature of the scalar kernel <k> of pga3d.h (the same structs, by
  * value) and computes it on vectors of GCC/Clang vector extensions; other compilers call
- * the scalar kernel.  Two forms:
- *  - a product of two versors: the first operand loaded in blocks of 4 fields (the e0 part
- *    in the order of its Euclidean duals), every block of 4 results a sum of (a coefficient
- *    of the second operand, broadcast and signed) x (the first operand, permuted): in a
- *    chain m = <k>_simd(m, a[i]) only m's permutations and the sums are on the critical path;
+ * the scalar kernel.  Three forms:
+ *  - a product of two versors whose first operand and result are 8-field structs (motor *
+ *    motor): the struct as one 8-lane vector (one load, one store), the result a sum of (a
+ *    coefficient of the second operand, broadcast) x (the first operand permuted with its
+ *    signs: each lane picked from a or -a by one two-source shuffle, no sign multiply);
+ *  - another product of two versors: the first operand loaded in blocks of 4 fields (the
+ *    e0 part in the order of its Euclidean duals), every block of 4 results a sum of (a
+ *    coefficient of the second operand, broadcast and signed) x (the first operand,
+ *    permuted): in a chain m = <k>_simd(m, a[i]) only m's permutations and the sums are on
+ *    the critical path;
  *  - a sandwich with a batch form (linear in X): columns from <k>_setup, then one vector
  *    multiply-add per field of X; with a constant versor in a loop the compiler hoists the
  *    setup and the columns, so each call costs only the multiply-adds.
@@ -353,172 +358,94 @@ static inline pga3d_motor pga3d_gp_translator_motor_simd(pga3d_translator a, pga
 #endif
 }
 
-/* gp_motor_rotor_simd: a * b on 4-lane vectors (product of two versors): 8 vector multiply-adds, 6 sign multiplies, 6 shuffles, 4 broadcasts of struct fields */
+/* gp_motor_rotor_simd: a * b on 8-lane vectors (product of two versors): 4 vector multiplies, 3 vector adds, 1 negation, 3 signed shuffles, 4 broadcasts of struct fields */
 static inline pga3d_motor pga3d_gp_motor_rotor_simd(pga3d_motor a, pga3d_rotor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga3d_v4 _a0 = (pga3d_v4){a.s, a.e23, a.e31, a.e12};
-    const pga3d_v4 _a1 = (pga3d_v4){a.e0123, a.e01, a.e02, a.e03};
-    const pga3d_v4 _t3 = (pga3d_v4){b.s, b.s, b.s, b.s};
-    const pga3d_v4 _t4 = PGA3D_SHUFFLE(_a0, _a1, 1, 0, 3, 2);
-    const pga3d_v4 _t5 = (pga3d_v4){b.e23, b.e23, b.e23, b.e23};
-    const pga3d_v4 _t6 = (pga3d_v4){-1, 1, -1, 1} * _t5;
-    const pga3d_v4 _t7 = PGA3D_SHUFFLE(_a0, _a1, 2, 3, 0, 1);
-    const pga3d_v4 _t8 = (pga3d_v4){b.e31, b.e31, b.e31, b.e31};
-    const pga3d_v4 _t9 = (pga3d_v4){-1, 1, 1, -1} * _t8;
-    const pga3d_v4 _t10 = PGA3D_SHUFFLE(_a0, _a1, 3, 2, 1, 0);
-    const pga3d_v4 _t11 = (pga3d_v4){b.e12, b.e12, b.e12, b.e12};
-    const pga3d_v4 _t12 = (pga3d_v4){-1, -1, 1, 1} * _t11;
-    const pga3d_v4 _t13 = PGA3D_SHUFFLE(_a0, _a1, 5, 4, 7, 6);
-    const pga3d_v4 _t14 = (pga3d_v4){1, -1, -1, 1} * _t5;
-    const pga3d_v4 _t15 = PGA3D_SHUFFLE(_a0, _a1, 6, 7, 4, 5);
-    const pga3d_v4 _t16 = (pga3d_v4){1, 1, -1, -1} * _t8;
-    const pga3d_v4 _t17 = PGA3D_SHUFFLE(_a0, _a1, 7, 6, 5, 4);
-    const pga3d_v4 _t18 = (pga3d_v4){1, -1, 1, -1} * _t11;
-    const pga3d_v4 _r19 = (_t3 * _a0 + _t6 * _t4) + (_t9 * _t7 + _t12 * _t10);
-    const pga3d_v4 _r20 = (_t3 * _a1 + _t14 * _t13) + (_t16 * _t15 + _t18 * _t17);
+    pga3d_v8 _a;
+    memcpy(&_a, &a, sizeof _a);
+    const pga3d_v8 _n0 = -_a;
+    const pga3d_v8 _t1 = PGA3D_SHUFFLE8(_a, _n0, 9, 0, 11, 2, 15, 14, 5, 4);
+    const pga3d_v8 _t2 = PGA3D_SHUFFLE8(_a, _n0, 10, 3, 0, 9, 6, 15, 12, 5);
+    const pga3d_v8 _t3 = PGA3D_SHUFFLE8(_a, _n0, 11, 10, 1, 0, 13, 4, 15, 6);
+    const pga3d_v8 _v = (b.s * _a + b.e23 * _t1) + (b.e31 * _t2 + b.e12 * _t3);
     pga3d_motor r;
-    r.s = _r19[0];
-    r.e23 = _r19[1];
-    r.e31 = _r19[2];
-    r.e12 = _r19[3];
-    r.e01 = _r20[1];
-    r.e02 = _r20[2];
-    r.e03 = _r20[3];
-    r.e0123 = _r20[0];
+    memcpy(&r, &_v, sizeof r);
     return r;
 #else
     return pga3d_gp_motor_rotor(a, b);
 #endif
 }
 
-/* gp_motor_translator_simd: a * b on 4-lane vectors (product of two versors): 5 vector multiply-adds, 3 sign multiplies, 3 shuffles, 4 broadcasts of struct fields */
+/* gp_motor_translator_simd: a * b on 8-lane vectors (product of two versors): 4 vector multiplies, 3 vector adds, 1 negation, 4 signed shuffles, 4 broadcasts of struct fields */
 static inline pga3d_motor pga3d_gp_motor_translator_simd(pga3d_motor a, pga3d_translator b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga3d_v4 _a0 = (pga3d_v4){a.s, a.e23, a.e31, a.e12};
-    const pga3d_v4 _a1 = (pga3d_v4){a.e0123, a.e01, a.e02, a.e03};
-    const pga3d_v4 _t3 = (pga3d_v4){b.s, b.s, b.s, b.s};
-    const pga3d_v4 _t4 = PGA3D_SHUFFLE(_a0, _a1, 1, 0, 3, 2);
-    const pga3d_v4 _t5 = (pga3d_v4){b.e01, b.e01, b.e01, b.e01};
-    const pga3d_v4 _t6 = (pga3d_v4){1, 1, -1, 1} * _t5;
-    const pga3d_v4 _t7 = PGA3D_SHUFFLE(_a0, _a1, 2, 3, 0, 1);
-    const pga3d_v4 _t8 = (pga3d_v4){b.e02, b.e02, b.e02, b.e02};
-    const pga3d_v4 _t9 = (pga3d_v4){1, 1, 1, -1} * _t8;
-    const pga3d_v4 _t10 = PGA3D_SHUFFLE(_a0, _a1, 3, 2, 1, 0);
-    const pga3d_v4 _t11 = (pga3d_v4){b.e03, b.e03, b.e03, b.e03};
-    const pga3d_v4 _t12 = (pga3d_v4){1, -1, 1, 1} * _t11;
-    const pga3d_v4 _r13 = _t3 * _a0;
-    const pga3d_v4 _r14 = _t3 * _a1 + ((_t6 * _t4 + _t9 * _t7) + _t12 * _t10);
+    pga3d_v8 _a;
+    memcpy(&_a, &a, sizeof _a);
+    const pga3d_v8 _z = {0};
+    const pga3d_v8 _n0 = -_a;
+    const pga3d_v8 _t1 = PGA3D_SHUFFLE8(_a, _n0, 0, 9, 1, 10, 2, 11, 3, 0);
+    const pga3d_v8 _t2 = PGA3D_SHUFFLE8(_t1, _z, 8, 8, 8, 8, 0, 5, 4, 2);
+    const pga3d_v8 _t3 = PGA3D_SHUFFLE8(_t1, _z, 8, 8, 8, 8, 6, 0, 1, 4);
+    const pga3d_v8 _t4 = PGA3D_SHUFFLE8(_t1, _z, 8, 8, 8, 8, 3, 2, 0, 6);
+    const pga3d_v8 _v = (b.s * _a + b.e01 * _t2) + (b.e02 * _t3 + b.e03 * _t4);
     pga3d_motor r;
-    r.s = _r13[0];
-    r.e23 = _r13[1];
-    r.e31 = _r13[2];
-    r.e12 = _r13[3];
-    r.e01 = _r14[1];
-    r.e02 = _r14[2];
-    r.e03 = _r14[3];
-    r.e0123 = _r14[0];
+    memcpy(&r, &_v, sizeof r);
     return r;
 #else
     return pga3d_gp_motor_translator(a, b);
 #endif
 }
 
-/* gp_motor_motor_simd: a * b on 4-lane vectors (product of two versors): 12 vector multiply-adds, 10 sign multiplies, 6 shuffles, 8 broadcasts of struct fields */
+/* gp_motor_motor_simd: a * b on 8-lane vectors (product of two versors): 8 vector multiplies, 7 vector adds, 1 negation, 8 signed shuffles, 8 broadcasts of struct fields */
 static inline pga3d_motor pga3d_gp_motor_motor_simd(pga3d_motor a, pga3d_motor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga3d_v4 _a0 = (pga3d_v4){a.s, a.e23, a.e31, a.e12};
-    const pga3d_v4 _a1 = (pga3d_v4){a.e0123, a.e01, a.e02, a.e03};
-    const pga3d_v4 _t4 = (pga3d_v4){b.s, b.s, b.s, b.s};
-    const pga3d_v4 _t5 = PGA3D_SHUFFLE(_a0, _a1, 1, 0, 3, 2);
-    const pga3d_v4 _t6 = (pga3d_v4){b.e23, b.e23, b.e23, b.e23};
-    const pga3d_v4 _t7 = (pga3d_v4){-1, 1, -1, 1} * _t6;
-    const pga3d_v4 _t8 = PGA3D_SHUFFLE(_a0, _a1, 2, 3, 0, 1);
-    const pga3d_v4 _t9 = (pga3d_v4){b.e31, b.e31, b.e31, b.e31};
-    const pga3d_v4 _t10 = (pga3d_v4){-1, 1, 1, -1} * _t9;
-    const pga3d_v4 _t11 = PGA3D_SHUFFLE(_a0, _a1, 3, 2, 1, 0);
-    const pga3d_v4 _t12 = (pga3d_v4){b.e12, b.e12, b.e12, b.e12};
-    const pga3d_v4 _t13 = (pga3d_v4){-1, -1, 1, 1} * _t12;
-    const pga3d_v4 _t14 = PGA3D_SHUFFLE(_a0, _a1, 5, 4, 7, 6);
-    const pga3d_v4 _t15 = (pga3d_v4){1, -1, -1, 1} * _t6;
-    const pga3d_v4 _t16 = PGA3D_SHUFFLE(_a0, _a1, 6, 7, 4, 5);
-    const pga3d_v4 _t17 = (pga3d_v4){1, 1, -1, -1} * _t9;
-    const pga3d_v4 _t18 = PGA3D_SHUFFLE(_a0, _a1, 7, 6, 5, 4);
-    const pga3d_v4 _t19 = (pga3d_v4){1, -1, 1, -1} * _t12;
-    const pga3d_v4 _t20 = (pga3d_v4){b.e01, b.e01, b.e01, b.e01};
-    const pga3d_v4 _t21 = (pga3d_v4){1, 1, -1, 1} * _t20;
-    const pga3d_v4 _t22 = (pga3d_v4){b.e02, b.e02, b.e02, b.e02};
-    const pga3d_v4 _t23 = (pga3d_v4){1, 1, 1, -1} * _t22;
-    const pga3d_v4 _t24 = (pga3d_v4){b.e03, b.e03, b.e03, b.e03};
-    const pga3d_v4 _t25 = (pga3d_v4){1, -1, 1, 1} * _t24;
-    const pga3d_v4 _t26 = (pga3d_v4){b.e0123, b.e0123, b.e0123, b.e0123};
-    const pga3d_v4 _t27 = (pga3d_v4){1, -1, -1, -1} * _t26;
-    const pga3d_v4 _r28 = (_t4 * _a0 + _t7 * _t5) + (_t10 * _t8 + _t13 * _t11);
-    const pga3d_v4 _r29 = (_t4 * _a1 + ((_t21 * _t5 + _t23 * _t8) + (_t25 * _t11 + _t27 * _a0)) + _t15 * _t14) + (_t17 * _t16 + _t19 * _t18);
+    pga3d_v8 _a;
+    memcpy(&_a, &a, sizeof _a);
+    const pga3d_v8 _z = {0};
+    const pga3d_v8 _n0 = -_a;
+    const pga3d_v8 _t1 = PGA3D_SHUFFLE8(_a, _n0, 0, 9, 1, 10, 2, 11, 3, 0);
+    const pga3d_v8 _t2 = PGA3D_SHUFFLE8(_a, _n0, 9, 0, 11, 2, 15, 14, 5, 4);
+    const pga3d_v8 _t3 = PGA3D_SHUFFLE8(_a, _n0, 10, 3, 0, 9, 6, 15, 12, 5);
+    const pga3d_v8 _t4 = PGA3D_SHUFFLE8(_a, _n0, 11, 10, 1, 0, 13, 4, 15, 6);
+    const pga3d_v8 _t5 = PGA3D_SHUFFLE8(_t1, _z, 8, 8, 8, 8, 0, 5, 4, 2);
+    const pga3d_v8 _t6 = PGA3D_SHUFFLE8(_t1, _z, 8, 8, 8, 8, 6, 0, 1, 4);
+    const pga3d_v8 _t7 = PGA3D_SHUFFLE8(_t1, _z, 8, 8, 8, 8, 3, 2, 0, 6);
+    const pga3d_v8 _t8 = PGA3D_SHUFFLE8(_t1, _z, 8, 8, 8, 8, 1, 3, 5, 0);
+    const pga3d_v8 _v = ((b.s * _a + b.e23 * _t2) + (b.e31 * _t3 + b.e12 * _t4)) + ((b.e01 * _t5 + b.e02 * _t6) + (b.e03 * _t7 + b.e0123 * _t8));
     pga3d_motor r;
-    r.s = _r28[0];
-    r.e23 = _r28[1];
-    r.e31 = _r28[2];
-    r.e12 = _r28[3];
-    r.e01 = _r29[1];
-    r.e02 = _r29[2];
-    r.e03 = _r29[3];
-    r.e0123 = _r29[0];
+    memcpy(&r, &_v, sizeof r);
     return r;
 #else
     return pga3d_gp_motor_motor(a, b);
 #endif
 }
 
-/* gp_motor_motor_fold_simd: a b[0] b[1] ... b[n-1], the chain m = m b[i] with m in vector registers: per step 12 vector multiply-adds, 10 sign multiplies, 6 shuffles, 8 broadcasts of struct fields */
+/* gp_motor_motor_fold_simd: a b[0] b[1] ... b[n-1], the chain m = m b[i] with m in vector registers: per step 8 vector multiplies, 7 vector adds, 1 negation, 8 signed shuffles, 8 broadcasts of struct fields */
 static inline pga3d_motor pga3d_gp_motor_motor_fold_simd(pga3d_motor a, const pga3d_motor *b, size_t n)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    pga3d_v4 _m0 = (pga3d_v4){a.s, a.e23, a.e31, a.e12};
-    pga3d_v4 _m1 = (pga3d_v4){a.e0123, a.e01, a.e02, a.e03};
+    pga3d_v8 _a;
+    memcpy(&_a, &a, sizeof _a);
+    const pga3d_v8 _z = {0};
     size_t i;
     for (i = 0; i < n; ++i) {
         const pga3d_motor _b = b[i];
-        const pga3d_v4 _t4 = (pga3d_v4){_b.s, _b.s, _b.s, _b.s};
-        const pga3d_v4 _t5 = PGA3D_SHUFFLE(_m0, _m1, 1, 0, 3, 2);
-        const pga3d_v4 _t6 = (pga3d_v4){_b.e23, _b.e23, _b.e23, _b.e23};
-        const pga3d_v4 _t7 = (pga3d_v4){-1, 1, -1, 1} * _t6;
-        const pga3d_v4 _t8 = PGA3D_SHUFFLE(_m0, _m1, 2, 3, 0, 1);
-        const pga3d_v4 _t9 = (pga3d_v4){_b.e31, _b.e31, _b.e31, _b.e31};
-        const pga3d_v4 _t10 = (pga3d_v4){-1, 1, 1, -1} * _t9;
-        const pga3d_v4 _t11 = PGA3D_SHUFFLE(_m0, _m1, 3, 2, 1, 0);
-        const pga3d_v4 _t12 = (pga3d_v4){_b.e12, _b.e12, _b.e12, _b.e12};
-        const pga3d_v4 _t13 = (pga3d_v4){-1, -1, 1, 1} * _t12;
-        const pga3d_v4 _t14 = PGA3D_SHUFFLE(_m0, _m1, 5, 4, 7, 6);
-        const pga3d_v4 _t15 = (pga3d_v4){1, -1, -1, 1} * _t6;
-        const pga3d_v4 _t16 = PGA3D_SHUFFLE(_m0, _m1, 6, 7, 4, 5);
-        const pga3d_v4 _t17 = (pga3d_v4){1, 1, -1, -1} * _t9;
-        const pga3d_v4 _t18 = PGA3D_SHUFFLE(_m0, _m1, 7, 6, 5, 4);
-        const pga3d_v4 _t19 = (pga3d_v4){1, -1, 1, -1} * _t12;
-        const pga3d_v4 _t20 = (pga3d_v4){_b.e01, _b.e01, _b.e01, _b.e01};
-        const pga3d_v4 _t21 = (pga3d_v4){1, 1, -1, 1} * _t20;
-        const pga3d_v4 _t22 = (pga3d_v4){_b.e02, _b.e02, _b.e02, _b.e02};
-        const pga3d_v4 _t23 = (pga3d_v4){1, 1, 1, -1} * _t22;
-        const pga3d_v4 _t24 = (pga3d_v4){_b.e03, _b.e03, _b.e03, _b.e03};
-        const pga3d_v4 _t25 = (pga3d_v4){1, -1, 1, 1} * _t24;
-        const pga3d_v4 _t26 = (pga3d_v4){_b.e0123, _b.e0123, _b.e0123, _b.e0123};
-        const pga3d_v4 _t27 = (pga3d_v4){1, -1, -1, -1} * _t26;
-        const pga3d_v4 _r28 = (_t4 * _m0 + _t7 * _t5) + (_t10 * _t8 + _t13 * _t11);
-        const pga3d_v4 _r29 = (_t4 * _m1 + ((_t21 * _t5 + _t23 * _t8) + (_t25 * _t11 + _t27 * _m0)) + _t15 * _t14) + (_t17 * _t16 + _t19 * _t18);
-        _m0 = _r28;
-        _m1 = _r29;
+        const pga3d_v8 _n0 = -_a;
+        const pga3d_v8 _t1 = PGA3D_SHUFFLE8(_a, _n0, 0, 9, 1, 10, 2, 11, 3, 0);
+        const pga3d_v8 _t2 = PGA3D_SHUFFLE8(_a, _n0, 9, 0, 11, 2, 15, 14, 5, 4);
+        const pga3d_v8 _t3 = PGA3D_SHUFFLE8(_a, _n0, 10, 3, 0, 9, 6, 15, 12, 5);
+        const pga3d_v8 _t4 = PGA3D_SHUFFLE8(_a, _n0, 11, 10, 1, 0, 13, 4, 15, 6);
+        const pga3d_v8 _t5 = PGA3D_SHUFFLE8(_t1, _z, 8, 8, 8, 8, 0, 5, 4, 2);
+        const pga3d_v8 _t6 = PGA3D_SHUFFLE8(_t1, _z, 8, 8, 8, 8, 6, 0, 1, 4);
+        const pga3d_v8 _t7 = PGA3D_SHUFFLE8(_t1, _z, 8, 8, 8, 8, 3, 2, 0, 6);
+        const pga3d_v8 _t8 = PGA3D_SHUFFLE8(_t1, _z, 8, 8, 8, 8, 1, 3, 5, 0);
+        _a = ((_b.s * _a + _b.e23 * _t2) + (_b.e31 * _t3 + _b.e12 * _t4)) + ((_b.e01 * _t5 + _b.e02 * _t6) + (_b.e03 * _t7 + _b.e0123 * _t8));
     }
     pga3d_motor r;
-    r.s = _m0[0];
-    r.e23 = _m0[1];
-    r.e31 = _m0[2];
-    r.e12 = _m0[3];
-    r.e01 = _m1[1];
-    r.e02 = _m1[2];
-    r.e03 = _m1[3];
-    r.e0123 = _m1[0];
+    memcpy(&r, &_a, sizeof r);
     return r;
 #else
     size_t i;

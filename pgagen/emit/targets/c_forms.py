@@ -23,6 +23,7 @@ from __future__ import annotations
 
 from pgagen.emit import lanes as L
 from pgagen.emit.abi import ABI, field_name, kernel_out_key
+from pgagen.emit.forms import simd_wide as W
 from pgagen.emit.forms.base import FormPrint
 from pgagen.emit.forms.linear import grid, lanes_for, setup_field
 from pgagen.emit.manifest import form_doc
@@ -35,9 +36,9 @@ LANES = L.LANES
 class SimdPrinter(L.LanePrinter):
     """C vector-extension text of the bilinear lane programs' nodes."""
 
-    def __init__(self, prefix: str, scalar: str, vtype: str):
+    def __init__(self, prefix: str, scalar: str, vtype: str, lanes: int = LANES):
         self.prefix, self.scalar, self.vt = prefix, scalar, vtype
-        self.shuf = f"{prefix.upper()}_SHUFFLE"
+        self.shuf = f"{prefix.upper()}_SHUFFLE" + ("" if lanes == LANES else str(lanes))
 
     def lit(self, value: int) -> str:
         """An integer coefficient."""
@@ -65,6 +66,10 @@ class SimdPrinter(L.LanePrinter):
     def visit_LaneScale(self, x: L.LaneScale) -> str:
         """A vector of integer coefficients times x."""
         return f"({self.vt}){{{', '.join(self.lit(c) for c in x.coefs)}}} * {x.x}"
+
+    def visit_Negated(self, x: W.Negated) -> str:
+        """-x."""
+        return f"-{x.x}"
 
     def visit_Zero(self, x: L.Zero) -> str:
         """The zero vector."""
@@ -121,10 +126,53 @@ def fold_body(k: Kernel, pr: SimdPrinter, out_c: str) -> tuple[list[str], dict] 
     return body + pr.stores(L.Operand(carried, lay), outs) + ["return r;"], ops
 
 
-def _fold_row(k: Kernel, prefix: str, pr: SimdPrinter, abi: ABI) -> dict | None:
-    """The template row of ``<k>_fold_simd`` (None where :func:`fold_body` does not apply)."""
+def _wide_lets(prog: W.WideProgram, pr: SimdPrinter) -> list[str]:
+    """The bindings of an 8-lane program (the zero vector first where a term reads it)."""
+    lets = [(n, pr.expr(x)) for n, x in prog.binds]
+    zero = any(isinstance(x, L.Shuf) and W.ZERO in (x.x, x.y) for _, x in prog.binds)
+    return ([f"const {pr.vt} {W.ZERO} = {{0}};"] if zero else []) + \
+        [f"const {pr.vt} {n} = {e};" for n, e in lets]
+
+
+def wide_body(k: Kernel, pr: SimdPrinter, out_c: str) -> tuple[list[str], dict] | None:
+    """The statements of ``<k>_simd`` in the 8-lane form of
+    :mod:`pgagen.emit.forms.simd_wide` (the struct loaded and stored as one vector), what
+    one call executes; None where it does not apply."""
+    a, b = list(k.ctx.inputs.values())
+    prog = W.wide_program(k, b.name)
+    if prog is None:
+        return None
+    v = W.OPERAND
+    return [f"{pr.vt} {v};", f"memcpy(&{v}, &{a.name}, sizeof {v});"] + _wide_lets(prog, pr) \
+        + [f"const {pr.vt} _v = {pr.expr(prog.result)};", f"{out_c} r;",
+           "memcpy(&r, &_v, sizeof r);", "return r;"], prog.counts()
+
+
+def wide_fold_body(k: Kernel, pr: SimdPrinter, out_c: str) -> tuple[list[str], dict] | None:
+    """The statements of ``<k>_fold_simd(a, b[], n)`` in the 8-lane form: the running
+    product one vector across the steps, each step the program with ``b[i]`` broadcast;
+    None where it does not apply."""
+    a, b = list(k.ctx.inputs.values())
+    prog = W.wide_program(k, "_b") if a.kind == b.kind else None
+    if prog is None:
+        return None
+    v = W.OPERAND
+    lets = _wide_lets(prog, pr)
+    pre = [ln for ln in lets if ln.startswith(f"const {pr.vt} {W.ZERO} ")]
+    step = [f"const {out_c} _b = {b.name}[i];"] + [ln for ln in lets if ln not in pre]
+    return [f"{pr.vt} {v};", f"memcpy(&{v}, &{a.name}, sizeof {v});"] + pre \
+        + ["size_t i;", "for (i = 0; i < n; ++i) {"] + [f"    {ln}" for ln in step] \
+        + [f"    {v} = {pr.expr(prog.result)};", "}", f"{out_c} r;",
+           f"memcpy(&r, &{v}, sizeof r);", "return r;"], prog.counts()
+
+
+def _fold_row(k: Kernel, prefix: str, pr: SimdPrinter, abi: ABI,
+              wide: SimdPrinter | None = None) -> dict | None:
+    """The template row of ``<k>_fold_simd`` (None where :func:`fold_body` does not apply),
+    in the 8-lane form where ``wide`` prints one."""
     out_c = abi.c(kernel_out_key(k))
-    got = fold_body(k, pr, out_c)
+    got = wide_fold_body(k, wide, out_c) if wide is not None else None
+    got = got or fold_body(k, pr, out_c)
     if got is None:
         return None
     fold, ops = got
@@ -152,16 +200,16 @@ def render_simd(env, common: dict, kernels: list[Kernel], prefix: str, scalar: s
         return {}, []
     vtypes = {4: f"{prefix}_v4", 8: f"{prefix}_v8"}
     pr = SimdPrinter(prefix, scalar, vtypes[4])
+    pr8 = SimdPrinter(prefix, scalar, vtypes[8], W.WIDE)
     by_name = {bk.name: bk for bk in batches}
     rows, widths = [], {4}
     for k in kernels:
         out_c = abi.c(kernel_out_key(k))
         inputs = list(k.ctx.inputs.values())
         bk = by_name.get(k.spec.name)
-        body, executes = None, ""
-        width = lanes_for(len(k.out_fields)) or 0
-        got = linear_body(bk, prefix, vtypes.get(width, ""), scalar,
-                                      ", ".join(bk.setup_inputs), out_c) if bk else None
+        body, executes, width = None, "", lanes_for(len(k.out_fields)) or 0
+        got = linear_body(bk, prefix, vtypes.get(width, ""), scalar, ", ".join(
+            bk.setup_inputs), out_c) if bk else None
         if got is not None:
             body, terms = got
             executes = (f"{k.spec.expr}, linear form on {width}-lane vectors: "
@@ -170,11 +218,11 @@ def render_simd(env, common: dict, kernels: list[Kernel], prefix: str, scalar: s
                         f"{terms} vector multiply-adds per call")
             widths.add(width)
         kind, prog = programs.get(k.spec.name, (None, None)) if body is None else (None, None)
+        wide = wide_body(k, pr8, out_c) if prog is not None else None
         if prog is not None:
-            body, ops = pr.body(prog, [b.name for b in k.out_fields], out_c)
-            executes = (f"{k.spec.expr} on 4-lane vectors "
-                        f"({'product of two versors' if kind == 'gp' else 'V X ~V as two products'}"
-                        f"): {_vector_ops(ops)}")
+            body, executes = _bilinear(k, kind, wide or pr.body(
+                prog, [b.name for b in k.out_fields], out_c), W.WIDE if wide else LANES)
+            widths.add(W.WIDE if wide else LANES)
         if body is None:
             continue
         rows.append({"name": k.spec.name, "c_name": f"{prefix}_{k.spec.name}_simd",
@@ -183,7 +231,7 @@ def render_simd(env, common: dict, kernels: list[Kernel], prefix: str, scalar: s
                      "fallback": f"return {prefix}_{k.spec.name}("
                                  f"{', '.join(i.name for i in inputs)});",
                      **form_doc(f"{k.spec.name}_simd", executes), "body": body})
-        fold = _fold_row(k, prefix, pr, abi) if kind == "gp" else None
+        fold = _fold_row(k, prefix, pr, abi, pr8 if wide else None) if kind == "gp" else None
         if fold is not None:                  # the chain m = m b[i] in one call
             rows.append(fold)
         batch = batch_form(bk, abi, prefix, scalar) if bk and kind is None \
@@ -203,8 +251,21 @@ def render_simd(env, common: dict, kernels: list[Kernel], prefix: str, scalar: s
                            "executes": r["executes"]} for r in rows]
 
 
+def _bilinear(k: Kernel, kind: str, got: tuple[list[str], dict], lanes: int
+              ) -> tuple[list[str], str]:
+    """(the body of a bilinear ``<k>_simd``, what it executes) from its printed program."""
+    body, ops = got
+    what = "product of two versors" if kind == "gp" else "V X ~V as two products"
+    return body, f"{k.spec.expr} on {lanes}-lane vectors ({what}): {_vector_ops(ops)}"
+
+
 def _vector_ops(ops: dict[str, int]) -> str:
-    """What a bilinear body executes (:func:`pgagen.emit.lanes.vector_ops`)."""
+    """What a bilinear body executes (:func:`pgagen.emit.lanes.vector_ops`, or an 8-lane
+    program's counts with its ``neg`` negations and signed shuffles)."""
+    if "neg" in ops:
+        return (f"{ops['mul']} vector multiplies, {ops['add']} vector adds, {ops['neg']} "
+                f"negation, {ops['perm']} signed shuffles, {ops['splats']} broadcasts of "
+                "struct fields")
     return (f"{ops['mul'] - ops['signs']} vector multiply-adds, {ops['signs']} sign multiplies, "
             f"{ops['perm']} shuffles, {ops['splats']} broadcasts of struct fields")
 
