@@ -15,6 +15,7 @@ from __future__ import annotations
 import importlib.util
 import random
 import statistics
+import sys
 import time
 from pathlib import Path
 
@@ -30,6 +31,7 @@ MIN_REPS = 40
 def _module(tmp: Path, prefix: str):
     spec = importlib.util.spec_from_file_location(f"_bench_{prefix}", tmp / f"{prefix}.py")
     mod = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = mod        # numba's cache of the compiled forms finds it by name
     spec.loader.exec_module(mod)
     return mod
 
@@ -78,6 +80,25 @@ def _affine_case(mod, kernel: str, row: str, scalar: str, m1, X: np.ndarray) -> 
     _agree(f(aff, X), f(m1, X).astype(np.float64), scalar, row)
     return [(row, "python", scalar, "soa-affine",
              lambda f=f, aff=aff, X=X, d=np.empty_like(X): f(aff, X, out=d))]
+
+
+def _numba_cases(mod, scalar: str, m1, pt, Ms, Ma, Mb, L, Q) -> list[tuple]:
+    """The module's compiled forms (``<k>_numba``, ``<k>_batch_numba``, form ``numba``) into
+    preallocated outputs, where numba is installed; the first (untimed) call compiles."""
+    if getattr(mod, "_numba", None) is None:
+        return []
+    out = {k: getattr(mod, k)(*(np.empty_like(X[0]) for _ in getattr(mod, k)._fields))
+           for k, X in (("Point", pt), ("Line", L), ("Plane", Q), ("Motor", Ma))}
+    line, plane = mod.Line(*L), mod.Plane(*Q)
+    ma, mb, ms = mod.Motor(*Ma), mod.Motor(*Mb), mod.Motor(*Ms)
+    calls = [("points_batch", "motor_on_unit_point_batch_numba", (m1, pt), "Point"),
+             ("motor_per_point", "motor_on_unit_point_numba", (ms, pt), "Point"),
+             ("motor_motor", "gp_motor_motor_numba", (ma, mb), "Motor"),
+             ("lines_batch", "motor_on_line_batch_numba", (m1, line), "Line"),
+             ("planes_batch", "motor_on_plane_batch_numba", (m1, plane), "Plane")]
+    return [(row, "python", scalar, "numba",
+             lambda f=getattr(mod, fn), a=args, o=out[kind]: f(*a, out=o))
+            for row, fn, args, kind in calls if hasattr(mod, fn)]
 
 
 def run(tmp: Path, ns: list[int], reps: int) -> list[dict]:
@@ -153,6 +174,7 @@ def run(tmp: Path, ns: list[int], reps: int) -> list[dict]:
                 ("planes_batch", "python", scalar, "fields",
                  lambda mod=mod, m1=m1, Q=Q: mod.motor_on_plane(m1, mod.Plane(*Q))),
             ]
+            cases += _numba_cases(mod, scalar, m1, pt, Ms, Ma, Mb, L, Q)
         inner = max(1, (1 << 18) // n)
         samples = [[] for _ in cases]
         order = list(range(len(cases)))

@@ -68,7 +68,8 @@ RESERVED_PREFIXES = {"glsl": "gl_"}
 #: namespaces they take a name in
 VECTOR_FORMS = {"soa": ("c", "rust_fn"), "batch_soa": ("c", "rust_fn", "python"),
                 "simd": ("c", "rust_fn"), "batch_simd": ("c",), "fold_simd": ("c", "rust_fn"),
-                "vec4": ("c",), "affine": ("python",)}
+                "vec4": ("c",), "affine": ("python",),
+                "numba": ("python",), "batch_numba": ("python",)}
 #: block type -> the namespace of each kind's conversions ``<prefix>_<kind>_{to,from}_<block>``
 #: (the GLSL vec4 blocks)
 CONVERSIONS = {"vec4": "c"}

@@ -5,7 +5,7 @@ its :class:`~pgagen.emit.forms.base.Form`, in the order the library adds them (t
 
 from __future__ import annotations
 
-from pgagen.emit.forms import simd, soa, vec4
+from pgagen.emit.forms import numba, simd, soa, vec4
 from pgagen.emit.forms.base import Form
 
 #: form name -> its form, in emission order
@@ -20,5 +20,5 @@ def register(form: Form) -> Form:
     return form
 
 
-for _module in (soa, simd, vec4):
+for _module in (soa, simd, vec4, numba):
     register(_module.FORM)

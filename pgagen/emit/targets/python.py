@@ -15,6 +15,7 @@ from pgagen.emit.forms.base import FormPrint
 from pgagen.emit.forms.soa import streams
 from pgagen.optimize.cost import format_ops
 from pgagen.emit.targets.base import INDENT, Emission, Printer, Target
+from pgagen.emit.targets.python_numba import numba_forms
 from pgagen.frontend.names import symbol
 from pgagen.optimize import ir
 from pgagen.optimize.kernel import Kernel
@@ -128,6 +129,10 @@ class PythonTarget(Target):
     def print_soa(self, em: Emission) -> FormPrint | None:
         """The structure-of-arrays batch forms (:func:`soa_forms`)."""
         return soa_forms(em)
+
+    def print_numba(self, em: Emission) -> FormPrint | None:
+        """The forms compiled with numba (:mod:`pgagen.emit.targets.python_numba`)."""
+        return numba_forms(self, em)
 
     def package_files(self, em, ctx):
         """``pyproject.toml`` (setuptools) installing the module."""
