@@ -103,9 +103,41 @@ def run_python(folder: Path, manifest: dict, kernels: list[CheckedKernel],
                 rows.append(_python_kernel(k, _soa_adapter(k, sfn, form), alg, mod)._replace(
                     kernel=name) if sfn else fail_row(k, lang, f"{rel} has no function "
                                                       f"{form['python']}")._replace(kernel=name))
+            for name in ("numba", "batch_numba"):      # compiled loops (python_numba.py)
+                nfn = getattr(mod, (k.forms.get(name) or {}).get("python") or "", None)
+                if (k.forms.get(name) or {}).get("python"):
+                    row = _python_kernel(k, _numba_adapter(nfn, name == "batch_numba"), alg,
+                                         mod) if nfn else fail_row(k, lang, "missing function")
+                    rows.append(row._replace(kernel=f"{k.name}_{name}"))
     finally:
         sys.modules.pop(modname, None)
     return rows
+
+
+def _numba_adapter(fn, per_sample: bool):
+    """``<k>_numba(A, B)`` (every input a NamedTuple of 1-D arrays of one length) called like
+    the kernel: fields broadcast to arrays of the samples' length (their dtype kept), plain
+    numbers as one-element arrays; ``<k>_batch_numba(V, X)`` (one V) per sample, its own V
+    on its own element."""
+    def arrays(args, n):
+        return [type(a)(*(np.ascontiguousarray(np.broadcast_to(np.asarray(f), (n,)))
+                          for f in a)) for a in args]
+
+    def call(*args):
+        sizes = [np.size(f) for a in args for f in a if np.ndim(f)]
+        n = max(sizes) if sizes else 1
+        if not per_sample:
+            r = fn(*arrays(args, n))
+        else:
+            parts = [fn(type(args[0])(*(np.broadcast_to(np.asarray(f), (n,))[i].item()
+                                        for f in args[0])),
+                        *arrays([type(a)(*(np.broadcast_to(np.asarray(f), (n,))[i:i + 1]
+                                           for f in a)) for a in args[1:]], 1))
+                     for i in range(n)]
+            r = type(parts[0])(*(np.concatenate(c) for c in zip(*parts)))
+        return r if sizes else type(r)(*(float(x[0]) for x in r))
+
+    return call
 
 
 def _soa_adapter(k: CheckedKernel, fn, form: dict):

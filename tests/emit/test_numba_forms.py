@@ -6,12 +6,14 @@ filled in place), and without numba run the numpy kernel under the same names.""
 from __future__ import annotations
 
 import importlib.util
+import re
 import sys
 
 import numpy as np
 import pytest
 
 from pgagen.reference import evaluator as reference
+from pgagen.verify.driver import verify_dir
 
 from helpers import gen_kernel, normalized_motor
 
@@ -90,3 +92,21 @@ def test_without_numba_the_numpy_kernel_runs(products, monkeypatch):
     a, b = (products.Motor(*rng.standard_normal((8, N))) for _ in range(2))
     np.testing.assert_array_equal(np.array(products.k_numba(a, b)),
                                   np.array(products.k(a, b)))
+
+
+def test_verify_runs_the_compiled_forms_and_fails_when_broken(tmp_path):
+    """`pgagen verify` checks <k>_numba and <k>_batch_numba against the reference; two of the
+    compiled element's outputs swapped fail both while the numpy kernel passes."""
+    out = gen_kernel(tmp_path, "M >> L", ["M:motor", "L:line"], ["M:normalized"], "float",
+                     batch=True, lang="python")
+    rows = {r.kernel: r for r in verify_dir(str(out), langs="python", out=None).rows}
+    assert rows["k_numba"].ok and rows["k_batch_numba"].ok
+    py = out / "pga3d.py"
+    text = py.read_text()
+    element = text.split("def _k_element(")[1].split("\n\n")[0]
+    ret = re.search(r"return Line\((.*)\)$", element, re.M)
+    args = ret.group(1).split(", ")
+    args[0], args[1] = args[1], args[0]
+    py.write_text(text.replace(ret.group(0), f"return Line({', '.join(args)})"))
+    rows = {r.kernel: r for r in verify_dir(str(out), langs="python", out=None).rows}
+    assert rows["k"].ok and not rows["k_numba"].ok and not rows["k_batch_numba"].ok

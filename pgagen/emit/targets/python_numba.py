@@ -62,7 +62,7 @@ def numba_row(target, k: Kernel, abi: ABI, batched: bool) -> dict | None:
     last = inputs[-1]
     return {"name": name, "params": ", ".join(i.name for i in inputs), "body": body,
             "out_type": out_t, "stores": [f"out[{j}][i] = r.{f}" for j, f in enumerate(out_fields)],
-            "nout": len(out_fields), "first": f"{inputs[0].name}", "last": last.name,
+            "first": f"{inputs[0].name}", "last": last.name,
             "each": ", ".join(element(i, True) for i in inputs),
             "batch": batched and len(inputs) == 2,
             "batch_each": ", ".join(element(i, i is last) for i in inputs)}
@@ -78,7 +78,9 @@ def numba_forms(target, em) -> FormPrint | None:
     text = em.env.get_template("python/numba.py.j2").render(forms=[r for _, r in rows])
     symbols = {}
     for k, r in rows:
-        symbols[(k.spec.name, "numba")] = {"python": f"{r['name']}_numba"}
+        what = f"{k.spec.name}'s statements per element in one loop compiled with numba"
+        symbols[(k.spec.name, "numba")] = {"python": f"{r['name']}_numba", "executes": what}
         if r["batch"]:
-            symbols[(k.spec.name, "batch_numba")] = {"python": f"{r['name']}_batch_numba"}
+            symbols[(k.spec.name, "batch_numba")] = {"python": f"{r['name']}_batch_numba",
+                                                     "executes": what}
     return FormPrint(text=text, symbols=symbols)

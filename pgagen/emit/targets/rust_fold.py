@@ -25,11 +25,19 @@ LANE = "j"
 
 def _pick(shufs: dict, x: str, y: str, i: int, zero: str) -> str:
     """Lane i of the two sources (x, y) of a shuffle, through a source that is itself a
-    shuffle (``shufs``) down to m, −m or the zero literal."""
+    shuffle (``shufs``) down to a lane of m (``_m<i>``), of −m (``_n<i>``) or the zero
+    literal (names, not indices: no integer literal in the Rust text)."""
     src, lane = (x, i) if i < W.WIDE else (y, i - W.WIDE)
     if src in shufs:
         return _pick(shufs, shufs[src].x, shufs[src].y, shufs[src].idx[lane], zero)
-    return zero if src == W.ZERO else f"{src}[{lane}]"
+    if src == W.ZERO:
+        return zero
+    return f"_m{lane}" if src == W.OPERAND else f"_n{lane}"
+
+
+def _lanes(prefix: str) -> str:
+    """``[<prefix>0, ..., <prefix>7]``: an array's lanes destructured by name."""
+    return f"[{', '.join(f'{prefix}{i}' for i in range(W.WIDE))}]"
 
 
 def fold_form(k: Kernel, abi: ABI, rust_scalar: str, printer) -> dict | None:
@@ -45,21 +53,22 @@ def fold_form(k: Kernel, abi: ABI, rust_scalar: str, printer) -> dict | None:
     names = ParamNames.rust([a, b]).params
     zero = f"0.0_{rust_scalar}"
     shufs = {n: x for n, x in prog.binds if isinstance(x, L.Shuf)}
-    lets = []
-    for n, x in prog.binds:
-        if isinstance(x, W.Negated):
-            lets.append((n, f"{x.x}.map(|v| -v)"))
-        else:
-            lets.append((n, f"[{', '.join(_pick(shufs, x.x, x.y, i, zero) for i in x.idx)}]"))
+    lets = [(n, f"[{', '.join(_pick(shufs, x.x, x.y, i, zero) for i in x.idx)}]")
+            for n, x in prog.binds if isinstance(x, L.Shuf)]
     sum_text = printer.expr(prog.result)
     lets = [f"let {n} = {e};" for n, e in L.live(lets, sum_text)]
+    lanes = [f"let {_lanes('_m')} = {W.OPERAND};"]
+    if any(isinstance(x, W.Negated) for _, x in prog.binds):
+        lanes.append(f"let {_lanes('_n')} = {W.OPERAND}.map(|v| -v);")
+    lets = lanes + lets
     ops = prog.counts()
     return {"name": symbol("rust", f"{k.spec.name}_fold_simd"), "kernel": k.spec.name,
             "a": names[a.name], "b": names[b.name], "a_type": abi.rust(a.kind),
             "b_type": abi.rust(b.kind), "out": abi.rust(kernel_out_key(k)),
             "operand": W.OPERAND, "lanes": W.WIDE, "zero": zero, "lane": LANE,
             "load": [f"{names[a.name]}.{field_name(f)}" for f in a.fields],
-            "fields": [f"{field_name(f)}: {W.OPERAND}[{i}]" for i, f in enumerate(a.fields)],
+            "result": _lanes("_r"),
+            "fields": [f"{field_name(f)}: _r{i}" for i, f in enumerate(a.fields)],
             "lets": lets, "sum": sum_text, "helpers": printer.helpers,
             **form_doc(f"{k.spec.name}_fold_simd",
                        f"{names[a.name]} {names[b.name]}[0] ... {names[b.name]}[n-1], the chain "
