@@ -89,7 +89,8 @@ def row_table(result: dict, n: int = 4096) -> list[str]:
 
 #: the Python batch forms (the kernel on arrays of fields, form "fields", is not one)
 PY_FORMS = (("soa-matmul", "per call: `<k>_batch_soa(M, X, out=)`"),
-            ("soa-affine", "prepared: `<k>_batch_soa(<k>_affine(M), X, out=)`"))
+            ("soa-affine", "prepared: `<k>_batch_soa(<k>_affine(M), X, out=)`"),
+            ("numba", "compiled: `<k>_batch_numba(M, X, out=)`"))
 
 
 def python_table(result: dict) -> list[str]:

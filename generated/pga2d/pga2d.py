@@ -2748,3 +2748,574 @@ def motor_on_direction_batch_soa(V, X, out=None):
         t = (0.0, 0.0)
     _np.matmul(A, X, out=out)
     return out
+
+
+# -- compiled forms (pgagen[numba]): numba's njit where numba is installed ---------------------
+# <k>_numba(A, B, out=None): element i of every input (NamedTuples of 1-D arrays of one length)
+# -> element i of the result; <k>_batch_numba(V, X, out=None): one V (fields numbers) on the
+# elements of X.  The result is a NamedTuple of new arrays of the inputs' dtype, or out's
+# arrays filled in place.  Without numba the same names run the numpy kernel.
+
+try:
+    import numba as _numba
+except Exception:           # not installed, or its LLVM cannot load here: the numpy kernels
+    _numba = None
+
+
+def _numba_out(cls, *inputs):
+    """A NamedTuple cls of empty arrays, of the length and dtype of the inputs' arrays."""
+    arrays = [f for x in inputs for f in x if _np.ndim(f)]
+    return cls(*(_np.empty(len(arrays[0]), _np.result_type(*arrays)) for _ in cls._fields))
+
+
+def _numba_fill(r, out):
+    """The numpy kernel's result r copied into out (the forms' fallback without numba)."""
+    for dst, src in zip(out, r):
+        dst[...] = src
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _motor_on_unit_point_element(M, P):
+        _d6 = M.e20 - M.e12 * P.e20
+        _d7 = M.e01 - M.e12 * P.e01
+        _d8 = 2.0 * (M.s * _d6 + M.e12 * _d7) + P.e01
+        _d9 = 2.0 * (M.e12 * _d6 - M.s * _d7) + P.e20
+        return Point(_d8, _d9, 1.0)
+
+    @_numba.njit(cache=True)
+    def _motor_on_unit_point_loop(M, P, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_unit_point_element(Motor(M.s[i], M.e01[i], M.e20[i], M.e12[i]), Point(P.e01[i], P.e20[i], P.e12[i]))
+            out[0][i] = r.e01
+            out[1][i] = r.e20
+            out[2][i] = r.e12
+
+    @_numba.njit(cache=True)
+    def _motor_on_unit_point_batch_loop(M, P, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_unit_point_element(M, Point(P.e01[i], P.e20[i], P.e12[i]))
+            out[0][i] = r.e01
+            out[1][i] = r.e20
+            out[2][i] = r.e12
+
+
+def motor_on_unit_point_numba(M, P, out=None):
+    """motor_on_unit_point elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Point, M, P)
+    if _numba is None:
+        return _numba_fill(motor_on_unit_point(M, P), out)
+    _motor_on_unit_point_loop(M, P, out)
+    return out
+
+
+def motor_on_unit_point_batch_numba(M, P, out=None):
+    """motor_on_unit_point of one M on the arrays of P, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Point, P)
+    if _numba is None:
+        return _numba_fill(motor_on_unit_point(M, P), out)
+    _motor_on_unit_point_batch_loop(M, P, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_rotor_rotor_element(a, b):
+        return Rotor(a.s * b.s - a.e12 * b.e12, a.e12 * b.s + a.s * b.e12)
+
+    @_numba.njit(cache=True)
+    def _gp_rotor_rotor_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_rotor_rotor_element(Rotor(a.s[i], a.e12[i]), Rotor(b.s[i], b.e12[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e12
+
+
+def gp_rotor_rotor_numba(a, b, out=None):
+    """gp_rotor_rotor elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Rotor, a, b)
+    if _numba is None:
+        return _numba_fill(gp_rotor_rotor(a, b), out)
+    _gp_rotor_rotor_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_rotor_translator_element(a, b):
+        return Motor(a.s * b.s, a.s * b.e01 - a.e12 * b.e20, a.e12 * b.e01 + a.s * b.e20, a.e12 * b.s)
+
+    @_numba.njit(cache=True)
+    def _gp_rotor_translator_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_rotor_translator_element(Rotor(a.s[i], a.e12[i]), Translator(b.s[i], b.e01[i], b.e20[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e01
+            out[2][i] = r.e20
+            out[3][i] = r.e12
+
+
+def gp_rotor_translator_numba(a, b, out=None):
+    """gp_rotor_translator elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Motor, a, b)
+    if _numba is None:
+        return _numba_fill(gp_rotor_translator(a, b), out)
+    _gp_rotor_translator_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_rotor_motor_element(a, b):
+        return Motor(a.s * b.s - a.e12 * b.e12, a.s * b.e01 - a.e12 * b.e20, a.e12 * b.e01 + a.s * b.e20, a.e12 * b.s + a.s * b.e12)
+
+    @_numba.njit(cache=True)
+    def _gp_rotor_motor_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_rotor_motor_element(Rotor(a.s[i], a.e12[i]), Motor(b.s[i], b.e01[i], b.e20[i], b.e12[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e01
+            out[2][i] = r.e20
+            out[3][i] = r.e12
+
+
+def gp_rotor_motor_numba(a, b, out=None):
+    """gp_rotor_motor elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Motor, a, b)
+    if _numba is None:
+        return _numba_fill(gp_rotor_motor(a, b), out)
+    _gp_rotor_motor_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_translator_rotor_element(a, b):
+        return Motor(a.s * b.s, a.e01 * b.s + a.e20 * b.e12, a.e20 * b.s - a.e01 * b.e12, a.s * b.e12)
+
+    @_numba.njit(cache=True)
+    def _gp_translator_rotor_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_translator_rotor_element(Translator(a.s[i], a.e01[i], a.e20[i]), Rotor(b.s[i], b.e12[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e01
+            out[2][i] = r.e20
+            out[3][i] = r.e12
+
+
+def gp_translator_rotor_numba(a, b, out=None):
+    """gp_translator_rotor elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Motor, a, b)
+    if _numba is None:
+        return _numba_fill(gp_translator_rotor(a, b), out)
+    _gp_translator_rotor_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_translator_translator_element(a, b):
+        return Translator(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e20 * b.s + a.s * b.e20)
+
+    @_numba.njit(cache=True)
+    def _gp_translator_translator_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_translator_translator_element(Translator(a.s[i], a.e01[i], a.e20[i]), Translator(b.s[i], b.e01[i], b.e20[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e01
+            out[2][i] = r.e20
+
+
+def gp_translator_translator_numba(a, b, out=None):
+    """gp_translator_translator elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Translator, a, b)
+    if _numba is None:
+        return _numba_fill(gp_translator_translator(a, b), out)
+    _gp_translator_translator_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_translator_motor_element(a, b):
+        return Motor(a.s * b.s, a.e01 * b.s + a.s * b.e01 + a.e20 * b.e12, a.e20 * b.s + a.s * b.e20 - a.e01 * b.e12, a.s * b.e12)
+
+    @_numba.njit(cache=True)
+    def _gp_translator_motor_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_translator_motor_element(Translator(a.s[i], a.e01[i], a.e20[i]), Motor(b.s[i], b.e01[i], b.e20[i], b.e12[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e01
+            out[2][i] = r.e20
+            out[3][i] = r.e12
+
+
+def gp_translator_motor_numba(a, b, out=None):
+    """gp_translator_motor elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Motor, a, b)
+    if _numba is None:
+        return _numba_fill(gp_translator_motor(a, b), out)
+    _gp_translator_motor_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_motor_rotor_element(a, b):
+        return Motor(a.s * b.s - a.e12 * b.e12, a.e01 * b.s + a.e20 * b.e12, a.e20 * b.s - a.e01 * b.e12, a.e12 * b.s + a.s * b.e12)
+
+    @_numba.njit(cache=True)
+    def _gp_motor_rotor_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_motor_rotor_element(Motor(a.s[i], a.e01[i], a.e20[i], a.e12[i]), Rotor(b.s[i], b.e12[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e01
+            out[2][i] = r.e20
+            out[3][i] = r.e12
+
+
+def gp_motor_rotor_numba(a, b, out=None):
+    """gp_motor_rotor elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Motor, a, b)
+    if _numba is None:
+        return _numba_fill(gp_motor_rotor(a, b), out)
+    _gp_motor_rotor_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_motor_translator_element(a, b):
+        return Motor(a.s * b.s, a.e01 * b.s + a.s * b.e01 - a.e12 * b.e20, a.e20 * b.s + a.e12 * b.e01 + a.s * b.e20, a.e12 * b.s)
+
+    @_numba.njit(cache=True)
+    def _gp_motor_translator_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_motor_translator_element(Motor(a.s[i], a.e01[i], a.e20[i], a.e12[i]), Translator(b.s[i], b.e01[i], b.e20[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e01
+            out[2][i] = r.e20
+            out[3][i] = r.e12
+
+
+def gp_motor_translator_numba(a, b, out=None):
+    """gp_motor_translator elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Motor, a, b)
+    if _numba is None:
+        return _numba_fill(gp_motor_translator(a, b), out)
+    _gp_motor_translator_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_motor_motor_element(a, b):
+        return Motor(a.s * b.s - a.e12 * b.e12, a.e01 * b.s + a.s * b.e01 + a.e20 * b.e12 - a.e12 * b.e20, a.e20 * b.s + a.e12 * b.e01 + a.s * b.e20 - a.e01 * b.e12, a.e12 * b.s + a.s * b.e12)
+
+    @_numba.njit(cache=True)
+    def _gp_motor_motor_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_motor_motor_element(Motor(a.s[i], a.e01[i], a.e20[i], a.e12[i]), Motor(b.s[i], b.e01[i], b.e20[i], b.e12[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e01
+            out[2][i] = r.e20
+            out[3][i] = r.e12
+
+
+def gp_motor_motor_numba(a, b, out=None):
+    """gp_motor_motor elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Motor, a, b)
+    if _numba is None:
+        return _numba_fill(gp_motor_motor(a, b), out)
+    _gp_motor_motor_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _motor_on_line_element(V, X):
+        _d7 = V.s * X.e1 + V.e12 * X.e2
+        _d8 = V.e12 * X.e1 - V.s * X.e2
+        return Line(2.0 * (V.e01 * _d7 + V.e20 * _d8) + X.e0, X.e1 - 2.0 * (V.e12 * _d8), X.e2 - 2.0 * (V.e12 * _d7))
+
+    @_numba.njit(cache=True)
+    def _motor_on_line_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_line_element(Motor(V.s[i], V.e01[i], V.e20[i], V.e12[i]), Line(X.e0[i], X.e1[i], X.e2[i]))
+            out[0][i] = r.e0
+            out[1][i] = r.e1
+            out[2][i] = r.e2
+
+    @_numba.njit(cache=True)
+    def _motor_on_line_batch_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_line_element(V, Line(X.e0[i], X.e1[i], X.e2[i]))
+            out[0][i] = r.e0
+            out[1][i] = r.e1
+            out[2][i] = r.e2
+
+
+def motor_on_line_numba(V, X, out=None):
+    """motor_on_line elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Line, V, X)
+    if _numba is None:
+        return _numba_fill(motor_on_line(V, X), out)
+    _motor_on_line_loop(V, X, out)
+    return out
+
+
+def motor_on_line_batch_numba(V, X, out=None):
+    """motor_on_line of one V on the arrays of X, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Line, X)
+    if _numba is None:
+        return _numba_fill(motor_on_line(V, X), out)
+    _motor_on_line_batch_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _motor_on_point_element(V, X):
+        _d7 = V.e20 * X.e12 - V.e12 * X.e20
+        _d8 = V.e01 * X.e12 - V.e12 * X.e01
+        _d9 = 2.0 * (V.s * _d7 + V.e12 * _d8) + X.e01
+        _d10 = 2.0 * (V.e12 * _d7 - V.s * _d8) + X.e20
+        return Point(_d9, _d10, X.e12)
+
+    @_numba.njit(cache=True)
+    def _motor_on_point_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_point_element(Motor(V.s[i], V.e01[i], V.e20[i], V.e12[i]), Point(X.e01[i], X.e20[i], X.e12[i]))
+            out[0][i] = r.e01
+            out[1][i] = r.e20
+            out[2][i] = r.e12
+
+    @_numba.njit(cache=True)
+    def _motor_on_point_batch_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_point_element(V, Point(X.e01[i], X.e20[i], X.e12[i]))
+            out[0][i] = r.e01
+            out[1][i] = r.e20
+            out[2][i] = r.e12
+
+
+def motor_on_point_numba(V, X, out=None):
+    """motor_on_point elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Point, V, X)
+    if _numba is None:
+        return _numba_fill(motor_on_point(V, X), out)
+    _motor_on_point_loop(V, X, out)
+    return out
+
+
+def motor_on_point_batch_numba(V, X, out=None):
+    """motor_on_point of one V on the arrays of X, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Point, X)
+    if _numba is None:
+        return _numba_fill(motor_on_point(V, X), out)
+    _motor_on_point_batch_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _motor_on_direction_element(V, X):
+        return Direction(X.e01 - 2.0 * (V.e12 * (V.e12 * X.e01 + V.s * X.e20)), 2.0 * (V.e12 * (V.s * X.e01 - V.e12 * X.e20)) + X.e20)
+
+    @_numba.njit(cache=True)
+    def _motor_on_direction_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_direction_element(Motor(V.s[i], V.e01[i], V.e20[i], V.e12[i]), Direction(X.e01[i], X.e20[i]))
+            out[0][i] = r.e01
+            out[1][i] = r.e20
+
+    @_numba.njit(cache=True)
+    def _motor_on_direction_batch_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_direction_element(V, Direction(X.e01[i], X.e20[i]))
+            out[0][i] = r.e01
+            out[1][i] = r.e20
+
+
+def motor_on_direction_numba(V, X, out=None):
+    """motor_on_direction elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Direction, V, X)
+    if _numba is None:
+        return _numba_fill(motor_on_direction(V, X), out)
+    _motor_on_direction_loop(V, X, out)
+    return out
+
+
+def motor_on_direction_batch_numba(V, X, out=None):
+    """motor_on_direction of one V on the arrays of X, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Direction, X)
+    if _numba is None:
+        return _numba_fill(motor_on_direction(V, X), out)
+    _motor_on_direction_batch_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _rotor_on_line_element(V, X):
+        return Line(X.e0, 2.0 * (V.e12 * (V.s * X.e2 - V.e12 * X.e1)) + X.e1, X.e2 - 2.0 * (V.e12 * (V.s * X.e1 + V.e12 * X.e2)))
+
+    @_numba.njit(cache=True)
+    def _rotor_on_line_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _rotor_on_line_element(Rotor(V.s[i], V.e12[i]), Line(X.e0[i], X.e1[i], X.e2[i]))
+            out[0][i] = r.e0
+            out[1][i] = r.e1
+            out[2][i] = r.e2
+
+
+def rotor_on_line_numba(V, X, out=None):
+    """rotor_on_line elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Line, V, X)
+    if _numba is None:
+        return _numba_fill(rotor_on_line(V, X), out)
+    _rotor_on_line_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _rotor_on_point_element(V, X):
+        return Point(X.e01 - 2.0 * (V.e12 * (V.e12 * X.e01 + V.s * X.e20)), 2.0 * (V.e12 * (V.s * X.e01 - V.e12 * X.e20)) + X.e20, X.e12)
+
+    @_numba.njit(cache=True)
+    def _rotor_on_point_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _rotor_on_point_element(Rotor(V.s[i], V.e12[i]), Point(X.e01[i], X.e20[i], X.e12[i]))
+            out[0][i] = r.e01
+            out[1][i] = r.e20
+            out[2][i] = r.e12
+
+
+def rotor_on_point_numba(V, X, out=None):
+    """rotor_on_point elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Point, V, X)
+    if _numba is None:
+        return _numba_fill(rotor_on_point(V, X), out)
+    _rotor_on_point_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _rotor_on_direction_element(V, X):
+        return Direction(X.e01 - 2.0 * (V.e12 * (V.e12 * X.e01 + V.s * X.e20)), 2.0 * (V.e12 * (V.s * X.e01 - V.e12 * X.e20)) + X.e20)
+
+    @_numba.njit(cache=True)
+    def _rotor_on_direction_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _rotor_on_direction_element(Rotor(V.s[i], V.e12[i]), Direction(X.e01[i], X.e20[i]))
+            out[0][i] = r.e01
+            out[1][i] = r.e20
+
+
+def rotor_on_direction_numba(V, X, out=None):
+    """rotor_on_direction elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Direction, V, X)
+    if _numba is None:
+        return _numba_fill(rotor_on_direction(V, X), out)
+    _rotor_on_direction_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _translator_on_line_element(V, X):
+        _d6 = V.e01 * X.e1 - V.e20 * X.e2
+        _d7 = X.e0 + 2.0 * (V.s * _d6)
+        return Line(_d7, X.e1, X.e2)
+
+    @_numba.njit(cache=True)
+    def _translator_on_line_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _translator_on_line_element(Translator(V.s[i], V.e01[i], V.e20[i]), Line(X.e0[i], X.e1[i], X.e2[i]))
+            out[0][i] = r.e0
+            out[1][i] = r.e1
+            out[2][i] = r.e2
+
+
+def translator_on_line_numba(V, X, out=None):
+    """translator_on_line elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Line, V, X)
+    if _numba is None:
+        return _numba_fill(translator_on_line(V, X), out)
+    _translator_on_line_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _translator_on_point_element(V, X):
+        _d6 = V.e20 * X.e12
+        _d8 = X.e01 + 2.0 * (V.s * _d6)
+        _d7 = V.e01 * X.e12
+        _d9 = X.e20 - 2.0 * (V.s * _d7)
+        return Point(_d8, _d9, X.e12)
+
+    @_numba.njit(cache=True)
+    def _translator_on_point_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _translator_on_point_element(Translator(V.s[i], V.e01[i], V.e20[i]), Point(X.e01[i], X.e20[i], X.e12[i]))
+            out[0][i] = r.e01
+            out[1][i] = r.e20
+            out[2][i] = r.e12
+
+
+def translator_on_point_numba(V, X, out=None):
+    """translator_on_point elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Point, V, X)
+    if _numba is None:
+        return _numba_fill(translator_on_point(V, X), out)
+    _translator_on_point_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _translator_on_direction_element(V, X):
+        return Direction(X.e01, X.e20)
+
+    @_numba.njit(cache=True)
+    def _translator_on_direction_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _translator_on_direction_element(Translator(V.s[i], V.e01[i], V.e20[i]), Direction(X.e01[i], X.e20[i]))
+            out[0][i] = r.e01
+            out[1][i] = r.e20
+
+
+def translator_on_direction_numba(V, X, out=None):
+    """translator_on_direction elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Direction, V, X)
+    if _numba is None:
+        return _numba_fill(translator_on_direction(V, X), out)
+    _translator_on_direction_loop(V, X, out)
+    return out

@@ -4124,3 +4124,777 @@ def motor_on_direction_batch_soa(V, X, out=None):
         t = (0.0, 0.0, 0.0)
     _np.matmul(A, X, out=out)
     return out
+
+
+# -- compiled forms (pgagen[numba]): numba's njit where numba is installed ---------------------
+# <k>_numba(A, B, out=None): element i of every input (NamedTuples of 1-D arrays of one length)
+# -> element i of the result; <k>_batch_numba(V, X, out=None): one V (fields numbers) on the
+# elements of X.  The result is a NamedTuple of new arrays of the inputs' dtype, or out's
+# arrays filled in place.  Without numba the same names run the numpy kernel.
+
+try:
+    import numba as _numba
+except Exception:           # not installed, or its LLVM cannot load here: the numpy kernels
+    _numba = None
+
+
+def _numba_out(cls, *inputs):
+    """A NamedTuple cls of empty arrays, of the length and dtype of the inputs' arrays."""
+    arrays = [f for x in inputs for f in x if _np.ndim(f)]
+    return cls(*(_np.empty(len(arrays[0]), _np.result_type(*arrays)) for _ in cls._fields))
+
+
+def _numba_fill(r, out):
+    """The numpy kernel's result r copied into out (the forms' fallback without numba)."""
+    for dst, src in zip(out, r):
+        dst[...] = src
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _motor_on_unit_point_element(M, P):
+        _d12 = M.e23 * P.e021 - M.e02 - M.e12 * P.e032
+        _d13 = M.e03 + M.e23 * P.e013 - M.e31 * P.e032
+        _d11 = M.e01 + M.e31 * P.e021 - M.e12 * P.e013
+        _d14 = 2.0 * (M.e12 * _d12 + M.e31 * _d13 - M.e23 * M.e0123 - M.s * _d11) + P.e032
+        _d15 = 2.0 * (M.e12 * _d11 + M.s * _d12 - M.e31 * M.e0123 - M.e23 * _d13) + P.e013
+        _d16 = P.e021 - 2.0 * (M.e12 * M.e0123 + M.e31 * _d11 + M.e23 * _d12 + M.s * _d13)
+        return Point(1.0, _d14, _d15, _d16)
+
+    @_numba.njit(cache=True)
+    def _motor_on_unit_point_loop(M, P, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_unit_point_element(Motor(M.s[i], M.e23[i], M.e31[i], M.e12[i], M.e01[i], M.e02[i], M.e03[i], M.e0123[i]), Point(P.e123[i], P.e032[i], P.e013[i], P.e021[i]))
+            out[0][i] = r.e123
+            out[1][i] = r.e032
+            out[2][i] = r.e013
+            out[3][i] = r.e021
+
+    @_numba.njit(cache=True)
+    def _motor_on_unit_point_batch_loop(M, P, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_unit_point_element(M, Point(P.e123[i], P.e032[i], P.e013[i], P.e021[i]))
+            out[0][i] = r.e123
+            out[1][i] = r.e032
+            out[2][i] = r.e013
+            out[3][i] = r.e021
+
+
+def motor_on_unit_point_numba(M, P, out=None):
+    """motor_on_unit_point elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Point, M, P)
+    if _numba is None:
+        return _numba_fill(motor_on_unit_point(M, P), out)
+    _motor_on_unit_point_loop(M, P, out)
+    return out
+
+
+def motor_on_unit_point_batch_numba(M, P, out=None):
+    """motor_on_unit_point of one M on the arrays of P, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Point, P)
+    if _numba is None:
+        return _numba_fill(motor_on_unit_point(M, P), out)
+    _motor_on_unit_point_batch_loop(M, P, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_rotor_rotor_element(a, b):
+        return Rotor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.e23 * b.s + a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12, a.e31 * b.s + a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23, a.e12 * b.s + a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31)
+
+    @_numba.njit(cache=True)
+    def _gp_rotor_rotor_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_rotor_rotor_element(Rotor(a.s[i], a.e23[i], a.e31[i], a.e12[i]), Rotor(b.s[i], b.e23[i], b.e31[i], b.e12[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e23
+            out[2][i] = r.e31
+            out[3][i] = r.e12
+
+
+def gp_rotor_rotor_numba(a, b, out=None):
+    """gp_rotor_rotor elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Rotor, a, b)
+    if _numba is None:
+        return _numba_fill(gp_rotor_rotor(a, b), out)
+    _gp_rotor_rotor_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_rotor_translator_element(a, b):
+        return Motor(a.s * b.s, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.s * b.e01 + a.e12 * b.e02 - a.e31 * b.e03, a.s * b.e02 + a.e23 * b.e03 - a.e12 * b.e01, a.e31 * b.e01 + a.s * b.e03 - a.e23 * b.e02, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03)
+
+    @_numba.njit(cache=True)
+    def _gp_rotor_translator_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_rotor_translator_element(Rotor(a.s[i], a.e23[i], a.e31[i], a.e12[i]), Translator(b.s[i], b.e01[i], b.e02[i], b.e03[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e23
+            out[2][i] = r.e31
+            out[3][i] = r.e12
+            out[4][i] = r.e01
+            out[5][i] = r.e02
+            out[6][i] = r.e03
+            out[7][i] = r.e0123
+
+
+def gp_rotor_translator_numba(a, b, out=None):
+    """gp_rotor_translator elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Motor, a, b)
+    if _numba is None:
+        return _numba_fill(gp_rotor_translator(a, b), out)
+    _gp_rotor_translator_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_rotor_motor_element(a, b):
+        return Motor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.e23 * b.s + a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12, a.e31 * b.s + a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23, a.e12 * b.s + a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31, a.s * b.e01 + a.e12 * b.e02 - a.e31 * b.e03 - a.e23 * b.e0123, a.s * b.e02 + a.e23 * b.e03 - a.e12 * b.e01 - a.e31 * b.e0123, a.e31 * b.e01 + a.s * b.e03 - a.e23 * b.e02 - a.e12 * b.e0123, a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03 + a.s * b.e0123)
+
+    @_numba.njit(cache=True)
+    def _gp_rotor_motor_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_rotor_motor_element(Rotor(a.s[i], a.e23[i], a.e31[i], a.e12[i]), Motor(b.s[i], b.e23[i], b.e31[i], b.e12[i], b.e01[i], b.e02[i], b.e03[i], b.e0123[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e23
+            out[2][i] = r.e31
+            out[3][i] = r.e12
+            out[4][i] = r.e01
+            out[5][i] = r.e02
+            out[6][i] = r.e03
+            out[7][i] = r.e0123
+
+
+def gp_rotor_motor_numba(a, b, out=None):
+    """gp_rotor_motor elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Motor, a, b)
+    if _numba is None:
+        return _numba_fill(gp_rotor_motor(a, b), out)
+    _gp_rotor_motor_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_translator_rotor_element(a, b):
+        return Motor(a.s * b.s, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.e01 * b.s + a.e03 * b.e31 - a.e02 * b.e12, a.e02 * b.s + a.e01 * b.e12 - a.e03 * b.e23, a.e03 * b.s + a.e02 * b.e23 - a.e01 * b.e31, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12)
+
+    @_numba.njit(cache=True)
+    def _gp_translator_rotor_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_translator_rotor_element(Translator(a.s[i], a.e01[i], a.e02[i], a.e03[i]), Rotor(b.s[i], b.e23[i], b.e31[i], b.e12[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e23
+            out[2][i] = r.e31
+            out[3][i] = r.e12
+            out[4][i] = r.e01
+            out[5][i] = r.e02
+            out[6][i] = r.e03
+            out[7][i] = r.e0123
+
+
+def gp_translator_rotor_numba(a, b, out=None):
+    """gp_translator_rotor elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Motor, a, b)
+    if _numba is None:
+        return _numba_fill(gp_translator_rotor(a, b), out)
+    _gp_translator_rotor_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_translator_translator_element(a, b):
+        return Translator(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03)
+
+    @_numba.njit(cache=True)
+    def _gp_translator_translator_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_translator_translator_element(Translator(a.s[i], a.e01[i], a.e02[i], a.e03[i]), Translator(b.s[i], b.e01[i], b.e02[i], b.e03[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e01
+            out[2][i] = r.e02
+            out[3][i] = r.e03
+
+
+def gp_translator_translator_numba(a, b, out=None):
+    """gp_translator_translator elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Translator, a, b)
+    if _numba is None:
+        return _numba_fill(gp_translator_translator(a, b), out)
+    _gp_translator_translator_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_translator_motor_element(a, b):
+        return Motor(a.s * b.s, a.s * b.e23, a.s * b.e31, a.s * b.e12, a.e01 * b.s + a.e03 * b.e31 + a.s * b.e01 - a.e02 * b.e12, a.e02 * b.s + a.e01 * b.e12 + a.s * b.e02 - a.e03 * b.e23, a.e03 * b.s + a.e02 * b.e23 + a.s * b.e03 - a.e01 * b.e31, a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.s * b.e0123)
+
+    @_numba.njit(cache=True)
+    def _gp_translator_motor_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_translator_motor_element(Translator(a.s[i], a.e01[i], a.e02[i], a.e03[i]), Motor(b.s[i], b.e23[i], b.e31[i], b.e12[i], b.e01[i], b.e02[i], b.e03[i], b.e0123[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e23
+            out[2][i] = r.e31
+            out[3][i] = r.e12
+            out[4][i] = r.e01
+            out[5][i] = r.e02
+            out[6][i] = r.e03
+            out[7][i] = r.e0123
+
+
+def gp_translator_motor_numba(a, b, out=None):
+    """gp_translator_motor elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Motor, a, b)
+    if _numba is None:
+        return _numba_fill(gp_translator_motor(a, b), out)
+    _gp_translator_motor_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_motor_rotor_element(a, b):
+        return Motor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.e23 * b.s + a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12, a.e31 * b.s + a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23, a.e12 * b.s + a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31, a.e01 * b.s + a.e03 * b.e31 - a.e0123 * b.e23 - a.e02 * b.e12, a.e02 * b.s + a.e01 * b.e12 - a.e03 * b.e23 - a.e0123 * b.e31, a.e03 * b.s + a.e02 * b.e23 - a.e01 * b.e31 - a.e0123 * b.e12, a.e0123 * b.s + a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12)
+
+    @_numba.njit(cache=True)
+    def _gp_motor_rotor_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_motor_rotor_element(Motor(a.s[i], a.e23[i], a.e31[i], a.e12[i], a.e01[i], a.e02[i], a.e03[i], a.e0123[i]), Rotor(b.s[i], b.e23[i], b.e31[i], b.e12[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e23
+            out[2][i] = r.e31
+            out[3][i] = r.e12
+            out[4][i] = r.e01
+            out[5][i] = r.e02
+            out[6][i] = r.e03
+            out[7][i] = r.e0123
+
+
+def gp_motor_rotor_numba(a, b, out=None):
+    """gp_motor_rotor elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Motor, a, b)
+    if _numba is None:
+        return _numba_fill(gp_motor_rotor(a, b), out)
+    _gp_motor_rotor_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_motor_translator_element(a, b):
+        return Motor(a.s * b.s, a.e23 * b.s, a.e31 * b.s, a.e12 * b.s, a.e01 * b.s + a.s * b.e01 + a.e12 * b.e02 - a.e31 * b.e03, a.e02 * b.s + a.s * b.e02 + a.e23 * b.e03 - a.e12 * b.e01, a.e03 * b.s + a.e31 * b.e01 + a.s * b.e03 - a.e23 * b.e02, a.e0123 * b.s + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03)
+
+    @_numba.njit(cache=True)
+    def _gp_motor_translator_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_motor_translator_element(Motor(a.s[i], a.e23[i], a.e31[i], a.e12[i], a.e01[i], a.e02[i], a.e03[i], a.e0123[i]), Translator(b.s[i], b.e01[i], b.e02[i], b.e03[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e23
+            out[2][i] = r.e31
+            out[3][i] = r.e12
+            out[4][i] = r.e01
+            out[5][i] = r.e02
+            out[6][i] = r.e03
+            out[7][i] = r.e0123
+
+
+def gp_motor_translator_numba(a, b, out=None):
+    """gp_motor_translator elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Motor, a, b)
+    if _numba is None:
+        return _numba_fill(gp_motor_translator(a, b), out)
+    _gp_motor_translator_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_motor_motor_element(a, b):
+        return Motor(a.s * b.s - a.e23 * b.e23 - a.e31 * b.e31 - a.e12 * b.e12, a.e23 * b.s + a.s * b.e23 + a.e12 * b.e31 - a.e31 * b.e12, a.e31 * b.s + a.s * b.e31 + a.e23 * b.e12 - a.e12 * b.e23, a.e12 * b.s + a.e31 * b.e23 + a.s * b.e12 - a.e23 * b.e31, a.e01 * b.s + a.e03 * b.e31 + a.s * b.e01 + a.e12 * b.e02 - a.e0123 * b.e23 - a.e02 * b.e12 - a.e31 * b.e03 - a.e23 * b.e0123, a.e02 * b.s + a.e01 * b.e12 + a.s * b.e02 + a.e23 * b.e03 - a.e03 * b.e23 - a.e0123 * b.e31 - a.e12 * b.e01 - a.e31 * b.e0123, a.e03 * b.s + a.e02 * b.e23 + a.e31 * b.e01 + a.s * b.e03 - a.e01 * b.e31 - a.e0123 * b.e12 - a.e23 * b.e02 - a.e12 * b.e0123, a.e0123 * b.s + a.e01 * b.e23 + a.e02 * b.e31 + a.e03 * b.e12 + a.e23 * b.e01 + a.e31 * b.e02 + a.e12 * b.e03 + a.s * b.e0123)
+
+    @_numba.njit(cache=True)
+    def _gp_motor_motor_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_motor_motor_element(Motor(a.s[i], a.e23[i], a.e31[i], a.e12[i], a.e01[i], a.e02[i], a.e03[i], a.e0123[i]), Motor(b.s[i], b.e23[i], b.e31[i], b.e12[i], b.e01[i], b.e02[i], b.e03[i], b.e0123[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e23
+            out[2][i] = r.e31
+            out[3][i] = r.e12
+            out[4][i] = r.e01
+            out[5][i] = r.e02
+            out[6][i] = r.e03
+            out[7][i] = r.e0123
+
+
+def gp_motor_motor_numba(a, b, out=None):
+    """gp_motor_motor elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Motor, a, b)
+    if _numba is None:
+        return _numba_fill(gp_motor_motor(a, b), out)
+    _gp_motor_motor_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _motor_on_plane_element(V, X):
+        _d12 = V.s * X.e1 + V.e12 * X.e2 - V.e31 * X.e3
+        _d14 = V.e31 * X.e1 + V.s * X.e3 - V.e23 * X.e2
+        _d13 = V.e12 * X.e1 - V.s * X.e2 - V.e23 * X.e3
+        return Plane(2.0 * (V.e0123 * (V.e23 * X.e1 + V.e31 * X.e2 + V.e12 * X.e3) + V.e01 * _d12 + V.e03 * _d14 - V.e02 * _d13) + X.e0, X.e1 - 2.0 * (V.e12 * _d13 + V.e31 * _d14), 2.0 * (V.e23 * _d14 - V.e12 * _d12) + X.e2, 2.0 * (V.e31 * _d12 + V.e23 * _d13) + X.e3)
+
+    @_numba.njit(cache=True)
+    def _motor_on_plane_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_plane_element(Motor(V.s[i], V.e23[i], V.e31[i], V.e12[i], V.e01[i], V.e02[i], V.e03[i], V.e0123[i]), Plane(X.e0[i], X.e1[i], X.e2[i], X.e3[i]))
+            out[0][i] = r.e0
+            out[1][i] = r.e1
+            out[2][i] = r.e2
+            out[3][i] = r.e3
+
+    @_numba.njit(cache=True)
+    def _motor_on_plane_batch_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_plane_element(V, Plane(X.e0[i], X.e1[i], X.e2[i], X.e3[i]))
+            out[0][i] = r.e0
+            out[1][i] = r.e1
+            out[2][i] = r.e2
+            out[3][i] = r.e3
+
+
+def motor_on_plane_numba(V, X, out=None):
+    """motor_on_plane elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Plane, V, X)
+    if _numba is None:
+        return _numba_fill(motor_on_plane(V, X), out)
+    _motor_on_plane_loop(V, X, out)
+    return out
+
+
+def motor_on_plane_batch_numba(V, X, out=None):
+    """motor_on_plane of one V on the arrays of X, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Plane, X)
+    if _numba is None:
+        return _numba_fill(motor_on_plane(V, X), out)
+    _motor_on_plane_batch_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _motor_on_line_element(V, X):
+        _d14 = V.e12 * X.e31 - V.e31 * X.e12
+        _d15 = V.e12 * X.e23 - V.e23 * X.e12
+        _d16 = V.e31 * X.e23 - V.e23 * X.e31
+        _d20 = 2.0 * (V.s * _d14 - V.e12 * _d15 - V.e31 * _d16) + X.e23
+        _d21 = 2.0 * (V.e23 * _d16 - V.e12 * _d14 - V.s * _d15) + X.e31
+        _d22 = 2.0 * (V.e31 * _d14 + V.e23 * _d15 + V.s * _d16) + X.e12
+        _d17 = V.e03 * X.e31 + V.e12 * X.e02 - V.e02 * X.e12 - V.e31 * X.e03
+        _d18 = V.e01 * X.e12 + V.e23 * X.e03 - V.e03 * X.e23 - V.e12 * X.e01
+        _d19 = V.e02 * X.e23 + V.e31 * X.e01 - V.e01 * X.e31 - V.e23 * X.e02
+        _d23 = 2.0 * (V.s * _d17 + V.e12 * _d18 - V.e0123 * _d14 - V.e03 * _d15 - V.e02 * _d16 - V.e31 * _d19) + X.e01
+        _d24 = 2.0 * (V.e0123 * _d15 + V.e01 * _d16 + V.s * _d18 + V.e23 * _d19 - V.e03 * _d14 - V.e12 * _d17) + X.e02
+        _d25 = 2.0 * (V.e02 * _d14 + V.e01 * _d15 + V.e31 * _d17 + V.s * _d19 - V.e0123 * _d16 - V.e23 * _d18) + X.e03
+        return Line(_d20, _d21, _d22, _d23, _d24, _d25)
+
+    @_numba.njit(cache=True)
+    def _motor_on_line_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_line_element(Motor(V.s[i], V.e23[i], V.e31[i], V.e12[i], V.e01[i], V.e02[i], V.e03[i], V.e0123[i]), Line(X.e23[i], X.e31[i], X.e12[i], X.e01[i], X.e02[i], X.e03[i]))
+            out[0][i] = r.e23
+            out[1][i] = r.e31
+            out[2][i] = r.e12
+            out[3][i] = r.e01
+            out[4][i] = r.e02
+            out[5][i] = r.e03
+
+    @_numba.njit(cache=True)
+    def _motor_on_line_batch_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_line_element(V, Line(X.e23[i], X.e31[i], X.e12[i], X.e01[i], X.e02[i], X.e03[i]))
+            out[0][i] = r.e23
+            out[1][i] = r.e31
+            out[2][i] = r.e12
+            out[3][i] = r.e01
+            out[4][i] = r.e02
+            out[5][i] = r.e03
+
+
+def motor_on_line_numba(V, X, out=None):
+    """motor_on_line elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Line, V, X)
+    if _numba is None:
+        return _numba_fill(motor_on_line(V, X), out)
+    _motor_on_line_loop(V, X, out)
+    return out
+
+
+def motor_on_line_batch_numba(V, X, out=None):
+    """motor_on_line of one V on the arrays of X, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Line, X)
+    if _numba is None:
+        return _numba_fill(motor_on_line(V, X), out)
+    _motor_on_line_batch_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _motor_on_point_element(V, X):
+        _d13 = V.e23 * X.e021 - V.e02 * X.e123 - V.e12 * X.e032
+        _d14 = V.e03 * X.e123 + V.e23 * X.e013 - V.e31 * X.e032
+        _d12 = V.e01 * X.e123 + V.e31 * X.e021 - V.e12 * X.e013
+        _d15 = V.e0123 * X.e123
+        _d16 = 2.0 * (V.e12 * _d13 + V.e31 * _d14 - V.s * _d12 - V.e23 * _d15) + X.e032
+        _d17 = 2.0 * (V.e12 * _d12 + V.s * _d13 - V.e23 * _d14 - V.e31 * _d15) + X.e013
+        _d18 = X.e021 - 2.0 * (V.e31 * _d12 + V.e23 * _d13 + V.s * _d14 + V.e12 * _d15)
+        return Point(X.e123, _d16, _d17, _d18)
+
+    @_numba.njit(cache=True)
+    def _motor_on_point_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_point_element(Motor(V.s[i], V.e23[i], V.e31[i], V.e12[i], V.e01[i], V.e02[i], V.e03[i], V.e0123[i]), Point(X.e123[i], X.e032[i], X.e013[i], X.e021[i]))
+            out[0][i] = r.e123
+            out[1][i] = r.e032
+            out[2][i] = r.e013
+            out[3][i] = r.e021
+
+    @_numba.njit(cache=True)
+    def _motor_on_point_batch_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_point_element(V, Point(X.e123[i], X.e032[i], X.e013[i], X.e021[i]))
+            out[0][i] = r.e123
+            out[1][i] = r.e032
+            out[2][i] = r.e013
+            out[3][i] = r.e021
+
+
+def motor_on_point_numba(V, X, out=None):
+    """motor_on_point elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Point, V, X)
+    if _numba is None:
+        return _numba_fill(motor_on_point(V, X), out)
+    _motor_on_point_loop(V, X, out)
+    return out
+
+
+def motor_on_point_batch_numba(V, X, out=None):
+    """motor_on_point of one V on the arrays of X, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Point, X)
+    if _numba is None:
+        return _numba_fill(motor_on_point(V, X), out)
+    _motor_on_point_batch_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _motor_on_direction_element(V, X):
+        _d12 = V.e23 * X.e021 - V.e12 * X.e032
+        _d13 = V.e23 * X.e013 - V.e31 * X.e032
+        _d11 = V.e31 * X.e021 - V.e12 * X.e013
+        _d14 = 2.0 * (V.e12 * _d12 + V.e31 * _d13 - V.s * _d11) + X.e032
+        _d15 = 2.0 * (V.e12 * _d11 + V.s * _d12 - V.e23 * _d13) + X.e013
+        _d16 = X.e021 - 2.0 * (V.e31 * _d11 + V.e23 * _d12 + V.s * _d13)
+        return Direction(_d14, _d15, _d16)
+
+    @_numba.njit(cache=True)
+    def _motor_on_direction_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_direction_element(Motor(V.s[i], V.e23[i], V.e31[i], V.e12[i], V.e01[i], V.e02[i], V.e03[i], V.e0123[i]), Direction(X.e032[i], X.e013[i], X.e021[i]))
+            out[0][i] = r.e032
+            out[1][i] = r.e013
+            out[2][i] = r.e021
+
+    @_numba.njit(cache=True)
+    def _motor_on_direction_batch_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_direction_element(V, Direction(X.e032[i], X.e013[i], X.e021[i]))
+            out[0][i] = r.e032
+            out[1][i] = r.e013
+            out[2][i] = r.e021
+
+
+def motor_on_direction_numba(V, X, out=None):
+    """motor_on_direction elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Direction, V, X)
+    if _numba is None:
+        return _numba_fill(motor_on_direction(V, X), out)
+    _motor_on_direction_loop(V, X, out)
+    return out
+
+
+def motor_on_direction_batch_numba(V, X, out=None):
+    """motor_on_direction of one V on the arrays of X, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Direction, X)
+    if _numba is None:
+        return _numba_fill(motor_on_direction(V, X), out)
+    _motor_on_direction_batch_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _rotor_on_plane_element(V, X):
+        _d8 = V.e12 * X.e2 - V.e31 * X.e3
+        _d9 = V.e23 * X.e3 - V.e12 * X.e1
+        _d10 = V.e31 * X.e1 - V.e23 * X.e2
+        _d11 = 2.0 * (V.s * _d8 + V.e12 * _d9 - V.e31 * _d10) + X.e1
+        _d12 = 2.0 * (V.s * _d9 + V.e23 * _d10 - V.e12 * _d8) + X.e2
+        _d13 = 2.0 * (V.e31 * _d8 + V.s * _d10 - V.e23 * _d9) + X.e3
+        return Plane(X.e0, _d11, _d12, _d13)
+
+    @_numba.njit(cache=True)
+    def _rotor_on_plane_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _rotor_on_plane_element(Rotor(V.s[i], V.e23[i], V.e31[i], V.e12[i]), Plane(X.e0[i], X.e1[i], X.e2[i], X.e3[i]))
+            out[0][i] = r.e0
+            out[1][i] = r.e1
+            out[2][i] = r.e2
+            out[3][i] = r.e3
+
+
+def rotor_on_plane_numba(V, X, out=None):
+    """rotor_on_plane elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Plane, V, X)
+    if _numba is None:
+        return _numba_fill(rotor_on_plane(V, X), out)
+    _rotor_on_plane_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _rotor_on_line_element(V, X):
+        _d10 = V.e12 * X.e31 - V.e31 * X.e12
+        _d11 = V.e12 * X.e23 - V.e23 * X.e12
+        _d12 = V.e31 * X.e23 - V.e23 * X.e31
+        _d16 = 2.0 * (V.s * _d10 - V.e12 * _d11 - V.e31 * _d12) + X.e23
+        _d17 = 2.0 * (V.e23 * _d12 - V.e12 * _d10 - V.s * _d11) + X.e31
+        _d18 = 2.0 * (V.e31 * _d10 + V.e23 * _d11 + V.s * _d12) + X.e12
+        _d13 = V.e12 * X.e02 - V.e31 * X.e03
+        _d14 = V.e23 * X.e03 - V.e12 * X.e01
+        _d15 = V.e31 * X.e01 - V.e23 * X.e02
+        _d19 = 2.0 * (V.s * _d13 + V.e12 * _d14 - V.e31 * _d15) + X.e01
+        _d20 = 2.0 * (V.s * _d14 + V.e23 * _d15 - V.e12 * _d13) + X.e02
+        _d21 = 2.0 * (V.e31 * _d13 + V.s * _d15 - V.e23 * _d14) + X.e03
+        return Line(_d16, _d17, _d18, _d19, _d20, _d21)
+
+    @_numba.njit(cache=True)
+    def _rotor_on_line_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _rotor_on_line_element(Rotor(V.s[i], V.e23[i], V.e31[i], V.e12[i]), Line(X.e23[i], X.e31[i], X.e12[i], X.e01[i], X.e02[i], X.e03[i]))
+            out[0][i] = r.e23
+            out[1][i] = r.e31
+            out[2][i] = r.e12
+            out[3][i] = r.e01
+            out[4][i] = r.e02
+            out[5][i] = r.e03
+
+
+def rotor_on_line_numba(V, X, out=None):
+    """rotor_on_line elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Line, V, X)
+    if _numba is None:
+        return _numba_fill(rotor_on_line(V, X), out)
+    _rotor_on_line_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _rotor_on_point_element(V, X):
+        _d9 = V.e23 * X.e021 - V.e12 * X.e032
+        _d10 = V.e23 * X.e013 - V.e31 * X.e032
+        _d8 = V.e31 * X.e021 - V.e12 * X.e013
+        _d11 = 2.0 * (V.e12 * _d9 + V.e31 * _d10 - V.s * _d8) + X.e032
+        _d12 = 2.0 * (V.e12 * _d8 + V.s * _d9 - V.e23 * _d10) + X.e013
+        _d13 = X.e021 - 2.0 * (V.e31 * _d8 + V.e23 * _d9 + V.s * _d10)
+        return Point(X.e123, _d11, _d12, _d13)
+
+    @_numba.njit(cache=True)
+    def _rotor_on_point_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _rotor_on_point_element(Rotor(V.s[i], V.e23[i], V.e31[i], V.e12[i]), Point(X.e123[i], X.e032[i], X.e013[i], X.e021[i]))
+            out[0][i] = r.e123
+            out[1][i] = r.e032
+            out[2][i] = r.e013
+            out[3][i] = r.e021
+
+
+def rotor_on_point_numba(V, X, out=None):
+    """rotor_on_point elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Point, V, X)
+    if _numba is None:
+        return _numba_fill(rotor_on_point(V, X), out)
+    _rotor_on_point_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _rotor_on_direction_element(V, X):
+        _d8 = V.e23 * X.e021 - V.e12 * X.e032
+        _d9 = V.e23 * X.e013 - V.e31 * X.e032
+        _d7 = V.e31 * X.e021 - V.e12 * X.e013
+        _d10 = 2.0 * (V.e12 * _d8 + V.e31 * _d9 - V.s * _d7) + X.e032
+        _d11 = 2.0 * (V.e12 * _d7 + V.s * _d8 - V.e23 * _d9) + X.e013
+        _d12 = X.e021 - 2.0 * (V.e31 * _d7 + V.e23 * _d8 + V.s * _d9)
+        return Direction(_d10, _d11, _d12)
+
+    @_numba.njit(cache=True)
+    def _rotor_on_direction_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _rotor_on_direction_element(Rotor(V.s[i], V.e23[i], V.e31[i], V.e12[i]), Direction(X.e032[i], X.e013[i], X.e021[i]))
+            out[0][i] = r.e032
+            out[1][i] = r.e013
+            out[2][i] = r.e021
+
+
+def rotor_on_direction_numba(V, X, out=None):
+    """rotor_on_direction elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Direction, V, X)
+    if _numba is None:
+        return _numba_fill(rotor_on_direction(V, X), out)
+    _rotor_on_direction_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _translator_on_plane_element(V, X):
+        _d8 = V.e01 * X.e1 + V.e02 * X.e2 + V.e03 * X.e3
+        _d9 = X.e0 + 2.0 * (V.s * _d8)
+        return Plane(_d9, X.e1, X.e2, X.e3)
+
+    @_numba.njit(cache=True)
+    def _translator_on_plane_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _translator_on_plane_element(Translator(V.s[i], V.e01[i], V.e02[i], V.e03[i]), Plane(X.e0[i], X.e1[i], X.e2[i], X.e3[i]))
+            out[0][i] = r.e0
+            out[1][i] = r.e1
+            out[2][i] = r.e2
+            out[3][i] = r.e3
+
+
+def translator_on_plane_numba(V, X, out=None):
+    """translator_on_plane elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Plane, V, X)
+    if _numba is None:
+        return _numba_fill(translator_on_plane(V, X), out)
+    _translator_on_plane_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _translator_on_line_element(V, X):
+        _d10 = V.e03 * X.e31 - V.e02 * X.e12
+        _d13 = X.e01 + 2.0 * (V.s * _d10)
+        _d11 = V.e01 * X.e12 - V.e03 * X.e23
+        _d14 = X.e02 + 2.0 * (V.s * _d11)
+        _d12 = V.e02 * X.e23 - V.e01 * X.e31
+        _d15 = X.e03 + 2.0 * (V.s * _d12)
+        return Line(X.e23, X.e31, X.e12, _d13, _d14, _d15)
+
+    @_numba.njit(cache=True)
+    def _translator_on_line_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _translator_on_line_element(Translator(V.s[i], V.e01[i], V.e02[i], V.e03[i]), Line(X.e23[i], X.e31[i], X.e12[i], X.e01[i], X.e02[i], X.e03[i]))
+            out[0][i] = r.e23
+            out[1][i] = r.e31
+            out[2][i] = r.e12
+            out[3][i] = r.e01
+            out[4][i] = r.e02
+            out[5][i] = r.e03
+
+
+def translator_on_line_numba(V, X, out=None):
+    """translator_on_line elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Line, V, X)
+    if _numba is None:
+        return _numba_fill(translator_on_line(V, X), out)
+    _translator_on_line_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _translator_on_point_element(V, X):
+        return Point(X.e123, X.e032 - 2.0 * (V.s * V.e01 * X.e123), X.e013 - 2.0 * (V.s * V.e02 * X.e123), X.e021 - 2.0 * (V.s * V.e03 * X.e123))
+
+    @_numba.njit(cache=True)
+    def _translator_on_point_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _translator_on_point_element(Translator(V.s[i], V.e01[i], V.e02[i], V.e03[i]), Point(X.e123[i], X.e032[i], X.e013[i], X.e021[i]))
+            out[0][i] = r.e123
+            out[1][i] = r.e032
+            out[2][i] = r.e013
+            out[3][i] = r.e021
+
+
+def translator_on_point_numba(V, X, out=None):
+    """translator_on_point elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Point, V, X)
+    if _numba is None:
+        return _numba_fill(translator_on_point(V, X), out)
+    _translator_on_point_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _translator_on_direction_element(V, X):
+        return Direction(X.e032, X.e013, X.e021)
+
+    @_numba.njit(cache=True)
+    def _translator_on_direction_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _translator_on_direction_element(Translator(V.s[i], V.e01[i], V.e02[i], V.e03[i]), Direction(X.e032[i], X.e013[i], X.e021[i]))
+            out[0][i] = r.e032
+            out[1][i] = r.e013
+            out[2][i] = r.e021
+
+
+def translator_on_direction_numba(V, X, out=None):
+    """translator_on_direction elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Direction, V, X)
+    if _numba is None:
+        return _numba_fill(translator_on_direction(V, X), out)
+    _translator_on_direction_loop(V, X, out)
+    return out

@@ -11054,3 +11054,40 @@ pub fn motor_on_direction_simd(v: Motor, x: Direction) -> Direction {
         e021: r2,
     }
 }
+/// gp_motor_motor_fold_simd: a b[0] ... b[n-1], the chain m = m b[i] on 8 lanes: per step 8 multiplies, 7 adds, 1 negation, 8 signed shuffles.
+///
+/// The running product stays one array of 8 lanes across the steps; each step's
+/// shuffles are array literals and its sum a fixed-width loop (LLVM vectorizes both).
+#[inline]
+pub fn gp_motor_motor_fold_simd(a: Motor, b: &[Motor]) -> Motor {
+    let mut _a = [a.s, a.e23, a.e31, a.e12, a.e01, a.e02, a.e03, a.e0123];
+    for _b in b {
+        let [_m0, _m1, _m2, _m3, _m4, _m5, _m6, _m7] = _a;
+        let [_n0, _n1, _n2, _n3, _n4, _n5, _n6, _n7] = _a.map(|v| -v);
+        let _t2 = [_n1, _m0, _n3, _m2, _n7, _n6, _m5, _m4];
+        let _t3 = [_n2, _m3, _m0, _n1, _m6, _n7, _n4, _m5];
+        let _t4 = [_n3, _n2, _m1, _m0, _n5, _m4, _n7, _m6];
+        let _t5 = [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, _m0, _n3, _m2, _m1];
+        let _t6 = [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, _m3, _m0, _n1, _m2];
+        let _t7 = [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, _n2, _m1, _m0, _m3];
+        let _t8 = [0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64, _n1, _n2, _n3, _m0];
+        let mut _v = [0.0_f64; 8];
+        for (j, r) in _v.iter_mut().enumerate() {
+            *r = ((_fma(_b.e23, _t2[j], _b.s * _a[j])) + (_fma(_b.e12, _t4[j], _b.e31 * _t3[j])))
+                + ((_fma(_b.e02, _t6[j], _b.e01 * _t5[j]))
+                    + (_fma(_b.e0123, _t8[j], _b.e03 * _t7[j])));
+        }
+        _a = _v;
+    }
+    let [_r0, _r1, _r2, _r3, _r4, _r5, _r6, _r7] = _a;
+    Motor {
+        s: _r0,
+        e23: _r1,
+        e31: _r2,
+        e12: _r3,
+        e01: _r4,
+        e02: _r5,
+        e03: _r6,
+        e0123: _r7,
+    }
+}

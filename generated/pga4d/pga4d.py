@@ -5592,3 +5592,1065 @@ def motor_on_direction_batch_soa(V, X, out=None):
         t = (0.0, 0.0, 0.0, 0.0)
     _np.matmul(A, X, out=out)
     return out
+
+
+# -- compiled forms (pgagen[numba]): numba's njit where numba is installed ---------------------
+# <k>_numba(A, B, out=None): element i of every input (NamedTuples of 1-D arrays of one length)
+# -> element i of the result; <k>_batch_numba(V, X, out=None): one V (fields numbers) on the
+# elements of X.  The result is a NamedTuple of new arrays of the inputs' dtype, or out's
+# arrays filled in place.  Without numba the same names run the numpy kernel.
+
+try:
+    import numba as _numba
+except Exception:           # not installed, or its LLVM cannot load here: the numpy kernels
+    _numba = None
+
+
+def _numba_out(cls, *inputs):
+    """A NamedTuple cls of empty arrays, of the length and dtype of the inputs' arrays."""
+    arrays = [f for x in inputs for f in x if _np.ndim(f)]
+    return cls(*(_np.empty(len(arrays[0]), _np.result_type(*arrays)) for _ in cls._fields))
+
+
+def _numba_fill(r, out):
+    """The numpy kernel's result r copied into out (the forms' fallback without numba)."""
+    for dst, src in zip(out, r):
+        dst[...] = src
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _motor_on_unit_point_element(M, P):
+        _d20 = M.e34 * P.e0124 + M.e14 * P.e0234 - M.e04 - M.e24 * P.e0134
+        _d21 = M.e03 + M.e23 * P.e0134 - M.e34 * P.e0123 - M.e13 * P.e0234
+        _d23 = M.e01 + M.e13 * P.e0124 - M.e14 * P.e0123 - M.e12 * P.e0134
+        _d26 = M.e1234 * P.e0134 - M.e0134
+        _d22 = M.e24 * P.e0123 + M.e12 * P.e0234 - M.e02 - M.e23 * P.e0124
+        _d24 = M.e0124 - M.e1234 * P.e0124
+        _d25 = M.e1234 * P.e0123 - M.e0123
+        _d27 = M.e0234 - M.e1234 * P.e0234
+        _d28 = 2.0 * (M.s * _d20 + M.e34 * _d21 + M.e14 * _d23 + M.e13 * _d26 - M.e24 * _d22 - M.e12 * _d24 - M.e1234 * _d25 - M.e23 * _d27) + P.e0123
+        _d29 = 2.0 * (M.s * _d21 + M.e23 * _d22 + M.e1234 * _d24 + M.e14 * _d26 - M.e34 * _d20 - M.e13 * _d23 - M.e12 * _d25 - M.e24 * _d27) + P.e0124
+        _d30 = 2.0 * (M.e24 * _d20 + M.s * _d22 + M.e12 * _d23 + M.e14 * _d24 - M.e23 * _d21 - M.e13 * _d25 - M.e1234 * _d26 - M.e34 * _d27) + P.e0134
+        _d31 = 2.0 * (M.e13 * _d21 + M.s * _d23 + M.e24 * _d24 + M.e1234 * _d27 - M.e14 * _d20 - M.e12 * _d22 - M.e23 * _d25 - M.e34 * _d26) + P.e0234
+        return Point(_d28, _d29, _d30, _d31, 1.0)
+
+    @_numba.njit(cache=True)
+    def _motor_on_unit_point_loop(M, P, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_unit_point_element(Motor(M.s[i], M.e01[i], M.e02[i], M.e03[i], M.e04[i], M.e12[i], M.e13[i], M.e14[i], M.e23[i], M.e24[i], M.e34[i], M.e0123[i], M.e0124[i], M.e0134[i], M.e0234[i], M.e1234[i]), Point(P.e0123[i], P.e0124[i], P.e0134[i], P.e0234[i], P.e1234[i]))
+            out[0][i] = r.e0123
+            out[1][i] = r.e0124
+            out[2][i] = r.e0134
+            out[3][i] = r.e0234
+            out[4][i] = r.e1234
+
+    @_numba.njit(cache=True)
+    def _motor_on_unit_point_batch_loop(M, P, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_unit_point_element(M, Point(P.e0123[i], P.e0124[i], P.e0134[i], P.e0234[i], P.e1234[i]))
+            out[0][i] = r.e0123
+            out[1][i] = r.e0124
+            out[2][i] = r.e0134
+            out[3][i] = r.e0234
+            out[4][i] = r.e1234
+
+
+def motor_on_unit_point_numba(M, P, out=None):
+    """motor_on_unit_point elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Point, M, P)
+    if _numba is None:
+        return _numba_fill(motor_on_unit_point(M, P), out)
+    _motor_on_unit_point_loop(M, P, out)
+    return out
+
+
+def motor_on_unit_point_batch_numba(M, P, out=None):
+    """motor_on_unit_point of one M on the arrays of P, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Point, P)
+    if _numba is None:
+        return _numba_fill(motor_on_unit_point(M, P), out)
+    _motor_on_unit_point_batch_loop(M, P, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_rotor_rotor_element(a, b):
+        return Rotor(a.s * b.s + a.e1234 * b.e1234 - a.e12 * b.e12 - a.e13 * b.e13 - a.e14 * b.e14 - a.e23 * b.e23 - a.e24 * b.e24 - a.e34 * b.e34, a.e12 * b.s + a.s * b.e12 + a.e23 * b.e13 + a.e24 * b.e14 - a.e13 * b.e23 - a.e14 * b.e24 - a.e1234 * b.e34 - a.e34 * b.e1234, a.e13 * b.s + a.s * b.e13 + a.e34 * b.e14 + a.e12 * b.e23 + a.e1234 * b.e24 + a.e24 * b.e1234 - a.e23 * b.e12 - a.e14 * b.e34, a.e14 * b.s + a.s * b.e14 + a.e12 * b.e24 + a.e13 * b.e34 - a.e24 * b.e12 - a.e34 * b.e13 - a.e1234 * b.e23 - a.e23 * b.e1234, a.e23 * b.s + a.e13 * b.e12 + a.s * b.e23 + a.e34 * b.e24 - a.e12 * b.e13 - a.e1234 * b.e14 - a.e24 * b.e34 - a.e14 * b.e1234, a.e24 * b.s + a.e14 * b.e12 + a.e1234 * b.e13 + a.s * b.e24 + a.e23 * b.e34 + a.e13 * b.e1234 - a.e12 * b.e14 - a.e34 * b.e23, a.e34 * b.s + a.e14 * b.e13 + a.e24 * b.e23 + a.s * b.e34 - a.e1234 * b.e12 - a.e13 * b.e14 - a.e23 * b.e24 - a.e12 * b.e1234, a.e1234 * b.s + a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 + a.s * b.e1234 - a.e24 * b.e13 - a.e13 * b.e24)
+
+    @_numba.njit(cache=True)
+    def _gp_rotor_rotor_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_rotor_rotor_element(Rotor(a.s[i], a.e12[i], a.e13[i], a.e14[i], a.e23[i], a.e24[i], a.e34[i], a.e1234[i]), Rotor(b.s[i], b.e12[i], b.e13[i], b.e14[i], b.e23[i], b.e24[i], b.e34[i], b.e1234[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e12
+            out[2][i] = r.e13
+            out[3][i] = r.e14
+            out[4][i] = r.e23
+            out[5][i] = r.e24
+            out[6][i] = r.e34
+            out[7][i] = r.e1234
+
+
+def gp_rotor_rotor_numba(a, b, out=None):
+    """gp_rotor_rotor elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Rotor, a, b)
+    if _numba is None:
+        return _numba_fill(gp_rotor_rotor(a, b), out)
+    _gp_rotor_rotor_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_rotor_translator_element(a, b):
+        return Motor(a.s * b.s, a.s * b.e01 + a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04, a.s * b.e02 + a.e23 * b.e03 + a.e24 * b.e04 - a.e12 * b.e01, a.s * b.e03 + a.e34 * b.e04 - a.e13 * b.e01 - a.e23 * b.e02, a.s * b.e04 - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03, a.e12 * b.s, a.e13 * b.s, a.e14 * b.s, a.e23 * b.s, a.e24 * b.s, a.e34 * b.s, a.e23 * b.e01 + a.e12 * b.e03 + a.e1234 * b.e04 - a.e13 * b.e02, a.e24 * b.e01 + a.e12 * b.e04 - a.e14 * b.e02 - a.e1234 * b.e03, a.e34 * b.e01 + a.e1234 * b.e02 + a.e13 * b.e04 - a.e14 * b.e03, a.e34 * b.e02 + a.e23 * b.e04 - a.e1234 * b.e01 - a.e24 * b.e03, a.e1234 * b.s)
+
+    @_numba.njit(cache=True)
+    def _gp_rotor_translator_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_rotor_translator_element(Rotor(a.s[i], a.e12[i], a.e13[i], a.e14[i], a.e23[i], a.e24[i], a.e34[i], a.e1234[i]), Translator(b.s[i], b.e01[i], b.e02[i], b.e03[i], b.e04[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e01
+            out[2][i] = r.e02
+            out[3][i] = r.e03
+            out[4][i] = r.e04
+            out[5][i] = r.e12
+            out[6][i] = r.e13
+            out[7][i] = r.e14
+            out[8][i] = r.e23
+            out[9][i] = r.e24
+            out[10][i] = r.e34
+            out[11][i] = r.e0123
+            out[12][i] = r.e0124
+            out[13][i] = r.e0134
+            out[14][i] = r.e0234
+            out[15][i] = r.e1234
+
+
+def gp_rotor_translator_numba(a, b, out=None):
+    """gp_rotor_translator elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Motor, a, b)
+    if _numba is None:
+        return _numba_fill(gp_rotor_translator(a, b), out)
+    _gp_rotor_translator_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_rotor_motor_element(a, b):
+        return Motor(a.s * b.s + a.e1234 * b.e1234 - a.e12 * b.e12 - a.e13 * b.e13 - a.e14 * b.e14 - a.e23 * b.e23 - a.e24 * b.e24 - a.e34 * b.e34, a.s * b.e01 + a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04 - a.e23 * b.e0123 - a.e24 * b.e0124 - a.e34 * b.e0134 - a.e1234 * b.e0234, a.s * b.e02 + a.e23 * b.e03 + a.e24 * b.e04 + a.e13 * b.e0123 + a.e14 * b.e0124 + a.e1234 * b.e0134 - a.e12 * b.e01 - a.e34 * b.e0234, a.s * b.e03 + a.e34 * b.e04 + a.e14 * b.e0134 + a.e24 * b.e0234 - a.e13 * b.e01 - a.e23 * b.e02 - a.e12 * b.e0123 - a.e1234 * b.e0124, a.s * b.e04 + a.e1234 * b.e0123 - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03 - a.e12 * b.e0124 - a.e13 * b.e0134 - a.e23 * b.e0234, a.e12 * b.s + a.s * b.e12 + a.e23 * b.e13 + a.e24 * b.e14 - a.e13 * b.e23 - a.e14 * b.e24 - a.e1234 * b.e34 - a.e34 * b.e1234, a.e13 * b.s + a.s * b.e13 + a.e34 * b.e14 + a.e12 * b.e23 + a.e1234 * b.e24 + a.e24 * b.e1234 - a.e23 * b.e12 - a.e14 * b.e34, a.e14 * b.s + a.s * b.e14 + a.e12 * b.e24 + a.e13 * b.e34 - a.e24 * b.e12 - a.e34 * b.e13 - a.e1234 * b.e23 - a.e23 * b.e1234, a.e23 * b.s + a.e13 * b.e12 + a.s * b.e23 + a.e34 * b.e24 - a.e12 * b.e13 - a.e1234 * b.e14 - a.e24 * b.e34 - a.e14 * b.e1234, a.e24 * b.s + a.e14 * b.e12 + a.e1234 * b.e13 + a.s * b.e24 + a.e23 * b.e34 + a.e13 * b.e1234 - a.e12 * b.e14 - a.e34 * b.e23, a.e34 * b.s + a.e14 * b.e13 + a.e24 * b.e23 + a.s * b.e34 - a.e1234 * b.e12 - a.e13 * b.e14 - a.e23 * b.e24 - a.e12 * b.e1234, a.e23 * b.e01 + a.e12 * b.e03 + a.e1234 * b.e04 + a.s * b.e0123 + a.e34 * b.e0124 + a.e14 * b.e0234 - a.e13 * b.e02 - a.e24 * b.e0134, a.e24 * b.e01 + a.e12 * b.e04 + a.s * b.e0124 + a.e23 * b.e0134 - a.e14 * b.e02 - a.e1234 * b.e03 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e34 * b.e01 + a.e1234 * b.e02 + a.e13 * b.e04 + a.e24 * b.e0123 + a.s * b.e0134 + a.e12 * b.e0234 - a.e14 * b.e03 - a.e23 * b.e0124, a.e34 * b.e02 + a.e23 * b.e04 + a.e13 * b.e0124 + a.s * b.e0234 - a.e1234 * b.e01 - a.e24 * b.e03 - a.e14 * b.e0123 - a.e12 * b.e0134, a.e1234 * b.s + a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 + a.s * b.e1234 - a.e24 * b.e13 - a.e13 * b.e24)
+
+    @_numba.njit(cache=True)
+    def _gp_rotor_motor_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_rotor_motor_element(Rotor(a.s[i], a.e12[i], a.e13[i], a.e14[i], a.e23[i], a.e24[i], a.e34[i], a.e1234[i]), Motor(b.s[i], b.e01[i], b.e02[i], b.e03[i], b.e04[i], b.e12[i], b.e13[i], b.e14[i], b.e23[i], b.e24[i], b.e34[i], b.e0123[i], b.e0124[i], b.e0134[i], b.e0234[i], b.e1234[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e01
+            out[2][i] = r.e02
+            out[3][i] = r.e03
+            out[4][i] = r.e04
+            out[5][i] = r.e12
+            out[6][i] = r.e13
+            out[7][i] = r.e14
+            out[8][i] = r.e23
+            out[9][i] = r.e24
+            out[10][i] = r.e34
+            out[11][i] = r.e0123
+            out[12][i] = r.e0124
+            out[13][i] = r.e0134
+            out[14][i] = r.e0234
+            out[15][i] = r.e1234
+
+
+def gp_rotor_motor_numba(a, b, out=None):
+    """gp_rotor_motor elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Motor, a, b)
+    if _numba is None:
+        return _numba_fill(gp_rotor_motor(a, b), out)
+    _gp_rotor_motor_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_translator_rotor_element(a, b):
+        return Motor(a.s * b.s, a.e01 * b.s - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14, a.e02 * b.s + a.e01 * b.e12 - a.e03 * b.e23 - a.e04 * b.e24, a.e03 * b.s + a.e01 * b.e13 + a.e02 * b.e23 - a.e04 * b.e34, a.e04 * b.s + a.e01 * b.e14 + a.e02 * b.e24 + a.e03 * b.e34, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e23, a.s * b.e24, a.s * b.e34, a.e03 * b.e12 + a.e01 * b.e23 - a.e02 * b.e13 - a.e04 * b.e1234, a.e04 * b.e12 + a.e01 * b.e24 + a.e03 * b.e1234 - a.e02 * b.e14, a.e04 * b.e13 + a.e01 * b.e34 - a.e03 * b.e14 - a.e02 * b.e1234, a.e04 * b.e23 + a.e02 * b.e34 + a.e01 * b.e1234 - a.e03 * b.e24, a.s * b.e1234)
+
+    @_numba.njit(cache=True)
+    def _gp_translator_rotor_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_translator_rotor_element(Translator(a.s[i], a.e01[i], a.e02[i], a.e03[i], a.e04[i]), Rotor(b.s[i], b.e12[i], b.e13[i], b.e14[i], b.e23[i], b.e24[i], b.e34[i], b.e1234[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e01
+            out[2][i] = r.e02
+            out[3][i] = r.e03
+            out[4][i] = r.e04
+            out[5][i] = r.e12
+            out[6][i] = r.e13
+            out[7][i] = r.e14
+            out[8][i] = r.e23
+            out[9][i] = r.e24
+            out[10][i] = r.e34
+            out[11][i] = r.e0123
+            out[12][i] = r.e0124
+            out[13][i] = r.e0134
+            out[14][i] = r.e0234
+            out[15][i] = r.e1234
+
+
+def gp_translator_rotor_numba(a, b, out=None):
+    """gp_translator_rotor elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Motor, a, b)
+    if _numba is None:
+        return _numba_fill(gp_translator_rotor(a, b), out)
+    _gp_translator_rotor_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_translator_translator_element(a, b):
+        return Translator(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03, a.e04 * b.s + a.s * b.e04)
+
+    @_numba.njit(cache=True)
+    def _gp_translator_translator_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_translator_translator_element(Translator(a.s[i], a.e01[i], a.e02[i], a.e03[i], a.e04[i]), Translator(b.s[i], b.e01[i], b.e02[i], b.e03[i], b.e04[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e01
+            out[2][i] = r.e02
+            out[3][i] = r.e03
+            out[4][i] = r.e04
+
+
+def gp_translator_translator_numba(a, b, out=None):
+    """gp_translator_translator elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Translator, a, b)
+    if _numba is None:
+        return _numba_fill(gp_translator_translator(a, b), out)
+    _gp_translator_translator_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_translator_motor_element(a, b):
+        return Motor(a.s * b.s, a.e01 * b.s + a.s * b.e01 - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14, a.e02 * b.s + a.s * b.e02 + a.e01 * b.e12 - a.e03 * b.e23 - a.e04 * b.e24, a.e03 * b.s + a.s * b.e03 + a.e01 * b.e13 + a.e02 * b.e23 - a.e04 * b.e34, a.e04 * b.s + a.s * b.e04 + a.e01 * b.e14 + a.e02 * b.e24 + a.e03 * b.e34, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e23, a.s * b.e24, a.s * b.e34, a.e03 * b.e12 + a.e01 * b.e23 + a.s * b.e0123 - a.e02 * b.e13 - a.e04 * b.e1234, a.e04 * b.e12 + a.e01 * b.e24 + a.s * b.e0124 + a.e03 * b.e1234 - a.e02 * b.e14, a.e04 * b.e13 + a.e01 * b.e34 + a.s * b.e0134 - a.e03 * b.e14 - a.e02 * b.e1234, a.e04 * b.e23 + a.e02 * b.e34 + a.s * b.e0234 + a.e01 * b.e1234 - a.e03 * b.e24, a.s * b.e1234)
+
+    @_numba.njit(cache=True)
+    def _gp_translator_motor_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_translator_motor_element(Translator(a.s[i], a.e01[i], a.e02[i], a.e03[i], a.e04[i]), Motor(b.s[i], b.e01[i], b.e02[i], b.e03[i], b.e04[i], b.e12[i], b.e13[i], b.e14[i], b.e23[i], b.e24[i], b.e34[i], b.e0123[i], b.e0124[i], b.e0134[i], b.e0234[i], b.e1234[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e01
+            out[2][i] = r.e02
+            out[3][i] = r.e03
+            out[4][i] = r.e04
+            out[5][i] = r.e12
+            out[6][i] = r.e13
+            out[7][i] = r.e14
+            out[8][i] = r.e23
+            out[9][i] = r.e24
+            out[10][i] = r.e34
+            out[11][i] = r.e0123
+            out[12][i] = r.e0124
+            out[13][i] = r.e0134
+            out[14][i] = r.e0234
+            out[15][i] = r.e1234
+
+
+def gp_translator_motor_numba(a, b, out=None):
+    """gp_translator_motor elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Motor, a, b)
+    if _numba is None:
+        return _numba_fill(gp_translator_motor(a, b), out)
+    _gp_translator_motor_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_motor_rotor_element(a, b):
+        return Motor(a.s * b.s + a.e1234 * b.e1234 - a.e12 * b.e12 - a.e13 * b.e13 - a.e14 * b.e14 - a.e23 * b.e23 - a.e24 * b.e24 - a.e34 * b.e34, a.e01 * b.s + a.e0234 * b.e1234 - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14 - a.e0123 * b.e23 - a.e0124 * b.e24 - a.e0134 * b.e34, a.e02 * b.s + a.e01 * b.e12 + a.e0123 * b.e13 + a.e0124 * b.e14 - a.e03 * b.e23 - a.e04 * b.e24 - a.e0234 * b.e34 - a.e0134 * b.e1234, a.e03 * b.s + a.e01 * b.e13 + a.e0134 * b.e14 + a.e02 * b.e23 + a.e0234 * b.e24 + a.e0124 * b.e1234 - a.e0123 * b.e12 - a.e04 * b.e34, a.e04 * b.s + a.e01 * b.e14 + a.e02 * b.e24 + a.e03 * b.e34 - a.e0124 * b.e12 - a.e0134 * b.e13 - a.e0234 * b.e23 - a.e0123 * b.e1234, a.e12 * b.s + a.s * b.e12 + a.e23 * b.e13 + a.e24 * b.e14 - a.e13 * b.e23 - a.e14 * b.e24 - a.e1234 * b.e34 - a.e34 * b.e1234, a.e13 * b.s + a.s * b.e13 + a.e34 * b.e14 + a.e12 * b.e23 + a.e1234 * b.e24 + a.e24 * b.e1234 - a.e23 * b.e12 - a.e14 * b.e34, a.e14 * b.s + a.s * b.e14 + a.e12 * b.e24 + a.e13 * b.e34 - a.e24 * b.e12 - a.e34 * b.e13 - a.e1234 * b.e23 - a.e23 * b.e1234, a.e23 * b.s + a.e13 * b.e12 + a.s * b.e23 + a.e34 * b.e24 - a.e12 * b.e13 - a.e1234 * b.e14 - a.e24 * b.e34 - a.e14 * b.e1234, a.e24 * b.s + a.e14 * b.e12 + a.e1234 * b.e13 + a.s * b.e24 + a.e23 * b.e34 + a.e13 * b.e1234 - a.e12 * b.e14 - a.e34 * b.e23, a.e34 * b.s + a.e14 * b.e13 + a.e24 * b.e23 + a.s * b.e34 - a.e1234 * b.e12 - a.e13 * b.e14 - a.e23 * b.e24 - a.e12 * b.e1234, a.e0123 * b.s + a.e03 * b.e12 + a.e01 * b.e23 + a.e0134 * b.e24 - a.e02 * b.e13 - a.e0234 * b.e14 - a.e0124 * b.e34 - a.e04 * b.e1234, a.e0124 * b.s + a.e04 * b.e12 + a.e0234 * b.e13 + a.e01 * b.e24 + a.e0123 * b.e34 + a.e03 * b.e1234 - a.e02 * b.e14 - a.e0134 * b.e23, a.e0134 * b.s + a.e04 * b.e13 + a.e0124 * b.e23 + a.e01 * b.e34 - a.e0234 * b.e12 - a.e03 * b.e14 - a.e0123 * b.e24 - a.e02 * b.e1234, a.e0234 * b.s + a.e0134 * b.e12 + a.e0123 * b.e14 + a.e04 * b.e23 + a.e02 * b.e34 + a.e01 * b.e1234 - a.e0124 * b.e13 - a.e03 * b.e24, a.e1234 * b.s + a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 + a.s * b.e1234 - a.e24 * b.e13 - a.e13 * b.e24)
+
+    @_numba.njit(cache=True)
+    def _gp_motor_rotor_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_motor_rotor_element(Motor(a.s[i], a.e01[i], a.e02[i], a.e03[i], a.e04[i], a.e12[i], a.e13[i], a.e14[i], a.e23[i], a.e24[i], a.e34[i], a.e0123[i], a.e0124[i], a.e0134[i], a.e0234[i], a.e1234[i]), Rotor(b.s[i], b.e12[i], b.e13[i], b.e14[i], b.e23[i], b.e24[i], b.e34[i], b.e1234[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e01
+            out[2][i] = r.e02
+            out[3][i] = r.e03
+            out[4][i] = r.e04
+            out[5][i] = r.e12
+            out[6][i] = r.e13
+            out[7][i] = r.e14
+            out[8][i] = r.e23
+            out[9][i] = r.e24
+            out[10][i] = r.e34
+            out[11][i] = r.e0123
+            out[12][i] = r.e0124
+            out[13][i] = r.e0134
+            out[14][i] = r.e0234
+            out[15][i] = r.e1234
+
+
+def gp_motor_rotor_numba(a, b, out=None):
+    """gp_motor_rotor elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Motor, a, b)
+    if _numba is None:
+        return _numba_fill(gp_motor_rotor(a, b), out)
+    _gp_motor_rotor_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_motor_translator_element(a, b):
+        return Motor(a.s * b.s, a.e01 * b.s + a.s * b.e01 + a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04, a.e02 * b.s + a.s * b.e02 + a.e23 * b.e03 + a.e24 * b.e04 - a.e12 * b.e01, a.e03 * b.s + a.s * b.e03 + a.e34 * b.e04 - a.e13 * b.e01 - a.e23 * b.e02, a.e04 * b.s + a.s * b.e04 - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03, a.e12 * b.s, a.e13 * b.s, a.e14 * b.s, a.e23 * b.s, a.e24 * b.s, a.e34 * b.s, a.e0123 * b.s + a.e23 * b.e01 + a.e12 * b.e03 + a.e1234 * b.e04 - a.e13 * b.e02, a.e0124 * b.s + a.e24 * b.e01 + a.e12 * b.e04 - a.e14 * b.e02 - a.e1234 * b.e03, a.e0134 * b.s + a.e34 * b.e01 + a.e1234 * b.e02 + a.e13 * b.e04 - a.e14 * b.e03, a.e0234 * b.s + a.e34 * b.e02 + a.e23 * b.e04 - a.e1234 * b.e01 - a.e24 * b.e03, a.e1234 * b.s)
+
+    @_numba.njit(cache=True)
+    def _gp_motor_translator_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_motor_translator_element(Motor(a.s[i], a.e01[i], a.e02[i], a.e03[i], a.e04[i], a.e12[i], a.e13[i], a.e14[i], a.e23[i], a.e24[i], a.e34[i], a.e0123[i], a.e0124[i], a.e0134[i], a.e0234[i], a.e1234[i]), Translator(b.s[i], b.e01[i], b.e02[i], b.e03[i], b.e04[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e01
+            out[2][i] = r.e02
+            out[3][i] = r.e03
+            out[4][i] = r.e04
+            out[5][i] = r.e12
+            out[6][i] = r.e13
+            out[7][i] = r.e14
+            out[8][i] = r.e23
+            out[9][i] = r.e24
+            out[10][i] = r.e34
+            out[11][i] = r.e0123
+            out[12][i] = r.e0124
+            out[13][i] = r.e0134
+            out[14][i] = r.e0234
+            out[15][i] = r.e1234
+
+
+def gp_motor_translator_numba(a, b, out=None):
+    """gp_motor_translator elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Motor, a, b)
+    if _numba is None:
+        return _numba_fill(gp_motor_translator(a, b), out)
+    _gp_motor_translator_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_motor_motor_element(a, b):
+        return Motor(a.s * b.s + a.e1234 * b.e1234 - a.e12 * b.e12 - a.e13 * b.e13 - a.e14 * b.e14 - a.e23 * b.e23 - a.e24 * b.e24 - a.e34 * b.e34, a.e01 * b.s + a.s * b.e01 + a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04 + a.e0234 * b.e1234 - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14 - a.e0123 * b.e23 - a.e0124 * b.e24 - a.e0134 * b.e34 - a.e23 * b.e0123 - a.e24 * b.e0124 - a.e34 * b.e0134 - a.e1234 * b.e0234, a.e02 * b.s + a.s * b.e02 + a.e23 * b.e03 + a.e24 * b.e04 + a.e01 * b.e12 + a.e0123 * b.e13 + a.e0124 * b.e14 + a.e13 * b.e0123 + a.e14 * b.e0124 + a.e1234 * b.e0134 - a.e12 * b.e01 - a.e03 * b.e23 - a.e04 * b.e24 - a.e0234 * b.e34 - a.e34 * b.e0234 - a.e0134 * b.e1234, a.e03 * b.s + a.s * b.e03 + a.e34 * b.e04 + a.e01 * b.e13 + a.e0134 * b.e14 + a.e02 * b.e23 + a.e0234 * b.e24 + a.e14 * b.e0134 + a.e24 * b.e0234 + a.e0124 * b.e1234 - a.e13 * b.e01 - a.e23 * b.e02 - a.e0123 * b.e12 - a.e04 * b.e34 - a.e12 * b.e0123 - a.e1234 * b.e0124, a.e04 * b.s + a.s * b.e04 + a.e01 * b.e14 + a.e02 * b.e24 + a.e03 * b.e34 + a.e1234 * b.e0123 - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03 - a.e0124 * b.e12 - a.e0134 * b.e13 - a.e0234 * b.e23 - a.e12 * b.e0124 - a.e13 * b.e0134 - a.e23 * b.e0234 - a.e0123 * b.e1234, a.e12 * b.s + a.s * b.e12 + a.e23 * b.e13 + a.e24 * b.e14 - a.e13 * b.e23 - a.e14 * b.e24 - a.e1234 * b.e34 - a.e34 * b.e1234, a.e13 * b.s + a.s * b.e13 + a.e34 * b.e14 + a.e12 * b.e23 + a.e1234 * b.e24 + a.e24 * b.e1234 - a.e23 * b.e12 - a.e14 * b.e34, a.e14 * b.s + a.s * b.e14 + a.e12 * b.e24 + a.e13 * b.e34 - a.e24 * b.e12 - a.e34 * b.e13 - a.e1234 * b.e23 - a.e23 * b.e1234, a.e23 * b.s + a.e13 * b.e12 + a.s * b.e23 + a.e34 * b.e24 - a.e12 * b.e13 - a.e1234 * b.e14 - a.e24 * b.e34 - a.e14 * b.e1234, a.e24 * b.s + a.e14 * b.e12 + a.e1234 * b.e13 + a.s * b.e24 + a.e23 * b.e34 + a.e13 * b.e1234 - a.e12 * b.e14 - a.e34 * b.e23, a.e34 * b.s + a.e14 * b.e13 + a.e24 * b.e23 + a.s * b.e34 - a.e1234 * b.e12 - a.e13 * b.e14 - a.e23 * b.e24 - a.e12 * b.e1234, a.e0123 * b.s + a.e23 * b.e01 + a.e12 * b.e03 + a.e1234 * b.e04 + a.e03 * b.e12 + a.e01 * b.e23 + a.e0134 * b.e24 + a.s * b.e0123 + a.e34 * b.e0124 + a.e14 * b.e0234 - a.e13 * b.e02 - a.e02 * b.e13 - a.e0234 * b.e14 - a.e0124 * b.e34 - a.e24 * b.e0134 - a.e04 * b.e1234, a.e0124 * b.s + a.e24 * b.e01 + a.e12 * b.e04 + a.e04 * b.e12 + a.e0234 * b.e13 + a.e01 * b.e24 + a.e0123 * b.e34 + a.s * b.e0124 + a.e23 * b.e0134 + a.e03 * b.e1234 - a.e14 * b.e02 - a.e1234 * b.e03 - a.e02 * b.e14 - a.e0134 * b.e23 - a.e34 * b.e0123 - a.e13 * b.e0234, a.e0134 * b.s + a.e34 * b.e01 + a.e1234 * b.e02 + a.e13 * b.e04 + a.e04 * b.e13 + a.e0124 * b.e23 + a.e01 * b.e34 + a.e24 * b.e0123 + a.s * b.e0134 + a.e12 * b.e0234 - a.e14 * b.e03 - a.e0234 * b.e12 - a.e03 * b.e14 - a.e0123 * b.e24 - a.e23 * b.e0124 - a.e02 * b.e1234, a.e0234 * b.s + a.e34 * b.e02 + a.e23 * b.e04 + a.e0134 * b.e12 + a.e0123 * b.e14 + a.e04 * b.e23 + a.e02 * b.e34 + a.e13 * b.e0124 + a.s * b.e0234 + a.e01 * b.e1234 - a.e1234 * b.e01 - a.e24 * b.e03 - a.e0124 * b.e13 - a.e03 * b.e24 - a.e14 * b.e0123 - a.e12 * b.e0134, a.e1234 * b.s + a.e34 * b.e12 + a.e23 * b.e14 + a.e14 * b.e23 + a.e12 * b.e34 + a.s * b.e1234 - a.e24 * b.e13 - a.e13 * b.e24)
+
+    @_numba.njit(cache=True)
+    def _gp_motor_motor_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_motor_motor_element(Motor(a.s[i], a.e01[i], a.e02[i], a.e03[i], a.e04[i], a.e12[i], a.e13[i], a.e14[i], a.e23[i], a.e24[i], a.e34[i], a.e0123[i], a.e0124[i], a.e0134[i], a.e0234[i], a.e1234[i]), Motor(b.s[i], b.e01[i], b.e02[i], b.e03[i], b.e04[i], b.e12[i], b.e13[i], b.e14[i], b.e23[i], b.e24[i], b.e34[i], b.e0123[i], b.e0124[i], b.e0134[i], b.e0234[i], b.e1234[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e01
+            out[2][i] = r.e02
+            out[3][i] = r.e03
+            out[4][i] = r.e04
+            out[5][i] = r.e12
+            out[6][i] = r.e13
+            out[7][i] = r.e14
+            out[8][i] = r.e23
+            out[9][i] = r.e24
+            out[10][i] = r.e34
+            out[11][i] = r.e0123
+            out[12][i] = r.e0124
+            out[13][i] = r.e0134
+            out[14][i] = r.e0234
+            out[15][i] = r.e1234
+
+
+def gp_motor_motor_numba(a, b, out=None):
+    """gp_motor_motor elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Motor, a, b)
+    if _numba is None:
+        return _numba_fill(gp_motor_motor(a, b), out)
+    _gp_motor_motor_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _motor_on_hyperplane_element(V, X):
+        _d21 = V.s * X.e1 + V.e12 * X.e2 + V.e13 * X.e3 + V.e14 * X.e4
+        _d25 = V.e23 * X.e1 + V.e12 * X.e3 + V.e1234 * X.e4 - V.e13 * X.e2
+        _d26 = V.e24 * X.e1 + V.e12 * X.e4 - V.e14 * X.e2 - V.e1234 * X.e3
+        _d27 = V.e34 * X.e1 + V.e1234 * X.e2 + V.e13 * X.e4 - V.e14 * X.e3
+        _d22 = V.e12 * X.e1 - V.s * X.e2 - V.e23 * X.e3 - V.e24 * X.e4
+        _d23 = V.e13 * X.e1 + V.e23 * X.e2 - V.s * X.e3 - V.e34 * X.e4
+        _d24 = V.e14 * X.e1 + V.e24 * X.e2 + V.e34 * X.e3 - V.s * X.e4
+        _d28 = V.e1234 * X.e1 + V.e24 * X.e3 - V.e34 * X.e2 - V.e23 * X.e4
+        return Hyperplane(2.0 * (V.e01 * _d21 + V.e0123 * _d25 + V.e0124 * _d26 + V.e0134 * _d27 - V.e02 * _d22 - V.e03 * _d23 - V.e04 * _d24 - V.e0234 * _d28) + X.e0, X.e1 - 2.0 * (V.e12 * _d22 + V.e13 * _d23 + V.e14 * _d24 + V.e1234 * _d28), X.e2 - 2.0 * (V.e12 * _d21 + V.e23 * _d23 + V.e24 * _d24 + V.e1234 * _d27), 2.0 * (V.e23 * _d22 + V.e1234 * _d26 - V.e13 * _d21 - V.e34 * _d24) + X.e3, 2.0 * (V.e24 * _d22 + V.e34 * _d23 - V.e14 * _d21 - V.e1234 * _d25) + X.e4)
+
+    @_numba.njit(cache=True)
+    def _motor_on_hyperplane_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_hyperplane_element(Motor(V.s[i], V.e01[i], V.e02[i], V.e03[i], V.e04[i], V.e12[i], V.e13[i], V.e14[i], V.e23[i], V.e24[i], V.e34[i], V.e0123[i], V.e0124[i], V.e0134[i], V.e0234[i], V.e1234[i]), Hyperplane(X.e0[i], X.e1[i], X.e2[i], X.e3[i], X.e4[i]))
+            out[0][i] = r.e0
+            out[1][i] = r.e1
+            out[2][i] = r.e2
+            out[3][i] = r.e3
+            out[4][i] = r.e4
+
+    @_numba.njit(cache=True)
+    def _motor_on_hyperplane_batch_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_hyperplane_element(V, Hyperplane(X.e0[i], X.e1[i], X.e2[i], X.e3[i], X.e4[i]))
+            out[0][i] = r.e0
+            out[1][i] = r.e1
+            out[2][i] = r.e2
+            out[3][i] = r.e3
+            out[4][i] = r.e4
+
+
+def motor_on_hyperplane_numba(V, X, out=None):
+    """motor_on_hyperplane elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Hyperplane, V, X)
+    if _numba is None:
+        return _numba_fill(motor_on_hyperplane(V, X), out)
+    _motor_on_hyperplane_loop(V, X, out)
+    return out
+
+
+def motor_on_hyperplane_batch_numba(V, X, out=None):
+    """motor_on_hyperplane of one V on the arrays of X, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Hyperplane, X)
+    if _numba is None:
+        return _numba_fill(motor_on_hyperplane(V, X), out)
+    _motor_on_hyperplane_batch_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _motor_on_plane_element(V, X):
+        _d26 = V.e12 * X.e02 + V.e13 * X.e03 + V.e14 * X.e04 - V.e02 * X.e12 - V.e03 * X.e13 - V.e04 * X.e14
+        _d27 = V.e23 * X.e03 + V.e24 * X.e04 + V.e01 * X.e12 - V.e12 * X.e01 - V.e03 * X.e23 - V.e04 * X.e24
+        _d28 = V.e34 * X.e04 + V.e01 * X.e13 + V.e02 * X.e23 - V.e13 * X.e01 - V.e23 * X.e02 - V.e04 * X.e34
+        _d29 = V.e01 * X.e14 + V.e02 * X.e24 + V.e03 * X.e34 - V.e14 * X.e01 - V.e24 * X.e02 - V.e34 * X.e03
+        _d36 = V.e1234 * X.e04 + V.e0134 * X.e24 - V.e0234 * X.e14 - V.e0124 * X.e34
+        _d37 = V.e0234 * X.e13 + V.e0123 * X.e34 - V.e1234 * X.e03 - V.e0134 * X.e23
+        _d38 = V.e1234 * X.e02 + V.e0124 * X.e23 - V.e0234 * X.e12 - V.e0123 * X.e24
+        _d39 = V.e0134 * X.e12 + V.e0123 * X.e14 - V.e1234 * X.e01 - V.e0124 * X.e13
+        _d30 = V.e23 * X.e13 + V.e24 * X.e14 - V.e13 * X.e23 - V.e14 * X.e24
+        _d31 = V.e34 * X.e14 + V.e12 * X.e23 - V.e23 * X.e12 - V.e14 * X.e34
+        _d32 = V.e12 * X.e24 + V.e13 * X.e34 - V.e24 * X.e12 - V.e34 * X.e13
+        _d33 = V.e13 * X.e12 + V.e34 * X.e24 - V.e12 * X.e13 - V.e24 * X.e34
+        _d34 = V.e14 * X.e12 + V.e23 * X.e34 - V.e12 * X.e14 - V.e34 * X.e23
+        _d35 = V.e14 * X.e13 + V.e24 * X.e23 - V.e13 * X.e14 - V.e23 * X.e24
+        _d40 = 2.0 * (V.s * _d26 + V.e12 * _d27 + V.e13 * _d28 + V.e14 * _d29 + V.e23 * _d36 + V.e24 * _d37 + V.e34 * _d38 + V.e1234 * _d39 - V.e02 * _d30 - V.e03 * _d31 - V.e04 * _d32 - V.e0123 * _d33 - V.e0124 * _d34 - V.e0134 * _d35) + X.e01
+        _d41 = 2.0 * (V.s * _d27 + V.e23 * _d28 + V.e24 * _d29 + V.e01 * _d30 + V.e0123 * _d31 + V.e0124 * _d32 + V.e34 * _d39 - V.e12 * _d26 - V.e03 * _d33 - V.e04 * _d34 - V.e0234 * _d35 - V.e13 * _d36 - V.e14 * _d37 - V.e1234 * _d38) + X.e02
+        _d42 = 2.0 * (V.s * _d28 + V.e34 * _d29 + V.e01 * _d31 + V.e0134 * _d32 + V.e02 * _d33 + V.e0234 * _d34 + V.e12 * _d36 + V.e1234 * _d37 - V.e13 * _d26 - V.e23 * _d27 - V.e0123 * _d30 - V.e04 * _d35 - V.e14 * _d38 - V.e24 * _d39) + X.e03
+        _d43 = 2.0 * (V.s * _d29 + V.e01 * _d32 + V.e02 * _d34 + V.e03 * _d35 + V.e12 * _d37 + V.e13 * _d38 + V.e23 * _d39 - V.e14 * _d26 - V.e24 * _d27 - V.e34 * _d28 - V.e0124 * _d30 - V.e0134 * _d31 - V.e0234 * _d33 - V.e1234 * _d36) + X.e04
+        _d44 = 2.0 * (V.s * _d30 + V.e23 * _d31 + V.e24 * _d32 - V.e13 * _d33 - V.e14 * _d34 - V.e1234 * _d35) + X.e12
+        _d45 = 2.0 * (V.s * _d31 + V.e34 * _d32 + V.e12 * _d33 + V.e1234 * _d34 - V.e23 * _d30 - V.e14 * _d35) + X.e13
+        _d46 = 2.0 * (V.s * _d32 + V.e12 * _d34 + V.e13 * _d35 - V.e24 * _d30 - V.e34 * _d31 - V.e1234 * _d33) + X.e14
+        _d47 = 2.0 * (V.e13 * _d30 + V.s * _d33 + V.e34 * _d34 - V.e12 * _d31 - V.e1234 * _d32 - V.e24 * _d35) + X.e23
+        _d48 = 2.0 * (V.e14 * _d30 + V.e1234 * _d31 + V.s * _d34 + V.e23 * _d35 - V.e12 * _d32 - V.e34 * _d33) + X.e24
+        _d49 = 2.0 * (V.e14 * _d31 + V.e24 * _d33 + V.s * _d35 - V.e1234 * _d30 - V.e13 * _d32 - V.e23 * _d34) + X.e34
+        return Plane(_d40, _d41, _d42, _d43, _d44, _d45, _d46, _d47, _d48, _d49)
+
+    @_numba.njit(cache=True)
+    def _motor_on_plane_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_plane_element(Motor(V.s[i], V.e01[i], V.e02[i], V.e03[i], V.e04[i], V.e12[i], V.e13[i], V.e14[i], V.e23[i], V.e24[i], V.e34[i], V.e0123[i], V.e0124[i], V.e0134[i], V.e0234[i], V.e1234[i]), Plane(X.e01[i], X.e02[i], X.e03[i], X.e04[i], X.e12[i], X.e13[i], X.e14[i], X.e23[i], X.e24[i], X.e34[i]))
+            out[0][i] = r.e01
+            out[1][i] = r.e02
+            out[2][i] = r.e03
+            out[3][i] = r.e04
+            out[4][i] = r.e12
+            out[5][i] = r.e13
+            out[6][i] = r.e14
+            out[7][i] = r.e23
+            out[8][i] = r.e24
+            out[9][i] = r.e34
+
+    @_numba.njit(cache=True)
+    def _motor_on_plane_batch_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_plane_element(V, Plane(X.e01[i], X.e02[i], X.e03[i], X.e04[i], X.e12[i], X.e13[i], X.e14[i], X.e23[i], X.e24[i], X.e34[i]))
+            out[0][i] = r.e01
+            out[1][i] = r.e02
+            out[2][i] = r.e03
+            out[3][i] = r.e04
+            out[4][i] = r.e12
+            out[5][i] = r.e13
+            out[6][i] = r.e14
+            out[7][i] = r.e23
+            out[8][i] = r.e24
+            out[9][i] = r.e34
+
+
+def motor_on_plane_numba(V, X, out=None):
+    """motor_on_plane elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Plane, V, X)
+    if _numba is None:
+        return _numba_fill(motor_on_plane(V, X), out)
+    _motor_on_plane_loop(V, X, out)
+    return out
+
+
+def motor_on_plane_batch_numba(V, X, out=None):
+    """motor_on_plane of one V on the arrays of X, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Plane, X)
+    if _numba is None:
+        return _numba_fill(motor_on_plane(V, X), out)
+    _motor_on_plane_batch_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _motor_on_line_element(V, X):
+        _d26 = V.e23 * X.e013 + V.e24 * X.e014 + V.e03 * X.e123 + V.e04 * X.e124 - V.e13 * X.e023 - V.e14 * X.e024
+        _d27 = V.e0123 * X.e123 + V.e0124 * X.e124 + V.e0134 * X.e134 + V.e0234 * X.e234
+        _d30 = V.e34 * X.e014 + V.e12 * X.e023 + V.e04 * X.e134 - V.e23 * X.e012 - V.e14 * X.e034 - V.e02 * X.e123
+        _d31 = V.e12 * X.e024 + V.e13 * X.e034 - V.e24 * X.e012 - V.e34 * X.e013 - V.e02 * X.e124 - V.e03 * X.e134
+        _d33 = V.e34 * X.e124 + V.e14 * X.e234 - V.e24 * X.e134
+        _d34 = V.e1234 * X.e124
+        _d35 = -(V.e1234 * X.e134)
+        _d38 = V.e24 * X.e123 + V.e12 * X.e234 - V.e23 * X.e124
+        _d39 = V.e23 * X.e134 - V.e34 * X.e123 - V.e13 * X.e234
+        _d40 = -(V.e1234 * X.e123)
+        _d28 = V.e13 * X.e012 + V.e34 * X.e024 + V.e01 * X.e123 + V.e04 * X.e234 - V.e12 * X.e013 - V.e24 * X.e034
+        _d29 = V.e14 * X.e012 + V.e23 * X.e034 + V.e01 * X.e124 - V.e12 * X.e014 - V.e34 * X.e023 - V.e03 * X.e234
+        _d32 = V.e14 * X.e013 + V.e24 * X.e023 + V.e01 * X.e134 + V.e02 * X.e234 - V.e13 * X.e014 - V.e23 * X.e024
+        _d36 = V.e13 * X.e124 - V.e14 * X.e123 - V.e12 * X.e134
+        _d37 = V.e1234 * X.e234
+        _d41 = 2.0 * (V.s * _d26 + V.e12 * _d27 + V.e23 * _d30 + V.e24 * _d31 + V.e03 * _d33 + V.e0123 * _d34 + V.e01 * _d35 + V.e0234 * _d38 + V.e04 * _d39 + V.e0124 * _d40 - V.e13 * _d28 - V.e14 * _d29 - V.e1234 * _d32 - V.e0134 * _d36 - V.e02 * _d37) + X.e012
+        _d42 = 2.0 * (V.e13 * _d27 + V.e12 * _d28 + V.e1234 * _d29 + V.s * _d30 + V.e34 * _d31 + V.e01 * _d34 + V.e0124 * _d36 + V.e04 * _d38 + V.e0134 * _d40 - V.e23 * _d26 - V.e14 * _d32 - V.e02 * _d33 - V.e0123 * _d35 - V.e03 * _d37 - V.e0234 * _d39) + X.e013
+        _d43 = 2.0 * (V.e14 * _d27 + V.e12 * _d29 + V.s * _d31 + V.e13 * _d32 + V.e0234 * _d33 + V.e01 * _d40 - V.e24 * _d26 - V.e1234 * _d28 - V.e34 * _d30 - V.e0134 * _d34 - V.e0124 * _d35 - V.e0123 * _d36 - V.e04 * _d37 - V.e03 * _d38 - V.e02 * _d39) + X.e014
+        _d44 = 2.0 * (V.e13 * _d26 + V.e23 * _d27 + V.s * _d28 + V.e34 * _d29 + V.e01 * _d33 + V.e02 * _d34 + V.e04 * _d36 + V.e0123 * _d37 + V.e0134 * _d39 + V.e0234 * _d40 - V.e12 * _d30 - V.e1234 * _d31 - V.e24 * _d32 - V.e03 * _d35 - V.e0124 * _d38) + X.e023
+        _d45 = 2.0 * (V.e14 * _d26 + V.e24 * _d27 + V.s * _d29 + V.e1234 * _d30 + V.e23 * _d32 + V.e0124 * _d37 + V.e0123 * _d38 + V.e01 * _d39 + V.e02 * _d40 - V.e34 * _d28 - V.e12 * _d31 - V.e0134 * _d33 - V.e0234 * _d34 - V.e04 * _d35 - V.e03 * _d36) + X.e024
+        _d46 = 2.0 * (V.e34 * _d27 + V.e24 * _d28 + V.e14 * _d30 + V.s * _d32 + V.e0124 * _d33 + V.e0234 * _d35 + V.e02 * _d36 + V.e0134 * _d37 + V.e01 * _d38 + V.e03 * _d40 - V.e1234 * _d26 - V.e23 * _d29 - V.e13 * _d31 - V.e04 * _d34 - V.e0123 * _d39) + X.e034
+        _d47 = 2.0 * (V.s * _d33 + V.e12 * _d34 + V.e14 * _d36 + V.e23 * _d37 + V.e34 * _d39 + V.e1234 * _d40 - V.e13 * _d35 - V.e24 * _d38) + X.e123
+        _d48 = 2.0 * (V.e24 * _d37 + V.e23 * _d38 + V.s * _d39 + V.e12 * _d40 - V.e34 * _d33 - V.e1234 * _d34 - V.e14 * _d35 - V.e13 * _d36) + X.e124
+        _d49 = 2.0 * (V.e24 * _d33 + V.e1234 * _d35 + V.e12 * _d36 + V.e34 * _d37 + V.s * _d38 + V.e13 * _d40 - V.e14 * _d34 - V.e23 * _d39) + X.e134
+        _d50 = 2.0 * (V.e34 * _d35 + V.s * _d36 + V.e13 * _d39 + V.e23 * _d40 - V.e14 * _d33 - V.e24 * _d34 - V.e1234 * _d37 - V.e12 * _d38) + X.e234
+        return Line(_d41, _d42, _d43, _d44, _d45, _d46, _d47, _d48, _d49, _d50)
+
+    @_numba.njit(cache=True)
+    def _motor_on_line_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_line_element(Motor(V.s[i], V.e01[i], V.e02[i], V.e03[i], V.e04[i], V.e12[i], V.e13[i], V.e14[i], V.e23[i], V.e24[i], V.e34[i], V.e0123[i], V.e0124[i], V.e0134[i], V.e0234[i], V.e1234[i]), Line(X.e012[i], X.e013[i], X.e014[i], X.e023[i], X.e024[i], X.e034[i], X.e123[i], X.e124[i], X.e134[i], X.e234[i]))
+            out[0][i] = r.e012
+            out[1][i] = r.e013
+            out[2][i] = r.e014
+            out[3][i] = r.e023
+            out[4][i] = r.e024
+            out[5][i] = r.e034
+            out[6][i] = r.e123
+            out[7][i] = r.e124
+            out[8][i] = r.e134
+            out[9][i] = r.e234
+
+    @_numba.njit(cache=True)
+    def _motor_on_line_batch_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_line_element(V, Line(X.e012[i], X.e013[i], X.e014[i], X.e023[i], X.e024[i], X.e034[i], X.e123[i], X.e124[i], X.e134[i], X.e234[i]))
+            out[0][i] = r.e012
+            out[1][i] = r.e013
+            out[2][i] = r.e014
+            out[3][i] = r.e023
+            out[4][i] = r.e024
+            out[5][i] = r.e034
+            out[6][i] = r.e123
+            out[7][i] = r.e124
+            out[8][i] = r.e134
+            out[9][i] = r.e234
+
+
+def motor_on_line_numba(V, X, out=None):
+    """motor_on_line elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Line, V, X)
+    if _numba is None:
+        return _numba_fill(motor_on_line(V, X), out)
+    _motor_on_line_loop(V, X, out)
+    return out
+
+
+def motor_on_line_batch_numba(V, X, out=None):
+    """motor_on_line of one V on the arrays of X, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Line, X)
+    if _numba is None:
+        return _numba_fill(motor_on_line(V, X), out)
+    _motor_on_line_batch_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _motor_on_point_element(V, X):
+        _d21 = V.e34 * X.e0124 + V.e14 * X.e0234 - V.e24 * X.e0134 - V.e04 * X.e1234
+        _d22 = V.e23 * X.e0134 + V.e03 * X.e1234 - V.e34 * X.e0123 - V.e13 * X.e0234
+        _d24 = V.e13 * X.e0124 + V.e01 * X.e1234 - V.e14 * X.e0123 - V.e12 * X.e0134
+        _d27 = V.e1234 * X.e0134 - V.e0134 * X.e1234
+        _d23 = V.e24 * X.e0123 + V.e12 * X.e0234 - V.e23 * X.e0124 - V.e02 * X.e1234
+        _d25 = V.e0124 * X.e1234 - V.e1234 * X.e0124
+        _d26 = V.e1234 * X.e0123 - V.e0123 * X.e1234
+        _d28 = V.e0234 * X.e1234 - V.e1234 * X.e0234
+        _d29 = 2.0 * (V.s * _d21 + V.e34 * _d22 + V.e14 * _d24 + V.e13 * _d27 - V.e24 * _d23 - V.e12 * _d25 - V.e1234 * _d26 - V.e23 * _d28) + X.e0123
+        _d30 = 2.0 * (V.s * _d22 + V.e23 * _d23 + V.e1234 * _d25 + V.e14 * _d27 - V.e34 * _d21 - V.e13 * _d24 - V.e12 * _d26 - V.e24 * _d28) + X.e0124
+        _d31 = 2.0 * (V.e24 * _d21 + V.s * _d23 + V.e12 * _d24 + V.e14 * _d25 - V.e23 * _d22 - V.e13 * _d26 - V.e1234 * _d27 - V.e34 * _d28) + X.e0134
+        _d32 = 2.0 * (V.e13 * _d22 + V.s * _d24 + V.e24 * _d25 + V.e1234 * _d28 - V.e14 * _d21 - V.e12 * _d23 - V.e23 * _d26 - V.e34 * _d27) + X.e0234
+        return Point(_d29, _d30, _d31, _d32, X.e1234)
+
+    @_numba.njit(cache=True)
+    def _motor_on_point_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_point_element(Motor(V.s[i], V.e01[i], V.e02[i], V.e03[i], V.e04[i], V.e12[i], V.e13[i], V.e14[i], V.e23[i], V.e24[i], V.e34[i], V.e0123[i], V.e0124[i], V.e0134[i], V.e0234[i], V.e1234[i]), Point(X.e0123[i], X.e0124[i], X.e0134[i], X.e0234[i], X.e1234[i]))
+            out[0][i] = r.e0123
+            out[1][i] = r.e0124
+            out[2][i] = r.e0134
+            out[3][i] = r.e0234
+            out[4][i] = r.e1234
+
+    @_numba.njit(cache=True)
+    def _motor_on_point_batch_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_point_element(V, Point(X.e0123[i], X.e0124[i], X.e0134[i], X.e0234[i], X.e1234[i]))
+            out[0][i] = r.e0123
+            out[1][i] = r.e0124
+            out[2][i] = r.e0134
+            out[3][i] = r.e0234
+            out[4][i] = r.e1234
+
+
+def motor_on_point_numba(V, X, out=None):
+    """motor_on_point elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Point, V, X)
+    if _numba is None:
+        return _numba_fill(motor_on_point(V, X), out)
+    _motor_on_point_loop(V, X, out)
+    return out
+
+
+def motor_on_point_batch_numba(V, X, out=None):
+    """motor_on_point of one V on the arrays of X, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Point, X)
+    if _numba is None:
+        return _numba_fill(motor_on_point(V, X), out)
+    _motor_on_point_batch_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _motor_on_direction_element(V, X):
+        _d20 = V.e14 * X.e0123 + V.e12 * X.e0134 - V.e13 * X.e0124 - V.s * X.e0234
+        _d21 = V.e24 * X.e0123 + V.s * X.e0134 + V.e12 * X.e0234 - V.e23 * X.e0124
+        _d22 = V.e34 * X.e0123 + V.e13 * X.e0234 - V.s * X.e0124 - V.e23 * X.e0134
+        _d24 = 1.0 - 2.0 * (V.e1234 * V.e1234)
+        _d23 = V.s * X.e0123 + V.e34 * X.e0124 + V.e14 * X.e0234 - V.e24 * X.e0134
+        return Direction(2.0 * (V.e1234 * (V.e12 * X.e0124 + V.e13 * X.e0134 + V.e23 * X.e0234) - V.e14 * _d20 - V.e24 * _d21 - V.e34 * _d22) + X.e0123 * _d24, 2.0 * (V.e1234 * (V.e14 * X.e0134 + V.e24 * X.e0234 - V.e12 * X.e0123) + V.e13 * _d20 + V.e23 * _d21 - V.e34 * _d23) + X.e0124 * _d24, 2.0 * (V.e1234 * (V.e34 * X.e0234 - V.e13 * X.e0123 - V.e14 * X.e0124) + V.e23 * _d22 + V.e24 * _d23 - V.e12 * _d20) + X.e0134 * _d24, X.e0234 * _d24 - 2.0 * (V.e1234 * (V.e23 * X.e0123 + V.e24 * X.e0124 + V.e34 * X.e0134) + V.e12 * _d21 + V.e13 * _d22 + V.e14 * _d23))
+
+    @_numba.njit(cache=True)
+    def _motor_on_direction_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_direction_element(Motor(V.s[i], V.e01[i], V.e02[i], V.e03[i], V.e04[i], V.e12[i], V.e13[i], V.e14[i], V.e23[i], V.e24[i], V.e34[i], V.e0123[i], V.e0124[i], V.e0134[i], V.e0234[i], V.e1234[i]), Direction(X.e0123[i], X.e0124[i], X.e0134[i], X.e0234[i]))
+            out[0][i] = r.e0123
+            out[1][i] = r.e0124
+            out[2][i] = r.e0134
+            out[3][i] = r.e0234
+
+    @_numba.njit(cache=True)
+    def _motor_on_direction_batch_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_direction_element(V, Direction(X.e0123[i], X.e0124[i], X.e0134[i], X.e0234[i]))
+            out[0][i] = r.e0123
+            out[1][i] = r.e0124
+            out[2][i] = r.e0134
+            out[3][i] = r.e0234
+
+
+def motor_on_direction_numba(V, X, out=None):
+    """motor_on_direction elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Direction, V, X)
+    if _numba is None:
+        return _numba_fill(motor_on_direction(V, X), out)
+    _motor_on_direction_loop(V, X, out)
+    return out
+
+
+def motor_on_direction_batch_numba(V, X, out=None):
+    """motor_on_direction of one V on the arrays of X, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Direction, X)
+    if _numba is None:
+        return _numba_fill(motor_on_direction(V, X), out)
+    _motor_on_direction_batch_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _rotor_on_hyperplane_element(V, X):
+        _d13 = V.e12 * X.e1 - V.s * X.e2 - V.e23 * X.e3 - V.e24 * X.e4
+        _d14 = V.e13 * X.e1 + V.e23 * X.e2 - V.s * X.e3 - V.e34 * X.e4
+        _d15 = V.e14 * X.e1 + V.e24 * X.e2 + V.e34 * X.e3 - V.s * X.e4
+        _d17 = 1.0 - 2.0 * (V.e1234 * V.e1234)
+        _d16 = V.s * X.e1 + V.e12 * X.e2 + V.e13 * X.e3 + V.e14 * X.e4
+        return Hyperplane(X.e0, 2.0 * (V.e1234 * (V.e34 * X.e2 + V.e23 * X.e4 - V.e24 * X.e3) - V.e12 * _d13 - V.e13 * _d14 - V.e14 * _d15) + X.e1 * _d17, 2.0 * (V.e1234 * (V.e14 * X.e3 - V.e34 * X.e1 - V.e13 * X.e4) - V.e23 * _d14 - V.e24 * _d15 - V.e12 * _d16) + X.e2 * _d17, 2.0 * (V.e1234 * (V.e24 * X.e1 + V.e12 * X.e4 - V.e14 * X.e2) + V.e23 * _d13 - V.e34 * _d15 - V.e13 * _d16) + X.e3 * _d17, 2.0 * (V.e1234 * (V.e13 * X.e2 - V.e23 * X.e1 - V.e12 * X.e3) + V.e24 * _d13 + V.e34 * _d14 - V.e14 * _d16) + X.e4 * _d17)
+
+    @_numba.njit(cache=True)
+    def _rotor_on_hyperplane_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _rotor_on_hyperplane_element(Rotor(V.s[i], V.e12[i], V.e13[i], V.e14[i], V.e23[i], V.e24[i], V.e34[i], V.e1234[i]), Hyperplane(X.e0[i], X.e1[i], X.e2[i], X.e3[i], X.e4[i]))
+            out[0][i] = r.e0
+            out[1][i] = r.e1
+            out[2][i] = r.e2
+            out[3][i] = r.e3
+            out[4][i] = r.e4
+
+
+def rotor_on_hyperplane_numba(V, X, out=None):
+    """rotor_on_hyperplane elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Hyperplane, V, X)
+    if _numba is None:
+        return _numba_fill(rotor_on_hyperplane(V, X), out)
+    _rotor_on_hyperplane_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _rotor_on_plane_element(V, X):
+        _d18 = V.e12 * X.e02 + V.e13 * X.e03 + V.e14 * X.e04
+        _d19 = V.e23 * X.e03 + V.e24 * X.e04 - V.e12 * X.e01
+        _d20 = V.e34 * X.e04 - V.e13 * X.e01 - V.e23 * X.e02
+        _d21 = -(V.e14 * X.e01 + V.e24 * X.e02 + V.e34 * X.e03)
+        _d28 = V.e1234 * X.e04
+        _d29 = -(V.e1234 * X.e03)
+        _d30 = V.e1234 * X.e02
+        _d31 = -(V.e1234 * X.e01)
+        _d32 = 2.0 * (V.s * _d18 + V.e12 * _d19 + V.e13 * _d20 + V.e14 * _d21 + V.e23 * _d28 + V.e24 * _d29 + V.e34 * _d30 + V.e1234 * _d31) + X.e01
+        _d33 = 2.0 * (V.s * _d19 + V.e23 * _d20 + V.e24 * _d21 + V.e34 * _d31 - V.e12 * _d18 - V.e13 * _d28 - V.e14 * _d29 - V.e1234 * _d30) + X.e02
+        _d34 = 2.0 * (V.s * _d20 + V.e34 * _d21 + V.e12 * _d28 + V.e1234 * _d29 - V.e13 * _d18 - V.e23 * _d19 - V.e14 * _d30 - V.e24 * _d31) + X.e03
+        _d35 = 2.0 * (V.s * _d21 + V.e12 * _d29 + V.e13 * _d30 + V.e23 * _d31 - V.e14 * _d18 - V.e24 * _d19 - V.e34 * _d20 - V.e1234 * _d28) + X.e04
+        _d22 = V.e23 * X.e13 + V.e24 * X.e14 - V.e13 * X.e23 - V.e14 * X.e24
+        _d23 = V.e34 * X.e14 + V.e12 * X.e23 - V.e23 * X.e12 - V.e14 * X.e34
+        _d24 = V.e12 * X.e24 + V.e13 * X.e34 - V.e24 * X.e12 - V.e34 * X.e13
+        _d25 = V.e13 * X.e12 + V.e34 * X.e24 - V.e12 * X.e13 - V.e24 * X.e34
+        _d26 = V.e14 * X.e12 + V.e23 * X.e34 - V.e12 * X.e14 - V.e34 * X.e23
+        _d27 = V.e14 * X.e13 + V.e24 * X.e23 - V.e13 * X.e14 - V.e23 * X.e24
+        _d36 = 2.0 * (V.s * _d22 + V.e23 * _d23 + V.e24 * _d24 - V.e13 * _d25 - V.e14 * _d26 - V.e1234 * _d27) + X.e12
+        _d37 = 2.0 * (V.s * _d23 + V.e34 * _d24 + V.e12 * _d25 + V.e1234 * _d26 - V.e23 * _d22 - V.e14 * _d27) + X.e13
+        _d38 = 2.0 * (V.s * _d24 + V.e12 * _d26 + V.e13 * _d27 - V.e24 * _d22 - V.e34 * _d23 - V.e1234 * _d25) + X.e14
+        _d39 = 2.0 * (V.e13 * _d22 + V.s * _d25 + V.e34 * _d26 - V.e12 * _d23 - V.e1234 * _d24 - V.e24 * _d27) + X.e23
+        _d40 = 2.0 * (V.e14 * _d22 + V.e1234 * _d23 + V.s * _d26 + V.e23 * _d27 - V.e12 * _d24 - V.e34 * _d25) + X.e24
+        _d41 = 2.0 * (V.e14 * _d23 + V.e24 * _d25 + V.s * _d27 - V.e1234 * _d22 - V.e13 * _d24 - V.e23 * _d26) + X.e34
+        return Plane(_d32, _d33, _d34, _d35, _d36, _d37, _d38, _d39, _d40, _d41)
+
+    @_numba.njit(cache=True)
+    def _rotor_on_plane_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _rotor_on_plane_element(Rotor(V.s[i], V.e12[i], V.e13[i], V.e14[i], V.e23[i], V.e24[i], V.e34[i], V.e1234[i]), Plane(X.e01[i], X.e02[i], X.e03[i], X.e04[i], X.e12[i], X.e13[i], X.e14[i], X.e23[i], X.e24[i], X.e34[i]))
+            out[0][i] = r.e01
+            out[1][i] = r.e02
+            out[2][i] = r.e03
+            out[3][i] = r.e04
+            out[4][i] = r.e12
+            out[5][i] = r.e13
+            out[6][i] = r.e14
+            out[7][i] = r.e23
+            out[8][i] = r.e24
+            out[9][i] = r.e34
+
+
+def rotor_on_plane_numba(V, X, out=None):
+    """rotor_on_plane elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Plane, V, X)
+    if _numba is None:
+        return _numba_fill(rotor_on_plane(V, X), out)
+    _rotor_on_plane_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _rotor_on_line_element(V, X):
+        _d18 = V.e23 * X.e013 + V.e24 * X.e014 - V.e13 * X.e023 - V.e14 * X.e024
+        _d19 = V.e34 * X.e014 + V.e12 * X.e023 - V.e23 * X.e012 - V.e14 * X.e034
+        _d20 = V.e12 * X.e024 + V.e13 * X.e034 - V.e24 * X.e012 - V.e34 * X.e013
+        _d21 = V.e13 * X.e012 + V.e34 * X.e024 - V.e12 * X.e013 - V.e24 * X.e034
+        _d22 = V.e14 * X.e012 + V.e23 * X.e034 - V.e12 * X.e014 - V.e34 * X.e023
+        _d23 = V.e14 * X.e013 + V.e24 * X.e023 - V.e13 * X.e014 - V.e23 * X.e024
+        _d32 = 2.0 * (V.s * _d18 + V.e23 * _d19 + V.e24 * _d20 - V.e13 * _d21 - V.e14 * _d22 - V.e1234 * _d23) + X.e012
+        _d33 = 2.0 * (V.s * _d19 + V.e34 * _d20 + V.e12 * _d21 + V.e1234 * _d22 - V.e23 * _d18 - V.e14 * _d23) + X.e013
+        _d34 = 2.0 * (V.s * _d20 + V.e12 * _d22 + V.e13 * _d23 - V.e24 * _d18 - V.e34 * _d19 - V.e1234 * _d21) + X.e014
+        _d35 = 2.0 * (V.e13 * _d18 + V.s * _d21 + V.e34 * _d22 - V.e12 * _d19 - V.e1234 * _d20 - V.e24 * _d23) + X.e023
+        _d36 = 2.0 * (V.e14 * _d18 + V.e1234 * _d19 + V.s * _d22 + V.e23 * _d23 - V.e12 * _d20 - V.e34 * _d21) + X.e024
+        _d37 = 2.0 * (V.e14 * _d19 + V.e24 * _d21 + V.s * _d23 - V.e1234 * _d18 - V.e13 * _d20 - V.e23 * _d22) + X.e034
+        _d24 = V.e34 * X.e124 + V.e14 * X.e234 - V.e24 * X.e134
+        _d25 = V.e23 * X.e134 - V.e34 * X.e123 - V.e13 * X.e234
+        _d27 = V.e13 * X.e124 - V.e14 * X.e123 - V.e12 * X.e134
+        _d30 = V.e1234 * X.e134
+        _d26 = V.e24 * X.e123 + V.e12 * X.e234 - V.e23 * X.e124
+        _d28 = -(V.e1234 * X.e124)
+        _d29 = V.e1234 * X.e123
+        _d31 = -(V.e1234 * X.e234)
+        _d38 = 2.0 * (V.s * _d24 + V.e34 * _d25 + V.e14 * _d27 + V.e13 * _d30 - V.e24 * _d26 - V.e12 * _d28 - V.e1234 * _d29 - V.e23 * _d31) + X.e123
+        _d39 = 2.0 * (V.s * _d25 + V.e23 * _d26 + V.e1234 * _d28 + V.e14 * _d30 - V.e34 * _d24 - V.e13 * _d27 - V.e12 * _d29 - V.e24 * _d31) + X.e124
+        _d40 = 2.0 * (V.e24 * _d24 + V.s * _d26 + V.e12 * _d27 + V.e14 * _d28 - V.e23 * _d25 - V.e13 * _d29 - V.e1234 * _d30 - V.e34 * _d31) + X.e134
+        _d41 = 2.0 * (V.e13 * _d25 + V.s * _d27 + V.e24 * _d28 + V.e1234 * _d31 - V.e14 * _d24 - V.e12 * _d26 - V.e23 * _d29 - V.e34 * _d30) + X.e234
+        return Line(_d32, _d33, _d34, _d35, _d36, _d37, _d38, _d39, _d40, _d41)
+
+    @_numba.njit(cache=True)
+    def _rotor_on_line_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _rotor_on_line_element(Rotor(V.s[i], V.e12[i], V.e13[i], V.e14[i], V.e23[i], V.e24[i], V.e34[i], V.e1234[i]), Line(X.e012[i], X.e013[i], X.e014[i], X.e023[i], X.e024[i], X.e034[i], X.e123[i], X.e124[i], X.e134[i], X.e234[i]))
+            out[0][i] = r.e012
+            out[1][i] = r.e013
+            out[2][i] = r.e014
+            out[3][i] = r.e023
+            out[4][i] = r.e024
+            out[5][i] = r.e034
+            out[6][i] = r.e123
+            out[7][i] = r.e124
+            out[8][i] = r.e134
+            out[9][i] = r.e234
+
+
+def rotor_on_line_numba(V, X, out=None):
+    """rotor_on_line elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Line, V, X)
+    if _numba is None:
+        return _numba_fill(rotor_on_line(V, X), out)
+    _rotor_on_line_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _rotor_on_point_element(V, X):
+        _d13 = V.e14 * X.e0123 + V.e12 * X.e0134 - V.e13 * X.e0124 - V.s * X.e0234
+        _d14 = V.e24 * X.e0123 + V.s * X.e0134 + V.e12 * X.e0234 - V.e23 * X.e0124
+        _d15 = V.e34 * X.e0123 + V.e13 * X.e0234 - V.s * X.e0124 - V.e23 * X.e0134
+        _d17 = 1.0 - 2.0 * (V.e1234 * V.e1234)
+        _d16 = V.s * X.e0123 + V.e34 * X.e0124 + V.e14 * X.e0234 - V.e24 * X.e0134
+        return Point(2.0 * (V.e1234 * (V.e12 * X.e0124 + V.e13 * X.e0134 + V.e23 * X.e0234) - V.e14 * _d13 - V.e24 * _d14 - V.e34 * _d15) + X.e0123 * _d17, 2.0 * (V.e1234 * (V.e14 * X.e0134 + V.e24 * X.e0234 - V.e12 * X.e0123) + V.e13 * _d13 + V.e23 * _d14 - V.e34 * _d16) + X.e0124 * _d17, 2.0 * (V.e1234 * (V.e34 * X.e0234 - V.e13 * X.e0123 - V.e14 * X.e0124) + V.e23 * _d15 + V.e24 * _d16 - V.e12 * _d13) + X.e0134 * _d17, X.e0234 * _d17 - 2.0 * (V.e1234 * (V.e23 * X.e0123 + V.e24 * X.e0124 + V.e34 * X.e0134) + V.e12 * _d14 + V.e13 * _d15 + V.e14 * _d16), X.e1234)
+
+    @_numba.njit(cache=True)
+    def _rotor_on_point_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _rotor_on_point_element(Rotor(V.s[i], V.e12[i], V.e13[i], V.e14[i], V.e23[i], V.e24[i], V.e34[i], V.e1234[i]), Point(X.e0123[i], X.e0124[i], X.e0134[i], X.e0234[i], X.e1234[i]))
+            out[0][i] = r.e0123
+            out[1][i] = r.e0124
+            out[2][i] = r.e0134
+            out[3][i] = r.e0234
+            out[4][i] = r.e1234
+
+
+def rotor_on_point_numba(V, X, out=None):
+    """rotor_on_point elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Point, V, X)
+    if _numba is None:
+        return _numba_fill(rotor_on_point(V, X), out)
+    _rotor_on_point_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _rotor_on_direction_element(V, X):
+        _d12 = V.e14 * X.e0123 + V.e12 * X.e0134 - V.e13 * X.e0124 - V.s * X.e0234
+        _d13 = V.e24 * X.e0123 + V.s * X.e0134 + V.e12 * X.e0234 - V.e23 * X.e0124
+        _d14 = V.e34 * X.e0123 + V.e13 * X.e0234 - V.s * X.e0124 - V.e23 * X.e0134
+        _d16 = 1.0 - 2.0 * (V.e1234 * V.e1234)
+        _d15 = V.s * X.e0123 + V.e34 * X.e0124 + V.e14 * X.e0234 - V.e24 * X.e0134
+        return Direction(2.0 * (V.e1234 * (V.e12 * X.e0124 + V.e13 * X.e0134 + V.e23 * X.e0234) - V.e14 * _d12 - V.e24 * _d13 - V.e34 * _d14) + X.e0123 * _d16, 2.0 * (V.e1234 * (V.e14 * X.e0134 + V.e24 * X.e0234 - V.e12 * X.e0123) + V.e13 * _d12 + V.e23 * _d13 - V.e34 * _d15) + X.e0124 * _d16, 2.0 * (V.e1234 * (V.e34 * X.e0234 - V.e13 * X.e0123 - V.e14 * X.e0124) + V.e23 * _d14 + V.e24 * _d15 - V.e12 * _d12) + X.e0134 * _d16, X.e0234 * _d16 - 2.0 * (V.e1234 * (V.e23 * X.e0123 + V.e24 * X.e0124 + V.e34 * X.e0134) + V.e12 * _d13 + V.e13 * _d14 + V.e14 * _d15))
+
+    @_numba.njit(cache=True)
+    def _rotor_on_direction_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _rotor_on_direction_element(Rotor(V.s[i], V.e12[i], V.e13[i], V.e14[i], V.e23[i], V.e24[i], V.e34[i], V.e1234[i]), Direction(X.e0123[i], X.e0124[i], X.e0134[i], X.e0234[i]))
+            out[0][i] = r.e0123
+            out[1][i] = r.e0124
+            out[2][i] = r.e0134
+            out[3][i] = r.e0234
+
+
+def rotor_on_direction_numba(V, X, out=None):
+    """rotor_on_direction elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Direction, V, X)
+    if _numba is None:
+        return _numba_fill(rotor_on_direction(V, X), out)
+    _rotor_on_direction_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _translator_on_hyperplane_element(V, X):
+        _d10 = V.e01 * X.e1 + V.e02 * X.e2 + V.e03 * X.e3 + V.e04 * X.e4
+        _d11 = X.e0 + 2.0 * (V.s * _d10)
+        return Hyperplane(_d11, X.e1, X.e2, X.e3, X.e4)
+
+    @_numba.njit(cache=True)
+    def _translator_on_hyperplane_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _translator_on_hyperplane_element(Translator(V.s[i], V.e01[i], V.e02[i], V.e03[i], V.e04[i]), Hyperplane(X.e0[i], X.e1[i], X.e2[i], X.e3[i], X.e4[i]))
+            out[0][i] = r.e0
+            out[1][i] = r.e1
+            out[2][i] = r.e2
+            out[3][i] = r.e3
+            out[4][i] = r.e4
+
+
+def translator_on_hyperplane_numba(V, X, out=None):
+    """translator_on_hyperplane elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Hyperplane, V, X)
+    if _numba is None:
+        return _numba_fill(translator_on_hyperplane(V, X), out)
+    _translator_on_hyperplane_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _translator_on_plane_element(V, X):
+        return Plane(X.e01 - 2.0 * (V.s * (V.e02 * X.e12 + V.e03 * X.e13 + V.e04 * X.e14)), 2.0 * (V.s * (V.e01 * X.e12 - V.e03 * X.e23 - V.e04 * X.e24)) + X.e02, 2.0 * (V.s * (V.e01 * X.e13 + V.e02 * X.e23 - V.e04 * X.e34)) + X.e03, 2.0 * (V.s * (V.e01 * X.e14 + V.e02 * X.e24 + V.e03 * X.e34)) + X.e04, X.e12, X.e13, X.e14, X.e23, X.e24, X.e34)
+
+    @_numba.njit(cache=True)
+    def _translator_on_plane_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _translator_on_plane_element(Translator(V.s[i], V.e01[i], V.e02[i], V.e03[i], V.e04[i]), Plane(X.e01[i], X.e02[i], X.e03[i], X.e04[i], X.e12[i], X.e13[i], X.e14[i], X.e23[i], X.e24[i], X.e34[i]))
+            out[0][i] = r.e01
+            out[1][i] = r.e02
+            out[2][i] = r.e03
+            out[3][i] = r.e04
+            out[4][i] = r.e12
+            out[5][i] = r.e13
+            out[6][i] = r.e14
+            out[7][i] = r.e23
+            out[8][i] = r.e24
+            out[9][i] = r.e34
+
+
+def translator_on_plane_numba(V, X, out=None):
+    """translator_on_plane elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Plane, V, X)
+    if _numba is None:
+        return _numba_fill(translator_on_plane(V, X), out)
+    _translator_on_plane_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _translator_on_line_element(V, X):
+        return Line(2.0 * (V.s * (V.e03 * X.e123 + V.e04 * X.e124)) + X.e012, 2.0 * (V.s * (V.e04 * X.e134 - V.e02 * X.e123)) + X.e013, X.e014 - 2.0 * (V.s * (V.e02 * X.e124 + V.e03 * X.e134)), 2.0 * (V.s * (V.e01 * X.e123 + V.e04 * X.e234)) + X.e023, 2.0 * (V.s * (V.e01 * X.e124 - V.e03 * X.e234)) + X.e024, 2.0 * (V.s * (V.e01 * X.e134 + V.e02 * X.e234)) + X.e034, X.e123, X.e124, X.e134, X.e234)
+
+    @_numba.njit(cache=True)
+    def _translator_on_line_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _translator_on_line_element(Translator(V.s[i], V.e01[i], V.e02[i], V.e03[i], V.e04[i]), Line(X.e012[i], X.e013[i], X.e014[i], X.e023[i], X.e024[i], X.e034[i], X.e123[i], X.e124[i], X.e134[i], X.e234[i]))
+            out[0][i] = r.e012
+            out[1][i] = r.e013
+            out[2][i] = r.e014
+            out[3][i] = r.e023
+            out[4][i] = r.e024
+            out[5][i] = r.e034
+            out[6][i] = r.e123
+            out[7][i] = r.e124
+            out[8][i] = r.e134
+            out[9][i] = r.e234
+
+
+def translator_on_line_numba(V, X, out=None):
+    """translator_on_line elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Line, V, X)
+    if _numba is None:
+        return _numba_fill(translator_on_line(V, X), out)
+    _translator_on_line_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _translator_on_point_element(V, X):
+        return Point(X.e0123 - 2.0 * (V.s * V.e04 * X.e1234), X.e0124 + 2.0 * (V.s * V.e03 * X.e1234), X.e0134 - 2.0 * (V.s * V.e02 * X.e1234), X.e0234 + 2.0 * (V.s * V.e01 * X.e1234), X.e1234)
+
+    @_numba.njit(cache=True)
+    def _translator_on_point_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _translator_on_point_element(Translator(V.s[i], V.e01[i], V.e02[i], V.e03[i], V.e04[i]), Point(X.e0123[i], X.e0124[i], X.e0134[i], X.e0234[i], X.e1234[i]))
+            out[0][i] = r.e0123
+            out[1][i] = r.e0124
+            out[2][i] = r.e0134
+            out[3][i] = r.e0234
+            out[4][i] = r.e1234
+
+
+def translator_on_point_numba(V, X, out=None):
+    """translator_on_point elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Point, V, X)
+    if _numba is None:
+        return _numba_fill(translator_on_point(V, X), out)
+    _translator_on_point_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _translator_on_direction_element(V, X):
+        return Direction(X.e0123, X.e0124, X.e0134, X.e0234)
+
+    @_numba.njit(cache=True)
+    def _translator_on_direction_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _translator_on_direction_element(Translator(V.s[i], V.e01[i], V.e02[i], V.e03[i], V.e04[i]), Direction(X.e0123[i], X.e0124[i], X.e0134[i], X.e0234[i]))
+            out[0][i] = r.e0123
+            out[1][i] = r.e0124
+            out[2][i] = r.e0134
+            out[3][i] = r.e0234
+
+
+def translator_on_direction_numba(V, X, out=None):
+    """translator_on_direction elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Direction, V, X)
+    if _numba is None:
+        return _numba_fill(translator_on_direction(V, X), out)
+    _translator_on_direction_loop(V, X, out)
+    return out

@@ -19032,3 +19032,40 @@ pub fn motor_on_direction_simd(v: Motor, x: Direction) -> Direction {
         e0234: r3,
     }
 }
+/// gp_rotor_rotor_fold_simd: a b[0] ... b[n-1], the chain m = m b[i] on 8 lanes: per step 8 multiplies, 7 adds, 1 negation, 7 signed shuffles.
+///
+/// The running product stays one array of 8 lanes across the steps; each step's
+/// shuffles are array literals and its sum a fixed-width loop (LLVM vectorizes both).
+#[inline]
+pub fn gp_rotor_rotor_fold_simd(a: Rotor, b: &[Rotor]) -> Rotor {
+    let mut _a = [a.s, a.e12, a.e13, a.e14, a.e23, a.e24, a.e34, a.e1234];
+    for _b in b {
+        let [_m0, _m1, _m2, _m3, _m4, _m5, _m6, _m7] = _a;
+        let [_n0, _n1, _n2, _n3, _n4, _n5, _n6, _n7] = _a.map(|v| -v);
+        let _t1 = [_n1, _m0, _n4, _n5, _m2, _m3, _n7, _m6];
+        let _t2 = [_n2, _m4, _m0, _n6, _n1, _m7, _m3, _n5];
+        let _t3 = [_n3, _m5, _m6, _m0, _n7, _n1, _n2, _m4];
+        let _t4 = [_n4, _n2, _m1, _n7, _m0, _n6, _m5, _m3];
+        let _t5 = [_n5, _n3, _m7, _m1, _m6, _m0, _n4, _n2];
+        let _t6 = [_n6, _n7, _n3, _m2, _n5, _m4, _m0, _m1];
+        let _t7 = [_m7, _n6, _m5, _n4, _n3, _m2, _n1, _m0];
+        let mut _v = [0.0_f64; 8];
+        for (j, r) in _v.iter_mut().enumerate() {
+            *r = ((_fma(_b.e12, _t1[j], _b.s * _a[j])) + (_fma(_b.e14, _t3[j], _b.e13 * _t2[j])))
+                + ((_fma(_b.e24, _t5[j], _b.e23 * _t4[j]))
+                    + (_fma(_b.e1234, _t7[j], _b.e34 * _t6[j])));
+        }
+        _a = _v;
+    }
+    let [_r0, _r1, _r2, _r3, _r4, _r5, _r6, _r7] = _a;
+    Rotor {
+        s: _r0,
+        e12: _r1,
+        e13: _r2,
+        e14: _r3,
+        e23: _r4,
+        e24: _r5,
+        e34: _r6,
+        e1234: _r7,
+    }
+}

@@ -4,11 +4,16 @@
  *
  * <k>_simd has the signature of the scalar kernel <k> of pga4d.h (the same structs, by
  * value) and computes it on vectors of GCC/Clang vector extensions; other compilers call
- * the scalar kernel.  Two forms:
- *  - a product of two versors: the first operand loaded in blocks of 4 fields (the e0 part
- *    in the order of its Euclidean duals), every block of 4 results a sum of (a coefficient
- *    of the second operand, broadcast and signed) x (the first operand, permuted): in a
- *    chain m = <k>_simd(m, a[i]) only m's permutations and the sums are on the critical path;
+ * the scalar kernel.  Three forms:
+ *  - a product of two versors whose first operand and result are 8-field structs (motor *
+ *    motor): the struct as one 8-lane vector (one load, one store), the result a sum of (a
+ *    coefficient of the second operand, broadcast) x (the first operand permuted with its
+ *    signs: each lane picked from a or -a by one two-source shuffle, no sign multiply);
+ *  - another product of two versors: the first operand loaded in blocks of 4 fields (the
+ *    e0 part in the order of its Euclidean duals), every block of 4 results a sum of (a
+ *    coefficient of the second operand, broadcast and signed) x (the first operand,
+ *    permuted): in a chain m = <k>_simd(m, a[i]) only m's permutations and the sums are on
+ *    the critical path;
  *  - a sandwich with a batch form (linear in X): columns from <k>_setup, then one vector
  *    multiply-add per field of X; with a constant versor in a loop the compiler hoists the
  *    setup and the columns, so each call costs only the multiply-adds.
@@ -56,122 +61,50 @@ static inline pga4d_point pga4d_motor_on_unit_point_simd(pga4d_motor M, pga4d_po
 #endif
 }
 
-/* gp_rotor_rotor_simd: a * b on 4-lane vectors (product of two versors): 16 vector multiply-adds, 13 sign multiplies, 14 shuffles, 8 broadcasts of struct fields */
+/* gp_rotor_rotor_simd: a * b on 8-lane vectors (product of two versors): 8 vector multiplies, 7 vector adds, 1 negation, 7 signed shuffles, 8 broadcasts of struct fields */
 static inline pga4d_rotor pga4d_gp_rotor_rotor_simd(pga4d_rotor a, pga4d_rotor b)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    const pga4d_v4 _a0 = (pga4d_v4){a.s, a.e12, a.e13, a.e14};
-    const pga4d_v4 _a1 = (pga4d_v4){a.e23, a.e24, a.e34, a.e1234};
-    const pga4d_v4 _t4 = (pga4d_v4){b.s, b.s, b.s, b.s};
-    const pga4d_v4 _t5 = PGA4D_SHUFFLE(_a0, _a1, 1, 0, 4, 5);
-    const pga4d_v4 _t6 = (pga4d_v4){b.e12, b.e12, b.e12, b.e12};
-    const pga4d_v4 _t7 = (pga4d_v4){-1, 1, -1, -1} * _t6;
-    const pga4d_v4 _t8 = PGA4D_SHUFFLE(_a0, _a1, 2, 4, 0, 6);
-    const pga4d_v4 _t9 = (pga4d_v4){b.e13, b.e13, b.e13, b.e13};
-    const pga4d_v4 _t10 = (pga4d_v4){-1, 1, 1, -1} * _t9;
-    const pga4d_v4 _t11 = PGA4D_SHUFFLE(_a0, _a1, 3, 5, 6, 0);
-    const pga4d_v4 _t12 = (pga4d_v4){b.e14, b.e14, b.e14, b.e14};
-    const pga4d_v4 _t13 = (pga4d_v4){-1, 1, 1, 1} * _t12;
-    const pga4d_v4 _t14 = PGA4D_SHUFFLE(_a0, _a1, 4, 2, 1, 7);
-    const pga4d_v4 _t15 = (pga4d_v4){b.e23, b.e23, b.e23, b.e23};
-    const pga4d_v4 _t16 = (pga4d_v4){-1, -1, 1, -1} * _t15;
-    const pga4d_v4 _t17 = PGA4D_SHUFFLE(_a0, _a1, 5, 3, 7, 1);
-    const pga4d_v4 _t18 = (pga4d_v4){b.e24, b.e24, b.e24, b.e24};
-    const pga4d_v4 _t19 = (pga4d_v4){-1, -1, 1, 1} * _t18;
-    const pga4d_v4 _t20 = PGA4D_SHUFFLE(_a0, _a1, 6, 7, 3, 2);
-    const pga4d_v4 _t21 = (pga4d_v4){b.e34, b.e34, b.e34, b.e34};
-    const pga4d_v4 _t22 = (pga4d_v4){-1, -1, -1, 1} * _t21;
-    const pga4d_v4 _t23 = PGA4D_SHUFFLE(_a0, _a1, 7, 6, 5, 4);
-    const pga4d_v4 _t24 = (pga4d_v4){b.e1234, b.e1234, b.e1234, b.e1234};
-    const pga4d_v4 _t25 = (pga4d_v4){1, -1, 1, -1} * _t24;
-    const pga4d_v4 _t26 = PGA4D_SHUFFLE(_a0, _a1, 2, 3, 7, 6);
-    const pga4d_v4 _t27 = (pga4d_v4){1, 1, -1, 1} * _t6;
-    const pga4d_v4 _t28 = PGA4D_SHUFFLE(_a0, _a1, 1, 7, 3, 5);
-    const pga4d_v4 _t29 = PGA4D_SHUFFLE(_a0, _a1, 7, 1, 2, 4);
-    const pga4d_v4 _t30 = (pga4d_v4){-1, -1, -1, 1} * _t12;
-    const pga4d_v4 _t31 = PGA4D_SHUFFLE(_a0, _a1, 0, 6, 5, 3);
-    const pga4d_v4 _t32 = (pga4d_v4){1, -1, 1, 1} * _t15;
-    const pga4d_v4 _t33 = PGA4D_SHUFFLE(_a0, _a1, 6, 0, 4, 2);
-    const pga4d_v4 _t34 = (pga4d_v4){1, 1, -1, -1} * _t18;
-    const pga4d_v4 _t35 = PGA4D_SHUFFLE(_a0, _a1, 5, 4, 0, 1);
-    const pga4d_v4 _t36 = (pga4d_v4){-1, 1, 1, 1} * _t21;
-    const pga4d_v4 _t37 = PGA4D_SHUFFLE(_a0, _a1, 3, 2, 1, 0);
-    const pga4d_v4 _t38 = (pga4d_v4){-1, 1, -1, 1} * _t24;
-    const pga4d_v4 _r39 = ((_t4 * _a0 + _t7 * _t5) + (_t10 * _t8 + _t13 * _t11)) + ((_t16 * _t14 + _t19 * _t17) + (_t22 * _t20 + _t25 * _t23));
-    const pga4d_v4 _r40 = ((_t4 * _a1 + _t27 * _t26) + (_t10 * _t28 + _t30 * _t29)) + ((_t32 * _t31 + _t34 * _t33) + (_t36 * _t35 + _t38 * _t37));
+    pga4d_v8 _a;
+    memcpy(&_a, &a, sizeof _a);
+    const pga4d_v8 _n0 = -_a;
+    const pga4d_v8 _t1 = PGA4D_SHUFFLE8(_a, _n0, 9, 0, 12, 13, 2, 3, 15, 6);
+    const pga4d_v8 _t2 = PGA4D_SHUFFLE8(_a, _n0, 10, 4, 0, 14, 9, 7, 3, 13);
+    const pga4d_v8 _t3 = PGA4D_SHUFFLE8(_a, _n0, 11, 5, 6, 0, 15, 9, 10, 4);
+    const pga4d_v8 _t4 = PGA4D_SHUFFLE8(_a, _n0, 12, 10, 1, 15, 0, 14, 5, 3);
+    const pga4d_v8 _t5 = PGA4D_SHUFFLE8(_a, _n0, 13, 11, 7, 1, 6, 0, 12, 10);
+    const pga4d_v8 _t6 = PGA4D_SHUFFLE8(_a, _n0, 14, 15, 11, 2, 13, 4, 0, 1);
+    const pga4d_v8 _t7 = PGA4D_SHUFFLE8(_a, _n0, 7, 14, 5, 12, 11, 2, 9, 0);
+    const pga4d_v8 _v = ((b.s * _a + b.e12 * _t1) + (b.e13 * _t2 + b.e14 * _t3)) + ((b.e23 * _t4 + b.e24 * _t5) + (b.e34 * _t6 + b.e1234 * _t7));
     pga4d_rotor r;
-    r.s = _r39[0];
-    r.e12 = _r39[1];
-    r.e13 = _r39[2];
-    r.e14 = _r39[3];
-    r.e23 = _r40[0];
-    r.e24 = _r40[1];
-    r.e34 = _r40[2];
-    r.e1234 = _r40[3];
+    memcpy(&r, &_v, sizeof r);
     return r;
 #else
     return pga4d_gp_rotor_rotor(a, b);
 #endif
 }
 
-/* gp_rotor_rotor_fold_simd: a b[0] b[1] ... b[n-1], the chain m = m b[i] with m in vector registers: per step 16 vector multiply-adds, 13 sign multiplies, 14 shuffles, 8 broadcasts of struct fields */
+/* gp_rotor_rotor_fold_simd: a b[0] b[1] ... b[n-1], the chain m = m b[i] with m in vector registers: per step 8 vector multiplies, 7 vector adds, 1 negation, 7 signed shuffles, 8 broadcasts of struct fields */
 static inline pga4d_rotor pga4d_gp_rotor_rotor_fold_simd(pga4d_rotor a, const pga4d_rotor *b, size_t n)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    pga4d_v4 _m0 = (pga4d_v4){a.s, a.e12, a.e13, a.e14};
-    pga4d_v4 _m1 = (pga4d_v4){a.e23, a.e24, a.e34, a.e1234};
+    pga4d_v8 _a;
+    memcpy(&_a, &a, sizeof _a);
     size_t i;
     for (i = 0; i < n; ++i) {
         const pga4d_rotor _b = b[i];
-        const pga4d_v4 _t4 = (pga4d_v4){_b.s, _b.s, _b.s, _b.s};
-        const pga4d_v4 _t5 = PGA4D_SHUFFLE(_m0, _m1, 1, 0, 4, 5);
-        const pga4d_v4 _t6 = (pga4d_v4){_b.e12, _b.e12, _b.e12, _b.e12};
-        const pga4d_v4 _t7 = (pga4d_v4){-1, 1, -1, -1} * _t6;
-        const pga4d_v4 _t8 = PGA4D_SHUFFLE(_m0, _m1, 2, 4, 0, 6);
-        const pga4d_v4 _t9 = (pga4d_v4){_b.e13, _b.e13, _b.e13, _b.e13};
-        const pga4d_v4 _t10 = (pga4d_v4){-1, 1, 1, -1} * _t9;
-        const pga4d_v4 _t11 = PGA4D_SHUFFLE(_m0, _m1, 3, 5, 6, 0);
-        const pga4d_v4 _t12 = (pga4d_v4){_b.e14, _b.e14, _b.e14, _b.e14};
-        const pga4d_v4 _t13 = (pga4d_v4){-1, 1, 1, 1} * _t12;
-        const pga4d_v4 _t14 = PGA4D_SHUFFLE(_m0, _m1, 4, 2, 1, 7);
-        const pga4d_v4 _t15 = (pga4d_v4){_b.e23, _b.e23, _b.e23, _b.e23};
-        const pga4d_v4 _t16 = (pga4d_v4){-1, -1, 1, -1} * _t15;
-        const pga4d_v4 _t17 = PGA4D_SHUFFLE(_m0, _m1, 5, 3, 7, 1);
-        const pga4d_v4 _t18 = (pga4d_v4){_b.e24, _b.e24, _b.e24, _b.e24};
-        const pga4d_v4 _t19 = (pga4d_v4){-1, -1, 1, 1} * _t18;
-        const pga4d_v4 _t20 = PGA4D_SHUFFLE(_m0, _m1, 6, 7, 3, 2);
-        const pga4d_v4 _t21 = (pga4d_v4){_b.e34, _b.e34, _b.e34, _b.e34};
-        const pga4d_v4 _t22 = (pga4d_v4){-1, -1, -1, 1} * _t21;
-        const pga4d_v4 _t23 = PGA4D_SHUFFLE(_m0, _m1, 7, 6, 5, 4);
-        const pga4d_v4 _t24 = (pga4d_v4){_b.e1234, _b.e1234, _b.e1234, _b.e1234};
-        const pga4d_v4 _t25 = (pga4d_v4){1, -1, 1, -1} * _t24;
-        const pga4d_v4 _t26 = PGA4D_SHUFFLE(_m0, _m1, 2, 3, 7, 6);
-        const pga4d_v4 _t27 = (pga4d_v4){1, 1, -1, 1} * _t6;
-        const pga4d_v4 _t28 = PGA4D_SHUFFLE(_m0, _m1, 1, 7, 3, 5);
-        const pga4d_v4 _t29 = PGA4D_SHUFFLE(_m0, _m1, 7, 1, 2, 4);
-        const pga4d_v4 _t30 = (pga4d_v4){-1, -1, -1, 1} * _t12;
-        const pga4d_v4 _t31 = PGA4D_SHUFFLE(_m0, _m1, 0, 6, 5, 3);
-        const pga4d_v4 _t32 = (pga4d_v4){1, -1, 1, 1} * _t15;
-        const pga4d_v4 _t33 = PGA4D_SHUFFLE(_m0, _m1, 6, 0, 4, 2);
-        const pga4d_v4 _t34 = (pga4d_v4){1, 1, -1, -1} * _t18;
-        const pga4d_v4 _t35 = PGA4D_SHUFFLE(_m0, _m1, 5, 4, 0, 1);
-        const pga4d_v4 _t36 = (pga4d_v4){-1, 1, 1, 1} * _t21;
-        const pga4d_v4 _t37 = PGA4D_SHUFFLE(_m0, _m1, 3, 2, 1, 0);
-        const pga4d_v4 _t38 = (pga4d_v4){-1, 1, -1, 1} * _t24;
-        const pga4d_v4 _r39 = ((_t4 * _m0 + _t7 * _t5) + (_t10 * _t8 + _t13 * _t11)) + ((_t16 * _t14 + _t19 * _t17) + (_t22 * _t20 + _t25 * _t23));
-        const pga4d_v4 _r40 = ((_t4 * _m1 + _t27 * _t26) + (_t10 * _t28 + _t30 * _t29)) + ((_t32 * _t31 + _t34 * _t33) + (_t36 * _t35 + _t38 * _t37));
-        _m0 = _r39;
-        _m1 = _r40;
+        const pga4d_v8 _n0 = -_a;
+        const pga4d_v8 _t1 = PGA4D_SHUFFLE8(_a, _n0, 9, 0, 12, 13, 2, 3, 15, 6);
+        const pga4d_v8 _t2 = PGA4D_SHUFFLE8(_a, _n0, 10, 4, 0, 14, 9, 7, 3, 13);
+        const pga4d_v8 _t3 = PGA4D_SHUFFLE8(_a, _n0, 11, 5, 6, 0, 15, 9, 10, 4);
+        const pga4d_v8 _t4 = PGA4D_SHUFFLE8(_a, _n0, 12, 10, 1, 15, 0, 14, 5, 3);
+        const pga4d_v8 _t5 = PGA4D_SHUFFLE8(_a, _n0, 13, 11, 7, 1, 6, 0, 12, 10);
+        const pga4d_v8 _t6 = PGA4D_SHUFFLE8(_a, _n0, 14, 15, 11, 2, 13, 4, 0, 1);
+        const pga4d_v8 _t7 = PGA4D_SHUFFLE8(_a, _n0, 7, 14, 5, 12, 11, 2, 9, 0);
+        _a = ((_b.s * _a + _b.e12 * _t1) + (_b.e13 * _t2 + _b.e14 * _t3)) + ((_b.e23 * _t4 + _b.e24 * _t5) + (_b.e34 * _t6 + _b.e1234 * _t7));
     }
     pga4d_rotor r;
-    r.s = _m0[0];
-    r.e12 = _m0[1];
-    r.e13 = _m0[2];
-    r.e14 = _m0[3];
-    r.e23 = _m1[0];
-    r.e24 = _m1[1];
-    r.e34 = _m1[2];
-    r.e1234 = _m1[3];
+    memcpy(&r, &_a, sizeof r);
     return r;
 #else
     size_t i;

@@ -10964,3 +10964,1661 @@ def motor_on_direction_batch_soa(V, X, out=None):
         t = (0.0, 0.0, 0.0, 0.0, 0.0)
     _np.matmul(A, X, out=out)
     return out
+
+
+# -- compiled forms (pgagen[numba]): numba's njit where numba is installed ---------------------
+# <k>_numba(A, B, out=None): element i of every input (NamedTuples of 1-D arrays of one length)
+# -> element i of the result; <k>_batch_numba(V, X, out=None): one V (fields numbers) on the
+# elements of X.  The result is a NamedTuple of new arrays of the inputs' dtype, or out's
+# arrays filled in place.  Without numba the same names run the numpy kernel.
+
+try:
+    import numba as _numba
+except Exception:           # not installed, or its LLVM cannot load here: the numpy kernels
+    _numba = None
+
+
+def _numba_out(cls, *inputs):
+    """A NamedTuple cls of empty arrays, of the length and dtype of the inputs' arrays."""
+    arrays = [f for x in inputs for f in x if _np.ndim(f)]
+    return cls(*(_np.empty(len(arrays[0]), _np.result_type(*arrays)) for _ in cls._fields))
+
+
+def _numba_fill(r, out):
+    """The numpy kernel's result r copied into out (the forms' fallback without numba)."""
+    for dst, src in zip(out, r):
+        dst[...] = src
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _motor_on_unit_point_element(M, P):
+        _d37 = M.e05 + M.e45 * P.e01235 + M.e25 * P.e01345 - M.e35 * P.e01245 - M.e15 * P.e02345
+        _d38 = M.e34 * P.e01245 + M.e14 * P.e02345 - M.e04 - M.e45 * P.e01234 - M.e24 * P.e01345
+        _d40 = M.e24 * P.e01235 + M.e12 * P.e02345 - M.e02 - M.e25 * P.e01234 - M.e23 * P.e01245
+        _d44 = M.e1234 * P.e01235 - M.e0123 - M.e1235 * P.e01234
+        _d45 = M.e0135 + M.e1345 * P.e01235 - M.e1235 * P.e01345
+        _d46 = M.e1234 * P.e01345 - M.e0134 - M.e1345 * P.e01234
+        _d50 = M.e0245 + M.e2345 * P.e01245 - M.e1245 * P.e02345
+        _d39 = M.e03 + M.e35 * P.e01234 + M.e23 * P.e01345 - M.e34 * P.e01235 - M.e13 * P.e02345
+        _d41 = M.e01 + M.e15 * P.e01234 + M.e13 * P.e01245 - M.e14 * P.e01235 - M.e12 * P.e01345
+        _d42 = M.e1235 * P.e01245 - M.e0125 - M.e1245 * P.e01235
+        _d43 = M.e0124 + M.e1245 * P.e01234 - M.e1234 * P.e01245
+        _d47 = M.e1245 * P.e01345 - M.e0145 - M.e1345 * P.e01245
+        _d48 = M.e1235 * P.e02345 - M.e0235 - M.e2345 * P.e01235
+        _d49 = M.e0234 + M.e2345 * P.e01234 - M.e1234 * P.e02345
+        _d51 = M.e1345 * P.e02345 - M.e0345 - M.e2345 * P.e01345
+        _d52 = 2.0 * (M.e1234 * M.e012345 + M.s * _d37 + M.e45 * _d38 + M.e25 * _d40 + M.e1235 * _d44 + M.e13 * _d45 + M.e1345 * _d46 + M.e24 * _d50 - M.e35 * _d39 - M.e15 * _d41 - M.e12 * _d42 - M.e1245 * _d43 - M.e14 * _d47 - M.e23 * _d48 - M.e2345 * _d49 - M.e34 * _d51) + P.e01234
+        _d53 = 2.0 * (M.e1235 * M.e012345 + M.s * _d38 + M.e34 * _d39 + M.e14 * _d41 + M.e1245 * _d42 + M.e13 * _d46 + M.e2345 * _d48 + M.e25 * _d50 - M.e45 * _d37 - M.e24 * _d40 - M.e12 * _d43 - M.e1234 * _d44 - M.e1345 * _d45 - M.e15 * _d47 - M.e23 * _d49 - M.e35 * _d51) + P.e01235
+        _d54 = 2.0 * (M.e1245 * M.e012345 + M.e35 * _d37 + M.s * _d39 + M.e23 * _d40 + M.e1234 * _d43 + M.e14 * _d46 + M.e1345 * _d47 + M.e25 * _d48 - M.e34 * _d38 - M.e13 * _d41 - M.e1235 * _d42 - M.e12 * _d44 - M.e15 * _d45 - M.e24 * _d49 - M.e2345 * _d50 - M.e45 * _d51) + P.e01245
+        _d55 = 2.0 * (M.e1345 * M.e012345 + M.e24 * _d38 + M.s * _d40 + M.e12 * _d41 + M.e14 * _d43 + M.e1235 * _d45 + M.e35 * _d48 + M.e2345 * _d51 - M.e25 * _d37 - M.e23 * _d39 - M.e15 * _d42 - M.e13 * _d44 - M.e1234 * _d46 - M.e1245 * _d47 - M.e34 * _d49 - M.e45 * _d50) + P.e01345
+        _d56 = 2.0 * (M.e2345 * M.e012345 + M.e15 * _d37 + M.e13 * _d39 + M.s * _d41 + M.e24 * _d43 + M.e35 * _d45 + M.e1234 * _d49 + M.e1245 * _d50 - M.e14 * _d38 - M.e12 * _d40 - M.e25 * _d42 - M.e23 * _d44 - M.e34 * _d46 - M.e45 * _d47 - M.e1235 * _d48 - M.e1345 * _d51) + P.e02345
+        return Point(_d52, _d53, _d54, _d55, _d56, 1.0)
+
+    @_numba.njit(cache=True)
+    def _motor_on_unit_point_loop(M, P, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_unit_point_element(Motor(M.s[i], M.e01[i], M.e02[i], M.e03[i], M.e04[i], M.e05[i], M.e12[i], M.e13[i], M.e14[i], M.e15[i], M.e23[i], M.e24[i], M.e25[i], M.e34[i], M.e35[i], M.e45[i], M.e0123[i], M.e0124[i], M.e0125[i], M.e0134[i], M.e0135[i], M.e0145[i], M.e0234[i], M.e0235[i], M.e0245[i], M.e0345[i], M.e1234[i], M.e1235[i], M.e1245[i], M.e1345[i], M.e2345[i], M.e012345[i]), Point(P.e01234[i], P.e01235[i], P.e01245[i], P.e01345[i], P.e02345[i], P.e12345[i]))
+            out[0][i] = r.e01234
+            out[1][i] = r.e01235
+            out[2][i] = r.e01245
+            out[3][i] = r.e01345
+            out[4][i] = r.e02345
+            out[5][i] = r.e12345
+
+    @_numba.njit(cache=True)
+    def _motor_on_unit_point_batch_loop(M, P, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_unit_point_element(M, Point(P.e01234[i], P.e01235[i], P.e01245[i], P.e01345[i], P.e02345[i], P.e12345[i]))
+            out[0][i] = r.e01234
+            out[1][i] = r.e01235
+            out[2][i] = r.e01245
+            out[3][i] = r.e01345
+            out[4][i] = r.e02345
+            out[5][i] = r.e12345
+
+
+def motor_on_unit_point_numba(M, P, out=None):
+    """motor_on_unit_point elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Point, M, P)
+    if _numba is None:
+        return _numba_fill(motor_on_unit_point(M, P), out)
+    _motor_on_unit_point_loop(M, P, out)
+    return out
+
+
+def motor_on_unit_point_batch_numba(M, P, out=None):
+    """motor_on_unit_point of one M on the arrays of P, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Point, P)
+    if _numba is None:
+        return _numba_fill(motor_on_unit_point(M, P), out)
+    _motor_on_unit_point_batch_loop(M, P, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_rotor_rotor_element(a, b):
+        return Rotor(a.s * b.s + a.e1234 * b.e1234 + a.e1235 * b.e1235 + a.e1245 * b.e1245 + a.e1345 * b.e1345 + a.e2345 * b.e2345 - a.e12 * b.e12 - a.e13 * b.e13 - a.e14 * b.e14 - a.e15 * b.e15 - a.e23 * b.e23 - a.e24 * b.e24 - a.e25 * b.e25 - a.e34 * b.e34 - a.e35 * b.e35 - a.e45 * b.e45, a.e12 * b.s + a.s * b.e12 + a.e23 * b.e13 + a.e24 * b.e14 + a.e25 * b.e15 + a.e1345 * b.e2345 - a.e13 * b.e23 - a.e14 * b.e24 - a.e15 * b.e25 - a.e1234 * b.e34 - a.e1235 * b.e35 - a.e1245 * b.e45 - a.e34 * b.e1234 - a.e35 * b.e1235 - a.e45 * b.e1245 - a.e2345 * b.e1345, a.e13 * b.s + a.s * b.e13 + a.e34 * b.e14 + a.e35 * b.e15 + a.e12 * b.e23 + a.e1234 * b.e24 + a.e1235 * b.e25 + a.e24 * b.e1234 + a.e25 * b.e1235 + a.e2345 * b.e1245 - a.e23 * b.e12 - a.e14 * b.e34 - a.e15 * b.e35 - a.e1345 * b.e45 - a.e45 * b.e1345 - a.e1245 * b.e2345, a.e14 * b.s + a.s * b.e14 + a.e45 * b.e15 + a.e12 * b.e24 + a.e1245 * b.e25 + a.e13 * b.e34 + a.e1345 * b.e35 + a.e25 * b.e1245 + a.e35 * b.e1345 + a.e1235 * b.e2345 - a.e24 * b.e12 - a.e34 * b.e13 - a.e1234 * b.e23 - a.e15 * b.e45 - a.e23 * b.e1234 - a.e2345 * b.e1235, a.e15 * b.s + a.s * b.e15 + a.e12 * b.e25 + a.e13 * b.e35 + a.e14 * b.e45 + a.e2345 * b.e1234 - a.e25 * b.e12 - a.e35 * b.e13 - a.e45 * b.e14 - a.e1235 * b.e23 - a.e1245 * b.e24 - a.e1345 * b.e34 - a.e23 * b.e1235 - a.e24 * b.e1245 - a.e34 * b.e1345 - a.e1234 * b.e2345, a.e23 * b.s + a.e13 * b.e12 + a.s * b.e23 + a.e34 * b.e24 + a.e35 * b.e25 + a.e1245 * b.e1345 - a.e12 * b.e13 - a.e1234 * b.e14 - a.e1235 * b.e15 - a.e24 * b.e34 - a.e25 * b.e35 - a.e2345 * b.e45 - a.e14 * b.e1234 - a.e15 * b.e1235 - a.e1345 * b.e1245 - a.e45 * b.e2345, a.e24 * b.s + a.e14 * b.e12 + a.e1234 * b.e13 + a.s * b.e24 + a.e45 * b.e25 + a.e23 * b.e34 + a.e2345 * b.e35 + a.e13 * b.e1234 + a.e1345 * b.e1235 + a.e35 * b.e2345 - a.e12 * b.e14 - a.e1245 * b.e15 - a.e34 * b.e23 - a.e25 * b.e45 - a.e15 * b.e1245 - a.e1235 * b.e1345, a.e25 * b.s + a.e15 * b.e12 + a.e1235 * b.e13 + a.e1245 * b.e14 + a.s * b.e25 + a.e23 * b.e35 + a.e24 * b.e45 + a.e13 * b.e1235 + a.e14 * b.e1245 + a.e1234 * b.e1345 - a.e12 * b.e15 - a.e35 * b.e23 - a.e45 * b.e24 - a.e2345 * b.e34 - a.e1345 * b.e1234 - a.e34 * b.e2345, a.e34 * b.s + a.e14 * b.e13 + a.e24 * b.e23 + a.s * b.e34 + a.e45 * b.e35 + a.e1235 * b.e1245 - a.e1234 * b.e12 - a.e13 * b.e14 - a.e1345 * b.e15 - a.e23 * b.e24 - a.e2345 * b.e25 - a.e35 * b.e45 - a.e12 * b.e1234 - a.e1245 * b.e1235 - a.e15 * b.e1345 - a.e25 * b.e2345, a.e35 * b.s + a.e15 * b.e13 + a.e1345 * b.e14 + a.e25 * b.e23 + a.e2345 * b.e24 + a.s * b.e35 + a.e34 * b.e45 + a.e1245 * b.e1234 + a.e14 * b.e1345 + a.e24 * b.e2345 - a.e1235 * b.e12 - a.e13 * b.e15 - a.e23 * b.e25 - a.e45 * b.e34 - a.e12 * b.e1235 - a.e1234 * b.e1245, a.e45 * b.s + a.e15 * b.e14 + a.e25 * b.e24 + a.e35 * b.e34 + a.s * b.e45 + a.e1234 * b.e1235 - a.e1245 * b.e12 - a.e1345 * b.e13 - a.e14 * b.e15 - a.e2345 * b.e23 - a.e24 * b.e25 - a.e34 * b.e35 - a.e1235 * b.e1234 - a.e12 * b.e1245 - a.e13 * b.e1345 - a.e23 * b.e2345, a.e1234 * b.s + a.e34 * b.e12 + a.e23 * b.e14 + a.e2345 * b.e15 + a.e14 * b.e23 + a.e12 * b.e34 + a.e1245 * b.e35 + a.s * b.e1234 + a.e45 * b.e1235 + a.e25 * b.e1345 - a.e24 * b.e13 - a.e13 * b.e24 - a.e1345 * b.e25 - a.e1235 * b.e45 - a.e35 * b.e1245 - a.e15 * b.e2345, a.e1235 * b.s + a.e35 * b.e12 + a.e23 * b.e15 + a.e15 * b.e23 + a.e1345 * b.e24 + a.e12 * b.e35 + a.e1234 * b.e45 + a.s * b.e1235 + a.e34 * b.e1245 + a.e14 * b.e2345 - a.e25 * b.e13 - a.e2345 * b.e14 - a.e13 * b.e25 - a.e1245 * b.e34 - a.e45 * b.e1234 - a.e24 * b.e1345, a.e1245 * b.s + a.e45 * b.e12 + a.e2345 * b.e13 + a.e24 * b.e15 + a.e15 * b.e24 + a.e1235 * b.e34 + a.e12 * b.e45 + a.e35 * b.e1234 + a.s * b.e1245 + a.e23 * b.e1345 - a.e25 * b.e14 - a.e1345 * b.e23 - a.e14 * b.e25 - a.e1234 * b.e35 - a.e34 * b.e1235 - a.e13 * b.e2345, a.e1345 * b.s + a.e45 * b.e13 + a.e34 * b.e15 + a.e1245 * b.e23 + a.e1234 * b.e25 + a.e15 * b.e34 + a.e13 * b.e45 + a.e24 * b.e1235 + a.s * b.e1345 + a.e12 * b.e2345 - a.e2345 * b.e12 - a.e35 * b.e14 - a.e1235 * b.e24 - a.e14 * b.e35 - a.e25 * b.e1234 - a.e23 * b.e1245, a.e2345 * b.s + a.e1345 * b.e12 + a.e1235 * b.e14 + a.e45 * b.e23 + a.e34 * b.e25 + a.e25 * b.e34 + a.e23 * b.e45 + a.e15 * b.e1234 + a.e13 * b.e1245 + a.s * b.e2345 - a.e1245 * b.e13 - a.e1234 * b.e15 - a.e35 * b.e24 - a.e24 * b.e35 - a.e14 * b.e1235 - a.e12 * b.e1345)
+
+    @_numba.njit(cache=True)
+    def _gp_rotor_rotor_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_rotor_rotor_element(Rotor(a.s[i], a.e12[i], a.e13[i], a.e14[i], a.e15[i], a.e23[i], a.e24[i], a.e25[i], a.e34[i], a.e35[i], a.e45[i], a.e1234[i], a.e1235[i], a.e1245[i], a.e1345[i], a.e2345[i]), Rotor(b.s[i], b.e12[i], b.e13[i], b.e14[i], b.e15[i], b.e23[i], b.e24[i], b.e25[i], b.e34[i], b.e35[i], b.e45[i], b.e1234[i], b.e1235[i], b.e1245[i], b.e1345[i], b.e2345[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e12
+            out[2][i] = r.e13
+            out[3][i] = r.e14
+            out[4][i] = r.e15
+            out[5][i] = r.e23
+            out[6][i] = r.e24
+            out[7][i] = r.e25
+            out[8][i] = r.e34
+            out[9][i] = r.e35
+            out[10][i] = r.e45
+            out[11][i] = r.e1234
+            out[12][i] = r.e1235
+            out[13][i] = r.e1245
+            out[14][i] = r.e1345
+            out[15][i] = r.e2345
+
+
+def gp_rotor_rotor_numba(a, b, out=None):
+    """gp_rotor_rotor elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Rotor, a, b)
+    if _numba is None:
+        return _numba_fill(gp_rotor_rotor(a, b), out)
+    _gp_rotor_rotor_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_rotor_translator_element(a, b):
+        return Motor(a.s * b.s, a.s * b.e01 + a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04 + a.e15 * b.e05, a.s * b.e02 + a.e23 * b.e03 + a.e24 * b.e04 + a.e25 * b.e05 - a.e12 * b.e01, a.s * b.e03 + a.e34 * b.e04 + a.e35 * b.e05 - a.e13 * b.e01 - a.e23 * b.e02, a.s * b.e04 + a.e45 * b.e05 - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03, a.s * b.e05 - a.e15 * b.e01 - a.e25 * b.e02 - a.e35 * b.e03 - a.e45 * b.e04, a.e12 * b.s, a.e13 * b.s, a.e14 * b.s, a.e15 * b.s, a.e23 * b.s, a.e24 * b.s, a.e25 * b.s, a.e34 * b.s, a.e35 * b.s, a.e45 * b.s, a.e23 * b.e01 + a.e12 * b.e03 + a.e1234 * b.e04 + a.e1235 * b.e05 - a.e13 * b.e02, a.e24 * b.e01 + a.e12 * b.e04 + a.e1245 * b.e05 - a.e14 * b.e02 - a.e1234 * b.e03, a.e25 * b.e01 + a.e12 * b.e05 - a.e15 * b.e02 - a.e1235 * b.e03 - a.e1245 * b.e04, a.e34 * b.e01 + a.e1234 * b.e02 + a.e13 * b.e04 + a.e1345 * b.e05 - a.e14 * b.e03, a.e35 * b.e01 + a.e1235 * b.e02 + a.e13 * b.e05 - a.e15 * b.e03 - a.e1345 * b.e04, a.e45 * b.e01 + a.e1245 * b.e02 + a.e1345 * b.e03 + a.e14 * b.e05 - a.e15 * b.e04, a.e34 * b.e02 + a.e23 * b.e04 + a.e2345 * b.e05 - a.e1234 * b.e01 - a.e24 * b.e03, a.e35 * b.e02 + a.e23 * b.e05 - a.e1235 * b.e01 - a.e25 * b.e03 - a.e2345 * b.e04, a.e45 * b.e02 + a.e2345 * b.e03 + a.e24 * b.e05 - a.e1245 * b.e01 - a.e25 * b.e04, a.e45 * b.e03 + a.e34 * b.e05 - a.e1345 * b.e01 - a.e2345 * b.e02 - a.e35 * b.e04, a.e1234 * b.s, a.e1235 * b.s, a.e1245 * b.s, a.e1345 * b.s, a.e2345 * b.s, a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 - a.e1345 * b.e02 - a.e1235 * b.e04)
+
+    @_numba.njit(cache=True)
+    def _gp_rotor_translator_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_rotor_translator_element(Rotor(a.s[i], a.e12[i], a.e13[i], a.e14[i], a.e15[i], a.e23[i], a.e24[i], a.e25[i], a.e34[i], a.e35[i], a.e45[i], a.e1234[i], a.e1235[i], a.e1245[i], a.e1345[i], a.e2345[i]), Translator(b.s[i], b.e01[i], b.e02[i], b.e03[i], b.e04[i], b.e05[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e01
+            out[2][i] = r.e02
+            out[3][i] = r.e03
+            out[4][i] = r.e04
+            out[5][i] = r.e05
+            out[6][i] = r.e12
+            out[7][i] = r.e13
+            out[8][i] = r.e14
+            out[9][i] = r.e15
+            out[10][i] = r.e23
+            out[11][i] = r.e24
+            out[12][i] = r.e25
+            out[13][i] = r.e34
+            out[14][i] = r.e35
+            out[15][i] = r.e45
+            out[16][i] = r.e0123
+            out[17][i] = r.e0124
+            out[18][i] = r.e0125
+            out[19][i] = r.e0134
+            out[20][i] = r.e0135
+            out[21][i] = r.e0145
+            out[22][i] = r.e0234
+            out[23][i] = r.e0235
+            out[24][i] = r.e0245
+            out[25][i] = r.e0345
+            out[26][i] = r.e1234
+            out[27][i] = r.e1235
+            out[28][i] = r.e1245
+            out[29][i] = r.e1345
+            out[30][i] = r.e2345
+            out[31][i] = r.e012345
+
+
+def gp_rotor_translator_numba(a, b, out=None):
+    """gp_rotor_translator elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Motor, a, b)
+    if _numba is None:
+        return _numba_fill(gp_rotor_translator(a, b), out)
+    _gp_rotor_translator_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_rotor_motor_element(a, b):
+        return Motor(a.s * b.s + a.e1234 * b.e1234 + a.e1235 * b.e1235 + a.e1245 * b.e1245 + a.e1345 * b.e1345 + a.e2345 * b.e2345 - a.e12 * b.e12 - a.e13 * b.e13 - a.e14 * b.e14 - a.e15 * b.e15 - a.e23 * b.e23 - a.e24 * b.e24 - a.e25 * b.e25 - a.e34 * b.e34 - a.e35 * b.e35 - a.e45 * b.e45, a.s * b.e01 + a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04 + a.e15 * b.e05 + a.e2345 * b.e012345 - a.e23 * b.e0123 - a.e24 * b.e0124 - a.e25 * b.e0125 - a.e34 * b.e0134 - a.e35 * b.e0135 - a.e45 * b.e0145 - a.e1234 * b.e0234 - a.e1235 * b.e0235 - a.e1245 * b.e0245 - a.e1345 * b.e0345, a.s * b.e02 + a.e23 * b.e03 + a.e24 * b.e04 + a.e25 * b.e05 + a.e13 * b.e0123 + a.e14 * b.e0124 + a.e15 * b.e0125 + a.e1234 * b.e0134 + a.e1235 * b.e0135 + a.e1245 * b.e0145 - a.e12 * b.e01 - a.e34 * b.e0234 - a.e35 * b.e0235 - a.e45 * b.e0245 - a.e2345 * b.e0345 - a.e1345 * b.e012345, a.s * b.e03 + a.e34 * b.e04 + a.e35 * b.e05 + a.e14 * b.e0134 + a.e15 * b.e0135 + a.e1345 * b.e0145 + a.e24 * b.e0234 + a.e25 * b.e0235 + a.e2345 * b.e0245 + a.e1245 * b.e012345 - a.e13 * b.e01 - a.e23 * b.e02 - a.e12 * b.e0123 - a.e1234 * b.e0124 - a.e1235 * b.e0125 - a.e45 * b.e0345, a.s * b.e04 + a.e45 * b.e05 + a.e1234 * b.e0123 + a.e15 * b.e0145 + a.e25 * b.e0245 + a.e35 * b.e0345 - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03 - a.e12 * b.e0124 - a.e1245 * b.e0125 - a.e13 * b.e0134 - a.e1345 * b.e0135 - a.e23 * b.e0234 - a.e2345 * b.e0235 - a.e1235 * b.e012345, a.s * b.e05 + a.e1235 * b.e0123 + a.e1245 * b.e0124 + a.e1345 * b.e0134 + a.e2345 * b.e0234 + a.e1234 * b.e012345 - a.e15 * b.e01 - a.e25 * b.e02 - a.e35 * b.e03 - a.e45 * b.e04 - a.e12 * b.e0125 - a.e13 * b.e0135 - a.e14 * b.e0145 - a.e23 * b.e0235 - a.e24 * b.e0245 - a.e34 * b.e0345, a.e12 * b.s + a.s * b.e12 + a.e23 * b.e13 + a.e24 * b.e14 + a.e25 * b.e15 + a.e1345 * b.e2345 - a.e13 * b.e23 - a.e14 * b.e24 - a.e15 * b.e25 - a.e1234 * b.e34 - a.e1235 * b.e35 - a.e1245 * b.e45 - a.e34 * b.e1234 - a.e35 * b.e1235 - a.e45 * b.e1245 - a.e2345 * b.e1345, a.e13 * b.s + a.s * b.e13 + a.e34 * b.e14 + a.e35 * b.e15 + a.e12 * b.e23 + a.e1234 * b.e24 + a.e1235 * b.e25 + a.e24 * b.e1234 + a.e25 * b.e1235 + a.e2345 * b.e1245 - a.e23 * b.e12 - a.e14 * b.e34 - a.e15 * b.e35 - a.e1345 * b.e45 - a.e45 * b.e1345 - a.e1245 * b.e2345, a.e14 * b.s + a.s * b.e14 + a.e45 * b.e15 + a.e12 * b.e24 + a.e1245 * b.e25 + a.e13 * b.e34 + a.e1345 * b.e35 + a.e25 * b.e1245 + a.e35 * b.e1345 + a.e1235 * b.e2345 - a.e24 * b.e12 - a.e34 * b.e13 - a.e1234 * b.e23 - a.e15 * b.e45 - a.e23 * b.e1234 - a.e2345 * b.e1235, a.e15 * b.s + a.s * b.e15 + a.e12 * b.e25 + a.e13 * b.e35 + a.e14 * b.e45 + a.e2345 * b.e1234 - a.e25 * b.e12 - a.e35 * b.e13 - a.e45 * b.e14 - a.e1235 * b.e23 - a.e1245 * b.e24 - a.e1345 * b.e34 - a.e23 * b.e1235 - a.e24 * b.e1245 - a.e34 * b.e1345 - a.e1234 * b.e2345, a.e23 * b.s + a.e13 * b.e12 + a.s * b.e23 + a.e34 * b.e24 + a.e35 * b.e25 + a.e1245 * b.e1345 - a.e12 * b.e13 - a.e1234 * b.e14 - a.e1235 * b.e15 - a.e24 * b.e34 - a.e25 * b.e35 - a.e2345 * b.e45 - a.e14 * b.e1234 - a.e15 * b.e1235 - a.e1345 * b.e1245 - a.e45 * b.e2345, a.e24 * b.s + a.e14 * b.e12 + a.e1234 * b.e13 + a.s * b.e24 + a.e45 * b.e25 + a.e23 * b.e34 + a.e2345 * b.e35 + a.e13 * b.e1234 + a.e1345 * b.e1235 + a.e35 * b.e2345 - a.e12 * b.e14 - a.e1245 * b.e15 - a.e34 * b.e23 - a.e25 * b.e45 - a.e15 * b.e1245 - a.e1235 * b.e1345, a.e25 * b.s + a.e15 * b.e12 + a.e1235 * b.e13 + a.e1245 * b.e14 + a.s * b.e25 + a.e23 * b.e35 + a.e24 * b.e45 + a.e13 * b.e1235 + a.e14 * b.e1245 + a.e1234 * b.e1345 - a.e12 * b.e15 - a.e35 * b.e23 - a.e45 * b.e24 - a.e2345 * b.e34 - a.e1345 * b.e1234 - a.e34 * b.e2345, a.e34 * b.s + a.e14 * b.e13 + a.e24 * b.e23 + a.s * b.e34 + a.e45 * b.e35 + a.e1235 * b.e1245 - a.e1234 * b.e12 - a.e13 * b.e14 - a.e1345 * b.e15 - a.e23 * b.e24 - a.e2345 * b.e25 - a.e35 * b.e45 - a.e12 * b.e1234 - a.e1245 * b.e1235 - a.e15 * b.e1345 - a.e25 * b.e2345, a.e35 * b.s + a.e15 * b.e13 + a.e1345 * b.e14 + a.e25 * b.e23 + a.e2345 * b.e24 + a.s * b.e35 + a.e34 * b.e45 + a.e1245 * b.e1234 + a.e14 * b.e1345 + a.e24 * b.e2345 - a.e1235 * b.e12 - a.e13 * b.e15 - a.e23 * b.e25 - a.e45 * b.e34 - a.e12 * b.e1235 - a.e1234 * b.e1245, a.e45 * b.s + a.e15 * b.e14 + a.e25 * b.e24 + a.e35 * b.e34 + a.s * b.e45 + a.e1234 * b.e1235 - a.e1245 * b.e12 - a.e1345 * b.e13 - a.e14 * b.e15 - a.e2345 * b.e23 - a.e24 * b.e25 - a.e34 * b.e35 - a.e1235 * b.e1234 - a.e12 * b.e1245 - a.e13 * b.e1345 - a.e23 * b.e2345, a.e23 * b.e01 + a.e12 * b.e03 + a.e1234 * b.e04 + a.e1235 * b.e05 + a.s * b.e0123 + a.e34 * b.e0124 + a.e35 * b.e0125 + a.e14 * b.e0234 + a.e15 * b.e0235 + a.e1345 * b.e0245 - a.e13 * b.e02 - a.e24 * b.e0134 - a.e25 * b.e0135 - a.e2345 * b.e0145 - a.e1245 * b.e0345 - a.e45 * b.e012345, a.e24 * b.e01 + a.e12 * b.e04 + a.e1245 * b.e05 + a.s * b.e0124 + a.e45 * b.e0125 + a.e23 * b.e0134 + a.e2345 * b.e0135 + a.e15 * b.e0245 + a.e1235 * b.e0345 + a.e35 * b.e012345 - a.e14 * b.e02 - a.e1234 * b.e03 - a.e34 * b.e0123 - a.e25 * b.e0145 - a.e13 * b.e0234 - a.e1345 * b.e0235, a.e25 * b.e01 + a.e12 * b.e05 + a.s * b.e0125 + a.e23 * b.e0135 + a.e24 * b.e0145 + a.e1345 * b.e0234 - a.e15 * b.e02 - a.e1235 * b.e03 - a.e1245 * b.e04 - a.e35 * b.e0123 - a.e45 * b.e0124 - a.e2345 * b.e0134 - a.e13 * b.e0235 - a.e14 * b.e0245 - a.e1234 * b.e0345 - a.e34 * b.e012345, a.e34 * b.e01 + a.e1234 * b.e02 + a.e13 * b.e04 + a.e1345 * b.e05 + a.e24 * b.e0123 + a.s * b.e0134 + a.e45 * b.e0135 + a.e12 * b.e0234 + a.e1245 * b.e0235 + a.e15 * b.e0345 - a.e14 * b.e03 - a.e23 * b.e0124 - a.e2345 * b.e0125 - a.e35 * b.e0145 - a.e1235 * b.e0245 - a.e25 * b.e012345, a.e35 * b.e01 + a.e1235 * b.e02 + a.e13 * b.e05 + a.e25 * b.e0123 + a.e2345 * b.e0124 + a.s * b.e0135 + a.e34 * b.e0145 + a.e12 * b.e0235 + a.e1234 * b.e0245 + a.e24 * b.e012345 - a.e15 * b.e03 - a.e1345 * b.e04 - a.e23 * b.e0125 - a.e45 * b.e0134 - a.e1245 * b.e0234 - a.e14 * b.e0345, a.e45 * b.e01 + a.e1245 * b.e02 + a.e1345 * b.e03 + a.e14 * b.e05 + a.e25 * b.e0124 + a.e35 * b.e0134 + a.s * b.e0145 + a.e1235 * b.e0234 + a.e12 * b.e0245 + a.e13 * b.e0345 - a.e15 * b.e04 - a.e2345 * b.e0123 - a.e24 * b.e0125 - a.e34 * b.e0135 - a.e1234 * b.e0235 - a.e23 * b.e012345, a.e34 * b.e02 + a.e23 * b.e04 + a.e2345 * b.e05 + a.e13 * b.e0124 + a.e1345 * b.e0125 + a.e1235 * b.e0145 + a.s * b.e0234 + a.e45 * b.e0235 + a.e25 * b.e0345 + a.e15 * b.e012345 - a.e1234 * b.e01 - a.e24 * b.e03 - a.e14 * b.e0123 - a.e12 * b.e0134 - a.e1245 * b.e0135 - a.e35 * b.e0245, a.e35 * b.e02 + a.e23 * b.e05 + a.e13 * b.e0125 + a.e1245 * b.e0134 + a.s * b.e0235 + a.e34 * b.e0245 - a.e1235 * b.e01 - a.e25 * b.e03 - a.e2345 * b.e04 - a.e15 * b.e0123 - a.e1345 * b.e0124 - a.e12 * b.e0135 - a.e1234 * b.e0145 - a.e45 * b.e0234 - a.e24 * b.e0345 - a.e14 * b.e012345, a.e45 * b.e02 + a.e2345 * b.e03 + a.e24 * b.e05 + a.e1345 * b.e0123 + a.e14 * b.e0125 + a.e1234 * b.e0135 + a.e35 * b.e0234 + a.s * b.e0245 + a.e23 * b.e0345 + a.e13 * b.e012345 - a.e1245 * b.e01 - a.e25 * b.e04 - a.e15 * b.e0124 - a.e1235 * b.e0134 - a.e12 * b.e0145 - a.e34 * b.e0235, a.e45 * b.e03 + a.e34 * b.e05 + a.e1235 * b.e0124 + a.e14 * b.e0135 + a.e24 * b.e0235 + a.s * b.e0345 - a.e1345 * b.e01 - a.e2345 * b.e02 - a.e35 * b.e04 - a.e1245 * b.e0123 - a.e1234 * b.e0125 - a.e15 * b.e0134 - a.e13 * b.e0145 - a.e25 * b.e0234 - a.e23 * b.e0245 - a.e12 * b.e012345, a.e1234 * b.s + a.e34 * b.e12 + a.e23 * b.e14 + a.e2345 * b.e15 + a.e14 * b.e23 + a.e12 * b.e34 + a.e1245 * b.e35 + a.s * b.e1234 + a.e45 * b.e1235 + a.e25 * b.e1345 - a.e24 * b.e13 - a.e13 * b.e24 - a.e1345 * b.e25 - a.e1235 * b.e45 - a.e35 * b.e1245 - a.e15 * b.e2345, a.e1235 * b.s + a.e35 * b.e12 + a.e23 * b.e15 + a.e15 * b.e23 + a.e1345 * b.e24 + a.e12 * b.e35 + a.e1234 * b.e45 + a.s * b.e1235 + a.e34 * b.e1245 + a.e14 * b.e2345 - a.e25 * b.e13 - a.e2345 * b.e14 - a.e13 * b.e25 - a.e1245 * b.e34 - a.e45 * b.e1234 - a.e24 * b.e1345, a.e1245 * b.s + a.e45 * b.e12 + a.e2345 * b.e13 + a.e24 * b.e15 + a.e15 * b.e24 + a.e1235 * b.e34 + a.e12 * b.e45 + a.e35 * b.e1234 + a.s * b.e1245 + a.e23 * b.e1345 - a.e25 * b.e14 - a.e1345 * b.e23 - a.e14 * b.e25 - a.e1234 * b.e35 - a.e34 * b.e1235 - a.e13 * b.e2345, a.e1345 * b.s + a.e45 * b.e13 + a.e34 * b.e15 + a.e1245 * b.e23 + a.e1234 * b.e25 + a.e15 * b.e34 + a.e13 * b.e45 + a.e24 * b.e1235 + a.s * b.e1345 + a.e12 * b.e2345 - a.e2345 * b.e12 - a.e35 * b.e14 - a.e1235 * b.e24 - a.e14 * b.e35 - a.e25 * b.e1234 - a.e23 * b.e1245, a.e2345 * b.s + a.e1345 * b.e12 + a.e1235 * b.e14 + a.e45 * b.e23 + a.e34 * b.e25 + a.e25 * b.e34 + a.e23 * b.e45 + a.e15 * b.e1234 + a.e13 * b.e1245 + a.s * b.e2345 - a.e1245 * b.e13 - a.e1234 * b.e15 - a.e35 * b.e24 - a.e24 * b.e35 - a.e14 * b.e1235 - a.e12 * b.e1345, a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 + a.e45 * b.e0123 + a.e34 * b.e0125 + a.e25 * b.e0134 + a.e23 * b.e0145 + a.e14 * b.e0235 + a.e12 * b.e0345 + a.s * b.e012345 - a.e1345 * b.e02 - a.e1235 * b.e04 - a.e35 * b.e0124 - a.e24 * b.e0135 - a.e15 * b.e0234 - a.e13 * b.e0245)
+
+    @_numba.njit(cache=True)
+    def _gp_rotor_motor_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_rotor_motor_element(Rotor(a.s[i], a.e12[i], a.e13[i], a.e14[i], a.e15[i], a.e23[i], a.e24[i], a.e25[i], a.e34[i], a.e35[i], a.e45[i], a.e1234[i], a.e1235[i], a.e1245[i], a.e1345[i], a.e2345[i]), Motor(b.s[i], b.e01[i], b.e02[i], b.e03[i], b.e04[i], b.e05[i], b.e12[i], b.e13[i], b.e14[i], b.e15[i], b.e23[i], b.e24[i], b.e25[i], b.e34[i], b.e35[i], b.e45[i], b.e0123[i], b.e0124[i], b.e0125[i], b.e0134[i], b.e0135[i], b.e0145[i], b.e0234[i], b.e0235[i], b.e0245[i], b.e0345[i], b.e1234[i], b.e1235[i], b.e1245[i], b.e1345[i], b.e2345[i], b.e012345[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e01
+            out[2][i] = r.e02
+            out[3][i] = r.e03
+            out[4][i] = r.e04
+            out[5][i] = r.e05
+            out[6][i] = r.e12
+            out[7][i] = r.e13
+            out[8][i] = r.e14
+            out[9][i] = r.e15
+            out[10][i] = r.e23
+            out[11][i] = r.e24
+            out[12][i] = r.e25
+            out[13][i] = r.e34
+            out[14][i] = r.e35
+            out[15][i] = r.e45
+            out[16][i] = r.e0123
+            out[17][i] = r.e0124
+            out[18][i] = r.e0125
+            out[19][i] = r.e0134
+            out[20][i] = r.e0135
+            out[21][i] = r.e0145
+            out[22][i] = r.e0234
+            out[23][i] = r.e0235
+            out[24][i] = r.e0245
+            out[25][i] = r.e0345
+            out[26][i] = r.e1234
+            out[27][i] = r.e1235
+            out[28][i] = r.e1245
+            out[29][i] = r.e1345
+            out[30][i] = r.e2345
+            out[31][i] = r.e012345
+
+
+def gp_rotor_motor_numba(a, b, out=None):
+    """gp_rotor_motor elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Motor, a, b)
+    if _numba is None:
+        return _numba_fill(gp_rotor_motor(a, b), out)
+    _gp_rotor_motor_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_translator_rotor_element(a, b):
+        return Motor(a.s * b.s, a.e01 * b.s - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14 - a.e05 * b.e15, a.e02 * b.s + a.e01 * b.e12 - a.e03 * b.e23 - a.e04 * b.e24 - a.e05 * b.e25, a.e03 * b.s + a.e01 * b.e13 + a.e02 * b.e23 - a.e04 * b.e34 - a.e05 * b.e35, a.e04 * b.s + a.e01 * b.e14 + a.e02 * b.e24 + a.e03 * b.e34 - a.e05 * b.e45, a.e05 * b.s + a.e01 * b.e15 + a.e02 * b.e25 + a.e03 * b.e35 + a.e04 * b.e45, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e15, a.s * b.e23, a.s * b.e24, a.s * b.e25, a.s * b.e34, a.s * b.e35, a.s * b.e45, a.e03 * b.e12 + a.e01 * b.e23 - a.e02 * b.e13 - a.e04 * b.e1234 - a.e05 * b.e1235, a.e04 * b.e12 + a.e01 * b.e24 + a.e03 * b.e1234 - a.e02 * b.e14 - a.e05 * b.e1245, a.e05 * b.e12 + a.e01 * b.e25 + a.e03 * b.e1235 + a.e04 * b.e1245 - a.e02 * b.e15, a.e04 * b.e13 + a.e01 * b.e34 - a.e03 * b.e14 - a.e02 * b.e1234 - a.e05 * b.e1345, a.e05 * b.e13 + a.e01 * b.e35 + a.e04 * b.e1345 - a.e03 * b.e15 - a.e02 * b.e1235, a.e05 * b.e14 + a.e01 * b.e45 - a.e04 * b.e15 - a.e02 * b.e1245 - a.e03 * b.e1345, a.e04 * b.e23 + a.e02 * b.e34 + a.e01 * b.e1234 - a.e03 * b.e24 - a.e05 * b.e2345, a.e05 * b.e23 + a.e02 * b.e35 + a.e01 * b.e1235 + a.e04 * b.e2345 - a.e03 * b.e25, a.e05 * b.e24 + a.e02 * b.e45 + a.e01 * b.e1245 - a.e04 * b.e25 - a.e03 * b.e2345, a.e05 * b.e34 + a.e03 * b.e45 + a.e01 * b.e1345 + a.e02 * b.e2345 - a.e04 * b.e35, a.s * b.e1234, a.s * b.e1235, a.s * b.e1245, a.s * b.e1345, a.s * b.e2345, a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 - a.e04 * b.e1235 - a.e02 * b.e1345)
+
+    @_numba.njit(cache=True)
+    def _gp_translator_rotor_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_translator_rotor_element(Translator(a.s[i], a.e01[i], a.e02[i], a.e03[i], a.e04[i], a.e05[i]), Rotor(b.s[i], b.e12[i], b.e13[i], b.e14[i], b.e15[i], b.e23[i], b.e24[i], b.e25[i], b.e34[i], b.e35[i], b.e45[i], b.e1234[i], b.e1235[i], b.e1245[i], b.e1345[i], b.e2345[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e01
+            out[2][i] = r.e02
+            out[3][i] = r.e03
+            out[4][i] = r.e04
+            out[5][i] = r.e05
+            out[6][i] = r.e12
+            out[7][i] = r.e13
+            out[8][i] = r.e14
+            out[9][i] = r.e15
+            out[10][i] = r.e23
+            out[11][i] = r.e24
+            out[12][i] = r.e25
+            out[13][i] = r.e34
+            out[14][i] = r.e35
+            out[15][i] = r.e45
+            out[16][i] = r.e0123
+            out[17][i] = r.e0124
+            out[18][i] = r.e0125
+            out[19][i] = r.e0134
+            out[20][i] = r.e0135
+            out[21][i] = r.e0145
+            out[22][i] = r.e0234
+            out[23][i] = r.e0235
+            out[24][i] = r.e0245
+            out[25][i] = r.e0345
+            out[26][i] = r.e1234
+            out[27][i] = r.e1235
+            out[28][i] = r.e1245
+            out[29][i] = r.e1345
+            out[30][i] = r.e2345
+            out[31][i] = r.e012345
+
+
+def gp_translator_rotor_numba(a, b, out=None):
+    """gp_translator_rotor elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Motor, a, b)
+    if _numba is None:
+        return _numba_fill(gp_translator_rotor(a, b), out)
+    _gp_translator_rotor_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_translator_translator_element(a, b):
+        return Translator(a.s * b.s, a.e01 * b.s + a.s * b.e01, a.e02 * b.s + a.s * b.e02, a.e03 * b.s + a.s * b.e03, a.e04 * b.s + a.s * b.e04, a.e05 * b.s + a.s * b.e05)
+
+    @_numba.njit(cache=True)
+    def _gp_translator_translator_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_translator_translator_element(Translator(a.s[i], a.e01[i], a.e02[i], a.e03[i], a.e04[i], a.e05[i]), Translator(b.s[i], b.e01[i], b.e02[i], b.e03[i], b.e04[i], b.e05[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e01
+            out[2][i] = r.e02
+            out[3][i] = r.e03
+            out[4][i] = r.e04
+            out[5][i] = r.e05
+
+
+def gp_translator_translator_numba(a, b, out=None):
+    """gp_translator_translator elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Translator, a, b)
+    if _numba is None:
+        return _numba_fill(gp_translator_translator(a, b), out)
+    _gp_translator_translator_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_translator_motor_element(a, b):
+        return Motor(a.s * b.s, a.e01 * b.s + a.s * b.e01 - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14 - a.e05 * b.e15, a.e02 * b.s + a.s * b.e02 + a.e01 * b.e12 - a.e03 * b.e23 - a.e04 * b.e24 - a.e05 * b.e25, a.e03 * b.s + a.s * b.e03 + a.e01 * b.e13 + a.e02 * b.e23 - a.e04 * b.e34 - a.e05 * b.e35, a.e04 * b.s + a.s * b.e04 + a.e01 * b.e14 + a.e02 * b.e24 + a.e03 * b.e34 - a.e05 * b.e45, a.e05 * b.s + a.s * b.e05 + a.e01 * b.e15 + a.e02 * b.e25 + a.e03 * b.e35 + a.e04 * b.e45, a.s * b.e12, a.s * b.e13, a.s * b.e14, a.s * b.e15, a.s * b.e23, a.s * b.e24, a.s * b.e25, a.s * b.e34, a.s * b.e35, a.s * b.e45, a.e03 * b.e12 + a.e01 * b.e23 + a.s * b.e0123 - a.e02 * b.e13 - a.e04 * b.e1234 - a.e05 * b.e1235, a.e04 * b.e12 + a.e01 * b.e24 + a.s * b.e0124 + a.e03 * b.e1234 - a.e02 * b.e14 - a.e05 * b.e1245, a.e05 * b.e12 + a.e01 * b.e25 + a.s * b.e0125 + a.e03 * b.e1235 + a.e04 * b.e1245 - a.e02 * b.e15, a.e04 * b.e13 + a.e01 * b.e34 + a.s * b.e0134 - a.e03 * b.e14 - a.e02 * b.e1234 - a.e05 * b.e1345, a.e05 * b.e13 + a.e01 * b.e35 + a.s * b.e0135 + a.e04 * b.e1345 - a.e03 * b.e15 - a.e02 * b.e1235, a.e05 * b.e14 + a.e01 * b.e45 + a.s * b.e0145 - a.e04 * b.e15 - a.e02 * b.e1245 - a.e03 * b.e1345, a.e04 * b.e23 + a.e02 * b.e34 + a.s * b.e0234 + a.e01 * b.e1234 - a.e03 * b.e24 - a.e05 * b.e2345, a.e05 * b.e23 + a.e02 * b.e35 + a.s * b.e0235 + a.e01 * b.e1235 + a.e04 * b.e2345 - a.e03 * b.e25, a.e05 * b.e24 + a.e02 * b.e45 + a.s * b.e0245 + a.e01 * b.e1245 - a.e04 * b.e25 - a.e03 * b.e2345, a.e05 * b.e34 + a.e03 * b.e45 + a.s * b.e0345 + a.e01 * b.e1345 + a.e02 * b.e2345 - a.e04 * b.e35, a.s * b.e1234, a.s * b.e1235, a.s * b.e1245, a.s * b.e1345, a.s * b.e2345, a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 + a.s * b.e012345 - a.e04 * b.e1235 - a.e02 * b.e1345)
+
+    @_numba.njit(cache=True)
+    def _gp_translator_motor_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_translator_motor_element(Translator(a.s[i], a.e01[i], a.e02[i], a.e03[i], a.e04[i], a.e05[i]), Motor(b.s[i], b.e01[i], b.e02[i], b.e03[i], b.e04[i], b.e05[i], b.e12[i], b.e13[i], b.e14[i], b.e15[i], b.e23[i], b.e24[i], b.e25[i], b.e34[i], b.e35[i], b.e45[i], b.e0123[i], b.e0124[i], b.e0125[i], b.e0134[i], b.e0135[i], b.e0145[i], b.e0234[i], b.e0235[i], b.e0245[i], b.e0345[i], b.e1234[i], b.e1235[i], b.e1245[i], b.e1345[i], b.e2345[i], b.e012345[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e01
+            out[2][i] = r.e02
+            out[3][i] = r.e03
+            out[4][i] = r.e04
+            out[5][i] = r.e05
+            out[6][i] = r.e12
+            out[7][i] = r.e13
+            out[8][i] = r.e14
+            out[9][i] = r.e15
+            out[10][i] = r.e23
+            out[11][i] = r.e24
+            out[12][i] = r.e25
+            out[13][i] = r.e34
+            out[14][i] = r.e35
+            out[15][i] = r.e45
+            out[16][i] = r.e0123
+            out[17][i] = r.e0124
+            out[18][i] = r.e0125
+            out[19][i] = r.e0134
+            out[20][i] = r.e0135
+            out[21][i] = r.e0145
+            out[22][i] = r.e0234
+            out[23][i] = r.e0235
+            out[24][i] = r.e0245
+            out[25][i] = r.e0345
+            out[26][i] = r.e1234
+            out[27][i] = r.e1235
+            out[28][i] = r.e1245
+            out[29][i] = r.e1345
+            out[30][i] = r.e2345
+            out[31][i] = r.e012345
+
+
+def gp_translator_motor_numba(a, b, out=None):
+    """gp_translator_motor elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Motor, a, b)
+    if _numba is None:
+        return _numba_fill(gp_translator_motor(a, b), out)
+    _gp_translator_motor_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_motor_rotor_element(a, b):
+        return Motor(a.s * b.s + a.e1234 * b.e1234 + a.e1235 * b.e1235 + a.e1245 * b.e1245 + a.e1345 * b.e1345 + a.e2345 * b.e2345 - a.e12 * b.e12 - a.e13 * b.e13 - a.e14 * b.e14 - a.e15 * b.e15 - a.e23 * b.e23 - a.e24 * b.e24 - a.e25 * b.e25 - a.e34 * b.e34 - a.e35 * b.e35 - a.e45 * b.e45, a.e01 * b.s + a.e0234 * b.e1234 + a.e0235 * b.e1235 + a.e0245 * b.e1245 + a.e0345 * b.e1345 + a.e012345 * b.e2345 - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14 - a.e05 * b.e15 - a.e0123 * b.e23 - a.e0124 * b.e24 - a.e0125 * b.e25 - a.e0134 * b.e34 - a.e0135 * b.e35 - a.e0145 * b.e45, a.e02 * b.s + a.e01 * b.e12 + a.e0123 * b.e13 + a.e0124 * b.e14 + a.e0125 * b.e15 + a.e0345 * b.e2345 - a.e03 * b.e23 - a.e04 * b.e24 - a.e05 * b.e25 - a.e0234 * b.e34 - a.e0235 * b.e35 - a.e0245 * b.e45 - a.e0134 * b.e1234 - a.e0135 * b.e1235 - a.e0145 * b.e1245 - a.e012345 * b.e1345, a.e03 * b.s + a.e01 * b.e13 + a.e0134 * b.e14 + a.e0135 * b.e15 + a.e02 * b.e23 + a.e0234 * b.e24 + a.e0235 * b.e25 + a.e0124 * b.e1234 + a.e0125 * b.e1235 + a.e012345 * b.e1245 - a.e0123 * b.e12 - a.e04 * b.e34 - a.e05 * b.e35 - a.e0345 * b.e45 - a.e0145 * b.e1345 - a.e0245 * b.e2345, a.e04 * b.s + a.e01 * b.e14 + a.e0145 * b.e15 + a.e02 * b.e24 + a.e0245 * b.e25 + a.e03 * b.e34 + a.e0345 * b.e35 + a.e0125 * b.e1245 + a.e0135 * b.e1345 + a.e0235 * b.e2345 - a.e0124 * b.e12 - a.e0134 * b.e13 - a.e0234 * b.e23 - a.e05 * b.e45 - a.e0123 * b.e1234 - a.e012345 * b.e1235, a.e05 * b.s + a.e01 * b.e15 + a.e02 * b.e25 + a.e03 * b.e35 + a.e04 * b.e45 + a.e012345 * b.e1234 - a.e0125 * b.e12 - a.e0135 * b.e13 - a.e0145 * b.e14 - a.e0235 * b.e23 - a.e0245 * b.e24 - a.e0345 * b.e34 - a.e0123 * b.e1235 - a.e0124 * b.e1245 - a.e0134 * b.e1345 - a.e0234 * b.e2345, a.e12 * b.s + a.s * b.e12 + a.e23 * b.e13 + a.e24 * b.e14 + a.e25 * b.e15 + a.e1345 * b.e2345 - a.e13 * b.e23 - a.e14 * b.e24 - a.e15 * b.e25 - a.e1234 * b.e34 - a.e1235 * b.e35 - a.e1245 * b.e45 - a.e34 * b.e1234 - a.e35 * b.e1235 - a.e45 * b.e1245 - a.e2345 * b.e1345, a.e13 * b.s + a.s * b.e13 + a.e34 * b.e14 + a.e35 * b.e15 + a.e12 * b.e23 + a.e1234 * b.e24 + a.e1235 * b.e25 + a.e24 * b.e1234 + a.e25 * b.e1235 + a.e2345 * b.e1245 - a.e23 * b.e12 - a.e14 * b.e34 - a.e15 * b.e35 - a.e1345 * b.e45 - a.e45 * b.e1345 - a.e1245 * b.e2345, a.e14 * b.s + a.s * b.e14 + a.e45 * b.e15 + a.e12 * b.e24 + a.e1245 * b.e25 + a.e13 * b.e34 + a.e1345 * b.e35 + a.e25 * b.e1245 + a.e35 * b.e1345 + a.e1235 * b.e2345 - a.e24 * b.e12 - a.e34 * b.e13 - a.e1234 * b.e23 - a.e15 * b.e45 - a.e23 * b.e1234 - a.e2345 * b.e1235, a.e15 * b.s + a.s * b.e15 + a.e12 * b.e25 + a.e13 * b.e35 + a.e14 * b.e45 + a.e2345 * b.e1234 - a.e25 * b.e12 - a.e35 * b.e13 - a.e45 * b.e14 - a.e1235 * b.e23 - a.e1245 * b.e24 - a.e1345 * b.e34 - a.e23 * b.e1235 - a.e24 * b.e1245 - a.e34 * b.e1345 - a.e1234 * b.e2345, a.e23 * b.s + a.e13 * b.e12 + a.s * b.e23 + a.e34 * b.e24 + a.e35 * b.e25 + a.e1245 * b.e1345 - a.e12 * b.e13 - a.e1234 * b.e14 - a.e1235 * b.e15 - a.e24 * b.e34 - a.e25 * b.e35 - a.e2345 * b.e45 - a.e14 * b.e1234 - a.e15 * b.e1235 - a.e1345 * b.e1245 - a.e45 * b.e2345, a.e24 * b.s + a.e14 * b.e12 + a.e1234 * b.e13 + a.s * b.e24 + a.e45 * b.e25 + a.e23 * b.e34 + a.e2345 * b.e35 + a.e13 * b.e1234 + a.e1345 * b.e1235 + a.e35 * b.e2345 - a.e12 * b.e14 - a.e1245 * b.e15 - a.e34 * b.e23 - a.e25 * b.e45 - a.e15 * b.e1245 - a.e1235 * b.e1345, a.e25 * b.s + a.e15 * b.e12 + a.e1235 * b.e13 + a.e1245 * b.e14 + a.s * b.e25 + a.e23 * b.e35 + a.e24 * b.e45 + a.e13 * b.e1235 + a.e14 * b.e1245 + a.e1234 * b.e1345 - a.e12 * b.e15 - a.e35 * b.e23 - a.e45 * b.e24 - a.e2345 * b.e34 - a.e1345 * b.e1234 - a.e34 * b.e2345, a.e34 * b.s + a.e14 * b.e13 + a.e24 * b.e23 + a.s * b.e34 + a.e45 * b.e35 + a.e1235 * b.e1245 - a.e1234 * b.e12 - a.e13 * b.e14 - a.e1345 * b.e15 - a.e23 * b.e24 - a.e2345 * b.e25 - a.e35 * b.e45 - a.e12 * b.e1234 - a.e1245 * b.e1235 - a.e15 * b.e1345 - a.e25 * b.e2345, a.e35 * b.s + a.e15 * b.e13 + a.e1345 * b.e14 + a.e25 * b.e23 + a.e2345 * b.e24 + a.s * b.e35 + a.e34 * b.e45 + a.e1245 * b.e1234 + a.e14 * b.e1345 + a.e24 * b.e2345 - a.e1235 * b.e12 - a.e13 * b.e15 - a.e23 * b.e25 - a.e45 * b.e34 - a.e12 * b.e1235 - a.e1234 * b.e1245, a.e45 * b.s + a.e15 * b.e14 + a.e25 * b.e24 + a.e35 * b.e34 + a.s * b.e45 + a.e1234 * b.e1235 - a.e1245 * b.e12 - a.e1345 * b.e13 - a.e14 * b.e15 - a.e2345 * b.e23 - a.e24 * b.e25 - a.e34 * b.e35 - a.e1235 * b.e1234 - a.e12 * b.e1245 - a.e13 * b.e1345 - a.e23 * b.e2345, a.e0123 * b.s + a.e03 * b.e12 + a.e01 * b.e23 + a.e0134 * b.e24 + a.e0135 * b.e25 + a.e0245 * b.e1345 - a.e02 * b.e13 - a.e0234 * b.e14 - a.e0235 * b.e15 - a.e0124 * b.e34 - a.e0125 * b.e35 - a.e012345 * b.e45 - a.e04 * b.e1234 - a.e05 * b.e1235 - a.e0345 * b.e1245 - a.e0145 * b.e2345, a.e0124 * b.s + a.e04 * b.e12 + a.e0234 * b.e13 + a.e01 * b.e24 + a.e0145 * b.e25 + a.e0123 * b.e34 + a.e012345 * b.e35 + a.e03 * b.e1234 + a.e0345 * b.e1235 + a.e0135 * b.e2345 - a.e02 * b.e14 - a.e0245 * b.e15 - a.e0134 * b.e23 - a.e0125 * b.e45 - a.e05 * b.e1245 - a.e0235 * b.e1345, a.e0125 * b.s + a.e05 * b.e12 + a.e0235 * b.e13 + a.e0245 * b.e14 + a.e01 * b.e25 + a.e0123 * b.e35 + a.e0124 * b.e45 + a.e03 * b.e1235 + a.e04 * b.e1245 + a.e0234 * b.e1345 - a.e02 * b.e15 - a.e0135 * b.e23 - a.e0145 * b.e24 - a.e012345 * b.e34 - a.e0345 * b.e1234 - a.e0134 * b.e2345, a.e0134 * b.s + a.e04 * b.e13 + a.e0124 * b.e23 + a.e01 * b.e34 + a.e0145 * b.e35 + a.e0235 * b.e1245 - a.e0234 * b.e12 - a.e03 * b.e14 - a.e0345 * b.e15 - a.e0123 * b.e24 - a.e012345 * b.e25 - a.e0135 * b.e45 - a.e02 * b.e1234 - a.e0245 * b.e1235 - a.e05 * b.e1345 - a.e0125 * b.e2345, a.e0135 * b.s + a.e05 * b.e13 + a.e0345 * b.e14 + a.e0125 * b.e23 + a.e012345 * b.e24 + a.e01 * b.e35 + a.e0134 * b.e45 + a.e0245 * b.e1234 + a.e04 * b.e1345 + a.e0124 * b.e2345 - a.e0235 * b.e12 - a.e03 * b.e15 - a.e0123 * b.e25 - a.e0145 * b.e34 - a.e02 * b.e1235 - a.e0234 * b.e1245, a.e0145 * b.s + a.e05 * b.e14 + a.e0125 * b.e24 + a.e0135 * b.e34 + a.e01 * b.e45 + a.e0234 * b.e1235 - a.e0245 * b.e12 - a.e0345 * b.e13 - a.e04 * b.e15 - a.e012345 * b.e23 - a.e0124 * b.e25 - a.e0134 * b.e35 - a.e0235 * b.e1234 - a.e02 * b.e1245 - a.e03 * b.e1345 - a.e0123 * b.e2345, a.e0234 * b.s + a.e0134 * b.e12 + a.e0123 * b.e14 + a.e012345 * b.e15 + a.e04 * b.e23 + a.e02 * b.e34 + a.e0245 * b.e35 + a.e01 * b.e1234 + a.e0145 * b.e1235 + a.e0125 * b.e1345 - a.e0124 * b.e13 - a.e03 * b.e24 - a.e0345 * b.e25 - a.e0235 * b.e45 - a.e0135 * b.e1245 - a.e05 * b.e2345, a.e0235 * b.s + a.e0135 * b.e12 + a.e0123 * b.e15 + a.e05 * b.e23 + a.e0345 * b.e24 + a.e02 * b.e35 + a.e0234 * b.e45 + a.e01 * b.e1235 + a.e0134 * b.e1245 + a.e04 * b.e2345 - a.e0125 * b.e13 - a.e012345 * b.e14 - a.e03 * b.e25 - a.e0245 * b.e34 - a.e0145 * b.e1234 - a.e0124 * b.e1345, a.e0245 * b.s + a.e0145 * b.e12 + a.e012345 * b.e13 + a.e0124 * b.e15 + a.e05 * b.e24 + a.e0235 * b.e34 + a.e02 * b.e45 + a.e0135 * b.e1234 + a.e01 * b.e1245 + a.e0123 * b.e1345 - a.e0125 * b.e14 - a.e0345 * b.e23 - a.e04 * b.e25 - a.e0234 * b.e35 - a.e0134 * b.e1235 - a.e03 * b.e2345, a.e0345 * b.s + a.e0145 * b.e13 + a.e0134 * b.e15 + a.e0245 * b.e23 + a.e0234 * b.e25 + a.e05 * b.e34 + a.e03 * b.e45 + a.e0124 * b.e1235 + a.e01 * b.e1345 + a.e02 * b.e2345 - a.e012345 * b.e12 - a.e0135 * b.e14 - a.e0235 * b.e24 - a.e04 * b.e35 - a.e0125 * b.e1234 - a.e0123 * b.e1245, a.e1234 * b.s + a.e34 * b.e12 + a.e23 * b.e14 + a.e2345 * b.e15 + a.e14 * b.e23 + a.e12 * b.e34 + a.e1245 * b.e35 + a.s * b.e1234 + a.e45 * b.e1235 + a.e25 * b.e1345 - a.e24 * b.e13 - a.e13 * b.e24 - a.e1345 * b.e25 - a.e1235 * b.e45 - a.e35 * b.e1245 - a.e15 * b.e2345, a.e1235 * b.s + a.e35 * b.e12 + a.e23 * b.e15 + a.e15 * b.e23 + a.e1345 * b.e24 + a.e12 * b.e35 + a.e1234 * b.e45 + a.s * b.e1235 + a.e34 * b.e1245 + a.e14 * b.e2345 - a.e25 * b.e13 - a.e2345 * b.e14 - a.e13 * b.e25 - a.e1245 * b.e34 - a.e45 * b.e1234 - a.e24 * b.e1345, a.e1245 * b.s + a.e45 * b.e12 + a.e2345 * b.e13 + a.e24 * b.e15 + a.e15 * b.e24 + a.e1235 * b.e34 + a.e12 * b.e45 + a.e35 * b.e1234 + a.s * b.e1245 + a.e23 * b.e1345 - a.e25 * b.e14 - a.e1345 * b.e23 - a.e14 * b.e25 - a.e1234 * b.e35 - a.e34 * b.e1235 - a.e13 * b.e2345, a.e1345 * b.s + a.e45 * b.e13 + a.e34 * b.e15 + a.e1245 * b.e23 + a.e1234 * b.e25 + a.e15 * b.e34 + a.e13 * b.e45 + a.e24 * b.e1235 + a.s * b.e1345 + a.e12 * b.e2345 - a.e2345 * b.e12 - a.e35 * b.e14 - a.e1235 * b.e24 - a.e14 * b.e35 - a.e25 * b.e1234 - a.e23 * b.e1245, a.e2345 * b.s + a.e1345 * b.e12 + a.e1235 * b.e14 + a.e45 * b.e23 + a.e34 * b.e25 + a.e25 * b.e34 + a.e23 * b.e45 + a.e15 * b.e1234 + a.e13 * b.e1245 + a.s * b.e2345 - a.e1245 * b.e13 - a.e1234 * b.e15 - a.e35 * b.e24 - a.e24 * b.e35 - a.e14 * b.e1235 - a.e12 * b.e1345, a.e012345 * b.s + a.e0345 * b.e12 + a.e0235 * b.e14 + a.e0145 * b.e23 + a.e0134 * b.e25 + a.e0125 * b.e34 + a.e0123 * b.e45 + a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 - a.e0245 * b.e13 - a.e0234 * b.e15 - a.e0135 * b.e24 - a.e0124 * b.e35 - a.e04 * b.e1235 - a.e02 * b.e1345)
+
+    @_numba.njit(cache=True)
+    def _gp_motor_rotor_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_motor_rotor_element(Motor(a.s[i], a.e01[i], a.e02[i], a.e03[i], a.e04[i], a.e05[i], a.e12[i], a.e13[i], a.e14[i], a.e15[i], a.e23[i], a.e24[i], a.e25[i], a.e34[i], a.e35[i], a.e45[i], a.e0123[i], a.e0124[i], a.e0125[i], a.e0134[i], a.e0135[i], a.e0145[i], a.e0234[i], a.e0235[i], a.e0245[i], a.e0345[i], a.e1234[i], a.e1235[i], a.e1245[i], a.e1345[i], a.e2345[i], a.e012345[i]), Rotor(b.s[i], b.e12[i], b.e13[i], b.e14[i], b.e15[i], b.e23[i], b.e24[i], b.e25[i], b.e34[i], b.e35[i], b.e45[i], b.e1234[i], b.e1235[i], b.e1245[i], b.e1345[i], b.e2345[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e01
+            out[2][i] = r.e02
+            out[3][i] = r.e03
+            out[4][i] = r.e04
+            out[5][i] = r.e05
+            out[6][i] = r.e12
+            out[7][i] = r.e13
+            out[8][i] = r.e14
+            out[9][i] = r.e15
+            out[10][i] = r.e23
+            out[11][i] = r.e24
+            out[12][i] = r.e25
+            out[13][i] = r.e34
+            out[14][i] = r.e35
+            out[15][i] = r.e45
+            out[16][i] = r.e0123
+            out[17][i] = r.e0124
+            out[18][i] = r.e0125
+            out[19][i] = r.e0134
+            out[20][i] = r.e0135
+            out[21][i] = r.e0145
+            out[22][i] = r.e0234
+            out[23][i] = r.e0235
+            out[24][i] = r.e0245
+            out[25][i] = r.e0345
+            out[26][i] = r.e1234
+            out[27][i] = r.e1235
+            out[28][i] = r.e1245
+            out[29][i] = r.e1345
+            out[30][i] = r.e2345
+            out[31][i] = r.e012345
+
+
+def gp_motor_rotor_numba(a, b, out=None):
+    """gp_motor_rotor elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Motor, a, b)
+    if _numba is None:
+        return _numba_fill(gp_motor_rotor(a, b), out)
+    _gp_motor_rotor_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_motor_translator_element(a, b):
+        return Motor(a.s * b.s, a.e01 * b.s + a.s * b.e01 + a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04 + a.e15 * b.e05, a.e02 * b.s + a.s * b.e02 + a.e23 * b.e03 + a.e24 * b.e04 + a.e25 * b.e05 - a.e12 * b.e01, a.e03 * b.s + a.s * b.e03 + a.e34 * b.e04 + a.e35 * b.e05 - a.e13 * b.e01 - a.e23 * b.e02, a.e04 * b.s + a.s * b.e04 + a.e45 * b.e05 - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03, a.e05 * b.s + a.s * b.e05 - a.e15 * b.e01 - a.e25 * b.e02 - a.e35 * b.e03 - a.e45 * b.e04, a.e12 * b.s, a.e13 * b.s, a.e14 * b.s, a.e15 * b.s, a.e23 * b.s, a.e24 * b.s, a.e25 * b.s, a.e34 * b.s, a.e35 * b.s, a.e45 * b.s, a.e0123 * b.s + a.e23 * b.e01 + a.e12 * b.e03 + a.e1234 * b.e04 + a.e1235 * b.e05 - a.e13 * b.e02, a.e0124 * b.s + a.e24 * b.e01 + a.e12 * b.e04 + a.e1245 * b.e05 - a.e14 * b.e02 - a.e1234 * b.e03, a.e0125 * b.s + a.e25 * b.e01 + a.e12 * b.e05 - a.e15 * b.e02 - a.e1235 * b.e03 - a.e1245 * b.e04, a.e0134 * b.s + a.e34 * b.e01 + a.e1234 * b.e02 + a.e13 * b.e04 + a.e1345 * b.e05 - a.e14 * b.e03, a.e0135 * b.s + a.e35 * b.e01 + a.e1235 * b.e02 + a.e13 * b.e05 - a.e15 * b.e03 - a.e1345 * b.e04, a.e0145 * b.s + a.e45 * b.e01 + a.e1245 * b.e02 + a.e1345 * b.e03 + a.e14 * b.e05 - a.e15 * b.e04, a.e0234 * b.s + a.e34 * b.e02 + a.e23 * b.e04 + a.e2345 * b.e05 - a.e1234 * b.e01 - a.e24 * b.e03, a.e0235 * b.s + a.e35 * b.e02 + a.e23 * b.e05 - a.e1235 * b.e01 - a.e25 * b.e03 - a.e2345 * b.e04, a.e0245 * b.s + a.e45 * b.e02 + a.e2345 * b.e03 + a.e24 * b.e05 - a.e1245 * b.e01 - a.e25 * b.e04, a.e0345 * b.s + a.e45 * b.e03 + a.e34 * b.e05 - a.e1345 * b.e01 - a.e2345 * b.e02 - a.e35 * b.e04, a.e1234 * b.s, a.e1235 * b.s, a.e1245 * b.s, a.e1345 * b.s, a.e2345 * b.s, a.e012345 * b.s + a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 - a.e1345 * b.e02 - a.e1235 * b.e04)
+
+    @_numba.njit(cache=True)
+    def _gp_motor_translator_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_motor_translator_element(Motor(a.s[i], a.e01[i], a.e02[i], a.e03[i], a.e04[i], a.e05[i], a.e12[i], a.e13[i], a.e14[i], a.e15[i], a.e23[i], a.e24[i], a.e25[i], a.e34[i], a.e35[i], a.e45[i], a.e0123[i], a.e0124[i], a.e0125[i], a.e0134[i], a.e0135[i], a.e0145[i], a.e0234[i], a.e0235[i], a.e0245[i], a.e0345[i], a.e1234[i], a.e1235[i], a.e1245[i], a.e1345[i], a.e2345[i], a.e012345[i]), Translator(b.s[i], b.e01[i], b.e02[i], b.e03[i], b.e04[i], b.e05[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e01
+            out[2][i] = r.e02
+            out[3][i] = r.e03
+            out[4][i] = r.e04
+            out[5][i] = r.e05
+            out[6][i] = r.e12
+            out[7][i] = r.e13
+            out[8][i] = r.e14
+            out[9][i] = r.e15
+            out[10][i] = r.e23
+            out[11][i] = r.e24
+            out[12][i] = r.e25
+            out[13][i] = r.e34
+            out[14][i] = r.e35
+            out[15][i] = r.e45
+            out[16][i] = r.e0123
+            out[17][i] = r.e0124
+            out[18][i] = r.e0125
+            out[19][i] = r.e0134
+            out[20][i] = r.e0135
+            out[21][i] = r.e0145
+            out[22][i] = r.e0234
+            out[23][i] = r.e0235
+            out[24][i] = r.e0245
+            out[25][i] = r.e0345
+            out[26][i] = r.e1234
+            out[27][i] = r.e1235
+            out[28][i] = r.e1245
+            out[29][i] = r.e1345
+            out[30][i] = r.e2345
+            out[31][i] = r.e012345
+
+
+def gp_motor_translator_numba(a, b, out=None):
+    """gp_motor_translator elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Motor, a, b)
+    if _numba is None:
+        return _numba_fill(gp_motor_translator(a, b), out)
+    _gp_motor_translator_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _gp_motor_motor_element(a, b):
+        return Motor(a.s * b.s + a.e1234 * b.e1234 + a.e1235 * b.e1235 + a.e1245 * b.e1245 + a.e1345 * b.e1345 + a.e2345 * b.e2345 - a.e12 * b.e12 - a.e13 * b.e13 - a.e14 * b.e14 - a.e15 * b.e15 - a.e23 * b.e23 - a.e24 * b.e24 - a.e25 * b.e25 - a.e34 * b.e34 - a.e35 * b.e35 - a.e45 * b.e45, a.e01 * b.s + a.s * b.e01 + a.e12 * b.e02 + a.e13 * b.e03 + a.e14 * b.e04 + a.e15 * b.e05 + a.e0234 * b.e1234 + a.e0235 * b.e1235 + a.e0245 * b.e1245 + a.e0345 * b.e1345 + a.e012345 * b.e2345 + a.e2345 * b.e012345 - a.e02 * b.e12 - a.e03 * b.e13 - a.e04 * b.e14 - a.e05 * b.e15 - a.e0123 * b.e23 - a.e0124 * b.e24 - a.e0125 * b.e25 - a.e0134 * b.e34 - a.e0135 * b.e35 - a.e0145 * b.e45 - a.e23 * b.e0123 - a.e24 * b.e0124 - a.e25 * b.e0125 - a.e34 * b.e0134 - a.e35 * b.e0135 - a.e45 * b.e0145 - a.e1234 * b.e0234 - a.e1235 * b.e0235 - a.e1245 * b.e0245 - a.e1345 * b.e0345, a.e02 * b.s + a.s * b.e02 + a.e23 * b.e03 + a.e24 * b.e04 + a.e25 * b.e05 + a.e01 * b.e12 + a.e0123 * b.e13 + a.e0124 * b.e14 + a.e0125 * b.e15 + a.e13 * b.e0123 + a.e14 * b.e0124 + a.e15 * b.e0125 + a.e1234 * b.e0134 + a.e1235 * b.e0135 + a.e1245 * b.e0145 + a.e0345 * b.e2345 - a.e12 * b.e01 - a.e03 * b.e23 - a.e04 * b.e24 - a.e05 * b.e25 - a.e0234 * b.e34 - a.e0235 * b.e35 - a.e0245 * b.e45 - a.e34 * b.e0234 - a.e35 * b.e0235 - a.e45 * b.e0245 - a.e2345 * b.e0345 - a.e0134 * b.e1234 - a.e0135 * b.e1235 - a.e0145 * b.e1245 - a.e012345 * b.e1345 - a.e1345 * b.e012345, a.e03 * b.s + a.s * b.e03 + a.e34 * b.e04 + a.e35 * b.e05 + a.e01 * b.e13 + a.e0134 * b.e14 + a.e0135 * b.e15 + a.e02 * b.e23 + a.e0234 * b.e24 + a.e0235 * b.e25 + a.e14 * b.e0134 + a.e15 * b.e0135 + a.e1345 * b.e0145 + a.e24 * b.e0234 + a.e25 * b.e0235 + a.e2345 * b.e0245 + a.e0124 * b.e1234 + a.e0125 * b.e1235 + a.e012345 * b.e1245 + a.e1245 * b.e012345 - a.e13 * b.e01 - a.e23 * b.e02 - a.e0123 * b.e12 - a.e04 * b.e34 - a.e05 * b.e35 - a.e0345 * b.e45 - a.e12 * b.e0123 - a.e1234 * b.e0124 - a.e1235 * b.e0125 - a.e45 * b.e0345 - a.e0145 * b.e1345 - a.e0245 * b.e2345, a.e04 * b.s + a.s * b.e04 + a.e45 * b.e05 + a.e01 * b.e14 + a.e0145 * b.e15 + a.e02 * b.e24 + a.e0245 * b.e25 + a.e03 * b.e34 + a.e0345 * b.e35 + a.e1234 * b.e0123 + a.e15 * b.e0145 + a.e25 * b.e0245 + a.e35 * b.e0345 + a.e0125 * b.e1245 + a.e0135 * b.e1345 + a.e0235 * b.e2345 - a.e14 * b.e01 - a.e24 * b.e02 - a.e34 * b.e03 - a.e0124 * b.e12 - a.e0134 * b.e13 - a.e0234 * b.e23 - a.e05 * b.e45 - a.e12 * b.e0124 - a.e1245 * b.e0125 - a.e13 * b.e0134 - a.e1345 * b.e0135 - a.e23 * b.e0234 - a.e2345 * b.e0235 - a.e0123 * b.e1234 - a.e012345 * b.e1235 - a.e1235 * b.e012345, a.e05 * b.s + a.s * b.e05 + a.e01 * b.e15 + a.e02 * b.e25 + a.e03 * b.e35 + a.e04 * b.e45 + a.e1235 * b.e0123 + a.e1245 * b.e0124 + a.e1345 * b.e0134 + a.e2345 * b.e0234 + a.e012345 * b.e1234 + a.e1234 * b.e012345 - a.e15 * b.e01 - a.e25 * b.e02 - a.e35 * b.e03 - a.e45 * b.e04 - a.e0125 * b.e12 - a.e0135 * b.e13 - a.e0145 * b.e14 - a.e0235 * b.e23 - a.e0245 * b.e24 - a.e0345 * b.e34 - a.e12 * b.e0125 - a.e13 * b.e0135 - a.e14 * b.e0145 - a.e23 * b.e0235 - a.e24 * b.e0245 - a.e34 * b.e0345 - a.e0123 * b.e1235 - a.e0124 * b.e1245 - a.e0134 * b.e1345 - a.e0234 * b.e2345, a.e12 * b.s + a.s * b.e12 + a.e23 * b.e13 + a.e24 * b.e14 + a.e25 * b.e15 + a.e1345 * b.e2345 - a.e13 * b.e23 - a.e14 * b.e24 - a.e15 * b.e25 - a.e1234 * b.e34 - a.e1235 * b.e35 - a.e1245 * b.e45 - a.e34 * b.e1234 - a.e35 * b.e1235 - a.e45 * b.e1245 - a.e2345 * b.e1345, a.e13 * b.s + a.s * b.e13 + a.e34 * b.e14 + a.e35 * b.e15 + a.e12 * b.e23 + a.e1234 * b.e24 + a.e1235 * b.e25 + a.e24 * b.e1234 + a.e25 * b.e1235 + a.e2345 * b.e1245 - a.e23 * b.e12 - a.e14 * b.e34 - a.e15 * b.e35 - a.e1345 * b.e45 - a.e45 * b.e1345 - a.e1245 * b.e2345, a.e14 * b.s + a.s * b.e14 + a.e45 * b.e15 + a.e12 * b.e24 + a.e1245 * b.e25 + a.e13 * b.e34 + a.e1345 * b.e35 + a.e25 * b.e1245 + a.e35 * b.e1345 + a.e1235 * b.e2345 - a.e24 * b.e12 - a.e34 * b.e13 - a.e1234 * b.e23 - a.e15 * b.e45 - a.e23 * b.e1234 - a.e2345 * b.e1235, a.e15 * b.s + a.s * b.e15 + a.e12 * b.e25 + a.e13 * b.e35 + a.e14 * b.e45 + a.e2345 * b.e1234 - a.e25 * b.e12 - a.e35 * b.e13 - a.e45 * b.e14 - a.e1235 * b.e23 - a.e1245 * b.e24 - a.e1345 * b.e34 - a.e23 * b.e1235 - a.e24 * b.e1245 - a.e34 * b.e1345 - a.e1234 * b.e2345, a.e23 * b.s + a.e13 * b.e12 + a.s * b.e23 + a.e34 * b.e24 + a.e35 * b.e25 + a.e1245 * b.e1345 - a.e12 * b.e13 - a.e1234 * b.e14 - a.e1235 * b.e15 - a.e24 * b.e34 - a.e25 * b.e35 - a.e2345 * b.e45 - a.e14 * b.e1234 - a.e15 * b.e1235 - a.e1345 * b.e1245 - a.e45 * b.e2345, a.e24 * b.s + a.e14 * b.e12 + a.e1234 * b.e13 + a.s * b.e24 + a.e45 * b.e25 + a.e23 * b.e34 + a.e2345 * b.e35 + a.e13 * b.e1234 + a.e1345 * b.e1235 + a.e35 * b.e2345 - a.e12 * b.e14 - a.e1245 * b.e15 - a.e34 * b.e23 - a.e25 * b.e45 - a.e15 * b.e1245 - a.e1235 * b.e1345, a.e25 * b.s + a.e15 * b.e12 + a.e1235 * b.e13 + a.e1245 * b.e14 + a.s * b.e25 + a.e23 * b.e35 + a.e24 * b.e45 + a.e13 * b.e1235 + a.e14 * b.e1245 + a.e1234 * b.e1345 - a.e12 * b.e15 - a.e35 * b.e23 - a.e45 * b.e24 - a.e2345 * b.e34 - a.e1345 * b.e1234 - a.e34 * b.e2345, a.e34 * b.s + a.e14 * b.e13 + a.e24 * b.e23 + a.s * b.e34 + a.e45 * b.e35 + a.e1235 * b.e1245 - a.e1234 * b.e12 - a.e13 * b.e14 - a.e1345 * b.e15 - a.e23 * b.e24 - a.e2345 * b.e25 - a.e35 * b.e45 - a.e12 * b.e1234 - a.e1245 * b.e1235 - a.e15 * b.e1345 - a.e25 * b.e2345, a.e35 * b.s + a.e15 * b.e13 + a.e1345 * b.e14 + a.e25 * b.e23 + a.e2345 * b.e24 + a.s * b.e35 + a.e34 * b.e45 + a.e1245 * b.e1234 + a.e14 * b.e1345 + a.e24 * b.e2345 - a.e1235 * b.e12 - a.e13 * b.e15 - a.e23 * b.e25 - a.e45 * b.e34 - a.e12 * b.e1235 - a.e1234 * b.e1245, a.e45 * b.s + a.e15 * b.e14 + a.e25 * b.e24 + a.e35 * b.e34 + a.s * b.e45 + a.e1234 * b.e1235 - a.e1245 * b.e12 - a.e1345 * b.e13 - a.e14 * b.e15 - a.e2345 * b.e23 - a.e24 * b.e25 - a.e34 * b.e35 - a.e1235 * b.e1234 - a.e12 * b.e1245 - a.e13 * b.e1345 - a.e23 * b.e2345, a.e0123 * b.s + a.e23 * b.e01 + a.e12 * b.e03 + a.e1234 * b.e04 + a.e1235 * b.e05 + a.e03 * b.e12 + a.e01 * b.e23 + a.e0134 * b.e24 + a.e0135 * b.e25 + a.s * b.e0123 + a.e34 * b.e0124 + a.e35 * b.e0125 + a.e14 * b.e0234 + a.e15 * b.e0235 + a.e1345 * b.e0245 + a.e0245 * b.e1345 - a.e13 * b.e02 - a.e02 * b.e13 - a.e0234 * b.e14 - a.e0235 * b.e15 - a.e0124 * b.e34 - a.e0125 * b.e35 - a.e012345 * b.e45 - a.e24 * b.e0134 - a.e25 * b.e0135 - a.e2345 * b.e0145 - a.e1245 * b.e0345 - a.e04 * b.e1234 - a.e05 * b.e1235 - a.e0345 * b.e1245 - a.e0145 * b.e2345 - a.e45 * b.e012345, a.e0124 * b.s + a.e24 * b.e01 + a.e12 * b.e04 + a.e1245 * b.e05 + a.e04 * b.e12 + a.e0234 * b.e13 + a.e01 * b.e24 + a.e0145 * b.e25 + a.e0123 * b.e34 + a.e012345 * b.e35 + a.s * b.e0124 + a.e45 * b.e0125 + a.e23 * b.e0134 + a.e2345 * b.e0135 + a.e15 * b.e0245 + a.e1235 * b.e0345 + a.e03 * b.e1234 + a.e0345 * b.e1235 + a.e0135 * b.e2345 + a.e35 * b.e012345 - a.e14 * b.e02 - a.e1234 * b.e03 - a.e02 * b.e14 - a.e0245 * b.e15 - a.e0134 * b.e23 - a.e0125 * b.e45 - a.e34 * b.e0123 - a.e25 * b.e0145 - a.e13 * b.e0234 - a.e1345 * b.e0235 - a.e05 * b.e1245 - a.e0235 * b.e1345, a.e0125 * b.s + a.e25 * b.e01 + a.e12 * b.e05 + a.e05 * b.e12 + a.e0235 * b.e13 + a.e0245 * b.e14 + a.e01 * b.e25 + a.e0123 * b.e35 + a.e0124 * b.e45 + a.s * b.e0125 + a.e23 * b.e0135 + a.e24 * b.e0145 + a.e1345 * b.e0234 + a.e03 * b.e1235 + a.e04 * b.e1245 + a.e0234 * b.e1345 - a.e15 * b.e02 - a.e1235 * b.e03 - a.e1245 * b.e04 - a.e02 * b.e15 - a.e0135 * b.e23 - a.e0145 * b.e24 - a.e012345 * b.e34 - a.e35 * b.e0123 - a.e45 * b.e0124 - a.e2345 * b.e0134 - a.e13 * b.e0235 - a.e14 * b.e0245 - a.e1234 * b.e0345 - a.e0345 * b.e1234 - a.e0134 * b.e2345 - a.e34 * b.e012345, a.e0134 * b.s + a.e34 * b.e01 + a.e1234 * b.e02 + a.e13 * b.e04 + a.e1345 * b.e05 + a.e04 * b.e13 + a.e0124 * b.e23 + a.e01 * b.e34 + a.e0145 * b.e35 + a.e24 * b.e0123 + a.s * b.e0134 + a.e45 * b.e0135 + a.e12 * b.e0234 + a.e1245 * b.e0235 + a.e15 * b.e0345 + a.e0235 * b.e1245 - a.e14 * b.e03 - a.e0234 * b.e12 - a.e03 * b.e14 - a.e0345 * b.e15 - a.e0123 * b.e24 - a.e012345 * b.e25 - a.e0135 * b.e45 - a.e23 * b.e0124 - a.e2345 * b.e0125 - a.e35 * b.e0145 - a.e1235 * b.e0245 - a.e02 * b.e1234 - a.e0245 * b.e1235 - a.e05 * b.e1345 - a.e0125 * b.e2345 - a.e25 * b.e012345, a.e0135 * b.s + a.e35 * b.e01 + a.e1235 * b.e02 + a.e13 * b.e05 + a.e05 * b.e13 + a.e0345 * b.e14 + a.e0125 * b.e23 + a.e012345 * b.e24 + a.e01 * b.e35 + a.e0134 * b.e45 + a.e25 * b.e0123 + a.e2345 * b.e0124 + a.s * b.e0135 + a.e34 * b.e0145 + a.e12 * b.e0235 + a.e1234 * b.e0245 + a.e0245 * b.e1234 + a.e04 * b.e1345 + a.e0124 * b.e2345 + a.e24 * b.e012345 - a.e15 * b.e03 - a.e1345 * b.e04 - a.e0235 * b.e12 - a.e03 * b.e15 - a.e0123 * b.e25 - a.e0145 * b.e34 - a.e23 * b.e0125 - a.e45 * b.e0134 - a.e1245 * b.e0234 - a.e14 * b.e0345 - a.e02 * b.e1235 - a.e0234 * b.e1245, a.e0145 * b.s + a.e45 * b.e01 + a.e1245 * b.e02 + a.e1345 * b.e03 + a.e14 * b.e05 + a.e05 * b.e14 + a.e0125 * b.e24 + a.e0135 * b.e34 + a.e01 * b.e45 + a.e25 * b.e0124 + a.e35 * b.e0134 + a.s * b.e0145 + a.e1235 * b.e0234 + a.e12 * b.e0245 + a.e13 * b.e0345 + a.e0234 * b.e1235 - a.e15 * b.e04 - a.e0245 * b.e12 - a.e0345 * b.e13 - a.e04 * b.e15 - a.e012345 * b.e23 - a.e0124 * b.e25 - a.e0134 * b.e35 - a.e2345 * b.e0123 - a.e24 * b.e0125 - a.e34 * b.e0135 - a.e1234 * b.e0235 - a.e0235 * b.e1234 - a.e02 * b.e1245 - a.e03 * b.e1345 - a.e0123 * b.e2345 - a.e23 * b.e012345, a.e0234 * b.s + a.e34 * b.e02 + a.e23 * b.e04 + a.e2345 * b.e05 + a.e0134 * b.e12 + a.e0123 * b.e14 + a.e012345 * b.e15 + a.e04 * b.e23 + a.e02 * b.e34 + a.e0245 * b.e35 + a.e13 * b.e0124 + a.e1345 * b.e0125 + a.e1235 * b.e0145 + a.s * b.e0234 + a.e45 * b.e0235 + a.e25 * b.e0345 + a.e01 * b.e1234 + a.e0145 * b.e1235 + a.e0125 * b.e1345 + a.e15 * b.e012345 - a.e1234 * b.e01 - a.e24 * b.e03 - a.e0124 * b.e13 - a.e03 * b.e24 - a.e0345 * b.e25 - a.e0235 * b.e45 - a.e14 * b.e0123 - a.e12 * b.e0134 - a.e1245 * b.e0135 - a.e35 * b.e0245 - a.e0135 * b.e1245 - a.e05 * b.e2345, a.e0235 * b.s + a.e35 * b.e02 + a.e23 * b.e05 + a.e0135 * b.e12 + a.e0123 * b.e15 + a.e05 * b.e23 + a.e0345 * b.e24 + a.e02 * b.e35 + a.e0234 * b.e45 + a.e13 * b.e0125 + a.e1245 * b.e0134 + a.s * b.e0235 + a.e34 * b.e0245 + a.e01 * b.e1235 + a.e0134 * b.e1245 + a.e04 * b.e2345 - a.e1235 * b.e01 - a.e25 * b.e03 - a.e2345 * b.e04 - a.e0125 * b.e13 - a.e012345 * b.e14 - a.e03 * b.e25 - a.e0245 * b.e34 - a.e15 * b.e0123 - a.e1345 * b.e0124 - a.e12 * b.e0135 - a.e1234 * b.e0145 - a.e45 * b.e0234 - a.e24 * b.e0345 - a.e0145 * b.e1234 - a.e0124 * b.e1345 - a.e14 * b.e012345, a.e0245 * b.s + a.e45 * b.e02 + a.e2345 * b.e03 + a.e24 * b.e05 + a.e0145 * b.e12 + a.e012345 * b.e13 + a.e0124 * b.e15 + a.e05 * b.e24 + a.e0235 * b.e34 + a.e02 * b.e45 + a.e1345 * b.e0123 + a.e14 * b.e0125 + a.e1234 * b.e0135 + a.e35 * b.e0234 + a.s * b.e0245 + a.e23 * b.e0345 + a.e0135 * b.e1234 + a.e01 * b.e1245 + a.e0123 * b.e1345 + a.e13 * b.e012345 - a.e1245 * b.e01 - a.e25 * b.e04 - a.e0125 * b.e14 - a.e0345 * b.e23 - a.e04 * b.e25 - a.e0234 * b.e35 - a.e15 * b.e0124 - a.e1235 * b.e0134 - a.e12 * b.e0145 - a.e34 * b.e0235 - a.e0134 * b.e1235 - a.e03 * b.e2345, a.e0345 * b.s + a.e45 * b.e03 + a.e34 * b.e05 + a.e0145 * b.e13 + a.e0134 * b.e15 + a.e0245 * b.e23 + a.e0234 * b.e25 + a.e05 * b.e34 + a.e03 * b.e45 + a.e1235 * b.e0124 + a.e14 * b.e0135 + a.e24 * b.e0235 + a.s * b.e0345 + a.e0124 * b.e1235 + a.e01 * b.e1345 + a.e02 * b.e2345 - a.e1345 * b.e01 - a.e2345 * b.e02 - a.e35 * b.e04 - a.e012345 * b.e12 - a.e0135 * b.e14 - a.e0235 * b.e24 - a.e04 * b.e35 - a.e1245 * b.e0123 - a.e1234 * b.e0125 - a.e15 * b.e0134 - a.e13 * b.e0145 - a.e25 * b.e0234 - a.e23 * b.e0245 - a.e0125 * b.e1234 - a.e0123 * b.e1245 - a.e12 * b.e012345, a.e1234 * b.s + a.e34 * b.e12 + a.e23 * b.e14 + a.e2345 * b.e15 + a.e14 * b.e23 + a.e12 * b.e34 + a.e1245 * b.e35 + a.s * b.e1234 + a.e45 * b.e1235 + a.e25 * b.e1345 - a.e24 * b.e13 - a.e13 * b.e24 - a.e1345 * b.e25 - a.e1235 * b.e45 - a.e35 * b.e1245 - a.e15 * b.e2345, a.e1235 * b.s + a.e35 * b.e12 + a.e23 * b.e15 + a.e15 * b.e23 + a.e1345 * b.e24 + a.e12 * b.e35 + a.e1234 * b.e45 + a.s * b.e1235 + a.e34 * b.e1245 + a.e14 * b.e2345 - a.e25 * b.e13 - a.e2345 * b.e14 - a.e13 * b.e25 - a.e1245 * b.e34 - a.e45 * b.e1234 - a.e24 * b.e1345, a.e1245 * b.s + a.e45 * b.e12 + a.e2345 * b.e13 + a.e24 * b.e15 + a.e15 * b.e24 + a.e1235 * b.e34 + a.e12 * b.e45 + a.e35 * b.e1234 + a.s * b.e1245 + a.e23 * b.e1345 - a.e25 * b.e14 - a.e1345 * b.e23 - a.e14 * b.e25 - a.e1234 * b.e35 - a.e34 * b.e1235 - a.e13 * b.e2345, a.e1345 * b.s + a.e45 * b.e13 + a.e34 * b.e15 + a.e1245 * b.e23 + a.e1234 * b.e25 + a.e15 * b.e34 + a.e13 * b.e45 + a.e24 * b.e1235 + a.s * b.e1345 + a.e12 * b.e2345 - a.e2345 * b.e12 - a.e35 * b.e14 - a.e1235 * b.e24 - a.e14 * b.e35 - a.e25 * b.e1234 - a.e23 * b.e1245, a.e2345 * b.s + a.e1345 * b.e12 + a.e1235 * b.e14 + a.e45 * b.e23 + a.e34 * b.e25 + a.e25 * b.e34 + a.e23 * b.e45 + a.e15 * b.e1234 + a.e13 * b.e1245 + a.s * b.e2345 - a.e1245 * b.e13 - a.e1234 * b.e15 - a.e35 * b.e24 - a.e24 * b.e35 - a.e14 * b.e1235 - a.e12 * b.e1345, a.e012345 * b.s + a.e2345 * b.e01 + a.e1245 * b.e03 + a.e1234 * b.e05 + a.e0345 * b.e12 + a.e0235 * b.e14 + a.e0145 * b.e23 + a.e0134 * b.e25 + a.e0125 * b.e34 + a.e0123 * b.e45 + a.e45 * b.e0123 + a.e34 * b.e0125 + a.e25 * b.e0134 + a.e23 * b.e0145 + a.e14 * b.e0235 + a.e12 * b.e0345 + a.e05 * b.e1234 + a.e03 * b.e1245 + a.e01 * b.e2345 + a.s * b.e012345 - a.e1345 * b.e02 - a.e1235 * b.e04 - a.e0245 * b.e13 - a.e0234 * b.e15 - a.e0135 * b.e24 - a.e0124 * b.e35 - a.e35 * b.e0124 - a.e24 * b.e0135 - a.e15 * b.e0234 - a.e13 * b.e0245 - a.e04 * b.e1235 - a.e02 * b.e1345)
+
+    @_numba.njit(cache=True)
+    def _gp_motor_motor_loop(a, b, out):
+        for i in range(out[0].shape[0]):
+            r = _gp_motor_motor_element(Motor(a.s[i], a.e01[i], a.e02[i], a.e03[i], a.e04[i], a.e05[i], a.e12[i], a.e13[i], a.e14[i], a.e15[i], a.e23[i], a.e24[i], a.e25[i], a.e34[i], a.e35[i], a.e45[i], a.e0123[i], a.e0124[i], a.e0125[i], a.e0134[i], a.e0135[i], a.e0145[i], a.e0234[i], a.e0235[i], a.e0245[i], a.e0345[i], a.e1234[i], a.e1235[i], a.e1245[i], a.e1345[i], a.e2345[i], a.e012345[i]), Motor(b.s[i], b.e01[i], b.e02[i], b.e03[i], b.e04[i], b.e05[i], b.e12[i], b.e13[i], b.e14[i], b.e15[i], b.e23[i], b.e24[i], b.e25[i], b.e34[i], b.e35[i], b.e45[i], b.e0123[i], b.e0124[i], b.e0125[i], b.e0134[i], b.e0135[i], b.e0145[i], b.e0234[i], b.e0235[i], b.e0245[i], b.e0345[i], b.e1234[i], b.e1235[i], b.e1245[i], b.e1345[i], b.e2345[i], b.e012345[i]))
+            out[0][i] = r.s
+            out[1][i] = r.e01
+            out[2][i] = r.e02
+            out[3][i] = r.e03
+            out[4][i] = r.e04
+            out[5][i] = r.e05
+            out[6][i] = r.e12
+            out[7][i] = r.e13
+            out[8][i] = r.e14
+            out[9][i] = r.e15
+            out[10][i] = r.e23
+            out[11][i] = r.e24
+            out[12][i] = r.e25
+            out[13][i] = r.e34
+            out[14][i] = r.e35
+            out[15][i] = r.e45
+            out[16][i] = r.e0123
+            out[17][i] = r.e0124
+            out[18][i] = r.e0125
+            out[19][i] = r.e0134
+            out[20][i] = r.e0135
+            out[21][i] = r.e0145
+            out[22][i] = r.e0234
+            out[23][i] = r.e0235
+            out[24][i] = r.e0245
+            out[25][i] = r.e0345
+            out[26][i] = r.e1234
+            out[27][i] = r.e1235
+            out[28][i] = r.e1245
+            out[29][i] = r.e1345
+            out[30][i] = r.e2345
+            out[31][i] = r.e012345
+
+
+def gp_motor_motor_numba(a, b, out=None):
+    """gp_motor_motor elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Motor, a, b)
+    if _numba is None:
+        return _numba_fill(gp_motor_motor(a, b), out)
+    _gp_motor_motor_loop(a, b, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _motor_on_hyperplane_element(V, X):
+        _d38 = V.s * X.e1 + V.e12 * X.e2 + V.e13 * X.e3 + V.e14 * X.e4 + V.e15 * X.e5
+        _d43 = V.e23 * X.e1 + V.e12 * X.e3 + V.e1234 * X.e4 + V.e1235 * X.e5 - V.e13 * X.e2
+        _d44 = V.e24 * X.e1 + V.e12 * X.e4 + V.e1245 * X.e5 - V.e14 * X.e2 - V.e1234 * X.e3
+        _d45 = V.e25 * X.e1 + V.e12 * X.e5 - V.e15 * X.e2 - V.e1235 * X.e3 - V.e1245 * X.e4
+        _d46 = V.e34 * X.e1 + V.e1234 * X.e2 + V.e13 * X.e4 + V.e1345 * X.e5 - V.e14 * X.e3
+        _d47 = V.e35 * X.e1 + V.e1235 * X.e2 + V.e13 * X.e5 - V.e15 * X.e3 - V.e1345 * X.e4
+        _d48 = V.e45 * X.e1 + V.e1245 * X.e2 + V.e1345 * X.e3 + V.e14 * X.e5 - V.e15 * X.e4
+        _d39 = V.e12 * X.e1 - V.s * X.e2 - V.e23 * X.e3 - V.e24 * X.e4 - V.e25 * X.e5
+        _d40 = V.e13 * X.e1 + V.e23 * X.e2 - V.s * X.e3 - V.e34 * X.e4 - V.e35 * X.e5
+        _d41 = V.e14 * X.e1 + V.e24 * X.e2 + V.e34 * X.e3 - V.s * X.e4 - V.e45 * X.e5
+        _d42 = V.e15 * X.e1 + V.e25 * X.e2 + V.e35 * X.e3 + V.e45 * X.e4 - V.s * X.e5
+        _d49 = V.e1234 * X.e1 + V.e24 * X.e3 - V.e34 * X.e2 - V.e23 * X.e4 - V.e2345 * X.e5
+        _d50 = V.e1235 * X.e1 + V.e25 * X.e3 + V.e2345 * X.e4 - V.e35 * X.e2 - V.e23 * X.e5
+        _d51 = V.e1245 * X.e1 + V.e25 * X.e4 - V.e45 * X.e2 - V.e2345 * X.e3 - V.e24 * X.e5
+        _d52 = V.e1345 * X.e1 + V.e2345 * X.e2 + V.e35 * X.e4 - V.e45 * X.e3 - V.e34 * X.e5
+        return Hyperplane(2.0 * (V.e012345 * (V.e2345 * X.e1 + V.e1245 * X.e3 + V.e1234 * X.e5 - V.e1345 * X.e2 - V.e1235 * X.e4) + V.e01 * _d38 + V.e0123 * _d43 + V.e0124 * _d44 + V.e0125 * _d45 + V.e0134 * _d46 + V.e0135 * _d47 + V.e0145 * _d48 - V.e02 * _d39 - V.e03 * _d40 - V.e04 * _d41 - V.e05 * _d42 - V.e0234 * _d49 - V.e0235 * _d50 - V.e0245 * _d51 - V.e0345 * _d52) + X.e0, X.e1 - 2.0 * (V.e12 * _d39 + V.e13 * _d40 + V.e14 * _d41 + V.e15 * _d42 + V.e1234 * _d49 + V.e1235 * _d50 + V.e1245 * _d51 + V.e1345 * _d52), X.e2 - 2.0 * (V.e12 * _d38 + V.e23 * _d40 + V.e24 * _d41 + V.e25 * _d42 + V.e1234 * _d46 + V.e1235 * _d47 + V.e1245 * _d48 + V.e2345 * _d52), 2.0 * (V.e23 * _d39 + V.e1234 * _d44 + V.e1235 * _d45 + V.e2345 * _d51 - V.e13 * _d38 - V.e34 * _d41 - V.e35 * _d42 - V.e1345 * _d48) + X.e3, 2.0 * (V.e24 * _d39 + V.e34 * _d40 + V.e1245 * _d45 + V.e1345 * _d47 - V.e14 * _d38 - V.e45 * _d42 - V.e1234 * _d43 - V.e2345 * _d50) + X.e4, 2.0 * (V.e25 * _d39 + V.e35 * _d40 + V.e45 * _d41 + V.e2345 * _d49 - V.e15 * _d38 - V.e1235 * _d43 - V.e1245 * _d44 - V.e1345 * _d46) + X.e5)
+
+    @_numba.njit(cache=True)
+    def _motor_on_hyperplane_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_hyperplane_element(Motor(V.s[i], V.e01[i], V.e02[i], V.e03[i], V.e04[i], V.e05[i], V.e12[i], V.e13[i], V.e14[i], V.e15[i], V.e23[i], V.e24[i], V.e25[i], V.e34[i], V.e35[i], V.e45[i], V.e0123[i], V.e0124[i], V.e0125[i], V.e0134[i], V.e0135[i], V.e0145[i], V.e0234[i], V.e0235[i], V.e0245[i], V.e0345[i], V.e1234[i], V.e1235[i], V.e1245[i], V.e1345[i], V.e2345[i], V.e012345[i]), Hyperplane(X.e0[i], X.e1[i], X.e2[i], X.e3[i], X.e4[i], X.e5[i]))
+            out[0][i] = r.e0
+            out[1][i] = r.e1
+            out[2][i] = r.e2
+            out[3][i] = r.e3
+            out[4][i] = r.e4
+            out[5][i] = r.e5
+
+    @_numba.njit(cache=True)
+    def _motor_on_hyperplane_batch_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_hyperplane_element(V, Hyperplane(X.e0[i], X.e1[i], X.e2[i], X.e3[i], X.e4[i], X.e5[i]))
+            out[0][i] = r.e0
+            out[1][i] = r.e1
+            out[2][i] = r.e2
+            out[3][i] = r.e3
+            out[4][i] = r.e4
+            out[5][i] = r.e5
+
+
+def motor_on_hyperplane_numba(V, X, out=None):
+    """motor_on_hyperplane elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Hyperplane, V, X)
+    if _numba is None:
+        return _numba_fill(motor_on_hyperplane(V, X), out)
+    _motor_on_hyperplane_loop(V, X, out)
+    return out
+
+
+def motor_on_hyperplane_batch_numba(V, X, out=None):
+    """motor_on_hyperplane of one V on the arrays of X, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Hyperplane, X)
+    if _numba is None:
+        return _numba_fill(motor_on_hyperplane(V, X), out)
+    _motor_on_hyperplane_batch_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _motor_on_space_element(V, X):
+        _d47 = V.e12 * X.e02 + V.e13 * X.e03 + V.e14 * X.e04 + V.e15 * X.e05 - V.e02 * X.e12 - V.e03 * X.e13 - V.e04 * X.e14 - V.e05 * X.e15
+        _d48 = V.e23 * X.e03 + V.e24 * X.e04 + V.e25 * X.e05 + V.e01 * X.e12 - V.e12 * X.e01 - V.e03 * X.e23 - V.e04 * X.e24 - V.e05 * X.e25
+        _d49 = V.e34 * X.e04 + V.e35 * X.e05 + V.e01 * X.e13 + V.e02 * X.e23 - V.e13 * X.e01 - V.e23 * X.e02 - V.e04 * X.e34 - V.e05 * X.e35
+        _d50 = V.e45 * X.e05 + V.e01 * X.e14 + V.e02 * X.e24 + V.e03 * X.e34 - V.e14 * X.e01 - V.e24 * X.e02 - V.e34 * X.e03 - V.e05 * X.e45
+        _d51 = V.e01 * X.e15 + V.e02 * X.e25 + V.e03 * X.e35 + V.e04 * X.e45 - V.e15 * X.e01 - V.e25 * X.e02 - V.e35 * X.e03 - V.e45 * X.e04
+        _d62 = V.e1234 * X.e04 + V.e1235 * X.e05 + V.e0134 * X.e24 + V.e0135 * X.e25 - V.e0234 * X.e14 - V.e0235 * X.e15 - V.e0124 * X.e34 - V.e0125 * X.e35
+        _d63 = V.e1245 * X.e05 + V.e0234 * X.e13 + V.e0145 * X.e25 + V.e0123 * X.e34 - V.e1234 * X.e03 - V.e0245 * X.e15 - V.e0134 * X.e23 - V.e0125 * X.e45
+        _d64 = V.e0235 * X.e13 + V.e0245 * X.e14 + V.e0123 * X.e35 + V.e0124 * X.e45 - V.e1235 * X.e03 - V.e1245 * X.e04 - V.e0135 * X.e23 - V.e0145 * X.e24
+        _d65 = V.e1234 * X.e02 + V.e1345 * X.e05 + V.e0124 * X.e23 + V.e0145 * X.e35 - V.e0234 * X.e12 - V.e0345 * X.e15 - V.e0123 * X.e24 - V.e0135 * X.e45
+        _d66 = V.e1235 * X.e02 + V.e0345 * X.e14 + V.e0125 * X.e23 + V.e0134 * X.e45 - V.e1345 * X.e04 - V.e0235 * X.e12 - V.e0123 * X.e25 - V.e0145 * X.e34
+        _d67 = V.e1245 * X.e02 + V.e1345 * X.e03 + V.e0125 * X.e24 + V.e0135 * X.e34 - V.e0245 * X.e12 - V.e0345 * X.e13 - V.e0124 * X.e25 - V.e0134 * X.e35
+        _d68 = V.e2345 * X.e05 + V.e0134 * X.e12 + V.e0123 * X.e14 + V.e0245 * X.e35 - V.e1234 * X.e01 - V.e0124 * X.e13 - V.e0345 * X.e25 - V.e0235 * X.e45
+        _d69 = V.e0135 * X.e12 + V.e0123 * X.e15 + V.e0345 * X.e24 + V.e0234 * X.e45 - V.e1235 * X.e01 - V.e2345 * X.e04 - V.e0125 * X.e13 - V.e0245 * X.e34
+        _d70 = V.e2345 * X.e03 + V.e0145 * X.e12 + V.e0124 * X.e15 + V.e0235 * X.e34 - V.e1245 * X.e01 - V.e0125 * X.e14 - V.e0345 * X.e23 - V.e0234 * X.e35
+        _d71 = V.e0145 * X.e13 + V.e0134 * X.e15 + V.e0245 * X.e23 + V.e0234 * X.e25 - V.e1345 * X.e01 - V.e2345 * X.e02 - V.e0135 * X.e14 - V.e0235 * X.e24
+        _d52 = V.e23 * X.e13 + V.e24 * X.e14 + V.e25 * X.e15 - V.e13 * X.e23 - V.e14 * X.e24 - V.e15 * X.e25
+        _d53 = V.e34 * X.e14 + V.e35 * X.e15 + V.e12 * X.e23 - V.e23 * X.e12 - V.e14 * X.e34 - V.e15 * X.e35
+        _d54 = V.e45 * X.e15 + V.e12 * X.e24 + V.e13 * X.e34 - V.e24 * X.e12 - V.e34 * X.e13 - V.e15 * X.e45
+        _d55 = V.e12 * X.e25 + V.e13 * X.e35 + V.e14 * X.e45 - V.e25 * X.e12 - V.e35 * X.e13 - V.e45 * X.e14
+        _d56 = V.e13 * X.e12 + V.e34 * X.e24 + V.e35 * X.e25 - V.e12 * X.e13 - V.e24 * X.e34 - V.e25 * X.e35
+        _d57 = V.e14 * X.e12 + V.e45 * X.e25 + V.e23 * X.e34 - V.e12 * X.e14 - V.e34 * X.e23 - V.e25 * X.e45
+        _d58 = V.e15 * X.e12 + V.e23 * X.e35 + V.e24 * X.e45 - V.e12 * X.e15 - V.e35 * X.e23 - V.e45 * X.e24
+        _d59 = V.e14 * X.e13 + V.e24 * X.e23 + V.e45 * X.e35 - V.e13 * X.e14 - V.e23 * X.e24 - V.e35 * X.e45
+        _d60 = V.e15 * X.e13 + V.e25 * X.e23 + V.e34 * X.e45 - V.e13 * X.e15 - V.e23 * X.e25 - V.e45 * X.e34
+        _d61 = V.e15 * X.e14 + V.e25 * X.e24 + V.e35 * X.e34 - V.e14 * X.e15 - V.e24 * X.e25 - V.e34 * X.e35
+        _d72 = V.e2345 * X.e15 + V.e1245 * X.e35 - V.e1345 * X.e25 - V.e1235 * X.e45
+        _d73 = V.e1345 * X.e24 + V.e1234 * X.e45 - V.e2345 * X.e14 - V.e1245 * X.e34
+        _d74 = V.e2345 * X.e13 + V.e1235 * X.e34 - V.e1345 * X.e23 - V.e1234 * X.e35
+        _d75 = V.e1245 * X.e23 + V.e1234 * X.e25 - V.e2345 * X.e12 - V.e1235 * X.e24
+        _d76 = V.e1345 * X.e12 + V.e1235 * X.e14 - V.e1245 * X.e13 - V.e1234 * X.e15
+        _d77 = 2.0 * (V.s * _d47 + V.e12 * _d48 + V.e13 * _d49 + V.e14 * _d50 + V.e15 * _d51 + V.e23 * _d62 + V.e24 * _d63 + V.e25 * _d64 + V.e34 * _d65 + V.e35 * _d66 + V.e45 * _d67 + V.e1234 * _d68 + V.e1235 * _d69 + V.e1245 * _d70 + V.e1345 * _d71 - V.e02 * _d52 - V.e03 * _d53 - V.e04 * _d54 - V.e05 * _d55 - V.e0123 * _d56 - V.e0124 * _d57 - V.e0125 * _d58 - V.e0134 * _d59 - V.e0135 * _d60 - V.e0145 * _d61 - V.e0234 * _d72 - V.e0235 * _d73 - V.e0245 * _d74 - V.e0345 * _d75 - V.e012345 * _d76) + X.e01
+        _d78 = 2.0 * (V.s * _d48 + V.e23 * _d49 + V.e24 * _d50 + V.e25 * _d51 + V.e01 * _d52 + V.e0123 * _d53 + V.e0124 * _d54 + V.e0125 * _d55 + V.e34 * _d68 + V.e35 * _d69 + V.e45 * _d70 + V.e2345 * _d71 + V.e0134 * _d72 + V.e0135 * _d73 + V.e0145 * _d74 + V.e012345 * _d75 - V.e12 * _d47 - V.e03 * _d56 - V.e04 * _d57 - V.e05 * _d58 - V.e0234 * _d59 - V.e0235 * _d60 - V.e0245 * _d61 - V.e13 * _d62 - V.e14 * _d63 - V.e15 * _d64 - V.e1234 * _d65 - V.e1235 * _d66 - V.e1245 * _d67 - V.e0345 * _d76) + X.e02
+        _d79 = 2.0 * (V.s * _d49 + V.e34 * _d50 + V.e35 * _d51 + V.e01 * _d53 + V.e0134 * _d54 + V.e0135 * _d55 + V.e02 * _d56 + V.e0234 * _d57 + V.e0235 * _d58 + V.e12 * _d62 + V.e1234 * _d63 + V.e1235 * _d64 + V.e45 * _d71 + V.e0145 * _d75 + V.e0245 * _d76 - V.e13 * _d47 - V.e23 * _d48 - V.e0123 * _d52 - V.e04 * _d59 - V.e05 * _d60 - V.e0345 * _d61 - V.e14 * _d65 - V.e15 * _d66 - V.e1345 * _d67 - V.e24 * _d68 - V.e25 * _d69 - V.e2345 * _d70 - V.e0124 * _d72 - V.e0125 * _d73 - V.e012345 * _d74) + X.e03
+        _d80 = 2.0 * (V.s * _d50 + V.e45 * _d51 + V.e01 * _d54 + V.e0145 * _d55 + V.e02 * _d57 + V.e0245 * _d58 + V.e03 * _d59 + V.e0345 * _d60 + V.e12 * _d63 + V.e1245 * _d64 + V.e13 * _d65 + V.e1345 * _d66 + V.e23 * _d68 + V.e2345 * _d69 + V.e0123 * _d72 + V.e012345 * _d73 - V.e14 * _d47 - V.e24 * _d48 - V.e34 * _d49 - V.e0124 * _d52 - V.e0134 * _d53 - V.e0234 * _d56 - V.e05 * _d61 - V.e1234 * _d62 - V.e15 * _d67 - V.e25 * _d70 - V.e35 * _d71 - V.e0125 * _d74 - V.e0135 * _d75 - V.e0235 * _d76) + X.e04
+        _d81 = 2.0 * (V.s * _d51 + V.e01 * _d55 + V.e02 * _d58 + V.e03 * _d60 + V.e04 * _d61 + V.e12 * _d64 + V.e13 * _d66 + V.e14 * _d67 + V.e23 * _d69 + V.e24 * _d70 + V.e34 * _d71 + V.e0123 * _d73 + V.e0124 * _d74 + V.e0134 * _d75 + V.e0234 * _d76 - V.e15 * _d47 - V.e25 * _d48 - V.e35 * _d49 - V.e45 * _d50 - V.e0125 * _d52 - V.e0135 * _d53 - V.e0145 * _d54 - V.e0235 * _d56 - V.e0245 * _d57 - V.e0345 * _d59 - V.e1235 * _d62 - V.e1245 * _d63 - V.e1345 * _d65 - V.e2345 * _d68 - V.e012345 * _d72) + X.e05
+        _d82 = 2.0 * (V.s * _d52 + V.e23 * _d53 + V.e24 * _d54 + V.e25 * _d55 + V.e34 * _d72 + V.e35 * _d73 + V.e45 * _d74 + V.e2345 * _d75 - V.e13 * _d56 - V.e14 * _d57 - V.e15 * _d58 - V.e1234 * _d59 - V.e1235 * _d60 - V.e1245 * _d61 - V.e1345 * _d76) + X.e12
+        _d83 = 2.0 * (V.s * _d53 + V.e34 * _d54 + V.e35 * _d55 + V.e12 * _d56 + V.e1234 * _d57 + V.e1235 * _d58 + V.e45 * _d75 + V.e1245 * _d76 - V.e23 * _d52 - V.e14 * _d59 - V.e15 * _d60 - V.e1345 * _d61 - V.e24 * _d72 - V.e25 * _d73 - V.e2345 * _d74) + X.e13
+        _d84 = 2.0 * (V.s * _d54 + V.e45 * _d55 + V.e12 * _d57 + V.e1245 * _d58 + V.e13 * _d59 + V.e1345 * _d60 + V.e23 * _d72 + V.e2345 * _d73 - V.e24 * _d52 - V.e34 * _d53 - V.e1234 * _d56 - V.e15 * _d61 - V.e25 * _d74 - V.e35 * _d75 - V.e1235 * _d76) + X.e14
+        _d85 = 2.0 * (V.s * _d55 + V.e12 * _d58 + V.e13 * _d60 + V.e14 * _d61 + V.e23 * _d73 + V.e24 * _d74 + V.e34 * _d75 + V.e1234 * _d76 - V.e25 * _d52 - V.e35 * _d53 - V.e45 * _d54 - V.e1235 * _d56 - V.e1245 * _d57 - V.e1345 * _d59 - V.e2345 * _d72) + X.e15
+        _d86 = 2.0 * (V.e13 * _d52 + V.s * _d56 + V.e34 * _d57 + V.e35 * _d58 + V.e14 * _d72 + V.e15 * _d73 + V.e1345 * _d74 + V.e45 * _d76 - V.e12 * _d53 - V.e1234 * _d54 - V.e1235 * _d55 - V.e24 * _d59 - V.e25 * _d60 - V.e2345 * _d61 - V.e1245 * _d75) + X.e23
+        _d87 = 2.0 * (V.e14 * _d52 + V.e1234 * _d53 + V.s * _d57 + V.e45 * _d58 + V.e23 * _d59 + V.e2345 * _d60 + V.e15 * _d74 + V.e1235 * _d75 - V.e12 * _d54 - V.e1245 * _d55 - V.e34 * _d56 - V.e25 * _d61 - V.e13 * _d72 - V.e1345 * _d73 - V.e35 * _d76) + X.e24
+        _d88 = 2.0 * (V.e15 * _d52 + V.e1235 * _d53 + V.e1245 * _d54 + V.s * _d58 + V.e23 * _d60 + V.e24 * _d61 + V.e1345 * _d72 + V.e34 * _d76 - V.e12 * _d55 - V.e35 * _d56 - V.e45 * _d57 - V.e2345 * _d59 - V.e13 * _d73 - V.e14 * _d74 - V.e1234 * _d75) + X.e25
+        _d89 = 2.0 * (V.e14 * _d53 + V.e24 * _d56 + V.s * _d59 + V.e45 * _d60 + V.e12 * _d72 + V.e1245 * _d73 + V.e15 * _d75 + V.e25 * _d76 - V.e1234 * _d52 - V.e13 * _d54 - V.e1345 * _d55 - V.e23 * _d57 - V.e2345 * _d58 - V.e35 * _d61 - V.e1235 * _d74) + X.e34
+        _d90 = 2.0 * (V.e15 * _d53 + V.e1345 * _d54 + V.e25 * _d56 + V.e2345 * _d57 + V.s * _d60 + V.e34 * _d61 + V.e12 * _d73 + V.e1234 * _d74 - V.e1235 * _d52 - V.e13 * _d55 - V.e23 * _d58 - V.e45 * _d59 - V.e1245 * _d72 - V.e14 * _d75 - V.e24 * _d76) + X.e35
+        _d91 = 2.0 * (V.e15 * _d54 + V.e25 * _d57 + V.e35 * _d59 + V.s * _d61 + V.e1235 * _d72 + V.e12 * _d74 + V.e13 * _d75 + V.e23 * _d76 - V.e1245 * _d52 - V.e1345 * _d53 - V.e14 * _d55 - V.e2345 * _d56 - V.e24 * _d58 - V.e34 * _d60 - V.e1234 * _d73) + X.e45
+        return Space(_d77, _d78, _d79, _d80, _d81, _d82, _d83, _d84, _d85, _d86, _d87, _d88, _d89, _d90, _d91)
+
+    @_numba.njit(cache=True)
+    def _motor_on_space_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_space_element(Motor(V.s[i], V.e01[i], V.e02[i], V.e03[i], V.e04[i], V.e05[i], V.e12[i], V.e13[i], V.e14[i], V.e15[i], V.e23[i], V.e24[i], V.e25[i], V.e34[i], V.e35[i], V.e45[i], V.e0123[i], V.e0124[i], V.e0125[i], V.e0134[i], V.e0135[i], V.e0145[i], V.e0234[i], V.e0235[i], V.e0245[i], V.e0345[i], V.e1234[i], V.e1235[i], V.e1245[i], V.e1345[i], V.e2345[i], V.e012345[i]), Space(X.e01[i], X.e02[i], X.e03[i], X.e04[i], X.e05[i], X.e12[i], X.e13[i], X.e14[i], X.e15[i], X.e23[i], X.e24[i], X.e25[i], X.e34[i], X.e35[i], X.e45[i]))
+            out[0][i] = r.e01
+            out[1][i] = r.e02
+            out[2][i] = r.e03
+            out[3][i] = r.e04
+            out[4][i] = r.e05
+            out[5][i] = r.e12
+            out[6][i] = r.e13
+            out[7][i] = r.e14
+            out[8][i] = r.e15
+            out[9][i] = r.e23
+            out[10][i] = r.e24
+            out[11][i] = r.e25
+            out[12][i] = r.e34
+            out[13][i] = r.e35
+            out[14][i] = r.e45
+
+    @_numba.njit(cache=True)
+    def _motor_on_space_batch_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_space_element(V, Space(X.e01[i], X.e02[i], X.e03[i], X.e04[i], X.e05[i], X.e12[i], X.e13[i], X.e14[i], X.e15[i], X.e23[i], X.e24[i], X.e25[i], X.e34[i], X.e35[i], X.e45[i]))
+            out[0][i] = r.e01
+            out[1][i] = r.e02
+            out[2][i] = r.e03
+            out[3][i] = r.e04
+            out[4][i] = r.e05
+            out[5][i] = r.e12
+            out[6][i] = r.e13
+            out[7][i] = r.e14
+            out[8][i] = r.e15
+            out[9][i] = r.e23
+            out[10][i] = r.e24
+            out[11][i] = r.e25
+            out[12][i] = r.e34
+            out[13][i] = r.e35
+            out[14][i] = r.e45
+
+
+def motor_on_space_numba(V, X, out=None):
+    """motor_on_space elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Space, V, X)
+    if _numba is None:
+        return _numba_fill(motor_on_space(V, X), out)
+    _motor_on_space_loop(V, X, out)
+    return out
+
+
+def motor_on_space_batch_numba(V, X, out=None):
+    """motor_on_space of one V on the arrays of X, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Space, X)
+    if _numba is None:
+        return _numba_fill(motor_on_space(V, X), out)
+    _motor_on_space_batch_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _motor_on_plane_element(V, X):
+        _d52 = V.e23 * X.e013 + V.e24 * X.e014 + V.e25 * X.e015 + V.e03 * X.e123 + V.e04 * X.e124 + V.e05 * X.e125 - V.e13 * X.e023 - V.e14 * X.e024 - V.e15 * X.e025 - V.e012345 * X.e345
+        _d53 = V.e0123 * X.e123 + V.e0124 * X.e124 + V.e0125 * X.e125 + V.e0134 * X.e134 + V.e0135 * X.e135 + V.e0145 * X.e145 + V.e0234 * X.e234 + V.e0235 * X.e235 + V.e0245 * X.e245 + V.e0345 * X.e345
+        _d57 = V.e34 * X.e014 + V.e35 * X.e015 + V.e12 * X.e023 + V.e04 * X.e134 + V.e05 * X.e135 + V.e012345 * X.e245 - V.e23 * X.e012 - V.e14 * X.e034 - V.e15 * X.e035 - V.e02 * X.e123
+        _d58 = V.e45 * X.e015 + V.e12 * X.e024 + V.e13 * X.e034 + V.e05 * X.e145 - V.e24 * X.e012 - V.e34 * X.e013 - V.e15 * X.e045 - V.e02 * X.e124 - V.e03 * X.e134 - V.e012345 * X.e235
+        _d59 = V.e12 * X.e025 + V.e13 * X.e035 + V.e14 * X.e045 + V.e012345 * X.e234 - V.e25 * X.e012 - V.e35 * X.e013 - V.e45 * X.e014 - V.e02 * X.e125 - V.e03 * X.e135 - V.e04 * X.e145
+        _d66 = V.e1245 * X.e013 + V.e1234 * X.e015 + V.e0135 * X.e124 + V.e0124 * X.e135 - V.e1345 * X.e012 - V.e1235 * X.e014 - V.e0145 * X.e123 - V.e0134 * X.e125 - V.e0125 * X.e134 - V.e0123 * X.e145
+        _d68 = V.e34 * X.e124 + V.e35 * X.e125 + V.e14 * X.e234 + V.e15 * X.e235 - V.e24 * X.e134 - V.e25 * X.e135
+        _d69 = V.e1234 * X.e124 + V.e1235 * X.e125 - V.e1345 * X.e145 - V.e2345 * X.e245
+        _d70 = V.e2345 * X.e345 - V.e1234 * X.e134 - V.e1235 * X.e135 - V.e1245 * X.e145
+        _d74 = V.e24 * X.e123 + V.e45 * X.e135 + V.e12 * X.e234 + V.e15 * X.e345 - V.e23 * X.e124 - V.e35 * X.e145
+        _d75 = V.e25 * X.e123 + V.e34 * X.e145 + V.e12 * X.e235 - V.e23 * X.e125 - V.e45 * X.e134 - V.e14 * X.e345
+        _d76 = V.e45 * X.e125 + V.e23 * X.e134 + V.e15 * X.e245 - V.e34 * X.e123 - V.e25 * X.e145 - V.e13 * X.e234
+        _d77 = V.e23 * X.e135 + V.e24 * X.e145 - V.e35 * X.e123 - V.e45 * X.e124 - V.e13 * X.e235 - V.e14 * X.e245
+        _d78 = V.e1245 * X.e125 + V.e1345 * X.e135 + V.e2345 * X.e235 - V.e1234 * X.e123
+        _d79 = -(V.e1235 * X.e123 + V.e1245 * X.e124 + V.e1345 * X.e134 + V.e2345 * X.e234)
+        _d82 = V.e25 * X.e124 + V.e35 * X.e134 + V.e12 * X.e245 + V.e13 * X.e345 - V.e24 * X.e125 - V.e34 * X.e135
+        _d54 = V.e13 * X.e012 + V.e34 * X.e024 + V.e35 * X.e025 + V.e01 * X.e123 + V.e04 * X.e234 + V.e05 * X.e235 - V.e12 * X.e013 - V.e24 * X.e034 - V.e25 * X.e035 - V.e012345 * X.e145
+        _d55 = V.e14 * X.e012 + V.e45 * X.e025 + V.e23 * X.e034 + V.e01 * X.e124 + V.e012345 * X.e135 + V.e05 * X.e245 - V.e12 * X.e014 - V.e34 * X.e023 - V.e25 * X.e045 - V.e03 * X.e234
+        _d56 = V.e15 * X.e012 + V.e23 * X.e035 + V.e24 * X.e045 + V.e01 * X.e125 - V.e12 * X.e015 - V.e35 * X.e023 - V.e45 * X.e024 - V.e012345 * X.e134 - V.e03 * X.e235 - V.e04 * X.e245
+        _d60 = V.e1345 * X.e025 + V.e1235 * X.e045 + V.e0245 * X.e135 + V.e0135 * X.e245 - V.e2345 * X.e015 - V.e1245 * X.e035 - V.e0345 * X.e125 - V.e0235 * X.e145 - V.e0145 * X.e235 - V.e0125 * X.e345
+        _d61 = V.e2345 * X.e014 + V.e1245 * X.e034 + V.e0345 * X.e124 + V.e0234 * X.e145 + V.e0145 * X.e234 + V.e0124 * X.e345 - V.e1345 * X.e024 - V.e1234 * X.e045 - V.e0245 * X.e134 - V.e0134 * X.e245
+        _d62 = V.e1345 * X.e023 + V.e1234 * X.e035 + V.e0235 * X.e134 + V.e0134 * X.e235 - V.e2345 * X.e013 - V.e1235 * X.e034 - V.e0345 * X.e123 - V.e0234 * X.e135 - V.e0135 * X.e234 - V.e0123 * X.e345
+        _d63 = V.e14 * X.e013 + V.e24 * X.e023 + V.e45 * X.e035 + V.e01 * X.e134 + V.e02 * X.e234 + V.e05 * X.e345 - V.e13 * X.e014 - V.e23 * X.e024 - V.e35 * X.e045 - V.e012345 * X.e125
+        _d64 = V.e15 * X.e013 + V.e25 * X.e023 + V.e34 * X.e045 + V.e012345 * X.e124 + V.e01 * X.e135 + V.e02 * X.e235 - V.e13 * X.e015 - V.e23 * X.e025 - V.e45 * X.e034 - V.e04 * X.e345
+        _d65 = V.e15 * X.e014 + V.e25 * X.e024 + V.e35 * X.e034 + V.e01 * X.e145 + V.e02 * X.e245 + V.e03 * X.e345 - V.e14 * X.e015 - V.e24 * X.e025 - V.e34 * X.e035 - V.e012345 * X.e123
+        _d67 = V.e2345 * X.e012 + V.e1235 * X.e024 + V.e0245 * X.e123 + V.e0234 * X.e125 + V.e0125 * X.e234 + V.e0123 * X.e245 - V.e1245 * X.e023 - V.e1234 * X.e025 - V.e0235 * X.e124 - V.e0124 * X.e235
+        _d71 = V.e13 * X.e124 + V.e45 * X.e235 + V.e25 * X.e345 - V.e14 * X.e123 - V.e12 * X.e134 - V.e35 * X.e245
+        _d72 = V.e13 * X.e125 + V.e34 * X.e245 - V.e15 * X.e123 - V.e12 * X.e135 - V.e45 * X.e234 - V.e24 * X.e345
+        _d73 = V.e1234 * X.e234 + V.e1235 * X.e235 + V.e1245 * X.e245 + V.e1345 * X.e345
+        _d80 = V.e14 * X.e135 + V.e24 * X.e235 - V.e15 * X.e134 - V.e13 * X.e145 - V.e25 * X.e234 - V.e23 * X.e245
+        _d81 = V.e14 * X.e125 + V.e35 * X.e234 + V.e23 * X.e345 - V.e15 * X.e124 - V.e12 * X.e145 - V.e34 * X.e235
+        _d83 = 2.0 * (V.s * _d52 + V.e12 * _d53 + V.e23 * _d57 + V.e24 * _d58 + V.e25 * _d59 + V.e1345 * _d66 + V.e03 * _d68 + V.e0123 * _d69 + V.e01 * _d70 + V.e0234 * _d74 + V.e0235 * _d75 + V.e04 * _d76 + V.e05 * _d77 + V.e0124 * _d78 + V.e0125 * _d79 + V.e0245 * _d82 - V.e13 * _d54 - V.e14 * _d55 - V.e15 * _d56 - V.e34 * _d60 - V.e35 * _d61 - V.e45 * _d62 - V.e1234 * _d63 - V.e1235 * _d64 - V.e1245 * _d65 - V.e2345 * _d67 - V.e0134 * _d71 - V.e0135 * _d72 - V.e02 * _d73 - V.e012345 * _d80 - V.e0145 * _d81) + X.e012
+        _d84 = 2.0 * (V.e13 * _d53 + V.e12 * _d54 + V.e1234 * _d55 + V.e1235 * _d56 + V.s * _d57 + V.e34 * _d58 + V.e35 * _d59 + V.e24 * _d60 + V.e25 * _d61 + V.e2345 * _d62 + V.e01 * _d69 + V.e0124 * _d71 + V.e0125 * _d72 + V.e04 * _d74 + V.e05 * _d75 + V.e0134 * _d78 + V.e0135 * _d79 + V.e012345 * _d81 + V.e0345 * _d82 - V.e23 * _d52 - V.e14 * _d63 - V.e15 * _d64 - V.e1345 * _d65 - V.e1245 * _d66 - V.e45 * _d67 - V.e02 * _d68 - V.e0123 * _d70 - V.e03 * _d73 - V.e0234 * _d76 - V.e0235 * _d77 - V.e0145 * _d80) + X.e013
+        _d85 = 2.0 * (V.e14 * _d53 + V.e12 * _d55 + V.e1245 * _d56 + V.s * _d58 + V.e45 * _d59 + V.e25 * _d62 + V.e13 * _d63 + V.e1345 * _d64 + V.e1235 * _d66 + V.e35 * _d67 + V.e0234 * _d68 + V.e01 * _d78 + V.e0145 * _d79 + V.e0135 * _d80 + V.e0125 * _d81 + V.e05 * _d82 - V.e24 * _d52 - V.e1234 * _d54 - V.e34 * _d57 - V.e23 * _d60 - V.e2345 * _d61 - V.e15 * _d65 - V.e0134 * _d69 - V.e0124 * _d70 - V.e0123 * _d71 - V.e012345 * _d72 - V.e04 * _d73 - V.e03 * _d74 - V.e0345 * _d75 - V.e02 * _d76 - V.e0245 * _d77) + X.e014
+        _d86 = 2.0 * (V.e15 * _d53 + V.e12 * _d56 + V.s * _d59 + V.e2345 * _d60 + V.e13 * _d64 + V.e14 * _d65 + V.e0235 * _d68 + V.e012345 * _d71 + V.e0345 * _d74 + V.e0245 * _d76 + V.e01 * _d79 - V.e25 * _d52 - V.e1235 * _d54 - V.e1245 * _d55 - V.e35 * _d57 - V.e45 * _d58 - V.e23 * _d61 - V.e24 * _d62 - V.e1345 * _d63 - V.e1234 * _d66 - V.e34 * _d67 - V.e0135 * _d69 - V.e0125 * _d70 - V.e0123 * _d72 - V.e05 * _d73 - V.e03 * _d75 - V.e02 * _d77 - V.e0145 * _d78 - V.e0134 * _d80 - V.e0124 * _d81 - V.e04 * _d82) + X.e015
+        _d87 = 2.0 * (V.e13 * _d52 + V.e23 * _d53 + V.s * _d54 + V.e34 * _d55 + V.e35 * _d56 + V.e1245 * _d67 + V.e01 * _d68 + V.e02 * _d69 + V.e04 * _d71 + V.e05 * _d72 + V.e0123 * _d73 + V.e0134 * _d76 + V.e0135 * _d77 + V.e0234 * _d78 + V.e0235 * _d79 + V.e0345 * _d81 - V.e12 * _d57 - V.e1234 * _d58 - V.e1235 * _d59 - V.e14 * _d60 - V.e15 * _d61 - V.e1345 * _d62 - V.e24 * _d63 - V.e25 * _d64 - V.e2345 * _d65 - V.e45 * _d66 - V.e03 * _d70 - V.e0124 * _d74 - V.e0125 * _d75 - V.e0245 * _d80 - V.e012345 * _d82) + X.e023
+        _d88 = 2.0 * (V.e14 * _d52 + V.e24 * _d53 + V.s * _d55 + V.e45 * _d56 + V.e1234 * _d57 + V.e13 * _d60 + V.e1345 * _d61 + V.e23 * _d63 + V.e2345 * _d64 + V.e35 * _d66 + V.e0124 * _d73 + V.e0123 * _d74 + V.e012345 * _d75 + V.e01 * _d76 + V.e0145 * _d77 + V.e02 * _d78 + V.e0245 * _d79 + V.e0235 * _d80 + V.e05 * _d81 - V.e34 * _d54 - V.e12 * _d58 - V.e1245 * _d59 - V.e15 * _d62 - V.e25 * _d65 - V.e1235 * _d67 - V.e0134 * _d68 - V.e0234 * _d69 - V.e04 * _d70 - V.e03 * _d71 - V.e0345 * _d72 - V.e0125 * _d82) + X.e024
+        _d89 = 2.0 * (V.e15 * _d52 + V.e25 * _d53 + V.s * _d56 + V.e1235 * _d57 + V.e1245 * _d58 + V.e13 * _d61 + V.e14 * _d62 + V.e23 * _d64 + V.e24 * _d65 + V.e1234 * _d67 + V.e0345 * _d71 + V.e0125 * _d73 + V.e0123 * _d75 + V.e01 * _d77 + V.e02 * _d79 + V.e0124 * _d82 - V.e35 * _d54 - V.e45 * _d55 - V.e12 * _d59 - V.e1345 * _d60 - V.e2345 * _d63 - V.e34 * _d66 - V.e0135 * _d68 - V.e0235 * _d69 - V.e05 * _d70 - V.e03 * _d72 - V.e012345 * _d74 - V.e0145 * _d76 - V.e0245 * _d78 - V.e0234 * _d80 - V.e04 * _d81) + X.e025
+        _d90 = 2.0 * (V.e34 * _d53 + V.e24 * _d54 + V.e14 * _d57 + V.e1235 * _d62 + V.s * _d63 + V.e45 * _d64 + V.e0124 * _d68 + V.e0234 * _d70 + V.e02 * _d71 + V.e0245 * _d72 + V.e0134 * _d73 + V.e01 * _d74 + V.e0145 * _d75 + V.e03 * _d78 + V.e0345 * _d79 + V.e05 * _d80 - V.e1234 * _d52 - V.e23 * _d55 - V.e2345 * _d56 - V.e13 * _d58 - V.e1345 * _d59 - V.e12 * _d60 - V.e1245 * _d61 - V.e35 * _d65 - V.e25 * _d66 - V.e15 * _d67 - V.e04 * _d69 - V.e0123 * _d76 - V.e012345 * _d77 - V.e0235 * _d81 - V.e0135 * _d82) + X.e034
+        _d91 = 2.0 * (V.e35 * _d53 + V.e25 * _d54 + V.e2345 * _d55 + V.e15 * _d57 + V.e1345 * _d58 + V.e1245 * _d60 + V.s * _d64 + V.e34 * _d65 + V.e24 * _d66 + V.e14 * _d67 + V.e0125 * _d68 + V.e0235 * _d70 + V.e02 * _d72 + V.e0135 * _d73 + V.e01 * _d75 + V.e012345 * _d76 + V.e03 * _d79 + V.e0234 * _d81 + V.e0134 * _d82 - V.e1235 * _d52 - V.e23 * _d56 - V.e13 * _d59 - V.e12 * _d61 - V.e1234 * _d62 - V.e45 * _d63 - V.e05 * _d69 - V.e0245 * _d71 - V.e0145 * _d74 - V.e0123 * _d77 - V.e0345 * _d78 - V.e04 * _d80) + X.e035
+        _d92 = 2.0 * (V.e45 * _d53 + V.e25 * _d55 + V.e15 * _d58 + V.e1234 * _d61 + V.e35 * _d63 + V.s * _d65 + V.e0345 * _d69 + V.e0245 * _d70 + V.e0235 * _d71 + V.e0145 * _d73 + V.e0135 * _d74 + V.e0125 * _d76 + V.e04 * _d79 + V.e03 * _d80 + V.e02 * _d81 + V.e01 * _d82 - V.e1245 * _d52 - V.e2345 * _d54 - V.e24 * _d56 - V.e1345 * _d57 - V.e14 * _d59 - V.e1235 * _d60 - V.e12 * _d62 - V.e34 * _d64 - V.e23 * _d66 - V.e13 * _d67 - V.e012345 * _d68 - V.e0234 * _d72 - V.e0134 * _d75 - V.e0124 * _d77 - V.e05 * _d78) + X.e045
+        _d93 = 2.0 * (V.s * _d68 + V.e12 * _d69 + V.e14 * _d71 + V.e15 * _d72 + V.e23 * _d73 + V.e34 * _d76 + V.e35 * _d77 + V.e1234 * _d78 + V.e1235 * _d79 + V.e1345 * _d81 - V.e13 * _d70 - V.e24 * _d74 - V.e25 * _d75 - V.e1245 * _d80 - V.e2345 * _d82) + X.e123
+        _d94 = 2.0 * (V.e24 * _d73 + V.e23 * _d74 + V.e2345 * _d75 + V.s * _d76 + V.e45 * _d77 + V.e12 * _d78 + V.e1245 * _d79 + V.e1235 * _d80 + V.e15 * _d81 - V.e34 * _d68 - V.e1234 * _d69 - V.e14 * _d70 - V.e13 * _d71 - V.e1345 * _d72 - V.e25 * _d82) + X.e124
+        _d95 = 2.0 * (V.e1345 * _d71 + V.e25 * _d73 + V.e23 * _d75 + V.s * _d77 + V.e12 * _d79 + V.e24 * _d82 - V.e35 * _d68 - V.e1235 * _d69 - V.e15 * _d70 - V.e13 * _d72 - V.e2345 * _d74 - V.e45 * _d76 - V.e1245 * _d78 - V.e1234 * _d80 - V.e14 * _d81) + X.e125
+        _d96 = 2.0 * (V.e24 * _d68 + V.e1234 * _d70 + V.e12 * _d71 + V.e1245 * _d72 + V.e34 * _d73 + V.s * _d74 + V.e45 * _d75 + V.e13 * _d78 + V.e1345 * _d79 + V.e15 * _d80 - V.e14 * _d69 - V.e23 * _d76 - V.e2345 * _d77 - V.e1235 * _d81 - V.e35 * _d82) + X.e134
+        _d97 = 2.0 * (V.e25 * _d68 + V.e1235 * _d70 + V.e12 * _d72 + V.e35 * _d73 + V.s * _d75 + V.e2345 * _d76 + V.e13 * _d79 + V.e1234 * _d81 + V.e34 * _d82 - V.e15 * _d69 - V.e1245 * _d71 - V.e45 * _d74 - V.e23 * _d77 - V.e1345 * _d78 - V.e14 * _d80) + X.e135
+        _d98 = 2.0 * (V.e1345 * _d69 + V.e1245 * _d70 + V.e1235 * _d71 + V.e45 * _d73 + V.e35 * _d74 + V.e25 * _d76 + V.e14 * _d79 + V.e13 * _d80 + V.e12 * _d81 + V.s * _d82 - V.e2345 * _d68 - V.e1234 * _d72 - V.e34 * _d75 - V.e24 * _d77 - V.e15 * _d78) + X.e145
+        _d99 = 2.0 * (V.e34 * _d70 + V.s * _d71 + V.e45 * _d72 + V.e13 * _d76 + V.e1345 * _d77 + V.e23 * _d78 + V.e2345 * _d79 + V.e25 * _d80 + V.e1235 * _d82 - V.e14 * _d68 - V.e24 * _d69 - V.e1234 * _d73 - V.e12 * _d74 - V.e1245 * _d75 - V.e35 * _d81) + X.e234
+        _d100 = 2.0 * (V.e35 * _d70 + V.s * _d72 + V.e1245 * _d74 + V.e13 * _d77 + V.e23 * _d79 + V.e34 * _d81 - V.e15 * _d68 - V.e25 * _d69 - V.e45 * _d71 - V.e1235 * _d73 - V.e12 * _d75 - V.e1345 * _d76 - V.e2345 * _d78 - V.e24 * _d80 - V.e1234 * _d82) + X.e235
+        _d101 = 2.0 * (V.e1345 * _d68 + V.e2345 * _d69 + V.e45 * _d70 + V.e35 * _d71 + V.e1234 * _d75 + V.e14 * _d77 + V.e24 * _d79 + V.e23 * _d80 + V.s * _d81 - V.e34 * _d72 - V.e1245 * _d73 - V.e1235 * _d74 - V.e15 * _d76 - V.e25 * _d78 - V.e12 * _d82) + X.e245
+        _d102 = 2.0 * (V.e45 * _d69 + V.e24 * _d72 + V.e14 * _d75 + V.e1235 * _d76 + V.e34 * _d79 + V.s * _d80 - V.e1245 * _d68 - V.e2345 * _d70 - V.e25 * _d71 - V.e1345 * _d73 - V.e15 * _d74 - V.e1234 * _d77 - V.e35 * _d78 - V.e23 * _d81 - V.e13 * _d82) + X.e345
+        return Plane(_d83, _d84, _d85, _d86, _d87, _d88, _d89, _d90, _d91, _d92, _d93, _d94, _d95, _d96, _d97, _d98, _d99, _d100, _d101, _d102)
+
+    @_numba.njit(cache=True)
+    def _motor_on_plane_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_plane_element(Motor(V.s[i], V.e01[i], V.e02[i], V.e03[i], V.e04[i], V.e05[i], V.e12[i], V.e13[i], V.e14[i], V.e15[i], V.e23[i], V.e24[i], V.e25[i], V.e34[i], V.e35[i], V.e45[i], V.e0123[i], V.e0124[i], V.e0125[i], V.e0134[i], V.e0135[i], V.e0145[i], V.e0234[i], V.e0235[i], V.e0245[i], V.e0345[i], V.e1234[i], V.e1235[i], V.e1245[i], V.e1345[i], V.e2345[i], V.e012345[i]), Plane(X.e012[i], X.e013[i], X.e014[i], X.e015[i], X.e023[i], X.e024[i], X.e025[i], X.e034[i], X.e035[i], X.e045[i], X.e123[i], X.e124[i], X.e125[i], X.e134[i], X.e135[i], X.e145[i], X.e234[i], X.e235[i], X.e245[i], X.e345[i]))
+            out[0][i] = r.e012
+            out[1][i] = r.e013
+            out[2][i] = r.e014
+            out[3][i] = r.e015
+            out[4][i] = r.e023
+            out[5][i] = r.e024
+            out[6][i] = r.e025
+            out[7][i] = r.e034
+            out[8][i] = r.e035
+            out[9][i] = r.e045
+            out[10][i] = r.e123
+            out[11][i] = r.e124
+            out[12][i] = r.e125
+            out[13][i] = r.e134
+            out[14][i] = r.e135
+            out[15][i] = r.e145
+            out[16][i] = r.e234
+            out[17][i] = r.e235
+            out[18][i] = r.e245
+            out[19][i] = r.e345
+
+    @_numba.njit(cache=True)
+    def _motor_on_plane_batch_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_plane_element(V, Plane(X.e012[i], X.e013[i], X.e014[i], X.e015[i], X.e023[i], X.e024[i], X.e025[i], X.e034[i], X.e035[i], X.e045[i], X.e123[i], X.e124[i], X.e125[i], X.e134[i], X.e135[i], X.e145[i], X.e234[i], X.e235[i], X.e245[i], X.e345[i]))
+            out[0][i] = r.e012
+            out[1][i] = r.e013
+            out[2][i] = r.e014
+            out[3][i] = r.e015
+            out[4][i] = r.e023
+            out[5][i] = r.e024
+            out[6][i] = r.e025
+            out[7][i] = r.e034
+            out[8][i] = r.e035
+            out[9][i] = r.e045
+            out[10][i] = r.e123
+            out[11][i] = r.e124
+            out[12][i] = r.e125
+            out[13][i] = r.e134
+            out[14][i] = r.e135
+            out[15][i] = r.e145
+            out[16][i] = r.e234
+            out[17][i] = r.e235
+            out[18][i] = r.e245
+            out[19][i] = r.e345
+
+
+def motor_on_plane_numba(V, X, out=None):
+    """motor_on_plane elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Plane, V, X)
+    if _numba is None:
+        return _numba_fill(motor_on_plane(V, X), out)
+    _motor_on_plane_loop(V, X, out)
+    return out
+
+
+def motor_on_plane_batch_numba(V, X, out=None):
+    """motor_on_plane of one V on the arrays of X, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Plane, X)
+    if _numba is None:
+        return _numba_fill(motor_on_plane(V, X), out)
+    _motor_on_plane_batch_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _motor_on_line_element(V, X):
+        _d47 = V.e34 * X.e0124 + V.e35 * X.e0125 + V.e14 * X.e0234 + V.e15 * X.e0235 - V.e24 * X.e0134 - V.e25 * X.e0135 - V.e04 * X.e1234 - V.e05 * X.e1235
+        _d48 = V.e45 * X.e0125 + V.e23 * X.e0134 + V.e15 * X.e0245 + V.e03 * X.e1234 - V.e34 * X.e0123 - V.e25 * X.e0145 - V.e13 * X.e0234 - V.e05 * X.e1245
+        _d49 = V.e23 * X.e0135 + V.e24 * X.e0145 + V.e03 * X.e1235 + V.e04 * X.e1245 - V.e35 * X.e0123 - V.e45 * X.e0124 - V.e13 * X.e0235 - V.e14 * X.e0245
+        _d53 = V.e13 * X.e0124 + V.e45 * X.e0235 + V.e25 * X.e0345 + V.e01 * X.e1234 - V.e14 * X.e0123 - V.e12 * X.e0134 - V.e35 * X.e0245 - V.e05 * X.e2345
+        _d54 = V.e13 * X.e0125 + V.e34 * X.e0245 + V.e01 * X.e1235 + V.e04 * X.e2345 - V.e15 * X.e0123 - V.e12 * X.e0135 - V.e45 * X.e0234 - V.e24 * X.e0345
+        _d55 = V.e14 * X.e0125 + V.e35 * X.e0234 + V.e23 * X.e0345 + V.e01 * X.e1245 - V.e15 * X.e0124 - V.e12 * X.e0145 - V.e34 * X.e0235 - V.e03 * X.e2345
+        _d60 = V.e24 * X.e1235 + V.e12 * X.e2345 - V.e25 * X.e1234 - V.e23 * X.e1245
+        _d65 = V.e1235 * X.e1245 - V.e1245 * X.e1235
+        _d66 = V.e1245 * X.e1234 - V.e1234 * X.e1245
+        _d67 = V.e1234 * X.e1235 - V.e1235 * X.e1234
+        _d68 = V.e1234 * X.e0134 + V.e1235 * X.e0135 + V.e1245 * X.e0145 + V.e0345 * X.e2345 - V.e2345 * X.e0345 - V.e0134 * X.e1234 - V.e0135 * X.e1235 - V.e0145 * X.e1245
+        _d73 = V.e1235 * X.e2345 - V.e2345 * X.e1235
+        _d74 = V.e2345 * X.e1234 - V.e1234 * X.e2345
+        _d75 = V.e2345 * X.e1245 - V.e1245 * X.e2345
+        _d50 = V.e24 * X.e0123 + V.e45 * X.e0135 + V.e12 * X.e0234 + V.e15 * X.e0345 - V.e23 * X.e0124 - V.e35 * X.e0145 - V.e02 * X.e1234 - V.e05 * X.e1345
+        _d51 = V.e25 * X.e0123 + V.e34 * X.e0145 + V.e12 * X.e0235 + V.e04 * X.e1345 - V.e23 * X.e0125 - V.e45 * X.e0134 - V.e14 * X.e0345 - V.e02 * X.e1235
+        _d52 = V.e25 * X.e0124 + V.e35 * X.e0134 + V.e12 * X.e0245 + V.e13 * X.e0345 - V.e24 * X.e0125 - V.e34 * X.e0135 - V.e02 * X.e1245 - V.e03 * X.e1345
+        _d56 = V.e14 * X.e0135 + V.e24 * X.e0235 + V.e01 * X.e1345 + V.e02 * X.e2345 - V.e15 * X.e0134 - V.e13 * X.e0145 - V.e25 * X.e0234 - V.e23 * X.e0245
+        _d57 = V.e45 * X.e1235 + V.e25 * X.e1345 - V.e35 * X.e1245 - V.e15 * X.e2345
+        _d58 = V.e34 * X.e1245 + V.e14 * X.e2345 - V.e45 * X.e1234 - V.e24 * X.e1345
+        _d59 = V.e35 * X.e1234 + V.e23 * X.e1345 - V.e34 * X.e1235 - V.e13 * X.e2345
+        _d61 = V.e15 * X.e1234 + V.e13 * X.e1245 - V.e14 * X.e1235 - V.e12 * X.e1345
+        _d62 = V.e1345 * X.e0145 + V.e2345 * X.e0245 + V.e0124 * X.e1234 + V.e0125 * X.e1235 - V.e1234 * X.e0124 - V.e1235 * X.e0125 - V.e0145 * X.e1345 - V.e0245 * X.e2345
+        _d63 = V.e1234 * X.e0123 + V.e0125 * X.e1245 + V.e0135 * X.e1345 + V.e0235 * X.e2345 - V.e1245 * X.e0125 - V.e1345 * X.e0135 - V.e2345 * X.e0235 - V.e0123 * X.e1234
+        _d64 = V.e1235 * X.e0123 + V.e1245 * X.e0124 + V.e1345 * X.e0134 + V.e2345 * X.e0234 - V.e0123 * X.e1235 - V.e0124 * X.e1245 - V.e0134 * X.e1345 - V.e0234 * X.e2345
+        _d69 = V.e1345 * X.e1235 - V.e1235 * X.e1345
+        _d70 = V.e1234 * X.e1345 - V.e1345 * X.e1234
+        _d71 = V.e1245 * X.e1345 - V.e1345 * X.e1245
+        _d72 = V.e0234 * X.e1234 + V.e0235 * X.e1235 + V.e0245 * X.e1245 + V.e0345 * X.e1345 - V.e1234 * X.e0234 - V.e1235 * X.e0235 - V.e1245 * X.e0245 - V.e1345 * X.e0345
+        _d76 = V.e1345 * X.e2345 - V.e2345 * X.e1345
+        _d77 = 2.0 * (V.s * _d47 + V.e34 * _d48 + V.e35 * _d49 + V.e14 * _d53 + V.e15 * _d54 + V.e1345 * _d55 + V.e0245 * _d60 + V.e0124 * _d65 + V.e0125 * _d66 + V.e012345 * _d67 + V.e13 * _d68 + V.e0234 * _d73 + V.e0235 * _d74 + V.e02 * _d75 - V.e24 * _d50 - V.e25 * _d51 - V.e2345 * _d52 - V.e1245 * _d56 - V.e04 * _d57 - V.e05 * _d58 - V.e0345 * _d59 - V.e0145 * _d61 - V.e12 * _d62 - V.e1234 * _d63 - V.e1235 * _d64 - V.e0134 * _d69 - V.e0135 * _d70 - V.e01 * _d71 - V.e23 * _d72 - V.e03 * _d76) + X.e0123
+        _d78 = 2.0 * (V.s * _d48 + V.e45 * _d49 + V.e23 * _d50 + V.e2345 * _d51 + V.e15 * _d55 + V.e1235 * _d56 + V.e03 * _d57 + V.e0345 * _d58 + V.e0135 * _d61 + V.e1234 * _d62 + V.e0125 * _d67 + V.e14 * _d68 + V.e0134 * _d71 + V.e02 * _d73 + V.e0245 * _d74 - V.e34 * _d47 - V.e25 * _d52 - V.e13 * _d53 - V.e1345 * _d54 - V.e05 * _d59 - V.e0235 * _d60 - V.e12 * _d63 - V.e1245 * _d64 - V.e0123 * _d65 - V.e012345 * _d66 - V.e01 * _d69 - V.e0145 * _d70 - V.e24 * _d72 - V.e0234 * _d75 - V.e04 * _d76) + X.e0124
+        _d79 = 2.0 * (V.s * _d49 + V.e23 * _d51 + V.e24 * _d52 + V.e1345 * _d53 + V.e03 * _d58 + V.e04 * _d59 + V.e0234 * _d60 + V.e1235 * _d62 + V.e1245 * _d63 + V.e012345 * _d65 + V.e15 * _d68 + V.e0145 * _d69 + V.e0135 * _d71 + V.e02 * _d74 - V.e35 * _d47 - V.e45 * _d48 - V.e2345 * _d50 - V.e13 * _d54 - V.e14 * _d55 - V.e1234 * _d56 - V.e0345 * _d57 - V.e0134 * _d61 - V.e12 * _d64 - V.e0123 * _d66 - V.e0124 * _d67 - V.e01 * _d70 - V.e25 * _d72 - V.e0245 * _d73 - V.e0235 * _d75 - V.e05 * _d76) + X.e0125
+        _d80 = 2.0 * (V.e24 * _d47 + V.s * _d50 + V.e45 * _d51 + V.e12 * _d53 + V.e1245 * _d54 + V.e15 * _d56 + V.e0235 * _d59 + V.e14 * _d62 + V.e0135 * _d67 + V.e0123 * _d69 + V.e012345 * _d70 + V.e03 * _d73 + V.e0345 * _d74 + V.e0234 * _d76 - V.e23 * _d48 - V.e2345 * _d49 - V.e35 * _d52 - V.e1235 * _d55 - V.e02 * _d57 - V.e0245 * _d58 - V.e05 * _d60 - V.e0125 * _d61 - V.e13 * _d63 - V.e1345 * _d64 - V.e01 * _d65 - V.e0145 * _d66 - V.e1234 * _d68 - V.e0124 * _d71 - V.e34 * _d72 - V.e04 * _d75) + X.e0134
+        _d81 = 2.0 * (V.e25 * _d47 + V.e2345 * _d48 + V.s * _d51 + V.e34 * _d52 + V.e12 * _d54 + V.e1234 * _d55 + V.e0245 * _d57 + V.e04 * _d60 + V.e0124 * _d61 + V.e15 * _d62 + V.e1345 * _d63 + V.e0145 * _d65 + V.e0123 * _d70 + V.e03 * _d74 + V.e0235 * _d76 - V.e23 * _d49 - V.e45 * _d50 - V.e1245 * _d53 - V.e14 * _d56 - V.e02 * _d58 - V.e0234 * _d59 - V.e13 * _d64 - V.e01 * _d66 - V.e0134 * _d67 - V.e1235 * _d68 - V.e012345 * _d69 - V.e0125 * _d71 - V.e35 * _d72 - V.e0345 * _d73 - V.e05 * _d75) + X.e0135
+        _d82 = 2.0 * (V.e25 * _d48 + V.e35 * _d50 + V.s * _d52 + V.e1235 * _d53 + V.e12 * _d55 + V.e13 * _d56 + V.e0234 * _d58 + V.e15 * _d63 + V.e0134 * _d66 + V.e0124 * _d70 + V.e012345 * _d71 + V.e04 * _d74 + V.e0345 * _d75 + V.e0245 * _d76 - V.e2345 * _d47 - V.e24 * _d49 - V.e34 * _d51 - V.e1234 * _d54 - V.e0235 * _d57 - V.e02 * _d59 - V.e03 * _d60 - V.e0123 * _d61 - V.e1345 * _d62 - V.e14 * _d64 - V.e0135 * _d65 - V.e01 * _d67 - V.e1245 * _d68 - V.e0125 * _d69 - V.e45 * _d72 - V.e05 * _d73) + X.e0145
+        _d83 = 2.0 * (V.e13 * _d48 + V.e1345 * _d49 + V.e1235 * _d52 + V.s * _d53 + V.e45 * _d54 + V.e25 * _d56 + V.e01 * _d57 + V.e0145 * _d58 + V.e0125 * _d60 + V.e24 * _d62 + V.e0235 * _d67 + V.e03 * _d69 + V.e0345 * _d70 + V.e1234 * _d72 + V.e0124 * _d75 - V.e14 * _d47 - V.e12 * _d50 - V.e1245 * _d51 - V.e35 * _d55 - V.e0135 * _d59 - V.e05 * _d61 - V.e23 * _d63 - V.e2345 * _d64 - V.e02 * _d65 - V.e0245 * _d66 - V.e34 * _d68 - V.e04 * _d71 - V.e0123 * _d73 - V.e012345 * _d74 - V.e0134 * _d76) + X.e0234
+        _d84 = 2.0 * (V.e13 * _d49 + V.e1245 * _d50 + V.s * _d54 + V.e34 * _d55 + V.e01 * _d58 + V.e0134 * _d59 + V.e04 * _d61 + V.e25 * _d62 + V.e2345 * _d63 + V.e0245 * _d65 + V.e03 * _d70 + V.e1235 * _d72 + V.e012345 * _d73 + V.e0125 * _d75 - V.e15 * _d47 - V.e1345 * _d48 - V.e12 * _d51 - V.e1234 * _d52 - V.e45 * _d53 - V.e24 * _d56 - V.e0145 * _d57 - V.e0124 * _d60 - V.e23 * _d64 - V.e02 * _d66 - V.e0234 * _d67 - V.e35 * _d68 - V.e0345 * _d69 - V.e05 * _d71 - V.e0123 * _d74 - V.e0135 * _d76) + X.e0235
+        _d85 = 2.0 * (V.e1345 * _d47 + V.e14 * _d49 + V.e1234 * _d51 + V.e35 * _d53 + V.s * _d55 + V.e23 * _d56 + V.e0135 * _d57 + V.e01 * _d59 + V.e0123 * _d60 + V.e25 * _d63 + V.e0234 * _d66 + V.e04 * _d70 + V.e0345 * _d71 + V.e1245 * _d72 + V.e0125 * _d73 - V.e15 * _d48 - V.e1235 * _d50 - V.e12 * _d52 - V.e34 * _d54 - V.e0134 * _d58 - V.e03 * _d61 - V.e2345 * _d62 - V.e24 * _d64 - V.e0235 * _d65 - V.e02 * _d67 - V.e45 * _d68 - V.e05 * _d69 - V.e0124 * _d74 - V.e012345 * _d75 - V.e0145 * _d76) + X.e0245
+        _d86 = 2.0 * (V.e1235 * _d48 + V.e14 * _d51 + V.e24 * _d54 + V.s * _d56 + V.e0124 * _d58 + V.e01 * _d60 + V.e02 * _d61 + V.e35 * _d63 + V.e04 * _d66 + V.e2345 * _d68 + V.e0235 * _d69 + V.e1345 * _d72 + V.e0135 * _d73 + V.e012345 * _d76 - V.e1245 * _d47 - V.e1234 * _d49 - V.e15 * _d50 - V.e13 * _d52 - V.e25 * _d53 - V.e23 * _d55 - V.e0125 * _d57 - V.e0123 * _d59 - V.e45 * _d62 - V.e34 * _d64 - V.e05 * _d65 - V.e03 * _d67 - V.e0234 * _d70 - V.e0245 * _d71 - V.e0134 * _d74 - V.e0145 * _d75) + X.e0345
+        _d87 = 2.0 * (V.s * _d57 + V.e45 * _d58 + V.e25 * _d60 + V.e1235 * _d67 + V.e13 * _d69 + V.e1345 * _d70 + V.e24 * _d75 - V.e35 * _d59 - V.e15 * _d61 - V.e12 * _d65 - V.e1245 * _d66 - V.e14 * _d71 - V.e23 * _d73 - V.e2345 * _d74 - V.e34 * _d76) + X.e1234
+        _d88 = 2.0 * (V.s * _d58 + V.e34 * _d59 + V.e14 * _d61 + V.e1245 * _d65 + V.e13 * _d70 + V.e2345 * _d73 + V.e25 * _d75 - V.e45 * _d57 - V.e24 * _d60 - V.e12 * _d66 - V.e1234 * _d67 - V.e1345 * _d69 - V.e15 * _d71 - V.e23 * _d74 - V.e35 * _d76) + X.e1235
+        _d89 = 2.0 * (V.e35 * _d57 + V.s * _d59 + V.e23 * _d60 + V.e1234 * _d66 + V.e14 * _d70 + V.e1345 * _d71 + V.e25 * _d73 - V.e34 * _d58 - V.e13 * _d61 - V.e1235 * _d65 - V.e12 * _d67 - V.e15 * _d69 - V.e24 * _d74 - V.e2345 * _d75 - V.e45 * _d76) + X.e1245
+        _d90 = 2.0 * (V.e24 * _d58 + V.s * _d60 + V.e12 * _d61 + V.e14 * _d66 + V.e1235 * _d69 + V.e35 * _d73 + V.e2345 * _d76 - V.e25 * _d57 - V.e23 * _d59 - V.e15 * _d65 - V.e13 * _d67 - V.e1234 * _d70 - V.e1245 * _d71 - V.e34 * _d74 - V.e45 * _d75) + X.e1345
+        _d91 = 2.0 * (V.e15 * _d57 + V.e13 * _d59 + V.s * _d61 + V.e24 * _d66 + V.e35 * _d69 + V.e1234 * _d74 + V.e1245 * _d75 - V.e14 * _d58 - V.e12 * _d60 - V.e25 * _d65 - V.e23 * _d67 - V.e34 * _d70 - V.e45 * _d71 - V.e1235 * _d73 - V.e1345 * _d76) + X.e2345
+        return Line(_d77, _d78, _d79, _d80, _d81, _d82, _d83, _d84, _d85, _d86, _d87, _d88, _d89, _d90, _d91)
+
+    @_numba.njit(cache=True)
+    def _motor_on_line_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_line_element(Motor(V.s[i], V.e01[i], V.e02[i], V.e03[i], V.e04[i], V.e05[i], V.e12[i], V.e13[i], V.e14[i], V.e15[i], V.e23[i], V.e24[i], V.e25[i], V.e34[i], V.e35[i], V.e45[i], V.e0123[i], V.e0124[i], V.e0125[i], V.e0134[i], V.e0135[i], V.e0145[i], V.e0234[i], V.e0235[i], V.e0245[i], V.e0345[i], V.e1234[i], V.e1235[i], V.e1245[i], V.e1345[i], V.e2345[i], V.e012345[i]), Line(X.e0123[i], X.e0124[i], X.e0125[i], X.e0134[i], X.e0135[i], X.e0145[i], X.e0234[i], X.e0235[i], X.e0245[i], X.e0345[i], X.e1234[i], X.e1235[i], X.e1245[i], X.e1345[i], X.e2345[i]))
+            out[0][i] = r.e0123
+            out[1][i] = r.e0124
+            out[2][i] = r.e0125
+            out[3][i] = r.e0134
+            out[4][i] = r.e0135
+            out[5][i] = r.e0145
+            out[6][i] = r.e0234
+            out[7][i] = r.e0235
+            out[8][i] = r.e0245
+            out[9][i] = r.e0345
+            out[10][i] = r.e1234
+            out[11][i] = r.e1235
+            out[12][i] = r.e1245
+            out[13][i] = r.e1345
+            out[14][i] = r.e2345
+
+    @_numba.njit(cache=True)
+    def _motor_on_line_batch_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_line_element(V, Line(X.e0123[i], X.e0124[i], X.e0125[i], X.e0134[i], X.e0135[i], X.e0145[i], X.e0234[i], X.e0235[i], X.e0245[i], X.e0345[i], X.e1234[i], X.e1235[i], X.e1245[i], X.e1345[i], X.e2345[i]))
+            out[0][i] = r.e0123
+            out[1][i] = r.e0124
+            out[2][i] = r.e0125
+            out[3][i] = r.e0134
+            out[4][i] = r.e0135
+            out[5][i] = r.e0145
+            out[6][i] = r.e0234
+            out[7][i] = r.e0235
+            out[8][i] = r.e0245
+            out[9][i] = r.e0345
+            out[10][i] = r.e1234
+            out[11][i] = r.e1235
+            out[12][i] = r.e1245
+            out[13][i] = r.e1345
+            out[14][i] = r.e2345
+
+
+def motor_on_line_numba(V, X, out=None):
+    """motor_on_line elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Line, V, X)
+    if _numba is None:
+        return _numba_fill(motor_on_line(V, X), out)
+    _motor_on_line_loop(V, X, out)
+    return out
+
+
+def motor_on_line_batch_numba(V, X, out=None):
+    """motor_on_line of one V on the arrays of X, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Line, X)
+    if _numba is None:
+        return _numba_fill(motor_on_line(V, X), out)
+    _motor_on_line_batch_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _motor_on_point_element(V, X):
+        _d38 = V.e45 * X.e01235 + V.e25 * X.e01345 + V.e05 * X.e12345 - V.e35 * X.e01245 - V.e15 * X.e02345
+        _d39 = V.e34 * X.e01245 + V.e14 * X.e02345 - V.e45 * X.e01234 - V.e24 * X.e01345 - V.e04 * X.e12345
+        _d41 = V.e24 * X.e01235 + V.e12 * X.e02345 - V.e25 * X.e01234 - V.e23 * X.e01245 - V.e02 * X.e12345
+        _d45 = V.e1234 * X.e01235 - V.e1235 * X.e01234 - V.e0123 * X.e12345
+        _d46 = V.e1345 * X.e01235 + V.e0135 * X.e12345 - V.e1235 * X.e01345
+        _d47 = V.e1234 * X.e01345 - V.e1345 * X.e01234 - V.e0134 * X.e12345
+        _d51 = V.e2345 * X.e01245 + V.e0245 * X.e12345 - V.e1245 * X.e02345
+        _d53 = V.e012345 * X.e12345
+        _d40 = V.e35 * X.e01234 + V.e23 * X.e01345 + V.e03 * X.e12345 - V.e34 * X.e01235 - V.e13 * X.e02345
+        _d42 = V.e15 * X.e01234 + V.e13 * X.e01245 + V.e01 * X.e12345 - V.e14 * X.e01235 - V.e12 * X.e01345
+        _d43 = V.e1235 * X.e01245 - V.e1245 * X.e01235 - V.e0125 * X.e12345
+        _d44 = V.e1245 * X.e01234 + V.e0124 * X.e12345 - V.e1234 * X.e01245
+        _d48 = V.e1245 * X.e01345 - V.e1345 * X.e01245 - V.e0145 * X.e12345
+        _d49 = V.e1235 * X.e02345 - V.e2345 * X.e01235 - V.e0235 * X.e12345
+        _d50 = V.e2345 * X.e01234 + V.e0234 * X.e12345 - V.e1234 * X.e02345
+        _d52 = V.e1345 * X.e02345 - V.e2345 * X.e01345 - V.e0345 * X.e12345
+        _d54 = 2.0 * (V.s * _d38 + V.e45 * _d39 + V.e25 * _d41 + V.e1235 * _d45 + V.e13 * _d46 + V.e1345 * _d47 + V.e24 * _d51 + V.e1234 * _d53 - V.e35 * _d40 - V.e15 * _d42 - V.e12 * _d43 - V.e1245 * _d44 - V.e14 * _d48 - V.e23 * _d49 - V.e2345 * _d50 - V.e34 * _d52) + X.e01234
+        _d55 = 2.0 * (V.s * _d39 + V.e34 * _d40 + V.e14 * _d42 + V.e1245 * _d43 + V.e13 * _d47 + V.e2345 * _d49 + V.e25 * _d51 + V.e1235 * _d53 - V.e45 * _d38 - V.e24 * _d41 - V.e12 * _d44 - V.e1234 * _d45 - V.e1345 * _d46 - V.e15 * _d48 - V.e23 * _d50 - V.e35 * _d52) + X.e01235
+        _d56 = 2.0 * (V.e35 * _d38 + V.s * _d40 + V.e23 * _d41 + V.e1234 * _d44 + V.e14 * _d47 + V.e1345 * _d48 + V.e25 * _d49 + V.e1245 * _d53 - V.e34 * _d39 - V.e13 * _d42 - V.e1235 * _d43 - V.e12 * _d45 - V.e15 * _d46 - V.e24 * _d50 - V.e2345 * _d51 - V.e45 * _d52) + X.e01245
+        _d57 = 2.0 * (V.e24 * _d39 + V.s * _d41 + V.e12 * _d42 + V.e14 * _d44 + V.e1235 * _d46 + V.e35 * _d49 + V.e2345 * _d52 + V.e1345 * _d53 - V.e25 * _d38 - V.e23 * _d40 - V.e15 * _d43 - V.e13 * _d45 - V.e1234 * _d47 - V.e1245 * _d48 - V.e34 * _d50 - V.e45 * _d51) + X.e01345
+        _d58 = 2.0 * (V.e15 * _d38 + V.e13 * _d40 + V.s * _d42 + V.e24 * _d44 + V.e35 * _d46 + V.e1234 * _d50 + V.e1245 * _d51 + V.e2345 * _d53 - V.e14 * _d39 - V.e12 * _d41 - V.e25 * _d43 - V.e23 * _d45 - V.e34 * _d47 - V.e45 * _d48 - V.e1235 * _d49 - V.e1345 * _d52) + X.e02345
+        return Point(_d54, _d55, _d56, _d57, _d58, X.e12345)
+
+    @_numba.njit(cache=True)
+    def _motor_on_point_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_point_element(Motor(V.s[i], V.e01[i], V.e02[i], V.e03[i], V.e04[i], V.e05[i], V.e12[i], V.e13[i], V.e14[i], V.e15[i], V.e23[i], V.e24[i], V.e25[i], V.e34[i], V.e35[i], V.e45[i], V.e0123[i], V.e0124[i], V.e0125[i], V.e0134[i], V.e0135[i], V.e0145[i], V.e0234[i], V.e0235[i], V.e0245[i], V.e0345[i], V.e1234[i], V.e1235[i], V.e1245[i], V.e1345[i], V.e2345[i], V.e012345[i]), Point(X.e01234[i], X.e01235[i], X.e01245[i], X.e01345[i], X.e02345[i], X.e12345[i]))
+            out[0][i] = r.e01234
+            out[1][i] = r.e01235
+            out[2][i] = r.e01245
+            out[3][i] = r.e01345
+            out[4][i] = r.e02345
+            out[5][i] = r.e12345
+
+    @_numba.njit(cache=True)
+    def _motor_on_point_batch_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_point_element(V, Point(X.e01234[i], X.e01235[i], X.e01245[i], X.e01345[i], X.e02345[i], X.e12345[i]))
+            out[0][i] = r.e01234
+            out[1][i] = r.e01235
+            out[2][i] = r.e01245
+            out[3][i] = r.e01345
+            out[4][i] = r.e02345
+            out[5][i] = r.e12345
+
+
+def motor_on_point_numba(V, X, out=None):
+    """motor_on_point elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Point, V, X)
+    if _numba is None:
+        return _numba_fill(motor_on_point(V, X), out)
+    _motor_on_point_loop(V, X, out)
+    return out
+
+
+def motor_on_point_batch_numba(V, X, out=None):
+    """motor_on_point of one V on the arrays of X, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Point, X)
+    if _numba is None:
+        return _numba_fill(motor_on_point(V, X), out)
+    _motor_on_point_batch_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _motor_on_direction_element(V, X):
+        _d37 = V.e45 * X.e01235 + V.e25 * X.e01345 - V.e35 * X.e01245 - V.e15 * X.e02345
+        _d38 = V.e34 * X.e01245 + V.e14 * X.e02345 - V.e45 * X.e01234 - V.e24 * X.e01345
+        _d40 = V.e24 * X.e01235 + V.e12 * X.e02345 - V.e25 * X.e01234 - V.e23 * X.e01245
+        _d44 = V.e1234 * X.e01235 - V.e1235 * X.e01234
+        _d45 = V.e1345 * X.e01235 - V.e1235 * X.e01345
+        _d46 = V.e1234 * X.e01345 - V.e1345 * X.e01234
+        _d50 = V.e2345 * X.e01245 - V.e1245 * X.e02345
+        _d39 = V.e35 * X.e01234 + V.e23 * X.e01345 - V.e34 * X.e01235 - V.e13 * X.e02345
+        _d41 = V.e15 * X.e01234 + V.e13 * X.e01245 - V.e14 * X.e01235 - V.e12 * X.e01345
+        _d42 = V.e1235 * X.e01245 - V.e1245 * X.e01235
+        _d43 = V.e1245 * X.e01234 - V.e1234 * X.e01245
+        _d47 = V.e1245 * X.e01345 - V.e1345 * X.e01245
+        _d48 = V.e1235 * X.e02345 - V.e2345 * X.e01235
+        _d49 = V.e2345 * X.e01234 - V.e1234 * X.e02345
+        _d51 = V.e1345 * X.e02345 - V.e2345 * X.e01345
+        _d52 = 2.0 * (V.s * _d37 + V.e45 * _d38 + V.e25 * _d40 + V.e1235 * _d44 + V.e13 * _d45 + V.e1345 * _d46 + V.e24 * _d50 - V.e35 * _d39 - V.e15 * _d41 - V.e12 * _d42 - V.e1245 * _d43 - V.e14 * _d47 - V.e23 * _d48 - V.e2345 * _d49 - V.e34 * _d51) + X.e01234
+        _d53 = 2.0 * (V.s * _d38 + V.e34 * _d39 + V.e14 * _d41 + V.e1245 * _d42 + V.e13 * _d46 + V.e2345 * _d48 + V.e25 * _d50 - V.e45 * _d37 - V.e24 * _d40 - V.e12 * _d43 - V.e1234 * _d44 - V.e1345 * _d45 - V.e15 * _d47 - V.e23 * _d49 - V.e35 * _d51) + X.e01235
+        _d54 = 2.0 * (V.e35 * _d37 + V.s * _d39 + V.e23 * _d40 + V.e1234 * _d43 + V.e14 * _d46 + V.e1345 * _d47 + V.e25 * _d48 - V.e34 * _d38 - V.e13 * _d41 - V.e1235 * _d42 - V.e12 * _d44 - V.e15 * _d45 - V.e24 * _d49 - V.e2345 * _d50 - V.e45 * _d51) + X.e01245
+        _d55 = 2.0 * (V.e24 * _d38 + V.s * _d40 + V.e12 * _d41 + V.e14 * _d43 + V.e1235 * _d45 + V.e35 * _d48 + V.e2345 * _d51 - V.e25 * _d37 - V.e23 * _d39 - V.e15 * _d42 - V.e13 * _d44 - V.e1234 * _d46 - V.e1245 * _d47 - V.e34 * _d49 - V.e45 * _d50) + X.e01345
+        _d56 = 2.0 * (V.e15 * _d37 + V.e13 * _d39 + V.s * _d41 + V.e24 * _d43 + V.e35 * _d45 + V.e1234 * _d49 + V.e1245 * _d50 - V.e14 * _d38 - V.e12 * _d40 - V.e25 * _d42 - V.e23 * _d44 - V.e34 * _d46 - V.e45 * _d47 - V.e1235 * _d48 - V.e1345 * _d51) + X.e02345
+        return Direction(_d52, _d53, _d54, _d55, _d56)
+
+    @_numba.njit(cache=True)
+    def _motor_on_direction_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_direction_element(Motor(V.s[i], V.e01[i], V.e02[i], V.e03[i], V.e04[i], V.e05[i], V.e12[i], V.e13[i], V.e14[i], V.e15[i], V.e23[i], V.e24[i], V.e25[i], V.e34[i], V.e35[i], V.e45[i], V.e0123[i], V.e0124[i], V.e0125[i], V.e0134[i], V.e0135[i], V.e0145[i], V.e0234[i], V.e0235[i], V.e0245[i], V.e0345[i], V.e1234[i], V.e1235[i], V.e1245[i], V.e1345[i], V.e2345[i], V.e012345[i]), Direction(X.e01234[i], X.e01235[i], X.e01245[i], X.e01345[i], X.e02345[i]))
+            out[0][i] = r.e01234
+            out[1][i] = r.e01235
+            out[2][i] = r.e01245
+            out[3][i] = r.e01345
+            out[4][i] = r.e02345
+
+    @_numba.njit(cache=True)
+    def _motor_on_direction_batch_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _motor_on_direction_element(V, Direction(X.e01234[i], X.e01235[i], X.e01245[i], X.e01345[i], X.e02345[i]))
+            out[0][i] = r.e01234
+            out[1][i] = r.e01235
+            out[2][i] = r.e01245
+            out[3][i] = r.e01345
+            out[4][i] = r.e02345
+
+
+def motor_on_direction_numba(V, X, out=None):
+    """motor_on_direction elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Direction, V, X)
+    if _numba is None:
+        return _numba_fill(motor_on_direction(V, X), out)
+    _motor_on_direction_loop(V, X, out)
+    return out
+
+
+def motor_on_direction_batch_numba(V, X, out=None):
+    """motor_on_direction of one V on the arrays of X, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Direction, X)
+    if _numba is None:
+        return _numba_fill(motor_on_direction(V, X), out)
+    _motor_on_direction_batch_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _rotor_on_hyperplane_element(V, X):
+        _d22 = V.e12 * X.e1 - V.s * X.e2 - V.e23 * X.e3 - V.e24 * X.e4 - V.e25 * X.e5
+        _d23 = V.e13 * X.e1 + V.e23 * X.e2 - V.s * X.e3 - V.e34 * X.e4 - V.e35 * X.e5
+        _d24 = V.e14 * X.e1 + V.e24 * X.e2 + V.e34 * X.e3 - V.s * X.e4 - V.e45 * X.e5
+        _d25 = V.e15 * X.e1 + V.e25 * X.e2 + V.e35 * X.e3 + V.e45 * X.e4 - V.s * X.e5
+        _d27 = V.e1234 * X.e1 + V.e24 * X.e3 - V.e34 * X.e2 - V.e23 * X.e4 - V.e2345 * X.e5
+        _d28 = V.e1235 * X.e1 + V.e25 * X.e3 + V.e2345 * X.e4 - V.e35 * X.e2 - V.e23 * X.e5
+        _d29 = V.e1245 * X.e1 + V.e25 * X.e4 - V.e45 * X.e2 - V.e2345 * X.e3 - V.e24 * X.e5
+        _d30 = V.e1345 * X.e1 + V.e2345 * X.e2 + V.e35 * X.e4 - V.e45 * X.e3 - V.e34 * X.e5
+        _d26 = V.s * X.e1 + V.e12 * X.e2 + V.e13 * X.e3 + V.e14 * X.e4 + V.e15 * X.e5
+        _d31 = V.e34 * X.e1 + V.e1234 * X.e2 + V.e13 * X.e4 + V.e1345 * X.e5 - V.e14 * X.e3
+        _d32 = V.e35 * X.e1 + V.e1235 * X.e2 + V.e13 * X.e5 - V.e15 * X.e3 - V.e1345 * X.e4
+        _d33 = V.e45 * X.e1 + V.e1245 * X.e2 + V.e1345 * X.e3 + V.e14 * X.e5 - V.e15 * X.e4
+        _d34 = V.e24 * X.e1 + V.e12 * X.e4 + V.e1245 * X.e5 - V.e14 * X.e2 - V.e1234 * X.e3
+        _d35 = V.e25 * X.e1 + V.e12 * X.e5 - V.e15 * X.e2 - V.e1235 * X.e3 - V.e1245 * X.e4
+        _d36 = V.e23 * X.e1 + V.e12 * X.e3 + V.e1234 * X.e4 + V.e1235 * X.e5 - V.e13 * X.e2
+        return Hyperplane(X.e0, X.e1 - 2.0 * (V.e12 * _d22 + V.e13 * _d23 + V.e14 * _d24 + V.e15 * _d25 + V.e1234 * _d27 + V.e1235 * _d28 + V.e1245 * _d29 + V.e1345 * _d30), X.e2 - 2.0 * (V.e23 * _d23 + V.e24 * _d24 + V.e25 * _d25 + V.e12 * _d26 + V.e2345 * _d30 + V.e1234 * _d31 + V.e1235 * _d32 + V.e1245 * _d33), 2.0 * (V.e23 * _d22 + V.e2345 * _d29 + V.e1234 * _d34 + V.e1235 * _d35 - V.e34 * _d24 - V.e35 * _d25 - V.e13 * _d26 - V.e1345 * _d33) + X.e3, 2.0 * (V.e24 * _d22 + V.e34 * _d23 + V.e1345 * _d32 + V.e1245 * _d35 - V.e45 * _d25 - V.e14 * _d26 - V.e2345 * _d28 - V.e1234 * _d36) + X.e4, 2.0 * (V.e25 * _d22 + V.e35 * _d23 + V.e45 * _d24 + V.e2345 * _d27 - V.e15 * _d26 - V.e1345 * _d31 - V.e1245 * _d34 - V.e1235 * _d36) + X.e5)
+
+    @_numba.njit(cache=True)
+    def _rotor_on_hyperplane_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _rotor_on_hyperplane_element(Rotor(V.s[i], V.e12[i], V.e13[i], V.e14[i], V.e15[i], V.e23[i], V.e24[i], V.e25[i], V.e34[i], V.e35[i], V.e45[i], V.e1234[i], V.e1235[i], V.e1245[i], V.e1345[i], V.e2345[i]), Hyperplane(X.e0[i], X.e1[i], X.e2[i], X.e3[i], X.e4[i], X.e5[i]))
+            out[0][i] = r.e0
+            out[1][i] = r.e1
+            out[2][i] = r.e2
+            out[3][i] = r.e3
+            out[4][i] = r.e4
+            out[5][i] = r.e5
+
+
+def rotor_on_hyperplane_numba(V, X, out=None):
+    """rotor_on_hyperplane elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Hyperplane, V, X)
+    if _numba is None:
+        return _numba_fill(rotor_on_hyperplane(V, X), out)
+    _rotor_on_hyperplane_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _rotor_on_space_element(V, X):
+        _d31 = V.e12 * X.e02 + V.e13 * X.e03 + V.e14 * X.e04 + V.e15 * X.e05
+        _d32 = V.e23 * X.e03 + V.e24 * X.e04 + V.e25 * X.e05 - V.e12 * X.e01
+        _d33 = V.e34 * X.e04 + V.e35 * X.e05 - V.e13 * X.e01 - V.e23 * X.e02
+        _d34 = V.e45 * X.e05 - V.e14 * X.e01 - V.e24 * X.e02 - V.e34 * X.e03
+        _d35 = -(V.e15 * X.e01 + V.e25 * X.e02 + V.e35 * X.e03 + V.e45 * X.e04)
+        _d46 = V.e1234 * X.e04 + V.e1235 * X.e05
+        _d47 = V.e1245 * X.e05 - V.e1234 * X.e03
+        _d48 = -(V.e1235 * X.e03 + V.e1245 * X.e04)
+        _d52 = V.e1234 * X.e02 + V.e1345 * X.e05
+        _d53 = V.e1235 * X.e02 - V.e1345 * X.e04
+        _d55 = V.e1245 * X.e02 + V.e1345 * X.e03
+        _d56 = V.e2345 * X.e05 - V.e1234 * X.e01
+        _d57 = -(V.e1235 * X.e01 + V.e2345 * X.e04)
+        _d59 = V.e2345 * X.e03 - V.e1245 * X.e01
+        _d60 = -(V.e1345 * X.e01 + V.e2345 * X.e02)
+        _d61 = 2.0 * (V.s * _d31 + V.e12 * _d32 + V.e13 * _d33 + V.e14 * _d34 + V.e15 * _d35 + V.e23 * _d46 + V.e24 * _d47 + V.e25 * _d48 + V.e34 * _d52 + V.e35 * _d53 + V.e45 * _d55 + V.e1234 * _d56 + V.e1235 * _d57 + V.e1245 * _d59 + V.e1345 * _d60) + X.e01
+        _d62 = 2.0 * (V.s * _d32 + V.e23 * _d33 + V.e24 * _d34 + V.e25 * _d35 + V.e34 * _d56 + V.e35 * _d57 + V.e45 * _d59 + V.e2345 * _d60 - V.e12 * _d31 - V.e13 * _d46 - V.e14 * _d47 - V.e15 * _d48 - V.e1234 * _d52 - V.e1235 * _d53 - V.e1245 * _d55) + X.e02
+        _d63 = 2.0 * (V.s * _d33 + V.e34 * _d34 + V.e35 * _d35 + V.e12 * _d46 + V.e1234 * _d47 + V.e1235 * _d48 + V.e45 * _d60 - V.e13 * _d31 - V.e23 * _d32 - V.e14 * _d52 - V.e15 * _d53 - V.e1345 * _d55 - V.e24 * _d56 - V.e25 * _d57 - V.e2345 * _d59) + X.e03
+        _d64 = 2.0 * (V.s * _d34 + V.e45 * _d35 + V.e12 * _d47 + V.e1245 * _d48 + V.e13 * _d52 + V.e1345 * _d53 + V.e23 * _d56 + V.e2345 * _d57 - V.e14 * _d31 - V.e24 * _d32 - V.e34 * _d33 - V.e1234 * _d46 - V.e15 * _d55 - V.e25 * _d59 - V.e35 * _d60) + X.e04
+        _d65 = 2.0 * (V.s * _d35 + V.e12 * _d48 + V.e13 * _d53 + V.e14 * _d55 + V.e23 * _d57 + V.e24 * _d59 + V.e34 * _d60 - V.e15 * _d31 - V.e25 * _d32 - V.e35 * _d33 - V.e45 * _d34 - V.e1235 * _d46 - V.e1245 * _d47 - V.e1345 * _d52 - V.e2345 * _d56) + X.e05
+        _d36 = V.e23 * X.e13 + V.e24 * X.e14 + V.e25 * X.e15 - V.e13 * X.e23 - V.e14 * X.e24 - V.e15 * X.e25
+        _d37 = V.e34 * X.e14 + V.e35 * X.e15 + V.e12 * X.e23 - V.e23 * X.e12 - V.e14 * X.e34 - V.e15 * X.e35
+        _d38 = V.e45 * X.e15 + V.e12 * X.e24 + V.e13 * X.e34 - V.e24 * X.e12 - V.e34 * X.e13 - V.e15 * X.e45
+        _d39 = V.e12 * X.e25 + V.e13 * X.e35 + V.e14 * X.e45 - V.e25 * X.e12 - V.e35 * X.e13 - V.e45 * X.e14
+        _d49 = V.e2345 * X.e15 + V.e1245 * X.e35 - V.e1345 * X.e25 - V.e1235 * X.e45
+        _d50 = V.e1345 * X.e24 + V.e1234 * X.e45 - V.e2345 * X.e14 - V.e1245 * X.e34
+        _d51 = V.e2345 * X.e13 + V.e1235 * X.e34 - V.e1345 * X.e23 - V.e1234 * X.e35
+        _d54 = V.e1245 * X.e23 + V.e1234 * X.e25 - V.e2345 * X.e12 - V.e1235 * X.e24
+        _d40 = V.e13 * X.e12 + V.e34 * X.e24 + V.e35 * X.e25 - V.e12 * X.e13 - V.e24 * X.e34 - V.e25 * X.e35
+        _d41 = V.e14 * X.e12 + V.e45 * X.e25 + V.e23 * X.e34 - V.e12 * X.e14 - V.e34 * X.e23 - V.e25 * X.e45
+        _d42 = V.e15 * X.e12 + V.e23 * X.e35 + V.e24 * X.e45 - V.e12 * X.e15 - V.e35 * X.e23 - V.e45 * X.e24
+        _d43 = V.e14 * X.e13 + V.e24 * X.e23 + V.e45 * X.e35 - V.e13 * X.e14 - V.e23 * X.e24 - V.e35 * X.e45
+        _d44 = V.e15 * X.e13 + V.e25 * X.e23 + V.e34 * X.e45 - V.e13 * X.e15 - V.e23 * X.e25 - V.e45 * X.e34
+        _d45 = V.e15 * X.e14 + V.e25 * X.e24 + V.e35 * X.e34 - V.e14 * X.e15 - V.e24 * X.e25 - V.e34 * X.e35
+        _d58 = V.e1345 * X.e12 + V.e1235 * X.e14 - V.e1245 * X.e13 - V.e1234 * X.e15
+        _d66 = 2.0 * (V.s * _d36 + V.e23 * _d37 + V.e24 * _d38 + V.e25 * _d39 + V.e34 * _d49 + V.e35 * _d50 + V.e45 * _d51 + V.e2345 * _d54 - V.e13 * _d40 - V.e14 * _d41 - V.e15 * _d42 - V.e1234 * _d43 - V.e1235 * _d44 - V.e1245 * _d45 - V.e1345 * _d58) + X.e12
+        _d67 = 2.0 * (V.s * _d37 + V.e34 * _d38 + V.e35 * _d39 + V.e12 * _d40 + V.e1234 * _d41 + V.e1235 * _d42 + V.e45 * _d54 + V.e1245 * _d58 - V.e23 * _d36 - V.e14 * _d43 - V.e15 * _d44 - V.e1345 * _d45 - V.e24 * _d49 - V.e25 * _d50 - V.e2345 * _d51) + X.e13
+        _d68 = 2.0 * (V.s * _d38 + V.e45 * _d39 + V.e12 * _d41 + V.e1245 * _d42 + V.e13 * _d43 + V.e1345 * _d44 + V.e23 * _d49 + V.e2345 * _d50 - V.e24 * _d36 - V.e34 * _d37 - V.e1234 * _d40 - V.e15 * _d45 - V.e25 * _d51 - V.e35 * _d54 - V.e1235 * _d58) + X.e14
+        _d69 = 2.0 * (V.s * _d39 + V.e12 * _d42 + V.e13 * _d44 + V.e14 * _d45 + V.e23 * _d50 + V.e24 * _d51 + V.e34 * _d54 + V.e1234 * _d58 - V.e25 * _d36 - V.e35 * _d37 - V.e45 * _d38 - V.e1235 * _d40 - V.e1245 * _d41 - V.e1345 * _d43 - V.e2345 * _d49) + X.e15
+        _d70 = 2.0 * (V.e13 * _d36 + V.s * _d40 + V.e34 * _d41 + V.e35 * _d42 + V.e14 * _d49 + V.e15 * _d50 + V.e1345 * _d51 + V.e45 * _d58 - V.e12 * _d37 - V.e1234 * _d38 - V.e1235 * _d39 - V.e24 * _d43 - V.e25 * _d44 - V.e2345 * _d45 - V.e1245 * _d54) + X.e23
+        _d71 = 2.0 * (V.e14 * _d36 + V.e1234 * _d37 + V.s * _d41 + V.e45 * _d42 + V.e23 * _d43 + V.e2345 * _d44 + V.e15 * _d51 + V.e1235 * _d54 - V.e12 * _d38 - V.e1245 * _d39 - V.e34 * _d40 - V.e25 * _d45 - V.e13 * _d49 - V.e1345 * _d50 - V.e35 * _d58) + X.e24
+        _d72 = 2.0 * (V.e15 * _d36 + V.e1235 * _d37 + V.e1245 * _d38 + V.s * _d42 + V.e23 * _d44 + V.e24 * _d45 + V.e1345 * _d49 + V.e34 * _d58 - V.e12 * _d39 - V.e35 * _d40 - V.e45 * _d41 - V.e2345 * _d43 - V.e13 * _d50 - V.e14 * _d51 - V.e1234 * _d54) + X.e25
+        _d73 = 2.0 * (V.e14 * _d37 + V.e24 * _d40 + V.s * _d43 + V.e45 * _d44 + V.e12 * _d49 + V.e1245 * _d50 + V.e15 * _d54 + V.e25 * _d58 - V.e1234 * _d36 - V.e13 * _d38 - V.e1345 * _d39 - V.e23 * _d41 - V.e2345 * _d42 - V.e35 * _d45 - V.e1235 * _d51) + X.e34
+        _d74 = 2.0 * (V.e15 * _d37 + V.e1345 * _d38 + V.e25 * _d40 + V.e2345 * _d41 + V.s * _d44 + V.e34 * _d45 + V.e12 * _d50 + V.e1234 * _d51 - V.e1235 * _d36 - V.e13 * _d39 - V.e23 * _d42 - V.e45 * _d43 - V.e1245 * _d49 - V.e14 * _d54 - V.e24 * _d58) + X.e35
+        _d75 = 2.0 * (V.e15 * _d38 + V.e25 * _d41 + V.e35 * _d43 + V.s * _d45 + V.e1235 * _d49 + V.e12 * _d51 + V.e13 * _d54 + V.e23 * _d58 - V.e1245 * _d36 - V.e1345 * _d37 - V.e14 * _d39 - V.e2345 * _d40 - V.e24 * _d42 - V.e34 * _d44 - V.e1234 * _d50) + X.e45
+        return Space(_d61, _d62, _d63, _d64, _d65, _d66, _d67, _d68, _d69, _d70, _d71, _d72, _d73, _d74, _d75)
+
+    @_numba.njit(cache=True)
+    def _rotor_on_space_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _rotor_on_space_element(Rotor(V.s[i], V.e12[i], V.e13[i], V.e14[i], V.e15[i], V.e23[i], V.e24[i], V.e25[i], V.e34[i], V.e35[i], V.e45[i], V.e1234[i], V.e1235[i], V.e1245[i], V.e1345[i], V.e2345[i]), Space(X.e01[i], X.e02[i], X.e03[i], X.e04[i], X.e05[i], X.e12[i], X.e13[i], X.e14[i], X.e15[i], X.e23[i], X.e24[i], X.e25[i], X.e34[i], X.e35[i], X.e45[i]))
+            out[0][i] = r.e01
+            out[1][i] = r.e02
+            out[2][i] = r.e03
+            out[3][i] = r.e04
+            out[4][i] = r.e05
+            out[5][i] = r.e12
+            out[6][i] = r.e13
+            out[7][i] = r.e14
+            out[8][i] = r.e15
+            out[9][i] = r.e23
+            out[10][i] = r.e24
+            out[11][i] = r.e25
+            out[12][i] = r.e34
+            out[13][i] = r.e35
+            out[14][i] = r.e45
+
+
+def rotor_on_space_numba(V, X, out=None):
+    """rotor_on_space elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Space, V, X)
+    if _numba is None:
+        return _numba_fill(rotor_on_space(V, X), out)
+    _rotor_on_space_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _rotor_on_plane_element(V, X):
+        _d36 = V.e23 * X.e013 + V.e24 * X.e014 + V.e25 * X.e015 - V.e13 * X.e023 - V.e14 * X.e024 - V.e15 * X.e025
+        _d37 = V.e34 * X.e014 + V.e35 * X.e015 + V.e12 * X.e023 - V.e23 * X.e012 - V.e14 * X.e034 - V.e15 * X.e035
+        _d38 = V.e45 * X.e015 + V.e12 * X.e024 + V.e13 * X.e034 - V.e24 * X.e012 - V.e34 * X.e013 - V.e15 * X.e045
+        _d39 = V.e12 * X.e025 + V.e13 * X.e035 + V.e14 * X.e045 - V.e25 * X.e012 - V.e35 * X.e013 - V.e45 * X.e014
+        _d56 = V.e2345 * X.e015 + V.e1245 * X.e035 - V.e1345 * X.e025 - V.e1235 * X.e045
+        _d57 = V.e1345 * X.e024 + V.e1234 * X.e045 - V.e2345 * X.e014 - V.e1245 * X.e034
+        _d58 = V.e2345 * X.e013 + V.e1235 * X.e034 - V.e1345 * X.e023 - V.e1234 * X.e035
+        _d62 = V.e1245 * X.e023 + V.e1234 * X.e025 - V.e2345 * X.e012 - V.e1235 * X.e024
+        _d40 = V.e13 * X.e012 + V.e34 * X.e024 + V.e35 * X.e025 - V.e12 * X.e013 - V.e24 * X.e034 - V.e25 * X.e035
+        _d41 = V.e14 * X.e012 + V.e45 * X.e025 + V.e23 * X.e034 - V.e12 * X.e014 - V.e34 * X.e023 - V.e25 * X.e045
+        _d42 = V.e15 * X.e012 + V.e23 * X.e035 + V.e24 * X.e045 - V.e12 * X.e015 - V.e35 * X.e023 - V.e45 * X.e024
+        _d43 = V.e14 * X.e013 + V.e24 * X.e023 + V.e45 * X.e035 - V.e13 * X.e014 - V.e23 * X.e024 - V.e35 * X.e045
+        _d44 = V.e15 * X.e013 + V.e25 * X.e023 + V.e34 * X.e045 - V.e13 * X.e015 - V.e23 * X.e025 - V.e45 * X.e034
+        _d45 = V.e15 * X.e014 + V.e25 * X.e024 + V.e35 * X.e034 - V.e14 * X.e015 - V.e24 * X.e025 - V.e34 * X.e035
+        _d64 = V.e1345 * X.e012 + V.e1235 * X.e014 - V.e1245 * X.e013 - V.e1234 * X.e015
+        _d66 = 2.0 * (V.s * _d36 + V.e23 * _d37 + V.e24 * _d38 + V.e25 * _d39 + V.e34 * _d56 + V.e35 * _d57 + V.e45 * _d58 + V.e2345 * _d62 - V.e13 * _d40 - V.e14 * _d41 - V.e15 * _d42 - V.e1234 * _d43 - V.e1235 * _d44 - V.e1245 * _d45 - V.e1345 * _d64) + X.e012
+        _d67 = 2.0 * (V.s * _d37 + V.e34 * _d38 + V.e35 * _d39 + V.e12 * _d40 + V.e1234 * _d41 + V.e1235 * _d42 + V.e45 * _d62 + V.e1245 * _d64 - V.e23 * _d36 - V.e14 * _d43 - V.e15 * _d44 - V.e1345 * _d45 - V.e24 * _d56 - V.e25 * _d57 - V.e2345 * _d58) + X.e013
+        _d68 = 2.0 * (V.s * _d38 + V.e45 * _d39 + V.e12 * _d41 + V.e1245 * _d42 + V.e13 * _d43 + V.e1345 * _d44 + V.e23 * _d56 + V.e2345 * _d57 - V.e24 * _d36 - V.e34 * _d37 - V.e1234 * _d40 - V.e15 * _d45 - V.e25 * _d58 - V.e35 * _d62 - V.e1235 * _d64) + X.e014
+        _d69 = 2.0 * (V.s * _d39 + V.e12 * _d42 + V.e13 * _d44 + V.e14 * _d45 + V.e23 * _d57 + V.e24 * _d58 + V.e34 * _d62 + V.e1234 * _d64 - V.e25 * _d36 - V.e35 * _d37 - V.e45 * _d38 - V.e1235 * _d40 - V.e1245 * _d41 - V.e1345 * _d43 - V.e2345 * _d56) + X.e015
+        _d70 = 2.0 * (V.e13 * _d36 + V.s * _d40 + V.e34 * _d41 + V.e35 * _d42 + V.e14 * _d56 + V.e15 * _d57 + V.e1345 * _d58 + V.e45 * _d64 - V.e12 * _d37 - V.e1234 * _d38 - V.e1235 * _d39 - V.e24 * _d43 - V.e25 * _d44 - V.e2345 * _d45 - V.e1245 * _d62) + X.e023
+        _d71 = 2.0 * (V.e14 * _d36 + V.e1234 * _d37 + V.s * _d41 + V.e45 * _d42 + V.e23 * _d43 + V.e2345 * _d44 + V.e15 * _d58 + V.e1235 * _d62 - V.e12 * _d38 - V.e1245 * _d39 - V.e34 * _d40 - V.e25 * _d45 - V.e13 * _d56 - V.e1345 * _d57 - V.e35 * _d64) + X.e024
+        _d72 = 2.0 * (V.e15 * _d36 + V.e1235 * _d37 + V.e1245 * _d38 + V.s * _d42 + V.e23 * _d44 + V.e24 * _d45 + V.e1345 * _d56 + V.e34 * _d64 - V.e12 * _d39 - V.e35 * _d40 - V.e45 * _d41 - V.e2345 * _d43 - V.e13 * _d57 - V.e14 * _d58 - V.e1234 * _d62) + X.e025
+        _d73 = 2.0 * (V.e14 * _d37 + V.e24 * _d40 + V.s * _d43 + V.e45 * _d44 + V.e12 * _d56 + V.e1245 * _d57 + V.e15 * _d62 + V.e25 * _d64 - V.e1234 * _d36 - V.e13 * _d38 - V.e1345 * _d39 - V.e23 * _d41 - V.e2345 * _d42 - V.e35 * _d45 - V.e1235 * _d58) + X.e034
+        _d74 = 2.0 * (V.e15 * _d37 + V.e1345 * _d38 + V.e25 * _d40 + V.e2345 * _d41 + V.s * _d44 + V.e34 * _d45 + V.e12 * _d57 + V.e1234 * _d58 - V.e1235 * _d36 - V.e13 * _d39 - V.e23 * _d42 - V.e45 * _d43 - V.e1245 * _d56 - V.e14 * _d62 - V.e24 * _d64) + X.e035
+        _d75 = 2.0 * (V.e15 * _d38 + V.e25 * _d41 + V.e35 * _d43 + V.s * _d45 + V.e1235 * _d56 + V.e12 * _d58 + V.e13 * _d62 + V.e23 * _d64 - V.e1245 * _d36 - V.e1345 * _d37 - V.e14 * _d39 - V.e2345 * _d40 - V.e24 * _d42 - V.e34 * _d44 - V.e1234 * _d57) + X.e045
+        _d46 = V.e34 * X.e124 + V.e35 * X.e125 + V.e14 * X.e234 + V.e15 * X.e235 - V.e24 * X.e134 - V.e25 * X.e135
+        _d47 = V.e45 * X.e125 + V.e23 * X.e134 + V.e15 * X.e245 - V.e34 * X.e123 - V.e25 * X.e145 - V.e13 * X.e234
+        _d48 = V.e23 * X.e135 + V.e24 * X.e145 - V.e35 * X.e123 - V.e45 * X.e124 - V.e13 * X.e235 - V.e14 * X.e245
+        _d52 = V.e13 * X.e124 + V.e45 * X.e235 + V.e25 * X.e345 - V.e14 * X.e123 - V.e12 * X.e134 - V.e35 * X.e245
+        _d53 = V.e13 * X.e125 + V.e34 * X.e245 - V.e15 * X.e123 - V.e12 * X.e135 - V.e45 * X.e234 - V.e24 * X.e345
+        _d54 = V.e14 * X.e125 + V.e35 * X.e234 + V.e23 * X.e345 - V.e15 * X.e124 - V.e12 * X.e145 - V.e34 * X.e235
+        _d63 = V.e1234 * X.e134 + V.e1235 * X.e135 + V.e1245 * X.e145 - V.e2345 * X.e345
+        _d49 = V.e24 * X.e123 + V.e45 * X.e135 + V.e12 * X.e234 + V.e15 * X.e345 - V.e23 * X.e124 - V.e35 * X.e145
+        _d50 = V.e25 * X.e123 + V.e34 * X.e145 + V.e12 * X.e235 - V.e23 * X.e125 - V.e45 * X.e134 - V.e14 * X.e345
+        _d51 = V.e25 * X.e124 + V.e35 * X.e134 + V.e12 * X.e245 + V.e13 * X.e345 - V.e24 * X.e125 - V.e34 * X.e135
+        _d55 = V.e14 * X.e135 + V.e24 * X.e235 - V.e15 * X.e134 - V.e13 * X.e145 - V.e25 * X.e234 - V.e23 * X.e245
+        _d59 = V.e1345 * X.e145 + V.e2345 * X.e245 - V.e1234 * X.e124 - V.e1235 * X.e125
+        _d60 = V.e1234 * X.e123 - V.e1245 * X.e125 - V.e1345 * X.e135 - V.e2345 * X.e235
+        _d61 = V.e1235 * X.e123 + V.e1245 * X.e124 + V.e1345 * X.e134 + V.e2345 * X.e234
+        _d65 = -(V.e1234 * X.e234 + V.e1235 * X.e235 + V.e1245 * X.e245 + V.e1345 * X.e345)
+        _d76 = 2.0 * (V.s * _d46 + V.e34 * _d47 + V.e35 * _d48 + V.e14 * _d52 + V.e15 * _d53 + V.e1345 * _d54 + V.e13 * _d63 - V.e24 * _d49 - V.e25 * _d50 - V.e2345 * _d51 - V.e1245 * _d55 - V.e12 * _d59 - V.e1234 * _d60 - V.e1235 * _d61 - V.e23 * _d65) + X.e123
+        _d77 = 2.0 * (V.s * _d47 + V.e45 * _d48 + V.e23 * _d49 + V.e2345 * _d50 + V.e15 * _d54 + V.e1235 * _d55 + V.e1234 * _d59 + V.e14 * _d63 - V.e34 * _d46 - V.e25 * _d51 - V.e13 * _d52 - V.e1345 * _d53 - V.e12 * _d60 - V.e1245 * _d61 - V.e24 * _d65) + X.e124
+        _d78 = 2.0 * (V.s * _d48 + V.e23 * _d50 + V.e24 * _d51 + V.e1345 * _d52 + V.e1235 * _d59 + V.e1245 * _d60 + V.e15 * _d63 - V.e35 * _d46 - V.e45 * _d47 - V.e2345 * _d49 - V.e13 * _d53 - V.e14 * _d54 - V.e1234 * _d55 - V.e12 * _d61 - V.e25 * _d65) + X.e125
+        _d79 = 2.0 * (V.e24 * _d46 + V.s * _d49 + V.e45 * _d50 + V.e12 * _d52 + V.e1245 * _d53 + V.e15 * _d55 + V.e14 * _d59 - V.e23 * _d47 - V.e2345 * _d48 - V.e35 * _d51 - V.e1235 * _d54 - V.e13 * _d60 - V.e1345 * _d61 - V.e1234 * _d63 - V.e34 * _d65) + X.e134
+        _d80 = 2.0 * (V.e25 * _d46 + V.e2345 * _d47 + V.s * _d50 + V.e34 * _d51 + V.e12 * _d53 + V.e1234 * _d54 + V.e15 * _d59 + V.e1345 * _d60 - V.e23 * _d48 - V.e45 * _d49 - V.e1245 * _d52 - V.e14 * _d55 - V.e13 * _d61 - V.e1235 * _d63 - V.e35 * _d65) + X.e135
+        _d81 = 2.0 * (V.e25 * _d47 + V.e35 * _d49 + V.s * _d51 + V.e1235 * _d52 + V.e12 * _d54 + V.e13 * _d55 + V.e15 * _d60 - V.e2345 * _d46 - V.e24 * _d48 - V.e34 * _d50 - V.e1234 * _d53 - V.e1345 * _d59 - V.e14 * _d61 - V.e1245 * _d63 - V.e45 * _d65) + X.e145
+        _d82 = 2.0 * (V.e13 * _d47 + V.e1345 * _d48 + V.e1235 * _d51 + V.s * _d52 + V.e45 * _d53 + V.e25 * _d55 + V.e24 * _d59 + V.e1234 * _d65 - V.e14 * _d46 - V.e12 * _d49 - V.e1245 * _d50 - V.e35 * _d54 - V.e23 * _d60 - V.e2345 * _d61 - V.e34 * _d63) + X.e234
+        _d83 = 2.0 * (V.e13 * _d48 + V.e1245 * _d49 + V.s * _d53 + V.e34 * _d54 + V.e25 * _d59 + V.e2345 * _d60 + V.e1235 * _d65 - V.e15 * _d46 - V.e1345 * _d47 - V.e12 * _d50 - V.e1234 * _d51 - V.e45 * _d52 - V.e24 * _d55 - V.e23 * _d61 - V.e35 * _d63) + X.e235
+        _d84 = 2.0 * (V.e1345 * _d46 + V.e14 * _d48 + V.e1234 * _d50 + V.e35 * _d52 + V.s * _d54 + V.e23 * _d55 + V.e25 * _d60 + V.e1245 * _d65 - V.e15 * _d47 - V.e1235 * _d49 - V.e12 * _d51 - V.e34 * _d53 - V.e2345 * _d59 - V.e24 * _d61 - V.e45 * _d63) + X.e245
+        _d85 = 2.0 * (V.e1235 * _d47 + V.e14 * _d50 + V.e24 * _d53 + V.s * _d55 + V.e35 * _d60 + V.e2345 * _d63 + V.e1345 * _d65 - V.e1245 * _d46 - V.e1234 * _d48 - V.e15 * _d49 - V.e13 * _d51 - V.e25 * _d52 - V.e23 * _d54 - V.e45 * _d59 - V.e34 * _d61) + X.e345
+        return Plane(_d66, _d67, _d68, _d69, _d70, _d71, _d72, _d73, _d74, _d75, _d76, _d77, _d78, _d79, _d80, _d81, _d82, _d83, _d84, _d85)
+
+    @_numba.njit(cache=True)
+    def _rotor_on_plane_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _rotor_on_plane_element(Rotor(V.s[i], V.e12[i], V.e13[i], V.e14[i], V.e15[i], V.e23[i], V.e24[i], V.e25[i], V.e34[i], V.e35[i], V.e45[i], V.e1234[i], V.e1235[i], V.e1245[i], V.e1345[i], V.e2345[i]), Plane(X.e012[i], X.e013[i], X.e014[i], X.e015[i], X.e023[i], X.e024[i], X.e025[i], X.e034[i], X.e035[i], X.e045[i], X.e123[i], X.e124[i], X.e125[i], X.e134[i], X.e135[i], X.e145[i], X.e234[i], X.e235[i], X.e245[i], X.e345[i]))
+            out[0][i] = r.e012
+            out[1][i] = r.e013
+            out[2][i] = r.e014
+            out[3][i] = r.e015
+            out[4][i] = r.e023
+            out[5][i] = r.e024
+            out[6][i] = r.e025
+            out[7][i] = r.e034
+            out[8][i] = r.e035
+            out[9][i] = r.e045
+            out[10][i] = r.e123
+            out[11][i] = r.e124
+            out[12][i] = r.e125
+            out[13][i] = r.e134
+            out[14][i] = r.e135
+            out[15][i] = r.e145
+            out[16][i] = r.e234
+            out[17][i] = r.e235
+            out[18][i] = r.e245
+            out[19][i] = r.e345
+
+
+def rotor_on_plane_numba(V, X, out=None):
+    """rotor_on_plane elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Plane, V, X)
+    if _numba is None:
+        return _numba_fill(rotor_on_plane(V, X), out)
+    _rotor_on_plane_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _rotor_on_line_element(V, X):
+        _d31 = V.e34 * X.e0124 + V.e35 * X.e0125 + V.e14 * X.e0234 + V.e15 * X.e0235 - V.e24 * X.e0134 - V.e25 * X.e0135
+        _d32 = V.e45 * X.e0125 + V.e23 * X.e0134 + V.e15 * X.e0245 - V.e34 * X.e0123 - V.e25 * X.e0145 - V.e13 * X.e0234
+        _d33 = V.e23 * X.e0135 + V.e24 * X.e0145 - V.e35 * X.e0123 - V.e45 * X.e0124 - V.e13 * X.e0235 - V.e14 * X.e0245
+        _d37 = V.e13 * X.e0124 + V.e45 * X.e0235 + V.e25 * X.e0345 - V.e14 * X.e0123 - V.e12 * X.e0134 - V.e35 * X.e0245
+        _d38 = V.e13 * X.e0125 + V.e34 * X.e0245 - V.e15 * X.e0123 - V.e12 * X.e0135 - V.e45 * X.e0234 - V.e24 * X.e0345
+        _d39 = V.e14 * X.e0125 + V.e35 * X.e0234 + V.e23 * X.e0345 - V.e15 * X.e0124 - V.e12 * X.e0145 - V.e34 * X.e0235
+        _d52 = V.e1234 * X.e0134 + V.e1235 * X.e0135 + V.e1245 * X.e0145 - V.e2345 * X.e0345
+        _d34 = V.e24 * X.e0123 + V.e45 * X.e0135 + V.e12 * X.e0234 + V.e15 * X.e0345 - V.e23 * X.e0124 - V.e35 * X.e0145
+        _d35 = V.e25 * X.e0123 + V.e34 * X.e0145 + V.e12 * X.e0235 - V.e23 * X.e0125 - V.e45 * X.e0134 - V.e14 * X.e0345
+        _d36 = V.e25 * X.e0124 + V.e35 * X.e0134 + V.e12 * X.e0245 + V.e13 * X.e0345 - V.e24 * X.e0125 - V.e34 * X.e0135
+        _d40 = V.e14 * X.e0135 + V.e24 * X.e0235 - V.e15 * X.e0134 - V.e13 * X.e0145 - V.e25 * X.e0234 - V.e23 * X.e0245
+        _d46 = V.e1345 * X.e0145 + V.e2345 * X.e0245 - V.e1234 * X.e0124 - V.e1235 * X.e0125
+        _d47 = V.e1234 * X.e0123 - V.e1245 * X.e0125 - V.e1345 * X.e0135 - V.e2345 * X.e0235
+        _d48 = V.e1235 * X.e0123 + V.e1245 * X.e0124 + V.e1345 * X.e0134 + V.e2345 * X.e0234
+        _d56 = -(V.e1234 * X.e0234 + V.e1235 * X.e0235 + V.e1245 * X.e0245 + V.e1345 * X.e0345)
+        _d61 = 2.0 * (V.s * _d31 + V.e34 * _d32 + V.e35 * _d33 + V.e14 * _d37 + V.e15 * _d38 + V.e1345 * _d39 + V.e13 * _d52 - V.e24 * _d34 - V.e25 * _d35 - V.e2345 * _d36 - V.e1245 * _d40 - V.e12 * _d46 - V.e1234 * _d47 - V.e1235 * _d48 - V.e23 * _d56) + X.e0123
+        _d62 = 2.0 * (V.s * _d32 + V.e45 * _d33 + V.e23 * _d34 + V.e2345 * _d35 + V.e15 * _d39 + V.e1235 * _d40 + V.e1234 * _d46 + V.e14 * _d52 - V.e34 * _d31 - V.e25 * _d36 - V.e13 * _d37 - V.e1345 * _d38 - V.e12 * _d47 - V.e1245 * _d48 - V.e24 * _d56) + X.e0124
+        _d63 = 2.0 * (V.s * _d33 + V.e23 * _d35 + V.e24 * _d36 + V.e1345 * _d37 + V.e1235 * _d46 + V.e1245 * _d47 + V.e15 * _d52 - V.e35 * _d31 - V.e45 * _d32 - V.e2345 * _d34 - V.e13 * _d38 - V.e14 * _d39 - V.e1234 * _d40 - V.e12 * _d48 - V.e25 * _d56) + X.e0125
+        _d64 = 2.0 * (V.e24 * _d31 + V.s * _d34 + V.e45 * _d35 + V.e12 * _d37 + V.e1245 * _d38 + V.e15 * _d40 + V.e14 * _d46 - V.e23 * _d32 - V.e2345 * _d33 - V.e35 * _d36 - V.e1235 * _d39 - V.e13 * _d47 - V.e1345 * _d48 - V.e1234 * _d52 - V.e34 * _d56) + X.e0134
+        _d65 = 2.0 * (V.e25 * _d31 + V.e2345 * _d32 + V.s * _d35 + V.e34 * _d36 + V.e12 * _d38 + V.e1234 * _d39 + V.e15 * _d46 + V.e1345 * _d47 - V.e23 * _d33 - V.e45 * _d34 - V.e1245 * _d37 - V.e14 * _d40 - V.e13 * _d48 - V.e1235 * _d52 - V.e35 * _d56) + X.e0135
+        _d66 = 2.0 * (V.e25 * _d32 + V.e35 * _d34 + V.s * _d36 + V.e1235 * _d37 + V.e12 * _d39 + V.e13 * _d40 + V.e15 * _d47 - V.e2345 * _d31 - V.e24 * _d33 - V.e34 * _d35 - V.e1234 * _d38 - V.e1345 * _d46 - V.e14 * _d48 - V.e1245 * _d52 - V.e45 * _d56) + X.e0145
+        _d67 = 2.0 * (V.e13 * _d32 + V.e1345 * _d33 + V.e1235 * _d36 + V.s * _d37 + V.e45 * _d38 + V.e25 * _d40 + V.e24 * _d46 + V.e1234 * _d56 - V.e14 * _d31 - V.e12 * _d34 - V.e1245 * _d35 - V.e35 * _d39 - V.e23 * _d47 - V.e2345 * _d48 - V.e34 * _d52) + X.e0234
+        _d68 = 2.0 * (V.e13 * _d33 + V.e1245 * _d34 + V.s * _d38 + V.e34 * _d39 + V.e25 * _d46 + V.e2345 * _d47 + V.e1235 * _d56 - V.e15 * _d31 - V.e1345 * _d32 - V.e12 * _d35 - V.e1234 * _d36 - V.e45 * _d37 - V.e24 * _d40 - V.e23 * _d48 - V.e35 * _d52) + X.e0235
+        _d69 = 2.0 * (V.e1345 * _d31 + V.e14 * _d33 + V.e1234 * _d35 + V.e35 * _d37 + V.s * _d39 + V.e23 * _d40 + V.e25 * _d47 + V.e1245 * _d56 - V.e15 * _d32 - V.e1235 * _d34 - V.e12 * _d36 - V.e34 * _d38 - V.e2345 * _d46 - V.e24 * _d48 - V.e45 * _d52) + X.e0245
+        _d70 = 2.0 * (V.e1235 * _d32 + V.e14 * _d35 + V.e24 * _d38 + V.s * _d40 + V.e35 * _d47 + V.e2345 * _d52 + V.e1345 * _d56 - V.e1245 * _d31 - V.e1234 * _d33 - V.e15 * _d34 - V.e13 * _d36 - V.e25 * _d37 - V.e23 * _d39 - V.e45 * _d46 - V.e34 * _d48) + X.e0345
+        _d41 = V.e45 * X.e1235 + V.e25 * X.e1345 - V.e35 * X.e1245 - V.e15 * X.e2345
+        _d42 = V.e34 * X.e1245 + V.e14 * X.e2345 - V.e45 * X.e1234 - V.e24 * X.e1345
+        _d44 = V.e24 * X.e1235 + V.e12 * X.e2345 - V.e25 * X.e1234 - V.e23 * X.e1245
+        _d51 = V.e1234 * X.e1235 - V.e1235 * X.e1234
+        _d53 = V.e1345 * X.e1235 - V.e1235 * X.e1345
+        _d54 = V.e1234 * X.e1345 - V.e1345 * X.e1234
+        _d59 = V.e2345 * X.e1245 - V.e1245 * X.e2345
+        _d43 = V.e35 * X.e1234 + V.e23 * X.e1345 - V.e34 * X.e1235 - V.e13 * X.e2345
+        _d45 = V.e15 * X.e1234 + V.e13 * X.e1245 - V.e14 * X.e1235 - V.e12 * X.e1345
+        _d49 = V.e1235 * X.e1245 - V.e1245 * X.e1235
+        _d50 = V.e1245 * X.e1234 - V.e1234 * X.e1245
+        _d55 = V.e1245 * X.e1345 - V.e1345 * X.e1245
+        _d57 = V.e1235 * X.e2345 - V.e2345 * X.e1235
+        _d58 = V.e2345 * X.e1234 - V.e1234 * X.e2345
+        _d60 = V.e1345 * X.e2345 - V.e2345 * X.e1345
+        _d71 = 2.0 * (V.s * _d41 + V.e45 * _d42 + V.e25 * _d44 + V.e1235 * _d51 + V.e13 * _d53 + V.e1345 * _d54 + V.e24 * _d59 - V.e35 * _d43 - V.e15 * _d45 - V.e12 * _d49 - V.e1245 * _d50 - V.e14 * _d55 - V.e23 * _d57 - V.e2345 * _d58 - V.e34 * _d60) + X.e1234
+        _d72 = 2.0 * (V.s * _d42 + V.e34 * _d43 + V.e14 * _d45 + V.e1245 * _d49 + V.e13 * _d54 + V.e2345 * _d57 + V.e25 * _d59 - V.e45 * _d41 - V.e24 * _d44 - V.e12 * _d50 - V.e1234 * _d51 - V.e1345 * _d53 - V.e15 * _d55 - V.e23 * _d58 - V.e35 * _d60) + X.e1235
+        _d73 = 2.0 * (V.e35 * _d41 + V.s * _d43 + V.e23 * _d44 + V.e1234 * _d50 + V.e14 * _d54 + V.e1345 * _d55 + V.e25 * _d57 - V.e34 * _d42 - V.e13 * _d45 - V.e1235 * _d49 - V.e12 * _d51 - V.e15 * _d53 - V.e24 * _d58 - V.e2345 * _d59 - V.e45 * _d60) + X.e1245
+        _d74 = 2.0 * (V.e24 * _d42 + V.s * _d44 + V.e12 * _d45 + V.e14 * _d50 + V.e1235 * _d53 + V.e35 * _d57 + V.e2345 * _d60 - V.e25 * _d41 - V.e23 * _d43 - V.e15 * _d49 - V.e13 * _d51 - V.e1234 * _d54 - V.e1245 * _d55 - V.e34 * _d58 - V.e45 * _d59) + X.e1345
+        _d75 = 2.0 * (V.e15 * _d41 + V.e13 * _d43 + V.s * _d45 + V.e24 * _d50 + V.e35 * _d53 + V.e1234 * _d58 + V.e1245 * _d59 - V.e14 * _d42 - V.e12 * _d44 - V.e25 * _d49 - V.e23 * _d51 - V.e34 * _d54 - V.e45 * _d55 - V.e1235 * _d57 - V.e1345 * _d60) + X.e2345
+        return Line(_d61, _d62, _d63, _d64, _d65, _d66, _d67, _d68, _d69, _d70, _d71, _d72, _d73, _d74, _d75)
+
+    @_numba.njit(cache=True)
+    def _rotor_on_line_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _rotor_on_line_element(Rotor(V.s[i], V.e12[i], V.e13[i], V.e14[i], V.e15[i], V.e23[i], V.e24[i], V.e25[i], V.e34[i], V.e35[i], V.e45[i], V.e1234[i], V.e1235[i], V.e1245[i], V.e1345[i], V.e2345[i]), Line(X.e0123[i], X.e0124[i], X.e0125[i], X.e0134[i], X.e0135[i], X.e0145[i], X.e0234[i], X.e0235[i], X.e0245[i], X.e0345[i], X.e1234[i], X.e1235[i], X.e1245[i], X.e1345[i], X.e2345[i]))
+            out[0][i] = r.e0123
+            out[1][i] = r.e0124
+            out[2][i] = r.e0125
+            out[3][i] = r.e0134
+            out[4][i] = r.e0135
+            out[5][i] = r.e0145
+            out[6][i] = r.e0234
+            out[7][i] = r.e0235
+            out[8][i] = r.e0245
+            out[9][i] = r.e0345
+            out[10][i] = r.e1234
+            out[11][i] = r.e1235
+            out[12][i] = r.e1245
+            out[13][i] = r.e1345
+            out[14][i] = r.e2345
+
+
+def rotor_on_line_numba(V, X, out=None):
+    """rotor_on_line elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Line, V, X)
+    if _numba is None:
+        return _numba_fill(rotor_on_line(V, X), out)
+    _rotor_on_line_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _rotor_on_point_element(V, X):
+        _d22 = V.e45 * X.e01235 + V.e25 * X.e01345 - V.e35 * X.e01245 - V.e15 * X.e02345
+        _d23 = V.e34 * X.e01245 + V.e14 * X.e02345 - V.e45 * X.e01234 - V.e24 * X.e01345
+        _d25 = V.e24 * X.e01235 + V.e12 * X.e02345 - V.e25 * X.e01234 - V.e23 * X.e01245
+        _d29 = V.e1234 * X.e01235 - V.e1235 * X.e01234
+        _d30 = V.e1345 * X.e01235 - V.e1235 * X.e01345
+        _d31 = V.e1234 * X.e01345 - V.e1345 * X.e01234
+        _d35 = V.e2345 * X.e01245 - V.e1245 * X.e02345
+        _d24 = V.e35 * X.e01234 + V.e23 * X.e01345 - V.e34 * X.e01235 - V.e13 * X.e02345
+        _d26 = V.e15 * X.e01234 + V.e13 * X.e01245 - V.e14 * X.e01235 - V.e12 * X.e01345
+        _d27 = V.e1235 * X.e01245 - V.e1245 * X.e01235
+        _d28 = V.e1245 * X.e01234 - V.e1234 * X.e01245
+        _d32 = V.e1245 * X.e01345 - V.e1345 * X.e01245
+        _d33 = V.e1235 * X.e02345 - V.e2345 * X.e01235
+        _d34 = V.e2345 * X.e01234 - V.e1234 * X.e02345
+        _d36 = V.e1345 * X.e02345 - V.e2345 * X.e01345
+        _d37 = 2.0 * (V.s * _d22 + V.e45 * _d23 + V.e25 * _d25 + V.e1235 * _d29 + V.e13 * _d30 + V.e1345 * _d31 + V.e24 * _d35 - V.e35 * _d24 - V.e15 * _d26 - V.e12 * _d27 - V.e1245 * _d28 - V.e14 * _d32 - V.e23 * _d33 - V.e2345 * _d34 - V.e34 * _d36) + X.e01234
+        _d38 = 2.0 * (V.s * _d23 + V.e34 * _d24 + V.e14 * _d26 + V.e1245 * _d27 + V.e13 * _d31 + V.e2345 * _d33 + V.e25 * _d35 - V.e45 * _d22 - V.e24 * _d25 - V.e12 * _d28 - V.e1234 * _d29 - V.e1345 * _d30 - V.e15 * _d32 - V.e23 * _d34 - V.e35 * _d36) + X.e01235
+        _d39 = 2.0 * (V.e35 * _d22 + V.s * _d24 + V.e23 * _d25 + V.e1234 * _d28 + V.e14 * _d31 + V.e1345 * _d32 + V.e25 * _d33 - V.e34 * _d23 - V.e13 * _d26 - V.e1235 * _d27 - V.e12 * _d29 - V.e15 * _d30 - V.e24 * _d34 - V.e2345 * _d35 - V.e45 * _d36) + X.e01245
+        _d40 = 2.0 * (V.e24 * _d23 + V.s * _d25 + V.e12 * _d26 + V.e14 * _d28 + V.e1235 * _d30 + V.e35 * _d33 + V.e2345 * _d36 - V.e25 * _d22 - V.e23 * _d24 - V.e15 * _d27 - V.e13 * _d29 - V.e1234 * _d31 - V.e1245 * _d32 - V.e34 * _d34 - V.e45 * _d35) + X.e01345
+        _d41 = 2.0 * (V.e15 * _d22 + V.e13 * _d24 + V.s * _d26 + V.e24 * _d28 + V.e35 * _d30 + V.e1234 * _d34 + V.e1245 * _d35 - V.e14 * _d23 - V.e12 * _d25 - V.e25 * _d27 - V.e23 * _d29 - V.e34 * _d31 - V.e45 * _d32 - V.e1235 * _d33 - V.e1345 * _d36) + X.e02345
+        return Point(_d37, _d38, _d39, _d40, _d41, X.e12345)
+
+    @_numba.njit(cache=True)
+    def _rotor_on_point_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _rotor_on_point_element(Rotor(V.s[i], V.e12[i], V.e13[i], V.e14[i], V.e15[i], V.e23[i], V.e24[i], V.e25[i], V.e34[i], V.e35[i], V.e45[i], V.e1234[i], V.e1235[i], V.e1245[i], V.e1345[i], V.e2345[i]), Point(X.e01234[i], X.e01235[i], X.e01245[i], X.e01345[i], X.e02345[i], X.e12345[i]))
+            out[0][i] = r.e01234
+            out[1][i] = r.e01235
+            out[2][i] = r.e01245
+            out[3][i] = r.e01345
+            out[4][i] = r.e02345
+            out[5][i] = r.e12345
+
+
+def rotor_on_point_numba(V, X, out=None):
+    """rotor_on_point elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Point, V, X)
+    if _numba is None:
+        return _numba_fill(rotor_on_point(V, X), out)
+    _rotor_on_point_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _rotor_on_direction_element(V, X):
+        _d21 = V.e45 * X.e01235 + V.e25 * X.e01345 - V.e35 * X.e01245 - V.e15 * X.e02345
+        _d22 = V.e34 * X.e01245 + V.e14 * X.e02345 - V.e45 * X.e01234 - V.e24 * X.e01345
+        _d24 = V.e24 * X.e01235 + V.e12 * X.e02345 - V.e25 * X.e01234 - V.e23 * X.e01245
+        _d28 = V.e1234 * X.e01235 - V.e1235 * X.e01234
+        _d29 = V.e1345 * X.e01235 - V.e1235 * X.e01345
+        _d30 = V.e1234 * X.e01345 - V.e1345 * X.e01234
+        _d34 = V.e2345 * X.e01245 - V.e1245 * X.e02345
+        _d23 = V.e35 * X.e01234 + V.e23 * X.e01345 - V.e34 * X.e01235 - V.e13 * X.e02345
+        _d25 = V.e15 * X.e01234 + V.e13 * X.e01245 - V.e14 * X.e01235 - V.e12 * X.e01345
+        _d26 = V.e1235 * X.e01245 - V.e1245 * X.e01235
+        _d27 = V.e1245 * X.e01234 - V.e1234 * X.e01245
+        _d31 = V.e1245 * X.e01345 - V.e1345 * X.e01245
+        _d32 = V.e1235 * X.e02345 - V.e2345 * X.e01235
+        _d33 = V.e2345 * X.e01234 - V.e1234 * X.e02345
+        _d35 = V.e1345 * X.e02345 - V.e2345 * X.e01345
+        _d36 = 2.0 * (V.s * _d21 + V.e45 * _d22 + V.e25 * _d24 + V.e1235 * _d28 + V.e13 * _d29 + V.e1345 * _d30 + V.e24 * _d34 - V.e35 * _d23 - V.e15 * _d25 - V.e12 * _d26 - V.e1245 * _d27 - V.e14 * _d31 - V.e23 * _d32 - V.e2345 * _d33 - V.e34 * _d35) + X.e01234
+        _d37 = 2.0 * (V.s * _d22 + V.e34 * _d23 + V.e14 * _d25 + V.e1245 * _d26 + V.e13 * _d30 + V.e2345 * _d32 + V.e25 * _d34 - V.e45 * _d21 - V.e24 * _d24 - V.e12 * _d27 - V.e1234 * _d28 - V.e1345 * _d29 - V.e15 * _d31 - V.e23 * _d33 - V.e35 * _d35) + X.e01235
+        _d38 = 2.0 * (V.e35 * _d21 + V.s * _d23 + V.e23 * _d24 + V.e1234 * _d27 + V.e14 * _d30 + V.e1345 * _d31 + V.e25 * _d32 - V.e34 * _d22 - V.e13 * _d25 - V.e1235 * _d26 - V.e12 * _d28 - V.e15 * _d29 - V.e24 * _d33 - V.e2345 * _d34 - V.e45 * _d35) + X.e01245
+        _d39 = 2.0 * (V.e24 * _d22 + V.s * _d24 + V.e12 * _d25 + V.e14 * _d27 + V.e1235 * _d29 + V.e35 * _d32 + V.e2345 * _d35 - V.e25 * _d21 - V.e23 * _d23 - V.e15 * _d26 - V.e13 * _d28 - V.e1234 * _d30 - V.e1245 * _d31 - V.e34 * _d33 - V.e45 * _d34) + X.e01345
+        _d40 = 2.0 * (V.e15 * _d21 + V.e13 * _d23 + V.s * _d25 + V.e24 * _d27 + V.e35 * _d29 + V.e1234 * _d33 + V.e1245 * _d34 - V.e14 * _d22 - V.e12 * _d24 - V.e25 * _d26 - V.e23 * _d28 - V.e34 * _d30 - V.e45 * _d31 - V.e1235 * _d32 - V.e1345 * _d35) + X.e02345
+        return Direction(_d36, _d37, _d38, _d39, _d40)
+
+    @_numba.njit(cache=True)
+    def _rotor_on_direction_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _rotor_on_direction_element(Rotor(V.s[i], V.e12[i], V.e13[i], V.e14[i], V.e15[i], V.e23[i], V.e24[i], V.e25[i], V.e34[i], V.e35[i], V.e45[i], V.e1234[i], V.e1235[i], V.e1245[i], V.e1345[i], V.e2345[i]), Direction(X.e01234[i], X.e01235[i], X.e01245[i], X.e01345[i], X.e02345[i]))
+            out[0][i] = r.e01234
+            out[1][i] = r.e01235
+            out[2][i] = r.e01245
+            out[3][i] = r.e01345
+            out[4][i] = r.e02345
+
+
+def rotor_on_direction_numba(V, X, out=None):
+    """rotor_on_direction elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Direction, V, X)
+    if _numba is None:
+        return _numba_fill(rotor_on_direction(V, X), out)
+    _rotor_on_direction_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _translator_on_hyperplane_element(V, X):
+        _d12 = V.e01 * X.e1 + V.e02 * X.e2 + V.e03 * X.e3 + V.e04 * X.e4 + V.e05 * X.e5
+        _d13 = X.e0 + 2.0 * (V.s * _d12)
+        return Hyperplane(_d13, X.e1, X.e2, X.e3, X.e4, X.e5)
+
+    @_numba.njit(cache=True)
+    def _translator_on_hyperplane_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _translator_on_hyperplane_element(Translator(V.s[i], V.e01[i], V.e02[i], V.e03[i], V.e04[i], V.e05[i]), Hyperplane(X.e0[i], X.e1[i], X.e2[i], X.e3[i], X.e4[i], X.e5[i]))
+            out[0][i] = r.e0
+            out[1][i] = r.e1
+            out[2][i] = r.e2
+            out[3][i] = r.e3
+            out[4][i] = r.e4
+            out[5][i] = r.e5
+
+
+def translator_on_hyperplane_numba(V, X, out=None):
+    """translator_on_hyperplane elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Hyperplane, V, X)
+    if _numba is None:
+        return _numba_fill(translator_on_hyperplane(V, X), out)
+    _translator_on_hyperplane_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _translator_on_space_element(V, X):
+        return Space(X.e01 - 2.0 * (V.s * (V.e02 * X.e12 + V.e03 * X.e13 + V.e04 * X.e14 + V.e05 * X.e15)), 2.0 * (V.s * (V.e01 * X.e12 - V.e03 * X.e23 - V.e04 * X.e24 - V.e05 * X.e25)) + X.e02, 2.0 * (V.s * (V.e01 * X.e13 + V.e02 * X.e23 - V.e04 * X.e34 - V.e05 * X.e35)) + X.e03, 2.0 * (V.s * (V.e01 * X.e14 + V.e02 * X.e24 + V.e03 * X.e34 - V.e05 * X.e45)) + X.e04, 2.0 * (V.s * (V.e01 * X.e15 + V.e02 * X.e25 + V.e03 * X.e35 + V.e04 * X.e45)) + X.e05, X.e12, X.e13, X.e14, X.e15, X.e23, X.e24, X.e25, X.e34, X.e35, X.e45)
+
+    @_numba.njit(cache=True)
+    def _translator_on_space_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _translator_on_space_element(Translator(V.s[i], V.e01[i], V.e02[i], V.e03[i], V.e04[i], V.e05[i]), Space(X.e01[i], X.e02[i], X.e03[i], X.e04[i], X.e05[i], X.e12[i], X.e13[i], X.e14[i], X.e15[i], X.e23[i], X.e24[i], X.e25[i], X.e34[i], X.e35[i], X.e45[i]))
+            out[0][i] = r.e01
+            out[1][i] = r.e02
+            out[2][i] = r.e03
+            out[3][i] = r.e04
+            out[4][i] = r.e05
+            out[5][i] = r.e12
+            out[6][i] = r.e13
+            out[7][i] = r.e14
+            out[8][i] = r.e15
+            out[9][i] = r.e23
+            out[10][i] = r.e24
+            out[11][i] = r.e25
+            out[12][i] = r.e34
+            out[13][i] = r.e35
+            out[14][i] = r.e45
+
+
+def translator_on_space_numba(V, X, out=None):
+    """translator_on_space elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Space, V, X)
+    if _numba is None:
+        return _numba_fill(translator_on_space(V, X), out)
+    _translator_on_space_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _translator_on_plane_element(V, X):
+        return Plane(2.0 * (V.s * (V.e03 * X.e123 + V.e04 * X.e124 + V.e05 * X.e125)) + X.e012, 2.0 * (V.s * (V.e04 * X.e134 + V.e05 * X.e135 - V.e02 * X.e123)) + X.e013, 2.0 * (V.s * (V.e05 * X.e145 - V.e02 * X.e124 - V.e03 * X.e134)) + X.e014, X.e015 - 2.0 * (V.s * (V.e02 * X.e125 + V.e03 * X.e135 + V.e04 * X.e145)), 2.0 * (V.s * (V.e01 * X.e123 + V.e04 * X.e234 + V.e05 * X.e235)) + X.e023, 2.0 * (V.s * (V.e01 * X.e124 + V.e05 * X.e245 - V.e03 * X.e234)) + X.e024, 2.0 * (V.s * (V.e01 * X.e125 - V.e03 * X.e235 - V.e04 * X.e245)) + X.e025, 2.0 * (V.s * (V.e01 * X.e134 + V.e02 * X.e234 + V.e05 * X.e345)) + X.e034, 2.0 * (V.s * (V.e01 * X.e135 + V.e02 * X.e235 - V.e04 * X.e345)) + X.e035, 2.0 * (V.s * (V.e01 * X.e145 + V.e02 * X.e245 + V.e03 * X.e345)) + X.e045, X.e123, X.e124, X.e125, X.e134, X.e135, X.e145, X.e234, X.e235, X.e245, X.e345)
+
+    @_numba.njit(cache=True)
+    def _translator_on_plane_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _translator_on_plane_element(Translator(V.s[i], V.e01[i], V.e02[i], V.e03[i], V.e04[i], V.e05[i]), Plane(X.e012[i], X.e013[i], X.e014[i], X.e015[i], X.e023[i], X.e024[i], X.e025[i], X.e034[i], X.e035[i], X.e045[i], X.e123[i], X.e124[i], X.e125[i], X.e134[i], X.e135[i], X.e145[i], X.e234[i], X.e235[i], X.e245[i], X.e345[i]))
+            out[0][i] = r.e012
+            out[1][i] = r.e013
+            out[2][i] = r.e014
+            out[3][i] = r.e015
+            out[4][i] = r.e023
+            out[5][i] = r.e024
+            out[6][i] = r.e025
+            out[7][i] = r.e034
+            out[8][i] = r.e035
+            out[9][i] = r.e045
+            out[10][i] = r.e123
+            out[11][i] = r.e124
+            out[12][i] = r.e125
+            out[13][i] = r.e134
+            out[14][i] = r.e135
+            out[15][i] = r.e145
+            out[16][i] = r.e234
+            out[17][i] = r.e235
+            out[18][i] = r.e245
+            out[19][i] = r.e345
+
+
+def translator_on_plane_numba(V, X, out=None):
+    """translator_on_plane elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Plane, V, X)
+    if _numba is None:
+        return _numba_fill(translator_on_plane(V, X), out)
+    _translator_on_plane_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _translator_on_line_element(V, X):
+        return Line(X.e0123 - 2.0 * (V.s * (V.e04 * X.e1234 + V.e05 * X.e1235)), 2.0 * (V.s * (V.e03 * X.e1234 - V.e05 * X.e1245)) + X.e0124, 2.0 * (V.s * (V.e03 * X.e1235 + V.e04 * X.e1245)) + X.e0125, X.e0134 - 2.0 * (V.s * (V.e02 * X.e1234 + V.e05 * X.e1345)), 2.0 * (V.s * (V.e04 * X.e1345 - V.e02 * X.e1235)) + X.e0135, X.e0145 - 2.0 * (V.s * (V.e02 * X.e1245 + V.e03 * X.e1345)), 2.0 * (V.s * (V.e01 * X.e1234 - V.e05 * X.e2345)) + X.e0234, 2.0 * (V.s * (V.e01 * X.e1235 + V.e04 * X.e2345)) + X.e0235, 2.0 * (V.s * (V.e01 * X.e1245 - V.e03 * X.e2345)) + X.e0245, 2.0 * (V.s * (V.e01 * X.e1345 + V.e02 * X.e2345)) + X.e0345, X.e1234, X.e1235, X.e1245, X.e1345, X.e2345)
+
+    @_numba.njit(cache=True)
+    def _translator_on_line_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _translator_on_line_element(Translator(V.s[i], V.e01[i], V.e02[i], V.e03[i], V.e04[i], V.e05[i]), Line(X.e0123[i], X.e0124[i], X.e0125[i], X.e0134[i], X.e0135[i], X.e0145[i], X.e0234[i], X.e0235[i], X.e0245[i], X.e0345[i], X.e1234[i], X.e1235[i], X.e1245[i], X.e1345[i], X.e2345[i]))
+            out[0][i] = r.e0123
+            out[1][i] = r.e0124
+            out[2][i] = r.e0125
+            out[3][i] = r.e0134
+            out[4][i] = r.e0135
+            out[5][i] = r.e0145
+            out[6][i] = r.e0234
+            out[7][i] = r.e0235
+            out[8][i] = r.e0245
+            out[9][i] = r.e0345
+            out[10][i] = r.e1234
+            out[11][i] = r.e1235
+            out[12][i] = r.e1245
+            out[13][i] = r.e1345
+            out[14][i] = r.e2345
+
+
+def translator_on_line_numba(V, X, out=None):
+    """translator_on_line elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Line, V, X)
+    if _numba is None:
+        return _numba_fill(translator_on_line(V, X), out)
+    _translator_on_line_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _translator_on_point_element(V, X):
+        return Point(X.e01234 + 2.0 * (V.s * V.e05 * X.e12345), X.e01235 - 2.0 * (V.s * V.e04 * X.e12345), X.e01245 + 2.0 * (V.s * V.e03 * X.e12345), X.e01345 - 2.0 * (V.s * V.e02 * X.e12345), X.e02345 + 2.0 * (V.s * V.e01 * X.e12345), X.e12345)
+
+    @_numba.njit(cache=True)
+    def _translator_on_point_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _translator_on_point_element(Translator(V.s[i], V.e01[i], V.e02[i], V.e03[i], V.e04[i], V.e05[i]), Point(X.e01234[i], X.e01235[i], X.e01245[i], X.e01345[i], X.e02345[i], X.e12345[i]))
+            out[0][i] = r.e01234
+            out[1][i] = r.e01235
+            out[2][i] = r.e01245
+            out[3][i] = r.e01345
+            out[4][i] = r.e02345
+            out[5][i] = r.e12345
+
+
+def translator_on_point_numba(V, X, out=None):
+    """translator_on_point elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Point, V, X)
+    if _numba is None:
+        return _numba_fill(translator_on_point(V, X), out)
+    _translator_on_point_loop(V, X, out)
+    return out
+
+
+if _numba is not None:
+    @_numba.njit(cache=True)
+    def _translator_on_direction_element(V, X):
+        return Direction(X.e01234, X.e01235, X.e01245, X.e01345, X.e02345)
+
+    @_numba.njit(cache=True)
+    def _translator_on_direction_loop(V, X, out):
+        for i in range(out[0].shape[0]):
+            r = _translator_on_direction_element(Translator(V.s[i], V.e01[i], V.e02[i], V.e03[i], V.e04[i], V.e05[i]), Direction(X.e01234[i], X.e01235[i], X.e01245[i], X.e01345[i], X.e02345[i]))
+            out[0][i] = r.e01234
+            out[1][i] = r.e01235
+            out[2][i] = r.e01245
+            out[3][i] = r.e01345
+            out[4][i] = r.e02345
+
+
+def translator_on_direction_numba(V, X, out=None):
+    """translator_on_direction elementwise on arrays, compiled with numba where it is installed."""
+    if out is None:
+        out = _numba_out(Direction, V, X)
+    if _numba is None:
+        return _numba_fill(translator_on_direction(V, X), out)
+    _translator_on_direction_loop(V, X, out)
+    return out

@@ -4,11 +4,16 @@
  *
  * <k>_simd has the signature of the scalar kernel <k> of pga5d.h (the same structs, by
  * value) and computes it on vectors of GCC/Clang vector extensions; other compilers call
- * the scalar kernel.  Two forms:
- *  - a product of two versors: the first operand loaded in blocks of 4 fields (the e0 part
- *    in the order of its Euclidean duals), every block of 4 results a sum of (a coefficient
- *    of the second operand, broadcast and signed) x (the first operand, permuted): in a
- *    chain m = <k>_simd(m, a[i]) only m's permutations and the sums are on the critical path;
+ * the scalar kernel.  Three forms:
+ *  - a product of two versors whose first operand and result are 8-field structs (motor *
+ *    motor): the struct as one 8-lane vector (one load, one store), the result a sum of (a
+ *    coefficient of the second operand, broadcast) x (the first operand permuted with its
+ *    signs: each lane picked from a or -a by one two-source shuffle, no sign multiply);
+ *  - another product of two versors: the first operand loaded in blocks of 4 fields (the
+ *    e0 part in the order of its Euclidean duals), every block of 4 results a sum of (a
+ *    coefficient of the second operand, broadcast and signed) x (the first operand,
+ *    permuted): in a chain m = <k>_simd(m, a[i]) only m's permutations and the sums are on
+ *    the critical path;
  *  - a sandwich with a batch form (linear in X): columns from <k>_setup, then one vector
  *    multiply-add per field of X; with a constant versor in a loop the compiler hoists the
  *    setup and the columns, so each call costs only the multiply-adds.
