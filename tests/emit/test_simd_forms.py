@@ -182,8 +182,8 @@ def test_aos_batch_two_per_vector_verifies_and_fails_when_broken(tmp_path):
 
 def test_fold_keeps_the_chain_in_vectors_and_verify_checks_the_carry(tmp_path):
     """<k>_fold_simd(a, b[], n) = a b[0] ... b[n-1]: verify runs a 1 b 1 (three steps, the
-    identity exact), so a carry that negates the running product (the same motion, other
-    values) fails while the one-step <k>_simd still passes."""
+    identity exact), so a carry that swaps the blocks fails while the one-step <k>_simd
+    still passes."""
     out = gen_kernel(tmp_path, "A * B", ["A:motor", "B:motor"], (), "float")
     man = json.loads((out / "manifest.json").read_text())
     (entry,) = man["forms"]
@@ -191,10 +191,11 @@ def test_fold_keeps_the_chain_in_vectors_and_verify_checks_the_carry(tmp_path):
     h = out / "pga3d_simd.h"
     text = h.read_text()
     body = text.split("pga3d_k_fold_simd(")[1].split("\n}\n")[0]
-    assert "pga3d_v8 _a;" in body and "memcpy(&_a, &A, sizeof _a);" in body
+    assert "pga3d_v4 _m0 = " in body and "_m0 = _r" in body and "_m1 = _r" in body
     assert _rows(out)["k_fold_simd"].ok
-    # the running product negated on the way round the loop
-    broken, n = re.subn(r"\n        _a = \(", "\n        _a = -(", text)
+    # the blocks swapped on the way round the loop: every name still used
+    broken, n = re.subn(r"        _m0 = (_r\d+);\n        _m1 = (_r\d+);",
+                        r"        _m0 = \2;\n        _m1 = \1;", text)
     assert n == 1
     h.write_text(broken)
     rows = _rows(out)

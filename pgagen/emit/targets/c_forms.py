@@ -148,31 +148,13 @@ def wide_body(k: Kernel, pr: SimdPrinter, out_c: str) -> tuple[list[str], dict] 
            "memcpy(&r, &_v, sizeof r);", "return r;"], prog.counts()
 
 
-def wide_fold_body(k: Kernel, pr: SimdPrinter, out_c: str) -> tuple[list[str], dict] | None:
-    """The statements of ``<k>_fold_simd(a, b[], n)`` in the 8-lane form: the running
-    product one vector across the steps, each step the program with ``b[i]`` broadcast;
-    None where it does not apply."""
-    a, b = list(k.ctx.inputs.values())
-    prog = W.wide_program(k, "_b") if a.kind == b.kind else None
-    if prog is None:
-        return None
-    v = W.OPERAND
-    lets = _wide_lets(prog, pr)
-    pre = [ln for ln in lets if ln.startswith(f"const {pr.vt} {W.ZERO} ")]
-    step = [f"const {out_c} _b = {b.name}[i];"] + [ln for ln in lets if ln not in pre]
-    return [f"{pr.vt} {v};", f"memcpy(&{v}, &{a.name}, sizeof {v});"] + pre \
-        + ["size_t i;", "for (i = 0; i < n; ++i) {"] + [f"    {ln}" for ln in step] \
-        + [f"    {v} = {pr.expr(prog.result)};", "}", f"{out_c} r;",
-           f"memcpy(&r, &{v}, sizeof r);", "return r;"], prog.counts()
-
-
-def _fold_row(k: Kernel, prefix: str, pr: SimdPrinter, abi: ABI,
-              wide: SimdPrinter | None = None) -> dict | None:
-    """The template row of ``<k>_fold_simd`` (None where :func:`fold_body` does not apply),
-    in the 8-lane form where ``wide`` prints one."""
+def _fold_row(k: Kernel, prefix: str, pr: SimdPrinter, abi: ABI) -> dict | None:
+    """The template row of ``<k>_fold_simd`` (None where :func:`fold_body` does not apply).
+    The fold keeps the 4-lane program even where ``<k>_simd`` has the 8-lane one: a chain is
+    bound by its latency, and the 8-lane step (negation, table shuffle, shuffle, products,
+    tree) is twice as long as the 4-lane step's permutations and sums."""
     out_c = abi.c(kernel_out_key(k))
-    got = wide_fold_body(k, wide, out_c) if wide is not None else None
-    got = got or fold_body(k, pr, out_c)
+    got = fold_body(k, pr, out_c)
     if got is None:
         return None
     fold, ops = got
@@ -231,7 +213,7 @@ def render_simd(env, common: dict, kernels: list[Kernel], prefix: str, scalar: s
                      "fallback": f"return {prefix}_{k.spec.name}("
                                  f"{', '.join(i.name for i in inputs)});",
                      **form_doc(f"{k.spec.name}_simd", executes), "body": body})
-        fold = _fold_row(k, prefix, pr, abi, pr8 if wide else None) if kind == "gp" else None
+        fold = _fold_row(k, prefix, pr, abi) if kind == "gp" else None
         if fold is not None:                  # the chain m = m b[i] in one call
             rows.append(fold)
         batch = batch_form(bk, abi, prefix, scalar) if bk and kind is None \
