@@ -169,15 +169,6 @@ macro_rules! rows {
             black_box(m);
             (m.s + m.e0123) as f64
         })));
-        // pgagen's <k>_fold_simd: the chain in one call, the running product in vector lanes
-        let a5f = ma.clone();
-        rows.push(("motor_motor_chain", "simd-fold", $scalar, $base + 30, Box::new(move || {
-            mark!(begin, $base + 30);
-            let m = gp_motor_motor_fold_simd(m0, &a5f);
-            mark!(end, $base + 30);
-            black_box(m);
-            (m.s + m.e0123) as f64
-        })));
         for name in ["lines_batch", "lines_single"] {
             let (l6, mut lo6) = (lines.clone(), vec![Line::default(); n]);
             rows.push((name, if name == "lines_batch" { "aos-loop" } else { "aos" }, $scalar, $base + 7,

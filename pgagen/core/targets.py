@@ -74,7 +74,7 @@ RESERVED_PREFIXES = {"glsl": "gl_"}
 #: the vectorizing forms a kernel may get (the form registry, emit/forms) and the
 #: namespaces they take a name in
 VECTOR_FORMS = {"soa": ("c", "rust_fn"), "batch_soa": ("c", "rust_fn", "python"),
-                "simd": ("c", "rust_fn"), "batch_simd": ("c",), "fold_simd": ("c", "rust_fn"),
+                "simd": ("c", "rust_fn"), "batch_simd": ("c",), "fold_simd": ("c",),
                 "vec4": ("c",), "affine": ("python",),
                 "numba": ("python",), "batch_numba": ("python",)}
 #: block type -> the namespace of each kind's conversions ``<prefix>_<kind>_{to,from}_<block>``

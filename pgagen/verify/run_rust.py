@@ -46,8 +46,6 @@ def _rust_source(kernels: list[CheckedKernel], alg: AlgebraInfo, path: Path, rty
             if "rust" in entry and form == "simd":  # <k>_simd: the kernel's signature
                 lines += _rust_call_source(k, alg, types, otype, rtype, f"pgv_simd_{ki}",
                                            entry["rust"])
-            elif "rust" in entry and form == "fold_simd":   # a b[0] ... b[n-1]
-                lines += _rust_fold_source(k, alg, types, otype, rtype, entry["rust"])
             elif "rust" in entry:
                 lines += _rust_soa_source(k, alg, form, entry, types, rtype)
     return "\n".join(lines) + "\n"
@@ -80,19 +78,6 @@ def _rust_call_source(k: CheckedKernel, alg: AlgebraInfo, types: list[str], otyp
     for j, b in enumerate(k.out_fields):
         lines.append(f"        *q.add({j}) = r{member(k.out_kind, alg, b)};")
     return lines + ["    }", "}", ""]
-
-
-def _rust_fold_source(k: CheckedKernel, alg: AlgebraInfo, types: list[str], otype: str,
-                      rtype: str, function: str) -> list[str]:
-    """pgv_fold_simd_<i>(in, out, n) as run_c's: per sample ``function(a, &[1, b, 1])`` = a 1
-    b 1 (the identity is exact), so that a, a b and the result all go round the carry."""
-    lines = _rust_call_source(k, alg, types, otype, rtype, f"pgv_fold_simd_{k.index}",
-                              function)
-    one = "1" in k.inputs[1].fields
-    ident = f"{types[1]} {{ {alg.field('1')}: 1.0, ..Default::default() }}"
-    call = f"kernels::{function}(a0, &[{ident}, a1, {ident}])" if one \
-        else f"kernels::{function}(a0, &[a1])"
-    return [ln.replace(f"kernels::{function}(a0, a1)", call) for ln in lines]
 
 
 def _rust_soa_source(k: CheckedKernel, alg: AlgebraInfo, form: str, entry: dict, types: list[str],

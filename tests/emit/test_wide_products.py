@@ -1,23 +1,13 @@
-"""The 8-lane products of :mod:`pgagen.emit.forms.simd_wide` (C ``<k>_simd`` and
-``<k>_fold_simd``, Rust ``<k>_fold_simd``): their terms read from the derivation, every sign
-folded into a shuffle index, and `pgagen verify` checking each against the reference (and
-failing on a broken carry)."""
+"""The 8-lane products of :mod:`pgagen.emit.forms.simd_wide` (C's ``<k>_simd``): their
+terms read from the derivation, every sign folded into a shuffle index (`pgagen verify`
+runs the printed form: tests/emit/test_simd_forms.py)."""
 
 from __future__ import annotations
-
-import json
-import re
-import shutil
-
-import pytest
 
 from pgagen.emit import lanes as L
 from pgagen.emit.forms import simd_wide as W
 from pgagen.frontend.spec import KernelSpec
 from pgagen.optimize.kernel import compile_kernel
-from pgagen.verify.driver import verify_dir
-
-from helpers import gen_kernel
 
 
 def _kernel(expr: str, ins: list[str]):
@@ -69,24 +59,3 @@ def test_motor_motor_terms_are_the_derived_bilinear_form():
 def test_only_8_field_first_operands_get_it():
     assert W.wide_program(_kernel("A * B", ["A:rotor", "B:motor"]), "B") is None
     assert W.wide_program(_kernel("A * B", ["A:motor", "B:rotor"]), "B") is not None
-
-
-@pytest.mark.skipif(shutil.which("rustc") is None, reason="rustc not installed")
-def test_rust_fold_verifies_and_fails_on_a_broken_carry(tmp_path):
-    """Rust's <k>_fold_simd(a, b) = a b[0] ... b[n-1]: verify runs a 1 b 1, so a carry
-    that negates the running product (the same motion, other values) fails while the
-    kernel passes."""
-    out = gen_kernel(tmp_path, "A * B", ["A:motor", "B:motor"], (), "float", lang="rust")
-    man = json.loads((out / "manifest.json").read_text())
-    (entry,) = man["forms"]
-    assert entry["forms"]["fold_simd"]["rust"] == "k_fold_simd"
-    rs = out / "pga3d.rs"
-    text = rs.read_text()
-    assert "pub fn k_fold_simd(a: Motor, b: &[Motor]) -> Motor {" in text
-    rows = {r.kernel: r for r in verify_dir(str(out), langs="rust", out=None).rows}
-    assert rows["k_fold_simd"].ok and rows["k"].ok
-    broken, n = re.subn(r"_a = _v;", "_a = _v.map(|v| -v);", text)
-    assert n == 1
-    rs.write_text(broken)
-    rows = {r.kernel: r for r in verify_dir(str(out), langs="rust", out=None).rows}
-    assert rows["k"].ok and not rows["k_fold_simd"].ok

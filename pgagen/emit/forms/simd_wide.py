@@ -12,8 +12,8 @@ the e0 half of a motor) picks those lanes from the zero vector and its others fr
 *table*: the signed lanes of a that such terms need, gathered once by one shuffle of a and
 −a.  The terms are summed as a balanced tree (:func:`pgagen.emit.lanes.tree`).
 
-The program is printed by C (:mod:`pgagen.emit.targets.c_forms`, ``<k>_simd``) and Rust
-(:mod:`pgagen.emit.targets.rust_fold`, ``<k>_fold_simd``); the 4-lane programs of
+The program is printed by C (:mod:`pgagen.emit.targets.c_forms`, ``<k>_simd``); the
+4-lane programs of
 :mod:`pgagen.emit.lanes` stay for the other products, C's fold (a chain is bound by latency,
 which the 4-lane step keeps shorter) and GLSL's vec4 blocks.
 """

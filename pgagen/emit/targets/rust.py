@@ -19,7 +19,6 @@ from pgagen.emit.forms.base import FormPrint
 from pgagen.emit.forms.linear import grid, setup_field
 from pgagen.emit.manifest import form_doc
 from pgagen.emit.targets.operators import method_rows, operator_rows, unary_rows
-from pgagen.emit.targets.rust_fold import LANE, fold_forms
 from pgagen.emit.targets.base import (ATOM, INDENT, SUM, UNARY, Emission, Printer, Target,
                                       float_literal)
 from pgagen.frontend.names import symbol
@@ -171,14 +170,10 @@ class RustLanePrinter(L.LanePrinter):
     added to the running lane, one fused multiply-add (:attr:`RustPrinter.FMA`, the file's
     helper) where ``fuse``."""
 
-    def __init__(self, fuse: bool = True, lane: str | None = None):
-        self.fuse, self.lane = fuse, lane
+    def __init__(self, fuse: bool = True):
+        self.fuse = fuse
         #: the helpers the printed code calls (the file defines only those)
         self.helpers: set[str] = set()
-
-    def ref(self, name: str) -> str:
-        """A binding, or its element ``lane`` (an array of lanes summed lane by lane)."""
-        return f"{name}[{self.lane}]" if self.lane else name
 
     def visit_Field(self, x: L.Field) -> str:
         """One field of the element input (``var``: its parameter name)."""
@@ -264,8 +259,7 @@ class RustTarget(Target):
         em.files[em.file_names["rust"]] = em.env.get_template("rust/lib.rs.j2").render(
             **em.common, kernels=krows + em.loops, no_std=not any(r["rust_std"] for r in krows),
             helpers=set().union(*(r["rust_helpers"] for r in krows),
-                                 rust_helpers(em.batches, abi, em.common["rust_scalar"]),
-                                 _fold(em)[1].helpers),
+                                 rust_helpers(em.batches, abi, em.common["rust_scalar"])),
             operators=operator_rows(em.kernels, abi), methods=method_rows(em.kernels, abi),
             duals=unary_rows(em.kernels, abi, "hodge"))
 
@@ -432,25 +426,14 @@ def render_rust(env, batches, abi, rust_scalar: str) -> tuple[str, list[dict]]:
 
 
 
-def _fold(em) -> tuple[tuple[str, list[dict]], RustLanePrinter]:
-    """(the fold forms' text and rows (:mod:`pgagen.emit.targets.rust_fold`), the lane
-    printer that printed them, with the helpers they call)."""
-    printer = RustLanePrinter(lane=LANE)
-    return fold_forms(em.env, em.kernels, em.abi, em.common["rust_scalar"], printer), printer
-
-
 def simd_forms(em) -> FormPrint | None:
-    """The Rust SIMD forms, appended to the Rust file: the linear forms (``simd``) and the
-    folds of products (``fold_simd``)."""
+    """The Rust linear SIMD forms, appended to the Rust file."""
     text, entries = render_rust(em.env, em.batches, em.abi, em.common["rust_scalar"])
-    (fold_text, folds), _ = _fold(em)
-    if not entries and not folds:
+    if not entries:
         return None
-    symbols = {(e["name"], "simd"): {"rust": e["rust"], "executes": e["executes"]}
-               for e in entries}
-    symbols.update({(f["kernel"], "fold_simd"): {"rust": f["name"], "executes": f["executes"]}
-                    for f in folds})
-    return FormPrint(text=text + fold_text, symbols=symbols)
+    return FormPrint(text=text, symbols={(e["name"], "simd"): {"rust": e["rust"],
+                                                                "executes": e["executes"]}
+                                         for e in entries})
 
 
 TARGET = RustTarget()
