@@ -423,29 +423,53 @@ static inline pga3d_motor pga3d_gp_motor_motor_simd(pga3d_motor a, pga3d_motor b
 #endif
 }
 
-/* gp_motor_motor_fold_simd: a b[0] b[1] ... b[n-1], the chain m = m b[i] with m in vector registers: per step 8 vector multiplies, 7 vector adds, 1 negation, 8 signed shuffles, 8 broadcasts of struct fields */
+/* gp_motor_motor_fold_simd: a b[0] b[1] ... b[n-1], the chain m = m b[i] with m in vector registers: per step 12 vector multiply-adds, 10 sign multiplies, 6 shuffles, 8 broadcasts of struct fields */
 static inline pga3d_motor pga3d_gp_motor_motor_fold_simd(pga3d_motor a, const pga3d_motor *b, size_t n)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    pga3d_v8 _a;
-    memcpy(&_a, &a, sizeof _a);
-    const pga3d_v8 _z = {0};
+    pga3d_v4 _m0 = (pga3d_v4){a.s, a.e23, a.e31, a.e12};
+    pga3d_v4 _m1 = (pga3d_v4){a.e0123, a.e01, a.e02, a.e03};
     size_t i;
     for (i = 0; i < n; ++i) {
         const pga3d_motor _b = b[i];
-        const pga3d_v8 _n0 = -_a;
-        const pga3d_v8 _t1 = PGA3D_SHUFFLE8(_a, _n0, 0, 9, 1, 10, 2, 11, 3, 0);
-        const pga3d_v8 _t2 = PGA3D_SHUFFLE8(_a, _n0, 9, 0, 11, 2, 15, 14, 5, 4);
-        const pga3d_v8 _t3 = PGA3D_SHUFFLE8(_a, _n0, 10, 3, 0, 9, 6, 15, 12, 5);
-        const pga3d_v8 _t4 = PGA3D_SHUFFLE8(_a, _n0, 11, 10, 1, 0, 13, 4, 15, 6);
-        const pga3d_v8 _t5 = PGA3D_SHUFFLE8(_t1, _z, 8, 8, 8, 8, 0, 5, 4, 2);
-        const pga3d_v8 _t6 = PGA3D_SHUFFLE8(_t1, _z, 8, 8, 8, 8, 6, 0, 1, 4);
-        const pga3d_v8 _t7 = PGA3D_SHUFFLE8(_t1, _z, 8, 8, 8, 8, 3, 2, 0, 6);
-        const pga3d_v8 _t8 = PGA3D_SHUFFLE8(_t1, _z, 8, 8, 8, 8, 1, 3, 5, 0);
-        _a = ((_b.s * _a + _b.e23 * _t2) + (_b.e31 * _t3 + _b.e12 * _t4)) + ((_b.e01 * _t5 + _b.e02 * _t6) + (_b.e03 * _t7 + _b.e0123 * _t8));
+        const pga3d_v4 _t4 = (pga3d_v4){_b.s, _b.s, _b.s, _b.s};
+        const pga3d_v4 _t5 = PGA3D_SHUFFLE(_m0, _m1, 1, 0, 3, 2);
+        const pga3d_v4 _t6 = (pga3d_v4){_b.e23, _b.e23, _b.e23, _b.e23};
+        const pga3d_v4 _t7 = (pga3d_v4){-1, 1, -1, 1} * _t6;
+        const pga3d_v4 _t8 = PGA3D_SHUFFLE(_m0, _m1, 2, 3, 0, 1);
+        const pga3d_v4 _t9 = (pga3d_v4){_b.e31, _b.e31, _b.e31, _b.e31};
+        const pga3d_v4 _t10 = (pga3d_v4){-1, 1, 1, -1} * _t9;
+        const pga3d_v4 _t11 = PGA3D_SHUFFLE(_m0, _m1, 3, 2, 1, 0);
+        const pga3d_v4 _t12 = (pga3d_v4){_b.e12, _b.e12, _b.e12, _b.e12};
+        const pga3d_v4 _t13 = (pga3d_v4){-1, -1, 1, 1} * _t12;
+        const pga3d_v4 _t14 = PGA3D_SHUFFLE(_m0, _m1, 5, 4, 7, 6);
+        const pga3d_v4 _t15 = (pga3d_v4){1, -1, -1, 1} * _t6;
+        const pga3d_v4 _t16 = PGA3D_SHUFFLE(_m0, _m1, 6, 7, 4, 5);
+        const pga3d_v4 _t17 = (pga3d_v4){1, 1, -1, -1} * _t9;
+        const pga3d_v4 _t18 = PGA3D_SHUFFLE(_m0, _m1, 7, 6, 5, 4);
+        const pga3d_v4 _t19 = (pga3d_v4){1, -1, 1, -1} * _t12;
+        const pga3d_v4 _t20 = (pga3d_v4){_b.e01, _b.e01, _b.e01, _b.e01};
+        const pga3d_v4 _t21 = (pga3d_v4){1, 1, -1, 1} * _t20;
+        const pga3d_v4 _t22 = (pga3d_v4){_b.e02, _b.e02, _b.e02, _b.e02};
+        const pga3d_v4 _t23 = (pga3d_v4){1, 1, 1, -1} * _t22;
+        const pga3d_v4 _t24 = (pga3d_v4){_b.e03, _b.e03, _b.e03, _b.e03};
+        const pga3d_v4 _t25 = (pga3d_v4){1, -1, 1, 1} * _t24;
+        const pga3d_v4 _t26 = (pga3d_v4){_b.e0123, _b.e0123, _b.e0123, _b.e0123};
+        const pga3d_v4 _t27 = (pga3d_v4){1, -1, -1, -1} * _t26;
+        const pga3d_v4 _r28 = (_t4 * _m0 + _t7 * _t5) + (_t10 * _t8 + _t13 * _t11);
+        const pga3d_v4 _r29 = (_t4 * _m1 + ((_t21 * _t5 + _t23 * _t8) + (_t25 * _t11 + _t27 * _m0)) + _t15 * _t14) + (_t17 * _t16 + _t19 * _t18);
+        _m0 = _r28;
+        _m1 = _r29;
     }
     pga3d_motor r;
-    memcpy(&r, &_a, sizeof r);
+    r.s = _m0[0];
+    r.e23 = _m0[1];
+    r.e31 = _m0[2];
+    r.e12 = _m0[3];
+    r.e01 = _m1[1];
+    r.e02 = _m1[2];
+    r.e03 = _m1[3];
+    r.e0123 = _m1[0];
     return r;
 #else
     size_t i;

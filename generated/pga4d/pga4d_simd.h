@@ -84,27 +84,64 @@ static inline pga4d_rotor pga4d_gp_rotor_rotor_simd(pga4d_rotor a, pga4d_rotor b
 #endif
 }
 
-/* gp_rotor_rotor_fold_simd: a b[0] b[1] ... b[n-1], the chain m = m b[i] with m in vector registers: per step 8 vector multiplies, 7 vector adds, 1 negation, 7 signed shuffles, 8 broadcasts of struct fields */
+/* gp_rotor_rotor_fold_simd: a b[0] b[1] ... b[n-1], the chain m = m b[i] with m in vector registers: per step 16 vector multiply-adds, 13 sign multiplies, 14 shuffles, 8 broadcasts of struct fields */
 static inline pga4d_rotor pga4d_gp_rotor_rotor_fold_simd(pga4d_rotor a, const pga4d_rotor *b, size_t n)
 {
 #if defined(__GNUC__) || defined(__clang__)
-    pga4d_v8 _a;
-    memcpy(&_a, &a, sizeof _a);
+    pga4d_v4 _m0 = (pga4d_v4){a.s, a.e12, a.e13, a.e14};
+    pga4d_v4 _m1 = (pga4d_v4){a.e23, a.e24, a.e34, a.e1234};
     size_t i;
     for (i = 0; i < n; ++i) {
         const pga4d_rotor _b = b[i];
-        const pga4d_v8 _n0 = -_a;
-        const pga4d_v8 _t1 = PGA4D_SHUFFLE8(_a, _n0, 9, 0, 12, 13, 2, 3, 15, 6);
-        const pga4d_v8 _t2 = PGA4D_SHUFFLE8(_a, _n0, 10, 4, 0, 14, 9, 7, 3, 13);
-        const pga4d_v8 _t3 = PGA4D_SHUFFLE8(_a, _n0, 11, 5, 6, 0, 15, 9, 10, 4);
-        const pga4d_v8 _t4 = PGA4D_SHUFFLE8(_a, _n0, 12, 10, 1, 15, 0, 14, 5, 3);
-        const pga4d_v8 _t5 = PGA4D_SHUFFLE8(_a, _n0, 13, 11, 7, 1, 6, 0, 12, 10);
-        const pga4d_v8 _t6 = PGA4D_SHUFFLE8(_a, _n0, 14, 15, 11, 2, 13, 4, 0, 1);
-        const pga4d_v8 _t7 = PGA4D_SHUFFLE8(_a, _n0, 7, 14, 5, 12, 11, 2, 9, 0);
-        _a = ((_b.s * _a + _b.e12 * _t1) + (_b.e13 * _t2 + _b.e14 * _t3)) + ((_b.e23 * _t4 + _b.e24 * _t5) + (_b.e34 * _t6 + _b.e1234 * _t7));
+        const pga4d_v4 _t4 = (pga4d_v4){_b.s, _b.s, _b.s, _b.s};
+        const pga4d_v4 _t5 = PGA4D_SHUFFLE(_m0, _m1, 1, 0, 4, 5);
+        const pga4d_v4 _t6 = (pga4d_v4){_b.e12, _b.e12, _b.e12, _b.e12};
+        const pga4d_v4 _t7 = (pga4d_v4){-1, 1, -1, -1} * _t6;
+        const pga4d_v4 _t8 = PGA4D_SHUFFLE(_m0, _m1, 2, 4, 0, 6);
+        const pga4d_v4 _t9 = (pga4d_v4){_b.e13, _b.e13, _b.e13, _b.e13};
+        const pga4d_v4 _t10 = (pga4d_v4){-1, 1, 1, -1} * _t9;
+        const pga4d_v4 _t11 = PGA4D_SHUFFLE(_m0, _m1, 3, 5, 6, 0);
+        const pga4d_v4 _t12 = (pga4d_v4){_b.e14, _b.e14, _b.e14, _b.e14};
+        const pga4d_v4 _t13 = (pga4d_v4){-1, 1, 1, 1} * _t12;
+        const pga4d_v4 _t14 = PGA4D_SHUFFLE(_m0, _m1, 4, 2, 1, 7);
+        const pga4d_v4 _t15 = (pga4d_v4){_b.e23, _b.e23, _b.e23, _b.e23};
+        const pga4d_v4 _t16 = (pga4d_v4){-1, -1, 1, -1} * _t15;
+        const pga4d_v4 _t17 = PGA4D_SHUFFLE(_m0, _m1, 5, 3, 7, 1);
+        const pga4d_v4 _t18 = (pga4d_v4){_b.e24, _b.e24, _b.e24, _b.e24};
+        const pga4d_v4 _t19 = (pga4d_v4){-1, -1, 1, 1} * _t18;
+        const pga4d_v4 _t20 = PGA4D_SHUFFLE(_m0, _m1, 6, 7, 3, 2);
+        const pga4d_v4 _t21 = (pga4d_v4){_b.e34, _b.e34, _b.e34, _b.e34};
+        const pga4d_v4 _t22 = (pga4d_v4){-1, -1, -1, 1} * _t21;
+        const pga4d_v4 _t23 = PGA4D_SHUFFLE(_m0, _m1, 7, 6, 5, 4);
+        const pga4d_v4 _t24 = (pga4d_v4){_b.e1234, _b.e1234, _b.e1234, _b.e1234};
+        const pga4d_v4 _t25 = (pga4d_v4){1, -1, 1, -1} * _t24;
+        const pga4d_v4 _t26 = PGA4D_SHUFFLE(_m0, _m1, 2, 3, 7, 6);
+        const pga4d_v4 _t27 = (pga4d_v4){1, 1, -1, 1} * _t6;
+        const pga4d_v4 _t28 = PGA4D_SHUFFLE(_m0, _m1, 1, 7, 3, 5);
+        const pga4d_v4 _t29 = PGA4D_SHUFFLE(_m0, _m1, 7, 1, 2, 4);
+        const pga4d_v4 _t30 = (pga4d_v4){-1, -1, -1, 1} * _t12;
+        const pga4d_v4 _t31 = PGA4D_SHUFFLE(_m0, _m1, 0, 6, 5, 3);
+        const pga4d_v4 _t32 = (pga4d_v4){1, -1, 1, 1} * _t15;
+        const pga4d_v4 _t33 = PGA4D_SHUFFLE(_m0, _m1, 6, 0, 4, 2);
+        const pga4d_v4 _t34 = (pga4d_v4){1, 1, -1, -1} * _t18;
+        const pga4d_v4 _t35 = PGA4D_SHUFFLE(_m0, _m1, 5, 4, 0, 1);
+        const pga4d_v4 _t36 = (pga4d_v4){-1, 1, 1, 1} * _t21;
+        const pga4d_v4 _t37 = PGA4D_SHUFFLE(_m0, _m1, 3, 2, 1, 0);
+        const pga4d_v4 _t38 = (pga4d_v4){-1, 1, -1, 1} * _t24;
+        const pga4d_v4 _r39 = ((_t4 * _m0 + _t7 * _t5) + (_t10 * _t8 + _t13 * _t11)) + ((_t16 * _t14 + _t19 * _t17) + (_t22 * _t20 + _t25 * _t23));
+        const pga4d_v4 _r40 = ((_t4 * _m1 + _t27 * _t26) + (_t10 * _t28 + _t30 * _t29)) + ((_t32 * _t31 + _t34 * _t33) + (_t36 * _t35 + _t38 * _t37));
+        _m0 = _r39;
+        _m1 = _r40;
     }
     pga4d_rotor r;
-    memcpy(&r, &_a, sizeof r);
+    r.s = _m0[0];
+    r.e12 = _m0[1];
+    r.e13 = _m0[2];
+    r.e14 = _m0[3];
+    r.e23 = _m1[0];
+    r.e24 = _m1[1];
+    r.e34 = _m1[2];
+    r.e1234 = _m1[3];
     return r;
 #else
     size_t i;

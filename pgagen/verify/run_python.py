@@ -4,9 +4,12 @@ arrays and with plain floats.
 
 from __future__ import annotations
 
+import contextlib
 import importlib.util
 import itertools
+import shutil
 import sys
+import tempfile
 import warnings
 from pathlib import Path
 
@@ -56,6 +59,13 @@ _py_counter = itertools.count()
 def run_python(folder: Path, manifest: dict, kernels: list[CheckedKernel],
                alg: AlgebraInfo) -> list[VerifyRow]:
     """Import the emitted Python module and check every kernel (and batch form) in it."""
+    with numba_cache_elsewhere():
+        return _run_module(folder, manifest, kernels, alg)
+
+
+def _run_module(folder: Path, manifest: dict, kernels: list[CheckedKernel],
+                alg: AlgebraInfo) -> list[VerifyRow]:
+    """:func:`run_python`'s work."""
     lang = "python"
     rel = manifest["files"]["python"]
     path = folder / rel
@@ -164,6 +174,27 @@ def _soa_adapter(k: CheckedKernel, fn, form: dict):
         return res if np.ndim(v[0]) else tuple(float(r[0]) for r in res)
 
     return call
+
+
+@contextlib.contextmanager
+def numba_cache_elsewhere():
+    """While the module is checked, numba (where installed) puts the cache of its compiled
+    forms (``cache=True``) in a temporary folder, not in ``__pycache__`` beside the module:
+    verify writes nothing into the folder it checks."""
+    config = sys.modules.get("numba.core.config")
+    if config is None:
+        try:
+            from numba.core import config
+        except Exception:          # noqa: BLE001 - no numba: the forms run the numpy kernels
+            yield
+            return
+    before, tmp = config.CACHE_DIR, tempfile.mkdtemp(prefix="pgagen-numba-")
+    config.CACHE_DIR = tmp
+    try:
+        yield
+    finally:
+        config.CACHE_DIR = before
+        shutil.rmtree(tmp, ignore_errors=True)
 
 
 def import_python(path: Path, modname: str):

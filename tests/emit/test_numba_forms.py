@@ -95,12 +95,14 @@ def test_without_numba_the_numpy_kernel_runs(products, monkeypatch):
 
 
 def test_verify_runs_the_compiled_forms_and_fails_when_broken(tmp_path):
-    """`pgagen verify` checks <k>_numba and <k>_batch_numba against the reference; two of the
-    compiled element's outputs swapped fail both while the numpy kernel passes."""
+    """`pgagen verify` checks <k>_numba and <k>_batch_numba against the reference (writing
+    nothing into the folder); two of the compiled element's outputs swapped fail both while
+    the numpy kernel passes."""
     out = gen_kernel(tmp_path, "M >> L", ["M:motor", "L:line"], ["M:normalized"], "float",
                      batch=True, lang="python")
     rows = {r.kernel: r for r in verify_dir(str(out), langs="python", out=None).rows}
     assert rows["k_numba"].ok and rows["k_batch_numba"].ok
+    assert not (out / "__pycache__").exists()       # numba's cache went elsewhere
     py = out / "pga3d.py"
     text = py.read_text()
     element = text.split("def _k_element(")[1].split("\n\n")[0]
