@@ -82,7 +82,7 @@ RESERVED_PREFIXES = {"glsl": "gl_", "wgsl": "__"}
 VECTOR_FORMS = {"soa": ("c", "rust_fn"), "batch_soa": ("c", "rust_fn", "python"),
                 "simd": ("c", "rust_fn"), "batch_simd": ("c",), "fold_simd": ("c",),
                 "vec4": ("c",), "affine": ("python",),
-                "batch_setup": ("c",)}
+                "batch_setup": ("c",), "numba": ("python",), "batch_numba": ("python",)}
 #: block type -> the namespace of each kind's conversions ``<prefix>_<kind>_{to,from}_<block>``
 #: (the GLSL vec4 blocks)
 CONVERSIONS = {"vec4": "c"}

@@ -30,12 +30,12 @@ def test_motor_motor_simd_verifies(tmp_path, scalar):
     assert entry["forms"]["simd"]["c"] == "pga3d_k_simd"
     # what one call executes, counted from the emitted statements
     assert entry["forms"]["simd"]["executes"] == (
-        "A * B on 4-lane vectors (product of two versors): 12 vector multiply-adds, 10 sign "
-        "multiplies, 6 shuffles, 8 broadcasts of struct fields")
+        "A * B on 8-lane vectors (product of two versors): 8 vector multiplies, 7 vector adds, "
+        "1 negation, 8 signed shuffles, 8 broadcasts of struct fields")
     text = (out / "pga3d_simd.h").read_text()
     # the scalar kernel's signature; vector extensions behind #if, the scalar kernel otherwise
     assert "static inline pga3d_motor pga3d_k_simd(pga3d_motor A, pga3d_motor B)" in text
-    assert "vector_size(16)" in text if scalar == "float" else "vector_size(32)" in text
+    assert "vector_size(32)" in text if scalar == "float" else "vector_size(64)" in text
     assert "return pga3d_k(A, B);" in text
     rows = _rows(out)
     assert rows["k_simd"].ok and rows["k"].ok
