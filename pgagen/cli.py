@@ -252,16 +252,25 @@ def _spec(args, name: str = "kernel"):
     return kernel_spec(args.expr, args.dim, args.inputs, args.assume, args.profile, name)
 
 
+def _warn(kernel) -> None:
+    """The kernel's one-line warnings on stderr (pgagen.derive.assumptions)."""
+    for line in kernel.warnings:
+        print(f"pgagen: warning: {one_line(line)}", file=sys.stderr)
+
+
 def cmd_derive(args) -> int:
     """``pgagen derive``: the kernel's program, one assignment a line."""
     k, _ = compile_request(_spec(args))
+    _warn(k)
     print("\n".join(derive_lines(k)))
     return 0
 
 
 def cmd_count(args) -> int:
     """``pgagen count``: naive and optimized operation counts."""
-    table = count_table(*compile_request(_spec(args), _batch_names(args)))
+    compiled = compile_request(_spec(args), _batch_names(args))
+    _warn(compiled[0])
+    table = count_table(*compiled)
     if args.format == "json":
         print(json.dumps(table))
         return 0
@@ -285,6 +294,7 @@ def cmd_gen(args) -> int:
     library_prefix(args.prefix, args.dim)
     out = check_out_dir(args.out)
     k, batches = compile_request(_spec(args, args.name), _batch_names(args))
+    _warn(k)
     files = gen_files(k, batches, langs, args.scalar, args.prefix)
     written = write_library(files, out, args.force)
     print(f"wrote {', '.join(sorted(files))} to {written}")

@@ -15,6 +15,7 @@ from pgagen.core import poly as P
 from pgagen.core.kinds import check_kind
 from pgagen.core.profiles import algebra
 from pgagen.derive import closed
+from pgagen.derive.assumptions import assumption_warnings, chain_warnings, check_normalizable
 from pgagen.frontend.expr import Call, ExprError, Name, Node, Number, names, parse, to_text
 from pgagen.simplify import sandwich as simplify
 from pgagen.symbolic import multivector as S
@@ -33,6 +34,7 @@ class Derivation:
     result: S.MV
     tree: Node
     reduced_terms: dict | None = None     # result reduced modulo the ideal (kernel.py)
+    warnings: tuple[str, ...] = ()        # one line each: assumptions, operator chains
 
 
 def parse_inputs(specs: list[str]) -> list[tuple[str, str]]:
@@ -76,11 +78,14 @@ def derive(text: str | Node, dim: int, inputs: list[tuple[str, str]],
         check_kind(kind, dim, f" for input {name}")
         ass = [w for n, w in assumptions if n == name]
         env[name] = ctx.add_input(name, kind, ass)
+        if "normalized" in ass:
+            check_normalizable(env[name], name, kind)
     for n in names(tree):
         if n not in env and n not in alg.by_name:
             pos = _find_name(tree, n)
             raise ExprError(f"unknown name '{n}' (declare it with --in {n}:KIND)", pos)
-    return Derivation(ctx, evaluate(tree, env, ctx), tree)
+    warned = assumption_warnings(tree, inputs, assumptions, dim) + chain_warnings(tree)
+    return Derivation(ctx, evaluate(tree, env, ctx), tree, warnings=tuple(warned))
 
 
 def _find_name(tree: Node, name: str) -> int:

@@ -50,6 +50,11 @@ class Kernel:
     strategy: Strategy
 
     @property
+    def warnings(self) -> tuple[str, ...]:
+        """The derivation's one-line warnings (pgagen.derive.assumptions)."""
+        return self.derivation.warnings
+
+    @property
     def ctx(self):
         """The derivation's context."""
         return self.derivation.ctx

@@ -85,6 +85,7 @@ def _sandwich(v: S.MV, x: S.MV, involute: bool, invert: bool) -> S.MV:
         res = S.gp(S.gp(v, xx), inv)
     if unit:
         res = S.grade_select(res, xx.grades())
+        res.unit = x.unit        # a unit versor moved by a unit versor stays unit
     return res
 
 
@@ -95,8 +96,8 @@ def divide(a: S.MV, b: S.MV, node: Node | None = None) -> S.MV:
         b = materialize(b, hint="d")
     if b.ctx.strategy.materialize and not _is_input_like(a):
         a = materialize(a, hint="a")
-    try:
-        inv = S.inverse(b)
+    try:   # a unit divisor's inverse is its reverse, so a quotient of units is one
+        inv = S.reverse(b) if b.unit else S.inverse(b)
     except S.DeriveError as err:
         if node is None:
             raise
