@@ -243,6 +243,20 @@ def _scalar(value):
     return float(value) if isinstance(value, (int, float)) else value
 
 
+
+#: True: every kernel that assumes them checks that its unit inputs have weight 1 and its
+#: normalized inputs V satisfy V ~V = 1, each residual within ASSUMPTION_TOLERANCE in
+#: absolute value (AssertionError otherwise); False by default, outside the counted code
+CHECK_ASSUMPTIONS = False
+ASSUMPTION_TOLERANCE = 1e-6
+
+
+def _assumed(ok, what):
+    """AssertionError naming the assumption where ``ok`` fails (anywhere, for arrays)."""
+    if not _np.all(ok):
+        raise AssertionError(f"assumption does not hold: {what}")
+
+
 def _ieee(x):
     """Plain numbers as numpy float64, so a division by zero gives inf/nan as in C."""
     if isinstance(x, tuple):
@@ -312,6 +326,8 @@ def rotor_from_point_angle(P, phi):
     strategy: shared subexpressions
     ops: 3 mul, 3 neg, 1 cos, 1 sin
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed((_np.abs(P.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "rotor_from_point_angle: P:unit (weight 1)")
     _t0 = 0.5 * phi
     _d3 = _np.cos(_t0)
     _d4 = _np.sin(_t0)
@@ -335,6 +351,10 @@ def motor_on_unit_point(M, P):
     strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
     ops: 8 mul, 6 add
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed((_np.abs(M.s * M.s + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "motor_on_unit_point: M:normalized (M ~M = 1)")
+    if CHECK_ASSUMPTIONS:
+        _assumed((_np.abs(P.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "motor_on_unit_point: P:unit (weight 1)")
     _d6 = M.e20 - M.e12 * P.e20
     _d7 = M.e01 - M.e12 * P.e01
     _d8 = 2.0 * (M.s * _d6 + M.e12 * _d7) + P.e01
@@ -349,6 +369,10 @@ def join_unit_points(P, Q):
     strategy: shared subexpressions
     ops: 2 mul, 3 add
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed((_np.abs(P.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "join_unit_points: P:unit (weight 1)")
+    if CHECK_ASSUMPTIONS:
+        _assumed((_np.abs(Q.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "join_unit_points: Q:unit (weight 1)")
     return _make(Line, P.e20 * Q.e01 - P.e01 * Q.e20, P.e01 - Q.e01, Q.e20 - P.e20)
 
 
@@ -434,6 +458,10 @@ def distance_points(P, Q):
     strategy: shared subexpressions
     ops: 6 mul, 5 add, 1 sqrt
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed((_np.abs(P.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "distance_points: P:unit (weight 1)")
+    if CHECK_ASSUMPTIONS:
+        _assumed((_np.abs(Q.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "distance_points: Q:unit (weight 1)")
     return _scalar(_np.sqrt(P.e01 * (P.e01 - 2.0 * Q.e01) + P.e20 * (P.e20 - 2.0 * Q.e20) + Q.e01 * Q.e01 + Q.e20 * Q.e20))
 
 
@@ -476,6 +504,8 @@ def log_motor(M):
     """
     M = _ieee(M)
     with _np.errstate(divide='ignore', invalid='ignore'):
+        if CHECK_ASSUMPTIONS:
+            _assumed((_np.abs(M.s * M.s + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "log_motor: M:normalized (M ~M = 1)")
         _d4 = M.e12 * M.e12
         _d5 = _np.arccos(M.s)
         def _b0_then(_d5):
@@ -512,6 +542,8 @@ def sqrt_motor(M):
     """
     M = _ieee(M)
     with _np.errstate(divide='ignore', invalid='ignore'):
+        if CHECK_ASSUMPTIONS:
+            _assumed((_np.abs(M.s * M.s + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "sqrt_motor: M:normalized (M ~M = 1)")
         def _b0_then(M):
             _d4 = M.e12 * M.e12
             _d6 = _d4 / (1.0 - M.s)
@@ -538,6 +570,8 @@ def interpolate_motor(M, t):
     M = _ieee(M)
     t = _ieee(t)
     with _np.errstate(divide='ignore', invalid='ignore'):
+        if CHECK_ASSUMPTIONS:
+            _assumed((_np.abs(M.s * M.s + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "interpolate_motor: M:normalized (M ~M = 1)")
         _t0 = M.e12 * M.e12
         _d5 = _t0
         _d6 = _np.arccos(M.s)
@@ -646,6 +680,8 @@ def exp_of_log(M):
     """
     M = _ieee(M)
     with _np.errstate(divide='ignore', invalid='ignore'):
+        if CHECK_ASSUMPTIONS:
+            _assumed((_np.abs(M.s * M.s + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "exp_of_log: M:normalized (M ~M = 1)")
         _t0 = M.e12 * M.e12
         _d4 = _t0
         _d5 = _np.arccos(M.s)
@@ -698,6 +734,8 @@ def sqrt_squared(M):
     """
     M = _ieee(M)
     with _np.errstate(divide='ignore', invalid='ignore'):
+        if CHECK_ASSUMPTIONS:
+            _assumed((_np.abs(M.s * M.s + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "sqrt_squared: M:normalized (M ~M = 1)")
         _t0 = M.e12 * M.e12
         def _b0_then(M, _t0):
             _d4 = _t0
@@ -1999,6 +2037,8 @@ def motor_on_line(V, X):
     strategy: reduced modulo the normalization ideal, shared subexpressions
     ops: 11 mul, 6 add
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed((_np.abs(V.s * V.s + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "motor_on_line: V:normalized (V ~V = 1)")
     _d7 = V.s * X.e1 + V.e12 * X.e2
     _d8 = V.e12 * X.e1 - V.s * X.e2
     return _make(Line, 2.0 * (V.e01 * _d7 + V.e20 * _d8) + X.e0, X.e1 - 2.0 * (V.e12 * _d8), X.e2 - 2.0 * (V.e12 * _d7))
@@ -2011,6 +2051,8 @@ def motor_on_point(V, X):
     strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
     ops: 10 mul, 6 add
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed((_np.abs(V.s * V.s + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "motor_on_point: V:normalized (V ~V = 1)")
     _d7 = V.e20 * X.e12 - V.e12 * X.e20
     _d8 = V.e01 * X.e12 - V.e12 * X.e01
     _d9 = 2.0 * (V.s * _d7 + V.e12 * _d8) + X.e01
@@ -2025,6 +2067,8 @@ def motor_on_direction(V, X):
     strategy: reduced modulo the normalization ideal, shared subexpressions
     ops: 8 mul, 4 add
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed((_np.abs(V.s * V.s + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "motor_on_direction: V:normalized (V ~V = 1)")
     return _make(Direction, X.e01 - 2.0 * (V.e12 * (V.e12 * X.e01 + V.s * X.e20)), 2.0 * (V.e12 * (V.s * X.e01 - V.e12 * X.e20)) + X.e20)
 
 
@@ -2035,6 +2079,8 @@ def rotor_on_line(V, X):
     strategy: reduced modulo the normalization ideal, shared subexpressions
     ops: 8 mul, 4 add
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed((_np.abs(V.s * V.s + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "rotor_on_line: V:normalized (V ~V = 1)")
     return _make(Line, X.e0, 2.0 * (V.e12 * (V.s * X.e2 - V.e12 * X.e1)) + X.e1, X.e2 - 2.0 * (V.e12 * (V.s * X.e1 + V.e12 * X.e2)))
 
 
@@ -2045,6 +2091,8 @@ def rotor_on_point(V, X):
     strategy: reduced modulo the normalization ideal, shared subexpressions
     ops: 8 mul, 4 add
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed((_np.abs(V.s * V.s + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "rotor_on_point: V:normalized (V ~V = 1)")
     return _make(Point, X.e01 - 2.0 * (V.e12 * (V.e12 * X.e01 + V.s * X.e20)), 2.0 * (V.e12 * (V.s * X.e01 - V.e12 * X.e20)) + X.e20, X.e12)
 
 
@@ -2055,6 +2103,8 @@ def rotor_on_direction(V, X):
     strategy: reduced modulo the normalization ideal, shared subexpressions
     ops: 8 mul, 4 add
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed((_np.abs(V.s * V.s + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "rotor_on_direction: V:normalized (V ~V = 1)")
     return _make(Direction, X.e01 - 2.0 * (V.e12 * (V.e12 * X.e01 + V.s * X.e20)), 2.0 * (V.e12 * (V.s * X.e01 - V.e12 * X.e20)) + X.e20)
 
 
@@ -2065,6 +2115,8 @@ def translator_on_line(V, X):
     strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
     ops: 4 mul, 2 add
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed((_np.abs(V.s * V.s - 1.0) <= ASSUMPTION_TOLERANCE), "translator_on_line: V:normalized (V ~V = 1)")
     _d6 = V.e01 * X.e1 - V.e20 * X.e2
     _d7 = X.e0 + 2.0 * (V.s * _d6)
     return _make(Line, _d7, X.e1, X.e2)
@@ -2077,6 +2129,8 @@ def translator_on_point(V, X):
     strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
     ops: 6 mul, 2 add
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed((_np.abs(V.s * V.s - 1.0) <= ASSUMPTION_TOLERANCE), "translator_on_point: V:normalized (V ~V = 1)")
     _d6 = V.e20 * X.e12
     _d8 = X.e01 + 2.0 * (V.s * _d6)
     _d7 = V.e01 * X.e12
@@ -2091,6 +2145,8 @@ def translator_on_direction(V, X):
     strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
     ops: none
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed((_np.abs(V.s * V.s - 1.0) <= ASSUMPTION_TOLERANCE), "translator_on_direction: V:normalized (V ~V = 1)")
     return _make(Direction, X.e01, X.e20)
 
 
@@ -2101,6 +2157,8 @@ def line_on_line(V, X):
     strategy: reduced modulo the normalization ideal, shared subexpressions
     ops: 10 mul, 5 add
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed((_np.abs(V.e1 * V.e1 + V.e2 * V.e2 - 1.0) <= ASSUMPTION_TOLERANCE), "line_on_line: V:normalized (V ~V = 1)")
     _t0 = V.e1 * X.e1 + V.e2 * X.e2
     return _make(Line, X.e0 - 2.0 * (V.e0 * _t0), 2.0 * (V.e2 * (V.e2 * X.e1 - V.e1 * X.e2)) - X.e1, X.e2 - 2.0 * (V.e2 * _t0))
 
@@ -2112,6 +2170,8 @@ def line_on_point(V, X):
     strategy: reduced modulo the normalization ideal, shared subexpressions
     ops: 9 mul, 6 add, 1 neg
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed((_np.abs(V.e1 * V.e1 + V.e2 * V.e2 - 1.0) <= ASSUMPTION_TOLERANCE), "line_on_point: V:normalized (V ~V = 1)")
     _t0 = V.e2 * X.e01
     _t1 = V.e0 * X.e12
     return _make(Point, 2.0 * (V.e2 * (_t0 + V.e1 * X.e20 + _t1)) - X.e01, 2.0 * (V.e1 * (_t0 + _t1) - V.e2 * V.e2 * X.e20) + X.e20, -X.e12)
@@ -2124,6 +2184,8 @@ def line_on_direction(V, X):
     strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
     ops: 6 mul, 3 add
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed((_np.abs(V.e1 * V.e1 + V.e2 * V.e2 - 1.0) <= ASSUMPTION_TOLERANCE), "line_on_direction: V:normalized (V ~V = 1)")
     _d5 = V.e2 * X.e20 - V.e1 * X.e01
     _d6 = X.e01 + 2.0 * (V.e1 * _d5)
     _d7 = X.e20 - 2.0 * (V.e2 * _d5)
@@ -2137,6 +2199,8 @@ def point_on_line(V, X):
     strategy: reduced modulo the normalization ideal, shared subexpressions
     ops: 4 mul, 2 add, 2 neg
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed((_np.abs(V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "point_on_line: V:normalized (V ~V = 1)")
     return _make(Line, 2.0 * (V.e12 * (V.e20 * X.e1 + V.e01 * X.e2)) + X.e0, -X.e1, -X.e2)
 
 
@@ -2147,6 +2211,8 @@ def point_on_point(V, X):
     strategy: reduced modulo the normalization ideal, shared subexpressions
     ops: 6 mul, 2 add
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed((_np.abs(V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "point_on_point: V:normalized (V ~V = 1)")
     return _make(Point, 2.0 * (V.e01 * V.e12 * X.e12) - X.e01, 2.0 * (V.e20 * V.e12 * X.e12) - X.e20, X.e12)
 
 
@@ -2157,6 +2223,8 @@ def point_on_direction(V, X):
     strategy: reduced modulo the normalization ideal, shared subexpressions
     ops: 2 neg
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed((_np.abs(V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "point_on_direction: V:normalized (V ~V = 1)")
     return _make(Direction, -X.e01, -X.e20)
 
 
@@ -2376,6 +2444,8 @@ def motor_on_unit_point_setup(M):
     strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
     ops: 10 mul, 3 add, 1 neg
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed((_np.abs(M.s * M.s + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "motor_on_unit_point_setup: M:normalized (M ~M = 1)")
     return _make(MotorOnUnitPointCoefs, M.s * M.s - M.e12 * M.e12, -(2.0 * (M.s * M.e12)), 2.0 * (M.s * M.e20 + M.e01 * M.e12), 2.0 * (M.e20 * M.e12 - M.s * M.e01))
 
 
@@ -2385,6 +2455,8 @@ def motor_on_unit_point_apply(S, P):
     strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
     ops: 4 mul, 4 add
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed((_np.abs(P.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "motor_on_unit_point_apply: P:unit (weight 1)")
     return _make(Point, P.e01 * S.c0 + P.e20 * S.c1 + S.e01_1, P.e20 * S.c0 + S.e20_1 - P.e01 * S.c1, 1.0)
 
 
@@ -2394,6 +2466,8 @@ def motor_on_line_setup(V):
     strategy: reduced modulo the normalization ideal, shared subexpressions
     ops: 10 mul, 3 add
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed((_np.abs(V.s * V.s + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "motor_on_line_setup: V:normalized (V ~V = 1)")
     return _make(MotorOnLineCoefs, 2.0 * (V.s * V.e01 + V.e20 * V.e12), 2.0 * (V.e01 * V.e12 - V.s * V.e20), V.s * V.s - V.e12 * V.e12, 2.0 * (V.s * V.e12))
 
 
@@ -2412,6 +2486,8 @@ def motor_on_point_setup(V):
     strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
     ops: 10 mul, 3 add, 1 neg
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed((_np.abs(V.s * V.s + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "motor_on_point_setup: V:normalized (V ~V = 1)")
     return _make(MotorOnPointCoefs, V.s * V.s - V.e12 * V.e12, -(2.0 * (V.s * V.e12)), 2.0 * (V.s * V.e20 + V.e01 * V.e12), 2.0 * (V.e20 * V.e12 - V.s * V.e01))
 
 
@@ -2430,6 +2506,8 @@ def motor_on_direction_setup(V):
     strategy: reduced modulo the normalization ideal, shared subexpressions
     ops: 4 mul, 1 add, 1 neg
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed((_np.abs(V.s * V.s + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "motor_on_direction_setup: V:normalized (V ~V = 1)")
     return _make(MotorOnDirectionCoefs, V.s * V.s - V.e12 * V.e12, -(2.0 * (V.s * V.e12)))
 
 

@@ -2325,6 +2325,10 @@ pub fn line_from_normal_distance(nx: f64, ny: f64, delta: f64) -> Line {
 #[inline]
 #[must_use]
 pub fn rotor_from_point_angle(p: Point, phi: f64) -> Motor {
+    debug_assert!(
+        (p.e12 - 1.0_f64) <= 1e-6 && (p.e12 - 1.0_f64) >= -1e-6,
+        "rotor_from_point_angle: P:unit (weight 1)"
+    );
     let _t0 = 0.5_f64 * phi;
     let _d3 = _t0.cos();
     let _d4 = _t0.sin();
@@ -2357,6 +2361,15 @@ pub fn translator_from_vector(x: f64, y: f64) -> Translator {
 #[inline]
 #[must_use]
 pub fn motor_on_unit_point(m: Motor, p: Point) -> Point {
+    debug_assert!(
+        (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) <= 1e-6
+            && (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) >= -1e-6,
+        "motor_on_unit_point: M:normalized (M ~M = 1)"
+    );
+    debug_assert!(
+        (p.e12 - 1.0_f64) <= 1e-6 && (p.e12 - 1.0_f64) >= -1e-6,
+        "motor_on_unit_point: P:unit (weight 1)"
+    );
     let _d6 = _fnma(m.e12, p.e20, m.e20);
     let _d7 = _fnma(m.e12, p.e01, m.e01);
     let _d8 = _fma(2.0_f64, _fma(m.e12, _d7, m.s * _d6), p.e01);
@@ -2375,6 +2388,14 @@ pub fn motor_on_unit_point(m: Motor, p: Point) -> Point {
 #[inline]
 #[must_use]
 pub fn join_unit_points(p: Point, q: Point) -> Line {
+    debug_assert!(
+        (p.e12 - 1.0_f64) <= 1e-6 && (p.e12 - 1.0_f64) >= -1e-6,
+        "join_unit_points: P:unit (weight 1)"
+    );
+    debug_assert!(
+        (q.e12 - 1.0_f64) <= 1e-6 && (q.e12 - 1.0_f64) >= -1e-6,
+        "join_unit_points: Q:unit (weight 1)"
+    );
     Line {
         e0: _fnma(p.e01, q.e20, p.e20 * q.e01),
         e1: p.e01 - q.e01,
@@ -2519,6 +2540,14 @@ pub fn point_projected_on_line(l: Line, p: Point) -> Point {
 #[inline]
 #[must_use]
 pub fn distance_points(p: Point, q: Point) -> f64 {
+    debug_assert!(
+        (p.e12 - 1.0_f64) <= 1e-6 && (p.e12 - 1.0_f64) >= -1e-6,
+        "distance_points: P:unit (weight 1)"
+    );
+    debug_assert!(
+        (q.e12 - 1.0_f64) <= 1e-6 && (q.e12 - 1.0_f64) >= -1e-6,
+        "distance_points: Q:unit (weight 1)"
+    );
     _fma(
         q.e20,
         q.e20,
@@ -2589,6 +2618,11 @@ pub fn exp_bivector(b: Point) -> Motor {
 #[inline]
 #[must_use]
 pub fn log_motor(m: Motor) -> Point {
+    debug_assert!(
+        (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) <= 1e-6
+            && (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) >= -1e-6,
+        "log_motor: M:normalized (M ~M = 1)"
+    );
     let _d4 = m.e12 * m.e12;
     let _d5 = m.s.acos();
     let _d6 = if m.s < 0.0_f64 {
@@ -2635,6 +2669,11 @@ pub fn log_motor(m: Motor) -> Point {
 #[inline]
 #[must_use]
 pub fn sqrt_motor(m: Motor) -> Motor {
+    debug_assert!(
+        (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) <= 1e-6
+            && (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) >= -1e-6,
+        "sqrt_motor: M:normalized (M ~M = 1)"
+    );
     let _d6 = if m.s < 0.0_f64 {
         let _d4 = m.e12 * m.e12;
         _d4 / (1.0_f64 - m.s)
@@ -2661,6 +2700,11 @@ pub fn sqrt_motor(m: Motor) -> Motor {
 #[inline]
 #[must_use]
 pub fn interpolate_motor(m: Motor, t: f64) -> Motor {
+    debug_assert!(
+        (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) <= 1e-6
+            && (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) >= -1e-6,
+        "interpolate_motor: M:normalized (M ~M = 1)"
+    );
     let _t0 = m.e12 * m.e12;
     let _d5 = _t0;
     let _d6 = m.s.acos();
@@ -2818,6 +2862,11 @@ pub fn log_of_exp(b: Point) -> Point {
 #[inline]
 #[must_use]
 pub fn exp_of_log(m: Motor) -> Motor {
+    debug_assert!(
+        (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) <= 1e-6
+            && (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) >= -1e-6,
+        "exp_of_log: M:normalized (M ~M = 1)"
+    );
     let _t0 = m.e12 * m.e12;
     let _d4 = _t0;
     let _d5 = m.s.acos();
@@ -2895,6 +2944,11 @@ pub fn exp_of_log(m: Motor) -> Motor {
 #[inline]
 #[must_use]
 pub fn sqrt_squared(m: Motor) -> Motor {
+    debug_assert!(
+        (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) <= 1e-6
+            && (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) >= -1e-6,
+        "sqrt_squared: M:normalized (M ~M = 1)"
+    );
     let _t0 = m.e12 * m.e12;
     let _d6 = if m.s < 0.0_f64 {
         let _d4 = _t0;
@@ -4673,6 +4727,11 @@ pub fn lc_motor_motor(a: Motor, b: Motor) -> Motor {
 #[inline]
 #[must_use]
 pub fn motor_on_line(v: Motor, x: Line) -> Line {
+    debug_assert!(
+        (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) <= 1e-6
+            && (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) >= -1e-6,
+        "motor_on_line: V:normalized (V ~V = 1)"
+    );
     let _d7 = _fma(v.e12, x.e2, v.s * x.e1);
     let _d8 = _fnma(v.s, x.e2, v.e12 * x.e1);
     Line {
@@ -4689,6 +4748,11 @@ pub fn motor_on_line(v: Motor, x: Line) -> Line {
 #[inline]
 #[must_use]
 pub fn motor_on_point(v: Motor, x: Point) -> Point {
+    debug_assert!(
+        (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) <= 1e-6
+            && (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) >= -1e-6,
+        "motor_on_point: V:normalized (V ~V = 1)"
+    );
     let _d7 = _fnma(v.e12, x.e20, v.e20 * x.e12);
     let _d8 = _fnma(v.e12, x.e01, v.e01 * x.e12);
     let _d9 = _fma(2.0_f64, _fma(v.e12, _d8, v.s * _d7), x.e01);
@@ -4707,6 +4771,11 @@ pub fn motor_on_point(v: Motor, x: Point) -> Point {
 #[inline]
 #[must_use]
 pub fn motor_on_direction(v: Motor, x: Direction) -> Direction {
+    debug_assert!(
+        (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) <= 1e-6
+            && (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) >= -1e-6,
+        "motor_on_direction: V:normalized (V ~V = 1)"
+    );
     Direction {
         e01: _fnma(2.0_f64, v.e12 * _fma(v.s, x.e20, v.e12 * x.e01), x.e01),
         e20: _fma(2.0_f64, v.e12 * _fnma(v.e12, x.e20, v.s * x.e01), x.e20),
@@ -4720,6 +4789,11 @@ pub fn motor_on_direction(v: Motor, x: Direction) -> Direction {
 #[inline]
 #[must_use]
 pub fn rotor_on_line(v: Rotor, x: Line) -> Line {
+    debug_assert!(
+        (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) <= 1e-6
+            && (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) >= -1e-6,
+        "rotor_on_line: V:normalized (V ~V = 1)"
+    );
     Line {
         e0: x.e0,
         e1: _fma(2.0_f64, v.e12 * _fnma(v.e12, x.e1, v.s * x.e2), x.e1),
@@ -4734,6 +4808,11 @@ pub fn rotor_on_line(v: Rotor, x: Line) -> Line {
 #[inline]
 #[must_use]
 pub fn rotor_on_point(v: Rotor, x: Point) -> Point {
+    debug_assert!(
+        (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) <= 1e-6
+            && (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) >= -1e-6,
+        "rotor_on_point: V:normalized (V ~V = 1)"
+    );
     Point {
         e01: _fnma(2.0_f64, v.e12 * _fma(v.s, x.e20, v.e12 * x.e01), x.e01),
         e20: _fma(2.0_f64, v.e12 * _fnma(v.e12, x.e20, v.s * x.e01), x.e20),
@@ -4748,6 +4827,11 @@ pub fn rotor_on_point(v: Rotor, x: Point) -> Point {
 #[inline]
 #[must_use]
 pub fn rotor_on_direction(v: Rotor, x: Direction) -> Direction {
+    debug_assert!(
+        (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) <= 1e-6
+            && (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) >= -1e-6,
+        "rotor_on_direction: V:normalized (V ~V = 1)"
+    );
     Direction {
         e01: _fnma(2.0_f64, v.e12 * _fma(v.s, x.e20, v.e12 * x.e01), x.e01),
         e20: _fma(2.0_f64, v.e12 * _fnma(v.e12, x.e20, v.s * x.e01), x.e20),
@@ -4761,6 +4845,10 @@ pub fn rotor_on_direction(v: Rotor, x: Direction) -> Direction {
 #[inline]
 #[must_use]
 pub fn translator_on_line(v: Translator, x: Line) -> Line {
+    debug_assert!(
+        (v.s * v.s - 1.0_f64) <= 1e-6 && (v.s * v.s - 1.0_f64) >= -1e-6,
+        "translator_on_line: V:normalized (V ~V = 1)"
+    );
     let _d6 = _fnma(v.e20, x.e2, v.e01 * x.e1);
     let _d7 = _fma(2.0_f64, v.s * _d6, x.e0);
     Line {
@@ -4777,6 +4865,10 @@ pub fn translator_on_line(v: Translator, x: Line) -> Line {
 #[inline]
 #[must_use]
 pub fn translator_on_point(v: Translator, x: Point) -> Point {
+    debug_assert!(
+        (v.s * v.s - 1.0_f64) <= 1e-6 && (v.s * v.s - 1.0_f64) >= -1e-6,
+        "translator_on_point: V:normalized (V ~V = 1)"
+    );
     let _d6 = v.e20 * x.e12;
     let _d8 = _fma(2.0_f64, v.s * _d6, x.e01);
     let _d7 = v.e01 * x.e12;
@@ -4796,6 +4888,10 @@ pub fn translator_on_point(v: Translator, x: Point) -> Point {
 #[must_use]
 pub fn translator_on_direction(v: Translator, x: Direction) -> Direction {
     let _ = v;
+    debug_assert!(
+        (v.s * v.s - 1.0_f64) <= 1e-6 && (v.s * v.s - 1.0_f64) >= -1e-6,
+        "translator_on_direction: V:normalized (V ~V = 1)"
+    );
     Direction {
         e01: x.e01,
         e20: x.e20,
@@ -4809,6 +4905,11 @@ pub fn translator_on_direction(v: Translator, x: Direction) -> Direction {
 #[inline]
 #[must_use]
 pub fn line_on_line(v: Line, x: Line) -> Line {
+    debug_assert!(
+        (v.e1 * v.e1 - _fnma(v.e2, v.e2, 1.0_f64)) <= 1e-6
+            && (v.e1 * v.e1 - _fnma(v.e2, v.e2, 1.0_f64)) >= -1e-6,
+        "line_on_line: V:normalized (V ~V = 1)"
+    );
     let _t0 = _fma(v.e2, x.e2, v.e1 * x.e1);
     Line {
         e0: _fnma(2.0_f64, v.e0 * _t0, x.e0),
@@ -4824,6 +4925,11 @@ pub fn line_on_line(v: Line, x: Line) -> Line {
 #[inline]
 #[must_use]
 pub fn line_on_point(v: Line, x: Point) -> Point {
+    debug_assert!(
+        (v.e1 * v.e1 - _fnma(v.e2, v.e2, 1.0_f64)) <= 1e-6
+            && (v.e1 * v.e1 - _fnma(v.e2, v.e2, 1.0_f64)) >= -1e-6,
+        "line_on_point: V:normalized (V ~V = 1)"
+    );
     let _t0 = v.e2 * x.e01;
     let _t1 = v.e0 * x.e12;
     Point {
@@ -4844,6 +4950,11 @@ pub fn line_on_point(v: Line, x: Point) -> Point {
 #[inline]
 #[must_use]
 pub fn line_on_direction(v: Line, x: Direction) -> Direction {
+    debug_assert!(
+        (v.e1 * v.e1 - _fnma(v.e2, v.e2, 1.0_f64)) <= 1e-6
+            && (v.e1 * v.e1 - _fnma(v.e2, v.e2, 1.0_f64)) >= -1e-6,
+        "line_on_direction: V:normalized (V ~V = 1)"
+    );
     let _d5 = _fnma(v.e1, x.e01, v.e2 * x.e20);
     let _d6 = _fma(2.0_f64, v.e1 * _d5, x.e01);
     let _d7 = _fnma(2.0_f64, v.e2 * _d5, x.e20);
@@ -4857,6 +4968,10 @@ pub fn line_on_direction(v: Line, x: Direction) -> Direction {
 #[inline]
 #[must_use]
 pub fn point_on_line(v: Point, x: Line) -> Line {
+    debug_assert!(
+        (v.e12 * v.e12 - 1.0_f64) <= 1e-6 && (v.e12 * v.e12 - 1.0_f64) >= -1e-6,
+        "point_on_line: V:normalized (V ~V = 1)"
+    );
     Line {
         e0: _fma(2.0_f64, v.e12 * _fma(v.e01, x.e2, v.e20 * x.e1), x.e0),
         e1: -x.e1,
@@ -4871,6 +4986,10 @@ pub fn point_on_line(v: Point, x: Line) -> Line {
 #[inline]
 #[must_use]
 pub fn point_on_point(v: Point, x: Point) -> Point {
+    debug_assert!(
+        (v.e12 * v.e12 - 1.0_f64) <= 1e-6 && (v.e12 * v.e12 - 1.0_f64) >= -1e-6,
+        "point_on_point: V:normalized (V ~V = 1)"
+    );
     Point {
         e01: 2.0_f64 * (v.e01 * v.e12 * x.e12) - x.e01,
         e20: 2.0_f64 * (v.e20 * v.e12 * x.e12) - x.e20,
@@ -4886,6 +5005,10 @@ pub fn point_on_point(v: Point, x: Point) -> Point {
 #[must_use]
 pub fn point_on_direction(v: Point, x: Direction) -> Direction {
     let _ = v;
+    debug_assert!(
+        (v.e12 * v.e12 - 1.0_f64) <= 1e-6 && (v.e12 * v.e12 - 1.0_f64) >= -1e-6,
+        "point_on_direction: V:normalized (V ~V = 1)"
+    );
     Direction {
         e01: -x.e01,
         e20: -x.e20,
@@ -5141,6 +5264,11 @@ pub fn normalize_translator(x: Translator) -> Translator {
 #[inline]
 #[must_use]
 pub fn motor_on_unit_point_setup(m: Motor) -> MotorOnUnitPointCoefs {
+    debug_assert!(
+        (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) <= 1e-6
+            && (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) >= -1e-6,
+        "motor_on_unit_point_setup: M:normalized (M ~M = 1)"
+    );
     MotorOnUnitPointCoefs {
         c0: _fnma(m.e12, m.e12, m.s * m.s),
         c1: -(2.0_f64 * (m.s * m.e12)),
@@ -5155,6 +5283,10 @@ pub fn motor_on_unit_point_setup(m: Motor) -> MotorOnUnitPointCoefs {
 #[inline]
 #[must_use]
 pub fn motor_on_unit_point_apply(s: MotorOnUnitPointCoefs, p: Point) -> Point {
+    debug_assert!(
+        (p.e12 - 1.0_f64) <= 1e-6 && (p.e12 - 1.0_f64) >= -1e-6,
+        "motor_on_unit_point_apply: P:unit (weight 1)"
+    );
     Point {
         e01: _fma(p.e20, s.c1, _fma(p.e01, s.c0, s.e01_1)),
         e20: _fnma(p.e01, s.c1, _fma(p.e20, s.c0, s.e20_1)),
@@ -5168,6 +5300,11 @@ pub fn motor_on_unit_point_apply(s: MotorOnUnitPointCoefs, p: Point) -> Point {
 #[inline]
 #[must_use]
 pub fn motor_on_line_setup(v: Motor) -> MotorOnLineCoefs {
+    debug_assert!(
+        (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) <= 1e-6
+            && (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) >= -1e-6,
+        "motor_on_line_setup: V:normalized (V ~V = 1)"
+    );
     MotorOnLineCoefs {
         e0_e1: 2.0_f64 * _fma(v.e20, v.e12, v.s * v.e01),
         e0_e2: 2.0_f64 * _fnma(v.s, v.e20, v.e01 * v.e12),
@@ -5195,6 +5332,11 @@ pub fn motor_on_line_apply(s: MotorOnLineCoefs, x: Line) -> Line {
 #[inline]
 #[must_use]
 pub fn motor_on_point_setup(v: Motor) -> MotorOnPointCoefs {
+    debug_assert!(
+        (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) <= 1e-6
+            && (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) >= -1e-6,
+        "motor_on_point_setup: V:normalized (V ~V = 1)"
+    );
     MotorOnPointCoefs {
         c0: _fnma(v.e12, v.e12, v.s * v.s),
         c1: -(2.0_f64 * (v.s * v.e12)),
@@ -5222,6 +5364,11 @@ pub fn motor_on_point_apply(s: MotorOnPointCoefs, x: Point) -> Point {
 #[inline]
 #[must_use]
 pub fn motor_on_direction_setup(v: Motor) -> MotorOnDirectionCoefs {
+    debug_assert!(
+        (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) <= 1e-6
+            && (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) >= -1e-6,
+        "motor_on_direction_setup: V:normalized (V ~V = 1)"
+    );
     MotorOnDirectionCoefs {
         c0: _fnma(v.e12, v.e12, v.s * v.s),
         c1: -(2.0_f64 * (v.s * v.e12)),

@@ -3098,6 +3098,21 @@ pub fn plane_from_normal_distance(nx: f64, ny: f64, nz: f64, delta: f64) -> Plan
 #[inline]
 #[must_use]
 pub fn rotor_from_line_angle(l: Line, phi: f64) -> Motor {
+    debug_assert!(
+        (_fma(l.e12, l.e12, l.e23 * l.e23) - _fnma(l.e31, l.e31, 1.0_f64)) <= 1e-6
+            && (_fma(l.e12, l.e12, l.e23 * l.e23) - _fnma(l.e31, l.e31, 1.0_f64)) >= -1e-6
+            && (-_fma(
+                2.0_f64,
+                l.e12 * l.e03,
+                _fma(2.0_f64, l.e31 * l.e02, 2.0_f64 * (l.e23 * l.e01))
+            )) <= 1e-6
+            && (-_fma(
+                2.0_f64,
+                l.e12 * l.e03,
+                _fma(2.0_f64, l.e31 * l.e02, 2.0_f64 * (l.e23 * l.e01))
+            )) >= -1e-6,
+        "rotor_from_line_angle: L:normalized (L ~L = 1)"
+    );
     let _t0 = 0.5_f64 * phi;
     let _d7 = _t0.cos();
     let _d8 = _t0.sin();
@@ -3135,6 +3150,34 @@ pub fn translator_from_vector(x: f64, y: f64, z: f64) -> Translator {
 #[inline]
 #[must_use]
 pub fn motor_on_unit_point(m: Motor, p: Point) -> Point {
+    debug_assert!(
+        (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64))) <= 1e-6
+            && (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+                >= -1e-6
+            && (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) <= 1e-6
+            && (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) >= -1e-6,
+        "motor_on_unit_point: M:normalized (M ~M = 1)"
+    );
+    debug_assert!(
+        (p.e123 - 1.0_f64) <= 1e-6 && (p.e123 - 1.0_f64) >= -1e-6,
+        "motor_on_unit_point: P:unit (weight 1)"
+    );
     let _d12 = m.e23 * p.e021 - _fma(m.e12, p.e032, m.e02);
     let _d13 = _fnma(m.e31, p.e032, _fma(m.e23, p.e013, m.e03));
     let _d11 = _fnma(m.e12, p.e013, _fma(m.e31, p.e021, m.e01));
@@ -3180,6 +3223,14 @@ pub fn motor_on_unit_point(m: Motor, p: Point) -> Point {
 #[inline]
 #[must_use]
 pub fn join_unit_points(p: Point, q: Point) -> Line {
+    debug_assert!(
+        (p.e123 - 1.0_f64) <= 1e-6 && (p.e123 - 1.0_f64) >= -1e-6,
+        "join_unit_points: P:unit (weight 1)"
+    );
+    debug_assert!(
+        (q.e123 - 1.0_f64) <= 1e-6 && (q.e123 - 1.0_f64) >= -1e-6,
+        "join_unit_points: Q:unit (weight 1)"
+    );
     Line {
         e23: q.e032 - p.e032,
         e31: q.e013 - p.e013,
@@ -3410,6 +3461,58 @@ pub fn gp_multivector_multivector(a: Multivector, b: Multivector) -> Multivector
 #[inline]
 #[must_use]
 pub fn motor_after_motor(a: Motor, b: Motor, p: Point) -> Point {
+    debug_assert!(
+        (_fma(a.e31, a.e31, a.s * a.s) - _fnma(a.e12, a.e12, _fnma(a.e23, a.e23, 1.0_f64))) <= 1e-6
+            && (_fma(a.e31, a.e31, a.s * a.s) - _fnma(a.e12, a.e12, _fnma(a.e23, a.e23, 1.0_f64)))
+                >= -1e-6
+            && (_fnma(
+                2.0_f64,
+                a.e12 * a.e03,
+                _fnma(
+                    2.0_f64,
+                    a.e31 * a.e02,
+                    _fnma(2.0_f64, a.e23 * a.e01, 2.0_f64 * (a.s * a.e0123))
+                )
+            )) <= 1e-6
+            && (_fnma(
+                2.0_f64,
+                a.e12 * a.e03,
+                _fnma(
+                    2.0_f64,
+                    a.e31 * a.e02,
+                    _fnma(2.0_f64, a.e23 * a.e01, 2.0_f64 * (a.s * a.e0123))
+                )
+            )) >= -1e-6,
+        "motor_after_motor: A:normalized (A ~A = 1)"
+    );
+    debug_assert!(
+        (_fma(b.e31, b.e31, b.s * b.s) - _fnma(b.e12, b.e12, _fnma(b.e23, b.e23, 1.0_f64))) <= 1e-6
+            && (_fma(b.e31, b.e31, b.s * b.s) - _fnma(b.e12, b.e12, _fnma(b.e23, b.e23, 1.0_f64)))
+                >= -1e-6
+            && (_fnma(
+                2.0_f64,
+                b.e12 * b.e03,
+                _fnma(
+                    2.0_f64,
+                    b.e31 * b.e02,
+                    _fnma(2.0_f64, b.e23 * b.e01, 2.0_f64 * (b.s * b.e0123))
+                )
+            )) <= 1e-6
+            && (_fnma(
+                2.0_f64,
+                b.e12 * b.e03,
+                _fnma(
+                    2.0_f64,
+                    b.e31 * b.e02,
+                    _fnma(2.0_f64, b.e23 * b.e01, 2.0_f64 * (b.s * b.e0123))
+                )
+            )) >= -1e-6,
+        "motor_after_motor: B:normalized (B ~B = 1)"
+    );
+    debug_assert!(
+        (p.e123 - 1.0_f64) <= 1e-6 && (p.e123 - 1.0_f64) >= -1e-6,
+        "motor_after_motor: P:unit (weight 1)"
+    );
     let _d19 = _fnma(b.e12, p.e013, _fma(b.e31, p.e021, b.e01));
     let _d20 = b.e23 * p.e021 - _fma(b.e12, p.e032, b.e02);
     let _d21 = _fnma(b.e31, p.e032, _fma(b.e23, p.e013, b.e03));
@@ -3828,6 +3931,14 @@ pub fn plane_from_points(p: Point, q: Point, r_: Point) -> Plane {
 #[inline]
 #[must_use]
 pub fn distance_points(p: Point, q: Point) -> f64 {
+    debug_assert!(
+        (p.e123 - 1.0_f64) <= 1e-6 && (p.e123 - 1.0_f64) >= -1e-6,
+        "distance_points: P:unit (weight 1)"
+    );
+    debug_assert!(
+        (q.e123 - 1.0_f64) <= 1e-6 && (q.e123 - 1.0_f64) >= -1e-6,
+        "distance_points: Q:unit (weight 1)"
+    );
     (_fnma(
         2.0_f64,
         _fma(p.e021, q.e021, _fma(p.e013, q.e013, p.e032 * q.e032)),
@@ -3930,6 +4041,30 @@ pub fn exp_bivector(b: Line) -> Motor {
 #[inline]
 #[must_use]
 pub fn log_motor(m: Motor) -> Line {
+    debug_assert!(
+        (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64))) <= 1e-6
+            && (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+                >= -1e-6
+            && (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) <= 1e-6
+            && (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) >= -1e-6,
+        "log_motor: M:normalized (M ~M = 1)"
+    );
     let _d8 = _fnma(m.s, m.s, 1.0_f64);
     let _d10 = m.s.acos();
     let _d11 = if m.s < 0.0_f64 {
@@ -4000,6 +4135,30 @@ pub fn log_motor(m: Motor) -> Line {
 #[inline]
 #[must_use]
 pub fn sqrt_motor(m: Motor) -> Motor {
+    debug_assert!(
+        (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64))) <= 1e-6
+            && (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+                >= -1e-6
+            && (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) <= 1e-6
+            && (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) >= -1e-6,
+        "sqrt_motor: M:normalized (M ~M = 1)"
+    );
     let _d11 = if m.s < 0.0_f64 {
         let _d8 = _fma(m.e12, m.e12, _fma(m.e31, m.e31, m.e23 * m.e23));
         _d8 / (1.0_f64 - m.s)
@@ -4031,6 +4190,30 @@ pub fn sqrt_motor(m: Motor) -> Motor {
 #[inline]
 #[must_use]
 pub fn interpolate_motor(m: Motor, t: f64) -> Motor {
+    debug_assert!(
+        (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64))) <= 1e-6
+            && (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+                >= -1e-6
+            && (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) <= 1e-6
+            && (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) >= -1e-6,
+        "interpolate_motor: M:normalized (M ~M = 1)"
+    );
     let _t0 = _fma(m.e12, m.e12, _fma(m.e31, m.e31, m.e23 * m.e23));
     let _d9 = _t0;
     let _d11 = m.s.acos();
@@ -4281,6 +4464,30 @@ pub fn log_of_exp(b: Line) -> Line {
 #[inline]
 #[must_use]
 pub fn exp_of_log(m: Motor) -> Motor {
+    debug_assert!(
+        (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64))) <= 1e-6
+            && (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+                >= -1e-6
+            && (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) <= 1e-6
+            && (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) >= -1e-6,
+        "exp_of_log: M:normalized (M ~M = 1)"
+    );
     let _t0 = _fma(m.e12, m.e12, _fma(m.e31, m.e31, m.e23 * m.e23));
     let _d8 = _t0;
     let _d10 = m.s.acos();
@@ -4407,6 +4614,30 @@ pub fn exp_of_log(m: Motor) -> Motor {
 #[inline]
 #[must_use]
 pub fn sqrt_squared(m: Motor) -> Motor {
+    debug_assert!(
+        (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64))) <= 1e-6
+            && (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+                >= -1e-6
+            && (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) <= 1e-6
+            && (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) >= -1e-6,
+        "sqrt_squared: M:normalized (M ~M = 1)"
+    );
     let _t0 = m.e23 * m.e23;
     let _t1 = m.e31 * m.e31;
     let _t2 = m.e12 * m.e12;
@@ -4503,6 +4734,30 @@ pub fn split_vanishing_line(b: Line) -> Translator {
 #[inline]
 #[must_use]
 pub fn motor_from_points(a: Point, b: Point, c: Point, a2: Point, b2: Point, c2: Point) -> Motor {
+    debug_assert!(
+        (a.e123 - 1.0_f64) <= 1e-6 && (a.e123 - 1.0_f64) >= -1e-6,
+        "motor_from_points: A:unit (weight 1)"
+    );
+    debug_assert!(
+        (b.e123 - 1.0_f64) <= 1e-6 && (b.e123 - 1.0_f64) >= -1e-6,
+        "motor_from_points: B:unit (weight 1)"
+    );
+    debug_assert!(
+        (c.e123 - 1.0_f64) <= 1e-6 && (c.e123 - 1.0_f64) >= -1e-6,
+        "motor_from_points: C:unit (weight 1)"
+    );
+    debug_assert!(
+        (a2.e123 - 1.0_f64) <= 1e-6 && (a2.e123 - 1.0_f64) >= -1e-6,
+        "motor_from_points: A2:unit (weight 1)"
+    );
+    debug_assert!(
+        (b2.e123 - 1.0_f64) <= 1e-6 && (b2.e123 - 1.0_f64) >= -1e-6,
+        "motor_from_points: B2:unit (weight 1)"
+    );
+    debug_assert!(
+        (c2.e123 - 1.0_f64) <= 1e-6 && (c2.e123 - 1.0_f64) >= -1e-6,
+        "motor_from_points: C2:unit (weight 1)"
+    );
     let _d18 = a.e032 - a2.e032;
     let _d21 = _d18 - b.e032;
     let _d24 = -(a2.e032 + _d21);
@@ -7704,6 +7959,30 @@ pub fn lc_motor_motor(a: Motor, b: Motor) -> Motor {
 #[inline]
 #[must_use]
 pub fn motor_on_plane(v: Motor, x: Plane) -> Plane {
+    debug_assert!(
+        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64))) <= 1e-6
+            && (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+                >= -1e-6
+            && (_fnma(
+                2.0_f64,
+                v.e12 * v.e03,
+                _fnma(
+                    2.0_f64,
+                    v.e31 * v.e02,
+                    _fnma(2.0_f64, v.e23 * v.e01, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) <= 1e-6
+            && (_fnma(
+                2.0_f64,
+                v.e12 * v.e03,
+                _fnma(
+                    2.0_f64,
+                    v.e31 * v.e02,
+                    _fnma(2.0_f64, v.e23 * v.e01, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) >= -1e-6,
+        "motor_on_plane: V:normalized (V ~V = 1)"
+    );
     let _d12 = _fnma(v.e31, x.e3, _fma(v.e12, x.e2, v.s * x.e1));
     let _d14 = _fnma(v.e23, x.e2, _fma(v.s, x.e3, v.e31 * x.e1));
     let _d13 = _fnma(v.e23, x.e3, _fnma(v.s, x.e2, v.e12 * x.e1));
@@ -7738,6 +8017,30 @@ pub fn motor_on_plane(v: Motor, x: Plane) -> Plane {
 #[inline]
 #[must_use]
 pub fn motor_on_line(v: Motor, x: Line) -> Line {
+    debug_assert!(
+        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64))) <= 1e-6
+            && (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+                >= -1e-6
+            && (_fnma(
+                2.0_f64,
+                v.e12 * v.e03,
+                _fnma(
+                    2.0_f64,
+                    v.e31 * v.e02,
+                    _fnma(2.0_f64, v.e23 * v.e01, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) <= 1e-6
+            && (_fnma(
+                2.0_f64,
+                v.e12 * v.e03,
+                _fnma(
+                    2.0_f64,
+                    v.e31 * v.e02,
+                    _fnma(2.0_f64, v.e23 * v.e01, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) >= -1e-6,
+        "motor_on_line: V:normalized (V ~V = 1)"
+    );
     let _d14 = _fnma(v.e31, x.e12, v.e12 * x.e31);
     let _d15 = _fnma(v.e23, x.e12, v.e12 * x.e23);
     let _d16 = _fnma(v.e23, x.e31, v.e31 * x.e23);
@@ -7806,6 +8109,30 @@ pub fn motor_on_line(v: Motor, x: Line) -> Line {
 #[inline]
 #[must_use]
 pub fn motor_on_point(v: Motor, x: Point) -> Point {
+    debug_assert!(
+        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64))) <= 1e-6
+            && (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+                >= -1e-6
+            && (_fnma(
+                2.0_f64,
+                v.e12 * v.e03,
+                _fnma(
+                    2.0_f64,
+                    v.e31 * v.e02,
+                    _fnma(2.0_f64, v.e23 * v.e01, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) <= 1e-6
+            && (_fnma(
+                2.0_f64,
+                v.e12 * v.e03,
+                _fnma(
+                    2.0_f64,
+                    v.e31 * v.e02,
+                    _fnma(2.0_f64, v.e23 * v.e01, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) >= -1e-6,
+        "motor_on_point: V:normalized (V ~V = 1)"
+    );
     let _d13 = _fnma(v.e12, x.e032, _fnma(v.e02, x.e123, v.e23 * x.e021));
     let _d14 = _fnma(v.e31, x.e032, _fma(v.e23, x.e013, v.e03 * x.e123));
     let _d12 = _fnma(v.e12, x.e013, _fma(v.e31, x.e021, v.e01 * x.e123));
@@ -7852,6 +8179,30 @@ pub fn motor_on_point(v: Motor, x: Point) -> Point {
 #[inline]
 #[must_use]
 pub fn motor_on_direction(v: Motor, x: Direction) -> Direction {
+    debug_assert!(
+        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64))) <= 1e-6
+            && (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+                >= -1e-6
+            && (_fnma(
+                2.0_f64,
+                v.e12 * v.e03,
+                _fnma(
+                    2.0_f64,
+                    v.e31 * v.e02,
+                    _fnma(2.0_f64, v.e23 * v.e01, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) <= 1e-6
+            && (_fnma(
+                2.0_f64,
+                v.e12 * v.e03,
+                _fnma(
+                    2.0_f64,
+                    v.e31 * v.e02,
+                    _fnma(2.0_f64, v.e23 * v.e01, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) >= -1e-6,
+        "motor_on_direction: V:normalized (V ~V = 1)"
+    );
     let _d12 = _fnma(v.e12, x.e032, v.e23 * x.e021);
     let _d13 = _fnma(v.e31, x.e032, v.e23 * x.e013);
     let _d11 = _fnma(v.e12, x.e013, v.e31 * x.e021);
@@ -7884,6 +8235,12 @@ pub fn motor_on_direction(v: Motor, x: Direction) -> Direction {
 #[inline]
 #[must_use]
 pub fn rotor_on_plane(v: Rotor, x: Plane) -> Plane {
+    debug_assert!(
+        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64))) <= 1e-6
+            && (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+                >= -1e-6,
+        "rotor_on_plane: V:normalized (V ~V = 1)"
+    );
     let _d8 = _fnma(v.e31, x.e3, v.e12 * x.e2);
     let _d9 = _fnma(v.e12, x.e1, v.e23 * x.e3);
     let _d10 = _fnma(v.e23, x.e2, v.e31 * x.e1);
@@ -7917,6 +8274,12 @@ pub fn rotor_on_plane(v: Rotor, x: Plane) -> Plane {
 #[inline]
 #[must_use]
 pub fn rotor_on_line(v: Rotor, x: Line) -> Line {
+    debug_assert!(
+        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64))) <= 1e-6
+            && (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+                >= -1e-6,
+        "rotor_on_line: V:normalized (V ~V = 1)"
+    );
     let _d10 = _fnma(v.e31, x.e12, v.e12 * x.e31);
     let _d11 = _fnma(v.e23, x.e12, v.e12 * x.e23);
     let _d12 = _fnma(v.e23, x.e31, v.e31 * x.e23);
@@ -7970,6 +8333,12 @@ pub fn rotor_on_line(v: Rotor, x: Line) -> Line {
 #[inline]
 #[must_use]
 pub fn rotor_on_point(v: Rotor, x: Point) -> Point {
+    debug_assert!(
+        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64))) <= 1e-6
+            && (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+                >= -1e-6,
+        "rotor_on_point: V:normalized (V ~V = 1)"
+    );
     let _d9 = _fnma(v.e12, x.e032, v.e23 * x.e021);
     let _d10 = _fnma(v.e31, x.e032, v.e23 * x.e013);
     let _d8 = _fnma(v.e12, x.e013, v.e31 * x.e021);
@@ -8003,6 +8372,12 @@ pub fn rotor_on_point(v: Rotor, x: Point) -> Point {
 #[inline]
 #[must_use]
 pub fn rotor_on_direction(v: Rotor, x: Direction) -> Direction {
+    debug_assert!(
+        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64))) <= 1e-6
+            && (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+                >= -1e-6,
+        "rotor_on_direction: V:normalized (V ~V = 1)"
+    );
     let _d8 = _fnma(v.e12, x.e032, v.e23 * x.e021);
     let _d9 = _fnma(v.e31, x.e032, v.e23 * x.e013);
     let _d7 = _fnma(v.e12, x.e013, v.e31 * x.e021);
@@ -8035,6 +8410,10 @@ pub fn rotor_on_direction(v: Rotor, x: Direction) -> Direction {
 #[inline]
 #[must_use]
 pub fn translator_on_plane(v: Translator, x: Plane) -> Plane {
+    debug_assert!(
+        (v.s * v.s - 1.0_f64) <= 1e-6 && (v.s * v.s - 1.0_f64) >= -1e-6,
+        "translator_on_plane: V:normalized (V ~V = 1)"
+    );
     let _d8 = _fma(v.e03, x.e3, _fma(v.e02, x.e2, v.e01 * x.e1));
     let _d9 = _fma(2.0_f64, v.s * _d8, x.e0);
     Plane {
@@ -8052,6 +8431,10 @@ pub fn translator_on_plane(v: Translator, x: Plane) -> Plane {
 #[inline]
 #[must_use]
 pub fn translator_on_line(v: Translator, x: Line) -> Line {
+    debug_assert!(
+        (v.s * v.s - 1.0_f64) <= 1e-6 && (v.s * v.s - 1.0_f64) >= -1e-6,
+        "translator_on_line: V:normalized (V ~V = 1)"
+    );
     let _d10 = _fnma(v.e02, x.e12, v.e03 * x.e31);
     let _d13 = _fma(2.0_f64, v.s * _d10, x.e01);
     let _d11 = _fnma(v.e03, x.e23, v.e01 * x.e12);
@@ -8075,6 +8458,10 @@ pub fn translator_on_line(v: Translator, x: Line) -> Line {
 #[inline]
 #[must_use]
 pub fn translator_on_point(v: Translator, x: Point) -> Point {
+    debug_assert!(
+        (v.s * v.s - 1.0_f64) <= 1e-6 && (v.s * v.s - 1.0_f64) >= -1e-6,
+        "translator_on_point: V:normalized (V ~V = 1)"
+    );
     Point {
         e123: x.e123,
         e032: _fnma(2.0_f64, v.s * v.e01 * x.e123, x.e032),
@@ -8091,6 +8478,10 @@ pub fn translator_on_point(v: Translator, x: Point) -> Point {
 #[must_use]
 pub fn translator_on_direction(v: Translator, x: Direction) -> Direction {
     let _ = v;
+    debug_assert!(
+        (v.s * v.s - 1.0_f64) <= 1e-6 && (v.s * v.s - 1.0_f64) >= -1e-6,
+        "translator_on_direction: V:normalized (V ~V = 1)"
+    );
     Direction {
         e032: x.e032,
         e013: x.e013,
@@ -8105,6 +8496,11 @@ pub fn translator_on_direction(v: Translator, x: Direction) -> Direction {
 #[inline]
 #[must_use]
 pub fn plane_on_plane(v: Plane, x: Plane) -> Plane {
+    debug_assert!(
+        (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e2, v.e2, 1.0_f64)) <= 1e-6
+            && (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e2, v.e2, 1.0_f64)) >= -1e-6,
+        "plane_on_plane: V:normalized (V ~V = 1)"
+    );
     let _t0 = v.e2 * x.e2;
     let _t1 = v.e3 * x.e3;
     let _t2 = _fma(v.e1, x.e1, _t0) + _t1;
@@ -8123,6 +8519,11 @@ pub fn plane_on_plane(v: Plane, x: Plane) -> Plane {
 #[inline]
 #[must_use]
 pub fn plane_on_line(v: Plane, x: Line) -> Line {
+    debug_assert!(
+        (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e2, v.e2, 1.0_f64)) <= 1e-6
+            && (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e2, v.e2, 1.0_f64)) >= -1e-6,
+        "plane_on_line: V:normalized (V ~V = 1)"
+    );
     let _d10 = _fnma(v.e2, x.e23, v.e1 * x.e31);
     let _d11 = _fnma(v.e1, x.e12, v.e3 * x.e23);
     let _d14 = _fma(2.0_f64, _fnma(v.e3, _d11, v.e2 * _d10), x.e23);
@@ -8150,6 +8551,11 @@ pub fn plane_on_line(v: Plane, x: Line) -> Line {
 #[inline]
 #[must_use]
 pub fn plane_on_point(v: Plane, x: Point) -> Point {
+    debug_assert!(
+        (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e2, v.e2, 1.0_f64)) <= 1e-6
+            && (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e2, v.e2, 1.0_f64)) >= -1e-6,
+        "plane_on_point: V:normalized (V ~V = 1)"
+    );
     let _d8 = _fma(
         v.e3,
         x.e021,
@@ -8173,6 +8579,11 @@ pub fn plane_on_point(v: Plane, x: Point) -> Point {
 #[inline]
 #[must_use]
 pub fn plane_on_direction(v: Plane, x: Direction) -> Direction {
+    debug_assert!(
+        (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e2, v.e2, 1.0_f64)) <= 1e-6
+            && (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e2, v.e2, 1.0_f64)) >= -1e-6,
+        "plane_on_direction: V:normalized (V ~V = 1)"
+    );
     let _d7 = _fma(v.e3, x.e021, _fma(v.e2, x.e013, v.e1 * x.e032));
     let _d8 = 2.0_f64 * (v.e1 * _d7) - x.e032;
     let _d9 = 2.0_f64 * (v.e2 * _d7) - x.e013;
@@ -8191,6 +8602,10 @@ pub fn plane_on_direction(v: Plane, x: Direction) -> Direction {
 #[inline]
 #[must_use]
 pub fn point_on_plane(v: Point, x: Plane) -> Plane {
+    debug_assert!(
+        (v.e123 * v.e123 - 1.0_f64) <= 1e-6 && (v.e123 * v.e123 - 1.0_f64) >= -1e-6,
+        "point_on_plane: V:normalized (V ~V = 1)"
+    );
     Plane {
         e0: _fma(
             2.0_f64,
@@ -8210,6 +8625,10 @@ pub fn point_on_plane(v: Point, x: Plane) -> Plane {
 #[inline]
 #[must_use]
 pub fn point_on_line(v: Point, x: Line) -> Line {
+    debug_assert!(
+        (v.e123 * v.e123 - 1.0_f64) <= 1e-6 && (v.e123 * v.e123 - 1.0_f64) >= -1e-6,
+        "point_on_line: V:normalized (V ~V = 1)"
+    );
     Line {
         e23: x.e23,
         e31: x.e31,
@@ -8227,6 +8646,10 @@ pub fn point_on_line(v: Point, x: Line) -> Line {
 #[inline]
 #[must_use]
 pub fn point_on_point(v: Point, x: Point) -> Point {
+    debug_assert!(
+        (v.e123 * v.e123 - 1.0_f64) <= 1e-6 && (v.e123 * v.e123 - 1.0_f64) >= -1e-6,
+        "point_on_point: V:normalized (V ~V = 1)"
+    );
     Point {
         e123: -x.e123,
         e032: _fnma(2.0_f64, v.e123 * v.e032 * x.e123, x.e032),
@@ -8243,6 +8666,10 @@ pub fn point_on_point(v: Point, x: Point) -> Point {
 #[must_use]
 pub fn point_on_direction(v: Point, x: Direction) -> Direction {
     let _ = v;
+    debug_assert!(
+        (v.e123 * v.e123 - 1.0_f64) <= 1e-6 && (v.e123 * v.e123 - 1.0_f64) >= -1e-6,
+        "point_on_direction: V:normalized (V ~V = 1)"
+    );
     Direction {
         e032: x.e032,
         e013: x.e013,
@@ -8610,6 +9037,30 @@ pub fn normalize_translator(x: Translator) -> Translator {
 #[inline]
 #[must_use]
 pub fn motor_on_unit_point_setup(m: Motor) -> MotorOnUnitPointCoefs {
+    debug_assert!(
+        (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64))) <= 1e-6
+            && (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+                >= -1e-6
+            && (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) <= 1e-6
+            && (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) >= -1e-6,
+        "motor_on_unit_point_setup: M:normalized (M ~M = 1)"
+    );
     let _t0 = m.e31 * m.e31;
     let _t1 = m.e12 * m.e12;
     let _t2 = m.e23 * m.e31;
@@ -8656,6 +9107,10 @@ pub fn motor_on_unit_point_setup(m: Motor) -> MotorOnUnitPointCoefs {
 #[inline]
 #[must_use]
 pub fn motor_on_unit_point_apply(s: MotorOnUnitPointCoefs, p: Point) -> Point {
+    debug_assert!(
+        (p.e123 - 1.0_f64) <= 1e-6 && (p.e123 - 1.0_f64) >= -1e-6,
+        "motor_on_unit_point_apply: P:unit (weight 1)"
+    );
     Point {
         e123: 1.0_f64,
         e032: _fma(
@@ -8682,6 +9137,30 @@ pub fn motor_on_unit_point_apply(s: MotorOnUnitPointCoefs, p: Point) -> Point {
 #[inline]
 #[must_use]
 pub fn motor_on_plane_setup(v: Motor) -> MotorOnPlaneCoefs {
+    debug_assert!(
+        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64))) <= 1e-6
+            && (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+                >= -1e-6
+            && (_fnma(
+                2.0_f64,
+                v.e12 * v.e03,
+                _fnma(
+                    2.0_f64,
+                    v.e31 * v.e02,
+                    _fnma(2.0_f64, v.e23 * v.e01, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) <= 1e-6
+            && (_fnma(
+                2.0_f64,
+                v.e12 * v.e03,
+                _fnma(
+                    2.0_f64,
+                    v.e31 * v.e02,
+                    _fnma(2.0_f64, v.e23 * v.e01, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) >= -1e-6,
+        "motor_on_plane_setup: V:normalized (V ~V = 1)"
+    );
     let _t0 = v.e31 * v.e31;
     let _t1 = v.e12 * v.e12;
     let _t2 = v.e23 * v.e31;
@@ -8746,6 +9225,30 @@ pub fn motor_on_plane_apply(s: MotorOnPlaneCoefs, x: Plane) -> Plane {
 #[inline]
 #[must_use]
 pub fn motor_on_line_setup(v: Motor) -> MotorOnLineCoefs {
+    debug_assert!(
+        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64))) <= 1e-6
+            && (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+                >= -1e-6
+            && (_fnma(
+                2.0_f64,
+                v.e12 * v.e03,
+                _fnma(
+                    2.0_f64,
+                    v.e31 * v.e02,
+                    _fnma(2.0_f64, v.e23 * v.e01, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) <= 1e-6
+            && (_fnma(
+                2.0_f64,
+                v.e12 * v.e03,
+                _fnma(
+                    2.0_f64,
+                    v.e31 * v.e02,
+                    _fnma(2.0_f64, v.e23 * v.e01, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) >= -1e-6,
+        "motor_on_line_setup: V:normalized (V ~V = 1)"
+    );
     let _t0 = v.e31 * v.e31;
     let _t1 = v.e12 * v.e12;
     let _t2 = v.e23 * v.e31;
@@ -8817,6 +9320,30 @@ pub fn motor_on_line_apply(s: MotorOnLineCoefs, x: Line) -> Line {
 #[inline]
 #[must_use]
 pub fn motor_on_point_setup(v: Motor) -> MotorOnPointCoefs {
+    debug_assert!(
+        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64))) <= 1e-6
+            && (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+                >= -1e-6
+            && (_fnma(
+                2.0_f64,
+                v.e12 * v.e03,
+                _fnma(
+                    2.0_f64,
+                    v.e31 * v.e02,
+                    _fnma(2.0_f64, v.e23 * v.e01, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) <= 1e-6
+            && (_fnma(
+                2.0_f64,
+                v.e12 * v.e03,
+                _fnma(
+                    2.0_f64,
+                    v.e31 * v.e02,
+                    _fnma(2.0_f64, v.e23 * v.e01, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) >= -1e-6,
+        "motor_on_point_setup: V:normalized (V ~V = 1)"
+    );
     let _t0 = v.e31 * v.e31;
     let _t1 = v.e12 * v.e12;
     let _t2 = v.e23 * v.e31;
@@ -8901,6 +9428,30 @@ pub fn motor_on_point_apply(s: MotorOnPointCoefs, x: Point) -> Point {
 #[inline]
 #[must_use]
 pub fn motor_on_direction_setup(v: Motor) -> MotorOnDirectionCoefs {
+    debug_assert!(
+        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64))) <= 1e-6
+            && (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+                >= -1e-6
+            && (_fnma(
+                2.0_f64,
+                v.e12 * v.e03,
+                _fnma(
+                    2.0_f64,
+                    v.e31 * v.e02,
+                    _fnma(2.0_f64, v.e23 * v.e01, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) <= 1e-6
+            && (_fnma(
+                2.0_f64,
+                v.e12 * v.e03,
+                _fnma(
+                    2.0_f64,
+                    v.e31 * v.e02,
+                    _fnma(2.0_f64, v.e23 * v.e01, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) >= -1e-6,
+        "motor_on_direction_setup: V:normalized (V ~V = 1)"
+    );
     let _t0 = 2.0_f64 * (v.e31 * v.e31);
     let _t1 = 2.0_f64 * (v.e12 * v.e12);
     let _t2 = 2.0_f64 * (v.e23 * v.e31);

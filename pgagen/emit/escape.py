@@ -106,7 +106,8 @@ def json_text(text: object) -> str:
 #: comments (C, C++ and GLSL share ``c_comment``), so this module names no language
 RULES: dict[str, Callable[[object], str]] = {
     "c_comment": c_comment, "rust_comment": rust_comment, "python_string": quoted_text,
-    "toml_string": quoted_text, "cmake_comment": cmake_comment,
+    "toml_string": quoted_text, "c_string": quoted_text, "rust_string": quoted_text,
+    "cmake_comment": cmake_comment,
     "markdown_code": markdown_code, "markdown_text": markdown_text, "json_string": json_text,
 }
 

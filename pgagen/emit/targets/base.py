@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 
 from pgagen.emit.abi import ABI, ParamNames, field_name
+from pgagen.emit.checks import Check, assumption_checks
 from pgagen.optimize import ir
 from pgagen.optimize.kernel import Kernel
 
@@ -272,11 +273,40 @@ class Target:
         lines, outs = printer.program(inline_last(k.program))
         if helpers is not None:
             helpers |= getattr(printer, "helpers", set())
+        lines = self.check_lines(k, scalar, abi, names, helpers) + lines
         zero = printer.literal(0)
         uses = k.program.used_inputs()
         unused = [names.params[n] for n in k.ctx.inputs if n not in uses]
         values = [outs.get(b.name, zero) for b in k.out_fields]
         return self.result(k, lines, values, unused, abi, scalar)
+
+    def check_lines(self, k: Kernel, scalar: str, abi: ABI, names: ParamNames,
+                    helpers: set[str] | None = None) -> list[str]:
+        """The debug checks of k's assumptions (:mod:`pgagen.emit.checks`) as this
+        language's :meth:`assert_lines`, before the kernel's program (``helpers`` collects
+        the file-level helpers they call)."""
+        out = []
+        for check in assumption_checks(k):
+            printer = self.printer(scalar, self._check_ref(k, check, names), lambda t: f"_t{t}")
+            residuals = [printer.expr(node) for node in check.residuals]
+            out += self.assert_lines(printer, abi, residuals, f"{k.spec.name}: {check.message}")
+            if helpers is not None:
+                helpers |= getattr(printer, "helpers", set())
+        return out
+
+    @staticmethod
+    def _check_ref(k: Kernel, check: Check, names: ParamNames):
+        """The variable printer of a check: ``param.field`` (a scalar input: ``param``)."""
+        param = names.params[check.input]
+        if k.ctx.inputs[check.input].kind == "scalar":
+            return lambda i: param
+        return lambda i: f"{param}.{field_name(check.fields[i])}"
+
+    def assert_lines(self, printer: Printer, abi: ABI, residuals: list[str],
+                     message: str) -> list[str]:
+        """Lines asserting in a debug build that every residual is at most the tolerance
+        in absolute value, failing with ``message``; none: no checks (GLSL)."""
+        return []
 
     def result(self, k: Kernel, lines: list[str], values: list[str], unused: list[str],
                abi: ABI, scalar: str) -> list[str]:

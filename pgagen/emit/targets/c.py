@@ -8,6 +8,8 @@ from __future__ import annotations
 from pgagen.core.targets import RESERVED, file_name
 from pgagen.emit.abi import ABI, field_name, kernel_out_key
 from pgagen.emit.batch_rows import loop_inputs, setup_key
+from pgagen.emit.checks import TOLERANCE
+from pgagen.emit.escape import escape_for
 from pgagen.emit.forms.base import FormPrint
 from pgagen.emit.targets import c_forms
 from pgagen.emit.targets.operators import operator_rows
@@ -71,6 +73,15 @@ class CTarget(Target):
         return lines + [f"{ctype} r;"] + [f"r.{field_name(b.name)} = {v};"
                                           for b, v in zip(k.out_fields, values)] + ["return r;"]
 
+    def assert_lines(self, printer, abi, residuals, message):
+        """``assert`` behind ``<PREFIX>_CHECK_ASSUMPTIONS`` (off by default), each residual
+        within ``<PREFIX>_ASSUMPTION_TOLERANCE``."""
+        up = abi.prefix.upper()
+        cond = " && ".join(f"{printer.call('abs', [r])} <= {up}_ASSUMPTION_TOLERANCE"
+                           for r in residuals)
+        return [f"#ifdef {up}_CHECK_ASSUMPTIONS",
+                f'assert({cond} && "{escape_for(message, "c_string")}");', "#endif"]
+
     def kernel_row(self, k, abi, scalar, row):
         """The C function's type, parameters and body."""
         inputs = list(k.ctx.inputs.values())
@@ -107,6 +118,8 @@ class CTarget(Target):
         em.files[em.file_names["c"]] = em.env.get_template("c/header.h.j2").render(
             **em.common, guard=f"{prefix.upper()}_H",
             needs_math=any(r["c_math"] for r in em.rows), needs_size=bool(em.loops),
+            checks=any(i.assumptions for k in em.kernels for i in k.ctx.inputs.values()),
+            tolerance=TOLERANCE[em.abi.scalar],
             kernels=em.rows + em.loops, callables=callables, cpp_header=file_name("cpp", prefix))
         render_cpp(em, operators, callables)
 

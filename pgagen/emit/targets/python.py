@@ -11,6 +11,8 @@ from pgagen.core import poly as P
 from pgagen.core.targets import RESERVED, camel, file_name
 from pgagen.emit.abi import ABI, field_name, kernel_out_key
 from pgagen.emit.batch_rows import loop_inputs
+from pgagen.emit.checks import TOLERANCE
+from pgagen.emit.escape import escape_for
 from pgagen.emit.forms.base import FormPrint
 from pgagen.emit.forms.soa import streams
 from pgagen.optimize.cost import format_ops
@@ -99,6 +101,14 @@ class PythonTarget(Target):
                 ["    " + line for line in lines]
         return lines
 
+    def assert_lines(self, printer, abi, residuals, message):
+        """Behind the module's ``CHECK_ASSUMPTIONS`` (False by default): AssertionError
+        unless every residual is within ``ASSUMPTION_TOLERANCE`` (for arrays: everywhere)."""
+        cond = " & ".join(f"({printer.call('abs', [r])} <= ASSUMPTION_TOLERANCE)"
+                          for r in residuals)
+        return ["if CHECK_ASSUMPTIONS:",
+                f'{INDENT}_assumed({cond}, "{escape_for(message, "python_string")}")']
+
     def kernel_row(self, k, abi, scalar, row):
         """The function's name, parameters and body (always in double precision)."""
         inputs = list(k.ctx.inputs.values())
@@ -123,7 +133,8 @@ class PythonTarget(Target):
         """``<prefix>.py``: types, kernels, batch loops."""
         em.file_names["python"] = file_name("python", em.abi.prefix)
         em.files[em.file_names["python"]] = em.env.get_template("python/module.py.j2").render(
-            **em.common, kernels=em.rows + em.loops)
+            **em.common, kernels=em.rows + em.loops, tolerance=TOLERANCE["double"],
+            checks=any(i.assumptions for k in em.kernels for i in k.ctx.inputs.values()))
 
     def print_soa(self, em: Emission) -> FormPrint | None:
         """The structure-of-arrays batch forms (:func:`soa_forms`)."""

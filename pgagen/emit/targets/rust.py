@@ -15,6 +15,8 @@ from pgagen.core.targets import RESERVED, camel, file_name
 from pgagen.emit import lanes as L
 from pgagen.emit.abi import ABI, ParamNames, field_name, kernel_out_key
 from pgagen.emit.batch_rows import loop_inputs, setup_key
+from pgagen.emit.checks import TOLERANCE
+from pgagen.emit.escape import escape_for
 from pgagen.emit.forms.base import FormPrint
 from pgagen.emit.forms.linear import grid, setup_field
 from pgagen.emit.manifest import form_doc
@@ -219,6 +221,13 @@ class RustTarget(Target):
                            for f, v in ((field_name(b.name), v)
                                         for b, v in zip(k.out_fields, values)))
         return lines + [f"{abi.rust(kernel_out_key(k))} {{ {fields} }}"]
+
+    def assert_lines(self, printer, abi, residuals, message):
+        """``debug_assert!`` (on in debug builds, off with optimization), each residual
+        between -tolerance and tolerance (no ``abs``: the crate may be ``no_std``)."""
+        tol = TOLERANCE[abi.scalar]
+        cond = " && ".join(f"({r}) <= {tol} && ({r}) >= -{tol}" for r in residuals)
+        return [f'debug_assert!({cond}, "{escape_for(message, "rust_string")}");']
 
     def kernel_row(self, k, abi, scalar, row):
         """The function's name, type, parameters, body and the helpers it calls."""
