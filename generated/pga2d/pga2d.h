@@ -553,38 +553,32 @@ static inline pga2d_line pga2d_line_perp_through_point(pga2d_line l, pga2d_point
 
 /* line_parallel_through_point = (l | P) / P
  * PGA guided tour: division by a versor, eq. (59); left contraction, eq. (52)
- * strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
- * ops: 10 mul, 1 add, 2 neg, 1 div
+ * strategy: shared subexpressions
+ * ops: 5 mul, 1 add, 1 neg, 1 div
  */
 static inline pga2d_line pga2d_line_parallel_through_point(pga2d_line l, pga2d_point P)
 {
-    const double _d9 = 1.0 / (P.e12 * P.e12);
-    const double _d8 = -(l.e2 * P.e12);
-    const double _d7 = l.e1 * P.e12;
-    const double _d11 = _d9 * (P.e01 * _d8 - P.e20 * _d7);
-    const double _d12 = P.e12 * _d7 * _d9;
-    const double _d13 = -(P.e12 * _d8 * _d9);
+    const double _d6 = 1.0 / (P.e12 * P.e12);
     pga2d_line r;
-    r.e0 = _d11;
-    r.e1 = _d12;
-    r.e2 = _d13;
+    r.e0 = -(P.e12 * (_d6 * (l.e2 * P.e01 + l.e1 * P.e20)));
+    r.e1 = l.e1;
+    r.e2 = l.e2;
     return r;
 }
 
 /* point_projected_on_line = inverse(l) * (l | P)
  * PGA guided tour: geometric product, eq. (27); inverse, eq. (59); left contraction, eq. (52)
  * strategy: shared subexpressions
- * ops: 14 mul, 4 add, 1 neg, 1 div
+ * ops: 12 mul, 4 add, 1 neg, 1 div
  */
 static inline pga2d_point pga2d_point_projected_on_line(pga2d_line l, pga2d_point P)
 {
-    const double _t0 = l.e1 * l.e1 + l.e2 * l.e2;
-    const double _d6 = 1.0 / _t0;
+    const double _d6 = 1.0 / (l.e1 * l.e1 + l.e2 * l.e2);
     const double _d7 = l.e1 * P.e01 - l.e2 * P.e20;
     pga2d_point r;
     r.e01 = _d6 * (l.e1 * _d7 - l.e0 * l.e2 * P.e12);
     r.e20 = -(_d6 * (l.e0 * l.e1 * P.e12 + l.e2 * _d7));
-    r.e12 = P.e12 * (_d6 * _t0);
+    r.e12 = P.e12;
     return r;
 }
 

@@ -2498,38 +2498,32 @@ pub fn line_perp_through_point(l: Line, p: Point) -> Line {
 
 /// line_parallel_through_point = (l | P) / P
 /// PGA guided tour: division by a versor, eq. (59); left contraction, eq. (52)
-/// strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
-/// ops: 10 mul, 1 add, 2 neg, 1 div
+/// strategy: shared subexpressions
+/// ops: 5 mul, 1 add, 1 neg, 1 div
 #[inline]
 #[must_use]
 pub fn line_parallel_through_point(l: Line, p: Point) -> Line {
-    let _d9 = 1.0_f64 / (p.e12 * p.e12);
-    let _d8 = -(l.e2 * p.e12);
-    let _d7 = l.e1 * p.e12;
-    let _d11 = _d9 * _fnma(p.e20, _d7, p.e01 * _d8);
-    let _d12 = p.e12 * _d7 * _d9;
-    let _d13 = -(p.e12 * _d8 * _d9);
+    let _d6 = 1.0_f64 / (p.e12 * p.e12);
     Line {
-        e0: _d11,
-        e1: _d12,
-        e2: _d13,
+        e0: -(p.e12 * (_d6 * _fma(l.e1, p.e20, l.e2 * p.e01))),
+        e1: l.e1,
+        e2: l.e2,
     }
 }
 
 /// point_projected_on_line = inverse(l) * (l | P)
 /// PGA guided tour: geometric product, eq. (27); inverse, eq. (59); left contraction, eq. (52)
 /// strategy: shared subexpressions
-/// ops: 14 mul, 4 add, 1 neg, 1 div
+/// ops: 12 mul, 4 add, 1 neg, 1 div
 #[inline]
 #[must_use]
 pub fn point_projected_on_line(l: Line, p: Point) -> Point {
-    let _t0 = _fma(l.e2, l.e2, l.e1 * l.e1);
-    let _d6 = 1.0_f64 / _t0;
+    let _d6 = 1.0_f64 / _fma(l.e2, l.e2, l.e1 * l.e1);
     let _d7 = _fnma(l.e2, p.e20, l.e1 * p.e01);
     Point {
         e01: _d6 * _fnma(l.e0 * l.e2, p.e12, l.e1 * _d7),
         e20: -(_d6 * _fma(l.e2, _d7, l.e0 * l.e1 * p.e12)),
-        e12: p.e12 * (_d6 * _t0),
+        e12: p.e12,
     }
 }
 

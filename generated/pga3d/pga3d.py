@@ -562,21 +562,14 @@ def plane_parallel_through_point(p, P):
     """plane_parallel_through_point = (p | P) / P
 
     PGA guided tour: division by a versor, eq. (59); left contraction, eq. (52)
-    strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
-    ops: 14 mul, 2 add, 2 neg, 1 div
+    strategy: shared subexpressions
+    ops: 6 mul, 2 add, 1 neg, 1 div
     """
     p = _ieee(p)
     P = _ieee(P)
     with _np.errstate(divide='ignore', invalid='ignore'):
-        _d14 = 1.0 / (P.e123 * P.e123)
-        _d11 = -(p.e2 * P.e123)
-        _d8 = p.e1 * P.e123
-        _d13 = p.e3 * P.e123
-        _d16 = _d14 * (P.e013 * _d11 - P.e032 * _d8 - P.e021 * _d13)
-        _d15 = P.e123 * _d8 * _d14
-        _d19 = -(P.e123 * _d11 * _d14)
-        _d21 = P.e123 * _d13 * _d14
-        return _make(Plane, _d16, _d15, _d19, _d21)
+        _d8 = 1.0 / (P.e123 * P.e123)
+        return _make(Plane, -(P.e123 * (_d8 * (p.e1 * P.e032 + p.e2 * P.e013 + p.e3 * P.e021))), p.e1, p.e2, p.e3)
 
 
 def line_parallel_through_point(L, P):
@@ -584,16 +577,13 @@ def line_parallel_through_point(L, P):
 
     PGA guided tour: division by a versor, eq. (59); left contraction, eq. (52)
     strategy: shared subexpressions
-    ops: 22 mul, 3 add, 1 div
+    ops: 13 mul, 3 add, 1 div
     """
     L = _ieee(L)
     P = _ieee(P)
     with _np.errstate(divide='ignore', invalid='ignore'):
-        _t0 = L.e23 * P.e123
         _d10 = 1.0 / (P.e123 * P.e123)
-        _t1 = L.e31 * P.e123
-        _t2 = L.e12 * P.e123
-        return _make(Line, _t0 * P.e123 * _d10, _t1 * P.e123 * _d10, _t2 * P.e123 * _d10, _t2 * P.e013 * _d10 - _t1 * P.e021 * _d10, _t0 * P.e021 * _d10 - _t2 * P.e032 * _d10, _t1 * P.e032 * _d10 - _t0 * P.e013 * _d10)
+        return _make(Line, L.e23, L.e31, L.e12, P.e123 * (_d10 * (L.e12 * P.e013 - L.e31 * P.e021)), P.e123 * (_d10 * (L.e23 * P.e021 - L.e12 * P.e032)), P.e123 * (_d10 * (L.e31 * P.e032 - L.e23 * P.e013)))
 
 
 def point_repositioned(X, P):
@@ -601,14 +591,14 @@ def point_repositioned(X, P):
 
     PGA guided tour: division by a versor, eq. (59); left contraction, eq. (52)
     strategy: shared subexpressions
-    ops: 10 mul, 1 div
+    ops: 8 mul, 1 div
     """
     X = _ieee(X)
     P = _ieee(P)
     with _np.errstate(divide='ignore', invalid='ignore'):
         _t0 = X.e123 * P.e123
         _d8 = 1.0 / (P.e123 * P.e123)
-        return _make(Point, _t0 * P.e123 * _d8, _t0 * P.e032 * _d8, _t0 * P.e013 * _d8, _t0 * P.e021 * _d8)
+        return _make(Point, X.e123, _t0 * P.e032 * _d8, _t0 * P.e013 * _d8, _t0 * P.e021 * _d8)
 
 
 def plane_projected_on_line(p, L):
@@ -640,17 +630,14 @@ def point_projected_on_line(L, P):
 
     PGA guided tour: geometric product, eq. (27); inverse, eq. (59); left contraction, eq. (52)
     strategy: shared subexpressions
-    ops: 31 mul, 13 add, 1 div
+    ops: 26 mul, 12 add, 1 neg, 1 div
     """
     L = _ieee(L)
     P = _ieee(P)
     with _np.errstate(divide='ignore', invalid='ignore'):
-        _t0 = L.e23 * L.e23 + L.e31 * L.e31 + L.e12 * L.e12
-        _d10 = 1.0 / _t0
-        _d13 = _t0
-        _d11 = 1.0 - 2.0 * (_d10 * _d13)
-        _d12 = L.e23 * P.e032 + L.e31 * P.e013 + L.e12 * P.e021
-        return _make(Flector, P.e123 * (_d10 * (_d11 * (L.e23 * L.e01 + L.e31 * L.e02 + L.e12 * L.e03))), 0.0, 0.0, 0.0, P.e123 * _d10 * _d13, _d10 * (P.e123 * (L.e31 * L.e03 - L.e12 * L.e02) + L.e23 * _d12), _d10 * (P.e123 * (L.e12 * L.e01 - L.e23 * L.e03) + L.e31 * _d12), _d10 * (P.e123 * (L.e23 * L.e02 - L.e31 * L.e01) + L.e12 * _d12))
+        _d10 = 1.0 / (L.e23 * L.e23 + L.e31 * L.e31 + L.e12 * L.e12)
+        _t0 = L.e23 * P.e032 + L.e31 * P.e013 + L.e12 * P.e021
+        return _make(Flector, -(P.e123 * (_d10 * (L.e23 * L.e01 + L.e31 * L.e02 + L.e12 * L.e03))), 0.0, 0.0, 0.0, P.e123, _d10 * (L.e23 * _t0 + P.e123 * (L.e31 * L.e03 - L.e12 * L.e02)), _d10 * (L.e31 * _t0 + P.e123 * (L.e12 * L.e01 - L.e23 * L.e03)), _d10 * (L.e12 * _t0 + P.e123 * (L.e23 * L.e02 - L.e31 * L.e01)))
 
 
 def point_projected_on_plane(p, P):
@@ -658,21 +645,17 @@ def point_projected_on_plane(p, P):
 
     PGA guided tour: geometric product, eq. (27); inverse, eq. (59); left contraction, eq. (52)
     strategy: shared subexpressions
-    ops: 18 mul, 14 add, 1 div
+    ops: 14 mul, 9 add, 1 div
     """
     p = _ieee(p)
     P = _ieee(P)
     with _np.errstate(divide='ignore', invalid='ignore'):
         _t0 = p.e1 * p.e1
         _t1 = p.e2 * p.e2
-        _t2 = p.e3 * p.e3
-        _t3 = _t0 + _t1 + _t2
-        _d8 = 1.0 / _t3
-        _t4 = p.e0 * P.e123
-        _t5 = p.e2 * P.e013
-        _t6 = p.e3 * P.e021
-        _t7 = p.e1 * P.e032
-        return _make(Point, P.e123 * (_d8 * _t3), _d8 * (P.e032 * (_t1 + _t2) - p.e1 * (_t4 + _t5 + _t6)), _d8 * (P.e013 * (_t0 + _t2) - p.e2 * (_t4 + _t7 + _t6)), _d8 * (P.e021 * (_t0 + _t1) - p.e3 * (_t4 + _t7 + _t5)))
+        _d8 = 1.0 / (_t0 + _t1 + p.e3 * p.e3)
+        _d9 = p.e0 * P.e123 + p.e1 * P.e032 + p.e2 * P.e013
+        _d10 = p.e3 * P.e021 + _d9
+        return _make(Point, P.e123, P.e032 - p.e1 * _d8 * _d10, P.e013 - p.e2 * _d8 * _d10, _d8 * (P.e021 * (_t0 + _t1) - p.e3 * _d9))
 
 
 def plane_reflected_in_point(X, p):
@@ -680,14 +663,13 @@ def plane_reflected_in_point(X, p):
 
     PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
     strategy: shared subexpressions
-    ops: 14 mul, 3 add, 3 neg, 1 div
+    ops: 7 mul, 3 add, 3 neg, 1 div
     """
     X = _ieee(X)
     p = _ieee(p)
     with _np.errstate(divide='ignore', invalid='ignore'):
-        _t0 = X.e123 * X.e123
-        _d8 = 1.0 / _t0
-        return _make(Plane, X.e123 * (_d8 * (2.0 * (X.e032 * p.e1 + X.e013 * p.e2 + X.e021 * p.e3) + X.e123 * p.e0)), -(_t0 * p.e1 * _d8), -(_t0 * p.e2 * _d8), -(_t0 * p.e3 * _d8))
+        _d8 = 1.0 / (X.e123 * X.e123)
+        return _make(Plane, 2.0 * (X.e123 * (_d8 * (X.e032 * p.e1 + X.e013 * p.e2 + X.e021 * p.e3))) + p.e0, -p.e1, -p.e2, -p.e3)
 
 
 def line_reflected_in_point(X, L):
@@ -695,14 +677,13 @@ def line_reflected_in_point(X, L):
 
     PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
     strategy: shared subexpressions
-    ops: 25 mul, 6 add, 1 div
+    ops: 16 mul, 6 add, 1 div
     """
     X = _ieee(X)
     L = _ieee(L)
     with _np.errstate(divide='ignore', invalid='ignore'):
-        _t0 = X.e123 * X.e123
-        _d10 = 1.0 / _t0
-        return _make(Line, _t0 * L.e23 * _d10, _t0 * L.e31 * _d10, _t0 * L.e12 * _d10, X.e123 * (_d10 * (2.0 * (X.e013 * L.e12 - X.e021 * L.e31) - X.e123 * L.e01)), X.e123 * (_d10 * (2.0 * (X.e021 * L.e23 - X.e032 * L.e12) - X.e123 * L.e02)), X.e123 * (_d10 * (2.0 * (X.e032 * L.e31 - X.e013 * L.e23) - X.e123 * L.e03)))
+        _d10 = 1.0 / (X.e123 * X.e123)
+        return _make(Line, L.e23, L.e31, L.e12, 2.0 * (X.e123 * (_d10 * (X.e013 * L.e12 - X.e021 * L.e31))) - L.e01, 2.0 * (X.e123 * (_d10 * (X.e021 * L.e23 - X.e032 * L.e12))) - L.e02, 2.0 * (X.e123 * (_d10 * (X.e032 * L.e31 - X.e013 * L.e23))) - L.e03)
 
 
 def point_reflected_in_point(X, P):
@@ -710,14 +691,13 @@ def point_reflected_in_point(X, P):
 
     PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
     strategy: shared subexpressions
-    ops: 18 mul, 3 add, 1 neg, 1 div
+    ops: 13 mul, 3 add, 1 neg, 1 div
     """
     X = _ieee(X)
     P = _ieee(P)
     with _np.errstate(divide='ignore', invalid='ignore'):
-        _t0 = X.e123 * X.e123
-        _d8 = 1.0 / _t0
-        return _make(Point, -(_t0 * P.e123 * _d8), X.e123 * (_d8 * (X.e123 * P.e032 - 2.0 * (X.e032 * P.e123))), X.e123 * (_d8 * (X.e123 * P.e013 - 2.0 * (X.e013 * P.e123))), X.e123 * (_d8 * (X.e123 * P.e021 - 2.0 * (X.e021 * P.e123))))
+        _d8 = 1.0 / (X.e123 * X.e123)
+        return _make(Point, -P.e123, P.e032 - 2.0 * (X.e123 * X.e032 * P.e123 * _d8), P.e013 - 2.0 * (X.e123 * X.e013 * P.e123 * _d8), P.e021 - 2.0 * (X.e123 * X.e021 * P.e123 * _d8))
 
 
 def line_from_points(P, Q):

@@ -3655,59 +3655,50 @@ pub fn plane_perp_line_through_point(l: Line, p: Point) -> Plane {
 
 /// plane_parallel_through_point = (p | P) / P
 /// PGA guided tour: division by a versor, eq. (59); left contraction, eq. (52)
-/// strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
-/// ops: 14 mul, 2 add, 2 neg, 1 div
+/// strategy: shared subexpressions
+/// ops: 6 mul, 2 add, 1 neg, 1 div
 #[inline]
 #[must_use]
 pub fn plane_parallel_through_point(p: Plane, cap_p: Point) -> Plane {
-    let _d14 = 1.0_f64 / (cap_p.e123 * cap_p.e123);
-    let _d11 = -(p.e2 * cap_p.e123);
-    let _d8 = p.e1 * cap_p.e123;
-    let _d13 = p.e3 * cap_p.e123;
-    let _d16 = _d14 * _fnma(cap_p.e021, _d13, _fnma(cap_p.e032, _d8, cap_p.e013 * _d11));
-    let _d15 = cap_p.e123 * _d8 * _d14;
-    let _d19 = -(cap_p.e123 * _d11 * _d14);
-    let _d21 = cap_p.e123 * _d13 * _d14;
+    let _d8 = 1.0_f64 / (cap_p.e123 * cap_p.e123);
     Plane {
-        e0: _d16,
-        e1: _d15,
-        e2: _d19,
-        e3: _d21,
+        e0: -(cap_p.e123
+            * (_d8 * _fma(p.e3, cap_p.e021, _fma(p.e2, cap_p.e013, p.e1 * cap_p.e032)))),
+        e1: p.e1,
+        e2: p.e2,
+        e3: p.e3,
     }
 }
 
 /// line_parallel_through_point = (L | P) / P
 /// PGA guided tour: division by a versor, eq. (59); left contraction, eq. (52)
 /// strategy: shared subexpressions
-/// ops: 22 mul, 3 add, 1 div
+/// ops: 13 mul, 3 add, 1 div
 #[inline]
 #[must_use]
 pub fn line_parallel_through_point(l: Line, p: Point) -> Line {
-    let _t0 = l.e23 * p.e123;
     let _d10 = 1.0_f64 / (p.e123 * p.e123);
-    let _t1 = l.e31 * p.e123;
-    let _t2 = l.e12 * p.e123;
     Line {
-        e23: _t0 * p.e123 * _d10,
-        e31: _t1 * p.e123 * _d10,
-        e12: _t2 * p.e123 * _d10,
-        e01: _fnma(_t1 * p.e021, _d10, _t2 * p.e013 * _d10),
-        e02: _fnma(_t2 * p.e032, _d10, _t0 * p.e021 * _d10),
-        e03: _fnma(_t0 * p.e013, _d10, _t1 * p.e032 * _d10),
+        e23: l.e23,
+        e31: l.e31,
+        e12: l.e12,
+        e01: p.e123 * (_d10 * _fnma(l.e31, p.e021, l.e12 * p.e013)),
+        e02: p.e123 * (_d10 * _fnma(l.e12, p.e032, l.e23 * p.e021)),
+        e03: p.e123 * (_d10 * _fnma(l.e23, p.e013, l.e31 * p.e032)),
     }
 }
 
 /// point_repositioned = (X | P) / P
 /// PGA guided tour: division by a versor, eq. (59); left contraction, eq. (52)
 /// strategy: shared subexpressions
-/// ops: 10 mul, 1 div
+/// ops: 8 mul, 1 div
 #[inline]
 #[must_use]
 pub fn point_repositioned(x: Point, p: Point) -> Point {
     let _t0 = x.e123 * p.e123;
     let _d8 = 1.0_f64 / (p.e123 * p.e123);
     Point {
-        e123: _t0 * p.e123 * _d8,
+        e123: x.e123,
         e032: _t0 * p.e032 * _d8,
         e013: _t0 * p.e013 * _d8,
         e021: _t0 * p.e021 * _d8,
@@ -3747,125 +3738,95 @@ pub fn plane_projected_on_line(p: Plane, l: Line) -> Flector {
 /// point_projected_on_line = inverse(L) * (L | P)
 /// PGA guided tour: geometric product, eq. (27); inverse, eq. (59); left contraction, eq. (52)
 /// strategy: shared subexpressions
-/// ops: 31 mul, 13 add, 1 div
+/// ops: 26 mul, 12 add, 1 neg, 1 div
 #[inline]
 #[must_use]
 pub fn point_projected_on_line(l: Line, p: Point) -> Flector {
-    let _t0 = _fma(l.e12, l.e12, _fma(l.e31, l.e31, l.e23 * l.e23));
-    let _d10 = 1.0_f64 / _t0;
-    let _d13 = _t0;
-    let _d11 = _fnma(2.0_f64, _d10 * _d13, 1.0_f64);
-    let _d12 = _fma(l.e12, p.e021, _fma(l.e31, p.e013, l.e23 * p.e032));
+    let _d10 = 1.0_f64 / _fma(l.e12, l.e12, _fma(l.e31, l.e31, l.e23 * l.e23));
+    let _t0 = _fma(l.e12, p.e021, _fma(l.e31, p.e013, l.e23 * p.e032));
     Flector {
-        e0: p.e123 * (_d10 * (_d11 * _fma(l.e12, l.e03, _fma(l.e31, l.e02, l.e23 * l.e01)))),
+        e0: -(p.e123 * (_d10 * _fma(l.e12, l.e03, _fma(l.e31, l.e02, l.e23 * l.e01)))),
         e1: 0.0_f64,
         e2: 0.0_f64,
         e3: 0.0_f64,
-        e123: p.e123 * _d10 * _d13,
-        e032: _d10 * _fma(l.e23, _d12, p.e123 * _fnma(l.e12, l.e02, l.e31 * l.e03)),
-        e013: _d10 * _fma(l.e31, _d12, p.e123 * _fnma(l.e23, l.e03, l.e12 * l.e01)),
-        e021: _d10 * _fma(l.e12, _d12, p.e123 * _fnma(l.e31, l.e01, l.e23 * l.e02)),
+        e123: p.e123,
+        e032: _d10 * _fma(p.e123, _fnma(l.e12, l.e02, l.e31 * l.e03), l.e23 * _t0),
+        e013: _d10 * _fma(p.e123, _fnma(l.e23, l.e03, l.e12 * l.e01), l.e31 * _t0),
+        e021: _d10 * _fma(p.e123, _fnma(l.e31, l.e01, l.e23 * l.e02), l.e12 * _t0),
     }
 }
 
 /// point_projected_on_plane = inverse(p) * (p | P)
 /// PGA guided tour: geometric product, eq. (27); inverse, eq. (59); left contraction, eq. (52)
 /// strategy: shared subexpressions
-/// ops: 18 mul, 14 add, 1 div
+/// ops: 14 mul, 9 add, 1 div
 #[inline]
 #[must_use]
 pub fn point_projected_on_plane(p: Plane, cap_p: Point) -> Point {
     let _t0 = p.e1 * p.e1;
     let _t1 = p.e2 * p.e2;
-    let _t2 = p.e3 * p.e3;
-    let _t3 = _t0 + _t1 + _t2;
-    let _d8 = 1.0_f64 / _t3;
-    let _t4 = p.e0 * cap_p.e123;
-    let _t5 = p.e2 * cap_p.e013;
-    let _t6 = p.e3 * cap_p.e021;
-    let _t7 = p.e1 * cap_p.e032;
+    let _d8 = 1.0_f64 / (_fma(p.e3, p.e3, _t0) + _t1);
+    let _d9 = _fma(p.e2, cap_p.e013, _fma(p.e1, cap_p.e032, p.e0 * cap_p.e123));
+    let _d10 = _fma(p.e3, cap_p.e021, _d9);
     Point {
-        e123: cap_p.e123 * (_d8 * _t3),
-        e032: _d8 * _fnma(p.e1, _t4 + _t5 + _t6, cap_p.e032 * (_t1 + _t2)),
-        e013: _d8 * _fnma(p.e2, _t4 + _t7 + _t6, cap_p.e013 * (_t0 + _t2)),
-        e021: _d8 * _fnma(p.e3, _t4 + _t7 + _t5, cap_p.e021 * (_t0 + _t1)),
+        e123: cap_p.e123,
+        e032: _fnma(p.e1 * _d8, _d10, cap_p.e032),
+        e013: _fnma(p.e2 * _d8, _d10, cap_p.e013),
+        e021: _d8 * _fnma(p.e3, _d9, cap_p.e021 * (_t0 + _t1)),
     }
 }
 
 /// plane_reflected_in_point = -(X * p / X)
 /// PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 /// strategy: shared subexpressions
-/// ops: 14 mul, 3 add, 3 neg, 1 div
+/// ops: 7 mul, 3 add, 3 neg, 1 div
 #[inline]
 #[must_use]
 pub fn plane_reflected_in_point(x: Point, p: Plane) -> Plane {
-    let _t0 = x.e123 * x.e123;
-    let _d8 = 1.0_f64 / _t0;
+    let _d8 = 1.0_f64 / (x.e123 * x.e123);
     Plane {
-        e0: x.e123
-            * (_d8
-                * _fma(
-                    x.e123,
-                    p.e0,
-                    2.0_f64 * _fma(x.e021, p.e3, _fma(x.e013, p.e2, x.e032 * p.e1)),
-                )),
-        e1: -(_t0 * p.e1 * _d8),
-        e2: -(_t0 * p.e2 * _d8),
-        e3: -(_t0 * p.e3 * _d8),
+        e0: _fma(
+            2.0_f64,
+            x.e123 * (_d8 * _fma(x.e021, p.e3, _fma(x.e013, p.e2, x.e032 * p.e1))),
+            p.e0,
+        ),
+        e1: -p.e1,
+        e2: -p.e2,
+        e3: -p.e3,
     }
 }
 
 /// line_reflected_in_point = X * L / X
 /// PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 /// strategy: shared subexpressions
-/// ops: 25 mul, 6 add, 1 div
+/// ops: 16 mul, 6 add, 1 div
 #[inline]
 #[must_use]
 pub fn line_reflected_in_point(x: Point, l: Line) -> Line {
-    let _t0 = x.e123 * x.e123;
-    let _d10 = 1.0_f64 / _t0;
+    let _d10 = 1.0_f64 / (x.e123 * x.e123);
     Line {
-        e23: _t0 * l.e23 * _d10,
-        e31: _t0 * l.e31 * _d10,
-        e12: _t0 * l.e12 * _d10,
-        e01: x.e123
-            * (_d10
-                * _fnma(
-                    x.e123,
-                    l.e01,
-                    2.0_f64 * _fnma(x.e021, l.e31, x.e013 * l.e12),
-                )),
-        e02: x.e123
-            * (_d10
-                * _fnma(
-                    x.e123,
-                    l.e02,
-                    2.0_f64 * _fnma(x.e032, l.e12, x.e021 * l.e23),
-                )),
-        e03: x.e123
-            * (_d10
-                * _fnma(
-                    x.e123,
-                    l.e03,
-                    2.0_f64 * _fnma(x.e013, l.e23, x.e032 * l.e31),
-                )),
+        e23: l.e23,
+        e31: l.e31,
+        e12: l.e12,
+        e01: 2.0_f64 * (x.e123 * (_d10 * _fnma(x.e021, l.e31, x.e013 * l.e12))) - l.e01,
+        e02: 2.0_f64 * (x.e123 * (_d10 * _fnma(x.e032, l.e12, x.e021 * l.e23))) - l.e02,
+        e03: 2.0_f64 * (x.e123 * (_d10 * _fnma(x.e013, l.e23, x.e032 * l.e31))) - l.e03,
     }
 }
 
 /// point_reflected_in_point = -(X * P / X)
 /// PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 /// strategy: shared subexpressions
-/// ops: 18 mul, 3 add, 1 neg, 1 div
+/// ops: 13 mul, 3 add, 1 neg, 1 div
 #[inline]
 #[must_use]
 pub fn point_reflected_in_point(x: Point, p: Point) -> Point {
-    let _t0 = x.e123 * x.e123;
-    let _d8 = 1.0_f64 / _t0;
+    let _d8 = 1.0_f64 / (x.e123 * x.e123);
     Point {
-        e123: -(_t0 * p.e123 * _d8),
-        e032: x.e123 * (_d8 * _fnma(2.0_f64, x.e032 * p.e123, x.e123 * p.e032)),
-        e013: x.e123 * (_d8 * _fnma(2.0_f64, x.e013 * p.e123, x.e123 * p.e013)),
-        e021: x.e123 * (_d8 * _fnma(2.0_f64, x.e021 * p.e123, x.e123 * p.e021)),
+        e123: -p.e123,
+        e032: _fnma(2.0_f64, x.e123 * x.e032 * p.e123 * _d8, p.e032),
+        e013: _fnma(2.0_f64, x.e123 * x.e013 * p.e123 * _d8, p.e013),
+        e021: _fnma(2.0_f64, x.e123 * x.e021 * p.e123 * _d8, p.e021),
     }
 }
 

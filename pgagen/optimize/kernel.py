@@ -113,6 +113,15 @@ def _strategies(base: Derivation, heavy: bool) -> list[Strategy]:
                 and (reducible or not s.reduce) and (s.materialize or not heavy))]
 
 
+#: the builds tried per candidate of a derivation with reciprocals: as derived, and with
+#: its quotient pairs cancelled (pgagen.optimize.cancel), which can break shared terms
+CANCEL = (False, True)
+
+
+def _divides(d: Derivation) -> bool:
+    return any(v.op == "recip" for v in d.ctx.vars)
+
+
 def _poly_key(p) -> tuple:
     return tuple(sorted(p.items()))
 
@@ -164,12 +173,14 @@ def compile_kernel(spec: KernelSpec) -> Kernel:
                 continue
             seen.add(sig)
             # the output blade list is that of the exact result; a strategy may only drop
-            # blades that are zero under the assumptions
-            prog = prog_mod.build(d.ctx, res, blades, horner=horner, factor=factor)
-            ops = prog.ops()
-            key = MODEL.key(ops)
-            if best is None or key < best[0]:
-                best = (key, d, prog, ops, strat)
+            # blades that are zero under the assumptions; quotient pairs cancelled and not
+            for cancel in CANCEL if _divides(d) else CANCEL[:1]:
+                prog = prog_mod.build(d.ctx, res, blades, horner=horner, factor=factor,
+                                      cancel=cancel)
+                ops = prog.ops()
+                key = MODEL.key(ops)
+                if best is None or key < best[0]:
+                    best = (key, d, prog, ops, strat)
     _, d, prog, ops, strat = best
     alg = d.ctx.alg
     masks = {b.mask for b in blades}

@@ -18,6 +18,7 @@ from fractions import Fraction
 
 from pgagen.core import poly as P
 from pgagen.optimize import cost, ir
+from pgagen.optimize.cancel import cancel_quotients
 from pgagen.optimize.factor import extract_kernels
 from pgagen.optimize.structure import ref_key, structure
 from pgagen.optimize.ir import ONE, ZERO, Call, Const, Div, If, Let, Mul, Neg, Scale, \
@@ -204,18 +205,22 @@ def poly_key(p: P.Poly, horner: bool) -> tuple:
 # -- building the program ---------------------------------------------------------------------
 
 def build(ctx: Context, result: MV, out_blades: list, horner: bool = True,
-          cse: bool = True, factor: bool = False) -> Program:
+          cse: bool = True, factor: bool = False, cancel: bool = False) -> Program:
     """Program computing ``result`` on the named blades ``out_blades``."""
     named = {b.name: P.scale(result.terms.get(b.mask, {}), b.sign) for b in out_blades}
-    return build_named(ctx, named, horner, cse, factor)
+    return build_named(ctx, named, horner, cse, factor, cancel)
 
 
 def build_named(ctx: Context, named: dict[str, P.Poly], horner: bool = True,
-                cse: bool = True, factor: bool = False) -> Program:
+                cse: bool = True, factor: bool = False, cancel: bool = False) -> Program:
     """Program computing the polynomials ``named`` (output name -> poly); ``factor`` first
-    extracts kernels shared across them (:mod:`pgagen.optimize.factor`)."""
-    named = dict(named)
+    extracts kernels shared across them (:mod:`pgagen.optimize.factor`), ``cancel`` first
+    cancels quotient pairs (:mod:`pgagen.optimize.cancel`)."""
     poly_args = {i: var.args[0] for i, var in enumerate(ctx.vars) if var.op == "poly"}
+    if cancel:                                    # r (q S + T) -> S + r T, r = 1/q
+        named, poly_args = cancel_quotients(ctx, named), cancel_quotients(ctx, poly_args)
+    else:
+        named = dict(named)
     if factor:
         ctx, named, poly_args = _factor(ctx, named, poly_args)
     flipped = _flip_negated_outputs(ctx, named, poly_args)
