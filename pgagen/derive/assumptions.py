@@ -11,7 +11,7 @@ applied to x"; it gets a warning that names the right-nested form.
 from __future__ import annotations
 
 from pgagen.core.kinds import canonical_kind
-from pgagen.frontend.expr import Call, Node, names, unparse
+from pgagen.frontend.expr import FunctionCall, Node, names, unparse
 from pgagen.symbolic import multivector as S
 
 
@@ -44,7 +44,7 @@ def chain_warnings(tree: Node) -> list[str]:
     """One line per unparenthesized ``a >> b >> x`` in the tree (a sandwich whose left
     operand is a ``>>`` sandwich starting at the same column: no parentheses around it)."""
     out = []
-    if isinstance(tree, Call):
+    if isinstance(tree, FunctionCall):
         inner = tree.args[0] if tree.args else None
         if tree.func == "sandwich" and _operator_form(inner) and inner.pos == tree.pos:
             a, b = (_operand(n) for n in inner.args)
@@ -60,7 +60,7 @@ def chain_warnings(tree: Node) -> list[str]:
 def _operator_form(node: Node | None) -> bool:
     """A sandwich written ``a >> b`` (its column is its left operand's; ``sandwich(a, b)``
     starts at the function's name)."""
-    return isinstance(node, Call) and node.func == "sandwich" and \
+    return isinstance(node, FunctionCall) and node.func == "sandwich" and \
         getattr(node.args[0], "pos", 0) == node.pos
 
 
@@ -69,5 +69,5 @@ def _operand(node: Node) -> str:
     function call."""
     text = unparse(node)
     bare = text.replace("_", "").replace(".", "").isalnum() or (
-        isinstance(node, Call) and text.startswith(f"{node.func}("))
+        isinstance(node, FunctionCall) and text.startswith(f"{node.func}("))
     return text if bare else f"({text})"
