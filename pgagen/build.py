@@ -176,6 +176,9 @@ def library_files(spec: LibrarySpec, command: str, progress=None, jobs: int | No
     except ValueError as err:
         raise SpecError(f"{spec.path}: [library] {err}") from None
     kernels, skipped = compile_all(spec.kernels, progress, jobs)
+    for k in kernels if progress is not None else ():
+        for line in k.warnings:          # pgagen.derive.assumptions
+            progress.write(f"warning: kernel '{k.spec.name}': {line}\n")
     batches = [compile_batch(k.spec, spec.batch[k.spec.name], kernel=k)
                for k in kernels if k.spec.name in spec.batch]
     return library_text(kernels, batches, spec.name, spec.langs, spec.scalar,

@@ -21,14 +21,14 @@
 
 /* Define PGA2D_CHECK_ASSUMPTIONS (off by default; NDEBUG turns it off too) to
  * assert, in every kernel that assumes them, that its unit inputs have weight 1 and its
- * normalized inputs V satisfy V ~V = 1: each residual at most
- * PGA2D_ASSUMPTION_TOLERANCE in absolute value. The checks are outside the
- * counted code: the ops of a kernel are those of the release build. */
+ * normalized inputs V satisfy V ~V = 1: each residual r (the weight minus 1, a coefficient
+ * of V ~V - 1) within PGA2D_ASSUMPTION_TOLERANCE of its terms t,
+ * r^2 <= tol^2 (1 + sum t^2). The checks are outside the counted code: the ops of a kernel
+ * are those of the release build. */
 #ifdef PGA2D_CHECK_ASSUMPTIONS
 #include <assert.h>
-#include <math.h>
 #ifndef PGA2D_ASSUMPTION_TOLERANCE
-#define PGA2D_ASSUMPTION_TOLERANCE 1e-6
+#define PGA2D_ASSUMPTION_TOLERANCE 1e-06
 #endif
 #endif
 
@@ -419,7 +419,7 @@ static inline pga2d_line pga2d_line_from_normal_distance(double nx, double ny, d
 static inline pga2d_motor pga2d_rotor_from_point_angle(pga2d_point P, double phi)
 {
     #ifdef PGA2D_CHECK_ASSUMPTIONS
-    assert(fabs(P.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE && "rotor_from_point_angle: P:unit (weight 1)");
+    assert((P.e12 - 1.0) * (P.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + P.e12 * P.e12) && "rotor_from_point_angle: P:unit (weight 1)");
     #endif
     const double _t0 = 0.5 * phi;
     const double _d3 = cos(_t0);
@@ -454,10 +454,10 @@ static inline pga2d_translator pga2d_translator_from_vector(double x, double y)
 static inline pga2d_point pga2d_motor_on_unit_point(pga2d_motor M, pga2d_point P)
 {
     #ifdef PGA2D_CHECK_ASSUMPTIONS
-    assert(fabs(M.s * M.s + M.e12 * M.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE && "motor_on_unit_point: M:normalized (M ~M = 1)");
+    assert((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12) && "motor_on_unit_point: M:normalized (M ~M = 1)");
     #endif
     #ifdef PGA2D_CHECK_ASSUMPTIONS
-    assert(fabs(P.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE && "motor_on_unit_point: P:unit (weight 1)");
+    assert((P.e12 - 1.0) * (P.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + P.e12 * P.e12) && "motor_on_unit_point: P:unit (weight 1)");
     #endif
     const double _d6 = M.e20 - M.e12 * P.e20;
     const double _d7 = M.e01 - M.e12 * P.e01;
@@ -478,10 +478,10 @@ static inline pga2d_point pga2d_motor_on_unit_point(pga2d_motor M, pga2d_point P
 static inline pga2d_line pga2d_join_unit_points(pga2d_point P, pga2d_point Q)
 {
     #ifdef PGA2D_CHECK_ASSUMPTIONS
-    assert(fabs(P.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE && "join_unit_points: P:unit (weight 1)");
+    assert((P.e12 - 1.0) * (P.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + P.e12 * P.e12) && "join_unit_points: P:unit (weight 1)");
     #endif
     #ifdef PGA2D_CHECK_ASSUMPTIONS
-    assert(fabs(Q.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE && "join_unit_points: Q:unit (weight 1)");
+    assert((Q.e12 - 1.0) * (Q.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + Q.e12 * Q.e12) && "join_unit_points: Q:unit (weight 1)");
     #endif
     pga2d_line r;
     r.e0 = P.e20 * Q.e01 - P.e01 * Q.e20;
@@ -590,10 +590,10 @@ static inline pga2d_point pga2d_point_projected_on_line(pga2d_line l, pga2d_poin
 static inline double pga2d_distance_points(pga2d_point P, pga2d_point Q)
 {
     #ifdef PGA2D_CHECK_ASSUMPTIONS
-    assert(fabs(P.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE && "distance_points: P:unit (weight 1)");
+    assert((P.e12 - 1.0) * (P.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + P.e12 * P.e12) && "distance_points: P:unit (weight 1)");
     #endif
     #ifdef PGA2D_CHECK_ASSUMPTIONS
-    assert(fabs(Q.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE && "distance_points: Q:unit (weight 1)");
+    assert((Q.e12 - 1.0) * (Q.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + Q.e12 * Q.e12) && "distance_points: Q:unit (weight 1)");
     #endif
     return sqrt(P.e01 * (P.e01 - 2.0 * Q.e01) + P.e20 * (P.e20 - 2.0 * Q.e20) + Q.e01 * Q.e01 + Q.e20 * Q.e20);
 }
@@ -638,7 +638,7 @@ static inline pga2d_motor pga2d_exp_bivector(pga2d_point B)
 static inline pga2d_point pga2d_log_motor(pga2d_motor M)
 {
     #ifdef PGA2D_CHECK_ASSUMPTIONS
-    assert(fabs(M.s * M.s + M.e12 * M.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE && "log_motor: M:normalized (M ~M = 1)");
+    assert((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12) && "log_motor: M:normalized (M ~M = 1)");
     #endif
     const double _d4 = M.e12 * M.e12;
     const double _d5 = acos(M.s);
@@ -677,7 +677,7 @@ static inline pga2d_point pga2d_log_motor(pga2d_motor M)
 static inline pga2d_motor pga2d_sqrt_motor(pga2d_motor M)
 {
     #ifdef PGA2D_CHECK_ASSUMPTIONS
-    assert(fabs(M.s * M.s + M.e12 * M.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE && "sqrt_motor: M:normalized (M ~M = 1)");
+    assert((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12) && "sqrt_motor: M:normalized (M ~M = 1)");
     #endif
     double _d6;
     if (M.s < 0.0) {
@@ -707,7 +707,7 @@ static inline pga2d_motor pga2d_sqrt_motor(pga2d_motor M)
 static inline pga2d_motor pga2d_interpolate_motor(pga2d_motor M, double t)
 {
     #ifdef PGA2D_CHECK_ASSUMPTIONS
-    assert(fabs(M.s * M.s + M.e12 * M.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE && "interpolate_motor: M:normalized (M ~M = 1)");
+    assert((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12) && "interpolate_motor: M:normalized (M ~M = 1)");
     #endif
     const double _t0 = M.e12 * M.e12;
     const double _d5 = _t0;
@@ -817,7 +817,7 @@ static inline pga2d_point pga2d_log_of_exp(pga2d_point B)
 static inline pga2d_motor pga2d_exp_of_log(pga2d_motor M)
 {
     #ifdef PGA2D_CHECK_ASSUMPTIONS
-    assert(fabs(M.s * M.s + M.e12 * M.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE && "exp_of_log: M:normalized (M ~M = 1)");
+    assert((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12) && "exp_of_log: M:normalized (M ~M = 1)");
     #endif
     const double _t0 = M.e12 * M.e12;
     const double _d4 = _t0;
@@ -872,7 +872,7 @@ static inline pga2d_motor pga2d_exp_of_log(pga2d_motor M)
 static inline pga2d_motor pga2d_sqrt_squared(pga2d_motor M)
 {
     #ifdef PGA2D_CHECK_ASSUMPTIONS
-    assert(fabs(M.s * M.s + M.e12 * M.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE && "sqrt_squared: M:normalized (M ~M = 1)");
+    assert((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12) && "sqrt_squared: M:normalized (M ~M = 1)");
     #endif
     const double _t0 = M.e12 * M.e12;
     double _d6;
@@ -2646,7 +2646,7 @@ static inline pga2d_motor pga2d_lc_motor_motor(pga2d_motor a, pga2d_motor b)
 static inline pga2d_line pga2d_motor_on_line(pga2d_motor V, pga2d_line X)
 {
     #ifdef PGA2D_CHECK_ASSUMPTIONS
-    assert(fabs(V.s * V.s + V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE && "motor_on_line: V:normalized (V ~V = 1)");
+    assert((V.s * V.s + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e12 * V.e12 * V.e12 * V.e12) && "motor_on_line: V:normalized (V ~V = 1)");
     #endif
     const double _d7 = V.s * X.e1 + V.e12 * X.e2;
     const double _d8 = V.e12 * X.e1 - V.s * X.e2;
@@ -2665,7 +2665,7 @@ static inline pga2d_line pga2d_motor_on_line(pga2d_motor V, pga2d_line X)
 static inline pga2d_point pga2d_motor_on_point(pga2d_motor V, pga2d_point X)
 {
     #ifdef PGA2D_CHECK_ASSUMPTIONS
-    assert(fabs(V.s * V.s + V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE && "motor_on_point: V:normalized (V ~V = 1)");
+    assert((V.s * V.s + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e12 * V.e12 * V.e12 * V.e12) && "motor_on_point: V:normalized (V ~V = 1)");
     #endif
     const double _d7 = V.e20 * X.e12 - V.e12 * X.e20;
     const double _d8 = V.e01 * X.e12 - V.e12 * X.e01;
@@ -2686,7 +2686,7 @@ static inline pga2d_point pga2d_motor_on_point(pga2d_motor V, pga2d_point X)
 static inline pga2d_direction pga2d_motor_on_direction(pga2d_motor V, pga2d_direction X)
 {
     #ifdef PGA2D_CHECK_ASSUMPTIONS
-    assert(fabs(V.s * V.s + V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE && "motor_on_direction: V:normalized (V ~V = 1)");
+    assert((V.s * V.s + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e12 * V.e12 * V.e12 * V.e12) && "motor_on_direction: V:normalized (V ~V = 1)");
     #endif
     pga2d_direction r;
     r.e01 = X.e01 - 2.0 * (V.e12 * (V.e12 * X.e01 + V.s * X.e20));
@@ -2702,7 +2702,7 @@ static inline pga2d_direction pga2d_motor_on_direction(pga2d_motor V, pga2d_dire
 static inline pga2d_line pga2d_rotor_on_line(pga2d_rotor V, pga2d_line X)
 {
     #ifdef PGA2D_CHECK_ASSUMPTIONS
-    assert(fabs(V.s * V.s + V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE && "rotor_on_line: V:normalized (V ~V = 1)");
+    assert((V.s * V.s + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e12 * V.e12 * V.e12 * V.e12) && "rotor_on_line: V:normalized (V ~V = 1)");
     #endif
     pga2d_line r;
     r.e0 = X.e0;
@@ -2719,7 +2719,7 @@ static inline pga2d_line pga2d_rotor_on_line(pga2d_rotor V, pga2d_line X)
 static inline pga2d_point pga2d_rotor_on_point(pga2d_rotor V, pga2d_point X)
 {
     #ifdef PGA2D_CHECK_ASSUMPTIONS
-    assert(fabs(V.s * V.s + V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE && "rotor_on_point: V:normalized (V ~V = 1)");
+    assert((V.s * V.s + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e12 * V.e12 * V.e12 * V.e12) && "rotor_on_point: V:normalized (V ~V = 1)");
     #endif
     pga2d_point r;
     r.e01 = X.e01 - 2.0 * (V.e12 * (V.e12 * X.e01 + V.s * X.e20));
@@ -2736,7 +2736,7 @@ static inline pga2d_point pga2d_rotor_on_point(pga2d_rotor V, pga2d_point X)
 static inline pga2d_direction pga2d_rotor_on_direction(pga2d_rotor V, pga2d_direction X)
 {
     #ifdef PGA2D_CHECK_ASSUMPTIONS
-    assert(fabs(V.s * V.s + V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE && "rotor_on_direction: V:normalized (V ~V = 1)");
+    assert((V.s * V.s + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e12 * V.e12 * V.e12 * V.e12) && "rotor_on_direction: V:normalized (V ~V = 1)");
     #endif
     pga2d_direction r;
     r.e01 = X.e01 - 2.0 * (V.e12 * (V.e12 * X.e01 + V.s * X.e20));
@@ -2752,7 +2752,7 @@ static inline pga2d_direction pga2d_rotor_on_direction(pga2d_rotor V, pga2d_dire
 static inline pga2d_line pga2d_translator_on_line(pga2d_translator V, pga2d_line X)
 {
     #ifdef PGA2D_CHECK_ASSUMPTIONS
-    assert(fabs(V.s * V.s - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE && "translator_on_line: V:normalized (V ~V = 1)");
+    assert((V.s * V.s - 1.0) * (V.s * V.s - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s) && "translator_on_line: V:normalized (V ~V = 1)");
     #endif
     const double _d6 = V.e01 * X.e1 - V.e20 * X.e2;
     const double _d7 = X.e0 + 2.0 * (V.s * _d6);
@@ -2771,7 +2771,7 @@ static inline pga2d_line pga2d_translator_on_line(pga2d_translator V, pga2d_line
 static inline pga2d_point pga2d_translator_on_point(pga2d_translator V, pga2d_point X)
 {
     #ifdef PGA2D_CHECK_ASSUMPTIONS
-    assert(fabs(V.s * V.s - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE && "translator_on_point: V:normalized (V ~V = 1)");
+    assert((V.s * V.s - 1.0) * (V.s * V.s - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s) && "translator_on_point: V:normalized (V ~V = 1)");
     #endif
     const double _d6 = V.e20 * X.e12;
     const double _d8 = X.e01 + 2.0 * (V.s * _d6);
@@ -2793,7 +2793,7 @@ static inline pga2d_direction pga2d_translator_on_direction(pga2d_translator V, 
 {
     (void)V;
     #ifdef PGA2D_CHECK_ASSUMPTIONS
-    assert(fabs(V.s * V.s - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE && "translator_on_direction: V:normalized (V ~V = 1)");
+    assert((V.s * V.s - 1.0) * (V.s * V.s - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s) && "translator_on_direction: V:normalized (V ~V = 1)");
     #endif
     pga2d_direction r;
     r.e01 = X.e01;
@@ -2809,7 +2809,7 @@ static inline pga2d_direction pga2d_translator_on_direction(pga2d_translator V, 
 static inline pga2d_line pga2d_line_on_line(pga2d_line V, pga2d_line X)
 {
     #ifdef PGA2D_CHECK_ASSUMPTIONS
-    assert(fabs(V.e1 * V.e1 + V.e2 * V.e2 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE && "line_on_line: V:normalized (V ~V = 1)");
+    assert((V.e1 * V.e1 + V.e2 * V.e2 - 1.0) * (V.e1 * V.e1 + V.e2 * V.e2 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.e1 * V.e1 * V.e1 * V.e1 + V.e2 * V.e2 * V.e2 * V.e2) && "line_on_line: V:normalized (V ~V = 1)");
     #endif
     const double _t0 = V.e1 * X.e1 + V.e2 * X.e2;
     pga2d_line r;
@@ -2827,7 +2827,7 @@ static inline pga2d_line pga2d_line_on_line(pga2d_line V, pga2d_line X)
 static inline pga2d_point pga2d_line_on_point(pga2d_line V, pga2d_point X)
 {
     #ifdef PGA2D_CHECK_ASSUMPTIONS
-    assert(fabs(V.e1 * V.e1 + V.e2 * V.e2 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE && "line_on_point: V:normalized (V ~V = 1)");
+    assert((V.e1 * V.e1 + V.e2 * V.e2 - 1.0) * (V.e1 * V.e1 + V.e2 * V.e2 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.e1 * V.e1 * V.e1 * V.e1 + V.e2 * V.e2 * V.e2 * V.e2) && "line_on_point: V:normalized (V ~V = 1)");
     #endif
     const double _t0 = V.e2 * X.e01;
     const double _t1 = V.e0 * X.e12;
@@ -2846,7 +2846,7 @@ static inline pga2d_point pga2d_line_on_point(pga2d_line V, pga2d_point X)
 static inline pga2d_direction pga2d_line_on_direction(pga2d_line V, pga2d_direction X)
 {
     #ifdef PGA2D_CHECK_ASSUMPTIONS
-    assert(fabs(V.e1 * V.e1 + V.e2 * V.e2 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE && "line_on_direction: V:normalized (V ~V = 1)");
+    assert((V.e1 * V.e1 + V.e2 * V.e2 - 1.0) * (V.e1 * V.e1 + V.e2 * V.e2 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.e1 * V.e1 * V.e1 * V.e1 + V.e2 * V.e2 * V.e2 * V.e2) && "line_on_direction: V:normalized (V ~V = 1)");
     #endif
     const double _d5 = V.e2 * X.e20 - V.e1 * X.e01;
     const double _d6 = X.e01 + 2.0 * (V.e1 * _d5);
@@ -2865,7 +2865,7 @@ static inline pga2d_direction pga2d_line_on_direction(pga2d_line V, pga2d_direct
 static inline pga2d_line pga2d_point_on_line(pga2d_point V, pga2d_line X)
 {
     #ifdef PGA2D_CHECK_ASSUMPTIONS
-    assert(fabs(V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE && "point_on_line: V:normalized (V ~V = 1)");
+    assert((V.e12 * V.e12 - 1.0) * (V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.e12 * V.e12 * V.e12 * V.e12) && "point_on_line: V:normalized (V ~V = 1)");
     #endif
     pga2d_line r;
     r.e0 = 2.0 * (V.e12 * (V.e20 * X.e1 + V.e01 * X.e2)) + X.e0;
@@ -2882,7 +2882,7 @@ static inline pga2d_line pga2d_point_on_line(pga2d_point V, pga2d_line X)
 static inline pga2d_point pga2d_point_on_point(pga2d_point V, pga2d_point X)
 {
     #ifdef PGA2D_CHECK_ASSUMPTIONS
-    assert(fabs(V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE && "point_on_point: V:normalized (V ~V = 1)");
+    assert((V.e12 * V.e12 - 1.0) * (V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.e12 * V.e12 * V.e12 * V.e12) && "point_on_point: V:normalized (V ~V = 1)");
     #endif
     pga2d_point r;
     r.e01 = 2.0 * (V.e01 * V.e12 * X.e12) - X.e01;
@@ -2900,7 +2900,7 @@ static inline pga2d_direction pga2d_point_on_direction(pga2d_point V, pga2d_dire
 {
     (void)V;
     #ifdef PGA2D_CHECK_ASSUMPTIONS
-    assert(fabs(V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE && "point_on_direction: V:normalized (V ~V = 1)");
+    assert((V.e12 * V.e12 - 1.0) * (V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.e12 * V.e12 * V.e12 * V.e12) && "point_on_direction: V:normalized (V ~V = 1)");
     #endif
     pga2d_direction r;
     r.e01 = -X.e01;
@@ -3158,7 +3158,7 @@ static inline pga2d_translator pga2d_normalize_translator(pga2d_translator X)
 static inline pga2d_motor_on_unit_point_coefs pga2d_motor_on_unit_point_setup(pga2d_motor M)
 {
     #ifdef PGA2D_CHECK_ASSUMPTIONS
-    assert(fabs(M.s * M.s + M.e12 * M.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE && "motor_on_unit_point_setup: M:normalized (M ~M = 1)");
+    assert((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12) && "motor_on_unit_point_setup: M:normalized (M ~M = 1)");
     #endif
     pga2d_motor_on_unit_point_coefs r;
     r.c0 = M.s * M.s - M.e12 * M.e12;
@@ -3175,7 +3175,7 @@ static inline pga2d_motor_on_unit_point_coefs pga2d_motor_on_unit_point_setup(pg
 static inline pga2d_point pga2d_motor_on_unit_point_apply(pga2d_motor_on_unit_point_coefs S, pga2d_point P)
 {
     #ifdef PGA2D_CHECK_ASSUMPTIONS
-    assert(fabs(P.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE && "motor_on_unit_point_apply: P:unit (weight 1)");
+    assert((P.e12 - 1.0) * (P.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + P.e12 * P.e12) && "motor_on_unit_point_apply: P:unit (weight 1)");
     #endif
     pga2d_point r;
     r.e01 = P.e01 * S.c0 + P.e20 * S.c1 + S.e01_1;
@@ -3191,7 +3191,7 @@ static inline pga2d_point pga2d_motor_on_unit_point_apply(pga2d_motor_on_unit_po
 static inline pga2d_motor_on_line_coefs pga2d_motor_on_line_setup(pga2d_motor V)
 {
     #ifdef PGA2D_CHECK_ASSUMPTIONS
-    assert(fabs(V.s * V.s + V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE && "motor_on_line_setup: V:normalized (V ~V = 1)");
+    assert((V.s * V.s + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e12 * V.e12 * V.e12 * V.e12) && "motor_on_line_setup: V:normalized (V ~V = 1)");
     #endif
     pga2d_motor_on_line_coefs r;
     r.e0_e1 = 2.0 * (V.s * V.e01 + V.e20 * V.e12);
@@ -3221,7 +3221,7 @@ static inline pga2d_line pga2d_motor_on_line_apply(pga2d_motor_on_line_coefs S, 
 static inline pga2d_motor_on_point_coefs pga2d_motor_on_point_setup(pga2d_motor V)
 {
     #ifdef PGA2D_CHECK_ASSUMPTIONS
-    assert(fabs(V.s * V.s + V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE && "motor_on_point_setup: V:normalized (V ~V = 1)");
+    assert((V.s * V.s + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e12 * V.e12 * V.e12 * V.e12) && "motor_on_point_setup: V:normalized (V ~V = 1)");
     #endif
     pga2d_motor_on_point_coefs r;
     r.c0 = V.s * V.s - V.e12 * V.e12;
@@ -3251,7 +3251,7 @@ static inline pga2d_point pga2d_motor_on_point_apply(pga2d_motor_on_point_coefs 
 static inline pga2d_motor_on_direction_coefs pga2d_motor_on_direction_setup(pga2d_motor V)
 {
     #ifdef PGA2D_CHECK_ASSUMPTIONS
-    assert(fabs(V.s * V.s + V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE && "motor_on_direction_setup: V:normalized (V ~V = 1)");
+    assert((V.s * V.s + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e12 * V.e12 * V.e12 * V.e12) && "motor_on_direction_setup: V:normalized (V ~V = 1)");
     #endif
     pga2d_motor_on_direction_coefs r;
     r.c0 = V.s * V.s - V.e12 * V.e12;

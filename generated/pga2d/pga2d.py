@@ -245,10 +245,11 @@ def _scalar(value):
 
 
 #: True: every kernel that assumes them checks that its unit inputs have weight 1 and its
-#: normalized inputs V satisfy V ~V = 1, each residual within ASSUMPTION_TOLERANCE in
-#: absolute value (AssertionError otherwise); False by default, outside the counted code
+#: normalized inputs V satisfy V ~V = 1, each residual r within ASSUMPTION_TOLERANCE of its
+#: terms t, r**2 <= tol**2 (1 + sum t**2) (AssertionError otherwise); False by default,
+#: outside the counted code
 CHECK_ASSUMPTIONS = False
-ASSUMPTION_TOLERANCE = 1e-6
+ASSUMPTION_TOLERANCE = 1e-06
 
 
 def _assumed(ok, what):
@@ -327,7 +328,7 @@ def rotor_from_point_angle(P, phi):
     ops: 3 mul, 3 neg, 1 cos, 1 sin
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(P.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "rotor_from_point_angle: P:unit (weight 1)")
+        _assumed(((P.e12 - 1.0) * (P.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + P.e12 * P.e12)), "rotor_from_point_angle: P:unit (weight 1)")
     _t0 = 0.5 * phi
     _d3 = _np.cos(_t0)
     _d4 = _np.sin(_t0)
@@ -352,9 +353,9 @@ def motor_on_unit_point(M, P):
     ops: 8 mul, 6 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(M.s * M.s + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "motor_on_unit_point: M:normalized (M ~M = 1)")
+        _assumed(((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12)), "motor_on_unit_point: M:normalized (M ~M = 1)")
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(P.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "motor_on_unit_point: P:unit (weight 1)")
+        _assumed(((P.e12 - 1.0) * (P.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + P.e12 * P.e12)), "motor_on_unit_point: P:unit (weight 1)")
     _d6 = M.e20 - M.e12 * P.e20
     _d7 = M.e01 - M.e12 * P.e01
     _d8 = 2.0 * (M.s * _d6 + M.e12 * _d7) + P.e01
@@ -370,9 +371,9 @@ def join_unit_points(P, Q):
     ops: 2 mul, 3 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(P.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "join_unit_points: P:unit (weight 1)")
+        _assumed(((P.e12 - 1.0) * (P.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + P.e12 * P.e12)), "join_unit_points: P:unit (weight 1)")
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(Q.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "join_unit_points: Q:unit (weight 1)")
+        _assumed(((Q.e12 - 1.0) * (Q.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + Q.e12 * Q.e12)), "join_unit_points: Q:unit (weight 1)")
     return _make(Line, P.e20 * Q.e01 - P.e01 * Q.e20, P.e01 - Q.e01, Q.e20 - P.e20)
 
 
@@ -453,9 +454,9 @@ def distance_points(P, Q):
     ops: 6 mul, 5 add, 1 sqrt
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(P.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "distance_points: P:unit (weight 1)")
+        _assumed(((P.e12 - 1.0) * (P.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + P.e12 * P.e12)), "distance_points: P:unit (weight 1)")
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(Q.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "distance_points: Q:unit (weight 1)")
+        _assumed(((Q.e12 - 1.0) * (Q.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + Q.e12 * Q.e12)), "distance_points: Q:unit (weight 1)")
     return _scalar(_np.sqrt(P.e01 * (P.e01 - 2.0 * Q.e01) + P.e20 * (P.e20 - 2.0 * Q.e20) + Q.e01 * Q.e01 + Q.e20 * Q.e20))
 
 
@@ -499,7 +500,7 @@ def log_motor(M):
     M = _ieee(M)
     with _np.errstate(divide='ignore', invalid='ignore'):
         if CHECK_ASSUMPTIONS:
-            _assumed((_np.abs(M.s * M.s + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "log_motor: M:normalized (M ~M = 1)")
+            _assumed(((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12)), "log_motor: M:normalized (M ~M = 1)")
         _d4 = M.e12 * M.e12
         _d5 = _np.arccos(M.s)
         def _b0_then(_d5):
@@ -537,7 +538,7 @@ def sqrt_motor(M):
     M = _ieee(M)
     with _np.errstate(divide='ignore', invalid='ignore'):
         if CHECK_ASSUMPTIONS:
-            _assumed((_np.abs(M.s * M.s + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "sqrt_motor: M:normalized (M ~M = 1)")
+            _assumed(((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12)), "sqrt_motor: M:normalized (M ~M = 1)")
         def _b0_then(M):
             _d4 = M.e12 * M.e12
             _d6 = _d4 / (1.0 - M.s)
@@ -565,7 +566,7 @@ def interpolate_motor(M, t):
     t = _ieee(t)
     with _np.errstate(divide='ignore', invalid='ignore'):
         if CHECK_ASSUMPTIONS:
-            _assumed((_np.abs(M.s * M.s + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "interpolate_motor: M:normalized (M ~M = 1)")
+            _assumed(((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12)), "interpolate_motor: M:normalized (M ~M = 1)")
         _t0 = M.e12 * M.e12
         _d5 = _t0
         _d6 = _np.arccos(M.s)
@@ -675,7 +676,7 @@ def exp_of_log(M):
     M = _ieee(M)
     with _np.errstate(divide='ignore', invalid='ignore'):
         if CHECK_ASSUMPTIONS:
-            _assumed((_np.abs(M.s * M.s + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "exp_of_log: M:normalized (M ~M = 1)")
+            _assumed(((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12)), "exp_of_log: M:normalized (M ~M = 1)")
         _t0 = M.e12 * M.e12
         _d4 = _t0
         _d5 = _np.arccos(M.s)
@@ -729,7 +730,7 @@ def sqrt_squared(M):
     M = _ieee(M)
     with _np.errstate(divide='ignore', invalid='ignore'):
         if CHECK_ASSUMPTIONS:
-            _assumed((_np.abs(M.s * M.s + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "sqrt_squared: M:normalized (M ~M = 1)")
+            _assumed(((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12)), "sqrt_squared: M:normalized (M ~M = 1)")
         _t0 = M.e12 * M.e12
         def _b0_then(M, _t0):
             _d4 = _t0
@@ -2032,7 +2033,7 @@ def motor_on_line(V, X):
     ops: 11 mul, 6 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.s * V.s + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "motor_on_line: V:normalized (V ~V = 1)")
+        _assumed(((V.s * V.s + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e12 * V.e12 * V.e12 * V.e12)), "motor_on_line: V:normalized (V ~V = 1)")
     _d7 = V.s * X.e1 + V.e12 * X.e2
     _d8 = V.e12 * X.e1 - V.s * X.e2
     return _make(Line, 2.0 * (V.e01 * _d7 + V.e20 * _d8) + X.e0, X.e1 - 2.0 * (V.e12 * _d8), X.e2 - 2.0 * (V.e12 * _d7))
@@ -2046,7 +2047,7 @@ def motor_on_point(V, X):
     ops: 10 mul, 6 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.s * V.s + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "motor_on_point: V:normalized (V ~V = 1)")
+        _assumed(((V.s * V.s + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e12 * V.e12 * V.e12 * V.e12)), "motor_on_point: V:normalized (V ~V = 1)")
     _d7 = V.e20 * X.e12 - V.e12 * X.e20
     _d8 = V.e01 * X.e12 - V.e12 * X.e01
     _d9 = 2.0 * (V.s * _d7 + V.e12 * _d8) + X.e01
@@ -2062,7 +2063,7 @@ def motor_on_direction(V, X):
     ops: 8 mul, 4 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.s * V.s + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "motor_on_direction: V:normalized (V ~V = 1)")
+        _assumed(((V.s * V.s + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e12 * V.e12 * V.e12 * V.e12)), "motor_on_direction: V:normalized (V ~V = 1)")
     return _make(Direction, X.e01 - 2.0 * (V.e12 * (V.e12 * X.e01 + V.s * X.e20)), 2.0 * (V.e12 * (V.s * X.e01 - V.e12 * X.e20)) + X.e20)
 
 
@@ -2074,7 +2075,7 @@ def rotor_on_line(V, X):
     ops: 8 mul, 4 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.s * V.s + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "rotor_on_line: V:normalized (V ~V = 1)")
+        _assumed(((V.s * V.s + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e12 * V.e12 * V.e12 * V.e12)), "rotor_on_line: V:normalized (V ~V = 1)")
     return _make(Line, X.e0, 2.0 * (V.e12 * (V.s * X.e2 - V.e12 * X.e1)) + X.e1, X.e2 - 2.0 * (V.e12 * (V.s * X.e1 + V.e12 * X.e2)))
 
 
@@ -2086,7 +2087,7 @@ def rotor_on_point(V, X):
     ops: 8 mul, 4 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.s * V.s + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "rotor_on_point: V:normalized (V ~V = 1)")
+        _assumed(((V.s * V.s + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e12 * V.e12 * V.e12 * V.e12)), "rotor_on_point: V:normalized (V ~V = 1)")
     return _make(Point, X.e01 - 2.0 * (V.e12 * (V.e12 * X.e01 + V.s * X.e20)), 2.0 * (V.e12 * (V.s * X.e01 - V.e12 * X.e20)) + X.e20, X.e12)
 
 
@@ -2098,7 +2099,7 @@ def rotor_on_direction(V, X):
     ops: 8 mul, 4 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.s * V.s + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "rotor_on_direction: V:normalized (V ~V = 1)")
+        _assumed(((V.s * V.s + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e12 * V.e12 * V.e12 * V.e12)), "rotor_on_direction: V:normalized (V ~V = 1)")
     return _make(Direction, X.e01 - 2.0 * (V.e12 * (V.e12 * X.e01 + V.s * X.e20)), 2.0 * (V.e12 * (V.s * X.e01 - V.e12 * X.e20)) + X.e20)
 
 
@@ -2110,7 +2111,7 @@ def translator_on_line(V, X):
     ops: 4 mul, 2 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.s * V.s - 1.0) <= ASSUMPTION_TOLERANCE), "translator_on_line: V:normalized (V ~V = 1)")
+        _assumed(((V.s * V.s - 1.0) * (V.s * V.s - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s)), "translator_on_line: V:normalized (V ~V = 1)")
     _d6 = V.e01 * X.e1 - V.e20 * X.e2
     _d7 = X.e0 + 2.0 * (V.s * _d6)
     return _make(Line, _d7, X.e1, X.e2)
@@ -2124,7 +2125,7 @@ def translator_on_point(V, X):
     ops: 6 mul, 2 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.s * V.s - 1.0) <= ASSUMPTION_TOLERANCE), "translator_on_point: V:normalized (V ~V = 1)")
+        _assumed(((V.s * V.s - 1.0) * (V.s * V.s - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s)), "translator_on_point: V:normalized (V ~V = 1)")
     _d6 = V.e20 * X.e12
     _d8 = X.e01 + 2.0 * (V.s * _d6)
     _d7 = V.e01 * X.e12
@@ -2140,7 +2141,7 @@ def translator_on_direction(V, X):
     ops: none
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.s * V.s - 1.0) <= ASSUMPTION_TOLERANCE), "translator_on_direction: V:normalized (V ~V = 1)")
+        _assumed(((V.s * V.s - 1.0) * (V.s * V.s - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s)), "translator_on_direction: V:normalized (V ~V = 1)")
     return _make(Direction, X.e01, X.e20)
 
 
@@ -2152,7 +2153,7 @@ def line_on_line(V, X):
     ops: 10 mul, 5 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.e1 * V.e1 + V.e2 * V.e2 - 1.0) <= ASSUMPTION_TOLERANCE), "line_on_line: V:normalized (V ~V = 1)")
+        _assumed(((V.e1 * V.e1 + V.e2 * V.e2 - 1.0) * (V.e1 * V.e1 + V.e2 * V.e2 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.e1 * V.e1 * V.e1 * V.e1 + V.e2 * V.e2 * V.e2 * V.e2)), "line_on_line: V:normalized (V ~V = 1)")
     _t0 = V.e1 * X.e1 + V.e2 * X.e2
     return _make(Line, X.e0 - 2.0 * (V.e0 * _t0), 2.0 * (V.e2 * (V.e2 * X.e1 - V.e1 * X.e2)) - X.e1, X.e2 - 2.0 * (V.e2 * _t0))
 
@@ -2165,7 +2166,7 @@ def line_on_point(V, X):
     ops: 9 mul, 6 add, 1 neg
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.e1 * V.e1 + V.e2 * V.e2 - 1.0) <= ASSUMPTION_TOLERANCE), "line_on_point: V:normalized (V ~V = 1)")
+        _assumed(((V.e1 * V.e1 + V.e2 * V.e2 - 1.0) * (V.e1 * V.e1 + V.e2 * V.e2 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.e1 * V.e1 * V.e1 * V.e1 + V.e2 * V.e2 * V.e2 * V.e2)), "line_on_point: V:normalized (V ~V = 1)")
     _t0 = V.e2 * X.e01
     _t1 = V.e0 * X.e12
     return _make(Point, 2.0 * (V.e2 * (_t0 + V.e1 * X.e20 + _t1)) - X.e01, 2.0 * (V.e1 * (_t0 + _t1) - V.e2 * V.e2 * X.e20) + X.e20, -X.e12)
@@ -2179,7 +2180,7 @@ def line_on_direction(V, X):
     ops: 6 mul, 3 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.e1 * V.e1 + V.e2 * V.e2 - 1.0) <= ASSUMPTION_TOLERANCE), "line_on_direction: V:normalized (V ~V = 1)")
+        _assumed(((V.e1 * V.e1 + V.e2 * V.e2 - 1.0) * (V.e1 * V.e1 + V.e2 * V.e2 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.e1 * V.e1 * V.e1 * V.e1 + V.e2 * V.e2 * V.e2 * V.e2)), "line_on_direction: V:normalized (V ~V = 1)")
     _d5 = V.e2 * X.e20 - V.e1 * X.e01
     _d6 = X.e01 + 2.0 * (V.e1 * _d5)
     _d7 = X.e20 - 2.0 * (V.e2 * _d5)
@@ -2194,7 +2195,7 @@ def point_on_line(V, X):
     ops: 4 mul, 2 add, 2 neg
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "point_on_line: V:normalized (V ~V = 1)")
+        _assumed(((V.e12 * V.e12 - 1.0) * (V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.e12 * V.e12 * V.e12 * V.e12)), "point_on_line: V:normalized (V ~V = 1)")
     return _make(Line, 2.0 * (V.e12 * (V.e20 * X.e1 + V.e01 * X.e2)) + X.e0, -X.e1, -X.e2)
 
 
@@ -2206,7 +2207,7 @@ def point_on_point(V, X):
     ops: 6 mul, 2 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "point_on_point: V:normalized (V ~V = 1)")
+        _assumed(((V.e12 * V.e12 - 1.0) * (V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.e12 * V.e12 * V.e12 * V.e12)), "point_on_point: V:normalized (V ~V = 1)")
     return _make(Point, 2.0 * (V.e01 * V.e12 * X.e12) - X.e01, 2.0 * (V.e20 * V.e12 * X.e12) - X.e20, X.e12)
 
 
@@ -2218,7 +2219,7 @@ def point_on_direction(V, X):
     ops: 2 neg
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "point_on_direction: V:normalized (V ~V = 1)")
+        _assumed(((V.e12 * V.e12 - 1.0) * (V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.e12 * V.e12 * V.e12 * V.e12)), "point_on_direction: V:normalized (V ~V = 1)")
     return _make(Direction, -X.e01, -X.e20)
 
 
@@ -2439,7 +2440,7 @@ def motor_on_unit_point_setup(M):
     ops: 10 mul, 3 add, 1 neg
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(M.s * M.s + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "motor_on_unit_point_setup: M:normalized (M ~M = 1)")
+        _assumed(((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12)), "motor_on_unit_point_setup: M:normalized (M ~M = 1)")
     return _make(MotorOnUnitPointCoefs, M.s * M.s - M.e12 * M.e12, -(2.0 * (M.s * M.e12)), 2.0 * (M.s * M.e20 + M.e01 * M.e12), 2.0 * (M.e20 * M.e12 - M.s * M.e01))
 
 
@@ -2450,7 +2451,7 @@ def motor_on_unit_point_apply(S, P):
     ops: 4 mul, 4 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(P.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "motor_on_unit_point_apply: P:unit (weight 1)")
+        _assumed(((P.e12 - 1.0) * (P.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + P.e12 * P.e12)), "motor_on_unit_point_apply: P:unit (weight 1)")
     return _make(Point, P.e01 * S.c0 + P.e20 * S.c1 + S.e01_1, P.e20 * S.c0 + S.e20_1 - P.e01 * S.c1, 1.0)
 
 
@@ -2461,7 +2462,7 @@ def motor_on_line_setup(V):
     ops: 10 mul, 3 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.s * V.s + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "motor_on_line_setup: V:normalized (V ~V = 1)")
+        _assumed(((V.s * V.s + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e12 * V.e12 * V.e12 * V.e12)), "motor_on_line_setup: V:normalized (V ~V = 1)")
     return _make(MotorOnLineCoefs, 2.0 * (V.s * V.e01 + V.e20 * V.e12), 2.0 * (V.e01 * V.e12 - V.s * V.e20), V.s * V.s - V.e12 * V.e12, 2.0 * (V.s * V.e12))
 
 
@@ -2481,7 +2482,7 @@ def motor_on_point_setup(V):
     ops: 10 mul, 3 add, 1 neg
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.s * V.s + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "motor_on_point_setup: V:normalized (V ~V = 1)")
+        _assumed(((V.s * V.s + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e12 * V.e12 * V.e12 * V.e12)), "motor_on_point_setup: V:normalized (V ~V = 1)")
     return _make(MotorOnPointCoefs, V.s * V.s - V.e12 * V.e12, -(2.0 * (V.s * V.e12)), 2.0 * (V.s * V.e20 + V.e01 * V.e12), 2.0 * (V.e20 * V.e12 - V.s * V.e01))
 
 
@@ -2501,7 +2502,7 @@ def motor_on_direction_setup(V):
     ops: 4 mul, 1 add, 1 neg
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.s * V.s + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "motor_on_direction_setup: V:normalized (V ~V = 1)")
+        _assumed(((V.s * V.s + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e12 * V.e12 * V.e12 * V.e12)), "motor_on_direction_setup: V:normalized (V ~V = 1)")
     return _make(MotorOnDirectionCoefs, V.s * V.s - V.e12 * V.e12, -(2.0 * (V.s * V.e12)))
 
 

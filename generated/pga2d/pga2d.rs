@@ -2326,7 +2326,8 @@ pub fn line_from_normal_distance(nx: f64, ny: f64, delta: f64) -> Line {
 #[must_use]
 pub fn rotor_from_point_angle(p: Point, phi: f64) -> Motor {
     debug_assert!(
-        (p.e12 - 1.0_f64) <= 1e-6 && (p.e12 - 1.0_f64) >= -1e-6,
+        (p.e12 - 1.0_f64) * (p.e12 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(p.e12, p.e12, 2.0_f64)),
         "rotor_from_point_angle: P:unit (weight 1)"
     );
     let _t0 = 0.5_f64 * phi;
@@ -2362,12 +2363,19 @@ pub fn translator_from_vector(x: f64, y: f64) -> Translator {
 #[must_use]
 pub fn motor_on_unit_point(m: Motor, p: Point) -> Point {
     debug_assert!(
-        (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) <= 1e-6
-            && (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) >= -1e-6,
+        (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) * (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e12 * m.e12 * m.e12,
+                    m.e12,
+                    _fma(m.s * m.s * m.s, m.s, 2.0_f64)
+                )),
         "motor_on_unit_point: M:normalized (M ~M = 1)"
     );
     debug_assert!(
-        (p.e12 - 1.0_f64) <= 1e-6 && (p.e12 - 1.0_f64) >= -1e-6,
+        (p.e12 - 1.0_f64) * (p.e12 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(p.e12, p.e12, 2.0_f64)),
         "motor_on_unit_point: P:unit (weight 1)"
     );
     let _d6 = _fnma(m.e12, p.e20, m.e20);
@@ -2389,11 +2397,13 @@ pub fn motor_on_unit_point(m: Motor, p: Point) -> Point {
 #[must_use]
 pub fn join_unit_points(p: Point, q: Point) -> Line {
     debug_assert!(
-        (p.e12 - 1.0_f64) <= 1e-6 && (p.e12 - 1.0_f64) >= -1e-6,
+        (p.e12 - 1.0_f64) * (p.e12 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(p.e12, p.e12, 2.0_f64)),
         "join_unit_points: P:unit (weight 1)"
     );
     debug_assert!(
-        (q.e12 - 1.0_f64) <= 1e-6 && (q.e12 - 1.0_f64) >= -1e-6,
+        (q.e12 - 1.0_f64) * (q.e12 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(q.e12, q.e12, 2.0_f64)),
         "join_unit_points: Q:unit (weight 1)"
     );
     Line {
@@ -2535,11 +2545,13 @@ pub fn point_projected_on_line(l: Line, p: Point) -> Point {
 #[must_use]
 pub fn distance_points(p: Point, q: Point) -> f64 {
     debug_assert!(
-        (p.e12 - 1.0_f64) <= 1e-6 && (p.e12 - 1.0_f64) >= -1e-6,
+        (p.e12 - 1.0_f64) * (p.e12 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(p.e12, p.e12, 2.0_f64)),
         "distance_points: P:unit (weight 1)"
     );
     debug_assert!(
-        (q.e12 - 1.0_f64) <= 1e-6 && (q.e12 - 1.0_f64) >= -1e-6,
+        (q.e12 - 1.0_f64) * (q.e12 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(q.e12, q.e12, 2.0_f64)),
         "distance_points: Q:unit (weight 1)"
     );
     _fma(
@@ -2613,8 +2625,14 @@ pub fn exp_bivector(b: Point) -> Motor {
 #[must_use]
 pub fn log_motor(m: Motor) -> Point {
     debug_assert!(
-        (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) <= 1e-6
-            && (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) >= -1e-6,
+        (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) * (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e12 * m.e12 * m.e12,
+                    m.e12,
+                    _fma(m.s * m.s * m.s, m.s, 2.0_f64)
+                )),
         "log_motor: M:normalized (M ~M = 1)"
     );
     let _d4 = m.e12 * m.e12;
@@ -2664,8 +2682,14 @@ pub fn log_motor(m: Motor) -> Point {
 #[must_use]
 pub fn sqrt_motor(m: Motor) -> Motor {
     debug_assert!(
-        (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) <= 1e-6
-            && (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) >= -1e-6,
+        (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) * (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e12 * m.e12 * m.e12,
+                    m.e12,
+                    _fma(m.s * m.s * m.s, m.s, 2.0_f64)
+                )),
         "sqrt_motor: M:normalized (M ~M = 1)"
     );
     let _d6 = if m.s < 0.0_f64 {
@@ -2695,8 +2719,14 @@ pub fn sqrt_motor(m: Motor) -> Motor {
 #[must_use]
 pub fn interpolate_motor(m: Motor, t: f64) -> Motor {
     debug_assert!(
-        (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) <= 1e-6
-            && (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) >= -1e-6,
+        (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) * (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e12 * m.e12 * m.e12,
+                    m.e12,
+                    _fma(m.s * m.s * m.s, m.s, 2.0_f64)
+                )),
         "interpolate_motor: M:normalized (M ~M = 1)"
     );
     let _t0 = m.e12 * m.e12;
@@ -2857,8 +2887,14 @@ pub fn log_of_exp(b: Point) -> Point {
 #[must_use]
 pub fn exp_of_log(m: Motor) -> Motor {
     debug_assert!(
-        (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) <= 1e-6
-            && (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) >= -1e-6,
+        (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) * (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e12 * m.e12 * m.e12,
+                    m.e12,
+                    _fma(m.s * m.s * m.s, m.s, 2.0_f64)
+                )),
         "exp_of_log: M:normalized (M ~M = 1)"
     );
     let _t0 = m.e12 * m.e12;
@@ -2939,8 +2975,14 @@ pub fn exp_of_log(m: Motor) -> Motor {
 #[must_use]
 pub fn sqrt_squared(m: Motor) -> Motor {
     debug_assert!(
-        (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) <= 1e-6
-            && (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) >= -1e-6,
+        (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) * (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e12 * m.e12 * m.e12,
+                    m.e12,
+                    _fma(m.s * m.s * m.s, m.s, 2.0_f64)
+                )),
         "sqrt_squared: M:normalized (M ~M = 1)"
     );
     let _t0 = m.e12 * m.e12;
@@ -4722,8 +4764,14 @@ pub fn lc_motor_motor(a: Motor, b: Motor) -> Motor {
 #[must_use]
 pub fn motor_on_line(v: Motor, x: Line) -> Line {
     debug_assert!(
-        (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) <= 1e-6
-            && (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) >= -1e-6,
+        (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) * (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e12 * v.e12 * v.e12,
+                    v.e12,
+                    _fma(v.s * v.s * v.s, v.s, 2.0_f64)
+                )),
         "motor_on_line: V:normalized (V ~V = 1)"
     );
     let _d7 = _fma(v.e12, x.e2, v.s * x.e1);
@@ -4743,8 +4791,14 @@ pub fn motor_on_line(v: Motor, x: Line) -> Line {
 #[must_use]
 pub fn motor_on_point(v: Motor, x: Point) -> Point {
     debug_assert!(
-        (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) <= 1e-6
-            && (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) >= -1e-6,
+        (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) * (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e12 * v.e12 * v.e12,
+                    v.e12,
+                    _fma(v.s * v.s * v.s, v.s, 2.0_f64)
+                )),
         "motor_on_point: V:normalized (V ~V = 1)"
     );
     let _d7 = _fnma(v.e12, x.e20, v.e20 * x.e12);
@@ -4766,8 +4820,14 @@ pub fn motor_on_point(v: Motor, x: Point) -> Point {
 #[must_use]
 pub fn motor_on_direction(v: Motor, x: Direction) -> Direction {
     debug_assert!(
-        (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) <= 1e-6
-            && (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) >= -1e-6,
+        (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) * (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e12 * v.e12 * v.e12,
+                    v.e12,
+                    _fma(v.s * v.s * v.s, v.s, 2.0_f64)
+                )),
         "motor_on_direction: V:normalized (V ~V = 1)"
     );
     Direction {
@@ -4784,8 +4844,14 @@ pub fn motor_on_direction(v: Motor, x: Direction) -> Direction {
 #[must_use]
 pub fn rotor_on_line(v: Rotor, x: Line) -> Line {
     debug_assert!(
-        (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) <= 1e-6
-            && (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) >= -1e-6,
+        (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) * (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e12 * v.e12 * v.e12,
+                    v.e12,
+                    _fma(v.s * v.s * v.s, v.s, 2.0_f64)
+                )),
         "rotor_on_line: V:normalized (V ~V = 1)"
     );
     Line {
@@ -4803,8 +4869,14 @@ pub fn rotor_on_line(v: Rotor, x: Line) -> Line {
 #[must_use]
 pub fn rotor_on_point(v: Rotor, x: Point) -> Point {
     debug_assert!(
-        (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) <= 1e-6
-            && (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) >= -1e-6,
+        (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) * (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e12 * v.e12 * v.e12,
+                    v.e12,
+                    _fma(v.s * v.s * v.s, v.s, 2.0_f64)
+                )),
         "rotor_on_point: V:normalized (V ~V = 1)"
     );
     Point {
@@ -4822,8 +4894,14 @@ pub fn rotor_on_point(v: Rotor, x: Point) -> Point {
 #[must_use]
 pub fn rotor_on_direction(v: Rotor, x: Direction) -> Direction {
     debug_assert!(
-        (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) <= 1e-6
-            && (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) >= -1e-6,
+        (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) * (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e12 * v.e12 * v.e12,
+                    v.e12,
+                    _fma(v.s * v.s * v.s, v.s, 2.0_f64)
+                )),
         "rotor_on_direction: V:normalized (V ~V = 1)"
     );
     Direction {
@@ -4840,7 +4918,8 @@ pub fn rotor_on_direction(v: Rotor, x: Direction) -> Direction {
 #[must_use]
 pub fn translator_on_line(v: Translator, x: Line) -> Line {
     debug_assert!(
-        (v.s * v.s - 1.0_f64) <= 1e-6 && (v.s * v.s - 1.0_f64) >= -1e-6,
+        (v.s * v.s - 1.0_f64) * (v.s * v.s - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(v.s * v.s * v.s, v.s, 2.0_f64)),
         "translator_on_line: V:normalized (V ~V = 1)"
     );
     let _d6 = _fnma(v.e20, x.e2, v.e01 * x.e1);
@@ -4860,7 +4939,8 @@ pub fn translator_on_line(v: Translator, x: Line) -> Line {
 #[must_use]
 pub fn translator_on_point(v: Translator, x: Point) -> Point {
     debug_assert!(
-        (v.s * v.s - 1.0_f64) <= 1e-6 && (v.s * v.s - 1.0_f64) >= -1e-6,
+        (v.s * v.s - 1.0_f64) * (v.s * v.s - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(v.s * v.s * v.s, v.s, 2.0_f64)),
         "translator_on_point: V:normalized (V ~V = 1)"
     );
     let _d6 = v.e20 * x.e12;
@@ -4883,7 +4963,8 @@ pub fn translator_on_point(v: Translator, x: Point) -> Point {
 pub fn translator_on_direction(v: Translator, x: Direction) -> Direction {
     let _ = v;
     debug_assert!(
-        (v.s * v.s - 1.0_f64) <= 1e-6 && (v.s * v.s - 1.0_f64) >= -1e-6,
+        (v.s * v.s - 1.0_f64) * (v.s * v.s - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(v.s * v.s * v.s, v.s, 2.0_f64)),
         "translator_on_direction: V:normalized (V ~V = 1)"
     );
     Direction {
@@ -4900,8 +4981,14 @@ pub fn translator_on_direction(v: Translator, x: Direction) -> Direction {
 #[must_use]
 pub fn line_on_line(v: Line, x: Line) -> Line {
     debug_assert!(
-        (v.e1 * v.e1 - _fnma(v.e2, v.e2, 1.0_f64)) <= 1e-6
-            && (v.e1 * v.e1 - _fnma(v.e2, v.e2, 1.0_f64)) >= -1e-6,
+        (v.e1 * v.e1 - _fnma(v.e2, v.e2, 1.0_f64)) * (v.e1 * v.e1 - _fnma(v.e2, v.e2, 1.0_f64))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e2 * v.e2 * v.e2,
+                    v.e2,
+                    _fma(v.e1 * v.e1 * v.e1, v.e1, 2.0_f64)
+                )),
         "line_on_line: V:normalized (V ~V = 1)"
     );
     let _t0 = _fma(v.e2, x.e2, v.e1 * x.e1);
@@ -4920,8 +5007,14 @@ pub fn line_on_line(v: Line, x: Line) -> Line {
 #[must_use]
 pub fn line_on_point(v: Line, x: Point) -> Point {
     debug_assert!(
-        (v.e1 * v.e1 - _fnma(v.e2, v.e2, 1.0_f64)) <= 1e-6
-            && (v.e1 * v.e1 - _fnma(v.e2, v.e2, 1.0_f64)) >= -1e-6,
+        (v.e1 * v.e1 - _fnma(v.e2, v.e2, 1.0_f64)) * (v.e1 * v.e1 - _fnma(v.e2, v.e2, 1.0_f64))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e2 * v.e2 * v.e2,
+                    v.e2,
+                    _fma(v.e1 * v.e1 * v.e1, v.e1, 2.0_f64)
+                )),
         "line_on_point: V:normalized (V ~V = 1)"
     );
     let _t0 = v.e2 * x.e01;
@@ -4945,8 +5038,14 @@ pub fn line_on_point(v: Line, x: Point) -> Point {
 #[must_use]
 pub fn line_on_direction(v: Line, x: Direction) -> Direction {
     debug_assert!(
-        (v.e1 * v.e1 - _fnma(v.e2, v.e2, 1.0_f64)) <= 1e-6
-            && (v.e1 * v.e1 - _fnma(v.e2, v.e2, 1.0_f64)) >= -1e-6,
+        (v.e1 * v.e1 - _fnma(v.e2, v.e2, 1.0_f64)) * (v.e1 * v.e1 - _fnma(v.e2, v.e2, 1.0_f64))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e2 * v.e2 * v.e2,
+                    v.e2,
+                    _fma(v.e1 * v.e1 * v.e1, v.e1, 2.0_f64)
+                )),
         "line_on_direction: V:normalized (V ~V = 1)"
     );
     let _d5 = _fnma(v.e1, x.e01, v.e2 * x.e20);
@@ -4963,7 +5062,8 @@ pub fn line_on_direction(v: Line, x: Direction) -> Direction {
 #[must_use]
 pub fn point_on_line(v: Point, x: Line) -> Line {
     debug_assert!(
-        (v.e12 * v.e12 - 1.0_f64) <= 1e-6 && (v.e12 * v.e12 - 1.0_f64) >= -1e-6,
+        (v.e12 * v.e12 - 1.0_f64) * (v.e12 * v.e12 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(v.e12 * v.e12 * v.e12, v.e12, 2.0_f64)),
         "point_on_line: V:normalized (V ~V = 1)"
     );
     Line {
@@ -4981,7 +5081,8 @@ pub fn point_on_line(v: Point, x: Line) -> Line {
 #[must_use]
 pub fn point_on_point(v: Point, x: Point) -> Point {
     debug_assert!(
-        (v.e12 * v.e12 - 1.0_f64) <= 1e-6 && (v.e12 * v.e12 - 1.0_f64) >= -1e-6,
+        (v.e12 * v.e12 - 1.0_f64) * (v.e12 * v.e12 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(v.e12 * v.e12 * v.e12, v.e12, 2.0_f64)),
         "point_on_point: V:normalized (V ~V = 1)"
     );
     Point {
@@ -5000,7 +5101,8 @@ pub fn point_on_point(v: Point, x: Point) -> Point {
 pub fn point_on_direction(v: Point, x: Direction) -> Direction {
     let _ = v;
     debug_assert!(
-        (v.e12 * v.e12 - 1.0_f64) <= 1e-6 && (v.e12 * v.e12 - 1.0_f64) >= -1e-6,
+        (v.e12 * v.e12 - 1.0_f64) * (v.e12 * v.e12 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(v.e12 * v.e12 * v.e12, v.e12, 2.0_f64)),
         "point_on_direction: V:normalized (V ~V = 1)"
     );
     Direction {
@@ -5259,8 +5361,14 @@ pub fn normalize_translator(x: Translator) -> Translator {
 #[must_use]
 pub fn motor_on_unit_point_setup(m: Motor) -> MotorOnUnitPointCoefs {
     debug_assert!(
-        (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) <= 1e-6
-            && (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) >= -1e-6,
+        (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) * (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e12 * m.e12 * m.e12,
+                    m.e12,
+                    _fma(m.s * m.s * m.s, m.s, 2.0_f64)
+                )),
         "motor_on_unit_point_setup: M:normalized (M ~M = 1)"
     );
     MotorOnUnitPointCoefs {
@@ -5278,7 +5386,8 @@ pub fn motor_on_unit_point_setup(m: Motor) -> MotorOnUnitPointCoefs {
 #[must_use]
 pub fn motor_on_unit_point_apply(s: MotorOnUnitPointCoefs, p: Point) -> Point {
     debug_assert!(
-        (p.e12 - 1.0_f64) <= 1e-6 && (p.e12 - 1.0_f64) >= -1e-6,
+        (p.e12 - 1.0_f64) * (p.e12 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(p.e12, p.e12, 2.0_f64)),
         "motor_on_unit_point_apply: P:unit (weight 1)"
     );
     Point {
@@ -5295,8 +5404,14 @@ pub fn motor_on_unit_point_apply(s: MotorOnUnitPointCoefs, p: Point) -> Point {
 #[must_use]
 pub fn motor_on_line_setup(v: Motor) -> MotorOnLineCoefs {
     debug_assert!(
-        (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) <= 1e-6
-            && (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) >= -1e-6,
+        (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) * (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e12 * v.e12 * v.e12,
+                    v.e12,
+                    _fma(v.s * v.s * v.s, v.s, 2.0_f64)
+                )),
         "motor_on_line_setup: V:normalized (V ~V = 1)"
     );
     MotorOnLineCoefs {
@@ -5327,8 +5442,14 @@ pub fn motor_on_line_apply(s: MotorOnLineCoefs, x: Line) -> Line {
 #[must_use]
 pub fn motor_on_point_setup(v: Motor) -> MotorOnPointCoefs {
     debug_assert!(
-        (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) <= 1e-6
-            && (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) >= -1e-6,
+        (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) * (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e12 * v.e12 * v.e12,
+                    v.e12,
+                    _fma(v.s * v.s * v.s, v.s, 2.0_f64)
+                )),
         "motor_on_point_setup: V:normalized (V ~V = 1)"
     );
     MotorOnPointCoefs {
@@ -5359,8 +5480,14 @@ pub fn motor_on_point_apply(s: MotorOnPointCoefs, x: Point) -> Point {
 #[must_use]
 pub fn motor_on_direction_setup(v: Motor) -> MotorOnDirectionCoefs {
     debug_assert!(
-        (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) <= 1e-6
-            && (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) >= -1e-6,
+        (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64)) * (v.s * v.s - _fnma(v.e12, v.e12, 1.0_f64))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e12 * v.e12 * v.e12,
+                    v.e12,
+                    _fma(v.s * v.s * v.s, v.s, 2.0_f64)
+                )),
         "motor_on_direction_setup: V:normalized (V ~V = 1)"
     );
     MotorOnDirectionCoefs {

@@ -21,14 +21,14 @@
 
 /* Define PGA3D_CHECK_ASSUMPTIONS (off by default; NDEBUG turns it off too) to
  * assert, in every kernel that assumes them, that its unit inputs have weight 1 and its
- * normalized inputs V satisfy V ~V = 1: each residual at most
- * PGA3D_ASSUMPTION_TOLERANCE in absolute value. The checks are outside the
- * counted code: the ops of a kernel are those of the release build. */
+ * normalized inputs V satisfy V ~V = 1: each residual r (the weight minus 1, a coefficient
+ * of V ~V - 1) within PGA3D_ASSUMPTION_TOLERANCE of its terms t,
+ * r^2 <= tol^2 (1 + sum t^2). The checks are outside the counted code: the ops of a kernel
+ * are those of the release build. */
 #ifdef PGA3D_CHECK_ASSUMPTIONS
 #include <assert.h>
-#include <math.h>
 #ifndef PGA3D_ASSUMPTION_TOLERANCE
-#define PGA3D_ASSUMPTION_TOLERANCE 1e-6
+#define PGA3D_ASSUMPTION_TOLERANCE 1e-06
 #endif
 #endif
 
@@ -624,7 +624,7 @@ static inline pga3d_plane pga3d_plane_from_normal_distance(double nx, double ny,
 static inline pga3d_motor pga3d_rotor_from_line_angle(pga3d_line L, double phi)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(L.e23 * L.e23 + L.e31 * L.e31 + L.e12 * L.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && fabs(-(2.0 * (L.e23 * L.e01) + 2.0 * (L.e31 * L.e02) + 2.0 * (L.e12 * L.e03))) <= PGA3D_ASSUMPTION_TOLERANCE && "rotor_from_line_angle: L:normalized (L ~L = 1)");
+    assert((L.e23 * L.e23 + L.e31 * L.e31 + L.e12 * L.e12 - 1.0) * (L.e23 * L.e23 + L.e31 * L.e31 + L.e12 * L.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + L.e23 * L.e23 * L.e23 * L.e23 + L.e31 * L.e31 * L.e31 * L.e31 + L.e12 * L.e12 * L.e12 * L.e12) && (-(2.0 * (L.e23 * L.e01) + 2.0 * (L.e31 * L.e02) + 2.0 * (L.e12 * L.e03))) * (-(2.0 * (L.e23 * L.e01) + 2.0 * (L.e31 * L.e02) + 2.0 * (L.e12 * L.e03))) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (L.e23 * L.e23 * L.e01 * L.e01) + 4.0 * (L.e31 * L.e31 * L.e02 * L.e02) + 4.0 * (L.e12 * L.e12 * L.e03 * L.e03)) && "rotor_from_line_angle: L:normalized (L ~L = 1)");
     #endif
     const double _t0 = 0.5 * phi;
     const double _d7 = cos(_t0);
@@ -664,10 +664,10 @@ static inline pga3d_translator pga3d_translator_from_vector(double x, double y, 
 static inline pga3d_point pga3d_motor_on_unit_point(pga3d_motor M, pga3d_point P)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && fabs(2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= PGA3D_ASSUMPTION_TOLERANCE && "motor_on_unit_point: M:normalized (M ~M = 1)");
+    assert((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12) && (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123)) && "motor_on_unit_point: M:normalized (M ~M = 1)");
     #endif
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(P.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && "motor_on_unit_point: P:unit (weight 1)");
+    assert((P.e123 - 1.0) * (P.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + P.e123 * P.e123) && "motor_on_unit_point: P:unit (weight 1)");
     #endif
     const double _d12 = M.e23 * P.e021 - M.e02 - M.e12 * P.e032;
     const double _d13 = M.e03 + M.e23 * P.e013 - M.e31 * P.e032;
@@ -691,10 +691,10 @@ static inline pga3d_point pga3d_motor_on_unit_point(pga3d_motor M, pga3d_point P
 static inline pga3d_line pga3d_join_unit_points(pga3d_point P, pga3d_point Q)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(P.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && "join_unit_points: P:unit (weight 1)");
+    assert((P.e123 - 1.0) * (P.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + P.e123 * P.e123) && "join_unit_points: P:unit (weight 1)");
     #endif
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(Q.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && "join_unit_points: Q:unit (weight 1)");
+    assert((Q.e123 - 1.0) * (Q.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + Q.e123 * Q.e123) && "join_unit_points: Q:unit (weight 1)");
     #endif
     pga3d_line r;
     r.e23 = Q.e032 - P.e032;
@@ -741,13 +741,13 @@ static inline pga3d_multivector pga3d_gp_multivector_multivector(pga3d_multivect
 static inline pga3d_point pga3d_motor_after_motor(pga3d_motor A, pga3d_motor B, pga3d_point P)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(A.s * A.s + A.e23 * A.e23 + A.e31 * A.e31 + A.e12 * A.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && fabs(2.0 * (A.s * A.e0123) - 2.0 * (A.e23 * A.e01) - 2.0 * (A.e31 * A.e02) - 2.0 * (A.e12 * A.e03)) <= PGA3D_ASSUMPTION_TOLERANCE && "motor_after_motor: A:normalized (A ~A = 1)");
+    assert((A.s * A.s + A.e23 * A.e23 + A.e31 * A.e31 + A.e12 * A.e12 - 1.0) * (A.s * A.s + A.e23 * A.e23 + A.e31 * A.e31 + A.e12 * A.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + A.s * A.s * A.s * A.s + A.e23 * A.e23 * A.e23 * A.e23 + A.e31 * A.e31 * A.e31 * A.e31 + A.e12 * A.e12 * A.e12 * A.e12) && (2.0 * (A.s * A.e0123) - 2.0 * (A.e23 * A.e01) - 2.0 * (A.e31 * A.e02) - 2.0 * (A.e12 * A.e03)) * (2.0 * (A.s * A.e0123) - 2.0 * (A.e23 * A.e01) - 2.0 * (A.e31 * A.e02) - 2.0 * (A.e12 * A.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (A.e23 * A.e23 * A.e01 * A.e01) + 4.0 * (A.e31 * A.e31 * A.e02 * A.e02) + 4.0 * (A.e12 * A.e12 * A.e03 * A.e03) + 4.0 * (A.s * A.s * A.e0123 * A.e0123)) && "motor_after_motor: A:normalized (A ~A = 1)");
     #endif
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(B.s * B.s + B.e23 * B.e23 + B.e31 * B.e31 + B.e12 * B.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && fabs(2.0 * (B.s * B.e0123) - 2.0 * (B.e23 * B.e01) - 2.0 * (B.e31 * B.e02) - 2.0 * (B.e12 * B.e03)) <= PGA3D_ASSUMPTION_TOLERANCE && "motor_after_motor: B:normalized (B ~B = 1)");
+    assert((B.s * B.s + B.e23 * B.e23 + B.e31 * B.e31 + B.e12 * B.e12 - 1.0) * (B.s * B.s + B.e23 * B.e23 + B.e31 * B.e31 + B.e12 * B.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + B.s * B.s * B.s * B.s + B.e23 * B.e23 * B.e23 * B.e23 + B.e31 * B.e31 * B.e31 * B.e31 + B.e12 * B.e12 * B.e12 * B.e12) && (2.0 * (B.s * B.e0123) - 2.0 * (B.e23 * B.e01) - 2.0 * (B.e31 * B.e02) - 2.0 * (B.e12 * B.e03)) * (2.0 * (B.s * B.e0123) - 2.0 * (B.e23 * B.e01) - 2.0 * (B.e31 * B.e02) - 2.0 * (B.e12 * B.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (B.e23 * B.e23 * B.e01 * B.e01) + 4.0 * (B.e31 * B.e31 * B.e02 * B.e02) + 4.0 * (B.e12 * B.e12 * B.e03 * B.e03) + 4.0 * (B.s * B.s * B.e0123 * B.e0123)) && "motor_after_motor: B:normalized (B ~B = 1)");
     #endif
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(P.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && "motor_after_motor: P:unit (weight 1)");
+    assert((P.e123 - 1.0) * (P.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + P.e123 * P.e123) && "motor_after_motor: P:unit (weight 1)");
     #endif
     const double _d19 = B.e01 + B.e31 * P.e021 - B.e12 * P.e013;
     const double _d20 = B.e23 * P.e021 - B.e02 - B.e12 * P.e032;
@@ -1078,10 +1078,10 @@ static inline pga3d_plane pga3d_plane_from_points(pga3d_point P, pga3d_point Q, 
 static inline double pga3d_distance_points(pga3d_point P, pga3d_point Q)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(P.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && "distance_points: P:unit (weight 1)");
+    assert((P.e123 - 1.0) * (P.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + P.e123 * P.e123) && "distance_points: P:unit (weight 1)");
     #endif
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(Q.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && "distance_points: Q:unit (weight 1)");
+    assert((Q.e123 - 1.0) * (Q.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + Q.e123 * Q.e123) && "distance_points: Q:unit (weight 1)");
     #endif
     return sqrt(P.e032 * P.e032 + P.e013 * P.e013 + P.e021 * P.e021 + Q.e032 * Q.e032 + Q.e013 * Q.e013 + Q.e021 * Q.e021 - 2.0 * (P.e032 * Q.e032 + P.e013 * Q.e013 + P.e021 * Q.e021));
 }
@@ -1147,7 +1147,7 @@ static inline pga3d_motor pga3d_exp_bivector(pga3d_line B)
 static inline pga3d_line pga3d_log_motor(pga3d_motor M)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && fabs(2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= PGA3D_ASSUMPTION_TOLERANCE && "log_motor: M:normalized (M ~M = 1)");
+    assert((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12) && (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123)) && "log_motor: M:normalized (M ~M = 1)");
     #endif
     const double _d8 = 1.0 - M.s * M.s;
     const double _d10 = acos(M.s);
@@ -1196,7 +1196,7 @@ static inline pga3d_line pga3d_log_motor(pga3d_motor M)
 static inline pga3d_motor pga3d_sqrt_motor(pga3d_motor M)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && fabs(2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= PGA3D_ASSUMPTION_TOLERANCE && "sqrt_motor: M:normalized (M ~M = 1)");
+    assert((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12) && (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123)) && "sqrt_motor: M:normalized (M ~M = 1)");
     #endif
     double _d11;
     if (M.s < 0.0) {
@@ -1231,7 +1231,7 @@ static inline pga3d_motor pga3d_sqrt_motor(pga3d_motor M)
 static inline pga3d_motor pga3d_interpolate_motor(pga3d_motor M, double t)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && fabs(2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= PGA3D_ASSUMPTION_TOLERANCE && "interpolate_motor: M:normalized (M ~M = 1)");
+    assert((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12) && (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123)) && "interpolate_motor: M:normalized (M ~M = 1)");
     #endif
     const double _t0 = M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12;
     const double _d9 = _t0;
@@ -1346,7 +1346,7 @@ static inline pga3d_line pga3d_log_of_exp(pga3d_line B)
 static inline pga3d_motor pga3d_exp_of_log(pga3d_motor M)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && fabs(2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= PGA3D_ASSUMPTION_TOLERANCE && "exp_of_log: M:normalized (M ~M = 1)");
+    assert((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12) && (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123)) && "exp_of_log: M:normalized (M ~M = 1)");
     #endif
     const double _t0 = M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12;
     const double _d8 = _t0;
@@ -1404,7 +1404,7 @@ static inline pga3d_motor pga3d_exp_of_log(pga3d_motor M)
 static inline pga3d_motor pga3d_sqrt_squared(pga3d_motor M)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && fabs(2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= PGA3D_ASSUMPTION_TOLERANCE && "sqrt_squared: M:normalized (M ~M = 1)");
+    assert((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12) && (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123)) && "sqrt_squared: M:normalized (M ~M = 1)");
     #endif
     const double _t0 = M.e23 * M.e23;
     const double _t1 = M.e31 * M.e31;
@@ -1502,22 +1502,22 @@ static inline pga3d_translator pga3d_split_vanishing_line(pga3d_line B)
 static inline pga3d_motor pga3d_motor_from_points(pga3d_point A, pga3d_point B, pga3d_point C, pga3d_point A2, pga3d_point B2, pga3d_point C2)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(A.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && "motor_from_points: A:unit (weight 1)");
+    assert((A.e123 - 1.0) * (A.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + A.e123 * A.e123) && "motor_from_points: A:unit (weight 1)");
     #endif
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(B.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && "motor_from_points: B:unit (weight 1)");
+    assert((B.e123 - 1.0) * (B.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + B.e123 * B.e123) && "motor_from_points: B:unit (weight 1)");
     #endif
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(C.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && "motor_from_points: C:unit (weight 1)");
+    assert((C.e123 - 1.0) * (C.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + C.e123 * C.e123) && "motor_from_points: C:unit (weight 1)");
     #endif
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(A2.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && "motor_from_points: A2:unit (weight 1)");
+    assert((A2.e123 - 1.0) * (A2.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + A2.e123 * A2.e123) && "motor_from_points: A2:unit (weight 1)");
     #endif
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(B2.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && "motor_from_points: B2:unit (weight 1)");
+    assert((B2.e123 - 1.0) * (B2.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + B2.e123 * B2.e123) && "motor_from_points: B2:unit (weight 1)");
     #endif
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(C2.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && "motor_from_points: C2:unit (weight 1)");
+    assert((C2.e123 - 1.0) * (C2.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + C2.e123 * C2.e123) && "motor_from_points: C2:unit (weight 1)");
     #endif
     const double _d18 = A.e032 - A2.e032;
     const double _d21 = _d18 - B.e032;
@@ -4304,7 +4304,7 @@ static inline pga3d_motor pga3d_lc_motor_motor(pga3d_motor a, pga3d_motor b)
 static inline pga3d_plane pga3d_motor_on_plane(pga3d_motor V, pga3d_plane X)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && fabs(2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= PGA3D_ASSUMPTION_TOLERANCE && "motor_on_plane: V:normalized (V ~V = 1)");
+    assert((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12) && (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) * (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (V.e23 * V.e23 * V.e01 * V.e01) + 4.0 * (V.e31 * V.e31 * V.e02 * V.e02) + 4.0 * (V.e12 * V.e12 * V.e03 * V.e03) + 4.0 * (V.s * V.s * V.e0123 * V.e0123)) && "motor_on_plane: V:normalized (V ~V = 1)");
     #endif
     const double _d12 = V.s * X.e1 + V.e12 * X.e2 - V.e31 * X.e3;
     const double _d14 = V.e31 * X.e1 + V.s * X.e3 - V.e23 * X.e2;
@@ -4325,7 +4325,7 @@ static inline pga3d_plane pga3d_motor_on_plane(pga3d_motor V, pga3d_plane X)
 static inline pga3d_line pga3d_motor_on_line(pga3d_motor V, pga3d_line X)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && fabs(2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= PGA3D_ASSUMPTION_TOLERANCE && "motor_on_line: V:normalized (V ~V = 1)");
+    assert((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12) && (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) * (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (V.e23 * V.e23 * V.e01 * V.e01) + 4.0 * (V.e31 * V.e31 * V.e02 * V.e02) + 4.0 * (V.e12 * V.e12 * V.e03 * V.e03) + 4.0 * (V.s * V.s * V.e0123 * V.e0123)) && "motor_on_line: V:normalized (V ~V = 1)");
     #endif
     const double _d14 = V.e12 * X.e31 - V.e31 * X.e12;
     const double _d15 = V.e12 * X.e23 - V.e23 * X.e12;
@@ -4357,7 +4357,7 @@ static inline pga3d_line pga3d_motor_on_line(pga3d_motor V, pga3d_line X)
 static inline pga3d_point pga3d_motor_on_point(pga3d_motor V, pga3d_point X)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && fabs(2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= PGA3D_ASSUMPTION_TOLERANCE && "motor_on_point: V:normalized (V ~V = 1)");
+    assert((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12) && (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) * (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (V.e23 * V.e23 * V.e01 * V.e01) + 4.0 * (V.e31 * V.e31 * V.e02 * V.e02) + 4.0 * (V.e12 * V.e12 * V.e03 * V.e03) + 4.0 * (V.s * V.s * V.e0123 * V.e0123)) && "motor_on_point: V:normalized (V ~V = 1)");
     #endif
     const double _d13 = V.e23 * X.e021 - V.e02 * X.e123 - V.e12 * X.e032;
     const double _d14 = V.e03 * X.e123 + V.e23 * X.e013 - V.e31 * X.e032;
@@ -4382,7 +4382,7 @@ static inline pga3d_point pga3d_motor_on_point(pga3d_motor V, pga3d_point X)
 static inline pga3d_direction pga3d_motor_on_direction(pga3d_motor V, pga3d_direction X)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && fabs(2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= PGA3D_ASSUMPTION_TOLERANCE && "motor_on_direction: V:normalized (V ~V = 1)");
+    assert((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12) && (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) * (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (V.e23 * V.e23 * V.e01 * V.e01) + 4.0 * (V.e31 * V.e31 * V.e02 * V.e02) + 4.0 * (V.e12 * V.e12 * V.e03 * V.e03) + 4.0 * (V.s * V.s * V.e0123 * V.e0123)) && "motor_on_direction: V:normalized (V ~V = 1)");
     #endif
     const double _d12 = V.e23 * X.e021 - V.e12 * X.e032;
     const double _d13 = V.e23 * X.e013 - V.e31 * X.e032;
@@ -4405,7 +4405,7 @@ static inline pga3d_direction pga3d_motor_on_direction(pga3d_motor V, pga3d_dire
 static inline pga3d_plane pga3d_rotor_on_plane(pga3d_rotor V, pga3d_plane X)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && "rotor_on_plane: V:normalized (V ~V = 1)");
+    assert((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12) && "rotor_on_plane: V:normalized (V ~V = 1)");
     #endif
     const double _d8 = V.e12 * X.e2 - V.e31 * X.e3;
     const double _d9 = V.e23 * X.e3 - V.e12 * X.e1;
@@ -4429,7 +4429,7 @@ static inline pga3d_plane pga3d_rotor_on_plane(pga3d_rotor V, pga3d_plane X)
 static inline pga3d_line pga3d_rotor_on_line(pga3d_rotor V, pga3d_line X)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && "rotor_on_line: V:normalized (V ~V = 1)");
+    assert((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12) && "rotor_on_line: V:normalized (V ~V = 1)");
     #endif
     const double _d10 = V.e12 * X.e31 - V.e31 * X.e12;
     const double _d11 = V.e12 * X.e23 - V.e23 * X.e12;
@@ -4461,7 +4461,7 @@ static inline pga3d_line pga3d_rotor_on_line(pga3d_rotor V, pga3d_line X)
 static inline pga3d_point pga3d_rotor_on_point(pga3d_rotor V, pga3d_point X)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && "rotor_on_point: V:normalized (V ~V = 1)");
+    assert((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12) && "rotor_on_point: V:normalized (V ~V = 1)");
     #endif
     const double _d9 = V.e23 * X.e021 - V.e12 * X.e032;
     const double _d10 = V.e23 * X.e013 - V.e31 * X.e032;
@@ -4485,7 +4485,7 @@ static inline pga3d_point pga3d_rotor_on_point(pga3d_rotor V, pga3d_point X)
 static inline pga3d_direction pga3d_rotor_on_direction(pga3d_rotor V, pga3d_direction X)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && "rotor_on_direction: V:normalized (V ~V = 1)");
+    assert((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12) && "rotor_on_direction: V:normalized (V ~V = 1)");
     #endif
     const double _d8 = V.e23 * X.e021 - V.e12 * X.e032;
     const double _d9 = V.e23 * X.e013 - V.e31 * X.e032;
@@ -4508,7 +4508,7 @@ static inline pga3d_direction pga3d_rotor_on_direction(pga3d_rotor V, pga3d_dire
 static inline pga3d_plane pga3d_translator_on_plane(pga3d_translator V, pga3d_plane X)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(V.s * V.s - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && "translator_on_plane: V:normalized (V ~V = 1)");
+    assert((V.s * V.s - 1.0) * (V.s * V.s - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s) && "translator_on_plane: V:normalized (V ~V = 1)");
     #endif
     const double _d8 = V.e01 * X.e1 + V.e02 * X.e2 + V.e03 * X.e3;
     const double _d9 = X.e0 + 2.0 * (V.s * _d8);
@@ -4528,7 +4528,7 @@ static inline pga3d_plane pga3d_translator_on_plane(pga3d_translator V, pga3d_pl
 static inline pga3d_line pga3d_translator_on_line(pga3d_translator V, pga3d_line X)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(V.s * V.s - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && "translator_on_line: V:normalized (V ~V = 1)");
+    assert((V.s * V.s - 1.0) * (V.s * V.s - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s) && "translator_on_line: V:normalized (V ~V = 1)");
     #endif
     const double _d10 = V.e03 * X.e31 - V.e02 * X.e12;
     const double _d13 = X.e01 + 2.0 * (V.s * _d10);
@@ -4554,7 +4554,7 @@ static inline pga3d_line pga3d_translator_on_line(pga3d_translator V, pga3d_line
 static inline pga3d_point pga3d_translator_on_point(pga3d_translator V, pga3d_point X)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(V.s * V.s - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && "translator_on_point: V:normalized (V ~V = 1)");
+    assert((V.s * V.s - 1.0) * (V.s * V.s - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s) && "translator_on_point: V:normalized (V ~V = 1)");
     #endif
     pga3d_point r;
     r.e123 = X.e123;
@@ -4573,7 +4573,7 @@ static inline pga3d_direction pga3d_translator_on_direction(pga3d_translator V, 
 {
     (void)V;
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(V.s * V.s - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && "translator_on_direction: V:normalized (V ~V = 1)");
+    assert((V.s * V.s - 1.0) * (V.s * V.s - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s) && "translator_on_direction: V:normalized (V ~V = 1)");
     #endif
     pga3d_direction r;
     r.e032 = X.e032;
@@ -4590,7 +4590,7 @@ static inline pga3d_direction pga3d_translator_on_direction(pga3d_translator V, 
 static inline pga3d_plane pga3d_plane_on_plane(pga3d_plane V, pga3d_plane X)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(V.e1 * V.e1 + V.e2 * V.e2 + V.e3 * V.e3 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && "plane_on_plane: V:normalized (V ~V = 1)");
+    assert((V.e1 * V.e1 + V.e2 * V.e2 + V.e3 * V.e3 - 1.0) * (V.e1 * V.e1 + V.e2 * V.e2 + V.e3 * V.e3 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.e1 * V.e1 * V.e1 * V.e1 + V.e2 * V.e2 * V.e2 * V.e2 + V.e3 * V.e3 * V.e3 * V.e3) && "plane_on_plane: V:normalized (V ~V = 1)");
     #endif
     const double _t0 = V.e2 * X.e2;
     const double _t1 = V.e3 * X.e3;
@@ -4611,7 +4611,7 @@ static inline pga3d_plane pga3d_plane_on_plane(pga3d_plane V, pga3d_plane X)
 static inline pga3d_line pga3d_plane_on_line(pga3d_plane V, pga3d_line X)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(V.e1 * V.e1 + V.e2 * V.e2 + V.e3 * V.e3 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && "plane_on_line: V:normalized (V ~V = 1)");
+    assert((V.e1 * V.e1 + V.e2 * V.e2 + V.e3 * V.e3 - 1.0) * (V.e1 * V.e1 + V.e2 * V.e2 + V.e3 * V.e3 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.e1 * V.e1 * V.e1 * V.e1 + V.e2 * V.e2 * V.e2 * V.e2 + V.e3 * V.e3 * V.e3 * V.e3) && "plane_on_line: V:normalized (V ~V = 1)");
     #endif
     const double _d10 = V.e1 * X.e31 - V.e2 * X.e23;
     const double _d11 = V.e3 * X.e23 - V.e1 * X.e12;
@@ -4641,7 +4641,7 @@ static inline pga3d_line pga3d_plane_on_line(pga3d_plane V, pga3d_line X)
 static inline pga3d_point pga3d_plane_on_point(pga3d_plane V, pga3d_point X)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(V.e1 * V.e1 + V.e2 * V.e2 + V.e3 * V.e3 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && "plane_on_point: V:normalized (V ~V = 1)");
+    assert((V.e1 * V.e1 + V.e2 * V.e2 + V.e3 * V.e3 - 1.0) * (V.e1 * V.e1 + V.e2 * V.e2 + V.e3 * V.e3 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.e1 * V.e1 * V.e1 * V.e1 + V.e2 * V.e2 * V.e2 * V.e2 + V.e3 * V.e3 * V.e3 * V.e3) && "plane_on_point: V:normalized (V ~V = 1)");
     #endif
     const double _d8 = V.e0 * X.e123 + V.e1 * X.e032 + V.e2 * X.e013 + V.e3 * X.e021;
     const double _d9 = 2.0 * (V.e1 * _d8) - X.e032;
@@ -4663,7 +4663,7 @@ static inline pga3d_point pga3d_plane_on_point(pga3d_plane V, pga3d_point X)
 static inline pga3d_direction pga3d_plane_on_direction(pga3d_plane V, pga3d_direction X)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(V.e1 * V.e1 + V.e2 * V.e2 + V.e3 * V.e3 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && "plane_on_direction: V:normalized (V ~V = 1)");
+    assert((V.e1 * V.e1 + V.e2 * V.e2 + V.e3 * V.e3 - 1.0) * (V.e1 * V.e1 + V.e2 * V.e2 + V.e3 * V.e3 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.e1 * V.e1 * V.e1 * V.e1 + V.e2 * V.e2 * V.e2 * V.e2 + V.e3 * V.e3 * V.e3 * V.e3) && "plane_on_direction: V:normalized (V ~V = 1)");
     #endif
     const double _d7 = V.e1 * X.e032 + V.e2 * X.e013 + V.e3 * X.e021;
     const double _d8 = 2.0 * (V.e1 * _d7) - X.e032;
@@ -4684,7 +4684,7 @@ static inline pga3d_direction pga3d_plane_on_direction(pga3d_plane V, pga3d_dire
 static inline pga3d_plane pga3d_point_on_plane(pga3d_point V, pga3d_plane X)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(V.e123 * V.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && "point_on_plane: V:normalized (V ~V = 1)");
+    assert((V.e123 * V.e123 - 1.0) * (V.e123 * V.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.e123 * V.e123 * V.e123 * V.e123) && "point_on_plane: V:normalized (V ~V = 1)");
     #endif
     pga3d_plane r;
     r.e0 = 2.0 * (V.e123 * (V.e032 * X.e1 + V.e013 * X.e2 + V.e021 * X.e3)) + X.e0;
@@ -4702,7 +4702,7 @@ static inline pga3d_plane pga3d_point_on_plane(pga3d_point V, pga3d_plane X)
 static inline pga3d_line pga3d_point_on_line(pga3d_point V, pga3d_line X)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(V.e123 * V.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && "point_on_line: V:normalized (V ~V = 1)");
+    assert((V.e123 * V.e123 - 1.0) * (V.e123 * V.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.e123 * V.e123 * V.e123 * V.e123) && "point_on_line: V:normalized (V ~V = 1)");
     #endif
     pga3d_line r;
     r.e23 = X.e23;
@@ -4722,7 +4722,7 @@ static inline pga3d_line pga3d_point_on_line(pga3d_point V, pga3d_line X)
 static inline pga3d_point pga3d_point_on_point(pga3d_point V, pga3d_point X)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(V.e123 * V.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && "point_on_point: V:normalized (V ~V = 1)");
+    assert((V.e123 * V.e123 - 1.0) * (V.e123 * V.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.e123 * V.e123 * V.e123 * V.e123) && "point_on_point: V:normalized (V ~V = 1)");
     #endif
     pga3d_point r;
     r.e123 = -X.e123;
@@ -4741,7 +4741,7 @@ static inline pga3d_direction pga3d_point_on_direction(pga3d_point V, pga3d_dire
 {
     (void)V;
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(V.e123 * V.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && "point_on_direction: V:normalized (V ~V = 1)");
+    assert((V.e123 * V.e123 - 1.0) * (V.e123 * V.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.e123 * V.e123 * V.e123 * V.e123) && "point_on_direction: V:normalized (V ~V = 1)");
     #endif
     pga3d_direction r;
     r.e032 = X.e032;
@@ -5081,7 +5081,7 @@ static inline pga3d_translator pga3d_normalize_translator(pga3d_translator X)
 static inline pga3d_motor_on_unit_point_coefs pga3d_motor_on_unit_point_setup(pga3d_motor M)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && fabs(2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= PGA3D_ASSUMPTION_TOLERANCE && "motor_on_unit_point_setup: M:normalized (M ~M = 1)");
+    assert((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12) && (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123)) && "motor_on_unit_point_setup: M:normalized (M ~M = 1)");
     #endif
     const double _t0 = M.e31 * M.e31;
     const double _t1 = M.e12 * M.e12;
@@ -5115,7 +5115,7 @@ static inline pga3d_motor_on_unit_point_coefs pga3d_motor_on_unit_point_setup(pg
 static inline pga3d_point pga3d_motor_on_unit_point_apply(pga3d_motor_on_unit_point_coefs S, pga3d_point P)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(P.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && "motor_on_unit_point_apply: P:unit (weight 1)");
+    assert((P.e123 - 1.0) * (P.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + P.e123 * P.e123) && "motor_on_unit_point_apply: P:unit (weight 1)");
     #endif
     pga3d_point r;
     r.e123 = 1.0;
@@ -5132,7 +5132,7 @@ static inline pga3d_point pga3d_motor_on_unit_point_apply(pga3d_motor_on_unit_po
 static inline pga3d_motor_on_plane_coefs pga3d_motor_on_plane_setup(pga3d_motor V)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && fabs(2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= PGA3D_ASSUMPTION_TOLERANCE && "motor_on_plane_setup: V:normalized (V ~V = 1)");
+    assert((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12) && (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) * (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (V.e23 * V.e23 * V.e01 * V.e01) + 4.0 * (V.e31 * V.e31 * V.e02 * V.e02) + 4.0 * (V.e12 * V.e12 * V.e03 * V.e03) + 4.0 * (V.s * V.s * V.e0123 * V.e0123)) && "motor_on_plane_setup: V:normalized (V ~V = 1)");
     #endif
     const double _t0 = V.e31 * V.e31;
     const double _t1 = V.e12 * V.e12;
@@ -5180,7 +5180,7 @@ static inline pga3d_plane pga3d_motor_on_plane_apply(pga3d_motor_on_plane_coefs 
 static inline pga3d_motor_on_line_coefs pga3d_motor_on_line_setup(pga3d_motor V)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && fabs(2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= PGA3D_ASSUMPTION_TOLERANCE && "motor_on_line_setup: V:normalized (V ~V = 1)");
+    assert((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12) && (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) * (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (V.e23 * V.e23 * V.e01 * V.e01) + 4.0 * (V.e31 * V.e31 * V.e02 * V.e02) + 4.0 * (V.e12 * V.e12 * V.e03 * V.e03) + 4.0 * (V.s * V.s * V.e0123 * V.e0123)) && "motor_on_line_setup: V:normalized (V ~V = 1)");
     #endif
     const double _t0 = V.e31 * V.e31;
     const double _t1 = V.e12 * V.e12;
@@ -5251,7 +5251,7 @@ static inline pga3d_line pga3d_motor_on_line_apply(pga3d_motor_on_line_coefs S, 
 static inline pga3d_motor_on_point_coefs pga3d_motor_on_point_setup(pga3d_motor V)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && fabs(2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= PGA3D_ASSUMPTION_TOLERANCE && "motor_on_point_setup: V:normalized (V ~V = 1)");
+    assert((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12) && (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) * (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (V.e23 * V.e23 * V.e01 * V.e01) + 4.0 * (V.e31 * V.e31 * V.e02 * V.e02) + 4.0 * (V.e12 * V.e12 * V.e03 * V.e03) + 4.0 * (V.s * V.s * V.e0123 * V.e0123)) && "motor_on_point_setup: V:normalized (V ~V = 1)");
     #endif
     const double _t0 = V.e31 * V.e31;
     const double _t1 = V.e12 * V.e12;
@@ -5299,7 +5299,7 @@ static inline pga3d_point pga3d_motor_on_point_apply(pga3d_motor_on_point_coefs 
 static inline pga3d_motor_on_direction_coefs pga3d_motor_on_direction_setup(pga3d_motor V)
 {
     #ifdef PGA3D_CHECK_ASSUMPTIONS
-    assert(fabs(V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE && fabs(2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= PGA3D_ASSUMPTION_TOLERANCE && "motor_on_direction_setup: V:normalized (V ~V = 1)");
+    assert((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12) && (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) * (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (V.e23 * V.e23 * V.e01 * V.e01) + 4.0 * (V.e31 * V.e31 * V.e02 * V.e02) + 4.0 * (V.e12 * V.e12 * V.e03 * V.e03) + 4.0 * (V.s * V.s * V.e0123 * V.e0123)) && "motor_on_direction_setup: V:normalized (V ~V = 1)");
     #endif
     const double _t0 = 2.0 * (V.e31 * V.e31);
     const double _t1 = 2.0 * (V.e12 * V.e12);

@@ -337,10 +337,11 @@ def _scalar(value):
 
 
 #: True: every kernel that assumes them checks that its unit inputs have weight 1 and its
-#: normalized inputs V satisfy V ~V = 1, each residual within ASSUMPTION_TOLERANCE in
-#: absolute value (AssertionError otherwise); False by default, outside the counted code
+#: normalized inputs V satisfy V ~V = 1, each residual r within ASSUMPTION_TOLERANCE of its
+#: terms t, r**2 <= tol**2 (1 + sum t**2) (AssertionError otherwise); False by default,
+#: outside the counted code
 CHECK_ASSUMPTIONS = False
-ASSUMPTION_TOLERANCE = 1e-6
+ASSUMPTION_TOLERANCE = 1e-06
 
 
 def _assumed(ok, what):
@@ -419,7 +420,7 @@ def rotor_from_line_angle(L, phi):
     ops: 7 mul, 6 neg, 1 cos, 1 sin
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(L.e23 * L.e23 + L.e31 * L.e31 + L.e12 * L.e12 - 1.0) <= ASSUMPTION_TOLERANCE) & (_np.abs(-(2.0 * (L.e23 * L.e01) + 2.0 * (L.e31 * L.e02) + 2.0 * (L.e12 * L.e03))) <= ASSUMPTION_TOLERANCE), "rotor_from_line_angle: L:normalized (L ~L = 1)")
+        _assumed(((L.e23 * L.e23 + L.e31 * L.e31 + L.e12 * L.e12 - 1.0) * (L.e23 * L.e23 + L.e31 * L.e31 + L.e12 * L.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + L.e23 * L.e23 * L.e23 * L.e23 + L.e31 * L.e31 * L.e31 * L.e31 + L.e12 * L.e12 * L.e12 * L.e12)) & ((-(2.0 * (L.e23 * L.e01) + 2.0 * (L.e31 * L.e02) + 2.0 * (L.e12 * L.e03))) * (-(2.0 * (L.e23 * L.e01) + 2.0 * (L.e31 * L.e02) + 2.0 * (L.e12 * L.e03))) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (L.e23 * L.e23 * L.e01 * L.e01) + 4.0 * (L.e31 * L.e31 * L.e02 * L.e02) + 4.0 * (L.e12 * L.e12 * L.e03 * L.e03))), "rotor_from_line_angle: L:normalized (L ~L = 1)")
     _t0 = 0.5 * phi
     _d7 = _np.cos(_t0)
     _d8 = _np.sin(_t0)
@@ -444,9 +445,9 @@ def motor_on_unit_point(M, P):
     ops: 21 mul, 18 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE) & (_np.abs(2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= ASSUMPTION_TOLERANCE), "motor_on_unit_point: M:normalized (M ~M = 1)")
+        _assumed(((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12)) & ((2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123))), "motor_on_unit_point: M:normalized (M ~M = 1)")
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(P.e123 - 1.0) <= ASSUMPTION_TOLERANCE), "motor_on_unit_point: P:unit (weight 1)")
+        _assumed(((P.e123 - 1.0) * (P.e123 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + P.e123 * P.e123)), "motor_on_unit_point: P:unit (weight 1)")
     _d12 = M.e23 * P.e021 - M.e02 - M.e12 * P.e032
     _d13 = M.e03 + M.e23 * P.e013 - M.e31 * P.e032
     _d11 = M.e01 + M.e31 * P.e021 - M.e12 * P.e013
@@ -464,9 +465,9 @@ def join_unit_points(P, Q):
     ops: 6 mul, 6 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(P.e123 - 1.0) <= ASSUMPTION_TOLERANCE), "join_unit_points: P:unit (weight 1)")
+        _assumed(((P.e123 - 1.0) * (P.e123 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + P.e123 * P.e123)), "join_unit_points: P:unit (weight 1)")
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(Q.e123 - 1.0) <= ASSUMPTION_TOLERANCE), "join_unit_points: Q:unit (weight 1)")
+        _assumed(((Q.e123 - 1.0) * (Q.e123 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + Q.e123 * Q.e123)), "join_unit_points: Q:unit (weight 1)")
     return _make(Line, Q.e032 - P.e032, Q.e013 - P.e013, Q.e021 - P.e021, P.e013 * Q.e021 - P.e021 * Q.e013, P.e021 * Q.e032 - P.e032 * Q.e021, P.e032 * Q.e013 - P.e013 * Q.e032)
 
 
@@ -488,11 +489,11 @@ def motor_after_motor(A, B, P):
     ops: 42 mul, 36 add, 1 neg
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(A.s * A.s + A.e23 * A.e23 + A.e31 * A.e31 + A.e12 * A.e12 - 1.0) <= ASSUMPTION_TOLERANCE) & (_np.abs(2.0 * (A.s * A.e0123) - 2.0 * (A.e23 * A.e01) - 2.0 * (A.e31 * A.e02) - 2.0 * (A.e12 * A.e03)) <= ASSUMPTION_TOLERANCE), "motor_after_motor: A:normalized (A ~A = 1)")
+        _assumed(((A.s * A.s + A.e23 * A.e23 + A.e31 * A.e31 + A.e12 * A.e12 - 1.0) * (A.s * A.s + A.e23 * A.e23 + A.e31 * A.e31 + A.e12 * A.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + A.s * A.s * A.s * A.s + A.e23 * A.e23 * A.e23 * A.e23 + A.e31 * A.e31 * A.e31 * A.e31 + A.e12 * A.e12 * A.e12 * A.e12)) & ((2.0 * (A.s * A.e0123) - 2.0 * (A.e23 * A.e01) - 2.0 * (A.e31 * A.e02) - 2.0 * (A.e12 * A.e03)) * (2.0 * (A.s * A.e0123) - 2.0 * (A.e23 * A.e01) - 2.0 * (A.e31 * A.e02) - 2.0 * (A.e12 * A.e03)) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (A.e23 * A.e23 * A.e01 * A.e01) + 4.0 * (A.e31 * A.e31 * A.e02 * A.e02) + 4.0 * (A.e12 * A.e12 * A.e03 * A.e03) + 4.0 * (A.s * A.s * A.e0123 * A.e0123))), "motor_after_motor: A:normalized (A ~A = 1)")
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(B.s * B.s + B.e23 * B.e23 + B.e31 * B.e31 + B.e12 * B.e12 - 1.0) <= ASSUMPTION_TOLERANCE) & (_np.abs(2.0 * (B.s * B.e0123) - 2.0 * (B.e23 * B.e01) - 2.0 * (B.e31 * B.e02) - 2.0 * (B.e12 * B.e03)) <= ASSUMPTION_TOLERANCE), "motor_after_motor: B:normalized (B ~B = 1)")
+        _assumed(((B.s * B.s + B.e23 * B.e23 + B.e31 * B.e31 + B.e12 * B.e12 - 1.0) * (B.s * B.s + B.e23 * B.e23 + B.e31 * B.e31 + B.e12 * B.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + B.s * B.s * B.s * B.s + B.e23 * B.e23 * B.e23 * B.e23 + B.e31 * B.e31 * B.e31 * B.e31 + B.e12 * B.e12 * B.e12 * B.e12)) & ((2.0 * (B.s * B.e0123) - 2.0 * (B.e23 * B.e01) - 2.0 * (B.e31 * B.e02) - 2.0 * (B.e12 * B.e03)) * (2.0 * (B.s * B.e0123) - 2.0 * (B.e23 * B.e01) - 2.0 * (B.e31 * B.e02) - 2.0 * (B.e12 * B.e03)) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (B.e23 * B.e23 * B.e01 * B.e01) + 4.0 * (B.e31 * B.e31 * B.e02 * B.e02) + 4.0 * (B.e12 * B.e12 * B.e03 * B.e03) + 4.0 * (B.s * B.s * B.e0123 * B.e0123))), "motor_after_motor: B:normalized (B ~B = 1)")
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(P.e123 - 1.0) <= ASSUMPTION_TOLERANCE), "motor_after_motor: P:unit (weight 1)")
+        _assumed(((P.e123 - 1.0) * (P.e123 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + P.e123 * P.e123)), "motor_after_motor: P:unit (weight 1)")
     _d19 = B.e01 + B.e31 * P.e021 - B.e12 * P.e013
     _d20 = B.e23 * P.e021 - B.e02 - B.e12 * P.e032
     _d21 = B.e03 + B.e23 * P.e013 - B.e31 * P.e032
@@ -744,9 +745,9 @@ def distance_points(P, Q):
     ops: 10 mul, 8 add, 1 sqrt
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(P.e123 - 1.0) <= ASSUMPTION_TOLERANCE), "distance_points: P:unit (weight 1)")
+        _assumed(((P.e123 - 1.0) * (P.e123 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + P.e123 * P.e123)), "distance_points: P:unit (weight 1)")
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(Q.e123 - 1.0) <= ASSUMPTION_TOLERANCE), "distance_points: Q:unit (weight 1)")
+        _assumed(((Q.e123 - 1.0) * (Q.e123 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + Q.e123 * Q.e123)), "distance_points: Q:unit (weight 1)")
     return _scalar(_np.sqrt(P.e032 * P.e032 + P.e013 * P.e013 + P.e021 * P.e021 + Q.e032 * Q.e032 + Q.e013 * Q.e013 + Q.e021 * Q.e021 - 2.0 * (P.e032 * Q.e032 + P.e013 * Q.e013 + P.e021 * Q.e021)))
 
 
@@ -805,7 +806,7 @@ def log_motor(M):
     M = _ieee(M)
     with _np.errstate(divide='ignore', invalid='ignore'):
         if CHECK_ASSUMPTIONS:
-            _assumed((_np.abs(M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE) & (_np.abs(2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= ASSUMPTION_TOLERANCE), "log_motor: M:normalized (M ~M = 1)")
+            _assumed(((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12)) & ((2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123))), "log_motor: M:normalized (M ~M = 1)")
         _d8 = 1.0 - M.s * M.s
         _d10 = _np.arccos(M.s)
         def _b0_then(_d10):
@@ -850,7 +851,7 @@ def sqrt_motor(M):
     M = _ieee(M)
     with _np.errstate(divide='ignore', invalid='ignore'):
         if CHECK_ASSUMPTIONS:
-            _assumed((_np.abs(M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE) & (_np.abs(2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= ASSUMPTION_TOLERANCE), "sqrt_motor: M:normalized (M ~M = 1)")
+            _assumed(((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12)) & ((2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123))), "sqrt_motor: M:normalized (M ~M = 1)")
         def _b0_then(M):
             _d8 = M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12
             _d11 = _d8 / (1.0 - M.s)
@@ -879,7 +880,7 @@ def interpolate_motor(M, t):
     t = _ieee(t)
     with _np.errstate(divide='ignore', invalid='ignore'):
         if CHECK_ASSUMPTIONS:
-            _assumed((_np.abs(M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE) & (_np.abs(2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= ASSUMPTION_TOLERANCE), "interpolate_motor: M:normalized (M ~M = 1)")
+            _assumed(((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12)) & ((2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123))), "interpolate_motor: M:normalized (M ~M = 1)")
         _t0 = M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12
         _d9 = _t0
         _d11 = _np.arccos(M.s)
@@ -987,7 +988,7 @@ def exp_of_log(M):
     M = _ieee(M)
     with _np.errstate(divide='ignore', invalid='ignore'):
         if CHECK_ASSUMPTIONS:
-            _assumed((_np.abs(M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE) & (_np.abs(2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= ASSUMPTION_TOLERANCE), "exp_of_log: M:normalized (M ~M = 1)")
+            _assumed(((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12)) & ((2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123))), "exp_of_log: M:normalized (M ~M = 1)")
         _t0 = M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12
         _d8 = _t0
         _d10 = _np.arccos(M.s)
@@ -1040,7 +1041,7 @@ def sqrt_squared(M):
     M = _ieee(M)
     with _np.errstate(divide='ignore', invalid='ignore'):
         if CHECK_ASSUMPTIONS:
-            _assumed((_np.abs(M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE) & (_np.abs(2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= ASSUMPTION_TOLERANCE), "sqrt_squared: M:normalized (M ~M = 1)")
+            _assumed(((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12)) & ((2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123))), "sqrt_squared: M:normalized (M ~M = 1)")
         _t0 = M.e23 * M.e23
         _t1 = M.e31 * M.e31
         _t2 = M.e12 * M.e12
@@ -1130,17 +1131,17 @@ def motor_from_points(A, B, C, A2, B2, C2):
     C2 = _ieee(C2)
     with _np.errstate(divide='ignore', invalid='ignore'):
         if CHECK_ASSUMPTIONS:
-            _assumed((_np.abs(A.e123 - 1.0) <= ASSUMPTION_TOLERANCE), "motor_from_points: A:unit (weight 1)")
+            _assumed(((A.e123 - 1.0) * (A.e123 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + A.e123 * A.e123)), "motor_from_points: A:unit (weight 1)")
         if CHECK_ASSUMPTIONS:
-            _assumed((_np.abs(B.e123 - 1.0) <= ASSUMPTION_TOLERANCE), "motor_from_points: B:unit (weight 1)")
+            _assumed(((B.e123 - 1.0) * (B.e123 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + B.e123 * B.e123)), "motor_from_points: B:unit (weight 1)")
         if CHECK_ASSUMPTIONS:
-            _assumed((_np.abs(C.e123 - 1.0) <= ASSUMPTION_TOLERANCE), "motor_from_points: C:unit (weight 1)")
+            _assumed(((C.e123 - 1.0) * (C.e123 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + C.e123 * C.e123)), "motor_from_points: C:unit (weight 1)")
         if CHECK_ASSUMPTIONS:
-            _assumed((_np.abs(A2.e123 - 1.0) <= ASSUMPTION_TOLERANCE), "motor_from_points: A2:unit (weight 1)")
+            _assumed(((A2.e123 - 1.0) * (A2.e123 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + A2.e123 * A2.e123)), "motor_from_points: A2:unit (weight 1)")
         if CHECK_ASSUMPTIONS:
-            _assumed((_np.abs(B2.e123 - 1.0) <= ASSUMPTION_TOLERANCE), "motor_from_points: B2:unit (weight 1)")
+            _assumed(((B2.e123 - 1.0) * (B2.e123 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + B2.e123 * B2.e123)), "motor_from_points: B2:unit (weight 1)")
         if CHECK_ASSUMPTIONS:
-            _assumed((_np.abs(C2.e123 - 1.0) <= ASSUMPTION_TOLERANCE), "motor_from_points: C2:unit (weight 1)")
+            _assumed(((C2.e123 - 1.0) * (C2.e123 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + C2.e123 * C2.e123)), "motor_from_points: C2:unit (weight 1)")
         _d18 = A.e032 - A2.e032
         _d21 = _d18 - B.e032
         _d24 = -(A2.e032 + _d21)
@@ -2884,7 +2885,7 @@ def motor_on_plane(V, X):
     ops: 26 mul, 18 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE) & (_np.abs(2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= ASSUMPTION_TOLERANCE), "motor_on_plane: V:normalized (V ~V = 1)")
+        _assumed(((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12)) & ((2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) * (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (V.e23 * V.e23 * V.e01 * V.e01) + 4.0 * (V.e31 * V.e31 * V.e02 * V.e02) + 4.0 * (V.e12 * V.e12 * V.e03 * V.e03) + 4.0 * (V.s * V.s * V.e0123 * V.e0123))), "motor_on_plane: V:normalized (V ~V = 1)")
     _d12 = V.s * X.e1 + V.e12 * X.e2 - V.e31 * X.e3
     _d14 = V.e31 * X.e1 + V.s * X.e3 - V.e23 * X.e2
     _d13 = V.e12 * X.e1 - V.s * X.e2 - V.e23 * X.e3
@@ -2899,7 +2900,7 @@ def motor_on_line(V, X):
     ops: 51 mul, 39 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE) & (_np.abs(2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= ASSUMPTION_TOLERANCE), "motor_on_line: V:normalized (V ~V = 1)")
+        _assumed(((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12)) & ((2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) * (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (V.e23 * V.e23 * V.e01 * V.e01) + 4.0 * (V.e31 * V.e31 * V.e02 * V.e02) + 4.0 * (V.e12 * V.e12 * V.e03 * V.e03) + 4.0 * (V.s * V.s * V.e0123 * V.e0123))), "motor_on_line: V:normalized (V ~V = 1)")
     _d14 = V.e12 * X.e31 - V.e31 * X.e12
     _d15 = V.e12 * X.e23 - V.e23 * X.e12
     _d16 = V.e31 * X.e23 - V.e23 * X.e31
@@ -2923,7 +2924,7 @@ def motor_on_point(V, X):
     ops: 25 mul, 18 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE) & (_np.abs(2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= ASSUMPTION_TOLERANCE), "motor_on_point: V:normalized (V ~V = 1)")
+        _assumed(((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12)) & ((2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) * (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (V.e23 * V.e23 * V.e01 * V.e01) + 4.0 * (V.e31 * V.e31 * V.e02 * V.e02) + 4.0 * (V.e12 * V.e12 * V.e03 * V.e03) + 4.0 * (V.s * V.s * V.e0123 * V.e0123))), "motor_on_point: V:normalized (V ~V = 1)")
     _d13 = V.e23 * X.e021 - V.e02 * X.e123 - V.e12 * X.e032
     _d14 = V.e03 * X.e123 + V.e23 * X.e013 - V.e31 * X.e032
     _d12 = V.e01 * X.e123 + V.e31 * X.e021 - V.e12 * X.e013
@@ -2942,7 +2943,7 @@ def motor_on_direction(V, X):
     ops: 18 mul, 12 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE) & (_np.abs(2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= ASSUMPTION_TOLERANCE), "motor_on_direction: V:normalized (V ~V = 1)")
+        _assumed(((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12)) & ((2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) * (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (V.e23 * V.e23 * V.e01 * V.e01) + 4.0 * (V.e31 * V.e31 * V.e02 * V.e02) + 4.0 * (V.e12 * V.e12 * V.e03 * V.e03) + 4.0 * (V.s * V.s * V.e0123 * V.e0123))), "motor_on_direction: V:normalized (V ~V = 1)")
     _d12 = V.e23 * X.e021 - V.e12 * X.e032
     _d13 = V.e23 * X.e013 - V.e31 * X.e032
     _d11 = V.e31 * X.e021 - V.e12 * X.e013
@@ -2960,7 +2961,7 @@ def rotor_on_plane(V, X):
     ops: 18 mul, 12 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "rotor_on_plane: V:normalized (V ~V = 1)")
+        _assumed(((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12)), "rotor_on_plane: V:normalized (V ~V = 1)")
     _d8 = V.e12 * X.e2 - V.e31 * X.e3
     _d9 = V.e23 * X.e3 - V.e12 * X.e1
     _d10 = V.e31 * X.e1 - V.e23 * X.e2
@@ -2978,7 +2979,7 @@ def rotor_on_line(V, X):
     ops: 36 mul, 24 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "rotor_on_line: V:normalized (V ~V = 1)")
+        _assumed(((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12)), "rotor_on_line: V:normalized (V ~V = 1)")
     _d10 = V.e12 * X.e31 - V.e31 * X.e12
     _d11 = V.e12 * X.e23 - V.e23 * X.e12
     _d12 = V.e31 * X.e23 - V.e23 * X.e31
@@ -3002,7 +3003,7 @@ def rotor_on_point(V, X):
     ops: 18 mul, 12 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "rotor_on_point: V:normalized (V ~V = 1)")
+        _assumed(((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12)), "rotor_on_point: V:normalized (V ~V = 1)")
     _d9 = V.e23 * X.e021 - V.e12 * X.e032
     _d10 = V.e23 * X.e013 - V.e31 * X.e032
     _d8 = V.e31 * X.e021 - V.e12 * X.e013
@@ -3020,7 +3021,7 @@ def rotor_on_direction(V, X):
     ops: 18 mul, 12 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE), "rotor_on_direction: V:normalized (V ~V = 1)")
+        _assumed(((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12)), "rotor_on_direction: V:normalized (V ~V = 1)")
     _d8 = V.e23 * X.e021 - V.e12 * X.e032
     _d9 = V.e23 * X.e013 - V.e31 * X.e032
     _d7 = V.e31 * X.e021 - V.e12 * X.e013
@@ -3038,7 +3039,7 @@ def translator_on_plane(V, X):
     ops: 5 mul, 3 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.s * V.s - 1.0) <= ASSUMPTION_TOLERANCE), "translator_on_plane: V:normalized (V ~V = 1)")
+        _assumed(((V.s * V.s - 1.0) * (V.s * V.s - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s)), "translator_on_plane: V:normalized (V ~V = 1)")
     _d8 = V.e01 * X.e1 + V.e02 * X.e2 + V.e03 * X.e3
     _d9 = X.e0 + 2.0 * (V.s * _d8)
     return _make(Plane, _d9, X.e1, X.e2, X.e3)
@@ -3052,7 +3053,7 @@ def translator_on_line(V, X):
     ops: 12 mul, 6 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.s * V.s - 1.0) <= ASSUMPTION_TOLERANCE), "translator_on_line: V:normalized (V ~V = 1)")
+        _assumed(((V.s * V.s - 1.0) * (V.s * V.s - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s)), "translator_on_line: V:normalized (V ~V = 1)")
     _d10 = V.e03 * X.e31 - V.e02 * X.e12
     _d13 = X.e01 + 2.0 * (V.s * _d10)
     _d11 = V.e01 * X.e12 - V.e03 * X.e23
@@ -3070,7 +3071,7 @@ def translator_on_point(V, X):
     ops: 9 mul, 3 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.s * V.s - 1.0) <= ASSUMPTION_TOLERANCE), "translator_on_point: V:normalized (V ~V = 1)")
+        _assumed(((V.s * V.s - 1.0) * (V.s * V.s - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s)), "translator_on_point: V:normalized (V ~V = 1)")
     return _make(Point, X.e123, X.e032 - 2.0 * (V.s * V.e01 * X.e123), X.e013 - 2.0 * (V.s * V.e02 * X.e123), X.e021 - 2.0 * (V.s * V.e03 * X.e123))
 
 
@@ -3082,7 +3083,7 @@ def translator_on_direction(V, X):
     ops: none
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.s * V.s - 1.0) <= ASSUMPTION_TOLERANCE), "translator_on_direction: V:normalized (V ~V = 1)")
+        _assumed(((V.s * V.s - 1.0) * (V.s * V.s - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s)), "translator_on_direction: V:normalized (V ~V = 1)")
     return _make(Direction, X.e032, X.e013, X.e021)
 
 
@@ -3094,7 +3095,7 @@ def plane_on_plane(V, X):
     ops: 14 mul, 9 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.e1 * V.e1 + V.e2 * V.e2 + V.e3 * V.e3 - 1.0) <= ASSUMPTION_TOLERANCE), "plane_on_plane: V:normalized (V ~V = 1)")
+        _assumed(((V.e1 * V.e1 + V.e2 * V.e2 + V.e3 * V.e3 - 1.0) * (V.e1 * V.e1 + V.e2 * V.e2 + V.e3 * V.e3 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.e1 * V.e1 * V.e1 * V.e1 + V.e2 * V.e2 * V.e2 * V.e2 + V.e3 * V.e3 * V.e3 * V.e3)), "plane_on_plane: V:normalized (V ~V = 1)")
     _t0 = V.e2 * X.e2
     _t1 = V.e3 * X.e3
     _t2 = V.e1 * X.e1 + _t0 + _t1
@@ -3109,7 +3110,7 @@ def plane_on_line(V, X):
     ops: 27 mul, 17 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.e1 * V.e1 + V.e2 * V.e2 + V.e3 * V.e3 - 1.0) <= ASSUMPTION_TOLERANCE), "plane_on_line: V:normalized (V ~V = 1)")
+        _assumed(((V.e1 * V.e1 + V.e2 * V.e2 + V.e3 * V.e3 - 1.0) * (V.e1 * V.e1 + V.e2 * V.e2 + V.e3 * V.e3 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.e1 * V.e1 * V.e1 * V.e1 + V.e2 * V.e2 * V.e2 * V.e2 + V.e3 * V.e3 * V.e3 * V.e3)), "plane_on_line: V:normalized (V ~V = 1)")
     _d10 = V.e1 * X.e31 - V.e2 * X.e23
     _d11 = V.e3 * X.e23 - V.e1 * X.e12
     _d14 = 2.0 * (V.e2 * _d10 - V.e3 * _d11) + X.e23
@@ -3131,7 +3132,7 @@ def plane_on_point(V, X):
     ops: 10 mul, 6 add, 1 neg
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.e1 * V.e1 + V.e2 * V.e2 + V.e3 * V.e3 - 1.0) <= ASSUMPTION_TOLERANCE), "plane_on_point: V:normalized (V ~V = 1)")
+        _assumed(((V.e1 * V.e1 + V.e2 * V.e2 + V.e3 * V.e3 - 1.0) * (V.e1 * V.e1 + V.e2 * V.e2 + V.e3 * V.e3 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.e1 * V.e1 * V.e1 * V.e1 + V.e2 * V.e2 * V.e2 * V.e2 + V.e3 * V.e3 * V.e3 * V.e3)), "plane_on_point: V:normalized (V ~V = 1)")
     _d8 = V.e0 * X.e123 + V.e1 * X.e032 + V.e2 * X.e013 + V.e3 * X.e021
     _d9 = 2.0 * (V.e1 * _d8) - X.e032
     _d10 = 2.0 * (V.e2 * _d8) - X.e013
@@ -3147,7 +3148,7 @@ def plane_on_direction(V, X):
     ops: 9 mul, 5 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.e1 * V.e1 + V.e2 * V.e2 + V.e3 * V.e3 - 1.0) <= ASSUMPTION_TOLERANCE), "plane_on_direction: V:normalized (V ~V = 1)")
+        _assumed(((V.e1 * V.e1 + V.e2 * V.e2 + V.e3 * V.e3 - 1.0) * (V.e1 * V.e1 + V.e2 * V.e2 + V.e3 * V.e3 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.e1 * V.e1 * V.e1 * V.e1 + V.e2 * V.e2 * V.e2 * V.e2 + V.e3 * V.e3 * V.e3 * V.e3)), "plane_on_direction: V:normalized (V ~V = 1)")
     _d7 = V.e1 * X.e032 + V.e2 * X.e013 + V.e3 * X.e021
     _d8 = 2.0 * (V.e1 * _d7) - X.e032
     _d9 = 2.0 * (V.e2 * _d7) - X.e013
@@ -3163,7 +3164,7 @@ def point_on_plane(V, X):
     ops: 5 mul, 3 add, 3 neg
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.e123 * V.e123 - 1.0) <= ASSUMPTION_TOLERANCE), "point_on_plane: V:normalized (V ~V = 1)")
+        _assumed(((V.e123 * V.e123 - 1.0) * (V.e123 * V.e123 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.e123 * V.e123 * V.e123 * V.e123)), "point_on_plane: V:normalized (V ~V = 1)")
     return _make(Plane, 2.0 * (V.e123 * (V.e032 * X.e1 + V.e013 * X.e2 + V.e021 * X.e3)) + X.e0, -X.e1, -X.e2, -X.e3)
 
 
@@ -3175,7 +3176,7 @@ def point_on_line(V, X):
     ops: 12 mul, 6 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.e123 * V.e123 - 1.0) <= ASSUMPTION_TOLERANCE), "point_on_line: V:normalized (V ~V = 1)")
+        _assumed(((V.e123 * V.e123 - 1.0) * (V.e123 * V.e123 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.e123 * V.e123 * V.e123 * V.e123)), "point_on_line: V:normalized (V ~V = 1)")
     return _make(Line, X.e23, X.e31, X.e12, 2.0 * (V.e123 * (V.e013 * X.e12 - V.e021 * X.e31)) - X.e01, 2.0 * (V.e123 * (V.e021 * X.e23 - V.e032 * X.e12)) - X.e02, 2.0 * (V.e123 * (V.e032 * X.e31 - V.e013 * X.e23)) - X.e03)
 
 
@@ -3187,7 +3188,7 @@ def point_on_point(V, X):
     ops: 9 mul, 3 add, 1 neg
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.e123 * V.e123 - 1.0) <= ASSUMPTION_TOLERANCE), "point_on_point: V:normalized (V ~V = 1)")
+        _assumed(((V.e123 * V.e123 - 1.0) * (V.e123 * V.e123 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.e123 * V.e123 * V.e123 * V.e123)), "point_on_point: V:normalized (V ~V = 1)")
     return _make(Point, -X.e123, X.e032 - 2.0 * (V.e123 * V.e032 * X.e123), X.e013 - 2.0 * (V.e123 * V.e013 * X.e123), X.e021 - 2.0 * (V.e123 * V.e021 * X.e123))
 
 
@@ -3199,7 +3200,7 @@ def point_on_direction(V, X):
     ops: none
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.e123 * V.e123 - 1.0) <= ASSUMPTION_TOLERANCE), "point_on_direction: V:normalized (V ~V = 1)")
+        _assumed(((V.e123 * V.e123 - 1.0) * (V.e123 * V.e123 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.e123 * V.e123 * V.e123 * V.e123)), "point_on_direction: V:normalized (V ~V = 1)")
     return _make(Direction, X.e032, X.e013, X.e021)
 
 
@@ -3466,7 +3467,7 @@ def motor_on_unit_point_setup(M):
     ops: 33 mul, 21 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE) & (_np.abs(2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= ASSUMPTION_TOLERANCE), "motor_on_unit_point_setup: M:normalized (M ~M = 1)")
+        _assumed(((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12)) & ((2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123))), "motor_on_unit_point_setup: M:normalized (M ~M = 1)")
     _t0 = M.e31 * M.e31
     _t1 = M.e12 * M.e12
     _t2 = M.e23 * M.e31
@@ -3486,7 +3487,7 @@ def motor_on_unit_point_apply(S, P):
     ops: 9 mul, 9 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(P.e123 - 1.0) <= ASSUMPTION_TOLERANCE), "motor_on_unit_point_apply: P:unit (weight 1)")
+        _assumed(((P.e123 - 1.0) * (P.e123 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + P.e123 * P.e123)), "motor_on_unit_point_apply: P:unit (weight 1)")
     return _make(Point, 1.0, P.e032 * S.e032_e032 + P.e013 * S.e032_e013 + P.e021 * S.e032_e021 + S.e032_1, P.e032 * S.e013_e032 + P.e013 * S.e013_e013 + P.e021 * S.e013_e021 + S.e013_1, P.e032 * S.e021_e032 + P.e013 * S.e021_e013 + P.e021 * S.e021_e021 + S.e021_1)
 
 
@@ -3497,7 +3498,7 @@ def motor_on_plane_setup(V):
     ops: 33 mul, 21 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE) & (_np.abs(2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= ASSUMPTION_TOLERANCE), "motor_on_plane_setup: V:normalized (V ~V = 1)")
+        _assumed(((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12)) & ((2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) * (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (V.e23 * V.e23 * V.e01 * V.e01) + 4.0 * (V.e31 * V.e31 * V.e02 * V.e02) + 4.0 * (V.e12 * V.e12 * V.e03 * V.e03) + 4.0 * (V.s * V.s * V.e0123 * V.e0123))), "motor_on_plane_setup: V:normalized (V ~V = 1)")
     _t0 = V.e31 * V.e31
     _t1 = V.e12 * V.e12
     _t2 = V.e23 * V.e31
@@ -3526,7 +3527,7 @@ def motor_on_line_setup(V):
     ops: 42 mul, 33 add, 1 neg
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE) & (_np.abs(2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= ASSUMPTION_TOLERANCE), "motor_on_line_setup: V:normalized (V ~V = 1)")
+        _assumed(((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12)) & ((2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) * (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (V.e23 * V.e23 * V.e01 * V.e01) + 4.0 * (V.e31 * V.e31 * V.e02 * V.e02) + 4.0 * (V.e12 * V.e12 * V.e03 * V.e03) + 4.0 * (V.s * V.s * V.e0123 * V.e0123))), "motor_on_line_setup: V:normalized (V ~V = 1)")
     _t0 = V.e31 * V.e31
     _t1 = V.e12 * V.e12
     _t2 = V.e23 * V.e31
@@ -3570,7 +3571,7 @@ def motor_on_point_setup(V):
     ops: 33 mul, 21 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE) & (_np.abs(2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= ASSUMPTION_TOLERANCE), "motor_on_point_setup: V:normalized (V ~V = 1)")
+        _assumed(((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12)) & ((2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) * (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (V.e23 * V.e23 * V.e01 * V.e01) + 4.0 * (V.e31 * V.e31 * V.e02 * V.e02) + 4.0 * (V.e12 * V.e12 * V.e03 * V.e03) + 4.0 * (V.s * V.s * V.e0123 * V.e0123))), "motor_on_point_setup: V:normalized (V ~V = 1)")
     _t0 = V.e31 * V.e31
     _t1 = V.e12 * V.e12
     _t2 = V.e23 * V.e31
@@ -3599,7 +3600,7 @@ def motor_on_direction_setup(V):
     ops: 18 mul, 12 add
     """
     if CHECK_ASSUMPTIONS:
-        _assumed((_np.abs(V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE) & (_np.abs(2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= ASSUMPTION_TOLERANCE), "motor_on_direction_setup: V:normalized (V ~V = 1)")
+        _assumed(((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12)) & ((2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) * (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (V.e23 * V.e23 * V.e01 * V.e01) + 4.0 * (V.e31 * V.e31 * V.e02 * V.e02) + 4.0 * (V.e12 * V.e12 * V.e03 * V.e03) + 4.0 * (V.s * V.s * V.e0123 * V.e0123))), "motor_on_direction_setup: V:normalized (V ~V = 1)")
     _t0 = 2.0 * (V.e31 * V.e31)
     _t1 = 2.0 * (V.e12 * V.e12)
     _t2 = 2.0 * (V.e23 * V.e31)

@@ -3099,18 +3099,38 @@ pub fn plane_from_normal_distance(nx: f64, ny: f64, nz: f64, delta: f64) -> Plan
 #[must_use]
 pub fn rotor_from_line_angle(l: Line, phi: f64) -> Motor {
     debug_assert!(
-        (_fma(l.e12, l.e12, l.e23 * l.e23) - _fnma(l.e31, l.e31, 1.0_f64)) <= 1e-6
-            && (_fma(l.e12, l.e12, l.e23 * l.e23) - _fnma(l.e31, l.e31, 1.0_f64)) >= -1e-6
+        (_fma(l.e12, l.e12, l.e23 * l.e23) - _fnma(l.e31, l.e31, 1.0_f64))
+            * (_fma(l.e12, l.e12, l.e23 * l.e23) - _fnma(l.e31, l.e31, 1.0_f64))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    l.e12 * l.e12 * l.e12,
+                    l.e12,
+                    _fma(
+                        l.e31 * l.e31 * l.e31,
+                        l.e31,
+                        _fma(l.e23 * l.e23 * l.e23, l.e23, 2.0_f64)
+                    )
+                ))
             && (-_fma(
                 2.0_f64,
                 l.e12 * l.e03,
                 _fma(2.0_f64, l.e31 * l.e02, 2.0_f64 * (l.e23 * l.e01))
-            )) <= 1e-6
-            && (-_fma(
+            )) * (-_fma(
                 2.0_f64,
                 l.e12 * l.e03,
                 _fma(2.0_f64, l.e31 * l.e02, 2.0_f64 * (l.e23 * l.e01))
-            )) >= -1e-6,
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    l.e12 * l.e12 * l.e03 * l.e03,
+                    _fma(
+                        4.0_f64,
+                        l.e31 * l.e31 * l.e02 * l.e02,
+                        _fma(4.0_f64, l.e23 * l.e23 * l.e01 * l.e01, 1.0_f64)
+                    )
+                )),
         "rotor_from_line_angle: L:normalized (L ~L = 1)"
     );
     let _t0 = 0.5_f64 * phi;
@@ -3151,9 +3171,15 @@ pub fn translator_from_vector(x: f64, y: f64, z: f64) -> Translator {
 #[must_use]
 pub fn motor_on_unit_point(m: Motor, p: Point) -> Point {
     debug_assert!(
-        (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64))) <= 1e-6
-            && (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
-                >= -1e-6
+        (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            * (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e12 * m.e12 * m.e12,
+                    m.e12,
+                    _fma(m.e23 * m.e23 * m.e23, m.e23, 2.0_f64)
+                ) + _fma(m.e31 * m.e31 * m.e31, m.e31, m.s * m.s * m.s * m.s))
             && (_fnma(
                 2.0_f64,
                 m.e12 * m.e03,
@@ -3162,8 +3188,7 @@ pub fn motor_on_unit_point(m: Motor, p: Point) -> Point {
                     m.e31 * m.e02,
                     _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
                 )
-            )) <= 1e-6
-            && (_fnma(
+            )) * (_fnma(
                 2.0_f64,
                 m.e12 * m.e03,
                 _fnma(
@@ -3171,11 +3196,22 @@ pub fn motor_on_unit_point(m: Motor, p: Point) -> Point {
                     m.e31 * m.e02,
                     _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
                 )
-            )) >= -1e-6,
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    m.s * m.s * m.e0123 * m.e0123,
+                    _fma(4.0_f64, m.e31 * m.e31 * m.e02 * m.e02, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    m.e12 * m.e12 * m.e03 * m.e03,
+                    4.0_f64 * (m.e23 * m.e23 * m.e01 * m.e01)
+                )),
         "motor_on_unit_point: M:normalized (M ~M = 1)"
     );
     debug_assert!(
-        (p.e123 - 1.0_f64) <= 1e-6 && (p.e123 - 1.0_f64) >= -1e-6,
+        (p.e123 - 1.0_f64) * (p.e123 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(p.e123, p.e123, 2.0_f64)),
         "motor_on_unit_point: P:unit (weight 1)"
     );
     let _d12 = m.e23 * p.e021 - _fma(m.e12, p.e032, m.e02);
@@ -3224,11 +3260,13 @@ pub fn motor_on_unit_point(m: Motor, p: Point) -> Point {
 #[must_use]
 pub fn join_unit_points(p: Point, q: Point) -> Line {
     debug_assert!(
-        (p.e123 - 1.0_f64) <= 1e-6 && (p.e123 - 1.0_f64) >= -1e-6,
+        (p.e123 - 1.0_f64) * (p.e123 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(p.e123, p.e123, 2.0_f64)),
         "join_unit_points: P:unit (weight 1)"
     );
     debug_assert!(
-        (q.e123 - 1.0_f64) <= 1e-6 && (q.e123 - 1.0_f64) >= -1e-6,
+        (q.e123 - 1.0_f64) * (q.e123 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(q.e123, q.e123, 2.0_f64)),
         "join_unit_points: Q:unit (weight 1)"
     );
     Line {
@@ -3462,9 +3500,15 @@ pub fn gp_multivector_multivector(a: Multivector, b: Multivector) -> Multivector
 #[must_use]
 pub fn motor_after_motor(a: Motor, b: Motor, p: Point) -> Point {
     debug_assert!(
-        (_fma(a.e31, a.e31, a.s * a.s) - _fnma(a.e12, a.e12, _fnma(a.e23, a.e23, 1.0_f64))) <= 1e-6
-            && (_fma(a.e31, a.e31, a.s * a.s) - _fnma(a.e12, a.e12, _fnma(a.e23, a.e23, 1.0_f64)))
-                >= -1e-6
+        (_fma(a.e31, a.e31, a.s * a.s) - _fnma(a.e12, a.e12, _fnma(a.e23, a.e23, 1.0_f64)))
+            * (_fma(a.e31, a.e31, a.s * a.s) - _fnma(a.e12, a.e12, _fnma(a.e23, a.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    a.e12 * a.e12 * a.e12,
+                    a.e12,
+                    _fma(a.e23 * a.e23 * a.e23, a.e23, 2.0_f64)
+                ) + _fma(a.e31 * a.e31 * a.e31, a.e31, a.s * a.s * a.s * a.s))
             && (_fnma(
                 2.0_f64,
                 a.e12 * a.e03,
@@ -3473,8 +3517,7 @@ pub fn motor_after_motor(a: Motor, b: Motor, p: Point) -> Point {
                     a.e31 * a.e02,
                     _fnma(2.0_f64, a.e23 * a.e01, 2.0_f64 * (a.s * a.e0123))
                 )
-            )) <= 1e-6
-            && (_fnma(
+            )) * (_fnma(
                 2.0_f64,
                 a.e12 * a.e03,
                 _fnma(
@@ -3482,13 +3525,29 @@ pub fn motor_after_motor(a: Motor, b: Motor, p: Point) -> Point {
                     a.e31 * a.e02,
                     _fnma(2.0_f64, a.e23 * a.e01, 2.0_f64 * (a.s * a.e0123))
                 )
-            )) >= -1e-6,
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    a.s * a.s * a.e0123 * a.e0123,
+                    _fma(4.0_f64, a.e31 * a.e31 * a.e02 * a.e02, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    a.e12 * a.e12 * a.e03 * a.e03,
+                    4.0_f64 * (a.e23 * a.e23 * a.e01 * a.e01)
+                )),
         "motor_after_motor: A:normalized (A ~A = 1)"
     );
     debug_assert!(
-        (_fma(b.e31, b.e31, b.s * b.s) - _fnma(b.e12, b.e12, _fnma(b.e23, b.e23, 1.0_f64))) <= 1e-6
-            && (_fma(b.e31, b.e31, b.s * b.s) - _fnma(b.e12, b.e12, _fnma(b.e23, b.e23, 1.0_f64)))
-                >= -1e-6
+        (_fma(b.e31, b.e31, b.s * b.s) - _fnma(b.e12, b.e12, _fnma(b.e23, b.e23, 1.0_f64)))
+            * (_fma(b.e31, b.e31, b.s * b.s) - _fnma(b.e12, b.e12, _fnma(b.e23, b.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    b.e12 * b.e12 * b.e12,
+                    b.e12,
+                    _fma(b.e23 * b.e23 * b.e23, b.e23, 2.0_f64)
+                ) + _fma(b.e31 * b.e31 * b.e31, b.e31, b.s * b.s * b.s * b.s))
             && (_fnma(
                 2.0_f64,
                 b.e12 * b.e03,
@@ -3497,8 +3556,7 @@ pub fn motor_after_motor(a: Motor, b: Motor, p: Point) -> Point {
                     b.e31 * b.e02,
                     _fnma(2.0_f64, b.e23 * b.e01, 2.0_f64 * (b.s * b.e0123))
                 )
-            )) <= 1e-6
-            && (_fnma(
+            )) * (_fnma(
                 2.0_f64,
                 b.e12 * b.e03,
                 _fnma(
@@ -3506,11 +3564,22 @@ pub fn motor_after_motor(a: Motor, b: Motor, p: Point) -> Point {
                     b.e31 * b.e02,
                     _fnma(2.0_f64, b.e23 * b.e01, 2.0_f64 * (b.s * b.e0123))
                 )
-            )) >= -1e-6,
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    b.s * b.s * b.e0123 * b.e0123,
+                    _fma(4.0_f64, b.e31 * b.e31 * b.e02 * b.e02, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    b.e12 * b.e12 * b.e03 * b.e03,
+                    4.0_f64 * (b.e23 * b.e23 * b.e01 * b.e01)
+                )),
         "motor_after_motor: B:normalized (B ~B = 1)"
     );
     debug_assert!(
-        (p.e123 - 1.0_f64) <= 1e-6 && (p.e123 - 1.0_f64) >= -1e-6,
+        (p.e123 - 1.0_f64) * (p.e123 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(p.e123, p.e123, 2.0_f64)),
         "motor_after_motor: P:unit (weight 1)"
     );
     let _d19 = _fnma(b.e12, p.e013, _fma(b.e31, p.e021, b.e01));
@@ -3893,11 +3962,13 @@ pub fn plane_from_points(p: Point, q: Point, r_: Point) -> Plane {
 #[must_use]
 pub fn distance_points(p: Point, q: Point) -> f64 {
     debug_assert!(
-        (p.e123 - 1.0_f64) <= 1e-6 && (p.e123 - 1.0_f64) >= -1e-6,
+        (p.e123 - 1.0_f64) * (p.e123 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(p.e123, p.e123, 2.0_f64)),
         "distance_points: P:unit (weight 1)"
     );
     debug_assert!(
-        (q.e123 - 1.0_f64) <= 1e-6 && (q.e123 - 1.0_f64) >= -1e-6,
+        (q.e123 - 1.0_f64) * (q.e123 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(q.e123, q.e123, 2.0_f64)),
         "distance_points: Q:unit (weight 1)"
     );
     (_fnma(
@@ -4003,9 +4074,15 @@ pub fn exp_bivector(b: Line) -> Motor {
 #[must_use]
 pub fn log_motor(m: Motor) -> Line {
     debug_assert!(
-        (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64))) <= 1e-6
-            && (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
-                >= -1e-6
+        (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            * (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e12 * m.e12 * m.e12,
+                    m.e12,
+                    _fma(m.e23 * m.e23 * m.e23, m.e23, 2.0_f64)
+                ) + _fma(m.e31 * m.e31 * m.e31, m.e31, m.s * m.s * m.s * m.s))
             && (_fnma(
                 2.0_f64,
                 m.e12 * m.e03,
@@ -4014,8 +4091,7 @@ pub fn log_motor(m: Motor) -> Line {
                     m.e31 * m.e02,
                     _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
                 )
-            )) <= 1e-6
-            && (_fnma(
+            )) * (_fnma(
                 2.0_f64,
                 m.e12 * m.e03,
                 _fnma(
@@ -4023,7 +4099,17 @@ pub fn log_motor(m: Motor) -> Line {
                     m.e31 * m.e02,
                     _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
                 )
-            )) >= -1e-6,
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    m.s * m.s * m.e0123 * m.e0123,
+                    _fma(4.0_f64, m.e31 * m.e31 * m.e02 * m.e02, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    m.e12 * m.e12 * m.e03 * m.e03,
+                    4.0_f64 * (m.e23 * m.e23 * m.e01 * m.e01)
+                )),
         "log_motor: M:normalized (M ~M = 1)"
     );
     let _d8 = _fnma(m.s, m.s, 1.0_f64);
@@ -4097,9 +4183,15 @@ pub fn log_motor(m: Motor) -> Line {
 #[must_use]
 pub fn sqrt_motor(m: Motor) -> Motor {
     debug_assert!(
-        (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64))) <= 1e-6
-            && (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
-                >= -1e-6
+        (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            * (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e12 * m.e12 * m.e12,
+                    m.e12,
+                    _fma(m.e23 * m.e23 * m.e23, m.e23, 2.0_f64)
+                ) + _fma(m.e31 * m.e31 * m.e31, m.e31, m.s * m.s * m.s * m.s))
             && (_fnma(
                 2.0_f64,
                 m.e12 * m.e03,
@@ -4108,8 +4200,7 @@ pub fn sqrt_motor(m: Motor) -> Motor {
                     m.e31 * m.e02,
                     _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
                 )
-            )) <= 1e-6
-            && (_fnma(
+            )) * (_fnma(
                 2.0_f64,
                 m.e12 * m.e03,
                 _fnma(
@@ -4117,7 +4208,17 @@ pub fn sqrt_motor(m: Motor) -> Motor {
                     m.e31 * m.e02,
                     _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
                 )
-            )) >= -1e-6,
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    m.s * m.s * m.e0123 * m.e0123,
+                    _fma(4.0_f64, m.e31 * m.e31 * m.e02 * m.e02, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    m.e12 * m.e12 * m.e03 * m.e03,
+                    4.0_f64 * (m.e23 * m.e23 * m.e01 * m.e01)
+                )),
         "sqrt_motor: M:normalized (M ~M = 1)"
     );
     let _d11 = if m.s < 0.0_f64 {
@@ -4152,9 +4253,15 @@ pub fn sqrt_motor(m: Motor) -> Motor {
 #[must_use]
 pub fn interpolate_motor(m: Motor, t: f64) -> Motor {
     debug_assert!(
-        (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64))) <= 1e-6
-            && (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
-                >= -1e-6
+        (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            * (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e12 * m.e12 * m.e12,
+                    m.e12,
+                    _fma(m.e23 * m.e23 * m.e23, m.e23, 2.0_f64)
+                ) + _fma(m.e31 * m.e31 * m.e31, m.e31, m.s * m.s * m.s * m.s))
             && (_fnma(
                 2.0_f64,
                 m.e12 * m.e03,
@@ -4163,8 +4270,7 @@ pub fn interpolate_motor(m: Motor, t: f64) -> Motor {
                     m.e31 * m.e02,
                     _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
                 )
-            )) <= 1e-6
-            && (_fnma(
+            )) * (_fnma(
                 2.0_f64,
                 m.e12 * m.e03,
                 _fnma(
@@ -4172,7 +4278,17 @@ pub fn interpolate_motor(m: Motor, t: f64) -> Motor {
                     m.e31 * m.e02,
                     _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
                 )
-            )) >= -1e-6,
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    m.s * m.s * m.e0123 * m.e0123,
+                    _fma(4.0_f64, m.e31 * m.e31 * m.e02 * m.e02, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    m.e12 * m.e12 * m.e03 * m.e03,
+                    4.0_f64 * (m.e23 * m.e23 * m.e01 * m.e01)
+                )),
         "interpolate_motor: M:normalized (M ~M = 1)"
     );
     let _t0 = _fma(m.e12, m.e12, _fma(m.e31, m.e31, m.e23 * m.e23));
@@ -4426,9 +4542,15 @@ pub fn log_of_exp(b: Line) -> Line {
 #[must_use]
 pub fn exp_of_log(m: Motor) -> Motor {
     debug_assert!(
-        (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64))) <= 1e-6
-            && (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
-                >= -1e-6
+        (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            * (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e12 * m.e12 * m.e12,
+                    m.e12,
+                    _fma(m.e23 * m.e23 * m.e23, m.e23, 2.0_f64)
+                ) + _fma(m.e31 * m.e31 * m.e31, m.e31, m.s * m.s * m.s * m.s))
             && (_fnma(
                 2.0_f64,
                 m.e12 * m.e03,
@@ -4437,8 +4559,7 @@ pub fn exp_of_log(m: Motor) -> Motor {
                     m.e31 * m.e02,
                     _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
                 )
-            )) <= 1e-6
-            && (_fnma(
+            )) * (_fnma(
                 2.0_f64,
                 m.e12 * m.e03,
                 _fnma(
@@ -4446,7 +4567,17 @@ pub fn exp_of_log(m: Motor) -> Motor {
                     m.e31 * m.e02,
                     _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
                 )
-            )) >= -1e-6,
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    m.s * m.s * m.e0123 * m.e0123,
+                    _fma(4.0_f64, m.e31 * m.e31 * m.e02 * m.e02, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    m.e12 * m.e12 * m.e03 * m.e03,
+                    4.0_f64 * (m.e23 * m.e23 * m.e01 * m.e01)
+                )),
         "exp_of_log: M:normalized (M ~M = 1)"
     );
     let _t0 = _fma(m.e12, m.e12, _fma(m.e31, m.e31, m.e23 * m.e23));
@@ -4576,9 +4707,15 @@ pub fn exp_of_log(m: Motor) -> Motor {
 #[must_use]
 pub fn sqrt_squared(m: Motor) -> Motor {
     debug_assert!(
-        (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64))) <= 1e-6
-            && (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
-                >= -1e-6
+        (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            * (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e12 * m.e12 * m.e12,
+                    m.e12,
+                    _fma(m.e23 * m.e23 * m.e23, m.e23, 2.0_f64)
+                ) + _fma(m.e31 * m.e31 * m.e31, m.e31, m.s * m.s * m.s * m.s))
             && (_fnma(
                 2.0_f64,
                 m.e12 * m.e03,
@@ -4587,8 +4724,7 @@ pub fn sqrt_squared(m: Motor) -> Motor {
                     m.e31 * m.e02,
                     _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
                 )
-            )) <= 1e-6
-            && (_fnma(
+            )) * (_fnma(
                 2.0_f64,
                 m.e12 * m.e03,
                 _fnma(
@@ -4596,7 +4732,17 @@ pub fn sqrt_squared(m: Motor) -> Motor {
                     m.e31 * m.e02,
                     _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
                 )
-            )) >= -1e-6,
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    m.s * m.s * m.e0123 * m.e0123,
+                    _fma(4.0_f64, m.e31 * m.e31 * m.e02 * m.e02, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    m.e12 * m.e12 * m.e03 * m.e03,
+                    4.0_f64 * (m.e23 * m.e23 * m.e01 * m.e01)
+                )),
         "sqrt_squared: M:normalized (M ~M = 1)"
     );
     let _t0 = m.e23 * m.e23;
@@ -4696,27 +4842,33 @@ pub fn split_vanishing_line(b: Line) -> Translator {
 #[must_use]
 pub fn motor_from_points(a: Point, b: Point, c: Point, a2: Point, b2: Point, c2: Point) -> Motor {
     debug_assert!(
-        (a.e123 - 1.0_f64) <= 1e-6 && (a.e123 - 1.0_f64) >= -1e-6,
+        (a.e123 - 1.0_f64) * (a.e123 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(a.e123, a.e123, 2.0_f64)),
         "motor_from_points: A:unit (weight 1)"
     );
     debug_assert!(
-        (b.e123 - 1.0_f64) <= 1e-6 && (b.e123 - 1.0_f64) >= -1e-6,
+        (b.e123 - 1.0_f64) * (b.e123 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(b.e123, b.e123, 2.0_f64)),
         "motor_from_points: B:unit (weight 1)"
     );
     debug_assert!(
-        (c.e123 - 1.0_f64) <= 1e-6 && (c.e123 - 1.0_f64) >= -1e-6,
+        (c.e123 - 1.0_f64) * (c.e123 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(c.e123, c.e123, 2.0_f64)),
         "motor_from_points: C:unit (weight 1)"
     );
     debug_assert!(
-        (a2.e123 - 1.0_f64) <= 1e-6 && (a2.e123 - 1.0_f64) >= -1e-6,
+        (a2.e123 - 1.0_f64) * (a2.e123 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(a2.e123, a2.e123, 2.0_f64)),
         "motor_from_points: A2:unit (weight 1)"
     );
     debug_assert!(
-        (b2.e123 - 1.0_f64) <= 1e-6 && (b2.e123 - 1.0_f64) >= -1e-6,
+        (b2.e123 - 1.0_f64) * (b2.e123 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(b2.e123, b2.e123, 2.0_f64)),
         "motor_from_points: B2:unit (weight 1)"
     );
     debug_assert!(
-        (c2.e123 - 1.0_f64) <= 1e-6 && (c2.e123 - 1.0_f64) >= -1e-6,
+        (c2.e123 - 1.0_f64) * (c2.e123 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(c2.e123, c2.e123, 2.0_f64)),
         "motor_from_points: C2:unit (weight 1)"
     );
     let _d18 = a.e032 - a2.e032;
@@ -7921,9 +8073,15 @@ pub fn lc_motor_motor(a: Motor, b: Motor) -> Motor {
 #[must_use]
 pub fn motor_on_plane(v: Motor, x: Plane) -> Plane {
     debug_assert!(
-        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64))) <= 1e-6
-            && (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
-                >= -1e-6
+        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+            * (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e12 * v.e12 * v.e12,
+                    v.e12,
+                    _fma(v.e23 * v.e23 * v.e23, v.e23, 2.0_f64)
+                ) + _fma(v.e31 * v.e31 * v.e31, v.e31, v.s * v.s * v.s * v.s))
             && (_fnma(
                 2.0_f64,
                 v.e12 * v.e03,
@@ -7932,8 +8090,7 @@ pub fn motor_on_plane(v: Motor, x: Plane) -> Plane {
                     v.e31 * v.e02,
                     _fnma(2.0_f64, v.e23 * v.e01, 2.0_f64 * (v.s * v.e0123))
                 )
-            )) <= 1e-6
-            && (_fnma(
+            )) * (_fnma(
                 2.0_f64,
                 v.e12 * v.e03,
                 _fnma(
@@ -7941,7 +8098,17 @@ pub fn motor_on_plane(v: Motor, x: Plane) -> Plane {
                     v.e31 * v.e02,
                     _fnma(2.0_f64, v.e23 * v.e01, 2.0_f64 * (v.s * v.e0123))
                 )
-            )) >= -1e-6,
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e0123 * v.e0123,
+                    _fma(4.0_f64, v.e31 * v.e31 * v.e02 * v.e02, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e03 * v.e03,
+                    4.0_f64 * (v.e23 * v.e23 * v.e01 * v.e01)
+                )),
         "motor_on_plane: V:normalized (V ~V = 1)"
     );
     let _d12 = _fnma(v.e31, x.e3, _fma(v.e12, x.e2, v.s * x.e1));
@@ -7979,9 +8146,15 @@ pub fn motor_on_plane(v: Motor, x: Plane) -> Plane {
 #[must_use]
 pub fn motor_on_line(v: Motor, x: Line) -> Line {
     debug_assert!(
-        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64))) <= 1e-6
-            && (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
-                >= -1e-6
+        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+            * (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e12 * v.e12 * v.e12,
+                    v.e12,
+                    _fma(v.e23 * v.e23 * v.e23, v.e23, 2.0_f64)
+                ) + _fma(v.e31 * v.e31 * v.e31, v.e31, v.s * v.s * v.s * v.s))
             && (_fnma(
                 2.0_f64,
                 v.e12 * v.e03,
@@ -7990,8 +8163,7 @@ pub fn motor_on_line(v: Motor, x: Line) -> Line {
                     v.e31 * v.e02,
                     _fnma(2.0_f64, v.e23 * v.e01, 2.0_f64 * (v.s * v.e0123))
                 )
-            )) <= 1e-6
-            && (_fnma(
+            )) * (_fnma(
                 2.0_f64,
                 v.e12 * v.e03,
                 _fnma(
@@ -7999,7 +8171,17 @@ pub fn motor_on_line(v: Motor, x: Line) -> Line {
                     v.e31 * v.e02,
                     _fnma(2.0_f64, v.e23 * v.e01, 2.0_f64 * (v.s * v.e0123))
                 )
-            )) >= -1e-6,
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e0123 * v.e0123,
+                    _fma(4.0_f64, v.e31 * v.e31 * v.e02 * v.e02, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e03 * v.e03,
+                    4.0_f64 * (v.e23 * v.e23 * v.e01 * v.e01)
+                )),
         "motor_on_line: V:normalized (V ~V = 1)"
     );
     let _d14 = _fnma(v.e31, x.e12, v.e12 * x.e31);
@@ -8071,9 +8253,15 @@ pub fn motor_on_line(v: Motor, x: Line) -> Line {
 #[must_use]
 pub fn motor_on_point(v: Motor, x: Point) -> Point {
     debug_assert!(
-        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64))) <= 1e-6
-            && (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
-                >= -1e-6
+        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+            * (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e12 * v.e12 * v.e12,
+                    v.e12,
+                    _fma(v.e23 * v.e23 * v.e23, v.e23, 2.0_f64)
+                ) + _fma(v.e31 * v.e31 * v.e31, v.e31, v.s * v.s * v.s * v.s))
             && (_fnma(
                 2.0_f64,
                 v.e12 * v.e03,
@@ -8082,8 +8270,7 @@ pub fn motor_on_point(v: Motor, x: Point) -> Point {
                     v.e31 * v.e02,
                     _fnma(2.0_f64, v.e23 * v.e01, 2.0_f64 * (v.s * v.e0123))
                 )
-            )) <= 1e-6
-            && (_fnma(
+            )) * (_fnma(
                 2.0_f64,
                 v.e12 * v.e03,
                 _fnma(
@@ -8091,7 +8278,17 @@ pub fn motor_on_point(v: Motor, x: Point) -> Point {
                     v.e31 * v.e02,
                     _fnma(2.0_f64, v.e23 * v.e01, 2.0_f64 * (v.s * v.e0123))
                 )
-            )) >= -1e-6,
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e0123 * v.e0123,
+                    _fma(4.0_f64, v.e31 * v.e31 * v.e02 * v.e02, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e03 * v.e03,
+                    4.0_f64 * (v.e23 * v.e23 * v.e01 * v.e01)
+                )),
         "motor_on_point: V:normalized (V ~V = 1)"
     );
     let _d13 = _fnma(v.e12, x.e032, _fnma(v.e02, x.e123, v.e23 * x.e021));
@@ -8141,9 +8338,15 @@ pub fn motor_on_point(v: Motor, x: Point) -> Point {
 #[must_use]
 pub fn motor_on_direction(v: Motor, x: Direction) -> Direction {
     debug_assert!(
-        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64))) <= 1e-6
-            && (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
-                >= -1e-6
+        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+            * (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e12 * v.e12 * v.e12,
+                    v.e12,
+                    _fma(v.e23 * v.e23 * v.e23, v.e23, 2.0_f64)
+                ) + _fma(v.e31 * v.e31 * v.e31, v.e31, v.s * v.s * v.s * v.s))
             && (_fnma(
                 2.0_f64,
                 v.e12 * v.e03,
@@ -8152,8 +8355,7 @@ pub fn motor_on_direction(v: Motor, x: Direction) -> Direction {
                     v.e31 * v.e02,
                     _fnma(2.0_f64, v.e23 * v.e01, 2.0_f64 * (v.s * v.e0123))
                 )
-            )) <= 1e-6
-            && (_fnma(
+            )) * (_fnma(
                 2.0_f64,
                 v.e12 * v.e03,
                 _fnma(
@@ -8161,7 +8363,17 @@ pub fn motor_on_direction(v: Motor, x: Direction) -> Direction {
                     v.e31 * v.e02,
                     _fnma(2.0_f64, v.e23 * v.e01, 2.0_f64 * (v.s * v.e0123))
                 )
-            )) >= -1e-6,
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e0123 * v.e0123,
+                    _fma(4.0_f64, v.e31 * v.e31 * v.e02 * v.e02, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e03 * v.e03,
+                    4.0_f64 * (v.e23 * v.e23 * v.e01 * v.e01)
+                )),
         "motor_on_direction: V:normalized (V ~V = 1)"
     );
     let _d12 = _fnma(v.e12, x.e032, v.e23 * x.e021);
@@ -8197,9 +8409,15 @@ pub fn motor_on_direction(v: Motor, x: Direction) -> Direction {
 #[must_use]
 pub fn rotor_on_plane(v: Rotor, x: Plane) -> Plane {
     debug_assert!(
-        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64))) <= 1e-6
-            && (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
-                >= -1e-6,
+        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+            * (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e12 * v.e12 * v.e12,
+                    v.e12,
+                    _fma(v.e23 * v.e23 * v.e23, v.e23, 2.0_f64)
+                ) + _fma(v.e31 * v.e31 * v.e31, v.e31, v.s * v.s * v.s * v.s)),
         "rotor_on_plane: V:normalized (V ~V = 1)"
     );
     let _d8 = _fnma(v.e31, x.e3, v.e12 * x.e2);
@@ -8236,9 +8454,15 @@ pub fn rotor_on_plane(v: Rotor, x: Plane) -> Plane {
 #[must_use]
 pub fn rotor_on_line(v: Rotor, x: Line) -> Line {
     debug_assert!(
-        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64))) <= 1e-6
-            && (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
-                >= -1e-6,
+        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+            * (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e12 * v.e12 * v.e12,
+                    v.e12,
+                    _fma(v.e23 * v.e23 * v.e23, v.e23, 2.0_f64)
+                ) + _fma(v.e31 * v.e31 * v.e31, v.e31, v.s * v.s * v.s * v.s)),
         "rotor_on_line: V:normalized (V ~V = 1)"
     );
     let _d10 = _fnma(v.e31, x.e12, v.e12 * x.e31);
@@ -8295,9 +8519,15 @@ pub fn rotor_on_line(v: Rotor, x: Line) -> Line {
 #[must_use]
 pub fn rotor_on_point(v: Rotor, x: Point) -> Point {
     debug_assert!(
-        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64))) <= 1e-6
-            && (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
-                >= -1e-6,
+        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+            * (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e12 * v.e12 * v.e12,
+                    v.e12,
+                    _fma(v.e23 * v.e23 * v.e23, v.e23, 2.0_f64)
+                ) + _fma(v.e31 * v.e31 * v.e31, v.e31, v.s * v.s * v.s * v.s)),
         "rotor_on_point: V:normalized (V ~V = 1)"
     );
     let _d9 = _fnma(v.e12, x.e032, v.e23 * x.e021);
@@ -8334,9 +8564,15 @@ pub fn rotor_on_point(v: Rotor, x: Point) -> Point {
 #[must_use]
 pub fn rotor_on_direction(v: Rotor, x: Direction) -> Direction {
     debug_assert!(
-        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64))) <= 1e-6
-            && (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
-                >= -1e-6,
+        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+            * (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e12 * v.e12 * v.e12,
+                    v.e12,
+                    _fma(v.e23 * v.e23 * v.e23, v.e23, 2.0_f64)
+                ) + _fma(v.e31 * v.e31 * v.e31, v.e31, v.s * v.s * v.s * v.s)),
         "rotor_on_direction: V:normalized (V ~V = 1)"
     );
     let _d8 = _fnma(v.e12, x.e032, v.e23 * x.e021);
@@ -8372,7 +8608,8 @@ pub fn rotor_on_direction(v: Rotor, x: Direction) -> Direction {
 #[must_use]
 pub fn translator_on_plane(v: Translator, x: Plane) -> Plane {
     debug_assert!(
-        (v.s * v.s - 1.0_f64) <= 1e-6 && (v.s * v.s - 1.0_f64) >= -1e-6,
+        (v.s * v.s - 1.0_f64) * (v.s * v.s - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(v.s * v.s * v.s, v.s, 2.0_f64)),
         "translator_on_plane: V:normalized (V ~V = 1)"
     );
     let _d8 = _fma(v.e03, x.e3, _fma(v.e02, x.e2, v.e01 * x.e1));
@@ -8393,7 +8630,8 @@ pub fn translator_on_plane(v: Translator, x: Plane) -> Plane {
 #[must_use]
 pub fn translator_on_line(v: Translator, x: Line) -> Line {
     debug_assert!(
-        (v.s * v.s - 1.0_f64) <= 1e-6 && (v.s * v.s - 1.0_f64) >= -1e-6,
+        (v.s * v.s - 1.0_f64) * (v.s * v.s - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(v.s * v.s * v.s, v.s, 2.0_f64)),
         "translator_on_line: V:normalized (V ~V = 1)"
     );
     let _d10 = _fnma(v.e02, x.e12, v.e03 * x.e31);
@@ -8420,7 +8658,8 @@ pub fn translator_on_line(v: Translator, x: Line) -> Line {
 #[must_use]
 pub fn translator_on_point(v: Translator, x: Point) -> Point {
     debug_assert!(
-        (v.s * v.s - 1.0_f64) <= 1e-6 && (v.s * v.s - 1.0_f64) >= -1e-6,
+        (v.s * v.s - 1.0_f64) * (v.s * v.s - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(v.s * v.s * v.s, v.s, 2.0_f64)),
         "translator_on_point: V:normalized (V ~V = 1)"
     );
     Point {
@@ -8440,7 +8679,8 @@ pub fn translator_on_point(v: Translator, x: Point) -> Point {
 pub fn translator_on_direction(v: Translator, x: Direction) -> Direction {
     let _ = v;
     debug_assert!(
-        (v.s * v.s - 1.0_f64) <= 1e-6 && (v.s * v.s - 1.0_f64) >= -1e-6,
+        (v.s * v.s - 1.0_f64) * (v.s * v.s - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(v.s * v.s * v.s, v.s, 2.0_f64)),
         "translator_on_direction: V:normalized (V ~V = 1)"
     );
     Direction {
@@ -8458,8 +8698,19 @@ pub fn translator_on_direction(v: Translator, x: Direction) -> Direction {
 #[must_use]
 pub fn plane_on_plane(v: Plane, x: Plane) -> Plane {
     debug_assert!(
-        (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e2, v.e2, 1.0_f64)) <= 1e-6
-            && (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e2, v.e2, 1.0_f64)) >= -1e-6,
+        (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e2, v.e2, 1.0_f64))
+            * (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e2, v.e2, 1.0_f64))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e3 * v.e3 * v.e3,
+                    v.e3,
+                    _fma(
+                        v.e2 * v.e2 * v.e2,
+                        v.e2,
+                        _fma(v.e1 * v.e1 * v.e1, v.e1, 2.0_f64)
+                    )
+                )),
         "plane_on_plane: V:normalized (V ~V = 1)"
     );
     let _t0 = v.e2 * x.e2;
@@ -8481,8 +8732,19 @@ pub fn plane_on_plane(v: Plane, x: Plane) -> Plane {
 #[must_use]
 pub fn plane_on_line(v: Plane, x: Line) -> Line {
     debug_assert!(
-        (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e2, v.e2, 1.0_f64)) <= 1e-6
-            && (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e2, v.e2, 1.0_f64)) >= -1e-6,
+        (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e2, v.e2, 1.0_f64))
+            * (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e2, v.e2, 1.0_f64))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e3 * v.e3 * v.e3,
+                    v.e3,
+                    _fma(
+                        v.e2 * v.e2 * v.e2,
+                        v.e2,
+                        _fma(v.e1 * v.e1 * v.e1, v.e1, 2.0_f64)
+                    )
+                )),
         "plane_on_line: V:normalized (V ~V = 1)"
     );
     let _d10 = _fnma(v.e2, x.e23, v.e1 * x.e31);
@@ -8513,8 +8775,19 @@ pub fn plane_on_line(v: Plane, x: Line) -> Line {
 #[must_use]
 pub fn plane_on_point(v: Plane, x: Point) -> Point {
     debug_assert!(
-        (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e2, v.e2, 1.0_f64)) <= 1e-6
-            && (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e2, v.e2, 1.0_f64)) >= -1e-6,
+        (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e2, v.e2, 1.0_f64))
+            * (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e2, v.e2, 1.0_f64))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e3 * v.e3 * v.e3,
+                    v.e3,
+                    _fma(
+                        v.e2 * v.e2 * v.e2,
+                        v.e2,
+                        _fma(v.e1 * v.e1 * v.e1, v.e1, 2.0_f64)
+                    )
+                )),
         "plane_on_point: V:normalized (V ~V = 1)"
     );
     let _d8 = _fma(
@@ -8541,8 +8814,19 @@ pub fn plane_on_point(v: Plane, x: Point) -> Point {
 #[must_use]
 pub fn plane_on_direction(v: Plane, x: Direction) -> Direction {
     debug_assert!(
-        (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e2, v.e2, 1.0_f64)) <= 1e-6
-            && (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e2, v.e2, 1.0_f64)) >= -1e-6,
+        (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e2, v.e2, 1.0_f64))
+            * (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e2, v.e2, 1.0_f64))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e3 * v.e3 * v.e3,
+                    v.e3,
+                    _fma(
+                        v.e2 * v.e2 * v.e2,
+                        v.e2,
+                        _fma(v.e1 * v.e1 * v.e1, v.e1, 2.0_f64)
+                    )
+                )),
         "plane_on_direction: V:normalized (V ~V = 1)"
     );
     let _d7 = _fma(v.e3, x.e021, _fma(v.e2, x.e013, v.e1 * x.e032));
@@ -8564,7 +8848,8 @@ pub fn plane_on_direction(v: Plane, x: Direction) -> Direction {
 #[must_use]
 pub fn point_on_plane(v: Point, x: Plane) -> Plane {
     debug_assert!(
-        (v.e123 * v.e123 - 1.0_f64) <= 1e-6 && (v.e123 * v.e123 - 1.0_f64) >= -1e-6,
+        (v.e123 * v.e123 - 1.0_f64) * (v.e123 * v.e123 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(v.e123 * v.e123 * v.e123, v.e123, 2.0_f64)),
         "point_on_plane: V:normalized (V ~V = 1)"
     );
     Plane {
@@ -8587,7 +8872,8 @@ pub fn point_on_plane(v: Point, x: Plane) -> Plane {
 #[must_use]
 pub fn point_on_line(v: Point, x: Line) -> Line {
     debug_assert!(
-        (v.e123 * v.e123 - 1.0_f64) <= 1e-6 && (v.e123 * v.e123 - 1.0_f64) >= -1e-6,
+        (v.e123 * v.e123 - 1.0_f64) * (v.e123 * v.e123 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(v.e123 * v.e123 * v.e123, v.e123, 2.0_f64)),
         "point_on_line: V:normalized (V ~V = 1)"
     );
     Line {
@@ -8608,7 +8894,8 @@ pub fn point_on_line(v: Point, x: Line) -> Line {
 #[must_use]
 pub fn point_on_point(v: Point, x: Point) -> Point {
     debug_assert!(
-        (v.e123 * v.e123 - 1.0_f64) <= 1e-6 && (v.e123 * v.e123 - 1.0_f64) >= -1e-6,
+        (v.e123 * v.e123 - 1.0_f64) * (v.e123 * v.e123 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(v.e123 * v.e123 * v.e123, v.e123, 2.0_f64)),
         "point_on_point: V:normalized (V ~V = 1)"
     );
     Point {
@@ -8628,7 +8915,8 @@ pub fn point_on_point(v: Point, x: Point) -> Point {
 pub fn point_on_direction(v: Point, x: Direction) -> Direction {
     let _ = v;
     debug_assert!(
-        (v.e123 * v.e123 - 1.0_f64) <= 1e-6 && (v.e123 * v.e123 - 1.0_f64) >= -1e-6,
+        (v.e123 * v.e123 - 1.0_f64) * (v.e123 * v.e123 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(v.e123 * v.e123 * v.e123, v.e123, 2.0_f64)),
         "point_on_direction: V:normalized (V ~V = 1)"
     );
     Direction {
@@ -8999,9 +9287,15 @@ pub fn normalize_translator(x: Translator) -> Translator {
 #[must_use]
 pub fn motor_on_unit_point_setup(m: Motor) -> MotorOnUnitPointCoefs {
     debug_assert!(
-        (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64))) <= 1e-6
-            && (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
-                >= -1e-6
+        (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            * (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e12 * m.e12 * m.e12,
+                    m.e12,
+                    _fma(m.e23 * m.e23 * m.e23, m.e23, 2.0_f64)
+                ) + _fma(m.e31 * m.e31 * m.e31, m.e31, m.s * m.s * m.s * m.s))
             && (_fnma(
                 2.0_f64,
                 m.e12 * m.e03,
@@ -9010,8 +9304,7 @@ pub fn motor_on_unit_point_setup(m: Motor) -> MotorOnUnitPointCoefs {
                     m.e31 * m.e02,
                     _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
                 )
-            )) <= 1e-6
-            && (_fnma(
+            )) * (_fnma(
                 2.0_f64,
                 m.e12 * m.e03,
                 _fnma(
@@ -9019,7 +9312,17 @@ pub fn motor_on_unit_point_setup(m: Motor) -> MotorOnUnitPointCoefs {
                     m.e31 * m.e02,
                     _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
                 )
-            )) >= -1e-6,
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    m.s * m.s * m.e0123 * m.e0123,
+                    _fma(4.0_f64, m.e31 * m.e31 * m.e02 * m.e02, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    m.e12 * m.e12 * m.e03 * m.e03,
+                    4.0_f64 * (m.e23 * m.e23 * m.e01 * m.e01)
+                )),
         "motor_on_unit_point_setup: M:normalized (M ~M = 1)"
     );
     let _t0 = m.e31 * m.e31;
@@ -9069,7 +9372,8 @@ pub fn motor_on_unit_point_setup(m: Motor) -> MotorOnUnitPointCoefs {
 #[must_use]
 pub fn motor_on_unit_point_apply(s: MotorOnUnitPointCoefs, p: Point) -> Point {
     debug_assert!(
-        (p.e123 - 1.0_f64) <= 1e-6 && (p.e123 - 1.0_f64) >= -1e-6,
+        (p.e123 - 1.0_f64) * (p.e123 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(p.e123, p.e123, 2.0_f64)),
         "motor_on_unit_point_apply: P:unit (weight 1)"
     );
     Point {
@@ -9099,9 +9403,15 @@ pub fn motor_on_unit_point_apply(s: MotorOnUnitPointCoefs, p: Point) -> Point {
 #[must_use]
 pub fn motor_on_plane_setup(v: Motor) -> MotorOnPlaneCoefs {
     debug_assert!(
-        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64))) <= 1e-6
-            && (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
-                >= -1e-6
+        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+            * (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e12 * v.e12 * v.e12,
+                    v.e12,
+                    _fma(v.e23 * v.e23 * v.e23, v.e23, 2.0_f64)
+                ) + _fma(v.e31 * v.e31 * v.e31, v.e31, v.s * v.s * v.s * v.s))
             && (_fnma(
                 2.0_f64,
                 v.e12 * v.e03,
@@ -9110,8 +9420,7 @@ pub fn motor_on_plane_setup(v: Motor) -> MotorOnPlaneCoefs {
                     v.e31 * v.e02,
                     _fnma(2.0_f64, v.e23 * v.e01, 2.0_f64 * (v.s * v.e0123))
                 )
-            )) <= 1e-6
-            && (_fnma(
+            )) * (_fnma(
                 2.0_f64,
                 v.e12 * v.e03,
                 _fnma(
@@ -9119,7 +9428,17 @@ pub fn motor_on_plane_setup(v: Motor) -> MotorOnPlaneCoefs {
                     v.e31 * v.e02,
                     _fnma(2.0_f64, v.e23 * v.e01, 2.0_f64 * (v.s * v.e0123))
                 )
-            )) >= -1e-6,
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e0123 * v.e0123,
+                    _fma(4.0_f64, v.e31 * v.e31 * v.e02 * v.e02, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e03 * v.e03,
+                    4.0_f64 * (v.e23 * v.e23 * v.e01 * v.e01)
+                )),
         "motor_on_plane_setup: V:normalized (V ~V = 1)"
     );
     let _t0 = v.e31 * v.e31;
@@ -9187,9 +9506,15 @@ pub fn motor_on_plane_apply(s: MotorOnPlaneCoefs, x: Plane) -> Plane {
 #[must_use]
 pub fn motor_on_line_setup(v: Motor) -> MotorOnLineCoefs {
     debug_assert!(
-        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64))) <= 1e-6
-            && (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
-                >= -1e-6
+        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+            * (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e12 * v.e12 * v.e12,
+                    v.e12,
+                    _fma(v.e23 * v.e23 * v.e23, v.e23, 2.0_f64)
+                ) + _fma(v.e31 * v.e31 * v.e31, v.e31, v.s * v.s * v.s * v.s))
             && (_fnma(
                 2.0_f64,
                 v.e12 * v.e03,
@@ -9198,8 +9523,7 @@ pub fn motor_on_line_setup(v: Motor) -> MotorOnLineCoefs {
                     v.e31 * v.e02,
                     _fnma(2.0_f64, v.e23 * v.e01, 2.0_f64 * (v.s * v.e0123))
                 )
-            )) <= 1e-6
-            && (_fnma(
+            )) * (_fnma(
                 2.0_f64,
                 v.e12 * v.e03,
                 _fnma(
@@ -9207,7 +9531,17 @@ pub fn motor_on_line_setup(v: Motor) -> MotorOnLineCoefs {
                     v.e31 * v.e02,
                     _fnma(2.0_f64, v.e23 * v.e01, 2.0_f64 * (v.s * v.e0123))
                 )
-            )) >= -1e-6,
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e0123 * v.e0123,
+                    _fma(4.0_f64, v.e31 * v.e31 * v.e02 * v.e02, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e03 * v.e03,
+                    4.0_f64 * (v.e23 * v.e23 * v.e01 * v.e01)
+                )),
         "motor_on_line_setup: V:normalized (V ~V = 1)"
     );
     let _t0 = v.e31 * v.e31;
@@ -9282,9 +9616,15 @@ pub fn motor_on_line_apply(s: MotorOnLineCoefs, x: Line) -> Line {
 #[must_use]
 pub fn motor_on_point_setup(v: Motor) -> MotorOnPointCoefs {
     debug_assert!(
-        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64))) <= 1e-6
-            && (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
-                >= -1e-6
+        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+            * (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e12 * v.e12 * v.e12,
+                    v.e12,
+                    _fma(v.e23 * v.e23 * v.e23, v.e23, 2.0_f64)
+                ) + _fma(v.e31 * v.e31 * v.e31, v.e31, v.s * v.s * v.s * v.s))
             && (_fnma(
                 2.0_f64,
                 v.e12 * v.e03,
@@ -9293,8 +9633,7 @@ pub fn motor_on_point_setup(v: Motor) -> MotorOnPointCoefs {
                     v.e31 * v.e02,
                     _fnma(2.0_f64, v.e23 * v.e01, 2.0_f64 * (v.s * v.e0123))
                 )
-            )) <= 1e-6
-            && (_fnma(
+            )) * (_fnma(
                 2.0_f64,
                 v.e12 * v.e03,
                 _fnma(
@@ -9302,7 +9641,17 @@ pub fn motor_on_point_setup(v: Motor) -> MotorOnPointCoefs {
                     v.e31 * v.e02,
                     _fnma(2.0_f64, v.e23 * v.e01, 2.0_f64 * (v.s * v.e0123))
                 )
-            )) >= -1e-6,
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e0123 * v.e0123,
+                    _fma(4.0_f64, v.e31 * v.e31 * v.e02 * v.e02, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e03 * v.e03,
+                    4.0_f64 * (v.e23 * v.e23 * v.e01 * v.e01)
+                )),
         "motor_on_point_setup: V:normalized (V ~V = 1)"
     );
     let _t0 = v.e31 * v.e31;
@@ -9390,9 +9739,15 @@ pub fn motor_on_point_apply(s: MotorOnPointCoefs, x: Point) -> Point {
 #[must_use]
 pub fn motor_on_direction_setup(v: Motor) -> MotorOnDirectionCoefs {
     debug_assert!(
-        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64))) <= 1e-6
-            && (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
-                >= -1e-6
+        (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+            * (_fma(v.e31, v.e31, v.s * v.s) - _fnma(v.e12, v.e12, _fnma(v.e23, v.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e12 * v.e12 * v.e12,
+                    v.e12,
+                    _fma(v.e23 * v.e23 * v.e23, v.e23, 2.0_f64)
+                ) + _fma(v.e31 * v.e31 * v.e31, v.e31, v.s * v.s * v.s * v.s))
             && (_fnma(
                 2.0_f64,
                 v.e12 * v.e03,
@@ -9401,8 +9756,7 @@ pub fn motor_on_direction_setup(v: Motor) -> MotorOnDirectionCoefs {
                     v.e31 * v.e02,
                     _fnma(2.0_f64, v.e23 * v.e01, 2.0_f64 * (v.s * v.e0123))
                 )
-            )) <= 1e-6
-            && (_fnma(
+            )) * (_fnma(
                 2.0_f64,
                 v.e12 * v.e03,
                 _fnma(
@@ -9410,7 +9764,17 @@ pub fn motor_on_direction_setup(v: Motor) -> MotorOnDirectionCoefs {
                     v.e31 * v.e02,
                     _fnma(2.0_f64, v.e23 * v.e01, 2.0_f64 * (v.s * v.e0123))
                 )
-            )) >= -1e-6,
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e0123 * v.e0123,
+                    _fma(4.0_f64, v.e31 * v.e31 * v.e02 * v.e02, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e03 * v.e03,
+                    4.0_f64 * (v.e23 * v.e23 * v.e01 * v.e01)
+                )),
         "motor_on_direction_setup: V:normalized (V ~V = 1)"
     );
     let _t0 = 2.0_f64 * (v.e31 * v.e31);

@@ -3644,6 +3644,282 @@ pub fn translator_from_vector(x: f64, y: f64, z: f64, w: f64) -> Translator {
 #[inline]
 #[must_use]
 pub fn motor_on_unit_point(m: Motor, p: Point) -> Point {
+    debug_assert!(
+        (_fma(m.e34, m.e34, _fma(m.e14, m.e14, m.s * m.s))
+            + _fma(m.e1234, m.e1234, _fma(m.e23, m.e23, m.e12 * m.e12))
+            - _fnma(m.e24, m.e24, _fnma(m.e13, m.e13, 1.0_f64)))
+            * (_fma(m.e34, m.e34, _fma(m.e14, m.e14, m.s * m.s))
+                + _fma(m.e1234, m.e1234, _fma(m.e23, m.e23, m.e12 * m.e12))
+                - _fnma(m.e24, m.e24, _fnma(m.e13, m.e13, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e24 * m.e24 * m.e24,
+                    m.e24,
+                    _fma(m.e13 * m.e13 * m.e13, m.e13, 2.0_f64)
+                ) + (_fma(
+                    m.e34 * m.e34 * m.e34,
+                    m.e34,
+                    _fma(m.e14 * m.e14 * m.e14, m.e14, m.s * m.s * m.s * m.s)
+                ) + _fma(
+                    m.e1234 * m.e1234 * m.e1234,
+                    m.e1234,
+                    _fma(m.e23 * m.e23 * m.e23, m.e23, m.e12 * m.e12 * m.e12 * m.e12)
+                )))
+            && (_fnma(
+                2.0_f64,
+                m.e24 * m.e0134,
+                _fnma(
+                    2.0_f64,
+                    m.e03 * m.e12,
+                    _fma(2.0_f64, m.e34 * m.e0124, 2.0_f64 * (m.e02 * m.e13))
+                )
+            ) + _fnma(
+                2.0_f64,
+                m.e04 * m.e1234,
+                _fnma(
+                    2.0_f64,
+                    m.e01 * m.e23,
+                    _fma(2.0_f64, m.e14 * m.e0234, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                m.e24 * m.e0134,
+                _fnma(
+                    2.0_f64,
+                    m.e03 * m.e12,
+                    _fma(2.0_f64, m.e34 * m.e0124, 2.0_f64 * (m.e02 * m.e13))
+                )
+            ) + _fnma(
+                2.0_f64,
+                m.e04 * m.e1234,
+                _fnma(
+                    2.0_f64,
+                    m.e01 * m.e23,
+                    _fma(2.0_f64, m.e14 * m.e0234, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    m.e24 * m.e24 * m.e0134 * m.e0134,
+                    _fma(4.0_f64, m.e01 * m.e01 * m.e23 * m.e23, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    m.e14 * m.e14 * m.e0234 * m.e0234,
+                    _fma(
+                        4.0_f64,
+                        m.s * m.s * m.e0123 * m.e0123,
+                        4.0_f64 * (m.e03 * m.e03 * m.e12 * m.e12)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    m.e04 * m.e04 * m.e1234 * m.e1234,
+                    _fma(
+                        4.0_f64,
+                        m.e34 * m.e34 * m.e0124 * m.e0124,
+                        4.0_f64 * (m.e02 * m.e02 * m.e13 * m.e13)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                m.e34 * m.e0123,
+                _fnma(
+                    2.0_f64,
+                    m.e04 * m.e12,
+                    _fma(2.0_f64, m.e23 * m.e0134, 2.0_f64 * (m.e02 * m.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                m.e13 * m.e0234,
+                _fnma(
+                    2.0_f64,
+                    m.e01 * m.e24,
+                    _fma(2.0_f64, m.e03 * m.e1234, 2.0_f64 * (m.s * m.e0124))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                m.e34 * m.e0123,
+                _fnma(
+                    2.0_f64,
+                    m.e04 * m.e12,
+                    _fma(2.0_f64, m.e23 * m.e0134, 2.0_f64 * (m.e02 * m.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                m.e13 * m.e0234,
+                _fnma(
+                    2.0_f64,
+                    m.e01 * m.e24,
+                    _fma(2.0_f64, m.e03 * m.e1234, 2.0_f64 * (m.s * m.e0124))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    m.e23 * m.e23 * m.e0134 * m.e0134,
+                    _fma(4.0_f64, m.e01 * m.e01 * m.e24 * m.e24, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    m.e13 * m.e13 * m.e0234 * m.e0234,
+                    _fma(
+                        4.0_f64,
+                        m.e34 * m.e34 * m.e0123 * m.e0123,
+                        4.0_f64 * (m.e04 * m.e04 * m.e12 * m.e12)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    m.e03 * m.e03 * m.e1234 * m.e1234,
+                    _fma(
+                        4.0_f64,
+                        m.s * m.s * m.e0124 * m.e0124,
+                        4.0_f64 * (m.e02 * m.e02 * m.e14 * m.e14)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                m.e23 * m.e0124,
+                _fnma(
+                    2.0_f64,
+                    m.e04 * m.e13,
+                    _fma(2.0_f64, m.s * m.e0134, 2.0_f64 * (m.e03 * m.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                m.e02 * m.e1234,
+                _fnma(
+                    2.0_f64,
+                    m.e01 * m.e34,
+                    _fma(2.0_f64, m.e12 * m.e0234, 2.0_f64 * (m.e24 * m.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                m.e23 * m.e0124,
+                _fnma(
+                    2.0_f64,
+                    m.e04 * m.e13,
+                    _fma(2.0_f64, m.s * m.e0134, 2.0_f64 * (m.e03 * m.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                m.e02 * m.e1234,
+                _fnma(
+                    2.0_f64,
+                    m.e01 * m.e34,
+                    _fma(2.0_f64, m.e12 * m.e0234, 2.0_f64 * (m.e24 * m.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    m.s * m.s * m.e0134 * m.e0134,
+                    _fma(4.0_f64, m.e01 * m.e01 * m.e34 * m.e34, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    m.e12 * m.e12 * m.e0234 * m.e0234,
+                    _fma(
+                        4.0_f64,
+                        m.e24 * m.e24 * m.e0123 * m.e0123,
+                        4.0_f64 * (m.e04 * m.e04 * m.e13 * m.e13)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    m.e02 * m.e02 * m.e1234 * m.e1234,
+                    _fma(
+                        4.0_f64,
+                        m.e23 * m.e23 * m.e0124 * m.e0124,
+                        4.0_f64 * (m.e03 * m.e03 * m.e14 * m.e14)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                m.e14 * m.e0123,
+                _fnma(
+                    2.0_f64,
+                    m.e04 * m.e23,
+                    _fma(2.0_f64, m.s * m.e0234, 2.0_f64 * (m.e03 * m.e24))
+                )
+            ) + _fnma(
+                2.0_f64,
+                m.e12 * m.e0134,
+                _fnma(
+                    2.0_f64,
+                    m.e02 * m.e34,
+                    _fma(2.0_f64, m.e01 * m.e1234, 2.0_f64 * (m.e13 * m.e0124))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                m.e14 * m.e0123,
+                _fnma(
+                    2.0_f64,
+                    m.e04 * m.e23,
+                    _fma(2.0_f64, m.s * m.e0234, 2.0_f64 * (m.e03 * m.e24))
+                )
+            ) + _fnma(
+                2.0_f64,
+                m.e12 * m.e0134,
+                _fnma(
+                    2.0_f64,
+                    m.e02 * m.e34,
+                    _fma(2.0_f64, m.e01 * m.e1234, 2.0_f64 * (m.e13 * m.e0124))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    m.e12 * m.e12 * m.e0134 * m.e0134,
+                    _fma(4.0_f64, m.e02 * m.e02 * m.e34 * m.e34, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    m.s * m.s * m.e0234 * m.e0234,
+                    _fma(
+                        4.0_f64,
+                        m.e14 * m.e14 * m.e0123 * m.e0123,
+                        4.0_f64 * (m.e04 * m.e04 * m.e23 * m.e23)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    m.e01 * m.e01 * m.e1234 * m.e1234,
+                    _fma(
+                        4.0_f64,
+                        m.e13 * m.e13 * m.e0124 * m.e0124,
+                        4.0_f64 * (m.e03 * m.e03 * m.e24 * m.e24)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                m.e12 * m.e34,
+                _fnma(
+                    2.0_f64,
+                    m.e14 * m.e23,
+                    _fma(2.0_f64, m.s * m.e1234, 2.0_f64 * (m.e13 * m.e24))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                m.e12 * m.e34,
+                _fnma(
+                    2.0_f64,
+                    m.e14 * m.e23,
+                    _fma(2.0_f64, m.s * m.e1234, 2.0_f64 * (m.e13 * m.e24))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    m.s * m.s * m.e1234 * m.e1234,
+                    _fma(4.0_f64, m.e13 * m.e13 * m.e24 * m.e24, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    m.e12 * m.e12 * m.e34 * m.e34,
+                    4.0_f64 * (m.e14 * m.e14 * m.e23 * m.e23)
+                )),
+        "motor_on_unit_point: M:normalized (M ~M = 1)"
+    );
+    debug_assert!(
+        (p.e1234 - 1.0_f64) * (p.e1234 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(p.e1234, p.e1234, 2.0_f64)),
+        "motor_on_unit_point: P:unit (weight 1)"
+    );
     let _d20 = _fnma(m.e24, p.e0134, m.e34 * p.e0124) - _fnma(m.e14, p.e0234, m.e04);
     let _d21 = _fnma(
         m.e13,
@@ -3728,6 +4004,16 @@ pub fn motor_on_unit_point(m: Motor, p: Point) -> Point {
 #[inline]
 #[must_use]
 pub fn join_unit_points(p: Point, q: Point) -> Line {
+    debug_assert!(
+        (p.e1234 - 1.0_f64) * (p.e1234 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(p.e1234, p.e1234, 2.0_f64)),
+        "join_unit_points: P:unit (weight 1)"
+    );
+    debug_assert!(
+        (q.e1234 - 1.0_f64) * (q.e1234 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(q.e1234, q.e1234, 2.0_f64)),
+        "join_unit_points: Q:unit (weight 1)"
+    );
     Line {
         e012: _fnma(p.e0124, q.e0123, p.e0123 * q.e0124),
         e013: _fnma(p.e0134, q.e0123, p.e0123 * q.e0134),
@@ -3749,6 +4035,16 @@ pub fn join_unit_points(p: Point, q: Point) -> Line {
 #[inline]
 #[must_use]
 pub fn distance_points(p: Point, q: Point) -> f64 {
+    debug_assert!(
+        (p.e1234 - 1.0_f64) * (p.e1234 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(p.e1234, p.e1234, 2.0_f64)),
+        "distance_points: P:unit (weight 1)"
+    );
+    debug_assert!(
+        (q.e1234 - 1.0_f64) * (q.e1234 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(q.e1234, q.e1234, 2.0_f64)),
+        "distance_points: Q:unit (weight 1)"
+    );
     (_fma(q.e0134, q.e0134, _fma(p.e0234, p.e0234, p.e0123 * p.e0123))
         + (_fma(q.e0234, q.e0234, _fma(q.e0123, q.e0123, p.e0124 * p.e0124))
             + _fnma(
@@ -4857,6 +5153,277 @@ pub fn exp_bivector(b: Plane) -> Motor {
 #[inline]
 #[must_use]
 pub fn sqrt_motor(m: Motor) -> Motor {
+    debug_assert!(
+        (_fma(m.e34, m.e34, _fma(m.e14, m.e14, m.s * m.s))
+            + _fma(m.e1234, m.e1234, _fma(m.e23, m.e23, m.e12 * m.e12))
+            - _fnma(m.e24, m.e24, _fnma(m.e13, m.e13, 1.0_f64)))
+            * (_fma(m.e34, m.e34, _fma(m.e14, m.e14, m.s * m.s))
+                + _fma(m.e1234, m.e1234, _fma(m.e23, m.e23, m.e12 * m.e12))
+                - _fnma(m.e24, m.e24, _fnma(m.e13, m.e13, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e24 * m.e24 * m.e24,
+                    m.e24,
+                    _fma(m.e13 * m.e13 * m.e13, m.e13, 2.0_f64)
+                ) + (_fma(
+                    m.e34 * m.e34 * m.e34,
+                    m.e34,
+                    _fma(m.e14 * m.e14 * m.e14, m.e14, m.s * m.s * m.s * m.s)
+                ) + _fma(
+                    m.e1234 * m.e1234 * m.e1234,
+                    m.e1234,
+                    _fma(m.e23 * m.e23 * m.e23, m.e23, m.e12 * m.e12 * m.e12 * m.e12)
+                )))
+            && (_fnma(
+                2.0_f64,
+                m.e24 * m.e0134,
+                _fnma(
+                    2.0_f64,
+                    m.e03 * m.e12,
+                    _fma(2.0_f64, m.e34 * m.e0124, 2.0_f64 * (m.e02 * m.e13))
+                )
+            ) + _fnma(
+                2.0_f64,
+                m.e04 * m.e1234,
+                _fnma(
+                    2.0_f64,
+                    m.e01 * m.e23,
+                    _fma(2.0_f64, m.e14 * m.e0234, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                m.e24 * m.e0134,
+                _fnma(
+                    2.0_f64,
+                    m.e03 * m.e12,
+                    _fma(2.0_f64, m.e34 * m.e0124, 2.0_f64 * (m.e02 * m.e13))
+                )
+            ) + _fnma(
+                2.0_f64,
+                m.e04 * m.e1234,
+                _fnma(
+                    2.0_f64,
+                    m.e01 * m.e23,
+                    _fma(2.0_f64, m.e14 * m.e0234, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    m.e24 * m.e24 * m.e0134 * m.e0134,
+                    _fma(4.0_f64, m.e01 * m.e01 * m.e23 * m.e23, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    m.e14 * m.e14 * m.e0234 * m.e0234,
+                    _fma(
+                        4.0_f64,
+                        m.s * m.s * m.e0123 * m.e0123,
+                        4.0_f64 * (m.e03 * m.e03 * m.e12 * m.e12)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    m.e04 * m.e04 * m.e1234 * m.e1234,
+                    _fma(
+                        4.0_f64,
+                        m.e34 * m.e34 * m.e0124 * m.e0124,
+                        4.0_f64 * (m.e02 * m.e02 * m.e13 * m.e13)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                m.e34 * m.e0123,
+                _fnma(
+                    2.0_f64,
+                    m.e04 * m.e12,
+                    _fma(2.0_f64, m.e23 * m.e0134, 2.0_f64 * (m.e02 * m.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                m.e13 * m.e0234,
+                _fnma(
+                    2.0_f64,
+                    m.e01 * m.e24,
+                    _fma(2.0_f64, m.e03 * m.e1234, 2.0_f64 * (m.s * m.e0124))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                m.e34 * m.e0123,
+                _fnma(
+                    2.0_f64,
+                    m.e04 * m.e12,
+                    _fma(2.0_f64, m.e23 * m.e0134, 2.0_f64 * (m.e02 * m.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                m.e13 * m.e0234,
+                _fnma(
+                    2.0_f64,
+                    m.e01 * m.e24,
+                    _fma(2.0_f64, m.e03 * m.e1234, 2.0_f64 * (m.s * m.e0124))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    m.e23 * m.e23 * m.e0134 * m.e0134,
+                    _fma(4.0_f64, m.e01 * m.e01 * m.e24 * m.e24, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    m.e13 * m.e13 * m.e0234 * m.e0234,
+                    _fma(
+                        4.0_f64,
+                        m.e34 * m.e34 * m.e0123 * m.e0123,
+                        4.0_f64 * (m.e04 * m.e04 * m.e12 * m.e12)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    m.e03 * m.e03 * m.e1234 * m.e1234,
+                    _fma(
+                        4.0_f64,
+                        m.s * m.s * m.e0124 * m.e0124,
+                        4.0_f64 * (m.e02 * m.e02 * m.e14 * m.e14)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                m.e23 * m.e0124,
+                _fnma(
+                    2.0_f64,
+                    m.e04 * m.e13,
+                    _fma(2.0_f64, m.s * m.e0134, 2.0_f64 * (m.e03 * m.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                m.e02 * m.e1234,
+                _fnma(
+                    2.0_f64,
+                    m.e01 * m.e34,
+                    _fma(2.0_f64, m.e12 * m.e0234, 2.0_f64 * (m.e24 * m.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                m.e23 * m.e0124,
+                _fnma(
+                    2.0_f64,
+                    m.e04 * m.e13,
+                    _fma(2.0_f64, m.s * m.e0134, 2.0_f64 * (m.e03 * m.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                m.e02 * m.e1234,
+                _fnma(
+                    2.0_f64,
+                    m.e01 * m.e34,
+                    _fma(2.0_f64, m.e12 * m.e0234, 2.0_f64 * (m.e24 * m.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    m.s * m.s * m.e0134 * m.e0134,
+                    _fma(4.0_f64, m.e01 * m.e01 * m.e34 * m.e34, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    m.e12 * m.e12 * m.e0234 * m.e0234,
+                    _fma(
+                        4.0_f64,
+                        m.e24 * m.e24 * m.e0123 * m.e0123,
+                        4.0_f64 * (m.e04 * m.e04 * m.e13 * m.e13)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    m.e02 * m.e02 * m.e1234 * m.e1234,
+                    _fma(
+                        4.0_f64,
+                        m.e23 * m.e23 * m.e0124 * m.e0124,
+                        4.0_f64 * (m.e03 * m.e03 * m.e14 * m.e14)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                m.e14 * m.e0123,
+                _fnma(
+                    2.0_f64,
+                    m.e04 * m.e23,
+                    _fma(2.0_f64, m.s * m.e0234, 2.0_f64 * (m.e03 * m.e24))
+                )
+            ) + _fnma(
+                2.0_f64,
+                m.e12 * m.e0134,
+                _fnma(
+                    2.0_f64,
+                    m.e02 * m.e34,
+                    _fma(2.0_f64, m.e01 * m.e1234, 2.0_f64 * (m.e13 * m.e0124))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                m.e14 * m.e0123,
+                _fnma(
+                    2.0_f64,
+                    m.e04 * m.e23,
+                    _fma(2.0_f64, m.s * m.e0234, 2.0_f64 * (m.e03 * m.e24))
+                )
+            ) + _fnma(
+                2.0_f64,
+                m.e12 * m.e0134,
+                _fnma(
+                    2.0_f64,
+                    m.e02 * m.e34,
+                    _fma(2.0_f64, m.e01 * m.e1234, 2.0_f64 * (m.e13 * m.e0124))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    m.e12 * m.e12 * m.e0134 * m.e0134,
+                    _fma(4.0_f64, m.e02 * m.e02 * m.e34 * m.e34, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    m.s * m.s * m.e0234 * m.e0234,
+                    _fma(
+                        4.0_f64,
+                        m.e14 * m.e14 * m.e0123 * m.e0123,
+                        4.0_f64 * (m.e04 * m.e04 * m.e23 * m.e23)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    m.e01 * m.e01 * m.e1234 * m.e1234,
+                    _fma(
+                        4.0_f64,
+                        m.e13 * m.e13 * m.e0124 * m.e0124,
+                        4.0_f64 * (m.e03 * m.e03 * m.e24 * m.e24)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                m.e12 * m.e34,
+                _fnma(
+                    2.0_f64,
+                    m.e14 * m.e23,
+                    _fma(2.0_f64, m.s * m.e1234, 2.0_f64 * (m.e13 * m.e24))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                m.e12 * m.e34,
+                _fnma(
+                    2.0_f64,
+                    m.e14 * m.e23,
+                    _fma(2.0_f64, m.s * m.e1234, 2.0_f64 * (m.e13 * m.e24))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    m.s * m.s * m.e1234 * m.e1234,
+                    _fma(4.0_f64, m.e13 * m.e13 * m.e24 * m.e24, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    m.e12 * m.e12 * m.e34 * m.e34,
+                    4.0_f64 * (m.e14 * m.e14 * m.e23 * m.e23)
+                )),
+        "sqrt_motor: M:normalized (M ~M = 1)"
+    );
     let _t0 = m.e1234 * m.e1234;
     let _d16 = _fma(8.0_f64, m.s, 4.0_f64 * (_fma(m.s, m.s, 1.0_f64) - _t0)).sqrt();
     let _d17 = (_fma(0.5_f64, _d16, 1.0_f64) + m.s).sqrt();
@@ -11991,6 +12558,277 @@ pub fn lc_motor_motor(a: Motor, b: Motor) -> Motor {
 #[inline]
 #[must_use]
 pub fn motor_on_hyperplane(v: Motor, x: Hyperplane) -> Hyperplane {
+    debug_assert!(
+        (_fma(v.e34, v.e34, _fma(v.e14, v.e14, v.s * v.s))
+            + _fma(v.e1234, v.e1234, _fma(v.e23, v.e23, v.e12 * v.e12))
+            - _fnma(v.e24, v.e24, _fnma(v.e13, v.e13, 1.0_f64)))
+            * (_fma(v.e34, v.e34, _fma(v.e14, v.e14, v.s * v.s))
+                + _fma(v.e1234, v.e1234, _fma(v.e23, v.e23, v.e12 * v.e12))
+                - _fnma(v.e24, v.e24, _fnma(v.e13, v.e13, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e24 * v.e24 * v.e24,
+                    v.e24,
+                    _fma(v.e13 * v.e13 * v.e13, v.e13, 2.0_f64)
+                ) + (_fma(
+                    v.e34 * v.e34 * v.e34,
+                    v.e34,
+                    _fma(v.e14 * v.e14 * v.e14, v.e14, v.s * v.s * v.s * v.s)
+                ) + _fma(
+                    v.e1234 * v.e1234 * v.e1234,
+                    v.e1234,
+                    _fma(v.e23 * v.e23 * v.e23, v.e23, v.e12 * v.e12 * v.e12 * v.e12)
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e24 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e03 * v.e12,
+                    _fma(2.0_f64, v.e34 * v.e0124, 2.0_f64 * (v.e02 * v.e13))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e04 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e23,
+                    _fma(2.0_f64, v.e14 * v.e0234, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e24 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e03 * v.e12,
+                    _fma(2.0_f64, v.e34 * v.e0124, 2.0_f64 * (v.e02 * v.e13))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e04 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e23,
+                    _fma(2.0_f64, v.e14 * v.e0234, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.e24 * v.e24 * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e01 * v.e01 * v.e23 * v.e23, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.e14 * v.e14 * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.s * v.s * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e03 * v.e03 * v.e12 * v.e12)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e04 * v.e04 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.e34 * v.e34 * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e02 * v.e02 * v.e13 * v.e13)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e34 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e12,
+                    _fma(2.0_f64, v.e23 * v.e0134, 2.0_f64 * (v.e02 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e13 * v.e0234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e24,
+                    _fma(2.0_f64, v.e03 * v.e1234, 2.0_f64 * (v.s * v.e0124))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e34 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e12,
+                    _fma(2.0_f64, v.e23 * v.e0134, 2.0_f64 * (v.e02 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e13 * v.e0234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e24,
+                    _fma(2.0_f64, v.e03 * v.e1234, 2.0_f64 * (v.s * v.e0124))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.e23 * v.e23 * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e01 * v.e01 * v.e24 * v.e24, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.e13 * v.e13 * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.e34 * v.e34 * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e04 * v.e04 * v.e12 * v.e12)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e03 * v.e03 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.s * v.s * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e02 * v.e02 * v.e14 * v.e14)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e23 * v.e0124,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e13,
+                    _fma(2.0_f64, v.s * v.e0134, 2.0_f64 * (v.e03 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e02 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e34,
+                    _fma(2.0_f64, v.e12 * v.e0234, 2.0_f64 * (v.e24 * v.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e23 * v.e0124,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e13,
+                    _fma(2.0_f64, v.s * v.e0134, 2.0_f64 * (v.e03 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e02 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e34,
+                    _fma(2.0_f64, v.e12 * v.e0234, 2.0_f64 * (v.e24 * v.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e01 * v.e01 * v.e34 * v.e34, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.e24 * v.e24 * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e04 * v.e04 * v.e13 * v.e13)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e02 * v.e02 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.e23 * v.e23 * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e03 * v.e03 * v.e14 * v.e14)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e14 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e23,
+                    _fma(2.0_f64, v.s * v.e0234, 2.0_f64 * (v.e03 * v.e24))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e12 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e02 * v.e34,
+                    _fma(2.0_f64, v.e01 * v.e1234, 2.0_f64 * (v.e13 * v.e0124))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e14 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e23,
+                    _fma(2.0_f64, v.s * v.e0234, 2.0_f64 * (v.e03 * v.e24))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e12 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e02 * v.e34,
+                    _fma(2.0_f64, v.e01 * v.e1234, 2.0_f64 * (v.e13 * v.e0124))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e02 * v.e02 * v.e34 * v.e34, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.e14 * v.e14 * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e04 * v.e04 * v.e23 * v.e23)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e01 * v.e01 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.e13 * v.e13 * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e03 * v.e03 * v.e24 * v.e24)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e12 * v.e34,
+                _fnma(
+                    2.0_f64,
+                    v.e14 * v.e23,
+                    _fma(2.0_f64, v.s * v.e1234, 2.0_f64 * (v.e13 * v.e24))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e12 * v.e34,
+                _fnma(
+                    2.0_f64,
+                    v.e14 * v.e23,
+                    _fma(2.0_f64, v.s * v.e1234, 2.0_f64 * (v.e13 * v.e24))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e1234 * v.e1234,
+                    _fma(4.0_f64, v.e13 * v.e13 * v.e24 * v.e24, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e34 * v.e34,
+                    4.0_f64 * (v.e14 * v.e14 * v.e23 * v.e23)
+                )),
+        "motor_on_hyperplane: V:normalized (V ~V = 1)"
+    );
     let _d21 = _fma(
         v.e14,
         x.e4,
@@ -12091,6 +12929,277 @@ pub fn motor_on_hyperplane(v: Motor, x: Hyperplane) -> Hyperplane {
 #[inline]
 #[must_use]
 pub fn motor_on_plane(v: Motor, x: Plane) -> Plane {
+    debug_assert!(
+        (_fma(v.e34, v.e34, _fma(v.e14, v.e14, v.s * v.s))
+            + _fma(v.e1234, v.e1234, _fma(v.e23, v.e23, v.e12 * v.e12))
+            - _fnma(v.e24, v.e24, _fnma(v.e13, v.e13, 1.0_f64)))
+            * (_fma(v.e34, v.e34, _fma(v.e14, v.e14, v.s * v.s))
+                + _fma(v.e1234, v.e1234, _fma(v.e23, v.e23, v.e12 * v.e12))
+                - _fnma(v.e24, v.e24, _fnma(v.e13, v.e13, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e24 * v.e24 * v.e24,
+                    v.e24,
+                    _fma(v.e13 * v.e13 * v.e13, v.e13, 2.0_f64)
+                ) + (_fma(
+                    v.e34 * v.e34 * v.e34,
+                    v.e34,
+                    _fma(v.e14 * v.e14 * v.e14, v.e14, v.s * v.s * v.s * v.s)
+                ) + _fma(
+                    v.e1234 * v.e1234 * v.e1234,
+                    v.e1234,
+                    _fma(v.e23 * v.e23 * v.e23, v.e23, v.e12 * v.e12 * v.e12 * v.e12)
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e24 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e03 * v.e12,
+                    _fma(2.0_f64, v.e34 * v.e0124, 2.0_f64 * (v.e02 * v.e13))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e04 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e23,
+                    _fma(2.0_f64, v.e14 * v.e0234, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e24 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e03 * v.e12,
+                    _fma(2.0_f64, v.e34 * v.e0124, 2.0_f64 * (v.e02 * v.e13))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e04 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e23,
+                    _fma(2.0_f64, v.e14 * v.e0234, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.e24 * v.e24 * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e01 * v.e01 * v.e23 * v.e23, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.e14 * v.e14 * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.s * v.s * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e03 * v.e03 * v.e12 * v.e12)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e04 * v.e04 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.e34 * v.e34 * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e02 * v.e02 * v.e13 * v.e13)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e34 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e12,
+                    _fma(2.0_f64, v.e23 * v.e0134, 2.0_f64 * (v.e02 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e13 * v.e0234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e24,
+                    _fma(2.0_f64, v.e03 * v.e1234, 2.0_f64 * (v.s * v.e0124))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e34 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e12,
+                    _fma(2.0_f64, v.e23 * v.e0134, 2.0_f64 * (v.e02 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e13 * v.e0234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e24,
+                    _fma(2.0_f64, v.e03 * v.e1234, 2.0_f64 * (v.s * v.e0124))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.e23 * v.e23 * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e01 * v.e01 * v.e24 * v.e24, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.e13 * v.e13 * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.e34 * v.e34 * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e04 * v.e04 * v.e12 * v.e12)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e03 * v.e03 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.s * v.s * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e02 * v.e02 * v.e14 * v.e14)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e23 * v.e0124,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e13,
+                    _fma(2.0_f64, v.s * v.e0134, 2.0_f64 * (v.e03 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e02 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e34,
+                    _fma(2.0_f64, v.e12 * v.e0234, 2.0_f64 * (v.e24 * v.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e23 * v.e0124,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e13,
+                    _fma(2.0_f64, v.s * v.e0134, 2.0_f64 * (v.e03 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e02 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e34,
+                    _fma(2.0_f64, v.e12 * v.e0234, 2.0_f64 * (v.e24 * v.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e01 * v.e01 * v.e34 * v.e34, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.e24 * v.e24 * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e04 * v.e04 * v.e13 * v.e13)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e02 * v.e02 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.e23 * v.e23 * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e03 * v.e03 * v.e14 * v.e14)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e14 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e23,
+                    _fma(2.0_f64, v.s * v.e0234, 2.0_f64 * (v.e03 * v.e24))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e12 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e02 * v.e34,
+                    _fma(2.0_f64, v.e01 * v.e1234, 2.0_f64 * (v.e13 * v.e0124))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e14 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e23,
+                    _fma(2.0_f64, v.s * v.e0234, 2.0_f64 * (v.e03 * v.e24))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e12 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e02 * v.e34,
+                    _fma(2.0_f64, v.e01 * v.e1234, 2.0_f64 * (v.e13 * v.e0124))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e02 * v.e02 * v.e34 * v.e34, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.e14 * v.e14 * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e04 * v.e04 * v.e23 * v.e23)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e01 * v.e01 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.e13 * v.e13 * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e03 * v.e03 * v.e24 * v.e24)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e12 * v.e34,
+                _fnma(
+                    2.0_f64,
+                    v.e14 * v.e23,
+                    _fma(2.0_f64, v.s * v.e1234, 2.0_f64 * (v.e13 * v.e24))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e12 * v.e34,
+                _fnma(
+                    2.0_f64,
+                    v.e14 * v.e23,
+                    _fma(2.0_f64, v.s * v.e1234, 2.0_f64 * (v.e13 * v.e24))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e1234 * v.e1234,
+                    _fma(4.0_f64, v.e13 * v.e13 * v.e24 * v.e24, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e34 * v.e34,
+                    4.0_f64 * (v.e14 * v.e14 * v.e23 * v.e23)
+                )),
+        "motor_on_plane: V:normalized (V ~V = 1)"
+    );
     let _d26 = _fnma(v.e03, x.e13, _fma(v.e14, x.e04, v.e12 * x.e02))
         + _fnma(v.e04, x.e14, _fnma(v.e02, x.e12, v.e13 * x.e03));
     let _d27 = _fnma(v.e03, x.e23, _fma(v.e01, x.e12, v.e23 * x.e03))
@@ -12262,6 +13371,277 @@ pub fn motor_on_plane(v: Motor, x: Plane) -> Plane {
 #[inline]
 #[must_use]
 pub fn motor_on_line(v: Motor, x: Line) -> Line {
+    debug_assert!(
+        (_fma(v.e34, v.e34, _fma(v.e14, v.e14, v.s * v.s))
+            + _fma(v.e1234, v.e1234, _fma(v.e23, v.e23, v.e12 * v.e12))
+            - _fnma(v.e24, v.e24, _fnma(v.e13, v.e13, 1.0_f64)))
+            * (_fma(v.e34, v.e34, _fma(v.e14, v.e14, v.s * v.s))
+                + _fma(v.e1234, v.e1234, _fma(v.e23, v.e23, v.e12 * v.e12))
+                - _fnma(v.e24, v.e24, _fnma(v.e13, v.e13, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e24 * v.e24 * v.e24,
+                    v.e24,
+                    _fma(v.e13 * v.e13 * v.e13, v.e13, 2.0_f64)
+                ) + (_fma(
+                    v.e34 * v.e34 * v.e34,
+                    v.e34,
+                    _fma(v.e14 * v.e14 * v.e14, v.e14, v.s * v.s * v.s * v.s)
+                ) + _fma(
+                    v.e1234 * v.e1234 * v.e1234,
+                    v.e1234,
+                    _fma(v.e23 * v.e23 * v.e23, v.e23, v.e12 * v.e12 * v.e12 * v.e12)
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e24 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e03 * v.e12,
+                    _fma(2.0_f64, v.e34 * v.e0124, 2.0_f64 * (v.e02 * v.e13))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e04 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e23,
+                    _fma(2.0_f64, v.e14 * v.e0234, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e24 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e03 * v.e12,
+                    _fma(2.0_f64, v.e34 * v.e0124, 2.0_f64 * (v.e02 * v.e13))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e04 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e23,
+                    _fma(2.0_f64, v.e14 * v.e0234, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.e24 * v.e24 * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e01 * v.e01 * v.e23 * v.e23, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.e14 * v.e14 * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.s * v.s * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e03 * v.e03 * v.e12 * v.e12)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e04 * v.e04 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.e34 * v.e34 * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e02 * v.e02 * v.e13 * v.e13)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e34 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e12,
+                    _fma(2.0_f64, v.e23 * v.e0134, 2.0_f64 * (v.e02 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e13 * v.e0234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e24,
+                    _fma(2.0_f64, v.e03 * v.e1234, 2.0_f64 * (v.s * v.e0124))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e34 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e12,
+                    _fma(2.0_f64, v.e23 * v.e0134, 2.0_f64 * (v.e02 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e13 * v.e0234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e24,
+                    _fma(2.0_f64, v.e03 * v.e1234, 2.0_f64 * (v.s * v.e0124))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.e23 * v.e23 * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e01 * v.e01 * v.e24 * v.e24, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.e13 * v.e13 * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.e34 * v.e34 * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e04 * v.e04 * v.e12 * v.e12)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e03 * v.e03 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.s * v.s * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e02 * v.e02 * v.e14 * v.e14)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e23 * v.e0124,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e13,
+                    _fma(2.0_f64, v.s * v.e0134, 2.0_f64 * (v.e03 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e02 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e34,
+                    _fma(2.0_f64, v.e12 * v.e0234, 2.0_f64 * (v.e24 * v.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e23 * v.e0124,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e13,
+                    _fma(2.0_f64, v.s * v.e0134, 2.0_f64 * (v.e03 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e02 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e34,
+                    _fma(2.0_f64, v.e12 * v.e0234, 2.0_f64 * (v.e24 * v.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e01 * v.e01 * v.e34 * v.e34, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.e24 * v.e24 * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e04 * v.e04 * v.e13 * v.e13)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e02 * v.e02 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.e23 * v.e23 * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e03 * v.e03 * v.e14 * v.e14)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e14 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e23,
+                    _fma(2.0_f64, v.s * v.e0234, 2.0_f64 * (v.e03 * v.e24))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e12 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e02 * v.e34,
+                    _fma(2.0_f64, v.e01 * v.e1234, 2.0_f64 * (v.e13 * v.e0124))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e14 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e23,
+                    _fma(2.0_f64, v.s * v.e0234, 2.0_f64 * (v.e03 * v.e24))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e12 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e02 * v.e34,
+                    _fma(2.0_f64, v.e01 * v.e1234, 2.0_f64 * (v.e13 * v.e0124))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e02 * v.e02 * v.e34 * v.e34, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.e14 * v.e14 * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e04 * v.e04 * v.e23 * v.e23)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e01 * v.e01 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.e13 * v.e13 * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e03 * v.e03 * v.e24 * v.e24)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e12 * v.e34,
+                _fnma(
+                    2.0_f64,
+                    v.e14 * v.e23,
+                    _fma(2.0_f64, v.s * v.e1234, 2.0_f64 * (v.e13 * v.e24))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e12 * v.e34,
+                _fnma(
+                    2.0_f64,
+                    v.e14 * v.e23,
+                    _fma(2.0_f64, v.s * v.e1234, 2.0_f64 * (v.e13 * v.e24))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e1234 * v.e1234,
+                    _fma(4.0_f64, v.e13 * v.e13 * v.e24 * v.e24, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e34 * v.e34,
+                    4.0_f64 * (v.e14 * v.e14 * v.e23 * v.e23)
+                )),
+        "motor_on_line: V:normalized (V ~V = 1)"
+    );
     let _d26 = _fnma(v.e13, x.e023, _fma(v.e03, x.e123, v.e23 * x.e013))
         + _fnma(v.e14, x.e024, _fma(v.e04, x.e124, v.e24 * x.e014));
     let _d27 = _fma(
@@ -12462,6 +13842,277 @@ pub fn motor_on_line(v: Motor, x: Line) -> Line {
 #[inline]
 #[must_use]
 pub fn motor_on_point(v: Motor, x: Point) -> Point {
+    debug_assert!(
+        (_fma(v.e34, v.e34, _fma(v.e14, v.e14, v.s * v.s))
+            + _fma(v.e1234, v.e1234, _fma(v.e23, v.e23, v.e12 * v.e12))
+            - _fnma(v.e24, v.e24, _fnma(v.e13, v.e13, 1.0_f64)))
+            * (_fma(v.e34, v.e34, _fma(v.e14, v.e14, v.s * v.s))
+                + _fma(v.e1234, v.e1234, _fma(v.e23, v.e23, v.e12 * v.e12))
+                - _fnma(v.e24, v.e24, _fnma(v.e13, v.e13, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e24 * v.e24 * v.e24,
+                    v.e24,
+                    _fma(v.e13 * v.e13 * v.e13, v.e13, 2.0_f64)
+                ) + (_fma(
+                    v.e34 * v.e34 * v.e34,
+                    v.e34,
+                    _fma(v.e14 * v.e14 * v.e14, v.e14, v.s * v.s * v.s * v.s)
+                ) + _fma(
+                    v.e1234 * v.e1234 * v.e1234,
+                    v.e1234,
+                    _fma(v.e23 * v.e23 * v.e23, v.e23, v.e12 * v.e12 * v.e12 * v.e12)
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e24 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e03 * v.e12,
+                    _fma(2.0_f64, v.e34 * v.e0124, 2.0_f64 * (v.e02 * v.e13))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e04 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e23,
+                    _fma(2.0_f64, v.e14 * v.e0234, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e24 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e03 * v.e12,
+                    _fma(2.0_f64, v.e34 * v.e0124, 2.0_f64 * (v.e02 * v.e13))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e04 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e23,
+                    _fma(2.0_f64, v.e14 * v.e0234, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.e24 * v.e24 * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e01 * v.e01 * v.e23 * v.e23, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.e14 * v.e14 * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.s * v.s * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e03 * v.e03 * v.e12 * v.e12)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e04 * v.e04 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.e34 * v.e34 * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e02 * v.e02 * v.e13 * v.e13)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e34 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e12,
+                    _fma(2.0_f64, v.e23 * v.e0134, 2.0_f64 * (v.e02 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e13 * v.e0234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e24,
+                    _fma(2.0_f64, v.e03 * v.e1234, 2.0_f64 * (v.s * v.e0124))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e34 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e12,
+                    _fma(2.0_f64, v.e23 * v.e0134, 2.0_f64 * (v.e02 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e13 * v.e0234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e24,
+                    _fma(2.0_f64, v.e03 * v.e1234, 2.0_f64 * (v.s * v.e0124))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.e23 * v.e23 * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e01 * v.e01 * v.e24 * v.e24, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.e13 * v.e13 * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.e34 * v.e34 * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e04 * v.e04 * v.e12 * v.e12)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e03 * v.e03 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.s * v.s * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e02 * v.e02 * v.e14 * v.e14)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e23 * v.e0124,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e13,
+                    _fma(2.0_f64, v.s * v.e0134, 2.0_f64 * (v.e03 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e02 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e34,
+                    _fma(2.0_f64, v.e12 * v.e0234, 2.0_f64 * (v.e24 * v.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e23 * v.e0124,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e13,
+                    _fma(2.0_f64, v.s * v.e0134, 2.0_f64 * (v.e03 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e02 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e34,
+                    _fma(2.0_f64, v.e12 * v.e0234, 2.0_f64 * (v.e24 * v.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e01 * v.e01 * v.e34 * v.e34, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.e24 * v.e24 * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e04 * v.e04 * v.e13 * v.e13)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e02 * v.e02 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.e23 * v.e23 * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e03 * v.e03 * v.e14 * v.e14)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e14 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e23,
+                    _fma(2.0_f64, v.s * v.e0234, 2.0_f64 * (v.e03 * v.e24))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e12 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e02 * v.e34,
+                    _fma(2.0_f64, v.e01 * v.e1234, 2.0_f64 * (v.e13 * v.e0124))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e14 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e23,
+                    _fma(2.0_f64, v.s * v.e0234, 2.0_f64 * (v.e03 * v.e24))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e12 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e02 * v.e34,
+                    _fma(2.0_f64, v.e01 * v.e1234, 2.0_f64 * (v.e13 * v.e0124))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e02 * v.e02 * v.e34 * v.e34, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.e14 * v.e14 * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e04 * v.e04 * v.e23 * v.e23)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e01 * v.e01 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.e13 * v.e13 * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e03 * v.e03 * v.e24 * v.e24)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e12 * v.e34,
+                _fnma(
+                    2.0_f64,
+                    v.e14 * v.e23,
+                    _fma(2.0_f64, v.s * v.e1234, 2.0_f64 * (v.e13 * v.e24))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e12 * v.e34,
+                _fnma(
+                    2.0_f64,
+                    v.e14 * v.e23,
+                    _fma(2.0_f64, v.s * v.e1234, 2.0_f64 * (v.e13 * v.e24))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e1234 * v.e1234,
+                    _fma(4.0_f64, v.e13 * v.e13 * v.e24 * v.e24, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e34 * v.e34,
+                    4.0_f64 * (v.e14 * v.e14 * v.e23 * v.e23)
+                )),
+        "motor_on_point: V:normalized (V ~V = 1)"
+    );
     let _d21 = _fnma(
         v.e04,
         x.e1234,
@@ -12554,6 +14205,277 @@ pub fn motor_on_point(v: Motor, x: Point) -> Point {
 #[inline]
 #[must_use]
 pub fn motor_on_direction(v: Motor, x: Direction) -> Direction {
+    debug_assert!(
+        (_fma(v.e34, v.e34, _fma(v.e14, v.e14, v.s * v.s))
+            + _fma(v.e1234, v.e1234, _fma(v.e23, v.e23, v.e12 * v.e12))
+            - _fnma(v.e24, v.e24, _fnma(v.e13, v.e13, 1.0_f64)))
+            * (_fma(v.e34, v.e34, _fma(v.e14, v.e14, v.s * v.s))
+                + _fma(v.e1234, v.e1234, _fma(v.e23, v.e23, v.e12 * v.e12))
+                - _fnma(v.e24, v.e24, _fnma(v.e13, v.e13, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e24 * v.e24 * v.e24,
+                    v.e24,
+                    _fma(v.e13 * v.e13 * v.e13, v.e13, 2.0_f64)
+                ) + (_fma(
+                    v.e34 * v.e34 * v.e34,
+                    v.e34,
+                    _fma(v.e14 * v.e14 * v.e14, v.e14, v.s * v.s * v.s * v.s)
+                ) + _fma(
+                    v.e1234 * v.e1234 * v.e1234,
+                    v.e1234,
+                    _fma(v.e23 * v.e23 * v.e23, v.e23, v.e12 * v.e12 * v.e12 * v.e12)
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e24 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e03 * v.e12,
+                    _fma(2.0_f64, v.e34 * v.e0124, 2.0_f64 * (v.e02 * v.e13))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e04 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e23,
+                    _fma(2.0_f64, v.e14 * v.e0234, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e24 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e03 * v.e12,
+                    _fma(2.0_f64, v.e34 * v.e0124, 2.0_f64 * (v.e02 * v.e13))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e04 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e23,
+                    _fma(2.0_f64, v.e14 * v.e0234, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.e24 * v.e24 * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e01 * v.e01 * v.e23 * v.e23, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.e14 * v.e14 * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.s * v.s * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e03 * v.e03 * v.e12 * v.e12)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e04 * v.e04 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.e34 * v.e34 * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e02 * v.e02 * v.e13 * v.e13)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e34 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e12,
+                    _fma(2.0_f64, v.e23 * v.e0134, 2.0_f64 * (v.e02 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e13 * v.e0234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e24,
+                    _fma(2.0_f64, v.e03 * v.e1234, 2.0_f64 * (v.s * v.e0124))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e34 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e12,
+                    _fma(2.0_f64, v.e23 * v.e0134, 2.0_f64 * (v.e02 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e13 * v.e0234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e24,
+                    _fma(2.0_f64, v.e03 * v.e1234, 2.0_f64 * (v.s * v.e0124))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.e23 * v.e23 * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e01 * v.e01 * v.e24 * v.e24, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.e13 * v.e13 * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.e34 * v.e34 * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e04 * v.e04 * v.e12 * v.e12)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e03 * v.e03 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.s * v.s * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e02 * v.e02 * v.e14 * v.e14)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e23 * v.e0124,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e13,
+                    _fma(2.0_f64, v.s * v.e0134, 2.0_f64 * (v.e03 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e02 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e34,
+                    _fma(2.0_f64, v.e12 * v.e0234, 2.0_f64 * (v.e24 * v.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e23 * v.e0124,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e13,
+                    _fma(2.0_f64, v.s * v.e0134, 2.0_f64 * (v.e03 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e02 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e34,
+                    _fma(2.0_f64, v.e12 * v.e0234, 2.0_f64 * (v.e24 * v.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e01 * v.e01 * v.e34 * v.e34, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.e24 * v.e24 * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e04 * v.e04 * v.e13 * v.e13)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e02 * v.e02 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.e23 * v.e23 * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e03 * v.e03 * v.e14 * v.e14)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e14 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e23,
+                    _fma(2.0_f64, v.s * v.e0234, 2.0_f64 * (v.e03 * v.e24))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e12 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e02 * v.e34,
+                    _fma(2.0_f64, v.e01 * v.e1234, 2.0_f64 * (v.e13 * v.e0124))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e14 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e23,
+                    _fma(2.0_f64, v.s * v.e0234, 2.0_f64 * (v.e03 * v.e24))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e12 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e02 * v.e34,
+                    _fma(2.0_f64, v.e01 * v.e1234, 2.0_f64 * (v.e13 * v.e0124))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e02 * v.e02 * v.e34 * v.e34, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.e14 * v.e14 * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e04 * v.e04 * v.e23 * v.e23)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e01 * v.e01 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.e13 * v.e13 * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e03 * v.e03 * v.e24 * v.e24)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e12 * v.e34,
+                _fnma(
+                    2.0_f64,
+                    v.e14 * v.e23,
+                    _fma(2.0_f64, v.s * v.e1234, 2.0_f64 * (v.e13 * v.e24))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e12 * v.e34,
+                _fnma(
+                    2.0_f64,
+                    v.e14 * v.e23,
+                    _fma(2.0_f64, v.s * v.e1234, 2.0_f64 * (v.e13 * v.e24))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e1234 * v.e1234,
+                    _fma(4.0_f64, v.e13 * v.e13 * v.e24 * v.e24, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e34 * v.e34,
+                    4.0_f64 * (v.e14 * v.e14 * v.e23 * v.e23)
+                )),
+        "motor_on_direction: V:normalized (V ~V = 1)"
+    );
     let _d20 = _fnma(
         v.s,
         x.e0234,
@@ -12657,6 +14579,57 @@ pub fn motor_on_direction(v: Motor, x: Direction) -> Direction {
 #[inline]
 #[must_use]
 pub fn rotor_on_hyperplane(v: Rotor, x: Hyperplane) -> Hyperplane {
+    debug_assert!(
+        (_fma(v.e34, v.e34, _fma(v.e14, v.e14, v.s * v.s))
+            + _fma(v.e1234, v.e1234, _fma(v.e23, v.e23, v.e12 * v.e12))
+            - _fnma(v.e24, v.e24, _fnma(v.e13, v.e13, 1.0_f64)))
+            * (_fma(v.e34, v.e34, _fma(v.e14, v.e14, v.s * v.s))
+                + _fma(v.e1234, v.e1234, _fma(v.e23, v.e23, v.e12 * v.e12))
+                - _fnma(v.e24, v.e24, _fnma(v.e13, v.e13, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e24 * v.e24 * v.e24,
+                    v.e24,
+                    _fma(v.e13 * v.e13 * v.e13, v.e13, 2.0_f64)
+                ) + (_fma(
+                    v.e34 * v.e34 * v.e34,
+                    v.e34,
+                    _fma(v.e14 * v.e14 * v.e14, v.e14, v.s * v.s * v.s * v.s)
+                ) + _fma(
+                    v.e1234 * v.e1234 * v.e1234,
+                    v.e1234,
+                    _fma(v.e23 * v.e23 * v.e23, v.e23, v.e12 * v.e12 * v.e12 * v.e12)
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e12 * v.e34,
+                _fnma(
+                    2.0_f64,
+                    v.e14 * v.e23,
+                    _fma(2.0_f64, v.s * v.e1234, 2.0_f64 * (v.e13 * v.e24))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e12 * v.e34,
+                _fnma(
+                    2.0_f64,
+                    v.e14 * v.e23,
+                    _fma(2.0_f64, v.s * v.e1234, 2.0_f64 * (v.e13 * v.e24))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e1234 * v.e1234,
+                    _fma(4.0_f64, v.e13 * v.e13 * v.e24 * v.e24, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e34 * v.e34,
+                    4.0_f64 * (v.e14 * v.e14 * v.e23 * v.e23)
+                )),
+        "rotor_on_hyperplane: V:normalized (V ~V = 1)"
+    );
     let _d13 = _fnma(
         v.e24,
         x.e4,
@@ -12762,6 +14735,57 @@ pub fn rotor_on_hyperplane(v: Rotor, x: Hyperplane) -> Hyperplane {
 #[inline]
 #[must_use]
 pub fn rotor_on_plane(v: Rotor, x: Plane) -> Plane {
+    debug_assert!(
+        (_fma(v.e34, v.e34, _fma(v.e14, v.e14, v.s * v.s))
+            + _fma(v.e1234, v.e1234, _fma(v.e23, v.e23, v.e12 * v.e12))
+            - _fnma(v.e24, v.e24, _fnma(v.e13, v.e13, 1.0_f64)))
+            * (_fma(v.e34, v.e34, _fma(v.e14, v.e14, v.s * v.s))
+                + _fma(v.e1234, v.e1234, _fma(v.e23, v.e23, v.e12 * v.e12))
+                - _fnma(v.e24, v.e24, _fnma(v.e13, v.e13, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e24 * v.e24 * v.e24,
+                    v.e24,
+                    _fma(v.e13 * v.e13 * v.e13, v.e13, 2.0_f64)
+                ) + (_fma(
+                    v.e34 * v.e34 * v.e34,
+                    v.e34,
+                    _fma(v.e14 * v.e14 * v.e14, v.e14, v.s * v.s * v.s * v.s)
+                ) + _fma(
+                    v.e1234 * v.e1234 * v.e1234,
+                    v.e1234,
+                    _fma(v.e23 * v.e23 * v.e23, v.e23, v.e12 * v.e12 * v.e12 * v.e12)
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e12 * v.e34,
+                _fnma(
+                    2.0_f64,
+                    v.e14 * v.e23,
+                    _fma(2.0_f64, v.s * v.e1234, 2.0_f64 * (v.e13 * v.e24))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e12 * v.e34,
+                _fnma(
+                    2.0_f64,
+                    v.e14 * v.e23,
+                    _fma(2.0_f64, v.s * v.e1234, 2.0_f64 * (v.e13 * v.e24))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e1234 * v.e1234,
+                    _fma(4.0_f64, v.e13 * v.e13 * v.e24 * v.e24, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e34 * v.e34,
+                    4.0_f64 * (v.e14 * v.e14 * v.e23 * v.e23)
+                )),
+        "rotor_on_plane: V:normalized (V ~V = 1)"
+    );
     let _d18 = _fma(v.e14, x.e04, _fma(v.e13, x.e03, v.e12 * x.e02));
     let _d19 = _fnma(v.e12, x.e01, _fma(v.e24, x.e04, v.e23 * x.e03));
     let _d20 = _fnma(v.e23, x.e02, _fnma(v.e13, x.e01, v.e34 * x.e04));
@@ -12909,6 +14933,57 @@ pub fn rotor_on_plane(v: Rotor, x: Plane) -> Plane {
 #[inline]
 #[must_use]
 pub fn rotor_on_line(v: Rotor, x: Line) -> Line {
+    debug_assert!(
+        (_fma(v.e34, v.e34, _fma(v.e14, v.e14, v.s * v.s))
+            + _fma(v.e1234, v.e1234, _fma(v.e23, v.e23, v.e12 * v.e12))
+            - _fnma(v.e24, v.e24, _fnma(v.e13, v.e13, 1.0_f64)))
+            * (_fma(v.e34, v.e34, _fma(v.e14, v.e14, v.s * v.s))
+                + _fma(v.e1234, v.e1234, _fma(v.e23, v.e23, v.e12 * v.e12))
+                - _fnma(v.e24, v.e24, _fnma(v.e13, v.e13, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e24 * v.e24 * v.e24,
+                    v.e24,
+                    _fma(v.e13 * v.e13 * v.e13, v.e13, 2.0_f64)
+                ) + (_fma(
+                    v.e34 * v.e34 * v.e34,
+                    v.e34,
+                    _fma(v.e14 * v.e14 * v.e14, v.e14, v.s * v.s * v.s * v.s)
+                ) + _fma(
+                    v.e1234 * v.e1234 * v.e1234,
+                    v.e1234,
+                    _fma(v.e23 * v.e23 * v.e23, v.e23, v.e12 * v.e12 * v.e12 * v.e12)
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e12 * v.e34,
+                _fnma(
+                    2.0_f64,
+                    v.e14 * v.e23,
+                    _fma(2.0_f64, v.s * v.e1234, 2.0_f64 * (v.e13 * v.e24))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e12 * v.e34,
+                _fnma(
+                    2.0_f64,
+                    v.e14 * v.e23,
+                    _fma(2.0_f64, v.s * v.e1234, 2.0_f64 * (v.e13 * v.e24))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e1234 * v.e1234,
+                    _fma(4.0_f64, v.e13 * v.e13 * v.e24 * v.e24, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e34 * v.e34,
+                    4.0_f64 * (v.e14 * v.e14 * v.e23 * v.e23)
+                )),
+        "rotor_on_line: V:normalized (V ~V = 1)"
+    );
     let _d18 = _fnma(
         v.e14,
         x.e024,
@@ -13056,6 +15131,57 @@ pub fn rotor_on_line(v: Rotor, x: Line) -> Line {
 #[inline]
 #[must_use]
 pub fn rotor_on_point(v: Rotor, x: Point) -> Point {
+    debug_assert!(
+        (_fma(v.e34, v.e34, _fma(v.e14, v.e14, v.s * v.s))
+            + _fma(v.e1234, v.e1234, _fma(v.e23, v.e23, v.e12 * v.e12))
+            - _fnma(v.e24, v.e24, _fnma(v.e13, v.e13, 1.0_f64)))
+            * (_fma(v.e34, v.e34, _fma(v.e14, v.e14, v.s * v.s))
+                + _fma(v.e1234, v.e1234, _fma(v.e23, v.e23, v.e12 * v.e12))
+                - _fnma(v.e24, v.e24, _fnma(v.e13, v.e13, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e24 * v.e24 * v.e24,
+                    v.e24,
+                    _fma(v.e13 * v.e13 * v.e13, v.e13, 2.0_f64)
+                ) + (_fma(
+                    v.e34 * v.e34 * v.e34,
+                    v.e34,
+                    _fma(v.e14 * v.e14 * v.e14, v.e14, v.s * v.s * v.s * v.s)
+                ) + _fma(
+                    v.e1234 * v.e1234 * v.e1234,
+                    v.e1234,
+                    _fma(v.e23 * v.e23 * v.e23, v.e23, v.e12 * v.e12 * v.e12 * v.e12)
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e12 * v.e34,
+                _fnma(
+                    2.0_f64,
+                    v.e14 * v.e23,
+                    _fma(2.0_f64, v.s * v.e1234, 2.0_f64 * (v.e13 * v.e24))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e12 * v.e34,
+                _fnma(
+                    2.0_f64,
+                    v.e14 * v.e23,
+                    _fma(2.0_f64, v.s * v.e1234, 2.0_f64 * (v.e13 * v.e24))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e1234 * v.e1234,
+                    _fma(4.0_f64, v.e13 * v.e13 * v.e24 * v.e24, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e34 * v.e34,
+                    4.0_f64 * (v.e14 * v.e14 * v.e23 * v.e23)
+                )),
+        "rotor_on_point: V:normalized (V ~V = 1)"
+    );
     let _d13 = _fnma(
         v.s,
         x.e0234,
@@ -13160,6 +15286,57 @@ pub fn rotor_on_point(v: Rotor, x: Point) -> Point {
 #[inline]
 #[must_use]
 pub fn rotor_on_direction(v: Rotor, x: Direction) -> Direction {
+    debug_assert!(
+        (_fma(v.e34, v.e34, _fma(v.e14, v.e14, v.s * v.s))
+            + _fma(v.e1234, v.e1234, _fma(v.e23, v.e23, v.e12 * v.e12))
+            - _fnma(v.e24, v.e24, _fnma(v.e13, v.e13, 1.0_f64)))
+            * (_fma(v.e34, v.e34, _fma(v.e14, v.e14, v.s * v.s))
+                + _fma(v.e1234, v.e1234, _fma(v.e23, v.e23, v.e12 * v.e12))
+                - _fnma(v.e24, v.e24, _fnma(v.e13, v.e13, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e24 * v.e24 * v.e24,
+                    v.e24,
+                    _fma(v.e13 * v.e13 * v.e13, v.e13, 2.0_f64)
+                ) + (_fma(
+                    v.e34 * v.e34 * v.e34,
+                    v.e34,
+                    _fma(v.e14 * v.e14 * v.e14, v.e14, v.s * v.s * v.s * v.s)
+                ) + _fma(
+                    v.e1234 * v.e1234 * v.e1234,
+                    v.e1234,
+                    _fma(v.e23 * v.e23 * v.e23, v.e23, v.e12 * v.e12 * v.e12 * v.e12)
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e12 * v.e34,
+                _fnma(
+                    2.0_f64,
+                    v.e14 * v.e23,
+                    _fma(2.0_f64, v.s * v.e1234, 2.0_f64 * (v.e13 * v.e24))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e12 * v.e34,
+                _fnma(
+                    2.0_f64,
+                    v.e14 * v.e23,
+                    _fma(2.0_f64, v.s * v.e1234, 2.0_f64 * (v.e13 * v.e24))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e1234 * v.e1234,
+                    _fma(4.0_f64, v.e13 * v.e13 * v.e24 * v.e24, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e34 * v.e34,
+                    4.0_f64 * (v.e14 * v.e14 * v.e23 * v.e23)
+                )),
+        "rotor_on_direction: V:normalized (V ~V = 1)"
+    );
     let _d12 = _fnma(
         v.s,
         x.e0234,
@@ -13263,6 +15440,11 @@ pub fn rotor_on_direction(v: Rotor, x: Direction) -> Direction {
 #[inline]
 #[must_use]
 pub fn translator_on_hyperplane(v: Translator, x: Hyperplane) -> Hyperplane {
+    debug_assert!(
+        (v.s * v.s - 1.0_f64) * (v.s * v.s - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(v.s * v.s * v.s, v.s, 2.0_f64)),
+        "translator_on_hyperplane: V:normalized (V ~V = 1)"
+    );
     let _d10 = _fma(
         v.e04,
         x.e4,
@@ -13285,6 +15467,11 @@ pub fn translator_on_hyperplane(v: Translator, x: Hyperplane) -> Hyperplane {
 #[inline]
 #[must_use]
 pub fn translator_on_plane(v: Translator, x: Plane) -> Plane {
+    debug_assert!(
+        (v.s * v.s - 1.0_f64) * (v.s * v.s - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(v.s * v.s * v.s, v.s, 2.0_f64)),
+        "translator_on_plane: V:normalized (V ~V = 1)"
+    );
     Plane {
         e01: _fnma(
             2.0_f64,
@@ -13322,6 +15509,11 @@ pub fn translator_on_plane(v: Translator, x: Plane) -> Plane {
 #[inline]
 #[must_use]
 pub fn translator_on_line(v: Translator, x: Line) -> Line {
+    debug_assert!(
+        (v.s * v.s - 1.0_f64) * (v.s * v.s - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(v.s * v.s * v.s, v.s, 2.0_f64)),
+        "translator_on_line: V:normalized (V ~V = 1)"
+    );
     Line {
         e012: _fma(2.0_f64, v.s * _fma(v.e04, x.e124, v.e03 * x.e123), x.e012),
         e013: _fma(2.0_f64, v.s * _fnma(v.e02, x.e123, v.e04 * x.e134), x.e013),
@@ -13343,6 +15535,11 @@ pub fn translator_on_line(v: Translator, x: Line) -> Line {
 #[inline]
 #[must_use]
 pub fn translator_on_point(v: Translator, x: Point) -> Point {
+    debug_assert!(
+        (v.s * v.s - 1.0_f64) * (v.s * v.s - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(v.s * v.s * v.s, v.s, 2.0_f64)),
+        "translator_on_point: V:normalized (V ~V = 1)"
+    );
     Point {
         e0123: _fnma(2.0_f64, v.s * v.e04 * x.e1234, x.e0123),
         e0124: _fma(2.0_f64, v.s * v.e03 * x.e1234, x.e0124),
@@ -13360,6 +15557,11 @@ pub fn translator_on_point(v: Translator, x: Point) -> Point {
 #[must_use]
 pub fn translator_on_direction(v: Translator, x: Direction) -> Direction {
     let _ = v;
+    debug_assert!(
+        (v.s * v.s - 1.0_f64) * (v.s * v.s - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(v.s * v.s * v.s, v.s, 2.0_f64)),
+        "translator_on_direction: V:normalized (V ~V = 1)"
+    );
     Direction {
         e0123: x.e0123,
         e0124: x.e0124,
@@ -13375,6 +15577,18 @@ pub fn translator_on_direction(v: Translator, x: Direction) -> Direction {
 #[inline]
 #[must_use]
 pub fn hyperplane_on_hyperplane(v: Hyperplane, x: Hyperplane) -> Hyperplane {
+    debug_assert!(
+        (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e4, v.e4, _fnma(v.e2, v.e2, 1.0_f64)))
+            * (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e4, v.e4, _fnma(v.e2, v.e2, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e4 * v.e4 * v.e4,
+                    v.e4,
+                    _fma(v.e2 * v.e2 * v.e2, v.e2, 2.0_f64)
+                ) + _fma(v.e3 * v.e3 * v.e3, v.e3, v.e1 * v.e1 * v.e1 * v.e1)),
+        "hyperplane_on_hyperplane: V:normalized (V ~V = 1)"
+    );
     let _t0 = v.e2 * x.e2;
     let _t1 = v.e3 * x.e3;
     let _t2 = v.e4 * x.e4;
@@ -13401,6 +15615,18 @@ pub fn hyperplane_on_hyperplane(v: Hyperplane, x: Hyperplane) -> Hyperplane {
 #[inline]
 #[must_use]
 pub fn hyperplane_on_plane(v: Hyperplane, x: Plane) -> Plane {
+    debug_assert!(
+        (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e4, v.e4, _fnma(v.e2, v.e2, 1.0_f64)))
+            * (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e4, v.e4, _fnma(v.e2, v.e2, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e4 * v.e4 * v.e4,
+                    v.e4,
+                    _fma(v.e2 * v.e2 * v.e2, v.e2, 2.0_f64)
+                ) + _fma(v.e3 * v.e3 * v.e3, v.e3, v.e1 * v.e1 * v.e1 * v.e1)),
+        "hyperplane_on_plane: V:normalized (V ~V = 1)"
+    );
     let _d17 = _fma(v.e4, x.e14, _fma(v.e3, x.e13, v.e2 * x.e12));
     let _d15 = _fma(
         v.e4,
@@ -13441,6 +15667,18 @@ pub fn hyperplane_on_plane(v: Hyperplane, x: Plane) -> Plane {
 #[inline]
 #[must_use]
 pub fn hyperplane_on_line(v: Hyperplane, x: Line) -> Line {
+    debug_assert!(
+        (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e4, v.e4, _fnma(v.e2, v.e2, 1.0_f64)))
+            * (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e4, v.e4, _fnma(v.e2, v.e2, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e4 * v.e4 * v.e4,
+                    v.e4,
+                    _fma(v.e2 * v.e2 * v.e2, v.e2, 2.0_f64)
+                ) + _fma(v.e3 * v.e3 * v.e3, v.e3, v.e1 * v.e1 * v.e1 * v.e1)),
+        "hyperplane_on_line: V:normalized (V ~V = 1)"
+    );
     let _d15 = _fnma(
         v.e0,
         x.e123,
@@ -13497,6 +15735,18 @@ pub fn hyperplane_on_line(v: Hyperplane, x: Line) -> Line {
 #[inline]
 #[must_use]
 pub fn hyperplane_on_point(v: Hyperplane, x: Point) -> Point {
+    debug_assert!(
+        (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e4, v.e4, _fnma(v.e2, v.e2, 1.0_f64)))
+            * (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e4, v.e4, _fnma(v.e2, v.e2, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e4 * v.e4 * v.e4,
+                    v.e4,
+                    _fma(v.e2 * v.e2 * v.e2, v.e2, 2.0_f64)
+                ) + _fma(v.e3 * v.e3 * v.e3, v.e3, v.e1 * v.e1 * v.e1 * v.e1)),
+        "hyperplane_on_point: V:normalized (V ~V = 1)"
+    );
     let _d10 = _fnma(
         v.e3,
         x.e0124,
@@ -13528,6 +15778,18 @@ pub fn hyperplane_on_point(v: Hyperplane, x: Point) -> Point {
 #[inline]
 #[must_use]
 pub fn hyperplane_on_direction(v: Hyperplane, x: Direction) -> Direction {
+    debug_assert!(
+        (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e4, v.e4, _fnma(v.e2, v.e2, 1.0_f64)))
+            * (_fma(v.e3, v.e3, v.e1 * v.e1) - _fnma(v.e4, v.e4, _fnma(v.e2, v.e2, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e4 * v.e4 * v.e4,
+                    v.e4,
+                    _fma(v.e2 * v.e2 * v.e2, v.e2, 2.0_f64)
+                ) + _fma(v.e3 * v.e3 * v.e3, v.e3, v.e1 * v.e1 * v.e1 * v.e1)),
+        "hyperplane_on_direction: V:normalized (V ~V = 1)"
+    );
     let _t0 = v.e4 * x.e0123;
     let _t1 = v.e2 * x.e0134;
     let _t2 = v.e3 * x.e0124;
@@ -13555,6 +15817,11 @@ pub fn hyperplane_on_direction(v: Hyperplane, x: Direction) -> Direction {
 #[inline]
 #[must_use]
 pub fn point_on_hyperplane(v: Point, x: Hyperplane) -> Hyperplane {
+    debug_assert!(
+        (v.e1234 * v.e1234 - 1.0_f64) * (v.e1234 * v.e1234 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(v.e1234 * v.e1234 * v.e1234, v.e1234, 2.0_f64)),
+        "point_on_hyperplane: V:normalized (V ~V = 1)"
+    );
     Hyperplane {
         e0: _fma(
             2.0_f64,
@@ -13580,6 +15847,11 @@ pub fn point_on_hyperplane(v: Point, x: Hyperplane) -> Hyperplane {
 #[inline]
 #[must_use]
 pub fn point_on_plane(v: Point, x: Plane) -> Plane {
+    debug_assert!(
+        (v.e1234 * v.e1234 - 1.0_f64) * (v.e1234 * v.e1234 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(v.e1234 * v.e1234 * v.e1234, v.e1234, 2.0_f64)),
+        "point_on_plane: V:normalized (V ~V = 1)"
+    );
     Plane {
         e01: 2.0_f64 * (v.e1234 * _fnma(v.e0124, x.e13, _fma(v.e0123, x.e14, v.e0134 * x.e12)))
             - x.e01,
@@ -13605,6 +15877,11 @@ pub fn point_on_plane(v: Point, x: Plane) -> Plane {
 #[inline]
 #[must_use]
 pub fn point_on_line(v: Point, x: Line) -> Line {
+    debug_assert!(
+        (v.e1234 * v.e1234 - 1.0_f64) * (v.e1234 * v.e1234 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(v.e1234 * v.e1234 * v.e1234, v.e1234, 2.0_f64)),
+        "point_on_line: V:normalized (V ~V = 1)"
+    );
     Line {
         e012: _fma(
             2.0_f64,
@@ -13650,6 +15927,11 @@ pub fn point_on_line(v: Point, x: Line) -> Line {
 #[inline]
 #[must_use]
 pub fn point_on_point(v: Point, x: Point) -> Point {
+    debug_assert!(
+        (v.e1234 * v.e1234 - 1.0_f64) * (v.e1234 * v.e1234 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(v.e1234 * v.e1234 * v.e1234, v.e1234, 2.0_f64)),
+        "point_on_point: V:normalized (V ~V = 1)"
+    );
     Point {
         e0123: 2.0_f64 * (v.e0123 * v.e1234 * x.e1234) - x.e0123,
         e0124: 2.0_f64 * (v.e0124 * v.e1234 * x.e1234) - x.e0124,
@@ -13667,6 +15949,11 @@ pub fn point_on_point(v: Point, x: Point) -> Point {
 #[must_use]
 pub fn point_on_direction(v: Point, x: Direction) -> Direction {
     let _ = v;
+    debug_assert!(
+        (v.e1234 * v.e1234 - 1.0_f64) * (v.e1234 * v.e1234 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(v.e1234 * v.e1234 * v.e1234, v.e1234, 2.0_f64)),
+        "point_on_direction: V:normalized (V ~V = 1)"
+    );
     Direction {
         e0123: -x.e0123,
         e0124: -x.e0124,
@@ -14499,6 +16786,277 @@ pub fn normalize_translator(x: Translator) -> Translator {
 #[inline]
 #[must_use]
 pub fn motor_on_unit_point_setup(m: Motor) -> MotorOnUnitPointCoefs {
+    debug_assert!(
+        (_fma(m.e34, m.e34, _fma(m.e14, m.e14, m.s * m.s))
+            + _fma(m.e1234, m.e1234, _fma(m.e23, m.e23, m.e12 * m.e12))
+            - _fnma(m.e24, m.e24, _fnma(m.e13, m.e13, 1.0_f64)))
+            * (_fma(m.e34, m.e34, _fma(m.e14, m.e14, m.s * m.s))
+                + _fma(m.e1234, m.e1234, _fma(m.e23, m.e23, m.e12 * m.e12))
+                - _fnma(m.e24, m.e24, _fnma(m.e13, m.e13, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e24 * m.e24 * m.e24,
+                    m.e24,
+                    _fma(m.e13 * m.e13 * m.e13, m.e13, 2.0_f64)
+                ) + (_fma(
+                    m.e34 * m.e34 * m.e34,
+                    m.e34,
+                    _fma(m.e14 * m.e14 * m.e14, m.e14, m.s * m.s * m.s * m.s)
+                ) + _fma(
+                    m.e1234 * m.e1234 * m.e1234,
+                    m.e1234,
+                    _fma(m.e23 * m.e23 * m.e23, m.e23, m.e12 * m.e12 * m.e12 * m.e12)
+                )))
+            && (_fnma(
+                2.0_f64,
+                m.e24 * m.e0134,
+                _fnma(
+                    2.0_f64,
+                    m.e03 * m.e12,
+                    _fma(2.0_f64, m.e34 * m.e0124, 2.0_f64 * (m.e02 * m.e13))
+                )
+            ) + _fnma(
+                2.0_f64,
+                m.e04 * m.e1234,
+                _fnma(
+                    2.0_f64,
+                    m.e01 * m.e23,
+                    _fma(2.0_f64, m.e14 * m.e0234, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                m.e24 * m.e0134,
+                _fnma(
+                    2.0_f64,
+                    m.e03 * m.e12,
+                    _fma(2.0_f64, m.e34 * m.e0124, 2.0_f64 * (m.e02 * m.e13))
+                )
+            ) + _fnma(
+                2.0_f64,
+                m.e04 * m.e1234,
+                _fnma(
+                    2.0_f64,
+                    m.e01 * m.e23,
+                    _fma(2.0_f64, m.e14 * m.e0234, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    m.e24 * m.e24 * m.e0134 * m.e0134,
+                    _fma(4.0_f64, m.e01 * m.e01 * m.e23 * m.e23, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    m.e14 * m.e14 * m.e0234 * m.e0234,
+                    _fma(
+                        4.0_f64,
+                        m.s * m.s * m.e0123 * m.e0123,
+                        4.0_f64 * (m.e03 * m.e03 * m.e12 * m.e12)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    m.e04 * m.e04 * m.e1234 * m.e1234,
+                    _fma(
+                        4.0_f64,
+                        m.e34 * m.e34 * m.e0124 * m.e0124,
+                        4.0_f64 * (m.e02 * m.e02 * m.e13 * m.e13)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                m.e34 * m.e0123,
+                _fnma(
+                    2.0_f64,
+                    m.e04 * m.e12,
+                    _fma(2.0_f64, m.e23 * m.e0134, 2.0_f64 * (m.e02 * m.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                m.e13 * m.e0234,
+                _fnma(
+                    2.0_f64,
+                    m.e01 * m.e24,
+                    _fma(2.0_f64, m.e03 * m.e1234, 2.0_f64 * (m.s * m.e0124))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                m.e34 * m.e0123,
+                _fnma(
+                    2.0_f64,
+                    m.e04 * m.e12,
+                    _fma(2.0_f64, m.e23 * m.e0134, 2.0_f64 * (m.e02 * m.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                m.e13 * m.e0234,
+                _fnma(
+                    2.0_f64,
+                    m.e01 * m.e24,
+                    _fma(2.0_f64, m.e03 * m.e1234, 2.0_f64 * (m.s * m.e0124))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    m.e23 * m.e23 * m.e0134 * m.e0134,
+                    _fma(4.0_f64, m.e01 * m.e01 * m.e24 * m.e24, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    m.e13 * m.e13 * m.e0234 * m.e0234,
+                    _fma(
+                        4.0_f64,
+                        m.e34 * m.e34 * m.e0123 * m.e0123,
+                        4.0_f64 * (m.e04 * m.e04 * m.e12 * m.e12)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    m.e03 * m.e03 * m.e1234 * m.e1234,
+                    _fma(
+                        4.0_f64,
+                        m.s * m.s * m.e0124 * m.e0124,
+                        4.0_f64 * (m.e02 * m.e02 * m.e14 * m.e14)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                m.e23 * m.e0124,
+                _fnma(
+                    2.0_f64,
+                    m.e04 * m.e13,
+                    _fma(2.0_f64, m.s * m.e0134, 2.0_f64 * (m.e03 * m.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                m.e02 * m.e1234,
+                _fnma(
+                    2.0_f64,
+                    m.e01 * m.e34,
+                    _fma(2.0_f64, m.e12 * m.e0234, 2.0_f64 * (m.e24 * m.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                m.e23 * m.e0124,
+                _fnma(
+                    2.0_f64,
+                    m.e04 * m.e13,
+                    _fma(2.0_f64, m.s * m.e0134, 2.0_f64 * (m.e03 * m.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                m.e02 * m.e1234,
+                _fnma(
+                    2.0_f64,
+                    m.e01 * m.e34,
+                    _fma(2.0_f64, m.e12 * m.e0234, 2.0_f64 * (m.e24 * m.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    m.s * m.s * m.e0134 * m.e0134,
+                    _fma(4.0_f64, m.e01 * m.e01 * m.e34 * m.e34, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    m.e12 * m.e12 * m.e0234 * m.e0234,
+                    _fma(
+                        4.0_f64,
+                        m.e24 * m.e24 * m.e0123 * m.e0123,
+                        4.0_f64 * (m.e04 * m.e04 * m.e13 * m.e13)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    m.e02 * m.e02 * m.e1234 * m.e1234,
+                    _fma(
+                        4.0_f64,
+                        m.e23 * m.e23 * m.e0124 * m.e0124,
+                        4.0_f64 * (m.e03 * m.e03 * m.e14 * m.e14)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                m.e14 * m.e0123,
+                _fnma(
+                    2.0_f64,
+                    m.e04 * m.e23,
+                    _fma(2.0_f64, m.s * m.e0234, 2.0_f64 * (m.e03 * m.e24))
+                )
+            ) + _fnma(
+                2.0_f64,
+                m.e12 * m.e0134,
+                _fnma(
+                    2.0_f64,
+                    m.e02 * m.e34,
+                    _fma(2.0_f64, m.e01 * m.e1234, 2.0_f64 * (m.e13 * m.e0124))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                m.e14 * m.e0123,
+                _fnma(
+                    2.0_f64,
+                    m.e04 * m.e23,
+                    _fma(2.0_f64, m.s * m.e0234, 2.0_f64 * (m.e03 * m.e24))
+                )
+            ) + _fnma(
+                2.0_f64,
+                m.e12 * m.e0134,
+                _fnma(
+                    2.0_f64,
+                    m.e02 * m.e34,
+                    _fma(2.0_f64, m.e01 * m.e1234, 2.0_f64 * (m.e13 * m.e0124))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    m.e12 * m.e12 * m.e0134 * m.e0134,
+                    _fma(4.0_f64, m.e02 * m.e02 * m.e34 * m.e34, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    m.s * m.s * m.e0234 * m.e0234,
+                    _fma(
+                        4.0_f64,
+                        m.e14 * m.e14 * m.e0123 * m.e0123,
+                        4.0_f64 * (m.e04 * m.e04 * m.e23 * m.e23)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    m.e01 * m.e01 * m.e1234 * m.e1234,
+                    _fma(
+                        4.0_f64,
+                        m.e13 * m.e13 * m.e0124 * m.e0124,
+                        4.0_f64 * (m.e03 * m.e03 * m.e24 * m.e24)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                m.e12 * m.e34,
+                _fnma(
+                    2.0_f64,
+                    m.e14 * m.e23,
+                    _fma(2.0_f64, m.s * m.e1234, 2.0_f64 * (m.e13 * m.e24))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                m.e12 * m.e34,
+                _fnma(
+                    2.0_f64,
+                    m.e14 * m.e23,
+                    _fma(2.0_f64, m.s * m.e1234, 2.0_f64 * (m.e13 * m.e24))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    m.s * m.s * m.e1234 * m.e1234,
+                    _fma(4.0_f64, m.e13 * m.e13 * m.e24 * m.e24, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    m.e12 * m.e12 * m.e34 * m.e34,
+                    4.0_f64 * (m.e14 * m.e14 * m.e23 * m.e23)
+                )),
+        "motor_on_unit_point_setup: M:normalized (M ~M = 1)"
+    );
     let _t0 = m.e14 * m.e14;
     let _t1 = m.e24 * m.e24;
     let _t2 = m.e34 * m.e34;
@@ -14596,6 +17154,11 @@ pub fn motor_on_unit_point_setup(m: Motor) -> MotorOnUnitPointCoefs {
 #[inline]
 #[must_use]
 pub fn motor_on_unit_point_apply(s: MotorOnUnitPointCoefs, p: Point) -> Point {
+    debug_assert!(
+        (p.e1234 - 1.0_f64) * (p.e1234 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(p.e1234, p.e1234, 2.0_f64)),
+        "motor_on_unit_point_apply: P:unit (weight 1)"
+    );
     Point {
         e0123: _fma(
             p.e0234,
@@ -14627,6 +17190,277 @@ pub fn motor_on_unit_point_apply(s: MotorOnUnitPointCoefs, p: Point) -> Point {
 #[inline]
 #[must_use]
 pub fn motor_on_hyperplane_setup(v: Motor) -> MotorOnHyperplaneCoefs {
+    debug_assert!(
+        (_fma(v.e34, v.e34, _fma(v.e14, v.e14, v.s * v.s))
+            + _fma(v.e1234, v.e1234, _fma(v.e23, v.e23, v.e12 * v.e12))
+            - _fnma(v.e24, v.e24, _fnma(v.e13, v.e13, 1.0_f64)))
+            * (_fma(v.e34, v.e34, _fma(v.e14, v.e14, v.s * v.s))
+                + _fma(v.e1234, v.e1234, _fma(v.e23, v.e23, v.e12 * v.e12))
+                - _fnma(v.e24, v.e24, _fnma(v.e13, v.e13, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e24 * v.e24 * v.e24,
+                    v.e24,
+                    _fma(v.e13 * v.e13 * v.e13, v.e13, 2.0_f64)
+                ) + (_fma(
+                    v.e34 * v.e34 * v.e34,
+                    v.e34,
+                    _fma(v.e14 * v.e14 * v.e14, v.e14, v.s * v.s * v.s * v.s)
+                ) + _fma(
+                    v.e1234 * v.e1234 * v.e1234,
+                    v.e1234,
+                    _fma(v.e23 * v.e23 * v.e23, v.e23, v.e12 * v.e12 * v.e12 * v.e12)
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e24 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e03 * v.e12,
+                    _fma(2.0_f64, v.e34 * v.e0124, 2.0_f64 * (v.e02 * v.e13))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e04 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e23,
+                    _fma(2.0_f64, v.e14 * v.e0234, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e24 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e03 * v.e12,
+                    _fma(2.0_f64, v.e34 * v.e0124, 2.0_f64 * (v.e02 * v.e13))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e04 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e23,
+                    _fma(2.0_f64, v.e14 * v.e0234, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.e24 * v.e24 * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e01 * v.e01 * v.e23 * v.e23, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.e14 * v.e14 * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.s * v.s * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e03 * v.e03 * v.e12 * v.e12)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e04 * v.e04 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.e34 * v.e34 * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e02 * v.e02 * v.e13 * v.e13)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e34 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e12,
+                    _fma(2.0_f64, v.e23 * v.e0134, 2.0_f64 * (v.e02 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e13 * v.e0234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e24,
+                    _fma(2.0_f64, v.e03 * v.e1234, 2.0_f64 * (v.s * v.e0124))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e34 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e12,
+                    _fma(2.0_f64, v.e23 * v.e0134, 2.0_f64 * (v.e02 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e13 * v.e0234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e24,
+                    _fma(2.0_f64, v.e03 * v.e1234, 2.0_f64 * (v.s * v.e0124))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.e23 * v.e23 * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e01 * v.e01 * v.e24 * v.e24, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.e13 * v.e13 * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.e34 * v.e34 * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e04 * v.e04 * v.e12 * v.e12)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e03 * v.e03 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.s * v.s * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e02 * v.e02 * v.e14 * v.e14)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e23 * v.e0124,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e13,
+                    _fma(2.0_f64, v.s * v.e0134, 2.0_f64 * (v.e03 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e02 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e34,
+                    _fma(2.0_f64, v.e12 * v.e0234, 2.0_f64 * (v.e24 * v.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e23 * v.e0124,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e13,
+                    _fma(2.0_f64, v.s * v.e0134, 2.0_f64 * (v.e03 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e02 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e34,
+                    _fma(2.0_f64, v.e12 * v.e0234, 2.0_f64 * (v.e24 * v.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e01 * v.e01 * v.e34 * v.e34, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.e24 * v.e24 * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e04 * v.e04 * v.e13 * v.e13)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e02 * v.e02 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.e23 * v.e23 * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e03 * v.e03 * v.e14 * v.e14)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e14 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e23,
+                    _fma(2.0_f64, v.s * v.e0234, 2.0_f64 * (v.e03 * v.e24))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e12 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e02 * v.e34,
+                    _fma(2.0_f64, v.e01 * v.e1234, 2.0_f64 * (v.e13 * v.e0124))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e14 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e23,
+                    _fma(2.0_f64, v.s * v.e0234, 2.0_f64 * (v.e03 * v.e24))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e12 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e02 * v.e34,
+                    _fma(2.0_f64, v.e01 * v.e1234, 2.0_f64 * (v.e13 * v.e0124))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e02 * v.e02 * v.e34 * v.e34, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.e14 * v.e14 * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e04 * v.e04 * v.e23 * v.e23)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e01 * v.e01 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.e13 * v.e13 * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e03 * v.e03 * v.e24 * v.e24)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e12 * v.e34,
+                _fnma(
+                    2.0_f64,
+                    v.e14 * v.e23,
+                    _fma(2.0_f64, v.s * v.e1234, 2.0_f64 * (v.e13 * v.e24))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e12 * v.e34,
+                _fnma(
+                    2.0_f64,
+                    v.e14 * v.e23,
+                    _fma(2.0_f64, v.s * v.e1234, 2.0_f64 * (v.e13 * v.e24))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e1234 * v.e1234,
+                    _fma(4.0_f64, v.e13 * v.e13 * v.e24 * v.e24, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e34 * v.e34,
+                    4.0_f64 * (v.e14 * v.e14 * v.e23 * v.e23)
+                )),
+        "motor_on_hyperplane_setup: V:normalized (V ~V = 1)"
+    );
     let _t0 = v.e12 * v.e12;
     let _t1 = v.e13 * v.e13;
     let _t2 = v.e14 * v.e14;
@@ -14755,6 +17589,277 @@ pub fn motor_on_hyperplane_apply(s: MotorOnHyperplaneCoefs, x: Hyperplane) -> Hy
 #[inline]
 #[must_use]
 pub fn motor_on_plane_setup(v: Motor) -> MotorOnPlaneCoefs {
+    debug_assert!(
+        (_fma(v.e34, v.e34, _fma(v.e14, v.e14, v.s * v.s))
+            + _fma(v.e1234, v.e1234, _fma(v.e23, v.e23, v.e12 * v.e12))
+            - _fnma(v.e24, v.e24, _fnma(v.e13, v.e13, 1.0_f64)))
+            * (_fma(v.e34, v.e34, _fma(v.e14, v.e14, v.s * v.s))
+                + _fma(v.e1234, v.e1234, _fma(v.e23, v.e23, v.e12 * v.e12))
+                - _fnma(v.e24, v.e24, _fnma(v.e13, v.e13, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e24 * v.e24 * v.e24,
+                    v.e24,
+                    _fma(v.e13 * v.e13 * v.e13, v.e13, 2.0_f64)
+                ) + (_fma(
+                    v.e34 * v.e34 * v.e34,
+                    v.e34,
+                    _fma(v.e14 * v.e14 * v.e14, v.e14, v.s * v.s * v.s * v.s)
+                ) + _fma(
+                    v.e1234 * v.e1234 * v.e1234,
+                    v.e1234,
+                    _fma(v.e23 * v.e23 * v.e23, v.e23, v.e12 * v.e12 * v.e12 * v.e12)
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e24 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e03 * v.e12,
+                    _fma(2.0_f64, v.e34 * v.e0124, 2.0_f64 * (v.e02 * v.e13))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e04 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e23,
+                    _fma(2.0_f64, v.e14 * v.e0234, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e24 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e03 * v.e12,
+                    _fma(2.0_f64, v.e34 * v.e0124, 2.0_f64 * (v.e02 * v.e13))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e04 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e23,
+                    _fma(2.0_f64, v.e14 * v.e0234, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.e24 * v.e24 * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e01 * v.e01 * v.e23 * v.e23, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.e14 * v.e14 * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.s * v.s * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e03 * v.e03 * v.e12 * v.e12)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e04 * v.e04 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.e34 * v.e34 * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e02 * v.e02 * v.e13 * v.e13)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e34 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e12,
+                    _fma(2.0_f64, v.e23 * v.e0134, 2.0_f64 * (v.e02 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e13 * v.e0234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e24,
+                    _fma(2.0_f64, v.e03 * v.e1234, 2.0_f64 * (v.s * v.e0124))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e34 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e12,
+                    _fma(2.0_f64, v.e23 * v.e0134, 2.0_f64 * (v.e02 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e13 * v.e0234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e24,
+                    _fma(2.0_f64, v.e03 * v.e1234, 2.0_f64 * (v.s * v.e0124))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.e23 * v.e23 * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e01 * v.e01 * v.e24 * v.e24, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.e13 * v.e13 * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.e34 * v.e34 * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e04 * v.e04 * v.e12 * v.e12)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e03 * v.e03 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.s * v.s * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e02 * v.e02 * v.e14 * v.e14)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e23 * v.e0124,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e13,
+                    _fma(2.0_f64, v.s * v.e0134, 2.0_f64 * (v.e03 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e02 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e34,
+                    _fma(2.0_f64, v.e12 * v.e0234, 2.0_f64 * (v.e24 * v.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e23 * v.e0124,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e13,
+                    _fma(2.0_f64, v.s * v.e0134, 2.0_f64 * (v.e03 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e02 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e34,
+                    _fma(2.0_f64, v.e12 * v.e0234, 2.0_f64 * (v.e24 * v.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e01 * v.e01 * v.e34 * v.e34, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.e24 * v.e24 * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e04 * v.e04 * v.e13 * v.e13)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e02 * v.e02 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.e23 * v.e23 * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e03 * v.e03 * v.e14 * v.e14)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e14 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e23,
+                    _fma(2.0_f64, v.s * v.e0234, 2.0_f64 * (v.e03 * v.e24))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e12 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e02 * v.e34,
+                    _fma(2.0_f64, v.e01 * v.e1234, 2.0_f64 * (v.e13 * v.e0124))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e14 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e23,
+                    _fma(2.0_f64, v.s * v.e0234, 2.0_f64 * (v.e03 * v.e24))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e12 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e02 * v.e34,
+                    _fma(2.0_f64, v.e01 * v.e1234, 2.0_f64 * (v.e13 * v.e0124))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e02 * v.e02 * v.e34 * v.e34, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.e14 * v.e14 * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e04 * v.e04 * v.e23 * v.e23)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e01 * v.e01 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.e13 * v.e13 * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e03 * v.e03 * v.e24 * v.e24)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e12 * v.e34,
+                _fnma(
+                    2.0_f64,
+                    v.e14 * v.e23,
+                    _fma(2.0_f64, v.s * v.e1234, 2.0_f64 * (v.e13 * v.e24))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e12 * v.e34,
+                _fnma(
+                    2.0_f64,
+                    v.e14 * v.e23,
+                    _fma(2.0_f64, v.s * v.e1234, 2.0_f64 * (v.e13 * v.e24))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e1234 * v.e1234,
+                    _fma(4.0_f64, v.e13 * v.e13 * v.e24 * v.e24, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e34 * v.e34,
+                    4.0_f64 * (v.e14 * v.e14 * v.e23 * v.e23)
+                )),
+        "motor_on_plane_setup: V:normalized (V ~V = 1)"
+    );
     let _t0 = v.e12 * v.e12;
     let _t1 = v.e13 * v.e13;
     let _t2 = v.e14 * v.e14;
@@ -14959,6 +18064,277 @@ pub fn motor_on_plane_apply(s: MotorOnPlaneCoefs, x: Plane) -> Plane {
 #[inline]
 #[must_use]
 pub fn motor_on_line_setup(v: Motor) -> MotorOnLineCoefs {
+    debug_assert!(
+        (_fma(v.e34, v.e34, _fma(v.e14, v.e14, v.s * v.s))
+            + _fma(v.e1234, v.e1234, _fma(v.e23, v.e23, v.e12 * v.e12))
+            - _fnma(v.e24, v.e24, _fnma(v.e13, v.e13, 1.0_f64)))
+            * (_fma(v.e34, v.e34, _fma(v.e14, v.e14, v.s * v.s))
+                + _fma(v.e1234, v.e1234, _fma(v.e23, v.e23, v.e12 * v.e12))
+                - _fnma(v.e24, v.e24, _fnma(v.e13, v.e13, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e24 * v.e24 * v.e24,
+                    v.e24,
+                    _fma(v.e13 * v.e13 * v.e13, v.e13, 2.0_f64)
+                ) + (_fma(
+                    v.e34 * v.e34 * v.e34,
+                    v.e34,
+                    _fma(v.e14 * v.e14 * v.e14, v.e14, v.s * v.s * v.s * v.s)
+                ) + _fma(
+                    v.e1234 * v.e1234 * v.e1234,
+                    v.e1234,
+                    _fma(v.e23 * v.e23 * v.e23, v.e23, v.e12 * v.e12 * v.e12 * v.e12)
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e24 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e03 * v.e12,
+                    _fma(2.0_f64, v.e34 * v.e0124, 2.0_f64 * (v.e02 * v.e13))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e04 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e23,
+                    _fma(2.0_f64, v.e14 * v.e0234, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e24 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e03 * v.e12,
+                    _fma(2.0_f64, v.e34 * v.e0124, 2.0_f64 * (v.e02 * v.e13))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e04 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e23,
+                    _fma(2.0_f64, v.e14 * v.e0234, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.e24 * v.e24 * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e01 * v.e01 * v.e23 * v.e23, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.e14 * v.e14 * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.s * v.s * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e03 * v.e03 * v.e12 * v.e12)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e04 * v.e04 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.e34 * v.e34 * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e02 * v.e02 * v.e13 * v.e13)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e34 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e12,
+                    _fma(2.0_f64, v.e23 * v.e0134, 2.0_f64 * (v.e02 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e13 * v.e0234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e24,
+                    _fma(2.0_f64, v.e03 * v.e1234, 2.0_f64 * (v.s * v.e0124))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e34 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e12,
+                    _fma(2.0_f64, v.e23 * v.e0134, 2.0_f64 * (v.e02 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e13 * v.e0234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e24,
+                    _fma(2.0_f64, v.e03 * v.e1234, 2.0_f64 * (v.s * v.e0124))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.e23 * v.e23 * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e01 * v.e01 * v.e24 * v.e24, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.e13 * v.e13 * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.e34 * v.e34 * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e04 * v.e04 * v.e12 * v.e12)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e03 * v.e03 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.s * v.s * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e02 * v.e02 * v.e14 * v.e14)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e23 * v.e0124,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e13,
+                    _fma(2.0_f64, v.s * v.e0134, 2.0_f64 * (v.e03 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e02 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e34,
+                    _fma(2.0_f64, v.e12 * v.e0234, 2.0_f64 * (v.e24 * v.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e23 * v.e0124,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e13,
+                    _fma(2.0_f64, v.s * v.e0134, 2.0_f64 * (v.e03 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e02 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e34,
+                    _fma(2.0_f64, v.e12 * v.e0234, 2.0_f64 * (v.e24 * v.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e01 * v.e01 * v.e34 * v.e34, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.e24 * v.e24 * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e04 * v.e04 * v.e13 * v.e13)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e02 * v.e02 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.e23 * v.e23 * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e03 * v.e03 * v.e14 * v.e14)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e14 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e23,
+                    _fma(2.0_f64, v.s * v.e0234, 2.0_f64 * (v.e03 * v.e24))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e12 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e02 * v.e34,
+                    _fma(2.0_f64, v.e01 * v.e1234, 2.0_f64 * (v.e13 * v.e0124))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e14 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e23,
+                    _fma(2.0_f64, v.s * v.e0234, 2.0_f64 * (v.e03 * v.e24))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e12 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e02 * v.e34,
+                    _fma(2.0_f64, v.e01 * v.e1234, 2.0_f64 * (v.e13 * v.e0124))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e02 * v.e02 * v.e34 * v.e34, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.e14 * v.e14 * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e04 * v.e04 * v.e23 * v.e23)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e01 * v.e01 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.e13 * v.e13 * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e03 * v.e03 * v.e24 * v.e24)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e12 * v.e34,
+                _fnma(
+                    2.0_f64,
+                    v.e14 * v.e23,
+                    _fma(2.0_f64, v.s * v.e1234, 2.0_f64 * (v.e13 * v.e24))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e12 * v.e34,
+                _fnma(
+                    2.0_f64,
+                    v.e14 * v.e23,
+                    _fma(2.0_f64, v.s * v.e1234, 2.0_f64 * (v.e13 * v.e24))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e1234 * v.e1234,
+                    _fma(4.0_f64, v.e13 * v.e13 * v.e24 * v.e24, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e34 * v.e34,
+                    4.0_f64 * (v.e14 * v.e14 * v.e23 * v.e23)
+                )),
+        "motor_on_line_setup: V:normalized (V ~V = 1)"
+    );
     let _t0 = v.e13 * v.e13;
     let _t1 = v.e14 * v.e14;
     let _t2 = v.e23 * v.e23;
@@ -15209,6 +18585,277 @@ pub fn motor_on_line_apply(s: MotorOnLineCoefs, x: Line) -> Line {
 #[inline]
 #[must_use]
 pub fn motor_on_point_setup(v: Motor) -> MotorOnPointCoefs {
+    debug_assert!(
+        (_fma(v.e34, v.e34, _fma(v.e14, v.e14, v.s * v.s))
+            + _fma(v.e1234, v.e1234, _fma(v.e23, v.e23, v.e12 * v.e12))
+            - _fnma(v.e24, v.e24, _fnma(v.e13, v.e13, 1.0_f64)))
+            * (_fma(v.e34, v.e34, _fma(v.e14, v.e14, v.s * v.s))
+                + _fma(v.e1234, v.e1234, _fma(v.e23, v.e23, v.e12 * v.e12))
+                - _fnma(v.e24, v.e24, _fnma(v.e13, v.e13, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e24 * v.e24 * v.e24,
+                    v.e24,
+                    _fma(v.e13 * v.e13 * v.e13, v.e13, 2.0_f64)
+                ) + (_fma(
+                    v.e34 * v.e34 * v.e34,
+                    v.e34,
+                    _fma(v.e14 * v.e14 * v.e14, v.e14, v.s * v.s * v.s * v.s)
+                ) + _fma(
+                    v.e1234 * v.e1234 * v.e1234,
+                    v.e1234,
+                    _fma(v.e23 * v.e23 * v.e23, v.e23, v.e12 * v.e12 * v.e12 * v.e12)
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e24 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e03 * v.e12,
+                    _fma(2.0_f64, v.e34 * v.e0124, 2.0_f64 * (v.e02 * v.e13))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e04 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e23,
+                    _fma(2.0_f64, v.e14 * v.e0234, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e24 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e03 * v.e12,
+                    _fma(2.0_f64, v.e34 * v.e0124, 2.0_f64 * (v.e02 * v.e13))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e04 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e23,
+                    _fma(2.0_f64, v.e14 * v.e0234, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.e24 * v.e24 * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e01 * v.e01 * v.e23 * v.e23, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.e14 * v.e14 * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.s * v.s * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e03 * v.e03 * v.e12 * v.e12)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e04 * v.e04 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.e34 * v.e34 * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e02 * v.e02 * v.e13 * v.e13)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e34 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e12,
+                    _fma(2.0_f64, v.e23 * v.e0134, 2.0_f64 * (v.e02 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e13 * v.e0234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e24,
+                    _fma(2.0_f64, v.e03 * v.e1234, 2.0_f64 * (v.s * v.e0124))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e34 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e12,
+                    _fma(2.0_f64, v.e23 * v.e0134, 2.0_f64 * (v.e02 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e13 * v.e0234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e24,
+                    _fma(2.0_f64, v.e03 * v.e1234, 2.0_f64 * (v.s * v.e0124))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.e23 * v.e23 * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e01 * v.e01 * v.e24 * v.e24, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.e13 * v.e13 * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.e34 * v.e34 * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e04 * v.e04 * v.e12 * v.e12)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e03 * v.e03 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.s * v.s * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e02 * v.e02 * v.e14 * v.e14)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e23 * v.e0124,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e13,
+                    _fma(2.0_f64, v.s * v.e0134, 2.0_f64 * (v.e03 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e02 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e34,
+                    _fma(2.0_f64, v.e12 * v.e0234, 2.0_f64 * (v.e24 * v.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e23 * v.e0124,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e13,
+                    _fma(2.0_f64, v.s * v.e0134, 2.0_f64 * (v.e03 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e02 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e34,
+                    _fma(2.0_f64, v.e12 * v.e0234, 2.0_f64 * (v.e24 * v.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e01 * v.e01 * v.e34 * v.e34, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.e24 * v.e24 * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e04 * v.e04 * v.e13 * v.e13)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e02 * v.e02 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.e23 * v.e23 * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e03 * v.e03 * v.e14 * v.e14)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e14 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e23,
+                    _fma(2.0_f64, v.s * v.e0234, 2.0_f64 * (v.e03 * v.e24))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e12 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e02 * v.e34,
+                    _fma(2.0_f64, v.e01 * v.e1234, 2.0_f64 * (v.e13 * v.e0124))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e14 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e23,
+                    _fma(2.0_f64, v.s * v.e0234, 2.0_f64 * (v.e03 * v.e24))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e12 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e02 * v.e34,
+                    _fma(2.0_f64, v.e01 * v.e1234, 2.0_f64 * (v.e13 * v.e0124))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e02 * v.e02 * v.e34 * v.e34, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.e14 * v.e14 * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e04 * v.e04 * v.e23 * v.e23)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e01 * v.e01 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.e13 * v.e13 * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e03 * v.e03 * v.e24 * v.e24)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e12 * v.e34,
+                _fnma(
+                    2.0_f64,
+                    v.e14 * v.e23,
+                    _fma(2.0_f64, v.s * v.e1234, 2.0_f64 * (v.e13 * v.e24))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e12 * v.e34,
+                _fnma(
+                    2.0_f64,
+                    v.e14 * v.e23,
+                    _fma(2.0_f64, v.s * v.e1234, 2.0_f64 * (v.e13 * v.e24))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e1234 * v.e1234,
+                    _fma(4.0_f64, v.e13 * v.e13 * v.e24 * v.e24, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e34 * v.e34,
+                    4.0_f64 * (v.e14 * v.e14 * v.e23 * v.e23)
+                )),
+        "motor_on_point_setup: V:normalized (V ~V = 1)"
+    );
     let _t0 = v.e14 * v.e14;
     let _t1 = v.e24 * v.e24;
     let _t2 = v.e34 * v.e34;
@@ -15337,6 +18984,277 @@ pub fn motor_on_point_apply(s: MotorOnPointCoefs, x: Point) -> Point {
 #[inline]
 #[must_use]
 pub fn motor_on_direction_setup(v: Motor) -> MotorOnDirectionCoefs {
+    debug_assert!(
+        (_fma(v.e34, v.e34, _fma(v.e14, v.e14, v.s * v.s))
+            + _fma(v.e1234, v.e1234, _fma(v.e23, v.e23, v.e12 * v.e12))
+            - _fnma(v.e24, v.e24, _fnma(v.e13, v.e13, 1.0_f64)))
+            * (_fma(v.e34, v.e34, _fma(v.e14, v.e14, v.s * v.s))
+                + _fma(v.e1234, v.e1234, _fma(v.e23, v.e23, v.e12 * v.e12))
+                - _fnma(v.e24, v.e24, _fnma(v.e13, v.e13, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    v.e24 * v.e24 * v.e24,
+                    v.e24,
+                    _fma(v.e13 * v.e13 * v.e13, v.e13, 2.0_f64)
+                ) + (_fma(
+                    v.e34 * v.e34 * v.e34,
+                    v.e34,
+                    _fma(v.e14 * v.e14 * v.e14, v.e14, v.s * v.s * v.s * v.s)
+                ) + _fma(
+                    v.e1234 * v.e1234 * v.e1234,
+                    v.e1234,
+                    _fma(v.e23 * v.e23 * v.e23, v.e23, v.e12 * v.e12 * v.e12 * v.e12)
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e24 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e03 * v.e12,
+                    _fma(2.0_f64, v.e34 * v.e0124, 2.0_f64 * (v.e02 * v.e13))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e04 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e23,
+                    _fma(2.0_f64, v.e14 * v.e0234, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e24 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e03 * v.e12,
+                    _fma(2.0_f64, v.e34 * v.e0124, 2.0_f64 * (v.e02 * v.e13))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e04 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e23,
+                    _fma(2.0_f64, v.e14 * v.e0234, 2.0_f64 * (v.s * v.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.e24 * v.e24 * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e01 * v.e01 * v.e23 * v.e23, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.e14 * v.e14 * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.s * v.s * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e03 * v.e03 * v.e12 * v.e12)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e04 * v.e04 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.e34 * v.e34 * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e02 * v.e02 * v.e13 * v.e13)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e34 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e12,
+                    _fma(2.0_f64, v.e23 * v.e0134, 2.0_f64 * (v.e02 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e13 * v.e0234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e24,
+                    _fma(2.0_f64, v.e03 * v.e1234, 2.0_f64 * (v.s * v.e0124))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e34 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e12,
+                    _fma(2.0_f64, v.e23 * v.e0134, 2.0_f64 * (v.e02 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e13 * v.e0234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e24,
+                    _fma(2.0_f64, v.e03 * v.e1234, 2.0_f64 * (v.s * v.e0124))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.e23 * v.e23 * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e01 * v.e01 * v.e24 * v.e24, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.e13 * v.e13 * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.e34 * v.e34 * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e04 * v.e04 * v.e12 * v.e12)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e03 * v.e03 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.s * v.s * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e02 * v.e02 * v.e14 * v.e14)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e23 * v.e0124,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e13,
+                    _fma(2.0_f64, v.s * v.e0134, 2.0_f64 * (v.e03 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e02 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e34,
+                    _fma(2.0_f64, v.e12 * v.e0234, 2.0_f64 * (v.e24 * v.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e23 * v.e0124,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e13,
+                    _fma(2.0_f64, v.s * v.e0134, 2.0_f64 * (v.e03 * v.e14))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e02 * v.e1234,
+                _fnma(
+                    2.0_f64,
+                    v.e01 * v.e34,
+                    _fma(2.0_f64, v.e12 * v.e0234, 2.0_f64 * (v.e24 * v.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e01 * v.e01 * v.e34 * v.e34, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.e24 * v.e24 * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e04 * v.e04 * v.e13 * v.e13)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e02 * v.e02 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.e23 * v.e23 * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e03 * v.e03 * v.e14 * v.e14)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e14 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e23,
+                    _fma(2.0_f64, v.s * v.e0234, 2.0_f64 * (v.e03 * v.e24))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e12 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e02 * v.e34,
+                    _fma(2.0_f64, v.e01 * v.e1234, 2.0_f64 * (v.e13 * v.e0124))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e14 * v.e0123,
+                _fnma(
+                    2.0_f64,
+                    v.e04 * v.e23,
+                    _fma(2.0_f64, v.s * v.e0234, 2.0_f64 * (v.e03 * v.e24))
+                )
+            ) + _fnma(
+                2.0_f64,
+                v.e12 * v.e0134,
+                _fnma(
+                    2.0_f64,
+                    v.e02 * v.e34,
+                    _fma(2.0_f64, v.e01 * v.e1234, 2.0_f64 * (v.e13 * v.e0124))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e0134 * v.e0134,
+                    _fma(4.0_f64, v.e02 * v.e02 * v.e34 * v.e34, 1.0_f64)
+                ) + (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e0234 * v.e0234,
+                    _fma(
+                        4.0_f64,
+                        v.e14 * v.e14 * v.e0123 * v.e0123,
+                        4.0_f64 * (v.e04 * v.e04 * v.e23 * v.e23)
+                    )
+                ) + _fma(
+                    4.0_f64,
+                    v.e01 * v.e01 * v.e1234 * v.e1234,
+                    _fma(
+                        4.0_f64,
+                        v.e13 * v.e13 * v.e0124 * v.e0124,
+                        4.0_f64 * (v.e03 * v.e03 * v.e24 * v.e24)
+                    )
+                )))
+            && (_fnma(
+                2.0_f64,
+                v.e12 * v.e34,
+                _fnma(
+                    2.0_f64,
+                    v.e14 * v.e23,
+                    _fma(2.0_f64, v.s * v.e1234, 2.0_f64 * (v.e13 * v.e24))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                v.e12 * v.e34,
+                _fnma(
+                    2.0_f64,
+                    v.e14 * v.e23,
+                    _fma(2.0_f64, v.s * v.e1234, 2.0_f64 * (v.e13 * v.e24))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    v.s * v.s * v.e1234 * v.e1234,
+                    _fma(4.0_f64, v.e13 * v.e13 * v.e24 * v.e24, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    v.e12 * v.e12 * v.e34 * v.e34,
+                    4.0_f64 * (v.e14 * v.e14 * v.e23 * v.e23)
+                )),
+        "motor_on_direction_setup: V:normalized (V ~V = 1)"
+    );
     let _t0 = v.e14 * v.e14;
     let _t1 = v.e24 * v.e24;
     let _t2 = v.e34 * v.e34;

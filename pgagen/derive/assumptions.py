@@ -10,8 +10,9 @@ applied to x"; it gets a warning that names the right-nested form.
 
 from __future__ import annotations
 
+from pgagen.core import ops
 from pgagen.core.kinds import canonical_kind
-from pgagen.frontend.expr import FunctionCall, Node, names, unparse
+from pgagen.frontend.expr import FunctionCall, Name, Node, names, unparse
 from pgagen.symbolic import multivector as S
 
 
@@ -27,17 +28,32 @@ def check_normalizable(mv: S.MV, name: str, kind: str) -> None:
 def assumption_warnings(tree: Node, inputs: list[tuple[str, str]],
                         assumptions: list[tuple[str, str]], dim: int) -> list[str]:
     """One line per assumption that does nothing: on an input the expression does not read,
-    or ``normalized`` on a point (P P̃ = 1 fixes the weight only up to sign; weight 1 is
-    ``unit``)."""
+    or ``normalized`` on a point that is never a sandwich operator or divisor (P P̃ = 1
+    fixes the weight only up to sign; weight 1 is ``unit``)."""
     kinds, used, out = dict(inputs), set(names(tree)), []
+    divisors = set(_divided_names(tree))
     for name, what in dict.fromkeys(assumptions):
         if name not in used:
             out.append(f"assumption '{name}:{what}' does nothing: the expression does not "
                        f"use {name}")
-        elif what == "normalized" and canonical_kind(kinds[name]) in ("point", f"grade{dim}"):
+        elif what == "normalized" and name not in divisors and \
+                canonical_kind(kinds[name]) in ("point", f"grade{dim}"):
             out.append(f"assumption '{name}:normalized' does nothing for a point (it fixes "
                        f"the weight only up to sign); for weight 1 declare {name}:unit")
     return out
+
+
+def _divided_names(tree: Node):
+    """The input names that are directly an argument an operation divides by (the
+    registry's ``divides``: a sandwich's operator, a divisor), where V Ṽ = 1 spares the
+    division."""
+    if isinstance(tree, FunctionCall):
+        divides = ops.BY_NAME[tree.func].divides if tree.func in ops.BY_NAME else ""
+        for i, arg in enumerate(tree.args):
+            if isinstance(arg, Name) and (divides == "all" or (divides, i) in
+                                          (("first", 0), ("second", 1))):
+                yield arg.id
+            yield from _divided_names(arg)
 
 
 def chain_warnings(tree: Node) -> list[str]:

@@ -4,14 +4,18 @@ A kernel derived under ``P:unit`` reads no weight and one derived under ``M:norm
 uses M M̃ = 1, so an input that breaks its assumption gives a wrong result of the right
 type.  Each such input gets a check: residuals that vanish when the assumption holds — the
 weight minus 1 for ``unit``; the coefficients of V Ṽ − 1 for ``normalized`` (in 3D the unit
-norm and the Study condition, the generators of the normalization ideal) — each within
-:data:`TOLERANCE` in absolute value.  Targets print them as debug assertions outside the
-kernel's program, so the counted code (§6) is the release code.
+norm and the Study condition, the generators of the normalization ideal).  A residual
+r = Σ t_k (t_k its terms) passes when r² ≤ tol² (1 + Σ t_k²): within :data:`TOLERANCE` of
+the size of its own terms, so that the rounding of a motor with a long translation (its
+Study terms grow with it) passes, and without ``abs`` or ``sqrt`` (a ``no_std`` crate has
+neither).  Targets print them as debug assertions outside the kernel's program, so the
+counted code (§6) is the release code.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from fractions import Fraction
 
 from pgagen.core import poly as P
 from pgagen.core.kinds import weight_blade
@@ -20,19 +24,21 @@ from pgagen.optimize.kernel import Kernel
 from pgagen.optimize.program import shape, signed
 from pgagen.symbolic import multivector as S
 
-#: the default absolute tolerance of a residual, per scalar type
-TOLERANCE = {"double": "1e-6", "float": "1e-3"}
+#: the default tolerance of a residual relative to its terms, per scalar type
+TOLERANCE = {"double": Fraction(1, 10 ** 6), "float": Fraction(1, 1000)}
 
 
 @dataclass(frozen=True)
 class Check:
-    """One input's assumption: ``|residual| <= tolerance`` for every residual, whose
-    variables are the input's fields (``fields[i]``: the blade of variable i)."""
+    """One input's assumption: ``residual² <= tolerance² · bound`` for every pair of
+    ``residuals`` and ``bounds`` (1 + the sum of the squares of the residual's terms),
+    whose variables are the input's fields (``fields[i]``: the blade of variable i)."""
 
     input: str
     assumption: str
     fields: tuple[str, ...]
     residuals: tuple[ir.Node, ...]
+    bounds: tuple[ir.Node, ...]
 
     @property
     def message(self) -> str:
@@ -51,7 +57,16 @@ def assumption_checks(k: Kernel) -> list[Check]:
             fields = tuple(v.blade for v in ctx.vars)
             polys = _unit(ctx, mv) if what == "unit" else _normalized(mv)
             out.append(Check(inp.name, what, fields,
-                             tuple(signed(shape(p, False)) for p in polys)))
+                             tuple(signed(shape(p, False)) for p in polys),
+                             tuple(signed(shape(_bound(p), False)) for p in polys)))
+    return out
+
+
+def _bound(p: P.Poly) -> P.Poly:
+    """1 + Σ t² over the terms t of p (a monomial code doubled is the monomial squared)."""
+    out = P.const(1)
+    for m, c in p.items():
+        P.add_into(out, {2 * m: c * c})
     return out
 
 

@@ -95,6 +95,11 @@ def test_assumptions_that_do_nothing_are_warnings(capsys):
     assert "'P:normalized' does nothing for a point" in k.warnings[0]
     assert "P:unit" in k.warnings[0]
     assert "the expression does not use Q" in k.warnings[1]
+    # a point as a sandwich operator: normalized spares the division, so no warning
+    reflect = [("V", "point"), ("X", "plane")]
+    k = _kernel("V >> X", reflect, {"V": "normalized"})
+    assert not k.warnings and not k.ops.get("div")
+    assert _kernel("V >> X", reflect, {}).ops.get("div")
     assert main(["count", "M >> P", "--dim", "3", "--in", "M:motor", "--in", "P:point",
                  "--assume", "P:normalized"]) == 0
     err = capsys.readouterr().err.strip().splitlines()

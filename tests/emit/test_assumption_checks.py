@@ -132,3 +132,23 @@ def test_python_checks_behind_the_option(tmp_path):
     bad = batch._replace(e123=np.array([1.0, 1.5]))
     with pytest.raises(AssertionError, match="P:unit"):
         mod.k(args["ok"][0], bad)
+
+
+def test_python_check_scales_with_the_terms(tmp_path):
+    """A normalized motor with a translation of 10⁴ units, its e01 off by 10⁻³ (float
+    rounding at that size): its Study residual is far above 1e-6 but within the tolerance
+    of its terms, so it passes; the same motor times 1.01 does not."""
+    lib = gen_kernel(tmp_path, EXPR, INS, ASSUME, lang="python")
+    spec = importlib.util.spec_from_file_location("pga3d_scaled", lib / "pga3d.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    mod.CHECK_ASSUMPTIONS = True
+    bivector = {"e23": 0.3, "e31": -0.2, "e12": 0.5, "e01": 1e4, "e02": -2e4, "e03": 3e4}
+    m = [float(c) for c in reference.evaluate_named("exp(B)", 3, {"B": bivector}, MOTOR)]
+    m[4] += 1e-3
+    study = 2 * (m[0] * m[7] - m[1] * m[4] - m[2] * m[5] - m[3] * m[6])
+    assert abs(study) > 1e-4                      # what an absolute 1e-6 check would trip
+    point = mod.Point(1.0, 0.3, -0.4, 0.5)
+    mod.k(mod.Motor(*m), point)
+    with pytest.raises(AssertionError, match="M:normalized"):
+        mod.k(mod.Motor(*(1.01 * c for c in m)), point)

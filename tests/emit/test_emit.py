@@ -421,6 +421,7 @@ def _check_literals(text: str, key: str, scalar: str) -> int:
             continue            # a Python batch form's shapes and row indices
         assert "pow(" not in line and "powf(" not in line and ".powi(" not in line
         assert "**" not in line
+        line = re.sub(r'"[^"]*"', '""', line)       # not a message string's text
         for m in TOKEN.finditer(re.sub(r";\s*\d+\]", "]", line)):   # not [T; N]'s length
             num = m.group("num")
             if num is None:

@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 
 from pgagen.emit.abi import ABI, ParamNames, field_name
-from pgagen.emit.checks import Check, assumption_checks
+from pgagen.emit.checks import TOLERANCE, Check, assumption_checks
 from pgagen.optimize import ir
 from pgagen.optimize.kernel import Kernel
 
@@ -288,8 +288,10 @@ class Target:
         out = []
         for check in assumption_checks(k):
             printer = self.printer(scalar, self._check_ref(k, check, names), lambda t: f"_t{t}")
-            residuals = [printer.expr(node) for node in check.residuals]
-            out += self.assert_lines(printer, abi, residuals, f"{k.spec.name}: {check.message}")
+            residuals = [(printer.expr(r), printer.expr(b))
+                         for r, b in zip(check.residuals, check.bounds)]
+            out += self.assert_lines(abi, residuals, f"{k.spec.name}: {check.message}",
+                                     printer.literal(TOLERANCE[scalar]))
             if helpers is not None:
                 helpers |= getattr(printer, "helpers", set())
         return out
@@ -302,11 +304,13 @@ class Target:
             return lambda i: param
         return lambda i: f"{param}.{field_name(check.fields[i])}"
 
-    def assert_lines(self, printer: Printer, abi: ABI, residuals: list[str],
-                     message: str) -> list[str]:
-        """Lines asserting in a debug build that every residual is at most the tolerance
-        in absolute value, failing with ``message``; none: no checks (GLSL)."""
+    def assert_lines(self, abi: ABI, residuals: list[tuple[str, str]], message: str,
+                     tolerance: str) -> list[str]:
+        """Lines asserting in a debug build ``r * r <= tol * tol * bound`` for every
+        (residual, bound) pair, failing with ``message`` (``tolerance``: the default as
+        this language's literal); none: no checks (GLSL)."""
         return []
+
 
     def result(self, k: Kernel, lines: list[str], values: list[str], unused: list[str],
                abi: ABI, scalar: str) -> list[str]:
@@ -348,3 +352,9 @@ class Target:
     def batch_symbols(self, bk, abi: ABI, file_names: dict) -> dict:
         """The manifest's symbols of batch kernel bk (setup, apply, the array loop)."""
         raise NotImplementedError
+
+
+def bounded(residuals: list[tuple[str, str]], tol: str, joiner: str) -> str:
+    """The condition of :meth:`Target.assert_lines` in C-like syntax: each pair as
+    ``(r) * (r) <= tol * tol * (bound)``, joined by ``joiner``."""
+    return joiner.join(f"({r}) * ({r}) <= {tol} * {tol} * ({b})" for r, b in residuals)

@@ -13,7 +13,7 @@ from pgagen.emit.escape import escape_for
 from pgagen.emit.forms.base import FormPrint
 from pgagen.emit.targets import c_forms
 from pgagen.emit.targets.operators import operator_rows
-from pgagen.emit.targets.base import Emission, Printer, Target
+from pgagen.emit.targets.base import Emission, Printer, Target, bounded, float_literal
 from pgagen.emit.targets.cpp import render_cpp
 from pgagen.optimize.kernel import Kernel
 
@@ -73,12 +73,11 @@ class CTarget(Target):
         return lines + [f"{ctype} r;"] + [f"r.{field_name(b.name)} = {v};"
                                           for b, v in zip(k.out_fields, values)] + ["return r;"]
 
-    def assert_lines(self, printer, abi, residuals, message):
+    def assert_lines(self, abi, residuals, message, tolerance):
         """``assert`` behind ``<PREFIX>_CHECK_ASSUMPTIONS`` (off by default), each residual
-        within ``<PREFIX>_ASSUMPTION_TOLERANCE``."""
+        within ``<PREFIX>_ASSUMPTION_TOLERANCE`` of its terms."""
         up = abi.prefix.upper()
-        cond = " && ".join(f"{printer.call('abs', [r])} <= {up}_ASSUMPTION_TOLERANCE"
-                           for r in residuals)
+        cond = bounded(residuals, f"{up}_ASSUMPTION_TOLERANCE", " && ")
         return [f"#ifdef {up}_CHECK_ASSUMPTIONS",
                 f'assert({cond} && "{escape_for(message, "c_string")}");', "#endif"]
 
@@ -119,7 +118,7 @@ class CTarget(Target):
             **em.common, guard=f"{prefix.upper()}_H",
             needs_math=any(r["c_math"] for r in em.rows), needs_size=bool(em.loops),
             checks=any(i.assumptions for k in em.kernels for i in k.ctx.inputs.values()),
-            tolerance=TOLERANCE[em.abi.scalar],
+            tolerance=float_literal(TOLERANCE[em.abi.scalar]),
             kernels=em.rows + em.loops, callables=callables, cpp_header=file_name("cpp", prefix))
         render_cpp(em, operators, callables)
 

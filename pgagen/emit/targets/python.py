@@ -16,7 +16,8 @@ from pgagen.emit.escape import escape_for
 from pgagen.emit.forms.base import FormPrint
 from pgagen.emit.forms.soa import streams
 from pgagen.optimize.cost import format_ops
-from pgagen.emit.targets.base import INDENT, Emission, Printer, Target
+from pgagen.emit.targets.base import (INDENT, Emission, Printer, Target, bounded,
+                                      float_literal)
 from pgagen.frontend.names import symbol
 from pgagen.optimize import ir
 from pgagen.optimize.kernel import Kernel
@@ -101,11 +102,11 @@ class PythonTarget(Target):
                 ["    " + line for line in lines]
         return lines
 
-    def assert_lines(self, printer, abi, residuals, message):
+    def assert_lines(self, abi, residuals, message, tolerance):
         """Behind the module's ``CHECK_ASSUMPTIONS`` (False by default): AssertionError
-        unless every residual is within ``ASSUMPTION_TOLERANCE`` (for arrays: everywhere)."""
-        cond = " & ".join(f"({printer.call('abs', [r])} <= ASSUMPTION_TOLERANCE)"
-                          for r in residuals)
+        unless every residual is within ``ASSUMPTION_TOLERANCE`` of its terms (for arrays:
+        everywhere)."""
+        cond = "(" + bounded(residuals, "ASSUMPTION_TOLERANCE", ") & (") + ")"
         return ["if CHECK_ASSUMPTIONS:",
                 f'{INDENT}_assumed({cond}, "{escape_for(message, "python_string")}")']
 
@@ -133,7 +134,8 @@ class PythonTarget(Target):
         """``<prefix>.py``: types, kernels, batch loops."""
         em.file_names["python"] = file_name("python", em.abi.prefix)
         em.files[em.file_names["python"]] = em.env.get_template("python/module.py.j2").render(
-            **em.common, kernels=em.rows + em.loops, tolerance=TOLERANCE["double"],
+            **em.common, kernels=em.rows + em.loops,
+            tolerance=float_literal(TOLERANCE["double"]),
             checks=any(i.assumptions for k in em.kernels for i in k.ctx.inputs.values()))
 
     def print_soa(self, em: Emission) -> FormPrint | None:

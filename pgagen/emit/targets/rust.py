@@ -15,14 +15,13 @@ from pgagen.core.targets import RESERVED, camel, file_name
 from pgagen.emit import lanes as L
 from pgagen.emit.abi import ABI, ParamNames, field_name, kernel_out_key
 from pgagen.emit.batch_rows import loop_inputs, setup_key
-from pgagen.emit.checks import TOLERANCE
 from pgagen.emit.escape import escape_for
 from pgagen.emit.forms.base import FormPrint
 from pgagen.emit.forms.linear import grid, setup_field
 from pgagen.emit.manifest import form_doc
 from pgagen.emit.targets.operators import method_rows, operator_rows, unary_rows
 from pgagen.emit.targets.base import (ATOM, INDENT, SUM, UNARY, Emission, Printer, Target,
-                                      float_literal)
+                                      bounded, float_literal)
 from pgagen.frontend.names import symbol
 from pgagen.optimize import ir
 from pgagen.optimize.kernel import Kernel
@@ -222,11 +221,10 @@ class RustTarget(Target):
                                         for b, v in zip(k.out_fields, values)))
         return lines + [f"{abi.rust(kernel_out_key(k))} {{ {fields} }}"]
 
-    def assert_lines(self, printer, abi, residuals, message):
+    def assert_lines(self, abi, residuals, message, tolerance):
         """``debug_assert!`` (on in debug builds, off with optimization), each residual
-        between -tolerance and tolerance (no ``abs``: the crate may be ``no_std``)."""
-        tol = TOLERANCE[abi.scalar]
-        cond = " && ".join(f"({r}) <= {tol} && ({r}) >= -{tol}" for r in residuals)
+        within the tolerance of its terms."""
+        cond = bounded(residuals, tolerance, " && ")
         return [f'debug_assert!({cond}, "{escape_for(message, "rust_string")}");']
 
     def kernel_row(self, k, abi, scalar, row):
