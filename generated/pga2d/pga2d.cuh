@@ -41,6 +41,19 @@
 #include <stddef.h>
 #endif
 
+/* Define PGA2D_CHECK_ASSUMPTIONS (off by default; NDEBUG turns it off too) to
+ * assert, in every kernel that assumes them, that its unit inputs have weight 1 and its
+ * normalized inputs V satisfy V ~V = 1: each residual r (the weight minus 1, a coefficient
+ * of V ~V - 1) within PGA2D_ASSUMPTION_TOLERANCE of its terms t,
+ * r^2 <= tol^2 (1 + sum t^2). The checks are outside the counted code: the ops of a kernel
+ * are those of the release build. */
+#ifdef PGA2D_CHECK_ASSUMPTIONS
+#include <assert.h>
+#ifndef PGA2D_ASSUMPTION_TOLERANCE
+#define PGA2D_ASSUMPTION_TOLERANCE 1e-06
+#endif
+#endif
+
 /* direction: e01, e20 */
 typedef struct pga2d_direction {
     double e01;
@@ -421,6 +434,9 @@ PGA2D_HD inline pga2d_line pga2d_line_from_normal_distance(double nx, double ny,
  */
 PGA2D_HD inline pga2d_motor pga2d_rotor_from_point_angle(pga2d_point P, double phi)
 {
+    #ifdef PGA2D_CHECK_ASSUMPTIONS
+    assert((P.e12 - 1.0) * (P.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + P.e12 * P.e12) && "rotor_from_point_angle: P:unit (weight 1)");
+    #endif
     const double _t0 = 0.5 * phi;
     const double _d3 = cos(_t0);
     const double _d4 = sin(_t0);
@@ -453,6 +469,12 @@ PGA2D_HD inline pga2d_translator pga2d_translator_from_vector(double x, double y
  */
 PGA2D_HD inline pga2d_point pga2d_motor_on_unit_point(pga2d_motor M, pga2d_point P)
 {
+    #ifdef PGA2D_CHECK_ASSUMPTIONS
+    assert((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12) && "motor_on_unit_point: M:normalized (M ~M = 1)");
+    #endif
+    #ifdef PGA2D_CHECK_ASSUMPTIONS
+    assert((P.e12 - 1.0) * (P.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + P.e12 * P.e12) && "motor_on_unit_point: P:unit (weight 1)");
+    #endif
     const double _d6 = M.e20 - M.e12 * P.e20;
     const double _d7 = M.e01 - M.e12 * P.e01;
     const double _d8 = 2.0 * (M.s * _d6 + M.e12 * _d7) + P.e01;
@@ -471,6 +493,12 @@ PGA2D_HD inline pga2d_point pga2d_motor_on_unit_point(pga2d_motor M, pga2d_point
  */
 PGA2D_HD inline pga2d_line pga2d_join_unit_points(pga2d_point P, pga2d_point Q)
 {
+    #ifdef PGA2D_CHECK_ASSUMPTIONS
+    assert((P.e12 - 1.0) * (P.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + P.e12 * P.e12) && "join_unit_points: P:unit (weight 1)");
+    #endif
+    #ifdef PGA2D_CHECK_ASSUMPTIONS
+    assert((Q.e12 - 1.0) * (Q.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + Q.e12 * Q.e12) && "join_unit_points: Q:unit (weight 1)");
+    #endif
     pga2d_line r;
     r.e0 = P.e20 * Q.e01 - P.e01 * Q.e20;
     r.e1 = P.e01 - Q.e01;
@@ -541,38 +569,32 @@ PGA2D_HD inline pga2d_line pga2d_line_perp_through_point(pga2d_line l, pga2d_poi
 
 /* line_parallel_through_point = (l | P) / P
  * PGA guided tour: division by a versor, eq. (59); left contraction, eq. (52)
- * strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
- * ops: 10 mul, 1 add, 2 neg, 1 div
+ * strategy: shared subexpressions
+ * ops: 5 mul, 1 add, 1 neg, 1 div
  */
 PGA2D_HD inline pga2d_line pga2d_line_parallel_through_point(pga2d_line l, pga2d_point P)
 {
-    const double _d9 = 1.0 / (P.e12 * P.e12);
-    const double _d8 = -(l.e2 * P.e12);
-    const double _d7 = l.e1 * P.e12;
-    const double _d11 = _d9 * (P.e01 * _d8 - P.e20 * _d7);
-    const double _d12 = P.e12 * _d7 * _d9;
-    const double _d13 = -(P.e12 * _d8 * _d9);
+    const double _d6 = 1.0 / (P.e12 * P.e12);
     pga2d_line r;
-    r.e0 = _d11;
-    r.e1 = _d12;
-    r.e2 = _d13;
+    r.e0 = -(P.e12 * (_d6 * (l.e2 * P.e01 + l.e1 * P.e20)));
+    r.e1 = l.e1;
+    r.e2 = l.e2;
     return r;
 }
 
 /* point_projected_on_line = inverse(l) * (l | P)
  * PGA guided tour: geometric product, eq. (27); inverse, eq. (59); left contraction, eq. (52)
  * strategy: shared subexpressions
- * ops: 14 mul, 4 add, 1 neg, 1 div
+ * ops: 12 mul, 4 add, 1 neg, 1 div
  */
 PGA2D_HD inline pga2d_point pga2d_point_projected_on_line(pga2d_line l, pga2d_point P)
 {
-    const double _t0 = l.e1 * l.e1 + l.e2 * l.e2;
-    const double _d6 = 1.0 / _t0;
+    const double _d6 = 1.0 / (l.e1 * l.e1 + l.e2 * l.e2);
     const double _d7 = l.e1 * P.e01 - l.e2 * P.e20;
     pga2d_point r;
     r.e01 = _d6 * (l.e1 * _d7 - l.e0 * l.e2 * P.e12);
     r.e20 = -(_d6 * (l.e0 * l.e1 * P.e12 + l.e2 * _d7));
-    r.e12 = P.e12 * (_d6 * _t0);
+    r.e12 = P.e12;
     return r;
 }
 
@@ -583,6 +605,12 @@ PGA2D_HD inline pga2d_point pga2d_point_projected_on_line(pga2d_line l, pga2d_po
  */
 PGA2D_HD inline double pga2d_distance_points(pga2d_point P, pga2d_point Q)
 {
+    #ifdef PGA2D_CHECK_ASSUMPTIONS
+    assert((P.e12 - 1.0) * (P.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + P.e12 * P.e12) && "distance_points: P:unit (weight 1)");
+    #endif
+    #ifdef PGA2D_CHECK_ASSUMPTIONS
+    assert((Q.e12 - 1.0) * (Q.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + Q.e12 * Q.e12) && "distance_points: Q:unit (weight 1)");
+    #endif
     return sqrt(P.e01 * (P.e01 - 2.0 * Q.e01) + P.e20 * (P.e20 - 2.0 * Q.e20) + Q.e01 * Q.e01 + Q.e20 * Q.e20);
 }
 
@@ -625,6 +653,9 @@ PGA2D_HD inline pga2d_motor pga2d_exp_bivector(pga2d_point B)
  */
 PGA2D_HD inline pga2d_point pga2d_log_motor(pga2d_motor M)
 {
+    #ifdef PGA2D_CHECK_ASSUMPTIONS
+    assert((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12) && "log_motor: M:normalized (M ~M = 1)");
+    #endif
     const double _d4 = M.e12 * M.e12;
     const double _d5 = acos(M.s);
     double _d6;
@@ -661,6 +692,9 @@ PGA2D_HD inline pga2d_point pga2d_log_motor(pga2d_motor M)
  */
 PGA2D_HD inline pga2d_motor pga2d_sqrt_motor(pga2d_motor M)
 {
+    #ifdef PGA2D_CHECK_ASSUMPTIONS
+    assert((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12) && "sqrt_motor: M:normalized (M ~M = 1)");
+    #endif
     double _d6;
     if (M.s < 0.0) {
         const double _d4 = M.e12 * M.e12;
@@ -688,6 +722,9 @@ PGA2D_HD inline pga2d_motor pga2d_sqrt_motor(pga2d_motor M)
  */
 PGA2D_HD inline pga2d_motor pga2d_interpolate_motor(pga2d_motor M, double t)
 {
+    #ifdef PGA2D_CHECK_ASSUMPTIONS
+    assert((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12) && "interpolate_motor: M:normalized (M ~M = 1)");
+    #endif
     const double _t0 = M.e12 * M.e12;
     const double _d5 = _t0;
     const double _d6 = acos(M.s);
@@ -795,6 +832,9 @@ PGA2D_HD inline pga2d_point pga2d_log_of_exp(pga2d_point B)
  */
 PGA2D_HD inline pga2d_motor pga2d_exp_of_log(pga2d_motor M)
 {
+    #ifdef PGA2D_CHECK_ASSUMPTIONS
+    assert((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12) && "exp_of_log: M:normalized (M ~M = 1)");
+    #endif
     const double _t0 = M.e12 * M.e12;
     const double _d4 = _t0;
     const double _d5 = acos(M.s);
@@ -847,6 +887,9 @@ PGA2D_HD inline pga2d_motor pga2d_exp_of_log(pga2d_motor M)
  */
 PGA2D_HD inline pga2d_motor pga2d_sqrt_squared(pga2d_motor M)
 {
+    #ifdef PGA2D_CHECK_ASSUMPTIONS
+    assert((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12) && "sqrt_squared: M:normalized (M ~M = 1)");
+    #endif
     const double _t0 = M.e12 * M.e12;
     double _d6;
     if (M.s < 0.0) {
@@ -2618,6 +2661,9 @@ PGA2D_HD inline pga2d_motor pga2d_lc_motor_motor(pga2d_motor a, pga2d_motor b)
  */
 PGA2D_HD inline pga2d_line pga2d_motor_on_line(pga2d_motor V, pga2d_line X)
 {
+    #ifdef PGA2D_CHECK_ASSUMPTIONS
+    assert((V.s * V.s + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e12 * V.e12 * V.e12 * V.e12) && "motor_on_line: V:normalized (V ~V = 1)");
+    #endif
     const double _d7 = V.s * X.e1 + V.e12 * X.e2;
     const double _d8 = V.e12 * X.e1 - V.s * X.e2;
     pga2d_line r;
@@ -2634,6 +2680,9 @@ PGA2D_HD inline pga2d_line pga2d_motor_on_line(pga2d_motor V, pga2d_line X)
  */
 PGA2D_HD inline pga2d_point pga2d_motor_on_point(pga2d_motor V, pga2d_point X)
 {
+    #ifdef PGA2D_CHECK_ASSUMPTIONS
+    assert((V.s * V.s + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e12 * V.e12 * V.e12 * V.e12) && "motor_on_point: V:normalized (V ~V = 1)");
+    #endif
     const double _d7 = V.e20 * X.e12 - V.e12 * X.e20;
     const double _d8 = V.e01 * X.e12 - V.e12 * X.e01;
     const double _d9 = 2.0 * (V.s * _d7 + V.e12 * _d8) + X.e01;
@@ -2652,6 +2701,9 @@ PGA2D_HD inline pga2d_point pga2d_motor_on_point(pga2d_motor V, pga2d_point X)
  */
 PGA2D_HD inline pga2d_direction pga2d_motor_on_direction(pga2d_motor V, pga2d_direction X)
 {
+    #ifdef PGA2D_CHECK_ASSUMPTIONS
+    assert((V.s * V.s + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e12 * V.e12 * V.e12 * V.e12) && "motor_on_direction: V:normalized (V ~V = 1)");
+    #endif
     pga2d_direction r;
     r.e01 = X.e01 - 2.0 * (V.e12 * (V.e12 * X.e01 + V.s * X.e20));
     r.e20 = 2.0 * (V.e12 * (V.s * X.e01 - V.e12 * X.e20)) + X.e20;
@@ -2665,6 +2717,9 @@ PGA2D_HD inline pga2d_direction pga2d_motor_on_direction(pga2d_motor V, pga2d_di
  */
 PGA2D_HD inline pga2d_line pga2d_rotor_on_line(pga2d_rotor V, pga2d_line X)
 {
+    #ifdef PGA2D_CHECK_ASSUMPTIONS
+    assert((V.s * V.s + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e12 * V.e12 * V.e12 * V.e12) && "rotor_on_line: V:normalized (V ~V = 1)");
+    #endif
     pga2d_line r;
     r.e0 = X.e0;
     r.e1 = 2.0 * (V.e12 * (V.s * X.e2 - V.e12 * X.e1)) + X.e1;
@@ -2679,6 +2734,9 @@ PGA2D_HD inline pga2d_line pga2d_rotor_on_line(pga2d_rotor V, pga2d_line X)
  */
 PGA2D_HD inline pga2d_point pga2d_rotor_on_point(pga2d_rotor V, pga2d_point X)
 {
+    #ifdef PGA2D_CHECK_ASSUMPTIONS
+    assert((V.s * V.s + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e12 * V.e12 * V.e12 * V.e12) && "rotor_on_point: V:normalized (V ~V = 1)");
+    #endif
     pga2d_point r;
     r.e01 = X.e01 - 2.0 * (V.e12 * (V.e12 * X.e01 + V.s * X.e20));
     r.e20 = 2.0 * (V.e12 * (V.s * X.e01 - V.e12 * X.e20)) + X.e20;
@@ -2693,6 +2751,9 @@ PGA2D_HD inline pga2d_point pga2d_rotor_on_point(pga2d_rotor V, pga2d_point X)
  */
 PGA2D_HD inline pga2d_direction pga2d_rotor_on_direction(pga2d_rotor V, pga2d_direction X)
 {
+    #ifdef PGA2D_CHECK_ASSUMPTIONS
+    assert((V.s * V.s + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e12 * V.e12 * V.e12 * V.e12) && "rotor_on_direction: V:normalized (V ~V = 1)");
+    #endif
     pga2d_direction r;
     r.e01 = X.e01 - 2.0 * (V.e12 * (V.e12 * X.e01 + V.s * X.e20));
     r.e20 = 2.0 * (V.e12 * (V.s * X.e01 - V.e12 * X.e20)) + X.e20;
@@ -2706,6 +2767,9 @@ PGA2D_HD inline pga2d_direction pga2d_rotor_on_direction(pga2d_rotor V, pga2d_di
  */
 PGA2D_HD inline pga2d_line pga2d_translator_on_line(pga2d_translator V, pga2d_line X)
 {
+    #ifdef PGA2D_CHECK_ASSUMPTIONS
+    assert((V.s * V.s - 1.0) * (V.s * V.s - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s) && "translator_on_line: V:normalized (V ~V = 1)");
+    #endif
     const double _d6 = V.e01 * X.e1 - V.e20 * X.e2;
     const double _d7 = X.e0 + 2.0 * (V.s * _d6);
     pga2d_line r;
@@ -2722,6 +2786,9 @@ PGA2D_HD inline pga2d_line pga2d_translator_on_line(pga2d_translator V, pga2d_li
  */
 PGA2D_HD inline pga2d_point pga2d_translator_on_point(pga2d_translator V, pga2d_point X)
 {
+    #ifdef PGA2D_CHECK_ASSUMPTIONS
+    assert((V.s * V.s - 1.0) * (V.s * V.s - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s) && "translator_on_point: V:normalized (V ~V = 1)");
+    #endif
     const double _d6 = V.e20 * X.e12;
     const double _d8 = X.e01 + 2.0 * (V.s * _d6);
     const double _d7 = V.e01 * X.e12;
@@ -2741,6 +2808,9 @@ PGA2D_HD inline pga2d_point pga2d_translator_on_point(pga2d_translator V, pga2d_
 PGA2D_HD inline pga2d_direction pga2d_translator_on_direction(pga2d_translator V, pga2d_direction X)
 {
     (void)V;
+    #ifdef PGA2D_CHECK_ASSUMPTIONS
+    assert((V.s * V.s - 1.0) * (V.s * V.s - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s) && "translator_on_direction: V:normalized (V ~V = 1)");
+    #endif
     pga2d_direction r;
     r.e01 = X.e01;
     r.e20 = X.e20;
@@ -2754,6 +2824,9 @@ PGA2D_HD inline pga2d_direction pga2d_translator_on_direction(pga2d_translator V
  */
 PGA2D_HD inline pga2d_line pga2d_line_on_line(pga2d_line V, pga2d_line X)
 {
+    #ifdef PGA2D_CHECK_ASSUMPTIONS
+    assert((V.e1 * V.e1 + V.e2 * V.e2 - 1.0) * (V.e1 * V.e1 + V.e2 * V.e2 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.e1 * V.e1 * V.e1 * V.e1 + V.e2 * V.e2 * V.e2 * V.e2) && "line_on_line: V:normalized (V ~V = 1)");
+    #endif
     const double _t0 = V.e1 * X.e1 + V.e2 * X.e2;
     pga2d_line r;
     r.e0 = X.e0 - 2.0 * (V.e0 * _t0);
@@ -2769,6 +2842,9 @@ PGA2D_HD inline pga2d_line pga2d_line_on_line(pga2d_line V, pga2d_line X)
  */
 PGA2D_HD inline pga2d_point pga2d_line_on_point(pga2d_line V, pga2d_point X)
 {
+    #ifdef PGA2D_CHECK_ASSUMPTIONS
+    assert((V.e1 * V.e1 + V.e2 * V.e2 - 1.0) * (V.e1 * V.e1 + V.e2 * V.e2 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.e1 * V.e1 * V.e1 * V.e1 + V.e2 * V.e2 * V.e2 * V.e2) && "line_on_point: V:normalized (V ~V = 1)");
+    #endif
     const double _t0 = V.e2 * X.e01;
     const double _t1 = V.e0 * X.e12;
     pga2d_point r;
@@ -2785,6 +2861,9 @@ PGA2D_HD inline pga2d_point pga2d_line_on_point(pga2d_line V, pga2d_point X)
  */
 PGA2D_HD inline pga2d_direction pga2d_line_on_direction(pga2d_line V, pga2d_direction X)
 {
+    #ifdef PGA2D_CHECK_ASSUMPTIONS
+    assert((V.e1 * V.e1 + V.e2 * V.e2 - 1.0) * (V.e1 * V.e1 + V.e2 * V.e2 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.e1 * V.e1 * V.e1 * V.e1 + V.e2 * V.e2 * V.e2 * V.e2) && "line_on_direction: V:normalized (V ~V = 1)");
+    #endif
     const double _d5 = V.e2 * X.e20 - V.e1 * X.e01;
     const double _d6 = X.e01 + 2.0 * (V.e1 * _d5);
     const double _d7 = X.e20 - 2.0 * (V.e2 * _d5);
@@ -2801,6 +2880,9 @@ PGA2D_HD inline pga2d_direction pga2d_line_on_direction(pga2d_line V, pga2d_dire
  */
 PGA2D_HD inline pga2d_line pga2d_point_on_line(pga2d_point V, pga2d_line X)
 {
+    #ifdef PGA2D_CHECK_ASSUMPTIONS
+    assert((V.e12 * V.e12 - 1.0) * (V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.e12 * V.e12 * V.e12 * V.e12) && "point_on_line: V:normalized (V ~V = 1)");
+    #endif
     pga2d_line r;
     r.e0 = 2.0 * (V.e12 * (V.e20 * X.e1 + V.e01 * X.e2)) + X.e0;
     r.e1 = -X.e1;
@@ -2815,6 +2897,9 @@ PGA2D_HD inline pga2d_line pga2d_point_on_line(pga2d_point V, pga2d_line X)
  */
 PGA2D_HD inline pga2d_point pga2d_point_on_point(pga2d_point V, pga2d_point X)
 {
+    #ifdef PGA2D_CHECK_ASSUMPTIONS
+    assert((V.e12 * V.e12 - 1.0) * (V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.e12 * V.e12 * V.e12 * V.e12) && "point_on_point: V:normalized (V ~V = 1)");
+    #endif
     pga2d_point r;
     r.e01 = 2.0 * (V.e01 * V.e12 * X.e12) - X.e01;
     r.e20 = 2.0 * (V.e20 * V.e12 * X.e12) - X.e20;
@@ -2830,6 +2915,9 @@ PGA2D_HD inline pga2d_point pga2d_point_on_point(pga2d_point V, pga2d_point X)
 PGA2D_HD inline pga2d_direction pga2d_point_on_direction(pga2d_point V, pga2d_direction X)
 {
     (void)V;
+    #ifdef PGA2D_CHECK_ASSUMPTIONS
+    assert((V.e12 * V.e12 - 1.0) * (V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.e12 * V.e12 * V.e12 * V.e12) && "point_on_direction: V:normalized (V ~V = 1)");
+    #endif
     pga2d_direction r;
     r.e01 = -X.e01;
     r.e20 = -X.e20;
@@ -3085,6 +3173,9 @@ PGA2D_HD inline pga2d_translator pga2d_normalize_translator(pga2d_translator X)
  */
 PGA2D_HD inline pga2d_motor_on_unit_point_coefs pga2d_motor_on_unit_point_setup(pga2d_motor M)
 {
+    #ifdef PGA2D_CHECK_ASSUMPTIONS
+    assert((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12) && "motor_on_unit_point_setup: M:normalized (M ~M = 1)");
+    #endif
     pga2d_motor_on_unit_point_coefs r;
     r.c0 = M.s * M.s - M.e12 * M.e12;
     r.c1 = -(2.0 * (M.s * M.e12));
@@ -3099,6 +3190,9 @@ PGA2D_HD inline pga2d_motor_on_unit_point_coefs pga2d_motor_on_unit_point_setup(
  */
 PGA2D_HD inline pga2d_point pga2d_motor_on_unit_point_apply(pga2d_motor_on_unit_point_coefs S, pga2d_point P)
 {
+    #ifdef PGA2D_CHECK_ASSUMPTIONS
+    assert((P.e12 - 1.0) * (P.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + P.e12 * P.e12) && "motor_on_unit_point_apply: P:unit (weight 1)");
+    #endif
     pga2d_point r;
     r.e01 = P.e01 * S.c0 + P.e20 * S.c1 + S.e01_1;
     r.e20 = P.e20 * S.c0 + S.e20_1 - P.e01 * S.c1;
@@ -3112,6 +3206,9 @@ PGA2D_HD inline pga2d_point pga2d_motor_on_unit_point_apply(pga2d_motor_on_unit_
  */
 PGA2D_HD inline pga2d_motor_on_line_coefs pga2d_motor_on_line_setup(pga2d_motor V)
 {
+    #ifdef PGA2D_CHECK_ASSUMPTIONS
+    assert((V.s * V.s + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e12 * V.e12 * V.e12 * V.e12) && "motor_on_line_setup: V:normalized (V ~V = 1)");
+    #endif
     pga2d_motor_on_line_coefs r;
     r.e0_e1 = 2.0 * (V.s * V.e01 + V.e20 * V.e12);
     r.e0_e2 = 2.0 * (V.e01 * V.e12 - V.s * V.e20);
@@ -3139,6 +3236,9 @@ PGA2D_HD inline pga2d_line pga2d_motor_on_line_apply(pga2d_motor_on_line_coefs S
  */
 PGA2D_HD inline pga2d_motor_on_point_coefs pga2d_motor_on_point_setup(pga2d_motor V)
 {
+    #ifdef PGA2D_CHECK_ASSUMPTIONS
+    assert((V.s * V.s + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e12 * V.e12 * V.e12 * V.e12) && "motor_on_point_setup: V:normalized (V ~V = 1)");
+    #endif
     pga2d_motor_on_point_coefs r;
     r.c0 = V.s * V.s - V.e12 * V.e12;
     r.c1 = -(2.0 * (V.s * V.e12));
@@ -3166,6 +3266,9 @@ PGA2D_HD inline pga2d_point pga2d_motor_on_point_apply(pga2d_motor_on_point_coef
  */
 PGA2D_HD inline pga2d_motor_on_direction_coefs pga2d_motor_on_direction_setup(pga2d_motor V)
 {
+    #ifdef PGA2D_CHECK_ASSUMPTIONS
+    assert((V.s * V.s + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e12 * V.e12 - 1.0) <= PGA2D_ASSUMPTION_TOLERANCE * PGA2D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e12 * V.e12 * V.e12 * V.e12) && "motor_on_direction_setup: V:normalized (V ~V = 1)");
+    #endif
     pga2d_motor_on_direction_coefs r;
     r.c0 = V.s * V.s - V.e12 * V.e12;
     r.c1 = -(2.0 * (V.s * V.e12));

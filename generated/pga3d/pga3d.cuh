@@ -41,6 +41,19 @@
 #include <stddef.h>
 #endif
 
+/* Define PGA3D_CHECK_ASSUMPTIONS (off by default; NDEBUG turns it off too) to
+ * assert, in every kernel that assumes them, that its unit inputs have weight 1 and its
+ * normalized inputs V satisfy V ~V = 1: each residual r (the weight minus 1, a coefficient
+ * of V ~V - 1) within PGA3D_ASSUMPTION_TOLERANCE of its terms t,
+ * r^2 <= tol^2 (1 + sum t^2). The checks are outside the counted code: the ops of a kernel
+ * are those of the release build. */
+#ifdef PGA3D_CHECK_ASSUMPTIONS
+#include <assert.h>
+#ifndef PGA3D_ASSUMPTION_TOLERANCE
+#define PGA3D_ASSUMPTION_TOLERANCE 1e-06
+#endif
+#endif
+
 /* direction: e032, e013, e021 */
 typedef struct pga3d_direction {
     double e032;
@@ -626,6 +639,9 @@ PGA3D_HD inline pga3d_plane pga3d_plane_from_normal_distance(double nx, double n
  */
 PGA3D_HD inline pga3d_motor pga3d_rotor_from_line_angle(pga3d_line L, double phi)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((L.e23 * L.e23 + L.e31 * L.e31 + L.e12 * L.e12 - 1.0) * (L.e23 * L.e23 + L.e31 * L.e31 + L.e12 * L.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + L.e23 * L.e23 * L.e23 * L.e23 + L.e31 * L.e31 * L.e31 * L.e31 + L.e12 * L.e12 * L.e12 * L.e12) && (-(2.0 * (L.e23 * L.e01) + 2.0 * (L.e31 * L.e02) + 2.0 * (L.e12 * L.e03))) * (-(2.0 * (L.e23 * L.e01) + 2.0 * (L.e31 * L.e02) + 2.0 * (L.e12 * L.e03))) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (L.e23 * L.e23 * L.e01 * L.e01) + 4.0 * (L.e31 * L.e31 * L.e02 * L.e02) + 4.0 * (L.e12 * L.e12 * L.e03 * L.e03)) && "rotor_from_line_angle: L:normalized (L ~L = 1)");
+    #endif
     const double _t0 = 0.5 * phi;
     const double _d7 = cos(_t0);
     const double _d8 = sin(_t0);
@@ -663,6 +679,12 @@ PGA3D_HD inline pga3d_translator pga3d_translator_from_vector(double x, double y
  */
 PGA3D_HD inline pga3d_point pga3d_motor_on_unit_point(pga3d_motor M, pga3d_point P)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12) && (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123)) && "motor_on_unit_point: M:normalized (M ~M = 1)");
+    #endif
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((P.e123 - 1.0) * (P.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + P.e123 * P.e123) && "motor_on_unit_point: P:unit (weight 1)");
+    #endif
     const double _d12 = M.e23 * P.e021 - M.e02 - M.e12 * P.e032;
     const double _d13 = M.e03 + M.e23 * P.e013 - M.e31 * P.e032;
     const double _d11 = M.e01 + M.e31 * P.e021 - M.e12 * P.e013;
@@ -684,6 +706,12 @@ PGA3D_HD inline pga3d_point pga3d_motor_on_unit_point(pga3d_motor M, pga3d_point
  */
 PGA3D_HD inline pga3d_line pga3d_join_unit_points(pga3d_point P, pga3d_point Q)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((P.e123 - 1.0) * (P.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + P.e123 * P.e123) && "join_unit_points: P:unit (weight 1)");
+    #endif
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((Q.e123 - 1.0) * (Q.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + Q.e123 * Q.e123) && "join_unit_points: Q:unit (weight 1)");
+    #endif
     pga3d_line r;
     r.e23 = Q.e032 - P.e032;
     r.e31 = Q.e013 - P.e013;
@@ -728,6 +756,15 @@ PGA3D_HD inline pga3d_multivector pga3d_gp_multivector_multivector(pga3d_multive
  */
 PGA3D_HD inline pga3d_point pga3d_motor_after_motor(pga3d_motor A, pga3d_motor B, pga3d_point P)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((A.s * A.s + A.e23 * A.e23 + A.e31 * A.e31 + A.e12 * A.e12 - 1.0) * (A.s * A.s + A.e23 * A.e23 + A.e31 * A.e31 + A.e12 * A.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + A.s * A.s * A.s * A.s + A.e23 * A.e23 * A.e23 * A.e23 + A.e31 * A.e31 * A.e31 * A.e31 + A.e12 * A.e12 * A.e12 * A.e12) && (2.0 * (A.s * A.e0123) - 2.0 * (A.e23 * A.e01) - 2.0 * (A.e31 * A.e02) - 2.0 * (A.e12 * A.e03)) * (2.0 * (A.s * A.e0123) - 2.0 * (A.e23 * A.e01) - 2.0 * (A.e31 * A.e02) - 2.0 * (A.e12 * A.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (A.e23 * A.e23 * A.e01 * A.e01) + 4.0 * (A.e31 * A.e31 * A.e02 * A.e02) + 4.0 * (A.e12 * A.e12 * A.e03 * A.e03) + 4.0 * (A.s * A.s * A.e0123 * A.e0123)) && "motor_after_motor: A:normalized (A ~A = 1)");
+    #endif
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((B.s * B.s + B.e23 * B.e23 + B.e31 * B.e31 + B.e12 * B.e12 - 1.0) * (B.s * B.s + B.e23 * B.e23 + B.e31 * B.e31 + B.e12 * B.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + B.s * B.s * B.s * B.s + B.e23 * B.e23 * B.e23 * B.e23 + B.e31 * B.e31 * B.e31 * B.e31 + B.e12 * B.e12 * B.e12 * B.e12) && (2.0 * (B.s * B.e0123) - 2.0 * (B.e23 * B.e01) - 2.0 * (B.e31 * B.e02) - 2.0 * (B.e12 * B.e03)) * (2.0 * (B.s * B.e0123) - 2.0 * (B.e23 * B.e01) - 2.0 * (B.e31 * B.e02) - 2.0 * (B.e12 * B.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (B.e23 * B.e23 * B.e01 * B.e01) + 4.0 * (B.e31 * B.e31 * B.e02 * B.e02) + 4.0 * (B.e12 * B.e12 * B.e03 * B.e03) + 4.0 * (B.s * B.s * B.e0123 * B.e0123)) && "motor_after_motor: B:normalized (B ~B = 1)");
+    #endif
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((P.e123 - 1.0) * (P.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + P.e123 * P.e123) && "motor_after_motor: P:unit (weight 1)");
+    #endif
     const double _d19 = B.e01 + B.e31 * P.e021 - B.e12 * P.e013;
     const double _d20 = B.e23 * P.e021 - B.e02 - B.e12 * P.e032;
     const double _d21 = B.e03 + B.e23 * P.e013 - B.e31 * P.e032;
@@ -824,59 +861,49 @@ PGA3D_HD inline pga3d_plane pga3d_plane_perp_line_through_point(pga3d_line L, pg
 
 /* plane_parallel_through_point = (p | P) / P
  * PGA guided tour: division by a versor, eq. (59); left contraction, eq. (52)
- * strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
- * ops: 14 mul, 2 add, 2 neg, 1 div
+ * strategy: shared subexpressions
+ * ops: 6 mul, 2 add, 1 neg, 1 div
  */
 PGA3D_HD inline pga3d_plane pga3d_plane_parallel_through_point(pga3d_plane p, pga3d_point P)
 {
-    const double _d14 = 1.0 / (P.e123 * P.e123);
-    const double _d11 = -(p.e2 * P.e123);
-    const double _d8 = p.e1 * P.e123;
-    const double _d13 = p.e3 * P.e123;
-    const double _d16 = _d14 * (P.e013 * _d11 - P.e032 * _d8 - P.e021 * _d13);
-    const double _d15 = P.e123 * _d8 * _d14;
-    const double _d19 = -(P.e123 * _d11 * _d14);
-    const double _d21 = P.e123 * _d13 * _d14;
+    const double _d8 = 1.0 / (P.e123 * P.e123);
     pga3d_plane r;
-    r.e0 = _d16;
-    r.e1 = _d15;
-    r.e2 = _d19;
-    r.e3 = _d21;
+    r.e0 = -(P.e123 * (_d8 * (p.e1 * P.e032 + p.e2 * P.e013 + p.e3 * P.e021)));
+    r.e1 = p.e1;
+    r.e2 = p.e2;
+    r.e3 = p.e3;
     return r;
 }
 
 /* line_parallel_through_point = (L | P) / P
  * PGA guided tour: division by a versor, eq. (59); left contraction, eq. (52)
  * strategy: shared subexpressions
- * ops: 22 mul, 3 add, 1 div
+ * ops: 13 mul, 3 add, 1 div
  */
 PGA3D_HD inline pga3d_line pga3d_line_parallel_through_point(pga3d_line L, pga3d_point P)
 {
-    const double _t0 = L.e23 * P.e123;
     const double _d10 = 1.0 / (P.e123 * P.e123);
-    const double _t1 = L.e31 * P.e123;
-    const double _t2 = L.e12 * P.e123;
     pga3d_line r;
-    r.e23 = _t0 * P.e123 * _d10;
-    r.e31 = _t1 * P.e123 * _d10;
-    r.e12 = _t2 * P.e123 * _d10;
-    r.e01 = _t2 * P.e013 * _d10 - _t1 * P.e021 * _d10;
-    r.e02 = _t0 * P.e021 * _d10 - _t2 * P.e032 * _d10;
-    r.e03 = _t1 * P.e032 * _d10 - _t0 * P.e013 * _d10;
+    r.e23 = L.e23;
+    r.e31 = L.e31;
+    r.e12 = L.e12;
+    r.e01 = P.e123 * (_d10 * (L.e12 * P.e013 - L.e31 * P.e021));
+    r.e02 = P.e123 * (_d10 * (L.e23 * P.e021 - L.e12 * P.e032));
+    r.e03 = P.e123 * (_d10 * (L.e31 * P.e032 - L.e23 * P.e013));
     return r;
 }
 
 /* point_repositioned = (X | P) / P
  * PGA guided tour: division by a versor, eq. (59); left contraction, eq. (52)
  * strategy: shared subexpressions
- * ops: 10 mul, 1 div
+ * ops: 8 mul, 1 div
  */
 PGA3D_HD inline pga3d_point pga3d_point_repositioned(pga3d_point X, pga3d_point P)
 {
     const double _t0 = X.e123 * P.e123;
     const double _d8 = 1.0 / (P.e123 * P.e123);
     pga3d_point r;
-    r.e123 = _t0 * P.e123 * _d8;
+    r.e123 = X.e123;
     r.e032 = _t0 * P.e032 * _d8;
     r.e013 = _t0 * P.e013 * _d8;
     r.e021 = _t0 * P.e021 * _d8;
@@ -916,101 +943,91 @@ PGA3D_HD inline pga3d_flector pga3d_plane_projected_on_line(pga3d_plane p, pga3d
 /* point_projected_on_line = inverse(L) * (L | P)
  * PGA guided tour: geometric product, eq. (27); inverse, eq. (59); left contraction, eq. (52)
  * strategy: shared subexpressions
- * ops: 31 mul, 13 add, 1 div
+ * ops: 26 mul, 12 add, 1 neg, 1 div
  */
 PGA3D_HD inline pga3d_flector pga3d_point_projected_on_line(pga3d_line L, pga3d_point P)
 {
-    const double _t0 = L.e23 * L.e23 + L.e31 * L.e31 + L.e12 * L.e12;
-    const double _d10 = 1.0 / _t0;
-    const double _d13 = _t0;
-    const double _d11 = 1.0 - 2.0 * (_d10 * _d13);
-    const double _d12 = L.e23 * P.e032 + L.e31 * P.e013 + L.e12 * P.e021;
+    const double _d10 = 1.0 / (L.e23 * L.e23 + L.e31 * L.e31 + L.e12 * L.e12);
+    const double _t0 = L.e23 * P.e032 + L.e31 * P.e013 + L.e12 * P.e021;
     pga3d_flector r;
-    r.e0 = P.e123 * (_d10 * (_d11 * (L.e23 * L.e01 + L.e31 * L.e02 + L.e12 * L.e03)));
+    r.e0 = -(P.e123 * (_d10 * (L.e23 * L.e01 + L.e31 * L.e02 + L.e12 * L.e03)));
     r.e1 = 0.0;
     r.e2 = 0.0;
     r.e3 = 0.0;
-    r.e123 = P.e123 * _d10 * _d13;
-    r.e032 = _d10 * (P.e123 * (L.e31 * L.e03 - L.e12 * L.e02) + L.e23 * _d12);
-    r.e013 = _d10 * (P.e123 * (L.e12 * L.e01 - L.e23 * L.e03) + L.e31 * _d12);
-    r.e021 = _d10 * (P.e123 * (L.e23 * L.e02 - L.e31 * L.e01) + L.e12 * _d12);
+    r.e123 = P.e123;
+    r.e032 = _d10 * (L.e23 * _t0 + P.e123 * (L.e31 * L.e03 - L.e12 * L.e02));
+    r.e013 = _d10 * (L.e31 * _t0 + P.e123 * (L.e12 * L.e01 - L.e23 * L.e03));
+    r.e021 = _d10 * (L.e12 * _t0 + P.e123 * (L.e23 * L.e02 - L.e31 * L.e01));
     return r;
 }
 
 /* point_projected_on_plane = inverse(p) * (p | P)
  * PGA guided tour: geometric product, eq. (27); inverse, eq. (59); left contraction, eq. (52)
  * strategy: shared subexpressions
- * ops: 18 mul, 14 add, 1 div
+ * ops: 14 mul, 9 add, 1 div
  */
 PGA3D_HD inline pga3d_point pga3d_point_projected_on_plane(pga3d_plane p, pga3d_point P)
 {
     const double _t0 = p.e1 * p.e1;
     const double _t1 = p.e2 * p.e2;
-    const double _t2 = p.e3 * p.e3;
-    const double _t3 = _t0 + _t1 + _t2;
-    const double _d8 = 1.0 / _t3;
-    const double _t4 = p.e0 * P.e123;
-    const double _t5 = p.e2 * P.e013;
-    const double _t6 = p.e3 * P.e021;
-    const double _t7 = p.e1 * P.e032;
+    const double _d8 = 1.0 / (_t0 + _t1 + p.e3 * p.e3);
+    const double _d9 = p.e0 * P.e123 + p.e1 * P.e032 + p.e2 * P.e013;
+    const double _d10 = p.e3 * P.e021 + _d9;
     pga3d_point r;
-    r.e123 = P.e123 * (_d8 * _t3);
-    r.e032 = _d8 * (P.e032 * (_t1 + _t2) - p.e1 * (_t4 + _t5 + _t6));
-    r.e013 = _d8 * (P.e013 * (_t0 + _t2) - p.e2 * (_t4 + _t7 + _t6));
-    r.e021 = _d8 * (P.e021 * (_t0 + _t1) - p.e3 * (_t4 + _t7 + _t5));
+    r.e123 = P.e123;
+    r.e032 = P.e032 - p.e1 * _d8 * _d10;
+    r.e013 = P.e013 - p.e2 * _d8 * _d10;
+    r.e021 = _d8 * (P.e021 * (_t0 + _t1) - p.e3 * _d9);
     return r;
 }
 
 /* plane_reflected_in_point = -(X * p / X)
  * PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
  * strategy: shared subexpressions
- * ops: 14 mul, 3 add, 3 neg, 1 div
+ * ops: 7 mul, 3 add, 3 neg, 1 div
  */
 PGA3D_HD inline pga3d_plane pga3d_plane_reflected_in_point(pga3d_point X, pga3d_plane p)
 {
-    const double _t0 = X.e123 * X.e123;
-    const double _d8 = 1.0 / _t0;
+    const double _d8 = 1.0 / (X.e123 * X.e123);
     pga3d_plane r;
-    r.e0 = X.e123 * (_d8 * (2.0 * (X.e032 * p.e1 + X.e013 * p.e2 + X.e021 * p.e3) + X.e123 * p.e0));
-    r.e1 = -(_t0 * p.e1 * _d8);
-    r.e2 = -(_t0 * p.e2 * _d8);
-    r.e3 = -(_t0 * p.e3 * _d8);
+    r.e0 = 2.0 * (X.e123 * (_d8 * (X.e032 * p.e1 + X.e013 * p.e2 + X.e021 * p.e3))) + p.e0;
+    r.e1 = -p.e1;
+    r.e2 = -p.e2;
+    r.e3 = -p.e3;
     return r;
 }
 
 /* line_reflected_in_point = X * L / X
  * PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
  * strategy: shared subexpressions
- * ops: 25 mul, 6 add, 1 div
+ * ops: 16 mul, 6 add, 1 div
  */
 PGA3D_HD inline pga3d_line pga3d_line_reflected_in_point(pga3d_point X, pga3d_line L)
 {
-    const double _t0 = X.e123 * X.e123;
-    const double _d10 = 1.0 / _t0;
+    const double _d10 = 1.0 / (X.e123 * X.e123);
     pga3d_line r;
-    r.e23 = _t0 * L.e23 * _d10;
-    r.e31 = _t0 * L.e31 * _d10;
-    r.e12 = _t0 * L.e12 * _d10;
-    r.e01 = X.e123 * (_d10 * (2.0 * (X.e013 * L.e12 - X.e021 * L.e31) - X.e123 * L.e01));
-    r.e02 = X.e123 * (_d10 * (2.0 * (X.e021 * L.e23 - X.e032 * L.e12) - X.e123 * L.e02));
-    r.e03 = X.e123 * (_d10 * (2.0 * (X.e032 * L.e31 - X.e013 * L.e23) - X.e123 * L.e03));
+    r.e23 = L.e23;
+    r.e31 = L.e31;
+    r.e12 = L.e12;
+    r.e01 = 2.0 * (X.e123 * (_d10 * (X.e013 * L.e12 - X.e021 * L.e31))) - L.e01;
+    r.e02 = 2.0 * (X.e123 * (_d10 * (X.e021 * L.e23 - X.e032 * L.e12))) - L.e02;
+    r.e03 = 2.0 * (X.e123 * (_d10 * (X.e032 * L.e31 - X.e013 * L.e23))) - L.e03;
     return r;
 }
 
 /* point_reflected_in_point = -(X * P / X)
  * PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
  * strategy: shared subexpressions
- * ops: 18 mul, 3 add, 1 neg, 1 div
+ * ops: 13 mul, 3 add, 1 neg, 1 div
  */
 PGA3D_HD inline pga3d_point pga3d_point_reflected_in_point(pga3d_point X, pga3d_point P)
 {
-    const double _t0 = X.e123 * X.e123;
-    const double _d8 = 1.0 / _t0;
+    const double _d8 = 1.0 / (X.e123 * X.e123);
     pga3d_point r;
-    r.e123 = -(_t0 * P.e123 * _d8);
-    r.e032 = X.e123 * (_d8 * (X.e123 * P.e032 - 2.0 * (X.e032 * P.e123)));
-    r.e013 = X.e123 * (_d8 * (X.e123 * P.e013 - 2.0 * (X.e013 * P.e123)));
-    r.e021 = X.e123 * (_d8 * (X.e123 * P.e021 - 2.0 * (X.e021 * P.e123)));
+    r.e123 = -P.e123;
+    r.e032 = P.e032 - 2.0 * (X.e123 * X.e032 * P.e123 * _d8);
+    r.e013 = P.e013 - 2.0 * (X.e123 * X.e013 * P.e123 * _d8);
+    r.e021 = P.e021 - 2.0 * (X.e123 * X.e021 * P.e123 * _d8);
     return r;
 }
 
@@ -1076,6 +1093,12 @@ PGA3D_HD inline pga3d_plane pga3d_plane_from_points(pga3d_point P, pga3d_point Q
  */
 PGA3D_HD inline double pga3d_distance_points(pga3d_point P, pga3d_point Q)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((P.e123 - 1.0) * (P.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + P.e123 * P.e123) && "distance_points: P:unit (weight 1)");
+    #endif
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((Q.e123 - 1.0) * (Q.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + Q.e123 * Q.e123) && "distance_points: Q:unit (weight 1)");
+    #endif
     return sqrt(P.e032 * P.e032 + P.e013 * P.e013 + P.e021 * P.e021 + Q.e032 * Q.e032 + Q.e013 * Q.e013 + Q.e021 * Q.e021 - 2.0 * (P.e032 * Q.e032 + P.e013 * Q.e013 + P.e021 * Q.e021));
 }
 
@@ -1139,6 +1162,9 @@ PGA3D_HD inline pga3d_motor pga3d_exp_bivector(pga3d_line B)
  */
 PGA3D_HD inline pga3d_line pga3d_log_motor(pga3d_motor M)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12) && (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123)) && "log_motor: M:normalized (M ~M = 1)");
+    #endif
     const double _d8 = 1.0 - M.s * M.s;
     const double _d10 = acos(M.s);
     double _d11;
@@ -1185,6 +1211,9 @@ PGA3D_HD inline pga3d_line pga3d_log_motor(pga3d_motor M)
  */
 PGA3D_HD inline pga3d_motor pga3d_sqrt_motor(pga3d_motor M)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12) && (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123)) && "sqrt_motor: M:normalized (M ~M = 1)");
+    #endif
     double _d11;
     if (M.s < 0.0) {
         const double _d8 = M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12;
@@ -1217,6 +1246,9 @@ PGA3D_HD inline pga3d_motor pga3d_sqrt_motor(pga3d_motor M)
  */
 PGA3D_HD inline pga3d_motor pga3d_interpolate_motor(pga3d_motor M, double t)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12) && (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123)) && "interpolate_motor: M:normalized (M ~M = 1)");
+    #endif
     const double _t0 = M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12;
     const double _d9 = _t0;
     const double _d11 = acos(M.s);
@@ -1329,6 +1361,9 @@ PGA3D_HD inline pga3d_line pga3d_log_of_exp(pga3d_line B)
  */
 PGA3D_HD inline pga3d_motor pga3d_exp_of_log(pga3d_motor M)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12) && (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123)) && "exp_of_log: M:normalized (M ~M = 1)");
+    #endif
     const double _t0 = M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12;
     const double _d8 = _t0;
     const double _d10 = acos(M.s);
@@ -1384,6 +1419,9 @@ PGA3D_HD inline pga3d_motor pga3d_exp_of_log(pga3d_motor M)
  */
 PGA3D_HD inline pga3d_motor pga3d_sqrt_squared(pga3d_motor M)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12) && (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123)) && "sqrt_squared: M:normalized (M ~M = 1)");
+    #endif
     const double _t0 = M.e23 * M.e23;
     const double _t1 = M.e31 * M.e31;
     const double _t2 = M.e12 * M.e12;
@@ -1479,6 +1517,24 @@ PGA3D_HD inline pga3d_translator pga3d_split_vanishing_line(pga3d_line B)
  */
 PGA3D_HD inline pga3d_motor pga3d_motor_from_points(pga3d_point A, pga3d_point B, pga3d_point C, pga3d_point A2, pga3d_point B2, pga3d_point C2)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((A.e123 - 1.0) * (A.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + A.e123 * A.e123) && "motor_from_points: A:unit (weight 1)");
+    #endif
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((B.e123 - 1.0) * (B.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + B.e123 * B.e123) && "motor_from_points: B:unit (weight 1)");
+    #endif
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((C.e123 - 1.0) * (C.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + C.e123 * C.e123) && "motor_from_points: C:unit (weight 1)");
+    #endif
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((A2.e123 - 1.0) * (A2.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + A2.e123 * A2.e123) && "motor_from_points: A2:unit (weight 1)");
+    #endif
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((B2.e123 - 1.0) * (B2.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + B2.e123 * B2.e123) && "motor_from_points: B2:unit (weight 1)");
+    #endif
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((C2.e123 - 1.0) * (C2.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + C2.e123 * C2.e123) && "motor_from_points: C2:unit (weight 1)");
+    #endif
     const double _d18 = A.e032 - A2.e032;
     const double _d21 = _d18 - B.e032;
     const double _d24 = -(A2.e032 + _d21);
@@ -4263,6 +4319,9 @@ PGA3D_HD inline pga3d_motor pga3d_lc_motor_motor(pga3d_motor a, pga3d_motor b)
  */
 PGA3D_HD inline pga3d_plane pga3d_motor_on_plane(pga3d_motor V, pga3d_plane X)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12) && (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) * (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (V.e23 * V.e23 * V.e01 * V.e01) + 4.0 * (V.e31 * V.e31 * V.e02 * V.e02) + 4.0 * (V.e12 * V.e12 * V.e03 * V.e03) + 4.0 * (V.s * V.s * V.e0123 * V.e0123)) && "motor_on_plane: V:normalized (V ~V = 1)");
+    #endif
     const double _d12 = V.s * X.e1 + V.e12 * X.e2 - V.e31 * X.e3;
     const double _d14 = V.e31 * X.e1 + V.s * X.e3 - V.e23 * X.e2;
     const double _d13 = V.e12 * X.e1 - V.s * X.e2 - V.e23 * X.e3;
@@ -4281,6 +4340,9 @@ PGA3D_HD inline pga3d_plane pga3d_motor_on_plane(pga3d_motor V, pga3d_plane X)
  */
 PGA3D_HD inline pga3d_line pga3d_motor_on_line(pga3d_motor V, pga3d_line X)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12) && (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) * (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (V.e23 * V.e23 * V.e01 * V.e01) + 4.0 * (V.e31 * V.e31 * V.e02 * V.e02) + 4.0 * (V.e12 * V.e12 * V.e03 * V.e03) + 4.0 * (V.s * V.s * V.e0123 * V.e0123)) && "motor_on_line: V:normalized (V ~V = 1)");
+    #endif
     const double _d14 = V.e12 * X.e31 - V.e31 * X.e12;
     const double _d15 = V.e12 * X.e23 - V.e23 * X.e12;
     const double _d16 = V.e31 * X.e23 - V.e23 * X.e31;
@@ -4310,6 +4372,9 @@ PGA3D_HD inline pga3d_line pga3d_motor_on_line(pga3d_motor V, pga3d_line X)
  */
 PGA3D_HD inline pga3d_point pga3d_motor_on_point(pga3d_motor V, pga3d_point X)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12) && (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) * (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (V.e23 * V.e23 * V.e01 * V.e01) + 4.0 * (V.e31 * V.e31 * V.e02 * V.e02) + 4.0 * (V.e12 * V.e12 * V.e03 * V.e03) + 4.0 * (V.s * V.s * V.e0123 * V.e0123)) && "motor_on_point: V:normalized (V ~V = 1)");
+    #endif
     const double _d13 = V.e23 * X.e021 - V.e02 * X.e123 - V.e12 * X.e032;
     const double _d14 = V.e03 * X.e123 + V.e23 * X.e013 - V.e31 * X.e032;
     const double _d12 = V.e01 * X.e123 + V.e31 * X.e021 - V.e12 * X.e013;
@@ -4332,6 +4397,9 @@ PGA3D_HD inline pga3d_point pga3d_motor_on_point(pga3d_motor V, pga3d_point X)
  */
 PGA3D_HD inline pga3d_direction pga3d_motor_on_direction(pga3d_motor V, pga3d_direction X)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12) && (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) * (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (V.e23 * V.e23 * V.e01 * V.e01) + 4.0 * (V.e31 * V.e31 * V.e02 * V.e02) + 4.0 * (V.e12 * V.e12 * V.e03 * V.e03) + 4.0 * (V.s * V.s * V.e0123 * V.e0123)) && "motor_on_direction: V:normalized (V ~V = 1)");
+    #endif
     const double _d12 = V.e23 * X.e021 - V.e12 * X.e032;
     const double _d13 = V.e23 * X.e013 - V.e31 * X.e032;
     const double _d11 = V.e31 * X.e021 - V.e12 * X.e013;
@@ -4352,6 +4420,9 @@ PGA3D_HD inline pga3d_direction pga3d_motor_on_direction(pga3d_motor V, pga3d_di
  */
 PGA3D_HD inline pga3d_plane pga3d_rotor_on_plane(pga3d_rotor V, pga3d_plane X)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12) && "rotor_on_plane: V:normalized (V ~V = 1)");
+    #endif
     const double _d8 = V.e12 * X.e2 - V.e31 * X.e3;
     const double _d9 = V.e23 * X.e3 - V.e12 * X.e1;
     const double _d10 = V.e31 * X.e1 - V.e23 * X.e2;
@@ -4373,6 +4444,9 @@ PGA3D_HD inline pga3d_plane pga3d_rotor_on_plane(pga3d_rotor V, pga3d_plane X)
  */
 PGA3D_HD inline pga3d_line pga3d_rotor_on_line(pga3d_rotor V, pga3d_line X)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12) && "rotor_on_line: V:normalized (V ~V = 1)");
+    #endif
     const double _d10 = V.e12 * X.e31 - V.e31 * X.e12;
     const double _d11 = V.e12 * X.e23 - V.e23 * X.e12;
     const double _d12 = V.e31 * X.e23 - V.e23 * X.e31;
@@ -4402,6 +4476,9 @@ PGA3D_HD inline pga3d_line pga3d_rotor_on_line(pga3d_rotor V, pga3d_line X)
  */
 PGA3D_HD inline pga3d_point pga3d_rotor_on_point(pga3d_rotor V, pga3d_point X)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12) && "rotor_on_point: V:normalized (V ~V = 1)");
+    #endif
     const double _d9 = V.e23 * X.e021 - V.e12 * X.e032;
     const double _d10 = V.e23 * X.e013 - V.e31 * X.e032;
     const double _d8 = V.e31 * X.e021 - V.e12 * X.e013;
@@ -4423,6 +4500,9 @@ PGA3D_HD inline pga3d_point pga3d_rotor_on_point(pga3d_rotor V, pga3d_point X)
  */
 PGA3D_HD inline pga3d_direction pga3d_rotor_on_direction(pga3d_rotor V, pga3d_direction X)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12) && "rotor_on_direction: V:normalized (V ~V = 1)");
+    #endif
     const double _d8 = V.e23 * X.e021 - V.e12 * X.e032;
     const double _d9 = V.e23 * X.e013 - V.e31 * X.e032;
     const double _d7 = V.e31 * X.e021 - V.e12 * X.e013;
@@ -4443,6 +4523,9 @@ PGA3D_HD inline pga3d_direction pga3d_rotor_on_direction(pga3d_rotor V, pga3d_di
  */
 PGA3D_HD inline pga3d_plane pga3d_translator_on_plane(pga3d_translator V, pga3d_plane X)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((V.s * V.s - 1.0) * (V.s * V.s - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s) && "translator_on_plane: V:normalized (V ~V = 1)");
+    #endif
     const double _d8 = V.e01 * X.e1 + V.e02 * X.e2 + V.e03 * X.e3;
     const double _d9 = X.e0 + 2.0 * (V.s * _d8);
     pga3d_plane r;
@@ -4460,6 +4543,9 @@ PGA3D_HD inline pga3d_plane pga3d_translator_on_plane(pga3d_translator V, pga3d_
  */
 PGA3D_HD inline pga3d_line pga3d_translator_on_line(pga3d_translator V, pga3d_line X)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((V.s * V.s - 1.0) * (V.s * V.s - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s) && "translator_on_line: V:normalized (V ~V = 1)");
+    #endif
     const double _d10 = V.e03 * X.e31 - V.e02 * X.e12;
     const double _d13 = X.e01 + 2.0 * (V.s * _d10);
     const double _d11 = V.e01 * X.e12 - V.e03 * X.e23;
@@ -4483,6 +4569,9 @@ PGA3D_HD inline pga3d_line pga3d_translator_on_line(pga3d_translator V, pga3d_li
  */
 PGA3D_HD inline pga3d_point pga3d_translator_on_point(pga3d_translator V, pga3d_point X)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((V.s * V.s - 1.0) * (V.s * V.s - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s) && "translator_on_point: V:normalized (V ~V = 1)");
+    #endif
     pga3d_point r;
     r.e123 = X.e123;
     r.e032 = X.e032 - 2.0 * (V.s * V.e01 * X.e123);
@@ -4499,6 +4588,9 @@ PGA3D_HD inline pga3d_point pga3d_translator_on_point(pga3d_translator V, pga3d_
 PGA3D_HD inline pga3d_direction pga3d_translator_on_direction(pga3d_translator V, pga3d_direction X)
 {
     (void)V;
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((V.s * V.s - 1.0) * (V.s * V.s - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s) && "translator_on_direction: V:normalized (V ~V = 1)");
+    #endif
     pga3d_direction r;
     r.e032 = X.e032;
     r.e013 = X.e013;
@@ -4513,6 +4605,9 @@ PGA3D_HD inline pga3d_direction pga3d_translator_on_direction(pga3d_translator V
  */
 PGA3D_HD inline pga3d_plane pga3d_plane_on_plane(pga3d_plane V, pga3d_plane X)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((V.e1 * V.e1 + V.e2 * V.e2 + V.e3 * V.e3 - 1.0) * (V.e1 * V.e1 + V.e2 * V.e2 + V.e3 * V.e3 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.e1 * V.e1 * V.e1 * V.e1 + V.e2 * V.e2 * V.e2 * V.e2 + V.e3 * V.e3 * V.e3 * V.e3) && "plane_on_plane: V:normalized (V ~V = 1)");
+    #endif
     const double _t0 = V.e2 * X.e2;
     const double _t1 = V.e3 * X.e3;
     const double _t2 = V.e1 * X.e1 + _t0 + _t1;
@@ -4531,6 +4626,9 @@ PGA3D_HD inline pga3d_plane pga3d_plane_on_plane(pga3d_plane V, pga3d_plane X)
  */
 PGA3D_HD inline pga3d_line pga3d_plane_on_line(pga3d_plane V, pga3d_line X)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((V.e1 * V.e1 + V.e2 * V.e2 + V.e3 * V.e3 - 1.0) * (V.e1 * V.e1 + V.e2 * V.e2 + V.e3 * V.e3 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.e1 * V.e1 * V.e1 * V.e1 + V.e2 * V.e2 * V.e2 * V.e2 + V.e3 * V.e3 * V.e3 * V.e3) && "plane_on_line: V:normalized (V ~V = 1)");
+    #endif
     const double _d10 = V.e1 * X.e31 - V.e2 * X.e23;
     const double _d11 = V.e3 * X.e23 - V.e1 * X.e12;
     const double _d14 = 2.0 * (V.e2 * _d10 - V.e3 * _d11) + X.e23;
@@ -4558,6 +4656,9 @@ PGA3D_HD inline pga3d_line pga3d_plane_on_line(pga3d_plane V, pga3d_line X)
  */
 PGA3D_HD inline pga3d_point pga3d_plane_on_point(pga3d_plane V, pga3d_point X)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((V.e1 * V.e1 + V.e2 * V.e2 + V.e3 * V.e3 - 1.0) * (V.e1 * V.e1 + V.e2 * V.e2 + V.e3 * V.e3 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.e1 * V.e1 * V.e1 * V.e1 + V.e2 * V.e2 * V.e2 * V.e2 + V.e3 * V.e3 * V.e3 * V.e3) && "plane_on_point: V:normalized (V ~V = 1)");
+    #endif
     const double _d8 = V.e0 * X.e123 + V.e1 * X.e032 + V.e2 * X.e013 + V.e3 * X.e021;
     const double _d9 = 2.0 * (V.e1 * _d8) - X.e032;
     const double _d10 = 2.0 * (V.e2 * _d8) - X.e013;
@@ -4577,6 +4678,9 @@ PGA3D_HD inline pga3d_point pga3d_plane_on_point(pga3d_plane V, pga3d_point X)
  */
 PGA3D_HD inline pga3d_direction pga3d_plane_on_direction(pga3d_plane V, pga3d_direction X)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((V.e1 * V.e1 + V.e2 * V.e2 + V.e3 * V.e3 - 1.0) * (V.e1 * V.e1 + V.e2 * V.e2 + V.e3 * V.e3 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.e1 * V.e1 * V.e1 * V.e1 + V.e2 * V.e2 * V.e2 * V.e2 + V.e3 * V.e3 * V.e3 * V.e3) && "plane_on_direction: V:normalized (V ~V = 1)");
+    #endif
     const double _d7 = V.e1 * X.e032 + V.e2 * X.e013 + V.e3 * X.e021;
     const double _d8 = 2.0 * (V.e1 * _d7) - X.e032;
     const double _d9 = 2.0 * (V.e2 * _d7) - X.e013;
@@ -4595,6 +4699,9 @@ PGA3D_HD inline pga3d_direction pga3d_plane_on_direction(pga3d_plane V, pga3d_di
  */
 PGA3D_HD inline pga3d_plane pga3d_point_on_plane(pga3d_point V, pga3d_plane X)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((V.e123 * V.e123 - 1.0) * (V.e123 * V.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.e123 * V.e123 * V.e123 * V.e123) && "point_on_plane: V:normalized (V ~V = 1)");
+    #endif
     pga3d_plane r;
     r.e0 = 2.0 * (V.e123 * (V.e032 * X.e1 + V.e013 * X.e2 + V.e021 * X.e3)) + X.e0;
     r.e1 = -X.e1;
@@ -4610,6 +4717,9 @@ PGA3D_HD inline pga3d_plane pga3d_point_on_plane(pga3d_point V, pga3d_plane X)
  */
 PGA3D_HD inline pga3d_line pga3d_point_on_line(pga3d_point V, pga3d_line X)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((V.e123 * V.e123 - 1.0) * (V.e123 * V.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.e123 * V.e123 * V.e123 * V.e123) && "point_on_line: V:normalized (V ~V = 1)");
+    #endif
     pga3d_line r;
     r.e23 = X.e23;
     r.e31 = X.e31;
@@ -4627,6 +4737,9 @@ PGA3D_HD inline pga3d_line pga3d_point_on_line(pga3d_point V, pga3d_line X)
  */
 PGA3D_HD inline pga3d_point pga3d_point_on_point(pga3d_point V, pga3d_point X)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((V.e123 * V.e123 - 1.0) * (V.e123 * V.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.e123 * V.e123 * V.e123 * V.e123) && "point_on_point: V:normalized (V ~V = 1)");
+    #endif
     pga3d_point r;
     r.e123 = -X.e123;
     r.e032 = X.e032 - 2.0 * (V.e123 * V.e032 * X.e123);
@@ -4643,6 +4756,9 @@ PGA3D_HD inline pga3d_point pga3d_point_on_point(pga3d_point V, pga3d_point X)
 PGA3D_HD inline pga3d_direction pga3d_point_on_direction(pga3d_point V, pga3d_direction X)
 {
     (void)V;
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((V.e123 * V.e123 - 1.0) * (V.e123 * V.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.e123 * V.e123 * V.e123 * V.e123) && "point_on_direction: V:normalized (V ~V = 1)");
+    #endif
     pga3d_direction r;
     r.e032 = X.e032;
     r.e013 = X.e013;
@@ -4980,6 +5096,9 @@ PGA3D_HD inline pga3d_translator pga3d_normalize_translator(pga3d_translator X)
  */
 PGA3D_HD inline pga3d_motor_on_unit_point_coefs pga3d_motor_on_unit_point_setup(pga3d_motor M)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12) && (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123)) && "motor_on_unit_point_setup: M:normalized (M ~M = 1)");
+    #endif
     const double _t0 = M.e31 * M.e31;
     const double _t1 = M.e12 * M.e12;
     const double _t2 = M.e23 * M.e31;
@@ -5011,6 +5130,9 @@ PGA3D_HD inline pga3d_motor_on_unit_point_coefs pga3d_motor_on_unit_point_setup(
  */
 PGA3D_HD inline pga3d_point pga3d_motor_on_unit_point_apply(pga3d_motor_on_unit_point_coefs S, pga3d_point P)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((P.e123 - 1.0) * (P.e123 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + P.e123 * P.e123) && "motor_on_unit_point_apply: P:unit (weight 1)");
+    #endif
     pga3d_point r;
     r.e123 = 1.0;
     r.e032 = P.e032 * S.e032_e032 + P.e013 * S.e032_e013 + P.e021 * S.e032_e021 + S.e032_1;
@@ -5025,6 +5147,9 @@ PGA3D_HD inline pga3d_point pga3d_motor_on_unit_point_apply(pga3d_motor_on_unit_
  */
 PGA3D_HD inline pga3d_motor_on_plane_coefs pga3d_motor_on_plane_setup(pga3d_motor V)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12) && (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) * (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (V.e23 * V.e23 * V.e01 * V.e01) + 4.0 * (V.e31 * V.e31 * V.e02 * V.e02) + 4.0 * (V.e12 * V.e12 * V.e03 * V.e03) + 4.0 * (V.s * V.s * V.e0123 * V.e0123)) && "motor_on_plane_setup: V:normalized (V ~V = 1)");
+    #endif
     const double _t0 = V.e31 * V.e31;
     const double _t1 = V.e12 * V.e12;
     const double _t2 = V.e23 * V.e31;
@@ -5070,6 +5195,9 @@ PGA3D_HD inline pga3d_plane pga3d_motor_on_plane_apply(pga3d_motor_on_plane_coef
  */
 PGA3D_HD inline pga3d_motor_on_line_coefs pga3d_motor_on_line_setup(pga3d_motor V)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12) && (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) * (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (V.e23 * V.e23 * V.e01 * V.e01) + 4.0 * (V.e31 * V.e31 * V.e02 * V.e02) + 4.0 * (V.e12 * V.e12 * V.e03 * V.e03) + 4.0 * (V.s * V.s * V.e0123 * V.e0123)) && "motor_on_line_setup: V:normalized (V ~V = 1)");
+    #endif
     const double _t0 = V.e31 * V.e31;
     const double _t1 = V.e12 * V.e12;
     const double _t2 = V.e23 * V.e31;
@@ -5138,6 +5266,9 @@ PGA3D_HD inline pga3d_line pga3d_motor_on_line_apply(pga3d_motor_on_line_coefs S
  */
 PGA3D_HD inline pga3d_motor_on_point_coefs pga3d_motor_on_point_setup(pga3d_motor V)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12) && (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) * (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (V.e23 * V.e23 * V.e01 * V.e01) + 4.0 * (V.e31 * V.e31 * V.e02 * V.e02) + 4.0 * (V.e12 * V.e12 * V.e03 * V.e03) + 4.0 * (V.s * V.s * V.e0123 * V.e0123)) && "motor_on_point_setup: V:normalized (V ~V = 1)");
+    #endif
     const double _t0 = V.e31 * V.e31;
     const double _t1 = V.e12 * V.e12;
     const double _t2 = V.e23 * V.e31;
@@ -5183,6 +5314,9 @@ PGA3D_HD inline pga3d_point pga3d_motor_on_point_apply(pga3d_motor_on_point_coef
  */
 PGA3D_HD inline pga3d_motor_on_direction_coefs pga3d_motor_on_direction_setup(pga3d_motor V)
 {
+    #ifdef PGA3D_CHECK_ASSUMPTIONS
+    assert((V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) * (V.s * V.s + V.e23 * V.e23 + V.e31 * V.e31 + V.e12 * V.e12 - 1.0) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (2.0 + V.s * V.s * V.s * V.s + V.e23 * V.e23 * V.e23 * V.e23 + V.e31 * V.e31 * V.e31 * V.e31 + V.e12 * V.e12 * V.e12 * V.e12) && (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) * (2.0 * (V.s * V.e0123) - 2.0 * (V.e23 * V.e01) - 2.0 * (V.e31 * V.e02) - 2.0 * (V.e12 * V.e03)) <= PGA3D_ASSUMPTION_TOLERANCE * PGA3D_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (V.e23 * V.e23 * V.e01 * V.e01) + 4.0 * (V.e31 * V.e31 * V.e02 * V.e02) + 4.0 * (V.e12 * V.e12 * V.e03 * V.e03) + 4.0 * (V.s * V.s * V.e0123 * V.e0123)) && "motor_on_direction_setup: V:normalized (V ~V = 1)");
+    #endif
     const double _t0 = 2.0 * (V.e31 * V.e31);
     const double _t1 = 2.0 * (V.e12 * V.e12);
     const double _t2 = 2.0 * (V.e23 * V.e31);

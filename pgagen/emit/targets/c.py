@@ -52,6 +52,13 @@ class CPrinter(Printer):
 
 
 
+def check_context(em: Emission) -> dict:
+    """The keys of ``c/checks.h.j2`` (the assumption checks' macros): whether any kernel
+    has assumptions, and the default tolerance."""
+    return {"checks": any(i.assumptions for k in em.kernels for i in k.ctx.inputs.values()),
+            "tolerance": float_literal(TOLERANCE[em.abi.scalar])}
+
+
 class CTarget(Target):
     """C: ``static inline`` functions on structs in one header."""
 
@@ -117,8 +124,7 @@ class CTarget(Target):
         em.files[em.file_names["c"]] = em.env.get_template("c/header.h.j2").render(
             **em.common, guard=f"{prefix.upper()}_H",
             needs_math=any(r["c_math"] for r in em.rows), needs_size=bool(em.loops),
-            checks=any(i.assumptions for k in em.kernels for i in k.ctx.inputs.values()),
-            tolerance=float_literal(TOLERANCE[em.abi.scalar]),
+            **check_context(em),
             kernels=em.rows + em.loops, callables=callables, cpp_header=file_name("cpp", prefix))
         render_cpp(em, operators, callables)
 

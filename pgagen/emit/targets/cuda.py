@@ -25,7 +25,7 @@ from pgagen.emit.abi import ABI, kernel_out_key
 from pgagen.emit.batch_rows import loop_inputs, setup_key
 from pgagen.emit.forms.base import FormPrint
 from pgagen.emit.targets.base import Emission
-from pgagen.emit.targets.c import CPrinter, CTarget
+from pgagen.emit.targets.c import CPrinter, CTarget, check_context
 from pgagen.emit.targets.c_forms import soa_row
 from pgagen.emit.targets.operators import operator_rows, unary_rows
 from pgagen.optimize.cost import ops_text
@@ -93,7 +93,7 @@ class CudaTarget(CTarget):
         versors = {o["a_c"] for o in operators if o["op"] == "()"}
         em.file_names["cuda"] = file_name("cuda", prefix)
         em.files[em.file_names["cuda"]] = em.env.get_template("cuda/header.cuh.j2").render(
-            **em.common, **macros(prefix), guard=f"{prefix.upper()}_CUH",
+            **em.common, **macros(prefix), **check_context(em), guard=f"{prefix.upper()}_CUH",
             needs_math=any(r["c_math"] for r in em.rows), kernels=em.rows,
             loops=[r for r in em.loops if "cuda_params" in r], operators=operators,
             header=em.file_names["cuda"],
