@@ -18,6 +18,19 @@
 
 #include <math.h>
 
+/* Define PGA2D_JACOBIANS_CHECK_ASSUMPTIONS (off by default; NDEBUG turns it off too) to
+ * assert, in every kernel that assumes them, that its unit inputs have weight 1 and its
+ * normalized inputs V satisfy V ~V = 1: each residual r (the weight minus 1, a coefficient
+ * of V ~V - 1) within PGA2D_JACOBIANS_ASSUMPTION_TOLERANCE of its terms t,
+ * r^2 <= tol^2 (1 + sum t^2). The checks are outside the counted code: the ops of a kernel
+ * are those of the release build. */
+#ifdef PGA2D_JACOBIANS_CHECK_ASSUMPTIONS
+#include <assert.h>
+#ifndef PGA2D_JACOBIANS_ASSUMPTION_TOLERANCE
+#define PGA2D_JACOBIANS_ASSUMPTION_TOLERANCE 1e-06
+#endif
+#endif
+
 /* compose_by_first_out: j0_0, j0_1, j0_2, j0_3, j1_0, j1_1, j1_2, j1_3, j2_0, j2_1, j2_2, j2_3, j3_0, j3_1, j3_2, j3_3 */
 typedef struct pga2d_jacobians_compose_by_first_out {
     double j0_0;
@@ -309,6 +322,12 @@ static inline pga2d_jacobians_motor pga2d_jacobians_point_to_motor(const pga2d_j
  */
 static inline pga2d_jacobians_motor_on_point_left_out pga2d_jacobians_motor_on_point_left(pga2d_jacobians_motor M, pga2d_jacobians_point P)
 {
+    #ifdef PGA2D_JACOBIANS_CHECK_ASSUMPTIONS
+    assert((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= PGA2D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA2D_JACOBIANS_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12) && "motor_on_point_left: M:normalized (M ~M = 1)");
+    #endif
+    #ifdef PGA2D_JACOBIANS_CHECK_ASSUMPTIONS
+    assert((P.e12 - 1.0) * (P.e12 - 1.0) <= PGA2D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA2D_JACOBIANS_ASSUMPTION_TOLERANCE * (2.0 + P.e12 * P.e12) && "motor_on_point_left: P:unit (weight 1)");
+    #endif
     const double _d6 = M.e20 - M.e12 * P.e20;
     const double _d7 = M.e01 - M.e12 * P.e01;
     const double _d8 = 2.0 * (M.s * _d6 + M.e12 * _d7) + P.e01;
@@ -336,6 +355,12 @@ static inline pga2d_jacobians_motor_on_point_left_out pga2d_jacobians_motor_on_p
  */
 static inline pga2d_jacobians_motor_on_point_right_out pga2d_jacobians_motor_on_point_right(pga2d_jacobians_motor M, pga2d_jacobians_point P)
 {
+    #ifdef PGA2D_JACOBIANS_CHECK_ASSUMPTIONS
+    assert((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= PGA2D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA2D_JACOBIANS_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12) && "motor_on_point_right: M:normalized (M ~M = 1)");
+    #endif
+    #ifdef PGA2D_JACOBIANS_CHECK_ASSUMPTIONS
+    assert((P.e12 - 1.0) * (P.e12 - 1.0) <= PGA2D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA2D_JACOBIANS_ASSUMPTION_TOLERANCE * (2.0 + P.e12 * P.e12) && "motor_on_point_right: P:unit (weight 1)");
+    #endif
     const double _d6 = 1.0 - 2.0 * (M.e12 * M.e12);
     const double _t0 = P.e01 * _d6;
     const double _t1 = P.e20 * _d6;
@@ -366,6 +391,12 @@ static inline pga2d_jacobians_motor_on_point_right_out pga2d_jacobians_motor_on_
 static inline pga2d_jacobians_motor_on_point_by_point_out pga2d_jacobians_motor_on_point_by_point(pga2d_jacobians_motor M, pga2d_jacobians_point P)
 {
     (void)P;
+    #ifdef PGA2D_JACOBIANS_CHECK_ASSUMPTIONS
+    assert((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= PGA2D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA2D_JACOBIANS_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12) && "motor_on_point_by_point: M:normalized (M ~M = 1)");
+    #endif
+    #ifdef PGA2D_JACOBIANS_CHECK_ASSUMPTIONS
+    assert((P.e12 - 1.0) * (P.e12 - 1.0) <= PGA2D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA2D_JACOBIANS_ASSUMPTION_TOLERANCE * (2.0 + P.e12 * P.e12) && "motor_on_point_by_point: P:unit (weight 1)");
+    #endif
     const double _t0 = M.s * M.s - M.e12 * M.e12;
     const double _t1 = 2.0 * (M.s * M.e12);
     pga2d_jacobians_motor_on_point_by_point_out r;
@@ -385,6 +416,9 @@ static inline pga2d_jacobians_motor_on_point_by_point_out pga2d_jacobians_motor_
  */
 static inline pga2d_jacobians_motor_on_line_left_out pga2d_jacobians_motor_on_line_left(pga2d_jacobians_motor M, pga2d_jacobians_line L)
 {
+    #ifdef PGA2D_JACOBIANS_CHECK_ASSUMPTIONS
+    assert((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= PGA2D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA2D_JACOBIANS_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12) && "motor_on_line_left: M:normalized (M ~M = 1)");
+    #endif
     const double _d10 = M.s * L.e1 + M.e12 * L.e2;
     const double _d11 = M.e12 * L.e1 - M.s * L.e2;
     const double _d7 = 2.0 * (M.e01 * _d10 + M.e20 * _d11) + L.e0;
@@ -415,6 +449,9 @@ static inline pga2d_jacobians_motor_on_line_left_out pga2d_jacobians_motor_on_li
  */
 static inline pga2d_jacobians_motor_on_line_right_out pga2d_jacobians_motor_on_line_right(pga2d_jacobians_motor M, pga2d_jacobians_line L)
 {
+    #ifdef PGA2D_JACOBIANS_CHECK_ASSUMPTIONS
+    assert((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= PGA2D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA2D_JACOBIANS_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12) && "motor_on_line_right: M:normalized (M ~M = 1)");
+    #endif
     const double _d7 = M.s * L.e1 + M.e12 * L.e2;
     const double _d8 = M.e12 * L.e1 - M.s * L.e2;
     const double _t0 = M.e12 * _d8;
@@ -445,6 +482,9 @@ static inline pga2d_jacobians_motor_on_line_right_out pga2d_jacobians_motor_on_l
 static inline pga2d_jacobians_motor_on_line_by_line_out pga2d_jacobians_motor_on_line_by_line(pga2d_jacobians_motor M, pga2d_jacobians_line L)
 {
     (void)L;
+    #ifdef PGA2D_JACOBIANS_CHECK_ASSUMPTIONS
+    assert((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= PGA2D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA2D_JACOBIANS_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12) && "motor_on_line_by_line: M:normalized (M ~M = 1)");
+    #endif
     const double _t0 = M.s * M.s - M.e12 * M.e12;
     const double _t1 = 2.0 * (M.s * M.e12);
     pga2d_jacobians_motor_on_line_by_line_out r;
@@ -523,6 +563,9 @@ static inline pga2d_jacobians_compose_by_second_out pga2d_jacobians_compose_by_s
  */
 static inline pga2d_jacobians_compose_left_of_first_out pga2d_jacobians_compose_left_of_first(pga2d_jacobians_motor A, pga2d_jacobians_motor B)
 {
+    #ifdef PGA2D_JACOBIANS_CHECK_ASSUMPTIONS
+    assert((A.s * A.s + A.e12 * A.e12 - 1.0) * (A.s * A.s + A.e12 * A.e12 - 1.0) <= PGA2D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA2D_JACOBIANS_ASSUMPTION_TOLERANCE * (2.0 + A.s * A.s * A.s * A.s + A.e12 * A.e12 * A.e12 * A.e12) && "compose_left_of_first: A:normalized (A ~A = 1)");
+    #endif
     const double _t0 = A.e12 * B.s + A.s * B.e12;
     const double _t1 = A.s * B.s - A.e12 * B.e12;
     pga2d_jacobians_compose_left_of_first_out r;
@@ -548,6 +591,9 @@ static inline pga2d_jacobians_compose_left_of_first_out pga2d_jacobians_compose_
  */
 static inline pga2d_jacobians_compose_right_of_second_out pga2d_jacobians_compose_right_of_second(pga2d_jacobians_motor A, pga2d_jacobians_motor B)
 {
+    #ifdef PGA2D_JACOBIANS_CHECK_ASSUMPTIONS
+    assert((B.s * B.s + B.e12 * B.e12 - 1.0) * (B.s * B.s + B.e12 * B.e12 - 1.0) <= PGA2D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA2D_JACOBIANS_ASSUMPTION_TOLERANCE * (2.0 + B.s * B.s * B.s * B.s + B.e12 * B.e12 * B.e12 * B.e12) && "compose_right_of_second: B:normalized (B ~B = 1)");
+    #endif
     const double _t0 = A.e12 * B.s + A.s * B.e12;
     const double _t1 = A.s * B.s - A.e12 * B.e12;
     pga2d_jacobians_compose_right_of_second_out r;
@@ -706,6 +752,9 @@ static inline pga2d_jacobians_exp_by_bivector_out pga2d_jacobians_exp_by_bivecto
  */
 static inline pga2d_jacobians_log_left_out pga2d_jacobians_log_left(pga2d_jacobians_motor M)
 {
+    #ifdef PGA2D_JACOBIANS_CHECK_ASSUMPTIONS
+    assert((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= PGA2D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA2D_JACOBIANS_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12) && "log_left: M:normalized (M ~M = 1)");
+    #endif
     const double _d4 = M.e12 * M.e12;
     const double _d5 = acos(M.s);
     const double _d11 = 2.0 * (M.s * M.e12);

@@ -344,6 +344,21 @@ def _scalar(value):
     return float(value) if isinstance(value, (int, float)) else value
 
 
+
+#: True: every kernel that assumes them checks that its unit inputs have weight 1 and its
+#: normalized inputs V satisfy V ~V = 1, each residual r within ASSUMPTION_TOLERANCE of its
+#: terms t, r**2 <= tol**2 (1 + sum t**2) (AssertionError otherwise); False by default,
+#: outside the counted code
+CHECK_ASSUMPTIONS = False
+ASSUMPTION_TOLERANCE = 1e-06
+
+
+def _assumed(ok, what):
+    """AssertionError naming the assumption where ``ok`` fails (anywhere, for arrays)."""
+    if not _np.all(ok):
+        raise AssertionError(f"assumption does not hold: {what}")
+
+
 def _ieee(x):
     """Plain numbers as numpy float64, so a division by zero gives inf/nan as in C."""
     if isinstance(x, tuple):
@@ -383,6 +398,10 @@ def motor_on_point_left(M, P):
     strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
     ops: 10 mul, 6 add, 1 neg
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed(((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12)), "motor_on_point_left: M:normalized (M ~M = 1)")
+    if CHECK_ASSUMPTIONS:
+        _assumed(((P.e12 - 1.0) * (P.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + P.e12 * P.e12)), "motor_on_point_left: P:unit (weight 1)")
     _d6 = M.e20 - M.e12 * P.e20
     _d7 = M.e01 - M.e12 * P.e01
     _d8 = 2.0 * (M.s * _d6 + M.e12 * _d7) + P.e01
@@ -397,6 +416,10 @@ def motor_on_point_right(M, P):
     strategy: reduced modulo the normalization ideal, shared subexpressions
     ops: 21 mul, 9 add, 2 neg
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed(((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12)), "motor_on_point_right: M:normalized (M ~M = 1)")
+    if CHECK_ASSUMPTIONS:
+        _assumed(((P.e12 - 1.0) * (P.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + P.e12 * P.e12)), "motor_on_point_right: P:unit (weight 1)")
     _d6 = 1.0 - 2.0 * (M.e12 * M.e12)
     _t0 = P.e01 * _d6
     _t1 = P.e20 * _d6
@@ -413,6 +436,10 @@ def motor_on_point_by_point(M, P):
     strategy: shared subexpressions
     ops: 4 mul, 1 add, 1 neg
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed(((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12)), "motor_on_point_by_point: M:normalized (M ~M = 1)")
+    if CHECK_ASSUMPTIONS:
+        _assumed(((P.e12 - 1.0) * (P.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + P.e12 * P.e12)), "motor_on_point_by_point: P:unit (weight 1)")
     _t0 = M.s * M.s - M.e12 * M.e12
     _t1 = 2.0 * (M.s * M.e12)
     return _make(MotorOnPointByPointOut, _t0, -_t1, _t1, _t0, 0.0, 0.0)
@@ -425,6 +452,8 @@ def motor_on_line_left(M, L):
     strategy: reduced modulo the normalization ideal, shared subexpressions
     ops: 13 mul, 6 add, 2 neg
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed(((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12)), "motor_on_line_left: M:normalized (M ~M = 1)")
     _d10 = M.s * L.e1 + M.e12 * L.e2
     _d11 = M.e12 * L.e1 - M.s * L.e2
     _d7 = 2.0 * (M.e01 * _d10 + M.e20 * _d11) + L.e0
@@ -442,6 +471,8 @@ def motor_on_line_right(M, L):
     strategy: reduced modulo the normalization ideal, shared subexpressions
     ops: 18 mul, 9 add, 1 neg
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed(((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12)), "motor_on_line_right: M:normalized (M ~M = 1)")
     _d7 = M.s * L.e1 + M.e12 * L.e2
     _d8 = M.e12 * L.e1 - M.s * L.e2
     _t0 = M.e12 * _d8
@@ -458,6 +489,8 @@ def motor_on_line_by_line(M, L):
     strategy: shared subexpressions
     ops: 10 mul, 3 add, 1 neg
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed(((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12)), "motor_on_line_by_line: M:normalized (M ~M = 1)")
     _t0 = M.s * M.s - M.e12 * M.e12
     _t1 = 2.0 * (M.s * M.e12)
     return _make(MotorOnLineByLineOut, 1.0, 2.0 * (M.s * M.e01 + M.e20 * M.e12), 2.0 * (M.e01 * M.e12 - M.s * M.e20), 0.0, _t0, _t1, 0.0, -_t1, _t0)
@@ -490,6 +523,8 @@ def compose_left_of_first(A, B):
     strategy: shared subexpressions
     ops: 12 mul, 8 add, 2 neg
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed(((A.s * A.s + A.e12 * A.e12 - 1.0) * (A.s * A.s + A.e12 * A.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + A.s * A.s * A.s * A.s + A.e12 * A.e12 * A.e12 * A.e12)), "compose_left_of_first: A:normalized (A ~A = 1)")
     _t0 = A.e12 * B.s + A.s * B.e12
     _t1 = A.s * B.s - A.e12 * B.e12
     return _make(ComposeLeftOfFirstOut, 0.0, 0.0, -_t0, _t1, _t0, A.e01 * B.e12 - A.e20 * B.s - A.e12 * B.e01 - A.s * B.e20, -_t0, _t1, A.e01 * B.s + A.s * B.e01 + A.e20 * B.e12 - A.e12 * B.e20, 0.0, 0.0, _t1)
@@ -502,6 +537,8 @@ def compose_right_of_second(A, B):
     strategy: shared subexpressions
     ops: 12 mul, 8 add, 2 neg
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed(((B.s * B.s + B.e12 * B.e12 - 1.0) * (B.s * B.s + B.e12 * B.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + B.s * B.s * B.s * B.s + B.e12 * B.e12 * B.e12 * B.e12)), "compose_right_of_second: B:normalized (B ~B = 1)")
     _t0 = A.e12 * B.s + A.s * B.e12
     _t1 = A.s * B.s - A.e12 * B.e12
     return _make(ComposeRightOfSecondOut, 0.0, 0.0, -_t0, _t1, -_t0, A.e20 * B.s + A.e12 * B.e01 + A.s * B.e20 - A.e01 * B.e12, _t0, _t1, A.e12 * B.e20 - A.e01 * B.s - A.s * B.e01 - A.e20 * B.e12, 0.0, 0.0, _t1)
@@ -591,6 +628,8 @@ def log_left(M):
     """
     M = _ieee(M)
     with _np.errstate(divide='ignore', invalid='ignore'):
+        if CHECK_ASSUMPTIONS:
+            _assumed(((M.s * M.s + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e12 * M.e12 * M.e12 * M.e12)), "log_left: M:normalized (M ~M = 1)")
         _d4 = M.e12 * M.e12
         _d5 = _np.arccos(M.s)
         _d11 = 2.0 * (M.s * M.e12)

@@ -507,6 +507,22 @@ impl Point {
 #[inline]
 #[must_use]
 pub fn motor_on_point_left(m: Motor, p: Point) -> MotorOnPointLeftOut {
+    debug_assert!(
+        (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) * (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e12 * m.e12 * m.e12,
+                    m.e12,
+                    _fma(m.s * m.s * m.s, m.s, 2.0_f64)
+                )),
+        "motor_on_point_left: M:normalized (M ~M = 1)"
+    );
+    debug_assert!(
+        (p.e12 - 1.0_f64) * (p.e12 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(p.e12, p.e12, 2.0_f64)),
+        "motor_on_point_left: P:unit (weight 1)"
+    );
     let _d6 = _fnma(m.e12, p.e20, m.e20);
     let _d7 = _fnma(m.e12, p.e01, m.e01);
     let _d8 = _fma(2.0_f64, _fma(m.e12, _d7, m.s * _d6), p.e01);
@@ -534,6 +550,22 @@ pub fn motor_on_point_left(m: Motor, p: Point) -> MotorOnPointLeftOut {
 #[inline]
 #[must_use]
 pub fn motor_on_point_right(m: Motor, p: Point) -> MotorOnPointRightOut {
+    debug_assert!(
+        (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) * (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e12 * m.e12 * m.e12,
+                    m.e12,
+                    _fma(m.s * m.s * m.s, m.s, 2.0_f64)
+                )),
+        "motor_on_point_right: M:normalized (M ~M = 1)"
+    );
+    debug_assert!(
+        (p.e12 - 1.0_f64) * (p.e12 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(p.e12, p.e12, 2.0_f64)),
+        "motor_on_point_right: P:unit (weight 1)"
+    );
     let _d6 = _fnma(2.0_f64, m.e12 * m.e12, 1.0_f64);
     let _t0 = p.e01 * _d6;
     let _t1 = p.e20 * _d6;
@@ -572,6 +604,22 @@ pub fn motor_on_point_right(m: Motor, p: Point) -> MotorOnPointRightOut {
 #[must_use]
 pub fn motor_on_point_by_point(m: Motor, p: Point) -> MotorOnPointByPointOut {
     let _ = p;
+    debug_assert!(
+        (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) * (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e12 * m.e12 * m.e12,
+                    m.e12,
+                    _fma(m.s * m.s * m.s, m.s, 2.0_f64)
+                )),
+        "motor_on_point_by_point: M:normalized (M ~M = 1)"
+    );
+    debug_assert!(
+        (p.e12 - 1.0_f64) * (p.e12 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(p.e12, p.e12, 2.0_f64)),
+        "motor_on_point_by_point: P:unit (weight 1)"
+    );
     let _t0 = _fnma(m.e12, m.e12, m.s * m.s);
     let _t1 = 2.0_f64 * (m.s * m.e12);
     MotorOnPointByPointOut {
@@ -591,6 +639,17 @@ pub fn motor_on_point_by_point(m: Motor, p: Point) -> MotorOnPointByPointOut {
 #[inline]
 #[must_use]
 pub fn motor_on_line_left(m: Motor, l: Line) -> MotorOnLineLeftOut {
+    debug_assert!(
+        (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) * (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e12 * m.e12 * m.e12,
+                    m.e12,
+                    _fma(m.s * m.s * m.s, m.s, 2.0_f64)
+                )),
+        "motor_on_line_left: M:normalized (M ~M = 1)"
+    );
     let _d10 = _fma(m.e12, l.e2, m.s * l.e1);
     let _d11 = _fnma(m.s, l.e2, m.e12 * l.e1);
     let _d7 = _fma(2.0_f64, _fma(m.e20, _d11, m.e01 * _d10), l.e0);
@@ -621,6 +680,17 @@ pub fn motor_on_line_left(m: Motor, l: Line) -> MotorOnLineLeftOut {
 #[inline]
 #[must_use]
 pub fn motor_on_line_right(m: Motor, l: Line) -> MotorOnLineRightOut {
+    debug_assert!(
+        (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) * (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e12 * m.e12 * m.e12,
+                    m.e12,
+                    _fma(m.s * m.s * m.s, m.s, 2.0_f64)
+                )),
+        "motor_on_line_right: M:normalized (M ~M = 1)"
+    );
     let _d7 = _fma(m.e12, l.e2, m.s * l.e1);
     let _d8 = _fnma(m.s, l.e2, m.e12 * l.e1);
     let _t0 = m.e12 * _d8;
@@ -651,6 +721,17 @@ pub fn motor_on_line_right(m: Motor, l: Line) -> MotorOnLineRightOut {
 #[must_use]
 pub fn motor_on_line_by_line(m: Motor, l: Line) -> MotorOnLineByLineOut {
     let _ = l;
+    debug_assert!(
+        (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) * (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e12 * m.e12 * m.e12,
+                    m.e12,
+                    _fma(m.s * m.s * m.s, m.s, 2.0_f64)
+                )),
+        "motor_on_line_by_line: M:normalized (M ~M = 1)"
+    );
     let _t0 = _fnma(m.e12, m.e12, m.s * m.s);
     let _t1 = 2.0_f64 * (m.s * m.e12);
     MotorOnLineByLineOut {
@@ -729,6 +810,17 @@ pub fn compose_by_second(a: Motor, b: Motor) -> ComposeBySecondOut {
 #[inline]
 #[must_use]
 pub fn compose_left_of_first(a: Motor, b: Motor) -> ComposeLeftOfFirstOut {
+    debug_assert!(
+        (a.s * a.s - _fnma(a.e12, a.e12, 1.0_f64)) * (a.s * a.s - _fnma(a.e12, a.e12, 1.0_f64))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    a.e12 * a.e12 * a.e12,
+                    a.e12,
+                    _fma(a.s * a.s * a.s, a.s, 2.0_f64)
+                )),
+        "compose_left_of_first: A:normalized (A ~A = 1)"
+    );
     let _t0 = _fma(a.s, b.e12, a.e12 * b.s);
     let _t1 = _fnma(a.e12, b.e12, a.s * b.s);
     ComposeLeftOfFirstOut {
@@ -762,6 +854,17 @@ pub fn compose_left_of_first(a: Motor, b: Motor) -> ComposeLeftOfFirstOut {
 #[inline]
 #[must_use]
 pub fn compose_right_of_second(a: Motor, b: Motor) -> ComposeRightOfSecondOut {
+    debug_assert!(
+        (b.s * b.s - _fnma(b.e12, b.e12, 1.0_f64)) * (b.s * b.s - _fnma(b.e12, b.e12, 1.0_f64))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    b.e12 * b.e12 * b.e12,
+                    b.e12,
+                    _fma(b.s * b.s * b.s, b.s, 2.0_f64)
+                )),
+        "compose_right_of_second: B:normalized (B ~B = 1)"
+    );
     let _t0 = _fma(a.s, b.e12, a.e12 * b.s);
     let _t1 = _fnma(a.e12, b.e12, a.s * b.s);
     ComposeRightOfSecondOut {
@@ -963,6 +1066,17 @@ pub fn exp_by_bivector(b: Point) -> ExpByBivectorOut {
 #[inline]
 #[must_use]
 pub fn log_left(m: Motor) -> LogLeftOut {
+    debug_assert!(
+        (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64)) * (m.s * m.s - _fnma(m.e12, m.e12, 1.0_f64))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e12 * m.e12 * m.e12,
+                    m.e12,
+                    _fma(m.s * m.s * m.s, m.s, 2.0_f64)
+                )),
+        "log_left: M:normalized (M ~M = 1)"
+    );
     let _d4 = m.e12 * m.e12;
     let _d5 = m.s.acos();
     let _d11 = 2.0_f64 * (m.s * m.e12);

@@ -18,6 +18,19 @@
 
 #include <math.h>
 
+/* Define PGA3D_JACOBIANS_CHECK_ASSUMPTIONS (off by default; NDEBUG turns it off too) to
+ * assert, in every kernel that assumes them, that its unit inputs have weight 1 and its
+ * normalized inputs V satisfy V ~V = 1: each residual r (the weight minus 1, a coefficient
+ * of V ~V - 1) within PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE of its terms t,
+ * r^2 <= tol^2 (1 + sum t^2). The checks are outside the counted code: the ops of a kernel
+ * are those of the release build. */
+#ifdef PGA3D_JACOBIANS_CHECK_ASSUMPTIONS
+#include <assert.h>
+#ifndef PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE
+#define PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE 1e-06
+#endif
+#endif
+
 /* compose_by_first_out: j0_0, j0_1, j0_2, j0_3, j0_4, j0_5, j0_6, j0_7, j1_0, j1_1, j1_2, j1_3, j1_4, j1_5, j1_6, j1_7, j2_0, j2_1, j2_2, j2_3, j2_4, j2_5, j2_6, j2_7, j3_0, j3_1, j3_2, j3_3, j3_4, j3_5, j3_6, j3_7, j4_0, j4_1, j4_2, j4_3, j4_4, j4_5, j4_6, j4_7, j5_0, j5_1, j5_2, j5_3, j5_4, j5_5, j5_6, j5_7, j6_0, j6_1, j6_2, j6_3, j6_4, j6_5, j6_6, j6_7, j7_0, j7_1, j7_2, j7_3, j7_4, j7_5, j7_6, j7_7 */
 typedef struct pga3d_jacobians_compose_by_first_out {
     double j0_0;
@@ -836,6 +849,12 @@ static inline pga3d_jacobians_motor pga3d_jacobians_line_to_motor(const pga3d_ja
  */
 static inline pga3d_jacobians_motor_on_point_left_out pga3d_jacobians_motor_on_point_left(pga3d_jacobians_motor M, pga3d_jacobians_point P)
 {
+    #ifdef PGA3D_JACOBIANS_CHECK_ASSUMPTIONS
+    assert((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12) && (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123)) && "motor_on_point_left: M:normalized (M ~M = 1)");
+    #endif
+    #ifdef PGA3D_JACOBIANS_CHECK_ASSUMPTIONS
+    assert((P.e123 - 1.0) * (P.e123 - 1.0) <= PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * (2.0 + P.e123 * P.e123) && "motor_on_point_left: P:unit (weight 1)");
+    #endif
     const double _d14 = M.e03 + M.e23 * P.e013 - M.e31 * P.e032;
     const double _d15 = M.e01 + M.e31 * P.e021 - M.e12 * P.e013;
     const double _d16 = M.e02 + M.e12 * P.e032 - M.e23 * P.e021;
@@ -884,6 +903,12 @@ static inline pga3d_jacobians_motor_on_point_left_out pga3d_jacobians_motor_on_p
  */
 static inline pga3d_jacobians_motor_on_point_right_out pga3d_jacobians_motor_on_point_right(pga3d_jacobians_motor M, pga3d_jacobians_point P)
 {
+    #ifdef PGA3D_JACOBIANS_CHECK_ASSUMPTIONS
+    assert((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12) && (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123)) && "motor_on_point_right: M:normalized (M ~M = 1)");
+    #endif
+    #ifdef PGA3D_JACOBIANS_CHECK_ASSUMPTIONS
+    assert((P.e123 - 1.0) * (P.e123 - 1.0) <= PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * (2.0 + P.e123 * P.e123) && "motor_on_point_right: P:unit (weight 1)");
+    #endif
     const double _d15 = M.e03 + M.e23 * P.e013 - M.e31 * P.e032;
     const double _d14 = M.e01 + M.e31 * P.e021 - M.e12 * P.e013;
     const double _d16 = M.e02 + M.e12 * P.e032 - M.e23 * P.e021;
@@ -946,6 +971,12 @@ static inline pga3d_jacobians_motor_on_point_right_out pga3d_jacobians_motor_on_
 static inline pga3d_jacobians_motor_on_point_by_point_out pga3d_jacobians_motor_on_point_by_point(pga3d_jacobians_motor M, pga3d_jacobians_point P)
 {
     (void)P;
+    #ifdef PGA3D_JACOBIANS_CHECK_ASSUMPTIONS
+    assert((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12) && (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123)) && "motor_on_point_by_point: M:normalized (M ~M = 1)");
+    #endif
+    #ifdef PGA3D_JACOBIANS_CHECK_ASSUMPTIONS
+    assert((P.e123 - 1.0) * (P.e123 - 1.0) <= PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * (2.0 + P.e123 * P.e123) && "motor_on_point_by_point: P:unit (weight 1)");
+    #endif
     const double _t6 = M.s * M.s;
     const double _t7 = M.e12 * M.e12;
     const double _d24 = _t6 - _t7;
@@ -990,6 +1021,9 @@ static inline pga3d_jacobians_motor_on_point_by_point_out pga3d_jacobians_motor_
  */
 static inline pga3d_jacobians_motor_on_line_left_out pga3d_jacobians_motor_on_line_left(pga3d_jacobians_motor M, pga3d_jacobians_line L)
 {
+    #ifdef PGA3D_JACOBIANS_CHECK_ASSUMPTIONS
+    assert((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12) && (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123)) && "motor_on_line_left: M:normalized (M ~M = 1)");
+    #endif
     const double _d14 = M.e12 * L.e31 - M.e31 * L.e12;
     const double _d15 = M.e12 * L.e23 - M.e23 * L.e12;
     const double _d16 = M.e31 * L.e23 - M.e23 * L.e31;
@@ -1061,6 +1095,9 @@ static inline pga3d_jacobians_motor_on_line_left_out pga3d_jacobians_motor_on_li
  */
 static inline pga3d_jacobians_motor_on_line_right_out pga3d_jacobians_motor_on_line_right(pga3d_jacobians_motor M, pga3d_jacobians_line L)
 {
+    #ifdef PGA3D_JACOBIANS_CHECK_ASSUMPTIONS
+    assert((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12) && (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123)) && "motor_on_line_right: M:normalized (M ~M = 1)");
+    #endif
     const double _t3 = M.e23 * M.e31;
     const double _t4 = M.s * M.e12;
     const double _d17 = _t3 + _t4;
@@ -1164,6 +1201,9 @@ static inline pga3d_jacobians_motor_on_line_right_out pga3d_jacobians_motor_on_l
 static inline pga3d_jacobians_motor_on_line_by_line_out pga3d_jacobians_motor_on_line_by_line(pga3d_jacobians_motor M, pga3d_jacobians_line L)
 {
     (void)L;
+    #ifdef PGA3D_JACOBIANS_CHECK_ASSUMPTIONS
+    assert((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12) && (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123)) && "motor_on_line_by_line: M:normalized (M ~M = 1)");
+    #endif
     const double _t0 = M.e31 * M.e31;
     const double _t1 = M.e12 * M.e12;
     const double _t2 = 1.0 - 2.0 * (_t0 + _t1);
@@ -1244,6 +1284,9 @@ static inline pga3d_jacobians_motor_on_line_by_line_out pga3d_jacobians_motor_on
  */
 static inline pga3d_jacobians_motor_on_plane_left_out pga3d_jacobians_motor_on_plane_left(pga3d_jacobians_motor M, pga3d_jacobians_plane E)
 {
+    #ifdef PGA3D_JACOBIANS_CHECK_ASSUMPTIONS
+    assert((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12) && (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123)) && "motor_on_plane_left: M:normalized (M ~M = 1)");
+    #endif
     const double _d16 = M.s * E.e1 + M.e12 * E.e2 - M.e31 * E.e3;
     const double _d18 = M.e31 * E.e1 + M.s * E.e3 - M.e23 * E.e2;
     const double _d17 = M.e12 * E.e1 - M.s * E.e2 - M.e23 * E.e3;
@@ -1293,6 +1336,9 @@ static inline pga3d_jacobians_motor_on_plane_left_out pga3d_jacobians_motor_on_p
  */
 static inline pga3d_jacobians_motor_on_plane_right_out pga3d_jacobians_motor_on_plane_right(pga3d_jacobians_motor M, pga3d_jacobians_plane E)
 {
+    #ifdef PGA3D_JACOBIANS_CHECK_ASSUMPTIONS
+    assert((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12) && (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123)) && "motor_on_plane_right: M:normalized (M ~M = 1)");
+    #endif
     const double _d12 = M.s * M.e01 + M.e31 * M.e03 + M.e23 * M.e0123 - M.e12 * M.e02;
     const double _d13 = M.e12 * M.e01 + M.s * M.e02 + M.e31 * M.e0123 - M.e23 * M.e03;
     const double _d14 = M.e31 * M.e01 - M.e23 * M.e02 - M.s * M.e03 - M.e12 * M.e0123;
@@ -1357,6 +1403,9 @@ static inline pga3d_jacobians_motor_on_plane_right_out pga3d_jacobians_motor_on_
 static inline pga3d_jacobians_motor_on_plane_by_plane_out pga3d_jacobians_motor_on_plane_by_plane(pga3d_jacobians_motor M, pga3d_jacobians_plane E)
 {
     (void)E;
+    #ifdef PGA3D_JACOBIANS_CHECK_ASSUMPTIONS
+    assert((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12) && (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123)) && "motor_on_plane_by_plane: M:normalized (M ~M = 1)");
+    #endif
     const double _t0 = M.e31 * M.e31;
     const double _t1 = M.e12 * M.e12;
     const double _t2 = M.e23 * M.e31;
@@ -1545,6 +1594,9 @@ static inline pga3d_jacobians_compose_by_second_out pga3d_jacobians_compose_by_s
  */
 static inline pga3d_jacobians_compose_left_of_first_out pga3d_jacobians_compose_left_of_first(pga3d_jacobians_motor A, pga3d_jacobians_motor B)
 {
+    #ifdef PGA3D_JACOBIANS_CHECK_ASSUMPTIONS
+    assert((A.s * A.s + A.e23 * A.e23 + A.e31 * A.e31 + A.e12 * A.e12 - 1.0) * (A.s * A.s + A.e23 * A.e23 + A.e31 * A.e31 + A.e12 * A.e12 - 1.0) <= PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * (2.0 + A.s * A.s * A.s * A.s + A.e23 * A.e23 * A.e23 * A.e23 + A.e31 * A.e31 * A.e31 * A.e31 + A.e12 * A.e12 * A.e12 * A.e12) && (2.0 * (A.s * A.e0123) - 2.0 * (A.e23 * A.e01) - 2.0 * (A.e31 * A.e02) - 2.0 * (A.e12 * A.e03)) * (2.0 * (A.s * A.e0123) - 2.0 * (A.e23 * A.e01) - 2.0 * (A.e31 * A.e02) - 2.0 * (A.e12 * A.e03)) <= PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (A.e23 * A.e23 * A.e01 * A.e01) + 4.0 * (A.e31 * A.e31 * A.e02 * A.e02) + 4.0 * (A.e12 * A.e12 * A.e03 * A.e03) + 4.0 * (A.s * A.s * A.e0123 * A.e0123)) && "compose_left_of_first: A:normalized (A ~A = 1)");
+    #endif
     const double _d17 = A.e23 * B.s + A.s * B.e23 + A.e12 * B.e31 - A.e31 * B.e12;
     const double _d18 = A.e31 * B.s + A.s * B.e31 + A.e23 * B.e12 - A.e12 * B.e23;
     const double _d19 = A.e12 * B.s + A.e31 * B.e23 + A.s * B.e12 - A.e23 * B.e31;
@@ -1612,6 +1664,9 @@ static inline pga3d_jacobians_compose_left_of_first_out pga3d_jacobians_compose_
  */
 static inline pga3d_jacobians_compose_right_of_second_out pga3d_jacobians_compose_right_of_second(pga3d_jacobians_motor A, pga3d_jacobians_motor B)
 {
+    #ifdef PGA3D_JACOBIANS_CHECK_ASSUMPTIONS
+    assert((B.s * B.s + B.e23 * B.e23 + B.e31 * B.e31 + B.e12 * B.e12 - 1.0) * (B.s * B.s + B.e23 * B.e23 + B.e31 * B.e31 + B.e12 * B.e12 - 1.0) <= PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * (2.0 + B.s * B.s * B.s * B.s + B.e23 * B.e23 * B.e23 * B.e23 + B.e31 * B.e31 * B.e31 * B.e31 + B.e12 * B.e12 * B.e12 * B.e12) && (2.0 * (B.s * B.e0123) - 2.0 * (B.e23 * B.e01) - 2.0 * (B.e31 * B.e02) - 2.0 * (B.e12 * B.e03)) * (2.0 * (B.s * B.e0123) - 2.0 * (B.e23 * B.e01) - 2.0 * (B.e31 * B.e02) - 2.0 * (B.e12 * B.e03)) <= PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (B.e23 * B.e23 * B.e01 * B.e01) + 4.0 * (B.e31 * B.e31 * B.e02 * B.e02) + 4.0 * (B.e12 * B.e12 * B.e03 * B.e03) + 4.0 * (B.s * B.s * B.e0123 * B.e0123)) && "compose_right_of_second: B:normalized (B ~B = 1)");
+    #endif
     const double _d17 = A.e23 * B.s + A.s * B.e23 + A.e12 * B.e31 - A.e31 * B.e12;
     const double _d18 = A.e31 * B.s + A.s * B.e31 + A.e23 * B.e12 - A.e12 * B.e23;
     const double _d19 = A.e12 * B.s + A.e31 * B.e23 + A.s * B.e12 - A.e23 * B.e31;
@@ -1961,6 +2016,9 @@ static inline pga3d_jacobians_exp_by_bivector_out pga3d_jacobians_exp_by_bivecto
  */
 static inline pga3d_jacobians_log_left_out pga3d_jacobians_log_left(pga3d_jacobians_motor M)
 {
+    #ifdef PGA3D_JACOBIANS_CHECK_ASSUMPTIONS
+    assert((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12) && (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123)) && "log_left: M:normalized (M ~M = 1)");
+    #endif
     const double _t0 = 1.0 - M.s * M.s;
     const double _d8 = _t0;
     const double _t1 = M.s * _d8;
@@ -2152,6 +2210,9 @@ static inline pga3d_jacobians_log_left_out pga3d_jacobians_log_left(pga3d_jacobi
  */
 static inline pga3d_jacobians_motor pga3d_jacobians_motor_update_left(pga3d_jacobians_line D, pga3d_jacobians_motor M)
 {
+    #ifdef PGA3D_JACOBIANS_CHECK_ASSUMPTIONS
+    assert((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12) && (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * PGA3D_JACOBIANS_ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123)) && "motor_update_left: M:normalized (M ~M = 1)");
+    #endif
     const double _d14 = D.e23 * D.e23 + D.e31 * D.e31 + D.e12 * D.e12;
     const double _d16 = sqrt(_d14);
     const double _d17 = cos(_d16);

@@ -871,6 +871,21 @@ def _scalar(value):
     return float(value) if isinstance(value, (int, float)) else value
 
 
+
+#: True: every kernel that assumes them checks that its unit inputs have weight 1 and its
+#: normalized inputs V satisfy V ~V = 1, each residual r within ASSUMPTION_TOLERANCE of its
+#: terms t, r**2 <= tol**2 (1 + sum t**2) (AssertionError otherwise); False by default,
+#: outside the counted code
+CHECK_ASSUMPTIONS = False
+ASSUMPTION_TOLERANCE = 1e-06
+
+
+def _assumed(ok, what):
+    """AssertionError naming the assumption where ``ok`` fails (anywhere, for arrays)."""
+    if not _np.all(ok):
+        raise AssertionError(f"assumption does not hold: {what}")
+
+
 def _ieee(x):
     """Plain numbers as numpy float64, so a division by zero gives inf/nan as in C."""
     if isinstance(x, tuple):
@@ -910,6 +925,10 @@ def motor_on_point_left(M, P):
     strategy: reduced modulo the normalization ideal, shared subexpressions
     ops: 24 mul, 18 add, 3 neg
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed(((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12)) & ((2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123))), "motor_on_point_left: M:normalized (M ~M = 1)")
+    if CHECK_ASSUMPTIONS:
+        _assumed(((P.e123 - 1.0) * (P.e123 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + P.e123 * P.e123)), "motor_on_point_left: P:unit (weight 1)")
     _d14 = M.e03 + M.e23 * P.e013 - M.e31 * P.e032
     _d15 = M.e01 + M.e31 * P.e021 - M.e12 * P.e013
     _d16 = M.e02 + M.e12 * P.e032 - M.e23 * P.e021
@@ -929,6 +948,10 @@ def motor_on_point_right(M, P):
     strategy: reduced modulo the normalization ideal, shared subexpressions
     ops: 73 mul, 42 add, 9 neg
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed(((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12)) & ((2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123))), "motor_on_point_right: M:normalized (M ~M = 1)")
+    if CHECK_ASSUMPTIONS:
+        _assumed(((P.e123 - 1.0) * (P.e123 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + P.e123 * P.e123)), "motor_on_point_right: P:unit (weight 1)")
     _d15 = M.e03 + M.e23 * P.e013 - M.e31 * P.e032
     _d14 = M.e01 + M.e31 * P.e021 - M.e12 * P.e013
     _d16 = M.e02 + M.e12 * P.e032 - M.e23 * P.e021
@@ -961,6 +984,10 @@ def motor_on_point_by_point(M, P):
     strategy: sub-kernels materialized, shared subexpressions
     ops: 16 mul, 13 add
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed(((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12)) & ((2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123))), "motor_on_point_by_point: M:normalized (M ~M = 1)")
+    if CHECK_ASSUMPTIONS:
+        _assumed(((P.e123 - 1.0) * (P.e123 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + P.e123 * P.e123)), "motor_on_point_by_point: P:unit (weight 1)")
     _t6 = M.s * M.s
     _t7 = M.e12 * M.e12
     _d24 = _t6 - _t7
@@ -992,6 +1019,8 @@ def motor_on_line_left(M, L):
     strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
     ops: 57 mul, 39 add, 10 neg
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed(((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12)) & ((2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123))), "motor_on_line_left: M:normalized (M ~M = 1)")
     _d14 = M.e12 * L.e31 - M.e31 * L.e12
     _d15 = M.e12 * L.e23 - M.e23 * L.e12
     _d16 = M.e31 * L.e23 - M.e23 * L.e31
@@ -1020,6 +1049,8 @@ def motor_on_line_right(M, L):
     strategy: reduced modulo the normalization ideal, shared subexpressions
     ops: 161 mul, 92 add, 5 neg
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed(((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12)) & ((2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123))), "motor_on_line_right: M:normalized (M ~M = 1)")
     _t3 = M.e23 * M.e31
     _t4 = M.s * M.e12
     _d17 = _t3 + _t4
@@ -1079,6 +1110,8 @@ def motor_on_line_by_line(M, L):
     strategy: shared subexpressions
     ops: 42 mul, 33 add, 1 neg
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed(((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12)) & ((2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123))), "motor_on_line_by_line: M:normalized (M ~M = 1)")
     _t0 = M.e31 * M.e31
     _t1 = M.e12 * M.e12
     _t2 = 1.0 - 2.0 * (_t0 + _t1)
@@ -1122,6 +1155,8 @@ def motor_on_plane_left(M, E):
     strategy: reduced modulo the normalization ideal, shared subexpressions
     ops: 29 mul, 18 add, 3 neg
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed(((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12)) & ((2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123))), "motor_on_plane_left: M:normalized (M ~M = 1)")
     _d16 = M.s * E.e1 + M.e12 * E.e2 - M.e31 * E.e3
     _d18 = M.e31 * E.e1 + M.s * E.e3 - M.e23 * E.e2
     _d17 = M.e12 * E.e1 - M.s * E.e2 - M.e23 * E.e3
@@ -1142,6 +1177,8 @@ def motor_on_plane_right(M, E):
     strategy: reduced modulo the normalization ideal, shared subexpressions
     ops: 84 mul, 47 add, 1 neg
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed(((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12)) & ((2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123))), "motor_on_plane_right: M:normalized (M ~M = 1)")
     _d12 = M.s * M.e01 + M.e31 * M.e03 + M.e23 * M.e0123 - M.e12 * M.e02
     _d13 = M.e12 * M.e01 + M.s * M.e02 + M.e31 * M.e0123 - M.e23 * M.e03
     _d14 = M.e31 * M.e01 - M.e23 * M.e02 - M.s * M.e03 - M.e12 * M.e0123
@@ -1176,6 +1213,8 @@ def motor_on_plane_by_plane(M, E):
     strategy: shared subexpressions
     ops: 33 mul, 21 add
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed(((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12)) & ((2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123))), "motor_on_plane_by_plane: M:normalized (M ~M = 1)")
     _t0 = M.e31 * M.e31
     _t1 = M.e12 * M.e12
     _t2 = M.e23 * M.e31
@@ -1215,6 +1254,8 @@ def compose_left_of_first(A, B):
     strategy: shared subexpressions
     ops: 48 mul, 40 add, 15 neg
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed(((A.s * A.s + A.e23 * A.e23 + A.e31 * A.e31 + A.e12 * A.e12 - 1.0) * (A.s * A.s + A.e23 * A.e23 + A.e31 * A.e31 + A.e12 * A.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + A.s * A.s * A.s * A.s + A.e23 * A.e23 * A.e23 * A.e23 + A.e31 * A.e31 * A.e31 * A.e31 + A.e12 * A.e12 * A.e12 * A.e12)) & ((2.0 * (A.s * A.e0123) - 2.0 * (A.e23 * A.e01) - 2.0 * (A.e31 * A.e02) - 2.0 * (A.e12 * A.e03)) * (2.0 * (A.s * A.e0123) - 2.0 * (A.e23 * A.e01) - 2.0 * (A.e31 * A.e02) - 2.0 * (A.e12 * A.e03)) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (A.e23 * A.e23 * A.e01 * A.e01) + 4.0 * (A.e31 * A.e31 * A.e02 * A.e02) + 4.0 * (A.e12 * A.e12 * A.e03 * A.e03) + 4.0 * (A.s * A.s * A.e0123 * A.e0123))), "compose_left_of_first: A:normalized (A ~A = 1)")
     _d17 = A.e23 * B.s + A.s * B.e23 + A.e12 * B.e31 - A.e31 * B.e12
     _d18 = A.e31 * B.s + A.s * B.e31 + A.e23 * B.e12 - A.e12 * B.e23
     _d19 = A.e12 * B.s + A.e31 * B.e23 + A.s * B.e12 - A.e23 * B.e31
@@ -1233,6 +1274,8 @@ def compose_right_of_second(A, B):
     strategy: shared subexpressions
     ops: 48 mul, 40 add, 15 neg
     """
+    if CHECK_ASSUMPTIONS:
+        _assumed(((B.s * B.s + B.e23 * B.e23 + B.e31 * B.e31 + B.e12 * B.e12 - 1.0) * (B.s * B.s + B.e23 * B.e23 + B.e31 * B.e31 + B.e12 * B.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + B.s * B.s * B.s * B.s + B.e23 * B.e23 * B.e23 * B.e23 + B.e31 * B.e31 * B.e31 * B.e31 + B.e12 * B.e12 * B.e12 * B.e12)) & ((2.0 * (B.s * B.e0123) - 2.0 * (B.e23 * B.e01) - 2.0 * (B.e31 * B.e02) - 2.0 * (B.e12 * B.e03)) * (2.0 * (B.s * B.e0123) - 2.0 * (B.e23 * B.e01) - 2.0 * (B.e31 * B.e02) - 2.0 * (B.e12 * B.e03)) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (B.e23 * B.e23 * B.e01 * B.e01) + 4.0 * (B.e31 * B.e31 * B.e02 * B.e02) + 4.0 * (B.e12 * B.e12 * B.e03 * B.e03) + 4.0 * (B.s * B.s * B.e0123 * B.e0123))), "compose_right_of_second: B:normalized (B ~B = 1)")
     _d17 = A.e23 * B.s + A.s * B.e23 + A.e12 * B.e31 - A.e31 * B.e12
     _d18 = A.e31 * B.s + A.s * B.e31 + A.e23 * B.e12 - A.e12 * B.e23
     _d19 = A.e12 * B.s + A.e31 * B.e23 + A.s * B.e12 - A.e23 * B.e31
@@ -1377,6 +1420,8 @@ def log_left(M):
     """
     M = _ieee(M)
     with _np.errstate(divide='ignore', invalid='ignore'):
+        if CHECK_ASSUMPTIONS:
+            _assumed(((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12)) & ((2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123))), "log_left: M:normalized (M ~M = 1)")
         _t0 = 1.0 - M.s * M.s
         _d8 = _t0
         _t1 = M.s * _d8
@@ -1540,6 +1585,8 @@ def motor_update_left(D, M):
     D = _ieee(D)
     M = _ieee(M)
     with _np.errstate(divide='ignore', invalid='ignore'):
+        if CHECK_ASSUMPTIONS:
+            _assumed(((M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) * (M.s * M.s + M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12 - 1.0) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (2.0 + M.s * M.s * M.s * M.s + M.e23 * M.e23 * M.e23 * M.e23 + M.e31 * M.e31 * M.e31 * M.e31 + M.e12 * M.e12 * M.e12 * M.e12)) & ((2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) * (2.0 * (M.s * M.e0123) - 2.0 * (M.e23 * M.e01) - 2.0 * (M.e31 * M.e02) - 2.0 * (M.e12 * M.e03)) <= ASSUMPTION_TOLERANCE * ASSUMPTION_TOLERANCE * (1.0 + 4.0 * (M.e23 * M.e23 * M.e01 * M.e01) + 4.0 * (M.e31 * M.e31 * M.e02 * M.e02) + 4.0 * (M.e12 * M.e12 * M.e03 * M.e03) + 4.0 * (M.s * M.s * M.e0123 * M.e0123))), "motor_update_left: M:normalized (M ~M = 1)")
         _d14 = D.e23 * D.e23 + D.e31 * D.e31 + D.e12 * D.e12
         _d16 = _np.sqrt(_d14)
         _d17 = _np.cos(_d16)

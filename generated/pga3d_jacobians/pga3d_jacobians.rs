@@ -1104,6 +1104,50 @@ impl Motor {
 #[inline]
 #[must_use]
 pub fn motor_on_point_left(m: Motor, p: Point) -> MotorOnPointLeftOut {
+    debug_assert!(
+        (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            * (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e12 * m.e12 * m.e12,
+                    m.e12,
+                    _fma(m.e23 * m.e23 * m.e23, m.e23, 2.0_f64)
+                ) + _fma(m.e31 * m.e31 * m.e31, m.e31, m.s * m.s * m.s * m.s))
+            && (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    m.s * m.s * m.e0123 * m.e0123,
+                    _fma(4.0_f64, m.e31 * m.e31 * m.e02 * m.e02, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    m.e12 * m.e12 * m.e03 * m.e03,
+                    4.0_f64 * (m.e23 * m.e23 * m.e01 * m.e01)
+                )),
+        "motor_on_point_left: M:normalized (M ~M = 1)"
+    );
+    debug_assert!(
+        (p.e123 - 1.0_f64) * (p.e123 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(p.e123, p.e123, 2.0_f64)),
+        "motor_on_point_left: P:unit (weight 1)"
+    );
     let _d14 = _fnma(m.e31, p.e032, _fma(m.e23, p.e013, m.e03));
     let _d15 = _fnma(m.e12, p.e013, _fma(m.e31, p.e021, m.e01));
     let _d16 = _fnma(m.e23, p.e021, _fma(m.e12, p.e032, m.e02));
@@ -1176,6 +1220,50 @@ pub fn motor_on_point_left(m: Motor, p: Point) -> MotorOnPointLeftOut {
 #[inline]
 #[must_use]
 pub fn motor_on_point_right(m: Motor, p: Point) -> MotorOnPointRightOut {
+    debug_assert!(
+        (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            * (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e12 * m.e12 * m.e12,
+                    m.e12,
+                    _fma(m.e23 * m.e23 * m.e23, m.e23, 2.0_f64)
+                ) + _fma(m.e31 * m.e31 * m.e31, m.e31, m.s * m.s * m.s * m.s))
+            && (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    m.s * m.s * m.e0123 * m.e0123,
+                    _fma(4.0_f64, m.e31 * m.e31 * m.e02 * m.e02, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    m.e12 * m.e12 * m.e03 * m.e03,
+                    4.0_f64 * (m.e23 * m.e23 * m.e01 * m.e01)
+                )),
+        "motor_on_point_right: M:normalized (M ~M = 1)"
+    );
+    debug_assert!(
+        (p.e123 - 1.0_f64) * (p.e123 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(p.e123, p.e123, 2.0_f64)),
+        "motor_on_point_right: P:unit (weight 1)"
+    );
     let _d15 = _fnma(m.e31, p.e032, _fma(m.e23, p.e013, m.e03));
     let _d14 = _fnma(m.e12, p.e013, _fma(m.e31, p.e021, m.e01));
     let _d16 = _fnma(m.e23, p.e021, _fma(m.e12, p.e032, m.e02));
@@ -1262,6 +1350,50 @@ pub fn motor_on_point_right(m: Motor, p: Point) -> MotorOnPointRightOut {
 #[must_use]
 pub fn motor_on_point_by_point(m: Motor, p: Point) -> MotorOnPointByPointOut {
     let _ = p;
+    debug_assert!(
+        (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            * (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e12 * m.e12 * m.e12,
+                    m.e12,
+                    _fma(m.e23 * m.e23 * m.e23, m.e23, 2.0_f64)
+                ) + _fma(m.e31 * m.e31 * m.e31, m.e31, m.s * m.s * m.s * m.s))
+            && (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    m.s * m.s * m.e0123 * m.e0123,
+                    _fma(4.0_f64, m.e31 * m.e31 * m.e02 * m.e02, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    m.e12 * m.e12 * m.e03 * m.e03,
+                    4.0_f64 * (m.e23 * m.e23 * m.e01 * m.e01)
+                )),
+        "motor_on_point_by_point: M:normalized (M ~M = 1)"
+    );
+    debug_assert!(
+        (p.e123 - 1.0_f64) * (p.e123 - 1.0_f64)
+            <= 1e-06_f64 * 1e-06_f64 * (_fma(p.e123, p.e123, 2.0_f64)),
+        "motor_on_point_by_point: P:unit (weight 1)"
+    );
     let _t6 = m.s * m.s;
     let _t7 = m.e12 * m.e12;
     let _d24 = _t6 - _t7;
@@ -1306,6 +1438,45 @@ pub fn motor_on_point_by_point(m: Motor, p: Point) -> MotorOnPointByPointOut {
 #[inline]
 #[must_use]
 pub fn motor_on_line_left(m: Motor, l: Line) -> MotorOnLineLeftOut {
+    debug_assert!(
+        (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            * (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e12 * m.e12 * m.e12,
+                    m.e12,
+                    _fma(m.e23 * m.e23 * m.e23, m.e23, 2.0_f64)
+                ) + _fma(m.e31 * m.e31 * m.e31, m.e31, m.s * m.s * m.s * m.s))
+            && (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    m.s * m.s * m.e0123 * m.e0123,
+                    _fma(4.0_f64, m.e31 * m.e31 * m.e02 * m.e02, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    m.e12 * m.e12 * m.e03 * m.e03,
+                    4.0_f64 * (m.e23 * m.e23 * m.e01 * m.e01)
+                )),
+        "motor_on_line_left: M:normalized (M ~M = 1)"
+    );
     let _d14 = _fnma(m.e31, l.e12, m.e12 * l.e31);
     let _d15 = _fnma(m.e23, l.e12, m.e12 * l.e23);
     let _d16 = _fnma(m.e23, l.e31, m.e31 * l.e23);
@@ -1412,6 +1583,45 @@ pub fn motor_on_line_left(m: Motor, l: Line) -> MotorOnLineLeftOut {
 #[inline]
 #[must_use]
 pub fn motor_on_line_right(m: Motor, l: Line) -> MotorOnLineRightOut {
+    debug_assert!(
+        (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            * (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e12 * m.e12 * m.e12,
+                    m.e12,
+                    _fma(m.e23 * m.e23 * m.e23, m.e23, 2.0_f64)
+                ) + _fma(m.e31 * m.e31 * m.e31, m.e31, m.s * m.s * m.s * m.s))
+            && (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    m.s * m.s * m.e0123 * m.e0123,
+                    _fma(4.0_f64, m.e31 * m.e31 * m.e02 * m.e02, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    m.e12 * m.e12 * m.e03 * m.e03,
+                    4.0_f64 * (m.e23 * m.e23 * m.e01 * m.e01)
+                )),
+        "motor_on_line_right: M:normalized (M ~M = 1)"
+    );
     let _t3 = m.e23 * m.e31;
     let _t4 = m.s * m.e12;
     let _d17 = _t3 + _t4;
@@ -1609,6 +1819,45 @@ pub fn motor_on_line_right(m: Motor, l: Line) -> MotorOnLineRightOut {
 #[must_use]
 pub fn motor_on_line_by_line(m: Motor, l: Line) -> MotorOnLineByLineOut {
     let _ = l;
+    debug_assert!(
+        (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            * (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e12 * m.e12 * m.e12,
+                    m.e12,
+                    _fma(m.e23 * m.e23 * m.e23, m.e23, 2.0_f64)
+                ) + _fma(m.e31 * m.e31 * m.e31, m.e31, m.s * m.s * m.s * m.s))
+            && (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    m.s * m.s * m.e0123 * m.e0123,
+                    _fma(4.0_f64, m.e31 * m.e31 * m.e02 * m.e02, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    m.e12 * m.e12 * m.e03 * m.e03,
+                    4.0_f64 * (m.e23 * m.e23 * m.e01 * m.e01)
+                )),
+        "motor_on_line_by_line: M:normalized (M ~M = 1)"
+    );
     let _t0 = m.e31 * m.e31;
     let _t1 = m.e12 * m.e12;
     let _t2 = _fnma(2.0_f64, _t0 + _t1, 1.0_f64);
@@ -1689,6 +1938,45 @@ pub fn motor_on_line_by_line(m: Motor, l: Line) -> MotorOnLineByLineOut {
 #[inline]
 #[must_use]
 pub fn motor_on_plane_left(m: Motor, e: Plane) -> MotorOnPlaneLeftOut {
+    debug_assert!(
+        (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            * (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e12 * m.e12 * m.e12,
+                    m.e12,
+                    _fma(m.e23 * m.e23 * m.e23, m.e23, 2.0_f64)
+                ) + _fma(m.e31 * m.e31 * m.e31, m.e31, m.s * m.s * m.s * m.s))
+            && (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    m.s * m.s * m.e0123 * m.e0123,
+                    _fma(4.0_f64, m.e31 * m.e31 * m.e02 * m.e02, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    m.e12 * m.e12 * m.e03 * m.e03,
+                    4.0_f64 * (m.e23 * m.e23 * m.e01 * m.e01)
+                )),
+        "motor_on_plane_left: M:normalized (M ~M = 1)"
+    );
     let _d16 = _fnma(m.e31, e.e3, _fma(m.e12, e.e2, m.s * e.e1));
     let _d18 = _fnma(m.e23, e.e2, _fma(m.s, e.e3, m.e31 * e.e1));
     let _d17 = _fnma(m.e23, e.e3, _fnma(m.s, e.e2, m.e12 * e.e1));
@@ -1754,6 +2042,45 @@ pub fn motor_on_plane_left(m: Motor, e: Plane) -> MotorOnPlaneLeftOut {
 #[inline]
 #[must_use]
 pub fn motor_on_plane_right(m: Motor, e: Plane) -> MotorOnPlaneRightOut {
+    debug_assert!(
+        (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            * (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e12 * m.e12 * m.e12,
+                    m.e12,
+                    _fma(m.e23 * m.e23 * m.e23, m.e23, 2.0_f64)
+                ) + _fma(m.e31 * m.e31 * m.e31, m.e31, m.s * m.s * m.s * m.s))
+            && (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    m.s * m.s * m.e0123 * m.e0123,
+                    _fma(4.0_f64, m.e31 * m.e31 * m.e02 * m.e02, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    m.e12 * m.e12 * m.e03 * m.e03,
+                    4.0_f64 * (m.e23 * m.e23 * m.e01 * m.e01)
+                )),
+        "motor_on_plane_right: M:normalized (M ~M = 1)"
+    );
     let _d12 = _fnma(
         m.e12,
         m.e02,
@@ -1834,6 +2161,45 @@ pub fn motor_on_plane_right(m: Motor, e: Plane) -> MotorOnPlaneRightOut {
 #[must_use]
 pub fn motor_on_plane_by_plane(m: Motor, e: Plane) -> MotorOnPlaneByPlaneOut {
     let _ = e;
+    debug_assert!(
+        (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            * (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e12 * m.e12 * m.e12,
+                    m.e12,
+                    _fma(m.e23 * m.e23 * m.e23, m.e23, 2.0_f64)
+                ) + _fma(m.e31 * m.e31 * m.e31, m.e31, m.s * m.s * m.s * m.s))
+            && (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    m.s * m.s * m.e0123 * m.e0123,
+                    _fma(4.0_f64, m.e31 * m.e31 * m.e02 * m.e02, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    m.e12 * m.e12 * m.e03 * m.e03,
+                    4.0_f64 * (m.e23 * m.e23 * m.e01 * m.e01)
+                )),
+        "motor_on_plane_by_plane: M:normalized (M ~M = 1)"
+    );
     let _t0 = m.e31 * m.e31;
     let _t1 = m.e12 * m.e12;
     let _t2 = m.e23 * m.e31;
@@ -2037,6 +2403,45 @@ pub fn compose_by_second(a: Motor, b: Motor) -> ComposeBySecondOut {
 #[inline]
 #[must_use]
 pub fn compose_left_of_first(a: Motor, b: Motor) -> ComposeLeftOfFirstOut {
+    debug_assert!(
+        (_fma(a.e31, a.e31, a.s * a.s) - _fnma(a.e12, a.e12, _fnma(a.e23, a.e23, 1.0_f64)))
+            * (_fma(a.e31, a.e31, a.s * a.s) - _fnma(a.e12, a.e12, _fnma(a.e23, a.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    a.e12 * a.e12 * a.e12,
+                    a.e12,
+                    _fma(a.e23 * a.e23 * a.e23, a.e23, 2.0_f64)
+                ) + _fma(a.e31 * a.e31 * a.e31, a.e31, a.s * a.s * a.s * a.s))
+            && (_fnma(
+                2.0_f64,
+                a.e12 * a.e03,
+                _fnma(
+                    2.0_f64,
+                    a.e31 * a.e02,
+                    _fnma(2.0_f64, a.e23 * a.e01, 2.0_f64 * (a.s * a.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                a.e12 * a.e03,
+                _fnma(
+                    2.0_f64,
+                    a.e31 * a.e02,
+                    _fnma(2.0_f64, a.e23 * a.e01, 2.0_f64 * (a.s * a.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    a.s * a.s * a.e0123 * a.e0123,
+                    _fma(4.0_f64, a.e31 * a.e31 * a.e02 * a.e02, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    a.e12 * a.e12 * a.e03 * a.e03,
+                    4.0_f64 * (a.e23 * a.e23 * a.e01 * a.e01)
+                )),
+        "compose_left_of_first: A:normalized (A ~A = 1)"
+    );
     let _d17 = _fnma(
         a.e31,
         b.e12,
@@ -2152,6 +2557,45 @@ pub fn compose_left_of_first(a: Motor, b: Motor) -> ComposeLeftOfFirstOut {
 #[inline]
 #[must_use]
 pub fn compose_right_of_second(a: Motor, b: Motor) -> ComposeRightOfSecondOut {
+    debug_assert!(
+        (_fma(b.e31, b.e31, b.s * b.s) - _fnma(b.e12, b.e12, _fnma(b.e23, b.e23, 1.0_f64)))
+            * (_fma(b.e31, b.e31, b.s * b.s) - _fnma(b.e12, b.e12, _fnma(b.e23, b.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    b.e12 * b.e12 * b.e12,
+                    b.e12,
+                    _fma(b.e23 * b.e23 * b.e23, b.e23, 2.0_f64)
+                ) + _fma(b.e31 * b.e31 * b.e31, b.e31, b.s * b.s * b.s * b.s))
+            && (_fnma(
+                2.0_f64,
+                b.e12 * b.e03,
+                _fnma(
+                    2.0_f64,
+                    b.e31 * b.e02,
+                    _fnma(2.0_f64, b.e23 * b.e01, 2.0_f64 * (b.s * b.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                b.e12 * b.e03,
+                _fnma(
+                    2.0_f64,
+                    b.e31 * b.e02,
+                    _fnma(2.0_f64, b.e23 * b.e01, 2.0_f64 * (b.s * b.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    b.s * b.s * b.e0123 * b.e0123,
+                    _fma(4.0_f64, b.e31 * b.e31 * b.e02 * b.e02, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    b.e12 * b.e12 * b.e03 * b.e03,
+                    4.0_f64 * (b.e23 * b.e23 * b.e01 * b.e01)
+                )),
+        "compose_right_of_second: B:normalized (B ~B = 1)"
+    );
     let _d17 = _fnma(
         a.e31,
         b.e12,
@@ -2605,6 +3049,45 @@ pub fn exp_by_bivector(b: Line) -> ExpByBivectorOut {
 #[inline]
 #[must_use]
 pub fn log_left(m: Motor) -> LogLeftOut {
+    debug_assert!(
+        (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            * (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e12 * m.e12 * m.e12,
+                    m.e12,
+                    _fma(m.e23 * m.e23 * m.e23, m.e23, 2.0_f64)
+                ) + _fma(m.e31 * m.e31 * m.e31, m.e31, m.s * m.s * m.s * m.s))
+            && (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    m.s * m.s * m.e0123 * m.e0123,
+                    _fma(4.0_f64, m.e31 * m.e31 * m.e02 * m.e02, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    m.e12 * m.e12 * m.e03 * m.e03,
+                    4.0_f64 * (m.e23 * m.e23 * m.e01 * m.e01)
+                )),
+        "log_left: M:normalized (M ~M = 1)"
+    );
     let _t0 = _fnma(m.s, m.s, 1.0_f64);
     let _d8 = _t0;
     let _t1 = m.s * _d8;
@@ -2940,6 +3423,45 @@ pub fn log_left(m: Motor) -> LogLeftOut {
 #[inline]
 #[must_use]
 pub fn motor_update_left(d: Line, m: Motor) -> Motor {
+    debug_assert!(
+        (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            * (_fma(m.e31, m.e31, m.s * m.s) - _fnma(m.e12, m.e12, _fnma(m.e23, m.e23, 1.0_f64)))
+            <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    m.e12 * m.e12 * m.e12,
+                    m.e12,
+                    _fma(m.e23 * m.e23 * m.e23, m.e23, 2.0_f64)
+                ) + _fma(m.e31 * m.e31 * m.e31, m.e31, m.s * m.s * m.s * m.s))
+            && (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) * (_fnma(
+                2.0_f64,
+                m.e12 * m.e03,
+                _fnma(
+                    2.0_f64,
+                    m.e31 * m.e02,
+                    _fnma(2.0_f64, m.e23 * m.e01, 2.0_f64 * (m.s * m.e0123))
+                )
+            )) <= 1e-06_f64
+                * 1e-06_f64
+                * (_fma(
+                    4.0_f64,
+                    m.s * m.s * m.e0123 * m.e0123,
+                    _fma(4.0_f64, m.e31 * m.e31 * m.e02 * m.e02, 1.0_f64)
+                ) + _fma(
+                    4.0_f64,
+                    m.e12 * m.e12 * m.e03 * m.e03,
+                    4.0_f64 * (m.e23 * m.e23 * m.e01 * m.e01)
+                )),
+        "motor_update_left: M:normalized (M ~M = 1)"
+    );
     let _d14 = _fma(d.e12, d.e12, _fma(d.e31, d.e31, d.e23 * d.e23));
     let _d16 = _d14.sqrt();
     let _d17 = _d16.cos();
