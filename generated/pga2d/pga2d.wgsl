@@ -289,27 +289,21 @@ fn pga2d_line_perp_through_point(l: pga2d_line, P: pga2d_point) -> pga2d_line {
 
 // line_parallel_through_point = (l | P) / P
 // PGA guided tour: division by a versor, eq. (59); left contraction, eq. (52)
-// strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
-// ops: 10 mul, 1 add, 2 neg, 1 div
+// strategy: shared subexpressions
+// ops: 5 mul, 1 add, 1 neg, 1 div
 fn pga2d_line_parallel_through_point(l: pga2d_line, P: pga2d_point) -> pga2d_line {
-    let _d9 = 1.0 / (P.e12 * P.e12);
-    let _d8 = -(l.e2 * P.e12);
-    let _d7 = l.e1 * P.e12;
-    let _d11 = _d9 * (P.e01 * _d8 - P.e20 * _d7);
-    let _d12 = P.e12 * _d7 * _d9;
-    let _d13 = -(P.e12 * _d8 * _d9);
-    return pga2d_line(_d11, _d12, _d13);
+    let _d6 = 1.0 / (P.e12 * P.e12);
+    return pga2d_line(-(P.e12 * (_d6 * (l.e2 * P.e01 + l.e1 * P.e20))), l.e1, l.e2);
 }
 
 // point_projected_on_line = inverse(l) * (l | P)
 // PGA guided tour: geometric product, eq. (27); inverse, eq. (59); left contraction, eq. (52)
 // strategy: shared subexpressions
-// ops: 14 mul, 4 add, 1 neg, 1 div
+// ops: 12 mul, 4 add, 1 neg, 1 div
 fn pga2d_point_projected_on_line(l: pga2d_line, P: pga2d_point) -> pga2d_point {
-    let _t0 = l.e1 * l.e1 + l.e2 * l.e2;
-    let _d6 = 1.0 / _t0;
+    let _d6 = 1.0 / (l.e1 * l.e1 + l.e2 * l.e2);
     let _d7 = l.e1 * P.e01 - l.e2 * P.e20;
-    return pga2d_point(_d6 * (l.e1 * _d7 - l.e0 * l.e2 * P.e12), -(_d6 * (l.e0 * l.e1 * P.e12 + l.e2 * _d7)), P.e12 * (_d6 * _t0));
+    return pga2d_point(_d6 * (l.e1 * _d7 - l.e0 * l.e2 * P.e12), -(_d6 * (l.e0 * l.e1 * P.e12 + l.e2 * _d7)), P.e12);
 }
 
 // distance_points = norm(P & Q)  [assuming P:unit, Q:unit]

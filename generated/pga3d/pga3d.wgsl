@@ -417,40 +417,30 @@ fn pga3d_plane_perp_line_through_point(L: pga3d_line, P: pga3d_point) -> pga3d_p
 
 // plane_parallel_through_point = (p | P) / P
 // PGA guided tour: division by a versor, eq. (59); left contraction, eq. (52)
-// strategy: commutator form of the sandwich, sub-kernels materialized, shared subexpressions
-// ops: 14 mul, 2 add, 2 neg, 1 div
+// strategy: shared subexpressions
+// ops: 6 mul, 2 add, 1 neg, 1 div
 fn pga3d_plane_parallel_through_point(p: pga3d_plane, P: pga3d_point) -> pga3d_plane {
-    let _d14 = 1.0 / (P.e123 * P.e123);
-    let _d11 = -(p.e2 * P.e123);
-    let _d8 = p.e1 * P.e123;
-    let _d13 = p.e3 * P.e123;
-    let _d16 = _d14 * (P.e013 * _d11 - P.e032 * _d8 - P.e021 * _d13);
-    let _d15 = P.e123 * _d8 * _d14;
-    let _d19 = -(P.e123 * _d11 * _d14);
-    let _d21 = P.e123 * _d13 * _d14;
-    return pga3d_plane(_d16, _d15, _d19, _d21);
+    let _d8 = 1.0 / (P.e123 * P.e123);
+    return pga3d_plane(-(P.e123 * (_d8 * (p.e1 * P.e032 + p.e2 * P.e013 + p.e3 * P.e021))), p.e1, p.e2, p.e3);
 }
 
 // line_parallel_through_point = (L | P) / P
 // PGA guided tour: division by a versor, eq. (59); left contraction, eq. (52)
 // strategy: shared subexpressions
-// ops: 22 mul, 3 add, 1 div
+// ops: 13 mul, 3 add, 1 div
 fn pga3d_line_parallel_through_point(L: pga3d_line, P: pga3d_point) -> pga3d_line {
-    let _t0 = L.e23 * P.e123;
     let _d10 = 1.0 / (P.e123 * P.e123);
-    let _t1 = L.e31 * P.e123;
-    let _t2 = L.e12 * P.e123;
-    return pga3d_line(_t0 * P.e123 * _d10, _t1 * P.e123 * _d10, _t2 * P.e123 * _d10, _t2 * P.e013 * _d10 - _t1 * P.e021 * _d10, _t0 * P.e021 * _d10 - _t2 * P.e032 * _d10, _t1 * P.e032 * _d10 - _t0 * P.e013 * _d10);
+    return pga3d_line(L.e23, L.e31, L.e12, P.e123 * (_d10 * (L.e12 * P.e013 - L.e31 * P.e021)), P.e123 * (_d10 * (L.e23 * P.e021 - L.e12 * P.e032)), P.e123 * (_d10 * (L.e31 * P.e032 - L.e23 * P.e013)));
 }
 
 // point_repositioned = (X | P) / P
 // PGA guided tour: division by a versor, eq. (59); left contraction, eq. (52)
 // strategy: shared subexpressions
-// ops: 10 mul, 1 div
+// ops: 8 mul, 1 div
 fn pga3d_point_repositioned(X: pga3d_point, P: pga3d_point) -> pga3d_point {
     let _t0 = X.e123 * P.e123;
     let _d8 = 1.0 / (P.e123 * P.e123);
-    return pga3d_point(_t0 * P.e123 * _d8, _t0 * P.e032 * _d8, _t0 * P.e013 * _d8, _t0 * P.e021 * _d8);
+    return pga3d_point(X.e123, _t0 * P.e032 * _d8, _t0 * P.e013 * _d8, _t0 * P.e021 * _d8);
 }
 
 // plane_projected_on_line = (p | L) / L
@@ -475,61 +465,51 @@ fn pga3d_plane_projected_on_line(p: pga3d_plane, L: pga3d_line) -> pga3d_flector
 // point_projected_on_line = inverse(L) * (L | P)
 // PGA guided tour: geometric product, eq. (27); inverse, eq. (59); left contraction, eq. (52)
 // strategy: shared subexpressions
-// ops: 31 mul, 13 add, 1 div
+// ops: 26 mul, 12 add, 1 neg, 1 div
 fn pga3d_point_projected_on_line(L: pga3d_line, P: pga3d_point) -> pga3d_flector {
-    let _t0 = L.e23 * L.e23 + L.e31 * L.e31 + L.e12 * L.e12;
-    let _d10 = 1.0 / _t0;
-    let _d13 = _t0;
-    let _d11 = 1.0 - 2.0 * (_d10 * _d13);
-    let _d12 = L.e23 * P.e032 + L.e31 * P.e013 + L.e12 * P.e021;
-    return pga3d_flector(P.e123 * (_d10 * (_d11 * (L.e23 * L.e01 + L.e31 * L.e02 + L.e12 * L.e03))), 0.0, 0.0, 0.0, P.e123 * _d10 * _d13, _d10 * (P.e123 * (L.e31 * L.e03 - L.e12 * L.e02) + L.e23 * _d12), _d10 * (P.e123 * (L.e12 * L.e01 - L.e23 * L.e03) + L.e31 * _d12), _d10 * (P.e123 * (L.e23 * L.e02 - L.e31 * L.e01) + L.e12 * _d12));
+    let _d10 = 1.0 / (L.e23 * L.e23 + L.e31 * L.e31 + L.e12 * L.e12);
+    let _t0 = L.e23 * P.e032 + L.e31 * P.e013 + L.e12 * P.e021;
+    return pga3d_flector(-(P.e123 * (_d10 * (L.e23 * L.e01 + L.e31 * L.e02 + L.e12 * L.e03))), 0.0, 0.0, 0.0, P.e123, _d10 * (L.e23 * _t0 + P.e123 * (L.e31 * L.e03 - L.e12 * L.e02)), _d10 * (L.e31 * _t0 + P.e123 * (L.e12 * L.e01 - L.e23 * L.e03)), _d10 * (L.e12 * _t0 + P.e123 * (L.e23 * L.e02 - L.e31 * L.e01)));
 }
 
 // point_projected_on_plane = inverse(p) * (p | P)
 // PGA guided tour: geometric product, eq. (27); inverse, eq. (59); left contraction, eq. (52)
 // strategy: shared subexpressions
-// ops: 18 mul, 14 add, 1 div
+// ops: 14 mul, 9 add, 1 div
 fn pga3d_point_projected_on_plane(p: pga3d_plane, P: pga3d_point) -> pga3d_point {
     let _t0 = p.e1 * p.e1;
     let _t1 = p.e2 * p.e2;
-    let _t2 = p.e3 * p.e3;
-    let _t3 = _t0 + _t1 + _t2;
-    let _d8 = 1.0 / _t3;
-    let _t4 = p.e0 * P.e123;
-    let _t5 = p.e2 * P.e013;
-    let _t6 = p.e3 * P.e021;
-    let _t7 = p.e1 * P.e032;
-    return pga3d_point(P.e123 * (_d8 * _t3), _d8 * (P.e032 * (_t1 + _t2) - p.e1 * (_t4 + _t5 + _t6)), _d8 * (P.e013 * (_t0 + _t2) - p.e2 * (_t4 + _t7 + _t6)), _d8 * (P.e021 * (_t0 + _t1) - p.e3 * (_t4 + _t7 + _t5)));
+    let _d8 = 1.0 / (_t0 + _t1 + p.e3 * p.e3);
+    let _d9 = p.e0 * P.e123 + p.e1 * P.e032 + p.e2 * P.e013;
+    let _d10 = p.e3 * P.e021 + _d9;
+    return pga3d_point(P.e123, P.e032 - p.e1 * _d8 * _d10, P.e013 - p.e2 * _d8 * _d10, _d8 * (P.e021 * (_t0 + _t1) - p.e3 * _d9));
 }
 
 // plane_reflected_in_point = -(X * p / X)
 // PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
-// ops: 14 mul, 3 add, 3 neg, 1 div
+// ops: 7 mul, 3 add, 3 neg, 1 div
 fn pga3d_plane_reflected_in_point(X: pga3d_point, p: pga3d_plane) -> pga3d_plane {
-    let _t0 = X.e123 * X.e123;
-    let _d8 = 1.0 / _t0;
-    return pga3d_plane(X.e123 * (_d8 * (2.0 * (X.e032 * p.e1 + X.e013 * p.e2 + X.e021 * p.e3) + X.e123 * p.e0)), -(_t0 * p.e1 * _d8), -(_t0 * p.e2 * _d8), -(_t0 * p.e3 * _d8));
+    let _d8 = 1.0 / (X.e123 * X.e123);
+    return pga3d_plane(2.0 * (X.e123 * (_d8 * (X.e032 * p.e1 + X.e013 * p.e2 + X.e021 * p.e3))) + p.e0, -p.e1, -p.e2, -p.e3);
 }
 
 // line_reflected_in_point = X * L / X
 // PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
-// ops: 25 mul, 6 add, 1 div
+// ops: 16 mul, 6 add, 1 div
 fn pga3d_line_reflected_in_point(X: pga3d_point, L: pga3d_line) -> pga3d_line {
-    let _t0 = X.e123 * X.e123;
-    let _d10 = 1.0 / _t0;
-    return pga3d_line(_t0 * L.e23 * _d10, _t0 * L.e31 * _d10, _t0 * L.e12 * _d10, X.e123 * (_d10 * (2.0 * (X.e013 * L.e12 - X.e021 * L.e31) - X.e123 * L.e01)), X.e123 * (_d10 * (2.0 * (X.e021 * L.e23 - X.e032 * L.e12) - X.e123 * L.e02)), X.e123 * (_d10 * (2.0 * (X.e032 * L.e31 - X.e013 * L.e23) - X.e123 * L.e03)));
+    let _d10 = 1.0 / (X.e123 * X.e123);
+    return pga3d_line(L.e23, L.e31, L.e12, 2.0 * (X.e123 * (_d10 * (X.e013 * L.e12 - X.e021 * L.e31))) - L.e01, 2.0 * (X.e123 * (_d10 * (X.e021 * L.e23 - X.e032 * L.e12))) - L.e02, 2.0 * (X.e123 * (_d10 * (X.e032 * L.e31 - X.e013 * L.e23))) - L.e03);
 }
 
 // point_reflected_in_point = -(X * P / X)
 // PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
-// ops: 18 mul, 3 add, 1 neg, 1 div
+// ops: 13 mul, 3 add, 1 neg, 1 div
 fn pga3d_point_reflected_in_point(X: pga3d_point, P: pga3d_point) -> pga3d_point {
-    let _t0 = X.e123 * X.e123;
-    let _d8 = 1.0 / _t0;
-    return pga3d_point(-(_t0 * P.e123 * _d8), X.e123 * (_d8 * (X.e123 * P.e032 - 2.0 * (X.e032 * P.e123))), X.e123 * (_d8 * (X.e123 * P.e013 - 2.0 * (X.e013 * P.e123))), X.e123 * (_d8 * (X.e123 * P.e021 - 2.0 * (X.e021 * P.e123))));
+    let _d8 = 1.0 / (X.e123 * X.e123);
+    return pga3d_point(-P.e123, P.e032 - 2.0 * (X.e123 * X.e032 * P.e123 * _d8), P.e013 - 2.0 * (X.e123 * X.e013 * P.e123 * _d8), P.e021 - 2.0 * (X.e123 * X.e021 * P.e123 * _d8));
 }
 
 // line_from_points = P & Q

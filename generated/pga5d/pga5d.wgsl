@@ -4031,21 +4031,35 @@ fn pga5d_normalize_plane(X: pga5d_plane) -> pga5d_plane {
 // normalize_line = normalize(X)
 // PGA guided tour: normalization, eq. (66)-(69)
 // strategy: shared subexpressions
-// ops: 90 mul, 54 add, 1 div, 1 sqrt
+// ops: 74 mul, 58 add, 1 div, 1 sqrt
 fn pga5d_normalize_line(X: pga5d_line) -> pga5d_line {
-    let _d15 = 1.0 / (X.e1234 * X.e1234 + X.e1235 * X.e1235 + X.e1245 * X.e1245 + X.e1345 * X.e1345 + X.e2345 * X.e2345);
+    let _t0 = X.e1234 * X.e1234;
+    let _t1 = X.e1235 * X.e1235;
+    let _t2 = X.e1245 * X.e1245;
+    let _t3 = X.e1345 * X.e1345;
+    let _d15 = 1.0 / (_t0 + _t1 + _t2 + _t3 + X.e2345 * X.e2345);
     let _d16 = sqrt(_d15);
-    let _d17 = X.e0125 * X.e1234 + X.e0123 * X.e1245 - X.e0124 * X.e1235;
-    let _d18 = X.e0135 * X.e1234 + X.e0123 * X.e1345 - X.e0134 * X.e1235;
-    let _d19 = X.e0235 * X.e1234 + X.e0123 * X.e2345 - X.e0234 * X.e1235;
-    let _d20 = X.e0145 * X.e1234 + X.e0124 * X.e1345 - X.e0134 * X.e1245;
-    let _d21 = X.e0245 * X.e1234 + X.e0124 * X.e2345 - X.e0234 * X.e1245;
-    let _d22 = X.e0145 * X.e1235 + X.e0125 * X.e1345 - X.e0135 * X.e1245;
-    let _d23 = X.e0245 * X.e1235 + X.e0125 * X.e2345 - X.e0235 * X.e1245;
-    let _d24 = X.e0345 * X.e1234 + X.e0134 * X.e2345 - X.e0234 * X.e1345;
-    let _d25 = X.e0345 * X.e1235 + X.e0135 * X.e2345 - X.e0235 * X.e1345;
-    let _d26 = X.e0345 * X.e1245 + X.e0145 * X.e2345 - X.e0245 * X.e1345;
-    return pga5d_line(_d16 * (X.e0123 - _d15 * (X.e1245 * _d17 + X.e1345 * _d18 + X.e2345 * _d19)), _d16 * (_d15 * (X.e1235 * _d17 - X.e1345 * _d20 - X.e2345 * _d21) + X.e0124), _d16 * (X.e0125 - _d15 * (X.e1234 * _d17 + X.e1345 * _d22 + X.e2345 * _d23)), _d16 * (_d15 * (X.e1235 * _d18 + X.e1245 * _d20 - X.e2345 * _d24) + X.e0134), _d16 * (_d15 * (X.e1245 * _d22 - X.e1234 * _d18 - X.e2345 * _d25) + X.e0135), _d16 * (X.e0145 - _d15 * (X.e1234 * _d20 + X.e1235 * _d22 + X.e2345 * _d26)), _d16 * (_d15 * (X.e1235 * _d19 + X.e1245 * _d21 + X.e1345 * _d24) + X.e0234), _d16 * (_d15 * (X.e1245 * _d23 + X.e1345 * _d25 - X.e1234 * _d19) + X.e0235), _d16 * (_d15 * (X.e1345 * _d26 - X.e1234 * _d21 - X.e1235 * _d23) + X.e0245), _d16 * (X.e0345 - _d15 * (X.e1234 * _d24 + X.e1235 * _d25 + X.e1245 * _d26)), X.e1234 * _d16, X.e1235 * _d16, X.e1245 * _d16, X.e1345 * _d16, X.e2345 * _d16);
+    let _t4 = X.e0123 * X.e1234;
+    let _t5 = X.e0125 * X.e1245;
+    let _t6 = X.e0135 * X.e1345;
+    let _t7 = _t4 - _t5 - _t6 - X.e0235 * X.e2345;
+    let _t8 = X.e0123 * X.e1235;
+    let _t9 = X.e0124 * X.e1245;
+    let _t10 = X.e0134 * X.e1345;
+    let _t11 = _t8 + _t9 + _t10 + X.e0234 * X.e2345;
+    let _t12 = X.e0124 * X.e1234;
+    let _t13 = X.e0125 * X.e1235;
+    let _t14 = X.e0145 * X.e1345;
+    let _t15 = _t12 + _t13 - _t14 - X.e0245 * X.e2345;
+    let _t16 = X.e0134 * X.e1234;
+    let _t17 = X.e0135 * X.e1235;
+    let _t18 = X.e0145 * X.e1245;
+    let _t19 = _t16 + _t17 + _t18 - X.e0345 * X.e2345;
+    let _t20 = X.e0235 * X.e1235;
+    let _t21 = X.e0245 * X.e1245;
+    let _t22 = X.e0345 * X.e1345;
+    let _t23 = X.e0234 * X.e1234;
+    return pga5d_line(_d15 * (_d16 * (X.e1234 * _t7 + X.e1235 * _t11)), _d15 * (_d16 * (X.e1234 * _t15 + X.e1245 * _t11)), _d15 * (_d16 * (X.e1235 * _t15 - X.e1245 * _t7)), _d15 * (_d16 * (X.e1234 * _t19 + X.e1345 * _t11)), _d15 * (_d16 * (X.e1235 * _t19 - X.e1345 * _t7)), _d15 * (_d16 * (X.e1245 * _t19 - X.e1345 * _t15)), _d16 * (_d15 * (X.e1234 * (_t20 + _t21 + _t22) + X.e2345 * (_t8 + _t9 + _t10) - X.e0234 * (_t1 + _t2 + _t3)) + X.e0234), _d16 * (_d15 * (X.e1235 * (_t23 + _t21 + _t22) - X.e2345 * (_t4 - _t5 - _t6) - X.e0235 * (_t0 + _t2 + _t3)) + X.e0235), _d16 * (_d15 * (X.e1245 * (_t23 + _t20 + _t22) - X.e2345 * (_t12 + _t13 - _t14) - X.e0245 * (_t0 + _t1 + _t3)) + X.e0245), _d16 * (_d15 * (X.e1345 * (_t23 + _t20 + _t21) - X.e2345 * (_t16 + _t17 + _t18) - X.e0345 * (_t0 + _t1 + _t2)) + X.e0345), X.e1234 * _d16, X.e1235 * _d16, X.e1245 * _d16, X.e1345 * _d16, X.e2345 * _d16);
 }
 
 // normalize_point = normalize(X)
