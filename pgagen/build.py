@@ -212,6 +212,9 @@ def library_files(spec: LibrarySpec, command: str, progress=None, jobs: int | No
     except ValueError as err:
         raise SpecError(f"{spec.path}: [library] {err}") from None
     kernels, skipped, failed = compile_results(spec.kernels, progress, jobs, cache)
+    for k in kernels if progress is not None else ():
+        for line in k.warnings:          # pgagen.derive.assumptions
+            progress.write(f"warning: kernel '{k.spec.name}': {line}\n")
     batches = []
     for k in kernels:
         if k.spec.name in spec.batch:

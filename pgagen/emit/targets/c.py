@@ -8,10 +8,12 @@ from __future__ import annotations
 from pgagen.core.targets import RESERVED, file_name
 from pgagen.emit.abi import ABI, field_name, kernel_out_key
 from pgagen.emit.batch_rows import loop_inputs, setup_key
+from pgagen.emit.checks import TOLERANCE
+from pgagen.emit.escape import escape_for
 from pgagen.emit.forms.base import FormPrint
 from pgagen.emit.targets import c_forms
 from pgagen.emit.targets.operators import operator_rows
-from pgagen.emit.targets.base import Emission, Printer, Target
+from pgagen.emit.targets.base import Emission, Printer, Target, bounded, float_literal
 from pgagen.emit.targets.cpp import render_cpp
 from pgagen.optimize.kernel import Kernel
 
@@ -50,6 +52,13 @@ class CPrinter(Printer):
 
 
 
+def check_context(em: Emission) -> dict:
+    """The keys of ``c/checks.h.j2`` (the assumption checks' macros): whether any kernel
+    has assumptions, and the default tolerance."""
+    return {"checks": any(i.assumptions for k in em.kernels for i in k.ctx.inputs.values()),
+            "tolerance": float_literal(TOLERANCE[em.abi.scalar])}
+
+
 class CTarget(Target):
     """C: ``static inline`` functions on structs in one header."""
 
@@ -70,6 +79,14 @@ class CTarget(Target):
         ctype = abi.c(kernel_out_key(k))
         return lines + [f"{ctype} r;"] + [f"r.{field_name(b.name)} = {v};"
                                           for b, v in zip(k.out_fields, values)] + ["return r;"]
+
+    def assert_lines(self, abi, residuals, message, tolerance):
+        """``assert`` behind ``<PREFIX>_CHECK_ASSUMPTIONS`` (off by default), each residual
+        within ``<PREFIX>_ASSUMPTION_TOLERANCE`` of its terms."""
+        up = abi.prefix.upper()
+        cond = bounded(residuals, f"{up}_ASSUMPTION_TOLERANCE", " && ")
+        return [f"#ifdef {up}_CHECK_ASSUMPTIONS",
+                f'assert({cond} && "{escape_for(message, "c_string")}");', "#endif"]
 
     def kernel_row(self, k, abi, scalar, row):
         """The C function's type, parameters and body."""
@@ -107,6 +124,7 @@ class CTarget(Target):
         em.files[em.file_names["c"]] = em.env.get_template("c/header.h.j2").render(
             **em.common, guard=f"{prefix.upper()}_H",
             needs_math=any(r["c_math"] for r in em.rows), needs_size=bool(em.loops),
+            **check_context(em),
             kernels=em.rows + em.loops, callables=callables, cpp_header=file_name("cpp", prefix))
         render_cpp(em, operators, callables)
 
