@@ -42,10 +42,11 @@ def load(name: str = "harness"):
 
 def add_arguments(ap) -> None:
     """The command's options (here, so that --help needs no harness)."""
-    ap.add_argument("--format", default="text", choices=("text", "json"))
+    ap.add_argument("--format", default="text", choices=("text", "json"),
+                    help="output format: text or json (default text)")
     ap.add_argument("--quick", action="store_true", help="N = 4096 only (under 60 s)")
     ap.add_argument("--reps", type=int, default=None, help="interleaved repetitions")
-    ap.add_argument("--lang", default="c,rust,python",
+    ap.add_argument("--langs", "--lang", dest="lang", default="c,rust,python",
                     help="languages timed (c always; rust, python optional)")
     ap.add_argument("--no-generation", action="store_true",
                     help="skip the generation time by dimension")

@@ -20,6 +20,7 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from pgagen import budget
+from pgagen.frontend.problems import problem_lines
 from pgagen.frontend.spec import LibrarySpec, SpecError, load_spec
 from pgagen.optimize.kernel import KernelSpec, compile_kernel
 
@@ -190,14 +191,39 @@ def build_library(path: str | os.PathLike, out: str | None = None, progress=sys.
     """``pgagen build``: returns (output folder, number of kernels).  ``out`` (the command
     line's --out) may point anywhere the writer allows; a spec's own ``out`` stays inside
     the spec's folder."""
-    from pgagen.emit.writer import check_out_dir, write_library
+    from pgagen.emit.writer import write_library
 
-    spec: LibrarySpec = load_spec(path)
-    target = check_out_dir(out if out is not None else spec.out_dir(),
-                           Path(path).resolve().parent)
+    problems: list[str] = []
+    spec: LibrarySpec = load_spec(path, problems)
+    try:
+        target = spec.out_dir() if out is None else out
+        problems += output_problems(target, spec.name, spec.langs, force,
+                                    Path(path).resolve().parent)
+    except ValueError as err:
+        problems += problem_lines(err)
+    if problems:                    # everything found before any derivation, together
+        raise SpecError(problems)
     files, skipped = library_files(spec, f"build {Path(path).name}", progress)
     written = write_library(files, target, force)
     if progress is not None and skipped:
-        progress.write(f"skipped {len(skipped)} identically-zero kernels: "
+        progress.write(f"skipped {plural(len(skipped), 'identically-zero kernel')}: "
                        f"{', '.join(skipped)}\n")
     return written, len(spec.kernels) - len(skipped)
+
+
+def output_problems(out: str | os.PathLike, prefix: str, langs: list[str], force: bool,
+                    spec_dir: Path | None = None) -> list[str]:
+    """The output folder's problems (docs/design.md §13), checked before any derivation: a
+    refused path, or the ownership rule on the library's main files."""
+    from pgagen.core.targets import VARIANTS, file_name
+    from pgagen.emit.writer import MANIFEST, check_out_dir, folder_problems
+
+    path = check_out_dir(out, spec_dir)
+    planned = [MANIFEST, "KERNELS.md"] + [file_name(v, prefix) for lang in langs
+                                          for v in VARIANTS[lang]]
+    return folder_problems(path, planned, force, os.fspath(out))
+
+
+def plural(n: int, noun: str) -> str:
+    """``1 kernel``, ``2 kernels``: a count with its noun in the right number."""
+    return f"{n} {noun}" if n == 1 else f"{n} {noun}s"

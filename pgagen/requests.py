@@ -112,6 +112,7 @@ def count_table(kernel, batches=()) -> dict:
 
 def derive_lines(k) -> list[str]:
     """What ``pgagen derive`` prints: a header, then the program one assignment a line."""
+    from pgagen.core.kinds import field_name
     from pgagen.emit.targets.python import PythonPrinter
 
     ctx = k.program.ctx                 # the program's variables (with extracted kernels)
@@ -119,7 +120,7 @@ def derive_lines(k) -> list[str]:
 
     def ref(i):
         v = ctx.vars[i]
-        return f"{v.input}.{v.blade}" if v.input else f"d{i}"
+        return f"{v.input}.{field_name(v.blade)}" if v.input else f"d{i}"
 
     class Plain(PythonPrinter):
         def call(self, name, a):

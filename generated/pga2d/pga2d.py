@@ -278,7 +278,6 @@ def _branch(cond, then, other, *args):
 def point_from_coords(x, y):
     """point_from_coords = e12 + x * e20 + y * e01
 
-    PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
     ops: none
     """
@@ -288,7 +287,6 @@ def point_from_coords(x, y):
 def direction_from_coords(x, y):
     """direction_from_coords = x * e20 + y * e01
 
-    PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
     ops: none
     """
@@ -298,7 +296,6 @@ def direction_from_coords(x, y):
 def line_from_normal_distance(nx, ny, delta):
     """line_from_normal_distance = nx * e1 + ny * e2 - delta * e0
 
-    PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
     ops: 1 neg
     """
@@ -308,7 +305,6 @@ def line_from_normal_distance(nx, ny, delta):
 def rotor_from_point_angle(P, phi):
     """rotor_from_point_angle = cos(phi / 2) - sin(phi / 2) * P  [assuming P:unit]
 
-    PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
     strategy: shared subexpressions
     ops: 3 mul, 3 neg, 1 cos, 1 sin
     """
@@ -321,7 +317,6 @@ def rotor_from_point_angle(P, phi):
 def translator_from_vector(x, y):
     """translator_from_vector = 1 - (x * e01 - y * e20) / 2
 
-    PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
     strategy: shared subexpressions
     ops: 2 mul, 1 neg
     """
@@ -443,7 +438,7 @@ def exp_bivector(B):
     PGA guided tour: exp, eq. (103), (108)
     strategy: shared subexpressions, special cases in branches
     ops: 4 mul, 1 div, 1 sqrt, 1 cos, 1 select, 1 sin (general path)
-    ops when _d3 < 0.01: 15 mul, 6 add, 1 sqrt, 1 cos, 1 select
+    ops when B.e12*B.e12 < 0.01: 15 mul, 6 add, 1 sqrt, 1 cos, 1 select
     """
     B = _ieee(B)
     with _np.errstate(divide='ignore', invalid='ignore'):
@@ -472,7 +467,7 @@ def log_motor(M):
     strategy: shared subexpressions, special cases in branches
     ops: 5 mul, 1 div, 1 sqrt, 1 acos, 2 select (general path)
     ops when M.s < 0.0: 5 mul, 1 add, 1 div, 1 sqrt, 1 acos, 2 select
-    ops when _d4 < 0.01: 16 mul, 6 add, 1 acos, 2 select
+    ops when M.e12*M.e12 < 0.01: 16 mul, 6 add, 1 acos, 2 select
     """
     M = _ieee(M)
     with _np.errstate(divide='ignore', invalid='ignore'):
@@ -532,8 +527,8 @@ def interpolate_motor(M, t):
     strategy: shared subexpressions, special cases in branches
     ops: 15 mul, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
     ops when M.s < 0.0: 15 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-    ops when _d5 < 0.01: 26 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-    ops when _d12 < 0.01: 26 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+    ops when M.e12*M.e12 < 0.01: 26 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+    ops when (a value of M.e12, t.s, M.s) < 0.01: 26 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
     """
     M = _ieee(M)
     t = _ieee(t)
@@ -586,9 +581,9 @@ def log_of_exp(B):
     PGA guided tour: log, eq. (109)-(114); exp, eq. (103), (108)
     strategy: shared subexpressions, special cases in branches
     ops: 10 mul, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
-    ops when _d3 < 0.01: 21 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
-    ops when _d5 < 0.0: 10 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-    ops when _d9 < 0.01: 21 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+    ops when B.e12*B.e12 < 0.01: 21 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+    ops when cos(sqrt(B.e12*B.e12)) < 0.0: 10 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+    ops when (a value of B.e12) < 0.01: 21 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
     """
     B = _ieee(B)
     with _np.errstate(divide='ignore', invalid='ignore'):
@@ -641,8 +636,8 @@ def exp_of_log(M):
     strategy: shared subexpressions, special cases in branches
     ops: 10 mul, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
     ops when M.s < 0.0: 10 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-    ops when _d4 < 0.01: 21 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-    ops when _d11 < 0.01: 21 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+    ops when M.e12*M.e12 < 0.01: 21 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+    ops when (a value of M.e12, M.s) < 0.01: 21 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
     """
     M = _ieee(M)
     with _np.errstate(divide='ignore', invalid='ignore'):

@@ -2281,7 +2281,6 @@ impl core::ops::Shr<Direction> for Point {
 }
 
 /// point_from_coords = e12 + x * e20 + y * e01
-/// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: none
 #[inline]
@@ -2295,7 +2294,6 @@ pub fn point_from_coords(x: f64, y: f64) -> Point {
 }
 
 /// direction_from_coords = x * e20 + y * e01
-/// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: none
 #[inline]
@@ -2305,7 +2303,6 @@ pub fn direction_from_coords(x: f64, y: f64) -> Direction {
 }
 
 /// line_from_normal_distance = nx * e1 + ny * e2 - delta * e0
-/// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 1 neg
 #[inline]
@@ -2319,7 +2316,6 @@ pub fn line_from_normal_distance(nx: f64, ny: f64, delta: f64) -> Line {
 }
 
 /// rotor_from_point_angle = cos(phi / 2) - sin(phi / 2) * P  [assuming P:unit]
-/// PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 3 neg, 1 cos, 1 sin
 #[inline]
@@ -2337,7 +2333,6 @@ pub fn rotor_from_point_angle(p: Point, phi: f64) -> Motor {
 }
 
 /// translator_from_vector = 1 - (x * e01 - y * e20) / 2
-/// PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 2 mul, 1 neg
 #[inline]
@@ -2539,7 +2534,7 @@ pub fn distance_points(p: Point, q: Point) -> f64 {
 /// PGA guided tour: exp, eq. (103), (108)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 4 mul, 1 div, 1 sqrt, 1 cos, 1 select, 1 sin (general path)
-/// ops when _d3 &lt; 0.01: 15 mul, 6 add, 1 sqrt, 1 cos, 1 select
+/// ops when B.e12*B.e12 &lt; 0.01: 15 mul, 6 add, 1 sqrt, 1 cos, 1 select
 #[inline]
 #[must_use]
 pub fn exp_bivector(b: Point) -> Motor {
@@ -2585,7 +2580,7 @@ pub fn exp_bivector(b: Point) -> Motor {
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 5 mul, 1 div, 1 sqrt, 1 acos, 2 select (general path)
 /// ops when M.s &lt; 0.0: 5 mul, 1 add, 1 div, 1 sqrt, 1 acos, 2 select
-/// ops when _d4 &lt; 0.01: 16 mul, 6 add, 1 acos, 2 select
+/// ops when M.e12*M.e12 &lt; 0.01: 16 mul, 6 add, 1 acos, 2 select
 #[inline]
 #[must_use]
 pub fn log_motor(m: Motor) -> Point {
@@ -2656,8 +2651,8 @@ pub fn sqrt_motor(m: Motor) -> Motor {
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 15 mul, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
 /// ops when M.s &lt; 0.0: 15 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-/// ops when _d5 &lt; 0.01: 26 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-/// ops when _d12 &lt; 0.01: 26 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+/// ops when M.e12*M.e12 &lt; 0.01: 26 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+/// ops when (a value of M.e12, t.s, M.s) &lt; 0.01: 26 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
 #[inline]
 #[must_use]
 pub fn interpolate_motor(m: Motor, t: f64) -> Motor {
@@ -2734,9 +2729,9 @@ pub fn interpolate_motor(m: Motor, t: f64) -> Motor {
 /// PGA guided tour: log, eq. (109)-(114); exp, eq. (103), (108)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 10 mul, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
-/// ops when _d3 &lt; 0.01: 21 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
-/// ops when _d5 &lt; 0.0: 10 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-/// ops when _d9 &lt; 0.01: 21 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+/// ops when B.e12*B.e12 &lt; 0.01: 21 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+/// ops when cos(sqrt(B.e12*B.e12)) &lt; 0.0: 10 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+/// ops when (a value of B.e12) &lt; 0.01: 21 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 #[inline]
 #[must_use]
 pub fn log_of_exp(b: Point) -> Point {
@@ -2813,8 +2808,8 @@ pub fn log_of_exp(b: Point) -> Point {
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 10 mul, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
 /// ops when M.s &lt; 0.0: 10 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-/// ops when _d4 &lt; 0.01: 21 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-/// ops when _d11 &lt; 0.01: 21 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+/// ops when M.e12*M.e12 &lt; 0.01: 21 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+/// ops when (a value of M.e12, M.s) &lt; 0.01: 21 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
 #[inline]
 #[must_use]
 pub fn exp_of_log(m: Motor) -> Motor {

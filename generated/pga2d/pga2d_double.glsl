@@ -208,7 +208,6 @@ pga2d_multivector pga2d_translator_to_multivector(pga2d_translator a)
 }
 
 // point_from_coords = e12 + x * e20 + y * e01
-// PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: none
 pga2d_point pga2d_point_from_coords(double x, double y)
@@ -217,7 +216,6 @@ pga2d_point pga2d_point_from_coords(double x, double y)
 }
 
 // direction_from_coords = x * e20 + y * e01
-// PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: none
 pga2d_direction pga2d_direction_from_coords(double x, double y)
@@ -226,7 +224,6 @@ pga2d_direction pga2d_direction_from_coords(double x, double y)
 }
 
 // line_from_normal_distance = nx * e1 + ny * e2 - delta * e0
-// PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 1 neg
 pga2d_line pga2d_line_from_normal_distance(double nx, double ny, double delta)
@@ -235,7 +232,6 @@ pga2d_line pga2d_line_from_normal_distance(double nx, double ny, double delta)
 }
 
 // translator_from_vector = 1 - (x * e01 - y * e20) / 2
-// PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
 pga2d_translator pga2d_translator_from_vector(double x, double y)

@@ -209,7 +209,6 @@ pga2d_multivector pga2d_translator_to_multivector(pga2d_translator a)
 }
 
 // point_from_coords = e12 + x * e20 + y * e01
-// PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: none
 pga2d_point pga2d_point_from_coords(float x, float y)
@@ -218,7 +217,6 @@ pga2d_point pga2d_point_from_coords(float x, float y)
 }
 
 // direction_from_coords = x * e20 + y * e01
-// PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: none
 pga2d_direction pga2d_direction_from_coords(float x, float y)
@@ -227,7 +225,6 @@ pga2d_direction pga2d_direction_from_coords(float x, float y)
 }
 
 // line_from_normal_distance = nx * e1 + ny * e2 - delta * e0
-// PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 1 neg
 pga2d_line pga2d_line_from_normal_distance(float nx, float ny, float delta)
@@ -236,7 +233,6 @@ pga2d_line pga2d_line_from_normal_distance(float nx, float ny, float delta)
 }
 
 // rotor_from_point_angle = cos(phi / 2) - sin(phi / 2) * P  [assuming P:unit]
-// PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 3 mul, 3 neg, 1 cos, 1 sin
 pga2d_motor pga2d_rotor_from_point_angle(pga2d_point P, float phi)
@@ -248,7 +244,6 @@ pga2d_motor pga2d_rotor_from_point_angle(pga2d_point P, float phi)
 }
 
 // translator_from_vector = 1 - (x * e01 - y * e20) / 2
-// PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
 pga2d_translator pga2d_translator_from_vector(float x, float y)
@@ -354,7 +349,7 @@ float pga2d_distance_points(pga2d_point P, pga2d_point Q)
 // PGA guided tour: exp, eq. (103), (108)
 // strategy: shared subexpressions, special cases in branches
 // ops: 4 mul, 1 div, 1 sqrt, 1 cos, 1 select, 1 sin (general path)
-// ops when _d3 < 0.01: 15 mul, 6 add, 1 sqrt, 1 cos, 1 select
+// ops when B.e12*B.e12 < 0.01: 15 mul, 6 add, 1 sqrt, 1 cos, 1 select
 pga2d_motor pga2d_exp_bivector(pga2d_point B)
 {
     float _d3 = B.e12 * B.e12;
@@ -379,7 +374,7 @@ pga2d_motor pga2d_exp_bivector(pga2d_point B)
 // strategy: shared subexpressions, special cases in branches
 // ops: 5 mul, 1 div, 1 sqrt, 1 acos, 2 select (general path)
 // ops when M.s < 0.0: 5 mul, 1 add, 1 div, 1 sqrt, 1 acos, 2 select
-// ops when _d4 < 0.01: 16 mul, 6 add, 1 acos, 2 select
+// ops when M.e12*M.e12 < 0.01: 16 mul, 6 add, 1 acos, 2 select
 // GLSL: acos x is computed as atan(sqrt((1 - x) * (1 + x)), x), i.e. 1 mul, 2 add, 1 sqrt and 1 atan in place of each acos counted above
 pga2d_point pga2d_log_motor(pga2d_motor M)
 {
@@ -431,8 +426,8 @@ pga2d_motor pga2d_sqrt_motor(pga2d_motor M)
 // strategy: shared subexpressions, special cases in branches
 // ops: 15 mul, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
 // ops when M.s < 0.0: 15 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-// ops when _d5 < 0.01: 26 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-// ops when _d12 < 0.01: 26 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+// ops when M.e12*M.e12 < 0.01: 26 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+// ops when (a value of M.e12, t.s, M.s) < 0.01: 26 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
 // GLSL: acos x is computed as atan(sqrt((1 - x) * (1 + x)), x), i.e. 1 mul, 2 add, 1 sqrt and 1 atan in place of each acos counted above
 pga2d_motor pga2d_interpolate_motor(pga2d_motor M, float t)
 {
@@ -479,9 +474,9 @@ pga2d_motor pga2d_interpolate_motor(pga2d_motor M, float t)
 // PGA guided tour: log, eq. (109)-(114); exp, eq. (103), (108)
 // strategy: shared subexpressions, special cases in branches
 // ops: 10 mul, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
-// ops when _d3 < 0.01: 21 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
-// ops when _d5 < 0.0: 10 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-// ops when _d9 < 0.01: 21 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+// ops when B.e12*B.e12 < 0.01: 21 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+// ops when cos(sqrt(B.e12*B.e12)) < 0.0: 10 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+// ops when (a value of B.e12) < 0.01: 21 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 // GLSL: acos x is computed as atan(sqrt((1 - x) * (1 + x)), x), i.e. 1 mul, 2 add, 1 sqrt and 1 atan in place of each acos counted above
 pga2d_point pga2d_log_of_exp(pga2d_point B)
 {
@@ -529,8 +524,8 @@ pga2d_point pga2d_log_of_exp(pga2d_point B)
 // strategy: shared subexpressions, special cases in branches
 // ops: 10 mul, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
 // ops when M.s < 0.0: 10 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-// ops when _d4 < 0.01: 21 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-// ops when _d11 < 0.01: 21 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+// ops when M.e12*M.e12 < 0.01: 21 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+// ops when (a value of M.e12, M.s) < 0.01: 21 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
 // GLSL: acos x is computed as atan(sqrt((1 - x) * (1 + x)), x), i.e. 1 mul, 2 add, 1 sqrt and 1 atan in place of each acos counted above
 pga2d_motor pga2d_exp_of_log(pga2d_motor M)
 {

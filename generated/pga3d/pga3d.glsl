@@ -299,7 +299,6 @@ pga3d_multivector pga3d_translator_to_multivector(pga3d_translator a)
 }
 
 // point_from_coords = e123 + x * e032 + y * e013 + z * e021
-// PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: none
 pga3d_point pga3d_point_from_coords(float x, float y, float z)
@@ -308,7 +307,6 @@ pga3d_point pga3d_point_from_coords(float x, float y, float z)
 }
 
 // direction_from_coords = x * e032 + y * e013 + z * e021
-// PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: none
 pga3d_direction pga3d_direction_from_coords(float x, float y, float z)
@@ -317,7 +315,6 @@ pga3d_direction pga3d_direction_from_coords(float x, float y, float z)
 }
 
 // plane_from_normal_distance = nx * e1 + ny * e2 + nz * e3 - delta * e0
-// PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 1 neg
 pga3d_plane pga3d_plane_from_normal_distance(float nx, float ny, float nz, float delta)
@@ -326,7 +323,6 @@ pga3d_plane pga3d_plane_from_normal_distance(float nx, float ny, float nz, float
 }
 
 // rotor_from_line_angle = cos(phi / 2) - sin(phi / 2) * L  [assuming L:normalized]
-// PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 6 neg, 1 cos, 1 sin
 pga3d_motor pga3d_rotor_from_line_angle(pga3d_line L, float phi)
@@ -338,7 +334,6 @@ pga3d_motor pga3d_rotor_from_line_angle(pga3d_line L, float phi)
 }
 
 // translator_from_vector = 1 - (x * e01 + y * e02 + z * e03) / 2
-// PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 3 mul, 3 neg
 pga3d_translator pga3d_translator_from_vector(float x, float y, float z)
@@ -626,7 +621,7 @@ pga3d_pseudoscalar pga3d_chirality_lines(pga3d_line L, pga3d_line M)
 // PGA guided tour: exp, eq. (103), (108)
 // strategy: shared subexpressions, special cases in branches
 // ops: 17 mul, 8 add, 2 div, 1 sqrt, 1 cos, 1 select, 1 sin (general path)
-// ops when _d6 < 0.01: 34 mul, 19 add, 1 sqrt, 1 cos, 1 select
+// ops when B.e23*B.e23 + B.e31*B.e31 + B.e12*B.e12 < 0.01: 34 mul, 19 add, 1 sqrt, 1 cos, 1 select
 pga3d_motor pga3d_exp_bivector(pga3d_line B)
 {
     float _d6 = B.e23 * B.e23 + B.e31 * B.e31 + B.e12 * B.e12;
@@ -656,7 +651,7 @@ pga3d_motor pga3d_exp_bivector(pga3d_line B)
 // strategy: reduced modulo the normalization ideal, shared subexpressions, special cases in branches
 // ops: 14 mul, 5 add, 1 div, 1 sqrt, 1 acos, 2 select (general path)
 // ops when M.s < 0.0: 14 mul, 6 add, 1 div, 1 sqrt, 1 acos, 2 select
-// ops when _d8 < 0.01: 34 mul, 16 add, 1 neg, 1 acos, 2 select
+// ops when 1.0 - M.s*M.s < 0.01: 34 mul, 16 add, 1 neg, 1 acos, 2 select
 // GLSL: acos x is computed as atan(sqrt((1 - x) * (1 + x)), x), i.e. 1 mul, 2 add, 1 sqrt and 1 atan in place of each acos counted above
 pga3d_line pga3d_log_motor(pga3d_motor M)
 {
@@ -716,8 +711,8 @@ pga3d_motor pga3d_sqrt_motor(pga3d_motor M)
 // strategy: shared subexpressions, special cases in branches
 // ops: 44 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
 // ops when M.s < 0.0: 44 mul, 12 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-// ops when _d9 < 0.01: 54 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-// ops when _d20 < 0.01: 56 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+// ops when M.e23*M.e23 + M.e31*M.e31 + M.e12*M.e12 < 0.01: 54 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+// ops when (a value of t.s, M.s, M.e23, M.e31, M.e12) < 0.01: 56 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
 // GLSL: acos x is computed as atan(sqrt((1 - x) * (1 + x)), x), i.e. 1 mul, 2 add, 1 sqrt and 1 atan in place of each acos counted above
 pga3d_motor pga3d_interpolate_motor(pga3d_motor M, float t)
 {
@@ -763,9 +758,9 @@ pga3d_motor pga3d_interpolate_motor(pga3d_motor M, float t)
 // PGA guided tour: log, eq. (109)-(114); exp, eq. (103), (108)
 // strategy: shared subexpressions, special cases in branches
 // ops: 31 mul, 10 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
-// ops when _d6 < 0.01: 43 mul, 21 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
-// ops when _d9 < 0.0: 31 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-// ops when _d16 < 0.01: 41 mul, 21 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+// ops when B.e23*B.e23 + B.e31*B.e31 + B.e12*B.e12 < 0.01: 43 mul, 21 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+// ops when cos(sqrt(B.e23*B.e23 + B.e31*B.e31 + B.e12*B.e12)) < 0.0: 31 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+// ops when (a value of B.e23, B.e31, B.e12) < 0.01: 41 mul, 21 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 // GLSL: acos x is computed as atan(sqrt((1 - x) * (1 + x)), x), i.e. 1 mul, 2 add, 1 sqrt and 1 atan in place of each acos counted above
 pga3d_line pga3d_log_of_exp(pga3d_line B)
 {
@@ -812,8 +807,8 @@ pga3d_line pga3d_log_of_exp(pga3d_line B)
 // strategy: shared subexpressions, special cases in branches
 // ops: 34 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
 // ops when M.s < 0.0: 34 mul, 12 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-// ops when _d8 < 0.01: 44 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-// ops when _d19 < 0.01: 46 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+// ops when M.e23*M.e23 + M.e31*M.e31 + M.e12*M.e12 < 0.01: 44 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+// ops when (a value of M.s, M.e23, M.e31, M.e12) < 0.01: 46 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
 // GLSL: acos x is computed as atan(sqrt((1 - x) * (1 + x)), x), i.e. 1 mul, 2 add, 1 sqrt and 1 atan in place of each acos counted above
 pga3d_motor pga3d_exp_of_log(pga3d_motor M)
 {
@@ -885,7 +880,7 @@ pga3d_motor pga3d_sqrt_squared(pga3d_motor M)
 // PGA guided tour: bivector split, eq. (71)
 // strategy: shared subexpressions, special cases in branches
 // ops: 9 mul, 7 add, 4 neg, 1 div, 1 select (general path)
-// ops when _d6 < 1e-30: 3 mul, 5 add, 1 select
+// ops when B.e23*B.e23 + B.e31*B.e31 + B.e12*B.e12 < 1e-30: 3 mul, 5 add, 1 select
 pga3d_line pga3d_split_euclidean_line(pga3d_line B)
 {
     float _d6 = B.e23 * B.e23 + B.e31 * B.e31 + B.e12 * B.e12;
@@ -908,7 +903,7 @@ pga3d_line pga3d_split_euclidean_line(pga3d_line B)
 // PGA guided tour: bivector split, eq. (71)
 // strategy: shared subexpressions, special cases in branches
 // ops: 9 mul, 4 add, 4 neg, 1 div, 1 select (general path)
-// ops when _d6 < 1e-30: 3 mul, 2 add, 1 select
+// ops when B.e23*B.e23 + B.e31*B.e31 + B.e12*B.e12 < 1e-30: 3 mul, 2 add, 1 select
 pga3d_translator pga3d_split_vanishing_line(pga3d_line B)
 {
     float _d6 = B.e23 * B.e23 + B.e31 * B.e31 + B.e12 * B.e12;

@@ -370,7 +370,6 @@ def _branch(cond, then, other, *args):
 def point_from_coords(x, y, z):
     """point_from_coords = e123 + x * e032 + y * e013 + z * e021
 
-    PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
     ops: none
     """
@@ -380,7 +379,6 @@ def point_from_coords(x, y, z):
 def direction_from_coords(x, y, z):
     """direction_from_coords = x * e032 + y * e013 + z * e021
 
-    PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
     ops: none
     """
@@ -390,7 +388,6 @@ def direction_from_coords(x, y, z):
 def plane_from_normal_distance(nx, ny, nz, delta):
     """plane_from_normal_distance = nx * e1 + ny * e2 + nz * e3 - delta * e0
 
-    PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
     ops: 1 neg
     """
@@ -400,7 +397,6 @@ def plane_from_normal_distance(nx, ny, nz, delta):
 def rotor_from_line_angle(L, phi):
     """rotor_from_line_angle = cos(phi / 2) - sin(phi / 2) * L  [assuming L:normalized]
 
-    PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
     strategy: shared subexpressions
     ops: 7 mul, 6 neg, 1 cos, 1 sin
     """
@@ -413,7 +409,6 @@ def rotor_from_line_angle(L, phi):
 def translator_from_vector(x, y, z):
     """translator_from_vector = 1 - (x * e01 + y * e02 + z * e03) / 2
 
-    PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
     strategy: shared subexpressions
     ops: 3 mul, 3 neg
     """
@@ -752,7 +747,7 @@ def exp_bivector(B):
     PGA guided tour: exp, eq. (103), (108)
     strategy: shared subexpressions, special cases in branches
     ops: 17 mul, 8 add, 2 div, 1 sqrt, 1 cos, 1 select, 1 sin (general path)
-    ops when _d6 < 0.01: 34 mul, 19 add, 1 sqrt, 1 cos, 1 select
+    ops when B.e23*B.e23 + B.e31*B.e31 + B.e12*B.e12 < 0.01: 34 mul, 19 add, 1 sqrt, 1 cos, 1 select
     """
     B = _ieee(B)
     with _np.errstate(divide='ignore', invalid='ignore'):
@@ -786,7 +781,7 @@ def log_motor(M):
     strategy: reduced modulo the normalization ideal, shared subexpressions, special cases in branches
     ops: 14 mul, 5 add, 1 div, 1 sqrt, 1 acos, 2 select (general path)
     ops when M.s < 0.0: 14 mul, 6 add, 1 div, 1 sqrt, 1 acos, 2 select
-    ops when _d8 < 0.01: 34 mul, 16 add, 1 neg, 1 acos, 2 select
+    ops when 1.0 - M.s*M.s < 0.01: 34 mul, 16 add, 1 neg, 1 acos, 2 select
     """
     M = _ieee(M)
     with _np.errstate(divide='ignore', invalid='ignore'):
@@ -854,8 +849,8 @@ def interpolate_motor(M, t):
     strategy: shared subexpressions, special cases in branches
     ops: 44 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
     ops when M.s < 0.0: 44 mul, 12 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-    ops when _d9 < 0.01: 54 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-    ops when _d20 < 0.01: 56 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+    ops when M.e23*M.e23 + M.e31*M.e31 + M.e12*M.e12 < 0.01: 54 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+    ops when (a value of t.s, M.s, M.e23, M.e31, M.e12) < 0.01: 56 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
     """
     M = _ieee(M)
     t = _ieee(t)
@@ -907,9 +902,9 @@ def log_of_exp(B):
     PGA guided tour: log, eq. (109)-(114); exp, eq. (103), (108)
     strategy: shared subexpressions, special cases in branches
     ops: 31 mul, 10 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
-    ops when _d6 < 0.01: 43 mul, 21 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
-    ops when _d9 < 0.0: 31 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-    ops when _d16 < 0.01: 41 mul, 21 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+    ops when B.e23*B.e23 + B.e31*B.e31 + B.e12*B.e12 < 0.01: 43 mul, 21 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+    ops when cos(sqrt(B.e23*B.e23 + B.e31*B.e31 + B.e12*B.e12)) < 0.0: 31 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+    ops when (a value of B.e23, B.e31, B.e12) < 0.01: 41 mul, 21 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
     """
     B = _ieee(B)
     with _np.errstate(divide='ignore', invalid='ignore'):
@@ -961,8 +956,8 @@ def exp_of_log(M):
     strategy: shared subexpressions, special cases in branches
     ops: 34 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
     ops when M.s < 0.0: 34 mul, 12 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-    ops when _d8 < 0.01: 44 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-    ops when _d19 < 0.01: 46 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+    ops when M.e23*M.e23 + M.e31*M.e31 + M.e12*M.e12 < 0.01: 44 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+    ops when (a value of M.s, M.e23, M.e31, M.e12) < 0.01: 46 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
     """
     M = _ieee(M)
     with _np.errstate(divide='ignore', invalid='ignore'):
@@ -1043,7 +1038,7 @@ def split_euclidean_line(B):
     PGA guided tour: bivector split, eq. (71)
     strategy: shared subexpressions, special cases in branches
     ops: 9 mul, 7 add, 4 neg, 1 div, 1 select (general path)
-    ops when _d6 < 1e-30: 3 mul, 5 add, 1 select
+    ops when B.e23*B.e23 + B.e31*B.e31 + B.e12*B.e12 < 1e-30: 3 mul, 5 add, 1 select
     """
     B = _ieee(B)
     with _np.errstate(divide='ignore', invalid='ignore'):
@@ -1070,7 +1065,7 @@ def split_vanishing_line(B):
     PGA guided tour: bivector split, eq. (71)
     strategy: shared subexpressions, special cases in branches
     ops: 9 mul, 4 add, 4 neg, 1 div, 1 select (general path)
-    ops when _d6 < 1e-30: 3 mul, 2 add, 1 select
+    ops when B.e23*B.e23 + B.e31*B.e31 + B.e12*B.e12 < 1e-30: 3 mul, 2 add, 1 select
     """
     B = _ieee(B)
     with _np.errstate(divide='ignore', invalid='ignore'):

@@ -3048,7 +3048,6 @@ impl core::ops::Shr<Direction> for Point {
 }
 
 /// point_from_coords = e123 + x * e032 + y * e013 + z * e021
-/// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: none
 #[inline]
@@ -3063,7 +3062,6 @@ pub fn point_from_coords(x: f64, y: f64, z: f64) -> Point {
 }
 
 /// direction_from_coords = x * e032 + y * e013 + z * e021
-/// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: none
 #[inline]
@@ -3077,7 +3075,6 @@ pub fn direction_from_coords(x: f64, y: f64, z: f64) -> Direction {
 }
 
 /// plane_from_normal_distance = nx * e1 + ny * e2 + nz * e3 - delta * e0
-/// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 1 neg
 #[inline]
@@ -3092,7 +3089,6 @@ pub fn plane_from_normal_distance(nx: f64, ny: f64, nz: f64, delta: f64) -> Plan
 }
 
 /// rotor_from_line_angle = cos(phi / 2) - sin(phi / 2) * L  [assuming L:normalized]
-/// PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 7 mul, 6 neg, 1 cos, 1 sin
 #[inline]
@@ -3114,7 +3110,6 @@ pub fn rotor_from_line_angle(l: Line, phi: f64) -> Motor {
 }
 
 /// translator_from_vector = 1 - (x * e01 + y * e02 + z * e03) / 2
-/// PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 3 mul, 3 neg
 #[inline]
@@ -3853,7 +3848,7 @@ pub fn chirality_lines(l: Line, m: Line) -> Pseudoscalar {
 /// PGA guided tour: exp, eq. (103), (108)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 17 mul, 8 add, 2 div, 1 sqrt, 1 cos, 1 select, 1 sin (general path)
-/// ops when _d6 &lt; 0.01: 34 mul, 19 add, 1 sqrt, 1 cos, 1 select
+/// ops when B.e23*B.e23 + B.e31*B.e31 + B.e12*B.e12 &lt; 0.01: 34 mul, 19 add, 1 sqrt, 1 cos, 1 select
 #[inline]
 #[must_use]
 pub fn exp_bivector(b: Line) -> Motor {
@@ -3926,7 +3921,7 @@ pub fn exp_bivector(b: Line) -> Motor {
 /// strategy: reduced modulo the normalization ideal, shared subexpressions, special cases in branches
 /// ops: 14 mul, 5 add, 1 div, 1 sqrt, 1 acos, 2 select (general path)
 /// ops when M.s &lt; 0.0: 14 mul, 6 add, 1 div, 1 sqrt, 1 acos, 2 select
-/// ops when _d8 &lt; 0.01: 34 mul, 16 add, 1 neg, 1 acos, 2 select
+/// ops when 1.0 - M.s*M.s &lt; 0.01: 34 mul, 16 add, 1 neg, 1 acos, 2 select
 #[inline]
 #[must_use]
 pub fn log_motor(m: Motor) -> Line {
@@ -4026,8 +4021,8 @@ pub fn sqrt_motor(m: Motor) -> Motor {
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 44 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
 /// ops when M.s &lt; 0.0: 44 mul, 12 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-/// ops when _d9 &lt; 0.01: 54 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-/// ops when _d20 &lt; 0.01: 56 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+/// ops when M.e23*M.e23 + M.e31*M.e31 + M.e12*M.e12 &lt; 0.01: 54 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+/// ops when (a value of t.s, M.s, M.e23, M.e31, M.e12) &lt; 0.01: 56 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
 #[inline]
 #[must_use]
 pub fn interpolate_motor(m: Motor, t: f64) -> Motor {
@@ -4154,9 +4149,9 @@ pub fn interpolate_motor(m: Motor, t: f64) -> Motor {
 /// PGA guided tour: log, eq. (109)-(114); exp, eq. (103), (108)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 31 mul, 10 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
-/// ops when _d6 &lt; 0.01: 43 mul, 21 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
-/// ops when _d9 &lt; 0.0: 31 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-/// ops when _d16 &lt; 0.01: 41 mul, 21 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+/// ops when B.e23*B.e23 + B.e31*B.e31 + B.e12*B.e12 &lt; 0.01: 43 mul, 21 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+/// ops when cos(sqrt(B.e23*B.e23 + B.e31*B.e31 + B.e12*B.e12)) &lt; 0.0: 31 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+/// ops when (a value of B.e23, B.e31, B.e12) &lt; 0.01: 41 mul, 21 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 #[inline]
 #[must_use]
 pub fn log_of_exp(b: Line) -> Line {
@@ -4276,8 +4271,8 @@ pub fn log_of_exp(b: Line) -> Line {
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 34 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
 /// ops when M.s &lt; 0.0: 34 mul, 12 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-/// ops when _d8 &lt; 0.01: 44 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-/// ops when _d19 &lt; 0.01: 46 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+/// ops when M.e23*M.e23 + M.e31*M.e31 + M.e12*M.e12 &lt; 0.01: 44 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+/// ops when (a value of M.s, M.e23, M.e31, M.e12) &lt; 0.01: 46 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
 #[inline]
 #[must_use]
 pub fn exp_of_log(m: Motor) -> Motor {
@@ -4438,7 +4433,7 @@ pub fn sqrt_squared(m: Motor) -> Motor {
 /// PGA guided tour: bivector split, eq. (71)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 9 mul, 7 add, 4 neg, 1 div, 1 select (general path)
-/// ops when _d6 &lt; 1e-30: 3 mul, 5 add, 1 select
+/// ops when B.e23*B.e23 + B.e31*B.e31 + B.e12*B.e12 &lt; 1e-30: 3 mul, 5 add, 1 select
 #[inline]
 #[must_use]
 pub fn split_euclidean_line(b: Line) -> Line {
@@ -4470,7 +4465,7 @@ pub fn split_euclidean_line(b: Line) -> Line {
 /// PGA guided tour: bivector split, eq. (71)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 9 mul, 4 add, 4 neg, 1 div, 1 select (general path)
-/// ops when _d6 &lt; 1e-30: 3 mul, 2 add, 1 select
+/// ops when B.e23*B.e23 + B.e31*B.e31 + B.e12*B.e12 &lt; 1e-30: 3 mul, 2 add, 1 select
 #[inline]
 #[must_use]
 pub fn split_vanishing_line(b: Line) -> Translator {

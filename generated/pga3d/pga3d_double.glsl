@@ -299,7 +299,6 @@ pga3d_multivector pga3d_translator_to_multivector(pga3d_translator a)
 }
 
 // point_from_coords = e123 + x * e032 + y * e013 + z * e021
-// PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: none
 pga3d_point pga3d_point_from_coords(double x, double y, double z)
@@ -308,7 +307,6 @@ pga3d_point pga3d_point_from_coords(double x, double y, double z)
 }
 
 // direction_from_coords = x * e032 + y * e013 + z * e021
-// PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: none
 pga3d_direction pga3d_direction_from_coords(double x, double y, double z)
@@ -317,7 +315,6 @@ pga3d_direction pga3d_direction_from_coords(double x, double y, double z)
 }
 
 // plane_from_normal_distance = nx * e1 + ny * e2 + nz * e3 - delta * e0
-// PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 1 neg
 pga3d_plane pga3d_plane_from_normal_distance(double nx, double ny, double nz, double delta)
@@ -326,7 +323,6 @@ pga3d_plane pga3d_plane_from_normal_distance(double nx, double ny, double nz, do
 }
 
 // translator_from_vector = 1 - (x * e01 + y * e02 + z * e03) / 2
-// PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 3 mul, 3 neg
 pga3d_translator pga3d_translator_from_vector(double x, double y, double z)
@@ -660,7 +656,7 @@ pga3d_motor pga3d_sqrt_squared(pga3d_motor M)
 // PGA guided tour: bivector split, eq. (71)
 // strategy: shared subexpressions, special cases in branches
 // ops: 9 mul, 7 add, 4 neg, 1 div, 1 select (general path)
-// ops when _d6 < 1e-30: 3 mul, 5 add, 1 select
+// ops when B.e23*B.e23 + B.e31*B.e31 + B.e12*B.e12 < 1e-30: 3 mul, 5 add, 1 select
 pga3d_line pga3d_split_euclidean_line(pga3d_line B)
 {
     double _d6 = B.e23 * B.e23 + B.e31 * B.e31 + B.e12 * B.e12;
@@ -683,7 +679,7 @@ pga3d_line pga3d_split_euclidean_line(pga3d_line B)
 // PGA guided tour: bivector split, eq. (71)
 // strategy: shared subexpressions, special cases in branches
 // ops: 9 mul, 4 add, 4 neg, 1 div, 1 select (general path)
-// ops when _d6 < 1e-30: 3 mul, 2 add, 1 select
+// ops when B.e23*B.e23 + B.e31*B.e31 + B.e12*B.e12 < 1e-30: 3 mul, 2 add, 1 select
 pga3d_translator pga3d_split_vanishing_line(pga3d_line B)
 {
     double _d6 = B.e23 * B.e23 + B.e31 * B.e31 + B.e12 * B.e12;

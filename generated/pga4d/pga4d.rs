@@ -3569,7 +3569,6 @@ impl core::ops::Shr<Direction> for Point {
 }
 
 /// point_from_coords = e1234 - x * e0234 + y * e0134 - z * e0124 + w * e0123
-/// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 2 neg
 #[inline]
@@ -3585,7 +3584,6 @@ pub fn point_from_coords(x: f64, y: f64, z: f64, w: f64) -> Point {
 }
 
 /// direction_from_coords = -x * e0234 + y * e0134 - z * e0124 + w * e0123
-/// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 2 neg
 #[inline]
@@ -3600,7 +3598,6 @@ pub fn direction_from_coords(x: f64, y: f64, z: f64, w: f64) -> Direction {
 }
 
 /// hyperplane_from_normal_distance = nx * e1 + ny * e2 + nz * e3 + nw * e4 - delta * e0
-/// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 1 neg
 #[inline]
@@ -3622,7 +3619,6 @@ pub fn hyperplane_from_normal_distance(
 }
 
 /// translator_from_vector = 1 - (x * e01 + y * e02 + z * e03 + w * e04) / 2
-/// PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 4 neg
 #[inline]
@@ -3783,12 +3779,12 @@ pub fn distance_point_hyperplane(p: Hyperplane, cap_p: Point) -> Pseudoscalar {
 /// PGA guided tour: exp, eq. (103), (108)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 109 mul, 58 add, 5 div, 5 sqrt, 2 cos, 6 select, 4 sin (general path)
-/// ops when _d23 &lt; 0.01: 115 mul, 64 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
-/// ops when _d24 &lt; 0.01: 115 mul, 64 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
-/// ops when _t7 &lt; 0.01: 184 mul, 106 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
-/// ops when _t12 &lt; 0.01: 120 mul, 64 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
-/// ops when _t13 &lt; (expr): 106 mul, 58 add, 5 div, 4 sqrt, 2 cos, 6 select, 4 sin
-/// ops when _d10 &lt; 0.01: 527 mul, 360 add, 5 div, 5 sqrt, 2 cos, 6 select, 4 sin
+/// ops when (a value of B.e13, B.e24) &lt; 0.01: 115 mul, 64 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
+/// ops when (a value of B.e12, B.e34, B.e14, B.e23) &lt; 0.01: 115 mul, 64 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
+/// ops when (a value of ) &lt; 0.01: 184 mul, 106 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
+/// ops when (a value of ) &lt; 0.01: 120 mul, 64 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
+/// ops when (a value of B.e13, B.e24, B.e12, B.e34, B.e14, B.e23) &lt; (a value of B.e13, B.e24, B.e12, B.e34, B.e14, B.e23): 106 mul, 58 add, 5 div, 4 sqrt, 2 cos, 6 select, 4 sin
+/// ops when (a value of B.e12, B.e13, B.e14, B.e23, B.e24, B.e34) &lt; 0.01: 527 mul, 360 add, 5 div, 5 sqrt, 2 cos, 6 select, 4 sin
 #[inline]
 #[must_use]
 pub fn exp_bivector(b: Plane) -> Motor {
@@ -4902,15 +4898,15 @@ pub fn sqrt_motor(m: Motor) -> Motor {
 }
 
 /// rotor_from_bivector = exp(e12 * a + e34 * b)
-/// PGA guided tour: exp, eq. (103), (108); geometric product, eq. (27)
+/// PGA guided tour: exp, eq. (103), (108)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 33 mul, 14 add, 5 div, 5 sqrt, 2 cos, 6 select, 4 sin (general path)
-/// ops when _d7 &lt; 0.01: 39 mul, 20 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
-/// ops when _d8 &lt; 0.01: 39 mul, 20 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
-/// ops when _t6 &lt; 0.01: 108 mul, 62 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
-/// ops when _t11 &lt; 0.01: 44 mul, 20 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
-/// ops when _t12 &lt; (expr): 30 mul, 14 add, 5 div, 4 sqrt, 2 cos, 6 select, 4 sin
-/// ops when _d2 &lt; 0.01: 117 mul, 65 add, 5 div, 5 sqrt, 2 cos, 6 select, 4 sin
+/// ops when 0.5*((a.s + b.s)*(a.s + b.s) + (a.s + b.s)*(a.s + b.s)) &lt; 0.01: 39 mul, 20 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
+/// ops when 0.5*((a.s - b.s)*(a.s - b.s) + (b.s - a.s)*(b.s - a.s)) &lt; 0.01: 39 mul, 20 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
+/// ops when (a value of ) &lt; 0.01: 108 mul, 62 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
+/// ops when (a value of ) &lt; 0.01: 44 mul, 20 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
+/// ops when (a value of a.s, b.s) &lt; (a value of a.s, b.s): 30 mul, 14 add, 5 div, 4 sqrt, 2 cos, 6 select, 4 sin
+/// ops when a.s*a.s + b.s*b.s &lt; 0.01: 117 mul, 65 add, 5 div, 5 sqrt, 2 cos, 6 select, 4 sin
 #[inline]
 #[must_use]
 pub fn rotor_from_bivector(a: f64, b: f64) -> Rotor {

@@ -405,7 +405,6 @@ pga4d_motor pga4d_translator_to_motor(pga4d_translator a)
 }
 
 // point_from_coords = e1234 - x * e0234 + y * e0134 - z * e0124 + w * e0123
-// PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 neg
 pga4d_point pga4d_point_from_coords(double x, double y, double z, double w)
@@ -414,7 +413,6 @@ pga4d_point pga4d_point_from_coords(double x, double y, double z, double w)
 }
 
 // direction_from_coords = -x * e0234 + y * e0134 - z * e0124 + w * e0123
-// PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 neg
 pga4d_direction pga4d_direction_from_coords(double x, double y, double z, double w)
@@ -423,7 +421,6 @@ pga4d_direction pga4d_direction_from_coords(double x, double y, double z, double
 }
 
 // hyperplane_from_normal_distance = nx * e1 + ny * e2 + nz * e3 + nw * e4 - delta * e0
-// PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 1 neg
 pga4d_hyperplane pga4d_hyperplane_from_normal_distance(double nx, double ny, double nz, double nw, double delta)
@@ -432,7 +429,6 @@ pga4d_hyperplane pga4d_hyperplane_from_normal_distance(double nx, double ny, dou
 }
 
 // translator_from_vector = 1 - (x * e01 + y * e02 + z * e03 + w * e04) / 2
-// PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 4 neg
 pga4d_translator pga4d_translator_from_vector(double x, double y, double z, double w)

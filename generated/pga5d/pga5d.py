@@ -1045,7 +1045,6 @@ def _branch(cond, then, other, *args):
 def point_from_coords(x, y, z, w, v):
     """point_from_coords = e12345 - x * e02345 + y * e01345 - z * e01245 + w * e01235 - v * e01234
 
-    PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
     ops: 3 neg
     """
@@ -1055,7 +1054,6 @@ def point_from_coords(x, y, z, w, v):
 def direction_from_coords(x, y, z, w, v):
     """direction_from_coords = -x * e02345 + y * e01345 - z * e01245 + w * e01235 - v * e01234
 
-    PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
     ops: 3 neg
     """
@@ -1065,7 +1063,6 @@ def direction_from_coords(x, y, z, w, v):
 def hyperplane_from_normal_distance(n1, n2, n3, n4, n5, delta):
     """hyperplane_from_normal_distance = n1 * e1 + n2 * e2 + n3 * e3 + n4 * e4 + n5 * e5 - delta * e0
 
-    PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
     ops: 1 neg
     """
@@ -1075,7 +1072,6 @@ def hyperplane_from_normal_distance(n1, n2, n3, n4, n5, delta):
 def translator_from_vector(x, y, z, w, v):
     """translator_from_vector = 1 - (x * e01 + y * e02 + z * e03 + w * e04 + v * e05) / 2
 
-    PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
     strategy: shared subexpressions
     ops: 5 mul, 5 neg
     """

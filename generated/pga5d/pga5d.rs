@@ -4976,7 +4976,6 @@ impl core::ops::Shr<Direction> for Point {
 }
 
 /// point_from_coords = e12345 - x * e02345 + y * e01345 - z * e01245 + w * e01235 - v * e01234
-/// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 3 neg
 #[inline]
@@ -4993,7 +4992,6 @@ pub fn point_from_coords(x: f64, y: f64, z: f64, w: f64, v: f64) -> Point {
 }
 
 /// direction_from_coords = -x * e02345 + y * e01345 - z * e01245 + w * e01235 - v * e01234
-/// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 3 neg
 #[inline]
@@ -5009,7 +5007,6 @@ pub fn direction_from_coords(x: f64, y: f64, z: f64, w: f64, v: f64) -> Directio
 }
 
 /// hyperplane_from_normal_distance = n1 * e1 + n2 * e2 + n3 * e3 + n4 * e4 + n5 * e5 - delta * e0
-/// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 1 neg
 #[inline]
@@ -5033,7 +5030,6 @@ pub fn hyperplane_from_normal_distance(
 }
 
 /// translator_from_vector = 1 - (x * e01 + y * e02 + z * e03 + w * e04 + v * e05) / 2
-/// PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 5 mul, 5 neg
 #[inline]

@@ -40,8 +40,9 @@ balanced algebra R(d+1, 1)), ``checks``, ``report`` and ``compare``.
 
 from pgagen.conventions.checks import CHECK_FUNCTIONS, CHECKS, run_checks
 from pgagen.conventions.compare import compare, format_compare
-from pgagen.conventions.report import format_report, parse_dims, report
+from pgagen.conventions.report import format_report, format_summary, parse_dims, report
 from pgagen.core.profiles import PROFILES
 
-__all__ = ["CHECKS", "CHECK_FUNCTIONS", "run_checks", "report", "format_report", "compare",
+__all__ = ["CHECKS", "CHECK_FUNCTIONS", "run_checks", "report", "format_report",
+           "format_summary", "compare",
            "format_compare", "parse_dims", "PROFILES"]

@@ -284,8 +284,12 @@ def check_rotation(eng: Engine, rng) -> dict:
         angle_ok = abs(math.hypot(pos[0], pos[1]) - 1) < 1e-9 and abs(abs(math.atan2(pos[1], pos[0])) - phi) < 1e-9
         out[name] = "right-handed" if right else "left-handed"
         hands.append(right and angle_ok)
-    text = "exp(−φL/2) turns x1 towards " + ", ".join(
-        f"{'+' if v == 'right-handed' else '−'}x2 ({v}) for L = {k}" for k, v in out.items())
+    axes: dict[str, list[str]] = {}            # handedness -> the lines L showing it
+    for k, v in out.items():
+        axes.setdefault(v, []).append(k)
+    text = "exp(−φL/2) turns x1 towards " + "; ".join(
+        f"{'+' if v == 'right-handed' else '−'}x2 ({v}) for L = " + " and for L = ".join(ks)
+        for v, ks in axes.items())
     if all(hands):
         return result("pass", text, out)
     status = "fail" if eng.profile.name in PAPER_RULES else "differs"

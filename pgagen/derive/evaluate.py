@@ -15,7 +15,8 @@ from pgagen.core import poly as P
 from pgagen.core.kinds import check_kind
 from pgagen.core.profiles import algebra
 from pgagen.derive import closed
-from pgagen.frontend.expr import Call, ExprError, Name, Node, Number, names, parse, to_text
+from pgagen.frontend.expr import Call, ExprError, Name, Node, Number, parse, to_text
+from pgagen.frontend.spec import check_expression_names
 from pgagen.simplify import sandwich as simplify
 from pgagen.symbolic import multivector as S
 
@@ -76,22 +77,8 @@ def derive(text: str | Node, dim: int, inputs: list[tuple[str, str]],
         check_kind(kind, dim, f" for input {name}")
         ass = [w for n, w in assumptions if n == name]
         env[name] = ctx.add_input(name, kind, ass)
-    for n in names(tree):
-        if n not in env and n not in alg.by_name:
-            pos = _find_name(tree, n)
-            raise ExprError(f"unknown name '{n}' (declare it with --in {n}:KIND)", pos)
+    check_expression_names(tree, list(env), dim, profile)
     return Derivation(ctx, evaluate(tree, env, ctx), tree)
-
-
-def _find_name(tree: Node, name: str) -> int:
-    if isinstance(tree, Name):
-        return tree.pos if tree.id == name else 0
-    if isinstance(tree, Call):
-        for a in tree.args:
-            p = _find_name(a, name)
-            if p:
-                return p
-    return 0
 
 
 def evaluate(node: Node, env: dict[str, S.MV], ctx: S.Context) -> S.MV:

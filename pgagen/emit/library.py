@@ -29,7 +29,7 @@ from pgagen.emit.packages import check_packages, package_files
 from pgagen.emit.targets.registry import TARGETS, targets_for
 from pgagen.emit.targets.base import Emission, Target
 from pgagen.emit.writer import write_atomically  # noqa: F401  (re-export)
-from pgagen.frontend.expr import Call
+from pgagen.frontend.expr import Call, Name, Number
 from pgagen.optimize.cost import ops_text
 from pgagen.optimize.kernel import Kernel
 
@@ -69,14 +69,34 @@ def template_dir() -> Path:
     raise RuntimeError(f"templates folder not found at {pkg / 'templates'}")
 
 
-def _paper_refs(tree) -> str:
-    """The guided tour's equations of the operations in a kernel's parse tree (None: a
-    batch part, which has none of its own)."""
+#: the functions whose value is a scalar, whatever their arguments
+SCALAR_VALUED = frozenset({"norm", "vnorm", "sp", "cos", "sin"})
+
+
+def _is_scalar(node, scalars: set[str]) -> bool:
+    """True for a number, a scalar input or arithmetic of scalars: a product with it is a
+    scaling, not the guided tour's geometric product (a constructor cites no equation)."""
+    if isinstance(node, Number):
+        return True
+    if isinstance(node, Name):
+        return node.id in scalars
+    if isinstance(node, Call):
+        return node.func in SCALAR_VALUED or node.func in ("gp", "div", "add", "sub", "neg",
+                                                           "sqrt") and \
+            all(_is_scalar(a, scalars) for a in node.args)
+    return False
+
+
+def _paper_refs(tree, scalars: set[str] = frozenset()) -> str:
+    """The guided tour's equations of the operations in a kernel's parse tree; a product
+    with, or a division by, a scalar (``scalars``: the scalar inputs) cites none."""
     funcs: list[str] = []
 
     def walk(node):
         if isinstance(node, Call):
-            if node.func in PAPER_REFS and node.func not in funcs:
+            scaled = node.func == "gp" and any(_is_scalar(a, scalars) for a in node.args) \
+                or node.func == "div" and _is_scalar(node.args[1], scalars)
+            if node.func in PAPER_REFS and node.func not in funcs and not scaled:
                 funcs.append(node.func)
             for a in node.args:
                 walk(a)
@@ -107,7 +127,7 @@ def _doc_lines(k: Kernel) -> list[str]:
     ass = (f"  [assuming {', '.join(f'{n}:{w}' for n, w in k.spec.assumptions)}]"
            if k.spec.assumptions else "")
     lines = [f"{k.spec.name} = {k.spec.expr}{ass}"]
-    refs = _paper_refs(k.derivation.tree)
+    refs = _paper_refs(k.derivation.tree, {n for n, kd in k.spec.inputs if kd == "scalar"})
     if refs:
         lines.append(f"PGA guided tour: {refs}")
     lines.append(f"strategy: {_strategy_text(k)}")

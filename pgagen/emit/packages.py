@@ -17,7 +17,9 @@ folder is at once a Rust crate, a CMake project and a Python project:
   module ``<prefix>``.
 
 The files have plain names (no subfolders) and are listed in the manifest
-(``files.packages``), so pgagen owns them like the sources.  Generation is deterministic:
+(``files.packages``), so pgagen owns them like the sources; a ``.gitignore`` beside them
+names the build artifacts the package tools leave (:data:`pgagen.emit.writer.ARTIFACTS`),
+which never block a rebuild.  Generation is deterministic:
 the cases come from a fixed seed, and the baked values do not depend on the machine
 (docs/design.md §15): :func:`exact_cases` takes each from the kernel's program in 40-digit
 arithmetic (:mod:`pgagen.optimize.exact`), accepted only where the reference evaluator's
@@ -33,6 +35,7 @@ import numpy as np
 
 from pgagen import __version__
 from pgagen.emit.targets.registry import TARGETS
+from pgagen.emit.writer import GITIGNORE, gitignore_text
 from pgagen.emit.targets.rust_package import (CRATE_SAMPLES, CRATE_SEED,  # noqa: F401
                                               add_reference_tests)       # (re-exports)
 from pgagen.frontend.spec import PACKAGES as PACKAGE_NAMES
@@ -79,6 +82,7 @@ def package_files(em, packages: list[str], version: str | None) -> dict[str, str
     for p in packages:
         files.update(PACKAGE_TARGETS[p].package_files(em, ctx))
     if files:
+        files[GITIGNORE] = gitignore_text()
         em.file_names["packages"] = sorted(files)
     return files
 

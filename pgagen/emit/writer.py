@@ -16,7 +16,14 @@ The ownership rule:
 
 ``check_out_dir`` refuses an output folder that is empty, ``.``, an ancestor of the working
 folder (or of a spec's folder), or starts with ``~`` (the shell did not expand it, and
-pgagen will not do it silently).
+pgagen will not do it silently).  ``folder_problems`` is the ownership rule as a check that
+runs before any derivation (``gen`` and ``build`` report its lines with every other early
+problem) and again when writing.
+
+Build artifacts of the package tools (:data:`ARTIFACTS`: ``target/`` and ``Cargo.lock`` of
+cargo, CMake build folders, ``__pycache__``, ``*.egg-info``, ``.pytest_cache``) are neither
+pgagen's files nor the user's: they never block a rebuild and are never touched; a library
+with packages lists them in its ``.gitignore`` (:func:`gitignore_text`).
 """
 
 from __future__ import annotations
@@ -27,17 +34,39 @@ import re
 import shutil
 import signal
 import tempfile
+from collections.abc import Iterable
 from contextlib import contextmanager
+from fnmatch import fnmatchcase
 from pathlib import Path
 
+from pgagen.frontend.problems import Problems
+
 MANIFEST = "manifest.json"
-#: names pgagen may write in its folder: plain file names, never paths
-FILE_NAME_RE = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]*\Z")
+GITIGNORE = ".gitignore"
+#: names pgagen may write in its folder: plain file names, never paths (and its .gitignore)
+FILE_NAME_RE = re.compile(r"(?:[A-Za-z0-9][A-Za-z0-9_.-]*|\.gitignore)\Z")
 _TMP_PREFIX = ".pgagen-tmp-"
+#: what the package tools build beside a generated package (name pattern, is a folder):
+#: cargo's target/ and Cargo.lock, CMake's build folders, Python's caches and egg-info
+ARTIFACTS = (("target", True), ("Cargo.lock", False), ("build", True),
+             ("cmake-build-*", True), ("CMakeFiles", True), ("CMakeCache.txt", False),
+             ("__pycache__", True), ("*.egg-info", True), (".pytest_cache", True))
 
 
-class OutputError(ValueError):
-    """A refused or failed write (one line)."""
+class OutputError(Problems):
+    """A refused or failed write (one line per problem)."""
+
+
+def is_artifact(name: str) -> bool:
+    """True for a build artifact of a package tool (:data:`ARTIFACTS`), never pgagen's."""
+    return any(fnmatchcase(name, pattern) for pattern, _ in ARTIFACTS)
+
+
+def gitignore_text() -> str:
+    """The ``.gitignore`` of a generated package: the package tools' build artifacts."""
+    lines = [f"/{pattern}/" if folder else f"/{pattern}" for pattern, folder in ARTIFACTS]
+    return "# build artifacts of cargo, CMake and pip (pgagen never touches them)\n" + \
+        "\n".join(lines) + "\n"
 
 
 def check_out_dir(out: str | os.PathLike, spec_dir: Path | None = None) -> Path:
@@ -129,14 +158,64 @@ def _write_tmp(files: dict[str, str], parent: Path, stem: str) -> Path:
     return tmp
 
 
+def _parent_problem(out: Path, shown: str) -> list[str]:
+    """A new folder's nearest existing ancestor must be a folder pgagen may write in."""
+    parent = out.parent
+    while not parent.exists() and parent != parent.parent:
+        parent = parent.parent
+    try:                            # the one sure test: make (and remove) a folder there
+        os.rmdir(tempfile.mkdtemp(prefix=_TMP_PREFIX, dir=parent))
+    except OSError as err:
+        return [f"cannot create output folder {shown}: {parent} is not a folder you may "
+                f"write in ({err.strerror or err})"]
+    return []
+
+
+def _mine(out: Path, entries: dict[str, Path]) -> set[str]:
+    """The entries of out that pgagen recorded and that are plain files."""
+    owned = owned_files(out) or set()
+    return {n for n in owned if n in entries and entries[n].is_file()
+            and not entries[n].is_symlink()}
+
+
+def folder_problems(out: Path, names: Iterable[str] = (), force: bool = False,
+                    shown: str | None = None) -> list[str]:
+    """One line per reason the ownership rule (module docstring) refuses to write the files
+    ``names`` (those known so far) into ``out``; ``shown`` is the folder as the user wrote
+    it.  Empty when the write may go ahead."""
+    shown = shown or str(out)
+    if out.is_symlink() or (out.exists() and not out.is_dir()):
+        return [f"output folder {shown} exists and is not a folder"]
+    if not out.exists():
+        return _parent_problem(out, shown)
+    try:
+        entries = {p.name: p for p in out.iterdir()}
+    except OSError as err:
+        return [f"cannot read output folder {shown}: {err.strerror or err}"]
+    mine = _mine(out, entries)
+    foreign = sorted(n for n in entries if n not in mine and not is_artifact(n))
+    lines = []
+    if foreign and not force:
+        listed = ", ".join(foreign[:3]) + (", ..." if len(foreign) > 3 else "")
+        lines.append(f"output folder {shown} holds files pgagen did not write ({listed}); "
+                     "choose another --out, or pass --force to write beside them (only "
+                     "pgagen's own files are replaced)")
+    lines += [f"{shown}/{n} was not written by pgagen and is not replaced, even with "
+              "--force: move it away first" for n in sorted(names)
+              if n in entries and n not in mine]
+    return lines
+
+
 def write_library(files: dict[str, str], out_dir: str | os.PathLike,
                   force: bool = False) -> Path:
     """Write files (name -> text) into out_dir under the ownership rule (module docstring)."""
     files = record_files(files)
+    shown = os.fspath(out_dir)
     out = Path(out_dir).resolve()
+    problems = folder_problems(out, files, force, shown)
+    if problems:
+        raise OutputError(problems)
     try:
-        if out.is_symlink() or (out.exists() and not out.is_dir()):
-            raise OutputError(f"{out} exists and is not a folder")
         if not out.exists():
             out.parent.mkdir(parents=True, exist_ok=True)
             tmp = _write_tmp(files, out.parent, out.name)
@@ -147,21 +226,7 @@ def write_library(files: dict[str, str], out_dir: str | os.PathLike,
                 shutil.rmtree(tmp, ignore_errors=True)
                 raise
             return out
-        entries = {p.name: p for p in out.iterdir()}
-        owned = owned_files(out) or set()
-        # only plain files pgagen recorded are its own
-        mine = {n for n in owned if n in entries and entries[n].is_file()
-                and not entries[n].is_symlink()}
-        foreign = sorted(n for n in entries if n not in mine)
-        if foreign and not force:
-            shown = ", ".join(foreign[:3]) + (", ..." if len(foreign) > 3 else "")
-            raise OutputError(f"{out} holds files pgagen did not write ({shown}); choose "
-                              "another --out, or pass --force to write beside them (only "
-                              "pgagen's own files are replaced)")
-        clash = sorted(n for n in files if n in entries and n not in mine)
-        if clash:
-            raise OutputError(f"{out}/{clash[0]} was not written by pgagen and is not "
-                              "replaced, even with --force: move it away first")
+        mine = _mine(out, {p.name: p for p in out.iterdir()})
         tmp = _write_tmp(files, out, "new")
         try:
             with _no_interrupt():
@@ -173,11 +238,8 @@ def write_library(files: dict[str, str], out_dir: str | os.PathLike,
         finally:
             shutil.rmtree(tmp, ignore_errors=True)
         return out
-    except OutputError:
-        raise
     except OSError as err:
-        where = err.filename or out
-        raise OutputError(f"cannot write to {where}: {err.strerror or err}") from None
+        raise OutputError(f"cannot write to {shown}: {err.strerror or err}") from None
 
 
 def write_atomically(files: dict[str, str], out_dir: str | os.PathLike,

@@ -39,6 +39,7 @@ from dataclasses import dataclass
 from fractions import Fraction
 
 from pgagen.core import ops
+from pgagen.frontend.problems import did_you_mean
 
 
 class ExprError(ValueError):
@@ -208,7 +209,8 @@ class _Reader:
             raise self.fail("keyword arguments are not allowed", node)
         name = ALIASES.get(node.func.id, node.func.id)
         if name not in FUNCTIONS:
-            raise self.fail(f"unknown function '{node.func.id}'", node)
+            hint = did_you_mean(node.func.id, [*FUNCTIONS, *ALIASES])
+            raise self.fail(f"unknown function '{node.func.id}'{hint}", node)
         lo, hi = FUNCTIONS[name]
         if not lo <= len(node.args) <= hi:
             want = str(lo) if lo == hi else f"{lo}-{hi}"
@@ -235,6 +237,18 @@ def names(node: Node) -> list[str]:
 
     walk(node)
     return seen
+
+
+def name_position(node: Node, name: str) -> int:
+    """The column of the first use of ``name`` in an expression (0: not used)."""
+    if isinstance(node, Name):
+        return node.pos if node.id == name else 0
+    if isinstance(node, Call):
+        for a in node.args:
+            p = name_position(a, name)
+            if p:
+                return p
+    return 0
 
 
 def to_text(node: Node) -> str:

@@ -45,6 +45,7 @@ from pgagen.core.targets import (BARE_KERNEL_NAMES, CONVERSIONS, FUNCTION_NAMESP
                                  MACRO_NAMESPACE, NAMESPACES, RESERVED, RESERVED_PREFIXES,
                                  TITLES, TYPE_NAMESPACES, VECTOR_FORMS, camel, words)
 from pgagen.frontend.expr import ALIASES, FUNCTIONS
+from pgagen.frontend.problems import Problems
 
 IDENT_RE = re.compile(r"[A-Za-z][A-Za-z0-9]*(?:_[A-Za-z0-9]+)*\Z")
 #: kernel and library names are also Rust function / crate names: snake_case
@@ -57,8 +58,8 @@ LOWER_RULE = ("lower-case letters, digits and single underscores between them, s
               "characters)")
 
 
-class NameError_(ValueError):
-    """A name refused by the identifier policy (one line)."""
+class NameError_(Problems):
+    """A name refused by the identifier policy (one line per problem)."""
 
 
 
@@ -192,19 +193,24 @@ def _kernel_names(prefix: str, k: "KernelNames") -> list[tuple[str, str, str]]:
 
 def library_names(prefix: str, kernels: list[KernelNames]) -> dict[str, dict[str, str]]:
     """namespace -> {generated name: its origin} for the whole library; raises NameError_
-    on any collision or reserved generated name."""
+    with every collision and reserved generated name found (one line each)."""
     spaces: dict[str, dict[str, str]] = {space: {} for space in NAMESPACES}
+    found: list[str] = []
+    pairs: set[tuple[str, str]] = set()
 
     def add(space: str, name: str, origin: str) -> None:
         have, ns = spaces[space], NAMESPACES[space]
         if name in have and have[name] != origin:
-            raise NameError_(f"generated name '{name}' of {origin} collides with "
+            if (origin, have[name]) not in pairs:       # one line per pair of origins
+                pairs.add((origin, have[name]))
+                found.append(f"generated name '{name}' of {origin} collides with "
                              f"{have[name]}: rename one of them")
+            return
         taken = frozenset().union(*(RESERVED[lang] for lang in ns.languages))
         if name in taken or any(name.startswith(RESERVED_PREFIXES[lang])
                                 for lang in ns.languages if lang in RESERVED_PREFIXES):
-            raise NameError_(f"generated name '{name}' of {origin} is reserved in "
-                             f"{ns.title}: rename it")
+            found.append(f"generated name '{name}' of {origin} is reserved in "
+                         f"{ns.title}: rename it")
         have[name] = origin
 
     add(MACRO_NAMESPACE, f"{prefix.upper()}_H", "the C include guard")
@@ -221,19 +227,19 @@ def library_names(prefix: str, kernels: list[KernelNames]) -> dict[str, dict[str
             add(space, name, origin)
     globals_ = {n for space in spaces.values() for n in space}
     for k in kernels:
-        for inp in k.inputs:
-            if inp in globals_:
-                raise NameError_(f"input '{inp}' of kernel '{k.name}' is also a generated "
-                                 "name of the library: choose another")
+        found.extend(f"input '{inp}' of kernel '{k.name}' is also a generated name of the "
+                     "library: choose another" for inp in k.inputs if inp in globals_)
         if k.batch is not None:             # the Rust loop binds <element>_i for each element
             locals_ = set(k.inputs) | GENERATOR
             for e in k.batch[1]:
                 loop_var = f"{e.lower()}_i"
                 if loop_var in locals_:
-                    raise NameError_(f"kernel '{k.name}': the batch loop variable "
-                                     f"'{loop_var}' of input '{e}' collides with another "
-                                     "name: rename the input")
+                    found.append(f"kernel '{k.name}': the batch loop variable "
+                                 f"'{loop_var}' of input '{e}' collides with another "
+                                 "name: rename the input")
                 locals_.add(loop_var)
+    if found:
+        raise NameError_(found)
     return spaces
 
 

@@ -42,11 +42,17 @@ by generator tables::
 
 Generated kernels whose result is identically zero (e.g. the wedge of two 3D points) are
 skipped and reported; a listed ``[[kernel]]`` that is zero is an error.
+
+Every kernel table is checked, and every problem found is reported together (one line
+each, :class:`pgagen.frontend.problems.Problems`): a bad row, name or kind does not hide
+the next one.
 """
 
 from __future__ import annotations
 
 import os
+import re
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path, PurePosixPath, PureWindowsPath
@@ -62,7 +68,8 @@ from pgagen.core.ops import OPS
 from pgagen.core.profiles import DEFAULT_PROFILE, PROFILES, algebra
 from pgagen.core.targets import LANGUAGES, PACKAGES, SCALARS
 from pgagen.frontend import names as N
-from pgagen.frontend.expr import canonical
+from pgagen.frontend.expr import ExprError, canonical, name_position, names as expr_names, parse
+from pgagen.frontend.problems import Problems, did_you_mean, problem_lines
 
 ASSUMPTIONS = ("normalized", "unit")
 #: the operations a [[products]] / [[unary]] table may name (the registry, aliases included)
@@ -89,14 +96,16 @@ SCHEMA: dict[str, dict[str, tuple[str, bool]]] = {
 }
 
 
-class SpecError(ValueError):
-    """A spec that does not follow the schema (one line: file, table, key).  Characters
-    that do not print (a newline or a lone surrogate in a quoted key) are shown escaped."""
+class SpecError(Problems):
+    """A spec that does not follow the schema (one line per problem: file, table, key).
+    Characters that do not print (a newline or a lone surrogate in a quoted key) are shown
+    escaped."""
 
-    def __init__(self, message: str):
-        super().__init__("".join(c if c.isprintable() else
-                                 c.encode("unicode_escape", "backslashreplace").decode()
-                                 for c in message))
+    def __init__(self, message: str | list[str]):
+        lines = [message] if isinstance(message, str) else message
+        super().__init__(["".join(c if c.isprintable() else
+                                  c.encode("unicode_escape", "backslashreplace").decode()
+                                  for c in line) for line in lines])
 
 
 @dataclass
@@ -198,8 +207,8 @@ def _str(where: str, key: str, value: object, choices=None) -> str:
     if not isinstance(value, str):
         raise SpecError(f"{where}: key '{key}' must be a string, got {_typename(value)}")
     if choices is not None and value not in choices:
-        raise SpecError(f"{where}: key '{key}': unknown value '{value}' (known: "
-                        f"{', '.join(choices)})")
+        raise SpecError(f"{where}: key '{key}': unknown value '{value}'"
+                        f"{did_you_mean(value, choices)} (known: {', '.join(choices)})")
     return value
 
 
@@ -244,14 +253,18 @@ def _toml(text: str, path) -> dict:
         raise SpecError(f"{path}: arrays or tables nested too deeply") from None
 
 
-def load_spec(path: str | os.PathLike) -> LibrarySpec:
-    """Read and validate a spec file (no derivation)."""
-    return parse_spec(_read(Path(path)), path)
+def load_spec(path: str | os.PathLike, problems: list[str] | None = None) -> LibrarySpec:
+    """Read and validate a spec file (no derivation); ``problems`` as for
+    :func:`parse_spec`."""
+    return parse_spec(_read(Path(path)), path, problems)
 
 
-def parse_spec(text: str | dict, path: str | os.PathLike = "spec.toml") -> LibrarySpec:
+def parse_spec(text: str | dict, path: str | os.PathLike = "spec.toml",
+               problems: list[str] | None = None) -> LibrarySpec:
     """Validate a spec given as TOML text or as its tables (a dict); ``path`` names it in
-    messages and anchors its ``out``."""
+    messages and anchors its ``out``.  The problems of the kernel tables and names are
+    collected: raised together as one SpecError, or, given a ``problems`` list, appended to
+    it (with the spec of the rows that passed) so that a caller can add its own checks."""
     try:
         check_text(str(path), "the spec's file name")
     except ValueError as err:
@@ -263,13 +276,30 @@ def parse_spec(text: str | dict, path: str | os.PathLike = "spec.toml") -> Libra
         raise SpecError(f"{p}: {err}") from None
     data = _tables(text, p)
     spec = _library(p, data)
-    ctx = _Kinds(spec)
-    _kernels(p, data.get("kernel", []), spec, ctx)
-    _products(p, data.get("products", []), ctx)
-    _sandwiches(p, data.get("sandwiches", []), spec, ctx)
-    _unary(p, data.get("unary", []), ctx)
-    _check_names(p, spec)
+    found: list[str] = []
+    ctx = _Kinds(spec, found)
+    for table, read in (("kernel", _kernel), ("products", _products),
+                        ("sandwiches", _sandwiches), ("unary", _unary)):
+        _rows(p, table, data.get(table, []), read, spec, ctx)
+    _check_names(p, spec, found)    # collisions among the kernels that parsed
+    if problems is None and found:
+        raise SpecError(found)
+    if problems is not None:
+        problems.extend(found)
     return spec
+
+
+def _rows(p: Path, table: str, rows: list[dict], read: Callable, spec: LibrarySpec,
+          ctx: _Kinds) -> None:
+    """Read each row of a kernel table; a row's schema problem is collected and the next
+    row still read."""
+    for i, row in enumerate(rows):
+        where = _where(p, table, i, row.get("name") if table == "kernel" else None)
+        try:
+            _check_keys(where, table, row)
+            read(where, row, spec, ctx)
+        except SpecError as err:
+            ctx.found.extend(err.lines)
 
 
 def _tables(text: str | dict, p: Path) -> dict:
@@ -319,85 +349,93 @@ def _library(p: Path, data: dict) -> LibrarySpec:
     return spec
 
 
-def _kernels(p: Path, rows: list[dict], spec: LibrarySpec, ctx: _Kinds) -> None:
-    """The [[kernel]] tables: one kernel each, with its optional batch split."""
-    for i, k in enumerate(rows):
-        where = _where(p, "kernel", i, k.get("name"))
-        _check_keys(where, "kernel", k)
-        kname = _str(where, "name", k["name"])
-        expr = _str(where, "expr", k["expr"])
-        ins = _str_list(where, "in", k["in"])
-        assume = _str_list(where, "assume", k.get("assume", []), nonempty=False)
-        ctx.add(where, kname, expr, ins, assume, True)
-        if "batch" in k:
-            b = k["batch"]
-            if b is True:
-                spec.batch[kname] = None
-            elif b is not False:
-                elems = _str_list(where, "batch", b)
-                declared = [x.partition(":")[0] for x in ins]
-                for e in elems:
-                    if e not in declared:
-                        raise SpecError(f"{where}: key 'batch' names '{e}', which is not "
-                                        "an input")
-                spec.batch[kname] = elems
+def _kernel(where: str, k: dict, spec: LibrarySpec, ctx: _Kinds) -> None:
+    """A [[kernel]] table: one kernel, with its optional batch split."""
+    kname = _str(where, "name", k["name"])
+    expr = _str(where, "expr", k["expr"])
+    ins = _str_list(where, "in", k["in"])
+    assume = _str_list(where, "assume", k.get("assume", []), nonempty=False)
+    ctx.add(where, kname, expr, ins, assume, True)
+    if "batch" in k:
+        b = k["batch"]
+        if b is True:
+            spec.batch[kname] = None
+        elif b is not False:
+            elems = _str_list(where, "batch", b)
+            declared = [x.partition(":")[0] for x in ins]
+            for e in elems:
+                if e not in declared:
+                    raise SpecError(f"{where}: key 'batch' names '{e}', which is not "
+                                    "an input")
+            spec.batch[kname] = elems
 
 
-def _products(p: Path, rows: list[dict], ctx: _Kinds) -> None:
-    """The [[products]] tables: every op on every pair of kinds."""
-    for i, g in enumerate(rows):
-        where = _where(p, "products", i)
-        _check_keys(where, "products", g)
-        ops = _str_list(where, "ops", g["ops"], BINARY_OPS)
-        kinds = _str_list(where, "kinds", g["kinds"])
-        assume = _str_list(where, "assume", g.get("assume", []), ASSUMPTIONS, False)
-        for op in ops:
-            for ka in kinds:
-                for kb in kinds:
-                    ass = [f"{n}:{w}" for w in assume for n, kk in (("a", ka), ("b", kb))
-                           if w != "unit" or kk == "point"]
-                    ctx.add(where, f"{op}_{ka}_{kb}", f"{op}(a, b)", [f"a:{ka}", f"b:{kb}"],
-                            ass, False)
+def _kinds(where: str, key: str, value: object, spec: LibrarySpec) -> list[str]:
+    """A generator table's list of kinds, each known in the library's dimension."""
+    kinds = _str_list(where, key, value)
+    bad = [err for kd in kinds for err in _kind_problem(kd, spec.dim)]
+    if bad:
+        raise SpecError([f"{where}: key '{key}': {err}" for err in bad])
+    return kinds
 
 
-def _sandwiches(p: Path, rows: list[dict], spec: LibrarySpec, ctx: _Kinds) -> None:
-    """The [[sandwiches]] tables: every versor on every kind, optionally batched."""
-    for i, g in enumerate(rows):
-        where = _where(p, "sandwiches", i)
-        _check_keys(where, "sandwiches", g)
-        if g.get("batch", False) not in (True, False):
-            raise SpecError(f"{where}: key 'batch' must be true or false")
-        for v in _str_list(where, "versors", g["versors"]):
-            for x in _str_list(where, "kinds", g["kinds"]):
-                ctx.add(where, f"{v}_on_{x}", "V >> X", [f"V:{v}", f"X:{x}"],
-                        ["V:normalized"], False)
-                if g.get("batch"):
-                    spec.batch[f"{v}_on_{x}"] = None
+def _products(where: str, g: dict, spec: LibrarySpec, ctx: _Kinds) -> None:
+    """A [[products]] table: every op on every pair of kinds."""
+    ops = _str_list(where, "ops", g["ops"], BINARY_OPS)
+    kinds = _kinds(where, "kinds", g["kinds"], spec)
+    assume = _str_list(where, "assume", g.get("assume", []), ASSUMPTIONS, False)
+    for op in ops:
+        for ka in kinds:
+            for kb in kinds:
+                ass = [f"{n}:{w}" for w in assume for n, kk in (("a", ka), ("b", kb))
+                       if w != "unit" or kk == "point"]
+                ctx.add(where, f"{op}_{ka}_{kb}", f"{op}(a, b)", [f"a:{ka}", f"b:{kb}"],
+                        ass, False)
 
 
-def _unary(p: Path, rows: list[dict], ctx: _Kinds) -> None:
-    """The [[unary]] tables: every op on every kind."""
-    for i, g in enumerate(rows):
-        where = _where(p, "unary", i)
-        _check_keys(where, "unary", g)
-        for op in _str_list(where, "ops", g["ops"], UNARY_OPS):
-            for kd in _str_list(where, "kinds", g["kinds"]):
-                ctx.add(where, f"{op}_{kd}", f"{op}(X)", [f"X:{kd}"], [], False)
+def _sandwiches(where: str, g: dict, spec: LibrarySpec, ctx: _Kinds) -> None:
+    """A [[sandwiches]] table: every versor on every kind, optionally batched."""
+    if g.get("batch", False) not in (True, False):
+        raise SpecError(f"{where}: key 'batch' must be true or false")
+    for v in _kinds(where, "versors", g["versors"], spec):
+        for x in _kinds(where, "kinds", g["kinds"], spec):
+            ctx.add(where, f"{v}_on_{x}", "V >> X", [f"V:{v}", f"X:{x}"],
+                    ["V:normalized"], False)
+            if g.get("batch"):
+                spec.batch[f"{v}_on_{x}"] = None
 
 
-def _check_names(p: Path, spec: LibrarySpec) -> None:
-    """No duplicate kernel names; every generated symbol passes the names policy."""
+def _unary(where: str, g: dict, spec: LibrarySpec, ctx: _Kinds) -> None:
+    """A [[unary]] table: every op on every kind."""
+    for op in _str_list(where, "ops", g["ops"], UNARY_OPS):
+        for kd in _kinds(where, "kinds", g["kinds"], spec):
+            ctx.add(where, f"{op}_{kd}", f"{op}(X)", [f"X:{kd}"], [], False)
+
+
+def _check_names(p: Path, spec: LibrarySpec, found: list[str]) -> None:
+    """No duplicate kernel names; every generated symbol passes the names policy (every
+    collision found is added to ``found``)."""
     names = [s.name for s, _ in spec.kernels]
     dup = sorted({n for n in names if names.count(n) > 1})
     if dup:
-        raise SpecError(f"{p}: duplicate kernel name(s): {', '.join(dup)}")
+        found.append(f"{p}: duplicate kernel name{'s' if len(dup) > 1 else ''}: "
+                     f"{', '.join(dup)}")
+        return
+    found.extend(f"{p}: {line}" for line in
+                 check_library_names(spec.name, [s for s, _ in spec.kernels], spec.batch))
+
+
+def check_library_names(prefix: str, kernels: list[KernelSpec],
+                        batch: dict[str, list[str] | None]) -> list[str]:
+    """Every collision among the names a library of these kernels generates, one line
+    each, checked before any derivation (the output types are checked again after)."""
     try:
-        N.library_names(spec.name, [N.KernelNames(s.name, tuple(n for n, _ in s.inputs),
-                                                  tuple(kd for _, kd in s.inputs), None,
-                                                  _batch_split(s, spec.batch))
-                                    for s, _ in spec.kernels])
+        N.library_names(prefix, [N.KernelNames(s.name, tuple(n for n, _ in s.inputs),
+                                               tuple(kd for _, kd in s.inputs), None,
+                                               _batch_split(s, batch)) for s in kernels])
     except N.NameError_ as err:
-        raise SpecError(f"{p}: {err}") from None
+        return problem_lines(err)
+    return []
 
 
 def _batch_split(s: KernelSpec, batch: dict):
@@ -408,10 +446,11 @@ def _batch_split(s: KernelSpec, batch: dict):
 
 
 class _Kinds:
-    """Adds one kernel of the spec, checked (see :func:`kernel_spec`)."""
+    """Adds one kernel of the spec, checked (see :func:`kernel_spec`); the problems of a
+    kernel that does not pass go to ``found``."""
 
-    def __init__(self, spec: LibrarySpec):
-        self.spec = spec
+    def __init__(self, spec: LibrarySpec, found: list[str]):
+        self.spec, self.found = spec, found
 
     def add(self, where: str, name: str, expr: str, ins: list[str], assume: list[str],
             required: bool) -> None:
@@ -419,7 +458,9 @@ class _Kinds:
         try:
             k = kernel_spec(name, expr, spec.dim, ins, assume, spec.profile)
         except ValueError as err:
-            raise SpecError(f"{where}: kernel '{name}': {err}") from None
+            self.found.extend(f"{where}: kernel '{name}': {line}"
+                              for line in problem_lines(err))
+            return
         spec.kernels.append((k, required))
 
 
@@ -433,35 +474,98 @@ def _vocabulary(dim: int, profile: str) -> tuple[frozenset[str], frozenset[str]]
 def kernel_spec(name: str, expr: str, dim: int, ins: list[str], assume: list[str],
                 profile: str = DEFAULT_PROFILE) -> KernelSpec:
     """One kernel request, checked cheaply before any derivation: dimension, profile,
-    names (identifier policy), kinds, assumptions and the expression's syntax."""
+    names (identifier policy), kinds, assumptions, the expression's syntax and the names it
+    uses.  Every problem found is raised together (:class:`Problems`)."""
     for where, text in (("kernel name", name), ("expression", expr), ("inputs", ins),
                         ("assumptions", assume), ("profile", profile)):
         check_text(text, where)
     check_dim(dim)
     if profile not in PROFILES:
-        raise ValueError(f"unknown profile '{profile}' (known: {', '.join(PROFILES)})")
-    N.check_identifier(name, "kernel name", lower=True)
-    kinds, blades = _vocabulary(dim, profile)
-    inputs = parse_inputs(ins, kinds, blades, dim)
-    assumptions = parse_assumptions(assume, [n for n, _ in inputs])
+        raise ValueError(f"unknown profile '{profile}'{did_you_mean(profile, PROFILES)} "
+                         f"(known: {', '.join(PROFILES)})")
     if not isinstance(expr, str):
         raise ValueError(f"expression must be a string, got {_typename(expr)}")
-    return KernelSpec(name, canonical(expr), dim, inputs, assumptions, profile, source=expr)
+    found: list[str] = []
+    try:
+        N.check_identifier(name, "kernel name", lower=True)
+    except ValueError as err:
+        found.append(str(err))
+    kinds, blades = _vocabulary(dim, profile)
+    inputs = parse_inputs(ins, kinds, blades, dim, found)
+    assumptions = []
+    if len(inputs) == len(ins):     # assumptions and names refer to the declared inputs
+        try:
+            assumptions = parse_assumptions(assume, [n for n, _ in inputs])
+            text = canonical(expr)
+            check_expression_names(parse(expr), [n for n, _ in inputs], dim, profile)
+        except ValueError as err:
+            found.append(str(err))
+    if found:
+        raise Problems(found)
+    return KernelSpec(name, text, dim, inputs, assumptions, profile, source=expr)
+
+
+def check_expression_names(tree, inputs: list[str], dim: int, profile: str) -> None:
+    """Every name of an expression is a declared input or a blade of the algebra; an
+    ExprError at the name's column otherwise (a blade of another dimension is named as
+    such, anything else gets the ``--in`` hint and the closest name)."""
+    _, blades = _vocabulary(dim, profile)
+    for n in expr_names(tree):
+        if n in inputs or n in blades:
+            continue
+        pos = name_position(tree, n)
+        if _BLADE_RE.match(n):
+            raise ExprError(f"R({dim},0,1) has no blade '{n}': its basis vectors are "
+                            f"{', '.join(_basis_vectors(dim, profile))} (their products "
+                            "name the other blades)", pos)
+        raise ExprError(f"unknown name '{n}'{did_you_mean(n, [*inputs, *blades])}: declare "
+                        f"an input with --in {n}:KIND", pos)
+
+
+_BLADE_RE = re.compile(r"e[0-9]+\Z")
+
+
+def _basis_vectors(dim: int, profile: str) -> list[str]:
+    _, blades = _vocabulary(dim, profile)
+    return sorted((b for b in blades if len(b) == 2 and b[0] == "e"), key=lambda b: b[1])
+
+
+def _kind_problem(kind: str, dim: int) -> list[str]:
+    """The kind registry's message for a kind unknown in dimension dim, with the closest
+    kind name; empty for a known kind."""
+    try:
+        check_kind(kind, dim)
+    except ValueError as err:
+        hint = did_you_mean(kind, kind_names(dim))
+        return [f"unknown kind '{kind}' in {dim}D{hint}" if hint else str(err)]
+    return []
 
 
 def parse_inputs(specs: list[str], kinds: set[str], blades: set[str],
-                 dim: int) -> list[tuple[str, str]]:
-    """'M:motor' strings -> [(name, kind)]; names by the identifier policy, kinds known."""
+                 dim: int, found: list[str] | None = None) -> list[tuple[str, str]]:
+    """'M:motor' strings -> [(name, kind)]; names by the identifier policy, kinds known.
+    With ``found``, a bad input's problems are added to it and the input left out; without,
+    the first is raised."""
     out: list[tuple[str, str]] = []
     for s in specs:
         name, sep, kind = s.partition(":")
+        lines = []
         if not sep or not kind:
-            raise ValueError(f"bad input '{s}': expected NAME:KIND, e.g. M:motor")
-        N.check_input(name, blades, kinds)
-        check_kind(kind, dim)               # the kind registry's message
-        if name in (n for n, _ in out):
-            raise ValueError(f"input '{name}' is declared twice")
-        out.append((name, kind))
+            lines.append(f"bad input '{s}': expected NAME:KIND, e.g. M:motor")
+        else:
+            try:
+                N.check_input(name, blades, kinds)
+            except ValueError as err:
+                lines.append(str(err))
+            lines += _kind_problem(kind, dim)
+            if name in (n for n, _ in out):
+                lines.append(f"input '{name}' is declared twice")
+        if lines and found is None:
+            raise Problems(lines)
+        if lines:
+            found.extend(lines)
+        else:
+            out.append((name, kind))
     return out
 
 

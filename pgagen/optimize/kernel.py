@@ -138,7 +138,8 @@ def compile_kernel(spec: KernelSpec) -> Kernel:
         base = derive(tree, spec.dim, spec.inputs, spec.assumptions,
                       Strategy(materialize=True), spec.profile)
     if not base.result.terms:
-        raise ValueError(f"kernel '{spec.name}': '{spec.expr}' is identically zero")
+        raise ValueError(f"'{spec.expr}' is identically zero in R({spec.dim},0,1): every "
+                         "coefficient cancels, so there is no kernel to emit")
     blades = output_blades(base.result)
     naive = prog_mod.naive_ops(base.ctx, base.result, blades)
     best = None

@@ -18,6 +18,7 @@ from fractions import Fraction
 
 from pgagen.core import poly as P
 from pgagen.optimize import cost, ir
+from pgagen.optimize.conditions import describe_condition
 from pgagen.optimize.factor import extract_kernels
 from pgagen.optimize.structure import ref_key, structure
 from pgagen.optimize.ir import ONE, ZERO, Call, Const, Div, If, Let, Mul, Neg, Scale, \
@@ -73,21 +74,6 @@ class Program:
         """Names of the inputs whose coefficients the program reads."""
         vs = {n.index for n in self.subnodes() if isinstance(n, Var)}
         return {self.ctx.vars[i].input for i in vs if self.ctx.vars[i].input is not None}
-
-
-def describe_condition(prog: Program, cond: ir.Compare) -> str:
-    """A comparison in neutral source form: '_d6 < 0.01', 'M.s < 0.0'."""
-    def name(node):
-        if isinstance(node, Var):
-            v = prog.ctx.vars[node.index]
-            return f"{v.input}.{'s' if v.blade == '1' else v.blade}" if v.input else \
-                f"_d{node.index}"
-        if isinstance(node, Temp):
-            return f"_t{node.index}"
-        if isinstance(node, Const):
-            return repr(float(node.value))
-        return "(expr)"
-    return f"{name(cond.lhs)} {cond.op} {name(cond.rhs)}"
 
 
 # -- shaping polynomials into nodes ---------------------------------------------------------

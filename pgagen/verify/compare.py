@@ -44,7 +44,7 @@ def compare(k: Kernel, lang: str, prec: str, got_fields: np.ndarray, fields: lis
         msg = f"{k.n} samples" + (f", {n_skip} skipped" if n_skip else "")
         if extra_note:
             msg += f"; {extra_note}"
-        return VerifyRow(k.name, lang, max_abs, max_rel, True, msg)
+        return VerifyRow(k.name, lang, max_abs, max_rel, True, msg, rtol)
     bi, cj = np.unravel_index(int(np.argmax(ratio)), ratio.shape)
     blade = alg.basis[bi]
     j = cols[cj]
@@ -54,4 +54,4 @@ def compare(k: Kernel, lang: str, prec: str, got_fields: np.ndarray, fields: lis
     ntot = len(set(sample_index[cols].tolist()))
     msg = (f"{nbad}/{ntot} samples off; worst: sample {int(sample_index[j])} "
            f"({labels[j]}), blade {blade}{where}: got {g[bi, cj]:.9g}, want {w[bi, cj]:.9g}")
-    return VerifyRow(k.name, lang, max_abs, max_rel, False, msg)
+    return VerifyRow(k.name, lang, max_abs, max_rel, False, msg, rtol)

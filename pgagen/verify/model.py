@@ -35,6 +35,7 @@ class VerifyRow(NamedTuple):
     max_rel_err: float
     ok: bool
     message: str
+    tolerance: float = math.nan     # rtol of the row's precision (atol is the same)
 
 
 @dataclass
@@ -66,15 +67,19 @@ class VerifyReport:
         raise KeyError((kernel, lang))
 
     def format(self) -> str:
-        """The report as a text table closed by ``N passed, M failed``."""
-        head = ("kernel", "lang", "max_abs_err", "max_rel_err", "result", "note")
-        body = [(r.kernel, r.lang, _fmt_err(r.max_abs_err), _fmt_err(r.max_rel_err),
-                 "ok" if r.ok else "FAIL", r.message) for r in self.rows]
-        widths = [max(len(str(x[i])) for x in [head] + body) for i in range(5)]
+        """The report as a text table, led by the relative error and the tolerance it is
+        held to, closed by the rule and ``N passed, M failed`` (docs/design.md §14)."""
+        head = ("kernel", "lang", "max_rel_err", "tolerance", "result", "max_abs_err", "note")
+        body = [(r.kernel, r.lang, _fmt_err(r.max_rel_err), _fmt_err(r.tolerance),
+                 "ok" if r.ok else "FAIL", _fmt_err(r.max_abs_err), r.message)
+                for r in self.rows]
+        widths = [max(len(str(x[i])) for x in [head] + body) for i in range(6)]
         lines = []
         for x in [head] + body:
-            cells = [str(x[i]).ljust(widths[i]) for i in range(5)] + [x[5]]
+            cells = [str(x[i]).ljust(widths[i]) for i in range(6)] + [x[6]]
             lines.append("  ".join(cells).rstrip())
+        lines.append("a blade passes when |got - want| <= tolerance * (1 + s), s = max(1, "
+                     "the sample's largest |want|); max_rel_err: the largest |got - want| / s")
         lines.append(f"{self.passed} passed, {self.failed} failed")
         return "\n".join(lines)
 

@@ -444,7 +444,7 @@ def test_failed_gen_leaves_existing_folder_untouched(tmp_path):
         ["gen", "M >> P", "--dim", "3", "--in", "M:motor", "--in", "P:point",
          "--lang", "c,cobol"],
     ):
-        r = pgagen(*bad, "--out", str(out))
+        r = pgagen(*bad, "--out", str(out), "--force")    # beside mine.txt
         assert_one_line_error(r)
         assert snapshot(out) == before
     assert sorted(p.name for p in tmp_path.iterdir()) == ["o"]

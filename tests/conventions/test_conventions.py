@@ -90,9 +90,9 @@ def test_parse_dims():
 
 def test_cli_exit_codes(capsys, monkeypatch):
     assert main(["conventions", "--dims", "2-3", "--profile", "klein",
-                 "--profile", "lengyel"]) == 0
+                 "--profile", "lengyel", "--verbose"]) == 0
     out = capsys.readouterr().out
-    assert "klein, d = 2" in out and "lengyel, d = 3" in out and "0 failed" in out
+    assert "klein, d = 2" in out and "lengyel, d = 3" in out and " 0 fail" in out
     assert main(["conventions", "--dims", "3", "--check", "join_swap", "--format",
                  "json"]) == 0
     rep = json.loads(capsys.readouterr().out)

@@ -71,7 +71,8 @@ def _assert_printed(out: str, kernel: str, inputs: dict) -> None:
 
 def test_manifest_lists_every_package_file_and_they_exist():
     listed = MANIFEST["files"]["packages"]
-    assert listed == sorted(f for fs in PACKAGE_FILES.values() for f in fs)
+    # and the .gitignore of the package tools' build artifacts
+    assert listed == sorted([".gitignore", *(f for fs in PACKAGE_FILES.values() for f in fs)])
     for name in listed:
         assert (LIB / name).is_file(), name
     cargo = (LIB / "Cargo.toml").read_text()

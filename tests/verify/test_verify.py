@@ -158,7 +158,8 @@ def test_fixture_passes(full_report, lang):
 def test_full_report_format(full_report):
     report, text = full_report
     lines = text.strip().splitlines()
-    assert lines[0].split()[:5] == ["kernel", "lang", "max_abs_err", "max_rel_err", "result"]
+    assert lines[0].split()[:6] == ["kernel", "lang", "max_rel_err", "tolerance", "result",
+                                    "max_abs_err"]
     assert lines[-1] == f"{report.passed} passed, {report.failed} failed"
     assert len(report.rows) == 4 * 5 + 3  # 4 kernels x (c, rust, glsl, glsl_es, python) + 3 double
     if all(HAVE.values()):
