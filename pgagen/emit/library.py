@@ -13,6 +13,7 @@ Output is deterministic (sorted, no timestamps).
 from __future__ import annotations
 
 import json
+from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 
@@ -28,8 +29,9 @@ from pgagen.emit.manifest import forms_table, kernel_table, manifest
 from pgagen.emit.packages import check_packages, package_files
 from pgagen.emit.targets.registry import TARGETS, targets_for
 from pgagen.emit.targets.base import Emission, Target
-from pgagen.emit.writer import write_atomically  # noqa: F401  (re-export)
-from pgagen.frontend.expr import Call, Name, Number
+from pgagen.emit.writer import MANIFEST, write_atomically  # noqa: F401  (re-export)
+from pgagen.frontend.expr import FunctionCall, Name, Number
+from pgagen.optimize import ir
 from pgagen.optimize.cost import ops_text
 from pgagen.optimize.kernel import Kernel
 
@@ -80,7 +82,7 @@ def _is_scalar(node, scalars: set[str]) -> bool:
         return True
     if isinstance(node, Name):
         return node.id in scalars
-    if isinstance(node, Call):
+    if isinstance(node, FunctionCall):
         return node.func in SCALAR_VALUED or node.func in ("gp", "div", "add", "sub", "neg",
                                                            "sqrt") and \
             all(_is_scalar(a, scalars) for a in node.args)
@@ -93,7 +95,7 @@ def _paper_refs(tree, scalars: set[str] = frozenset()) -> str:
     funcs: list[str] = []
 
     def walk(node):
-        if isinstance(node, Call):
+        if isinstance(node, FunctionCall):
             scaled = node.func == "gp" and any(_is_scalar(a, scalars) for a in node.args) \
                 or node.func == "div" and _is_scalar(node.args[1], scalars)
             if node.func in PAPER_REFS and node.func not in funcs and not scaled:
@@ -143,7 +145,7 @@ def _doc_lines(k: Kernel) -> list[str]:
 
 def _kernel_row(k: Kernel, abi: ABI, scalar: str, targets: list[Target]) -> dict:
     """Template context of one kernel: the shared keys, then each target's."""
-    calls = {n.name for n in k.program.subnodes() if type(n).__name__ == "Call"}
+    calls = {n.name for n in k.program.subnodes() if isinstance(n, ir.Call)}
     row = {"doc_lines": _doc_lines(k), "name": k.spec.name,
            "c_name": f"{abi.prefix}_{k.spec.name}", "calls": calls,
            "double_ok": k.program.uses_only(DOUBLE_CALLS)}
@@ -222,12 +224,35 @@ def _conversion_rows(abi: ABI) -> list[dict]:
     return rows
 
 
+@dataclass
+class Library:
+    """A rendered library (docs/design.md §7): its files (name -> text, without
+    manifest.json) and the one manifest model, which later build steps (the crate's
+    reference test) complete and :meth:`texts` serializes, once."""
+    files: dict[str, str]
+    manifest: dict
+
+    def texts(self) -> dict[str, str]:
+        """File name -> text, manifest.json included, its ``files.all`` naming every file."""
+        listed = sorted([*self.files, MANIFEST])
+        data = {**self.manifest, "files": {**self.manifest["files"], "all": listed}}
+        return {**self.files, MANIFEST: json.dumps(data, indent=1) + "\n"}
+
+
 def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar: str,
                    command: str, batches: list | None = None, packages=(),
                    version: str | None = None) -> dict[str, str]:
-    """File name -> text for every requested language (each a registered target,
-    :mod:`pgagen.emit.targets`) plus manifest.json, and the ``packages`` (rust, cmake,
-    python: :mod:`pgagen.emit.packages`) at ``version``."""
+    """File name -> text of :func:`render_model`'s library, manifest.json included."""
+    return render_model(kernels, prefix, langs, scalar, command, batches, packages,
+                        version).texts()
+
+
+def render_model(kernels: list[Kernel], prefix: str, langs: list[str], scalar: str,
+                 command: str, batches: list | None = None, packages=(),
+                 version: str | None = None) -> Library:
+    """Every requested language (each a registered target, :mod:`pgagen.emit.targets`),
+    KERNELS.md and the manifest model, and the ``packages`` (rust, cmake, python:
+    :mod:`pgagen.emit.packages`) at ``version``."""
     batches = batches or []
     _check(kernels, langs, scalar)
     targets = targets_for(langs)
@@ -246,16 +271,16 @@ def render_library(kernels: list[Kernel], prefix: str, langs: list[str], scalar:
         em.form_rows[form.name] = form.rows(em)
     for target in targets:
         target.render(em)
-    _add_forms(em, langs, targets, packages, version)
+    data = _add_forms(em, langs, targets, packages, version)
     for target in targets:
         target.finish(em)
-    return em.files
+    return Library(em.files, data)
 
 
-def _add_forms(em: Emission, langs, targets, packages, version) -> None:
+def _add_forms(em: Emission, langs, targets, packages, version) -> dict:
     """The packages, the kernel forms (each registered form printed by every target that has
-    it, :mod:`pgagen.emit.forms`), KERNELS.md and manifest.json (built here as one dict,
-    serialized once)."""
+    it, :mod:`pgagen.emit.forms`) and KERNELS.md into ``em.files``; returns the manifest
+    model, built here as one dict."""
     files, file_names, abi = em.files, em.file_names, em.abi
     kernels, batches = em.kernels, em.batches
     files.update(package_files(em, check_packages(list(packages), langs), version))
@@ -266,5 +291,5 @@ def _add_forms(em: Emission, langs, targets, packages, version) -> None:
         own.update(form.add(em, data, targets))
     files["KERNELS.md"] = kernel_table(kernels, abi.prefix, em.common["dim"], batches) + \
         forms_table(data.get("forms") or [])
-    files["manifest.json"] = json.dumps(data, indent=1) + "\n"
     files.update(own)
+    return data

@@ -30,30 +30,38 @@ class ConditionText(ir.Visitor):
         return f"({text})" if strength < need else text
 
     def visit_Var(self, node):
+        """An input's field, or a derived value's definition."""
         v = self.prog.ctx.vars[node.index]
         if v.input:
             return f"{v.input}.{field_name(v.blade)}", _ATOM
         return self.visit(self.defs[node.index])
 
     def visit_Temp(self, node):
+        """A shared subexpression, written out."""
         return self.visit(self.prog.temps[node.index])
 
     def visit_Const(self, node):
+        """A number."""
         return repr(float(node.value)), _ATOM if node.value >= 0 else _NEG
 
     def visit_Mul(self, node):
+        """A product."""
         return f"{self.text(node.a, _PRODUCT)}*{self.text(node.b, _ATOM)}", _PRODUCT
 
     def visit_Scale(self, node):
+        """A product with a constant."""
         return f"{float(node.q)!r}*{self.text(node.a, _ATOM)}", _PRODUCT
 
     def visit_Div(self, node):
+        """A quotient."""
         return f"{self.text(node.a, _PRODUCT)}/{self.text(node.b, _ATOM)}", _PRODUCT
 
     def visit_Neg(self, node):
+        """A negation."""
         return f"-{self.text(node.a, _PRODUCT)}", _NEG
 
     def visit_Sum(self, node):
+        """A sum of signed terms."""
         parts = []
         for i, (sign, term) in enumerate(node.terms):
             text = self.text(term, _NEG if i == 0 and sign > 0 else _PRODUCT)
@@ -62,9 +70,11 @@ class ConditionText(ir.Visitor):
         return " ".join(parts), _SUM
 
     def visit_Call(self, node):
+        """A function call."""
         return f"{node.name}({', '.join(self.text(a) for a in node.args)})", _ATOM
 
     def visit_Select(self, node):
+        """A guarded choice, as a conditional expression."""
         return (f"({self.text(node.then)} if {self.text(node.lhs)} {node.op} "
                 f"{self.text(node.rhs)} else {self.text(node.other)})"), _ATOM
 
