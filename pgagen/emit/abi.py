@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 from pgagen.core.algebra import Algebra
 from pgagen.core.kinds import BASE_KINDS, field_name, kind_blades, kind_names
 from pgagen.core.targets import RUST, camel
-from pgagen.frontend.names import GENERATOR
+from pgagen.frontend.names import GENERATOR, LOOP_NAMES
 
 #: the kind that names a type, first match wins
 TYPE_NAMES = ["point", "direction", "line", "plane", "space", "motor", "rotor", "translator",
@@ -130,7 +130,8 @@ class ParamNames:
         for i in inputs:
             name = (f"cap_{i.name.lower()}" if lower.count(i.name.lower()) > 1
                     and i.name != i.name.lower() else i.name.lower())
-            params[i.name] = name + "_" if name in RUST or name in GENERATOR else name
+            params[i.name] = name + "_" if name in RUST or name in GENERATOR or \
+                name in LOOP_NAMES else name
         return cls(params)
 
     @classmethod

@@ -19,7 +19,8 @@ name is never a path.  Then, per kind of name:
   become parameters and are read in the function bodies, so one that is
   reserved anywhere — a word of :data:`RESERVED` in any target language, a generator
   temporary or helper (:data:`GENERATOR`), a blade, a kind, an expression function, or any
-  type or function name the library generates — is refused with an error saying why.
+  type or function name the library generates — is refused with an error saying why; the
+  loops' names (:data:`LOOP_NAMES`: ``n``, ``i``, …) only where the kernel may get loops.
 * **Library names / prefixes** become file stems, the Python module and Rust crate name, and
   the start of every C/GLSL symbol: a reserved word, a Rust crate of the toolchain, a Python
   standard-library module (the ``.py`` would shadow it) or a name starting with ``gl`` + ``_``
@@ -41,6 +42,7 @@ import re
 import sys
 from dataclasses import dataclass
 
+from pgagen.core.kinds import lookup
 from pgagen.core.targets import (BARE_KERNEL_NAMES, CONVERSIONS, FUNCTION_NAMESPACES,
                                  MACRO_NAMESPACE, NAMESPACES, RESERVED, RESERVED_PREFIXES,
                                  TITLES, TYPE_NAMESPACES, VECTOR_FORMS, camel, words)
@@ -63,11 +65,26 @@ class NameError_(Problems):
 
 
 
-#: names the generator itself uses inside function bodies: the C result ``r``, the batch
-#: loops' ``S`` (setup), ``i``, ``n``, ``o`` and ``out``, the compute shader's buffers; every
-#: temporary (``_t12``, ``_d12``) and helper (``_np``, ``_out``, ``_ieee``) starts with an
-#: underscore, which the rule excludes from user names
-GENERATOR = words("r S i n o out pga_in pga_out PgaIn PgaOut")
+#: names the generator itself uses inside every function body: the C result ``r``, the
+#: compute shader's buffers; every temporary (``_t12``, ``_d12``) and helper (``_np``,
+#: ``_out``, ``_ieee``) starts with an underscore, which the rule excludes from user names
+GENERATOR = words("r pga_in pga_out PgaIn PgaOut")
+#: names the loops of the batch and vectorizing forms use: ``S`` (setup), ``i``, ``n``,
+#: ``o`` and ``out``; refused only as inputs of a kernel that may get such forms
+#: (:func:`has_loop_forms`), so that ``n`` may name a normal vector
+LOOP_NAMES = words("S i n o out")
+
+
+def has_loop_forms(k: "KernelNames") -> bool:
+    """True when kernel k may get a loop over elements: a batch split, or two inputs one of
+    which is a versor (the structure-of-arrays and SIMD forms of sandwiches and versor
+    products, :mod:`pgagen.emit.forms`)."""
+    return k.batch is not None or len(k.inputs) == 2 and any(_is_versor(kd) for kd in k.kinds)
+
+
+def _is_versor(kind: str) -> bool:
+    entry = lookup(kind, 8)             # any dimension: the registry's versor flag
+    return entry is not None and entry.versor
 
 
 def _is_temporary(name: str) -> bool:
@@ -227,10 +244,14 @@ def library_names(prefix: str, kernels: list[KernelNames]) -> dict[str, dict[str
             add(space, name, origin)
     globals_ = {n for space in spaces.values() for n in space}
     for k in kernels:
+        if has_loop_forms(k):
+            found.extend(f"input '{inp}' of kernel '{k.name}' is a name the loops of its "
+                         "batch and vectorizing forms use: choose another"
+                         for inp in k.inputs if inp in LOOP_NAMES)
         found.extend(f"input '{inp}' of kernel '{k.name}' is also a generated name of the "
                      "library: choose another" for inp in k.inputs if inp in globals_)
         if k.batch is not None:             # the Rust loop binds <element>_i for each element
-            locals_ = set(k.inputs) | GENERATOR
+            locals_ = set(k.inputs) | GENERATOR | LOOP_NAMES
             for e in k.batch[1]:
                 loop_var = f"{e.lower()}_i"
                 if loop_var in locals_:

@@ -27,7 +27,7 @@ in = ["M:motr", "P:point"]
 
 [[kernel]]
 name = "bad_input"
-expr = "n * n"
+expr = "n * for"
 in = ["n:vector", "for:vector"]
 
 [[kernel]]
@@ -73,16 +73,15 @@ def test_build_reports_every_problem_together_before_any_algebra(tmp_path, capsy
     assert main(["build", str(spec), "--quiet"]) == 2
     lines = errors(capsys)
     assert tree(tmp_path) == before
-    # one line per problem: the kind (with its hint), both bad inputs, the generator
+    # one line per problem: the kind (with its hint), the reserved input, the generator
     # table's kind, kernel 'point' against the type of kind point, the folder
     assert any("'motr'" in x and "did you mean 'motor'" in x and "bad_kind" in x
                for x in lines), lines
-    assert any("input name 'n'" in x for x in lines), lines
     assert any("input name 'for'" in x and "reserved" in x for x in lines), lines
     assert any("'rotr'" in x and "did you mean 'rotor'" in x for x in lines), lines
     assert any("'lib_point'" in x and "kind point" in x for x in lines), lines
     assert any("main.c" in x and "--force" in x for x in lines), lines
-    assert len(lines) == 6, lines
+    assert len(lines) == 5, lines
 
 
 def test_build_reports_collisions_and_the_folder_together(tmp_path, capsys, no_derivation):

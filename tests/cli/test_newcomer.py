@@ -222,6 +222,19 @@ def test_constructor_kernels_cite_no_unrelated_equation(tmp_path, expr, ins, cit
         assert f"PGA guided tour: {cites}" in comment, comment
 
 
+def test_an_input_may_be_called_n(tmp_path):
+    """n is the loops' element count: refused only where the kernel gets loops."""
+    out = tmp_path / "o"
+    r = pgagen("gen", "n * n", *D3, "--in", "n:vector", "--langs", "c,python", "--out",
+               str(out))
+    assert r.returncode == 0, r.stderr
+    r = pgagen("verify", str(out), "--samples", "16")
+    assert r.returncode == 0, r.stdout + r.stderr
+    line = one_line(pgagen("gen", "M >> n", *D3, "--in", "M:motor", "--in", "n:point",
+                           "--out", str(tmp_path / "p")))
+    assert "input 'n'" in line and "loops" in line and "choose another" in line
+
+
 def test_readme_names_the_langs_option():
     readme = (Path(__file__).resolve().parents[2] / "README.md").read_text()
     assert "--lang " not in readme and "--lang=" not in readme
