@@ -485,11 +485,11 @@ def kernel_spec(name: str, expr: str, dim: int, ins: list[str], assume: list[str
                          f"(known: {', '.join(PROFILES)})")
     if not isinstance(expr, str):
         raise ValueError(f"expression must be a string, got {_typename(expr)}")
-    found: list[str] = []
+    found: list[ValueError | str] = []
     try:
         N.check_identifier(name, "kernel name", lower=True)
     except ValueError as err:
-        found.append(str(err))
+        found.append(err)
     kinds, blades = _vocabulary(dim, profile)
     inputs = parse_inputs(ins, kinds, blades, dim, found)
     assumptions = []
@@ -499,9 +499,12 @@ def kernel_spec(name: str, expr: str, dim: int, ins: list[str], assume: list[str
             text = canonical(expr)
             check_expression_names(parse(expr), [n for n, _ in inputs], dim, profile)
         except ValueError as err:
-            found.append(str(err))
+            found.append(err)
+    if len(found) == 1 and isinstance(found[0], ValueError):
+        raise found[0]              # one problem keeps its kind (an ExprError its column)
     if found:
-        raise Problems(found)
+        raise Problems([line for f in found for line in
+                        (problem_lines(f) if isinstance(f, BaseException) else [f])])
     return KernelSpec(name, text, dim, inputs, assumptions, profile, source=expr)
 
 
@@ -542,7 +545,7 @@ def _kind_problem(kind: str, dim: int) -> list[str]:
 
 
 def parse_inputs(specs: list[str], kinds: set[str], blades: set[str],
-                 dim: int, found: list[str] | None = None) -> list[tuple[str, str]]:
+                 dim: int, found: list | None = None) -> list[tuple[str, str]]:
     """'M:motor' strings -> [(name, kind)]; names by the identifier policy, kinds known.
     With ``found``, a bad input's problems are added to it and the input left out; without,
     the first is raised."""

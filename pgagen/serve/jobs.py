@@ -163,8 +163,10 @@ def verify_files(files: dict[str, str], samples: int) -> dict:
 def plain_names(files: dict[str, str]) -> dict[str, str]:
     """The files, refused (ValueError) unless every name is a plain file name: they are
     written to a temporary folder (verify) or unpacked by clients (zip)."""
+    from pgagen.emit.writer import GITIGNORE        # the packages' .gitignore
+
     for name in files:
-        if not SAFE_NAME.match(name) or name.startswith("."):
+        if name != GITIGNORE and (not SAFE_NAME.match(name) or name.startswith(".")):
             raise ValueError(f"refusing output file name '{name}': use a plain identifier "
                              "as library name or prefix")
     return files
