@@ -43,8 +43,8 @@ def usage_message(message: str) -> str:
     """argparse's message in pgagen's words: a misspelt command or choice gets the closest
     known one; a missing command lists the commands."""
     if message.startswith("the following arguments are required: command"):
-        return ("name a command: table, derive, count, gen, build, verify, conventions, "
-                "bench or serve (pgagen --help for what each does)")
+        return (f"name a command: {', '.join(COMMANDS)} (pgagen --help for what each "
+                "does)")
     m = _INVALID_CHOICE.match(message)
     if not m:
         return message
@@ -471,6 +471,6 @@ def cmd_serve(args) -> int:
     return main_serve(args)
 
 
-COMMANDS = {"serve": cmd_serve, "table": cmd_table, "derive": cmd_derive, "count": cmd_count, "gen": cmd_gen,
-            "build": cmd_build, "verify": cmd_verify, "bench": cmd_bench,
-            "conventions": cmd_conventions}
+COMMANDS = {"table": cmd_table, "derive": cmd_derive, "count": cmd_count, "gen": cmd_gen,
+            "build": cmd_build, "verify": cmd_verify, "conventions": cmd_conventions,
+            "bench": cmd_bench, "serve": cmd_serve}

@@ -4022,7 +4022,7 @@ pub fn sqrt_motor(m: Motor) -> Motor {
 /// ops: 44 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
 /// ops when M.s &lt; 0.0: 44 mul, 12 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 /// ops when M.e23*M.e23 + M.e31*M.e31 + M.e12*M.e12 &lt; 0.01: 54 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-/// ops when (a value of t.s, M.s, M.e23, M.e31, M.e12) &lt; 0.01: 56 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+/// ops when (a value of t.s, M.e23, M.e31, M.e12, M.s) &lt; 0.01: 56 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
 #[inline]
 #[must_use]
 pub fn interpolate_motor(m: Motor, t: f64) -> Motor {
@@ -4272,7 +4272,7 @@ pub fn log_of_exp(b: Line) -> Line {
 /// ops: 34 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
 /// ops when M.s &lt; 0.0: 34 mul, 12 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 /// ops when M.e23*M.e23 + M.e31*M.e31 + M.e12*M.e12 &lt; 0.01: 44 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-/// ops when (a value of M.s, M.e23, M.e31, M.e12) &lt; 0.01: 46 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+/// ops when (a value of M.e23, M.e31, M.e12, M.s) &lt; 0.01: 46 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
 #[inline]
 #[must_use]
 pub fn exp_of_log(m: Motor) -> Motor {

@@ -713,7 +713,7 @@ pga3d_motor pga3d_sqrt_motor(pga3d_motor M)
 // ops: 44 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
 // ops when M.s < 0.0: 44 mul, 12 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 // ops when M.e23*M.e23 + M.e31*M.e31 + M.e12*M.e12 < 0.01: 54 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-// ops when (a value of t.s, M.s, M.e23, M.e31, M.e12) < 0.01: 56 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+// ops when (a value of t.s, M.e23, M.e31, M.e12, M.s) < 0.01: 56 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
 // GLSL: acos x is computed as atan(sqrt((1 - x) * (1 + x)), x), i.e. 1 mul, 2 add, 1 sqrt and 1 atan in place of each acos counted above
 pga3d_motor pga3d_interpolate_motor(pga3d_motor M, float t)
 {
@@ -809,7 +809,7 @@ pga3d_line pga3d_log_of_exp(pga3d_line B)
 // ops: 34 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
 // ops when M.s < 0.0: 34 mul, 12 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 // ops when M.e23*M.e23 + M.e31*M.e31 + M.e12*M.e12 < 0.01: 44 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-// ops when (a value of M.s, M.e23, M.e31, M.e12) < 0.01: 46 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+// ops when (a value of M.e23, M.e31, M.e12, M.s) < 0.01: 46 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
 // GLSL: acos x is computed as atan(sqrt((1 - x) * (1 + x)), x), i.e. 1 mul, 2 add, 1 sqrt and 1 atan in place of each acos counted above
 pga3d_motor pga3d_exp_of_log(pga3d_motor M)
 {

@@ -491,11 +491,11 @@ pga4d_pseudoscalar pga4d_distance_point_hyperplane(pga4d_hyperplane p, pga4d_poi
 // PGA guided tour: exp, eq. (103), (108)
 // strategy: shared subexpressions, special cases in branches
 // ops: 109 mul, 58 add, 5 div, 5 sqrt, 2 cos, 6 select, 4 sin (general path)
-// ops when (a value of B.e13, B.e24) < 0.01: 115 mul, 64 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
-// ops when (a value of B.e12, B.e34, B.e14, B.e23) < 0.01: 115 mul, 64 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
-// ops when (a value of ) < 0.01: 184 mul, 106 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
-// ops when (a value of ) < 0.01: 120 mul, 64 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
-// ops when (a value of B.e13, B.e24, B.e12, B.e34, B.e14, B.e23) < (a value of B.e13, B.e24, B.e12, B.e34, B.e14, B.e23): 106 mul, 58 add, 5 div, 4 sqrt, 2 cos, 6 select, 4 sin
+// ops when (a value of B.e12, B.e34, B.e13, B.e24, B.e14, B.e23) < 0.01: 115 mul, 64 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
+// ops when (a value of B.e12, B.e34, B.e13, B.e24, B.e14, B.e23) < 0.01: 115 mul, 64 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
+// ops when (a value of B.e12, B.e34, B.e13, B.e24, B.e14, B.e23) < 0.01: 184 mul, 106 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
+// ops when (a value of B.e12, B.e34, B.e13, B.e24, B.e14, B.e23) < 0.01: 120 mul, 64 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
+// ops when (a value of B.e12, B.e34, B.e13, B.e24, B.e14, B.e23) < (a value of B.e12, B.e34, B.e13, B.e24, B.e14, B.e23): 106 mul, 58 add, 5 div, 4 sqrt, 2 cos, 6 select, 4 sin
 // ops when (a value of B.e12, B.e13, B.e14, B.e23, B.e24, B.e34) < 0.01: 527 mul, 360 add, 5 div, 5 sqrt, 2 cos, 6 select, 4 sin
 pga4d_motor pga4d_exp_bivector(pga4d_plane B)
 {
@@ -678,8 +678,8 @@ pga4d_motor pga4d_sqrt_motor(pga4d_motor M)
 // ops: 33 mul, 14 add, 5 div, 5 sqrt, 2 cos, 6 select, 4 sin (general path)
 // ops when 0.5*((a.s + b.s)*(a.s + b.s) + (a.s + b.s)*(a.s + b.s)) < 0.01: 39 mul, 20 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
 // ops when 0.5*((a.s - b.s)*(a.s - b.s) + (b.s - a.s)*(b.s - a.s)) < 0.01: 39 mul, 20 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
-// ops when (a value of ) < 0.01: 108 mul, 62 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
-// ops when (a value of ) < 0.01: 44 mul, 20 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
+// ops when (a value of a.s, b.s) < 0.01: 108 mul, 62 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
+// ops when (a value of a.s, b.s) < 0.01: 44 mul, 20 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
 // ops when (a value of a.s, b.s) < (a value of a.s, b.s): 30 mul, 14 add, 5 div, 4 sqrt, 2 cos, 6 select, 4 sin
 // ops when a.s*a.s + b.s*b.s < 0.01: 117 mul, 65 add, 5 div, 5 sqrt, 2 cos, 6 select, 4 sin
 pga4d_rotor pga4d_rotor_from_bivector(float a, float b)

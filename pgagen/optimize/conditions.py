@@ -109,9 +109,10 @@ def _fields(printer: ConditionText, node: ir.Node) -> list[str]:
             v = printer.prog.ctx.vars[n.index]
             if v.input:
                 seen.setdefault(f"{v.input}.{field_name(v.blade)}")
-                continue
-            n = printer.defs[n.index]
+            else:
+                stack.append(printer.defs[n.index])
         elif isinstance(n, ir.Temp):
-            n = printer.prog.temps[n.index]
-        stack.extend(reversed(n.children()))
+            stack.append(printer.prog.temps[n.index])
+        else:
+            stack.extend(reversed(n.children()))
     return list(seen)

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -199,6 +200,27 @@ def test_special_paths_read_in_field_names(tmp_path):
     assert f"ops when {when}:" in header and "ops when _d" not in header
     man = json.loads((out / "manifest.json").read_text())
     assert [p["when"] for p in man["kernels"][0]["paths"]] == [when]
+
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.mark.parametrize("dim", [2, 3, 4, 5])
+def test_every_committed_special_path_reads_in_field_names(dim):
+    """The labeling is one mechanism for every branch: no kernel of the committed libraries
+    names a special path by a temporary (``_d6``, ``_t3``) in its manifest or KERNELS.md."""
+    folder = ROOT / "generated" / f"pga{dim}d"
+    man = json.loads((folder / "manifest.json").read_text())
+    whens = [p["when"] for k in man["kernels"] for p in k["paths"]]
+    assert all(re.search(r"\b_[dt]\d", w) is None for w in whens), whens
+    field = dict(zip(man["algebra"]["basis"], man["algebra"]["field_names"]))
+    fields = {f"{i['name']}.{field[b]}" for k in man["kernels"] for i in k["inputs"]
+              for b in i["fields"]}
+    for w in whens:         # each names the fields it reads, as the kernel's inputs have them
+        assert re.findall(r"\b[A-Za-z]\w*\.\w+", w) and \
+            set(re.findall(r"\b[A-Za-z]\w*\.\w+", w)) <= fields, w
+    md = (folder / "KERNELS.md").read_text()
+    assert re.search(r"`_[dt]\d", md) is None
 
 
 @pytest.mark.parametrize("expr, ins, cites", [
