@@ -20,7 +20,7 @@ import time
 
 from pgagen import __version__, budget
 from pgagen.core.profiles import DEFAULT_PROFILE, PROFILES
-from pgagen.core.targets import LANGUAGES, VARIANTS, file_name
+from pgagen.core.targets import DEFAULT_LANGUAGES, LANGUAGES, VARIANTS, file_name
 from pgagen.frontend.problems import Problems, did_you_mean, problem_lines
 from pgagen.requests import (PRODUCTS, compile_request, count_table, derive_lines,
                              error_message, gen_files, kernel_spec, library_prefix,
@@ -239,7 +239,7 @@ def _gen_options(p: argparse.ArgumentParser) -> None:
     """The options of ``pgagen gen``."""
     _common(p)
     _batch_option(p)
-    _langs_option(p, "all")
+    _langs_option(p, ", ".join(DEFAULT_LANGUAGES))
     p.add_argument("--scalar", default="double", choices=("float", "double"),
                    help="scalar type of the C, C++ and Rust code (default double)")
     p.add_argument("--out", default=None, metavar="DIR",
@@ -390,7 +390,7 @@ def cmd_gen(args) -> int:
     from pgagen.emit.writer import write_library
     from pgagen.frontend import names
 
-    langs, problems = _langs(args, list(LANGUAGES))
+    langs, problems = _langs(args, list(DEFAULT_LANGUAGES))
     spec, more = gen_problems(args, langs)
     if problems + more:             # everything found before any derivation, together
         raise Problems(problems + more)
