@@ -374,7 +374,6 @@ PGA2D_HD inline pga2d_multivector pga2d_translator_to_multivector(const pga2d_tr
 }
 
 /* point_from_coords = e12 + x * e20 + y * e01
- * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: none
  */
@@ -388,7 +387,6 @@ PGA2D_HD inline pga2d_point pga2d_point_from_coords(double x, double y)
 }
 
 /* direction_from_coords = x * e20 + y * e01
- * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: none
  */
@@ -401,7 +399,6 @@ PGA2D_HD inline pga2d_direction pga2d_direction_from_coords(double x, double y)
 }
 
 /* line_from_normal_distance = nx * e1 + ny * e2 - delta * e0
- * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 1 neg
  */
@@ -415,7 +412,6 @@ PGA2D_HD inline pga2d_line pga2d_line_from_normal_distance(double nx, double ny,
 }
 
 /* rotor_from_point_angle = cos(phi / 2) - sin(phi / 2) * P  [assuming P:unit]
- * PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 3 mul, 3 neg, 1 cos, 1 sin
  */
@@ -433,7 +429,6 @@ PGA2D_HD inline pga2d_motor pga2d_rotor_from_point_angle(pga2d_point P, double p
 }
 
 /* translator_from_vector = 1 - (x * e01 - y * e20) / 2
- * PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 2 mul, 1 neg
  */
@@ -590,7 +585,7 @@ PGA2D_HD inline double pga2d_distance_points(pga2d_point P, pga2d_point Q)
  * PGA guided tour: exp, eq. (103), (108)
  * strategy: shared subexpressions, special cases in branches
  * ops: 4 mul, 1 div, 1 sqrt, 1 cos, 1 select, 1 sin (general path)
- * ops when _d3 < 0.01: 15 mul, 6 add, 1 sqrt, 1 cos, 1 select
+ * ops when B.e12*B.e12 < 0.01: 15 mul, 6 add, 1 sqrt, 1 cos, 1 select
  */
 PGA2D_HD inline pga2d_motor pga2d_exp_bivector(pga2d_point B)
 {
@@ -621,7 +616,7 @@ PGA2D_HD inline pga2d_motor pga2d_exp_bivector(pga2d_point B)
  * strategy: shared subexpressions, special cases in branches
  * ops: 5 mul, 1 div, 1 sqrt, 1 acos, 2 select (general path)
  * ops when M.s < 0.0: 5 mul, 1 add, 1 div, 1 sqrt, 1 acos, 2 select
- * ops when _d4 < 0.01: 16 mul, 6 add, 1 acos, 2 select
+ * ops when M.e12*M.e12 < 0.01: 16 mul, 6 add, 1 acos, 2 select
  */
 PGA2D_HD inline pga2d_point pga2d_log_motor(pga2d_motor M)
 {
@@ -683,8 +678,8 @@ PGA2D_HD inline pga2d_motor pga2d_sqrt_motor(pga2d_motor M)
  * strategy: shared subexpressions, special cases in branches
  * ops: 15 mul, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
  * ops when M.s < 0.0: 15 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
- * ops when _d5 < 0.01: 26 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
- * ops when _d12 < 0.01: 26 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+ * ops when M.e12*M.e12 < 0.01: 26 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+ * ops when (a value of M.e12, t.s, M.s) < 0.01: 26 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
  */
 PGA2D_HD inline pga2d_motor pga2d_interpolate_motor(pga2d_motor M, double t)
 {
@@ -736,9 +731,9 @@ PGA2D_HD inline pga2d_motor pga2d_interpolate_motor(pga2d_motor M, double t)
  * PGA guided tour: log, eq. (109)-(114); exp, eq. (103), (108)
  * strategy: shared subexpressions, special cases in branches
  * ops: 10 mul, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
- * ops when _d3 < 0.01: 21 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
- * ops when _d5 < 0.0: 10 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
- * ops when _d9 < 0.01: 21 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+ * ops when B.e12*B.e12 < 0.01: 21 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+ * ops when cos(sqrt(B.e12*B.e12)) < 0.0: 10 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+ * ops when (a value of B.e12) < 0.01: 21 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
  */
 PGA2D_HD inline pga2d_point pga2d_log_of_exp(pga2d_point B)
 {
@@ -790,8 +785,8 @@ PGA2D_HD inline pga2d_point pga2d_log_of_exp(pga2d_point B)
  * strategy: shared subexpressions, special cases in branches
  * ops: 10 mul, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
  * ops when M.s < 0.0: 10 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
- * ops when _d4 < 0.01: 21 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
- * ops when _d11 < 0.01: 21 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+ * ops when M.e12*M.e12 < 0.01: 21 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+ * ops when (a value of M.e12, M.s) < 0.01: 21 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
  */
 PGA2D_HD inline pga2d_motor pga2d_exp_of_log(pga2d_motor M)
 {

@@ -576,7 +576,6 @@ PGA3D_HD inline pga3d_multivector pga3d_translator_to_multivector(const pga3d_tr
 }
 
 /* point_from_coords = e123 + x * e032 + y * e013 + z * e021
- * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: none
  */
@@ -591,7 +590,6 @@ PGA3D_HD inline pga3d_point pga3d_point_from_coords(double x, double y, double z
 }
 
 /* direction_from_coords = x * e032 + y * e013 + z * e021
- * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: none
  */
@@ -605,7 +603,6 @@ PGA3D_HD inline pga3d_direction pga3d_direction_from_coords(double x, double y, 
 }
 
 /* plane_from_normal_distance = nx * e1 + ny * e2 + nz * e3 - delta * e0
- * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 1 neg
  */
@@ -620,7 +617,6 @@ PGA3D_HD inline pga3d_plane pga3d_plane_from_normal_distance(double nx, double n
 }
 
 /* rotor_from_line_angle = cos(phi / 2) - sin(phi / 2) * L  [assuming L:normalized]
- * PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 7 mul, 6 neg, 1 cos, 1 sin
  */
@@ -642,7 +638,6 @@ PGA3D_HD inline pga3d_motor pga3d_rotor_from_line_angle(pga3d_line L, double phi
 }
 
 /* translator_from_vector = 1 - (x * e01 + y * e02 + z * e03) / 2
- * PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 3 mul, 3 neg
  */
@@ -1095,7 +1090,7 @@ PGA3D_HD inline pga3d_pseudoscalar pga3d_chirality_lines(pga3d_line L, pga3d_lin
  * PGA guided tour: exp, eq. (103), (108)
  * strategy: shared subexpressions, special cases in branches
  * ops: 17 mul, 8 add, 2 div, 1 sqrt, 1 cos, 1 select, 1 sin (general path)
- * ops when _d6 < 0.01: 34 mul, 19 add, 1 sqrt, 1 cos, 1 select
+ * ops when B.e23*B.e23 + B.e31*B.e31 + B.e12*B.e12 < 0.01: 34 mul, 19 add, 1 sqrt, 1 cos, 1 select
  */
 PGA3D_HD inline pga3d_motor pga3d_exp_bivector(pga3d_line B)
 {
@@ -1135,7 +1130,7 @@ PGA3D_HD inline pga3d_motor pga3d_exp_bivector(pga3d_line B)
  * strategy: reduced modulo the normalization ideal, shared subexpressions, special cases in branches
  * ops: 14 mul, 5 add, 1 div, 1 sqrt, 1 acos, 2 select (general path)
  * ops when M.s < 0.0: 14 mul, 6 add, 1 div, 1 sqrt, 1 acos, 2 select
- * ops when _d8 < 0.01: 34 mul, 16 add, 1 neg, 1 acos, 2 select
+ * ops when 1.0 - M.s*M.s < 0.01: 34 mul, 16 add, 1 neg, 1 acos, 2 select
  */
 PGA3D_HD inline pga3d_line pga3d_log_motor(pga3d_motor M)
 {
@@ -1212,8 +1207,8 @@ PGA3D_HD inline pga3d_motor pga3d_sqrt_motor(pga3d_motor M)
  * strategy: shared subexpressions, special cases in branches
  * ops: 44 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
  * ops when M.s < 0.0: 44 mul, 12 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
- * ops when _d9 < 0.01: 54 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
- * ops when _d20 < 0.01: 56 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+ * ops when M.e23*M.e23 + M.e31*M.e31 + M.e12*M.e12 < 0.01: 54 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+ * ops when (a value of t.s, M.e23, M.e31, M.e12, M.s) < 0.01: 56 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
  */
 PGA3D_HD inline pga3d_motor pga3d_interpolate_motor(pga3d_motor M, double t)
 {
@@ -1268,9 +1263,9 @@ PGA3D_HD inline pga3d_motor pga3d_interpolate_motor(pga3d_motor M, double t)
  * PGA guided tour: log, eq. (109)-(114); exp, eq. (103), (108)
  * strategy: shared subexpressions, special cases in branches
  * ops: 31 mul, 10 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
- * ops when _d6 < 0.01: 43 mul, 21 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
- * ops when _d9 < 0.0: 31 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
- * ops when _d16 < 0.01: 41 mul, 21 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+ * ops when B.e23*B.e23 + B.e31*B.e31 + B.e12*B.e12 < 0.01: 43 mul, 21 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+ * ops when cos(sqrt(B.e23*B.e23 + B.e31*B.e31 + B.e12*B.e12)) < 0.0: 31 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+ * ops when (a value of B.e23, B.e31, B.e12) < 0.01: 41 mul, 21 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
  */
 PGA3D_HD inline pga3d_line pga3d_log_of_exp(pga3d_line B)
 {
@@ -1324,8 +1319,8 @@ PGA3D_HD inline pga3d_line pga3d_log_of_exp(pga3d_line B)
  * strategy: shared subexpressions, special cases in branches
  * ops: 34 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
  * ops when M.s < 0.0: 34 mul, 12 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
- * ops when _d8 < 0.01: 44 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
- * ops when _d19 < 0.01: 46 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+ * ops when M.e23*M.e23 + M.e31*M.e31 + M.e12*M.e12 < 0.01: 44 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+ * ops when (a value of M.e23, M.e31, M.e12, M.s) < 0.01: 46 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
  */
 PGA3D_HD inline pga3d_motor pga3d_exp_of_log(pga3d_motor M)
 {
@@ -1416,7 +1411,7 @@ PGA3D_HD inline pga3d_motor pga3d_sqrt_squared(pga3d_motor M)
  * PGA guided tour: bivector split, eq. (71)
  * strategy: shared subexpressions, special cases in branches
  * ops: 9 mul, 7 add, 4 neg, 1 div, 1 select (general path)
- * ops when _d6 < 1e-30: 3 mul, 5 add, 1 select
+ * ops when B.e23*B.e23 + B.e31*B.e31 + B.e12*B.e12 < 1e-30: 3 mul, 5 add, 1 select
  */
 PGA3D_HD inline pga3d_line pga3d_split_euclidean_line(pga3d_line B)
 {
@@ -1447,7 +1442,7 @@ PGA3D_HD inline pga3d_line pga3d_split_euclidean_line(pga3d_line B)
  * PGA guided tour: bivector split, eq. (71)
  * strategy: shared subexpressions, special cases in branches
  * ops: 9 mul, 4 add, 4 neg, 1 div, 1 select (general path)
- * ops when _d6 < 1e-30: 3 mul, 2 add, 1 select
+ * ops when B.e23*B.e23 + B.e31*B.e31 + B.e12*B.e12 < 1e-30: 3 mul, 2 add, 1 select
  */
 PGA3D_HD inline pga3d_translator pga3d_split_vanishing_line(pga3d_line B)
 {

@@ -603,7 +603,6 @@ PGA4D_HD inline pga4d_motor pga4d_translator_to_motor(const pga4d_translator a)
 }
 
 /* point_from_coords = e1234 - x * e0234 + y * e0134 - z * e0124 + w * e0123
- * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 2 neg
  */
@@ -619,7 +618,6 @@ PGA4D_HD inline pga4d_point pga4d_point_from_coords(double x, double y, double z
 }
 
 /* direction_from_coords = -x * e0234 + y * e0134 - z * e0124 + w * e0123
- * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 2 neg
  */
@@ -634,7 +632,6 @@ PGA4D_HD inline pga4d_direction pga4d_direction_from_coords(double x, double y, 
 }
 
 /* hyperplane_from_normal_distance = nx * e1 + ny * e2 + nz * e3 + nw * e4 - delta * e0
- * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 1 neg
  */
@@ -650,7 +647,6 @@ PGA4D_HD inline pga4d_hyperplane pga4d_hyperplane_from_normal_distance(double nx
 }
 
 /* translator_from_vector = 1 - (x * e01 + y * e02 + z * e03 + w * e04) / 2
- * PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 4 mul, 4 neg
  */
@@ -740,12 +736,12 @@ PGA4D_HD inline pga4d_pseudoscalar pga4d_distance_point_hyperplane(pga4d_hyperpl
  * PGA guided tour: exp, eq. (103), (108)
  * strategy: shared subexpressions, special cases in branches
  * ops: 109 mul, 58 add, 5 div, 5 sqrt, 2 cos, 6 select, 4 sin (general path)
- * ops when _d23 < 0.01: 115 mul, 64 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
- * ops when _d24 < 0.01: 115 mul, 64 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
- * ops when _t7 < 0.01: 184 mul, 106 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
- * ops when _t12 < 0.01: 120 mul, 64 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
- * ops when _t13 < (expr): 106 mul, 58 add, 5 div, 4 sqrt, 2 cos, 6 select, 4 sin
- * ops when _d10 < 0.01: 527 mul, 360 add, 5 div, 5 sqrt, 2 cos, 6 select, 4 sin
+ * ops when (a value of B.e12, B.e34, B.e13, B.e24, B.e14, B.e23) < 0.01: 115 mul, 64 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
+ * ops when (a value of B.e12, B.e34, B.e13, B.e24, B.e14, B.e23) < 0.01: 115 mul, 64 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
+ * ops when (a value of B.e12, B.e34, B.e13, B.e24, B.e14, B.e23) < 0.01: 184 mul, 106 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
+ * ops when (a value of B.e12, B.e34, B.e13, B.e24, B.e14, B.e23) < 0.01: 120 mul, 64 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
+ * ops when (a value of B.e12, B.e34, B.e13, B.e24, B.e14, B.e23) < (a value of B.e12, B.e34, B.e13, B.e24, B.e14, B.e23): 106 mul, 58 add, 5 div, 4 sqrt, 2 cos, 6 select, 4 sin
+ * ops when (a value of B.e12, B.e13, B.e14, B.e23, B.e24, B.e34) < 0.01: 527 mul, 360 add, 5 div, 5 sqrt, 2 cos, 6 select, 4 sin
  */
 PGA4D_HD inline pga4d_motor pga4d_exp_bivector(pga4d_plane B)
 {
@@ -958,15 +954,15 @@ PGA4D_HD inline pga4d_motor pga4d_sqrt_motor(pga4d_motor M)
 }
 
 /* rotor_from_bivector = exp(e12 * a + e34 * b)
- * PGA guided tour: exp, eq. (103), (108); geometric product, eq. (27)
+ * PGA guided tour: exp, eq. (103), (108)
  * strategy: shared subexpressions, special cases in branches
  * ops: 33 mul, 14 add, 5 div, 5 sqrt, 2 cos, 6 select, 4 sin (general path)
- * ops when _d7 < 0.01: 39 mul, 20 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
- * ops when _d8 < 0.01: 39 mul, 20 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
- * ops when _t6 < 0.01: 108 mul, 62 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
- * ops when _t11 < 0.01: 44 mul, 20 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
- * ops when _t12 < (expr): 30 mul, 14 add, 5 div, 4 sqrt, 2 cos, 6 select, 4 sin
- * ops when _d2 < 0.01: 117 mul, 65 add, 5 div, 5 sqrt, 2 cos, 6 select, 4 sin
+ * ops when 0.5*((a.s + b.s)*(a.s + b.s) + (a.s + b.s)*(a.s + b.s)) < 0.01: 39 mul, 20 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
+ * ops when 0.5*((a.s - b.s)*(a.s - b.s) + (b.s - a.s)*(b.s - a.s)) < 0.01: 39 mul, 20 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
+ * ops when (a value of a.s, b.s) < 0.01: 108 mul, 62 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
+ * ops when (a value of a.s, b.s) < 0.01: 44 mul, 20 add, 4 div, 5 sqrt, 2 cos, 6 select, 3 sin
+ * ops when (a value of a.s, b.s) < (a value of a.s, b.s): 30 mul, 14 add, 5 div, 4 sqrt, 2 cos, 6 select, 4 sin
+ * ops when a.s*a.s + b.s*b.s < 0.01: 117 mul, 65 add, 5 div, 5 sqrt, 2 cos, 6 select, 4 sin
  */
 PGA4D_HD inline pga4d_rotor pga4d_rotor_from_bivector(double a, double b)
 {

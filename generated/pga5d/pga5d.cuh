@@ -1326,7 +1326,6 @@ PGA5D_HD inline pga5d_motor pga5d_translator_to_motor(const pga5d_translator a)
 }
 
 /* point_from_coords = e12345 - x * e02345 + y * e01345 - z * e01245 + w * e01235 - v * e01234
- * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 3 neg
  */
@@ -1343,7 +1342,6 @@ PGA5D_HD inline pga5d_point pga5d_point_from_coords(double x, double y, double z
 }
 
 /* direction_from_coords = -x * e02345 + y * e01345 - z * e01245 + w * e01235 - v * e01234
- * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 3 neg
  */
@@ -1359,7 +1357,6 @@ PGA5D_HD inline pga5d_direction pga5d_direction_from_coords(double x, double y, 
 }
 
 /* hyperplane_from_normal_distance = n1 * e1 + n2 * e2 + n3 * e3 + n4 * e4 + n5 * e5 - delta * e0
- * PGA guided tour: geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 1 neg
  */
@@ -1376,7 +1373,6 @@ PGA5D_HD inline pga5d_hyperplane pga5d_hyperplane_from_normal_distance(double n1
 }
 
 /* translator_from_vector = 1 - (x * e01 + y * e02 + z * e03 + w * e04 + v * e05) / 2
- * PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
  * strategy: shared subexpressions
  * ops: 5 mul, 5 neg
  */
