@@ -654,7 +654,7 @@ static inline pga2d_jacobians_meet_by_second_out pga2d_jacobians_meet_by_second(
  * PGA guided tour: exp, eq. (103), (108)
  * strategy: shared subexpressions, special cases in branches
  * ops: 12 mul, 2 add, 1 neg, 2 div, 1 sqrt, 1 cos, 1 select, 1 sin (general path)
- * ops when _d3 < 0.01: 25 mul, 18 add, 1 sqrt, 1 cos, 1 select
+ * ops when B.e12*B.e12 < 0.01: 25 mul, 18 add, 1 sqrt, 1 cos, 1 select
  */
 static inline pga2d_jacobians_exp_by_bivector_out pga2d_jacobians_exp_by_bivector(pga2d_jacobians_point B)
 {
@@ -702,7 +702,7 @@ static inline pga2d_jacobians_exp_by_bivector_out pga2d_jacobians_exp_by_bivecto
  * strategy: shared subexpressions, special cases in branches
  * ops: 19 mul, 5 add, 2 neg, 3 div, 2 sqrt, 1 acos, 2 select (general path)
  * ops when M.s < 0.0: 19 mul, 6 add, 2 neg, 3 div, 2 sqrt, 1 acos, 2 select
- * ops when _d4 < 0.01: 48 mul, 22 add, 1 neg, 1 div, 1 sqrt, 1 acos, 2 select
+ * ops when M.e12*M.e12 < 0.01: 48 mul, 22 add, 1 neg, 1 div, 1 sqrt, 1 acos, 2 select
  */
 static inline pga2d_jacobians_log_left_out pga2d_jacobians_log_left(pga2d_jacobians_motor M)
 {

@@ -553,7 +553,7 @@ def exp_by_bivector(B):
     PGA guided tour: exp, eq. (103), (108)
     strategy: shared subexpressions, special cases in branches
     ops: 12 mul, 2 add, 1 neg, 2 div, 1 sqrt, 1 cos, 1 select, 1 sin (general path)
-    ops when _d3 < 0.01: 25 mul, 18 add, 1 sqrt, 1 cos, 1 select
+    ops when B.e12*B.e12 < 0.01: 25 mul, 18 add, 1 sqrt, 1 cos, 1 select
     """
     B = _ieee(B)
     with _np.errstate(divide='ignore', invalid='ignore'):
@@ -587,7 +587,7 @@ def log_left(M):
     strategy: shared subexpressions, special cases in branches
     ops: 19 mul, 5 add, 2 neg, 3 div, 2 sqrt, 1 acos, 2 select (general path)
     ops when M.s < 0.0: 19 mul, 6 add, 2 neg, 3 div, 2 sqrt, 1 acos, 2 select
-    ops when _d4 < 0.01: 48 mul, 22 add, 1 neg, 1 div, 1 sqrt, 1 acos, 2 select
+    ops when M.e12*M.e12 < 0.01: 48 mul, 22 add, 1 neg, 1 div, 1 sqrt, 1 acos, 2 select
     """
     M = _ieee(M)
     with _np.errstate(divide='ignore', invalid='ignore'):

@@ -1180,7 +1180,7 @@ pga3d_jacobians_meet_by_second_out pga3d_jacobians_meet_by_second(pga3d_jacobian
 // PGA guided tour: exp, eq. (103), (108)
 // strategy: shared subexpressions, special cases in branches
 // ops: 89 mul, 41 add, 9 neg, 4 div, 1 sqrt, 1 cos, 1 select, 1 sin (general path)
-// ops when _d6 < 0.01: 101 mul, 59 add, 6 neg, 1 sqrt, 1 cos, 1 select
+// ops when B.e23*B.e23 + B.e31*B.e31 + B.e12*B.e12 < 0.01: 101 mul, 59 add, 6 neg, 1 sqrt, 1 cos, 1 select
 pga3d_jacobians_exp_by_bivector_out pga3d_jacobians_exp_by_bivector(pga3d_jacobians_line B)
 {
     float _d6 = B.e23 * B.e23 + B.e31 * B.e31 + B.e12 * B.e12;
@@ -1249,17 +1249,17 @@ pga3d_jacobians_exp_by_bivector_out pga3d_jacobians_exp_by_bivector(pga3d_jacobi
 // strategy: reduced modulo the normalization ideal, shared subexpressions, special cases in branches
 // ops: 108 mul, 65 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select (general path)
 // ops when M.s < 0.0: 108 mul, 66 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
-// ops when _d8 < 0.01: 114 mul, 71 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
-// ops when _d8 < 0.01: 114 mul, 70 add, 7 neg, 3 div, 2 sqrt, 1 acos, 12 select
+// ops when 1.0 - M.s*M.s < 0.01: 114 mul, 71 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
+// ops when 1.0 - M.s*M.s < 0.01: 114 mul, 70 add, 7 neg, 3 div, 2 sqrt, 1 acos, 12 select
 // ops when M.s < 0.0: 108 mul, 65 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
-// ops when _d8 < 0.01: 128 mul, 76 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
+// ops when 1.0 - M.s*M.s < 0.01: 128 mul, 76 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
 // ops when M.s < 0.0: 108 mul, 65 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
-// ops when _d8 < 0.01: 128 mul, 76 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
+// ops when 1.0 - M.s*M.s < 0.01: 128 mul, 76 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
 // ops when M.s < 0.0: 108 mul, 65 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
-// ops when _d8 < 0.01: 128 mul, 76 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
-// ops when _d8 < 0.01: 115 mul, 67 add, 7 neg, 3 div, 2 sqrt, 1 acos, 12 select
-// ops when _d8 < 0.01: 115 mul, 67 add, 7 neg, 3 div, 2 sqrt, 1 acos, 12 select
-// ops when _d8 < 0.01: 115 mul, 67 add, 7 neg, 3 div, 2 sqrt, 1 acos, 12 select
+// ops when 1.0 - M.s*M.s < 0.01: 128 mul, 76 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
+// ops when 1.0 - M.s*M.s < 0.01: 115 mul, 67 add, 7 neg, 3 div, 2 sqrt, 1 acos, 12 select
+// ops when 1.0 - M.s*M.s < 0.01: 115 mul, 67 add, 7 neg, 3 div, 2 sqrt, 1 acos, 12 select
+// ops when 1.0 - M.s*M.s < 0.01: 115 mul, 67 add, 7 neg, 3 div, 2 sqrt, 1 acos, 12 select
 // GLSL: acos x is computed as atan(sqrt((1 - x) * (1 + x)), x), i.e. 1 mul, 2 add, 1 sqrt and 1 atan in place of each acos counted above
 pga3d_jacobians_log_left_out pga3d_jacobians_log_left(pga3d_jacobians_motor M)
 {
@@ -1407,7 +1407,7 @@ pga3d_jacobians_log_left_out pga3d_jacobians_log_left(pga3d_jacobians_motor M)
 // PGA guided tour: geometric product, eq. (27); exp, eq. (103), (108)
 // strategy: shared subexpressions, special cases in branches
 // ops: 67 mul, 49 add, 2 div, 1 sqrt, 1 cos, 1 select, 1 sin (general path)
-// ops when _d14 < 0.01: 79 mul, 60 add, 1 sqrt, 1 cos, 1 select
+// ops when D.e23*D.e23 + D.e31*D.e31 + D.e12*D.e12 < 0.01: 79 mul, 60 add, 1 sqrt, 1 cos, 1 select
 pga3d_jacobians_motor pga3d_jacobians_motor_update_left(pga3d_jacobians_line D, pga3d_jacobians_motor M)
 {
     float _d14 = D.e23 * D.e23 + D.e31 * D.e31 + D.e12 * D.e12;

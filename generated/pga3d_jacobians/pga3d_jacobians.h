@@ -1820,7 +1820,7 @@ static inline pga3d_jacobians_meet_by_second_out pga3d_jacobians_meet_by_second(
  * PGA guided tour: exp, eq. (103), (108)
  * strategy: shared subexpressions, special cases in branches
  * ops: 89 mul, 41 add, 9 neg, 4 div, 1 sqrt, 1 cos, 1 select, 1 sin (general path)
- * ops when _d6 < 0.01: 101 mul, 59 add, 6 neg, 1 sqrt, 1 cos, 1 select
+ * ops when B.e23*B.e23 + B.e31*B.e31 + B.e12*B.e12 < 0.01: 101 mul, 59 add, 6 neg, 1 sqrt, 1 cos, 1 select
  */
 static inline pga3d_jacobians_exp_by_bivector_out pga3d_jacobians_exp_by_bivector(pga3d_jacobians_line B)
 {
@@ -1947,17 +1947,17 @@ static inline pga3d_jacobians_exp_by_bivector_out pga3d_jacobians_exp_by_bivecto
  * strategy: reduced modulo the normalization ideal, shared subexpressions, special cases in branches
  * ops: 108 mul, 65 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select (general path)
  * ops when M.s < 0.0: 108 mul, 66 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
- * ops when _d8 < 0.01: 114 mul, 71 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
- * ops when _d8 < 0.01: 114 mul, 70 add, 7 neg, 3 div, 2 sqrt, 1 acos, 12 select
+ * ops when 1.0 - M.s*M.s < 0.01: 114 mul, 71 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
+ * ops when 1.0 - M.s*M.s < 0.01: 114 mul, 70 add, 7 neg, 3 div, 2 sqrt, 1 acos, 12 select
  * ops when M.s < 0.0: 108 mul, 65 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
- * ops when _d8 < 0.01: 128 mul, 76 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
+ * ops when 1.0 - M.s*M.s < 0.01: 128 mul, 76 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
  * ops when M.s < 0.0: 108 mul, 65 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
- * ops when _d8 < 0.01: 128 mul, 76 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
+ * ops when 1.0 - M.s*M.s < 0.01: 128 mul, 76 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
  * ops when M.s < 0.0: 108 mul, 65 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
- * ops when _d8 < 0.01: 128 mul, 76 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
- * ops when _d8 < 0.01: 115 mul, 67 add, 7 neg, 3 div, 2 sqrt, 1 acos, 12 select
- * ops when _d8 < 0.01: 115 mul, 67 add, 7 neg, 3 div, 2 sqrt, 1 acos, 12 select
- * ops when _d8 < 0.01: 115 mul, 67 add, 7 neg, 3 div, 2 sqrt, 1 acos, 12 select
+ * ops when 1.0 - M.s*M.s < 0.01: 128 mul, 76 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
+ * ops when 1.0 - M.s*M.s < 0.01: 115 mul, 67 add, 7 neg, 3 div, 2 sqrt, 1 acos, 12 select
+ * ops when 1.0 - M.s*M.s < 0.01: 115 mul, 67 add, 7 neg, 3 div, 2 sqrt, 1 acos, 12 select
+ * ops when 1.0 - M.s*M.s < 0.01: 115 mul, 67 add, 7 neg, 3 div, 2 sqrt, 1 acos, 12 select
  */
 static inline pga3d_jacobians_log_left_out pga3d_jacobians_log_left(pga3d_jacobians_motor M)
 {
@@ -2148,7 +2148,7 @@ static inline pga3d_jacobians_log_left_out pga3d_jacobians_log_left(pga3d_jacobi
  * PGA guided tour: geometric product, eq. (27); exp, eq. (103), (108)
  * strategy: shared subexpressions, special cases in branches
  * ops: 67 mul, 49 add, 2 div, 1 sqrt, 1 cos, 1 select, 1 sin (general path)
- * ops when _d14 < 0.01: 79 mul, 60 add, 1 sqrt, 1 cos, 1 select
+ * ops when D.e23*D.e23 + D.e31*D.e31 + D.e12*D.e12 < 0.01: 79 mul, 60 add, 1 sqrt, 1 cos, 1 select
  */
 static inline pga3d_jacobians_motor pga3d_jacobians_motor_update_left(pga3d_jacobians_line D, pga3d_jacobians_motor M)
 {

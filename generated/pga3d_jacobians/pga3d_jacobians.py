@@ -1290,7 +1290,7 @@ def exp_by_bivector(B):
     PGA guided tour: exp, eq. (103), (108)
     strategy: shared subexpressions, special cases in branches
     ops: 89 mul, 41 add, 9 neg, 4 div, 1 sqrt, 1 cos, 1 select, 1 sin (general path)
-    ops when _d6 < 0.01: 101 mul, 59 add, 6 neg, 1 sqrt, 1 cos, 1 select
+    ops when B.e23*B.e23 + B.e31*B.e31 + B.e12*B.e12 < 0.01: 101 mul, 59 add, 6 neg, 1 sqrt, 1 cos, 1 select
     """
     B = _ieee(B)
     with _np.errstate(divide='ignore', invalid='ignore'):
@@ -1363,17 +1363,17 @@ def log_left(M):
     strategy: reduced modulo the normalization ideal, shared subexpressions, special cases in branches
     ops: 108 mul, 65 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select (general path)
     ops when M.s < 0.0: 108 mul, 66 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
-    ops when _d8 < 0.01: 114 mul, 71 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
-    ops when _d8 < 0.01: 114 mul, 70 add, 7 neg, 3 div, 2 sqrt, 1 acos, 12 select
+    ops when 1.0 - M.s*M.s < 0.01: 114 mul, 71 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
+    ops when 1.0 - M.s*M.s < 0.01: 114 mul, 70 add, 7 neg, 3 div, 2 sqrt, 1 acos, 12 select
     ops when M.s < 0.0: 108 mul, 65 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
-    ops when _d8 < 0.01: 128 mul, 76 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
+    ops when 1.0 - M.s*M.s < 0.01: 128 mul, 76 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
     ops when M.s < 0.0: 108 mul, 65 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
-    ops when _d8 < 0.01: 128 mul, 76 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
+    ops when 1.0 - M.s*M.s < 0.01: 128 mul, 76 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
     ops when M.s < 0.0: 108 mul, 65 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
-    ops when _d8 < 0.01: 128 mul, 76 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
-    ops when _d8 < 0.01: 115 mul, 67 add, 7 neg, 3 div, 2 sqrt, 1 acos, 12 select
-    ops when _d8 < 0.01: 115 mul, 67 add, 7 neg, 3 div, 2 sqrt, 1 acos, 12 select
-    ops when _d8 < 0.01: 115 mul, 67 add, 7 neg, 3 div, 2 sqrt, 1 acos, 12 select
+    ops when 1.0 - M.s*M.s < 0.01: 128 mul, 76 add, 6 neg, 3 div, 2 sqrt, 1 acos, 12 select
+    ops when 1.0 - M.s*M.s < 0.01: 115 mul, 67 add, 7 neg, 3 div, 2 sqrt, 1 acos, 12 select
+    ops when 1.0 - M.s*M.s < 0.01: 115 mul, 67 add, 7 neg, 3 div, 2 sqrt, 1 acos, 12 select
+    ops when 1.0 - M.s*M.s < 0.01: 115 mul, 67 add, 7 neg, 3 div, 2 sqrt, 1 acos, 12 select
     """
     M = _ieee(M)
     with _np.errstate(divide='ignore', invalid='ignore'):
@@ -1535,7 +1535,7 @@ def motor_update_left(D, M):
     PGA guided tour: geometric product, eq. (27); exp, eq. (103), (108)
     strategy: shared subexpressions, special cases in branches
     ops: 67 mul, 49 add, 2 div, 1 sqrt, 1 cos, 1 select, 1 sin (general path)
-    ops when _d14 < 0.01: 79 mul, 60 add, 1 sqrt, 1 cos, 1 select
+    ops when D.e23*D.e23 + D.e31*D.e31 + D.e12*D.e12 < 0.01: 79 mul, 60 add, 1 sqrt, 1 cos, 1 select
     """
     D = _ieee(D)
     M = _ieee(M)

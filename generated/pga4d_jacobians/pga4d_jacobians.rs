@@ -7119,12 +7119,12 @@ pub fn meet_by_second(a: Hyperplane, b: Hyperplane) -> MeetBySecondOut {
 /// PGA guided tour: exp, eq. (103), (108)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 742 mul, 340 add, 18 neg, 12 div, 5 sqrt, 4 cos, 6 select, 4 sin (general path)
-/// ops when _d23 &lt; 0.01: 729 mul, 345 add, 18 neg, 10 div, 5 sqrt, 3 cos, 6 select, 3 sin
-/// ops when _d24 &lt; 0.01: 729 mul, 345 add, 18 neg, 10 div, 5 sqrt, 3 cos, 6 select, 3 sin
-/// ops when _t12 &lt; 0.01: 1897 mul, 952 add, 12 neg, 10 div, 5 sqrt, 4 cos, 6 select, 3 sin
-/// ops when _t17 &lt; 0.01: 763 mul, 351 add, 12 neg, 10 div, 5 sqrt, 4 cos, 6 select, 3 sin
-/// ops when _t19 &lt; _t20: 685 mul, 328 add, 18 neg, 12 div, 4 sqrt, 4 cos, 6 select, 4 sin
-/// ops when _d10 &lt; 0.01: 2147 mul, 1689 add, 18 neg, 12 div, 5 sqrt, 4 cos, 6 select, 4 sin
+/// ops when (a value of B.e12, B.e34, B.e13, B.e24, B.e14, B.e23) &lt; 0.01: 729 mul, 345 add, 18 neg, 10 div, 5 sqrt, 3 cos, 6 select, 3 sin
+/// ops when (a value of B.e12, B.e34, B.e13, B.e24, B.e14, B.e23) &lt; 0.01: 729 mul, 345 add, 18 neg, 10 div, 5 sqrt, 3 cos, 6 select, 3 sin
+/// ops when (a value of B.e12, B.e34, B.e13, B.e24, B.e14, B.e23) &lt; 0.01: 1897 mul, 952 add, 12 neg, 10 div, 5 sqrt, 4 cos, 6 select, 3 sin
+/// ops when (a value of B.e12, B.e34, B.e13, B.e24, B.e14, B.e23) &lt; 0.01: 763 mul, 351 add, 12 neg, 10 div, 5 sqrt, 4 cos, 6 select, 3 sin
+/// ops when (a value of B.e12, B.e34, B.e13, B.e24, B.e14, B.e23) &lt; (a value of B.e12, B.e34, B.e13, B.e24, B.e14, B.e23): 685 mul, 328 add, 18 neg, 12 div, 4 sqrt, 4 cos, 6 select, 4 sin
+/// ops when (a value of B.e12, B.e13, B.e14, B.e23, B.e24, B.e34) &lt; 0.01: 2147 mul, 1689 add, 18 neg, 12 div, 5 sqrt, 4 cos, 6 select, 4 sin
 #[inline]
 #[must_use]
 pub fn exp_by_bivector(b: Plane) -> ExpByBivectorOut {

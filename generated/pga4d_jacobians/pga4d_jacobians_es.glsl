@@ -3227,12 +3227,12 @@ pga4d_jacobians_meet_by_second_out pga4d_jacobians_meet_by_second(pga4d_jacobian
 // PGA guided tour: exp, eq. (103), (108)
 // strategy: shared subexpressions, special cases in branches
 // ops: 742 mul, 340 add, 18 neg, 12 div, 5 sqrt, 4 cos, 6 select, 4 sin (general path)
-// ops when _d23 < 0.01: 729 mul, 345 add, 18 neg, 10 div, 5 sqrt, 3 cos, 6 select, 3 sin
-// ops when _d24 < 0.01: 729 mul, 345 add, 18 neg, 10 div, 5 sqrt, 3 cos, 6 select, 3 sin
-// ops when _t12 < 0.01: 1897 mul, 952 add, 12 neg, 10 div, 5 sqrt, 4 cos, 6 select, 3 sin
-// ops when _t17 < 0.01: 763 mul, 351 add, 12 neg, 10 div, 5 sqrt, 4 cos, 6 select, 3 sin
-// ops when _t19 < _t20: 685 mul, 328 add, 18 neg, 12 div, 4 sqrt, 4 cos, 6 select, 4 sin
-// ops when _d10 < 0.01: 2147 mul, 1689 add, 18 neg, 12 div, 5 sqrt, 4 cos, 6 select, 4 sin
+// ops when (a value of B.e12, B.e34, B.e13, B.e24, B.e14, B.e23) < 0.01: 729 mul, 345 add, 18 neg, 10 div, 5 sqrt, 3 cos, 6 select, 3 sin
+// ops when (a value of B.e12, B.e34, B.e13, B.e24, B.e14, B.e23) < 0.01: 729 mul, 345 add, 18 neg, 10 div, 5 sqrt, 3 cos, 6 select, 3 sin
+// ops when (a value of B.e12, B.e34, B.e13, B.e24, B.e14, B.e23) < 0.01: 1897 mul, 952 add, 12 neg, 10 div, 5 sqrt, 4 cos, 6 select, 3 sin
+// ops when (a value of B.e12, B.e34, B.e13, B.e24, B.e14, B.e23) < 0.01: 763 mul, 351 add, 12 neg, 10 div, 5 sqrt, 4 cos, 6 select, 3 sin
+// ops when (a value of B.e12, B.e34, B.e13, B.e24, B.e14, B.e23) < (a value of B.e12, B.e34, B.e13, B.e24, B.e14, B.e23): 685 mul, 328 add, 18 neg, 12 div, 4 sqrt, 4 cos, 6 select, 4 sin
+// ops when (a value of B.e12, B.e13, B.e14, B.e23, B.e24, B.e34) < 0.01: 2147 mul, 1689 add, 18 neg, 12 div, 5 sqrt, 4 cos, 6 select, 4 sin
 pga4d_jacobians_exp_by_bivector_out pga4d_jacobians_exp_by_bivector(pga4d_jacobians_plane B)
 {
     float _t0 = B.e12 * B.e12;
