@@ -61,7 +61,18 @@ LOWER_RULE = ("lower-case letters, digits and single underscores between them, s
 
 
 class NameError_(Problems):
-    """A name refused by the identifier policy (one line per problem)."""
+    """A name refused by the identifier policy (one line per problem); ``problems``: each
+    refused name's own line, where one error reports several."""
+
+    def __init__(self, message: str | list[str], problems: list[str] | None = None):
+        super().__init__(problems or message)
+        if isinstance(message, str) and problems:
+            self.args = (message,)
+
+    @property
+    def problems(self) -> list[str]:
+        """Each problem's line."""
+        return self.lines
 
 
 

@@ -32,6 +32,8 @@ class ConditionText(ir.Visitor):
     def visit_Var(self, node):
         """An input's field, or a derived value's definition."""
         v = self.prog.ctx.vars[node.index]
+        if v.label:                     # a derived quantity its closed form named
+            return v.label, _SUM
         if v.input:
             return f"{v.input}.{field_name(v.blade)}", _ATOM
         return self.visit(self.defs[node.index])

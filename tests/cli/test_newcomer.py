@@ -216,9 +216,9 @@ def test_every_committed_special_path_reads_in_field_names(dim):
     field = dict(zip(man["algebra"]["basis"], man["algebra"]["field_names"]))
     fields = {f"{i['name']}.{field[b]}" for k in man["kernels"] for i in k["inputs"]
               for b in i["fields"]}
-    for w in whens:         # each names the fields it reads, as the kernel's inputs have them
-        assert re.findall(r"\b[A-Za-z]\w*\.\w+", w) and \
-            set(re.findall(r"\b[A-Za-z]\w*\.\w+", w)) <= fields, w
+    for w in whens:         # the fields it names are fields of the kernels' inputs (a closed
+        # form may name its quantity instead: '(α₁ + α₂)²')
+        assert set(re.findall(r"\b[A-Za-z]\w*\.\w+", w)) <= fields, w
     md = (folder / "KERNELS.md").read_text()
     assert re.search(r"`_[dt]\d", md) is None
 
