@@ -193,7 +193,6 @@ fn pga2d_translator_to_multivector(a: pga2d_translator) -> pga2d_multivector {
 }
 
 // point_from_coords = e12 + x * e20 + y * e01
-// PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: none
 fn pga2d_point_from_coords(x: f32, y: f32) -> pga2d_point {
@@ -201,7 +200,6 @@ fn pga2d_point_from_coords(x: f32, y: f32) -> pga2d_point {
 }
 
 // direction_from_coords = x * e20 + y * e01
-// PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: none
 fn pga2d_direction_from_coords(x: f32, y: f32) -> pga2d_direction {
@@ -209,7 +207,6 @@ fn pga2d_direction_from_coords(x: f32, y: f32) -> pga2d_direction {
 }
 
 // line_from_normal_distance = nx * e1 + ny * e2 - delta * e0
-// PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 1 neg
 fn pga2d_line_from_normal_distance(nx: f32, ny: f32, delta: f32) -> pga2d_line {
@@ -217,7 +214,6 @@ fn pga2d_line_from_normal_distance(nx: f32, ny: f32, delta: f32) -> pga2d_line {
 }
 
 // rotor_from_point_angle = cos(phi / 2) - sin(phi / 2) * P  [assuming P:unit]
-// PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 3 mul, 3 neg, 1 cos, 1 sin
 fn pga2d_rotor_from_point_angle(P: pga2d_point, phi: f32) -> pga2d_motor {
@@ -228,7 +224,6 @@ fn pga2d_rotor_from_point_angle(P: pga2d_point, phi: f32) -> pga2d_motor {
 }
 
 // translator_from_vector = 1 - (x * e01 - y * e20) / 2
-// PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 mul, 1 neg
 fn pga2d_translator_from_vector(x: f32, y: f32) -> pga2d_translator {
@@ -324,7 +319,7 @@ fn pga2d_distance_points(P: pga2d_point, Q: pga2d_point) -> f32 {
 // PGA guided tour: exp, eq. (103), (108)
 // strategy: shared subexpressions, special cases in branches
 // ops: 4 mul, 1 div, 1 sqrt, 1 cos, 1 select, 1 sin (general path)
-// ops when _d3 < 0.01: 15 mul, 6 add, 1 sqrt, 1 cos, 1 select
+// ops when B.e12*B.e12 < 0.01: 15 mul, 6 add, 1 sqrt, 1 cos, 1 select
 fn pga2d_exp_bivector(B: pga2d_point) -> pga2d_motor {
     let _d3 = B.e12 * B.e12;
     let _d4 = sqrt(_d3);
@@ -348,7 +343,7 @@ fn pga2d_exp_bivector(B: pga2d_point) -> pga2d_motor {
 // strategy: shared subexpressions, special cases in branches
 // ops: 5 mul, 1 div, 1 sqrt, 1 acos, 2 select (general path)
 // ops when M.s < 0.0: 5 mul, 1 add, 1 div, 1 sqrt, 1 acos, 2 select
-// ops when _d4 < 0.01: 16 mul, 6 add, 1 acos, 2 select
+// ops when M.e12*M.e12 < 0.01: 16 mul, 6 add, 1 acos, 2 select
 // WGSL: acos x is computed as atan2(sqrt((1 - x) * (1 + x)), x), i.e. 1 mul, 2 add, 1 sqrt and 1 atan2 in place of each acos counted above
 fn pga2d_log_motor(M: pga2d_motor) -> pga2d_point {
     let _d4 = M.e12 * M.e12;
@@ -398,8 +393,8 @@ fn pga2d_sqrt_motor(M: pga2d_motor) -> pga2d_motor {
 // strategy: shared subexpressions, special cases in branches
 // ops: 15 mul, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
 // ops when M.s < 0.0: 15 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-// ops when _d5 < 0.01: 26 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-// ops when _d12 < 0.01: 26 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+// ops when M.e12*M.e12 < 0.01: 26 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+// ops when (a value of M.e12, t.s, M.s) < 0.01: 26 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
 // WGSL: acos x is computed as atan2(sqrt((1 - x) * (1 + x)), x), i.e. 1 mul, 2 add, 1 sqrt and 1 atan2 in place of each acos counted above
 fn pga2d_interpolate_motor(M: pga2d_motor, t: f32) -> pga2d_motor {
     let _t0 = M.e12 * M.e12;
@@ -445,9 +440,9 @@ fn pga2d_interpolate_motor(M: pga2d_motor, t: f32) -> pga2d_motor {
 // PGA guided tour: log, eq. (109)-(114); exp, eq. (103), (108)
 // strategy: shared subexpressions, special cases in branches
 // ops: 10 mul, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
-// ops when _d3 < 0.01: 21 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
-// ops when _d5 < 0.0: 10 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-// ops when _d9 < 0.01: 21 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+// ops when B.e12*B.e12 < 0.01: 21 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+// ops when cos(sqrt(B.e12*B.e12)) < 0.0: 10 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+// ops when (a value of B.e12) < 0.01: 21 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 // WGSL: acos x is computed as atan2(sqrt((1 - x) * (1 + x)), x), i.e. 1 mul, 2 add, 1 sqrt and 1 atan2 in place of each acos counted above
 fn pga2d_log_of_exp(B: pga2d_point) -> pga2d_point {
     let _t0 = B.e12 * B.e12;
@@ -494,8 +489,8 @@ fn pga2d_log_of_exp(B: pga2d_point) -> pga2d_point {
 // strategy: shared subexpressions, special cases in branches
 // ops: 10 mul, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
 // ops when M.s < 0.0: 10 mul, 1 add, 2 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-// ops when _d4 < 0.01: 21 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-// ops when _d11 < 0.01: 21 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+// ops when M.e12*M.e12 < 0.01: 21 mul, 6 add, 1 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+// ops when (a value of M.e12, M.s) < 0.01: 21 mul, 6 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
 // WGSL: acos x is computed as atan2(sqrt((1 - x) * (1 + x)), x), i.e. 1 mul, 2 add, 1 sqrt and 1 atan2 in place of each acos counted above
 fn pga2d_exp_of_log(M: pga2d_motor) -> pga2d_motor {
     let _t0 = M.e12 * M.e12;

@@ -283,7 +283,6 @@ fn pga3d_translator_to_multivector(a: pga3d_translator) -> pga3d_multivector {
 }
 
 // point_from_coords = e123 + x * e032 + y * e013 + z * e021
-// PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: none
 fn pga3d_point_from_coords(x: f32, y: f32, z: f32) -> pga3d_point {
@@ -291,7 +290,6 @@ fn pga3d_point_from_coords(x: f32, y: f32, z: f32) -> pga3d_point {
 }
 
 // direction_from_coords = x * e032 + y * e013 + z * e021
-// PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: none
 fn pga3d_direction_from_coords(x: f32, y: f32, z: f32) -> pga3d_direction {
@@ -299,7 +297,6 @@ fn pga3d_direction_from_coords(x: f32, y: f32, z: f32) -> pga3d_direction {
 }
 
 // plane_from_normal_distance = nx * e1 + ny * e2 + nz * e3 - delta * e0
-// PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 1 neg
 fn pga3d_plane_from_normal_distance(nx: f32, ny: f32, nz: f32, delta: f32) -> pga3d_plane {
@@ -307,7 +304,6 @@ fn pga3d_plane_from_normal_distance(nx: f32, ny: f32, nz: f32, delta: f32) -> pg
 }
 
 // rotor_from_line_angle = cos(phi / 2) - sin(phi / 2) * L  [assuming L:normalized]
-// PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 7 mul, 6 neg, 1 cos, 1 sin
 fn pga3d_rotor_from_line_angle(L: pga3d_line, phi: f32) -> pga3d_motor {
@@ -318,7 +314,6 @@ fn pga3d_rotor_from_line_angle(L: pga3d_line, phi: f32) -> pga3d_motor {
 }
 
 // translator_from_vector = 1 - (x * e01 + y * e02 + z * e03) / 2
-// PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 3 mul, 3 neg
 fn pga3d_translator_from_vector(x: f32, y: f32, z: f32) -> pga3d_translator {
@@ -582,7 +577,7 @@ fn pga3d_chirality_lines(L: pga3d_line, M: pga3d_line) -> pga3d_pseudoscalar {
 // PGA guided tour: exp, eq. (103), (108)
 // strategy: shared subexpressions, special cases in branches
 // ops: 17 mul, 8 add, 2 div, 1 sqrt, 1 cos, 1 select, 1 sin (general path)
-// ops when _d6 < 0.01: 34 mul, 19 add, 1 sqrt, 1 cos, 1 select
+// ops when B.e23*B.e23 + B.e31*B.e31 + B.e12*B.e12 < 0.01: 34 mul, 19 add, 1 sqrt, 1 cos, 1 select
 fn pga3d_exp_bivector(B: pga3d_line) -> pga3d_motor {
     let _d6 = B.e23 * B.e23 + B.e31 * B.e31 + B.e12 * B.e12;
     let _d8 = sqrt(_d6);
@@ -611,7 +606,7 @@ fn pga3d_exp_bivector(B: pga3d_line) -> pga3d_motor {
 // strategy: reduced modulo the normalization ideal, shared subexpressions, special cases in branches
 // ops: 14 mul, 5 add, 1 div, 1 sqrt, 1 acos, 2 select (general path)
 // ops when M.s < 0.0: 14 mul, 6 add, 1 div, 1 sqrt, 1 acos, 2 select
-// ops when _d8 < 0.01: 34 mul, 16 add, 1 neg, 1 acos, 2 select
+// ops when 1.0 - M.s*M.s < 0.01: 34 mul, 16 add, 1 neg, 1 acos, 2 select
 // WGSL: acos x is computed as atan2(sqrt((1 - x) * (1 + x)), x), i.e. 1 mul, 2 add, 1 sqrt and 1 atan2 in place of each acos counted above
 fn pga3d_log_motor(M: pga3d_motor) -> pga3d_line {
     let _d8 = 1.0 - M.s * M.s;
@@ -669,8 +664,8 @@ fn pga3d_sqrt_motor(M: pga3d_motor) -> pga3d_motor {
 // strategy: shared subexpressions, special cases in branches
 // ops: 44 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
 // ops when M.s < 0.0: 44 mul, 12 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-// ops when _d9 < 0.01: 54 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-// ops when _d20 < 0.01: 56 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+// ops when M.e23*M.e23 + M.e31*M.e31 + M.e12*M.e12 < 0.01: 54 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+// ops when (a value of t.s, M.e23, M.e31, M.e12, M.s) < 0.01: 56 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
 // WGSL: acos x is computed as atan2(sqrt((1 - x) * (1 + x)), x), i.e. 1 mul, 2 add, 1 sqrt and 1 atan2 in place of each acos counted above
 fn pga3d_interpolate_motor(M: pga3d_motor, t: f32) -> pga3d_motor {
     let _t0 = M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12;
@@ -715,9 +710,9 @@ fn pga3d_interpolate_motor(M: pga3d_motor, t: f32) -> pga3d_motor {
 // PGA guided tour: log, eq. (109)-(114); exp, eq. (103), (108)
 // strategy: shared subexpressions, special cases in branches
 // ops: 31 mul, 10 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
-// ops when _d6 < 0.01: 43 mul, 21 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
-// ops when _d9 < 0.0: 31 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-// ops when _d16 < 0.01: 41 mul, 21 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+// ops when B.e23*B.e23 + B.e31*B.e31 + B.e12*B.e12 < 0.01: 43 mul, 21 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+// ops when cos(sqrt(B.e23*B.e23 + B.e31*B.e31 + B.e12*B.e12)) < 0.0: 31 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+// ops when (a value of B.e23, B.e31, B.e12) < 0.01: 41 mul, 21 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
 // WGSL: acos x is computed as atan2(sqrt((1 - x) * (1 + x)), x), i.e. 1 mul, 2 add, 1 sqrt and 1 atan2 in place of each acos counted above
 fn pga3d_log_of_exp(B: pga3d_line) -> pga3d_line {
     let _t0 = B.e23 * B.e23 + B.e31 * B.e31 + B.e12 * B.e12;
@@ -763,8 +758,8 @@ fn pga3d_log_of_exp(B: pga3d_line) -> pga3d_line {
 // strategy: shared subexpressions, special cases in branches
 // ops: 34 mul, 11 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin (general path)
 // ops when M.s < 0.0: 34 mul, 12 add, 3 div, 2 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-// ops when _d8 < 0.01: 44 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
-// ops when _d19 < 0.01: 46 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
+// ops when M.e23*M.e23 + M.e31*M.e31 + M.e12*M.e12 < 0.01: 44 mul, 22 add, 1 neg, 2 div, 1 sqrt, 1 acos, 1 cos, 3 select, 1 sin
+// ops when (a value of M.e23, M.e31, M.e12, M.s) < 0.01: 46 mul, 22 add, 1 div, 2 sqrt, 1 acos, 1 cos, 3 select
 // WGSL: acos x is computed as atan2(sqrt((1 - x) * (1 + x)), x), i.e. 1 mul, 2 add, 1 sqrt and 1 atan2 in place of each acos counted above
 fn pga3d_exp_of_log(M: pga3d_motor) -> pga3d_motor {
     let _t0 = M.e23 * M.e23 + M.e31 * M.e31 + M.e12 * M.e12;
@@ -834,7 +829,7 @@ fn pga3d_sqrt_squared(M: pga3d_motor) -> pga3d_motor {
 // PGA guided tour: bivector split, eq. (71)
 // strategy: shared subexpressions, special cases in branches
 // ops: 9 mul, 7 add, 4 neg, 1 div, 1 select (general path)
-// ops when _d6 < 1e-30: 3 mul, 5 add, 1 select
+// ops when B.e23*B.e23 + B.e31*B.e31 + B.e12*B.e12 < 1e-30: 3 mul, 5 add, 1 select
 fn pga3d_split_euclidean_line(B: pga3d_line) -> pga3d_line {
     let _d6 = B.e23 * B.e23 + B.e31 * B.e31 + B.e12 * B.e12;
     var _d9: f32; var _d10: f32; var _d11: f32;
@@ -856,7 +851,7 @@ fn pga3d_split_euclidean_line(B: pga3d_line) -> pga3d_line {
 // PGA guided tour: bivector split, eq. (71)
 // strategy: shared subexpressions, special cases in branches
 // ops: 9 mul, 4 add, 4 neg, 1 div, 1 select (general path)
-// ops when _d6 < 1e-30: 3 mul, 2 add, 1 select
+// ops when B.e23*B.e23 + B.e31*B.e31 + B.e12*B.e12 < 1e-30: 3 mul, 2 add, 1 select
 fn pga3d_split_vanishing_line(B: pga3d_line) -> pga3d_translator {
     let _d6 = B.e23 * B.e23 + B.e31 * B.e31 + B.e12 * B.e12;
     var _d9: f32; var _d10: f32; var _d11: f32;

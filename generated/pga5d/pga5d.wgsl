@@ -957,7 +957,6 @@ fn pga5d_translator_to_motor(a: pga5d_translator) -> pga5d_motor {
 }
 
 // point_from_coords = e12345 - x * e02345 + y * e01345 - z * e01245 + w * e01235 - v * e01234
-// PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 3 neg
 fn pga5d_point_from_coords(x: f32, y: f32, z: f32, w: f32, v: f32) -> pga5d_point {
@@ -965,7 +964,6 @@ fn pga5d_point_from_coords(x: f32, y: f32, z: f32, w: f32, v: f32) -> pga5d_poin
 }
 
 // direction_from_coords = -x * e02345 + y * e01345 - z * e01245 + w * e01235 - v * e01234
-// PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 3 neg
 fn pga5d_direction_from_coords(x: f32, y: f32, z: f32, w: f32, v: f32) -> pga5d_direction {
@@ -973,7 +971,6 @@ fn pga5d_direction_from_coords(x: f32, y: f32, z: f32, w: f32, v: f32) -> pga5d_
 }
 
 // hyperplane_from_normal_distance = n1 * e1 + n2 * e2 + n3 * e3 + n4 * e4 + n5 * e5 - delta * e0
-// PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 1 neg
 fn pga5d_hyperplane_from_normal_distance(n1: f32, n2: f32, n3: f32, n4: f32, n5: f32, delta: f32) -> pga5d_hyperplane {
@@ -981,7 +978,6 @@ fn pga5d_hyperplane_from_normal_distance(n1: f32, n2: f32, n3: f32, n4: f32, n5:
 }
 
 // translator_from_vector = 1 - (x * e01 + y * e02 + z * e03 + w * e04 + v * e05) / 2
-// PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 5 mul, 5 neg
 fn pga5d_translator_from_vector(x: f32, y: f32, z: f32, w: f32, v: f32) -> pga5d_translator {
