@@ -405,7 +405,6 @@ pga4d_motor pga4d_translator_to_motor(pga4d_translator a)
 }
 
 // point_from_coords = e1234 - x * e0234 + y * e0134 - z * e0124 + w * e0123
-// PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 neg
 pga4d_point pga4d_point_from_coords(float x, float y, float z, float w)
@@ -414,7 +413,6 @@ pga4d_point pga4d_point_from_coords(float x, float y, float z, float w)
 }
 
 // direction_from_coords = -x * e0234 + y * e0134 - z * e0124 + w * e0123
-// PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 neg
 pga4d_direction pga4d_direction_from_coords(float x, float y, float z, float w)
@@ -423,7 +421,6 @@ pga4d_direction pga4d_direction_from_coords(float x, float y, float z, float w)
 }
 
 // hyperplane_from_normal_distance = nx * e1 + ny * e2 + nz * e3 + nw * e4 - delta * e0
-// PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 1 neg
 pga4d_hyperplane pga4d_hyperplane_from_normal_distance(float nx, float ny, float nz, float nw, float delta)
@@ -432,7 +429,6 @@ pga4d_hyperplane pga4d_hyperplane_from_normal_distance(float nx, float ny, float
 }
 
 // translator_from_vector = 1 - (x * e01 + y * e02 + z * e03 + w * e04) / 2
-// PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 4 neg
 pga4d_translator pga4d_translator_from_vector(float x, float y, float z, float w)
@@ -1561,7 +1557,7 @@ pga4d_plane pga4d_split_smaller_angle(pga4d_plane B)
 }
 
 // rotor_from_bivector = exp(e12 * a + e34 * b)
-// PGA guided tour: exp, eq. (103), (108); geometric product, eq. (27)
+// PGA guided tour: exp, eq. (103), (108)
 // strategy: shared subexpressions, special cases in branches
 // ops: 30 mul, 14 add, 5 div, 4 sqrt, 2 cos, 6 select, 4 sin (general path)
 // ops when (α₁ + α₂)² < 0.01: 36 mul, 20 add, 4 div, 4 sqrt, 2 cos, 6 select, 3 sin

@@ -498,7 +498,6 @@ def _branch(cond, then, other, *args):
 def point_from_coords(x, y, z, w):
     """point_from_coords = e1234 - x * e0234 + y * e0134 - z * e0124 + w * e0123
 
-    PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
     ops: 2 neg
     """
@@ -508,7 +507,6 @@ def point_from_coords(x, y, z, w):
 def direction_from_coords(x, y, z, w):
     """direction_from_coords = -x * e0234 + y * e0134 - z * e0124 + w * e0123
 
-    PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
     ops: 2 neg
     """
@@ -518,7 +516,6 @@ def direction_from_coords(x, y, z, w):
 def hyperplane_from_normal_distance(nx, ny, nz, nw, delta):
     """hyperplane_from_normal_distance = nx * e1 + ny * e2 + nz * e3 + nw * e4 - delta * e0
 
-    PGA guided tour: geometric product, eq. (27)
     strategy: shared subexpressions
     ops: 1 neg
     """
@@ -528,7 +525,6 @@ def hyperplane_from_normal_distance(nx, ny, nz, nw, delta):
 def translator_from_vector(x, y, z, w):
     """translator_from_vector = 1 - (x * e01 + y * e02 + z * e03 + w * e04) / 2
 
-    PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
     strategy: shared subexpressions
     ops: 4 mul, 4 neg
     """
@@ -1757,7 +1753,7 @@ def split_smaller_angle(B):
 def rotor_from_bivector(a, b):
     """rotor_from_bivector = exp(e12 * a + e34 * b)
 
-    PGA guided tour: exp, eq. (103), (108); geometric product, eq. (27)
+    PGA guided tour: exp, eq. (103), (108)
     strategy: shared subexpressions, special cases in branches
     ops: 30 mul, 14 add, 5 div, 4 sqrt, 2 cos, 6 select, 4 sin (general path)
     ops when (α₁ + α₂)² < 0.01: 36 mul, 20 add, 4 div, 4 sqrt, 2 cos, 6 select, 3 sin

@@ -3575,7 +3575,6 @@ impl core::ops::Shr<Direction> for Point {
 }
 
 /// point_from_coords = e1234 - x * e0234 + y * e0134 - z * e0124 + w * e0123
-/// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 2 neg
 #[inline]
@@ -3591,7 +3590,6 @@ pub fn point_from_coords(x: f64, y: f64, z: f64, w: f64) -> Point {
 }
 
 /// direction_from_coords = -x * e0234 + y * e0134 - z * e0124 + w * e0123
-/// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 2 neg
 #[inline]
@@ -3606,7 +3604,6 @@ pub fn direction_from_coords(x: f64, y: f64, z: f64, w: f64) -> Direction {
 }
 
 /// hyperplane_from_normal_distance = nx * e1 + ny * e2 + nz * e3 + nw * e4 - delta * e0
-/// PGA guided tour: geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 1 neg
 #[inline]
@@ -3628,7 +3625,6 @@ pub fn hyperplane_from_normal_distance(
 }
 
 /// translator_from_vector = 1 - (x * e01 + y * e02 + z * e03 + w * e04) / 2
-/// PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 /// strategy: shared subexpressions
 /// ops: 4 mul, 4 neg
 #[inline]
@@ -7600,7 +7596,7 @@ pub fn split_smaller_angle(b: Plane) -> Plane {
 }
 
 /// rotor_from_bivector = exp(e12 * a + e34 * b)
-/// PGA guided tour: exp, eq. (103), (108); geometric product, eq. (27)
+/// PGA guided tour: exp, eq. (103), (108)
 /// strategy: shared subexpressions, special cases in branches
 /// ops: 30 mul, 14 add, 5 div, 4 sqrt, 2 cos, 6 select, 4 sin (general path)
 /// ops when (α₁ + α₂)² &lt; 0.01: 36 mul, 20 add, 4 div, 4 sqrt, 2 cos, 6 select, 3 sin

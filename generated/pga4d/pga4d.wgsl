@@ -397,7 +397,6 @@ fn pga4d_translator_to_motor(a: pga4d_translator) -> pga4d_motor {
 }
 
 // point_from_coords = e1234 - x * e0234 + y * e0134 - z * e0124 + w * e0123
-// PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 neg
 fn pga4d_point_from_coords(x: f32, y: f32, z: f32, w: f32) -> pga4d_point {
@@ -405,7 +404,6 @@ fn pga4d_point_from_coords(x: f32, y: f32, z: f32, w: f32) -> pga4d_point {
 }
 
 // direction_from_coords = -x * e0234 + y * e0134 - z * e0124 + w * e0123
-// PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 2 neg
 fn pga4d_direction_from_coords(x: f32, y: f32, z: f32, w: f32) -> pga4d_direction {
@@ -413,7 +411,6 @@ fn pga4d_direction_from_coords(x: f32, y: f32, z: f32, w: f32) -> pga4d_directio
 }
 
 // hyperplane_from_normal_distance = nx * e1 + ny * e2 + nz * e3 + nw * e4 - delta * e0
-// PGA guided tour: geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 1 neg
 fn pga4d_hyperplane_from_normal_distance(nx: f32, ny: f32, nz: f32, nw: f32, delta: f32) -> pga4d_hyperplane {
@@ -421,7 +418,6 @@ fn pga4d_hyperplane_from_normal_distance(nx: f32, ny: f32, nz: f32, nw: f32, del
 }
 
 // translator_from_vector = 1 - (x * e01 + y * e02 + z * e03 + w * e04) / 2
-// PGA guided tour: division by a versor, eq. (59); geometric product, eq. (27)
 // strategy: shared subexpressions
 // ops: 4 mul, 4 neg
 fn pga4d_translator_from_vector(x: f32, y: f32, z: f32, w: f32) -> pga4d_translator {
@@ -1537,7 +1533,7 @@ fn pga4d_split_smaller_angle(B: pga4d_plane) -> pga4d_plane {
 }
 
 // rotor_from_bivector = exp(e12 * a + e34 * b)
-// PGA guided tour: exp, eq. (103), (108); geometric product, eq. (27)
+// PGA guided tour: exp, eq. (103), (108)
 // strategy: shared subexpressions, special cases in branches
 // ops: 30 mul, 14 add, 5 div, 4 sqrt, 2 cos, 6 select, 4 sin (general path)
 // ops when (α₁ + α₂)² < 0.01: 36 mul, 20 add, 4 div, 4 sqrt, 2 cos, 6 select, 3 sin

@@ -16,7 +16,8 @@ from pgagen.core.kinds import check_kind
 from pgagen.core.profiles import algebra
 from pgagen.derive import closed
 from pgagen.derive.assumptions import assumption_warnings, chain_warnings, check_normalizable
-from pgagen.frontend.expr import FunctionCall, ExprError, Name, Node, Number, names, parse, to_text
+from pgagen.frontend.expr import FunctionCall, ExprError, Name, Node, Number, parse, to_text
+from pgagen.frontend.spec import check_expression_names
 from pgagen.simplify import sandwich as simplify
 from pgagen.symbolic import multivector as S
 
@@ -80,23 +81,9 @@ def derive(text: str | Node, dim: int, inputs: list[tuple[str, str]],
         env[name] = ctx.add_input(name, kind, ass)
         if "normalized" in ass:
             check_normalizable(env[name], name, kind)
-    for n in names(tree):
-        if n not in env and n not in alg.by_name:
-            pos = _find_name(tree, n)
-            raise ExprError(f"unknown name '{n}' (declare it with --in {n}:KIND)", pos)
+    check_expression_names(tree, list(env), dim, profile)
     warned = assumption_warnings(tree, inputs, assumptions, dim) + chain_warnings(tree)
     return Derivation(ctx, evaluate(tree, env, ctx), tree, warnings=tuple(warned))
-
-
-def _find_name(tree: Node, name: str) -> int:
-    if isinstance(tree, Name):
-        return tree.pos if tree.id == name else 0
-    if isinstance(tree, FunctionCall):
-        for a in tree.args:
-            p = _find_name(a, name)
-            if p:
-                return p
-    return 0
 
 
 def evaluate(node: Node, env: dict[str, S.MV], ctx: S.Context) -> S.MV:

@@ -46,6 +46,7 @@ from dataclasses import dataclass
 from fractions import Fraction
 
 from pgagen.core import ops
+from pgagen.frontend.problems import did_you_mean
 
 
 class ExprError(ValueError):
@@ -251,7 +252,8 @@ class _Reader:
         if name in DERIVATIVES or name == WITH_VALUE:
             raise self.fail(f"'{name}' stands only around the whole expression", node)
         if name not in FUNCTIONS:
-            raise self.fail(f"unknown function '{node.func.id}'", node)
+            hint = did_you_mean(node.func.id, [*FUNCTIONS, *ALIASES])
+            raise self.fail(f"unknown function '{node.func.id}'{hint}", node)
         lo, hi = FUNCTIONS[name]
         if not lo <= len(node.args) <= hi:
             want = str(lo) if lo == hi else f"{lo}-{hi}"
@@ -295,6 +297,18 @@ def names(node: Node) -> list[str]:
 
     walk(node)
     return seen
+
+
+def name_position(node: Node, name: str) -> int:
+    """The column of the first use of ``name`` in an expression (0: not used)."""
+    if isinstance(node, Name):
+        return node.pos if node.id == name else 0
+    if isinstance(node, FunctionCall):
+        for a in node.args:
+            p = name_position(a, name)
+            if p:
+                return p
+    return 0
 
 
 def to_text(node: Node) -> str:

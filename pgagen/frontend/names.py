@@ -19,7 +19,8 @@ name is never a path.  Then, per kind of name:
   become parameters and are read in the function bodies, so one that is
   reserved anywhere — a word of :data:`RESERVED` in any target language, a generator
   temporary or helper (:data:`GENERATOR`), a blade, a kind, an expression function, or any
-  type or function name the library generates — is refused with an error saying why.
+  type or function name the library generates — is refused with an error saying why; the
+  loops' names (:data:`LOOP_NAMES`: ``n``, ``i``, …) only where the kernel may get loops.
 * **Library names / prefixes** become file stems, the Python module and Rust crate name, and
   the start of every C/GLSL symbol: a reserved word, a Rust crate of the toolchain, a Python
   standard-library module (the ``.py`` would shadow it) or a name starting with ``gl`` + ``_``
@@ -41,10 +42,12 @@ import re
 import sys
 from dataclasses import dataclass
 
+from pgagen.core.kinds import lookup
 from pgagen.core.targets import (BARE_KERNEL_NAMES, CONVERSIONS, FUNCTION_NAMESPACES,
                                  MACRO_NAMESPACE, NAMESPACES, RESERVED, RESERVED_PREFIXES,
                                  TITLES, TYPE_NAMESPACES, VECTOR_FORMS, camel, words)
 from pgagen.frontend.expr import ALIASES, FUNCTIONS
+from pgagen.frontend.problems import Problems
 
 IDENT_RE = re.compile(r"[A-Za-z][A-Za-z0-9]*(?:_[A-Za-z0-9]+)*\Z")
 #: kernel and library names are also Rust function / crate names: snake_case
@@ -57,21 +60,42 @@ LOWER_RULE = ("lower-case letters, digits and single underscores between them, s
               "characters)")
 
 
-class NameError_(ValueError):
-    """A name refused by the identifier policy (one line); ``problems``: each refused name's
-    own line, where one error reports several."""
+class NameError_(Problems):
+    """A name refused by the identifier policy (one line per problem); ``problems``: each
+    refused name's own line, where one error reports several."""
 
-    def __init__(self, message: str, problems: list[str] | None = None):
-        super().__init__(message)
-        self.problems = problems or [message]
+    def __init__(self, message: str | list[str], problems: list[str] | None = None):
+        super().__init__(problems or message)
+        if isinstance(message, str) and problems:
+            self.args = (message,)
+
+    @property
+    def problems(self) -> list[str]:
+        """Each problem's line."""
+        return self.lines
 
 
 
-#: names the generator itself uses inside function bodies: the C result ``r``, the batch
-#: loops' ``S`` (setup), ``i``, ``n``, ``o`` and ``out``, the compute shader's buffers; every
-#: temporary (``_t12``, ``_d12``) and helper (``_np``, ``_out``, ``_ieee``) starts with an
-#: underscore, which the rule excludes from user names
-GENERATOR = words("r S i n o out pga_in pga_out PgaIn PgaOut")
+#: names the generator itself uses inside every function body: the C result ``r``, the
+#: compute shader's buffers; every temporary (``_t12``, ``_d12``) and helper (``_np``,
+#: ``_out``, ``_ieee``) starts with an underscore, which the rule excludes from user names
+GENERATOR = words("r pga_in pga_out PgaIn PgaOut")
+#: names the loops of the batch and vectorizing forms use: ``S`` (setup), ``i``, ``n``,
+#: ``o`` and ``out``; refused only as inputs of a kernel that may get such forms
+#: (:func:`has_loop_forms`), so that ``n`` may name a normal vector
+LOOP_NAMES = words("S i n o out")
+
+
+def has_loop_forms(k: "KernelNames") -> bool:
+    """True when kernel k may get a loop over elements: a batch split, or two inputs one of
+    which is a versor (the structure-of-arrays and SIMD forms of sandwiches and versor
+    products, :mod:`pgagen.emit.forms`)."""
+    return k.batch is not None or len(k.inputs) == 2 and any(_is_versor(kd) for kd in k.kinds)
+
+
+def _is_versor(kind: str) -> bool:
+    entry = lookup(kind, 8)             # any dimension: the registry's versor flag
+    return entry is not None and entry.versor
 
 
 def _is_temporary(name: str) -> bool:
@@ -196,26 +220,25 @@ def _kernel_names(prefix: str, k: "KernelNames") -> list[tuple[str, str, str]]:
 
 
 def library_names(prefix: str, kernels: list[KernelNames]) -> dict[str, dict[str, str]]:
-    """namespace -> {generated name: its origin} for the whole library; raises one
-    NameError_ that lists every collision and reserved generated name."""
+    """namespace -> {generated name: its origin} for the whole library; raises NameError_
+    with every collision and reserved generated name found (one line each)."""
     spaces: dict[str, dict[str, str]] = {space: {} for space in NAMESPACES}
-
-    problems: list[str] = []           # every refused name, reported together
-    pairs: set[tuple[str, str]] = set()  # a colliding pair once, not once per namespace
+    found: list[str] = []
+    pairs: set[tuple[str, str]] = set()
 
     def add(space: str, name: str, origin: str) -> None:
         have, ns = spaces[space], NAMESPACES[space]
         if name in have and have[name] != origin:
-            if (origin, have[name]) not in pairs:
+            if (origin, have[name]) not in pairs:       # one line per pair of origins
                 pairs.add((origin, have[name]))
-                problems.append(f"generated name '{name}' of {origin} collides with "
-                                f"{have[name]}: rename one of them")
+                found.append(f"generated name '{name}' of {origin} collides with "
+                             f"{have[name]}: rename one of them")
             return
         taken = frozenset().union(*(RESERVED[lang] for lang in ns.languages))
         if name in taken or any(name.startswith(RESERVED_PREFIXES[lang])
                                 for lang in ns.languages if lang in RESERVED_PREFIXES):
-            problems.append(f"generated name '{name}' of {origin} is reserved in "
-                            f"{ns.title}: rename it")
+            found.append(f"generated name '{name}' of {origin} is reserved in "
+                         f"{ns.title}: rename it")
         have[name] = origin
 
     add(MACRO_NAMESPACE, f"{prefix.upper()}_H", "the C include guard")
@@ -232,22 +255,23 @@ def library_names(prefix: str, kernels: list[KernelNames]) -> dict[str, dict[str
             add(space, name, origin)
     globals_ = {n for space in spaces.values() for n in space}
     for k in kernels:
-        problems += [f"input '{inp}' of kernel '{k.name}' is also a generated name of the "
-                     "library: choose another" for inp in k.inputs if inp in globals_]
+        if has_loop_forms(k):
+            found.extend(f"input '{inp}' of kernel '{k.name}' is a name the loops of its "
+                         "batch and vectorizing forms use: choose another"
+                         for inp in k.inputs if inp in LOOP_NAMES)
+        found.extend(f"input '{inp}' of kernel '{k.name}' is also a generated name of the "
+                     "library: choose another" for inp in k.inputs if inp in globals_)
         if k.batch is not None:             # the Rust loop binds <element>_i for each element
-            locals_ = set(k.inputs) | GENERATOR
+            locals_ = set(k.inputs) | GENERATOR | LOOP_NAMES
             for e in k.batch[1]:
                 loop_var = f"{e.lower()}_i"
                 if loop_var in locals_:
-                    problems.append(f"kernel '{k.name}': the batch loop variable "
-                                    f"'{loop_var}' of input '{e}' collides with another "
-                                    "name: rename the input")
+                    found.append(f"kernel '{k.name}': the batch loop variable "
+                                 f"'{loop_var}' of input '{e}' collides with another "
+                                 "name: rename the input")
                 locals_.add(loop_var)
-    problems = list(dict.fromkeys(problems))      # one line per refusal, not per namespace
-    if problems:
-        head = problems[0] if len(problems) == 1 else \
-            f"{len(problems)} generated names are refused: " + "; ".join(problems)
-        raise NameError_(head, problems)
+    if found:
+        raise NameError_(found)
     return spaces
 
 

@@ -25,14 +25,14 @@ def _kernel(name: str, expr: str, ins: list[str], batch: str = "") -> str:
             + (f"batch = {batch}\n" if batch else ""))
 
 
-def _build(tmp_path, capsys, text: str) -> str:
+def _build(tmp_path, capsys, text: str, lines: int = 1) -> str:
     spec = tmp_path / "bad.toml"
     spec.write_text(text)
     assert main(["build", str(spec), "--quiet"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1, err
+    assert len(err) == lines, err
     assert not (tmp_path / "bad").exists()
-    return err[0]
+    return "\n".join(err)
 
 
 def test_derivation_and_batch_failures_are_reported_together(tmp_path, capsys):
@@ -51,8 +51,8 @@ def test_every_name_collision_is_reported(tmp_path, capsys):
     err = _build(tmp_path, capsys, HEAD
                  + _kernel("move", "M >> P", ["M:motor", "P:point"], "true")
                  + _kernel("move_setup", "M * M", ["M:motor"])
-                 + _kernel("move_apply", "M * P", ["M:motor", "P:point"]))
-    assert "generated names are refused" in err
+                 + _kernel("move_apply", "M * P", ["M:motor", "P:point"]), lines=2)
+    # the early check: one line per collision, before any derivation
     assert "of kernel 'move_setup' collides with the setup form of kernel 'move'" in err
     assert "of kernel 'move_apply' collides with the apply form of kernel 'move'" in err
 
