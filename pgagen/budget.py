@@ -27,6 +27,8 @@ import time
 from contextlib import contextmanager
 
 DEFAULT_TIMEOUT = 120.0
+#: ``pgagen build``'s default: a whole library, cold (no disk cache), on a small machine
+BUILD_TIMEOUT = 1800.0
 DEFAULT_MAX_TERMS = 1_000_000
 #: monomials of one product above which a kernel is derived with sub-kernels instead
 EXPANSION_TERMS = 2_000

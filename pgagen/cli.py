@@ -66,10 +66,10 @@ def _positive(kind):
     return parse
 
 
-def _budget_options(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--timeout", type=_positive(float), default=budget.DEFAULT_TIMEOUT,
-                   metavar="SECONDS", help="time budget of the command (default "
-                   f"{budget.DEFAULT_TIMEOUT:g} s)")
+def _budget_options(p: argparse.ArgumentParser,
+                    timeout: float = budget.DEFAULT_TIMEOUT) -> None:
+    p.add_argument("--timeout", type=_positive(float), default=timeout,
+                   metavar="SECONDS", help=f"time budget of the command (default {timeout:g} s)")
     p.add_argument("--max-terms", type=_positive(int), default=budget.DEFAULT_MAX_TERMS,
                    metavar="N", help="expression-size budget: monomials in one symbolic "
                    f"product (default {budget.DEFAULT_MAX_TERMS})")
@@ -200,7 +200,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", default=None, metavar="DIR",
                    help="output folder (default: the spec's out, beside the spec)")
     p.add_argument("--quiet", action="store_true", help="print nothing but errors")
-    _budget_options(p)
+    _budget_options(p, budget.BUILD_TIMEOUT)
     _force_option(p)
     p = sub.add_parser("conventions", formatter_class=_ChecksHelp,
                        help="sign-convention identities across dimensions and profiles")

@@ -123,6 +123,14 @@ def test_serve_timeout_default_is_the_other_commands_default():
         budget.DEFAULT_TIMEOUT
 
 
+def test_build_has_the_whole_library_budget():
+    """A library build (every kernel, cold) gets its own, longer default budget, and says so."""
+    args = build_parser().parse_args(["build", "lib.toml"])
+    assert args.timeout == budget.BUILD_TIMEOUT > budget.DEFAULT_TIMEOUT
+    r = pgagen("build", "--help")
+    assert f"default {budget.BUILD_TIMEOUT:g} s" in r.stdout
+
+
 SPEC = '[library]\nname = "lib"\ndim = 2\nlangs = ["python"]\nout = "lib"\n'
 KERNEL = '[[kernel]]\nname = "k{i}"\nexpr = "P & Q"\nin = ["P:point", "Q:point"]\n'
 
