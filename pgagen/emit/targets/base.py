@@ -266,14 +266,16 @@ class Target:
         return self.printer(scalar, var_ref, lambda t: f"_t{t}")
 
     def body(self, k: Kernel, scalar: str, abi: ABI, names: ParamNames,
-             helpers: set[str] | None = None) -> list[str]:
+             helpers: set[str] | None = None, checks: bool = True) -> list[str]:
         """Statements of kernel k's program ending with the result; ``helpers`` collects
-        the file-level helpers they call."""
+        the file-level helpers they call; ``checks``: with the debug checks of its
+        assumptions (the vectorized and compiled forms have none)."""
         printer = self.make_printer(k, scalar, names)
         lines, outs = printer.program(inline_last(k.program))
         if helpers is not None:
             helpers |= getattr(printer, "helpers", set())
-        lines = self.check_lines(k, scalar, abi, names, helpers) + lines
+        if checks:
+            lines = self.check_lines(k, scalar, abi, names, helpers) + lines
         zero = printer.literal(0)
         uses = k.program.used_inputs()
         unused = [names.params[n] for n in k.ctx.inputs if n not in uses]

@@ -36,7 +36,7 @@ def element_lines(target, k: Kernel, abi: ABI) -> list[str] | None:
     if form_kind(k) is None or k.out_kind == "scalar" or k.program.divides() or \
             any(i.kind == "scalar" for i in inputs):
         return None
-    lines = target.body(k, "double", abi, target.param_names(inputs))
+    lines = target.body(k, "double", abi, target.param_names(inputs), checks=False)
     *stmts, ret = lines
     make = f"return _make({abi.python(kernel_out_key(k))}, "
     if not ret.startswith(make) or any(t in ln for ln in stmts for t in _UNCOMPILED):
