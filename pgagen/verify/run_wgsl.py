@@ -11,7 +11,9 @@ from __future__ import annotations
 
 import concurrent.futures
 import functools
+import os
 import re
+import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -55,6 +57,10 @@ def devices() -> tuple[list[tuple[str, object]], str | None]:
         import wgpu  # noqa: PLC0415
     except ImportError as exc:
         return [], f"{WGPU_MISSING} ({exc})"
+    if not os.environ.get("XDG_RUNTIME_DIR"):
+        # Mesa's Vulkan loader prints an error line to stderr without one (a headless
+        # machine, a service's minimal environment); a private folder of this process's
+        os.environ["XDG_RUNTIME_DIR"] = tempfile.mkdtemp(prefix="pgagen-xdg-")
     try:
         adapters = wgpu.gpu.enumerate_adapters_sync()
     except Exception as exc:  # noqa: BLE001
