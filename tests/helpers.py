@@ -7,6 +7,8 @@ The tests live in one folder per pipeline stage (tests/<stage>/); this module an
 
 from __future__ import annotations
 
+import re
+
 import shutil
 from pathlib import Path
 
@@ -116,3 +118,18 @@ def kernel_samples(k, rng, n: int = 5) -> dict:
         vals[name] = {b: rng.normal(size=n) if b in inp.blades else np.ones(n)
                       for b in inp.fields}
     return vals
+
+
+#: the message of a generated debug check: "kernel: P:unit (weight 1)"
+CHECK_MESSAGE = re.compile(r'"\w+: \w+:(?:unit|normalized)[^"]*"')
+
+
+def body_start(text: str, function: str) -> int:
+    """Where the program of ``function`` starts in generated source ``text``: after its name
+    and after the debug checks of its assumptions (within its first lines)."""
+    start = text.index(f"{function}(")
+    head = text[start:start + 1500].split("\n")[:12]
+    at = start
+    for m in CHECK_MESSAGE.finditer("\n".join(head)):
+        at = start + m.end()
+    return at

@@ -102,8 +102,8 @@ def _glsl_bindings(text: str) -> dict[str, tuple]:
     return got
 
 
-@pytest.mark.parametrize("expr,ins,assume", [
-    ("A * B", ["A:motor", "B:motor"], []),
+@pytest.mark.parametrize("expr,ins,assume", [       # (C prints a motor * motor on 8 lanes)
+    ("a * b", ["a:rotor", "b:translator"], []),
     ("M >> L", ["M:motor", "L:line"], ["M:normalized"])])
 def test_one_lane_program_two_printers(tmp_path, expr, ins, assume):
     out = gen_kernel(tmp_path, expr, ins, assume, lang="c,glsl")

@@ -61,8 +61,12 @@ LONG = ["--in", "M:motor", "--in", "P:point", "--assume", "M:normalized"]
 
 
 def one_line_error(capsys) -> str:
+    """The refusal: one line per problem (the checks before any derivation report every
+    problem together), each a ``pgagen: error:`` line, no traceback."""
     err = capsys.readouterr().err
-    assert err.startswith("pgagen: error: ") and err.count("\n") == 1, err
+    lines = err.splitlines()
+    assert lines and err.endswith("\n") and len(lines) == err.count("\n"), err
+    assert all(line.startswith("pgagen: error: ") for line in lines), err
     return err
 
 
@@ -223,9 +227,9 @@ def cmake_code(text: str) -> str:
 def code_of(name: str, text: str, inserted: str):
     """What a file means with its comments and docstrings taken out (``inserted``: the
     text the library was made with)."""
-    if name.endswith((".h", ".hpp", ".glsl", ".comp")):
+    if name.endswith((".h", ".hpp", ".glsl", ".comp", ".cuh")):
         return c_code(text)
-    if name.endswith(".rs"):
+    if name.endswith((".rs", ".wgsl")):         # block comments nest in Rust and WGSL
         return c_code(text, nested=True)
     if name.endswith(".py"):
         return python_code(text)
@@ -236,6 +240,8 @@ def code_of(name: str, text: str, inserted: str):
     if name.endswith(".json"):        # JSON: the inserted text only as whole string values
         return json.loads(text, object_hook=lambda d: {
             k: "<text>" if isinstance(v, str) and inserted in v else v for k, v in d.items()})
+    if name == ".gitignore":          # the package tools' artifacts: fixed patterns
+        return text
     assert name == "KERNELS.md", name
     return [len(re.sub(r"`[^`]*`", "", line).replace("\\|", "").split("|"))
             for line in text.splitlines()]
@@ -252,7 +258,8 @@ def raw_library(kernels, prefix: str, text: str, command: str | None = None) -> 
     ``command`` if given) as given: what a caller that skipped the frontend would pass."""
     k, batches = kernels
     raw = replace(k, spec=replace(k.spec, expr=text))
-    return render_library([raw], prefix, ["c", "rust", "glsl", "python"], "double",
+    return render_library([raw], prefix, ["c", "rust", "glsl", "python", "cuda", "wgsl"],
+                          "double",
                           text if command is None else command,
                           [replace(b, kernel=raw) for b in batches], packages=("rust", "cmake", "python"))
 
@@ -569,8 +576,9 @@ def test_highlighted_code_is_rebuilt_as_spans_and_text(browser):
 # -- the rules themselves, on any text ------------------------------------------------------
 
 def test_every_rule_is_keyed_by_a_target():
-    assert set(escape.RULES) == {"c_comment", "rust_comment", "python_string", "toml_string",
-                                 "cmake_comment", "markdown_code", "markdown_text", "json_string"}
+    assert set(escape.RULES) == {"c_comment", "c_string", "rust_comment", "rust_string",
+                                 "python_string", "toml_string", "cmake_comment",
+                                 "markdown_code", "markdown_text", "json_string"}
 
 _texts = st.text(alphabet=st.sampled_from(
     list("*/\\?\"'`|<>&#[]{}$=\n\r\t\x00 aZ9") + ["\u202e", "\u2028", "\ufeff", "＃", "\ud800",

@@ -353,7 +353,9 @@ def test_rust_executes_the_reported_operations(tmp_path, lib):
     src = tmp_path / "count.rs"
     src.write_text("#![allow(warnings, clippy::all)]\n" + _counted_source(text) + COUNTER + body)
     exe = tmp_path / "count"
-    subprocess.run([RUSTC, "--edition", "2021", "-C", "opt-level=0", "-o", str(exe), str(src)],
+    # the release code: the debug checks of the assumptions are outside the counted program
+    subprocess.run([RUSTC, "--edition", "2021", "-C", "opt-level=0", "-C",
+                    "debug-assertions=off", "-o", str(exe), str(src)],
                    check=True, capture_output=True, timeout=900)
     rng = np.random.default_rng(14)
     width = max(max(r["n"] for r in runs), 1)

@@ -51,7 +51,8 @@ def test_misuse_is_an_error_with_its_column(text, column, words):
     ("diff(M >> P, M)", ["M:motor", "P:point"], ["M:normalized"], "use dleft"),
     ("dleft(M >> P, M)", ["M:motor", "P:point"], [], "normalized motor"),
     ("dleft(F >> P, F)", ["F:flector", "P:point"], ["F:normalized"], "normalized motor"),
-    ("diff(M >> P, Q)", ["M:motor", "P:point"], [], "not an input"),
+    ("diff(M >> P, e1)", ["M:motor", "P:point"], [], "not an input"),
+    ("diff(M >> P, Q)", ["M:motor", "P:point"], [], "unknown name 'Q'"),
     ("diff(M >> P, P", ["M:motor", "P:point"], [], "syntax error"),
 ])
 def test_bad_requests_exit_2_with_one_line(capsys, expr, ins, assume, words):

@@ -20,8 +20,8 @@ from helpers import COUNT_SAMPLES as SAMPLES, GENERATED, expected_ops
 
 LIBS = sorted(p.parent.name for p in GENERATED.glob("*/manifest.json")
               if (p.parent / f"{p.parent.name}.wgsl").is_file())
-#: kernels whose random samples may all take one of their branches (as for C)
-BRANCH_ONLY = {("pga4d", "rotor_from_bivector")}
+#: kernels whose random samples may all take one of their branches (none, as for C)
+BRANCH_ONLY: set[tuple[str, str]] = set()
 
 
 class Cnt:
@@ -185,7 +185,10 @@ def test_wgsl_executed_ops_equal_reported(lib):
     rng = np.random.default_rng(13)
     general_seen, mismatches, checked = set(), [], 0
     for name, fn, inputs, ops, paths in _runs(manifest):
-        for _ in range(SAMPLES):
+        # SAMPLES draws, and more (up to 8 times as many) until the general path is taken
+        for j in range(8 * SAMPLES):
+            if j >= SAMPLES and name in general_seen:
+                break
             args = [_value(kind, fields, rng) for kind, fields in inputs]
             Cnt.ops, Cnt.taken, Cnt.compares = Counter(), [], 0
             env[fn](*args)

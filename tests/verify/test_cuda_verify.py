@@ -14,7 +14,7 @@ import pytest
 from pgagen.verify import run_cuda, run_cuda_gpu, verify_dir
 from pgagen.verify.run_cuda import missing_tool
 
-from helpers import gen_kernel
+from helpers import body_start, gen_kernel
 
 pytestmark = pytest.mark.skipif(missing_tool() is not None, reason=str(missing_tool()))
 SAMPLES = 16
@@ -36,8 +36,7 @@ def _copy(lib: Path, tmp_path: Path) -> Path:
 def _flip_first_plus(path: Path, function: str) -> None:
     """The first ' + ' in the body of ``function`` becomes ' - '."""
     text = path.read_text()
-    start = text.index(f" {function}(")
-    plus = text.index(" + ", start)
+    plus = text.index(" + ", body_start(text, f" {function}"))
     path.write_text(text[:plus] + " - " + text[plus + 3:])
 
 

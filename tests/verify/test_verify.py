@@ -31,7 +31,7 @@ from pgagen.verify import model, run_c, run_glsl, toolchain  # noqa: E402
 from pgagen.verify import main_verify, sample_inputs, verify_dir  # noqa: E402
 from pgagen.verify.sampling import divided_inputs  # noqa: E402
 
-from helpers import HAVE, need  # noqa: E402
+from helpers import HAVE, body_start, need  # noqa: E402
 
 FIXTURE = Path(__file__).resolve().parents[1] / "fixtures" / "verify_pga2d"
 KERNELS = ["wedge_vector_vector", "join_point_point", "gp_vector_vector", "sandwich_motor_point"]
@@ -477,9 +477,10 @@ def _batch_copy(batch_lib: Path, tmp_path: Path) -> Path:
 
 def _flip_apply_sign(path: Path) -> None:
     """Flip the first '+' in the body of kernel_apply (in Rust, whose sums are fused
-    multiply-adds, the sign of the first fused product: _fma(x, ...) -> _fma(-x, ...))."""
+    multiply-adds, the sign of the first fused product: _fma(x, ...) -> _fma(-x, ...)), after
+    the debug check of its assumptions (whose message names the function)."""
     text = path.read_text()
-    start = text.index("kernel_apply(")
+    start = body_start(text, "kernel_apply")
     if path.suffix == ".rs":
         at = text.index("_fma(", start) + len("_fma(")
         path.write_text(text[:at] + "-" + text[at:])
@@ -505,8 +506,9 @@ def test_batch_rows_in_report(batch_lib):
     assert langs == {"c", "rust", "glsl", "python"}
     assert f"{rep.passed} passed, {rep.failed} failed" in buf.getvalue()
     # + C and Rust kernel_soa, _batch_soa, Python _batch_soa; the SIMD forms: C kernel_simd
-    # and kernel_batch_simd, Rust kernel_simd; GLSL kernel_vec4 in each of the 3 libraries
-    assert rep.passed + rep.failed == len(rep.rows) == 10 + 5 + 3 + 3
+    # and kernel_batch_simd, Rust kernel_simd; GLSL kernel_vec4 in each of the 3 libraries;
+    # Python's compiled kernel_numba and kernel_batch_numba
+    assert rep.passed + rep.failed == len(rep.rows) == 10 + 5 + 3 + 3 + 2
     assert {r.kernel for r in rep.rows if r.lang == "c"} >= {"kernel_soa", "kernel_batch_soa",
                                                              "kernel_simd", "kernel_batch_simd"}
     assert "kernel_simd" in {r.kernel for r in rep.rows if r.lang == "rust"}
