@@ -37,7 +37,8 @@ def python_setup_source(folder: Path, manifest: dict):
         if "mod" not in state:
             modname = f"_pgagen_verify_{next(_py_counter)}_{Path(rel).stem}"
             try:
-                state["mod"] = import_python(folder / rel, modname)
+                with numba_cache_elsewhere():       # nothing written beside the module
+                    state["mod"] = import_python(folder / rel, modname)
             finally:
                 sys.modules.pop(modname, None)
         sym = k.batch.sym("python") or {}

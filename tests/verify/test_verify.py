@@ -543,3 +543,14 @@ def test_glsl_batch_setup_from_c_without_python(batch_lib, tmp_path):
     rep = verify_dir(folder, langs=["glsl"], samples=SAMPLES, out=None)
     row = rep.row("kernel_batch", "glsl")
     assert not row.ok and "no Python module" in row.message and "C library" in row.message
+
+
+@pytest.mark.skipif(not HAVE["glsl"], reason="GL not available")
+def test_verify_writes_nothing_into_the_folder_it_checks(batch_lib, tmp_path):
+    """The runners that import the Python module (Python itself, GLSL's batch setup) leave
+    no ``__pycache__`` or numba cache beside it: the folder is as pgagen wrote it."""
+    folder = _batch_copy(batch_lib, tmp_path)
+    before = sorted(p.relative_to(folder) for p in folder.rglob("*"))
+    rep = verify_dir(folder, langs=["python", "glsl"], samples=SAMPLES, out=None)
+    assert rep.ok and rep.rows
+    assert sorted(p.relative_to(folder) for p in folder.rglob("*")) == before
