@@ -216,6 +216,13 @@ def generation_table() -> str:
                  f"≤ {b['target']:g} s"))
     rows += [(f"fresh `pgagen count \"M >> P\" --dim {r['dim']}`", f"{r['seconds']:.2f} s "
               f"({format_ops(r['optimized'])})", "") for r in g["by_dim"]]
+    for r in g.get("build_dims", []):       # empty disk cache, the same again, one changed
+        target = f"≤ {r['target_s']:g} s" if r.get("target_s") else ""
+        rows.append((f"`pgagen build generated/{r['library']}.toml`, empty disk cache",
+                     f"{r['cold_s']:.1f} s (load {r['load_1min']:.2f})", target))
+        rows.append((f"the same again / after one changed kernel",
+                     f"{r['warm_s']:.1f} s / {r['rebuild_one_changed_s']:.1f} s",
+                     f"≤ {r['rebuild_target_s']:g} s"))
     return "\n".join([_row(["what", "measured", "target"]), "|---|---|---|"] +
                      [_row(r) for r in rows])
 
